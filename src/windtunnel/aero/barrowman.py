@@ -1,0 +1,97 @@
+"""Low-angle-of-attack normal-force slope and centre of pressure (Barrowman 1966/1967).
+
+All CNα per radian, normalised by the reference area π d²/4 of the maximum body diameter d.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .. import geometry
+from ..model import BodySegment, FinSet, Rocket
+
+# Fin–fin interference for 5–8 fins (MIL-HDBK-762 via OpenRocket tech. doc. §3.2.2, eq. 3.51).
+FIN_INTERFERENCE = {5: 0.948, 6: 0.913, 7: 0.854, 8: 0.81}
+
+
+@dataclass(frozen=True)
+class ComponentCP:
+    name: str
+    kind: str
+    cn_alpha: float     # per radian
+    cp: float           # from the nose tip, m
+
+
+@dataclass(frozen=True)
+class Barrowman:
+    cn_alpha: float
+    cp: float
+    components: tuple[ComponentCP, ...]
+    mach: float
+
+
+def body_component(seg: BodySegment, reference_area: float) -> ComponentCP:
+    """Any body of revolution (Barrowman 1967 eqs. 3-64, 3-67): CNα = 2(A1 − A0)/A_ref, X = (l·A1 − V)/(A1 − A0)."""
+    a0, a1 = math.pi * seg.r_fore**2, math.pi * seg.r_aft**2
+    if math.isclose(a0, a1):
+        return ComponentCP(seg.name, seg.kind, 0.0, seg.x0 + seg.length / 2)  # a cylinder adds nothing at small α
+    volume = geometry.revolution(seg).volume
+    x_cp = (seg.length * a1 - volume) / (a1 - a0)
+    return ComponentCP(seg.name, seg.kind, 2.0 * (a1 - a0) / reference_area, seg.x0 + x_cp)
+
+
+def roll_factor(fins: FinSet, extra_roll: float = 0.0) -> float:
+    """Σ sin²φ over the fins, φ measured from the pitch plane: N/2 for N ≥ 3 evenly spaced fins at any roll.
+
+    One or two fins in the plane of the flow give no normal force (OpenRocket tech. doc. §3.2.2).
+    """
+    if fins.count >= 3:
+        return fins.count / 2.0
+    return float(np.sum(np.sin(fins.fin_angles(extra_roll)) ** 2))
+
+
+def worst_roll_factor(fins: FinSet) -> float:
+    """The smallest Σ sin²φ over all roll angles: what governs the stability of 1- and 2-fin sets."""
+    if fins.count >= 3:
+        return fins.count / 2.0
+    return min(roll_factor(fins, r) for r in np.linspace(0.0, math.pi, 181))
+
+
+def single_fin_cn_alpha(fins: FinSet, reference_area: float, mach: float) -> float:
+    """One fin alone: CNα1 = 2π s²/A_ref / (1 + sqrt(1 + (β s²/(A cos Γc))²))
+
+    (Diederich's form as used by Barrowman 1967 eq. 3-5 and OpenRocket eq. 3.47; β = sqrt(1 − M²)).
+    """
+    pf = geometry.planform(fins.points)
+    beta = math.sqrt(max(1.0 - mach * mach, 1e-6))
+    s = pf.span
+    return 2.0 * math.pi * s * s / reference_area / (
+        1.0 + math.sqrt(1.0 + (beta * s * s / (pf.area * pf.midchord_sweep_cos)) ** 2))
+
+
+def interference(fins: FinSet) -> float:
+    """Fin–body interference K_fb = 1 + r/(s + r) (Barrowman 1967 eq. 3-101) × fin–fin factor for 5–8 fins."""
+    r, s = fins.body_radius, fins.span
+    return (1.0 + r / (s + r)) * FIN_INTERFERENCE.get(fins.count, 1.0)
+
+
+def fin_cp(fins: FinSet) -> float:
+    """Quarter chord of the mean aerodynamic chord (Barrowman 1967 eq. 3-33; subsonic)."""
+    pf = geometry.planform(fins.points)
+    return fins.x_root_le + pf.mac_le + 0.25 * pf.mac
+
+
+def fin_component(fins: FinSet, reference_area: float, mach: float) -> ComponentCP:
+    cna = single_fin_cn_alpha(fins, reference_area, mach) * worst_roll_factor(fins) * interference(fins)
+    return ComponentCP(fins.name, "fins", cna, fin_cp(fins))
+
+
+def barrowman(rocket: Rocket, mach: float = 0.3) -> Barrowman:
+    """Whole rocket: CNα = Σ CNα_i, X_cp = Σ CNα_i X_i / Σ CNα_i (Barrowman 1967 eqs. 3-106, 3-107)."""
+    a_ref = rocket.reference_area
+    comps = [body_component(s, a_ref) for s in rocket.body] + [fin_component(f, a_ref, mach) for f in rocket.fins]
+    total = sum(c.cn_alpha for c in comps)
+    cp = sum(c.cn_alpha * c.cp for c in comps) / total if total > 0 else float("nan")
+    return Barrowman(cn_alpha=total, cp=cp, components=tuple(comps), mach=mach)

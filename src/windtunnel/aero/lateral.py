@@ -1,0 +1,116 @@
+"""Centre of lateral area: the memo's cardboard cutout of the rocket's side outline (shadow).
+
+With three or more fins the shadow depends on the roll angle (fins overlap or turn edge-on), so the
+roll angle that puts the centroid furthest forward (the conservative one) is searched and reported.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .. import geometry
+from ..model import FinSet, Rocket
+
+ROLL_SAMPLES = 31        # over the half period π/N: mirror symmetry covers the rest
+FIN_STATIONS = 400       # axial strips across the finned region for the roll search
+
+
+@dataclass(frozen=True)
+class LateralArea:
+    centroid: float          # axial position of the outline's centroid from the nose tip, m
+    area: float              # m²
+    roll_angle: float        # rad, of the first fin from the viewing plane's vertical
+    outline: object = field(default=None, compare=False, repr=False)  # shapely geometry in (x, z)
+
+
+def _body_area(rocket: Rocket) -> tuple[float, float]:
+    """Planform area ∫2r dx of the body and its first moment ∫2r x dx."""
+    area = moment = 0.0
+    for seg in rocket.body:
+        x, w = geometry._nodes(seg)
+        r = seg.radius(x)
+        area += float((2 * r * w).sum())
+        moment += float((2 * r * x * w).sum())
+    return area, moment
+
+
+def _fin_intervals(fins: FinSet, x: np.ndarray, rolls: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Projected z-intervals of every fin at stations x for every extra roll: (n_roll, n_x, n_fins·k)."""
+    starts, ends = geometry.slice_intervals(fins.points, x - fins.x_root_le, axis=0)   # (n_x, k) in y
+    psi = fins.fin_angles()[None, :] + rolls[:, None]                                   # (n_roll, N)
+    c = np.cos(psi)[:, None, :, None]
+    h = 0.5 * fins.thickness * np.abs(np.sin(psi))[:, None, :, None]
+    z0 = (fins.body_radius + starts)[None, :, None, :] * c
+    z1 = (fins.body_radius + ends)[None, :, None, :] * c
+    lo, hi = np.minimum(z0, z1) - h, np.maximum(z0, z1) + h
+    shape = (len(rolls), len(x), -1)
+    return lo.reshape(shape), hi.reshape(shape)
+
+
+def _union_length(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """Total length covered by a set of intervals along the last axis (NaN slots are empty)."""
+    lo = np.where(np.isnan(lo), np.inf, lo)
+    hi = np.where(np.isnan(hi), -np.inf, hi)
+    order = np.argsort(lo, axis=-1)
+    lo, hi = np.take_along_axis(lo, order, -1), np.take_along_axis(hi, order, -1)
+    reach = np.maximum.accumulate(hi, axis=-1)
+    prev = np.concatenate([np.full(reach.shape[:-1] + (1,), -np.inf), reach[..., :-1]], axis=-1)
+    covered = np.clip(hi - np.maximum(lo, prev), 0.0, None)
+    return np.where(np.isfinite(covered), covered, 0.0).sum(axis=-1)
+
+
+def search_roll(rocket: Rocket) -> float:
+    """The extra roll angle whose shadow has the furthest-forward centroid."""
+    if not rocket.fins:
+        return 0.0
+    period = 2 * math.pi / math.lcm(*[f.count for f in rocket.fins])
+    rolls = np.linspace(0.0, period / 2, ROLL_SAMPLES)
+    x_lo = min(f.x_root_le for f in rocket.fins)
+    x_hi = max(f.x_aft for f in rocket.fins)
+    edges = np.linspace(x_lo, x_hi, FIN_STATIONS + 1)
+    x = 0.5 * (edges[1:] + edges[:-1])
+    r = rocket.radius(x)
+    los = [np.broadcast_to(-r[None, :, None], (len(rolls), len(x), 1))]
+    his = [np.broadcast_to(r[None, :, None], (len(rolls), len(x), 1))]
+    for fins in rocket.fins:
+        lo, hi = _fin_intervals(fins, x, rolls)
+        los.append(lo)
+        his.append(hi)
+    extra = _union_length(np.concatenate(los, -1), np.concatenate(his, -1)) - 2 * r   # fins' added width
+    body_area, body_moment = _body_area(rocket)
+    dx = edges[1] - edges[0]
+    area = body_area + extra.sum(axis=1) * dx
+    centroid = (body_moment + (extra * x).sum(axis=1) * dx) / area
+    return float(rolls[int(np.argmin(centroid))])
+
+
+def outline(rocket: Rocket, roll: float = 0.0):
+    """The side outline as one shapely polygon in (x, z): body profile and the projected fins."""
+    import shapely
+    from shapely.geometry import Polygon
+
+    x, r = rocket.profile()
+    pieces = [Polygon(np.column_stack([np.concatenate([x, x[::-1]]), np.concatenate([r, -r[::-1]])]))]
+    for fins in rocket.fins:
+        p = fins.points
+        for psi in fins.fin_angles(roll):
+            c, h = math.cos(psi), 0.5 * fins.thickness * abs(math.sin(psi))
+            if abs(c) < 1e-9:
+                continue  # edge-on: a strip of the fin's thickness, inside the body's shadow
+            pts = np.column_stack([fins.x_root_le + p[:, 0], (fins.body_radius + p[:, 1]) * c])
+            # The plate's thickness sweeps the projected planform by ±h in z (a Minkowski sum).
+            a, b = pts, np.roll(pts, -1, axis=0)
+            quads = np.stack([a + [0, -h], b + [0, -h], b + [0, h], a + [0, h]], axis=1)
+            pieces += [Polygon(pts + [0, -h]), Polygon(pts + [0, h])]
+            if h > 0:
+                pieces += [q for q in shapely.polygons(quads) if q.area > 0]
+    return shapely.union_all(pieces).buffer(0)
+
+
+def lateral_area(rocket: Rocket) -> LateralArea:
+    """Centre of lateral area at the conservative roll angle."""
+    roll = search_roll(rocket)
+    shape = outline(rocket, roll)
+    return LateralArea(centroid=float(shape.centroid.x), area=float(shape.area), roll_angle=roll, outline=shape)

@@ -1,0 +1,115 @@
+"""The complete static-stability analysis of a rocket: a pure function from ``Rocket`` to ``Analysis``."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from . import mass as mass_mod
+from . import stability
+from .aero.barrowman import Barrowman, barrowman
+from .aero.lateral import LateralArea, lateral_area
+from .model import Rocket
+
+MAX_MACH = 0.8   # Barrowman's subsonic method; beyond it compressibility changes the fin CP
+
+
+@dataclass(frozen=True)
+class Analysis:
+    rocket: Rocket
+    mach: float
+    aero: Barrowman
+    lateral: LateralArea
+    launch: mass_mod.MassProperties
+    burnout: mass_mod.MassProperties
+    parts: tuple[mass_mod.Part, ...]
+    launch_margin: stability.Margin
+    burnout_margin: stability.Margin
+    memo_rule_ok: bool
+    verdict: str
+    reason: str
+    thresholds: stability.Thresholds
+    warnings: tuple[str, ...] = ()
+    extras: dict = field(default_factory=dict)   # results later analyses attach (high-α CP, rail exit, …)
+
+    def to_dict(self) -> dict:
+        """The ``--json`` object: SI values, positions in metres from the nose tip."""
+        r = self.rocket
+        aero_by_name = {c.name: c for c in self.aero.components}
+        components = []
+        for p in self.parts:
+            a = aero_by_name.pop(p.name, None)
+            components.append({"name": p.name, "kind": p.kind, "mass": p.mass, "cg": p.cg,
+                               "cn_alpha": a.cn_alpha if a else 0.0, "cp": a.cp if a else None})
+        for a in aero_by_name.values():
+            components.append({"name": a.name, "kind": a.kind, "mass": 0.0, "cg": None,
+                               "cn_alpha": a.cn_alpha, "cp": a.cp})
+
+        def state(props, m):
+            return {"mass": props.mass, "cg": props.cg, "inertia": props.inertia,
+                    "margin_calibers": m.calibers, "margin_percent": m.percent}
+
+        out = {
+            "name": r.name, "source": r.source, "length": r.length, "reference_diameter": r.reference_diameter,
+            "mach": self.mach, "cn_alpha": self.aero.cn_alpha, "cp": self.aero.cp,
+            "lateral_area": {"centroid": self.lateral.centroid, "area": self.lateral.area,
+                             "roll_angle": self.lateral.roll_angle},
+            "launch": state(self.launch, self.launch_margin),
+            "burnout": state(self.burnout, self.burnout_margin),
+            "memo_rule_ok": self.memo_rule_ok, "verdict": self.verdict, "reason": self.reason,
+            "thresholds": {"unstable": self.thresholds.unstable, "stable": self.thresholds.stable,
+                           "overstable": self.thresholds.overstable},
+            "motor": _motor_dict(r), "components": components, "warnings": list(self.warnings),
+        }
+        out.update(self.extras)
+        return out
+
+
+def _motor_dict(r: Rocket) -> dict | None:
+    if r.motor is None:
+        return None
+    m = r.motor.motor
+    return {"designation": m.designation, "manufacturer": m.manufacturer, "total_impulse": m.total_impulse,
+            "burn_time": m.burn_time, "class": m.impulse_class, "delay": r.motor.delay, "position": r.motor.x_aft}
+
+
+def analyze(rocket: Rocket, mach: float = 0.3, cg: float | None = None,
+            thresholds: stability.Thresholds = stability.Thresholds()) -> Analysis:
+    """CG, Barrowman CP, centre of lateral area, margins at launch and burnout, and the verdict.
+
+    ``cg`` (m from the nose tip) replaces the computed launch CG with a measured balance point; the
+    burnout CG then moves by the computed shift.
+    """
+    warnings = list(rocket.warnings)
+    if not 0 <= mach < 1:
+        raise ValueError(f"Mach {mach} is outside the subsonic range this method covers")
+    if mach > MAX_MACH:
+        warnings.append(f"Mach {mach:g} is above {MAX_MACH}: Barrowman's subsonic CP is approximate here")
+    aero = barrowman(rocket, mach)
+    lateral = lateral_area(rocket)
+    launch, burnout, parts = mass_mod.launch_and_burnout(rocket)
+    motor = mass_mod.motor_part(rocket, None)
+    parts = parts + ([motor] if motor else [])
+    if cg is not None:
+        shift = burnout.cg - launch.cg
+        launch = mass_mod.MassProperties(launch.mass, cg, launch.inertia)
+        burnout = mass_mod.MassProperties(burnout.mass, cg + shift, burnout.inertia)
+        warnings.append("launch CG is the measured value given with --cg; the burnout CG is shifted by the "
+                        "computed motor burn")
+    if rocket.motor is None:
+        warnings.append("no motor in the design: the launch and burnout states are the same")
+    for f in rocket.fins:
+        if f.count < 3:
+            warnings.append(f"{f.name}: {f.count} fin(s) give no restoring force in their own plane; "
+                            "the worst roll angle governs, so they add no CNα")
+    if launch.mass <= 0:
+        warnings.append("the rocket has no mass: margins use a CG at the nose tip")
+    d, length = rocket.reference_diameter, rocket.length
+    launch_margin = stability.margin(aero.cp, launch.cg, d, length)
+    burnout_margin = stability.margin(aero.cp, burnout.cg, d, length)
+    governing, when = min((launch_margin.calibers, "at launch"), (burnout_margin.calibers, "at burnout"),
+                          key=lambda pair: pair[0])
+    word, reason = stability.verdict(governing, thresholds, when)
+    memo_ok = all(stability.memo_rule(p.cg, lateral.centroid, d) for p in (launch, burnout))
+    return Analysis(rocket=rocket, mach=mach, aero=aero, lateral=lateral, launch=launch, burnout=burnout,
+                    parts=tuple(parts), launch_margin=launch_margin, burnout_margin=burnout_margin,
+                    memo_rule_ok=memo_ok, verdict=word, reason=reason, thresholds=thresholds,
+                    warnings=tuple(warnings))

@@ -1,0 +1,132 @@
+"""Exact integrals over polygons and bodies of revolution, shared by mass, aerodynamics and outlines."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .model import BodySegment
+
+# Gauss–Legendre nodes on [0, 1]: 3 per piece integrates the quadratic chord moments of a polygon exactly.
+_G3_X, _G3_W = np.polynomial.legendre.leggauss(3)
+_G3_X, _G3_W = 0.5 * (_G3_X + 1.0), 0.5 * _G3_W
+_G48_X, _G48_W = np.polynomial.legendre.leggauss(48)
+_G48_X, _G48_W = 0.5 * (_G48_X + 1.0), 0.5 * _G48_W
+
+
+def polygon_moments(points: np.ndarray) -> tuple[float, float, float, float, float]:
+    """Area, centroid (cx, cy) and second moments ∫x² dA, ∫y² dA of a simple polygon (shoelace/Green)."""
+    x, y = points[:, 0], points[:, 1]
+    xn, yn = np.roll(x, -1), np.roll(y, -1)
+    cross = x * yn - xn * y
+    area = cross.sum() / 2.0
+    cx = ((x + xn) * cross).sum() / (6.0 * area)
+    cy = ((y + yn) * cross).sum() / (6.0 * area)
+    ixx = ((x * x + x * xn + xn * xn) * cross).sum() / (12.0 * area) * area  # ∫x² dA
+    iyy = ((y * y + y * yn + yn * yn) * cross).sum() / (12.0 * area) * area  # ∫y² dA
+    sign = 1.0 if area > 0 else -1.0
+    return abs(area), cx, cy, ixx * sign, iyy * sign
+
+
+def slice_intervals(points: np.ndarray, levels: np.ndarray, axis: int = 1) -> tuple[np.ndarray, np.ndarray]:
+    """Where lines ``coordinate[axis] = level`` cross a polygon: (starts, ends), each (len(levels), k).
+
+    Pairs of sorted crossings are the covered intervals along the other coordinate; unused slots are NaN.
+    Levels exactly at a vertex are the caller's to avoid (use interior quadrature points).
+    """
+    other = 1 - axis
+    a, b = points, np.roll(points, -1, axis=0)
+    la, lb = a[:, axis], b[:, axis]
+    lv = np.asarray(levels, dtype=float)[:, None]
+    lo, hi = np.minimum(la, lb), np.maximum(la, lb)
+    crosses = (lv > lo) & (lv < hi)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = (lv - la) / (lb - la)
+    pos = a[:, other] + t * (b[:, other] - a[:, other])
+    pos = np.where(crosses, pos, np.inf)
+    pos.sort(axis=1)
+    count = crosses.sum(axis=1)
+    k = max(int(count.max(initial=0)) // 2, 1)
+    pos = pos[:, : 2 * k]
+    if pos.shape[1] < 2 * k:
+        pos = np.pad(pos, ((0, 0), (0, 2 * k - pos.shape[1])), constant_values=np.inf)
+    starts, ends = pos[:, 0::2], pos[:, 1::2]
+    empty = ~np.isfinite(starts) | ~np.isfinite(ends)
+    return np.where(empty, np.nan, starts), np.where(empty, np.nan, ends)
+
+
+@dataclass(frozen=True)
+class Planform:
+    """Chord integrals of a fin planform (Barrowman 1967 §3.3; OpenRocket tech. doc. §3.2.2)."""
+    area: float
+    span: float
+    mac: float             # mean aerodynamic chord, ∫c² dy / A
+    mac_le: float          # x of its leading edge, ∫x_le c dy / A (aft of the root LE)
+    mac_y: float           # spanwise station of the MAC, ∫y c dy / A
+    midchord_sweep_cos: float
+    centroid_x: float      # area centroid, aft of the root LE
+    centroid_y: float
+
+
+def planform(points: np.ndarray) -> Planform:
+    """Integrate chord c(y) over the span: exact for polygons (c is piecewise linear between vertex heights)."""
+    y_levels = np.unique(points[:, 1])
+    keep = np.diff(y_levels) > 1e-12 * (y_levels[-1] - y_levels[0])
+    lo, hi = y_levels[:-1][keep], y_levels[1:][keep]
+    ys = (lo[:, None] + (hi - lo)[:, None] * _G3_X[None, :]).ravel()
+    ws = ((hi - lo)[:, None] * _G3_W[None, :]).ravel()
+    starts, ends = slice_intervals(points, ys, axis=1)
+    chord = np.nansum(ends - starts, axis=1)
+    x_le = np.nanmin(starts, axis=1)
+    area = float((chord * ws).sum())
+    mac = float((chord**2 * ws).sum() / area)
+    mac_le = float((x_le * chord * ws).sum() / area)
+    mac_y = float((ys * chord * ws).sum() / area)
+    span = float(points[:, 1].max())
+    root = points[np.isclose(points[:, 1], 0.0)][:, 0]
+    tip = points[np.isclose(points[:, 1], span)][:, 0]
+    dx = 0.5 * (tip.min() + tip.max()) - 0.5 * (root.min() + root.max())
+    _, cx, cy, _, _ = polygon_moments(points)
+    return Planform(area=area, span=span, mac=mac, mac_le=mac_le, mac_y=mac_y,
+                    midchord_sweep_cos=float(span / np.hypot(span, dx)), centroid_x=float(cx), centroid_y=float(cy))
+
+
+@dataclass(frozen=True)
+class Revolution:
+    """Integrals over a body of revolution's length: V = ∫πr², ∫x πr², ∫x² πr², ∫πr⁴/4 (x absolute)."""
+    volume: float
+    first: float
+    second: float
+    quartic: float
+
+    def __sub__(self, other: "Revolution") -> "Revolution":
+        return Revolution(self.volume - other.volume, self.first - other.first,
+                          self.second - other.second, self.quartic - other.quartic)
+
+
+def _nodes(seg: BodySegment) -> tuple[np.ndarray, np.ndarray]:
+    """Quadrature stations and weights over a segment, with u² clustering at a pointed end (where r ~ √x)."""
+    if seg.r_fore == seg.r_aft:
+        return seg.x0 + seg.length * _G3_X, seg.length * _G3_W
+    u, w = _G48_X, _G48_W
+    s = u * u
+    weights = 2.0 * u * w * seg.length
+    narrow_fore = seg.r_fore < seg.r_aft
+    x = seg.x0 + seg.length * (s if narrow_fore else 1.0 - s)
+    return x, weights
+
+
+def revolution(seg: BodySegment, inner: bool = False) -> Revolution:
+    """Integrals of the segment's outer solid, or (``inner``) of the cavity left by its wall thickness."""
+    x, w = _nodes(seg)
+    r = seg.radius(x)
+    if inner:
+        t = seg.structure.thickness
+        # Wall thickness normal to the surface: inner radius r − t·sqrt(1 + r'²) (as OpenRocket).
+        h = 1e-7 * seg.length
+        slope = (seg.radius(np.minimum(x + h, seg.x1)) - seg.radius(np.maximum(x - h, seg.x0))) / (
+            np.minimum(x + h, seg.x1) - np.maximum(x - h, seg.x0))
+        r = np.maximum(r - t * np.sqrt(1.0 + slope**2), 0.0)
+    a = np.pi * r * r
+    return Revolution(volume=float((a * w).sum()), first=float((a * x * w).sum()),
+                      second=float((a * x * x * w).sum()), quartic=float((a * r * r / 4.0 * w).sum()))

@@ -1,0 +1,336 @@
+"""The TOML design file → ``Rocket``.
+
+Components stack from the nose tip aft in the order listed; positions are distances from the nose tip.
+Lengths are in ``units.length`` and masses in ``units.mass`` unless a value carries its own unit.
+"""
+from __future__ import annotations
+
+import difflib
+import math
+import tomllib
+from pathlib import Path
+
+import numpy as np
+
+from .. import materials, shapes, units
+from ..errors import InputError
+from ..model import BodySegment, FinSet, MassItem, MotorMount, Recovery, Rocket, Structure
+from . import motors
+
+TOP_KEYS = {"name", "units", "component", "fins", "mass", "motor", "recovery"}
+COMPONENT_KEYS = {"kind", "name", "shape", "length", "diameter", "fore_diameter", "aft_diameter", "parameter",
+                  "thickness", "material", "density", "mass", "cg"}
+FIN_KEYS = {"kind", "name", "count", "root_chord", "tip_chord", "span", "sweep", "thickness", "material",
+            "density", "position", "points", "mass", "cg", "roll", "cant"}
+MASS_KEYS = {"name", "mass", "position"}
+MOTOR_KEYS = {"file", "designation", "manufacturer", "position", "delay"}
+RECOVERY_KEYS = {"kind", "diameter", "cd", "length", "width"}
+ELLIPSE_POINTS = 181  # planform vertices for an elliptical fin (area error < 0.01 %)
+
+
+class _Table:
+    """One TOML table being read: converts fields to SI and reports errors with the field's full name."""
+
+    def __init__(self, data: dict, where: str, file: str, allowed: set[str], length_unit: str, mass_unit: str):
+        if not isinstance(data, dict):
+            raise InputError(file, where, f"expected a table, got {data!r}")
+        self.data, self.where, self.file = data, where, file
+        self.length_unit, self.mass_unit = length_unit, mass_unit
+        for key in data:
+            if key not in allowed:
+                near = difflib.get_close_matches(key, sorted(allowed), n=1)
+                hint = f" (did you mean '{near[0]}'?)" if near else f" (known: {', '.join(sorted(allowed))})"
+                raise InputError(file, self.name(key), f"unknown key{hint}")
+
+    def name(self, key: str) -> str:
+        return f"{self.where}.{key}" if self.where else key
+
+    def error(self, key: str, message: str) -> InputError:
+        return InputError(self.file, self.name(key), message)
+
+    def has(self, key: str) -> bool:
+        return key in self.data
+
+    def _quantity(self, key: str, kind: str, unit: str, required: bool, default, positive: bool,
+                  nonnegative: bool):
+        if key not in self.data:
+            if required:
+                raise self.error(key, "missing (required)")
+            return default
+        raw = self.data[key]
+        try:
+            value = units.parse(raw, kind, unit)
+        except units.UnitError as exc:
+            raise self.error(key, str(exc)) from None
+        if not math.isfinite(value):
+            raise self.error(key, f"must be a finite number (got {raw!r})")
+        if positive and value <= 0:
+            raise self.error(key, f"must be > 0 (got {raw!r}{'' if isinstance(raw, str) else ' ' + unit})")
+        if nonnegative and value < 0:
+            raise self.error(key, f"must be ≥ 0 (got {raw!r}{'' if isinstance(raw, str) else ' ' + unit})")
+        return value
+
+    def length(self, key, required=False, default=None, positive=False, nonnegative=False):
+        return self._quantity(key, "length", self.length_unit, required, default, positive, nonnegative)
+
+    def mass(self, key, required=False, default=None):
+        return self._quantity(key, "mass", self.mass_unit, required, default, True, False)
+
+    def number(self, key, default=None, positive=False, nonnegative=False):
+        if key not in self.data:
+            return default
+        raw = self.data[key]
+        if isinstance(raw, bool) or not isinstance(raw, (int, float)):
+            raise self.error(key, f"must be a number (got {raw!r})")
+        if positive and raw <= 0:
+            raise self.error(key, f"must be > 0 (got {raw!r})")
+        if nonnegative and raw < 0:
+            raise self.error(key, f"must be ≥ 0 (got {raw!r})")
+        return float(raw)
+
+    def angle(self, key, default=0.0):
+        """Degrees in the file, radians inside."""
+        if key not in self.data:
+            return default
+        try:
+            return math.radians(units.parse(self.data[key], "angle", "deg"))
+        except units.UnitError as exc:
+            raise self.error(key, str(exc)) from None
+
+    def text(self, key, default=None, choices=None):
+        if key not in self.data:
+            return default
+        raw = self.data[key]
+        if not isinstance(raw, str):
+            raise self.error(key, f"must be a string (got {raw!r})")
+        if choices is not None and raw not in choices:
+            near = difflib.get_close_matches(raw, choices, n=1)
+            hint = f"did you mean '{near[0]}'? " if near else ""
+            raise self.error(key, f"unknown value {raw!r} ({hint}choose from {', '.join(choices)})")
+        return raw
+
+    def structure(self, solid_default: bool) -> Structure:
+        """Material or density, wall thickness, and measured mass/CG overrides."""
+        material = self.text("material")
+        density = self.number("density", positive=True)
+        if material is not None and density is not None:
+            raise self.error("density", "give either material or density, not both")
+        if material is not None:
+            try:
+                density = materials.density(material)
+            except KeyError:
+                near = difflib.get_close_matches(material.lower(), sorted(materials.DENSITY), n=1)
+                hint = f" (did you mean '{near[0]}'?)" if near else ""
+                raise self.error("material", f"unknown material {material!r}{hint}; or give density = … kg/m³") from None
+        thickness = self.length("thickness", positive=True)
+        mass = self.mass("mass")
+        if density is None and mass is None:
+            raise self.error("material", "missing: give material, density or a measured mass")
+        return Structure(density=density or 0.0, thickness=None if solid_default and thickness is None else thickness,
+                         material=material or ("" if density is None else f"{density:g} kg/m³"),
+                         mass=mass, cg=self.length("cg", nonnegative=True))
+
+
+def load(path: str | Path) -> Rocket:
+    """Read a design file into a ``Rocket``; every problem is an ``InputError``."""
+    path = Path(path)
+    file = str(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise InputError(file, "", f"cannot read design file ({exc.strerror})") from None
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise InputError(file, "", f"TOML syntax error: {exc}") from None
+    return from_dict(data, file, base=path.parent)
+
+
+def from_dict(data: dict, file: str = "<design>", base: Path = Path(".")) -> Rocket:
+    top = _Table(data, "", file, TOP_KEYS, "m", "kg")
+    unit_table = _Table(data.get("units", {}), "units", file, {"length", "mass"}, "m", "kg")
+    length_unit = unit_table.text("length", "m", choices=list(units.LENGTH))
+    mass_unit = unit_table.text("mass", "kg", choices=list(units.MASS))
+
+    def table(raw, where, allowed):
+        return _Table(raw, where, file, allowed, length_unit, mass_unit)
+
+    raw_components = data.get("component", [])
+    if not isinstance(raw_components, list) or not raw_components:
+        raise InputError(file, "component", "missing: a design needs at least a nose cone ([[component]] kind = \"nose\")")
+    body = _body([table(c, f"component[{i}]", COMPONENT_KEYS) for i, c in enumerate(raw_components)])
+    rocket_length = body[-1].x1
+    partial = Rocket(name="", body=tuple(body))
+
+    fins = tuple(_fins(table(f, f"fins[{i}]", FIN_KEYS), partial) for i, f in enumerate(data.get("fins", [])))
+    masses = tuple(_mass_item(table(m, f"mass[{i}]", MASS_KEYS), rocket_length)
+                   for i, m in enumerate(data.get("mass", [])))
+    motor = _motor(table(data["motor"], "motor", MOTOR_KEYS), base, rocket_length) if "motor" in data else None
+    recovery = _recovery(table(data["recovery"], "recovery", RECOVERY_KEYS)) if "recovery" in data else None
+    return Rocket(name=top.text("name", Path(file).stem), body=tuple(body), fins=fins, masses=masses, motor=motor,
+                  recovery=recovery, source=file, length_unit=length_unit, mass_unit=mass_unit)
+
+
+def _body(tables: list[_Table]) -> list[BodySegment]:
+    segments: list[BodySegment] = []
+    x = 0.0
+    counts: dict[str, int] = {}
+    for i, t in enumerate(tables):
+        kind = t.text("kind", choices=["nose", "body", "transition"])
+        if kind is None:
+            raise t.error("kind", "missing (nose, body or transition)")
+        if kind == "nose" and i != 0:
+            raise t.error("kind", "a nose cone must be the first component")
+        if i == 0 and kind != "nose":
+            raise t.error("kind", "the first component must be the nose cone")
+        counts[kind] = counts.get(kind, 0) + 1
+        name = t.text("name", kind if counts[kind] == 1 else f"{kind} {counts[kind]}")
+        length = t.length("length", required=True, positive=True)
+        if kind == "transition":
+            r_fore = t.length("fore_diameter", required=True, nonnegative=True) / 2.0
+            r_aft = t.length("aft_diameter", required=True, nonnegative=True) / 2.0
+            if r_fore == r_aft == 0:
+                raise t.error("aft_diameter", "a transition needs a non-zero diameter")
+            default_shape = "conical"
+        else:
+            r_aft = t.length("diameter", required=True, positive=True) / 2.0
+            r_fore = 0.0 if kind == "nose" else r_aft
+            default_shape = "ogive" if kind == "nose" else "conical"
+        shape = t.text("shape", default_shape, choices=list(shapes.SHAPES)) if kind != "body" else "conical"
+        parameter = _shape_parameter(t, shape)
+        structure = t.structure(solid_default=kind != "body")
+        if kind == "body" and structure.thickness is None and structure.mass is None:
+            raise t.error("thickness", "missing: a body tube needs its wall thickness")
+        if structure.thickness is not None and structure.thickness > max(r_fore, r_aft):
+            raise t.error("thickness", "is larger than the radius")
+        segments.append(BodySegment(kind=kind, name=name, x0=x, length=length, r_fore=r_fore, r_aft=r_aft,
+                                    shape=shape, parameter=parameter, structure=structure))
+        x += length
+    return segments
+
+
+def _shape_parameter(t: _Table, shape: str) -> float | None:
+    if shape not in shapes.PARAMETERS:
+        if t.has("parameter"):
+            raise t.error("parameter", f"the {shape} shape takes no parameter")
+        return None
+    default, low, high = shapes.PARAMETERS[shape]
+    value = t.number("parameter", default)
+    if not low <= value <= high and not (shape == "power" and value > 0):
+        raise t.error("parameter", f"must be between {low:g} and {high:g} for the {shape} shape (got {value:g})")
+    if shape == "power" and value <= 0:
+        raise t.error("parameter", f"must be > 0 for the power shape (got {value:g})")
+    return value
+
+
+def _fins(t: _Table, rocket: Rocket) -> FinSet:
+    kind = t.text("kind", "trapezoidal", choices=["trapezoidal", "elliptical", "freeform"])
+    count = t.data.get("count")
+    if isinstance(count, bool) or not isinstance(count, int) or not 1 <= count <= 8:
+        raise t.error("count", f"must be a whole number of fins from 1 to 8 (got {count!r})")
+    if kind == "freeform":
+        planform = _freeform_points(t)
+    else:
+        root = t.length("root_chord", required=True, positive=True)
+        span = t.length("span", required=True)
+        if span <= 0:
+            raise t.error("span", f"must be > 0 (got {t.data['span']!r})")
+        if kind == "trapezoidal":
+            tip = t.length("tip_chord", required=True, nonnegative=True)
+            sweep = t.length("sweep", default=0.0)
+            planform = ((0.0, 0.0), (sweep, span), (sweep + tip, span), (root, 0.0))
+            if tip == 0:
+                planform = ((0.0, 0.0), (sweep, span), (root, 0.0))
+        else:
+            # Ellipse with the root chord as major axis: x_le(y) = c_r/2 (1 − sqrt(1 − (y/s)²)).
+            phi = np.linspace(0.0, math.pi, ELLIPSE_POINTS)
+            planform = tuple((root / 2.0 * (1.0 - math.cos(p)), span * math.sin(p)) for p in phi)
+            planform = ((0.0, 0.0),) + planform[1:-1] + ((root, 0.0),)  # the root chord exactly on y = 0
+    thickness = t.length("thickness", required=True, positive=True)
+    points = np.asarray(planform)
+    root_te = points[np.isclose(points[:, 1], 0.0)][:, 0].max()
+    length = rocket.length
+    x_le = t.length("position", default=length - root_te, nonnegative=True)
+    overhang = x_le + points[:, 0].max() - length
+    if overhang > 1e-9:
+        raise t.error("position" if t.has("position") else "sweep",
+                      f"the fin reaches {units.to(overhang, t.length_unit):.4g} {t.length_unit} "
+                      f"behind the rocket's aft end")
+    root_mid = x_le + 0.5 * root_te
+    body_radius = float(rocket.radius(np.array([root_mid]))[0])
+    if body_radius <= 0:
+        raise t.error("position", "the fin root is not on the body")
+    structure = t.structure(solid_default=True)
+    return FinSet(name=t.text("name", f"{count} {kind} fins"), count=count, planform=tuple(map(tuple, planform)),
+                  x_root_le=x_le, thickness=thickness, body_radius=body_radius, kind=kind,
+                  roll=t.angle("roll"), cant=t.angle("cant"), structure=structure)
+
+
+def _freeform_points(t: _Table) -> tuple[tuple[float, float], ...]:
+    raw = t.data.get("points")
+    if not isinstance(raw, list) or len(raw) < 3:
+        raise t.error("points", "a freeform fin needs at least 3 points [[x, y], …]")
+    points = []
+    for j, p in enumerate(raw):
+        if not isinstance(p, list) or len(p) != 2:
+            raise t.error(f"points[{j}]", f"expected [x, y], got {p!r}")
+        try:
+            points.append(tuple(units.parse(v, "length", t.length_unit) for v in p))
+        except units.UnitError as exc:
+            raise t.error(f"points[{j}]", str(exc)) from None
+    arr = np.asarray(points)
+    if not np.isclose(arr[0, 1], 0) or not np.isclose(arr[-1, 1], 0):
+        raise t.error("points", "the first and last points must lie on the body (y = 0): they are the root chord")
+    if arr[:, 1].min() < 0:
+        raise t.error("points", "a point lies inside the body (y < 0)")
+    if arr[:, 1].max() <= 0:
+        raise t.error("points", "the fin has no span (all points at y = 0)")
+    if not np.isclose(arr[0, 0], 0):
+        raise t.error("points", "the first point is the root leading edge and must be at x = 0")
+    from shapely.geometry import Polygon  # only freeform fins need the validity check
+    if not Polygon(points).is_valid:
+        raise t.error("points", "the outline crosses itself")
+    return tuple(points)
+
+
+def _mass_item(t: _Table, rocket_length: float) -> MassItem:
+    position = t.length("position", required=True, nonnegative=True)
+    if position > rocket_length:
+        raise t.error("position", "is behind the rocket's aft end")
+    return MassItem(name=t.text("name", "mass"), mass=t.mass("mass", required=True), x=position)
+
+
+def _motor(t: _Table, base: Path, rocket_length: float) -> MotorMount:
+    file_name, designation = t.text("file"), t.text("designation")
+    if (file_name is None) == (designation is None):
+        raise t.error("file", "give either file = \"….eng\" or designation = \"C6-5\"")
+    delay = None
+    if file_name is not None:
+        path = base / file_name
+        if not path.is_file():
+            bundled = motors.bundled_file(Path(file_name).name)
+            if bundled is None:
+                raise t.error("file", f"motor file not found: {path}")
+            path = bundled
+        motor = motors.load_eng(path)
+    else:
+        try:
+            motor, delay = motors.find(designation, t.text("manufacturer"))
+        except KeyError as exc:
+            detail = exc.args[0] if exc.args and exc.args[0] != designation else f"no motor {designation!r}"
+            raise t.error("designation", f"{detail} in the bundled library (windtunnel motors lists them)") from None
+    if t.has("delay"):
+        delay = t.number("delay", nonnegative=True)
+    x_aft = t.length("position", default=rocket_length, positive=True)
+    if x_aft > rocket_length + motor.length:
+        raise t.error("position", "puts the motor entirely behind the rocket")
+    return MotorMount(motor=motor, x_aft=x_aft, delay=delay)
+
+
+def _recovery(t: _Table) -> Recovery:
+    kind = t.text("kind", "parachute", choices=["parachute", "streamer"])
+    if kind == "parachute":
+        return Recovery(kind=kind, diameter=t.length("diameter", required=True, positive=True),
+                        cd=t.number("cd", 1.3, positive=True))
+    return Recovery(kind=kind, length=t.length("length", required=True, positive=True),
+                    width=t.length("width", required=True, positive=True), cd=t.number("cd", 0.3, positive=True))

@@ -1,0 +1,166 @@
+"""RASP .eng motor files (thrustcurve.org format) and the bundled motor library.
+
+Header: ``designation diameter_mm length_mm delays propellant_kg total_kg maker``, then ``time thrust``
+pairs ending at zero thrust; ``;`` starts a comment. A file may hold several motors.
+"""
+from __future__ import annotations
+
+import re
+from functools import lru_cache
+from importlib import resources
+from pathlib import Path
+
+from ..errors import InputError
+from ..model import Motor
+
+MAKERS = {
+    "ES": "Estes", "EM": "Estes", "AT": "AeroTech", "A": "AeroTech", "AP": "Apogee", "QU": "Quest",
+    "CT": "Cesaroni", "CTI": "Cesaroni", "PR": "Cesaroni", "LOKI": "Loki", "KS": "Klima", "RATT": "RATT Works",
+    "HY": "Hypertek", "AMW": "Animal Motor Works", "KBA": "Kosdon by AeroTech", "CE": "Contrail",
+}
+_DELAY_SUFFIX = re.compile(r"^(?P<base>.+?)(?:-(?P<delay>\d+(?:\.\d+)?|P))?$", re.IGNORECASE)
+
+
+def parse_eng(text: str, source: str = "", strict: bool = True) -> list[Motor]:
+    """All motors in a RASP file; raises InputError naming the line that is wrong.
+
+    With ``strict=False`` (the bundled 884-motor database) a malformed motor is skipped instead.
+    """
+    motors: list[Motor] = []
+    header: list[str] | None = None
+    points: list[tuple[float, float]] = []
+    header_line = 0
+
+    def finish() -> None:
+        if header is None:
+            return
+        try:
+            if not points:
+                raise InputError(source, f"line {header_line}", f"motor {header[0]} has no thrust points")
+            motors.append(_make_motor(header, points, source, header_line))
+        except InputError:
+            if strict:
+                raise
+
+    for number, raw in enumerate(text.splitlines(), start=1):
+        line = raw.split(";", 1)[0].strip()
+        if not line:
+            continue
+        fields = line.split()
+        if _is_number(fields[0]) and header is not None:
+            if len(fields) != 2 or not _is_number(fields[1]):
+                raise InputError(source, f"line {number}", f"expected 'time thrust', got {line!r}")
+            points.append((float(fields[0]), float(fields[1])))
+            continue
+        finish()
+        if len(fields) < 7 or not all(_is_number(f) for f in fields[1:3] + fields[4:6]):
+            raise InputError(source, f"line {number}",
+                             "expected a RASP header 'name diameter_mm length_mm delays propellant_kg total_kg maker'")
+        header, points, header_line = fields, [], number
+    finish()
+    if not motors:
+        raise InputError(source, "", "no motor found (not a RASP .eng file?)")
+    return motors
+
+
+def _is_number(s: str) -> bool:
+    try:
+        float(s)
+    except ValueError:
+        return False
+    return True
+
+
+def _make_motor(header: list[str], points: list[tuple[float, float]], source: str, line: int) -> Motor:
+    name, dia, length, delays, prop, total, maker = header[:7]
+    times = [0.0] + [t for t, _ in points]
+    thrusts = [0.0] + [f for _, f in points]
+    if points[0][0] == 0.0:  # the curve already starts at t = 0
+        times, thrusts = times[1:], thrusts[1:]
+    if any(b <= a for a, b in zip(times, times[1:])):
+        raise InputError(source, f"motor {name} (line {line})", "thrust-curve times must increase")
+    if any(f < 0 for f in thrusts):
+        raise InputError(source, f"motor {name} (line {line})", "negative thrust in the curve")
+    prop_kg, total_kg = float(prop), float(total)
+    if not 0 <= prop_kg <= total_kg or total_kg <= 0:
+        raise InputError(source, f"motor {name} (line {line})",
+                         f"propellant mass {prop_kg} kg must be between 0 and the total mass {total_kg} kg")
+    if thrusts[-1] != 0.0:  # RASP curves end at zero thrust; close one that does not
+        times.append(times[-1] + 1e-3)
+        thrusts.append(0.0)
+    return Motor(designation=name, manufacturer=MAKERS.get(maker.upper(), maker),
+                 diameter=float(dia) / 1000.0, length=float(length) / 1000.0,
+                 delays=tuple(delays.split("-")), propellant_mass=prop_kg, total_mass=total_kg,
+                 time=tuple(times), thrust=tuple(thrusts), source=source)
+
+
+def load_eng(path: str | Path) -> Motor:
+    """The (first) motor of a RASP file."""
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8", errors="replace")
+    except OSError as exc:
+        raise InputError(str(path), "", f"cannot read motor file ({exc.strerror})") from None
+    return parse_eng(text, str(path))[0]
+
+
+@lru_cache(maxsize=1)
+def library() -> tuple[Motor, ...]:
+    """Every bundled motor: the single-motor files first (preferred on a tie), then the database."""
+    folder = resources.files("windtunnel") / "data" / "motors"
+    files = sorted((f for f in folder.iterdir() if f.name.endswith(".eng")),
+                   key=lambda f: (f.name == "thrustcurve-database.eng", f.name))
+    motors: list[Motor] = []
+    for f in files:
+        motors.extend(parse_eng(f.read_text(encoding="utf-8", errors="replace"), f"bundled:{f.name}",
+                                strict=False))
+    return tuple(motors)
+
+
+def bundled_file(name: str) -> Path | None:
+    path = resources.files("windtunnel") / "data" / "motors" / name
+    return Path(str(path)) if path.is_file() else None
+
+
+def split_designation(designation: str) -> tuple[str, float | None]:
+    """``"C6-5"`` → ("C6", 5.0); ``"C6"`` → ("C6", None); ``"G80-P"`` → ("G80", None)."""
+    m = _DELAY_SUFFIX.match(designation.strip())
+    delay = m.group("delay")
+    return m.group("base"), (float(delay) if delay and delay.upper() != "P" else None)
+
+
+def find(designation: str, manufacturer: str | None = None) -> tuple[Motor, float | None]:
+    """Look a motor up in the bundled library by designation (and maker); returns it with the delay asked for."""
+    base, delay = split_designation(designation)
+    key = base.upper().replace(" ", "")
+    candidates = [m for m in library() if split_designation(m.designation)[0].upper() == key]
+    if manufacturer:
+        candidates = [m for m in candidates if m.manufacturer.lower().startswith(manufacturer.lower())]
+    if not candidates:
+        raise KeyError(designation)
+    if delay is not None:
+        with_delay = [m for m in candidates if _offers_delay(m, delay)]
+        if not with_delay:
+            offered = sorted({d for m in candidates for d in m.delays})
+            raise KeyError(f"{designation}: no bundled {base} offers a {delay:g} s delay "
+                           f"(delays: {', '.join(offered)})")
+        candidates = with_delay
+    return candidates[0], delay
+
+
+def _offers_delay(motor: Motor, delay: float) -> bool:
+    return any(d.replace(".", "", 1).isdigit() and float(d) == delay for d in motor.delays)
+
+
+def search(query: str = "") -> list[Motor]:
+    """Bundled motors whose designation, class or maker contains ``query`` (case-insensitive)."""
+    q = query.lower()
+    seen, found = set(), []
+    for m in library():
+        key = (m.manufacturer, m.designation)
+        if key in seen:
+            continue
+        seen.add(key)
+        if not q or q in m.designation.lower() or q in m.manufacturer.lower() or q == m.impulse_class.lower():
+            found.append(m)
+    return found

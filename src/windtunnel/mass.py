@@ -1,0 +1,109 @@
+"""Mass, CG and pitch moment of inertia of a rocket, per component and in total."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import geometry
+from .model import BodySegment, FinSet, Rocket
+
+
+@dataclass(frozen=True)
+class Part:
+    """One mass-carrying part: its mass, CG (from the nose tip) and pitch inertia about its own CG."""
+    name: str
+    kind: str
+    mass: float
+    cg: float
+    inertia: float
+
+
+@dataclass(frozen=True)
+class MassProperties:
+    mass: float
+    cg: float
+    inertia: float       # pitch (transverse) moment of inertia about the CG, kg·m²
+
+
+def combine(parts) -> MassProperties:
+    """Parallel-axis sum of parts."""
+    parts = [p for p in parts if p.mass > 0]
+    mass = sum(p.mass for p in parts)
+    if mass <= 0:
+        return MassProperties(0.0, 0.0, 0.0)
+    cg = sum(p.mass * p.cg for p in parts) / mass
+    inertia = sum(p.inertia + p.mass * (p.cg - cg) ** 2 for p in parts)
+    return MassProperties(mass, cg, inertia)
+
+
+def _override(part: Part, mass: float | None, cg: float | None) -> Part:
+    """Measured mass and CG replace computed ones; the inertia scales with the mass."""
+    if mass is None and cg is None:
+        return part
+    new_mass = part.mass if mass is None else mass
+    scale = new_mass / part.mass if part.mass > 0 else 0.0
+    return Part(part.name, part.kind, new_mass, part.cg if cg is None else cg, part.inertia * scale)
+
+
+def body_part(seg: BodySegment) -> Part:
+    """Solid or shell of revolution: density × exact volume; I = ρ∫πr²(r²/4 + (x − x̄)²)dx."""
+    st = seg.structure
+    integrals = geometry.revolution(seg)
+    if st.thickness is not None:
+        integrals = integrals - geometry.revolution(seg, inner=True)
+    if integrals.volume <= 0:
+        return _override(Part(seg.name, seg.kind, 0.0, seg.x0 + seg.length / 2, 0.0), st.mass, st.cg)
+    mass = st.density * integrals.volume
+    cg = integrals.first / integrals.volume
+    inertia = st.density * (integrals.quartic + integrals.second - 2 * cg * integrals.first
+                            + cg * cg * integrals.volume)
+    return _override(Part(seg.name, seg.kind, mass, cg, inertia), st.mass, st.cg)
+
+
+def fin_part(fins: FinSet) -> Part:
+    """Fins as flat plates: m = ρ·t·A per fin; pitch inertia counts each fin's roll angle."""
+    points = fins.points
+    area, cx, cy, ixx, iyy = geometry.polygon_moments(points)
+    per_fin = fins.structure.density * fins.thickness * area
+    mass = per_fin * fins.count
+    cg = fins.x_root_le + cx
+    # ∫(x − cx)² dm and ∫(r_b + y)² dm per fin; only the pitch-plane component of the radial arm counts.
+    axial = fins.structure.density * fins.thickness * (ixx - area * cx * cx)
+    radial = fins.structure.density * fins.thickness * (iyy + 2 * fins.body_radius * cy * area
+                                                        + fins.body_radius**2 * area)
+    inertia = fins.count * axial + radial * float(np.sum(np.cos(fins.fin_angles()) ** 2))
+    return _override(Part(fins.name, "fins", mass, cg, inertia), fins.structure.mass, fins.structure.cg)
+
+
+def structure_parts(rocket: Rocket) -> list[Part]:
+    """Every part except the motor."""
+    parts = [body_part(s) for s in rocket.body]
+    parts += [fin_part(f) for f in rocket.fins]
+    parts += [Part(m.name, "mass", m.mass, m.x, m.inertia) for m in rocket.masses]
+    return parts
+
+
+def motor_part(rocket: Rocket, t: float | None) -> Part | None:
+    """The motor at time t (None: at ignition), a uniform cylinder whose mass falls with impulse delivered."""
+    if rocket.motor is None:
+        return None
+    m = rocket.motor.motor
+    mass = m.total_mass if t is None else float(m.mass_at(t))
+    radius, length = m.diameter / 2, m.length
+    return Part(f"motor {m.designation}", "motor", mass, rocket.motor.cg,
+                mass * (radius**2 / 4 + length**2 / 12))
+
+
+def at_time(rocket: Rocket, t: float | None = None, parts: list[Part] | None = None) -> MassProperties:
+    """Whole-rocket mass properties t seconds after ignition (None: at launch)."""
+    parts = structure_parts(rocket) if parts is None else parts
+    motor = motor_part(rocket, t)
+    return combine(parts + ([motor] if motor else []))
+
+
+def launch_and_burnout(rocket: Rocket) -> tuple[MassProperties, MassProperties, list[Part]]:
+    parts = structure_parts(rocket)
+    launch = at_time(rocket, None, parts)
+    burnout = at_time(rocket, rocket.motor.motor.burn_time, parts) if rocket.motor else launch
+    return launch, burnout, parts

@@ -1,0 +1,226 @@
+"""The one description of a rocket that every input produces and every analysis reads.
+
+SI units throughout (m, kg, s, rad). Every axial position is measured from the nose tip, aft positive.
+The body is an axisymmetric profile made of segments (nose, tubes, transitions) in order; fin sets
+carry their planform polygon; everything that has mass but no shape of its own is a ``MassItem``.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import shapes
+
+
+@dataclass(frozen=True)
+class Structure:
+    """How a part's mass is found: density × its real volume, unless measured values override it."""
+    density: float = 0.0            # kg/m³; 0 for geometry that carries no mass of its own
+    thickness: float | None = None  # wall thickness; None for a solid part
+    material: str = ""
+    mass: float | None = None       # measured mass (overrides the computed one)
+    cg: float | None = None         # measured CG from the nose tip (overrides the computed one)
+
+
+@dataclass(frozen=True)
+class BodySegment:
+    """A nose cone, body tube or transition: a body of revolution from ``x0`` to ``x0 + length``."""
+    kind: str                   # "nose" | "body" | "transition"
+    name: str
+    x0: float
+    length: float
+    r_fore: float
+    r_aft: float
+    shape: str = "conical"
+    parameter: float | None = None
+    structure: Structure = Structure()
+
+    @property
+    def x1(self) -> float:
+        return self.x0 + self.length
+
+    def radius(self, x) -> np.ndarray:
+        """Outer radius at absolute stations ``x`` (clipped to the segment)."""
+        local = np.clip(np.asarray(x, dtype=float) - self.x0, 0.0, self.length)
+        if self.kind == "body" or self.r_fore == self.r_aft:
+            return np.full_like(local, self.r_fore)
+        return shapes.radius(self.shape, local, self.length, self.r_fore, self.r_aft, self.parameter)
+
+    def stations(self, n: int = 257) -> np.ndarray:
+        """Axial stations for integrating over this segment, denser near a pointed tip."""
+        if self.kind == "body" or self.r_fore == self.r_aft:
+            return np.linspace(self.x0, self.x1, 3)
+        # Cosine spacing resolves the steep sqrt-like start of ogive/ellipsoid/Haack profiles.
+        u = 0.5 * (1.0 - np.cos(np.linspace(0.0, math.pi, n)))
+        return self.x0 + self.length * u
+
+
+@dataclass(frozen=True)
+class FinSet:
+    """``count`` identical fins evenly spaced in roll.
+
+    ``planform`` is the fin outline as (x aft of the root leading edge, y outward from the body surface),
+    the root chord lying on y = 0.
+    """
+    name: str
+    count: int
+    planform: tuple[tuple[float, float], ...]
+    x_root_le: float
+    thickness: float
+    body_radius: float
+    kind: str = "freeform"      # how it was described: trapezoidal | elliptical | freeform
+    roll: float = 0.0           # roll angle of the first fin, rad
+    cant: float = 0.0           # rad; recorded, not yet used by the aerodynamics
+    structure: Structure = Structure()
+
+    @property
+    def points(self) -> np.ndarray:
+        return np.asarray(self.planform, dtype=float)
+
+    @property
+    def span(self) -> float:
+        return float(self.points[:, 1].max())
+
+    @property
+    def root_chord(self) -> float:
+        p = self.points
+        root = p[np.isclose(p[:, 1], 0.0, atol=1e-12)]
+        return float(root[:, 0].max() - root[:, 0].min()) if len(root) >= 2 else 0.0
+
+    @property
+    def x_aft(self) -> float:
+        return self.x_root_le + float(self.points[:, 0].max())
+
+    def fin_angles(self, extra_roll: float = 0.0) -> np.ndarray:
+        """Roll angle of each fin's span direction, rad."""
+        return self.roll + extra_roll + 2.0 * math.pi * np.arange(self.count) / self.count
+
+
+@dataclass(frozen=True)
+class MassItem:
+    """A mass with no aerodynamic shape: parachute, payload, nose weight, or a whole mesh's mass."""
+    name: str
+    mass: float
+    x: float                 # its CG from the nose tip
+    inertia: float = 0.0     # pitch moment of inertia about its own CG, kg·m²
+
+
+@dataclass(frozen=True)
+class Motor:
+    """A motor from a RASP .eng curve; the propellant burns in proportion to impulse delivered."""
+    designation: str
+    manufacturer: str
+    diameter: float
+    length: float
+    delays: tuple[str, ...]
+    propellant_mass: float
+    total_mass: float
+    time: tuple[float, ...]     # s, starting at 0 with zero thrust
+    thrust: tuple[float, ...]   # N
+    source: str = ""
+
+    @property
+    def burnout_mass(self) -> float:
+        return self.total_mass - self.propellant_mass
+
+    def _cumulative_impulse(self) -> np.ndarray:
+        t, f = np.asarray(self.time), np.asarray(self.thrust)
+        return np.concatenate([[0.0], np.cumsum(0.5 * (f[1:] + f[:-1]) * np.diff(t))])
+
+    @property
+    def total_impulse(self) -> float:
+        return float(self._cumulative_impulse()[-1])
+
+    @property
+    def burn_time(self) -> float:
+        return float(self.time[-1])
+
+    @property
+    def average_thrust(self) -> float:
+        return self.total_impulse / self.burn_time if self.burn_time > 0 else 0.0
+
+    @property
+    def impulse_class(self) -> str:
+        """NAR/Tripoli class: A is 1.25–2.5 N·s, each letter doubles (NFPA 1122)."""
+        impulse = self.total_impulse
+        if impulse <= 1.25:
+            fraction = 2 ** math.ceil(math.log2(1.25 / max(impulse, 1e-9)))
+            return f"1/{fraction}A"
+        return chr(ord("A") + max(0, math.ceil(math.log2(impulse / 1.25)) - 1))
+
+    def thrust_at(self, t):
+        return np.interp(t, self.time, self.thrust, left=0.0, right=0.0)
+
+    def mass_at(self, t):
+        """Motor mass at time t: propellant consumed in proportion to impulse delivered."""
+        cumulative = self._cumulative_impulse()
+        burned = np.interp(t, self.time, cumulative) / cumulative[-1] if cumulative[-1] > 0 else 1.0
+        return self.total_mass - self.propellant_mass * burned
+
+
+@dataclass(frozen=True)
+class MotorMount:
+    motor: Motor
+    x_aft: float                 # aft end of the motor from the nose tip
+    delay: float | None = None   # ejection delay chosen, s (None: not given)
+
+    @property
+    def cg(self) -> float:
+        return self.x_aft - self.motor.length / 2.0
+
+
+@dataclass(frozen=True)
+class Recovery:
+    kind: str = "parachute"      # parachute | streamer
+    diameter: float = 0.0        # parachute: canopy diameter
+    cd: float = 1.3              # memo eq. 25: about 1.3 on plan-view area
+    length: float = 0.0          # streamer
+    width: float = 0.0
+
+
+@dataclass(frozen=True)
+class Rocket:
+    name: str
+    body: tuple[BodySegment, ...]
+    fins: tuple[FinSet, ...] = ()
+    masses: tuple[MassItem, ...] = ()
+    motor: MotorMount | None = None
+    recovery: Recovery | None = None
+    source: str = ""
+    length_unit: str = "m"       # the units the input was written in, for display
+    mass_unit: str = "kg"
+    warnings: tuple[str, ...] = ()
+    mesh: object | None = field(default=None, compare=False)  # the source mesh, when there is one
+
+    @property
+    def length(self) -> float:
+        return max(s.x1 for s in self.body)
+
+    @property
+    def reference_diameter(self) -> float:
+        """The maximum body diameter (Barrowman's reference length)."""
+        return 2.0 * max(max(s.r_fore, s.r_aft) for s in self.body)
+
+    @property
+    def reference_area(self) -> float:
+        return math.pi * self.reference_diameter**2 / 4.0
+
+    def radius(self, x) -> np.ndarray:
+        """Body radius at absolute stations (0 outside the body)."""
+        x = np.asarray(x, dtype=float)
+        r = np.zeros_like(x)
+        for seg in self.body:
+            inside = (x >= seg.x0) & (x <= seg.x1)
+            r = np.where(inside, np.maximum(r, seg.radius(x)), r)
+        return r
+
+    def profile(self) -> tuple[np.ndarray, np.ndarray]:
+        """(x, r) of the whole outer profile, nose tip to tail, with steps kept as vertical edges."""
+        xs, rs = [], []
+        for seg in self.body:
+            x = seg.stations()
+            xs.append(x)
+            rs.append(seg.radius(x))
+        return np.concatenate(xs), np.concatenate(rs)

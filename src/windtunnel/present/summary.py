@@ -1,0 +1,60 @@
+"""The terminal summary of an analysis, in the design's own units."""
+from __future__ import annotations
+
+import math
+
+from .. import units
+from ..analysis import Analysis
+
+
+def _fmt(value_si: float | None, unit: str, kind: str = "length", digits: int = 1) -> str:
+    if value_si is None or (isinstance(value_si, float) and math.isnan(value_si)):
+        return "—"
+    return f"{units.to(value_si, unit, kind):.{digits}f} {unit}"
+
+
+def render(a: Analysis) -> str:
+    r = a.rocket
+    lu, mu = r.length_unit, r.mass_unit
+    ld = 1 if lu in ("mm",) else 3 if lu in ("m", "ft") else 2
+    md = 1 if mu == "g" else 3
+    lines = [f"{r.name}  ({r.source})",
+             f"  length {_fmt(r.length, lu, digits=ld)}, diameter {_fmt(r.reference_diameter, lu, digits=ld)}, "
+             f"Mach {a.mach:g}"]
+    if r.motor:
+        m = r.motor.motor
+        delay = f", delay {r.motor.delay:g} s" if r.motor.delay is not None else ""
+        lines.append(f"  motor {m.manufacturer} {m.designation} ({m.impulse_class}, {m.total_impulse:.2f} N·s, "
+                     f"burn {m.burn_time:.2f} s{delay})")
+    lines += ["",
+              f"  {'component':<28}{'mass':>10}{'CG':>12}{'CNα':>8}{'CP':>12}"]
+    aero = {c.name: c for c in a.aero.components}
+    for p in a.parts:
+        c = aero.get(p.name)
+        lines.append(f"  {p.name[:27]:<28}{_fmt(p.mass, mu, 'mass', md):>10}{_fmt(p.cg, lu, digits=ld):>12}"
+                     f"{(f'{c.cn_alpha:.2f}' if c else ''):>8}{(_fmt(c.cp, lu, digits=ld) if c else ''):>12}")
+    lines += ["",
+              f"  CP (Barrowman)          {_fmt(a.aero.cp, lu, digits=ld):>12}   CNα {a.aero.cn_alpha:.2f} /rad",
+              f"  centre of lateral area  {_fmt(a.lateral.centroid, lu, digits=ld):>12}   at roll "
+              f"{math.degrees(a.lateral.roll_angle):.0f}°, area {units.to(a.lateral.area, lu) * units.to(1, lu):.4g} {lu}²"]
+    for key, label in (("cp_high_alpha", "CP at 90° (high α)"),):
+        if key in a.extras:
+            lines.append(f"  {label:<24}{_fmt(a.extras[key], lu, digits=ld):>12}")
+    if "cp_at_alpha" in a.extras:
+        e = a.extras["cp_at_alpha"]
+        lines.append(f"  CP at {e['alpha']:g}°{'':<16}{_fmt(e['cp'], lu, digits=ld):>12}   CN {e['cn']:.3f}")
+    lines += ["",
+              f"  {'':<10}{'mass':>10}{'CG':>12}{'margin':>14}{'% length':>10}"]
+    for label, props, m in (("launch", a.launch, a.launch_margin), ("burnout", a.burnout, a.burnout_margin)):
+        lines.append(f"  {label:<10}{_fmt(props.mass, mu, 'mass', md):>10}{_fmt(props.cg, lu, digits=ld):>12}"
+                     f"{m.calibers:>9.2f} cal{m.percent:>9.1f}%")
+    for line in a.extras.get("summary_lines", []):
+        lines.append(f"  {line}")
+    rule = "passes" if a.memo_rule_ok else "FAILS"
+    lines += ["",
+              f"  memo rule (CG ≥ 1 caliber ahead of the centre of lateral area): {rule}",
+              f"  verdict: {a.verdict.upper()} — {a.reason}"]
+    if a.warnings:
+        lines.append("")
+        lines += [f"  warning: {w}" for w in a.warnings]
+    return "\n".join(lines)

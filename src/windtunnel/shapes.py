@@ -1,0 +1,63 @@
+"""Nose-cone and transition profiles r(x).
+
+Shape definitions follow the OpenRocket technical documentation (Niskanen 2013, §3.1) and
+Crowell, "The descriptive geometry of nose cones" (1996). Every shape is written as a normalised
+profile f(ξ) with ξ = x/L from the narrow end, f(0) = 0 and f(1) = 1, so one formula serves a nose
+(r = R·f) and a transition (r = r_fore + (r_aft − r_fore)·f, the narrow end forward or aft).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+SHAPES = ("conical", "ogive", "ellipsoid", "parabolic", "power", "haack", "vonkarman", "lvhaack")
+# The parameter each shape takes, and its default and allowed range.
+PARAMETERS = {
+    "power": (0.5, 0.0, 1.0),       # n in (x/L)^n
+    "parabolic": (1.0, 0.0, 1.0),   # K: 0 cone, 0.5 1/2-power, 0.75, 1 full parabola
+    "haack": (0.0, 0.0, 1.0 / 3.0),  # C: 0 von Kármán (LD-Haack), 1/3 LV-Haack
+}
+
+
+def default_parameter(shape: str) -> float | None:
+    return PARAMETERS[shape][0] if shape in PARAMETERS else None
+
+
+def normalised(shape: str, xi: np.ndarray, fineness: float, parameter: float | None = None) -> np.ndarray:
+    """f(ξ) for ``shape``; ``fineness`` = L / ΔR matters only for the tangent ogive."""
+    xi = np.clip(np.asarray(xi, dtype=float), 0.0, 1.0)
+    if shape == "conical":
+        return xi
+    if shape == "ogive":
+        # Tangent ogive (Crowell 1996): ρ = (R² + L²)/(2R); y = sqrt(ρ² − (L − x)²) + R − ρ, with R = 1.
+        length = fineness
+        rho = (1.0 + length**2) / 2.0
+        return np.sqrt(np.maximum(rho**2 - (length - xi * length) ** 2, 0.0)) + 1.0 - rho
+    if shape == "ellipsoid":
+        return np.sqrt(np.maximum(1.0 - (1.0 - xi) ** 2, 0.0))
+    if shape == "power":
+        n = PARAMETERS["power"][0] if parameter is None else parameter
+        return xi**n
+    if shape == "parabolic":
+        k = PARAMETERS["parabolic"][0] if parameter is None else parameter
+        return (2.0 * xi - k * xi**2) / (2.0 - k)
+    if shape in ("haack", "vonkarman", "lvhaack"):
+        # Haack series (Crowell 1996): θ = arccos(1 − 2ξ); y = sqrt(θ − sin2θ/2 + C sin³θ)/sqrt(π).
+        c = {"vonkarman": 0.0, "lvhaack": 1.0 / 3.0}.get(shape)
+        if c is None:
+            c = PARAMETERS["haack"][0] if parameter is None else parameter
+        theta = np.arccos(1.0 - 2.0 * xi)
+        return np.sqrt(np.maximum(theta - np.sin(2.0 * theta) / 2.0 + c * np.sin(theta) ** 3, 0.0) / np.pi)
+    raise ValueError(f"unknown shape {shape!r}")
+
+
+def radius(shape: str, x: np.ndarray, length: float, r_fore: float, r_aft: float,
+           parameter: float | None = None) -> np.ndarray:
+    """Radius at distance ``x`` aft of a segment's fore end."""
+    xi = np.asarray(x, dtype=float) / length
+    delta = abs(r_aft - r_fore)
+    if delta == 0.0:
+        return np.full_like(xi, r_fore)
+    fineness = length / delta
+    if r_aft >= r_fore:  # widening: the narrow end is forward
+        return r_fore + delta * normalised(shape, xi, fineness, parameter)
+    return r_aft + delta * normalised(shape, 1.0 - xi, fineness, parameter)

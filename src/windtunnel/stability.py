@@ -1,0 +1,47 @@
+"""Static margin in calibers and % of length, the memo's design rule, and the verdict."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class Thresholds:
+    """Verdict bands in calibers: below ``unstable`` → unstable; below ``stable`` → marginal; above
+    ``overstable`` → overstable (weathercocks into the wind)."""
+    unstable: float = 0.0
+    stable: float = 1.0
+    overstable: float = 3.0
+
+
+@dataclass(frozen=True)
+class Margin:
+    calibers: float
+    percent: float       # of the rocket's length
+
+
+def margin(cp: float, cg: float, diameter: float, length: float) -> Margin:
+    """Static margin = (X_cp − X_cg)/d (Barrowman; memo: CP behind CG for positive stability)."""
+    return Margin(calibers=(cp - cg) / diameter, percent=100.0 * (cp - cg) / length)
+
+
+def memo_rule(cg: float, lateral_centroid: float, diameter: float) -> bool:
+    """Memo (fig. 9-17): CG at least one caliber ahead of the centre of lateral area (the high-α CP)."""
+    return (lateral_centroid - cg) / diameter >= 1.0
+
+
+def verdict(calibers: float, thresholds: Thresholds = Thresholds(), when: str = "at launch") -> tuple[str, str]:
+    """(verdict word, one-sentence reason) for the governing (smallest) margin."""
+    t = thresholds
+    if calibers != calibers:  # NaN: no restoring normal force at all
+        return "unstable", "The rocket has no restoring normal force (no fins and no CP behind the CG)."
+    if calibers < t.unstable:
+        return "unstable", (f"The CP is {abs(calibers):.2f} calibers ahead of the CG {when}: "
+                            "any disturbance grows and the flight is unpredictable.")
+    if calibers < t.stable:
+        return "marginal", (f"The margin is only {calibers:.2f} calibers {when}, below the {t.stable:g}-caliber "
+                            "rule: add fin area or nose weight.")
+    if calibers <= t.overstable:
+        return "stable", (f"The CP is {calibers:.2f} calibers behind the CG {when}, within "
+                          f"{t.stable:g}–{t.overstable:g} calibers.")
+    return "overstable", (f"The margin is {calibers:.2f} calibers {when}, above {t.overstable:g}: "
+                          "the rocket will weathercock strongly into any wind.")

@@ -1,0 +1,46 @@
+"""Units at the edges: ``"24.8 mm"``, ``"1 in"``, ``"12 g"`` → SI, and SI → display.
+
+Inside windtunnel every length is in metres and every mass in kilograms.
+"""
+from __future__ import annotations
+
+import re
+
+LENGTH = {"m": 1.0, "cm": 0.01, "mm": 0.001, "in": 0.0254, "ft": 0.3048}
+MASS = {"kg": 1.0, "g": 0.001, "oz": 0.028349523125, "lb": 0.45359237}
+DENSITY = {"kg/m3": 1.0, "kg/m^3": 1.0, "g/cm3": 1000.0, "g/cm^3": 1000.0}
+ANGLE = {"deg": 1.0, "°": 1.0}
+KINDS = {"length": LENGTH, "mass": MASS, "density": DENSITY, "angle": ANGLE}
+
+_QUANTITY = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*([^\s\d].*?)?\s*$")
+
+
+class UnitError(ValueError):
+    """A value that is not a number with a known unit; the message says why."""
+
+
+def parse(value, kind: str, default_unit: str) -> float:
+    """A number in ``default_unit`` or a string ``"<number> <unit>"``, converted to SI.
+
+    >>> parse("24.8 mm", "length", "m")
+    0.0248
+    """
+    table = KINDS[kind]
+    if isinstance(value, bool):
+        raise UnitError(f"expected a {kind}, got {value!r}")
+    if isinstance(value, (int, float)):
+        return float(value) * table[default_unit]
+    if not isinstance(value, str):
+        raise UnitError(f"expected a {kind} (a number or a string such as \"24 mm\"), got {value!r}")
+    match = _QUANTITY.match(value)
+    if not match:
+        raise UnitError(f"{value!r} is not a number with a unit (such as \"24.8 mm\")")
+    number, unit = float(match.group(1)), (match.group(2) or default_unit).strip()
+    if unit not in table:
+        raise UnitError(f"unknown {kind} unit {unit!r} in {value!r} (known: {', '.join(table)})")
+    return number * table[unit]
+
+
+def to(value_si: float, unit: str, kind: str = "length") -> float:
+    """An SI value expressed in ``unit``."""
+    return value_si / KINDS[kind][unit]
