@@ -18,6 +18,11 @@ def load(path: str | Path, **options) -> Rocket:
     suffix = path.suffix.lower()
     if not path.exists():
         raise InputError(str(path), "", "no such file")
+    mesh_only = set(options) - {"stage"}
+    if suffix != ".ork" and "stage" in options:
+        raise InputError(str(path), "--stage", "applies to OpenRocket (.ork) files only")
+    if suffix not in MESH_SUFFIXES and mesh_only:
+        raise InputError(str(path), f"--{sorted(mesh_only)[0]}", "applies to mesh (.stl) input only")
     if suffix == ".toml":
         from . import design
         return design.load(path)
@@ -26,5 +31,5 @@ def load(path: str | Path, **options) -> Rocket:
         return stl.load(path, **options)
     if suffix == ".ork":
         from . import ork
-        return ork.load(path)
+        return ork.load(path, **options)
     raise InputError(str(path), "", f"unknown file type {suffix!r} (expected .toml, .stl or .ork)")
