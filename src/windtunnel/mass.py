@@ -6,7 +6,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import geometry
-from .model import BodySegment, FinSet, Rocket
+from .model import BodySegment, FinSet, LaunchLug, Rocket
 
 
 @dataclass(frozen=True)
@@ -76,11 +76,20 @@ def fin_part(fins: FinSet) -> Part:
     return _override(Part(fins.name, "fins", mass, cg, inertia), fins.structure.mass, fins.structure.cg)
 
 
+def lug_part(lug: LaunchLug) -> Part:
+    """A tube of the lug's diameters; its small pitch inertia about its own CG as a thin rod."""
+    area = np.pi / 4 * (lug.outer_diameter**2 - lug.inner_diameter**2)
+    mass = lug.structure.density * area * lug.length
+    part = Part(lug.name, "lug", mass, lug.x + lug.length / 2, mass * lug.length**2 / 12)
+    return _override(part, lug.structure.mass, lug.structure.cg)
+
+
 def structure_parts(rocket: Rocket) -> list[Part]:
     """Every part except the motor."""
     parts = [body_part(s) for s in rocket.body]
     parts += [fin_part(f) for f in rocket.fins]
     parts += [Part(m.name, "mass", m.mass, m.x, m.inertia) for m in rocket.masses]
+    parts += [lug_part(g) for g in rocket.lugs]
     return parts
 
 

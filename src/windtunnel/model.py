@@ -172,6 +172,17 @@ class MotorMount:
 
 
 @dataclass(frozen=True)
+class LaunchLug:
+    """A launch lug or rail button on the body surface: drag and outline, no lift (Barrowman neglects it)."""
+    name: str
+    x: float                 # fore end from the nose tip
+    length: float
+    outer_diameter: float
+    inner_diameter: float = 0.0
+    structure: Structure = Structure()
+
+
+@dataclass(frozen=True)
 class Recovery:
     kind: str = "parachute"      # parachute | streamer
     diameter: float = 0.0        # parachute: canopy diameter
@@ -188,6 +199,7 @@ class Rocket:
     masses: tuple[MassItem, ...] = ()
     motor: MotorMount | None = None
     recovery: Recovery | None = None
+    lugs: tuple[LaunchLug, ...] = ()
     source: str = ""
     length_unit: str = "m"       # the units the input was written in, for display
     mass_unit: str = "kg"

@@ -14,10 +14,10 @@ import numpy as np
 
 from .. import materials, shapes, units
 from ..errors import InputError
-from ..model import BodySegment, FinSet, MassItem, MotorMount, Recovery, Rocket, Structure
+from ..model import BodySegment, FinSet, LaunchLug, MassItem, MotorMount, Recovery, Rocket, Structure
 from . import motors
 
-TOP_KEYS = {"name", "units", "component", "fins", "mass", "motor", "recovery"}
+TOP_KEYS = {"name", "units", "component", "fins", "mass", "motor", "recovery", "lug"}
 COMPONENT_KEYS = {"kind", "name", "shape", "length", "diameter", "fore_diameter", "aft_diameter", "parameter",
                   "thickness", "material", "density", "mass", "cg"}
 FIN_KEYS = {"kind", "name", "count", "root_chord", "tip_chord", "span", "sweep", "thickness", "material",
@@ -25,6 +25,7 @@ FIN_KEYS = {"kind", "name", "count", "root_chord", "tip_chord", "span", "sweep",
 MASS_KEYS = {"name", "mass", "position"}
 MOTOR_KEYS = {"file", "designation", "manufacturer", "position", "delay"}
 RECOVERY_KEYS = {"kind", "diameter", "cd", "length", "width"}
+LUG_KEYS = {"name", "length", "diameter", "inner_diameter", "position", "material", "density", "mass", "cg"}
 ELLIPSE_POINTS = 181  # planform vertices for an elliptical fin (area error < 0.01 %)
 
 
@@ -167,8 +168,9 @@ def from_dict(data: dict, file: str = "<design>", base: Path = Path(".")) -> Roc
                    for i, m in enumerate(data.get("mass", [])))
     motor = _motor(table(data["motor"], "motor", MOTOR_KEYS), base, rocket_length) if "motor" in data else None
     recovery = _recovery(table(data["recovery"], "recovery", RECOVERY_KEYS)) if "recovery" in data else None
+    lugs = tuple(_lug(table(g, f"lug[{i}]", LUG_KEYS), rocket_length) for i, g in enumerate(data.get("lug", [])))
     return Rocket(name=top.text("name", Path(file).stem), body=tuple(body), fins=fins, masses=masses, motor=motor,
-                  recovery=recovery, source=file, length_unit=length_unit, mass_unit=mass_unit)
+                  recovery=recovery, lugs=lugs, source=file, length_unit=length_unit, mass_unit=mass_unit)
 
 
 def _body(tables: list[_Table]) -> list[BodySegment]:
@@ -334,3 +336,16 @@ def _recovery(t: _Table) -> Recovery:
                         cd=t.number("cd", 1.3, positive=True))
     return Recovery(kind=kind, length=t.length("length", required=True, positive=True),
                     width=t.length("width", required=True, positive=True), cd=t.number("cd", 0.3, positive=True))
+
+
+def _lug(t: _Table, rocket_length: float) -> LaunchLug:
+    length = t.length("length", required=True, positive=True)
+    outer = t.length("diameter", required=True, positive=True)
+    inner = t.length("inner_diameter", default=0.0, nonnegative=True)
+    if inner >= outer:
+        raise t.error("inner_diameter", "must be smaller than the diameter")
+    x = t.length("position", required=True, nonnegative=True)
+    if x + length > rocket_length:
+        raise t.error("position", "puts the lug behind the rocket's aft end")
+    return LaunchLug(name=t.text("name", "launch lug"), x=x, length=length, outer_diameter=outer,
+                     inner_diameter=inner, structure=t.structure(solid_default=True))
