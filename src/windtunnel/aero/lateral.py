@@ -61,15 +61,12 @@ def _union_length(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     return np.where(np.isfinite(covered), covered, 0.0).sum(axis=-1)
 
 
-def search_roll(rocket: Rocket) -> float:
-    """The extra roll angle whose shadow has the furthest-forward centroid."""
+def shadow_centroids(rocket: Rocket, rolls: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(area, centroid) of the side shadow at each extra roll angle, by strips across the finned region."""
+    body_area, body_moment = _body_area(rocket)
     if not rocket.fins:
-        return 0.0
-    period = 2 * math.pi / math.lcm(*[f.count for f in rocket.fins])
-    rolls = np.linspace(0.0, period / 2, ROLL_SAMPLES)
-    x_lo = min(f.x_root_le for f in rocket.fins)
-    x_hi = max(f.x_aft for f in rocket.fins)
-    edges = np.linspace(x_lo, x_hi, FIN_STATIONS + 1)
+        return np.full(len(rolls), body_area), np.full(len(rolls), body_moment / body_area)
+    edges = np.linspace(min(f.x_root_le for f in rocket.fins), max(f.x_aft for f in rocket.fins), FIN_STATIONS + 1)
     x = 0.5 * (edges[1:] + edges[:-1])
     r = rocket.radius(x)
     los = [np.broadcast_to(-r[None, :, None], (len(rolls), len(x), 1))]
@@ -79,10 +76,18 @@ def search_roll(rocket: Rocket) -> float:
         los.append(lo)
         his.append(hi)
     extra = _union_length(np.concatenate(los, -1), np.concatenate(his, -1)) - 2 * r   # fins' added width
-    body_area, body_moment = _body_area(rocket)
     dx = edges[1] - edges[0]
     area = body_area + extra.sum(axis=1) * dx
-    centroid = (body_moment + (extra * x).sum(axis=1) * dx) / area
+    return area, (body_moment + (extra * x).sum(axis=1) * dx) / area
+
+
+def search_roll(rocket: Rocket) -> float:
+    """The extra roll angle whose shadow has the furthest-forward centroid."""
+    if not rocket.fins:
+        return 0.0
+    period = 2 * math.pi / math.lcm(*[f.count for f in rocket.fins])
+    rolls = np.linspace(0.0, period / 2, ROLL_SAMPLES)
+    _, centroid = shadow_centroids(rocket, rolls)
     return float(rolls[int(np.argmin(centroid))])
 
 
