@@ -1,0 +1,39 @@
+"""Shared test helpers: designs written from code, and running the CLI in-process."""
+from __future__ import annotations
+
+import textwrap
+from pathlib import Path
+
+import matplotlib
+import pytest
+
+matplotlib.use("Agg")
+
+ROOT = Path(__file__).resolve().parents[1]
+EXAMPLES = ROOT / "examples"
+
+
+@pytest.fixture
+def write_design(tmp_path):
+    """Write a TOML design from a string and return its path."""
+    def write(text: str, name: str = "design.toml") -> Path:
+        path = tmp_path / name
+        path.write_text(textwrap.dedent(text), encoding="utf-8")
+        return path
+    return write
+
+
+@pytest.fixture
+def run_cli(capsys):
+    """Run ``windtunnel ARGS`` in-process; returns (exit code, stdout, stderr)."""
+    from windtunnel.cli import main
+
+    def run(*args: str):
+        code = 0
+        try:
+            main([str(a) for a in args])
+        except SystemExit as exc:
+            code = exc.code if isinstance(exc.code, int) else 1
+        out = capsys.readouterr()
+        return code, out.out, out.err
+    return run
