@@ -1,0 +1,96 @@
+"""Every kind of bad design input: one line naming file and field, exit code 2, no traceback."""
+import pytest
+
+GOOD = """
+name = "t"
+units = { length = "mm", mass = "g" }
+[[component]]
+kind = "nose"
+shape = "ogive"
+length = 70
+diameter = 24
+material = "balsa"
+[[component]]
+kind = "body"
+length = 200
+diameter = 24
+thickness = 0.5
+material = "cardboard"
+[[fins]]
+count = 3
+root_chord = 50
+tip_chord = 30
+span = 50
+sweep = 20
+thickness = 2
+material = "balsa"
+"""
+
+
+def variant(old: str, new: str) -> str:
+    assert old in GOOD
+    return GOOD.replace(old, new, 1)
+
+
+CASES = [
+    ("toml syntax", variant("length = 70", "length = = 70"), "", "at line 7"),
+    ("unknown key", variant("length = 70", "lenght = 70"), "component[0].lenght", "did you mean 'length'"),
+    ("missing dimension", variant("diameter = 24\nmaterial", "material"), "component[0].diameter", "missing"),
+    ("negative dimension", variant("length = 200", "length = -200"), "component[1].length", "must be > 0"),
+    ("unknown shape", variant('shape = "ogive"', 'shape = "ogiv"'), "component[0].shape", "did you mean 'ogive'"),
+    ("unknown material", variant('material = "cardboard"', 'material = "cardbord"'), "component[1].material",
+     "did you mean 'cardboard'"),
+    ("not a unit", variant("span = 50", 'span = "50 parsecs"'), "fins[0].span", "unknown length unit"),
+    ("unknown units table value", variant('length = "mm"', 'length = "mmm"'), "units.length", "unknown value"),
+    ("zero span", variant("span = 50", "span = 0"), "fins[0].span", "must be > 0"),
+    ("tip behind the end", variant("sweep = 20", "sweep = 40"), "fins[0].sweep", "behind the rocket's aft end"),
+    ("fin count", variant("count = 3", "count = 12"), "fins[0].count", "from 1 to 8"),
+    ("motor file missing", GOOD + '[motor]\nfile = "nope.eng"\n', "motor.file", "not found"),
+    ("unknown designation", GOOD + '[motor]\ndesignation = "Q9000"\n', "motor.designation", "no motor"),
+    ("delay not offered", GOOD + '[motor]\ndesignation = "C6-9"\n', "motor.designation", "9 s delay"),
+    ("freeform crossing", variant('count = 3', 'kind = "freeform"\npoints = [[0,0],[50,40],[0,40],[50,0]]\ncount = 3')
+     .replace("root_chord = 50\ntip_chord = 30\nspan = 50\nsweep = 20\n", ""), "fins[0].points", "crosses itself"),
+]
+
+
+@pytest.mark.parametrize("label, text, field, message", CASES, ids=[c[0] for c in CASES])
+def test_bad_design_is_one_clear_line(label, text, field, message, write_design, run_cli):
+    path = write_design(text)
+    code, out, err = run_cli("analyze", path)
+    assert code == 2
+    lines = err.strip().splitlines()
+    assert len(lines) == 1, err
+    assert lines[0].startswith(f"windtunnel: error: {path}: {field}")
+    assert message in lines[0]
+    assert "Traceback" not in err and out == ""
+
+
+MALFORMED_ENG = """; a broken motor file
+C6 18 70 0-3-5-7 0.0108 0.0231 ES
+0.031 0.946
+0.092 four
+"""
+
+
+def test_malformed_motor_file_names_the_line(write_design, run_cli, tmp_path):
+    (tmp_path / "broken.eng").write_text(MALFORMED_ENG)
+    path = write_design(GOOD + '[motor]\nfile = "broken.eng"\n')
+    code, _, err = run_cli("analyze", path)
+    assert code == 2
+    assert err.strip() == f"windtunnel: error: {tmp_path / 'broken.eng'}: line 4: expected 'time thrust', got '0.092 four'"
+
+
+def test_not_a_motor_file(write_design, run_cli, tmp_path):
+    (tmp_path / "text.eng").write_text("hello world\n")
+    code, _, err = run_cli("analyze", write_design(GOOD + '[motor]\nfile = "text.eng"\n'))
+    assert code == 2 and "RASP header" in err
+
+
+def test_missing_design_file(run_cli, tmp_path):
+    code, _, err = run_cli("analyze", tmp_path / "none.toml")
+    assert code == 2 and err.strip().endswith("none.toml: no such file")
+
+
+def test_bad_cg_option(run_cli):
+    code, _, err = run_cli("analyze", "--cg", "12 parsecs")
+    assert code == 2 and "--cg" in err
