@@ -4,14 +4,26 @@
     >>> rocket = windtunnel.load("examples/alpha.toml")
     >>> result = windtunnel.analyze(rocket, mach=0.3)
     >>> result.verdict, result.launch_margin.calibers
+
+The names below are imported on first use, so ``windtunnel --help`` does not pay for numpy.
 """
 from __future__ import annotations
 
-from .analysis import Analysis, analyze
-from .errors import InputError
-from .inputs import load
-from .model import BodySegment, FinSet, MassItem, Motor, MotorMount, Recovery, Rocket, Structure
+import importlib
 
 __version__ = "0.1.0"
-__all__ = ["load", "analyze", "Analysis", "InputError", "Rocket", "BodySegment", "FinSet", "MassItem",
-           "Motor", "MotorMount", "Recovery", "Structure", "__version__"]
+
+_EXPORTS = {
+    "load": "windtunnel.inputs", "analyze": "windtunnel.analysis", "Analysis": "windtunnel.analysis",
+    "InputError": "windtunnel.errors", "Rocket": "windtunnel.model", "BodySegment": "windtunnel.model",
+    "FinSet": "windtunnel.model", "MassItem": "windtunnel.model", "Motor": "windtunnel.model",
+    "MotorMount": "windtunnel.model", "Recovery": "windtunnel.model", "Structure": "windtunnel.model",
+    "LaunchLug": "windtunnel.model",
+}
+__all__ = [*_EXPORTS, "__version__"]
+
+
+def __getattr__(name: str):
+    if name in _EXPORTS:
+        return getattr(importlib.import_module(_EXPORTS[name]), name)
+    raise AttributeError(f"module 'windtunnel' has no attribute {name!r}")

@@ -48,6 +48,8 @@ def render(a: Analysis) -> str:
     for label, props, m in (("launch", a.launch, a.launch_margin), ("burnout", a.burnout, a.burnout_margin)):
         lines.append(f"  {label:<10}{_fmt(props.mass, mu, 'mass', md):>10}{_fmt(props.cg, lu, digits=ld):>12}"
                      f"{m.calibers:>9.2f} cal{m.percent:>9.1f}%")
+    lines.append(f"  pitch inertia about the CG: {a.launch.inertia:.4g} kg·m² at launch, "
+                 f"{a.burnout.inertia:.4g} kg·m² at burnout")
     for line in a.extras.get("summary_lines", []):
         lines.append(f"  {line}")
     rule = "passes" if a.memo_rule_ok else "FAILS"

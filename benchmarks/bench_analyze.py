@@ -1,0 +1,62 @@
+"""Speed of the foundation: one full analysis in-process, and the cold start of the CLI.
+
+Prints each time with its target, and a ratio against a baseline measured in the same run on the same
+machine, so the numbers compare across machines:
+- in-process: ``analyze()`` against parsing the same TOML file with ``tomllib`` (the least any analysis does);
+- cold start: ``windtunnel analyze --json`` and ``windtunnel --help`` against ``python -c "import numpy"``.
+Run: ``python benchmarks/bench_analyze.py``.
+"""
+from __future__ import annotations
+
+import statistics
+import subprocess
+import sys
+import time
+import tomllib
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "src"))
+EXAMPLE = ROOT / "examples" / "alpha.toml"
+
+
+def best_of(fn, repeat: int) -> float:
+    times = []
+    for _ in range(repeat):
+        start = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - start)
+    return min(times)
+
+
+def cold(args: list[str], repeat: int = 5) -> float:
+    return statistics.median(
+        best_of(lambda: subprocess.run(args, check=True, capture_output=True), 1) for _ in range(repeat))
+
+
+def main() -> None:
+    import windtunnel
+
+    rocket = windtunnel.load(EXAMPLE)
+    windtunnel.analyze(rocket)  # warm caches and imports
+    text = EXAMPLE.read_text()
+    baseline = best_of(lambda: tomllib.loads(text), 200)
+    full = best_of(lambda: windtunnel.analyze(windtunnel.load(EXAMPLE)), 50)
+    only = best_of(lambda: windtunnel.analyze(rocket), 50)
+    print(f"analyze (load + analyse) in-process: {full * 1e3:7.2f} ms   target < 5 ms   "
+          f"{full / baseline:6.0f}× tomllib.loads ({baseline * 1e6:.0f} µs)")
+    print(f"analyze (analyse only)   in-process: {only * 1e3:7.2f} ms")
+
+    py = sys.executable
+    numpy_start = cold([py, "-c", "import numpy"])
+    for label, args, target in (
+            ("windtunnel analyze --json", [py, str(ROOT / "cli.py"), "analyze", str(EXAMPLE), "--json"], 0.5),
+            ("windtunnel --help        ", [py, str(ROOT / "cli.py"), "--help"], None)):
+        t = cold(args)
+        goal = f"target < {target} s" if target else "                "
+        print(f"{label} cold start:   {t:7.3f} s    {goal}   {t / numpy_start:5.2f}× python -c 'import numpy' "
+              f"({numpy_start:.3f} s)")
+
+
+if __name__ == "__main__":
+    main()
