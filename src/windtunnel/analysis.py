@@ -1,6 +1,7 @@
 """The complete static-stability analysis of a rocket: a pure function from ``Rocket`` to ``Analysis``."""
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 from . import mass as mass_mod
@@ -9,7 +10,7 @@ from .aero.barrowman import Barrowman, barrowman
 from .aero.lateral import LateralArea, lateral_area
 from .model import Rocket
 
-MAX_MACH = 0.8   # Barrowman's subsonic method; beyond it compressibility changes the fin CP
+MAX_MACH = 0.5   # above it the fin CP moves aft of the MAC quarter chord (OpenRocket tech. doc. §3.2.2)
 
 
 @dataclass(frozen=True)
@@ -82,7 +83,8 @@ def analyze(rocket: Rocket, mach: float = 0.3, cg: float | None = None,
     if not 0 <= mach < 1:
         raise ValueError(f"Mach {mach} is outside the subsonic range this method covers")
     if mach > MAX_MACH:
-        warnings.append(f"Mach {mach:g} is above {MAX_MACH}: Barrowman's subsonic CP is approximate here")
+        warnings.append(f"Mach {mach:g} is above {MAX_MACH}: the fin CP is kept at the subsonic MAC quarter "
+                        "chord, where compressibility starts to move it aft")
     aero = barrowman(rocket, mach)
     lateral = lateral_area(rocket)
     launch, burnout, parts = mass_mod.launch_and_burnout(rocket)
@@ -97,6 +99,9 @@ def analyze(rocket: Rocket, mach: float = 0.3, cg: float | None = None,
     if rocket.motor is None:
         warnings.append("no motor in the design: the launch and burnout states are the same")
     for f in rocket.fins:
+        if f.cant:
+            warnings.append(f"{f.name}: a cant of {math.degrees(f.cant):g}° is recorded but not modelled "
+                            "(it spins the rocket; it does not move the CP)")
         if f.count < 3:
             warnings.append(f"{f.name}: {f.count} fin(s) give no restoring force in their own plane; "
                             "the worst roll angle governs, so they add no CNα")
