@@ -1,0 +1,55 @@
+"""``windtunnel report``: the multi-page stability report PDF of a design, mesh or OpenRocket file."""
+from __future__ import annotations
+
+import shlex
+import sys
+
+import click
+
+from . import analyze as analyze_command
+from .common import parse_length, resolve_design
+
+# The analysis and input options are analyze's own, so both commands always accept the same ones.
+SHARED = ("mach", "cg_text", "min_margin", "max_margin", "units", "axis", "nose", "material", "density", "wall",
+          "infill", "mass_text", "extras", "stage")
+INPUT_OPTIONS = {"units": "units", "axis": "axis", "nose": "nose", "material": "material", "density": "density",
+                 "wall": "wall", "infill": "infill", "mass_text": "mass", "extras": "extras", "stage": "stage"}
+
+
+@click.command("report")
+@click.argument("design", required=False, type=click.Path(dir_okay=False))
+@click.option("-o", "--output", type=click.Path(dir_okay=False), default="report.pdf", show_default=True,
+              help="The PDF to write (replaced only when the new one is complete).")
+@click.option("--paper", type=click.Choice(["a4", "letter"]), default="a4", show_default=True,
+              help="Paper size; the side view is drawn to a true scale on it.")
+@click.option("--png", type=click.Path(dir_okay=False), help="Also write the summary page alone as a PNG image.")
+def command(design, output, paper, png, **options):
+    """Write the stability report of DESIGN (.toml, .stl or .ork; default: the bundled example)."""
+    from .. import analyze, load
+    from ..present import report
+    from ..stability import Thresholds
+
+    path = resolve_design(design)
+    given = {INPUT_OPTIONS[k]: v for k, v in options.items() if k in INPUT_OPTIONS and v is not None}
+    rocket = load(path, **given)
+    cg = parse_length(options["cg_text"], "--cg", rocket.length_unit)
+    result = analyze(rocket, mach=options["mach"], cg=cg,
+                     thresholds=Thresholds(0.0, options["min_margin"], options["max_margin"]))
+    sources = tuple(p for p in (path, options.get("extras")) if p)
+    context = report.Context(sources=tuple(map(_path, sources)), command=_command_line())
+    pages = report.write(result, output, paper=paper, png=png, context=context)
+    click.echo(f"wrote {output} ({pages} pages){f' and {png}' if png else ''}: {result.verdict}, "
+               f"margin {result.launch_margin.calibers:.2f} cal at launch", err=True)
+
+
+def _path(p):
+    from pathlib import Path
+    return Path(p)
+
+
+def _command_line() -> str:
+    args = sys.argv[1:] if sys.argv and sys.argv[0].endswith(("windtunnel", "cli.py")) else []
+    return "windtunnel " + " ".join(shlex.quote(a) for a in args) if args else ""
+
+
+command.params += [p for p in analyze_command.command.params if p.name in SHARED]

@@ -1,0 +1,325 @@
+"""A to-scale side view of a rocket with the standard stability symbols, for any matplotlib axes.
+
+The symbols are the ones rocketeers draw by hand: the CG a quartered circle (two opposite quadrants
+filled), the CP a circle with a dot, the centre of lateral area an open diamond. They are markers
+sized in points, so they read the same at any drawing scale. Everything is drawn in the design's
+display unit (``unit``), positions measured from the nose tip, the axis of the rocket on z = 0.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .. import units
+from ..model import Rocket
+
+CG_COLOR = "black"
+CP_COLOR = "#c62828"
+CLA_COLOR = "#2e7d32"
+HIGH_ALPHA_COLOR = "#ef6c00"
+BODY_FACE = "#e8edf3"
+BODY_EDGE = "#37474f"
+NICE_SCALES = (1, 1.5, 2, 2.5, 3, 4, 5, 6, 7.5, 10, 12.5, 15, 20, 25, 30, 40, 50, 75, 100, 150, 200)
+MM_PER_INCH = 25.4
+LABEL_SIZE = 7.5     # pt
+LEVEL_MM = 4.2       # vertical step between staggered labels, paper mm
+
+
+@dataclass(frozen=True)
+class Station:
+    """A point on the axis to mark: kind is "cg", "cp", "cla" or "cp_high" (the symbol drawn)."""
+    kind: str
+    x: float          # m from the nose tip
+    label: str
+    faded: bool = False
+
+
+def _quarter_wedges():
+    from matplotlib.path import Path
+    return Path.make_compound_path(Path.wedge(0, 90), Path.wedge(180, 270))
+
+
+def symbol_artists(ax, kind: str, x, y, size: float = 11.0, faded: bool = False, zorder: float = 6.0):
+    """Draw one symbol at data (x, y); returns the artists (a tuple, usable as one legend handle)."""
+    alpha = 0.55 if faded else 1.0
+    if kind == "cg":
+        # The CG symbol: a circle with its 1st and 3rd quadrants filled.
+        back, = ax.plot(x, y, marker="o", ms=size, mfc="white", mec="none", ls="none", zorder=zorder,
+                        alpha=alpha)
+        wedges, = ax.plot(x, y, marker=_quarter_wedges(), ms=size, mfc=CG_COLOR, mec="none", ls="none",
+                          zorder=zorder + 0.1, alpha=alpha)
+        ring, = ax.plot(x, y, marker="o", ms=size, mfc="none", mec=CG_COLOR, mew=1.1, ls="none",
+                        zorder=zorder + 0.2, alpha=alpha)
+        return back, wedges, ring
+    if kind in ("cp", "cp_high"):
+        color = CP_COLOR if kind == "cp" else HIGH_ALPHA_COLOR
+        ring, = ax.plot(x, y, marker="o", ms=size, mfc="white", mec=color, mew=1.4, ls="none", zorder=zorder,
+                        alpha=alpha)
+        dot, = ax.plot(x, y, marker="o", ms=size * 0.28, mfc=color, mec="none", ls="none",
+                       zorder=zorder + 0.1, alpha=alpha)
+        return ring, dot
+    if kind == "cla":
+        diamond, = ax.plot(x, y, marker="D", ms=size * 0.75, mfc="white", mec=CLA_COLOR, mew=1.4, ls="none",
+                           zorder=zorder, alpha=alpha)
+        return (diamond,)
+    raise ValueError(f"unknown symbol kind {kind!r}")
+
+
+def legend_handles(ax, kinds: dict[str, str], size: float = 9.0):
+    """Legend proxies for the symbols: {kind: label} → (handles, labels, handler_map)."""
+    from matplotlib.legend_handler import HandlerTuple
+    handles, labels = [], []
+    for kind, label in kinds.items():
+        faded = kind.endswith(":faded")
+        artists = symbol_artists(ax, kind.split(":")[0], [], [], size, faded=faded)
+        handles.append(tuple(artists))
+        labels.append(label)
+    return handles, labels, {tuple: HandlerTuple(ndivide=1)}
+
+
+def outline_patches(geometry, unit: str, **style):
+    """Matplotlib patches for a shapely (Multi)Polygon given in metres, converted to ``unit``."""
+    from matplotlib.patches import PathPatch
+    from matplotlib.path import Path
+
+    polygons = getattr(geometry, "geoms", [geometry])
+    scale = 1.0 / units.LENGTH[unit]
+    patches = []
+    for poly in polygons:
+        if poly.is_empty or not hasattr(poly, "exterior"):
+            continue
+        rings = [np.asarray(poly.exterior.coords)] + [np.asarray(r.coords) for r in poly.interiors]
+        verts = np.concatenate(rings) * scale
+        codes = np.concatenate([[Path.MOVETO] + [Path.LINETO] * (len(r) - 2) + [Path.CLOSEPOLY] for r in rings])
+        patches.append(PathPatch(Path(verts, codes), **style))
+    return patches
+
+
+def side_outline(rocket: Rocket, roll: float = 0.0, fallback=None):
+    """The silhouette to draw: for a mesh input the analysis's own outline (the true shadow of the mesh),
+    otherwise the design's outline at ``roll`` (0: the first fin in the drawing plane, true span visible)."""
+    if rocket.mesh is not None and fallback is not None:
+        return fallback
+    from ..aero.lateral import outline
+    return outline(rocket, roll)
+
+
+def nice_scale(extent_x: float, extent_y: float, box_w: float, box_h: float) -> float:
+    """The smallest standard drawing scale 1:n at which (extent_x, extent_y) fits in (box_w, box_h)
+    (all in the same unit)."""
+    need = max(extent_x / box_w, extent_y / box_h, 1e-12)
+    for n in NICE_SCALES:
+        if n >= need:
+            return float(n)
+    # Larger than any listed scale: a round number with 1, 2 or 5 as its leading digit.
+    decade = 10 ** math.floor(math.log10(need))
+    return float(next(m * decade for m in (1, 2, 5, 10) if m * decade >= need))
+
+
+def set_true_scale(ax, scale: float, x_center: float, z_center: float, unit: str) -> None:
+    """Set the limits so that one data unit is exactly 1/scale of the same unit on paper.
+
+    Call after the axes has its final position in a figure of its final size (no later layout engine).
+    """
+    fig = ax.figure
+    pos = ax.get_position()
+    w_in, h_in = pos.width * fig.get_figwidth(), pos.height * fig.get_figheight()
+    per_inch = MM_PER_INCH / 1000.0 / units.LENGTH[unit]       # data units in one inch of paper
+    half_w, half_h = 0.5 * w_in * per_inch * scale, 0.5 * h_in * per_inch * scale
+    ax.set_xlim(x_center - half_w, x_center + half_w)
+    ax.set_ylim(z_center - half_h, z_center + half_h)
+    ax.set_aspect("auto")
+
+
+def _text_width(text: str, fontsize: float) -> float:
+    """Approximate width of a text in points (DejaVu Sans averages ~0.58 em per character)."""
+    return 0.58 * fontsize * len(text)
+
+
+def label_levels(xs_pt: list[float], widths_pt: list[float], gap: float = 6.0) -> list[int]:
+    """Assign each centred label the lowest level at which it does not overlap a label already placed."""
+    placed: list[list[tuple[float, float]]] = []
+    levels = []
+    for x, w in sorted(zip(xs_pt, widths_pt), key=lambda p: p[0]):
+        lo, hi = x - w / 2 - gap / 2, x + w / 2 + gap / 2
+        for level, spans in enumerate(placed):
+            if all(hi <= a or lo >= b for a, b in spans):
+                spans.append((lo, hi))
+                levels.append((x, level))
+                break
+        else:
+            placed.append([(lo, hi)])
+            levels.append((x, len(placed) - 1))
+    order = sorted(range(len(xs_pt)), key=lambda i: xs_pt[i])
+    out = [0] * len(xs_pt)
+    for i, (_, level) in zip(order, levels):
+        out[i] = level
+    return out
+
+
+def dimension(ax, a, b, offset, text: str, vertical: bool = False, fontsize: float = 7.5, color="#455a64",
+              side: str = "right"):
+    """An engineering dimension line between a and b (data units) at ``offset`` across it, with its text."""
+    style = dict(arrowstyle="<|-|>", color=color, lw=0.7, shrinkA=0, shrinkB=0, mutation_scale=7)
+    if vertical:
+        ax.annotate("", (offset, a), (offset, b), arrowprops=style, zorder=3)
+        right = side == "right"
+        ax.text(offset, 0.5 * (a + b), f" {text} " if right else f"{text} ", ha="left" if right else "right",
+                va="center", fontsize=fontsize, color=color, zorder=4.5)
+    else:
+        ax.annotate("", (a, offset), (b, offset), arrowprops=style, zorder=3)
+        ax.text(0.5 * (a + b), offset, text, ha="center", va="bottom", fontsize=fontsize, color=color, zorder=4.5,
+                bbox=dict(fc="white", ec="none", pad=0.6))
+
+
+def caliber_ruler(ax, x_cg: float, caliber: float, n_fore: int, n_aft: int, z: float, height: float,
+                  fontsize: float = 7.0):
+    """A scale bar in calibers starting at the CG: alternating bars, numbered, negative (red) forward."""
+    from matplotlib.patches import Rectangle
+    for i in range(-n_fore, n_aft):
+        x0 = x_cg + i * caliber
+        fore = i < 0
+        face = ("#ef9a9a" if i % 2 else "#c62828") if fore else ("white" if i % 2 else "#263238")
+        ax.add_patch(Rectangle((x0, z - height), caliber, height, fc=face, ec="#263238", lw=0.6, zorder=4))
+    for i in range(-n_fore, n_aft + 1):
+        ax.text(x_cg + i * caliber, z - height * 1.35, f"{i:d}", ha="center", va="top", fontsize=fontsize,
+                color="#263238", zorder=4)
+
+
+def side_view(ax, rocket: Rocket, stations: list[Station], *, unit: str, scale: float | None = None,
+              outline=None, ruler_from: float | None = None, margin_calibers: float | None = None,
+              box_mm: tuple[float, float] | None = None, dimensions: bool = True, symbol_size: float = 11.0,
+              labels: bool = True, shrink: bool = False) -> float:
+    """Draw ``rocket`` to scale on ``ax`` with ``stations`` marked; returns the scale n of 1:n.
+
+    ``outline`` is the silhouette in metres (shapely); default: the design's outline at roll 0.
+    ``ruler_from`` (m) starts a caliber ruler there (the CG) reaching past ``margin_calibers``.
+    The axes must already sit at its final place: the limits are set for a true paper scale.
+    ``shrink`` lowers the axes' bottom edge to what the drawing needs at that scale.
+    """
+    to = 1.0 / units.LENGTH[unit]
+    length, d = rocket.length * to, rocket.reference_diameter * to
+    shape = outline if outline is not None else side_outline(rocket)
+    minx, minz, maxx, maxz = (v * to for v in shape.bounds)
+    minx, maxx = min(minx, 0.0), max(maxx, length)
+
+    fig = ax.figure
+    pos = ax.get_position()
+    box_w = pos.width * fig.get_figwidth() * MM_PER_INCH
+    box_h = pos.height * fig.get_figheight() * MM_PER_INCH
+    if box_mm:
+        box_w, box_h = box_mm
+    mm = units.LENGTH["mm"] / units.LENGTH[unit]                # one paper millimetre in data units at 1:1
+    below = 17.0 if ruler_from is not None else 4.0
+    levels = [0] * len(stations)
+    for _ in range(3):   # the room the labels need depends on the scale and the scale on that room
+        above = 9.0 + LEVEL_MM * (max(levels, default=0) + 1) + 2.0 if labels and stations else 8.0
+        n = scale or nice_scale((maxx - minx) / mm, (maxz - minz) / mm, box_w * 0.94,
+                                max(box_h - above - below, 5))
+        k = n * mm                                              # data units per paper millimetre
+        new = label_levels([s.x * to / k * 72 / MM_PER_INCH for s in stations],
+                           [_text_width(s.label, LABEL_SIZE) for s in stations])
+        if new == levels:
+            break
+        levels = new
+    scale = n
+    if shrink:
+        # Give back the paper the drawing does not need, keeping the box's top edge where it was.
+        need = min(box_h, (maxz - minz) / k + above + below + 2.0)
+        pos = ax.get_position()
+        h = need / (fig.get_figheight() * MM_PER_INCH)
+        ax.set_position([pos.x0, pos.y1 - h, pos.width, h])
+    z_center = 0.5 * ((maxz + above * k) + (minz - below * k))
+    set_true_scale(ax, scale, 0.5 * (minx + maxx), z_center, unit)
+    ax.axis("off")
+
+    for patch in outline_patches(shape, unit, fc=BODY_FACE, ec=BODY_EDGE, lw=0.9, zorder=2):
+        ax.add_patch(patch)
+    # Joints between body segments and the motor, thin, so the parts read as parts.
+    for seg in rocket.body[:-1]:
+        r = float(rocket.radius(np.array([seg.x1]))[0]) * to
+        ax.plot([seg.x1 * to] * 2, [-r, r], color=BODY_EDGE, lw=0.5, zorder=2.5)
+    if rocket.motor is not None:
+        m = rocket.motor
+        x0, x1, rm = (m.x_aft - m.motor.length) * to, m.x_aft * to, m.motor.diameter / 2 * to
+        ax.plot([x0, x1, x1, x0, x0], [-rm, -rm, rm, rm, -rm], color="#78909c", lw=0.6, ls=(0, (3, 2)),
+                zorder=2.5)
+    ax.plot([minx - 2 * k, maxx + 2 * k], [0, 0], color="#90a4ae", lw=0.5, ls=(0, (8, 2, 1, 2)), zorder=2.6)
+
+    if dimensions:
+        top = maxz + 4 * k
+        dimension(ax, 0.0, length, top, units_text(length, unit))
+        # Diameter at the widest station of the body (never inside a fin's root).
+        x_body, r_body = rocket.profile()
+        i = int(np.argmax(r_body))
+        xd = float(x_body[i]) * to
+        xd = min(max(xd + 0.15 * d, 0), length)
+        dimension(ax, -d / 2, d / 2, xd, "Ø" + units_text(d, unit), vertical=True)
+        _fin_span_dimension(ax, rocket, to, unit)
+
+    if labels and stations:
+        _station_labels(ax, stations, levels, maxz, k, to)
+    for s in stations:
+        # Secondary stations (burnout CG, centre of lateral area) smaller, so close neighbours stay legible.
+        primary = s.kind == "cp" or (s.kind == "cg" and not s.faded)
+        symbol_artists(ax, s.kind, [s.x * to], [0.0], symbol_size * (1.0 if primary else 0.72), faded=s.faded,
+                       zorder=6.0 if primary else 5.0)
+
+    if ruler_from is not None:
+        margin = margin_calibers if margin_calibers is not None and math.isfinite(margin_calibers) else 0.0
+        x_cg = ruler_from * to
+        n_aft = max(3, math.ceil(max(margin, 0.0) + 0.5))
+        n_aft = min(n_aft, max(3, math.ceil((maxx - x_cg) / d) + 1, math.ceil(margin + 0.5)))
+        n_fore = max(0, math.ceil(-margin)) if margin < 0 else 0
+        ruler_z = minz - 3.0 * k
+        caliber_ruler(ax, x_cg, d, n_fore, n_aft, ruler_z, 1.6 * k)
+        ax.text(x_cg + (n_aft - n_fore) * d / 2, ruler_z - 6.2 * k,
+                f"calibers from the CG at launch (1 caliber = {units_text(d, unit)})",
+                ha="center", va="top", fontsize=6.5, color="#263238")
+    return scale
+
+
+def _fin_span_dimension(ax, rocket: Rocket, to: float, unit: str) -> None:
+    """Dimension the span of the fin that stands straight up in the drawing, if one does."""
+    for fins in rocket.fins:
+        angles = fins.fin_angles()
+        up = np.isclose(np.cos(angles), 1.0, atol=1e-6)
+        if not up.any():
+            continue
+        r, s = fins.body_radius * to, fins.span * to
+        text = "span " + units_text(s, unit, si=False)
+        gap = 0.02 * rocket.length * to
+        x_aft = fins.x_aft * to + gap
+        x0, x1 = ax.get_xlim()
+        room_pt = (x1 - x_aft) / (x1 - x0) * ax.get_position().width * ax.figure.get_figwidth() * 72.0
+        if room_pt > _text_width(text, 7.5) + 6:
+            dimension(ax, r, r + s, x_aft, text, vertical=True)
+        else:   # no room aft of the fins: dimension them ahead of their leading edge, above the body
+            x_le = (fins.x_root_le + float(fins.points[:, 0].min())) * to - gap
+            dimension(ax, r, r + s, x_le, text, vertical=True, side="left")
+        return
+
+
+def _station_labels(ax, stations: list[Station], levels: list[int], maxz: float, k: float, to: float) -> None:
+    """Leader lines from each station up to its label, the labels on their levels so none overlap."""
+    base = maxz + 9.0 * k
+    for s, level in zip(stations, levels):
+        color = {"cg": CG_COLOR, "cp": CP_COLOR, "cla": CLA_COLOR, "cp_high": HIGH_ALPHA_COLOR}[s.kind]
+        y = base + level * LEVEL_MM * k
+        ax.plot([s.x * to] * 2, [0, y], color=color, lw=0.5, ls=(0, (2, 1.5)), zorder=3,
+                alpha=0.5 if s.faded else 0.9)
+        ax.text(s.x * to, y + 0.3 * k, s.label, ha="center", va="bottom", fontsize=LABEL_SIZE, color=color,
+                zorder=5, bbox=dict(fc="white", ec="none", pad=0.4))
+
+
+def units_text(value: float, unit: str, si: bool = False) -> str:
+    """A display length already in ``unit`` (si=True: value in metres), digits suited to the unit."""
+    v = value / units.LENGTH[unit] if si else value
+    return f"{v:.{length_digits(unit)}f} {unit}"
+
+
+def length_digits(unit: str) -> int:
+    """Decimals that show about 0.1 mm: the terminal summary's convention."""
+    return 1 if unit == "mm" else 3 if unit in ("m", "ft") else 2

@@ -1,0 +1,257 @@
+"""The stability report PDF: opened, read back as text, rendered to images, and checked against analyze --json."""
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pypdf
+import pypdfium2 as pdfium
+import pytest
+
+import windtunnel
+from windtunnel.cli import main
+from windtunnel.present import drawing, report
+
+EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
+SECTIONS = ["Summary", "Components", "Angle of attack", "Method and assumptions"]
+
+
+def run_json(capsys, *args) -> dict:
+    capsys.readouterr()
+    main(["analyze", *map(str, args), "--json"])
+    return json.loads(capsys.readouterr().out)
+
+
+def page_texts(path: Path) -> list[str]:
+    return [p.extract_text() for p in pypdf.PdfReader(path).pages]
+
+
+def rendered(path: Path, scale: float = 0.5) -> list[np.ndarray]:
+    pdf = pdfium.PdfDocument(str(path))
+    try:
+        return [np.asarray(page.render(scale=scale).to_pil().convert("RGB")) for page in pdf]
+    finally:
+        pdf.close()
+
+
+@pytest.fixture(scope="module")
+def alpha(tmp_path_factory):
+    """The bundled example on A4 with the PNG summary, and analyze --json of the same file."""
+    out = tmp_path_factory.mktemp("alpha")
+    design = EXAMPLES / "alpha.toml"
+    main(["report", str(design), "-o", str(out / "alpha.pdf"), "--png", str(out / "alpha.png")])
+    return {"pdf": out / "alpha.pdf", "png": out / "alpha.png", "design": design,
+            "texts": page_texts(out / "alpha.pdf")}
+
+
+@pytest.fixture(scope="module")
+def unstable(tmp_path_factory):
+    """The unstable example on US Letter, with a measured CG given on the command line."""
+    out = tmp_path_factory.mktemp("unstable")
+    design = EXAMPLES / "unstable.toml"
+    main(["report", str(design), "-o", str(out / "u.pdf"), "--paper", "letter", "--cg", "230 mm", "--mach", "0.5"])
+    return {"pdf": out / "u.pdf", "design": design, "texts": page_texts(out / "u.pdf")}
+
+
+def test_pages_sections_names_and_numbers(alpha):
+    texts = alpha["texts"]
+    assert len(texts) == len(SECTIONS)
+    for i, (text, section) in enumerate(zip(texts, SECTIONS), 1):
+        assert "Alpha-like" in text                       # the design's name on every page
+        assert f"page {i} of {len(texts)}" in text        # and its number
+        assert f"Stability report · {section}" in text
+
+
+def test_summary_numbers_are_those_of_analyze_json(alpha, capsys):
+    data = run_json(capsys, alpha["design"])
+    text = alpha["texts"][0]
+    assert data["name"] in text
+    assert data["verdict"].upper() in text and data["reason"] in text
+    # Independent formatting of the JSON's SI numbers in the design's units (mm, g).
+    for state in ("launch", "burnout"):
+        s = data[state]
+        assert f"{s['cg'] * 1000:.1f} mm" in text
+        assert f"{s['mass'] * 1000:.1f} g" in text
+        assert f"{s['margin_calibers']:.2f} cal" in text
+        assert f"{s['margin_percent']:.1f} %" in text
+    assert f"{data['cp'] * 1000:.1f} mm" in text
+    assert f"{data['lateral_area']['centroid'] * 1000:.1f} mm" in text
+    assert ("PASSES" if data["memo_rule_ok"] else "FAILS") in text
+    # The memo rule's distance, CG ahead of the centre of lateral area, worked out from the JSON.
+    d = data["reference_diameter"]
+    ahead = (data["lateral_area"]["centroid"] - data["launch"]["cg"]) / d
+    assert f"{ahead:.2f} cal" in text
+
+
+def test_source_checksum_and_version(alpha):
+    text = alpha["texts"][0]
+    assert hashlib.sha256(alpha["design"].read_bytes()).hexdigest() in text
+    assert f"windtunnel {windtunnel.__version__}" in text
+
+
+def test_components_page_matches_json(alpha, capsys):
+    data = run_json(capsys, alpha["design"])
+    text = alpha["texts"][1]
+    for c in data["components"]:
+        assert c["name"] in text
+        if c["cn_alpha"]:
+            assert f"{c['cn_alpha']:.2f}" in text and f"{c['cp'] * 1000:.1f} mm" in text
+        if c["mass"]:
+            assert f"{c['mass'] * 1000:.1f} g" in text
+    assert f"{data['cn_alpha']:.2f}" in text
+    assert "time after ignition" in text                 # the burn plot is there (a motor is fitted)
+
+
+def test_method_page_lists_sources_and_warnings(unstable, capsys):
+    data = run_json(capsys, unstable["design"], "--cg", "230 mm", "--mach", "0.5")
+    text = " ".join(unstable["texts"][-1].split())        # wrapped lines joined back
+    for source in ("Barrowman 1967", "NASA TM X-52396", "eq. 3-101", "MIL-HDBK-762"):
+        assert source in text
+    assert "Mach 0.5" in text
+    assert data["warnings"], "the --cg run must carry its warning"
+    for w in data["warnings"]:
+        assert " ".join(w.split()) in text
+
+
+def test_every_page_renders_to_a_nonblank_image(alpha):
+    images = rendered(alpha["pdf"])
+    assert len(images) == len(SECTIONS)
+    for img in images:
+        ink = (img.min(axis=2) < 200).mean()
+        assert ink > 0.003, f"page looks blank ({ink:.4f} of pixels inked)"
+    # The verdict banner is drawn in the verdict's colour on page 1.
+    green = np.array([0x2E, 0x7D, 0x32])
+    assert (np.abs(images[0].astype(int) - green).sum(axis=2) < 30).mean() > 0.01
+
+
+def test_text_is_text_and_drawings_are_vectors(alpha):
+    reader = pypdf.PdfReader(alpha["pdf"])
+    for page in reader.pages:
+        assert len(page.images) == 0                       # no raster images anywhere
+    for page in reader.pages:
+        fonts = [f.get_object() for f in page["/Resources"]["/Font"].values()]
+        assert fonts and all(f["/Subtype"] == "/Type0" or f["/Subtype"] == "/TrueType" for f in fonts), \
+            [str(f["/Subtype"]) for f in fonts]             # TrueType (pdf.fonttype 42), not Type 3 glyph drawings
+
+
+def test_png_is_the_summary_page(alpha):
+    from PIL import Image
+    with Image.open(alpha["png"]) as img:
+        assert img.format == "PNG"
+        w, h = img.size
+    assert abs(w / h - 210 / 297) < 0.01 and w >= 1200      # A4 at 150 dpi: 1240 × 1754
+
+
+def test_letter_paper_and_measured_cg(unstable, capsys):
+    data = run_json(capsys, unstable["design"], "--cg", "230 mm", "--mach", "0.5")
+    reader = pypdf.PdfReader(unstable["pdf"])
+    box = reader.pages[0].mediabox
+    assert (round(float(box.width)), round(float(box.height))) == (612, 792)   # 8.5 × 11 in
+    text = unstable["texts"][0]
+    assert "UNSTABLE" in text
+    assert "230.0 mm" in text                                   # the measured CG
+    assert f"{data['launch']['margin_calibers']:.2f} cal" in text
+    assert f"{data['burnout']['cg'] * 1000:.1f} mm" in text
+    assert f"{data['cp'] * 1000:.1f} mm" in text                # CP at Mach 0.5
+
+
+def test_burn_history_ends_at_the_launch_and_burnout_states():
+    rocket = windtunnel.load(EXAMPLES / "alpha.toml")
+    for cg in (None, 0.2):
+        a = windtunnel.analyze(rocket, cg=cg)
+        t, thrust, mass, cgs, margin = report.burn_history(a)
+        assert t[-1] == pytest.approx(rocket.motor.motor.burn_time)
+        assert mass[0] == pytest.approx(a.launch.mass) and mass[-1] == pytest.approx(a.burnout.mass)
+        assert cgs[0] == pytest.approx(a.launch.cg) and cgs[-1] == pytest.approx(a.burnout.cg)
+        assert margin[0] == pytest.approx(a.launch_margin.calibers)
+        assert margin[-1] == pytest.approx(a.burnout_margin.calibers)
+        assert np.all(np.diff(mass) <= 1e-12)               # propellant only burns away
+
+
+def test_report_for_every_bundled_example(tmp_path, capsys):
+    for design in sorted(EXAMPLES.glob("*.toml")):
+        data = run_json(capsys, design)
+        out = tmp_path / f"{design.stem}.pdf"
+        a = windtunnel.analyze(windtunnel.load(design))
+        assert report.write(a, out) == len(SECTIONS)
+        text = page_texts(out)[0]
+        assert data["name"] in text and data["verdict"].upper() in text
+        assert f"{data['launch']['margin_calibers']:.2f} cal" in text
+
+
+def test_side_view_is_at_its_stated_scale():
+    from matplotlib.figure import Figure
+    rocket = windtunnel.load(EXAMPLES / "alpha.toml")
+    fig = Figure(figsize=(210 / 25.4, 297 / 25.4))
+    ax = fig.add_axes([0.1, 0.4, 0.8, 0.3])                 # 168 mm × 89.1 mm of paper
+    scale = drawing.side_view(ax, rocket, [], unit="mm", labels=False)
+    width_mm = 0.8 * 210
+    assert (ax.get_xlim()[1] - ax.get_xlim()[0]) / width_mm == pytest.approx(scale)
+    assert (ax.get_ylim()[1] - ax.get_ylim()[0]) / (0.3 * 297) == pytest.approx(scale)
+    # 270 mm long: 1:1.5 would need 180 mm > 168 × 0.94, so 1:2 is the smallest standard scale that fits.
+    assert scale == 2
+
+
+def test_nice_scale_and_label_levels():
+    assert drawing.nice_scale(100, 10, 100, 50) == 1
+    assert drawing.nice_scale(101, 10, 100, 50) == 1.5
+    assert drawing.nice_scale(5000, 10, 10, 10) == 500
+    xs, widths = [0, 10, 20, 200], [30, 30, 30, 30]
+    levels = drawing.label_levels(xs, widths)
+    assert levels[3] == 0 and len(set(levels[:3])) == 3      # three close labels stacked, the far one low
+    for i in range(4):
+        for j in range(i):
+            if levels[i] == levels[j]:
+                assert abs(xs[i] - xs[j]) >= (widths[i] + widths[j]) / 2
+
+
+def test_mesh_rocket_is_drawn_from_the_analysis_outline():
+    rocket = windtunnel.load(EXAMPLES / "four_fin_cone.toml")
+    a = windtunnel.analyze(rocket)
+    mesh_rocket = replace(rocket, mesh=object())
+    assert drawing.side_outline(mesh_rocket, 0.0, fallback=a.lateral.outline) is a.lateral.outline
+    assert drawing.side_outline(rocket, 0.0, fallback=a.lateral.outline) is not a.lateral.outline
+    figures = report.build(replace(a, rocket=mesh_rocket))
+    assert len(figures) == len(SECTIONS)
+
+
+def test_a_failed_run_leaves_the_old_pdf_in_place(tmp_path, monkeypatch):
+    from matplotlib.backends import backend_pdf
+    target = tmp_path / "report.pdf"
+    target.write_bytes(b"%PDF- the good old report")
+    a = windtunnel.analyze(windtunnel.load(EXAMPLES / "alpha.toml"))
+    calls = []
+    real = backend_pdf.PdfPages.savefig
+
+    def fail_on_second_page(self, *args, **kwargs):
+        calls.append(1)
+        if len(calls) == 2:
+            raise OSError("disk full")
+        return real(self, *args, **kwargs)
+
+    monkeypatch.setattr(backend_pdf.PdfPages, "savefig", fail_on_second_page)
+    with pytest.raises(OSError):
+        report.write(a, target, png=tmp_path / "s.png")
+    assert target.read_bytes() == b"%PDF- the good old report"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["report.pdf"]     # no temporary files left
+
+
+def test_bad_input_is_one_line_and_exit_2(tmp_path, capsys):
+    out = tmp_path / "r.pdf"
+    with pytest.raises(SystemExit) as exc:
+        main(["report", str(tmp_path / "missing.toml"), "-o", str(out)])
+    assert exc.value.code == 2
+    err = capsys.readouterr().err.strip()
+    assert err.count("\n") == 0 and "missing.toml" in err and "Traceback" not in err
+    assert not out.exists()
+
+
+def test_numbers_handle_no_restoring_force():
+    assert report.caliber_text(math.nan) == "—"
+    assert report.length_text(None, "mm") == "—"
+    assert report.length_text(0.1843, "mm") == "184.3 mm"
+    assert report.length_text(0.6161, "cm") == "61.61 cm"
