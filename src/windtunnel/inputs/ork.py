@@ -1,0 +1,18 @@
+"""OpenRocket designs (.ork) → ``Rocket``: the safe container reader, then the component mapping.
+
+``load(path, stage=None)``: the full stack, or with ``stage=N`` the configuration of stages 1…N counted
+from the nose (stage 1 alone is the sustainer/upper stage).
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+from ..model import Rocket
+from . import ork_container
+from .ork_compare import compare_with_openrocket   # noqa: F401  (analyze --compare imports it from here)
+
+
+def load(path: str | Path, stage: int | None = None) -> Rocket:
+    from .ork_map import Mapper
+    root = ork_container.parse(path)
+    return Mapper(str(path), root).build(stage)

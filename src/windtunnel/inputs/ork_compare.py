@@ -1,0 +1,2 @@
+def compare_with_openrocket(result):
+    return result

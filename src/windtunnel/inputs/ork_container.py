@@ -1,0 +1,106 @@
+"""Opening an OpenRocket file safely: the container (zip, gzip or plain XML) and its XML root.
+
+An .ork file is untrusted input. The XML is parsed with defusedxml with DTDs forbidden, so no entity
+expansion ("billion laughs") and no external entities; the decompressed size is capped so a zip or gzip
+bomb is refused before it exhausts memory; every failure is one ``InputError`` line.
+"""
+from __future__ import annotations
+
+import gzip
+import zipfile
+import zlib
+from pathlib import Path
+
+from ..errors import InputError
+
+MAX_XML_BYTES = 128 * 1024 * 1024   # decompressed rocket.ork; real designs with simulations are a few MB
+CHUNK = 1 << 20
+# OpenRocket's file format versions 1.0 … 1.10 (OpenRocket 1.0 to 24.12).
+KNOWN_VERSIONS = tuple(f"1.{minor}" for minor in range(11))
+
+
+def _read_capped(stream, file: str, what: str) -> bytes:
+    """Read a decompressing stream in chunks, refusing more than MAX_XML_BYTES."""
+    parts, total = [], 0
+    while True:
+        chunk = stream.read(CHUNK)
+        if not chunk:
+            return b"".join(parts)
+        total += len(chunk)
+        if total > MAX_XML_BYTES:
+            raise InputError(file, what, f"decompresses to more than {MAX_XML_BYTES // (1024 * 1024)} MB "
+                                         "(a zip bomb or not a rocket design); refused")
+        parts.append(chunk)
+
+
+def read_xml_bytes(path: str | Path) -> bytes:
+    """The XML document of an .ork file, whatever its container."""
+    path = Path(path)
+    file = str(path)
+    try:
+        with path.open("rb") as fh:
+            head = fh.read(4)
+            fh.seek(0)
+            if head.startswith(b"PK"):
+                return _from_zip(fh, file)
+            if head.startswith(b"\x1f\x8b"):
+                try:
+                    return _read_capped(gzip.GzipFile(fileobj=fh), file, "gzip")
+                except (OSError, EOFError, zlib.error) as exc:
+                    raise InputError(file, "gzip", f"corrupt or truncated gzip data ({exc})") from None
+            return _read_capped(fh, file, "")
+    except OSError as exc:
+        raise InputError(file, "", f"cannot read OpenRocket file ({exc.strerror or exc})") from None
+
+
+def _from_zip(fh, file: str) -> bytes:
+    try:
+        archive = zipfile.ZipFile(fh)
+    except (zipfile.BadZipFile, OSError, EOFError) as exc:
+        raise InputError(file, "zip", f"corrupt or truncated zip archive ({exc})") from None
+    with archive:
+        names = archive.namelist()
+        if "rocket.ork" not in names:
+            raise InputError(file, "zip", "the archive has no rocket.ork (not an OpenRocket design); it holds: "
+                                          + (", ".join(names[:5]) or "nothing"))
+        info = archive.getinfo("rocket.ork")
+        if info.file_size > MAX_XML_BYTES:
+            raise InputError(file, "rocket.ork", f"declares {info.file_size / 1e6:.0f} MB uncompressed, more than "
+                                                 f"the {MAX_XML_BYTES // (1024 * 1024)} MB limit; refused")
+        try:
+            with archive.open(info) as member:
+                return _read_capped(member, file, "rocket.ork")
+        except (zipfile.BadZipFile, zlib.error, EOFError, OSError, NotImplementedError) as exc:
+            raise InputError(file, "rocket.ork", f"corrupt or truncated zip archive ({exc})") from None
+
+
+def parse(path: str | Path):
+    """The ``<openrocket>`` root element (defusedxml: no DTD, no entities, no external references)."""
+    import defusedxml
+    import defusedxml.ElementTree as SafeET
+    from xml.etree.ElementTree import ParseError
+
+    file = str(path)
+    data = read_xml_bytes(path)
+    try:
+        root = SafeET.fromstring(data, forbid_dtd=True, forbid_entities=True, forbid_external=True)
+    except defusedxml.DTDForbidden:
+        raise InputError(file, "XML", "has a DTD (document type declaration), which OpenRocket files never "
+                                      "contain; refused for safety (entity expansion)") from None
+    except defusedxml.EntitiesForbidden:
+        raise InputError(file, "XML", "declares XML entities; refused for safety (entity expansion)") from None
+    except defusedxml.ExternalReferenceForbidden:
+        raise InputError(file, "XML", "refers to an external entity; refused for safety") from None
+    except ParseError as exc:
+        raise InputError(file, "XML", f"not well-formed ({exc}); not an OpenRocket design?") from None
+    if root.tag != "openrocket":
+        raise InputError(file, "XML", f"root element is <{root.tag}>, not <openrocket>: not an OpenRocket design")
+    version = root.get("version", "")
+    if version not in KNOWN_VERSIONS:
+        raise InputError(file, "openrocket.version", f"unknown file version {version!r} "
+                                                     f"(this reader knows {KNOWN_VERSIONS[0]}–{KNOWN_VERSIONS[-1]})")
+    if root.find("rocket") is None:
+        raise InputError(file, "openrocket", "has no <rocket> element")
+    return root
+
+
