@@ -1,0 +1,260 @@
+"""Normal force and centre of pressure from 0° to 90° angle of attack, component by component.
+
+Each component contributes one or two *terms*, each a normal-force curve CN(α) (on the reference area
+π d²/4) acting at its own CP x(α) from the nose tip:
+
+- body segment, potential term: (CNα/2)·sin 2α·cos(α/2) at the segment's Barrowman CP
+  (Jorgensen 1977, NASA TR R-474, eq. 1; its slope at α = 0 is Barrowman's CNα);
+- body segment, crossflow term: η·C_dc·(A_plan/A_ref)·sin²α at the centroid of the segment's side
+  (planform) area (Jorgensen 1977; Galejs, "Wind instability: what Barrowman left out");
+- fin set: Barrowman's lift slope with fin–body interference at small α, saturating to a flat plate's
+  normal force C_N90 on the fins' side shadow at 90° (Hoerner 1965), CN = CN90·tanh(k sin α)/tanh(k)
+  with k set so the slope at 0 is Barrowman's; its CP travels from the MAC quarter chord toward the
+  centroid of the fins' shadow as sin α (Joessel's law for flat plates, CP from ~c/4 to c/2).
+
+At α = 0 the model is Barrowman's exactly (the slopes are Barrowman's component CNα). At 90° only the
+crossflow terms remain: the CP is the side outline's centroid with weights η·C_dc (body) and C_N90 (fins),
+so with equal weights it is the centre of lateral area (memo: the high-α CP "very close to the center of
+lateral area"). The fins' shadow is taken at one roll angle: by default the one ``lateral_area`` finds
+(the furthest-forward centroid, the conservative reading); 3 fins cast a different shadow from 4.
+
+Beyond 90° (used only by the pivot animation, when a model turns to point downstream) the crossflow and
+fin terms are mirrored and the body's potential term is dropped: an approximation for reversed flow.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from .. import geometry
+from ..model import Rocket
+from .barrowman import Barrowman, barrowman
+
+SOURCES = {
+    "potential": "Jorgensen 1977 (NASA TR R-474): (CNα/2)·sin2α·cos(α/2), at the Barrowman CP",
+    "crossflow": "Jorgensen 1977 / Galejs: η·C_dc·(A_plan/A_ref)·sin²α, at the planform centroid",
+    "fin": ("Barrowman 1967 CNα with K_fb at small α → flat plate C_N90 on the side shadow at 90° (Hoerner "
+            "1965); CP from the MAC quarter chord toward the shadow centroid as sin α (Joessel)"),
+}
+
+
+@dataclass(frozen=True)
+class Coefficients:
+    """The model's empirical coefficients (all exposed as options)."""
+    cdc: float = 1.2              # crossflow drag coefficient of a circular cylinder, subcritical Re (Jorgensen 1977)
+    eta: float | None = None      # finite-length crossflow factor; None: from the fineness ratio (see crossflow_eta)
+    fin_cn90: float = 1.2         # flat-plate normal-force coefficient at 90°, aspect ratio ~1–5 (Hoerner 1965)
+    roll: float | None = None     # extra fin roll angle, rad; None: the centre-of-lateral-area search's roll
+
+
+def crossflow_eta(fineness: float) -> float:
+    """η ≈ 0.6 at fineness 10 rising to 0.75 at 20 (Jorgensen 1977, via notes/physics.md), held outside."""
+    return float(np.interp(fineness, [10.0, 20.0], [0.6, 0.75]))
+
+
+@dataclass(frozen=True)
+class Term:
+    """One normal-force term: CN(α) and its CP x(α); ``cn_alpha`` is its slope at α = 0 (per rad)."""
+    name: str
+    kind: str            # nose | body | transition | fins
+    term: str            # potential | crossflow | fin
+    cn_alpha: float      # slope at 0, per rad
+    cn90: float          # value at 90°
+    x0: float            # CP at α → 0, m from the nose tip
+    x90: float           # CP at 90°
+    k: float = 0.0       # fin saturation constant (0: linear + crossflow form)
+
+    @property
+    def source(self) -> str:
+        return SOURCES[self.term]
+
+    def cn(self, alpha: np.ndarray) -> np.ndarray:
+        """Normal-force coefficient at α (rad, 0–π), ≥ 0 in the sense of the crossflow."""
+        a = np.asarray(alpha, dtype=float)
+        s = np.sin(a)
+        if self.term == "potential":
+            # Jorgensen's potential term; dropped beyond 90° (reversed flow, see the module note).
+            return np.where(a <= math.pi / 2, 0.5 * self.cn_alpha * np.sin(2 * a) * np.cos(a / 2), 0.0)
+        if self.term == "crossflow":
+            return self.cn90 * s * s
+        if self.k > 0:
+            return self.cn90 * np.tanh(self.k * s) / math.tanh(self.k)
+        # Lift slope below the plate's C_N90 (tiny fins, or fins edge-on): linear + crossflow form.
+        return self.cn_alpha * s * np.abs(np.cos(a)) + self.cn90 * s * s
+
+    def cp(self, alpha: np.ndarray) -> np.ndarray:
+        a = np.asarray(alpha, dtype=float)
+        if self.term != "fin":
+            return np.full_like(a, self.x0 if self.term == "potential" else self.x90)
+        s = np.sin(a)
+        # Joessel: CP travels linearly in sin α; mirrored beyond 90° (the trailing edge now leads).
+        return np.where(a <= math.pi / 2, self.x0 + (self.x90 - self.x0) * s,
+                        self.x90 + (self.x90 - self.x0) * (1.0 - s))
+
+
+@dataclass(frozen=True)
+class AlphaModel:
+    """The rocket's CN(α) and CP(α), term by term; evaluate at any α array (rad)."""
+    terms: tuple[Term, ...]
+    reference_area: float
+    reference_diameter: float
+    length: float
+    mach: float
+    coefficients: Coefficients
+    eta: float                  # the η used
+    roll: float                 # the extra fin roll used for the high-α terms, rad
+    barrowman: Barrowman = field(compare=False, repr=False)
+
+    @property
+    def cn_alpha(self) -> float:
+        return float(sum(t.cn_alpha for t in self.terms))
+
+    @property
+    def cp0(self) -> float:
+        """The α → 0 limit of the CP: Barrowman's Σ CNα_i x_i / Σ CNα_i."""
+        total = self.cn_alpha
+        return float(sum(t.cn_alpha * t.x0 for t in self.terms) / total) if total > 0 else float("nan")
+
+    def cn(self, alpha) -> np.ndarray:
+        a = np.asarray(alpha, dtype=float)
+        return sum((t.cn(a) for t in self.terms), np.zeros_like(a))
+
+    def moment(self, alpha) -> np.ndarray:
+        """Σ CN_i(α)·x_i(α) (m): the normal force's first moment about the nose tip."""
+        a = np.asarray(alpha, dtype=float)
+        return sum((t.cn(a) * t.cp(a) for t in self.terms), np.zeros_like(a))
+
+    def cn_and_cp(self, alpha) -> tuple[np.ndarray, np.ndarray]:
+        """CN and CP at α; at α = 0 the CP is its limit, Barrowman's CP."""
+        a = np.asarray(alpha, dtype=float)
+        cn, mom = self.cn(a), self.moment(a)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            cp = np.where(cn > 0, mom / cn, np.nan)
+        return cn, np.where(a == 0, self.cp0, cp)
+
+    def cp(self, alpha) -> np.ndarray:
+        return self.cn_and_cp(alpha)[1]
+
+
+@dataclass(frozen=True)
+class AlphaCurve:
+    """CN and CP over an α grid, in total and per term (for tables, JSON and plots)."""
+    alpha: np.ndarray            # rad
+    cn: np.ndarray
+    cp: np.ndarray               # m from the nose tip
+    term_cn: dict                # "name/term" → CN array
+    term_cp: dict                # "name/term" → CP array
+
+    def to_dict(self) -> dict:
+        return {"alpha_deg": np.degrees(self.alpha).tolist(), "cn": self.cn.tolist(), "cp": self.cp.tolist(),
+                "terms": {k: {"cn": v.tolist(), "cp": self.term_cp[k].tolist()} for k, v in self.term_cn.items()}}
+
+
+def _segment_planform(seg) -> tuple[float, float]:
+    """Side (planform) area ∫2r dx of a body segment and its centroid."""
+    x, w = geometry._nodes(seg)
+    r = seg.radius(x)
+    area = float((2 * r * w).sum())
+    return area, float((2 * r * x * w).sum() / area) if area > 0 else seg.x0 + seg.length / 2
+
+
+def _body_polygon_moments(rocket: Rocket) -> tuple[float, float]:
+    """Area and axial centroid of the body's side profile polygon, exactly as ``lateral.outline`` draws it."""
+    x, r = rocket.profile()
+    pts = np.column_stack([np.concatenate([x, x[::-1]]), np.concatenate([r, -r[::-1]])])
+    area, cx, _, _, _ = geometry.polygon_moments(pts)
+    return area, cx
+
+
+def fin_shadows(rocket: Rocket, roll: float, outline=None) -> list[tuple[float, float]]:
+    """Per fin set: (area, axial centroid) of the side shadow it adds beyond the body's, at ``roll``.
+
+    This is the fins' share of the memo's cardboard cutout: fins turned away from the view plane cast a
+    foreshortened shadow, fins behind one another or behind the body cast none. ``outline`` (the whole
+    rocket's, at this roll) is reused for a single fin set.
+    """
+    from .lateral import outline as side_outline
+
+    body_area, body_x = _body_polygon_moments(rocket)
+    out = []
+    for fins in rocket.fins:
+        if outline is not None and len(rocket.fins) == 1:
+            shape = outline
+        else:
+            shape = side_outline(replace(rocket, fins=(fins,)), roll)
+        area = float(shape.area) - body_area
+        if area <= 1e-12 * body_area:
+            out.append((0.0, fins.x_root_le + geometry.planform(fins.points).centroid_x))
+            continue
+        out.append((area, (float(shape.area) * float(shape.centroid.x) - body_area * body_x) / area))
+    return out
+
+
+def _fin_k(cn_alpha: float, cn90: float) -> float:
+    """k with k/tanh k = CNα/CN90, so CN90·tanh(k sin α)/tanh k has slope CNα at 0 (0: no such k)."""
+    if cn90 <= 0 or cn_alpha <= cn90 * (1 + 1e-9):
+        return 0.0
+    ratio = cn_alpha / cn90
+    k = ratio if ratio > 2 else math.sqrt(3 * (ratio - 1))   # k/tanh k ≈ k for large k, 1 + k²/3 for small
+    for _ in range(50):                                      # Newton on f(k) = k/tanh k − ratio
+        t = math.tanh(k)
+        f = k / t - ratio
+        df = 1 / t - k * (1 - t * t) / (t * t)
+        step = f / df
+        k = max(k - step, 1e-12)
+        if abs(step) < 1e-14 * k:
+            break
+    return k
+
+
+def alpha_model(rocket: Rocket, mach: float = 0.3, coefficients: Coefficients = Coefficients(),
+                aero: Barrowman | None = None, lateral=None) -> AlphaModel:
+    """Build the 0–90° model of ``rocket``; ``aero`` and ``lateral`` reuse results already computed."""
+    c = coefficients
+    if c.cdc < 0 or c.fin_cn90 < 0 or (c.eta is not None and c.eta < 0):
+        raise ValueError("crossflow and fin normal-force coefficients must be ≥ 0")
+    aero = aero if aero is not None else barrowman(rocket, mach)
+    a_ref, d = rocket.reference_area, rocket.reference_diameter
+    eta = c.eta if c.eta is not None else crossflow_eta(rocket.length / d)
+    if c.roll is not None:
+        roll = c.roll
+    elif lateral is not None:
+        roll = lateral.roll_angle
+    else:
+        from .lateral import search_roll
+        roll = search_roll(rocket)
+    outline = lateral.outline if lateral is not None and math.isclose(lateral.roll_angle, roll) else None
+
+    comps = {comp.name: comp for comp in aero.components}
+    terms: list[Term] = []
+    for seg in rocket.body:
+        bc = comps[seg.name]
+        if bc.cn_alpha != 0:
+            terms.append(Term(seg.name, seg.kind, "potential", bc.cn_alpha, 0.0, bc.cp, bc.cp))
+        area, xc = _segment_planform(seg)
+        terms.append(Term(seg.name, seg.kind, "crossflow", 0.0, eta * c.cdc * area / a_ref, xc, xc))
+    for fins, (shadow, x_shadow) in zip(rocket.fins, fin_shadows(rocket, roll, outline)):
+        fc = comps[fins.name]
+        cn90 = c.fin_cn90 * shadow / a_ref
+        terms.append(Term(fins.name, "fins", "fin", fc.cn_alpha, cn90, fc.cp, x_shadow,
+                          k=_fin_k(fc.cn_alpha, cn90)))
+    return AlphaModel(terms=tuple(terms), reference_area=a_ref, reference_diameter=d, length=rocket.length,
+                      mach=mach, coefficients=c, eta=eta, roll=roll, barrowman=aero)
+
+
+def cp_vs_alpha(model: AlphaModel, alpha) -> AlphaCurve:
+    """CN and CP over ``alpha`` (rad), in total and per term."""
+    a = np.asarray(alpha, dtype=float)
+    cn, cp = model.cn_and_cp(a)
+    term_cn = {f"{t.name}/{t.term}": t.cn(a) for t in model.terms}
+    term_cp = {f"{t.name}/{t.term}": t.cp(a) for t in model.terms}
+    return AlphaCurve(alpha=a, cn=cn, cp=cp, term_cn=term_cn, term_cp=term_cp)
+
+
+def high_alpha_weights_cp(model: AlphaModel) -> float:
+    """The 90° CP written out as the weighted centroid of the side outline (a cross-check)."""
+    num = sum(t.cn90 * t.x90 for t in model.terms)
+    den = sum(t.cn90 for t in model.terms)
+    return float(num / den) if den > 0 else float("nan")

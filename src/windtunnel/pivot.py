@@ -1,0 +1,403 @@
+"""The memo's wind-tunnel pivot experiment (fig. 9-16), emulated: sweep, readings and dynamics.
+
+A model on a pivot at x_p in an airstream feels the aerodynamic moment about the pivot
+    M(α) = q·A_ref·CN(α)·(X_cp(α) − x_p)        (notes/physics.md, "The memo's pivot test")
+positive when restoring (nose back into the wind). Its sign over α tells what the model does:
+restoring → returns to zero; zero → holds; negative → turns away and ends pointing downstream. An
+equilibrium α* (X_cp(α*) = x_p) is stable when the moment changes from negative below to positive above.
+
+The memo's readings: the pivot at which a model displaced by about 15° no longer tends to return is the
+low-α CP; the same at nearly 90° is the high-α CP. On a pivot grid the reading is where the moment at the
+displacement changes sign; since the moment is linear in x_p, that is X_cp at the displacement exactly.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .aero.alpha import AlphaModel
+
+RHO_AIR = 1.225          # kg/m³, US Standard Atmosphere 1976 sea level
+
+
+@dataclass(frozen=True)
+class Sweep:
+    """The moment coefficient about each pivot at each angle: cm[i, j] at pivots[i], alpha[j]."""
+    pivots: np.ndarray       # m from the nose tip, ascending
+    alpha: np.ndarray        # rad, ascending, starting at 0
+    cn: np.ndarray           # CN(α)
+    cp: np.ndarray           # X_cp(α), m (α = 0: Barrowman's limit)
+    cm: np.ndarray           # CN(α)·(X_cp(α) − x_p)/d, on A_ref·d; positive restoring
+    reference_diameter: float
+    model: AlphaModel = field(compare=False, repr=False)
+
+    @property
+    def spacing(self) -> float:
+        return float(self.pivots[1] - self.pivots[0]) if len(self.pivots) > 1 else 0.0
+
+
+def sweep(model: AlphaModel, pivots, alpha) -> Sweep:
+    """Vectorised: cm = (Σ CN_i x_i − x_p·CN)/d over the outer product pivots × α."""
+    pivots = np.asarray(pivots, dtype=float)
+    alpha = np.asarray(alpha, dtype=float)
+    if alpha.ndim != 1 or len(alpha) < 2 or alpha[0] != 0 or np.any(np.diff(alpha) <= 0):
+        raise ValueError("the α grid must ascend from 0")
+    if pivots.ndim != 1 or len(pivots) < 2 or np.any(np.diff(pivots) <= 0):
+        raise ValueError("the pivots must ascend")
+    cn, mom = model.cn(alpha), model.moment(alpha)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        cp = np.where(alpha == 0, model.cp0, np.where(cn > 0, mom / cn, np.nan))
+    d = model.reference_diameter
+    cm = (mom[None, :] - pivots[:, None] * cn[None, :]) / d
+    return Sweep(pivots, alpha, cn, cp, cm, d, model)
+
+
+def default_pivots(length: float, count: int = 200) -> np.ndarray:
+    """``count`` pivots evenly from the nose tip to the tail."""
+    if count < 2:
+        raise ValueError("at least 2 pivots")
+    return np.linspace(0.0, length, count)
+
+
+def alpha_grid(start_deg: float = 0.0, stop_deg: float = 90.0, step_deg: float = 1.0) -> np.ndarray:
+    """An α grid in rad from ``start:stop:step`` in degrees (start must be 0, the released state)."""
+    if start_deg != 0 or step_deg <= 0 or not 0 < stop_deg <= 90:
+        raise ValueError("the α grid is 0:STOP:STEP with 0 < STOP ≤ 90 and STEP > 0")
+    n = int(math.floor(stop_deg / step_deg + 1e-9))
+    deg = np.arange(n + 1) * step_deg
+    if deg[-1] < stop_deg - 1e-9:
+        deg = np.append(deg, stop_deg)
+    return np.radians(deg)
+
+
+# --- equilibria and behaviour ------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class Equilibrium:
+    alpha: float      # rad
+    stable: bool
+
+
+def equilibria(s: Sweep, index: int) -> list[Equilibrium]:
+    """Angles where the moment about pivot ``index`` vanishes, with their stability (α = 0 always first)."""
+    m = s.cm[index, 1:]
+    a = s.alpha[1:]
+    sign = np.sign(m)
+    out = [Equilibrium(0.0, bool(sign[0] > 0))]
+    for j in range(len(m) - 1):
+        if sign[j] != 0 and sign[j + 1] != 0 and sign[j] != sign[j + 1]:
+            t = m[j] / (m[j] - m[j + 1])            # linear interpolation of the zero
+            out.append(Equilibrium(float(a[j] + t * (a[j + 1] - a[j])), bool(sign[j] < 0 < sign[j + 1])))
+        elif sign[j + 1] == 0 and j + 2 < len(m) and sign[j] != 0 and sign[j + 2] != 0 and sign[j] != sign[j + 2]:
+            out.append(Equilibrium(float(a[j + 1]), bool(sign[j] < 0)))
+    return out
+
+
+def pattern(s: Sweep) -> np.ndarray:
+    """Per pivot, the sign sequence of the moment over α > 0 with repeats removed, as a string: '+', '+-', …"""
+    signs = np.sign(s.cm[:, 1:])
+    out = []
+    for row in signs:
+        keep = row[np.concatenate([[True], row[1:] != row[:-1]])]
+        out.append("".join("+" if v > 0 else "-" if v < 0 else "0" for v in keep))
+    return np.array(out)
+
+
+def _span(angles_deg: list[float]) -> str:
+    lo, hi = min(angles_deg), max(angles_deg)
+    return f"{lo:.0f}°" if hi - lo < 0.5 else f"{lo:.0f}°–{hi:.0f}°"
+
+
+def describe(pat: str, alpha_max_deg: float, balances: list[list[float]]) -> str:
+    """A sentence for a sign pattern; ``balances[n]`` are the n-th balance angles (deg) seen in the group."""
+    end = "turns past 90° toward pointing downstream" if alpha_max_deg >= 90 else \
+        f"turns beyond {alpha_max_deg:g}°"
+    if pat == "+":
+        return f"restoring: returns to 0° from any angle up to {alpha_max_deg:g}°"
+    if pat == "-":
+        return f"diverging: turns away from 0° at any angle, past 90°, toward pointing downstream" \
+            if alpha_max_deg >= 90 else f"diverging: turns away from 0° at any angle up to {alpha_max_deg:g}°"
+    if pat == "+-":
+        return f"returns from below an unstable balance at {_span(balances[0])}; displaced beyond it, {end}"
+    if pat == "-+":
+        return f"leaves 0° and trims at {_span(balances[0])} (stable)"
+    if pat == "+-+" and len(balances) == 2:
+        return (f"returns from below {_span(balances[0])}; displaced beyond it, trims at "
+                f"{_span(balances[1])}")
+    return f"moment signs {pat} over α; balances at " + ", ".join(_span(b) for b in balances)
+
+
+@dataclass(frozen=True)
+class PivotRange:
+    start: float          # first pivot of the group, m
+    stop: float           # last pivot of the group, m
+    pattern: str          # signs of the moment over α > 0, repeats removed ('+': restoring throughout)
+    behaviour: str
+    balances: tuple[tuple[float, float], ...]   # (min, max) over the group of each balance angle ≠ 0, rad
+
+
+def ranges(s: Sweep) -> list[PivotRange]:
+    """Contiguous pivots that behave alike, nose to tail."""
+    pats = pattern(s)
+    alpha_max = float(np.degrees(s.alpha[-1]))
+    out = []
+    i = 0
+    while i < len(pats):
+        j = i
+        while j + 1 < len(pats) and pats[j + 1] == pats[i]:
+            j += 1
+        rows = [[e.alpha for e in equilibria(s, k)[1:]] for k in range(i, j + 1)]
+        count = min(len(r) for r in rows)
+        balances = [[r[n] for r in rows] for n in range(count)]
+        out.append(PivotRange(float(s.pivots[i]), float(s.pivots[j]), str(pats[i]),
+                              describe(str(pats[i]), alpha_max, [[math.degrees(a) for a in b] for b in balances]),
+                              tuple((min(b), max(b)) for b in balances)))
+        i = j + 1
+    return out
+
+
+def moment_sign(s: Sweep, displacement: float) -> np.ndarray:
+    """Per pivot at the displacement (rad): +1 restoring, 0 neutral (the zero lies within half a pivot
+    spacing), −1 diverging."""
+    cn, cp = s.model.cn_and_cp(np.array([displacement]))
+    gap = float(cp[0]) - s.pivots
+    sign = np.sign(gap) * (cn[0] > 0)
+    return np.where(np.abs(gap) <= 0.5 * s.spacing, 0, sign).astype(int)
+
+
+# --- the memo's readings -------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class Reading:
+    displacement: float        # rad
+    cp: float                  # the emulated CP: the pivot where the moment at the displacement changes sign
+    returns_limit: float       # the most rearward pivot from which the model returns all the way to 0°
+    model_cp: float            # the model's CP at the displacement (for comparison)
+
+
+def emulate(s: Sweep, displacement: float) -> Reading:
+    """The memo's reading at one displacement, found on the pivot grid (NaN if no sign change on it)."""
+    cn, cp = s.model.cn_and_cp(np.array([displacement]))
+    d = s.reference_diameter
+    m = (s.model.moment(np.array([displacement]))[0] - s.pivots * cn[0]) / d    # cm at the displacement
+    reading = float("nan")
+    idx = np.nonzero((m[:-1] > 0) & (m[1:] <= 0))[0]
+    if len(idx):
+        i = int(idx[-1])
+        t = m[i] / (m[i] - m[i + 1]) if m[i] != m[i + 1] else 0.0
+        reading = float(s.pivots[i] + t * (s.pivots[i + 1] - s.pivots[i]))
+    # Returning all the way needs a restoring moment at every angle up to the displacement.
+    upto = np.concatenate([[0.0], s.alpha[(s.alpha > 0) & (s.alpha < displacement)], [displacement]])
+    limit = float(np.nanmin(s.model.cp(upto)))      # α = 0 stands for its limit, the Barrowman CP
+    return Reading(displacement, reading, limit, float(cp[0]))
+
+
+# --- dynamics ------------------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class Motion:
+    """θ(t) of models on their pivots: theta[k, i] at time t[k] for pivot i (rad; 0 nose upstream)."""
+    t: np.ndarray
+    theta: np.ndarray
+    pivots: np.ndarray
+    outcome: tuple[str, ...]     # per pivot: returns | holds | trims | points downstream
+    final_angle: np.ndarray      # rad, |θ| at the end
+
+
+def pivot_inertia(inertia_cg: float, mass: float, cg: float, pivot: np.ndarray) -> np.ndarray:
+    """Pitch inertia about the pivot: I_cg + m (x_cg − x_p)² (parallel-axis theorem)."""
+    return inertia_cg + mass * (cg - np.asarray(pivot, dtype=float)) ** 2
+
+
+def outcome_of(theta_end: float, theta0: float, tol: float = math.radians(3)) -> str:
+    a = abs(theta_end)
+    if a < tol:
+        return "returns"
+    if abs(a - abs(theta0)) < tol:
+        return "holds"
+    if a > math.pi - tol:
+        return "points downstream"
+    return "trims"
+
+
+TABLE_POINTS = 3601      # the model tabulated every 0.05° over 0–180° for the integrator
+
+
+@dataclass(frozen=True)
+class Dynamics:
+    """I·θ'' = M_aero(θ) − C_damp·θ' − friction for models on several pivots at once.
+
+    The pivot axis is vertical (the model swings in a horizontal plane): gravity exerts no moment.
+    Aerodynamic pitch damping C_damp = ½ρV·A_ref·Σ CNα_i (x_i − x_p)² (Barrowman/Mandell's damping
+    moment coefficient: each component's lift at its local incidence ω(x − x_p)/V). Pivot friction is
+    Coulomb friction of ``friction``·q·A_ref·d: a model whose aerodynamic moment is smaller stays put.
+    """
+    pivots: np.ndarray
+    inertia: np.ndarray       # about each pivot, kg·m²
+    damping: np.ndarray       # N·m·s
+    friction_torque: float    # N·m
+    q: float                  # dynamic pressure, Pa
+    reference_area: float
+    table_alpha: np.ndarray
+    table_cn: np.ndarray
+    table_moment: np.ndarray
+
+    def aero_moment(self, theta: np.ndarray) -> np.ndarray:
+        """Torque on each model (N·m), positive increasing θ; restoring moments push |θ| down."""
+        a = np.abs(theta)
+        cn = np.interp(a, self.table_alpha, self.table_cn)
+        mom = np.interp(a, self.table_alpha, self.table_moment)
+        return -np.sign(theta) * self.q * self.reference_area * (mom - self.pivots * cn)
+
+    def step(self, theta: np.ndarray, omega: np.ndarray, dt: float, n: int) -> tuple[np.ndarray, np.ndarray]:
+        """``n`` semi-implicit Euler steps of ``dt``."""
+        tau_f = self.friction_torque
+        for _ in range(n):
+            m = self.aero_moment(theta) - self.damping * omega
+            resting = omega == 0
+            # Coulomb friction opposes the motion or, at rest, holds the model unless it is overcome.
+            m = np.where(resting, np.where(np.abs(m) <= tau_f, 0.0, m - tau_f * np.sign(m)),
+                         m - tau_f * np.sign(omega))
+            new_omega = omega + dt * m / self.inertia
+            # Friction stops a motion; it never reverses it within a step.
+            omega = np.where(~resting & (np.sign(new_omega) != np.sign(omega)), 0.0, new_omega)
+            theta = theta + dt * omega
+            theta = (theta + math.pi) % (2 * math.pi) - math.pi    # θ in [−π, π): ±π points downstream
+        return theta, omega
+
+
+def dynamics(model: AlphaModel, pivots, speed: float, inertia_cg: float, mass: float, cg: float,
+             friction: float = 2e-3, rho: float = RHO_AIR) -> Dynamics:
+    pivots = np.atleast_1d(np.asarray(pivots, dtype=float))
+    if speed <= 0:
+        raise ValueError("the airspeed must be > 0")
+    q = 0.5 * rho * speed**2
+    inertia = pivot_inertia(inertia_cg, mass, cg, pivots)
+    if np.any(inertia <= 0):
+        raise ValueError("the model has no inertia about the pivot (no mass?)")
+    damp = 0.5 * rho * speed * model.reference_area * sum(
+        max(t.cn_alpha, 0.0) * (t.x0 - pivots) ** 2 for t in model.terms)
+    table = np.linspace(0.0, math.pi, TABLE_POINTS)
+    return Dynamics(pivots, inertia, np.asarray(damp, dtype=float) * np.ones(len(pivots)),
+                    friction * q * model.reference_area * model.reference_diameter, q, model.reference_area,
+                    table, model.cn(table), model.moment(table))
+
+
+def simulate(model: AlphaModel, pivots, theta0: float, speed: float, inertia_cg: float, mass: float,
+             cg: float, duration: float, fps: float = 20.0, substeps: int = 40, friction: float = 2e-3,
+             rho: float = RHO_AIR, settle: float = 120.0) -> Motion:
+    """Release the models at θ0 and record θ at ``fps`` for ``duration`` s (see ``Dynamics``).
+
+    The outcome is where each model comes to rest: the integration goes on (unrecorded) until the motion
+    has died away or ``settle`` s have passed, so a lightly damped swing is not mistaken for a trim.
+    """
+    if duration <= 0 or fps <= 0:
+        raise ValueError("duration and fps must be > 0")
+    dyn = dynamics(model, pivots, speed, inertia_cg, mass, cg, friction, rho)
+    frames = max(int(round(duration * fps)), 1)          # samples at t = 0, 1/fps, … (one per frame)
+    dt = 1.0 / (fps * substeps)
+    theta = np.full(len(dyn.pivots), float(theta0))
+    omega = np.zeros(len(dyn.pivots))
+    out = np.empty((frames, len(dyn.pivots)))
+    out[0] = theta
+    for k in range(1, frames):
+        theta, omega = dyn.step(theta, omega, dt, substeps)
+        out[k] = theta
+    end, w = theta.copy(), omega.copy()
+    elapsed = 0.0
+    while elapsed < settle:
+        previous = end
+        end, w = dyn.step(end, w, dt, substeps * int(fps))       # one more second at a time
+        elapsed += 1.0
+        moved = np.abs(((end - previous) + math.pi) % (2 * math.pi) - math.pi)
+        if np.all(moved < math.radians(0.05)) and np.all(np.abs(w) < math.radians(0.5)):
+            break
+    t = np.arange(frames) / fps
+    return Motion(t, out, dyn.pivots, tuple(outcome_of(th, theta0) for th in end), np.abs(end))
+
+
+# --- the whole experiment, as the CLI, the plots and the report use it -------------------------------
+
+@dataclass(frozen=True)
+class Experiment:
+    """Everything the pivot command shows: the model, the sweep, the readings and the marks to draw."""
+    rocket: object = field(repr=False)
+    model: AlphaModel = field(repr=False)
+    sweep: Sweep = field(repr=False)
+    readings: tuple[Reading, ...]
+    ranges: tuple[PivotRange, ...]
+    barrowman_cp: float
+    lateral_centroid: float
+    lateral_roll: float
+    cg: float                   # launch CG, m
+    mass: float
+    inertia: float              # about the CG, kg·m²
+    outline: object = field(default=None, repr=False, compare=False)   # shapely side outline at lateral_roll
+
+    @property
+    def low_alpha(self) -> Reading:
+        return self.readings[0]
+
+    @property
+    def high_alpha(self) -> Reading:
+        return self.readings[-1]
+
+    def to_dict(self) -> dict:
+        s = self.sweep
+        return {
+            "name": self.rocket.name, "source": self.rocket.source, "length": self.rocket.length,
+            "reference_diameter": s.reference_diameter,
+            "barrowman_cp": self.barrowman_cp, "cn_alpha": self.model.cn_alpha,
+            "lateral_area": {"centroid": self.lateral_centroid, "roll_angle": self.lateral_roll}, "cg": self.cg,
+            "model": {"cdc": self.model.coefficients.cdc, "eta": self.model.eta,
+                      "fin_cn90": self.model.coefficients.fin_cn90, "roll_angle": self.model.roll,
+                      "terms": [{"name": t.name, "kind": t.kind, "term": t.term, "cn_alpha": t.cn_alpha,
+                                 "cn90": t.cn90, "cp0": t.x0, "cp90": t.x90, "source": t.source}
+                                for t in self.model.terms]},
+            "cp_vs_alpha": {"alpha_deg": np.degrees(s.alpha).tolist(), "cn": s.cn.tolist(), "cp": s.cp.tolist()},
+            "pivots": {"count": len(s.pivots), "first": float(s.pivots[0]), "last": float(s.pivots[-1])},
+            "readings": [{"displacement_deg": math.degrees(r.displacement), "cp": r.cp,
+                          "returns_limit": r.returns_limit, "model_cp": r.model_cp} for r in self.readings],
+            "ranges": [{"from": g.start, "to": g.stop, "pattern": g.pattern, "behaviour": g.behaviour,
+                        "balances_deg": [[math.degrees(a), math.degrees(b)] for a, b in g.balances]}
+                       for g in self.ranges],
+        }
+
+
+def run(rocket, alpha=None, pivots: int | np.ndarray = 200, displacements=(15.0, 90.0), mach: float = 0.3,
+        coefficients=None) -> Experiment:
+    """The emulated pivot experiment on ``rocket``: α grid (rad; default 0–90° by 1°), pivots (a count
+    spread nose to tail, or the positions), displacements in degrees (the memo's ~15° and ~90°)."""
+    from . import mass as mass_mod
+    from .aero.alpha import Coefficients, alpha_model
+    from .aero.lateral import lateral_area
+
+    lateral = lateral_area(rocket)
+    model = alpha_model(rocket, mach, coefficients or Coefficients(), lateral=lateral)
+    alpha = alpha_grid() if alpha is None else np.asarray(alpha, dtype=float)
+    grid = default_pivots(rocket.length, pivots) if np.isscalar(pivots) else np.asarray(pivots, dtype=float)
+    s = sweep(model, grid, alpha)
+    if not displacements:
+        raise ValueError("at least one displacement angle")
+    readings = tuple(emulate(s, math.radians(d)) for d in displacements)
+    props = mass_mod.at_time(rocket)
+    outline = lateral.outline if math.isclose(model.roll, lateral.roll_angle) else None
+    return Experiment(rocket, model, s, readings, tuple(ranges(s)), model.cp0, lateral.centroid,
+                      lateral.roll_angle, props.cg, props.mass, props.inertia, outline)
+
+
+def demo_pivots(exp: Experiment, displacement: float) -> tuple[float, float, float]:
+    """The memo's fig. 9-16 as three pivots: ahead of both CPs, at the low-α CP, behind both.
+
+    "Behind both" is behind every CP from 0° to 180°, so the model really ends pointing downstream
+    (in reversed flow the fins' CP moves aft); "ahead" is a caliber ahead of every CP.
+    """
+    model, d, length = exp.model, exp.sweep.reference_diameter, exp.rocket.length
+    full = np.linspace(0.0, math.pi, 721)[1:-1]
+    cps = np.concatenate([[model.cp0], model.cp(full)])
+    ahead = max(float(np.nanmin(cps)) - d, 0.05 * length)
+    at = float(model.cp(np.array([displacement]))[0])
+    behind = min(float(np.nanmax(cps)) + 0.5 * d, length)
+    return ahead, at, behind
