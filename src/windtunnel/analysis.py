@@ -73,11 +73,12 @@ def _motor_dict(r: Rocket) -> dict | None:
 
 
 def analyze(rocket: Rocket, mach: float = 0.3, cg: float | None = None,
-            thresholds: stability.Thresholds = stability.Thresholds()) -> Analysis:
+            thresholds: stability.Thresholds = stability.Thresholds(), alpha: float | None = None) -> Analysis:
     """CG, Barrowman CP, centre of lateral area, margins at launch and burnout, and the verdict.
 
     ``cg`` (m from the nose tip) replaces the computed launch CG with a measured balance point; the
-    burnout CG then moves by the computed shift.
+    burnout CG then moves by the computed shift. ``alpha`` (degrees) adds the CP and CN there to the
+    extras (``cp_at_alpha``); the CP at 90° (``cp_high_alpha``) is always added. ``cp`` stays Barrowman's.
     """
     warnings = list(rocket.warnings)
     if not 0 <= mach < 1:
@@ -117,4 +118,20 @@ def analyze(rocket: Rocket, mach: float = 0.3, cg: float | None = None,
     return Analysis(rocket=rocket, mach=mach, aero=aero, lateral=lateral, launch=launch, burnout=burnout,
                     parts=tuple(parts), launch_margin=launch_margin, burnout_margin=burnout_margin,
                     memo_rule_ok=memo_ok, verdict=word, reason=reason, thresholds=thresholds,
-                    warnings=tuple(warnings))
+                    warnings=tuple(warnings), extras=_alpha_extras(rocket, mach, aero, lateral, alpha))
+
+
+def _alpha_extras(rocket: Rocket, mach: float, aero: Barrowman, lateral: LateralArea, alpha: float | None) -> dict:
+    """The high-α CP (at 90°, m from the tip) and, when asked, CP and CN at ``alpha`` degrees (aero/alpha.py)."""
+    import numpy as np
+
+    from .aero.alpha import alpha_model
+
+    if alpha is not None and not 0 <= alpha <= 90:
+        raise ValueError(f"angle of attack {alpha}° is outside 0–90°")
+    model = alpha_model(rocket, mach, aero=aero, lateral=lateral)
+    out = {"cp_high_alpha": float(model.cp(np.array([math.pi / 2]))[0])}
+    if alpha is not None:
+        cn, cp = model.cn_and_cp(np.array([math.radians(alpha)]))
+        out["cp_at_alpha"] = {"alpha": float(alpha), "cp": float(cp[0]), "cn": float(cn[0])}
+    return out

@@ -42,7 +42,8 @@ def render(a: Analysis) -> str:
             lines.append(f"  {label:<24}{_fmt(a.extras[key], lu, digits=ld):>12}")
     if "cp_at_alpha" in a.extras:
         e = a.extras["cp_at_alpha"]
-        lines.append(f"  CP at {e['alpha']:g}°{'':<16}{_fmt(e['cp'], lu, digits=ld):>12}   CN {e['cn']:.3f}")
+        label = f"CP at {e['alpha']:g}°"
+        lines.append(f"  {label:<24}{_fmt(e['cp'], lu, digits=ld):>12}   CN {e['cn']:.3f}")
     lines += ["",
               f"  {'':<10}{'mass':>10}{'CG':>12}{'margin':>14}{'% length':>10}"]
     for label, props, m in (("launch", a.launch, a.launch_margin), ("burnout", a.burnout, a.burnout_margin)):
