@@ -27,6 +27,7 @@ VERDICT_COLORS = {"stable": "#2e7d32", "marginal": "#f9a825", "unstable": "#c628
 VERDICT_TEXT = {"stable": "white", "marginal": "#212121", "unstable": "white", "overstable": "white"}
 INK, GREY, RULE, SHADE = "#212121", "#616161", "#b0bec5", "#f1f4f7"
 MONO = "DejaVu Sans Mono"
+MAX_BARS = 14       # the mass breakdown's bars; lighter parts are summed into one
 CHAR_EM = 0.54      # DejaVu Sans: average advance of running text, in ems (for wrapping)
 
 
@@ -512,17 +513,18 @@ def components_page(pages: Pages, a: Analysis) -> None:
                "(masses, lugs, cylinders at small α) carry no normal force in Barrowman's method.", size=7,
                color=GREY, after=2.0)
 
-    parts = sorted((p for p in a.parts if p.mass > 0), key=lambda p: p.mass, reverse=True)
+    parts = breakdown(a.parts)
     if parts:
         pages.heading("Mass breakdown at launch")
-        _mass_bars(pages.axes(8.0 + 5.2 * len(parts), left=pages.left + 42, width=pages.text_width - 62), parts,
+        _mass_bars(pages.axes(8.0 + 5.2 * len(parts), left=pages.left + 48, width=pages.text_width - 68), parts,
                    total, mu)
         pages.y += 4.0
-    pages.heading("Through the burn")
     if r.motor is None:
+        pages.heading("Through the burn")
         pages.text("No motor in the design: the mass and the CG do not change in flight.", size=8.5)
         return
-    pages.ensure(3 * 33.0 + 12.0)
+    pages.ensure(3 * 32.5 + 30.0)                       # the heading, the three panels and their note together
+    pages.heading("Through the burn")
     axes = []
     for _ in range(3):
         pages.y += 5.5                                  # room for each panel's title
@@ -592,13 +594,26 @@ def burn_plot(axes, a: Analysis) -> None:
         ax.tick_params(labelbottom=False)
 
 
+def breakdown(parts, largest: int = MAX_BARS):
+    """The heaviest parts, heaviest first; beyond ``largest`` the rest summed into one "other parts" bar."""
+    from ..mass import Part
+    parts = sorted((p for p in parts if p.mass > 0), key=lambda p: p.mass, reverse=True)
+    if len(parts) <= largest:
+        return parts
+    rest = parts[largest - 1:]
+    other = Part(f"{len(rest)} other parts", "other", sum(p.mass for p in rest), 0.0, 0.0)
+    return parts[:largest - 1] + [other]
+
+
+
 def _mass_bars(ax, parts, total: float, mu: str) -> None:
     colors = {"nose": "#90a4ae", "body": "#b0bec5", "transition": "#90a4ae", "fins": "#81c784",
-              "mass": "#ffb74d", "motor": "#e57373", "lug": "#ce93d8"}
+              "mass": "#ffb74d", "motor": "#e57373", "lug": "#ce93d8", "other": "#e0e0e0"}
     y = np.arange(len(parts))
     values = [units.to(p.mass, mu, "mass") for p in parts]
     ax.barh(y, values, color=[colors.get(p.kind, "#b0bec5") for p in parts], height=0.7)
-    ax.set_yticks(y, [p.name for p in parts], fontsize=7)
+    # Tick labels shortened to fit the margin; the table above gives every name in full.
+    ax.set_yticks(y, [p.name if len(p.name) <= 30 else p.name[:29] + "…" for p in parts], fontsize=7)
     ax.invert_yaxis()
     top = max(values)
     for yi, v, p in zip(y, values, parts):
