@@ -22,7 +22,7 @@ COMPONENT_KEYS = {"kind", "name", "shape", "length", "diameter", "fore_diameter"
                   "thickness", "material", "density", "mass", "cg"}
 FIN_KEYS = {"kind", "name", "count", "root_chord", "tip_chord", "span", "sweep", "thickness", "material",
             "density", "position", "points", "mass", "cg", "roll", "cant"}
-MASS_KEYS = {"name", "mass", "position"}
+MASS_KEYS = {"name", "mass", "position", "inertia"}
 MOTOR_KEYS = {"file", "designation", "manufacturer", "position", "delay"}
 RECOVERY_KEYS = {"kind", "diameter", "cd", "length", "width"}
 LUG_KEYS = {"name", "length", "diameter", "inner_diameter", "position", "material", "density", "mass", "cg"}
@@ -253,11 +253,14 @@ def _fins(t: _Table, rocket: Rocket) -> FinSet:
     root_te = points[np.isclose(points[:, 1], 0.0)][:, 0].max()
     length = rocket.length
     x_le = t.length("position", default=length - root_te, nonnegative=True)
-    overhang = x_le + points[:, 0].max() - length
+    # The root must lie on the body. A swept tip may reach behind the tail (common in OpenRocket designs),
+    # but only with an explicit position: with the default (root flush with the aft end) it is likely a slip.
+    overhang = x_le + (root_te if t.has("position") else points[:, 0].max()) - length
     if overhang > 1e-9:
         raise t.error("position" if t.has("position") else "sweep",
-                      f"the fin reaches {units.to(overhang, t.length_unit):.4g} {t.length_unit} "
-                      f"behind the rocket's aft end")
+                      f"the fin {'root ' if t.has('position') else ''}reaches "
+                      f"{units.to(overhang, t.length_unit):.4g} {t.length_unit} behind the rocket's aft end"
+                      + ("" if t.has("position") else " (give position to place a swept tip there deliberately)"))
     root_mid = x_le + 0.5 * root_te
     body_radius = float(rocket.radius(np.array([root_mid]))[0])
     if body_radius <= 0:
@@ -299,7 +302,9 @@ def _mass_item(t: _Table, rocket_length: float) -> MassItem:
     position = t.length("position", required=True, nonnegative=True)
     if position > rocket_length:
         raise t.error("position", "is behind the rocket's aft end")
-    return MassItem(name=t.text("name", "mass"), mass=t.mass("mass", required=True), x=position)
+    # inertia: pitch moment of inertia about the item's own CG, in (mass unit)·(length unit)²
+    inertia = t.number("inertia", 0.0, nonnegative=True) * units.MASS[t.mass_unit] * units.LENGTH[t.length_unit] ** 2
+    return MassItem(name=t.text("name", "mass"), mass=t.mass("mass", required=True), x=position, inertia=inertia)
 
 
 def _motor(t: _Table, base: Path, rocket_length: float) -> MotorMount:
