@@ -1,0 +1,134 @@
+"""US Standard Atmosphere 1976 (NOAA/NASA/USAF, NASA-TM-X-74335) from sea level to 86 km.
+
+Closed-form layers in geopotential altitude H = r0·z/(r0 + z): linear temperature T = Tb + L(H − Hb) with
+hydrostatic pressure P = Pb (Tb/T)^(g0 M0/(R* L)) (L ≠ 0) or P = Pb exp(−g0 M0 (H − Hb)/(R* Tb)) (L = 0);
+ρ = P/(R T), a = sqrt(γ R T), Sutherland viscosity μ = β T^1.5/(T + S).
+
+The ``ambiance`` package (ICAO 1993, identical to USSA76 below 32 km) was weighed and not used: it costs about
+0.3 ms a call, and a flight asks the atmosphere a few thousand times. The tests compare these values with
+the published USSA76 table instead.
+
+A launch site is an altitude above sea level and a temperature offset from the standard day (the
+"ISA + ΔT" convention: the pressure at a given altitude is the standard one, the temperature shifted).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+G0 = 9.80665            # m/s², standard gravity (USSA76)
+R_STAR = 8314.32        # J/(kmol·K), USSA76 gas constant
+M0 = 28.9644            # kg/kmol, sea-level mean molar mass
+R_AIR = R_STAR / M0     # 287.053 J/(kg·K)
+GAMMA = 1.4
+R0 = 6356766.0          # m, the effective Earth radius USSA76 uses for geopotential altitude
+SUTHERLAND_BETA = 1.458e-6   # kg/(m·s·K^0.5)
+SUTHERLAND_S = 110.4         # K
+TOP = 86000.0           # m geometric: where USSA76's first part (uniformly mixed air) ends
+
+# (base geopotential altitude m, base temperature K, lapse rate K/m) — USSA76 Table 4
+_LAYERS = ((0.0, 288.15, -0.0065), (11000.0, 216.65, 0.0), (20000.0, 216.65, 0.001),
+           (32000.0, 228.65, 0.0028), (47000.0, 270.65, 0.0), (51000.0, 270.65, -0.0028),
+           (71000.0, 214.65, -0.002), (84852.0, 186.946, 0.0))
+_GMR = G0 / R_AIR
+
+
+def _base_pressures() -> tuple[float, ...]:
+    pressures = [101325.0]
+    for (hb, tb, lapse), (h_next, _, _) in zip(_LAYERS, _LAYERS[1:]):
+        pressures.append(_layer_pressure(pressures[-1], tb, lapse, h_next - hb))
+    return tuple(pressures)
+
+
+def _layer_pressure(pb: float, tb: float, lapse: float, dh: float) -> float:
+    if lapse == 0.0:
+        return pb * math.exp(-_GMR * dh / tb)
+    return pb * (tb / (tb + lapse * dh)) ** (_GMR / lapse)
+
+
+_PRESSURES = _base_pressures()
+
+
+def standard(z: float) -> tuple[float, float]:
+    """(temperature K, pressure Pa) of the standard day at geometric altitude ``z`` m above sea level.
+
+    Above 86 km the last layer is continued isothermally (no model rocket gets there; it stays finite).
+    """
+    h = R0 * z / (R0 + z)    # geopotential altitude (USSA76 eq. 18)
+    i = len(_LAYERS) - 1
+    while i > 0 and h < _LAYERS[i][0]:
+        i -= 1
+    hb, tb, lapse = _LAYERS[i]
+    return tb + lapse * (h - hb), _layer_pressure(_PRESSURES[i], tb, lapse, h - hb)
+
+
+def standard_array(z) -> tuple:
+    """``standard`` for an array of altitudes (post-processing a flight's samples)."""
+    import numpy as np
+    z = np.asarray(z, dtype=float)
+    h = R0 * z / (R0 + z)
+    bases = np.array([layer[0] for layer in _LAYERS])
+    i = np.clip(np.searchsorted(bases, h, side="right") - 1, 0, len(_LAYERS) - 1)
+    hb, tb = bases[i], np.array([layer[1] for layer in _LAYERS])[i]
+    lapse, pb = np.array([layer[2] for layer in _LAYERS])[i], np.array(_PRESSURES)[i]
+    t = tb + lapse * (h - hb)
+    flat = lapse == 0.0
+    safe = np.where(flat, 1.0, lapse)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        p = np.where(flat, pb * np.exp(-_GMR * (h - hb) / tb), pb * (tb / t) ** (_GMR / safe))
+    return t, p
+
+
+def viscosity(temperature: float) -> float:
+    """Dynamic viscosity, Pa·s (Sutherland's law, USSA76 eq. 51)."""
+    return SUTHERLAND_BETA * temperature**1.5 / (temperature + SUTHERLAND_S)
+
+
+@dataclass(frozen=True)
+class State:
+    altitude: float          # m above sea level
+    temperature: float       # K
+    pressure: float          # Pa
+    density: float           # kg/m³
+    speed_of_sound: float    # m/s
+    viscosity: float         # Pa·s
+
+    @property
+    def kinematic_viscosity(self) -> float:
+        return self.viscosity / self.density
+
+
+@dataclass(frozen=True)
+class Atmosphere:
+    """The air at a launch site: heights passed to its methods are above the site (launch-pad level)."""
+    site_altitude: float = 0.0       # m above sea level
+    temperature_offset: float = 0.0  # K added to the standard temperature at every height
+
+    @classmethod
+    def at_site(cls, altitude: float = 0.0, temperature: float | None = None) -> "Atmosphere":
+        """A site at ``altitude`` m with a measured ground ``temperature`` (K; None: the standard day)."""
+        if temperature is None:
+            return cls(altitude, 0.0)
+        return cls(altitude, temperature - standard(altitude)[0])
+
+    def state(self, height: float) -> State:
+        z = self.site_altitude + height
+        t_std, pressure = standard(z)
+        t = t_std + self.temperature_offset
+        rho = pressure / (R_AIR * t)
+        return State(z, t, pressure, rho, math.sqrt(GAMMA * R_AIR * t), viscosity(t))
+
+    def fast(self, height: float) -> tuple[float, float, float]:
+        """(density, speed of sound, kinematic viscosity) at ``height`` above the site: the flight's inner loop."""
+        t_std, pressure = standard(self.site_altitude + height)
+        t = t_std + self.temperature_offset
+        rho = pressure / (R_AIR * t)
+        return rho, math.sqrt(GAMMA * R_AIR * t), SUTHERLAND_BETA * t**1.5 / (t + SUTHERLAND_S) / rho
+
+    def fast_array(self, height):
+        """``fast`` for an array of heights above the site."""
+        import numpy as np
+        t_std, pressure = standard_array(self.site_altitude + np.asarray(height, dtype=float))
+        t = t_std + self.temperature_offset
+        rho = pressure / (R_AIR * t)
+        return rho, np.sqrt(GAMMA * R_AIR * t), SUTHERLAND_BETA * t**1.5 / (t + SUTHERLAND_S) / rho
