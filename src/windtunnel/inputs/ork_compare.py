@@ -1,2 +1,150 @@
-def compare_with_openrocket(result):
-    return result
+"""Our CG, CP and margin next to the values OpenRocket stored in the .ork file's simulation data.
+
+OpenRocket saves every simulation's flight data, including the columns "CG location", "CP location" and
+"Stability margin calibers". The comparable point is the first one after lift-off where OpenRocket gives
+a CP (it gives none while the rocket is on the launch rod): there the motor has burned only briefly, the
+Mach number is low, but the angle of attack is not zero (the rocket meets the wind on leaving the rod).
+So our CG is taken at the same time after ignition, our Barrowman CP at the same Mach number, and a third
+figure adds OpenRocket's body-lift term at the stored angle of attack to our own geometry, which shows
+how much of a CP difference is that term rather than a difference in the methods at α = 0.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+
+import numpy as np
+
+from .. import mass as mass_mod
+from ..aero.barrowman import barrowman
+from ..analysis import Analysis
+from ..model import Rocket
+
+BODY_LIFT_K = 1.1   # OpenRocket's body-lift constant (Galejs; OpenRocket tech. doc. §3.2.1: CN = K·A_plan/A_ref·sin²α)
+COLUMNS = {"time": "Time", "cp": "CP location", "cg": "CG location", "margin": "Stability margin calibers",
+           "mach": "Mach number", "alpha": "Angle of attack", "mass": "Mass"}
+
+
+def stored_point(root, config_id: str | None, stages_total: int, stage: int | None) -> dict | None:
+    """The first stored data point after lift-off (or after the separation that leaves ``stage`` stages)
+    with a CP, from the simulation of the motor configuration analysed; None when the file has none."""
+    sims = root.find("simulations")
+    if sims is None:
+        return None
+    chosen = [s for s in sims if (s.findtext("conditions/configid") or "") == (config_id or "")] if config_id \
+        else list(sims)
+    for sim in chosen:
+        branch = sim.find("flightdata/databranch")
+        if branch is None:
+            continue
+        types = (branch.get("types") or "").split(",")
+        if not all(c in types for c in ("Time", "CP location", "CG location")):
+            continue
+        index = {k: types.index(v) for k, v in COLUMNS.items() if v in types}
+        events = [(float(e.get("time", "nan")), e.get("type", "")) for e in branch.findall("event")]
+        liftoff = min((t for t, kind in events if kind == "liftoff"), default=0.0)
+        separations = sorted(t for t, kind in events if kind == "stageseparation")
+        dropped = stages_total - (stage or stages_total)
+        if dropped == 0:
+            start, ignition = liftoff, 0.0
+        elif dropped <= len(separations):
+            start = separations[dropped - 1]
+            ignition = min((t for t, kind in events if kind == "ignition" and t >= start - 1e-9), default=start)
+        else:
+            continue
+        for dp in branch.findall("datapoint"):
+            values = (dp.text or "").split(",")
+            try:
+                row = {k: float(values[i]) for k, i in index.items()}
+            except (ValueError, IndexError):
+                continue
+            if row["time"] < start or not (math.isfinite(row["cp"]) and math.isfinite(row["cg"])):
+                continue
+            if row["time"] == start and dropped > 0:
+                continue   # the separation instant belongs to the stack before it
+            row.update(simulation=(sim.findtext("name") or "").strip(), status=sim.get("status", ""),
+                       since_ignition=row["time"] - ignition)
+            return row
+    return None
+
+
+def cp_with_body_lift(rocket: Rocket, mach: float, alpha: float) -> float:
+    """Our Barrowman terms at α plus OpenRocket's body lift K·(A_plan/A_ref)·sin²α at the planform centroid."""
+    aero = barrowman(rocket, mach)
+    x, r = rocket.profile()
+    order = np.argsort(x, kind="stable")
+    x, r = x[order], r[order]
+    plan = float(np.trapezoid(2 * r, x)) if hasattr(np, "trapezoid") else float(np.trapz(2 * r, x))
+    moment = float(np.trapezoid(2 * r * x, x)) if hasattr(np, "trapezoid") else float(np.trapz(2 * r * x, x))
+    cn_lift = BODY_LIFT_K * plan / rocket.reference_area * math.sin(alpha) ** 2
+    cn_pot = aero.cn_alpha * alpha
+    if cn_pot + cn_lift <= 0:
+        return float("nan")
+    return (cn_pot * aero.cp + cn_lift * moment / plan) / (cn_pot + cn_lift)
+
+
+def _configuration(rocket: Rocket):
+    """Re-read the .ork: its root, the motor configuration, the stage count and which stage was analysed."""
+    from . import ork_container
+    from .ork_map import Mapper
+    root = ork_container.parse(rocket.source)
+    subs = root.find("rocket/subcomponents")
+    total = len([s for s in subs if s.tag == "stage"]) if subs is not None else 1
+    stage = None
+    if total > 1:
+        for n in range(1, total + 1):
+            candidate = Mapper(rocket.source, root).build(n)
+            if candidate.body == rocket.body and candidate.masses == rocket.masses:
+                stage = None if n == total else n
+                break
+    mapper = Mapper(rocket.source, root)
+    return root, mapper._motor_configuration(root.find("rocket")), total, stage
+
+
+def compare_with_openrocket(result: Analysis) -> Analysis:
+    """The analysis with an ``openrocket`` comparison attached (to_dict) and its lines in the summary."""
+    rocket = result.rocket
+    if not rocket.source.lower().endswith(".ork"):
+        line = "OpenRocket comparison: only for .ork input"
+        return replace(result, extras={**result.extras, "openrocket": None,
+                                       "summary_lines": list(result.extras.get("summary_lines", [])) + ["", line]})
+    root, config, total, stage = _configuration(rocket)
+    point = stored_point(root, config, total, stage)
+    lines = list(result.extras.get("summary_lines", [])) + [""]
+    if point is None:
+        lines.append("OpenRocket comparison: the file stores no simulation data for this motor configuration "
+                     "(run and save a simulation in OpenRocket)")
+        return replace(result, extras={**result.extras, "openrocket": None, "summary_lines": lines})
+    d, length = rocket.reference_diameter, rocket.length
+    props = mass_mod.at_time(rocket, point["since_ignition"])
+    mach = point.get("mach", result.mach)
+    alpha = point.get("alpha", 0.0)
+    cp0 = barrowman(rocket, mach).cp
+    cp_alpha = cp_with_body_lift(rocket, mach, alpha)
+    ours = {"cg": props.cg, "cp": cp0, "margin": (cp0 - props.cg) / d, "mass": props.mass,
+            "cp_with_body_lift": cp_alpha, "margin_with_body_lift": (cp_alpha - props.cg) / d}
+    theirs = {k: point[k] for k in ("cg", "cp", "margin", "mass") if k in point}
+    diff = {k: ours[k] - theirs[k] for k in theirs}
+    data = {"simulation": point["simulation"], "status": point["status"], "time": point["time"],
+            "time_since_ignition": point["since_ignition"], "mach": mach, "alpha": alpha,
+            "openrocket": theirs, "ours": ours, "difference": diff,
+            "difference_percent_of_length": {k: 100 * diff[k] / length for k in ("cg", "cp") if k in diff},
+            "cp_with_body_lift_difference": cp_alpha - theirs["cp"]}
+    mm = 1000.0
+    lines += [f"OpenRocket comparison: '{point['simulation']}' ({point['status']}) at t = {point['time']:.3f} s "
+              f"(first point after lift-off with a CP), Mach {mach:.3f}, α {math.degrees(alpha):.1f}°",
+              f"  {'':<26}{'ours':>10}{'OpenRocket':>12}{'difference':>12}{'% length':>10}"]
+    for key, label in (("cg", "CG (same time)"), ("cp", "CP (Barrowman, α 0)")):
+        lines.append(f"  {label:<26}{ours[key] * mm:>7.1f} mm{theirs[key] * mm:>9.1f} mm{diff[key] * mm:>+9.1f} mm"
+                     f"{100 * diff[key] / length:>+9.1f}%")
+    lines.append(f"  {'CP with body lift at α':<26}{cp_alpha * mm:>7.1f} mm{theirs['cp'] * mm:>9.1f} mm"
+                 f"{(cp_alpha - theirs['cp']) * mm:>+9.1f} mm{100 * (cp_alpha - theirs['cp']) / length:>+9.1f}%")
+    if "margin" in theirs:
+        lines.append(f"  {'margin (α 0)':<26}{ours['margin']:>7.2f} cal{theirs['margin']:>8.2f} cal"
+                     f"{diff['margin']:>+8.2f} cal")
+    if "mass" in theirs:
+        lines.append(f"  {'mass (same time)':<26}{ours['mass'] * mm:>8.1f} g{theirs['mass'] * mm:>10.1f} g"
+                     f"{diff['mass'] * mm:>+10.1f} g")
+    lines.append("  OpenRocket's stored CP is at the flight's angle of attack and includes its body-lift term; "
+                 "ours is the α = 0 Barrowman CP")
+    return replace(result, extras={**result.extras, "openrocket": data, "summary_lines": lines})

@@ -402,7 +402,9 @@ class Mapper:
         root = float(points[np.isclose(points[:, 1], 0.0)][:, 0].max())
         x_le = self.place(el, frame, root)
         if frame.outer is not None:
-            points = self._onto_surface(points, x_le, frame, name)
+            projected = self._onto_surface(points, x_le, frame, name)
+            if projected is not points:
+                kind, points = "freeform", projected
         density, material = self.material(el)
         cross = (el.findtext("crosssection") or "square").strip().lower()
         density *= CROSS_SECTION.get(cross, 1.0)

@@ -1,0 +1,164 @@
+"""``Rocket`` → an equivalent windtunnel design file (TOML) that ``inputs/design.py`` reads back.
+
+Written in millimetres and grams. Parts the design format has no table for (inner tubes, centering rings,
+bulkheads, shoulders, …) are already ``MassItem``s in the model and become ``[[mass]]`` items with their
+mass, CG and pitch inertia, so analysing the written file gives the same results as the rocket itself.
+"""
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+
+from .errors import InputError
+from .model import FinSet, MotorMount, Rocket, Structure
+from .outputs import atomic_path
+
+MM, G = 1000.0, 1000.0
+
+
+def _num(value: float) -> str:
+    """A TOML number with full precision (15 significant digits survive the mm → m conversion)."""
+    text = f"{float(value):.15g}"
+    return text if any(c in text for c in ".en") else text + ".0"
+
+
+def _str(value: str) -> str:
+    return json.dumps(value, ensure_ascii=False)   # a JSON string is a valid TOML basic string
+
+
+def _structure(st: Structure, where: str, file: str) -> list[str]:
+    lines = []
+    if st.density > 0:
+        lines.append(f"density = {_num(st.density)}" + (f"   # {st.material}" if st.material else ""))
+    elif st.mass is None:
+        raise InputError(file, where, "has neither a density nor a mass: the design format cannot express it")
+    if st.mass is not None:
+        if st.mass <= 0:
+            raise InputError(file, where, "has a zero mass override: the design format needs a positive mass")
+        lines.append(f"mass = {_num(st.mass * G)}")
+    if st.cg is not None:
+        lines.append(f"cg = {_num(st.cg * MM)}")
+    return lines
+
+
+def to_toml(rocket: Rocket, file: str = "<design>") -> str:
+    """The design file text for ``rocket``; InputError for what the format cannot express."""
+    out = [f"# windtunnel design written from {rocket.source or 'a Rocket'}", ""]
+    if rocket.warnings:
+        out += ["# Notes from reading the original:"] + [f"#   {w}" for w in rocket.warnings] + [""]
+    out += [f"name = {_str(rocket.name)}", "", "[units]", 'length = "mm"', 'mass = "g"', ""]
+    x = 0.0
+    for i, seg in enumerate(rocket.body):
+        where = f"component[{i}] '{seg.name}'"
+        if abs(seg.x0 - x) > 1e-9:
+            raise InputError(file, where, f"starts at {seg.x0 * MM:.3f} mm, not where the previous component ends "
+                                          f"({x * MM:.3f} mm): design files stack components without gaps")
+        if (i == 0) != (seg.kind == "nose"):
+            raise InputError(file, where, "a design file needs exactly one nose cone, first")
+        x = seg.x1
+        out += ["[[component]]", f'kind = "{seg.kind}"', f"name = {_str(seg.name)}"]
+        if seg.kind != "body":
+            out.append(f'shape = "{seg.shape}"')
+            if seg.parameter is not None:
+                out.append(f"parameter = {_num(seg.parameter)}")
+        out.append(f"length = {_num(seg.length * MM)}")
+        if seg.kind == "transition":
+            out += [f"fore_diameter = {_num(2 * seg.r_fore * MM)}", f"aft_diameter = {_num(2 * seg.r_aft * MM)}"]
+        else:
+            out.append(f"diameter = {_num(2 * seg.r_aft * MM)}")
+        if seg.structure.thickness is not None:
+            out.append(f"thickness = {_num(seg.structure.thickness * MM)}")
+        elif seg.kind == "body" and seg.structure.mass is None:
+            raise InputError(file, where, "is a filled body tube: the design format needs a wall thickness or a mass")
+        out += _structure(seg.structure, where, file) + [""]
+    for i, fins in enumerate(rocket.fins):
+        out += _fins(fins, f"fins[{i}] '{fins.name}'", file) + [""]
+    for m in rocket.masses:
+        if m.mass <= 0:
+            continue
+        out += ["[[mass]]", f"name = {_str(m.name)}", f"mass = {_num(m.mass * G)}", f"position = {_num(m.x * MM)}"]
+        if m.inertia > 0:
+            out.append(f"inertia = {_num(m.inertia * G * MM * MM)}   # g·mm², about its own CG")
+        out.append("")
+    if rocket.motor is not None:
+        out += _motor(rocket.motor, file) + [""]
+    if rocket.recovery is not None:
+        r = rocket.recovery
+        out += ["[recovery]", f'kind = "{r.kind}"']
+        out += [f"diameter = {_num(r.diameter * MM)}"] if r.kind == "parachute" else \
+            [f"length = {_num(r.length * MM)}", f"width = {_num(r.width * MM)}"]
+        out += [f"cd = {_num(r.cd)}", ""]
+    for i, lug in enumerate(rocket.lugs):
+        out += ["[[lug]]", f"name = {_str(lug.name)}", f"length = {_num(lug.length * MM)}",
+                f"diameter = {_num(lug.outer_diameter * MM)}"]
+        if lug.inner_diameter > 0:
+            out.append(f"inner_diameter = {_num(lug.inner_diameter * MM)}")
+        out.append(f"position = {_num(lug.x * MM)}")
+        out += _structure(lug.structure, f"lug[{i}] '{lug.name}'", file) + [""]
+    return "\n".join(out).rstrip() + "\n"
+
+
+def _fins(fins: FinSet, where: str, file: str) -> list[str]:
+    p = fins.points
+    lines = ["[[fins]]", f'kind = "{fins.kind}"', f"name = {_str(fins.name)}", f"count = {fins.count}"]
+    trapezoid = fins.kind == "trapezoidal" and len(p) in (3, 4) and np.allclose(p[0], 0) and np.isclose(p[-1, 1], 0)
+    if trapezoid:
+        root, span, sweep = p[-1, 0], p[1, 1], p[1, 0]
+        tip = p[2, 0] - p[1, 0] if len(p) == 4 else 0.0
+        lines += [f"root_chord = {_num(root * MM)}", f"tip_chord = {_num(tip * MM)}", f"span = {_num(span * MM)}",
+                  f"sweep = {_num(sweep * MM)}"]
+    elif fins.kind == "elliptical":
+        lines += [f"root_chord = {_num(p[-1, 0] * MM)}", f"span = {_num(p[:, 1].max() * MM)}"]
+    else:
+        lines[1] = 'kind = "freeform"'
+        lines.append("points = [" + ", ".join(f"[{_num(x * MM)}, {_num(y * MM)}]" for x, y in p) + "]")
+    lines += [f"thickness = {_num(fins.thickness * MM)}", f"position = {_num(fins.x_root_le * MM)}"]
+    if fins.roll:
+        lines.append(f"roll = {_num(math.degrees(fins.roll))}")
+    if fins.cant:
+        lines.append(f"cant = {_num(math.degrees(fins.cant))}")
+    return lines + _structure(fins.structure, where, file)
+
+
+def _motor(mount: MotorMount, file: str) -> list[str]:
+    """Name the motor so ``motors.find`` gives back this very motor (checked), else point at its file."""
+    from .inputs import motors
+    m = mount.motor
+    base, _ = motors.split_designation(m.designation)
+    lines = ["[motor]"]
+    attempts = []
+    if mount.delay is not None:
+        attempts.append((f"{base}-{mount.delay:g}", False))
+    attempts.append((base, mount.delay is not None))
+    for designation, with_delay in attempts:
+        try:
+            found, _ = motors.find(designation, m.manufacturer)
+        except KeyError:
+            continue
+        if found == m:
+            lines += [f"designation = {_str(designation)}", f"manufacturer = {_str(m.manufacturer)}"]
+            if with_delay:
+                lines.append(f"delay = {_num(mount.delay)}")
+            break
+    else:
+        source = m.source.removeprefix("bundled:")
+        bundled = motors.bundled_file(source) if m.source.startswith("bundled:") else None
+        path = bundled or (Path(m.source) if m.source and Path(m.source).is_file() else None)
+        if path is None or motors.load_eng(path) != m:
+            raise InputError(file, "motor", f"{m.designation} cannot be named in a design file (not a bundled "
+                                            "motor nor the first motor of its .eng file)")
+        lines.append(f"file = {_str(str(path) if bundled is None else path.name)}")
+        if mount.delay is not None:
+            lines.append(f"delay = {_num(mount.delay)}")
+    lines.append(f"position = {_num(mount.x_aft * MM)}   # aft end of the motor from the nose tip")
+    return lines
+
+
+def write(rocket: Rocket, path: str | Path) -> None:
+    """Write ``rocket`` as a windtunnel design file at ``path`` (atomically: never a half-written file)."""
+    text = to_toml(rocket, str(path))
+    with atomic_path(path) as tmp:
+        Path(tmp).write_text(text, encoding="utf-8")
