@@ -173,6 +173,35 @@ def from_dict(data: dict, file: str = "<design>", base: Path = Path(".")) -> Roc
                   recovery=recovery, lugs=lugs, source=file, length_unit=length_unit, mass_unit=mass_unit)
 
 
+EXTRAS_KEYS = {"units", "mass", "motor", "recovery"}
+
+
+def load_extras(path: str | Path, rocket_length: float):
+    """The ``[[mass]]``, ``[motor]`` and ``[recovery]`` tables of a design-format file, for the parts a mesh
+    lacks (``analyze rocket.stl --with extras.toml``): (masses, motor mount or None, recovery or None)."""
+    path = Path(path)
+    file = str(path)
+    try:
+        data = tomllib.loads(path.read_text(encoding="utf-8"))
+    except OSError as exc:
+        raise InputError(file, "", f"cannot read extras file ({exc.strerror})") from None
+    except tomllib.TOMLDecodeError as exc:
+        raise InputError(file, "", f"TOML syntax error: {exc}") from None
+    _Table(data, "", file, EXTRAS_KEYS, "m", "kg")
+    unit_table = _Table(data.get("units", {}), "units", file, {"length", "mass"}, "m", "kg")
+    length_unit = unit_table.text("length", "m", choices=list(units.LENGTH))
+    mass_unit = unit_table.text("mass", "kg", choices=list(units.MASS))
+
+    def table(raw, where, allowed):
+        return _Table(raw, where, file, allowed, length_unit, mass_unit)
+    masses = tuple(_mass_item(table(m, f"mass[{i}]", MASS_KEYS), rocket_length)
+                   for i, m in enumerate(data.get("mass", [])))
+    motor = (_motor(table(data["motor"], "motor", MOTOR_KEYS), path.parent, rocket_length)
+             if "motor" in data else None)
+    recovery = _recovery(table(data["recovery"], "recovery", RECOVERY_KEYS)) if "recovery" in data else None
+    return masses, motor, recovery
+
+
 def _body(tables: list[_Table]) -> list[BodySegment]:
     segments: list[BodySegment] = []
     x = 0.0
