@@ -1,0 +1,62 @@
+"""``windtunnel demo``: animate the pivot test for a classroom (memo fig. 9-16)."""
+from __future__ import annotations
+
+import math
+
+import click
+
+from .common import parse_length, resolve_design
+from .pivot import coefficient_options, coefficients_from
+
+
+@click.command("demo")
+@click.argument("design", required=False, type=click.Path(dir_okay=False))
+@click.option("-o", "--output", default="pivot.gif", show_default=True, type=click.Path(dir_okay=False),
+              help="The animation: .gif (Pillow) or .mp4 (needs ffmpeg).")
+@click.option("--pivot", "pivots", multiple=True, metavar="X",
+              help='A pivot position from the nose tip, e.g. "180 mm" (repeat for more tunnels) '
+                   "[default: the memo's three: ahead of both CPs, at the low-α CP, behind both].")
+@click.option("--from", "start", type=click.FloatRange(0.0, 90.0, min_open=True), default=15.0,
+              show_default=True, metavar="DEG", help="Displacement at release, degrees.")
+@click.option("--speed", type=click.FloatRange(min=0, min_open=True), default=10.0, show_default=True,
+              help="Airspeed, m/s.")
+@click.option("--duration", type=click.FloatRange(min=0, min_open=True, max=120), default=8.0, show_default=True,
+              help="Length of the animation, s.")
+@click.option("--fps", type=click.FloatRange(min=1, max=60), default=20.0, show_default=True,
+              help="Frames per second.")
+@click.option("--dpi", type=click.IntRange(min=30, max=300), default=80, show_default=True,
+              help="Resolution (a 3-tunnel GIF at 80 dpi is about 790 × 285 pixels).")
+@click.option("--mach", type=click.FloatRange(0.0, 0.95), default=0.03, show_default=True,
+              help="Mach number for the fin lift slope (a classroom tunnel is slow).")
+@coefficient_options
+def command(design, output, pivots, start, speed, duration, fps, dpi, mach, cdc, eta, fin_cn90, roll):
+    """Animate DESIGN on its pivot in the airstream (default: the bundled Alpha-like example)."""
+    from .. import load
+    from ..errors import InputError
+    from ..pivot import run
+    from ..present import animate
+
+    path = resolve_design(design)
+    rocket = load(path)
+    try:
+        exp = run(rocket, displacements=(start, 90.0), mach=mach,
+                  coefficients=coefficients_from(cdc, eta, fin_cn90, roll))
+    except ValueError as exc:
+        raise InputError(str(path), "demo", str(exc)) from None
+    if exp.mass <= 0:
+        raise InputError(str(path), "mass", "the model has no mass, so it has no inertia to swing with")
+    displacement = math.radians(start)
+    if pivots:
+        tunnels = []
+        for text in pivots:
+            x = parse_length(text, "--pivot", rocket.length_unit)
+            if not 0 <= x <= rocket.length:
+                raise InputError("", "--pivot", f"{text} is outside the rocket (0 to its length)")
+            tunnels.append(animate.Tunnel(x, f"pivot at {text}"))
+    else:
+        tunnels = animate.memo_tunnels(exp, displacement)
+    demo = animate.render(exp, tunnels, output, displacement=displacement, speed=speed, duration=duration,
+                          fps=fps, dpi=dpi)
+    click.echo(f"wrote {output}: {demo.frames} frames at {fps:g} fps")
+    for tunnel, outcome, angle in zip(demo.tunnels, demo.outcomes, demo.final_angles_deg):
+        click.echo(f"  {tunnel.label}: {animate.outcome_text(outcome, start, angle)}")

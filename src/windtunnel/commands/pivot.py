@@ -1,0 +1,122 @@
+"""``windtunnel pivot``: the emulated wind-tunnel pivot experiment and CP against angle of attack."""
+from __future__ import annotations
+
+import math
+
+import click
+
+from .common import resolve_design, to_json
+
+
+def parse_alpha_range(text: str):
+    """'0:90:1' (degrees: start, stop, step; the step defaults to 1) → α grid in rad."""
+    from ..errors import InputError
+    from ..pivot import alpha_grid
+
+    parts = text.split(":")
+    try:
+        numbers = [float(p) for p in parts]
+    except ValueError:
+        raise InputError("", "--alpha", f"expected START:STOP[:STEP] in degrees, such as 0:90:1 (got {text!r})") \
+            from None
+    if len(numbers) not in (2, 3):
+        raise InputError("", "--alpha", f"expected START:STOP[:STEP] in degrees, such as 0:90:1 (got {text!r})")
+    start, stop, step = (numbers + [1.0])[:3]
+    try:
+        return alpha_grid(start, stop, step)
+    except ValueError as exc:
+        raise InputError("", "--alpha", f"{exc} (got {text!r})") from None
+
+
+def coefficient_options(f):
+    """--cdc, --eta, --fin-cn90, --roll: the high-α model's coefficients (aero/alpha.py)."""
+    f = click.option("--roll", type=float, metavar="DEG",
+                     help="Fin roll angle for the high-α terms [default: the centre-of-lateral-area roll].")(f)
+    f = click.option("--fin-cn90", type=click.FloatRange(min=0), default=1.2, show_default=True,
+                     help="Flat-plate normal-force coefficient of the fins at 90° (Hoerner).")(f)
+    f = click.option("--eta", type=click.FloatRange(min=0), metavar="ETA",
+                     help="Body crossflow factor η [default: 0.6–0.75 by fineness, Jorgensen].")(f)
+    f = click.option("--cdc", type=click.FloatRange(min=0), default=1.2, show_default=True,
+                     help="Crossflow drag coefficient of the body (Jorgensen).")(f)
+    return f
+
+
+def coefficients_from(cdc, eta, fin_cn90, roll):
+    from ..aero.alpha import Coefficients
+
+    return Coefficients(cdc=cdc, eta=eta, fin_cn90=fin_cn90, roll=None if roll is None else math.radians(roll))
+
+
+def table(exp) -> str:
+    """The terminal view: pivot ranges and their behaviour, the emulated CPs and the marks."""
+    from .. import units
+
+    r, lu = exp.rocket, exp.rocket.length_unit
+    digits = 1 if lu == "mm" else 3 if lu in ("m", "ft") else 2
+
+    def f(x):
+        return "—" if x is None or not math.isfinite(x) else f"{units.to(x, lu):.{digits}f} {lu}"
+
+    s = exp.sweep
+    m = exp.model
+    lines = [f"{r.name}  ({r.source})",
+             f"  the pivot experiment: α {math.degrees(s.alpha[0]):g}–{math.degrees(s.alpha[-1]):g}° "
+             f"({len(s.alpha)} angles), {len(s.pivots)} pivots from {f(s.pivots[0])} to {f(s.pivots[-1])}",
+             f"  model: body crossflow η·C_dc = {m.eta:.3g}·{m.coefficients.cdc:g}, fin C_N90 = "
+             f"{m.coefficients.fin_cn90:g}, fins at roll {math.degrees(m.roll):.0f}°",
+             "", f"  {'pivot from':>12}{'to':>12}   behaviour"]
+    for g in exp.ranges:
+        lines.append(f"  {f(g.start):>12}{f(g.stop):>12}   {g.behaviour}")
+    lines += ["", "  emulated readings (the pivot at which the model no longer tends to return):"]
+    for rd in exp.readings:
+        deg = math.degrees(rd.displacement)
+        name = "low-α CP " if rd is exp.readings[0] else "high-α CP" if rd is exp.readings[-1] else "CP       "
+        extra = ""
+        if math.isfinite(rd.returns_limit) and abs(rd.returns_limit - rd.cp) > 0.5 * s.spacing:
+            extra = f"   (returns all the way to 0° only ahead of {f(rd.returns_limit)})"
+        lines.append(f"    {name} (displaced {deg:g}°)  {f(rd.cp):>12}{extra}")
+    lines += ["",
+              f"  Barrowman CP             {f(exp.barrowman_cp):>12}",
+              f"  centre of lateral area   {f(exp.lateral_centroid):>12}   at roll {math.degrees(exp.lateral_roll):.0f}°",
+              f"  CG (launch)              {f(exp.cg):>12}"]
+    return "\n".join(lines)
+
+
+@click.command("pivot")
+@click.argument("design", required=False, type=click.Path(dir_okay=False))
+@click.option("--alpha", "alpha_text", default="0:90:1", show_default=True, metavar="START:STOP:STEP",
+              help="Angles of attack to sweep, degrees.")
+@click.option("--pivots", type=click.IntRange(min=2, max=100000), default=200, show_default=True,
+              help="Number of pivot positions from the nose tip to the tail.")
+@click.option("--low", "low", type=click.FloatRange(0.0, 90.0, min_open=True), default=15.0, show_default=True,
+              metavar="DEG", help="Displacement for the low-α CP reading (the memo's ~15°).")
+@click.option("--high", "high", type=click.FloatRange(0.0, 90.0, min_open=True), default=90.0, show_default=True,
+              metavar="DEG", help="Displacement for the high-α CP reading (the memo's ~90°).")
+@click.option("--mach", type=click.FloatRange(0.0, 0.95), default=0.3, show_default=True,
+              help="Mach number for the fin lift slope.")
+@coefficient_options
+@click.option("--json", "as_json", is_flag=True, help="Print one JSON object (SI units, angles in degrees).")
+@click.option("--plot", "plot", type=click.Path(dir_okay=False), metavar="FILE.png",
+              help="Write CP vs α and the pivot × α moment map to FILE (png, pdf or svg).")
+def command(design, alpha_text, pivots, low, high, mach, cdc, eta, fin_cn90, roll, as_json, plot):
+    """The emulated pivot experiment on DESIGN (default: the bundled Alpha-like example)."""
+    from .. import load
+    from ..errors import InputError
+    from ..pivot import run
+
+    alpha = parse_alpha_range(alpha_text)
+    path = resolve_design(design)
+    rocket = load(path)
+    if plot and not plot.lower().endswith((".png", ".pdf", ".svg")):
+        raise InputError(plot, "--plot", "the plot is written as .png, .pdf or .svg")
+    try:
+        exp = run(rocket, alpha=alpha, pivots=pivots, displacements=(low, high), mach=mach,
+                  coefficients=coefficients_from(cdc, eta, fin_cn90, roll))
+    except ValueError as exc:
+        raise InputError(str(path), "pivot", str(exc)) from None
+    if plot:
+        from ..present import pivot_plots
+        pivot_plots.save(pivot_plots.pivot_figure(exp), plot)
+    click.echo(to_json(exp.to_dict()) if as_json else table(exp))
+    if plot and not as_json:
+        click.echo(f"\n  plot written to {plot}")
