@@ -196,7 +196,7 @@ class _Vehicle:
 
 def structure_mass(rocket: Rocket) -> float:
     from .. import mass
-    return mass.combine(mass.structure_parts(rocket)).mass
+    return float(mass.combine(mass.structure_parts(rocket)).mass)
 
 
 def recovery_cds(rocket: Rocket) -> float:

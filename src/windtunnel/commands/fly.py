@@ -1,0 +1,188 @@
+"""``windtunnel fly``: the trajectory with drag, ejection and recovery, beside the memo's hand method."""
+from __future__ import annotations
+
+import dataclasses
+import math
+from pathlib import Path
+
+import click
+
+from .. import units
+from ..errors import InputError
+from .common import resolve_design, to_json
+
+PLOT_FORMATS = (".png", ".pdf", ".svg", ".jpg", ".jpeg")
+
+
+def _length(value: str | None, option: str, default: float) -> float:
+    """A length option such as "1.5 m" or "60 in"; a bare number is in metres."""
+    if value is None:
+        return default
+    try:
+        return units.parse(float(value) if _is_number(value) else value, "length", "m")
+    except units.UnitError as exc:
+        raise InputError("", option, str(exc)) from None
+
+
+def _is_number(text: str) -> bool:
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True
+
+
+def _with_motor(rocket, spec: str, delay: float | None):
+    """The rocket with another motor: a bundled designation ("D12-5") or a RASP .eng file."""
+    from ..inputs import motors
+    from ..model import MotorMount
+    if spec.lower().endswith(".eng"):
+        motor, spec_delay = motors.load_eng(spec), None
+    else:
+        try:
+            motor, spec_delay = motors.find(spec)
+        except KeyError as exc:
+            detail = exc.args[0] if exc.args and exc.args[0] != spec else f"no motor {spec!r}"
+            raise InputError("", "--motor", f"{detail} in the bundled library (windtunnel motors lists them)") from None
+    x_aft = rocket.motor.x_aft if rocket.motor else rocket.length
+    return dataclasses.replace(rocket, motor=MotorMount(motor=motor, x_aft=x_aft,
+                                                        delay=delay if delay is not None else spec_delay))
+
+
+@click.command("fly")
+@click.argument("design", required=False, type=click.Path(dir_okay=False))
+@click.option("--motor", "motor_spec", metavar="MOTOR", help='Fly this motor instead: "C6-5" or a .eng file.')
+@click.option("--delay", type=click.FloatRange(min=0), metavar="S",
+              help="Ejection delay after burnout, s (default: the design's, else the motor's best).")
+@click.option("--eject", type=click.Choice(["delay", "apogee", "none"]), default="delay", show_default=True,
+              help="When the recovery deploys: the motor's delay charge, at apogee (plugged motor with "
+                   "electronic deployment), or never.")
+@click.option("--rail", "rail_text", metavar="LENGTH", help='Launch rail or rod length [default: 1 m], e.g. "36 in".')
+@click.option("--angle", type=click.FloatRange(0, 60), default=0.0, show_default=True,
+              help="Rail angle from the vertical, degrees.")
+@click.option("--site-altitude", "site_text", metavar="LENGTH", help='Launch site above sea level, e.g. "1400 m".')
+@click.option("--temperature", type=click.FloatRange(-60, 60), metavar="°C",
+              help="Ground temperature at the site (default: the standard day).")
+@click.option("--cd", type=click.FloatRange(min=0, min_open=True), help="A measured drag coefficient to use "
+              "instead of the build-up (on the body cross-section).")
+@click.option("--finish", type=click.Choice(["rough", "unfinished", "regular", "smooth", "polished"]),
+              default="regular", show_default=True, help="Surface finish (skin-friction roughness).")
+@click.option("--fin-section", type=click.Choice(["square", "rounded", "airfoil"]), default="rounded",
+              show_default=True, help="Fin edge profile (leading- and trailing-edge drag).")
+@click.option("--method", type=click.Choice(["solve", "memo"]), default="solve", show_default=True,
+              help="solve: scipy solve_ivp with events; memo: the memo's fixed-step recipe (eqs. 29–35).")
+@click.option("--dt", type=click.FloatRange(1e-4, 0.1), default=0.005, show_default=True,
+              help="Time step of --method memo, s.")
+@click.option("--json", "as_json", is_flag=True, help="Print one JSON object (SI units).")
+@click.option("--plot", "plot_path", type=click.Path(dir_okay=False), metavar="FILE.png",
+              help="Write altitude, speed and acceleration against time and the flight path.")
+def command(design, motor_spec, delay, eject, rail_text, angle, site_text, temperature, cd, finish, fin_section,
+            method, dt, as_json, plot_path):
+    """Fly DESIGN (.toml, .stl or .ork; default: the bundled Alpha-like example)."""
+    from .. import load
+    from ..flight import drag as drag_mod
+    from ..flight.atmosphere import Atmosphere
+    from ..flight.memo import hand_method
+    from ..flight.trajectory import Launch, fly
+
+    if plot_path and Path(plot_path).suffix.lower() not in PLOT_FORMATS:
+        raise InputError(plot_path, "--plot", f"unknown image format (use {', '.join(PLOT_FORMATS)})")
+    path = resolve_design(design)
+    rocket = load(path)
+    if motor_spec:
+        rocket = _with_motor(rocket, motor_spec, delay)
+    if rocket.motor is None:
+        raise InputError(str(path), "motor", "missing: a flight needs a motor ([motor] in the design, or --motor)")
+    rail = _length(rail_text, "--rail", 1.0)
+    site = _length(site_text, "--site-altitude", 0.0)
+    if not 0 <= rail <= 100:
+        raise InputError("", "--rail", f"must be between 0 and 100 m (got {rail:g} m)")
+    if not -500 <= site <= 8000:
+        raise InputError("", "--site-altitude", f"must be between −500 and 8000 m (got {site:g} m)")
+    atmosphere = Atmosphere.at_site(site, None if temperature is None else temperature + 273.15)
+    launch = Launch(rail_length=rail, angle=math.radians(angle), atmosphere=atmosphere)
+    drag = drag_mod.constant(rocket, cd) if cd else drag_mod.build(rocket, finish, fin_section)
+    try:
+        flight = fly(rocket, launch, drag=drag, eject=eject, delay=delay, method=method, dt=dt)
+    except ValueError as exc:
+        raise InputError(str(path), "flight", str(exc)) from None
+    hand = hand_method(rocket, launch, None if eject == "apogee" else flight.delay)
+    if plot_path:
+        from ..present.flight_plots import plot_flight
+        plot_flight(flight, plot_path, title=f"{rocket.name}: {rocket.motor.motor.manufacturer} "
+                                             f"{rocket.motor.motor.designation}")
+    if as_json:
+        click.echo(to_json(_json(rocket, launch, drag, flight, hand, plot_path)))
+    else:
+        click.echo(render(rocket, launch, drag, flight, hand))
+        if plot_path:
+            click.echo(f"  plot written to {plot_path}")
+
+
+def _json(rocket, launch, drag, flight, hand, plot_path) -> dict:
+    m = rocket.motor.motor
+    return {
+        "name": rocket.name, "source": rocket.source,
+        "motor": {"designation": m.designation, "manufacturer": m.manufacturer, "class": m.impulse_class,
+                  "total_impulse": m.total_impulse, "burn_time": m.burn_time, "average_thrust": m.average_thrust,
+                  "delays": list(m.delays)},
+        "conditions": {"rail_length": launch.rail_length, "angle_deg": math.degrees(launch.angle),
+                       "site_altitude": launch.atmosphere.site_altitude,
+                       "ground_temperature": launch.atmosphere.state(0.0).temperature,
+                       "drag": "measured" if drag.finish == "measured" else "build-up",
+                       "finish": drag.finish, "fin_section": drag.fin_section},
+        "flight": flight.summary(), "hand_method": hand.to_dict(), "plot": plot_path,
+    }
+
+
+def render(rocket, launch, drag, flight, hand) -> str:
+    m = rocket.motor.motor
+    atm = launch.atmosphere
+    f, h = flight, hand
+    re = f.rail_exit
+    lines = [f"{rocket.name}  ({rocket.source})",
+             f"  motor {m.manufacturer} {m.designation} ({m.impulse_class}, {m.total_impulse:.2f} N·s, "
+             f"burn {m.burn_time:.2f} s, average {m.average_thrust:.1f} N, delays {'-'.join(m.delays)})",
+             f"  rail {launch.rail_length:.2f} m at {math.degrees(launch.angle):g}° from vertical; site "
+             f"{atm.site_altitude:.0f} m, {atm.state(0.0).temperature - 273.15:.1f} °C; "
+             + (f"measured C_D {drag.value:g}" if drag.finish == "measured" else
+                f"drag build-up ({drag.finish} finish, {drag.fin_section} fin edges)")
+             + f"; method {f.method}",
+             "",
+             f"  {'':<22}{'with drag (' + f.method + ')':>24}{'memo hand method, no drag':>30}"]
+
+    def row(label, numeric, memo=""):
+        lines.append(f"  {label:<22}{numeric:>24}{memo:>30}")
+
+    if re:
+        ok = "ok" if re.guideline_ok else "LOW"
+        row("rail exit", f"{re.speed:.1f} m/s at {re.time:.2f} s", f"(guideline 15 m/s: {ok})")
+        row("  margin there", f"{re.margin_calibers:.2f} cal (M {re.mach:.2f})")
+    row("burnout", f"{f.burnout.speed:.1f} m/s, {f.burnout.altitude:.0f} m",
+        f"{h.burnout_speed:.1f} m/s, {h.burnout_altitude:.0f} m")
+    row("max speed", f"{f.max_speed:.1f} m/s, Mach {f.max_mach:.2f}")
+    row("max acceleration", f"{f.max_acceleration:.0f} m/s² ({f.max_acceleration / 9.80665:.1f} g)")
+    row("apogee", f"{f.apogee.altitude:.0f} m ({f.apogee.altitude / 0.3048:.0f} ft)",
+        f"{h.apogee:.0f} m (eq. 18)")
+    row("time to apogee", f"{f.apogee.time:.2f} s", f"{h.apogee_time:.2f} s")
+    if f.ejection:
+        err = f.ejection_error
+        when = "after" if err >= 0 else "before"
+        delay = f"delay {f.delay:g} s, " if f.delay is not None else "at apogee, "
+        row("ejection", f"{f.ejection.time:.2f} s, {f.ejection.altitude:.0f} m",
+            f"{h.ejection_time:.2f} s, {h.ejection_altitude:.0f} m" if h.ejection_time else "")
+        row("", f"{delay}{abs(err):.2f} s {when} apogee")
+        row("  speed at ejection", f"{f.deployment_speed:.1f} m/s")
+    best = f"{f.best_delay:g} s" if f.best_delay is not None else "none offered"
+    row("best delay", f"{best} (ideal {f.ideal_delay:.2f} s)")
+    memo_rate = f"{h.descent_rate:.2f} m/s (eq. 26)" if h.descent_rate else ""
+    terminal = f" (eq. 26: {f.terminal_speed:.2f})" if f.terminal_speed else ""
+    row("descent rate", f"{f.descent_rate:.2f} m/s{terminal}", memo_rate)
+    row("landing", f"{f.landing.time:.1f} s, {abs(f.landing.x):.0f} m away",
+        f"{h.landing_time:.1f} s, {h.landing_distance:.0f} m away")
+    lines += ["", "  drag coefficient against Mach (sea-level Reynolds number at the site):",
+              "  " + "  ".join(f"M {mach:.1f}: {c:.3f}" for mach, c in f.cd_table)]
+    if f.warnings:
+        lines.append("")
+        lines += [f"  warning: {w}" for w in f.warnings]
+    return "\n".join(lines)

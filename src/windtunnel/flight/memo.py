@@ -1,0 +1,102 @@
+"""The memo's hand method (eqs. 5–27): a flight worked out with a pencil, no drag, for comparison.
+
+Powered flight with the motor's average thrust (the memo's constant-thrust curve of fig. 9-5) along a
+straight path at the launch angle; coast as a drag-free parabola; parachute descent at the terminal speed
+of eq. 26. The numerical flight with drag is printed beside it, so a class sees what drag changes.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from ..model import Rocket
+from .atmosphere import G0
+from .trajectory import Launch, recovery_cds, structure_mass, terminal_speed
+
+
+@dataclass(frozen=True)
+class Step:
+    eq: str          # the memo's equation number(s)
+    label: str
+    value: float
+    unit: str
+
+
+@dataclass(frozen=True)
+class HandMethod:
+    steps: tuple[Step, ...]
+    burnout_time: float
+    burnout_speed: float
+    burnout_altitude: float
+    apogee: float
+    apogee_time: float
+    ejection_time: float | None
+    ejection_altitude: float | None
+    descent_rate: float | None
+    landing_time: float
+    landing_distance: float
+
+    def to_dict(self) -> dict:
+        return {"burnout_time": self.burnout_time, "burnout_speed": self.burnout_speed,
+                "burnout_altitude": self.burnout_altitude, "apogee": self.apogee, "apogee_time": self.apogee_time,
+                "ejection_time": self.ejection_time, "ejection_altitude": self.ejection_altitude,
+                "descent_rate": self.descent_rate, "landing_time": self.landing_time,
+                "landing_distance": self.landing_distance,
+                "steps": [{"eq": s.eq, "label": s.label, "value": s.value, "unit": s.unit} for s in self.steps]}
+
+
+def hand_method(rocket: Rocket, launch: Launch = Launch(), delay: float | None = None) -> HandMethod:
+    """Eqs. 5–27 in order. ``delay`` after burnout (None: ejection at the peak, as with --eject apogee)."""
+    if rocket.motor is None:
+        raise ValueError("the design has no motor")
+    motor = rocket.motor.motor
+    g = G0
+    m1 = structure_mass(rocket) + motor.total_mass
+    m2 = m1 - motor.propellant_mass
+    w1, w2 = m1 * g, m2 * g
+    thrust, tb = motor.average_thrust, motor.burn_time
+    theta = math.pi / 2 - launch.angle          # straight powered flight: θ1 = θ2
+    sin_t, cos_t = math.sin(theta), math.cos(theta)
+    steps: list[Step] = []
+
+    def step(eq, label, value, unit):
+        steps.append(Step(eq, label, value, unit))
+        return value
+
+    step("", "average thrust T = I_t / t_b", thrust, "N")
+    a1 = step("5", "A1 = (T/W1 − sin θ1) g, at ignition", (thrust / w1 - sin_t) * g, "m/s²")
+    a2 = step("6", "A2 = (T/W2 − sin θ2) g, at burnout", (thrust / w2 - sin_t) * g, "m/s²")
+    a_av = step("7", "A_av = (A1 + A2)/2", (a1 + a2) / 2, "m/s²")
+    v2 = step("8", "V2 = A_av t_b", a_av * tb, "m/s")
+    step("12a", "V2 = I_t / ((W1 + W2)/2g) − g t_b sin θ (check)",
+         motor.total_impulse / ((m1 + m2) / 2) - g * tb * sin_t, "m/s")
+    v_av = step("9", "V_av = V2/2", v2 / 2, "m/s")
+    ds = step("10", "Δs = V_av t_b", v_av * tb, "m")
+    h2 = step("11", "h2 = Δs sin θ", ds * sin_t, "m")
+    r2 = ds * cos_t
+    vv2 = step("23", "V_v2 = V2 sin θ2", v2 * sin_t, "m/s")
+    vh = step("24", "V_h = V2 cos θ2", v2 * cos_t, "m/s")
+    h3 = step("18", "h3 = h2 + V_v2²/2g (peak)", h2 + vv2 * vv2 / (2 * g), "m")
+    t_peak = step("14", "t3 = t_b + V_v2/g (time to peak)", tb + vv2 / g, "s")
+
+    coast = vv2 / g if delay is None else delay
+    h4 = h2 + vv2 * coast - 0.5 * g * coast * coast   # the vertical component falls freely (eqs. 13–17)
+    cds = recovery_cds(rocket)
+    if h4 <= 0:   # lands before the charge fires: the ballistic parabola meets the ground
+        t_fall = (vv2 + math.sqrt(vv2 * vv2 + 2 * g * h2)) / g
+        step("16", "lands before ejection, at t", tb + t_fall, "s")
+        return HandMethod(tuple(steps), tb, v2, h2, h3, t_peak, None, None, None, tb + t_fall,
+                          r2 + vh * t_fall)
+    t4 = step("", "t4 = t_b + delay (ejection)", tb + coast, "s")
+    step("", "h4 = h2 + V_v2 t_c − g t_c²/2 (ejection altitude)", h4, "m")
+    r_c = step("20", "R_c = V_h t_c (coasting range)", vh * coast, "m")
+    if cds > 0:
+        rho = launch.atmosphere.fast(0.0)[0]
+        v_p = step("26", "V_p = sqrt(2W / (S_p ρ C_Dp))", terminal_speed(w2, cds, rho), "m/s")
+        t_p = step("27", "t_p = h4 / V_p", h4 / v_p, "s")
+    else:   # no parachute: the memo's coast continues to the ground (eq. 17)
+        v_p = None
+        vz4 = vv2 - g * coast
+        t_p = step("16", "no parachute: free fall from h4", (vz4 + math.sqrt(vz4 * vz4 + 2 * g * h4)) / g, "s")
+    t5 = step("", "t5 = t4 + t_p (landing)", t4 + t_p, "s")
+    return HandMethod(tuple(steps), tb, v2, h2, h3, t_peak, t4, h4, v_p, t5, r2 + r_c)
