@@ -153,14 +153,21 @@ def _offers_delay(motor: Motor, delay: float) -> bool:
 
 
 def search(query: str = "") -> list[Motor]:
-    """Bundled motors whose designation, class or maker contains ``query`` (case-insensitive)."""
-    q = query.lower()
+    """Bundled motors whose designation, class or maker contains ``query`` (case-insensitive).
+
+    A bare class letter ("G", "1/2A") lists that class only, not every designation containing the letter.
+    """
+    q = query.strip().lower()
+    class_only = re.fullmatch(r"(1/\d+)?[a-z]", q) is not None
     seen, found = set(), []
     for m in library():
         key = (m.manufacturer, m.designation)
         if key in seen:
             continue
         seen.add(key)
-        if not q or q in m.designation.lower() or q in m.manufacturer.lower() or q == m.impulse_class.lower():
+        if class_only:
+            if q == m.impulse_class.lower():
+                found.append(m)
+        elif not q or q in m.designation.lower() or q in m.manufacturer.lower() or q == m.impulse_class.lower():
             found.append(m)
     return found

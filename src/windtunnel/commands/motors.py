@@ -1,0 +1,39 @@
+"""``windtunnel motors [QUERY]``: the bundled motor library with impulse, burn time, thrust and class."""
+from __future__ import annotations
+
+import click
+
+from .common import to_json
+
+
+def motor_row(m) -> dict:
+    return {"designation": m.designation, "manufacturer": m.manufacturer, "class": m.impulse_class,
+            "total_impulse": m.total_impulse, "burn_time": m.burn_time, "average_thrust": m.average_thrust,
+            "peak_thrust": max(m.thrust), "delays": list(m.delays), "diameter": m.diameter, "length": m.length,
+            "propellant_mass": m.propellant_mass, "total_mass": m.total_mass, "source": m.source}
+
+
+@click.command("motors")
+@click.argument("query", required=False, default="")
+@click.option("--json", "as_json", is_flag=True, help="Print a JSON list (SI units).")
+def command(query, as_json):
+    """List the bundled motors whose designation, maker or class matches QUERY (e.g. "C6", "estes", "G")."""
+    from ..errors import InputError
+    from ..inputs import motors
+
+    found = motors.search(query)
+    if not found:
+        raise InputError("", "motors", f"no bundled motor matches {query!r}")
+    if as_json:
+        click.echo(to_json([motor_row(m) for m in found]))
+        return
+    header = (f"{'motor':<16}{'maker':<20}{'class':>5}{'impulse':>11}{'burn':>8}{'avg':>8}{'peak':>8}"
+              f"{'dia':>6}{'mass':>8}  delays")
+    lines = [header, f"{'':<41}{'N·s':>11}{'s':>8}{'N':>8}{'N':>8}{'mm':>6}{'g':>8}"]
+    for m in found:
+        lines.append(f"{m.designation[:15]:<16}{m.manufacturer[:19]:<20}{m.impulse_class:>5}"
+                     f"{m.total_impulse:>11.2f}{m.burn_time:>8.2f}{m.average_thrust:>8.1f}{max(m.thrust):>8.1f}"
+                     f"{m.diameter * 1000:>6.0f}{m.total_mass * 1000:>8.1f}  {'-'.join(m.delays)}")
+    lines.append(f"{len(found)} motor{'s' if len(found) != 1 else ''}"
+                 + (f" matching {query!r}" if query else " in the bundled library"))
+    click.echo("\n".join(lines))
