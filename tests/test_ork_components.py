@@ -1,0 +1,413 @@
+"""OpenRocket component kinds → the Rocket model, each checked against a hand calculation.
+
+The .ork files here are written by the tests (plain XML, format 1.10 unless said otherwise); the expected
+masses follow OpenRocket's component formulas, written out in each test.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from windtunnel import analyze, load
+from windtunnel.errors import InputError
+from windtunnel.mass import structure_parts
+from windtunnel.shapes import radius as our_radius
+
+NOSE = """<nosecone><name>Nose</name><material type="bulk" density="1000.0">Test</material>
+  <length>0.1</length><thickness>0.002</thickness><shape>{shape}</shape><shapeparameter>{param}</shapeparameter>
+  <aftradius>0.02</aftradius>{extra}</nosecone>"""
+TUBE = """<bodytube><name>{name}</name><material type="bulk" density="{density}">Paper</material>
+  <length>{length}</length><thickness>0.001</thickness><radius>{radius}</radius>
+  <subcomponents>{children}</subcomponents>{mount}</bodytube>"""
+
+
+def ork_xml(components: str, version: str = "1.10", rocket_extra: str = "", stages: str | None = None) -> str:
+    body = stages if stages is not None else f"<stage><name>Sustainer</name><subcomponents>{components}</subcomponents></stage>"
+    return (f"<?xml version='1.0' encoding='utf-8'?>\n<openrocket version=\"{version}\" creator=\"test\">"
+            f"<rocket><name>Test rocket</name>{rocket_extra}<subcomponents>{body}</subcomponents></rocket>"
+            "</openrocket>")
+
+
+def nose(shape="ogive", param=1.0, extra=""):
+    return NOSE.format(shape=shape, param=param, extra=extra)
+
+
+def tube(children="", name="Body", length=0.3, radius="0.02", density=500.0, mount=""):
+    return TUBE.format(children=children, name=name, length=length, radius=radius, density=density, mount=mount)
+
+
+@pytest.fixture
+def ork(tmp_path):
+    def write(components: str, name: str = "t.ork", **kw):
+        path = tmp_path / name
+        path.write_text(ork_xml(components, **kw), encoding="utf-8")
+        return path
+    return write
+
+
+def part(rocket, name):
+    return next(p for p in structure_parts(rocket) if p.name == name)
+
+
+# --- OpenRocket's Transition.Shape.getRadius (OpenRocket 24.12), written out independently -----------------
+def or_radius(shape, x, length, radius, param):
+    if shape == "conical":
+        return radius * x / length
+    if shape == "ogive":   # parameter 1: tangent ogive
+        R = math.sqrt((length**2 + radius**2) * ((2 - param) ** 2 * length**2 + (param * radius) ** 2)
+                      / (4 * (param * radius) ** 2))
+        L = length / param
+        y0 = math.sqrt(R * R - L * L)
+        return math.sqrt(max(R * R - (L - x) ** 2, 0)) - y0
+    if shape == "ellipsoid":
+        x = x * radius / length
+        return math.sqrt(max(2 * radius * x - x * x, 0))
+    if shape == "power":
+        return radius * (x / length) ** param
+    if shape == "parabolic":
+        return radius * ((2 * x / length - param * (x / length) ** 2) / (2 - param))
+    if shape == "haack":
+        theta = math.acos(1 - 2 * x / length)
+        return radius * math.sqrt(max((theta - math.sin(2 * theta) / 2 + param * math.sin(theta) ** 3) / math.pi, 0))
+    raise ValueError(shape)
+
+
+@pytest.mark.parametrize("shape,param", [("conical", 0.0), ("ogive", 1.0), ("ellipsoid", 0.0), ("power", 0.5),
+                                         ("power", 0.75), ("parabolic", 0.5), ("parabolic", 1.0),
+                                         ("haack", 0.0), ("haack", 1 / 3)])
+def test_nose_shapes_match_openrocket_definitions(ork, shape, param):
+    rocket = load(ork(nose(shape, param) + tube()))
+    seg = rocket.body[0]
+    assert seg.kind == "nose" and seg.shape == shape
+    xs = np.linspace(0.002, 0.1, 9)
+    expected = [or_radius(shape, x, 0.1, 0.02, param) for x in xs]
+    assert seg.radius(xs) == pytest.approx(expected, rel=1e-9, abs=1e-12)
+
+
+@pytest.mark.parametrize("shape,param", [("conical", 0.0), ("ogive", 1.0), ("power", 0.4), ("parabolic", 0.75),
+                                         ("haack", 0.2), ("ellipsoid", 0.0)])
+@pytest.mark.parametrize("r_fore,r_aft", [(0.02, 0.03), (0.03, 0.02)])
+def test_transition_shapes_match_openrocket_unclipped(ork, shape, param, r_fore, r_aft):
+    """OpenRocket Transition.getRadius, unclipped: r1 + shape(x, r2 − r1, L), mirrored when it narrows aft."""
+    tr = (f"<transition><name>T</name><material type='bulk' density='500'>P</material><length>0.08</length>"
+          f"<thickness>0.001</thickness><shape>{shape}</shape><shapeparameter>{param}</shapeparameter>"
+          f"<shapeclipped>false</shapeclipped><foreradius>{r_fore}</foreradius><aftradius>{r_aft}</aftradius>"
+          "</transition>")
+    rocket = load(ork(nose() + tube(radius=str(r_fore), length=0.1) + tr + tube(radius=str(r_aft), name="Aft")))
+    seg = rocket.body[2]
+    assert seg.kind == "transition" and (seg.r_fore, seg.r_aft) == (r_fore, r_aft)
+    assert seg.x0 == pytest.approx(0.2)
+    r1, r2 = min(r_fore, r_aft), max(r_fore, r_aft)
+    for x in np.linspace(0.001, 0.079, 7):
+        xx = x if r_fore < r_aft else 0.08 - x
+        assert float(seg.radius(np.array([0.2 + x]))[0]) == pytest.approx(r1 + or_radius(shape, xx, 0.08, r2 - r1,
+                                                                                        param), rel=1e-9)
+    assert not any("clipped" in w for w in rocket.warnings)
+
+
+def test_clipped_transition_and_secant_ogive_are_named_in_warnings(ork):
+    tr = ("<transition><name>Clip</name><material type='bulk' density='500'>P</material><length>0.05</length>"
+          "<thickness>0.001</thickness><shape>ogive</shape><shapeparameter>1.0</shapeparameter>"
+          "<shapeclipped>true</shapeclipped><foreradius>0.02</foreradius><aftradius>0.015</aftradius></transition>")
+    rocket = load(ork(nose("ogive", 0.6) + tube() + tr))
+    assert any("Clip" in w and "clipped" in w for w in rocket.warnings)
+    assert any("secant ogive" in w and "0.6" in w for w in rocket.warnings)
+
+
+def test_flipped_nose_is_a_tail_cone(ork):
+    tail = ("<nosecone><name>Tail</name><material type='bulk' density='100'>B</material><length>0.04</length>"
+            "<thickness>filled</thickness><shape>ellipsoid</shape><aftradius>auto</aftradius>"
+            "<isflipped>true</isflipped></nosecone>")
+    rocket = load(ork(nose() + tube() + tail))
+    seg = rocket.body[2]
+    assert seg.kind == "transition" and seg.r_fore == 0.02 and seg.r_aft == 0.0   # "auto" takes the tube's radius
+    assert seg.structure.thickness is None   # filled: a solid
+    # Solid half-ellipsoid: V = 2/3 π r² L.
+    assert part(rocket, "Tail").mass == pytest.approx(100 * 2 / 3 * math.pi * 0.02**2 * 0.04, rel=1e-4)
+
+
+def test_body_tube_mass_stacking_and_auto_radius(ork):
+    rocket = load(ork(nose() + tube(radius="auto", length=0.25) + tube(name="Aft", radius="auto 0.02", length=0.1)))
+    assert [s.x0 for s in rocket.body] == pytest.approx([0.0, 0.1, 0.35])
+    assert rocket.length == pytest.approx(0.45)
+    body = part(rocket, "Body")
+    # Tube: ρ π (r² − (r − t)²) L with r 20 mm, t 1 mm, L 250 mm; CG at mid-length.
+    assert body.mass == pytest.approx(500 * math.pi * (0.02**2 - 0.019**2) * 0.25, rel=1e-9)
+    assert body.cg == pytest.approx(0.1 + 0.125)
+
+
+def test_nose_shoulder_with_cap(ork):
+    extra = ("<aftshoulderradius>0.019</aftshoulderradius><aftshoulderlength>0.03</aftshoulderlength>"
+             "<aftshoulderthickness>0.002</aftshoulderthickness><aftshouldercapped>true</aftshouldercapped>")
+    rocket = load(ork(nose(extra=extra) + tube()))
+    m = next(m for m in rocket.masses if "shoulder" in m.name)
+    tube_m = 1000 * math.pi * (0.019**2 - 0.017**2) * 0.03        # shoulder tube
+    cap_m = 1000 * math.pi * 0.017**2 * 0.002                     # cap disc at its aft end
+    assert m.mass == pytest.approx(tube_m + cap_m, rel=1e-9)
+    assert m.x == pytest.approx((tube_m * (0.1 + 0.015) + cap_m * (0.1 + 0.03 - 0.001)) / (tube_m + cap_m))
+
+
+TRAP = ("<trapezoidfinset><name>Fins</name><fincount>{count}</fincount><rotation>{roll}</rotation>"
+        "<axialoffset method='{method}'>{offset}</axialoffset><material type='bulk' density='200'>Balsa</material>"
+        "<thickness>0.003</thickness><crosssection>square</crosssection><cant>{cant}</cant>"
+        "<rootchord>0.06</rootchord><tipchord>0.03</tipchord><sweeplength>0.04</sweeplength><height>0.05</height>"
+        "</trapezoidfinset>")
+
+
+@pytest.mark.parametrize("method,offset,x_le", [
+    ("top", 0.01, 0.1 + 0.01),                      # root LE 10 mm below the tube's top
+    ("middle", 0.0, 0.1 + (0.3 - 0.06) / 2),         # root chord centred on the tube
+    ("bottom", -0.02, 0.1 + 0.3 - 0.06 - 0.02),      # root TE 20 mm ahead of the tube's end
+    ("absolute", 0.3, 0.3),                         # from the nose tip
+])
+def test_trapezoidal_fins_every_axialoffset_method(ork, method, offset, x_le):
+    fins = TRAP.format(count=4, roll=45.0, method=method, offset=offset, cant=1.5)
+    rocket = load(ork(nose() + tube(children=fins)))
+    f = rocket.fins[0]
+    assert f.x_root_le == pytest.approx(x_le)
+    assert f.count == 4 and f.thickness == 0.003 and f.kind == "trapezoidal"
+    assert f.roll == pytest.approx(math.radians(45)) and f.cant == pytest.approx(math.radians(1.5))
+    np.testing.assert_allclose(f.points, [[0, 0], [0.04, 0.05], [0.07, 0.05], [0.06, 0]], atol=1e-12)
+    assert f.body_radius == pytest.approx(0.02)
+    # 4 plates: ρ t A, A = (c_r + c_t)/2 · s.
+    assert part(rocket, "Fins").mass == pytest.approx(4 * 200 * 0.003 * 0.045 * 0.05, rel=1e-9)
+
+
+def test_fin_cross_section_and_tabs(ork):
+    fins = (TRAP.format(count=3, roll=0, method="bottom", offset=0, cant=0)
+            .replace("square", "airfoil")
+            .replace("</trapezoidfinset>", "<tabheight>0.01</tabheight><tablength>0.04</tablength>"
+                                           "<tabposition relativeto='front'>0.01</tabposition></trapezoidfinset>"))
+    rocket = load(ork(nose() + tube(children=fins)))
+    # OpenRocket FinSet: volume × 0.85 for an airfoil section, tabs counted with the fins.
+    assert part(rocket, "Fins").mass == pytest.approx(0.85 * 3 * 200 * 0.003 * 0.045 * 0.05, rel=1e-9)
+    tabs = part(rocket, "Fins tabs")
+    assert tabs.mass == pytest.approx(0.85 * 3 * 200 * 0.003 * 0.01 * 0.04, rel=1e-9)
+    assert tabs.cg == pytest.approx(0.34 + 0.01 + 0.02)
+
+
+def test_elliptical_and_freeform_fins(ork):
+    ell = ("<ellipticalfinset><name>Ell</name><fincount>3</fincount><axialoffset method='bottom'>0</axialoffset>"
+           "<material type='bulk' density='200'>B</material><thickness>0.002</thickness>"
+           "<rootchord>0.08</rootchord><height>0.05</height></ellipticalfinset>")
+    free = ("<freeformfinset><name>Free</name><fincount>3</fincount><axialoffset method='top'>0.05</axialoffset>"
+            "<material type='bulk' density='200'>B</material><thickness>0.002</thickness><finpoints>"
+            "<point x='0' y='0'/><point x='0.02' y='0.03'/><point x='0.05' y='0.03'/><point x='0.04' y='0'/>"
+            "</finpoints></freeformfinset>")
+    rocket = load(ork(nose() + tube(children=ell + free)))
+    e, f = rocket.fins
+    assert e.kind == "elliptical" and e.x_root_le == pytest.approx(0.4 - 0.08)
+    assert part(rocket, "Ell").mass == pytest.approx(3 * 200 * 0.002 * math.pi / 4 * 0.08 * 0.05, rel=1e-3)
+    assert f.kind == "freeform" and f.x_root_le == pytest.approx(0.15)
+    np.testing.assert_allclose(f.points, [[0, 0], [0.02, 0.03], [0.05, 0.03], [0.04, 0]], atol=1e-12)
+    # Trapezoid-like polygon: area (0.04 + 0.03)/2 · 0.03.
+    assert part(rocket, "Free").mass == pytest.approx(3 * 200 * 0.002 * 0.035 * 0.03, rel=1e-9)
+
+
+def test_fins_on_a_transition_take_the_local_radius(ork):
+    tr = ("<transition><name>Boattail</name><material type='bulk' density='500'>P</material><length>0.1</length>"
+          "<thickness>0.001</thickness><shape>conical</shape><foreradius>0.02</foreradius>"
+          "<aftradius>0.015</aftradius><subcomponents>"
+          "<trapezoidfinset><name>Tail fins</name><fincount>3</fincount><axialoffset method='bottom'>0</axialoffset>"
+          "<material type='bulk' density='200'>B</material><thickness>0.002</thickness>"
+          "<rootchord>0.04</rootchord><tipchord>0.02</tipchord><sweeplength>0.02</sweeplength><height>0.03</height>"
+          "</trapezoidfinset></subcomponents></transition>")
+    rocket = load(ork(nose() + tube() + tr))
+    f = rocket.fins[0]
+    assert f.x_root_le == pytest.approx(0.5 - 0.04)
+    # Conical boattail: r at the root's mid-point, 80 mm into the 100 mm transition.
+    assert f.body_radius == pytest.approx(0.02 - 0.005 * 0.8)
+    assert f.kind == "freeform"   # the planform is re-measured from the sloping surface
+    assert any("tapering body" in w for w in rocket.warnings)
+    assert analyze(rocket).aero.cn_alpha > 2.0
+
+
+def test_inner_tube_rings_bulkhead_engine_block_and_coupler(ork):
+    inner = ("<innertube><name>MMT</name><axialoffset method='bottom'>0</axialoffset>"
+             "<material type='bulk' density='700'>P</material><length>0.07</length>"
+             "<outerradius>0.01</outerradius><thickness>0.0005</thickness><clusterconfiguration>single"
+             "</clusterconfiguration><subcomponents><engineblock><name>Block</name>"
+             "<axialoffset method='top'>0</axialoffset><material type='bulk' density='700'>P</material>"
+             "<length>0.005</length><outerradius>auto</outerradius><thickness>0.002</thickness></engineblock>"
+             "</subcomponents></innertube>")
+    ring = ("<centeringring><name>Ring</name><axialoffset method='bottom'>-0.01</axialoffset>"
+            "<material type='bulk' density='600'>Ply</material><length>0.003</length>"
+            "<outerradius>auto</outerradius><innerradius>auto</innerradius></centeringring>")
+    bulk = ("<bulkhead><name>Bulk</name><axialoffset method='top'>0.05</axialoffset>"
+            "<material type='bulk' density='600'>Ply</material><length>0.004</length>"
+            "<outerradius>auto</outerradius></bulkhead>")
+    coupler = ("<tubecoupler><name>Coupler</name><axialoffset method='top'>-0.02</axialoffset>"
+               "<material type='bulk' density='700'>P</material><length>0.04</length>"
+               "<outerradius>auto</outerradius><thickness>0.001</thickness></tubecoupler>")
+    rocket = load(ork(nose() + tube(children=inner + ring + bulk + coupler)))
+    ri_body = 0.019    # body tube: 20 mm radius, 1 mm wall
+    mmt = part(rocket, "MMT")
+    assert mmt.mass == pytest.approx(700 * math.pi * (0.01**2 - 0.0095**2) * 0.07)
+    assert mmt.cg == pytest.approx(0.4 - 0.035)
+    block = part(rocket, "Block")   # fits the inner tube's bore, 2 mm wall
+    assert block.mass == pytest.approx(700 * math.pi * (0.0095**2 - 0.0075**2) * 0.005)
+    assert block.cg == pytest.approx(0.33 + 0.0025)
+    ring_part = part(rocket, "Ring")   # auto: body bore outside, inner tube outside
+    assert ring_part.mass == pytest.approx(600 * math.pi * (ri_body**2 - 0.01**2) * 0.003)
+    assert ring_part.cg == pytest.approx(0.4 - 0.003 - 0.01 + 0.0015)
+    assert part(rocket, "Bulk").mass == pytest.approx(600 * math.pi * ri_body**2 * 0.004)
+    coupler_part = part(rocket, "Coupler")
+    assert coupler_part.mass == pytest.approx(700 * math.pi * (ri_body**2 - 0.018**2) * 0.04)
+    assert coupler_part.cg == pytest.approx(0.1 - 0.02 + 0.02)
+
+
+def test_launch_lug_and_rail_buttons(ork):
+    lug = ("<launchlug><name>Lug</name><instancecount>1</instancecount><axialoffset method='middle'>0</axialoffset>"
+           "<material type='bulk' density='680'>C</material><radius>0.0035</radius><length>0.035</length>"
+           "<thickness>0.001</thickness></launchlug>")
+    rail = ("<railbutton><name>Button</name><instancecount>2</instancecount><instanceseparation>0.1"
+            "</instanceseparation><axialoffset method='top'>0.05</axialoffset>"
+            "<material type='bulk' density='1420'>Delrin</material><outerdiameter>0.0097</outerdiameter>"
+            "<innerdiameter>0.008</innerdiameter><height>0.0097</height><baseheight>0.002</baseheight>"
+            "<flangeheight>0.002</flangeheight></railbutton>")
+    rocket = load(ork(nose() + tube(children=lug + rail)))
+    g = rocket.lugs[0]
+    assert (g.x, g.length, g.outer_diameter, g.inner_diameter) == pytest.approx((0.2325, 0.035, 0.007, 0.005))
+    assert part(rocket, "Lug").mass == pytest.approx(680 * math.pi * (0.0035**2 - 0.0025**2) * 0.035)
+    b1, b2 = rocket.lugs[1:]
+    assert b2.x - b1.x == pytest.approx(0.1) and b1.x == pytest.approx(0.15)
+    # Base and flange discs of the outer diameter, post of the inner one (OpenRocket RailButton).
+    volume = math.pi / 4 * (0.0097**2 * 0.004 + 0.008**2 * 0.0057)
+    assert part(rocket, "Button 1").mass == pytest.approx(1420 * volume)
+
+
+def test_mass_component_parachute_shock_cord_streamer(ork):
+    kids = ("<masscomponent><name>Payload</name><axialoffset method='top'>0.02</axialoffset>"
+            "<packedlength>0.04</packedlength><packedradius>0.015</packedradius><mass>0.03</mass></masscomponent>"
+            "<parachute><name>Chute</name><axialoffset method='top'>0.07</axialoffset><packedlength>0.05"
+            "</packedlength><packedradius>0.01</packedradius><cd>auto</cd>"
+            "<material type='surface' density='0.067'>Ripstop</material><diameter>0.45</diameter>"
+            "<linecount>8</linecount><linelength>0.4</linelength>"
+            "<linematerial type='line' density='0.0018'>Cord</linematerial></parachute>"
+            "<shockcord><name>Cord</name><axialoffset method='top'>0.13</axialoffset><packedlength>0.03"
+            "</packedlength><cordlength>0.6</cordlength><material type='line' density='0.003'>Kevlar</material>"
+            "</shockcord>"
+            "<streamer><name>Streamer</name><axialoffset method='top'>0.17</axialoffset><packedlength>0.02"
+            "</packedlength><striplength>0.8</striplength><stripwidth>0.05</stripwidth>"
+            "<material type='surface' density='0.02'>Mylar</material><cd>0.35</cd></streamer>")
+    rocket = load(ork(nose() + tube(children=kids)))
+    payload = part(rocket, "Payload")
+    assert (payload.mass, payload.cg) == pytest.approx((0.03, 0.1 + 0.02 + 0.02))
+    chute = part(rocket, "Chute")
+    # Canopy π d²/4 × surface density + lines × length × line density (OpenRocket Parachute).
+    assert chute.mass == pytest.approx(0.067 * math.pi * 0.45**2 / 4 + 8 * 0.4 * 0.0018)
+    assert chute.cg == pytest.approx(0.1 + 0.07 + 0.025)
+    assert part(rocket, "Cord").mass == pytest.approx(0.6 * 0.003)
+    assert part(rocket, "Streamer").mass == pytest.approx(0.8 * 0.05 * 0.02)
+    assert rocket.recovery.kind == "parachute" and rocket.recovery.diameter == 0.45
+    assert rocket.recovery.cd == 0.8   # OpenRocket's default for "auto"
+    assert any("2 recovery devices" in w for w in rocket.warnings)
+
+
+MOUNT = ("<motormount><overhang>{overhang}</overhang><motor configid='c1'><manufacturer>Estes</manufacturer>"
+         "<designation>{designation}</designation><length>0.07</length><delay>{delay}</delay></motor></motormount>")
+
+
+def test_motor_mount_looks_up_the_configured_motor(ork):
+    inner = ("<innertube><name>MMT</name><axialoffset method='bottom'>0</axialoffset>"
+             "<material type='bulk' density='700'>P</material><length>0.07</length><outerradius>0.0095"
+             "</outerradius><thickness>0.0005</thickness>"
+             + MOUNT.format(overhang=0.005, designation="C6", delay="5.0") + "</innertube>")
+    config = "<motorconfiguration configid='c1' default='true'><stage number='0' active='true'/></motorconfiguration>"
+    rocket = load(ork(nose() + tube(children=inner), rocket_extra=config))
+    mount = rocket.motor
+    assert mount.motor.designation == "C6" and mount.motor.manufacturer == "Estes"
+    assert mount.delay == 5.0
+    assert mount.x_aft == pytest.approx(0.4 + 0.005)   # mount's aft end + overhang
+
+
+def test_cluster_and_missing_motor(ork):
+    cluster = ("<innertube><name>MMT</name><axialoffset method='bottom'>0</axialoffset>"
+               "<material type='bulk' density='700'>P</material><length>0.07</length><outerradius>0.0095"
+               "</outerradius><thickness>0.0005</thickness><clusterconfiguration>double</clusterconfiguration>"
+               + MOUNT.format(overhang=0, designation="C6", delay="3") + "</innertube>")
+    rocket = load(ork(nose() + tube(children=cluster)))
+    from windtunnel.inputs.motors import find
+    single, _ = find("C6-3", "Estes")
+    assert rocket.motor.motor.total_impulse == pytest.approx(2 * single.total_impulse)
+    assert rocket.motor.motor.total_mass == pytest.approx(2 * single.total_mass)
+    missing = cluster.replace("C6", "Z999").replace("double", "single")
+    rocket = load(ork(nose() + tube(children=missing), name="m.ork"))
+    assert rocket.motor is None
+    assert any("Z999" in w and "not in the bundled library" in w for w in rocket.warnings)
+
+
+def test_mass_and_cg_overrides(ork):
+    own = ("<overridemass>0.05</overridemass><overridecg>0.1</overridecg>")
+    rocket = load(ork(nose() + tube().replace("</bodytube>", own + "</bodytube>")))
+    body = part(rocket, "Body")
+    assert (body.mass, body.cg) == pytest.approx((0.05, 0.1 + 0.1))   # CG from the component's fore end
+    # Subcomponents: the tube and its 30 g payload together weigh 0.08 kg at their computed CG.
+    kids = ("<masscomponent><name>Payload</name><axialoffset method='top'>0</axialoffset><packedlength>0.02"
+            "</packedlength><mass>0.03</mass></masscomponent>")
+    sub = "<overridemass>0.08</overridemass><overridesubcomponentsmass>true</overridesubcomponentsmass>"
+    plain = load(ork(nose() + tube(children=kids), name="p.ork"))
+    before = [part(plain, "Body"), part(plain, "Payload")]
+    cg_before = sum(p.mass * p.cg for p in before) / sum(p.mass for p in before)
+    rocket = load(ork(nose() + tube(children=kids).replace("<subcomponents>", sub + "<subcomponents>"), name="s.ork"))
+    after = [part(rocket, "Body"), part(rocket, "Payload")]
+    assert sum(p.mass for p in after) == pytest.approx(0.08)
+    assert sum(p.mass * p.cg for p in after) / 0.08 == pytest.approx(cg_before)
+    assert after[1].mass == pytest.approx(0.03)   # the payload keeps its own mass
+
+
+def test_two_stage_stack_and_upper_stage(ork):
+    def stage(name, comps):
+        return f"<stage><name>{name}</name><subcomponents>{comps}</subcomponents></stage>"
+    mount = MOUNT.format(overhang=0, designation="C6", delay="0").replace("'c1'", "'c1'")
+    upper = stage("Sustainer", nose() + tube(mount=mount.replace("C6", "C6").replace("<delay>0</delay>",
+                                                                                     "<delay>5</delay>")))
+    lower = stage("Booster", tube(name="Booster tube", length=0.15, radius="auto", mount=mount))
+    path = ork("", stages=upper + lower)
+    full = load(path)
+    assert full.length == pytest.approx(0.55)
+    assert full.motor.x_aft == pytest.approx(0.55)   # the booster's motor burns first
+    upper_motor = next(m for m in full.masses if m.name.startswith("motor C6"))
+    assert upper_motor.x == pytest.approx(0.4 - 0.035)
+    assert any("ignites after separation" in w for w in full.warnings)
+    top = load(path, stage=1)
+    assert top.length == pytest.approx(0.4) and top.motor.x_aft == pytest.approx(0.4)
+    assert "stage 1 of 2" in top.name
+    with pytest.raises(InputError, match="2 stage"):
+        load(path, stage=3)
+
+
+def test_unmapped_components_are_listed_with_their_treatment(ork):
+    kids = ("<tubefinset><name>Tubes</name><fincount>6</fincount><axialoffset method='bottom'>0</axialoffset>"
+            "<material type='bulk' density='900'>P</material><radius>auto</radius><length>0.07</length>"
+            "<thickness>0.0004</thickness></tubefinset>"
+            "<podset><name>Side pod</name><instancecount>2</instancecount><axialoffset method='top'>0.1"
+            "</axialoffset><subcomponents>" + tube(name="Pod body", length=0.05, radius="0.008") +
+            "</subcomponents></podset><gizmo><name>Odd</name></gizmo>")
+    rocket = load(ork(nose() + tube(children=kids)))
+    text = " | ".join(rocket.warnings)
+    assert "Tubes: tube fins are not modelled aerodynamically" in text
+    assert "Side pod: podset aerodynamics not modelled" in text
+    assert "<gizmo> is not mapped" in text
+    # Six tube fins of radius R sin(π/6)/(1 − sin(π/6)) = R touching the 20 mm body: ρπ(r² − (r − t)²)L each.
+    tubes = part(rocket, "Tubes")
+    assert tubes.mass == pytest.approx(6 * 900 * math.pi * (0.02**2 - 0.0196**2) * 0.07)
+    pod = part(rocket, "Side pod (pod ×2)")
+    assert pod.mass == pytest.approx(2 * 500 * math.pi * (0.008**2 - 0.007**2) * 0.05)
+
+
+def test_old_format_position_elements(ork):
+    """Files before 1.5 place components with <position type=…> instead of <axialoffset method=…>."""
+    kids = ("<masscomponent><name>Nose weight</name><position type='absolute'>0.05</position>"
+            "<packedlength>0.0</packedlength><mass>0.01</mass></masscomponent>")
+    rocket = load(ork(nose() + tube(children=kids), version="1.2"))
+    assert part(rocket, "Nose weight").cg == pytest.approx(0.05)
+
+
+def test_bad_numbers_name_the_component_and_field(ork):
+    with pytest.raises(InputError, match=r"bodytube 'Body'\.length: not a number"):
+        load(ork(nose() + tube(length="long")))
+    with pytest.raises(InputError, match="no nose cone, body tube or transition"):
+        load(ork("", name="empty.ork"))
