@@ -129,9 +129,12 @@ def test_every_page_renders_to_a_nonblank_image(alpha):
 
 
 def test_text_is_text_and_drawings_are_vectors(alpha):
+    import re
     reader = pypdf.PdfReader(alpha["pdf"])
-    for page in reader.pages:
-        assert len(page.images) == 0                       # no raster images anywhere
+    for text, page in zip(alpha["texts"], reader.pages):
+        images = re.findall(rb"/I\d+ Do", page.get_contents().get_data())
+        # The one raster allowed: the pivot map's colour field (and its colour bar), a grid of samples.
+        assert len(images) <= (2 if "Stability report · Angle of attack" in text else 0)
     for page in reader.pages:
         fonts = [f.get_object() for f in page["/Resources"]["/Font"].values()]
         assert fonts and all(f["/Subtype"] == "/Type0" or f["/Subtype"] == "/TrueType" for f in fonts), \
@@ -144,6 +147,33 @@ def test_png_is_the_summary_page(alpha):
         assert img.format == "PNG"
         w, h = img.size
     assert abs(w / h - 210 / 297) < 0.01 and w >= 1200      # A4 at 150 dpi: 1240 × 1754
+
+
+def test_angle_of_attack_page(alpha, unstable):
+    pivot = pytest.importorskip("windtunnel.pivot")
+    pytest.importorskip("windtunnel.present.pivot_plots")
+    text = alpha["texts"][2]
+    assert "pivot reading at 15° (memo: low-α CP)" in text and "moment about the pivot" in text
+    exp = pivot.run(windtunnel.load(alpha["design"]), pivots=report.PIVOTS, displacements=report.DISPLACEMENTS)
+    for reading in exp.readings:                         # the table holds the experiment's own readings
+        assert f"{reading.cp * 1000:.1f} mm" in text
+    for g in exp.ranges:
+        assert f"{g.start * 1000:.1f} mm – {g.stop * 1000:.1f} mm" in text
+    # With a measured --cg the plots mark that CG, not the computed one.
+    assert "CG (launch) 230 mm" in unstable["texts"][2]
+
+
+def test_angle_of_attack_page_says_why_when_missing(monkeypatch):
+    import sys
+    import windtunnel.present
+    monkeypatch.setitem(sys.modules, "windtunnel.present.pivot_plots", None)   # import fails
+    monkeypatch.delattr(windtunnel.present, "pivot_plots", raising=False)
+    a = windtunnel.analyze(windtunnel.load(EXAMPLES / "alpha.toml"))
+    pages = report.Pages("a4", a.rocket.name)
+    report.alpha_page(pages, a)
+    text = " ".join(t.get_text() for t in pages.figures[0].texts)
+    assert "not available in this version" in text
+    assert not pages.figures[0].axes                       # nothing drawn in its place
 
 
 def test_letter_paper_and_measured_cg(unstable, capsys):

@@ -28,6 +28,7 @@ VERDICT_TEXT = {"stable": "white", "marginal": "#212121", "unstable": "white", "
 INK, GREY, RULE, SHADE = "#212121", "#616161", "#b0bec5", "#f1f4f7"
 MONO = "DejaVu Sans Mono"
 MAX_BARS = 14       # the mass breakdown's bars; lighter parts are summed into one
+RASTER_DPI = 200    # only the pivot map's colour field is an image (a grid of samples); all else is vector
 CHAR_EM = 0.54      # DejaVu Sans: average advance of running text, in ems (for wrapping)
 
 
@@ -303,7 +304,7 @@ def write(analysis: Analysis, target: str | Path, paper: str = "a4", png: str | 
     with mpl.rc_context(STYLE), atomic_path(target) as tmp_pdf:
         with PdfPages(tmp_pdf, metadata=metadata) as pdf:
             for fig in figures:
-                pdf.savefig(fig)
+                pdf.savefig(fig, dpi=RASTER_DPI)
         if png is not None:
             with atomic_path(png) as tmp_png:
                 figures[0].savefig(tmp_png, format="png", dpi=png_dpi, facecolor="white")
@@ -628,11 +629,80 @@ def _mass_bars(ax, parts, total: float, mu: str) -> None:
 
 # ---------------------------------------------------------------- page 3: angle of attack
 
+PIVOTS = 200                          # pivot stations from the nose tip to the tail
+DISPLACEMENTS = (15.0, 90.0)          # deg: the memo's readings, "about 15°" (low-α CP) and "almost 90°" (high-α)
+EXTRA_READING = 5.0                   # deg: one more reading for the table, close to Barrowman's limit
+
+
+def experiment(a: Analysis):
+    """The emulated pivot experiment (pivot.run) on the analysed rocket, marked with the analysis's own CG
+    (which may be a measured --cg) and at its Mach number."""
+    from dataclasses import replace
+
+    from .. import pivot
+    exp = pivot.run(a.rocket, pivots=PIVOTS, displacements=DISPLACEMENTS, mach=a.mach)
+    return replace(exp, cg=a.launch.cg)
+
+
 def alpha_page(pages: Pages, a: Analysis) -> None:
+    r = a.rocket
+    u = r.length_unit
+    d = r.reference_diameter
     pages.new_page("Angle of attack")
-    pages.text("The angle-of-attack analysis (CP against α from 0° to 90° and the emulated pivot experiment) is "
-               "not part of this version of windtunnel, so this page is left without it rather than estimated.",
-               size=8.5)
+    try:
+        from .. import pivot
+        from . import pivot_plots
+        exp = experiment(a)
+    except (ImportError, AttributeError) as exc:   # a version without the angle-of-attack modules
+        pages.text(f"The angle-of-attack analysis and the pivot experiment are not available in this version "
+                   f"of windtunnel ({exc}), so this page is left without them rather than estimated.", size=8.5)
+        return
+    pages.text("CP against angle of attack α from 0° to 90° (body: Jorgensen's potential and crossflow terms; fins: "
+               "Barrowman's slope saturating to a flat plate's normal force), and the memo's wind-tunnel pivot "
+               "experiment (fig. 9-16) emulated on that model.", size=8, after=2.0)
+    left, width = pages.left + 14, pages.text_width - 16
+    pages.y += 4.0                                       # the plot's title
+    pivot_plots.draw_cp_vs_alpha(pages.axes(53.0, left=left, width=width), exp)
+    pages.y += 16.0                                      # its x label, then the map's title
+    pages.ensure(70.0)
+    ax_map = pages.axes(42.0, left=left, width=width)
+    pages.y += 1.0
+    ax_outline = pages.axes(13.0, left=left, width=width, sharex=ax_map)
+    pivot_plots.draw_pivot_map(ax_map, ax_outline, exp)
+    pages.y += 9.0
+
+    pages.heading("The memo's pivot readings, emulated")
+    readings = [pivot.emulate(exp.sweep, math.radians(EXTRA_READING))] + list(exp.readings)
+    rows = [["Barrowman CP (α → 0)", length_text(a.aero.cp, u), caliber_text((a.aero.cp - a.launch.cg) / d),
+             caliber_text((a.aero.cp - a.burnout.cg) / d)]]
+    for reading in readings:
+        deg = round(math.degrees(reading.displacement), 6)
+        label = f"pivot reading at {deg:g}°" + (" (memo: low-α CP)" if deg == DISPLACEMENTS[0] else
+                                                 " (memo: high-α CP)" if deg == DISPLACEMENTS[-1] else "")
+        rows.append([label, length_text(reading.cp, u), caliber_text((reading.cp - a.launch.cg) / d),
+                     caliber_text((reading.cp - a.burnout.cg) / d)])
+    rows.append(["centre of lateral area", length_text(a.lateral.centroid, u),
+                 caliber_text((a.lateral.centroid - a.launch.cg) / d),
+                 caliber_text((a.lateral.centroid - a.burnout.cg) / d)])
+    w = pages.text_width
+    pages.table([Column("", w * 0.46), Column("from the nose tip", w * 0.18, "right"),
+                 Column("margin at launch", w * 0.18, "right"), Column("at burnout", w * 0.18, "right")],
+                rows, size=8)
+    pages.text("A reading is the pivot at which the model displaced by that angle no longer returns: the CP at that "
+               "angle. Margins are (CP − CG) / d: negative puts the CP ahead of the CG at that angle.", size=7,
+               color=GREY, after=1.5)
+
+    pages.heading("Pivot positions and what the model does")
+    rows = [[f"{length_text(g.start, u)} – {length_text(g.stop, u)}", g.behaviour] for g in exp.ranges]
+    pages.table([Column("pivot from the nose tip", w * 0.30), Column("released from a displacement", w * 0.70)],
+                rows, size=8)
+    m = exp.model
+    c = m.coefficients
+    grid = np.degrees(exp.sweep.alpha)
+    pages.text(f"Model coefficients: body crossflow C_dc = {c.cdc:g} with η = {m.eta:.2f}; fin C_N90 = "
+               f"{c.fin_cn90:g} on the fins' side shadow at a roll of {math.degrees(m.roll):.0f}°. α grid "
+               f"{grid[0]:g}°–{grid[-1]:g}° in {grid[1] - grid[0]:g}° steps; {len(exp.sweep.pivots)} pivots.",
+               size=7, color=GREY)
 
 
 # ---------------------------------------------------------------- page 4: method and assumptions
