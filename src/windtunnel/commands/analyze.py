@@ -32,8 +32,10 @@ MESH_OPTIONS = ("units", "axis", "nose", "material", "density", "wall", "infill"
               help="Mesh: a TOML file with [[mass]] and [motor] tables for parts the mesh lacks.")
 @click.option("--stage", type=click.IntRange(min=1), help="OpenRocket: analyse from this stage up.")
 @click.option("--compare", is_flag=True, help="OpenRocket: show OpenRocket's stored CG/CP next to ours.")
+@click.option("--rail", "rail_text", metavar="LENGTH", help='Launch rail length for the rail-exit speed and '
+              'margin when the design names a motor [default: 1 m], e.g. "36 in".')
 def command(design, mach, cg_text, alpha, min_margin, max_margin, as_json, units, axis, nose, material, density,
-            wall, infill, mass_text, extras, stage, compare):
+            wall, infill, mass_text, extras, stage, compare, rail_text):
     """Analyse DESIGN (.toml, .stl or .ork; default: the bundled Alpha-like example)."""
     from .. import analyze, load
     from ..present import summary
@@ -49,4 +51,8 @@ def command(design, mach, cg_text, alpha, min_margin, max_margin, as_json, units
     if compare:
         from ..inputs.ork import compare_with_openrocket
         result = compare_with_openrocket(result)
+    if rocket.motor is not None:   # the margin where the rocket is slowest (windtunnel.flight)
+        from ..flight.trajectory import add_rail_exit
+        from .fly import rail_length
+        add_rail_exit(result, rail_length(rail_text), launch_cg=cg)
     click.echo(to_json(result.to_dict()) if as_json else summary.render(result))

@@ -24,6 +24,14 @@ def _length(value: str | None, option: str, default: float) -> float:
         raise InputError("", option, str(exc)) from None
 
 
+def rail_length(text: str | None) -> float:
+    """The --rail option in metres (default 1 m, the usual launch rod)."""
+    rail = _length(text, "--rail", 1.0)
+    if not 0 <= rail <= 100:
+        raise InputError("", "--rail", f"must be between 0 and 100 m (got {rail:g} m)")
+    return rail
+
+
 def _is_number(text: str) -> bool:
     try:
         float(text)
@@ -93,10 +101,8 @@ def command(design, motor_spec, delay, eject, rail_text, angle, site_text, tempe
         rocket = _with_motor(rocket, motor_spec, delay)
     if rocket.motor is None:
         raise InputError(str(path), "motor", "missing: a flight needs a motor ([motor] in the design, or --motor)")
-    rail = _length(rail_text, "--rail", 1.0)
+    rail = rail_length(rail_text)
     site = _length(site_text, "--site-altitude", 0.0)
-    if not 0 <= rail <= 100:
-        raise InputError("", "--rail", f"must be between 0 and 100 m (got {rail:g} m)")
     if not -500 <= site <= 8000:
         raise InputError("", "--site-altitude", f"must be between −500 and 8000 m (got {site:g} m)")
     atmosphere = Atmosphere.at_site(site, None if temperature is None else temperature + 273.15)

@@ -261,15 +261,59 @@ def rail_exit(rocket: Rocket, launch: Launch = Launch(), drag=None, launch_cg: f
     """
     if rocket.motor is None:
         return None
-    from scipy.integrate import solve_ivp
     if drag is None:
         drag = drag_mod.build(rocket)
     v = vehicle or _Vehicle(rocket, drag, launch.atmosphere, structure_mass(rocket))
     ux, uz = _direction(launch.angle)
-    state = _integrate_rail(solve_ivp, v, launch, ux, uz)
+    state = _rail_rk4(v, launch.rail_length, ux, uz)
     if state is None:
         return None
     return _rail_exit_state(rocket, v, state[0], state[1], ux, uz, launch_cg)
+
+
+def _rail_rk4(v: _Vehicle, length: float, ux: float, uz: float, h_max: float = 1e-3):
+    """The rail phase alone by classical RK4 on a grid that steps through every thrust-curve point.
+
+    Between curve points the forces are smooth, so RK4 keeps its 4th order; ``analyze`` uses this to
+    avoid importing scipy (a quarter of a second). The tests check it against the solve_ivp flight.
+    Returns (exit time, state [x, z, vx, vz]) or None if the rocket never leaves the rail.
+    """
+    rhs = _rail_rhs(v, ux, uz)
+
+    def rk4(t, y, h):
+        k1 = rhs(t, y)
+        k2 = rhs(t + h / 2, [y[i] + h / 2 * k1[i] for i in range(4)])
+        k3 = rhs(t + h / 2, [y[i] + h / 2 * k2[i] for i in range(4)])
+        k4 = rhs(t + h, [y[i] + h * k3[i] for i in range(4)])
+        return [y[i] + h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]) for i in range(4)]
+
+    if length <= 0:
+        return 0.0, np.zeros(4)
+    knots = [tk for tk in v.times if tk > 0] + [v.burn_time + 5.0]
+    t, y = 0.0, [0.0, 0.0, 0.0, 0.0]
+    for knot in knots:
+        n = max(1, math.ceil((knot - t) / h_max))
+        h = (knot - t) / n
+        for _ in range(n):
+            y1 = rk4(t, y, h)
+            if y1[0] * ux + y1[1] * uz >= length:
+                # Secant on the step size for the exact exit (the distance is smooth within the step).
+                lo, hi, s_lo, s_hi = 0.0, h, y[0] * ux + y[1] * uz - length, y1[0] * ux + y1[1] * uz - length
+                for _ in range(30):
+                    mid = lo + (hi - lo) * s_lo / (s_lo - s_hi) if s_hi != s_lo else 0.5 * (lo + hi)
+                    ym = rk4(t, y, mid)
+                    s_mid = ym[0] * ux + ym[1] * uz - length
+                    if abs(s_mid) < 1e-12 * max(length, 1.0):
+                        break
+                    if s_mid < 0:
+                        lo, s_lo = mid, s_mid
+                    else:
+                        hi, s_hi = mid, s_mid
+                return t + mid, np.array(ym)
+            t, y = t + h, y1
+            if t > v.burn_time and y[2] * ux + y[3] * uz <= 0:
+                return None     # burned out on the rail and stopped
+    return None
 
 
 def _integrate_rail(solve_ivp, v: _Vehicle, launch: Launch, ux: float, uz: float):
@@ -668,3 +712,23 @@ def _phases(t_exit, t_burn, apogee, ejection, landing):
     if ejection:
         marks.append(("descent", ejection.time, landing.time))
     return tuple(m for m in marks if m[2] > m[1])
+
+
+def add_rail_exit(analysis, rail_length: float = 1.0, launch_cg: float | None = None) -> None:
+    """Attach the rail-exit state to an ``Analysis`` (extras["rail_exit"] and a summary line).
+
+    Used by ``windtunnel analyze`` when the design names a motor: the margin where the rocket is slowest.
+    """
+    rocket = analysis.rocket
+    if rocket.motor is None:
+        return
+    state = rail_exit(rocket, Launch(rail_length=rail_length), launch_cg=launch_cg)
+    lines = analysis.extras.setdefault("summary_lines", [])
+    if state is None:
+        analysis.extras["rail_exit"] = None
+        lines.append(f"rail exit ({rail_length:g} m rail): the rocket never leaves it (thrust below weight)")
+        return
+    analysis.extras["rail_exit"] = {"rail_length": rail_length, **state.to_dict()}
+    verdict = "ok" if state.guideline_ok else f"LOW: below the {RAIL_SPEED_GUIDELINE:g} m/s guideline"
+    lines.append(f"rail exit ({rail_length:g} m rail): {state.speed:.1f} m/s ({verdict}) at {state.time:.2f} s, "
+                 f"margin {state.margin_calibers:.2f} cal")
