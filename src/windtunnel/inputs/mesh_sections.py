@@ -1,0 +1,116 @@
+"""Cross-sections of a triangle soup in the rocket frame (x along the axis, y and z transverse).
+
+``stations``: every triangle cut by the planes x = x_k at once (each triangle only by the planes its x-range
+spans), giving segments in (y, z). ``radial_envelope``: the outer radius ρ(x_k, θ_j) along rays at fixed roll
+angles. ``axial_section``: the cut by a plane containing the axis, as shapely geometry in (x, ρ).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class Stations:
+    x: np.ndarray          # (K,) station positions
+    station: np.ndarray    # (M,) station index of each segment
+    a: np.ndarray          # (M, 2) one end (y, z)
+    b: np.ndarray          # (M, 2) the other end
+    triangle: np.ndarray   # (M,) the triangle each segment came from
+
+
+def stations(tris: np.ndarray, x: np.ndarray) -> Stations:
+    """Cut all triangles by the equally spaced planes x = x[0] + k·dx."""
+    x = np.asarray(x, dtype=float)
+    x0, dx, k_count = x[0], (x[1] - x[0]) if len(x) > 1 else 1.0, len(x)
+    tx = tris[:, :, 0]
+    lo_x, hi_x = tx.min(axis=1), tx.max(axis=1)
+    k0 = np.clip(np.ceil((lo_x - x0) / dx), 0, k_count).astype(np.int64)
+    k1 = np.clip(np.floor((hi_x - x0) / dx), -1, k_count - 1).astype(np.int64)
+    count = np.where(hi_x > lo_x, k1 - k0 + 1, 0).clip(min=0)
+    hit = np.flatnonzero(count)
+    count = count[hit]
+    sub = tris[hit]
+    order = np.argsort(sub[:, :, 0], axis=1)
+    v = np.take_along_axis(sub, order[:, :, None], axis=1)       # vertices sorted by x
+    rep = np.repeat(np.arange(len(hit)), count)
+    first = np.cumsum(count) - count
+    k = k0[hit][rep] + (np.arange(len(rep)) - first[rep])
+    xs = x0 + k * dx
+    lo, mid, hi = v[rep, 0], v[rep, 1], v[rep, 2]
+    t = ((xs - lo[:, 0]) / (hi[:, 0] - lo[:, 0]))[:, None]
+    a = lo[:, 1:] + t * (hi[:, 1:] - lo[:, 1:])
+    upper = xs >= mid[:, 0]                                        # which short edge the plane cuts
+    p = np.where(upper[:, None], mid, lo)
+    q = np.where(upper[:, None], hi, mid)
+    span = q[:, 0] - p[:, 0]
+    with np.errstate(invalid="ignore", divide="ignore"):
+        s = np.where(span > 0, (xs - p[:, 0]) / span, 0.0)[:, None]
+    b = p[:, 1:] + s * (q[:, 1:] - p[:, 1:])
+    return Stations(x=x, station=k, a=a, b=b, triangle=hit[rep])
+
+
+def radial_envelope(st: Stations, bins: int) -> np.ndarray:
+    """ρ(x_k, θ_j): the farthest crossing of the section boundary along the ray at θ_j = (j + ½)·2π/bins.
+
+    Each segment is tested only against the rays inside its own angular span. 0 where a ray meets nothing.
+    """
+    a, b = st.a, st.b
+    ta, tb = np.arctan2(a[:, 1], a[:, 0]), np.arctan2(b[:, 1], b[:, 0])
+    step = 2 * np.pi / bins
+    d = np.angle(np.exp(1j * (tb - ta)))                           # signed angular span in (−π, π]
+    start = np.minimum(ta, ta + d)
+    j0 = np.ceil(start / step - 0.5).astype(np.int64)
+    j1 = np.floor(np.maximum(ta, ta + d) / step - 0.5).astype(np.int64)
+    n = (j1 - j0 + 1).clip(min=0)
+    rep = np.repeat(np.arange(len(a)), n)
+    first = np.cumsum(n) - n
+    j = j0[rep] + (np.arange(len(rep)) - first[rep])
+    phi = (j + 0.5) * step
+    ux, uy = np.cos(phi), np.sin(phi)
+    pa, dd = a[rep], b[rep] - a[rep]
+    denom = ux * dd[:, 1] - uy * dd[:, 0]
+    with np.errstate(invalid="ignore", divide="ignore"):
+        rho = (pa[:, 0] * dd[:, 1] - pa[:, 1] * dd[:, 0]) / denom
+    rho = np.where(np.isfinite(rho), rho, np.hypot(pa[:, 0], pa[:, 1]))
+    out = np.zeros(len(st.x) * bins)
+    np.maximum.at(out, st.station[rep] * bins + (j % bins), rho)
+    return out.reshape(len(st.x), bins)
+
+
+def axial_section(tris: np.ndarray, theta: float):
+    """The solid's cut by the half-plane at roll θ, as a shapely (Multi)Polygon in (x, ρ), ρ ≥ 0 side kept.
+
+    Crossing points are computed from each edge's ends in a fixed order (negative side first), so the two
+    triangles sharing an edge produce the bit-identical point and the linework closes without merging.
+    """
+    import shapely
+
+    normal = np.array([-np.sin(theta), np.cos(theta)])
+    along = np.array([np.cos(theta), np.sin(theta)])
+    d = tris[:, :, 1] * normal[0] + tris[:, :, 2] * normal[1]
+    pos = d > 0
+    npos = pos.sum(axis=1)
+    cut = np.flatnonzero((npos == 1) | (npos == 2))
+    if len(cut) == 0:
+        return shapely.Polygon()
+    t, dc, pc = tris[cut], d[cut], pos[cut]
+    lone = np.where(npos[cut] == 1, np.argmax(pc, axis=1), np.argmin(pc, axis=1))
+    others = np.stack([(lone + 1) % 3, (lone + 2) % 3], axis=1)
+    rows = np.arange(len(cut))
+    ends = []
+    for col in range(2):
+        o = others[:, col]
+        lone_pos = pc[rows, lone]
+        p_idx = np.where(lone_pos, o, lone)     # the negative-side end first
+        q_idx = np.where(lone_pos, lone, o)
+        p, q = t[rows, p_idx], t[rows, q_idx]
+        dp, dq = dc[rows, p_idx], dc[rows, q_idx]
+        s = (dp / (dp - dq))[:, None]
+        point = p + s * (q - p)
+        ends.append(np.column_stack([point[:, 0], point[:, 1] * along[0] + point[:, 2] * along[1]]))
+    a, b = ends
+    lines = shapely.linestrings(np.stack([a, b], axis=1))
+    merged = shapely.union_all(lines)            # nodes crossing lines (overlapping shells)
+    return shapely.build_area(merged)

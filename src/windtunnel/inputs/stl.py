@@ -1,0 +1,370 @@
+"""A CAD mesh (STL, or OBJ/PLY/3MF through trimesh) → the same ``Rocket`` a design file gives.
+
+Steps, each assumption recorded in ``rocket.warnings``: read the triangles; check they are finite and the
+surface closed (repair otherwise); exact volume integrals (divergence theorem); the long axis from the
+principal axes (or ``--axis``), refined to the body's own centre line; the units from the length (or
+``--units``); the nose at the tapered end, away from the fins (or ``--nose``); then the recognition of the
+body profile and the fins (``mesh_recognise``) for the Barrowman CP, and one ``MassItem`` for the mesh's mass.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from .. import materials, units
+from ..errors import InputError
+from ..model import MassItem, Rocket
+from . import mesh_read, mesh_recognise, mesh_sections, mesh_solid
+
+DEFAULT_MATERIAL = "pla"
+DEFAULT_INFILL = 20.0
+# A model rocket is about 0.1–3 m long: the length in the file's units says which unit it was drawn in.
+UNIT_BANDS = (("mm", 100.0, 3000.0), ("m", 0.1, 3.0), ("in", 4.0, 120.0))
+COARSE_STATIONS, COARSE_BINS = 96, 360
+
+
+@dataclass
+class MeshData:
+    """What the analyses need from the source mesh (``Rocket.mesh``): sections for the true side outline."""
+    triangles: np.ndarray                     # (n, 3, 3) float32, rocket frame, m
+    recognition: mesh_recognise.Recognition
+    info: dict = field(default_factory=dict)  # the ``mesh`` key of --json
+
+
+def _axis_name(v: np.ndarray) -> str:
+    i = int(np.argmax(np.abs(v)))
+    return ("+" if v[i] > 0 else "-") + "xyz"[i]
+
+
+def _basis(e1: np.ndarray) -> np.ndarray:
+    """Rows e1, e2, e3 of a right-handed orthonormal frame with e1 given."""
+    e1 = e1 / np.linalg.norm(e1)
+    helper = np.eye(3)[int(np.argmin(np.abs(e1)))]
+    e2 = helper - (helper @ e1) * e1
+    e2 /= np.linalg.norm(e2)
+    return np.stack([e1, e2, np.cross(e1, e2)])
+
+
+def infer_units(extent: float) -> tuple[str, str]:
+    """(unit, how it was decided) from the rocket's length in file units."""
+    for unit, lo, hi in UNIT_BANDS:
+        if lo <= extent <= hi:
+            return unit, "in range"
+    # Outside every band: the unit that makes it closest to a 0.1–3 m rocket (in log length).
+    def distance(band):
+        unit, lo, hi = band
+        return min(abs(math.log(extent / lo)), abs(math.log(extent / hi)))
+    return min(UNIT_BANDS, key=distance)[0], "out of range"
+
+
+def _circle_centres(st: mesh_sections.Stations, radius: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Least-squares circle (Kåsa) through the body's section points at each station: (x, cy, cz) where good."""
+    pts = np.concatenate([st.a, st.b])
+    k = np.concatenate([st.station, st.station])
+    rho = np.hypot(pts[:, 0], pts[:, 1])
+    near = np.abs(rho - radius[k]) < 0.03 * np.maximum(radius[k], 1e-12)
+    pts, k = pts[near], k[near]
+    y, z = pts[:, 0], pts[:, 1]
+    w = y * y + z * z
+    n = len(st.x)
+
+    def s(v):
+        return np.bincount(k, weights=v, minlength=n)
+    m = np.stack([np.stack([4 * s(y * y), 4 * s(y * z), 2 * s(y)], -1),
+                  np.stack([4 * s(y * z), 4 * s(z * z), 2 * s(z)], -1),
+                  np.stack([2 * s(y), 2 * s(z), s(np.ones_like(y))], -1)], -2)
+    rhs = np.stack([2 * s(y * w), 2 * s(z * w), s(w)], -1)
+    count = np.bincount(k, minlength=n)
+    good = (count >= 8) & (radius > 0.3 * radius.max())
+    good &= np.abs(np.linalg.det(np.where(good[:, None, None], m, np.eye(3)))) > 0
+    sol = np.linalg.solve(np.where(good[:, None, None], m, np.eye(3)[None]),
+                          np.where(good[:, None], rhs, 0.0)[..., None])[..., 0]
+    return st.x[good], sol[good, 0], sol[good, 1]
+
+
+class _Frame:
+    """The affine map from the file's (centred) coordinates to the rocket frame: X = P Aᵀ + b."""
+
+    def __init__(self, a: np.ndarray, b: np.ndarray):
+        self.a, self.b = a, b
+
+    def then(self, a: np.ndarray, b: np.ndarray) -> "_Frame":
+        return _Frame(a @ self.a, self.b @ a.T + b)
+
+    def apply(self, p: np.ndarray) -> np.ndarray:
+        return p @ self.a.T + self.b
+
+
+def _parse(value, kind: str, unit: str, option: str, file: str) -> float | None:
+    if value is None:
+        return None
+    try:
+        number = units.parse(value, kind, unit) if isinstance(value, str) else float(value) * units.KINDS[kind][unit]
+    except units.UnitError as exc:
+        raise InputError(file, option, str(exc)) from None
+    if not math.isfinite(number) or number <= 0:
+        raise InputError(file, option, f"must be > 0 (got {value!r})")
+    return number
+
+
+def _density(material, density, file) -> tuple[float, str]:
+    if material is not None and density is not None:
+        raise InputError(file, "--density", "give either --material or --density, not both")
+    if density is not None:
+        if not math.isfinite(float(density)) or float(density) <= 0:
+            raise InputError(file, "--density", f"must be > 0 kg/m³ (got {density!r})")
+        return float(density), f"{float(density):g} kg/m³"
+    if material is not None:
+        try:
+            return materials.density(material), material
+        except KeyError:
+            import difflib
+            near = difflib.get_close_matches(material.lower(), sorted(materials.DENSITY), n=1)
+            hint = f" (did you mean '{near[0]}'?)" if near else ""
+            raise InputError(file, "--material", f"unknown material {material!r}{hint}; or give --density") from None
+    return materials.density(DEFAULT_MATERIAL), ""
+
+
+def load(path: str | Path, units: str | None = None, axis: str | None = None, nose: str | None = None,
+         material: str | None = None, density: float | None = None, wall=None, infill: float | None = None,
+         mass=None, extras=None) -> Rocket:
+    path = Path(path)
+    file = str(path)
+    warnings: list[str] = []
+    unit_option = units
+    from .. import units as units_mod
+
+    wall_m = _parse(wall, "length", "mm", "--wall", file)
+    mass_kg = _parse(mass, "mass", "g", "--mass", file)
+    rho, material_label = _density(material, density, file)
+    if infill is not None and wall_m is None:
+        raise InputError(file, "--infill", "needs --wall (the 3D-print model: walls at the surface, infill inside)")
+    if infill is not None and not 0 <= infill <= 100:
+        raise InputError(file, "--infill", f"must be a percentage from 0 to 100 (got {infill!r})")
+
+    tris32, fmt, read_notes = mesh_read.read(path)
+    warnings += read_notes
+    n = len(tris32)
+    if n == 0:
+        raise InputError(file, "", "the mesh holds no triangles")
+    finite = np.isfinite(tris32).all(axis=(1, 2))
+    if not finite.all():
+        bad = np.flatnonzero(~finite)
+        raise InputError(file, f"triangle {bad[0]}", f"NaN or infinite coordinates ({len(bad)} of {n} triangles)")
+
+    # Flatness first: a plane has no thickness, whatever its edges.
+    lo, hi = tris32.reshape(-1, 3).min(axis=0).astype(float), tris32.reshape(-1, 3).max(axis=0).astype(float)
+    centre = 0.5 * (lo + hi)
+    p = tris32.astype(np.float64) - centre
+    sample = p.reshape(-1, 3)[:: max(1, 3 * n // 200_000)]
+    spread = np.linalg.eigvalsh(np.cov(sample.T))
+    if spread[-1] <= 0 or math.sqrt(max(spread[0], 0.0)) < 1e-6 * math.sqrt(spread[-1]):
+        raise InputError(file, "", "the mesh is flat (all its points lie in one plane): it encloses no volume")
+
+    closure = mesh_solid.closure(tris32)
+    watertight, repaired = closure.closed, False
+    if not closure.closed:
+        fixed, now_closed, notes = mesh_solid.repair(tris32)
+        what = "its triangles were not consistently wound" if closure.paired else \
+            f"{closure.unmatched} edges had no partner"
+        if now_closed:
+            warnings.append(f"the mesh was not watertight ({what}): repaired by merging vertices and fixing the "
+                            f"winding{'; ' + '; '.join(notes) if notes else ''}")
+            tris32, repaired = fixed, True
+            n = len(tris32)
+            p = tris32.astype(np.float64) - centre
+        else:
+            warnings.append(f"the mesh is open ({what}; repair could not close it): its volume is undefined")
+    closed = watertight or repaired
+
+    solid = mesh_solid.volume_integrals(p, np.zeros(3)) if closed else None
+    extent_scale = float(np.max(hi - lo))
+    if solid is not None:
+        if abs(solid.size) < 1e-9 * extent_scale**3:
+            raise InputError(file, "", "the mesh encloses no volume (a flat or zero-thickness surface)")
+        if solid.size < 0:
+            warnings.append("the mesh's normals point inwards (inside out): flipped, so the volume is positive")
+            p = p[:, ::-1]
+            tris32 = tris32[:, ::-1]
+            solid = mesh_solid.Integrals(-solid.size, -solid.first, -solid.second, solid.origin)
+    surface = None
+    if solid is None or wall_m is not None:
+        surface = mesh_solid.surface_integrals(p, np.zeros(3))
+    shape_moments = solid if solid is not None else surface
+
+    # --- orientation: the long axis --------------------------------------------------------------------
+    cov = shape_moments.central_second()
+    values, vectors = np.linalg.eigh(cov)
+    principal = vectors[:, -1]
+    principal = principal * np.sign(principal[np.argmax(np.abs(principal))])
+    if values[-2] > 0 and values[-1] / values[-2] < 1.5:
+        warnings.append("the mesh is not clearly longer than it is wide: its long axis is uncertain "
+                        "(give --axis)")
+    if axis is not None:
+        e1 = np.eye(3)["xyz".index(axis)]
+        tilt = math.degrees(math.acos(min(1.0, abs(float(principal @ e1)))))
+        if tilt > 1.0:
+            warnings.append(f"--axis {axis}: the mesh's principal axis is {tilt:.1f}° away from it; using {axis}")
+    else:
+        e1 = principal
+    frame = _Frame(_basis(e1), -shape_moments.centroid @ _basis(e1).T)
+
+    # --- units from the length -------------------------------------------------------------------------
+    along = p.reshape(-1, 3) @ e1
+    extent = float(along.max() - along.min())
+    if unit_option is not None:
+        unit = unit_option
+        implied = extent * units_mod.LENGTH[unit]
+        if not 0.05 <= implied <= 5.0:
+            warnings.append(f"with --units {unit} the rocket is {implied:.3g} m long: check the units")
+    else:
+        unit, how = infer_units(extent)
+        note = (f"units: assumed {unit} (the mesh is {extent:.4g} units long, {extent * units_mod.LENGTH[unit]:.3g} m "
+                f"in {unit}); give --units if that is wrong")
+        if how == "out of range":
+            note += " — no unit gives a model rocket's usual 0.1–3 m length"
+        warnings.append(note)
+    scale = units_mod.LENGTH[unit]
+    frame = _Frame(frame.a * scale, frame.b * scale)
+
+    # --- the centre line, and which end is the nose (coarse sections) --------------------------------------
+    t = frame.apply(p)
+    x_lo, x_hi = float(t[:, :, 0].min()), float(t[:, :, 0].max())
+    coarse_x = mesh_recognise.station_grid(x_lo, x_hi, COARSE_STATIONS)
+    st = mesh_sections.stations(t, coarse_x)
+    env = mesh_sections.radial_envelope(st, COARSE_BINS)
+    radius = mesh_recognise.body_radius(env)
+    if radius.max() <= 0:
+        raise InputError(file, "", "no body of revolution found along the long axis (is it a rocket?)")
+    cx, cy, cz = _circle_centres(st, radius)
+    if len(cx) >= 3:
+        if axis is None:
+            (by, ay), (bz, az) = np.polyfit(cx, cy, 1), np.polyfit(cx, cz, 1)
+        else:
+            by = bz = 0.0
+            ay, az = float(np.median(cy)), float(np.median(cz))
+        d = np.array([1.0, by, bz])
+        r1 = _basis(d / np.linalg.norm(d))
+        offset = np.array([0.0, ay, az])
+        frame = frame.then(r1, -offset @ r1.T)
+        tilt = math.degrees(math.atan(math.hypot(by, bz)))
+        if tilt > 0.5:
+            warnings.append(f"the body's centre line is {tilt:.1f}° off the principal axis (asymmetric parts?): "
+                            "the centre line is used")
+        t = frame.apply(p)
+        st = mesh_sections.stations(t, mesh_recognise.station_grid(float(t[:, :, 0].min()),
+                                                                     float(t[:, :, 0].max()), COARSE_STATIONS))
+        env = mesh_sections.radial_envelope(st, COARSE_BINS)
+        radius = mesh_recognise.body_radius(env)
+    flip = _nose_at_plus(st, env, radius, nose, warnings)
+    if flip:
+        frame = frame.then(np.diag([-1.0, 1.0, -1.0]), np.zeros(3))
+    t = frame.apply(p)
+    frame = frame.then(np.eye(3), np.array([-float(t[:, :, 0].min()), 0.0, 0.0]))
+    t = frame.apply(p)
+    axis_vector = frame.a[0] / np.linalg.norm(frame.a[0])
+    axis_label = _axis_name(axis_vector)
+    off_axis = math.degrees(math.acos(min(1.0, float(np.max(np.abs(axis_vector))))))
+    if off_axis > 0.5:
+        warnings.append(f"the rocket's axis is not along a coordinate axis ({off_axis:.1f}° from {axis_label[1]}): "
+                        "measured along its own axis")
+
+    # --- recognition -----------------------------------------------------------------------------------
+    try:
+        rec = mesh_recognise.recognise(t, warnings)
+    except ValueError as exc:
+        raise InputError(file, "", f"cannot recognise a rocket in the mesh: {exc}") from None
+    length = rec.length
+
+    # --- mass ------------------------------------------------------------------------------------------
+    item, volume = _mass_item(solid, surface, frame, scale, rho, material_label, wall_m, infill, mass_kg,
+                              rec, file, warnings)
+    masses, motor, recovery = (item,), None, None
+    if extras is not None:
+        from .design import load_extras
+        more, motor, recovery = load_extras(extras, length)
+        masses = masses + more
+
+    mass_unit = {"mm": "g", "cm": "g", "m": "kg", "in": "oz"}[unit]
+    info = {"triangles": int(n), "watertight": bool(watertight), "repaired": repaired, "format": fmt,
+            "units_assumed": unit, "units_inferred": unit_option is None, "axis": axis_label,
+            "axis_vector": [float(v) for v in axis_vector], "nose": "-" if flip else "+",
+            "volume": volume}
+    return Rocket(name=path.stem, body=rec.body, fins=rec.fins, masses=masses, motor=motor, recovery=recovery,
+                  lugs=rec.lugs, source=file, length_unit=unit, mass_unit=mass_unit, warnings=tuple(warnings),
+                  mesh=MeshData(triangles=t.astype(np.float32), recognition=rec, info=info))
+
+
+def _nose_at_plus(st, env, radius, nose: str | None, warnings: list[str]) -> bool:
+    """True if the nose is at the + end of the provisional x axis (then the frame is turned round)."""
+    if nose is not None:
+        return nose == "+"
+    prot = [q for q in mesh_recognise.find_protrusions(st, env, radius) if q.plate]
+    mid = 0.5 * (st.x[0] + st.x[-1])
+    if prot:
+        weight = np.array([q.height * (q.x1 - q.x0) for q in prot])
+        centre = float(np.average([0.5 * (q.x0 + q.x1) for q in prot], weights=weight))
+        return centre < mid
+    k = max(2, len(radius) // 8)
+    fore, aft = float(np.mean(radius[:k])), float(np.mean(radius[-k:]))
+    warnings.append("no fins found: the nose is taken to be the narrower end (give --nose if it is not)")
+    return aft < fore
+
+
+def _mass_item(solid, surface, frame: _Frame, scale: float, rho: float, material_label: str, wall_m, infill,
+               mass_kg, rec, file: str, warnings: list[str]) -> tuple[MassItem, float | None]:
+    """The mesh's mass, CG and pitch inertia from its volume (and surface) integrals, in the rocket frame."""
+    label = material_label or DEFAULT_MATERIAL.upper()
+    # All integrals stay in the file's units; only totals and the final moments are converted to SI.
+    volume = solid.size * scale**3 if solid is not None else None
+    if solid is None:
+        if wall_m is None and mass_kg is None:
+            raise InputError(file, "", "the mesh is open (not watertight, even after repair): its volume and so "
+                                       "its mass and CG are undefined; close it in CAD, or give --wall (thin-shell "
+                                       "model) or --mass")
+        dist = surface                                       # a shell: mass spread over the surface
+        name = f"mesh shell ({label}, {wall_m * 1000:g} mm wall)" if wall_m else "mesh shell"
+        warnings.append("open mesh: its mass is modelled as a thin shell on the surface")
+        total = rho * surface.size * scale**2 * (wall_m or 0.0)
+    elif wall_m is not None:
+        fill = (DEFAULT_INFILL if infill is None else infill) / 100.0
+        if infill is None:
+            warnings.append(f"3D print: --infill not given, assumed {DEFAULT_INFILL:g} %")
+        wall_file = wall_m / scale
+        if surface.size * wall_file >= solid.size:
+            warnings.append("3D print: the walls would fill the whole part: treated as solid")
+            dist = solid
+        else:
+            # Walls at the surface (thin shell: area × wall), infill in the rest: ρ[(1 − f) w·dA + f·dV].
+            shell = surface.scaled(wall_file * (1.0 - fill))
+            dist = mesh_solid.Integrals(shell.size + fill * solid.size, shell.first + fill * solid.first,
+                                        shell.second + fill * solid.second, solid.origin)
+            warnings.append("3D print: walls counted as area × wall thickness (thin-shell approximation: parts "
+                            "thinner than two walls, such as thin fins, come out somewhat heavy)")
+        name = f"mesh (3D print: {label}, {wall_m * 1000:g} mm walls, {fill * 100:g} % infill)"
+        total = rho * dist.size * scale**3
+    else:
+        dist = solid
+        name = f"mesh (solid {label})"
+        total = rho * solid.size * scale**3
+        if not material_label and mass_kg is None:
+            warnings.append(f"no --material, --density or --mass: the mesh is taken as solid {label} "
+                            f"({rho:g} kg/m³); a uniform solid's CG does not depend on the density, but its mass "
+                            "(and so the motor's effect on the CG) does")
+    if mass_kg is not None:
+        name = f"mesh (measured {mass_kg * 1000:g} g" + (", print distribution)" if wall_m else ")")
+        if wall_m is None and solid is not None:
+            warnings.append("--mass: the measured mass is spread as a uniform solid (give --cg for a measured "
+                            "balance point)")
+        total = mass_kg
+    cg = frame.apply(dist.centroid[None, :])[0]
+    c = frame.a @ (dist.central_second() / dist.size) @ frame.a.T * total   # frame.a carries the scale
+    inertia = float(c[0, 0] + 0.5 * (c[1, 1] + c[2, 2]))   # pitch: mean of the two transverse axes
+    d = 2 * max(s.r_fore for s in rec.body) if rec.body else 0.0
+    offset = math.hypot(cg[1], cg[2])
+    if d > 0 and offset > 0.01 * d:
+        warnings.append(f"the mesh's CG is {offset * 1000:.1f} mm off the axis (asymmetric mass)")
+    return MassItem(name=name, mass=float(total), x=float(cg[0]), inertia=inertia), volume
