@@ -1,0 +1,126 @@
+"""The reference OpenRocket designs: every one loads and analyses; our CG and CP against the values
+OpenRocket stored in the files; and the design-file export gives back the same analysis."""
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import pytest
+
+from windtunnel import analyze, design_writer, load
+from windtunnel.inputs.ork import compare_with_openrocket
+
+DATA = Path(__file__).parent / "data" / "ork"
+FILES = sorted(DATA.glob("*.ork"))
+CONFIGS = [(f, None) for f in FILES] + [(DATA / "two-stage-high-power-rocket.ork", 1)]
+
+
+def test_reference_files_are_all_here():
+    assert len(FILES) == 6
+
+
+@pytest.mark.parametrize("path", FILES, ids=lambda p: p.stem)
+def test_every_reference_file_loads_and_analyses(path):
+    rocket = load(path)
+    result = analyze(rocket)
+    assert rocket.length > 0 and result.launch.mass > 0
+    assert math.isfinite(result.launch.cg) and 0 < result.launch.cg < rocket.length
+    assert result.verdict in ("unstable", "marginal", "stable", "overstable")
+    assert rocket.motor is not None
+
+
+def comparison(path, stage=None):
+    rocket = load(path, stage=stage) if stage else load(path)
+    return rocket, compare_with_openrocket(analyze(rocket)).extras["openrocket"]
+
+
+def test_simple_model_rocket_agrees_with_openrocket():
+    """CG at the same time after ignition within 2 % of the length. OpenRocket's stored CP is at the
+    flight's angle of attack (7.3° on leaving the rod, in wind), where its body-lift term K·A_plan/A_ref·sin²α
+    pulls the CP forward; with that term added to our geometry the CPs agree within 2 % too, while our
+    α = 0 Barrowman CP lies 18 mm (4.6 % of the length) behind the stored one, all of it that term."""
+    rocket, c = comparison(DATA / "a-simple-model-rocket.ork")
+    length = rocket.length
+    assert c["simulation"] == "Simulation 4"          # the default motor configuration, C6-5
+    assert abs(c["difference"]["cg"]) < 0.02 * length
+    assert abs(c["cp_with_body_lift_difference"]) < 0.02 * length
+    assert math.degrees(c["alpha"]) > 5
+    assert 0 < c["difference"]["cp"] < 0.06 * length   # α = 0 CP behind the α = 7° one, as body lift predicts
+    assert abs(c["difference"]["mass"]) < 0.002       # stored to the gram
+
+
+def test_upper_stage_at_near_zero_alpha_agrees_closely():
+    """The sustainer alone, just after separation, flies at α ≈ 0.1°: here the stored CP is OpenRocket's
+    Barrowman CP, and ours is within 0.5 % of the length (independent code, same method)."""
+    rocket, c = comparison(DATA / "two-stage-high-power-rocket.ork", stage=1)
+    assert math.degrees(c["alpha"]) < 1
+    assert abs(c["difference"]["cp"]) < 0.005 * rocket.length
+    assert abs(c["difference"]["cg"]) < 0.005 * rocket.length
+    assert abs(c["difference"]["margin"]) < 0.05
+
+
+def test_full_two_stage_stack_cg():
+    rocket, c = comparison(DATA / "two-stage-high-power-rocket.ork")
+    assert abs(c["difference"]["cg"]) < 0.005 * rocket.length
+    assert abs(c["cp_with_body_lift_difference"]) < 0.01 * rocket.length
+
+
+def test_file_without_simulation_data_says_so():
+    result = compare_with_openrocket(analyze(load(DATA / "simplerocket-v1.2.ork")))
+    assert result.extras["openrocket"] is None
+    assert any("stores no simulation data" in line for line in result.extras["summary_lines"])
+
+
+def test_cli_compare_prints_both_and_json(run_cli):
+    code, out, err = run_cli("analyze", DATA / "a-simple-model-rocket.ork", "--compare")
+    assert code == 0, err
+    assert "OpenRocket comparison" in out and "CG (same time)" in out and "CP with body lift" in out
+    code, out, err = run_cli("analyze", DATA / "two-stage-high-power-rocket.ork", "--stage", "1", "--compare",
+                             "--json")
+    assert code == 0, err
+    data = json.loads(out)
+    assert data["openrocket"]["openrocket"]["cp"] == pytest.approx(1.15)
+    assert "stage 1 of 2" in data["name"]
+
+
+def flat(value, prefix=""):
+    if isinstance(value, dict):
+        return {k2: v2 for k, v in value.items() for k2, v2 in flat(v, f"{prefix}.{k}").items()}
+    if isinstance(value, (list, tuple)):
+        return {k2: v2 for i, v in enumerate(value) for k2, v2 in flat(v, f"{prefix}[{i}]").items()}
+    return {prefix: value}
+
+
+@pytest.mark.parametrize("path,stage", CONFIGS, ids=lambda v: v.stem if isinstance(v, Path) else str(v))
+def test_design_file_round_trip_gives_the_same_analysis(tmp_path, path, stage):
+    rocket = load(path, stage=stage) if stage else load(path)
+    out = tmp_path / "design.toml"
+    design_writer.write(rocket, out)
+    again = load(out)
+    a, b = flat(analyze(rocket).to_dict()), flat(analyze(again).to_dict())
+    # Name, source and notes differ by construction; the lateral-area roll angle is a tie between
+    # equivalent rolls of a 3-fin set (its centroid, compared, is the same).
+    skip = (".name", ".source", ".lateral_area.roll_angle")
+    keys = [k for k in a if k not in skip and not k.startswith(".warnings")]
+    assert set(keys) <= set(b)
+    for k in keys:
+        if isinstance(a[k], float):
+            assert b[k] == pytest.approx(a[k], rel=1e-9, abs=1e-12, nan_ok=True), k
+        else:
+            assert b[k] == a[k], k
+    assert len(again.masses) == len([m for m in rocket.masses if m.mass > 0])
+
+
+def test_export_writes_nothing_on_failure(tmp_path):
+    from windtunnel.errors import InputError
+    from dataclasses import replace
+    rocket = load(DATA / "a-simple-model-rocket.ork")
+    target = tmp_path / "x.toml"
+    no_nose = replace(rocket, body=(replace(rocket.body[1], x0=0.0),))
+    with pytest.raises(InputError, match="exactly one nose cone, first"):
+        design_writer.write(no_nose, target)
+    gap = replace(rocket, body=(rocket.body[0], replace(rocket.body[1], x0=0.11)))
+    with pytest.raises(InputError, match="without gaps"):
+        design_writer.write(gap, target)
+    assert not list(tmp_path.iterdir())        # nothing written, not even a temporary file
