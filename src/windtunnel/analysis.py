@@ -60,6 +60,8 @@ class Analysis:
                            "overstable": self.thresholds.overstable},
             "motor": _motor_dict(r), "components": components, "warnings": list(self.warnings),
         }
+        if getattr(r.mesh, "info", None):
+            out["mesh"] = dict(r.mesh.info)   # triangles, watertight, units_assumed, axis, volume, …
         out.update(self.extras)
         return out
 

@@ -115,7 +115,10 @@ def outline(rocket: Rocket, roll: float = 0.0):
 
 
 def lateral_area(rocket: Rocket) -> LateralArea:
-    """Centre of lateral area at the conservative roll angle."""
+    """Centre of lateral area at the conservative roll angle (from the true outline when built from a mesh)."""
+    if rocket.mesh is not None:
+        from .mesh_outline import lateral_area as from_mesh
+        return from_mesh(rocket, rocket.mesh)
     roll = search_roll(rocket)
     shape = outline(rocket, roll)
     return LateralArea(centroid=float(shape.centroid.x), area=float(shape.area), roll_angle=roll, outline=shape)
