@@ -124,3 +124,20 @@ def test_export_writes_nothing_on_failure(tmp_path):
     with pytest.raises(InputError, match="without gaps"):
         design_writer.write(gap, target)
     assert not list(tmp_path.iterdir())        # nothing written, not even a temporary file
+
+
+def test_cli_export_then_analyse_gives_the_same_numbers(tmp_path, run_cli):
+    source = DATA / "a-simple-model-rocket.ork"
+    target = tmp_path / "simple.toml"
+    code, out, err = run_cli("export", source, "-o", target)
+    assert code == 0, err
+    results = []
+    for path in (source, target):
+        code, out, err = run_cli("analyze", path, "--json")
+        assert code == 0, err
+        results.append(json.loads(out))
+    for key in ("cp", "cn_alpha", "length", "reference_diameter"):
+        assert results[1][key] == pytest.approx(results[0][key], rel=1e-9)
+    for state in ("launch", "burnout"):
+        for key in ("mass", "cg", "inertia", "margin_calibers"):
+            assert results[1][state][key] == pytest.approx(results[0][state][key], rel=1e-9)

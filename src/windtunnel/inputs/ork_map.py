@@ -177,7 +177,7 @@ class Mapper:
             mark = self.out.mark()
             for comp, seg_index in comps:
                 self._body_children(comp, seg_index, index)
-            for comp in (c for c in (st.find("subcomponents") or []) if c.tag not in BODY_TAGS):
+            for comp in (c for c in _kids(st) if c.tag not in BODY_TAGS):
                 self._child(comp, frame, index, [])
             subtree = [("seg", i) for _, i in comps] + [r for r in self._refs_since(mark) if r[0] != "seg"]
             self._apply_overrides(st, frame.x0, [], subtree)
@@ -203,7 +203,7 @@ class Mapper:
         specs, stage_of = [], []
         x = 0.0
         for index, st in enumerate(stages):
-            for comp in st.find("subcomponents") or []:
+            for comp in _kids(st):
                 if comp.tag not in BODY_TAGS:
                     continue
                 spec = self._body_spec(comp)
@@ -267,20 +267,25 @@ class Mapper:
         r_max = max(spec["r_fore"], spec["r_aft"])
         thickness_text = (el.findtext("thickness") or "").strip()
         if thickness_text == "filled" or self.flag(el, "filled"):
-            thickness = None
+            thickness = None                      # a solid part
         else:
             thickness = self.length(el, "thickness", default=None)
-            if thickness is not None and (thickness <= 0 or thickness >= r_max):
-                thickness = None if thickness >= r_max else thickness
-            if thickness is not None and thickness <= 0:
-                raise self.error(el, "thickness", "must be > 0, or 'filled'")
-        if kind == "body" and thickness is None and r_max > 0:
-            thickness = None  # a filled body tube is a solid cylinder
+            if thickness is not None and thickness >= r_max:
+                thickness = None                  # a wall as thick as the radius is solid
+            elif thickness == 0:
+                self.warnings.append(f"{name}: zero wall thickness; counted as massless")
+                return self._massless(spec, name, kind, shape, parameter, material)
         if density == 0:
             self.warnings.append(f"{name}: no material density in the file; counted as massless")
         structure = Structure(density=density, thickness=thickness, material=material)
         return BodySegment(kind=kind, name=name, x0=spec["x0"], length=spec["length"], r_fore=spec["r_fore"],
                            r_aft=spec["r_aft"], shape=shape, parameter=parameter, structure=structure)
+
+    @staticmethod
+    def _massless(spec, name, kind, shape, parameter, material) -> BodySegment:
+        return BodySegment(kind=kind, name=name, x0=spec["x0"], length=spec["length"], r_fore=spec["r_fore"],
+                           r_aft=spec["r_aft"], shape=shape, parameter=parameter,
+                           structure=Structure(density=0.0, thickness=None, material=material))
 
     def _shape(self, el, spec) -> tuple[str, float | None]:
         name = (el.findtext("name") or el.tag).strip()
@@ -347,7 +352,7 @@ class Mapper:
         self._shoulders(spec, seg)
         own = [("seg", seg_index)] + [("mass", i) for i in range(m0, len(self.out.masses))]
         mark = self.out.mark()
-        siblings = list(el.find("subcomponents") or [])
+        siblings = _kids(el)
         tubes = self._inner_tube_ranges(siblings, frame)
         for comp in siblings:
             self._child(comp, frame, stage_index, tubes)
@@ -505,7 +510,7 @@ class Mapper:
         if mm is not None:
             self._motor_mount(mm, name, x0 + length, count, stage_index)
         sub = _Frame(name, x0, length, ri, outer=None)
-        children = list(el.find("subcomponents") or [])
+        children = _kids(el)
         inner_tubes = self._inner_tube_ranges(children, sub)
         for c in children:
             self._child(c, sub, stage_index, inner_tubes)
@@ -522,7 +527,7 @@ class Mapper:
         self.out.masses.append(MassItem(name, *_tube(density, ro, ri, length, x0 + length / 2)))
         own = [("mass", len(self.out.masses) - 1)]
         sub = _Frame(name, x0, length, ri)
-        children = list(el.find("subcomponents") or [])
+        children = _kids(el)
         inner_tubes = self._inner_tube_ranges(children, sub)
         for c in children:
             self._child(c, sub, stage_index, inner_tubes)
@@ -658,7 +663,7 @@ class Mapper:
         count = int(self.number(el, "instancecount", 1))
         sub = Mapper(self.file, self.root)
         sub.config = getattr(self, "config", None)
-        bodies = [c for c in el.find("subcomponents") or [] if c.tag in BODY_TAGS]
+        bodies = [c for c in _kids(el) if c.tag in BODY_TAGS]
         specs = [sub._body_spec(c, allow_zero=True) for c in bodies]
         x = self.place(el, frame, sum(s["length"] for s in specs))
         for spec in specs:
@@ -678,7 +683,7 @@ class Mapper:
             seg = segs.get(id(spec))
             frame_s = _Frame(spec["el"].findtext("name", "pod"), spec["x0"], spec["length"], 0.0,
                              outer=seg.radius if seg else None)
-            for c in spec["el"].find("subcomponents") or []:
+            for c in _kids(spec["el"]):
                 if c.tag in FIN_TAGS:
                     sub._pod_fins(c, frame_s, parts)
                 elif c.tag not in POD_TAGS:
@@ -710,11 +715,16 @@ class Mapper:
 
     # ---- motors and recovery ---------------------------------------------------------------------------
     def _motor_configuration(self, rocket_el) -> str | None:
+        """The default flight configuration's id (else the first); its motors are the ones analysed."""
         configs = rocket_el.findall("motorconfiguration")
-        for c in configs:
-            if c.get("default", "").lower() == "true":
-                return c.get("configid")
-        return configs[0].get("configid") if configs else None
+        chosen = next((c for c in configs if c.get("default", "").lower() == "true"), configs[0] if configs else None)
+        if chosen is None:
+            return None
+        off = [int(s.get("number", "0")) + 1 for s in chosen.findall("stage") if s.get("active", "true") == "false"]
+        if off:
+            self.warnings.append(f"OpenRocket's default configuration leaves out stage(s) {off}; windtunnel analyses "
+                                 "the stages chosen with --stage (default: all)")
+        return chosen.get("configid")
 
     def _motor_mount(self, mm, mount_name: str, mount_aft: float, count: int, stage_index: int) -> None:
         motors_el = mm.findall("motor")
@@ -871,6 +881,12 @@ class Mapper:
         mass, cg, _, _ = self.overrides(rocket_el)
         if mass is not None or cg is not None:
             self.warnings.append("rocket-level mass/CG override ignored (override the stages or components instead)")
+
+
+def _kids(el) -> list:
+    """The components inside ``el`` (its ``<subcomponents>``), in file order."""
+    sub = el.find("subcomponents")
+    return [] if sub is None else list(sub)
 
 
 def _resolve_auto_radii(specs: list[dict], mapper: Mapper) -> None:
