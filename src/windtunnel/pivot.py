@@ -356,9 +356,10 @@ class Experiment:
                       "terms": [{"name": t.name, "kind": t.kind, "term": t.term, "cn_alpha": t.cn_alpha,
                                  "cn90": t.cn90, "cp0": t.x0, "cp90": t.x90, "source": t.source}
                                 for t in self.model.terms]},
-            "cp_vs_alpha": {"alpha_deg": np.degrees(s.alpha).tolist(), "cn": s.cn.tolist(), "cp": s.cp.tolist()},
+            "cp_vs_alpha": {"alpha_deg": np.round(np.degrees(s.alpha), 9).tolist(), "cn": s.cn.tolist(),
+                            "cp": s.cp.tolist()},
             "pivots": {"count": len(s.pivots), "first": float(s.pivots[0]), "last": float(s.pivots[-1])},
-            "readings": [{"displacement_deg": math.degrees(r.displacement), "cp": r.cp,
+            "readings": [{"displacement_deg": round(math.degrees(r.displacement), 9), "cp": r.cp,
                           "returns_limit": r.returns_limit, "model_cp": r.model_cp} for r in self.readings],
             "ranges": [{"from": g.start, "to": g.stop, "pattern": g.pattern, "behaviour": g.behaviour,
                         "balances_deg": [[math.degrees(a), math.degrees(b)] for a, b in g.balances]}

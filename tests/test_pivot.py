@@ -1,0 +1,245 @@
+"""The emulated pivot experiment (pivot.py): sweep, classification, readings and dynamics."""
+import json
+import math
+
+import numpy as np
+import pytest
+
+import windtunnel
+from windtunnel import pivot as pv
+from windtunnel.aero.alpha import Coefficients, alpha_model
+from windtunnel.aero.lateral import lateral_area
+
+from conftest import EXAMPLES
+from test_alpha import EXAMPLE_FILES, FINNED_STABLE, LB, LN, R, body_alone, finned
+
+
+def experiment(rocket, **kw):
+    return pv.run(rocket, **kw)
+
+
+# --- the sweep ------------------------------------------------------------------------------------------
+
+def test_sweep_is_the_moment_written_out():
+    """cm[i, j] = CN(α_j)·(X_cp(α_j) − x_i)/d, checked pivot by pivot against the model."""
+    rocket = windtunnel.load(EXAMPLES / "alpha.toml")
+    model = alpha_model(rocket)
+    alpha = pv.alpha_grid(0, 90, 5)
+    pivots = np.linspace(0, rocket.length, 7)
+    s = pv.sweep(model, pivots, alpha)
+    cn, cp = model.cn_and_cp(alpha)
+    for i, x in enumerate(pivots):
+        np.testing.assert_allclose(s.cm[i, 1:], cn[1:] * (cp[1:] - x) / rocket.reference_diameter,
+                                   rtol=1e-10, atol=1e-12)
+    assert np.all(s.cm[:, 0] == 0)
+
+
+@pytest.mark.parametrize("path", EXAMPLE_FILES, ids=lambda p: p.stem)
+def test_moving_the_pivot_aft_never_makes_the_model_more_stable(path):
+    s = experiment(windtunnel.load(path), pivots=150).sweep
+    assert np.all(np.diff(s.cm, axis=0) <= 1e-12)              # every α: the moment only falls aft
+    for deg in (1, 5, 15, 45, 90):
+        sign = pv.moment_sign(s, math.radians(deg))
+        assert np.all(np.diff(sign) <= 0)                      # restoring → neutral → diverging, never back
+    # The largest displacement from which a model returns to zero only shrinks as the pivot moves aft.
+    restoring = s.cm[:, 1:] > 0
+    reach = np.where(restoring.all(axis=1), len(s.alpha) - 1, np.argmin(restoring, axis=1))
+    assert np.all(np.diff(reach) <= 0)
+
+
+def test_body_alone_classification_by_hand():
+    """No fins: the CP starts at the cone's Barrowman CP 2L_n/3 and moves aft toward the planform centroid
+    as the crossflow grows (Jorgensen). So, by hand: a pivot ahead of 2L_n/3 returns from any angle; one
+    behind the planform centroid turns away at any angle; one between leaves 0° and trims where
+    X_cp(α*) = x_p, a stable balance (α = 0 is then unstable)."""
+    rocket = body_alone()
+    x_cone = 2 * LN / 3
+    a_tri, a_rect = R * LN, 2 * R * LB
+    x_plan = (a_tri * 2 * LN / 3 + a_rect * (LN + LB / 2)) / (a_tri + a_rect)
+    pivots = np.array([0.5 * x_cone, 0.5 * (x_cone + x_plan), x_plan + 0.05])
+    s = pv.sweep(alpha_model(rocket), pivots, pv.alpha_grid(0, 90, 0.5))
+    assert list(pv.pattern(s)) == ["+", "-+", "-"]
+    eq = pv.equilibria(s, 1)
+    assert [e.stable for e in eq] == [False, True]
+    trim = eq[1].alpha
+    assert float(s.model.cp(np.array([trim]))[0]) == pytest.approx(pivots[1], abs=1e-4 * rocket.length)
+    assert pv.equilibria(s, 0) == [pv.Equilibrium(0.0, True)]
+    assert pv.equilibria(s, 2) == [pv.Equilibrium(0.0, False)]
+
+
+def test_heavily_finned_rocket_classification():
+    """Big fins (span 3 calibers, chord 80 mm at the tail): their lift slope (~80/rad) swamps the nose's 2,
+    so the low-α CP sits just ahead of the fins' quarter chord (LN + LB − 0.08 + 0.02); at 90° the long body's
+    crossflow pulls the CP well forward. By hand: the nose tip and mid-body return from every angle; a pivot
+    at the tail diverges at every angle; between the two CPs the model returns from small displacements and
+    turns away from large ones."""
+    rocket = finned(4, chord=0.08, span=0.12)
+    exp = experiment(rocket, pivots=400)
+    s = exp.sweep
+    cp0, cp90 = exp.model.cp0, float(exp.model.cp(np.array([math.pi / 2]))[0])
+    quarter = LN + LB - 0.08 + 0.25 * 0.08
+    assert quarter - 0.01 < cp0 < quarter
+    assert cp90 < cp0 - R                                        # high-α CP over half a caliber ahead
+    pats = pv.pattern(s)
+    assert pats[0] == "+" and pats[np.searchsorted(s.pivots, 0.5 * rocket.length)] == "+"
+    assert pats[-1] == "-"
+    between = np.searchsorted(s.pivots, 0.5 * (cp0 + cp90))
+    assert pats[between].startswith("+-")
+    kinds = [g.pattern for g in exp.ranges]
+    assert kinds[0] == "+" and kinds[-1] == "-"
+
+
+# --- the memo's readings --------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("path", EXAMPLE_FILES, ids=lambda p: p.stem)
+@pytest.mark.parametrize("count", [37, 200])
+def test_emulated_cp_is_the_model_cp_at_the_displacement(path, count):
+    rocket = windtunnel.load(path)
+    exp = experiment(rocket, pivots=count, displacements=(1, 5, 15, 45, 90))
+    for reading in exp.readings:
+        assert reading.cp == pytest.approx(float(exp.model.cp(np.array([reading.displacement]))[0]),
+                                           abs=1e-9 * rocket.length)
+        # The grid pivots ahead of the reading return (tend to), those behind do not.
+        sign = pv.moment_sign(exp.sweep, reading.displacement)
+        ahead = exp.sweep.pivots < reading.cp - 0.5 * exp.sweep.spacing
+        assert np.all(sign[ahead] == 1) and np.all(sign[exp.sweep.pivots > reading.cp + 0.5 * exp.sweep.spacing] == -1)
+
+
+@pytest.mark.parametrize("path", FINNED_STABLE, ids=lambda p: p.stem)
+def test_one_degree_reading_is_barrowman_within_half_a_percent_of_length(path):
+    rocket = windtunnel.load(path)
+    exp = experiment(rocket, displacements=(1,))
+    assert abs(exp.low_alpha.cp - exp.barrowman_cp) < 0.005 * rocket.length
+
+
+def test_one_degree_reading_of_a_body_dominated_rocket_moves_by_the_crossflow():
+    """Tiny fins (examples/unstable.toml): body lift η C_dc (A_p/A_ref) α² is comparable with the small
+    CNα·α already at 1°, so the 1° reading moves aft of Barrowman by about
+    (CN_cross/CN)(x_cross − X_cp0); the model's own terms are checked against that estimate."""
+    rocket = windtunnel.load(EXAMPLES / "unstable.toml")
+    exp = experiment(rocket, displacements=(1,))
+    model = exp.model
+    a = math.radians(1)
+    cross = [t for t in model.terms if t.term == "crossflow"]
+    cn_x = sum(t.cn90 for t in cross) * math.sin(a) ** 2
+    x_x = sum(t.cn90 * t.x90 for t in cross) / sum(t.cn90 for t in cross)
+    estimate = cn_x / (model.cn_alpha * a + cn_x) * (x_x - model.cp0)
+    assert exp.low_alpha.cp - exp.barrowman_cp == pytest.approx(estimate, rel=0.05)
+
+
+@pytest.mark.parametrize("path", EXAMPLE_FILES, ids=lambda p: p.stem)
+def test_fifteen_degree_reading_lies_between_barrowman_and_lateral_area(path):
+    rocket = windtunnel.load(path)
+    exp = experiment(rocket)
+    lo, hi = sorted((exp.barrowman_cp, exp.lateral_centroid))
+    assert lo < exp.low_alpha.cp < hi
+
+
+@pytest.mark.parametrize("path", EXAMPLE_FILES, ids=lambda p: p.stem)
+def test_high_alpha_reading_against_the_lateral_area(path):
+    """Equal weights: the 90° reading is the centre of lateral area; default weights: it moves by
+    (x_f − x_b)(w_f A_f/(w_b A_b + w_f A_f) − A_f/(A_b + A_f)) (closed form, as in test_alpha)."""
+    rocket = windtunnel.load(path)
+    lat = lateral_area(rocket)
+    equal = experiment(rocket, coefficients=Coefficients(cdc=1.2, eta=1.0, fin_cn90=1.2))
+    assert equal.high_alpha.cp == pytest.approx(lat.centroid, abs=1e-6 * rocket.length)
+    exp = experiment(rocket)
+    x, r = rocket.profile()
+    a_b = float(np.trapezoid(2 * r, x))
+    x_b = float(np.trapezoid(2 * r * x, x)) / a_b
+    a_f = lat.area - a_b
+    x_f = (lat.area * lat.centroid - a_b * x_b) / a_f
+    w_b, w_f = exp.model.eta * 1.2, 1.2
+    implied = (x_f - x_b) * (w_f * a_f / (w_b * a_b + w_f * a_f) - a_f / (a_b + a_f))
+    assert exp.high_alpha.cp - lat.centroid == pytest.approx(implied, abs=2e-4 * rocket.length)
+
+
+def test_returns_limit_differs_when_the_cp_moves_aft():
+    """Body-dominated rocket: the CP moves aft with α, so a pivot between X_cp(0) and X_cp(15°) tends to
+    return from 15° but trims short of zero: returning all the way needs a pivot ahead of Barrowman's CP."""
+    exp = experiment(windtunnel.load(EXAMPLES / "unstable.toml"))
+    assert exp.low_alpha.returns_limit == pytest.approx(exp.barrowman_cp, rel=1e-12)
+    assert exp.low_alpha.cp > exp.low_alpha.returns_limit + 0.01
+
+
+# --- dynamics -----------------------------------------------------------------------------------------
+
+def test_inertia_about_the_pivot_is_parallel_axis():
+    assert pv.pivot_inertia(2e-4, 0.05, 0.18, np.array([0.18, 0.08]))[1] == pytest.approx(2e-4 + 0.05 * 0.01)
+
+
+def test_small_swings_have_the_linear_period():
+    """At 0.5° the model is linear: I_p θ'' = −k θ − c θ', k = q A_ref CNα (X_cp0 − x_p), so the
+    damped period is 2π/sqrt(k/I_p − (c/2I_p)²), c the damping written out from the component slopes."""
+    rocket = windtunnel.load(EXAMPLES / "alpha.toml")
+    exp = experiment(rocket)
+    x_p, speed = exp.cg - 0.03, 8.0
+    motion = pv.simulate(exp.model, [x_p], math.radians(0.5), speed, exp.inertia, exp.mass, exp.cg,
+                         duration=4.0, fps=200, substeps=10, friction=0.0, settle=0.0)
+    q = 0.5 * 1.225 * speed**2
+    k = q * exp.model.reference_area * exp.model.cn_alpha * (exp.model.cp0 - x_p)
+    i_p = exp.inertia + exp.mass * (exp.cg - x_p) ** 2
+    c = 0.5 * 1.225 * speed * exp.model.reference_area * sum(t.cn_alpha * (t.x0 - x_p) ** 2
+                                                             for t in exp.model.terms)
+    period = 2 * math.pi / math.sqrt(k / i_p - (c / (2 * i_p)) ** 2)
+    th = motion.theta[:, 0]
+    up = np.nonzero((th[:-1] < 0) & (th[1:] >= 0))[0]
+    t_up = motion.t[up] + (0 - th[up]) / (th[up + 1] - th[up]) * (motion.t[1] - motion.t[0])
+    assert np.mean(np.diff(t_up)) == pytest.approx(period, rel=0.01)
+    # and it decays at the rate the damping gives
+    peaks = [th[i] for i in range(1, len(th) - 1) if th[i] > th[i - 1] and th[i] >= th[i + 1]]
+    assert peaks[-1] / peaks[0] == pytest.approx(math.exp(-c / (2 * i_p) * period * (len(peaks) - 1)), rel=0.05)
+
+
+@pytest.mark.parametrize("path", EXAMPLE_FILES, ids=lambda p: p.stem)
+def test_released_models_do_what_the_sweep_predicts(path):
+    """Ahead of every CP → returns; at the 15° CP → holds; behind every CP (0–180°) → points downstream."""
+    rocket = windtunnel.load(path)
+    exp = experiment(rocket)
+    pivots = pv.demo_pivots(exp, math.radians(15))
+    s = pv.sweep(exp.model, np.array(pivots), pv.alpha_grid(0, 90, 1))
+    assert list(pv.pattern(s))[0] == "+" and list(pv.pattern(s))[2] == "-"
+    assert pv.moment_sign(s, math.radians(15))[1] == 0
+    motion = pv.simulate(exp.model, pivots, math.radians(15), 10.0, exp.inertia, exp.mass, exp.cg, 2.0)
+    assert motion.outcome == ("returns", "holds", "points downstream")
+
+
+# --- the command -----------------------------------------------------------------------------------------
+
+def test_pivot_command_table_json_and_plot(run_cli, tmp_path):
+    from PIL import Image
+
+    design = EXAMPLES / "alpha.toml"
+    code, out, _ = run_cli("pivot", design, "--pivots", "120")
+    assert code == 0
+    assert "low-α CP  (displaced 15°)" in out and "high-α CP (displaced 90°)" in out
+    assert "restoring: returns to 0°" in out and "diverging" in out
+    code, out, _ = run_cli("pivot", design, "--json", "--alpha", "0:60:2", "--low", "5", "--high", "60")
+    assert code == 0
+    data = json.loads(out)
+    assert data["cp_vs_alpha"]["alpha_deg"][-1] == 60 and len(data["cp_vs_alpha"]["alpha_deg"]) == 31
+    assert [r["displacement_deg"] for r in data["readings"]] == [5, 60]
+    rocket = windtunnel.load(design)
+    model = alpha_model(rocket)
+    assert data["readings"][0]["cp"] == pytest.approx(float(model.cp(np.radians([5.0]))[0]))
+    assert data["barrowman_cp"] == pytest.approx(windtunnel.analyze(rocket).aero.cp)
+    assert data["ranges"][0]["from"] == 0 and data["ranges"][-1]["to"] == pytest.approx(rocket.length)
+    plot = tmp_path / "pivot.png"
+    code, out, _ = run_cli("pivot", design, "--plot", plot)
+    assert code == 0 and Image.open(plot).format == "PNG"
+
+
+def test_pivot_command_options_change_the_model(run_cli):
+    code, out, _ = run_cli("pivot", EXAMPLES / "alpha.toml", "--json", "--cdc", "1.2", "--eta", "1", "--fin-cn90", "1.2")
+    assert code == 0
+    data = json.loads(out)
+    lat = lateral_area(windtunnel.load(EXAMPLES / "alpha.toml"))
+    assert data["readings"][-1]["cp"] == pytest.approx(lat.centroid, abs=1e-6)
+    assert data["model"]["eta"] == 1.0
+
+
+@pytest.mark.parametrize("args,field", [(["--alpha", "5:90"], "--alpha"), (["--alpha", "0:x"], "--alpha"),
+                                        (["--plot", "out.jpg"], "--plot")])
+def test_pivot_command_bad_input_is_one_line_and_exit_2(run_cli, tmp_path, args, field):
+    code, out, err = run_cli("pivot", EXAMPLES / "alpha.toml", *args)
+    assert code == 2 and field in err and "Traceback" not in err and len(err.strip().splitlines()) == 1
