@@ -219,8 +219,8 @@ def test_fins_on_a_transition_take_the_local_radius(ork):
     assert f.x_root_le == pytest.approx(0.5 - 0.04)
     # Conical boattail: r at the root's mid-point, 80 mm into the 100 mm transition.
     assert f.body_radius == pytest.approx(0.02 - 0.005 * 0.8)
-    assert f.kind == "freeform"   # the planform is re-measured from the sloping surface
-    assert any("tapering body" in w for w in rocket.warnings)
+    assert f.kind == "trapezoidal"   # OpenRocket's height is the span, as on a tube
+    assert any("Tail fins: fin root on a tapering body" in w for w in rocket.warnings)
     assert analyze(rocket).aero.cn_alpha > 2.0
 
 
@@ -411,3 +411,26 @@ def test_bad_numbers_name_the_component_and_field(ork):
         load(ork(nose() + tube(length="long")))
     with pytest.raises(InputError, match="no nose cone, body tube or transition"):
         load(ork("", name="empty.ork"))
+
+
+def test_freeform_fin_on_a_nose_cone_is_measured_from_the_surface(ork):
+    """OpenRocket stores a freeform root that follows a nose cone: its last point sits at the radius gained."""
+    r = lambda x: or_radius("conical", x, 0.1, 0.02, 0)                       # noqa: E731
+    gain = r(0.1) - r(0.05)
+    fin = ("<freeformfinset><name>Cockpit</name><fincount>3</fincount><axialoffset method='bottom'>0</axialoffset>"
+           "<material type='bulk' density='200'>B</material><thickness>0.002</thickness><finpoints>"
+           f"<point x='0' y='0'/><point x='0.02' y='0.02'/><point x='0.05' y='{gain}'/></finpoints></freeformfinset>")
+    rocket = load(ork(nose("conical", 0, extra=f"<subcomponents>{fin}</subcomponents>") + tube()))
+    f = rocket.fins[0]
+    assert f.x_root_le == pytest.approx(0.05)
+    np.testing.assert_allclose(f.points, [[0, 0], [0.02, 0.02 - (r(0.07) - r(0.05))], [0.05, 0]], atol=1e-12)
+    assert f.body_radius == pytest.approx(r(0.075))
+
+
+def test_self_crossing_freeform_fin_is_refused(ork):
+    fin = ("<freeformfinset><name>Bow tie</name><fincount>3</fincount><axialoffset method='bottom'>0</axialoffset>"
+           "<material type='bulk' density='200'>B</material><thickness>0.002</thickness><finpoints>"
+           "<point x='0' y='0'/><point x='0.05' y='0.03'/><point x='0' y='0.03'/><point x='0.05' y='0'/>"
+           "</finpoints></freeformfinset>")
+    with pytest.raises(InputError, match="Bow tie'.finpoints: the fin outline crosses itself"):
+        load(ork(nose() + tube(children=fin)))

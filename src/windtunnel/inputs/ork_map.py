@@ -404,12 +404,20 @@ class Mapper:
         if thickness <= 0:
             raise self.error(el, "thickness", "must be > 0")
         kind, points = self._planform(el)
-        root = float(points[np.isclose(points[:, 1], 0.0)][:, 0].max())
+        root = float(points[-1, 0] - points[0, 0])
         x_le = self.place(el, frame, root)
         if frame.outer is not None:
-            projected = self._onto_surface(points, x_le, frame, name)
-            if projected is not points:
-                kind, points = "freeform", projected
+            r = frame.outer(x_le + np.array([0.0, root]))
+            if not np.isclose(r[0], r[1], rtol=0, atol=1e-9):
+                self.warnings.append(f"{name}: fin root on a tapering body; body radius taken at mid-root")
+            if kind == "freeform":   # OpenRocket stores a freeform root that follows the body: re-measure heights
+                points = self._onto_surface(points, x_le, frame)
+        if not (np.isclose(points[0, 1], 0.0) and np.isclose(points[-1, 1], 0.0)) or points[:, 1].max() <= 0:
+            raise self.error(el, "finpoints", "the first and last points must be the root chord, on the body")
+        if kind == "freeform":
+            from shapely.geometry import Polygon   # only freeform outlines can cross themselves
+            if not Polygon(points).is_valid:
+                raise self.error(el, "finpoints", "the fin outline crosses itself")
         density, material = self.material(el)
         cross = (el.findtext("crosssection") or "square").strip().lower()
         density *= CROSS_SECTION.get(cross, 1.0)
@@ -463,17 +471,15 @@ class Mapper:
             [(0.0, 0.0), (sweep, span), (root, 0.0)]
         return "trapezoidal", np.asarray(pts)
 
-    def _onto_surface(self, points: np.ndarray, x_le: float, frame: _Frame, name: str) -> np.ndarray:
-        """Heights above the local body surface, for a fin whose root follows a nose cone or transition."""
+    @staticmethod
+    def _onto_surface(points: np.ndarray, x_le: float, frame: _Frame) -> np.ndarray:
+        """Heights above the local body surface, for a freeform fin whose root follows a nose or transition."""
         r = frame.outer(x_le + points[:, 0]) - frame.outer(np.array([x_le]))[0]
-        if np.allclose(r, 0.0, atol=1e-9) and np.isclose(points[0, 1], 0) and np.isclose(points[-1, 1], 0):
+        if np.allclose(r, 0.0, atol=1e-12):
             return points
         out = points.copy()
         out[:, 1] = np.maximum(points[:, 1] - r, 0.0)
         out[0, 1] = out[-1, 1] = 0.0
-        if not np.allclose(r, 0.0, atol=1e-9):
-            self.warnings.append(f"{name}: fin root follows a tapering body; planform measured from the local "
-                                 "surface, body radius taken at mid-root")
         return out
 
     def _fin_extras(self, el, fins: FinSet, density: float, root: float) -> None:
