@@ -76,8 +76,12 @@ def outcome_text(outcome: str, start_deg: float, end_deg: float) -> str:
 
 
 def render(exp, tunnels, path, displacement: float = math.radians(15), speed: float = 10.0,
-           duration: float = 8.0, fps: float = 20.0, dpi: int = 80, panel_size: float = 3.3) -> Demo:
-    """Simulate and draw the tunnels, and write ``path`` (.gif, or .mp4 with ffmpeg)."""
+           duration: float = 8.0, fps: float = 20.0, dpi: int = 80, panel_size: float = 3.3,
+           blit: bool = True) -> Demo:
+    """Simulate and draw the tunnels, and write ``path`` (.gif, or .mp4 with ffmpeg).
+
+    ``blit=False`` redraws the whole figure every frame (the benchmark's baseline; same pictures).
+    """
     import matplotlib
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
@@ -139,8 +143,10 @@ def render(exp, tunnels, path, displacement: float = math.radians(15), speed: fl
         ax.add_patch(body)
         (pin,) = ax.plot([0], [0], marker="^", ms=8, color="black", zorder=6)
         (cg,) = ax.plot([0], [0], "o", ms=6, mfc="tab:blue", mec="white", zorder=5)
-        (cp,) = ax.plot([0], [0], "o", ms=6, mfc="tab:red", mec="white", zorder=5)
-        title = ax.set_title("", fontsize=7.5)
+        (cp,) = ax.plot([0], [0], "o", ms=5, mfc="tab:red", mec="white", zorder=7)
+        # The title's fixed lines are drawn once; only the angle line (just beneath them) is redrawn.
+        ax.set_title(f"{tunnel.label}\npivot {tunnel.pivot * k:.4g} {unit} → {outcomes[i]}\n", fontsize=7.5)
+        title = ax.text(0.5, 1.012, "", transform=ax.transAxes, ha="center", va="bottom", fontsize=7.5)
         for artist in (flow, body, cg, cp, pin, title):
             artist.set_animated(True)
             moving.append(artist)
@@ -153,7 +159,11 @@ def render(exp, tunnels, path, displacement: float = math.radians(15), speed: fl
     frames = len(motion.t)
 
     def draw(frame: int) -> np.ndarray:
-        canvas.restore_region(background)
+        if blit:
+            canvas.restore_region(background)
+        else:
+            for artist in moving:
+                artist.set_animated(False)
         for i, (ax, tunnel, flow, px, py, body, cg, cp, pin, title, outcome) in enumerate(state):
             theta = float(motion.theta[frame, i])
             x_p = tunnel.pivot
@@ -166,11 +176,13 @@ def render(exp, tunnels, path, displacement: float = math.radians(15), speed: fl
             cp.set_data(cx * k, cy * k)
             fx = (px + drift * frame + half) % (2 * half) - half
             flow.set_data(fx.ravel(), py.ravel())
-            title.set_text(f"{tunnel.label}\npivot {x_p * k:.4g} {unit}   θ = {math.degrees(abs(theta)):5.1f}°\n"
-                           f"→ {outcome}")
-            for artist in (flow, body, cg, cp, pin):
-                ax.draw_artist(artist)
-            fig.draw_artist(title)
+            title.set_text(f"θ = {math.degrees(abs(theta)):5.1f}°")
+            if blit:
+                for artist in (flow, body, pin, cg, cp):    # the CP dot over the pivot when they meet
+                    ax.draw_artist(artist)
+                fig.draw_artist(title)
+        if not blit:
+            canvas.draw()
         return np.asarray(canvas.buffer_rgba())[:, :, :3]
 
     if suffix == "gif":
