@@ -13,7 +13,6 @@ import pytest
 from windtunnel import analyze, load
 from windtunnel.errors import InputError
 from windtunnel.mass import structure_parts
-from windtunnel.shapes import radius as our_radius
 
 NOSE = """<nosecone><name>Nose</name><material type="bulk" density="1000.0">Test</material>
   <length>0.1</length><thickness>0.002</thickness><shape>{shape}</shape><shapeparameter>{param}</shapeparameter>
