@@ -243,3 +243,16 @@ def test_pivot_command_options_change_the_model(run_cli):
 def test_pivot_command_bad_input_is_one_line_and_exit_2(run_cli, tmp_path, args, field):
     code, out, err = run_cli("pivot", EXAMPLES / "alpha.toml", *args)
     assert code == 2 and field in err and "Traceback" not in err and len(err.strip().splitlines()) == 1
+
+
+@pytest.mark.parametrize("name", ["alpha", "four_fin_cone"])
+def test_design_and_its_exported_mesh_give_the_same_readings(run_cli, tmp_path, name):
+    """Two inputs, one model: the design file and the STL the tool exports from it must agree."""
+    mesh = tmp_path / f"{name}.stl"
+    code, _, err = run_cli("export", EXAMPLES / f"{name}.toml", "-o", mesh)
+    assert code == 0, err
+    design, stl = (experiment(windtunnel.load(p)) for p in (EXAMPLES / f"{name}.toml", mesh))
+    length = design.rocket.length
+    for a, b in zip(design.readings, stl.readings):
+        assert b.cp == pytest.approx(a.cp, abs=0.01 * length)
+    assert stl.barrowman_cp == pytest.approx(design.barrowman_cp, abs=0.005 * length)
