@@ -141,3 +141,30 @@ def test_cli_export_then_analyse_gives_the_same_numbers(tmp_path, run_cli):
     for state in ("launch", "burnout"):
         for key in ("mass", "cg", "inertia", "margin_calibers"):
             assert results[1][state][key] == pytest.approx(results[0][state][key], rel=1e-9)
+
+
+EXAMPLES = sorted((Path(__file__).parents[1] / "src" / "windtunnel" / "data" / "examples").glob("*.toml"))
+
+
+@pytest.mark.parametrize("path", EXAMPLES, ids=lambda p: p.stem)
+def test_design_writer_round_trips_design_files_too(tmp_path, path):
+    rocket = load(path)
+    out = tmp_path / "again.toml"
+    design_writer.write(rocket, out)
+    assert analyze(load(out)).to_dict()["launch"] == pytest.approx(analyze(rocket).to_dict()["launch"], rel=1e-9)
+
+
+def test_design_writer_keeps_a_user_motor_file(tmp_path):
+    from windtunnel.inputs.motors import bundled_file
+    (tmp_path / "src").mkdir()
+    (tmp_path / "src" / "mine.eng").write_text(bundled_file("Estes_C6.eng").read_text().replace("C6", "X6"))
+    design = tmp_path / "src" / "d.toml"
+    design.write_text('[[component]]\nkind = "nose"\nlength = 0.1\ndiameter = 0.025\ndensity = 1000\n'
+                      '[[component]]\nkind = "body"\nlength = 0.3\ndiameter = 0.025\nthickness = 0.001\n'
+                      'density = 700\n[motor]\nfile = "mine.eng"\n')
+    rocket = load(design)
+    out = tmp_path / "elsewhere" / "d.toml"
+    out.parent.mkdir()
+    design_writer.write(rocket, out)
+    again = load(out)
+    assert again.motor == rocket.motor and again.motor.motor.designation == "X6"

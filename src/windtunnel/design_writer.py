@@ -150,7 +150,7 @@ def _motor(mount: MotorMount, file: str) -> list[str]:
         if path is None or motors.load_eng(path) != m:
             raise InputError(file, "motor", f"{m.designation} cannot be named in a design file (not a bundled "
                                             "motor nor the first motor of its .eng file)")
-        lines.append(f"file = {_str(str(path) if bundled is None else path.name)}")
+        lines.append(f"file = {_str(str(Path(path).resolve()) if bundled is None else path.name)}")
         if mount.delay is not None:
             lines.append(f"delay = {_num(mount.delay)}")
     lines.append(f"position = {_num(mount.x_aft * MM)}   # aft end of the motor from the nose tip")
