@@ -57,13 +57,25 @@ def unstable(tmp_path_factory):
     return {"pdf": out / "u.pdf", "design": design, "texts": page_texts(out / "u.pdf")}
 
 
-def test_pages_sections_names_and_numbers(alpha):
-    texts = alpha["texts"]
-    assert len(texts) == len(SECTIONS)
-    for i, (text, section) in enumerate(zip(texts, SECTIONS), 1):
-        assert "Alpha-like" in text                       # the design's name on every page
-        assert f"page {i} of {len(texts)}" in text        # and its number
-        assert f"Stability report · {section}" in text
+def sections(texts: list[str]) -> list[str]:
+    """The section each page starts or continues, from its header line."""
+    out = []
+    for text in texts:
+        found = [s for s in SECTIONS if f"Stability report · {s}" in text]
+        assert len(found) == 1, text[:200]
+        out.append(found[0])
+    return out
+
+
+def test_pages_sections_names_and_numbers(alpha, unstable):
+    assert sections(alpha["texts"]) == SECTIONS            # the bundled example: one page per section
+    for report_, name in ((alpha, "Alpha-like"), (unstable, "Tiny fins (unstable)")):
+        texts = report_["texts"]
+        pages = sections(texts)
+        assert list(dict.fromkeys(pages)) == SECTIONS      # every section, in order (some may continue)
+        for i, text in enumerate(texts, 1):
+            assert name in text                            # the design's name on every page
+            assert f"page {i} of {len(texts)}" in text     # and its number
 
 
 def test_summary_numbers_are_those_of_analyze_json(alpha, capsys):
@@ -108,7 +120,8 @@ def test_components_page_matches_json(alpha, capsys):
 
 def test_method_page_lists_sources_and_warnings(unstable, capsys):
     data = run_json(capsys, unstable["design"], "--cg", "230 mm", "--mach", "0.5")
-    text = " ".join(unstable["texts"][-1].split())        # wrapped lines joined back
+    method = [t for t, s in zip(unstable["texts"], sections(unstable["texts"])) if s == "Method and assumptions"]
+    text = " ".join(" ".join(method).split())              # wrapped lines joined back
     for source in ("Barrowman 1967", "NASA TM X-52396", "eq. 3-101", "MIL-HDBK-762"):
         assert source in text
     assert "Mach 0.5" in text
@@ -160,7 +173,8 @@ def test_angle_of_attack_page(alpha, unstable):
     for g in exp.ranges:
         assert f"{g.start * 1000:.1f} mm – {g.stop * 1000:.1f} mm" in text
     # With a measured --cg the plots mark that CG, not the computed one.
-    assert "CG (launch) 230 mm" in unstable["texts"][2]
+    alpha_pages = [t for t, s in zip(unstable["texts"], sections(unstable["texts"])) if s == "Angle of attack"]
+    assert "CG (launch) 230 mm" in alpha_pages[0]
 
 
 def test_angle_of_attack_page_says_why_when_missing(monkeypatch):

@@ -24,6 +24,7 @@ BODY_EDGE = "#37474f"
 NICE_SCALES = (1, 1.5, 2, 2.5, 3, 4, 5, 6, 7.5, 10, 12.5, 15, 20, 25, 30, 40, 50, 75, 100, 150, 200)
 MM_PER_INCH = 25.4
 LABEL_SIZE = 7.5     # pt
+LABEL_SYMBOL = 9.0   # pt, the symbol beside each station label
 LEVEL_MM = 4.2       # vertical step between staggered labels, paper mm
 
 
@@ -133,6 +134,11 @@ def set_true_scale(ax, scale: float, x_center: float, z_center: float, unit: str
     ax.set_aspect("auto")
 
 
+def _label_width(label: str) -> float:
+    """A station label's width in points: its symbol, a gap, its text."""
+    return LABEL_SYMBOL * 1.1 + _text_width(label, LABEL_SIZE)
+
+
 def _text_width(text: str, fontsize: float) -> float:
     """Approximate width of a text in points (DejaVu Sans averages ~0.58 em per character)."""
     return 0.58 * fontsize * len(text)
@@ -167,7 +173,7 @@ def dimension(ax, a, b, offset, text: str, vertical: bool = False, fontsize: flo
         ax.annotate("", (offset, a), (offset, b), arrowprops=style, zorder=3)
         right = side == "right"
         ax.text(offset, 0.5 * (a + b), f" {text} " if right else f"{text} ", ha="left" if right else "right",
-                va="center", fontsize=fontsize, color=color, zorder=4.5)
+                va="center", fontsize=fontsize, color=color, zorder=4.5, bbox=dict(fc="white", ec="none", pad=0.3))
     else:
         ax.annotate("", (a, offset), (b, offset), arrowprops=style, zorder=3)
         ax.text(0.5 * (a + b), offset, text, ha="center", va="bottom", fontsize=fontsize, color=color, zorder=4.5,
@@ -175,7 +181,7 @@ def dimension(ax, a, b, offset, text: str, vertical: bool = False, fontsize: flo
 
 
 def caliber_ruler(ax, x_cg: float, caliber: float, n_fore: int, n_aft: int, z: float, height: float,
-                  fontsize: float = 7.0):
+                  fontsize: float = 7.0, every: int = 1):
     """A scale bar in calibers starting at the CG: alternating bars, numbered, negative (red) forward."""
     from matplotlib.patches import Rectangle
     for i in range(-n_fore, n_aft):
@@ -184,6 +190,8 @@ def caliber_ruler(ax, x_cg: float, caliber: float, n_fore: int, n_aft: int, z: f
         face = ("#ef9a9a" if i % 2 else "#c62828") if fore else ("white" if i % 2 else "#263238")
         ax.add_patch(Rectangle((x0, z - height), caliber, height, fc=face, ec="#263238", lw=0.6, zorder=4))
     for i in range(-n_fore, n_aft + 1):
+        if i % every:
+            continue
         ax.text(x_cg + i * caliber, z - height * 1.35, f"{i:d}", ha="center", va="top", fontsize=fontsize,
                 color="#263238", zorder=4)
 
@@ -219,8 +227,10 @@ def side_view(ax, rocket: Rocket, stations: list[Station], *, unit: str, scale: 
         n = scale or nice_scale((maxx - minx) / mm, (maxz - minz) / mm, box_w * 0.94,
                                 max(box_h - above - below, 5))
         k = n * mm                                              # data units per paper millimetre
-        new = label_levels([s.x * to / k * 72 / MM_PER_INCH for s in stations],
-                           [_text_width(s.label, LABEL_SIZE) for s in stations])
+        # Each label is its symbol at the top of the leader line with the text to its right.
+        widths = [_label_width(s.label) for s in stations]
+        new = label_levels([s.x * to / k * 72 / MM_PER_INCH - LABEL_SYMBOL / 2 + w / 2
+                            for s, w in zip(stations, widths)], widths)
         if new == levels:
             break
         levels = new
@@ -262,10 +272,10 @@ def side_view(ax, rocket: Rocket, stations: list[Station], *, unit: str, scale: 
     if labels and stations:
         _station_labels(ax, stations, levels, maxz, k, to)
     for s in stations:
-        # Secondary stations (burnout CG, centre of lateral area) smaller, so close neighbours stay legible.
-        primary = s.kind == "cp" or (s.kind == "cg" and not s.faded)
-        symbol_artists(ax, s.kind, [s.x * to], [0.0], symbol_size * (1.0 if primary else 0.72), faded=s.faded,
-                       zorder=6.0 if primary else 5.0)
+        # On the axis only the launch CG and the CP; the other stations are their leader lines, which
+        # carry their symbols up by their labels (close neighbours never hide one another).
+        if s.kind == "cp" or (s.kind == "cg" and not s.faded) or not labels:
+            symbol_artists(ax, s.kind, [s.x * to], [0.0], symbol_size, faded=s.faded)
 
     if ruler_from is not None:
         margin = margin_calibers if margin_calibers is not None and math.isfinite(margin_calibers) else 0.0
@@ -274,7 +284,9 @@ def side_view(ax, rocket: Rocket, stations: list[Station], *, unit: str, scale: 
         n_aft = min(n_aft, max(3, math.ceil((maxx - x_cg) / d) + 1, math.ceil(margin + 0.5)))
         n_fore = max(0, math.ceil(-margin)) if margin < 0 else 0
         ruler_z = minz - 3.0 * k
-        caliber_ruler(ax, x_cg, d, n_fore, n_aft, ruler_z, 1.6 * k)
+        paper = d / k                                   # mm of paper per caliber
+        every = 1 if paper >= 5 else 2 if paper >= 2.5 else 5
+        caliber_ruler(ax, x_cg, d, n_fore, n_aft, ruler_z, 1.6 * k, every=every)
         ax.text(x_cg + (n_aft - n_fore) * d / 2, ruler_z - 6.2 * k,
                 f"calibers from the CG at launch (1 caliber = {units_text(d, unit)})",
                 ha="center", va="top", fontsize=6.5, color="#263238")
@@ -308,10 +320,12 @@ def _station_labels(ax, stations: list[Station], levels: list[int], maxz: float,
     for s, level in zip(stations, levels):
         color = {"cg": CG_COLOR, "cp": CP_COLOR, "cla": CLA_COLOR, "cp_high": HIGH_ALPHA_COLOR}[s.kind]
         y = base + level * LEVEL_MM * k
-        ax.plot([s.x * to] * 2, [0, y], color=color, lw=0.5, ls=(0, (2, 1.5)), zorder=3,
-                alpha=0.5 if s.faded else 0.9)
-        ax.text(s.x * to, y + 0.3 * k, s.label, ha="center", va="bottom", fontsize=LABEL_SIZE, color=color,
-                zorder=5, bbox=dict(fc="white", ec="none", pad=0.4))
+        x = s.x * to
+        ax.plot([x, x], [0, y], color=color, lw=0.5, ls=(0, (2, 1.5)), zorder=3, alpha=0.5 if s.faded else 0.9)
+        symbol_artists(ax, s.kind, [x], [y], LABEL_SYMBOL * 0.85, faded=s.faded, zorder=6.5)
+        ax.annotate(s.label, (x, y), xytext=(LABEL_SYMBOL * 0.6, 0), textcoords="offset points", ha="left",
+                    va="center", fontsize=LABEL_SIZE, color=color, zorder=5,
+                    bbox=dict(fc="white", ec="none", pad=0.4))
 
 
 def units_text(value: float, unit: str, si: bool = False) -> str:

@@ -280,8 +280,8 @@ def build(analysis: Analysis, paper: str = "a4", context: Context = Context()) -
         when = context.when or report_time()
         summary_page(pages, analysis, context, when)
         components_page(pages, analysis)
-        alpha_page(pages, analysis)
-        method_page(pages, analysis, context)
+        exp = alpha_page(pages, analysis)
+        method_page(pages, analysis, context, exp)
         pages.finish(f"windtunnel {version()} · {when:%Y-%m-%d %H:%M} UTC")
     return pages.figures
 
@@ -418,21 +418,27 @@ def summary_page(pages: Pages, a: Analysis, context: Context, when: datetime) ->
 
 def sign_off(pages: Pages, a: Analysis) -> None:
     """Blanks for the range safety officer: the measured balance point next to the predicted one."""
-    rows = [("Measured CG, ready to fly with motor", f"predicted {length_text(a.launch.cg, a.rocket.length_unit)}"),
-            ("Swing test or other check", ""), ("Checked by (name, signature)", ""), ("Date", "")]
-    height = 9.0 + 9.0 * len(rows)
-    if pages.y + height > pages.bottom:
+    predicted = f"predicted {length_text(a.launch.cg, a.rocket.length_unit)}"
+    rows = [("Measured CG, ready to fly with motor", predicted, False), ("Swing test or other check", "", False),
+            ("Checked by", "", True)]                   # the last row also has a date field
+    height = 8.0 + 8.0 * len(rows)
+    if pages.y + height + 4.0 > pages.bottom:
         return
     pages.y = pages.bottom - height
-    pages.text("Range safety check (fill in by hand)", size=8.5, weight="bold", after=1.0)
-    for label, hint in rows:
-        pages.y += 7.5
+    pages.text("Range safety check (fill in by hand)", size=8.5, weight="bold", after=0.0)
+    for label, hint, dated in rows:
+        pages.y += 7.0
         pages.fig.text(pages.fx(pages.left), pages.fy(pages.y), label, fontsize=8, color=INK, va="baseline")
-        pages.hline(pages.y + 0.8, pages.left + 62, pages.right - (40 if hint else 0), color=GREY, lw=0.5)
+        end = pages.right - (40 if hint else 48 if dated else 0)
+        pages.hline(pages.y + 0.8, pages.left + 62, end, color=GREY, lw=0.5)
         if hint:
             pages.fig.text(pages.fx(pages.right), pages.fy(pages.y), hint, fontsize=7, color=GREY, ha="right",
                            va="baseline")
-        pages.y += 1.5
+        if dated:
+            pages.fig.text(pages.fx(pages.right - 44), pages.fy(pages.y), "date", fontsize=8, color=INK,
+                           va="baseline")
+            pages.hline(pages.y + 0.8, pages.right - 34, pages.right, color=GREY, lw=0.5)
+        pages.y += 1.0
 
 
 CP_WARN = "#b71c1c"
@@ -488,6 +494,17 @@ def _structures(rocket) -> dict[str, str]:
         out.setdefault(m.name, "given mass")
     if rocket.motor is not None:
         out[f"motor {rocket.motor.motor.designation}"] = "RASP file masses"
+    return out
+
+
+def _densities(rocket) -> dict[str, float]:
+    """Material (or "unnamed") → density, for the parts whose mass is computed from their volume."""
+    out: dict[str, float] = {}
+    structures = [s.structure for s in rocket.body] + [f.structure for f in rocket.fins]
+    structures += [g.structure for g in rocket.lugs]
+    for st in structures:
+        if st.mass is None and st.density:
+            out.setdefault(st.material or "unnamed material", st.density)
     return out
 
 
@@ -644,7 +661,8 @@ def experiment(a: Analysis):
     return replace(exp, cg=a.launch.cg)
 
 
-def alpha_page(pages: Pages, a: Analysis) -> None:
+def alpha_page(pages: Pages, a: Analysis):
+    """The page of CP against α and the pivot experiment; returns the experiment (None when unavailable)."""
     r = a.rocket
     u = r.length_unit
     d = r.reference_diameter
@@ -656,7 +674,7 @@ def alpha_page(pages: Pages, a: Analysis) -> None:
     except (ImportError, AttributeError) as exc:   # a version without the angle-of-attack modules
         pages.text(f"The angle-of-attack analysis and the pivot experiment are not available in this version "
                    f"of windtunnel ({exc}), so this page is left without them rather than estimated.", size=8.5)
-        return
+        return None
     pages.text("CP against angle of attack α from 0° to 90° (body: Jorgensen's potential and crossflow terms; fins: "
                "Barrowman's slope saturating to a flat plate's normal force), and the memo's wind-tunnel pivot "
                "experiment (fig. 9-16) emulated on that model.", size=8, after=2.0)
@@ -703,16 +721,16 @@ def alpha_page(pages: Pages, a: Analysis) -> None:
                f"{c.fin_cn90:g} on the fins' side shadow at a roll of {math.degrees(m.roll):.0f}°. α grid "
                f"{grid[0]:g}°–{grid[-1]:g}° in {grid[1] - grid[0]:g}° steps; {len(exp.sweep.pivots)} pivots.",
                size=7, color=GREY)
+    return exp
 
 
 # ---------------------------------------------------------------- page 4: method and assumptions
 
 FORMULAS = [
     ("Mass and CG",
-     "Each part's mass is its density times its exact volume (shells: outer minus inner solid of revolution), "
-     "fins are flat plates (ρ·t·A per fin); measured masses and CGs replace computed ones. "
-     "CG = Σ mᵢxᵢ / Σ mᵢ; pitch inertia by the parallel-axis theorem. The motor's propellant burns in "
-     "proportion to the impulse delivered (RASP .eng convention), the motor's CG at its mid-length."),
+     "Each part's mass is its density times its exact volume (shells: outer minus inner solid of revolution; "
+     "fins: flat plates); measured masses and CGs replace computed ones. CG = Σ mᵢxᵢ / Σ mᵢ. The propellant "
+     "burns in proportion to the impulse delivered (RASP .eng convention), the motor's CG at its mid-length."),
     ("Body lift at small α",
      "Any body of revolution: CNα = 2 (A₁ − A₀) / A_ref, acting at X = (l·A₁ − V) / (A₁ − A₀) from its fore end "
      "(Barrowman 1967, eqs. 3-64 and 3-67); a cylinder adds nothing, a boattail has negative CNα."),
@@ -744,14 +762,25 @@ NOT_COVERED = [
 ]
 
 
-def method_page(pages: Pages, a: Analysis, context: Context) -> None:
+def method_page(pages: Pages, a: Analysis, context: Context, exp=None) -> None:
     r = a.rocket
     u = r.length_unit
     pages.new_page("Method and assumptions")
     pages.heading("Formulas and their sources")
     for title, body in FORMULAS:
         pages.text(title, size=8.5, weight="bold", after=0.2)
-        pages.text(body, size=8, indent=4.0, after=1.2)
+        pages.text(body, size=8, indent=4.0, after=0.8)
+    if exp is not None:
+        pages.text("Angle of attack to 90° and the pivot experiment", size=8.5, weight="bold", after=0.2)
+        sources = {}
+        for term in exp.model.terms:
+            sources.setdefault(term.term, term.source)
+        labels = {"potential": "body, potential term", "crossflow": "body, crossflow term", "fin": "fins"}
+        for key, source in sources.items():
+            pages.text(f"{labels.get(key, key)}: {source}.", size=8, indent=4.0, after=0.4)
+        pages.text("Moment about a pivot at x_p: M = q·A_ref·CN(α)·(X_cp(α) − x_p), restoring when positive (the "
+                   "memo's fig. 9-16 experiment); a reading is the pivot where the moment at the displacement "
+                   "changes sign.", size=8, indent=4.0, after=1.2)
     for line in a.extras.get("method_lines", []):
         pages.text(str(line), size=8, indent=4.0, after=1.2)
 
@@ -765,16 +794,30 @@ def method_page(pages: Pages, a: Analysis, context: Context) -> None:
                   f"from the view's vertical), area {_area_text(a.lateral.area, u)}.",
                   f"Verdict bands: unstable below {t.unstable:g} cal, marginal below {t.stable:g} cal, overstable "
                   f"above {t.overstable:g} cal."]
+    if exp is not None:
+        grid = np.degrees(exp.sweep.alpha)
+        c = exp.model.coefficients
+        conditions.append(f"Angle of attack: α grid {grid[0]:g}°–{grid[-1]:g}° in {grid[1] - grid[0]:g}° steps, "
+                          f"{len(exp.sweep.pivots)} pivots from nose to tail, readings at "
+                          + ", ".join(f"{math.degrees(x.displacement):g}°" for x in exp.readings)
+                          + f"; C_dc = {c.cdc:g}, η = {exp.model.eta:.2f}, fin C_N90 = {c.fin_cn90:g}.")
+    else:
+        conditions.append("Angle of attack: not analysed in this version (the CP is the small-α value only).")
     conditions += [str(x) for x in a.extras.get("conditions", [])]
     pages.bullets(conditions)
 
     pages.heading("Inputs and what was inferred")
     inputs = [f"Units as written in the input: lengths in {r.length_unit}, masses in {r.mass_unit} "
               "(everything is computed in SI and shown in these units)."]
-    if context.sources:
+    if len(context.sources) > 1:
         inputs.append("Input files: " + ", ".join(str(p) for p in context.sources) + ".")
-    for name, how in _structures(r).items():
-        inputs.append(f"{name}: {how}.")
+    densities = _densities(r)
+    if densities:
+        inputs.append("Densities used (each part's material is on the Components page): "
+                      + ", ".join(f"{name} {rho:g} kg/m³" for name, rho in densities.items()) + ".")
+    measured = [n for n, how in _structures(r).items() if how.startswith(("measured", "given"))]
+    if measured:
+        inputs.append("Masses given rather than computed: " + ", ".join(measured) + ".")
     if r.motor is not None:
         m = r.motor.motor
         src = f" from {Path(m.source).name}" if m.source else ""
