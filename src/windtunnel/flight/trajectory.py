@@ -99,6 +99,7 @@ class Flight:
     descent_rate: float          # vertical speed at landing, m/s
     terminal_speed: float | None  # memo eq. 26 at the landing site's density
     cd_table: tuple[tuple[float, float], ...]
+    coast_apogee: Event | None = None    # the ballistic apogee: where the climb peaks with nothing deployed
     warnings: tuple[str, ...] = ()
     extras: dict = field(default_factory=dict)
 
@@ -108,8 +109,9 @@ class Flight:
 
     @property
     def ejection_error(self) -> float | None:
-        """Ejection time minus apogee time: + late (falling), − early (still climbing)."""
-        return None if self.ejection is None else self.ejection.time - self.apogee.time
+        """Ejection time minus the ballistic apogee time: + late (falling), − early (still climbing)."""
+        peak = self.coast_apogee or self.apogee
+        return None if self.ejection is None else self.ejection.time - peak.time
 
     def summary(self) -> dict:
         def ev(e):
@@ -405,9 +407,8 @@ def fly(rocket: Rocket, launch: Launch = Launch(), drag=None, eject: str = "dela
         warnings.append("no [recovery] in the design: the rocket falls ballistically after ejection")
     runner = _run_memo if method == "memo" else _run_solve
     if mode == "best":
-        # Fly once to find apogee, then fly the offered delay that comes closest to it.
-        probe = runner(rocket, v, launch, "apogee", None, 0.0, dt, rtol, probe=True)
-        ideal = probe["apogee"][0] - v.burn_time
+        # Fly to the ballistic apogee first (no ejection), then fly the offered delay closest to it.
+        ideal = _ballistic_apogee_time(runner, rocket, v, launch, dt, rtol) - v.burn_time
         offered = _numeric_delays(rocket.motor.motor)
         chosen = min(offered, key=lambda d: abs(d - ideal))
         mode = "delay"
@@ -419,64 +420,99 @@ def fly(rocket: Rocket, launch: Launch = Launch(), drag=None, eject: str = "dela
 
 # ---------------------------------------------------------------- scipy solve_ivp with events
 
-def _run_solve(rocket, v: _Vehicle, launch: Launch, mode: str, delay, cds: float, dt, rtol,
-               probe: bool = False) -> dict:
-    """Rail, ascent to ejection (or apogee), descent; ``probe`` stops at apogee."""
+def _ballistic_apogee_time(runner, rocket, v: _Vehicle, launch: Launch, dt: float, rtol: float) -> float:
+    """When the climb would peak with no ejection (for the best delay); landing time if it never turns."""
+    if runner is _run_solve:
+        from scipy.integrate import solve_ivp
+        events = _ascent(solve_ivp, v, launch, *_direction(launch.angle), rtol)["events"]
+    else:   # the memo's steps to apogee; the recovery area only shapes the descent that follows
+        events = _run_memo(rocket, v, launch, "apogee", None, 1.0, dt, rtol)
+    return (events.get("apogee") or events["landing"])[0]
+
+
+def _run_solve(rocket, v: _Vehicle, launch: Launch, mode: str, delay, cds: float, dt, rtol) -> dict:
+    """Rail, burn and coast to the ballistic apogee (flown once), then ejection, descent and landing."""
     from scipy.integrate import solve_ivp
     ux, uz = _direction(launch.angle)
-    segments = []       # (t array, y array (4, n), descending flag)
-    if getattr(v, "powered", None) is None:   # rail and burn do not depend on the ejection: fly them once
-        v.powered = _powered_phase(solve_ivp, v, launch, ux, uz, rtol)
-    segments = list(v.powered["segments"])
-    events = dict(v.powered["events"])
-    t0, y0 = v.powered["end"]
-    landed = "landing" in events
-    apogee = _event(lambda t, y: y[3], mode == "apogee", -1.0)
-    ground = _event(lambda t, y: y[1], True, -1.0)
-    t_eject = None if mode != "delay" else v.burn_time + delay
-    stop = t_eject if t_eject is not None else v.burn_time + MAX_DESCENT
-    if not landed and stop > t0 and not (mode == "apogee" and "apogee" in events):
-        sol = solve_ivp(_free_rhs(v, ux, uz, False), (t0, stop), y0, method="RK45", rtol=rtol, atol=ATOL,
-                        events=[apogee, ground])
-        segments.append((sol.t, sol.y, False))
-        if sol.t_events[0].size and "apogee" not in events:
-            events["apogee"] = (float(sol.t_events[0][0]), sol.y_events[0][0])
-        t0, y0 = float(sol.t[-1]), sol.y[:, -1]
-        if sol.t_events[1].size:
-            landed = True
-            events["landing"] = (float(sol.t_events[1][0]), sol.y_events[1][0])
-    if "burnout" not in events:
-        events["burnout"] = _state_at(segments, v.burn_time)
-    if probe:
+    ascent = _ascent(solve_ivp, v, launch, ux, uz, rtol)
+    segments, events = list(ascent["segments"]), dict(ascent["events"])
+    events["coast_apogee"] = events.get("apogee")
+    if "landing" in events:
         return {"segments": segments, **events}
-    if not landed:
-        if mode != "none":
-            events["ejection"] = (t0, y0)
-        descending = mode != "none"
-        v.recovery_cds = cds if descending else 0.0
-        late_apogee = _event(lambda t, y: y[3], False, -1.0)
-        found = [late_apogee, ground]
-        weight = v.mass(t0) * G0
-        if descending and cds > 0:
-            def settled(t, y):   # within 0.1 % of memo eq. 26's local terminal speed, straight down
-                vt = terminal_speed(weight, cds, v.air(y[1])[0])
-                return math.hypot(y[2], y[3] + vt) - 1e-3 * vt
-            found.append(_event(settled, True, -1.0))
-        sol = solve_ivp(_free_rhs(v, ux, uz, descending), (t0, t0 + MAX_DESCENT), y0, method="RK45",
+    t_apogee, y_apogee = events["apogee"]
+    ground = _event(lambda t, y: y[1], True, -1.0)
+    t_eject = {"apogee": t_apogee, "none": None}.get(mode, v.burn_time + (delay or 0.0))
+    if t_eject is not None and t_eject <= t_apogee:
+        # Cut the coast at the ejection: its samples up to then and the dense solution at that instant.
+        coast_t, coast_y, _ = segments.pop()
+        keep = coast_t < t_eject
+        y_eject = ascent["dense"](t_eject) if t_eject > coast_t[0] else coast_y[:, 0]
+        segments.append((np.append(coast_t[keep], t_eject), np.column_stack([coast_y[:, keep], y_eject]), False))
+        t0, y0 = t_eject, np.asarray(y_eject, dtype=float)
+        if t_eject < t_apogee:
+            del events["apogee"]     # deploying early: the recovery device changes the rest of the climb
+    else:
+        t0, y0 = t_apogee, np.asarray(y_apogee, dtype=float)
+        stop = t_eject if t_eject is not None else t0 + MAX_DESCENT
+        sol = solve_ivp(_free_rhs(v, ux, uz, False), (t0, stop), y0, method="RK45", rtol=rtol, atol=ATOL,
+                        events=[ground])
+        segments.append((sol.t, sol.y, False))
+        t0, y0 = float(sol.t[-1]), sol.y[:, -1]
+        if sol.t_events[0].size:
+            events["landing"] = (float(sol.t_events[0][0]), sol.y_events[0][0])
+            return {"segments": segments, **events}
+    events["ejection"] = (t0, y0)
+    v.recovery_cds = cds
+    late_apogee = _event(lambda t, y: y[3], False, -1.0)
+    found = [late_apogee, ground]
+    weight = v.mass(t0) * G0
+    if cds > 0:
+        def settled(t, y):   # within 0.1 % of memo eq. 26's local terminal speed, straight down
+            vt = terminal_speed(weight, cds, v.air(y[1])[0])
+            return math.hypot(y[2], y[3] + vt) - 1e-3 * vt
+        found.append(_event(settled, True, -1.0))
+    try:
+        sol = solve_ivp(_free_rhs(v, ux, uz, True), (t0, t0 + MAX_DESCENT), y0, method="RK45",
                         rtol=rtol, atol=ATOL, events=found)
+    finally:
         v.recovery_cds = 0.0
-        segments.append((sol.t, sol.y, descending))
-        if sol.t_events[0].size and "apogee" not in events:
-            events["apogee"] = (float(sol.t_events[0][0]), sol.y_events[0][0])
-        if len(found) == 3 and sol.t_events[2].size and not sol.t_events[1].size:
-            segments.append(_settled_descent(v, cds, weight, float(sol.t[-1]), sol.y[:, -1]))
-            t_land, y_land = float(segments[-1][0][-1]), segments[-1][1][:, -1]
-            events["landing"] = (t_land, y_land)
-        elif not sol.t_events[1].size:
-            raise ValueError(f"the rocket had not landed {MAX_DESCENT:.0f} s after ejection")
-        else:
-            events["landing"] = (float(sol.t_events[1][0]), sol.y_events[1][0])
+    segments.append((sol.t, sol.y, True))
+    if sol.t_events[0].size and "apogee" not in events:
+        events["apogee"] = (float(sol.t_events[0][0]), sol.y_events[0][0])
+    if len(found) == 3 and sol.t_events[2].size and not sol.t_events[1].size:
+        segments.append(_settled_descent(v, cds, weight, float(sol.t[-1]), sol.y[:, -1]))
+        events["landing"] = (float(segments[-1][0][-1]), segments[-1][1][:, -1])
+    elif sol.t_events[1].size:
+        events["landing"] = (float(sol.t_events[1][0]), sol.y_events[1][0])
+    else:
+        raise ValueError(f"the rocket had not landed {MAX_DESCENT:.0f} s after ejection")
     return {"segments": segments, **events}
+
+
+def _ascent(solve_ivp, v: _Vehicle, launch: Launch, ux: float, uz: float, rtol: float) -> dict:
+    """Rail, burn and drag-bearing coast to the ballistic apogee: the same whatever the ejection, so cached."""
+    key = (launch, rtol)
+    if getattr(v, "ascent_key", None) == key:
+        return v.ascent
+    powered = _powered_phase(solve_ivp, v, launch, ux, uz, rtol)
+    segments, events = list(powered["segments"]), dict(powered["events"])
+    dense = None
+    if "landing" not in events and "apogee" not in events:
+        t0, y0 = powered["end"]
+        apogee = _event(lambda t, y: y[3], True, -1.0)
+        ground = _event(lambda t, y: y[1], True, -1.0)
+        sol = solve_ivp(_free_rhs(v, ux, uz, False), (t0, t0 + MAX_DESCENT), y0, method="RK45", rtol=rtol,
+                        atol=ATOL, events=[apogee, ground], dense_output=True)
+        segments.append((sol.t, sol.y, False))
+        dense = sol.sol
+        if sol.t_events[1].size:
+            events["landing"] = (float(sol.t_events[1][0]), sol.y_events[1][0])
+        elif sol.t_events[0].size:
+            events["apogee"] = (float(sol.t_events[0][0]), sol.y_events[0][0])
+        else:
+            raise ValueError("the rocket never reached apogee")
+    v.ascent_key, v.ascent = key, {"segments": segments, "events": events, "dense": dense}
+    return v.ascent
 
 
 def _settled_descent(v: _Vehicle, cds: float, weight: float, t0: float, y0) -> tuple:
@@ -537,9 +573,13 @@ def _state_at(segments, t: float):
 
 # ---------------------------------------------------------------- the memo's fixed-step recipe
 
-def _run_memo(rocket, v: _Vehicle, launch: Launch, mode: str, delay, cds: float, dt: float, rtol,
-              probe: bool = False) -> dict:
-    """Memo eqs. 28–35 stepped with a fixed Δt; the descent at memo eq. 26's terminal speed (eq. 27)."""
+def _run_memo(rocket, v: _Vehicle, launch: Launch, mode: str, delay, cds: float, dt: float, rtol) -> dict:
+    """Memo eqs. 28–35 stepped with a fixed Δt; the descent at memo eq. 26's terminal speed (eq. 27).
+
+    An early ejection is recorded and the climb stepped on without it to its ballistic apogee (for the
+    ideal delay); the flight then continues from the ejection.
+    """
+    eject_at = None
     theta = math.pi / 2 - launch.angle          # path angle from the horizontal
     speed, s, x, h, t = 0.0, 0.0, 0.0, 0.0, 0.0
     m = v.launch_mass
@@ -583,19 +623,26 @@ def _run_memo(rocket, v: _Vehicle, launch: Launch, mode: str, delay, cds: float,
             events["apogee"] = (ts[i], np.array([xs[i], zs[i], vxs[i], vzs[i]]))
             if mode == "apogee":
                 break
-        if t_eject is not None and t >= t_eject and "burnout" in events:
+        if t_eject is not None and eject_at is None and t >= t_eject and "burnout" in events:
+            eject_at = (len(ts), t, x, h, m)
+        if eject_at is not None and "apogee" in events:
             break
         if h < 0.0 and "rail_exit" in events:
             events["landing"] = (t, state)
             break
         if t > v.burn_time + MAX_DESCENT:
             raise ValueError("the memo method did not reach ejection")
+    events["coast_apogee"] = events.get("apogee")
+    if eject_at is not None:
+        n, t, x, h, m = eject_at
+        ts, xs, zs, vxs, vzs = ts[:n], xs[:n], zs[:n], vxs[:n], vzs[:n]
+        if events["apogee"][0] > t:
+            del events["apogee"]      # the recovery device ends the climb at the ejection (memo: at once)
     segments = [(np.array(ts), np.array([xs, zs, vxs, vzs]), False)]
-    if "landing" in events or probe:
+    if "landing" in events:
         return {"segments": segments, **events}
-    events["ejection"] = (t, np.array([x, h, vxs[-1], vzs[-1]])) if mode != "none" else None
-    if events["ejection"] is None:
-        del events["ejection"]
+    if mode != "none":
+        events["ejection"] = (t, np.array([x, h, vxs[-1], vzs[-1]]))
     # Descent: the memo's parachute flight at the terminal speed of eq. 26, t_p = h4 / V_p (eq. 27), with
     # the density following the altitude; without a recovery device, a ballistic fall stepped like the ascent.
     if mode != "none" and cds > 0:
@@ -660,7 +707,8 @@ def _assemble(rocket, v: _Vehicle, launch: Launch, run: dict, mode, delay, cds, 
         apogee = Event("apogee", float(t[i]), float(y[0, i]), float(y[1, i]), float(speed[i]))
     burnout, ejection, landing = event("burnout"), event("ejection"), event("landing")
     ascent = t <= (ejection.time if ejection else landing.time)
-    ideal = apogee.time - v.burn_time
+    coast_apogee = event("coast_apogee") or apogee   # the ballistic peak, had nothing deployed
+    ideal = coast_apogee.time - v.burn_time
     offered = _numeric_delays(rocket.motor.motor)
     best = min(offered, key=lambda d: abs(d - ideal)) if offered else None
     rho_ground = launch.atmosphere.fast(0.0)[0]
@@ -675,7 +723,7 @@ def _assemble(rocket, v: _Vehicle, launch: Launch, run: dict, mode, delay, cds, 
             warnings.append(f"rail-exit speed {rail.speed:.1f} m/s is below the {RAIL_SPEED_GUIDELINE:g} m/s "
                             "guideline: use a longer rail or a motor with more initial thrust")
     if ejection is not None:
-        error = ejection.time - apogee.time
+        error = ejection.time - coast_apogee.time
         if abs(error) > 1.0:
             when = "before" if error < 0 else "after"
             warnings.append(f"ejection {abs(error):.1f} s {when} apogee (ideal delay {ideal:.1f} s"
@@ -698,6 +746,7 @@ def _assemble(rocket, v: _Vehicle, launch: Launch, run: dict, mode, delay, cds, 
                   ideal_delay=ideal, best_delay=best, deployment_speed=deployment,
                   descent_rate=abs(landing.speed if method == "memo" else float(y[3, -1])),
                   terminal_speed=terminal, cd_table=tuple(drag_table(v.drag, machs, a0, nu0)),
+                  coast_apogee=coast_apogee,
                   warnings=tuple(warnings))
 
 

@@ -1,0 +1,62 @@
+"""US Standard Atmosphere 1976 against its published table, and the launch-site options."""
+import math
+
+import pytest
+
+from windtunnel.flight.atmosphere import R_AIR, Atmosphere, standard
+
+# U.S. Standard Atmosphere, 1976 (NOAA/NASA/USAF, NASA-TM-X-74335), Table I, geometric altitude (m):
+# temperature K, pressure Pa, density kg/m³, speed of sound m/s, dynamic viscosity Pa·s — as printed,
+# five significant figures.
+USSA76 = {
+    0: (288.15, 1.01325e5, 1.2250, 340.29, 1.7894e-5),
+    1000: (281.65, 8.9876e4, 1.1117, 336.43, 1.7579e-5),
+    2000: (275.15, 7.9501e4, 1.0066, 332.53, 1.7260e-5),
+    5000: (255.68, 5.4048e4, 0.73643, 320.55, 1.6282e-5),
+    11000: (216.77, 2.2700e4, 0.36480, 295.15, 1.4223e-5),
+    20000: (216.65, 5.5293e3, 0.088910, 295.07, 1.4216e-5),
+}
+
+
+@pytest.mark.parametrize("z", sorted(USSA76))
+def test_matches_the_published_table(z):
+    t, p, rho, a, mu = USSA76[z]
+    s = Atmosphere().state(z)
+    assert s.temperature == pytest.approx(t, abs=0.006)
+    assert s.pressure == pytest.approx(p, rel=1e-4)
+    assert s.density == pytest.approx(rho, rel=1e-4)
+    assert s.speed_of_sound == pytest.approx(a, abs=0.006)
+    assert s.viscosity == pytest.approx(mu, rel=2e-4)
+
+
+def test_tropopause_is_isothermal_and_continuous():
+    below, above = standard(11019.0), standard(11020.0)   # geopotential 11 km is geometric 11 019 m
+    assert below[0] == pytest.approx(216.65, abs=0.01) and above[0] == pytest.approx(216.65, abs=1e-9)
+    assert above[1] == pytest.approx(below[1], rel=2e-4)   # pressure has no jump at the layer boundary
+    assert standard(15000.0)[0] == pytest.approx(216.65)
+
+
+def test_fast_path_agrees_with_the_full_state():
+    atm = Atmosphere.at_site(1400.0, 300.0)
+    for h in (0.0, 250.0, 3000.0, 12000.0):
+        s = atm.state(h)
+        rho, a, nu = atm.fast(h)
+        assert (rho, a, nu) == pytest.approx((s.density, s.speed_of_sound, s.kinematic_viscosity), rel=1e-12)
+    rho, a, nu = atm.fast_array([0.0, 250.0, 3000.0, 12000.0])
+    assert list(rho) == pytest.approx([atm.state(h).density for h in (0.0, 250.0, 3000.0, 12000.0)], rel=1e-12)
+
+
+def test_site_altitude_shifts_the_origin():
+    site = Atmosphere(site_altitude=1500.0)
+    assert site.state(0.0).density == pytest.approx(Atmosphere().state(1500.0).density)
+    assert site.state(500.0).pressure == pytest.approx(Atmosphere().state(2000.0).pressure)
+
+
+def test_ground_temperature_offsets_the_standard_day():
+    hot = Atmosphere.at_site(0.0, temperature=273.15 + 35.0)
+    s, std = hot.state(0.0), Atmosphere().state(0.0)
+    assert s.temperature == pytest.approx(308.15)
+    assert s.pressure == pytest.approx(std.pressure)            # ISA + ΔT keeps the pressure
+    assert s.density == pytest.approx(std.pressure / (R_AIR * 308.15))
+    assert s.speed_of_sound == pytest.approx(math.sqrt(1.4 * R_AIR * 308.15))
+    assert hot.state(1000.0).temperature == pytest.approx(Atmosphere().state(1000.0).temperature + 20.0)

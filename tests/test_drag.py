@@ -1,0 +1,123 @@
+"""The drag build-up, term by term against hand calculations, and the memo's friction coefficients."""
+import math
+
+import numpy as np
+import pytest
+
+from windtunnel.flight import drag
+from windtunnel.inputs.design import from_dict
+
+R, NOSE, TUBE = 0.02, 0.1, 0.4      # m: a conical nose on a 40 mm tube
+
+
+def rocket(fins=None, lugs=None, boattail=None, finish_body=None):
+    components = [{"kind": "nose", "shape": "conical", "length": NOSE, "diameter": 2 * R, "material": "PLA"},
+                  {"kind": "body", "length": TUBE, "diameter": 2 * R, "thickness": 0.001, "material": "cardboard"}]
+    if boattail:
+        components.append({"kind": "transition", "length": boattail[0], "fore_diameter": 2 * R,
+                           "aft_diameter": boattail[1], "material": "PLA"})
+    data = {"component": components}
+    if fins:
+        data["fins"] = [fins]
+    if lugs:
+        data["lug"] = [lugs]
+    return from_dict(data)
+
+
+def test_memo_friction_coefficients_are_the_two_regimes():
+    # Memo eq. 39: C_f ≈ 0.0045 turbulent (rough surface) and 0.0015 laminar (smooth surface). A 0.5 m model
+    # at 30 m/s has Re ≈ 1e6: fully turbulent there gives 1/(1.5 ln 1e6 − 5.6)² = 0.00437 (smooth paint,
+    # not roughness-limited) and the laminar layer of a polished model 1.328/√5e5 = 0.00188 at Re 5e5.
+    turbulent = drag.skin_friction(1e6, 0.0, drag.FINISHES["smooth"], 0.5)
+    laminar = drag.skin_friction(5e5, 0.0, drag.FINISHES["polished"], 0.5)
+    assert turbulent == pytest.approx(0.0045, rel=0.05)
+    assert laminar == pytest.approx(0.0015, rel=0.30)
+    # a regular painted finish is rougher than the memo's turbulent value: roughness-limited, 0.032 (R_s/L)^0.2
+    assert drag.skin_friction(1e6, 0.0, drag.FINISHES["regular"], 0.5) == pytest.approx(0.032 * (60e-6 / 0.5) ** 0.2)
+
+
+def test_skin_friction_regimes_by_hand():
+    # Turbulent 1/(1.50 ln Re − 5.6)²: at Re 1e6 → 1/(20.7233 − 5.6)² = 0.0043724
+    assert drag.skin_friction(1e6, 0.0, drag.FINISHES["smooth"], 1.0) == pytest.approx(0.0043724, rel=1e-4)
+    # Roughness limit 0.032 (R_s/L)^0.2 governs a rough surface: 60 µm on 1 m → 0.032 × 6e-5^0.2 = 0.0045812
+    assert drag.skin_friction(1e7, 0.0, 60e-6, 1.0) == pytest.approx(0.032 * 6e-5**0.2, rel=1e-9)
+    # Laminar (polished finish) below Re 5.39e5: Blasius 1.328/√Re
+    assert drag.skin_friction(2e5, 0.0, drag.FINISHES["polished"], 1.0) == pytest.approx(1.328 / math.sqrt(2e5))
+    # Compressibility × (1 − 0.1 M²)
+    assert drag.skin_friction(1e6, 0.5, 20e-6, 1.0) == pytest.approx(0.0043724 * 0.975, rel=1e-4)
+    # Below Re 1e4 the turbulent value is held at 0.0148
+    assert drag.skin_friction(5e3, 0.0, 20e-6, 1.0) == pytest.approx(0.0148)
+
+
+def test_body_friction_and_base_drag_by_hand():
+    r = rocket()
+    model = drag.build(r, finish="smooth")
+    a_ref = math.pi * R * R
+    wet = math.pi * R * math.hypot(R, NOSE) + 2 * math.pi * R * TUBE          # cone + cylinder
+    fineness = (NOSE + TUBE) / (2 * R)
+    assert model.wet_body == pytest.approx(wet * (1 + 1 / (2 * fineness)), rel=1e-4)
+    mach, re = 0.2, 2e6
+    terms = model.terms(mach, re)
+    cf = drag.skin_friction(re, mach, 20e-6, NOSE + TUBE)
+    assert terms.friction == pytest.approx(cf * wet * (1 + 1 / (2 * fineness)) / a_ref, rel=1e-4)
+    assert terms.base == pytest.approx(0.12 + 0.13 * mach**2)               # the whole aft end is base
+    phi = math.atan(R / NOSE)                                                # the cone's half angle
+    assert terms.nose_pressure == pytest.approx(0.8 * math.sin(phi) ** 2, rel=1e-3)
+    assert terms.fin_edges == 0 and terms.lugs == 0 and terms.stagnation == 0
+    assert model.cd(mach, re) == pytest.approx(terms.total)
+
+
+def test_boattail_reduces_base_drag_by_its_length_ratio():
+    # γ = l/(d_fore − d_aft) = 0.04/(0.04 − 0.02) = 2 → base drag × (3 − γ)/2 = 0.5 on the annulus
+    r = rocket(boattail=(0.04, 0.02))
+    model = drag.build(r)
+    annulus, aft = math.pi * (R**2 - 0.01**2), math.pi * 0.01**2
+    assert model.base_area == pytest.approx(0.5 * annulus + aft)
+    long_tail = drag.build(rocket(boattail=(0.1, 0.02)))   # γ = 5 ≥ 3: no boattail pressure drag
+    assert long_tail.base_area == pytest.approx(aft)
+
+
+def test_fin_edge_drag_by_section():
+    fins = {"kind": "trapezoidal", "count": 3, "root_chord": 0.06, "tip_chord": 0.06, "span": 0.05,
+            "sweep": 0.0, "thickness": 0.003, "material": "balsa"}
+    r = rocket(fins=fins)
+    mach, re, a_ref = 0.3, 2e6, math.pi * R * R
+    edge = 3 * 0.05 * 0.003                     # N · span · thickness; unswept: cos²Γ = 1
+    cds = {s: drag.build(r, fin_section=s).terms(mach, re).fin_edges for s in drag.FIN_SECTIONS}
+    rounded_le = (1 - mach**2) ** -0.417 - 1
+    assert cds["square"] == pytest.approx((drag.stagnation_cd(mach) + drag.base_cd(mach)) * edge / a_ref)
+    assert cds["rounded"] == pytest.approx((rounded_le + drag.base_cd(mach) / 2) * edge / a_ref)
+    assert cds["airfoil"] == pytest.approx(rounded_le * edge / a_ref)
+    # fin friction on both sides of each fin, × (1 + 2t/c)
+    assert drag.build(r).wet_fins == pytest.approx(2 * 3 * 0.06 * 0.05 * (1 + 2 * 0.003 / 0.06), rel=1e-6)
+
+
+def test_swept_leading_edge_counts_cos_squared():
+    fins = {"kind": "trapezoidal", "count": 4, "root_chord": 0.06, "tip_chord": 0.03, "span": 0.04,
+            "sweep": 0.04, "thickness": 0.002, "material": "balsa", "position": NOSE + TUBE - 0.07}
+    model = drag.build(rocket(fins=fins))
+    assert model.fin_le_area == pytest.approx(4 * 0.04 * 0.002 * 0.5, rel=1e-6)   # 45° sweep: cos² = ½
+
+
+def test_launch_lug_drag():
+    lug = {"length": 0.05, "diameter": 0.005, "inner_diameter": 0.004, "position": 0.2, "material": "cardboard"}
+    model = drag.build(rocket(lugs=lug))
+    # l/d = 10: multiplier max(1.3 − 10, 1) = 1 on the full frontal disc (the bore counts: max(1 − l/d, 0) = 0)
+    assert model.lug_area == pytest.approx(math.pi / 4 * 0.005**2)
+    assert model.terms(0.0, 1e6).lugs == pytest.approx(0.85 * model.lug_area / (math.pi * R * R))
+
+
+def test_cd_rises_with_mach_and_finish_and_constant_override():
+    fins = {"kind": "trapezoidal", "count": 3, "root_chord": 0.06, "tip_chord": 0.03, "span": 0.05,
+            "sweep": 0.02, "thickness": 0.003, "material": "balsa"}
+    r = rocket(fins=fins)
+    model = drag.build(r)
+    table = model.table(np.arange(0.1, 0.81, 0.1), 1.46e-5, 340.3)
+    cds = [c for _, c in table]
+    assert all(b > a for a, b in zip(cds, cds[1:]))
+    assert 0.3 < cds[0] < 0.9             # a typical finned model rocket
+    assert drag.build(r, finish="rough").cd(0.2, 2e6) > drag.build(r, finish="smooth").cd(0.2, 2e6)
+    fixed = drag.constant(r, 0.45)
+    assert fixed.cd(0.7, 1e5) == 0.45 and list(fixed.cd_array(np.zeros(3), np.ones(3))) == [0.45] * 3
+    with pytest.raises(ValueError):
+        drag.build(r, finish="glossy")
