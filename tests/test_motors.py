@@ -1,0 +1,64 @@
+"""The bundled motor library and ``windtunnel motors``: impulse, burn time, average thrust, class letter."""
+import json
+import math
+
+import pytest
+
+from windtunnel.inputs import motors
+
+
+def test_every_bundled_motor_is_in_its_class_range():
+    # NFPA 1122 / NAR: class A is 1.25–2.5 N·s and each letter doubles; ¼A, ½A below.
+    lib = motors.library()
+    assert len(lib) > 800                         # the 884-motor database plus the single files
+    for m in lib:
+        assert m.total_impulse > 0 and m.burn_time > 0
+        assert m.average_thrust == pytest.approx(m.total_impulse / m.burn_time)
+        cls = m.impulse_class
+        if cls.startswith("1/"):
+            upper = 2.5 / int(cls[2:-1])          # ½A: 0.625–1.25 N·s, ¼A: 0.3125–0.625 N·s
+        else:
+            upper = 1.25 * 2 ** (ord(cls) - ord("A") + 1)
+        assert upper / 2 < m.total_impulse <= upper * (1 + 1e-12), (m.designation, cls, m.total_impulse)
+
+
+def test_estes_c6_from_its_published_figures():
+    # Estes C6: about 10 N·s nominal (8.8 N·s in the bundled RASP curve), 1.86 s, 14 N peak, 18 mm × 70 mm
+    m = next(m for m in motors.search("C6") if m.manufacturer == "Estes")
+    assert m.impulse_class == "C"
+    assert m.total_impulse == pytest.approx(8.82, abs=0.01)
+    assert m.burn_time == pytest.approx(1.86)
+    assert max(m.thrust) == pytest.approx(14.1, abs=0.1)
+    assert (m.diameter, m.length) == pytest.approx((0.018, 0.070))
+    # mass falls with impulse delivered: at each curve point, burned / propellant = impulse so far / total
+    cumulative = m._cumulative_impulse()
+    for k in (3, len(m.time) // 2, len(m.time) - 3):
+        burned = m.total_mass - float(m.mass_at(m.time[k]))
+        assert burned / m.propellant_mass == pytest.approx(cumulative[k] / m.total_impulse)
+
+
+def test_search_by_class_maker_and_designation():
+    assert {m.impulse_class for m in motors.search("G")} == {"G"}
+    assert all(m.manufacturer == "Estes" for m in motors.search("estes"))
+    assert any(m.designation == "D12" for m in motors.search("d12"))
+    assert len(motors.search("")) == len({(m.manufacturer, m.designation) for m in motors.library()})
+
+
+def test_motors_command_lists_the_figures(run_cli):
+    code, out, _ = run_cli("motors", "C6")
+    assert code == 0
+    row = next(line for line in out.splitlines() if line.startswith("C6") and "Estes" in line)
+    fields = row.split()
+    assert fields[2] == "C" and float(fields[3]) == pytest.approx(8.82, abs=0.01)
+    assert float(fields[4]) == pytest.approx(1.86) and float(fields[5]) == pytest.approx(4.7, abs=0.05)
+    assert "matching 'C6'" in out
+
+
+def test_motors_command_json_and_no_match(run_cli):
+    code, out, _ = run_cli("motors", "D12", "--json")
+    rows = json.loads(out)
+    assert code == 0 and rows and all("total_impulse" in r and "class" in r for r in rows)
+    d12 = next(r for r in rows if r["manufacturer"] == "Estes")
+    assert d12["class"] == "D" and math.isclose(d12["average_thrust"], d12["total_impulse"] / d12["burn_time"])
+    code, _, err = run_cli("motors", "no-such-motor")
+    assert code == 2 and "no bundled motor matches" in err
