@@ -230,7 +230,8 @@ def test_pivot_command_table_json_and_plot(run_cli, tmp_path):
 
 
 def test_pivot_command_options_change_the_model(run_cli):
-    code, out, _ = run_cli("pivot", EXAMPLES / "alpha.toml", "--json", "--cdc", "1.2", "--eta", "1", "--fin-cn90", "1.2")
+    code, out, _ = run_cli("pivot", EXAMPLES / "alpha.toml", "--json", "--cdc", "1.2", "--eta", "1",
+                           "--fin-cn90", "1.2")
     assert code == 0
     data = json.loads(out)
     lat = lateral_area(windtunnel.load(EXAMPLES / "alpha.toml"))
@@ -256,3 +257,13 @@ def test_design_and_its_exported_mesh_give_the_same_readings(run_cli, tmp_path, 
     for a, b in zip(design.readings, stl.readings):
         assert b.cp == pytest.approx(a.cp, abs=0.01 * length)
     assert stl.barrowman_cp == pytest.approx(design.barrowman_cp, abs=0.005 * length)
+
+
+def test_pivot_command_reads_a_mesh_with_the_analyze_options(run_cli, tmp_path):
+    mesh = tmp_path / "alpha.stl"
+    assert run_cli("export", EXAMPLES / "alpha.toml", "-o", mesh)[0] == 0
+    code, out, err = run_cli("pivot", mesh, "--units", "mm", "--material", "PLA", "--json")
+    assert code == 0, err
+    assert json.loads(out)["readings"][0]["cp"] == pytest.approx(0.2153, abs=0.003)
+    code, out, err = run_cli("pivot", EXAMPLES / "alpha.toml", "--units", "mm")
+    assert code == 2 and "--units" in err

@@ -5,8 +5,8 @@ import math
 
 import click
 
-from .common import parse_length, resolve_design
-from .pivot import coefficient_options, coefficients_from
+from .common import parse_length
+from .pivot import coefficient_options, coefficients_from, input_options, load_input
 
 
 @click.command("demo")
@@ -29,15 +29,15 @@ from .pivot import coefficient_options, coefficients_from
 @click.option("--mach", type=click.FloatRange(0.0, 0.95), default=0.03, show_default=True,
               help="Mach number for the fin lift slope (a classroom tunnel is slow).")
 @coefficient_options
-def command(design, output, pivots, start, speed, duration, fps, dpi, mach, cdc, eta, fin_cn90, roll):
-    """Animate DESIGN on its pivot in the airstream (default: the bundled Alpha-like example)."""
-    from .. import load
+@input_options
+def command(design, output, pivots, start, speed, duration, fps, dpi, mach, cdc, eta, fin_cn90, roll, units, axis,
+            nose, material, density, wall, infill, mass_text, extras, stage):
+    """Animate DESIGN on its pivot in the airstream (.toml, .stl or .ork; default: the bundled Alpha-like example)."""
     from ..errors import InputError
     from ..pivot import run
     from ..present import animate
 
-    path = resolve_design(design)
-    rocket = load(path)
+    path, rocket = load_input(design, units, axis, nose, material, density, wall, infill, mass_text, extras, stage)
     try:
         exp = run(rocket, displacements=(start, 90.0), mach=mach,
                   coefficients=coefficients_from(cdc, eta, fin_cn90, roll))

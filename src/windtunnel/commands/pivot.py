@@ -41,6 +41,36 @@ def coefficient_options(f):
     return f
 
 
+def input_options(f):
+    """The mesh and OpenRocket options of ``windtunnel analyze``, so every input works here too."""
+    opts = [
+        click.option("--units", type=click.Choice(["mm", "cm", "m", "in"]), help="Mesh: the file's length unit."),
+        click.option("--axis", type=click.Choice(["x", "y", "z"]), help="Mesh: the rocket's long axis."),
+        click.option("--nose", type=click.Choice(["+", "-"]), help="Mesh: the nose is at the + or − end of the axis."),
+        click.option("--material", help="Mesh: one material for the whole solid (from the built-in table)."),
+        click.option("--density", type=click.FloatRange(min=0, min_open=True), help="Mesh: solid density, kg/m³."),
+        click.option("--wall", help='Mesh, 3D print: wall (perimeter) thickness, e.g. "1.2 mm".'),
+        click.option("--infill", type=click.FloatRange(0, 100), help="Mesh, 3D print: infill percentage."),
+        click.option("--mass", "mass_text", help='Mesh: measured total mass, e.g. "85 g".'),
+        click.option("--with", "extras", type=click.Path(dir_okay=False, exists=True),
+                     help="Mesh: a TOML file with [[mass]] and [motor] tables for parts the mesh lacks."),
+        click.option("--stage", type=click.IntRange(min=1), help="OpenRocket: analyse from this stage up."),
+    ]
+    for opt in reversed(opts):
+        f = opt(f)
+    return f
+
+
+def load_input(design, units, axis, nose, material, density, wall, infill, mass_text, extras, stage):
+    """The Rocket from DESIGN (or the bundled example), with only the input options actually given."""
+    from .. import load
+
+    path = resolve_design(design)
+    given = dict(units=units, axis=axis, nose=nose, material=material, density=density, wall=wall,
+                 infill=infill, mass=mass_text, extras=extras, stage=stage)
+    return path, load(path, **{k: v for k, v in given.items() if v is not None})
+
+
 def coefficients_from(cdc, eta, fin_cn90, roll):
     from ..aero.alpha import Coefficients
 
@@ -77,7 +107,8 @@ def table(exp) -> str:
         lines.append(f"    {name} (displaced {deg:g}°)  {f(rd.cp):>12}{extra}")
     lines += ["",
               f"  Barrowman CP             {f(exp.barrowman_cp):>12}",
-              f"  centre of lateral area   {f(exp.lateral_centroid):>12}   at roll {math.degrees(exp.lateral_roll):.0f}°",
+              f"  centre of lateral area   {f(exp.lateral_centroid):>12}   at roll "
+              f"{math.degrees(exp.lateral_roll):.0f}°",
               f"  CG (launch)              {f(exp.cg):>12}"]
     return "\n".join(lines)
 
@@ -95,18 +126,18 @@ def table(exp) -> str:
 @click.option("--mach", type=click.FloatRange(0.0, 0.95), default=0.3, show_default=True,
               help="Mach number for the fin lift slope.")
 @coefficient_options
+@input_options
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object (SI units, angles in degrees).")
 @click.option("--plot", "plot", type=click.Path(dir_okay=False), metavar="FILE.png",
               help="Write CP vs α and the pivot × α moment map to FILE (png, pdf or svg).")
-def command(design, alpha_text, pivots, low, high, mach, cdc, eta, fin_cn90, roll, as_json, plot):
-    """The emulated pivot experiment on DESIGN (default: the bundled Alpha-like example)."""
-    from .. import load
+def command(design, alpha_text, pivots, low, high, mach, cdc, eta, fin_cn90, roll, units, axis, nose, material,
+            density, wall, infill, mass_text, extras, stage, as_json, plot):
+    """The emulated pivot experiment on DESIGN (.toml, .stl or .ork; default: the bundled Alpha-like example)."""
     from ..errors import InputError
     from ..pivot import run
 
     alpha = parse_alpha_range(alpha_text)
-    path = resolve_design(design)
-    rocket = load(path)
+    path, rocket = load_input(design, units, axis, nose, material, density, wall, infill, mass_text, extras, stage)
     if plot and not plot.lower().endswith((".png", ".pdf", ".svg")):
         raise InputError(plot, "--plot", "the plot is written as .png, .pdf or .svg")
     try:
