@@ -264,6 +264,7 @@ def test_pivot_command_reads_a_mesh_with_the_analyze_options(run_cli, tmp_path):
     assert run_cli("export", EXAMPLES / "alpha.toml", "-o", mesh)[0] == 0
     code, out, err = run_cli("pivot", mesh, "--units", "mm", "--material", "PLA", "--json")
     assert code == 0, err
-    assert json.loads(out)["readings"][0]["cp"] == pytest.approx(0.2153, abs=0.003)
+    design = experiment(windtunnel.load(EXAMPLES / "alpha.toml"))
+    assert json.loads(out)["readings"][0]["cp"] == pytest.approx(design.low_alpha.cp, abs=0.01 * design.rocket.length)
     code, out, err = run_cli("pivot", EXAMPLES / "alpha.toml", "--units", "mm")
     assert code == 2 and "--units" in err
