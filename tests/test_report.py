@@ -203,6 +203,25 @@ def test_letter_paper_and_measured_cg(unstable, capsys):
     assert f"{data['cp'] * 1000:.1f} mm" in text                # CP at Mach 0.5
 
 
+def test_report_of_an_stl_mesh(tmp_path, capsys):
+    """The same report from a mesh: the bundled example exported to STL, read back, reported."""
+    stl, pdf = tmp_path / "alpha.stl", tmp_path / "alpha.pdf"
+    main(["export", str(EXAMPLES / "alpha.toml"), "-o", str(stl), "--units", "mm"])
+    data = run_json(capsys, stl)
+    main(["report", str(stl), "-o", str(pdf)])
+    texts = page_texts(pdf)
+    summary = texts[0]
+    assert data["verdict"].upper() in summary and "the mesh's own outline" in summary
+    for key in ("cg", "margin_calibers"):
+        value = data["launch"][key]
+        assert (f"{value * 1000:.1f} mm" if key == "cg" else f"{value:.2f} cal") in summary
+    assert f"{data['cp'] * 1000:.1f} mm" in summary
+    method = " ".join(" ".join(t for t, s in zip(texts, sections(texts)) if s == "Method and assumptions").split())
+    assert f"{data['mesh']['triangles']:,} triangles" in method and "units mm" in method
+    for w in data["warnings"]:
+        assert " ".join(w.split()) in method
+
+
 def test_burn_history_ends_at_the_launch_and_burnout_states():
     rocket = windtunnel.load(EXAMPLES / "alpha.toml")
     for cg in (None, 0.2):

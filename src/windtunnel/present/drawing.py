@@ -267,7 +267,7 @@ def side_view(ax, rocket: Rocket, stations: list[Station], *, unit: str, scale: 
         xd = float(x_body[i]) * to
         xd = min(max(xd + 0.15 * d, 0), length)
         dimension(ax, -d / 2, d / 2, xd, "Ø" + units_text(d, unit), vertical=True)
-        _fin_span_dimension(ax, rocket, to, unit)
+        _fin_span_dimension(ax, rocket, to, unit, maxz, minz)
 
     if labels and stations:
         _station_labels(ax, stations, levels, maxz, k, to)
@@ -293,24 +293,27 @@ def side_view(ax, rocket: Rocket, stations: list[Station], *, unit: str, scale: 
     return scale
 
 
-def _fin_span_dimension(ax, rocket: Rocket, to: float, unit: str) -> None:
-    """Dimension the span of the fin that stands straight up in the drawing, if one does."""
+def _fin_span_dimension(ax, rocket: Rocket, to: float, unit: str, top: float, bottom: float) -> None:
+    """Dimension the span of a fin set on the side where the drawn outline really reaches its tip
+    (a mesh's outline may show its fins at any roll); no dimension when neither side does."""
     for fins in rocket.fins:
-        angles = fins.fin_angles()
-        up = np.isclose(np.cos(angles), 1.0, atol=1e-6)
-        if not up.any():
-            continue
         r, s = fins.body_radius * to, fins.span * to
+        if math.isclose(top, r + s, rel_tol=0.02):
+            sign = 1.0
+        elif math.isclose(-bottom, r + s, rel_tol=0.02):
+            sign = -1.0
+        else:
+            continue
         text = "span " + units_text(s, unit, si=False)
         gap = 0.02 * rocket.length * to
         x_aft = fins.x_aft * to + gap
         x0, x1 = ax.get_xlim()
         room_pt = (x1 - x_aft) / (x1 - x0) * ax.get_position().width * ax.figure.get_figwidth() * 72.0
         if room_pt > _text_width(text, 7.5) + 6:
-            dimension(ax, r, r + s, x_aft, text, vertical=True)
-        else:   # no room aft of the fins: dimension them ahead of their leading edge, above the body
+            dimension(ax, sign * r, sign * (r + s), x_aft, text, vertical=True)
+        else:   # no room aft of the fins: dimension them ahead of their leading edge, beside the body
             x_le = (fins.x_root_le + float(fins.points[:, 0].min())) * to - gap
-            dimension(ax, r, r + s, x_le, text, vertical=True, side="left")
+            dimension(ax, sign * r, sign * (r + s), x_le, text, vertical=True, side="left")
         return
 
 

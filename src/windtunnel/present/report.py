@@ -395,9 +395,9 @@ def summary_page(pages: Pages, a: Analysis, context: Context, when: datetime) ->
     pages.text(f"Memo's one-caliber rule: {'PASSES' if a.memo_rule_ok else 'FAILS'}", size=9, weight="bold",
                color=VERDICT_COLORS["stable"] if a.memo_rule_ok else CP_WARN, after=0.3)
     pages.text("NASA TM X-52396, fig. 9-17: the CG at least 1 caliber ahead of the centre of lateral area (close to "
-               "the high-angle-of-attack CP), at launch and at burnout. It is a conservative rule for all angles of "
-               f"attack; the verdict above uses the Barrowman margin: unstable below {t.unstable:g} cal, marginal "
-               f"below {t.stable:g}, overstable above {t.overstable:g}, at the smaller of the two margins.",
+               "the high-angle-of-attack CP) at launch and at burnout, a conservative rule for all angles of attack. "
+               f"The verdict uses the Barrowman margin: unstable below {t.unstable:g} cal, marginal below "
+               f"{t.stable:g}, overstable above {t.overstable:g}, at the smaller of the two margins.",
                size=8, after=1.5)
     facts = [f"length {length_text(r.length, u)}", f"reference diameter {length_text(d, u)}",
              f"CNα {a.aero.cn_alpha:.2f} /rad", f"lateral area {_area_text(a.lateral.area, u)}"]
@@ -421,13 +421,13 @@ def sign_off(pages: Pages, a: Analysis) -> None:
     predicted = f"predicted {length_text(a.launch.cg, a.rocket.length_unit)}"
     rows = [("Measured CG, ready to fly with motor", predicted, False), ("Swing test or other check", "", False),
             ("Checked by", "", True)]                   # the last row also has a date field
-    height = 8.0 + 8.0 * len(rows)
+    height = 8.0 + 7.0 * len(rows)
     if pages.y + height + 4.0 > pages.bottom:
         return
     pages.y = pages.bottom - height
     pages.text("Range safety check (fill in by hand)", size=8.5, weight="bold", after=0.0)
     for label, hint, dated in rows:
-        pages.y += 7.0
+        pages.y += 6.0
         pages.fig.text(pages.fx(pages.left), pages.fy(pages.y), label, fontsize=8, color=INK, va="baseline")
         end = pages.right - (40 if hint else 48 if dated else 0)
         pages.hline(pages.y + 0.8, pages.left + 62, end, color=GREY, lw=0.5)
@@ -495,6 +495,28 @@ def _structures(rocket) -> dict[str, str]:
     if rocket.motor is not None:
         out[f"motor {rocket.motor.motor.designation}"] = "RASP file masses"
     return out
+
+
+def mesh_text(info: dict, unit: str) -> str:
+    """The mesh facts a reader of the report needs, in words (units and axis say whether they were inferred)."""
+    parts = []
+    if "format" in info or "triangles" in info:
+        parts.append(" ".join(str(x) for x in (info.get("format", ""), f"{info['triangles']:,} triangles"
+                                               if "triangles" in info else "") if x))
+    if "watertight" in info:
+        parts.append(("watertight" if info["watertight"] else "not watertight")
+                     + (", repaired" if info.get("repaired") else ""))
+    if "units_assumed" in info:
+        parts.append(f"units {info['units_assumed']}"
+                     + (" (inferred from its size)" if info.get("units_inferred") else " (given)"))
+    if "axis" in info:
+        parts.append(f"long axis {info['axis']}" + (f", nose at the {info['nose']} end" if "nose" in info else ""))
+    if isinstance(info.get("volume"), (int, float)):
+        parts.append(f"solid volume {info['volume'] / units.LENGTH[unit] ** 3:,.0f} {unit}³")
+    known = {"format", "triangles", "watertight", "repaired", "units_assumed", "units_inferred", "axis", "nose",
+             "volume", "axis_vector"}
+    parts += [f"{k} {v}" for k, v in info.items() if k not in known and isinstance(v, (str, int, float, bool))]
+    return ", ".join(parts)
 
 
 def _densities(rocket) -> dict[str, float]:
@@ -824,11 +846,12 @@ def method_page(pages: Pages, a: Analysis, context: Context, exp=None) -> None:
         inputs.append(f"Motor {m.designation}{src}: total {mass_text(m.total_mass, r.mass_unit)}, propellant "
                       f"{mass_text(m.propellant_mass, r.mass_unit)}, Ø{length_text(m.diameter, u)} × "
                       f"{length_text(m.length, u)}.")
-    mesh = a.extras.get("mesh")
-    if isinstance(mesh, dict):
-        inputs.append("Mesh: " + ", ".join(f"{k} {v}" for k, v in mesh.items()) + ".")
-    elif r.mesh is not None:
-        inputs.append("Geometry recognised from a mesh: body profile from cross-sections, fins from protrusions.")
+    if r.mesh is not None:
+        info = getattr(r.mesh, "info", None)
+        if isinstance(info, dict) and info:
+            inputs.append("Mesh: " + mesh_text(info, u) + ".")
+        inputs.append("Geometry recognised from the mesh: body profile from cross-sections, fins from "
+                      "protrusions; the side view is the mesh's own outline.")
     if context.command:
         inputs.append(f"Made with: {context.command}")
     pages.bullets(inputs)
