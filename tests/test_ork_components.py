@@ -73,7 +73,8 @@ def or_radius(shape, x, length, radius, param):
     raise ValueError(shape)
 
 
-@pytest.mark.parametrize("shape,param", [("conical", 0.0), ("ogive", 1.0), ("ellipsoid", 0.0), ("power", 0.5),
+@pytest.mark.parametrize("shape,param", [("conical", 0.0), ("ogive", 1.0), ("ogive", 0.6), ("ogive", 0.3),
+                                         ("ellipsoid", 0.0), ("power", 0.5),
                                          ("power", 0.75), ("parabolic", 0.5), ("parabolic", 1.0),
                                          ("haack", 0.0), ("haack", 1 / 3)])
 def test_nose_shapes_match_openrocket_definitions(ork, shape, param):
@@ -85,7 +86,8 @@ def test_nose_shapes_match_openrocket_definitions(ork, shape, param):
     assert seg.radius(xs) == pytest.approx(expected, rel=1e-9, abs=1e-12)
 
 
-@pytest.mark.parametrize("shape,param", [("conical", 0.0), ("ogive", 1.0), ("power", 0.4), ("parabolic", 0.75),
+@pytest.mark.parametrize("shape,param", [("conical", 0.0), ("ogive", 1.0), ("ogive", 0.5), ("power", 0.4),
+                                         ("parabolic", 0.75),
                                          ("haack", 0.2), ("ellipsoid", 0.0)])
 @pytest.mark.parametrize("r_fore,r_aft", [(0.02, 0.03), (0.03, 0.02)])
 def test_transition_shapes_match_openrocket_unclipped(ork, shape, param, r_fore, r_aft):
@@ -106,13 +108,13 @@ def test_transition_shapes_match_openrocket_unclipped(ork, shape, param, r_fore,
     assert not any("clipped" in w for w in rocket.warnings)
 
 
-def test_clipped_transition_and_secant_ogive_are_named_in_warnings(ork):
+def test_clipped_transition_is_named_in_warnings_and_secant_ogive_is_kept(ork):
     tr = ("<transition><name>Clip</name><material type='bulk' density='500'>P</material><length>0.05</length>"
           "<thickness>0.001</thickness><shape>ogive</shape><shapeparameter>1.0</shapeparameter>"
           "<shapeclipped>true</shapeclipped><foreradius>0.02</foreradius><aftradius>0.015</aftradius></transition>")
     rocket = load(ork(nose("ogive", 0.6) + tube() + tr))
     assert any("Clip" in w and "clipped" in w for w in rocket.warnings)
-    assert any("secant ogive" in w and "0.6" in w for w in rocket.warnings)
+    assert rocket.body[0].shape == "ogive" and rocket.body[0].parameter == pytest.approx(0.6)
 
 
 def test_flipped_nose_is_a_tail_cone(ork):

@@ -74,3 +74,13 @@ def test_transition_narrowing_mirrors_widening():
     widening = shapes.radius("ogive", x, L, 0.01, 0.02)
     narrowing = shapes.radius("ogive", L - x, L, 0.02, 0.01)
     assert np.allclose(widening, narrowing)
+
+
+def test_secant_ogive_parameter_spans_cone_to_tangent_ogive():
+    """OpenRocket's ogive parameter: 1 is the tangent ogive, → 0 the cone; in between the CP lies between."""
+    x = np.linspace(0, L, 51)
+    tangent = shapes.radius("ogive", x, L, 0.0, R)
+    assert np.allclose(shapes.radius("ogive", x, L, 0.0, R, 1.0), tangent)
+    assert np.allclose(shapes.radius("ogive", x, L, 0.0, R, 0.0), R * x / L)
+    cps = [body_component(nose("ogive", p), A_REF).cp for p in (0.0, 0.5, 1.0)]
+    assert cps[0] > cps[1] > cps[2]

@@ -12,6 +12,7 @@ import numpy as np
 SHAPES = ("conical", "ogive", "ellipsoid", "parabolic", "power", "haack", "vonkarman", "lvhaack")
 # The parameter each shape takes, and its default and allowed range.
 PARAMETERS = {
+    "ogive": (1.0, 0.0, 1.0),       # 1 tangent ogive, below 1 a secant ogive, 0 a cone (OpenRocket's parameter)
     "power": (0.5, 0.0, 1.0),       # n in (x/L)^n
     "parabolic": (1.0, 0.0, 1.0),   # K: 0 cone, 0.5 1/2-power, 0.75, 1 full parabola
     "haack": (0.0, 0.0, 1.0 / 3.0),  # C: 0 von Kármán (LD-Haack), 1/3 LV-Haack
@@ -28,10 +29,17 @@ def normalised(shape: str, xi: np.ndarray, fineness: float, parameter: float | N
     if shape == "conical":
         return xi
     if shape == "ogive":
-        # Tangent ogive (Crowell 1996): ρ = (R² + L²)/(2R); y = sqrt(ρ² − (L − x)²) + R − ρ, with R = 1.
+        # Ogive of parameter p (OpenRocket tech. doc. §3.1.1, with R = 1): the arc of radius
+        # ρ = sqrt((L² + 1)((2 − p)²L² + p²)/(4p²)) through the tip whose centre line meets x = L/p;
+        # p = 1 is the tangent ogive ρ = (1 + L²)/2 (Crowell 1996), p → 0 the cone.
+        p = PARAMETERS["ogive"][0] if parameter is None else parameter
+        if p < 1e-3:
+            return xi
         length = fineness
-        rho = (1.0 + length**2) / 2.0
-        return np.sqrt(np.maximum(rho**2 - (length - xi * length) ** 2, 0.0)) + 1.0 - rho
+        rho = np.sqrt((length**2 + 1.0) * ((2.0 - p) ** 2 * length**2 + p**2) / (4.0 * p**2))
+        reach = length / p
+        y0 = np.sqrt(rho**2 - reach**2)
+        return np.sqrt(np.maximum(rho**2 - (reach - xi * length) ** 2, 0.0)) - y0
     if shape == "ellipsoid":
         return np.sqrt(np.maximum(1.0 - (1.0 - xi) ** 2, 0.0))
     if shape == "power":

@@ -295,10 +295,7 @@ class Mapper:
         shape = SHAPES[raw]
         p = self.number(el, "shapeparameter")
         if shape == "ogive":
-            if p is not None and not math.isclose(p, 1.0):
-                self.warnings.append(f"{name}: secant ogive (OpenRocket shape parameter {p:g}) approximated by the "
-                                     "tangent ogive (parameter 1)")
-            parameter = None
+            parameter = 1.0 if p is None else min(max(p, 0.0), 1.0)
         elif shape == "power":
             parameter = 0.5 if p is None else p
             if parameter <= 0:
