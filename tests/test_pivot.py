@@ -257,6 +257,9 @@ def test_design_and_its_exported_mesh_give_the_same_readings(run_cli, tmp_path, 
     for a, b in zip(design.readings, stl.readings):
         assert b.cp == pytest.approx(a.cp, abs=0.01 * length)
     assert stl.barrowman_cp == pytest.approx(design.barrowman_cp, abs=0.005 * length)
+    # From the mesh too, equal crossflow weights put the 90° CP on the (mesh's own) centre of lateral area.
+    equal = experiment(windtunnel.load(mesh), coefficients=Coefficients(cdc=1.2, eta=1.0, fin_cn90=1.2))
+    assert equal.high_alpha.cp == pytest.approx(equal.lateral_centroid, abs=1e-5 * length)
 
 
 def test_pivot_command_reads_a_mesh_with_the_analyze_options(run_cli, tmp_path):
