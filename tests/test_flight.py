@@ -233,3 +233,26 @@ def test_bundled_examples_fly_plausibly():
         assert f.burnout.time < f.apogee.time < f.landing.time
         assert 1.0 < f.descent_rate < 10.0, path.name
         assert f.apogee.altitude < hand_method(rocket, delay=f.delay).apogee   # drag always costs height
+
+
+# OpenRocket's own simulations stored in the reference file a-simple-model-rocket.ork (its motor
+# configurations, 1 m rod, 2 m/s wind): max altitude m, max speed m/s, time to apogee s, flight time s,
+# launch-rod speed m/s, optimum delay s — as OpenRocket saved them in <flightdata>.
+OPENROCKET = {"A8-3": (50.59, 29.249, 3.481, 15.888, 15.365, 2.751),
+              "B4-4": (135.071, 53.178, 5.265, 37.935, 17.788, 4.373),
+              "C6-3": (278.656, 95.284, 5.419, 72.605, 17.794, 5.985),
+              "C6-5": (316.583, 95.282, 7.273, 83.514, 17.793, 5.964),
+              "C6-7": (319.75, 95.278, 7.806, 84.386, 17.794, 5.995)}
+
+
+@pytest.mark.parametrize("spec", sorted(OPENROCKET))
+def test_agrees_with_openrocket_stored_simulations(spec):
+    from conftest import ROOT
+    from windtunnel.inputs import motors
+    base = load(ROOT / "tests" / "data" / "ork" / "a-simple-model-rocket.ork")
+    motor, delay = motors.find(spec)
+    rocket = dataclasses.replace(base, motor=MotorMount(motor, base.motor.x_aft, delay))
+    f = fly(rocket)
+    ours = (f.apogee.altitude, f.max_speed, f.apogee.time, f.landing.time, f.rail_exit.speed, f.ideal_delay)
+    # Independent tools, different thrust-curve files and a 2 m/s wind in OpenRocket's runs: a few percent.
+    assert ours == pytest.approx(OPENROCKET[spec], rel=0.04)
