@@ -155,15 +155,17 @@ def render(rocket, launch, drag, flight, hand) -> str:
                 f"drag build-up ({drag.finish} finish, {drag.fin_section} fin edges)")
              + f"; method {f.method}",
              "",
-             f"  {'':<22}{'with drag (' + f.method + ')':>24}{'memo hand method, no drag':>30}"]
+             f"  {'':<20}{'with drag (' + f.method + ')':<38}memo hand method, no drag"]
 
     def row(label, numeric, memo=""):
-        lines.append(f"  {label:<22}{numeric:>24}{memo:>30}")
+        lines.append(f"  {label:<20}{numeric:<38}{memo}".rstrip())
 
     if re:
         ok = "ok" if re.guideline_ok else "LOW"
-        row("rail exit", f"{re.speed:.1f} m/s at {re.time:.2f} s", f"(guideline 15 m/s: {ok})")
-        row("  margin there", f"{re.margin_calibers:.2f} cal (M {re.mach:.2f})")
+        row("rail exit", f"{re.speed:.1f} m/s at {re.time:.2f} s (15 m/s guideline: {ok})")
+        lu = rocket.length_unit
+        row("  margin there", f"{re.margin_calibers:.2f} cal (CG {units.to(re.cg, lu):.4g} {lu}, "
+                              f"CP {units.to(re.cp, lu):.4g} {lu})")
     row("burnout", f"{f.burnout.speed:.1f} m/s, {f.burnout.altitude:.0f} m",
         f"{h.burnout_speed:.1f} m/s, {h.burnout_altitude:.0f} m")
     row("max speed", f"{f.max_speed:.1f} m/s, Mach {f.max_mach:.2f}")
@@ -171,14 +173,16 @@ def render(rocket, launch, drag, flight, hand) -> str:
     row("apogee", f"{f.apogee.altitude:.0f} m ({f.apogee.altitude / 0.3048:.0f} ft)",
         f"{h.apogee:.0f} m (eq. 18)")
     row("time to apogee", f"{f.apogee.time:.2f} s", f"{h.apogee_time:.2f} s")
+    peak = f.coast_apogee
+    if peak is not None and abs(peak.time - f.apogee.time) > 0.05:
+        row("  had it coasted", f"{peak.altitude:.0f} m at {peak.time:.2f} s (the early ejection cut the climb)")
     if f.ejection:
         err = f.ejection_error
         when = "after" if err >= 0 else "before"
         delay = f"delay {f.delay:g} s, " if f.delay is not None else "at apogee, "
-        row("ejection", f"{f.ejection.time:.2f} s, {f.ejection.altitude:.0f} m",
+        row("ejection", f"{f.ejection.time:.2f} s, {f.ejection.altitude:.0f} m, {f.deployment_speed:.1f} m/s",
             f"{h.ejection_time:.2f} s, {h.ejection_altitude:.0f} m" if h.ejection_time else "")
         row("", f"{delay}{abs(err):.2f} s {when} apogee")
-        row("  speed at ejection", f"{f.deployment_speed:.1f} m/s")
     best = f"{f.best_delay:g} s" if f.best_delay is not None else "none offered"
     row("best delay", f"{best} (ideal {f.ideal_delay:.2f} s)")
     memo_rate = f"{h.descent_rate:.2f} m/s (eq. 26)" if h.descent_rate else ""

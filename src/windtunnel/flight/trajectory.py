@@ -119,7 +119,8 @@ class Flight:
         return {
             "method": self.method,
             "rail_exit": self.rail_exit.to_dict() if self.rail_exit else None,
-            "burnout": ev(self.burnout), "apogee": ev(self.apogee), "ejection": ev(self.ejection),
+            "burnout": ev(self.burnout), "apogee": ev(self.apogee), "ballistic_apogee": ev(self.coast_apogee),
+            "ejection": ev(self.ejection),
             "landing": ev(self.landing),
             "max_speed": self.max_speed, "max_mach": self.max_mach, "max_acceleration": self.max_acceleration,
             "delay": self.delay, "ideal_delay": self.ideal_delay, "best_delay": self.best_delay,

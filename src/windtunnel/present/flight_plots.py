@@ -35,10 +35,12 @@ def plot_flight(flight, path: str | Path, title: str = "") -> Path:
     marks = [("rail exit", flight.rail_exit.time if flight.rail_exit else None),
              ("burnout", flight.burnout.time), ("apogee", flight.apogee.time),
              ("ejection", flight.ejection.time if flight.ejection else None)]
-    for label, when in marks:
-        if when is not None:
+    top = ax_h.get_ylim()[1]
+    for k, (label, when) in enumerate(marks):
+        if when is not None:   # labels at staggered heights: apogee and ejection are often close together
             ax_h.axvline(when, color="k", lw=0.6, ls=":")
-            ax_h.annotate(label, (when, ax_h.get_ylim()[1]), rotation=90, va="top", ha="right", fontsize=8)
+            ax_h.annotate(label, (when, top * (0.98 - 0.12 * (k % 2))), rotation=90, va="top", ha="right",
+                          fontsize=8)
     ax_h.set_ylabel("altitude above the pad (m)")
     ax_h.legend(loc="lower right", fontsize=8)
     ax_h.plot([flight.apogee.time], [flight.apogee.altitude], "k^")
