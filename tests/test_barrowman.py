@@ -118,3 +118,21 @@ def test_freeform_path_reproduces_the_trapezoid():
                               "points": [[0, 0], [0.75, 1.65], [1.6, 1.65], [1.6, 0]]}), 0.3).components[2]
     assert free.cn_alpha == pytest.approx(trap.cn_alpha, rel=1e-9)
     assert free.cp == pytest.approx(trap.cp, rel=1e-9)
+
+
+def test_two_fin_sets_crossed_act_together_like_four_fins():
+    """Two 2-fin sets rolled 90° apart make a cruciform: at every roll Σ sin²φ over the four fins is 2,
+    so the worst common roll still gives the 4-fin CNα (each set alone at its own worst roll would give 0)."""
+    fin = {"root_chord": 1.6, "tip_chord": 0.85, "span": 1.65, "sweep": 0.75, "thickness": 0.0625,
+           "material": "balsa"}
+    four = barrowman(javelin({**fin, "count": 4}), 0.0)
+    rocket = javelin({**fin, "count": 2})
+    crossed = from_dict({
+        "units": {"length": "in"}, "component": [
+            {"kind": "nose", "shape": "ogive", "length": 3.6, "diameter": 0.75, "material": "balsa"},
+            {"kind": "body", "length": 9.2, "diameter": 0.75, "thickness": 0.02, "material": "cardboard"}],
+        "fins": [{**fin, "count": 2, "name": "a"}, {**fin, "count": 2, "roll": 90, "name": "b"}]})
+    result = barrowman(crossed, 0.0)
+    assert result.cn_alpha == pytest.approx(four.cn_alpha, rel=1e-9)
+    assert result.cp == pytest.approx(four.cp, rel=1e-9)
+    assert barrowman(rocket, 0.0).components[2].cn_alpha == pytest.approx(0.0, abs=1e-9)

@@ -106,8 +106,8 @@ def analyze(rocket: Rocket, mach: float = 0.3, cg: float | None = None,
             warnings.append(f"{f.name}: a cant of {math.degrees(f.cant):g}° is recorded but not modelled "
                             "(it spins the rocket; it does not move the CP)")
         if f.count < 3:
-            warnings.append(f"{f.name}: {f.count} fin(s) give no restoring force in their own plane; "
-                            "the worst roll angle governs, so they add no CNα")
+            warnings.append(f"{f.name}: {f.count} fin(s) give no restoring force in their own plane; the roll "
+                            f"angle that puts the CP furthest forward governs ({math.degrees(aero.roll):.0f}°)")
     if launch.mass <= 0:
         warnings.append("the rocket has no mass: margins use a CG at the nose tip")
     d, length = rocket.reference_diameter, rocket.length

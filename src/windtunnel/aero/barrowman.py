@@ -30,6 +30,7 @@ class Barrowman:
     cp: float
     components: tuple[ComponentCP, ...]
     mach: float
+    roll: float = 0.0   # extra roll angle that governs 1- and 2-fin sets (rad)
 
 
 def body_component(seg: BodySegment, reference_area: float) -> ComponentCP:
@@ -50,13 +51,6 @@ def roll_factor(fins: FinSet, extra_roll: float = 0.0) -> float:
     if fins.count >= 3:
         return fins.count / 2.0
     return float(np.sum(np.sin(fins.fin_angles(extra_roll)) ** 2))
-
-
-def worst_roll_factor(fins: FinSet) -> float:
-    """The smallest Σ sin²φ over all roll angles: what governs the stability of 1- and 2-fin sets."""
-    if fins.count >= 3:
-        return fins.count / 2.0
-    return min(roll_factor(fins, r) for r in np.linspace(0.0, math.pi, 181))
 
 
 def single_fin_cn_alpha(fins: FinSet, reference_area: float, mach: float) -> float:
@@ -83,15 +77,34 @@ def fin_cp(fins: FinSet) -> float:
     return fins.x_root_le + pf.mac_le + 0.25 * pf.mac
 
 
-def fin_component(fins: FinSet, reference_area: float, mach: float) -> ComponentCP:
-    cna = single_fin_cn_alpha(fins, reference_area, mach) * worst_roll_factor(fins) * interference(fins)
+def fin_component(fins: FinSet, reference_area: float, mach: float, extra_roll: float = 0.0) -> ComponentCP:
+    cna = single_fin_cn_alpha(fins, reference_area, mach) * roll_factor(fins, extra_roll) * interference(fins)
     return ComponentCP(fins.name, "fins", cna, fin_cp(fins))
 
 
-def barrowman(rocket: Rocket, mach: float = 0.3) -> Barrowman:
-    """Whole rocket: CNα = Σ CNα_i, X_cp = Σ CNα_i X_i / Σ CNα_i (Barrowman 1967 eqs. 3-106, 3-107)."""
-    a_ref = rocket.reference_area
-    comps = [body_component(s, a_ref) for s in rocket.body] + [fin_component(f, a_ref, mach) for f in rocket.fins]
+def _total(comps: list[ComponentCP]) -> tuple[float, float]:
     total = sum(c.cn_alpha for c in comps)
-    cp = sum(c.cn_alpha * c.cp for c in comps) / total if total > 0 else float("nan")
-    return Barrowman(cn_alpha=total, cp=cp, components=tuple(comps), mach=mach)
+    return total, (sum(c.cn_alpha * c.cp for c in comps) / total if total > 0 else float("nan"))
+
+
+def barrowman(rocket: Rocket, mach: float = 0.3) -> Barrowman:
+    """Whole rocket: CNα = Σ CNα_i, X_cp = Σ CNα_i X_i / Σ CNα_i (Barrowman 1967 eqs. 3-106, 3-107).
+
+    With 1- or 2-fin sets the result depends on the roll angle; the roll that puts the CP furthest
+    forward (the least stable) governs, taken for all fin sets together.
+    """
+    a_ref = rocket.reference_area
+    bodies = [body_component(s, a_ref) for s in rocket.body]
+
+    def at(roll: float) -> list[ComponentCP]:
+        return bodies + [fin_component(f, a_ref, mach, roll) for f in rocket.fins]
+
+    roll = 0.0
+    if any(f.count < 3 for f in rocket.fins):
+        def forward_cp(r: float) -> float:
+            cp = _total(at(r))[1]
+            return -np.inf if cp != cp else cp   # no normal force at all is the worst case
+        roll = min(np.linspace(0.0, math.pi, 181), key=forward_cp)
+    comps = at(roll)
+    total, cp = _total(comps)
+    return Barrowman(cn_alpha=total, cp=cp, components=tuple(comps), mach=mach, roll=float(roll))
