@@ -256,3 +256,9 @@ def test_agrees_with_openrocket_stored_simulations(spec):
     ours = (f.apogee.altitude, f.max_speed, f.apogee.time, f.landing.time, f.rail_exit.speed, f.ideal_delay)
     # Independent tools, different thrust-curve files and a 2 m/s wind in OpenRocket's runs: a few percent.
     assert ours == pytest.approx(OPENROCKET[spec], rel=0.04)
+
+
+def test_an_unstable_design_is_flagged():
+    f = fly(load(EXAMPLES / "unstable.toml"))
+    assert f.rail_exit.margin_calibers < 0 and any(w.startswith("UNSTABLE") for w in f.warnings)
+    assert not any(w.startswith("UNSTABLE") for w in fly(load(EXAMPLES / "alpha.toml")).warnings)

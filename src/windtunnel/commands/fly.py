@@ -186,8 +186,11 @@ def render(rocket, launch, drag, flight, hand) -> str:
     best = f"{f.best_delay:g} s" if f.best_delay is not None else "none offered"
     row("best delay", f"{best} (ideal {f.ideal_delay:.2f} s)")
     memo_rate = f"{h.descent_rate:.2f} m/s (eq. 26)" if h.descent_rate else ""
-    terminal = f" (eq. 26: {f.terminal_speed:.2f})" if f.terminal_speed else ""
-    row("descent rate", f"{f.descent_rate:.2f} m/s{terminal}", memo_rate)
+    if f.ejection is not None:
+        terminal = f" (eq. 26: {f.terminal_speed:.2f})" if f.terminal_speed else " (no recovery device)"
+        row("descent rate", f"{f.descent_rate:.2f} m/s{terminal}", memo_rate)
+    else:
+        row("impact speed", f"{f.landing.speed:.1f} m/s (nothing deployed)", memo_rate)
     row("landing", f"{f.landing.time:.1f} s, {abs(f.landing.x):.0f} m away",
         f"{h.landing_time:.1f} s, {h.landing_distance:.0f} m away")
     lines += ["", "  drag coefficient against Mach (sea-level Reynolds number at the site):",

@@ -720,6 +720,11 @@ def _assemble(rocket, v: _Vehicle, launch: Launch, run: dict, mode, delay, cds, 
     rail = None
     if "rail_exit" in run and launch.rail_length > 0:
         rail = _rail_exit_state(rocket, v, run["rail_exit"][0], run["rail_exit"][1], ux, uz, launch_cg)
+        if rail.margin_calibers < 0:
+            warnings.append(f"UNSTABLE: the CP is {-rail.margin_calibers:.2f} calibers ahead of the CG at rail exit; "
+                            "this trajectory assumes nose-first flight, which an unstable rocket will not fly")
+        elif rail.margin_calibers < 1:
+            warnings.append(f"the margin at rail exit is only {rail.margin_calibers:.2f} calibers (rule: 1)")
         if not rail.guideline_ok:
             warnings.append(f"rail-exit speed {rail.speed:.1f} m/s is below the {RAIL_SPEED_GUIDELINE:g} m/s "
                             "guideline: use a longer rail or a motor with more initial thrust")
