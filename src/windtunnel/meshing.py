@@ -59,12 +59,19 @@ def _outward(tris: np.ndarray) -> np.ndarray:
     return tris if signed_volume(tris) > 0 else tris[:, ::-1].copy()
 
 
-def body_profile(rocket: Rocket) -> tuple[np.ndarray, np.ndarray]:
-    """The outer profile from the nose tip to the aft end, closed onto the axis at both ends."""
+def body_profile(rocket: Rocket, stations: int = PROFILE_STATIONS,
+                 ring_spacing: float | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """The outer profile from the nose tip to the aft end, closed onto the axis at both ends.
+
+    Tubes get rings only at their ends unless ``ring_spacing`` asks for more (finer, CAD-like meshes).
+    """
     xs, rs = [], []
     for seg in rocket.body:
-        x = (np.array([seg.x0, seg.x1]) if seg.kind == "body" or seg.r_fore == seg.r_aft
-             else seg.stations(PROFILE_STATIONS))
+        if seg.kind == "body" or seg.r_fore == seg.r_aft:
+            rings = 2 if ring_spacing is None else max(2, int(math.ceil(seg.length / ring_spacing)) + 1)
+            x = np.linspace(seg.x0, seg.x1, rings)
+        else:
+            x = seg.stations(stations)
         xs.append(x)
         rs.append(seg.radius(x))
     x, r = np.concatenate(xs), np.concatenate(rs)
@@ -131,9 +138,10 @@ def lug_tube(lug: LaunchLug, body_radius: float, angle: float) -> np.ndarray:
     return tris + centre
 
 
-def rocket_mesh(rocket: Rocket, around: int = AROUND, lugs: bool = True) -> np.ndarray:
+def rocket_mesh(rocket: Rocket, around: int = AROUND, lugs: bool = True, stations: int = PROFILE_STATIONS,
+                ring_spacing: float | None = None) -> np.ndarray:
     """All shells of the rocket: revolved body, fin plates, launch lugs."""
-    x, r = body_profile(rocket)
+    x, r = body_profile(rocket, stations, ring_spacing)
     parts = [revolve(x, r, around)]
     for fins in rocket.fins:
         parts += [fin_plate(fins, a) for a in fins.fin_angles()]
@@ -162,3 +170,28 @@ def stl_bytes(triangles: np.ndarray, header: str = "") -> bytes:
     if head.lower().startswith(b"solid"):
         head = b"x" + head[1:]  # a binary header starting with "solid" confuses readers into ASCII mode
     return head + np.uint32(len(tris)).tobytes() + records.tobytes()
+
+
+def stl_ascii(triangles: np.ndarray, name: str = "windtunnel") -> str:
+    """ASCII STL text of the triangles (for tools that want it; binary is smaller and faster)."""
+    tris = np.asarray(triangles, dtype=np.float64)
+    normal = np.cross(tris[:, 1] - tris[:, 0], tris[:, 2] - tris[:, 0])
+    length = np.linalg.norm(normal, axis=1, keepdims=True)
+    normal = np.divide(normal, length, out=np.zeros_like(normal), where=length > 0)
+    lines = [f"solid {name}"]
+    for n, t in zip(normal, tris):
+        lines += [f"  facet normal {n[0]:.7e} {n[1]:.7e} {n[2]:.7e}", "    outer loop"]
+        lines += [f"      vertex {v[0]:.9e} {v[1]:.9e} {v[2]:.9e}" for v in t]
+        lines += ["    endloop", "  endfacet"]
+    lines.append(f"endsolid {name}")
+    return "\n".join(lines) + "\n"
+
+
+def subdivide(triangles: np.ndarray, levels: int = 1) -> np.ndarray:
+    """Split every triangle into four at its edge midpoints (a closed mesh stays closed), ``levels`` times."""
+    t = np.asarray(triangles)
+    for _ in range(levels):
+        a, b, c = t[:, 0], t[:, 1], t[:, 2]
+        ab, bc, ca = (a + b) / 2, (b + c) / 2, (c + a) / 2
+        t = np.concatenate([np.stack(q, axis=1) for q in ((a, ab, ca), (ab, b, bc), (ca, bc, c), (ab, bc, ca))])
+    return t

@@ -120,8 +120,9 @@ def lateral_area(rocket, mesh):
     roll = 0.0
     if rocket.fins:
         fins = rocket.fins[0]
-        period = 2 * math.pi / fins.count
+        # A fin and one pointing the opposite way cast the same shadow: odd counts repeat every π/N.
+        period = (math.pi if fins.count % 2 else 2 * math.pi) / fins.count
         roll = (fins.roll - view) % period
-        roll = min(roll, period - roll) if fins.count > 1 else (fins.roll - view) % (2 * math.pi)
+        roll = min(roll, period - roll)
     return LateralArea(centroid=float(centroid[i]), area=float(area[i]), roll_angle=float(roll),
                        outline=_outline(rec, boxes, view))

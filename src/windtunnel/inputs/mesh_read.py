@@ -64,7 +64,7 @@ def _looks_like_text(data: bytes) -> bool:
 
 def _binary(data: bytes, count: int) -> np.ndarray:
     records = np.frombuffer(data, STL_RECORD, count, HEADER)
-    return records["vertices"]
+    return np.ascontiguousarray(records["vertices"])   # one copy out of the 50-byte records: fast access after
 
 
 _NUMBER = rb"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?|[-+]?(?:nan|inf(?:inity)?)"

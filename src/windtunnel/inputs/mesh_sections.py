@@ -21,34 +21,48 @@ class Stations:
 
 
 def stations(tris: np.ndarray, x: np.ndarray) -> Stations:
-    """Cut all triangles by the equally spaced planes x = x[0] + k·dx."""
+    """Cut all triangles by the equally spaced planes x = x[0] + k·dx (each only by the planes it spans)."""
     x = np.asarray(x, dtype=float)
     x0, dx, k_count = x[0], (x[1] - x[0]) if len(x) > 1 else 1.0, len(x)
-    tx = tris[:, :, 0]
-    lo_x, hi_x = tx.min(axis=1), tx.max(axis=1)
-    k0 = np.clip(np.ceil((lo_x - x0) / dx), 0, k_count).astype(np.int64)
-    k1 = np.clip(np.floor((hi_x - x0) / dx), -1, k_count - 1).astype(np.int64)
-    count = np.where(hi_x > lo_x, k1 - k0 + 1, 0).clip(min=0)
+    xa, xb, xc = tris[:, 0, 0], tris[:, 1, 0], tris[:, 2, 0]
+    lo_x = np.minimum(np.minimum(xa, xb), xc)
+    hi_x = np.maximum(np.maximum(xa, xb), xc)
+    k0 = np.ceil((lo_x - x0) / dx).clip(0, k_count).astype(np.int64)
+    k1 = np.floor((hi_x - x0) / dx).clip(-1, k_count - 1).astype(np.int64)
+    count = (k1 - k0 + 1).clip(min=0)
+    count[hi_x <= lo_x] = 0
     hit = np.flatnonzero(count)
-    count = count[hit]
+    count, k0 = count[hit], k0[hit]
+    # Each cut triangle's corners ordered by x: lowest, middle, highest.
+    a, b, c = xa[hit], xb[hit], xc[hit]
+    i_lo = np.where(a <= b, np.where(a <= c, 0, 2), np.where(b <= c, 1, 2))
+    i_hi = np.where(a > b, np.where(a > c, 0, 2), np.where(b > c, 1, 2))
+    i_hi = np.where(i_hi == i_lo, (i_lo + 1) % 3, i_hi)
+    i_mid = 3 - i_lo - i_hi
     sub = tris[hit]
-    order = np.argsort(sub[:, :, 0], axis=1)
-    v = np.take_along_axis(sub, order[:, :, None], axis=1)       # vertices sorted by x
-    rep = np.repeat(np.arange(len(hit)), count)
+    rows = np.arange(len(hit))
+    lo, mid, hi = sub[rows, i_lo], sub[rows, i_mid], sub[rows, i_hi]
+    # Per triangle, each edge the planes may cut as (x_start, 1/Δx, y, z, Δy, Δz): the long edge lo→hi,
+    # and the short edge lo→mid (planes below the middle corner) or mid→hi (above it).
+    def edge(p, q):
+        span = q[:, 0] - p[:, 0]
+        with np.errstate(divide="ignore"):
+            inv = np.where(span > 0, 1.0 / np.where(span > 0, span, 1.0), 0.0)
+        return np.column_stack([p[:, 0], inv, p[:, 1], p[:, 2], q[:, 1] - p[:, 1], q[:, 2] - p[:, 2]])
+    long_edge = edge(lo, hi)
+    short_edges = np.stack([edge(lo, mid), edge(mid, hi)], axis=1).reshape(-1, 6)
+    rep = np.repeat(rows, count)
     first = np.cumsum(count) - count
-    k = k0[hit][rep] + (np.arange(len(rep)) - first[rep])
-    xs = x0 + k * dx
-    lo, mid, hi = v[rep, 0], v[rep, 1], v[rep, 2]
-    t = ((xs - lo[:, 0]) / (hi[:, 0] - lo[:, 0]))[:, None]
-    a = lo[:, 1:] + t * (hi[:, 1:] - lo[:, 1:])
-    upper = xs >= mid[:, 0]                                        # which short edge the plane cuts
-    p = np.where(upper[:, None], mid, lo)
-    q = np.where(upper[:, None], hi, mid)
-    span = q[:, 0] - p[:, 0]
-    with np.errstate(invalid="ignore", divide="ignore"):
-        s = np.where(span > 0, (xs - p[:, 0]) / span, 0.0)[:, None]
-    b = p[:, 1:] + s * (q[:, 1:] - p[:, 1:])
-    return Stations(x=x, station=k, a=a, b=b, triangle=hit[rep])
+    k = k0[rep] + (np.arange(len(rep)) - first[rep])
+    xs = (x0 + k * dx).astype(tris.dtype)
+    upper = xs >= mid[rep, 0]
+
+    def cut(e):
+        t = ((xs - e[:, 0]) * e[:, 1])[:, None]
+        return e[:, 2:4] + t * e[:, 4:6]
+    a_pt = cut(long_edge[rep])
+    b_pt = cut(short_edges[2 * rep + upper])
+    return Stations(x=x, station=k, a=a_pt, b=b_pt, triangle=hit[rep])
 
 
 def radial_envelope(st: Stations, bins: int) -> np.ndarray:

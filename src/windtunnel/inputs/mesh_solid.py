@@ -15,12 +15,14 @@ _M1, _M2, _M3 = np.uint64(0x9E3779B97F4A7C15), np.uint64(0xC2B2AE3D27D4EB4F), np
 def _vertex_hash(tris32: np.ndarray) -> np.ndarray:
     """(n, 3) uint64: one hash per triangle corner from its exact float32 bit pattern."""
     # + 0 turns −0.0 into +0.0: the same point must hash the same whatever its sign bit.
-    bits = (np.asarray(tris32, dtype=np.float32) + np.float32(0)).view(np.uint32).astype(np.uint64)
-    bits[..., 0] *= _M1
-    bits[..., 1] *= _M2
-    bits[..., 2] *= _M3
-    h = bits[..., 0] ^ (bits[..., 1] >> np.uint64(7)) ^ bits[..., 1] ^ (bits[..., 2] << np.uint64(3)) ^ bits[..., 2]
-    return h ^ (h >> np.uint64(29))
+    # 32 bits per vertex are enough: an edge key holds both ends' hashes, so a false partner edge needs
+    # two coincidences at once (probability ~ edges / 2⁶⁴).
+    bits = (np.asarray(tris32, dtype=np.float32) + np.float32(0)).view(np.uint32)
+    h = bits[..., 0] * np.uint32(0x9E3779B1)
+    h ^= (bits[..., 1] * np.uint32(0x85EBCA77)) ^ (h >> np.uint32(15))
+    h ^= (bits[..., 2] * np.uint32(0xC2B2AE3D)) ^ (h >> np.uint32(13))
+    h *= np.uint32(0x27D4EB2F)
+    return h ^ (h >> np.uint32(16))
 
 
 @dataclass(frozen=True)
@@ -33,11 +35,10 @@ class Closure:
 def closure(tris32: np.ndarray) -> Closure:
     """Edge matching: a closed oriented 2-manifold (or several) has each edge once in each direction."""
     h = _vertex_hash(tris32)
-    p = h.ravel()
-    q = np.roll(h, -1, axis=1).ravel()
-    with np.errstate(over="ignore"):
-        forward = np.sort(p * _M3 + q)
-        reverse = np.sort(q * _M3 + p)
+    p = h.ravel().astype(np.uint64)
+    q = np.roll(h, -1, axis=1).ravel().astype(np.uint64)
+    forward = np.sort((p << np.uint64(32)) | q)
+    reverse = np.sort((q << np.uint64(32)) | p)
     if np.array_equal(forward, reverse):
         return Closure(True, 0, True)
     pos = np.searchsorted(reverse, forward)
@@ -71,43 +72,44 @@ class Integrals:
         return Integrals(self.size * factor, self.first * factor, self.second * factor, self.origin)
 
 
-def _corners(tris: np.ndarray, origin: np.ndarray):
-    t = np.asarray(tris, dtype=np.float64) - origin
-    return t[:, 0], t[:, 1], t[:, 2]
+CHUNK = 1 << 17   # triangles per pass: keeps the float64 temporaries small (memory, cache)
 
 
 def _cross(b: np.ndarray, c: np.ndarray) -> np.ndarray:
-    return np.stack([b[:, 1] * c[:, 2] - b[:, 2] * c[:, 1], b[:, 2] * c[:, 0] - b[:, 0] * c[:, 2],
-                     b[:, 0] * c[:, 1] - b[:, 1] * c[:, 0]], axis=1)
+    """b × c for coordinate-major (3, n) arrays."""
+    return np.stack([b[1] * c[2] - b[2] * c[1], b[2] * c[0] - b[0] * c[2], b[0] * c[1] - b[1] * c[0]])
 
 
-def _moments(weight: np.ndarray, a, b, c, denominator_first: float, denominator_second: float,
-             size: float, origin) -> Integrals:
-    """Shared form of the tetrahedron and triangle moment formulas with vertex sum s = a + b + c."""
-    s = a + b + c
-    first = (weight[:, None] * s).sum(axis=0) / denominator_first
-    second = np.empty((3, 3))
-    for i in range(3):
-        for j in range(i, 3):
-            term = a[:, i] * a[:, j] + b[:, i] * b[:, j] + c[:, i] * c[:, j] + s[:, i] * s[:, j]
-            second[i, j] = second[j, i] = float(weight @ term) / denominator_second
-    return Integrals(size, first, second, origin)
+def _integrate(tris: np.ndarray, origin: np.ndarray, weight_of, d_first: float, d_second: float) -> Integrals:
+    """Σ over triangles of w·(1, s, Σ_k p_k p_kᵀ + s sᵀ) with s = a + b + c, corners taken about ``origin``."""
+    size, first, second = 0.0, np.zeros(3), np.zeros((3, 3))
+    for start in range(0, len(tris), CHUNK):
+        # Coordinate-major rows (9, n): contiguous products; einsum's own loops, not threaded BLAS, which
+        # stalls on thin arrays when the cores are busy.
+        rows = (np.asarray(tris[start:start + CHUNK], dtype=np.float64) - origin).reshape(-1, 9).T.copy()
+        a, b, c = rows[0:3], rows[3:6], rows[6:9]
+        w = weight_of(a, b, c)
+        s = a + b + c
+        size += float(w.sum())
+        first += np.einsum("in,n->i", s, w)
+        for v in (a, b, c, s):
+            second += np.einsum("in,jn->ij", v * w, v)
+    return size, first / d_first, second / d_second
 
 
 def volume_integrals(tris: np.ndarray, origin: np.ndarray) -> Integrals:
     """Signed tetrahedra (origin, a, b, c), V_t = a·(b×c)/6 (divergence theorem):
     ∫r dV = Σ V_t (a+b+c)/4, ∫r_i r_j dV = Σ V_t/20 (Σ_k a_i a_j + s_i s_j) (Tonon 2004, J. Math. Stat. 1)."""
-    a, b, c = _corners(tris, origin)
-    six_v = np.einsum("ij,ij->i", a, _cross(b, c))
-    volume = float(six_v.sum()) / 6.0
-    return _moments(six_v, a, b, c, 24.0, 120.0, volume, origin)
+    six_v, first, second = _integrate(tris, origin, lambda a, b, c: (a * _cross(b, c)).sum(axis=0),
+                                      24.0, 120.0)
+    return Integrals(six_v / 6.0, first, second, np.asarray(origin, float))
 
 
 def surface_integrals(tris: np.ndarray, origin: np.ndarray) -> Integrals:
     """Over the surface: ∫dA, ∫r dA = Σ A_t (a+b+c)/3, ∫r_i r_j dA = Σ A_t/12 (Σ_k a_i a_j + s_i s_j)."""
-    a, b, c = _corners(tris, origin)
-    two_a = np.linalg.norm(_cross(b - a, c - a), axis=1)
-    return _moments(two_a, a, b, c, 6.0, 24.0, float(two_a.sum()) / 2.0, origin)
+    two_a, first, second = _integrate(tris, origin, lambda a, b, c: np.sqrt((_cross(b - a, c - a) ** 2).sum(axis=0)),
+                                      6.0, 24.0)
+    return Integrals(two_a / 2.0, first, second, np.asarray(origin, float))
 
 
 def repair(tris32: np.ndarray) -> tuple[np.ndarray, bool, list[str]]:

@@ -94,7 +94,23 @@ class _Frame:
     def then(self, a: np.ndarray, b: np.ndarray) -> "_Frame":
         return _Frame(a @ self.a, self.b @ a.T + b)
 
-    def apply(self, p: np.ndarray) -> np.ndarray:
+    def apply(self, tris32: np.ndarray, centre: np.ndarray) -> np.ndarray:
+        """The file's float32 triangles (uncentred) in the rocket frame, float32 (one matrix product)."""
+        a = self.a.astype(np.float32)
+        b = (self.b - centre @ self.a.T).astype(np.float32)
+        v = tris32.reshape(-1, 3)
+        out = np.empty_like(v)
+        # Column by column, not a BLAS product: with busy cores threaded BLAS on (N, 3) stalls badly.
+        for i in range(3):
+            col = out[:, i]
+            np.multiply(v[:, 0], a[i, 0], out=col)
+            col += v[:, 1] * a[i, 1]
+            col += v[:, 2] * a[i, 2]
+            col += b[i]
+        return out.reshape(tris32.shape)
+
+    def point(self, p: np.ndarray) -> np.ndarray:
+        """A point given in the centred file coordinates, in the rocket frame (float64)."""
         return p @ self.a.T + self.b
 
 
@@ -150,7 +166,7 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
     n = len(tris32)
     if n == 0:
         raise InputError(file, "", "the mesh holds no triangles")
-    finite = np.isfinite(tris32).all(axis=(1, 2))
+    finite = np.isfinite(tris32.sum(axis=(1, 2), dtype=np.float64))   # NaN and ±inf survive a sum
     if not finite.all():
         bad = np.flatnonzero(~finite)
         raise InputError(file, f"triangle {bad[0]}", f"NaN or infinite coordinates ({len(bad)} of {n} triangles)")
@@ -158,8 +174,7 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
     # Flatness first: a plane has no thickness, whatever its edges.
     lo, hi = tris32.reshape(-1, 3).min(axis=0).astype(float), tris32.reshape(-1, 3).max(axis=0).astype(float)
     centre = 0.5 * (lo + hi)
-    p = tris32.astype(np.float64) - centre
-    sample = p.reshape(-1, 3)[:: max(1, 3 * n // 200_000)]
+    sample = tris32.reshape(-1, 3)[:: max(1, 3 * n // 200_000)].astype(np.float64) - centre
     spread = np.linalg.eigvalsh(np.cov(sample.T))
     if spread[-1] <= 0 or math.sqrt(max(spread[0], 0.0)) < 1e-6 * math.sqrt(spread[-1]):
         raise InputError(file, "", "the mesh is flat (all its points lie in one plane): it encloses no volume")
@@ -175,24 +190,22 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
                             f"winding{'; ' + '; '.join(notes) if notes else ''}")
             tris32, repaired = fixed, True
             n = len(tris32)
-            p = tris32.astype(np.float64) - centre
         else:
             warnings.append(f"the mesh is open ({what}; repair could not close it): its volume is undefined")
     closed = watertight or repaired
 
-    solid = mesh_solid.volume_integrals(p, np.zeros(3)) if closed else None
+    solid = mesh_solid.volume_integrals(tris32, centre) if closed else None
     extent_scale = float(np.max(hi - lo))
     if solid is not None:
         if abs(solid.size) < 1e-9 * extent_scale**3:
             raise InputError(file, "", "the mesh encloses no volume (a flat or zero-thickness surface)")
         if solid.size < 0:
             warnings.append("the mesh's normals point inwards (inside out): flipped, so the volume is positive")
-            p = p[:, ::-1]
             tris32 = tris32[:, ::-1]
             solid = mesh_solid.Integrals(-solid.size, -solid.first, -solid.second, solid.origin)
     surface = None
     if solid is None or wall_m is not None:
-        surface = mesh_solid.surface_integrals(p, np.zeros(3))
+        surface = mesh_solid.surface_integrals(tris32, centre)
     shape_moments = solid if solid is not None else surface
 
     # --- orientation: the long axis --------------------------------------------------------------------
@@ -210,10 +223,10 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
             warnings.append(f"--axis {axis}: the mesh's principal axis is {tilt:.1f}° away from it; using {axis}")
     else:
         e1 = principal
-    frame = _Frame(_basis(e1), -shape_moments.centroid @ _basis(e1).T)
+    frame = _Frame(_basis(e1), -(shape_moments.first / shape_moments.size) @ _basis(e1).T)
 
     # --- units from the length -------------------------------------------------------------------------
-    along = p.reshape(-1, 3) @ e1
+    along = tris32.reshape(-1, 3) @ e1.astype(np.float32)
     extent = float(along.max() - along.min())
     if unit_option is not None:
         unit = unit_option
@@ -231,14 +244,14 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
     frame = _Frame(frame.a * scale, frame.b * scale)
 
     # --- the centre line, and which end is the nose (coarse sections) --------------------------------------
-    t = frame.apply(p)
+    t = frame.apply(tris32, centre)
     x_lo, x_hi = float(t[:, :, 0].min()), float(t[:, :, 0].max())
-    coarse_x = mesh_recognise.station_grid(x_lo, x_hi, COARSE_STATIONS)
-    st = mesh_sections.stations(t, coarse_x)
+    st = mesh_sections.stations(t, mesh_recognise.station_grid(x_lo, x_hi, COARSE_STATIONS))
     env = mesh_sections.radial_envelope(st, COARSE_BINS)
     radius = mesh_recognise.body_radius(env)
     if radius.max() <= 0:
         raise InputError(file, "", "no body of revolution found along the long axis (is it a rocket?)")
+    flip = _nose_at_plus(st, env, radius, nose, warnings)
     cx, cy, cz = _circle_centres(st, radius)
     if len(cx) >= 3:
         if axis is None:
@@ -248,23 +261,17 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
             ay, az = float(np.median(cy)), float(np.median(cz))
         d = np.array([1.0, by, bz])
         r1 = _basis(d / np.linalg.norm(d))
-        offset = np.array([0.0, ay, az])
-        frame = frame.then(r1, -offset @ r1.T)
+        frame = frame.then(r1, -np.array([0.0, ay, az]) @ r1.T)
         tilt = math.degrees(math.atan(math.hypot(by, bz)))
         if tilt > 0.5:
             warnings.append(f"the body's centre line is {tilt:.1f}° off the principal axis (asymmetric parts?): "
                             "the centre line is used")
-        t = frame.apply(p)
-        st = mesh_sections.stations(t, mesh_recognise.station_grid(float(t[:, :, 0].min()),
-                                                                     float(t[:, :, 0].max()), COARSE_STATIONS))
-        env = mesh_sections.radial_envelope(st, COARSE_BINS)
-        radius = mesh_recognise.body_radius(env)
-    flip = _nose_at_plus(st, env, radius, nose, warnings)
     if flip:
         frame = frame.then(np.diag([-1.0, 1.0, -1.0]), np.zeros(3))
-    t = frame.apply(p)
-    frame = frame.then(np.eye(3), np.array([-float(t[:, :, 0].min()), 0.0, 0.0]))
-    t = frame.apply(p)
+    t = frame.apply(tris32, centre)
+    x_tip = float(t[:, :, 0].min())
+    t[:, :, 0] -= np.float32(x_tip)
+    frame = frame.then(np.eye(3), np.array([-x_tip, 0.0, 0.0]))
     axis_vector = frame.a[0] / np.linalg.norm(frame.a[0])
     axis_label = _axis_name(axis_vector)
     off_axis = math.degrees(math.acos(min(1.0, float(np.max(np.abs(axis_vector))))))
@@ -360,7 +367,7 @@ def _mass_item(solid, surface, frame: _Frame, scale: float, rho: float, material
             warnings.append("--mass: the measured mass is spread as a uniform solid (give --cg for a measured "
                             "balance point)")
         total = mass_kg
-    cg = frame.apply(dist.centroid[None, :])[0]
+    cg = frame.point(dist.first / dist.size)
     c = frame.a @ (dist.central_second() / dist.size) @ frame.a.T * total   # frame.a carries the scale
     inertia = float(c[0, 0] + 0.5 * (c[1, 1] + c[2, 2]))   # pitch: mean of the two transverse axes
     d = 2 * max(s.r_fore for s in rec.body) if rec.body else 0.0
