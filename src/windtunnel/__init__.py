@@ -18,7 +18,7 @@ _EXPORTS = {
     "InputError": "windtunnel.errors", "Rocket": "windtunnel.model", "BodySegment": "windtunnel.model",
     "FinSet": "windtunnel.model", "MassItem": "windtunnel.model", "Motor": "windtunnel.model",
     "MotorMount": "windtunnel.model", "Recovery": "windtunnel.model", "Structure": "windtunnel.model",
-    "LaunchLug": "windtunnel.model",
+    "LaunchLug": "windtunnel.model", "fly": "windtunnel.flight.trajectory",
 }
 __all__ = [*_EXPORTS, "__version__"]
 
