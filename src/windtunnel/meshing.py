@@ -164,7 +164,8 @@ def stl_bytes(triangles: np.ndarray, header: str = "") -> bytes:
     normal = np.cross(tris[:, 1] - tris[:, 0], tris[:, 2] - tris[:, 0])
     length = np.linalg.norm(normal, axis=1, keepdims=True)
     records = np.zeros(len(tris), dtype=STL_RECORD)
-    records["normal"] = np.divide(normal, length, out=np.zeros_like(normal), where=length > 0)
+    with np.errstate(invalid="ignore"):
+        records["normal"] = np.divide(normal, length, out=np.zeros_like(normal), where=length > 0)
     records["vertices"] = tris + 0.0   # no −0.0: some readers compare vertices bit for bit
     head = header.encode("ascii", "replace")[:80].ljust(80, b" ")
     if head.lower().startswith(b"solid"):

@@ -48,8 +48,9 @@ def _stl(data: bytes, file: str) -> tuple[np.ndarray, str, list[str]]:
                                    "followed by 'facet' records")
     held = (len(data) - HEADER) // STL_RECORD.itemsize
     if len(data) < expected:
-        if held == 0 and count == 0:
-            raise InputError(file, "", "not an STL file (no triangles)")
+        if expected > 2 * len(data) + 1000:
+            raise InputError(file, "", f"not an STL file: as binary STL its header would claim {count} triangles, "
+                                       f"far more than its {len(data)} bytes hold, and it is not ASCII STL")
         raise InputError(file, "header", f"claims {count} triangles but the file holds only {held} "
                                          f"({len(data)} bytes; truncated?)")
     # Trailing bytes after the declared triangles: some exporters pad; use what the header declares.

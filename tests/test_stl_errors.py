@@ -1,0 +1,118 @@
+"""Bad meshes: one clear line naming the file and the problem, exit code 2, no traceback."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import windtunnel
+from windtunnel import meshing
+
+ALPHA = Path(__file__).resolve().parents[1] / "examples" / "alpha.toml"
+
+
+@pytest.fixture(scope="module")
+def alpha_mm():
+    """The Alpha-like example's mesh in millimetres (float32, as an STL holds it)."""
+    return (meshing.rocket_mesh(windtunnel.load(ALPHA)) * 1000.0).astype(np.float32)
+
+
+def fails_cleanly(run_cli, path, *options, expect):
+    code, out, err = run_cli("analyze", path, *options)
+    assert code == 2, (out, err)
+    assert "Traceback" not in err
+    lines = err.strip().splitlines()
+    assert len(lines) == 1, err
+    assert str(path) in lines[0] and expect in lines[0], lines[0]
+    return lines[0]
+
+
+def test_empty_file(tmp_path, run_cli):
+    path = tmp_path / "empty.stl"
+    path.write_bytes(b"")
+    fails_cleanly(run_cli, path, expect="empty")
+
+
+def test_truncated_binary(tmp_path, run_cli, alpha_mm):
+    data = meshing.stl_bytes(alpha_mm)
+    path = tmp_path / "truncated.stl"
+    path.write_bytes(data[: len(data) - 1234])
+    fails_cleanly(run_cli, path, expect="truncated")
+
+
+def test_header_claims_more_triangles_than_present(tmp_path, run_cli, alpha_mm):
+    data = bytearray(meshing.stl_bytes(alpha_mm))
+    data[80:84] = np.uint32(len(alpha_mm) + 500).tobytes()
+    path = tmp_path / "overclaim.stl"
+    path.write_bytes(bytes(data))
+    line = fails_cleanly(run_cli, path, expect=f"claims {len(alpha_mm) + 500} triangles")
+    assert f"only {len(alpha_mm)}" in line
+
+
+@pytest.mark.parametrize("bad", [np.nan, np.inf, -np.inf])
+def test_non_finite_coordinates(tmp_path, run_cli, alpha_mm, bad):
+    tris = alpha_mm.copy()
+    tris[17, 1, 2] = bad
+    path = tmp_path / "nonfinite.stl"
+    path.write_bytes(meshing.stl_bytes(tris))
+    line = fails_cleanly(run_cli, path, expect="NaN or infinite")
+    assert "triangle 17" in line
+
+
+def test_flat_mesh(tmp_path, run_cli):
+    """A square, both faces: every edge is matched (closed) but it encloses nothing."""
+    square = np.array([[[0, 0, 0], [300, 0, 0], [300, 30, 0]], [[0, 0, 0], [300, 30, 0], [0, 30, 0]]], np.float32)
+    path = tmp_path / "flat.stl"
+    path.write_bytes(meshing.stl_bytes(np.concatenate([square, square[:, ::-1]])))
+    fails_cleanly(run_cli, path, expect="flat")
+
+
+def test_open_mesh_is_refused_without_a_shell_model(tmp_path, run_cli, alpha_mm):
+    """The aft end cap removed: a 96-sided hole repair does not fill, so the volume is undefined."""
+    aft = alpha_mm[:, :, 0].min(axis=1) > 269.999
+    path = tmp_path / "open.stl"
+    path.write_bytes(meshing.stl_bytes(alpha_mm[~aft]))
+    fails_cleanly(run_cli, path, expect="open")
+
+
+def test_open_mesh_with_measured_mass_uses_the_shell_model(tmp_path, alpha_mm):
+    aft = alpha_mm[:, :, 0].min(axis=1) > 269.999
+    path = tmp_path / "open.stl"
+    path.write_bytes(meshing.stl_bytes(alpha_mm[~aft]))
+    rocket = windtunnel.load(path, mass="40 g")
+    assert rocket.mesh.info["watertight"] is False
+    assert any("thin shell" in w for w in rocket.warnings)
+    result = windtunnel.analyze(rocket)
+    assert result.launch.mass == pytest.approx(0.040)
+    assert 0 < result.launch.cg < rocket.length
+
+
+def test_small_hole_is_repaired(tmp_path, alpha_mm):
+    """One triangle missing: repaired (hole filled), and said so."""
+    path = tmp_path / "hole.stl"
+    path.write_bytes(meshing.stl_bytes(np.delete(alpha_mm, 5000, axis=0)))
+    rocket = windtunnel.load(path, density=1000)
+    assert rocket.mesh.info["repaired"] is True
+    assert any("repaired" in w for w in rocket.warnings)
+
+
+@pytest.mark.parametrize("content", [b"\x89PNG\r\n\x1a\n" + bytes(range(256)) * 40,
+                                     b"hello, this is a text file and not a mesh\n" * 10,
+                                     b"solid fake\nthis is not a facet list\nendsolid\n"],
+                         ids=["png", "text", "solid-without-facets"])
+def test_not_an_stl_at_all(tmp_path, run_cli, content):
+    path = tmp_path / "notmesh.stl"
+    path.write_bytes(content)
+    line = fails_cleanly(run_cli, path, expect="")
+    assert "STL" in line or "facet" in line
+
+
+def test_unknown_material_and_bad_option_values(tmp_path, run_cli, alpha_mm):
+    path = tmp_path / "a.stl"
+    path.write_bytes(meshing.stl_bytes(alpha_mm))
+    fails_cleanly(run_cli, path, "--material", "unobtainium", expect="--material")
+    fails_cleanly(run_cli, path, "--wall", "thick", expect="--wall")
+    fails_cleanly(run_cli, path, "--mass", "-3 g", expect="--mass")
+    fails_cleanly(run_cli, path, "--infill", "20", expect="--infill")
+    fails_cleanly(run_cli, path, "--material", "pla", "--density", "1000", expect="--density")
