@@ -65,10 +65,11 @@ def stations(tris: np.ndarray, x: np.ndarray) -> Stations:
     return Stations(x=x, station=k, a=a_pt, b=b_pt, triangle=hit[rep])
 
 
-def radial_envelope(st: Stations, bins: int) -> np.ndarray:
+def radial_envelope(st: Stations, bins: int, hits: bool = False):
     """ρ(x_k, θ_j): the farthest crossing of the section boundary along the ray at θ_j = (j + ½)·2π/bins.
 
     Each segment is tested only against the rays inside its own angular span. 0 where a ray meets nothing.
+    With ``hits``, also the triangles that make the outer envelope (for checking their normals point out).
     """
     a, b = st.a, st.b
     ta, tb = np.arctan2(a[:, 1], a[:, 0]), np.arctan2(b[:, 1], b[:, 0])
@@ -89,7 +90,11 @@ def radial_envelope(st: Stations, bins: int) -> np.ndarray:
         rho = (pa[:, 0] * dd[:, 1] - pa[:, 1] * dd[:, 0]) / denom
     rho = np.where(np.isfinite(rho), rho, np.hypot(pa[:, 0], pa[:, 1]))
     out = np.zeros(len(st.x) * bins)
-    np.maximum.at(out, st.station[rep] * bins + (j % bins), rho)
+    cell = st.station[rep] * bins + (j % bins)
+    np.maximum.at(out, cell, rho)
+    if hits:
+        outer = st.triangle[rep[(rho == out[cell]) & (rho > 0)]]
+        return out.reshape(len(st.x), bins), np.unique(outer)
     return out.reshape(len(st.x), bins)
 
 

@@ -194,115 +194,165 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
             warnings.append(f"the mesh is open ({what}; repair could not close it): its volume is undefined")
     closed = watertight or repaired
 
-    solid = mesh_solid.volume_integrals(tris32, centre) if closed else None
-    extent_scale = float(np.max(hi - lo))
-    if solid is not None:
-        if abs(solid.size) < 1e-9 * extent_scale**3:
-            raise InputError(file, "", "the mesh encloses no volume (a flat or zero-thickness surface)")
-        if solid.size < 0:
-            warnings.append("the mesh's normals point inwards (inside out): flipped, so the volume is positive")
-            tris32 = tris32[:, ::-1]
-            solid = mesh_solid.Integrals(-solid.size, -solid.first, -solid.second, solid.origin)
-    surface = None
-    if solid is None or wall_m is not None:
-        surface = mesh_solid.surface_integrals(tris32, centre)
-    shape_moments = solid if solid is not None else surface
+    def build(tris32: np.ndarray, checked: bool) -> Rocket:
+        """Everything from the volume integrals on; run again once if shells had to be turned outward."""
+        solid = mesh_solid.volume_integrals(tris32, centre) if closed else None
+        extent_scale = float(np.max(hi - lo))
+        if solid is not None:
+            if abs(solid.size) < 1e-9 * extent_scale**3:
+                raise InputError(file, "", "the mesh encloses no volume (a flat or zero-thickness surface)")
+            if solid.size < 0:
+                warnings.append("the mesh's normals point inwards (inside out): flipped, so the volume is positive")
+                tris32 = np.ascontiguousarray(tris32[:, ::-1])
+                solid = mesh_solid.Integrals(-solid.size, -solid.first, -solid.second, solid.origin)
+        surface = None
+        if solid is None or wall_m is not None:
+            surface = mesh_solid.surface_integrals(tris32, centre)
+        shape_moments = solid if solid is not None else surface
 
-    # --- orientation: the long axis --------------------------------------------------------------------
-    cov = shape_moments.central_second()
-    values, vectors = np.linalg.eigh(cov)
-    principal = vectors[:, -1]
-    principal = principal * np.sign(principal[np.argmax(np.abs(principal))])
-    if values[-2] > 0 and values[-1] / values[-2] < 1.5:
-        warnings.append("the mesh is not clearly longer than it is wide: its long axis is uncertain "
-                        "(give --axis)")
-    if axis is not None:
-        e1 = np.eye(3)["xyz".index(axis)]
-        tilt = math.degrees(math.acos(min(1.0, abs(float(principal @ e1)))))
-        if tilt > 1.0:
-            warnings.append(f"--axis {axis}: the mesh's principal axis is {tilt:.1f}° away from it; using {axis}")
-    else:
-        e1 = principal
-    frame = _Frame(_basis(e1), -(shape_moments.first / shape_moments.size) @ _basis(e1).T)
-
-    # --- units from the length -------------------------------------------------------------------------
-    along = tris32.reshape(-1, 3) @ e1.astype(np.float32)
-    extent = float(along.max() - along.min())
-    if unit_option is not None:
-        unit = unit_option
-        implied = extent * units_mod.LENGTH[unit]
-        if not 0.05 <= implied <= 5.0:
-            warnings.append(f"with --units {unit} the rocket is {implied:.3g} m long: check the units")
-    else:
-        unit, how = infer_units(extent)
-        note = (f"units: assumed {unit} (the mesh is {extent:.4g} units long, {extent * units_mod.LENGTH[unit]:.3g} m "
-                f"in {unit}); give --units if that is wrong")
-        if how == "out of range":
-            note += " — no unit gives a model rocket's usual 0.1–3 m length"
-        warnings.append(note)
-    scale = units_mod.LENGTH[unit]
-    frame = _Frame(frame.a * scale, frame.b * scale)
-
-    # --- the centre line, and which end is the nose (coarse sections) --------------------------------------
-    t = frame.apply(tris32, centre)
-    x_lo, x_hi = float(t[:, :, 0].min()), float(t[:, :, 0].max())
-    st = mesh_sections.stations(t, mesh_recognise.station_grid(x_lo, x_hi, COARSE_STATIONS))
-    env = mesh_sections.radial_envelope(st, COARSE_BINS)
-    radius = mesh_recognise.body_radius(env)
-    if radius.max() <= 0:
-        raise InputError(file, "", "no body of revolution found along the long axis (is it a rocket?)")
-    flip = _nose_at_plus(st, env, radius, nose, warnings)
-    cx, cy, cz = _circle_centres(st, radius)
-    if len(cx) >= 3:
-        if axis is None:
-            (by, ay), (bz, az) = np.polyfit(cx, cy, 1), np.polyfit(cx, cz, 1)
+        # --- orientation: the long axis --------------------------------------------------------------------
+        cov = shape_moments.central_second()
+        values, vectors = np.linalg.eigh(cov)
+        principal = vectors[:, -1]
+        principal = principal * np.sign(principal[np.argmax(np.abs(principal))])
+        if values[-2] > 0 and values[-1] / values[-2] < 1.5:
+            warnings.append("the mesh is not clearly longer than it is wide: its long axis is uncertain "
+                            "(give --axis)")
+        if axis is not None:
+            e1 = np.eye(3)["xyz".index(axis)]
+            tilt = math.degrees(math.acos(min(1.0, abs(float(principal @ e1)))))
+            if tilt > 1.0:
+                warnings.append(f"--axis {axis}: the mesh's principal axis is {tilt:.1f}° away from it; using {axis}")
         else:
-            by = bz = 0.0
-            ay, az = float(np.median(cy)), float(np.median(cz))
-        d = np.array([1.0, by, bz])
-        r1 = _basis(d / np.linalg.norm(d))
-        frame = frame.then(r1, -np.array([0.0, ay, az]) @ r1.T)
-        tilt = math.degrees(math.atan(math.hypot(by, bz)))
-        if tilt > 0.5:
-            warnings.append(f"the body's centre line is {tilt:.1f}° off the principal axis (asymmetric parts?): "
-                            "the centre line is used")
-    if flip:
-        frame = frame.then(np.diag([-1.0, 1.0, -1.0]), np.zeros(3))
-    t = frame.apply(tris32, centre)
-    x_tip = float(t[:, :, 0].min())
-    t[:, :, 0] -= np.float32(x_tip)
-    frame = frame.then(np.eye(3), np.array([-x_tip, 0.0, 0.0]))
-    axis_vector = frame.a[0] / np.linalg.norm(frame.a[0])
-    axis_label = _axis_name(axis_vector)
-    off_axis = math.degrees(math.acos(min(1.0, float(np.max(np.abs(axis_vector))))))
-    if off_axis > 0.5:
-        warnings.append(f"the rocket's axis is not along a coordinate axis ({off_axis:.1f}° from {axis_label[1]}): "
-                        "measured along its own axis")
+            e1 = principal
+        frame = _Frame(_basis(e1), -(shape_moments.first / shape_moments.size) @ _basis(e1).T)
 
-    # --- recognition -----------------------------------------------------------------------------------
-    try:
-        rec = mesh_recognise.recognise(t, warnings)
-    except ValueError as exc:
-        raise InputError(file, "", f"cannot recognise a rocket in the mesh: {exc}") from None
-    length = rec.length
+        # --- units from the length -------------------------------------------------------------------------
+        along = tris32.reshape(-1, 3) @ e1.astype(np.float32)
+        extent = float(along.max() - along.min())
+        if unit_option is not None:
+            unit = unit_option
+            implied = extent * units_mod.LENGTH[unit]
+            if not 0.05 <= implied <= 5.0:
+                warnings.append(f"with --units {unit} the rocket is {implied:.3g} m long: check the units")
+        else:
+            unit, how = infer_units(extent)
+            note = (f"units: assumed {unit} (the mesh is {extent:.4g} units long, {extent * units_mod.LENGTH[unit]:.3g} m "
+                    f"in {unit}); give --units if that is wrong")
+            if how == "out of range":
+                note += " — no unit gives a model rocket's usual 0.1–3 m length"
+            warnings.append(note)
+        scale = units_mod.LENGTH[unit]
+        frame = _Frame(frame.a * scale, frame.b * scale)
 
-    # --- mass ------------------------------------------------------------------------------------------
-    item, volume = _mass_item(solid, surface, frame, scale, rho, material_label, wall_m, infill, mass_kg,
-                              rec, file, warnings)
-    masses, motor, recovery = (item,), None, None
-    if extras is not None:
-        from .design import load_extras
-        more, motor, recovery = load_extras(extras, length)
-        masses = masses + more
+        # --- the centre line, and which end is the nose (coarse sections) --------------------------------------
+        t = frame.apply(tris32, centre)
+        x_lo, x_hi = float(t[:, :, 0].min()), float(t[:, :, 0].max())
+        st = mesh_sections.stations(t, mesh_recognise.station_grid(x_lo, x_hi, COARSE_STATIONS))
+        env, outer = mesh_sections.radial_envelope(st, COARSE_BINS, hits=True)
+        radius = mesh_recognise.body_radius(env)
+        if radius.max() <= 0:
+            raise InputError(file, "", "no body of revolution found along the long axis (is it a rocket?)")
+        if closed and not checked:
+            fixed = _turn_shells_outward(tris32, t, outer, warnings)
+            if fixed is not None:
+                return build(fixed, checked=True)
+        flip = _nose_at_plus(st, env, radius, nose, warnings)
+        cx, cy, cz = _circle_centres(st, radius)
+        if len(cx) >= 3:
+            if axis is None:
+                (by, ay), (bz, az) = np.polyfit(cx, cy, 1), np.polyfit(cx, cz, 1)
+            else:
+                by = bz = 0.0
+                ay, az = float(np.median(cy)), float(np.median(cz))
+            d = np.array([1.0, by, bz])
+            r1 = _basis(d / np.linalg.norm(d))
+            frame = frame.then(r1, -np.array([0.0, ay, az]) @ r1.T)
+            tilt = math.degrees(math.atan(math.hypot(by, bz)))
+            if tilt > 0.5:
+                warnings.append(f"the body's centre line is {tilt:.1f}° off the principal axis (asymmetric parts?): "
+                                "the centre line is used")
+        if flip:
+            frame = frame.then(np.diag([-1.0, 1.0, -1.0]), np.zeros(3))
+        t = frame.apply(tris32, centre)
+        x_tip = float(t[:, :, 0].min())
+        t[:, :, 0] -= np.float32(x_tip)
+        frame = frame.then(np.eye(3), np.array([-x_tip, 0.0, 0.0]))
+        axis_vector = frame.a[0] / np.linalg.norm(frame.a[0])
+        axis_label = _axis_name(axis_vector)
+        off_axis = math.degrees(math.acos(min(1.0, float(np.max(np.abs(axis_vector))))))
+        if off_axis > 0.5:
+            warnings.append(f"the rocket's axis is not along a coordinate axis ({off_axis:.1f}° from {axis_label[1]}): "
+                            "measured along its own axis")
 
-    mass_unit = {"mm": "g", "cm": "g", "m": "kg", "in": "oz"}[unit]
-    info = {"triangles": int(n), "watertight": bool(watertight), "repaired": repaired, "format": fmt,
-            "units_assumed": unit, "units_inferred": unit_option is None, "axis": axis_label,
-            "axis_vector": [float(v) for v in axis_vector], "nose": "-" if flip else "+",
-            "volume": volume}
-    return Rocket(name=path.stem, body=rec.body, fins=rec.fins, masses=masses, motor=motor, recovery=recovery,
-                  lugs=rec.lugs, source=file, length_unit=unit, mass_unit=mass_unit, warnings=tuple(warnings),
-                  mesh=MeshData(triangles=t.astype(np.float32), recognition=rec, info=info))
+        # --- recognition -----------------------------------------------------------------------------------
+        try:
+            rec = mesh_recognise.recognise(t, warnings)
+        except ValueError as exc:
+            raise InputError(file, "", f"cannot recognise a rocket in the mesh: {exc}") from None
+        length = rec.length
+
+        # --- mass ------------------------------------------------------------------------------------------
+        item, volume = _mass_item(solid, surface, frame, scale, rho, material_label, wall_m, infill, mass_kg,
+                                  rec, file, warnings)
+        masses, motor, recovery = (item,), None, None
+        if extras is not None:
+            from .design import load_extras
+            more, motor, recovery = load_extras(extras, length)
+            masses = masses + more
+
+        mass_unit = {"mm": "g", "cm": "g", "m": "kg", "in": "oz"}[unit]
+        info = {"triangles": int(n), "watertight": bool(watertight), "repaired": repaired, "format": fmt,
+                "units_assumed": unit, "units_inferred": unit_option is None, "axis": axis_label,
+                "axis_vector": [float(v) for v in axis_vector], "nose": "-" if flip else "+",
+                "volume": volume}
+        return Rocket(name=path.stem, body=rec.body, fins=rec.fins, masses=masses, motor=motor, recovery=recovery,
+                      lugs=rec.lugs, source=file, length_unit=unit, mass_unit=mass_unit, warnings=tuple(warnings),
+                      mesh=MeshData(triangles=t.astype(np.float32), recognition=rec, info=info))
+
+    return build(tris32, checked=False)
+
+
+def _turn_shells_outward(tris32: np.ndarray, t: np.ndarray, outer: np.ndarray,
+                         warnings: list[str]) -> np.ndarray | None:
+    """Shells on the outer envelope whose normals point inwards (a separately exported fin written inside
+    out, say) are flipped; inward-facing shells not on the envelope are cavities and stay. None: all fine.
+
+    Only when the cheap test fails (envelope triangles facing inwards) are the shells found (trimesh).
+    """
+    tri = t[outer].astype(np.float64)
+    normal = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+    centre = tri.mean(axis=1)
+    radial = normal[:, 1] * centre[:, 1] + normal[:, 2] * centre[:, 2]
+    size = np.linalg.norm(normal[:, 1:], axis=1) * np.hypot(centre[:, 1], centre[:, 2])
+    informative = size > 0.3 * np.linalg.norm(normal, axis=1) * np.hypot(centre[:, 1], centre[:, 2])
+    inward = informative & (radial < 0)
+    # Along a ray from the axis the last crossing leaves the solid, so an outward surface faces the ray there:
+    # even a few clear exceptions (a small fin's tip face) mean a shell inside out.
+    if np.count_nonzero(inward) < 3:
+        return None
+    import trimesh
+
+    vertices = tris32.reshape(-1, 3).astype(np.float64)
+    mesh = trimesh.Trimesh(vertices=vertices, faces=np.arange(len(vertices)).reshape(-1, 3), process=True)
+    labels = trimesh.graph.connected_component_labels(mesh.face_adjacency, node_count=len(mesh.faces))
+    if len(mesh.faces) != len(tris32):
+        return None  # trimesh dropped faces: labels would not line up; keep the mesh as it is
+    corners = mesh.triangles - vertices.mean(axis=0)
+    six_v = np.einsum("ij,ij->i", corners[:, 0], np.cross(corners[:, 1], corners[:, 2]))
+    volume = np.bincount(labels, weights=six_v)
+    on_envelope = np.bincount(labels[outer[inward]], minlength=len(volume)) > 0
+    turn = on_envelope & (volume < 0)
+    if not turn.any():
+        return None
+    cavities = int(np.count_nonzero(~on_envelope & (volume < 0)))
+    warnings.append(f"{int(turn.sum())} of {len(volume)} shells had inward normals on the outside of the rocket: "
+                    "turned outward" + (f"; {cavities} inward shell(s) inside others kept as cavities"
+                                        if cavities else ""))
+    out = tris32.copy()
+    flip = turn[labels]
+    out[flip] = out[flip][:, ::-1]
+    return out
 
 
 def _nose_at_plus(st, env, radius, nose: str | None, warnings: list[str]) -> bool:

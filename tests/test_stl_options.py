@@ -1,0 +1,180 @@
+"""Mesh input options and assumptions: units, axis, nose end, mass models, formats, orientation faults."""
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import windtunnel
+from windtunnel import meshing, units
+from windtunnel.inputs import mesh_solid
+
+EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
+
+
+@pytest.fixture(scope="module")
+def alpha():
+    return windtunnel.load(EXAMPLES / "alpha.toml")
+
+
+@pytest.fixture(scope="module")
+def alpha_tris(alpha):
+    return meshing.rocket_mesh(alpha)
+
+
+def stl(path: Path, tris_m: np.ndarray, unit: str = "mm") -> Path:
+    path.write_bytes(meshing.stl_bytes(tris_m / units.LENGTH[unit]))
+    return path
+
+
+def rotate_to_z(tris):
+    """The rocket standing on its tail along −z… its nose at +z (x → z, y → x, z → y)."""
+    return tris[..., [1, 2, 0]]
+
+
+def test_units_inferred_from_length(tmp_path, alpha_tris):
+    for unit in ("mm", "m", "in"):
+        rocket = windtunnel.load(stl(tmp_path / f"{unit}.stl", alpha_tris, unit), density=1000)
+        assert rocket.mesh.info["units_assumed"] == unit
+        assert rocket.mesh.info["units_inferred"] is True
+        assert rocket.length == pytest.approx(0.27, rel=1e-3)
+        assert any(f"assumed {unit}" in w for w in rocket.warnings)
+
+
+def test_units_option_overrides_and_warns_when_implausible(tmp_path, alpha_tris):
+    path = stl(tmp_path / "cm.stl", alpha_tris, "cm")            # 27 long: would be taken as inches
+    assert windtunnel.load(path).mesh.info["units_assumed"] == "in"
+    rocket = windtunnel.load(path, units="cm")
+    assert rocket.length == pytest.approx(0.27, rel=1e-3)
+    assert rocket.mesh.info["units_inferred"] is False
+    odd = windtunnel.load(stl(tmp_path / "mm.stl", alpha_tris, "mm"), units="m")   # a 270 m "rocket"
+    assert any("check the units" in w for w in odd.warnings)
+
+
+def test_axis_and_nose_found_and_overridable(tmp_path, alpha_tris):
+    """Standing along z, nose up or nose down: the same rocket; --axis/--nose give the same when stated."""
+    up = rotate_to_z(alpha_tris)
+    down = up * np.array([1.0, -1.0, -1.0])           # turned over (a rotation, not a mirror)
+    ref = windtunnel.analyze(windtunnel.load(stl(tmp_path / "x.stl", alpha_tris), density=1000))
+    for name, tris, nose in (("up", up, "-"), ("down", down, "+")):
+        path = stl(tmp_path / f"{name}.stl", tris)
+        auto = windtunnel.load(path, density=1000)
+        assert auto.mesh.info["axis"][1] == "z"
+        given = windtunnel.load(path, density=1000, axis="z", nose="-" if name == "up" else "+")
+        for rocket in (auto, given):
+            got = windtunnel.analyze(rocket)
+            assert got.launch.cg == pytest.approx(ref.launch.cg, abs=1e-4)
+            assert got.aero.cp == pytest.approx(ref.aero.cp, abs=1e-4)
+    # The wrong nose end on purpose: the fins are then at the front and the CP moves forward.
+    wrong = windtunnel.analyze(windtunnel.load(stl(tmp_path / "up.stl", up), density=1000, axis="z", nose="+"))
+    assert wrong.aero.cp < ref.aero.cp - 0.05
+
+
+def test_no_fins_nose_is_the_narrow_end(tmp_path):
+    design = windtunnel.load(EXAMPLES / "alpha.toml")
+    import dataclasses
+    bare = dataclasses.replace(design, fins=(), lugs=())
+    tris = meshing.rocket_mesh(bare)
+    rocket = windtunnel.load(stl(tmp_path / "bare.stl", tris[..., ::-1] * np.array([-1, 1, 1])), density=1000)
+    assert rocket.body[0].kind == "nose" and rocket.body[0].shape == "ogive"
+    assert any("narrower end" in w for w in rocket.warnings)
+
+
+def test_mass_models(tmp_path, alpha_tris):
+    """Solid, measured and 3D-print masses, each checked against trimesh's independent volume and area."""
+    import trimesh
+
+    path = stl(tmp_path / "a.stl", alpha_tris)
+    tm = trimesh.Trimesh(vertices=alpha_tris.reshape(-1, 3), faces=np.arange(3 * len(alpha_tris)).reshape(-1, 3))
+    volume, area = tm.volume, tm.area
+    solid = windtunnel.load(path, material="PLA").masses[0]
+    assert solid.mass == pytest.approx(1240 * volume, rel=1e-4)
+    assert windtunnel.load(path, density=1240).masses[0].mass == pytest.approx(solid.mass)
+    assert solid.x == pytest.approx(tm.center_mass[0], abs=1e-5)
+    measured = windtunnel.load(path, mass="85 g").masses[0]
+    assert measured.mass == pytest.approx(0.085)
+    assert measured.x == pytest.approx(solid.x)
+    # ρ[(1 − f)·w·A + f·V] with w = 0.8 mm, f = 15 %.
+    printed = windtunnel.load(path, material="PETG", wall="0.8 mm", infill=15).masses[0]
+    assert printed.mass == pytest.approx(1270 * (0.85 * 0.0008 * area + 0.15 * volume), rel=1e-4)
+    assert printed.mass < 1270 * volume
+
+
+def test_pitch_inertia_of_a_solid_cylinder(tmp_path):
+    """A bare cylinder (closed form I = m(3r² + L²)/12 about its centre), as the mesh's own mass item."""
+    from windtunnel.meshing import revolve
+    r, length = 0.02, 0.4
+    tris = revolve(np.array([0.0, 0.0, length, length]), np.array([0.0, r, r, 0.0]), 256)
+    item = windtunnel.load(stl(tmp_path / "cyl.stl", tris), density=1000, nose="-", axis="x").masses[0]
+    mass = 1000 * math.pi * r * r * length
+    assert item.mass == pytest.approx(mass, rel=1e-4)
+    assert item.inertia == pytest.approx(mass * (3 * r * r + length**2) / 12, rel=1e-3)
+    assert item.x == pytest.approx(length / 2, abs=1e-6)
+
+
+def test_inverted_normals_do_not_give_negative_mass(tmp_path, alpha_tris):
+    ref = windtunnel.load(stl(tmp_path / "a.stl", alpha_tris), density=1000).masses[0]
+    inside_out = windtunnel.load(stl(tmp_path / "b.stl", alpha_tris[:, ::-1]), density=1000)
+    assert inside_out.masses[0].mass == pytest.approx(ref.mass)
+    assert inside_out.masses[0].x == pytest.approx(ref.x)
+    assert any("inside out" in w for w in inside_out.warnings)
+
+
+def test_one_shell_inside_out_is_turned_but_a_cavity_is_kept(tmp_path, alpha):
+    """A fin exported inside out is flipped; an inward-facing inner shell (a void) stays a void."""
+    body = meshing.revolve(*meshing.body_profile(alpha), 96)
+    fins = [meshing.fin_plate(alpha.fins[0], a) for a in alpha.fins[0].fin_angles()]
+    good = np.concatenate([body] + fins)
+    bad = np.concatenate([body, fins[0][:, ::-1]] + fins[1:])
+    ref = windtunnel.load(stl(tmp_path / "good.stl", good), density=1000)
+    fixed = windtunnel.load(stl(tmp_path / "bad.stl", bad), density=1000)
+    assert fixed.masses[0].mass == pytest.approx(ref.masses[0].mass, rel=1e-6)
+    assert any("turned outward" in w for w in fixed.warnings)
+    # A void: a small closed cylinder inside the tube, facing inwards, removes its own volume.
+    void = meshing.revolve(np.array([0.1, 0.1, 0.15, 0.15]), np.array([0.0, 0.005, 0.005, 0.0]), 48)[:, ::-1]
+    hollow = windtunnel.load(stl(tmp_path / "void.stl", np.concatenate([good, void])), density=1000)
+    v_void = math.pi * 0.005**2 * 0.05
+    assert hollow.masses[0].mass == pytest.approx(ref.masses[0].mass - 1000 * v_void, rel=1e-4)
+
+
+def test_ascii_obj_and_ply_read_the_same(tmp_path, alpha_tris):
+    import trimesh
+
+    ref = windtunnel.load(stl(tmp_path / "a.stl", alpha_tris), density=1000)
+    ascii_path = tmp_path / "ascii.stl"
+    ascii_path.write_text(meshing.stl_ascii(alpha_tris * 1000), encoding="ascii")
+    mesh = trimesh.Trimesh(vertices=alpha_tris.reshape(-1, 3) * 1000,
+                           faces=np.arange(3 * len(alpha_tris)).reshape(-1, 3), process=True)
+    for path in (ascii_path, tmp_path / "a.obj", tmp_path / "a.ply"):
+        if path.suffix != ".stl":
+            mesh.export(path)
+        got = windtunnel.load(path, density=1000)
+        assert got.masses[0].mass == pytest.approx(ref.masses[0].mass, rel=1e-5), path
+        assert [f.count for f in got.fins] == [3]
+
+
+def test_json_has_the_mesh_key(tmp_path, alpha_tris, run_cli):
+    path = stl(tmp_path / "a.stl", alpha_tris)
+    extras = tmp_path / "extras.toml"
+    extras.write_text('[motor]\nfile = "Estes_C6.eng"\n', encoding="utf-8")
+    code, out, err = run_cli("analyze", path, "--json", "--with", extras)
+    assert code == 0, err
+    data = json.loads(out)
+    mesh = data["mesh"]
+    assert mesh["triangles"] == len(alpha_tris)
+    assert mesh["watertight"] is True and mesh["units_assumed"] == "mm" and mesh["axis"] == "+x"
+    assert mesh["volume"] == pytest.approx(mesh_solid.volume_integrals(alpha_tris, np.zeros(3)).size, rel=1e-5)
+    design = json.loads(run_cli("analyze", EXAMPLES / "alpha.toml", "--json")[1])
+    assert set(design) <= set(data)                        # the same keys as a design file, plus "mesh"
+    assert "mesh" not in design
+
+
+def test_launch_lug_is_listed_not_lifted(tmp_path, alpha_tris):
+    rocket = windtunnel.load(stl(tmp_path / "a.stl", alpha_tris), density=1000)
+    assert len(rocket.lugs) == 1
+    assert rocket.lugs[0].x == pytest.approx(0.150, abs=0.002)
+    assert rocket.lugs[0].outer_diameter == pytest.approx(0.005, rel=0.05)
+    assert any("not a fin" in w for w in rocket.warnings)
