@@ -1,0 +1,104 @@
+"""``windtunnel export``: watertight meshes of design files, checked with trimesh (an independent reader)."""
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import windtunnel
+from windtunnel import mass as mass_mod
+from windtunnel.model import Structure
+
+ROOT = Path(__file__).resolve().parents[1]
+EXAMPLES = sorted((ROOT / "examples").glob("*.toml"))
+
+
+def solid_volume(design) -> float:
+    """The design's volume from mass.py's own integrals: every part a solid of density 1."""
+    one = Structure(density=1.0)
+    solid = dataclasses.replace(
+        design, body=tuple(dataclasses.replace(s, structure=one) for s in design.body),
+        fins=tuple(dataclasses.replace(f, structure=one) for f in design.fins),
+        lugs=tuple(dataclasses.replace(g, structure=one) for g in design.lugs), masses=(), motor=None)
+    return sum(p.mass for p in mass_mod.structure_parts(solid))
+
+
+@pytest.mark.parametrize("example", EXAMPLES, ids=lambda p: p.stem)
+def test_export_is_watertight_and_holds_the_designs_volume(example, tmp_path, run_cli):
+    import trimesh
+
+    out = tmp_path / "r.stl"
+    code, stdout, err = run_cli("export", example, "-o", out)
+    assert code == 0, err
+    assert out.stat().st_size < 3_000_000
+    assert out.read_bytes()[:5].lower() != b"solid"                # binary
+    mesh = trimesh.load(out, force="mesh")
+    assert mesh.is_watertight and mesh.is_winding_consistent
+    assert mesh.volume > 0
+    design = windtunnel.load(example)
+    assert mesh.volume * 1e-9 == pytest.approx(solid_volume(design), rel=2e-3)   # mm³ → m³
+    assert mesh.bounds[1][0] - mesh.bounds[0][0] == pytest.approx(design.length * 1000, rel=1e-6)
+    assert f"{len(mesh.faces)} triangles" in stdout
+
+
+def test_units_option_scales_the_coordinates(tmp_path, run_cli):
+    import trimesh
+
+    out = tmp_path / "r.stl"
+    assert run_cli("export", EXAMPLES[0], "-o", out, "--units", "in")[0] == 0
+    length = np.ptp(trimesh.load(out, force="mesh").vertices[:, 0])
+    assert length == pytest.approx(windtunnel.load(EXAMPLES[0]).length / 0.0254, rel=1e-6)
+
+
+@pytest.mark.parametrize("suffix", [".obj", ".ply"])
+def test_other_mesh_formats(tmp_path, run_cli, suffix):
+    import trimesh
+
+    out = tmp_path / f"r{suffix}"
+    code, _, err = run_cli("export", EXAMPLES[0], "-o", out)
+    assert code == 0, err
+    mesh = trimesh.load(out, force="mesh")
+    assert mesh.is_watertight
+    assert mesh.volume * 1e-9 == pytest.approx(solid_volume(windtunnel.load(EXAMPLES[0])), rel=2e-3)
+
+
+def test_toml_output_goes_to_the_design_writer(tmp_path, run_cli):
+    out = tmp_path / "copy.toml"
+    code, _, err = run_cli("export", EXAMPLES[0], "-o", out)
+    try:
+        import windtunnel.design_writer  # noqa: F401
+    except ImportError:
+        assert code == 2 and "not available" in err and not out.exists()
+        return
+    assert code == 0, err
+    again = windtunnel.analyze(windtunnel.load(out))
+    ref = windtunnel.analyze(windtunnel.load(EXAMPLES[0]))
+    assert again.aero.cp == pytest.approx(ref.aero.cp, rel=1e-6)
+
+
+def test_bad_output_and_design(tmp_path, run_cli):
+    code, _, err = run_cli("export", EXAMPLES[0], "-o", tmp_path / "r.png")
+    assert code == 2 and "unknown output type" in err and len(err.strip().splitlines()) == 1
+    assert not (tmp_path / "r.png").exists()
+    code, _, err = run_cli("export", tmp_path / "missing.toml", "-o", tmp_path / "r.stl")
+    assert code == 2 and "no such file" in err
+    assert list(tmp_path.iterdir()) == []                        # nothing half-written left behind
+
+
+def test_bundled_meshes_are_the_exports_of_the_examples(tmp_path, run_cli):
+    """meshes/<example>.stl are this command's output for examples/<example>.toml (regenerate if this fails)."""
+    for example in EXAMPLES:
+        bundled = ROOT / "meshes" / f"{example.stem}.stl"
+        assert bundled.exists(), bundled
+        out = tmp_path / bundled.name
+        assert run_cli("export", example, "-o", out)[0] == 0
+        assert out.read_bytes() == bundled.read_bytes(), bundled
+
+
+@pytest.mark.parametrize("example", EXAMPLES, ids=lambda p: p.stem)
+def test_bundled_mesh_analyses_from_the_cli(example, run_cli):
+    code, out, err = run_cli("analyze", ROOT / "meshes" / f"{example.stem}.stl")
+    assert code == 0, err
+    assert "assumed mm" in out and "verdict" in out
