@@ -17,7 +17,7 @@ from .. import shapes
 from ..model import BodySegment, FinSet, LaunchLug, Structure
 from . import mesh_sections
 
-STATIONS = 512          # axial stations for the profile and the outline
+STATIONS = 400          # axial stations for the profile and the outline
 ROLL_BINS = 1024        # rays around the axis per station
 PROTRUSION = 0.03       # of the maximum body radius: what stands out less is surface detail
 FIT_TOLERANCE = 0.01    # of the base radius: a named shape must follow the measured profile this closely
@@ -279,7 +279,8 @@ def fin_thickness(st: mesh_sections.Stations, radius: np.ndarray, piece: np.ndar
     return float(np.median(out)) if out else 0.0
 
 
-def fin_planform(tris: np.ndarray, p: Protrusion, root_radius: float, dx: float):
+def fin_planform(tris: np.ndarray, p: Protrusion, root_radius: float, dx: float,
+                 x_range: tuple[np.ndarray, np.ndarray] | None = None):
     """The fin's planform from the mesh cut by the plane through the axis and the fin: ((x, y) points, x_le).
 
     The cut is clipped just above the body surface (ρ > r_b + δ, δ = 0.5 % r_b, beyond the facets of the
@@ -287,11 +288,19 @@ def fin_planform(tris: np.ndarray, p: Protrusion, root_radius: float, dx: float)
     """
     import shapely
 
-    # A hair off the fin's centre plane, so the plane does not pass exactly through body vertices.
-    area = mesh_sections.axial_section(tris, p.angle + 1e-5)
     delta = 5e-3 * root_radius
     clip = shapely.box(p.x0 - 2 * dx, root_radius + delta, p.x1 + 2 * dx, root_radius + 4 * p.height + 1.0)
-    fin = shapely.intersection(area, clip)
+    # A hair off the fin's centre plane, so the plane does not pass exactly through body vertices. First only
+    # the triangles near the fin (enough for a fin that is its own shell); if that linework does not close
+    # into the fin (a fin fused with the body into one shell), the whole mesh.
+    fin = None
+    if x_range is not None:
+        near = np.flatnonzero((x_range[1] >= p.x0 - 3 * dx) & (x_range[0] <= p.x1 + 3 * dx))
+        fin = shapely.intersection(mesh_sections.axial_section(tris, p.angle + 1e-5, near), clip)
+        if fin.is_empty or fin.area < 0.5 * p.height * (p.x1 - p.x0) * 0.3:
+            fin = None
+    if fin is None:
+        fin = shapely.intersection(mesh_sections.axial_section(tris, p.angle + 1e-5), clip)
     if fin.is_empty:
         return None
     if fin.geom_type != "Polygon":
@@ -344,6 +353,8 @@ def fin_sets(tris, st, radius, protrusions, piece, warnings) -> tuple[FinSet, ..
         else:
             groups.append([i])
     dx = float(st.x[1] - st.x[0])
+    tx = tris[:, :, 0]
+    x_range = (np.minimum(np.minimum(tx[:, 0], tx[:, 1]), tx[:, 2]), np.maximum(np.maximum(tx[:, 0], tx[:, 1]), tx[:, 2]))
     out = []
     for g_index, group in enumerate(reversed(groups)):
         members = sorted(group, key=lambda i: protrusions[i].angle)
@@ -360,7 +371,7 @@ def fin_sets(tris, st, radius, protrusions, piece, warnings) -> tuple[FinSet, ..
                             "the fins' planform is measured from the median radius there")
         planforms = []
         for i in members:
-            res = fin_planform(tris, protrusions[i], r_b, dx)
+            res = fin_planform(tris, protrusions[i], r_b, dx, x_range)
             if res is not None:
                 planforms.append((i, res))
         if not planforms:

@@ -42,27 +42,30 @@ def stations(tris: np.ndarray, x: np.ndarray) -> Stations:
     sub = tris[hit]
     rows = np.arange(len(hit))
     lo, mid, hi = sub[rows, i_lo], sub[rows, i_mid], sub[rows, i_hi]
-    # Per triangle, each edge the planes may cut as (x_start, 1/Δx, y, z, Δy, Δz): the long edge lo→hi,
-    # and the short edge lo→mid (planes below the middle corner) or mid→hi (above it).
-    def edge(p, q):
-        span = q[:, 0] - p[:, 0]
-        with np.errstate(divide="ignore"):
-            inv = np.where(span > 0, 1.0 / np.where(span > 0, span, 1.0), 0.0)
-        return np.column_stack([p[:, 0], inv, p[:, 1], p[:, 2], q[:, 1] - p[:, 1], q[:, 2] - p[:, 2]])
-    long_edge = edge(lo, hi)
-    short_edges = np.stack([edge(lo, mid), edge(mid, hi)], axis=1).reshape(-1, 6)
-    rep = np.repeat(rows, count)
-    first = np.cumsum(count) - count
-    k = k0[rep] + (np.arange(len(rep)) - first[rep])
+    # A fine mesh's triangles mostly meet one plane: those are cut directly; the rest, one row per plane.
+    single = count == 1
+    idx = [np.flatnonzero(single)]
+    many = np.flatnonzero(~single)
+    rep = np.repeat(many, count[many])
+    first = np.cumsum(count[many]) - count[many]
+    idx.append(rep)
+    rep_all = np.concatenate(idx)
+    k = np.concatenate([k0[idx[0]], k0[rep] + (np.arange(len(rep)) - np.repeat(first, count[many]))])
     xs = (x0 + k * dx).astype(tris.dtype)
-    upper = xs >= mid[rep, 0]
+    lo, mid, hi = lo[rep_all], mid[rep_all], hi[rep_all]
+    # The long edge lo→hi is always cut; the plane cuts lo→mid below the middle corner, mid→hi above it.
+    upper = (xs >= mid[:, 0])[:, None]
+    a_pt = _cut(lo, hi, xs)
+    b_pt = _cut(np.where(upper, mid, lo), np.where(upper, hi, mid), xs)
+    return Stations(x=x, station=k, a=a_pt, b=b_pt, triangle=hit[rep_all])
 
-    def cut(e):
-        t = ((xs - e[:, 0]) * e[:, 1])[:, None]
-        return e[:, 2:4] + t * e[:, 4:6]
-    a_pt = cut(long_edge[rep])
-    b_pt = cut(short_edges[2 * rep + upper])
-    return Stations(x=x, station=k, a=a_pt, b=b_pt, triangle=hit[rep])
+
+def _cut(p: np.ndarray, q: np.ndarray, xs: np.ndarray) -> np.ndarray:
+    """(y, z) where the edges p→q meet the planes x = xs (p where the edge lies in the plane)."""
+    span = q[:, 0] - p[:, 0]
+    safe = np.where(span != 0, span, 1)
+    t = np.where(span != 0, (xs - p[:, 0]) / safe, 0)[:, None]
+    return p[:, 1:] + t * (q[:, 1:] - p[:, 1:])
 
 
 def radial_envelope(st: Stations, bins: int, hits: bool = False):
@@ -98,7 +101,7 @@ def radial_envelope(st: Stations, bins: int, hits: bool = False):
     return out.reshape(len(st.x), bins)
 
 
-def axial_section(tris: np.ndarray, theta: float):
+def axial_section(tris: np.ndarray, theta: float, subset: np.ndarray | None = None):
     """The solid's cut by the half-plane at roll θ, as a shapely (Multi)Polygon in (x, ρ), ρ ≥ 0 side kept.
 
     Crossing points are computed from each edge's ends in a fixed order (negative side first), so the two
@@ -108,9 +111,11 @@ def axial_section(tris: np.ndarray, theta: float):
 
     normal = np.array([-np.sin(theta), np.cos(theta)])
     along = np.array([np.cos(theta), np.sin(theta)])
+    if subset is not None:
+        tris = tris[subset]
     d = tris[:, :, 1] * normal[0] + tris[:, :, 2] * normal[1]
     pos = d > 0
-    npos = pos.sum(axis=1)
+    npos = pos[:, 0].astype(np.int8) + pos[:, 1] + pos[:, 2]
     cut = np.flatnonzero((npos == 1) | (npos == 2))
     if len(cut) == 0:
         return shapely.Polygon()

@@ -36,7 +36,7 @@ def closure(tris32: np.ndarray) -> Closure:
     """Edge matching: a closed oriented 2-manifold (or several) has each edge once in each direction."""
     h = _vertex_hash(tris32)
     p = h.ravel().astype(np.uint64)
-    q = np.roll(h, -1, axis=1).ravel().astype(np.uint64)
+    q = h[:, [1, 2, 0]].ravel().astype(np.uint64)
     forward = np.sort((p << np.uint64(32)) | q)
     reverse = np.sort((q << np.uint64(32)) | p)
     if np.array_equal(forward, reverse):

@@ -23,7 +23,7 @@ DEFAULT_MATERIAL = "pla"
 DEFAULT_INFILL = 20.0
 # A model rocket is about 0.1–3 m long: the length in the file's units says which unit it was drawn in.
 UNIT_BANDS = (("mm", 100.0, 3000.0), ("m", 0.1, 3.0), ("in", 4.0, 120.0))
-COARSE_STATIONS, COARSE_BINS = 96, 360
+COARSE_STATIONS, COARSE_BINS = 48, 360
 
 
 @dataclass
@@ -109,6 +109,16 @@ class _Frame:
             col += b[i]
         return out.reshape(tris32.shape)
 
+    def axial(self, tris32: np.ndarray, centre: np.ndarray) -> np.ndarray:
+        """Only the rocket-frame x of every corner, (n, 3) float32."""
+        a = self.a[0].astype(np.float32)
+        b = np.float32(self.b[0] - centre @ self.a[0])
+        out = tris32[:, :, 0] * a[0]
+        out += tris32[:, :, 1] * a[1]
+        out += tris32[:, :, 2] * a[2]
+        out += b
+        return out
+
     def point(self, p: np.ndarray) -> np.ndarray:
         """A point given in the centred file coordinates, in the rocket frame (float64)."""
         return p @ self.a.T + self.b
@@ -166,13 +176,15 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
     n = len(tris32)
     if n == 0:
         raise InputError(file, "", "the mesh holds no triangles")
-    finite = np.isfinite(tris32.sum(axis=(1, 2), dtype=np.float64))   # NaN and ±inf survive a sum
-    if not finite.all():
-        bad = np.flatnonzero(~finite)
+    corners = tris32.reshape(-1, 3)
+    # Column by column: numpy's reductions over a short (size-3) axis are ten times slower.
+    lo = np.array([float(corners[:, i].min()) for i in range(3)])
+    hi = np.array([float(corners[:, i].max()) for i in range(3)])
+    if not (np.isfinite(lo).all() and np.isfinite(hi).all()):     # NaN and ±inf show in the bounds
+        bad = np.flatnonzero(~np.isfinite(tris32).all(axis=(1, 2)))
         raise InputError(file, f"triangle {bad[0]}", f"NaN or infinite coordinates ({len(bad)} of {n} triangles)")
 
     # Flatness first: a plane has no thickness, whatever its edges.
-    lo, hi = tris32.reshape(-1, 3).min(axis=0).astype(float), tris32.reshape(-1, 3).max(axis=0).astype(float)
     centre = 0.5 * (lo + hi)
     sample = tris32.reshape(-1, 3)[:: max(1, 3 * n // 200_000)].astype(np.float64) - centre
     spread = np.linalg.eigvalsh(np.cov(sample.T))
@@ -246,15 +258,22 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
         frame = _Frame(frame.a * scale, frame.b * scale)
 
         # --- the centre line, and which end is the nose (coarse sections) --------------------------------------
-        t = frame.apply(tris32, centre)
-        x_lo, x_hi = float(t[:, :, 0].min()), float(t[:, :, 0].max())
-        st = mesh_sections.stations(t, mesh_recognise.station_grid(x_lo, x_hi, COARSE_STATIONS))
+        # Only the triangles the coarse planes cut are turned into the frame (the axial coordinate first).
+        ax = frame.axial(tris32, centre)
+        t_lo = np.minimum(np.minimum(ax[:, 0], ax[:, 1]), ax[:, 2])
+        t_hi = np.maximum(np.maximum(ax[:, 0], ax[:, 1]), ax[:, 2])
+        x_lo, x_hi = float(t_lo.min()), float(t_hi.max())
+        grid = mesh_recognise.station_grid(x_lo, x_hi, COARSE_STATIONS)
+        dx = grid[1] - grid[0]
+        cut = np.flatnonzero(np.floor((t_hi - grid[0]) / dx) >= np.ceil((t_lo - grid[0]) / dx))
+        t = frame.apply(tris32[cut], centre)
+        st = mesh_sections.stations(t, grid)
         env, outer = mesh_sections.radial_envelope(st, COARSE_BINS, hits=True)
         radius = mesh_recognise.body_radius(env)
         if radius.max() <= 0:
             raise InputError(file, "", "no body of revolution found along the long axis (is it a rocket?)")
         if closed and not checked:
-            fixed = _turn_shells_outward(tris32, t, outer, warnings)
+            fixed = _turn_shells_outward(tris32, t[outer], cut[outer], warnings)
             if fixed is not None:
                 return build(fixed, checked=True)
         flip = _nose_at_plus(st, env, radius, nose, warnings)
@@ -313,14 +332,14 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
     return build(tris32, checked=False)
 
 
-def _turn_shells_outward(tris32: np.ndarray, t: np.ndarray, outer: np.ndarray,
+def _turn_shells_outward(tris32: np.ndarray, tri: np.ndarray, outer: np.ndarray,
                          warnings: list[str]) -> np.ndarray | None:
     """Shells on the outer envelope whose normals point inwards (a separately exported fin written inside
     out, say) are flipped; inward-facing shells not on the envelope are cavities and stay. None: all fine.
 
     Only when the cheap test fails (envelope triangles facing inwards) are the shells found (trimesh).
     """
-    tri = t[outer].astype(np.float64)
+    tri = tri.astype(np.float64)     # the envelope's triangles in the rocket frame; ``outer``: their indices
     normal = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
     centre = tri.mean(axis=1)
     radial = normal[:, 1] * centre[:, 1] + normal[:, 2] * centre[:, 2]
