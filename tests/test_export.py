@@ -94,7 +94,12 @@ def test_bundled_meshes_are_the_exports_of_the_examples(tmp_path, run_cli):
         assert bundled.exists(), bundled
         out = tmp_path / bundled.name
         assert run_cli("export", example, "-o", out)[0] == 0
-        assert out.read_bytes() == bundled.read_bytes(), bundled
+        # Numerically, not byte for byte: sin/cos may differ in the last bit between CPUs and numpy builds.
+        from windtunnel.inputs.mesh_read import read
+        fresh, _, _ = read(out)
+        stored, _, _ = read(bundled)
+        assert fresh.shape == stored.shape, bundled
+        assert np.abs(fresh - stored).max() < 1e-3, bundled      # mm
 
 
 @pytest.mark.parametrize("example", EXAMPLES, ids=lambda p: p.stem)
