@@ -280,7 +280,7 @@ def fin_thickness(st: mesh_sections.Stations, radius: np.ndarray, piece: np.ndar
 
 
 def fin_planform(tris: np.ndarray, p: Protrusion, root_radius: float, dx: float,
-                 x_range: tuple[np.ndarray, np.ndarray] | None = None):
+                 x_range: tuple[np.ndarray, np.ndarray] | None = None, notes: list[str] | None = None):
     """The fin's planform from the mesh cut by the plane through the axis and the fin: ((x, y) points, x_le).
 
     The cut is clipped just above the body surface (ρ > r_b + δ, δ = 0.5 % r_b, beyond the facets of the
@@ -304,9 +304,14 @@ def fin_planform(tris: np.ndarray, p: Protrusion, root_radius: float, dx: float,
     if fin.is_empty:
         return None
     if fin.geom_type != "Polygon":
-        fin = max(getattr(fin, "geoms", [fin]), key=lambda g: g.area)
-        if fin.geom_type != "Polygon" or fin.area <= 0:
+        pieces = [g for g in getattr(fin, "geoms", [fin]) if g.geom_type == "Polygon" and g.area > 0]
+        if not pieces:
             return None
+        fin = max(pieces, key=lambda g: g.area)
+        lost = sum(g.area for g in pieces) - fin.area
+        if notes is not None and lost > 0.02 * fin.area:
+            notes.append(f"a fin's outline above the body is in {len(pieces)} pieces; the largest is used "
+                         f"({lost / (lost + fin.area):.0%} of its area left out)")
     fin = fin.simplify(1e-4 * p.height, preserve_topology=True)
     ring = np.asarray(fin.exterior.coords)[:-1]
     y = ring[:, 1] - root_radius
@@ -369,11 +374,12 @@ def fin_sets(tris, st, radius, protrusions, piece, warnings) -> tuple[FinSet, ..
         if root_r.max() - root_r.min() > 0.02 * r_b:
             warnings.append(f"the body radius varies by {(root_r.max() - root_r.min()) / r_b:.0%} along the fin root: "
                             "the fins' planform is measured from the median radius there")
-        planforms = []
+        planforms, notes = [], []
         for i in members:
-            res = fin_planform(tris, protrusions[i], r_b, dx, x_range)
+            res = fin_planform(tris, protrusions[i], r_b, dx, x_range, notes)
             if res is not None:
                 planforms.append((i, res))
+        warnings += sorted(set(notes))
         if not planforms:
             warnings.append(f"could not cut a planform from the fins at x = {lead.x0 * 1000:.1f} mm: left out of the CP")
             continue
