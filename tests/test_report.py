@@ -311,6 +311,33 @@ def test_bad_input_is_one_line_and_exit_2(tmp_path, capsys):
     err = capsys.readouterr().err.strip()
     assert err.count("\n") == 0 and "missing.toml" in err and "Traceback" not in err
     assert not out.exists()
+    design = tmp_path / "mine.toml"
+    design.write_bytes((EXAMPLES / "alpha.toml").read_bytes())
+    for args, words in ((["-o", str(tmp_path / "no" / "r.pdf")], "does not exist"),
+                        (["-o", str(design)], "is an input file"),
+                        (["-o", str(out), "--png", str(tmp_path / "no" / "s.png")], "does not exist")):
+        with pytest.raises(SystemExit) as exc:
+            main(["report", str(design), *args])
+        err = capsys.readouterr().err.strip()
+        assert exc.value.code == 2 and words in err and err.count("\n") == 0
+    assert design.read_bytes() == (EXAMPLES / "alpha.toml").read_bytes()     # the input was not replaced
+    assert not out.exists()
+
+
+def test_a_cp_far_off_the_rocket_is_named_not_drawn(tmp_path):
+    """A vanishing CNα (nose lift cancelled by a boattail to a point) puts the CP kilometres away: the
+    drawing stays the rocket's size and names the CP at its edge (this once looped for minutes)."""
+    from windtunnel.model import BodySegment
+    rocket = windtunnel.load(EXAMPLES / "unstable.toml")
+    nose, body = rocket.body[:2]
+    tail = BodySegment("transition", "boattail", body.x1, 0.06, body.r_fore, 1e-6, structure=body.structure)
+    a = windtunnel.analyze(replace(rocket, body=(nose, body, tail), fins=(), motor=None))
+    assert abs(a.aero.cp) > 100 * rocket.length
+    figures = report.build(a)
+    text = " ".join(t.get_text() for ax in figures[0].axes for t in ax.texts)
+    assert "off the drawing" in text
+    x0, x1 = figures[0].axes[0].get_xlim()
+    assert x1 - x0 < 3 * rocket.length * 1000               # mm: the drawing kept the rocket's scale
 
 
 def test_numbers_handle_no_restoring_force():

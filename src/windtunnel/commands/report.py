@@ -6,6 +6,7 @@ import sys
 
 import click
 
+from ..errors import InputError
 from . import analyze as analyze_command
 from .common import parse_length, resolve_design
 
@@ -30,6 +31,8 @@ def command(design, output, paper, png, **options):
     from ..stability import Thresholds
 
     path = resolve_design(design)
+    for option, target in (("-o", output), ("--png", png)):
+        _check_target(option, target, path, extras=options.get("extras"))
     given = {INPUT_OPTIONS[k]: v for k, v in options.items() if k in INPUT_OPTIONS and v is not None}
     rocket = load(path, **given)
     cg = parse_length(options["cg_text"], "--cg", rocket.length_unit)
@@ -37,9 +40,26 @@ def command(design, output, paper, png, **options):
                      thresholds=Thresholds(0.0, options["min_margin"], options["max_margin"]))
     sources = tuple(p for p in (path, options.get("extras")) if p)
     context = report.Context(sources=tuple(map(_path, sources)), command=_command_line())
-    pages = report.write(result, output, paper=paper, png=png, context=context)
+    try:
+        pages = report.write(result, output, paper=paper, png=png, context=context)
+    except OSError as exc:         # full disk, no permission: the old files are still in place
+        raise InputError(str(output), "-o", f"cannot write the report: {exc.strerror or exc}") from None
     click.echo(f"wrote {output} ({pages} pages){f' and {png}' if png else ''}: {result.verdict}, "
                f"margin {result.launch_margin.calibers:.2f} cal at launch", err=True)
+
+
+def _check_target(option: str, target: str | None, design, extras: str | None = None) -> None:
+    """The output must go to an existing folder and must not replace an input file."""
+    from pathlib import Path
+    if target is None:
+        return
+    t = Path(target)
+    folder = t.parent if str(t.parent) else Path(".")
+    if not folder.is_dir():
+        raise InputError(str(target), option, f"the folder {folder} does not exist")
+    inputs = [Path(design)] + ([Path(extras)] if extras else [])
+    if any(t.exists() and p.exists() and t.resolve() == p.resolve() for p in inputs):
+        raise InputError(str(target), option, "is an input file; choose another name for the report")
 
 
 def _path(p):

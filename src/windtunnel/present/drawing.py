@@ -212,6 +212,10 @@ def side_view(ax, rocket: Rocket, stations: list[Station], *, unit: str, scale: 
     shape = outline if outline is not None else side_outline(rocket)
     minx, minz, maxx, maxz = (v * to for v in shape.bounds)
     minx, maxx = min(minx, 0.0), max(maxx, length)
+    # A station far outside the rocket (a CP from a vanishing CNα) is named at the drawing's edge instead.
+    reach = 0.5 * (maxx - minx)
+    far = [s for s in stations if not minx - reach <= s.x * to <= maxx + reach]
+    stations = [s for s in stations if s not in far]
 
     fig = ax.figure
     pos = ax.get_position()
@@ -220,7 +224,7 @@ def side_view(ax, rocket: Rocket, stations: list[Station], *, unit: str, scale: 
     if box_mm:
         box_w, box_h = box_mm
     mm = units.LENGTH["mm"] / units.LENGTH[unit]                # one paper millimetre in data units at 1:1
-    below = 17.0 if ruler_from is not None else 4.0
+    below = (17.0 if ruler_from is not None else 4.0) + LEVEL_MM * len(far)
     levels = [0] * len(stations)
     for _ in range(3):   # the room the labels need depends on the scale and the scale on that room
         above = 9.0 + LEVEL_MM * (max(levels, default=0) + 1) + 2.0 if labels and stations else 8.0
@@ -269,6 +273,11 @@ def side_view(ax, rocket: Rocket, stations: list[Station], *, unit: str, scale: 
         dimension(ax, -d / 2, d / 2, xd, "Ø" + units_text(d, unit), vertical=True)
         _fin_span_dimension(ax, rocket, to, unit, maxz, minz)
 
+    for i, s in enumerate(far):
+        ahead = s.x * to < minx
+        ax.text(minx if ahead else maxx, minz - (below - 4.0 + i * LEVEL_MM) * k,
+                f"{'◀ ' if ahead else ''}{s.label}, off the drawing{'' if ahead else ' ▶'}",
+                ha="left" if ahead else "right", va="top", fontsize=LABEL_SIZE, color=CP_COLOR, zorder=7)
     if labels and stations:
         _station_labels(ax, stations, levels, maxz, k, to)
     for s in stations:
@@ -280,9 +289,11 @@ def side_view(ax, rocket: Rocket, stations: list[Station], *, unit: str, scale: 
     if ruler_from is not None:
         margin = margin_calibers if margin_calibers is not None and math.isfinite(margin_calibers) else 0.0
         x_cg = ruler_from * to
-        n_aft = max(3, math.ceil(max(margin, 0.0) + 0.5))
-        n_aft = min(n_aft, max(3, math.ceil((maxx - x_cg) / d) + 1, math.ceil(margin + 0.5)))
-        n_fore = max(0, math.ceil(-margin)) if margin < 0 else 0
+        # At least 3 calibers aft, far enough to reach the CP, but never beyond the drawing's ends.
+        n_aft = max(3, math.ceil(margin + 0.5)) if margin >= 0 else 3
+        n_aft = max(1, min(n_aft, math.ceil((maxx - x_cg) / d)))
+        n_fore = math.ceil(-margin) if margin < 0 else 0
+        n_fore = max(0, min(n_fore, math.ceil((x_cg - minx) / d)))
         ruler_z = minz - 3.0 * k
         paper = d / k                                   # mm of paper per caliber
         every = 1 if paper >= 5 else 2 if paper >= 2.5 else 5
