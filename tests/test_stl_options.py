@@ -178,3 +178,35 @@ def test_launch_lug_is_listed_not_lifted(tmp_path, alpha_tris):
     assert rocket.lugs[0].x == pytest.approx(0.150, abs=0.002)
     assert rocket.lugs[0].outer_diameter == pytest.approx(0.005, rel=0.05)
     assert any("not a fin" in w for w in rocket.warnings)
+
+
+@pytest.mark.parametrize("name", ["alpha", "four_fin_cone", "freeform"])
+def test_hollow_tube_mesh_matches_the_design_with_walls(tmp_path, name):
+    """A CAD model with real walls (a solid nose, a 0.6 mm-walled open tube, solid fins): the envelope is the
+    outside, the volume integrals count only the walls, and the CG agrees with mass.py's wall integrals."""
+    import dataclasses
+
+    from windtunnel.model import Structure
+
+    design = dataclasses.replace(windtunnel.load(EXAMPLES / f"{name}.toml"), lugs=())
+    wall = 0.0006
+    nose, tube = design.body[0], design.body[1]
+    x, r = meshing.body_profile(design)
+    inside = x <= nose.x1
+    parts = [meshing.revolve(np.append(x[inside], nose.x1), np.append(r[inside], 0.0), 96),
+             meshing.revolve(np.array([tube.x0, tube.x1, tube.x1, tube.x0]),
+                             np.array([tube.r_fore, tube.r_fore, tube.r_fore - wall, tube.r_fore - wall]), 96,
+                             closed=True)]
+    for fins in design.fins:
+        parts += [meshing.fin_plate(fins, a) for a in fins.fin_angles()]
+    rocket = windtunnel.load(stl(tmp_path / "hollow.stl", np.concatenate(parts)), density=1000)
+    solid, shell = Structure(density=1000), Structure(density=1000, thickness=wall)
+    ref = dataclasses.replace(design, masses=(), motor=None,
+                              body=(dataclasses.replace(nose, structure=solid),
+                                    dataclasses.replace(tube, structure=shell)),
+                              fins=tuple(dataclasses.replace(f, structure=solid) for f in design.fins))
+    got, want = windtunnel.analyze(rocket), windtunnel.analyze(ref)
+    assert got.launch.mass == pytest.approx(want.launch.mass, rel=0.003)
+    assert got.launch.cg == pytest.approx(want.launch.cg, abs=0.002 * design.length)
+    assert got.aero.cp == pytest.approx(want.aero.cp, rel=0.002)
+    assert rocket.reference_diameter == pytest.approx(design.reference_diameter, rel=0.002)
