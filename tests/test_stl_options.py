@@ -210,3 +210,33 @@ def test_hollow_tube_mesh_matches_the_design_with_walls(tmp_path, name):
     assert got.launch.cg == pytest.approx(want.launch.cg, abs=0.002 * design.length)
     assert got.aero.cp == pytest.approx(want.aero.cp, rel=0.002)
     assert rocket.reference_diameter == pytest.approx(design.reference_diameter, rel=0.002)
+
+
+@pytest.mark.parametrize("case", ["canards", "two fins", "six fins", "fins past the tail"])
+def test_other_fin_layouts(tmp_path, case):
+    """A second (forward) fin set, 2 and 6 fins, swept fins reaching behind the tail: same count and CP."""
+    import dataclasses
+
+    from windtunnel.model import FinSet, Structure
+
+    base = windtunnel.load(EXAMPLES / "freeform.toml")
+    fins = base.fins[0]
+    layouts = {
+        "canards": (fins, FinSet(name="canards", count=4, planform=((0, 0), (0.01, 0.02), (0.03, 0.02), (0.03, 0)),
+                                 x_root_le=0.15, thickness=0.002, body_radius=fins.body_radius, roll=0.3,
+                                 structure=Structure(density=500))),
+        "two fins": (dataclasses.replace(fins, count=2),),
+        "six fins": (dataclasses.replace(fins, count=6),),
+        "fins past the tail": (dataclasses.replace(fins, x_root_le=base.length - 0.07),),
+    }
+    design = dataclasses.replace(base, fins=layouts[case])
+    rocket = windtunnel.load(stl(tmp_path / "r.stl", meshing.rocket_mesh(design)), density=1000)
+    assert [f.count for f in rocket.fins] == [f.count for f in design.fins]
+    assert rocket.fins[0].roll == 0.0
+    got, ref = windtunnel.analyze(rocket), windtunnel.analyze(design)
+    assert got.aero.cp == pytest.approx(ref.aero.cp, rel=0.01)
+    assert rocket.length == pytest.approx(design.length, abs=0.001)
+    if case == "canards":
+        assert any("canards" in w for w in rocket.warnings)
+    if case == "fins past the tail":
+        assert any("behind the aft end" in w for w in rocket.warnings)

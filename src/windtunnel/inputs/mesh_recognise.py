@@ -408,7 +408,7 @@ def fin_sets(tris, st, radius, protrusions, piece, warnings) -> tuple[FinSet, ..
         out.append(FinSet(name=name, count=count, planform=tuple(map(tuple, pts)), x_root_le=x_le,
                           thickness=thickness, body_radius=r_b, kind="freeform", roll=float(angles[0]),
                           structure=NO_MASS))
-    return tuple(reversed(out))
+    return tuple(out)                       # the main (aft-most) set first, as a design lists it
 
 
 def other_parts(protrusions: list[Protrusion], warnings: list[str]) -> tuple[LaunchLug, ...]:
@@ -423,6 +423,20 @@ def other_parts(protrusions: list[Protrusion], warnings: list[str]) -> tuple[Lau
                         f"long at x = {p.x0 * 1000:.1f} mm, roll {math.degrees(p.angle):.0f}°: a launch lug, rail "
                         "button or pod?) is in the mass and the lateral outline but not in the Barrowman CP")
     return tuple(out)
+
+
+def turned(rec: Recognition, angle: float) -> Recognition:
+    """The recognition seen in a frame rolled by ``angle`` about the axis (sections, roll angles)."""
+    import dataclasses
+
+    c, s = math.cos(angle), math.sin(angle)
+    rot = np.array([[c, s], [-s, c]], dtype=rec.stations.a.dtype)       # y' = c·y + s·z, z' = −s·y + c·z
+    st = dataclasses.replace(rec.stations, a=rec.stations.a @ rot.T, b=rec.stations.b @ rot.T)
+    prot = [dataclasses.replace(p, angle=(p.angle - angle) % (2 * math.pi)) for p in rec.protrusions]
+    fins = tuple(dataclasses.replace(f, roll=(f.roll - angle) % (2 * math.pi)) for f in rec.fins)
+    shift = int(round(angle / (2 * math.pi / rec.envelope.shape[1])))
+    return dataclasses.replace(rec, stations=st, protrusions=prot, fins=fins,
+                               envelope=np.roll(rec.envelope, -shift, axis=1))   # to the nearest bin
 
 
 def recognise(tris: np.ndarray, warnings: list[str], stations_count: int = STATIONS,

@@ -310,6 +310,17 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
         except ValueError as exc:
             raise InputError(file, "", f"cannot recognise a rocket in the mesh: {exc}") from None
         length = rec.length
+        if rec.fins and rec.fins[0].roll != 0.0:
+            # Roll the frame so the first fin points along +y (roll 0), as in a design file: the roll
+            # reference of a mesh is otherwise arbitrary.
+            angle = rec.fins[0].roll
+            c, s_ = math.cos(angle), math.sin(angle)
+            turn = np.array([[1.0, 0.0, 0.0], [0.0, c, s_], [0.0, -s_, c]])
+            frame = frame.then(turn, np.zeros(3))
+            y, z = t[:, :, 1].copy(), t[:, :, 2]
+            t[:, :, 1] = np.float32(c) * y + np.float32(s_) * z
+            t[:, :, 2] = np.float32(-s_) * y + np.float32(c) * z
+            rec = mesh_recognise.turned(rec, angle)
 
         # --- mass ------------------------------------------------------------------------------------------
         item, volume = _mass_item(solid, surface, frame, scale, rho, material_label, wall_m, infill, mass_kg,
