@@ -177,12 +177,12 @@ class Pages:
 
     def bullets(self, items, size: float = 8.0) -> None:
         for item in items:
-            self.text(item, size=size, indent=4.0, hanging="•", after=0.6)
+            self.text(item, size=size, indent=4.0, hanging="•", after=0.4)
 
     def heading(self, text: str, size: float = 10.0) -> None:
         self.ensure(self.line_height(size) + 12.0)   # never a heading alone at the foot of a page
-        self.y += 2.0
-        self.text(text, size=size, weight="bold", after=1.2)
+        self.y += 1.6
+        self.text(text, size=size, weight="bold", after=1.0)
 
     def table(self, columns: list[Column], rows: list[list[str]], size: float = 8.0,
               bold_rows: set[int] = frozenset(), x: float | None = None) -> None:
@@ -545,7 +545,7 @@ def components_page(pages: Pages, a: Analysis) -> None:
     rows.append(["whole rocket at launch", "", "", mass_text(total, mu), "100 %" if total > 0 else "",
                  length_text(a.launch.cg, u), f"{a.aero.cn_alpha:.2f}", length_text(a.aero.cp, u)])
     w = pages.text_width
-    cols = [Column("component", w * 0.21), Column("kind", w * 0.08), Column("mass from", w * 0.25),
+    cols = [Column("component", w * 0.21), Column("kind", w * 0.10), Column("mass from", w * 0.23),
             Column("mass", w * 0.09, "right"), Column("share", w * 0.07, "right"), Column("CG", w * 0.11, "right"),
             Column("CNα /rad", w * 0.08, "right"), Column("CP", w * 0.11, "right")]
     pages.table(cols, rows, size=7.5, bold_rows={len(rows) - 1})
@@ -556,19 +556,24 @@ def components_page(pages: Pages, a: Analysis) -> None:
     parts = breakdown(a.parts)
     if parts:
         pages.heading("Mass breakdown at launch")
-        _mass_bars(pages.axes(8.0 + 5.2 * len(parts), left=pages.left + 48, width=pages.text_width - 68), parts,
+        _mass_bars(pages.axes(8.0 + 4.6 * len(parts), left=pages.left + 48, width=pages.text_width - 68), parts,
                    total, mu)
         pages.y += 4.0
     if r.motor is None:
         pages.heading("Through the burn")
         pages.text("No motor in the design: the mass and the CG do not change in flight.", size=8.5)
         return
-    pages.ensure(3 * 32.5 + 30.0)                       # the heading, the three panels and their note together
+    # The heading, three panels (27 mm each, down to 20 mm to stay on this page) and their note together.
+    fixed = 3 * 5.5 + 30.0
+    panel = float(np.clip((pages.bottom - pages.y - fixed) / 3.0, 20.0, 27.0))
+    pages.ensure(3 * panel + fixed)
+    if pages.y + 3 * 27.0 + fixed <= pages.bottom:
+        panel = 27.0
     pages.heading("Through the burn")
     axes = []
     for _ in range(3):
         pages.y += 5.5                                  # room for each panel's title
-        axes.append(pages.axes(27.0, left=pages.left + 14, width=pages.text_width - 28,
+        axes.append(pages.axes(panel, left=pages.left + 14, width=pages.text_width - 28,
                                **({"sharex": axes[0]} if axes else {})))
     burn_plot(axes, a)
     pages.y += 9.0
@@ -701,11 +706,16 @@ def alpha_page(pages: Pages, a: Analysis):
                "Barrowman's slope saturating to a flat plate's normal force), and the memo's wind-tunnel pivot "
                "experiment (fig. 9-16) emulated on that model.", size=8, after=2.0)
     left, width = pages.left + 14, pages.text_width - 16
+    # The plots take what the tables below leave of the page (A4 and Letter alike), within limits.
+    row = Pages.line_height(8) + 1.2
+    tables = 2 * 11.0 + (len(exp.readings) + 4) * row + sum(2 if len(g.behaviour) > 80 else 1
+                                                            for g in exp.ranges) * row + row + 22.0
+    budget = float(np.clip(pages.bottom - pages.y - tables - 30.0, 75.0, 120.0))
     pages.y += 4.0                                       # the plot's title
-    pivot_plots.draw_cp_vs_alpha(pages.axes(53.0, left=left, width=width), exp)
+    pivot_plots.draw_cp_vs_alpha(pages.axes(0.55 * budget, left=left, width=width), exp)
     pages.y += 16.0                                      # its x label, then the map's title
-    pages.ensure(70.0)
-    ax_map = pages.axes(42.0, left=left, width=width)
+    pages.ensure(0.45 * budget + 10.0)
+    ax_map = pages.axes(0.45 * budget - 14.0, left=left, width=width)
     pages.y += 1.0
     ax_outline = pages.axes(13.0, left=left, width=width, sharex=ax_map)
     pivot_plots.draw_pivot_map(ax_map, ax_outline, exp)
@@ -756,13 +766,12 @@ FORMULAS = [
     ("Body lift at small α",
      "Any body of revolution: CNα = 2 (A₁ − A₀) / A_ref, acting at X = (l·A₁ − V) / (A₁ − A₀) from its fore end "
      "(Barrowman 1967, eqs. 3-64 and 3-67); a cylinder adds nothing, a boattail has negative CNα."),
-    ("Fin lift",
+    ("Fin lift and the whole rocket's CP",
      "One fin: CNα₁ = 2π s²/A_ref / (1 + √(1 + (β s² / (A cos Γc))²)), β = √(1 − M²) (Diederich's form as in "
      "Barrowman 1967 eq. 3-5 and the OpenRocket technical documentation eq. 3.47). N ≥ 3 evenly spaced fins: "
      "N/2 single fins; 1 or 2 fins: the worst roll angle. Fin–body interference K = 1 + r/(s + r) "
      "(Barrowman 1967 eq. 3-101); fin–fin factors for 5–8 fins (MIL-HDBK-762, via OpenRocket). "
-     "Fin CP at the quarter chord of the mean aerodynamic chord (Barrowman 1967 eq. 3-33)."),
-    ("Whole-rocket CP",
+     "Fin CP at the quarter chord of the mean aerodynamic chord (Barrowman 1967 eq. 3-33). Whole rocket: "
      "CNα = Σ CNαᵢ and X_cp = Σ CNαᵢ Xᵢ / Σ CNαᵢ (Barrowman 1967 eqs. 3-106, 3-107)."),
     ("Centre of lateral area",
      "The centroid of the side outline (the memo's cardboard cutout, NASA TM X-52396), the body and the "
