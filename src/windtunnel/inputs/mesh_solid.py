@@ -35,12 +35,19 @@ class Closure:
 def closure(tris32: np.ndarray) -> Closure:
     """Edge matching: a closed oriented 2-manifold (or several) has each edge once in each direction."""
     h = _vertex_hash(tris32)
-    p = h.ravel().astype(np.uint64)
-    q = h[:, [1, 2, 0]].ravel().astype(np.uint64)
-    forward = np.sort((p << np.uint64(32)) | q)
-    reverse = np.sort((q << np.uint64(32)) | p)
+    p32, q32 = h.ravel(), h[:, [1, 2, 0]].ravel()
+
+    def keys(first, second):
+        # In place: a 64-bit key per directed edge, (first << 32) | second, sorted.
+        k = first.astype(np.uint64)
+        k <<= np.uint64(32)
+        k |= second
+        k.sort()
+        return k
+    forward, reverse = keys(p32, q32), keys(q32, p32)
     if np.array_equal(forward, reverse):
         return Closure(True, 0, True)
+    p, q = p32.astype(np.uint64), q32.astype(np.uint64)
     pos = np.searchsorted(reverse, forward)
     pos[pos == len(reverse)] = 0
     unmatched = int(np.count_nonzero(reverse[pos] != forward))
