@@ -100,6 +100,11 @@ class Pages:
         self.y = 0.0
 
     @property
+    def short_name(self) -> str:
+        """The name as the header and footer lines have room for it."""
+        return self.name if len(self.name) <= 34 else self.name[:33] + "…"
+
+    @property
     def fig(self):
         return self.figures[-1]
 
@@ -120,7 +125,7 @@ class Pages:
         continued = section is None
         self.section = self.section if continued else section
         top = self.margin - 4.0
-        fig.text(self.fx(self.left), self.fy(top), self.name, fontsize=8, color=GREY, va="baseline")
+        fig.text(self.fx(self.left), self.fy(top), self.short_name, fontsize=8, color=GREY, va="baseline")
         fig.text(self.fx(self.right), self.fy(top), "Stability report · " + self.section
                  + (" (continued)" if continued else ""), fontsize=8, color=GREY, ha="right", va="baseline")
         self.hline(top + 1.6, color=RULE, lw=0.6)
@@ -247,7 +252,7 @@ class Pages:
         n = len(self.figures)
         y = self.height - self.margin + 2.0
         for i, fig in enumerate(self.figures, 1):
-            fig.text(self.fx(self.left), self.fy(y), self.name, fontsize=7.5, color=GREY, va="baseline")
+            fig.text(self.fx(self.left), self.fy(y), self.short_name, fontsize=7.5, color=GREY, va="baseline")
             fig.text(self.fx(self.width / 2), self.fy(y), footer, fontsize=7.5, color=GREY, ha="center",
                      va="baseline")
             fig.text(self.fx(self.right), self.fy(y), f"page {i} of {n}", fontsize=7.5, color=GREY, ha="right",
@@ -260,6 +265,7 @@ class Pages:
 STYLE = {"pdf.fonttype": 42, "ps.fonttype": 42, "svg.fonttype": "none", "font.family": "DejaVu Sans",
          "axes.linewidth": 0.6, "axes.labelsize": 7.5, "xtick.labelsize": 7, "ytick.labelsize": 7,
          "legend.fontsize": 7, "axes.titlesize": 8.5, "lines.linewidth": 1.2}
+
 
 @dataclass(frozen=True)
 class Context:
@@ -294,8 +300,10 @@ def write(analysis: Analysis, target: str | Path, paper: str = "a4", png: str | 
 
     from ..outputs import atomic_path
 
-    figures = build(analysis, paper, context)
+    from dataclasses import replace
+
     when = context.when or report_time()
+    figures = build(analysis, paper, replace(context, when=when))
     metadata = {"Title": f"{analysis.rocket.name}: stability report", "Author": "windtunnel",
                 "Subject": f"verdict {analysis.verdict}: {analysis.reason}",
                 "Keywords": "model rocket, stability, centre of pressure, static margin",
