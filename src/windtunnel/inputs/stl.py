@@ -208,6 +208,7 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
 
     def build(tris32: np.ndarray, checked: bool) -> Rocket:
         """Everything from the volume integrals on; run again once if shells had to be turned outward."""
+        mark = len(warnings)
         solid = mesh_solid.volume_integrals(tris32, centre) if closed else None
         extent_scale = float(np.max(hi - lo))
         if solid is not None:
@@ -275,6 +276,9 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
         if closed and not checked:
             fixed = _turn_shells_outward(tris32, t[outer], cut[outer], warnings)
             if fixed is not None:
+                turned = warnings.pop()
+                del warnings[mark:]          # the second pass states its own assumptions
+                warnings.append(turned)
                 return build(fixed, checked=True)
         flip = _nose_at_plus(st, env, radius, nose, warnings)
         cx, cy, cz = _circle_centres(st, radius)
