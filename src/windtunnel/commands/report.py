@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import shlex
 import sys
+from pathlib import Path
 
 import click
 
@@ -39,7 +40,7 @@ def command(design, output, paper, png, **options):
     result = analyze(rocket, mach=options["mach"], cg=cg,
                      thresholds=Thresholds(0.0, options["min_margin"], options["max_margin"]))
     sources = tuple(p for p in (path, options.get("extras")) if p)
-    context = report.Context(sources=tuple(map(_path, sources)), command=_command_line())
+    context = report.Context(sources=tuple(map(Path, sources)), command=_command_line())
     try:
         pages = report.write(result, output, paper=paper, png=png, context=context)
     except OSError as exc:         # full disk, no permission: the old files are still in place
@@ -50,7 +51,6 @@ def command(design, output, paper, png, **options):
 
 def _check_target(option: str, target: str | None, design, extras: str | None = None) -> None:
     """The output must go to an existing folder and must not replace an input file."""
-    from pathlib import Path
     if target is None:
         return
     t = Path(target)
@@ -62,12 +62,8 @@ def _check_target(option: str, target: str | None, design, extras: str | None = 
         raise InputError(str(target), option, "is an input file; choose another name for the report")
 
 
-def _path(p):
-    from pathlib import Path
-    return Path(p)
-
-
 def _command_line() -> str:
+    """The command as typed, for the report's record of how it was made."""
     args = sys.argv[1:] if sys.argv and sys.argv[0].endswith(("windtunnel", "cli.py")) else []
     return "windtunnel " + " ".join(shlex.quote(a) for a in args) if args else ""
 

@@ -25,7 +25,7 @@ PAPERS = {"a4": (210.0, 297.0), "letter": (215.9, 279.4)}   # mm
 PT = 25.4 / 72.0                                             # mm per point
 VERDICT_COLORS = {"stable": "#2e7d32", "marginal": "#f9a825", "unstable": "#c62828", "overstable": "#1565c0"}
 VERDICT_TEXT = {"stable": "white", "marginal": "#212121", "unstable": "white", "overstable": "white"}
-INK, GREY, RULE, SHADE = "#212121", "#616161", "#b0bec5", "#f1f4f7"
+INK, GREY, RULE, SHADE, WARN = "#212121", "#616161", "#b0bec5", "#f1f4f7", "#b71c1c"
 MONO = "DejaVu Sans Mono"
 MAX_BARS = 14       # the mass breakdown's bars; lighter parts are summed into one
 RASTER_DPI = 200    # only the pivot map's colour field is an image (a grid of samples); all else is vector
@@ -377,7 +377,7 @@ def summary_page(pages: Pages, a: Analysis, context: Context, when: datetime) ->
     pages.y += 6.0 - height + ax.get_position().height * pages.height   # the legend sits below the box
     _legend(ax, a)
     roll_note = ("the mesh's own outline" if r.mesh is not None else "side view with the first fin upright")
-    pages.text(f"Drawn at 1:{scale:g} on {pages_paper_name(pages)} printed at 100 % ({roll_note}). "
+    pages.text(f"Drawn at 1:{scale:g} on {_paper_name(pages)} printed at 100 % ({roll_note}). "
                f"CLA: centre of lateral area (the memo's cardboard cutout), taken at the roll angle that puts it "
                f"furthest forward ({math.degrees(a.lateral.roll_angle):.0f}°).", size=7, color=GREY, after=2.0)
 
@@ -401,7 +401,7 @@ def summary_page(pages: Pages, a: Analysis, context: Context, when: datetime) ->
                  Column("at burnout", w * 0.22, "right")], rows, size=8.5, bold_rows={3})
     t = a.thresholds
     pages.text(f"Memo's one-caliber rule: {'PASSES' if a.memo_rule_ok else 'FAILS'}", size=9, weight="bold",
-               color=VERDICT_COLORS["stable"] if a.memo_rule_ok else CP_WARN, after=0.3)
+               color=VERDICT_COLORS["stable"] if a.memo_rule_ok else WARN, after=0.3)
     pages.text("NASA TM X-52396, fig. 9-17: the CG at least 1 caliber ahead of the centre of lateral area (close to "
                "the high-angle-of-attack CP) at launch and at burnout, a conservative rule for all angles of attack. "
                f"The verdict uses the Barrowman margin: unstable below {t.unstable:g} cal, marginal below "
@@ -420,7 +420,7 @@ def summary_page(pages: Pages, a: Analysis, context: Context, when: datetime) ->
     else:
         pages.text("Motor: none in the design (launch and burnout are the same state)", size=8, after=0.5)
     if a.warnings:
-        pages.text(f"{len(a.warnings)} warning(s): see Method and assumptions.", size=8, color=CP_WARN)
+        pages.text(f"{len(a.warnings)} warning(s): see Method and assumptions.", size=8, color=WARN)
     sign_off(pages, a)
 
 
@@ -449,14 +449,12 @@ def sign_off(pages: Pages, a: Analysis) -> None:
         pages.y += 1.0
 
 
-CP_WARN = "#b71c1c"
-
 
 def _rule_text(calibers: float) -> str:
     return f"{caliber_text(calibers)}, {'passes' if calibers >= 1.0 else 'fails'}"
 
 
-def pages_paper_name(pages: Pages) -> str:
+def _paper_name(pages: Pages) -> str:
     return "A4" if math.isclose(pages.width, PAPERS["a4"][0]) else "US Letter"
 
 
