@@ -198,7 +198,7 @@ def caliber_ruler(ax, x_cg: float, caliber: float, n_fore: int, n_aft: int, z: f
 
 def side_view(ax, rocket: Rocket, stations: list[Station], *, unit: str, scale: float | None = None,
               outline=None, ruler_from: float | None = None, margin_calibers: float | None = None,
-              box_mm: tuple[float, float] | None = None, dimensions: bool = True, symbol_size: float = 11.0,
+              dimensions: bool = True, symbol_size: float = 11.0,
               labels: bool = True, shrink: bool = False) -> float:
     """Draw ``rocket`` to scale on ``ax`` with ``stations`` marked; returns the scale n of 1:n.
 
@@ -221,8 +221,6 @@ def side_view(ax, rocket: Rocket, stations: list[Station], *, unit: str, scale: 
     pos = ax.get_position()
     box_w = pos.width * fig.get_figwidth() * MM_PER_INCH
     box_h = pos.height * fig.get_figheight() * MM_PER_INCH
-    if box_mm:
-        box_w, box_h = box_mm
     mm = units.LENGTH["mm"] / units.LENGTH[unit]                # one paper millimetre in data units at 1:1
     below = (17.0 if ruler_from is not None else 4.0) + LEVEL_MM * len(far)
     levels = [0] * len(stations)
@@ -238,6 +236,8 @@ def side_view(ax, rocket: Rocket, stations: list[Station], *, unit: str, scale: 
         if new == levels:
             break
         levels = new
+    else:   # not settled: keep the last scale and reserve the room its labels need
+        above = 9.0 + LEVEL_MM * (max(levels, default=0) + 1) + 2.0 if labels and stations else 8.0
     scale = n
     if shrink:
         # Give back the paper the drawing does not need, keeping the box's top edge where it was.
@@ -251,8 +251,9 @@ def side_view(ax, rocket: Rocket, stations: list[Station], *, unit: str, scale: 
 
     for patch in outline_patches(shape, unit, fc=BODY_FACE, ec=BODY_EDGE, lw=0.9, zorder=2):
         ax.add_patch(patch)
-    # Joints between body segments and the motor, thin, so the parts read as parts.
-    for seg in rocket.body[:-1]:
+    # Joints between body segments and the motor, thin, so the parts read as parts (a mesh's recognised
+    # segments are stations of its profile, not parts, so they get none).
+    for seg in rocket.body[:-1] if rocket.mesh is None else ():
         r = float(rocket.radius(np.array([seg.x1]))[0]) * to
         ax.plot([seg.x1 * to] * 2, [-r, r], color=BODY_EDGE, lw=0.5, zorder=2.5)
     if rocket.motor is not None:
