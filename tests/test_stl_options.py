@@ -101,6 +101,12 @@ def test_mass_models(tmp_path, alpha_tris):
     printed = windtunnel.load(path, material="PETG", wall="0.8 mm", infill=15).masses[0]
     assert printed.mass == pytest.approx(1270 * (0.85 * 0.0008 * area + 0.15 * volume), rel=1e-4)
     assert printed.mass < 1270 * volume
+    # Walls of 1.2 mm: the 2 mm fins (planform (50 + 30)/2 × 50 = 2000 mm², three of them) print solid, where
+    # the thin-shell count gave them two faces of wall plus infill: 3·ρ·A·[t − ((1 − f)·2w + f·t)] more.
+    thick = windtunnel.load(path, material="PETG", wall="1.2 mm", infill=15).masses[0]
+    shell_model = 1270 * (0.85 * 0.0012 * area + 0.15 * volume)
+    fin_fix = 3 * 1270 * 2000e-6 * (0.002 - (0.85 * 2 * 0.0012 + 0.15 * 0.002))
+    assert thick.mass == pytest.approx(shell_model + fin_fix, rel=1e-4)
 
 
 def test_pitch_inertia_of_a_solid_cylinder(tmp_path):

@@ -405,10 +405,39 @@ def _nose_at_plus(st, env, radius, nose: str | None, warnings: list[str]) -> boo
     return aft < fore
 
 
+def _print_fin_correction(fins, rho: float, wall: float, fill: float, total: float, cg: np.ndarray,
+                          c: np.ndarray):
+    """The thin-shell print model counts a fin plate as two faces of wall plus infill; a plate thinner than
+    two walls prints solid. Each fin's difference (true − counted volume) is added as a point mass at its
+    planform centroid: (total, cg, covariance ∫(r − cg)(r − cg)ᵀ dm) in the rocket frame."""
+    from .. import geometry
+
+    masses, points = [], []
+    for f in fins:
+        area, cx, cy, _, _ = geometry.polygon_moments(f.points)
+        t = f.thickness
+        counted = area * ((1.0 - fill) * 2.0 * wall + fill * t)
+        true = area * t if t <= 2.0 * wall else area * (2.0 * wall + fill * (t - 2.0 * wall))
+        for psi in f.fin_angles():
+            masses.append(rho * (true - counted))
+            radial = f.body_radius + cy
+            points.append([f.x_root_le + cx, radial * math.cos(psi), radial * math.sin(psi)])
+    if not masses:
+        return total, cg, c
+    m, p = np.array(masses), np.array(points)
+    new_total = total + float(m.sum())
+    new_cg = (total * cg + (m[:, None] * p).sum(axis=0)) / new_total
+    d = cg - new_cg
+    e = p - new_cg
+    new_c = c + total * np.outer(d, d) + (m[:, None, None] * e[:, :, None] * e[:, None, :]).sum(axis=0)
+    return new_total, new_cg, new_c
+
+
 def _mass_item(solid, surface, frame: _Frame, scale: float, rho: float, material_label: str, wall_m, infill,
                mass_kg, rec, file: str, warnings: list[str]) -> tuple[MassItem, float | None]:
     """The mesh's mass, CG and pitch inertia from its volume (and surface) integrals, in the rocket frame."""
     label = material_label or DEFAULT_MATERIAL.upper()
+    print_fill = None
     # All integrals stay in the file's units; only totals and the final moments are converted to SI.
     volume = solid.size * scale**3 if solid is not None else None
     if solid is None:
@@ -433,8 +462,9 @@ def _mass_item(solid, surface, frame: _Frame, scale: float, rho: float, material
             shell = surface.scaled(wall_file * (1.0 - fill))
             dist = mesh_solid.Integrals(shell.size + fill * solid.size, shell.first + fill * solid.first,
                                         shell.second + fill * solid.second, solid.origin)
-            warnings.append("3D print: walls counted as area × wall thickness (thin-shell approximation: parts "
-                            "thinner than two walls, such as thin fins, come out somewhat heavy)")
+            warnings.append("3D print: walls counted as area × wall thickness (thin-shell approximation); "
+                            "the recognised fins are corrected to plates printed solid where thinner than two walls")
+            print_fill = fill
         name = f"mesh (3D print: {label}, {wall_m * 1000:g} mm walls, {fill * 100:g} % infill)"
         total = rho * dist.size * scale**3
     else:
@@ -445,14 +475,17 @@ def _mass_item(solid, surface, frame: _Frame, scale: float, rho: float, material
             warnings.append(f"no --material, --density or --mass: the mesh is taken as solid {label} "
                             f"({rho:g} kg/m³); a uniform solid's CG does not depend on the density, but its mass "
                             "(and so the motor's effect on the CG) does")
+    cg = frame.point(dist.first / dist.size)
+    c = frame.a @ (dist.central_second() / dist.size) @ frame.a.T * total   # frame.a carries the scale
+    if print_fill is not None:
+        total, cg, c = _print_fin_correction(rec.fins, rho, wall_m, print_fill, total, cg, c)
     if mass_kg is not None:
         name = f"mesh (measured {mass_kg * 1000:g} g" + (", print distribution)" if wall_m else ")")
         if wall_m is None and solid is not None:
             warnings.append("--mass: the measured mass is spread as a uniform solid (give --cg for a measured "
                             "balance point)")
+        c = c * (mass_kg / total)
         total = mass_kg
-    cg = frame.point(dist.first / dist.size)
-    c = frame.a @ (dist.central_second() / dist.size) @ frame.a.T * total   # frame.a carries the scale
     inertia = float(c[0, 0] + 0.5 * (c[1, 1] + c[2, 2]))   # pitch: mean of the two transverse axes
     d = 2 * max(s.r_fore for s in rec.body) if rec.body else 0.0
     offset = math.hypot(cg[1], cg[2])
