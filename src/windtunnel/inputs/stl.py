@@ -448,7 +448,7 @@ def _mass_item(solid, surface, frame: _Frame, scale: float, rho: float, material
         dist = surface                                       # a shell: mass spread over the surface
         name = f"mesh shell ({label}, {wall_m * 1000:g} mm wall)" if wall_m else "mesh shell"
         warnings.append("open mesh: its mass is modelled as a thin shell on the surface")
-        total = rho * surface.size * scale**2 * (wall_m or 0.0)
+        total = rho * surface.size * scale**2 * (wall_m or 1.0)      # without --wall, --mass sets it below
     elif wall_m is not None:
         fill = (DEFAULT_INFILL if infill is None else infill) / 100.0
         if infill is None:
