@@ -116,3 +116,16 @@ def test_unknown_material_and_bad_option_values(tmp_path, run_cli, alpha_mm):
     fails_cleanly(run_cli, path, "--mass", "-3 g", expect="--mass")
     fails_cleanly(run_cli, path, "--infill", "20", expect="--infill")
     fails_cleanly(run_cli, path, "--material", "pla", "--density", "1000", expect="--density")
+
+
+def test_open_mesh_with_a_wall_is_a_thin_shell(tmp_path, alpha_mm):
+    """Shell model: m = ρ·A·w over the open surface's own area (A from trimesh, independently)."""
+    import trimesh
+
+    aft = alpha_mm[:, :, 0].min(axis=1) > 269.999
+    tris = alpha_mm[~aft]
+    path = tmp_path / "open.stl"
+    path.write_bytes(meshing.stl_bytes(tris))
+    area_m2 = trimesh.Trimesh(vertices=tris.reshape(-1, 3), faces=np.arange(3 * len(tris)).reshape(-1, 3)).area * 1e-6
+    rocket = windtunnel.load(path, material="PLA", wall="1 mm")
+    assert rocket.masses[0].mass == pytest.approx(1240 * area_m2 * 0.001, rel=1e-4)
