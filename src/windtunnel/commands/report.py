@@ -13,7 +13,7 @@ from .common import parse_length, resolve_design
 
 # The analysis and input options are analyze's own, so both commands always accept the same ones.
 SHARED = ("mach", "cg_text", "min_margin", "max_margin", "units", "axis", "nose", "material", "density", "wall",
-          "infill", "mass_text", "extras", "stage")
+          "infill", "mass_text", "extras", "stage", "rail_text")
 INPUT_OPTIONS = {"units": "units", "axis": "axis", "nose": "nose", "material": "material", "density": "density",
                  "wall": "wall", "infill": "infill", "mass_text": "mass", "extras": "extras", "stage": "stage"}
 
@@ -39,6 +39,10 @@ def command(design, output, paper, png, **options):
     cg = parse_length(options["cg_text"], "--cg", rocket.length_unit)
     result = analyze(rocket, mach=options["mach"], cg=cg,
                      thresholds=Thresholds(0.0, options["min_margin"], options["max_margin"]))
+    if rocket.motor is not None:   # the margin where the rocket is slowest, as analyze shows it
+        from ..flight.trajectory import add_rail_exit
+        from .fly import rail_length
+        add_rail_exit(result, rail_length(options.get("rail_text")), launch_cg=cg)
     sources = tuple(p for p in (path, options.get("extras")) if p)
     context = report.Context(sources=tuple(map(Path, sources)), command=_command_line())
     try:
