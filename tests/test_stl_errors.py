@@ -129,3 +129,15 @@ def test_open_mesh_with_a_wall_is_a_thin_shell(tmp_path, alpha_mm):
     area_m2 = trimesh.Trimesh(vertices=tris.reshape(-1, 3), faces=np.arange(3 * len(tris)).reshape(-1, 3)).area * 1e-6
     rocket = windtunnel.load(path, material="PLA", wall="1 mm")
     assert rocket.masses[0].mass == pytest.approx(1240 * area_m2 * 0.001, rel=1e-4)
+
+
+def test_corners_that_almost_coincide_are_welded(tmp_path, alpha_mm):
+    """An exporter that writes each facet's corners with its own rounding: 10 nm jitter, welded and closed."""
+    rng = np.random.default_rng(1)
+    path = tmp_path / "jitter.stl"
+    path.write_bytes(meshing.stl_bytes(alpha_mm + rng.normal(scale=1e-5, size=alpha_mm.shape)))
+    rocket = windtunnel.load(path, density=1000)
+    ref = windtunnel.load(ALPHA.parents[1] / "meshes" / "alpha.stl", density=1000)
+    assert rocket.mesh.info["repaired"] is True
+    assert any("welded" in w for w in rocket.warnings)
+    assert rocket.masses[0].mass == pytest.approx(ref.masses[0].mass, rel=1e-5)

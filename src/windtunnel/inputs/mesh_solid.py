@@ -119,6 +119,26 @@ def surface_integrals(tris: np.ndarray, origin: np.ndarray) -> Integrals:
     return Integrals(two_a / 2.0, first, second, np.asarray(origin, float))
 
 
+def _weld(vertices: np.ndarray, faces: np.ndarray, tolerance: float):
+    """Vertices within ``tolerance`` of each other merged into one; None if there are none to merge."""
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+    from scipy.spatial import cKDTree
+
+    if tolerance <= 0:
+        return None
+    pairs = cKDTree(vertices).query_pairs(tolerance, output_type="ndarray")
+    if len(pairs) == 0:
+        return None
+    n = len(vertices)
+    graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n))
+    _, labels = connected_components(graph, directed=False)
+    merged = np.zeros((labels.max() + 1, 3))
+    np.add.at(merged, labels, vertices)
+    merged /= np.bincount(labels)[:, None]
+    return merged, labels[faces]
+
+
 def repair(tris32: np.ndarray) -> tuple[np.ndarray, bool, list[str]]:
     """Merge vertices, fix the winding and fill small holes (trimesh); (triangles, closed now, notes)."""
     import trimesh
@@ -127,6 +147,15 @@ def repair(tris32: np.ndarray) -> tuple[np.ndarray, bool, list[str]]:
     mesh = trimesh.Trimesh(vertices=vertices, faces=np.arange(len(vertices)).reshape(-1, 3), process=True,
                            validate=True)
     notes = []
+    if not mesh.is_watertight:
+        # Corners that should coincide but differ in the last digits (a careless exporter): weld those
+        # within a millionth of the mesh's size (a k-d tree, then connected groups).
+        welded = _weld(np.asarray(mesh.vertices), np.asarray(mesh.faces), 1e-6 * float(np.ptp(vertices, axis=0).max()))
+        if welded is not None:
+            candidate = trimesh.Trimesh(vertices=welded[0], faces=welded[1], process=True, validate=True)
+            if candidate.is_watertight or len(candidate.outline().entities) < len(mesh.outline().entities):
+                mesh = candidate
+                notes.append("welded corners closer than a millionth of the mesh's size")
     before = len(mesh.faces)
     trimesh.repair.fix_winding(mesh)
     if not mesh.is_watertight:
