@@ -417,7 +417,7 @@ def other_parts(protrusions: list[Protrusion], warnings: list[str]) -> tuple[Lau
     for i, p in enumerate(protrusions):
         if p.plate:
             continue
-        out.append(LaunchLug(name=f"protrusion {len(out) + 1}", x=p.x0, length=p.x1 - p.x0, outer_diameter=p.height,
+        out.append(LaunchLug(name=f"protrusion {len(out) + 1} (lug?)", x=p.x0, length=p.x1 - p.x0, outer_diameter=p.height,
                              structure=Structure(density=0.0)))
         warnings.append(f"a protrusion that is not a fin ({p.height * 1000:.1f} mm high, {(p.x1 - p.x0) * 1000:.1f} mm "
                         f"long at x = {p.x0 * 1000:.1f} mm, roll {math.degrees(p.angle):.0f}°: a launch lug, rail "

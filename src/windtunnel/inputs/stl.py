@@ -465,7 +465,7 @@ def _mass_item(solid, surface, frame: _Frame, scale: float, rho: float, material
             warnings.append("3D print: walls counted as area × wall thickness (thin-shell approximation); "
                             "the recognised fins are corrected to plates printed solid where thinner than two walls")
             print_fill = fill
-        name = f"mesh (3D print: {label}, {wall_m * 1000:g} mm walls, {fill * 100:g} % infill)"
+        name = f"mesh print ({label} {wall_m * 1000:g} mm {fill * 100:g}%)"
         total = rho * dist.size * scale**3
     else:
         dist = solid
@@ -490,5 +490,6 @@ def _mass_item(solid, surface, frame: _Frame, scale: float, rho: float, material
     d = 2 * max(s.r_fore for s in rec.body) if rec.body else 0.0
     offset = math.hypot(cg[1], cg[2])
     if d > 0 and offset > 0.01 * d:
-        warnings.append(f"the mesh's CG is {offset * 1000:.1f} mm off the axis (asymmetric mass)")
+        warnings.append(f"the mesh's CG is {offset * 1000:.1f} mm off the axis (asymmetric parts, such as a "
+                        "launch lug): the axial CG is used")
     return MassItem(name=name, mass=float(total), x=float(cg[0]), inertia=inertia), volume
