@@ -290,6 +290,20 @@ def test_mesh_rocket_is_drawn_from_the_analysis_outline():
     assert len(figures) == len(SECTIONS)
 
 
+def test_reports_are_reproducible(tmp_path):
+    """Same analysis, same stated time: byte-identical PDFs (a club can archive one and check its checksum)."""
+    from datetime import datetime, timezone
+    a = windtunnel.analyze(windtunnel.load(EXAMPLES / "unstable.toml"))
+    context = report.Context(sources=(EXAMPLES / "unstable.toml",),
+                             when=datetime(2026, 5, 1, 12, 0, tzinfo=timezone.utc))
+    report.write(a, tmp_path / "one.pdf", context=context)
+    report.write(a, tmp_path / "two.pdf", context=context)
+    assert (tmp_path / "one.pdf").read_bytes() == (tmp_path / "two.pdf").read_bytes()
+    meta = pypdf.PdfReader(tmp_path / "one.pdf").metadata
+    assert meta.title == "Tiny fins (unstable): stability report" and "unstable" in meta.subject
+    assert "2026-05-01 12:00 UTC" in page_texts(tmp_path / "one.pdf")[0]
+
+
 def test_a_failed_run_leaves_the_old_pdf_in_place(tmp_path, monkeypatch):
     from matplotlib.backends import backend_pdf
     target = tmp_path / "report.pdf"
