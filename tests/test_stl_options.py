@@ -31,7 +31,7 @@ def stl(path: Path, tris_m: np.ndarray, unit: str = "mm") -> Path:
 
 
 def rotate_to_z(tris):
-    """The rocket standing on its tail along −z… its nose at +z (x → z, y → x, z → y)."""
+    """The rocket along z, its nose at the − end (x → z, y → x, z → y)."""
     return tris[..., [1, 2, 0]]
 
 
@@ -62,7 +62,8 @@ def test_axis_and_nose_found_and_overridable(tmp_path, alpha_tris):
     for name, tris, nose in (("up", up, "-"), ("down", down, "+")):
         path = stl(tmp_path / f"{name}.stl", tris)
         auto = windtunnel.load(path, density=1000)
-        assert auto.mesh.info["axis"][1] == "z"
+        assert auto.mesh.info["axis"] == "z"
+        assert auto.mesh.info["nose"] == ("-" if name == "up" else "+")
         given = windtunnel.load(path, density=1000, axis="z", nose="-" if name == "up" else "+")
         for rocket in (auto, given):
             got = windtunnel.analyze(rocket)
@@ -171,7 +172,8 @@ def test_json_has_the_mesh_key(tmp_path, alpha_tris, run_cli):
     data = json.loads(out)
     mesh = data["mesh"]
     assert mesh["triangles"] == len(alpha_tris)
-    assert mesh["watertight"] is True and mesh["units_assumed"] == "mm" and mesh["axis"] == "+x"
+    assert mesh["watertight"] is True and mesh["units_assumed"] == "mm" and mesh["axis"] == "x"
+    assert mesh["nose"] == "-"
     assert mesh["volume"] == pytest.approx(mesh_solid.volume_integrals(alpha_tris, np.zeros(3)).size, rel=1e-5)
     design = json.loads(run_cli("analyze", EXAMPLES / "alpha.toml", "--json")[1])
     assert set(design) <= set(data)                        # the same keys as a design file, plus "mesh"

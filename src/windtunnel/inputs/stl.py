@@ -337,8 +337,11 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
 
         mass_unit = {"mm": "g", "cm": "g", "m": "kg", "in": "oz"}[unit]
         info = {"triangles": int(n), "watertight": bool(watertight), "repaired": repaired, "format": fmt,
-                "units_assumed": unit, "units_inferred": unit_option is None, "axis": axis_label,
-                "axis_vector": [float(v) for v in axis_vector], "nose": "-" if flip else "+",
+                # The long axis as a file coordinate ("x", or "x~" when tilted), the end the nose is at, and
+                # the exact direction from nose to tail in file coordinates.
+                "units_assumed": unit, "units_inferred": unit_option is None,
+                "axis": axis_label[1] + ("~" if off_axis > 0.5 else ""), "nose": "-" if axis_label[0] == "+" else "+",
+                "axis_vector": [float(v) for v in axis_vector],
                 "volume": volume}
         return Rocket(name=path.stem, body=rec.body, fins=rec.fins, masses=masses, motor=motor, recovery=recovery,
                       lugs=rec.lugs, source=file, length_unit=unit, mass_unit=mass_unit, warnings=tuple(warnings),
