@@ -795,7 +795,6 @@ NOT_COVERED = [
     "Transonic and supersonic flight: Barrowman's method is subsonic; above Mach 0.8 the fin CP moves.",
     "Dynamic stability: pitch damping, oscillation frequency, roll coupling and roll resonance.",
     "Canted fins, spin, asymmetric parts and pods; launch lugs and rail buttons add mass and drag, no lift.",
-    "Wind, weathercocking and the speed at the end of the launch rail (see windtunnel fly).",
     "Structural strength, fin flutter and the motor's retention; multi-stage and clustered motors.",
     "Build tolerances: balance the finished rocket with its motor (memo fig. 9-15) and give the measured "
     "balance point with --cg.",
@@ -880,4 +879,7 @@ def method_page(pages: Pages, a: Analysis, context: Context, exp=None) -> None:
     else:
         pages.text("None.", size=8)
     pages.heading("What this analysis does not cover")
-    pages.bullets(NOT_COVERED)
+    flight = ("Wind, weathercocking and the flight beyond the launch rail (see windtunnel fly)."
+              if a.extras.get("rail_exit") else
+              "Wind, weathercocking and the speed at the end of the launch rail (see windtunnel fly).")
+    pages.bullets(NOT_COVERED[:3] + [flight] + NOT_COVERED[3:])
