@@ -44,6 +44,14 @@ def test_units_inferred_from_length(tmp_path, alpha_tris):
         assert any(f"assumed {unit}" in w for w in rocket.warnings)
 
 
+def test_a_mini_rocket_in_mm_is_not_taken_for_inches(tmp_path, alpha_tris):
+    """90 units long: a 9 cm mini rocket in mm, or 2.3 m in inches; mm is taken and the other reading said."""
+    rocket = windtunnel.load(stl(tmp_path / "mini.stl", alpha_tris / 3, "mm"))
+    assert rocket.mesh.info["units_assumed"] == "mm"
+    note = next(w for w in rocket.warnings if w.startswith("units:"))
+    assert "in: 2.29 m" in note
+
+
 def test_units_option_overrides_and_warns_when_implausible(tmp_path, alpha_tris):
     path = stl(tmp_path / "cm.stl", alpha_tris, "cm")            # 27 long: would be taken as inches
     assert windtunnel.load(path).mesh.info["units_assumed"] == "in"

@@ -21,8 +21,9 @@ from . import mesh_read, mesh_recognise, mesh_sections, mesh_solid
 
 DEFAULT_MATERIAL = "pla"
 DEFAULT_INFILL = 20.0
-# A model rocket is about 0.1–3 m long: the length in the file's units says which unit it was drawn in.
-UNIT_BANDS = (("mm", 100.0, 3000.0), ("m", 0.1, 3.0), ("in", 4.0, 120.0))
+# A model rocket is about 0.05–3 m long: the length in the file's units says which unit it was drawn in.
+# 50–120 could be a mini rocket in mm or a big one in inches: mm, the CAD default, wins (and it is said).
+UNIT_BANDS = (("mm", 50.0, 3000.0), ("m", 0.05, 3.0), ("in", 4.0, 50.0))
 COARSE_STATIONS, COARSE_BINS = 48, 360
 
 
@@ -253,7 +254,11 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
             note = (f"units: assumed {unit} (the mesh is {extent:.4g} units long, {extent * units_mod.LENGTH[unit]:.3g} m "
                     f"in {unit}); give --units if that is wrong")
             if how == "out of range":
-                note += " — no unit gives a model rocket's usual 0.1–3 m length"
+                note += " — no unit gives a model rocket's usual 0.05–3 m length"
+            others = [f"{u}: {extent * units_mod.LENGTH[u]:.3g} m" for u in ("mm", "cm", "m", "in")
+                      if u != unit and 0.05 <= extent * units_mod.LENGTH[u] <= 3.0]
+            if others:
+                note += f" (other readings: {', '.join(others)})"
             warnings.append(note)
         scale = units_mod.LENGTH[unit]
         frame = _Frame(frame.a * scale, frame.b * scale)
