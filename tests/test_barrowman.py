@@ -136,3 +136,14 @@ def test_two_fin_sets_crossed_act_together_like_four_fins():
     assert result.cn_alpha == pytest.approx(four.cn_alpha, rel=1e-9)
     assert result.cp == pytest.approx(four.cp, rel=1e-9)
     assert barrowman(rocket, 0.0).components[2].cn_alpha == pytest.approx(0.0, abs=1e-9)
+
+
+def test_no_restoring_force_when_nose_lift_is_cancelled():
+    """A nose (CNα 2) and a boattail to the nose's base area over the same diameters cancel: no CP at all."""
+    rocket = from_dict({"component": [
+        {"kind": "nose", "shape": "conical", "length": 0.1, "diameter": 0.04, "density": 100},
+        {"kind": "transition", "length": 0.1, "fore_diameter": 0.04, "aft_diameter": 0.0, "density": 100}]})
+    result = analyze(rocket, mach=0.0)
+    assert abs(result.aero.cn_alpha) < 1e-9
+    assert math.isnan(result.aero.cp)
+    assert result.verdict == "unstable" and "no restoring" in result.reason

@@ -82,9 +82,12 @@ def fin_component(fins: FinSet, reference_area: float, mach: float, extra_roll: 
     return ComponentCP(fins.name, "fins", cna, fin_cp(fins))
 
 
+MIN_CN_ALPHA = 1e-6   # per rad: below this (or negative) the rocket has no restoring normal force
+
+
 def _total(comps: list[ComponentCP]) -> tuple[float, float]:
     total = sum(c.cn_alpha for c in comps)
-    return total, (sum(c.cn_alpha * c.cp for c in comps) / total if total > 0 else float("nan"))
+    return total, (sum(c.cn_alpha * c.cp for c in comps) / total if total > MIN_CN_ALPHA else float("nan"))
 
 
 def barrowman(rocket: Rocket, mach: float = 0.3) -> Barrowman:
