@@ -73,3 +73,26 @@ def test_axial_section_of_a_box_is_its_rectangle():
     tris = box(0.3, 0.02, 0.02, offset=(0.15, 0.0, 0.0)).astype(np.float64)
     area = mesh_sections.axial_section(tris, 0.3)
     assert shapely.area(area) == pytest.approx(0.3 * 0.02 / math.cos(0.3), rel=1e-6)
+
+
+def test_cylinder_labelling_matches_scipy_with_the_seam_joined():
+    """Our run-based labelling gives the same regions as scipy.ndimage.label once θ wraps round."""
+    from scipy import ndimage
+
+    rng = np.random.default_rng(0)
+    for _ in range(50):
+        mask = rng.random((30, 40)) < rng.uniform(0.1, 0.6)
+        ours = mesh_recognise.label_cylinder(mask)
+        ref, count = ndimage.label(mask)
+        parent = list(range(count + 1))
+
+        def find(i):
+            while parent[i] != i:
+                i = parent[i]
+            return i
+        for a, b in zip(ref[:, 0], ref[:, -1]):
+            if a and b:
+                parent[find(a)] = find(b)
+        ref = np.array([find(i) for i in range(count + 1)])[ref]
+        pairs = set(zip(ours[mask].tolist(), ref[mask].tolist()))
+        assert len(pairs) == len(set(ours[mask].tolist())) == len(set(ref[mask].tolist()))

@@ -64,29 +64,60 @@ def body_radius(envelope: np.ndarray) -> np.ndarray:
     return np.median(envelope, axis=1)
 
 
+def label_cylinder(mask: np.ndarray) -> np.ndarray:
+    """Connected regions (4-neighbour) of a (station, roll) mask whose roll axis wraps round: labels 1, 2, …
+
+    Runs along each row are joined with the overlapping runs of the next row (union–find over runs, of which
+    there are only a few per station), so no image library is needed.
+    """
+    k_count, bins = mask.shape
+    padded = np.zeros((k_count, bins + 2), bool)
+    padded[:, 1:-1] = mask
+    edges = np.diff(padded.astype(np.int8), axis=1)
+    rows_s, starts = np.nonzero(edges == 1)
+    rows_e, ends = np.nonzero(edges == -1)              # runs [start, end) per row, in row order
+    n = len(starts)
+    labels = np.zeros(mask.shape, dtype=np.int64)
+    if n == 0:
+        return labels
+    parent = list(range(n))
+
+    def find(i):
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+
+    def join(a, b):
+        ra, rb = find(a), find(b)
+        if ra != rb:
+            parent[ra] = rb
+    by_row: dict[int, list[int]] = {}
+    for i, k in enumerate(rows_s.tolist()):
+        by_row.setdefault(k, []).append(i)
+    for k, runs in by_row.items():
+        if runs and starts[runs[0]] == 0 and ends[runs[-1]] == bins:   # across the θ = 0 seam
+            join(runs[0], runs[-1])
+        for i in runs:
+            for j in by_row.get(k + 1, []):
+                if starts[i] < ends[j] and starts[j] < ends[i]:
+                    join(i, j)
+    roots = np.array([find(i) for i in range(n)])
+    _, ids = np.unique(roots, return_inverse=True)
+    for i in range(n):
+        labels[rows_s[i], starts[i]:ends[i]] = ids[i] + 1
+    return labels
+
+
 def find_protrusions(st: mesh_sections.Stations, envelope: np.ndarray, radius: np.ndarray) -> list[Protrusion]:
     """Connected regions (in station × roll) standing out beyond the body by more than PROTRUSION·r_max."""
-    from scipy import ndimage
-
     k_count, bins = envelope.shape
     r_max = float(radius.max())
     excess = envelope - radius[:, None]
     mask = excess > PROTRUSION * r_max
-    labels, count = ndimage.label(mask)
-    if count == 0:
+    labels = label_cylinder(mask)
+    if labels.max() == 0:
         return []
-    # Join regions across the θ = 0 seam.
-    parent = np.arange(count + 1)
-
-    def find(i):
-        while parent[i] != i:
-            i = parent[i]
-        return i
-    for a, b in zip(labels[:, 0], labels[:, -1]):
-        if a and b and find(a) != find(b):
-            parent[find(a)] = find(b)
-    roots = np.array([find(i) for i in range(count + 1)])
-    labels = roots[labels]
     step = 2 * math.pi / bins
     dx = st.x[1] - st.x[0]
     out = []
