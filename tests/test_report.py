@@ -347,12 +347,13 @@ def test_bad_input_is_one_line_and_exit_2(tmp_path, capsys):
 
 
 def test_a_cp_far_off_the_rocket_is_named_not_drawn(tmp_path):
-    """A vanishing CNα (nose lift cancelled by a boattail to a point) puts the CP kilometres away: the
-    drawing stays the rocket's size and names the CP at its edge (this once looped for minutes)."""
+    """A tiny CNα (nose lift almost cancelled by a boattail to 1 % of the radius) puts the CP kilometres
+    away: the drawing stays the rocket's size and names the CP at its edge (this once looped for minutes)."""
     from windtunnel.model import BodySegment
     rocket = windtunnel.load(EXAMPLES / "unstable.toml")
     nose, body = rocket.body[:2]
-    tail = BodySegment("transition", "boattail", body.x1, 0.06, body.r_fore, 1e-6, structure=body.structure)
+    tail = BodySegment("transition", "boattail", body.x1, 0.06, body.r_fore, 0.01 * body.r_fore,
+                       structure=body.structure)
     a = windtunnel.analyze(replace(rocket, body=(nose, body, tail), fins=(), motor=None))
     assert abs(a.aero.cp) > 100 * rocket.length
     figures = report.build(a)
@@ -360,6 +361,18 @@ def test_a_cp_far_off_the_rocket_is_named_not_drawn(tmp_path):
     assert "off the drawing" in text
     x0, x1 = figures[0].axes[0].get_xlim()
     assert x1 - x0 < 3 * rocket.length * 1000               # mm: the drawing kept the rocket's scale
+
+
+def test_a_rocket_without_restoring_force_still_gets_its_report(tmp_path):
+    """Nose lift exactly cancelled by a boattail to a point: no CP at all, verdict unstable, report written."""
+    from windtunnel.model import BodySegment
+    rocket = windtunnel.load(EXAMPLES / "unstable.toml")
+    nose, body = rocket.body[:2]
+    tail = BodySegment("transition", "boattail", body.x1, 0.06, body.r_fore, 0.0, structure=body.structure)
+    a = windtunnel.analyze(replace(rocket, body=(nose, body, tail), fins=(), motor=None))
+    assert math.isnan(a.aero.cp) and a.verdict == "unstable"
+    figures = report.build(a)
+    assert len(figures) >= 3
 
 
 def test_numbers_handle_no_restoring_force():
