@@ -460,9 +460,12 @@ def turned(rec: Recognition, angle: float) -> Recognition:
     """The recognition seen in a frame rolled by ``angle`` about the axis (sections, roll angles)."""
     import dataclasses
 
-    c, s = math.cos(angle), math.sin(angle)
-    rot = np.array([[c, s], [-s, c]], dtype=rec.stations.a.dtype)       # y' = c·y + s·z, z' = −s·y + c·z
-    st = dataclasses.replace(rec.stations, a=rec.stations.a @ rot.T, b=rec.stations.b @ rot.T)
+    dtype = rec.stations.a.dtype
+    c, s = dtype.type(math.cos(angle)), dtype.type(math.sin(angle))
+
+    def roll(p):   # y' = c·y + s·z, z' = −s·y + c·z, element-wise (a BLAS product stalls on busy cores)
+        return np.column_stack([c * p[:, 0] + s * p[:, 1], c * p[:, 1] - s * p[:, 0]])
+    st = dataclasses.replace(rec.stations, a=roll(rec.stations.a), b=roll(rec.stations.b))
     prot = [dataclasses.replace(p, angle=(p.angle - angle) % (2 * math.pi)) for p in rec.protrusions]
     fins = tuple(dataclasses.replace(f, roll=(f.roll - angle) % (2 * math.pi)) for f in rec.fins)
     shift = int(round(angle / (2 * math.pi / rec.envelope.shape[1])))

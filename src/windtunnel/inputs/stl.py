@@ -242,7 +242,8 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
         frame = _Frame(_basis(e1), -(shape_moments.first / shape_moments.size) @ _basis(e1).T)
 
         # --- units from the length -------------------------------------------------------------------------
-        along = tris32.reshape(-1, 3) @ e1.astype(np.float32)
+        e32, pts = e1.astype(np.float32), tris32.reshape(-1, 3)
+        along = pts[:, 0] * e32[0] + pts[:, 1] * e32[1] + pts[:, 2] * e32[2]   # element-wise, no BLAS (see apply)
         extent = float(along.max() - along.min())
         if unit_option is not None:
             unit = unit_option
