@@ -14,19 +14,10 @@ import sys
 import time
 import tomllib
 from pathlib import Path
+from timing import ROOT, best_of  # noqa: E402  (benchmarks/timing.py: puts src/ on the path)
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "src"))
 EXAMPLE = ROOT / "examples" / "alpha.toml"
 
-
-def best_of(fn, repeat: int) -> float:
-    times = []
-    for _ in range(repeat):
-        start = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - start)
-    return min(times)
 
 
 def cold(args: list[str], repeat: int = 5) -> float:

@@ -11,20 +11,11 @@ import math
 import sys
 import time
 from pathlib import Path
+from timing import ROOT, best_of  # noqa: E402  (benchmarks/timing.py: puts src/ on the path)
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "src"))
 EXAMPLES = ROOT / "examples"
 TARGET = 0.020   # s, one flight in-process
 
-
-def best_of(fn, repeat: int) -> float:
-    times = []
-    for _ in range(repeat):
-        start = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - start)
-    return min(times)
 
 
 def baseline_flight():

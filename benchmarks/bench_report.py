@@ -12,18 +12,10 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+from timing import ROOT, best_of  # noqa: E402  (benchmarks/timing.py: puts src/ on the path)
 
-ROOT = Path(__file__).resolve().parent.parent
 TARGET_S = 5.0
 
-
-def best(fn, repeat: int = 3) -> float:
-    times = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return min(times)
 
 
 def baseline_pdf(path: Path) -> None:
@@ -50,12 +42,12 @@ def main() -> None:
         baseline_pdf(tmp / "warm.pdf")                         # imports and font caches out of the way
         report.write(windtunnel.analyze(rocket), tmp / "warm-report.pdf")
 
-        t_base = best(lambda: baseline_pdf(tmp / "base.pdf"))
-        t_analysis = best(lambda: windtunnel.analyze(rocket))
+        t_base = best_of(lambda: baseline_pdf(tmp / "base.pdf"))
+        t_analysis = best_of(lambda: windtunnel.analyze(rocket))
         a = windtunnel.analyze(rocket)
-        t_build = best(lambda: report.build(a))
-        t_pdf = best(lambda: report.write(a, tmp / "r.pdf"))
-        t_png = best(lambda: report.write(a, tmp / "r.pdf", png=tmp / "r.png")) - t_pdf
+        t_build = best_of(lambda: report.build(a))
+        t_pdf = best_of(lambda: report.write(a, tmp / "r.pdf"))
+        t_png = best_of(lambda: report.write(a, tmp / "r.pdf", png=tmp / "r.png")) - t_pdf
         pages = report.write(a, tmp / "r.pdf")
         size = (tmp / "r.pdf").stat().st_size
 

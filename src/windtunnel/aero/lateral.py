@@ -13,7 +13,7 @@ import numpy as np
 from .. import geometry
 from ..model import FinSet, Rocket
 
-ROLL_SAMPLES = 31        # over the half period π/N: mirror symmetry covers the rest
+ROLL_SAMPLES = 16        # over the half period π/N: mirror symmetry covers the rest
 FIN_STATIONS = 400       # axial strips across the finned region for the roll search
 
 

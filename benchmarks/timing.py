@@ -1,0 +1,20 @@
+"""Shared by the benchmark scripts: the project on the path, and the best-of-N timer."""
+from __future__ import annotations
+
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "src"))
+EXAMPLES = ROOT / "examples"
+
+
+def best_of(fn, repeat: int = 3) -> float:
+    """The fastest of ``repeat`` runs of ``fn()``, s (the least disturbed by the rest of the machine)."""
+    times = []
+    for _ in range(repeat):
+        start = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - start)
+    return min(times)
