@@ -104,7 +104,7 @@ class Revolution:
                           self.second - other.second, self.quartic - other.quartic)
 
 
-def _nodes(seg: BodySegment) -> tuple[np.ndarray, np.ndarray]:
+def nodes(seg: BodySegment) -> tuple[np.ndarray, np.ndarray]:
     """Quadrature stations and weights over a segment, with u² clustering at a pointed end (where r ~ √x)."""
     if seg.r_fore == seg.r_aft:
         return seg.x0 + seg.length * _G3_X, seg.length * _G3_W
@@ -118,7 +118,7 @@ def _nodes(seg: BodySegment) -> tuple[np.ndarray, np.ndarray]:
 
 def revolution(seg: BodySegment, inner: bool = False) -> Revolution:
     """Integrals of the segment's outer solid, or (``inner``) of the cavity left by its wall thickness."""
-    x, w = _nodes(seg)
+    x, w = nodes(seg)
     r = seg.radius(x)
     if inner:
         t = seg.structure.thickness
@@ -130,3 +130,22 @@ def revolution(seg: BodySegment, inner: bool = False) -> Revolution:
     a = np.pi * r * r
     return Revolution(volume=float((a * w).sum()), first=float((a * x * w).sum()),
                       second=float((a * x * x * w).sum()), quartic=float((a * r * r / 4.0 * w).sum()))
+
+
+def side_area(seg: BodySegment) -> tuple[float, float]:
+    """Side (planform) area ∫2r dx of a segment and its first moment ∫2r x dx."""
+    x, w = nodes(seg)
+    r = seg.radius(x)
+    return float((2 * r * w).sum()), float((2 * r * x * w).sum())
+
+
+def union_length(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """Total length covered by a set of intervals along the last axis (NaN slots are empty)."""
+    lo = np.where(np.isnan(lo), np.inf, lo)
+    hi = np.where(np.isnan(hi), -np.inf, hi)
+    order = np.argsort(lo, axis=-1)
+    lo, hi = np.take_along_axis(lo, order, -1), np.take_along_axis(hi, order, -1)
+    reach = np.maximum.accumulate(hi, axis=-1)
+    prev = np.concatenate([np.full(reach.shape[:-1] + (1,), -np.inf), reach[..., :-1]], axis=-1)
+    covered = np.clip(hi - np.maximum(lo, prev), 0.0, None)
+    return np.where(np.isfinite(covered), covered, 0.0).sum(axis=-1)

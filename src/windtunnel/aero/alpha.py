@@ -154,10 +154,8 @@ class AlphaCurve:
 
 def _segment_planform(seg) -> tuple[float, float]:
     """Side (planform) area ∫2r dx of a body segment and its centroid."""
-    x, w = geometry._nodes(seg)
-    r = seg.radius(x)
-    area = float((2 * r * w).sum())
-    return area, float((2 * r * x * w).sum() / area) if area > 0 else seg.x0 + seg.length / 2
+    area, moment = geometry.side_area(seg)
+    return area, moment / area if area > 0 else seg.x0 + seg.length / 2
 
 
 def _body_polygon_moments(rocket: Rocket) -> tuple[float, float]:

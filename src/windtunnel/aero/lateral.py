@@ -27,13 +27,8 @@ class LateralArea:
 
 def _body_area(rocket: Rocket) -> tuple[float, float]:
     """Planform area ∫2r dx of the body and its first moment ∫2r x dx."""
-    area = moment = 0.0
-    for seg in rocket.body:
-        x, w = geometry._nodes(seg)
-        r = seg.radius(x)
-        area += float((2 * r * w).sum())
-        moment += float((2 * r * x * w).sum())
-    return area, moment
+    pieces = [geometry.side_area(seg) for seg in rocket.body]
+    return sum(a for a, _ in pieces), sum(m for _, m in pieces)
 
 
 def _fin_intervals(fins: FinSet, x: np.ndarray, rolls: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -47,18 +42,6 @@ def _fin_intervals(fins: FinSet, x: np.ndarray, rolls: np.ndarray) -> tuple[np.n
     lo, hi = np.minimum(z0, z1) - h, np.maximum(z0, z1) + h
     shape = (len(rolls), len(x), -1)
     return lo.reshape(shape), hi.reshape(shape)
-
-
-def _union_length(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
-    """Total length covered by a set of intervals along the last axis (NaN slots are empty)."""
-    lo = np.where(np.isnan(lo), np.inf, lo)
-    hi = np.where(np.isnan(hi), -np.inf, hi)
-    order = np.argsort(lo, axis=-1)
-    lo, hi = np.take_along_axis(lo, order, -1), np.take_along_axis(hi, order, -1)
-    reach = np.maximum.accumulate(hi, axis=-1)
-    prev = np.concatenate([np.full(reach.shape[:-1] + (1,), -np.inf), reach[..., :-1]], axis=-1)
-    covered = np.clip(hi - np.maximum(lo, prev), 0.0, None)
-    return np.where(np.isfinite(covered), covered, 0.0).sum(axis=-1)
 
 
 def shadow_centroids(rocket: Rocket, rolls: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -75,7 +58,7 @@ def shadow_centroids(rocket: Rocket, rolls: np.ndarray) -> tuple[np.ndarray, np.
         lo, hi = _fin_intervals(fins, x, rolls)
         los.append(lo)
         his.append(hi)
-    extra = _union_length(np.concatenate(los, -1), np.concatenate(his, -1)) - 2 * r   # fins' added width
+    extra = geometry.union_length(np.concatenate(los, -1), np.concatenate(his, -1)) - 2 * r   # fins' added width
     dx = edges[1] - edges[0]
     area = body_area + extra.sum(axis=1) * dx
     return area, (body_moment + (extra * x).sum(axis=1) * dx) / area

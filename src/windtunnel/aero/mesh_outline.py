@@ -12,6 +12,8 @@ import math
 
 import numpy as np
 
+from .. import geometry
+
 COARSE = 180            # view angles over the half turn (mirror views give the same shadow)
 FINE = 41               # around the best coarse angle, ± one coarse step
 
@@ -63,22 +65,10 @@ def _intervals(rec, boxes, views: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return lo, hi
 
 
-def _union_length(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
-    """Length covered by the intervals along the last axis (NaN: none)."""
-    lo = np.where(np.isnan(lo), np.inf, lo)
-    hi = np.where(np.isnan(hi), -np.inf, hi)
-    order = np.argsort(lo, axis=-1)
-    lo, hi = np.take_along_axis(lo, order, -1), np.take_along_axis(hi, order, -1)
-    reach = np.maximum.accumulate(hi, axis=-1)
-    prev = np.concatenate([np.full(reach.shape[:-1] + (1,), -np.inf), reach[..., :-1]], axis=-1)
-    covered = np.clip(hi - np.maximum(lo, prev), 0.0, None)
-    return np.where(np.isfinite(covered), covered, 0.0).sum(axis=-1)
-
-
 def _centroids(rec, boxes, views):
     x = rec.stations.x
     dx = float(x[1] - x[0])
-    width = _union_length(*_intervals(rec, boxes, views))         # (views, stations)
+    width = geometry.union_length(*_intervals(rec, boxes, views))         # (views, stations)
     area = width.sum(axis=1) * dx
     return (width * x).sum(axis=1) * dx / area, area
 
