@@ -31,7 +31,9 @@ def render(a: Analysis) -> str:
     aero = {c.name: c for c in a.aero.components}
     for p in a.parts:
         c = aero.get(p.name)
-        lines.append(f"  {p.name[:27]:<28}{_fmt(p.mass, mu, 'mass', md):>10}{_fmt(p.cg, lu, digits=ld):>12}"
+        massive = p.mass > 0   # not a geometry-only part (a mesh's recognised profile)
+        lines.append(f"  {p.name[:27]:<28}{_fmt(p.mass, mu, 'mass', md) if massive else '—':>10}"
+                     f"{_fmt(p.cg, lu, digits=ld) if massive else '—':>12}"
                      f"{(f'{c.cn_alpha:.2f}' if c else ''):>8}{(_fmt(c.cp, lu, digits=ld) if c else ''):>12}")
     lines += ["",
               f"  CP (Barrowman)          {_fmt(a.aero.cp, lu, digits=ld):>12}   CNα {a.aero.cn_alpha:.2f} /rad",
