@@ -16,7 +16,7 @@ from ..model import Motor
 MAKERS = {
     "ES": "Estes", "EM": "Estes", "AT": "AeroTech", "A": "AeroTech", "AP": "Apogee", "QU": "Quest",
     "CT": "Cesaroni", "CTI": "Cesaroni", "PR": "Cesaroni", "LOKI": "Loki", "KS": "Klima", "RATT": "RATT Works",
-    "HY": "Hypertek", "HT": "Hypertek", "AMW": "Animal Motor Works", "KBA": "Kosdon by AeroTech", "CE": "Contrail",
+    "HY": "Hypertek", "HT": "Hypertek", "RR": "Roadrunner", "LR": "Loki Research", "PML": "Public Missiles", "AMW": "Animal Motor Works", "KBA": "Kosdon by AeroTech", "CE": "Contrail",
 }
 _DELAY_SUFFIX = re.compile(r"^(?P<base>.+?)(?:-(?P<delay>\d+(?:\.\d+)?|P))?$", re.IGNORECASE)
 
