@@ -132,30 +132,46 @@ class _Table:
                          mass=mass, cg=self.length("cg", nonnegative=True))
 
 
-def load(path: str | Path) -> Rocket:
-    """Read a design file into a ``Rocket``; every problem is an ``InputError``."""
-    path = Path(path)
-    file = str(path)
+def _read_toml(path: Path, what: str) -> dict:
     try:
         text = path.read_text(encoding="utf-8")
     except OSError as exc:
-        raise InputError(file, "", f"cannot read design file ({exc.strerror})") from None
+        raise InputError(str(path), "", f"cannot read {what} ({exc.strerror})") from None
     try:
-        data = tomllib.loads(text)
+        return tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
-        raise InputError(file, "", f"TOML syntax error: {exc}") from None
-    return from_dict(data, file, base=path.parent)
+        raise InputError(str(path), "", f"TOML syntax error: {exc}") from None
 
 
-def from_dict(data: dict, file: str = "<design>", base: Path = Path(".")) -> Rocket:
-    top = _Table(data, "", file, TOP_KEYS, "m", "kg")
+def load(path: str | Path) -> Rocket:
+    """Read a design file into a ``Rocket``; every problem is an ``InputError``."""
+    path = Path(path)
+    return from_dict(_read_toml(path, "design file"), str(path), base=path.parent)
+
+
+def _tables(data: dict, file: str):
+    """A factory of ``_Table`` readers in the file's ``units`` (validated here)."""
     unit_table = _Table(data.get("units", {}), "units", file, {"length", "mass"}, "m", "kg")
     length_unit = unit_table.text("length", "m", choices=list(units.LENGTH))
     mass_unit = unit_table.text("mass", "kg", choices=list(units.MASS))
 
     def table(raw, where, allowed):
         return _Table(raw, where, file, allowed, length_unit, mass_unit)
+    return table, length_unit, mass_unit
 
+
+def _loose_parts(data: dict, table, base: Path, rocket_length: float):
+    """The ``[[mass]]``, ``[motor]`` and ``[recovery]`` tables: (masses, motor mount or None, recovery or None)."""
+    masses = tuple(_mass_item(table(m, f"mass[{i}]", MASS_KEYS), rocket_length)
+                   for i, m in enumerate(data.get("mass", [])))
+    motor = _motor(table(data["motor"], "motor", MOTOR_KEYS), base, rocket_length) if "motor" in data else None
+    recovery = _recovery(table(data["recovery"], "recovery", RECOVERY_KEYS)) if "recovery" in data else None
+    return masses, motor, recovery
+
+
+def from_dict(data: dict, file: str = "<design>", base: Path = Path(".")) -> Rocket:
+    top = _Table(data, "", file, TOP_KEYS, "m", "kg")
+    table, length_unit, mass_unit = _tables(data, file)
     raw_components = data.get("component", [])
     if not isinstance(raw_components, list) or not raw_components:
         raise InputError(file, "component", "missing: a design needs at least a nose cone ([[component]] kind = \"nose\")")
@@ -164,10 +180,7 @@ def from_dict(data: dict, file: str = "<design>", base: Path = Path(".")) -> Roc
     partial = Rocket(name="", body=tuple(body))
 
     fins = tuple(_fins(table(f, f"fins[{i}]", FIN_KEYS), partial) for i, f in enumerate(data.get("fins", [])))
-    masses = tuple(_mass_item(table(m, f"mass[{i}]", MASS_KEYS), rocket_length)
-                   for i, m in enumerate(data.get("mass", [])))
-    motor = _motor(table(data["motor"], "motor", MOTOR_KEYS), base, rocket_length) if "motor" in data else None
-    recovery = _recovery(table(data["recovery"], "recovery", RECOVERY_KEYS)) if "recovery" in data else None
+    masses, motor, recovery = _loose_parts(data, table, base, rocket_length)
     lugs = tuple(_lug(table(g, f"lug[{i}]", LUG_KEYS), rocket_length) for i, g in enumerate(data.get("lug", [])))
     return Rocket(name=top.text("name", Path(file).stem), body=tuple(body), fins=fins, masses=masses, motor=motor,
                   recovery=recovery, lugs=lugs, source=file, length_unit=length_unit, mass_unit=mass_unit)
@@ -180,26 +193,10 @@ def load_extras(path: str | Path, rocket_length: float):
     """The ``[[mass]]``, ``[motor]`` and ``[recovery]`` tables of a design-format file, for the parts a mesh
     lacks (``analyze rocket.stl --with extras.toml``): (masses, motor mount or None, recovery or None)."""
     path = Path(path)
-    file = str(path)
-    try:
-        data = tomllib.loads(path.read_text(encoding="utf-8"))
-    except OSError as exc:
-        raise InputError(file, "", f"cannot read extras file ({exc.strerror})") from None
-    except tomllib.TOMLDecodeError as exc:
-        raise InputError(file, "", f"TOML syntax error: {exc}") from None
-    _Table(data, "", file, EXTRAS_KEYS, "m", "kg")
-    unit_table = _Table(data.get("units", {}), "units", file, {"length", "mass"}, "m", "kg")
-    length_unit = unit_table.text("length", "m", choices=list(units.LENGTH))
-    mass_unit = unit_table.text("mass", "kg", choices=list(units.MASS))
-
-    def table(raw, where, allowed):
-        return _Table(raw, where, file, allowed, length_unit, mass_unit)
-    masses = tuple(_mass_item(table(m, f"mass[{i}]", MASS_KEYS), rocket_length)
-                   for i, m in enumerate(data.get("mass", [])))
-    motor = (_motor(table(data["motor"], "motor", MOTOR_KEYS), path.parent, rocket_length)
-             if "motor" in data else None)
-    recovery = _recovery(table(data["recovery"], "recovery", RECOVERY_KEYS)) if "recovery" in data else None
-    return masses, motor, recovery
+    data = _read_toml(path, "extras file")
+    _Table(data, "", str(path), EXTRAS_KEYS, "m", "kg")
+    table, _, _ = _tables(data, str(path))
+    return _loose_parts(data, table, path.parent, rocket_length)
 
 
 def _body(tables: list[_Table]) -> list[BodySegment]:
