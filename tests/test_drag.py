@@ -121,3 +121,21 @@ def test_cd_rises_with_mach_and_finish_and_constant_override():
     assert fixed.cd(0.7, 1e5) == 0.45 and list(fixed.cd_array(np.zeros(3), np.ones(3))) == [0.45] * 3
     with pytest.raises(ValueError):
         drag.build(r, finish="glossy")
+
+
+def test_design_file_finish_and_fin_section_set_the_drag_defaults(tmp_path):
+    """A smoother finish lowers the skin friction; the design's keys are used unless the CLI overrides them."""
+    import windtunnel
+    from conftest import EXAMPLES
+    from windtunnel.flight import drag as drag_mod
+    text = (EXAMPLES / "alpha.toml").read_text().replace('# finish = "regular"', 'finish = "polished"')
+    text = text.replace('# fin_section = "rounded"', 'fin_section = "airfoil"')
+    path = tmp_path / "alpha.toml"
+    path.write_text(text)
+    polished = windtunnel.load(path)
+    assert (polished.finish, polished.fin_section) == ("polished", "airfoil")
+    model = drag_mod.build(polished)
+    assert (model.finish, model.fin_section) == ("polished", "airfoil")
+    regular = drag_mod.build(polished, finish="regular", fin_section="rounded")
+    re = 2e6
+    assert model.cd(0.3, re) < regular.cd(0.3, re)

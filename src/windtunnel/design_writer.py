@@ -49,7 +49,10 @@ def to_toml(rocket: Rocket, file: str = "<design>") -> str:
     out = [f"# windtunnel design written from {rocket.source or 'a Rocket'}", ""]
     if rocket.warnings:
         out += ["# Notes from reading the original:"] + [f"#   {w}" for w in rocket.warnings] + [""]
-    out += [f"name = {_str(rocket.name)}", "", "[units]", 'length = "mm"', 'mass = "g"', ""]
+    out += [f"name = {_str(rocket.name)}"]
+    out += [f"{key} = {_str(value)}" for key, value in (("finish", rocket.finish), ("fin_section", rocket.fin_section))
+            if value]
+    out += ["", "[units]", 'length = "mm"', 'mass = "g"', ""]
     x = 0.0
     for i, seg in enumerate(rocket.body):
         where = f"component[{i}] '{seg.name}'"

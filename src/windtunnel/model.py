@@ -200,6 +200,8 @@ class Rocket:
     motor: MotorMount | None = None
     recovery: Recovery | None = None
     lugs: tuple[LaunchLug, ...] = ()
+    finish: str | None = None        # surface finish for skin friction (flight/drag.py FINISHES)
+    fin_section: str | None = None   # fin edge profile: square | rounded | airfoil
     source: str = ""
     length_unit: str = "m"       # the units the input was written in, for display
     mass_unit: str = "kg"

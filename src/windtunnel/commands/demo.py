@@ -5,8 +5,8 @@ import math
 
 import click
 
-from .common import parse_length
-from .pivot import coefficient_options, coefficients_from, input_options, load_input
+from .common import input_options, load_input, parse_length
+from .pivot import coefficient_options, coefficients_from
 
 
 @click.command("demo")

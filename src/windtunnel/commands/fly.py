@@ -9,7 +9,7 @@ import click
 
 from .. import units
 from ..errors import InputError
-from .common import resolve_design, to_json
+from .common import input_options, load_input, to_json
 
 PLOT_FORMATS = (".png", ".pdf", ".svg", ".jpg", ".jpeg")
 
@@ -74,9 +74,9 @@ def _with_motor(rocket, spec: str, delay: float | None):
 @click.option("--cd", type=click.FloatRange(min=0, min_open=True), help="A measured drag coefficient to use "
               "instead of the build-up (on the body cross-section).")
 @click.option("--finish", type=click.Choice(["rough", "unfinished", "regular", "smooth", "polished"]),
-              default="regular", show_default=True, help="Surface finish (skin-friction roughness).")
-@click.option("--fin-section", type=click.Choice(["square", "rounded", "airfoil"]), default="rounded",
-              show_default=True, help="Fin edge profile (leading- and trailing-edge drag).")
+              help="Surface finish (skin-friction roughness) [default: the design's finish, else regular].")
+@click.option("--fin-section", type=click.Choice(["square", "rounded", "airfoil"]),
+              help="Fin edge profile (leading- and trailing-edge drag) [default: the design's, else rounded].")
 @click.option("--method", type=click.Choice(["solve", "memo"]), default="solve", show_default=True,
               help="solve: scipy solve_ivp with events; memo: the memo's fixed-step recipe (eqs. 29–35).")
 @click.option("--dt", type=click.FloatRange(1e-4, 0.1), default=0.005, show_default=True,
@@ -84,10 +84,10 @@ def _with_motor(rocket, spec: str, delay: float | None):
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object (SI units).")
 @click.option("--plot", "plot_path", type=click.Path(dir_okay=False), metavar="FILE.png",
               help="Write altitude, speed and acceleration against time and the flight path.")
+@input_options
 def command(design, motor_spec, delay, eject, rail_text, angle, site_text, temperature, cd, finish, fin_section,
-            method, dt, as_json, plot_path):
+            method, dt, as_json, plot_path, **inputs):
     """Fly DESIGN (.toml, .stl or .ork; default: the bundled Alpha-like example)."""
-    from .. import load
     from ..flight import drag as drag_mod
     from ..flight.atmosphere import Atmosphere
     from ..flight.memo import hand_method
@@ -95,8 +95,7 @@ def command(design, motor_spec, delay, eject, rail_text, angle, site_text, tempe
 
     if plot_path and Path(plot_path).suffix.lower() not in PLOT_FORMATS:
         raise InputError(plot_path, "--plot", f"unknown image format (use {', '.join(PLOT_FORMATS)})")
-    path = resolve_design(design)
-    rocket = load(path)
+    path, rocket = load_input(design, **inputs)
     if motor_spec:
         rocket = _with_motor(rocket, motor_spec, delay)
     if rocket.motor is None:

@@ -5,7 +5,7 @@ import math
 
 import click
 
-from .common import resolve_design, to_json
+from .common import input_options, load_input, resolve_design, to_json
 
 
 def parse_alpha_range(text: str):
@@ -39,36 +39,6 @@ def coefficient_options(f):
     f = click.option("--cdc", type=click.FloatRange(min=0), default=1.2, show_default=True,
                      help="Crossflow drag coefficient of the body (Jorgensen).")(f)
     return f
-
-
-def input_options(f):
-    """The mesh and OpenRocket options of ``windtunnel analyze``, so every input works here too."""
-    opts = [
-        click.option("--units", type=click.Choice(["mm", "cm", "m", "in"]), help="Mesh: the file's length unit."),
-        click.option("--axis", type=click.Choice(["x", "y", "z"]), help="Mesh: the rocket's long axis."),
-        click.option("--nose", type=click.Choice(["+", "-"]), help="Mesh: the nose is at the + or − end of the axis."),
-        click.option("--material", help="Mesh: one material for the whole solid (from the built-in table)."),
-        click.option("--density", type=click.FloatRange(min=0, min_open=True), help="Mesh: solid density, kg/m³."),
-        click.option("--wall", help='Mesh, 3D print: wall (perimeter) thickness, e.g. "1.2 mm".'),
-        click.option("--infill", type=click.FloatRange(0, 100), help="Mesh, 3D print: infill percentage."),
-        click.option("--mass", "mass_text", help='Mesh: measured total mass, e.g. "85 g".'),
-        click.option("--with", "extras", type=click.Path(dir_okay=False, exists=True),
-                     help="Mesh: a TOML file with [[mass]] and [motor] tables for parts the mesh lacks."),
-        click.option("--stage", type=click.IntRange(min=1), help="OpenRocket: analyse from this stage up."),
-    ]
-    for opt in reversed(opts):
-        f = opt(f)
-    return f
-
-
-def load_input(design, units, axis, nose, material, density, wall, infill, mass_text, extras, stage):
-    """The Rocket from DESIGN (or the bundled example), with only the input options actually given."""
-    from .. import load
-
-    path = resolve_design(design)
-    given = dict(units=units, axis=axis, nose=nose, material=material, density=density, wall=wall,
-                 infill=infill, mass=mass_text, extras=extras, stage=stage)
-    return path, load(path, **{k: v for k, v in given.items() if v is not None})
 
 
 def coefficients_from(cdc, eta, fin_cn90, roll):

@@ -180,8 +180,13 @@ class ConstantDrag:
         return [(float(m), self.value) for m in machs]
 
 
-def build(rocket: Rocket, finish: str = DEFAULT_FINISH, fin_section: str = DEFAULT_FIN_SECTION) -> DragModel:
-    """Reduce the rocket's outline to the areas each drag term needs."""
+def build(rocket: Rocket, finish: str | None = None, fin_section: str | None = None) -> DragModel:
+    """Reduce the rocket's outline to the areas each drag term needs.
+
+    ``finish`` and ``fin_section`` default to the design's own, else regular paint and rounded edges.
+    """
+    finish = finish or rocket.finish or DEFAULT_FINISH
+    fin_section = fin_section or rocket.fin_section or DEFAULT_FIN_SECTION
     if finish not in FINISHES:
         raise ValueError(f"unknown surface finish {finish!r} (choose from {', '.join(FINISHES)})")
     if fin_section not in FIN_SECTIONS:

@@ -17,7 +17,9 @@ from ..errors import InputError
 from ..model import BodySegment, FinSet, LaunchLug, MassItem, MotorMount, Recovery, Rocket, Structure
 from . import motors
 
-TOP_KEYS = {"name", "units", "component", "fins", "mass", "motor", "recovery", "lug"}
+TOP_KEYS = {"name", "units", "component", "fins", "mass", "motor", "recovery", "lug", "finish", "fin_section"}
+FINISHES = ["rough", "unfinished", "regular", "smooth", "polished"]   # flight/drag.py roughness heights
+FIN_SECTIONS = ["square", "rounded", "airfoil"]
 COMPONENT_KEYS = {"kind", "name", "shape", "length", "diameter", "fore_diameter", "aft_diameter", "parameter",
                   "thickness", "material", "density", "mass", "cg"}
 FIN_KEYS = {"kind", "name", "count", "root_chord", "tip_chord", "span", "sweep", "thickness", "material",
@@ -183,7 +185,9 @@ def from_dict(data: dict, file: str = "<design>", base: Path = Path(".")) -> Roc
     masses, motor, recovery = _loose_parts(data, table, base, rocket_length)
     lugs = tuple(_lug(table(g, f"lug[{i}]", LUG_KEYS), rocket_length) for i, g in enumerate(data.get("lug", [])))
     return Rocket(name=top.text("name", Path(file).stem), body=tuple(body), fins=fins, masses=masses, motor=motor,
-                  recovery=recovery, lugs=lugs, source=file, length_unit=length_unit, mass_unit=mass_unit)
+                  recovery=recovery, lugs=lugs, finish=top.text("finish", choices=FINISHES),
+                  fin_section=top.text("fin_section", choices=FIN_SECTIONS), source=file,
+                  length_unit=length_unit, mass_unit=mass_unit)
 
 
 EXTRAS_KEYS = {"units", "mass", "motor", "recovery"}
