@@ -271,3 +271,11 @@ def test_pivot_command_reads_a_mesh_with_the_analyze_options(run_cli, tmp_path):
     assert json.loads(out)["readings"][0]["cp"] == pytest.approx(design.low_alpha.cp, abs=0.01 * design.rocket.length)
     code, out, err = run_cli("pivot", EXAMPLES / "alpha.toml", "--units", "mm")
     assert code == 2 and "--units" in err
+
+
+def test_pivot_command_takes_a_measured_cg(run_cli):
+    import json
+    code, out, err = run_cli("pivot", "--json", "--cg", "190 mm", "--pivots", "50")
+    assert code == 0, err
+    data = json.loads(out)
+    assert data["cg"] == pytest.approx(0.190)

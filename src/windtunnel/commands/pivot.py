@@ -1,11 +1,12 @@
 """``windtunnel pivot``: the emulated wind-tunnel pivot experiment and CP against angle of attack."""
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import click
 
-from .common import input_options, load_input, resolve_design, to_json
+from .common import input_options, load_input, parse_length, to_json
 
 
 def parse_alpha_range(text: str):
@@ -95,13 +96,15 @@ def table(exp) -> str:
               metavar="DEG", help="Displacement for the high-α CP reading (the memo's ~90°).")
 @click.option("--mach", type=click.FloatRange(0.0, 0.95), default=0.3, show_default=True,
               help="Mach number for the fin lift slope.")
+@click.option("--cg", "cg_text", metavar="X", help='Measured balance point from the nose tip, e.g. "221 mm" '
+              "(drawn and listed; the pivot moments do not depend on it).")
 @coefficient_options
 @input_options
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object (SI units, angles in degrees).")
 @click.option("--plot", "plot", type=click.Path(dir_okay=False), metavar="FILE.png",
               help="Write CP vs α and the pivot × α moment map to FILE (png, pdf or svg).")
-def command(design, alpha_text, pivots, low, high, mach, cdc, eta, fin_cn90, roll, units, axis, nose, material,
-            density, wall, infill, mass_text, extras, stage, as_json, plot):
+def command(design, alpha_text, pivots, low, high, mach, cg_text, cdc, eta, fin_cn90, roll, units, axis, nose,
+            material, density, wall, infill, mass_text, extras, stage, as_json, plot):
     """The emulated pivot experiment on DESIGN (.toml, .stl or .ork; default: the bundled Alpha-like example)."""
     from ..errors import InputError
     from ..pivot import run
@@ -115,6 +118,8 @@ def command(design, alpha_text, pivots, low, high, mach, cdc, eta, fin_cn90, rol
                   coefficients=coefficients_from(cdc, eta, fin_cn90, roll))
     except ValueError as exc:
         raise InputError(str(path), "pivot", str(exc)) from None
+    if cg_text is not None:
+        exp = dataclasses.replace(exp, cg=parse_length(cg_text, "--cg", rocket.length_unit))
     if plot:
         from ..present import pivot_plots
         pivot_plots.save(pivot_plots.pivot_figure(exp), plot)
