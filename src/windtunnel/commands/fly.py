@@ -99,7 +99,8 @@ def command(design, motor_spec, delay, eject, rail_text, angle, site_text, tempe
     if motor_spec:
         rocket = _with_motor(rocket, motor_spec, delay)
     if rocket.motor is None:
-        raise InputError(str(path), "motor", "missing: a flight needs a motor ([motor] in the design, or --motor)")
+        where = "--with extras.toml" if rocket.mesh is not None else "[motor] in the design"
+        raise InputError(str(path), "motor", f"missing: a flight needs a motor ({where}, or --motor)")
     rail = rail_length(rail_text)
     site = _length(site_text, "--site-altitude", 0.0)
     if not -500 <= site <= 8000:
