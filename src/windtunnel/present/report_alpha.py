@@ -1,0 +1,99 @@
+"""Page 3 of the report: CP against angle of attack and the memo's pivot experiment, emulated."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..analysis import Analysis
+from .report_layout import GREY, Column, Pages
+from .report_text import caliber_text, length_text
+
+PIVOTS = 200                          # pivot stations from the nose tip to the tail
+DISPLACEMENTS = (15.0, 90.0)          # deg: the memo's readings, "about 15°" (low-α CP) and "almost 90°" (high-α)
+EXTRA_READING = 5.0                   # deg: one more reading for the table, close to Barrowman's limit
+
+
+def experiment(a: Analysis):
+    """The emulated pivot experiment (pivot.run) on the analysed rocket, marked with the analysis's own CG
+    (which may be a measured --cg) and at its Mach number."""
+    from dataclasses import replace
+
+    from .. import pivot
+    exp = pivot.run(a.rocket, pivots=PIVOTS, displacements=DISPLACEMENTS, mach=a.mach)
+    return replace(exp, cg=a.launch.cg)
+
+
+def alpha_grid_text(exp) -> str:
+    """The experiment's angle-of-attack grid in words ("α grid 0°–90° in 1° steps")."""
+    grid = np.degrees(exp.sweep.alpha)
+    return f"α grid {grid[0]:g}°–{grid[-1]:g}° in {grid[1] - grid[0]:g}° steps"
+
+
+def alpha_page(pages: Pages, a: Analysis):
+    """The page of CP against α and the pivot experiment; returns the experiment (None when unavailable)."""
+    r = a.rocket
+    u = r.length_unit
+    d = r.reference_diameter
+    pages.new_page("Angle of attack")
+    try:
+        from .. import pivot
+        from . import pivot_plots
+        exp = experiment(a)
+    except (ImportError, AttributeError) as exc:   # a version without the angle-of-attack modules
+        pages.text(f"The angle-of-attack analysis and the pivot experiment are not available in this version "
+                   f"of windtunnel ({exc}), so this page is left without them rather than estimated.", size=8.5)
+        return None
+    pages.text("CP against angle of attack α from 0° to 90° (body: Jorgensen's potential and crossflow terms; fins: "
+               "Barrowman's slope saturating to a flat plate's normal force), and the memo's wind-tunnel pivot "
+               "experiment (fig. 9-16) emulated on that model.", size=8, after=2.0)
+    left, width = pages.left + 14, pages.text_width - 16
+    # The plots take what the tables below leave of the page (A4 and Letter alike), within limits.
+    row = Pages.line_height(8) + 1.2
+    tables = 2 * 11.0 + (len(exp.readings) + 4) * row + sum(2 if len(g.behaviour) > 80 else 1
+                                                            for g in exp.ranges) * row + row + 22.0
+    budget = float(np.clip(pages.bottom - pages.y - tables - 30.0, 75.0, 120.0))
+    pages.y += 4.0                                       # the plot's title
+    pivot_plots.draw_cp_vs_alpha(pages.axes(0.55 * budget, left=left, width=width), exp)
+    pages.y += 16.0                                      # its x label, then the map's title
+    pages.ensure(0.45 * budget + 10.0)
+    ax_map = pages.axes(0.45 * budget - 14.0, left=left, width=width)
+    pages.y += 1.0
+    ax_outline = pages.axes(13.0, left=left, width=width, sharex=ax_map)
+    pivot_plots.draw_pivot_map(ax_map, ax_outline, exp)
+    pages.y += 9.0
+
+    pages.heading("The memo's pivot readings, emulated")
+    readings = [pivot.emulate(exp.sweep, math.radians(EXTRA_READING))] + list(exp.readings)
+
+    def row(label: str, cp: float) -> list[str]:
+        """A position and the margins it gives at launch and at burnout."""
+        return [label, length_text(cp, u), caliber_text((cp - a.launch.cg) / d),
+                caliber_text((cp - a.burnout.cg) / d)]
+
+    rows = [row("Barrowman CP (α → 0)", a.aero.cp)]
+    for reading in readings:
+        deg = round(math.degrees(reading.displacement), 6)
+        label = f"pivot reading at {deg:g}°" + (" (memo: low-α CP)" if deg == DISPLACEMENTS[0] else
+                                                 " (memo: high-α CP)" if deg == DISPLACEMENTS[-1] else "")
+        rows.append(row(label, reading.cp))
+    rows.append(row("centre of lateral area", a.lateral.centroid))
+    w = pages.text_width
+    pages.table([Column("", w * 0.46), Column("from the nose tip", w * 0.18, "right"),
+                 Column("margin at launch", w * 0.18, "right"), Column("at burnout", w * 0.18, "right")],
+                rows, size=8)
+    pages.text("A reading is the pivot at which the model displaced by that angle no longer returns: the CP at that "
+               "angle. Margins are (CP − CG) / d: negative puts the CP ahead of the CG at that angle.", size=7,
+               color=GREY, after=1.5)
+
+    pages.heading("Pivot positions and what the model does")
+    rows = [[f"{length_text(g.start, u)} – {length_text(g.stop, u)}", g.behaviour] for g in exp.ranges]
+    pages.table([Column("pivot from the nose tip", w * 0.30), Column("released from a displacement", w * 0.70)],
+                rows, size=8)
+    m = exp.model
+    c = m.coefficients
+    pages.text(f"Model coefficients: body crossflow C_dc = {c.cdc:g} with η = {m.eta:.2f}; fin C_N90 = "
+               f"{c.fin_cn90:g} on the fins' side shadow at a roll of {math.degrees(m.roll):.0f}°. "
+               f"{alpha_grid_text(exp)}; {len(exp.sweep.pivots)} pivots.", size=7, color=GREY)
+    return exp
+

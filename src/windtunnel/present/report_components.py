@@ -1,0 +1,191 @@
+"""Page 2 of the report: the components table, the mass breakdown and the burn history."""
+from __future__ import annotations
+
+import numpy as np
+
+from .. import units
+from ..analysis import Analysis
+from . import drawing
+from .report_layout import GREY, Column, Pages
+from .report_text import length_text, mass_text
+
+MAX_BARS = 14       # the mass breakdown's bars; lighter parts are summed into one
+
+
+def _named_structures(rocket) -> list:
+    """(name, structure) of the body segments, fins and lugs, in that order."""
+    items = [(s.name, s.structure) for s in rocket.body] + [(f.name, f.structure) for f in rocket.fins]
+    return items + [(g.name, g.structure) for g in rocket.lugs]
+
+
+def mass_sources(rocket) -> dict[str, str]:
+    """Part name → how its mass was found (material and wall, or measured)."""
+    out = {}
+    plates = {f.name: f.thickness for f in rocket.fins}
+    for name, st in _named_structures(rocket):
+        if st.mass is not None:
+            out[name] = "measured mass" + (" and CG" if st.cg is not None else "")
+            continue
+        what = st.material or (f"{st.density:g} kg/m³" if st.density else "no mass")
+        if name in plates:
+            what += f", plates {drawing.units_text(plates[name], rocket.length_unit, si=True)} thick"
+        elif st.thickness is not None:
+            what += f", wall {drawing.units_text(st.thickness, rocket.length_unit, si=True)}"
+        elif st.density:
+            what += ", solid"
+        out[name] = what
+    for m in rocket.masses:
+        out.setdefault(m.name, "given mass")
+    if rocket.motor is not None:
+        out[f"motor {rocket.motor.motor.designation}"] = "RASP file masses"
+    return out
+
+
+def material_densities(rocket) -> dict[str, float]:
+    """Material (or "unnamed") → density, for the parts whose mass is computed from their volume."""
+    out: dict[str, float] = {}
+    for _, st in _named_structures(rocket):
+        if st.mass is None and st.density:
+            out.setdefault(st.material or "unnamed material", st.density)
+    return out
+
+
+def components_page(pages: Pages, a: Analysis) -> None:
+    r = a.rocket
+    u, mu = r.length_unit, r.mass_unit
+    pages.new_page("Components")
+    how = mass_sources(r)
+    total = a.launch.mass
+    rows = []
+    for c in a.to_dict()["components"]:
+        share = f"{100 * c['mass'] / total:.1f} %" if total > 0 and c["mass"] > 0 else ""
+        rows.append([c["name"], c["kind"], how.get(c["name"], ""), mass_text(c["mass"], mu) if c["mass"] else "—",
+                     share, length_text(c["cg"], u), f"{c['cn_alpha']:.2f}" if c["cn_alpha"] else "—",
+                     length_text(c["cp"], u) if c["cn_alpha"] else "—"])
+    rows.append(["whole rocket at launch", "", "", mass_text(total, mu), "100 %" if total > 0 else "",
+                 length_text(a.launch.cg, u), f"{a.aero.cn_alpha:.2f}", length_text(a.aero.cp, u)])
+    w = pages.text_width
+    cols = [Column("component", w * 0.21), Column("kind", w * 0.10), Column("mass from", w * 0.23),
+            Column("mass", w * 0.09, "right"), Column("share", w * 0.07, "right"), Column("CG", w * 0.11, "right"),
+            Column("CNα /rad", w * 0.08, "right"), Column("CP", w * 0.11, "right")]
+    pages.table(cols, rows, size=7.5, bold_rows={len(rows) - 1})
+    pages.text("Positions from the nose tip. CNα per radian on the reference area π d²/4; parts with no CNα "
+               "(masses, lugs, cylinders at small α) carry no normal force in Barrowman's method.", size=7,
+               color=GREY, after=2.0)
+
+    parts = breakdown(a.parts)
+    if parts:
+        pages.heading("Mass breakdown at launch")
+        _mass_bars(pages.axes(8.0 + 4.6 * len(parts), left=pages.left + 48, width=pages.text_width - 68), parts,
+                   total, mu)
+        pages.y += 4.0
+    if r.motor is None:
+        pages.heading("Through the burn")
+        pages.text("No motor in the design: the mass and the CG do not change in flight.", size=8.5)
+        return
+    # The heading, three panels (27 mm each, down to 20 mm to stay on this page) and their note together.
+    fixed = 3 * 5.5 + 30.0
+    panel = float(np.clip((pages.bottom - pages.y - fixed) / 3.0, 20.0, 27.0))
+    pages.ensure(3 * panel + fixed)
+    if pages.y + 3 * 27.0 + fixed <= pages.bottom:
+        panel = 27.0
+    pages.heading("Through the burn")
+    axes = []
+    for _ in range(3):
+        pages.y += 5.5                                  # room for each panel's title
+        axes.append(pages.axes(panel, left=pages.left + 14, width=pages.text_width - 28,
+                               **({"sharex": axes[0]} if axes else {})))
+    burn_plot(axes, a)
+    pages.y += 9.0
+    pages.text("The CP is held at its Barrowman value through the burn (it changes little with Mach below 0.8); "
+               "the propellant burns in proportion to the impulse delivered, the motor's CG fixed at its mid-length.",
+               size=7, color=GREY)
+
+
+def burn_history(a: Analysis, samples: int = 121):
+    """(t, thrust, mass, CG, margin) through the burn; with a measured --cg the curve is shifted to it."""
+    from .. import mass as mass_mod
+    r = a.rocket
+    motor = r.motor.motor
+    t = np.linspace(0.0, motor.burn_time, samples)
+    parts = mass_mod.structure_parts(r)
+    props = [mass_mod.at_time(r, float(ti), parts) for ti in t]
+    launch = mass_mod.at_time(r, None, parts)
+    shift = a.launch.cg - launch.cg                 # zero unless --cg replaced the computed CG
+    cg = np.array([p.cg for p in props]) + shift
+    margin = (a.aero.cp - cg) / r.reference_diameter
+    return t, motor.thrust_at(t), np.array([p.mass for p in props]), cg, margin
+
+
+def burn_plot(axes, a: Analysis) -> None:
+    r = a.rocket
+    u, mu = r.length_unit, r.mass_unit
+    t, thrust, mass, cg, margin = burn_history(a)
+    thrust_ax, cg_ax, margin_ax = axes
+    thrust_ax.fill_between(t, thrust, color="#cfd8dc", lw=0)
+    thrust_ax.plot(t, thrust, color="#455a64", lw=1.0)
+    thrust_ax.set_ylabel("thrust, N")
+    mass_ax = thrust_ax.twinx()
+    mass_ax.plot(t, units.to(mass, mu, "mass"), color="#6a1b9a", lw=1.0)
+    mass_ax.set_ylabel(f"mass, {mu}", color="#6a1b9a")
+    mass_ax.tick_params(axis="y", labelsize=7, colors="#6a1b9a")
+    thrust_ax.set_title(f"{r.motor.motor.manufacturer} {r.motor.motor.designation}: thrust (grey) and "
+                        f"rocket mass (purple)", loc="left")
+
+    cg_ax.plot(t, units.to(cg, u), color="black")
+    cg_ax.axhline(units.to(a.aero.cp, u), color=drawing.CP_COLOR, lw=0.8, ls="--")
+    cg_ax.set_ylabel(f"CG, {u}")
+    cg_ax.set_title(f"CG from the nose tip (CP at {length_text(a.aero.cp, u)}, dashed)", loc="left")
+    lo, hi = min(cg.min(), a.aero.cp), max(cg.max(), a.aero.cp)
+    pad = 0.12 * (hi - lo) if hi > lo else 0.01
+    cg_ax.set_ylim(units.to(lo - pad, u), units.to(hi + pad, u))
+
+    th = a.thresholds
+    margin_ax.plot(t, margin, color=drawing.CP_COLOR)
+    margin_ax.axhspan(min(margin.min(), th.unstable) - 1, th.unstable, color="#ffcdd2", lw=0)
+    margin_ax.axhspan(th.unstable, th.stable, color="#fff3c4", lw=0)
+    margin_ax.axhspan(th.overstable, max(margin.max(), th.overstable) + 1, color="#d6e4f5", lw=0)
+    lo, hi = min(margin.min(), th.stable), max(margin.max(), th.stable)
+    margin_ax.set_ylim(lo - 0.25 * max(hi - lo, 0.5), hi + 0.25 * max(hi - lo, 0.5))
+    margin_ax.set_ylabel("margin, cal")
+    margin_ax.set_xlabel("time after ignition, s")
+    margin_ax.set_title(f"Static margin: {margin[0]:.2f} cal at launch, {margin[-1]:.2f} cal at burnout "
+                        f"(bands: unstable, marginal, overstable)", loc="left")
+    for ax in axes:
+        ax.grid(True, lw=0.3, color="#cfd8dc")
+        ax.set_xlim(t[0], t[-1])
+        ax.tick_params(labelsize=7)
+    for ax in axes[:-1]:
+        ax.tick_params(labelbottom=False)
+
+
+def breakdown(parts, largest: int = MAX_BARS):
+    """The heaviest parts, heaviest first; beyond ``largest`` the rest summed into one "other parts" bar."""
+    from ..mass import Part
+    parts = sorted((p for p in parts if p.mass > 0), key=lambda p: p.mass, reverse=True)
+    if len(parts) <= largest:
+        return parts
+    rest = parts[largest - 1:]
+    other = Part(f"{len(rest)} other parts", "other", sum(p.mass for p in rest), 0.0, 0.0)
+    return parts[:largest - 1] + [other]
+
+
+def _mass_bars(ax, parts, total: float, mu: str) -> None:
+    colors = {"nose": "#90a4ae", "body": "#b0bec5", "transition": "#90a4ae", "fins": "#81c784",
+              "mass": "#ffb74d", "motor": "#e57373", "lug": "#ce93d8", "other": "#e0e0e0"}
+    y = np.arange(len(parts))
+    values = [units.to(p.mass, mu, "mass") for p in parts]
+    ax.barh(y, values, color=[colors.get(p.kind, "#b0bec5") for p in parts], height=0.7)
+    # Tick labels shortened to fit the margin; the table above gives every name in full.
+    ax.set_yticks(y, [p.name if len(p.name) <= 30 else p.name[:29] + "…" for p in parts], fontsize=7)
+    ax.invert_yaxis()
+    top = max(values)
+    for yi, v, p in zip(y, values, parts):
+        ax.text(v + 0.01 * top, yi, f"{mass_text(p.mass, mu)} ({100 * p.mass / total:.1f} %)", va="center",
+                fontsize=7)
+    ax.set_xlim(0, top * 1.32)
+    ax.set_xlabel(f"mass, {mu}")
+    for side in ("top", "right"):
+        ax.spines[side].set_visible(False)
+    ax.tick_params(labelsize=7)
+

@@ -1,0 +1,155 @@
+"""Page 4 of the report: the formulas and their sources, the conditions, the inputs, warnings and limits."""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+from .. import units
+from ..analysis import Analysis
+from .report_alpha import alpha_grid_text
+from .report_components import mass_sources, material_densities
+from .report_layout import Pages
+from .report_text import area_text, length_text, mass_text
+
+if TYPE_CHECKING:
+    from .report import Context
+
+
+FORMULAS = [
+    ("Mass and CG",
+     "Each part's mass is its density times its exact volume (shells: outer minus inner solid of revolution; "
+     "fins: flat plates); measured masses and CGs replace computed ones. CG = Σ mᵢxᵢ / Σ mᵢ. The propellant "
+     "burns in proportion to the impulse delivered (RASP .eng convention), the motor's CG at its mid-length."),
+    ("Body lift at small α",
+     "Any body of revolution: CNα = 2 (A₁ − A₀) / A_ref, acting at X = (l·A₁ − V) / (A₁ − A₀) from its fore end "
+     "(Barrowman 1967, eqs. 3-64 and 3-67); a cylinder adds nothing, a boattail has negative CNα."),
+    ("Fin lift and the whole rocket's CP",
+     "One fin: CNα₁ = 2π s²/A_ref / (1 + √(1 + (β s² / (A cos Γc))²)), β = √(1 − M²) (Diederich's form as in "
+     "Barrowman 1967 eq. 3-5 and the OpenRocket technical documentation eq. 3.47). N ≥ 3 evenly spaced fins: "
+     "N/2 single fins; 1 or 2 fins: the worst roll angle. Fin–body interference K = 1 + r/(s + r) "
+     "(Barrowman 1967 eq. 3-101); fin–fin factors for 5–8 fins (MIL-HDBK-762, via OpenRocket). "
+     "Fin CP at the quarter chord of the mean aerodynamic chord (Barrowman 1967 eq. 3-33). Whole rocket: "
+     "CNα = Σ CNαᵢ and X_cp = Σ CNαᵢ Xᵢ / Σ CNαᵢ (Barrowman 1967 eqs. 3-106, 3-107)."),
+    ("Centre of lateral area",
+     "The centroid of the side outline (the memo's cardboard cutout, NASA TM X-52396), the body and the "
+     "projected fins united; with fins in roll the roll angle giving the furthest-forward centroid is used."),
+    ("Static margin and verdict",
+     "Margin = (X_cp − X_cg) / d in calibers and (X_cp − X_cg) / L in % of length (Barrowman; the memo: the "
+     "CP must lie behind the CG). The smaller of the launch and burnout margins governs the verdict. "
+     "Memo rule (fig. 9-17): CG at least one caliber ahead of the centre of lateral area."),
+]
+
+NOT_COVERED = [
+    "Transonic and supersonic flight: Barrowman's method is subsonic; above Mach 0.8 the fin CP moves.",
+    "Dynamic stability: pitch damping, oscillation frequency, roll coupling and roll resonance.",
+    "Canted fins, spin, asymmetric parts and pods; launch lugs and rail buttons add mass and drag, no lift.",
+    "Structural strength, fin flutter and the motor's retention; multi-stage and clustered motors.",
+    "Build tolerances: balance the finished rocket with its motor (memo fig. 9-15) and give the measured "
+    "balance point with --cg.",
+]
+
+
+def method_page(pages: Pages, a: Analysis, context: Context, exp=None) -> None:
+    r = a.rocket
+    u = r.length_unit
+    pages.new_page("Method and assumptions")
+    pages.heading("Formulas and their sources")
+    for title, body in FORMULAS:
+        pages.text(title, size=8.5, weight="bold", after=0.2)
+        pages.text(body, size=8, indent=4.0, after=0.8)
+    if exp is not None:
+        pages.text("Angle of attack to 90° and the pivot experiment", size=8.5, weight="bold", after=0.2)
+        sources = {}
+        for term in exp.model.terms:
+            sources.setdefault(term.term, term.source)
+        labels = {"potential": "body, potential term", "crossflow": "body, crossflow term", "fin": "fins"}
+        for key, source in sources.items():
+            pages.text(f"{labels.get(key, key)}: {source}.", size=8, indent=4.0, after=0.4)
+        pages.text("Moment about a pivot at x_p: M = q·A_ref·CN(α)·(X_cp(α) − x_p), restoring when positive (the "
+                   "memo's fig. 9-16 experiment); a reading is the pivot where the moment at the displacement "
+                   "changes sign.", size=8, indent=4.0, after=1.2)
+    for line in a.extras.get("method_lines", []):
+        pages.text(str(line), size=8, indent=4.0, after=1.2)
+
+    pages.heading("Conditions")
+    beta = math.sqrt(max(1 - a.mach**2, 0.0))
+    t = a.thresholds
+    conditions = [f"Mach {a.mach:g} (β = {beta:.3f}); the CP is the low-angle-of-attack (α → 0) Barrowman CP.",
+                  f"Reference diameter d = {length_text(r.reference_diameter, u)} (the largest body diameter), "
+                  f"reference area {area_text(r.reference_area, u)}; length L = {length_text(r.length, u)}.",
+                  f"Centre of lateral area at a roll of {math.degrees(a.lateral.roll_angle):.1f}° (of the first fin "
+                  f"from the view's vertical), area {area_text(a.lateral.area, u)}.",
+                  f"Verdict bands: unstable below {t.unstable:g} cal, marginal below {t.stable:g} cal, overstable "
+                  f"above {t.overstable:g} cal."]
+    if exp is not None:
+        c = exp.model.coefficients
+        conditions.append(f"Angle of attack: {alpha_grid_text(exp)}, {len(exp.sweep.pivots)} pivots from nose to "
+                          "tail, readings at "
+                          + ", ".join(f"{math.degrees(x.displacement):g}°" for x in exp.readings)
+                          + f"; C_dc = {c.cdc:g}, η = {exp.model.eta:.2f}, fin C_N90 = {c.fin_cn90:g}.")
+    else:
+        conditions.append("Angle of attack: not analysed in this version (the CP is the small-α value only).")
+    conditions += [str(x) for x in a.extras.get("conditions", [])]
+    pages.bullets(conditions)
+
+    pages.heading("Inputs and what was inferred")
+    inputs = [f"Units as written in the input: lengths in {r.length_unit}, masses in {r.mass_unit} "
+              "(everything is computed in SI and shown in these units)."]
+    if len(context.sources) > 1:
+        inputs.append("Input files: " + ", ".join(str(p) for p in context.sources) + ".")
+    densities = material_densities(r)
+    if densities:
+        inputs.append("Densities used (each part's material is on the Components page): "
+                      + ", ".join(f"{name} {rho:g} kg/m³" for name, rho in densities.items()) + ".")
+    measured = [n for n, how in mass_sources(r).items() if how.startswith(("measured", "given"))]
+    if measured:
+        inputs.append("Masses given rather than computed: " + ", ".join(measured) + ".")
+    if r.motor is not None:
+        m = r.motor.motor
+        src = f" from {Path(m.source).name}" if m.source else ""
+        inputs.append(f"Motor {m.designation}{src}: total {mass_text(m.total_mass, r.mass_unit)}, propellant "
+                      f"{mass_text(m.propellant_mass, r.mass_unit)}, Ø{length_text(m.diameter, u)} × "
+                      f"{length_text(m.length, u)}.")
+    if r.mesh is not None:
+        info = getattr(r.mesh, "info", None)
+        if isinstance(info, dict) and info:
+            inputs.append("Mesh: " + mesh_text(info, u) + ".")
+        inputs.append("Geometry recognised from the mesh: body profile from cross-sections, fins from "
+                      "protrusions; the side view is the mesh's own outline.")
+    if context.command:
+        inputs.append(f"Made with: {context.command}")
+    pages.bullets(inputs)
+
+    pages.heading("Warnings")
+    if a.warnings:
+        pages.bullets(a.warnings)
+    else:
+        pages.text("None.", size=8)
+    pages.heading("What this analysis does not cover")
+    flight = ("Wind, weathercocking and the flight beyond the launch rail (see windtunnel fly)."
+              if a.extras.get("rail_exit") else
+              "Wind, weathercocking and the speed at the end of the launch rail (see windtunnel fly).")
+    pages.bullets(NOT_COVERED[:3] + [flight] + NOT_COVERED[3:])
+
+
+def mesh_text(info: dict, unit: str) -> str:
+    """The mesh facts a reader of the report needs, in words (units and axis say whether they were inferred)."""
+    parts = []
+    if "format" in info or "triangles" in info:
+        parts.append(" ".join(str(x) for x in (info.get("format", ""), f"{info['triangles']:,} triangles"
+                                               if "triangles" in info else "") if x))
+    if "watertight" in info:
+        parts.append(("watertight" if info["watertight"] else "not watertight")
+                     + (", repaired" if info.get("repaired") else ""))
+    if "units_assumed" in info:
+        parts.append(f"units {info['units_assumed']}"
+                     + (" (inferred from its size)" if info.get("units_inferred") else " (given)"))
+    if "axis" in info:
+        parts.append(f"long axis {info['axis']}" + (f", nose at the {info['nose']} end" if "nose" in info else ""))
+    if isinstance(info.get("volume"), (int, float)):
+        parts.append(f"solid volume {info['volume'] / units.LENGTH[unit] ** 3:,.0f} {unit}³")
+    known = {"format", "triangles", "watertight", "repaired", "units_assumed", "units_inferred", "axis", "nose",
+             "volume", "axis_vector"}
+    parts += [f"{k} {v}" for k, v in info.items() if k not in known and isinstance(v, (str, int, float, bool))]
+    return ", ".join(parts)

@@ -1,0 +1,59 @@
+"""Numbers and facts as the report prints them, and the report's own provenance (version, time, digests)."""
+from __future__ import annotations
+
+import hashlib
+import math
+import os
+from datetime import datetime, timezone
+from pathlib import Path
+
+from .. import units
+from . import drawing
+
+
+def length_text(value_si: float | None, unit: str) -> str:
+    """A position or length in the design's unit with the terminal summary's digits ("184.3 mm")."""
+    if value_si is None or not math.isfinite(value_si):
+        return "—"
+    return drawing.units_text(value_si, unit, si=True)
+
+
+def mass_text(value_si: float | None, unit: str) -> str:
+    if value_si is None or not math.isfinite(value_si):
+        return "—"
+    return f"{units.to(value_si, unit, 'mass'):.{1 if unit == 'g' else 3}f} {unit}"
+
+
+def caliber_text(value: float) -> str:
+    return f"{value:.2f} cal" if math.isfinite(value) else "—"
+
+
+def percent_text(value: float) -> str:
+    return f"{value:.1f} %" if math.isfinite(value) else "—"
+
+
+def sha256(path: str | Path) -> str | None:
+    try:
+        with open(path, "rb") as f:
+            return hashlib.file_digest(f, "sha256").hexdigest()
+    except OSError:
+        return None
+
+
+def report_time() -> datetime:
+    """Now, or SOURCE_DATE_EPOCH when set (reproducible reports, the reproducible-builds convention)."""
+    epoch = os.environ.get("SOURCE_DATE_EPOCH")
+    if epoch and epoch.isdigit():
+        return datetime.fromtimestamp(int(epoch), tz=timezone.utc)
+    return datetime.now(timezone.utc).replace(microsecond=0)
+
+
+def version() -> str:
+    from .. import __version__
+    return __version__
+
+
+
+def area_text(area_si: float, unit: str) -> str:
+    v = area_si / units.LENGTH[unit] ** 2
+    return f"{v:,.0f} {unit}²" if v >= 1000 else f"{v:.4g} {unit}²"
