@@ -45,3 +45,16 @@ def test_independent_mesh_agrees_with_its_design(mesh_path):
     assert got.launch.cg == pytest.approx(expected.launch.cg, abs=0.005 * length)
     assert got.lateral.centroid == pytest.approx(expected.lateral.centroid, abs=0.005 * length)
     assert any("assumed mm" in w for w in got.warnings)
+
+
+def test_3mf_reads_like_the_stl(tmp_path):
+    """A 3MF (zipped XML, as slicers write) of a bundled mesh gives the same analysis as its STL."""
+    trimesh = pytest.importorskip("trimesh")
+    from conftest import ROOT
+    stl = ROOT / "meshes" / "alpha.stl"
+    path = tmp_path / "alpha.3mf"
+    trimesh.load(stl).export(path)
+    a, b = windtunnel.analyze(windtunnel.load(stl)), windtunnel.analyze(windtunnel.load(path))
+    assert b.aero.cp == pytest.approx(a.aero.cp, rel=1e-6)
+    assert b.launch.cg == pytest.approx(a.launch.cg, rel=1e-6)
+    assert b.lateral.centroid == pytest.approx(a.lateral.centroid, rel=1e-6)
