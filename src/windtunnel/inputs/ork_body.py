@@ -1,0 +1,182 @@
+"""OpenRocket body components (nose cones, body tubes, transitions) → ``BodySegment``s, and their shoulders.
+
+Body components stack aft inside each stage. Shapes map one to one (OpenRocket tech. doc. §3.1); nose and
+transition shoulders become ``MassItem``s (OpenRocket's Transition shoulder: a tube capped by a disc).
+"""
+from __future__ import annotations
+
+from .. import mass as mass_mod
+from ..model import BodySegment, MassItem, Structure
+from .ork_parts import tube
+from .ork_read import Frame, flag, is_auto, kids, name_of
+
+BODY_TAGS = ("nosecone", "bodytube", "transition")
+# OpenRocket Transition.Shape names → windtunnel shapes (same profiles: OpenRocket tech. doc. §3.1).
+SHAPES = {"conical": "conical", "ogive": "ogive", "ellipsoid": "ellipsoid", "power": "power",
+          "parabolic": "parabolic", "haack": "haack"}
+CLIPPABLE = {"ogive", "ellipsoid", "power", "parabolic", "haack"}
+
+
+def stack(m, stages) -> list[tuple[Frame, list]]:
+    """Stack the nose cones, tubes and transitions of each stage into ``m.out.segments``; returns each stage's
+    frame and its (spec, segment index) pairs."""
+    specs, stage_of = [], []
+    x = 0.0
+    for index, st in enumerate(stages):
+        for comp in kids(st):
+            if comp.tag not in BODY_TAGS:
+                continue
+            spec = body_spec(m, comp)
+            method, value = m.placement(comp)
+            if method in ("", "after"):
+                x0 = x + value
+            elif method == "absolute":
+                x0 = value
+            else:
+                m.warnings.append(f"{comp.findtext('name')}: body component placed '{method}' within its "
+                                  "stage; stacked after the previous one instead")
+                x0 = x + value
+            spec["x0"] = x0
+            x = x0 + spec["length"]
+            specs.append(spec)
+            stage_of.append(index)
+    resolve_auto_radii(m, specs)
+    frames: list[tuple[Frame, list]] = []
+    for index in range(len(stages)):
+        mine = [i for i, s in enumerate(stage_of) if s == index]
+        x0 = specs[mine[0]]["x0"] if mine else x
+        x1 = specs[mine[-1]]["x0"] + specs[mine[-1]]["length"] if mine else x
+        r = max((max(specs[i]["r_fore"], specs[i]["r_aft"]) for i in mine), default=0.0)
+        frames.append((Frame(x0, x1 - x0, r), []))
+    for spec, index in zip(specs, stage_of):
+        m.out.segments.append(segment(m, spec))
+        frames[index][1].append((spec, len(m.out.segments) - 1))
+    return frames
+
+
+def _radius(m, el, tag: str) -> float | None:
+    """A radius, None when it is "auto" (taken from the neighbour by ``resolve_auto_radii``)."""
+    return None if is_auto(el, tag) else m.length(el, tag)
+
+
+def body_spec(m, el, allow_zero: bool = False) -> dict:
+    """Length, radii (None: auto) and orientation of a body component, before it is placed."""
+    length = m.length(el, "length", required=True)
+    if length <= 0 and not (allow_zero and length == 0):
+        raise m.error(el, "length", f"must be > 0 (got {length:g} m)")
+    spec = {"el": el, "tag": el.tag, "length": length, "flipped": False}
+    if el.tag == "bodytube":
+        spec["r_fore"] = spec["r_aft"] = _radius(m, el, "radius")
+    elif el.tag == "nosecone":
+        r = _radius(m, el, "aftradius")
+        spec["flipped"] = flag(el, "isflipped")
+        spec["r_fore"], spec["r_aft"] = (r, 0.0) if spec["flipped"] else (0.0, r)
+    else:
+        spec["r_fore"], spec["r_aft"] = _radius(m, el, "foreradius"), _radius(m, el, "aftradius")
+    return spec
+
+
+def resolve_auto_radii(m, specs: list[dict]) -> None:
+    """An "auto" radius takes the neighbouring component's: the previous aft radius, else the next fore."""
+    for i, spec in enumerate(specs):
+        prev_aft = specs[i - 1]["r_aft"] if i > 0 else None
+        nxt = specs[i + 1] if i + 1 < len(specs) else None
+        next_fore = nxt["r_fore"] if nxt is not None else None
+        for key, neighbour in (("r_fore", prev_aft if prev_aft is not None else next_fore),
+                               ("r_aft", next_fore if next_fore is not None else prev_aft)):
+            if spec[key] is None:
+                if spec["tag"] == "bodytube":
+                    neighbour = prev_aft if prev_aft is not None else next_fore
+                if neighbour is None:
+                    raise m.error(spec["el"], "radius", "is 'auto' but no neighbouring component gives a radius")
+                spec[key] = neighbour
+        if spec["tag"] == "bodytube":
+            spec["r_aft"] = spec["r_fore"]
+        if max(spec["r_fore"], spec["r_aft"]) <= 0 and spec["tag"] != "bodytube":
+            raise m.error(spec["el"], "aftradius", "a nose cone or transition needs a non-zero radius")
+
+
+def segment(m, spec: dict) -> BodySegment:
+    el = spec["el"]
+    name = name_of(el)
+    kind = {"bodytube": "body", "transition": "transition"}.get(el.tag, "nose")
+    if kind == "nose" and spec["flipped"]:
+        kind = "transition"   # a nose cone turned round is a tail cone
+    shape, parameter = "conical", None
+    if el.tag != "bodytube":
+        shape, parameter = _shape(m, el, spec)
+    density, material = m.material(el)
+    r_max = max(spec["r_fore"], spec["r_aft"])
+    thickness_text = (el.findtext("thickness") or "").strip()
+    if thickness_text == "filled" or flag(el, "filled"):
+        thickness = None                      # a solid part
+    else:
+        thickness = m.length(el, "thickness", default=None)
+        if thickness is not None and thickness >= r_max:
+            thickness = None                  # a wall as thick as the radius is solid
+        elif thickness == 0:
+            m.warnings.append(f"{name}: zero wall thickness; counted as massless")
+            return _segment(spec, kind, name, shape, parameter, Structure(density=0.0, thickness=None,
+                                                                          material=material))
+    if density == 0:
+        m.warnings.append(f"{name}: no material density in the file; counted as massless")
+    return _segment(spec, kind, name, shape, parameter,
+                    Structure(density=density, thickness=thickness, material=material))
+
+
+def _segment(spec, kind, name, shape, parameter, structure: Structure) -> BodySegment:
+    return BodySegment(kind=kind, name=name, x0=spec["x0"], length=spec["length"], r_fore=spec["r_fore"],
+                       r_aft=spec["r_aft"], shape=shape, parameter=parameter, structure=structure)
+
+
+def _shape(m, el, spec) -> tuple[str, float | None]:
+    name = name_of(el)
+    raw = (el.findtext("shape") or "conical").strip().lower()
+    if raw not in SHAPES:
+        raise m.error(el, "shape", f"unknown shape {raw!r} (conical, ogive, ellipsoid, power, parabolic, haack)")
+    shape = SHAPES[raw]
+    p = m.number(el, "shapeparameter")
+    if shape == "ogive":
+        parameter = 1.0 if p is None else min(max(p, 0.0), 1.0)
+    elif shape == "power":
+        parameter = 0.5 if p is None else p
+        if parameter <= 0:
+            m.warnings.append(f"{name}: power-series parameter {parameter:g} (a blunt cylinder) replaced by 0.05")
+            parameter = 0.05
+    elif shape == "parabolic":
+        parameter = 1.0 if p is None else min(max(p, 0.0), 1.0)
+    elif shape == "haack":
+        parameter = 0.0 if p is None else min(max(p, 0.0), 1.0 / 3.0)
+    else:
+        parameter = None
+    if (el.tag == "transition" and shape in CLIPPABLE and flag(el, "shapeclipped", True)
+            and min(spec["r_fore"], spec["r_aft"]) > 0):
+        m.warnings.append(f"{name}: clipped {shape} transition approximated by the unclipped profile "
+                          "r = r_small + Δr·f(x/L)")
+    return shape, parameter
+
+
+def shoulders(m, spec, seg: BodySegment) -> None:
+    """Nose and transition shoulders: a tube of the shoulder radius and wall, capped by a disc."""
+    el = spec["el"]
+    if el.tag == "bodytube":
+        return
+    density, _ = m.material(el)
+    ends = [("aft", seg.x1, +1), ("fore", seg.x0, -1)]
+    if spec["flipped"]:
+        ends = [("aft", seg.x0, -1)]  # OpenRocket keeps the flipped nose's shoulder values under "aft"
+    elif el.tag == "nosecone":
+        ends = ends[:1]
+    for which, x_joint, direction in ends:
+        length = m.length(el, f"{which}shoulderlength", 0.0)
+        radius = m.length(el, f"{which}shoulderradius", 0.0)
+        if length <= 1e-3 or radius <= 0:   # OpenRocket ignores shoulders of 1 mm or less
+            continue
+        t = min(m.length(el, f"{which}shoulderthickness", radius), radius)
+        inner = max(radius - t, 0.0)
+        centre = x_joint + direction * length / 2.0
+        parts = [tube(density, radius, inner, length, centre)]
+        if flag(el, f"{which}shouldercapped") and inner > 0:
+            parts.append(tube(density, inner, 0.0, t, x_joint + direction * (length - t / 2.0)))
+        props = mass_mod.combine([mass_mod.Part("", "", *p) for p in parts])
+        m.out.masses.append(MassItem(f"{seg.name} shoulder", props.mass, props.cg, props.inertia))

@@ -1,0 +1,142 @@
+"""OpenRocket fin sets (trapezoidal, elliptical, freeform) → ``FinSet``s, with their tabs and fillets."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .. import mass as mass_mod
+from ..model import FinSet, MassItem, Structure
+from . import ork_overrides
+from .ork_read import Frame, name_of
+
+FIN_TAGS = ("trapezoidfinset", "ellipticalfinset", "freeformfinset")
+# FinSet.CrossSection relative volumes (OpenRocket FinSet.java): square 1, rounded 0.99, airfoil 0.85.
+CROSS_SECTION = {"square": 1.0, "rounded": 0.99, "airfoil": 0.85}
+ELLIPSE_POINTS = 181     # as inputs/design.py, so an exported design file gives the identical planform
+
+
+def fin_set(m, el, frame: Frame) -> None:
+    name = name_of(el)
+    count = int(m.number(el, "fincount", m.number(el, "instancecount", 3)))
+    if not 1 <= count <= 8:
+        raise m.error(el, "fincount", f"must be 1–8 (got {count})")
+    thickness = m.length(el, "thickness", required=True)
+    if thickness <= 0:
+        raise m.error(el, "thickness", "must be > 0")
+    kind, points = planform(m, el)
+    root = float(points[-1, 0] - points[0, 0])
+    x_le = m.place(el, frame, root)
+    if frame.outer is not None:
+        r = frame.outer(x_le + np.array([0.0, root]))
+        if not np.isclose(r[0], r[1], rtol=0, atol=1e-9):
+            m.warnings.append(f"{name}: fin root on a tapering body; body radius taken at mid-root")
+        if kind == "freeform":   # OpenRocket stores a freeform root that follows the body: re-measure heights
+            points = _onto_surface(points, x_le, frame)
+    if not (np.isclose(points[0, 1], 0.0) and np.isclose(points[-1, 1], 0.0)) or points[:, 1].max() <= 0:
+        raise m.error(el, "finpoints", "the first and last points must be the root chord, on the body")
+    if kind == "freeform":
+        from shapely.geometry import Polygon   # only freeform outlines can cross themselves
+        if not Polygon(points).is_valid:
+            raise m.error(el, "finpoints", "the fin outline crosses itself")
+    density, material = m.material(el)
+    cross = _cross_section(el)
+    density *= CROSS_SECTION.get(cross, 1.0)
+    if cross in CROSS_SECTION and cross != "square":
+        material = f"{material}, {cross} section ×{CROSS_SECTION[cross]:g}"
+    r_body = float(m.partial.radius(np.array([x_le + 0.5 * root]))[0])
+    if r_body <= 0:
+        m.warnings.append(f"{name}: the fin root is not on the body; fins not modelled")
+        return
+    if m.length(el, "radiusoffset", 0.0):
+        m.warnings.append(f"{name}: radial offset of the fins ignored (fins on the body surface)")
+    roll = math.radians(m.number(el, "angleoffset", m.number(el, "rotation", 0.0)))
+    cant = math.radians(m.number(el, "cant", 0.0))
+    fins = FinSet(name=name, count=count, planform=tuple(map(tuple, points.tolist())), x_root_le=x_le,
+                  thickness=thickness, body_radius=r_body, kind=kind, roll=roll, cant=cant,
+                  structure=Structure(density=density, thickness=thickness, material=material))
+    mark = m.out.mark()
+    m.out.fins.append(fins)
+    _fin_extras(m, el, fins, density, root)
+    own = ork_overrides.refs_since(m, mark)
+    ork_overrides.apply(m, el, x_le, own, own)
+
+
+def _cross_section(el) -> str:
+    return (el.findtext("crosssection") or "square").strip().lower()
+
+
+def planform(m, el) -> tuple[str, np.ndarray]:
+    """(kind, outline points from the root leading edge, span in y)."""
+    if el.tag == "freeformfinset":
+        pts = []
+        for p in el.iterfind("finpoints/point"):
+            try:
+                pts.append((float(p.get("x")), float(p.get("y"))))
+            except (TypeError, ValueError):
+                raise m.error(el, "finpoints", f"point {p.attrib} is not two numbers") from None
+        if len(pts) < 3:
+            raise m.error(el, "finpoints", "a freeform fin needs at least 3 points")
+        arr = np.asarray(pts)
+        arr[:, 0] -= arr[0, 0]
+        return "freeform", arr
+    root = m.length(el, "rootchord", required=True)
+    span = m.length(el, "height", required=True)
+    if root <= 0 or span <= 0:
+        raise m.error(el, "rootchord" if root <= 0 else "height", "must be > 0")
+    if el.tag == "ellipticalfinset":
+        # As inputs/design.py: ellipse with the root chord as major axis.
+        phi = np.linspace(0.0, math.pi, ELLIPSE_POINTS)
+        pts = [(root / 2.0 * (1.0 - math.cos(p)), span * math.sin(p)) for p in phi]
+        pts = [(0.0, 0.0)] + pts[1:-1] + [(root, 0.0)]
+        return "elliptical", np.asarray(pts)
+    tip = m.length(el, "tipchord", 0.0)
+    sweep = m.number(el, "sweeplength", None)
+    if sweep is None:
+        sweep = span * math.tan(math.radians(m.number(el, "sweepangle", 0.0)))
+    pts = [(0.0, 0.0), (sweep, span), (sweep + tip, span), (root, 0.0)] if tip > 0 else \
+        [(0.0, 0.0), (sweep, span), (root, 0.0)]
+    return "trapezoidal", np.asarray(pts)
+
+
+def _onto_surface(points: np.ndarray, x_le: float, frame: Frame) -> np.ndarray:
+    """Heights above the local body surface, for a freeform fin whose root follows a nose or transition."""
+    r = frame.outer(x_le + points[:, 0]) - frame.outer(np.array([x_le]))[0]
+    if np.allclose(r, 0.0, atol=1e-12):
+        return points
+    out = points.copy()
+    out[:, 1] = np.maximum(points[:, 1] - r, 0.0)
+    out[0, 1] = out[-1, 1] = 0.0
+    return out
+
+
+def _fin_extras(m, el, fins: FinSet, density: float, root: float) -> None:
+    """Fin tabs and fillets (OpenRocket FinSet: tab volume counted with the fins; fillet r²(1 − π/4) per side)."""
+    tab_h, tab_l = m.length(el, "tabheight", 0.0), m.length(el, "tablength", 0.0)
+    if tab_h > 0 and tab_l > 0:
+        pos_el = el.find("tabposition")
+        pos = m.number(el, "tabposition", 0.0)
+        rel = (pos_el.get("relativeto", "front") if pos_el is not None else "front").lower()
+        front = {"front": pos, "center": root / 2 - tab_l / 2 + pos, "end": root - tab_l + pos}.get(rel, pos)
+        mass = density * fins.thickness * tab_h * tab_l * fins.count
+        m.out.masses.append(MassItem(f"{fins.name} tabs", mass, fins.x_root_le + front + tab_l / 2,
+                                     mass * tab_l**2 / 12))
+    fillet = m.length(el, "filletradius", 0.0)
+    if fillet > 0:
+        fd, _ = m.material(el, "filletmaterial")
+        mass = fd * 2 * fillet**2 * (1 - math.pi / 4) * root * fins.count
+        m.out.masses.append(MassItem(f"{fins.name} fillets", mass, fins.x_root_le + root / 2, mass * root**2 / 12))
+
+
+def pod_fin_part(m, el, frame: Frame) -> mass_mod.Part:
+    """Fins inside a pod: plates of density × thickness × area (the pod body may be a zero-radius phantom)."""
+    count = int(m.number(el, "fincount", 1))
+    thickness = m.length(el, "thickness", 0.0)
+    _, points = planform(m, el)
+    root = float(points[np.isclose(points[:, 1], 0.0)][:, 0].max())
+    x_le = m.place(el, frame, root)
+    density, _ = m.material(el)
+    density *= CROSS_SECTION.get(_cross_section(el), 1.0)
+    from .. import geometry
+    area, cx, _, _, _ = geometry.polygon_moments(points)
+    return mass_mod.Part(el.findtext("name", "pod fins"), "fins", density * thickness * area * count, x_le + cx, 0.0)

@@ -1,0 +1,153 @@
+"""OpenRocket inner parts → ``MassItem``s and ``LaunchLug``s: inner tubes, couplers, rings, lugs, rail
+buttons and tube fins, with the mass, CG and pitch inertia OpenRocket's component formulas give
+(OpenRocket 24.12 ``core/rocketcomponent``).
+
+Each handler takes the mapper, the component, its parent's frame, the stage index and the sibling inner
+tubes, and returns (its own part references, its fore end) for the overrides.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..model import LaunchLug, MassItem, Structure
+from .ork_motor import motor_mount
+from .ork_read import Frame, is_auto, name_of
+
+CLUSTER = {"single": 1, "double": 2, "triple": 3, "3-row": 3, "triangle": 3, "quad": 4, "4-row": 4,
+           "4-ring": 4, "5-ring": 5, "6-ring": 6, "7-ring": 7, "8-ring": 8, "9-ring": 9, "3-ring": 3,
+           "5-dice": 5, "6-dice": 6}
+
+
+def tube(density: float, ro: float, ri: float, length: float, centre: float) -> tuple[float, float, float]:
+    """(mass, CG, pitch inertia about its CG) of a tube: m = ρπ(ro² − ri²)L, I = m[(ro² + ri²)/4 + L²/12]."""
+    m = density * math.pi * (ro * ro - ri * ri) * length
+    return m, centre, m * ((ro * ro + ri * ri) / 4 + length * length / 12)
+
+
+def inner_tube_ranges(m, siblings, frame: Frame) -> list[tuple[float, float, float]]:
+    """(x0, x1, outer radius) of the inner tubes among siblings: an "auto" ring's inner radius fits them."""
+    out = []
+    for s in siblings:
+        if s.tag == "innertube":
+            length = m.length(s, "length", 0.0)
+            x0 = m.place(s, frame, length)
+            out.append((x0, x0 + length, m.length(s, "outerradius", 0.0)))
+    return out
+
+
+def _last_mass(m) -> list[tuple[str, int]]:
+    return [("mass", len(m.out.masses) - 1)]
+
+
+def inner_tube(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, float]:
+    name = name_of(el, "inner tube")
+    length = m.length(el, "length", required=True)
+    ro = m.length(el, "outerradius", frame.inner_radius)
+    t = m.length(el, "thickness", ro)
+    ri = max(ro - t, 0.0)
+    x0 = m.place(el, frame, length)
+    config = (el.findtext("clusterconfiguration") or "single").strip().lower()
+    count = CLUSTER.get(config) or next((int(c) for c in config if c.isdigit()), 1)
+    density, _ = m.material(el)
+    mass, x, i = tube(density, ro, ri, length, x0 + length / 2)
+    m.out.masses.append(MassItem(name if count == 1 else f"{name} ×{count}", mass * count, x, i * count))
+    own = _last_mass(m)
+    mm = el.find("motormount")
+    if mm is not None:
+        motor_mount(m, mm, name, x0 + length, count, stage_index)
+    m.children(el, Frame(x0, length, ri), stage_index)
+    return own, x0
+
+
+def coupler(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, float]:
+    name = name_of(el, "tube coupler")
+    length = m.length(el, "length", required=True)
+    ro = m.outer_radius(el, frame)
+    ri = max(ro - m.length(el, "thickness", ro), 0.0)
+    x0 = m.place(el, frame, length)
+    density, _ = m.material(el)
+    m.out.masses.append(MassItem(name, *tube(density, ro, ri, length, x0 + length / 2)))
+    own = _last_mass(m)
+    m.children(el, Frame(x0, length, ri), stage_index)
+    return own, x0
+
+
+def ring(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, float]:
+    """Centering ring, bulkhead or engine block: a ring of the parent's inner radius (OpenRocket
+    RadiusRingComponent); an "auto" centering-ring hole fits the largest inner tube it overlaps."""
+    name = name_of(el)
+    length = m.length(el, "length", required=True)
+    x0 = m.place(el, frame, length)
+    ro = m.outer_radius(el, frame)
+    if el.tag == "bulkhead":
+        ri = 0.0
+    elif el.tag == "engineblock":
+        ri = max(ro - m.length(el, "thickness", ro), 0.0)
+    elif is_auto(el, "innerradius") or el.find("innerradius") is None:
+        ri = max((r for a, b, r in tubes if b >= x0 and a <= x0 + length), default=0.0)
+    else:
+        ri = m.length(el, "innerradius", 0.0)
+    ri = min(ri, ro)
+    density, _ = m.material(el)
+    m0 = len(m.out.masses)
+    for label, offset in m.instances(el, name):
+        m.out.masses.append(MassItem(label, *tube(density, ro, ri, length, x0 + offset + length / 2)))
+    return [("mass", i) for i in range(m0, len(m.out.masses))], x0
+
+
+def launch_lug(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, float]:
+    name = name_of(el, "launch lug")
+    length = m.length(el, "length", required=True)
+    ro = m.length(el, "radius", required=True)
+    ri = max(ro - m.length(el, "thickness", 0.0), 0.0)
+    x0 = m.place(el, frame, length)
+    density, material = m.material(el)
+    l0 = len(m.out.lugs)
+    for label, offset in m.instances(el, name):
+        m.out.lugs.append(LaunchLug(label, x0 + offset, length, 2 * ro, 2 * ri,
+                                    Structure(density=density, material=material)))
+    return [("lug", i) for i in range(l0, len(m.out.lugs))], x0
+
+
+def rail_button(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, float]:
+    """A rail button (OpenRocket RailButton): base and flange discs of the outer diameter joined by a post;
+    in the model a short lug whose outline is the button's footprint and height, with its real mass."""
+    name = name_of(el, "rail button")
+    d_out = m.length(el, "outerdiameter", 0.0097)
+    d_in = m.length(el, "innerdiameter", 0.008)
+    height = m.length(el, "height", 0.0097)
+    base, flange = m.length(el, "baseheight", 0.002), m.length(el, "flangeheight", 0.002)
+    post = max(height - base - flange, 0.0)
+    density, material = m.material(el)
+    volume = math.pi / 4 * (d_out**2 * (base + flange) + d_in**2 * post)
+    x0 = m.place(el, frame, d_out)
+    l0 = len(m.out.lugs)
+    for label, offset in m.instances(el, name):
+        x = x0 + offset
+        m.out.lugs.append(LaunchLug(label, x, d_out, height, 0.0, Structure(density=density, material=material,
+                                                                            mass=density * volume,
+                                                                            cg=x + d_out / 2)))
+    return [("lug", i) for i in range(l0, len(m.out.lugs))], x0
+
+
+def tube_fins(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, float]:
+    """Tube fins: their mass only (tubes touching each other and the body when the radius is auto)."""
+    name = name_of(el, "tube fins")
+    count = int(m.number(el, "fincount", m.number(el, "instancecount", 6)))
+    length = m.length(el, "length", required=True)
+    x0 = m.place(el, frame, length)
+    r_body = float(m.partial.radius(np.array([x0 + length / 2]))[0])
+    if is_auto(el, "radius") or el.find("radius") is None:
+        s = math.sin(math.pi / count) if count > 2 else 1.0
+        ro = r_body * s / (1 - s) if count > 2 and s < 1 else r_body
+    else:
+        ro = m.length(el, "radius", r_body)
+    ri = max(ro - m.length(el, "thickness", 0.0), 0.0)
+    density, _ = m.material(el)
+    mass, x, i = tube(density, ro, ri, length, x0 + length / 2)
+    m.out.masses.append(MassItem(name, mass * count, x, i * count))
+    m.warnings.append(f"{name}: tube fins are not modelled aerodynamically (their lift is missing, so the CP "
+                      f"is too far forward); their mass {1000 * mass * count:.1f} g is counted")
+    return _last_mass(m), x0

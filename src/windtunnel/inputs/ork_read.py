@@ -1,0 +1,125 @@
+"""Reading OpenRocket XML values: numbers, lengths, flags and materials with one-line errors, and placement.
+
+OpenRocket stores SI units. A component is placed relative to its parent by ``axialoffset`` (1.5+) or
+``position`` (older files): top | middle | bottom | absolute | after.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from ..errors import InputError
+
+
+@dataclass
+class Frame:
+    """A parent component as its children see it."""
+    x0: float
+    length: float
+    inner_radius: float          # the radius an "auto" ring or coupler inside it takes
+    outer: object = None         # r(x) of the body surface, for fins on it (None: not a body of revolution)
+
+
+def kids(el) -> list:
+    """The components inside ``el`` (its ``<subcomponents>``), in file order."""
+    sub = el.find("subcomponents")
+    return [] if sub is None else list(sub)
+
+
+def name_of(el, default: str | None = None) -> str:
+    """The component's ``<name>``, else ``default`` (else its tag)."""
+    return (el.findtext("name") or default or el.tag).strip()
+
+
+def is_auto(el, tag: str) -> bool:
+    return (el.findtext(tag) or "").strip() == "auto"
+
+
+def flag(el, tag: str, default: bool = False) -> bool:
+    text = el.findtext(tag)
+    return default if text is None else text.strip().lower() == "true"
+
+
+class Reader:
+    """The value readers of one file: every error names the file, the component and the field."""
+
+    def __init__(self, file: str):
+        self.file = file
+
+    def error(self, el, tag: str, message: str) -> InputError:
+        return InputError(self.file, f"{el.tag} '{el.findtext('name', '?')}'.{tag}", message)
+
+    def number(self, el, tag: str, default: float | None = None, required: bool = False) -> float | None:
+        text = el.findtext(tag)
+        if text is None or not text.strip():
+            if required:
+                raise self.error(el, tag, "missing")
+            return default
+        text = text.strip()
+        if text.startswith("auto"):
+            text = text[4:].strip()
+            if not text:
+                return default
+        try:
+            value = float(text)
+        except ValueError:
+            raise self.error(el, tag, f"not a number ({text[:40]!r})") from None
+        if not math.isfinite(value):
+            raise self.error(el, tag, f"not a finite number ({text[:40]!r})")
+        return value
+
+    def length(self, el, tag: str, default=None, required=False) -> float | None:
+        value = self.number(el, tag, default, required)
+        if value is not None and value < 0:
+            raise self.error(el, tag, f"must be ≥ 0 (got {value:g} m)")
+        return value
+
+    def material(self, el, tag: str = "material") -> tuple[float, str]:
+        m = el.find(tag)
+        if m is None:
+            return 0.0, ""
+        try:
+            density = float(m.get("density", "0"))
+        except ValueError:
+            raise self.error(el, tag, f"density {m.get('density')!r} is not a number") from None
+        if density < 0 or not math.isfinite(density):
+            raise self.error(el, tag, f"density must be ≥ 0 (got {m.get('density')})")
+        return density, (m.text or "").strip()
+
+    def placement(self, el) -> tuple[str, float]:
+        """(method, value) of ``axialoffset`` (1.5+) or ``position`` (older files)."""
+        for tag, attr in (("axialoffset", "method"), ("position", "type")):
+            p = el.find(tag)
+            if p is not None:
+                try:
+                    return p.get(attr, "top").lower(), float((p.text or "0").strip())
+                except ValueError:
+                    raise self.error(el, tag, f"not a number ({p.text!r})") from None
+        return "", 0.0
+
+    def place(self, el, frame: Frame, length: float) -> float:
+        """Fore end of a component of ``length`` inside ``frame``, from the nose tip."""
+        method, value = self.placement(el)
+        if method in ("", "top"):
+            return frame.x0 + value
+        if method == "middle":
+            return frame.x0 + (frame.length - length) / 2.0 + value
+        if method == "bottom":
+            return frame.x0 + frame.length - length + value
+        if method == "absolute":
+            return value
+        if method == "after":
+            return frame.x0 + frame.length + value
+        raise self.error(el, "axialoffset", f"unknown method {method!r} (top, middle, bottom, absolute, after)")
+
+    def instances(self, el, name: str) -> list[tuple[str, float]]:
+        """(label, offset from the first) of each of ``instancecount`` copies ``instanceseparation`` apart."""
+        count = int(self.number(el, "instancecount", 1))
+        sep = self.number(el, "instanceseparation", 0.0)
+        return [(name if count <= 1 else f"{name} {k + 1}", k * sep) for k in range(max(count, 1))]
+
+    def outer_radius(self, el, frame: Frame) -> float:
+        """A coupler's or ring's outer radius: "auto" (or none given) is the parent's inner radius."""
+        if is_auto(el, "outerradius"):
+            return frame.inner_radius
+        return self.length(el, "outerradius", frame.inner_radius)

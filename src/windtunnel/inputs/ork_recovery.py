@@ -1,0 +1,65 @@
+"""OpenRocket packed items → ``MassItem``s (mass components, shock cords, parachutes, streamers), and the
+recovery device the descent uses."""
+from __future__ import annotations
+
+import math
+
+from ..model import MassItem, Recovery
+from .ork_read import Frame, name_of
+
+PARACHUTE_CD = 0.8       # OpenRocket Parachute.DEFAULT_CD, used when the file says "auto"
+STREAMER_CD = 0.3        # the design-file default for streamers (OpenRocket estimates one from the aspect ratio)
+
+
+def _packed(m, el, frame: Frame, name: str, mass: float) -> tuple[list, float]:
+    """Add a packed item (CG at the middle of its packed length); (its reference, its fore end)."""
+    length = m.length(el, "packedlength", 0.0)
+    radius = m.length(el, "packedradius", 0.0)
+    x0 = m.place(el, frame, length)
+    m.out.masses.append(MassItem(name, mass, x0 + length / 2, mass * (radius**2 / 4 + length**2 / 12)))
+    return [("mass", len(m.out.masses) - 1)], x0
+
+
+def mass_component(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, float]:
+    return _packed(m, el, frame, name_of(el, "mass"), m.length(el, "mass", 0.0))
+
+
+def shock_cord(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, float]:
+    name = name_of(el, "shock cord")
+    density, _ = m.material(el)   # line material, kg/m
+    return _packed(m, el, frame, name, density * m.length(el, "cordlength", 0.0))
+
+
+def recovery_device(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, float]:
+    """Parachute: canopy area × surface density + lines × line density (OpenRocket Parachute)."""
+    name = name_of(el)
+    density, _ = m.material(el)    # surface material, kg/m²
+    cd_text = (el.findtext("cd") or "auto").strip()
+    if el.tag == "parachute":
+        d = m.length(el, "diameter", required=True)
+        line_density, _ = m.material(el, "linematerial")
+        mass = density * math.pi * d * d / 4 + (m.number(el, "linecount", 0.0) *
+                                               m.length(el, "linelength", 0.0) * line_density)
+        cd = PARACHUTE_CD if cd_text == "auto" else m.number(el, "cd")
+        rec = Recovery(kind="parachute", diameter=d, cd=cd)
+    else:
+        length, width = m.length(el, "striplength", required=True), m.length(el, "stripwidth", required=True)
+        mass = density * length * width
+        cd = STREAMER_CD if cd_text == "auto" else m.number(el, "cd")
+        rec = Recovery(kind="streamer", length=length, width=width, cd=cd)
+    own = _packed(m, el, frame, name, mass)
+    m.out.recovery.append((stage_index, rec, name))
+    return own
+
+
+def choose_recovery(m) -> Recovery | None:
+    """The top stage's largest parachute (or streamer): what brings the nose section down."""
+    found = m.out.recovery
+    if not found:
+        return None
+    top = min(i for i, _, _ in found)
+    mine = [(r, n) for i, r, n in found if i == top]
+    rec, name = max(mine, key=lambda rn: (rn[0].kind == "parachute", rn[0].diameter, rn[0].length))
+    if len(found) > 1:
+        m.warnings.append(f"{len(found)} recovery devices; descent uses '{name}'")
+    return rec
