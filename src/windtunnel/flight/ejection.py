@@ -1,0 +1,42 @@
+"""When the recovery device deploys: the motor's delay, apogee (electronic deployment) or never."""
+from __future__ import annotations
+
+from ..model import Rocket
+
+
+def numeric_delays(motor) -> list[float]:
+    """The delays (s) a motor is offered with; "P" (plugged) and other words are not delays."""
+    out = []
+    for d in motor.delays:
+        try:
+            out.append(float(d))
+        except ValueError:
+            pass
+    return out
+
+
+def plan_ejection(rocket: Rocket, eject: str, delay: float | None, warnings: list[str]) -> tuple[str, float | None]:
+    """('delay', s) | ('apogee', None) | ('none', None) | ('best', None): when the recovery is deployed.
+
+    'best' asks the caller to fly to the ballistic apogee first and pick the offered delay closest to it.
+    """
+    if eject == "apogee":
+        return "apogee", None
+    if eject == "none":
+        return "none", None
+    motor = rocket.motor.motor
+    if delay is None and rocket.motor.delay is not None:
+        delay = rocket.motor.delay
+    offered = numeric_delays(motor)
+    if delay is None:
+        if not offered:
+            warnings.append(f"{motor.designation} is plugged (no ejection charge): no recovery deployment; "
+                            "use --eject apogee for electronic deployment")
+            return "none", None
+        if offered == [0.0]:
+            warnings.append(f"{motor.designation} is a booster (delay 0): it ejects at burnout")
+            return "delay", 0.0
+        return "best", None
+    if delay == 0:
+        warnings.append("delay 0: the ejection fires at burnout, far below apogee")
+    return "delay", delay

@@ -1,0 +1,147 @@
+"""The launch rail: the launch conditions, the rail phase by a scipy-free RK4 and the state at rail exit.
+
+On the rail the rocket is guided: only the along-rail component of the forces acts (``angle`` from the
+vertical), and it sits on the pad until the thrust exceeds its weight. ``windtunnel analyze`` imports only
+this (through ``add_rail_exit``), never scipy.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..model import Rocket
+from . import drag as drag_mod
+from .atmosphere import G0, Atmosphere
+from .vehicle import Vehicle, direction, rail_rhs, structure_mass
+
+RAIL_SPEED_GUIDELINE = 15.0   # m/s; RockSim warns below 13.4 m/s (44 ft/s), about 15 m/s is the common rule
+
+
+@dataclass(frozen=True)
+class Launch:
+    """Where and how the rocket leaves: rail length (m), angle from the vertical (rad), the air."""
+    rail_length: float = 1.0
+    angle: float = 0.0
+    atmosphere: Atmosphere = Atmosphere()
+
+
+@dataclass(frozen=True)
+class RailExit:
+    time: float
+    speed: float
+    acceleration: float
+    mach: float
+    mass: float
+    cg: float
+    cp: float
+    margin_calibers: float
+
+    @property
+    def guideline_ok(self) -> bool:
+        return self.speed >= RAIL_SPEED_GUIDELINE
+
+    def to_dict(self) -> dict:
+        return {"time": self.time, "speed": self.speed, "acceleration": self.acceleration, "mach": self.mach,
+                "mass": self.mass, "cg": self.cg, "cp": self.cp, "margin_calibers": self.margin_calibers,
+                "guideline_speed": RAIL_SPEED_GUIDELINE, "guideline_ok": self.guideline_ok}
+
+
+def rail_exit(rocket: Rocket, launch: Launch = Launch(), drag=None, launch_cg: float | None = None) -> RailExit | None:
+    """The state where the rocket leaves the rail and its static margin there (None: it never leaves).
+
+    ``launch_cg`` replaces the computed launch CG with a measured one; the CG then moves by the computed shift.
+    """
+    if rocket.motor is None:
+        return None
+    if drag is None:
+        drag = drag_mod.build(rocket)
+    v = Vehicle(rocket, drag, launch.atmosphere, structure_mass(rocket))
+    ux, uz = direction(launch.angle)
+    state = _rail_rk4(v, launch.rail_length, ux, uz)
+    if state is None:
+        return None
+    return rail_exit_state(rocket, v, state[0], state[1], uz, launch_cg)
+
+
+def _rail_rk4(v: Vehicle, length: float, ux: float, uz: float, h_max: float = 1e-3):
+    """The rail phase alone by classical RK4 on a grid that steps through every thrust-curve point.
+
+    Between curve points the forces are smooth, so RK4 keeps its 4th order; ``analyze`` uses this to
+    avoid importing scipy (a quarter of a second). The tests check it against the solve_ivp flight.
+    Returns (exit time, state [x, z, vx, vz]) or None if the rocket never leaves the rail.
+    """
+    rhs = rail_rhs(v, ux, uz)
+
+    def rk4(t, y, h):
+        k1 = rhs(t, y)
+        k2 = rhs(t + h / 2, [y[i] + h / 2 * k1[i] for i in range(4)])
+        k3 = rhs(t + h / 2, [y[i] + h / 2 * k2[i] for i in range(4)])
+        k4 = rhs(t + h, [y[i] + h * k3[i] for i in range(4)])
+        return [y[i] + h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]) for i in range(4)]
+
+    if length <= 0:
+        return 0.0, np.zeros(4)
+    knots = [tk for tk in v.times if tk > 0] + [v.burn_time + 5.0]
+    t, y = 0.0, [0.0, 0.0, 0.0, 0.0]
+    for knot in knots:
+        n = max(1, math.ceil((knot - t) / h_max))
+        h = (knot - t) / n
+        for _ in range(n):
+            y1 = rk4(t, y, h)
+            if y1[0] * ux + y1[1] * uz >= length:
+                # Secant on the step size for the exact exit (the distance is smooth within the step).
+                lo, hi, s_lo, s_hi = 0.0, h, y[0] * ux + y[1] * uz - length, y1[0] * ux + y1[1] * uz - length
+                for _ in range(30):
+                    mid = lo + (hi - lo) * s_lo / (s_lo - s_hi) if s_hi != s_lo else 0.5 * (lo + hi)
+                    ym = rk4(t, y, mid)
+                    s_mid = ym[0] * ux + ym[1] * uz - length
+                    if abs(s_mid) < 1e-12 * max(length, 1.0):
+                        break
+                    if s_mid < 0:
+                        lo, s_lo = mid, s_mid
+                    else:
+                        hi, s_hi = mid, s_mid
+                return t + mid, np.array(ym)
+            t, y = t + h, y1
+            if t > v.burn_time and y[2] * ux + y[3] * uz <= 0:
+                return None     # burned out on the rail and stopped
+    return None
+
+
+def rail_exit_state(rocket: Rocket, v: Vehicle, t: float, y, uz: float, launch_cg: float | None) -> RailExit:
+    """Speed, acceleration along the rail (``uz`` its vertical component), mass and margin at exit time ``t``."""
+    from .. import mass
+    from ..aero.barrowman import barrowman
+    speed = math.hypot(y[2], y[3])
+    d, mach = v.drag_force(speed, y[1], False)
+    m = v.mass(t)
+    accel = (v.thrust(t) - d) / m - G0 * uz
+    props = mass.at_time(rocket, t)
+    cg = props.cg
+    if launch_cg is not None:
+        cg = launch_cg + (props.cg - mass.at_time(rocket, None).cg)
+    cp = barrowman(rocket, min(mach, 0.8)).cp
+    return RailExit(time=t, speed=speed, acceleration=accel, mach=mach, mass=m, cg=cg, cp=cp,
+                    margin_calibers=(cp - cg) / rocket.reference_diameter)
+
+
+def add_rail_exit(analysis, rail_length: float = 1.0, launch_cg: float | None = None) -> None:
+    """Attach the rail-exit state to an ``Analysis`` (extras["rail_exit"] and a summary line).
+
+    Used by ``windtunnel analyze`` when the design names a motor: the margin where the rocket is slowest.
+    """
+    rocket = analysis.rocket
+    if rocket.motor is None:
+        return
+    state = rail_exit(rocket, Launch(rail_length=rail_length), launch_cg=launch_cg)
+    lines = analysis.extras.setdefault("summary_lines", [])
+    if state is None:
+        analysis.extras["rail_exit"] = None
+        lines.append(f"rail exit ({rail_length:g} m rail): the rocket never leaves it (thrust below weight)")
+        return
+    analysis.extras["rail_exit"] = {"rail_length": rail_length, **state.to_dict()}
+    verdict = "ok" if state.guideline_ok else f"LOW: below the {RAIL_SPEED_GUIDELINE:g} m/s guideline"
+    lines.append(f"rail exit ({rail_length:g} m rail): {state.speed:.1f} m/s ({verdict}) at {state.time:.2f} s, "
+                 f"margin {state.margin_calibers:.2f} cal")

@@ -1,0 +1,41 @@
+"""The recovery device: its drag area (memo eq. 25), the terminal speed under it (eq. 26), the descent (eq. 27)."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..model import Rocket
+
+MAX_DESCENT = 3600.0          # s: give up on a descent that has not landed in an hour
+
+
+def recovery_cds(rocket: Rocket) -> float:
+    """C_D·S of the recovery device: parachute on its plan-view area π D²/4 (memo eq. 25), streamer L·W."""
+    rec = rocket.recovery
+    if rec is None:
+        return 0.0
+    if rec.kind == "parachute":
+        return rec.cd * math.pi * rec.diameter**2 / 4.0
+    return rec.cd * rec.length * rec.width
+
+
+def terminal_speed(weight: float, cds: float, density: float) -> float:
+    """Memo eq. 26: V_p = sqrt(2W / (S_p ρ C_Dp))."""
+    return math.sqrt(2.0 * weight / (cds * density))
+
+
+def settled_descent(air, cds: float, weight: float, t0: float, y0) -> tuple:
+    """Once the canopy has settled, the rocket sinks at the local terminal speed V_p(z) of memo eq. 26.
+
+    ``air(z)`` gives (density, speed of sound, kinematic viscosity). Landing time t = t0 + ∫ dz / V_p(z)
+    (memo eq. 27 with the density following the altitude). The speed lags V_p by about (dV_p/dt)·V_p/2g
+    ≈ 1e-4 relative (density scale height 9 km), which this neglects. Returns a (t, y, descending) segment.
+    """
+    z = np.linspace(float(y0[1]), 0.0, 65)
+    vt = np.array([terminal_speed(weight, cds, air(zi)[0]) for zi in z])
+    inverse = 1.0 / vt
+    dt = 0.5 * (inverse[1:] + inverse[:-1]) * -np.diff(z)
+    t = t0 + np.concatenate([[0.0], np.cumsum(dt)])
+    n = len(z)
+    return t, np.array([np.full(n, y0[0]), z, np.zeros(n), -vt]), True

@@ -1,0 +1,190 @@
+"""The flown trajectory as a ``Flight``: its samples, events, phases, peaks, delays and warnings, from a run.
+
+A run (``solve.run_solve`` or ``memo_steps.run_memo``) is a dict of segments (t, y = [x, z, vx, vz],
+descending) and events (name → (time, state)); ``assemble`` joins the segments and derives the rest.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import drag as drag_mod
+from .atmosphere import G0
+from .ejection import numeric_delays
+from .rail import RAIL_SPEED_GUIDELINE, Launch, RailExit, rail_exit_state
+from .recovery import terminal_speed
+from .vehicle import Vehicle, direction
+
+DEPLOYMENT_SPEED_WARNING = 25.0  # m/s; a parachute opened faster than this risks a zipper or a torn canopy
+
+
+@dataclass(frozen=True)
+class Event:
+    name: str
+    time: float
+    x: float          # horizontal distance downrange, m
+    altitude: float   # above the launch site, m
+    speed: float
+
+
+@dataclass(frozen=True)
+class Flight:
+    method: str
+    t: np.ndarray
+    x: np.ndarray
+    z: np.ndarray
+    vx: np.ndarray
+    vz: np.ndarray
+    acceleration: np.ndarray     # magnitude of the kinematic acceleration dv/dt, m/s²
+    mach: np.ndarray
+    phases: tuple[tuple[str, float, float], ...]   # (name, start, end)
+    rail_exit: RailExit | None
+    burnout: Event
+    apogee: Event
+    ejection: Event | None
+    landing: Event
+    max_speed: float
+    max_mach: float
+    max_acceleration: float      # during the ascent (up to ejection), m/s²
+    delay: float | None          # the ejection delay flown, s after burnout
+    ideal_delay: float           # apogee time − burnout time
+    best_delay: float | None     # the motor's offered delay closest to the ideal one
+    deployment_speed: float | None
+    descent_rate: float          # vertical speed at landing, m/s
+    terminal_speed: float | None  # memo eq. 26 at the landing site's density
+    cd_table: tuple[tuple[float, float], ...]
+    coast_apogee: Event | None = None    # the ballistic apogee: where the climb peaks with nothing deployed
+    warnings: tuple[str, ...] = ()
+    extras: dict = field(default_factory=dict)
+
+    @property
+    def speed(self) -> np.ndarray:
+        return np.hypot(self.vx, self.vz)
+
+    @property
+    def ejection_error(self) -> float | None:
+        """Ejection time minus the ballistic apogee time: + late (falling), − early (still climbing)."""
+        peak = self.coast_apogee or self.apogee
+        return None if self.ejection is None else self.ejection.time - peak.time
+
+    def summary(self) -> dict:
+        def ev(e):
+            return None if e is None else {"time": e.time, "x": e.x, "altitude": e.altitude, "speed": e.speed}
+        return {
+            "method": self.method,
+            "rail_exit": self.rail_exit.to_dict() if self.rail_exit else None,
+            "burnout": ev(self.burnout), "apogee": ev(self.apogee), "ballistic_apogee": ev(self.coast_apogee),
+            "ejection": ev(self.ejection),
+            "landing": ev(self.landing),
+            "max_speed": self.max_speed, "max_mach": self.max_mach, "max_acceleration": self.max_acceleration,
+            "delay": self.delay, "ideal_delay": self.ideal_delay, "best_delay": self.best_delay,
+            "ejection_minus_apogee": self.ejection_error, "deployment_speed": self.deployment_speed,
+            "descent_rate": self.descent_rate, "terminal_speed_eq26": self.terminal_speed,
+            "landing_distance": abs(self.landing.x), "cd_table": [list(p) for p in self.cd_table],
+            "warnings": list(self.warnings),
+        }
+
+
+def assemble(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, method, warnings,
+             launch_cg) -> Flight:
+    ux, uz = direction(launch.angle)
+    t = np.concatenate([s[0] for s in run["segments"]])
+    y = np.concatenate([s[1] for s in run["segments"]], axis=1)
+    descending = np.concatenate([np.full(len(s[0]), s[2]) for s in run["segments"]])
+    t, keep = np.unique(t, return_index=True)
+    y, descending = y[:, keep], descending[keep]
+    speed = np.hypot(y[2], y[3])
+
+    # Kinematic acceleration and Mach at every sample, from the same force model (vectorised).
+    t_exit = run["rail_exit"][0]
+    f, m = v.thrust_array(t), v.mass_array(t)
+    rho, a, nu = v.atmosphere.fast_array(np.maximum(y[1], -500.0))
+    q = 0.5 * rho * speed**2
+    mach = speed / a
+    cd = v.drag.cd_array(mach, np.maximum(speed * v.length / nu, 1.0))
+    d = np.where(descending & (cds > 0), q * cds, q * v.area * cd)
+    k = (f - d) / m
+    moving = speed > 1e-9
+    ux_s = np.where(moving, y[2] / np.where(moving, speed, 1.0), ux)
+    uz_s = np.where(moving, y[3] / np.where(moving, speed, 1.0), uz)
+    accel = np.hypot(k * ux_s, k * uz_s - G0)
+    on_rail = t < t_exit
+    along = k - G0 * uz
+    accel = np.where(on_rail, np.where(speed <= 0, np.maximum(along, 0.0), np.abs(along)), accel)
+    accel = np.where(~on_rail & ~moving & (f <= 0), G0, accel)
+
+    def event(name):
+        if name not in run or run[name] is None:
+            return None
+        te, ye = run[name]
+        return Event(name, float(te), float(ye[0]), float(ye[1]), float(math.hypot(ye[2], ye[3])))
+
+    apogee = event("apogee")
+    if apogee is None:   # landed before turning over (e.g. a flat trajectory): the highest sample
+        i = int(np.argmax(y[1]))
+        apogee = Event("apogee", float(t[i]), float(y[0, i]), float(y[1, i]), float(speed[i]))
+    burnout, ejection, landing = event("burnout"), event("ejection"), event("landing")
+    ascent = t <= (ejection.time if ejection else landing.time)
+    coast_apogee = event("coast_apogee") or apogee   # the ballistic peak, had nothing deployed
+    ideal = coast_apogee.time - v.burn_time
+    offered = numeric_delays(rocket.motor.motor)
+    best = min(offered, key=lambda d: abs(d - ideal)) if offered else None
+    rho_ground = launch.atmosphere.fast(0.0)[0]
+    m_end = v.mass(landing.time)
+    terminal = terminal_speed(m_end * G0, cds, rho_ground) if cds > 0 and mode != "none" else None
+    deployment = ejection.speed if ejection else None
+
+    rail = None
+    if "rail_exit" in run and launch.rail_length > 0:
+        rail = rail_exit_state(rocket, v, run["rail_exit"][0], run["rail_exit"][1], uz, launch_cg)
+        if rail.margin_calibers < 0:
+            warnings.append(f"UNSTABLE: the CP is {-rail.margin_calibers:.2f} calibers ahead of the CG at rail exit; "
+                            "this trajectory assumes nose-first flight, which an unstable rocket will not fly")
+        elif rail.margin_calibers < 1:
+            warnings.append(f"the margin at rail exit is only {rail.margin_calibers:.2f} calibers (rule: 1)")
+        if not rail.guideline_ok:
+            warnings.append(f"rail-exit speed {rail.speed:.1f} m/s is below the {RAIL_SPEED_GUIDELINE:g} m/s "
+                            "guideline: use a longer rail or a motor with more initial thrust")
+    if ejection is not None:
+        error = ejection.time - coast_apogee.time
+        if abs(error) > 1.0:
+            when = "before" if error < 0 else "after"
+            warnings.append(f"ejection {abs(error):.1f} s {when} apogee (ideal delay {ideal:.1f} s"
+                            + (f", best offered {best:g} s)" if best is not None else ")"))
+        if deployment is not None and deployment > DEPLOYMENT_SPEED_WARNING and cds > 0:
+            warnings.append(f"recovery deploys at {deployment:.0f} m/s: risk of a torn canopy or zippered tube")
+    else:
+        warnings.append(f"no ejection before landing: the rocket hits the ground at {landing.speed:.0f} m/s")
+    max_mach = float(mach[ascent].max())
+    if max_mach > drag_mod.MACH_LIMIT:
+        warnings.append(f"max Mach {max_mach:.2f} is above {drag_mod.MACH_LIMIT}: the subsonic drag build-up "
+                        "misses the transonic drag rise, so speeds and apogee are optimistic")
+    machs = np.round(np.arange(0.0, 0.81, 0.1), 2)
+    _, a0, nu0 = launch.atmosphere.fast(0.0)
+    return Flight(method=method, t=t, x=y[0], z=y[1], vx=y[2], vz=y[3], acceleration=accel, mach=mach,
+                  phases=_phases(t_exit, v.burn_time, ejection, landing),
+                  rail_exit=rail, burnout=burnout, apogee=apogee, ejection=ejection, landing=landing,
+                  max_speed=float(speed[ascent].max()), max_mach=max_mach,
+                  max_acceleration=float(accel[ascent].max()), delay=delay if mode == "delay" else None,
+                  ideal_delay=ideal, best_delay=best, deployment_speed=deployment,
+                  descent_rate=abs(landing.speed if method == "memo" else float(y[3, -1])),
+                  terminal_speed=terminal, cd_table=tuple(drag_table(v.drag, machs, a0, nu0)),
+                  coast_apogee=coast_apogee,
+                  warnings=tuple(warnings))
+
+
+def drag_table(model, machs, speed_of_sound: float, kinematic_viscosity: float):
+    """(Mach, C_D) rows of a drag model at the given Machs (Mach 0 left out: no flow, no meaningful C_D)."""
+    return model.table(machs[1:] if machs[0] == 0 else machs, kinematic_viscosity, speed_of_sound)
+
+
+def _phases(t_exit, t_burn, ejection, landing):
+    """(name, start, end) of the rail, powered, coast and descent phases that last."""
+    marks = [("rail", 0.0, t_exit), ("powered", t_exit, max(t_exit, t_burn))]
+    end_coast = ejection.time if ejection else landing.time
+    marks.append(("coast", max(t_exit, t_burn), end_coast))
+    if ejection:
+        marks.append(("descent", ejection.time, landing.time))
+    return tuple(m for m in marks if m[2] > m[1])

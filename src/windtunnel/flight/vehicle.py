@@ -1,0 +1,124 @@
+"""The rocket as the integrators see it: thrust, mass and drag as plain-float functions, and the equations of motion.
+
+Along the path dV/dt = (T − D)/m − g sin θ (memo eq. 28, with m = W/g); across it dθ/dt = −g cos θ / V
+(memo eq. 34), written here in their Cartesian form for the velocity vector, which stays regular where
+V → 0 at the top of a vertical flight. The mass follows the motor curve, propellant burned in proportion
+to impulse (memo eqs. 32–33).
+"""
+from __future__ import annotations
+
+import math
+from bisect import bisect_right
+
+import numpy as np
+
+from ..model import Rocket
+from .atmosphere import G0, Atmosphere
+
+
+class Vehicle:
+    """Thrust, mass and drag as plain-float functions of time and state: the integrator's inner loop."""
+
+    def __init__(self, rocket: Rocket, drag, atmosphere: Atmosphere, structure_mass: float):
+        motor = rocket.motor.motor if rocket.motor else None
+        self.times = list(motor.time) if motor else [0.0, 1e-9]
+        self.thrusts = list(motor.thrust) if motor else [0.0, 0.0]
+        cumulative = motor._cumulative_impulse() if motor else np.zeros(2)
+        self.cumulative = [float(c) for c in cumulative]
+        self.impulse = self.cumulative[-1]
+        self.burn_time = self.times[-1] if motor else 0.0
+        self.propellant = motor.propellant_mass if motor else 0.0
+        self.launch_mass = structure_mass + (motor.total_mass if motor else 0.0)
+        self.drag = drag
+        self.cd = drag.cd
+        self.area = drag.reference_area
+        self.length = rocket.length
+        self.air = atmosphere.fast
+        self.atmosphere = atmosphere
+        self.recovery_cds = 0.0          # C_D·S of the deployed recovery device, m²
+
+    def thrust(self, t: float) -> float:
+        i = bisect_right(self.times, t) - 1
+        if i < 0 or i >= len(self.times) - 1:
+            return 0.0
+        t0, t1 = self.times[i], self.times[i + 1]
+        return self.thrusts[i] + (self.thrusts[i + 1] - self.thrusts[i]) * (t - t0) / (t1 - t0)
+
+    def mass(self, t: float) -> float:
+        """Propellant consumed in proportion to impulse delivered (as Motor.mass_at)."""
+        if t >= self.burn_time:
+            return self.launch_mass - self.propellant
+        i = bisect_right(self.times, t) - 1
+        if i < 0 or self.impulse <= 0:
+            return self.launch_mass
+        t0 = self.times[i]
+        f0 = self.thrusts[i]
+        f_t = self.thrust(t)
+        burned = self.cumulative[i] + 0.5 * (f0 + f_t) * (t - t0)
+        return self.launch_mass - self.propellant * burned / self.impulse
+
+    def thrust_array(self, t) -> np.ndarray:
+        return np.interp(t, self.times, self.thrusts, left=0.0, right=0.0)
+
+    def mass_array(self, t) -> np.ndarray:
+        """``mass`` for an array of times: the impulse integral is exact for the piecewise-linear curve."""
+        t = np.asarray(t, dtype=float)
+        if self.impulse <= 0:
+            return np.full_like(t, self.launch_mass)
+        times, thrusts = np.asarray(self.times), np.asarray(self.thrusts)
+        i = np.clip(np.searchsorted(times, t, side="right") - 1, 0, len(times) - 2)
+        burned = np.asarray(self.cumulative)[i] + 0.5 * (thrusts[i] + self.thrust_array(t)) * (t - times[i])
+        burned = np.clip(np.where(t >= self.burn_time, self.impulse, np.where(t <= 0, 0.0, burned)), 0.0,
+                         self.impulse)
+        return self.launch_mass - self.propellant * burned / self.impulse
+
+    def drag_force(self, speed: float, z: float, descending: bool) -> tuple[float, float]:
+        """(drag N, Mach) at ``speed`` and height ``z`` above the site."""
+        rho, a, nu = self.air(max(z, -500.0))
+        q = 0.5 * rho * speed * speed
+        mach = speed / a
+        if descending and self.recovery_cds > 0:
+            return q * self.recovery_cds, mach
+        return q * self.area * self.cd(mach, max(speed * self.length / nu, 1.0)), mach
+
+
+def structure_mass(rocket: Rocket) -> float:
+    from .. import mass
+    return float(mass.combine(mass.structure_parts(rocket)).mass)
+
+
+def direction(angle: float) -> tuple[float, float]:
+    """The unit vector (x, z) of a launch ``angle`` from the vertical."""
+    return math.sin(angle), math.cos(angle)
+
+
+def rail_rhs(v: Vehicle, ux: float, uz: float):
+    """Guided by the rail along (ux, uz): only the along-rail component of the forces acts (memo eq. 28)."""
+    def rhs(t, y):
+        vel = y[2] * ux + y[3] * uz
+        f = v.thrust(t)
+        m = v.mass(t)
+        d, _ = v.drag_force(abs(vel), y[1], False)
+        a = (f - math.copysign(d, vel)) / m - G0 * uz
+        if vel <= 0.0 and a < 0.0 and y[0] * ux + y[1] * uz <= 1e-9:
+            a = 0.0          # resting on the pad / the rail's stop
+        return [vel * ux, vel * uz, a * ux, a * uz]
+    return rhs
+
+
+def free_rhs(v: Vehicle, ux0: float, uz0: float, descending: bool):
+    """Free flight, nose on the velocity; (ux0, uz0) is the heading while the rocket is at rest."""
+    def rhs(t, y):
+        vx, vz = y[2], y[3]
+        speed = math.hypot(vx, vz)
+        f = v.thrust(t)
+        m = v.mass(t)
+        d, _ = v.drag_force(speed, y[1], descending)
+        if speed > 1e-9:
+            ux, uz = vx / speed, vz / speed
+        else:
+            ux, uz = ux0, uz0
+        # Thrust along the path (nose on the velocity), drag against it, weight down (memo eq. 28, 34).
+        k = (f - d) / m if speed > 1e-9 or f > 0 else 0.0
+        return [vx, vz, k * ux, k * uz - G0]
+    return rhs
