@@ -36,7 +36,7 @@ def command(design, mach, cg_text, alpha, min_margin, max_margin, as_json, compa
         from ..inputs.ork import compare_with_openrocket
         result = compare_with_openrocket(result)
     if rocket.motor is not None:   # the margin where the rocket is slowest (windtunnel.flight)
-        from ..flight.trajectory import add_rail_exit
+        from ..flight.rail import add_rail_exit
         from .fly import rail_length
         add_rail_exit(result, rail_length(rail_text), launch_cg=cg)
     click.echo(to_json(result.to_dict()) if as_json else summary.render(result))

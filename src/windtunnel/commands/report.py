@@ -40,7 +40,7 @@ def command(design, output, paper, png, **options):
     result = analyze(rocket, mach=options["mach"], cg=cg,
                      thresholds=Thresholds(0.0, options["min_margin"], options["max_margin"]))
     if rocket.motor is not None:   # the margin where the rocket is slowest, as analyze shows it
-        from ..flight.trajectory import add_rail_exit
+        from ..flight.rail import add_rail_exit
         from .fly import rail_length
         add_rail_exit(result, rail_length(options.get("rail_text")), launch_cg=cg)
     sources = tuple(p for p in (path, options.get("extras")) if p)
