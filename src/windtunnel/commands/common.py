@@ -30,13 +30,9 @@ def parse_length(value: str | None, option: str, default_unit: str) -> float | N
     if value is None:
         return None
     try:
-        number = float(value)
-    except ValueError:
-        try:
-            return units.parse(value, "length", default_unit)
-        except units.UnitError as exc:
-            raise InputError("", option, str(exc)) from None
-    return number * units.LENGTH[default_unit]
+        return units.parse(value, "length", default_unit)
+    except units.UnitError as exc:
+        raise InputError("", option, str(exc)) from None
 
 
 def to_json(data) -> str:

@@ -9,19 +9,14 @@ import click
 
 from .. import units
 from ..errors import InputError
-from .common import input_options, load_input, to_json
+from .common import input_options, load_input, parse_length, to_json
 
 PLOT_FORMATS = (".png", ".pdf", ".svg", ".jpg", ".jpeg")
 
 
 def _length(value: str | None, option: str, default: float) -> float:
     """A length option such as "1.5 m" or "60 in"; a bare number is in metres."""
-    if value is None:
-        return default
-    try:
-        return units.parse(float(value) if _is_number(value) else value, "length", "m")
-    except units.UnitError as exc:
-        raise InputError("", option, str(exc)) from None
+    return default if value is None else parse_length(value, option, "m")
 
 
 def rail_length(text: str | None) -> float:
@@ -30,14 +25,6 @@ def rail_length(text: str | None) -> float:
     if not 0 <= rail <= 100:
         raise InputError("", "--rail", f"must be between 0 and 100 m (got {rail:g} m)")
     return rail
-
-
-def _is_number(text: str) -> bool:
-    try:
-        float(text)
-    except ValueError:
-        return False
-    return True
 
 
 def _with_motor(rocket, spec: str, delay: float | None):

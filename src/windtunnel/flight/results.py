@@ -6,7 +6,7 @@ descending) and events (name → (time, state)); ``assemble`` joins the segments
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -57,7 +57,6 @@ class Flight:
     cd_table: tuple[tuple[float, float], ...]
     coast_apogee: Event | None = None    # the ballistic apogee: where the climb peaks with nothing deployed
     warnings: tuple[str, ...] = ()
-    extras: dict = field(default_factory=dict)
 
     @property
     def speed(self) -> np.ndarray:
