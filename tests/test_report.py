@@ -101,8 +101,7 @@ def test_summary_numbers_are_those_of_analyze_json(alpha, capsys):
 
 def test_rail_exit_as_analyze_gives_it(alpha, capsys):
     rail = run_json(capsys, alpha["design"]).get("rail_exit")
-    if rail is None:
-        pytest.skip("this version's analyze gives no rail exit")
+    assert rail is not None, "the Alpha-like design names a motor, so analyze gives its rail exit"
     text = alpha["texts"][0]
     assert f"{rail['speed']:.1f} m/s" in text and f"margin {rail['margin_calibers']:.2f} cal" in text
 
