@@ -193,7 +193,7 @@ def test_analyze_carries_the_high_alpha_cp_and_the_cp_at_a_given_alpha():
     asked = windtunnel.analyze(rocket, alpha=15.0).to_dict()
     assert asked["cp"] == plain.aero.cp                     # cp stays Barrowman's
     cn, cp = model.cn_and_cp(np.radians([15.0]))
-    assert asked["cp_at_alpha"] == {"alpha": 15.0, "cp": pytest.approx(cp[0]), "cn": pytest.approx(cn[0])}
+    assert asked["cp_at_alpha"] == {"alpha_deg": 15.0, "cp": pytest.approx(cp[0]), "cn": pytest.approx(cn[0])}
     at_zero = windtunnel.analyze(rocket, alpha=0.0).to_dict()["cp_at_alpha"]
     assert at_zero["cp"] == pytest.approx(plain.aero.cp, rel=1e-12) and at_zero["cn"] == 0.0
 
@@ -204,7 +204,7 @@ def test_analyze_cli_alpha_option(run_cli):
     code, out, _ = run_cli("analyze", EXAMPLES / "alpha.toml", "--json", "--alpha", "15")
     assert code == 0
     data = json.loads(out)
-    assert data["cp_at_alpha"]["alpha"] == 15.0
+    assert data["cp_at_alpha"]["alpha_deg"] == 15.0
     assert data["cp_high_alpha"] < data["cp_at_alpha"]["cp"] < data["cp"]
     code, out, _ = run_cli("analyze", EXAMPLES / "alpha.toml", "--alpha", "15")
     assert code == 0 and "CP at 15°" in out and "CP at 90° (high α)" in out

@@ -32,12 +32,12 @@ def test_each_row_is_what_analyze_says_and_bad_files_get_their_error(run_cli, tm
         assert code == 0, err
         said = json.loads(out)
         assert row["name"] == said["name"] and row["verdict"] == said["verdict"]
-        assert float(row["launch_margin_cal"]) == said["launch"]["margin_calibers"]
-        assert float(row["burnout_margin_cal"]) == said["burnout"]["margin_calibers"]
+        assert float(row["launch_margin_cal"]) == said["launch"]["margin_cal"]
+        assert float(row["burnout_margin_cal"]) == said["burnout"]["margin_cal"]
         if said["motor"] is not None:   # with a motor, analyze gives the rail exit and the margins in flight
-            assert float(row["rail_exit_margin_cal"]) == said["rail_exit"]["margin_calibers"]
-            assert float(row["max_mach_margin_cal"]) == said["max_mach"]["margin_calibers"]
-        assert int(row["warnings"]) == len(said["warnings"])
+            assert float(row["rail_exit_margin_cal"]) == said["rail_exit"]["margin_cal"]
+            assert float(row["at_max_mach_margin_cal"]) == said["at_max_mach"]["margin_cal"]
+        assert int(row["warning_count"]) == len(said["warnings"])
     assert rows[4]["verdict"] == "unstable"
 
 

@@ -40,7 +40,11 @@ def test_the_base_design_is_go(run_cli, write_design):
     data, checks = run(run_cli, write_design, BASE)
     assert data["ready"] == "go", [c for c in data["checks"] if c["status"] in ("warn", "fail")]
     for c in data["checks"]:
-        assert set(c) == {"name", "status", "value", "limit", "message"}
+        # docs/json.md: the numbers with their unit; the shown words only where no number says it
+        assert {"name", "status", "value", "limit", "unit", "comparison", "message"} <= set(c)
+        assert set(c) <= {"name", "status", "value", "limit", "unit", "comparison", "message", "value_text",
+                          "limit_text"}
+        assert c["value"] is None or isinstance(c["value"], (int, float))
         assert c["status"] in ("pass", "warn", "fail", "info") and c["message"]
     for name in ("margin_launch", "margin_rail_exit", "margin_burnout", "envelope", "rail_exit_speed",
                  "thrust_to_weight", "motor_fit", "descent_rate", "deployment_speed", "ejection_delay"):
@@ -65,7 +69,7 @@ def test_no_rail_exit_ok_beside_a_negative_margin(run_cli):
 
 def test_margin_below_the_required_one_fails(run_cli, write_design):
     data, checks = run(run_cli, write_design, BASE, "--min-margin", "2")
-    assert data["launch"]["margin_calibers"] < 2
+    assert data["launch"]["margin_cal"] < 2
     assert checks["margin_launch"]["status"] == "fail" and data["ready"] == "no-go"
     assert data["verdict"] == "marginal"
 
@@ -78,14 +82,16 @@ def test_margin_where_the_flight_is_fastest_is_checked(run_cli):
         data = json.loads(out)
         return data, {c["name"]: c for c in data["checks"]}
     data, checks = at(1)
-    point = data["max_mach"]
+    point = data["at_max_mach"]
     assert point["mach"] > 1.2      # the CP there is the supersonic one, not the launch CP
     assert checks["margin_max_mach"]["status"] == "pass"
-    assert checks["margin_max_mach"]["value"] == f"{point['margin_calibers']:.2f} cal"
+    assert checks["margin_max_mach"]["value"] == pytest.approx(point["margin_cal"], rel=1e-12)
+    assert checks["margin_max_mach"]["unit"] == "cal" and checks["margin_max_mach"]["comparison"] == "at_least"
+    assert checks["margin_max_mach"]["limit"] == 1.0
     # Between the launch margin and the max-Mach one: only the check at max Mach fails.
-    between = (data["launch"]["margin_calibers"] + point["margin_calibers"]) / 2
-    assert data["launch"]["margin_calibers"] < point["margin_calibers"]
-    data, checks = at(point["margin_calibers"] + 0.01)
+    between = (data["launch"]["margin_cal"] + point["margin_cal"]) / 2
+    assert data["launch"]["margin_cal"] < point["margin_cal"]
+    data, checks = at(point["margin_cal"] + 0.01)
     assert checks["margin_max_mach"]["status"] == "fail" and data["ready"] == "no-go"
     data, checks = at(between)
     assert checks["margin_max_mach"]["status"] == "pass" and checks["margin_launch"]["status"] == "fail"
@@ -94,7 +100,7 @@ def test_margin_where_the_flight_is_fastest_is_checked(run_cli):
 def test_overstable_warns(run_cli, write_design):
     data, checks = run(run_cli, write_design, BASE, "--max-margin", "1.5")
     assert "overstable" not in run(run_cli, write_design, BASE)[1]
-    assert data["burnout"]["margin_calibers"] > 1.5 and checks["overstable"]["status"] == "warn"
+    assert data["burnout"]["margin_cal"] > 1.5 and checks["overstable"]["status"] == "warn"
 
 
 def test_crosswind_against_the_wind_limit(run_cli, write_design):
@@ -136,7 +142,7 @@ def test_thrust_to_weight(run_cli, write_design, extra, status):
     data, checks = run(run_cli, write_design, text)
     motor, _ = motors.find("C6-5")
     ratio = average_thrust_until(motor.time, motor.thrust, data["rail_exit"]["time"]) / (data["launch"]["mass"] * 9.80665)
-    assert checks["thrust_to_weight"]["value"] == f"{ratio:.1f}"
+    assert checks["thrust_to_weight"]["value"] == pytest.approx(ratio, rel=1e-9)
     assert checks["thrust_to_weight"]["status"] == status and (ratio >= 5) == (status == "pass")
 
 
@@ -149,7 +155,7 @@ def test_a_motor_too_weak_to_leave_the_rail_fails(run_cli, write_design):
 def test_descent_rate_names_the_parachute_for_4_5_m_s(run_cli, write_design):
     data, checks = run(run_cli, write_design, variant("diameter = 300", "diameter = 45"))
     c = checks["descent_rate"]
-    assert c["status"] == "warn" and float(c["value"].split()[0]) > 6
+    assert c["status"] == "warn" and c["value"] > 6 and c["unit"] == "m/s" and c["limit"] == 6
     # Memo eq. 26 solved for D at sea level: D = sqrt(8 m g / (π ρ C_D v²)), with the landing mass and the
     # design's parachute C_D (on the nominal diameter).
     import windtunnel
@@ -169,9 +175,9 @@ def test_no_recovery_device_fails(run_cli, write_design):
 def test_late_ejection_warns_on_delay_and_deployment_speed(run_cli, write_design):
     data, checks = run(run_cli, write_design, variant('designation = "C6-5"', 'designation = "C6-7"\ndelay = 12'))
     assert checks["ejection_delay"]["status"] == "warn"
-    assert float(checks["ejection_delay"]["value"].split()[0]) > 1          # seconds after apogee
+    assert checks["ejection_delay"]["value"] > 1 and checks["ejection_delay"]["unit"] == "s"   # after apogee
     assert checks["deployment_speed"]["status"] == "warn"
-    assert float(checks["deployment_speed"]["value"].split()[0]) > 25
+    assert checks["deployment_speed"]["value"] > 25
 
 
 def test_incomplete_model_is_incomplete_never_a_margin_verdict(run_cli, write_design):
@@ -185,7 +191,7 @@ def test_incomplete_model_is_incomplete_never_a_margin_verdict(run_cli, write_de
     assert "coverage" in names and not names & {"margin_launch", "margin_burnout", "envelope", "overstable"}
     assert run_cli("analyze", path, "--check")[0] == 1
     code, out, _ = run_cli("analyze", path)
-    assert "not assessed" in out and f"{data['launch']['margin_calibers']:.2f} cal" not in out
+    assert "not assessed" in out and f"{data['launch']['margin_cal']:.2f} cal" not in out
     assert "ready: INCOMPLETE" in out
 
 
@@ -211,13 +217,13 @@ def test_margin_at_the_angle_of_attack_a_flight_in_wind_reaches(run_cli):
     assert code == 0, err
     data = json.loads(out)
     check = {c["name"]: c for c in data["checks"]}["margin_in_wind"]
-    rail_cg = data["envelope"]["states"]["rail exit"]["cg"]
+    rail_cg = data["envelope"]["states"]["rail_exit"]["cg"]
     expected = (data["cp_at_alpha"]["cp"] - rail_cg) / data["reference_diameter"]
-    assert check["value"] == f"{expected:.2f} cal" and check["status"] == ("pass" if expected >= 1 else "warn")
+    assert check["value"] == pytest.approx(expected, abs=1e-9) and check["status"] == ("pass" if expected >= 1 else "warn")
     assert f"{alpha_max:.1f}°" in check["message"]
     # No wind given: no such check; an unstable rocket tumbles in wind and fails it.
     code, out, _ = run_cli("analyze", EXAMPLES / "alpha.toml", "--json")
     assert "margin_in_wind" not in {c["name"] for c in json.loads(out)["checks"]}
     code, out, _ = run_cli("analyze", EXAMPLES / "unstable.toml", "--wind", "3 m/s", "--json")
     check = {c["name"]: c for c in json.loads(out)["checks"]}["margin_in_wind"]
-    assert check["status"] == "fail" and check["value"] == "tumbles"
+    assert check["status"] == "fail" and check["value"] is None and check["value_text"] == "tumbles"

@@ -26,13 +26,13 @@ def test_json_has_the_documented_keys(run_cli):
     data = analyze_json(run_cli, EXAMPLES / "alpha.toml")
     for key in REQUIRED:
         assert key in data
-    assert set(data["lateral_area"]) >= {"centroid", "area", "roll_angle"}
-    assert set(data["launch"]) >= {"mass", "cg", "margin_calibers", "margin_percent"}
+    assert set(data["lateral_area"]) >= {"centroid", "area", "roll_angle_deg"}
+    assert set(data["launch"]) >= {"mass", "cg", "margin_cal", "margin_percent"}
     for comp in data["components"]:
         assert set(comp) >= {"name", "kind", "mass", "cg", "cn_alpha", "cp"}
     # consistency of the reported numbers with each other
     d = data["reference_diameter"]
-    assert data["launch"]["margin_calibers"] == pytest.approx((data["cp"] - data["launch"]["cg"]) / d)
+    assert data["launch"]["margin_cal"] == pytest.approx((data["cp"] - data["launch"]["cg"]) / d)
     assert sum(c["mass"] for c in data["components"]) == pytest.approx(data["launch"]["mass"])
     assert sum(c["cn_alpha"] for c in data["components"]) == pytest.approx(data["cn_alpha"])
 

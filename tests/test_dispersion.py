@@ -31,12 +31,12 @@ def test_the_draws_follow_the_stated_normals():
     """The ± is 1σ; the wind speed a normal truncated at 0, whose mean is μ + σ φ(a)/Φ(a)... with a = μ/σ."""
     u = Uncertainties(wind=Normal(1.0, 2.0), cg=Normal(0.0, 0.003), mass=Normal(1.0, 0.02))
     draws = [draw(u, 7, i) for i in range(4000)]
-    wind = np.array([d["wind_m_s"] for d in draws])
+    wind = np.array([d["wind_speed"] for d in draws])
     a = 0.5
     phi, Phi = math.exp(-a * a / 2) / math.sqrt(2 * math.pi), 0.5 * (1 + math.erf(a / math.sqrt(2)))
     assert wind.min() >= 0
     assert wind.mean() == pytest.approx(1.0 + 2.0 * phi / Phi, abs=0.06)
-    cg = np.array([d["cg_shift_m"] for d in draws])
+    cg = np.array([d["cg_shift"] for d in draws])
     assert cg.std() == pytest.approx(0.003, rel=0.05) and abs(cg.mean()) < 0.0002
     assert np.std([d["mass_factor"] for d in draws]) == pytest.approx(0.02, rel=0.05)
     assert len({d["gust_seed"] for d in draws}) == len(draws)
@@ -48,7 +48,7 @@ def test_a_sample_depends_on_the_seed_and_its_number_only():
     assert draw(u, 3, 17) != draw(u, 4, 17) and draw(u, 3, 17) != draw(u, 3, 18)
     # what else is uncertain does not reshuffle a draw
     more = Uncertainties(wind=Normal(4.0, 2.0), angle=Normal(0.0, 1.0), mass=Normal(1.0, 0.02))
-    assert draw(more, 3, 17)["wind_m_s"] == draw(u, 3, 17)["wind_m_s"]
+    assert draw(more, 3, 17)["wind_speed"] == draw(u, 3, 17)["wind_speed"]
 
 
 def test_the_lumped_structure_keeps_mass_cg_inertia_and_moves_them_as_asked(alpha):
@@ -80,9 +80,9 @@ def test_a_sample_without_spread_is_the_rigid_flight_in_that_wind(alpha):
     direct = fly(alpha, Launch(wind=Wind(speed=5.0, from_bearing=300.0)), method="rigid")
     for row in rows:
         assert not row.get("error")
-        assert row["apogee_m"] == pytest.approx(direct.apogee.altitude, rel=1e-6)
-        assert row["landing_east_m"] == pytest.approx(direct.landing.x, rel=1e-6)
-        assert row["landing_north_m"] == pytest.approx(direct.landing.y, rel=1e-6)
+        assert row["apogee_altitude"] == pytest.approx(direct.apogee.altitude, rel=1e-6)
+        assert row["landing_east"] == pytest.approx(direct.landing.x, rel=1e-6)
+        assert row["landing_north"] == pytest.approx(direct.landing.y, rel=1e-6)
     # it drifts downwind: a wind from 300° carries it towards 120°
     assert abs(rows[0]["landing_bearing_deg"] - 120.0) < 20.0
 
@@ -95,9 +95,9 @@ def test_the_ellipses_of_a_known_normal_cloud():
     east = 50 + along * math.sin(b) + across * math.cos(b)
     north = -20 + along * math.cos(b) - across * math.sin(b)
     e = ds.ellipse(east, north, 2)
-    assert (e["major_m"], e["minor_m"]) == pytest.approx((600, 200), rel=0.03)
+    assert (e["semi_major"], e["semi_minor"]) == pytest.approx((600, 200), rel=0.03)
     assert e["bearing_deg"] == pytest.approx(30, abs=1.5)
-    assert (e["east_m"], e["north_m"]) == pytest.approx((50, -20), abs=6)
+    assert (e["east"], e["north"]) == pytest.approx((50, -20), abs=6)
     inside = (along / 300) ** 2 + (across / 100) ** 2 <= 4
     assert inside.mean() == pytest.approx(1 - math.exp(-2), abs=0.01)   # the 2σ ellipse holds 86 %
 
@@ -135,14 +135,14 @@ def test_the_command_writes_samples_summary_and_plot(run_cli, tmp_path):
     assert code == 0, err
     rows = list(csv.DictReader(io.StringIO(out.read_text())))
     assert [int(r["sample"]) for r in rows] == list(range(8)) and not any(r["error"] for r in rows)
-    assert all(float(r["wind_m_s"]) >= 0 for r in rows)
+    assert all(float(r["wind_speed"]) >= 0 for r in rows)
     assert plot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert "1σ ellipse" in text and "P(no-go)" in text
     code, text, err = run_cli("dispersion", ALPHA, "-n", "4", "--wind", "3±1", "--workers", "1", "--json")
     import json
     doc = json.loads(text)
-    assert doc["uncertainties"]["wind"] == {"distribution": "normal", "nominal": 3.0, "sigma": 1.0}
-    assert len(doc["rows"]) == 4 and set(doc["summary"]["percentiles"]) >= {"apogee_m", "min_margin_cal"}
+    assert doc["uncertainties"]["wind_speed"] == {"distribution": "normal", "nominal": 3.0, "sigma": 1.0}
+    assert len(doc["rows"]) == 4 and set(doc["summary"]["percentiles"]) >= {"apogee_altitude", "min_margin_cal"}
 
 
 def test_a_lug_creeping_off_the_pad_has_finite_drag():

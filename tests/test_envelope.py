@@ -17,7 +17,7 @@ def analyze_json(run_cli, *args):
 def margin_at(run_cli, design, alpha_deg, cg, *extra):
     """The margin at α from analyze --alpha (its CP there), for the CG of one state."""
     data = analyze_json(run_cli, design, "--alpha", f"{alpha_deg:.6f}", *extra)
-    assert data["cp_at_alpha"]["alpha"] == pytest.approx(alpha_deg)
+    assert data["cp_at_alpha"]["alpha_deg"] == pytest.approx(alpha_deg)
     return (data["cp_at_alpha"]["cp"] - cg) / data["reference_diameter"]
 
 
@@ -39,7 +39,7 @@ def test_freeform_envelope_agrees_with_alpha_at_the_limit_angles(run_cli):
         assert margin_at(run_cli, design, s["alpha_limit_deg"], s["cg"]) == pytest.approx(1.0, abs=0.02), name
     assert env["states"]["launch"]["cg"] == pytest.approx(data["launch"]["cg"])
     assert env["states"]["burnout"]["cg"] == pytest.approx(data["burnout"]["cg"])
-    assert env["states"]["rail exit"]["cg"] == pytest.approx(data["rail_exit"]["cg"])
+    assert env["states"]["rail_exit"]["cg"] == pytest.approx(data["rail_exit"]["cg"])
 
 
 def test_max_crosswind_is_the_rail_exit_speed_times_tan_alpha_limit(run_cli):
@@ -58,7 +58,7 @@ def test_required_margin_moves_the_limit_angle(run_cli):
     design = EXAMPLES / "alpha.toml"
     one = analyze_json(run_cli, design)["envelope"]
     two = analyze_json(run_cli, design, "--min-margin", "1.5")["envelope"]
-    assert two["required_margin"] == 1.5 and two["alpha_limit_deg"] < one["alpha_limit_deg"]
+    assert two["required_margin_cal"] == 1.5 and two["alpha_limit_deg"] < one["alpha_limit_deg"]
     state = two["states"][two["governing"]]
     assert margin_at(run_cli, design, two["alpha_limit_deg"], state["cg"], "--min-margin", "1.5") == \
         pytest.approx(1.5, abs=0.02)

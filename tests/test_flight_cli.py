@@ -23,7 +23,7 @@ def test_fly_json_has_the_numbers(run_cli):
     f = data["flight"]
     assert f["delay"] == 3.0 and f["ejection_minus_apogee"] < 0        # 3 s is early for this C6 flight
     assert f["rail_exit"]["speed"] > 15 and f["rail_exit"]["guideline_ok"]
-    assert f["apogee"]["altitude"] < data["hand_method"]["apogee"]
+    assert f["apogee"]["altitude"] < data["hand_method"]["apogee_altitude"]
     assert f["descent_rate"] == f["terminal_speed_eq26"] or abs(f["descent_rate"] / f["terminal_speed_eq26"] - 1) < 1e-3
     assert data["motor"]["class"] == "C"
 
@@ -70,7 +70,7 @@ def test_analyze_gains_the_rail_exit(run_cli):
     code, out, _ = run_cli("analyze", ALPHA, "--json", "--rail", "2 m")
     rail = json.loads(out)["rail_exit"]
     assert rail["rail_length"] == 2.0 and rail["speed"] > 20
-    assert 0.5 < rail["margin_calibers"] < 3
+    assert 0.5 < rail["margin_cal"] < 3
 
 
 def test_fly_in_wind_reports_weathercocking_alpha_dynamics_and_drift(run_cli, tmp_path):
@@ -91,7 +91,7 @@ def test_fly_in_wind_reports_weathercocking_alpha_dynamics_and_drift(run_cli, tm
     assert f["weathercock_deg"] > 0 and f["tumbled"] is None
     rail = f["dynamic_stability"]["rail_exit"]
     assert 0.05 < rail["damping_ratio"] < 0.3 and rail["natural_frequency"] > 1
-    assert set(f["dynamic_stability"]) == {"rail_exit", "max_speed", "burnout"}
+    assert set(f["dynamic_stability"]) == {"rail_exit", "at_max_speed", "burnout"}
 
 
 def test_fly_point_and_memo_keep_still_air_and_say_so(run_cli):
@@ -111,7 +111,7 @@ def test_fly_launch_table_and_options_over_it(run_cli, tmp_path):
     code, out, err = run_cli("fly", design, "--json")
     assert code == 0, err
     c = json.loads(out)["conditions"]
-    assert c["rail_length"] == 1.5 and c["angle_deg"] == pytest.approx(5) and c["rail_bearing_deg"] == 0
+    assert c["rail_length"] == 1.5 and c["rail_angle_deg"] == pytest.approx(5) and c["rail_bearing_deg"] == 0
     assert c["wind"] == {"speed": 4.0, "from_deg": 0.0, "profile": "uniform", "reference_height": 10.0,
                          "turbulence": 0.1, "seed": 3}
     code, out, _ = run_cli("fly", design, "--json", "--wind", "2", "--seed", "9", "--rail", "1 m")

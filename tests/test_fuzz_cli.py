@@ -62,7 +62,7 @@ def promised_numbers(data: dict) -> None:
         assert isinstance(data[key], (int, float)) and math.isfinite(data[key]), (key, data[key])
     if data.get("verdict") != "incomplete":
         for phase in ("launch", "burnout"):
-            for key in ("mass", "cg", "margin_calibers"):
+            for key in ("mass", "cg", "margin_cal"):
                 assert isinstance(data[phase][key], (int, float)), (phase, key, data[phase][key])
 
 

@@ -84,7 +84,7 @@ def test_fly_reports_max_mach_margin_and_drag_table_past_mach_1(supersonic, flig
     assert p.margin_calibers == pytest.approx((p.cp - cg) / supersonic.reference_diameter, rel=1e-6)
     assert flight.at_max_q.dynamic_pressure >= p.dynamic_pressure * (1 - 1e-9)
     summary = flight.summary()
-    assert summary["at_max_mach"]["margin_calibers"] == pytest.approx(p.margin_calibers)
+    assert summary["at_max_mach"]["margin_cal"] == pytest.approx(p.margin_calibers)
 
 
 def test_analyze_powered_flight_matches_the_full_flight(supersonic, flight):
@@ -92,7 +92,7 @@ def test_analyze_powered_flight_matches_the_full_flight(supersonic, flight):
     t, y, mach, q = powered_flight(supersonic)
     assert mach.max() == pytest.approx(flight.max_mach, rel=2e-3)
     a = add_max_mach(windtunnel.analyze(supersonic), 1.0)
-    assert a.extras["max_mach"]["margin_calibers"] == pytest.approx(flight.at_max_mach.margin_calibers, abs=0.02)
+    assert a.extras["max_mach"]["margin_cal"] == pytest.approx(flight.at_max_mach.margin_calibers, abs=0.02)
 
 
 def test_verdict_takes_the_smallest_margin_in_flight(supersonic):
@@ -100,8 +100,8 @@ def test_verdict_takes_the_smallest_margin_in_flight(supersonic):
     at the analysis Mach would be a confident wrong STABLE; the verdict must take the flight's margin."""
     a = add_max_mach(windtunnel.analyze(supersonic), 1.0)
     point = a.extras["max_mach"]
-    worst = min(a.launch_margin.calibers, a.burnout_margin.calibers, point["margin_calibers"],
-                a.extras["max_q"]["margin_calibers"])
+    worst = min(a.launch_margin.calibers, a.burnout_margin.calibers, point["margin_cal"],
+                a.extras["max_q"]["margin_cal"])
     assert f"{worst:.2f}" in a.reason
     ok, line = margin_check(dataclasses.replace(_point(point), margin_calibers=0.5))
     assert not ok and "LOW" in line
@@ -109,7 +109,8 @@ def test_verdict_takes_the_smallest_margin_in_flight(supersonic):
 
 def _point(d):
     from windtunnel.flight.max_mach import FlightPoint
-    return FlightPoint(what="max Mach", **d)
+    d = dict(d)
+    return FlightPoint(what="max Mach", margin_calibers=d.pop("margin_cal"), **d)
 
 
 def test_above_mach_3_is_an_error_not_an_extrapolation(supersonic):
@@ -139,7 +140,7 @@ def test_cli_mach_range_sweep_and_flight_lines(run_cli):
     import json
     data = json.loads(out)
     assert data["mach"] == 2.5 and data["cp"] == pytest.approx(barrowman(windtunnel.load(design), 2.5).cp)
-    assert data["max_mach"]["mach"] > 1.2 and "max_q" in data
+    assert data["at_max_mach"]["mach"] > 1.2 and "at_max_q" in data
     code, out, _ = run_cli("analyze", design, "--mach-sweep", "--json")
     sweep = json.loads(out)["mach_sweep"]
     assert len(sweep["mach"]) == 301 and sweep["mach"][-1] == pytest.approx(3.0)

@@ -63,7 +63,7 @@ def test_motors_command_lists_the_figures(run_cli):
 
 def test_motors_command_json_and_no_match(run_cli):
     code, out, _ = run_cli("motors", "D12", "--json")
-    rows = json.loads(out)
+    rows = json.loads(out)["motors"]
     assert code == 0 and rows and all("total_impulse" in r and "class" in r for r in rows)
     d12 = next(r for r in rows if r["manufacturer"] == "Estes")
     assert d12["class"] == "D" and math.isclose(d12["average_thrust"], d12["total_impulse"] / d12["burn_time"])

@@ -59,11 +59,11 @@ def test_configurations_by_number_and_name():
 def test_cli_all_configs_flies_the_staged_configurations(run_cli):
     code, out, err = run_cli("analyze", DATA / "a-simple-model-rocket.ork", "--all-configs", "--json")
     assert code == 0, err
-    rows = json.loads(out)
+    rows = json.loads(out)["motor_configurations"]
     assert [r["motor"] for r in rows] == ["A8", "B4", "C6", "C6", "C6"]
     code, out, err = run_cli("fly", DATA / "two-stage-high-power-rocket.ork", "--all-configs", "--json")
     assert code == 0, err
-    rows = json.loads(out)
+    rows = json.loads(out)["motor_configurations"]
     assert [r["motor"] for r in rows] == ["H148R → H148R", "I357T → I59WN-P"] and all(r["staged"] for r in rows)
 
 

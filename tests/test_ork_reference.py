@@ -45,7 +45,7 @@ def test_simple_model_rocket_agrees_with_openrocket():
     assert c["simulation"] == "Simulation 4"          # the default motor configuration, C6-5
     assert abs(c["difference"]["cg"]) < 0.02 * length
     assert abs(c["cp_with_body_lift_difference"]) < 0.02 * length
-    assert math.degrees(c["alpha"]) > 5
+    assert c["alpha_deg"] > 5
     assert 0 < c["difference"]["cp"] < 0.06 * length   # α = 0 CP behind the α = 7° one, as body lift predicts
     assert abs(c["difference"]["mass"]) < 0.002       # stored to the gram
 
@@ -54,10 +54,10 @@ def test_upper_stage_at_near_zero_alpha_agrees_closely():
     """The sustainer alone, just after separation, flies at α ≈ 0.1°: here the stored CP is OpenRocket's
     Barrowman CP, and ours is within 0.5 % of the length (independent code, same method)."""
     rocket, c = comparison(DATA / "two-stage-high-power-rocket.ork", stage=1)
-    assert math.degrees(c["alpha"]) < 1
+    assert c["alpha_deg"] < 1
     assert abs(c["difference"]["cp"]) < 0.005 * rocket.length
     assert abs(c["difference"]["cg"]) < 0.005 * rocket.length
-    assert abs(c["difference"]["margin"]) < 0.05
+    assert abs(c["difference"]["margin_cal"]) < 0.05
 
 
 def test_full_two_stage_stack_cg():
@@ -102,7 +102,7 @@ def test_design_file_round_trip_gives_the_same_analysis(tmp_path, path, stage):
     a, b = flat(analyze(rocket).to_dict()), flat(analyze(again).to_dict())
     # Name, source and notes differ by construction; the lateral-area roll angle is a tie between
     # equivalent rolls of a 3-fin set (its centroid, compared, is the same).
-    skip = (".name", ".source", ".lateral_area.roll_angle")
+    skip = (".name", ".source", ".lateral_area.roll_angle_deg")
     keys = [k for k in a if k not in skip and not k.startswith(".warnings")]
     assert set(keys) <= set(b)
     for k in keys:
@@ -140,7 +140,7 @@ def test_cli_export_then_analyse_gives_the_same_numbers(tmp_path, run_cli):
     for key in ("cp", "cn_alpha", "length", "reference_diameter"):
         assert results[1][key] == pytest.approx(results[0][key], rel=1e-9)
     for state in ("launch", "burnout"):
-        for key in ("mass", "cg", "inertia", "margin_calibers"):
+        for key in ("mass", "cg", "inertia", "margin_cal"):
             assert results[1][state][key] == pytest.approx(results[0][state][key], rel=1e-9)
 
 

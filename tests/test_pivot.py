@@ -222,8 +222,8 @@ def test_pivot_command_table_json_and_plot(run_cli, tmp_path):
     rocket = windtunnel.load(design)
     model = alpha_model(rocket)
     assert data["readings"][0]["cp"] == pytest.approx(float(model.cp(np.radians([5.0]))[0]))
-    assert data["barrowman_cp"] == pytest.approx(windtunnel.analyze(rocket).aero.cp)
-    assert data["ranges"][0]["from"] == 0 and data["ranges"][-1]["to"] == pytest.approx(rocket.length)
+    assert data["cp"] == pytest.approx(windtunnel.analyze(rocket).aero.cp)
+    assert data["ranges"][0]["first_pivot"] == 0 and data["ranges"][-1]["last_pivot"] == pytest.approx(rocket.length)
     plot = tmp_path / "pivot.png"
     code, out, _ = run_cli("pivot", design, "--plot", plot)
     assert code == 0 and Image.open(plot).format == "PNG"
@@ -278,7 +278,7 @@ def test_pivot_command_takes_a_measured_cg(run_cli):
     code, out, err = run_cli("pivot", "--json", "--cg", "190 mm", "--pivots", "50")
     assert code == 0, err
     data = json.loads(out)
-    assert data["cg"] == pytest.approx(0.190)
+    assert data["launch"]["cg"] == pytest.approx(0.190)
 
 
 @pytest.mark.parametrize("name", ["alpha.toml", "four_fin_cone.toml"])

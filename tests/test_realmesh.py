@@ -184,7 +184,7 @@ def test_json_fin_fields():
     d = windtunnel.analyze(load("jorvik_rocket_assembled.stl")).to_dict()
     fins = [c for c in d["components"] if c["kind"] == "fins"]
     assert len(fins) == 1
-    for key in ("count", "root_chord", "tip_chord", "span", "sweep", "thickness", "cant", "cant_deg"):
+    for key in ("count", "root_chord", "tip_chord", "span", "sweep_length", "thickness", "cant_deg"):
         assert key in fins[0]
     close(fins[0]["tip_chord"], 0.12)
 

@@ -92,7 +92,7 @@ def test_summary_numbers_are_those_of_analyze_json(alpha, capsys):
         s = data[state]
         assert f"{s['cg'] * 1000:.1f} mm" in text
         assert f"{s['mass'] * 1000:.1f} g" in text
-        assert f"{s['margin_calibers']:.2f} cal" in text
+        assert f"{s['margin_cal']:.2f} cal" in text
         assert f"{s['margin_percent']:.1f} %" in text
     assert f"{data['cp'] * 1000:.1f} mm" in text
     assert f"{data['lateral_area']['centroid'] * 1000:.1f} mm" in text
@@ -109,7 +109,7 @@ def test_rail_exit_as_analyze_gives_it(alpha, capsys):
     rail = run_json(capsys, alpha["design"]).get("rail_exit")
     assert rail is not None, "the Alpha-like design names a motor, so analyze gives its rail exit"
     text = alpha["texts"][0]
-    assert f"{rail['speed']:.1f} m/s" in text and f"margin {rail['margin_calibers']:.2f} cal" in text
+    assert f"{rail['speed']:.1f} m/s" in text and f"margin {rail['margin_cal']:.2f} cal" in text
 
 
 def test_source_checksum_and_version(alpha):
@@ -219,7 +219,7 @@ def test_letter_paper_and_measured_cg(unstable, capsys):
     text = unstable["texts"][0]
     assert "UNSTABLE" in text
     assert "230.0 mm" in text                                   # the measured CG
-    assert f"{data['launch']['margin_calibers']:.2f} cal" in text
+    assert f"{data['launch']['margin_cal']:.2f} cal" in text
     assert f"{data['burnout']['cg'] * 1000:.1f} mm" in text
     assert f"{data['cp'] * 1000:.1f} mm" in text                # CP at Mach 0.5
 
@@ -233,7 +233,7 @@ def test_report_of_an_stl_mesh(tmp_path, capsys):
     texts = page_texts(pdf)
     summary = texts[0]
     assert data["verdict"].upper() in summary and "the mesh's own outline" in " ".join(texts)
-    for key in ("cg", "margin_calibers"):
+    for key in ("cg", "margin_cal"):
         value = data["launch"][key]
         assert (f"{value * 1000:.1f} mm" if key == "cg" else f"{value:.2f} cal") in summary
     assert f"{data['cp'] * 1000:.1f} mm" in summary
@@ -271,7 +271,7 @@ def test_report_for_every_bundled_example(tmp_path, capsys):
         assert count == len(texts) and list(dict.fromkeys(sections(texts))) == SECTIONS
         text = texts[0]
         assert data["name"] in text and data["verdict"].upper() in text
-        assert f"{data['launch']['margin_calibers']:.2f} cal" in text
+        assert f"{data['launch']['margin_cal']:.2f} cal" in text
 
 
 def test_side_view_is_at_its_stated_scale():

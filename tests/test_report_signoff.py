@@ -66,7 +66,7 @@ def test_sign_off_block_and_no_contradictions(tmp_path, capsys, design, paper):
         assert "not assessed" in page1
         assert not any(w in page1.split() for w in ("STABLE", "UNSTABLE", "MARGINAL", "OVERSTABLE"))
     else:
-        assert f"{data['launch']['margin_calibers']:.2f} cal" in page1
+        assert f"{data['launch']['margin_cal']:.2f} cal" in page1
     if data["envelope"] and data["envelope"]["max_crosswind"] is not None:
         assert f"max {data['envelope']['max_crosswind']:.1f}" in page1     # the envelope plot's scale
 

@@ -72,7 +72,7 @@ def test_cli_fly_stages_a_two_stage_design(run_cli):
     assert "staged flight, 2 stages" in out and "separation 1.5" in out and "Booster" in out
     code, out, err = run_cli("fly", TWO_STAGE, "--rail", "3.048 m", "--json")   # deploys as the .ork says
     data = json.loads(out)
-    assert data["staged"] and data["flight"]["apogee"] == pytest.approx(675, rel=0.05)
+    assert data["staged"] and data["flight"]["apogee_altitude"] == pytest.approx(675, rel=0.05)
     upper = data["flight"]["upper_stage"]
     assert upper["ejection"]["time"] == pytest.approx(upper["apogee"]["time"], abs=0.05)
     code, out, err = run_cli("fly", TWO_STAGE, "--method", "point")

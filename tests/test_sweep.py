@@ -34,22 +34,22 @@ def test_each_variant_is_what_analyze_says_of_the_file_edited_by_hand(run_cli, w
     code, _, err = run_cli("sweep", ALPHA, "--vary", "fins[0].span=30 mm:60 mm:4", "--workers", "1", "-o", out_csv)
     assert code == 0, err
     rows = _rows(out_csv.read_text())
-    assert [float(r["fins[0].span [mm]"]) for r in rows] == [30.0, 40.0, 50.0, 60.0]
+    assert [float(r["fins[0].span_mm"]) for r in rows] == [30.0, 40.0, 50.0, 60.0]
     for row, span in zip(rows, (30, 40, 50, 60)):
         path = _edited(write_design, "span = 50 ", f"span = {span} ", f"span{span}.toml")
         code, out, err = run_cli("analyze", path, "--json")
         assert code == 0, err
         said = json.loads(out)
         assert row["verdict"] == said["verdict"]
-        assert float(row["launch_margin_cal"]) == said["launch"]["margin_calibers"]
-        assert float(row["burnout_margin_cal"]) == said["burnout"]["margin_calibers"]
-        assert float(row["max_q_margin_cal"]) == said["max_q"]["margin_calibers"]
-        assert float(row["rail_exit_margin_cal"]) == said["rail_exit"]["margin_calibers"]
-        weighed = [said[k]["margin_calibers"] for k in ("launch", "burnout", "max_mach", "max_q")]
+        assert float(row["launch_margin_cal"]) == said["launch"]["margin_cal"]
+        assert float(row["burnout_margin_cal"]) == said["burnout"]["margin_cal"]
+        assert float(row["at_max_q_margin_cal"]) == said["at_max_q"]["margin_cal"]
+        assert float(row["rail_exit_margin_cal"]) == said["rail_exit"]["margin_cal"]
+        weighed = [said[k]["margin_cal"] for k in ("launch", "burnout", "at_max_mach", "at_max_q")]
         assert float(row["min_margin_cal"]) == min(weighed)
-        assert float(row["cp_m"]) == said["cp"]
-        assert float(row["launch_cg_m"]) == said["launch"]["cg"]
-        assert int(row["warnings"]) == len(said["warnings"])
+        assert float(row["cp"]) == said["cp"]
+        assert float(row["launch_cg"]) == said["launch"]["cg"]
+        assert int(row["warning_count"]) == len(said["warnings"])
         assert row["error"] == ""
     # Bigger fins move the CP aft: the margin grows with the span (Barrowman's fin term grows with s).
     margins = [float(r["launch_margin_cal"]) for r in rows]
@@ -69,7 +69,7 @@ def test_the_full_grid_last_field_fastest_and_a_motor_list(run_cli):
     assert rows[1]["launch_margin_cal"] < rows[0]["launch_margin_cal"]
     # The file names its motor by file: varying the designation replaces it, as a user's edit would.
     base = windtunnel.analyze(windtunnel.load(ALPHA))
-    assert rows[2]["cp_m"] == base.aero.cp
+    assert rows[2]["cp"] == base.aero.cp
     assert rows[2]["launch_margin_cal"] == pytest.approx(base.launch_margin.calibers, rel=1e-3)
 
 
@@ -95,11 +95,11 @@ def test_fly_adds_the_flight_of_each_variant(run_cli):
         data = vary.apply(tomllib.loads(ALPHA.read_text()), [vary.parse_path("motor.designation")], [motor])
         rocket = design.from_dict(data, str(ALPHA), base=ALPHA.parent)
         flight = windtunnel.fly(rocket)
-        assert row["apogee_m"] == flight.apogee.altitude
-        assert row["max_speed_m_s"] == flight.max_speed
+        assert row["apogee_altitude"] == flight.apogee.altitude
+        assert row["max_speed"] == flight.max_speed
         # The rail exit is analyze's scipy-free RK4 (the flight margins' test uses 2e-3 between the two integrators).
-        assert row["rail_exit_speed_m_s"] == pytest.approx(flight.rail_exit.speed, rel=1e-3)
-    assert rows[1]["apogee_m"] > rows[0]["apogee_m"]   # twice the impulse flies higher
+        assert row["rail_exit_speed"] == pytest.approx(flight.rail_exit.speed, rel=1e-3)
+    assert rows[1]["apogee_altitude"] > rows[0]["apogee_altitude"]   # twice the impulse flies higher
 
 
 def test_plots_one_field_and_a_map(run_cli, tmp_path):

@@ -107,7 +107,7 @@ def test_worksheet_to_dict_has_plain_floats(tmp_path):
     sheet = worksheet.build(windtunnel.load(EXAMPLES / "alpha.toml"))
     data = sheet.to_dict()
     json.dumps(data)
-    assert type(data["cg"]) is float and all(type(h["value"]) is float for h in data["hand_method"])
+    assert type(data["launch"]["cg"]) is float and all(type(h["value"]) is float for h in data["hand_method"]["steps"])
 
 
 def test_without_a_motor_the_sheet_says_so(tmp_path):

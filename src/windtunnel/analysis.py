@@ -64,24 +64,23 @@ class Analysis:
 
         def state(props, m):
             return {"mass": props.mass, "cg": props.cg, "inertia": props.inertia,
-                    "margin_calibers": m.calibers, "margin_percent": m.percent}
+                    "margin_cal": m.calibers, "margin_percent": m.percent}
 
         out = {
             "name": r.name, "source": r.source, "length": r.length, "reference_diameter": r.reference_diameter,
             "mach": self.mach, "cn_alpha": self.aero.cn_alpha, "cp": self.aero.cp,
             "lateral_area": {"centroid": self.lateral.centroid, "area": self.lateral.area,
-                             "roll_angle": self.lateral.roll_angle},
+                             "roll_angle_deg": math.degrees(self.lateral.roll_angle)},
             "launch": state(self.launch, self.launch_margin),
             "burnout": state(self.burnout, self.burnout_margin),
             "memo_rule_ok": self.memo_rule_ok, "verdict": self.verdict, "reason": self.reason,
             "incomplete": list(r.incomplete),
-            "thresholds": {"unstable": self.thresholds.unstable, "stable": self.thresholds.stable,
-                           "overstable": self.thresholds.overstable},
+            "margin_bands": margin_bands(self.thresholds),
             "motor": _motor_dict(r), "components": components, "warnings": list(self.warnings),
         }
         if getattr(r.mesh, "info", None):
             out["mesh"] = dict(r.mesh.info)   # triangles, watertight, units_assumed, axis, volume, …
-        out.update(self.extras)
+        out.update(_extras_dict(self.extras))
         out["envelope"] = self.envelope.to_dict() if self.envelope is not None else None
         if self.ready:
             out["ready"] = self.ready
@@ -89,12 +88,29 @@ class Analysis:
         return plain(out)
 
 
+def margin_bands(t: stability.Thresholds) -> dict:
+    """The verdict's bands in calibers: unstable below the first, marginal below the second, overstable above
+    the third (stability.verdict)."""
+    return {"unstable_below_cal": t.unstable, "marginal_below_cal": t.stable, "overstable_above_cal": t.overstable}
+
+
+# Extras that are human text (the terminal's lines) stay out of the data; the flight points are named as in
+# ``fly`` (``at_max_mach``: the margin there; ``max_mach`` is the peak Mach number itself).
+_TEXT_EXTRAS = ("summary_lines", "openrocket_lines")
+_EXTRA_KEYS = {"max_mach": "at_max_mach", "max_q": "at_max_q"}
+
+
+def _extras_dict(extras: dict) -> dict:
+    return {_EXTRA_KEYS.get(k, k): v for k, v in extras.items() if k not in _TEXT_EXTRAS}
+
+
 def _fin_geometry(f) -> dict:
-    """A fin set's planform numbers (m, rad): root and tip chord, span, sweep of the tip's leading edge."""
+    """A fin set's planform numbers (m, degrees): root and tip chord, span, the sweep length (how far aft of
+    the root's leading edge the tip's leading edge is)."""
     p = f.points
     tip = p[p[:, 1] >= 0.995 * f.span]          # corners within 0.5 % of the span (a measured planform)
     return {"count": f.count, "root_chord": f.root_chord, "tip_chord": float(tip[:, 0].max() - tip[:, 0].min()),
-            "span": f.span, "sweep": float(tip[:, 0].min()), "thickness": f.thickness, "cant": f.cant,
+            "span": f.span, "sweep_length": float(tip[:, 0].min()), "thickness": f.thickness,
             "cant_deg": math.degrees(f.cant)}
 
 
@@ -196,5 +212,5 @@ def _alpha_extras(rocket: Rocket, mach: float, aero: Barrowman, lateral: Lateral
     out = {"cp_high_alpha": float(model.cp(np.array([math.pi / 2]))[0])}
     if alpha is not None:
         cn, cp = model.cn_and_cp(np.array([math.radians(alpha)]))
-        out["cp_at_alpha"] = {"alpha": float(alpha), "cp": float(cp[0]), "cn": float(cn[0])}
+        out["cp_at_alpha"] = {"alpha_deg": float(alpha), "cp": float(cp[0]), "cn": float(cn[0])}
     return out, model

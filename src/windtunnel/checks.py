@@ -38,13 +38,30 @@ EJECTION_SLACK = 1.0            # s: ejection this far from apogee is worth chan
 class Check:
     name: str
     status: str                 # pass | warn | fail | info
-    value: str
-    limit: str
+    value: str                  # as shown: "20.8 m/s", "tumbles"
+    limit: str                  # as shown: "≥ 15 m/s", "before landing"
+    number: float | None        # the value as a number, in ``unit`` (None: a word, not a number)
+    bound: float | None         # the limit as a number, in ``unit`` (None: no numeric limit)
+    unit: str                   # "cal", "m/s", "s", "deg", "" (a ratio)
     message: str
 
     def to_dict(self) -> dict:
-        return {"name": self.name, "status": self.status, "value": self.value, "limit": self.limit,
-                "message": self.message}
+        """The JSON row (docs/json.md): ``value`` and ``limit`` as numbers with their ``unit`` and the
+        ``comparison`` the limit makes; the shown words as ``value_text`` / ``limit_text`` only where a
+        number cannot say it (a word such as "tumbles", an unbounded crosswind, a geometry finding)."""
+        out = {"name": self.name, "status": self.status, "value": self.number, "limit": self.bound,
+               "unit": self.unit, "comparison": _comparison(self.limit) if self.bound is not None else None}
+        if self.number is None or not math.isfinite(self.number):
+            out["value_text"] = self.value
+        if self.bound is None and self.limit:
+            out["limit_text"] = self.limit
+        out["message"] = self.message
+        return out
+
+
+def _comparison(limit: str) -> str | None:
+    """What a limit as shown demands: "≥ 1 cal" → "at_least", "≤ 6 m/s" → "at_most", "±1 s" → "within"."""
+    return {"≥": "at_least", "≤": "at_most", "±": "within"}.get(limit.strip()[:1])
 
 
 def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, launch_cg: float | None = None,
@@ -70,14 +87,15 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     flight = _flight(rocket, rail_length, launch_cg) if nose_first else None
     a = replace(a, envelope=env)
     # Whether it can be built as described first (a motor that does not fit is the plainest no-go).
-    checks = [Check(f.name, f.status, f.value, f.limit, _sentence(f.message)) for f in review(rocket)]
+    checks = [Check(f.name, f.status, f.value, f.limit, None, None, "", _sentence(f.message)) for f in review(rocket)]
     checks += [*_stability(a, rail), *_motor(a, rail, rail_length), *_recovery(a, flight)]
     if wind_flight is not None and not rocket.incomplete and env is not None:
         checks.append(_wind_flight_check(a, wind_flight, rail))
     # What the model cannot assess: parts it lacks, or a margin in flight (max Mach) outside its methods.
     unassessed = analysis.verdict == "incomplete"
     if unassessed:
-        checks.insert(0, Check("coverage", "fail", "incomplete", "every part modelled", analysis.reason))
+        checks.insert(0, Check("coverage", "fail", "incomplete", "every part modelled", None, None, "",
+                                   analysis.reason))
     failed = [c for c in checks if c.status == "fail" and c.name != "coverage"]
     # No motor: what flies cannot be checked, so no go either.
     ready = "no-go" if failed else "incomplete" if unassessed or rocket.motor is None else "go"
@@ -120,11 +138,15 @@ def _flight(rocket, rail_length: float, launch_cg):
 
 def _facts(flight) -> dict:
     """The flight and recovery numbers the report's page 1 states."""
-    return {"apogee": flight.apogee.altitude, "apogee_time": flight.apogee.time, "max_speed": flight.max_speed,
+    return {"apogee_altitude": flight.apogee.altitude, "apogee_time": flight.apogee.time, "max_speed": flight.max_speed,
             "max_mach": flight.max_mach, "delay": flight.delay, "ideal_delay": flight.ideal_delay,
             "best_delay": flight.best_delay, "ejection_minus_apogee": flight.ejection_error,
             "deployment_speed": flight.deployment_speed, "descent_rate": flight.descent_rate,
             "landing_time": flight.landing.time, "method": flight.method}
+
+
+def _deg(angle: float | None) -> float | None:
+    return None if angle is None else math.degrees(angle)
 
 
 def _cal(x: float) -> str:
@@ -145,24 +167,25 @@ def _stability(a, rail) -> list[Check]:
     out = []
     for name, state, m in states:
         if not m >= t.unstable:
-            out.append(Check(name, "fail", _cal(m), f"≥ {t.stable:g} cal",
+            out.append(Check(name, "fail", _cal(m), f"≥ {t.stable:g} cal", m, t.stable, "cal",
                              f"Unstable at {state}: the CP is {_cal(-m)} ahead of the CG." if math.isfinite(m)
                              else f"Unstable at {state}: nothing gives a restoring normal force."))
         elif m < t.stable:
-            out.append(Check(name, "fail", _cal(m), f"≥ {t.stable:g} cal",
+            out.append(Check(name, "fail", _cal(m), f"≥ {t.stable:g} cal", m, t.stable, "cal",
                              f"The margin at {state} is {_cal(m)}, below the {t.stable:g} cal required."))
         else:
-            out.append(Check(name, "pass", _cal(m), f"≥ {t.stable:g} cal", f"The margin at {state} is {_cal(m)}."))
+            out.append(Check(name, "pass", _cal(m), f"≥ {t.stable:g} cal", m, t.stable, "cal",
+                             f"The margin at {state} is {_cal(m)}."))
     finite = [(m, state) for _, state, m in states if math.isfinite(m)]
     if finite and max(finite)[0] > t.overstable:
         m, state = max(finite)
-        out.append(Check("overstable", "warn", _cal(m), f"≤ {t.overstable:g} cal",
+        out.append(Check("overstable", "warn", _cal(m), f"≤ {t.overstable:g} cal", m, t.overstable, "cal",
                          f"Overstable at {state} ({_cal(m)}): it weathercocks into any wind; launch only in light "
                          "wind."))
     out.append(_envelope_check(a.envelope, rail))
     memo = min((a.lateral.centroid - p.cg) / a.rocket.reference_diameter for p in (a.launch, a.burnout))
     met = memo >= 1.0
-    out.append(Check("memo_rule", "info", _cal(memo), "≥ 1 cal",
+    out.append(Check("memo_rule", "info", _cal(memo), "≥ 1 cal", memo, 1.0, "cal",
                      f"Conservative design rule {'met' if met else 'not met'}: CG ≥ 1 cal ahead of the centre of "
                      "lateral area, for every α to 90° (memo fig. 9-17); the crosswind check is the measure."))
     return out
@@ -175,9 +198,9 @@ def _flight_states(a) -> list[tuple[str, str, float]]:
     if not fastest or not hardest:
         return []
     if abs(fastest["time"] - hardest["time"]) < 0.02:
-        return [("margin_max_mach", f"max Mach and max q (Mach {fastest['mach']:.2f})", fastest["margin_calibers"])]
-    return [("margin_max_mach", f"max Mach ({fastest['mach']:.2f})", fastest["margin_calibers"]),
-            ("margin_max_q", f"max q (Mach {hardest['mach']:.2f})", hardest["margin_calibers"])]
+        return [("margin_max_mach", f"max Mach and max q (Mach {fastest['mach']:.2f})", fastest["margin_cal"])]
+    return [("margin_max_mach", f"max Mach ({fastest['mach']:.2f})", fastest["margin_cal"]),
+            ("margin_max_q", f"max q (Mach {hardest['mach']:.2f})", hardest["margin_cal"])]
 
 
 def _wind_flight_check(a, flight, rail) -> Check:
@@ -186,43 +209,44 @@ def _wind_flight_check(a, flight, rail) -> Check:
     dyn, t = flight.dynamics, a.thresholds
     wind = f"{dyn.wind['speed']:g} m/s of wind" if dyn.wind else "still air"
     if dyn.tumbled:
-        return Check("margin_in_wind", "fail", "tumbles", f"≥ {t.stable:g} cal",
+        return Check("margin_in_wind", "fail", "tumbles", f"≥ {t.stable:g} cal", None, t.stable, "cal",
                      f"Unstable in flight in {wind}: {dyn.tumbled}")
     alpha = min(dyn.alpha_max, math.pi / 2)     # nose-first flight: the CP against α to 90°
     cg = rail.cg if rail is not None else a.launch.cg
     m = float((a.envelope.model.cp(np.array([alpha]))[0] - cg) / a.rocket.reference_diameter)
     where = f"α {math.degrees(alpha):.1f}°, the most the flight in {wind} reaches after rail exit"
     status = "fail" if not m >= t.unstable else "pass" if m >= t.stable else "warn"
-    return Check("margin_in_wind", status, _cal(m), f"≥ {t.stable:g} cal", f"The margin at {where}, is {_cal(m)}.")
+    return Check("margin_in_wind", status, _cal(m), f"≥ {t.stable:g} cal", m, t.stable, "cal",
+                 f"The margin at {where}, is {_cal(m)}.")
 
 
 def _envelope_check(env, rail) -> Check:
     if env is None:
-        return Check("envelope", "info", "—", "", "No envelope: the rocket has no CP against angle of attack.")
+        return Check("envelope", "info", "—", "", None, None, "", "No envelope: the rocket has no CP against angle of attack.")
     lim, unst = env.alpha_limit, env.alpha_unstable
     angle = "none up to 90°" if lim is None else f"{math.degrees(lim):.1f}°"
     wind = env.wind_limit
     if env.rail_speed is None:
-        return Check("envelope", "info", angle, f"{env.required:g} cal",
+        return Check("envelope", "info", angle, f"{env.required:g} cal", _deg(lim), None, "deg",
                      f"The margin stays ≥ {env.required:g} cal up to α = {angle}" if lim is not None else
                      f"The margin stays ≥ {env.required:g} cal up to 90°; no rail exit to turn it into a crosswind.")
     w, w0 = env.max_crosswind, env.crosswind(unst)
     limit = f"≥ {wind:.1f} m/s wind"
     if unst == 0:
-        return Check("envelope", "fail", "0 m/s", limit, "Unstable already at α = 0: no crosswind is safe.")
+        return Check("envelope", "fail", "0 m/s", limit, 0.0, wind, "m/s", "Unstable already at α = 0: no crosswind is safe.")
     if lim == 0:
-        return Check("envelope", "fail", "0 m/s", limit, f"Below the {env.required:g} cal required already at "
+        return Check("envelope", "fail", "0 m/s", limit, 0.0, wind, "m/s", f"Below the {env.required:g} cal required already at "
                      f"α = 0; from a {w0:.1f} m/s crosswind at rail exit the CP passes ahead of the CG.")
     if w0 is not None and w0 < wind:
-        return Check("envelope", "fail", f"{w:.1f} m/s", limit,
+        return Check("envelope", "fail", f"{w:.1f} m/s", limit, w, wind, "m/s",
                      f"A crosswind of {w0:.1f} m/s at rail exit puts it at α = {math.degrees(unst):.0f}°, where the "
                      f"CP passes ahead of the CG (wind limit {wind:.1f} m/s); fly only below {w:.1f} m/s.")
     if w < wind:
-        return Check("envelope", "warn", f"{w:.1f} m/s", limit,
+        return Check("envelope", "warn", f"{w:.1f} m/s", limit, w, wind, "m/s",
                      f"Fly only in winds below {w:.1f} m/s: above it the margin at rail exit falls below "
                      f"{env.required:g} cal (α {angle}).")
     text = "any crosswind" if not math.isfinite(w) else f"crosswinds up to {w:.1f} m/s"
-    return Check("envelope", "pass", "any" if not math.isfinite(w) else f"{w:.1f} m/s", limit,
+    return Check("envelope", "pass", "any" if not math.isfinite(w) else f"{w:.1f} m/s", limit, w, wind, "m/s",
                  f"The margin stays ≥ {env.required:g} cal in {text} at rail exit (α up to {angle}).")
 
 
@@ -233,7 +257,7 @@ def _motor(a, rail, rail_length: float) -> list[Check]:
 
     rocket = a.rocket
     if rocket.motor is None:
-        return [Check("motor", "warn", "none", "a motor", "No motor in the design: the rail exit, thrust-to-weight "
+        return [Check("motor", "warn", "none", "a motor", None, None, "", "No motor in the design: the rail exit, thrust-to-weight "
                                                            "and recovery cannot be checked (add one: [motor], or "
                                                            "--with extras.toml for a mesh).")]
     motor = rocket.motor.motor
@@ -242,19 +266,23 @@ def _motor(a, rail, rail_length: float) -> list[Check]:
     ratio = _average_thrust(motor, t_end) / weight if weight > 0 else math.inf
     out = []
     if rail is None:
-        out.append(Check("rail_exit_speed", "fail", "0 m/s", f"≥ {RAIL_SPEED_GUIDELINE:g} m/s",
+        out.append(Check("rail_exit_speed", "fail", "0 m/s", f"≥ {RAIL_SPEED_GUIDELINE:g} m/s", 0.0,
+                         RAIL_SPEED_GUIDELINE, "m/s",
                          f"The {motor.designation} never lifts it off a {rail_length:g} m rail."))
     elif rail.speed < RAIL_SPEED_GUIDELINE:
         out.append(Check("rail_exit_speed", "warn", f"{rail.speed:.1f} m/s", f"≥ {RAIL_SPEED_GUIDELINE:g} m/s",
+                         rail.speed, RAIL_SPEED_GUIDELINE, "m/s",
                          f"It leaves the {rail_length:g} m rail at {rail.speed:.1f} m/s, below the "
                          f"{RAIL_SPEED_GUIDELINE:g} m/s guideline: use a longer rail or a motor with more thrust."))
     else:
         out.append(Check("rail_exit_speed", "pass", f"{rail.speed:.1f} m/s", f"≥ {RAIL_SPEED_GUIDELINE:g} m/s",
+                         rail.speed, RAIL_SPEED_GUIDELINE, "m/s",
                          f"It leaves the {rail_length:g} m rail at {rail.speed:.1f} m/s."))
     status = "fail" if ratio <= 1 else "warn" if ratio < THRUST_TO_WEIGHT_WARN else "pass"
     words = {"fail": "it cannot climb off the rail", "warn": f"below {THRUST_TO_WEIGHT_WARN:g}: a slow, "
              "wind-prone departure", "pass": f"at least {THRUST_TO_WEIGHT_WARN:g}"}
-    out.append(Check("thrust_to_weight", status, f"{ratio:.1f}", f"≥ {THRUST_TO_WEIGHT_WARN:g}",
+    out.append(Check("thrust_to_weight", status, f"{ratio:.1f}", f"≥ {THRUST_TO_WEIGHT_WARN:g}", ratio,
+                     THRUST_TO_WEIGHT_WARN, "",
                      f"Thrust-to-weight {ratio:.1f} (the {motor.designation}'s average thrust until rail exit over "
                      f"the lift-off weight): {words[status]}."))
     return out
@@ -277,24 +305,28 @@ def _recovery(a, flight) -> list[Check]:
         return []
     out = []
     if flight.ejection is None:
-        return [Check("deployment", "fail", "none", "before landing",
+        return [Check("deployment", "fail", "none", "before landing", None, None, "",
                       f"Nothing deploys before landing: it hits the ground at {flight.landing.speed:.0f} m/s.")]
     if rocket.recovery is None:
         out.append(Check("descent_rate", "fail", f"{flight.descent_rate:.1f} m/s", f"≤ {DESCENT_WARN:g} m/s",
+                         flight.descent_rate, DESCENT_WARN, "m/s",
                          f"No recovery device: it falls at {flight.descent_rate:.0f} m/s (NAR safety code: use a "
                          "parachute or streamer)."))
     else:
         rate = flight.descent_rate
         if rate > DESCENT_WARN:
-            out.append(Check("descent_rate", "warn", f"{rate:.1f} m/s", f"≤ {DESCENT_WARN:g} m/s",
+            out.append(Check("descent_rate", "warn", f"{rate:.1f} m/s", f"≤ {DESCENT_WARN:g} m/s", rate,
+                             DESCENT_WARN, "m/s",
                              f"It lands at {rate:.1f} m/s: {_goal_parachute(a, rate)} gives {DESCENT_GOAL:g} m/s."))
         else:
-            out.append(Check("descent_rate", "pass", f"{rate:.1f} m/s", f"≤ {DESCENT_WARN:g} m/s",
+            out.append(Check("descent_rate", "pass", f"{rate:.1f} m/s", f"≤ {DESCENT_WARN:g} m/s", rate,
+                             DESCENT_WARN, "m/s",
                              f"It lands at {rate:.1f} m/s under the {rocket.recovery.kind}."))
     from .flight.results import DEPLOYMENT_SPEED_WARNING
     v = flight.deployment_speed
     status = "warn" if v > DEPLOYMENT_SPEED_WARNING else "pass"
-    out.append(Check("deployment_speed", status, f"{v:.1f} m/s", f"≤ {DEPLOYMENT_SPEED_WARNING:g} m/s",
+    out.append(Check("deployment_speed", status, f"{v:.1f} m/s", f"≤ {DEPLOYMENT_SPEED_WARNING:g} m/s", v,
+                     DEPLOYMENT_SPEED_WARNING, "m/s",
                      f"The recovery deploys at {v:.1f} m/s" + (": risk of a torn canopy or a zippered tube."
                                                               if status == "warn" else ".")))
     err = flight.ejection_error
@@ -303,7 +335,7 @@ def _recovery(a, flight) -> list[Check]:
     when = "before" if err < 0 else "after"
     flown = f"{flight.delay:g} s delay" if flight.delay is not None else "the ejection"
     out.append(Check("ejection_delay", "warn" if abs(err) > EJECTION_SLACK else "pass", f"{err:+.1f} s",
-                     f"±{EJECTION_SLACK:g} s", f"The {flown} fires {abs(err):.1f} s {when} apogee ({ideal})."))
+                     f"±{EJECTION_SLACK:g} s", err, EJECTION_SLACK, "s", f"The {flown} fires {abs(err):.1f} s {when} apogee ({ideal})."))
     return out
 
 

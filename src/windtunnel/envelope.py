@@ -81,8 +81,13 @@ class Envelope:
     def to_dict(self) -> dict:
         return {"alpha_limit_deg": _deg(self.alpha_limit), "alpha_unstable_deg": _deg(self.alpha_unstable),
                 "max_crosswind": self.max_crosswind, "unstable_crosswind": self.crosswind(self.alpha_unstable),
-                "required_margin": self.required, "rail_speed": self.rail_speed, "wind_limit": self.wind_limit,
-                "governing": self.governing, "states": {s.state: s.to_dict() for s in self.states}}
+                "required_margin_cal": self.required, "rail_speed": self.rail_speed, "wind_limit": self.wind_limit,
+                "governing": _key(self.governing), "states": {_key(s.state): s.to_dict() for s in self.states}}
+
+
+def _key(state: str | None) -> str | None:
+    """A state's name as a JSON key and enumeration value: "rail exit" → "rail_exit"."""
+    return None if state is None else state.replace(" ", "_")
 
 
 def _deg(angle: float | None) -> float | None:

@@ -389,10 +389,11 @@ class Experiment:
         return plain({
             "name": self.rocket.name, "source": self.rocket.source, "length": self.rocket.length,
             "reference_diameter": s.reference_diameter,
-            "barrowman_cp": self.barrowman_cp, "cn_alpha": self.model.cn_alpha,
-            "lateral_area": {"centroid": self.lateral_centroid, "roll_angle": self.lateral_roll}, "cg": self.cg,
+            "cp": self.barrowman_cp, "cn_alpha": self.model.cn_alpha,
+            "lateral_area": {"centroid": self.lateral_centroid, "roll_angle_deg": math.degrees(self.lateral_roll)},
+            "launch": {"mass": self.mass, "cg": self.cg, "inertia": self.inertia},
             "model": {"cdc": self.model.coefficients.cdc, "eta": self.model.eta,
-                      "fin_cn90": self.model.coefficients.fin_cn90, "roll_angle": self.model.roll,
+                      "fin_cn90": self.model.coefficients.fin_cn90, "roll_angle_deg": math.degrees(self.model.roll),
                       "terms": [{"name": t.name, "kind": t.kind, "term": t.term, "cn_alpha": t.cn_alpha,
                                  "cn90": t.cn90, "cp0": t.x0, "cp90": t.x90, "source": t.source}
                                 for t in self.model.terms]},
@@ -401,7 +402,7 @@ class Experiment:
             "pivots": {"count": len(s.pivots), "first": float(s.pivots[0]), "last": float(s.pivots[-1])},
             "readings": [{"displacement_deg": round(math.degrees(r.displacement), 9), "cp": r.cp,
                           "returns_limit": r.returns_limit, "model_cp": r.model_cp} for r in self.readings],
-            "ranges": [{"from": g.start, "to": g.stop, "pattern": g.pattern, "behaviour": g.behaviour,
+            "ranges": [{"first_pivot": g.start, "last_pivot": g.stop, "pattern": g.pattern,
                         "balances_deg": [[math.degrees(a), math.degrees(b)] for a, b in g.balances],
                         "trims_past_90_deg": None if g.trims_past is None else [math.degrees(a) for a in g.trims_past]}
                        for g in self.ranges],

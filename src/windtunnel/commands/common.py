@@ -81,8 +81,12 @@ def parse_speed(text: str, option: str, range_name: str) -> float:
     return limits.check(range_name, speed, "", option)
 
 
-def to_json(data) -> str:
-    """JSON with NaN/inf as null (strict JSON has no NaN) and numpy scalars as numbers."""
+SCHEMA_VERSION = 2   # of every --json document (docs/json.md); a renamed or removed key raises it
+
+
+def to_json(data: dict) -> str:
+    """One ``--json`` document: an object led by ``schema_version``, NaN/inf as null (strict JSON has no NaN),
+    numpy scalars as numbers."""
     from ..plain import plain
 
     def clean(v):
@@ -93,7 +97,7 @@ def to_json(data) -> str:
         if isinstance(v, float) and not math.isfinite(v):
             return None
         return v
-    return json.dumps(clean(plain(data)), indent=2, ensure_ascii=False)
+    return json.dumps(clean(plain({"schema_version": SCHEMA_VERSION, **data})), indent=2, ensure_ascii=False)
 
 
 def input_options(f):
@@ -230,7 +234,7 @@ def write_table(path: str, text: str) -> None:
         raise InputError(path, "-o", f"cannot write the table: {exc.strerror or exc}") from None
 
 
-TABLE_SHOWN = ("verdict", "min_margin_cal", "launch_margin_cal", "burnout_margin_cal", "apogee_m")
+TABLE_SHOWN = ("verdict", "min_margin_cal", "launch_margin_cal", "burnout_margin_cal", "apogee_altitude")
 
 
 def study_table(rows: list[dict], names: list[str], inputs: list[str]) -> str:

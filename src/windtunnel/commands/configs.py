@@ -31,19 +31,19 @@ def analyze_all(design, inputs, motor_specs, mach, thresholds, as_json) -> str:
         a = analyze(rocket, mach=mach, thresholds=thresholds)
         rows.append({"config": c["number"], "name": c["name"], "default": c["default"],
                      "motor": a.rocket.motor.motor.designation if a.rocket.motor else None,
-                     "launch_margin_calibers": a.launch_margin.calibers,
-                     "burnout_margin_calibers": a.burnout_margin.calibers, "cp": a.aero.cp,
+                     "launch_margin_cal": a.launch_margin.calibers,
+                     "burnout_margin_cal": a.burnout_margin.calibers, "cp": a.aero.cp,
                      "launch_cg": a.launch.cg, "launch_mass": a.launch.mass, "verdict": a.verdict})
     if as_json:
-        return to_json(rows)
+        return to_json({"source": str(path), "motor_configurations": rows})
     lines = [f"{path}: {len(rows)} motor configuration{'s' if len(rows) != 1 else ''} (stack stability at launch "
              "and burnout)", f"  {'#':>2}  {'configuration':<28}{'mass':>9}{'CG':>9}{'launch':>9}{'burnout':>9}  verdict",
              f"  {'':>2}  {'':<28}{'g':>9}{'mm':>9}{'cal':>9}{'cal':>9}"]
     for r in rows:
         mark = "*" if r["default"] else " "
         lines.append(f"  {r['config']:>2}{mark} {r['name'][:27]:<28}{r['launch_mass'] * 1000:>9.1f}"
-                     f"{r['launch_cg'] * 1000:>9.1f}{r['launch_margin_calibers']:>9.2f}"
-                     f"{r['burnout_margin_calibers']:>9.2f}  {r['verdict']}")
+                     f"{r['launch_cg'] * 1000:>9.1f}{r['launch_margin_cal']:>9.2f}"
+                     f"{r['burnout_margin_cal']:>9.2f}  {r['verdict']}")
     lines.append("  * the file's default configuration; analyse one with --config N")
     return "\n".join(lines)
 
@@ -59,7 +59,7 @@ def fly_all(design, inputs, fly_one, as_json, fly_stack) -> str:
             staged = fly_stack(c["number"])
             f, t0 = staged.flight, staged.offset
             row.update(motor=staged.motors,
-                       staged=True, apogee=f.apogee.altitude, apogee_time=f.apogee.time + t0,
+                       staged=True, apogee_altitude=f.apogee.altitude, apogee_time=f.apogee.time + t0,
                        max_speed=max([f.max_speed] + [p.separation.speed for p in staged.phases]),
                        rail_exit_speed=staged.phases[0].rail_exit_speed, delay=f.delay,
                        ideal_delay=f.ideal_delay, landing_time=f.landing.time + t0)
@@ -71,12 +71,12 @@ def fly_all(design, inputs, fly_one, as_json, fly_stack) -> str:
             rows.append(row)
             continue
         f = fly_one(rocket)
-        row.update(motor=rocket.motor.motor.designation, apogee=f.apogee.altitude, apogee_time=f.apogee.time,
+        row.update(motor=rocket.motor.motor.designation, apogee_altitude=f.apogee.altitude, apogee_time=f.apogee.time,
                    max_speed=f.max_speed, rail_exit_speed=f.rail_exit.speed if f.rail_exit else None,
                    delay=f.delay, ideal_delay=f.ideal_delay, landing_time=f.landing.time)
         rows.append(row)
     if as_json:
-        return to_json(rows)
+        return to_json({"source": str(path), "motor_configurations": rows})
     lines = [f"{path}: {len(rows)} motor configuration{'s' if len(rows) != 1 else ''}",
              f"  {'#':>2}  {'configuration':<28}{'apogee':>8}{'at':>7}{'max v':>8}{'rail':>7}{'delay':>7}"
              f"{'ideal':>7}", f"  {'':>2}  {'':<28}{'m':>8}{'s':>7}{'m/s':>8}{'m/s':>7}{'s':>7}{'s':>7}"]
@@ -87,7 +87,7 @@ def fly_all(design, inputs, fly_one, as_json, fly_stack) -> str:
             continue
         delay = "apogee" if r["delay"] is None else f"{r['delay']:g}"
         rail = f"{r['rail_exit_speed']:.1f}" if r["rail_exit_speed"] is not None else "—"
-        lines.append(f"  {r['config']:>2}{mark} {r['name'][:27]:<28}{r['apogee']:>8.0f}{r['apogee_time']:>7.2f}"
+        lines.append(f"  {r['config']:>2}{mark} {r['name'][:27]:<28}{r['apogee_altitude']:>8.0f}{r['apogee_time']:>7.2f}"
                      f"{r['max_speed']:>8.1f}{rail:>7}{delay:>7}{r['ideal_delay']:>7.2f}")
     lines.append("  * the file's default configuration; fly one with --config N")
     return "\n".join(lines)

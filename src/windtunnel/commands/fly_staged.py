@@ -72,6 +72,6 @@ def render(path: Path, stack, launch, staged) -> str:
 
 def as_json(path: Path, stack, launch, staged) -> str:
     return to_json({"name": stack.name, "source": str(path), "staged": True,
-                    "conditions": {"rail_length": launch.rail_length, "angle_deg": math.degrees(launch.angle),
+                    "conditions": {"rail_length": launch.rail_length, "rail_angle_deg": math.degrees(launch.angle),
                                    "wind": launch.wind.to_dict()},
-                    "flight": {"apogee": staged.apogee, **staged.summary()}})
+                    "flight": {"apogee_altitude": staged.apogee, **staged.summary()}})

@@ -17,7 +17,7 @@ def motor_row(m) -> dict:
 @click.command("motors")
 @click.argument("query", required=False, default="")
 @click.option("--diameter", "diameter_text", metavar="D", help='Only motors of this diameter, e.g. "18" (mm) or "29 mm".')
-@click.option("--json", "as_json", is_flag=True, help="Print a JSON list (SI units).")
+@click.option("--json", "as_json", is_flag=True, help="Print one JSON object: the motors as a list (SI units).")
 def command(query, diameter_text, as_json):
     """List the bundled motors matching QUERY: a designation with or without its delay ("D12-5", "C6"),
     a maker ("estes") or a class ("G"). Delays in seconds; P = plugged (no ejection charge)."""
@@ -37,7 +37,7 @@ def command(query, diameter_text, as_json):
             if offered else ""
         raise InputError("", "motors", f"no bundled motor matches {what}{hint}")
     if as_json:
-        click.echo(to_json([motor_row(m) for m in found]))
+        click.echo(to_json({"motors": [motor_row(m) for m in found]}))
         return
     header = (f"{'motor':<16}{'maker':<22}{'class':>5}{'impulse':>11}{'burn':>8}{'avg':>8}{'peak':>8}"
               f"{'dia':>6}{'mass':>8}  delays")

@@ -46,7 +46,7 @@ def to_dict(configs) -> list[dict]:
     return [{"configuration": label, "name": a.rocket.name, "stages": len(configs) - i,
              "motor": a.rocket.motor.motor.designation if a.rocket.motor else None,
              "launch_mass": a.launch.mass, "launch_cg": a.launch.cg, "cp": a.aero.cp,
-             "launch_margin_calibers": a.launch_margin.calibers, "burnout_margin_calibers": a.burnout_margin.calibers,
+             "launch_margin_cal": a.launch_margin.calibers, "burnout_margin_cal": a.burnout_margin.calibers,
              "verdict": a.verdict} for i, (label, a) in enumerate(configs)]
 
 
@@ -56,6 +56,6 @@ def render(configs) -> str:
              f"  {'':<32}{'':<10}{'g':>9}{'mm':>9}{'mm':>9}{'cal':>9}{'cal':>9}"]
     for row in to_dict(configs):
         lines.append(f"  {row['configuration']:<32}{row['motor'] or '—':<10}{row['launch_mass'] * 1000:>9.1f}"
-                     f"{row['launch_cg'] * 1000:>9.1f}{row['cp'] * 1000:>9.1f}{row['launch_margin_calibers']:>9.2f}"
-                     f"{row['burnout_margin_calibers']:>9.2f}  {row['verdict']}")
+                     f"{row['launch_cg'] * 1000:>9.1f}{row['cp'] * 1000:>9.1f}{row['launch_margin_cal']:>9.2f}"
+                     f"{row['burnout_margin_cal']:>9.2f}  {row['verdict']}")
     return "\n".join(lines)

@@ -42,7 +42,7 @@ class FlightPoint:
     def to_dict(self) -> dict:
         return {"time": self.time, "mach": self.mach, "speed": self.speed, "altitude": self.altitude,
                 "dynamic_pressure": self.dynamic_pressure, "cg": self.cg, "cp": self.cp,
-                "margin_calibers": self.margin_calibers}
+                "margin_cal": self.margin_calibers}
 
 
 def cg_at(rocket: Rocket, t, launch_cg: float | None = None) -> np.ndarray:

@@ -65,7 +65,7 @@ class RailExit:
         from ..plain import plain
 
         return plain({"time": self.time, "speed": self.speed, "acceleration": self.acceleration, "mach": self.mach,
-                "mass": self.mass, "cg": self.cg, "cp": self.cp, "margin_calibers": self.margin_calibers,
+                "mass": self.mass, "cg": self.cg, "cp": self.cp, "margin_cal": self.margin_calibers,
                 "guideline_speed": RAIL_SPEED_GUIDELINE, "guideline_ok": self.guideline_ok})
 
 

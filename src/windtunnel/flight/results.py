@@ -30,6 +30,11 @@ class Event:
     speed: float
     y: float = 0.0    # m north of the pad
 
+    def to_dict(self, offset: float = 0.0) -> dict:
+        """The event as JSON (``offset`` s added to the time: a staged flight's own clock)."""
+        return {"time": self.time + offset, "east": self.x, "north": self.y, "altitude": self.altitude,
+                "speed": self.speed, "distance": self.distance}
+
     @property
     def distance(self) -> float:
         """Horizontal distance from the pad, m."""
@@ -97,7 +102,7 @@ class Flight:
         from ..plain import plain
 
         def ev(e):
-            return None if e is None else {"time": e.time, "x": e.x, "altitude": e.altitude, "speed": e.speed}
+            return None if e is None else e.to_dict()
         return plain({
             "method": self.method,
             "rail_exit": self.rail_exit.to_dict() if self.rail_exit else None,
@@ -134,7 +139,9 @@ class Dynamics:
                 "alpha_max_deg": math.degrees(self.alpha_max),
                 "weathercock_deg": math.degrees(self.weathercock),
                 "burnout_tilt_deg": math.degrees(self.burnout_tilt),
-                "dynamic_stability": {s.name: s.to_dict() for s in self.stability},
+                # the state at max speed as "at_max_speed" (``max_speed`` is the speed itself, m/s)
+                "dynamic_stability": {("at_" if s.name == "max_speed" else "") + s.name: s.to_dict()
+                                      for s in self.stability},
                 "tumbled": self.tumbled, "wind": self.wind}
 
 

@@ -55,18 +55,14 @@ class StagedFlight:
         return self.flight.apogee.altitude
 
     def summary(self) -> dict:
-        def ev(e):
-            return None if e is None else {"time": e.time, "altitude": e.altitude, "speed": e.speed}
-
         def shifted(f: Flight, offset: float) -> dict:
             out = {}
             for name in ("burnout", "apogee", "ejection", "landing"):
                 e = getattr(f, name)
-                out[name] = None if e is None else {"time": e.time + offset, "altitude": e.altitude,
-                                                    "speed": e.speed, "distance": e.distance}
+                out[name] = None if e is None else e.to_dict(offset)
             return out
         return {"phases": [{"name": p.name, "motor": p.motor, "ignition_time": p.ignition,
-                            "burnout": ev(p.burnout), "separation": ev(p.separation),
+                            "burnout": None if p.burnout is None else p.burnout.to_dict(), "separation": p.separation.to_dict(),
                             "rail_exit_speed": p.rail_exit_speed} for p in self.phases],
                 "upper_stage": {"name": self.flight_name, "motor": self.flight_motor, **shifted(self.flight, self.offset),
                                 "max_speed": self.flight.max_speed, "max_mach": self.flight.max_mach,

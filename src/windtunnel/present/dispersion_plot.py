@@ -19,8 +19,8 @@ def dispersion_plot(rows: list[dict], facts: dict, path: str, required: float, t
     flown = [r for r in rows if not r.get("error")]
     fig, (ground, apogee, margin) = plt.subplots(1, 3, figsize=(13, 4.4), gridspec_kw={"width_ratios": [1.3, 1, 1]})
     fig.suptitle(title)
-    east = np.array([r["landing_east_m"] for r in flown])
-    north = np.array([r["landing_north_m"] for r in flown])
+    east = np.array([r["landing_east"] for r in flown])
+    north = np.array([r["landing_north"] for r in flown])
     nogo = np.array([r["ready"] == "no-go" for r in flown], dtype=bool)
     ground.scatter(east[~nogo], north[~nogo], s=6, alpha=0.5, color="tab:blue", label="landing (go)")
     if nogo.any():
@@ -28,7 +28,7 @@ def dispersion_plot(rows: list[dict], facts: dict, path: str, required: float, t
     ground.plot([0], [0], marker="^", color="black", markersize=9, linestyle="none", label="pad")
     for e, share in zip(facts.get("landing_ellipses", []), ("39 %", "86 %", "99 %")):
         # the patch's angle is counter-clockwise from east; the ellipse's bearing is clockwise from north
-        ground.add_patch(Ellipse((e["east_m"], e["north_m"]), 2 * e["major_m"], 2 * e["minor_m"],
+        ground.add_patch(Ellipse((e["east"], e["north"]), 2 * e["semi_major"], 2 * e["semi_minor"],
                                  angle=90.0 - e["bearing_deg"], fill=False, color="tab:orange",
                                  linewidth=1.6 - 0.3 * e["sigma"], label=f"{e['sigma']}σ ellipse (~{share})"))
     ground.set_aspect("equal", adjustable="datalim")
@@ -37,7 +37,7 @@ def dispersion_plot(rows: list[dict], facts: dict, path: str, required: float, t
     ground.set_title("where it lands")
     ground.grid(alpha=0.3)
     ground.legend(fontsize=7, loc="best")
-    _histogram(apogee, [r["apogee_m"] for r in flown], "apogee (m)", "apogee", facts, "apogee_m")
+    _histogram(apogee, [r["apogee_altitude"] for r in flown], "apogee (m)", "apogee", facts, "apogee_altitude")
     margins = [r["min_margin_cal"] for r in flown if math.isfinite(r["min_margin_cal"])]
     _histogram(margin, margins, "smallest margin (cal): launch, rail exit, burnout,\nmax Mach and max q, at the α of its wind",
                f"margin: P(< {required:g} cal) = {100 * facts.get('p_below_required_margin', 0):.1f} %", facts,

@@ -75,7 +75,7 @@ def mach_page(pages: Pages, a: Analysis) -> None:
         pages.text(f"{why}: no margin at the flight's maximum Mach.", size=8.5)
         return
     rows = [[label, f"{p['time']:.2f} s", f"{p['mach']:.2f}", f"{p['dynamic_pressure'] / 1e3:.1f} kPa",
-             length_text(p["cg"], u), length_text(p["cp"], u), caliber_text(p["margin_calibers"])]
+             length_text(p["cg"], u), length_text(p["cp"], u), caliber_text(p["margin_cal"])]
             for label, p in zip(("max Mach", "max q"), flight)]
     pages.table([Column("", w * 0.16), Column("time", w * 0.12, "right"), Column("Mach", w * 0.10, "right"),
                  Column("½ρV²", w * 0.14, "right"), Column("CG", w * 0.16, "right"), Column("CP", w * 0.16, "right"),

@@ -59,7 +59,7 @@ def render(a: Analysis) -> str:
             lines.append(f"  {label:<24}{_fmt(a.extras[key], lu, digits=ld):>12}")
     if "cp_at_alpha" in a.extras:
         e = a.extras["cp_at_alpha"]
-        label = f"CP at {e['alpha']:g}°"
+        label = f"CP at {e['alpha_deg']:g}°"
         lines.append(f"  {label:<24}{_fmt(e['cp'], lu, digits=ld):>12}   CN {e['cn']:.3f}")
     lines += ["",
               f"  {'':<10}{'mass':>10}{'CG':>12}{'margin':>14}{'% length':>10}"]

@@ -75,13 +75,16 @@ class Worksheet:
 
     def to_dict(self) -> dict:
         return {"name": self.name, "paper": self.paper, "cutout_sheets": self.sheets, "pages": self.pages,
-                "lateral_centroid": float(self.lateral_centroid), "cg": float(self.cg),
-                "barrowman_cp": float(self.barrowman_cp),
-                "hand_method": [{"eq": a.eq, "label": a.label, "value": float(a.value), "unit": a.unit}
-                                for a in self.hand_method],
-                "hand_givens": [{"label": a.label, "value": float(a.value), "unit": a.unit} for a in self.hand_givens],
-                "hand_method_missing": self.hand_method_missing or None,
+                "lateral_area": {"centroid": float(self.lateral_centroid)}, "launch": {"cg": float(self.cg)},
+                "cp": float(self.barrowman_cp),
+                "hand_method": {"steps": [_answer(a) for a in self.hand_method],    # as in fly's hand_method
+                                "givens": [_answer(a) for a in self.hand_givens],
+                                "missing": self.hand_method_missing or None},
                 "pivot_predictions": list(self.pivot_predictions)}
+
+
+def _answer(a: Answer) -> dict:
+    return {"eq": a.eq, "label": a.label, "value": float(a.value), "unit": a.unit}
 
 
 def number(value: float) -> str:

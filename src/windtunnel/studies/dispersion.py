@@ -23,12 +23,12 @@ from .assess import Conditions
 from .uncertain import Normal
 
 DRAWS = ("wind", "wind_from", "mass", "cg", "cd", "angle", "impulse")   # the order of a sample's draws
-INPUT_COLUMNS = ("wind_m_s", "wind_from_deg", "mass_factor", "cg_shift_m", "cd_factor", "rail_angle_deg",
+INPUT_COLUMNS = ("wind_speed", "wind_from_deg", "mass_factor", "cg_shift", "cd_factor", "rail_angle_deg",
                  "impulse_factor", "gust_seed")
 RESULT_COLUMNS = ("ready", "verdict", "failed_checks", "min_margin_cal", "wind_margin_cal", "launch_margin_cal",
-                  "rail_exit_margin_cal", "burnout_margin_cal", "max_mach_margin_cal", "alpha_max_deg",
-                  "apogee_m", "max_speed_m_s", "max_mach", "landing_east_m", "landing_north_m",
-                  "landing_distance_m", "landing_bearing_deg", "descent_rate_m_s", "launch_mass_kg", "launch_cg_m")
+                  "rail_exit_margin_cal", "burnout_margin_cal", "at_max_mach_margin_cal", "alpha_max_deg",
+                  "apogee_altitude", "max_speed", "max_mach", "landing_east", "landing_north",
+                  "landing_distance", "landing_bearing_deg", "descent_rate", "launch_mass", "launch_cg")
 COLUMNS = ("sample", *INPUT_COLUMNS, *RESULT_COLUMNS, "error")
 
 
@@ -44,7 +44,8 @@ class Uncertainties:
     impulse: Normal = Normal(1.0)        # factor on the thrust curve and the propellant mass
 
     def to_dict(self) -> dict:
-        return {k: getattr(self, k).to_dict() for k in DRAWS}
+        """Each draw under the name of the row column it sets (``wind_speed``, ``wind_from_deg``, …)."""
+        return {column: getattr(self, k).to_dict() for k, column in zip(DRAWS, INPUT_COLUMNS)}
 
 
 @dataclass(frozen=True)
@@ -63,9 +64,9 @@ def draw(u: Uncertainties, seed: int, i: int) -> dict:
         while value < 0:
             value = n.nominal + n.sigma * rng.standard_normal()
         return float(value)
-    return {"wind_m_s": positive(u.wind, "wind"),
+    return {"wind_speed": positive(u.wind, "wind"),
             "wind_from_deg": float((u.wind_from.nominal + u.wind_from.sigma * z["wind_from"]) % 360.0),
-            "mass_factor": positive(u.mass, "mass"), "cg_shift_m": float(u.cg.nominal + u.cg.sigma * z["cg"]),
+            "mass_factor": positive(u.mass, "mass"), "cg_shift": float(u.cg.nominal + u.cg.sigma * z["cg"]),
             "cd_factor": positive(u.cd, "cd"), "rail_angle_deg": float(u.angle.nominal + u.angle.sigma * z["angle"]),
             "impulse_factor": positive(u.impulse, "impulse"), "gust_seed": gust_seed}
 
@@ -150,9 +151,9 @@ def sample_row(lumped: Lumped, drag, launch, u: Uncertainties, i: int, options: 
     given = draw(u, options.seed, i)
     row = {"sample": i, **given}
     try:
-        rocket = lumped.sample(given["mass_factor"], given["cg_shift_m"], given["impulse_factor"])
+        rocket = lumped.sample(given["mass_factor"], given["cg_shift"], given["impulse_factor"])
         w = launch.wind
-        wind = Wind(speed=given["wind_m_s"], from_bearing=given["wind_from_deg"], profile=w.profile,
+        wind = Wind(speed=given["wind_speed"], from_bearing=given["wind_from_deg"], profile=w.profile,
                     reference_height=w.reference_height, turbulence=w.turbulence, seed=given["gust_seed"])
         angle = given["rail_angle_deg"]
         sample_launch = dataclasses.replace(launch, wind=wind, angle=math.radians(abs(angle)))
@@ -191,11 +192,11 @@ def _results(result, flight) -> dict:
         "failed_checks": " ".join(c.name for c in result.checks if c.status == "fail"),
         "min_margin_cal": min(margins, default=math.nan), "wind_margin_cal": wind_margin,
         **{k: a.get(k) for k in ("launch_margin_cal", "rail_exit_margin_cal", "burnout_margin_cal",
-                                 "max_mach_margin_cal", "launch_mass_kg", "launch_cg_m")},
-        "alpha_max_deg": math.degrees(flight.dynamics.alpha_max), "apogee_m": flight.apogee.altitude,
-        "max_speed_m_s": flight.max_speed, "max_mach": flight.max_mach, "landing_east_m": land.x,
-        "landing_north_m": land.y, "landing_distance_m": land.distance, "landing_bearing_deg": land.bearing,
-        "descent_rate_m_s": flight.descent_rate})
+                                 "at_max_mach_margin_cal", "launch_mass", "launch_cg")},
+        "alpha_max_deg": math.degrees(flight.dynamics.alpha_max), "apogee_altitude": flight.apogee.altitude,
+        "max_speed": flight.max_speed, "max_mach": flight.max_mach, "landing_east": land.x,
+        "landing_north": land.y, "landing_distance": land.distance, "landing_bearing_deg": land.bearing,
+        "descent_rate": flight.descent_rate})
 
 
 def _wind_margin(result, flight) -> float:

@@ -6,7 +6,7 @@ import math
 import numpy as np
 
 PERCENTILES = (5, 50, 95)
-SPREAD = ("apogee_m", "landing_distance_m", "min_margin_cal", "alpha_max_deg", "max_speed_m_s", "descent_rate_m_s")
+SPREAD = ("apogee_altitude", "landing_distance", "min_margin_cal", "alpha_max_deg", "max_speed", "descent_rate")
 # For a 2-D normal the k-σ ellipse holds 1 − exp(−k²/2) of the points: 39 %, 86 %, 99 % for k = 1, 2, 3.
 SIGMAS = (1, 2, 3)
 
@@ -16,12 +16,12 @@ def ellipse(east: np.ndarray, north: np.ndarray, k: float) -> dict:
     eigenvalues λ, and the major axis's bearing (degrees clockwise from north)."""
     centre = (float(np.mean(east)), float(np.mean(north)))
     if len(east) < 3:
-        return {"sigma": k, "east_m": centre[0], "north_m": centre[1], "major_m": 0.0, "minor_m": 0.0,
+        return {"sigma": k, "east": centre[0], "north": centre[1], "semi_major": 0.0, "semi_minor": 0.0,
                 "bearing_deg": 0.0}
     values, vectors = np.linalg.eigh(np.cov(np.vstack([east, north])))
     major = vectors[:, 1]
-    return {"sigma": k, "east_m": centre[0], "north_m": centre[1], "major_m": k * math.sqrt(max(values[1], 0.0)),
-            "minor_m": k * math.sqrt(max(values[0], 0.0)),
+    return {"sigma": k, "east": centre[0], "north": centre[1], "semi_major": k * math.sqrt(max(values[1], 0.0)),
+            "semi_minor": k * math.sqrt(max(values[0], 0.0)),
             "bearing_deg": math.degrees(math.atan2(major[0], major[1])) % 180.0}
 
 
@@ -33,8 +33,8 @@ def summary(rows: list[dict], required: float) -> dict:
     out["percentiles"] = {key: dict(zip((f"p{p}" for p in PERCENTILES),
                                         np.nanpercentile([r[key] for r in flown], PERCENTILES).tolist()))
                           for key in SPREAD}
-    east = np.array([r["landing_east_m"] for r in flown])
-    north = np.array([r["landing_north_m"] for r in flown])
+    east = np.array([r["landing_east"] for r in flown])
+    north = np.array([r["landing_north"] for r in flown])
     out["landing_ellipses"] = [ellipse(east, north, k) for k in SIGMAS]
     names = sorted({n for r in flown for n in r["failed_checks"].split()})
     out["p_fail"] = {n: sum(n in r["failed_checks"].split() for r in flown) / len(flown) for n in names}
@@ -56,14 +56,14 @@ def summary_text(facts: dict, u, launch, rocket) -> str:
     if not facts["flown"]:
         return "\n".join(lines)
     lines.append(f"  {'':<24}{'5 %':>10}{'50 %':>10}{'95 %':>10}")
-    for key, label in (("apogee_m", "apogee, m"), ("landing_distance_m", "landing from the pad, m"),
+    for key, label in (("apogee_altitude", "apogee, m"), ("landing_distance", "landing from the pad, m"),
                        ("min_margin_cal", "smallest margin, cal"), ("alpha_max_deg", "max angle of attack, °"),
-                       ("max_speed_m_s", "max speed, m/s"), ("descent_rate_m_s", "descent rate, m/s")):
+                       ("max_speed", "max speed, m/s"), ("descent_rate", "descent rate, m/s")):
         p = facts["percentiles"][key]
         lines.append(f"  {label:<24}" + "".join(f"{p[f'p{q}']:>10.3g}" for q in PERCENTILES))
     for e in facts["landing_ellipses"]:
-        lines.append(f"  landing {e['sigma']}σ ellipse: {e['major_m']:.0f} m × {e['minor_m']:.0f} m (semi-axes), "
-                     f"major axis {e['bearing_deg']:.0f}°, centre {e['east_m']:.0f} m east, {e['north_m']:.0f} m north")
+        lines.append(f"  landing {e['sigma']}σ ellipse: {e['semi_major']:.0f} m × {e['semi_minor']:.0f} m (semi-axes), "
+                     f"major axis {e['bearing_deg']:.0f}°, centre {e['east']:.0f} m east, {e['north']:.0f} m north")
     lines.append(f"  P(no-go) {100 * facts['p_no_go']:.1f} %; P(smallest margin below "
                  f"{facts['required_margin_cal']:g} cal) {100 * facts['p_below_required_margin']:.1f} %")
     if facts["p_fail"]:

@@ -1,4 +1,5 @@
-"""One analysis (and flight) as one table row of plain numbers and words (SI; column names carry the unit),
+"""One analysis (and flight) as one table row of plain numbers and words (SI; the names of docs/json.md:
+the nested keys joined by "_", `launch.margin_cal` → `launch_margin_cal`),
 and the table as CSV."""
 from __future__ import annotations
 
@@ -7,35 +8,35 @@ import io
 import math
 
 # Every result column, in table order (a row holds those its study computed; the rest stay empty).
-ANALYSIS_COLUMNS = ("verdict", "min_margin_cal", "launch_margin_cal", "burnout_margin_cal", "max_mach_margin_cal",
-                    "max_q_margin_cal", "cp_m", "launch_cg_m", "burnout_cg_m", "launch_mass_kg",
-                    "lateral_centroid_m", "memo_rule_ok", "warnings")
-RAIL_COLUMNS = ("rail_exit_speed_m_s", "rail_exit_margin_cal")
-FLIGHT_COLUMNS = ("apogee_m", "max_speed_m_s", "max_mach", "deployment_speed_m_s", "descent_rate_m_s")
+ANALYSIS_COLUMNS = ("verdict", "min_margin_cal", "launch_margin_cal", "burnout_margin_cal", "at_max_mach_margin_cal",
+                    "at_max_q_margin_cal", "cp", "launch_cg", "burnout_cg", "launch_mass",
+                    "lateral_area_centroid", "memo_rule_ok", "warning_count")
+RAIL_COLUMNS = ("rail_exit_speed", "rail_exit_margin_cal")
+FLIGHT_COLUMNS = ("apogee_altitude", "max_speed", "max_mach", "deployment_speed", "descent_rate")
 
 
 def analysis_row(result) -> dict:
     """The margins, CP, CG and verdict of an ``analysis.Analysis`` (from ``assess``); ``min_margin_cal`` is
     the smallest margin the verdict weighs (launch, burnout, and max Mach and max q with a motor);
-    ``warnings`` is their count."""
+    ``warning_count`` counts the warnings."""
     margins = {"launch_margin_cal": result.launch_margin.calibers, "burnout_margin_cal": result.burnout_margin.calibers}
     for key in ("max_mach", "max_q"):
         if result.extras.get(key):
-            margins[f"{key}_margin_cal"] = result.extras[key]["margin_calibers"]
-    row = {"verdict": result.verdict, "min_margin_cal": min(margins.values()), **margins, "cp_m": result.aero.cp,
-           "launch_cg_m": result.launch.cg, "burnout_cg_m": result.burnout.cg, "launch_mass_kg": result.launch.mass,
-           "lateral_centroid_m": result.lateral.centroid, "memo_rule_ok": result.memo_rule_ok,
-           "warnings": len(result.warnings)}
+            margins[f"at_{key}_margin_cal"] = result.extras[key]["margin_cal"]
+    row = {"verdict": result.verdict, "min_margin_cal": min(margins.values()), **margins, "cp": result.aero.cp,
+           "launch_cg": result.launch.cg, "burnout_cg": result.burnout.cg, "launch_mass": result.launch.mass,
+           "lateral_area_centroid": result.lateral.centroid, "memo_rule_ok": result.memo_rule_ok,
+           "warning_count": len(result.warnings)}
     rail = result.extras.get("rail_exit")
     if rail:
-        row.update(rail_exit_speed_m_s=rail["speed"], rail_exit_margin_cal=rail["margin_calibers"])
+        row.update(rail_exit_speed=rail["speed"], rail_exit_margin_cal=rail["margin_cal"])
     return _plain(row)
 
 
 def flight_row(flight) -> dict:
     """Apogee, peak speed and the recovery speeds of a ``flight.Flight`` (the rail exit is the analysis's)."""
-    return _plain({"apogee_m": flight.apogee.altitude, "max_speed_m_s": flight.max_speed, "max_mach": flight.max_mach,
-                   "deployment_speed_m_s": flight.deployment_speed, "descent_rate_m_s": flight.descent_rate})
+    return _plain({"apogee_altitude": flight.apogee.altitude, "max_speed": flight.max_speed, "max_mach": flight.max_mach,
+                   "deployment_speed": flight.deployment_speed, "descent_rate": flight.descent_rate})
 
 
 def _plain(row: dict) -> dict:

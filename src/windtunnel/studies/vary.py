@@ -37,7 +37,12 @@ class Vary:
 
     @property
     def column(self) -> str:
-        return f"{self.path} [{self.unit}]" if self.unit else self.path
+        """The table's column: the path, with the unit as a suffix when the values carry one, as every non-SI
+        number's key does (docs/json.md): ``fins[0].span_mm``, ``motor.delay_s``."""
+        if not self.unit:
+            return self.path
+        suffix = re.sub(r"[^0-9A-Za-z]+", "_", {"%": "percent", "°": "deg"}.get(self.unit, self.unit)).strip("_")
+        return f"{self.path}_{suffix}"
 
     def cell(self, i: int):
         """The i-th value as a table shows it: its number (in ``unit``) or its text."""

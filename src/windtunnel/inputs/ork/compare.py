@@ -98,6 +98,11 @@ def _configuration(rocket: Rocket, config: str | None = None):
     return root, mapper._motor_configuration(root.find("rocket")), total, stage
 
 
+def _calibers(values: dict) -> dict:
+    """The comparison's numbers as JSON keys: a margin (calibers) carries ``_cal`` (docs/json.md)."""
+    return {f"{k}_cal" if k.startswith("margin") else k: v for k, v in values.items()}
+
+
 def compare_with_openrocket(result: Analysis, config: str | None = None) -> Analysis:
     """The analysis with an ``openrocket`` comparison attached (to_dict) and its lines in the summary.
 
@@ -133,8 +138,8 @@ def compare_with_openrocket(result: Analysis, config: str | None = None) -> Anal
     theirs = {k: point[k] for k in ("cg", "cp", "margin", "mass") if k in point}
     diff = {k: ours[k] - theirs[k] for k in theirs}
     data = {"simulation": point["simulation"], "status": point["status"], "time": point["time"],
-            "time_since_ignition": point["since_ignition"], "mach": mach, "alpha": alpha,
-            "openrocket": theirs, "ours": ours, "difference": diff,
+            "time_since_ignition": point["since_ignition"], "mach": mach,
+            "openrocket": _calibers(theirs), "ours": _calibers(ours), "difference": _calibers(diff),
             "difference_percent_of_length": {k: 100 * diff[k] / length for k in ("cg", "cp") if k in diff},
             "cp_with_body_lift_difference": cp_alpha - theirs["cp"], "alpha_deg": math.degrees(alpha),
             "cp_at_alpha_difference": cp_at - theirs["cp"],
