@@ -42,15 +42,17 @@ class Check:
     limit: str                  # as shown: "≥ 15 m/s", "before landing"
     number: float | None        # the value as a number, in ``unit`` (None: a word, not a number)
     bound: float | None         # the limit as a number, in ``unit`` (None: no numeric limit)
-    unit: str                   # "cal", "m/s", "s", "deg", "" (a ratio)
+    unit: str                   # "cal", "m/s", "s", "deg", "m", "" (a ratio)
     message: str
+    comparison: str | None = None   # what the limit demands (None: as the limit's sign says, "≥ 1 cal")
 
     def to_dict(self) -> dict:
         """The JSON row (docs/json.md): ``value`` and ``limit`` as numbers with their ``unit`` and the
         ``comparison`` the limit makes; the shown words as ``value_text`` / ``limit_text`` only where a
         number cannot say it (a word such as "tumbles", an unbounded crosswind, a geometry finding)."""
         out = {"name": self.name, "status": self.status, "value": self.number, "limit": self.bound,
-               "unit": self.unit, "comparison": _comparison(self.limit) if self.bound is not None else None}
+               "unit": self.unit,
+               "comparison": (self.comparison or _comparison(self.limit)) if self.bound is not None else None}
         if self.number is None or not math.isfinite(self.number):
             out["value_text"] = self.value
         if self.bound is None and self.limit:
@@ -87,7 +89,8 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     flight = _flight(rocket, rail_length, launch_cg) if nose_first else None
     a = replace(a, envelope=env)
     # Whether it can be built as described first (a motor that does not fit is the plainest no-go).
-    checks = [Check(f.name, f.status, f.value, f.limit, None, None, "", _sentence(f.message)) for f in review(rocket)]
+    checks = [Check(f.name, f.status, f.value, f.limit, f.number, f.bound, f.unit, _sentence(f.message),
+                    f.comparison) for f in review(rocket)]
     checks += [*_stability(a, rail), *_motor(a, rail, rail_length), *_recovery(a, flight)]
     if wind_flight is not None and not rocket.incomplete and env is not None:
         checks.append(_wind_flight_check(a, wind_flight, rail))

@@ -26,6 +26,10 @@ class Finding:
     value: str
     limit: str
     message: str
+    number: float | None = None      # the value as a number in ``unit`` (checks.Check)
+    bound: float | None = None       # the limit as a number
+    unit: str = ""
+    comparison: str | None = None    # what the limit demands: "at_most", …
 
 
 def units_missing(length: float, file: str) -> None:
@@ -80,19 +84,22 @@ def _motor_fit(rocket: Rocket) -> list[Finding]:
     else:
         return [Finding("motor_fit", "warn", d, "", f"the {motor.designation} sits in no body tube")]
     value, limit = f"{d} motor", f"{_text(rocket, bore)} bore"
+    numbers = {"number": motor.diameter, "bound": bore, "unit": "m", "comparison": "at_most"}
     if motor.diameter > bore + 1e-5:
         return [Finding("motor_fit", "fail", value, limit,
-                        f"the {motor.designation} is {d} wide, {where} only {_text(rocket, bore)}: it does not fit")]
+                        f"the {motor.designation} is {d} wide, {where} only {_text(rocket, bore)}: it does not fit",
+                        **numbers)]
     out = []
     if tube is not None and mount.x_aft - motor.length < tube.x0 - 1e-6:
         out.append(Finding("motor_fit", "warn", _text(rocket, motor.length), _text(rocket, tube.length),
                            f"the {motor.designation} ({_text(rocket, motor.length)} long) reaches forward of "
-                           f"'{tube.name}' ({_text(rocket, tube.length)})"))
+                           f"'{tube.name}' ({_text(rocket, tube.length)})", motor.length, tube.length, "m",
+                           "at_most"))
     if mount.bore is None and bore > WIDE_BORE * motor.diameter:
         out.append(Finding("motor_fit", "warn", value, limit,
                            f"the {d} {motor.designation} sits loose in {where} ({_text(rocket, bore)}) with no "
-                           "motor mount: give the mount's inner diameter ([motor] mount_diameter)"))
-    return out or [Finding("motor_fit", "pass", value, limit, f"the {motor.designation} fits {where}")]
+                           "motor mount: give the mount's inner diameter ([motor] mount_diameter)", **numbers))
+    return out or [Finding("motor_fit", "pass", value, limit, f"the {motor.designation} fits {where}", **numbers)]
 
 
 def _fins(rocket: Rocket) -> list[Finding]:
