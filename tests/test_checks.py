@@ -219,7 +219,8 @@ def test_margin_at_the_angle_of_attack_a_flight_in_wind_reaches(run_cli):
     check = {c["name"]: c for c in data["checks"]}["margin_in_wind"]
     rail_cg = data["envelope"]["states"]["rail_exit"]["cg"]
     expected = (data["cp_at_alpha"]["cp"] - rail_cg) / data["reference_diameter"]
-    assert check["value"] == pytest.approx(expected, abs=1e-9) and check["status"] == ("pass" if expected >= 1 else "warn")
+    assert check["value"] == pytest.approx(expected, abs=1e-9)
+    assert check["status"] == ("pass" if expected >= 1 else "warn")
     assert f"{alpha_max:.1f}°" in check["message"]
     # No wind given: no such check; an unstable rocket tumbles in wind and fails it.
     code, out, _ = run_cli("analyze", EXAMPLES / "alpha.toml", "--json")

@@ -225,7 +225,8 @@ def _wind_flight_check(a, flight, rail) -> Check:
 
 def _envelope_check(env, rail) -> Check:
     if env is None:
-        return Check("envelope", "info", "—", "", None, None, "", "No envelope: the rocket has no CP against angle of attack.")
+        return Check("envelope", "info", "—", "", None, None, "",
+                     "No envelope: the rocket has no CP against angle of attack.")
     lim, unst = env.alpha_limit, env.alpha_unstable
     angle = "none up to 90°" if lim is None else f"{math.degrees(lim):.1f}°"
     wind = env.wind_limit
@@ -236,10 +237,12 @@ def _envelope_check(env, rail) -> Check:
     w, w0 = env.max_crosswind, env.crosswind(unst)
     limit = f"≥ {wind:.1f} m/s wind"
     if unst == 0:
-        return Check("envelope", "fail", "0 m/s", limit, 0.0, wind, "m/s", "Unstable already at α = 0: no crosswind is safe.")
+        return Check("envelope", "fail", "0 m/s", limit, 0.0, wind, "m/s",
+                     "Unstable already at α = 0: no crosswind is safe.")
     if lim == 0:
-        return Check("envelope", "fail", "0 m/s", limit, 0.0, wind, "m/s", f"Below the {env.required:g} cal required already at "
-                     f"α = 0; from a {w0:.1f} m/s crosswind at rail exit the CP passes ahead of the CG.")
+        return Check("envelope", "fail", "0 m/s", limit, 0.0, wind, "m/s",
+                     f"Below the {env.required:g} cal required already at α = 0; from a {w0:.1f} m/s crosswind "
+                     "at rail exit the CP passes ahead of the CG.")
     if w0 is not None and w0 < wind:
         return Check("envelope", "fail", f"{w:.1f} m/s", limit, w, wind, "m/s",
                      f"A crosswind of {w0:.1f} m/s at rail exit puts it at α = {math.degrees(unst):.0f}°, where the "
@@ -260,9 +263,9 @@ def _motor(a, rail, rail_length: float) -> list[Check]:
 
     rocket = a.rocket
     if rocket.motor is None:
-        return [Check("motor", "warn", "none", "a motor", None, None, "", "No motor in the design: the rail exit, thrust-to-weight "
-                                                           "and recovery cannot be checked (add one: [motor], or "
-                                                           "--with extras.toml for a mesh).")]
+        return [Check("motor", "warn", "none", "a motor", None, None, "",
+                      "No motor in the design: the rail exit, thrust-to-weight and recovery cannot be checked (add "
+                      "one: [motor], or --with extras.toml for a mesh).")]
     motor = rocket.motor.motor
     weight = a.launch.mass * G0
     t_end = rail.time if rail is not None else motor.burn_time
@@ -338,7 +341,8 @@ def _recovery(a, flight) -> list[Check]:
     when = "before" if err < 0 else "after"
     flown = f"{flight.delay:g} s delay" if flight.delay is not None else "the ejection"
     out.append(Check("ejection_delay", "warn" if abs(err) > EJECTION_SLACK else "pass", f"{err:+.1f} s",
-                     f"±{EJECTION_SLACK:g} s", err, EJECTION_SLACK, "s", f"The {flown} fires {abs(err):.1f} s {when} apogee ({ideal})."))
+                     f"±{EJECTION_SLACK:g} s", err, EJECTION_SLACK, "s",
+                     f"The {flown} fires {abs(err):.1f} s {when} apogee ({ideal})."))
     return out
 
 

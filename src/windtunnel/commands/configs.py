@@ -87,7 +87,8 @@ def fly_all(design, inputs, fly_one, as_json, fly_stack) -> str:
             continue
         delay = "apogee" if r["delay"] is None else f"{r['delay']:g}"
         rail = f"{r['rail_exit_speed']:.1f}" if r["rail_exit_speed"] is not None else "—"
-        lines.append(f"  {r['config']:>2}{mark} {r['name'][:27]:<28}{r['apogee_altitude']:>8.0f}{r['apogee_time']:>7.2f}"
+        lines.append(f"  {r['config']:>2}{mark} {r['name'][:27]:<28}{r['apogee_altitude']:>8.0f}"
+                     f"{r['apogee_time']:>7.2f}"
                      f"{r['max_speed']:>8.1f}{rail:>7}{delay:>7}{r['ideal_delay']:>7.2f}")
     lines.append("  * the file's default configuration; fly one with --config N")
     return "\n".join(lines)

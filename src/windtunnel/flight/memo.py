@@ -41,7 +41,8 @@ class HandMethod:
         from ..plain import plain
 
         return plain({"burnout_time": self.burnout_time, "burnout_speed": self.burnout_speed,
-                "burnout_altitude": self.burnout_altitude, "apogee_altitude": self.apogee, "apogee_time": self.apogee_time,
+                "burnout_altitude": self.burnout_altitude, "apogee_altitude": self.apogee,
+                "apogee_time": self.apogee_time,
                 "ejection_time": self.ejection_time, "ejection_altitude": self.ejection_altitude,
                 "descent_rate": self.descent_rate, "landing_time": self.landing_time,
                 "landing_distance": self.landing_distance,

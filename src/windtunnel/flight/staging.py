@@ -62,7 +62,8 @@ class StagedFlight:
                 out[name] = None if e is None else e.to_dict(offset)
             return out
         return {"phases": [{"name": p.name, "motor": p.motor, "ignition_time": p.ignition,
-                            "burnout": None if p.burnout is None else p.burnout.to_dict(), "separation": p.separation.to_dict(),
+                            "burnout": None if p.burnout is None else p.burnout.to_dict(),
+                            "separation": p.separation.to_dict(),
                             "rail_exit_speed": p.rail_exit_speed} for p in self.phases],
                 "upper_stage": {"name": self.flight_name, "motor": self.flight_motor, **shifted(self.flight, self.offset),
                                 "max_speed": self.flight.max_speed, "max_mach": self.flight.max_mach,

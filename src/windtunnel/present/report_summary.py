@@ -182,7 +182,8 @@ def _flight_facts(a: Analysis) -> list[str]:
             out.append(str(line)[0].upper() + str(line)[1:] + ".")
     f = a.extras.get("flight_facts")
     if f:
-        text = (f"Flight (no wind, {f['method']} method): apogee {f['apogee_altitude']:.0f} m ({f['apogee_altitude'] / 0.3048:.0f} ft) "
+        top = f["apogee_altitude"]
+        text = (f"Flight (no wind, {f['method']} method): apogee {top:.0f} m ({top / 0.3048:.0f} ft) "
                 f"at {f['apogee_time']:.1f} s, max {f['max_speed']:.0f} m/s (Mach {f['max_mach']:.2f})")
         if f["deployment_speed"] is not None:
             err = f["ejection_minus_apogee"]

@@ -35,8 +35,9 @@ def analysis_row(result) -> dict:
 
 def flight_row(flight) -> dict:
     """Apogee, peak speed and the recovery speeds of a ``flight.Flight`` (the rail exit is the analysis's)."""
-    return _plain({"apogee_altitude": flight.apogee.altitude, "max_speed": flight.max_speed, "max_mach": flight.max_mach,
-                   "deployment_speed": flight.deployment_speed, "descent_rate": flight.descent_rate})
+    return _plain({"apogee_altitude": flight.apogee.altitude, "max_speed": flight.max_speed,
+                   "max_mach": flight.max_mach, "deployment_speed": flight.deployment_speed,
+                   "descent_rate": flight.descent_rate})
 
 
 def _plain(row: dict) -> dict:
