@@ -66,14 +66,16 @@ def docs(tmp_path_factory) -> dict[str, dict]:
 
 
 @pytest.fixture(scope="module")
-def api() -> dict[str, dict]:
+def api(tmp_path_factory) -> dict[str, dict]:
     """The Python API's ``to_dict()`` results (no schema_version: that belongs to a printed document)."""
     import windtunnel
     from windtunnel.present import worksheet
 
     rocket = windtunnel.load(ALPHA)
+    gif = tmp_path_factory.mktemp("vocabulary") / "pivot.gif"
     return {"api analyze": windtunnel.analyze(rocket).to_dict(), "api pivot": windtunnel.pivot(rocket).to_dict(),
-            "api fly": windtunnel.fly(rocket).to_dict(), "api worksheet": worksheet.build(rocket).to_dict()}
+            "api fly": windtunnel.fly(rocket).to_dict(), "api worksheet": worksheet.build(rocket).to_dict(),
+            "api demo": windtunnel.demo(rocket, gif, duration=1, fps=4, dpi=40).to_dict()}
 
 
 # Objects whose keys are data, not vocabulary: dispersion's P(fail) by check name.
