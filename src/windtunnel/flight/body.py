@@ -115,22 +115,26 @@ class Stability:
         return self.damping / (2 * math.sqrt(self.corrective * self.inertia)) if self.corrective > 0 else float("nan")
 
     @property
-    def guidance(self) -> str:
+    def regime(self) -> str:
+        """The dynamics in one word: unstable (C1 ≤ 0), underdamped (ζ < 0.05), well_behaved, overdamped
+        (ζ > 0.3)."""
         if self.corrective <= 0:
-            return "unstable: no corrective moment"
+            return "unstable"
         z = self.damping_ratio
-        if z < 0.05:
-            return "underdamped: oscillates long after a gust"
-        if z <= 0.3:
-            return "well behaved"
-        return "overdamped: sluggish, weathercocks"
+        return "underdamped" if z < 0.05 else "well_behaved" if z <= 0.3 else "overdamped"
+
+    @property
+    def guidance(self) -> str:
+        return {"unstable": "unstable: no corrective moment",
+                "underdamped": "underdamped: oscillates long after a gust", "well_behaved": "well behaved",
+                "overdamped": "overdamped: sluggish, weathercocks"}[self.regime]
 
     def to_dict(self) -> dict:
         return {"time": self.time, "airspeed": self.airspeed, "corrective_moment_coefficient": self.corrective,
                 "damping_moment_coefficient": self.damping, "aerodynamic_damping": self.aerodynamic_damping,
                 "jet_damping": self.jet_damping, "inertia": self.inertia, "cg": self.cg, "cp": self.cp,
                 "natural_frequency": self.natural_frequency, "damping_ratio": self.damping_ratio,
-                "guidance": self.guidance}
+                "regime": self.regime}
 
 
 LIFTING = ("fin", "tube")            # alpha.py's terms whose lift slope changes with Mach (Diederich, ring wing)
