@@ -53,7 +53,7 @@ def docs(tmp_path_factory) -> dict[str, dict]:
         "analyze --compare": _run("analyze", ORK_SIMPLE, "--json", "--compare"),
         "analyze --all-configs": _run("analyze", ORK_SIMPLE, "--json", "--all-configs"),
         "analyze --config": _run("analyze", ORK_SIMPLE, "--json", "--config", "1"),
-        "analyze staged": _run("analyze", ORK_STAGED, "--json"),
+        "analyze staged": _run("analyze", ORK_STAGED, "--json", "--mach-sweep"),
         "pivot": _run("pivot", ALPHA, "--json"),
         "fly": _run("fly", ALPHA, "--json", "--wind", WIND),
         "fly staged": _run("fly", ORK_STAGED, "--json"),
@@ -224,6 +224,10 @@ def test_the_same_quantity_has_the_same_name_and_value_in_every_command(docs, ap
     first = docs["analyze --config"]
     assert configs[0]["cp"] == pytest.approx(first["cp"]) and configs[0]["launch_cg"] == pytest.approx(
         first["launch"]["cg"]) and configs[0]["launch_margin_cal"] == pytest.approx(first["launch"]["margin_cal"])
+    # A staged file's flight configurations and the Mach sweep, both in one document.
+    staged = docs["analyze staged"]
+    assert {"configurations", "mach_sweep"} <= set(staged)
+    assert staged["configurations"][0]["cp"] == staged["cp"]
     # The staged flight's events have the fields of the single flight's.
     upper = docs["fly staged"]["flight"]["upper_stage"]
     assert set(upper["apogee"]) == set(docs["fly"]["flight"]["apogee"])

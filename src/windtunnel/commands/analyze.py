@@ -73,9 +73,10 @@ def command(design, mach, cg_text, alpha, min_margin, max_margin, wind_text, fli
     from . import stage_configs
     configs = stage_configs.flight_configurations(design, inputs, motor_specs,
                                                   stage_configs.static(mach, min_margin, max_margin), full=result)
-    out = to_json({**result.to_dict(), **({"configurations": stage_configs.to_dict(configs)} if configs else {})}) \
-        if as_json and not sweep else summary.render(result)
-    if configs and not as_json:
+    document = result.to_dict()
+    out = summary.render(result)
+    if configs:
+        document["configurations"] = stage_configs.to_dict(configs)
         out += "\n\n" + stage_configs.render(configs)
     if sweep:
         from ..aero.mach_sweep import default_machs, mach_sweep
@@ -83,11 +84,9 @@ def command(design, mach, cg_text, alpha, min_margin, max_margin, wind_text, fli
             curve = mach_sweep(rocket, default_machs())
         except ValueError as exc:
             raise InputError(str(design or ""), "--mach-sweep", str(exc)) from None
-        if as_json:
-            out = to_json({**result.to_dict(), "mach_sweep": curve.to_dict()})
-        else:
-            out += "\n\n" + summary.render_mach_sweep(result, curve)
-    click.echo(out)
+        document["mach_sweep"] = curve.to_dict()
+        out += "\n\n" + summary.render_mach_sweep(result, curve)
+    click.echo(to_json(document) if as_json else out)
     if check_only and result.ready != "go":
         raise click.exceptions.Exit(1)
 
