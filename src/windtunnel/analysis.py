@@ -48,7 +48,7 @@ class Analysis:
         return pairs + [(None, a) for a in aero]
 
     def to_dict(self) -> dict:
-        """The ``--json`` object: SI values, positions in metres from the nose tip."""
+        """The ``--json`` object (its keys: docs/json.md): SI values, positions in metres from the nose tip."""
         r = self.rocket
         components = []
         for p, a in self.component_pairs():
