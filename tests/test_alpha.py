@@ -1,6 +1,7 @@
 """CN and CP from 0° to 90° (aero/alpha.py) against its limits, hand calculations and closed forms."""
 import dataclasses
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -168,7 +169,11 @@ def test_coefficients_are_options_and_are_checked():
     assert double.cn(ninety)[0] == pytest.approx(2 * base.cn(ninety)[0], rel=1e-12)
     with pytest.raises(ValueError):
         alpha_model(rocket, coefficients=Coefficients(cdc=-1.0))
-    assert crossflow_eta(5) == 0.6 and crossflow_eta(15) == pytest.approx(0.675) and crossflow_eta(40) == 0.75
+    # Jorgensen 1977 fig. 3 at fineness ratios between the table's points (AeroSandbox's digitisation of the
+    # figure, studies/JorgensenEtaFitting): η rises from 0.59 at l/d 2.8 to 0.81 at 38.
+    for fineness, eta in ((2.82, 0.589), (7.54, 0.658), (10.51, 0.687), (13.59, 0.714), (22.18, 0.763),
+                          (30.45, 0.793), (38.01, 0.813)):
+        assert crossflow_eta(fineness) == pytest.approx(eta, abs=0.005)
 
 
 def test_curve_is_finite_and_terms_add_up():
@@ -208,3 +213,67 @@ def test_analyze_cli_alpha_option(run_cli):
     assert data["cp_high_alpha"] < data["cp_at_alpha"]["cp"] < data["cp"]
     code, out, _ = run_cli("analyze", EXAMPLES / "alpha.toml", "--alpha", "15")
     assert code == 0 and "CP at 15°" in out and "CP at 90° (high α)" in out
+
+
+# --- issue 13: the fins' own terms at OpenRocket's α ---------------------------------------------------------
+
+def test_fin_cp_stays_at_the_quarter_chord_until_joessels_law_passes_it():
+    """Unswept rectangle: MAC = chord. Joessel x/c = 0.2 + 0.3 sin α is forward of c/4 below α = asin(1/6)
+    (attached flow keeps c/4, Barrowman), 0.35 c at 30°, c/2 at 90°."""
+    c = 0.05
+    rocket = finned(4, chord=c, span=0.04, thickness=0.0)
+    fin = next(t for t in alpha_model(rocket, coefficients=Coefficients(roll=0.0)).terms if t.term == "fin")
+    le = rocket.fins[0].x_root_le
+    for deg in (2.0, 5.0, 9.5):
+        assert float(fin.cp(math.radians(deg))) == pytest.approx(le + 0.25 * c, rel=1e-12)
+    for deg in (30.0, 60.0, 90.0):
+        joessel = 0.2 + 0.3 * math.sin(math.radians(deg))
+        assert float(fin.cp(math.radians(deg))) == pytest.approx(le + joessel * c, rel=1e-6)
+
+
+def test_a_fin_the_body_hides_at_90_degrees_still_lifts_at_small_alpha():
+    """The pods file's tail pod stabiliser sits in the body's side shadow (its C_N90 is a few % of a plate
+    on its planform), yet at 5° it keeps Barrowman's lift within the sin²α shading (not 1/3 of it)."""
+    from windtunnel.aero.alpha import shadow_roll
+    from windtunnel.aero.barrowman import barrowman
+    rocket = windtunnel.load(Path(__file__).parent / "data" / "ork" / "pods-airframes-and-winglets.ork")
+    model = alpha_model(rocket, 0.05, Coefficients(roll=shadow_roll(0.0)), aero=barrowman(rocket, 0.05, roll=0.0))
+    tail = next(t for t in model.terms if t.name.startswith("Horizontal stab pod") and t.term == "fin")
+    assert tail.cn90 < 0.1 * tail.plate and tail.cn_alpha > 1
+    a = math.radians(5.0)
+    assert float(tail.cn(a)) == pytest.approx(tail.cn_alpha * math.sin(a), rel=0.02)
+    assert float(tail.cn(math.pi / 2)) == pytest.approx(tail.cn90, rel=1e-12)
+
+
+def test_fin_shadow_leaves_the_pods_to_their_own_terms():
+    """Two pods beside the fins change neither the fin set's 90° shadow nor its centroid, at any roll."""
+    pods = from_dict({"component": [{"kind": "nose", "length": LN, "diameter": 2 * R, "density": 1000},
+                                    {"kind": "body", "length": LB, "diameter": 2 * R, "thickness": 0.001,
+                                     "density": 1000}],
+                      "pod": [{"name": "side", "count": 2, "offset": 0.035, "position": 0.3,
+                               "component": [{"kind": "body", "length": 0.1, "diameter": 0.02,
+                                              "thickness": 0.001, "density": 700}]}]}).pods
+    plain = finned(4)
+    with_pods = dataclasses.replace(plain, pods=pods)
+    for roll in (0.0, 0.4, math.pi / 4):
+        fin_a, fin_b = (next(t for t in alpha_model(r, coefficients=Coefficients(roll=roll)).terms
+                             if t.term == "fin") for r in (plain, with_pods))
+        assert fin_b.cn90 == pytest.approx(fin_a.cn90, rel=1e-9) and fin_b.x90 == pytest.approx(fin_a.x90, rel=1e-9)
+
+
+def test_shadow_roll_looks_along_the_crossflow_of_the_flight_roll():
+    """Two zero-thickness fins (span along the first fin's roll 0): at Barrowman's roll 0 they lie in the pitch
+    plane, give no lift and are edge-on to that crossflow (no shadow); at roll 90° they lift fully and the
+    crossflow sees both planforms flat, c·s each."""
+    from windtunnel.aero.alpha import shadow_roll
+    from windtunnel.aero.barrowman import barrowman
+    c, s = 0.05, 0.06
+    rocket = finned(2, chord=c, span=s, thickness=0.0)
+    fin = {}
+    for roll in (0.0, math.pi / 2):
+        model = alpha_model(rocket, coefficients=Coefficients(roll=shadow_roll(roll)),
+                            aero=barrowman(rocket, 0.3, roll=roll))
+        fin[roll] = next(t for t in model.terms if t.term == "fin")
+    assert fin[0.0].cn_alpha == pytest.approx(0.0, abs=1e-12) and fin[0.0].cn90 == pytest.approx(0.0, abs=1e-9)
+    assert fin[math.pi / 2].cn_alpha > 1
+    assert fin[math.pi / 2].cn90 == pytest.approx(1.2 * 2 * c * s / (math.pi * R * R), rel=1e-6)

@@ -99,11 +99,11 @@ def test_overstable_warns(run_cli, write_design):
 
 def test_crosswind_against_the_wind_limit(run_cli, write_design):
     freeform = EXAMPLES / "freeform.toml"
-    code, out, _ = run_cli("analyze", freeform, "--json")
+    code, out, _ = run_cli("analyze", freeform, "--json", "--wind-limit", "10 m/s")
     data = json.loads(out)
     env = data["envelope"]
     checks = {c["name"]: c for c in data["checks"]}
-    # 8.0 m/s of crosswind (within the 8.9 m/s limit) puts the CP ahead of the CG: no-go.
+    # 9.1 m/s of crosswind (within a 10 m/s limit) puts the CP ahead of the CG: no-go.
     assert env["unstable_crosswind"] < env["wind_limit"] and checks["envelope"]["status"] == "fail"
     # Under a stricter limit for the day it passes.
     code, out, _ = run_cli("analyze", freeform, "--json", "--wind-limit", f"{env['max_crosswind'] - 0.1:.2f} m/s")

@@ -27,8 +27,9 @@ def test_freeform_envelope_agrees_with_alpha_at_the_limit_angles(run_cli):
     env = data["envelope"]
     state = env["states"][env["governing"]]
     assert state["alpha_limit_deg"] == pytest.approx(env["alpha_limit_deg"])
-    # The CP passes ahead of the CG from about 27° (the issue's reading of the tool's own CP(α)).
-    assert 25 < env["alpha_unstable_deg"] < 29
+    # The CP passes ahead of the CG from about 30° (the tool's own CP(α) since issue 13: Jorgensen's η, fins
+    # lifting on their own planform, their CP at the quarter chord until Joessel's law passes it).
+    assert 28 < env["alpha_unstable_deg"] < 32
     assert margin_at(run_cli, design, env["alpha_limit_deg"], state["cg"]) == pytest.approx(1.0, abs=0.02)
     assert margin_at(run_cli, design, env["alpha_unstable_deg"], state["cg"]) == pytest.approx(0.0, abs=0.02)
     # Below the limit angle the margin holds, at any angle analyze --alpha is asked about.

@@ -135,12 +135,12 @@ WITH_DATA = ["3d-printable-nose-cone-and-fins", "a-simple-model-rocket", "pods-a
 @pytest.mark.parametrize("stem", WITH_DATA)
 def test_compare_at_openrockets_angle_of_attack(stem):
     """OpenRocket's stored CG within 0.5 % of the length; its stored CP (at the flight's α, 5–8° here)
-    against ours at that α within 1.5 % (measured 0.2–1.2 %), where the α = 0 Barrowman CP is 1.7–6.5 % off."""
+    against ours at that α within 1 % (measured +0.1 … +0.7 %), where the α = 0 Barrowman CP is 1.7–6.5 % off."""
     from windtunnel.inputs.ork import compare_with_openrocket
     rocket = load(DATA / f"{stem}.ork")
     c = compare_with_openrocket(analyze(rocket)).extras["openrocket"]
     assert abs(c["difference_percent_of_length"]["cg"]) < 0.5
-    assert abs(c["cp_at_alpha_difference_percent_of_length"]) < 1.5
+    assert abs(c["cp_at_alpha_difference_percent_of_length"]) < 1.0
     assert abs(c["cp_at_alpha_difference"]) < abs(c["difference"]["cp"])   # closer than the α = 0 CP
     assert c["alpha_deg"] > 4
 

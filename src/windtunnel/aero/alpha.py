@@ -8,9 +8,12 @@ Each component contributes one or two *terms*, each a normal-force curve CN(α) 
 - body segment, crossflow term: η·C_dc·(A_plan/A_ref)·sin²α at the centroid of the segment's side
   (planform) area (Jorgensen 1977; Galejs, "Wind instability: what Barrowman left out");
 - fin set: Barrowman's lift slope with fin–body interference at small α, saturating to a flat plate's
-  normal force C_N90 on the fins' side shadow at 90° (Hoerner 1965), CN = CN90·tanh(k sin α)/tanh(k)
-  with k set so the slope at 0 is Barrowman's; its CP travels from the MAC quarter chord toward the
-  centroid of the fins' shadow as sin α (Joessel's law for flat plates, CP from ~c/4 to c/2).
+  normal force C_N90 on the fins' own projected planform (Hoerner 1965), CN = CN90·tanh(k sin α)/tanh(k)
+  with k set so the slope at 0 is Barrowman's, and shaded by sin²α toward the share of that plate the body
+  and the other fins leave in the side shadow at 90° (a fin hidden behind the body at 90° still lifts at
+  small α); its CP stays at the MAC quarter chord in attached flow and then travels toward the centroid
+  of the fins' shadow by Joessel's law for flat plates, x/c = 0.2 + 0.3 sin α (from c/4 at α ≈ 10° to
+  c/2 at 90°).
 
 At α = 0 the model is Barrowman's exactly (the slopes are Barrowman's component CNα). At 90° only the
 crossflow terms remain: the CP is the side outline's centroid with weights η·C_dc (body) and C_N90 (fins),
@@ -36,9 +39,9 @@ SOURCES = {
     "potential": "Jorgensen 1977 (NASA TR R-474): (CNα/2)·sin2α·cos(α/2), at the Barrowman CP",
     "crossflow": "Jorgensen 1977 / Galejs: η·C_dc·(A_plan/A_ref)·sin²α, at the planform centroid",
     "fin": ("Barrowman 1967 CNα with K_fb at small α → flat plate C_N90 on the side shadow at 90° (Hoerner "
-            "1965); CP from the MAC quarter chord toward the shadow centroid as sin α (Joessel)"),
+            "1965); CP at the MAC quarter chord, then toward the shadow centroid by Joessel's law"),
     "tube": ("Ribner 1947 ring-wing CNα (OpenRocket TubeFinSetCalc) at small α → cylinder crossflow C_dc on "
-             "the tubes' side shadow at 90°; CP from the quarter chord toward the shadow centroid as sin α"),
+             "the tubes' side shadow at 90°; CP at the quarter chord, then toward the shadow centroid (Joessel)"),
 }
 
 
@@ -51,9 +54,21 @@ class Coefficients:
     roll: float | None = None     # extra fin roll angle, rad; None: the centre-of-lateral-area search's roll
 
 
+# Jorgensen 1977 (NASA TR R-474) fig. 3: η, the finite-length cylinder's crossflow drag over the infinite
+# one's, against fineness l/d (read off the curve; Goldstein 1938's subcritical cylinder data).
+_ETA_FINENESS = (1.5, 2.5, 4.0, 6.0, 8.0, 10.0, 12.0, 14.0, 16.0, 18.0, 20.0, 25.0, 30.0, 35.0, 40.0)
+_ETA = (0.557, 0.580, 0.611, 0.639, 0.662, 0.682, 0.701, 0.718, 0.730, 0.741, 0.753, 0.776, 0.793, 0.806, 0.814)
+
+
 def crossflow_eta(fineness: float) -> float:
-    """η ≈ 0.6 at fineness 10 rising to 0.75 at 20 (Jorgensen 1977, via notes/physics.md), held outside."""
-    return float(np.interp(fineness, [10.0, 20.0], [0.6, 0.75]))
+    """Jorgensen's η at the body's fineness (his fig. 3), held at the curve's ends outside 1.5–40."""
+    return float(np.interp(fineness, _ETA_FINENESS, _ETA))
+
+
+def joessel_travel(alpha) -> np.ndarray:
+    """Share of the fin CP's way from the quarter chord (0) to mid-chord (1) at α: Joessel's flat-plate law
+    x/c = 0.2 + 0.3 sin α (Hoerner 1965), held at the quarter chord of attached flow (Barrowman) below ~10°."""
+    return np.clip((0.3 * np.sin(np.asarray(alpha, dtype=float)) - 0.05) / 0.25, 0.0, 1.0)
 
 
 @dataclass(frozen=True)
@@ -67,6 +82,7 @@ class Term:
     x0: float            # CP at α → 0, m from the nose tip
     x90: float           # CP at 90°
     k: float = 0.0       # fin saturation constant (0: linear + crossflow form)
+    plate: float = 0.0   # fins: C_N90 on their own projected planform, unshaded (≥ cn90); sets k
 
     @property
     def source(self) -> str:
@@ -82,7 +98,8 @@ class Term:
         if self.term == "crossflow":
             return self.cn90 * s * s
         if self.k > 0:
-            return self.cn90 * np.tanh(self.k * s) / math.tanh(self.k)
+            shade = 1.0 - (1.0 - self.cn90 / self.plate) * s * s
+            return self.plate * np.tanh(self.k * s) / math.tanh(self.k) * shade
         # Lift slope below the plate's C_N90 (tiny fins, or fins edge-on): linear + crossflow form.
         return self.cn_alpha * s * np.abs(np.cos(a)) + self.cn90 * s * s
 
@@ -90,10 +107,10 @@ class Term:
         a = np.asarray(alpha, dtype=float)
         if self.term not in ("fin", "tube"):
             return np.full_like(a, self.x0 if self.term == "potential" else self.x90)
-        s = np.sin(a)
-        # Joessel: CP travels linearly in sin α; mirrored beyond 90° (the trailing edge now leads).
-        return np.where(a <= math.pi / 2, self.x0 + (self.x90 - self.x0) * s,
-                        self.x90 + (self.x90 - self.x0) * (1.0 - s))
+        travel = joessel_travel(a)
+        # mirrored beyond 90° (the trailing edge now leads)
+        return np.where(a <= math.pi / 2, self.x0 + (self.x90 - self.x0) * travel,
+                        self.x90 + (self.x90 - self.x0) * (1.0 - travel))
 
 
 @dataclass(frozen=True)
@@ -178,12 +195,14 @@ def fin_shadows(rocket: Rocket, roll: float, outline=None) -> list[tuple[float, 
     from .lateral import outline as side_outline
 
     body_area, body_x = _body_polygon_moments(rocket)
+    bare = replace(rocket, fins=(), tube_fins=(), pods=())     # the pods' and tubes' shadows are their own terms
+    alone = len(rocket.fins) == 1 and not rocket.tube_fins and not rocket.pods
     out = []
     for fins in rocket.fins:
-        if outline is not None and len(rocket.fins) == 1:
+        if outline is not None and alone:
             shape = outline
         else:
-            shape = side_outline(replace(rocket, fins=(fins,)), roll)
+            shape = side_outline(replace(bare, fins=(fins,)), roll)
         area = float(shape.area) - body_area
         if area <= 1e-12 * body_area:
             out.append((0.0, fins.x_root_le + geometry.planform(fins.points).centroid_x))
@@ -215,8 +234,7 @@ def _tube_and_pod_terms(rocket: Rocket, aero: Barrowman, roll: float, eta: float
         tc = of_part(aero, tubes)
         shadow, x_shadow = _added_shadow(rocket, replace(bare, tube_fins=(tubes,)), roll, tubes.x0 + tubes.length / 2)
         cn90 = c.cdc * shadow / a_ref
-        terms.append(Term(tubes.name, "tube fins", "tube", tc.cn_alpha, cn90, tc.cp, x_shadow,
-                          k=_fin_k(tc.cn_alpha, cn90)))
+        terms.append(_lifting_term(tubes.name, "tube fins", "tube", tc.cn_alpha, cn90, cn90, tc.cp, x_shadow))
     for pod in rocket.pods:
         for seg in pod.body:
             bc = of_part(aero, seg)
@@ -228,10 +246,23 @@ def _tube_and_pod_terms(rocket: Rocket, aero: Barrowman, roll: float, eta: float
             fc = of_part(aero, fins)
             shadow, x_shadow = _added_shadow(rocket, replace(bare, pods=(replace(pod, body=(), fins=(fins,)),)),
                                              roll, fins.x_root_le + geometry.planform(fins.points).centroid_x)
-            cn90 = c.fin_cn90 * shadow / a_ref
-            terms.append(Term(fc.name, "fins", "fin", fc.cn_alpha, cn90, fc.cp, x_shadow,
-                              k=_fin_k(fc.cn_alpha, cn90)))
+            plate = c.fin_cn90 * sum(_projected_planform(fins, pod.pod_angles() + roll)) / a_ref
+            terms.append(_lifting_term(fc.name, "fins", "fin", fc.cn_alpha, c.fin_cn90 * shadow / a_ref, plate,
+                                       fc.cp, x_shadow))
     return terms
+
+
+def _projected_planform(fins, rolls) -> list[float]:
+    """The fins' planform area as the 90° crossflow sees it at each extra roll (outline convention: a fin at
+    ψ = 0 from the view's vertical is seen flat), before the body or the other fins hide any of it."""
+    area = geometry.planform(fins.points).area
+    return [area * float(np.sum(np.abs(np.cos(fins.fin_angles(r))))) for r in rolls]
+
+
+def _lifting_term(name, kind, term, cn_alpha, cn90, plate, x0, x90) -> Term:
+    """A fin or tube term: the lift slope saturating toward ``plate`` (≥ the shadow's ``cn90``)."""
+    plate = max(plate, cn90)
+    return Term(name, kind, term, cn_alpha, cn90, x0, x90, k=_fin_k(cn_alpha, plate), plate=plate)
 
 
 def _fin_k(cn_alpha: float, cn90: float) -> float:
@@ -249,6 +280,13 @@ def _fin_k(cn_alpha: float, cn90: float) -> float:
         if abs(step) < 1e-14 * k:
             break
     return k
+
+
+def shadow_roll(flight_roll: float) -> float:
+    """The extra roll of the side outline that looks along the crossflow of a flight at Barrowman's extra
+    roll ``flight_roll``: a fin lifts fully at φ = 90° from the pitch plane (barrowman.roll_factor) and is
+    seen flat in the outline at ψ = 0 from the view's vertical (lateral.outline), so ψ = φ − 90°."""
+    return flight_roll - math.pi / 2
 
 
 def alpha_model(rocket: Rocket, mach: float = 0.3, coefficients: Coefficients = Coefficients(),
@@ -278,9 +316,9 @@ def alpha_model(rocket: Rocket, mach: float = 0.3, coefficients: Coefficients = 
         terms.append(Term(seg.name, seg.kind, "crossflow", 0.0, eta * c.cdc * area / a_ref, xc, xc))
     for fins, (shadow, x_shadow) in zip(rocket.fins, fin_shadows(rocket, roll, outline)):
         fc = of_part(aero, fins)
-        cn90 = c.fin_cn90 * shadow / a_ref
-        terms.append(Term(fins.name, "fins", "fin", fc.cn_alpha, cn90, fc.cp, x_shadow,
-                          k=_fin_k(fc.cn_alpha, cn90)))
+        plate = c.fin_cn90 * _projected_planform(fins, [roll])[0] / a_ref
+        terms.append(_lifting_term(fins.name, "fins", "fin", fc.cn_alpha, c.fin_cn90 * shadow / a_ref, plate,
+                                   fc.cp, x_shadow))
     terms += _tube_and_pod_terms(rocket, aero, roll, eta, c)
     return AlphaModel(terms=tuple(terms), reference_area=a_ref, reference_diameter=d, length=rocket.length,
                       mach=mach, coefficients=c, eta=eta, roll=roll, barrowman=aero)

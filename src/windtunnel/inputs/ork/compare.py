@@ -119,14 +119,15 @@ def compare_with_openrocket(result: Analysis, config: str | None = None) -> Anal
     props = mass_mod.at_time(rocket, point["since_ignition"])
     mach = point.get("mach", result.mach)
     alpha = point.get("alpha", 0.0)
-    from ...aero.alpha import Coefficients, alpha_model
+    from ...aero.alpha import Coefficients, alpha_model, shadow_roll
     aero0 = barrowman(rocket, mach)
     cp0 = aero0.cp
     # OpenRocket flies unrolled, its flow angle θ = 0 (FinSetCalc: CNα1·sin²(θ − φ) per fin), which is our
-    # extra roll 0; it matters only for 1- and 2-fin sets, where our α = 0 CP is the least stable roll's.
+    # extra roll 0; it matters for 1- and 2-fin sets, where our α = 0 CP is the least stable roll's, and for
+    # the fins' shadow in the crossflow (3 fins cast a different one at each roll), seen along that flow.
     unrolled = barrowman(rocket, mach, roll=0.0)
     cp_alpha = cp_with_body_lift(rocket, mach, alpha, unrolled)
-    cp_at = float(alpha_model(rocket, mach, Coefficients(roll=0.0), aero=unrolled).cp(alpha))
+    cp_at = float(alpha_model(rocket, mach, Coefficients(roll=shadow_roll(0.0)), aero=unrolled).cp(alpha))
     ours = {"cg": props.cg, "cp": cp0, "margin": (cp0 - props.cg) / d, "mass": props.mass,
             "cp_with_body_lift": cp_alpha, "margin_with_body_lift": (cp_alpha - props.cg) / d,
             "cp_at_alpha": cp_at, "margin_at_alpha": (cp_at - props.cg) / d}
