@@ -155,9 +155,11 @@ def _stored_simulations(path):
                 float(cond.findtext("launchrodangle") or 0), float(data.get("maxaltitude"))
 
 
-# Designs with every part modelled (no pods, tube fins or staging): OpenRocket's stored apogees.
-@pytest.mark.parametrize("stem", ["3d-printable-nose-cone-and-fins", "a-simple-model-rocket", "simplerocket-v1.2"])
-def test_stored_apogees_of_fully_modelled_designs(stem):
+# Single-stage designs: OpenRocket's stored apogees (the pods file's A8, C12 and D16 fly OpenRocket's stored
+# thrust: no bundled curve is the one it flew).
+@pytest.mark.parametrize("stem", ["3d-printable-nose-cone-and-fins", "a-simple-model-rocket", "simplerocket-v1.2",
+                                  "pods-airframes-and-winglets"])
+def test_stored_apogees_of_single_stage_designs(stem):
     import math
 
     from windtunnel.flight.trajectory import Launch, fly
@@ -171,7 +173,52 @@ def test_stored_apogees_of_fully_modelled_designs(stem):
         rocket = load(path, config=str(numbers[config]))
         apogee = fly(rocket, Launch(rail_length=rod, angle=math.radians(angle))).apogee.altitude
         errors.append(apogee / stored - 1)
-    assert errors and max(abs(e) for e in errors) < 0.05     # measured: within +0.0 … +3.7 %
+    assert errors and max(abs(e) for e in errors) < 0.05     # measured: within −0.0 … +3.7 %
+    assert len(errors) == len(numbers) or stem == "simplerocket-v1.2"    # every configuration flew
+
+
+def test_a_motor_no_bundled_curve_matches_flies_openrockets_stored_thrust():
+    """The pods file's Estes A8 (digest f3a785e1…) is no bundled curve: the closest is named with its quality,
+    and the flight uses the thrust and motor mass OpenRocket stored; its impulse is that curve's integral."""
+    import numpy as np
+
+    from windtunnel.inputs.ork import container
+    from windtunnel.inputs.ork.motor import stored_thrust
+    path = DATA / "pods-airframes-and-winglets.ork"
+    rocket = load(path, config="1")
+    (warning,) = [w for w in rocket.warnings if "f3a785e1" in w]
+    assert "Estes A8 (Estes_A8.rse)" in warning and "RMS" in warning and "+8 %" in warning
+    root = container.parse(path)
+    stored = stored_thrust(root, rocket_config_id(root, 1))
+    assert rocket.motor.motor.total_impulse == pytest.approx(float(np.trapezoid(stored["thrust"], stored["time"])))
+    assert 2.0 < rocket.motor.motor.total_impulse < 2.3                       # not the bundled 2.32 N·s
+    assert (rocket.motor.motor.total_mass, rocket.motor.motor.burnout_mass) == pytest.approx((0.014, 0.010))
+    quest = load(path, config="4")                                            # Quest C12: not bundled at all
+    assert quest.motor is not None and "not in the bundled library; flown with the thrust" in quest.warnings[-1]
+
+
+def rocket_config_id(root, number):
+    return root.find("rocket").findall("motorconfiguration")[number - 1].get("configid")
+
+
+def test_stored_thrust_is_checked_like_a_motor_file(tmp_path):
+    """A negative thrust in the stored simulation is one line naming the file and the simulation."""
+    import xml.etree.ElementTree as ET
+
+    from windtunnel.errors import InputError
+    from windtunnel.inputs.ork import container
+    root = container.parse(DATA / "pods-airframes-and-winglets.ork")
+    branch = root.find("simulations")[0].find("flightdata/databranch")
+    column = branch.get("types").split(",").index("Thrust")
+    point = branch.findall("datapoint")[3]
+    values = point.text.split(",")
+    values[column] = "-5"
+    point.text = ",".join(values)
+    bad = tmp_path / "bad.ork"
+    bad.write_bytes(ET.tostring(root))
+    with pytest.raises(InputError) as err:
+        load(bad, config="1")
+    assert "Simulation 1" in str(err.value) and "Thrust" in str(err.value)
 
 
 def test_exported_design_flies_the_same_drag(tmp_path):

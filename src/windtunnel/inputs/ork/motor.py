@@ -5,6 +5,9 @@ from __future__ import annotations
 import math
 from dataclasses import replace
 
+import numpy as np
+
+from ... import limits
 from ...errors import InputError
 from ...model import MassItem, Motor, MotorMount
 from .. import motors
@@ -90,7 +93,8 @@ def motor_mount(m, mm, mount_name: str, mount_aft: float, count: int, stage_inde
         delay = None
     digest = (chosen.findtext("digest") or "").strip().lower() or None
     motor = _by_digest(m, digest, delay, mount_name) or \
-        _find_motor(m, designation, maker, delay, mount_name, m.number(chosen, "length"), digest)
+        _find_motor(m, designation, maker, delay, mount_name, m.number(chosen, "length"), digest,
+                    m.number(chosen, "diameter"))
     if motor is None:
         return
     if count > 1:
@@ -116,15 +120,28 @@ def _by_digest(m, digest: str | None, delay: float | None, mount: str) -> Motor 
 
 
 def _find_motor(m, designation: str, maker: str | None, delay: float | None, mount: str,
-                length: float | None, digest: str | None) -> Motor | None:
-    """No bundled curve has the .ork's digest: the catalogue motor of this maker and designation (several
-    told apart by the .ork's length), with a warning that the match is not exact."""
+                length: float | None, digest: str | None, diameter: float | None = None) -> Motor | None:
+    """No bundled curve has the .ork's digest: the thrust OpenRocket stored in its simulation of this
+    configuration when there is one (the catalogue's closest curve named beside), else the catalogue motor of
+    this maker and designation (several told apart by the .ork's length); a warning either way."""
     if not designation:
         return None
     full = f"{designation}-{delay:g}" if delay is not None else designation
     base = motors.split_designation(designation)[0].upper().replace(" ", "")
     candidates = [c for c in motors.library() if motors.split_designation(c.designation)[0].upper() == base
                   and (not maker or c.manufacturer.lower() == motors.maker_name(maker).lower())]
+    stored = stored_thrust(m.root, m.config, m.file) if digest is not None else None
+    if not candidates and stored is not None and stored["motor_mass"] is not None and length and diameter:
+        like = Motor(designation=designation, manufacturer=motors.maker_name(maker or ""), diameter=diameter,
+                     length=length, delays=() if delay is None else (f"{delay:g}",), propellant_mass=0.0,
+                     total_mass=0.0, time=(0.0,), thrust=(0.0,))
+        flown = _stored_motor(stored, like)
+        if flown.propellant_mass > 0:
+            m.warnings.append(f"{mount}: motor {maker or ''} {full} is not in the bundled library; flown with the "
+                              f"thrust OpenRocket stored in its simulation '{stored['simulation']}' "
+                              f"({flown.total_impulse:.2f} N·s; motor mass {1000 * flown.total_mass:.0f} → "
+                              f"{1000 * flown.burnout_mass:.0f} g as stored, to the gram)")
+            return flown
     if not candidates:
         m.warnings.append(f"{mount}: motor {maker or ''} {full} is not in the bundled library; "
                           "analysed without it (windtunnel motors lists the library)")
@@ -136,16 +153,97 @@ def _find_motor(m, designation: str, maker: str | None, delay: float | None, mou
                           f"{delay:g} s delay; its curve and masses are used with the {delay:g} s delay from the .ork")
     if length:
         candidates.sort(key=lambda c: abs(c.length - length))
+    if stored is not None:
+        scored = sorted((_thrust_mismatch(c, stored), i, c) for i, c in enumerate(candidates))
+        candidates = [c for _, _, c in scored]
     motor = candidates[0]
     if length and abs(length - motor.length) > 0.002:
         m.warnings.append(f"{motor.designation}: bundled motor is {1000 * motor.length:.0f} mm long, the .ork "
                           f"says {1000 * length:.0f} mm")
+    if stored is not None:
+        flown = _stored_motor(stored, motor)
+        masses = (f"motor mass {1000 * flown.total_mass:.0f} → {1000 * flown.burnout_mass:.0f} g as stored, to the "
+                  "gram" if stored["motor_mass"] is not None else "the bundled curve's masses")
+        m.warnings.append(f"{mount}: no bundled curve has the .ork's motor digest {digest[:8]}…; flown with the thrust "
+                          f"OpenRocket stored in its simulation '{stored['simulation']}' ({flown.total_impulse:.2f} N·s; "
+                          f"{masses}); the closest bundled curve, {motor.manufacturer} {motor.designation} "
+                          f"({motor.source.rsplit('/', 1)[-1]}), is {motor.total_impulse:.2f} N·s "
+                          f"({100 * (motor.total_impulse / flown.total_impulse - 1):+.0f} %) and its thrust "
+                          f"{100 * scored[0][0]:.0f} % RMS of the stored peak apart")
+        return flown
     if digest is not None:
         m.warnings.append(f"{mount}: no bundled curve has the .ork's motor digest {digest[:8]}…; matched by "
                           f"designation{' and length' if len(candidates) > 1 else ''} instead: "
                           f"{motor.manufacturer} {motor.designation} ({motor.source.rsplit('/', 1)[-1]}, "
                           f"{motor.total_impulse:.2f} N·s), not necessarily the curve OpenRocket flew")
     return motor
+
+
+def stored_thrust(root, config_id: str | None, file: str = "") -> dict | None:
+    """The thrust (and motor mass, when stored) against time since ignition that OpenRocket stored in the first
+    simulation of the configuration, when that configuration burns one motor (a staged or clustered thrust is
+    not one motor's curve); else None. The numbers are checked as a motor file's are (limits.py)."""
+    rocket_el = root.find("rocket")
+    config = next((c for c in configurations(rocket_el) if c["id"] == (config_id or "")), None) \
+        if rocket_el is not None else None
+    sims = root.find("simulations")
+    if config is None or len(config["motors"]) != 1 or sims is None:
+        return None
+    for sim in sims:
+        branch = sim.find("flightdata/databranch")
+        if (sim.findtext("conditions/configid") or "") != config["id"] or branch is None:
+            continue
+        types = (branch.get("types") or "").split(",")
+        if "Time" not in types or "Thrust" not in types:
+            continue
+        columns = [types.index(n) for n in ("Time", "Thrust", "Motor mass") if n in types]
+        rows = []
+        for dp in branch.findall("datapoint"):
+            values = (dp.text or "").split(",")
+            try:
+                rows.append([float(values[i]) for i in columns])
+            except (ValueError, IndexError):
+                continue
+        ignition = min((float(e.get("time", "nan")) for e in branch.findall("event")
+                        if e.get("type") == "ignition"), default=0.0)
+        data = np.array([r for r in rows if r[0] >= ignition and all(map(math.isfinite, r))])
+        if len(data) < 3 or data[:, 1].max() <= 0 or data[0, 1] > 0:
+            continue
+        end = min(int(np.nonzero(data[:, 1])[0][-1]) + 2, len(data))     # the burn and the first zero after it
+        data = data[:end]
+        if np.any(np.diff(data[:, 0]) <= 0):
+            continue
+        where = f"simulation '{(sim.findtext('name') or '').strip()}'"
+        limits.check_count("thrust_points", len(data), file, where)
+        limits.check("burn_time", data[-1, 0] - ignition, file, f"{where} Thrust")
+        for value in data[:, 1]:
+            limits.check("thrust", value, file, f"{where} Thrust")
+        for value in data[:, 2:].ravel():
+            limits.check("motor_mass", value, file, f"{where} Motor mass")
+        return {"simulation": (sim.findtext("name") or "").strip(), "time": data[:, 0] - ignition,
+                "thrust": data[:, 1], "motor_mass": data[:, 2] if len(columns) == 3 else None}
+    return None
+
+
+def _thrust_mismatch(motor: Motor, stored: dict) -> float:
+    """RMS difference of a motor's thrust from the stored one over both burns, on a 1 ms grid, over the stored
+    peak (each curve linear between its points, zero after its end)."""
+    time, thrust = stored["time"], stored["thrust"]
+    grid = np.arange(0.0, max(float(time[-1]), float(motor.time[-1])), 1e-3)
+    ours = np.interp(grid, motor.time, motor.thrust, right=0.0)
+    theirs = np.interp(grid, time, thrust, right=0.0)
+    return float(np.sqrt(np.mean((ours - theirs) ** 2)) / thrust.max())
+
+
+def _stored_motor(stored: dict, like: Motor) -> Motor:
+    """The motor OpenRocket flew, from its stored thrust and motor mass (proportional burn between them); the
+    bundled curve ``like`` gives the size, the delays and, when no mass was stored, the masses."""
+    total, burnout = like.total_mass, like.burnout_mass
+    if stored["motor_mass"] is not None and stored["motor_mass"][0] > stored["motor_mass"][-1] > 0:
+        total, burnout = float(stored["motor_mass"][0]), float(stored["motor_mass"][-1])
+    return replace(like, propellant_mass=total - burnout, total_mass=total, mass_curve=None, cg_curve=None,
+                   time=tuple(map(float, stored["time"])), thrust=tuple(map(float, stored["thrust"])),
+                   source=f"OpenRocket's stored simulation '{stored['simulation']}'")
 
 
 def _offers(motor: Motor, delay: float) -> bool:
