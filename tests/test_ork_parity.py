@@ -134,15 +134,20 @@ WITH_DATA = ["3d-printable-nose-cone-and-fins", "a-simple-model-rocket", "pods-a
 
 @pytest.mark.parametrize("stem", WITH_DATA)
 def test_compare_at_openrockets_angle_of_attack(stem):
-    """OpenRocket's stored CG within 0.5 % of the length; its stored CP (at the flight's α, 5–8° here)
-    against ours at that α within 1 % (measured +0.1 … +0.7 %), where the α = 0 Barrowman CP is 1.7–6.5 % off."""
+    """The default and the first motor configuration (the A8s fly off the rail at the largest α): OpenRocket's
+    stored CG within 0.5 % of the length; its stored CP (at the flight's α, 5–9° here) against ours at that α
+    within 1 % (measured on all 18 configurations: +0.1 … +0.85 %), where the α = 0 Barrowman CP is 1.7–6.5 %
+    off."""
     from windtunnel.inputs.ork import compare_with_openrocket
-    rocket = load(DATA / f"{stem}.ork")
-    c = compare_with_openrocket(analyze(rocket)).extras["openrocket"]
-    assert abs(c["difference_percent_of_length"]["cg"]) < 0.5
-    assert abs(c["cp_at_alpha_difference_percent_of_length"]) < 1.0
-    assert abs(c["cp_at_alpha_difference"]) < abs(c["difference"]["cp"])   # closer than the α = 0 CP
-    assert c["alpha_deg"] > 4
+    from windtunnel.inputs.ork.load import configurations
+    path = DATA / f"{stem}.ork"
+    for config in [c for c in configurations(path) if c["default"] or c["number"] == 1]:
+        number = str(config["number"])
+        c = compare_with_openrocket(analyze(load(path, config=number)), number).extras["openrocket"]
+        assert abs(c["difference_percent_of_length"]["cg"]) < 0.5, config["name"]
+        assert abs(c["cp_at_alpha_difference_percent_of_length"]) < 1.0, config["name"]
+        assert abs(c["cp_at_alpha_difference"]) < abs(c["difference"]["cp"])   # closer than the α = 0 CP
+        assert c["alpha_deg"] > 4
 
 
 def _stored_simulations(path):
