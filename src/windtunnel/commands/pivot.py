@@ -40,7 +40,8 @@ def coefficient_options(f):
     f = click.option("--fin-cn90", type=Finite(min=0), default=1.2, show_default=True,
                      help="Flat-plate normal-force coefficient of the fins at 90° (Hoerner).")(f)
     f = click.option("--eta", type=Finite(min=0), metavar="ETA",
-                     help="Body crossflow factor η [default: by fineness, 0.68 at 10 to 0.75 at 20, Jorgensen fig. 3].")(f)
+                     help="Body crossflow factor η [default: by fineness, 0.68 at 10 to 0.75 at 20, "
+                          "Jorgensen fig. 3].")(f)
     f = click.option("--cdc", type=Finite(min=0), default=1.2, show_default=True,
                      help="Crossflow drag coefficient of the body (Jorgensen).")(f)
     return f

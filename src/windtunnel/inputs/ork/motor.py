@@ -164,9 +164,9 @@ def _find_motor(m, designation: str, maker: str | None, delay: float | None, mou
         flown = _stored_motor(stored, motor)
         masses = (f"motor mass {1000 * flown.total_mass:.0f} → {1000 * flown.burnout_mass:.0f} g as stored, to the "
                   "gram" if stored["motor_mass"] is not None else "the bundled curve's masses")
-        m.warnings.append(f"{mount}: no bundled curve has the .ork's motor digest {digest[:8]}…; flown with the thrust "
-                          f"OpenRocket stored in its simulation '{stored['simulation']}' ({flown.total_impulse:.2f} N·s; "
-                          f"{masses}); the closest bundled curve, {motor.manufacturer} {motor.designation} "
+        m.warnings.append(f"{mount}: no bundled curve has the .ork's motor digest {digest[:8]}…; flown with the "
+                          f"thrust OpenRocket stored in its simulation '{stored['simulation']}' "
+                          f"({flown.total_impulse:.2f} N·s; {masses}); the closest bundled curve, {motor.manufacturer} {motor.designation} "
                           f"({motor.source.rsplit('/', 1)[-1]}), is {motor.total_impulse:.2f} N·s "
                           f"({100 * (motor.total_impulse / flown.total_impulse - 1):+.0f} %) and its thrust "
                           f"{100 * scored[0][0]:.0f} % RMS of the stored peak apart")
