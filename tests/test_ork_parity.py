@@ -254,3 +254,24 @@ def test_design_rail_button_mass_and_drag():
     notched = from_dict({**base, "lug": [{**button, "side_area": 60}]})
     assert notched.lugs[0].frontal_area == pytest.approx(60e-6)
     assert 0 < drag.build(notched).terms(0.3, 1e6).lugs < drag.build(r).terms(0.3, 1e6).lugs
+
+
+def test_stored_thrust_of_another_motor_is_not_flown(tmp_path):
+    """A simulation left from before the motor was changed (outdated, or of another impulse class than the
+    designation) gives no motor: the bundled curve of the designation is used, with its warning."""
+    import xml.etree.ElementTree as ET
+
+    from windtunnel.inputs.ork import container
+    for change in ("designation", "status"):
+        root = container.parse(DATA / "pods-airframes-and-winglets.ork")
+        config = rocket_config_id(root, 1)
+        if change == "designation":
+            motor = next(e for e in root.iter("motor") if e.get("configid") == config)
+            motor.find("designation").text = "B6"
+        else:
+            root.find("simulations")[0].set("status", "outdated")
+        path = tmp_path / f"{change}.ork"
+        path.write_bytes(ET.tostring(root))
+        rocket = load(path, config="1")
+        assert "stored" not in rocket.motor.motor.source, change
+        assert any("matched by designation" in w for w in rocket.warnings), change

@@ -131,6 +131,8 @@ def _find_motor(m, designation: str, maker: str | None, delay: float | None, mou
     candidates = [c for c in motors.library() if motors.split_designation(c.designation)[0].upper() == base
                   and (not maker or c.manufacturer.lower() == motors.maker_name(maker).lower())]
     stored = stored_thrust(m.root, m.config, m.file) if digest is not None else None
+    if stored is not None and not _of_class(designation, stored):
+        stored = None       # the stored burn is not this designation's impulse class: the motor was changed since
     if not candidates and stored is not None and stored["motor_mass"] is not None and length and diameter:
         like = Motor(designation=designation, manufacturer=motors.maker_name(maker or ""), diameter=diameter,
                      length=length, delays=() if delay is None else (f"{delay:g}",), propellant_mass=0.0,
@@ -191,8 +193,9 @@ def stored_thrust(root, config_id: str | None, file: str = "") -> dict | None:
         return None
     for sim in sims:
         branch = sim.find("flightdata/databranch")
-        if (sim.findtext("conditions/configid") or "") != config["id"] or branch is None:
-            continue
+        if (sim.findtext("conditions/configid") or "") != config["id"] or branch is None \
+                or sim.get("status", "").lower() == "outdated":
+            continue        # an outdated simulation may have flown another motor
         types = (branch.get("types") or "").split(",")
         if "Time" not in types or "Thrust" not in types:
             continue
@@ -223,6 +226,14 @@ def stored_thrust(root, config_id: str | None, file: str = "") -> dict | None:
         return {"simulation": (sim.findtext("name") or "").strip(), "time": data[:, 0] - ignition,
                 "thrust": data[:, 1], "motor_mass": data[:, 2] if len(columns) == 3 else None}
     return None
+
+
+def _of_class(designation: str, stored: dict) -> bool:
+    """Whether the stored burn's impulse is the designation's class (NFPA 1122 letter), within ±5 %."""
+    probe = Motor(designation=designation, manufacturer="", diameter=0.0, length=0.0, delays=(), propellant_mass=0.0,
+                  total_mass=0.0, time=tuple(map(float, stored["time"])), thrust=tuple(map(float, stored["thrust"])))
+    classes = {replace(probe, thrust=tuple(k * f for f in probe.thrust)).impulse_class for k in (0.95, 1.0, 1.05)}
+    return any(designation.upper().startswith(c.upper()) for c in classes)
 
 
 def _thrust_mismatch(motor: Motor, stored: dict) -> float:
