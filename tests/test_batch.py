@@ -75,3 +75,8 @@ def test_report_names_never_collide():
     names = report_names(files, Path("out"))
     assert len(set(names)) == len(files)
     assert names[0] == Path("out/alpha.pdf") and names[3] == Path("out/x.pdf")
+
+
+def test_a_bare_rail_length_is_refused_since_each_file_has_its_own_unit(run_cli):
+    code, _, err = run_cli("batch", EXAMPLES / "alpha.toml", "--rail", "36", "--workers", "1")
+    assert code == 2 and '"36 in"' in err and len(err.strip().splitlines()) == 1

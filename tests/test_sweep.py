@@ -181,3 +181,15 @@ def test_the_plot_gives_no_colour_to_a_failed_or_incomplete_variant():
             {"verdict": "incomplete", "min_margin_cal": 2.0}]
     margin = _governing(rows)
     assert margin[0] == 1.4 and all(m != m for m in margin[1:])
+
+
+def test_a_bare_rail_length_is_in_the_designs_unit_as_for_analyze(run_cli):
+    """alpha.toml is in mm: a bare 36 is 36 mm (refused, "did you mean 36 in"), a bare 1200 is 1.2 m."""
+    spec = ("--vary", "fins[0].span=40 mm:50 mm:2", "--workers", "1", "--json")
+    code, _, err = run_cli("sweep", ALPHA, *spec, "--rail", "36")
+    assert code == 2 and '"36 in"' in err
+    bare, metres = (run_cli("sweep", ALPHA, *spec, "--rail", rail) for rail in ("1200", "1.2 m"))
+    assert bare[0] == metres[0] == 0, bare[2] + metres[2]
+    assert json.loads(bare[1])["rows"] == json.loads(metres[1])["rows"]
+    default = json.loads(run_cli("sweep", ALPHA, *spec)[1])["rows"]
+    assert default[0]["rail_exit_speed_m_s"] < json.loads(bare[1])["rows"][0]["rail_exit_speed_m_s"]

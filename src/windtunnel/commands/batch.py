@@ -30,6 +30,9 @@ def command(files, output, as_json, report_dir, paper, workers, scheduler, timeo
     from .fly import rail_length
 
     paths = batch.expand(list(files))
+    if rail_text is not None and _bare(rail_text):
+        raise InputError("", "--rail", f'{rail_text!r} has no unit, and the files of a batch have their own length '
+                         f'units: give one ("{rail_text.strip()} in", "{rail_text.strip()} m")')
     check_target("-o", output, paths)
     reports = [None] * len(paths)
     if report_dir:
@@ -62,3 +65,11 @@ def command(files, output, as_json, report_dir, paper, workers, scheduler, timeo
 
 
 command.params += [p for p in analyze_command.command.params if p.name in SHARED]
+
+
+def _bare(text: str) -> bool:
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True
