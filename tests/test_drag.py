@@ -1,11 +1,14 @@
 """The drag build-up, term by term against hand calculations, and the memo's friction coefficients."""
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 from windtunnel.flight import drag
 from windtunnel.inputs.design import from_dict
+
+from conftest import EXAMPLES
 
 R, NOSE, TUBE = 0.02, 0.1, 0.4      # m: a conical nose on a 40 mm tube
 
@@ -165,3 +168,20 @@ def test_design_file_finish_and_fin_section_set_the_drag_defaults(tmp_path):
     regular = drag_mod.build(polished, finish="regular", fin_section="rounded")
     re = 2e6
     assert model.cd(0.3, re) < regular.cd(0.3, re)
+
+
+def test_the_fast_cd_is_the_term_by_term_sum_everywhere():
+    """``cd`` (the flight's inner loop, with its per-part constants precomputed) equals ``terms().total``
+    over Mach 0–3.2 and Reynolds numbers 1–1e8, for every example and reference .ork file and finishes
+    from polished (laminar branches) to rough."""
+    import random
+    from windtunnel import load
+    files = sorted(EXAMPLES.glob("*.toml")) + sorted(Path("/work/shared/reference/openrocket").glob("*.ork"))
+    rng = random.Random(7)
+    for file in files:
+        rocket = load(file)
+        for finish in (None, "polished", "rough"):
+            model = drag.build(rocket, finish=finish)
+            for _ in range(60):
+                mach, re = rng.uniform(0.0, 3.2), 10 ** rng.uniform(0.0, 8.0)
+                assert model.cd(mach, re) == pytest.approx(model.terms(mach, re).total, rel=1e-12), (file, finish)

@@ -31,6 +31,7 @@ from __future__ import annotations
 import math
 from bisect import bisect_right
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -167,6 +168,13 @@ class Terms:
 
 
 @dataclass(frozen=True)
+class _Constants:
+    laminar_possible: bool   # every part polished: skin_friction's laminar and transitional branches apply
+    friction: tuple          # (0.032 (R_s/L)^0.2, wetted area) per finish group: the roughness-limited C_f
+    lugs: tuple              # (annulus m², has a bore, bore d/L, ε/(3.7 d), l/d × bore area m²) per lug
+
+
+@dataclass(frozen=True)
 class DragModel:
     """A rocket's drag build-up with its geometry reduced to a handful of areas (fast to evaluate)."""
     reference_area: float
@@ -240,16 +248,53 @@ class DragModel:
                      tube_fins=self._tube_cd(reynolds, stagnation_cd(m) + base_cd(m)) / a)
 
     def cd(self, mach: float, reynolds: float) -> float:
-        """Total drag coefficient; the flight's inner loop (plain floats, no arrays).
+        """Total drag coefficient; the flight's inner loop (plain floats, no arrays): ``terms(...).total``
+        with each Mach factor computed once and each part's constants taken from ``_constants``.
 
         Above ``MAX_MACH`` the value is held there; ``fly`` refuses a flight that gets so fast.
         """
         m = min(mach, MAX_MACH)
         stag, base = stagnation_cd(m), base_cd(m)
-        tubes = self._tube_cd(reynolds, stag + base) if self.tube_wet else 0.0
-        return (friction_cd_area(self.friction, reynolds, m, self.length) + stag * self.stagnation_area
-                + base * self.base_area + self._edges(m) + self._protrusions(m, reynolds) + tubes) \
-            / self.reference_area + self.nose_cd(m)
+        k = self._constants
+        if k.laminar_possible:
+            friction = friction_cd_area(self.friction, reynolds, m, self.length)
+        else:   # _turbulent_cf per group, the Reynolds-number part shared (Niskanen eq. 3.81–3.82)
+            cf = (1.48e-2 if reynolds < 1e4 else 1.0 / (1.50 * math.log(reynolds) - 5.6) ** 2) \
+                * drag_mach.turbulent_compressibility(m)
+            rc = drag_mach.roughness_compressibility(m)
+            friction = sum(max(cf, rough * rc) * area for rough, area in k.friction)
+        rounded_le = drag_mach.rounded_le_cd(m)
+        edges = {"square": (stag, base), "rounded": (rounded_le, base / 2.0)}
+        out = friction + stag * self.stagnation_area + base * self.base_area
+        for section, le_area, te_area in self.fin_edges:
+            le, te = edges.get(section, (rounded_le, 0.0))
+            out += le * le_area + te * te_area
+        if k.lugs:
+            lug_pressure = 0.7 * (stag + base)
+            for annulus, bore, re_scale, eps, darcy in k.lugs:
+                out += lug_pressure * annulus
+                if bore:
+                    re_d = max(reynolds * re_scale, 1.0)
+                    f = 64.0 / re_d if re_d < LAMINAR_PIPE else 0.25 / math.log10(eps + 5.74 / re_d**0.9) ** 2
+                    out += f * darcy
+        out += sum(button_cd_area(b, reynolds, m, self.length) for b in self.buttons)
+        if self.tube_wet:
+            out += self._tube_cd(reynolds, stag + base)
+        return out / self.reference_area + self.nose_cd(m)
+
+    @cached_property
+    def _constants(self) -> "_Constants":
+        """What ``cd`` needs of the parts that does not change with Mach or Reynolds number."""
+        polished = all(r <= FINISHES["polished"] for r, _ in self.friction)
+        friction = tuple((0.032 * (r / self.length) ** 0.2 if r > 0 else 0.0, a) for r, a in self.friction)
+        lugs = []
+        for lug, roughness in self.lugs:   # lug_cd_area's terms (OpenRocket TubeCalc)
+            d = lug.inner_diameter
+            bore = math.pi / 4 * d * d
+            lugs.append((math.pi / 4 * lug.outer_diameter**2 - bore, bore > 1e-12, d / self.length,
+                         roughness / (3.7 * d) if bore > 1e-12 else 0.0,
+                         lug.length / d * bore if bore > 1e-12 else 0.0))
+        return _Constants(laminar_possible=polished, friction=friction, lugs=tuple(lugs))
 
     def cd_array(self, mach, reynolds) -> np.ndarray:
         """``cd`` for arrays of Mach and Reynolds numbers (a flight's samples); the same formulas."""

@@ -86,7 +86,12 @@ def rail_exit(rocket: Rocket, launch: Launch = Launch(), drag=None, launch_cg: f
     return rail_exit_state(rocket, v, state[0], state[1], uz, launch_cg)
 
 
-def _rail_rk4(v: Vehicle, length: float, ux: float, uz: float, h_max: float = 1e-3):
+# s: RK4 steps on the rail, between the thrust curve's points. Against 1e-4 s on the bundled examples the exit
+# speed differs by at most 1.2e-5 and the exit time by 2.2e-5 s (1e-3 s: 2.8e-6), at a fifth of the cost.
+RAIL_RK4_STEP = 5e-3
+
+
+def _rail_rk4(v: Vehicle, length: float, ux: float, uz: float, h_max: float = RAIL_RK4_STEP):
     """The rail phase alone by classical RK4 on a grid that steps through every thrust-curve point.
 
     Between curve points the forces are smooth, so RK4 keeps its 4th order; ``analyze`` uses this to
