@@ -225,6 +225,29 @@ def test_a_nose_floating_ahead_of_the_tube_is_an_exploded_view(tmp_path):
     assert windtunnel.analyze(rocket).verdict == "incomplete"
 
 
+@pytest.mark.parametrize("shape", ["cube", "two rockets side by side"])
+def test_a_shape_that_is_no_body_of_revolution_is_named_so(tmp_path, shape):
+    """A cube (or a bar) is no rocket, and two rockets in one file have no one axis: incomplete, saying why
+    (not "a body tube alone")."""
+    import trimesh
+    if shape == "cube":
+        tris = trimesh.creation.box(extents=(0.04, 0.04, 0.04)).triangles
+    else:
+        one = windtunnel.load(ROOT / "meshes" / "alpha.stl").mesh.triangles
+        tris = np.concatenate([one, one + np.array([0.0, 0.06, 0.0])])
+    rocket = windtunnel.load(_write(tmp_path / "shape.stl", np.asarray(tris)))
+    assert rocket.mesh.info["kind"] == "part"
+    a = windtunnel.analyze(rocket)
+    assert a.verdict == "incomplete" and "not a body of revolution" in a.reason
+
+
+def test_a_coarsely_faceted_tube_is_still_round(tmp_path):
+    """A 12-sided export of a plain tube is a body tube alone, not "not a body of revolution"."""
+    x, r = np.array([0.0, 0.0, 0.3, 0.3]), np.array([0.0, 0.012, 0.012, 0.0])   # end faces to the axis
+    rocket = windtunnel.load(_write(tmp_path / "tube12.stl", meshing.revolve(x, r, 12)))
+    assert rocket.incomplete and "body tube alone" in rocket.incomplete[0]
+
+
 def test_a_plume_aft_of_the_fins_is_named(tmp_path):
     design = _alpha()
     x, r = meshing.body_profile(design)

@@ -75,10 +75,11 @@ def render(a: Analysis) -> str:
     if a.envelope is not None:
         lines += ["", "  " + envelope_line(a.envelope)]
     if a.checks:
-        lines += ["", f"  {'check':<18}{'status':<8}{'value':>11}  {'limit':<16}"]
+        width = max(len(c.limit) for c in a.checks) + 2   # a long limit never runs into its sentence
+        lines += ["", f"  {'check':<18}{'status':<8}{'value':>11}  {'limit':<{width}}"]
         for c in a.checks:
             lines.append(f"  {c.name:<18}{c.status.upper() if c.status == 'fail' else c.status:<8}{c.value:>11}  "
-                         f"{c.limit:<16}{c.message}")
+                         f"{c.limit:<{width}}{c.message}")
     lines += ["", f"  verdict: {a.verdict.upper()} — {a.reason}"]
     if a.ready:
         from ..checks import headline

@@ -15,6 +15,9 @@ from .recognise import Recognition, is_fin, reference_radius
 EXPORT_HINT = "export the whole assembled rocket as one file"
 TOUCH = 0.03          # of the body radius: a fin whose inner edge stands further off the body floats
 NOSE_ALONE = 1.5      # body diameters: less than this behind a nose, and no fins: a nose cone alone
+NOT_ROUND = 0.2       # of the body radius: a wider spread of the outline around the axis (10th to 90th
+                      # percentile of the rays) is no body of revolution (a 12-sided facet export spreads 3 %,
+                      # a hexagon 12 %, a square 33 %); fins and lugs cover too few rays to matter
 
 
 @dataclass(frozen=True)
@@ -51,7 +54,22 @@ def _floating_fins(rec: Recognition) -> list[float]:
     return out
 
 
+def _out_of_round(rec: Recognition) -> float:
+    """The median over the body's stations of the outline's spread around the axis, in body radii."""
+    inside = rec.radius > 0
+    if not inside.any():
+        return 0.0
+    lo, hi = np.percentile(rec.envelope[inside], [10, 90], axis=1)
+    return float(np.median((hi - lo) / rec.radius[inside]))
+
+
 def classify(rec: Recognition) -> Kind:
+    spread = _out_of_round(rec)
+    if spread > NOT_ROUND:
+        return Kind("part", "not round", (
+            f"not a body of revolution: the outline around the axis varies by {spread * 100:.0f} % of the radius "
+            "(a flat-sided shape, or two bodies side by side?); windtunnel analyses a round body with fins — "
+            f"{EXPORT_HINT}",))
     gaps, floating = _gaps(rec), _floating_fins(rec)
     if gaps or floating:
         said = []
