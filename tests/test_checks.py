@@ -221,3 +221,16 @@ def test_margin_at_the_angle_of_attack_a_flight_in_wind_reaches(run_cli):
     code, out, _ = run_cli("analyze", EXAMPLES / "unstable.toml", "--wind", "3 m/s", "--json")
     check = {c["name"]: c for c in json.loads(out)["checks"]}["margin_in_wind"]
     assert check["status"] == "fail" and check["value"] == "tumbles"
+
+
+def test_in_wind_the_recovery_checks_are_that_flights(run_cli):
+    """analyze --wind: the recovery facts (and so their checks) are the rigid flight's in that wind, the one
+    `fly --wind` gives, not a second flight in still air."""
+    _, out, _ = run_cli("fly", EXAMPLES / "alpha.toml", "--wind", "5 m/s", "--json")
+    flight = json.loads(out)["flight"]
+    _, out, _ = run_cli("analyze", EXAMPLES / "alpha.toml", "--wind", "5 m/s", "--json")
+    facts = json.loads(out)["flight_facts"]
+    for key in ("deployment_speed", "descent_rate", "ideal_delay", "max_speed"):
+        assert facts[key] == pytest.approx(flight[key], rel=1e-9), key
+    _, out, _ = run_cli("analyze", EXAMPLES / "alpha.toml", "--json")
+    assert json.loads(out)["flight_facts"]["deployment_speed"] != pytest.approx(facts["deployment_speed"], rel=1e-3)

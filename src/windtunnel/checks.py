@@ -1,8 +1,9 @@
 """One go / no-go: the checks a range safety officer reads, each pass | warn | fail | info with one sentence.
 
 ``assess`` completes an ``Analysis`` with what needs the motor's burn: the rail exit (``flight/rail.py``),
-the stability envelope there (``envelope.py``) and a flight to landing by the memo's fixed-step method
-(``flight.trajectory.fly``, scipy-free) for the recovery facts. Then every check is made:
+the stability envelope there (``envelope.py``) and a flight to landing for the recovery facts: the
+rigid flight in the wind when one is given (``analyze --wind``, a dispersion's sample), else the memo's
+fixed-step method in still air (``flight.trajectory.fly``, scipy-free). Then every check is made:
 
 - the static margin at launch, at rail exit, at burnout and where the flight is fastest (max Mach, max q:
   the CP at that Mach) against the required margin (``--min-margin``);
@@ -52,7 +53,7 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     """``analysis`` with the rail exit, the envelope there, the checks and ``ready`` (a new ``Analysis``).
 
     ``wind_flight``: a rigid-body flight in a given wind (flight/rigid.py); the margin at the largest angle
-    of attack it reaches after rail exit is then checked too."""
+    of attack it reaches after rail exit is then checked too, and the recovery checks are that flight's."""
     from .flight.rail import add_rail_exit
     from .plausibility import review
 
@@ -67,7 +68,9 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
             env = with_rail_exit(env, rail.cg, rail.speed)
     # The flight assumes nose-first flight, which a rocket unstable at rail exit does not fly.
     nose_first = rail is not None and (rocket.incomplete or rail.margin_calibers >= 0)
-    flight = _flight(rocket, rail_length, launch_cg) if nose_first else None
+    # The recovery facts from the flight in the wind when there is one (rigid, in the day's air), else from a
+    # still-air flight by the memo's steps.
+    flight = (wind_flight or _flight(rocket, rail_length, launch_cg)) if nose_first else None
     a = replace(a, envelope=env)
     # Whether it can be built as described first (a motor that does not fit is the plainest no-go).
     checks = [Check(f.name, f.status, f.value, f.limit, _sentence(f.message)) for f in review(rocket)]
