@@ -125,31 +125,37 @@ def margin_check(point: FlightPoint, thresholds: Thresholds = Thresholds()) -> t
                 f"{point.margin_calibers:.2f} cal ({word}: {thresholds.stable:g} cal required)")
 
 
-def add_max_mach(analysis, rail_length: float = 1.0, launch_cg: float | None = None):
+def add_max_mach(analysis, rail_length: float = 1.0, launch_cg: float | None = None, flight=None):
     """The ``Analysis`` with the margins at max Mach and max q of its powered flight attached (extras
     "max_mach", "max_q" and summary lines), its verdict governed by the smallest of the launch, burnout,
-    max-Mach and max-q margins. ValueError if the flight passes the Mach range the methods cover."""
+    max-Mach and max-q margins. ValueError if the flight passes the Mach range the methods cover.
+
+    ``flight``: a ``Flight`` already flown (a dispersion sample's, in its wind), whose own max-Mach and max-q
+    points are taken instead of flying the powered flight again."""
     import dataclasses
 
     from .. import stability
     rocket = analysis.rocket
     if rocket.motor is None:
         return analysis
-    run = powered_flight(rocket, Launch(rail_length=rail_length))
-    if run is None:
-        return analysis   # add_rail_exit already says it never leaves the rail
-    t, y, mach, q = run
-    if float(mach.max()) > drag_mod.MAX_MACH:
-        raise ValueError(f"the flight reaches Mach {mach.max():.2f}, above {drag_mod.MAX_MACH:g}, the range the "
-                         "aerodynamics and drag cover")
     lines = analysis.extras.setdefault("summary_lines", [])
-    try:
-        fastest, hardest = peaks(rocket, t, mach, np.hypot(y[2], y[3]), y[1], q, launch_cg)
-    except ValueError as exc:   # the CP at that Mach is outside what the method covers for this rocket
-        analysis.extras["max_mach"] = analysis.extras["max_q"] = None
-        lines.append(f"margin at max Mach ({mach.max():.2f}): not assessed: {exc}")
-        return dataclasses.replace(analysis, verdict="incomplete", reason=(
-            f"Cannot assess the margin in flight at Mach {mach.max():.2f}: {exc}."))
+    if flight is not None and flight.at_max_mach is not None:
+        fastest, hardest = flight.at_max_mach, flight.at_max_q
+    else:
+        run = powered_flight(rocket, Launch(rail_length=rail_length))
+        if run is None:
+            return analysis   # add_rail_exit already says it never leaves the rail
+        t, y, mach, q = run
+        if float(mach.max()) > drag_mod.MAX_MACH:
+            raise ValueError(f"the flight reaches Mach {mach.max():.2f}, above {drag_mod.MAX_MACH:g}, the range "
+                             "the aerodynamics and drag cover")
+        try:
+            fastest, hardest = peaks(rocket, t, mach, np.hypot(y[2], y[3]), y[1], q, launch_cg)
+        except ValueError as exc:   # the CP at that Mach is outside what the method covers for this rocket
+            analysis.extras["max_mach"] = analysis.extras["max_q"] = None
+            lines.append(f"margin at max Mach ({mach.max():.2f}): not assessed: {exc}")
+            return dataclasses.replace(analysis, verdict="incomplete", reason=(
+                f"Cannot assess the margin in flight at Mach {mach.max():.2f}: {exc}."))
     analysis.extras["max_mach"] = fastest.to_dict()
     analysis.extras["max_q"] = hardest.to_dict()
     lu = rocket.length_unit

@@ -175,7 +175,7 @@ def _assess(rocket, flight, c: DispersionOptions):
     from ..stability import Thresholds
 
     result = analyze(rocket, mach=c.mach, thresholds=Thresholds(0.0, c.min_margin, c.max_margin))
-    result = add_max_mach(result, c.rail_length)
+    result = add_max_mach(result, c.rail_length, flight=flight)   # its max Mach and max q, in its wind
     return assess(result, rail_length=c.rail_length, wind_flight=flight)
 
 
