@@ -254,7 +254,12 @@ def test_agrees_with_openrocket_stored_simulations(spec):
     motor, delay = motors.find(spec)
     rocket = dataclasses.replace(base, motor=MotorMount(motor, base.motor.x_aft, delay))
     f = fly(rocket)
-    ours = (f.apogee.altitude, f.max_speed, f.apogee.time, f.landing.time, f.rail_exit.speed, f.ideal_delay)
+    # OpenRocket 24.12 stores the speed where the rocket has moved the whole rod length (its engine tests the
+    # rod length, not its own effective length); ours leaves the rail when the aft lug clears it, sooner.
+    climb = slice(0, int(np.argmax(f.z)) + 1)
+    rod_speed = float(np.interp(1.0, f.z[climb], f.speed[climb]))
+    assert f.rail_exit.speed < rod_speed
+    ours = (f.apogee.altitude, f.max_speed, f.apogee.time, f.landing.time, rod_speed, f.ideal_delay)
     # Independent tools, different thrust-curve files and a 2 m/s wind in OpenRocket's runs: a few percent.
     assert ours == pytest.approx(OPENROCKET[spec], rel=0.04)
 

@@ -12,7 +12,7 @@ from windtunnel.aero.barrowman import barrowman
 from windtunnel.flight import drag as drag_mod
 from windtunnel.flight.atmosphere import Atmosphere
 from windtunnel.flight.body import RigidBody
-from windtunnel.flight.rigid import rail_travel
+from windtunnel.flight.vehicle import rail_travel
 from windtunnel.flight.trajectory import Launch, fly
 from windtunnel.flight.vehicle import Vehicle, structure_mass
 from windtunnel.flight.wind import Wind

@@ -19,7 +19,7 @@ __version__ = "0.1.0"
 
 _EXPORTS = {
     "load": "windtunnel.inputs", "analyze": "windtunnel.analysis", "Analysis": "windtunnel.analysis",
-    "fly": "windtunnel.flight.trajectory", "report": "windtunnel.api", "demo": "windtunnel.api",
+    "fly": "windtunnel.api", "report": "windtunnel.api", "demo": "windtunnel.api",
     "worksheet": "windtunnel.api", "export": "windtunnel.api",
     "InputError": "windtunnel.errors", "Rocket": "windtunnel.model", "BodySegment": "windtunnel.model",
     "FinSet": "windtunnel.model", "MassItem": "windtunnel.model", "Motor": "windtunnel.model",

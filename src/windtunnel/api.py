@@ -19,6 +19,19 @@ def _rocket(design):
     return load(design)
 
 
+def fly(design, launch=None, method: str = "rigid", **options):
+    """The flight from the launch rail to landing, flown as ``windtunnel fly`` flies it: by default the rigid
+    body, pitching and yawing in ``launch.wind`` (``method="point"``: a point mass in still air; "memo": the
+    memo's fixed steps). ``launch``: a ``flight.trajectory.Launch`` (default: 1 m rail, vertical, calm, sea
+    level); ``options`` as ``flight.trajectory.fly`` (drag, eject, delay, dt, rtol, launch_cg).
+
+        >>> windtunnel.fly("examples/alpha.toml").apogee.altitude
+    """
+    from .flight.trajectory import Launch
+    from .flight.trajectory import fly as fly_trajectory
+    return fly_trajectory(_rocket(design), Launch() if launch is None else launch, method=method, **options)
+
+
 def report(design, path, paper: str = "a4", png=None) -> int:
     """Write the stability report PDF (and with ``png`` the 1200×600 forum picture); returns the page count.
 

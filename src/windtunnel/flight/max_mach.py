@@ -88,7 +88,7 @@ def powered_flight(rocket: Rocket, launch: Launch = Launch(), drag=None, h_max: 
     drag = drag_mod.build(rocket) if drag is None else drag
     v = Vehicle(rocket, drag, launch.atmosphere, structure_mass(rocket))
     ux, uz = direction(launch.angle)
-    exit_state = _rail_rk4(v, launch.rail_length, ux, uz)
+    exit_state = _rail_rk4(v, v.rail_travel(launch.rail_length), ux, uz)
     if exit_state is None:
         return None
     t, y = float(exit_state[0]), [float(c) for c in exit_state[1]]

@@ -29,6 +29,7 @@ def run_memo(rocket, v: Vehicle, launch: Launch, mode: str, delay, cds: float, d
     events: dict[str, tuple[float, np.ndarray]] = {}
     t_eject = None if mode != "delay" else v.burn_time + delay
     on_rail = launch.rail_length > 0
+    travel = v.rail_travel(launch.rail_length)
     if not on_rail:
         events["rail_exit"] = (0.0, np.zeros(4))
     while True:
@@ -54,7 +55,7 @@ def run_memo(rocket, v: Vehicle, launch: Launch, mode: str, delay, cds: float, d
         vxs.append(speed * math.cos(theta))
         vzs.append(speed * math.sin(theta))
         state = np.array([x, h, speed * math.cos(theta), speed * math.sin(theta)])
-        if on_rail and s >= launch.rail_length:
+        if on_rail and s >= travel:
             on_rail = False
             events["rail_exit"] = (t, state)
         if "burnout" not in events and t >= v.burn_time:

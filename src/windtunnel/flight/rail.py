@@ -80,7 +80,7 @@ def rail_exit(rocket: Rocket, launch: Launch = Launch(), drag=None, launch_cg: f
         drag = drag_mod.build(rocket)
     v = Vehicle(rocket, drag, launch.atmosphere, structure_mass(rocket))
     ux, uz = direction(launch.angle)
-    state = _rail_rk4(v, launch.rail_length, ux, uz)
+    state = _rail_rk4(v, v.rail_travel(launch.rail_length), ux, uz)
     if state is None:
         return None
     return rail_exit_state(rocket, v, state[0], state[1], uz, launch_cg)

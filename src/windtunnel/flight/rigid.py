@@ -21,25 +21,13 @@ import numpy as np
 
 from .body import RigidBody
 from .recovery import MAX_DESCENT, terminal_speed
+from .vehicle import rail_travel
 
 RAIL_STEP = 5e-3        # s, largest step on the rail
 COAST_STEP = 0.25       # s, largest step in free flight
 BURN_STEP = 0.05        # s, largest step while the motor burns (every thrust-curve point is stepped on)
 DESCENT_STEP = 0.05     # s, under canopy until it settles
-MIN_TRAVEL = 0.01       # m, the least rail travel (a rail shorter than the lug's height above the tail)
 SETTLED = 1e-3          # the canopy has settled: |v_rel − (0, 0, −V_p)| below this fraction of V_p
-
-
-def rail_travel(rocket, rail_length: float) -> float:
-    """How far the rocket moves before leaving the rail: its length less the aft lug's height above the tail.
-
-    OpenRocket's effective launch-rod length: the rod length minus the distance from the aft end of the
-    rocket to the aft end of its aftmost launch lug or rail button (none: the whole rod).
-    """
-    if not rocket.lugs or rail_length <= 0:
-        return rail_length
-    aft_lug = max(lug.x + lug.length for lug in rocket.lugs)
-    return max(0.0, rail_length - max(0.0, rocket.length - aft_lug))
 
 
 def axial_acceleration(s, k, along_path: bool = False) -> float:
@@ -185,7 +173,7 @@ class RigidFlight:
         ux, uy, uz = self.rail_dir
         # A lug already above the rail's top (or no rail) guides nothing: the rocket still waits on the pad
         # until its thrust beats its weight, then is free after the first centimetre.
-        travel = max(rail_travel(self.rocket, self.launch.rail_length), MIN_TRAVEL)
+        travel = rail_travel(self.rocket, self.launch.rail_length)
         s = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, ux, uy, uz, 0.0, 0.0, 0.0]
         fn = lambda t, y: self.body.rail(t, y, ux, uy, uz)   # noqa: E731
         t, end = 0.0, self.v.burn_time + 5.0

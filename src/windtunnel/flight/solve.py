@@ -130,7 +130,7 @@ def _ascent(solve_ivp, v: Vehicle, launch: Launch, ux: float, uz: float, rtol: f
 
 def _powered_phase(solve_ivp, v: Vehicle, launch: Launch, ux: float, uz: float, rtol: float) -> dict:
     """The rail and the rest of the burn: segments, events (rail exit, burnout; landing if it crashes)."""
-    exit_state = _integrate_rail(solve_ivp, v, launch, ux, uz)
+    exit_state = _integrate_rail(solve_ivp, v, launch, ux, uz, v.rail_travel(launch.rail_length))
     if exit_state is None:
         raise ValueError("the rocket never leaves the launch rail")
     t_exit, y, rail_sol = exit_state
@@ -155,13 +155,12 @@ def _powered_phase(solve_ivp, v: Vehicle, launch: Launch, ux: float, uz: float, 
     return {"segments": segments, "events": events, "end": (t0, y0)}
 
 
-def _integrate_rail(solve_ivp, v: Vehicle, launch: Launch, ux: float, uz: float):
+def _integrate_rail(solve_ivp, v: Vehicle, launch: Launch, ux: float, uz: float, length: float):
     """Integrate along the rail: (exit time, exit state, solution) or None if the rocket never leaves."""
     if launch.rail_length <= 0:
         return 0.0, np.zeros(4), None
     if not v.can_lift(uz):
         return None
-    length = launch.rail_length
     off_rail = _event(lambda t, y: y[0] * ux + y[1] * uz - length, True, 1.0)
     t_end = v.burn_time + 5.0
     sol = solve_ivp(rail_rhs(v, ux, uz), (0.0, t_end), [0.0, 0.0, 0.0, 0.0], method="RK45", rtol=1e-7,

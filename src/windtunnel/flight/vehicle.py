@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 from bisect import bisect_right
+from functools import partial
 
 import numpy as np
 
@@ -45,6 +46,7 @@ class Vehicle:
         self.air = atmosphere.fast
         self.atmosphere = atmosphere
         self.recovery_cds = 0.0          # C_D·S of the deployed recovery device, m²
+        self.rail_travel = partial(rail_travel, rocket)   # rail length → how far the rocket moves on it
         # A motor file that tabulates its mass through the burn (RockSim .rse) is used as it stands.
         self.mass_table = [structure_mass + m for m in motor.mass_curve] if motor and motor.mass_curve else None
 
@@ -100,6 +102,21 @@ class Vehicle:
         if descending and self.recovery_cds > 0:
             return q * self.recovery_cds, mach
         return q * self.area * self.cd(mach, max(speed * self.length / nu, 1.0)), mach
+
+
+MIN_TRAVEL = 0.01   # m, the least rail travel (a rail no longer than the aft guide's height above the tail)
+
+
+def rail_travel(rocket: Rocket, rail_length: float) -> float:
+    """How far the rocket moves along a rail of ``rail_length`` before it leaves it, in every integrator:
+    the rail less the aft launch lug's or rail button's height above the tail (OpenRocket's effective
+    launch-rod length; no guide: the whole rail); at least the first centimetre; 0: no rail."""
+    if rail_length <= 0:
+        return rail_length
+    if not rocket.lugs:
+        return rail_length
+    aft_guide = max(lug.x + lug.length for lug in rocket.lugs)
+    return max(rail_length - max(0.0, rocket.length - aft_guide), MIN_TRAVEL)
 
 
 def structure_mass(rocket: Rocket) -> float:

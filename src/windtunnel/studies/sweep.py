@@ -14,7 +14,7 @@ from .assess import Conditions
 
 @dataclass(frozen=True)
 class SweepOptions(Conditions):
-    fly: bool = False   # also fly each variant (windtunnel.fly)
+    fly: bool = False   # also fly each variant, as `windtunnel fly` flies it (the rigid body)
 
 
 def run_chunk(text: str, file: str, paths: tuple[str, ...], variants: list[tuple[int, tuple]],
@@ -43,7 +43,7 @@ def variant_row(data: dict, file: str, options: SweepOptions) -> dict:
     if options.fly:
         from ..flight.trajectory import Launch, fly
         try:
-            row.update(flight_row(fly(rocket, Launch(rail_length=options.rail_length))))
+            row.update(flight_row(fly(rocket, Launch(rail_length=options.rail_length), method="rigid")))   # as `fly`
         except Exception as exc:   # noqa: BLE001
             row["error"] = failure(exc)
     return row
