@@ -105,11 +105,11 @@ def test_overstable_warns(run_cli, write_design):
 
 def test_crosswind_against_the_wind_limit(run_cli, write_design):
     freeform = EXAMPLES / "freeform.toml"
-    code, out, _ = run_cli("analyze", freeform, "--json")
+    code, out, _ = run_cli("analyze", freeform, "--json", "--wind-limit", "10 m/s")
     data = json.loads(out)
     env = data["envelope"]
     checks = {c["name"]: c for c in data["checks"]}
-    # 8.0 m/s of crosswind (within the 8.9 m/s limit) puts the CP ahead of the CG: no-go.
+    # 9.1 m/s of crosswind (within a 10 m/s limit) puts the CP ahead of the CG: no-go.
     assert env["unstable_crosswind"] < env["wind_limit"] and checks["envelope"]["status"] == "fail"
     # Under a stricter limit for the day it passes.
     code, out, _ = run_cli("analyze", freeform, "--json", "--wind-limit", f"{env['max_crosswind'] - 0.1:.2f} m/s")
@@ -228,3 +228,16 @@ def test_margin_at_the_angle_of_attack_a_flight_in_wind_reaches(run_cli):
     code, out, _ = run_cli("analyze", EXAMPLES / "unstable.toml", "--wind", "3 m/s", "--json")
     check = {c["name"]: c for c in json.loads(out)["checks"]}["margin_in_wind"]
     assert check["status"] == "fail" and check["value"] is None and check["value_text"] == "tumbles"
+
+
+def test_in_wind_the_recovery_checks_are_that_flights(run_cli):
+    """analyze --wind: the recovery facts (and so their checks) are the rigid flight's in that wind, the one
+    `fly --wind` gives, not a second flight in still air."""
+    _, out, _ = run_cli("fly", EXAMPLES / "alpha.toml", "--wind", "5 m/s", "--json")
+    flight = json.loads(out)["flight"]
+    _, out, _ = run_cli("analyze", EXAMPLES / "alpha.toml", "--wind", "5 m/s", "--json")
+    facts = json.loads(out)["flight_facts"]
+    for key in ("deployment_speed", "descent_rate", "ideal_delay", "max_speed"):
+        assert facts[key] == pytest.approx(flight[key], rel=1e-9), key
+    _, out, _ = run_cli("analyze", EXAMPLES / "alpha.toml", "--json")
+    assert json.loads(out)["flight_facts"]["deployment_speed"] != pytest.approx(facts["deployment_speed"], rel=1e-3)
