@@ -124,6 +124,8 @@ def _facts(flight) -> dict:
             "max_mach": flight.max_mach, "delay": flight.delay, "ideal_delay": flight.ideal_delay,
             "best_delay": flight.best_delay, "ejection_minus_apogee": flight.ejection_error,
             "deployment_speed": flight.deployment_speed, "descent_rate": flight.descent_rate,
+            "main_deployment_altitude": flight.main_deployment.altitude if flight.main_deployment else None,
+            "drogue_descent_rate": flight.drogue_rate,
             "landing_time": flight.landing.time, "method": flight.method}
 
 
@@ -297,6 +299,12 @@ def _recovery(a, flight) -> list[Check]:
     out.append(Check("deployment_speed", status, f"{v:.1f} m/s", f"≤ {DEPLOYMENT_SPEED_WARNING:g} m/s",
                      f"The recovery deploys at {v:.1f} m/s" + (": risk of a torn canopy or a zippered tube."
                                                               if status == "warn" else ".")))
+    if flight.main_deployment is not None:   # dual deploy: the main opens on the way down, at its altitude
+        v = flight.main_deployment.speed
+        status = "warn" if v > DEPLOYMENT_SPEED_WARNING else "pass"
+        out.append(Check("main_opening", status, f"{v:.1f} m/s", f"≤ {DEPLOYMENT_SPEED_WARNING:g} m/s",
+                         f"The main opens at {flight.main_deployment.altitude:.0f} m, falling at {v:.1f} m/s"
+                         + (": risk of a torn canopy or a zippered tube." if status == "warn" else ".")))
     err = flight.ejection_error
     ideal = f"ideal delay {flight.ideal_delay:.1f} s" + (f", best offered {flight.best_delay:g} s"
                                                          if flight.best_delay is not None else "")

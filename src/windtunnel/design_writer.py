@@ -51,8 +51,7 @@ def _structure(st: Structure, where: str, file: str) -> list[str]:
     return lines
 
 
-def to_toml(rocket: Rocket, file: str = "<design>") -> str:
-    """The design file text for ``rocket``; InputError for what the format cannot express."""
+def _header(rocket: Rocket) -> list[str]:
     out = [f"# windtunnel design written from {_comment(rocket.source or 'a Rocket')}", ""]
     if rocket.warnings:
         out += ["# Notes from reading the original:"] + [f"#   {_comment(w)}" for w in rocket.warnings] + [""]
@@ -61,48 +60,89 @@ def to_toml(rocket: Rocket, file: str = "<design>") -> str:
         out += ["incomplete = [" + ", ".join(_str(reason) for reason in rocket.incomplete) + "]"]
     out += [f"{key} = {_str(value)}" for key, value in (("finish", rocket.finish), ("fin_section", rocket.fin_section))
             if value]
-    out += ["", "[units]", 'length = "mm"', 'mass = "g"', ""]
-    out += _components(rocket.body, 0.0, "component", file)
+    return out + ["", "[units]", 'length = "mm"', 'mass = "g"', ""]
+
+
+def to_toml(rocket: Rocket, file: str = "<design>") -> str:
+    """The design file text for ``rocket``; InputError for what the format cannot express."""
+    return "\n".join(_header(rocket) + _parts(rocket, file)).rstrip() + "\n"
+
+
+# OpenRocket's staging events (inputs/ork/staging.py) → the design file's words (inputs/design_stages.py).
+SEPARATION_WORDS = {"burnout": "burnout", "ejection": "ejection", "upperignition": "upper_ignition"}
+IGNITION_WORDS = {"burnout": "burnout", "ejection": "ejection", "automatic": "ejection"}
+
+
+def to_toml_staged(full: Rocket, stages: list, events: list, file: str = "<design>") -> str:
+    """A multi-stage design file: ``full``'s name and settings, then one ``[[stage]]`` per stage from the top:
+    ``stages[j]`` that stage by itself (fore end at 0), ``events[j]`` its separation and ignition."""
+    from .stacking import shifted
+    out, x0 = _header(full), 0.0
+    for j, (stage, ev) in enumerate(zip(stages, events)):
+        out += ["[[stage]]", f"name = {_str(ev['name'])}"]
+        (separation, sep_delay), (ignition, ign_delay) = ev["separation"], ev["ignition"] or ("automatic", 0.0)
+        bottom = j == len(stages) - 1
+        if j > 0:
+            if separation not in SEPARATION_WORDS:
+                raise InputError(file, f"{ev['name']}.separationevent", f"'{separation}' has no design-file word "
+                                                                        "(burnout, ejection, upper_ignition)")
+            out += [f"separation = {_str(SEPARATION_WORDS[separation])}", f"separation_delay = {_num(sep_delay)}"]
+        if bottom and ignition not in ("automatic", "launch") or not bottom and ignition not in IGNITION_WORDS:
+            raise InputError(file, f"{ev['name']}.ignitionevent", f"'{ignition}' cannot be written in a design file")
+        if not bottom:
+            out += [f"ignition = {_str(IGNITION_WORDS[ignition])}", f"ignition_delay = {_num(ign_delay)}"]
+        out += [""] + _parts(shifted(stage, x0), file, "stage.", lower=j > 0)
+        x0 += stage.length
+    return "\n".join(out).rstrip() + "\n"
+
+
+def _parts(rocket: Rocket, file: str, prefix: str = "", lower: bool = False) -> list[str]:
+    """Every table of ``rocket``'s parts, named ``prefix`` + table ("stage.fins"); a ``lower`` stage's body
+    starts without a nose."""
+    out = _components(rocket.body, rocket.body[0].x0 if lower else 0.0, prefix + "component", file, pod=lower)
     for i, fins in enumerate(rocket.fins):
-        out += _fins(fins, f"fins[{i}] '{fins.name}'", file) + [""]
+        out += _fins(fins, f"fins[{i}] '{fins.name}'", file, prefix + "fins") + [""]
     for i, t in enumerate(rocket.tube_fins):
-        out += ["[[tube_fins]]", f"name = {_str(t.name)}", f"count = {t.count}", f"length = {_num(t.length * MM)}",
-                f"diameter = {_num(2 * t.outer_radius * MM)}",
+        out += [f"[[{prefix}tube_fins]]", f"name = {_str(t.name)}", f"count = {t.count}",
+                f"length = {_num(t.length * MM)}", f"diameter = {_num(2 * t.outer_radius * MM)}",
                 f"thickness = {_num((t.outer_radius - t.inner_radius) * MM)}", f"position = {_num(t.x0 * MM)}"]
         if t.roll:
             out.append(f"roll = {_num(math.degrees(t.roll))}")
         out += _finish(t.finish) + _structure(t.structure, f"tube_fins[{i}] '{t.name}'", file) + [""]
     for i, pod in enumerate(rocket.pods):
-        out += _pod(pod, f"pod[{i}] '{pod.name}'", file)
+        out += _pod(pod, f"pod[{i}] '{pod.name}'", file, prefix + "pod")
     for m in rocket.masses:
         if m.mass <= 0:
             continue
-        out += ["[[mass]]", f"name = {_str(m.name)}", f"mass = {_num(m.mass * G)}", f"position = {_num(m.x * MM)}"]
+        out += [f"[[{prefix}mass]]", f"name = {_str(m.name)}", f"mass = {_num(m.mass * G)}",
+                f"position = {_num(m.x * MM)}"]
         if m.inertia > 0:
             out.append(f"inertia = {_num(m.inertia * G * MM * MM)}   # g·mm², about its own CG")
         out.append("")
     if rocket.motor is not None:
-        out += _motor(rocket.motor, file) + [""]
-    if rocket.recovery is not None:
-        r = rocket.recovery
-        out += ["[recovery]", f"kind = {_str(r.kind)}"]
+        out += _motor(rocket.motor, file, f"[{prefix}motor]") + [""]
+    devices = [r for r in (rocket.drogue, rocket.recovery) if r is not None]
+    for r in devices:   # a dual deploy's drogue and main as a [[recovery]] list
+        out += [f"[[{prefix}recovery]]" if len(devices) > 1 else f"[{prefix}recovery]", f"kind = {_str(r.kind)}"]
         out += [f"diameter = {_num(r.diameter * MM)}"] if r.kind == "parachute" else \
             [f"length = {_num(r.length * MM)}", f"width = {_num(r.width * MM)}"]
-        out += [f"cd = {_num(r.cd)}"] + ([f"deploy = {_str(r.deploy)}"] if r.deploy != "ejection" else []) + [""]
+        out += [f"cd = {_num(r.cd)}"] + ([f"deploy = {_str(r.deploy)}"] if r.deploy != "ejection" else [])
+        out += [f"deploy_altitude = \"{r.deploy_altitude:.15g} m\""] if r.deploy_altitude is not None else []
+        out += [""]
     for i, lug in enumerate(rocket.lugs):
         if lug.kind == "button":
-            out += ["[[lug]]", 'kind = "button"', f"name = {_str(lug.name)}", f"diameter = {_num(lug.length * MM)}",
-                    f"height = {_num(lug.outer_diameter * MM)}", f"side_area = {_num(lug.frontal_area * MM * MM)}",
-                    f"position = {_num(lug.x * MM)}"]
+            out += [f"[[{prefix}lug]]", 'kind = "button"', f"name = {_str(lug.name)}",
+                    f"diameter = {_num(lug.length * MM)}", f"height = {_num(lug.outer_diameter * MM)}",
+                    f"side_area = {_num(lug.frontal_area * MM * MM)}", f"position = {_num(lug.x * MM)}"]
             out += _finish(lug.finish) + _structure(lug.structure, f"lug[{i}] '{lug.name}'", file) + [""]
             continue
-        out += ["[[lug]]", f"name = {_str(lug.name)}", f"length = {_num(lug.length * MM)}",
+        out += [f"[[{prefix}lug]]", f"name = {_str(lug.name)}", f"length = {_num(lug.length * MM)}",
                 f"diameter = {_num(lug.outer_diameter * MM)}"]
         if lug.inner_diameter > 0:
             out.append(f"inner_diameter = {_num(lug.inner_diameter * MM)}")
         out.append(f"position = {_num(lug.x * MM)}")
         out += _finish(lug.finish) + _structure(lug.structure, f"lug[{i}] '{lug.name}'", file) + [""]
-    return "\n".join(out).rstrip() + "\n"
+    return out
 
 
 def _components(segments, x: float, table: str, file: str, pod: bool = False) -> list[str]:
@@ -137,15 +177,16 @@ def _components(segments, x: float, table: str, file: str, pod: bool = False) ->
     return out
 
 
-def _pod(pod, where: str, file: str) -> list[str]:
+def _pod(pod, where: str, file: str, table: str = "pod") -> list[str]:
     x0 = pod.body[0].x0 if pod.body else min(f.x_root_le for f in pod.fins)
-    out = ["[[pod]]", f"name = {_str(pod.name)}", f"count = {pod.count}", f"offset = {_num(pod.radial_offset * MM)}",
+    out = [f"[[{table}]]", f"name = {_str(pod.name)}", f"count = {pod.count}",
+           f"offset = {_num(pod.radial_offset * MM)}",
            f"position = {_num(x0 * MM)}"]
     if pod.roll:
         out.append(f"roll = {_num(math.degrees(pod.roll))}")
-    out += [""] + _components(pod.body, x0, "pod.component", file, pod=True)
+    out += [""] + _components(pod.body, x0, f"{table}.component", file, pod=True)
     for i, fins in enumerate(pod.fins):
-        out += _fins(fins, f"{where}.fins[{i}] '{fins.name}'", file, "pod.fins") + [""]
+        out += _fins(fins, f"{where}.fins[{i}] '{fins.name}'", file, f"{table}.fins") + [""]
     return out
 
 
@@ -177,12 +218,12 @@ def _finish(finish: str | None) -> list[str]:
     return [f'finish = "{finish}"'] if finish else []
 
 
-def _motor(mount: MotorMount, file: str) -> list[str]:
+def _motor(mount: MotorMount, file: str, table: str = "[motor]") -> list[str]:
     """Name the motor so ``motors.find`` gives back this very motor (checked), else point at its file."""
     from .inputs import motors
     m = mount.motor
     base, _ = motors.split_designation(m.designation)
-    lines = ["[motor]"]
+    lines = [table]
     attempts = []
     if mount.delay is not None:
         attempts.append((f"{base}-{mount.delay:g}", False))
@@ -221,8 +262,10 @@ def _motor(mount: MotorMount, file: str) -> list[str]:
     return lines
 
 
-def write(rocket: Rocket, path: str | Path) -> None:
-    """Write ``rocket`` as a windtunnel design file at ``path`` (atomically: never a half-written file)."""
-    text = to_toml(rocket, rocket.source or str(path))   # what cannot be expressed is the source's
+def write(rocket: Rocket, path: str | Path, stages=None) -> None:
+    """Write ``rocket`` as a windtunnel design file at ``path`` (atomically: never a half-written file);
+    ``stages``: (each stage alone, their events) to write it as ``[[stage]]`` groups (``to_toml_staged``)."""
+    file = rocket.source or str(path)   # what cannot be expressed is the source's
+    text = to_toml(rocket, file) if stages is None else to_toml_staged(rocket, *stages, file)
     with atomic_path(path) as tmp:
         Path(tmp).write_text(text, encoding="utf-8")

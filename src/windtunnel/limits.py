@@ -48,6 +48,7 @@ RANGES: dict[str, Range] = {
     "cant": Range(-30.0, 30.0, "°", "a fin cant angle"),
     "delay": Range(0.0, 60.0, "s", "an ejection delay"),
     "density": Range(0.1, 25_000.0, "kg/m³", "a material; osmium is 22,590 kg/m³"),
+    "deploy_altitude": Range(1.0, 20_000.0, "m", "a main parachute's deployment altitude above the site"),
     "diameter": Range(1e-4, 20.0, "m", "a rocket part's diameter"),
     "dispersion_angle_sigma": Range(0.0, 15.0, "°", "a dispersion's 1σ of the rail angle"),
     "dispersion_bearing": Range(0.0, 360.0, "°", "a wind direction, clockwise from north"),
@@ -76,6 +77,7 @@ RANGES: dict[str, Range] = {
     # A design file without a units table is read in metres; a rocket outside this is read in the wrong unit.
     "rocket_length_in_metres": Range(0.05, 10.0, "m", "a model rocket's length"),
     "site_altitude": Range(-500.0, 6000.0, "m", "a launch site's altitude"),
+    "stage_delay": Range(0.0, 60.0, "s", "a staging delay (separation or ignition after its event)"),
     "study_timeout": Range(0.1, 3600.0, "s", "a wait for a Dask scheduler"),
     "study_variants": Range(1, 1_000_000, "", "variants in one sweep: the product of the --vary counts"),
     "study_workers": Range(1, 4096, "", "worker processes"),

@@ -286,9 +286,12 @@ class Recovery:
     cd: float = PARACHUTE_CD
     length: float = 0.0          # streamer
     width: float = 0.0
-    # When it opens: "ejection" (the motor's charge, after its delay) or "apogee" (electronics, or an
-    # OpenRocket <deployevent> of apogee; an "altitude" main opens later, under a drogue or in free fall).
+    # When it opens: "ejection" (the motor's charge, after its delay), "apogee" (electronics, or an
+    # OpenRocket <deployevent> of apogee) or "altitude": a main opening on the way down as it falls through
+    # ``deploy_altitude`` (m above the launch site), after the ``Rocket.drogue`` (or a free fall) from the
+    # first event (OpenRocket's "altitude" deployevent; dual deploy).
     deploy: str = "ejection"
+    deploy_altitude: float | None = None
 
 
 @dataclass(frozen=True)
@@ -298,7 +301,7 @@ class Rocket:
     fins: tuple[FinSet, ...] = ()
     masses: tuple[MassItem, ...] = ()
     motor: MotorMount | None = None
-    recovery: Recovery | None = None
+    recovery: Recovery | None = None   # what it lands under (the main of a dual deploy)
     lugs: tuple[LaunchLug, ...] = ()
     tube_fins: tuple[TubeFinSet, ...] = ()
     pods: tuple[Pod, ...] = ()
@@ -312,6 +315,9 @@ class Rocket:
     # does not model): each a sentence for the user. Empty for a rocket the analyses fully cover.
     incomplete: tuple[str, ...] = ()
     mesh: object | None = field(default=None, compare=False)  # the source mesh, when there is one
+    # Dual deploy: the device that opens at the first event (apogee, or the motor's charge) when
+    # ``recovery`` waits for its altitude; None there: a free fall to the main.
+    drogue: Recovery | None = None
 
     @property
     def length(self) -> float:

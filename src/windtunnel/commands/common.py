@@ -129,17 +129,27 @@ def load_input(design, units, axis, nose, material, density, wall, infill, mass_
 
     path = resolve_design(design)
     motors = stage_motors(motor_specs)
+    per_stage = bool(motors) and is_multistage(path)
     given = dict(units=units, axis=axis, nose=nose, material=material, density=density, wall=wall,
                  infill=infill, mass=mass_text, extras=extras, stage=stage, config=config,
-                 motors=(motors or None) if path.suffix.lower() == ".ork" else None)
+                 motors=(motors or None) if per_stage else None)
     rocket = load(path, **{k: v for k, v in given.items() if v is not None})
-    if motors and path.suffix.lower() != ".ork":
+    if motors and not per_stage:
         if set(motors) - {0, 1}:
             raise InputError(str(path), "--motor", "a design file or mesh has one stage: give --motor MOTOR")
         motor, delay = motors.get(1) or motors[0]
         x_aft = rocket.motor.x_aft if rocket.motor else rocket.length
         rocket = dataclasses.replace(rocket, motor=MotorMount(motor=motor, x_aft=x_aft, delay=delay))
     return path, rocket
+
+
+def is_multistage(path: Path) -> bool:
+    """An input whose motors are given per stage: an .ork, or a design file with ``[[stage]]`` groups."""
+    suffix = path.suffix.lower()
+    if suffix == ".toml" and path.is_file():
+        from ..inputs.design_stages import count
+        return count(path) > 0
+    return suffix == ".ork"
 
 
 def stage_motors(specs) -> dict:

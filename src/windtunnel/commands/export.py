@@ -34,7 +34,15 @@ def command(design, output, unit):
         except ImportError:
             raise InputError(str(out), "-o", "writing design files (.toml) is not available in this "
                                              "version; export a mesh (.stl) instead") from None
-        write(rocket, out)   # design_writer writes atomically itself
+        from .stage_configs import stage_count
+        staged = None
+        if stage_count(design, {}) > 1:   # as [[stage]] groups
+            if Path(design).suffix.lower() == ".ork":
+                from ..inputs.ork.load import stages
+            else:
+                from ..inputs.design_stages import stages
+            staged = stages(design)
+        write(rocket, out, staged)   # design_writer writes atomically itself
         click.echo(f"wrote {out} (design file)")
         return
     count = write_mesh(rocket, out, unit)

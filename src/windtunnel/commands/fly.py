@@ -71,7 +71,9 @@ def _with_motor(rocket, spec: str, delay: float | None):
 
 @click.command("fly")
 @click.argument("design", required=False, type=click.Path(dir_okay=False))
-@click.option("--motor", "motor_spec", metavar="MOTOR", help='Fly this motor instead: "C6-5" or a .eng file.')
+@click.option("--motor", "motor_spec", multiple=True, metavar="[STAGE=]MOTOR",
+              help='Fly this motor instead: "C6-5" or a .eng file; a staged design takes one per stage, numbered '
+                   'from the top: --motor 1=C6-7 --motor 2=C6-0.')
 @click.option("--delay", type=Finite(*limits.RANGES["delay"].bounds), metavar="S",
               help="Ejection delay after burnout, s (default: the design's, else the motor's best).")
 @click.option("--eject", type=click.Choice(["delay", "apogee", "none"]),
@@ -152,7 +154,7 @@ def command(design, motor_spec, delay, eject, rail_text, angle, wind_text, wind_
                                      delay, method)[2]
         click.echo(fly_all(design, inputs, fly_one, as_json, fly_stack))
         return
-    if motor_spec is not None and not motor_spec.strip():
+    if any(not spec.strip() for spec in motor_spec):
         raise InputError("", "--motor", 'is empty (give a motor such as "D12-5" or a .eng file)')
     from .fly_staged import is_staged
     if is_staged(design, inputs):
@@ -160,14 +162,18 @@ def command(design, motor_spec, delay, eject, rail_text, angle, wind_text, wind_
         if plot_path:
             raise InputError(str(design), "--plot", "is not drawn for a staged flight yet; leave it out")
         path = Path(design)
-        launch = launch_for(path, "mm")
+        unit = "mm" if path.suffix.lower() == ".ork" else load_input(design, **inputs)[1].length_unit
+        launch = launch_for(path, unit)
         stack, staged = staged_cmd.fly_staged_design(design, inputs, motor_spec, launch, drag_for, eject, delay,
                                                      method)[1:]
         click.echo((staged_cmd.as_json if as_json else staged_cmd.render)(path, stack, launch, staged))
         return
     path, rocket = load_input(design, **inputs)
+    if len(motor_spec) > 1 or any("=" in spec for spec in motor_spec):
+        raise InputError(str(path), "--motor", "STAGE=MOTOR is for a design of several stages; this one flies "
+                                               "as one: give one --motor MOTOR")
     if motor_spec:
-        rocket = _with_motor(rocket, motor_spec, delay)
+        rocket = _with_motor(rocket, motor_spec[0], delay)
     check_outputs(input_files(path, rocket, inputs.get("extras")), plot=plot_path)
     if rocket.motor is None:
         where = "--with extras.toml" if rocket.mesh is not None else "[motor] in the design"
@@ -270,6 +276,10 @@ def render(rocket, launch, drag, flight, hand) -> str:
         row("ejection", f"{f.ejection.time:.2f} s, {f.ejection.altitude:.0f} m, {f.deployment_speed:.1f} m/s",
             f"{h.ejection_time:.2f} s, {h.ejection_altitude:.0f} m" if h.ejection_time else "")
         row("", f"{delay}{abs(err):.2f} s {when} apogee")
+    if f.main_deployment:
+        m_ev, first = f.main_deployment, "the drogue" if rocket.drogue is not None else "a free fall"
+        row("main opens", f"{m_ev.time:.2f} s, {m_ev.altitude:.0f} m, {m_ev.speed:.1f} m/s")
+        row("", f"after {f.drogue_rate:.2f} m/s under {first}")
     best = f"{f.best_delay:g} s" if f.best_delay is not None else "none offered"
     row("best delay", f"{best} (ideal {f.ideal_delay:.2f} s)")
     memo_rate = f"{h.descent_rate:.2f} m/s (eq. 26)" if h.descent_rate else ""

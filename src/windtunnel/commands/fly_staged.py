@@ -9,9 +9,15 @@ from .common import resolve_design, stage_motors, to_json
 
 
 def is_staged(design, inputs) -> bool:
-    """An .ork whose chosen configuration has motors in more than one stage, flown whole (no --stage)."""
+    """An .ork whose chosen configuration has motors in more than one stage, or a design file of more than
+    one ``[[stage]]``, flown whole (no --stage)."""
     path = resolve_design(design)
-    if path.suffix.lower() != ".ork" or inputs.get("stage"):
+    if inputs.get("stage"):
+        return False
+    if path.suffix.lower() == ".toml" and path.is_file():
+        from ..inputs.design_stages import count
+        return count(path) > 1
+    if path.suffix.lower() != ".ork":
         return False
     from ..inputs.ork import container
     from ..inputs.ork.motor import configurations, motor_configuration
@@ -24,14 +30,19 @@ def is_staged(design, inputs) -> bool:
     return found is not None and len(found["motor_stages"]) > 1
 
 
-def fly_staged_design(design, inputs, motor_spec, launch, drag_for, eject, delay, method):
-    """The StagedFlight of DESIGN in its chosen configuration (``--motor STAGE=MOTOR`` replaces one motor)."""
+def fly_staged_design(design, inputs, motor_specs, launch, drag_for, eject, delay, method):
+    """The StagedFlight of DESIGN in its chosen configuration (each ``--motor STAGE=MOTOR`` replaces one)."""
     from ..flight.staging import fly_staged
-    from ..inputs.ork.load import stack
     path = resolve_design(design)
     if method != "rigid":
         raise InputError(str(path), "--method", f"a staged flight is flown by the rigid method, not {method}")
-    phases, parts, events = stack(path, inputs.get("config"), stage_motors([motor_spec] if motor_spec else []) or None)
+    motors = stage_motors(motor_specs or ()) or None
+    if path.suffix.lower() == ".toml":
+        from ..inputs.design_stages import stack
+        phases, parts, events = stack(path, motors)
+    else:
+        from ..inputs.ork.load import stack
+        phases, parts, events = stack(path, inputs.get("config"), motors)
     try:
         return path, phases[0], fly_staged(phases, parts, events, launch, drag_for, eject, delay)
     except ValueError as exc:
@@ -58,6 +69,9 @@ def render(path: Path, stack, launch, staged) -> str:
     lines.append(f"    apogee {f.apogee.altitude:.0f} m ({f.apogee.altitude / 0.3048:.0f} ft) at {f.apogee.time + t0:.2f} s")
     if f.ejection is not None:
         lines.append(f"    ejection {f.ejection.time + t0:.2f} s, {f.ejection.altitude:.0f} m, {f.deployment_speed:.1f} m/s")
+    if f.main_deployment is not None:
+        m = f.main_deployment
+        lines.append(f"    main opens {m.time + t0:.2f} s, {m.altitude:.0f} m, falling at {f.drogue_rate:.1f} m/s")
     lines.append(f"    landing {f.landing.time + t0:.2f} s at {f.descent_rate:.1f} m/s, {f.landing.distance:.0f} m from the pad")
     for name, d, off in staged.dropped:
         lines.append(f"  {name} (spent, on its own)")

@@ -1,14 +1,20 @@
-"""The stability of each flight configuration of a multi-stage .ork: the full stack, then each upper stage
-after separation (stages 1…k from the nose, as ``--stage k`` loads them), for ``analyze`` and ``report``."""
+"""The stability of each flight configuration of a multi-stage .ork or design file: the full stack, then each
+upper stage after separation (stages 1…k from the nose, as ``--stage k`` loads them), for ``analyze`` and ``report``."""
 from __future__ import annotations
 
 from .common import load_input, resolve_design
 
 
 def stage_count(design, inputs) -> int:
-    """How many stages an .ork has (1 for anything else, or when --stage already picks a configuration)."""
+    """How many stages an .ork or a design file has (1 for a mesh, or when --stage already picks a
+    configuration)."""
     path = resolve_design(design)
-    if path.suffix.lower() != ".ork" or inputs.get("stage"):
+    if inputs.get("stage"):
+        return 1
+    if path.suffix.lower() == ".toml" and path.is_file():
+        from ..inputs.design_stages import count
+        return max(count(path), 1)
+    if path.suffix.lower() != ".ork":
         return 1
     from ..inputs.ork import container
     subs = container.parse(path).find("rocket").find("subcomponents")

@@ -15,6 +15,27 @@ def numeric_delays(motor) -> list[float]:
     return out
 
 
+def first_event(rocket: Rocket) -> str:
+    """What ends the climb on its own: "apogee" or "ejection" (the motor's charge). A main that waits for its
+    altitude leaves it to the drogue's event, or to apogee (the altimeter) when it falls free to the main."""
+    rec = rocket.recovery
+    if rec is None:
+        return "ejection"
+    if rec.deploy == "altitude":
+        return rocket.drogue.deploy if rocket.drogue is not None else "apogee"
+    return rec.deploy
+
+
+def main_deployment(rocket: Rocket) -> tuple[float, float] | None:
+    """(altitude above the site, the C_D·S from there: the main's and the drogue's) of a main that opens on
+    the way down; None: no dual deploy."""
+    from .recovery import recovery_cds
+    rec = rocket.recovery
+    if rec is None or rec.deploy != "altitude":
+        return None
+    return rec.deploy_altitude, recovery_cds(rocket)
+
+
 def plan_ejection(rocket: Rocket, eject: str | None, delay: float | None, warnings: list[str]) -> tuple[str, float | None]:
     """('delay', s) | ('apogee', None) | ('none', None) | ('best', None): when the recovery is deployed.
 
@@ -22,7 +43,7 @@ def plan_ejection(rocket: Rocket, eject: str | None, delay: float | None, warnin
     ``eject`` None follows the recovery device's own deployment event (``Recovery.deploy``).
     """
     if eject is None:
-        eject = "apogee" if rocket.recovery is not None and rocket.recovery.deploy == "apogee" else "delay"
+        eject = "apogee" if first_event(rocket) == "apogee" else "delay"
     if eject == "apogee":
         return "apogee", None
     if eject == "none":

@@ -11,7 +11,7 @@ from .recovery import MAX_DESCENT, settled_descent
 from .vehicle import Vehicle
 
 
-def run_memo(rocket, v: Vehicle, launch: Launch, mode: str, delay, cds: float, dt: float, rtol) -> dict:
+def run_memo(rocket, v: Vehicle, launch: Launch, mode: str, delay, cds: float, dt: float, rtol, main=None) -> dict:
     """Memo eqs. 28–35 stepped with a fixed Δt; the descent at memo eq. 26's terminal speed (eq. 27).
 
     An early ejection is recorded and the climb stepped on without it to its ballistic apogee (for the
@@ -86,13 +86,34 @@ def run_memo(rocket, v: Vehicle, launch: Launch, mode: str, delay, cds: float, d
         events["ejection"] = (t, np.array([x, h, vxs[-1], vzs[-1]]))
     # Descent: the memo's parachute flight at the terminal speed of eq. 26, t_p = h4 / V_p (eq. 27), with
     # the density following the altitude; without a recovery device, a ballistic fall stepped like the ascent.
+    # A dual deploy's main (``main``: altitude, C_D·S) takes over from the drogue (``cds``) at its altitude.
+    vz = vzs[-1]
+    if mode != "none" and main is not None:
+        if h > main[0]:
+            if cds > 0:
+                segments.append(settled_descent(v.air, cds, m * G0, t, np.array([x, h, 0.0, 0.0]), main[0]))
+                t, vz = float(segments[-1][0][-1]), float(segments[-1][1][3][-1])
+            else:
+                fall, t, vz = _fall(v, m, x, h, vz, t, dt, main[0])
+                segments.append(fall)
+            h = main[0]
+        events["main"] = (t, np.array([x, h, 0.0, vz]))
+        cds = main[1]
     if mode != "none" and cds > 0:
         segments.append(settled_descent(v.air, cds, m * G0, t, np.array([x, h, 0.0, 0.0])))
         events["landing"] = (float(segments[-1][0][-1]), segments[-1][1][:, -1])
         return {"segments": segments, **events}
+    fall, t, vz = _fall(v, m, x, h, vz, t, dt, 0.0)
+    segments.append(fall)
+    events["landing"] = (t, np.array([x, 0.0, 0.0, vz]))
+    return {"segments": segments, **events}
+
+
+def _fall(v: Vehicle, m: float, x: float, h: float, vz: float, t: float, dt: float, z_end: float):
+    """A ballistic fall on the rocket's own drag, stepped like the ascent, down to ``z_end``:
+    (segment, time, vertical speed) at its end."""
     dts, dzs, dvz = [], [], []
-    vz = vzs[-1]
-    while h > 0.0:
+    while h > z_end:
         if t > v.burn_time + MAX_DESCENT:
             raise ValueError(f"the rocket had not landed {MAX_DESCENT:.0f} s after burnout")
         d, _ = v.drag_force(abs(vz), h, False)
@@ -100,9 +121,7 @@ def run_memo(rocket, v: Vehicle, launch: Launch, mode: str, delay, cds: float, d
         h += vz * dt
         t += dt
         dts.append(t)
-        dzs.append(max(h, 0.0))
+        dzs.append(max(h, z_end))
         dvz.append(vz)
     n = len(dts)
-    segments.append((np.array(dts), np.array([np.full(n, x), dzs, np.zeros(n), dvz]), True))
-    events["landing"] = (t, np.array([x, 0.0, 0.0, vz]))
-    return {"segments": segments, **events}
+    return (np.array(dts), np.array([np.full(n, x), dzs, np.zeros(n), dvz]), True), t, vz

@@ -11,8 +11,13 @@ MAX_DESCENT = 3600.0          # s: give up on a descent that has not landed in a
 
 
 def recovery_cds(rocket: Rocket) -> float:
-    """C_D·S of the recovery device: parachute on its plan-view area π D²/4 (memo eq. 25), streamer L·W."""
-    rec = rocket.recovery
+    """C_D·S of what it lands under: its recovery device, and a dual deploy's drogue beside the main (both
+    stay open on the shock cord; OpenRocket sums the drag of every deployed device)."""
+    return device_cds(rocket.recovery) + (device_cds(rocket.drogue) if rocket.recovery is not None else 0.0)
+
+
+def device_cds(rec) -> float:
+    """C_D·S of a recovery device: parachute on its nominal area π D²/4 (memo eq. 25), streamer L·W; 0: none."""
     if rec is None:
         return 0.0
     if rec.kind == "parachute":
@@ -25,14 +30,15 @@ def terminal_speed(weight: float, cds: float, density: float) -> float:
     return math.sqrt(2.0 * weight / (cds * density))
 
 
-def settled_descent(air, cds: float, weight: float, t0: float, y0) -> tuple:
+def settled_descent(air, cds: float, weight: float, t0: float, y0, z_end: float = 0.0) -> tuple:
     """Once the canopy has settled, the rocket sinks at the local terminal speed V_p(z) of memo eq. 26.
 
     ``air(z)`` gives (density, speed of sound, kinematic viscosity). Landing time t = t0 + ∫ dz / V_p(z)
     (memo eq. 27 with the density following the altitude). The speed lags V_p by about (dV_p/dt)·V_p/2g
-    ≈ 1e-4 relative (density scale height 9 km), which this neglects. Returns a (t, y, descending) segment.
+    ≈ 1e-4 relative (density scale height 9 km), which this neglects. Returns a (t, y, descending) segment
+    down to ``z_end`` (the ground, or where a main opens).
     """
-    z = np.linspace(float(y0[1]), 0.0, 65)
+    z = np.linspace(float(y0[1]), z_end, 65)
     vt = np.array([terminal_speed(weight, cds, air(zi)[0]) for zi in z])
     inverse = 1.0 / vt
     dt = 0.5 * (inverse[1:] + inverse[:-1]) * -np.diff(z)

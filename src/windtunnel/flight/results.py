@@ -76,6 +76,8 @@ class Flight:
     alpha: np.ndarray | None = None      # angle of attack at every sample, rad (the rigid flight)
     axial_acceleration: np.ndarray | None = None   # dv/dt along the axis, + forward (under canopy: the path)
     dynamics: "Dynamics | None" = None   # the rigid flight's angle of attack and stability figures
+    main_deployment: Event | None = None   # dual deploy: where the main opened on the way down
+    drogue_rate: float | None = None       # and the sink rate just before, under the drogue (or falling free)
 
     @property
     def speed(self) -> np.ndarray:
@@ -102,12 +104,13 @@ class Flight:
             "method": self.method,
             "rail_exit": self.rail_exit.to_dict() if self.rail_exit else None,
             "burnout": ev(self.burnout), "apogee": ev(self.apogee), "ballistic_apogee": ev(self.coast_apogee),
-            "ejection": ev(self.ejection),
+            "ejection": ev(self.ejection), "main_deployment": ev(self.main_deployment),
             "landing": ev(self.landing),
             "max_speed": self.max_speed, "max_mach": self.max_mach, "max_acceleration": self.max_acceleration,
             "delay": self.delay, "ideal_delay": self.ideal_delay, "best_delay": self.best_delay,
             "ejection_minus_apogee": self.ejection_error, "deployment_speed": self.deployment_speed,
             "descent_rate": self.descent_rate, "terminal_speed_eq26": self.terminal_speed,
+            "drogue_descent_rate": self.drogue_rate,
             "landing_distance": self.landing.distance, "landing_bearing_deg": self.landing.bearing,
             "apogee_distance": self.apogee.distance, "apogee_bearing_deg": self.apogee.bearing,
             "cd_table": [list(p) for p in self.cd_table],
@@ -139,9 +142,10 @@ class Dynamics:
 
 
 def assemble(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, method, warnings,
-             launch_cg) -> Flight:
+             launch_cg, first_cds=None) -> Flight:
     """The Flight of a run. A point-mass run's states are [x, z, vx, vz]; a rigid run's [x, y, z, vx, vy, vz]
-    with a fourth segment item [acceleration, Mach, α] per sample."""
+    with a fourth segment item [acceleration, Mach, α] per sample. ``cds``: C_D·S of the device it lands
+    under; ``first_cds``: of the one opened at the ejection when a main opens later (dual deploy)."""
     ux, uz = direction(launch.angle)
     t = np.concatenate([s[0] for s in run["segments"]])
     y = np.concatenate([s[1] for s in run["segments"]], axis=1)
@@ -154,7 +158,8 @@ def assemble(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, me
         accel, mach, alpha, axial = extra
         speed = np.sqrt(y[3] ** 2 + y[4] ** 2 + y[5] ** 2)
     else:
-        accel, mach, axial = _point_kinematics(v, y, t, descending, cds, _start(run)[0], ux, uz)
+        under = cds if "main" not in run else np.where(t >= run["main"][0], cds, first_cds)
+        accel, mach, axial = _point_kinematics(v, y, t, descending, under, _start(run)[0], ux, uz)
         speed = np.hypot(y[2], y[3])
         east, north = _downrange(launch)
         y = np.array([y[0] * east, y[0] * north, y[1], y[2] * east, y[2] * north, y[3]])
@@ -179,6 +184,7 @@ def assemble(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, me
         i = int(np.argmax(y[2]))
         apogee = Event("apogee", float(t[i]), float(y[0, i]), float(y[2, i]), float(speed[i]), float(y[1, i]))
     burnout, ejection, landing = event("burnout"), event("ejection"), event("landing")
+    main = event("main")
     ascent = t <= (ejection.time if ejection else landing.time)
     coast_apogee = event("coast_apogee") or apogee   # the ballistic peak, had nothing deployed
     ideal = coast_apogee.time - v.burn_time
@@ -210,8 +216,11 @@ def assemble(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, me
             when = "before" if error < 0 else "after"
             warnings.append(f"ejection {abs(error):.1f} s {when} apogee (ideal delay {ideal:.1f} s"
                             + (f", best offered {best:g} s)" if best is not None else ")"))
-        if deployment is not None and deployment > DEPLOYMENT_SPEED_WARNING and cds > 0:
+        first = cds if first_cds is None else first_cds
+        if deployment is not None and deployment > DEPLOYMENT_SPEED_WARNING and first > 0:
             warnings.append(f"recovery deploys at {deployment:.0f} m/s: risk of a torn canopy or zippered tube")
+        if main is not None and main.speed > DEPLOYMENT_SPEED_WARNING:
+            warnings.append(f"the main opens at {main.speed:.0f} m/s: risk of a torn canopy or zippered tube")
     else:
         warnings.append(f"no ejection before landing: the rocket hits the ground at {landing.speed:.0f} m/s")
     max_mach = float(mach[ascent].max())
@@ -243,7 +252,8 @@ def assemble(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, me
                   descent_rate=abs(landing.speed if method == "memo" else float(y[5, -1])),
                   terminal_speed=terminal, cd_table=tuple(drag_table(v.drag, machs, a0, nu0)),
                   coast_apogee=coast_apogee, at_max_mach=at_mach, at_max_q=at_q, y=y[1], vy=y[4],
-                  alpha=alpha, axial_acceleration=axial, warnings=tuple(dict.fromkeys(warnings)))
+                  alpha=alpha, axial_acceleration=axial, warnings=tuple(dict.fromkeys(warnings)),
+                  main_deployment=main, drogue_rate=abs(float(run["main"][1][-1])) if main is not None else None)
 
 
 def _start(run: dict):

@@ -274,11 +274,15 @@ class RigidFlight:
         self._ascent = (rec.segments, events, (t, s))
         return self._ascent
 
-    def descent(self, rec, t, s, cds: float, events: dict):
-        """Point mass under the recovery device (or the rocket's own drag) from (t, s) to the ground."""
+    def descent(self, rec, t, s, cds: float, events: dict, main=None):
+        """Point mass under the recovery device (or the rocket's own drag) from (t, s) to the ground; ``main``
+        (altitude, C_D·S): the main of a dual deploy, opening as it falls through that altitude."""
         body = self.body
-        fn = lambda tt, y: body.descent(tt, y, cds)   # noqa: E731
         weight = self.v.mass(t) * 9.80665
+        if main is not None and s[2] <= main[0]:   # already below it: the main opens at once
+            events["main"] = (t, np.array(s[:6]))
+            cds, main = main[1], None
+        fn = lambda tt, y: body.descent(tt, y, cds)   # noqa: E731
         while True:
             k1 = fn(t, s)
             self._sample(rec, t, s, k1, along_path=True)
@@ -287,7 +291,13 @@ class RigidFlight:
                 gx, gy, _ = body.wind.mean(s[2])
                 if math.sqrt((s[3] - gx) ** 2 + (s[4] - gy) ** 2 + (s[5] + vt) ** 2) < SETTLED * vt and s[2] > 0:
                     rec.close(True)
-                    return self._settled(rec, t, s, cds, weight, events)
+                    t, s = self._settled(rec, t, s, cds, weight, events, 0.0 if main is None else main[0])
+                    if main is None:
+                        return
+                    events["main"] = (t, np.array(s[:6]))
+                    cds, main = main[1], None
+                    fn = lambda tt, y: body.descent(tt, y, cds)   # noqa: E731
+                    continue
             h = _descent_step(s, k1, body.wind.mean(s[2]))
             try:
                 s1 = _rk4(fn, t, s, h, k1)
@@ -299,6 +309,14 @@ class RigidFlight:
             if s[5] > 0 and s1[5] <= 0 and "apogee" not in events:
                 tau, se = _crossing(fn, t, s, k1, h, s[5], s1[5], lambda y: y[5])
                 events["apogee"] = (t + tau, np.array(se[:6]))
+            if main is not None and s1[5] < 0 and s[2] > main[0] >= s1[2]:   # falling through the main's altitude
+                alt = main[0]
+                tau, se = _crossing(fn, t, s, k1, h, s[2] - alt, s1[2] - alt, lambda y: y[2] - alt)
+                t, s = t + tau, list(se)
+                events["main"] = (t, np.array(s[:6]))
+                cds, main = main[1], None
+                fn = lambda tt, y: body.descent(tt, y, cds)   # noqa: E731
+                continue
             if s1[2] <= 0 and s1[5] < 0:
                 tau, se = _crossing(fn, t, s, k1, h, s[2], s1[2], lambda y: y[2])
                 events["landing"] = (t + tau, np.array(se[:6]))
@@ -309,10 +327,11 @@ class RigidFlight:
             if t > MAX_DESCENT + self.v.burn_time:
                 raise ValueError(f"the rocket had not landed {MAX_DESCENT:.0f} s after launch")
 
-    def _settled(self, rec, t0, s0, cds, weight, events):
-        """The settled descent in closed form: sinking at V_p(z) (memo eq. 26), drifting with the mean wind."""
+    def _settled(self, rec, t0, s0, cds, weight, events, z_end: float = 0.0):
+        """The settled descent in closed form: sinking at V_p(z) (memo eq. 26), drifting with the mean wind, to
+        the ground (its landing) or to ``z_end`` (where a main opens): (t, 12-state) at its end."""
         wind = self.body.wind
-        z = np.linspace(float(s0[2]), 0.0, 97)
+        z = np.linspace(float(s0[2]), z_end, 97)
         vt = np.array([terminal_speed(weight, cds, self.v.air(zi)[0]) for zi in z])
         mean = np.array([wind.mean(zi) for zi in z])
         dz = -np.diff(z)
@@ -325,12 +344,14 @@ class RigidFlight:
         y = np.array([drift[0], drift[1], z, mean[:, 0], mean[:, 1], -vt])
         extra = np.array([np.zeros_like(z), vt / a, np.zeros_like(z), np.zeros_like(z)])
         rec.segments.append((t, y, True, extra, None))
-        events["landing"] = (float(t[-1]), y[:, -1])
+        if z_end <= 0.0:
+            events["landing"] = (float(t[-1]), y[:, -1])
+        return float(t[-1]), list(y[:, -1]) + list(s0[6:12])
 
 
-def run_rigid(rocket, v, launch, mode: str, delay, cds: float, flight: RigidFlight) -> dict:
+def run_rigid(rocket, v, launch, mode: str, delay, cds: float, flight: RigidFlight, main=None) -> dict:
     """The run dict ``results.assemble`` reads: segments (t, [x, y, z, vx, vy, vz], descending, extras)
-    and events; ejection at the delay (or apogee, or never), then the descent."""
+    and events; ejection at the delay (or apogee, or never), then the descent (``main``: see ``descent``)."""
     segments, ascent_events, (t_end, s_end) = flight.ascent()
     segments, events = list(segments), dict(ascent_events)
     events["coast_apogee"] = events.get("apogee")
@@ -354,7 +375,7 @@ def run_rigid(rocket, v, launch, mode: str, delay, cds: float, flight: RigidFlig
         if why == "landing":
             return {"segments": segments, **events}
     events["ejection"] = (t0, np.array(s0[:6]))
-    flight.descent(rec, t0, list(s0), cds, events)
+    flight.descent(rec, t0, list(s0), cds, events, main)
     segments += rec.segments
     return {"segments": segments, **events}
 

@@ -45,8 +45,9 @@ def ascent_events(v: Vehicle, launch: Launch, rtol: float) -> dict:
     return _ascent(solve_ivp, v, launch, *direction(launch.angle), rtol)["events"]
 
 
-def run_solve(rocket, v: Vehicle, launch: Launch, mode: str, delay, cds: float, dt, rtol) -> dict:
-    """Rail, burn and coast to the ballistic apogee (flown once), then ejection, descent and landing."""
+def run_solve(rocket, v: Vehicle, launch: Launch, mode: str, delay, cds: float, dt, rtol, main=None) -> dict:
+    """Rail, burn and coast to the ballistic apogee (flown once), then ejection, descent and landing;
+    ``main`` (altitude, C_D·S): a main opening on the way down (dual deploy), ``cds`` the drogue's until then."""
     from scipy.integrate import solve_ivp
     ux, uz = direction(launch.angle)
     ascent = _ascent(solve_ivp, v, launch, ux, uz, rtol)
@@ -77,14 +78,26 @@ def run_solve(rocket, v: Vehicle, launch: Launch, mode: str, delay, cds: float, 
             events["landing"] = _first(sol, 0)
             return {"segments": segments, **events}
     events["ejection"] = (t0, y0)
+    _descend(solve_ivp, v, ux, uz, t0, y0, cds, rtol, segments, events, main)
+    return {"segments": segments, **events}
+
+
+def _descend(solve_ivp, v: Vehicle, ux, uz, t0, y0, cds, rtol, segments, events, main) -> None:
+    """The descent under C_D·S ``cds`` from (t0, y0) to the landing, or to the ``main``'s altitude and on
+    under it."""
+    if main is not None and y0[1] <= main[0]:   # already below it: the main opens at once
+        events["main"] = (t0, y0)
+        cds, main = main[1], None
     v.recovery_cds = cds
-    found = [_falling_through(3, False), ground]     # a late apogee (deployed while climbing), landing
+    found = [_falling_through(3, False), _falling_through(1, True)]   # a late apogee (deployed climbing), landing
     weight = v.mass(t0) * G0
     if cds > 0:
         def settled(t, y):   # within 0.1 % of memo eq. 26's local terminal speed, straight down
             vt = terminal_speed(weight, cds, v.air(y[1])[0])
             return math.hypot(y[2], y[3] + vt) - 1e-3 * vt
         found.append(_event(settled, True, -1.0))
+    if main is not None:     # falling through the main's altitude
+        found.append(_event(lambda t, y: y[1] - main[0] if y[3] < 0 else 1.0, True, -1.0))
     try:
         sol = solve_ivp(free_rhs(v, ux, uz, True), (t0, t0 + MAX_DESCENT), y0, method="RK45",
                         rtol=rtol, atol=ATOL, events=found)
@@ -93,14 +106,23 @@ def run_solve(rocket, v: Vehicle, launch: Launch, mode: str, delay, cds: float, 
     segments.append((sol.t, sol.y, True))
     if sol.t_events[0].size and "apogee" not in events:
         events["apogee"] = _first(sol, 0)
-    if len(found) == 3 and sol.t_events[2].size and not sol.t_events[1].size:
-        segments.append(settled_descent(v.air, cds, weight, float(sol.t[-1]), sol.y[:, -1]))
-        events["landing"] = (float(segments[-1][0][-1]), segments[-1][1][:, -1])
+    if main is not None and sol.t_events[-1].size:
+        t1, y1 = _first(sol, len(found) - 1)
+        events["main"] = (t1, y1)
+        _descend(solve_ivp, v, ux, uz, t1, y1, main[1], rtol, segments, events, None)
+    elif cds > 0 and sol.t_events[2].size and not sol.t_events[1].size:
+        end = 0.0 if main is None else main[0]
+        segments.append(settled_descent(v.air, cds, weight, float(sol.t[-1]), sol.y[:, -1], end))
+        t1, y1 = float(segments[-1][0][-1]), segments[-1][1][:, -1]
+        if main is None:
+            events["landing"] = (t1, y1)
+        else:
+            events["main"] = (t1, y1)
+            _descend(solve_ivp, v, ux, uz, t1, y1, main[1], rtol, segments, events, None)
     elif sol.t_events[1].size:
         events["landing"] = _first(sol, 1)
     else:
         raise ValueError(f"the rocket had not landed {MAX_DESCENT:.0f} s after ejection")
-    return {"segments": segments, **events}
 
 
 def _ascent(solve_ivp, v: Vehicle, launch: Launch, ux: float, uz: float, rtol: float) -> dict:

@@ -19,6 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .ejection import first_event
 from .rail import Launch
 from .results import Event, Flight
 from .rigid import RigidFlight, _cut
@@ -60,7 +61,7 @@ class StagedFlight:
 
         def shifted(f: Flight, offset: float) -> dict:
             out = {}
-            for name in ("burnout", "apogee", "ejection", "landing"):
+            for name in ("burnout", "apogee", "ejection", "main_deployment", "landing"):
                 e = getattr(f, name)
                 out[name] = None if e is None else {"time": e.time + offset, "altitude": e.altitude,
                                                     "speed": e.speed, "distance": e.distance}
@@ -70,7 +71,8 @@ class StagedFlight:
                             "rail_exit_speed": p.rail_exit_speed} for p in self.phases],
                 "upper_stage": {"name": self.flight_name, "motor": self.flight_motor, **shifted(self.flight, self.offset),
                                 "max_speed": self.flight.max_speed, "max_mach": self.flight.max_mach,
-                                "descent_rate": self.flight.descent_rate},
+                                "descent_rate": self.flight.descent_rate,
+                                "drogue_descent_rate": self.flight.drogue_rate},
                 "dropped": [{"name": name, **shifted(f, off), "descent_rate": f.descent_rate}
                             for name, f, off in self.dropped]}
 
@@ -125,7 +127,7 @@ def fly_staged(phases, dropped, events, launch: Launch, drag_for, eject: str | N
         part = dropped[k]
         # Its recovery's own event (apogee), else its motor's charge, else at apogee.
         by_motor = part.motor is not None and part.motor.delay is not None
-        deploys_at_apogee = part.recovery is not None and part.recovery.deploy == "apogee"
+        deploys_at_apogee = part.recovery is not None and first_event(part) == "apogee"
         mode = "delay" if by_motor and not deploys_at_apogee else "apogee"
         spent.append((part.name, fly(part, launch, drag=drag_for(part), eject=mode,
                                      delay=part.motor.delay if mode == "delay" else None, method="rigid",

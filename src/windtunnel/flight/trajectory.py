@@ -43,10 +43,10 @@ import math
 from ..model import Rocket
 from . import drag as drag_mod
 from .atmosphere import G0
-from .ejection import numeric_delays, plan_ejection
+from .ejection import main_deployment, numeric_delays, plan_ejection
 from .memo_steps import run_memo
 from .rail import RAIL_SPEED_GUIDELINE, Launch, RailExit, add_rail_exit, rail_exit
-from .recovery import MAX_DESCENT, recovery_cds, terminal_speed
+from .recovery import MAX_DESCENT, device_cds, recovery_cds, terminal_speed
 from .results import DEPLOYMENT_SPEED_WARNING, Event, Flight, assemble, drag_table
 from .body import TABLE_MACH
 from .rigid import RigidFlight, run_rigid
@@ -94,6 +94,9 @@ def fly(rocket: Rocket, launch: Launch = Launch(), drag=None, eject: str | None 
                          f"{v.launch_mass * G0:.1f} N: it cannot lift off")
     mode, chosen = plan_ejection(rocket, eject, delay, warnings)
     cds = recovery_cds(rocket)
+    # Dual deploy: the drogue (or nothing) from the first event, the main from its altitude on the way down.
+    main = main_deployment(rocket) if mode != "none" else None
+    first = cds if main is None else device_cds(rocket.drogue)
     if rocket.recovery is None:
         warnings.append("no [recovery] in the design: the rocket falls ballistically after ejection")
     body = RigidFlight(rocket, v, launch, start) if method == "rigid" else None
@@ -106,8 +109,8 @@ def fly(rocket: Rocket, launch: Launch = Launch(), drag=None, eject: str | None 
         warnings.append(f"no delay given: flying {chosen:g} s, the {rocket.motor.motor.designation} delay "
                         "closest to apogee")
     if body is not None:
-        run = run_rigid(rocket, v, launch, mode, chosen, cds, body)
-        flight = assemble(rocket, v, launch, run, mode, chosen, cds, method, warnings, launch_cg)
+        run = run_rigid(rocket, v, launch, mode, chosen, first, body, main)
+        flight = assemble(rocket, v, launch, run, mode, chosen, cds, method, warnings, launch_cg, first)
         extra = rigid_dynamics(flight, body, run)
         notes = ((extra.tumbled,) if extra.tumbled else ()) + flight.warnings
         if flight.max_mach > TABLE_MACH:
@@ -116,8 +119,8 @@ def fly(rocket: Rocket, launch: Launch = Launch(), drag=None, eject: str | None 
         flight = dataclasses.replace(flight, warnings=notes)
         return dataclasses.replace(flight, dynamics=extra)
     runner = run_memo if method == "memo" else run_solve
-    run = runner(rocket, v, launch, mode, chosen, cds, dt, rtol)
-    return assemble(rocket, v, launch, run, mode, chosen, cds, method, warnings, launch_cg)
+    run = runner(rocket, v, launch, mode, chosen, first, dt, rtol, main)
+    return assemble(rocket, v, launch, run, mode, chosen, cds, method, warnings, launch_cg, first)
 
 
 def _ballistic_apogee_time(method: str, rocket: Rocket, v: Vehicle, launch: Launch, dt: float,

@@ -18,16 +18,17 @@ def load(path: str | Path, **options) -> Rocket:
     suffix = path.suffix.lower()
     if not path.exists():
         raise InputError(str(path), "", "no such file")
-    ork_only = {"stage", "config", "motors"}
+    ork_only, staged = {"stage", "config", "motors"}, {"stage", "motors"}   # a design file has stages too
     mesh_only = set(options) - ork_only
     for key in sorted(ork_only & set(options)):
-        if suffix != ".ork":
-            raise InputError(str(path), f"--{key.rstrip('s')}", "applies to OpenRocket (.ork) files only")
+        if suffix != ".ork" and not (suffix == ".toml" and key in staged):
+            raise InputError(str(path), f"--{key.rstrip('s')}", "applies to OpenRocket (.ork) files only"
+                             if key == "config" else "applies to OpenRocket (.ork) and design (.toml) files only")
     if suffix not in MESH_SUFFIXES and mesh_only:
         raise InputError(str(path), f"--{sorted(mesh_only)[0]}", "applies to mesh (.stl) input only")
     if suffix == ".toml":
         from . import design
-        return design.load(path)
+        return design.load(path, **options)
     if suffix in MESH_SUFFIXES:
         from .mesh import load as mesh_load
         return mesh_load(path, **options)

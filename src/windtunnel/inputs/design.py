@@ -20,7 +20,7 @@ from ..model import (PARACHUTE_CD, BodySegment, FinSet, LaunchLug, MassItem, Mot
 from . import files, motors
 
 TOP_KEYS = {"name", "units", "component", "fins", "mass", "motor", "recovery", "lug", "finish", "fin_section",
-            "tube_fins", "pod", "incomplete", "launch"}
+            "tube_fins", "pod", "incomplete", "launch", "stage"}
 FINISHES = ["rough", "unfinished", "regular", "smooth", "polished"]   # flight/drag.py roughness heights
 FIN_SECTIONS = ["square", "rounded", "airfoil"]
 WIND_PROFILES = ["power", "log", "uniform"]                          # flight/wind.py PROFILES
@@ -30,7 +30,7 @@ FIN_KEYS = {"kind", "name", "count", "root_chord", "tip_chord", "span", "sweep",
             "density", "position", "points", "mass", "cg", "roll", "cant", "finish", "fin_section"}
 MASS_KEYS = {"name", "mass", "position", "inertia"}
 MOTOR_KEYS = {"file", "designation", "manufacturer", "position", "delay", "digest", "mount_diameter"}
-RECOVERY_KEYS = {"kind", "diameter", "cd", "length", "width", "deploy"}
+RECOVERY_KEYS = {"kind", "diameter", "cd", "length", "width", "deploy", "deploy_altitude"}
 LAUNCH_KEYS = {"rail_length", "rail_angle", "rail_bearing", "wind", "wind_from", "wind_profile", "wind_height",
                "turbulence", "seed"}
 TUBE_FIN_KEYS = {"name", "count", "length", "diameter", "thickness", "position", "roll", "material", "density",
@@ -178,10 +178,10 @@ def _read_toml(path: Path, what: str) -> dict:
                                         "not a design file") from None
 
 
-def load(path: str | Path) -> Rocket:
-    """Read a design file into a ``Rocket``; every problem is an ``InputError``."""
+def load(path: str | Path, stage: int | None = None, motors: dict | None = None) -> Rocket:
+    """Read a design file into a ``Rocket`` (``from_dict``); every problem is an ``InputError``."""
     path = Path(path)
-    return from_dict(_read_toml(path, "design file"), str(path), base=path.parent)
+    return from_dict(_read_toml(path, "design file"), str(path), base=path.parent, stage=stage, motors=motors)
 
 
 def _tables(data: dict, file: str):
@@ -195,47 +195,97 @@ def _tables(data: dict, file: str):
     return table, length_unit, mass_unit
 
 
-def _loose_parts(data: dict, table, base: Path, rocket_length: float, file: str):
-    """The ``[[mass]]``, ``[motor]`` and ``[recovery]`` tables: (masses, motor mount or None, recovery or None)."""
-    masses = tuple(_mass_item(table(m, f"mass[{i}]", MASS_KEYS), rocket_length)
-                   for i, m in enumerate(_array(data, "mass", file)))
-    motor = _motor(table(data["motor"], "motor", MOTOR_KEYS), base, rocket_length) if "motor" in data else None
-    recovery = _recovery(table(data["recovery"], "recovery", RECOVERY_KEYS)) if "recovery" in data else None
-    return masses, motor, recovery
+def _loose_parts(data: dict, table, base: Path, rocket_length: float, file: str, where: str = ""):
+    """The ``[[mass]]``, ``[motor]`` and ``[recovery]`` tables: (masses, motor mount or None, recovery or None,
+    drogue or None); ``where`` prefixes their names in messages ("stage 2.")."""
+    masses = tuple(_mass_item(table(m, f"{where}mass[{i}]", MASS_KEYS), rocket_length)
+                   for i, m in enumerate(_array(data, "mass", file, where + "mass")))
+    motor = _motor(table(data["motor"], where + "motor", MOTOR_KEYS), base, rocket_length) \
+        if "motor" in data else None
+    return (masses, motor) + _recoveries(data, table, file, where + "recovery")
 
 
-def from_dict(data: dict, file: str = "<design>", base: Path = Path(".")) -> Rocket:
+def _recoveries(data: dict, table, file: str, where: str) -> tuple:
+    """(what it lands under, the drogue before it): ``[recovery]``, or a dual deploy as ``[[recovery]]``, a
+    drogue opening at the first event and a main with ``deploy = "altitude"`` (or a main alone, falling free
+    to its altitude)."""
+    raw = data.get("recovery")
+    if raw is None:
+        return None, None
+    if isinstance(raw, dict):
+        return _recovery(table(raw, where, RECOVERY_KEYS)), None
+    devices = [_recovery(table(r, f"{where}[{i}]", RECOVERY_KEYS)) for i, r in enumerate(_array(data, "recovery",
+                                                                                                   file, where))]
+    mains = [i for i, d in enumerate(devices) if d.deploy == "altitude"]
+    if len(devices) > 2 or len(devices) == 2 and len(mains) != 1:
+        raise InputError(file, where, "give one device, or two for a dual deploy: a drogue and a main with "
+                                      "deploy = \"altitude\" and its deploy_altitude")
+    if not devices:
+        return None, None
+    if len(devices) == 1:
+        return devices[0], None
+    return devices[mains[0]], devices[1 - mains[0]]
+
+
+def parts(data: dict, table, base: Path, partial: Rocket, file: str, where: str = "") -> dict:
+    """Everything on a body (``partial``, whose aft end is where fins and motor sit by default): the fin sets,
+    masses, motor, recovery, lugs, tube fins and pods, as ``Rocket`` fields; ``where`` as for ``_loose_parts``."""
+    raw_fins = _array(data, "fins", file, where + "fins")
+    limits.check_count("fin_sets", len(raw_fins), file, where + "fins")
+    fins = tuple(_fins(table(f, f"{where}fins[{i}]", FIN_KEYS), partial) for i, f in enumerate(raw_fins))
+    masses, motor, recovery, drogue = _loose_parts(data, table, base, partial.length, file, where)
+    lugs = tuple(_lug(table(g, f"{where}lug[{i}]", LUG_KEYS), partial.length)
+                 for i, g in enumerate(_array(data, "lug", file, where + "lug")))
+    tube_fins = tuple(_tube_fins(table(g, f"{where}tube_fins[{i}]", TUBE_FIN_KEYS), partial)
+                      for i, g in enumerate(_array(data, "tube_fins", file, where + "tube_fins")))
+    pods = tuple(_pod(table(g, f"{where}pod[{i}]", POD_KEYS), table, partial)
+                 for i, g in enumerate(_array(data, "pod", file, where + "pod")))
+    return dict(fins=fins, masses=masses, motor=motor, recovery=recovery, drogue=drogue, lugs=lugs,
+                tube_fins=tube_fins, pods=pods)
+
+
+def from_dict(data: dict, file: str = "<design>", base: Path = Path("."), stage: int | None = None,
+              motors: dict | None = None) -> Rocket:
+    """The rocket of a design file; a multi-stage one (``[[stage]]``) as its stages 1…``stage`` from the top
+    (None: the whole stack) with ``motors`` {stage number: (Motor, delay)} replacing theirs."""
     top = _Table(data, "", file, TOP_KEYS, "m", "kg")
+    if "stage" in data:
+        from . import design_stages
+        return design_stages.build(data, file, base, stage, motors)
+    if stage not in (None, 1):
+        raise InputError(file, "--stage", "the design has one stage (no [[stage]] groups): give 1 or leave it out")
     table, length_unit, mass_unit = _tables(data, file)
-    raw_components = _array(data, "component", file)
+    body = body_of(data, table, file)
+    partial = Rocket(name="", body=tuple(body))
+    return Rocket(name=top.text("name", Path(file).stem), body=tuple(body), **parts(data, table, base, partial, file),
+                  finish=top.text("finish", choices=FINISHES),
+                  fin_section=top.text("fin_section", choices=FIN_SECTIONS),
+                  source=file, length_unit=length_unit, mass_unit=mass_unit, incomplete=_incomplete(data, file))
+
+
+def body_of(data: dict, table, file: str, where: str = "", x: float = 0.0, lower: bool = False,
+            metres: bool | None = None) -> list[BodySegment]:
+    """The ``[[component]]`` stack from ``x`` (``lower``: a lower stage's, without a nose); a file read in
+    ``metres`` for want of ``units`` (default: ``data`` has no ``units``) is checked for a missed unit."""
+    metres = "units" not in data if metres is None else metres
+    raw_components = _array(data, "component", file, where + "component")
     if not raw_components:
-        raise InputError(file, "component", "missing: a design needs at least a nose cone ([[component]] kind = \"nose\")")
+        raise InputError(file, where + "component", "missing: each stage needs its own body ([[stage.component]] "
+                                                    "tables)" if where else "missing: a design needs at least a "
+                                                    "nose cone ([[component]] kind = \"nose\")")
     from ..plausibility import units_missing
     try:
-        body = _body([table(c, f"component[{i}]", COMPONENT_KEYS) for i, c in enumerate(raw_components)])
+        body = _body([table(c, f"{where}component[{i}]", COMPONENT_KEYS) for i, c in enumerate(raw_components)], x,
+                     lower=lower)
     except InputError:
         lengths = [c["length"] for c in raw_components if isinstance(c.get("length"), (int, float))
                    and not isinstance(c["length"], bool) and math.isfinite(c["length"])]
-        if "units" not in data and lengths and min(lengths) > 0:   # a size out of range in a file read in
+        if metres and lengths and min(lengths) > 0:   # a size out of range in a file read in
             units_missing(sum(lengths), file)                        # metres: the missing unit is the slip
         raise
-    rocket_length = body[-1].x1
-    if "units" not in data:   # every number was read in metres: a size no rocket has means another unit
-        units_missing(rocket_length, file)
-    partial = Rocket(name="", body=tuple(body))
-
-    raw_fins = _array(data, "fins", file)
-    limits.check_count("fin_sets", len(raw_fins), file, "fins")
-    fins = tuple(_fins(table(f, f"fins[{i}]", FIN_KEYS), partial) for i, f in enumerate(raw_fins))
-    masses, motor, recovery = _loose_parts(data, table, base, rocket_length, file)
-    lugs = tuple(_lug(table(g, f"lug[{i}]", LUG_KEYS), rocket_length) for i, g in enumerate(_array(data, "lug", file)))
-    tube_fins = tuple(_tube_fins(table(g, f"tube_fins[{i}]", TUBE_FIN_KEYS), partial)
-                      for i, g in enumerate(_array(data, "tube_fins", file)))
-    pods = tuple(_pod(table(g, f"pod[{i}]", POD_KEYS), table, partial) for i, g in enumerate(_array(data, "pod", file)))
-    return Rocket(name=top.text("name", Path(file).stem), body=tuple(body), fins=fins, masses=masses, motor=motor,
-                  recovery=recovery, lugs=lugs, tube_fins=tube_fins, pods=pods, finish=top.text("finish", choices=FINISHES),
-                  fin_section=top.text("fin_section", choices=FIN_SECTIONS), source=file,
-                  length_unit=length_unit, mass_unit=mass_unit, incomplete=_incomplete(data, file))
+    if metres:   # every number was read in metres: a size no rocket has means another unit
+        units_missing(body[-1].x1, file)
+    return body
 
 
 def _incomplete(data: dict, file: str) -> tuple[str, ...]:
@@ -252,7 +302,8 @@ EXTRAS_KEYS = {"units", "mass", "motor", "recovery"}
 
 def load_extras(path: str | Path, rocket_length: float):
     """The ``[[mass]]``, ``[motor]`` and ``[recovery]`` tables of a design-format file, for the parts a mesh
-    lacks (``analyze rocket.stl --with extras.toml``): (masses, motor mount or None, recovery or None)."""
+    lacks (``analyze rocket.stl --with extras.toml``): (masses, motor mount or None, recovery or None, drogue
+    or None)."""
     path = Path(path)
     data = _read_toml(path, "extras file")
     if "component" in data:
@@ -263,17 +314,21 @@ def load_extras(path: str | Path, rocket_length: float):
     return _loose_parts(data, table, path.parent, rocket_length, str(path))
 
 
-def _body(tables: list[_Table], x: float = 0.0, pod: bool = False) -> list[BodySegment]:
-    """The components stacked aft from ``x``; a pod's may start without a nose cone (an open or tailed pod)."""
+def _body(tables: list[_Table], x: float = 0.0, pod: bool = False, lower: bool = False) -> list[BodySegment]:
+    """The components stacked aft from ``x``; a pod's may start without a nose cone (an open or tailed pod),
+    and a ``lower`` stage's has none (the nose is stage 1's, the top)."""
     segments: list[BodySegment] = []
     counts: dict[str, int] = {}
     for i, t in enumerate(tables):
         kind = t.text("kind", choices=["nose", "body", "transition"])
         if kind is None:
             raise t.error("kind", "missing (nose, body or transition)")
+        if kind == "nose" and lower:
+            raise t.error("kind", "a nose cone below stage 1: stages are numbered from the top, and only stage 1 "
+                                  "(the sustainer) has the nose")
         if kind == "nose" and i != 0:
             raise t.error("kind", "a nose cone must be the first component")
-        if i == 0 and kind != "nose" and not pod:
+        if i == 0 and kind != "nose" and not (pod or lower):
             raise t.error("kind", "the first component must be the nose cone")
         counts[kind] = counts.get(kind, 0) + 1
         name = t.text("name", kind if counts[kind] == 1 else f"{kind} {counts[kind]}")
@@ -535,11 +590,19 @@ def _rail_button(t: _Table, rocket_length: float) -> LaunchLug:
 
 def _recovery(t: _Table) -> Recovery:
     kind = t.text("kind", "parachute", choices=["parachute", "streamer"])
-    deploy = t.text("deploy", "ejection", choices=["ejection", "apogee"])
+    deploy = t.text("deploy", "ejection", choices=["ejection", "apogee", "altitude"])
+    altitude = t.length("deploy_altitude", positive=True, limit=None)   # above the launch site
+    if (deploy == "altitude") != (altitude is not None):
+        raise t.error("deploy_altitude" if altitude is not None else "deploy",
+                      "goes with deploy = \"altitude\"" if altitude is not None else
+                      "\"altitude\" needs deploy_altitude, e.g. \"150 m\" (above the launch site)")
+    if altitude is not None:
+        limits.check("deploy_altitude", altitude, t.file, t.name("deploy_altitude"))
+    when = dict(deploy=deploy, deploy_altitude=altitude)
     if kind == "parachute":
-        return Recovery(kind=kind, diameter=t.length("diameter", required=True, positive=True), deploy=deploy,
+        return Recovery(kind=kind, diameter=t.length("diameter", required=True, positive=True), **when,
                         cd=t.number("cd", PARACHUTE_CD, positive=True, limit="drag_coefficient"))   # on the nominal diameter
-    return Recovery(kind=kind, length=t.length("length", required=True, positive=True), deploy=deploy,
+    return Recovery(kind=kind, length=t.length("length", required=True, positive=True), **when,
                     width=t.length("width", required=True, positive=True), cd=t.number("cd", 0.3, positive=True,
                                                                            limit="drag_coefficient"))
 

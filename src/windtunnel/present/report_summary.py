@@ -189,6 +189,9 @@ def _flight_facts(a: Analysis) -> list[str]:
             text += (f"; ejection {abs(err):.1f} s {'before' if err < 0 else 'after'} apogee (ideal delay "
                      f"{f['ideal_delay']:.1f} s), deploys at {f['deployment_speed']:.1f} m/s; descent "
                      f"{f['descent_rate']:.1f} m/s")
+            if f.get("main_deployment_altitude") is not None:   # dual deploy
+                text += (f" under the main from {f['main_deployment_altitude']:.0f} m, "
+                         f"{f['drogue_descent_rate']:.1f} m/s above it")
         out.append(text + ".")
     return out
 
@@ -207,7 +210,9 @@ CHECK_LABELS = {"margin_launch": "Margin at launch", "margin_rail_exit": "Margin
                 "margin_burnout": "Margin at burnout", "overstable": "Overstability", "envelope": "Crosswind",
                 "memo_rule": "Memo's design rule", "rail_exit_speed": "Rail-exit speed",
                 "thrust_to_weight": "Thrust-to-weight", "motor_fit": "Motor fit", "descent_rate": "Descent rate",
-                "deployment_speed": "Deployment speed", "ejection_delay": "Ejection delay", "deployment": "Deployment",
+                "deployment_speed": "Deployment speed", "main_opening": "Main opening",
+                "ejection_delay": "Ejection delay",
+                "deployment": "Deployment",
                 "coverage": "Model coverage", "fins": "Fins", "body": "Body", "size": "Size", "motor": "Motor"}
 
 

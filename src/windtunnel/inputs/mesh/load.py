@@ -369,10 +369,10 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
         # --- mass ------------------------------------------------------------------------------------------
         item, volume = _mass_item(solid, surface, frame, scale, rho, material_label, wall_m, infill, mass_kg,
                                   rec, file, warnings)
-        masses, motor, recovery = (item,), None, None
+        masses, motor, recovery, drogue = (item,), None, None, None
         if extras is not None:
             from ..design import load_extras
-            more, motor, recovery = load_extras(extras, length)
+            more, motor, recovery, drogue = load_extras(extras, length)
             masses = masses + more
 
         mass_unit = {"mm": "g", "cm": "g", "m": "kg", "in": "oz"}[unit]
@@ -386,7 +386,8 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
         if declared is not None:
             info["units_declared"] = declared
         return Rocket(name=path.stem, body=rec.body, fins=rec.fins, masses=masses, motor=motor, recovery=recovery,
-                      lugs=rec.lugs, source=file, length_unit=unit, mass_unit=mass_unit, warnings=tuple(warnings),
+                      drogue=drogue, lugs=rec.lugs, source=file, length_unit=unit, mass_unit=mass_unit,
+                      warnings=tuple(warnings),
                       incomplete=kind.reasons,
                       mesh=MeshData(triangles=t.astype(np.float32), recognition=rec, info=info))
 

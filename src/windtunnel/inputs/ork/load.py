@@ -39,6 +39,19 @@ def stack(path: str | Path, config: str | None = None, motors: dict | None = Non
     return phases, parts, events
 
 
+def stages(path: str | Path, config: str | None = None):
+    """Each stage by itself from the top (its fore end at 0), and their events: what a design file's
+    ``[[stage]]`` groups hold (``design_writer.to_toml_staged``)."""
+    from .map import Mapper
+    from .staging import stage_events
+    root = ork_container.parse(path)
+    check_tree(root.find("rocket"), str(path))
+    first = Mapper(str(path), root, config)
+    first.build(None)
+    events = stage_events(root, first.config)
+    return [Mapper(str(path), root, config).build(None, alone=k) for k in range(1, len(events) + 1)], events
+
+
 def check_tree(rocket_el, file: str) -> None:
     """Bound what the (recursive) component walk will meet, by an iterative pass: the nesting depth, the
     number of components and the length of every name and material."""

@@ -110,7 +110,7 @@ class Mapper(Reader):
             ork_overrides.apply(self, st, frame.x0, [], subtree)
         ork_overrides.ignore_rocket_level(self, rocket_el)
         motor = ork_motor.choose_motor(self)
-        recovery = ork_recovery.choose_recovery(self)
+        recovery, drogue = ork_recovery.choose_recovery(self)
         name = (rocket_el.findtext("name") or "OpenRocket design").strip()
         if alone is not None:
             name = f"{name} ({chosen[0].findtext('name', '?').strip()}, stage {alone} of {len(stages)}, alone)"
@@ -124,7 +124,7 @@ class Mapper(Reader):
         return Rocket(name=name, body=tuple(self.out.segments), fins=tuple(self.out.fins),
                       masses=tuple(m for m in self.out.masses if m.mass > 0), motor=motor, recovery=recovery,
                       lugs=tuple(self.out.lugs), tube_fins=tuple(self.out.tube_fins), pods=tuple(self.out.pods),
-                      source=self.file, length_unit="mm", mass_unit="g",
+                      source=self.file, length_unit="mm", mass_unit="g", drogue=drogue,
                       warnings=tuple(self.warnings), incomplete=tuple(self.incomplete))
 
     def _motor_configuration(self, rocket_el) -> str | None:

@@ -6,7 +6,8 @@ import math
 from dataclasses import replace
 
 from ...errors import InputError
-from ...model import MassItem, Motor, MotorMount
+from ...model import Motor, MotorMount
+from ...stacking import unlit_motor
 from .. import motors
 
 
@@ -166,10 +167,7 @@ def choose_motor(m) -> MotorMount | None:
         return None
     (_, mount, name), rest = found[0], found[1:]
     for index, other, other_name in rest:
-        mo = other.motor
-        m.out.masses.append(MassItem(f"motor {mo.designation} ({other_name})", mo.total_mass, other.cg,
-                                     mo.total_mass * ((mo.diameter / 2) ** 2 / 4 + mo.length**2 / 12)))
-        when = "ignites after separation" if index != found[0][0] else "is a second motor in the same stage"
-        m.warnings.append(f"motor {mo.designation} in '{other_name}' {when}: counted as a fixed mass of "
-                          f"{1000 * mo.total_mass:.0f} g; the burn analysed is {mount.motor.designation}'s")
+        item, warning = unlit_motor(other, other_name, mount.motor.designation, same_stage=index == found[0][0])
+        m.out.masses.append(item)
+        m.warnings.append(warning)
     return mount

@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 from dataclasses import replace
 
+from ... import limits
 from ...model import PARACHUTE_CD, MassItem, Recovery
 from .read import Frame, name_of
 
@@ -52,27 +53,40 @@ def recovery_device(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list,
     own = next((c for c in el.findall("deploymentconfiguration") if c.get("configid") == m.config), None)
     source = own if own is not None else el
     event = (source.findtext("deployevent") or "ejection").strip().lower()
-    if event in ("apogee", "altitude"):   # an altitude main opens after apogee: the climb ends at apogee
+    if event == "apogee":
         rec = replace(rec, deploy="apogee")
-        if event == "altitude":
-            m.warnings.append(f"{name}: deploys at {m.number(source, 'deployaltitude', 0.0):g} m on the way "
-                              "down; the descent is flown under it from apogee")
+    elif event == "altitude":   # a main opening on the way down (dual deploy), metres above the site
+        altitude = limits.check("deploy_altitude", m.number(source, "deployaltitude", 0.0), m.file,
+                                f"{name}.deployaltitude")
+        rec = replace(rec, deploy="altitude", deploy_altitude=altitude)
     own = _packed(m, el, frame, name, mass)
     m.out.recovery.append((stage_index, rec, name))
     return own
 
 
-def choose_recovery(m) -> Recovery | None:
-    """The top stage's largest parachute (or streamer): what brings the nose section down."""
+def choose_recovery(m) -> tuple[Recovery | None, Recovery | None]:
+    """(what brings the nose section down, the drogue before it): the top stage's largest parachute (or
+    streamer); when that one opens at an altitude on the way down, the largest of the others opens first."""
     found = m.out.recovery
     if not found:
-        return None
+        return None, None
     top = min(i for i, _, _ in found)
     mine = [(r, n) for i, r, n in found if i == top]
-    rec, name = max(mine, key=lambda rn: (rn[0].kind == "parachute", rn[0].diameter, rn[0].length))
+
+    def largest(devices):
+        return max(devices, key=lambda rn: (rn[0].kind == "parachute", rn[0].diameter, rn[0].length))
+    rec, name = largest(mine)
+    drogue = drogue_name = None
+    first = [(r, n) for r, n in mine if r.deploy != "altitude"]
+    if rec.deploy == "altitude" and first:
+        drogue, drogue_name = largest(first)
     # The climb ends at the first deployment: the motor's charge if any device waits for it.
     if any(r.deploy == "ejection" for r, _ in mine):
-        rec = replace(rec, deploy="ejection")
-    if len(found) > 1:
-        m.warnings.append(f"{len(found)} recovery devices; descent uses '{name}'")
-    return rec
+        if drogue is not None:
+            drogue = replace(drogue, deploy="ejection")
+        elif rec.deploy != "altitude":
+            rec = replace(rec, deploy="ejection")
+    if len(found) > (2 if drogue is not None else 1):
+        m.warnings.append(f"{len(found)} recovery devices; descent uses "
+                          + (f"'{drogue_name}', then '{name}'" if drogue is not None else f"'{name}'"))
+    return rec, drogue

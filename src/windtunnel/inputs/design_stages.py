@@ -1,0 +1,209 @@
+"""Multi-stage design files: ``[[stage]]`` groups → the Rocket of each flight configuration and the staging events.
+
+Stages are numbered from the top: stage 1 is the sustainer with the nose, each next ``[[stage]]`` stacks aft
+of the one before it. A stage holds what a single-stage file holds (``[[stage.component]]``, ``[[stage.fins]]``,
+``[[stage.mass]]``, ``[stage.motor]``, ``[stage.recovery]``, lugs, tube fins, pods), read by the same readers
+(``design.parts``), with every position from the nose tip of the whole stack and the defaults (fins, motor)
+at the stage's own aft end. Its staging events are OpenRocket's (``inputs/ork/staging.py``):
+
+    separation = "burnout" | "ejection" | "upper_ignition"   when it drops off the stage above it, plus
+    separation_delay (s)                                      [default: upper_ignition, 0 s; OpenRocket's]
+    ignition = "burnout" | "ejection" | "launch"              when its motor lights: the stage below's burnout
+    ignition_delay (s)                                        or ejection charge [default: OpenRocket's
+                                                              "automatic": launch for the bottom stage,
+                                                              the ejection charge below for the others]
+
+The configurations are the ones the ``.ork`` path gives ``flight/staging.fly_staged``: stages 1…k (the lowest
+stage's motor burning, those above it fixed masses, stage 1's recovery) and each stage alone, moved so that
+its own fore end is at 0.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+from ..errors import InputError
+from ..model import MotorMount, Rocket
+from ..stacking import shifted, unlit_motor
+from . import design
+
+STAGE_KEYS = {"name", "component", "fins", "mass", "motor", "recovery", "lug", "tube_fins", "pod", "separation",
+              "separation_delay", "ignition", "ignition_delay"}
+# The design file's words → OpenRocket's event names (flight/staging.py reads those).
+SEPARATIONS = {"burnout": "burnout", "ejection": "ejection", "upper_ignition": "upperignition"}
+IGNITIONS = {"burnout": "burnout", "ejection": "ejection", "launch": "launch"}
+# Top-level tables that belong inside a stage in a staged file.
+PER_STAGE = ("component", "fins", "mass", "motor", "recovery", "lug", "tube_fins", "pod")
+
+
+@dataclass(frozen=True)
+class Stage:
+    name: str
+    x0: float                  # its fore end from the nose tip of the stack
+    parts: Rocket              # its own parts, positions from the nose tip of the stack
+    separation: tuple          # (OpenRocket event, delay s)
+    ignition: tuple
+
+
+def count(path: str | Path) -> int:
+    """How many ``[[stage]]`` groups a design file has (0: a single-stage file)."""
+    stages = design._read_toml(Path(path), "design file").get("stage")
+    return len(stages) if isinstance(stages, list) else 0
+
+
+def read(data: dict, file: str, base: Path) -> list[Stage]:
+    """Every ``[[stage]]`` of a design file, from the top; each problem an ``InputError`` naming its field."""
+    stray = [key for key in PER_STAGE if key in data]
+    if stray:
+        raise InputError(file, stray[0], "a staged design keeps its parts inside its [[stage]] groups "
+                                         f"([[stage.{stray[0]}]] or [stage.{stray[0]}])")
+    table, _, _ = design._tables(data, file)
+    raw = design._array(data, "stage", file)
+    if not raw:
+        raise InputError(file, "stage", "is empty: give one [[stage]] per stage, from the top")
+    stages, body = [], []
+    for i, st in enumerate(raw):
+        number, where = i + 1, f"stage {i + 1}."
+        t = table(st, f"stage {number}", STAGE_KEYS)
+        x0 = body[-1].x1 if body else 0.0
+        segments = design.body_of(st, table, file, where, x0, lower=number > 1, metres="units" not in data)
+        body += segments
+        partial = Rocket(name="", body=tuple(body))
+        own = design.parts(st, table, base, partial, file, where)
+        for k, fins in enumerate(own["fins"]):
+            if fins.x_root_le < x0 - 1e-9:
+                raise InputError(file, f"{where}fins[{k}].position", f"puts the fins ahead of stage {number}, "
+                                 "on the stage above it (positions are from the nose tip of the whole stack)")
+        if own["motor"] is not None and own["motor"].x_aft <= x0 + 1e-9:
+            raise InputError(file, f"{where}motor.position", f"puts the motor ahead of stage {number} (positions "
+                                                             "are from the nose tip of the whole stack)")
+        stages.append(Stage(t.text("name", f"stage {number}"), x0,
+                            Rocket(name="", body=tuple(segments), **own),
+                            _separation(t, number), _ignition(t, number, len(raw))))
+    return stages
+
+
+def _separation(t, number: int) -> tuple:
+    event = t.text("separation", choices=list(SEPARATIONS))
+    delay = t.number("separation_delay", nonnegative=True, limit="stage_delay")
+    if number == 1 and (event is not None or delay is not None):
+        raise t.error("separation" if event is not None else "separation_delay",
+                      "stage 1 is the top stage: it separates from nothing (a stage's separation is given in "
+                      "the stage that drops off, below it)")
+    return SEPARATIONS[event or "upper_ignition"], delay or 0.0
+
+
+def _ignition(t, number: int, n: int) -> tuple:
+    event = t.text("ignition", choices=list(IGNITIONS))
+    delay = t.number("ignition_delay", nonnegative=True, limit="stage_delay")
+    if number == n and event not in (None, "launch"):
+        raise t.error("ignition", f"stage {n} is the bottom stage: its motor lights at launch")
+    if number < n and event == "launch":
+        raise t.error("ignition", "an upper stage lit at launch (a cluster) is not flown staged; give "
+                                  "\"burnout\" or \"ejection\" (the stage below's)")
+    return IGNITIONS[event or ("launch" if number == n else "ejection")], delay or 0.0
+
+
+def _with_motors(stages: list[Stage], motors: dict | None, file: str, chosen: int) -> list[Stage]:
+    """``motors`` {stage number: (Motor, delay)} in place of theirs; 0 (no stage given) only when the ``chosen``
+    configuration is one stage."""
+    motors = dict(motors or {})
+    if 0 in motors:
+        if chosen > 1:
+            raise InputError(file, "--motor", f"the design has {chosen} stages: give each motor with its stage, "
+                                              "e.g. --motor 1=C6-7 --motor 2=C6-0 (stages numbered from the top)")
+        motors = {1: motors.pop(0), **motors}
+    unknown = sorted(k for k in motors if not 1 <= k <= len(stages))
+    if unknown:
+        raise InputError(file, "--motor", f"stage {unknown[0]} is not in the design (stages 1–{len(stages)}, "
+                                          "numbered from the top)")
+    out = list(stages)
+    for k, (motor, delay) in motors.items():
+        st = out[k - 1]
+        old = st.parts.motor
+        mount = MotorMount(motor=motor, x_aft=old.x_aft if old else st.parts.length, delay=delay,
+                           bore=old.bore if old else None)
+        out[k - 1] = replace(st, parts=replace(st.parts, motor=mount))
+    return out
+
+
+def _common(data: dict, file: str) -> dict:
+    top = design._Table(data, "", file, design.TOP_KEYS, "m", "kg")
+    _, length_unit, mass_unit = design._tables(data, file)
+    return dict(finish=top.text("finish", choices=design.FINISHES),
+                fin_section=top.text("fin_section", choices=design.FIN_SECTIONS), source=file,
+                length_unit=length_unit, mass_unit=mass_unit, incomplete=design._incomplete(data, file))
+
+
+def _name(data: dict, file: str) -> str:
+    return design._Table(data, "", file, design.TOP_KEYS, "m", "kg").text("name", Path(file).stem)
+
+
+def _together(stages: list[Stage], name: str, common: dict) -> Rocket:
+    """Stages flying as one: the lowest stage's motor burns, the ones above it are fixed masses (as the ``.ork``
+    mapper counts them), and stage 1's recovery devices bring the nose section down."""
+    field = {key: tuple(x for s in stages for x in getattr(s.parts, key))
+             for key in ("body", "fins", "lugs", "tube_fins", "pods", "masses")}
+    lit = next((s for s in reversed(stages) if s.parts.motor is not None), None)
+    masses, warnings = list(field.pop("masses")), []
+    for s in stages:
+        if s.parts.motor is not None and s is not lit:
+            item, warning = unlit_motor(s.parts.motor, s.name, lit.parts.motor.motor.designation)
+            masses.append(item)
+            warnings.append(warning)
+    return Rocket(name=name, **field, masses=tuple(masses), motor=lit.parts.motor if lit else None,
+                  recovery=stages[0].parts.recovery, drogue=stages[0].parts.drogue, warnings=tuple(warnings),
+                  **common)
+
+
+def _alone(stage: Stage, number: int, n: int, name: str, common: dict) -> Rocket:
+    """One stage by itself (a spent booster), its fore end at 0."""
+    return shifted(replace(stage.parts, name=f"{name} ({stage.name}, stage {number} of {n}, alone)", **common),
+                   -stage.x0)
+
+
+def _label(name: str, stages: list[Stage], k: int) -> str:
+    upper = ", ".join(s.name for s in stages[:k])
+    return f"{name} (stage{'s 1–' + str(k) if k > 1 else ' 1'} of {len(stages)}: {upper})"
+
+
+def build(data: dict, file: str, base: Path, stage: int | None = None, motors: dict | None = None) -> Rocket:
+    """Stages 1…``stage`` of a staged design file as one rocket (None: the whole stack)."""
+    stages = read(data, file, base)
+    n = len(stages)
+    if stage is not None and not 1 <= stage <= n:
+        raise InputError(file, "--stage", f"the design has {n} stage(s) "
+                                          f"({', '.join(s.name for s in stages)}); give 1–{n}")
+    k = n if stage is None else stage
+    stages = _with_motors(stages, motors, file, k)
+    name = _name(data, file)
+    return _together(stages[:k], name if k == n else _label(name, stages, k), _common(data, file))
+
+
+def stages(path: str | Path):
+    """Each stage by itself from the top (its fore end at 0), and their events, as ``inputs/ork/load.stages``
+    gives them (for ``design_writer.to_toml_staged``)."""
+    path = Path(path)
+    data = design._read_toml(path, "design file")
+    found = read(data, str(path), path.parent)
+    name, common = _name(data, str(path)), _common(data, str(path))
+    return ([_alone(s, k, len(found), name, common) for k, s in enumerate(found, 1)],
+            [{"name": s.name, "separation": s.separation, "ignition": s.ignition} for s in found])
+
+
+def stack(path: str | Path, motors: dict | None = None):
+    """The staged flight's pieces, as ``inputs/ork/load.stack`` gives them: (phases, parts, events) with
+    ``phases[k]`` stages 1…n−k, ``parts[k]`` stage n−k alone, ``events`` per stage from the top."""
+    path = Path(path)
+    file = str(path)
+    data = design._read_toml(path, "design file")
+    if "stage" not in data:
+        raise InputError(file, "stage", "a staged flight needs [[stage]] groups")
+    stages = read(data, file, path.parent)
+    stages = _with_motors(stages, motors, file, len(stages))
+    n, name, common = len(stages), _name(data, file), _common(data, file)
+    phases = [_together(stages, name, common)] + [_together(stages[:k], _label(name, stages, k), common)
+                                                  for k in range(n - 1, 0, -1)]
+    parts = [_alone(stages[k - 1], k, n, name, common) for k in range(n, 1, -1)]
+    events = [{"name": s.name, "separation": s.separation, "ignition": s.ignition} for s in stages]
+    return phases, parts, events
