@@ -101,7 +101,13 @@ def test_analyze_and_report_give_each_flight_configuration(tmp_path, run_cli):
     from pypdf import PdfReader
     code, out, err = run_cli("analyze", EXAMPLE, "--json")
     assert code == 0, err
-    configs = json.loads(out)["configurations"]
+    result = json.loads(out)
+    configs = result["configurations"]
+    # the recovery checks are the sustainer's, from the staged flight (not the booster's C6-0 charge)
+    staged = json.loads(run_cli("fly", EXAMPLE, "--json")[1])["flight"]
+    facts = result["flight_facts"]
+    assert facts["apogee"] == pytest.approx(staged["apogee"], rel=1e-6) and facts["delay"] == 7
+    assert facts["landing_time"] == pytest.approx(staged["upper_stage"]["landing"]["time"], rel=1e-6)
     assert [c["stages"] for c in configs] == [2, 1]
     code, out1, err = run_cli("analyze", EXAMPLE, "--stage", "1", "--json")
     assert configs[1]["cp"] == pytest.approx(json.loads(out1)["cp"])

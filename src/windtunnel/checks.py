@@ -48,11 +48,12 @@ class Check:
 
 
 def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, launch_cg: float | None = None,
-           wind_flight=None):
+           wind_flight=None, staged=None):
     """``analysis`` with the rail exit, the envelope there, the checks and ``ready`` (a new ``Analysis``).
 
     ``wind_flight``: a rigid-body flight in a given wind (flight/rigid.py); the margin at the largest angle
-    of attack it reaches after rail exit is then checked too."""
+    of attack it reaches after rail exit is then checked too. ``staged``: the staged flight of a multi-stage
+    design (flight/staging.py): its last upper stage's recovery is checked, not the booster's charge."""
     from .flight.rail import add_rail_exit
     from .plausibility import review
 
@@ -68,6 +69,9 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     # The flight assumes nose-first flight, which a rocket unstable at rail exit does not fly.
     nose_first = rail is not None and (rocket.incomplete or rail.margin_calibers >= 0)
     flight = _flight(rocket, rail_length, launch_cg) if nose_first else None
+    offset = 0.0
+    if staged is not None and flight is not None:
+        flight, offset = staged.flight, staged.offset
     a = replace(a, envelope=env)
     # Whether it can be built as described first (a motor that does not fit is the plainest no-go).
     checks = [Check(f.name, f.status, f.value, f.limit, _sentence(f.message)) for f in review(rocket)]
@@ -82,7 +86,7 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     # No motor: what flies cannot be checked, so no go either.
     ready = "no-go" if failed else "incomplete" if unassessed or rocket.motor is None else "go"
     if flight is not None:
-        a.extras["flight_facts"] = _facts(flight)
+        a.extras["flight_facts"] = _facts(flight, offset, staged is not None)
     return replace(a, checks=tuple(checks), ready=ready)
 
 
@@ -118,15 +122,18 @@ def _flight(rocket, rail_length: float, launch_cg):
         return None
 
 
-def _facts(flight) -> dict:
-    """The flight and recovery numbers the report's page 1 states."""
-    return {"apogee": flight.apogee.altitude, "apogee_time": flight.apogee.time, "max_speed": flight.max_speed,
+def _facts(flight, offset: float = 0.0, staged: bool = False) -> dict:
+    """The flight and recovery numbers the report's page 1 states (a staged flight's last upper stage, its
+    times since launch: ``offset`` after its own motor's clock)."""
+    return {"apogee": flight.apogee.altitude, "apogee_time": flight.apogee.time + offset,
+            "max_speed": flight.max_speed,
             "max_mach": flight.max_mach, "delay": flight.delay, "ideal_delay": flight.ideal_delay,
             "best_delay": flight.best_delay, "ejection_minus_apogee": flight.ejection_error,
             "deployment_speed": flight.deployment_speed, "descent_rate": flight.descent_rate,
             "main_deployment_altitude": flight.main_deployment.altitude if flight.main_deployment else None,
             "drogue_descent_rate": flight.drogue_rate,
-            "landing_time": flight.landing.time, "method": flight.method}
+            "landing_time": flight.landing.time + offset, "method": "staged " + flight.method if staged else
+            flight.method}
 
 
 def _cal(x: float) -> str:

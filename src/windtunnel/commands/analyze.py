@@ -69,7 +69,7 @@ def command(design, mach, cg_text, alpha, min_margin, max_margin, wind_text, fli
     path, rocket = load_input(design, **inputs, motor_specs=motor_specs)
     result = run(rocket, mach=mach, cg_text=cg_text, min_margin=min_margin, max_margin=max_margin,
                  wind_text=wind_text, rail_text=rail_text, alpha=alpha, compare=compare, design=path,
-                 config=inputs.get("config"), flight_wind_text=flight_wind_text)
+                 config=inputs.get("config"), flight_wind_text=flight_wind_text, staged_inputs=(inputs, motor_specs))
     from . import stage_configs
     configs = stage_configs.flight_configurations(design, inputs, motor_specs,
                                                   stage_configs.static(mach, min_margin, max_margin), full=result)
@@ -93,9 +93,10 @@ def command(design, mach, cg_text, alpha, min_margin, max_margin, wind_text, fli
 
 
 def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_text=None, rail_text=None,
-        alpha=None, compare=False, design=None, config=None, flight_wind_text=None):
+        alpha=None, compare=False, design=None, config=None, flight_wind_text=None, staged_inputs=None):
     """The analysis, its margins in flight (max Mach, max q), its rail exit and envelope, and its checks,
-    from the options as typed (analyze, report)."""
+    from the options as typed (analyze, report). ``staged_inputs``: (input options, --motor values) of DESIGN;
+    when it flies staged, its recovery checks and flight facts are the staged flight's."""
     from .. import analyze
     from ..checks import assess
     from .fly import rail_length
@@ -111,10 +112,24 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_tex
     if rocket.motor is not None:
         result = add_flight_margins(result, rail, cg, design)
     in_wind = wind_flight(rocket, flight_wind_text, rail, cg) if flight_wind_text else None
+    staged = staged_flight(design, staged_inputs, rail) if staged_inputs is not None and rocket.motor else None
     try:
-        return assess(result, rail_length=rail, wind_limit=wind, launch_cg=cg, wind_flight=in_wind)
+        return assess(result, rail_length=rail, wind_limit=wind, launch_cg=cg, wind_flight=in_wind, staged=staged)
     except ValueError as exc:     # the rail phase's fixed step diverged (flight.vehicle.DIVERGED)
         raise InputError(str(design or ""), "motor", str(exc)) from None
+
+
+def staged_flight(design, staged_inputs, rail: float):
+    """The still-air staged flight of a multi-stage DESIGN (None for one that does not fly staged): its last
+    upper stage's recovery is what the recovery checks are about, not the stack's booster charge."""
+    from .fly_staged import fly_staged_design, is_staged
+    inputs, motor_specs = staged_inputs
+    if design is None or not is_staged(design, inputs):
+        return None
+    from ..flight import drag as drag_mod
+    from ..flight.trajectory import Launch
+    return fly_staged_design(design, inputs, motor_specs, Launch(rail_length=rail), drag_mod.build, None, None,
+                             "rigid")[2]
 
 
 def wind_flight(rocket, text: str, rail: float, cg):

@@ -40,7 +40,8 @@ def command(design, output, paper, png, **options):
     result = analyze_command.run(rocket, mach=options["mach"], cg_text=options["cg_text"],
                                  min_margin=options["min_margin"], max_margin=options["max_margin"],
                                  wind_text=options["wind_text"], rail_text=options["rail_text"], design=path,
-                                 compare=path.suffix.lower() == ".ork", config=options.get("config"))
+                                 compare=path.suffix.lower() == ".ork", config=options.get("config"),
+                                 staged_inputs=({k: options.get(k) for k in INPUT_OPTIONS}, ()))
     sources = tuple(p for p in (path, options.get("extras")) if p)
     from . import stage_configs
     configs = stage_configs.flight_configurations(
