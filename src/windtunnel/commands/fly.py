@@ -277,9 +277,10 @@ def render(rocket, launch, drag, flight, hand) -> str:
             f"{h.ejection_time:.2f} s, {h.ejection_altitude:.0f} m" if h.ejection_time else "")
         row("", f"{delay}{abs(err):.2f} s {when} apogee")
     if f.main_deployment:
-        m_ev, first = f.main_deployment, "the drogue" if rocket.drogue is not None else "a free fall"
+        m_ev = f.main_deployment
         row("main opens", f"{m_ev.time:.2f} s, {m_ev.altitude:.0f} m, {m_ev.speed:.1f} m/s")
-        row("", f"after {f.drogue_rate:.2f} m/s under {first}")
+        row("", f"after sinking at {f.drogue_rate:.2f} m/s under the drogue" if rocket.drogue is not None else
+            f"after falling free at {f.drogue_rate:.2f} m/s")
     best = f"{f.best_delay:g} s" if f.best_delay is not None else "none offered"
     row("best delay", f"{best} (ideal {f.ideal_delay:.2f} s)")
     memo_rate = f"{h.descent_rate:.2f} m/s (eq. 26)" if h.descent_rate else ""
