@@ -90,7 +90,11 @@ def test_exported_mesh_agrees_with_its_design(example, tmp_path, run_cli):
     assert mesh_rocket.mesh.info["watertight"] is True
 
 
-@pytest.mark.parametrize("example", EXAMPLES, ids=lambda p: p.stem)
+# A mesh with --with extras is one stage: the extras' single [motor] cannot hold a staged design's motors.
+ONE_STAGE = [p for p in EXAMPLES if "stage" not in tomllib.loads(p.read_text(encoding="utf-8"))]
+
+
+@pytest.mark.parametrize("example", ONE_STAGE, ids=lambda p: p.stem)
 def test_extras_file_brings_the_motor_and_masses(example, tmp_path):
     """--with: the design's [[mass]] and [motor] tables added to its mesh give the design's CG at both times."""
     design = windtunnel.load(example)
