@@ -134,15 +134,20 @@ WITH_DATA = ["3d-printable-nose-cone-and-fins", "a-simple-model-rocket", "pods-a
 
 @pytest.mark.parametrize("stem", WITH_DATA)
 def test_compare_at_openrockets_angle_of_attack(stem):
-    """OpenRocket's stored CG within 0.5 % of the length; its stored CP (at the flight's α, 5–8° here)
-    against ours at that α within 1.5 % (measured 0.2–1.2 %), where the α = 0 Barrowman CP is 1.7–6.5 % off."""
+    """The default and the first motor configuration (the A8s fly off the rail at the largest α): OpenRocket's
+    stored CG within 0.5 % of the length; its stored CP (at the flight's α, 5–9° here) against ours at that α
+    within 1 % (measured on all 18 configurations: +0.1 … +0.85 %), where the α = 0 Barrowman CP is 1.7–6.5 %
+    off."""
     from windtunnel.inputs.ork import compare_with_openrocket
-    rocket = load(DATA / f"{stem}.ork")
-    c = compare_with_openrocket(analyze(rocket)).extras["openrocket"]
-    assert abs(c["difference_percent_of_length"]["cg"]) < 0.5
-    assert abs(c["cp_at_alpha_difference_percent_of_length"]) < 1.5
-    assert abs(c["cp_at_alpha_difference"]) < abs(c["difference"]["cp"])   # closer than the α = 0 CP
-    assert c["alpha_deg"] > 4
+    from windtunnel.inputs.ork.load import configurations
+    path = DATA / f"{stem}.ork"
+    for config in [c for c in configurations(path) if c["default"] or c["number"] == 1]:
+        number = str(config["number"])
+        c = compare_with_openrocket(analyze(load(path, config=number)), number).extras["openrocket"]
+        assert abs(c["difference_percent_of_length"]["cg"]) < 0.5, config["name"]
+        assert abs(c["cp_at_alpha_difference_percent_of_length"]) < 1.0, config["name"]
+        assert abs(c["cp_at_alpha_difference"]) < abs(c["difference"]["cp"])   # closer than the α = 0 CP
+        assert c["alpha_deg"] > 4
 
 
 def _stored_simulations(path):
@@ -155,9 +160,11 @@ def _stored_simulations(path):
                 float(cond.findtext("launchrodangle") or 0), float(data.get("maxaltitude"))
 
 
-# Designs with every part modelled (no pods, tube fins or staging): OpenRocket's stored apogees.
-@pytest.mark.parametrize("stem", ["3d-printable-nose-cone-and-fins", "a-simple-model-rocket", "simplerocket-v1.2"])
-def test_stored_apogees_of_fully_modelled_designs(stem):
+# Single-stage designs: OpenRocket's stored apogees (the pods file's A8, C12 and D16 fly OpenRocket's stored
+# thrust: no bundled curve is the one it flew).
+@pytest.mark.parametrize("stem", ["3d-printable-nose-cone-and-fins", "a-simple-model-rocket", "simplerocket-v1.2",
+                                  "pods-airframes-and-winglets"])
+def test_stored_apogees_of_single_stage_designs(stem):
     import math
 
     from windtunnel.flight.trajectory import Launch, fly
@@ -171,7 +178,52 @@ def test_stored_apogees_of_fully_modelled_designs(stem):
         rocket = load(path, config=str(numbers[config]))
         apogee = fly(rocket, Launch(rail_length=rod, angle=math.radians(angle))).apogee.altitude
         errors.append(apogee / stored - 1)
-    assert errors and max(abs(e) for e in errors) < 0.05     # measured: within +0.0 … +3.7 %
+    assert errors and max(abs(e) for e in errors) < 0.05     # measured: within −0.0 … +3.7 %
+    assert len(errors) == len(numbers) or stem == "simplerocket-v1.2"    # every configuration flew
+
+
+def test_a_motor_no_bundled_curve_matches_flies_openrockets_stored_thrust():
+    """The pods file's Estes A8 (digest f3a785e1…) is no bundled curve: the closest is named with its quality,
+    and the flight uses the thrust and motor mass OpenRocket stored; its impulse is that curve's integral."""
+    import numpy as np
+
+    from windtunnel.inputs.ork import container
+    from windtunnel.inputs.ork.motor import stored_thrust
+    path = DATA / "pods-airframes-and-winglets.ork"
+    rocket = load(path, config="1")
+    (warning,) = [w for w in rocket.warnings if "f3a785e1" in w]
+    assert "Estes A8 (Estes_A8.rse)" in warning and "RMS" in warning and "+8 %" in warning
+    root = container.parse(path)
+    stored = stored_thrust(root, rocket_config_id(root, 1))
+    assert rocket.motor.motor.total_impulse == pytest.approx(float(np.trapezoid(stored["thrust"], stored["time"])))
+    assert 2.0 < rocket.motor.motor.total_impulse < 2.3                       # not the bundled 2.32 N·s
+    assert (rocket.motor.motor.total_mass, rocket.motor.motor.burnout_mass) == pytest.approx((0.014, 0.010))
+    quest = load(path, config="4")                                            # Quest C12: not bundled at all
+    assert quest.motor is not None and "not in the bundled library; flown with the thrust" in quest.warnings[-1]
+
+
+def rocket_config_id(root, number):
+    return root.find("rocket").findall("motorconfiguration")[number - 1].get("configid")
+
+
+def test_stored_thrust_is_checked_like_a_motor_file(tmp_path):
+    """A negative thrust in the stored simulation is one line naming the file and the simulation."""
+    import xml.etree.ElementTree as ET
+
+    from windtunnel.errors import InputError
+    from windtunnel.inputs.ork import container
+    root = container.parse(DATA / "pods-airframes-and-winglets.ork")
+    branch = root.find("simulations")[0].find("flightdata/databranch")
+    column = branch.get("types").split(",").index("Thrust")
+    point = branch.findall("datapoint")[3]
+    values = point.text.split(",")
+    values[column] = "-5"
+    point.text = ",".join(values)
+    bad = tmp_path / "bad.ork"
+    bad.write_bytes(ET.tostring(root))
+    with pytest.raises(InputError) as err:
+        load(bad, config="1")
+    assert "Simulation 1" in str(err.value) and "Thrust" in str(err.value)
 
 
 def test_exported_design_flies_the_same_drag(tmp_path):
@@ -202,3 +254,24 @@ def test_design_rail_button_mass_and_drag():
     notched = from_dict({**base, "lug": [{**button, "side_area": 60}]})
     assert notched.lugs[0].frontal_area == pytest.approx(60e-6)
     assert 0 < drag.build(notched).terms(0.3, 1e6).lugs < drag.build(r).terms(0.3, 1e6).lugs
+
+
+def test_stored_thrust_of_another_motor_is_not_flown(tmp_path):
+    """A simulation left from before the motor was changed (outdated, or of another impulse class than the
+    designation) gives no motor: the bundled curve of the designation is used, with its warning."""
+    import xml.etree.ElementTree as ET
+
+    from windtunnel.inputs.ork import container
+    for change in ("designation", "status"):
+        root = container.parse(DATA / "pods-airframes-and-winglets.ork")
+        config = rocket_config_id(root, 1)
+        if change == "designation":
+            motor = next(e for e in root.iter("motor") if e.get("configid") == config)
+            motor.find("designation").text = "B6"
+        else:
+            root.find("simulations")[0].set("status", "outdated")
+        path = tmp_path / f"{change}.ork"
+        path.write_bytes(ET.tostring(root))
+        rocket = load(path, config="1")
+        assert "stored" not in rocket.motor.motor.source, change
+        assert any("matched by designation" in w for w in rocket.warnings), change
