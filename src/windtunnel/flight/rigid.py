@@ -439,7 +439,8 @@ def dynamics(flight, rf: RigidFlight, run: dict):
                    f"({math.degrees(float(alpha[k])):.0f}° at {t[k]:.2f} s, {airspeed[k]:.0f} m/s): the rocket does not "
                    "fly nose first, so the apogee, drift and landing here are not a flight to expect")
     elif figures[0].corrective <= 0:
-        tumbled = ("UNSTABLE at rail exit: no corrective moment, so the smallest disturbance grows instead of "
+        where = "rail exit" if "rail_exit" in run else "the start (separation)"
+        tumbled = (f"UNSTABLE at {where}: no corrective moment, so the smallest disturbance grows instead of "
                    "dying out; nothing disturbs it here" + (" (still air)" if launch.wind.calm else "")
                    + ", and the trajectory shown is not one it would fly")
     return Dynamics(alpha_rail_exit=alpha_exit, alpha_max=max(alpha_max, alpha_exit), weathercock=weathercock,

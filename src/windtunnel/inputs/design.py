@@ -588,6 +588,19 @@ def _rail_button(t: _Table, rocket_length: float) -> LaunchLug:
                      structure=st, finish=t.text("finish", choices=FINISHES), kind="button", frontal_area=side)
 
 
+def _deploy_altitude_plausible(t: _Table, altitude: float) -> None:
+    """A main's altitude within its range; a bare number outside it (read in the file's length unit, often
+    mm) is answered with the unit it fits: 150 in a millimetre file is 0.15 m, "did you mean 150 m?"."""
+    bounds, raw = limits.RANGES["deploy_altitude"], t.data["deploy_altitude"]
+    if bounds.low <= altitude <= bounds.high or isinstance(raw, str):
+        limits.check("deploy_altitude", altitude, t.file, t.name("deploy_altitude"))
+        return
+    alt = limits.fitting_unit(float(raw), bounds.low, bounds.high, t.length_unit, ("m", "ft"))
+    hint = f'; did you mean "{raw:g} {alt}"?' if alt else ""
+    raise t.error("deploy_altitude", f"{raw:g} {t.length_unit} is outside {bounds.low:g}–{bounds.high:g} m "
+                                     f"({bounds.what}){hint}")
+
+
 def _recovery(t: _Table) -> Recovery:
     kind = t.text("kind", "parachute", choices=["parachute", "streamer"])
     deploy = t.text("deploy", "ejection", choices=["ejection", "apogee", "altitude"])
@@ -597,7 +610,7 @@ def _recovery(t: _Table) -> Recovery:
                       "goes with deploy = \"altitude\"" if altitude is not None else
                       "\"altitude\" needs deploy_altitude, e.g. \"150 m\" (above the launch site)")
     if altitude is not None:
-        limits.check("deploy_altitude", altitude, t.file, t.name("deploy_altitude"))
+        _deploy_altitude_plausible(t, altitude)
     when = dict(deploy=deploy, deploy_altitude=altitude)
     if kind == "parachute":
         return Recovery(kind=kind, diameter=t.length("diameter", required=True, positive=True), **when,
