@@ -57,6 +57,8 @@ def docs(tmp_path_factory) -> dict[str, dict]:
         "pivot": _run("pivot", ALPHA, "--json"),
         "fly": _run("fly", ALPHA, "--json", "--wind", WIND),
         "fly staged": _run("fly", ORK_STAGED, "--json"),
+        "analyze staged design": _run("analyze", EXAMPLES / "two_stage.toml", "--json"),
+        "fly staged design": _run("fly", EXAMPLES / "two_stage.toml", "--json"),
         "fly --all-configs": _run("fly", ORK_SIMPLE, "--json", "--all-configs"),
         "motors": _run("motors", "C6", "--json"),
         "sweep": _run("sweep", ALPHA, "--vary", "fins[0].span=30 mm:40 mm:2", "--fly", "--json", "--workers", "1"),
