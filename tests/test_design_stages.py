@@ -46,7 +46,7 @@ def test_the_cli_export_writes_stages(tmp_path, run_cli):
     assert design_stages.count(out) == 2
     code, text, err = run_cli("fly", out, "--json")
     assert code == 0, err
-    assert json.loads(text)["flight"]["apogee"] == pytest.approx(675, rel=0.05)   # OpenRocket's stored run
+    assert json.loads(text)["flight"]["apogee_altitude"] == pytest.approx(675, rel=0.05)   # OpenRocket's stored run
 
 
 def test_the_sustainer_climbs_above_the_stack_on_the_booster_alone():
@@ -84,11 +84,11 @@ def test_the_example_flies_staged_and_takes_a_motor_per_stage(run_cli):
     assert code == 0, err
     data = json.loads(out)
     assert data["staged"] and [p["motor"] for p in data["flight"]["phases"]] == ["C6"]
-    default = data["flight"]["apogee"]
+    default = data["flight"]["apogee_altitude"]
     code, out, err = run_cli("fly", EXAMPLE, "--json", "--motor", "1=C6-5", "--motor", "2=B6-0")
     assert code == 0, err
     weaker = json.loads(out)["flight"]
-    assert weaker["phases"][0]["burnout"]["time"] < 1.0 and weaker["apogee"] < default   # a B6 burns 0.86 s
+    assert weaker["phases"][0]["burnout"]["time"] < 1.0 and weaker["apogee_altitude"] < default   # a B6 burns 0.86 s
     code, out, err = run_cli("fly", EXAMPLE, "--motor", "C6-5")
     assert code == 2 and "give each motor with its stage" in err
     code, out, err = run_cli("fly", EXAMPLE, "--stage", "1", "--json")      # the sustainer alone, not staged
@@ -106,7 +106,7 @@ def test_analyze_and_report_give_each_flight_configuration(tmp_path, run_cli):
     # the recovery checks are the sustainer's, from the staged flight (not the booster's C6-0 charge)
     staged = json.loads(run_cli("fly", EXAMPLE, "--json")[1])["flight"]
     facts = result["flight_facts"]
-    assert facts["apogee"] == pytest.approx(staged["apogee"], rel=1e-6) and facts["delay"] == 7
+    assert facts["apogee_altitude"] == pytest.approx(staged["apogee_altitude"], rel=1e-6) and facts["delay"] == 7
     assert facts["landing_time"] == pytest.approx(staged["upper_stage"]["landing"]["time"], rel=1e-6)
     assert [c["stages"] for c in configs] == [2, 1]
     code, out1, err = run_cli("analyze", EXAMPLE, "--stage", "1", "--json")
