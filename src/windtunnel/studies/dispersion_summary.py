@@ -62,9 +62,9 @@ def summary_text(facts: dict, u, launch, rocket) -> str:
         p = facts["percentiles"][key]
         lines.append(f"  {label:<24}" + "".join(f"{p[f'p{q}']:>10.3g}" for q in PERCENTILES))
     for e in facts["landing_ellipses"]:
-        lines.append(f"  landing {e['sigma']}σ ellipse: {e['semi_major']:.0f} m × {e['semi_minor']:.0f} m "
-                     "(semi-axes), "
-                     f"major axis {e['bearing_deg']:.0f}°, centre {e['east']:.0f} m east, {e['north']:.0f} m north")
+        lines.append(f"  landing {e['sigma']}σ ellipse: {e['semi_major']:.0f} m × {e['semi_minor']:.0f} m"
+                     f" (semi-axes), major axis {e['bearing_deg']:.0f}°, centre {e['east']:.0f} m east, "
+                     f"{e['north']:.0f} m north")
     lines.append(f"  P(no-go) {100 * facts['p_no_go']:.1f} %; P(smallest margin below "
                  f"{facts['required_margin_cal']:g} cal) {100 * facts['p_below_required_margin']:.1f} %")
     if facts["p_fail"]:
