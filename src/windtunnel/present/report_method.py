@@ -48,11 +48,13 @@ FORMULAS = [
 NOT_COVERED = [
     "Above Mach 3 (refused); between Mach 0.9 and 1.5 the fin lift slope is an interpolation, the least "
     "certain part of the method; body lift is taken as Mach-independent (slender-body theory).",
-    "Dynamic stability: pitch damping, oscillation frequency, roll coupling and roll resonance.",
-    "Canted fins, spin, asymmetric parts and pods; launch lugs and rail buttons add mass and drag, no lift.",
-    "Structural strength, fin flutter and the motor's retention; multi-stage and clustered motors.",
+    "Dynamic stability (pitch damping, natural frequency) and the flight in wind: windtunnel fly gives them; "
+    "roll coupling and roll resonance are not covered.",
+    "Canted fins and spin, asymmetric parts; launch lugs and rail buttons add mass and drag, no lift.",
+    "Structural strength, fin flutter and the motor's retention; a cluster is flown as identical motors lit "
+    "together (no failed or late ignition).",
     "Build tolerances: balance the finished rocket with its motor (memo fig. 9-15) and give the measured "
-    "balance point with --cg.",
+    "balance point with --cg; windtunnel dispersion shows what the tolerances do to the margins.",
 ]
 
 
