@@ -115,6 +115,36 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     return replace(a, checks=tuple(checks), ready=ready)
 
 
+def with_configurations(analysis, configs):
+    """A multi-stage rocket: ``analysis`` (the full stack's, from ``assess``) with a check per upper flight
+    configuration (its smallest static margin against the required one; ``configs`` from
+    ``configurations.each``, the full stack first), and the verdict and ``ready`` governed by the worst of
+    them: a stack stable on the pad whose sustainer flies on unstable is no-go."""
+    from .stability import verdict
+    upper = configs[1:]
+    if not upper or analysis.rocket.incomplete:
+        return analysis
+    t = analysis.thresholds
+    added = []
+    for name, c in upper:
+        m = min(c.launch_margin.calibers, c.burnout_margin.calibers)
+        ok = m >= t.stable
+        what = ("nothing gives a restoring normal force" if not math.isfinite(m) else
+                f"the margin is {_cal(m)}" + ("" if ok else f", below the {t.stable:g} cal required"))
+        added.append(Check("margin_" + name.replace(" after separation", "").replace("–", "_").replace(" ", "_"),
+                           "pass" if ok else "fail", _cal(m), f"≥ {t.stable:g} cal", m, t.stable, "cal",
+                           _sentence(f"{name[:1].upper()}{name[1:]}: {what}")))
+    checks = (*analysis.checks, *added)
+    failed = any(c.status == "fail" and c.name != "coverage" for c in checks)
+    ready = "no-go" if failed else analysis.ready
+    worst_margin, worst = min(((min(c.launch_margin.calibers, c.burnout_margin.calibers), name)
+                               for name, c in upper), key=lambda pair: pair[0] if math.isfinite(pair[0]) else -math.inf)
+    word, reason = analysis.verdict, analysis.reason
+    if analysis.verdict != "incomplete" and not worst_margin >= t.stable:
+        word, reason = verdict(worst_margin, t, f"for {worst}")
+    return replace(analysis, checks=checks, ready=ready, verdict=word, reason=reason)
+
+
 def headline(analysis) -> str:
     """The one sentence beside go / no-go: the first failure, else how many warnings and the first, else
     all clear."""

@@ -70,9 +70,13 @@ def command(design, mach, cg_text, alpha, min_margin, max_margin, wind_text, fli
     result = run(rocket, mach=mach, cg_text=cg_text, min_margin=min_margin, max_margin=max_margin,
                  wind_text=wind_text, rail_text=rail_text, alpha=alpha, compare=compare, design=path,
                  config=inputs.get("config"), flight_wind_text=flight_wind_text, staged_inputs=(inputs, motor_specs))
+    from .. import configurations
+    from ..checks import with_configurations
     from . import stage_configs
     configs = stage_configs.flight_configurations(design, inputs, motor_specs,
-                                                  stage_configs.static(mach, min_margin, max_margin), full=result)
+                                                  configurations.static(mach, min_margin, max_margin), full=result)
+    if configs:   # the worst configuration governs: a stack stable on the pad, its sustainer unstable, is no-go
+        result = with_configurations(result, configs)   # the table keeps each configuration's own verdict
     document = result.to_dict()
     out = summary.render(result)
     if configs:

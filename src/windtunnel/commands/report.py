@@ -43,10 +43,14 @@ def command(design, output, paper, png, **options):
                                  compare=path.suffix.lower() == ".ork", config=options.get("config"),
                                  staged_inputs=({k: options.get(k) for k in INPUT_OPTIONS}, ()))
     sources = tuple(p for p in (path, options.get("extras")) if p)
+    from .. import configurations
+    from ..checks import with_configurations
     from . import stage_configs
     configs = stage_configs.flight_configurations(
         str(path), {k: options.get(k) for k in INPUT_OPTIONS}, (),
-        stage_configs.static(options["mach"], options["min_margin"], options["max_margin"]), full=result)
+        configurations.static(options["mach"], options["min_margin"], options["max_margin"]), full=result)
+    if configs:   # the worst configuration governs the verdict and the go / no-go
+        result = with_configurations(result, configs)   # the table keeps each configuration's own verdict
     context = report.Context(sources=tuple(map(Path, sources)), command=_command_line(),
                              configurations=tuple(configs))
     try:

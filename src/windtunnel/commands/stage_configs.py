@@ -8,44 +8,19 @@ from .common import load_input, resolve_design
 def stage_count(design, inputs) -> int:
     """How many stages an .ork or a design file has (1 for a mesh, or when --stage already picks a
     configuration)."""
-    path = resolve_design(design)
-    if inputs.get("stage"):
-        return 1
-    if path.suffix.lower() == ".toml" and path.is_file():
-        from ..inputs.design_stages import count
-        return max(count(path), 1)
-    if path.suffix.lower() != ".ork":
-        return 1
-    from ..inputs.ork import container
-    subs = container.parse(path).find("rocket").find("subcomponents")
-    return sum(1 for s in ([] if subs is None else subs) if s.tag == "stage")
+    from ..inputs import stage_count as count
+    return 1 if inputs.get("stage") else count(resolve_design(design))
 
 
 def flight_configurations(design, inputs, motor_specs, analyse, full=None) -> list:
-    """[(label, Analysis)] from the full stack to stage 1 alone; ``analyse(rocket)`` → Analysis; ``full``:
-    the full stack's Analysis when already made. Empty for a single-stage design."""
+    """[(label, Analysis)] from the full stack to stage 1 alone (``configurations.each``), each configuration
+    read with the command's input options; empty for a single-stage design."""
+    from .. import configurations
     n = stage_count(design, inputs)
-    if n < 2:
-        return []
-    out = []
-    for k in range(n, 0, -1):
-        if k == n and full is not None:
-            out.append(("full stack", full))
-            continue
-        _, rocket = load_input(design, **{**inputs, "stage": k if k < n else None}, motor_specs=motor_specs)
-        label = "full stack" if k == n else f"stages 1–{k} after separation" if k > 1 else \
-            "stage 1 after separation"
-        out.append((label, analyse(rocket)))
-    return out
 
-
-def static(mach: float, min_margin: float, max_margin: float):
-    """The analysis of an upper-stage configuration: static (launch = its ignition), no flight from a rail."""
-    def analyse(rocket):
-        from .. import analyze
-        from ..stability import Thresholds
-        return analyze(rocket, mach=mach, thresholds=Thresholds(0.0, min_margin, max_margin))
-    return analyse
+    def load_stage(k):
+        return load_input(design, **{**inputs, "stage": k if k < n else None}, motor_specs=motor_specs)[1]
+    return configurations.each(n, load_stage, analyse, full)
 
 
 def to_dict(configs) -> list[dict]:

@@ -43,6 +43,9 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
     text, data = _read(path)
     for option, target in (("-o", output), ("--plot", plot_path)):
         check_target(option, target, (path,))
+    if fly and isinstance(data.get("stage"), list):
+        raise InputError(design, "--fly", "a multi-stage design flies staged with `windtunnel fly`; sweep --fly "
+                         "flies single-stage designs (leave --fly out to sweep the stability of every stage)")
     varies = [vary.parse(spec, data, design) for spec in specs]
     twice = sorted({v.path for v in varies if [w.path for w in varies].count(v.path) > 1})
     if twice:

@@ -36,3 +36,17 @@ def load(path: str | Path, **options) -> Rocket:
         from .ork import load as ork_load
         return ork_load(path, **options)
     raise InputError(str(path), "", f"unknown file type {suffix!r} (expected .toml, .stl or .ork)")
+
+
+def stage_count(path: str | Path) -> int:
+    """How many stages a design file ([[stage]] groups) or an .ork has; 1 for a mesh or a single stage."""
+    path = Path(path)
+    suffix = path.suffix.lower()
+    if suffix == ".toml" and path.is_file():
+        from .design_stages import count
+        return max(count(path), 1)
+    if suffix != ".ork":
+        return 1
+    from .ork import container
+    subs = container.parse(path).find("rocket").find("subcomponents")
+    return max(sum(1 for s in ([] if subs is None else subs) if s.tag == "stage"), 1)

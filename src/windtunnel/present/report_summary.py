@@ -208,13 +208,23 @@ def _checks_height(pages: Pages, a: Analysis) -> float:
 
 CHECK_SIZE = 7.0
 CHECK_LABELS = {"margin_launch": "Margin at launch", "margin_rail_exit": "Margin at rail exit",
-                "margin_burnout": "Margin at burnout", "overstable": "Overstability", "envelope": "Crosswind",
+                "margin_burnout": "Margin at burnout", "margin_max_mach": "Margin at max Mach",
+                "margin_max_q": "Margin at max q", "margin_in_wind": "Margin in wind", "overstable": "Overstability", "envelope": "Crosswind",
                 "memo_rule": "Memo's design rule", "rail_exit_speed": "Rail-exit speed",
                 "thrust_to_weight": "Thrust-to-weight", "motor_fit": "Motor fit", "descent_rate": "Descent rate",
                 "deployment_speed": "Deployment speed", "main_opening": "Main opening",
                 "ejection_delay": "Ejection delay",
                 "deployment": "Deployment",
                 "coverage": "Model coverage", "fins": "Fins", "body": "Body", "size": "Size", "motor": "Motor"}
+
+
+def _label(name: str) -> str:
+    """A check's name as the table shows it; an upper stage's ``margin_stage_1`` / ``margin_stages_1_2`` as
+    "Stage 1 alone" / "Stages 1–2 alone"."""
+    if name.startswith("margin_stage"):
+        stages = name.split("_", 2)[2].replace("_", "–")
+        return f"{'Stages' if '–' in stages else 'Stage'} {stages} alone"
+    return CHECK_LABELS.get(name, name)
 
 
 def _check_columns(pages: Pages) -> list[Column]:
@@ -227,7 +237,7 @@ def _checks(pages: Pages, a: Analysis) -> None:
     pages.heading("Checks", size=9.0)
     rows, colors = [], {}
     for i, c in enumerate(a.checks):
-        rows.append([CHECK_LABELS.get(c.name, c.name), c.status.upper() if c.status == "fail" else c.status,
+        rows.append([_label(c.name), c.status.upper() if c.status == "fail" else c.status,
                      c.value, c.limit, c.message])
         colors[(i, 1)] = STATUS_COLORS.get(c.status, INK)
     pages.table(_check_columns(pages), rows, size=CHECK_SIZE, colors=colors)

@@ -27,3 +27,15 @@ def assess(rocket, conditions: Conditions = Conditions()):
         from ..flight.max_mach import add_max_mach
         result = add_max_mach(result, c.rail_length)
     return go_no_go(result, rail_length=c.rail_length)   # the rail exit, the envelope, the checks, ready
+
+
+def with_upper_stages(result, n: int, load_stage, conditions: Conditions = Conditions()):
+    """A multi-stage rocket's assessment (``n`` stages; ``load_stage(k)``: the Rocket of stages 1…k) with each
+    upper flight configuration's margin checked and the worst governing, as ``analyze`` gives it."""
+    from .. import configurations
+    from ..checks import with_configurations
+    if n < 2:
+        return result
+    c = conditions
+    analyse = configurations.static(c.mach, c.min_margin, c.max_margin)
+    return with_configurations(result, configurations.each(n, load_stage, analyse, full=result))

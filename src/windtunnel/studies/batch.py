@@ -73,14 +73,15 @@ def run_chunk(items: list[tuple[int, str, str | None]], options: BatchOptions) -
 
 def file_row(path: Path, report: Path | None, options: BatchOptions) -> dict:
     from .. import load
-    from ..inputs import MESH_SUFFIXES
-    from .assess import assess
+    from ..inputs import MESH_SUFFIXES, stage_count
+    from .assess import assess, with_upper_stages
     from .rows import analysis_row, failure
 
     try:
         given = options.mesh if path.suffix.lower() in MESH_SUFFIXES else {}
         rocket = load(path, **given)
-        result = assess(rocket, options)
+        result = with_upper_stages(assess(rocket, options), stage_count(path), lambda k: load(path, stage=k),
+                                   options)
     except Exception as exc:   # noqa: BLE001 — one bad file never stops the batch; rows.failure marks our bugs
         return {"name": "", "error": failure(exc)}
     row = {"name": rocket.name, **analysis_row(result)}
@@ -92,3 +93,4 @@ def file_row(path: Path, report: Path | None, options: BatchOptions) -> dict:
         except Exception as exc:   # noqa: BLE001
             row["error"] = f"report: {failure(exc)}"
     return row
+

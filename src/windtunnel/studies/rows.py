@@ -17,13 +17,17 @@ FLIGHT_COLUMNS = ("apogee_altitude", "max_speed", "max_mach", "deployment_speed"
 
 def analysis_row(result) -> dict:
     """The margins, CP, CG and verdict of an ``analysis.Analysis`` (from ``assess``); ``min_margin_cal`` is
-    the smallest margin the verdict weighs (launch, burnout, and max Mach and max q with a motor);
+    the smallest margin the verdict weighs (launch, burnout, max Mach and max q with a motor, and each upper
+    stage's flight configuration);
     ``warning_count`` counts the warnings."""
     margins = {"launch_margin_cal": result.launch_margin.calibers, "burnout_margin_cal": result.burnout_margin.calibers}
     for key in ("max_mach", "max_q"):
         if result.extras.get(key):
             margins[f"at_{key}_margin_cal"] = result.extras[key]["margin_cal"]
-    row = {"verdict": result.verdict, "min_margin_cal": min(margins.values()), **margins, "cp": result.aero.cp,
+    # a multi-stage rocket's upper configurations (checks.with_configurations) are weighed too
+    stages = [c.number for c in result.checks if c.name.startswith("margin_stage") and c.number is not None]
+    row = {"verdict": result.verdict, "min_margin_cal": min([*margins.values(), *stages]), **margins,
+           "cp": result.aero.cp,
            "launch_cg": result.launch.cg, "burnout_cg": result.burnout.cg, "launch_mass": result.launch.mass,
            "lateral_area_centroid": result.lateral.centroid, "memo_rule_ok": result.memo_rule_ok,
            "warning_count": len(result.warnings)}

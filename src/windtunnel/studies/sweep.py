@@ -31,12 +31,15 @@ def variant_row(data: dict, file: str, options: SweepOptions) -> dict:
     """The analysis (and with ``options.fly`` the flight) of one variant's design data; a failure is its row's
     ``error`` (the flight's own failure leaves the analysis columns in place)."""
     from ..inputs import design
-    from .assess import assess
+    from .assess import assess, with_upper_stages
     from .rows import analysis_row, failure, flight_row
 
+    base = Path(file).parent
+    stages = data.get("stage")
     try:
-        rocket = design.from_dict(data, file, base=Path(file).parent)
-        result = assess(rocket, options)
+        rocket = design.from_dict(data, file, base=base)
+        result = with_upper_stages(assess(rocket, options), len(stages) if isinstance(stages, list) else 1,
+                                   lambda k: design.from_dict(data, file, base=base, stage=k), options)
     except Exception as exc:   # noqa: BLE001 — the sweep goes on; rows.failure marks our own bugs as such
         return {"error": failure(exc)}
     row = analysis_row(result)

@@ -1,0 +1,31 @@
+"""The flight configurations of a multi-stage rocket: the full stack, then each upper stage after separation
+(stages 1…k from the nose, as ``load(..., stage=k)`` reads them), each assessed for its own stability.
+
+Used by ``analyze``, ``report`` and ``batch`` alike; ``checks.with_configurations`` then lets the worst of
+them govern the verdict and the go / no-go, since a stack that is stable on the pad says nothing about the
+sustainer that flies on alone.
+"""
+from __future__ import annotations
+
+
+def label(k: int, n: int) -> str:
+    """The name of the configuration of stages 1…k of an n-stage rocket."""
+    return "full stack" if k == n else f"stages 1–{k} after separation" if k > 1 else "stage 1 after separation"
+
+
+def each(n: int, load_stage, analyse, full=None) -> list:
+    """[(label, Analysis)] from the full stack to stage 1 alone (empty for one stage); ``load_stage(k)``: the
+    Rocket of stages 1…k (k = n: the whole stack); ``full``: the full stack's Analysis when already made."""
+    if n < 2:
+        return []
+    return [(label(k, n), full if k == n and full is not None else analyse(load_stage(k)))
+            for k in range(n, 0, -1)]
+
+
+def static(mach: float, min_margin: float, max_margin: float):
+    """The analysis of an upper-stage configuration: static (launch = its ignition), no flight from a rail."""
+    def analyse(rocket):
+        from .analysis import analyze
+        from .stability import Thresholds
+        return analyze(rocket, mach=mach, thresholds=Thresholds(0.0, min_margin, max_margin))
+    return analyse

@@ -1,0 +1,60 @@
+"""A multi-stage rocket is only as stable as its least stable flight configuration: a stack stable on the pad
+whose sustainer flies on unstable after separation is no-go, in analyze, report, batch and sweep alike."""
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from conftest import EXAMPLES
+
+TWO_STAGE = EXAMPLES / "two_stage.toml"
+
+
+@pytest.fixture(scope="module")
+def stubby(tmp_path_factory):
+    """The two-stage example with the sustainer's fins cut to 14 mm span: the stack stays stable (the
+    booster's fins are aft), the sustainer alone does not."""
+    text = TWO_STAGE.read_text()
+    first = text.index("[[stage.fins]]")
+    span = text.index("span = 42", first)
+    path = tmp_path_factory.mktemp("stubby") / "stubby.toml"
+    path.write_text(text[:span] + "span = 14" + text[span + len("span = 42"):])
+    return path
+
+
+def test_an_unstable_sustainer_makes_the_stack_no_go(run_cli, stubby):
+    code, out, err = run_cli("analyze", stubby, "--json")
+    assert code == 0, err
+    data = json.loads(out)
+    stack, sustainer = data["configurations"]
+    assert stack["verdict"] == "stable" and stack["launch_margin_cal"] > 2     # the stack on its own
+    assert sustainer["configuration"] == "stage 1 after separation" and sustainer["launch_margin_cal"] < 0
+    check = {c["name"]: c for c in data["checks"]}["margin_stage_1"]
+    expected = min(sustainer["launch_margin_cal"], sustainer["burnout_margin_cal"])
+    assert check["status"] == "fail" and check["value"] == pytest.approx(expected)
+    assert data["verdict"] == "unstable" and data["ready"] == "no-go" and "stage 1" in data["reason"]
+    assert run_cli("analyze", stubby, "--check")[0] == 1
+
+
+def test_a_sound_two_stage_rocket_passes_every_configuration(run_cli):
+    data = json.loads(run_cli("analyze", TWO_STAGE, "--json")[1])
+    check = {c["name"]: c for c in data["checks"]}["margin_stage_1"]
+    assert check["status"] == "pass" and data["ready"] == "go" and data["verdict"] == "stable"
+
+
+def test_batch_and_sweep_weigh_the_upper_stages_too(run_cli, stubby, tmp_path):
+    rows = json.loads(run_cli("batch", stubby, TWO_STAGE, "--workers", "1", "--json")[1])["rows"]
+    analyzed = json.loads(run_cli("analyze", stubby, "--json")[1])
+    assert rows[0]["verdict"] == "unstable" and rows[0]["min_margin_cal"] == pytest.approx(
+        min(analyzed["configurations"][1]["launch_margin_cal"], analyzed["configurations"][1]["burnout_margin_cal"]))
+    assert rows[1]["verdict"] == "stable"
+    code, out, err = run_cli("sweep", TWO_STAGE, "--vary", "stage[0].fins[0].span=14 mm:42 mm:2", "--workers", "1",
+                             "--json")
+    assert code == 0, err
+    small, full = json.loads(out)["rows"]
+    assert small["verdict"] == "unstable" and small["min_margin_cal"] == pytest.approx(rows[0]["min_margin_cal"])
+    assert full["verdict"] == rows[1]["verdict"]
+    # a staged design flies staged with fly, not as a stack on its booster: sweep --fly says so
+    code, _, err = run_cli("sweep", TWO_STAGE, "--vary", "stage[0].fins[0].span=14 mm:42 mm:2", "--fly")
+    assert code == 2 and "multi-stage" in err
