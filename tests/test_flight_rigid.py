@@ -12,9 +12,8 @@ from windtunnel.aero.barrowman import barrowman
 from windtunnel.flight import drag as drag_mod
 from windtunnel.flight.atmosphere import Atmosphere
 from windtunnel.flight.body import RigidBody
-from windtunnel.flight.vehicle import rail_travel
 from windtunnel.flight.trajectory import Launch, fly
-from windtunnel.flight.vehicle import Vehicle, structure_mass
+from windtunnel.flight.vehicle import Vehicle, rail_travel, structure_mass
 from windtunnel.flight.wind import Wind
 from windtunnel.model import MotorMount
 
@@ -236,3 +235,16 @@ def test_apogee_within_3_percent_of_openrocket_in_its_own_wind(spec, launch, sto
     # the weathercocking: OpenRocket's stored flights lean 4–7° from the vertical by burnout, ours 3–5°
     # (each in its own random gusts: σ 0.2 m/s on 2 m/s moves α at rail exit by about ±0.7°)
     assert f.dynamics.burnout_tilt == pytest.approx(tilt, abs=math.radians(3.0))
+
+
+def test_fins_too_stubby_for_the_transonic_fin_cp_still_fly_subsonic():
+    """4 mm fins on the Alpha: no fin-CP method past Mach 0.5 for so low an aspect ratio, but the flight stays
+    below Mach 0.5, so it is flown (and said to be unstable), not refused."""
+    from conftest import EXAMPLES
+    alpha = load(EXAMPLES / "alpha.toml")
+    stubby = dataclasses.replace(alpha, fins=(dataclasses.replace(
+        alpha.fins[0], planform=tuple(map(tuple, alpha.fins[0].points * np.array([1.0, 0.08])))),))
+    with pytest.raises(ValueError, match="supersonic fin-CP formula"):
+        barrowman(stubby, 0.9)
+    flight = fly(stubby, Launch(), method="rigid")
+    assert flight.max_mach < 0.5 and flight.dynamics.tumbled and "UNSTABLE" in flight.dynamics.tumbled

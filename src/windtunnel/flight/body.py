@@ -180,7 +180,13 @@ def _tables(rocket: Rocket, mach: float) -> NormalForce:
     base = sum(c.cn_alpha for c in lift_comps)
     ratio = []
     for m2 in MACH_GRID_M2:
-        at_mach = barrowman(rocket, math.sqrt(m2)).components
+        try:
+            at_mach = barrowman(rocket, math.sqrt(m2)).components
+        except ValueError:
+            # Fins too stubby for the fin-CP method past Mach 0.5 (aero/supersonic.py): the lift is held at
+            # the last Mach that has one; a flight that fast has its margin there refused as not assessed.
+            ratio.append(ratio[-1])
+            continue
         ratio.append(sum(c.cn_alpha for c in at_mach if c.kind in LIFTING_KINDS) / base if base > 0 else 1.0)
     return NormalForce(step=math.pi / (ALPHA_POINTS - 1), body=table([t for t in model.terms if t not in lifting]),
                        lifting=table(lifting), ratio=tuple(ratio),
