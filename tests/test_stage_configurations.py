@@ -58,3 +58,28 @@ def test_batch_and_sweep_weigh_the_upper_stages_too(run_cli, stubby, tmp_path):
     # a staged design flies staged with fly, not as a stack on its booster: sweep --fly says so
     code, _, err = run_cli("sweep", TWO_STAGE, "--vary", "stage[0].fins[0].span=14 mm:42 mm:2", "--fly")
     assert code == 2 and "multi-stage" in err
+
+
+def test_the_last_stage_is_judged_at_its_own_max_mach_too():
+    """With the staged flight, the sustainer's configuration is checked where its own burn is fastest (the CP at
+    that Mach): a margin that only fails there (here a stand-in flight point at −0.5 cal) makes it no-go."""
+    import dataclasses
+    from types import SimpleNamespace
+
+    from windtunnel import configurations, load
+    from windtunnel.checks import with_configurations
+    from windtunnel.flight.max_mach import FlightPoint
+    from windtunnel.studies.assess import assess
+
+    full = assess(load(TWO_STAGE))
+    analyse = configurations.static(0.3, 1.0, 3.0)
+    configs = configurations.each(2, lambda k: load(TWO_STAGE, stage=k), analyse, full=full)
+    fast = FlightPoint("max Mach", 1.8, 1.6, 540.0, 300.0, 2e5, 0.20, 0.1876, -0.5)
+    staged = SimpleNamespace(flight=SimpleNamespace(at_max_mach=fast, at_max_q=dataclasses.replace(fast, what="max q")))
+    judged, _ = with_configurations(dataclasses.replace(full, extras={**full.extras, "staged_flight": staged}), configs)
+    check = {c.name: c for c in judged.checks}["margin_stage_1"]
+    assert check.status == "fail" and check.number == -0.5 and "max Mach (Mach 1.60)" in check.message
+    assert judged.ready == "no-go" and judged.verdict == "unstable"
+    # without the staged flight only the static margins count, and they pass
+    plain, _ = with_configurations(full, configs)
+    assert {c.name: c for c in plain.checks}["margin_stage_1"].status == "pass"

@@ -112,37 +112,63 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     ready = "no-go" if failed else "incomplete" if unassessed or rocket.motor is None else "go"
     if flight is not None:
         a.extras["flight_facts"] = _facts(flight, offset, staged is not None)
+    if staged is not None:
+        a.extras["staged_flight"] = staged   # for with_configurations: the last upper stage's own burn
     return replace(a, checks=tuple(checks), ready=ready)
 
 
 def with_configurations(analysis, configs):
-    """A multi-stage rocket: ``analysis`` (the full stack's, from ``assess``) with a check per upper flight
-    configuration (its smallest static margin against the required one; ``configs`` from
-    ``configurations.each``, the full stack first), and the verdict and ``ready`` governed by the worst of
-    them: a stack stable on the pad whose sustainer flies on unstable is no-go."""
+    """A multi-stage rocket: (``analysis`` with a check per upper flight configuration, the configurations).
+
+    ``analysis`` is the full stack's (from ``assess``), ``configs`` [(label, Analysis)] from
+    ``configurations.each``, the full stack first. Each upper configuration's smallest margin — at its
+    ignition and burnout, and for the last upper stage, when ``assess`` was given the staged flight, at the
+    max Mach and max q of its own burn (the CP at that Mach) — is checked against the required one, and the
+    worst governs the verdict and ``ready``: a stack stable on the pad whose sustainer flies on unstable is
+    no-go."""
+    from .flight.max_mach import add_max_mach
     from .stability import verdict
-    upper = configs[1:]
-    if not upper or analysis.rocket.incomplete:
-        return analysis
+    if len(configs) < 2 or analysis.rocket.incomplete:
+        return analysis, configs
+    staged = analysis.extras.get("staged_flight")
+    if staged is not None:
+        name, last = configs[-1]
+        try:
+            # (on a copy of its extras: add_max_mach attaches its points to the analysis it is given)
+            extras = {**last.extras, "summary_lines": list(last.extras.get("summary_lines", []))}
+            last = add_max_mach(replace(last, extras=extras), flight=staged.flight)
+            configs = [*configs[:-1], (name, last)]
+        except ValueError:   # past the Mach range the methods cover: the static margins stand
+            pass
     t = analysis.thresholds
-    added = []
-    for name, c in upper:
-        m = min(c.launch_margin.calibers, c.burnout_margin.calibers)
+    added, worst = [], None
+    for name, c in configs[1:]:
+        m, where = _smallest_margin(c)
         ok = m >= t.stable
         what = ("nothing gives a restoring normal force" if not math.isfinite(m) else
-                f"the margin is {_cal(m)}" + ("" if ok else f", below the {t.stable:g} cal required"))
+                f"the margin {where} is {_cal(m)}" + ("" if ok else f", below the {t.stable:g} cal required"))
         added.append(Check("margin_" + name.replace(" after separation", "").replace("–", "_").replace(" ", "_"),
                            "pass" if ok else "fail", _cal(m), f"≥ {t.stable:g} cal", m, t.stable, "cal",
                            _sentence(f"{name[:1].upper()}{name[1:]}: {what}")))
+        if worst is None or not m >= worst[0]:
+            worst = (m, f"{name} {where}")
     checks = (*analysis.checks, *added)
     failed = any(c.status == "fail" and c.name != "coverage" for c in checks)
-    ready = "no-go" if failed else analysis.ready
-    worst_margin, worst = min(((min(c.launch_margin.calibers, c.burnout_margin.calibers), name)
-                               for name, c in upper), key=lambda pair: pair[0] if math.isfinite(pair[0]) else -math.inf)
     word, reason = analysis.verdict, analysis.reason
-    if analysis.verdict != "incomplete" and not worst_margin >= t.stable:
-        word, reason = verdict(worst_margin, t, f"for {worst}")
-    return replace(analysis, checks=checks, ready=ready, verdict=word, reason=reason)
+    if analysis.verdict != "incomplete" and not worst[0] >= t.stable:
+        word, reason = verdict(worst[0], t, f"for {worst[1]}")
+    return (replace(analysis, checks=checks, ready="no-go" if failed else analysis.ready, verdict=word,
+                    reason=reason), configs)
+
+
+def _smallest_margin(a) -> tuple[float, str]:
+    """(the smallest margin an Analysis has, where): at launch, at burnout, at max Mach or max q."""
+    found = [(a.launch_margin.calibers, "at ignition"), (a.burnout_margin.calibers, "at burnout")]
+    for key, what in (("max_mach", "at max Mach"), ("max_q", "at max q")):
+        point = a.extras.get(key)
+        if point:
+            found.append((point["margin_cal"], f"{what} (Mach {point['mach']:.2f})"))
+    return min(found, key=lambda pair: pair[0] if math.isfinite(pair[0]) else -math.inf)
 
 
 def headline(analysis) -> str:

@@ -50,7 +50,7 @@ def command(design, output, paper, png, **options):
         str(path), {k: options.get(k) for k in INPUT_OPTIONS}, (),
         configurations.static(options["mach"], options["min_margin"], options["max_margin"]), full=result)
     if configs:   # the worst configuration governs the verdict and the go / no-go
-        result = with_configurations(result, configs)   # the table keeps each configuration's own verdict
+        result, configs = with_configurations(result, configs)   # the table keeps each configuration's own verdict
     context = report.Context(sources=tuple(map(Path, sources)), command=_command_line(),
                              configurations=tuple(configs))
     try:

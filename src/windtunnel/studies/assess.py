@@ -38,4 +38,4 @@ def with_upper_stages(result, n: int, load_stage, conditions: Conditions = Condi
         return result
     c = conditions
     analyse = configurations.static(c.mach, c.min_margin, c.max_margin)
-    return with_configurations(result, configurations.each(n, load_stage, analyse, full=result))
+    return with_configurations(result, configurations.each(n, load_stage, analyse, full=result))[0]
