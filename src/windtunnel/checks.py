@@ -150,7 +150,7 @@ def with_configurations(analysis, configs):
         added.append(Check("margin_" + name.replace(" after separation", "").replace("–", "_").replace(" ", "_"),
                            "pass" if ok else "fail", _cal(m), f"≥ {t.stable:g} cal", m, t.stable, "cal",
                            _sentence(f"{name[:1].upper()}{name[1:]}: {what}")))
-        if worst is None or not m >= worst[0]:
+        if worst is None or _ordered(m) < _ordered(worst[0]):
             worst = (m, f"{name} {where}")
     checks = (*analysis.checks, *added)
     failed = any(c.status == "fail" and c.name != "coverage" for c in checks)
@@ -168,7 +168,12 @@ def _smallest_margin(a) -> tuple[float, str]:
         point = a.extras.get(key)
         if point:
             found.append((point["margin_cal"], f"{what} (Mach {point['mach']:.2f})"))
-    return min(found, key=lambda pair: pair[0] if math.isfinite(pair[0]) else -math.inf)
+    return min(found, key=lambda pair: _ordered(pair[0]))
+
+
+def _ordered(margin: float) -> float:
+    """A margin as it ranks: one that is not a number (no restoring force at all) is the worst."""
+    return margin if math.isfinite(margin) else -math.inf
 
 
 def headline(analysis) -> str:

@@ -21,7 +21,7 @@ import numpy as np
 
 from .body import RigidBody
 from .recovery import MAX_DESCENT, terminal_speed
-from .vehicle import rail_travel
+from .vehicle import MIN_TRAVEL, rail_travel
 
 RAIL_STEP = 5e-3        # s, largest step on the rail
 COAST_STEP = 0.25       # s, largest step in free flight
@@ -173,7 +173,7 @@ class RigidFlight:
         ux, uy, uz = self.rail_dir
         # A lug already above the rail's top (or no rail) guides nothing: the rocket still waits on the pad
         # until its thrust beats its weight, then is free after the first centimetre.
-        travel = rail_travel(self.rocket, self.launch.rail_length)
+        travel = max(rail_travel(self.rocket, self.launch.rail_length), MIN_TRAVEL)
         s = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, ux, uy, uz, 0.0, 0.0, 0.0]
         fn = lambda t, y: self.body.rail(t, y, ux, uy, uz)   # noqa: E731
         t, end = 0.0, self.v.burn_time + 5.0
