@@ -68,20 +68,22 @@ def _comparison(limit: str) -> str | None:
 
 
 def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, launch_cg: float | None = None,
-           wind_flight=None, staged=None):
+           wind_flight=None, staged=None, vehicle=None):
     """``analysis`` with the rail exit, the envelope there, the checks and ``ready`` (a new ``Analysis``).
 
     ``wind_flight``: a rigid-body flight in a given wind (flight/rigid.py); the margin at the largest angle
     of attack it reaches after rail exit is then checked too, and the recovery checks are that flight's.
     ``staged``: the staged flight of a multi-stage design (flight/staging.py): its last upper stage's
-    recovery is checked instead, not the booster's charge (that flight is in still air)."""
+    recovery is checked instead, not the booster's charge (that flight is in still air).
+    ``vehicle``: the rocket's ``flight.vehicle.Vehicle`` in the standard air, shared with ``add_max_mach``
+    (the rail phase is then flown once for both)."""
     from .flight.rail import add_rail_exit
     from .plausibility import review
 
     rocket = analysis.rocket
     # A copy to attach the rail exit to: the analysis given stays as it was.
     a = replace(analysis, extras={**analysis.extras, "summary_lines": list(analysis.extras.get("summary_lines", []))})
-    rail = add_rail_exit(a, rail_length, launch_cg=launch_cg)
+    rail = add_rail_exit(a, rail_length, launch_cg=launch_cg, vehicle=vehicle)
     env = a.envelope
     if env is not None:
         env = replace(env, wind_limit=wind_limit)
@@ -91,7 +93,7 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     nose_first = rail is not None and (rocket.incomplete or rail.margin_calibers >= 0)
     # The recovery facts from the flight in the wind when there is one (rigid, in the day's air), else from a
     # still-air flight by the memo's steps; a staged design's from its last upper stage's flight.
-    flight = (wind_flight or _flight(rocket, rail_length, launch_cg)) if nose_first else None
+    flight = (wind_flight or _flight(rocket, rail_length, launch_cg, vehicle)) if nose_first else None
     offset = 0.0
     if staged is not None and flight is not None:
         flight, offset = staged.flight, staged.offset
@@ -199,11 +201,12 @@ FLIGHT_STEP = 0.02   # s: the memo's fixed step; deployment speed within 0.4 m/s
                      # the solve_ivp flight on the bundled examples, at a tenth of its cost (no scipy import)
 
 
-def _flight(rocket, rail_length: float, launch_cg):
+def _flight(rocket, rail_length: float, launch_cg, vehicle=None):
     """The flight to landing for the recovery checks (memo's fixed steps: no scipy; None if it cannot fly)."""
     from .flight.trajectory import Launch, fly
     try:
-        return fly(rocket, Launch(rail_length=rail_length), method="memo", dt=FLIGHT_STEP, launch_cg=launch_cg)
+        return fly(rocket, Launch(rail_length=rail_length), method="memo", dt=FLIGHT_STEP, launch_cg=launch_cg,
+                   vehicle=vehicle)
     except ValueError:
         return None
 

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -89,6 +90,18 @@ def planform(points: np.ndarray) -> Planform:
     _, cx, cy, _, _ = polygon_moments(points)
     return Planform(area=area, span=span, mac=mac, mac_le=mac_le, mac_y=mac_y,
                     midchord_sweep_cos=float(span / np.hypot(span, dx)), centroid_x=float(cx), centroid_y=float(cy))
+
+
+def fin_planform(fins) -> Planform:
+    """``planform`` of a fin set's outline (``FinSet.planform``). One assessment asks it of the same fins a
+    dozen times (Barrowman at each Mach, the drag, the CP against α); the outline is an immutable tuple of
+    points, so the planforms of the last outlines asked are kept, by value."""
+    return _planform_of(fins.planform)
+
+
+@lru_cache(maxsize=256)
+def _planform_of(outline: tuple) -> Planform:
+    return planform(np.asarray(outline, dtype=float))
 
 
 @dataclass(frozen=True)

@@ -205,7 +205,7 @@ def fin_shadows(rocket: Rocket, roll: float, outline=None) -> list[tuple[float, 
             shape = side_outline(replace(bare, fins=(fins,)), roll)
         area = float(shape.area) - body_area
         if area <= 1e-12 * body_area:
-            out.append((0.0, fins.x_root_le + geometry.planform(fins.points).centroid_x))
+            out.append((0.0, fins.x_root_le + geometry.fin_planform(fins).centroid_x))
             continue
         out.append((area, (float(shape.area) * float(shape.centroid.x) - body_area * body_x) / area))
     return out
@@ -245,7 +245,7 @@ def _tube_and_pod_terms(rocket: Rocket, aero: Barrowman, roll: float, eta: float
         for fins in pod.fins:
             fc = of_part(aero, fins)
             shadow, x_shadow = _added_shadow(rocket, replace(bare, pods=(replace(pod, body=(), fins=(fins,)),)),
-                                             roll, fins.x_root_le + geometry.planform(fins.points).centroid_x)
+                                             roll, fins.x_root_le + geometry.fin_planform(fins).centroid_x)
             plate = c.fin_cn90 * sum(_projected_planform(fins, pod.pod_angles() + roll)) / a_ref
             terms.append(_lifting_term(fc.name, "fins", "fin", fc.cn_alpha, c.fin_cn90 * shadow / a_ref, plate,
                                        fc.cp, x_shadow))
@@ -255,7 +255,7 @@ def _tube_and_pod_terms(rocket: Rocket, aero: Barrowman, roll: float, eta: float
 def _projected_planform(fins, rolls) -> list[float]:
     """The fins' planform area as the 90° crossflow sees it at each extra roll (outline convention: a fin at
     ψ = 0 from the view's vertical is seen flat), before the body or the other fins hide any of it."""
-    area = geometry.planform(fins.points).area
+    area = geometry.fin_planform(fins).area
     return [area * float(np.sum(np.abs(np.cos(fins.fin_angles(r))))) for r in rolls]
 
 

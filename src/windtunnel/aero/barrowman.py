@@ -64,7 +64,7 @@ def single_fin_cn_alpha(fins: FinSet, reference_area: float, mach: float) -> flo
     Barrowman 1967 eq. 3-5 and OpenRocket eq. 3.47; Busemann from M 1.5; a smooth quartic between).
 
     ``mach`` may be an array (aero/mach_sweep.py); so may ``fin_cp``'s."""
-    pf = geometry.planform(fins.points)
+    pf = geometry.fin_planform(fins)
     return supersonic.fin_cn_alpha(mach, pf.span, pf.area, pf.midchord_sweep_cos, reference_area)
 
 
@@ -95,7 +95,7 @@ def interference(fins: FinSet, count: int | None = None) -> float:
 def fin_cp(fins: FinSet, mach: float = 0.0) -> float:
     """Along the mean aerodynamic chord: its quarter chord to M 0.5 (Barrowman 1967 eq. 3-33), moving aft
     towards mid-chord at supersonic speeds (OpenRocket tech. doc. eq. 3.51–3.52, aero/supersonic.py)."""
-    pf = geometry.planform(fins.points)
+    pf = geometry.fin_planform(fins)
     fraction = supersonic.cp_fraction(mach, 2.0 * pf.span**2 / pf.area)
     return fins.x_root_le + pf.mac_le + fraction * pf.mac
 

@@ -87,19 +87,36 @@ def _fin_pieces(fins: FinSet, angles, z_axis: float = 0.0) -> list:
     from shapely.geometry import Polygon
 
     p = fins.points
+    convex = _convex(p)
     pieces = []
     for psi in angles:
         c, h = math.cos(psi), 0.5 * fins.thickness * abs(math.sin(psi))
         if abs(c) < 1e-9:
             continue  # edge-on: a strip of the fin's thickness, inside the body's shadow
         pts = np.column_stack([fins.x_root_le + p[:, 0], z_axis + (fins.body_radius + p[:, 1]) * c])
-        # The plate's thickness sweeps the projected planform by ±h in z (a Minkowski sum).
+        # The plate's thickness sweeps the projected planform by ±h in z (a Minkowski sum): for a convex
+        # planform (its projection is one too) the hull of its two offset copies, else those copies and the
+        # quad each edge sweeps.
+        if convex and h > 0:
+            pieces.append(shapely.convex_hull(shapely.multipoints(np.concatenate([pts + [0, -h], pts + [0, h]]))))
+            continue
         a, b = pts, np.roll(pts, -1, axis=0)
         quads = np.stack([a + [0, -h], b + [0, -h], b + [0, h], a + [0, h]], axis=1)
         pieces += [Polygon(pts + [0, -h]), Polygon(pts + [0, h])]
         if h > 0:
             pieces += [q for q in shapely.polygons(quads) if q.area > 0]
     return pieces
+
+
+def _convex(points: np.ndarray) -> bool:
+    """Whether a planform outline is a convex polygon: it turns the same way at every vertex (straight runs
+    aside, to 1e-12 rad) and goes round once."""
+    u = np.roll(points, -1, axis=0) - points
+    w = np.roll(u, -1, axis=0)
+    cross = u[:, 0] * w[:, 1] - u[:, 1] * w[:, 0]
+    tol = 1e-12 * np.hypot(u[:, 0], u[:, 1]) * np.hypot(w[:, 0], w[:, 1])
+    one_way = bool((cross >= -tol).all() or (cross <= tol).all())
+    return one_way and abs(abs(float(np.arctan2(cross, (u * w).sum(axis=1)).sum())) - 2 * math.pi) < 1e-6
 
 
 def _profile_polygon(segments, z_axis: float = 0.0):

@@ -18,10 +18,13 @@ def thresholds(min_margin: float, max_margin: float):
 
 
 def add_flight_margins(result, rail: float, cg, design):
-    """``result`` with the margins at max Mach and max q of the powered flight (flight/max_mach.py)."""
+    """(``result`` with the margins at max Mach and max q of the powered flight (flight/max_mach.py), the
+    rocket's ``Vehicle``, which the checks' flights share)."""
     from ..flight.max_mach import add_max_mach
+    from ..flight.vehicle import vehicle_of
     try:
-        return add_max_mach(result, rail, launch_cg=cg)
+        vehicle = vehicle_of(result.rocket)
+        return add_max_mach(result, rail, launch_cg=cg, vehicle=vehicle), vehicle
     except ValueError as exc:
         raise InputError(str(design or ""), "motor", str(exc)) from None
 
@@ -112,12 +115,14 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_tex
     if compare:
         from ..inputs.ork import compare_with_openrocket
         result = compare_with_openrocket(result, config=config)
+    vehicle = None   # with a motor: one for the max-Mach flight, the rail exit and the recovery flight
     if rocket.motor is not None:
-        result = add_flight_margins(result, rail, cg, design)
+        result, vehicle = add_flight_margins(result, rail, cg, design)
     in_wind = wind_flight(rocket, flight_wind_text, rail, cg) if flight_wind_text else None
     staged = staged_flight(design, staged_inputs, rail) if staged_inputs is not None and rocket.motor else None
     try:
-        return assess(result, rail_length=rail, wind_limit=wind, launch_cg=cg, wind_flight=in_wind, staged=staged)
+        return assess(result, rail_length=rail, wind_limit=wind, launch_cg=cg, wind_flight=in_wind, staged=staged,
+                      vehicle=vehicle)
     except ValueError as exc:     # the rail phase's fixed step diverged (flight.vehicle.DIVERGED)
         raise InputError(str(design or ""), "motor", str(exc)) from None
 

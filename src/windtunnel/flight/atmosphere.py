@@ -47,6 +47,9 @@ def _layer_pressure(pb: float, tb: float, lapse: float, dh: float) -> float:
 
 
 _PRESSURES = _base_pressures()
+_TROPOPAUSE = _LAYERS[1][0]
+_T0, _LAPSE0 = _LAYERS[0][1], _LAYERS[0][2]
+_EXPONENT0 = _GMR / _LAPSE0
 
 
 def standard(z: float) -> tuple[float, float]:
@@ -55,6 +58,8 @@ def standard(z: float) -> tuple[float, float]:
     Above 86 km the last layer is continued isothermally (no model rocket gets there; it stays finite).
     """
     h = R0 * z / (R0 + z)    # geopotential altitude (USSA76 eq. 18)
+    if h < _TROPOPAUSE:      # the first layer, where every model rocket flies: _layer_pressure inlined
+        return _T0 + _LAPSE0 * h, _PRESSURES[0] * (_T0 / (_T0 + _LAPSE0 * h)) ** _EXPONENT0
     i = len(_LAYERS) - 1
     while i > 0 and h < _LAYERS[i][0]:
         i -= 1

@@ -172,6 +172,8 @@ class _Constants:
     laminar_possible: bool   # every part polished: skin_friction's laminar and transitional branches apply
     friction: tuple          # (0.032 (R_s/L)^0.2, wetted area) per finish group: the roughness-limited C_f
     lugs: tuple              # (annulus m², has a bore, bore d/L, ε/(3.7 d), l/d × bore area m²) per lug
+    edges: tuple = ()        # DragModel.fin_edges
+    rounded_edges: bool = False   # some edges not square: the rounded leading edge's C_D is needed
 
 
 @dataclass(frozen=True)
@@ -253,22 +255,28 @@ class DragModel:
 
         Above ``MAX_MACH`` the value is held there; ``fly`` refuses a flight that gets so fast.
         """
-        m = min(mach, MAX_MACH)
+        m = MAX_MACH if MAX_MACH < mach else mach          # min(mach, MAX_MACH)
         stag, base = stagnation_cd(m), base_cd(m)
         k = self._constants
         if k.laminar_possible:
             friction = friction_cd_area(self.friction, reynolds, m, self.length)
         else:   # _turbulent_cf per group, the Reynolds-number part shared (Niskanen eq. 3.81–3.82)
-            cf = (1.48e-2 if reynolds < 1e4 else 1.0 / (1.50 * math.log(reynolds) - 5.6) ** 2) \
-                * drag_mach.turbulent_compressibility(m)
-            rc = drag_mach.roughness_compressibility(m)
-            friction = sum(max(cf, rough * rc) * area for rough, area in k.friction)
-        rounded_le = drag_mach.rounded_le_cd(m)
-        edges = {"square": (stag, base), "rounded": (rounded_le, base / 2.0)}
+            turbulent, rough_factor = drag_mach.friction_compressibility(m)
+            cf = (1.48e-2 if reynolds < 1e4 else 1.0 / (1.50 * math.log(reynolds) - 5.6) ** 2) * turbulent
+            friction = 0.0
+            for rough, area in k.friction:
+                limit = rough * rough_factor
+                friction += (limit if limit > cf else cf) * area   # max(cf, limit)
         out = friction + stag * self.stagnation_area + base * self.base_area
-        for section, le_area, te_area in self.fin_edges:
-            le, te = edges.get(section, (rounded_le, 0.0))
-            out += le * le_area + te * te_area
+        if k.edges:
+            rounded_le = drag_mach.rounded_le_cd(m) if k.rounded_edges else 0.0
+            for section, le_area, te_area in k.edges:
+                if section == "square":
+                    out += stag * le_area + base * te_area
+                elif section == "rounded":
+                    out += rounded_le * le_area + base / 2.0 * te_area
+                else:
+                    out += rounded_le * le_area + 0.0 * te_area
         if k.lugs:
             lug_pressure = 0.7 * (stag + base)
             for annulus, bore, re_scale, eps, darcy in k.lugs:
@@ -277,10 +285,12 @@ class DragModel:
                     re_d = max(reynolds * re_scale, 1.0)
                     f = 64.0 / re_d if re_d < LAMINAR_PIPE else 0.25 / math.log10(eps + 5.74 / re_d**0.9) ** 2
                     out += f * darcy
-        out += sum(button_cd_area(b, reynolds, m, self.length) for b in self.buttons)
+        if self.buttons:
+            out += sum(button_cd_area(b, reynolds, m, self.length) for b in self.buttons)
         if self.tube_wet:
             out += self._tube_cd(reynolds, stag + base)
-        return out / self.reference_area + self.nose_cd(m)
+        nose = self.nose_pressure if m <= MACH_LIMIT or not self.nose_wave else self.nose_cd(m)
+        return out / self.reference_area + nose
 
     @cached_property
     def _constants(self) -> "_Constants":
@@ -294,7 +304,8 @@ class DragModel:
             lugs.append((math.pi / 4 * lug.outer_diameter**2 - bore, bore > 1e-12, d / self.length,
                          roughness / (3.7 * d) if bore > 1e-12 else 0.0,
                          lug.length / d * bore if bore > 1e-12 else 0.0))
-        return _Constants(laminar_possible=polished, friction=friction, lugs=tuple(lugs))
+        return _Constants(laminar_possible=polished, friction=friction, lugs=tuple(lugs), edges=self.fin_edges,
+                          rounded_edges=any(section != "square" for section, _, _ in self.fin_edges))
 
     def cd_array(self, mach, reynolds) -> np.ndarray:
         """``cd`` for arrays of Mach and Reynolds numbers (a flight's samples); the same formulas."""
@@ -421,7 +432,7 @@ def _fin_areas(fin_sets, finish_of, section_of, wet: dict, edges: dict, count: i
     N·span·t) to ``edges`` by section, × ``count``; returns their sections."""
     sections = []
     for fins in fin_sets:
-        pf = geometry.planform(fins.points)
+        pf = geometry.fin_planform(fins)
         name = finish_of(fins)
         wet[name] = wet.get(name, 0.0) + count * 2.0 * fins.count * pf.area * (1.0 + 2.0 * fins.thickness / pf.mac)
         edge = count * fins.count * pf.span * fins.thickness

@@ -105,6 +105,15 @@ def roughness_compressibility(mach: float) -> float:
     return _blend(mach, 1.0 - 0.1 * min(mach, 0.9) ** 2, 1.0 / (1.0 + 0.18 * max(mach, 1.1) ** 2))
 
 
+def friction_compressibility(mach: float) -> tuple[float, float]:
+    """(``turbulent_compressibility``, ``roughness_compressibility``) at once: the flight's inner loop, where
+    below Mach 0.9 both are the subsonic 1 − 0.1 M²."""
+    if mach <= 0.9:
+        subsonic = 1.0 - 0.1 * mach ** 2
+        return subsonic, subsonic
+    return turbulent_compressibility(mach), roughness_compressibility(mach)
+
+
 def joint_sin(seg: BodySegment) -> float:
     """sin φ of the profile's angle at the aft joint of a nose or shoulder."""
     x = seg.stations()

@@ -22,8 +22,8 @@ from .. import units
 from ..model import Rocket
 from ..stability import Thresholds
 from . import drag as drag_mod
-from .rail import Launch, _rail_rk4
-from .vehicle import DIVERGED, Vehicle, direction, diverged, free_rhs, structure_mass
+from .rail import Launch, rail_phase
+from .vehicle import DIVERGED, Vehicle, direction, diverged, free_rhs, vehicle_of
 
 
 @dataclass(frozen=True)
@@ -45,50 +45,53 @@ class FlightPoint:
                 "margin_cal": self.margin_calibers}
 
 
-def cg_at(rocket: Rocket, t, launch_cg: float | None = None) -> np.ndarray:
+def cg_at(rocket: Rocket, t, launch_cg: float | None = None, parts=None) -> np.ndarray:
     """The rocket's CG at times ``t`` (array): the structure fixed, the motor's mass falling at its fixed CG.
 
-    ``launch_cg`` (a measured balance point) shifts the whole curve so that it starts there.
+    ``launch_cg`` (a measured balance point) shifts the whole curve so that it starts there. ``parts``: the
+    structure's (``mass.structure_parts``) when already known.
     """
     from .. import mass
-    structure = mass.combine(mass.structure_parts(rocket))
+    parts = mass.structure_parts(rocket) if parts is None else parts
+    structure = mass.combine(parts)
     t = np.asarray(t, dtype=float)
     if rocket.motor is None:
         return np.full_like(t, structure.cg)
     m_motor = rocket.motor.motor.mass_at(t)
     cg = (structure.mass * structure.cg + m_motor * rocket.motor.cg) / (structure.mass + m_motor)
     if launch_cg is not None:
-        at_launch = mass.at_time(rocket, None).cg
+        at_launch = mass.at_time(rocket, None, parts).cg
         cg = cg + (launch_cg - at_launch)
     return cg
 
 
-def _point(rocket: Rocket, what: str, i: int, t, mach, speed, altitude, q, launch_cg) -> FlightPoint:
+def _point(rocket: Rocket, what: str, i: int, t, mach, speed, altitude, q, launch_cg, parts) -> FlightPoint:
     from ..aero.barrowman import barrowman
     cp = barrowman(rocket, float(mach[i])).cp
-    cg = float(cg_at(rocket, np.array([t[i]]), launch_cg)[0])
+    cg = float(cg_at(rocket, np.array([t[i]]), launch_cg, parts)[0])
     return FlightPoint(what=what, time=float(t[i]), mach=float(mach[i]), speed=float(speed[i]),
                        altitude=float(altitude[i]), dynamic_pressure=float(q[i]), cg=cg, cp=cp,
                        margin_calibers=(cp - cg) / rocket.reference_diameter)
 
 
-def peaks(rocket: Rocket, t, mach, speed, altitude, q, launch_cg: float | None = None):
-    """(max-Mach point, max-q point) of the samples given (the ascent)."""
-    args = (t, mach, speed, altitude, q, launch_cg)
+def peaks(rocket: Rocket, t, mach, speed, altitude, q, launch_cg: float | None = None, parts=None):
+    """(max-Mach point, max-q point) of the samples given (the ascent); ``parts`` as for ``cg_at``."""
+    args = (t, mach, speed, altitude, q, launch_cg, parts)
     return (_point(rocket, "max Mach", int(np.argmax(mach)), *args),
             _point(rocket, "max q", int(np.argmax(q)), *args))
 
 
-def powered_flight(rocket: Rocket, launch: Launch = Launch(), drag=None, h_max: float = 0.02):
+def powered_flight(rocket: Rocket, launch: Launch = Launch(), drag=None, h_max: float = 0.02,
+                   vehicle: Vehicle | None = None):
     """(t, [x, z, vx, vz], Mach, ½ρV²) from ignition to burnout: the rail by ``rail._rail_rk4``, then RK4
     on a grid through every thrust-curve point (memo eqs. 28 and 34 as ``vehicle.free_rhs``).
 
-    None if the rocket never leaves the rail.
+    None if the rocket never leaves the rail. ``vehicle``: the rocket's ``Vehicle`` in ``launch``'s air,
+    shared with the assessment's other flights (the rail phase is flown once for them all).
     """
-    drag = drag_mod.build(rocket) if drag is None else drag
-    v = Vehicle(rocket, drag, launch.atmosphere, structure_mass(rocket))
+    v = vehicle or vehicle_of(rocket, launch.atmosphere, drag)
     ux, uz = direction(launch.angle)
-    exit_state = _rail_rk4(v, v.rail_travel(launch.rail_length), ux, uz)
+    exit_state = rail_phase(v, launch)
     if exit_state is None:
         return None
     t, y = float(exit_state[0]), [float(c) for c in exit_state[1]]
@@ -125,13 +128,14 @@ def margin_check(point: FlightPoint, thresholds: Thresholds = Thresholds()) -> t
                 f"{point.margin_calibers:.2f} cal ({word}: {thresholds.stable:g} cal required)")
 
 
-def add_max_mach(analysis, rail_length: float = 1.0, launch_cg: float | None = None, flight=None):
+def add_max_mach(analysis, rail_length: float = 1.0, launch_cg: float | None = None, flight=None,
+                 vehicle: Vehicle | None = None):
     """The ``Analysis`` with the margins at max Mach and max q of its powered flight attached (extras
     "max_mach", "max_q" and summary lines), its verdict governed by the smallest of the launch, burnout,
     max-Mach and max-q margins. ValueError if the flight passes the Mach range the methods cover.
 
     ``flight``: a ``Flight`` already flown (a dispersion sample's, in its wind), whose own max-Mach and max-q
-    points are taken instead of flying the powered flight again."""
+    points are taken instead of flying the powered flight again. ``vehicle``: as for ``powered_flight``."""
     import dataclasses
 
     from .. import stability
@@ -142,7 +146,8 @@ def add_max_mach(analysis, rail_length: float = 1.0, launch_cg: float | None = N
     if flight is not None and flight.at_max_mach is not None:
         fastest, hardest = flight.at_max_mach, flight.at_max_q
     else:
-        run = powered_flight(rocket, Launch(rail_length=rail_length))
+        vehicle = vehicle or vehicle_of(rocket)
+        run = powered_flight(rocket, Launch(rail_length=rail_length), vehicle=vehicle)
         if run is None:
             return analysis   # add_rail_exit already says it never leaves the rail
         t, y, mach, q = run
@@ -150,7 +155,7 @@ def add_max_mach(analysis, rail_length: float = 1.0, launch_cg: float | None = N
             raise ValueError(f"the flight reaches Mach {mach.max():.2f}, above {drag_mod.MAX_MACH:g}, the range "
                              "the aerodynamics and drag cover")
         try:
-            fastest, hardest = peaks(rocket, t, mach, np.hypot(y[2], y[3]), y[1], q, launch_cg)
+            fastest, hardest = peaks(rocket, t, mach, np.hypot(y[2], y[3]), y[1], q, launch_cg, vehicle.parts)
         except ValueError as exc:   # the CP at that Mach is outside what the method covers for this rocket
             analysis.extras["max_mach"] = analysis.extras["max_q"] = None
             lines.append(f"margin at max Mach ({mach.max():.2f}): not assessed: {exc}")

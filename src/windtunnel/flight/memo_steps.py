@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import math
+from bisect import bisect_left
 
 import numpy as np
 
@@ -15,80 +16,33 @@ def run_memo(rocket, v: Vehicle, launch: Launch, mode: str, delay, cds: float, d
     """Memo eqs. 28–35 stepped with a fixed Δt; the descent at memo eq. 26's terminal speed (eq. 27).
 
     An early ejection is recorded and the climb stepped on without it to its ballistic apogee (for the
-    ideal delay); the flight then continues from the ejection. ``rocket`` and ``rtol`` are unused: the
-    signature is the one ``solve.run_solve`` has, so ``fly`` calls either.
+    ideal delay); the flight then continues from the ejection. The climb is the vehicle's ``Climb``, shared
+    with any other flight of it. ``rocket`` and ``rtol`` are unused: the signature is the one
+    ``solve.run_solve`` has, so ``fly`` calls either.
     """
-    eject_at = None
-    theta = math.pi / 2 - launch.angle          # path angle from the horizontal
-    if launch.rail_length > 0 and not v.can_lift(math.sin(theta)):
-        raise ValueError("the rocket never leaves the launch rail (its thrust never exceeds its weight)")
-    speed, s, x, h, t = 0.0, 0.0, 0.0, 0.0, 0.0
-    m = v.launch_mass
-    rate = v.propellant / v.impulse if v.impulse > 0 else 0.0   # kg per N·s: Ẇ = T/I_sp (eq. 33)
-    ts, xs, zs, vxs, vzs = [0.0], [0.0], [0.0], [0.0], [0.0]
-    events: dict[str, tuple[float, np.ndarray]] = {}
-    t_eject = None if mode != "delay" else v.burn_time + delay
-    on_rail = launch.rail_length > 0
-    travel = v.rail_travel(launch.rail_length)
-    if not on_rail:
-        events["rail_exit"] = (0.0, np.zeros(4))
-    while True:
-        f = v.thrust(t)
-        d, _ = v.drag_force(abs(speed), h, False)
-        accel = (f - math.copysign(d, speed)) / m - G0 * math.sin(theta)   # eq. 28
-        if on_rail and speed <= 0.0 and accel < 0.0 and s <= 0.0:
-            accel = 0.0                                                   # sitting on the pad
-        dv = accel * dt                                                   # eq. 29
-        ds = (speed + 0.5 * dv) * dt                                      # eq. 31
-        if not on_rail and abs(speed) > G0 * dt:
-            dtheta = -G0 * math.cos(theta) * dt / speed                   # eq. 34 (θ falls as gravity turns it)
-            theta = max(theta + dtheta, -math.pi / 2)                     # eq. 35
-        speed += dv                                                       # eq. 30
-        s += ds
-        x += ds * math.cos(theta)
-        h += ds * math.sin(theta)
-        m = max(m - f * rate * dt, v.launch_mass - v.propellant)          # eqs. 32–33
-        t += dt
-        ts.append(t)
-        xs.append(x)
-        zs.append(h)
-        vxs.append(speed * math.cos(theta))
-        vzs.append(speed * math.sin(theta))
-        state = np.array([x, h, speed * math.cos(theta), speed * math.sin(theta)])
-        if on_rail and s >= travel:
-            on_rail = False
-            events["rail_exit"] = (t, state)
-        if "burnout" not in events and t >= v.burn_time:
-            events["burnout"] = (t, state)
-        if "apogee" not in events and "rail_exit" in events and vzs[-1] < 0.0 <= vzs[-2]:
-            i = int(np.argmax(zs))
-            events["apogee"] = (ts[i], np.array([xs[i], zs[i], vxs[i], vzs[i]]))
-            if mode == "apogee":
-                break
-        if t_eject is not None and eject_at is None and t >= t_eject and "burnout" in events:
-            eject_at = (len(ts), t, x, h, m)
-        if eject_at is not None and "apogee" in events:
-            break
-        if h < 0.0 and "rail_exit" in events:
-            events["landing"] = (t, state)
-            break
-        if t > v.burn_time + MAX_DESCENT:
-            raise ValueError("the memo method did not reach ejection")
+    c = climb(v, launch, dt)
+    # The climb stops at the first step that has both the apogee and the ejection (at or after burnout).
+    if mode == "delay":
+        t_stop = max(v.burn_time + delay, v.burn_time)
+    else:
+        t_stop = -math.inf if mode == "apogee" else math.inf
+    n, landed = c.until(t_stop)
+    events = {name: c.event(name) for name, (_, at) in c.found.items()
+              if at <= n and (name != "landing" or landed)}
     events["coast_apogee"] = events.get("apogee")
-    if eject_at is not None:
-        n, t, x, h, m = eject_at
-        ts, xs, zs, vxs, vzs = ts[:n], xs[:n], zs[:n], vxs[:n], vzs[:n]
-        if events["apogee"][0] > t:
-            del events["apogee"]      # the recovery device ends the climb at the ejection (memo: at once)
-    segments = [(np.array(ts), np.array([xs, zs, vxs, vzs]), False)]
-    if "landing" in events:
+    # The ejection: at apogee, or at the delay's step (the climb may have gone on past it to the apogee).
+    e = bisect_left(c.t, t_stop) if mode == "delay" and not landed else n
+    if "apogee" in events and not landed and events["apogee"][0] > c.t[e]:
+        del events["apogee"]      # the recovery device ends the climb at the ejection (memo: at once)
+    segments = [(np.array(c.t[:e + 1]), np.array([c.x[:e + 1], c.z[:e + 1], c.vx[:e + 1], c.vz[:e + 1]]), False)]
+    if landed:
         return {"segments": segments, **events}
+    t, x, h, m, vz = c.t[e], c.x[e], c.z[e], c.m[e], c.vz[e]
     if mode != "none":
-        events["ejection"] = (t, np.array([x, h, vxs[-1], vzs[-1]]))
+        events["ejection"] = (t, np.array([x, h, c.vx[e], vz]))
     # Descent: the memo's parachute flight at the terminal speed of eq. 26, t_p = h4 / V_p (eq. 27), with
     # the density following the altitude; without a recovery device, a ballistic fall stepped like the ascent.
     # A dual deploy's main (``main``: altitude, C_D·S) takes over from the drogue (``cds``) at its altitude.
-    vz = vzs[-1]
     if mode != "none" and main is not None:
         if h > main[0]:
             if cds > 0:
@@ -126,3 +80,100 @@ def _fall(v: Vehicle, m: float, x: float, h: float, vz: float, t: float, dt: flo
         dvz.append(vz)
     n = len(dts)
     return (np.array(dts), np.array([np.full(n, x), dzs, np.zeros(n), dvz]), True), t, vz
+
+
+def climb(v: Vehicle, launch: Launch, dt: float) -> "Climb":
+    """The vehicle's climb from ``launch`` with step ``dt``, kept on it for the flights that follow."""
+    key = ("memo climb", launch, dt)
+    if key not in v.kept:
+        v.kept[key] = Climb(v, launch, dt)
+    return v.kept[key]
+
+
+class Climb:
+    """The climb with nothing deployed, memo eqs. 28–35 stepped with a fixed Δt from the pad: the same
+    whatever the ejection (the memo's recovery device acts only from the ejection on), so it is stepped once,
+    as far as it is asked, and kept on the ``Vehicle`` (``Vehicle.kept``) for every flight of
+    that vehicle: the best-delay search's climb to apogee and the flight with that delay share it.
+
+    Samples ``t, x, z, vx, vz`` and the mass ``m`` after each step; ``found``: event name → (sample index,
+    index of the step that found it: the apogee is found one step after its highest sample).
+    """
+
+    def __init__(self, v: Vehicle, launch: Launch, dt: float):
+        theta = math.pi / 2 - launch.angle          # path angle from the horizontal
+        if launch.rail_length > 0 and not v.can_lift(math.sin(theta)):
+            raise ValueError("the rocket never leaves the launch rail (its thrust never exceeds its weight)")
+        self.v, self.dt = v, dt
+        self.t, self.x, self.z, self.vx, self.vz, self.m = [0.0], [0.0], [0.0], [0.0], [0.0], [v.launch_mass]
+        self.found: dict[str, tuple[int, int]] = {}
+        self.on_rail = launch.rail_length > 0
+        if not self.on_rail:
+            self.found["rail_exit"] = (0, 0)
+        self.travel = v.rail_travel(launch.rail_length)
+        self.speed, self.s, self.theta = 0.0, 0.0, theta
+
+    def event(self, name: str) -> tuple[float, np.ndarray]:
+        i = self.found[name][0]
+        return self.t[i], np.array([self.x[i], self.z[i], self.vx[i], self.vz[i]])
+
+    def until(self, t_stop: float) -> tuple[int, bool]:
+        """(index of the first step at or after ``t_stop`` with the apogee found, False), stepping on as far as
+        needed (``t_stop`` −inf: the apogee's; inf: none), or (the landing's, True) if it lands first."""
+        while True:
+            if "apogee" in self.found:
+                i = max(self.found["apogee"][1], bisect_left(self.t, t_stop))
+                if i < len(self.t):
+                    return i, False
+            if "landing" in self.found:
+                return self.found["landing"][1], True
+            self._steps(t_stop)
+
+    def _steps(self, t_stop: float) -> None:
+        """Step on until ``until``'s stop or the landing (the loop's state in locals: the inner loop)."""
+        v, dt, found = self.v, self.dt, self.found
+        ts, xs, zs, vxs, vzs, ms = self.t, self.x, self.z, self.vx, self.vz, self.m
+        speed, s, theta, on_rail, travel = self.speed, self.s, self.theta, self.on_rail, self.travel
+        t, x, h, m = ts[-1], xs[-1], zs[-1], ms[-1]
+        thrust, drag_force, sin, cos, copysign = v.thrust, v.drag_force, math.sin, math.cos, math.copysign
+        rate = v.propellant / v.impulse if v.impulse > 0 else 0.0   # kg per N·s: Ẇ = T/I_sp (eq. 33)
+        burnt, burn_time, limit = v.launch_mass - v.propellant, v.burn_time, v.burn_time + MAX_DESCENT
+        while True:
+            f = thrust(t)
+            d, _ = drag_force(abs(speed), h, False)
+            accel = (f - copysign(d, speed)) / m - G0 * sin(theta)            # eq. 28
+            if on_rail and speed <= 0.0 and accel < 0.0 and s <= 0.0:
+                accel = 0.0                                                   # sitting on the pad
+            dv = accel * dt                                                   # eq. 29
+            ds = (speed + 0.5 * dv) * dt                                      # eq. 31
+            if not on_rail and abs(speed) > G0 * dt:
+                dtheta = -G0 * cos(theta) * dt / speed                        # eq. 34 (θ falls as gravity turns it)
+                theta = max(theta + dtheta, -math.pi / 2)                     # eq. 35
+            speed += dv                                                       # eq. 30
+            s += ds
+            x += ds * cos(theta)
+            h += ds * sin(theta)
+            m = max(m - f * rate * dt, burnt)                                 # eqs. 32–33
+            t += dt
+            ts.append(t)
+            xs.append(x)
+            zs.append(h)
+            vxs.append(speed * cos(theta))
+            vzs.append(speed * sin(theta))
+            ms.append(m)
+            i = len(ts) - 1
+            if on_rail and s >= travel:
+                on_rail = False
+                found["rail_exit"] = (i, i)
+            if "burnout" not in found and t >= burn_time:
+                found["burnout"] = (i, i)
+            if "apogee" not in found and "rail_exit" in found and vzs[-1] < 0.0 <= vzs[-2]:
+                found["apogee"] = (int(np.argmax(zs)), i)
+            if "apogee" in found and t >= t_stop:
+                break
+            if h < 0.0 and "rail_exit" in found:
+                found["landing"] = (i, i)
+                break
+            if t > limit:
+                raise ValueError("the memo method did not reach ejection")
+        self.speed, self.s, self.theta, self.on_rail = speed, s, theta, on_rail

@@ -12,9 +12,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..model import Rocket
-from . import drag as drag_mod
 from .atmosphere import G0, Atmosphere
-from .vehicle import DIVERGED, Vehicle, direction, diverged, rail_rhs, structure_mass
+from .vehicle import DIVERGED, Vehicle, direction, diverged, rail_rhs, vehicle_of
 from .wind import CALM, Wind
 
 RAIL_SPEED_GUIDELINE = 15.0   # m/s; RockSim warns below 13.4 m/s (44 ft/s), about 15 m/s is the common rule
@@ -69,21 +68,32 @@ class RailExit:
                 "guideline_speed": RAIL_SPEED_GUIDELINE, "guideline_ok": self.guideline_ok})
 
 
-def rail_exit(rocket: Rocket, launch: Launch = Launch(), drag=None, launch_cg: float | None = None) -> RailExit | None:
+def rail_exit(rocket: Rocket, launch: Launch = Launch(), drag=None, launch_cg: float | None = None,
+              vehicle: Vehicle | None = None) -> RailExit | None:
     """The state where the rocket leaves the rail and its static margin there (None: it never leaves).
 
     ``launch_cg`` replaces the computed launch CG with a measured one; the CG then moves by the computed shift.
+    ``vehicle``: the rocket's ``Vehicle`` in ``launch``'s air, shared with the assessment's other flights.
     """
     if rocket.motor is None:
         return None
-    if drag is None:
-        drag = drag_mod.build(rocket)
-    v = Vehicle(rocket, drag, launch.atmosphere, structure_mass(rocket))
-    ux, uz = direction(launch.angle)
-    state = _rail_rk4(v, v.rail_travel(launch.rail_length), ux, uz)
+    v = vehicle or vehicle_of(rocket, launch.atmosphere, drag)
+    state = rail_phase(v, launch)
     if state is None:
         return None
-    return rail_exit_state(rocket, v, state[0], state[1], uz, launch_cg)
+    return rail_exit_state(rocket, v, state[0], state[1], direction(launch.angle)[1], launch_cg)
+
+
+def rail_phase(v: Vehicle, launch: Launch):
+    """``_rail_rk4`` from ``launch``'s rail (exit time, state [x, z, vx, vz]; None: it never leaves), kept on
+    the vehicle: the rail exit and the max-Mach flight of one assessment share it."""
+    if v.atmosphere != launch.atmosphere:
+        raise ValueError("the vehicle was made for other air than the launch's")
+    ux, uz = direction(launch.angle)
+    key = ("rail", v.rail_travel(launch.rail_length), ux, uz)
+    if key not in v.kept:
+        v.kept[key] = _rail_rk4(v, key[1], ux, uz)
+    return v.kept[key]
 
 
 # s: RK4 steps on the rail, between the thrust curve's points. Against 1e-4 s on the bundled examples the exit
@@ -152,25 +162,26 @@ def rail_exit_state(rocket: Rocket, v: Vehicle, t: float, y, uz: float, launch_c
     d, mach = v.drag_force(speed, y[1], False)
     m = v.mass(t)
     accel = (v.thrust(t) - d) / m - G0 * uz
-    props = mass.at_time(rocket, t)
+    props = mass.at_time(rocket, t, v.parts)
     cg = props.cg
     if launch_cg is not None:
-        cg = launch_cg + (props.cg - mass.at_time(rocket, None).cg)
+        cg = launch_cg + (props.cg - mass.at_time(rocket, None, v.parts).cg)
     cp = barrowman(rocket, mach).cp
     return RailExit(time=t, speed=speed, acceleration=accel, mach=mach, mass=m, cg=cg, cp=cp,
                     margin_calibers=(cp - cg) / rocket.reference_diameter)
 
 
-def add_rail_exit(analysis, rail_length: float = 1.0, launch_cg: float | None = None) -> RailExit | None:
+def add_rail_exit(analysis, rail_length: float = 1.0, launch_cg: float | None = None,
+                  vehicle: Vehicle | None = None) -> RailExit | None:
     """Attach the rail-exit state to an ``Analysis`` (extras["rail_exit"] and a summary line); return it.
 
     Used by ``checks.assess`` when the design names a motor: the margin where the rocket is slowest. The
-    line states the numbers only; the judgement of each is a check.
+    line states the numbers only; the judgement of each is a check. ``vehicle``: as for ``rail_exit``.
     """
     rocket = analysis.rocket
     if rocket.motor is None:
         return None
-    state = rail_exit(rocket, Launch(rail_length=rail_length), launch_cg=launch_cg)
+    state = rail_exit(rocket, Launch(rail_length=rail_length), launch_cg=launch_cg, vehicle=vehicle)
     lines = analysis.extras.setdefault("summary_lines", [])
     if state is None:
         analysis.extras["rail_exit"] = None

@@ -242,7 +242,7 @@ def assemble(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, me
     at_mach = at_q = None
     if free.any():
         try:
-            at_mach, at_q = peaks(rocket, t[free], mach[free], airspeed[free], y[2][free], q[free], launch_cg)
+            at_mach, at_q = peaks(rocket, t[free], mach[free], airspeed[free], y[2][free], q[free], launch_cg, v.parts)
         except ValueError as exc:   # the CP at that Mach is outside what the method covers for this rocket
             warnings.append(f"no margin at max Mach {max_mach:.2f}: {exc}")
         else:

@@ -41,10 +41,9 @@ import dataclasses
 import math
 
 from ..model import Rocket
-from . import drag as drag_mod
 from .atmosphere import G0
 from .ejection import main_deployment, numeric_delays, plan_ejection
-from .memo_steps import run_memo
+from .memo_steps import climb, run_memo
 from .rail import RAIL_SPEED_GUIDELINE, Launch, RailExit, add_rail_exit, rail_exit
 from .recovery import MAX_DESCENT, device_cds, recovery_cds, terminal_speed
 from .results import DEPLOYMENT_SPEED_WARNING, Event, Flight, assemble, drag_table
@@ -52,7 +51,7 @@ from .body import TABLE_MACH
 from .rigid import RigidFlight, run_rigid
 from .rigid import dynamics as rigid_dynamics
 from .solve import ATOL, ascent_events, run_solve
-from .vehicle import Vehicle, structure_mass
+from .vehicle import Vehicle, structure_mass, vehicle_of
 
 __all__ = ["ATOL", "DEPLOYMENT_SPEED_WARNING", "Event", "Flight", "Launch", "MAX_DESCENT", "RAIL_SPEED_GUIDELINE",
            "RailExit", "add_rail_exit", "drag_table", "fly", "rail_exit", "recovery_cds", "structure_mass",
@@ -64,7 +63,7 @@ METHODS = ("rigid", "point", "memo")
 
 def fly(rocket: Rocket, launch: Launch = Launch(), drag=None, eject: str | None = None, delay: float | None = None,
         method: str = "point", dt: float = 0.005, rtol: float = 1e-7, launch_cg: float | None = None,
-        start=None) -> Flight:
+        start=None, vehicle: Vehicle | None = None) -> Flight:
     """Fly ``rocket`` from the launch rail to landing; a pure function of the rocket and the conditions.
 
     ``method``: "rigid" (pitch and yaw in the wind of ``launch.wind``, rigid.py), "point" (a point mass
@@ -76,6 +75,8 @@ def fly(rocket: Rocket, launch: Launch = Launch(), drag=None, eject: str | None 
     "apogee" (a plugged motor with electronic deployment) or "none".
     ``start``: (t, rigid 12-state) to fly on from instead of the launch rail (staging.py: an upper stage
     at separation, t on its own motor's clock); rigid method only.
+    ``vehicle``: the rocket's ``Vehicle`` (vehicle.vehicle_of) in ``launch``'s air, instead of ``drag``: shared
+    with the other flights of one assessment (``checks.assess``), it keeps what they have in common.
     """
     if rocket.motor is None:
         raise ValueError("the design has no motor: a flight needs one ([motor] in the design file)")
@@ -86,9 +87,9 @@ def fly(rocket: Rocket, launch: Launch = Launch(), drag=None, eject: str | None 
     warnings: list[str] = []
     if method != "rigid" and not launch.wind.calm:
         warnings.append(f"the {method} flight is flown in still air: the wind needs --method rigid")
-    if drag is None:
-        drag = drag_mod.build(rocket)
-    v = Vehicle(rocket, drag, launch.atmosphere, structure_mass(rocket))
+    if vehicle is not None and (drag is not None or vehicle.atmosphere != launch.atmosphere):
+        raise ValueError("a flight's vehicle brings its own drag, in the launch's air")
+    v = vehicle or vehicle_of(rocket, launch.atmosphere, drag)
     if start is None and v.thrusts and max(v.thrusts) <= v.launch_mass * G0 * math.cos(launch.angle):
         raise ValueError(f"the motor's peak thrust {max(v.thrusts):.1f} N never exceeds the rocket's weight "
                          f"{v.launch_mass * G0:.1f} N: it cannot lift off")
@@ -126,9 +127,11 @@ def fly(rocket: Rocket, launch: Launch = Launch(), drag=None, eject: str | None 
 def _ballistic_apogee_time(method: str, rocket: Rocket, v: Vehicle, launch: Launch, dt: float,
                            rtol: float, body: RigidFlight | None) -> float:
     """When the climb would peak with no ejection (for the best delay); landing time if it never turns."""
-    if method == "memo":   # the memo's steps to apogee; the recovery area only shapes the descent that follows
-        events = run_memo(rocket, v, launch, "apogee", None, 1.0, dt, rtol)
-    elif body is not None:  # the rigid ascent, cached on ``body`` for the flight that follows
+    if method == "memo":   # the memo's climb to apogee, kept on ``v`` for the flight that follows
+        c = climb(v, launch, dt)
+        n, landed = c.until(-math.inf)
+        return c.t[n] if landed else c.event("apogee")[0]
+    if body is not None:  # the rigid ascent, cached on ``body`` for the flight that follows
         events = body.ascent()[1]
     else:                  # the solve_ivp ascent, cached on ``v`` for the flight that follows
         events = ascent_events(v, launch, rtol)

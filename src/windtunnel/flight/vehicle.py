@@ -49,6 +49,10 @@ class Vehicle:
         self.rail_travel = partial(rail_travel, rocket)   # rail length → how far the rocket moves on it
         # A motor file that tabulates its mass through the burn (RockSim .rse) is used as it stands.
         self.mass_table = [structure_mass + m for m in motor.mass_curve] if motor and motor.mass_curve else None
+        # What one flight of this vehicle works out that another needs too (the rail phase, the memo's climb),
+        # by what it depends on: a vehicle lives for one assessment, so this is no global cache.
+        self.kept: dict = {}
+        self.parts = None                # the structure's mass.Part list when known (vehicle_of), else None
 
     def thrust(self, t: float) -> float:
         i = bisect_right(self.times, t) - 1
@@ -102,6 +106,20 @@ class Vehicle:
         if descending and self.recovery_cds > 0:
             return q * self.recovery_cds, mach
         return q * self.area * self.cd(mach, max(speed * self.length / nu, 1.0)), mach
+
+
+def vehicle_of(rocket: Rocket, atmosphere: Atmosphere = Atmosphere(), drag=None) -> Vehicle:
+    """The rocket as the integrators see it, with its drag build-up unless ``drag`` is given: one for every
+    flight of an assessment (rail exit, max Mach, the memo's flight), which then share what they have in
+    common (``Vehicle.kept``)."""
+    from .. import mass
+    if drag is None:
+        from . import drag as drag_mod
+        drag = drag_mod.build(rocket)
+    parts = mass.structure_parts(rocket)
+    v = Vehicle(rocket, drag, atmosphere, float(mass.combine(parts).mass))
+    v.parts = parts   # for the CG along the flight (max_mach.cg_at, rail.rail_exit_state)
+    return v
 
 
 MIN_TRAVEL = 0.01   # m, the least rail travel (a rail no longer than the aft guide's height above the tail)

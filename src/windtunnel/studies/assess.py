@@ -23,10 +23,13 @@ def assess(rocket, conditions: Conditions = Conditions()):
 
     c = conditions
     result = analyze(rocket, mach=c.mach, thresholds=Thresholds(0.0, c.min_margin, c.max_margin))
+    vehicle = None
     if rocket.motor is not None:
         from ..flight.max_mach import add_max_mach
-        result = add_max_mach(result, c.rail_length)
-    return go_no_go(result, rail_length=c.rail_length)   # the rail exit, the envelope, the checks, ready
+        from ..flight.vehicle import vehicle_of
+        vehicle = vehicle_of(rocket)   # one for the max-Mach flight, the rail exit and the recovery flight
+        result = add_max_mach(result, c.rail_length, vehicle=vehicle)
+    return go_no_go(result, rail_length=c.rail_length, vehicle=vehicle)   # the rail exit, envelope, checks, ready
 
 
 def with_upper_stages(result, n: int, load_stage, conditions: Conditions = Conditions()):
