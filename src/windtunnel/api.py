@@ -47,8 +47,10 @@ def report(design, path, paper: str = "a4", png=None) -> int:
     if not isinstance(design, Analysis) and analysis.rocket.motor is not None:   # as ``windtunnel report`` does
         from .flight.max_mach import add_max_mach
         from .flight.rail import add_rail_exit
-        add_rail_exit(analysis)
-        analysis = add_max_mach(analysis)
+        from .flight.vehicle import vehicle_of
+        vehicle = vehicle_of(analysis.rocket)   # the rail phase flown once for both
+        add_rail_exit(analysis, vehicle=vehicle)
+        analysis = add_max_mach(analysis, vehicle=vehicle)
     return report_mod.write(analysis, path, paper, png=png)
 
 

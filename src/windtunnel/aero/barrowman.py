@@ -59,6 +59,13 @@ def roll_factor(fins: FinSet, extra_roll: float = 0.0) -> float:
     return float(np.sum(np.sin(fins.fin_angles(extra_roll)) ** 2))
 
 
+def roll_factors(fins: FinSet, rolls: np.ndarray) -> np.ndarray:
+    """``roll_factor`` at each of the extra ``rolls`` (the roll search)."""
+    if fins.count >= 3:
+        return np.full(len(rolls), fins.count / 2.0)
+    return np.sum(np.sin(fins.fin_angles(rolls[:, None])) ** 2, axis=1)
+
+
 def single_fin_cn_alpha(fins: FinSet, reference_area: float, mach: float) -> float:
     """One fin alone, subsonic to supersonic (aero/supersonic.py: Diederich's form below M 0.9, as in
     Barrowman 1967 eq. 3-5 and OpenRocket eq. 3.47; Busemann from M 1.5; a smooth quartic between).
@@ -100,11 +107,17 @@ def fin_cp(fins: FinSet, mach: float = 0.0) -> float:
     return fins.x_root_le + pf.mac_le + fraction * pf.mac
 
 
+def fin_terms(fins: FinSet, reference_area: float, mach: float, station_count: int | None = None) -> tuple:
+    """What a fin set's component takes that its roll does not change: (one fin's CNα, the interference
+    factor for ``station_count`` fins at its station, its CP)."""
+    return single_fin_cn_alpha(fins, reference_area, mach), interference(fins, station_count), fin_cp(fins, mach)
+
+
 def fin_component(fins: FinSet, reference_area: float, mach: float, extra_roll: float = 0.0,
-                  station_count: int | None = None) -> ComponentCP:
-    cna = (single_fin_cn_alpha(fins, reference_area, mach) * roll_factor(fins, extra_roll)
-           * interference(fins, station_count))
-    return ComponentCP(fins.name, "fins", cna, fin_cp(fins, mach), fins)
+                  station_count: int | None = None, terms: tuple | None = None) -> ComponentCP:
+    """The fin set at ``extra_roll``: CNα = CNα₁ × Σ sin²φ × K (``terms``: its ``fin_terms``, when known)."""
+    one, k, cp = terms or fin_terms(fins, reference_area, mach, station_count)
+    return ComponentCP(fins.name, "fins", one * roll_factor(fins, extra_roll) * k, cp, fins)
 
 
 def pod_body_components(rocket: Rocket, reference_area: float) -> list[ComponentCP]:
@@ -122,13 +135,21 @@ def pod_fin_components(rocket: Rocket, reference_area: float, mach: float, extra
     """A pod's fin sets, one term per set summed over the pods: each pod's fins at their roll about the pod's
     axis plus the pod's own roll angle, with the pod's radius for the fin–body interference (OpenRocket
     FinSetCalc per instance: CNα1·sin²(θ − φ))."""
-    out = []
-    for pod in rocket.pods:
-        for fins in pod.fins:
-            cna = sum(fin_component(f, reference_area, mach, extra_roll).cn_alpha
-                      for f in pod_instance_fins(pod, fins))
-            out.append(ComponentCP(pod_part_name(pod, fins), "fins", cna, fin_cp(fins, mach), fins))
-    return out
+    return _pod_fins_at(_pod_fin_sets(rocket, reference_area, mach), reference_area, mach, extra_roll)
+
+
+def _pod_fin_sets(rocket: Rocket, reference_area: float, mach: float) -> list[tuple]:
+    """(pod, fin set, its instances on the pods, their ``fin_terms``) per pod fin set: the instances differ
+    only in roll, so they share the terms."""
+    return [(pod, fins, pod_instance_fins(pod, fins), fin_terms(fins, reference_area, mach))
+            for pod in rocket.pods for fins in pod.fins]
+
+
+def _pod_fins_at(sets: list[tuple], reference_area: float, mach: float, extra_roll: float) -> list[ComponentCP]:
+    return [ComponentCP(pod_part_name(pod, fins), "fins",
+                        sum(fin_component(f, reference_area, mach, extra_roll, terms=terms).cn_alpha
+                            for f in instances), terms[2], fins)
+            for pod, fins, instances, terms in sets]
 
 
 def pod_instance_fins(pod: Pod, fins: FinSet) -> list[FinSet]:
@@ -149,6 +170,20 @@ def _total(comps: list[ComponentCP]) -> tuple[float, float]:
     return total, (sum(c.cn_alpha * c.cp for c in comps) / total if total > MIN_CN_ALPHA else float("nan"))
 
 
+def _forward_cps(bodies: list[ComponentCP], own: list[tuple], pods: list[tuple], rolls: np.ndarray) -> np.ndarray:
+    """The CP at each of ``rolls`` at once, −inf where nothing gives a normal force (the worst case): ``_total``
+    of ``barrowman``'s components at each roll, summed in their order."""
+    fins = [(one * roll_factors(f, rolls) * k, cp) for f, (one, k, cp) in own]
+    fins += [(sum(one * roll_factors(f, rolls) * k for f in instances), cp)
+             for _, _, instances, (one, k, cp) in pods]
+    terms = [(c.cn_alpha, c.cp) for c in bodies] + fins
+    total = sum(cna for cna, _ in terms)
+    moment = sum(cna * cp for cna, cp in terms)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        cp = np.where(total > MIN_CN_ALPHA, moment / total, np.nan)
+    return np.where(np.isnan(cp), -np.inf, cp)
+
+
 def barrowman(rocket: Rocket, mach: float = 0.3, roll: float | None = None) -> Barrowman:
     """Whole rocket: CNα = Σ CNα_i, X_cp = Σ CNα_i X_i / Σ CNα_i (Barrowman 1967 eqs. 3-106, 3-107).
 
@@ -162,17 +197,18 @@ def barrowman(rocket: Rocket, mach: float = 0.3, roll: float | None = None) -> B
                for t in rocket.tube_fins]
     bodies += pod_body_components(rocket, a_ref)
 
-    def at(roll: float) -> list[ComponentCP]:
-        return bodies + [fin_component(f, a_ref, mach, roll, fins_at_station(f, rocket.fins)) for f in rocket.fins] \
-            + pod_fin_components(rocket, a_ref, mach, roll)
+    # The roll changes only each fin set's Σ sin²φ: the rest is worked out once for the roll search.
+    own = [(f, fin_terms(f, a_ref, mach, fins_at_station(f, rocket.fins))) for f in rocket.fins]
+    pods = _pod_fin_sets(rocket, a_ref, mach)
 
-    def forward_cp(r: float) -> float:
-        cp = _total(at(r))[1]
-        return -np.inf if cp != cp else cp   # no normal force at all is the worst case
+    def at(roll: float) -> list[ComponentCP]:
+        return bodies + [fin_component(f, a_ref, mach, roll, terms=terms) for f, terms in own] \
+            + _pod_fins_at(pods, a_ref, mach, roll)
 
     if roll is None:
         few = any(f.count < 3 for f in rocket.fins) or any(f.count < 3 for p in rocket.pods for f in p.fins)
-        roll = min(np.linspace(0.0, math.pi, 181), key=forward_cp) if few else 0.0
+        rolls = np.linspace(0.0, math.pi, 181)
+        roll = rolls[int(np.argmin(_forward_cps(bodies, own, pods, rolls)))] if few else 0.0
     comps = at(roll)
     total, cp = _total(comps)
     return Barrowman(cn_alpha=total, cp=cp, components=tuple(comps), mach=mach, roll=float(roll))

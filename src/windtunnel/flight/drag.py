@@ -256,7 +256,7 @@ class DragModel:
         Above ``MAX_MACH`` the value is held there; ``fly`` refuses a flight that gets so fast.
         """
         m = MAX_MACH if MAX_MACH < mach else mach          # min(mach, MAX_MACH)
-        stag, base = stagnation_cd(m), base_cd(m)
+        stag, base = drag_mach.stagnation_scalar(m), base_cd(m)
         k = self._constants
         if k.laminar_possible:
             friction = friction_cd_area(self.friction, reynolds, m, self.length)

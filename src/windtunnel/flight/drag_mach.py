@@ -63,11 +63,16 @@ TR_R_100 = {
 def stagnation_cd(mach):
     """Blunt forward face: 0.85 q_stag/q∞ (Niskanen eq. 3.90). A number (the flight's inner loop) or an array."""
     if isinstance(mach, (float, int)):
-        m2 = mach * mach
-        if m2 <= 1.0:
-            return 0.85 * (1.0 + m2 / 4.0 + m2 * m2 / 40.0)
-        return 0.85 * (1.84 - 0.76 / m2 + 0.166 / (m2 * m2) + 0.035 / (m2 * m2 * m2))
-    return np.array([stagnation_cd(float(m)) for m in np.ravel(mach)]).reshape(np.shape(mach))
+        return stagnation_scalar(mach)
+    return np.array([stagnation_scalar(float(m)) for m in np.ravel(mach)]).reshape(np.shape(mach))
+
+
+def stagnation_scalar(mach: float) -> float:
+    """``stagnation_cd`` of a number."""
+    m2 = mach * mach
+    if m2 <= 1.0:
+        return 0.85 * (1.0 + m2 / 4.0 + m2 * m2 / 40.0)
+    return 0.85 * (1.84 - 0.76 / m2 + 0.166 / (m2 * m2) + 0.035 / (m2 * m2 * m2))
 
 
 def base_cd(mach: float) -> float:

@@ -23,7 +23,7 @@ from ..model import Rocket
 from ..stability import Thresholds
 from . import drag as drag_mod
 from .rail import Launch, rail_phase
-from .vehicle import DIVERGED, Vehicle, direction, diverged, free_rhs, vehicle_of
+from .vehicle import DIVERGED, Vehicle, direction, diverged, free_rhs, rk4_step, vehicle_of
 
 
 @dataclass(frozen=True)
@@ -102,13 +102,9 @@ def powered_flight(rocket: Rocket, launch: Launch = Launch(), drag=None, h_max: 
         h = (knot - t) / n
         for _ in range(n):
             try:
-                k1 = rhs(t, y)
-                k2 = rhs(t + h / 2, [y[i] + h / 2 * k1[i] for i in range(4)])
-                k3 = rhs(t + h / 2, [y[i] + h / 2 * k2[i] for i in range(4)])
-                k4 = rhs(t + h, [y[i] + h * k3[i] for i in range(4)])
+                y = rk4_step(rhs, t, y, h)
             except (ZeroDivisionError, OverflowError):   # the state ran out of the atmosphere: diverged
                 raise ValueError(DIVERGED) from None
-            y = [y[i] + h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]) for i in range(4)]
             if diverged(y):
                 raise ValueError(DIVERGED)
             t += h

@@ -13,7 +13,7 @@ import numpy as np
 
 from ..model import Rocket
 from .atmosphere import G0, Atmosphere
-from .vehicle import DIVERGED, Vehicle, direction, diverged, rail_rhs, vehicle_of
+from .vehicle import DIVERGED, Vehicle, direction, diverged, rail_rhs, rk4_step, vehicle_of
 from .wind import CALM, Wind
 
 RAIL_SPEED_GUIDELINE = 15.0   # m/s; RockSim warns below 13.4 m/s (44 ft/s), about 15 m/s is the common rule
@@ -112,11 +112,7 @@ def _rail_rk4(v: Vehicle, length: float, ux: float, uz: float, h_max: float = RA
     rhs = rail_rhs(v, ux, uz)
 
     def rk4(t, y, h):
-        k1 = rhs(t, y)
-        k2 = rhs(t + h / 2, [y[i] + h / 2 * k1[i] for i in range(4)])
-        k3 = rhs(t + h / 2, [y[i] + h / 2 * k2[i] for i in range(4)])
-        k4 = rhs(t + h, [y[i] + h * k3[i] for i in range(4)])
-        return [y[i] + h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]) for i in range(4)]
+        return rk4_step(rhs, t, y, h)
 
     if length <= 0:
         return 0.0, np.zeros(4)

@@ -100,12 +100,13 @@ class Vehicle:
 
     def drag_force(self, speed: float, z: float, descending: bool) -> tuple[float, float]:
         """(drag N, Mach) at ``speed`` and height ``z`` above the site."""
-        rho, a, nu = self.air(max(z, -500.0))
+        rho, a, nu = self.air(-500.0 if -500.0 > z else z)             # max(z, -500 m)
         q = 0.5 * rho * speed * speed
         mach = speed / a
         if descending and self.recovery_cds > 0:
             return q * self.recovery_cds, mach
-        return q * self.area * self.cd(mach, max(speed * self.length / nu, 1.0)), mach
+        reynolds = speed * self.length / nu
+        return q * self.area * self.cd(mach, 1.0 if 1.0 > reynolds else reynolds), mach   # Re at least 1
 
 
 def vehicle_of(rocket: Rocket, atmosphere: Atmosphere = Atmosphere(), drag=None) -> Vehicle:
@@ -145,6 +146,20 @@ def structure_mass(rocket: Rocket) -> float:
 def direction(angle: float) -> tuple[float, float]:
     """The unit vector (x, z) of a launch ``angle`` from the vertical."""
     return math.sin(angle), math.cos(angle)
+
+
+def rk4_step(rhs, t: float, y: list, h: float) -> list:
+    """One classical Runge–Kutta step of ``y' = rhs(t, y)`` for a 4-state ``y`` (the scipy-free integrators'
+    inner loop, written out)."""
+    y0, y1, y2, y3 = y
+    half = h / 2
+    k1 = rhs(t, y)
+    k2 = rhs(t + half, [y0 + half * k1[0], y1 + half * k1[1], y2 + half * k1[2], y3 + half * k1[3]])
+    k3 = rhs(t + half, [y0 + half * k2[0], y1 + half * k2[1], y2 + half * k2[2], y3 + half * k2[3]])
+    k4 = rhs(t + h, [y0 + h * k3[0], y1 + h * k3[1], y2 + h * k3[2], y3 + h * k3[3]])
+    sixth = h / 6
+    return [y0 + sixth * (k1[0] + 2 * k2[0] + 2 * k3[0] + k4[0]), y1 + sixth * (k1[1] + 2 * k2[1] + 2 * k3[1] + k4[1]),
+            y2 + sixth * (k1[2] + 2 * k2[2] + 2 * k3[2] + k4[2]), y3 + sixth * (k1[3] + 2 * k2[3] + 2 * k3[3] + k4[3])]
 
 
 def rail_rhs(v: Vehicle, ux: float, uz: float):
