@@ -147,3 +147,23 @@ def test_no_restoring_force_when_nose_lift_is_cancelled():
     assert abs(result.aero.cn_alpha) < 1e-9
     assert math.isnan(result.aero.cp)
     assert result.verdict == "unstable" and "no restoring" in result.reason
+
+
+def test_roll_search_takes_the_most_forward_cp_of_every_roll():
+    """barrowman's roll search (all 181 rolls at once) picks the roll whose CP, worked out at that roll alone
+    (``roll=``), is the furthest forward: a 2-fin set and a 1-fin set at 30° to it."""
+    import numpy as np
+    fin = {"root_chord": 1.6, "tip_chord": 0.85, "span": 1.65, "sweep": 0.75, "thickness": 0.0625,
+           "material": "balsa"}
+    rocket = from_dict({
+        "units": {"length": "in"}, "component": [
+            {"kind": "nose", "shape": "ogive", "length": 3.6, "diameter": 0.75, "material": "balsa"},
+            {"kind": "body", "length": 9.2, "diameter": 0.75, "thickness": 0.02, "material": "cardboard"}],
+        "fins": [{**fin, "count": 2, "name": "a"}, {**fin, "count": 1, "roll": 30, "name": "b", "position": 8}]})
+    for mach in (0.0, 0.5, 1.2):
+        rolls = np.linspace(0.0, math.pi, 181)
+        each = [barrowman(rocket, mach, roll=float(r)) for r in rolls]
+        worst = min(range(len(rolls)), key=lambda i: each[i].cp)
+        got = barrowman(rocket, mach)
+        assert got.roll == pytest.approx(rolls[worst], abs=1e-12)
+        assert got.cp == each[worst].cp and got.cn_alpha == each[worst].cn_alpha

@@ -268,3 +268,46 @@ def test_an_unstable_design_is_flagged():
     f = fly(load(EXAMPLES / "unstable.toml"))
     assert f.rail_exit.margin_calibers < 0 and any(w.startswith("UNSTABLE") for w in f.warnings)
     assert not any(w.startswith("UNSTABLE") for w in fly(load(EXAMPLES / "alpha.toml")).warnings)
+
+
+def _same_flight(a, b):
+    """Two flights with the same samples and events (bit for bit: the same arithmetic)."""
+    for field in ("t", "z", "vz", "acceleration", "mach"):
+        assert np.array_equal(getattr(a, field), getattr(b, field)), field
+    for event in ("burnout", "apogee", "coast_apogee", "ejection", "landing"):
+        assert getattr(a, event) == getattr(b, event), event
+
+
+def test_one_memo_climb_serves_every_flight_of_a_vehicle():
+    """The memo's climb is stepped once per vehicle (memo_steps.Climb): the best-delay search's climb to apogee
+    and the flight of that delay share it, and a vehicle already flown to landing without ejection flies any
+    delay as a fresh vehicle does (a climb stepped further than a flight needs ends where that flight's does)."""
+    from windtunnel.flight.vehicle import vehicle_of
+    rocket = load(EXAMPLES / "alpha.toml")                 # no delay in the design: the best offered one
+    best = fly(rocket, method="memo", dt=0.02)
+    assert any("no delay given" in w for w in best.warnings)
+    _same_flight(best, fly(rocket, method="memo", dt=0.02, delay=best.delay))   # that delay, climbed afresh
+    v = vehicle_of(rocket)
+    fly(rocket, method="memo", dt=0.02, eject="none", vehicle=v)
+    burn = rocket.motor.motor.burn_time
+    for delay in (1.0, best.delay, 12.0):                   # before, near and after apogee
+        flight = fly(rocket, method="memo", dt=0.02, delay=delay, vehicle=v)
+        _same_flight(flight, fly(rocket, method="memo", dt=0.02, delay=delay))
+        assert 0.0 <= flight.ejection.time - (burn + delay) < 0.02     # the first step at or after the delay
+        assert flight.coast_apogee.time == best.coast_apogee.time      # the ballistic peak, whatever the delay
+        assert flight.apogee.time == min(flight.ejection.time, best.coast_apogee.time)
+    _same_flight(fly(rocket, method="memo", dt=0.02, eject="apogee", vehicle=v),
+                 fly(rocket, method="memo", dt=0.02, eject="apogee"))
+
+
+def test_a_shared_vehicle_flies_the_rail_once_and_the_same():
+    """analyze's max-Mach flight and its rail exit share one vehicle (flight/vehicle.vehicle_of): the rail exit
+    after the max-Mach flight is the one a vehicle of its own gives; a vehicle is for one launch's air."""
+    from windtunnel.flight.max_mach import powered_flight
+    from windtunnel.flight.vehicle import vehicle_of
+    rocket = load(EXAMPLES / "freeform.toml")
+    v = vehicle_of(rocket)
+    powered_flight(rocket, Launch(), vehicle=v)
+    assert rail_exit(rocket, Launch(), vehicle=v) == rail_exit(rocket, Launch())
+    with pytest.raises(ValueError, match="air"):
+        rail_exit(rocket, Launch(atmosphere=Atmosphere(1500.0)), vehicle=v)

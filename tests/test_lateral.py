@@ -68,3 +68,32 @@ def test_outline_is_one_polygon_containing_the_fins():
     shape = lateral_area(rocket).outline
     assert shape.geom_type == "Polygon"
     assert shape.bounds[3] == pytest.approx(R + 0.05, rel=1e-9)   # the upper fin, seen face-on, to its tip
+
+
+def test_convex_fins_swept_by_their_hull_as_by_their_edges(monkeypatch):
+    """A plate's thickness sweeps its projection by ±t/2 (a Minkowski sum): for a convex planform the hull of
+    the two offset copies (one polygon, lateral._fin_pieces), for any other the copies and the quad each edge
+    sweeps. On convex fins (trapezoidal, elliptical: 181 points) both give the same outline."""
+    from windtunnel.aero import lateral
+    elliptical = {"kind": "elliptical", "root_chord": 0.06, "span": 0.05, "thickness": 0.004, "density": 200}
+    for fins in ({**FIN, "count": 3}, {**FIN, "count": 4, "thickness": 0.006}, {**elliptical, "count": 3}):
+        rocket = design(fins)
+        assert lateral._convex(rocket.fins[0].points)
+        for roll in (0.0, 0.2, 0.5):
+            hull = lateral.outline(rocket, roll)
+            with monkeypatch.context() as m:
+                m.setattr(lateral, "_convex", lambda points: False)
+                edges = lateral.outline(rocket, roll)
+            assert hull.area == pytest.approx(edges.area, rel=1e-12)
+            assert hull.centroid.x == pytest.approx(edges.centroid.x, abs=1e-12 * (LN + LB))
+            assert hull.symmetric_difference(edges).area < 1e-12 * hull.area
+
+
+def test_which_planforms_are_convex():
+    from windtunnel.aero.lateral import _convex
+    square = np.array([[0, 0], [1, 0], [1, 1], [0, 1]], dtype=float)
+    assert _convex(square) and _convex(square[::-1])                               # either way round
+    assert _convex(np.array([[0, 0], [0.5, 0], [1, 0], [1, 1], [0, 1]], dtype=float))   # a straight run
+    assert not _convex(np.array([[0, 0], [1, 0], [0.5, 0.2], [1, 1], [0, 1]], dtype=float))   # a notch
+    star = np.array([[math.cos(a), math.sin(a)] for a in np.arange(5) * 4 * math.pi / 5])   # a pentagram
+    assert not _convex(star)

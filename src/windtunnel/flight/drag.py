@@ -309,7 +309,8 @@ class DragModel:
 
     def cd_array(self, mach, reynolds) -> np.ndarray:
         """``cd`` for arrays of Mach and Reynolds numbers (a flight's samples); the same formulas."""
-        return np.array([self.cd(float(m), float(r)) for m, r in zip(np.ravel(mach), np.ravel(reynolds))])
+        cd = self.cd
+        return np.array([cd(m, r) for m, r in zip(np.ravel(mach).tolist(), np.ravel(reynolds).tolist())])
 
     def table(self, machs, kinematic_viscosity: float, speed_of_sound: float) -> list[tuple[float, float]]:
         """(Mach, C_D) pairs in air of the given kinematic viscosity and speed of sound."""

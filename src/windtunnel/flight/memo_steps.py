@@ -27,8 +27,7 @@ def run_memo(rocket, v: Vehicle, launch: Launch, mode: str, delay, cds: float, d
     else:
         t_stop = -math.inf if mode == "apogee" else math.inf
     n, landed = c.until(t_stop)
-    events = {name: c.event(name) for name, (_, at) in c.found.items()
-              if at <= n and (name != "landing" or landed)}
+    events = {name: c.event(name) for name, (_, at) in c.found.items() if at <= n}   # what this flight saw
     events["coast_apogee"] = events.get("apogee")
     # The ejection: at apogee, or at the delay's step (the climb may have gone on past it to the apogee).
     e = bisect_left(c.t, t_stop) if mode == "delay" and not landed else n
