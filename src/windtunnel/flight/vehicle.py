@@ -53,6 +53,7 @@ class Vehicle:
         # by what it depends on: a vehicle lives for one assessment, so this is no global cache.
         self.kept: dict = {}
         self.parts = None                # the structure's mass.Part list when known (vehicle_of), else None
+        self._instant = (math.nan, 0.0, 0.0)   # (t, thrust, mass) last asked of thrust_and_mass
 
     def thrust(self, t: float) -> float:
         i = bisect_right(self.times, t) - 1
@@ -66,8 +67,17 @@ class Vehicle:
         component): if not, the rocket never leaves the pad, known at once without integrating the burn."""
         return max(self.thrusts, default=0.0) > self.mass(self.burn_time) * G0 * uz
 
-    def mass(self, t: float) -> float:
-        """Propellant consumed in proportion to impulse delivered, or the file's table (as Motor.mass_at)."""
+    def thrust_and_mass(self, t: float) -> tuple[float, float]:
+        """(``thrust(t)``, ``mass(t)``), the integrators' inner loop: the last instant's are kept, as RK4 asks
+        for the same half step twice."""
+        if t != self._instant[0]:
+            f = self.thrust(t)
+            self._instant = (t, f, self.mass(t, f))
+        return self._instant[1], self._instant[2]
+
+    def mass(self, t: float, thrust: float | None = None) -> float:
+        """Propellant consumed in proportion to impulse delivered, or the file's table (as Motor.mass_at);
+        ``thrust``: ``thrust(t)`` when known."""
         if self.mass_table is not None:
             return float(np.interp(t, self.times, self.mass_table))
         if t >= self.burn_time:
@@ -77,7 +87,7 @@ class Vehicle:
             return self.launch_mass
         t0 = self.times[i]
         f0 = self.thrusts[i]
-        f_t = self.thrust(t)
+        f_t = self.thrust(t) if thrust is None else thrust
         burned = self.cumulative[i] + 0.5 * (f0 + f_t) * (t - t0)
         return self.launch_mass - self.propellant * burned / self.impulse
 
@@ -166,8 +176,7 @@ def rail_rhs(v: Vehicle, ux: float, uz: float):
     """Guided by the rail along (ux, uz): only the along-rail component of the forces acts (memo eq. 28)."""
     def rhs(t, y):
         vel = y[2] * ux + y[3] * uz
-        f = v.thrust(t)
-        m = v.mass(t)
+        f, m = v.thrust_and_mass(t)
         d, _ = v.drag_force(abs(vel), y[1], False)
         a = (f - math.copysign(d, vel)) / m - G0 * uz
         if vel <= 0.0 and a < 0.0 and y[0] * ux + y[1] * uz <= 1e-9:
@@ -181,8 +190,7 @@ def free_rhs(v: Vehicle, ux0: float, uz0: float, descending: bool):
     def rhs(t, y):
         vx, vz = y[2], y[3]
         speed = math.hypot(vx, vz)
-        f = v.thrust(t)
-        m = v.mass(t)
+        f, m = v.thrust_and_mass(t)
         d, _ = v.drag_force(speed, y[1], descending)
         if speed > 1e-9:
             ux, uz = vx / speed, vz / speed
