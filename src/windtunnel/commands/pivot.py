@@ -81,8 +81,11 @@ def table(exp, env=None) -> str:
 
     s = exp.sweep
     m = exp.model
-    lines = [f"{printable(r.name, 120)}  ({printable(r.source)})",
-             f"  the pivot experiment: α {math.degrees(s.alpha[0]):g}–{math.degrees(s.alpha[-1]):g}° "
+    lines = [f"{printable(r.name, 120)}  ({printable(r.source)})"]
+    if r.incomplete:      # a part is a real object in a tunnel, but not the rocket: no margin, no envelope
+        lines.append("  incomplete — the pivot test of this model as it is, not of a whole rocket: "
+                     + printable("; ".join(r.incomplete), 400))
+    lines += [f"  the pivot experiment: α {math.degrees(s.alpha[0]):g}–{math.degrees(s.alpha[-1]):g}° "
              f"({len(s.alpha)} angles), {len(s.pivots)} pivots from {f(s.pivots[0])} to {f(s.pivots[-1])}",
              f"  model: body crossflow η·C_dc = {m.eta:.3g}·{m.coefficients.cdc:g}, fin C_N90 = "
              f"{m.coefficients.fin_cn90:g}, fins at roll {math.degrees(m.roll):.0f}°",
@@ -137,6 +140,10 @@ def command(design, alpha_text, pivots, low, high, mach, cg_text, cdc, eta, fin_
     limits.check_count("pivot_cells", pivots * len(alpha), "", "--pivots × --alpha angles")
     path, rocket = load_input(design, units, axis, nose, material, density, wall, infill, mass_text, extras, stage,
                               config)
+    from ..present.summary import unrecognised
+    if unrecognised(rocket):
+        raise InputError(str(path), "pivot", "not a body of revolution (two bodies side by side, a flat-sided "
+                         "shape?): no pivot test of it; analyze says more")
     if plot and not plot.lower().endswith((".png", ".pdf", ".svg")):
         raise InputError(plot, "--plot", "the plot is written as .png, .pdf or .svg")
     check_outputs(input_files(path, rocket, extras), plot=plot)

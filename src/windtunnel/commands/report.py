@@ -57,8 +57,14 @@ def command(design, output, paper, png, **options):
         pages = report.write(result, output, paper=paper, png=png, context=context)
     except OSError as exc:         # full disk, no permission: the old files are still in place
         raise InputError(str(output), "-o", f"cannot write the report: {exc.strerror or exc}") from None
-    click.echo(f"wrote {output} ({pages} pages){f' and {png}' if png else ''}: {result.verdict}, "
-               f"{result.ready}, margin {result.launch_margin.calibers:.2f} cal at launch", err=True)
+    click.echo(f"wrote {output} ({pages} pages){f' and {png}' if png else ''}: {outcome(result)}", err=True)
+
+
+def outcome(result) -> str:
+    """The verdict in one line; an incomplete model's reason, never a margin it does not assess."""
+    if result.verdict == "incomplete":
+        return f"incomplete — {result.reason}"
+    return f"{result.verdict}, {result.ready}, margin {result.launch_margin.calibers:.2f} cal at launch"
 
 
 def _command_line() -> str:

@@ -7,7 +7,7 @@ import numpy as np
 
 from ..analysis import Analysis
 from .report_layout import GREY, Column, Pages
-from .report_text import caliber_text, length_text
+from .report_text import length_text, margin_text
 
 PIVOTS = 200                          # pivot stations from the nose tip to the tail
 DISPLACEMENTS = (15.0, 90.0)          # deg: the memo's readings, "about 15°" (low-α CP) and "almost 90°" (high-α)
@@ -34,7 +34,6 @@ def alpha_page(pages: Pages, a: Analysis):
     """The page of CP against α and the pivot experiment; returns the experiment (None when unavailable)."""
     r = a.rocket
     u = r.length_unit
-    d = r.reference_diameter
     pages.new_page("Angle of attack")
     try:
         from .. import pivot
@@ -74,8 +73,8 @@ def alpha_page(pages: Pages, a: Analysis):
 
     def row(label: str, cp: float) -> list[str]:
         """A position and the margins it gives at launch and at burnout."""
-        return [label, length_text(cp, u), caliber_text((cp - a.launch.cg) / d),
-                caliber_text((cp - a.burnout.cg) / d)]
+        return [label, length_text(cp, u), margin_text(a.rocket, cp, a.launch.cg),
+                margin_text(a.rocket, cp, a.burnout.cg)]
 
     rows = [row("Barrowman CP (α → 0)", a.aero.cp)]
     for reading in readings:

@@ -190,17 +190,12 @@ def burn_plot(axes, a: Analysis) -> None:
     pad = 0.12 * (hi - lo) if hi > lo else 0.01
     cg_ax.set_ylim(units.to(lo - pad, u), units.to(hi + pad, u))
 
-    th = a.thresholds
-    margin_ax.plot(t, margin, color=drawing.CP_COLOR)
-    margin_ax.axhspan(min(margin.min(), th.unstable) - 1, th.unstable, color="#ffcdd2", lw=0)
-    margin_ax.axhspan(th.unstable, th.stable, color="#fff3c4", lw=0)
-    margin_ax.axhspan(th.overstable, max(margin.max(), th.overstable) + 1, color="#d6e4f5", lw=0)
-    lo, hi = min(margin.min(), th.stable), max(margin.max(), th.stable)
-    margin_ax.set_ylim(lo - 0.25 * max(hi - lo, 0.5), hi + 0.25 * max(hi - lo, 0.5))
-    margin_ax.set_ylabel("margin, cal")
     margin_ax.set_xlabel("time after ignition, s")
-    margin_ax.set_title(f"Static margin at the flight's Mach: {margin[0]:.2f} cal at launch, {margin[-1]:.2f} cal at "
-                        "burnout", loc="left")
+    if r.incomplete:        # no margin of a part or of an unrecognised model (Rocket.incomplete)
+        margin_ax.set_yticks([])
+        margin_ax.set_title("Static margin: not assessed (see the summary)", loc="left")
+    else:
+        _margin_panel(margin_ax, t, margin, a.thresholds)
     for ax in axes:
         ax.grid(True, lw=0.3, color="#cfd8dc")
         ax.set_xlim(t[0], t[-1])
@@ -239,3 +234,15 @@ def _mass_bars(ax, parts, total: float, mu: str) -> None:
         ax.spines[side].set_visible(False)
     ax.tick_params(labelsize=7)
 
+
+def _margin_panel(ax, t, margin, th) -> None:
+    """The static margin through the burn against the verdict's bands."""
+    ax.plot(t, margin, color=drawing.CP_COLOR)
+    ax.axhspan(min(margin.min(), th.unstable) - 1, th.unstable, color="#ffcdd2", lw=0)
+    ax.axhspan(th.unstable, th.stable, color="#fff3c4", lw=0)
+    ax.axhspan(th.overstable, max(margin.max(), th.overstable) + 1, color="#d6e4f5", lw=0)
+    lo, hi = min(margin.min(), th.stable), max(margin.max(), th.stable)
+    ax.set_ylim(lo - 0.25 * max(hi - lo, 0.5), hi + 0.25 * max(hi - lo, 0.5))
+    ax.set_ylabel("margin, cal")
+    ax.set_title(f"Static margin at the flight's Mach: {margin[0]:.2f} cal at launch, {margin[-1]:.2f} cal at "
+                 "burnout", loc="left")

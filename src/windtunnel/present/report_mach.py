@@ -6,7 +6,7 @@ import numpy as np
 from ..analysis import Analysis
 from . import drawing
 from .report_layout import GREY, Column, Pages
-from .report_text import caliber_text, length_text
+from .report_text import caliber_text, length_text, margin_text
 
 TABLE_MACHS = (0.0, 0.3, 0.8, 0.9, 1.2, 1.5, 2.0, 2.5, 3.0)
 
@@ -17,7 +17,7 @@ def mach_page(pages: Pages, a: Analysis) -> None:
     from ..aero.supersonic import SUBSONIC_END, SUPERSONIC_START
 
     r = a.rocket
-    u, d = r.length_unit, r.reference_diameter
+    u = r.length_unit
     pages.new_page("Mach number")
     try:
         sweep = mach_sweep(r, default_machs())
@@ -61,7 +61,7 @@ def mach_page(pages: Pages, a: Analysis) -> None:
     cp = sweep.cp_at(TABLE_MACHS)
     cna = np.interp(TABLE_MACHS, sweep.mach, sweep.cn_alpha)
     rows = [[f"{m:g}" + ("  (transonic)" if SUBSONIC_END < m < SUPERSONIC_START else ""), f"{c:.2f}",
-             length_text(x, u), caliber_text((x - a.launch.cg) / d), caliber_text((x - a.burnout.cg) / d)]
+             length_text(x, u), margin_text(r, x, a.launch.cg), margin_text(r, x, a.burnout.cg)]
             for m, c, x in zip(TABLE_MACHS, cna, cp)]
     w = pages.text_width
     pages.table([Column("Mach", w * 0.24), Column("CNα /rad", w * 0.16, "right"),
@@ -75,7 +75,8 @@ def mach_page(pages: Pages, a: Analysis) -> None:
         pages.text(f"{why}: no margin at the flight's maximum Mach.", size=8.5)
         return
     rows = [[label, f"{p['time']:.2f} s", f"{p['mach']:.2f}", f"{p['dynamic_pressure'] / 1e3:.1f} kPa",
-             length_text(p["cg"], u), length_text(p["cp"], u), caliber_text(p["margin_cal"])]
+             length_text(p["cg"], u), length_text(p["cp"], u),
+             "not assessed" if r.incomplete else caliber_text(p["margin_cal"])]
             for label, p in zip(("max Mach", "max q"), flight)]
     pages.table([Column("", w * 0.16), Column("time", w * 0.12, "right"), Column("Mach", w * 0.10, "right"),
                  Column("½ρV²", w * 0.14, "right"), Column("CG", w * 0.16, "right"), Column("CP", w * 0.16, "right"),

@@ -81,7 +81,7 @@ def _margins_line(a: Analysis) -> str:
     """The static margins at launch, rail exit (when the analysis flew the rail) and burnout."""
     r = a.rocket
     if r.incomplete:
-        return "static margin not assessed: " + r.incomplete[0]
+        return "Static margin not assessed: the banner above says why"   # the reason itself would not fit
     parts = [f"{caliber_text(a.launch_margin.calibers)} at launch"]
     rail = a.extras.get("rail_exit") or None
     if rail:

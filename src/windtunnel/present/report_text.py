@@ -28,6 +28,14 @@ def caliber_text(value: float) -> str:
     return f"{value:.2f} cal" if math.isfinite(value) else "—"
 
 
+def margin_text(rocket, cp: float, cg: float) -> str:
+    """The margin (CP − CG) / d as the report prints it; "not assessed" for a model that cannot be assessed
+    (``Rocket.incomplete``: a fin can alone has a CP and a CG, but no margin of a rocket)."""
+    if rocket.incomplete:
+        return "not assessed"
+    return caliber_text((cp - cg) / rocket.reference_diameter)
+
+
 def percent_text(value: float) -> str:
     return f"{value:.1f} %" if math.isfinite(value) else "—"
 

@@ -33,16 +33,56 @@ def render(a: Analysis) -> str:
     lu, mu = r.length_unit, r.mass_unit
     ld = 1 if lu in ("mm",) else 3 if lu in ("m", "ft") else 2
     md = 1 if mu == "g" else 3
-    lines = [f"{printable(r.name, 120)}  ({printable(r.source)})",
-             f"  length {_fmt(r.length, lu, digits=ld)}, diameter {_fmt(r.reference_diameter, lu, digits=ld)}, "
-             f"Mach {a.mach:g}"]
+    lines = [f"{printable(r.name, 120)}  ({printable(r.source)})"]
+    if not unrecognised(r):
+        lines.append(f"  length {_fmt(r.length, lu, digits=ld)}, diameter {_fmt(r.reference_diameter, lu, digits=ld)}, "
+                     f"Mach {a.mach:g}")
     if r.motor:
         m = r.motor.motor
         delay = f", delay {r.motor.delay:g} s" if r.motor.delay is not None else ""
         lines.append(f"  motor {m.manufacturer} {m.designation} ({m.impulse_class}, {m.total_impulse:.2f} N·s, "
                      f"burn {m.burn_time:.2f} s{delay})")
-    lines += ["",
-              f"  {'component':<28}{'mass':>10}{'CG':>12}{'CNα':>8}{'CP':>12}"]
+    # The conclusion first, where the reader starts: the tables and the warnings below say how it was reached.
+    lines += ["", f"  verdict: {a.verdict.upper()} — {a.reason}"]
+    if a.ready:
+        from ..checks import headline
+        said = headline(a)
+        lines.append(f"  ready: {a.ready.upper()} — " + ("for the reason above" if said == a.reason else said))
+    if unrecognised(r):
+        lines += _mesh_only(a)
+    else:
+        lines += _tables(a)
+    if a.warnings:
+        lines.append("")
+        lines += [f"  warning: {w}" for w in a.warnings]
+    return "\n".join(lines)
+
+
+def unrecognised(rocket) -> bool:
+    """A mesh with no one axis (two bodies side by side, a cube): the profile, fins and CP found along the
+    axis taken are no parts of anything, so they are not shown."""
+    from ..inputs.mesh.classify import UNROUND
+    return rocket.mesh is not None and rocket.mesh.info.get("part") == UNROUND
+
+
+def _mesh_only(a: Analysis) -> list[str]:
+    """What an unrecognised mesh still gives: its own volume, mass and CG along the axis taken."""
+    r = a.rocket
+    lu, mu = r.length_unit, r.mass_unit
+    volume = r.mesh.info.get("volume")
+    size = "" if volume is None else f"volume {units.to(volume, lu) * units.to(1, lu) ** 2:.4g} {lu}³, "
+    return ["", f"  the mesh: {size}{_fmt(r.length, lu)} along the axis taken, mass "
+                f"{_fmt(a.launch.mass, mu, 'mass', 1 if mu == 'g' else 3)}, CG {_fmt(a.launch.cg, lu)} from one end; "
+                "no profile, fins or CP: they would be of no one body"]
+
+
+def _tables(a: Analysis) -> list[str]:
+    """The components, the CP, the margins, the envelope and the checks."""
+    r = a.rocket
+    lu, mu = r.length_unit, r.mass_unit
+    ld = 1 if lu in ("mm",) else 3 if lu in ("m", "ft") else 2
+    md = 1 if mu == "g" else 3
+    lines = ["", f"  {'component':<28}{'mass':>10}{'CG':>12}{'CNα':>8}{'CP':>12}"]
     for p, c in a.component_pairs():
         if p is None:
             continue
@@ -80,14 +120,7 @@ def render(a: Analysis) -> str:
         for c in a.checks:
             lines.append(f"  {c.name:<18}{c.status.upper() if c.status == 'fail' else c.status:<8}{c.value:>11}  "
                          f"{c.limit:<{width}}{c.message}")
-    lines += ["", f"  verdict: {a.verdict.upper()} — {a.reason}"]
-    if a.ready:
-        from ..checks import headline
-        lines.append(f"  ready: {a.ready.upper()} — {headline(a)}")
-    if a.warnings:
-        lines.append("")
-        lines += [f"  warning: {w}" for w in a.warnings]
-    return "\n".join(lines)
+    return lines
 
 
 def render_mach_sweep(a: Analysis, sweep, step: float = 0.1) -> str:

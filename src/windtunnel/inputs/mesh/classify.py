@@ -20,6 +20,9 @@ NOT_ROUND = 0.2       # of the body radius: a wider spread of the outline around
                       # a hexagon 12 %, a square 33 %); fins and lugs cover too few rays to matter
 
 
+UNROUND = "not round"     # Kind.what of a mesh with no one axis: nothing recognised along it is a part
+
+
 @dataclass(frozen=True)
 class Kind:
     kind: str                    # "whole" | "part" | "exploded"
@@ -66,7 +69,7 @@ def _out_of_round(rec: Recognition) -> float:
 def classify(rec: Recognition) -> Kind:
     spread = _out_of_round(rec)
     if spread > NOT_ROUND:
-        return Kind("part", "not round", (
+        return Kind("part", UNROUND, (
             f"not a body of revolution: the outline around the axis varies by {spread * 100:.0f} % of the radius "
             "(a flat-sided shape, or two bodies side by side?); windtunnel analyses a round body with fins — "
             f"{EXPORT_HINT}",))

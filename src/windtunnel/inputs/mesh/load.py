@@ -10,6 +10,7 @@ exploded view; ``Rocket.incomplete`` for the last two), and one ``MassItem`` for
 """
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -284,6 +285,7 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
                 return build(fixed, checked=True)
         prot = mesh_recognise.find_protrusions(st, env, radius)
         plates = [q for q in prot if mesh_recognise.is_fin(q, float(radius.max()))]
+        shape_notes = len(warnings)     # from here on, notes about the rocket's shape (nose end, profile, fins)
         flip = _nose_at_plus(st, radius, plates, nose, warnings)
         cx, cy, cz = _circle_centres(st, radius)
         if len(cx) >= 3:
@@ -310,6 +312,7 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
                                      for q in plates]))
         else:
             extent, thick = x_hi - x_lo, None
+        units_from = len(warnings)
         if unit_option is not None:
             unit = unit_option
             implied = extent * units_mod.LENGTH[unit]
@@ -332,6 +335,7 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
             if others:
                 note += f" (other readings: {', '.join(others)})"
             warnings.append(note)
+        units_notes = warnings[units_from:]
         scale = units_mod.LENGTH[unit]
         frame = _Frame(frame.a * scale, frame.b * scale)
         if flip:
@@ -354,6 +358,12 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
             raise InputError(file, "", f"cannot recognise a rocket in the mesh: {exc}") from None
         length = rec.length
         kind = mesh_classify.classify(rec)
+        if kind.what == mesh_classify.UNROUND:
+            # No one axis: the nose end, profile, fins and protrusions found along it are noise, not parts; only
+            # the mesh's own volume, mass and CG (and the units they are in) stay.
+            del warnings[shape_notes:]
+            warnings.extend(units_notes)
+            rec = dataclasses.replace(rec, fins=(), lugs=(), fin_members=())
         if rec.fins and rec.fins[0].roll != 0.0:
             # Roll the frame so the first fin points along +y (roll 0), as in a design file: the roll
             # reference of a mesh is otherwise arbitrary.

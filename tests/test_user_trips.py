@@ -1,0 +1,80 @@
+"""What a user trips on when trying windtunnel on real inputs: an incomplete model shows no margin anywhere,
+a mesh that is no body of revolution shows its reason and no parts, and the verdict comes first."""
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import windtunnel
+from windtunnel import meshing
+
+ROOT = Path(__file__).resolve().parents[1]
+CANDIDATES = [ROOT.parent / "shared" / "reference" / "realmesh", ROOT.parent.parent / "shared" / "reference" / "realmesh"]
+REAL = next((p for p in CANDIDATES if p.is_dir()), CANDIDATES[0])
+needs_real = pytest.mark.skipif(not REAL.is_dir(), reason=f"the real meshes are not here ({REAL})")
+MARGIN = re.compile(r"-?\d+\.\d\d cal\b")      # a margin as the report and the terminal print one
+
+
+def _two_rockets(tmp_path) -> Path:
+    """Two bundled Alpha-like meshes side by side in one file, 60 mm apart (their fins interleave)."""
+    one = windtunnel.load(ROOT / "meshes" / "alpha.stl").mesh.triangles
+    tris = np.concatenate([one, one + np.array([0.0, 0.06, 0.0], dtype=np.float32)])
+    path = tmp_path / "two.stl"
+    path.write_bytes(meshing.stl_bytes(tris / 0.001))
+    return path
+
+
+@needs_real
+def test_report_of_a_part_prints_no_margin(run_cli, tmp_path):
+    """A nose cone alone has a CP and a CG, but no margin: neither the line report prints nor any page of the
+    PDF may give one (it did: "incomplete, incomplete, margin -0.46 cal at launch", and margins against α
+    and Mach)."""
+    from pypdf import PdfReader
+    out = tmp_path / "nose.pdf"
+    code, _, err = run_cli("report", REAL / "olx_nose.stl", "-o", out)
+    assert code == 0
+    assert "incomplete — Cannot assess the stability: a nose cone alone" in err and not MARGIN.search(err)
+    text = "\n".join(page.extract_text() for page in PdfReader(out).pages)
+    assert "not assessed" in text and not MARGIN.search(text), MARGIN.findall(text)
+
+
+def test_two_rockets_side_by_side_show_the_reason_and_no_parts(run_cli, tmp_path):
+    """No one axis runs through two rockets: the profile, "fins" and "lugs" found along the one taken are no
+    parts of anything. The reason comes first; no part, fin or protrusion is shown or warned about."""
+    path = _two_rockets(tmp_path)
+    rocket = windtunnel.load(path)
+    assert rocket.fins == () and rocket.lugs == ()
+    assert not any("protrusion" in w or "fin" in w or "nose" in w for w in rocket.warnings), rocket.warnings
+    code, out, _ = run_cli("analyze", path)
+    assert code == 0
+    lines = out.splitlines()
+    assert lines[2].startswith("  verdict: INCOMPLETE — Cannot assess the stability: not a body of revolution")
+    for noise in ("transition", "protrusion", "1 fins", "(lug?)", "CP (Barrowman)", "margin"):
+        assert noise not in out, noise
+    mass = rocket.masses[0].mass                   # the mesh's own mass is still given
+    assert f"mass {mass * 1000:.1f} g" in out
+    code, _, err = run_cli("pivot", path)
+    assert code == 2 and "not a body of revolution" in err and "Traceback" not in err
+
+
+def test_the_verdict_comes_before_the_tables(run_cli):
+    """The conclusion is on the first screen, above the components, the checks and the warnings."""
+    code, out, _ = run_cli("analyze", ROOT / "examples" / "freeform.toml")
+    lines = out.splitlines()
+    verdict = next(i for i, line in enumerate(lines) if line.startswith("  verdict: "))
+    ready = next(i for i, line in enumerate(lines) if line.startswith("  ready: "))
+    table = next(i for i, line in enumerate(lines) if line.lstrip().startswith("component"))
+    assert verdict < ready < table <= 8
+    assert lines[verdict] == "  verdict: " + "STABLE — " + windtunnel.analyze(
+        windtunnel.load(ROOT / "examples" / "freeform.toml")).reason
+
+
+@needs_real
+def test_pivot_of_a_part_says_it_is_incomplete(run_cli):
+    code, out, _ = run_cli("pivot", REAL / "c18_mala_raketka1.stl")
+    assert code == 0
+    assert out.splitlines()[1].startswith("  incomplete — the pivot test of this model as it is")
+    assert "fin can alone" in out.splitlines()[1] and "envelope" not in out
