@@ -78,3 +78,22 @@ def test_pivot_of_a_part_says_it_is_incomplete(run_cli):
     assert code == 0
     assert out.splitlines()[1].startswith("  incomplete — the pivot test of this model as it is")
     assert "fin can alone" in out.splitlines()[1] and "envelope" not in out
+
+
+@pytest.mark.parametrize("command", ["analyze", "fly"])
+def test_another_motor_keeps_the_motor_mount(run_cli, command):
+    """--motor puts the new motor in the design's own motor mount (examples/alpha.toml: mount_diameter 18 mm):
+    a C6 fits it (it was "sits loose in the bore of 'body' (23 mm) with no motor mount"), a 24 mm D12 does not,
+    and fly says so too instead of flying it silently."""
+    code, out, _ = run_cli(command, ROOT / "examples" / "alpha.toml", "--motor", "C6-7", "--json")
+    assert code == 0
+    if command == "analyze":
+        import json
+        fit = next(c for c in json.loads(out)["checks"] if c["name"] == "motor_fit")
+        assert fit["status"] == "pass" and fit["limit"] == pytest.approx(0.018)
+    else:
+        assert "does not fit" not in out and "sits loose" not in out
+    code, out, _ = run_cli(command, ROOT / "examples" / "alpha.toml", "--motor", "D12-5")
+    assert code == 0
+    assert "The D12 is 24 mm wide, the motor mount's bore only 18 mm: it does not fit" in out if command == "analyze" \
+        else "warning: the D12 is 24 mm wide, the motor mount's bore only 18 mm: it does not fit (analyze: no-go)" in out

@@ -45,7 +45,7 @@ def units_missing(length: float, file: str) -> None:
 
 def review(rocket: Rocket) -> tuple[Finding, ...]:
     """Every finding about the rocket as a whole (empty for a clean design)."""
-    return (*_size(rocket), *_motor_fit(rocket), *_fins(rocket), *_body(rocket))
+    return (*_size(rocket), *motor_fit(rocket), *_fins(rocket), *_body(rocket))
 
 
 def _text(rocket: Rocket, x: float) -> str:
@@ -69,7 +69,7 @@ def aft_tube(rocket: Rocket, x: float) -> BodySegment | None:
     return (inside or tubes or [None])[-1]
 
 
-def _motor_fit(rocket: Rocket) -> list[Finding]:
+def motor_fit(rocket: Rocket) -> list[Finding]:
     """The motor against its bore: the mount tube's inner diameter, else the aft body tube's."""
     if rocket.motor is None:
         return []

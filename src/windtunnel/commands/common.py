@@ -126,10 +126,7 @@ def load_input(design, units, axis, nose, material, density, wall, infill, mass_
                motor_specs=()):
     """The Rocket from DESIGN (or the bundled example), with only the input options actually given;
     ``motor_specs`` ("C6-5", "2=C6-0", a .eng file) replace the design's motors, per stage for an .ork."""
-    import dataclasses
-
     from .. import load
-    from ..model import MotorMount
 
     path = resolve_design(design)
     motors = stage_motors(motor_specs)
@@ -142,9 +139,19 @@ def load_input(design, units, axis, nose, material, density, wall, infill, mass_
         if set(motors) - {0, 1}:
             raise InputError(str(path), "--motor", "a design file or mesh has one stage: give --motor MOTOR")
         motor, delay = motors.get(1) or motors[0]
-        x_aft = rocket.motor.x_aft if rocket.motor else rocket.length
-        rocket = dataclasses.replace(rocket, motor=MotorMount(motor=motor, x_aft=x_aft, delay=delay))
+        rocket = with_motor(rocket, motor, delay)
     return path, rocket
+
+
+def with_motor(rocket, motor, delay):
+    """The rocket with ``motor`` in place of its own: at its motor's aft end (else flush with the tail) and in
+    its motor mount tube, whose bore the new motor must fit as the old one did."""
+    import dataclasses
+
+    from ..model import MotorMount
+    old = rocket.motor
+    return dataclasses.replace(rocket, motor=MotorMount(motor=motor, x_aft=old.x_aft if old else rocket.length,
+                                                        delay=delay, bore=old.bore if old else None))
 
 
 def is_multistage(path: Path) -> bool:

@@ -59,14 +59,12 @@ def launch_from(path: Path, given: dict, atmosphere):
 
 def _with_motor(rocket, spec: str, delay: float | None):
     """The rocket with another motor: a bundled designation ("D12-5") or a RASP .eng file."""
-    from ..model import MotorMount
-    from .common import motor_from_spec
+    from .common import motor_from_spec, with_motor
     motor, spec_delay = motor_from_spec(spec)
     x_aft = rocket.motor.x_aft if rocket.motor else rocket.length
     if x_aft < motor.length:
         raise InputError("", "--motor", f"the {motor.length * 1000:g} mm motor reaches ahead of the nose tip")
-    return dataclasses.replace(rocket, motor=MotorMount(motor=motor, x_aft=x_aft,
-                                                        delay=delay if delay is not None else spec_delay))
+    return with_motor(rocket, motor, delay if delay is not None else spec_delay)
 
 
 @click.command("fly")
@@ -184,6 +182,7 @@ def command(design, motor_spec, delay, eject, rail_text, angle, wind_text, wind_
         flight = fly(rocket, launch, drag=drag, eject=eject, delay=delay, method=method, dt=dt)
     except ValueError as exc:
         raise InputError(str(path), "flight", str(exc)) from None
+    flight = _with_motor_fit(rocket, flight)
     hand = hand_method(rocket, launch, None if eject == "apogee" else flight.delay)
     if plot_path:
         from ..present.flight_plots import plot_flight
@@ -197,6 +196,17 @@ def command(design, motor_spec, delay, eject, rail_text, angle, wind_text, wind_
         click.echo(render(rocket, launch, drag, flight, hand))
         if plot_path:
             click.echo(f"  plot written to {plot_path}")
+
+
+def _with_motor_fit(rocket, flight):
+    """The flight, its first warning a motor that does not fit its bore (as analyze's motor_fit fails it):
+    the flight is of a rocket that cannot be built so."""
+    from ..plausibility import motor_fit
+    misfit = [f.message for f in motor_fit(rocket) if f.status == "fail"]
+    if not misfit:
+        return flight
+    return dataclasses.replace(flight, warnings=(f"{misfit[0]} (analyze: no-go); this is the flight of a rocket "
+                                                 "that cannot be built so",) + tuple(flight.warnings))
 
 
 def _json(rocket, launch, drag, flight, hand, plot_path) -> dict:
