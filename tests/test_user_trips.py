@@ -97,3 +97,41 @@ def test_another_motor_keeps_the_motor_mount(run_cli, command):
     assert code == 0
     assert "The D12 is 24 mm wide, the motor mount's bore only 18 mm: it does not fit" in out if command == "analyze" \
         else "warning: the D12 is 24 mm wide, the motor mount's bore only 18 mm: it does not fit (analyze: no-go)" in out
+
+
+def _inch_alpha(tmp_path) -> Path:
+    """The Alpha-like design as a mesh drawn in inches: 10.6 units long, 2 mm fins 0.079 units thick (as
+    plausible in cm: 0.8 mm)."""
+    rocket = windtunnel.load(ROOT / "examples" / "alpha.toml")
+    path = tmp_path / "alpha_in.stl"
+    path.write_bytes(meshing.stl_bytes(meshing.rocket_mesh(rocket) / 0.0254))
+    return path
+
+
+def test_a_units_guess_says_so_and_stops_a_verdict_that_depends_on_it(tmp_path, write_design):
+    """10.6 units reads as inches or centimetres and nothing in the mesh tells which. A bare mesh's margin does
+    not depend on it (CP and CG scale together), but a motor added with --with weighs 2.54³ times more against
+    the mesh in cm than in inches: no verdict on a guess; --units gives it."""
+    path = _inch_alpha(tmp_path)
+    bare = windtunnel.load(path)
+    note = next(w for w in bare.warnings if w.startswith("units:"))
+    assert "assumed in" in note and "cm: 0.106 m" in note and "a guess" in note
+    assert not bare.incomplete
+    extras = write_design('units = { length = "mm", mass = "g" }\n[motor]\ndesignation = "C6-5"\n'
+                          'mount_diameter = 18\n', name="extras.toml")
+    guessed = windtunnel.analyze(windtunnel.load(path, extras=str(extras)))
+    assert guessed.verdict == "incomplete" and "the units are a guess" in guessed.reason
+    told = windtunnel.analyze(windtunnel.load(path, extras=str(extras), units="in"))
+    assert told.verdict != "incomplete"
+    mm = windtunnel.load(ROOT / "meshes" / "alpha.stl", extras=str(extras))      # 270 units: mm, no guess
+    assert not mm.incomplete and not any("a guess" in w for w in mm.warnings)
+
+
+def test_mesh_options_on_a_design_name_the_option_typed(run_cli, tmp_path):
+    code, _, err = run_cli("analyze", ROOT / "examples" / "alpha.toml", "--with", ROOT / "examples" / "alpha.toml")
+    assert code == 2 and "--with: applies to mesh input only (.stl, .3mf, .obj, .ply)" in err
+    import os
+    fifo = tmp_path / "extras.toml"
+    os.mkfifo(fifo)
+    code, _, err = run_cli("analyze", ROOT / "meshes" / "alpha.stl", "--with", fifo)
+    assert code == 2 and "is a FIFO (named pipe), not an extras file" in err

@@ -7,6 +7,7 @@ from ..errors import InputError
 from ..model import Rocket
 
 MESH_SUFFIXES = {".stl", ".obj", ".ply", ".3mf", ".off", ".glb", ".gltf"}
+OPTION = {"extras": "--with"}     # a loader option by the command-line option that gives it, where they differ
 
 
 def load(path: str | Path, **options) -> Rocket:
@@ -25,7 +26,8 @@ def load(path: str | Path, **options) -> Rocket:
             raise InputError(str(path), f"--{key.rstrip('s')}", "applies to OpenRocket (.ork) files only"
                              if key == "config" else "applies to OpenRocket (.ork) and design (.toml) files only")
     if suffix not in MESH_SUFFIXES and mesh_only:
-        raise InputError(str(path), f"--{sorted(mesh_only)[0]}", "applies to mesh (.stl) input only")
+        key = sorted(mesh_only)[0]
+        raise InputError(str(path), OPTION.get(key, f"--{key}"), "applies to mesh input only (.stl, .3mf, .obj, .ply)")
     if suffix == ".toml":
         from . import design
         return design.load(path, **options)

@@ -33,8 +33,13 @@ def regular(path: str | Path, what: str) -> Path:
         kind = ("a folder" if stat.S_ISDIR(mode) else "a FIFO (named pipe)" if stat.S_ISFIFO(mode)
                 else "a device" if stat.S_ISCHR(mode) or stat.S_ISBLK(mode) else "a socket" if stat.S_ISSOCK(mode)
                 else "not a regular file")
-        raise InputError(str(path), "", f"is {kind}, not a {what}")
+        raise InputError(str(path), "", f"is {kind}, not {_a(what)}")
     return path
+
+
+def _a(what: str) -> str:
+    """``what`` with its indefinite article ("an extras file", "a mesh file")."""
+    return ("an " if what[:1] in "aeiou" else "a ") + what
 
 
 def read_bytes(path: str | Path, what: str) -> bytes:
@@ -68,7 +73,7 @@ def decode(data: bytes, file: str, what: str, lenient: bool = False) -> str:
     if data.startswith((b"\xff\xfe", b"\xfe\xff")) or (len(data) > 1 and (data[0] == 0) != (data[1] == 0)):
         raise InputError(file, "", f"is UTF-16 or UTF-32 text; save the {what} as UTF-8")
     if b"\x00" in data:
-        raise InputError(file, "", f"holds NUL bytes: a binary file, not a {what}")
+        raise InputError(file, "", f"holds NUL bytes: a binary file, not {_a(what)}")
     if lenient:
         return data.decode("utf-8", errors="replace")
     try:

@@ -60,11 +60,15 @@ def infer_units(extent: float, fin_thickness: float | None = None) -> tuple[str,
     thickness) in file units."""
     fitting = [unit for unit, lo, hi in UNIT_BANDS if lo <= extent <= hi]
     if fitting:
+        candidates = fitting
         if fin_thickness is not None and fin_thickness > 0:
             plausible = limits.RANGES["fin_thickness"]
             buildable = [u for u in fitting if plausible.low <= fin_thickness * units.LENGTH[u] <= plausible.high]
             if buildable and buildable[0] != fitting[0]:
                 return buildable[0], "fin thickness"
+            candidates = buildable or fitting
+        if len(candidates) > 1 and "mm" not in candidates:
+            return fitting[0], "ambiguous"    # inches or centimetres (2.54×): the mesh does not say which
         return fitting[0], "in range"
     # Outside every band: the unit that makes it closest to a 0.1–3 m rocket (in log length).
     def distance(band):
@@ -312,7 +316,7 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
                                      for q in plates]))
         else:
             extent, thick = x_hi - x_lo, None
-        units_from = len(warnings)
+        units_from, guessed = len(warnings), ()
         if unit_option is not None:
             unit = unit_option
             implied = extent * units_mod.LENGTH[unit]
@@ -334,6 +338,11 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
                       if u != unit and 0.05 <= extent * units_mod.LENGTH[u] <= 3.0]
             if others:
                 note += f" (other readings: {', '.join(others)})"
+            if how == "ambiguous":
+                note += "; a guess: neither the length nor the fins tell these readings apart"
+                guessed = (f"the units are a guess (the mesh is {extent:.4g} units long, read as {unit}; "
+                           f"{', '.join(others)} fit as well), and what is given in real units (--with, --wall) "
+                           "weighs against it differently in each: give --units",)
             warnings.append(note)
         units_notes = warnings[units_from:]
         scale = units_mod.LENGTH[unit]
@@ -398,7 +407,7 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
         return Rocket(name=path.stem, body=rec.body, fins=rec.fins, masses=masses, motor=motor, recovery=recovery,
                       drogue=drogue, lugs=rec.lugs, source=file, length_unit=unit, mass_unit=mass_unit,
                       warnings=tuple(warnings),
-                      incomplete=kind.reasons,
+                      incomplete=kind.reasons + (guessed if extras is not None or wall_m is not None else ()),
                       mesh=MeshData(triangles=t.astype(np.float32), recognition=rec, info=info))
 
     return build(tris32, checked=False)
