@@ -135,3 +135,58 @@ def test_mesh_options_on_a_design_name_the_option_typed(run_cli, tmp_path):
     os.mkfifo(fifo)
     code, _, err = run_cli("analyze", ROOT / "meshes" / "alpha.stl", "--with", fifo)
     assert code == 2 and "is a FIFO (named pipe), not an extras file" in err
+
+
+BOATTAIL = """
+name = "boattail"
+units = { length = "mm", mass = "g" }
+[[component]]
+kind = "nose"
+shape = "ogive"
+length = 70
+diameter = 24
+material = "polystyrene"
+[[component]]
+kind = "body"
+length = 200
+diameter = 24
+thickness = 0.5
+material = "cardboard"
+[[component]]
+kind = "transition"
+length = LENGTH
+fore_diameter = 24
+aft_diameter = AFT
+thickness = 0.5
+material = "cardboard"
+[[fins]]
+count = 3
+root_chord = 50
+tip_chord = 30
+span = 50
+sweep = 20
+thickness = 2
+position = POSITION
+material = "balsa"
+"""
+
+
+@pytest.mark.parametrize("length, aft, position, warned", [(40, 18, 230, True), (0.5, 23.8, 220.5, False),
+                                                          (40, 23.9, 230, False)])
+def test_fins_on_a_taper_warn_only_when_it_tapers_under_them(run_cli, write_design, length, aft, position, warned):
+    """Fins over a real boattail stand on a tapering surface; a mesh's half-millimetre tail step under the
+    root's end, or a "transition" that hardly tapers (the real meshes' 0.1 % steps), does not."""
+    import json
+    path = write_design(BOATTAIL.replace("LENGTH", str(length)).replace("AFT", str(aft))
+                        .replace("POSITION", str(position)))
+    code, out, _ = run_cli("analyze", path, "--json")
+    fins = [c for c in json.loads(out)["checks"] if c["name"] == "fins" and "tapering" in c["message"]]
+    assert bool(fins) == warned
+
+
+@needs_real
+def test_real_meshes_tail_steps_are_not_fins_on_a_taper():
+    from windtunnel.plausibility import review
+    for name in ("rt_demo.stl", "dom_rocket_seated.stl", "sv_engine-mount.3mf"):
+        found = review(windtunnel.load(REAL / name))
+        assert not any(f.name == "fins" and "tapering" in f.message for f in found), name

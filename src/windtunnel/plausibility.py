@@ -10,6 +10,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numpy as np
+
 from . import units
 from .errors import InputError
 from .limits import RANGES, fitting_unit
@@ -17,6 +19,7 @@ from .model import BodySegment, Rocket
 
 WIDE_BORE = 1.15       # a bore this much wider than the motor, with no mount tube, leaves it loose
 DIAMETER_STEP = 0.01   # relative step between neighbouring body parts that counts as a mismatch
+TAPER_SHARE, TAPER_STEP = 0.05, 0.02   # fins on a taper: over 5 % of the root chord, 2 % of the body radius
 
 
 @dataclass(frozen=True)
@@ -107,7 +110,7 @@ def _fins(rocket: Rocket) -> list[Finding]:
     for f in rocket.fins:
         x0, x1 = f.x_root_le, f.x_root_le + f.root_chord
         under = [s for s in rocket.body if s.x0 < x1 - 1e-9 and s.x1 > x0 + 1e-9]
-        tapered = [s for s in under if s.kind in ("nose", "transition")]
+        tapered = [s for s in under if s.kind in ("nose", "transition") and _tapers_under(s, f, x0, x1)]
         if tapered:
             kinds = " and ".join(sorted({"the nose cone" if s.kind == "nose" else "a transition" for s in tapered}))
             out.append(Finding("fins", "warn", f.name, "on a body tube",
@@ -118,6 +121,15 @@ def _fins(rocket: Rocket) -> list[Finding]:
             out.append(Finding("fins", "info", f.name, "", f"the swept tips of '{f.name}' reach "
                                f"{_text(rocket, overhang)} behind the aft end (counted in the CP and the outline)"))
     return out
+
+
+def _tapers_under(segment: BodySegment, fins, x0: float, x1: float) -> bool:
+    """Whether the tapering ``segment`` changes the surface under the fins' root (x0–x1) enough to matter: over
+    at least TAPER_SHARE of the root, by at least TAPER_STEP of the body radius. A mesh's tail step a fraction
+    of a millimetre under the root's end, or a "transition" that barely tapers, does not."""
+    a, b = max(x0, segment.x0), min(x1, segment.x1)
+    step = abs(float(segment.radius(np.array([a]))[0]) - float(segment.radius(np.array([b]))[0]))
+    return b - a >= TAPER_SHARE * fins.root_chord and step >= TAPER_STEP * fins.body_radius
 
 
 def _body(rocket: Rocket) -> list[Finding]:
