@@ -190,3 +190,19 @@ def test_real_meshes_tail_steps_are_not_fins_on_a_taper():
     for name in ("rt_demo.stl", "dom_rocket_seated.stl", "sv_engine-mount.3mf"):
         found = review(windtunnel.load(REAL / name))
         assert not any(f.name == "fins" and "tapering" in f.message for f in found), name
+
+
+def test_forum_picture_of_a_part_keeps_its_margin_line_inside_the_picture():
+    """The line under the side view held the whole reason and ran off both edges of the 1200 px picture."""
+    from dataclasses import replace
+
+    from windtunnel.present.report_png import forum_figure
+    reason = "a fin can alone: no nose cone; export the whole assembled rocket as one file"
+    rocket = replace(windtunnel.load(ROOT / "examples" / "alpha.toml"), incomplete=(reason,))
+    fig = forum_figure(windtunnel.analyze(rocket))
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    width = fig.bbox.width
+    line = next(t for t in fig.texts if t.get_text().startswith("static margin not assessed"))
+    box = line.get_window_extent(renderer)
+    assert 0 <= box.x0 and box.x1 <= width, (box.x0, box.x1, width)

@@ -77,11 +77,21 @@ def _fill_scale(shape, box) -> float:
     return max((maxx - minx) * 1000.0 / (FILL * width_mm), (maxz - minz) * 1000.0 / max(height_mm - LABEL_ROOM, 5.0))
 
 
+LINE_CHARS = 90     # of the 10 pt bold line across the 1200 px picture (the banner above has the whole reason)
+
+
+def _fit(text: str, chars: int) -> str:
+    """``text`` cut at a word to at most ``chars`` characters, with an ellipsis when cut."""
+    if len(text) <= chars:
+        return text
+    return text[:chars - 1].rsplit(" ", 1)[0].rstrip(",;:") + "…"
+
+
 def _margins_line(a: Analysis) -> str:
     """The static margins at launch, rail exit (when the analysis flew the rail) and burnout."""
     r = a.rocket
     if r.incomplete:
-        return "Static margin not assessed: the banner above says why"   # the reason itself would not fit
+        return _fit("static margin not assessed: " + r.incomplete[0], LINE_CHARS)
     parts = [f"{caliber_text(a.launch_margin.calibers)} at launch"]
     rail = a.extras.get("rail_exit") or None
     if rail:
