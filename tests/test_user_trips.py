@@ -206,3 +206,17 @@ def test_forum_picture_of_a_part_keeps_its_margin_line_inside_the_picture():
     line = next(t for t in fig.texts if t.get_text().startswith("static margin not assessed"))
     box = line.get_window_extent(renderer)
     assert 0 <= box.x0 and box.x1 <= width, (box.x0, box.x1, width)
+
+
+def test_a_margin_without_a_motor_says_so(run_cli):
+    """A mesh (or design) with no motor is not the rocket that flies: a motor in the tail moves the CG aft and
+    the margin down (the EP-R1: 3.09 cal as a bare mesh, 2.45 cal in its .ork with its C6). Its verdict and
+    checks say "without a motor", not "at launch"."""
+    import json
+    code, out, _ = run_cli("analyze", ROOT / "meshes" / "alpha.stl", "--json")
+    data = json.loads(out)
+    assert "without a motor" in data["reason"] and "at launch" not in data["reason"]
+    launch = next(c for c in data["checks"] if c["name"] == "margin_launch")
+    assert launch["message"] == f"The margin without a motor is {data['launch']['margin_cal']:.2f} cal."
+    code, out, _ = run_cli("analyze", ROOT / "examples" / "alpha.toml", "--json")
+    assert "at launch" in json.loads(out)["reason"]

@@ -235,29 +235,30 @@ def _stability(a, rail) -> list[Check]:
     if a.rocket.incomplete:
         return []
     t = a.thresholds
-    states = [("margin_launch", "launch", a.launch_margin.calibers)]
+    # Without a motor the rocket is not one that flies (a motor in the tail moves the CG aft): said so.
+    states = [("margin_launch", "at launch" if a.rocket.motor else "without a motor", a.launch_margin.calibers)]
     if rail is not None:
-        states.append(("margin_rail_exit", "rail exit", rail.margin_calibers))
+        states.append(("margin_rail_exit", "at rail exit", rail.margin_calibers))
     if a.rocket.motor is not None:
-        states.append(("margin_burnout", "burnout", a.burnout_margin.calibers))
-    states += _flight_states(a)
+        states.append(("margin_burnout", "at burnout", a.burnout_margin.calibers))
+    states += [(name, f"at {state}", m) for name, state, m in _flight_states(a)]
     out = []
-    for name, state, m in states:
+    for name, where, m in states:
         if not m >= t.unstable:
             out.append(Check(name, "fail", _cal(m), f"≥ {t.stable:g} cal", m, t.stable, "cal",
-                             f"Unstable at {state}: the CP is {_cal(-m)} ahead of the CG." if math.isfinite(m)
-                             else f"Unstable at {state}: nothing gives a restoring normal force."))
+                             f"Unstable {where}: the CP is {_cal(-m)} ahead of the CG." if math.isfinite(m)
+                             else f"Unstable {where}: nothing gives a restoring normal force."))
         elif m < t.stable:
             out.append(Check(name, "fail", _cal(m), f"≥ {t.stable:g} cal", m, t.stable, "cal",
-                             f"The margin at {state} is {_cal(m)}, below the {t.stable:g} cal required."))
+                             f"The margin {where} is {_cal(m)}, below the {t.stable:g} cal required."))
         else:
             out.append(Check(name, "pass", _cal(m), f"≥ {t.stable:g} cal", m, t.stable, "cal",
-                             f"The margin at {state} is {_cal(m)}."))
-    finite = [(m, state) for _, state, m in states if math.isfinite(m)]
+                             f"The margin {where} is {_cal(m)}."))
+    finite = [(m, where) for _, where, m in states if math.isfinite(m)]
     if finite and max(finite)[0] > t.overstable:
-        m, state = max(finite)
+        m, where = max(finite)
         out.append(Check("overstable", "warn", _cal(m), f"≤ {t.overstable:g} cal", m, t.overstable, "cal",
-                         f"Overstable at {state} ({_cal(m)}): it weathercocks into any wind; launch only in light "
+                         f"Overstable {where} ({_cal(m)}): it weathercocks into any wind; launch only in light "
                          "wind."))
     out.append(_envelope_check(a.envelope, rail))
     memo = min((a.lateral.centroid - p.cg) / a.rocket.reference_diameter for p in (a.launch, a.burnout))
