@@ -64,7 +64,8 @@ def outcome(result) -> str:
     """The verdict in one line; an incomplete model's reason, never a margin it does not assess."""
     if result.verdict == "incomplete":
         return f"incomplete — {result.reason}"
-    return f"{result.verdict}, {result.ready}, margin {result.launch_margin.calibers:.2f} cal at launch"
+    when = "at launch" if result.rocket.motor else "without a motor"
+    return f"{result.verdict}, {result.ready}, margin {result.launch_margin.calibers:.2f} cal {when}"
 
 
 def _command_line() -> str:
