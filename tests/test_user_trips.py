@@ -220,3 +220,21 @@ def test_a_margin_without_a_motor_says_so(run_cli):
     assert launch["message"] == f"The margin without a motor is {data['launch']['margin_cal']:.2f} cal."
     code, out, _ = run_cli("analyze", ROOT / "examples" / "alpha.toml", "--json")
     assert "at launch" in json.loads(out)["reason"]
+
+
+@needs_real
+def test_a_batch_row_of_a_part_holds_no_margin(run_cli, tmp_path):
+    """A batch table is sorted and filtered in a spreadsheet: an incomplete row's margins are empty there
+    (null in --json, "—" on the terminal), never the number analyze refuses to judge."""
+    import csv
+    out = tmp_path / "rows.csv"
+    code, text, _ = run_cli("batch", REAL / "c18_mala_raketka1.stl", ROOT / "examples" / "alpha.toml",
+                            "--workers", "1", "-o", out)
+    assert code == 0
+    part, whole = list(csv.DictReader(out.open()))
+    assert part["verdict"] == "incomplete" and whole["verdict"] == "stable"
+    margins = [k for k in part if k.endswith("margin_cal")]
+    assert margins and all(part[k] == "" for k in margins)
+    assert float(whole["launch_margin_cal"]) == pytest.approx(
+        windtunnel.analyze(windtunnel.load(ROOT / "examples" / "alpha.toml")).launch_margin.calibers, rel=1e-9)
+    assert "nan" not in text

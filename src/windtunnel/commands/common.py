@@ -262,6 +262,8 @@ def study_table(rows: list[dict], names: list[str], inputs: list[str]) -> str:
     def fmt(value):
         if value is None:
             return ""
+        if isinstance(value, float) and math.isnan(value):
+            return "—"                # not assessed: an incomplete model's margins
         return f"{value:.4g}" if isinstance(value, float) else str(value)
     cells = [[fmt(row.get(n)) for n in shown] for row in rows]
     widths = [max([len(n)] + [len(c[k]) for c in cells]) for k, n in enumerate(shown)]

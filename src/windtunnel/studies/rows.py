@@ -34,6 +34,8 @@ def analysis_row(result) -> dict:
     rail = result.extras.get("rail_exit")
     if rail:
         row.update(rail_exit_speed=rail["speed"], rail_exit_margin_cal=rail["margin_cal"])
+    if result.rocket.incomplete:    # no margin of what the model cannot assess, not even in a spreadsheet
+        row.update({k: math.nan for k in row if k.endswith("margin_cal")})
     return _plain(row)
 
 
