@@ -189,7 +189,7 @@ def test_a_study_row_names_each_number_as_the_nested_document_does(docs):
     row = docs["batch"]["rows"][0]
     shared = [c for c in row if c in nested]
     own = set(row) - set(shared)
-    assert own <= {"file", "min_margin_cal", "warning_count", "error"}, own
+    assert own <= {"file", "min_margin_cal", "failed_checks", "warning_count", "error"}, own
     assert len(shared) >= 12
     for c in shared:
         assert same(row[c], nested[c]), c

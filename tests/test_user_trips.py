@@ -238,3 +238,19 @@ def test_a_batch_row_of_a_part_holds_no_margin(run_cli, tmp_path):
     assert float(whole["launch_margin_cal"]) == pytest.approx(
         windtunnel.analyze(windtunnel.load(ROOT / "examples" / "alpha.toml")).launch_margin.calibers, rel=1e-9)
     assert "nan" not in text
+
+
+def test_a_study_row_says_go_or_no_go(run_cli, tmp_path):
+    """The README's sweep flies a D12 in the Alpha-like: a 24 mm motor in its 18 mm mount. Its rows said
+    "stable" at 55 mm of span and nothing else; analyze says no-go (motor_fit). A row now gives the go / no-go
+    and the failing checks, on the terminal too."""
+    import json
+    code, out, _ = run_cli("sweep", ROOT / "examples" / "alpha.toml", "--vary", "motor.designation=C6-5,D12-5",
+                           "--workers", "1", "--json")
+    c6, d12 = json.loads(out)["rows"]
+    assert (c6["ready"], c6["failed_checks"]) == ("go", "")
+    assert d12["ready"] == "no-go" and "motor_fit" in d12["failed_checks"].split()
+    code, out, _ = run_cli("sweep", ROOT / "examples" / "alpha.toml", "--vary", "motor.designation=D12-5",
+                           "--workers", "1")
+    header, row = out.splitlines()[:2]
+    assert "ready" in header.split() and "no-go" in row.split()

@@ -251,7 +251,7 @@ def write_table(path: str, text: str) -> None:
         raise InputError(path, "-o", f"cannot write the table: {exc.strerror or exc}") from None
 
 
-TABLE_SHOWN = ("verdict", "min_margin_cal", "launch_margin_cal", "burnout_margin_cal", "apogee_altitude")
+TABLE_SHOWN = ("verdict", "ready", "min_margin_cal", "launch_margin_cal", "burnout_margin_cal", "apogee_altitude")
 
 
 def study_table(rows: list[dict], names: list[str], inputs: list[str]) -> str:

@@ -8,7 +8,7 @@ import io
 import math
 
 # Every result column, in table order (a row holds those its study computed; the rest stay empty).
-ANALYSIS_COLUMNS = ("verdict", "min_margin_cal", "launch_margin_cal", "burnout_margin_cal", "at_max_mach_margin_cal",
+ANALYSIS_COLUMNS = ("verdict", "ready", "failed_checks", "min_margin_cal", "launch_margin_cal", "burnout_margin_cal", "at_max_mach_margin_cal",
                     "at_max_q_margin_cal", "cp", "launch_cg", "burnout_cg", "launch_mass",
                     "lateral_area_centroid", "memo_rule_ok", "warning_count")
 RAIL_COLUMNS = ("rail_exit_speed", "rail_exit_margin_cal")
@@ -16,7 +16,7 @@ FLIGHT_COLUMNS = ("apogee_altitude", "max_speed", "max_mach", "deployment_speed"
 
 
 def analysis_row(result) -> dict:
-    """The margins, CP, CG and verdict of an ``analysis.Analysis`` (from ``assess``); ``min_margin_cal`` is
+    """The verdict, go / no-go, margins, CP and CG of an ``analysis.Analysis`` (from ``assess``); ``min_margin_cal`` is
     the smallest margin the verdict weighs (launch, burnout, max Mach and max q with a motor, and each upper
     stage's flight configuration);
     ``warning_count`` counts the warnings."""
@@ -26,7 +26,10 @@ def analysis_row(result) -> dict:
             margins[f"at_{key}_margin_cal"] = result.extras[key]["margin_cal"]
     # a multi-stage rocket's upper configurations (checks.with_configurations) are weighed too
     stages = [c.number for c in result.checks if c.name.startswith("margin_stage") and c.number is not None]
-    row = {"verdict": result.verdict, "min_margin_cal": min([*margins.values(), *stages]), **margins,
+    # The go / no-go beside the verdict: a stable rocket whose motor does not fit its mount is no-go.
+    row = {"verdict": result.verdict, "ready": result.ready,
+           "failed_checks": " ".join(c.name for c in result.checks if c.status == "fail"),
+           "min_margin_cal": min([*margins.values(), *stages]), **margins,
            "cp": result.aero.cp,
            "launch_cg": result.launch.cg, "burnout_cg": result.burnout.cg, "launch_mass": result.launch.mass,
            "lateral_area_centroid": result.lateral.centroid, "memo_rule_ok": result.memo_rule_ok,
