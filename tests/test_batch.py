@@ -38,7 +38,11 @@ def test_each_row_is_what_analyze_says_and_bad_files_get_their_error(run_cli, tm
             assert float(row["rail_exit_margin_cal"]) == said["rail_exit"]["margin_cal"]
             assert float(row["at_max_mach_margin_cal"]) == said["at_max_mach"]["margin_cal"]
         assert int(row["warning_count"]) == len(said["warnings"])
-    assert rows[4]["verdict"] == "unstable"
+        # the go / no-go and the checks that fail: analyze's (issue 15: "its verdict, ready, margins")
+        assert row["ready"] == said["ready"]
+        assert row["failed_checks"].split() == [c["name"] for c in said["checks"] if c["status"] == "fail"]
+    assert rows[4]["verdict"] == "unstable" and rows[4]["ready"] == "no-go"
+    assert "margin_launch" in rows[4]["failed_checks"].split()
 
 
 def test_a_folder_and_a_quoted_glob(run_cli, tmp_path):

@@ -188,8 +188,7 @@ def _results(result, flight) -> dict:
                if m is not None and not math.isnan(m)]
     land = flight.landing
     return _plain({
-        "ready": result.ready, "verdict": a["verdict"],
-        "failed_checks": " ".join(c.name for c in result.checks if c.status == "fail"),
+        **{k: a[k] for k in ("ready", "verdict", "failed_checks")},
         "min_margin_cal": min(margins, default=math.nan), "wind_margin_cal": wind_margin,
         **{k: a.get(k) for k in ("launch_margin_cal", "rail_exit_margin_cal", "burnout_margin_cal",
                                  "at_max_mach_margin_cal", "launch_mass", "launch_cg")},

@@ -8,29 +8,36 @@ import io
 import math
 
 # Every result column, in table order (a row holds those its study computed; the rest stay empty).
-ANALYSIS_COLUMNS = ("verdict", "min_margin_cal", "launch_margin_cal", "burnout_margin_cal", "at_max_mach_margin_cal",
+ANALYSIS_COLUMNS = ("ready", "verdict", "failed_checks", "min_margin_cal", "launch_margin_cal", "burnout_margin_cal", "at_max_mach_margin_cal",
                     "at_max_q_margin_cal", "cp", "launch_cg", "burnout_cg", "launch_mass",
-                    "lateral_area_centroid", "memo_rule_ok", "warning_count")
+                    "lateral_area_centroid", "memo_rule_ok", "envelope_alpha_limit_deg",
+                    "envelope_alpha_unstable_deg", "envelope_max_crosswind", "warning_count")
 RAIL_COLUMNS = ("rail_exit_speed", "rail_exit_margin_cal")
 FLIGHT_COLUMNS = ("apogee_altitude", "max_speed", "max_mach", "deployment_speed", "descent_rate")
 
 
 def analysis_row(result) -> dict:
-    """The margins, CP, CG and verdict of an ``analysis.Analysis`` (from ``assess``); ``min_margin_cal`` is
-    the smallest margin the verdict weighs (launch, burnout, max Mach and max q with a motor, and each upper
-    stage's flight configuration);
-    ``warning_count`` counts the warnings."""
+    """The go / no-go, margins, CP, CG, envelope and verdict of an ``analysis.Analysis`` (from ``assess``);
+    ``failed_checks`` names the checks that fail, space-separated; ``min_margin_cal`` is the smallest margin
+    the verdict weighs (launch, burnout, max Mach and max q with a motor, and each upper stage's flight
+    configuration); ``warning_count`` counts the warnings."""
     margins = {"launch_margin_cal": result.launch_margin.calibers, "burnout_margin_cal": result.burnout_margin.calibers}
     for key in ("max_mach", "max_q"):
         if result.extras.get(key):
             margins[f"at_{key}_margin_cal"] = result.extras[key]["margin_cal"]
     # a multi-stage rocket's upper configurations (checks.with_configurations) are weighed too
     stages = [c.number for c in result.checks if c.name.startswith("margin_stage") and c.number is not None]
-    row = {"verdict": result.verdict, "min_margin_cal": min([*margins.values(), *stages]), **margins,
+    row = {"ready": result.ready, "verdict": result.verdict,
+           "failed_checks": " ".join(c.name for c in result.checks if c.status == "fail"),
+           "min_margin_cal": min([*margins.values(), *stages]), **margins,
            "cp": result.aero.cp,
            "launch_cg": result.launch.cg, "burnout_cg": result.burnout.cg, "launch_mass": result.launch.mass,
            "lateral_area_centroid": result.lateral.centroid, "memo_rule_ok": result.memo_rule_ok,
            "warning_count": len(result.warnings)}
+    env = result.envelope
+    if env is not None:   # how far off the wind it may fly (envelope.py), as analyze's envelope gives it
+        row.update(envelope_alpha_limit_deg=_deg(env.alpha_limit), envelope_alpha_unstable_deg=_deg(env.alpha_unstable),
+                   envelope_max_crosswind=env.max_crosswind)
     rail = result.extras.get("rail_exit")
     if rail:
         row.update(rail_exit_speed=rail["speed"], rail_exit_margin_cal=rail["margin_cal"])
@@ -42,6 +49,10 @@ def flight_row(flight) -> dict:
     return _plain({"apogee_altitude": flight.apogee.altitude, "max_speed": flight.max_speed,
                    "max_mach": flight.max_mach, "deployment_speed": flight.deployment_speed,
                    "descent_rate": flight.descent_rate})
+
+
+def _deg(angle: float | None) -> float | None:
+    return None if angle is None else math.degrees(angle)
 
 
 def _plain(row: dict) -> dict:
