@@ -254,3 +254,14 @@ def test_a_study_row_says_go_or_no_go(run_cli, tmp_path):
                            "--workers", "1")
     header, row = out.splitlines()[:2]
     assert "ready" in header.split() and "no-go" in row.split()
+
+
+@pytest.mark.parametrize("typed, unit", [("36 inches", "36 in"), ('36"', "36 in"), ("3 feet", "3 ft"),
+                                         ("5 knots", "5 kn"), ("12 grams", "12 g"), ("2 lbs", "2 lb")])
+def test_units_as_people_type_them(typed, unit):
+    """'36 inches' was "unknown length unit 'inches'"; it is 36 in, as '36"' is."""
+    from windtunnel import units
+    kind = {"in": "length", "ft": "length", "kn": "speed", "g": "mass", "lb": "mass"}[unit.split()[1]]
+    assert units.parse(typed, kind, "m") == pytest.approx(units.parse(unit, kind, "m"), rel=1e-12)
+    with pytest.raises(units.UnitError, match="unknown length unit 'furlongs'"):
+        units.parse("3 furlongs", "length", "m")

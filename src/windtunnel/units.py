@@ -13,6 +13,11 @@ DENSITY = {"kg/m3": 1.0, "kg/m^3": 1.0, "g/cm3": 1000.0, "g/cm^3": 1000.0}
 ANGLE = {"deg": 1.0, "°": 1.0}
 SPEED = {"m/s": 1.0, "km/h": 1.0 / 3.6, "mph": 0.44704, "kn": 1852.0 / 3600.0, "ft/s": 0.3048}
 KINDS = {"length": LENGTH, "mass": MASS, "density": DENSITY, "angle": ANGLE, "speed": SPEED}
+# What people also type for those units ("36 inches", '36"', "5 knots"), read as the unit itself.
+ALIASES = {"inch": "in", "inches": "in", '"': "in", "foot": "ft", "feet": "ft", "meter": "m", "meters": "m",
+           "metre": "m", "metres": "m", "gram": "g", "grams": "g", "ounce": "oz", "ounces": "oz", "lbs": "lb",
+           "pound": "lb", "pounds": "lb", "knot": "kn", "knots": "kn", "kt": "kn", "kts": "kn", "kph": "km/h",
+           "kmh": "km/h", "mps": "m/s", "fps": "ft/s", "kg/m³": "kg/m3", "g/cm³": "g/cm3", "degrees": "deg"}
 
 _QUANTITY = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*([^\s\d].*?)?\s*$")
 
@@ -37,7 +42,7 @@ def parse(value, kind: str, default_unit: str) -> float:
     match = _QUANTITY.match(value)
     if not match:
         raise UnitError(f"{value!r} is not a number with a unit (such as \"24.8 mm\")")
-    number, unit = float(match.group(1)), (match.group(2) or default_unit).strip()
+    number, unit = float(match.group(1)), _canonical(match.group(2) or default_unit)
     if unit not in table:
         raise UnitError(f"unknown {kind} unit {unit!r} in {value!r} (known: {', '.join(table)})")
     return _finite(number * table[unit], value)
@@ -56,7 +61,13 @@ def split(value, default_unit: str) -> tuple[float, str]:
     match = _QUANTITY.match(str(value))
     if not match:
         raise UnitError(f"{value!r} is not a number with a unit (such as \"24.8 mm\")")
-    return float(match.group(1)), (match.group(2) or default_unit).strip()
+    return float(match.group(1)), _canonical(match.group(2) or default_unit)
+
+
+def _canonical(unit: str) -> str:
+    """A unit as typed → its name in the tables ("inches" → "in"); an unknown one as it is."""
+    unit = unit.strip()
+    return ALIASES.get(unit.lower(), unit)
 
 
 def to(value_si: float, unit: str, kind: str = "length") -> float:
