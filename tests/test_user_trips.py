@@ -265,3 +265,10 @@ def test_units_as_people_type_them(typed, unit):
     assert units.parse(typed, kind, "m") == pytest.approx(units.parse(unit, kind, "m"), rel=1e-12)
     with pytest.raises(units.UnitError, match="unknown length unit 'furlongs'"):
         units.parse("3 furlongs", "length", "m")
+
+
+def test_exporting_a_mesh_as_a_design_file_says_why_not(run_cli, tmp_path):
+    """It said "component[0] 'nose': has neither a density nor a mass: the design format cannot express it"."""
+    code, _, err = run_cli("export", ROOT / "meshes" / "alpha.stl", "-o", tmp_path / "alpha.toml")
+    assert code == 2 and "a mesh cannot be written as a design file" in err
+    assert not (tmp_path / "alpha.toml").exists()

@@ -29,6 +29,10 @@ def command(design, output, unit):
     rocket = load(design)
     check_outputs(input_files(design, rocket), o=out)
     if suffix == ".toml":
+        if rocket.mesh is not None:    # its mass is the mesh's as one solid, its parts only outlines
+            raise InputError(str(design), "-o", "a mesh cannot be written as a design file: its parts have no "
+                                                "mass or material of their own (analyze and report read the "
+                                                "mesh itself)")
         try:
             from ..design_writer import write
         except ImportError:
