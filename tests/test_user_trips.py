@@ -56,8 +56,11 @@ def test_two_rockets_side_by_side_show_the_reason_and_no_parts(run_cli, tmp_path
         assert noise not in out, noise
     mass = rocket.masses[0].mass                   # the mesh's own mass is still given
     assert f"mass {mass * 1000:.1f} g" in out
-    code, _, err = run_cli("pivot", path)
-    assert code == 2 and "not a body of revolution" in err and "Traceback" not in err
+    for command, output in (("pivot", ()), ("demo", ("-o", tmp_path / "demo.gif")),
+                            ("worksheet", ("-o", tmp_path / "sheet.pdf"))):
+        code, _, err = run_cli(command, path, *output)
+        assert code == 2 and f"{command}: not a body of revolution" in err and "Traceback" not in err
+    assert not list(tmp_path.glob("demo.gif")) and not list(tmp_path.glob("sheet.pdf"))
 
 
 def test_the_verdict_comes_before_the_tables(run_cli):

@@ -143,6 +143,15 @@ def load_input(design, units, axis, nose, material, density, wall, infill, mass_
     return path, rocket
 
 
+def needs_a_body(path, rocket, what: str) -> None:
+    """Refuse a mesh that is no body of revolution for ``what`` (a pivot test, a demo, a worksheet): each is
+    built on the body's profile, and along no one axis there is none (analyze shows what the mesh holds)."""
+    from ..present.summary import unrecognised
+    if unrecognised(rocket):
+        raise InputError(str(path), what, "not a body of revolution (two bodies side by side, a flat-sided "
+                                          "shape?): nothing to build it on; analyze says more")
+
+
 def with_motor(rocket, motor, delay):
     """The rocket with ``motor`` in place of its own: at its motor's aft end (else flush with the tail) and in
     its motor mount tube, whose bore the new motor must fit as the old one did."""

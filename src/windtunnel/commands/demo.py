@@ -5,7 +5,8 @@ import math
 
 import click
 
-from .common import Finite, balance_point, check_outputs, input_files, input_options, load_input, mach_option
+from .common import (Finite, balance_point, check_outputs, input_files, input_options, load_input, mach_option,
+                     needs_a_body)
 from .pivot import coefficient_options, coefficients_from
 
 
@@ -40,6 +41,7 @@ def command(design, output, pivots, start, speed, duration, fps, dpi, free_fligh
 
     path, rocket = load_input(design, units, axis, nose, material, density, wall, infill, mass_text, extras, stage,
                               config)
+    needs_a_body(path, rocket, "demo")
     check_outputs(input_files(path, rocket, extras), o=output)
     try:
         exp = run(rocket, displacements=(start, 90.0), mach=mach,

@@ -8,7 +8,8 @@ import click
 
 from .. import limits
 from . import analyze as analyze_command
-from .common import Finite, balance_point, check_outputs, input_files, input_options, load_input, mach_option, to_json
+from .common import (Finite, balance_point, check_outputs, input_files, input_options, load_input, mach_option,
+                     needs_a_body, to_json)
 
 
 def parse_alpha_range(text: str):
@@ -140,10 +141,7 @@ def command(design, alpha_text, pivots, low, high, mach, cg_text, cdc, eta, fin_
     limits.check_count("pivot_cells", pivots * len(alpha), "", "--pivots × --alpha angles")
     path, rocket = load_input(design, units, axis, nose, material, density, wall, infill, mass_text, extras, stage,
                               config)
-    from ..present.summary import unrecognised
-    if unrecognised(rocket):
-        raise InputError(str(path), "pivot", "not a body of revolution (two bodies side by side, a flat-sided "
-                         "shape?): no pivot test of it; analyze says more")
+    needs_a_body(path, rocket, "pivot")
     if plot and not plot.lower().endswith((".png", ".pdf", ".svg")):
         raise InputError(plot, "--plot", "the plot is written as .png, .pdf or .svg")
     check_outputs(input_files(path, rocket, extras), plot=plot)

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import click
 
-from .common import check_outputs, input_files, input_options, load_input
+from .common import check_outputs, input_files, input_options, load_input, needs_a_body
 
 
 @click.command("worksheet")
@@ -23,6 +23,7 @@ def command(design, output, paper, **inputs):
     if not output.lower().endswith(".pdf"):
         raise InputError(output, "-o", "the worksheet is written as .pdf")
     path, rocket = load_input(design, **inputs)
+    needs_a_body(path, rocket, "worksheet")
     check_outputs(input_files(path, rocket, inputs.get("extras")), o=output)
     try:
         sheet = worksheet.write(rocket, output, paper)
