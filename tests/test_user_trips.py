@@ -61,6 +61,15 @@ def test_two_rockets_side_by_side_show_the_reason_and_no_parts(run_cli, tmp_path
         code, _, err = run_cli(command, path, *output)
         assert code == 2 and f"{command}: not a body of revolution" in err and "Traceback" not in err
     assert not list(tmp_path.glob("demo.gif")) and not list(tmp_path.glob("sheet.pdf"))
+    code, _, err = run_cli("fly", path)
+    assert code == 2 and "fly: not a body of revolution" in err
+    from pypdf import PdfReader
+    code, _, err = run_cli("report", path, "-o", tmp_path / "two.pdf")
+    pages = [p.extract_text() for p in PdfReader(tmp_path / "two.pdf").pages]
+    assert code == 0 and "not a body of revolution" in pages[0]
+    sections = [line for p in pages for line in p.splitlines() if "Stability report ·" in line]
+    assert sections and not any(name in line for line in sections
+                                for name in ("Components", "Angle of attack", "Mach number")), sections
 
 
 def test_the_verdict_comes_before_the_tables(run_cli):

@@ -9,7 +9,8 @@ import click
 
 from .. import limits, units
 from ..errors import InputError, printable
-from .common import Finite, check_outputs, input_files, input_options, load_input, parse_length, parse_speed, to_json
+from .common import (Finite, check_outputs, input_files, input_options, load_input, needs_a_body, parse_length,
+                     parse_speed, to_json)
 
 PLOT_FORMATS = (".png", ".pdf", ".svg", ".jpg", ".jpeg")
 
@@ -167,6 +168,7 @@ def command(design, motor_spec, delay, eject, rail_text, angle, wind_text, wind_
         click.echo((staged_cmd.as_json if as_json else staged_cmd.render)(path, stack, launch, staged))
         return
     path, rocket = load_input(design, **inputs)
+    needs_a_body(path, rocket, "fly")
     if len(motor_spec) > 1 or any("=" in spec for spec in motor_spec):
         raise InputError(str(path), "--motor", "STAGE=MOTOR is for a design of several stages; this one flies "
                                                "as one: give one --motor MOTOR")

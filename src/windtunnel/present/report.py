@@ -20,6 +20,7 @@ from .report_mach import mach_page
 from .report_method import method_page
 from .report_summary import summary_page
 from .report_text import caliber_text, length_text, report_time, version
+from .summary import unrecognised
 
 # The names callers use from here (the command, the tests, the benchmark), wherever they are defined.
 __all__ = ["Context", "build", "write", "Pages", "alpha_page", "burn_history", "caliber_text", "length_text",
@@ -47,9 +48,11 @@ def build(analysis: Analysis, paper: str = "a4", context: Context = Context()) -
         pages = Pages(paper, analysis.rocket.name or "unnamed design")
         when = context.when or report_time()
         drawn = summary_page(pages, analysis, context, when)
-        components_page(pages, analysis, side_view=not drawn)
-        exp = alpha_page(pages, analysis)
-        mach_page(pages, analysis)
+        exp = None
+        if not unrecognised(analysis.rocket):     # a mesh of no one body has no parts, CP curve or Mach curve
+            components_page(pages, analysis, side_view=not drawn)
+            exp = alpha_page(pages, analysis)
+            mach_page(pages, analysis)
         method_page(pages, analysis, context, exp)
         configuration_pages(pages, context.configurations)
         pages.finish(f"windtunnel {version()} · {when:%Y-%m-%d %H:%M} UTC")
