@@ -12,6 +12,8 @@ from .report_text import length_text, margin_text
 PIVOTS = 200                          # pivot stations from the nose tip to the tail
 DISPLACEMENTS = (15.0, 90.0)          # deg: the memo's readings, "about 15°" (low-α CP) and "almost 90°" (high-α)
 EXTRA_READING = 5.0                   # deg: one more reading for the table, close to Barrowman's limit
+MAP_MIN = 45.0                        # mm: the pivot map's least height, so a wide rocket's tall outline and the
+                                      # tables below still fit on the page
 
 
 def experiment(a: Analysis):
@@ -49,8 +51,8 @@ def alpha_page(pages: Pages, a: Analysis):
     left, width = pages.left + 14, pages.text_width - 16
     # The plots take what the tables below leave of the page (A4 and Letter alike), within limits.
     row = Pages.line_height(8) + 1.2
-    tables = 2 * 11.0 + (len(exp.readings) + 4) * row + sum(2 if len(g.behaviour) > 80 else 1
-                                                            for g in exp.ranges) * row + row + 22.0
+    wrapped = sum(len(Pages.wrap(g.behaviour, pages.text_width * 0.70 - 1.5, 8)) for g in exp.ranges)
+    tables = 2 * 11.0 + (len(exp.readings) + 4) * row + wrapped * row + row + 22.0
     budget = float(np.clip(pages.bottom - pages.y - tables - 30.0, 75.0, 120.0))
     # Side by side: CP(α) on the left; on the right the map over the rocket at its true shape (which a
     # half-width panel keeps short enough for one page).
@@ -58,7 +60,7 @@ def alpha_page(pages: Pages, a: Analysis):
     half = (width - gap) / 2
     outline = pivot_plots.outline_height(exp, half)
     pages.y += 8.0                                       # the plots' titles
-    map_height = float(np.clip(pages.bottom - pages.y - tables - outline - 24.0, 58.0, 95.0))
+    map_height = float(np.clip(pages.bottom - pages.y - tables - outline - 24.0, MAP_MIN, 95.0))
     top = pages.y
     pivot_plots.draw_cp_vs_alpha(pages.axes(map_height + 1.0 + outline, left=left, width=half), exp)
     pages.y = top

@@ -62,7 +62,7 @@ def unrecognised(rocket) -> bool:
     """A mesh with no one axis (two bodies side by side, a cube): the profile, fins and CP found along the
     axis taken are no parts of anything, so they are not shown."""
     from ..inputs.mesh.classify import UNROUND
-    return rocket.mesh is not None and rocket.mesh.info.get("part") == UNROUND
+    return getattr(rocket.mesh, "info", {}).get("part") == UNROUND
 
 
 def _mesh_only(a: Analysis) -> list[str]:
