@@ -284,3 +284,17 @@ def test_exporting_a_mesh_as_a_design_file_says_why_not(run_cli, tmp_path):
     code, _, err = run_cli("export", ROOT / "meshes" / "alpha.stl", "-o", tmp_path / "alpha.toml")
     assert code == 2 and "a mesh cannot be written as a design file" in err
     assert not (tmp_path / "alpha.toml").exists()
+
+
+@needs_real
+def test_a_fin_cans_pivot_page_keeps_its_note(tmp_path):
+    """The fin can's tall outline pushed the pivot page's two-line note onto a page of its own."""
+    from pypdf import PdfReader
+
+    from windtunnel.commands import analyze as analyze_command
+    from windtunnel.present import report
+    rocket = windtunnel.load(REAL / "c18_mala_raketka1.stl")
+    report.write(analyze_command.run(rocket), tmp_path / "c18.pdf")
+    text = [p.extract_text() for p in PdfReader(tmp_path / "c18.pdf").pages]
+    alpha = [t for t in text if "Stability report · Angle of attack" in t]
+    assert len(alpha) == 1 and "Model coefficients" in alpha[0]
