@@ -298,3 +298,14 @@ def test_a_fin_cans_pivot_page_keeps_its_note(tmp_path):
     text = [p.extract_text() for p in PdfReader(tmp_path / "c18.pdf").pages]
     alpha = [t for t in text if "Stability report · Angle of attack" in t]
     assert len(alpha) == 1 and "Model coefficients" in alpha[0]
+
+
+@needs_real
+def test_fly_of_a_part_says_it_is_incomplete(run_cli, write_design):
+    """A fin can alone with a motor flies as a fin can: said first, before its flight."""
+    extras = write_design('units = { length = "mm", mass = "g" }\n[motor]\ndesignation = "D12-5"\n',
+                          name="extras.toml")
+    code, out, _ = run_cli("fly", REAL / "c18_mala_raketka1.stl", "--with", extras)
+    assert code == 0
+    assert out.splitlines()[1].startswith("  incomplete — the flight of this model as it is, not of a whole "
+                                          "rocket: a fin can alone")

@@ -235,6 +235,9 @@ def render(rocket, launch, drag, flight, hand) -> str:
     f, h = flight, hand
     re = f.rail_exit
     lines = [f"{printable(rocket.name, 120)}  ({printable(rocket.source)})",
+             # a part alone (Rocket.incomplete) flies as the part it is, not as the rocket it belongs to
+             *([f"  incomplete — the flight of this model as it is, not of a whole rocket: "
+                f"{printable('; '.join(rocket.incomplete), 400)}"] if rocket.incomplete else []),
              *([f"  *** {f.dynamics.tumbled} ***"] if f.dynamics and f.dynamics.tumbled else []),
              f"  motor {m.manufacturer} {m.designation} ({m.impulse_class}, {m.total_impulse:.2f} N·s, "
              f"burn {m.burn_time:.2f} s, average {m.average_thrust:.1f} N, delays {delays_text(m.delays)})",
