@@ -309,3 +309,18 @@ def test_fly_of_a_part_says_it_is_incomplete(run_cli, write_design):
     assert code == 0
     assert out.splitlines()[1].startswith("  incomplete — the flight of this model as it is, not of a whole "
                                           "rocket: a fin can alone")
+
+
+@needs_real
+def test_a_motor_tube_left_sticking_out_is_named():
+    """Project Jorvik's scad places its inner motor tube 59.7 cm out of the tail (the realmesh README): a
+    tube narrower than the body that far aft of the fins is named, with how far it reaches; the rt_demo's
+    motor, 4 mm out, is not."""
+    jorvik = windtunnel.load(REAL / "jorvik_rocket_assembled.stl")
+    note = next(w for w in jorvik.warnings if "behind the fins" in w)
+    reach = float(re.search(r"reaches ([\d.]+) mm behind", note).group(1))
+    assert reach == pytest.approx(597.0, abs=6.0) and "140.0 mm" in note
+    for name in ("rt_demo.stl", "epr1_sestava.stl", "dom_rocket_seated.stl"):
+        assert not any("behind the fins" in w for w in windtunnel.load(REAL / name).warnings), name
+    for path in sorted((ROOT / "meshes").glob("*.stl")):
+        assert not any("behind the fins" in w for w in windtunnel.load(path).warnings), path

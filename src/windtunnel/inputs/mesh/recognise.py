@@ -27,6 +27,7 @@ FIT_WORST = 0.02        # … and the largest gap anywhere along it
 FIN_MIN_SPAN = 0.25     # of the body radius: a plate standing out less is a ridge or sliver, not a fin
 FIN_MIN_CHORD = 0.5     # of the body radius: the shortest fin root
 POINTED = 0.3           # of the maximum radius: an aft end narrower than this "narrows to a point"
+TAIL_TUBE = 1.0         # body diameters: a narrower tube reaching further than this aft of the fins is named
 NO_MASS = Structure(density=0.0, material="mesh (mass from the volume integrals)")
 
 
@@ -787,6 +788,7 @@ def recognise(tris: np.ndarray, warnings: list[str], stations_count: int = STATI
     fins, members = fin_sets(tris, st, radius, prot, piece, warnings)
     lugs = other_parts(prot, {i for m in members for i in m}, warnings)
     _report_pointed_tail(body, fins, warnings)
+    _report_tail_tube(body, fins, warnings)
     return Recognition(stations=st, radius=radius, envelope=env, length=length - x_min, body=body, fins=fins,
                        lugs=lugs, protrusions=prot, piece=piece, warnings=warnings, front_face=front_face,
                        fin_members=members)
@@ -805,3 +807,20 @@ def _report_pointed_tail(body: tuple[BodySegment, ...], fins: tuple[FinSet, ...]
         warnings.append(f"'{last.name}': the mesh narrows to a point over the last {last.length * 1000:.1f} mm, aft "
                         "of the fins (a visual flame plume or a motor nozzle model?): modelled as a tail cone, which "
                         "moves the CP forward; remove it from the export if it is not part of the rocket")
+
+
+def _report_tail_tube(body: tuple[BodySegment, ...], fins: tuple[FinSet, ...], warnings: list[str]) -> None:
+    """Narrower tubes reaching more than TAIL_TUBE calibers aft of the fins: most likely a motor or a motor
+    tube left in the export (an OpenSCAD model that places the inner tube so). They count, so they are named."""
+    if not fins:
+        return
+    r_max = max(max(s.r_fore, s.r_aft) for s in body)
+    fins_end = max(f.x_root_le + f.root_chord for f in fins)
+    tail = [s for s in body if s.kind == "body" and s.x0 >= fins_end - 0.02 * r_max and s.r_fore < 0.9 * r_max]
+    reach = body[-1].x1 - fins_end
+    if tail and reach > TAIL_TUBE * 2 * r_max:
+        d = 2 * max(s.r_fore for s in tail)
+        warnings.append(f"a tube {d * 1000:.1f} mm across, narrower than the body ({2 * r_max * 1000:.1f} mm), reaches "
+                        f"{reach * 1000:.1f} mm behind the fins (a motor or motor tube left in the export?): it "
+                        "counts in the mass and the outline, and the step down to it moves the CP forward; remove "
+                        "it from the export if the rocket does not fly with it")
