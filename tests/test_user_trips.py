@@ -324,3 +324,12 @@ def test_a_motor_tube_left_sticking_out_is_named():
         assert not any("behind the fins" in w for w in windtunnel.load(REAL / name).warnings), name
     for path in sorted((ROOT / "meshes").glob("*.stl")):
         assert not any("behind the fins" in w for w in windtunnel.load(path).warnings), path
+
+
+@needs_real
+def test_a_loose_motor_in_an_ork_is_told_how_to_fix_it_in_openrocket():
+    """The EP-R1's C6 (18 mm) sits in its 20.8 mm motor-module tube: the advice was a design file's
+    "[motor] mount_diameter", which an OpenRocket user has nowhere to type."""
+    from windtunnel.plausibility import motor_fit
+    loose = [f for f in motor_fit(windtunnel.load(REAL / "epr1_rocket.ork")) if "sits loose" in f.message]
+    assert loose and "in OpenRocket" in loose[0].message and "mount_diameter" not in loose[0].message

@@ -101,8 +101,15 @@ def motor_fit(rocket: Rocket) -> list[Finding]:
     if mount.bore is None and bore > WIDE_BORE * motor.diameter:
         out.append(Finding("motor_fit", "warn", value, limit,
                            f"the {d} {motor.designation} sits loose in {where} ({_text(rocket, bore)}) with no "
-                           "motor mount: give the mount's inner diameter ([motor] mount_diameter)", **numbers))
+                           f"motor mount: {_mount_hint(rocket)}", **numbers))
     return out or [Finding("motor_fit", "pass", value, limit, f"the {motor.designation} fits {where}", **numbers)]
+
+
+def _mount_hint(rocket: Rocket) -> str:
+    """How to give the motor mount in the input the rocket came from."""
+    if rocket.source.lower().endswith(".ork"):
+        return "add its motor mount tube in OpenRocket (an inner tube marked as motor mount)"
+    return "give the mount's inner diameter ([motor] mount_diameter" + (" in the --with file)" if rocket.mesh else ")")
 
 
 def _fins(rocket: Rocket) -> list[Finding]:
