@@ -333,3 +333,14 @@ def test_a_loose_motor_in_an_ork_is_told_how_to_fix_it_in_openrocket():
     from windtunnel.plausibility import motor_fit
     loose = [f for f in motor_fit(windtunnel.load(REAL / "epr1_rocket.ork")) if "sits loose" in f.message]
     assert loose and "in OpenRocket" in loose[0].message and "mount_diameter" not in loose[0].message
+
+
+def test_a_wrong_units_option_is_questioned(tmp_path):
+    """--units cm on the bundled mm mesh made it a 2.7 m rocket without a word (2.7 m is a rocket's size);
+    its size reads as mm, so that is said. A --units that settles an inches-or-cm guess is not questioned."""
+    wrong = windtunnel.load(ROOT / "meshes" / "alpha.stl", units="cm")
+    assert any("with --units cm the rocket is 2.7 m long, but its size reads as mm (0.27 m)" in w
+               for w in wrong.warnings)
+    assert not any("check the units" in w for w in windtunnel.load(ROOT / "meshes" / "alpha.stl", units="mm").warnings)
+    settled = windtunnel.load(_inch_alpha(tmp_path), units="cm")
+    assert not any("check the units" in w for w in settled.warnings)

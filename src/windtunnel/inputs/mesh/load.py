@@ -320,8 +320,12 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
         if unit_option is not None:
             unit = unit_option
             implied = extent * units_mod.LENGTH[unit]
+            sized, how = infer_units(extent, thick)
             if not 0.05 <= implied <= 5.0:
                 warnings.append(f"with --units {unit} the rocket is {implied:.3g} m long: check the units")
+            elif sized != unit and how in ("in range", "fin thickness"):   # its size says another unit clearly
+                warnings.append(f"with --units {unit} the rocket is {implied:.3g} m long, but its size reads as "
+                                f"{sized} ({extent * units_mod.LENGTH[sized]:.3g} m): check the units")
         elif declared is not None:
             unit = declared
             warnings.append(f"units: {unit}, as the file declares")
