@@ -61,8 +61,11 @@ def render(a: Analysis) -> str:
 def unrecognised(rocket) -> bool:
     """A mesh with no one axis (two bodies side by side, a cube): the profile, fins and CP found along the
     axis taken are no parts of anything, so they are not shown."""
+    part = getattr(rocket.mesh, "info", {}).get("part")
+    if part is None:            # not a mesh: nothing to import
+        return False
     from ..inputs.mesh.classify import UNROUND
-    return getattr(rocket.mesh, "info", {}).get("part") == UNROUND
+    return part == UNROUND
 
 
 def _mesh_only(a: Analysis) -> list[str]:
