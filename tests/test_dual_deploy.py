@@ -177,3 +177,37 @@ def test_dual_deploy_mistakes_are_one_line(write_design, run_cli, recovery, fiel
     code, out, err = run_cli("fly", path)
     assert code == 2, out
     assert err.count("\n") == 1 and f": {field}:" in err and words in err, err
+
+
+def test_the_hand_method_descends_under_each_device_in_turn(write_design, run_cli):
+    """The memo's hand column (no drag, ground density): the drogue's eq. 26 rate from the ejection to the
+    main's altitude, then the main's (beside the drogue) to the ground, and the landing time their sum
+    (eq. 27 per device)."""
+    path = write_design(DUAL.format(recovery=DROGUE + MAIN.format(altitude="100 m")))
+    rocket = load(path)
+    hand = json.loads(run_cli("fly", path, "--json")[1])["hand_method"]
+    m = Vehicle(rocket, drag_mod.build(rocket), Launch().atmosphere, structure_mass(rocket)).mass(1e3)
+    drogue, both = _terminal(m, 0.3, 0.0), _terminal(m, BOTH, 0.0)
+    assert hand["ejection_altitude"] > 100
+    assert hand["drogue_descent_rate"] == pytest.approx(drogue, rel=1e-3)
+    assert hand["descent_rate"] == pytest.approx(both, rel=1e-3)
+    assert hand["main_deployment_altitude"] == pytest.approx(100.0)
+    opens = hand["ejection_time"] + (hand["ejection_altitude"] - 100) / drogue
+    assert hand["main_deployment_time"] == pytest.approx(opens, rel=1e-3)
+    assert hand["landing_time"] == pytest.approx(opens + 100 / both, rel=1e-3)
+    out = run_cli("fly", path)[1]
+    assert f"{hand['main_deployment_time']:.2f} s, 100 m" in out and f"after {drogue:.2f} m/s under the drogue (eq. 26)" in out
+
+
+def test_the_hand_method_falls_free_to_a_main_alone(write_design, run_cli):
+    """No drogue: from the peak (ejection at apogee, no drag) a free fall to the main, t = √(2Δh/g)."""
+    path = write_design(DUAL.format(recovery=MAIN.format(altitude="100 m")))
+    rocket = load(path)
+    hand = json.loads(run_cli("fly", path, "--json")[1])["hand_method"]
+    m = Vehicle(rocket, drag_mod.build(rocket), Launch().atmosphere, structure_mass(rocket)).mass(1e3)
+    assert hand["ejection_time"] == pytest.approx(hand["apogee_time"]) and hand["drogue_descent_rate"] is None
+    fall = math.sqrt(2 * (hand["apogee_altitude"] - 100) / 9.80665)
+    assert hand["main_deployment_time"] == pytest.approx(hand["apogee_time"] + fall, rel=1e-6)
+    main = _terminal(m, 0.9, 0.0)
+    assert hand["descent_rate"] == pytest.approx(main, rel=1e-3)
+    assert hand["landing_time"] == pytest.approx(hand["apogee_time"] + fall + 100 / main, rel=1e-3)

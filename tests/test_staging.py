@@ -79,7 +79,7 @@ def test_cli_fly_stages_a_two_stage_design(run_cli):
     assert code == 2 and "rigid" in err
     code, out, err = run_cli("fly", TWO_STAGE, "--stage", "1")      # the sustainer alone: not staged
     assert code == 0, err
-    assert "staged" not in out
+    assert "staged flight" not in out   # (not "staged": a checkout's path may hold the word)
 
 
 def test_analyze_gives_each_flight_configuration(run_cli):

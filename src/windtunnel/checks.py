@@ -420,10 +420,10 @@ def _recovery(a, flight) -> list[Check]:
     ideal = f"ideal delay {flight.ideal_delay:.1f} s" + (f", best offered {flight.best_delay:g} s"
                                                          if flight.best_delay is not None else "")
     when = "before" if err < 0 else "after"
-    flown = f"{flight.delay:g} s delay" if flight.delay is not None else "the ejection"
+    flown = f"The {flight.delay:g} s delay" if flight.delay is not None else "The ejection at apogee"
     out.append(Check("ejection_delay", "warn" if abs(err) > EJECTION_SLACK else "pass", f"{err:+.1f} s",
                      f"±{EJECTION_SLACK:g} s", err, EJECTION_SLACK, "s",
-                     f"The {flown} fires {abs(err):.1f} s {when} apogee ({ideal})."))
+                     f"{flown} fires {abs(err):.1f} s {when} apogee ({ideal})."))
     return out
 
 

@@ -159,14 +159,18 @@ def command(design, motor_spec, delay, eject, rail_text, angle, wind_text, wind_
     from .fly_staged import is_staged
     if is_staged(design, inputs):
         from . import fly_staged as staged_cmd
-        if plot_path:
-            raise InputError(str(design), "--plot", "is not drawn for a staged flight yet; leave it out")
         path = Path(design)
         unit = "mm" if path.suffix.lower() == ".ork" else load_input(design, **inputs)[1].length_unit
         launch = launch_for(path, unit)
         stack, staged = staged_cmd.fly_staged_design(design, inputs, motor_spec, launch, drag_for, eject, delay,
                                                      method)[1:]
-        click.echo((staged_cmd.as_json if as_json else staged_cmd.render)(path, stack, launch, staged))
+        check_outputs(input_files(path, stack), plot=plot_path)
+        if plot_path:
+            from ..present.staged_plot import plot_staged
+            plot_staged(staged, plot_path, title=f"{stack.name}: staged flight, {staged.motors}")
+        click.echo((staged_cmd.as_json if as_json else staged_cmd.render)(path, stack, launch, staged, plot_path))
+        if plot_path and not as_json:
+            click.echo(f"  plot written to {plot_path}")
         return
     path, rocket = load_input(design, **inputs)
     if len(motor_spec) > 1 or any("=" in spec for spec in motor_spec):
@@ -278,9 +282,11 @@ def render(rocket, launch, drag, flight, hand) -> str:
         row("", f"{delay}{abs(err):.2f} s {when} apogee")
     if f.main_deployment:
         m_ev = f.main_deployment
-        row("main opens", f"{m_ev.time:.2f} s, {m_ev.altitude:.0f} m, {m_ev.speed:.1f} m/s")
-        row("", f"after sinking at {f.drogue_rate:.2f} m/s under the drogue" if rocket.drogue is not None else
-            f"after falling free at {f.drogue_rate:.2f} m/s")
+        row("main opens", f"{m_ev.time:.2f} s, {m_ev.altitude:.0f} m, {m_ev.speed:.1f} m/s",
+            f"{h.main_time:.2f} s, {h.main_altitude:.0f} m" if h.main_time is not None else "")
+        row("", f"after {f.drogue_rate:.2f} m/s under the drogue" if rocket.drogue is not None else
+            f"after falling free at {f.drogue_rate:.2f} m/s",
+            f"after {h.drogue_rate:.2f} m/s under the drogue (eq. 26)" if h.drogue_rate is not None else "")
     best = f"{f.best_delay:g} s" if f.best_delay is not None else "none offered"
     row("best delay", f"{best} (ideal {f.ideal_delay:.2f} s)")
     memo_rate = f"{h.descent_rate:.2f} m/s (eq. 26)" if h.descent_rate else ""

@@ -5,6 +5,7 @@ import math
 from pathlib import Path
 
 from ..errors import InputError
+from ..present import spent_stage
 from .common import resolve_design, stage_motors, to_json
 
 
@@ -49,15 +50,21 @@ def fly_staged_design(design, inputs, motor_specs, launch, drag_for, eject, dela
         raise InputError(str(path), "flight", str(exc)) from None
 
 
-def render(path: Path, stack, launch, staged) -> str:
+def render(path: Path, stack, launch, staged, plot_path=None) -> str:
+    from ..flight.rail import RAIL_SPEED_GUIDELINE
     f, t0 = staged.flight, staged.offset
     lines = [f"{stack.name}  ({path})  staged flight, {len(staged.phases) + 1} stages",
              f"  rail {launch.rail_length:.2f} m at {math.degrees(launch.angle):g}° from vertical; "
              f"{launch.wind.describe()}; method rigid", ""]
+    low = []
     for p in staged.phases:
         lines.append(f"  {p.name}: motor {p.motor} ignites at {p.ignition:.2f} s")
         if p.rail_exit_speed is not None:
-            lines.append(f"    rail exit {p.rail_exit_speed:.1f} m/s")
+            ok = p.rail_exit_speed >= RAIL_SPEED_GUIDELINE
+            lines.append(f"    rail exit {p.rail_exit_speed:.1f} m/s (15 m/s guideline: {'ok' if ok else 'LOW'})")
+            if not ok:   # the stack's own: its flight to separation has no Flight (and no warnings) of its own
+                low.append(f"rail-exit speed {p.rail_exit_speed:.1f} m/s is below the {RAIL_SPEED_GUIDELINE:g} m/s "
+                           "guideline: use a longer rail or a motor with more initial thrust")
         if p.burnout is not None:
             lines.append(f"    burnout {p.burnout.time:.2f} s, {p.burnout.altitude:.0f} m, {p.burnout.speed:.1f} m/s")
         s = p.separation
@@ -73,19 +80,18 @@ def render(path: Path, stack, launch, staged) -> str:
         m = f.main_deployment
         lines.append(f"    main opens {m.time + t0:.2f} s, {m.altitude:.0f} m, falling at {f.drogue_rate:.1f} m/s")
     lines.append(f"    landing {f.landing.time + t0:.2f} s at {f.descent_rate:.1f} m/s, {f.landing.distance:.0f} m from the pad")
-    for name, d, off in staged.dropped:
-        lines.append(f"  {name} (spent, on its own)")
-        lines.append(f"    apogee {d.apogee.altitude:.0f} m at {d.apogee.time + off:.2f} s; "
-                     + (f"recovery at {d.ejection.time + off:.2f} s; " if d.ejection else "no recovery; ")
-                     + f"landing {d.landing.time + off:.2f} s at {d.descent_rate:.1f} m/s, "
-                       f"{d.landing.distance:.0f} m from the pad")
-    notes = list(f.warnings) + [f"{name}: {w}" for name, d, _ in staged.dropped for w in d.warnings]
+    notes = low + list(f.warnings)
+    for p, (name, d, off) in zip(staged.phases, staged.dropped):   # no verdict: it tumbles or falls on its own
+        lines.append(f"  {p.stage} (spent, on its own from {p.separation.time:.2f} s)")
+        lines.append(f"    {spent_stage.climb(d, off)}")
+        lines.append(f"    {spent_stage.descent(d, off)}")
+        notes += [f"the spent {p.stage}: {w}" for w in spent_stage.safety_notes(d)]
     lines += ([""] + [f"  note: {w}" for w in dict.fromkeys(notes)]) if notes else []
     return "\n".join(lines)
 
 
-def as_json(path: Path, stack, launch, staged) -> str:
-    return to_json({"name": stack.name, "source": str(path), "staged": True,
+def as_json(path: Path, stack, launch, staged, plot_path=None) -> str:
+    return to_json({"name": stack.name, "source": str(path), "staged": True, "plot": plot_path,
                     "conditions": {"rail_length": launch.rail_length, "rail_angle_deg": math.degrees(launch.angle),
                                    "wind": launch.wind.to_dict()},
                     "flight": {"apogee_altitude": staged.apogee, **staged.summary()}})

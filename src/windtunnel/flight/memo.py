@@ -11,6 +11,8 @@ from dataclasses import dataclass
 
 from ..model import Rocket
 from .atmosphere import G0
+from .ejection import main_deployment
+from .recovery import device_cds
 from .trajectory import Launch, recovery_cds, structure_mass, terminal_speed
 
 
@@ -36,6 +38,10 @@ class HandMethod:
     landing_time: float
     landing_distance: float
     givens: tuple[Step, ...] = ()     # the numbers the steps start from (what a worksheet hands a class)
+    # Dual deploy: where the main opens, when, and the sink rate above it (under the drogue; None: free fall)
+    main_altitude: float | None = None
+    main_time: float | None = None
+    drogue_rate: float | None = None
 
     def to_dict(self) -> dict:
         from ..plain import plain
@@ -45,7 +51,8 @@ class HandMethod:
                 "apogee_time": self.apogee_time,
                 "ejection_time": self.ejection_time, "ejection_altitude": self.ejection_altitude,
                 "descent_rate": self.descent_rate, "landing_time": self.landing_time,
-                "landing_distance": self.landing_distance,
+                "landing_distance": self.landing_distance, "main_deployment_altitude": self.main_altitude,
+                "main_deployment_time": self.main_time, "drogue_descent_rate": self.drogue_rate,
                 "steps": [{"eq": s.eq, "label": s.label, "value": s.value, "unit": s.unit} for s in self.steps],
                 "givens": [{"eq": s.eq, "label": s.label, "value": s.value, "unit": s.unit} for s in self.givens]})
 
@@ -69,8 +76,13 @@ def hand_method(rocket: Rocket, launch: Launch = Launch(), delay: float | None =
               Step("", "gravity g", g, "m/s²"), Step("", "path angle θ from the horizontal", math.degrees(theta), "°")]
     if delay is not None:
         givens.append(Step("", "ejection delay after burnout t_c", delay, "s"))
+    main = main_deployment(rocket)
+    if main is not None and device_cds(rocket.drogue) > 0:
+        givens.append(Step("25", "drogue S_d·C_Dd", device_cds(rocket.drogue), "m²"))
     if cds > 0:
-        givens += [Step("25", "parachute S_p·C_Dp", cds, "m²"),
+        both = " (main and drogue)" if main is not None and rocket.drogue is not None else ""
+        givens += [Step("25", "parachute S_p·C_Dp" + both, cds, "m²"),
+                   *([Step("", "the main opens at h_main", main[0], "m")] if main is not None else []),
                    Step("", "air density ρ", launch.atmosphere.fast(0.0)[0], "kg/m³")]
 
     def step(eq, label, value, unit):
@@ -103,13 +115,36 @@ def hand_method(rocket: Rocket, launch: Launch = Launch(), delay: float | None =
     t4 = step("", "t4 = t_b + delay (ejection)", tb + coast, "s")
     step("", "h4 = h2 + V_v2 t_c − g t_c²/2 (ejection altitude)", h4, "m")
     r_c = step("20", "R_c = V_h t_c (coasting range)", vh * coast, "m")
-    if cds > 0:
-        rho = launch.atmosphere.fast(0.0)[0]
-        v_p = step("26", "V_p = sqrt(2W / (S_p ρ C_Dp))", terminal_speed(w2, cds, rho), "m/s")
-        t_p = step("27", "t_p = h4 / V_p", h4 / v_p, "s")
+    rho = launch.atmosphere.fast(0.0)[0]
+    h_main = t_main = v_d = None
+    if main is not None and main[0] < h4:
+        # Dual deploy, memo eqs. 26–27 per device: the drogue (or a free fall) from h4 to the main's altitude,
+        # then the main with the drogue still open beside it (main_deployment's C_D·S) to the ground.
+        h_main, cds = main
+        drogue = device_cds(rocket.drogue)
+        if drogue > 0:
+            v_d = step("26", "V_d = sqrt(2W / (S_d ρ C_Dd)) (drogue)", terminal_speed(w2, drogue, rho), "m/s")
+            t_d = step("27", "t_d = (h4 − h_main) / V_d (under the drogue)", (h4 - h_main) / v_d, "s")
+        else:   # no drogue: the memo's free fall (eq. 16) from h4 down to the main's altitude
+            vz4 = vv2 - g * coast
+            t_d = step("16", "no drogue: free fall from h4 to h_main",
+                       (vz4 + math.sqrt(vz4 * vz4 + 2 * g * (h4 - h_main))) / g, "s")
+        t_main = step("", "t_m = t4 + t_d (the main opens)", t4 + t_d, "s")
+    both = " (main and drogue)" if main is not None and rocket.drogue is not None else ""
+    if cds > 0:   # (a charge that fires below the main's altitude opens the main at once: cds is its C_D·S)
+        v_p = step("26", "V_p = sqrt(2W / (S_p ρ C_Dp))" + both,
+                   terminal_speed(w2, cds, rho), "m/s")
+        if h_main is None:
+            t_p = step("27", "t_p = h4 / V_p", h4 / v_p, "s")
+        else:
+            t_p = step("27", "t_p = h_main / V_p (under the main)", h_main / v_p, "s")
     else:   # no parachute: the memo's coast continues to the ground (eq. 17)
         v_p = None
         vz4 = vv2 - g * coast
         t_p = step("16", "no parachute: free fall from h4", (vz4 + math.sqrt(vz4 * vz4 + 2 * g * h4)) / g, "s")
-    t5 = step("", "t5 = t4 + t_p (landing)", t4 + t_p, "s")
-    return HandMethod(tuple(steps), tb, v2, h2, h3, t_peak, t4, h4, v_p, t5, r2 + r_c, tuple(givens))
+    if t_main is None:
+        t5 = step("", "t5 = t4 + t_p (landing)", t4 + t_p, "s")
+    else:
+        t5 = step("", "t5 = t_m + t_p (landing)", t_main + t_p, "s")
+    return HandMethod(tuple(steps), tb, v2, h2, h3, t_peak, t4, h4, v_p, t5, r2 + r_c, tuple(givens),
+                      main_altitude=h_main, main_time=t_main, drogue_rate=v_d)

@@ -27,6 +27,22 @@ from .vehicle import Vehicle, structure_mass
 
 
 @dataclass(frozen=True)
+class Track:
+    """A phase's samples: times since launch, positions (east, north, altitude) and velocities, m and m/s."""
+    t: np.ndarray
+    x: np.ndarray
+    y: np.ndarray
+    z: np.ndarray
+    vx: np.ndarray
+    vy: np.ndarray
+    vz: np.ndarray
+
+    @property
+    def speed(self) -> np.ndarray:
+        return np.sqrt(self.vx ** 2 + self.vy ** 2 + self.vz ** 2)
+
+
+@dataclass(frozen=True)
 class Phase:
     """One configuration's powered part of the flight, up to the separation; times since launch."""
     name: str
@@ -35,6 +51,9 @@ class Phase:
     burnout: Event | None
     separation: Event
     rail_exit_speed: float | None     # the first phase only
+    stage: str = ""                   # the own name of the stage that separates (``StagedFlight.dropped``'s)
+    rail_exit_time: float | None = None
+    track: Track | None = None        # the configuration's samples from its start to the separation
 
 
 @dataclass(frozen=True)
@@ -45,6 +64,7 @@ class StagedFlight:
     dropped: tuple                    # (name, Flight, offset) per spent stage, from separation to landing
     flight_name: str = ""             # the last upper stage's configuration
     flight_motor: str = ""            # and its motor
+    flight_stage: str = ""            # the own name of its top stage ("sustainer")
 
     @property
     def motors(self) -> str:
@@ -65,13 +85,15 @@ class StagedFlight:
         return {"phases": [{"name": p.name, "motor": p.motor, "ignition_time": p.ignition,
                             "burnout": None if p.burnout is None else p.burnout.to_dict(),
                             "separation": p.separation.to_dict(),
-                            "rail_exit_speed": p.rail_exit_speed} for p in self.phases],
-                "upper_stage": {"name": self.flight_name, "motor": self.flight_motor, **shifted(self.flight, self.offset),
+                            "rail_exit_speed": p.rail_exit_speed, "rail_exit_time": p.rail_exit_time,
+                            "stage": p.stage} for p in self.phases],
+                "upper_stage": {"name": self.flight_name, "stage": self.flight_stage, "motor": self.flight_motor,
+                                **shifted(self.flight, self.offset),
                                 "max_speed": self.flight.max_speed, "max_mach": self.flight.max_mach,
                                 "descent_rate": self.flight.descent_rate,
                                 "drogue_descent_rate": self.flight.drogue_rate},
-                "dropped": [{"name": name, **shifted(f, off), "descent_rate": f.descent_rate}
-                            for name, f, off in self.dropped]}
+                "dropped": [{"name": name, "stage": p.stage, **shifted(f, off), "descent_rate": f.descent_rate}
+                            for p, (name, f, off) in zip(self.phases, self.dropped)]}
 
 
 def _time_of(event: str, delay: float, t_burn: float, ejection_delay, t_ignition, what: str) -> float:
@@ -116,11 +138,14 @@ def fly_staged(phases, dropped, events, launch: Launch, drag_for, eject: str | N
         if t_sep > top:
             raise ValueError(f"the {lower['name']} would separate at {t_sep + offset:.2f} s, after the stack's "
                              f"apogee or landing ({top + offset:.2f} s)")
-        t, s = _cut(body, list(segments), t_sep)
+        flown = list(segments)
+        t, s = _cut(body, flown, t_sep)
         burnout = evs.get("burnout")
         done.append(Phase(rocket.name, rocket.motor.motor.designation, offset,
                           _event("burnout", burnout, offset), _event("separation", (t, s), offset),
-                          _speed(evs["rail_exit"][1]) if "rail_exit" in evs else None))
+                          _speed(evs["rail_exit"][1]) if "rail_exit" in evs else None, stage=lower["name"],
+                          rail_exit_time=evs["rail_exit"][0] + offset if "rail_exit" in evs else None,
+                          track=_track(flown, offset)))
         part = dropped[k]
         # Its recovery's own event (apogee), else its motor's charge, else at apogee.
         by_motor = part.motor is not None and part.motor.delay is not None
@@ -133,7 +158,16 @@ def fly_staged(phases, dropped, events, launch: Launch, drag_for, eject: str | N
     last = phases[-1]
     flight = fly(last, launch, drag=drag_for(last), eject=eject, delay=delay, method="rigid", start=start)
     return StagedFlight(tuple(done), flight, offset, tuple(spent), flight_name=last.name,
-                        flight_motor=last.motor.motor.designation)
+                        flight_motor=last.motor.motor.designation, flight_stage=events[0]["name"])
+
+
+def _track(segments, offset: float) -> Track:
+    """The samples of a phase's ascent segments (cut at its separation), on the time since launch."""
+    t = np.concatenate([seg[0] for seg in segments])
+    y = np.concatenate([seg[1] for seg in segments], axis=1)
+    t, keep = np.unique(t, return_index=True)
+    y = y[:, keep]
+    return Track(t + offset, *y)
 
 
 def _speed(s) -> float:

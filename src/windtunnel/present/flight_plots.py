@@ -147,13 +147,13 @@ def flight_figure(flight, title: str = ""):
     return fig
 
 
-def _time_axes(fig, cell, split: float | None, landing: float) -> list:
+def _time_axes(fig, cell, split: float | None, landing: float, xlabel: str = "time after ignition (s)") -> list:
     """One time axis from launch to landing, or (split) a wide ascent axis and a narrow descent axis beside
     it sharing its y scale, with the break drawn as two slanted strokes."""
     if split is None:
         ax = fig.add_subplot(cell)
         ax.set_xlim(0.0, landing * 1.02)
-        ax.set_xlabel("time after ignition (s)")
+        ax.set_xlabel(xlabel)
         ax.grid(alpha=0.3)
         return [ax]
     sub = cell.subgridspec(1, 2, width_ratios=(3, 1), wspace=0.04)
@@ -164,7 +164,7 @@ def _time_axes(fig, cell, split: float | None, landing: float) -> list:
     left.spines["right"].set_visible(False)
     right.spines["left"].set_visible(False)
     right.tick_params(axis="y", left=False, labelleft=False)
-    left.set_xlabel("time after ignition (s)")
+    left.set_xlabel(xlabel)
     right.set_xlabel("… descent (s)")
     for ax, x, d in ((left, 1.0, 0.012), (right, 0.0, 0.036)):   # the same stroke on axes 3:1 wide
         ax.grid(alpha=0.3)

@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING
 
 from .. import stability
 from ..analysis import Analysis
-from . import drawing
+from . import drawing, spent_stage
 from .envelope_plot import envelope_plot
 from .report_layout import (GREY, INK, MONO, PT, READY_COLORS, STATUS_COLORS, VERDICT_COLORS, VERDICT_TEXT, WARN, Column,
                             Pages, paper_name)
@@ -174,9 +174,10 @@ def _flight_facts(a: Analysis) -> list[str]:
     if r.motor is None:
         return out + ["Motor: none in the design (launch and burnout are the same state)."]
     m = r.motor.motor
-    delay = f", delay {r.motor.delay:g} s" if r.motor.delay is not None else ""
+    staged = a.extras.get("staged_flight")
     out.append(f"Motor: {m.manufacturer} {m.designation} ({m.impulse_class}, {m.total_impulse:.2f} N·s, burn "
-               f"{m.burn_time:.2f} s{delay}).")
+               f"{m.burn_time:.2f} s{spent_stage.motor_delay(r, staged)})"
+               + (f"; staged {staged.motors}." if staged is not None else "."))
     for line in a.extras.get("summary_lines", []):      # rail exit, OpenRocket comparison, …
         if str(line).strip():
             out.append(str(line)[0].upper() + str(line)[1:] + ".")
@@ -194,6 +195,8 @@ def _flight_facts(a: Analysis) -> list[str]:
                 text += (f" under the main from {f['main_deployment_altitude']:.0f} m, "
                          f"{f['drogue_descent_rate']:.1f} m/s above it")
         out.append(text + ".")
+    for line in spent_stage.lines(staged) if staged is not None else []:
+        out.append(line[0].upper() + line[1:] + ".")
     return out
 
 

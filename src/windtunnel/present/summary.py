@@ -6,6 +6,7 @@ import math
 from .. import units
 from ..analysis import Analysis
 from ..errors import printable
+from . import spent_stage
 
 
 def _fmt(value_si: float | None, unit: str, kind: str = "length", digits: int = 1) -> str:
@@ -38,9 +39,11 @@ def render(a: Analysis) -> str:
              f"Mach {a.mach:g}"]
     if r.motor:
         m = r.motor.motor
-        delay = f", delay {r.motor.delay:g} s" if r.motor.delay is not None else ""
+        staged = a.extras.get("staged_flight")
         lines.append(f"  motor {m.manufacturer} {m.designation} ({m.impulse_class}, {m.total_impulse:.2f} N·s, "
-                     f"burn {m.burn_time:.2f} s{delay})")
+                     f"burn {m.burn_time:.2f} s{spent_stage.motor_delay(r, staged)})"
+                     + (f"; staged {staged.motors}" if staged is not None else ""))
+        lines += [f"  {line}" for line in (spent_stage.lines(staged) if staged is not None else [])]
     lines += ["",
               f"  {'component':<28}{'mass':>10}{'CG':>12}{'CNα':>8}{'CP':>12}"]
     for p, c in a.component_pairs():

@@ -1,0 +1,217 @@
+"""The staged flight's plot: each stage's altitude and speed against the time since launch, the stack up to its
+separation and then every stage on its own (the last upper stage and each spent one) to its landing, with the
+events marked; the flight path and the ground track beside them.
+
+The look is the single-stage plot's (flight_plots.py: the broken time axis for a long descent, the events as
+dotted lines named with their time, the curves resampled densely by cubic Hermite interpolation on the
+sampled velocities). A stage is told apart by its colour; the line is thick while a motor burns and dashed
+from the ejection on (under its recovery device, or with none falling on its own drag).
+"""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+
+from ..outputs import atomic_path
+from .flight_plots import BREAK_AFTER, DENSE_STEP, LABEL_ROOM, MAX_POINTS, _mark_events, _time_axes, dense_phases
+
+STACK_COLOUR = "#444444"
+STAGE_COLOURS = ("#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd")   # the last upper stage first, then each spent one
+SAME_TIME = 0.05       # s: events closer than this share one line and one label
+STYLE = {"powered": {"lw": 2.4}, "rail": {"lw": 2.4}, "coast": {"lw": 1.4}, "descent": {"lw": 1.4, "ls": "--"}}
+
+
+def _dense_track(track):
+    """A phase's samples resampled densely: (t, x, y, z, speed), positions by cubic Hermite on the velocities."""
+    from scipy.interpolate import CubicHermiteSpline, PchipInterpolator
+    t = track.t
+    n = int(min(MAX_POINTS, max(2, math.ceil((t[-1] - t[0]) / DENSE_STEP) + 1)))
+    grid = np.union1d(np.linspace(t[0], t[-1], n), t)
+    pos = [CubicHermiteSpline(t, p, v)(grid) for p, v in ((track.x, track.vx), (track.y, track.vy),
+                                                           (track.z, track.vz))]
+    return grid, *pos, PchipInterpolator(t, track.speed)(grid)
+
+
+def curves(staged) -> list[dict]:
+    """What is drawn, per stage: {"label", "colour", "pieces": [(phase, t, x, y, z, speed)], "flight", "offset"}
+    (times since launch; ``flight`` None for the stack, whose pieces are its phases to each separation)."""
+    out = []
+    for k, p in enumerate(staged.phases):
+        if p.track is None or p.track.t.size < 2:
+            continue
+        label = "stack" if k == 0 else f"stack without the {staged.phases[k - 1].stage}"
+        t, x, y, z, v = _dense_track(p.track)
+        out.append({"label": label, "colour": STACK_COLOUR, "flight": None, "offset": 0.0, "stage": p.stage,
+                    "pieces": [("powered", t, x, y, z, v)]})
+    for i, (label, f, off) in enumerate(_flown(staged)):
+        pieces = [(ph.name, ph.t + off, ph.x, ph.y, ph.z, ph.speed) for ph in dense_phases(f)]
+        out.append({"label": label + (" (spent)" if i else ""), "colour": STAGE_COLOURS[i % len(STAGE_COLOURS)],
+                    "flight": f, "offset": off, "stage": label, "pieces": pieces})
+    return out
+
+
+def events(staged) -> list[tuple[str, str, float, float]]:
+    """(label, colour, time since launch, altitude) of every event of the staged flight, in time order: the
+    staging events in the stack's colour, each stage's own in its colour; events at the same moment (a
+    booster's burnout, its separation and the next ignition) share one label."""
+    marks = []      # (what, colour, time, altitude): the stack's staging events, then each stage's own
+    first = staged.phases[0]
+    if first.rail_exit_time is not None:
+        marks.append(("rail exit", STACK_COLOUR, first.rail_exit_time, 0.0))
+    ignitions = [p.ignition for p in staged.phases[1:]] + [staged.offset]
+    for p, ignition in zip(staged.phases, ignitions):
+        if p.burnout is not None:
+            marks.append(("burnout", STACK_COLOUR, p.burnout.time, p.burnout.altitude))
+        marks.append(("separation", STACK_COLOUR, p.separation.time, p.separation.altitude))
+        marks.append(("ignition", STACK_COLOUR, ignition, p.separation.altitude))
+    for i, (_, f, off) in enumerate(_flown(staged)):
+        colour = STAGE_COLOURS[i % len(STAGE_COLOURS)]
+        upper = f is staged.flight
+        for what, e in (("burnout", f.burnout if upper else None), ("apogee", f.apogee),
+                        ("ejection" if upper else "recovery", f.ejection), ("main", f.main_deployment),
+                        ("landing", f.landing)):
+            if e is not None and (what != "recovery" or f.terminal_speed is not None):   # a device opened
+                marks.append((what, colour, e.time + off, e.altitude))
+    marks.sort(key=lambda m: m[2])
+    groups = []     # [[what, …], colour, time, altitude]
+    for what, colour, when, altitude in marks:
+        if groups and when - groups[-1][2] < SAME_TIME:
+            if what not in groups[-1][0]:
+                groups[-1][0].append(what)
+            groups[-1][1] = groups[-1][1] if groups[-1][1] == colour else "k"
+            groups[-1][3] = max(groups[-1][3], altitude)
+        else:
+            groups.append([[what], colour, when, altitude])
+    return [(", ".join(whats), colour, when, altitude) for whats, colour, when, altitude in groups]
+
+
+def _flown(staged) -> list[tuple[str, object, float]]:
+    """(stage's own name, Flight, offset) of the last upper stage and each spent one, flown to its landing."""
+    return [(staged.flight_stage or "upper stage", staged.flight, staged.offset)] + \
+        [(p.stage, f, off) for p, (_, f, off) in zip(staged.phases, staged.dropped)]
+
+
+def time_split(staged) -> float | None:
+    """Where the broken time axes switch from the ascents to the descents (None: one unbroken axis): after the
+    last stage's ejection (or apogee), and after a spent stage's landing where that comes soon after it."""
+    f, off = staged.flight, staged.offset
+    ascent = max([(f.ejection.time if f.ejection else f.apogee.time) + off]
+                 + [d.apogee.time + o for _, d, o in staged.dropped])
+    ascent = max([ascent] + [d.landing.time + o for _, d, o in staged.dropped
+                             if d.landing.time + o < BREAK_AFTER * ascent]) * 1.15
+    return ascent if landing(staged) > BREAK_AFTER * ascent else None
+
+
+def landing(staged) -> float:
+    """The last landing, s since launch."""
+    return max(f.landing.time + off for _, f, off in _flown(staged))
+
+
+def _priority(mark) -> int:
+    """Which labels get the room first: staging, apogees, deployments, landings, burnouts, the rail exit."""
+    words = mark[0].split(", ")
+    order = ("separation", "apogee", "ejection", "main", "recovery", "landing", "burnout", "rail exit")
+    return min(order.index(w) for w in words if w in order) if any(w in order for w in words) else len(order)
+
+
+def _label_events(fig, axes: list, marks, drawn, top: float) -> None:
+    """Name each event beside its line, in its stage's colour, at the top or the bottom of the altitude axis,
+    whichever is away from the highest curve at its time, the most telling first (``_priority``); where both
+    are taken by a label beside it, the event is named in a line above the axis instead."""
+    fig.canvas.draw()   # the axes' sizes, to tell how much of the height a label's text takes
+    crowded, taken = [], {}
+    for label, colour, when, altitude in sorted(marks, key=_priority):
+        ax = next((a for a in axes if a.get_xlim()[0] <= when <= a.get_xlim()[1]), None)
+        if ax is None:
+            continue
+        lo, hi = ax.get_xlim()
+        text = f"{label} {when:.1f} s"
+        length = min(0.95, len(text) * 0.55 * 8 / max(ax.bbox.height * 72 / fig.dpi, 1.0))  # of the height
+        curve = max([altitude] + [float(np.interp(when, p[1], p[4], left=0.0, right=0.0))
+                                  for c in drawn for p in c["pieces"]]) / top
+        room = LABEL_ROOM * (hi - lo)
+        for top_side in ((True, False) if curve < 0.5 else (False, True)):
+            near = [ln for t, ln in taken.get((id(ax), not top_side), []) if abs(when - t) < room]
+            if all(abs(when - t) >= room for t, _ in taken.get((id(ax), top_side), [])) and \
+                    all(length + ln < 0.97 for ln in near):
+                break
+        else:
+            crowded.append(f"{label} {when:.1f} s")
+            continue
+        taken.setdefault((id(ax), top_side), []).append((when, length))
+        ax.annotate(text, (when, 0.98 if top_side else 0.02), xycoords=("data", "axes fraction"), rotation=90,
+                    va="top" if top_side else "bottom", ha="left" if when - lo < room else "right", fontsize=8,
+                    color=colour,
+                    gid=f"event {label}")
+    if crowded:
+        axes[0].set_title("also: " + "; ".join(crowded), fontsize=8, loc="left")
+
+
+def plot_staged(staged, path: str | Path, title: str = "") -> Path:
+    """Write ``staged_figure`` as a PNG (or any format matplotlib writes by the file's suffix)."""
+    fig = staged_figure(staged, title)
+    target = Path(path)
+    with atomic_path(target) as tmp:
+        fig.savefig(tmp, dpi=110, format=target.suffix.lstrip(".") or "png")
+    return target
+
+
+def staged_figure(staged, title: str = ""):
+    """Four panels: altitude and speed against the time since launch, the flight path and the ground track."""
+    import matplotlib
+    matplotlib.use("Agg")
+    from matplotlib.figure import Figure
+    from matplotlib.lines import Line2D
+
+    fig = Figure(figsize=(12, 9), layout="constrained")
+    grid = fig.add_gridspec(2, 2)
+    drawn = curves(staged)
+    split, end = time_split(staged), landing(staged)
+    marks = events(staged)
+    ax_h = _time_axes(fig, grid[0, 0], split, end, "time after launch (s)")
+    ax_v = _time_axes(fig, grid[0, 1], split, end, "time after launch (s)")
+    ax_p, ax_g = fig.add_subplot(grid[1, 0]), fig.add_subplot(grid[1, 1])
+    landed = 0
+    for c in drawn:
+        for phase, t, x, y, z, v in c["pieces"]:
+            style = {"color": c["colour"], **STYLE.get(phase, {})}
+            for axes, values in ((ax_h, z), (ax_v, v)):
+                for ax in axes:
+                    ax.plot(t, values, gid=f"stage {c['label']}", **style)
+            ax_p.plot(x, z, **style)
+            ax_g.plot(x, y, **style)
+        f = c["flight"]
+        if f is not None:
+            ax_h[0].plot([f.apogee.time + c["offset"]], [f.apogee.altitude], "^", color=c["colour"],
+                         gid=f"apogee {c['label']}")
+            ax_g.plot([f.landing.x], [f.landing.y], "v", color=c["colour"])
+            ax_g.annotate(f"{c['stage']}: {f.landing.distance:.0f} m towards {f.landing.bearing:.0f}°"
+                          if f.landing.distance >= 1 else f"{c['stage']}: at the pad", (f.landing.x, f.landing.y),
+                          fontsize=8, textcoords="offset points", xytext=(4, 6 + 11 * landed))
+            landed += 1
+    top = max(max(float(p[4].max()) for c in drawn for p in c["pieces"]), 1e-9)
+    for axes in (ax_h, ax_v):
+        _mark_events(axes, [(label, when) for label, _, when, _ in marks], label=False)
+    _label_events(fig, ax_h, marks, drawn, top)
+    ax_h[0].set_ylabel("altitude above the pad (m)")
+    ax_v[0].set_ylabel("speed over the ground (m/s)")
+    handles = [Line2D([], [], color=c["colour"], lw=2, label=c["label"]) for c in drawn]
+    handles += [Line2D([], [], color="k", lw=2.4, label="motor burning"),
+                Line2D([], [], color="k", lw=1.4, ls="--", label="descent, from the ejection")]
+    ax_p.set_xlabel("east of the pad (m)")
+    ax_p.set_ylabel("altitude (m)")
+    ax_p.grid(alpha=0.3)
+    ax_p.legend(handles=handles, loc="upper right", fontsize=8, title="stage", title_fontsize=8)
+    span = max(float(np.ptp(np.concatenate([p[2] for c in drawn for p in c["pieces"]]))), 1e-6)
+    if span < 0.05 * top:
+        ax_p.set_xlim(-0.05 * top, 0.05 * top)   # a vertical flight: keep it readable
+    ax_g.plot([0], [0], "ks", label="pad")
+    ax_g.set_aspect("equal", adjustable="datalim")
+    ax_g.set_xlabel("east of the pad (m)")
+    ax_g.set_ylabel("north of the pad (m)")
+    ax_g.grid(alpha=0.3)
+    ax_g.set_title("ground track (▼ landing)", fontsize=9)
+    fig.suptitle(title or "staged flight")
+    return fig

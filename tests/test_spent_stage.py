@@ -1,0 +1,66 @@
+"""A spent booster's lines in fly, analyze and report say how it comes down and what matters for safety, and
+give no stability verdict (a spent booster tumbles, or falls under its own recovery)."""
+import json
+from pathlib import Path
+
+import pytest
+
+from windtunnel import analyze
+from windtunnel.inputs import design_stages
+
+ROOT = Path(__file__).resolve().parents[1]
+EXAMPLE = ROOT / "examples" / "two_stage.toml"
+NOISE = ("delay 0", "margin at max", "UNSTABLE", "before apogee (ideal", "no [recovery]", "is a booster")
+
+
+def _booster_lines(out: str) -> list[str]:
+    return [ln for ln in out.splitlines() if "booster" in ln.lower()]
+
+
+def test_the_spent_booster_says_only_how_it_comes_down(run_cli):
+    code, out, err = run_cli("fly", EXAMPLE)
+    assert code == 0, err
+    lines = _booster_lines(out)
+    assert lines and not [ln for ln in lines for word in NOISE if word in ln], lines
+    # the example's booster alone is unstable (Barrowman, independent of the flight): it tumbles
+    _, parts, _ = design_stages.stack(EXAMPLE)
+    assert analyze(parts[0]).burnout_margin.calibers < 0
+    assert "no recovery device: unstable on its own, it tumbles down" in out
+    booster = json.loads(run_cli("fly", EXAMPLE, "--json")[1])["flight"]["dropped"][0]
+    assert f"landing {booster['landing']['time']:.2f} s at up to {booster['landing']['speed']:.1f} m/s" in out
+    assert f"coasts up to {booster['apogee']['altitude']:.0f} m at most" in out
+
+
+def test_a_warning_that_matters_is_kept(write_design, run_cli):
+    """A streamer on the C6-0 booster opens at its burnout (the separation), at 86 m/s: that is said."""
+    text = EXAMPLE.read_text() + '\n[stage.recovery]\nkind = "streamer"\nlength = 600\nwidth = 50\ncd = 0.6\n'
+    path = write_design(text, "streamer.toml")
+    code, out, err = run_cli("fly", path)
+    assert code == 0, err
+    booster = json.loads(run_cli("fly", path, "--json")[1])["flight"]["dropped"][0]
+    speed = booster["ejection"]["speed"]
+    assert speed > 25
+    assert f"the spent booster: its recovery deploys at {speed:.0f} m/s" in out
+    assert f"under its recovery from {booster['ejection']['time']:.2f} s" in out
+
+
+@pytest.mark.parametrize("command", ["analyze", "report"])
+def test_analyze_and_report_name_the_spent_booster_without_its_noise(command, tmp_path, run_cli):
+    if command == "analyze":
+        code, out, err = run_cli("analyze", EXAMPLE)
+        text = out
+    else:
+        import pypdf
+        pdf = tmp_path / "r.pdf"
+        code, out, err = run_cli("report", EXAMPLE, "-o", pdf)
+        text = pypdf.PdfReader(pdf).pages[0].extract_text().replace("\n", " ")
+    assert code == 0, err
+    assert "delay 0 s" not in text                  # the booster's charge lights the sustainer: no delay to judge
+    assert "staged C6 → C6" in text and "spent booster coasts up to" in text
+    assert "tumbles down" in text
+
+
+def test_a_low_rail_exit_of_the_stack_is_a_note(run_cli):
+    code, out, err = run_cli("fly", EXAMPLE, "--rail", "0.3 m")
+    assert code == 0, err
+    assert "(15 m/s guideline: LOW)" in out and "note: rail-exit speed" in out

@@ -1,0 +1,84 @@
+"""``fly --plot`` on a staged flight: the file is written, and what it draws is the staged flight's own numbers
+as ``fly --json`` prints them (each stage's apogee, landing and top speed; the events at their times)."""
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from windtunnel.flight import drag as drag_mod
+from windtunnel.flight.staging import fly_staged
+from windtunnel.flight.trajectory import Launch
+from windtunnel.inputs import design_stages
+from windtunnel.present.staged_plot import staged_figure
+
+ROOT = Path(__file__).resolve().parents[1]
+EXAMPLE = ROOT / "examples" / "two_stage.toml"
+TWO_STAGE_ORK = Path(__file__).parent / "data" / "ork" / "two-stage-high-power-rocket.ork"
+
+
+def _lines(fig, gid):
+    """Every curve drawn with this gid, on every time axis: (t, value) joined."""
+    found = [ln for ax in fig.axes for ln in ax.get_lines() if ln.get_gid() == gid]
+    return found
+
+
+@pytest.fixture(scope="module")
+def example():
+    staged = fly_staged(*design_stages.stack(EXAMPLE), Launch(), drag_mod.build)
+    return staged, staged_figure(staged)
+
+
+def test_the_plot_is_written_and_draws_the_flown_numbers(example, tmp_path, run_cli):
+    plot = tmp_path / "staged.png"
+    code, out, err = run_cli("fly", EXAMPLE, "--plot", plot, "--json")
+    assert code == 0, err
+    data = json.loads(out)
+    assert data["plot"] == str(plot) and plot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    flight = data["flight"]
+    upper, booster = flight["upper_stage"], flight["dropped"][0]
+    _, fig = example
+    altitude, speed = fig.axes[0], fig.axes[2]          # the ascent halves of the broken time axes
+    sustainer = [ln for ln in altitude.get_lines() if ln.get_gid() == "stage sustainer"]
+    spent = [ln for ln in altitude.get_lines() if ln.get_gid() == "stage booster (spent)"]
+    assert sustainer and spent
+    top = max(float(np.max(ln.get_ydata())) for ln in sustainer)
+    assert top == pytest.approx(upper["apogee"]["altitude"], rel=1e-4)
+    assert top == pytest.approx(flight["apogee_altitude"], rel=1e-4)
+    assert max(float(np.max(ln.get_ydata())) for ln in spent) == pytest.approx(booster["apogee"]["altitude"], rel=1e-4)
+    # each stage ends where it lands, on the time since launch
+    for gid, landing in (("stage sustainer", upper["landing"]["time"]), ("stage booster (spent)", booster["landing"]["time"])):
+        end = max(float(np.max(ln.get_xdata())) for ln in _lines(fig, gid))
+        assert end == pytest.approx(landing, abs=1e-6)
+    # the stack from the pad to its separation, then the sustainer on from there
+    stack = [ln for ln in altitude.get_lines() if ln.get_gid() == "stage stack"]
+    separation = flight["phases"][0]["separation"]
+    assert float(stack[0].get_xdata()[0]) == 0.0
+    assert float(stack[0].get_xdata()[-1]) == pytest.approx(separation["time"], abs=1e-9)
+    assert float(stack[0].get_ydata()[-1]) == pytest.approx(separation["altitude"], abs=1e-6)
+    fastest = max(float(np.max(ln.get_ydata())) for ln in speed.get_lines() if ln.get_gid() == "stage sustainer")
+    assert fastest == pytest.approx(upper["max_speed"], rel=1e-3)
+    # the events are marked at their times
+    marked = {round(float(ln.get_xdata()[0]), 6) for ax in fig.axes for ln in ax.get_lines()
+              if (ln.get_gid() or "").startswith("event ")}
+    for when in (separation["time"], upper["apogee"]["time"], upper["ejection"]["time"], upper["landing"]["time"],
+                 booster["apogee"]["time"], booster["landing"]["time"]):
+        assert round(when, 6) in marked
+
+
+def test_the_booster_and_the_sustainer_are_told_apart(example):
+    staged, fig = example
+    colours = {ln.get_gid(): ln.get_color() for ax in fig.axes for ln in ax.get_lines()
+               if (ln.get_gid() or "").startswith("stage ")}
+    assert len({colours["stage stack"], colours["stage sustainer"], colours["stage booster (spent)"]}) == 3
+    legend = [t.get_text() for ax in fig.axes if ax.get_legend() for t in ax.get_legend().get_texts()]
+    assert {"stack", "sustainer", "booster (spent)"} <= set(legend)
+
+
+def test_a_staged_ork_is_drawn_too(tmp_path, run_cli):
+    plot = tmp_path / "ork.png"
+    code, out, err = run_cli("fly", TWO_STAGE_ORK, "--plot", plot)
+    assert code == 0, err
+    assert "plot written to" in out and plot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    code, out, err = run_cli("fly", EXAMPLE, "--plot", EXAMPLE)      # never over the design it reads
+    assert code == 2 and "--plot" in err and err.count("\n") == 1
