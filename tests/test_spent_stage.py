@@ -56,11 +56,55 @@ def test_analyze_and_report_name_the_spent_booster_without_its_noise(command, tm
         text = pypdf.PdfReader(pdf).pages[0].extract_text().replace("\n", " ")
     assert code == 0, err
     assert "delay 0 s" not in text                  # the booster's charge lights the sustainer: no delay to judge
-    assert "staged C6 → C6" in text and "spent booster coasts up to" in text
-    assert "tumbles down" in text
+    assert "staged C6-0 → C6-7" in text and "tumbles down" in text
+    # analyze says how high it coasts; both give its check (the report's page 1 has room for the check alone)
+    assert ("spent booster coasts up to" in text) == (command == "analyze")
+    assert "The spent booster has no recovery device and tumbles down" in text
 
 
 def test_a_low_rail_exit_of_the_stack_is_a_note(run_cli):
     code, out, err = run_cli("fly", EXAMPLE, "--rail", "0.3 m")
     assert code == 0, err
     assert "(15 m/s guideline: LOW)" in out and "note: rail-exit speed" in out
+
+
+def test_a_booster_stable_on_its_own_without_recovery_is_a_warning(write_design, run_cli):
+    """Ballast at its fore end makes the booster stable alone (Barrowman): with no recovery it comes down nose
+    first, a hazard the notes name."""
+    text = EXAMPLE.read_text().replace(
+        "[[stage.fins]]\ncount = 3\nroot_chord = 60",
+        '[[stage.mass]]\nname = "ballast"\nmass = 60\nposition = 325\n\n[[stage.fins]]\ncount = 3\nroot_chord = 60')
+    path = write_design(text, "ballast.toml")
+    _, parts, _ = design_stages.stack(path)
+    assert analyze(parts[0]).burnout_margin.calibers > 0
+    code, out, err = run_cli("fly", path)
+    assert code == 0, err
+    booster = json.loads(run_cli("fly", path, "--json")[1])["flight"]["dropped"][0]
+    assert "stable on its own, it falls nose first" in out
+    assert (f"note: the spent booster: stable on its own with no recovery device: it can come down nose first at "
+            f"{booster['landing']['speed']:.0f} m/s") in out
+
+
+def _spent_check(run_cli, path):
+    code, out, err = run_cli("analyze", path, "--json")
+    assert code == 0, err
+    data = json.loads(out)
+    return next(c for c in data["checks"] if c["name"] == "spent_stage_2"), data["ready"]
+
+
+def test_the_spent_booster_is_checked_for_how_it_lands(write_design, run_cli):
+    """info when it tumbles with no device, warn when its streamer opens at the separation's 86 m/s, fail when
+    it is stable alone with no device (the go / no-go follows)."""
+    check, ready = _spent_check(run_cli, EXAMPLE)
+    assert check["status"] == "info" and ready == "go"
+    streamer = write_design(EXAMPLE.read_text() + '\n[stage.recovery]\nkind = "streamer"\nlength = 600\n'
+                            'width = 50\ncd = 0.6\n', "streamer.toml")
+    check, _ = _spent_check(run_cli, streamer)
+    opens = json.loads(run_cli("fly", streamer, "--json")[1])["flight"]["dropped"][0]["ejection"]["speed"]
+    assert check["status"] == "warn" and check["value"] == pytest.approx(opens, rel=1e-6) and check["limit"] == 25
+    ballast = write_design(EXAMPLE.read_text().replace(
+        "[[stage.fins]]\ncount = 3\nroot_chord = 60",
+        '[[stage.mass]]\nname = "ballast"\nmass = 60\nposition = 325\n\n[[stage.fins]]\ncount = 3\nroot_chord = 60'),
+        "ballast.toml")
+    check, ready = _spent_check(run_cli, ballast)
+    assert check["status"] == "fail" and ready == "no-go"

@@ -163,6 +163,8 @@ def stage_motors(specs) -> dict:
         stage, _, motor = spec.partition("=") if "=" in spec else ("0", "", spec)
         if not stage.strip().isdigit() or int(stage) < 0 or not motor.strip():
             raise InputError("", "--motor", f"{spec!r}: give MOTOR or STAGE=MOTOR, e.g. 2=C6-0")
+        if "=" in spec and int(stage) == 0:
+            raise InputError("", "--motor", f"{spec!r}: stages are numbered from 1 (the top), e.g. 2=C6-0")
         if int(stage) in out:
             raise InputError("", "--motor", f"stage {stage} is given twice")
         out[int(stage)] = motor_from_spec(motor.strip())

@@ -167,7 +167,7 @@ def command(design, motor_spec, delay, eject, rail_text, angle, wind_text, wind_
         check_outputs(input_files(path, stack), plot=plot_path)
         if plot_path:
             from ..present.staged_plot import plot_staged
-            plot_staged(staged, plot_path, title=f"{stack.name}: staged flight, {staged.motors}")
+            plot_staged(staged, plot_path, title=f"{stack.name}: staged flight, {staged.motors_fired}")
         click.echo((staged_cmd.as_json if as_json else staged_cmd.render)(path, stack, launch, staged, plot_path))
         if plot_path and not as_json:
             click.echo(f"  plot written to {plot_path}")

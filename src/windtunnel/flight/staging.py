@@ -54,6 +54,7 @@ class Phase:
     stage: str = ""                   # the own name of the stage that separates (``StagedFlight.dropped``'s)
     rail_exit_time: float | None = None
     track: Track | None = None        # the configuration's samples from its start to the separation
+    delay: float | None = None        # its motor's delay charge (a booster's 0: it lights the stage above)
 
 
 @dataclass(frozen=True)
@@ -70,6 +71,14 @@ class StagedFlight:
     def motors(self) -> str:
         """The motors in firing order, "H148R → H148R"."""
         return " → ".join([p.motor for p in self.phases] + [self.flight_motor])
+
+    @property
+    def motors_fired(self) -> str:
+        """The motors in firing order with the delays flown, "C6-0 → C6-7" (no delay: at apogee, or plugged)."""
+        def text(designation, delay):   # a designation that already names its delay ("I59WN-P") keeps it
+            return designation + (f"-{delay:g}" if delay is not None and "-" not in designation else "")
+        return " → ".join([text(p.motor, p.delay) for p in self.phases]
+                          + [text(self.flight_motor, self.flight.delay)])
 
     @property
     def apogee(self) -> float:
@@ -94,6 +103,13 @@ class StagedFlight:
                                 "drogue_descent_rate": self.flight.drogue_rate},
                 "dropped": [{"name": name, "stage": p.stage, **shifted(f, off), "descent_rate": f.descent_rate}
                             for p, (name, f, off) in zip(self.phases, self.dropped)]}
+
+
+def stable_alone(flight: Flight) -> bool:
+    """A spent stage has a corrective moment on its own at separation (the rigid flight's figure there): with
+    no recovery device it falls nose first; without one, it tumbles."""
+    d = flight.dynamics
+    return d is not None and bool(d.stability) and d.stability[0].corrective > 0
 
 
 def _time_of(event: str, delay: float, t_burn: float, ejection_delay, t_ignition, what: str) -> float:
@@ -136,8 +152,13 @@ def fly_staged(phases, dropped, events, launch: Launch, drag_for, eject: str | N
                              "ignites: an upper motor firing inside the stack is not flown")
         top = (evs.get("apogee") or evs["landing"])[0]
         if t_sep > top:
+            waits = (upper["ignition"][0] in ("ejection", "automatic") and ejection_delay
+                     and t_ign > v.burn_time + upper["ignition"][1])
             raise ValueError(f"the {lower['name']} would separate at {t_sep + offset:.2f} s, after the stack's "
-                             f"apogee or landing ({top + offset:.2f} s)")
+                             f"apogee or landing ({top + offset:.2f} s)"
+                             + (f": the {upper['name']} motor waits for the {lower['name']} motor's ejection "
+                                f"charge, {ejection_delay:g} s after its burnout (a booster's motor has a 0 s "
+                                "delay)" if waits else ""))
         flown = list(segments)
         t, s = _cut(body, flown, t_sep)
         burnout = evs.get("burnout")
@@ -145,7 +166,7 @@ def fly_staged(phases, dropped, events, launch: Launch, drag_for, eject: str | N
                           _event("burnout", burnout, offset), _event("separation", (t, s), offset),
                           _speed(evs["rail_exit"][1]) if "rail_exit" in evs else None, stage=lower["name"],
                           rail_exit_time=evs["rail_exit"][0] + offset if "rail_exit" in evs else None,
-                          track=_track(flown, offset)))
+                          track=_track(flown, offset), delay=ejection_delay))
         part = dropped[k]
         # Its recovery's own event (apogee), else its motor's charge, else at apogee.
         by_motor = part.motor is not None and part.motor.delay is not None

@@ -87,7 +87,11 @@ def time_split(flight) -> float | None:
 
 def plot_flight(flight, path: str | Path, title: str = "") -> Path:
     """Write ``flight_figure`` as a PNG (or any format matplotlib writes by the file's suffix)."""
-    fig = flight_figure(flight, title)
+    return write_figure(flight_figure(flight, title), path)
+
+
+def write_figure(fig, path: str | Path) -> Path:
+    """Save a figure atomically in the format its file's suffix names (PNG without one)."""
     target = Path(path)
     with atomic_path(target) as tmp:
         fig.savefig(tmp, dpi=110, format=target.suffix.lstrip(".") or "png")

@@ -177,7 +177,7 @@ def _flight_facts(a: Analysis) -> list[str]:
     staged = a.extras.get("staged_flight")
     out.append(f"Motor: {m.manufacturer} {m.designation} ({m.impulse_class}, {m.total_impulse:.2f} N·s, burn "
                f"{m.burn_time:.2f} s{spent_stage.motor_delay(r, staged)})"
-               + (f"; staged {staged.motors}." if staged is not None else "."))
+               + (f"; staged {staged.motors_fired}." if staged is not None else "."))
     for line in a.extras.get("summary_lines", []):      # rail exit, OpenRocket comparison, …
         if str(line).strip():
             out.append(str(line)[0].upper() + str(line)[1:] + ".")
@@ -195,8 +195,6 @@ def _flight_facts(a: Analysis) -> list[str]:
                 text += (f" under the main from {f['main_deployment_altitude']:.0f} m, "
                          f"{f['drogue_descent_rate']:.1f} m/s above it")
         out.append(text + ".")
-    for line in spent_stage.lines(staged) if staged is not None else []:
-        out.append(line[0].upper() + line[1:] + ".")
     return out
 
 
@@ -223,10 +221,12 @@ CHECK_LABELS = {"margin_launch": "Margin at launch", "margin_rail_exit": "Margin
 
 def _label(name: str) -> str:
     """A check's name as the table shows it; an upper stage's ``margin_stage_1`` / ``margin_stages_1_2`` as
-    "Stage 1 alone" / "Stages 1–2 alone"."""
+    "Stage 1 alone" / "Stages 1–2 alone", a spent one's ``spent_stage_2`` as "Stage 2 spent"."""
     if name.startswith("margin_stage"):
         stages = name.split("_", 2)[2].replace("_", "–")
         return f"{'Stages' if '–' in stages else 'Stage'} {stages} alone"
+    if name.startswith("spent_stage_"):   # how a spent booster comes down
+        return f"Stage {name.rsplit('_', 1)[1]} spent"
     return CHECK_LABELS.get(name, name)
 
 

@@ -14,8 +14,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ..outputs import atomic_path
-from .flight_plots import BREAK_AFTER, DENSE_STEP, LABEL_ROOM, MAX_POINTS, _mark_events, _time_axes, dense_phases
+from .flight_plots import (BREAK_AFTER, DENSE_STEP, LABEL_ROOM, MAX_POINTS, _mark_events, _time_axes, dense_phases,
+                           write_figure)
 
 STACK_COLOUR = "#444444"
 STAGE_COLOURS = ("#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd")   # the last upper stage first, then each spent one
@@ -43,8 +43,11 @@ def curves(staged) -> list[dict]:
             continue
         label = "stack" if k == 0 else f"stack without the {staged.phases[k - 1].stage}"
         t, x, y, z, v = _dense_track(p.track)
+        burnout = p.burnout.time if p.burnout is not None else t[-1]   # a separation delay: it coasts till then
+        pieces = [(name, *(a[sel] for a in (t, x, y, z, v))) for name, sel in
+                  (("powered", t <= burnout), ("coast", t >= burnout)) if sel.sum() >= 2]
         out.append({"label": label, "colour": STACK_COLOUR, "flight": None, "offset": 0.0, "stage": p.stage,
-                    "pieces": [("powered", t, x, y, z, v)]})
+                    "pieces": pieces})
     for i, (label, f, off) in enumerate(_flown(staged)):
         pieces = [(ph.name, ph.t + off, ph.x, ph.y, ph.z, ph.speed) for ph in dense_phases(f)]
         out.append({"label": label + (" (spent)" if i else ""), "colour": STAGE_COLOURS[i % len(STAGE_COLOURS)],
@@ -143,19 +146,14 @@ def _label_events(fig, axes: list, marks, drawn, top: float) -> None:
         taken.setdefault((id(ax), top_side), []).append((when, length))
         ax.annotate(text, (when, 0.98 if top_side else 0.02), xycoords=("data", "axes fraction"), rotation=90,
                     va="top" if top_side else "bottom", ha="left" if when - lo < room else "right", fontsize=8,
-                    color=colour,
-                    gid=f"event {label}")
+                    color=colour, gid=f"event {label}")
     if crowded:
         axes[0].set_title("also: " + "; ".join(crowded), fontsize=8, loc="left")
 
 
 def plot_staged(staged, path: str | Path, title: str = "") -> Path:
     """Write ``staged_figure`` as a PNG (or any format matplotlib writes by the file's suffix)."""
-    fig = staged_figure(staged, title)
-    target = Path(path)
-    with atomic_path(target) as tmp:
-        fig.savefig(tmp, dpi=110, format=target.suffix.lstrip(".") or "png")
-    return target
+    return write_figure(staged_figure(staged, title), path)
 
 
 def staged_figure(staged, title: str = ""):
