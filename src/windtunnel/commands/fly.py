@@ -174,8 +174,9 @@ def command(design, motor_spec, delay, eject, rail_text, angle, wind_text, wind_
         return
     path, rocket = load_input(design, **inputs)
     if len(motor_spec) > 1 or any("=" in spec for spec in motor_spec):
-        raise InputError(str(path), "--motor", "STAGE=MOTOR is for a design of several stages; this one flies "
-                                               "as one: give one --motor MOTOR")
+        why = (f"with --stage {inputs['stage']} its stages fly as one rocket on the lowest one's motor"
+               if inputs.get("stage") else "this one flies as one")
+        raise InputError(str(path), "--motor", f"STAGE=MOTOR is for a staged flight; {why}: give one --motor MOTOR")
     if motor_spec:
         rocket = _with_motor(rocket, motor_spec[0], delay)
     check_outputs(input_files(path, rocket, inputs.get("extras")), plot=plot_path)
