@@ -18,9 +18,8 @@ TWO_STAGE_ORK = Path(__file__).parent / "data" / "ork" / "two-stage-high-power-r
 
 
 def _lines(fig, gid):
-    """Every curve drawn with this gid, on every time axis: (t, value) joined."""
-    found = [ln for ax in fig.axes for ln in ax.get_lines() if ln.get_gid() == gid]
-    return found
+    """Every curve drawn with this gid, on every axis."""
+    return [ln for ax in fig.axes for ln in ax.get_lines() if ln.get_gid() == gid]
 
 
 @pytest.fixture(scope="module")
