@@ -158,20 +158,25 @@ def command(design, motor_spec, delay, eject, rail_text, angle, wind_text, wind_
     from .fly_staged import is_staged
     if is_staged(design, inputs):
         from . import fly_staged as staged_cmd
-        if plot_path:
-            raise InputError(str(design), "--plot", "is not drawn for a staged flight yet; leave it out")
         path = Path(design)
         unit = "mm" if path.suffix.lower() == ".ork" else load_input(design, **inputs)[1].length_unit
         launch = launch_for(path, unit)
         stack, staged = staged_cmd.fly_staged_design(design, inputs, motor_spec, launch, drag_for, eject, delay,
                                                      method)[1:]
-        click.echo((staged_cmd.as_json if as_json else staged_cmd.render)(path, stack, launch, staged))
+        check_outputs(input_files(path, stack), plot=plot_path)
+        if plot_path:
+            from ..present.staged_plot import plot_staged
+            plot_staged(staged, plot_path, title=f"{stack.name}: staged flight, {staged.motors_fired}")
+        click.echo((staged_cmd.as_json if as_json else staged_cmd.render)(path, stack, launch, staged, plot_path))
+        if plot_path and not as_json:
+            click.echo(f"  plot written to {plot_path}")
         return
     path, rocket = load_input(design, **inputs)
     needs_a_body(path, rocket, "fly")
     if len(motor_spec) > 1 or any("=" in spec for spec in motor_spec):
-        raise InputError(str(path), "--motor", "STAGE=MOTOR is for a design of several stages; this one flies "
-                                               "as one: give one --motor MOTOR")
+        why = (f"with --stage {inputs['stage']} its stages fly as one rocket on the lowest one's motor"
+               if inputs.get("stage") else "this one flies as one")
+        raise InputError(str(path), "--motor", f"STAGE=MOTOR is for a staged flight; {why}: give one --motor MOTOR")
     if motor_spec:
         rocket = _with_motor(rocket, motor_spec[0], delay)
     check_outputs(input_files(path, rocket, inputs.get("extras")), plot=plot_path)
@@ -293,9 +298,11 @@ def render(rocket, launch, drag, flight, hand) -> str:
         row("", f"{delay}{abs(err):.2f} s {when} apogee")
     if f.main_deployment:
         m_ev = f.main_deployment
-        row("main opens", f"{m_ev.time:.2f} s, {m_ev.altitude:.0f} m, {m_ev.speed:.1f} m/s")
-        row("", f"after sinking at {f.drogue_rate:.2f} m/s under the drogue" if rocket.drogue is not None else
-            f"after falling free at {f.drogue_rate:.2f} m/s")
+        row("main opens", f"{m_ev.time:.2f} s, {m_ev.altitude:.0f} m, {m_ev.speed:.1f} m/s",
+            f"{h.main_time:.2f} s, {h.main_altitude:.0f} m" if h.main_time is not None else "")
+        row("", f"after {f.drogue_rate:.2f} m/s under the drogue" if rocket.drogue is not None else
+            f"after falling free at {f.drogue_rate:.2f} m/s",
+            f"after {h.drogue_rate:.2f} m/s under the drogue (eq. 26)" if h.drogue_rate is not None else "")
     best = f"{f.best_delay:g} s" if f.best_delay is not None else "none offered"
     row("best delay", f"{best} (ideal {f.ideal_delay:.2f} s)")
     memo_rate = f"{h.descent_rate:.2f} m/s (eq. 26)" if h.descent_rate else ""

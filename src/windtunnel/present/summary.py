@@ -6,6 +6,7 @@ import math
 from .. import units
 from ..analysis import Analysis
 from ..errors import printable
+from . import spent_stage
 
 
 def _fmt(value_si: float | None, unit: str, kind: str = "length", digits: int = 1) -> str:
@@ -30,18 +31,19 @@ def envelope_line(env) -> str:
 
 def render(a: Analysis) -> str:
     r = a.rocket
-    lu, mu = r.length_unit, r.mass_unit
+    lu = r.length_unit
     ld = 1 if lu in ("mm",) else 3 if lu in ("m", "ft") else 2
-    md = 1 if mu == "g" else 3
     lines = [f"{printable(r.name, 120)}  ({printable(r.source)})"]
     if not unrecognised(r):
         lines.append(f"  length {_fmt(r.length, lu, digits=ld)}, diameter {_fmt(r.reference_diameter, lu, digits=ld)}, "
                      f"Mach {a.mach:g}")
     if r.motor:
         m = r.motor.motor
-        delay = f", delay {r.motor.delay:g} s" if r.motor.delay is not None else ""
+        staged = a.extras.get("staged_flight")
         lines.append(f"  motor {m.manufacturer} {m.designation} ({m.impulse_class}, {m.total_impulse:.2f} N·s, "
-                     f"burn {m.burn_time:.2f} s{delay})")
+                     f"burn {m.burn_time:.2f} s{spent_stage.motor_delay(r, staged)})"
+                     + (f"; staged {staged.motors_fired}" if staged is not None else ""))
+        lines += [f"  {line}" for line in (spent_stage.lines(staged) if staged is not None else [])]
     # The conclusion first, where the reader starts: the tables and the warnings below say how it was reached.
     lines += ["", f"  verdict: {a.verdict.upper()} — {a.reason}"]
     if a.ready:
