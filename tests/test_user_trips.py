@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 import windtunnel
+from test_design_errors import GOOD
 from windtunnel import meshing
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -149,38 +150,9 @@ def test_mesh_options_on_a_design_name_the_option_typed(run_cli, tmp_path):
     assert code == 2 and "is a FIFO (named pipe), not an extras file" in err
 
 
-BOATTAIL = """
-name = "boattail"
-units = { length = "mm", mass = "g" }
-[[component]]
-kind = "nose"
-shape = "ogive"
-length = 70
-diameter = 24
-material = "polystyrene"
-[[component]]
-kind = "body"
-length = 200
-diameter = 24
-thickness = 0.5
-material = "cardboard"
-[[component]]
-kind = "transition"
-length = LENGTH
-fore_diameter = 24
-aft_diameter = AFT
-thickness = 0.5
-material = "cardboard"
-[[fins]]
-count = 3
-root_chord = 50
-tip_chord = 30
-span = 50
-sweep = 20
-thickness = 2
-position = POSITION
-material = "balsa"
-"""
+# The fins' design of test_design_errors, over a transition aft of the body tube.
+BOATTAIL = GOOD.replace("[[fins]]\n", '[[component]]\nkind = "transition"\nlength = LENGTH\nfore_diameter = 24\n'
+                        'aft_diameter = AFT\nthickness = 0.5\nmaterial = "cardboard"\n[[fins]]\nposition = POSITION\n')
 
 
 @pytest.mark.parametrize("length, aft, position, warned", [(40, 18, 230, True), (0.5, 23.8, 220.5, False),
