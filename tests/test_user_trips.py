@@ -316,3 +316,18 @@ def test_a_wrong_units_option_is_questioned(tmp_path):
     assert not any("check the units" in w for w in windtunnel.load(ROOT / "meshes" / "alpha.stl", units="mm").warnings)
     settled = windtunnel.load(_inch_alpha(tmp_path), units="cm")
     assert not any("check the units" in w for w in settled.warnings)
+
+
+def test_analyze_json_gives_no_margin_for_an_incomplete_model(run_cli):
+    """A program reading ``--json`` gets no margin for a nose cone alone either (docs/json.md, margin_cal),
+    as the terminal says "not assessed"."""
+    import json
+    nose = Path("/work/shared/reference/realmesh/olx_nose.stl")
+    if not nose.exists():
+        pytest.skip("the reference meshes are not here")
+    code, out, err = run_cli("analyze", nose, "--json")
+    assert code == 0, err
+    doc = json.loads(out)
+    assert doc["verdict"] == "incomplete"
+    assert doc["launch"]["margin_cal"] is None and doc["burnout"]["margin_percent"] is None
+    assert doc["launch"]["cg"] > 0   # what the model can assess stays

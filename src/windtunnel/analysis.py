@@ -85,7 +85,22 @@ class Analysis:
         if self.ready:
             out["ready"] = self.ready
             out["checks"] = [c.to_dict() for c in self.checks]
+        if r.incomplete:   # no margin of what the model cannot assess, for a program reading it either
+            _no_margins(out)
         return plain(out)
+
+
+def _no_margins(doc) -> None:
+    """Every ``margin_cal`` and ``margin_percent`` in the document (nested) set to None, in place."""
+    if isinstance(doc, dict):
+        for key, value in doc.items():
+            if key in ("margin_cal", "margin_percent"):
+                doc[key] = None
+            else:
+                _no_margins(value)
+    elif isinstance(doc, list):
+        for item in doc:
+            _no_margins(item)
 
 
 def margin_bands(t: stability.Thresholds) -> dict:
