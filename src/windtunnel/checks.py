@@ -104,6 +104,8 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     checks += [*_stability(a, rail), *_motor(a, rail, rail_length), *_recovery(a, flight)]
     if wind_flight is not None and not rocket.incomplete and env is not None:
         checks.append(_wind_flight_check(a, wind_flight, rail))
+    if staged is not None:
+        checks += _spent_stages(staged)
     # What the model cannot assess: parts it lacks, or a margin in flight (max Mach) outside its methods.
     unassessed = analysis.verdict == "incomplete"
     if unassessed:
@@ -238,29 +240,30 @@ def _stability(a, rail) -> list[Check]:
     if a.rocket.incomplete:
         return []
     t = a.thresholds
-    states = [("margin_launch", "launch", a.launch_margin.calibers)]
+    # Without a motor the rocket is not one that flies (a motor in the tail moves the CG aft): said so.
+    states = [("margin_launch", "at launch" if a.rocket.motor else "without a motor", a.launch_margin.calibers)]
     if rail is not None:
-        states.append(("margin_rail_exit", "rail exit", rail.margin_calibers))
+        states.append(("margin_rail_exit", "at rail exit", rail.margin_calibers))
     if a.rocket.motor is not None:
-        states.append(("margin_burnout", "burnout", a.burnout_margin.calibers))
-    states += _flight_states(a)
+        states.append(("margin_burnout", "at burnout", a.burnout_margin.calibers))
+    states += [(name, f"at {state}", m) for name, state, m in _flight_states(a)]
     out = []
-    for name, state, m in states:
+    for name, where, m in states:
         if not m >= t.unstable:
             out.append(Check(name, "fail", _cal(m), f"≥ {t.stable:g} cal", m, t.stable, "cal",
-                             f"Unstable at {state}: the CP is {_cal(-m)} ahead of the CG." if math.isfinite(m)
-                             else f"Unstable at {state}: nothing gives a restoring normal force."))
+                             f"Unstable {where}: the CP is {_cal(-m)} ahead of the CG." if math.isfinite(m)
+                             else f"Unstable {where}: nothing gives a restoring normal force."))
         elif m < t.stable:
             out.append(Check(name, "fail", _cal(m), f"≥ {t.stable:g} cal", m, t.stable, "cal",
-                             f"The margin at {state} is {_cal(m)}, below the {t.stable:g} cal required."))
+                             f"The margin {where} is {_cal(m)}, below the {t.stable:g} cal required."))
         else:
             out.append(Check(name, "pass", _cal(m), f"≥ {t.stable:g} cal", m, t.stable, "cal",
-                             f"The margin at {state} is {_cal(m)}."))
-    finite = [(m, state) for _, state, m in states if math.isfinite(m)]
+                             f"The margin {where} is {_cal(m)}."))
+    finite = [(m, where) for _, where, m in states if math.isfinite(m)]
     if finite and max(finite)[0] > t.overstable:
-        m, state = max(finite)
+        m, where = max(finite)
         out.append(Check("overstable", "warn", _cal(m), f"≤ {t.overstable:g} cal", m, t.overstable, "cal",
-                         f"Overstable at {state} ({_cal(m)}): it weathercocks into any wind; launch only in light "
+                         f"Overstable {where} ({_cal(m)}): it weathercocks into any wind; launch only in light "
                          "wind."))
     out.append(_envelope_check(a.envelope, rail))
     memo = min((a.lateral.centroid - p.cg) / a.rocket.reference_diameter for p in (a.launch, a.burnout))
@@ -381,6 +384,41 @@ def _average_thrust(motor, t_end: float) -> float:
     return float(np.sum(0.5 * (f[1:] + f[:-1]) * np.diff(t)) / t_end)
 
 
+def _spent_stages(staged) -> list[Check]:
+    """How each spent stage comes down (``spent_stage_2``, … by its number from the top). No stability verdict:
+    a spent booster tumbles, or falls under its own recovery; what is checked is that it lands safely."""
+    from .flight.results import DEPLOYMENT_SPEED_WARNING
+    from .flight.staging import stable_alone
+    out, n = [], len(staged.phases) + 1
+    for k, (p, (_, f, _)) in enumerate(zip(staged.phases, staged.dropped)):
+        name, who = f"spent_stage_{n - k}", f"The spent {p.stage}"
+        land = f.landing.speed
+        if f.terminal_speed is None and stable_alone(f):   # it comes in nose first: as a rocket with no recovery
+            out.append(Check(name, "fail", f"{land:.1f} m/s", "recovery or tumbling", land, None, "m/s",
+                             f"{who} is stable on its own with no recovery device: it can come down nose first "
+                             f"at {land:.0f} m/s (NAR safety code: a streamer or a parachute, or let it tumble)."))
+        elif f.terminal_speed is None:
+            out.append(Check(name, "info", "tumbles", "recovery or tumbling", None, None, "",
+                             f"{who} has no recovery device and tumbles down (unstable on its own); falling nose "
+                             f"first it would land at {land:.0f} m/s, tumbling it lands slower."))
+        elif f.ejection is None:
+            out.append(Check(name, "fail", "none", "before landing", None, None, "",
+                             f"{who}'s recovery never deploys: it hits the ground at {land:.0f} m/s."))
+        else:
+            fast = max([f.deployment_speed or 0.0] + ([f.main_deployment.speed] if f.main_deployment else []))
+            rate = f.descent_rate
+            if fast > DEPLOYMENT_SPEED_WARNING:
+                out.append(Check(name, "warn", f"{fast:.1f} m/s", f"≤ {DEPLOYMENT_SPEED_WARNING:g} m/s", fast,
+                                 DEPLOYMENT_SPEED_WARNING, "m/s", f"{who}'s recovery opens at {fast:.0f} m/s: "
+                                 "risk of a torn canopy or a zippered tube."))
+            else:
+                out.append(Check(name, "warn" if rate > DESCENT_WARN else "pass", f"{rate:.1f} m/s",
+                                 f"≤ {DESCENT_WARN:g} m/s", rate, DESCENT_WARN, "m/s",
+                                 f"{who} lands at {rate:.1f} m/s under its own recovery"
+                                 + (": fast enough to damage it on landing." if rate > DESCENT_WARN else ".")))
+    return out
+
+
 def _recovery(a, flight) -> list[Check]:
     """Descent rate, deployment speed and ejection delay, from the flight to landing."""
     rocket = a.rocket
@@ -423,10 +461,10 @@ def _recovery(a, flight) -> list[Check]:
     ideal = f"ideal delay {flight.ideal_delay:.1f} s" + (f", best offered {flight.best_delay:g} s"
                                                          if flight.best_delay is not None else "")
     when = "before" if err < 0 else "after"
-    flown = f"{flight.delay:g} s delay" if flight.delay is not None else "the ejection"
+    flown = f"The {flight.delay:g} s delay" if flight.delay is not None else "The ejection at apogee"
     out.append(Check("ejection_delay", "warn" if abs(err) > EJECTION_SLACK else "pass", f"{err:+.1f} s",
                      f"±{EJECTION_SLACK:g} s", err, EJECTION_SLACK, "s",
-                     f"The {flown} fires {abs(err):.1f} s {when} apogee ({ideal})."))
+                     f"{flown} fires {abs(err):.1f} s {when} apogee ({ideal})."))
     return out
 
 

@@ -126,10 +126,7 @@ def load_input(design, units, axis, nose, material, density, wall, infill, mass_
                motor_specs=()):
     """The Rocket from DESIGN (or the bundled example), with only the input options actually given;
     ``motor_specs`` ("C6-5", "2=C6-0", a .eng file) replace the design's motors, per stage for an .ork."""
-    import dataclasses
-
     from .. import load
-    from ..model import MotorMount
 
     path = resolve_design(design)
     motors = stage_motors(motor_specs)
@@ -142,9 +139,28 @@ def load_input(design, units, axis, nose, material, density, wall, infill, mass_
         if set(motors) - {0, 1}:
             raise InputError(str(path), "--motor", "a design file or mesh has one stage: give --motor MOTOR")
         motor, delay = motors.get(1) or motors[0]
-        x_aft = rocket.motor.x_aft if rocket.motor else rocket.length
-        rocket = dataclasses.replace(rocket, motor=MotorMount(motor=motor, x_aft=x_aft, delay=delay))
+        rocket = with_motor(rocket, motor, delay)
     return path, rocket
+
+
+def needs_a_body(path, rocket, what: str) -> None:
+    """Refuse a mesh that is no body of revolution for ``what`` (a pivot test, a demo, a worksheet): each is
+    built on the body's profile, and along no one axis there is none (analyze shows what the mesh holds)."""
+    from ..present.summary import unrecognised
+    if unrecognised(rocket):
+        raise InputError(str(path), what, "not a body of revolution (two bodies side by side, a flat-sided "
+                                          "shape?): nothing to build it on; analyze says more")
+
+
+def with_motor(rocket, motor, delay):
+    """The rocket with ``motor`` in place of its own: at its motor's aft end (else flush with the tail) and in
+    its motor mount tube, whose bore the new motor must fit as the old one did."""
+    import dataclasses
+
+    from ..model import MotorMount
+    old = rocket.motor
+    return dataclasses.replace(rocket, motor=MotorMount(motor=motor, x_aft=old.x_aft if old else rocket.length,
+                                                        delay=delay, bore=old.bore if old else None))
 
 
 def is_multistage(path: Path) -> bool:
@@ -163,6 +179,8 @@ def stage_motors(specs) -> dict:
         stage, _, motor = spec.partition("=") if "=" in spec else ("0", "", spec)
         if not stage.strip().isdigit() or int(stage) < 0 or not motor.strip():
             raise InputError("", "--motor", f"{spec!r}: give MOTOR or STAGE=MOTOR, e.g. 2=C6-0")
+        if "=" in spec and int(stage) == 0:
+            raise InputError("", "--motor", f"{spec!r}: stages are numbered from 1 (the top), e.g. 2=C6-0")
         if int(stage) in out:
             raise InputError("", "--motor", f"stage {stage} is given twice")
         out[int(stage)] = motor_from_spec(motor.strip())
@@ -244,17 +262,19 @@ def write_table(path: str, text: str) -> None:
         raise InputError(path, "-o", f"cannot write the table: {exc.strerror or exc}") from None
 
 
-TABLE_SHOWN = ("verdict", "min_margin_cal", "launch_margin_cal", "burnout_margin_cal", "apogee_altitude")
+TABLE_SHOWN = ("ready", "verdict", "min_margin_cal", "launch_margin_cal", "burnout_margin_cal", "apogee_altitude")
 
 
 def study_table(rows: list[dict], names: list[str], inputs: list[str]) -> str:
-    """A study's table on the terminal: the ``inputs`` columns, the verdict, the governing, launch and burnout
+    """A study's table on the terminal: the ``inputs`` columns, go / no-go, the verdict, the governing, launch and burnout
     margins (and apogee), and any error."""
     shown = inputs + [n for n in TABLE_SHOWN if n in names] + ["error"]
 
     def fmt(value):
         if value is None:
             return ""
+        if isinstance(value, float) and math.isnan(value):
+            return "—"                # not assessed: an incomplete model's margins
         return f"{value:.4g}" if isinstance(value, float) else str(value)
     cells = [[fmt(row.get(n)) for n in shown] for row in rows]
     widths = [max([len(n)] + [len(c[k]) for c in cells]) for k, n in enumerate(shown)]

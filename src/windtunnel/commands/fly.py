@@ -9,7 +9,8 @@ import click
 
 from .. import limits, units
 from ..errors import InputError, printable
-from .common import Finite, check_outputs, input_files, input_options, load_input, parse_length, parse_speed, to_json
+from .common import (Finite, check_outputs, input_files, input_options, load_input, needs_a_body, parse_length,
+                     parse_speed, to_json)
 
 PLOT_FORMATS = (".png", ".pdf", ".svg", ".jpg", ".jpeg")
 
@@ -59,14 +60,12 @@ def launch_from(path: Path, given: dict, atmosphere):
 
 def _with_motor(rocket, spec: str, delay: float | None):
     """The rocket with another motor: a bundled designation ("D12-5") or a RASP .eng file."""
-    from ..model import MotorMount
-    from .common import motor_from_spec
+    from .common import motor_from_spec, with_motor
     motor, spec_delay = motor_from_spec(spec)
     x_aft = rocket.motor.x_aft if rocket.motor else rocket.length
     if x_aft < motor.length:
         raise InputError("", "--motor", f"the {motor.length * 1000:g} mm motor reaches ahead of the nose tip")
-    return dataclasses.replace(rocket, motor=MotorMount(motor=motor, x_aft=x_aft,
-                                                        delay=delay if delay is not None else spec_delay))
+    return with_motor(rocket, motor, delay if delay is not None else spec_delay)
 
 
 @click.command("fly")
@@ -159,19 +158,25 @@ def command(design, motor_spec, delay, eject, rail_text, angle, wind_text, wind_
     from .fly_staged import is_staged
     if is_staged(design, inputs):
         from . import fly_staged as staged_cmd
-        if plot_path:
-            raise InputError(str(design), "--plot", "is not drawn for a staged flight yet; leave it out")
         path = Path(design)
         unit = "mm" if path.suffix.lower() == ".ork" else load_input(design, **inputs)[1].length_unit
         launch = launch_for(path, unit)
         stack, staged = staged_cmd.fly_staged_design(design, inputs, motor_spec, launch, drag_for, eject, delay,
                                                      method)[1:]
-        click.echo((staged_cmd.as_json if as_json else staged_cmd.render)(path, stack, launch, staged))
+        check_outputs(input_files(path, stack), plot=plot_path)
+        if plot_path:
+            from ..present.staged_plot import plot_staged
+            plot_staged(staged, plot_path, title=f"{stack.name}: staged flight, {staged.motors_fired}")
+        click.echo((staged_cmd.as_json if as_json else staged_cmd.render)(path, stack, launch, staged, plot_path))
+        if plot_path and not as_json:
+            click.echo(f"  plot written to {plot_path}")
         return
     path, rocket = load_input(design, **inputs)
+    needs_a_body(path, rocket, "fly")
     if len(motor_spec) > 1 or any("=" in spec for spec in motor_spec):
-        raise InputError(str(path), "--motor", "STAGE=MOTOR is for a design of several stages; this one flies "
-                                               "as one: give one --motor MOTOR")
+        why = (f"with --stage {inputs['stage']} its stages fly as one rocket on the lowest one's motor"
+               if inputs.get("stage") else "this one flies as one")
+        raise InputError(str(path), "--motor", f"STAGE=MOTOR is for a staged flight; {why}: give one --motor MOTOR")
     if motor_spec:
         rocket = _with_motor(rocket, motor_spec[0], delay)
     check_outputs(input_files(path, rocket, inputs.get("extras")), plot=plot_path)
@@ -184,6 +189,7 @@ def command(design, motor_spec, delay, eject, rail_text, angle, wind_text, wind_
         flight = fly(rocket, launch, drag=drag, eject=eject, delay=delay, method=method, dt=dt)
     except ValueError as exc:
         raise InputError(str(path), "flight", str(exc)) from None
+    flight = _with_motor_fit(rocket, flight)
     hand = hand_method(rocket, launch, None if eject == "apogee" else flight.delay)
     if plot_path:
         from ..present.flight_plots import plot_flight
@@ -197,6 +203,17 @@ def command(design, motor_spec, delay, eject, rail_text, angle, wind_text, wind_
         click.echo(render(rocket, launch, drag, flight, hand))
         if plot_path:
             click.echo(f"  plot written to {plot_path}")
+
+
+def _with_motor_fit(rocket, flight):
+    """The flight, its first warning a motor that does not fit its bore (as analyze's motor_fit fails it):
+    the flight is of a rocket that cannot be built so."""
+    from ..plausibility import motor_fit
+    misfit = [f.message for f in motor_fit(rocket) if f.status == "fail"]
+    if not misfit:
+        return flight
+    return dataclasses.replace(flight, warnings=(f"{misfit[0]} (analyze: no-go); this is the flight of a rocket "
+                                                 "that cannot be built so",) + tuple(flight.warnings))
 
 
 def _json(rocket, launch, drag, flight, hand, plot_path) -> dict:
@@ -223,6 +240,9 @@ def render(rocket, launch, drag, flight, hand) -> str:
     f, h = flight, hand
     re = f.rail_exit
     lines = [f"{printable(rocket.name, 120)}  ({printable(rocket.source)})",
+             # a part alone (Rocket.incomplete) flies as the part it is, not as the rocket it belongs to
+             *([f"  incomplete — the flight of this model as it is, not of a whole rocket: "
+                f"{printable('; '.join(rocket.incomplete), 400)}"] if rocket.incomplete else []),
              *([f"  *** {f.dynamics.tumbled} ***"] if f.dynamics and f.dynamics.tumbled else []),
              f"  motor {m.manufacturer} {m.designation} ({m.impulse_class}, {m.total_impulse:.2f} N·s, "
              f"burn {m.burn_time:.2f} s, average {m.average_thrust:.1f} N, delays {delays_text(m.delays)})",
@@ -278,9 +298,11 @@ def render(rocket, launch, drag, flight, hand) -> str:
         row("", f"{delay}{abs(err):.2f} s {when} apogee")
     if f.main_deployment:
         m_ev = f.main_deployment
-        row("main opens", f"{m_ev.time:.2f} s, {m_ev.altitude:.0f} m, {m_ev.speed:.1f} m/s")
-        row("", f"after sinking at {f.drogue_rate:.2f} m/s under the drogue" if rocket.drogue is not None else
-            f"after falling free at {f.drogue_rate:.2f} m/s")
+        row("main opens", f"{m_ev.time:.2f} s, {m_ev.altitude:.0f} m, {m_ev.speed:.1f} m/s",
+            f"{h.main_time:.2f} s, {h.main_altitude:.0f} m" if h.main_time is not None else "")
+        row("", f"after {f.drogue_rate:.2f} m/s under the drogue" if rocket.drogue is not None else
+            f"after falling free at {f.drogue_rate:.2f} m/s",
+            f"after {h.drogue_rate:.2f} m/s under the drogue (eq. 26)" if h.drogue_rate is not None else "")
     best = f"{f.best_delay:g} s" if f.best_delay is not None else "none offered"
     row("best delay", f"{best} (ideal {f.ideal_delay:.2f} s)")
     memo_rate = f"{h.descent_rate:.2f} m/s (eq. 26)" if h.descent_rate else ""

@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING
 
 from .. import stability
 from ..analysis import Analysis
-from . import drawing
+from . import drawing, spent_stage
 from .envelope_plot import envelope_plot
 from .report_layout import (GREY, INK, MONO, PT, READY_COLORS, STATUS_COLORS, VERDICT_COLORS, VERDICT_TEXT, WARN, Column,
                             Pages, paper_name)
@@ -174,9 +174,10 @@ def _flight_facts(a: Analysis) -> list[str]:
     if r.motor is None:
         return out + ["Motor: none in the design (launch and burnout are the same state)."]
     m = r.motor.motor
-    delay = f", delay {r.motor.delay:g} s" if r.motor.delay is not None else ""
+    staged = a.extras.get("staged_flight")
     out.append(f"Motor: {m.manufacturer} {m.designation} ({m.impulse_class}, {m.total_impulse:.2f} N·s, burn "
-               f"{m.burn_time:.2f} s{delay}).")
+               f"{m.burn_time:.2f} s{spent_stage.motor_delay(r, staged)})"
+               + (f"; staged {staged.motors_fired}." if staged is not None else "."))
     for line in a.extras.get("summary_lines", []):      # rail exit, OpenRocket comparison, …
         if str(line).strip():
             out.append(str(line)[0].upper() + str(line)[1:] + ".")
@@ -220,10 +221,12 @@ CHECK_LABELS = {"margin_launch": "Margin at launch", "margin_rail_exit": "Margin
 
 def _label(name: str) -> str:
     """A check's name as the table shows it; an upper stage's ``margin_stage_1`` / ``margin_stages_1_2`` as
-    "Stage 1 alone" / "Stages 1–2 alone"."""
+    "Stage 1 alone" / "Stages 1–2 alone", a spent one's ``spent_stage_2`` as "Stage 2 spent"."""
     if name.startswith("margin_stage"):
         stages = name.split("_", 2)[2].replace("_", "–")
         return f"{'Stages' if '–' in stages else 'Stage'} {stages} alone"
+    if name.startswith("spent_stage_"):   # how a spent booster comes down
+        return f"Stage {name.rsplit('_', 1)[1]} spent"
     return CHECK_LABELS.get(name, name)
 
 

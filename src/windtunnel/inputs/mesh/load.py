@@ -10,6 +10,7 @@ exploded view; ``Rocket.incomplete`` for the last two), and one ``MassItem`` for
 """
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -59,11 +60,15 @@ def infer_units(extent: float, fin_thickness: float | None = None) -> tuple[str,
     thickness) in file units."""
     fitting = [unit for unit, lo, hi in UNIT_BANDS if lo <= extent <= hi]
     if fitting:
+        candidates = fitting
         if fin_thickness is not None and fin_thickness > 0:
             plausible = limits.RANGES["fin_thickness"]
             buildable = [u for u in fitting if plausible.low <= fin_thickness * units.LENGTH[u] <= plausible.high]
             if buildable and buildable[0] != fitting[0]:
                 return buildable[0], "fin thickness"
+            candidates = buildable or fitting
+        if len(candidates) > 1 and "mm" not in candidates:
+            return fitting[0], "ambiguous"    # inches or centimetres (2.54×): the mesh does not say which
         return fitting[0], "in range"
     # Outside every band: the unit that makes it closest to a 0.1–3 m rocket (in log length).
     def distance(band):
@@ -284,6 +289,7 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
                 return build(fixed, checked=True)
         prot = mesh_recognise.find_protrusions(st, env, radius)
         plates = [q for q in prot if mesh_recognise.is_fin(q, float(radius.max()))]
+        shape_notes = len(warnings)     # from here on, notes about the rocket's shape (nose end, profile, fins)
         flip = _nose_at_plus(st, radius, plates, nose, warnings)
         cx, cy, cz = _circle_centres(st, radius)
         if len(cx) >= 3:
@@ -310,11 +316,16 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
                                      for q in plates]))
         else:
             extent, thick = x_hi - x_lo, None
+        units_from, guessed = len(warnings), ()
         if unit_option is not None:
             unit = unit_option
             implied = extent * units_mod.LENGTH[unit]
+            sized, how = infer_units(extent, thick)
             if not 0.05 <= implied <= 5.0:
                 warnings.append(f"with --units {unit} the rocket is {implied:.3g} m long: check the units")
+            elif sized != unit and how in ("in range", "fin thickness"):   # its size says another unit clearly
+                warnings.append(f"with --units {unit} the rocket is {implied:.3g} m long, but its size reads as "
+                                f"{sized} ({extent * units_mod.LENGTH[sized]:.3g} m): check the units")
         elif declared is not None:
             unit = declared
             warnings.append(f"units: {unit}, as the file declares")
@@ -331,7 +342,13 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
                       if u != unit and 0.05 <= extent * units_mod.LENGTH[u] <= 3.0]
             if others:
                 note += f" (other readings: {', '.join(others)})"
+            if how == "ambiguous":
+                note += "; a guess: neither the length nor the fins tell these readings apart"
+                guessed = (f"the units are a guess (the mesh is {extent:.4g} units long, read as {unit}; "
+                           f"{', '.join(others)} fit as well), and what is given in real units (--with, --wall) "
+                           "weighs against it differently in each: give --units",)
             warnings.append(note)
+        units_notes = warnings[units_from:]
         scale = units_mod.LENGTH[unit]
         frame = _Frame(frame.a * scale, frame.b * scale)
         if flip:
@@ -354,6 +371,12 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
             raise InputError(file, "", f"cannot recognise a rocket in the mesh: {exc}") from None
         length = rec.length
         kind = mesh_classify.classify(rec)
+        if kind.what == mesh_classify.UNROUND:
+            # No one axis: the nose end, profile, fins and protrusions found along it are noise, not parts; only
+            # the mesh's own volume, mass and CG (and the units they are in) stay.
+            del warnings[shape_notes:]
+            warnings.extend(units_notes)
+            rec = dataclasses.replace(rec, fins=(), lugs=(), fin_members=())
         if rec.fins and rec.fins[0].roll != 0.0:
             # Roll the frame so the first fin points along +y (roll 0), as in a design file: the roll
             # reference of a mesh is otherwise arbitrary.
@@ -388,7 +411,7 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
         return Rocket(name=path.stem, body=rec.body, fins=rec.fins, masses=masses, motor=motor, recovery=recovery,
                       drogue=drogue, lugs=rec.lugs, source=file, length_unit=unit, mass_unit=mass_unit,
                       warnings=tuple(warnings),
-                      incomplete=kind.reasons,
+                      incomplete=kind.reasons + (guessed if extras is not None or wall_m is not None else ()),
                       mesh=MeshData(triangles=t.astype(np.float32), recognition=rec, info=info))
 
     return build(tris32, checked=False)
