@@ -5,6 +5,8 @@ import math
 import numpy as np
 import pytest
 
+import windtunnel
+
 from conftest import EXAMPLES
 from test_design_errors import GOOD
 
@@ -190,8 +192,10 @@ def test_incomplete_model_is_incomplete_never_a_margin_verdict(run_cli, write_de
     names = {c["name"] for c in data["checks"]}
     assert "coverage" in names and not names & {"margin_launch", "margin_burnout", "envelope", "overstable"}
     assert run_cli("analyze", path, "--check")[0] == 1
+    assert data["launch"]["margin_cal"] is None   # no margin for a program reading the JSON either
+    margin = windtunnel.analyze(windtunnel.load(path)).launch_margin.calibers   # what the model computed
     code, out, _ = run_cli("analyze", path)
-    assert "not assessed" in out and f"{data['launch']['margin_cal']:.2f} cal" not in out
+    assert "not assessed" in out and f"{margin:.2f} cal" not in out
     assert "ready: INCOMPLETE" in out
 
 
