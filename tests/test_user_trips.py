@@ -331,3 +331,32 @@ def test_analyze_json_gives_no_margin_for_an_incomplete_model(run_cli):
     assert doc["verdict"] == "incomplete"
     assert doc["launch"]["margin_cal"] is None and doc["burnout"]["margin_percent"] is None
     assert doc["launch"]["cg"] > 0   # what the model can assess stays
+
+
+def test_json_of_a_mesh_of_no_one_body_holds_no_segments(run_cli, tmp_path):
+    """Two trimesh cylinders side by side: analyze --json gave a "body" segment (and a CP, a caliber) found
+    along an axis that is no body's, which the terminal and the report hide. Now only what the mesh itself
+    gives: its volume, mass and CG, as the terminal prints them."""
+    import json
+
+    import trimesh
+    one = trimesh.creation.cylinder(radius=12.0, height=300.0, sections=64)
+    two = one.copy()
+    two.apply_translation([30.0, 0.0, 0.0])              # 6 mm apart
+    pair = trimesh.util.concatenate([one, two])
+    path = tmp_path / "pair.stl"
+    pair.export(path)
+    code, out, _ = run_cli("analyze", path, "--json")
+    assert code == 0
+    d = json.loads(out)
+    assert d["mesh"]["part"] == "not round" and d["verdict"] == "incomplete"
+    assert [c["kind"] for c in d["components"]] == ["mass"]          # the mesh's own mass row, no segment
+    volume = pair.volume * 1e-9                                    # trimesh's own volume, mm³ → m³
+    assert d["mesh"]["volume"] == pytest.approx(volume, rel=1e-6)
+    assert d["launch"]["mass"] == pytest.approx(volume * 1240.0, rel=1e-6)   # solid PLA, as warned
+    assert d["components"][0]["mass"] == d["launch"]["mass"]
+    assert d["launch"]["cg"] == pytest.approx(0.150, abs=1e-6)     # the middle of 300 mm, by symmetry
+    for key in ("cp", "cn_alpha", "cp_high_alpha", "reference_diameter", "memo_rule_ok"):
+        assert d[key] is None, key
+    _, text, _ = run_cli("analyze", path)                          # the terminal says the same numbers
+    assert f"mass {d['launch']['mass'] * 1000:.1f} g, CG {d['launch']['cg'] * 1000:.1f} mm" in text

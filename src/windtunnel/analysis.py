@@ -52,6 +52,8 @@ class Analysis:
         r = self.rocket
         components = []
         for p, a in self.component_pairs():
+            if r.unrecognised and (p is None or p.mass <= 0):   # a "segment" along no one body's axis
+                continue
             if p is None:
                 components.append({"name": a.name, "kind": a.kind, "mass": 0.0, "cg": None,
                                    "cn_alpha": a.cn_alpha, "cp": a.cp})
@@ -87,7 +89,13 @@ class Analysis:
             out["checks"] = [c.to_dict() for c in self.checks]
         if r.incomplete:   # no margin of what the model cannot assess, for a program reading it either
             _no_margins(out)
+        if r.unrecognised:   # along no one body's axis there is no CP or caliber, as the terminal shows none
+            out.update({key: None for key in UNRECOGNISED_NULL if key in out})
         return plain(out)
+
+
+# What a mesh of no one body (two side by side, a cube) cannot have: its own volume, mass and CG stay.
+UNRECOGNISED_NULL = ("cn_alpha", "cp", "cp_high_alpha", "reference_diameter", "memo_rule_ok")
 
 
 def _no_margins(doc) -> None:

@@ -272,6 +272,7 @@ class LaunchLug:
     frontal_area: float = 0.0    # rail button: the area its drag acts on, m²
 
 
+UNROUND = "not round"   # a mesh's info["part"] when it has no one axis: nothing found along the one taken is a part
 PARACHUTE_CD = 0.8   # on the nominal canopy area (OpenRocket Parachute.DEFAULT_CD; physics notes: 0.75–0.8)
 
 
@@ -322,6 +323,12 @@ class Rocket:
     @property
     def length(self) -> float:
         return max(s.x1 for s in self.body)
+
+    @property
+    def unrecognised(self) -> bool:
+        """A mesh with no one axis (two bodies side by side, a cube): the profile, fins and CP found along the
+        axis taken are no parts of anything, so no view shows them; only the mesh's own volume, mass and CG."""
+        return getattr(self.mesh, "info", {}).get("part") == UNROUND
 
     @property
     def reference_diameter(self) -> float:

@@ -146,8 +146,7 @@ def load_input(design, units, axis, nose, material, density, wall, infill, mass_
 def needs_a_body(path, rocket, what: str) -> None:
     """Refuse a mesh that is no body of revolution for ``what`` (a pivot test, a demo, a worksheet): each is
     built on the body's profile, and along no one axis there is none (analyze shows what the mesh holds)."""
-    from ..present.summary import unrecognised
-    if unrecognised(rocket):
+    if rocket.unrecognised:
         raise InputError(str(path), what, "not a body of revolution (two bodies side by side, a flat-sided "
                                           "shape?): nothing to build it on; analyze says more")
 

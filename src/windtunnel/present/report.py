@@ -20,7 +20,6 @@ from .report_mach import mach_page
 from .report_method import method_page
 from .report_summary import summary_page
 from .report_text import caliber_text, length_text, report_time, version
-from .summary import unrecognised
 
 # The names callers use from here (the command, the tests, the benchmark), wherever they are defined.
 __all__ = ["Context", "build", "write", "Pages", "alpha_page", "burn_history", "caliber_text", "length_text",
@@ -49,7 +48,7 @@ def build(analysis: Analysis, paper: str = "a4", context: Context = Context()) -
         when = context.when or report_time()
         drawn = summary_page(pages, analysis, context, when)
         exp = None
-        if not unrecognised(analysis.rocket):     # a mesh of no one body has no parts, CP curve or Mach curve
+        if not analysis.rocket.unrecognised:     # a mesh of no one body has no parts, CP curve or Mach curve
             components_page(pages, analysis, side_view=not drawn)
             exp = alpha_page(pages, analysis)
             mach_page(pages, analysis)

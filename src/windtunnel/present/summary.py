@@ -34,7 +34,7 @@ def render(a: Analysis) -> str:
     lu = r.length_unit
     ld = 1 if lu in ("mm",) else 3 if lu in ("m", "ft") else 2
     lines = [f"{printable(r.name, 120)}  ({printable(r.source)})"]
-    if not unrecognised(r):
+    if not r.unrecognised:
         lines.append(f"  length {_fmt(r.length, lu, digits=ld)}, diameter {_fmt(r.reference_diameter, lu, digits=ld)}, "
                      f"Mach {a.mach:g}")
     if r.motor:
@@ -50,7 +50,7 @@ def render(a: Analysis) -> str:
         from ..checks import headline
         said = headline(a)
         lines.append(f"  ready: {a.ready.upper()} — " + ("for the reason above" if said == a.reason else said))
-    if unrecognised(r):
+    if r.unrecognised:
         lines += _mesh_only(a)
     else:
         lines += _tables(a)
@@ -58,16 +58,6 @@ def render(a: Analysis) -> str:
         lines.append("")
         lines += [f"  warning: {w}" for w in a.warnings]
     return "\n".join(lines)
-
-
-def unrecognised(rocket) -> bool:
-    """A mesh with no one axis (two bodies side by side, a cube): the profile, fins and CP found along the
-    axis taken are no parts of anything, so they are not shown."""
-    part = getattr(rocket.mesh, "info", {}).get("part")
-    if part is None:            # not a mesh: nothing to import
-        return False
-    from ..inputs.mesh.classify import UNROUND
-    return part == UNROUND
 
 
 def _mesh_only(a: Analysis) -> list[str]:

@@ -10,6 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ...model import UNROUND   # Kind.what of a mesh with no one axis: nothing recognised along it is a part
 from .recognise import Recognition, is_fin, reference_radius
 
 EXPORT_HINT = "export the whole assembled rocket as one file"
@@ -18,9 +19,6 @@ NOSE_ALONE = 1.5      # body diameters: less than this behind a nose, and no fin
 NOT_ROUND = 0.2       # of the body radius: a wider spread of the outline around the axis (10th to 90th
                       # percentile of the rays) is no body of revolution (a 12-sided facet export spreads 3 %,
                       # a hexagon 12 %, a square 33 %); fins and lugs cover too few rays to matter
-
-
-UNROUND = "not round"     # Kind.what of a mesh with no one axis: nothing recognised along it is a part
 
 
 @dataclass(frozen=True)
