@@ -401,3 +401,38 @@ def test_numbers_handle_no_restoring_force():
     assert report.length_text(None, "mm") == "—"
     assert report.length_text(0.1843, "mm") == "184.3 mm"
     assert report.length_text(0.6161, "cm") == "61.61 cm"
+
+
+def _without_motor(tmp_path) -> Path:
+    """alpha.toml with its [motor] table removed."""
+    import re
+    text = (EXAMPLES / "alpha.toml").read_text()
+    out = re.sub(r"\n\[motor\]\n(?:[^\[\n][^\n]*\n|\n)*", "\n", text)
+    assert "[motor]" not in out and out != text
+    path = tmp_path / "no_motor.toml"
+    path.write_text(out)
+    return path
+
+
+REALMESH = Path("/work/shared/reference/realmesh")
+NO_MOTOR = [pytest.param("design", id="alpha without its motor"),
+            pytest.param(REALMESH / "dom_rocket_seated.stl", id="dom_rocket_seated.stl",
+                         marks=pytest.mark.skipif(not REALMESH.is_dir(), reason="no real meshes here"))]
+
+
+@pytest.mark.parametrize("design", NO_MOTOR)
+def test_a_design_without_a_motor_has_one_state_named_so(tmp_path, capsys, design):
+    """With no motor there is one state, and it is not the rocket as it flies: every page and the forum
+    picture name it "without a motor" as analyze does, never "at launch" / "at burnout" columns."""
+    from windtunnel.present.report_png import forum_figure
+    path = _without_motor(tmp_path) if design == "design" else design
+    main(["report", str(path), "-o", str(tmp_path / "r.pdf"), "--png", str(tmp_path / "r.png")])
+    assert "without a motor" in capsys.readouterr().err
+    texts = page_texts(tmp_path / "r.pdf")
+    lines = [line for t in texts for line in t.splitlines()]
+    assert any(line.strip() == "without a motor" for line in texts[0].splitlines())   # the states' one column
+    for word in ("at launch", "at burnout", "at rail exit", "launch CG", "burnout CG", "CG (launch)"):
+        assert not [line for line in lines if word in line], word
+    a = windtunnel.analyze(windtunnel.load(path))
+    picture = " ".join(t.get_text() for t in forum_figure(a).texts)
+    assert "without a motor" in picture and "at launch" not in picture

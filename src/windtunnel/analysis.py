@@ -190,10 +190,8 @@ def analyze(rocket: Rocket, mach: float = 0.3, cg: float | None = None,
     d, length = rocket.reference_diameter, rocket.length
     launch_margin = stability.margin(aero.cp, launch.cg, d, length)
     burnout_margin = stability.margin(aero.cp, burnout.cg, d, length)
-    governing, when = min((launch_margin.calibers, "at launch"), (burnout_margin.calibers, "at burnout"),
-                          key=lambda pair: pair[0])
-    if rocket.motor is None:   # the rocket as it never flies: a motor in the tail moves the CG aft, the margin down
-        when = "without a motor"
+    governing, when = min((launch_margin.calibers, stability.launch_state(rocket)),
+                          (burnout_margin.calibers, "at burnout"), key=lambda pair: pair[0])
     word, reason = stability.verdict(governing, thresholds, when)
     if rocket.incomplete:   # a confident margin verdict for what the model cannot assess would be wrong
         word, reason = "incomplete", "Cannot assess the stability: " + "; ".join(rocket.incomplete) + "."

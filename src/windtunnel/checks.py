@@ -27,6 +27,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from . import stability
 from .envelope import WIND_LIMIT, with_rail_exit
 
 THRUST_TO_WEIGHT_WARN = 5.0     # NAR / Tripoli practice: at least 5:1 for a straight climb off the rail
@@ -241,7 +242,7 @@ def _stability(a, rail) -> list[Check]:
         return []
     t = a.thresholds
     # Without a motor the rocket is not one that flies (a motor in the tail moves the CG aft): said so.
-    states = [("margin_launch", "at launch" if a.rocket.motor else "without a motor", a.launch_margin.calibers)]
+    states = [("margin_launch", stability.launch_state(a.rocket), a.launch_margin.calibers)]
     if rail is not None:
         states.append(("margin_rail_exit", "at rail exit", rail.margin_calibers))
     if a.rocket.motor is not None:

@@ -29,6 +29,12 @@ def memo_rule(cg: float, lateral_centroid: float, diameter: float) -> bool:
     return (lateral_centroid - cg) / diameter >= 1.0
 
 
+def launch_state(rocket) -> str:
+    """How the launch state is named: "at launch", or "without a motor" when the design has none. Then it is
+    the one state (launch and burnout are the same), and not the rocket as it flies (a motor moves the CG aft)."""
+    return "at launch" if rocket.motor is not None else "without a motor"
+
+
 def verdict(calibers: float, thresholds: Thresholds = Thresholds(), when: str = "at launch") -> tuple[str, str]:
     """(verdict word, one-sentence reason) for the governing (smallest) margin."""
     t = thresholds

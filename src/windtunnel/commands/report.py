@@ -64,8 +64,9 @@ def outcome(result) -> str:
     """The verdict in one line; an incomplete model's reason, never a margin it does not assess."""
     if result.verdict == "incomplete":
         return f"incomplete — {result.reason}"
-    when = "at launch" if result.rocket.motor else "without a motor"
-    return f"{result.verdict}, {result.ready}, margin {result.launch_margin.calibers:.2f} cal {when}"
+    from ..stability import launch_state
+    return (f"{result.verdict}, {result.ready}, margin {result.launch_margin.calibers:.2f} cal "
+            f"{launch_state(result.rocket)}")
 
 
 def _command_line() -> str:

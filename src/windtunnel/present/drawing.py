@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .. import units
+from .. import stability, units
 from ..model import Rocket
 
 CG_COLOR = "black"
@@ -300,7 +300,7 @@ def side_view(ax, rocket: Rocket, stations: list[Station], *, unit: str, scale: 
         every = 1 if paper >= 5 else 2 if paper >= 2.5 else 5
         caliber_ruler(ax, x_cg, d, n_fore, n_aft, ruler_z, 1.6 * k, every=every)
         ax.text(x_cg + (n_aft - n_fore) * d / 2, ruler_z - 6.2 * k,
-                f"calibers from the CG at launch (1 caliber = {units_text(d, unit)})",
+                f"calibers from the CG {stability.launch_state(rocket)} (1 caliber = {units_text(d, unit)})",
                 ha="center", va="top", fontsize=6.5, color="#263238")
     return scale
 

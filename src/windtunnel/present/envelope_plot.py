@@ -10,13 +10,14 @@ from .report_layout import GREY, INK, WARN
 STATE_STYLE = {"launch": ("-", 1.0), "rail exit": ("--", 1.0), "burnout": ("-", 0.45)}
 
 
-def envelope_plot(ax, env) -> None:
+def envelope_plot(ax, env, names: dict[str, str] | None = None) -> None:
     """Margin (calibers) against α for each state, the required-margin line, the limit angle and, with a rail
-    exit, the crosswind scale W = V·tan α along the top (envelope.py)."""
+    exit, the crosswind scale W = V·tan α along the top (envelope.py). ``names``: a state's legend label in
+    place of its own name (the launch state of a design with no motor is "without a motor")."""
     deg = np.degrees(env.alpha)
     for s in env.states:
         style, alpha = STATE_STYLE.get(s.state, ("-", 1.0))
-        ax.plot(deg, s.margin, style, color=INK, alpha=alpha, lw=1.0, label=s.state)
+        ax.plot(deg, s.margin, style, color=INK, alpha=alpha, lw=1.0, label=(names or {}).get(s.state, s.state))
     ax.axhline(env.required, color=WARN, lw=0.8)
     ax.axhline(0.0, color=GREY, lw=0.6)
     ax.text(1, env.required, f"{env.required:g} cal required", color=WARN, fontsize=6, ha="left", va="bottom")

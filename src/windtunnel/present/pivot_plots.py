@@ -25,6 +25,12 @@ def _scale(exp) -> tuple[float, str]:
     return units.to(1.0, unit), unit
 
 
+def _mark(exp, key: str) -> tuple[str, str, str]:
+    """A mark's (label, colour, line style); the CG of a design with no motor is named so, not "launch"."""
+    label, color, style = MARKS[key]
+    return ("CG (no motor)" if key == "cg" and exp.rocket.motor is None else label), color, style
+
+
 def _marks(exp) -> dict:
     return {"cg": exp.cg, "barrowman": exp.barrowman_cp, "lateral": exp.lateral_centroid}
 
@@ -39,7 +45,7 @@ def draw_cp_vs_alpha(ax, exp) -> None:
     deg = np.degrees(s.alpha)
     ax.plot(deg, s.cp * k, color="black", lw=2, label="CP(α), this model")
     for key, x in _marks(exp).items():
-        label, color, style = MARKS[key]
+        label, color, style = _mark(exp, key)
         ax.axhline(x * k, color=color, ls=style, lw=1.3, label=f"{label} {x * k:.4g} {unit}")
     for r, marker in zip(exp.readings, "os^D"):
         if math.isfinite(r.cp):
@@ -137,7 +143,7 @@ def draw_pivot_map(ax_map, ax_outline, exp, colorbar: bool = False) -> None:
                Patch(fc=REGIONS["turns away"], alpha=0.6, label="turns away"),
                ax_map.plot([], [], color="black", lw=2.0, label="holds: the balance line, CP(α)")[0]]
     for key, xm in _marks(exp).items():
-        label, color, style = MARKS[key]
+        label, color, style = _mark(exp, key)
         handles.append(ax_map.axvline(xm * k, color=color, ls=style, lw=1.4, label=label))
     for name, mask in (("returns", cm[1:] > 0), ("turns\naway", cm[1:] < 0)):
         place = _label_place(mask, x, deg[1:])

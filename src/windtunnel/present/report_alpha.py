@@ -5,6 +5,7 @@ import math
 
 import numpy as np
 
+from .. import stability
 from ..analysis import Analysis
 from .report_layout import GREY, Column, Pages
 from .report_text import length_text, margin_text
@@ -73,10 +74,11 @@ def alpha_page(pages: Pages, a: Analysis):
     pages.heading("The memo's pivot readings, emulated")
     readings = [pivot.emulate(exp.sweep, math.radians(EXTRA_READING))] + list(exp.readings)
 
+    cgs = [a.launch.cg] + ([a.burnout.cg] if a.rocket.motor is not None else [])   # no motor: one state
+
     def row(label: str, cp: float) -> list[str]:
         """A position and the margins it gives at launch and at burnout."""
-        return [label, length_text(cp, u), margin_text(a.rocket, cp, a.launch.cg),
-                margin_text(a.rocket, cp, a.burnout.cg)]
+        return [label, length_text(cp, u)] + [margin_text(a.rocket, cp, cg) for cg in cgs]
 
     rows = [row("Barrowman CP (α → 0)", a.aero.cp)]
     for reading in readings:
@@ -86,9 +88,9 @@ def alpha_page(pages: Pages, a: Analysis):
         rows.append(row(label, reading.cp))
     rows.append(row("centre of lateral area", a.lateral.centroid))
     w = pages.text_width
-    pages.table([Column("", w * 0.46), Column("from the nose tip", w * 0.18, "right"),
-                 Column("margin at launch", w * 0.18, "right"), Column("at burnout", w * 0.18, "right")],
-                rows, size=8)
+    states = ["margin " + stability.launch_state(a.rocket), "at burnout"][:len(cgs)]
+    pages.table([Column("", w * 0.46), Column("from the nose tip", w * 0.18, "right")]
+                + [Column(name, w * 0.36 / len(states), "right") for name in states], rows, size=8)
     pages.text("A reading is the pivot at which the model displaced by that angle no longer returns: the CP at that "
                "angle. Margins are (CP − CG) / d: negative puts the CP ahead of the CG at that angle.", size=7,
                color=GREY, after=1.5)

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import units
+from .. import stability, units
 from ..analysis import Analysis
 from . import drawing
 from .report_layout import GREY, Column, Pages
@@ -90,7 +90,8 @@ def components_page(pages: Pages, a: Analysis, side_view: bool = False) -> None:
         rows.append([(part or c).name, (part or c).kind, how, mass_text(mass, mu) if mass else "—", share,
                      length_text(part.cg if part else None, u), f"{cn:.2f}" if cn else "—",
                      length_text(c.cp, u) if cn else "—"])
-    rows.append(["whole rocket at launch", "", "", mass_text(total, mu), "100 %" if total > 0 else "",
+    whole = "whole rocket" + (" at launch" if r.motor is not None else "")   # no motor: its one state
+    rows.append([whole, "", "", mass_text(total, mu), "100 %" if total > 0 else "",
                  length_text(a.launch.cg, u), f"{a.aero.cn_alpha:.2f}", length_text(a.aero.cp, u)])
     w = pages.text_width
     cols = [Column("component", w * 0.21), Column("kind", w * 0.10), Column("mass from", w * 0.23),
@@ -103,7 +104,7 @@ def components_page(pages: Pages, a: Analysis, side_view: bool = False) -> None:
 
     parts = breakdown(a.parts)
     if parts:
-        pages.heading("Mass breakdown at launch")
+        pages.heading(f"Mass breakdown {stability.launch_state(r)}")
         _mass_bars(pages.axes(8.0 + 4.6 * len(parts), left=pages.left + 48, width=pages.text_width - 68), parts,
                    total, mu)
         pages.y += 4.0

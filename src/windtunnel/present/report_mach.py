@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import stability
 from ..analysis import Analysis
 from . import drawing
 from .report_layout import GREY, Column, Pages
@@ -34,8 +35,10 @@ def mach_page(pages: Pages, a: Analysis) -> None:
     ax = pages.axes(70.0, left=left, width=width)
     ax.axvspan(SUBSONIC_END, SUPERSONIC_START, color="#eceff1", lw=0)
     ax.plot(sweep.mach, units.to(sweep.cp, u), color=drawing.CP_COLOR, lw=1.4, label="CP")
-    ax.axhline(units.to(a.launch.cg, u), color="black", lw=0.8, ls="--", label="CG at launch")
-    ax.axhline(units.to(a.burnout.cg, u), color="black", lw=0.8, ls=":", label="CG at burnout")
+    ax.axhline(units.to(a.launch.cg, u), color="black", lw=0.8, ls="--",
+               label="CG " + stability.launch_state(a.rocket))
+    if a.rocket.motor is not None:
+        ax.axhline(units.to(a.burnout.cg, u), color="black", lw=0.8, ls=":", label="CG at burnout")
     flight = [a.extras.get(k) for k in ("max_mach", "max_q") if a.extras.get(k)]
     for point, marker in zip(flight, ("o", "s")):
         ax.plot([point["mach"]], [units.to(point["cp"], u)], marker, color=drawing.CP_COLOR, ms=4)
@@ -60,13 +63,16 @@ def mach_page(pages: Pages, a: Analysis) -> None:
     pages.heading("CNα, CP and the margins against Mach")
     cp = sweep.cp_at(TABLE_MACHS)
     cna = np.interp(TABLE_MACHS, sweep.mach, sweep.cn_alpha)
+    # Without a motor there is one state, and so one margin column (named for what it is).
+    states = ([("margin, launch CG", a.launch.cg), ("burnout CG", a.burnout.cg)] if r.motor is not None
+              else [("margin " + stability.launch_state(r), a.launch.cg)])
     rows = [[f"{m:g}" + ("  (transonic)" if SUBSONIC_END < m < SUPERSONIC_START else ""), f"{c:.2f}",
-             length_text(x, u), margin_text(r, x, a.launch.cg), margin_text(r, x, a.burnout.cg)]
+             length_text(x, u)] + [margin_text(r, x, cg) for _, cg in states]
             for m, c, x in zip(TABLE_MACHS, cna, cp)]
     w = pages.text_width
     pages.table([Column("Mach", w * 0.24), Column("CNα /rad", w * 0.16, "right"),
-                 Column("CP from the nose tip", w * 0.22, "right"), Column("margin, launch CG", w * 0.19, "right"),
-                 Column("burnout CG", w * 0.19, "right")], rows, size=8)
+                 Column("CP from the nose tip", w * 0.22, "right")]
+                + [Column(name, w * 0.38 / len(states), "right") for name, _ in states], rows, size=8)
 
     pages.heading("In flight")
     if not flight:

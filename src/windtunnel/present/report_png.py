@@ -92,7 +92,7 @@ def _margins_line(a: Analysis) -> str:
     r = a.rocket
     if r.incomplete:
         return _fit("static margin not assessed: " + r.incomplete[0], LINE_CHARS)
-    parts = [f"{caliber_text(a.launch_margin.calibers)} at launch"]
+    parts = [f"{caliber_text(a.launch_margin.calibers)} {stability.launch_state(r)}"]
     rail = a.extras.get("rail_exit") or None
     if rail:
         m = stability.margin(rail["cp"], rail["cg"], r.reference_diameter, r.length)

@@ -70,7 +70,7 @@ def summary_page(pages: Pages, a: Analysis, context: Context, when: datetime) ->
         pages.y = top + 6.0            # room for the crosswind scale along the top
         x = pages.left + pages.text_width * STATES_WIDTH + 4.0
         ax = pages.axes(STATES_HEIGHT - 14.0, left=x + 9.0, width=pages.right - x - 9.0)
-        envelope_plot(ax, a.envelope)
+        envelope_plot(ax, a.envelope, {"launch": stability.launch_state(r).removeprefix("at ")})
         pages.y = max(left_end, top + STATES_HEIGHT)
     if a.checks:
         _checks(pages, a)
@@ -128,14 +128,16 @@ def _banner(pages: Pages, a: Analysis) -> None:
 
 
 def _states(pages: Pages, a: Analysis) -> None:
-    """Mass, CG, CP and margin at launch, rail exit and burnout; the flight and recovery facts below."""
+    """Mass, CG, CP and margin at launch, rail exit and burnout (without a motor: the one state there is);
+    the flight and recovery facts below."""
     r, u = a.rocket, a.rocket.length_unit
     rail = a.extras.get("rail_exit") or None
-    cols = [("at launch", a.launch.mass, a.launch.cg, a.aero.cp, a.launch_margin)]
+    cols = [(stability.launch_state(r), a.launch.mass, a.launch.cg, a.aero.cp, a.launch_margin)]
     if rail:
         cols.append(("at rail exit", rail["mass"], rail["cg"], rail["cp"],
                      stability.margin(rail["cp"], rail["cg"], r.reference_diameter, r.length)))
-    cols.append(("at burnout", a.burnout.mass, a.burnout.cg, a.aero.cp, a.burnout_margin))
+    if r.motor is not None:
+        cols.append(("at burnout", a.burnout.mass, a.burnout.cg, a.aero.cp, a.burnout_margin))
     rows = [["Mass"] + [mass_text(c[1], r.mass_unit) for c in cols],
             ["CG from the nose tip"] + [length_text(c[2], u) for c in cols]]
     if r.incomplete:   # no CP or margin for what the model cannot assess
@@ -145,8 +147,9 @@ def _states(pages: Pages, a: Analysis) -> None:
                  ["Static margin"] + [caliber_text(c[4].calibers) for c in cols],
                  ["  % of length"] + [percent_text(c[4].percent) for c in cols]]
     w = pages.text_width * STATES_WIDTH
-    first = w - 21.0 * len(cols)
-    pages.table([Column("", first)] + [Column(c[0], 21.0, "right") for c in cols], rows, size=7.5, bold_rows={3})
+    each = 21.0 if r.motor is not None else 26.0      # mm: "without a motor" is the longer heading
+    pages.table([Column("", w - each * len(cols))] + [Column(c[0], each, "right") for c in cols], rows, size=7.5,
+                bold_rows={3})
     pages.y -= 1.5
     for line in _flight_facts(a):
         _left_text(pages, line, w)
@@ -172,7 +175,7 @@ def _flight_facts(a: Analysis) -> list[str]:
            + "".join(f", {p}" for p in parts) + f"; CP at Mach {a.mach:g}; CLA (centre of lateral area) "
            f"{length_text(a.lateral.centroid, u)}."]
     if r.motor is None:
-        return out + ["Motor: none in the design (launch and burnout are the same state)."]
+        return out + ["Motor: none in the design (one state: without a motor)."]
     m = r.motor.motor
     staged = a.extras.get("staged_flight")
     out.append(f"Motor: {m.manufacturer} {m.designation} ({m.impulse_class}, {m.total_impulse:.2f} N·s, burn "
@@ -219,7 +222,7 @@ CHECK_LABELS = {"margin_launch": "Margin at launch", "margin_rail_exit": "Margin
                 "coverage": "Model coverage", "fins": "Fins", "body": "Body", "size": "Size", "motor": "Motor"}
 
 
-def _label(name: str) -> str:
+def _label(name: str, rocket) -> str:
     """A check's name as the table shows it; an upper stage's ``margin_stage_1`` / ``margin_stages_1_2`` as
     "Stage 1 alone" / "Stages 1–2 alone", a spent one's ``spent_stage_2`` as "Stage 2 spent"."""
     if name.startswith("margin_stage"):
@@ -227,6 +230,8 @@ def _label(name: str) -> str:
         return f"{'Stages' if '–' in stages else 'Stage'} {stages} alone"
     if name.startswith("spent_stage_"):   # how a spent booster comes down
         return f"Stage {name.rsplit('_', 1)[1]} spent"
+    if name == "margin_launch" and rocket.motor is None:   # the one state there is (the column's width)
+        return "Margin, no motor"
     return CHECK_LABELS.get(name, name)
 
 
@@ -240,7 +245,7 @@ def _checks(pages: Pages, a: Analysis) -> None:
     pages.heading("Checks", size=9.0)
     rows, colors = [], {}
     for i, c in enumerate(a.checks):
-        rows.append([_label(c.name), c.status.upper() if c.status == "fail" else c.status,
+        rows.append([_label(c.name, a.rocket), c.status.upper() if c.status == "fail" else c.status,
                      c.value, c.limit, c.message])
         colors[(i, 1)] = STATUS_COLORS.get(c.status, INK)
     pages.table(_check_columns(pages), rows, size=CHECK_SIZE, colors=colors)
@@ -279,7 +284,7 @@ def _high_alpha_cp(a: Analysis) -> float | None:
 
 
 def _legend(ax, a: Analysis) -> None:
-    kinds = {"cg": "CG at launch"}
+    kinds = {"cg": "CG " + stability.launch_state(a.rocket)}
     if a.rocket.motor is not None:
         kinds["cg:faded"] = "CG at burnout"
     drawn = {s.kind for s in stations(a)}
