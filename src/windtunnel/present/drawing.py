@@ -140,28 +140,32 @@ def _label_width(label: str) -> float:
 
 
 def _text_width(text: str, fontsize: float) -> float:
-    """Approximate width of a text in points (DejaVu Sans averages ~0.58 em per character)."""
-    return 0.58 * fontsize * len(text)
+    """A text's width in points as matplotlib lays it out in DejaVu Sans (the report's font), not a guess
+    per character: "CP 90°" and digits are wider than an average letter."""
+    from matplotlib.font_manager import FontProperties
+    from matplotlib.textpath import text_to_path
+    font = FontProperties(family="DejaVu Sans", size=fontsize)
+    return float(text_to_path.get_text_width_height_descent(text, font, ismath=False)[0])
 
 
-def label_levels(xs_pt: list[float], widths_pt: list[float], gap: float = 6.0) -> list[int]:
-    """Assign each centred label the lowest level at which it does not overlap a label already placed."""
-    placed: list[list[tuple[float, float]]] = []
-    levels = []
-    for x, w in sorted(zip(xs_pt, widths_pt), key=lambda p: p[0]):
-        lo, hi = x - w / 2 - gap / 2, x + w / 2 + gap / 2
-        for level, spans in enumerate(placed):
-            if all(hi <= a or lo >= b for a, b in spans):
-                spans.append((lo, hi))
-                levels.append((x, level))
-                break
-        else:
-            placed.append([(lo, hi)])
-            levels.append((x, len(placed) - 1))
-    order = sorted(range(len(xs_pt)), key=lambda i: xs_pt[i])
+def label_levels(xs_pt: list[float], widths_pt: list[float], gap: float = 6.0,
+                 anchors_pt: list[float] | None = None) -> list[int]:
+    """The level of each label centred at ``xs_pt`` with its leader line rising from ``anchors_pt`` (default:
+    its centre): the lowest at which it overlaps no label on that level, and above every label whose leader
+    would otherwise rise through it. Placed from the aft end forward, so a label (its text to the right of its
+    leader) stands above those aft of it that it reaches over: no leader line crosses another label's text."""
+    anchors = list(xs_pt) if anchors_pt is None else list(anchors_pt)
+    spans = [(x - w / 2 - gap / 2, x + w / 2 + gap / 2) for x, w in zip(xs_pt, widths_pt)]
     out = [0] * len(xs_pt)
-    for i, (_, level) in zip(order, levels):
+    placed: list[int] = []
+    for i in sorted(range(len(xs_pt)), key=lambda j: (-anchors[j], j)):
+        lo, hi = spans[i]
+        # Labels aft of this one whose leaders rise under its span: it must stand above all of them.
+        level = max((out[j] + 1 for j in placed if lo <= anchors[j] <= hi), default=0)
+        while any(out[j] == level and not (hi <= spans[j][0] or lo >= spans[j][1]) for j in placed):
+            level += 1
         out[i] = level
+        placed.append(i)
     return out
 
 
@@ -231,8 +235,9 @@ def side_view(ax, rocket: Rocket, stations: list[Station], *, unit: str, scale: 
         k = n * mm                                              # data units per paper millimetre
         # Each label is its symbol at the top of the leader line with the text to its right.
         widths = [_label_width(s.label) for s in stations]
-        new = label_levels([s.x * to / k * 72 / MM_PER_INCH - LABEL_SYMBOL / 2 + w / 2
-                            for s, w in zip(stations, widths)], widths)
+        anchors = [s.x * to / k * 72 / MM_PER_INCH for s in stations]        # points on paper
+        new = label_levels([x - LABEL_SYMBOL / 2 + w / 2 for x, w in zip(anchors, widths)], widths,
+                           anchors_pt=anchors)
         if new == levels:
             break
         levels = new
