@@ -8,8 +8,8 @@ import io
 import math
 
 # Every result column, in table order (a row holds those its study computed; the rest stay empty).
-ANALYSIS_COLUMNS = ("ready", "verdict", "failed_checks", "min_margin_cal", "launch_margin_cal", "burnout_margin_cal", "at_max_mach_margin_cal",
-                    "at_max_q_margin_cal", "cp", "launch_cg", "burnout_cg", "launch_mass",
+ANALYSIS_COLUMNS = ("ready", "verdict", "failed_checks", "min_margin_cal", "launch_margin_cal", "burnout_margin_cal",
+                    "at_max_mach_margin_cal", "at_max_q_margin_cal", "cp", "launch_cg", "burnout_cg", "launch_mass",
                     "lateral_area_centroid", "memo_rule_ok", "envelope_alpha_limit_deg",
                     "envelope_alpha_unstable_deg", "envelope_max_crosswind", "warning_count")
 RAIL_COLUMNS = ("rail_exit_speed", "rail_exit_margin_cal")
@@ -36,8 +36,8 @@ def analysis_row(result) -> dict:
            "warning_count": len(result.warnings)}
     env = result.envelope
     if env is not None:   # how far off the wind it may fly (envelope.py), as analyze's envelope gives it
-        row.update(envelope_alpha_limit_deg=_deg(env.alpha_limit), envelope_alpha_unstable_deg=_deg(env.alpha_unstable),
-                   envelope_max_crosswind=env.max_crosswind)
+        row.update(envelope_alpha_limit_deg=_deg(env.alpha_limit),
+                   envelope_alpha_unstable_deg=_deg(env.alpha_unstable), envelope_max_crosswind=env.max_crosswind)
     rail = result.extras.get("rail_exit")
     if rail:
         row.update(rail_exit_speed=rail["speed"], rail_exit_margin_cal=rail["margin_cal"])
