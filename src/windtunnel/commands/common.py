@@ -265,8 +265,8 @@ TABLE_SHOWN = ("ready", "verdict", "min_margin_cal", "launch_margin_cal", "burno
 
 
 def study_table(rows: list[dict], names: list[str], inputs: list[str]) -> str:
-    """A study's table on the terminal: the ``inputs`` columns, go / no-go, the verdict, the governing, launch and burnout
-    margins (and apogee), and any error."""
+    """A study's table on the terminal: the ``inputs`` columns, go / no-go, the verdict, the governing, launch
+    and burnout margins (and apogee), and any error."""
     shown = inputs + [n for n in TABLE_SHOWN if n in names] + ["error"]
 
     def fmt(value):

@@ -172,8 +172,7 @@ class _Constants:
     laminar_possible: bool   # every part polished: skin_friction's laminar and transitional branches apply
     friction: tuple          # (0.032 (R_s/L)^0.2, wetted area) per finish group: the roughness-limited C_f
     lugs: tuple              # (annulus m², has a bore, bore d/L, ε/(3.7 d), l/d × bore area m²) per lug
-    edges: tuple = ()        # DragModel.fin_edges
-    rounded_edges: bool = False   # some edges not square: the rounded leading edge's C_D is needed
+    rounded_edges: bool = False   # some fin edges not square: the rounded leading edge's C_D is needed
 
 
 @dataclass(frozen=True)
@@ -268,15 +267,15 @@ class DragModel:
                 limit = rough * rough_factor
                 friction += (limit if limit > cf else cf) * area   # max(cf, limit)
         out = friction + stag * self.stagnation_area + base * self.base_area
-        if k.edges:
+        if self.fin_edges:
             rounded_le = drag_mach.rounded_le_cd(m) if k.rounded_edges else 0.0
-            for section, le_area, te_area in k.edges:
+            for section, le_area, te_area in self.fin_edges:
                 if section == "square":
                     out += stag * le_area + base * te_area
                 elif section == "rounded":
                     out += rounded_le * le_area + base / 2.0 * te_area
-                else:
-                    out += rounded_le * le_area + 0.0 * te_area
+                else:                                       # airfoil: no trailing-edge base drag
+                    out += rounded_le * le_area
         if k.lugs:
             lug_pressure = 0.7 * (stag + base)
             for annulus, bore, re_scale, eps, darcy in k.lugs:
@@ -304,7 +303,7 @@ class DragModel:
             lugs.append((math.pi / 4 * lug.outer_diameter**2 - bore, bore > 1e-12, d / self.length,
                          roughness / (3.7 * d) if bore > 1e-12 else 0.0,
                          lug.length / d * bore if bore > 1e-12 else 0.0))
-        return _Constants(laminar_possible=polished, friction=friction, lugs=tuple(lugs), edges=self.fin_edges,
+        return _Constants(laminar_possible=polished, friction=friction, lugs=tuple(lugs),
                           rounded_edges=any(section != "square" for section, _, _ in self.fin_edges))
 
     def cd_array(self, mach, reynolds) -> np.ndarray:
