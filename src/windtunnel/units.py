@@ -4,6 +4,7 @@ Inside windtunnel every length is in metres and every mass in kilograms.
 """
 from __future__ import annotations
 
+import difflib
 import math
 import re
 
@@ -15,7 +16,9 @@ SPEED = {"m/s": 1.0, "km/h": 1.0 / 3.6, "mph": 0.44704, "kn": 1852.0 / 3600.0, "
 KINDS = {"length": LENGTH, "mass": MASS, "density": DENSITY, "angle": ANGLE, "speed": SPEED}
 # What people also type for those units ("36 inches", '36"', "5 knots"), read as the unit itself.
 ALIASES = {"inch": "in", "inches": "in", '"': "in", "foot": "ft", "feet": "ft", "meter": "m", "meters": "m",
-           "metre": "m", "metres": "m", "gram": "g", "grams": "g", "ounce": "oz", "ounces": "oz", "lbs": "lb",
+           "metre": "m", "metres": "m", "millimetre": "mm", "millimetres": "mm", "millimeter": "mm",
+           "millimeters": "mm", "centimetre": "cm", "centimetres": "cm", "centimeter": "cm", "centimeters": "cm",
+           "gram": "g", "grams": "g", "kilogram": "kg", "kilograms": "kg", "kilo": "kg", "kilos": "kg", "ounce": "oz", "ounces": "oz", "lbs": "lb",
            "pound": "lb", "pounds": "lb", "knot": "kn", "knots": "kn", "kt": "kn", "kts": "kn", "kph": "km/h",
            "kmh": "km/h", "mps": "m/s", "fps": "ft/s", "kg/m³": "kg/m3", "g/cm³": "g/cm3", "degrees": "deg"}
 
@@ -62,6 +65,24 @@ def split(value, default_unit: str) -> tuple[float, str]:
     if not match:
         raise UnitError(f"{value!r} is not a number with a unit (such as \"24.8 mm\")")
     return float(match.group(1)), _canonical(match.group(2) or default_unit)
+
+
+def unit_name(text: str, kind: str) -> str:
+    """A unit written alone (a design file's ``units = { length = "inches" }``) → its name in the tables
+    ("in"), the same spellings a quantity accepts; an unknown one is a ``UnitError`` listing the known."""
+    unit = _canonical(text)
+    if unit not in KINDS[kind]:
+        near = difflib.get_close_matches(unit.lower(), list(KINDS[kind]) + list(ALIASES), n=1)
+        hint = f"did you mean '{near[0]}'? " if near else ""
+        raise UnitError(f"unknown value {text!r} ({hint}choose from {', '.join(KINDS[kind])}, or spelled "
+                        f"out: {_spellings(kind)})")
+    return unit
+
+
+def _spellings(kind: str) -> str:
+    """One spelled-out name per unit of ``kind`` that has one ("inches, feet, metres, …")."""
+    spelled = {u: a for a, u in ALIASES.items() if u in KINDS[kind] and a.isalpha() and len(a) > 3}
+    return ", ".join(spelled.values())
 
 
 def _canonical(unit: str) -> str:

@@ -187,12 +187,20 @@ def load(path: str | Path, stage: int | None = None, motors: dict | None = None)
 def _tables(data: dict, file: str):
     """A factory of ``_Table`` readers in the file's ``units`` (validated here)."""
     unit_table = _Table(data.get("units", {}), "units", file, {"length", "mass"}, "m", "kg")
-    length_unit = unit_table.text("length", "m", choices=list(units.LENGTH))
-    mass_unit = unit_table.text("mass", "kg", choices=list(units.MASS))
+    length_unit, mass_unit = (_unit(unit_table, kind, default) for kind, default in (("length", "m"), ("mass", "kg")))
 
     def table(raw, where, allowed):
         return _Table(raw, where, file, allowed, length_unit, mass_unit)
     return table, length_unit, mass_unit
+
+
+def _unit(unit_table: _Table, kind: str, default: str) -> str:
+    """``units.length`` / ``units.mass`` as written ("in", "inches", "grams") → the unit's name in units.py."""
+    written = unit_table.text(kind, default)
+    try:
+        return units.unit_name(written, kind)
+    except units.UnitError as exc:
+        raise unit_table.error(kind, str(exc)) from None
 
 
 def _loose_parts(data: dict, table, base: Path, rocket_length: float, file: str, where: str = ""):
