@@ -171,19 +171,32 @@ def is_multistage(path: Path) -> bool:
     return suffix == ".ork"
 
 
-def stage_motors(specs) -> dict:
-    """``--motor`` values → {stage number (0: not given) → (Motor, delay)}: "C6-5", "2=C6-0" or a .eng file."""
+def by_stage(specs, option: str, what: str, example: str) -> dict[int, str]:
+    """``--motor`` / ``--cd`` values → {stage number (0: not given) → the value's text}: "C6-5" or "2=C6-0"
+    (``what``: the value's name in messages, "MOTOR"; ``example``: a STAGE=value one, "2=C6-0")."""
     out = {}
     for spec in specs or ():
-        stage, _, motor = spec.partition("=") if "=" in spec else ("0", "", spec)
-        if not stage.strip().isdigit() or int(stage) < 0 or not motor.strip():
-            raise InputError("", "--motor", f"{spec!r}: give MOTOR or STAGE=MOTOR, e.g. 2=C6-0")
+        stage, _, value = spec.partition("=") if "=" in spec else ("0", "", spec)
+        if not stage.strip().isdigit() or int(stage) < 0 or not value.strip():
+            raise InputError("", option, f"{spec!r}: give {what} or STAGE={what}, e.g. {example}")
         if "=" in spec and int(stage) == 0:
-            raise InputError("", "--motor", f"{spec!r}: stages are numbered from 1 (the top), e.g. 2=C6-0")
+            raise InputError("", option, f"{spec!r}: stages are numbered from 1 (the top), e.g. {example}")
         if int(stage) in out:
-            raise InputError("", "--motor", f"stage {stage} is given twice")
-        out[int(stage)] = motor_from_spec(motor.strip())
+            raise InputError("", option, f"stage {int(stage)} is given twice" if int(stage) else "is given twice")
+        out[int(stage)] = value.strip()
     return out
+
+
+def stage_motors(specs) -> dict:
+    """``--motor`` values → {stage number (0: not given) → (Motor, delay)}: "C6-5", "2=C6-0" or a .eng file."""
+    return {stage: motor_from_spec(motor) for stage, motor in by_stage(specs, "--motor", "MOTOR", "2=C6-0").items()}
+
+
+def stage_drag_coefficients(specs) -> dict[int, float]:
+    """``--cd`` values → {stage number (0: not given) → a measured C_D}: "0.55" or "2=0.62"."""
+    from .. import limits
+    return {stage: limits.check("drag_coefficient", text, "", "--cd")
+            for stage, text in by_stage(specs, "--cd", "CD", "2=0.62").items()}
 
 
 def motor_from_spec(spec: str):

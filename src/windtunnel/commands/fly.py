@@ -10,7 +10,7 @@ import click
 from .. import limits, units
 from ..errors import InputError, printable
 from .common import (Finite, check_outputs, input_files, input_options, load_input, needs_a_body, parse_length,
-                     parse_speed, to_json)
+                     parse_speed, stage_drag_coefficients, to_json)
 
 PLOT_FORMATS = (".png", ".pdf", ".svg", ".jpg", ".jpeg")
 
@@ -97,8 +97,10 @@ def _with_motor(rocket, spec: str, delay: float | None):
 @click.option("--site-altitude", "site_text", metavar="LENGTH", help='Launch site above sea level, e.g. "1400 m" or "4600 ft" (a bare number is in metres).')
 @click.option("--temperature", type=Finite(-60, 60), metavar="°C",
               help="Ground temperature at the site (default: the standard day).")
-@click.option("--cd", type=Finite(*limits.RANGES["drag_coefficient"].bounds), help="A measured drag coefficient to use "
-              "instead of the build-up (on the body cross-section).")
+@click.option("--cd", "cd_specs", multiple=True, metavar="[STAGE=]CD", help="A measured drag coefficient to use "
+              "instead of the build-up (on the body cross-section); a staged design takes one per stage, numbered "
+              "from the top like --motor: --cd 2=0.62 for stages 1–2 on stage 2's motor, --cd 1=0.48 for stage 1 "
+              "alone (a stage without one takes the build-up).")
 @click.option("--finish", type=click.Choice(["rough", "unfinished", "regular", "smooth", "polished"]),
               help="Surface finish (skin-friction roughness) [default: the design's finish, else regular].")
 @click.option("--fin-section", type=click.Choice(["square", "rounded", "airfoil"]),
@@ -116,7 +118,7 @@ def _with_motor(rocket, spec: str, delay: float | None):
               "multi-stage one staged) and tabulate them.")
 @input_options
 def command(design, motor_spec, delay, eject, rail_text, angle, wind_text, wind_from, wind_profile,
-            wind_height_text, turbulence_text, seed, site_text, temperature, cd, finish, fin_section, method, dt,
+            wind_height_text, turbulence_text, seed, site_text, temperature, cd_specs, finish, fin_section, method, dt,
             as_json, plot_path, all_configs, **inputs):
     """Fly DESIGN (.toml, .stl or .ork; default: the bundled Alpha-like example)."""
     from ..flight import drag as drag_mod
@@ -136,12 +138,20 @@ def command(design, motor_spec, delay, eject, rail_text, angle, wind_text, wind_
                      wind_height=wind_height, turbulence=_turbulence(turbulence_text), seed=seed)
         return launch_from(path, given, atmosphere)
 
-    def drag_for(r):
-        return drag_mod.constant(r, cd) if cd else drag_mod.build(r, finish, fin_section)
+    cds = stage_drag_coefficients(cd_specs)
+
+    def drag_for(r):   # the one --cd of a flight flown as one rocket, else the build-up
+        return drag_mod.constant(r, cds[0]) if 0 in cds else drag_mod.build(r, finish, fin_section)
+
+    def build_up(r):
+        return drag_mod.build(r, finish, fin_section)
     if all_configs:
         launch = launch_for(Path(design or ""), "mm")   # configurations are an OpenRocket design's, read in mm
         if motor_spec or plot_path:
             raise InputError("", "--all-configs", "flies each configuration's own motor; leave out --motor and --plot")
+        if set(cds) - {0}:
+            raise InputError("", "--cd", "STAGE=CD is for one staged flight (--config N); --all-configs takes one "
+                                         "--cd CD, for its configurations flown as one rocket")
         from .configs import fly_all
 
         def fly_one(r):
@@ -149,7 +159,12 @@ def command(design, motor_spec, delay, eject, rail_text, angle, wind_text, wind_
 
         def fly_stack(number):
             from .fly_staged import fly_staged_design
-            return fly_staged_design(design, {**inputs, "config": str(number)}, None, launch, drag_for, eject,
+            if cds:
+                raise InputError(str(design), "--cd", f"configuration {number} flies staged, and the stack and its "
+                                                      f"upper stage do not share a C_D: fly it alone with one --cd "
+                                                      f"per stage (--config {number} --cd 2=… --cd 1=…), or leave "
+                                                      "out --cd")
+            return fly_staged_design(design, {**inputs, "config": str(number)}, None, launch, build_up, eject,
                                      delay, method)[2]
         click.echo(fly_all(design, inputs, fly_one, as_json, fly_stack))
         return
@@ -161,22 +176,25 @@ def command(design, motor_spec, delay, eject, rail_text, angle, wind_text, wind_
         path = Path(design)
         unit = "mm" if path.suffix.lower() == ".ork" else load_input(design, **inputs)[1].length_unit
         launch = launch_for(path, unit)
-        stack, staged = staged_cmd.fly_staged_design(design, inputs, motor_spec, launch, drag_for, eject, delay,
-                                                     method)[1:]
+        stack, staged = staged_cmd.fly_staged_design(design, inputs, motor_spec, launch, build_up, eject, delay,
+                                                     method, cds)[1:]
         check_outputs(input_files(path, stack), plot=plot_path)
         if plot_path:
             from ..present.staged_plot import plot_staged
             plot_staged(staged, plot_path, title=f"{stack.name}: staged flight, {staged.motors_fired}")
-        click.echo((staged_cmd.as_json if as_json else staged_cmd.render)(path, stack, launch, staged, plot_path))
+        click.echo((staged_cmd.as_json if as_json else staged_cmd.render)(path, stack, launch, staged, plot_path,
+                                                                          cds))
         if plot_path and not as_json:
             click.echo(f"  plot written to {plot_path}")
         return
     path, rocket = load_input(design, **inputs)
     needs_a_body(path, rocket, "fly")
+    why = (f"with --stage {inputs['stage']} its stages fly as one rocket on the lowest one's motor"
+           if inputs.get("stage") else "this one flies as one")
     if len(motor_spec) > 1 or any("=" in spec for spec in motor_spec):
-        why = (f"with --stage {inputs['stage']} its stages fly as one rocket on the lowest one's motor"
-               if inputs.get("stage") else "this one flies as one")
         raise InputError(str(path), "--motor", f"STAGE=MOTOR is for a staged flight; {why}: give one --motor MOTOR")
+    if set(cds) - {0}:
+        raise InputError(str(path), "--cd", f"STAGE=CD is for a staged flight; {why}: give one --cd CD")
     if motor_spec:
         rocket = _with_motor(rocket, motor_spec[0], delay)
     check_outputs(input_files(path, rocket, inputs.get("extras")), plot=plot_path)

@@ -31,8 +31,9 @@ def is_staged(design, inputs) -> bool:
     return found is not None and len(found["motor_stages"]) > 1
 
 
-def fly_staged_design(design, inputs, motor_specs, launch, drag_for, eject, delay, method):
-    """The StagedFlight of DESIGN in its chosen configuration (each ``--motor STAGE=MOTOR`` replaces one)."""
+def fly_staged_design(design, inputs, motor_specs, launch, drag_for, eject, delay, method, cds=None):
+    """The StagedFlight of DESIGN in its chosen configuration (each ``--motor STAGE=MOTOR`` replaces one);
+    ``cds``: measured drag coefficients by stage (``stage_drag_coefficients``), ``drag_for`` the rest's."""
     from ..flight.staging import fly_staged
     path = resolve_design(design)
     if method != "rigid":
@@ -44,18 +45,52 @@ def fly_staged_design(design, inputs, motor_specs, launch, drag_for, eject, dela
     else:
         from ..inputs.ork.load import stack
         phases, parts, events = stack(path, inputs.get("config"), motors)
+    drag = _per_stage_drag(path, phases, drag_for, cds or {})
     try:
-        return path, phases[0], fly_staged(phases, parts, events, launch, drag_for, eject, delay)
+        return path, phases[0], fly_staged(phases, parts, events, launch, drag, eject, delay)
     except ValueError as exc:
         raise InputError(str(path), "flight", str(exc)) from None
 
 
-def render(path: Path, stack, launch, staged, plot_path=None) -> str:
+def _per_stage_drag(path: Path, phases, drag_for, cds: dict):
+    """The drag model of each flying vehicle: ``--cd K=`` is the measured C_D of stages 1…K flying together on
+    stage K's motor (``phases[n − K]``); the others, and the spent stages falling alone, take ``drag_for``'s.
+    A bare ``--cd`` is refused: the stack and the sustainer alone do not share a C_D."""
+    from ..flight import drag as drag_mod
+    n = len(phases)
+    if 0 in cds:
+        raise InputError(str(path), "--cd", f"the stack and the stages above do not share a C_D: give one per "
+                                           f"stage ({_cd_example(n)}); one without takes the build-up")
+    beyond = sorted(k for k in cds if k > n)
+    if beyond:
+        raise InputError(str(path), "--cd", f"stage {beyond[0]}: this design has {n} stages ({_cd_example(n)})")
+    by_vehicle = {id(phases[n - k]): value for k, value in cds.items()}   # the vehicles by identity
+
+    def drag(rocket):
+        value = by_vehicle.get(id(rocket))
+        return drag_mod.constant(rocket, value) if value is not None else drag_for(rocket)
+    return drag
+
+
+def _cd_example(n: int) -> str:
+    """The ``--cd`` forms of an n-stage design, the stack's first."""
+    forms = [f"--cd {k}=… for stages 1–{k} on stage {k}'s motor" for k in range(n, 1, -1)]
+    return ", ".join(forms + ["--cd 1=… for stage 1 alone"])
+
+
+def drag_text(cds: dict | None) -> str:
+    """What drag the staged flight used, for its header."""
+    measured = [f"C_D {v:g} for stage{'s 1–' if k > 1 else ' '}{k}" for k, v in sorted((cds or {}).items(), reverse=True)]
+    return (f"measured {', '.join(measured)} (--cd), the build-up's for any other and the spent stages" if measured
+            else "drag build-up")
+
+
+def render(path: Path, stack, launch, staged, plot_path=None, cds=None) -> str:
     from ..flight.rail import RAIL_SPEED_GUIDELINE
     f, t0 = staged.flight, staged.offset
     lines = [f"{stack.name}  ({path})  staged flight, {len(staged.phases) + 1} stages",
              f"  rail {launch.rail_length:.2f} m at {math.degrees(launch.angle):g}° from vertical; "
-             f"{launch.wind.describe()}; method rigid", ""]
+             f"{launch.wind.describe()}; {drag_text(cds)}; method rigid", ""]
     low = []
     for p in staged.phases:
         lines.append(f"  {p.name}: motor {p.motor} ignites at {p.ignition:.2f} s")
@@ -90,8 +125,10 @@ def render(path: Path, stack, launch, staged, plot_path=None) -> str:
     return "\n".join(lines)
 
 
-def as_json(path: Path, stack, launch, staged, plot_path=None) -> str:
+def as_json(path: Path, stack, launch, staged, plot_path=None, cds=None) -> str:
     return to_json({"name": stack.name, "source": str(path), "staged": True, "plot": plot_path,
                     "conditions": {"rail_length": launch.rail_length, "rail_angle_deg": math.degrees(launch.angle),
-                                   "wind": launch.wind.to_dict()},
+                                   "wind": launch.wind.to_dict(),
+                                   # measured C_D by stage number (the stages 1…K flying on stage K's motor)
+                                   "cd_by_stage": {str(k): v for k, v in sorted((cds or {}).items())}},
                     "flight": {"apogee_altitude": staged.apogee, **staged.summary()}})
