@@ -77,3 +77,53 @@ def test_unstable_example_report_is_no_go(tmp_path):
     texts = [p.extract_text() for p in pypdf.PdfReader(out).pages]
     assert "UNSTABLE · NO-GO" in texts[0]
     assert "Range safety check (fill in by hand)" in " ".join(texts[:2])     # the whole report has it too
+
+
+REALMESH = Path("/work/shared/reference/realmesh")
+SIGN_OFF = "Range safety check (fill in by hand)"
+
+
+def _without_motor(tmp_path) -> Path:
+    """examples/alpha.toml with its [motor] table left out (the parts as built, before a motor is chosen)."""
+    text = (EXAMPLES / "alpha.toml").read_text(encoding="utf-8")
+    start, end = text.index("[motor]"), text.index("[recovery]")
+    path = tmp_path / "alpha_no_motor.toml"
+    path.write_text(text[:start] + text[end:], encoding="utf-8")
+    return path
+
+
+@pytest.mark.parametrize("paper", ["a4", "letter"])
+@pytest.mark.parametrize("design", ["no-motor", "dom_rocket_seated.stl", "epr1_sestava.stl"])
+def test_a_report_without_a_motor_has_its_sign_off_on_page_1(tmp_path, design, paper):
+    """A design without a motor says less on page 1 (one state, fewer checks): the side view moves to the
+    Components page rather than push the sign-off onto a page of its own (it did, on A4)."""
+    if design == "no-motor":
+        path = _without_motor(tmp_path)
+    else:
+        path = REALMESH / design
+        if not path.is_file():
+            pytest.skip(f"no {path}")
+    texts = summary_pdf(path, paper, tmp_path / "r.pdf")
+    assert len(texts) == 1 and SIGN_OFF in texts[0], texts[1:]
+    assert "without a motor" in texts[0]
+
+
+def test_a_sign_off_on_its_own_page_names_what_it_signs():
+    """When page 1 is full: page 1 says where the sign-off went, and its page names the rocket, the report's
+    time and the source (a loose page must not be signable for another rocket)."""
+    import matplotlib as mpl
+
+    import windtunnel
+    from windtunnel.commands.analyze import run
+    from windtunnel.present import report
+    from windtunnel.present.report_summary import sign_off
+
+    a = run(windtunnel.load(EXAMPLES / "alpha.toml"))
+    with mpl.rc_context(report.STYLE):
+        pages = report.Pages("a4", a.rocket.name)
+        pages.new_page("Summary", heading=False)
+        pages.y = pages.bottom - 12.0                 # a full page 1
+        sign_off(pages, a, "Alpha-like, report of 2026-01-01 10:00 UTC, alpha.toml")
+    page1, page2 = ([t.get_text() for t in fig.texts] for fig in pages.figures)
+    assert "Range safety check (sign-off) on page 2." in page1 and SIGN_OFF not in page1
+    assert "For Alpha-like, report of 2026-01-01 10:00 UTC, alpha.toml." in page2 and SIGN_OFF in page2

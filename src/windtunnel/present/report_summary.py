@@ -56,8 +56,10 @@ def summary_page(pages: Pages, a: Analysis, context: Context, when: datetime) ->
     if not sources:
         pages.text("Source: built in code (no input file)", size=8)
     _banner(pages, a)
-    # The side view to scale when the page has room for it beside the rest, else it opens the Components page.
-    room = pages.bottom - pages.y - (STATES_HEIGHT + _checks_height(pages, a) + SIGN_OFF_HEIGHT + 12.0)
+    # The side view to scale when the page has room for it beside the rest, the sign-off included (its legend
+    # and caption counted), else it opens the Components page.
+    rest = STATES_HEIGHT + _checks_height(pages, a) + _warnings_height(a) + SIGN_OFF_HEIGHT + SIGN_OFF_GAP
+    room = pages.bottom - pages.y - rest - _side_view_extra(pages, a)
     drawn = room >= SIDE_VIEW_MIN
     if drawn:
         side_view_block(pages, a, min(room, SIDE_VIEW_MAX))
@@ -76,7 +78,8 @@ def summary_page(pages: Pages, a: Analysis, context: Context, when: datetime) ->
         _checks(pages, a)
     if a.warnings:
         pages.text(f"{len(a.warnings)} warning(s): see Method and assumptions.", size=7.5, color=WARN)
-    sign_off(pages, a)
+    source = f", {Path(sources[0]).name} (SHA-256 {sha256(sources[0])[:12]}…)" if sources and sha256(sources[0]) else ""
+    sign_off(pages, a, f"{r.name or 'unnamed design'}, report of {when:%Y-%m-%d %H:%M} UTC{source}")
     return drawn
 
 
@@ -88,18 +91,34 @@ def side_view_block(pages: Pages, a: Analysis, height: float = 80.0) -> None:
     scale = drawing.side_view(ax, r, stations(a), unit=r.length_unit, outline=shape,
                               ruler_from=None if r.incomplete else a.launch.cg,
                               margin_calibers=a.launch_margin.calibers, shrink=True)
-    pages.y += 6.0 - height + ax.get_position().height * pages.height   # the legend sits below the box
+    pages.y += LEGEND_HEIGHT - height + ax.get_position().height * pages.height   # the legend sits below the box
     _legend(ax, a)
-    roll_note = ("the mesh's own outline" if r.mesh is not None else "side view with the first fin upright")
-    pages.text(f"Drawn at 1:{scale:g} on {paper_name(pages)} printed at 100 % ({roll_note}). "
-               f"CLA: centre of lateral area (the memo's cardboard cutout), taken at the roll angle that puts it "
-               f"furthest forward ({math.degrees(a.lateral.roll_angle):.0f}°).", size=7, color=GREY, after=1.5)
+    pages.text(_caption(pages, a, scale), size=CAPTION_SIZE, color=GREY, after=1.5)
+
+
+def _caption(pages: Pages, a: Analysis, scale: float) -> str:
+    roll_note = ("the mesh's own outline" if a.rocket.mesh is not None else "side view with the first fin upright")
+    return (f"Drawn at 1:{scale:g} on {paper_name(pages)} printed at 100 % ({roll_note}). "
+            f"CLA: centre of lateral area (the memo's cardboard cutout), taken at the roll angle that puts it "
+            f"furthest forward ({math.degrees(a.lateral.roll_angle):.0f}°).")
+
+
+def _side_view_extra(pages: Pages, a: Analysis) -> float:
+    """The side view's legend and caption below its drawing, mm (a three-digit scale in the caption)."""
+    lines = Pages.wrap(_caption(pages, a, 100), pages.text_width, CAPTION_SIZE)
+    return LEGEND_HEIGHT + len(lines) * Pages.line_height(CAPTION_SIZE) + 1.5
+
+
+def _warnings_height(a: Analysis) -> float:
+    return Pages.line_height(7.5) + 1.0 if a.warnings else 0.0
 
 
 SIDE_VIEW_MIN, SIDE_VIEW_MAX = 66.0, 85.0   # mm: below ~65 mm the stacked labels shrink the rocket to a sliver
+LEGEND_HEIGHT, CAPTION_SIZE = 6.0, 7.0       # mm below the side view's box for its legend; the caption's points
 STATES_HEIGHT = 46.0     # mm: the states table with the flight facts, beside the envelope plot
 STATES_WIDTH = 0.56      # of the text width
 SIGN_OFF_HEIGHT = 8.0 + 7.0 * 3
+SIGN_OFF_GAP = 4.0       # mm kept above it on page 1
 
 
 def _banner(pages: Pages, a: Analysis) -> None:
@@ -251,16 +270,21 @@ def _checks(pages: Pages, a: Analysis) -> None:
     pages.table(_check_columns(pages), rows, size=CHECK_SIZE, colors=colors)
 
 
-def sign_off(pages: Pages, a: Analysis) -> None:
-    """Blanks for the range safety officer: the measured balance point next to the predicted one."""
+def sign_off(pages: Pages, a: Analysis, which: str) -> None:
+    """Blanks for the range safety officer: the measured balance point next to the predicted one. Never
+    dropped: when page 1 is full, page 1 says where it went, and on its own page it names ``which`` report
+    (the rocket, the time, the source file) it signs."""
     predicted = f"predicted {length_text(a.launch.cg, a.rocket.length_unit)}"
     rows = [("Measured CG, ready to fly with motor", predicted, False), ("Swing test or other check", "", False),
             ("Checked by", "", True)]                   # the last row also has a date field
-    height = 8.0 + 7.0 * len(rows)
-    if pages.y + height + 4.0 > pages.bottom:   # never dropped: on a page of its own when this one is full
+    if pages.y + SIGN_OFF_HEIGHT + SIGN_OFF_GAP > pages.bottom:
+        if pages.y + Pages.line_height(8) <= pages.bottom:    # the line left on this page says where it went
+            pages.text(f"Range safety check (sign-off) on page {len(pages.figures) + 1}.", size=8, weight="bold",
+                       after=0.0)
         pages.new_page(None)
+        pages.text(f"For {which}.", size=8, after=1.0)
     else:
-        pages.y = pages.bottom - height
+        pages.y = pages.bottom - SIGN_OFF_HEIGHT
     pages.text("Range safety check (fill in by hand)", size=8.5, weight="bold", after=0.0)
     for label, hint, dated in rows:
         pages.y += 6.0
