@@ -439,44 +439,61 @@ def test_a_design_without_a_motor_has_one_state_named_so(tmp_path, capsys, desig
 
 
 def _side_view_labels(fig):
-    """(text, box) of each station label and (x, top) of each leader line of the figure's side view, in
-    display units as the Agg renderer lays them out (after a draw, so the white boxes are in place)."""
+    """Each station label of the figure's side view as (text, [its text box, its symbol's box]) and each leader
+    line as (its label's text, its points), in display units as the Agg renderer lays them out (after a draw,
+    so the white boxes are in place)."""
+    import numpy as np
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.text import Annotation
     FigureCanvasAgg(fig).draw()
     renderer = fig.canvas.get_renderer()
     for ax in fig.axes:
         labels = [t for t in ax.texts if isinstance(t, Annotation) and t.get_text()]
-        if labels:
-            boxes = [(t.get_text(), t.get_bbox_patch().get_window_extent(renderer)) for t in labels]
-            leaders = [line.get_window_extent(renderer) for line in ax.lines
-                       if len(line.get_xdata()) == 2 and line.get_xdata()[0] == line.get_xdata()[1]
-                       and line.get_ydata()[0] == 0 and line.get_ydata()[1] > 0]
-            return boxes, leaders
+        if not labels:
+            continue
+        symbols = [line for line in ax.lines if len(line.get_xdata()) == 1 and line.get_ydata()[0] > 0]
+        leaders = [line for line in ax.lines if len(line.get_xdata()) >= 2 and line.get_ydata()[0] == 0
+                   and line.get_xdata()[0] == line.get_xdata()[1] and line.get_ydata()[1] > 0]
+        boxes, paths = [], []
+        for t in labels:   # the symbol sits at the label's anchor, the leader ends there
+            at = np.asarray(t.xy, dtype=float)
+            own = [m.get_window_extent(renderer) for m in symbols
+                   if np.allclose([m.get_xdata()[0], m.get_ydata()[0]], at)]
+            assert own, t.get_text()
+            boxes.append((t.get_text(), [t.get_bbox_patch().get_window_extent(renderer), *own]))
+            line = next(line for line in leaders if np.allclose(line.get_xydata()[-1], at))
+            paths.append((t.get_text(), ax.transData.transform(line.get_xydata())))
+        return boxes, paths
     raise AssertionError("no side view with station labels")
 
 
-SIDE_VIEWS = [pytest.param(EXAMPLES / "alpha.toml", id="alpha.toml"),
-              pytest.param(REALMESH / "jorvik_rocket_assembled.stl", id="jorvik_rocket_assembled.stl",
+SIDE_VIEWS = [pytest.param(EXAMPLES / "alpha.toml", {}, id="alpha.toml"),
+              pytest.param(REALMESH / "jorvik_rocket_assembled.stl", {"units": "cm"}, id="jorvik_rocket_assembled.stl",
                            marks=pytest.mark.skipif(not REALMESH.is_dir(), reason="no real meshes here"))]
 
 
-@pytest.mark.parametrize("design", SIDE_VIEWS)
+@pytest.mark.parametrize("design, options", SIDE_VIEWS)
 @pytest.mark.parametrize("paper", ["a4", "letter"])
-def test_side_view_labels_never_overlap(design, paper):
-    """Jorvik's "CP 90°" sat over "CLA" with the CG's and the CP's leader lines rising through both labels.
-    No two label boxes intersect, and no leader line rises through another station's label (page 1 or 2,
-    and the forum picture)."""
+def test_side_view_labels_never_overlap(design, options, paper):
+    """Jorvik's "CP 90°" sat over "CLA" with the CG's and the CP's leader lines rising through both labels,
+    and then (its CLA 0.5 mm ahead of its CP 90° at 1:20) the CLA's leader through the CP 90° symbol. No two
+    labels (text or symbol) intersect, and no leader line passes through another station's label or symbol
+    (page 1 or 2, and the forum picture)."""
+    from matplotlib.path import Path as Polyline
+
     from windtunnel.present.report_png import forum_figure
-    a = windtunnel.analyze(windtunnel.load(design))
+    a = windtunnel.analyze(windtunnel.load(design, **options))
     figures = report.build(a, paper)
     view = next(f for f in figures[:3] if any("CLA " in t.get_text() for ax in f.axes for t in ax.texts))
     for fig in (view, forum_figure(a)):
         boxes, leaders = _side_view_labels(fig)
         assert len(boxes) >= 2 and len(leaders) == len(boxes)
-        for i, (name, box) in enumerate(boxes):
-            for other, box2 in boxes[:i]:
-                assert not box.overlaps(box2), (name, other)
-            for line in leaders:   # a leader ends at its own label: any label wholly below its top is crossed
-                through = box.x0 < line.x0 and line.x1 < box.x1 and box.y1 < line.y1 - 1.0
-                assert not through, (name, "crossed by the leader at", line.x0)
+        for i, (name, parts) in enumerate(boxes):
+            for other, parts2 in boxes[:i]:
+                assert not any(b.overlaps(b2) for b in parts for b2 in parts2), (name, other)
+            for owner, points in leaders:
+                if owner == name:
+                    continue
+                for b in parts:   # shrunk by half a pixel each side: a leader may graze an edge, not cross
+                    inside = b.padded(-0.5)
+                    assert not Polyline(points).intersects_bbox(inside, filled=False), (name, "crossed by", owner)

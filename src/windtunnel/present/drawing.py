@@ -169,6 +169,26 @@ def label_levels(xs_pt: list[float], widths_pt: list[float], gap: float = 6.0,
     return out
 
 
+def label_layout(anchors_pt: list[float], widths_pt: list[float], gap: float = 6.0) -> tuple[list[int], list[float]]:
+    """(level, shift right in points) of each station label: its symbol at the top of the leader rising from
+    ``anchors_pt``, its text to the right (``widths_pt`` the two together). ``label_levels`` keeps every
+    leader out of the labels it passes; but a station closer than half a symbol aft of another sits under
+    that one's leader, which ``label_levels`` raises above it: that lower label moves right, clear of the
+    leader (its own leader bends over to it), and the levels are found again for the moved labels."""
+    n = len(anchors_pt)
+    shifts = [0.0] * n
+    for _ in range(n + 1):   # each round moves a label only right, and only while a leader still crosses it
+        centers = [x - LABEL_SYMBOL / 2 + w / 2 + dx for x, w, dx in zip(anchors_pt, widths_pt, shifts)]
+        levels = label_levels(centers, widths_pt, gap, anchors_pt)
+        lows = [c - w / 2 for c, w in zip(centers, widths_pt)]          # each symbol's left edge
+        crossed = [max((anchors_pt[j] - lows[i] + 1.5 for j in range(n) if levels[j] > levels[i]
+                        and lows[i] <= anchors_pt[j] <= centers[i]), default=0.0) for i in range(n)]
+        if not any(crossed):
+            break
+        shifts = [dx + c for dx, c in zip(shifts, crossed)]
+    return levels, shifts
+
+
 def dimension(ax, a, b, offset, text: str, vertical: bool = False, fontsize: float = 7.5, color="#455a64",
               side: str = "right"):
     """An engineering dimension line between a and b (data units) at ``offset`` across it, with its text."""
@@ -227,7 +247,7 @@ def side_view(ax, rocket: Rocket, stations: list[Station], *, unit: str, scale: 
     box_h = pos.height * fig.get_figheight() * MM_PER_INCH
     mm = units.LENGTH["mm"] / units.LENGTH[unit]                # one paper millimetre in data units at 1:1
     below = (17.0 if ruler_from is not None else 4.0) + LEVEL_MM * len(far)
-    levels = [0] * len(stations)
+    levels, shifts = [0] * len(stations), [0.0] * len(stations)
     for _ in range(3):   # the room the labels need depends on the scale and the scale on that room
         above = 9.0 + LEVEL_MM * (max(levels, default=0) + 1) + 2.0 if labels and stations else 8.0
         n = scale or nice_scale((maxx - minx) / mm, (maxz - minz) / mm, box_w * 0.94,
@@ -236,8 +256,7 @@ def side_view(ax, rocket: Rocket, stations: list[Station], *, unit: str, scale: 
         # Each label is its symbol at the top of the leader line with the text to its right.
         widths = [_label_width(s.label) for s in stations]
         anchors = [s.x * to / k * 72 / MM_PER_INCH for s in stations]        # points on paper
-        new = label_levels([x - LABEL_SYMBOL / 2 + w / 2 for x, w in zip(anchors, widths)], widths,
-                           anchors_pt=anchors)
+        new, shifts = label_layout(anchors, widths)
         if new == levels:
             break
         levels = new
@@ -285,7 +304,7 @@ def side_view(ax, rocket: Rocket, stations: list[Station], *, unit: str, scale: 
                 f"{'◀ ' if ahead else ''}{s.label}, off the drawing{'' if ahead else ' ▶'}",
                 ha="left" if ahead else "right", va="top", fontsize=LABEL_SIZE, color=CP_COLOR, zorder=7)
     if labels and stations:
-        _station_labels(ax, stations, levels, maxz, k, to)
+        _station_labels(ax, stations, levels, [dx * MM_PER_INCH / 72 * k for dx in shifts], maxz, k, to)
     for s in stations:
         # On the axis only the launch CG and the CP; the other stations are their leader lines, which
         # carry their symbols up by their labels (close neighbours never hide one another).
@@ -334,14 +353,18 @@ def _fin_span_dimension(ax, rocket: Rocket, to: float, unit: str, top: float, bo
         return
 
 
-def _station_labels(ax, stations: list[Station], levels: list[int], maxz: float, k: float, to: float) -> None:
-    """Leader lines from each station up to its label, the labels on their levels so none overlap."""
+def _station_labels(ax, stations: list[Station], levels: list[int], shifts: list[float], maxz: float, k: float,
+                    to: float) -> None:
+    """Leader lines from each station up to its label, the labels on their levels so none overlap; a label
+    moved right (``shifts``, data units) by ``label_layout`` is reached by a leader bent over below it."""
     base = maxz + 9.0 * k
-    for s, level in zip(stations, levels):
+    for s, level, dx in zip(stations, levels, shifts):
         color = {"cg": CG_COLOR, "cp": CP_COLOR, "cla": CLA_COLOR, "cp_high": HIGH_ALPHA_COLOR}[s.kind]
         y = base + level * LEVEL_MM * k
         x = s.x * to
-        ax.plot([x, x], [0, y], color=color, lw=0.5, ls=(0, (2, 1.5)), zorder=3, alpha=0.5 if s.faded else 0.9)
+        xs, ys = ([x, x], [0, y]) if not dx else ([x, x, x + dx], [0, y - 0.45 * LEVEL_MM * k, y])
+        ax.plot(xs, ys, color=color, lw=0.5, ls=(0, (2, 1.5)), zorder=3, alpha=0.5 if s.faded else 0.9)
+        x += dx
         symbol_artists(ax, s.kind, [x], [y], LABEL_SYMBOL * 0.85, faded=s.faded, zorder=6.5)
         ax.annotate(s.label, (x, y), xytext=(LABEL_SYMBOL * 0.6, 0), textcoords="offset points", ha="left",
                     va="center", fontsize=LABEL_SIZE, color=color, zorder=5,
