@@ -175,8 +175,8 @@ def analyze(rocket: Rocket, mach: float = 0.3, cg: float | None = None,
         warnings.append("launch CG is the measured value given with --cg; the burnout CG is shifted by the "
                         "computed motor burn")
     if rocket.motor is None:
-        hint = " (add one with --with extras.toml)" if rocket.mesh is not None else ""
-        warnings.append(f"no motor in the design{hint}: the launch and burnout states are the same")
+        warnings.append(f"no motor in the design (add one: {rocket.where_a_motor_goes}): the launch and burnout "
+                        "states are the same")
     for f in list(rocket.fins) + [f for pod in rocket.pods for f in pod.fins]:
         if f.cant:
             warnings.append(f"{f.name}: a cant of {math.degrees(f.cant):g}° is recorded but not modelled "

@@ -346,7 +346,7 @@ def _motor(a, rail, rail_length: float) -> list[Check]:
     if rocket.motor is None:
         return [Check("motor", "warn", "none", "a motor", None, None, "",
                       "No motor in the design: the rail exit, thrust-to-weight and recovery cannot be checked (add "
-                      "one: [motor], or --with extras.toml for a mesh).")]
+                      f"one: {rocket.where_a_motor_goes}).")]
     motor = rocket.motor.motor
     weight = a.launch.mass * G0
     t_end = rail.time if rail is not None else motor.burn_time

@@ -331,6 +331,15 @@ class Rocket:
         return getattr(self.mesh, "info", {}).get("part") == UNROUND
 
     @property
+    def where_a_motor_goes(self) -> str:
+        """How a motor is added to this input, for the messages that miss one."""
+        if self.mesh is not None:
+            return "a [motor] table in --with extras.toml, or --motor"
+        if self.source.lower().endswith(".ork"):
+            return "a motor in the OpenRocket design's motor configuration, or --motor"
+        return "[motor] in the design file, or --motor"
+
+    @property
     def reference_diameter(self) -> float:
         """The maximum body diameter (Barrowman's reference length)."""
         return 2.0 * max(max(s.r_fore, s.r_aft) for s in self.body)

@@ -76,7 +76,7 @@ def command(design, mach, cg_text, alpha, min_margin, max_margin, wind_text, fli
     from .. import configurations
     from ..checks import with_configurations
     from . import stage_configs
-    configs = stage_configs.flight_configurations(design, inputs, motor_specs,
+    configs = stage_configs.flight_configurations(path, inputs, motor_specs,
                                                   configurations.static(mach, min_margin, max_margin), full=result)
     if configs:   # the worst configuration governs: a stack stable on the pad, its sustainer unstable, is no-go
         result, configs = with_configurations(result, configs)   # the table keeps each configuration's own verdict

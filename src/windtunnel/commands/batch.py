@@ -7,7 +7,7 @@ import click
 
 from ..errors import InputError
 from . import analyze as analyze_command
-from .common import check_target, engine_options, exit_on_bugs, study_table, to_json, write_table
+from .common import check_table_target, engine_options, exit_on_bugs, study_table, to_json, write_table
 
 SHARED = ("mach", "min_margin", "max_margin", "rail_text", "units", "axis", "nose", "material", "density", "wall",
           "infill")   # analyze's own options; the mesh ones apply to the meshes alone
@@ -33,7 +33,7 @@ def command(files, output, as_json, report_dir, paper, workers, scheduler, timeo
     if rail_text is not None and _bare(rail_text):
         raise InputError("", "--rail", f'{rail_text!r} has no unit, and the files of a batch have their own length '
                          f'units: give one ("{rail_text.strip()} in", "{rail_text.strip()} m")')
-    check_target("-o", output, paths)
+    check_table_target(output, paths)
     reports = [None] * len(paths)
     if report_dir:
         folder = Path(report_dir)
@@ -60,7 +60,7 @@ def command(files, output, as_json, report_dir, paper, workers, scheduler, timeo
     failed = sum(1 for row in rows if row.get("error"))
     if output or report_dir:
         wrote = " and ".join(p for p in (output, report_dir and f"the reports in {report_dir}") if p)
-        click.echo(f"wrote {wrote}: {len(rows)} files, {failed} with an error", err=True)
+        click.echo(f"wrote {wrote}: {len(rows)} file{'' if len(rows) == 1 else 's'}, {failed} with an error", err=True)
     exit_on_bugs(rows)
 
 

@@ -23,6 +23,20 @@ class Finite(click.FloatRange):
         return number
 
 
+class MeshUnit(click.Choice):
+    """A mesh's length unit, short or spelled out as a design file's ``units`` takes it ("inches" → "in")."""
+
+    def __init__(self):
+        super().__init__(["mm", "cm", "m", "in"])
+
+    def convert(self, value, param, ctx):
+        try:
+            value = units.unit_name(str(value), "length")
+        except units.UnitError:
+            pass              # click's own message, with the choices
+        return super().convert(value, param, ctx)
+
+
 def default_design() -> Path:
     return Path(str(resources.files("windtunnel") / "data" / "examples" / "alpha.toml"))
 
@@ -103,7 +117,7 @@ def to_json(data: dict) -> str:
 def input_options(f):
     """The mesh and OpenRocket options of ``windtunnel analyze``, so every input works here too."""
     opts = [
-        click.option("--units", type=click.Choice(["mm", "cm", "m", "in"]), help="Mesh: the file's length unit."),
+        click.option("--units", type=MeshUnit(), help="Mesh: the file's length unit (\"inches\" too)."),
         click.option("--axis", type=click.Choice(["x", "y", "z"]), help="Mesh: the rocket's long axis."),
         click.option("--nose", type=click.Choice(["+", "-"]), help="Mesh: the nose is at the + or − end of the axis."),
         click.option("--material", help="Mesh: one material for the whole solid (from the built-in table)."),
@@ -187,6 +201,11 @@ def by_stage(specs, option: str, what: str, example: str) -> dict[int, str]:
     return out
 
 
+def stage_of(motor_spec: str) -> int:
+    """The stage a ``--motor`` value names ("2=C6-0" → 2; 0 for one given without its stage)."""
+    return next(iter(by_stage([motor_spec], "--motor", "MOTOR", "2=C6-0")))
+
+
 def stage_motors(specs) -> dict:
     """``--motor`` values → {stage number (0: not given) → (Motor, delay)}: "C6-5", "2=C6-0" or a .eng file."""
     return {stage: motor_from_spec(motor) for stage, motor in by_stage(specs, "--motor", "MOTOR", "2=C6-0").items()}
@@ -214,8 +233,7 @@ def motor_from_spec(spec: str):
     try:
         return motors.find(spec)
     except KeyError as exc:
-        detail = exc.args[0] if exc.args and exc.args[0] != spec else f"no motor {spec!r}"
-        raise InputError("", "--motor", f"{detail} in the bundled library (windtunnel motors lists them)") from None
+        raise InputError("", "--motor", motors.not_found(exc, spec)) from None
 
 
 def mach_option(default: float, help: str):
@@ -262,6 +280,14 @@ def check_target(option: str, target: str | None, inputs=()) -> None:
     if target is not None:
         from ..outputs import check_target as check
         check(target, option, inputs)
+
+
+def check_table_target(target: str | None, inputs=()) -> None:
+    """``-o`` of a study's table: as ``check_target``, and named .csv (a CSV named .xlsx is what a
+    spreadsheet then refuses to open)."""
+    check_target("-o", target, inputs)
+    if target is not None and Path(target).suffix.lower() != ".csv":
+        raise InputError(target, "-o", "the table is written as CSV: name the file .csv")
 
 
 def write_table(path: str, text: str) -> None:

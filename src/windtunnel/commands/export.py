@@ -7,7 +7,7 @@ import click
 
 from ..errors import InputError
 from ..meshing import write_mesh
-from .common import check_outputs, input_files
+from .common import MeshUnit, check_outputs, input_files
 
 MESH_SUFFIXES = (".stl", ".obj", ".ply")
 
@@ -16,7 +16,7 @@ MESH_SUFFIXES = (".stl", ".obj", ".ply")
 @click.argument("design", type=click.Path(dir_okay=False))
 @click.option("-o", "--output", "output", required=True, type=click.Path(dir_okay=False),
               help="Output file: .stl, .obj or .ply (a mesh) or .toml (a design file).")
-@click.option("--units", "unit", type=click.Choice(["mm", "cm", "m", "in"]), default="mm", show_default=True,
+@click.option("--units", "unit", type=MeshUnit(), default="mm", show_default=True,
               help="Length unit of the mesh coordinates (CAD tools usually write mm).")
 def command(design, output, unit):
     """Write DESIGN as a watertight mesh (profiles revolved, fins as plates) or as a design file."""

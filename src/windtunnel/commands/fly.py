@@ -10,7 +10,7 @@ import click
 from .. import limits, units
 from ..errors import InputError, printable
 from .common import (Finite, check_outputs, input_files, input_options, load_input, needs_a_body, parse_length,
-                     parse_speed, stage_drag_coefficients, to_json)
+                     parse_speed, resolve_design, stage_drag_coefficients, to_json)
 
 PLOT_FORMATS = (".png", ".pdf", ".svg", ".jpg", ".jpeg")
 
@@ -171,6 +171,7 @@ def command(design, motor_spec, delay, eject, rail_text, angle, wind_text, wind_
     if any(not spec.strip() for spec in motor_spec):
         raise InputError("", "--motor", 'is empty (give a motor such as "D12-5" or a .eng file)')
     from .fly_staged import is_staged
+    design = str(resolve_design(design))   # once: the bundled example is announced once
     if is_staged(design, inputs):
         from . import fly_staged as staged_cmd
         path = Path(design)
@@ -199,8 +200,7 @@ def command(design, motor_spec, delay, eject, rail_text, angle, wind_text, wind_
         rocket = _with_motor(rocket, motor_spec[0], delay)
     check_outputs(input_files(path, rocket, inputs.get("extras")), plot=plot_path)
     if rocket.motor is None:
-        where = "--with extras.toml" if rocket.mesh is not None else "[motor] in the design"
-        raise InputError(str(path), "motor", f"missing: a flight needs a motor ({where}, or --motor)")
+        raise InputError(str(path), "motor", f"missing: a flight needs a motor ({rocket.where_a_motor_goes})")
     launch = launch_for(path, rocket.length_unit)
     drag = drag_for(rocket)
     try:

@@ -2,7 +2,7 @@
 upper stage after separation (stages 1…k from the nose, as ``--stage k`` loads them), for ``analyze`` and ``report``."""
 from __future__ import annotations
 
-from .common import load_input, resolve_design
+from .common import load_input, resolve_design, stage_of
 
 
 def stage_count(design, inputs) -> int:
@@ -18,8 +18,9 @@ def flight_configurations(design, inputs, motor_specs, analyse, full=None) -> li
     from .. import configurations
     n = stage_count(design, inputs)
 
-    def load_stage(k):
-        return load_input(design, **{**inputs, "stage": k if k < n else None}, motor_specs=motor_specs)[1]
+    def load_stage(k):   # stages 1…k: the --motor of a stage below them is not theirs
+        specs = [spec for spec in motor_specs or () if stage_of(spec) <= k]
+        return load_input(design, **{**inputs, "stage": k if k < n else None}, motor_specs=specs)[1]
     return configurations.each(n, load_stage, analyse, full)
 
 

@@ -9,7 +9,7 @@ import click
 
 from ..errors import InputError
 from . import analyze as analyze_command
-from .common import check_target, engine_options, exit_on_bugs, study_table, to_json, write_table
+from .common import check_table_target, check_target, engine_options, exit_on_bugs, study_table, to_json, write_table
 
 SHARED = ("mach", "min_margin", "max_margin", "rail_text")   # analyze's own options, so both read alike
 
@@ -41,8 +41,8 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
         raise InputError(design, "", "sweep varies the fields of a design file (.toml); batch analyses meshes "
                          "and .ork files")
     text, data = _read(path)
-    for option, target in (("-o", output), ("--plot", plot_path)):
-        check_target(option, target, (path,))
+    check_table_target(output, (path,))
+    check_target("--plot", plot_path, (path,))
     if fly and isinstance(data.get("stage"), list):
         raise InputError(design, "--fly", "a multi-stage design flies staged with `windtunnel fly`; sweep --fly "
                          "flies single-stage designs (leave --fly out to sweep the stability of every stage)")

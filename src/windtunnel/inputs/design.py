@@ -394,9 +394,7 @@ def _fins(t: _Table, rocket: Rocket, pod_aft: float | None = None, rocket_length
         planform = _freeform_points(t)
     else:
         root = t.length("root_chord", required=True, positive=True)
-        span = t.length("span", required=True)
-        if span <= 0:
-            raise t.error("span", f"must be > 0 (got {t.data['span']!r})")
+        span = t.length("span", required=True, positive=True)
         if kind == "trapezoidal":
             tip = t.length("tip_chord", required=True, nonnegative=True)
             sweep = t.length("sweep", default=0.0)
@@ -552,8 +550,7 @@ def _motor(t: _Table, base: Path, rocket_length: float) -> MotorMount:
         try:
             motor, delay = motors.find(designation, t.text("manufacturer"))
         except KeyError as exc:
-            detail = exc.args[0] if exc.args and exc.args[0] != designation else f"no motor {designation!r}"
-            raise t.error("designation", f"{detail} in the bundled library (windtunnel motors lists them)") from None
+            raise t.error("designation", motors.not_found(exc, designation)) from None
         if t.has("digest"):   # one bundled curve among several of this designation (as an .ork names it)
             from .motor_catalogue import by_digest
             exact = by_digest().get(t.text("digest").strip().lower())

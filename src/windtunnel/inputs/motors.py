@@ -165,6 +165,9 @@ def split_designation(designation: str) -> tuple[str, float | None]:
 
 def find(designation: str, manufacturer: str | None = None) -> tuple[Motor, float | None]:
     """Look a motor up in the bundled library by designation (and maker); returns it with the delay asked for."""
+    maker, _, rest = designation.strip().partition(" ")
+    if rest and manufacturer is None and any(m.manufacturer.lower().startswith(maker.lower()) for m in library()):
+        return find(rest, maker)          # "Estes C6-5", as the maker prints it on the motor
     base, delay = split_designation(designation)
     key = base.upper().replace(" ", "")
     candidates = [m for m in library() if split_designation(m.designation)[0].upper() == key]
@@ -175,11 +178,25 @@ def find(designation: str, manufacturer: str | None = None) -> tuple[Motor, floa
     if delay is not None:
         with_delay = [m for m in candidates if _offers_delay(m, delay)]
         if not with_delay:
-            offered = sorted({d for m in candidates for d in m.delays})
-            raise KeyError(f"{designation}: no bundled {base} offers a {delay:g} s delay "
-                           f"(delays: {', '.join(offered)})")
+            offered = sorted({d for m in candidates for d in m.delays}, key=_delay_order)
+            raise KeyError(f"{designation}: no bundled {(manufacturer + ' ') if manufacturer else ''}{base} offers a "
+                           f"{delay:g} s delay (delays: {', '.join(offered)})")
         candidates = with_delay
     return candidates[0], delay
+
+
+def not_found(exc: KeyError, designation: str) -> str:
+    """What ``find``'s KeyError for ``designation`` tells a user, with where to look."""
+    detail = exc.args[0] if exc.args and exc.args[0] != designation else f"no motor {designation!r} in the bundled library"
+    return f"{detail} (windtunnel motors lists them)"
+
+
+def _delay_order(delay: str) -> tuple:
+    """Delays in the order of their seconds ("3" before "10"), a plugged one ("P") last."""
+    try:
+        return (0, float(delay))
+    except ValueError:
+        return (1, delay)
 
 
 def _offers_delay(motor: Motor, delay: float) -> bool:

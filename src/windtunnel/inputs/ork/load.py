@@ -34,9 +34,14 @@ def stack(path: str | Path, config: str | None = None, motors: dict | None = Non
     full = first.build(None)
     events = stage_events(root, first.config)
     n = len(events)
-    phases = [full] + [Mapper(str(path), root, config, motors).build(k) for k in range(n - 1, 0, -1)]
+    phases = [full] + [Mapper(str(path), root, config, _within(motors, k)).build(k) for k in range(n - 1, 0, -1)]
     parts = [Mapper(str(path), root, config, motors).build(None, alone=k) for k in range(n, 1, -1)]
     return phases, parts, events
+
+
+def _within(motors: dict | None, k: int) -> dict | None:
+    """The motors given for stages 1…k (a stack above a stage whose motor was given too)."""
+    return None if motors is None else {stage: m for stage, m in motors.items() if stage <= k}
 
 
 def stages(path: str | Path, config: str | None = None):

@@ -1,0 +1,111 @@
+"""What a fresh user met following the README and making the usual mistakes: each fixed, each pinned here."""
+from __future__ import annotations
+
+import re
+import zipfile
+from pathlib import Path
+
+import pytest
+
+import windtunnel
+from test_user_trips import _inch_alpha
+from windtunnel.inputs import motors
+
+ROOT = Path(__file__).resolve().parents[1]
+ORK = ROOT / "tests" / "data" / "ork"
+TWO_STAGE = ORK / "two-stage-high-power-rocket.ork"
+ALPHA = ROOT / "examples" / "alpha.toml"
+
+
+def _one_line_refusal(result, *says):
+    code, out, err = result
+    assert code == 2 and out == "" and "Traceback" not in err and err.strip().count("\n") == 0, err
+    for text in says:
+        assert text in err, err
+    return err
+
+
+@pytest.mark.parametrize("command", ["analyze", "fly"])
+def test_the_bundled_example_is_announced_once(run_cli, command):
+    code, _, err = run_cli(command)
+    assert code == 0
+    assert err.count("no design given") == 1, err
+
+
+def test_an_orks_motors_given_per_stage_fly_and_analyse(run_cli):
+    """README: `analyze two-stage.ork --motor 1=I357T-14 --motor 2=H148R-0` was refused ("stage 2 is not in the
+    design (stages 1–1)"): the upper configuration (stage 1 alone) was read with the booster's motor too."""
+    specs = ("--motor", "1=I357T-14", "--motor", "2=H148R-0")
+    code, out, err = run_cli("analyze", TWO_STAGE, *specs)
+    assert code == 0, err
+    stage_1 = next(line for line in out.splitlines() if line.strip().startswith("stage 1 after separation"))
+    assert "I357T" in stage_1
+    assert "staged H148R-0 → I357T" in out
+    code, out, err = run_cli("fly", TWO_STAGE, *specs)
+    assert code == 0, err
+    assert re.search(r"motor H148R ignites at 0\.00 s", out) and re.search(r"motor I357T, ignites at", out), out
+    # stages 1…1 chosen by the user: a motor for stage 2 is still refused
+    _one_line_refusal(run_cli("analyze", TWO_STAGE, "--stage", "1", "--motor", "2=I357T-14"), "stage 2")
+
+
+def test_a_motor_named_with_its_maker_is_found():
+    assert motors.find("Estes C6-5") == motors.find("C6-5", "Estes")
+    assert motors.find("apogee C6-4")[0].manufacturer == "Apogee"
+    with pytest.raises(KeyError):
+        motors.find("Nobody C6-5")
+
+
+def test_a_delay_not_offered_lists_the_delays_in_order(run_cli):
+    err = _one_line_refusal(run_cli("analyze", ALPHA, "--motor", "C6-9"), "no bundled C6 offers a 9 s delay")
+    listed = re.search(r"delays: ([^)]*)\)", err).group(1).split(", ")
+    numbers = [float(d) for d in listed if d != "P"]
+    assert numbers == sorted(numbers) and listed[-1] == "P"
+    assert "in the bundled library" not in err          # said once, where it is true: "no motor …"
+    _one_line_refusal(run_cli("analyze", ALPHA, "--motor", "Z99-5"), "no motor 'Z99-5' in the bundled library")
+
+
+def _ork_without_motors(tmp_path) -> Path:
+    """a-simple-model-rocket.ork with its motors taken out of the motor mount (as a design before one is chosen)."""
+    source = zipfile.ZipFile(ORK / "a-simple-model-rocket.ork")
+    name = next(n for n in source.namelist() if n.endswith((".ork", ".xml")))
+    text = re.sub(r"<motor configid=.*?</motor>", "", source.read(name).decode("utf-8"), flags=re.S)
+    path = tmp_path / "no_motor.ork"
+    with zipfile.ZipFile(path, "w") as out:
+        out.writestr(name, text)
+    return path
+
+
+def test_a_missing_motor_is_added_where_the_input_holds_it(run_cli, tmp_path):
+    """An .ork without a motor was told to add "[motor]" (a design file's table) or use --with (a mesh's)."""
+    ork = _ork_without_motors(tmp_path)
+    assert windtunnel.load(ork).motor is None
+    _one_line_refusal(run_cli("fly", ork), "motor configuration, or --motor")
+    code, out, _ = run_cli("analyze", ork)
+    assert code == 0 and "OpenRocket design's motor configuration" in out and "[motor]" not in out
+    code, out, _ = run_cli("analyze", ROOT / "meshes" / "alpha.stl")
+    assert "--with extras.toml" in out and "[motor] in the design file" not in out
+
+
+def test_a_mesh_units_option_takes_the_spelled_out_unit(run_cli, tmp_path):
+    """--units inches (as a design file's units table takes it) reads the mesh as --units in does."""
+    import json
+    path = _inch_alpha(tmp_path)
+    results = []
+    for unit in ("inches", "in"):
+        code, out, err = run_cli("analyze", path, "--units", unit, "--json")
+        assert code == 0, err
+        results.append(json.loads(out))
+    assert results[0]["length"] == results[1]["length"] == pytest.approx(0.27, rel=1e-3)
+    _one_line_refusal(run_cli("analyze", path, "--units", "furlongs"), "--units")
+
+
+@pytest.mark.parametrize("args, says", [
+    (("report", ALPHA, "-o", "{tmp}/report.png"), "the report is written as .pdf"),
+    (("report", ALPHA, "-o", "{tmp}/report.pdf", "--png", "{tmp}/forum.jpg"), "the picture is written as .png"),
+    (("batch", ALPHA, "-o", "{tmp}/results.xlsx"), "the table is written as CSV"),
+    (("sweep", ALPHA, "--vary", "fins[0].span=30:60:2", "-o", "{tmp}/sweep.txt"), "the table is written as CSV"),
+])
+def test_an_output_named_for_another_format_is_refused(run_cli, tmp_path, args, says):
+    """A PDF saved as report.png, or CSV as results.xlsx, opens as nothing the user expects; nothing is written."""
+    _one_line_refusal(run_cli(*[str(a).format(tmp=tmp_path) for a in args]), says)
+    assert list(tmp_path.iterdir()) == []
