@@ -72,3 +72,13 @@ def test_a_single_rocket_takes_one_bare_cd(run_cli):
     code, out, err = run_cli("fly", EXAMPLE, "--stage", "1", "--cd", "0.5")
     assert code == 0, err
     assert "measured C_D 0.5" in out
+
+
+def test_all_configs_refuses_a_cd_it_would_share_between_stages(run_cli):
+    """--all-configs flies each staged configuration staged: a bare --cd would be one C_D for stack and
+    sustainer, a STAGE=CD one for every configuration's own stages; both refused, with how to fly it."""
+    ork = Path(__file__).parent / "data" / "ork" / "two-stage-high-power-rocket.ork"
+    code, out, err = run_cli("fly", ork, "--all-configs", "--cd", "0.5")
+    assert code == 2 and "flies staged" in err and "--config 1 --cd 2=… --cd 1=…" in err
+    code, out, err = run_cli("fly", ork, "--all-configs", "--cd", "2=0.5")
+    assert code == 2 and "STAGE=CD is for one staged flight (--config N)" in err

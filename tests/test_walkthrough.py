@@ -109,3 +109,10 @@ def test_an_output_named_for_another_format_is_refused(run_cli, tmp_path, args, 
     """A PDF saved as report.png, or CSV as results.xlsx, opens as nothing the user expects; nothing is written."""
     _one_line_refusal(run_cli(*[str(a).format(tmp=tmp_path) for a in args]), says)
     assert list(tmp_path.iterdir()) == []
+
+
+def test_a_mass_behind_the_tail_says_where_the_tail_is(run_cli, write_design):
+    """A [[mass]] position given from the tail, or in another unit, was refused without the numbers."""
+    from test_design_errors import GOOD
+    path = write_design(GOOD + '[[mass]]\nname = "payload"\nmass = 10\nposition = 900\n')
+    _one_line_refusal(run_cli("analyze", path), "mass[0].position: 900 mm is behind the rocket's aft end (at 270 mm")

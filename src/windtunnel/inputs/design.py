@@ -522,7 +522,9 @@ def _freeform_points(t: _Table) -> tuple[tuple[float, float], ...]:
 def _mass_item(t: _Table, rocket_length: float) -> MassItem:
     position = t.length("position", required=True, nonnegative=True)
     if position > rocket_length:
-        raise t.error("position", "is behind the rocket's aft end")
+        u = t.length_unit
+        raise t.error("position", f"{units.to(position, u):.4g} {u} is behind the rocket's aft end (at "
+                                  f"{units.to(rocket_length, u):.4g} {u}; positions are from the nose tip)")
     # inertia: pitch moment of inertia about the item's own CG, in (mass unit)·(length unit)²
     inertia = t.number("inertia", 0.0, nonnegative=True) * units.MASS[t.mass_unit] * units.LENGTH[t.length_unit] ** 2
     t._limit("inertia", inertia, "inertia")
