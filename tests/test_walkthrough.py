@@ -116,3 +116,15 @@ def test_a_mass_behind_the_tail_says_where_the_tail_is(run_cli, write_design):
     from test_design_errors import GOOD
     path = write_design(GOOD + '[[mass]]\nname = "payload"\nmass = 10\nposition = 900\n')
     _one_line_refusal(run_cli("analyze", path), "mass[0].position: 900 mm is behind the rocket's aft end (at 270 mm")
+
+
+@pytest.mark.parametrize("line, hint", [
+    ('name = Alpha', 'text goes in quotes: name = "Alpha"'),
+    ('name = "t"\n[[mass]]\nname = "x"\nmass = 5\nposition = 90 mm', 'a number with its unit goes in quotes: position = "90 mm"'),
+])
+def test_a_value_toml_refuses_for_want_of_quotes_says_so(run_cli, write_design, line, hint):
+    """TOML's own "Invalid value" / "Expected newline" at ``name = Alpha`` or ``position = 90 mm`` left a
+    hobbyist guessing; the line says what to write."""
+    from test_design_errors import GOOD
+    path = write_design(GOOD.replace('name = "t"', line, 1))
+    _one_line_refusal(run_cli("analyze", path), "TOML syntax error", hint)

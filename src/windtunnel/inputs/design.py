@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import difflib
 import math
+import re
 import tomllib
 from dataclasses import replace
 from pathlib import Path
@@ -172,10 +173,27 @@ def _read_toml(path: Path, what: str) -> dict:
     try:
         return tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
-        raise InputError(str(path), "", f"TOML syntax error: {exc}") from None
+        raise InputError(str(path), "", f"TOML syntax error: {exc}{_unquoted_hint(text, str(exc))}") from None
     except RecursionError:   # tomllib parses nested arrays and inline tables recursively
         raise InputError(str(path), "", "arrays or tables nested too deeply (hundreds of levels): "
                                         "not a design file") from None
+
+
+def _unquoted_hint(text: str, error: str) -> str:
+    """For ``name = Alpha`` or ``length = 70 mm`` (TOML refuses both at that line): the value needs quotes."""
+    at = re.search(r"\(at line (\d+)", error)
+    lines = text.splitlines()
+    if not at or not 0 < int(at.group(1)) <= len(lines):
+        return ""
+    line = re.match(r"\s*([\w.\[\]\"-]+)\s*=\s*([^\s#\"'\[{][^#]*?)\s*(#.*)?$", lines[int(at.group(1)) - 1])
+    if not line:
+        return ""
+    key, value = line.groups()[:2]
+    if re.fullmatch(r"[-+]?[\d.]+(e[-+]?\d+)?\s*[^\d\s].*", value, re.I):
+        return f"; a number with its unit goes in quotes: {key} = \"{value}\""[:120]
+    if re.fullmatch(r"[A-Za-z].*", value) and value.split()[0] not in ("true", "false", "inf", "nan"):
+        return f"; text goes in quotes: {key} = \"{value}\""[:120]
+    return ""
 
 
 def load(path: str | Path, stage: int | None = None, motors: dict | None = None) -> Rocket:
