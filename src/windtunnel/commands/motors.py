@@ -27,11 +27,16 @@ def command(query, diameter_text, as_json):
     from .common import parse_length
 
     diameter = parse_length(diameter_text, "--diameter", "mm")
+    if diameter is not None and diameter <= 0:
+        raise InputError("", "--diameter", f"must be > 0 (got {diameter_text!r})")
     found = motors.search(query, diameter)
     if not found:
         what = f"{query!r}" + (f" of {diameter * 1000:g} mm" if diameter else "") if query else \
             f"the diameter {diameter * 1000:g} mm"
-        base, delay = motors.split_designation(query)
+        try:
+            base, delay = motors.split_designation(query)
+        except KeyError:       # no designation at all ("", "?"): nothing to offer instead
+            base, delay = "", None
         offered = motors.search(base, diameter) if delay is not None else []
         hint = "; " + ", ".join(f"{m.manufacturer} {m.designation}: {delays_text(m.delays)}" for m in offered[:4]) \
             if offered else ""
