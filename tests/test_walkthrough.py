@@ -135,3 +135,8 @@ def test_a_value_toml_refuses_for_want_of_quotes_says_so(run_cli, write_design, 
 def test_motors_of_a_diameter_none_has_is_one_line(run_cli, diameter, says):
     """`motors --diameter 99` (no query, nothing of that size) was a KeyError traceback."""
     _one_line_refusal(run_cli("motors", "--diameter", diameter), says)
+
+
+def test_pivot_readings_in_the_wrong_order_are_refused(run_cli):
+    """--low 50 --high 10 printed a "low-α CP" read at 50° and a "high-α CP" at 10°."""
+    _one_line_refusal(run_cli("pivot", ALPHA, "--low", "50", "--high", "10"), "--low: 50° must be below --high")

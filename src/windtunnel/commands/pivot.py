@@ -137,6 +137,8 @@ def command(design, alpha_text, pivots, low, high, mach, cg_text, cdc, eta, fin_
     from ..errors import InputError
     from ..pivot import run
 
+    if low >= high:   # the low-α reading is the one taken at the smaller displacement
+        raise InputError("", "--low", f"{low:g}° must be below --high ({high:g}°)")
     alpha = parse_alpha_range(alpha_text)
     limits.check_count("pivot_cells", pivots * len(alpha), "", "--pivots × --alpha angles")
     path, rocket = load_input(design, units, axis, nose, material, density, wall, infill, mass_text, extras, stage,
