@@ -27,7 +27,10 @@ def test_the_spent_booster_says_only_how_it_comes_down(run_cli):
     assert analyze(parts[0]).burnout_margin.calibers < 0
     assert "no recovery device: unstable on its own, it tumbles down" in out
     booster = json.loads(run_cli("fly", EXAMPLE, "--json")[1])["flight"]["dropped"][0]
-    assert f"landing {booster['landing']['time']:.2f} s at up to {booster['landing']['speed']:.1f} m/s" in out
+    # tumbling, it lands at its tumbling sink rate: no longer the nose-first fall's upper bound
+    assert booster["descent"] == "tumbles"
+    assert f"landing {booster['landing']['time']:.2f} s at {booster['descent_rate']:.1f} m/s (tumbling drag" in out
+    assert "at up to" not in out and "nose-first fall" not in out
     assert f"coasts up to {booster['apogee']['altitude']:.0f} m at most" in out
 
 
@@ -93,10 +96,14 @@ def _spent_check(run_cli, path):
 
 
 def test_the_spent_booster_is_checked_for_how_it_lands(write_design, run_cli):
-    """info when it tumbles with no device, warn when its streamer opens at the separation's 86 m/s, fail when
-    it is stable alone with no device (the go / no-go follows)."""
+    """Tumbling with no device: warn when it lands faster than the landing check's 6 m/s (the example's
+    booster, 6.8 m/s), info when larger fins slow it below; warn when its streamer opens at the separation's
+    86 m/s; fail when it is stable alone with no device (the go / no-go follows)."""
     check, ready = _spent_check(run_cli, EXAMPLE)
-    assert check["status"] == "info" and ready == "go"
+    assert check["status"] == "warn" and check["value"] > check["limit"] == 6 and ready == "go"
+    finned = write_design(EXAMPLE.read_text().replace("span = 50", "span = 90"), "finned.toml")
+    check, ready = _spent_check(run_cli, finned)
+    assert check["status"] == "info" and check["value"] < check["limit"] and ready == "go"
     streamer = write_design(EXAMPLE.read_text() + '\n[stage.recovery]\nkind = "streamer"\nlength = 600\n'
                             'width = 50\ncd = 0.6\n', "streamer.toml")
     check, _ = _spent_check(run_cli, streamer)

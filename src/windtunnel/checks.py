@@ -386,37 +386,39 @@ def _average_thrust(motor, t_end: float) -> float:
 
 
 def _spent_stages(staged) -> list[Check]:
-    """How each spent stage comes down (``spent_stage_2``, … by its number from the top). No stability verdict:
-    a spent booster tumbles, or falls under its own recovery; what is checked is that it lands safely."""
+    """How each spent stage comes down (``spent_stage_2``, … by its number from the top), as ``flight/spent.py``
+    classifies it. No stability verdict: a spent booster tumbles, or falls under its own recovery; what is
+    checked is that it lands safely."""
+    from .flight import spent
     from .flight.results import DEPLOYMENT_SPEED_WARNING
-    from .flight.staging import stable_alone
     out, n = [], len(staged.phases) + 1
-    for k, (p, (_, f, _)) in enumerate(zip(staged.phases, staged.dropped)):
-        name, who = f"spent_stage_{n - k}", f"The spent {p.stage}"
-        land = f.landing.speed
-        if f.terminal_speed is None and stable_alone(f):   # it comes in nose first: as a rocket with no recovery
+    for k, (p, (_, f, _), how) in enumerate(zip(staged.phases, staged.dropped, staged.descents)):
+        name, who, land = f"spent_stage_{n - k}", f"The spent {p.stage}", how.landing_speed
+        if how.kind == spent.NOSE_FIRST:   # it comes in nose first: as a rocket with no recovery
             out.append(Check(name, "fail", f"{land:.1f} m/s", "recovery or tumbling", land, None, "m/s",
                              f"{who} is stable on its own with no recovery device: it can come down nose first "
                              f"at {land:.0f} m/s (NAR safety code: a streamer or a parachute, or let it tumble)."))
-        elif f.terminal_speed is None:
-            out.append(Check(name, "info", "tumbles", "recovery or tumbling", None, None, "",
-                             f"{who} has no recovery device and tumbles down (unstable on its own); falling nose "
-                             f"first it would land at {land:.0f} m/s, tumbling it lands slower."))
-        elif f.ejection is None:
+        elif how.kind == spent.TUMBLES:   # the landing check's limit: it lands as hard as one under a canopy
+            fast = land > DESCENT_WARN
+            out.append(Check(name, "warn" if fast else "info", f"{land:.1f} m/s", f"≤ {DESCENT_WARN:g} m/s", land,
+                             DESCENT_WARN, "m/s",
+                             f"{who} has no recovery device and tumbles down (unstable on its own), landing at "
+                             f"{land:.1f} m/s ({spent.TUMBLE_BASIS})"
+                             + (": fast enough to damage it on landing; a streamer slows it." if fast else ".")))
+        elif how.kind == spent.UNOPENED:
             out.append(Check(name, "fail", "none", "before landing", None, None, "",
                              f"{who}'s recovery never deploys: it hits the ground at {land:.0f} m/s."))
         else:
             fast = max([f.deployment_speed or 0.0] + ([f.main_deployment.speed] if f.main_deployment else []))
-            rate = f.descent_rate
             if fast > DEPLOYMENT_SPEED_WARNING:
                 out.append(Check(name, "warn", f"{fast:.1f} m/s", f"≤ {DEPLOYMENT_SPEED_WARNING:g} m/s", fast,
                                  DEPLOYMENT_SPEED_WARNING, "m/s", f"{who}'s recovery opens at {fast:.0f} m/s: "
                                  "risk of a torn canopy or a zippered tube."))
             else:
-                out.append(Check(name, "warn" if rate > DESCENT_WARN else "pass", f"{rate:.1f} m/s",
-                                 f"≤ {DESCENT_WARN:g} m/s", rate, DESCENT_WARN, "m/s",
-                                 f"{who} lands at {rate:.1f} m/s under its own recovery"
-                                 + (": fast enough to damage it on landing." if rate > DESCENT_WARN else ".")))
+                out.append(Check(name, "warn" if land > DESCENT_WARN else "pass", f"{land:.1f} m/s",
+                                 f"≤ {DESCENT_WARN:g} m/s", land, DESCENT_WARN, "m/s",
+                                 f"{who} lands at {land:.1f} m/s under its own recovery"
+                                 + (": fast enough to damage it on landing." if land > DESCENT_WARN else ".")))
     return out
 
 

@@ -81,11 +81,11 @@ def render(path: Path, stack, launch, staged, plot_path=None) -> str:
         lines.append(f"    main opens {m.time + t0:.2f} s, {m.altitude:.0f} m, falling at {f.drogue_rate:.1f} m/s")
     lines.append(f"    landing {f.landing.time + t0:.2f} s at {f.descent_rate:.1f} m/s, {f.landing.distance:.0f} m from the pad")
     notes = low + list(f.warnings)
-    for p, (_, d, off) in zip(staged.phases, staged.dropped):   # no verdict: it tumbles or falls on its own
+    for p, (_, d, off), how in zip(staged.phases, staged.dropped, staged.descents):   # no verdict: how it lands
         lines.append(f"  {p.stage} (spent, on its own from {p.separation.time:.2f} s)")
-        lines.append(f"    {spent_stage.climb(d, off)}")
-        lines.append(f"    {spent_stage.descent(d, off)}")
-        notes += [f"the spent {p.stage}: {w}" for w in spent_stage.safety_notes(d)]
+        lines.append(f"    {spent_stage.climb(d, how, off)}")
+        lines.append(f"    {spent_stage.descent(d, how, off)}")
+        notes += [f"the spent {p.stage}: {w}" for w in spent_stage.safety_notes(d, how)]
     lines += ([""] + [f"  note: {w}" for w in dict.fromkeys(notes)]) if notes else []
     return "\n".join(lines)
 

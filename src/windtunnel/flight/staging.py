@@ -5,9 +5,10 @@ configuration (the full stack, then stages 1…k from the nose) flown by the rig
 (``rigid.RigidFlight``); at the separation event the phase's 12-component state (position, velocity, axis,
 pitch and yaw rate) becomes the next configuration's starting state, on that configuration's own motor clock
 (negative until its motor ignites, so it coasts unpowered with its motor unburned until then). The stage that
-drops off is flown from the same state by itself to its landing, under its own recovery device (deployed at
-its recovery's own event (apogee), else its motor's ejection, or at once if that is past) or falling with
-its own drag.
+drops off is flown from the same state by itself to its landing (``spent.py``): under its own recovery
+device (deployed at its recovery's own event (apogee), else its motor's ejection, or at once if that is
+past), tumbling from its apogee when it has no device and no corrective moment of its own, else falling
+nose first on its own drag.
 
 Events (OpenRocket's, ``inputs/ork/staging.py``): the upper motor ignites at the lower motor's burnout
 ("burnout") or its ejection charge ("automatic", "ejection"), plus the ignition delay; the lower stage
@@ -19,10 +20,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .ejection import first_event
 from .rail import Launch
 from .results import Event, Flight
 from .rigid import RigidFlight, _cut
+from .spent import fly_spent
 from .vehicle import Vehicle, structure_mass
 
 
@@ -66,6 +67,7 @@ class StagedFlight:
     flight_name: str = ""             # the last upper stage's configuration
     flight_motor: str = ""            # and its motor
     flight_stage: str = ""            # the own name of its top stage ("sustainer")
+    descents: tuple = ()              # spent.SpentDescent per spent stage: how it comes down
 
     @property
     def motors(self) -> str:
@@ -101,15 +103,9 @@ class StagedFlight:
                                 "max_speed": self.flight.max_speed, "max_mach": self.flight.max_mach,
                                 "descent_rate": self.flight.descent_rate,
                                 "drogue_descent_rate": self.flight.drogue_rate},
-                "dropped": [{"name": name, "stage": p.stage, **shifted(f, off), "descent_rate": f.descent_rate}
-                            for p, (name, f, off) in zip(self.phases, self.dropped)]}
-
-
-def stable_alone(flight: Flight) -> bool:
-    """A spent stage has a corrective moment on its own at separation (the rigid flight's figure there): with
-    no recovery device it falls nose first; without one, it tumbles."""
-    d = flight.dynamics
-    return d is not None and bool(d.stability) and d.stability[0].corrective > 0
+                "dropped": [{"name": name, "stage": p.stage, **shifted(f, off), "descent_rate": f.descent_rate,
+                             **d.to_dict()}
+                            for p, (name, f, off), d in zip(self.phases, self.dropped, self.descents)]}
 
 
 def _time_of(event: str, delay: float, t_burn: float, ejection_delay, t_ignition, what: str) -> float:
@@ -133,7 +129,7 @@ def fly_staged(phases, dropped, events, launch: Launch, drag_for, eject: str | N
     "ignition": (event, delay)}. ``drag_for(rocket)``: its drag model. Rigid flight in ``launch.wind``."""
     from .trajectory import fly
     n = len(phases)
-    start, offset, done, spent = None, 0.0, [], []
+    start, offset, done, spent, descents = None, 0.0, [], [], []
     for k, rocket in enumerate(phases[:-1]):
         lower, upper = events[n - 1 - k], events[n - 2 - k]
         if rocket.motor is None or phases[k + 1].motor is None:
@@ -167,19 +163,15 @@ def fly_staged(phases, dropped, events, launch: Launch, drag_for, eject: str | N
                           _speed(evs["rail_exit"][1]) if "rail_exit" in evs else None, stage=lower["name"],
                           rail_exit_time=evs["rail_exit"][0] + offset if "rail_exit" in evs else None,
                           track=_track(flown, offset), delay=ejection_delay))
-        part = dropped[k]
-        # Its recovery's own event (apogee), else its motor's charge, else at apogee.
-        by_motor = part.motor is not None and part.motor.delay is not None
-        deploys_at_apogee = part.recovery is not None and first_event(part) == "apogee"
-        mode = "delay" if by_motor and not deploys_at_apogee else "apogee"
-        spent.append((part.name, fly(part, launch, drag=drag_for(part), eject=mode,
-                                     delay=part.motor.delay if mode == "delay" else None, method="rigid",
-                                     start=(t, s)), offset))
+        flight, descent = fly_spent(dropped[k], launch, drag_for(dropped[k]), (t, s))
+        spent.append((dropped[k].name, flight, offset))
+        descents.append(descent)
         start, offset = (t - t_ign, s), offset + t_ign
     last = phases[-1]
     flight = fly(last, launch, drag=drag_for(last), eject=eject, delay=delay, method="rigid", start=start)
     return StagedFlight(tuple(done), flight, offset, tuple(spent), flight_name=last.name,
-                        flight_motor=last.motor.motor.designation, flight_stage=events[0]["name"])
+                        flight_motor=last.motor.motor.designation, flight_stage=events[0]["name"],
+                        descents=tuple(descents))
 
 
 def _track(segments, offset: float) -> Track:

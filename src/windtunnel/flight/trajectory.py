@@ -63,7 +63,7 @@ METHODS = ("rigid", "point", "memo")
 
 def fly(rocket: Rocket, launch: Launch = Launch(), drag=None, eject: str | None = None, delay: float | None = None,
         method: str = "point", dt: float = 0.005, rtol: float = 1e-7, launch_cg: float | None = None,
-        start=None, vehicle: Vehicle | None = None) -> Flight:
+        start=None, vehicle: Vehicle | None = None, descent_cds: float | None = None) -> Flight:
     """Fly ``rocket`` from the launch rail to landing; a pure function of the rocket and the conditions.
 
     ``method``: "rigid" (pitch and yaw in the wind of ``launch.wind``, rigid.py), "point" (a point mass
@@ -77,6 +77,8 @@ def fly(rocket: Rocket, launch: Launch = Launch(), drag=None, eject: str | None 
     at separation, t on its own motor's clock); rigid method only.
     ``vehicle``: the rocket's ``Vehicle`` (vehicle.vehicle_of) in ``launch``'s air, instead of ``drag``: shared
     with the other flights of one assessment (``checks.assess``), it keeps what they have in common.
+    ``descent_cds``: the C_D·S it comes down on from the ejection instead of its recovery's: a tumbling spent
+    stage's (flight/spent.py).
     """
     if rocket.motor is None:
         raise ValueError("the design has no motor: a flight needs one ([motor] in the design file)")
@@ -94,11 +96,11 @@ def fly(rocket: Rocket, launch: Launch = Launch(), drag=None, eject: str | None 
         raise ValueError(f"the motor's peak thrust {max(v.thrusts):.1f} N never exceeds the rocket's weight "
                          f"{v.launch_mass * G0:.1f} N: it cannot lift off")
     mode, chosen = plan_ejection(rocket, eject, delay, warnings)
-    cds = recovery_cds(rocket)
+    cds = recovery_cds(rocket) if descent_cds is None else descent_cds
     # Dual deploy: the drogue (or nothing) from the first event, the main from its altitude on the way down.
-    main = main_deployment(rocket) if mode != "none" else None
+    main = main_deployment(rocket) if mode != "none" and descent_cds is None else None
     first = cds if main is None else device_cds(rocket.drogue)
-    if rocket.recovery is None:
+    if rocket.recovery is None and descent_cds is None:
         warnings.append("no [recovery] in the design: the rocket falls ballistically after ejection")
     body = RigidFlight(rocket, v, launch, start) if method == "rigid" else None
     if mode == "best":

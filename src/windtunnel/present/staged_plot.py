@@ -5,7 +5,8 @@ events marked; the flight path and the ground track beside them.
 The look is the single-stage plot's (flight_plots.py: the broken time axis for a long descent, the events as
 dotted lines named with their time, the curves resampled densely by cubic Hermite interpolation on the
 sampled velocities). A stage is told apart by its colour; the line is thick while a motor burns and dashed
-from the ejection on (under its recovery device, or with none falling on its own drag).
+from the ejection on (under its recovery device, tumbling from its apogee, or with none falling on its own
+drag).
 """
 from __future__ import annotations
 
@@ -14,6 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..flight import spent
 from .flight_plots import (BREAK_AFTER, DENSE_STEP, LABEL_ROOM, MAX_POINTS, _mark_events, _time_axes, dense_phases,
                            write_figure)
 
@@ -69,13 +71,13 @@ def events(staged) -> list[tuple[str, str, float, float]]:
             marks.append(("burnout", STACK_COLOUR, p.burnout.time, p.burnout.altitude))
         marks.append(("separation", STACK_COLOUR, p.separation.time, p.separation.altitude))
         marks.append(("ignition", STACK_COLOUR, ignition, p.separation.altitude))
-    for i, (_, f, off) in enumerate(_flown(staged)):
+    for i, ((_, f, off), how) in enumerate(zip(_flown(staged), (None, *staged.descents))):
         colour = STAGE_COLOURS[i % len(STAGE_COLOURS)]
-        upper = f is staged.flight
-        for what, e in (("burnout", f.burnout if upper else None), ("apogee", f.apogee),
-                        ("ejection" if upper else "recovery", f.ejection), ("main", f.main_deployment),
-                        ("landing", f.landing)):
-            if e is not None and (what != "recovery" or f.terminal_speed is not None):   # a device opened
+        # a spent stage's descent begins where its device opens or it starts to tumble (none: it falls on)
+        start = "ejection" if how is None else {spent.RECOVERY: "recovery", spent.TUMBLES: "tumbles"}.get(how.kind)
+        for what, e in (("burnout", f.burnout if how is None else None), ("apogee", f.apogee),
+                        (start, f.ejection if start else None), ("main", f.main_deployment), ("landing", f.landing)):
+            if e is not None:
                 marks.append((what, colour, e.time + off, e.altitude))
     marks.sort(key=lambda m: m[2])
     groups = []     # [[what, …], colour, time, altitude]
@@ -98,13 +100,14 @@ def _flown(staged) -> list[tuple[str, object, float]]:
 
 def time_split(staged) -> float | None:
     """Where the broken time axes switch from the ascents to the descents (None: one unbroken axis): after the
-    last stage's ejection (or apogee), and after a spent stage's landing where that comes soon after it."""
-    f, off = staged.flight, staged.offset
+    last stage's ejection (or apogee), and after a spent stage's landing where that comes soon after it, or
+    early enough that the axes can still be broken after it (its label then stays clear of the break)."""
+    f, off, end = staged.flight, staged.offset, landing(staged)
     ascent = max([(f.ejection.time if f.ejection else f.apogee.time) + off]
                  + [d.apogee.time + o for _, d, o in staged.dropped])
-    ascent = max([ascent] + [d.landing.time + o for _, d, o in staged.dropped
-                             if d.landing.time + o < BREAK_AFTER * ascent]) * 1.15
-    return ascent if landing(staged) > BREAK_AFTER * ascent else None
+    landings = [d.landing.time + o for _, d, o in staged.dropped]
+    ascent = max([ascent] + [t for t in landings if t < BREAK_AFTER * ascent or BREAK_AFTER * 1.15 * t < end]) * 1.15
+    return ascent if end > BREAK_AFTER * ascent else None
 
 
 def landing(staged) -> float:
@@ -115,7 +118,7 @@ def landing(staged) -> float:
 def _priority(mark) -> int:
     """Which labels get the room first: staging, apogees, deployments, landings, burnouts, the rail exit."""
     words = mark[0].split(", ")
-    order = ("separation", "apogee", "ejection", "main", "recovery", "landing", "burnout", "rail exit")
+    order = ("separation", "apogee", "ejection", "main", "recovery", "tumbles", "landing", "burnout", "rail exit")
     return min(order.index(w) for w in words if w in order) if any(w in order for w in words) else len(order)
 
 
@@ -135,17 +138,20 @@ def _label_events(fig, axes: list, marks, drawn, top: float) -> None:
         curve = max([altitude] + [float(np.interp(when, p[1], p[4], left=0.0, right=0.0))
                                   for c in drawn for p in c["pieces"]]) / top
         room = LABEL_ROOM * (hi - lo)
+        right = when - lo < room           # too near the axis's left end: the label goes right of its line
+        span = (when, when + room) if right else (when - room, when)
+        clear = lambda other: span[1] <= other[0] or other[1] <= span[0]   # noqa: E731 (the labels' widths)
         for top_side in ((True, False) if curve < 0.5 else (False, True)):
-            near = [ln for t, ln in taken.get((id(ax), not top_side), []) if abs(when - t) < room]
-            if all(abs(when - t) >= room for t, _ in taken.get((id(ax), top_side), [])) and \
+            near = [ln for other, ln in taken.get((id(ax), not top_side), []) if not clear(other)]
+            if all(clear(other) for other, _ in taken.get((id(ax), top_side), [])) and \
                     all(length + ln < 0.97 for ln in near):
                 break
         else:
             crowded.append(f"{label} {when:.1f} s")
             continue
-        taken.setdefault((id(ax), top_side), []).append((when, length))
+        taken.setdefault((id(ax), top_side), []).append((span, length))
         ax.annotate(text, (when, 0.98 if top_side else 0.02), xycoords=("data", "axes fraction"), rotation=90,
-                    va="top" if top_side else "bottom", ha="left" if when - lo < room else "right", fontsize=8,
+                    va="top" if top_side else "bottom", ha="left" if right else "right", fontsize=8,
                     color=colour, gid=f"event {label}")
     if crowded:
         axes[0].set_title("also: " + "; ".join(crowded), fontsize=8, loc="left")
@@ -197,7 +203,7 @@ def staged_figure(staged, title: str = ""):
     ax_v[0].set_ylabel("speed over the ground (m/s)")
     handles = [Line2D([], [], color=c["colour"], lw=2, label=c["label"]) for c in drawn]
     handles += [Line2D([], [], color="k", lw=2.4, label="motor burning"),
-                Line2D([], [], color="k", lw=1.4, ls="--", label="descent, from the ejection")]
+                Line2D([], [], color="k", lw=1.4, ls="--", label="descent, from the ejection (or the tumble)")]
     ax_p.set_xlabel("east of the pad (m)")
     ax_p.set_ylabel("altitude (m)")
     ax_p.grid(alpha=0.3)

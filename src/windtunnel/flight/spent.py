@@ -1,0 +1,63 @@
+"""How a spent stage comes down, decided once for every view of it (analyze's check, fly's lines, the report).
+
+A stage that drops off is flown by itself from its separation state (``staging.fly_staged``):
+
+- ``tumbles``: no recovery device and no corrective moment of its own at separation (its CP ahead of its
+  CG). It climbs nose first to its apogee, then comes down as a point mass on its tumbling C_D·A
+  (``tumble.py``, OpenRocket technical documentation §3.5), settling at √(2mg / ρ C_D·A). From apogee, as
+  OpenRocket 13.05 tumbles it: the climb flown nose first is the highest it can go (a tumbling one turns
+  over sooner and peaks lower), so the drift in a wind is the longest; the landing speed is the tumbling
+  terminal speed either way once it has fallen a few seconds.
+- ``nose_first``: no device, stable on its own: it falls on its nose-first drag, a rocket with no recovery.
+- ``recovery``: under its own device, opened at its recovery's event, else its motor's charge.
+- ``unopened``: a device that never opens before it lands.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from .ejection import first_event
+from .tumble import tumble_cds
+
+TUMBLES, NOSE_FIRST, RECOVERY, UNOPENED = "tumbles", "nose_first", "recovery", "unopened"
+# What the tumbling landing speed rests on, said with it: the techdoc's fit predicts its five drop tests within
+# 3-14 % (Table 3.3 as printed: 5-10 % low for the four with fins, 19 % high for the bare tube)
+TUMBLE_BASIS = "tumbling drag of OpenRocket's techdoc §3.5, within about 15 % of its drop tests"
+
+
+@dataclass(frozen=True)
+class SpentDescent:
+    kind: str                         # TUMBLES | NOSE_FIRST | RECOVERY | UNOPENED
+    stable: bool                      # a corrective moment of its own at separation
+    landing_speed: float              # m/s: its sink rate tumbling or under its device; else the impact speed
+    tumble_cds: float | None = None   # m², its C_D·A tumbling (``tumbles`` only)
+
+    def to_dict(self) -> dict:
+        return {"descent": self.kind, "tumble_cd_area": self.tumble_cds}
+
+
+def fly_spent(part, launch, drag, start):
+    """(its Flight, its SpentDescent): ``part`` flown by itself (rigid) from ``start`` = (t, 12-state) at
+    separation on its own motor's clock, with the drag model ``drag``."""
+    from .rigid import RigidBody
+    from .trajectory import fly
+    from .vehicle import vehicle_of
+    v = vehicle_of(part, launch.atmosphere, drag)
+    t, s = start
+    body = RigidBody(part, v, launch.wind)
+    stable = body.stability("start", t, body.airspeed(t, s), s[2]).corrective > 0
+    if part.recovery is None and not stable:
+        cds = tumble_cds(part)
+        flight = fly(part, launch, vehicle=v, eject="apogee", method="rigid", start=start, descent_cds=cds)
+        return flight, SpentDescent(TUMBLES, False, flight.descent_rate, cds)
+    # Its recovery's own event (apogee), else its motor's charge, else at apogee.
+    by_motor = part.motor.delay is not None
+    deploys_at_apogee = part.recovery is not None and first_event(part) == "apogee"
+    mode = "delay" if by_motor and not deploys_at_apogee else "apogee"
+    flight = fly(part, launch, vehicle=v, eject=mode, delay=part.motor.delay if mode == "delay" else None,
+                 method="rigid", start=start)
+    if part.recovery is None:
+        return flight, SpentDescent(NOSE_FIRST, True, flight.landing.speed)
+    if flight.ejection is None:
+        return flight, SpentDescent(UNOPENED, stable, flight.landing.speed)
+    return flight, SpentDescent(RECOVERY, stable, flight.descent_rate)
