@@ -55,3 +55,96 @@ def test_whole_database_loads():
     found = motors.search()
     assert len(found) >= 880
     assert all(m.total_impulse > 0 and np.all(np.diff(m.time) > 0) for m in found)
+
+
+def _archive() -> dict[str, str]:
+    """thrustcurve.org's files as OpenRocket shipped them (the bundled archive): name → text."""
+    import zipfile
+    path = motors.bundled_file("thrustcurve-org-2015.zip")
+    with zipfile.ZipFile(path) as z:
+        return {n: z.read(n).decode("latin-1") for n in z.namelist() if n.endswith((".eng", ".rse"))}
+
+
+def test_published_files_that_repeat_a_time_load_with_their_rse_twins_impulse():
+    """18 of thrustcurve.org's .eng files round two samples to the same time (a step in thrust). They are
+    real files OpenRocket reads; each must load strictly, deliver the impulse class its designation names,
+    and where the same motor's RockSim file is there (an independent digitisation), its impulse to 2 %."""
+    from windtunnel.model import impulse_class_number
+    from windtunnel.plausibility import _CLASS_LETTER
+    from windtunnel.inputs import rse
+    files = _archive()
+    repeated = []
+    for name, text in files.items():
+        if not name.endswith(".eng"):
+            continue
+        times = [float(line.split()[0]) for line in text.splitlines()
+                 if line.split(";")[0].strip() and motors._is_number(line.split()[0])]
+        if any(b == a for a, b in zip(times, times[1:])):
+            repeated.append(name)
+    assert len(repeated) >= 15, repeated
+    twins = 0
+    for name in repeated:
+        (motor,) = motors.parse_eng(files[name], name)          # strict: no error
+        assert np.all(np.diff(motor.time) > 0)
+        letter = _CLASS_LETTER.match(motor.designation.upper())
+        assert abs(impulse_class_number(motor.total_impulse) - (ord(letter[2]) - ord("A"))) <= 1, name
+        twin = files.get(name[:-4] + ".rse")
+        if twin and name != "Cesaroni_O5100.eng":   # that .rse's last time goes backwards: refused
+            other = [m for m in rse.parse_rse(twin, name) if m.designation == motor.designation]
+            if other:
+                twins += 1
+                assert motor.total_impulse == pytest.approx(other[0].total_impulse, rel=0.02), name
+    assert twins >= 3
+
+
+def test_times_that_go_backwards_are_still_refused():
+    bad = C6.replace("1.0 10.0", "0.4 10.0")
+    with pytest.raises(Exception, match="times must increase"):
+        motors.parse_eng(bad, "bad.eng")
+
+
+def _scaled(text: str, factor: float) -> str:
+    """The RASP text with every thrust multiplied by ``factor`` (a curve written in another force unit)."""
+    out = []
+    for line in text.splitlines():
+        parts = line.split()
+        if len(parts) == 2 and motors._is_number(parts[0]):
+            line = f"{parts[0]} {float(parts[1]) * factor:.6g}"
+        out.append(line)
+    return "\n".join(out)
+
+
+@pytest.mark.parametrize("factor, finding", [(1.0, None), (1 / 9.80665, "below"), (4.4482216, "above"),
+                                             (1.6, None)])
+def test_a_curve_at_odds_with_its_designation_fails_motor_curve(factor, finding):
+    """Estes' own C6 file, and the same curve in kgf (÷ 9.81) or with its newtons taken for lbf (× 4.45): the
+    designation says class C (5–10 N·s). A curve ±60 % off stays within a class of it: no finding."""
+    import dataclasses
+
+    from windtunnel import load
+    from windtunnel.plausibility import motor_curve
+    from tests.conftest import EXAMPLES
+    text = motors.bundled_file("Estes_C6.eng").read_text()
+    (motor,) = motors.parse_eng(_scaled(text, factor), "c6.eng")
+    rocket = load(EXAMPLES / "alpha.toml")
+    rocket = dataclasses.replace(rocket, motor=dataclasses.replace(rocket.motor, motor=motor))
+    found = motor_curve(rocket)
+    if finding is None:
+        assert found == []
+    else:
+        (f,) = found
+        assert f.status == "fail" and finding in f.message and f.number == pytest.approx(motor.total_impulse)
+
+
+def test_every_catalogue_motor_but_one_broken_file_is_in_its_designations_class():
+    """The catalogue's own motors pass motor_curve: the one two classes off is the concatenated database's
+    Cesaroni J425BS, whose curve delivers 176 N·s (class H) for a J."""
+    import dataclasses
+
+    from windtunnel import load
+    from windtunnel.plausibility import motor_curve
+    from tests.conftest import EXAMPLES
+    rocket = load(EXAMPLES / "alpha.toml")
+    failing = [m.designation for m in motors.library()
+               if motor_curve(dataclasses.replace(rocket, motor=dataclasses.replace(rocket.motor, motor=m)))]
+    assert failing == ["J425BS"]

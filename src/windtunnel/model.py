@@ -168,6 +168,12 @@ class MassItem:
     inertia: float = 0.0     # pitch moment of inertia about its own CG, kg·m²
 
 
+def impulse_class_number(impulse: float) -> int:
+    """The impulse class as a number: A (1.25–2.5 N·s) is 0, B 1, …; 1/2A (0.625–1.25 N·s) is −1, 1/4A −2
+    (NFPA 1122: each class doubles the one below; a class includes its upper bound)."""
+    return math.ceil(math.log2(max(impulse, 1e-9) / 1.25) - 1e-12) - 1
+
+
 @dataclass(frozen=True)
 class Motor:
     """A motor from a RASP .eng or RockSim .rse curve.
@@ -212,11 +218,8 @@ class Motor:
     @property
     def impulse_class(self) -> str:
         """NAR/Tripoli class: A is 1.25–2.5 N·s, each letter doubles (NFPA 1122)."""
-        impulse = self.total_impulse
-        if impulse <= 1.25:
-            fraction = 2 ** math.ceil(math.log2(1.25 / max(impulse, 1e-9)))
-            return f"1/{fraction}A"
-        return chr(ord("A") + max(0, math.ceil(math.log2(impulse / 1.25)) - 1))
+        n = impulse_class_number(self.total_impulse)
+        return f"1/{2 ** -n}A" if n < 0 else chr(ord("A") + n)
 
     def cg_at(self, t):
         """The motor's CG from its fore end at time t (mid-length unless tabulated)."""

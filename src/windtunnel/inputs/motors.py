@@ -73,6 +73,13 @@ def parse_eng(text: str, source: str = "", strict: bool = True) -> list[Motor]:
     return motors
 
 
+def later_of_repeated_times(points: list[tuple]) -> list[tuple]:
+    """Curve points (time first) with each repeated time's later point only. Published files repeat a time
+    where they rounded two samples to the same hundredth of a second (thrustcurve.org's AeroTech G101T,
+    Cesaroni O5100): a step in thrust, not an error. OpenRocket reads them too (AbstractMotorLoader)."""
+    return [p for p, q in zip(points, points[1:] + [None]) if q is None or q[0] != p[0]]
+
+
 def _is_number(s: str) -> bool:
     try:
         float(s)
@@ -83,12 +90,13 @@ def _is_number(s: str) -> bool:
 
 def _make_motor(header: list[str], points: list[tuple[float, float]], source: str, line: int) -> Motor:
     name, dia, length, delays, prop, total, maker = header[:7]
+    where = f"motor {name} (line {line})"
+    limits.check_count("thrust_points", len(points), source, where)
+    points = later_of_repeated_times(points)
     times = [0.0] + [t for t, _ in points]
     thrusts = [0.0] + [f for _, f in points]
     if points[0][0] == 0.0:  # the curve already starts at t = 0
         times, thrusts = times[1:], thrusts[1:]
-    where = f"motor {name} (line {line})"
-    limits.check_count("thrust_points", len(points), source, where)
     if not all(map(math.isfinite, times + thrusts)):    # one pass in C: the bundled database has 30k points
         raise InputError(source, where, "a thrust-curve value is not a finite number (nan or inf)")
     if any(b <= a for a, b in zip(times, times[1:])):

@@ -12,7 +12,7 @@ import math
 from ..errors import InputError
 from ..model import Motor
 from .delays import normalise_delays
-from .motors import maker_name
+from .motors import later_of_repeated_times, maker_name
 
 
 def parse_rse(data: bytes | str, source: str = "", strict: bool = True) -> list[Motor]:
@@ -62,8 +62,7 @@ def _engine(el, source: str, index: int) -> Motor:
     points = [(_number(d, "t", source, where), _number(d, "f", source, where),
                _number(d, "m", source, where, -1.0), _number(d, "cg", source, where, -1.0))
               for d in el.iter("eng-data")]
-    # Some published files repeat a time (a step in thrust): the later point of a repeated time stands.
-    points = [p for p, q in zip(points, points[1:] + [None]) if q is None or q[0] != p[0]]
+    points = later_of_repeated_times(points)
     if len(points) < 2:
         raise InputError(source, where, "has fewer than two thrust points")
     if points[0][0] > 0:

@@ -215,7 +215,7 @@ CHECK_LABELS = {"margin_launch": "Margin at launch", "margin_rail_exit": "Margin
                 "margin_burnout": "Margin at burnout", "margin_max_mach": "Margin at max Mach",
                 "margin_max_q": "Margin at max q", "margin_in_wind": "Margin in wind", "overstable": "Overstability", "envelope": "Crosswind",
                 "memo_rule": "Memo's design rule", "rail_exit_speed": "Rail-exit speed",
-                "thrust_to_weight": "Thrust-to-weight", "motor_fit": "Motor fit", "descent_rate": "Descent rate",
+                "thrust_to_weight": "Thrust-to-weight", "motor_fit": "Motor fit", "motor_curve": "Motor curve", "descent_rate": "Descent rate",
                 "deployment_speed": "Deployment speed", "main_opening": "Main opening",
                 "ejection_delay": "Ejection delay",
                 "deployment": "Deployment",
