@@ -148,3 +148,15 @@ def test_every_catalogue_motor_but_one_broken_file_is_in_its_designations_class(
     failing = [m.designation for m in motors.library()
                if motor_curve(dataclasses.replace(rocket, motor=dataclasses.replace(rocket.motor, motor=m)))]
     assert failing == ["J425BS"]
+
+
+def test_a_file_of_several_motors_is_refused_naming_them(tmp_path, run_cli):
+    """`--motor two.eng` with Estes' C6 and B4 in one file flew the C6 silently; one file per motor is what
+    every published file is (none of the bundled archive's 1,700 holds two designations)."""
+    folder = motors.bundled_file("Estes_C6.eng").parent
+    two = tmp_path / "two.eng"
+    two.write_text((folder / "Estes_C6.eng").read_text() + (folder / "Estes_B4.eng").read_text())
+    from tests.conftest import EXAMPLES
+    code, out, err = run_cli("analyze", EXAMPLES / "alpha.toml", "--motor", two)
+    assert code == 2 and "holds 2 different motors (C6, B4)" in err and "Traceback" not in err
+    assert run_cli("analyze", EXAMPLES / "alpha.toml", "--motor", folder / "Estes_C6.eng")[0] == 0

@@ -197,7 +197,7 @@ def motor_from_spec(spec: str):
             data = Path(spec).read_bytes()
         except OSError as exc:
             raise InputError(spec, "", f"cannot read motor file ({exc.strerror})") from None
-        return parse_rse(data, spec)[0], None
+        return motors.only_motor(parse_rse(data, spec), spec), None
     try:
         return motors.find(spec)
     except KeyError as exc:

@@ -145,9 +145,20 @@ def maker_name(code: str) -> str:
 
 
 def load_eng(path: str | Path) -> Motor:
-    """The (first) motor of a RASP file."""
+    """The motor of a RASP file."""
     from . import files
-    return parse_eng(files.read_text(path, "motor file", lenient=True), str(path))[0]
+    return only_motor(parse_eng(files.read_text(path, "motor file", lenient=True), str(path)), str(path))
+
+
+def only_motor(found: list[Motor], source: str) -> Motor:
+    """The one motor a file given as a rocket's motor holds; a file of several different motors (a
+    concatenated database) is refused, naming them, rather than flying whichever comes first."""
+    names = list(dict.fromkeys(m.designation for m in found))
+    if len(names) > 1:
+        shown = ", ".join(names[:5]) + (f", … ({len(names)} in all)" if len(names) > 5 else "")
+        raise InputError(source, "", f"holds {len(names)} different motors ({shown}): keep the one to fly in a "
+                                     "file of its own, or give its designation (windtunnel motors lists them)")
+    return found[0]
 
 
 @lru_cache(maxsize=1)
