@@ -7,13 +7,13 @@ tests of five lower-stage models (Table 3.3):
     C_D·A = C_D,f A_f + C_D,bt A_bt                                          (eq. 3.98, 3.99)
 
 A_bt the body's profile area ∫2r dx (C_D,bt 0.56, half a cylinder's in cross-flow), A_f one fin's planform
-area times the efficiency factor of Table 3.4 for the fin count (C_D,f 1.42). The techdoc's predicted
-terminal speeds are 3–14 % from the measured ones.
+area times the efficiency factor of Table 3.4 for the fin count (C_D,f 1.42). The techdoc gives its
+predicted terminal speeds as 3–14 % from the measured ones (tests/test_tumble.py reads Table 3.3 back).
 
 Table 3.4 is read as printed (3 fins 1.50, 4 fins 1.41). OpenRocket's own code (``BasicTumbleStepper``)
 leaves out the 1.50 entry, so its 3-fin set takes 1.41 and its 4-fin set 1.81: one entry off from the
-table it cites. Tube fins and launch lugs are left out, as OpenRocket leaves them: less drag, a faster
-(so safer to assume) fall.
+table it cites. Tube fins and launch lugs are left out, as OpenRocket leaves them (no measurement covers
+them): less drag, so a faster fall, the side to err on.
 """
 from __future__ import annotations
 
