@@ -90,3 +90,13 @@ def test_a_recovery_that_never_opens_is_a_fail(example):
     assert how.landing_speed == flight.landing.speed
     check = _spent_stages(relaunched)[0]
     assert check.status == "fail" and f"{flight.landing.speed:.0f} m/s" in check.message
+
+
+def test_the_reports_method_page_says_how_the_booster_tumbles(tmp_path, run_cli):
+    import pypdf
+    pdf = tmp_path / "r.pdf"
+    code, _, err = run_cli("report", EXAMPLE, "-o", pdf)
+    assert code == 0, err
+    text = " ".join(p.extract_text().replace("\n", " ") for p in pypdf.PdfReader(pdf).pages)
+    by_hand = (0.56 * 75 * 24.8 + 1.42 * 1.50 * (60 + 30) / 2 * 50)     # mm², as in the hand check above
+    assert "A spent stage that tumbles" in text and f"The booster: C_D·A {by_hand:,.0f} mm²" in text

@@ -66,6 +66,10 @@ def method_page(pages: Pages, a: Analysis, context: Context, exp=None) -> None:
     for title, body in FORMULAS:
         pages.text(title, size=8.5, weight="bold", after=0.2)
         pages.text(body, size=8, indent=4.0, after=0.8)
+    tumbling = _tumbling_text(a.extras.get("staged_flight"), u)
+    if tumbling:
+        pages.text("A spent stage that tumbles", size=8.5, weight="bold", after=0.2)
+        pages.text(tumbling, size=8, indent=4.0, after=0.8)
     if exp is not None:
         pages.text("Angle of attack to 90° and the pivot experiment", size=8.5, weight="bold", after=0.2)
         sources = {}
@@ -146,6 +150,21 @@ def method_page(pages: Pages, a: Analysis, context: Context, exp=None) -> None:
               if a.extras.get("rail_exit") else
               "Wind, weathercocking and the speed at the end of the launch rail (see windtunnel fly).")
     pages.bullets(NOT_COVERED[:3] + [flight] + NOT_COVERED[3:])
+
+
+def _tumbling_text(staged, unit: str) -> str:
+    """How the spent stages that tumble were flown, with each one's C_D·A and landing speed ("": none tumbles)."""
+    from ..flight import spent
+    found = [(p.stage, d) for p, d in zip(staged.phases, staged.descents) if d.kind == spent.TUMBLES] \
+        if staged is not None else []
+    if not found:
+        return ""
+    return ("No recovery device and no corrective moment of its own at separation: flown nose first to its apogee, "
+            "then as a point mass on C_D·A = 0.56·A_body + 1.42·k_N·A_fin (the body's side area; one fin's area, "
+            "k_N 1.50 for three fins, 1.41 for four: OpenRocket technical documentation §3.5, fitted to drop "
+            "tests of five lower stages, predictions 3–14 % from them), landing at √(2mg / (ρ·C_D·A)). "
+            + "; ".join(f"The {stage}: C_D·A {area_text(d.tumble_cds, unit)}, {d.landing_speed:.1f} m/s"
+                        for stage, d in found) + ".")
 
 
 def mesh_text(info: dict, unit: str) -> str:
