@@ -51,7 +51,7 @@ def fly_spent(part, launch, drag, start):
         flight = fly(part, launch, vehicle=v, eject="apogee", method="rigid", start=start, descent_cds=cds)
         return flight, SpentDescent(TUMBLES, False, flight.descent_rate, cds)
     # Its recovery's own event (apogee), else its motor's charge, else at apogee.
-    by_motor = part.motor.delay is not None
+    by_motor = part.motor is not None and part.motor.delay is not None
     deploys_at_apogee = part.recovery is not None and first_event(part) == "apogee"
     mode = "delay" if by_motor and not deploys_at_apogee else "apogee"
     flight = fly(part, launch, vehicle=v, eject=mode, delay=part.motor.delay if mode == "delay" else None,
