@@ -335,12 +335,13 @@ class Rocket:
 
     @property
     def where_a_motor_goes(self) -> str:
-        """How a motor is added to this input, for the messages that miss one."""
+        """How a motor is added to this input, for the messages that miss one (the report's too, so no option
+        only some commands have)."""
         if self.mesh is not None:
-            return "a [motor] table in --with extras.toml, or --motor"
+            return "a [motor] table in --with extras.toml"
         if self.source.lower().endswith(".ork"):
-            return "a motor in the OpenRocket design's motor configuration, or --motor"
-        return "[motor] in the design file, or --motor"
+            return "a motor in the OpenRocket design's motor configuration"
+        return "[motor] in the design file"
 
     @property
     def reference_diameter(self) -> float:

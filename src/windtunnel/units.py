@@ -18,7 +18,8 @@ KINDS = {"length": LENGTH, "mass": MASS, "density": DENSITY, "angle": ANGLE, "sp
 ALIASES = {"inch": "in", "inches": "in", '"': "in", "foot": "ft", "feet": "ft", "meter": "m", "meters": "m",
            "metre": "m", "metres": "m", "millimetre": "mm", "millimetres": "mm", "millimeter": "mm",
            "millimeters": "mm", "centimetre": "cm", "centimetres": "cm", "centimeter": "cm", "centimeters": "cm",
-           "gram": "g", "grams": "g", "kilogram": "kg", "kilograms": "kg", "kilo": "kg", "kilos": "kg", "ounce": "oz", "ounces": "oz", "lbs": "lb",
+           "gram": "g", "grams": "g", "kilogram": "kg", "kilograms": "kg", "kilo": "kg", "kilos": "kg",
+           "ounce": "oz", "ounces": "oz", "lbs": "lb",
            "pound": "lb", "pounds": "lb", "knot": "kn", "knots": "kn", "kt": "kn", "kts": "kn", "kph": "km/h",
            "kmh": "km/h", "mps": "m/s", "fps": "ft/s", "kg/m³": "kg/m3", "g/cm³": "g/cm3", "degrees": "deg"}
 
@@ -72,7 +73,8 @@ def unit_name(text: str, kind: str) -> str:
     ("in"), the same spellings a quantity accepts; an unknown one is a ``UnitError`` listing the known."""
     unit = _canonical(text)
     if unit not in KINDS[kind]:
-        near = difflib.get_close_matches(unit.lower(), list(KINDS[kind]) + list(ALIASES), n=1)
+        names = list(KINDS[kind]) + [a for a, u in ALIASES.items() if u in KINDS[kind]]
+        near = difflib.get_close_matches(unit.lower(), names, n=1)
         hint = f"did you mean '{near[0]}'? " if near else ""
         raise UnitError(f"unknown value {text!r} ({hint}choose from {', '.join(KINDS[kind])}, or spelled "
                         f"out: {_spellings(kind)})")

@@ -200,7 +200,8 @@ def command(design, motor_spec, delay, eject, rail_text, angle, wind_text, wind_
         rocket = _with_motor(rocket, motor_spec[0], delay)
     check_outputs(input_files(path, rocket, inputs.get("extras")), plot=plot_path)
     if rocket.motor is None:
-        raise InputError(str(path), "motor", f"missing: a flight needs a motor ({rocket.where_a_motor_goes})")
+        raise InputError(str(path), "motor",
+                         f"missing: a flight needs a motor ({rocket.where_a_motor_goes}, or --motor)")
     launch = launch_for(path, rocket.length_unit)
     drag = drag_for(rocket)
     try:

@@ -80,7 +80,8 @@ def _cd_example(n: int) -> str:
 
 def drag_text(cds: dict | None) -> str:
     """What drag the staged flight used, for its header."""
-    measured = [f"C_D {v:g} for stage{'s 1–' if k > 1 else ' '}{k}" for k, v in sorted((cds or {}).items(), reverse=True)]
+    measured = [f"C_D {v:g} for stage{'s 1–' if k > 1 else ' '}{k}"
+                for k, v in sorted((cds or {}).items(), reverse=True)]
     return (f"measured {', '.join(measured)} (--cd), the build-up's for any other and the spent stages" if measured
             else "drag build-up")
 

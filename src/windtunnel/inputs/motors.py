@@ -184,9 +184,14 @@ def split_designation(designation: str) -> tuple[str, float | None]:
 
 def find(designation: str, manufacturer: str | None = None) -> tuple[Motor, float | None]:
     """Look a motor up in the bundled library by designation (and maker); returns it with the delay asked for."""
-    maker, _, rest = designation.strip().partition(" ")
-    if rest and manufacturer is None and any(m.manufacturer.lower().startswith(maker.lower()) for m in library()):
-        return find(rest, maker)          # "Estes C6-5", as the maker prints it on the motor
+    if manufacturer is None:              # "Estes C6-5", the maker's name as it is printed on the motor
+        text = designation.strip()
+        for maker in sorted({m.manufacturer for m in library()}, key=len, reverse=True):
+            if text.lower().startswith(maker.lower() + " "):
+                try:
+                    return find(text[len(maker):].strip(), maker)
+                except KeyError as exc:   # named as the user wrote it
+                    raise KeyError(designation if exc.args[0] == text[len(maker):].strip() else exc.args[0]) from None
     base, delay = split_designation(designation)
     key = base.upper().replace(" ", "")
     candidates = [m for m in library() if split_designation(m.designation)[0].upper() == key]
@@ -206,7 +211,8 @@ def find(designation: str, manufacturer: str | None = None) -> tuple[Motor, floa
 
 def not_found(exc: KeyError, designation: str) -> str:
     """What ``find``'s KeyError for ``designation`` tells a user, with where to look."""
-    detail = exc.args[0] if exc.args and exc.args[0] != designation else f"no motor {designation!r} in the bundled library"
+    detail = (exc.args[0] if exc.args and exc.args[0] != designation
+              else f"no motor {designation!r} in the bundled library")
     return f"{detail} (windtunnel motors lists them)"
 
 

@@ -78,7 +78,8 @@ def summary_page(pages: Pages, a: Analysis, context: Context, when: datetime) ->
         _checks(pages, a)
     if a.warnings:
         pages.text(f"{len(a.warnings)} warning(s): see Method and assumptions.", size=7.5, color=WARN)
-    source = f", {Path(sources[0]).name} (SHA-256 {sha256(sources[0])[:12]}…)" if sources and sha256(sources[0]) else ""
+    digest = sha256(sources[0]) if sources else ""
+    source = f", {Path(sources[0]).name} (SHA-256 {digest[:12]}…)" if digest else ""
     sign_off(pages, a, f"{r.name or 'unnamed design'}, report of {when:%Y-%m-%d %H:%M} UTC{source}")
     return drawn
 
