@@ -141,3 +141,11 @@ def test_motors_of_a_diameter_none_has_is_one_line(run_cli, diameter, says):
 def test_pivot_readings_in_the_wrong_order_are_refused(run_cli):
     """--low 50 --high 10 printed a "low-α CP" read at 50° and a "high-α CP" at 10°."""
     _one_line_refusal(run_cli("pivot", ALPHA, "--low", "50", "--high", "10"), "--low: 50° must be below --high")
+
+
+def test_a_command_misspelt_is_named_and_the_british_spelling_runs(run_cli):
+    code, out, err = run_cli("analyse", ALPHA)
+    assert code == 0 and "verdict: STABLE" in out, err
+    _one_line_refusal(run_cli("anlyze", ALPHA), "No such command 'anlyze': did you mean 'analyze'?")
+    _one_line_refusal(run_cli("reprot", ALPHA), "did you mean 'report'?")
+    _one_line_refusal(run_cli("xyz", ALPHA), "No such command 'xyz'")

@@ -31,7 +31,22 @@ COMMANDS = {
 }
 
 
+SPELLINGS = {"analyse": "analyze"}   # another spelling of a command's name, run as that command
+
+
 class LazyGroup(click.Group):
+    def resolve_command(self, ctx, args):
+        """The command named first in ``args`` (or spelled as ``SPELLINGS`` knows it); an unknown name with the
+        nearest command named."""
+        if args and args[0] in SPELLINGS:
+            args = [SPELLINGS[args[0]], *args[1:]]
+        if args and args[0] not in COMMANDS and not args[0].startswith("-"):
+            import difflib
+            near = difflib.get_close_matches(args[0].lower(), list(COMMANDS), n=1)
+            if near:
+                ctx.fail(f"No such command {args[0]!r}: did you mean {near[0]!r}?")
+        return super().resolve_command(ctx, args)
+
     def list_commands(self, ctx):
         return [name for name in COMMANDS if self._available(name)]
 
