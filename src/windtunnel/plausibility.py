@@ -105,6 +105,11 @@ def motor_fit(rocket: Rocket) -> list[Finding]:
         out.append(Finding("motor_fit", "warn", value, limit,
                            f"the {d} {motor.designation} sits loose in {where} ({_text(rocket, bore)}) with no "
                            f"motor mount: {_mount_hint(rocket)}", **numbers))
+    elif bore > WIDE_BORE * motor.diameter:   # a mount of another size: an adapter holds it, or a slip of units
+        out.append(Finding("motor_fit", "warn", value, limit,
+                           f"the {d} {motor.designation} sits loose in {where} ({_text(rocket, bore)}): a motor "
+                           "adapter holds it (its mass belongs in the model), or the mount's size or unit is off",
+                           **numbers))
     return out or [Finding("motor_fit", "pass", value, limit, f"the {motor.designation} fits {where}", **numbers)]
 
 
