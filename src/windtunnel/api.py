@@ -43,6 +43,7 @@ def report(design, path, paper: str = "a4", png=None) -> int:
     from .analysis import Analysis, analyze
     from .present import report as report_mod
 
+    report_mod.check_names(path, png, fields=("path", "png"))
     analysis = design if isinstance(design, Analysis) else analyze(_rocket(design))
     if not isinstance(design, Analysis) and analysis.rocket.motor is not None:   # as ``windtunnel report`` does
         from .flight.max_mach import add_max_mach

@@ -36,10 +36,7 @@ def command(design, output, paper, png, **options):
     given = {INPUT_OPTIONS[k]: v for k, v in options.items() if k in INPUT_OPTIONS and v is not None}
     rocket = load(path, **given)
     check_outputs(input_files(path, rocket, options.get("extras")), o=output, png=png)
-    if Path(output).suffix.lower() != ".pdf":   # a PDF named "report.png" opens as nothing a user expects
-        raise InputError(output, "-o", "the report is written as .pdf (--png FILE.png adds the one-page picture)")
-    if png and Path(png).suffix.lower() != ".png":
-        raise InputError(png, "--png", "the picture is written as .png")
+    report.check_names(output, png)
     # OpenRocket's own stored CG/CP beside ours for an .ork (analyze --compare).
     result = analyze_command.run(rocket, mach=options["mach"], cg_text=options["cg_text"],
                                  min_margin=options["min_margin"], max_margin=options["max_margin"],

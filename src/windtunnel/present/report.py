@@ -58,6 +58,17 @@ def build(analysis: Analysis, paper: str = "a4", context: Context = Context()) -
     return pages.figures
 
 
+def check_names(target: str | Path, png: str | Path | None = None, fields=("-o", "--png")) -> None:
+    """The report goes to a .pdf and its picture to a .png: a PDF named "report.png" opens as nothing a
+    user expects (``fields``: the two names in the message, the CLI's options or the API's arguments)."""
+    from ..errors import InputError
+    if Path(target).suffix.lower() != ".pdf":
+        raise InputError(str(target), fields[0], f"the report is written as .pdf ({fields[1]} takes the .png "
+                                                 "picture of its verdict)")
+    if png is not None and Path(png).suffix.lower() != ".png":
+        raise InputError(str(png), fields[1], "the picture is written as .png")
+
+
 def write(analysis: Analysis, target: str | Path, paper: str = "a4", png: str | Path | None = None,
           context: Context = Context()) -> int:
     """Write the report PDF (and the forum picture, ``report_png``, as PNG) atomically; returns the page count."""
