@@ -300,6 +300,18 @@ def test_nice_scale_and_label_levels():
                 assert abs(xs[i] - xs[j]) >= (widths[i] + widths[j]) / 2
 
 
+def test_label_layout_moves_a_symbol_out_from_under_a_leader():
+    """Two stations 1.5 pt apart (Jorvik's CLA and CP 90° at 1:20): the fore one's label stands higher, so its
+    leader rises past the aft one's level; that label moves aft until its symbol's left edge clears the
+    leader, and a far station is left where it is."""
+    anchors, widths = [100.0, 101.5, 300.0], [60.0, 60.0, 60.0]
+    levels, shifts = drawing.label_layout(anchors, widths)
+    assert levels[0] > levels[1] and shifts[0] == 0 and shifts[2] == 0
+    left_edge = anchors[1] + shifts[1] - drawing.LABEL_SYMBOL / 2
+    assert left_edge > anchors[0]                              # the fore leader passes left of the symbol
+    assert shifts[1] < drawing.LABEL_SYMBOL                    # by no more than it takes
+
+
 def test_mesh_rocket_is_drawn_from_the_analysis_outline():
     rocket = windtunnel.load(EXAMPLES / "four_fin_cone.toml")
     a = windtunnel.analyze(rocket)
