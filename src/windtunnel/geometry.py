@@ -1,6 +1,7 @@
 """Exact integrals over polygons and bodies of revolution, shared by mass, aerodynamics and outlines."""
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -179,9 +180,18 @@ def union_length(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     """Total length covered by a set of intervals along the last axis (NaN slots are empty)."""
     lo = np.where(np.isnan(lo), np.inf, lo)
     hi = np.where(np.isnan(hi), -np.inf, hi)
-    order = np.argsort(lo, axis=-1)
-    lo, hi = np.take_along_axis(lo, order, -1), np.take_along_axis(hi, order, -1)
-    reach = np.maximum.accumulate(hi, axis=-1)
-    prev = np.concatenate([np.full(reach.shape[:-1] + (1,), -np.inf), reach[..., :-1]], axis=-1)
-    covered = np.clip(hi - np.maximum(lo, prev), 0.0, None)
+    # In order of start (a stable sort: equal starts keep their order), each interval adds what reaches past
+    # every interval before it. A row holds a few intervals: the sort's permutation is applied by flat
+    # indices and the running reach stepped column by column, far cheaper than take_along_axis and
+    # maximum.accumulate along so short an axis.
+    n = lo.shape[-1]
+    order = np.argsort(lo, axis=-1, kind="stable")
+    order += n * np.arange(math.prod(order.shape[:-1])).reshape(order.shape[:-1] + (1,))
+    lo, hi = lo.reshape(-1)[order], hi.reshape(-1)[order]
+    covered = np.empty_like(lo)
+    reach = np.full(lo.shape[:-1], -np.inf)
+    for j in range(n):
+        covered[..., j] = hi[..., j] - np.maximum(lo[..., j], reach)
+        reach = np.maximum(reach, hi[..., j])
+    covered = np.clip(covered, 0.0, None)
     return np.where(np.isfinite(covered), covered, 0.0).sum(axis=-1)

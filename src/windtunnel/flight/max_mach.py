@@ -14,7 +14,7 @@ forward as the propellant burns, so the margin at burnout speed is not the margi
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -77,8 +77,11 @@ def _point(rocket: Rocket, what: str, i: int, t, mach, speed, altitude, q, launc
 def peaks(rocket: Rocket, t, mach, speed, altitude, q, launch_cg: float | None = None, parts=None):
     """(max-Mach point, max-q point) of the samples given (the ascent); ``parts`` as for ``cg_at``."""
     args = (t, mach, speed, altitude, q, launch_cg, parts)
-    return (_point(rocket, "max Mach", int(np.argmax(mach)), *args),
-            _point(rocket, "max q", int(np.argmax(q)), *args))
+    fastest, hardest = int(np.argmax(mach)), int(np.argmax(q))
+    at_mach = _point(rocket, "max Mach", fastest, *args)
+    if hardest == fastest:   # one sample: its CP (a Barrowman build-up) is not worked out twice
+        return at_mach, replace(at_mach, what="max q")
+    return at_mach, _point(rocket, "max q", hardest, *args)
 
 
 def powered_flight(rocket: Rocket, launch: Launch = Launch(), drag=None, h_max: float = 0.02,
@@ -132,8 +135,6 @@ def add_max_mach(analysis, rail_length: float = 1.0, launch_cg: float | None = N
 
     ``flight``: a ``Flight`` already flown (a dispersion sample's, in its wind), whose own max-Mach and max-q
     points are taken instead of flying the powered flight again. ``vehicle``: as for ``powered_flight``."""
-    import dataclasses
-
     from .. import stability
     rocket = analysis.rocket
     if rocket.motor is None:
@@ -155,7 +156,7 @@ def add_max_mach(analysis, rail_length: float = 1.0, launch_cg: float | None = N
         except ValueError as exc:   # the CP at that Mach is outside what the method covers for this rocket
             analysis.extras["max_mach"] = analysis.extras["max_q"] = None
             lines.append(f"margin at max Mach ({mach.max():.2f}): not assessed: {exc}")
-            return dataclasses.replace(analysis, verdict="incomplete", reason=(
+            return replace(analysis, verdict="incomplete", reason=(
                 f"Cannot assess the margin in flight at Mach {mach.max():.2f}: {exc}."))
     analysis.extras["max_mach"] = fastest.to_dict()
     analysis.extras["max_q"] = hardest.to_dict()
@@ -173,4 +174,4 @@ def add_max_mach(analysis, rail_length: float = 1.0, launch_cg: float | None = N
                   (hardest.margin_calibers, f"at max q (Mach {hardest.mach:.2f})")]
     governing, when = min(candidates, key=lambda pair: pair[0])
     word, reason = stability.verdict(governing, analysis.thresholds, when)
-    return dataclasses.replace(analysis, verdict=word, reason=reason)
+    return replace(analysis, verdict=word, reason=reason)

@@ -282,8 +282,10 @@ def _point_kinematics(v: Vehicle, y, t, descending, cds: float, t_exit: float, u
     rho, a, nu = v.atmosphere.fast_array(np.maximum(y[1], -500.0))
     q = 0.5 * rho * speed**2
     mach = speed / a
-    cd = v.drag.cd_array(mach, np.maximum(speed * v.length / nu, 1.0))
-    d = np.where(descending & (cds > 0), q * cds, q * v.area * cd)
+    under = descending & (cds > 0)        # under a canopy its C_D·S drags, not the rocket's build-up
+    cd = np.zeros(len(t))
+    cd[~under] = v.drag.cd_array(mach[~under], np.maximum(speed[~under] * v.length / nu[~under], 1.0))
+    d = np.where(under, q * cds, q * v.area * cd)
     k = (f - d) / m
     moving = speed > 1e-9
     ux_s = np.where(moving, y[2] / np.where(moving, speed, 1.0), ux)

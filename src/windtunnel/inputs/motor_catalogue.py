@@ -18,9 +18,12 @@ import hashlib
 import os
 import json
 import zipfile
+from collections.abc import Mapping
 from dataclasses import asdict, replace
+from functools import lru_cache
 from importlib import resources
 from pathlib import Path
+from types import MappingProxyType
 
 from ..model import Motor
 from .delays import normalise_delays
@@ -58,10 +61,12 @@ def load() -> tuple[Motor, ...]:
     return _cached("motors")
 
 
-def by_digest() -> dict[str, Motor]:
+@lru_cache(maxsize=1)
+def by_digest() -> Mapping[str, Motor]:
     """Every bundled curve, merged or not, by its OpenRocket digest (motor_digest.py), with the delays of
-    the catalogue entry it belongs to: what an .ork's ``<digest>`` names."""
-    return _cached("digests")
+    the catalogue entry it belongs to: what an .ork's ``<digest>`` names. Read once per process (as
+    ``motors.library``): reading its cache file costs ~40 ms, which every .ork of a batch would pay again."""
+    return MappingProxyType(_cached("digests"))
 
 
 def _cached(which: str):

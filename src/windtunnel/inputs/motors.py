@@ -149,6 +149,21 @@ def library() -> tuple[Motor, ...]:
     return motor_catalogue.load()
 
 
+@lru_cache(maxsize=1)
+def _by_base() -> dict[str, tuple[Motor, ...]]:
+    """The library's motors by designation without its delay, upper case ("C6"), in library order: ``find``
+    looks a design's motor up in every sweep variant, so the ~1,300 designations are split once."""
+    index: dict[str, list[Motor]] = {}
+    for m in library():
+        index.setdefault(split_designation(m.designation)[0].upper(), []).append(m)
+    return {base: tuple(found) for base, found in index.items()}
+
+
+def of_base(base: str) -> tuple[Motor, ...]:
+    """The bundled motors of designation ``base`` (no delay; any case, spaces ignored), in library order."""
+    return _by_base().get(base.upper().replace(" ", ""), ())
+
+
 def bundled_file(name: str) -> Path | None:
     path = resources.files("windtunnel") / "data" / "motors" / name
     return Path(str(path)) if path.is_file() else None
@@ -166,8 +181,7 @@ def split_designation(designation: str) -> tuple[str, float | None]:
 def find(designation: str, manufacturer: str | None = None) -> tuple[Motor, float | None]:
     """Look a motor up in the bundled library by designation (and maker); returns it with the delay asked for."""
     base, delay = split_designation(designation)
-    key = base.upper().replace(" ", "")
-    candidates = [m for m in library() if split_designation(m.designation)[0].upper() == key]
+    candidates = of_base(base)
     if manufacturer:
         candidates = [m for m in candidates if m.manufacturer.lower().startswith(manufacturer.lower())]
     if not candidates:

@@ -128,9 +128,8 @@ def _find_motor(m, designation: str, maker: str | None, delay: float | None, mou
     if not designation:
         return None
     full = f"{designation}-{delay:g}" if delay is not None else designation
-    base = motors.split_designation(designation)[0].upper().replace(" ", "")
-    candidates = [c for c in motors.library() if motors.split_designation(c.designation)[0].upper() == base
-                  and (not maker or c.manufacturer.lower() == motors.maker_name(maker).lower())]
+    candidates = [c for c in motors.of_base(motors.split_designation(designation)[0])
+                  if not maker or c.manufacturer.lower() == motors.maker_name(maker).lower()]
     stored = stored_thrust(m.root, m.config, m.file) if digest is not None else None
     if stored is not None and not _of_class(designation, stored):
         stored = None       # the stored burn is not this designation's impulse class: the motor was changed since

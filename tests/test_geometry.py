@@ -1,0 +1,35 @@
+"""Shared geometry against plain, independent computations."""
+import numpy as np
+import pytest
+
+from windtunnel.geometry import union_length
+
+
+def merged_length(intervals) -> float:
+    """The length a set of (lo, hi) intervals covers, by the textbook merge: sort by start, join overlaps."""
+    total, start, end = 0.0, None, None
+    for lo, hi in sorted((lo, hi) for lo, hi in intervals if hi > lo):
+        if end is None or lo > end:
+            total += 0.0 if end is None else end - start
+            start, end = lo, hi
+        else:
+            end = max(end, hi)
+    return total + (0.0 if end is None else end - start)
+
+
+@pytest.mark.parametrize("count", [0, 1, 3, 9, 17])
+def test_union_length_is_the_merged_length(count):
+    """Rows of overlapping, nested, repeated, empty and NaN (absent) intervals, as the roll search and the
+    mesh outline pass them, against a merge written out in Python."""
+    rng = np.random.default_rng(count)
+    lo = rng.normal(size=(6, 50, count))
+    hi = lo + rng.exponential(size=lo.shape) * rng.choice([1.0, -0.1], size=lo.shape)   # some empty
+    if count > 1:
+        lo[:, :10, 1], hi[:, :10, 1] = lo[:, :10, 0], hi[:, :10, 0]     # a repeated interval (mirrored fins)
+    absent = rng.random(lo.shape) < 0.2
+    lo[absent], hi[absent] = np.nan, np.nan
+    got = union_length(lo, hi)
+    assert got.shape == lo.shape[:-1]
+    for i, j in np.ndindex(*got.shape):
+        row = [(a, b) for a, b in zip(lo[i, j], hi[i, j]) if not np.isnan(a)]
+        assert got[i, j] == pytest.approx(merged_length(row), rel=1e-12, abs=1e-15)
