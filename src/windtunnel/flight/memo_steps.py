@@ -33,7 +33,11 @@ def run_memo(rocket, v: Vehicle, launch: Launch, mode: str, delay, cds: float, d
     e = bisect_left(c.t, t_stop) if mode == "delay" and not landed else n
     if "apogee" in events and not landed and events["apogee"][0] > c.t[e]:
         del events["apogee"]      # the recovery device ends the climb at the ejection (memo: at once)
-    segments = [(np.array(c.t[:e + 1]), np.array([c.x[:e + 1], c.z[:e + 1], c.vx[:e + 1], c.vz[:e + 1]]), False)]
+    # The drag the climb found at each sample it stepped from; the last one's is left to the kinematics (NaN),
+    # whether or not a longer flight of this vehicle stepped on from it: the same flight either way.
+    drag = np.append(c.drag[:e], np.nan)
+    segments = [(np.array(c.t[:e + 1]), np.array([c.x[:e + 1], c.z[:e + 1], c.vx[:e + 1], c.vz[:e + 1]]), False,
+                 drag)]
     if landed:
         return {"segments": segments, **events}
     t, x, h, m, vz = c.t[e], c.x[e], c.z[e], c.m[e], c.vz[e]
@@ -95,8 +99,10 @@ class Climb:
     as far as it is asked, and kept on the ``Vehicle`` (``Vehicle.kept``) for every flight of
     that vehicle: the best-delay search's climb to apogee and the flight with that delay share it.
 
-    Samples ``t, x, z, vx, vz`` and the mass ``m`` after each step; ``found``: event name → (sample index,
-    index of the step that found it: the apogee is found one step after its highest sample).
+    Samples ``t, x, z, vx, vz`` and the mass ``m`` after each step; ``drag``: the drag at each sample that
+    the step from it used, N (one fewer than the samples: the flight's kinematics take it rather than
+    evaluate the build-up again); ``found``: event name → (sample index, index of the step that found it:
+    the apogee is found one step after its highest sample).
     """
 
     def __init__(self, v: Vehicle, launch: Launch, dt: float):
@@ -105,6 +111,7 @@ class Climb:
             raise ValueError("the rocket never leaves the launch rail (its thrust never exceeds its weight)")
         self.v, self.dt = v, dt
         self.t, self.x, self.z, self.vx, self.vz, self.m = [0.0], [0.0], [0.0], [0.0], [0.0], [v.launch_mass]
+        self.drag: list[float] = []
         self.found: dict[str, tuple[int, int]] = {}
         self.on_rail = launch.rail_length > 0
         if not self.on_rail:
@@ -135,11 +142,13 @@ class Climb:
         speed, s, theta, on_rail, travel = self.speed, self.s, self.theta, self.on_rail, self.travel
         t, x, h, m = ts[-1], xs[-1], zs[-1], ms[-1]
         thrust, drag_force, sin, cos, copysign = v.thrust, v.drag_force, math.sin, math.cos, math.copysign
+        record_drag = self.drag.append
         rate = v.propellant / v.impulse if v.impulse > 0 else 0.0   # kg per N·s: Ẇ = T/I_sp (eq. 33)
         burnt, burn_time, limit = v.launch_mass - v.propellant, v.burn_time, v.burn_time + MAX_DESCENT
         while True:
             f = thrust(t)
             d, _ = drag_force(abs(speed), h, False)
+            record_drag(d)
             accel = (f - copysign(d, speed)) / m - G0 * sin(theta)            # eq. 28
             if on_rail and speed <= 0.0 and accel < 0.0 and s <= 0.0:
                 accel = 0.0                                                   # sitting on the pad

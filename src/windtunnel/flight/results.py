@@ -166,7 +166,9 @@ def assemble(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, me
         speed = np.sqrt(y[3] ** 2 + y[4] ** 2 + y[5] ** 2)
     else:
         under = cds if "main" not in run else np.where(t >= run["main"][0], cds, first_cds)
-        accel, mach, axial = _point_kinematics(v, y, t, descending, under, _start(run)[0], ux, uz)
+        # the drag a run's steps found at its samples (the memo's climb), NaN where it is to be worked out
+        drag = np.concatenate([s[3] if len(s) > 3 else np.full(len(s[0]), np.nan) for s in run["segments"]])[keep]
+        accel, mach, axial = _point_kinematics(v, y, t, descending, under, _start(run)[0], ux, uz, drag)
         speed = np.hypot(y[2], y[3])
         east, north = _downrange(launch)
         y = np.array([y[0] * east, y[0] * north, y[1], y[2] * east, y[2] * north, y[3]])
@@ -274,18 +276,18 @@ def _downrange(launch: Launch) -> tuple[float, float]:
     return math.sin(b), math.cos(b)
 
 
-def _point_kinematics(v: Vehicle, y, t, descending, cds: float, t_exit: float, ux: float, uz: float):
+def _point_kinematics(v: Vehicle, y, t, descending, cds: float, t_exit: float, ux: float, uz: float, drag):
     """Kinematic acceleration (magnitude, and signed along the path: the nose follows it), Mach at every
-    sample of a point-mass run, from its force model (vectorised)."""
+    sample of a point-mass run, from its force model (vectorised); ``drag``: the drag where the run's steps
+    found it already, N (NaN elsewhere)."""
     speed = np.hypot(y[2], y[3])
     f, m = v.thrust_array(t), v.mass_array(t)
     rho, a, nu = v.atmosphere.fast_array(np.maximum(y[1], -500.0))
     q = 0.5 * rho * speed**2
     mach = speed / a
-    under = descending & (cds > 0)        # under a canopy its C_D·S drags, not the rocket's build-up
-    cd = np.zeros(len(t))
-    cd[~under] = v.drag.cd_array(mach[~under], np.maximum(speed[~under] * v.length / nu[~under], 1.0))
-    d = np.where(under, q * cds, q * v.area * cd)
+    d = np.where(descending & (cds > 0), q * cds, drag)     # under a canopy its C_D·S drags, not the rocket
+    need = np.isnan(d)
+    d[need] = q[need] * v.area * v.drag.cd_array(mach[need], np.maximum(speed[need] * v.length / nu[need], 1.0))
     k = (f - d) / m
     moving = speed > 1e-9
     ux_s = np.where(moving, y[2] / np.where(moving, speed, 1.0), ux)
