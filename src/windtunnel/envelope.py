@@ -16,7 +16,7 @@ is refined on a fine grid inside its bracket, so the whole envelope costs a few 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -97,26 +97,27 @@ def _deg(angle: float | None) -> float | None:
 def envelope(model, cgs: dict[str, float], required: float = 1.0, rail_speed: float | None = None,
              wind_limit: float = WIND_LIMIT) -> Envelope:
     """The envelope of ``model`` (an ``aero.alpha.AlphaModel``) for the CG of each state in ``cgs``."""
-    d = model.reference_diameter
     cp = model.cp(COARSE)
-    names = list(cgs)
-    cg = np.array([cgs[n] for n in names])
-    margins = (cp[None, :] - cg[:, None]) / d                 # states × α
-    states = []
-    for name, row, x_cg in zip(names, margins, cg):
-        states.append(StateEnvelope(name, float(x_cg), row, _crossing(model, row, x_cg, d, required),
-                                    _crossing(model, row, x_cg, d, 0.0)))
-    return Envelope(alpha=COARSE, required=required, states=tuple(states), rail_speed=rail_speed,
+    states = tuple(_state(model, cp, name, x_cg, required) for name, x_cg in cgs.items())
+    return Envelope(alpha=COARSE, required=required, states=states, rail_speed=rail_speed,
                     wind_limit=wind_limit, model=model)
 
 
 def with_rail_exit(env: Envelope, cg: float, speed: float | None) -> Envelope:
-    """``env`` with the rail-exit state (its CG) added and the crosswind taken at its speed."""
-    cgs = {s.state: s.cg for s in env.states if s.state != "rail exit"}
-    ordered = {"launch": cgs.pop("launch")} if "launch" in cgs else {}
-    ordered["rail exit"] = cg
-    ordered.update(cgs)
-    return envelope(env.model, ordered, env.required, speed, env.wind_limit)
+    """``env`` with the rail-exit state (its CG) added after the launch and the crosswind taken at its speed;
+    the other states stand as they are (the CP against α does not depend on the CG)."""
+    rail = _state(env.model, env.model.cp(COARSE), "rail exit", cg, env.required)
+    others = [s for s in env.states if s.state != "rail exit"]
+    launch = [s for s in others if s.state == "launch"]
+    return replace(env, states=(*launch, rail, *[s for s in others if s.state != "launch"]), rail_speed=speed)
+
+
+def _state(model, cp: np.ndarray, name: str, cg: float, required: float) -> StateEnvelope:
+    """One state's margin on COARSE (``cp`` there) and its two critical angles."""
+    d = model.reference_diameter
+    margin = (cp - cg) / d
+    return StateEnvelope(name, float(cg), margin, _crossing(model, margin, cg, d, required),
+                         _crossing(model, margin, cg, d, 0.0))
 
 
 def _crossing(model, margin: np.ndarray, cg: float, d: float, level: float) -> float | None:
