@@ -95,3 +95,20 @@ def test_envelope_crossing_is_refined_between_grid_points():
     assert env.alpha_limit == pytest.approx(math.asin(0.35), abs=1e-6)
     assert env.alpha_unstable == pytest.approx(math.radians(30.0), abs=1e-6)
     assert env.max_crosswind == pytest.approx(15.0 * math.tan(math.asin(0.35)), rel=1e-5)
+
+
+def test_rail_exit_state_added_is_the_envelope_of_all_three():
+    """Adding the rail exit to an analysis's envelope keeps its launch and burnout states as they are: the
+    result is the envelope worked out afresh for all three CGs (the CP against α does not depend on the CG)."""
+    import windtunnel
+    from windtunnel.envelope import envelope, with_rail_exit
+    env = windtunnel.analyze(windtunnel.load(EXAMPLES / "alpha.toml")).envelope
+    cgs = {s.state: s.cg for s in env.states}
+    added = with_rail_exit(env, cgs["launch"] + 0.004, 14.0)
+    fresh = envelope(env.model, {"launch": cgs["launch"], "rail exit": cgs["launch"] + 0.004,
+                                 "burnout": cgs["burnout"]}, env.required, 14.0, env.wind_limit)
+    assert [s.state for s in added.states] == ["launch", "rail exit", "burnout"]
+    assert added.to_dict() == fresh.to_dict()
+    for a, b in zip(added.states, fresh.states):
+        assert np.array_equal(a.margin, b.margin)
+    assert with_rail_exit(added, cgs["launch"], 15.0).to_dict() == with_rail_exit(env, cgs["launch"], 15.0).to_dict()

@@ -311,3 +311,23 @@ def test_a_shared_vehicle_flies_the_rail_once_and_the_same():
     assert rail_exit(rocket, Launch(), vehicle=v) == rail_exit(rocket, Launch())
     with pytest.raises(ValueError, match="air"):
         rail_exit(rocket, Launch(atmosphere=Atmosphere(1500.0)), vehicle=v)
+
+
+def test_memo_kinematics_take_the_drag_the_climb_stepped_with():
+    """The memo flight's accelerations use the drag its climb found at each sample (memo_steps.Climb.drag);
+    worked out from the drag build-up at every sample instead they agree to rounding: the drag is that of
+    its own sample, not of the one before or after (a step later it differs by ~1e-3)."""
+    from windtunnel.flight import memo_steps, results
+    from windtunnel.flight.recovery import recovery_cds
+    from windtunnel.flight.vehicle import vehicle_of
+    rocket = load(EXAMPLES / "alpha.toml")
+    v, launch, cds = vehicle_of(rocket), Launch(), recovery_cds(rocket)
+    run = memo_steps.run_memo(rocket, v, launch, "apogee", None, cds, 0.02, None)
+    recorded = run["segments"][0][3]
+    assert np.isfinite(recorded[:-1]).all() and np.isnan(recorded[-1])
+    unknown = {**run, "segments": [s[:3] for s in run["segments"]]}
+    a, b = (results.assemble(rocket, v, launch, r, "apogee", None, cds, "memo", [], None) for r in (run, unknown))
+    assert np.array_equal(a.mach, b.mach)
+    scale = np.abs(b.acceleration).max()
+    assert np.abs(a.acceleration - b.acceleration).max() <= 1e-13 * scale
+    assert np.abs(a.axial_acceleration - b.axial_acceleration).max() <= 1e-13 * scale

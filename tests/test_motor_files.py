@@ -51,6 +51,17 @@ def test_library_lookup_with_delay():
         motors.find("C6-9")
 
 
+def test_library_lookup_is_the_first_library_motor_of_the_designation():
+    """``find`` (by its index of designations) gives what a scan of the whole library gives: the first motor
+    whose designation without its delay matches, in any case and with spaces ignored."""
+    library = motors.library()
+    for asked in ("C6-5", "c6", "D12-3", "f 32-6", "M1939W", "1/2A6-2"):
+        base = motors.split_designation(asked)[0].upper().replace(" ", "")
+        first = next(m for m in library if motors.split_designation(m.designation)[0].upper() == base)
+        assert motors.find(asked)[0] is first, asked
+    assert motors.of_base("NO SUCH") == ()
+
+
 def test_whole_database_loads():
     found = motors.search()
     assert len(found) >= 880

@@ -107,9 +107,9 @@ def with_rail_exit(env: Envelope, cg: float, speed: float | None) -> Envelope:
     """``env`` with the rail-exit state (its CG) added after the launch and the crosswind taken at its speed;
     the other states stand as they are (the CP against α does not depend on the CG)."""
     rail = _state(env.model, env.model.cp(COARSE), "rail exit", cg, env.required)
-    others = [s for s in env.states if s.state != "rail exit"]
-    launch = [s for s in others if s.state == "launch"]
-    return replace(env, states=(*launch, rail, *[s for s in others if s.state != "launch"]), rail_speed=speed)
+    kept = [s for s in env.states if s.state != "rail exit"]
+    states = (*(s for s in kept if s.state == "launch"), rail, *(s for s in kept if s.state != "launch"))
+    return replace(env, states=states, rail_speed=speed)
 
 
 def _state(model, cp: np.ndarray, name: str, cg: float, required: float) -> StateEnvelope:
