@@ -28,6 +28,7 @@ The nose term keeps the subsonic build-up's Hoerner value 0.8 sin²φ (at the jo
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 
 import numpy as np
 
@@ -215,6 +216,25 @@ def nose_wave_rise(bodies, reference_area: float) -> tuple[tuple[float, ...], tu
             if not seg.r_aft > seg.r_fore:
                 continue
             area = count * math.pi * (seg.r_aft**2 - seg.r_fore**2) / reference_area
-            curve = openrocket_nose_curve(seg, np.append(GRID, ONSET))
-            total += np.maximum(curve[:-1] - curve[-1], 0.0) * (GRID > ONSET) * area
+            total += _rise(seg) * area
     return tuple(GRID.tolist()), tuple(total.tolist())
+
+
+def _rise(seg: BodySegment) -> np.ndarray:
+    """A nose's or shoulder's C_D on its annulus above its value at ``ONSET``, on GRID. Every variant of a
+    sweep (and every sample of a dispersion) asks it of the same nose; a segment is a frozen value, so the
+    last ones asked are kept, by value (as ``geometry.revolution``)."""
+    try:
+        return _kept_rise(seg)
+    except TypeError:   # a field that cannot be hashed (a segment built by hand with a list)
+        return _rise_of(seg)
+
+
+def _rise_of(seg: BodySegment) -> np.ndarray:
+    curve = openrocket_nose_curve(seg, np.append(GRID, ONSET))
+    rise = np.maximum(curve[:-1] - curve[-1], 0.0) * (GRID > ONSET)
+    rise.flags.writeable = False   # kept and shared
+    return rise
+
+
+_kept_rise = lru_cache(maxsize=64)(_rise_of)
