@@ -52,6 +52,19 @@ CASES = [
     ("delay not offered", GOOD + '[motor]\ndesignation = "C6-9"\n', "motor.designation", "9 s delay"),
     ("freeform crossing", variant('count = 3', 'kind = "freeform"\npoints = [[0,0],[50,40],[0,40],[50,0]]\ncount = 3')
      .replace("root_chord = 50\ntip_chord = 30\nspan = 50\nsweep = 20\n", ""), "fins[0].points", "crosses itself"),
+    # a key of another kind would be ignored silently (a freeform fin's span): refused, naming its kinds
+    ("span on a freeform fin", variant("count = 3", 'count = 3\nkind = "freeform"\npoints = [[0, 0], [20, 40], '
+                                       "[50, 0]]"), "fins[0].root_chord", "only to elliptical and trapezoidal"),
+    ("points on a trapezoidal fin", variant("count = 3", "count = 3\npoints = [[0, 0], [20, 40], [50, 0]]"),
+     "fins[0].points", "does not apply to a trapezoidal fin set"),
+    ("shape of a body tube", variant("length = 200", 'length = 200\nshape = "ogive"'), "component[1].shape",
+     "does not apply to a body component (only to nose and transition)"),
+    ("fore diameter of a nose", variant("length = 70", "length = 70\nfore_diameter = 10"),
+     "component[0].fore_diameter", "only to transition"),
+    ("a streamer's diameter", GOOD + '[recovery]\nkind = "streamer"\nlength = 500\nwidth = 50\ndiameter = 300\n',
+     "recovery.diameter", "does not apply to a streamer"),
+    ("a lug's height", GOOD + "[[lug]]\nlength = 30\ndiameter = 5\nposition = 150\nheight = 3\n",
+     "lug[0].height", "only to button"),
 ]
 
 

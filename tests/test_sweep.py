@@ -193,3 +193,10 @@ def test_a_bare_rail_length_is_in_the_designs_unit_as_for_analyze(run_cli):
     assert json.loads(bare[1])["rows"] == json.loads(metres[1])["rows"]
     default = json.loads(run_cli("sweep", ALPHA, *spec)[1])["rows"]
     assert default[0]["rail_exit_speed"] < json.loads(bare[1])["rows"][0]["rail_exit_speed"]
+
+
+def test_a_field_the_reader_would_ignore_is_refused(run_cli):
+    """The freeform example's fins are given by their points: a sweep of their span gave one row many times."""
+    code, out, err = run_cli("sweep", EXAMPLES / "freeform.toml", "--vary", "fins[0].span=30 mm:60 mm:3",
+                             "--workers", "1")
+    assert code == 2 and out == "" and "fins[0] is freeform: 'span' applies only to elliptical and trapezoidal" in err

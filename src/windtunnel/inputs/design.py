@@ -38,6 +38,25 @@ TUBE_FIN_KEYS = {"name", "count", "length", "diameter", "thickness", "position",
 POD_KEYS = {"name", "count", "offset", "roll", "position", "component", "fins"}
 LUG_KEYS = {"name", "length", "diameter", "inner_diameter", "position", "material", "density", "mass", "cg",
             "finish", "kind", "height", "side_area"}
+# Keys that belong to some kinds of a table only. Written for another kind they would be ignored silently (a
+# freeform fin's span, a body tube's shape: a sweep over one gave the same row many times), so they are
+# refused. A kind left out is the reader's default (DEFAULT_KIND).
+KIND_KEYS = {
+    "component": {"diameter": {"nose", "body"}, "fore_diameter": {"transition"}, "aft_diameter": {"transition"},
+                  "shape": {"nose", "transition"}, "parameter": {"nose", "transition"}},
+    "fins": {"root_chord": {"trapezoidal", "elliptical"}, "span": {"trapezoidal", "elliptical"},
+             "tip_chord": {"trapezoidal"}, "sweep": {"trapezoidal"}, "points": {"freeform"}},
+    "recovery": {"diameter": {"parachute"}, "length": {"streamer"}, "width": {"streamer"}},
+    "lug": {"length": {"lug"}, "inner_diameter": {"lug"}, "height": {"button"}, "side_area": {"button"}},
+}
+DEFAULT_KIND = {"fins": "trapezoidal", "recovery": "parachute", "lug": "lug"}
+_NOUNS = {"component": "component", "fins": "fin set", "recovery": "recovery device", "lug": "launch guide"}
+
+
+def kind_keys(section: str, allowed: set[str], kind: str | None) -> set[str]:
+    """The keys of ``allowed`` (a ``section``'s) that a table of ``kind`` uses."""
+    only = KIND_KEYS.get(section, {})
+    return {k for k in allowed if k not in only or kind in only[k]}
 ELLIPSE_POINTS = 181  # planform vertices for an elliptical fin (area error < 0.01 %)
 
 
@@ -63,6 +82,15 @@ class _Table:
 
     def has(self, key: str) -> bool:
         return key in self.data
+
+    def kind(self, section: str, choices: list[str]) -> str | None:
+        """The table's ``kind`` (else the section's default); a key that belongs to other kinds only is refused."""
+        kind = self.text("kind", DEFAULT_KIND.get(section), choices=choices)
+        for key, kinds in KIND_KEYS.get(section, {}).items():
+            if key in self.data and kind is not None and kind not in kinds:
+                raise self.error(key, f"does not apply to a {kind} {_NOUNS[section]} (only to "
+                                      f"{' and '.join(sorted(kinds))}): remove it, or change its kind")
+        return kind
 
     def _quantity(self, key: str, kind: str, unit: str, required: bool, default, positive: bool,
                   nonnegative: bool, limit: str | None = None):
@@ -320,7 +348,7 @@ def _body(tables: list[_Table], x: float = 0.0, pod: bool = False, lower: bool =
     segments: list[BodySegment] = []
     counts: dict[str, int] = {}
     for i, t in enumerate(tables):
-        kind = t.text("kind", choices=["nose", "body", "transition"])
+        kind = t.kind("component", ["nose", "body", "transition"])
         if kind is None:
             raise t.error("kind", "missing (nose, body or transition)")
         if kind == "nose" and lower:
@@ -376,7 +404,7 @@ def _fins(t: _Table, rocket: Rocket, pod_aft: float | None = None, rocket_length
     """A fin set on ``rocket``'s body; for a pod, ``rocket`` is the pod's body (whose aft end ``pod_aft`` is the
     default position's reference) inside a rocket of ``rocket_length``; a pod with no body of its own
     (``phantom_ok``) carries fins with no body around their root."""
-    kind = t.text("kind", "trapezoidal", choices=["trapezoidal", "elliptical", "freeform"])
+    kind = t.kind("fins", ["trapezoidal", "elliptical", "freeform"])
     count = t.data.get("count")
     fin_count = limits.RANGES["fin_count"]
     if isinstance(count, bool) or not isinstance(count, int) or not fin_count.low <= count <= fin_count.high:
@@ -602,7 +630,7 @@ def _deploy_altitude_plausible(t: _Table, altitude: float) -> None:
 
 
 def _recovery(t: _Table) -> Recovery:
-    kind = t.text("kind", "parachute", choices=["parachute", "streamer"])
+    kind = t.kind("recovery", ["parachute", "streamer"])
     deploy = t.text("deploy", "ejection", choices=["ejection", "apogee", "altitude"])
     altitude = t.length("deploy_altitude", positive=True, limit=None)   # above the launch site
     if (deploy == "altitude") != (altitude is not None):
@@ -621,7 +649,7 @@ def _recovery(t: _Table) -> Recovery:
 
 
 def _lug(t: _Table, rocket_length: float) -> LaunchLug:
-    if t.text("kind", "lug", choices=["lug", "button"]) == "button":
+    if t.kind("lug", ["lug", "button"]) == "button":
         return _rail_button(t, rocket_length)
     length = t.length("length", required=True, positive=True)
     outer = t.length("diameter", required=True, positive=True)

@@ -105,7 +105,14 @@ def check_path(data: dict, steps, path: str, file: str) -> None:
         table, kind, where = value, key, here
     key = steps[-1][0]
     allowed = TABLE_KEYS.get(kind, set(table))
+    if kind in design.KIND_KEYS:   # a key of another kind of fin, component, … would be ignored by the reader
+        allowed = design.kind_keys(kind, allowed, table.get("kind", design.DEFAULT_KIND.get(kind)))
     if key not in table and key not in allowed:
+        other = design.KIND_KEYS.get(kind, {}).get(key)
+        if other:   # a field of other kinds: the reader would refuse it in every variant
+            raise InputError(file, f"--vary {path}", f"{where} is {table.get('kind', design.DEFAULT_KIND.get(kind))}"
+                             f": {key!r} applies only to {' and '.join(sorted(other))} (known: "
+                             f"{', '.join(sorted(allowed))})")
         raise InputError(file, f"--vary {path}", f"{where or 'the design'} has no field {key!r} "
                          f"(known: {', '.join(sorted(allowed))})")
     if isinstance(table.get(key), (dict, list)):
