@@ -97,3 +97,19 @@ def test_which_planforms_are_convex():
     assert not _convex(np.array([[0, 0], [1, 0], [0.5, 0.2], [1, 1], [0, 1]], dtype=float))   # a notch
     star = np.array([[math.cos(a), math.sin(a)] for a in np.arange(5) * 4 * math.pi / 5])   # a pentagram
     assert not _convex(star)
+
+
+def test_mirror_image_rolls_tie_to_the_smaller_one():
+    """Three fins at roll 0 and at π/3 cast mirror-image shadows: the same centroid, to rounding. Which of
+    the two is reported was decided by a 5e-17 m rounding difference (60° for two reference .ork files)."""
+    from pathlib import Path
+
+    from windtunnel import load
+    from windtunnel.aero import lateral
+    for path in [Path("/work/shared/reference/openrocket/simplerocket-v1.2.ork"),
+                 Path("/work/shared/reference/openrocket/two-stage-high-power-rocket.ork")]:
+        rocket = load(path)
+        assert {f.count for f in rocket.fins} == {3}
+        _, c = lateral.shadow_centroids(rocket, np.array([0.0, math.pi / 3]))
+        assert abs(c[0] - c[1]) < 1e-12 * rocket.length
+        assert lateral.search_roll(rocket) == 0.0

@@ -72,13 +72,21 @@ def search_roll(rocket: Rocket) -> float:
         # mirror-symmetric in roll).
         counts = [f.count for f in rocket.fins] + [t.count for t in rocket.tube_fins] + [p.count for p in rocket.pods]
         rolls = np.linspace(0.0, 2 * math.pi / math.lcm(*counts), ROLL_SAMPLES, endpoint=False)
-        return float(rolls[int(np.argmin([outline(rocket, r).centroid.x for r in rolls]))])
+        return float(rolls[_first_lowest([outline(rocket, r).centroid.x for r in rolls], rocket.length)])
     if not rocket.fins:
         return 0.0
     period = 2 * math.pi / math.lcm(*[f.count for f in rocket.fins])
     rolls = np.linspace(0.0, period / 2, ROLL_SAMPLES)
     _, centroid = shadow_centroids(rocket, rolls)
-    return float(rolls[int(np.argmin(centroid))])
+    return float(rolls[_first_lowest(centroid, rocket.length)])
+
+
+def _first_lowest(centroids, length: float) -> int:
+    """The first roll whose centroid is the furthest forward, ties within 1e-12 of the length going to the
+    smaller roll: mirror-image rolls (0 and π/3 for three fins) cast the same shadow, and rounding alone must
+    not choose between them."""
+    c = np.asarray(centroids, dtype=float)
+    return int(np.flatnonzero(c <= c.min() + 1e-12 * length)[0])
 
 
 def _fin_pieces(fins: FinSet, angles, z_axis: float = 0.0) -> list:
