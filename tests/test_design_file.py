@@ -79,3 +79,16 @@ def test_fin_roll_and_cant_are_in_degrees():
     data["fins"][0].update(roll=45, cant="2 deg")
     fins = from_dict(data).fins[0]
     assert fins.roll == pytest.approx(math.pi / 4) and fins.cant == pytest.approx(math.radians(2))
+
+
+def test_a_mass_item_of_zero_is_no_mass_at_all():
+    """"No nose weight" is where a sweep of it starts (``--vary 'mass[0].mass=0 g:30 g:4'``): a zero mass item
+    is read, and the rocket's mass and CG are those of the design without it."""
+    import tomllib
+
+    from windtunnel import mass
+    data = tomllib.loads((EXAMPLES / "alpha.toml").read_text())
+    without = dict(data, mass=data["mass"][1:])
+    data["mass"][0]["mass"] = 0
+    a, b = (mass.at_time(from_dict(d, "alpha.toml", EXAMPLES), 0.0) for d in (data, without))
+    assert a.mass == b.mass and a.cg == pytest.approx(b.cg, rel=1e-12)

@@ -122,8 +122,8 @@ class _Table:
     def length(self, key, required=False, default=None, positive=False, nonnegative=False, limit="length"):
         return self._quantity(key, "length", self.length_unit, required, default, positive, nonnegative, limit)
 
-    def mass(self, key, required=False, default=None):
-        return self._quantity(key, "mass", self.mass_unit, required, default, True, False, "mass")
+    def mass(self, key, required=False, default=None, zero_ok=False):
+        return self._quantity(key, "mass", self.mass_unit, required, default, not zero_ok, zero_ok, "mass")
 
     def number(self, key, default=None, positive=False, nonnegative=False, limit: str | None = None):
         if key not in self.data:
@@ -548,7 +548,9 @@ def _mass_item(t: _Table, rocket_length: float) -> MassItem:
     # inertia: pitch moment of inertia about the item's own CG, in (mass unit)·(length unit)²
     inertia = t.number("inertia", 0.0, nonnegative=True) * units.MASS[t.mass_unit] * units.LENGTH[t.length_unit] ** 2
     t._limit("inertia", inertia, "inertia")
-    return MassItem(name=t.text("name", "mass"), mass=t.mass("mass", required=True), x=position, inertia=inertia)
+    # zero allowed: "no nose weight" is where a sweep of it starts
+    return MassItem(name=t.text("name", "mass"), mass=t.mass("mass", required=True, zero_ok=True), x=position,
+                    inertia=inertia)
 
 
 def _motor(t: _Table, base: Path, rocket_length: float) -> MotorMount:
