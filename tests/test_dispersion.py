@@ -155,3 +155,13 @@ def test_a_lug_creeping_off_the_pad_has_finite_drag():
     assert all(0 < v <= values[0] for v in values)   # laminar f = 64/Re_d is largest at the smallest Re
     heavier = Lumped(alpha).sample(1.023417942882924, 0.0, 1.0158388972984345)
     assert rail_exit(heavier, Launch()) is not None
+
+
+def test_a_design_without_a_motor_is_told_where_one_goes(run_cli, tmp_path):
+    import re
+
+    from conftest import EXAMPLES
+    path = tmp_path / "nomotor.toml"
+    path.write_text(re.sub(r"\[motor\][^\[]*", "", (EXAMPLES / "alpha.toml").read_text()))
+    code, out, err = run_cli("dispersion", path, "-n", "5", "--workers", "1")
+    assert code == 2 and "motor: missing: a dispersion flies the rocket (add [motor] in the design file)" in err

@@ -60,7 +60,7 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
         check_target(option, target, (design,))
     path, rocket = load_input(design, None, None, None, None, None, None, None, None, None, None, None)
     if rocket.motor is None:
-        raise InputError(str(path), "motor", "missing: a dispersion flies the rocket ([motor] in the design)")
+        raise InputError(str(path), "motor", f"missing: a dispersion flies the rocket (add {rocket.where_a_motor_goes})")
     rail = rail_length(rail_text, rocket.length_unit) if rail_text else None
     launch = launch_from(path, {"rail_length": rail, "turbulence": _turbulence(turbulence_text)}, Atmosphere())
     u = _uncertainties(launch, wind_text, wind_from_text, mass_text, cg_text, cd_text, angle_text, impulse_text)
