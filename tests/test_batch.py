@@ -20,7 +20,8 @@ def test_each_row_is_what_analyze_says_and_bad_files_get_their_error(run_cli, tm
     files = [EXAMPLES / "alpha.toml", ROOT / "meshes" / "alpha.stl", bad, tmp_path / "missing.stl",
              EXAMPLES / "unstable.toml"] + ([ORK] if ORK.exists() else [])
     out = tmp_path / "results.csv"
-    code, _, err = run_cli("batch", *files, "--workers", "1", "-o", out)
+    # --material: the mesh built as one solid (a mesh option: the design files and .ork are as they are)
+    code, _, err = run_cli("batch", *files, "--workers", "1", "--material", "PLA", "-o", out)
     assert code == 0, err
     assert "2 with an error" in err
     rows = list(csv.DictReader(io.StringIO(out.read_text())))
@@ -28,7 +29,8 @@ def test_each_row_is_what_analyze_says_and_bad_files_get_their_error(run_cli, tm
     assert "component[0].length: must be > 0" in rows[2]["error"] and rows[2]["verdict"] == ""
     assert rows[3]["error"].endswith("no such file")
     for row in (r for r in rows if not r["error"]):
-        code, out, err = run_cli("analyze", row["file"], "--json")
+        mesh = ("--material", "PLA") if row["file"].endswith(".stl") else ()
+        code, out, err = run_cli("analyze", row["file"], *mesh, "--json")
         assert code == 0, err
         said = json.loads(out)
         assert row["name"] == said["name"] and row["verdict"] == said["verdict"]

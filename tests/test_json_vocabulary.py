@@ -49,7 +49,8 @@ def docs(tmp_path_factory) -> dict[str, dict]:
         "analyze": _run("analyze", ALPHA, "--json"),
         "analyze --alpha --wind": _run("analyze", ALPHA, "--json", "--alpha", "10", "--wind", WIND),
         "analyze --mach-sweep": _run("analyze", ALPHA, "--json", "--mach-sweep"),
-        "analyze mesh": _run("analyze", stl, "--json"),
+        "analyze mesh": _run("analyze", stl, "--json", "--material", "PLA"),
+        "analyze bare mesh": _run("analyze", stl, "--json"),      # its CG assumed: incomplete, null margins
         "analyze --compare": _run("analyze", ORK_SIMPLE, "--json", "--compare"),
         "analyze --all-configs": _run("analyze", ORK_SIMPLE, "--json", "--all-configs"),
         "analyze --config": _run("analyze", ORK_SIMPLE, "--json", "--config", "1"),

@@ -27,10 +27,11 @@ needs_real = pytest.mark.skipif(not REAL.is_dir(), reason=f"the real meshes are 
 _cache: dict[str, object] = {}
 
 
-def load(name):
-    if name not in _cache:
-        _cache[name] = windtunnel.load(REAL / name)
-    return _cache[name]
+def load(name, **options):
+    key = (name, *sorted(options.items()))
+    if key not in _cache:
+        _cache[key] = windtunnel.load(REAL / name, **options)
+    return _cache[key]
 
 
 def close(got, want, rel=0.02):
@@ -63,7 +64,7 @@ def frame(rocket):
 
 @needs_real
 def test_epr1_whole_rocket():
-    r = load("epr1_sestava.stl")
+    r = load("epr1_sestava.stl", material="PLA")     # one solid material: the verdict is on the geometry
     assert frame(r) == ("whole", "mm", "z", "+")
     close(r.length, 0.4076, 0.005)
     assert len(noses(r)) == 1 and r.body[0].kind == "nose"
@@ -157,7 +158,7 @@ def test_c18_fin_can_alone_is_incomplete():
 
 @needs_real
 def test_sv_3mf_fin_can_with_guide_tube():
-    r = load("sv_engine-mount.3mf")
+    r = load("sv_engine-mount.3mf", material="PLA")   # built as declared: incomplete as a part
     info = r.mesh.info
     assert (info["kind"], info["part"], info.get("units_declared")) == ("part", "fin can", "mm")
     assert [f.count for f in r.fins] == [4]
@@ -220,7 +221,8 @@ def test_a_nose_floating_ahead_of_the_tube_is_an_exploded_view(tmp_path):
     aft = x >= nose.x1
     rest = meshing.revolve(np.r_[nose.x1, x[aft]], np.r_[0.0, r[aft]], 96)
     fins = [meshing.fin_plate(design.fins[0], a) for a in design.fins[0].fin_angles()]
-    rocket = windtunnel.load(_write(tmp_path / "exploded_nose.stl", np.concatenate([tip, rest] + fins)))
+    rocket = windtunnel.load(_write(tmp_path / "exploded_nose.stl", np.concatenate([tip, rest] + fins)),
+                             material="PLA")       # built as declared: incomplete as an exploded view
     assert rocket.mesh.info["kind"] == "exploded"
     assert windtunnel.analyze(rocket).verdict == "incomplete"
 

@@ -228,8 +228,8 @@ def test_report_of_an_stl_mesh(tmp_path, capsys):
     """The same report from a mesh: the bundled example exported to STL, read back, reported."""
     stl, pdf = tmp_path / "alpha.stl", tmp_path / "alpha.pdf"
     main(["export", str(EXAMPLES / "alpha.toml"), "-o", str(stl), "--units", "mm"])
-    data = run_json(capsys, stl)
-    main(["report", str(stl), "-o", str(pdf)])
+    data = run_json(capsys, stl, "--material", "PLA")      # the design's solid parts, read back as one solid
+    main(["report", str(stl), "--material", "PLA", "-o", str(pdf)])
     texts = page_texts(pdf)
     summary = texts[0]
     assert data["verdict"].upper() in summary and "the mesh's own outline" in " ".join(texts)
@@ -427,25 +427,26 @@ def _without_motor(tmp_path) -> Path:
 
 
 REALMESH = Path("/work/shared/reference/realmesh")
-NO_MOTOR = [pytest.param("design", id="alpha without its motor"),
-            pytest.param(REALMESH / "dom_rocket_seated.stl", id="dom_rocket_seated.stl",
+NO_MOTOR = [pytest.param("design", {}, id="alpha without its motor"),
+            pytest.param(REALMESH / "dom_rocket_seated.stl", {"material": "PLA"}, id="dom_rocket_seated.stl",
                          marks=pytest.mark.skipif(not REALMESH.is_dir(), reason="no real meshes here"))]
 
 
-@pytest.mark.parametrize("design", NO_MOTOR)
-def test_a_design_without_a_motor_has_one_state_named_so(tmp_path, capsys, design):
+@pytest.mark.parametrize("design, options", NO_MOTOR)
+def test_a_design_without_a_motor_has_one_state_named_so(tmp_path, capsys, design, options):
     """With no motor there is one state, and it is not the rocket as it flies: every page and the forum
     picture name it "without a motor" as analyze does, never "at launch" / "at burnout" columns."""
     from windtunnel.present.report_png import forum_figure
     path = _without_motor(tmp_path) if design == "design" else design
-    main(["report", str(path), "-o", str(tmp_path / "r.pdf"), "--png", str(tmp_path / "r.png")])
+    given = [arg for key, value in options.items() for arg in (f"--{key}", value)]
+    main(["report", str(path), *given, "-o", str(tmp_path / "r.pdf"), "--png", str(tmp_path / "r.png")])
     assert "without a motor" in capsys.readouterr().err
     texts = page_texts(tmp_path / "r.pdf")
     lines = [line for t in texts for line in t.splitlines()]
     assert any(line.strip() == "without a motor" for line in texts[0].splitlines())   # the states' one column
     for word in ("at launch", "at burnout", "at rail exit", "launch CG", "burnout CG", "CG (launch)"):
         assert not [line for line in lines if word in line], word
-    a = windtunnel.analyze(windtunnel.load(path))
+    a = windtunnel.analyze(windtunnel.load(path, **options))
     picture = " ".join(t.get_text() for t in forum_figure(a).texts)
     assert "without a motor" in picture and "at launch" not in picture
 
@@ -480,7 +481,8 @@ def _side_view_labels(fig):
 
 
 SIDE_VIEWS = [pytest.param(EXAMPLES / "alpha.toml", {}, id="alpha.toml"),
-              pytest.param(REALMESH / "jorvik_rocket_assembled.stl", {"units": "cm"}, id="jorvik_rocket_assembled.stl",
+              pytest.param(REALMESH / "jorvik_rocket_assembled.stl", {"units": "cm", "material": "PLA"},
+                           id="jorvik_rocket_assembled.stl",
                            marks=pytest.mark.skipif(not REALMESH.is_dir(), reason="no real meshes here"))]
 
 

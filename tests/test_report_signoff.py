@@ -29,7 +29,9 @@ def summary_pdf(design: Path, paper: str, out: Path) -> list[str]:
     from windtunnel.present import report
     from windtunnel.present.report_summary import summary_page
 
-    a = run(windtunnel.load(design))
+    # a mesh as one solid material (its build declared): the full page of a rocket with a verdict
+    options = {"material": "PLA"} if design.suffix == ".stl" else {}
+    a = run(windtunnel.load(design, **options))
     with mpl.rc_context(report.STYLE):
         pages = report.Pages(paper, a.rocket.name)
         summary_page(pages, a, report.Context(sources=(design,)), report.report_time())

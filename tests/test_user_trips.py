@@ -126,17 +126,17 @@ def test_a_units_guess_says_so_and_stops_a_verdict_that_depends_on_it(tmp_path, 
     not depend on it (CP and CG scale together), but a motor added with --with weighs 2.54³ times more against
     the mesh in cm than in inches: no verdict on a guess; --units gives it."""
     path = _inch_alpha(tmp_path)
-    bare = windtunnel.load(path)
+    bare = windtunnel.load(path, material="PLA")     # built as declared: only the units can stop a verdict
     note = next(w for w in bare.warnings if w.startswith("units:"))
     assert "assumed in" in note and "cm: 0.106 m" in note and "a guess" in note
     assert not bare.incomplete
     extras = write_design('units = { length = "mm", mass = "g" }\n[motor]\ndesignation = "C6-5"\n'
                           'mount_diameter = 18\n', name="extras.toml")
-    guessed = windtunnel.analyze(windtunnel.load(path, extras=str(extras)))
+    guessed = windtunnel.analyze(windtunnel.load(path, extras=str(extras), material="PLA"))
     assert guessed.verdict == "incomplete" and "the units are a guess" in guessed.reason
-    told = windtunnel.analyze(windtunnel.load(path, extras=str(extras), units="in"))
+    told = windtunnel.analyze(windtunnel.load(path, extras=str(extras), units="in", material="PLA"))
     assert told.verdict != "incomplete"
-    mm = windtunnel.load(ROOT / "meshes" / "alpha.stl", extras=str(extras))      # 270 units: mm, no guess
+    mm = windtunnel.load(ROOT / "meshes" / "alpha.stl", extras=str(extras), material="PLA")   # 270 units: mm
     assert not mm.incomplete and not any("a guess" in w for w in mm.warnings)
 
 
@@ -197,7 +197,7 @@ def test_a_margin_without_a_motor_says_so(run_cli):
     the margin down (the EP-R1: 3.09 cal as a bare mesh, 2.45 cal in its .ork with its C6). Its verdict and
     checks say "without a motor", not "at launch"."""
     import json
-    code, out, _ = run_cli("analyze", ROOT / "meshes" / "alpha.stl", "--json")
+    code, out, _ = run_cli("analyze", ROOT / "meshes" / "alpha.stl", "--material", "PLA", "--json")
     data = json.loads(out)
     assert "without a motor" in data["reason"] and "at launch" not in data["reason"]
     launch = next(c for c in data["checks"] if c["name"] == "margin_launch")

@@ -163,6 +163,8 @@ def analyze(rocket: Rocket, mach: float = 0.3, cg: float | None = None,
     if rocket.tube_fins and mach > SUBSONIC_END:
         warnings.append(f"tube fins: their ring-wing lift slope is the subsonic one at Mach {mach:g} too (no "
                         "transonic or supersonic method for them here)")
+    if cg is not None:   # a measured balance point: an assumed mass distribution no longer decides the margin
+        rocket = rocket.with_measured_cg()
     aero = barrowman(rocket, mach)
     lateral = lateral_area(rocket)
     launch, burnout, parts = mass_mod.launch_and_burnout(rocket)

@@ -7,7 +7,7 @@ carry their planform polygon; everything that has mass but no shape of its own i
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -275,6 +275,20 @@ class LaunchLug:
     frontal_area: float = 0.0    # rail button: the area its drag acts on, m²
 
 
+@dataclass(frozen=True)
+class AssumedCG:
+    """A mass distribution the input only assumes (a bare mesh gives the shape, not how it is built):
+    ``item``, the one in ``Rocket.masses`` so assumed; ``readings``, (how built, MassItem) for the same shape
+    built in ways that bracket it (``item`` among them); ``why`` and ``remedy``, the words of the reason,
+    and ``reason``, the sentence it puts in ``Rocket.incomplete`` with the rocket's CG in each reading
+    (inputs/mesh/construction.py). A measured balance point (``Rocket.with_measured_cg``) settles it."""
+    item: MassItem
+    readings: tuple[tuple[str, MassItem], ...]
+    why: str
+    remedy: str
+    reason: str = ""
+
+
 UNROUND = "not round"   # a mesh's info["part"] when it has no one axis: nothing found along the one taken is a part
 PARACHUTE_CD = 0.8   # on the nominal canopy area (OpenRocket Parachute.DEFAULT_CD; physics notes: 0.75–0.8)
 
@@ -322,10 +336,19 @@ class Rocket:
     # Dual deploy: the device that opens at the first event (apogee, or the motor's charge) when
     # ``recovery`` waits for its altitude; None there: a free fall to the main.
     drogue: Recovery | None = None
+    assumed_cg: AssumedCG | None = None   # its reason is one of ``incomplete``; None: the CG is not assumed
 
     @property
     def length(self) -> float:
         return max(s.x1 for s in self.body)
+
+    def with_measured_cg(self) -> "Rocket":
+        """The rocket when its launch CG is measured (``--cg``): an assumed mass distribution no longer
+        decides the margin, so its reason leaves ``incomplete``; every other reason stays."""
+        if self.assumed_cg is None:
+            return self
+        reason = self.assumed_cg.reason
+        return replace(self, assumed_cg=None, incomplete=tuple(r for r in self.incomplete if r != reason))
 
     @property
     def unrecognised(self) -> bool:

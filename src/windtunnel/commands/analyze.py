@@ -108,6 +108,8 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_tex
     from .fly import rail_length
 
     cg = balance_point(cg_text, "--cg", rocket)
+    if cg is not None:    # measured: the flights and checks below see the rocket the analysis judges
+        rocket = rocket.with_measured_cg()
     rail = rail_length(rail_text, rocket.length_unit)
     wind = wind_limit(wind_text)
     options = {"alpha": alpha} if alpha is not None else {}

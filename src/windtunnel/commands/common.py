@@ -157,6 +157,13 @@ def load_input(design, units, axis, nose, material, density, wall, infill, mass_
     return path, rocket
 
 
+def as_it_is(rocket) -> str:
+    """What a pivot test or flight of an incomplete model is of, for its first line: a part (or what the
+    model lacks) is not the whole rocket; a whole mesh whose build is only assumed flies at an assumed CG."""
+    only_cg = rocket.assumed_cg is not None and rocket.incomplete == (rocket.assumed_cg.reason,)
+    return "as it is, at the CG assumed" if only_cg else "as it is, not of a whole rocket"
+
+
 def needs_a_body(path, rocket, what: str) -> None:
     """Refuse a mesh that is no body of revolution for ``what`` (a pivot test, a demo, a worksheet): each is
     built on the body's profile, and along no one axis there is none (analyze shows what the mesh holds)."""
@@ -172,8 +179,12 @@ def with_motor(rocket, motor, delay):
 
     from ..model import MotorMount
     old = rocket.motor
-    return dataclasses.replace(rocket, motor=MotorMount(motor=motor, x_aft=old.x_aft if old else rocket.length,
-                                                        delay=delay, bore=old.bore if old else None))
+    rocket = dataclasses.replace(rocket, motor=MotorMount(motor=motor, x_aft=old.x_aft if old else rocket.length,
+                                                          delay=delay, bore=old.bore if old else None))
+    if rocket.assumed_cg is None:
+        return rocket
+    from ..inputs.mesh.construction import restate
+    return restate(rocket)     # the CG readings of an assumed mesh build, with this motor in
 
 
 def is_multistage(path: Path) -> bool:

@@ -9,8 +9,8 @@ import click
 
 from .. import limits, units
 from ..errors import InputError, printable
-from .common import (Finite, check_outputs, input_files, input_options, load_input, needs_a_body, parse_length,
-                     parse_speed, resolve_design, stage_drag_coefficients, to_json)
+from .common import (Finite, as_it_is, check_outputs, input_files, input_options, load_input, needs_a_body,
+                     parse_length, parse_speed, resolve_design, stage_drag_coefficients, to_json)
 
 PLOT_FORMATS = (".png", ".pdf", ".svg", ".jpg", ".jpeg")
 
@@ -260,7 +260,7 @@ def render(rocket, launch, drag, flight, hand) -> str:
     re = f.rail_exit
     lines = [f"{printable(rocket.name, 120)}  ({printable(rocket.source)})",
              # a part alone (Rocket.incomplete) flies as the part it is, not as the rocket it belongs to
-             *([f"  incomplete — the flight of this model as it is, not of a whole rocket: "
+             *([f"  incomplete — the flight of this model {as_it_is(rocket)}: "
                 f"{printable('; '.join(rocket.incomplete), 400)}"] if rocket.incomplete else []),
              *([f"  *** {f.dynamics.tumbled} ***"] if f.dynamics and f.dynamics.tumbled else []),
              f"  motor {m.manufacturer} {m.designation} ({m.impulse_class}, {m.total_impulse:.2f} N·s, "

@@ -8,7 +8,7 @@ import click
 
 from .. import limits
 from . import analyze as analyze_command
-from .common import (Finite, balance_point, check_outputs, input_files, input_options, load_input, mach_option,
+from .common import (Finite, as_it_is, balance_point, check_outputs, input_files, input_options, load_input, mach_option,
                      needs_a_body, to_json)
 
 
@@ -84,7 +84,7 @@ def table(exp, env=None) -> str:
     m = exp.model
     lines = [f"{printable(r.name, 120)}  ({printable(r.source)})"]
     if r.incomplete:      # a part is a real object in a tunnel, but not the rocket: no margin, no envelope
-        lines.append("  incomplete — the pivot test of this model as it is, not of a whole rocket: "
+        lines.append(f"  incomplete — the pivot test of this model {as_it_is(r)}: "
                      + printable("; ".join(r.incomplete), 400))
     lines += [f"  the pivot experiment: α {math.degrees(s.alpha[0]):g}–{math.degrees(s.alpha[-1]):g}° "
              f"({len(s.alpha)} angles), {len(s.pivots)} pivots from {f(s.pivots[0])} to {f(s.pivots[-1])}",
@@ -153,8 +153,9 @@ def command(design, alpha_text, pivots, low, high, mach, cg_text, cdc, eta, fin_
     except ValueError as exc:
         raise InputError(str(path), "pivot", str(exc)) from None
     cg = balance_point(cg_text, "--cg", rocket)
-    if cg is not None:
-        exp = dataclasses.replace(exp, cg=cg)
+    if cg is not None:    # measured: an assumed mass distribution no longer keeps the model incomplete
+        rocket = rocket.with_measured_cg()
+        exp = dataclasses.replace(exp, cg=cg, rocket=rocket)
     env = stability_envelope(exp, rocket, min_margin, rail_text, wind_text, cg)
     if plot:
         from ..present import pivot_plots

@@ -164,6 +164,8 @@ def add_max_mach(analysis, rail_length: float = 1.0, launch_cg: float | None = N
     same = abs(fastest.time - hardest.time) < 0.02
     for point in (fastest,) if same else (fastest, hardest):
         line = margin_check(point, analysis.thresholds)[1]
+        if rocket.incomplete:   # no margin of what the model cannot assess (the JSON's is null too)
+            line = line.split(": ")[0] + ": not assessed"
         if same:
             line = line.replace("max Mach", "max Mach and max q", 1)
         lines.append(f"{line}, {point.speed:.0f} m/s, CP {units.to(point.cp, lu):.4g} {lu}")

@@ -275,7 +275,9 @@ def sign_off(pages: Pages, a: Analysis, which: str) -> None:
     """Blanks for the range safety officer: the measured balance point next to the predicted one. Never
     dropped: when page 1 is full, page 1 says where it went, and on its own page it names ``which`` report
     (the rocket, the time, the source file) it signs."""
-    predicted = f"predicted {length_text(a.launch.cg, a.rocket.length_unit)}"
+    # A mesh's assumed build predicts no CG worth checking against (inputs/mesh/construction.py)
+    predicted = ("not predicted" if a.rocket.assumed_cg
+                 else f"predicted {length_text(a.launch.cg, a.rocket.length_unit)}")
     rows = [("Measured CG, ready to fly with motor", predicted, False), ("Swing test or other check", "", False),
             ("Checked by", "", True)]                   # the last row also has a date field
     if pages.y + SIGN_OFF_HEIGHT + SIGN_OFF_GAP > pages.bottom:

@@ -293,14 +293,19 @@ def _answer_page(pages: Pages, a, givens, hand, missing: str, predictions, readi
     cla, cg, cp = a.lateral.centroid, a.launch.cg, a.aero.cp
     pages.text(f"(a) The cutout balances {mm(cla)} from the nose tip (the centre of lateral area, outline at a "
                f"fin roll of {math.degrees(a.lateral.roll_angle):.0f}°).", size=9.5)
-    pages.text(f"(b) The CG ready to fly is {mm(cg)} from the nose tip ({mm(a.burnout.cg)} once the motor has "
-               f"burnt out). It is {abs(cla - cg) * 1000:.0f} mm {'ahead of' if cg < cla else 'behind'} the "
-               "centre of lateral area" + ("; the memo's rule of thumb (at least one body diameter ahead) "
-                                           "says stable." if a.memo_rule_ok else
-                                           "; the memo's rule of thumb (at least one body diameter ahead) is "
-                                           "not met (the rule is cautious; the CP is the better guide).") +
-               f" The CP by Barrowman's method is {mm(cp)}: a margin of {(cp - cg) / d:.2f} calibers "
-               f"(verdict: {a.verdict}).", size=9.5, after=2)
+    if r.incomplete:   # no CG ready to fly to compare, so no margin (a part; a mesh's build only assumed)
+        pages.text(f"(b) The model gives no CG of the rocket ready to fly, so no margin: {'; '.join(r.incomplete)}. "
+                   f"Measure it as (b) says. The CP by Barrowman's method is {mm(cp)} (verdict: {a.verdict}).",
+                   size=9.5, after=2)
+    else:
+        pages.text(f"(b) The CG ready to fly is {mm(cg)} from the nose tip ({mm(a.burnout.cg)} once the motor has "
+                   f"burnt out). It is {abs(cla - cg) * 1000:.0f} mm {'ahead of' if cg < cla else 'behind'} the "
+                   "centre of lateral area" + ("; the memo's rule of thumb (at least one body diameter ahead) "
+                                               "says stable." if a.memo_rule_ok else
+                                               "; the memo's rule of thumb (at least one body diameter ahead) is "
+                                               "not met (the rule is cautious; the CP is the better guide).") +
+                   f" The CP by Barrowman's method is {mm(cp)}: a margin of {(cp - cg) / d:.2f} calibers "
+                   f"(verdict: {a.verdict}).", size=9.5, after=2)
     pages.text(f"(c) What the tool's pivot dynamics predict in a {FAN_SPEED:g} m/s wind (a real pin has "
                "friction, so a model near its balance may stay put):", size=9.5)
     w = pages.text_width

@@ -20,7 +20,7 @@ import numpy as np
 from ... import limits, materials, units
 from ...errors import InputError
 from ...model import MassItem, Rocket
-from . import classify as mesh_classify, read as mesh_read, recognise as mesh_recognise
+from . import classify as mesh_classify, construction, read as mesh_read, recognise as mesh_recognise
 from . import sections as mesh_sections, solid as mesh_solid
 
 DEFAULT_MATERIAL = "pla"
@@ -236,8 +236,10 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
                 warnings.append("the mesh's normals point inwards (inside out): flipped, so the volume is positive")
                 tris32 = np.ascontiguousarray(tris32[:, ::-1])
                 solid = mesh_solid.Integrals(-solid.size, -solid.first, -solid.second, solid.origin)
+        # How it is built: a print (--wall) or one declared solid material; otherwise the CG is an assumption.
+        built = wall_m is not None or (solid is not None and bool(material_label))
         surface = None
-        if solid is None or wall_m is not None:
+        if solid is None or wall_m is not None or not built:
             surface = mesh_solid.surface_integrals(tris32, centre)
         shape_moments = solid if solid is not None else surface
 
@@ -408,11 +410,25 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
                 "volume": volume, "kind": kind.kind, "part": kind.what}
         if declared is not None:
             info["units_declared"] = declared
-        return Rocket(name=path.stem, body=rec.body, fins=rec.fins, masses=masses, motor=motor, recovery=recovery,
-                      drogue=drogue, lugs=rec.lugs, source=file, length_unit=unit, mass_unit=mass_unit,
-                      warnings=tuple(warnings),
-                      incomplete=kind.reasons + (guessed if extras is not None or wall_m is not None else ()),
-                      mesh=MeshData(triangles=t.astype(np.float32), recognition=rec, info=info))
+        rocket = Rocket(name=path.stem, body=rec.body, fins=rec.fins, masses=masses, motor=motor, recovery=recovery,
+                        drogue=drogue, lugs=rec.lugs, source=file, length_unit=unit, mass_unit=mass_unit,
+                        warnings=tuple(warnings),
+                        incomplete=kind.reasons + (guessed if extras is not None or wall_m is not None else ()),
+                        mesh=MeshData(triangles=t.astype(np.float32), recognition=rec, info=info))
+        if built:
+            return rocket
+        if solid is None:    # open: only the shell it is already spread as
+            return construction.assume(rocket, item, (("spread as a thin shell", item),),
+                                       "the mesh is open and --mass gives the mass, not where it is",
+                                       "give --cg (measured) or --wall and --infill (a 3D print)")
+        shell, _ = _mass_item(solid, surface, frame, scale, rho, material_label, construction.NOMINAL_WALL, 0.0,
+                              mass_kg, rec, file, [])
+        label = material_label or DEFAULT_MATERIAL.upper()
+        why = ("--mass gives the mass, not where it is" if mass_kg is not None
+               else "a mesh gives the shape, not how it is built")
+        return construction.assume(rocket, item, (
+            ("as a uniform solid" if mass_kg is not None else f"as solid {label}", item),
+            (f"as a thin shell printed with a {construction.NOMINAL_WALL * 1000:g} mm wall and no infill", shell)), why)
 
     return build(tris32, checked=False)
 

@@ -1,0 +1,143 @@
+"""A bare mesh's CG is an assumption (inputs/mesh/construction.py): no margin verdict on it until the user
+says how it is built (--cg, --wall/--infill, --material/--density). The CG readings in the reason are checked
+against trimesh's own centroids and against the same mesh analysed with that construction declared."""
+from __future__ import annotations
+
+import csv
+import io
+import json
+import re
+from pathlib import Path
+
+import pytest
+
+import windtunnel
+
+from conftest import ROOT
+
+REAL = Path("/work/shared/reference/realmesh")
+DOM = REAL / "dom_rocket_seated.stl"
+needs_real = pytest.mark.skipif(not DOM.is_file(), reason="the real meshes are not here")
+C6 = '[motor]\ndesignation = "C6-3"\n'
+
+
+def analyze(run_cli, *args):
+    code, out, err = run_cli("analyze", *map(str, args), "--json")
+    assert code == 0, err
+    return json.loads(out)
+
+
+def readings(reason: str) -> tuple[float, float]:
+    """(solid, thin shell) balance points in mm, as the reason states them."""
+    solid = re.search(r"as solid PLA the rocket balances at ([\d.]+) mm", reason)
+    shell = re.search(r"as a thin shell printed with a 0\.8 mm wall and no infill at ([\d.]+) mm", reason)
+    assert solid and shell, reason
+    return float(solid.group(1)), float(shell.group(1))
+
+
+@pytest.fixture
+def extras(tmp_path):
+    path = tmp_path / "ex.toml"
+    path.write_text(C6, encoding="utf-8")
+    return path
+
+
+@needs_real
+def test_bare_dom_is_incomplete_with_trimesh_centroids_in_its_reason(run_cli):
+    import trimesh
+    said = analyze(run_cli, DOM)
+    assert said["verdict"] == "incomplete" and said["ready"] == "incomplete"
+    assert said["launch"]["margin_cal"] is None and said["burnout"]["margin_cal"] is None
+    assert said["envelope"] is None
+    (reason,) = [r for r in said["incomplete"] if r.startswith("the CG is not known")]
+    solid, shell = readings(reason)
+    # Independent: trimesh's volume centroid and area-weighted surface centroid; nose tip at +y (README).
+    mesh = trimesh.load(DOM)
+    tip = mesh.bounds[1, 1] * 1.0
+    area_centroid = (mesh.area_faces[:, None] * mesh.triangles_center).sum(0) / mesh.area_faces.sum()
+    assert solid == pytest.approx(tip - mesh.center_mass[1], abs=0.2)
+    # The shell reading corrects the thin fins to solid plates: within 1 % of the bare surface centroid.
+    assert shell == pytest.approx(tip - area_centroid[1], rel=0.01)
+    assert "--cg" in reason and "--wall" in reason and "--material" in reason
+
+
+@needs_real
+def test_with_a_motor_the_readings_are_the_declared_builds_launch_cgs(run_cli, extras):
+    said = analyze(run_cli, DOM, "--with", extras)
+    assert said["verdict"] == "incomplete" and said["launch"]["margin_cal"] is None
+    solid, shell = readings(said["reason"])
+    as_solid = analyze(run_cli, DOM, "--with", extras, "--material", "PLA")
+    as_shell = analyze(run_cli, DOM, "--with", extras, "--wall", "0.8 mm", "--infill", "0")
+    assert solid == pytest.approx(as_solid["launch"]["cg"] * 1000, abs=0.05)
+    assert shell == pytest.approx(as_shell["launch"]["cg"] * 1000, abs=0.05)
+    assert readings(analyze(run_cli, DOM)["reason"]) != (solid, shell)   # the motor moves both aft
+    # The same motor from --motor: the reason is said again with it in.
+    assert readings(analyze(run_cli, DOM, "--motor", "C6-3")["reason"]) == (solid, shell)
+
+
+@needs_real
+@pytest.mark.parametrize("construction", [("--wall", "0.45 mm", "--infill", "5"), ("--cg", "322 mm"),
+                                          ("--material", "PLA"), ("--density", "1240"),
+                                          ("--mass", "143 g", "--cg", "322 mm")],
+                         ids=["print", "cg", "material", "density", "mass-and-cg"])
+def test_a_declared_construction_gives_a_verdict(run_cli, extras, construction):
+    said = analyze(run_cli, DOM, "--with", extras, *construction)
+    assert said["incomplete"] == [] and said["verdict"] != "incomplete"
+    assert said["launch"]["margin_cal"] is not None
+    if "--cg" in construction:
+        assert said["launch"]["cg"] == pytest.approx(0.322)
+
+
+@needs_real
+def test_the_real_print_is_stable_and_the_solid_default_was_not(run_cli, extras):
+    """The real rocket (PETG, 5 % infill, one 0.45 mm perimeter) flew on a C6-3: the print model says
+    stable; the old solid default said overstable, nearly twice the margin."""
+    printed = analyze(run_cli, DOM, "--with", extras, "--material", "PETG", "--wall", "0.45 mm", "--infill", "5")
+    solid = analyze(run_cli, DOM, "--with", extras, "--material", "PLA")
+    assert printed["verdict"] == "stable"
+    assert solid["launch"]["margin_cal"] > 1.8 * printed["launch"]["margin_cal"]
+
+
+@needs_real
+def test_mass_alone_leaves_the_cg_assumed(run_cli, extras):
+    said = analyze(run_cli, DOM, "--with", extras, "--mass", "143 g")
+    assert said["verdict"] == "incomplete"
+    assert "--mass gives the mass, not where it is" in said["reason"]
+    (mesh,) = [c for c in said["components"] if c["name"].startswith("mesh")]
+    assert mesh["mass"] == pytest.approx(0.143)
+    solid = analyze(run_cli, DOM, "--with", extras, "--mass", "143 g", "--material", "PLA")
+    assert solid["verdict"] != "incomplete"       # declared one solid material: the same spread, now said
+    assert f"as a uniform solid the rocket balances at {solid['launch']['cg'] * 1000:.4g} mm" in said["reason"]
+
+
+@needs_real
+def test_pivot_runs_as_it_is_and_a_measured_cg_settles_it(run_cli, extras):
+    code, out, err = run_cli("pivot", DOM, "--with", extras, "--pivots", "40", "--alpha", "0:30:3")
+    assert code == 0, err
+    assert out.splitlines()[1].startswith("  incomplete — the pivot test of this model as it is, at the CG assumed")
+    code, out, err = run_cli("pivot", DOM, "--with", extras, "--pivots", "40", "--alpha", "0:30:3", "--cg", "322 mm",
+                             "--json")
+    assert code == 0, err
+    said = json.loads(out)
+    assert said["launch"]["cg"] == pytest.approx(0.322) and said["envelope"] is not None
+
+
+def test_api_measured_cg_drops_only_the_cg_reason():
+    rocket = windtunnel.load(ROOT / "meshes" / "alpha.stl")
+    assert rocket.assumed_cg is not None and rocket.assumed_cg.reason in rocket.incomplete
+    assert windtunnel.analyze(rocket).verdict == "incomplete"
+    measured = windtunnel.analyze(rocket, cg=0.17)
+    assert measured.verdict != "incomplete" and measured.rocket.incomplete == ()
+    part = windtunnel.load(REAL / "olx_nose.stl") if (REAL / "olx_nose.stl").is_file() else None
+    if part is not None:    # a nose cone alone stays incomplete for its own reason
+        assert windtunnel.analyze(part, cg=0.03).verdict == "incomplete"
+
+
+def test_batch_row_of_a_bare_mesh_is_incomplete_with_empty_margins(run_cli, tmp_path):
+    out = tmp_path / "results.csv"
+    code, _, err = run_cli("batch", ROOT / "meshes" / "alpha.stl", "--workers", "1", "-o", out)
+    assert code == 0, err
+    (row,) = csv.DictReader(io.StringIO(out.read_text()))
+    assert row["verdict"] == "incomplete" and row["ready"] == "incomplete"
+    assert row["launch_margin_cal"] == row["burnout_margin_cal"] == row["min_margin_cal"] == ""
+    assert float(row["launch_cg"]) > 0      # what is there (mass, CG, CP) is still shown
