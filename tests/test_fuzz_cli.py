@@ -300,7 +300,7 @@ def mesh_file(draw) -> tuple[str, bytes]:
             vertices[:, 1] = 0.0
         else:
             faces = np.concatenate([faces] * draw(st.integers(2, 4)))
-    fmt = draw(st.sampled_from(["stl", "stl_ascii", "obj", "ply"]))
+    fmt = draw(st.sampled_from(["stl", "stl_ascii", "obj", "obj_negative", "ply", "ply_binary", "3mf"]))
     if fmt.startswith("stl"):
         safe = np.clip(faces, 0, len(vertices) - 1)
         tris = vertices[safe].astype(np.float32)
@@ -315,9 +315,29 @@ def mesh_file(draw) -> tuple[str, bytes]:
     if fmt == "obj":
         lines += [f"f {a + 1} {b + 1} {c + 1}" for a, b, c in faces]
         return "obj", ("\n".join(lines) + "\n").encode()
-    header = ["ply", "format ascii 1.0", f"element vertex {len(vertices)}", "property float x", "property float y",
+    if fmt == "obj_negative":       # relative indices with texture and normal slots, as some exporters write
+        lines += ["vn 0 0 1"] + [f"f {a - len(vertices)}//1 {b - len(vertices)}//1 {c - len(vertices)}//1"
+                                 for a, b, c in faces]
+        return "obj", ("\n".join(lines) + "\n").encode()
+    if fmt == "3mf":
+        model = ('<?xml version="1.0"?><model unit="millimeter" '
+                 'xmlns="http://schemas.microsoft.com/3dmanufacturing/core/2015/02"><resources><object id="1">'
+                 '<mesh><vertices>' + "".join(f'<vertex x="{x}" y="{y}" z="{z}"/>' for x, y, z in vertices) +
+                 '</vertices><triangles>' + "".join(f'<triangle v1="{a}" v2="{b}" v3="{c}"/>' for a, b, c in faces) +
+                 '</triangles></mesh></object></resources><build><item objectid="1" '
+                 'transform="1 0 0 0 1 0 0 0 1 10 20 30"/></build></model>')
+        buffer = io.BytesIO()
+        with zipfile.ZipFile(buffer, "w", zipfile.ZIP_DEFLATED) as z:
+            z.writestr("3D/3dmodel.model", model)
+        return "3mf", buffer.getvalue()
+    header = ["ply", f"format {'binary_little_endian' if fmt == 'ply_binary' else 'ascii'} 1.0",
+              f"element vertex {len(vertices)}", "property float x", "property float y",
               "property float z", f"element face {len(faces)}", "property list uchar int vertex_indices",
               "end_header"]
+    if fmt == "ply_binary":
+        record = np.zeros(len(faces), [("n", "u1"), ("i", "<i4", 3)])
+        record["n"], record["i"] = 3, faces
+        return "ply", ("\n".join(header) + "\n").encode() + vertices.astype("<f4").tobytes() + record.tobytes()
     body = [f"{x} {y} {z}" for x, y, z in vertices] + [f"3 {a} {b} {c}" for a, b, c in faces]
     return "ply", ("\n".join(header + body) + "\n").encode()
 

@@ -398,7 +398,7 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
             more, motor, recovery, drogue = load_extras(extras, length)
             masses = masses + more
 
-        mass_unit = {"mm": "g", "cm": "g", "m": "kg", "in": "oz"}[unit]
+        mass_unit = {"mm": "g", "cm": "g", "m": "kg", "in": "oz", "ft": "oz"}[unit]   # ft: a 3MF's "foot"
         info = {"triangles": int(n), "watertight": bool(watertight), "repaired": repaired, "format": fmt,
                 # The long axis as a file coordinate ("x", or "x~" when tilted), the end the nose is at, and
                 # the exact direction from nose to tail in file coordinates.

@@ -1,8 +1,10 @@
 """Mesh files → a triangle soup: an (n, 3, 3) float32 array in the file's own units.
 
 Binary STL is read straight into numpy (no vertex merging); ASCII STL is parsed token by token with
-numpy, and so is a plain 3MF (one mesh object, no transforms); other formats (OBJ, PLY, other 3MF, …) go
-through trimesh. ``declared_unit`` gives the unit a file declares (3MF's ``unit``). Every malformed file is an ``InputError``.
+numpy, and so is a plain 3MF (one mesh object, no transforms); OBJ and PLY by their own readers (``obj``,
+``ply``: polygons, negative indices, binary PLY with mixed face sizes); a 3MF with components, transforms
+or several model parts, and the other formats (OFF, glTF), through trimesh. ``declared_unit`` gives the
+unit a file declares (3MF's ``unit``). Every malformed file is an ``InputError``.
 """
 from __future__ import annotations
 
@@ -13,6 +15,7 @@ import numpy as np
 
 from ...errors import InputError
 from .. import files
+from . import obj as mesh_obj, ply as mesh_ply
 
 STL_RECORD = np.dtype([("normal", "<f4", (3,)), ("vertices", "<f4", (3, 3)), ("attribute", "<u2")])
 HEADER = 84  # 80-byte header + uint32 triangle count
@@ -22,9 +25,10 @@ MAX_TRIANGLES = 2_000_000
 MAX_UNZIPPED = 128 * 1024 * 1024    # a zipped mesh (3MF) inflates to at most this, the cap of an .ork
 
 
-# 3MF's model@unit values (3MF core specification §3.4) → our unit names (no micron: inferred instead);
+OWN_READERS = {".obj": ("OBJ", mesh_obj.read), ".ply": ("PLY", mesh_ply.read)}
+# 3MF's model@unit values (3MF core specification §3.4) → our unit names (micron: read in mm, ÷ 1000);
 # STL, OBJ and PLY declare none.
-THREEMF_UNITS = {"millimeter": "mm", "centimeter": "cm", "inch": "in", "foot": "ft", "meter": "m"}
+THREEMF_UNITS = {"micron": "mm", "millimeter": "mm", "centimeter": "cm", "inch": "in", "foot": "ft", "meter": "m"}
 
 
 def read(path: Path) -> tuple[np.ndarray, str, list[str]]:
@@ -35,12 +39,18 @@ def read(path: Path) -> tuple[np.ndarray, str, list[str]]:
         raise InputError(file, "", "the file is empty (0 bytes of mesh data)")
     if path.suffix.lower() == ".stl":
         triangles, fmt, warnings = _stl(data, file)
+    elif path.suffix.lower() in OWN_READERS:
+        name, reader = OWN_READERS[path.suffix.lower()]
+        triangles, fmt, warnings = reader(data, file, MAX_TRIANGLES), name, []
     else:
         suffix = path.suffix.lower()
         if data.startswith(b"PK"):       # 3MF is a zip: inflate it under the cap before anyone else does
             data = _unzipped_checked(data, file)
         simple = _simple_3mf(data) if suffix == ".3mf" else None
         triangles, fmt, warnings = (simple, "3MF", []) if simple is not None else _other(data, suffix, file)
+        if suffix == ".3mf" and _3mf_unit_name(data) == "micron":
+            triangles = triangles * np.float32(1e-3)
+            warnings.append("the 3MF's unit is micron: read in mm (÷ 1000)")
     _check_count(len(triangles), file)
     return _without_duplicates(triangles, warnings), fmt, warnings
 
@@ -81,27 +91,45 @@ _3MF_VERTEX = re.compile(rb"<vertex\s+x=" + _XML_NUMBER + rb"\s+y=" + _XML_NUMBE
 _3MF_TRIANGLE = re.compile(rb"<triangle\s+v1=" + _XML_NUMBER + rb"\s+v2=" + _XML_NUMBER + rb"\s+v3=" + _XML_NUMBER)
 
 
-def _3mf_model(data: bytes) -> bytes | None:
-    """The XML of a 3MF package's one model part (inflated under the cap); None if it has not exactly one."""
+def _3mf_model(data: bytes) -> tuple[bytes | None, int]:
+    """(the XML of a 3MF package's root model part, how many model parts it has). The root is the part
+    ``_rels/.rels`` names as the 3D model, else the only ``.model`` part, else ``3D/3dmodel.model``; None if
+    there is none (inflated under the cap). Its ``unit`` is the package's (3MF production extension: the
+    other parts, where Bambu Studio and Orca put the meshes, are referenced from it)."""
     import io
     import zipfile
 
     try:
         with zipfile.ZipFile(io.BytesIO(data)) as z:
-            names = [n for n in z.namelist() if n.lower().endswith(".model")]
-            if len(names) != 1:
-                return None
-            with z.open(names[0]) as member:
-                return files.read_capped(member, MAX_UNZIPPED, "", names[0])
+            names = {n.lower().lstrip("/"): n for n in z.namelist()}
+            models = [n for n in names if n.endswith(".model")]
+            root = _3mf_root(z, names) or (models[0] if len(models) == 1 else "3d/3dmodel.model")
+            if root not in names:
+                return None, len(models)
+            with z.open(names[root]) as member:
+                return files.read_capped(member, MAX_UNZIPPED, "", names[root]), len(models)
     except (OSError, zipfile.BadZipFile, KeyError):
+        return None, 0
+
+
+def _3mf_root(z, names: dict[str, str]) -> str | None:
+    """The model part ``_rels/.rels`` names as the package's 3D model (lower case), if it names one."""
+    if "_rels/.rels" not in names:
         return None
+    with z.open(names["_rels/.rels"]) as member:
+        rels = files.read_capped(member, MAX_UNZIPPED, "", "_rels/.rels")
+    for tag in re.findall(rb"<Relationship\b[^>]*>", rels):
+        target = re.search(rb'Target\s*=\s*["\']([^"\']+)', tag)
+        if b"/3dmanufacturing/" in tag and b"/3dmodel" in tag and target:
+            return target.group(1).decode("utf-8", "replace").lstrip("/").lower()
+    return None
 
 
 def _simple_3mf(data: bytes) -> np.ndarray | None:
-    """A 3MF file of one mesh object placed without a transform (what OpenSCAD and most slicers write),
-    read with numpy; None for anything else (components, transforms, several objects), which trimesh reads."""
-    text = _3mf_model(data)
-    if text is None or text.count(b"<object") != 1 or b"<components" in text or b"transform=" in text:
+    """A 3MF file of one mesh object placed without a transform (what OpenSCAD writes), read with numpy;
+    None for anything else (components, transforms, several objects or model parts), which trimesh reads."""
+    text, parts = _3mf_model(data)
+    if text is None or parts != 1 or text.count(b"<object") != 1 or b"<components" in text or b"transform=" in text:
         return None
     try:
         vertices = np.array(_3MF_VERTEX.findall(text), dtype=np.float64)
@@ -116,12 +144,18 @@ def _simple_3mf(data: bytes) -> np.ndarray | None:
 
 
 def _3mf_unit(data: bytes) -> str | None:
-    """The ``unit`` attribute of a 3MF file's model (default millimetre, as the specification says)."""
-    text = _3mf_model(data)
+    """Our name of the unit a 3MF file's root model declares (default millimetre, as the specification says)."""
+    name = _3mf_unit_name(data)
+    return None if name is None else THREEMF_UNITS.get(name)
+
+
+def _3mf_unit_name(data: bytes) -> str | None:
+    """The ``unit`` attribute of a 3MF file's root model, lower case ("millimeter" when it has none)."""
+    text, _ = _3mf_model(data)
     if text is None:
         return None
     m = re.search(rb"<model[^>]*\bunit\s*=\s*[\"']([a-z]+)[\"']", text[:4096], re.I)
-    return THREEMF_UNITS.get(m.group(1).decode().lower() if m else "millimeter")
+    return m.group(1).decode().lower() if m else "millimeter"
 
 
 def _stl(data: bytes, file: str) -> tuple[np.ndarray, str, list[str]]:
@@ -186,18 +220,33 @@ def _ascii(data: bytes, file: str) -> np.ndarray:
 
 
 def _other(data: bytes, suffix: str, file: str) -> tuple[np.ndarray, str, list[str]]:
+    """Through trimesh (a 3MF already inflated under the cap by ``read``). What trimesh logs as a warning
+    is ours to say, not its logger's (which would print it on stderr): an object the build names but the
+    file does not hold is an error (a part of the rocket missing), anything else a warning."""
     import io
+    import logging
 
     import trimesh
 
-    if data.startswith(b"PK"):       # 3MF is a zip: inflate it under the cap before trimesh does
-        data = _unzipped_checked(data, file)
+    said: list[str] = []
+    handler = logging.Handler(logging.WARNING)
+    handler.emit = lambda record: said.append(record.getMessage())
+    logger = logging.getLogger("trimesh")
+    logger.addHandler(handler)
+    propagate, logger.propagate = logger.propagate, False
     try:
         mesh = trimesh.load(io.BytesIO(data), file_type=suffix[1:], force="mesh", process=False)
         faces = np.asarray(getattr(mesh, "faces", np.empty((0, 3))))
         vertices = np.asarray(getattr(mesh, "vertices", np.empty((0, 3))))
     except Exception as exc:  # trimesh raises many types for unreadable files
         raise InputError(file, "", f"cannot read {suffix} mesh ({type(exc).__name__}: {exc})") from None
+    finally:
+        logger.removeHandler(handler)
+        logger.propagate = propagate
+    missing = [m for m in said if "included but not defined" in m]
+    if missing:
+        raise InputError(file, "", f"names an object it does not hold ({missing[0]}): a part of the model is "
+                                   "missing from the file")
     if faces.size == 0:
         raise InputError(file, "", "the file holds no triangles")
     _check_count(len(faces), file)
@@ -205,7 +254,8 @@ def _other(data: bytes, suffix: str, file: str) -> tuple[np.ndarray, str, list[s
         bad = int(np.flatnonzero((faces < 0).any(axis=1) | (faces >= len(vertices)).any(axis=1))[0])
         raise InputError(file, f"face {bad}", f"refers to a vertex that does not exist (the file has "
                                               f"{len(vertices)} vertices)")
-    return vertices[faces].astype(np.float32), f"{suffix[1:].upper()} (via trimesh)", []
+    notes = [f"reading the {suffix[1:].upper()} file: {m}" for m in said]
+    return vertices[faces].astype(np.float32), f"{suffix[1:].upper()} (via trimesh)", notes
 
 
 def _unzipped_checked(data: bytes, file: str) -> bytes:

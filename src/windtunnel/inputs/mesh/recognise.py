@@ -589,7 +589,9 @@ def fin_planform(tris: np.ndarray, p: Protrusion, root_radius: float, dx: float,
         if notes is not None and lost > 0.02 * fin.area:
             notes.append(f"a fin's outline above the body is in {len(pieces)} pieces; the largest is used "
                          f"({lost / (lost + fin.area):.0%} of its area left out)")
-    fin = fin.simplify(1e-4 * p.height, preserve_topology=True)
+    # Douglas–Peucker keeps different corners from different starting points: start the ring at its
+    # canonical corner (normalize), so the outline does not depend on the order of the file's triangles.
+    fin = shapely.normalize(fin).simplify(1e-4 * p.height, preserve_topology=True)
     ring = np.asarray(fin.exterior.coords)[:-1]
     y = ring[:, 1] - root_radius
     on_root = y <= delta * (1 + 1e-9) + 1e-12

@@ -1,0 +1,181 @@
+"""Stanford PLY → a triangle soup (the PLY format, Turk 1994): ASCII, binary little- and big-endian.
+
+Read: the ``vertex`` element's ``x``, ``y``, ``z`` (of any numeric type) and the ``face`` element's
+``vertex_indices`` (or ``vertex_index``) list, whatever its count and index types and however many corners
+each face has (polygons triangulated by ``polygons``). Every other property (normals, colours, texture
+coordinates, quality) and element (edges, materials) is read past and ignored.
+"""
+from __future__ import annotations
+
+import itertools
+import struct
+
+import numpy as np
+
+from ...errors import InputError
+from . import polygons as mesh_polygons
+
+TYPES = {"char": "i1", "int8": "i1", "uchar": "u1", "uint8": "u1", "short": "i2", "int16": "i2",
+         "ushort": "u2", "uint16": "u2", "int": "i4", "int32": "i4", "uint": "u4", "uint32": "u4",
+         "float": "f4", "float32": "f4", "double": "f8", "float64": "f8"}
+STRUCT = {"i1": "b", "u1": "B", "i2": "h", "u2": "H", "i4": "i", "u4": "I", "f4": "f", "f8": "d"}
+FORMATS = {"ascii": None, "binary_little_endian": "<", "binary_big_endian": ">"}
+INDEX_NAMES = ("vertex_indices", "vertex_index")
+MAX_HEADER = 64 * 1024
+
+
+class _Element:
+    def __init__(self, name: str, count: int):
+        self.name, self.count = name, count
+        self.properties: list[tuple[str, str, str | None]] = []   # (name, value type, list count type or None)
+
+    def fixed(self) -> bool:
+        return all(count is None for _, _, count in self.properties)
+
+
+def read(data: bytes, file: str, max_triangles: int) -> np.ndarray:
+    """(n, 3, 3) float32 triangles of a PLY file's ``data``; every malformed file an ``InputError``."""
+    order, elements, body = _header(data, file)
+    if "vertex" not in elements or "face" not in elements:
+        raise InputError(file, "header", "a PLY mesh needs a 'vertex' and a 'face' element")
+    vertex, face = elements["vertex"], elements["face"]
+    names = [p[0] for p in vertex.properties]
+    if not {"x", "y", "z"} <= set(names):
+        raise InputError(file, "header", "the 'vertex' element has no x, y and z properties")
+    index_name = next((n for n, _, count in face.properties if count is not None and n in INDEX_NAMES), None)
+    if index_name is None:
+        raise InputError(file, "header", "the 'face' element has no 'vertex_indices' list")
+    if face.count > max_triangles:
+        raise InputError(file, "", f"{face.count:,} faces is more than the {max_triangles:,} triangles read "
+                                   "(memory); decimate the mesh in the CAD tool")
+    read_elements = _ascii if order is None else _binary
+    columns = read_elements(data, body, [elements[n] for n in elements], order, file)
+    points = np.stack([columns["vertex"][a].astype(np.float64) for a in "xyz"], axis=1)
+    if not np.isfinite(points).all():
+        k = int(np.flatnonzero(~np.isfinite(points).all(axis=1))[0])
+        raise InputError(file, f"vertex {k}", "has a NaN or infinite coordinate")
+    faces = columns["face"][index_name]
+    sizes = np.fromiter(map(len, faces), np.int64, len(faces))
+    if len(faces) == 0:
+        raise InputError(file, "face", "the file has no faces: it holds no surface")
+    if sizes.min() < 3:
+        k = int(np.argmin(sizes))
+        raise InputError(file, f"face {k}", f"has {sizes[k]} corners; a face needs at least 3")
+    flat = np.fromiter(itertools.chain.from_iterable(faces), np.int64, int(sizes.sum()))
+    bad = (flat < 0) | (flat >= len(points))
+    if bad.any():
+        first = int(np.flatnonzero(bad)[0])
+        k = int(np.searchsorted(np.cumsum(sizes), first, side="right"))
+        raise InputError(file, f"face {k}", f"refers to vertex {flat[first]}, which does not exist "
+                                            f"(the file has {len(points)} vertices)")
+    return points[mesh_polygons.triangulate(points, faces)].astype(np.float32)
+
+
+def _header(data: bytes, file: str) -> tuple[str | None, dict[str, _Element], int]:
+    """(byte order or None for ASCII, the elements in file order, where the body starts)."""
+    end = data.find(b"end_header", 0, MAX_HEADER)
+    if not data.startswith(b"ply") or end < 0:
+        raise InputError(file, "header", "not a PLY file (it must start with 'ply' and have an 'end_header' line "
+                                         "in its first 64 kB)")
+    body = data.find(b"\n", end) + 1
+    if body == 0:
+        raise InputError(file, "header", "the file ends at its header: it holds no vertices or faces")
+    lines = data[:end].decode("ascii", "replace").splitlines()
+    order, elements, fmt = None, {}, None
+    current: _Element | None = None
+    for number, line in enumerate(lines[1:], 2):
+        words = line.split()
+        field = f"header line {number}"
+        if not words or words[0] in ("comment", "obj_info"):
+            continue
+        try:
+            if words[0] == "format" and words[1] in FORMATS:
+                fmt, order = words[1], FORMATS[words[1]]
+            elif words[0] == "element" and len(words) == 3 and words[1] not in elements:
+                current = elements[words[1]] = _Element(words[1], int(words[2]))
+                if current.count < 0:
+                    raise InputError(file, field, f"element {words[1]!r} has a negative count")
+            elif words[0] == "property" and current is not None and words[1] == "list" and len(words) == 5:
+                current.properties.append((words[4], TYPES[words[3]], TYPES[words[2]]))
+            elif words[0] == "property" and current is not None and len(words) == 3:
+                current.properties.append((words[2], TYPES[words[1]], None))
+            else:
+                raise KeyError(line)
+        except (IndexError, KeyError, ValueError):
+            raise InputError(file, field, f"not a PLY header line (format, element, property, comment): "
+                                          f"{line.strip()[:60]!r}") from None
+    if fmt is None:
+        raise InputError(file, "header", "no 'format' line")
+    return order, elements, body
+
+
+def _binary(data: bytes, at: int, elements: list[_Element], order: str, file: str) -> dict[str, dict]:
+    out: dict[str, dict] = {}
+    for element in elements:
+        if element.fixed():
+            dtype = np.dtype([(n, order + t) for n, t, _ in element.properties])
+            size = dtype.itemsize * element.count
+            if at + size > len(data):
+                _truncated(file, element)
+            rows = np.frombuffer(data, dtype, element.count, at)
+            out[element.name] = {n: rows[n] for n, _, _ in element.properties}
+            at += size
+            continue
+        values: dict[str, list] = {n: [] for n, _, _ in element.properties}
+        layout = [(values[name], struct.Struct(order + STRUCT[kind]), count and struct.Struct(order + STRUCT[count]))
+                  for name, kind, count in element.properties]
+        try:
+            for _ in range(element.count):
+                for found, item, count in layout:
+                    if count is None:
+                        found.append(item.unpack_from(data, at)[0])
+                        at += item.size
+                        continue
+                    n = count.unpack_from(data, at)[0]
+                    found.append(struct.unpack_from(f"{order}{n}{item.format[1:]}", data, at + count.size))
+                    at += count.size + n * item.size
+        except struct.error:
+            _truncated(file, element)
+        out[element.name] = values
+    return out
+
+
+def _ascii(data: bytes, at: int, elements: list[_Element], order, file: str) -> dict[str, dict]:
+    words = data[at:].split()
+    out: dict[str, dict] = {}
+    k = 0
+    try:
+        for element in elements:
+            if element.fixed():
+                width = len(element.properties)
+                block = words[k:k + width * element.count]
+                if len(block) < width * element.count:
+                    _truncated(file, element)
+                rows = np.array(block, dtype=np.float64).reshape(element.count, width)
+                out[element.name] = {n: rows[:, j] for j, (n, _, _) in enumerate(element.properties)}
+                k += width * element.count
+                continue
+            values: dict[str, list] = {n: [] for n, _, _ in element.properties}
+            for _ in range(element.count):
+                for name, kind, count in element.properties:
+                    if k >= len(words):
+                        _truncated(file, element)
+                    if count is None:
+                        values[name].append(float(words[k]))
+                        k += 1
+                        continue
+                    n = int(words[k])
+                    if n < 0 or k + 1 + n > len(words):
+                        _truncated(file, element)
+                    values[name].append([int(w) for w in words[k + 1:k + 1 + n]])
+                    k += 1 + n
+            out[element.name] = values
+    except ValueError:
+        raise InputError(file, element.name, "malformed ASCII PLY: a value is not a number (or a list count "
+                                             "not a whole number) where the header says one is") from None
+    return out
+
+
+def _truncated(file: str, element: _Element):
+    raise InputError(file, element.name, f"the file ends before its {element.count:,} {element.name} elements "
+                                         "do (truncated?)")

@@ -1,0 +1,291 @@
+"""The real meshes re-exported as CAD tools, scanners and slicers write OBJ, PLY and 3MF (``cadformats``):
+each reading gives back the STL's own triangles, and ``analyze --json`` the STL's answers (1e-6), whatever
+the objects, groups, polygons, negative indices, normals, colours, units, transforms and thumbnails around
+them; ``report`` runs on each; a malformed file is one line and exit code 2.
+"""
+from __future__ import annotations
+
+import io
+import json
+import struct
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import cadformats
+from test_realmesh import REAL, needs_real
+
+pytestmark = needs_real
+
+# Whole rockets and parts, Z-up and Y-up, mm and cm, STL and 3MF, one to 7 shells (the smaller ones, so
+# the suite stays fast), each with the unit it was drawn in (3MF's name).
+MESHES = {"rt_demo.stl": "millimeter", "c18_mala_raketka1.stl": "millimeter", "dom_rocket_seated.stl": "millimeter",
+          "sv_engine-mount.3mf": "millimeter", "jorvik_rocket_assembled.stl": "centimeter"}
+OPTION = {"millimeter": "mm", "centimeter": "cm"}    # --units, for a file that declares none (as the README says)
+# name: (suffix, writer of the triangles in the unit drawn in, how the file's triangles relate to the STL's)
+FORMATS = {
+    "obj": (".obj", lambda t, unit: cadformats.obj(t), "same"),
+    "obj_y_up": (".obj", lambda t, unit: cadformats.obj(cadformats.y_up(t)), "y_up"),
+    "ply_binary": (".ply", lambda t, unit: cadformats.ply(t, binary=True), "same"),
+    "ply_ascii_y_up": (".ply", lambda t, unit: cadformats.ply(cadformats.y_up(t), binary=False), "y_up"),
+    "3mf_slicer": (".3mf", lambda t, unit: cadformats.threemf(t, unit, cadformats.QUARTER, drawn_in=unit), "same"),
+    "3mf_parts_inch": (".3mf", lambda t, unit: cadformats.threemf(t, "inch", split=True, drawn_in=unit), "inch"),
+}
+# What must agree: the margins and what they are made of, the fins, the verdict.
+COMPARED = ("length", "reference_diameter", "cn_alpha", "cp", "cp_high_alpha", "verdict", "ready",
+            "lateral_area.area", "lateral_area.centroid", "launch.mass", "launch.cg", "launch.margin_cal",
+            "burnout.cg", "burnout.margin_cal", "mesh.kind", "mesh.part", "mesh.volume", "fins")
+
+_triangles: dict[str, np.ndarray] = {}
+_json: dict[tuple, dict] = {}
+
+
+def triangles(mesh: str) -> np.ndarray:
+    from windtunnel.inputs.mesh import read
+    if mesh not in _triangles:
+        _triangles[mesh] = read.read(REAL / mesh)[0]
+    return _triangles[mesh]
+
+
+def shuffled(tris: np.ndarray) -> np.ndarray:
+    return tris[np.random.default_rng(7).permutation(len(tris))]
+
+
+# Binary STLs of the same triangles turned Y-up, or in another order.
+STLS = {"stl_y_up": cadformats.y_up, "stl_shuffled": shuffled}
+
+
+@pytest.fixture(scope="session")
+def exported(tmp_path_factory):
+    """The file of (mesh, format in ``FORMATS`` or ``STLS``), written once per session on first use."""
+    from windtunnel import meshing
+    folder = tmp_path_factory.mktemp("cadformats")
+    made: dict[tuple[str, str], Path] = {}
+
+    def get(mesh: str, fmt: str) -> Path:
+        if (mesh, fmt) not in made:
+            tris = triangles(mesh)
+            suffix = FORMATS[fmt][0] if fmt in FORMATS else ".stl"
+            path = folder / f"{Path(mesh).stem}_{fmt}{suffix}"
+            path.write_bytes(FORMATS[fmt][1](tris, MESHES.get(mesh, "millimeter")) if fmt in FORMATS
+                             else meshing.stl_bytes(STLS[fmt](tris)))
+            made[mesh, fmt] = path
+        return made[mesh, fmt]
+    return get
+
+
+def analysed(run_cli, path: Path, mesh: str) -> dict:
+    """``analyze --json`` of ``path`` (once), with ``--units`` when the file does not say its unit."""
+    options = () if path.suffix == ".3mf" else ("--units", OPTION[MESHES[mesh]])
+    if (path, options) not in _json:
+        code, out, err = run_cli("analyze", path, "--json", *options)
+        assert code == 0, err
+        _json[path, options] = json.loads(out)
+    return _json[path, options]
+
+
+def compared(data: dict) -> dict:
+    """The ``COMPARED`` values of an ``analyze --json`` answer (the fins as their counts and spans)."""
+    out = {}
+    for key in COMPARED:
+        if key == "fins":
+            out[key] = [(c["count"], c["span"], c["root_chord"]) for c in data["components"] if c["kind"] == "fins"]
+            continue
+        value = data
+        for part in key.split("."):
+            value = value[part]
+        out[key] = value
+    return out
+
+
+def agree(got: dict, want: dict, rel: float) -> None:
+    for key, value in want.items():
+        if key == "fins":
+            assert [c for c, _, _ in got[key]] == [c for c, _, _ in value], key
+            np.testing.assert_allclose(np.array(got[key])[:, 1:], np.array(value)[:, 1:], rtol=rel, err_msg=key)
+        elif isinstance(value, float):
+            assert got[key] == pytest.approx(value, rel=rel, abs=1e-12), key
+        else:
+            assert got[key] == value, key
+
+
+def rotations(tris: np.ndarray) -> np.ndarray:
+    """Every triangle in its 3 rotations (same winding) as rows, sorted: equal arrays ⇔ the same triangles."""
+    rows = np.concatenate([np.roll(tris, k, axis=1) for k in range(3)]).reshape(-1, 9).astype(np.float64)
+    return rows[np.lexsort(rows.T[::-1])]
+
+
+@pytest.mark.parametrize("fmt", FORMATS)
+@pytest.mark.parametrize("mesh", MESHES)
+def test_reading_gives_the_stl_triangles(exported, mesh, fmt):
+    from windtunnel.inputs.mesh import read
+    got, name, _ = read.read(exported(mesh, fmt))
+    relation = FORMATS[fmt][2]
+    want = triangles(mesh)
+    if relation == "y_up":
+        want = cadformats.y_up(want)
+    if relation == "inch":       # stored ÷ the inch (rounded), read in inches: back within rounding
+        from scipy.spatial import cKDTree
+        assert len(got) == len(want)
+        inch = cadformats.UNIT_SCALE["inch"] / cadformats.UNIT_SCALE[MESHES[mesh]]
+        distance, _ = cKDTree(rotations(want)).query(got.reshape(-1, 9).astype(np.float64) * inch)
+        assert distance.max() < 1e-6 * np.abs(want).max()
+    else:
+        assert np.array_equal(rotations(got), rotations(want))
+    assert name == {".obj": "OBJ", ".ply": "PLY", ".3mf": "3MF (via trimesh)"}[FORMATS[fmt][0]]
+
+
+@pytest.mark.parametrize("fmt", FORMATS)
+@pytest.mark.parametrize("mesh", MESHES)
+def test_analyze_agrees_with_the_stl(run_cli, exported, mesh, fmt):
+    """The same triangles give the same answers. A Y-up file is compared with the Y-up STL: turning a mesh
+    moves the roll grid of the recognition's sections against it (answers within ~1e-4, the recognition's own
+    resolution, not the format's); the axis found is the turned one."""
+    relation = FORMATS[fmt][2]
+    reference = exported(mesh, "stl_y_up") if relation == "y_up" else REAL / mesh
+    want, got = analysed(run_cli, reference, mesh), analysed(run_cli, exported(mesh, fmt), mesh)
+    # inch: every coordinate rounded to float32 once more (2⁻²⁴ relative) moves the answers by < 6e-7.
+    agree(compared(got), compared(want), rel=1e-6)
+    if relation == "y_up":      # the axis the rocket's own axis went to: z → y (and Fusion's y → z)
+        assert got["mesh"]["axis"] == {"x": "x", "y": "z", "z": "y"}[analysed(run_cli, REAL / mesh, mesh)["mesh"]["axis"]]
+    if FORMATS[fmt][0] == ".3mf":      # read from the root part, whichever part holds the mesh
+        assert got["mesh"]["units_declared"] == ("in" if relation == "inch" else OPTION[MESHES[mesh]])
+        assert got["mesh"]["units_inferred"] is False
+    assert not [w for w in got["warnings"] if "unit" not in w and w not in want["warnings"]]
+
+
+@pytest.mark.parametrize("mesh", MESHES)
+def test_the_order_of_the_triangles_does_not_matter(run_cli, exported, mesh):
+    """Readers list triangles in their own order (by object, by polygon size): the answers must not move.
+    (The fins' outline once depended on where shapely's ring started: 1e-5 on the CN_α of sv_engine-mount.)"""
+    agree(compared(analysed(run_cli, exported(mesh, "stl_shuffled"), mesh)),
+          compared(analysed(run_cli, REAL / mesh, mesh)), rel=1e-9)
+
+
+@pytest.mark.parametrize("unit,name", [("micron", "mm"), ("centimeter", "cm"), ("meter", "m"), ("foot", "ft")])
+def test_every_3mf_unit_is_read(run_cli, tmp_path, unit, name):
+    """The fin can in each of 3MF's units (core specification §3.4) is the same fin can (micron in mm)."""
+    mesh = "c18_mala_raketka1.stl"
+    path = tmp_path / f"can_{unit}.3mf"
+    path.write_bytes(cadformats.threemf(triangles(mesh), unit))
+    got = analysed(run_cli, path, mesh)
+    assert got["mesh"]["units_declared"] == name
+    agree(compared(got), compared(analysed(run_cli, REAL / mesh, mesh)), rel=1e-6)
+
+
+@pytest.mark.parametrize("fmt", FORMATS)
+def test_report_runs(run_cli, exported, tmp_path, fmt):
+    from pypdf import PdfReader
+    out = tmp_path / "r.pdf"
+    code, _, err = run_cli("report", exported("rt_demo.stl", fmt), "-o", out)
+    assert code == 0, err
+    assert len(PdfReader(out).pages) >= 2
+
+
+# --- what the fixture's files cannot show: concave polygons ---------------------------------------------
+
+def l_prism() -> tuple[np.ndarray, list[list[int]]]:
+    """An L-shaped prism, 5 deep: a 2 × 2 square less a 1 × 1 corner (vertices, faces). Each L face starts at
+    the corner (0, 2), which does not see the corner (2, 1): a fan from it would cut across the missing
+    square (the signed areas, and so the volume, would still add up; the surface would not)."""
+    outline = np.array([[0, 2], [0, 0], [2, 0], [2, 1], [1, 1], [1, 2]], float)      # counter-clockwise
+    vertices = np.concatenate([np.c_[outline, np.zeros(6)], np.c_[outline, np.full(6, 5.0)]])
+    bottom, top = [0, 5, 4, 3, 2, 1], list(range(6, 12))
+    sides = [[i, (i + 1) % 6, (i + 1) % 6 + 6, i + 6] for i in range(6)]
+    return vertices, [bottom, top] + sides
+
+
+@pytest.mark.parametrize("suffix", [".obj", ".ply"])
+def test_concave_polygons_are_cut_inside_their_outline(tmp_path, suffix):
+    from windtunnel.inputs.mesh import read
+    from windtunnel.meshing import signed_volume
+    vertices, faces = l_prism()
+    path = tmp_path / f"l{suffix}"
+    if suffix == ".obj":
+        path.write_text("".join(f"v {x} {y} {z}\n" for x, y, z in vertices) +
+                        "".join("f " + " ".join(str(i + 1) for i in f) + "\n" for f in faces))
+    else:
+        head = (f"ply\nformat binary_little_endian 1.0\nelement vertex {len(vertices)}\nproperty double x\n"
+                f"property double y\nproperty double z\nelement face {len(faces)}\n"
+                "property list uchar int vertex_index\nend_header\n").encode()
+        path.write_bytes(head + vertices.astype("<f8").tobytes() +
+                         b"".join(struct.pack(f"<B{len(f)}i", len(f), *f) for f in faces))
+    tris = read.read(path)[0].astype(np.float64)
+    normal = np.cross(tris[:, 1] - tris[:, 0], tris[:, 2] - tris[:, 0])
+    caps = np.abs(normal[:, 2]) > 0
+    assert len(tris) == 2 * 4 + 6 * 2                       # each L in 4 triangles, each side in 2
+    assert np.all(normal[caps, 2] * np.where(tris[caps, 0, 2] > 0, 1, -1) > 0)   # none turned over
+    area = 0.5 * np.linalg.norm(normal, axis=1).sum()
+    assert area == pytest.approx(2 * 3 + 8 * 5, rel=1e-12)  # the two Ls (3 each), the sides (perimeter 8 × 5)
+    assert signed_volume(tris) == pytest.approx(3 * 5, rel=1e-12)
+
+
+# --- malformed files -------------------------------------------------------------------------------------
+
+def refused(result, name: str, *fragments: str) -> str:
+    code, _, err = result
+    assert code == 2, err
+    assert "Traceback" not in err and len(err.strip().splitlines()) == 1, err
+    assert err.startswith("windtunnel: error:") and name in err, err
+    for fragment in fragments:
+        assert fragment in err, err
+    return err
+
+
+def small_obj() -> str:
+    return cadformats.obj(triangles("c18_mala_raketka1.stl")).decode()
+
+
+def rezipped(data: bytes, change) -> bytes:
+    with zipfile.ZipFile(io.BytesIO(data)) as z:
+        members = {n: z.read(n) for n in z.namelist()}
+    change(members)
+    buffer = io.BytesIO()
+    with zipfile.ZipFile(buffer, "w", zipfile.ZIP_DEFLATED) as z:
+        for name, content in members.items():
+            z.writestr(name, content)
+    return buffer.getvalue()
+
+
+def broken_xml(members):
+    members["3D/3dmodel.model"] = members["3D/3dmodel.model"][:-40]
+
+
+def undefined(members):
+    members["3D/3dmodel.model"] = members["3D/3dmodel.model"].replace(b'<component objectid="2"',
+                                                                      b'<component objectid="77"')
+
+
+def bomb(members):
+    members["Metadata/thumbnail.png"] = b"\0" * (16 << 20)        # past the cap the test sets (8 MB)
+
+
+@pytest.mark.parametrize("name,make,fragments", [
+    ("truncated.ply", lambda: cadformats.ply(triangles("c18_mala_raketka1.stl"), True)[:-1000],
+     ("face", "truncated")),
+    ("short_vertices.ply", lambda: cadformats.ply(triangles("c18_mala_raketka1.stl"), True)[:600],
+     ("vertex", "truncated")),
+    ("far.obj", lambda: (small_obj() + "f 1 2 99999\n").encode(), ("vertex 99999", "only")),
+    ("behind.obj", lambda: ("v 0 0 0\nv 1 0 0\nv 0 1 0\nf -1 -2 -4\n" + small_obj()).encode(),
+     ("line 4", "-4", "3 vertices read so far")),
+    ("zero.obj", lambda: ("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n").encode(), ("line 4", "vertex 0")),
+    ("nan.obj", lambda: small_obj().replace("\nv ", "\nv nan ", 1).encode(), ("NaN",)),
+    ("words.obj", lambda: small_obj().replace("\nv ", "\nv x y z\nv ", 1).encode(), ("'x'", "not a number")),
+    ("garbage.obj", lambda: bytes(range(256)) * 40, ("not an OBJ line",)),
+    ("header.ply", lambda: b"ply\nformat ascii 1.0\nelement vertex 3\nproperty float32x x\nend_header\n",
+     ("header line 4",)),
+    ("broken.3mf", lambda: rezipped(cadformats.threemf(triangles("c18_mala_raketka1.stl")), broken_xml),
+     ("cannot read .3mf",)),
+    ("undefined.3mf", lambda: rezipped(cadformats.threemf(triangles("c18_mala_raketka1.stl")), undefined),
+     ("does not hold", "missing")),
+    ("bomb.3mf", lambda: rezipped(cadformats.threemf(triangles("c18_mala_raketka1.stl")), bomb),
+     ("Metadata/thumbnail.png", "decompresses to more than 8 MB")),
+])
+def test_malformed_file_is_one_line(run_cli, tmp_path, monkeypatch, name, make, fragments):
+    from windtunnel.inputs.mesh import read
+    monkeypatch.setattr(read, "MAX_UNZIPPED", 8 << 20)      # the zip cap, low to keep the test fast
+    path = tmp_path / name
+    path.write_bytes(make())
+    refused(run_cli("analyze", path), name, *fragments)
