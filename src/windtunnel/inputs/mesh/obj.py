@@ -25,7 +25,7 @@ WORD = re.compile(rb"[a-z_]{1,16}")
 def read(data: bytes, file: str, max_triangles: int) -> np.ndarray:
     """(n, 3, 3) float32 triangles of an OBJ file's ``data``; every malformed line an ``InputError``."""
     text = data.replace(b"\\\r\n", b" ").replace(b"\\\n", b" ")      # a trailing backslash continues a line
-    coords: list[bytes] = []
+    coords: list[bytes] = []          # each vertex's "x y z", one object a vertex (memory)
     faces: list[list[int]] = []
     corners = 0
     for number, line in enumerate(text.splitlines(), 1):
@@ -36,9 +36,12 @@ def read(data: bytes, file: str, max_triangles: int) -> np.ndarray:
         if key == b"v":
             if len(words) < 4:
                 raise InputError(file, f"line {number}", f"a vertex needs x, y and z (got {_shown(line)})")
-            coords += words[1:4]
+            if len(coords) >= 3 * max_triangles:     # more than a triangle soup of the most triangles has
+                raise InputError(file, f"line {number}", f"more than {3 * max_triangles:,} vertices (memory); "
+                                                         "decimate the mesh in the CAD tool")
+            coords.append(b" ".join(words[1:4]))
         elif key == b"f":
-            face = _face(words[1:], len(coords) // 3, number, line, file)
+            face = _face(words[1:], len(coords), number, line, file)
             corners += len(face) - 2
             if corners > max_triangles:
                 raise InputError(file, "", f"more than the {max_triangles:,} triangles read (memory); "
@@ -46,7 +49,7 @@ def read(data: bytes, file: str, max_triangles: int) -> np.ndarray:
             faces.append(face)
         elif key not in IGNORED and not WORD.fullmatch(key):        # another tool's own statement: skipped
             raise InputError(file, f"line {number}", f"not an OBJ line: {_shown(line)}")
-    count = len(coords) // 3
+    count = len(coords)
     if not faces:
         raise InputError(file, "", "the OBJ file has no faces ('f' lines): it holds no surface")
     vertices = _numbers(coords, file).reshape(-1, 3)
@@ -71,11 +74,11 @@ def _face(words: list[bytes], seen: int, number: int, line: bytes, file: str) ->
     return [i - 1 if i > 0 else seen + i for i in given]
 
 
-def _numbers(words: list[bytes], file: str) -> np.ndarray:
+def _numbers(coords: list[bytes], file: str) -> np.ndarray:
     try:
-        values = np.array(words, dtype=np.float64)
+        values = np.fromstring(b" ".join(coords), dtype=np.float64, sep=" ")
     except ValueError:
-        bad = next(w for w in words if not _is_number(w))
+        bad = next(w for c in coords for w in c.split() if not _is_number(w))
         raise InputError(file, "v", f"a vertex coordinate is not a number: {_shown(bad)}") from None
     if not np.isfinite(values).all():
         k = int(np.flatnonzero(~np.isfinite(values))[0]) // 3

@@ -39,18 +39,18 @@ def read(data: bytes, file: str, max_triangles: int) -> np.ndarray:
     if "vertex" not in elements or "face" not in elements:
         raise InputError(file, "header", "a PLY mesh needs a 'vertex' and a 'face' element")
     vertex, face = elements["vertex"], elements["face"]
-    names = [p[0] for p in vertex.properties]
-    if not {"x", "y", "z"} <= set(names):
-        raise InputError(file, "header", "the 'vertex' element has no x, y and z properties")
-    index_name = next((n for n, _, count in face.properties if count is not None and n in INDEX_NAMES), None)
+    if not {"x", "y", "z"} <= {n for n, _, count in vertex.properties if count is None}:
+        raise InputError(file, "header", "the 'vertex' element has no x, y and z numbers")
+    index_name = next((n for n, kind, count in face.properties
+                       if count is not None and n in INDEX_NAMES and kind[0] in "iu"), None)
     if index_name is None:
-        raise InputError(file, "header", "the 'face' element has no 'vertex_indices' list")
+        raise InputError(file, "header", "the 'face' element has no 'vertex_indices' list of whole numbers")
     if face.count > max_triangles:
         raise InputError(file, "", f"{face.count:,} faces is more than the {max_triangles:,} triangles read "
                                    "(memory); decimate the mesh in the CAD tool")
     read_elements = _ascii if order is None else _binary
     columns = read_elements(data, body, [elements[n] for n in elements], order, file)
-    points = np.stack([columns["vertex"][a].astype(np.float64) for a in "xyz"], axis=1)
+    points = np.stack([np.asarray(columns["vertex"][a], dtype=np.float64) for a in "xyz"], axis=1)
     if not np.isfinite(points).all():
         k = int(np.flatnonzero(~np.isfinite(points).all(axis=1))[0])
         raise InputError(file, f"vertex {k}", "has a NaN or infinite coordinate")
@@ -112,7 +112,9 @@ def _header(data: bytes, file: str) -> tuple[str | None, dict[str, _Element], in
 def _binary(data: bytes, at: int, elements: list[_Element], order: str, file: str) -> dict[str, dict]:
     out: dict[str, dict] = {}
     for element in elements:
-        if element.fixed():
+        if not element.properties:
+            out[element.name] = {}
+        elif element.fixed():
             dtype = np.dtype([(n, order + t) for n, t, _ in element.properties])
             size = dtype.itemsize * element.count
             if at + size > len(data):
@@ -120,24 +122,30 @@ def _binary(data: bytes, at: int, elements: list[_Element], order: str, file: st
             rows = np.frombuffer(data, dtype, element.count, at)
             out[element.name] = {n: rows[n] for n, _, _ in element.properties}
             at += size
-            continue
-        values: dict[str, list] = {n: [] for n, _, _ in element.properties}
-        layout = [(values[name], struct.Struct(order + STRUCT[kind]), count and struct.Struct(order + STRUCT[count]))
-                  for name, kind, count in element.properties]
-        try:
-            for _ in range(element.count):
-                for found, item, count in layout:
-                    if count is None:
-                        found.append(item.unpack_from(data, at)[0])
-                        at += item.size
-                        continue
-                    n = count.unpack_from(data, at)[0]
-                    found.append(struct.unpack_from(f"{order}{n}{item.format[1:]}", data, at + count.size))
-                    at += count.size + n * item.size
-        except struct.error:
-            _truncated(file, element)
-        out[element.name] = values
+        else:
+            out[element.name], at = _binary_rows(data, at, element, order, file)
     return out
+
+
+def _binary_rows(data: bytes, at: int, element: _Element, order: str, file: str) -> tuple[dict[str, list], int]:
+    """An element with lists, row by row (a face's corner count can change from one to the next):
+    (its values, where the next element starts)."""
+    values: dict[str, list] = {n: [] for n, _, _ in element.properties}
+    layout = [(values[name], struct.Struct(order + STRUCT[kind]), count and struct.Struct(order + STRUCT[count]))
+              for name, kind, count in element.properties]
+    try:
+        for _ in range(element.count):
+            for found, item, count in layout:
+                if count is None:
+                    found.append(item.unpack_from(data, at)[0])
+                    at += item.size
+                    continue
+                n = count.unpack_from(data, at)[0]
+                found.append(struct.unpack_from(f"{order}{n}{item.format[1:]}", data, at + count.size))
+                at += count.size + n * item.size
+    except struct.error:
+        _truncated(file, element)
+    return values, at
 
 
 def _ascii(data: bytes, at: int, elements: list[_Element], order, file: str) -> dict[str, dict]:
@@ -146,6 +154,9 @@ def _ascii(data: bytes, at: int, elements: list[_Element], order, file: str) -> 
     k = 0
     try:
         for element in elements:
+            if not element.properties:
+                out[element.name] = {}
+                continue
             if element.fixed():
                 width = len(element.properties)
                 block = words[k:k + width * element.count]
