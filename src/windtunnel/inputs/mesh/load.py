@@ -191,6 +191,9 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
     tris32, fmt, read_notes = mesh_read.read(path)
     declared = mesh_read.declared_unit(path) if unit_option is None else None
     warnings += read_notes
+    if declared == "um":      # 3MF's micron: read in mm, the smallest unit shown
+        tris32, declared = tris32 * np.float32(1e-3), "mm"
+        warnings.append("the file's unit is micron: read in mm (÷ 1000)")
     n = len(tris32)
     if n == 0:
         raise InputError(file, "", "the mesh holds no triangles")

@@ -26,9 +26,9 @@ MAX_UNZIPPED = 128 * 1024 * 1024    # a zipped mesh (3MF) inflates to at most th
 
 
 OWN_READERS = {".obj": ("OBJ", mesh_obj.read), ".ply": ("PLY", mesh_ply.read)}
-# 3MF's model@unit values (3MF core specification §3.4) → our unit names (micron: read in mm, ÷ 1000);
-# STL, OBJ and PLY declare none.
-THREEMF_UNITS = {"micron": "mm", "millimeter": "mm", "centimeter": "cm", "inch": "in", "foot": "ft", "meter": "m"}
+# 3MF's model@unit values (3MF core specification §3.4) → our unit names ("um": no display unit, the loader
+# reads it in mm); STL, OBJ and PLY declare none.
+THREEMF_UNITS = {"micron": "um", "millimeter": "mm", "centimeter": "cm", "inch": "in", "foot": "ft", "meter": "m"}
 
 
 def read(path: Path) -> tuple[np.ndarray, str, list[str]]:
@@ -48,9 +48,6 @@ def read(path: Path) -> tuple[np.ndarray, str, list[str]]:
             data = _unzipped_checked(data, file)
         simple = _simple_3mf(data) if suffix == ".3mf" else None
         triangles, fmt, warnings = (simple, "3MF", []) if simple is not None else _other(data, suffix, file)
-        if suffix == ".3mf" and _3mf_unit_name(data) == "micron":
-            triangles = triangles * np.float32(1e-3)
-            warnings.append("the 3MF's unit is micron: read in mm (÷ 1000)")
     _check_count(len(triangles), file)
     return _without_duplicates(triangles, warnings), fmt, warnings
 
@@ -144,18 +141,12 @@ def _simple_3mf(data: bytes) -> np.ndarray | None:
 
 
 def _3mf_unit(data: bytes) -> str | None:
-    """Our name of the unit a 3MF file's root model declares (default millimetre, as the specification says)."""
-    name = _3mf_unit_name(data)
-    return None if name is None else THREEMF_UNITS.get(name)
-
-
-def _3mf_unit_name(data: bytes) -> str | None:
-    """The ``unit`` attribute of a 3MF file's root model, lower case ("millimeter" when it has none)."""
+    """The ``unit`` attribute of a 3MF file's root model (default millimetre, as the specification says)."""
     text, _ = _3mf_model(data)
     if text is None:
         return None
     m = re.search(rb"<model[^>]*\bunit\s*=\s*[\"']([a-z]+)[\"']", text[:4096], re.I)
-    return m.group(1).decode().lower() if m else "millimeter"
+    return THREEMF_UNITS.get(m.group(1).decode().lower() if m else "millimeter")
 
 
 def _stl(data: bytes, file: str) -> tuple[np.ndarray, str, list[str]]:
