@@ -2,13 +2,17 @@
 
 CAD tools write a planar face as one polygon; a convex one is split as a fan from its first corner (what
 every reader does), a concave one by ear clipping in its own plane, so no triangle falls outside it (a fan
-from a reflex corner would add area that is not there and take area that is).
+from a reflex corner would add area that is not there and take area that is). Ear clipping costs the cube
+of the corners in Python: a concave polygon of more than ``EAR_CLIP_MAX`` corners (not written by CAD tools,
+and a file could hold many) is fanned too (its signed area, so the volume, mass and CG, stay right).
 """
 from __future__ import annotations
 
 from collections.abc import Sequence
 
 import numpy as np
+
+EAR_CLIP_MAX = 32
 
 
 def triangulate(vertices: np.ndarray, polygons: list[Sequence[int]]) -> np.ndarray:
@@ -23,7 +27,7 @@ def triangulate(vertices: np.ndarray, polygons: list[Sequence[int]]) -> np.ndarr
         if size == 3:
             pieces.append(faces)
             continue
-        convex = _convex(vertices[faces])
+        convex = _convex(vertices[faces]) | (size > EAR_CLIP_MAX)
         fan = np.stack([faces[:, [0, k, k + 1]] for k in range(1, size - 1)], axis=1)
         pieces.append(fan[convex].reshape(-1, 3))
         pieces += [_ear_clip(vertices, f) for f in faces[~convex]]
