@@ -334,6 +334,16 @@ class Rocket:
         return getattr(self.mesh, "info", {}).get("part") == UNROUND
 
     @property
+    def where_a_motor_goes(self) -> str:
+        """How a motor is added to this input, for the messages that miss one (the report's too, so no option
+        only some commands have)."""
+        if self.mesh is not None:
+            return "a [motor] table in --with extras.toml"
+        if self.source.lower().endswith(".ork"):
+            return "a motor in the OpenRocket design's motor configuration"
+        return "[motor] in the design file"
+
+    @property
     def reference_diameter(self) -> float:
         """The maximum body diameter (Barrowman's reference length)."""
         return 2.0 * max(max(s.r_fore, s.r_aft) for s in self.body)

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import difflib
 import math
+import re
 import tomllib
 from dataclasses import replace
 from pathlib import Path
@@ -200,10 +201,27 @@ def _read_toml(path: Path, what: str) -> dict:
     try:
         return tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
-        raise InputError(str(path), "", f"TOML syntax error: {exc}") from None
+        raise InputError(str(path), "", f"TOML syntax error: {exc}{_unquoted_hint(text, str(exc))}") from None
     except RecursionError:   # tomllib parses nested arrays and inline tables recursively
         raise InputError(str(path), "", "arrays or tables nested too deeply (hundreds of levels): "
                                         "not a design file") from None
+
+
+def _unquoted_hint(text: str, error: str) -> str:
+    """For ``name = Alpha`` or ``length = 70 mm`` (TOML refuses both at that line): the value needs quotes."""
+    at = re.search(r"\(at line (\d+)", error)
+    lines = text.splitlines()
+    if not at or not 0 < int(at.group(1)) <= len(lines):
+        return ""
+    line = re.match(r"\s*([\w.\[\]\"-]+)\s*=\s*([^\s#\"'\[{][^#]*?)\s*(#.*)?$", lines[int(at.group(1)) - 1])
+    if not line:
+        return ""
+    key, value = line.groups()[:2]
+    if re.fullmatch(r"[-+]?[\d.]+(e[-+]?\d+)?\s*[^\d\s].*", value, re.I):
+        return f"; a number with its unit goes in quotes: {key} = \"{value}\""[:120]
+    if re.fullmatch(r"[A-Za-z].*", value) and value.split()[0] not in ("true", "false", "inf", "nan"):
+        return f"; text goes in quotes: {key} = \"{value}\""[:120]
+    return ""
 
 
 def load(path: str | Path, stage: int | None = None, motors: dict | None = None) -> Rocket:
@@ -215,12 +233,20 @@ def load(path: str | Path, stage: int | None = None, motors: dict | None = None)
 def _tables(data: dict, file: str):
     """A factory of ``_Table`` readers in the file's ``units`` (validated here)."""
     unit_table = _Table(data.get("units", {}), "units", file, {"length", "mass"}, "m", "kg")
-    length_unit = unit_table.text("length", "m", choices=list(units.LENGTH))
-    mass_unit = unit_table.text("mass", "kg", choices=list(units.MASS))
+    length_unit, mass_unit = (_unit(unit_table, kind, default) for kind, default in (("length", "m"), ("mass", "kg")))
 
     def table(raw, where, allowed):
         return _Table(raw, where, file, allowed, length_unit, mass_unit)
     return table, length_unit, mass_unit
+
+
+def _unit(unit_table: _Table, kind: str, default: str) -> str:
+    """``units.length`` / ``units.mass`` as written ("in", "inches", "grams") → the unit's name in units.py."""
+    written = unit_table.text(kind, default)
+    try:
+        return units.unit_name(written, kind)
+    except units.UnitError as exc:
+        raise unit_table.error(kind, str(exc)) from None
 
 
 def _loose_parts(data: dict, table, base: Path, rocket_length: float, file: str, where: str = ""):
@@ -414,9 +440,7 @@ def _fins(t: _Table, rocket: Rocket, pod_aft: float | None = None, rocket_length
         planform = _freeform_points(t)
     else:
         root = t.length("root_chord", required=True, positive=True)
-        span = t.length("span", required=True)
-        if span <= 0:
-            raise t.error("span", f"must be > 0 (got {t.data['span']!r})")
+        span = t.length("span", required=True, positive=True)
         if kind == "trapezoidal":
             tip = t.length("tip_chord", required=True, nonnegative=True)
             sweep = t.length("sweep", default=0.0)
@@ -544,7 +568,9 @@ def _freeform_points(t: _Table) -> tuple[tuple[float, float], ...]:
 def _mass_item(t: _Table, rocket_length: float) -> MassItem:
     position = t.length("position", required=True, nonnegative=True)
     if position > rocket_length:
-        raise t.error("position", "is behind the rocket's aft end")
+        u = t.length_unit
+        raise t.error("position", f"{units.to(position, u):.4g} {u} is behind the rocket's aft end (at "
+                                  f"{units.to(rocket_length, u):.4g} {u}; positions are from the nose tip)")
     # inertia: pitch moment of inertia about the item's own CG, in (mass unit)·(length unit)²
     inertia = t.number("inertia", 0.0, nonnegative=True) * units.MASS[t.mass_unit] * units.LENGTH[t.length_unit] ** 2
     t._limit("inertia", inertia, "inertia")
@@ -574,8 +600,7 @@ def _motor(t: _Table, base: Path, rocket_length: float) -> MotorMount:
         try:
             motor, delay = motors.find(designation, t.text("manufacturer"))
         except KeyError as exc:
-            detail = exc.args[0] if exc.args and exc.args[0] != designation else f"no motor {designation!r}"
-            raise t.error("designation", f"{detail} in the bundled library (windtunnel motors lists them)") from None
+            raise t.error("designation", motors.not_found(exc, designation)) from None
         if t.has("digest"):   # one bundled curve among several of this designation (as an .ork names it)
             from .motor_catalogue import by_digest
             exact = by_digest().get(t.text("digest").strip().lower())

@@ -199,6 +199,14 @@ def split_designation(designation: str) -> tuple[str, float | None]:
 
 def find(designation: str, manufacturer: str | None = None) -> tuple[Motor, float | None]:
     """Look a motor up in the bundled library by designation (and maker); returns it with the delay asked for."""
+    if manufacturer is None:              # "Estes C6-5", the maker's name as it is printed on the motor
+        text = designation.strip()
+        for maker in sorted({m.manufacturer for m in library()}, key=len, reverse=True):
+            if text.lower().startswith(maker.lower() + " "):
+                try:
+                    return find(text[len(maker):].strip(), maker)
+                except KeyError as exc:   # named as the user wrote it
+                    raise KeyError(designation if exc.args[0] == text[len(maker):].strip() else exc.args[0]) from None
     base, delay = split_designation(designation)
     candidates = of_base(base)
     if manufacturer:
@@ -208,11 +216,26 @@ def find(designation: str, manufacturer: str | None = None) -> tuple[Motor, floa
     if delay is not None:
         with_delay = [m for m in candidates if _offers_delay(m, delay)]
         if not with_delay:
-            offered = sorted({d for m in candidates for d in m.delays})
-            raise KeyError(f"{designation}: no bundled {base} offers a {delay:g} s delay "
-                           f"(delays: {', '.join(offered)})")
+            offered = sorted({d for m in candidates for d in m.delays}, key=_delay_order)
+            raise KeyError(f"{designation}: no bundled {(manufacturer + ' ') if manufacturer else ''}{base} offers a "
+                           f"{delay:g} s delay (delays: {', '.join(offered)})")
         candidates = with_delay
     return candidates[0], delay
+
+
+def not_found(exc: KeyError, designation: str) -> str:
+    """What ``find``'s KeyError for ``designation`` tells a user, with where to look."""
+    detail = (exc.args[0] if exc.args and exc.args[0] != designation
+              else f"no motor {designation!r} in the bundled library")
+    return f"{detail} (windtunnel motors lists them)"
+
+
+def _delay_order(delay: str) -> tuple:
+    """Delays in the order of their seconds ("3" before "10"), a plugged one ("P") last."""
+    try:
+        return (0, float(delay))
+    except ValueError:
+        return (1, delay)
 
 
 def _offers_delay(motor: Motor, delay: float) -> bool:
