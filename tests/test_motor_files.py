@@ -3,6 +3,7 @@ import numpy as np
 import pytest
 
 from windtunnel.inputs import motors
+from windtunnel.inputs.files import is_number
 from windtunnel.model import Motor
 
 C6 = """; comment
@@ -89,7 +90,7 @@ def test_published_files_that_repeat_a_time_load_with_their_rse_twins_impulse():
         if not name.endswith(".eng"):
             continue
         times = [float(line.split()[0]) for line in text.splitlines()
-                 if line.split(";")[0].strip() and motors._is_number(line.split()[0])]
+                 if line.split(";")[0].strip() and is_number(line.split()[0])]
         if any(b == a for a, b in zip(times, times[1:])):
             repeated.append(name)
     assert len(repeated) >= 15, repeated
@@ -119,7 +120,7 @@ def _scaled(text: str, factor: float) -> str:
     out = []
     for line in text.splitlines():
         parts = line.split()
-        if len(parts) == 2 and motors._is_number(parts[0]):
+        if len(parts) == 2 and is_number(parts[0]):
             line = f"{parts[0]} {float(parts[1]) * factor:.6g}"
         out.append(line)
     return "\n".join(out)

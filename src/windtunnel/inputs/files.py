@@ -96,3 +96,12 @@ def read_capped(stream, limit: int, file: str, what: str, cap: int | None = None
                                          "(a zip bomb or not a rocket design); refused")
         parts.append(chunk)
     return b"".join(parts)
+
+
+def is_number(word: str | bytes) -> bool:
+    """Whether a token of a text format (a RASP curve, an OBJ vertex) reads as a number."""
+    try:
+        float(word)
+    except ValueError:
+        return False
+    return True

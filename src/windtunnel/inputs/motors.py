@@ -15,6 +15,7 @@ from .. import limits
 from ..errors import InputError
 from ..model import Motor
 from .delays import PLUGGED, normalise_delays
+from .files import is_number
 
 # Maker codes of RASP/RockSim files → one spelling per maker (thrustcurve.org's abbreviations; "EM" is Ellis
 # Mountain, not Estes: its E12 is a 41 N·s class F motor, the Estes E12 about 30 N·s).
@@ -57,13 +58,13 @@ def parse_eng(text: str, source: str = "", strict: bool = True) -> list[Motor]:
         if not line:
             continue
         fields = line.split()
-        if _is_number(fields[0]) and header is not None:
-            if len(fields) != 2 or not _is_number(fields[1]):
+        if is_number(fields[0]) and header is not None:
+            if len(fields) != 2 or not is_number(fields[1]):
                 raise InputError(source, f"line {number}", f"expected 'time thrust', got {line!r}")
             points.append((float(fields[0]), float(fields[1])))
             continue
         finish()
-        if len(fields) < 7 or not all(_is_number(f) for f in fields[1:3] + fields[4:6]):
+        if len(fields) < 7 or not all(is_number(f) for f in fields[1:3] + fields[4:6]):
             raise InputError(source, f"line {number}",
                              "expected a RASP header 'name diameter_mm length_mm delays propellant_kg total_kg maker'")
         header, points, header_line = fields, [], number
@@ -79,13 +80,6 @@ def later_of_repeated_times(points: list[tuple]) -> list[tuple]:
     Cesaroni O5100): a step in thrust, not an error. OpenRocket reads them too (AbstractMotorLoader)."""
     return [p for p, q in zip(points, points[1:] + [None]) if q is None or q[0] != p[0]]
 
-
-def _is_number(s: str) -> bool:
-    try:
-        float(s)
-    except ValueError:
-        return False
-    return True
 
 
 def _make_motor(header: list[str], points: list[tuple[float, float]], source: str, line: int) -> Motor:

@@ -14,6 +14,7 @@ import re
 import numpy as np
 
 from ...errors import InputError
+from ..files import is_number
 from . import polygons as mesh_polygons
 
 IGNORED = {b"vn", b"vt", b"vp", b"o", b"g", b"s", b"mtllib", b"usemtl", b"l", b"p", b"cstype", b"deg", b"curv",
@@ -78,20 +79,13 @@ def _numbers(coords: list[bytes], file: str) -> np.ndarray:
     try:
         values = np.fromstring(b" ".join(coords), dtype=np.float64, sep=" ")
     except ValueError:
-        bad = next(w for c in coords for w in c.split() if not _is_number(w))
+        bad = next(w for c in coords for w in c.split() if not is_number(w))
         raise InputError(file, "v", f"a vertex coordinate is not a number: {_shown(bad)}") from None
     if not np.isfinite(values).all():
         k = int(np.flatnonzero(~np.isfinite(values))[0]) // 3
         raise InputError(file, "v", f"vertex {k + 1} has a NaN or infinite coordinate")
     return values
 
-
-def _is_number(word: bytes) -> bool:
-    try:
-        float(word)
-    except ValueError:
-        return False
-    return True
 
 
 def _shown(text: bytes) -> str:
