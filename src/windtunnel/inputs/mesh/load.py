@@ -191,6 +191,9 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
     tris32, fmt, read_notes = mesh_read.read(path)
     declared = mesh_read.declared_unit(path) if unit_option is None else None
     warnings += read_notes
+    if declared == "um":      # 3MF's micron: read in mm, the smallest unit shown
+        tris32, declared = tris32 * np.float32(1e-3), "mm"
+        warnings.append("the file's unit is micron: read in mm (÷ 1000)")
     n = len(tris32)
     if n == 0:
         raise InputError(file, "", "the mesh holds no triangles")
@@ -400,7 +403,7 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
             more, motor, recovery, drogue = load_extras(extras, length)
             masses = masses + more
 
-        mass_unit = {"mm": "g", "cm": "g", "m": "kg", "in": "oz"}[unit]
+        mass_unit = {"mm": "g", "cm": "g", "m": "kg", "in": "oz", "ft": "oz"}[unit]   # ft: a 3MF's "foot"
         info = {"triangles": int(n), "watertight": bool(watertight), "repaired": repaired, "format": fmt,
                 # The long axis as a file coordinate ("x", or "x~" when tilted), the end the nose is at, and
                 # the exact direction from nose to tail in file coordinates.
