@@ -80,7 +80,8 @@ def analysed(run_cli, path: Path, mesh: str) -> dict:
     """``analyze --json`` of ``path`` (once), with ``--units`` when the file does not say its unit."""
     options = () if path.suffix == ".3mf" else ("--units", OPTION[MESHES[mesh]])
     if (path, options) not in _json:
-        code, out, err = run_cli("analyze", path, "--json", *options)
+        # one solid material, so the margins (not only a bare mesh's "incomplete") are compared
+        code, out, err = run_cli("analyze", path, "--json", "--material", "PLA", *options)
         assert code == 0, err
         _json[path, options] = json.loads(out)
     return _json[path, options]
