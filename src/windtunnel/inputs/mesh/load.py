@@ -426,11 +426,10 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
                                        "give --cg (measured) or --wall and --infill (a 3D print)")
         shell, _ = _mass_item(solid, surface, frame, scale, rho, material_label, construction.NOMINAL_WALL, 0.0,
                               mass_kg, rec, file, [])
-        label = material_label or DEFAULT_MATERIAL.upper()
         why = ("--mass gives the mass, not where it is" if mass_kg is not None
                else "a mesh gives the shape, not how it is built")
         return construction.assume(rocket, item, (
-            ("as a uniform solid" if mass_kg is not None else f"as solid {label}", item),
+            ("as a uniform solid" if mass_kg is not None else f"as solid {DEFAULT_MATERIAL.upper()}", item),
             (f"as a thin shell printed with a {construction.NOMINAL_WALL * 1000:g} mm wall and no infill", shell)), why)
 
     return build(tris32, checked=False)
