@@ -141,3 +141,19 @@ def test_batch_row_of_a_bare_mesh_is_incomplete_with_empty_margins(run_cli, tmp_
     assert row["verdict"] == "incomplete" and row["ready"] == "incomplete"
     assert row["launch_margin_cal"] == row["burnout_margin_cal"] == row["min_margin_cal"] == ""
     assert float(row["launch_cg"]) > 0      # what is there (mass, CG, CP) is still shown
+
+
+def test_a_no_go_names_its_own_failure_not_the_incomplete_reason(run_cli, tmp_path):
+    """dom with a C6-3 and no recovery: the verdict is incomplete (the CG is assumed), the rocket no-go because
+    nothing deploys; the ready line said "for the reason above", which was the CG's."""
+    extras = tmp_path / "ex.toml"
+    extras.write_text('[motor]\ndesignation = "C6-3"\n')
+    code, out, _ = run_cli("analyze", "/work/shared/reference/realmesh/dom_rocket_seated.stl", "--with", extras)
+    ready = next(line for line in out.splitlines() if line.strip().startswith("ready:"))
+    assert "NO-GO" in ready and "for the reason above" not in ready and "deploys" in ready
+
+
+def test_a_part_alone_is_not_also_told_its_cg(run_cli):
+    code, out, _ = run_cli("analyze", "/work/shared/reference/realmesh/olx_nose.stl")
+    verdict = next(line for line in out.splitlines() if line.strip().startswith("verdict:"))
+    assert "nose cone alone" in verdict and "CG is not known" not in verdict

@@ -184,7 +184,8 @@ def _ordered(margin: float) -> float:
 def headline(analysis) -> str:
     """The one sentence beside go / no-go: the first failure, else how many warnings and the first, else
     all clear."""
-    fails = [c for c in analysis.checks if c.status == "fail"]
+    # A failure that makes it no-go before the model's coverage (which only makes it incomplete)
+    fails = sorted((c for c in analysis.checks if c.status == "fail"), key=lambda c: c.name == "coverage")
     if fails:
         return fails[0].message
     missing = [c for c in analysis.checks if c.name == "motor"]

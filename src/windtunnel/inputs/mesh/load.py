@@ -418,7 +418,7 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
                         warnings=tuple(warnings),
                         incomplete=kind.reasons + (guessed if extras is not None or wall_m is not None else ()),
                         mesh=MeshData(triangles=t.astype(np.float32), recognition=rec, info=info))
-        if built:
+        if built or kind.reasons:   # a part or an exploded view has no margin to question the CG of
             return rocket
         if solid is None:    # open: only the shell it is already spread as
             return construction.assume(rocket, item, (("spread as a thin shell", item),),
@@ -592,9 +592,9 @@ def _mass_item(solid, surface, frame: _Frame, scale: float, rho: float, material
         name = f"mesh (solid {label})"
         total = rho * solid.size * scale**3
         if not material_label and mass_kg is None:
-            warnings.append(f"no --material, --density or --mass: the mesh is taken as solid {label} "
-                            f"({rho:g} kg/m³); a uniform solid's CG does not depend on the density, but its mass "
-                            "(and so the motor's effect on the CG) does")
+            warnings.append(f"no --material, --density or --mass: the mesh weighs {total * 1000:.4g} g as solid "
+                            f"{label} ({rho:g} kg/m³), which sets the motor's share of the weight and the flight; "
+                            "give --mass (weighed), or --wall and --infill for a 3D print")
     cg = frame.point(dist.first / dist.size)
     c = frame.a @ (dist.central_second() / dist.size) @ frame.a.T * total   # frame.a carries the scale
     if print_fill is not None:
