@@ -245,3 +245,22 @@ def test_in_wind_the_recovery_checks_are_that_flights(run_cli):
         assert facts[key] == pytest.approx(flight[key], rel=1e-9), key
     _, out, _ = run_cli("analyze", EXAMPLES / "alpha.toml", "--json")
     assert json.loads(out)["flight_facts"]["deployment_speed"] != pytest.approx(facts["deployment_speed"], rel=1e-3)
+
+
+@pytest.mark.parametrize("diameter, status, words", [
+    (30, "fail", 'is its diameter in cm, not the file\'s mm? As "30 cm" it would land at 3.0 m/s'),
+    (150, "warn", "gives 4.5 m/s"),       # too small, but no unit reads it right: the warning as before
+    (300, "pass", "under the parachute"),
+])
+def test_a_parachute_written_in_another_unit_is_no_go(run_cli, tmp_path, diameter, status, words):
+    """The Alpha's 300 mm canopy written "30" (meant 30 cm) lands it at 30 m/s (memo eq. 26): that was GO
+    with a warning. The descent goes as 1/D, so 30 cm would give 3.0 m/s: the slip is named."""
+    text = (EXAMPLES / "alpha.toml").read_text()
+    assert "diameter = 300 " in text
+    path = tmp_path / "chute.toml"
+    path.write_text(text.replace("diameter = 300 ", f"diameter = {diameter} ", 1))
+    code, out, _ = run_cli("analyze", path, "--json")
+    data = json.loads(out)
+    check = next(c for c in data["checks"] if c["name"] == "descent_rate")
+    assert check["status"] == status and words in check["message"]
+    assert (data["ready"] == "no-go") == (status == "fail")

@@ -439,7 +439,11 @@ def _recovery(a, flight) -> list[Check]:
                          "parachute or streamer)."))
     else:
         rate = flight.descent_rate
-        if rate > DESCENT_WARN:
+        slip = _size_slip(rocket, rate) if rate > DESCENT_WARN else None
+        if slip is not None:   # a size written in another unit than the file's: an everyday slip, no-go
+            out.append(Check("descent_rate", "fail", f"{rate:.1f} m/s", f"≤ {DESCENT_WARN:g} m/s", rate,
+                             DESCENT_WARN, "m/s", slip))
+        elif rate > DESCENT_WARN:
             out.append(Check("descent_rate", "warn", f"{rate:.1f} m/s", f"≤ {DESCENT_WARN:g} m/s", rate,
                              DESCENT_WARN, "m/s",
                              f"It lands at {rate:.1f} m/s: {_goal_parachute(a, rate)} gives {DESCENT_GOAL:g} m/s."))
@@ -470,6 +474,27 @@ def _recovery(a, flight) -> list[Check]:
                      f"±{EJECTION_SLACK:g} s", err, EJECTION_SLACK, "s",
                      f"{flown} fires {abs(err):.1f} s {when} apogee ({ideal})."))
     return out
+
+
+def _size_slip(rocket, rate: float) -> str | None:
+    """The sentence for a design file's recovery size that reads as another unit: a parachute of "30" in a
+    millimetre file (meant 30 cm) lands the rocket at 30 m/s. The descent rate goes as 1/size (memo eq. 26:
+    V ∝ 1/D, and a streamer's length and width scale together), so the reading that brings it into the
+    usual range (DESCENT_GOAL/2 … DESCENT_WARN) is named; None if no larger unit does."""
+    from .units import LENGTH, to
+    rec, u = rocket.recovery, rocket.length_unit
+    if not rocket.source.lower().endswith(".toml") or u not in ("mm", "cm"):
+        return None
+    size = rec.diameter if rec.kind == "parachute" else rec.length
+    fits = [(abs(math.log(rate / k / DESCENT_GOAL)), other, rate / k)
+            for other in ("cm", "in") if (k := LENGTH[other] / LENGTH[u]) > 1
+            and DESCENT_GOAL / 2 <= rate / k <= DESCENT_WARN]
+    if not fits:
+        return None
+    _, other, slower = min(fits)
+    what = "diameter" if rec.kind == "parachute" else "length and width"
+    return (f"It lands at {rate:.1f} m/s under a {to(size, u):.4g} {u} {rec.kind}: is its {what} in {other}, "
+            f"not the file's {u}? As \"{to(size, u):.4g} {other}\" it would land at {slower:.1f} m/s.")
 
 
 def _goal_parachute(a, rate: float) -> str:
