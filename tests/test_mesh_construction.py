@@ -157,3 +157,16 @@ def test_a_part_alone_is_not_also_told_its_cg(run_cli):
     code, out, _ = run_cli("analyze", "/work/shared/reference/realmesh/olx_nose.stl")
     verdict = next(line for line in out.splitlines() if line.strip().startswith("verdict:"))
     assert "nose cone alone" in verdict and "CG is not known" not in verdict
+
+
+def test_the_tables_do_not_show_an_assumed_cg_as_the_cg(run_cli, tmp_path):
+    """The states showed "CG 236.3 mm" beside "not assessed": the solid reading, as if it were the rocket's."""
+    extras = tmp_path / "ex.toml"
+    extras.write_text('[motor]\ndesignation = "C6-3"\n')
+    mesh = "/work/shared/reference/realmesh/dom_rocket_seated.stl"
+    out = run_cli("analyze", mesh, "--with", extras)[1]
+    launch = next(line for line in out.splitlines() if line.strip().startswith("launch "))
+    assert "not known" in launch and "236.3" not in launch
+    out = run_cli("analyze", mesh, "--with", extras, "--material", "PLA")[1]
+    launch = next(line for line in out.splitlines() if line.strip().startswith("launch "))
+    assert "236.3 mm" in launch

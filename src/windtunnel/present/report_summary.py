@@ -159,7 +159,7 @@ def _states(pages: Pages, a: Analysis) -> None:
     if r.motor is not None:
         cols.append(("at burnout", a.burnout.mass, a.burnout.cg, a.aero.cp, a.burnout_margin))
     rows = [["Mass"] + [mass_text(c[1], r.mass_unit) for c in cols],
-            ["CG from the nose tip"] + [length_text(c[2], u) for c in cols]]
+            ["CG from the nose tip"] + [("not known" if r.assumed_cg else length_text(c[2], u)) for c in cols]]
     if r.incomplete:   # no CP or margin for what the model cannot assess
         rows += [[label] + ["not assessed"] * len(cols) for label in ("CP (Barrowman)", "Static margin")]
     else:

@@ -99,7 +99,8 @@ def _tables(a: Analysis) -> list[str]:
     lines += ["",
               f"  {'':<10}{'mass':>10}{'CG':>12}{'margin':>14}{'% length':>10}"]
     for label, props, m in (("launch", a.launch, a.launch_margin), ("burnout", a.burnout, a.burnout_margin)):
-        lines.append(f"  {label:<10}{_fmt(props.mass, mu, 'mass', md):>10}{_fmt(props.cg, lu, digits=ld):>12}"
+        cg = "not known" if r.assumed_cg else _fmt(props.cg, lu, digits=ld)   # the reason gives its readings
+        lines.append(f"  {label:<10}{_fmt(props.mass, mu, 'mass', md):>10}{cg:>12}"
                      + (f"{'not assessed':>14}" if r.incomplete else f"{m.calibers:>9.2f} cal{m.percent:>9.1f}%"))
     lines.append(f"  pitch inertia about the CG: {a.launch.inertia:.4g} kg·m² at launch, "
                  f"{a.burnout.inertia:.4g} kg·m² at burnout")
