@@ -274,6 +274,8 @@ def bomb(members):
     ("zero.obj", lambda: ("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n").encode(), ("line 4", "vertex 0")),
     ("nan.obj", lambda: small_obj().replace("\nv ", "\nv nan ", 1).encode(), ("NaN",)),
     ("words.obj", lambda: small_obj().replace("\nv ", "\nv x y z\nv ", 1).encode(), ("'x'", "not a number")),
+    # a word Python's float reads but numpy does not: refused by numpy's rule, not a traceback
+    ("underscore.obj", lambda: small_obj().replace("\nv ", "\nv 1_0 0 0\nv ", 1).encode(), ("'1_0'", "not a number")),
     ("garbage.obj", lambda: bytes(range(256)) * 40, ("not an OBJ line",)),
     ("header.ply", lambda: b"ply\nformat ascii 1.0\nelement vertex 3\nproperty float32x x\nend_header\n",
      ("header line 4",)),

@@ -10,11 +10,11 @@ and any other statement a tool adds (a lower-case keyword).
 from __future__ import annotations
 
 import re
+import warnings
 
 import numpy as np
 
 from ...errors import InputError
-from ..files import is_number
 from . import polygons as mesh_polygons
 
 IGNORED = {b"vn", b"vt", b"vp", b"o", b"g", b"s", b"mtllib", b"usemtl", b"l", b"p", b"cstype", b"deg", b"curv",
@@ -76,16 +76,27 @@ def _face(words: list[bytes], seen: int, number: int, line: bytes, file: str) ->
 
 
 def _numbers(coords: list[bytes], file: str) -> np.ndarray:
-    try:
-        values = np.fromstring(b" ".join(coords), dtype=np.float64, sep=" ")
-    except ValueError:
-        bad = next(w for c in coords for w in c.split() if not is_number(w))
-        raise InputError(file, "v", f"a vertex coordinate is not a number: {_shown(bad)}") from None
+    """Every vertex's x y z, flat, parsed in one pass; a word that is no number is named."""
+    values = _floats(b" ".join(coords))
+    if values is None:
+        bad = next(w for c in coords for w in c.split() if _floats(w) is None)
+        raise InputError(file, "v", f"a vertex coordinate is not a number: {_shown(bad)}")
     if not np.isfinite(values).all():
         k = int(np.flatnonzero(~np.isfinite(values))[0]) // 3
         raise InputError(file, "v", f"vertex {k + 1} has a NaN or infinite coordinate")
     return values
 
+
+def _floats(text: bytes) -> np.ndarray | None:
+    """The numbers of ``text`` (whitespace between them), None if it holds anything else, by numpy's rule
+    throughout (a word Python's float reads and numpy does not, "1_0", is no number here either). An older
+    numpy (1.26, which pyproject allows) only warns and stops short at such a word: the warning is the error."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", DeprecationWarning)
+        try:
+            return np.fromstring(text, dtype=np.float64, sep=" ")
+        except (ValueError, DeprecationWarning):
+            return None
 
 
 def _shown(text: bytes) -> str:
