@@ -154,14 +154,15 @@ def method_page(pages: Pages, a: Analysis, context: Context, exp=None) -> None:
 
 def _tumbling_text(staged, unit: str) -> str:
     """How the spent stages that tumble were flown, with each one's C_D·A and landing speed ("": none tumbles)."""
-    from ..flight import spent
+    from ..flight import spent, tumble
     found = [(p.stage, d) for p, d in zip(staged.phases, staged.descents) if d.kind == spent.TUMBLES] \
         if staged is not None else []
     if not found:
         return ""
     return ("No recovery device and no corrective moment of its own at separation: flown nose first to its apogee, "
-            "then as a point mass on C_D·A = 0.56·A_body + 1.42·k_N·A_fin (the body's side area; one fin's area, "
-            "k_N 1.50 for three fins, 1.41 for four: OpenRocket technical documentation §3.5, fitted to drop "
+            f"then as a point mass on C_D·A = {tumble.BODY_CD:g}·A_body + {tumble.FIN_CD:g}·k_N·A_fin (the body's "
+            f"side area; one fin's area, k_N {tumble.fin_efficiency(3):.2f} for three fins, "
+            f"{tumble.fin_efficiency(4):.2f} for four: OpenRocket technical documentation §3.5, fitted to drop "
             "tests of five lower stages, predictions 3–14 % from them), landing at √(2mg / (ρ·C_D·A)). "
             + "; ".join(f"The {stage}: C_D·A {area_text(d.tumble_cds, unit)}, {d.landing_speed:.1f} m/s"
                         for stage, d in found) + ".")
