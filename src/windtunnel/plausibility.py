@@ -8,10 +8,9 @@ whether neighbouring body parts meet. Each finding is a ``Finding`` that ``check
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import math
 import re
+from dataclasses import dataclass
 
 import numpy as np
 

@@ -81,7 +81,6 @@ def later_of_repeated_times(points: list[tuple]) -> list[tuple]:
     return [p for p, q in zip(points, points[1:] + [None]) if q is None or q[0] != p[0]]
 
 
-
 def _make_motor(header: list[str], points: list[tuple[float, float]], source: str, line: int) -> Motor:
     name, dia, length, delays, prop, total, maker = header[:7]
     where = f"motor {name} (line {line})"
