@@ -52,3 +52,16 @@ def test_an_unknown_unit_is_still_one_line(run_cli, write_design):
     assert code == 2 and out == ""
     assert err.strip().count("\n") == 0 and "Traceback" not in err
     assert "units.length: unknown value 'inchs' (did you mean 'inches'?" in err
+
+
+@pytest.mark.parametrize("kind", ["length", "mass"])
+def test_the_spelled_out_names_offered_are_each_units_own_and_alike(kind):
+    """The names an unknown unit's message offers: one per unit, each read back as that unit, and the metric
+    ones in one spelling ("metres, millimetres", not "metres, millimeters")."""
+    with pytest.raises(units.UnitError) as caught:
+        units.unit_name("furlongs", kind)
+    offered = str(caught.value).split("spelled out: ")[1].rstrip(")").split(", ")
+    read_as = [units.unit_name(name, kind) for name in offered]
+    assert len(set(read_as)) == len(read_as) and len(offered) >= 4
+    metric = [name for name in offered if name.endswith(("metres", "meters"))]
+    assert len({name.endswith("metres") for name in metric}) <= 1, offered

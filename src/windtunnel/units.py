@@ -16,9 +16,9 @@ SPEED = {"m/s": 1.0, "km/h": 1.0 / 3.6, "mph": 0.44704, "kn": 1852.0 / 3600.0, "
 KINDS = {"length": LENGTH, "mass": MASS, "density": DENSITY, "angle": ANGLE, "speed": SPEED}
 # What people also type for those units ("36 inches", '36"', "5 knots"), read as the unit itself.
 ALIASES = {"inch": "in", "inches": "in", '"': "in", "foot": "ft", "feet": "ft", "meter": "m", "meters": "m",
-           "metre": "m", "metres": "m", "millimetre": "mm", "millimetres": "mm", "millimeter": "mm",
-           "millimeters": "mm", "centimetre": "cm", "centimetres": "cm", "centimeter": "cm", "centimeters": "cm",
-           "gram": "g", "grams": "g", "kilogram": "kg", "kilograms": "kg", "kilo": "kg", "kilos": "kg",
+           "metre": "m", "metres": "m", "millimeter": "mm", "millimeters": "mm", "millimetre": "mm",
+           "millimetres": "mm", "centimeter": "cm", "centimeters": "cm", "centimetre": "cm", "centimetres": "cm",
+           "gram": "g", "grams": "g", "kilo": "kg", "kilos": "kg", "kilogram": "kg", "kilograms": "kg",
            "ounce": "oz", "ounces": "oz", "lbs": "lb",
            "pound": "lb", "pounds": "lb", "knot": "kn", "knots": "kn", "kt": "kn", "kts": "kn", "kph": "km/h",
            "kmh": "km/h", "mps": "m/s", "fps": "ft/s", "kg/m³": "kg/m3", "g/cm³": "g/cm3", "degrees": "deg"}
@@ -82,7 +82,8 @@ def unit_name(text: str, kind: str) -> str:
 
 
 def _spellings(kind: str) -> str:
-    """One spelled-out name per unit of ``kind`` that has one ("inches, feet, metres, …")."""
+    """One spelled-out name per unit of ``kind`` that has one ("inches, feet, metres, …"): the last in
+    ``ALIASES``, which puts each unit's name to show (metres, millimetres, kilograms) after its other spellings."""
     spelled = {u: a for a, u in ALIASES.items() if u in KINDS[kind] and a.isalpha() and len(a) > 3}
     return ", ".join(spelled.values())
 
