@@ -140,11 +140,11 @@ def command(design, motor_spec, delay, eject, rail_text, angle, wind_text, wind_
 
     cds = stage_drag_coefficients(cd_specs)
 
-    def drag_for(r):   # the one --cd of a flight flown as one rocket, else the build-up
-        return drag_mod.constant(r, cds[0]) if 0 in cds else drag_mod.build(r, finish, fin_section)
-
     def build_up(r):
         return drag_mod.build(r, finish, fin_section)
+
+    def drag_for(r):   # the one --cd of a flight flown as one rocket, else the build-up
+        return drag_mod.constant(r, cds[0]) if 0 in cds else build_up(r)
     if all_configs:
         launch = launch_for(Path(design or ""), "mm")   # configurations are an OpenRocket design's, read in mm
         if motor_spec or plot_path:
