@@ -171,6 +171,12 @@ def _by_base() -> dict[str, tuple[Motor, ...]]:
     return {base: tuple(found) for base, found in index.items()}
 
 
+@lru_cache(maxsize=1)
+def _makers() -> tuple[str, ...]:
+    """The library's maker names, longest first: a name that begins another maker's is tried after it."""
+    return tuple(sorted({m.manufacturer for m in library()}, key=len, reverse=True))
+
+
 def of_base(base: str) -> tuple[Motor, ...]:
     """The bundled motors of designation ``base`` (no delay; any case, spaces ignored), in library order."""
     return _by_base().get(base.upper().replace(" ", ""), ())
@@ -194,7 +200,7 @@ def find(designation: str, manufacturer: str | None = None) -> tuple[Motor, floa
     """Look a motor up in the bundled library by designation (and maker); returns it with the delay asked for."""
     if manufacturer is None:              # "Estes C6-5", the maker's name as it is printed on the motor
         text = designation.strip()
-        for maker in sorted({m.manufacturer for m in library()}, key=len, reverse=True):
+        for maker in _makers():
             if text.lower().startswith(maker.lower() + " "):
                 try:
                     return find(text[len(maker):].strip(), maker)
