@@ -42,7 +42,7 @@ class LazyGroup(click.Group):
             args = [SPELLINGS[args[0]], *args[1:]]
         if args and args[0] not in COMMANDS and not args[0].startswith("-"):
             import difflib
-            near = difflib.get_close_matches(args[0].lower(), list(COMMANDS), n=1)
+            near = difflib.get_close_matches(args[0].lower(), self.list_commands(ctx), n=1)   # installed ones
             if near:
                 ctx.fail(f"No such command {args[0]!r}: did you mean {near[0]!r}?")
         return super().resolve_command(ctx, args)
