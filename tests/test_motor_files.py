@@ -172,3 +172,19 @@ def test_a_file_of_several_motors_is_refused_naming_them(tmp_path, run_cli):
     code, out, err = run_cli("analyze", EXAMPLES / "alpha.toml", "--motor", two)
     assert code == 2 and "holds 2 different motors (C6, B4)" in err and "Traceback" not in err
     assert run_cli("analyze", EXAMPLES / "alpha.toml", "--motor", folder / "Estes_C6.eng")[0] == 0
+
+
+@pytest.mark.parametrize("designation, checked", [("1/4A3-3T", True), ("1/2A6-2", True), ("1/0A6", False),
+                                                  ("1/3A6", False)])
+def test_motor_curve_reads_only_the_fractional_classes_there_are(designation, checked):
+    """1/2A, 1/4A, … halve the class above; "1/0A6" in a file's header was a "math domain error" for the whole
+    analysis, "1/3A6" a made-up class: neither names a class, so there is nothing to check it against."""
+    import dataclasses
+
+    from windtunnel import load
+    from windtunnel.plausibility import motor_curve
+    from tests.conftest import EXAMPLES
+    rocket = load(EXAMPLES / "alpha.toml")
+    motor = dataclasses.replace(rocket.motor.motor, designation=designation)   # a C6's 8.8 N·s curve
+    found = motor_curve(dataclasses.replace(rocket, motor=dataclasses.replace(rocket.motor, motor=motor)))
+    assert (len(found) == 1 and found[0].status == "fail") if checked else found == []

@@ -113,8 +113,9 @@ def motor_fit(rocket: Rocket) -> list[Finding]:
 
 
 CLASS_SLIP = 2   # impulse classes between a curve and its designation's letter that no published file shows
-# "C6-5", "1/2A3T", "G101T", Cesaroni's "2245-K1075-SK-P" (its impulse first); not "Micro Maxx"
-_CLASS_LETTER = re.compile(r"(?:\d+[- ]?)?(?:1/(\d+)A|([A-Z]))\d")
+# "C6-5", "1/2A3T", "G101T", Cesaroni's "2245-K1075-SK-P" (its impulse first); not "Micro Maxx", nor a
+# fraction that is no class ("1/3A", "1/0A": each fractional class halves the one above)
+_CLASS_LETTER = re.compile(r"(?:\d+[- ]?)?(?:1/(2|4|8|16|32|64)A|([A-Z]))\d")
 
 
 def motor_curve(rocket: Rocket) -> list[Finding]:
