@@ -135,7 +135,7 @@ def test_a_curve_at_odds_with_its_designation_fails_motor_curve(factor, finding)
 
     from windtunnel import load
     from windtunnel.plausibility import motor_curve
-    from tests.conftest import EXAMPLES
+    from conftest import EXAMPLES
     text = motors.bundled_file("Estes_C6.eng").read_text()
     (motor,) = motors.parse_eng(_scaled(text, factor), "c6.eng")
     rocket = load(EXAMPLES / "alpha.toml")
@@ -155,7 +155,7 @@ def test_every_catalogue_motor_but_one_broken_file_is_in_its_designations_class(
 
     from windtunnel import load
     from windtunnel.plausibility import motor_curve
-    from tests.conftest import EXAMPLES
+    from conftest import EXAMPLES
     rocket = load(EXAMPLES / "alpha.toml")
     failing = [m.designation for m in motors.library()
                if motor_curve(dataclasses.replace(rocket, motor=dataclasses.replace(rocket.motor, motor=m)))]
@@ -168,7 +168,7 @@ def test_a_file_of_several_motors_is_refused_naming_them(tmp_path, run_cli):
     folder = motors.bundled_file("Estes_C6.eng").parent
     two = tmp_path / "two.eng"
     two.write_text((folder / "Estes_C6.eng").read_text() + (folder / "Estes_B4.eng").read_text())
-    from tests.conftest import EXAMPLES
+    from conftest import EXAMPLES
     code, out, err = run_cli("analyze", EXAMPLES / "alpha.toml", "--motor", two)
     assert code == 2 and "holds 2 different motors (C6, B4)" in err and "Traceback" not in err
     assert run_cli("analyze", EXAMPLES / "alpha.toml", "--motor", folder / "Estes_C6.eng")[0] == 0
@@ -183,7 +183,7 @@ def test_motor_curve_reads_only_the_fractional_classes_there_are(designation, ch
 
     from windtunnel import load
     from windtunnel.plausibility import motor_curve
-    from tests.conftest import EXAMPLES
+    from conftest import EXAMPLES
     rocket = load(EXAMPLES / "alpha.toml")
     motor = dataclasses.replace(rocket.motor.motor, designation=designation)   # a C6's 8.8 N·s curve
     found = motor_curve(dataclasses.replace(rocket, motor=dataclasses.replace(rocket.motor, motor=motor)))

@@ -27,7 +27,7 @@ class MeshUnit(click.Choice):
     """A mesh's length unit, short or spelled out as a design file's ``units`` takes it ("inches" → "in")."""
 
     def __init__(self):
-        super().__init__(["mm", "cm", "m", "in"])
+        super().__init__(["mm", "cm", "m", "in", "ft"])
 
     def convert(self, value, param, ctx):
         try:
@@ -117,7 +117,7 @@ def to_json(data: dict) -> str:
 def input_options(f):
     """The mesh and OpenRocket options of ``windtunnel analyze``, so every input works here too."""
     opts = [
-        click.option("--units", type=MeshUnit(), help="Mesh: the file's length unit (\"inches\" too)."),
+        click.option("--units", type=MeshUnit(), help="Mesh: the file's length unit (\"inches\", \"feet\" too)."),
         click.option("--axis", type=click.Choice(["x", "y", "z"]), help="Mesh: the rocket's long axis."),
         click.option("--nose", type=click.Choice(["+", "-"]), help="Mesh: the nose is at the + or − end of the axis."),
         click.option("--material", help="Mesh: one material for the whole solid (from the built-in table)."),
