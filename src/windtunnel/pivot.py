@@ -388,6 +388,7 @@ class Experiment:
         s = self.sweep
         return plain({
             "name": self.rocket.name, "source": self.rocket.source, "length": self.rocket.length,
+            "incomplete": list(self.rocket.incomplete),   # a part alone, an assumed CG: the test "as it is"
             "reference_diameter": s.reference_diameter,
             "cp": self.barrowman_cp, "cn_alpha": self.model.cn_alpha,
             "lateral_area": {"centroid": self.lateral_centroid, "roll_angle_deg": math.degrees(self.lateral_roll)},
