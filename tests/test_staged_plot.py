@@ -70,8 +70,21 @@ def test_the_booster_and_the_sustainer_are_told_apart(example):
     colours = {ln.get_gid(): ln.get_color() for ax in fig.axes for ln in ax.get_lines()
                if (ln.get_gid() or "").startswith("stage ")}
     assert len({colours["stage stack"], colours["stage sustainer"], colours["stage booster (spent)"]}) == 3
-    legend = [t.get_text() for ax in fig.axes if ax.get_legend() for t in ax.get_legend().get_texts()]
-    assert {"stack", "sustainer", "booster (spent)"} <= set(legend)
+    legends = [ax.get_legend() for ax in fig.axes if ax.get_legend()] + list(fig.legends)
+    assert {"stack", "sustainer", "booster (spent)"} <= {t.get_text() for g in legends for t in g.get_texts()}
+
+
+def test_the_legend_covers_no_panel(example):
+    """Inside the flight-path panel it hid the top of a vertical flight's path, which runs up its middle."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    _, fig = example
+    renderer = FigureCanvasAgg(fig).get_renderer()
+    fig.draw(renderer)
+    boxes = [g.get_window_extent(renderer) for g in [ax.get_legend() for ax in fig.axes if ax.get_legend()]
+             + list(fig.legends)]
+    assert boxes
+    for box in boxes:
+        assert not any(box.overlaps(ax.get_window_extent(renderer)) for ax in fig.axes)
 
 
 def test_a_staged_ork_is_drawn_too(tmp_path, run_cli):

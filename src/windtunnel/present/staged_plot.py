@@ -207,7 +207,9 @@ def staged_figure(staged, title: str = ""):
     ax_p.set_xlabel("east of the pad (m)")
     ax_p.set_ylabel("altitude (m)")
     ax_p.grid(alpha=0.3)
-    ax_p.legend(handles=handles, loc="upper right", fontsize=8, title="stage", title_fontsize=8)
+    # Below the panels: inside one it covered the path of a vertical flight, which runs up its middle
+    fig.legend(handles=handles, loc="outside lower center", ncol=len(handles), fontsize=8, title="stage",
+               title_fontsize=8)
     span = max(float(np.ptp(np.concatenate([p[2] for c in drawn for p in c["pieces"]]))), 1e-6)
     if span < 0.05 * top:
         ax_p.set_xlim(-0.05 * top, 0.05 * top)   # a vertical flight: keep it readable
