@@ -122,6 +122,7 @@ def test_a_mass_behind_the_tail_says_where_the_tail_is(run_cli, write_design):
     ('name = Alpha', 'text goes in quotes: name = "Alpha"'),
     ('name = "t"\n[[mass]]\nname = "x"\nmass = 5\nposition = 90 mm',
      'a number with its unit goes in quotes: position = "90 mm"'),
+    ("name = " + "A" * 100, 'text goes in quotes: name = "' + "A" * 57 + '…"'),   # shortened, its quotes kept
 ])
 def test_a_value_toml_refuses_for_want_of_quotes_says_so(run_cli, write_design, line, hint):
     """TOML's own "Invalid value" / "Expected newline" at ``name = Alpha`` or ``position = 90 mm`` left a

@@ -217,10 +217,11 @@ def _unquoted_hint(text: str, error: str) -> str:
     if not line:
         return ""
     key, value = line.groups()[:2]
+    shown = value if len(value) <= 60 else value[:57] + "…"   # shortened inside its quotes, which stay
     if re.fullmatch(r"[-+]?[\d.]+(e[-+]?\d+)?\s*[^\d\s].*", value, re.I):
-        return f"; a number with its unit goes in quotes: {key} = \"{value}\""[:120]
+        return f"; a number with its unit goes in quotes: {key[:40]} = \"{shown}\""
     if re.fullmatch(r"[A-Za-z].*", value) and value.split()[0] not in ("true", "false", "inf", "nan"):
-        return f"; text goes in quotes: {key} = \"{value}\""[:120]
+        return f"; text goes in quotes: {key[:40]} = \"{shown}\""
     return ""
 
 
