@@ -99,7 +99,7 @@ def read_capped(stream, limit: int, file: str, what: str, cap: int | None = None
 
 
 def is_number(word: str | bytes) -> bool:
-    """Whether a token of a text format (a RASP curve, an OBJ vertex) reads as a number."""
+    """Whether a token of a text format (a RASP header or curve point) reads as a number."""
     try:
         float(word)
     except ValueError:

@@ -25,9 +25,46 @@ WORD = re.compile(rb"[a-z_]{1,16}")
 
 def read(data: bytes, file: str, max_triangles: int) -> np.ndarray:
     """(n, 3, 3) float32 triangles of an OBJ file's ``data``; every malformed line an ``InputError``."""
-    text = data.replace(b"\\\r\n", b" ").replace(b"\\\n", b" ")      # a trailing backslash continues a line
+    text = data.replace(b"\\\r\n", b" ").replace(b"\\\n", b" ")    # a trailing backslash continues a line
+    text = text.replace(b"\r\n", b"\n").replace(b"\r", b"\n")      # one line ending, as splitlines reads them
+    coords, flat, sizes = _bulk(text, max_triangles) or _line_by_line(text, file, max_triangles)
+    count = len(coords)
+    vertices = _numbers(coords, file).reshape(-1, 3)
+    highest = int(flat.max())
+    if highest >= count:                   # a positive index may name a vertex given further down; none beyond
+        raise InputError(file, "f", f"a face refers to vertex {highest + 1}, but the file has only {count} vertices")
+    return vertices[mesh_polygons.triangulate(vertices, flat, sizes)].astype(np.float32)
+
+
+_KEY = re.compile(rb"^[ \t]*([^\s#]+)", re.M)
+_VERTEX = re.compile(rb"^[ \t]*v[ \t]+([^\s#]+[ \t]+[^\s#]+[ \t]+[^\s#]+)", re.M)
+_FACE = re.compile(rb"^[ \t]*f[ \t]+([^\n#]*)", re.M)
+
+
+def _bulk(text: bytes, max_triangles: int) -> tuple[list[bytes], np.ndarray, np.ndarray] | None:
+    """(each vertex's "x y z", the faces' 0-based corners, their corner counts) of a plain file, read by
+    whole-file patterns rather than line by line (a CAD export holds 10⁵–10⁶ faces); None for anything the
+    line-by-line reading must see to say what is wrong or to count back: a statement not known, a vertex
+    or face too short, a negative or zero index, more than the most triangles."""
+    keys = _KEY.findall(text)
+    if any(k not in IGNORED and k not in (b"v", b"f") and not WORD.fullmatch(k) for k in set(keys)):
+        return None
+    coords, faces = _VERTEX.findall(text), _FACE.findall(text)
+    if not faces or len(coords) != keys.count(b"v") or len(faces) != keys.count(b"f"):
+        return None
+    sizes = np.fromiter(map(len, map(bytes.split, faces)), np.int64, len(faces))
+    if sizes.min() < 3 or (sizes - 2).sum() > max_triangles or len(coords) > 3 * max_triangles:
+        return None
+    given = _vertex_numbers(b" ".join(faces))
+    if given is None or len(given) != sizes.sum() or given.min() < 1:
+        return None
+    return coords, given - 1, sizes
+
+
+def _line_by_line(text: bytes, file: str, max_triangles: int) -> tuple[list[bytes], np.ndarray, np.ndarray]:
+    """As ``_bulk``, line by line: every malformed line an ``InputError`` naming it."""
     coords: list[bytes] = []          # each vertex's "x y z", one object a vertex (memory)
-    faces: list[list[int]] = []
+    faces: list[tuple[int, int, list[bytes]]] = []   # each face's (line, vertices read before it, corners)
     corners = 0
     for number, line in enumerate(text.splitlines(), 1):
         words = line.split(b"#", 1)[0].split()
@@ -42,28 +79,40 @@ def read(data: bytes, file: str, max_triangles: int) -> np.ndarray:
                                                          "decimate the mesh in the CAD tool")
             coords.append(b" ".join(words[1:4]))
         elif key == b"f":
-            face = _face(words[1:], len(coords), number, line, file)
-            corners += len(face) - 2
+            if len(words) < 4:
+                raise InputError(file, f"line {number}", f"a face needs at least 3 corners (got {_shown(line)})")
+            corners += len(words) - 3
             if corners > max_triangles:
                 raise InputError(file, "", f"more than the {max_triangles:,} triangles read (memory); "
                                            "decimate the mesh in the CAD tool")
-            faces.append(face)
+            faces.append((number, len(coords), words[1:]))
         elif key not in IGNORED and not WORD.fullmatch(key):        # another tool's own statement: skipped
             raise InputError(file, f"line {number}", f"not an OBJ line: {_shown(line)}")
-    count = len(coords)
     if not faces:
         raise InputError(file, "", "the OBJ file has no faces ('f' lines): it holds no surface")
-    vertices = _numbers(coords, file).reshape(-1, 3)
-    highest = max(max(f) for f in faces)
-    if highest >= count:                   # a positive index may name a vertex given further down; none beyond
-        raise InputError(file, "f", f"a face refers to vertex {highest + 1}, but the file has only {count} vertices")
-    return vertices[mesh_polygons.triangulate(vertices, faces)].astype(np.float32)
+    return (coords, *_corners(faces, file))
 
 
-def _face(words: list[bytes], seen: int, number: int, line: bytes, file: str) -> list[int]:
-    """A face's 0-based vertex indices; a negative index counts back from the last vertex read so far."""
-    if len(words) < 3:
-        raise InputError(file, f"line {number}", f"a face needs at least 3 corners (got {_shown(line)})")
+def _corners(faces: list[tuple[int, int, list[bytes]]], file: str) -> tuple[np.ndarray, np.ndarray]:
+    """(0-based vertex index of every face corner, face after face; each face's corner count): the vertex
+    numbers of all faces parsed in one pass, a negative one counted back from the vertices read before its
+    face. A face that is wrong is found again line by line (``_face``), to name its line."""
+    sizes = np.fromiter((len(w) for _, _, w in faces), np.int64, len(faces))
+    words = b" ".join(b" ".join(w) for _, _, w in faces)
+    given = _vertex_numbers(words)
+    if given is not None and len(given) == sizes.sum():
+        seen = np.repeat(np.fromiter((n for _, n, _ in faces), np.int64, len(faces)), sizes)
+        if not ((given == 0) | (given < -seen)).any():
+            return np.where(given > 0, given - 1, seen + given), sizes
+    for number, seen, corners in faces:
+        _face(corners, seen, number, file)
+    raise AssertionError("a face the bulk reading refused was read line by line")   # _face raised first
+
+
+def _face(words: list[bytes], seen: int, number: int, file: str) -> None:
+    """Raise the ``InputError`` naming line ``number`` if its face's corners are no vertex indices, or name a
+    vertex that does not exist among the ``seen`` read so far."""
+    line = b"f " + b" ".join(words)
     try:
         given = [int(word.split(b"/", 1)[0]) for word in words]
     except ValueError:
@@ -72,7 +121,20 @@ def _face(words: list[bytes], seen: int, number: int, line: bytes, file: str) ->
         bad = next(i for i in given if i == 0 or i < -seen)
         raise InputError(file, f"line {number}", f"face refers to vertex {bad}, which does not exist "
                                                  f"({seen} vertices read so far)")
-    return [i - 1 if i > 0 else seen + i for i in given]
+
+
+def _vertex_numbers(corners: bytes) -> np.ndarray | None:
+    """The vertex numbers of face corners ("v", "v/vt", "v//vn", "v/vt/vn", whitespace between them), None
+    if one is no whole number."""
+    text = re.sub(rb"/\S*", b"", corners)
+    if re.search(rb"[^\s0-9+-]", text):
+        return None
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", DeprecationWarning)
+        try:
+            return np.fromstring(text, dtype=np.int64, sep=" ")
+        except (ValueError, DeprecationWarning):
+            return None
 
 
 def _numbers(coords: list[bytes], file: str) -> np.ndarray:

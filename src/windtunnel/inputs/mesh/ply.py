@@ -68,7 +68,7 @@ def read(data: bytes, file: str, max_triangles: int) -> np.ndarray:
         k = int(np.searchsorted(np.cumsum(sizes), first, side="right"))
         raise InputError(file, f"face {k}", f"refers to vertex {flat[first]}, which does not exist "
                                             f"(the file has {len(points)} vertices)")
-    return points[mesh_polygons.triangulate(points, faces)].astype(np.float32)
+    return points[mesh_polygons.triangulate(points, flat, sizes)].astype(np.float32)
 
 
 def _header(data: bytes, file: str) -> tuple[str | None, dict[str, _Element], int]:

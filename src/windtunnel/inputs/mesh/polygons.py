@@ -8,22 +8,19 @@ and a file could hold many) is fanned too (its signed area, so the volume, mass 
 """
 from __future__ import annotations
 
-from collections.abc import Sequence
-
 import numpy as np
 
 EAR_CLIP_MAX = 32
 
 
-def triangulate(vertices: np.ndarray, polygons: list[Sequence[int]]) -> np.ndarray:
-    """(m, 3) vertex indices of the triangles of ``polygons`` (each ≥ 3 valid indices into ``vertices``),
-    in the polygons' winding; the triangles of all triangles first, then those of each polygon size."""
-    by_size: dict[int, list[Sequence[int]]] = {}
-    for p in polygons:
-        by_size.setdefault(len(p), []).append(p)
+def triangulate(vertices: np.ndarray, flat: np.ndarray, sizes: np.ndarray) -> np.ndarray:
+    """(m, 3) vertex indices of the triangles of the polygons whose corners are ``flat`` (valid indices into
+    ``vertices``, polygon after polygon) with ``sizes`` corners each (≥ 3), in the polygons' winding; the
+    triangles of all triangles first, then those of each polygon size, each in file order."""
+    starts = np.cumsum(sizes) - sizes
     pieces = []
-    for size in sorted(by_size):
-        faces = np.array(by_size[size], dtype=np.int64).reshape(-1, size)
+    for size in np.unique(sizes).tolist():
+        faces = flat[starts[sizes == size, None] + np.arange(size)]
         if size == 3:
             pieces.append(faces)
             continue
