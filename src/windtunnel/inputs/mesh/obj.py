@@ -127,14 +127,7 @@ def _vertex_numbers(corners: bytes) -> np.ndarray | None:
     """The vertex numbers of face corners ("v", "v/vt", "v//vn", "v/vt/vn", whitespace between them), None
     if one is no whole number."""
     text = re.sub(rb"/\S*", b"", corners)
-    if re.search(rb"[^\s0-9+-]", text):
-        return None
-    with warnings.catch_warnings():
-        warnings.simplefilter("error", DeprecationWarning)
-        try:
-            return np.fromstring(text, dtype=np.int64, sep=" ")
-        except (ValueError, DeprecationWarning):
-            return None
+    return None if re.search(rb"[^\s0-9+-]", text) else _floats(text, np.int64)
 
 
 def _numbers(coords: list[bytes], file: str) -> np.ndarray:
@@ -149,14 +142,14 @@ def _numbers(coords: list[bytes], file: str) -> np.ndarray:
     return values
 
 
-def _floats(text: bytes) -> np.ndarray | None:
+def _floats(text: bytes, dtype=np.float64) -> np.ndarray | None:
     """The numbers of ``text`` (whitespace between them), None if it holds anything else, by numpy's rule
     throughout (a word Python's float reads and numpy does not, "1_0", is no number here either). An older
     numpy (1.26, which pyproject allows) only warns and stops short at such a word: the warning is the error."""
     with warnings.catch_warnings():
         warnings.simplefilter("error", DeprecationWarning)
         try:
-            return np.fromstring(text, dtype=np.float64, sep=" ")
+            return np.fromstring(text, dtype=dtype, sep=" ")
         except (ValueError, DeprecationWarning):
             return None
 
