@@ -34,6 +34,7 @@ class Analysis:
     envelope: Envelope | None = None             # margin against α (None: an incomplete model)
     checks: tuple = ()                           # checks.Check rows, from checks.assess
     ready: str = ""                              # go | no-go | incomplete, from checks.assess
+    cg_given: bool = False                       # the launch CG is a balance point the user gave (--cg)
 
     def component_pairs(self) -> list[tuple]:
         """(mass part or None, aerodynamic component or None) per part, paired by the model object they
@@ -207,7 +208,7 @@ def analyze(rocket: Rocket, mach: float = 0.3, cg: float | None = None,
     return Analysis(rocket=rocket, mach=mach, aero=aero, lateral=lateral, launch=launch, burnout=burnout,
                     parts=tuple(parts), launch_margin=launch_margin, burnout_margin=burnout_margin,
                     memo_rule_ok=memo_ok, verdict=word, reason=reason, thresholds=thresholds,
-                    warnings=tuple(warnings), extras=extras, envelope=env)
+                    warnings=tuple(warnings), extras=extras, envelope=env, cg_given=cg is not None)
 
 
 def _tube_fin_warnings(rocket: Rocket) -> list[str]:

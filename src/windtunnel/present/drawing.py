@@ -1,8 +1,9 @@
 """A to-scale side view of a rocket with the standard stability symbols, for any matplotlib axes.
 
 The symbols are the ones rocketeers draw by hand: the CG a quartered circle (two opposite quadrants
-filled), the CP a circle with a dot, the centre of lateral area an open diamond. They are markers
-sized in points, so they read the same at any drawing scale. Everything is drawn in the design's
+filled), the CP a circle with a dot, the centre of lateral area an open diamond; the CP at 90° a circle
+with a cross, told from the CP by its shape as well as its colour (a report printed in black and white).
+They are markers sized in points, so they read the same at any drawing scale. Everything is drawn in the design's
 display unit (``unit``), positions measured from the nose tip, the axis of the rocket on z = 0.
 """
 from __future__ import annotations
@@ -58,6 +59,10 @@ def symbol_artists(ax, kind: str, x, y, size: float = 11.0, faded: bool = False,
         color = CP_COLOR if kind == "cp" else HIGH_ALPHA_COLOR
         ring, = ax.plot(x, y, marker="o", ms=size, mfc="white", mec=color, mew=1.4, ls="none", zorder=zorder,
                         alpha=alpha)
+        if kind == "cp_high":
+            cross, = ax.plot(x, y, marker="+", ms=size * 0.62, mec=color, mew=1.1, ls="none", zorder=zorder + 0.1,
+                             alpha=alpha)
+            return ring, cross
         dot, = ax.plot(x, y, marker="o", ms=size * 0.28, mfc=color, mec="none", ls="none",
                        zorder=zorder + 0.1, alpha=alpha)
         return ring, dot
@@ -190,8 +195,9 @@ def label_layout(anchors_pt: list[float], widths_pt: list[float], gap: float = 6
 
 
 def dimension(ax, a, b, offset, text: str, vertical: bool = False, fontsize: float = 7.5, color="#455a64",
-              side: str = "right"):
-    """An engineering dimension line between a and b (data units) at ``offset`` across it, with its text."""
+              side: str = "right", at: float | None = None):
+    """An engineering dimension line between a and b (data units) at ``offset`` across it, with its text
+    (a horizontal one's centred at ``at``, default midway)."""
     style = dict(arrowstyle="<|-|>", color=color, lw=0.7, shrinkA=0, shrinkB=0, mutation_scale=7)
     if vertical:
         ax.annotate("", (offset, a), (offset, b), arrowprops=style, zorder=3)
@@ -200,7 +206,8 @@ def dimension(ax, a, b, offset, text: str, vertical: bool = False, fontsize: flo
                 va="center", fontsize=fontsize, color=color, zorder=4.5, bbox=dict(fc="white", ec="none", pad=0.3))
     else:
         ax.annotate("", (a, offset), (b, offset), arrowprops=style, zorder=3)
-        ax.text(0.5 * (a + b), offset, text, ha="center", va="bottom", fontsize=fontsize, color=color, zorder=4.5,
+        ax.text(0.5 * (a + b) if at is None else at, offset, text, ha="center", va="bottom", fontsize=fontsize,
+                color=color, zorder=4.5,
                 bbox=dict(fc="white", ec="none", pad=0.6))
 
 
@@ -289,7 +296,10 @@ def side_view(ax, rocket: Rocket, stations: list[Station], *, unit: str, scale: 
 
     if dimensions:
         top = maxz + 4 * k
-        dimension(ax, 0.0, length, top, units_text(length, unit))
+        text = units_text(length, unit)
+        leaders = [s.x * to for s in stations] if labels else []
+        width = _text_width(text, 7.5) / 72 * MM_PER_INCH * k                # data units
+        dimension(ax, 0.0, length, top, text, at=_between(leaders, 0.0, length, width))
         # Diameter at the widest station of the body (never inside a fin's root).
         x_body, r_body = rocket.profile()
         i = int(np.argmax(r_body))
@@ -327,6 +337,17 @@ def side_view(ax, rocket: Rocket, stations: list[Station], *, unit: str, scale: 
                 f"calibers from the CG {stability.launch_state(rocket)} (1 caliber = {units_text(d, unit)})",
                 ha="center", va="top", fontsize=6.5, color="#263238")
     return scale
+
+
+def _between(leaders: list[float], a: float, b: float, width: float) -> float:
+    """Where a text ``width`` wide sits on the line from a to b clear of the leader lines crossing it: the
+    middle of the gap between them nearest the line's middle that is wide enough (else of the widest)."""
+    cuts = sorted([a, b] + [x for x in leaders if a < x < b])
+    gaps = [(x0, x1) for x0, x1 in zip(cuts, cuts[1:])]
+    wide = [g for g in gaps if g[1] - g[0] >= width * 1.3] or [max(gaps, key=lambda g: g[1] - g[0])]
+    middle = 0.5 * (a + b)
+    x0, x1 = min(wide, key=lambda g: abs(0.5 * (g[0] + g[1]) - middle))
+    return 0.5 * (x0 + x1)
 
 
 def _fin_span_dimension(ax, rocket: Rocket, to: float, unit: str, top: float, bottom: float) -> None:

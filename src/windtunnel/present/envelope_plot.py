@@ -20,7 +20,6 @@ def envelope_plot(ax, env, names: dict[str, str] | None = None) -> None:
         ax.plot(deg, s.margin, style, color=INK, alpha=alpha, lw=1.0, label=(names or {}).get(s.state, s.state))
     ax.axhline(env.required, color=WARN, lw=0.8)
     ax.axhline(0.0, color=GREY, lw=0.6)
-    ax.text(1, env.required, f"{env.required:g} cal required", color=WARN, fontsize=6, ha="left", va="bottom")
     lim = env.alpha_limit
     if lim is not None:
         ax.axvline(math.degrees(lim), color=WARN, lw=0.6, ls=":")
@@ -29,10 +28,13 @@ def envelope_plot(ax, env, names: dict[str, str] | None = None) -> None:
     finite = np.concatenate([s.margin[np.isfinite(s.margin)] for s in env.states] + [np.array([env.required, 0.0])])
     low, high = float(finite.min()), float(finite.max())
     ax.set_ylim(low - 0.1 * (high - low + 1e-9), high + 0.15 * (high - low + 1e-9))
+    x, y, ha, va = _required_label_place(ax, env, deg)
+    ax.text(x, y, f"{env.required:g} cal required", color=WARN, fontsize=6, ha=ha, va=va)
     ax.set_xlabel("angle of attack α (°)", fontsize=6.5, labelpad=1)
     ax.set_ylabel("margin (cal)", fontsize=6.5, labelpad=1)
     ax.tick_params(labelsize=6, pad=1)
-    ax.legend(fontsize=5.5, loc="lower left", frameon=False, handlelength=1.6)
+    # Where no curve, line or label runs (matplotlib's "best" weighs the lines and texts drawn so far).
+    ax.legend(fontsize=5.5, loc="best", frameon=False, handlelength=1.6)
     if env.rail_speed is not None and env.rail_speed > 0:
         v = env.rail_speed
         top = ax.secondary_xaxis("top", functions=(lambda a: v * np.tan(np.radians(np.clip(a, 0, 89.9))),
@@ -46,3 +48,27 @@ def envelope_plot(ax, env, names: dict[str, str] | None = None) -> None:
                        labelpad=2, color=WARN if w is not None and w < env.wind_limit else INK)
     else:
         ax.set_title("margin against α (no rail exit: no crosswind scale)", fontsize=6.5, pad=2)
+
+
+LABEL_SPAN_DEG, LABEL_HEIGHT = 24.0, 0.09   # the required-margin label: its width in α, its height in axes
+
+
+def _required_label_place(ax, env, deg) -> tuple[float, float, str, str]:
+    """(x, y, ha, va) of the required-margin label: at the left or right end of its line, above or below it,
+    wherever the curves keep furthest from it (and the limit angle's line does not cross it)."""
+    low, high = ax.get_ylim()
+    h = LABEL_HEIGHT * (high - low)
+    lim = math.degrees(env.alpha_limit) if env.alpha_limit is not None else None
+    best, place = -math.inf, None
+    for x0, x1, x, ha in ((0.0, LABEL_SPAN_DEG, 1.0, "left"), (90.0 - LABEL_SPAN_DEG, 90.0, 89.0, "right")):
+        inside = (deg >= x0) & (deg <= x1)
+        for y0, y1, va in ((env.required, env.required + h, "bottom"), (env.required - h, env.required, "top")):
+            # each curve's distance from the label's band (negative: it runs through it)
+            gaps = [np.nanmin(np.maximum(y0 - m, m - y1)) for m in (s.margin[inside] for s in env.states)
+                    if np.isfinite(m).any()]
+            clearance = min(gaps, default=math.inf)
+            if lim is not None and x0 <= lim <= x1:
+                clearance = min(clearance, 0.0)
+            if clearance > best + 1e-9:
+                best, place = clearance, (x, env.required, ha, va)
+    return place

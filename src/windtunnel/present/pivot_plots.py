@@ -26,9 +26,13 @@ def _scale(exp) -> tuple[float, str]:
 
 
 def _mark(exp, key: str) -> tuple[str, str, str]:
-    """A mark's (label, colour, line style); the CG of a design with no motor is named so, not "launch"."""
+    """A mark's (label, colour, line style); the CG of a design with no motor is named so, not "launch", and
+    one that only a mesh's assumed build gives says so."""
     label, color, style = MARKS[key]
-    return ("CG (no motor)" if key == "cg" and exp.rocket.motor is None else label), color, style
+    if key == "cg":
+        from .report_text import assumed_text
+        label = ("CG (no motor)" if exp.rocket.motor is None else label) + assumed_text(exp.rocket)
+    return label, color, style
 
 
 def _marks(exp) -> dict:

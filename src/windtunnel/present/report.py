@@ -52,10 +52,27 @@ def build(analysis: Analysis, paper: str = "a4", context: Context = Context()) -
             components_page(pages, analysis, side_view=not drawn)
             exp = alpha_page(pages, analysis)
             mach_page(pages, analysis)
-        method_page(pages, analysis, context, exp)
+        _method_pages(pages, analysis, context, exp)
         configuration_pages(pages, context.configurations)
         pages.finish(f"windtunnel {version()} · {when:%Y-%m-%d %H:%M} UTC")
     return pages.figures
+
+
+SHORT_PAGE = 60.0     # mm of text: a method page's last page holding less is set again a size smaller
+
+
+def _method_pages(pages: Pages, analysis: Analysis, context: Context, exp) -> None:
+    """The method pages; when their last page would hold only a few lines, they are set half a point
+    smaller, kept if that saves the page."""
+    start = len(pages.figures)
+    method_page(pages, analysis, context, exp)
+    if len(pages.figures) - start < 2 or pages.y - pages.margin > SHORT_PAGE:
+        return
+    loose = pages.figures[start:]
+    del pages.figures[start:]
+    method_page(pages, analysis, context, exp, size=7.5)
+    if len(pages.figures) - start >= len(loose):
+        pages.figures[start:] = loose
 
 
 def check_names(target: str | Path, png: str | Path | None = None, fields=("-o", "--png")) -> None:

@@ -7,7 +7,7 @@ from .. import stability, units
 from ..analysis import Analysis
 from . import drawing
 from .report_layout import GREY, Column, Pages
-from .report_text import length_text, mass_text
+from .report_text import assumed_text, length_text, mass_text
 
 MAX_BARS = 14       # the mass breakdown's bars; lighter parts are summed into one
 TITLE_ROOM = 7.5    # mm above each burn panel for its title: clear of the tick marks of the panel above
@@ -90,7 +90,7 @@ def components_page(pages: Pages, a: Analysis, side_view: bool = False) -> None:
         rows.append([(part or c).name, (part or c).kind, how, mass_text(mass, mu) if mass else "—", share,
                      length_text(part.cg if part else None, u), f"{cn:.2f}" if cn else "—",
                      length_text(c.cp, u) if cn else "—"])
-    whole = "whole rocket" + (" at launch" if r.motor is not None else "")   # no motor: its one state
+    whole = "whole rocket" + (" at launch" if r.motor is not None else "") + assumed_text(r)   # no motor: one state
     rows.append([whole, "", "", mass_text(total, mu), "100 %" if total > 0 else "",
                  length_text(a.launch.cg, u), f"{a.aero.cn_alpha:.2f}", length_text(a.aero.cp, u)])
     w = pages.text_width

@@ -18,6 +18,7 @@ STATUS_COLORS = {"pass": "#2e7d32", "warn": "#e65100", "fail": "#c62828", "info"
 INK, GREY, RULE, SHADE, WARN = "#212121", "#616161", "#b0bec5", "#f1f4f7", "#b71c1c"
 MONO = "DejaVu Sans Mono"
 CHAR_EM = 0.54      # DejaVu Sans: average advance of running text, in ems (for wrapping)
+KEEP_LINES = 4      # a paragraph of up to this many lines stays on one page
 
 # TrueType (42) fonts keep the text searchable and copyable; matplotlib reads these at save time too.
 STYLE = {"pdf.fonttype": 42, "ps.fonttype": 42, "svg.fonttype": "none", "font.family": "DejaVu Sans",
@@ -116,6 +117,8 @@ class Pages:
         x0 = self.left + indent
         lines = self.wrap(text, self.right - x0, size, mono=family == MONO)
         step = self.line_height(size)
+        # A short paragraph (a bullet) is never split over two pages; a long one leaves two lines at least.
+        self.ensure(step * (len(lines) if len(lines) <= KEEP_LINES else 2))
         for i, line in enumerate(lines):
             self.ensure(step)
             self.y += step

@@ -7,7 +7,7 @@ from .. import stability
 from ..analysis import Analysis
 from . import drawing
 from .report_layout import GREY, Column, Pages
-from .report_text import caliber_text, length_text, margin_text
+from .report_text import assumed_text, caliber_text, length_text, margin_text
 
 TABLE_MACHS = (0.0, 0.3, 0.8, 0.9, 1.2, 1.5, 2.0, 2.5, 3.0)
 
@@ -36,7 +36,7 @@ def mach_page(pages: Pages, a: Analysis) -> None:
     ax.axvspan(SUBSONIC_END, SUPERSONIC_START, color="#eceff1", lw=0)
     ax.plot(sweep.mach, units.to(sweep.cp, u), color=drawing.CP_COLOR, lw=1.4, label="CP")
     ax.axhline(units.to(a.launch.cg, u), color="black", lw=0.8, ls="--",
-               label="CG " + stability.launch_state(a.rocket))
+               label="CG " + stability.launch_state(a.rocket) + assumed_text(a.rocket))
     if a.rocket.motor is not None:
         ax.axhline(units.to(a.burnout.cg, u), color="black", lw=0.8, ls=":", label="CG at burnout")
     flight = [a.extras.get(k) for k in ("max_mach", "max_q") if a.extras.get(k)]

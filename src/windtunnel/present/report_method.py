@@ -58,31 +58,33 @@ NOT_COVERED = [
 ]
 
 
-def method_page(pages: Pages, a: Analysis, context: Context, exp=None) -> None:
+def method_page(pages: Pages, a: Analysis, context: Context, exp=None, size: float = 8.0) -> None:
+    """The formulas and their sources, the conditions, the inputs, the warnings and the limits, in ``size``
+    points (the report sets them a little smaller when that saves a page)."""
     r = a.rocket
     u = r.length_unit
     pages.new_page("Method and assumptions")
     pages.heading("Formulas and their sources")
     for title, body in FORMULAS:
-        pages.text(title, size=8.5, weight="bold", after=0.2)
-        pages.text(body, size=8, indent=4.0, after=0.8)
+        pages.text(title, size=size + 0.5, weight="bold", after=0.2)
+        pages.text(body, size=size, indent=4.0, after=0.8)
     tumbling = _tumbling_text(a.extras.get("staged_flight"), u)
     if tumbling:
-        pages.text("A spent stage that tumbles", size=8.5, weight="bold", after=0.2)
-        pages.text(tumbling, size=8, indent=4.0, after=0.8)
+        pages.text("A spent stage that tumbles", size=size + 0.5, weight="bold", after=0.2)
+        pages.text(tumbling, size=size, indent=4.0, after=0.8)
     if exp is not None:
-        pages.text("Angle of attack to 90° and the pivot experiment", size=8.5, weight="bold", after=0.2)
+        pages.text("Angle of attack to 90° and the pivot experiment", size=size + 0.5, weight="bold", after=0.2)
         sources = {}
         for term in exp.model.terms:
             sources.setdefault(term.term, term.source)
         labels = {"potential": "body, potential term", "crossflow": "body, crossflow term", "fin": "fins"}
         for key, source in sources.items():
-            pages.text(f"{labels.get(key, key)}: {source}.", size=8, indent=4.0, after=0.4)
+            pages.text(f"{labels.get(key, key)}: {source}.", size=size, indent=4.0, after=0.4)
         pages.text("Moment about a pivot at x_p: M = q·A_ref·CN(α)·(X_cp(α) − x_p), restoring when positive (the "
                    "memo's fig. 9-16 experiment); a reading is the pivot where the moment at the displacement "
-                   "changes sign.", size=8, indent=4.0, after=1.2)
+                   "changes sign.", size=size, indent=4.0, after=1.2)
     for line in a.extras.get("method_lines", []):
-        pages.text(str(line), size=8, indent=4.0, after=1.2)
+        pages.text(str(line), size=size, indent=4.0, after=1.2)
 
     pages.heading("Conditions")
     beta = math.sqrt(abs(1 - a.mach**2))
@@ -103,13 +105,13 @@ def method_page(pages: Pages, a: Analysis, context: Context, exp=None) -> None:
     else:
         conditions.append("Angle of attack: not analysed in this version (the CP is the small-α value only).")
     conditions += [str(x) for x in a.extras.get("conditions", [])]
-    pages.bullets(conditions)
+    pages.bullets(conditions, size)
 
     if a.extras.get("openrocket_lines"):     # an .ork: OpenRocket's stored values beside ours
         pages.heading("OpenRocket's stored simulation beside this analysis")
         for line in a.extras["openrocket_lines"]:
             table = line.startswith("  ")       # the comparison's rows keep their columns, fixed-width
-            pages.text(line[2:] if table else line, size=7.5 if table else 8, after=0.3,
+            pages.text(line[2:] if table else line, size=size - 0.5 if table else size, after=0.3,
                        family="monospace" if table else None)
 
     pages.heading("Inputs and what was inferred")
@@ -138,18 +140,18 @@ def method_page(pages: Pages, a: Analysis, context: Context, exp=None) -> None:
                       "protrusions; the side view is the mesh's own outline.")
     if context.command:
         inputs.append(f"Made with: {context.command}")
-    pages.bullets(inputs)
+    pages.bullets(inputs, size)
 
     pages.heading("Warnings")
     if a.warnings:
-        pages.bullets(a.warnings)
+        pages.bullets(a.warnings, size)
     else:
-        pages.text("None.", size=8)
+        pages.text("None.", size=size)
     pages.heading("What this analysis does not cover")
     flight = ("Wind, weathercocking and the flight beyond the launch rail (see windtunnel fly)."
               if a.extras.get("rail_exit") else
               "Wind, weathercocking and the speed at the end of the launch rail (see windtunnel fly).")
-    pages.bullets(NOT_COVERED[:3] + [flight] + NOT_COVERED[3:])
+    pages.bullets(NOT_COVERED[:3] + [flight] + NOT_COVERED[3:], size)
 
 
 def _tumbling_text(staged, unit: str) -> str:

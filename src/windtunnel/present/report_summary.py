@@ -23,7 +23,9 @@ def stations(a: Analysis) -> list[drawing.Station]:
     """The points the side view marks: CG at launch and burnout, CP, centre of lateral area, high-α CP."""
     u = a.rocket.length_unit
     out = [drawing.Station("cg", a.launch.cg, f"CG {length_text(a.launch.cg, u)}")]
-    if a.rocket.motor is not None and not math.isclose(a.burnout.cg, a.launch.cg):
+    if a.rocket.assumed_cg is not None:   # a mesh's assumed build: the CG is not known, so not drawn
+        out = []
+    elif a.rocket.motor is not None and not math.isclose(a.burnout.cg, a.launch.cg):
         out.append(drawing.Station("cg", a.burnout.cg, f"burnout CG {length_text(a.burnout.cg, u)}", faded=True))
     if a.rocket.incomplete:   # a CP the model cannot assess is not drawn
         return out + [drawing.Station("cla", a.lateral.centroid, f"CLA {length_text(a.lateral.centroid, u)}")]
@@ -56,9 +58,12 @@ def summary_page(pages: Pages, a: Analysis, context: Context, when: datetime) ->
     if not sources:
         pages.text("Source: built in code (no input file)", size=8)
     _banner(pages, a)
+    which = (f"{r.name or 'unnamed design'}, report of {when:%Y-%m-%d %H:%M} UTC"
+             + "".join(f", {_file_text(path)}" for path in sources))
     # The side view to scale when the page has room for it beside the rest, the sign-off included (its legend
     # and caption counted), else it opens the Components page.
-    rest = STATES_HEIGHT + _checks_height(pages, a) + _warnings_height(a) + SIGN_OFF_HEIGHT + SIGN_OFF_GAP
+    rest = (_states_height(pages, a) + _checks_height(pages, a) + _warnings_height(a) + sign_off_height(pages, which)
+            + SIGN_OFF_GAP)
     room = pages.bottom - pages.y - rest - _side_view_extra(pages, a)
     drawn = room >= SIDE_VIEW_MIN
     if drawn:
@@ -78,10 +83,14 @@ def summary_page(pages: Pages, a: Analysis, context: Context, when: datetime) ->
         _checks(pages, a)
     if a.warnings:
         pages.text(f"{len(a.warnings)} warning(s): see Method and assumptions.", size=7.5, color=WARN)
-    digest = sha256(sources[0]) if sources else ""
-    source = f", {Path(sources[0]).name} (SHA-256 {digest[:12]}…)" if digest else ""
-    sign_off(pages, a, f"{r.name or 'unnamed design'}, report of {when:%Y-%m-%d %H:%M} UTC{source}")
+    sign_off(pages, a, which)
     return drawn
+
+
+def _file_text(path) -> str:
+    """An input file as the sign-off names it: its name and the start of its SHA-256 (page 1 has it whole)."""
+    digest = sha256(path)
+    return f"{Path(path).name} (SHA-256 {digest[:12]}…)" if digest else Path(path).name
 
 
 def side_view_block(pages: Pages, a: Analysis, height: float = 80.0) -> None:
@@ -110,6 +119,17 @@ def _side_view_extra(pages: Pages, a: Analysis) -> float:
     return LEGEND_HEIGHT + len(lines) * Pages.line_height(CAPTION_SIZE) + 1.5
 
 
+def _states_height(pages: Pages, a: Analysis) -> float:
+    """The states table with the flight facts below it, mm, as ``_states`` draws them; beside the envelope
+    plot at least the plot's height (an incomplete model has none: its page keeps the room for the side view)."""
+    step, pad = Pages.line_height(7.5), 1.2
+    rows = 4 if a.rocket.incomplete else 5
+    table = step + pad + rows * (step + pad) + 2.5 - 1.5
+    w = pages.text_width * STATES_WIDTH
+    facts = sum(len(Pages.wrap(line, w, 7)) * Pages.line_height(7) + 0.3 for line in _flight_facts(a))
+    return max(table + facts, STATES_HEIGHT) if a.envelope is not None else table + facts
+
+
 def _warnings_height(a: Analysis) -> float:
     return Pages.line_height(7.5) + 1.0 if a.warnings else 0.0
 
@@ -118,7 +138,9 @@ SIDE_VIEW_MIN, SIDE_VIEW_MAX = 66.0, 85.0   # mm: below ~65 mm the stacked label
 LEGEND_HEIGHT, CAPTION_SIZE = 6.0, 7.0       # mm below the side view's box for its legend; the caption's points
 STATES_HEIGHT = 46.0     # mm: the states table with the flight facts, beside the envelope plot
 STATES_WIDTH = 0.56      # of the text width
-SIGN_OFF_HEIGHT = 8.0 + 7.0 * 3
+SIGN_OFF_ROW = 7.0       # mm from one row of the sign-off to the next
+SIGN_OFF_HEIGHT = 8.0 + SIGN_OFF_ROW * 3   # mm: its title and three rows (and the lines naming what it signs)
+MAX_REMARKS = 4          # rows for remarks, as many as page 1 has room for
 SIGN_OFF_GAP = 4.0       # mm kept above it on page 1
 
 
@@ -272,28 +294,35 @@ def _checks(pages: Pages, a: Analysis) -> None:
 
 
 def sign_off(pages: Pages, a: Analysis, which: str) -> None:
-    """Blanks for the range safety officer: the measured balance point next to the predicted one. Never
-    dropped: when page 1 is full, page 1 says where it went, and on its own page it names ``which`` report
-    (the rocket, the time, the source file) it signs."""
-    # A mesh's assumed build predicts no CG worth checking against (inputs/mesh/construction.py)
-    predicted = ("not predicted" if a.rocket.assumed_cg
-                 else f"predicted {length_text(a.launch.cg, a.rocket.length_unit)}")
-    rows = [("Measured CG, ready to fly with motor", predicted, False), ("Swing test or other check", "", False),
-            ("Checked by", "", True)]                   # the last row also has a date field
-    if pages.y + SIGN_OFF_HEIGHT + SIGN_OFF_GAP > pages.bottom:
+    """Blanks for the range safety officer: the measured balance point next to the predicted (or given)
+    one. It names ``which`` report it signs (the rocket, the time, the source files), on page 1 as on a page
+    of its own; never dropped: when page 1 is full, page 1 says where it went. The room left above it on
+    page 1 (up to ``MAX_REMARKS`` rows) is lines for the officer's remarks, not an empty gap."""
+    cg = length_text(a.launch.cg, a.rocket.length_unit)
+    # A mesh's assumed build predicts no CG worth checking against (inputs/mesh/construction.py); a CG the
+    # user gave (--cg) is no prediction: the balance point measured now is checked against it
+    predicted = ("not predicted" if a.rocket.assumed_cg else f"given {cg} (--cg)" if a.cg_given
+                 else f"predicted {cg}")
+    height = sign_off_height(pages, which)
+    if pages.y + height + SIGN_OFF_GAP > pages.bottom:
         if pages.y + Pages.line_height(8) <= pages.bottom:    # the line left on this page says where it went
             pages.text(f"Range safety check (sign-off) on page {len(pages.figures) + 1}.", size=8, weight="bold",
                        after=0.0)
         pages.new_page(None)
-        pages.text(f"For {which}.", size=8, after=1.0)
+        remarks = MAX_REMARKS
     else:
-        pages.y = pages.bottom - SIGN_OFF_HEIGHT
-    pages.text("Range safety check (fill in by hand)", size=8.5, weight="bold", after=0.0)
+        remarks = min(MAX_REMARKS, int((pages.bottom - height - SIGN_OFF_GAP - pages.y) // SIGN_OFF_ROW))
+        pages.y = pages.bottom - height - remarks * SIGN_OFF_ROW
+    rows = ([("Measured CG, ready to fly with motor", predicted, False), ("Swing test or other check", "", False)]
+            + [("Remarks" if i == 0 else "", "", False) for i in range(remarks)]
+            + [("Checked by", "", True)])                 # the last row also has a date field
+    pages.text("Range safety check (fill in by hand)", size=8.5, weight="bold", after=0.3)
+    pages.text(f"For {which}.", size=7, color=GREY, after=0.0)
     for label, hint, dated in rows:
-        pages.y += 6.0
+        pages.y += SIGN_OFF_ROW - 1.0
         pages.fig.text(pages.fx(pages.left), pages.fy(pages.y), label, fontsize=8, color=INK, va="baseline")
         end = pages.right - (40 if hint else 48 if dated else 0)
-        pages.hline(pages.y + 0.8, pages.left + 62, end, color=GREY, lw=0.5)
+        pages.hline(pages.y + 0.8, pages.left + (62 if label else 0), end, color=GREY, lw=0.5)
         if hint:
             pages.fig.text(pages.fx(pages.right), pages.fy(pages.y), hint, fontsize=7, color=GREY, ha="right",
                            va="baseline")
@@ -304,6 +333,11 @@ def sign_off(pages: Pages, a: Analysis, which: str) -> None:
         pages.y += 1.0
 
 
+def sign_off_height(pages: Pages, which: str) -> float:
+    """The sign-off block's height in mm, with the lines that name what it signs."""
+    return SIGN_OFF_HEIGHT + len(Pages.wrap(f"For {which}.", pages.text_width, 7)) * Pages.line_height(7) + 0.3
+
+
 def _high_alpha_cp(a: Analysis) -> float | None:
     """The CP at 90° when a later analysis attached one (the memo's high-α CP), else None."""
     high = a.extras.get("cp_high_alpha")
@@ -311,10 +345,9 @@ def _high_alpha_cp(a: Analysis) -> float | None:
 
 
 def _legend(ax, a: Analysis) -> None:
-    kinds = {"cg": "CG " + stability.launch_state(a.rocket)}
-    if a.rocket.motor is not None:
-        kinds["cg:faded"] = "CG at burnout"
-    drawn = {s.kind for s in stations(a)}
+    drawn = {(s.kind + ":faded" if s.faded else s.kind) for s in stations(a)}
+    kinds = {k: v for k, v in (("cg", "CG " + stability.launch_state(a.rocket)), ("cg:faded", "CG at burnout"))
+             if k in drawn}
     kinds.update({k: v for k, v in (("cp", "CP (Barrowman)"), ("cla", "centre of lateral area"),
                                     ("cp_high", "CP at 90°")) if k in drawn})
     handles, labels, handler = drawing.legend_handles(ax, kinds, size=8)

@@ -36,6 +36,13 @@ def margin_text(rocket, cp: float, cg: float) -> str:
     return caliber_text((cp - cg) / rocket.reference_diameter)
 
 
+def assumed_text(rocket) -> str:
+    """ " (assumed: as solid PLA)" after a CG that only a mesh's assumed build gives (Rocket.assumed_cg),
+    else "": a page that plots or tabulates such a CG must not pass it off as known."""
+    assumed = rocket.assumed_cg
+    return f" (assumed: {assumed.readings[0][0]})" if assumed is not None and assumed.readings else ""
+
+
 def percent_text(value: float) -> str:
     return f"{value:.1f} %" if math.isfinite(value) else "—"
 
