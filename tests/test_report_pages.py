@@ -1,0 +1,160 @@
+"""What a reader of the report sees on its pages: a sign-off that names what it signs, a CG the model does
+not know never shown as known, labels and legends clear of the curves and leader lines, and no paragraph
+left alone on a page (positions read back from the drawn figures, as a PDF viewer shows them)."""
+from __future__ import annotations
+
+import hashlib
+from pathlib import Path
+
+import matplotlib as mpl
+import numpy as np
+import pytest
+
+import windtunnel
+from windtunnel.commands.analyze import run
+from windtunnel.present import drawing, report
+from windtunnel.present.report_layout import Pages
+from windtunnel.present.report_summary import stations, summary_page
+
+from conftest import EXAMPLES
+
+REALMESH = Path("/work/shared/reference/realmesh")
+ORK = Path("/work/shared/reference/openrocket")
+needs_realmesh = pytest.mark.skipif(not REALMESH.is_dir(), reason="no real meshes here")
+
+
+def page_one(a, sources=()) -> list:
+    """Page 1 (and the sign-off's page, if it moved) as `windtunnel report` lays it out, drawn with Agg."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    with mpl.rc_context(report.STYLE):
+        pages = Pages("a4", a.rocket.name)
+        summary_page(pages, a, report.Context(sources=tuple(sources)), report.report_time())
+        for fig in pages.figures:
+            FigureCanvasAgg(fig).draw()
+    return pages.figures
+
+
+def all_text(fig) -> str:
+    from matplotlib.text import Text
+    return " ".join(t.get_text() for t in fig.findobj(Text))
+
+
+def test_the_sign_off_names_the_rocket_every_input_file_and_its_hash():
+    """On page 1 too (not only on a page of its own): the rocket, the report's time and each input file
+    with the start of its SHA-256 (hashed here independently)."""
+    design, extra = EXAMPLES / "alpha.toml", EXAMPLES / "freeform.toml"
+    a = run(windtunnel.load(design))
+    [fig] = page_one(a, (design, extra))
+    text = all_text(fig)
+    digests = [hashlib.sha256(p.read_bytes()).hexdigest()[:12] for p in (design, extra)]
+    assert (f"alpha.toml (SHA-256 {digests[0]}…), freeform.toml (SHA-256 {digests[1]}…)." in text
+            and "For Alpha-like, report of " in text)
+
+
+def _sign_off_hint(fig) -> str:
+    row = next(t for t in fig.texts if t.get_text() == "Measured CG, ready to fly with motor")
+    return next(t.get_text() for t in fig.texts if t is not row and abs(t.get_position()[1] - row.get_position()[1])
+                < 1e-6 and t.get_text() not in ("", "date"))
+
+
+def test_a_balance_point_given_with_cg_is_not_called_a_prediction():
+    rocket = windtunnel.load(EXAMPLES / "unstable.toml")
+    computed = windtunnel.analyze(rocket).launch.cg
+    [fig] = page_one(run(rocket))
+    assert _sign_off_hint(fig) == f"predicted {computed * 1000:.1f} mm"
+    [fig] = page_one(run(rocket, cg_text="230 mm"))
+    assert _sign_off_hint(fig) == "given 230.0 mm (--cg)"
+
+
+@needs_realmesh
+def test_a_mesh_whose_cg_is_only_assumed_shows_no_cg_as_known():
+    """Page 1 says the CG is not known; the side view drew "CG 243.2 mm" (solid PLA) all the same, and the
+    CP-against-α, pivot and Mach pages named it plainly "CG"."""
+    a = run(windtunnel.load(REALMESH / "epr1_sestava.stl"))
+    assert a.rocket.assumed_cg is not None
+    assert [s.kind for s in stations(a)] == ["cla"]
+    figures = report.build(a)
+    view = [t.get_text() for ax in figures[0].axes for t in ax.texts]
+    assert "Drawn at 1:" in all_text(figures[0])            # the side view found room on page 1 (it did not)
+    assert not [t for t in view if t.startswith(("CG ", "burnout CG"))] and any(t.startswith("CLA ") for t in view)
+    legends = [t.get_text() for fig in figures for ax in fig.axes if ax.get_legend()
+               for t in ax.get_legend().get_texts() if "CG" in t.get_text()]
+    assert legends and all("(assumed: as solid PLA)" in t for t in legends), legends
+    assert "whole rocket (assumed: as solid PLA)" in " ".join(all_text(f) for f in figures[1:3])
+
+
+ENVELOPES = [EXAMPLES / n for n in ("alpha.toml", "freeform.toml", "supersonic.toml", "unstable.toml")] + [
+    pytest.param(ORK / "pods-airframes-and-winglets.ork", marks=pytest.mark.skipif(not ORK.is_dir(), reason="no .ork"))]
+
+
+@pytest.mark.parametrize("design", ENVELOPES, ids=lambda p: Path(p).stem)
+def test_no_margin_curve_runs_through_the_envelope_plot_label_or_legend(design):
+    """The "1 cal required" label sat at the left end of its line and the legend at the lower left, where the
+    curves of freeform, supersonic, pods and unstable ran through them."""
+    [fig, *_] = page_one(run(windtunnel.load(design)))
+    ax = next(ax for ax in fig.axes if any("cal required" in t.get_text() for t in ax.texts))
+    renderer = fig.canvas.get_renderer()
+    label = next(t for t in ax.texts if "cal required" in t.get_text()).get_window_extent(renderer)
+    legend = [t.get_window_extent(renderer) for t in ax.get_legend().get_texts()]
+    curves = [line for line in ax.get_lines() if line.get_label() in ("launch", "rail exit", "burnout")]
+    assert len(curves) >= 2
+    for line in curves:
+        x, y = line.get_xdata(), line.get_ydata()
+        fine = np.linspace(x.min(), x.max(), 2000)       # between the samples too
+        points = ax.transData.transform(np.column_stack([fine, np.interp(fine, x, y)]))
+        for name, box in [("label", label)] + [("legend", b) for b in legend]:
+            inside = ((points[:, 0] > box.x0) & (points[:, 0] < box.x1) & (points[:, 1] > box.y0)
+                      & (points[:, 1] < box.y1))
+            assert not inside.any(), (line.get_label(), "through the", name)
+
+
+@pytest.mark.parametrize("example", ["alpha.toml", "unstable.toml"])
+def test_the_length_dimension_text_stands_between_the_leader_lines(example):
+    """Its text sat midway along the rocket, where the unstable example's three leaders ran into it."""
+    a = windtunnel.analyze(windtunnel.load(EXAMPLES / example))
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    length = drawing.units_text(a.rocket.length, "mm", si=True)
+    fig, ax, text = next((fig, ax, t) for fig in report.build(a)[:2] for ax in fig.axes for t in ax.texts
+                         if t.get_text() == length)           # the side view: on page 1 or opening page 2
+    FigureCanvasAgg(fig).draw()
+    box = text.get_window_extent(fig.canvas.get_renderer()).transformed(ax.transData.inverted())
+    leaders = [s.x * 1000 for s in stations(a)]
+    assert len(leaders) >= 4 and not [x for x in leaders if box.x0 <= x <= box.x1]
+
+
+def test_between_picks_the_gap_nearest_the_middle_that_holds_the_text():
+    assert drawing._between([100, 105, 110], 0, 270, 30) == pytest.approx(190)     # not (0, 100): further out
+    assert drawing._between([100, 105, 110], 0, 270, 200) == pytest.approx(190)    # none holds it: the widest
+    assert drawing._between([], 0, 270, 30) == pytest.approx(135)
+
+
+def test_the_cp_at_90_degrees_differs_from_the_cp_in_shape_not_only_in_colour():
+    from matplotlib.figure import Figure
+    ax = Figure().add_subplot()
+    shapes = [[m.get_marker() for m in drawing.symbol_artists(ax, k, [0], [0])] for k in ("cp", "cp_high")]
+    assert shapes[0] != shapes[1]
+
+
+def test_a_short_paragraph_is_never_split_over_two_pages():
+    pages = Pages("a4", "test")
+    pages.new_page("Method and assumptions")
+    step = Pages.line_height(8)
+    pages.y = pages.bottom - 2.5 * step                      # room for two of its three lines
+    text = " ".join(["word"] * 60)
+    assert len(Pages.wrap(text, pages.text_width, 8)) == 3
+    pages.text(text, size=8)
+    assert len(pages.figures) == 2 and all("word" not in t.get_text() for t in pages.figures[0].texts)
+
+
+@pytest.mark.parametrize("example", ["alpha.toml", "supersonic.toml"])
+def test_the_method_pages_end_without_a_page_for_a_line_or_two(example):
+    """Alpha's method section ended with one bullet on a page of its own, supersonic's with one line."""
+    design = EXAMPLES / example
+    a = run(windtunnel.load(design))     # as the command makes it, with its sources and command line
+    figures = report.build(a, context=report.Context(sources=(design,), command=f"windtunnel report {design} "
+                                                                               "-o report.pdf"))
+    for fig in figures:
+        header = [t.get_text() for t in fig.texts if "Stability report · " in t.get_text()]
+        if header and header[0].endswith("Method and assumptions (continued)"):
+            body = [t for t in fig.texts if t.get_text() not in ("•",)][2:-3]   # less its header and footer
+            assert len(body) > 6, [t.get_text() for t in body]
