@@ -158,3 +158,20 @@ def test_the_method_pages_end_without_a_page_for_a_line_or_two(example):
         if header and header[0].endswith("Method and assumptions (continued)"):
             body = [t for t in fig.texts if t.get_text() not in ("•",)][2:-3]   # less its header and footer
             assert len(body) > 6, [t.get_text() for t in body]
+
+
+def test_a_check_never_says_what_the_numbers_beside_it_deny(tmp_path):
+    """The envelope check of a design with no rail exit said "The margin stays ≥ 1 cal up to α = 0.0°" for
+    a margin of 0.28 cal; an ejection 0.04 s early showed "-0.0 s" (OpenRocket's 3D-printable example)."""
+    text = (EXAMPLES / "alpha.toml").read_text(encoding="utf-8")
+    start, end = text.index("[motor]"), text.index("[recovery]")
+    path = tmp_path / "no_motor.toml"
+    path.write_text(text[:start] + text[end:], encoding="utf-8")
+    a = run(windtunnel.load(path), cg_text="215 mm")
+    assert 0 < a.launch_margin.calibers < 1
+    envelope = next(c for c in a.checks if c.name == "envelope")
+    assert "stays" not in envelope.message and "already at α = 0" in envelope.message
+    design = ORK / "3d-printable-nose-cone-and-fins.ork"
+    if design.is_file():
+        delay = next(c for c in run(windtunnel.load(design)).checks if c.name == "ejection_delay")
+        assert abs(delay.number) < 0.05 and delay.value == "+0.0 s"

@@ -314,6 +314,7 @@ def _envelope_check(env, rail) -> Check:
     wind = env.wind_limit
     if env.rail_speed is None:
         return Check("envelope", "info", angle, f"{env.required:g} cal", _deg(lim), None, "deg",
+                     f"Below the {env.required:g} cal required already at α = 0." if lim == 0 else
                      f"The margin stays ≥ {env.required:g} cal up to α = {angle}" if lim is not None else
                      f"The margin stays ≥ {env.required:g} cal up to 90°; no rail exit to turn it into a crosswind.")
     w, w0 = env.max_crosswind, env.crosswind(unst)
@@ -470,7 +471,8 @@ def _recovery(a, flight) -> list[Check]:
                                                          if flight.best_delay is not None else "")
     when = "before" if err < 0 else "after"
     flown = f"The {flight.delay:g} s delay" if flight.delay is not None else "The ejection at apogee"
-    out.append(Check("ejection_delay", "warn" if abs(err) > EJECTION_SLACK else "pass", f"{err:+.1f} s",
+    shown = round(err, 1) + 0.0         # "+0.0 s", never "-0.0 s" for an ejection a few hundredths early
+    out.append(Check("ejection_delay", "warn" if abs(err) > EJECTION_SLACK else "pass", f"{shown:+.1f} s",
                      f"±{EJECTION_SLACK:g} s", err, EJECTION_SLACK, "s",
                      f"{flown} fires {abs(err):.1f} s {when} apogee ({ideal})."))
     return out

@@ -9,7 +9,7 @@ from .. import units
 from ..analysis import Analysis
 from .report_alpha import alpha_grid_text
 from .report_components import mass_sources, material_densities
-from .report_layout import Pages
+from .report_layout import MONO, Pages
 from .report_text import area_text, length_text, mass_text
 
 if TYPE_CHECKING:
@@ -112,7 +112,7 @@ def method_page(pages: Pages, a: Analysis, context: Context, exp=None, size: flo
         for line in a.extras["openrocket_lines"]:
             table = line.startswith("  ")       # the comparison's rows keep their columns, fixed-width
             pages.text(line[2:] if table else line, size=size - 0.5 if table else size, after=0.3,
-                       family="monospace" if table else None)
+                       family=MONO if table else None)
 
     pages.heading("Inputs and what was inferred")
     inputs = [f"Units as written in the input: lengths in {r.length_unit}, masses in {r.mass_unit} "

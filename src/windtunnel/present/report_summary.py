@@ -82,7 +82,8 @@ def summary_page(pages: Pages, a: Analysis, context: Context, when: datetime) ->
     if a.checks:
         _checks(pages, a)
     if a.warnings:
-        pages.text(f"{len(a.warnings)} warning(s): see Method and assumptions.", size=7.5, color=WARN)
+        n = len(a.warnings)
+        pages.text(f"{n} warning{'s' if n > 1 else ''}: see Method and assumptions.", size=7.5, color=WARN)
     sign_off(pages, a, which)
     return drawn
 

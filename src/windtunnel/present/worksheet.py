@@ -234,8 +234,8 @@ def _balance_and_pivot(pages: Pages, a, predictions) -> None:
     pages.text("Put the motor in (or a used one with the same mass) and the parachute, as it will fly. "
                "Balance the rocket across a ruler's edge or a pencil, or hang it from a loop of string, and "
                "slide it until it stays level. That point is the CG.", size=9.5)
-    pages.text("CG from the nose tip: __________ mm.        The cutout's centre of lateral area (a): "
-               "__________ mm.", size=9.5, after=1.5)
+    pages.text("CG from the nose tip: __________ mm.", size=9.5, after=1.0)    # each blank with its unit
+    pages.text("The cutout's centre of lateral area (a): __________ mm.", size=9.5, after=1.5)
     pages.text("Is the CG nearer the nose than the centre of lateral area? ______  By how much? "
                "__________ mm", size=9.5, after=3)
     pages.heading("(c) The pivot test, with a tunnel or a fan")
