@@ -175,3 +175,20 @@ def test_a_check_never_says_what_the_numbers_beside_it_deny(tmp_path):
     if design.is_file():
         delay = next(c for c in run(windtunnel.load(design)).checks if c.name == "ejection_delay")
         assert abs(delay.number) < 0.05 and delay.value == "+0.0 s"
+
+
+@needs_realmesh
+def test_report_takes_a_motor_as_analyze_does(tmp_path, capsys):
+    """`report mesh.stl --motor C6-3`: the option analyze has was refused here ("No such option")."""
+    import json
+
+    import pypdf
+
+    from windtunnel.cli import main
+    given = [str(REALMESH / "dom_rocket_seated.stl"), "--wall", "0.45 mm", "--infill", "5", "--motor", "C6-3"]
+    main(["analyze", *given, "--json"])
+    data = json.loads(capsys.readouterr().out)
+    main(["report", *given, "-o", str(tmp_path / "r.pdf")])
+    page1 = pypdf.PdfReader(tmp_path / "r.pdf").pages[0].extract_text()
+    assert data["motor"]["designation"] == "C6" and "Motor: Estes C6" in page1
+    assert f"{data['launch']['margin_cal']:.2f} cal" in page1 and data["ready"].upper() in page1

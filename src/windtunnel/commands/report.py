@@ -9,14 +9,13 @@ import click
 
 from ..errors import InputError
 from . import analyze as analyze_command
-from .common import check_outputs, input_files, resolve_design
+from .common import check_outputs, input_files, load_input
 
 # The analysis and input options are analyze's own, so both commands always accept the same ones.
 SHARED = ("mach", "cg_text", "min_margin", "max_margin", "units", "axis", "nose", "material", "density", "wall",
-          "infill", "mass_text", "extras", "stage", "config", "rail_text", "wind_text")
-INPUT_OPTIONS = {"units": "units", "axis": "axis", "nose": "nose", "material": "material", "density": "density",
-                 "wall": "wall", "infill": "infill", "mass_text": "mass", "extras": "extras", "stage": "stage",
-                 "config": "config"}
+          "infill", "mass_text", "extras", "stage", "config", "rail_text", "wind_text", "motor_specs")
+INPUT_OPTIONS = ("units", "axis", "nose", "material", "density", "wall", "infill", "mass_text", "extras", "stage",
+                 "config")   # load_input's, as analyze reads its input
 
 
 @click.command("report")
@@ -29,12 +28,11 @@ INPUT_OPTIONS = {"units": "units", "axis": "axis", "nose": "nose", "material": "
               "view with CG and CP, the margins.")
 def command(design, output, paper, png, **options):
     """Write the stability report of DESIGN (.toml, .stl or .ork; default: the bundled example)."""
-    from .. import load
     from ..present import report
 
-    path = resolve_design(design)
-    given = {INPUT_OPTIONS[k]: v for k, v in options.items() if k in INPUT_OPTIONS and v is not None}
-    rocket = load(path, **given)
+    inputs = {k: options.get(k) for k in INPUT_OPTIONS}
+    motor_specs = options.get("motor_specs") or ()
+    path, rocket = load_input(design, **inputs, motor_specs=motor_specs)
     check_outputs(input_files(path, rocket, options.get("extras")), o=output, png=png)
     report.check_names(output, png)
     # OpenRocket's own stored CG/CP beside ours for an .ork (analyze --compare).
@@ -42,13 +40,13 @@ def command(design, output, paper, png, **options):
                                  min_margin=options["min_margin"], max_margin=options["max_margin"],
                                  wind_text=options["wind_text"], rail_text=options["rail_text"], design=path,
                                  compare=path.suffix.lower() == ".ork", config=options.get("config"),
-                                 staged_inputs=({k: options.get(k) for k in INPUT_OPTIONS}, ()))
+                                 staged_inputs=(inputs, motor_specs))
     sources = tuple(p for p in (path, options.get("extras")) if p)
     from .. import configurations
     from ..checks import with_configurations
     from . import stage_configs
     configs = stage_configs.flight_configurations(
-        str(path), {k: options.get(k) for k in INPUT_OPTIONS}, (),
+        str(path), inputs, motor_specs,
         configurations.static(options["mach"], options["min_margin"], options["max_margin"]), full=result)
     if configs:   # the worst configuration governs the verdict and the go / no-go
         result, configs = with_configurations(result, configs)   # the table keeps each configuration's own verdict
