@@ -17,6 +17,7 @@ import windtunnel
 from windtunnel import meshing
 from windtunnel.errors import InputError
 from windtunnel.inputs.mesh import recognise
+from windtunnel.inputs.mesh.profile import profile_segments
 
 PIECE = st.tuples(st.sampled_from(["tube", "cone", "step", "gap", "bump", "point"]),
                   st.floats(0.02, 0.4), st.floats(0.2, 1.0))
@@ -62,7 +63,7 @@ def check_profile(pieces, pointed):
         return
     pr[gap] = np.interp(px[gap], px[~gap], pr[~gap])
     warnings: list[str] = []
-    body = recognise.profile_segments(px, pr, warnings)
+    body = profile_segments(px, pr, warnings)
     assert body, "no segments"
     assert math.isclose(body[0].x0, px[0], abs_tol=1e-12)
     assert math.isclose(body[-1].x1, px[-1], rel_tol=1e-9, abs_tol=1e-12)

@@ -7,7 +7,8 @@ import numpy as np
 import pytest
 
 from windtunnel import meshing
-from windtunnel.inputs.mesh import recognise as mesh_recognise, sections as mesh_sections, solid as mesh_solid
+from windtunnel.inputs.mesh import protrusions as mesh_protrusions, recognise as mesh_recognise
+from windtunnel.inputs.mesh import sections as mesh_sections, solid as mesh_solid
 
 
 def box(a, b, c, offset=(0.0, 0.0, 0.0)):
@@ -82,7 +83,7 @@ def test_cylinder_labelling_matches_scipy_with_the_seam_joined():
     rng = np.random.default_rng(0)
     for _ in range(50):
         mask = rng.random((30, 40)) < rng.uniform(0.1, 0.6)
-        ours = mesh_recognise.label_cylinder(mask)
+        ours = mesh_protrusions.label_cylinder(mask)
         ref, count = ndimage.label(mask)
         parent = list(range(count + 1))
 

@@ -11,7 +11,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from ...model import UNROUND   # Kind.what of a mesh with no one axis: nothing recognised along it is a part
-from .recognise import Recognition, is_fin, reference_radius
+from .fins import is_fin
+from .protrusions import reference_radius
+from .recognise import Recognition
 
 EXPORT_HINT = "export the whole assembled rocket as one file"
 TOUCH = 0.03          # of the body radius: a fin whose inner edge stands further off the body floats

@@ -20,8 +20,8 @@ import numpy as np
 from ... import limits, materials, units
 from ...errors import InputError
 from ...model import MassItem, Rocket
-from . import classify as mesh_classify, construction, read as mesh_read, recognise as mesh_recognise
-from . import sections as mesh_sections, solid as mesh_solid
+from . import classify as mesh_classify, construction, fins as mesh_fins, protrusions as mesh_protrusions
+from . import read as mesh_read, recognise as mesh_recognise, sections as mesh_sections, solid as mesh_solid
 
 DEFAULT_MATERIAL = "pla"
 DEFAULT_INFILL = 20.0
@@ -292,8 +292,8 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
                 del warnings[mark:]          # the second pass states its own assumptions
                 warnings.append(turned)
                 return build(fixed, checked=True)
-        prot = mesh_recognise.find_protrusions(st, env, radius)
-        plates = [q for q in prot if mesh_recognise.is_fin(q, float(radius.max()))]
+        prot = mesh_protrusions.find_protrusions(st, env, radius)
+        plates = [q for q in prot if mesh_fins.is_fin(q, float(radius.max()))]
         shape_notes = len(warnings)     # from here on, notes about the rocket's shape (nose end, profile, fins)
         flip = _nose_at_plus(st, radius, plates, nose, warnings)
         cx, cy, cz = _circle_centres(st, radius)
@@ -316,8 +316,8 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
         # does not count.
         if plates:
             extent = (x_hi - min(q.x0 for q in plates)) if flip else (max(q.x1 for q in plates) - x_lo)
-            piece = mesh_recognise.segment_pieces(st, radius, prot, COARSE_BINS)
-            thick = float(np.median([mesh_recognise.fin_plate_measure(st, radius, piece, q, prot.index(q)).thickness
+            piece = mesh_protrusions.segment_pieces(st, radius, prot, COARSE_BINS)
+            thick = float(np.median([mesh_fins.fin_plate_measure(st, radius, piece, q, prot.index(q)).thickness
                                      for q in plates]))
         else:
             extent, thick = x_hi - x_lo, None

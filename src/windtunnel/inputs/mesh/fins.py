@@ -1,0 +1,273 @@
+"""A mesh's fins: each fin plate's thickness, cant and roll measured from its sections, its planform cut from
+the mesh in its own plane, and the plates that overlap along the axis grouped into fin sets; what stands out
+and is not a fin becomes a lug."""
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ...model import FinSet, LaunchLug, Structure
+from . import sections as mesh_sections
+from .profile import NO_MASS
+from .protrusions import Protrusion, reference_radius
+
+FIN_MIN_SPAN = 0.25     # of the body radius: a plate standing out less is a ridge or sliver, not a fin
+FIN_MIN_CHORD = 0.5     # of the body radius: the shortest fin root
+
+
+@dataclass(frozen=True)
+class Plate:
+    """A fin plate as measured from its sections."""
+    thickness: float      # normal to the plate
+    cant: float           # rad: the plate's chord turned from the axis about its span line
+    angle: float          # rad: the roll angle of its span line
+    pivot: float          # x where its plane meets the axis (the span line it is canted about)
+
+
+def fin_plate_measure(st: mesh_sections.Stations, radius: np.ndarray, piece: np.ndarray, p: Protrusion,
+                      index: int) -> Plate:
+    """Thickness, cant and roll angle of a fin from where its section edges cross fixed heights.
+
+    At each station the crossings' tangential spread at mid-span is the plate's thickness seen across the
+    section, their middle the plate's offset from the plane through the axis at the fin's roll angle θ. The
+    plate's plane is fitted as offset = a + b·x + c·ρ over several heights ρ: b = tan δ (the cant δ), c the
+    roll angle's error (a plane through the axis at θ + c), and −a/b where it crosses the axis; the thickness
+    normal to the plate is the spread · cos δ. Crossings of the edges, not their end points: a fin exported
+    as its own shell has corners only at its root and tip, none in between.
+    """
+    sel = np.flatnonzero(piece == index)
+    none = Plate(0.0, 0.0, p.angle, 0.5 * (p.x0 + p.x1))
+    if len(sel) == 0:
+        return none
+    c, s_ = math.cos(p.angle), math.sin(p.angle)
+    a, b = st.a[sel], st.b[sel]
+    ra, rb = a[:, 0] * c + a[:, 1] * s_, b[:, 0] * c + b[:, 1] * s_
+    ta, tb = -a[:, 0] * s_ + a[:, 1] * c, -b[:, 0] * s_ + b[:, 1] * c
+    k = st.station[sel]
+    top = np.zeros(len(st.x))
+    np.maximum.at(top, k, np.maximum(ra, rb))
+    r_b = float(np.median(reference_radius(radius)[p.stations]))
+    rows, spread, cos_cant = [], [], 1.0
+    for f in (0.2, 0.35, 0.5, 0.65, 0.8):
+        height = r_b + f * p.height
+        crosses = (ra - height) * (rb - height) < 0
+        t = (height - ra) / np.where(rb != ra, rb - ra, 1.0)
+        tang = ta + t * (tb - ta)
+        for kk in np.unique(k[crosses]):
+            m = crosses & (k == kk)
+            if np.count_nonzero(m) == 2:          # one crossing of each face
+                rows.append((float(st.x[kk]), height, 0.5 * float(tang[m].max() + tang[m].min())))
+                spread.append(float(tang[m].max() - tang[m].min()))
+    if not spread:
+        return none
+    rows = np.asarray(rows)
+    cant, angle, pivot = 0.0, p.angle, 0.5 * (p.x0 + p.x1)
+    if len(rows) >= 6 and np.ptp(rows[:, 0]) > 0 and np.ptp(rows[:, 1]) > 0:
+        design = np.column_stack([np.ones(len(rows)), rows[:, 0], rows[:, 1]])
+        (off, slope, turn), *_ = np.linalg.lstsq(design, rows[:, 2], rcond=None)
+        if abs(turn) < 0.1:
+            angle = (p.angle + math.atan(turn)) % (2 * math.pi)
+        if abs(slope) > math.tan(math.radians(0.5)):    # less is faceting and fillets, not a cant
+            cant = math.atan(slope)
+            pivot = -off / slope
+            cos_cant = math.cos(cant)
+    return Plate(float(np.median(spread)) * cos_cant, cant, angle, pivot)
+
+
+def _uncanted(tris: np.ndarray, p: Protrusion, plate: Plate, dx: float) -> np.ndarray:
+    """The triangles near a canted fin turned by −cant about its span line, so the fin's own plane becomes
+    the plane through the axis at its roll angle."""
+    tx = tris[:, :, 0]
+    near = np.flatnonzero((tx.max(axis=1) >= p.x0 - 3 * dx) & (tx.min(axis=1) <= p.x1 + 3 * dx))
+    sub = tris[near].astype(np.float64)
+    xc, cant = plate.pivot, plate.cant
+    c, s_ = math.cos(plate.angle), math.sin(plate.angle)
+    x = sub[:, :, 0] - xc
+    radial = sub[:, :, 1] * c + sub[:, :, 2] * s_
+    tangential = -sub[:, :, 1] * s_ + sub[:, :, 2] * c
+    cc, sc = math.cos(cant), math.sin(cant)
+    x2, t2 = x * cc + tangential * sc, -x * sc + tangential * cc       # the plate's chord onto the axis
+    out = np.empty_like(sub)
+    out[:, :, 0] = x2 + xc
+    out[:, :, 1] = radial * c - t2 * s_
+    out[:, :, 2] = radial * s_ + t2 * c
+    return out.astype(np.float32)
+
+
+def fin_planform(tris: np.ndarray, p: Protrusion, root_radius: float, dx: float,
+                 x_range: tuple[np.ndarray, np.ndarray] | None = None, notes: list[str] | None = None):
+    """The fin's planform from the mesh cut by the plane through the axis and the fin: ((x, y) points, x_le).
+
+    The cut is clipped just above the body surface (ρ > r_b + δ, δ = 0.5 % r_b, beyond the facets of the
+    body's polygon) and the clipped edge is lowered onto the root (y = 0).
+    """
+    import shapely
+
+    delta = 5e-3 * root_radius
+    clip = shapely.box(p.x0 - 2 * dx, root_radius + delta, p.x1 + 2 * dx, root_radius + 4 * p.height + 1.0)
+    # A hair off the fin's centre plane, so the plane does not pass exactly through body vertices. First only
+    # the triangles near the fin (enough for a fin that is its own shell); if that linework does not close
+    # into the fin (a fin fused with the body into one shell), the whole mesh.
+    fin = None
+    if x_range is not None:
+        near = np.flatnonzero((x_range[1] >= p.x0 - 3 * dx) & (x_range[0] <= p.x1 + 3 * dx))
+        fin = shapely.intersection(mesh_sections.axial_section(tris, p.angle + 1e-5, near), clip)
+        if fin.is_empty or fin.area < 0.5 * p.height * (p.x1 - p.x0) * 0.3:
+            fin = None
+    if fin is None:
+        fin = shapely.intersection(mesh_sections.axial_section(tris, p.angle + 1e-5), clip)
+    if fin.is_empty:
+        return None
+    if fin.geom_type != "Polygon":
+        pieces = [g for g in getattr(fin, "geoms", [fin]) if g.geom_type == "Polygon" and g.area > 0]
+        if not pieces:
+            return None
+        fin = max(pieces, key=lambda g: g.area)
+        lost = sum(g.area for g in pieces) - fin.area
+        if notes is not None and lost > 0.02 * fin.area:
+            notes.append(f"a fin's outline above the body is in {len(pieces)} pieces; the largest is used "
+                         f"({lost / (lost + fin.area):.0%} of its area left out)")
+    # Douglas–Peucker keeps different corners from different starting points: start the ring at its
+    # canonical corner (normalize), so the outline does not depend on the order of the file's triangles.
+    fin = shapely.normalize(fin).simplify(1e-4 * p.height, preserve_topology=True)
+    ring = np.asarray(fin.exterior.coords)[:-1]
+    y = ring[:, 1] - root_radius
+    on_root = y <= delta * (1 + 1e-9) + 1e-12
+    if not np.any(on_root):
+        return None
+    # Lower each clipped vertex onto the root along the fin edge it belongs to (not straight down).
+    xr = ring[:, 0].copy()
+    n = len(ring)
+    for i in np.flatnonzero(on_root):
+        for j in ((i - 1) % n, (i + 1) % n):
+            if not on_root[j] and y[j] > y[i]:
+                xr[i] = ring[i, 0] + (ring[j, 0] - ring[i, 0]) * (0.0 - y[i]) / (y[j] - y[i])
+                break
+    y = np.where(on_root, 0.0, y)
+    pts = np.column_stack([xr, y])
+    root = np.flatnonzero(on_root)
+    le = root[np.argmin(pts[root, 0])]
+    pts = np.roll(pts, -le, axis=0)
+    if pts[1, 1] == 0.0:           # walk up the leading edge first, come back along the root
+        pts = np.concatenate([pts[:1], pts[1:][::-1]])
+    above = np.flatnonzero(pts[:, 1] > 0)
+    if len(above) == 0:
+        return None
+    last = above[-1]
+    keep = list(range(0, last + 1))
+    if last + 1 < len(pts):
+        tail = np.arange(last + 1, len(pts))
+        keep.append(int(tail[np.argmax(pts[tail, 0])]))
+    pts = pts[keep]
+    x_le = float(pts[0, 0])
+    pts[:, 0] -= x_le
+    return pts, x_le
+
+
+def is_fin(p: Protrusion, body_radius: float) -> bool:
+    """A thin plate standing out at least FIN_MIN_SPAN and running at least FIN_MIN_CHORD body radii."""
+    return p.plate and p.height >= FIN_MIN_SPAN * body_radius and p.x1 - p.x0 >= FIN_MIN_CHORD * body_radius
+
+
+def fin_sets(tris, st, radius, protrusions, piece, warnings):
+    """Group the fins (plates big enough) that overlap axially into fin sets; the aft-most set first.
+
+    Returns (fin sets, the protrusion indices of each set's fins)."""
+    from shapely.errors import GEOSException
+
+    r_max = float(radius.max())
+    plates = [i for i, p in enumerate(protrusions) if is_fin(p, r_max)]
+    groups: list[list[int]] = []
+    for i in sorted(plates, key=lambda i: protrusions[i].x0):
+        p = protrusions[i]
+        if groups and p.x0 < max(protrusions[j].x1 for j in groups[-1]):
+            groups[-1].append(i)
+        else:
+            groups.append([i])
+    dx = float(st.x[1] - st.x[0])
+    tx = tris[:, :, 0]
+    x_range = (np.minimum(np.minimum(tx[:, 0], tx[:, 1]), tx[:, 2]), np.maximum(np.maximum(tx[:, 0], tx[:, 1]), tx[:, 2]))
+    out, member_sets = [], []
+    for g_index, group in enumerate(reversed(groups)):
+        members = sorted(group, key=lambda i: protrusions[i].angle)
+        lead = protrusions[members[0]]
+        root_stations = np.unique(np.concatenate([protrusions[i].stations for i in members]))
+        root_r = radius[root_stations]
+        root_r = root_r[root_r > 0]
+        if len(root_r) == 0:
+            warnings.append(f"fins at x = {lead.x0 * 1000:.1f} mm do not stand on the body: left out of the CP")
+            continue
+        r_b = float(np.median(root_r))
+        if root_r.max() - root_r.min() > 0.02 * r_b:
+            warnings.append(f"the body radius varies by {(root_r.max() - root_r.min()) / r_b:.0%} along the fin root: "
+                            "the fins' planform is measured from the median radius there")
+        planforms, notes = [], []
+        plates = {i: fin_plate_measure(st, radius, piece, protrusions[i], i) for i in members}
+        cant = float(np.median([plates[i].cant for i in members]))
+        for i in members:
+            try:
+                if cant:   # cut in the fin's own plane, not across it
+                    plate = plates[i]
+                    aligned = dataclasses.replace(protrusions[i], angle=plate.angle)
+                    res = fin_planform(_uncanted(tris, aligned, plate, dx), aligned, r_b, dx, None, notes)
+                    if res is not None:
+                        res = (res[0], plate.pivot + (res[1] - plate.pivot) * math.cos(cant))
+                else:
+                    res = fin_planform(tris, protrusions[i], r_b, dx, x_range, notes)
+            except (GEOSException, ValueError, IndexError) as exc:   # degenerate linework
+                notes.append(f"a fin's outline could not be cut from the mesh ({type(exc).__name__}): that fin "
+                             "is left out of the set's planform")
+                res = None
+            if res is not None:
+                planforms.append((i, res))
+        warnings += sorted(set(notes))
+        if not planforms:
+            warnings.append(f"could not cut a planform from the fins at x = {lead.x0 * 1000:.1f} mm: left out of the CP")
+            continue
+        areas = []
+        from shapely.geometry import Polygon
+        for _, (pts, _) in planforms:
+            areas.append(Polygon(pts).area)
+        areas = np.asarray(areas)
+        ref = int(np.argsort(areas)[len(areas) // 2])       # the median fin stands for the set
+        i_ref, (pts, x_le) = planforms[ref]
+        count = len(members)
+        if areas.max() - areas.min() > 0.03 * areas.max():
+            warnings.append(f"the {count} fins differ in area by {(areas.max() - areas.min()) / areas.max():.0%}: "
+                            "the median one is used for all")
+        angles = np.array([protrusions[i].angle for i in members])
+        spacing = np.diff(np.r_[angles, angles[0] + 2 * math.pi])
+        uneven = float(np.max(np.abs(spacing - 2 * math.pi / count)))
+        if count > 1 and uneven > math.radians(2):
+            warnings.append(f"the {count} fins are not evenly spaced (off by up to {math.degrees(uneven):.0f}°): "
+                            "treated as evenly spaced")
+        thickness = float(np.median([plates[i].thickness for i in members]))
+        if cant:
+            warnings.append(f"the {count} fins are canted by {math.degrees(cant):.1f}°: their planform is measured "
+                            "in their own plane")
+        name = f"{count} fins" if g_index == 0 else f"{count} forward fins (canards?)"
+        if g_index > 0:
+            warnings.append(f"a second set of {count} fins ahead of the main fins at x = {x_le * 1000:.1f} mm "
+                            "(canards?) is treated as another fin set; no fin–fin interference between sets")
+        out.append(FinSet(name=name, count=count, planform=tuple(map(tuple, pts)), x_root_le=x_le,
+                          thickness=thickness, body_radius=r_b, kind="freeform", roll=float(angles[0]),
+                          cant=cant, structure=NO_MASS))
+        member_sets.append(tuple(members))
+    return tuple(out), tuple(member_sets)    # the main (aft-most) set first, as a design lists it
+
+
+def other_parts(protrusions: list[Protrusion], fins: set[int], warnings: list[str]) -> tuple[LaunchLug, ...]:
+    """Protrusions that are not fins: recorded as lugs/buttons (drag and outline, no lift), each explained."""
+    out = []
+    for i, p in enumerate(protrusions):
+        if i in fins:
+            continue
+        out.append(LaunchLug(name=f"protrusion {len(out) + 1} (lug?)", x=p.x0, length=p.x1 - p.x0, outer_diameter=p.height,
+                             structure=Structure(density=0.0)))
+        warnings.append(f"a protrusion that is not a fin ({p.height * 1000:.1f} mm high, {(p.x1 - p.x0) * 1000:.1f} mm "
+                        f"long at x = {p.x0 * 1000:.1f} mm, roll {math.degrees(p.angle):.0f}°: a launch lug, rail "
+                        "button or pod?) is in the mass and the lateral outline but not in the Barrowman CP")
+    return tuple(out)
