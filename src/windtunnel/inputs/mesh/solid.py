@@ -163,3 +163,45 @@ def repair(tris32: np.ndarray) -> tuple[np.ndarray, bool, list[str]]:
         if len(mesh.faces) > before:
             notes.append(f"filled holes with {len(mesh.faces) - before} triangles")
     return np.asarray(mesh.triangles, dtype=np.float32), bool(mesh.is_watertight), notes
+
+
+def turn_shells_outward(tris32: np.ndarray, tri: np.ndarray, outer: np.ndarray,
+                         warnings: list[str]) -> np.ndarray | None:
+    """Shells on the outer envelope whose normals point inwards (a separately exported fin written inside
+    out, say) are flipped; inward-facing shells not on the envelope are cavities and stay. None: all fine.
+
+    Only when the cheap test fails (envelope triangles facing inwards) are the shells found (trimesh).
+    """
+    tri = tri.astype(np.float64)     # the envelope's triangles in the rocket frame; ``outer``: their indices
+    normal = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+    centre = tri.mean(axis=1)
+    radial = normal[:, 1] * centre[:, 1] + normal[:, 2] * centre[:, 2]
+    size = np.linalg.norm(normal[:, 1:], axis=1) * np.hypot(centre[:, 1], centre[:, 2])
+    informative = size > 0.3 * np.linalg.norm(normal, axis=1) * np.hypot(centre[:, 1], centre[:, 2])
+    inward = informative & (radial < 0)
+    # Along a ray from the axis the last crossing leaves the solid, so an outward surface faces the ray there:
+    # even a few clear exceptions (a small fin's tip face) mean a shell inside out.
+    if np.count_nonzero(inward) < 3:
+        return None
+    import trimesh
+
+    vertices = tris32.reshape(-1, 3).astype(np.float64)
+    mesh = trimesh.Trimesh(vertices=vertices, faces=np.arange(len(vertices)).reshape(-1, 3), process=True)
+    labels = trimesh.graph.connected_component_labels(mesh.face_adjacency, node_count=len(mesh.faces))
+    if len(mesh.faces) != len(tris32):
+        return None  # trimesh dropped faces: labels would not line up; keep the mesh as it is
+    corners = mesh.triangles - vertices.mean(axis=0)
+    six_v = np.einsum("ij,ij->i", corners[:, 0], np.cross(corners[:, 1], corners[:, 2]))
+    volume = np.bincount(labels, weights=six_v)
+    on_envelope = np.bincount(labels[outer[inward]], minlength=len(volume)) > 0
+    turn = on_envelope & (volume < 0)
+    if not turn.any():
+        return None
+    cavities = int(np.count_nonzero(~on_envelope & (volume < 0)))
+    warnings.append(f"{int(turn.sum())} of {len(volume)} shells had inward normals on the outside of the rocket: "
+                    "turned outward" + (f"; {cavities} inward shell(s) inside others kept as cavities"
+                                        if cavities else ""))
+    out = tris32.copy()
+    flip = turn[labels]
+    out[flip] = out[flip][:, ::-1]
+    return out

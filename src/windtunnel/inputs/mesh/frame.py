@@ -1,0 +1,138 @@
+"""The rocket frame of a mesh: the affine map from the file's coordinates (x from the nose tip aft, the axis
+along x), its long axis or the one it is a body of revolution about, the body's centre line, the nose end."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from . import sections as mesh_sections
+from .recognise import station_grid
+
+SYMMETRY_CHECK = 4.0    # principal moments closer than this: check which axis the mesh is round about
+
+
+def axis_name(v: np.ndarray) -> str:
+    i = int(np.argmax(np.abs(v)))
+    return ("+" if v[i] > 0 else "-") + "xyz"[i]
+
+
+def basis(e1: np.ndarray) -> np.ndarray:
+    """Rows e1, e2, e3 of a right-handed orthonormal frame with e1 given."""
+    e1 = e1 / np.linalg.norm(e1)
+    helper = np.eye(3)[int(np.argmin(np.abs(e1)))]
+    e2 = helper - (helper @ e1) * e1
+    e2 /= np.linalg.norm(e2)
+    return np.stack([e1, e2, np.cross(e1, e2)])
+
+
+def circle_centres(st: mesh_sections.Stations, radius: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Least-squares circle (Kåsa) through the body's section points at each station: (x, cy, cz) where good."""
+    pts = np.concatenate([st.a, st.b])
+    k = np.concatenate([st.station, st.station])
+    rho = np.hypot(pts[:, 0], pts[:, 1])
+    near = np.abs(rho - radius[k]) < 0.03 * np.maximum(radius[k], 1e-12)
+    pts, k = pts[near], k[near]
+    y, z = pts[:, 0], pts[:, 1]
+    w = y * y + z * z
+    n = len(st.x)
+
+    def s(v):
+        return np.bincount(k, weights=v, minlength=n)
+    m = np.stack([np.stack([4 * s(y * y), 4 * s(y * z), 2 * s(y)], -1),
+                  np.stack([4 * s(y * z), 4 * s(z * z), 2 * s(z)], -1),
+                  np.stack([2 * s(y), 2 * s(z), s(np.ones_like(y))], -1)], -2)
+    rhs = np.stack([2 * s(y * w), 2 * s(z * w), s(w)], -1)
+    count = np.bincount(k, minlength=n)
+    good = (count >= 8) & (radius > 0.3 * radius.max())
+    good &= np.abs(np.linalg.det(np.where(good[:, None, None], m, np.eye(3)))) > 0
+    sol = np.linalg.solve(np.where(good[:, None, None], m, np.eye(3)[None]),
+                          np.where(good[:, None], rhs, 0.0)[..., None])[..., 0]
+    return st.x[good], sol[good, 0], sol[good, 1]
+
+
+class Frame:
+    """The affine map from the file's (centred) coordinates to the rocket frame: X = P Aᵀ + b."""
+
+    def __init__(self, a: np.ndarray, b: np.ndarray):
+        self.a, self.b = a, b
+
+    def then(self, a: np.ndarray, b: np.ndarray) -> "Frame":
+        return Frame(a @ self.a, self.b @ a.T + b)
+
+    def apply(self, tris32: np.ndarray, centre: np.ndarray) -> np.ndarray:
+        """The file's float32 triangles (uncentred) in the rocket frame, float32 (one matrix product)."""
+        a = self.a.astype(np.float32)
+        b = (self.b - centre @ self.a.T).astype(np.float32)
+        v = tris32.reshape(-1, 3)
+        out = np.empty_like(v)
+        # Column by column, not a BLAS product: with busy cores threaded BLAS on (N, 3) stalls badly.
+        for i in range(3):
+            col = out[:, i]
+            np.multiply(v[:, 0], a[i, 0], out=col)
+            col += v[:, 1] * a[i, 1]
+            col += v[:, 2] * a[i, 2]
+            col += b[i]
+        return out.reshape(tris32.shape)
+
+    def axial(self, tris32: np.ndarray, centre: np.ndarray) -> np.ndarray:
+        """Only the rocket-frame x of every corner, (n, 3) float32."""
+        a = self.a[0].astype(np.float32)
+        b = np.float32(self.b[0] - centre @ self.a[0])
+        out = tris32[:, :, 0] * a[0]
+        out += tris32[:, :, 1] * a[1]
+        out += tris32[:, :, 2] * a[2]
+        out += b
+        return out
+
+    def point(self, p: np.ndarray) -> np.ndarray:
+        """A point given in the centred file coordinates, in the rocket frame (float64)."""
+        return p @ self.a.T + self.b
+
+
+def nose_at_plus(st, radius, plates, nose: str | None, warnings: list[str]) -> bool:
+    """True if the nose is at the + end of the provisional x axis (then the frame is turned round)."""
+    if nose is not None:
+        return nose == "+"
+    mid = 0.5 * (st.x[0] + st.x[-1])
+    if plates:
+        weight = np.array([q.height * (q.x1 - q.x0) for q in plates])
+        centre = float(np.average([0.5 * (q.x0 + q.x1) for q in plates], weights=weight))
+        return centre < mid
+    k = max(2, len(radius) // 8)
+    fore, aft = float(np.mean(radius[:k])), float(np.mean(radius[-k:]))
+    warnings.append("no fins found: the nose is taken to be the narrower end (give --nose if it is not)")
+    return aft < fore
+
+
+def symmetry_axis(tris32: np.ndarray, centre: np.ndarray, vectors: np.ndarray, centroid: np.ndarray) -> np.ndarray:
+    """Of the principal axes, the one the mesh is most nearly a body of revolution about: its cross-sections
+    across that axis, a least-squares circle (Kåsa 1976) through each, and the median relative misfit of the
+    section points. A section whose points do not go round their circle (a flat side) counts as a misfit."""
+    sub = tris32[:: max(1, len(tris32) // 100_000)]
+    best, best_score = vectors[:, -1], math.inf
+    for i in range(3):
+        b = basis(vectors[:, i])
+        t = Frame(b, -centroid @ b.T).apply(sub, centre)
+        x_lo, x_hi = float(t[:, :, 0].min()), float(t[:, :, 0].max())
+        st = mesh_sections.stations(t, station_grid(x_lo, x_hi, 24))
+        pts = np.concatenate([st.a, st.b]).astype(np.float64)
+        k = np.concatenate([st.station, st.station])
+        misfit = []
+        for kk in range(24):
+            yy, zz = pts[k == kk, 0], pts[k == kk, 1]
+            if len(yy) < 8:
+                continue
+            a = np.column_stack([yy, zz, np.ones_like(yy)])
+            sol, *_ = np.linalg.lstsq(a, yy * yy + zz * zz, rcond=None)
+            cy, cz = sol[0] / 2, sol[1] / 2
+            rr = math.sqrt(max(sol[2] + cy * cy + cz * cz, 0.0))
+            sectors = np.unique(np.floor((np.arctan2(zz - cz, yy - cy) + math.pi) / (math.pi / 4)))
+            if rr <= 0 or len(sectors) < 7:
+                misfit.append(1.0)
+                continue
+            misfit.append(float(np.median(np.abs(np.hypot(yy - cy, zz - cz) - rr))) / rr)
+        score = float(np.median(misfit)) if misfit else math.inf
+        if score < best_score:
+            best, best_score = vectors[:, i], score
+    return best
