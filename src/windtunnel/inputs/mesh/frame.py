@@ -136,3 +136,85 @@ def symmetry_axis(tris32: np.ndarray, centre: np.ndarray, vectors: np.ndarray, c
         if score < best_score:
             best, best_score = vectors[:, i], score
     return best
+
+
+def principal_frame(moments, tris32: np.ndarray, centre: np.ndarray, axis: str | None,
+                    warnings: list[str]) -> Frame:
+    """The provisional frame (file units, centred on the centroid): x along the long principal axis of the
+    volume (or surface) ``moments``, or ``--axis``; where the principal moments are close, the axis the mesh
+    is most nearly a body of revolution about."""
+    values, vectors = np.linalg.eigh(moments.central_second())
+    principal = vectors[:, -1]
+    principal = principal * np.sign(principal[np.argmax(np.abs(principal))])
+    centroid = moments.first / moments.size
+    if axis is not None:
+        e1 = np.eye(3)["xyz".index(axis)]
+        tilt = math.degrees(math.acos(min(1.0, abs(float(principal @ e1)))))
+        if tilt > 1.0:
+            warnings.append(f"--axis {axis}: the mesh's principal axis is {tilt:.1f}° away from it; using {axis}")
+    else:
+        e1 = principal
+        if values[-2] > 0 and values[-1] / values[-2] < SYMMETRY_CHECK:
+            e1 = symmetry_axis(tris32, centre, vectors, centroid)
+            e1 = e1 * np.sign(e1[np.argmax(np.abs(e1))])
+            if abs(float(e1 @ principal)) < 0.9:
+                warnings.append("the mesh is not clearly longer than it is wide: its axis is taken as the one "
+                                "it is most nearly a body of revolution about, not its longest (give --axis)")
+            elif values[-1] / values[-2] < 1.5:
+                warnings.append("the mesh is not clearly longer than it is wide: its long axis is uncertain "
+                                "(give --axis)")
+    return Frame(basis(e1), -centroid @ basis(e1).T)
+
+
+def on_centre_line(frame: Frame, st: mesh_sections.Stations, radius: np.ndarray, axis: str | None,
+                   warnings: list[str]) -> Frame:
+    """``frame`` moved onto the body's own centre line: a line through the circles fitted to its sections
+    (with ``--axis`` only shifted onto it, not tilted)."""
+    cx, cy, cz = circle_centres(st, radius)
+    if len(cx) < 3:
+        return frame
+    if axis is None:
+        (by, ay), (bz, az) = np.polyfit(cx, cy, 1), np.polyfit(cx, cz, 1)
+    else:
+        by = bz = 0.0
+        ay, az = float(np.median(cy)), float(np.median(cz))
+    d = np.array([1.0, by, bz])
+    r1 = basis(d / np.linalg.norm(d))
+    tilt = math.degrees(math.atan(math.hypot(by, bz)))
+    if tilt > 0.5:
+        warnings.append(f"the body's centre line is {tilt:.1f}° off the principal axis (asymmetric parts?): "
+                        "the centre line is used")
+    return frame.then(r1, -np.array([0.0, ay, az]) @ r1.T)
+
+
+def in_rocket_frame(frame: Frame, scale: float, flip: bool, tris32: np.ndarray, centre: np.ndarray,
+                    warnings: list[str]) -> tuple[Frame, np.ndarray, np.ndarray]:
+    """(the final frame, the triangles in it, the unit vector of its x axis in file coordinates): scaled to
+    metres, the nose to −x, the nose tip at x = 0."""
+    frame = Frame(frame.a * scale, frame.b * scale)
+    if flip:
+        frame = frame.then(np.diag([-1.0, 1.0, -1.0]), np.zeros(3))
+    t = frame.apply(tris32, centre)
+    x_tip = float(t[:, :, 0].min())
+    t[:, :, 0] -= np.float32(x_tip)
+    frame = frame.then(np.eye(3), np.array([-x_tip, 0.0, 0.0]))
+    axis_vector = frame.a[0] / np.linalg.norm(frame.a[0])
+    if off_axis(axis_vector) > 0.5:
+        warnings.append(f"the rocket's axis is not along a coordinate axis ({off_axis(axis_vector):.1f}° from "
+                        f"{axis_name(axis_vector)[1]}): measured along its own axis")
+    return frame, t, axis_vector
+
+
+def off_axis(v: np.ndarray) -> float:
+    """Degrees between the unit vector ``v`` and the nearest coordinate axis."""
+    return math.degrees(math.acos(min(1.0, float(np.max(np.abs(v))))))
+
+
+def rolled(frame: Frame, t: np.ndarray, angle: float) -> Frame:
+    """``frame`` rolled by ``angle`` about x, and the rocket-frame triangles ``t`` with it (in place): the first
+    fin then points along +y (roll 0), as in a design file; a mesh's roll reference is otherwise arbitrary."""
+    c, s_ = math.cos(angle), math.sin(angle)
+    y, z = t[:, :, 1].copy(), t[:, :, 2]
+    t[:, :, 1] = np.float32(c) * y + np.float32(s_) * z
+    t[:, :, 2] = np.float32(-s_) * y + np.float32(c) * z
+    return frame.then(np.array([[1.0, 0.0, 0.0], [0.0, c, s_], [0.0, -s_, c]]), np.zeros(3))
