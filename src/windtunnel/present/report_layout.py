@@ -133,8 +133,15 @@ class Pages:
         for item in items:
             self.text(item, size=size, indent=4.0, hanging="•", after=0.4)
 
-    def heading(self, text: str, size: float = 10.0) -> None:
-        self.ensure(self.line_height(size) + 12.0)   # never a heading alone at the foot of a page
+    def bullets_height(self, items, size: float = 8.0) -> float:
+        """The height in mm that ``bullets(items, size)`` takes."""
+        width = self.right - self.left - 4.0
+        return sum(len(self.wrap(item, width, size)) * self.line_height(size) + 0.4 for item in items)
+
+    def heading(self, text: str, size: float = 10.0, keep: float = 12.0) -> None:
+        """A section heading, on the next page unless ``keep`` mm of what follows fit below it (never a
+        heading alone at the foot of a page; a short last section kept whole)."""
+        self.ensure(self.line_height(size) + keep)
         self.y += 1.6
         self.text(text, size=size, weight="bold", after=1.0)
 

@@ -147,11 +147,12 @@ def method_page(pages: Pages, a: Analysis, context: Context, exp=None, size: flo
         pages.bullets(a.warnings, size)
     else:
         pages.text("None.", size=size)
-    pages.heading("What this analysis does not cover")
     flight = ("Wind, weathercocking and the flight beyond the launch rail (see windtunnel fly)."
               if a.extras.get("rail_exit") else
               "Wind, weathercocking and the speed at the end of the launch rail (see windtunnel fly).")
-    pages.bullets(NOT_COVERED[:3] + [flight] + NOT_COVERED[3:], size)
+    limits = NOT_COVERED[:3] + [flight] + NOT_COVERED[3:]
+    pages.heading("What this analysis does not cover", keep=pages.bullets_height(limits, size))   # kept whole
+    pages.bullets(limits, size)
 
 
 def _tumbling_text(staged, unit: str) -> str:
