@@ -206,3 +206,22 @@ def test_page_1_leaves_no_empty_band_above_the_sign_off(example):
     assert "Remarks" in ys and "Drawn at 1:" not in all_text(fig)
     # from the last line above: its row's foot, the gap kept, less than a row left over, the title's line
     assert title - above < 2 * SIGN_OFF_ROW + SIGN_OFF_GAP + 3.0
+
+
+def test_a_table_broken_over_pages_says_so_and_repeats_its_header():
+    from windtunnel.present.report_layout import Column
+    pages = Pages("a4", "test")
+    pages.new_page("Components")
+    pages.table([Column("part", 60.0), Column("mass", 30.0, "right")], [[f"part {i}", f"{i} g"] for i in range(90)])
+    first, *rest = ([t.get_text() for t in fig.texts] for fig in pages.figures)
+    assert rest and first.count("part") == 1 and "continued on the next page" in first
+    assert rest[0].count("part") == 1 and "part 89" in rest[-1] and "continued on the next page" not in rest[-1]
+
+
+@pytest.mark.skipif(not ORK.is_dir(), reason="no .ork")
+def test_a_chart_heading_stays_with_its_chart():
+    """On US Letter the two-stage high-power rocket's "Mass breakdown at launch" stood alone at the foot of
+    a page, its chart on the next."""
+    a = run(windtunnel.load(ORK / "two-stage-high-power-rocket.ork"))
+    [fig] = [f for f in report.build(a, "letter") if "Mass breakdown at launch" in [t.get_text() for t in f.texts]]
+    assert any(ax.get_xlabel().startswith("mass") for ax in fig.axes)

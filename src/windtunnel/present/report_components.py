@@ -104,9 +104,9 @@ def components_page(pages: Pages, a: Analysis, side_view: bool = False) -> None:
 
     parts = breakdown(a.parts)
     if parts:
-        pages.heading(f"Mass breakdown {stability.launch_state(r)}")
-        _mass_bars(pages.axes(8.0 + 4.6 * len(parts), left=pages.left + 48, width=pages.text_width - 68), parts,
-                   total, mu)
+        height = 8.0 + 4.6 * len(parts)
+        pages.heading(f"Mass breakdown {stability.launch_state(r)}", keep=height)   # the chart with its heading
+        _mass_bars(pages.axes(height, left=pages.left + 48, width=pages.text_width - 68), parts, total, mu)
         pages.y += 4.0
     if r.motor is None:
         pages.heading("Through the burn")

@@ -172,7 +172,10 @@ class Pages:
         for index, row in enumerate(rows):
             cells = [self.wrap(str(v), c.width - 1.5, size) for c, v in zip(columns, row)]
             height = step * max(len(c) for c in cells) + pad
-            if self.y + height > self.bottom:
+            if self.y + height > self.bottom:   # the table closes here, saying it goes on, and resumes overleaf
+                self.hline(self.y, x0, x1, color=GREY, lw=0.7)
+                self.fig.text(self.fx(x1), self.fy(self.y + 3.0), "continued on the next page", fontsize=size - 1,
+                              color=GREY, ha="right", va="baseline", style="italic")
                 self.new_page(None)
                 header()
             if index % 2 == 1:
