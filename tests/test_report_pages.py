@@ -225,3 +225,14 @@ def test_a_chart_heading_stays_with_its_chart():
     a = run(windtunnel.load(ORK / "two-stage-high-power-rocket.ork"))
     [fig] = [f for f in report.build(a, "letter") if "Mass breakdown at launch" in [t.get_text() for t in f.texts]]
     assert any(ax.get_xlabel().startswith("mass") for ax in fig.axes)
+
+
+@pytest.mark.parametrize("example", ["freeform.toml", "two_stage.toml"])
+def test_a_go_banner_says_what_analyze_says_beside_its_go(example, run_cli):
+    """`analyze` gives "ready: GO — 2 warnings, the first: Fly only in winds below 2.6 m/s…"; the report's
+    banner gave only the verdict's reason, so a crosswind limit was one orange row among fifteen."""
+    code, out, _ = run_cli("analyze", EXAMPLES / example)
+    said = next(line for line in out.splitlines() if line.strip().startswith("ready: GO — ")).split(" — ", 1)[1]
+    assert "warning" in said
+    [fig, *_] = page_one(run(windtunnel.load(EXAMPLES / example)))
+    assert " ".join(said.split()) in " ".join(all_text(fig).split())

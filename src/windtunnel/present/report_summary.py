@@ -83,7 +83,8 @@ def summary_page(pages: Pages, a: Analysis, context: Context, when: datetime) ->
         _checks(pages, a)
     if a.warnings:
         n = len(a.warnings)
-        pages.text(f"{n} warning{'s' if n > 1 else ''}: see Method and assumptions.", size=7.5, color=WARN)
+        pages.text(f"{n} warning{'s' if n > 1 else ''} on the model and its inputs: see Method and assumptions.",
+                   size=7.5, color=WARN)
     sign_off(pages, a, which)
     return drawn
 
@@ -150,8 +151,11 @@ def _banner(pages: Pages, a: Analysis) -> None:
     from ..checks import headline
 
     word = a.verdict.upper() if a.ready in ("", a.verdict) else f"{a.verdict.upper()} · {a.ready.upper()}"
-    # No-go or incomplete: why not (the first failure, or what is missing); go: the verdict's own reason.
+    # No-go or incomplete: why not (the first failure, or what is missing); go: the verdict's own reason and,
+    # as analyze's "ready" line gives them, how many checks warn and the first (a crosswind limit, say).
     reason = headline(a) if a.ready in ("no-go", "incomplete") else a.reason
+    if a.ready == "go" and any(c.status == "warn" for c in a.checks):
+        reason += " " + headline(a)
     size = 16 if len(word) > 12 else 19
     indent = 10.0 + len(word) * size * PT * 0.66     # the bold word's width (DejaVu Sans Bold capitals)
     lines = Pages.wrap(reason, pages.text_width - indent - 4, 9)
