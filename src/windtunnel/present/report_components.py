@@ -175,11 +175,11 @@ def burn_plot(axes, a: Analysis) -> None:
     thrust_ax.plot(t, thrust, color="#455a64", lw=1.0)
     thrust_ax.set_ylabel("thrust, N")
     mass_ax = thrust_ax.twinx()
-    mass_ax.plot(t, units.to(mass, mu, "mass"), color="#6a1b9a", lw=1.0)
+    mass_ax.plot(t, units.to(mass, mu, "mass"), color="#6a1b9a", lw=1.0, ls="--")   # dashed: told apart in grey too
     mass_ax.set_ylabel(f"mass, {mu}", color="#6a1b9a")
     mass_ax.tick_params(axis="y", labelsize=7, colors="#6a1b9a")
     thrust_ax.set_title(f"{r.motor.motor.manufacturer} {r.motor.motor.designation}: thrust (grey) and "
-                        f"rocket mass (purple)", loc="left")
+                        f"rocket mass (dashed, purple)", loc="left")
 
     cp = cg + margin * r.reference_diameter
     cg_ax.plot(t, units.to(cg, u), color="black")
