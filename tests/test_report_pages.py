@@ -236,3 +236,16 @@ def test_a_go_banner_says_what_analyze_says_beside_its_go(example, run_cli):
     assert "warning" in said
     [fig, *_] = page_one(run(windtunnel.load(EXAMPLES / example)))
     assert " ".join(said.split()) in " ".join(all_text(fig).split())
+
+
+@pytest.mark.skipif(not ORK.is_dir(), reason="no .ork")
+def test_the_pivot_map_legend_hides_none_of_its_lines():
+    """Inside the map's upper left corner it covered the centre of lateral area's line (and on other rockets
+    the CG's) from 55° up: it now stands below the panels."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    a = windtunnel.analyze(windtunnel.load(ORK / "two-stage-high-power-rocket.ork"))
+    fig = next(f for f in report.build(a) if any("moment about the pivot" in ax.get_title() for ax in f.axes))
+    FigureCanvasAgg(fig).draw()
+    ax = next(ax for ax in fig.axes if "moment about the pivot" in ax.get_title())
+    legend = ax.get_legend().get_window_extent(fig.canvas.get_renderer())
+    assert not legend.overlaps(ax.bbox) and legend.y1 < ax.bbox.y0

@@ -125,11 +125,12 @@ def _label_place(mask: np.ndarray, x: np.ndarray, y: np.ndarray, at: float = 0.3
     return float(x[run].mean()), float(y[j])
 
 
-def draw_pivot_map(ax_map, ax_outline, exp, colorbar: bool = False) -> None:
+def draw_pivot_map(ax_map, ax_outline, exp, colorbar: bool = False, legend_at=None) -> None:
     """What a model released at α does on each pivot: the regions where it returns (blue) and turns away
     (red), split by the line where it holds, which is CP(α); the rocket's true outline beneath on the same
     axial scale (``ax_outline`` shares the x axis). ``colorbar`` is accepted for old callers; the colour's
-    strength is secondary and only noted in the legend."""
+    strength is secondary and only noted in the legend. ``legend_at``: the legend's top centre (figure
+    fractions), below the panels, in place of the map's upper left corner."""
     from matplotlib.patches import Patch
 
     k, unit = _scale(exp)
@@ -158,9 +159,12 @@ def draw_pivot_map(ax_map, ax_outline, exp, colorbar: bool = False) -> None:
     ax_map.set_ylim(0, deg[-1])
     ax_map.set_xlim(x[0], x[-1])
     ax_map.set_title("moment about the pivot:\nwhere a model returns, holds or turns away")
-    # Upper left: pivots near the nose return from every angle, so the legend hides nothing there.
-    ax_map.legend(handles=handles, fontsize=6, loc="upper left", framealpha=0.92,
-                  title="deeper colour: stronger turn", title_fontsize=5.5)
+    # Upper left: pivots near the nose return from every angle, so the legend hides little there.
+    where = (dict(loc="upper left") if legend_at is None else
+             dict(loc="upper center", bbox_to_anchor=legend_at, bbox_transform=ax_map.figure.transFigure, ncol=2,
+                  frameon=False, borderaxespad=0.0))
+    ax_map.legend(handles=handles, fontsize=6, framealpha=0.92, title="deeper colour: stronger turn",
+                  title_fontsize=5.5, **where)
     draw_outline(ax_outline, exp, k)
     ax_outline.set_xlabel(f"pivot position from the nose tip ({unit})")
     ax_map.tick_params(labelbottom=False)

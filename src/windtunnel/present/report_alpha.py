@@ -15,6 +15,7 @@ DISPLACEMENTS = (15.0, 90.0)          # deg: the memo's readings, "about 15°" (
 EXTRA_READING = 5.0                   # deg: one more reading for the table, close to Barrowman's limit
 MAP_MIN = 45.0                        # mm: the pivot map's least height, so a wide rocket's tall outline and the
                                       # tables below still fit on the page
+MAP_LEGEND = 13.0                     # mm below the map's outline for its legend (inside, it hid the CG and CLA lines)
 
 
 def experiment(a: Analysis):
@@ -61,15 +62,17 @@ def alpha_page(pages: Pages, a: Analysis):
     half = (width - gap) / 2
     outline = pivot_plots.outline_height(exp, half)
     pages.y += 8.0                                       # the plots' titles
-    map_height = float(np.clip(pages.bottom - pages.y - tables - outline - 24.0, MAP_MIN, 95.0))
+    map_height = float(np.clip(pages.bottom - pages.y - tables - outline - 24.0 - MAP_LEGEND, MAP_MIN, 95.0))
     top = pages.y
     pivot_plots.draw_cp_vs_alpha(pages.axes(map_height + 1.0 + outline, left=left, width=half), exp)
     pages.y = top
     ax_map = pages.axes(map_height, left=left + half + gap, width=half)
     pages.y += 1.0
     ax_outline = pages.axes(outline, left=left + half + gap, width=half, sharex=ax_map)
-    pivot_plots.draw_pivot_map(ax_map, ax_outline, exp)
-    pages.y += 12.0
+    pages.y += 11.0                                      # the outline's axis label
+    pivot_plots.draw_pivot_map(ax_map, ax_outline, exp, legend_at=(pages.fx(left + half + gap + half / 2),
+                                                                   pages.fy(pages.y)))
+    pages.y += MAP_LEGEND + 1.0
 
     pages.heading("The memo's pivot readings, emulated")
     readings = [pivot.emulate(exp.sweep, math.radians(EXTRA_READING))] + list(exp.readings)
