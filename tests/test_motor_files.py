@@ -2,6 +2,7 @@
 import numpy as np
 import pytest
 
+from windtunnel.errors import InputError
 from windtunnel.inputs import motors
 from windtunnel.inputs.files import is_number
 from windtunnel.model import Motor
@@ -109,10 +110,70 @@ def test_published_files_that_repeat_a_time_load_with_their_rse_twins_impulse():
     assert twins >= 3
 
 
-def test_times_that_go_backwards_are_still_refused():
-    bad = C6.replace("1.0 10.0", "0.4 10.0")
-    with pytest.raises(Exception, match="times must increase"):
-        motors.parse_eng(bad, "bad.eng")
+def test_two_transposed_lines_are_read_in_time_order_with_a_note_naming_the_line():
+    """Line 4's 0.4 s after line 3's 0.5 s: read as 0.4, 0.5, 1.5 s (as OpenRocket's sortLists reads it),
+    the note naming the line; the impulse is then the trapezoids' of the sorted points, worked out here."""
+    (m,) = motors.parse_eng(C6.replace("1.0 10.0", "0.4 10.0"), "swapped.eng")
+    assert m.time == (0.0, 0.4, 0.5, 1.5) and m.thrust == (0.0, 10.0, 10.0, 0.0)
+    assert m.total_impulse == pytest.approx(0.4 * 10 / 2 + 0.1 * 10 + 1.0 * 10 / 2)
+    (note,) = m.notes
+    assert "swapped.eng" in note and "line 4 (0.4 s after 0.5 s)" in note
+    assert motors.parse_eng(C6, "c6.eng")[0].notes == ()
+
+
+@pytest.mark.parametrize("old, new, message", [
+    ("1.5 0.0", "0.4 0.0", "line 5: the time 0.4 s comes after 1 s; in time order the zero thrust at 0.4 s (line 5) "
+                           "would move"),
+    ("1.0 10.0", "1.6 10.0", "line 5: the time 1.5 s comes after 1.6 s; in time order the zero thrust at 1.5 s "
+                             "(line 5) would move")])
+def test_a_time_order_that_would_move_the_burnout_is_refused_naming_the_line(old, new, message):
+    """The last line's zero thrust at 0.4 s (after 1.0 s), or a sample at 1.6 s before the 1.5 s burnout:
+    sorted, the burnout would move (to the start, or inside the burn). The time is wrong, not the order."""
+    with pytest.raises(InputError, match=message.replace("(", r"\(").replace(")", r"\)")):
+        motors.parse_eng(C6.replace(old, new), "bad.eng")
+
+
+def _published(name: str):
+    """The one motor of thrustcurve.org's file ``name`` in the bundled archive (strict reading)."""
+    from windtunnel.inputs import rse
+    text = _archive()[name]
+    return (rse.parse_rse(text, name) if name.endswith(".rse") else motors.parse_eng(text, name))[0]
+
+
+@pytest.mark.parametrize("name, point, at", [("AeroTech_J1299.rse", 28, "0.605 s after 0.61 s"),
+                                              ("AMW_I315.rse", 6, "0.08 s after 0.12 s")])
+def test_published_rse_files_with_two_transposed_samples_fly_sorted(name, point, at):
+    """Two of thrustcurve.org's .rse files list one sample before its predecessor. Sorted, their own mass
+    column (written by RockSim from the curve in its intended order) falls at every step, and the impulse is
+    that of the same motor's .eng, digitised separately with the samples in order, to 0.5 %."""
+    m = _published(name)
+    (note,) = m.notes
+    assert f"data point {point} ({at})" in note and name in note
+    assert np.all(np.diff(m.mass_curve) <= 0)
+    twin = _published(name[:-4] + ".eng")
+    assert twin.notes == () and m.total_impulse == pytest.approx(twin.total_impulse, rel=0.005)
+
+
+def test_the_databases_i315sk_is_sorted_and_the_catalogue_flies_the_clean_file():
+    """The concatenated database repeats the I315 .rse's swap (0.12 s before 0.084 s, line 6 of its entry); its
+    motors are read with a note, and the catalogue flies the motor from a file read as written (the .eng)."""
+    text = motors.bundled_file("thrustcurve-database.eng").read_text(errors="replace")
+    (i315,) = [m for m in motors.parse_eng(text, "db.eng", strict=False) if m.designation == "I315SK"]
+    assert "(0.084 s after 0.12 s)" in i315.notes[0]
+    for designation in ("I315SK", "J1299N"):
+        flown, _ = motors.find(designation)
+        assert flown.notes == () and flown.total_impulse == pytest.approx(i315.total_impulse if designation ==
+                                                                          "I315SK" else flown.total_impulse)
+    assert not [m.designation for m in motors.library() if m.notes]
+
+
+def test_the_cesaroni_o5100_rse_whose_last_time_is_wrong_is_refused():
+    """Its curve ends 5.85, 5.89 s, then 5.86 s at zero thrust (the .eng of the same motor ends at 5.9 s):
+    sorting cannot mend a wrong number. Refused naming the point; the catalogue flies the .eng."""
+    with pytest.raises(InputError, match=r"Cesaroni_O5100.rse: engine O5100 data point 40: the time 5.86 s "
+                                         r"comes after 5.89 s"):
+        _published("Cesaroni_O5100.rse")
+    assert motors.find("O5100")[0].burn_time == pytest.approx(_published("Cesaroni_O5100.eng").burn_time)
 
 
 def _scaled(text: str, factor: float) -> str:

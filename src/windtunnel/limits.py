@@ -67,8 +67,11 @@ RANGES: dict[str, Range] = {
     "mach": Range(0.0, 3.0, "", "the range the aerodynamics and drag methods cover"),
     "mass": Range(1e-7, 1000.0, "kg", "a rocket part's mass"),
     "motor_diameter": Range(1e-3, 1.0, "m", "a motor's diameter"),
+    "motor_density": Range(100.0, 8000.0, "kg/m³", "a motor's mass over the cylinder it fills (steel: 7,900)"),
     "motor_length": Range(1e-3, 10.0, "m", "a motor's length"),
     "motor_mass": Range(1e-5, 5000.0, "kg", "a motor's mass"),
+    # A whole motor's total impulse per weight; the best amateur propellants give 250–265 s alone.
+    "motor_specific_impulse": Range(0.0, 300.0, "s", "a motor's total impulse over its weight"),
     "pod_count": Range(1, 16, "", "pods in one pod set"),
     "rail_angle": Range(0.0, 60.0, "°", "a launch rail's tilt from the vertical"),
     "rail_length": Range(0.3, 10.0, "m", "a launch rail or rod"),

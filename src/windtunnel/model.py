@@ -194,6 +194,7 @@ class Motor:
     source: str = ""
     mass_curve: tuple[float, ...] | None = None   # kg at each ``time`` point (None: proportional to impulse)
     cg_curve: tuple[float, ...] | None = None     # m from the fore end at each ``time`` (None: mid-length)
+    notes: tuple[str, ...] = ()   # what reading the file changed in its curve (points put in time order)
 
     @property
     def burnout_mass(self) -> float:

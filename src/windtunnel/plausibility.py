@@ -122,24 +122,28 @@ def motor_curve(rocket: Rocket) -> list[Finding]:
     """The thrust curve's total impulse against the class its designation names. Of the 3,300 motors of
     thrustcurve.org's files, 98 % are in their letter's class and the rest one class off (a motor at a
     class boundary); two or more classes off is a file in other units (thrust in kgf or lbf, a time in
-    ms) or another motor's curve, and every flight number would rest on it."""
+    ms) or another motor's curve, and every flight number would rest on it. A curve whose file listed
+    its times out of order (inputs/curve.py) is flown sorted, with a warning naming the file and the point;
+    its impulse is checked the same."""
     if rocket.motor is None:
         return []
     motor = rocket.motor.motor
+    # What reading its file changed (times put in order): the curve flown is not the file's as written.
+    out = [Finding("motor_curve", "warn", "reordered", "times in order", note) for note in motor.notes]
     letter = _CLASS_LETTER.match(motor.designation.strip().upper())
     if letter is None:
-        return []
+        return out
     named, named_class = ((-int(math.log2(int(letter[1]))), f"1/{letter[1]}A") if letter[1] else
                           (ord(letter[2]) - ord("A"), letter[2]))
     off = impulse_class_number(motor.total_impulse) - named
     if abs(off) < CLASS_SLIP:
-        return []
+        return out
     which = "below" if off < 0 else "above"
-    return [Finding("motor_curve", "fail", f"{motor.total_impulse:.4g} N·s", f"class {named_class}",
-                    f"the {motor.designation}'s thrust curve delivers {motor.total_impulse:.4g} N·s (class "
-                    f"{motor.impulse_class}), {abs(off)} classes {which} the {named_class} its designation "
-                    f"names: check the curve is in newtons and seconds ({motor.source or 'its file'})",
-                    motor.total_impulse, None, "N·s")]
+    return out + [Finding("motor_curve", "fail", f"{motor.total_impulse:.4g} N·s", f"class {named_class}",
+                          f"the {motor.designation}'s thrust curve delivers {motor.total_impulse:.4g} N·s (class "
+                          f"{motor.impulse_class}), {abs(off)} classes {which} the {named_class} its designation "
+                          f"names: check the curve is in newtons and seconds ({motor.source or 'its file'})",
+                          motor.total_impulse, None, "N·s")]
 
 
 def _mount_hint(rocket: Rocket) -> str:

@@ -30,7 +30,7 @@ from .delays import normalise_delays
 
 ARCHIVE = "thrustcurve-org-2015.zip"
 DATABASE = "thrustcurve-database.eng"
-FORMAT = 1          # bump when the cached structure changes
+FORMAT = 2          # bump when the cached structure changes
 
 
 def _folder() -> Path:
@@ -48,7 +48,8 @@ def _key(folder: Path) -> str:
     """Changes with the bundled files and with the readers that parse them."""
     h = hashlib.sha1(f"format {FORMAT}".encode())
     here = Path(__file__).parent
-    readers = [here / n for n in ("motor_catalogue.py", "motors.py", "rse.py", "delays.py", "motor_digest.py")]
+    readers = [here / n for n in ("motor_catalogue.py", "motors.py", "rse.py", "curve.py", "delays.py",
+                                    "motor_digest.py")]
     for f in sorted(folder.iterdir()) + readers:
         if f.is_file():
             st = f.stat()
@@ -96,7 +97,7 @@ def _cached(which: str):
     return built[which]
 
 
-_TUPLES = ("delays", "time", "thrust", "mass_curve", "cg_curve")
+_TUPLES = ("delays", "time", "thrust", "mass_curve", "cg_curve", "notes")
 
 
 def _motor(d: dict) -> Motor:
@@ -152,18 +153,20 @@ def build_all(folder: Path | None = None) -> tuple[tuple[Motor, ...], dict[str, 
     """(the merged catalogue, every parsed curve by its OpenRocket digest)."""
     from .motor_digest import digests as digests_of
     folder = folder or _folder()
-    entries: list[list] = []     # [rank, motor, delays, from a single file, curves] per distinct motor
+    entries: list[list] = []     # [preference, motor, delays, from a single file, curves] per distinct motor
     by_key: dict[tuple, list[list]] = {}
     for rank, _, motors in _sources(folder):
         for m in motors:
             same = next((e for e in by_key.get(identity(m), []) if abs(e[1].length - m.length) <= SAME_LENGTH),
                         None)
+            # A curve the reader had to put in time order (Motor.notes) gives way to a clean file of the motor.
+            preference = (bool(m.notes), rank)
             if same is None:
-                same = [rank, m, set(), False, []]
+                same = [preference, m, set(), False, []]
                 entries.append(same)
                 by_key.setdefault(identity(m), []).append(same)
-            elif rank < same[0]:
-                same[0], same[1] = rank, m
+            elif preference < same[0]:
+                same[0], same[1] = preference, m
             same[2].update(m.delays)
             same[3] = same[3] or rank == 1
             same[4].append(m)

@@ -14,8 +14,11 @@ from pathlib import Path
 from .. import limits
 from ..errors import InputError
 from ..model import Motor
+from .curve import in_time_order, later_of_repeated_times
 from .delays import PLUGGED, normalise_delays
 from .files import is_number
+
+G0 = 9.80665    # m/s²: the standard gravity that turns N·s per kg into seconds of specific impulse
 
 # Maker codes of RASP/RockSim files → one spelling per maker (thrustcurve.org's abbreviations; "EM" is Ellis
 # Mountain, not Estes: its E12 is a 41 N·s class F motor, the Estes E12 about 30 N·s).
@@ -40,6 +43,7 @@ def parse_eng(text: str, source: str = "", strict: bool = True) -> list[Motor]:
     motors: list[Motor] = []
     header: list[str] | None = None
     points: list[tuple[float, float]] = []
+    lines: list[int] = []      # the line of each point, for messages
     header_line = 0
 
     def finish() -> None:
@@ -48,7 +52,7 @@ def parse_eng(text: str, source: str = "", strict: bool = True) -> list[Motor]:
         try:
             if not points:
                 raise InputError(source, f"line {header_line}", f"motor {header[0]} has no thrust points")
-            motors.append(_make_motor(header, points, source, header_line))
+            motors.append(_make_motor(header, points, lines, source, header_line))
         except InputError:
             if strict:
                 raise
@@ -62,29 +66,25 @@ def parse_eng(text: str, source: str = "", strict: bool = True) -> list[Motor]:
             if len(fields) != 2 or not is_number(fields[1]):
                 raise InputError(source, f"line {number}", f"expected 'time thrust', got {line!r}")
             points.append((float(fields[0]), float(fields[1])))
+            lines.append(number)
             continue
         finish()
         if len(fields) < 7 or not all(is_number(f) for f in fields[1:3] + fields[4:6]):
             raise InputError(source, f"line {number}",
                              "expected a RASP header 'name diameter_mm length_mm delays propellant_kg total_kg maker'")
-        header, points, header_line = fields, [], number
+        header, points, lines, header_line = fields, [], [], number
     finish()
     if not motors:
         raise InputError(source, "", "no motor found (not a RASP .eng file?)")
     return motors
 
 
-def later_of_repeated_times(points: list[tuple]) -> list[tuple]:
-    """Curve points (time first) with each repeated time's later point only. Published files repeat a time
-    where they rounded two samples to the same hundredth of a second (thrustcurve.org's AeroTech G101T,
-    Cesaroni O5100): a step in thrust, not an error. OpenRocket reads them too (AbstractMotorLoader)."""
-    return [p for p, q in zip(points, points[1:] + [None]) if q is None or q[0] != p[0]]
-
-
-def _make_motor(header: list[str], points: list[tuple[float, float]], source: str, line: int) -> Motor:
+def _make_motor(header: list[str], points: list[tuple[float, float]], lines: list[int], source: str,
+                line: int) -> Motor:
     name, dia, length, delays, prop, total, maker = header[:7]
     where = f"motor {name} (line {line})"
     limits.check_count("thrust_points", len(points), source, where)
+    points, reordered = in_time_order(points, [f"line {n}" for n in lines], source, f"motor {name}")
     points = later_of_repeated_times(points)
     times = [0.0] + [t for t, _ in points]
     thrusts = [0.0] + [f for _, f in points]
@@ -110,10 +110,37 @@ def _make_motor(header: list[str], points: list[tuple[float, float]], source: st
     if thrusts[-1] != 0.0:  # RASP curves end at zero thrust; close one that does not
         times.append(times[-1] + 1e-3)
         thrusts.append(0.0)
-    return Motor(designation=name, manufacturer=maker_name(maker),
-                 diameter=float(dia) / 1000.0, length=float(length) / 1000.0,
-                 delays=normalise_delays(delays.split("-")), propellant_mass=prop_kg, total_mass=total_kg,
-                 time=tuple(times), thrust=tuple(thrusts), source=source)
+    return physical(Motor(designation=name, manufacturer=maker_name(maker),
+                          diameter=float(dia) / 1000.0, length=float(length) / 1000.0,
+                          delays=normalise_delays(delays.split("-")), propellant_mass=prop_kg, total_mass=total_kg,
+                          time=tuple(times), thrust=tuple(thrusts), source=source,
+                          notes=(reordered,) if reordered else ()), source, where)
+
+
+def physical(motor: Motor, source: str, where: str) -> Motor:
+    """``motor`` if its masses can be a motor's, else an InputError naming the number that cannot be.
+
+    Two bounds no real motor crosses, of the 2,600 published curves: its mass over the cylinder it fills
+    (0.4–4.8 g/cm³ in the files; steel is 7.9, and a motor is a case of propellant about 1.8), and the
+    impulse per kilogram of the whole motor (8–160 s of specific impulse; the best amateur propellants
+    give about 250–265 s by propellant mass alone: Sutton & Biblarz, Rocket Propulsion Elements).
+    Outside them a mass is in the wrong unit or misplaced by a decimal: thrustcurve.org's Quest D8 .eng
+    (454 g for a 24 × 70 mm motor: 14 g/cm³, denser than lead), the database's Hist J125 (2.4 g for
+    1,233 N·s)."""
+    import math
+    volume = math.pi * motor.diameter ** 2 / 4.0 * motor.length
+    density = motor.total_mass / volume
+    if not limits.RANGES["motor_density"].low <= density <= limits.RANGES["motor_density"].high:
+        raise InputError(source, f"{where} total mass", f"{motor.total_mass * 1000:.4g} g in a "
+                         f"{motor.diameter * 1000:g} × {motor.length * 1000:g} mm motor is "
+                         f"{density / 1000:.3g} g/cm³ (published motors: 0.4–5 g/cm³): is the mass, the diameter or "
+                         "the length in another unit?")
+    isp = motor.total_impulse / (motor.total_mass * G0)
+    if isp > limits.RANGES["motor_specific_impulse"].high:
+        raise InputError(source, f"{where} total mass", f"{motor.total_mass * 1000:.4g} g cannot deliver the "
+                         f"curve's {motor.total_impulse:.4g} N·s ({isp:.0f} s of specific impulse for the whole "
+                         "motor; real motors give at most about 160): is the mass in another unit?")
+    return motor
 
 
 # Longer spellings in the published files (underscores and hyphens read as spaces, case ignored).

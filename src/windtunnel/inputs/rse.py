@@ -12,7 +12,8 @@ import math
 from ..errors import InputError
 from ..model import Motor
 from .delays import normalise_delays
-from .motors import later_of_repeated_times, maker_name
+from .curve import in_time_order, later_of_repeated_times
+from .motors import maker_name, physical
 
 
 def parse_rse(data: bytes | str, source: str = "", strict: bool = True) -> list[Motor]:
@@ -62,6 +63,7 @@ def _engine(el, source: str, index: int) -> Motor:
     points = [(_number(d, "t", source, where), _number(d, "f", source, where),
                _number(d, "m", source, where, -1.0), _number(d, "cg", source, where, -1.0))
               for d in el.iter("eng-data")]
+    points, reordered = in_time_order(points, [f"data point {i + 1}" for i in range(len(points))], source, where)
     points = later_of_repeated_times(points)
     if len(points) < 2:
         raise InputError(source, where, "has fewer than two thrust points")
@@ -78,9 +80,10 @@ def _engine(el, source: str, index: int) -> Motor:
     cg_given = all(p[3] >= 0 for p in points)
     # ``m`` is the propellant left; a file whose first ``m`` is the loaded motor's mass tabulates the whole motor
     empty = 0.0 if tabulated and abs(points[0][2] / 1000 - total) < abs(points[0][2] / 1000 - prop) else total - prop
-    return Motor(designation=code, manufacturer=maker_name(el.get("mfg", "")), diameter=dia, length=length,
-                 delays=normalise_delays((el.get("delays") or "").split(",")), propellant_mass=prop,
-                 total_mass=total, time=tuple(p[0] for p in points), thrust=tuple(p[1] for p in points),
-                 source=source,
-                 mass_curve=tuple(min(empty + p[2] / 1000, total) for p in points) if tabulated else None,
-                 cg_curve=tuple(min(p[3] / 1000, length) for p in points) if cg_given else None)
+    return physical(Motor(designation=code, manufacturer=maker_name(el.get("mfg", "")), diameter=dia,
+                          length=length, delays=normalise_delays((el.get("delays") or "").split(",")),
+                          propellant_mass=prop, total_mass=total, time=tuple(p[0] for p in points),
+                          thrust=tuple(p[1] for p in points), source=source,
+                          mass_curve=tuple(min(empty + p[2] / 1000, total) for p in points) if tabulated else None,
+                          cg_curve=tuple(min(p[3] / 1000, length) for p in points) if cg_given else None,
+                          notes=(reordered,) if reordered else ()), source, where)

@@ -1,0 +1,43 @@
+"""Thrust-curve points as published motor files write them, put in time order for both readers (.eng, .rse).
+
+Each point is a tuple with its time first and its thrust second (an .rse point also carries its mass and
+CG), read from the place ``labels`` names ("line 35", "data point 22") for messages.
+"""
+from __future__ import annotations
+
+from ..errors import InputError
+
+
+def later_of_repeated_times(points: list[tuple]) -> list[tuple]:
+    """Curve points (time first) with each repeated time's later point only. Published files repeat a time
+    where they rounded two samples to the same hundredth of a second (thrustcurve.org's AeroTech G101T,
+    Cesaroni O5100): a step in thrust, not an error. OpenRocket reads them too (AbstractMotorLoader)."""
+    return [p for p, q in zip(points, points[1:] + [None]) if q is None or q[0] != p[0]]
+
+
+def in_time_order(points: list[tuple], labels: list[str], source: str, where: str) -> tuple[list[tuple], str]:
+    """(the points in time order, a sentence saying which were out of order; "" when none was).
+
+    A published file may transpose two samples: thrustcurve.org's AeroTech J1299 and AMW I315 .rse files list
+    0.61 s before 0.605 s and 0.12 s before 0.08 s, and the mass column beside them falls steadily only in
+    time order (the AMW I315 .eng, digitised separately, has them in order). OpenRocket sorts such points
+    (AbstractMotorLoader.sortLists) and so does this. Sorting that moves a point of zero thrust (the curve's
+    ignition or burnout) mends no transposition but hides a wrong number: the Cesaroni O5100 .rse ends 5.85,
+    5.89, then 5.86 s at zero thrust (its .eng ends at 5.9 s); sorted, the thrust would fall to zero and
+    come back. That is refused, naming the point."""
+    back = [i for i in range(1, len(points)) if points[i][0] < points[i - 1][0]]
+    if not back:
+        return points, ""
+    order = sorted(range(len(points)), key=lambda i: points[i][0])   # stable: a repeated time keeps its order
+    # Two samples of a burn swap places; a zero thrust (ignition or burnout) that would move is a wrong time.
+    zero = next((i for k, i in enumerate(order) if i != k and points[i][1] <= 0.0), None)
+    if zero is not None:
+        i = back[0]
+        raise InputError(source, f"{where} {labels[i]}", f"the time {points[i][0]:g} s comes after "
+                         f"{points[i - 1][0]:g} s; in time order the zero thrust at {points[zero][0]:g} s "
+                         f"({labels[zero]}) would move, so a time is wrong, not the order: correct it, or use "
+                         "another file of this motor")
+    shown = ", ".join(f"{labels[i]} ({points[i][0]:g} s after {points[i - 1][0]:g} s)" for i in back[:3])
+    more = f" and {len(back) - 3} more" if len(back) > 3 else ""
+    return [points[i] for i in order], (f"{source}: the thrust curve's times go back at {shown}{more}; read in "
+                                        "time order, as OpenRocket reads it")
