@@ -131,7 +131,7 @@ def test_options_that_would_hang(run_cli, design, args, fragment):
 
 
 def test_a_long_burn_below_the_weight_ends_at_once(run_cli, design, tmp_path):
-    (tmp_path / "weak.eng").write_text("W1 24 70 0 0.01 0.5 X\n0.1 1\n99 1\n99.5 0\n")
+    (tmp_path / "weak.eng").write_text("W1 24 70 0 0.01 0.05 X\n0.1 0.3\n99 0.3\n99.5 0\n")   # 50 g, 0.3 N
     path = design(variant('designation = "C6-5"', 'file = "weak.eng"'))
     code, out, err = run_cli("analyze", path)
     assert code == 0 and "never leaves" in out
@@ -451,7 +451,7 @@ def test_copied_triangles_are_dropped_with_a_warning(run_cli, tmp_path):
 
 
 def test_the_memo_method_also_stops_at_once_for_a_weak_motor(run_cli, design, tmp_path):
-    (tmp_path / "weak.eng").write_text("W1 24 70 0 0.01 0.5 X\n0.1 1\n99 1\n99.5 0\n")
+    (tmp_path / "weak.eng").write_text("W1 24 70 0 0.01 0.05 X\n0.1 0.3\n99 0.3\n99.5 0\n")   # 50 g, 0.3 N
     path = design(variant('designation = "C6-5"', 'file = "weak.eng"'))
     err = refused(run_cli("fly", path, "--method", "memo", "--dt", "1e-4"))
     assert "never leaves the launch rail" in err or "cannot lift off" in err

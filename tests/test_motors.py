@@ -68,7 +68,9 @@ def test_motors_command_json_and_no_match(run_cli):
     d12 = next(r for r in rows if r["manufacturer"] == "Estes")
     assert d12["class"] == "D" and math.isclose(d12["average_thrust"], d12["total_impulse"] / d12["burn_time"])
     code, _, err = run_cli("motors", "no-such-motor")
-    assert code == 2 and "no bundled motor matches" in err
+    assert code == 2 and "no motor 'no-such-motor' in the bundled library" in err
+    code, _, err = run_cli("motors", "D12", "--diameter", "13")
+    assert code == 2 and "no bundled motor matches 'D12' of 13 mm" in err
 
 
 def test_catalogue_cache_is_json_round_trip_and_survives_corruption(tmp_path, monkeypatch):
@@ -77,7 +79,7 @@ def test_catalogue_cache_is_json_round_trip_and_survives_corruption(tmp_path, mo
     monkeypatch.setenv("WINDTUNNEL_CACHE", str(tmp_path))
     fresh = mc.load()                      # builds and writes the cache
     files = sorted(p.name for p in tmp_path.iterdir())
-    assert len(files) == 2 and all(f.endswith(".json") for f in files)
+    assert len(files) == 3 and all(f.endswith(".json") for f in files)   # digests, motors, refused
     assert mc.load() == fresh              # read back from JSON
     (tmp_path / files[1]).write_text("{not json", encoding="utf-8")   # motors-….json
     (tmp_path / "motors-0000000000000000.json").write_text("[]", encoding="utf-8")

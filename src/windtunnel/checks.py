@@ -466,6 +466,9 @@ def _recovery(a, flight) -> list[Check]:
                          f"The main opens at {flight.main_deployment.altitude:.0f} m, falling at {v:.1f} m/s"
                          + (": risk of a torn canopy or a zippered tube." if status == "warn" else ".")))
     err = flight.ejection_error
+    if flight.delay == 0:
+        out.append(_booster(rocket, flight))
+        return out
     ideal = f"ideal delay {flight.ideal_delay:.1f} s" + (f", best offered {flight.best_delay:g} s"
                                                          if flight.best_delay is not None else "")
     when = "before" if err < 0 else "after"
@@ -474,6 +477,21 @@ def _recovery(a, flight) -> list[Check]:
                      f"±{EJECTION_SLACK:g} s", err, EJECTION_SLACK, "s",
                      f"{flown} fires {abs(err):.1f} s {when} apogee ({ideal})."))
     return out
+
+
+def _booster(rocket, flight) -> Check:
+    """A booster motor (delay 0) deploying the recovery: its charge fires at burnout, still climbing fast, to
+    light the stage above; as the rocket's own ejection it is no-go (NAR safety code: motors only as their
+    maker intends; a -0 motor is a booster)."""
+    from .inputs.motors import split_designation
+    base = split_designation(rocket.motor.motor.designation)[0]
+    err = flight.ejection_error
+    best = flight.best_delay
+    instead = f"fly a {base}-{best:g}" if best else "fly a motor with a delay, or deploy at apogee with electronics"
+    return Check("ejection_delay", "fail", f"{err:+.1f} s", f"±{EJECTION_SLACK:g} s", err, EJECTION_SLACK, "s",
+                 f"The {base}-0 is a booster motor: its charge fires at burnout, {abs(err):.1f} s before "
+                 f"apogee, opening the recovery at {flight.deployment_speed:.0f} m/s; boosters light an upper stage, "
+                 f"so {instead}.")
 
 
 def _size_slip(rocket, rate: float) -> str | None:

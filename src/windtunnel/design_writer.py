@@ -225,6 +225,8 @@ def _motor(mount: MotorMount, file: str, table: str = "[motor]") -> list[str]:
     base, _ = motors.split_designation(m.designation)
     lines = [table]
     attempts = []
+    if m.delays == ("P",):     # flown plugged ("C6-P"): the designation says so
+        attempts.append((f"{base}-P", False))
     if mount.delay is not None:
         attempts.append((f"{base}-{mount.delay:g}", False))
     attempts.append((base, mount.delay is not None))
@@ -250,7 +252,8 @@ def _motor(mount: MotorMount, file: str, table: str = "[motor]") -> list[str]:
         source = m.source.removeprefix("bundled:")
         bundled = motors.bundled_file(source) if m.source.startswith("bundled:") else None
         path = bundled or (Path(m.source) if m.source and Path(m.source).is_file() else None)
-        if path is None or motors.load_eng(path) != m:
+        from .inputs.motor_file import load as load_motor_file
+        if path is None or load_motor_file(path) != m:
             raise InputError(file, "motor", f"{m.designation} cannot be named in a design file (not a bundled "
                                             "motor nor the first motor of its .eng file)")
         lines.append(f"file = {_str(str(Path(path).resolve()) if bundled is None else path.name)}")

@@ -230,17 +230,10 @@ def stage_drag_coefficients(specs) -> dict[int, float]:
 
 
 def motor_from_spec(spec: str):
-    """(Motor, delay) for a bundled designation ("D12-5") or a RASP .eng / RockSim .rse file."""
-    from ..inputs import motors
-    if spec.lower().endswith(".eng"):
-        return motors.load_eng(spec), None
-    if spec.lower().endswith(".rse"):
-        from ..inputs.rse import parse_rse
-        try:
-            data = Path(spec).read_bytes()
-        except OSError as exc:
-            raise InputError(spec, "", f"cannot read motor file ({exc.strerror})") from None
-        return motors.only_motor(parse_rse(data, spec), spec), None
+    """(Motor, delay) for a bundled designation ("D12-5", "Estes C6-P") or a RASP .eng / RockSim .rse file."""
+    from ..inputs import motor_file, motors
+    if motor_file.looks_like_a_file(spec):
+        return motor_file.load(spec), None
     try:
         return motors.find(spec)
     except KeyError as exc:

@@ -31,16 +31,13 @@ def command(query, diameter_text, as_json):
         raise InputError("", "--diameter", f"must be > 0 (got {diameter_text!r})")
     found = motors.search(query, diameter)
     if not found:
-        what = f"{query!r}" + (f" of {diameter * 1000:g} mm" if diameter else "") if query else \
-            f"the diameter {diameter * 1000:g} mm"
         try:
-            base, delay = motors.split_designation(query)
-        except KeyError:       # no designation at all ("", "?"): nothing to offer instead
-            base, delay = "", None
-        offered = motors.search(base, diameter) if delay is not None else []
-        hint = "; " + ", ".join(f"{m.manufacturer} {m.designation}: {delays_text(m.delays)}" for m in offered[:4]) \
-            if offered else ""
-        raise InputError("", "motors", f"no bundled motor matches {what}{hint}")
+            motors.find(query)       # there is one, of another diameter
+        except KeyError as exc:
+            if query:
+                raise InputError("", "motors", motors.not_found(exc, query, listing="")) from None
+        what = f"{query!r} of {diameter * 1000:g} mm" if query else f"the diameter {diameter * 1000:g} mm"
+        raise InputError("", "motors", f"no bundled motor matches {what}")
     if as_json:
         click.echo(to_json({"motors": [motor_row(m) for m in found]}))
         return

@@ -588,15 +588,16 @@ def _motor(t: _Table, base: Path, rocket_length: float) -> MotorMount:
         raise t.error("file", "give either file = \"….eng\" or designation = \"C6-5\"")
     delay = None
     if file_name is not None:
-        if Path(file_name).suffix.lower() != ".eng":   # never read (nor echo) a file that is not a motor's
-            raise t.error("file", "a motor file is a RASP .eng file (name ending in .eng)")
+        from .motor_file import SUFFIXES, load as load_motor_file
+        if Path(file_name).suffix.lower() not in SUFFIXES:   # never read (nor echo) a file that is not a motor's
+            raise t.error("file", "a motor file is a RASP .eng or a RockSim .rse file")
         path = base / file_name
         if not path.is_file():
             bundled = motors.bundled_file(Path(file_name).name)
             if bundled is None:
                 raise t.error("file", f"motor file not found: {path}")
             path = bundled
-        motor = motors.load_eng(path)
+        motor = load_motor_file(path)
     else:
         try:
             motor, delay = motors.find(designation, t.text("manufacturer"))

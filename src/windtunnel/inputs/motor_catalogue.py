@@ -30,7 +30,7 @@ from .delays import normalise_delays
 
 ARCHIVE = "thrustcurve-org-2015.zip"
 DATABASE = "thrustcurve-database.eng"
-FORMAT = 2          # bump when the cached structure changes
+FORMAT = 3          # bump when the cached structure changes
 
 
 def _folder() -> Path:
@@ -70,23 +70,33 @@ def by_digest() -> Mapping[str, Motor]:
     return MappingProxyType(_cached("digests"))
 
 
+@lru_cache(maxsize=1)
+def refused() -> Mapping[str, str]:
+    """Why a bundled file's motor is left out, by its designation without delay in upper case ("D8": the
+    Quest D8 .eng's 454 g): what a user asking for it is told. Read only when a motor is not found."""
+    return MappingProxyType(_cached("refused"))
+
+
 def _cached(which: str):
-    """``which`` ("motors" or "digests") from its JSON cache file, building and writing both when stale."""
+    """``which`` ("motors", "digests" or "refused") from its JSON cache file, building and writing all when
+    stale."""
     folder = _folder()
     key = _key(folder)
     try:
         data = json.loads((cache_dir() / f"{which}-{key}.json").read_text(encoding="utf-8"))
-        return tuple(map(_motor, data)) if which == "motors" else {d: _motor(m) for d, m in data.items()}
+        return tuple(map(_motor, data)) if which == "motors" else data if which == "refused" else \
+            {d: _motor(m) for d, m in data.items()}
     except (OSError, ValueError, KeyError, TypeError):
         pass
-    motors, digests = build_all(folder)
-    built = {"motors": motors, "digests": digests}
+    motors, digests, left_out = build_all(folder)
+    built = {"motors": motors, "digests": digests, "refused": left_out}
     for name, value in built.items():
         try:   # JSON, not pickle: a cache file is data, never code
             path = cache_dir() / f"{name}-{key}.json"
             path.parent.mkdir(parents=True, exist_ok=True)
             tmp = path.with_suffix(f".{os.getpid()}.tmp")
-            plain = [asdict(m) for m in value] if name == "motors" else {d: asdict(m) for d, m in value.items()}
+            plain = [asdict(m) for m in value] if name == "motors" else value if name == "refused" else \
+                {d: asdict(m) for d, m in value.items()}
             tmp.write_text(json.dumps(plain), encoding="utf-8")
             os.replace(tmp, path)
             for old in path.parent.glob(f"{name}-*.json"):   # caches of other versions of the files
@@ -104,18 +114,19 @@ def _motor(d: dict) -> Motor:
     return Motor(**{k: tuple(v) if k in _TUPLES and v is not None else v for k, v in d.items()})
 
 
-def _sources(folder: Path):
-    """(rank, label, motors) of every bundled file: lower rank is preferred."""
+def _sources(folder: Path, refused: list):
+    """(rank, label, motors) of every bundled file: lower rank is preferred. The motors the readers refuse
+    (a mass no motor has, a wrong time) are left out, (designation, InputError) added to ``refused``."""
     from .motors import parse_eng
     from .rse import parse_rse
     from ..errors import InputError
 
     def read(rank, label, data: bytes, rse: bool):
         try:
-            found = parse_rse(data, label, strict=False) if rse else \
-                parse_eng(data.decode("utf-8", errors="replace"), label, strict=False)
+            found = parse_rse(data, label, strict=False, refused=refused) if rse else \
+                parse_eng(data.decode("utf-8", errors="replace"), label, strict=False, refused=refused)
         except InputError:
-            return None      # a published file the readers refuse (e.g. repeated times); left out
+            return None      # a file with no motor the readers take: each refusal is in ``refused``
         return rank, label, found
 
     out = []
@@ -149,13 +160,16 @@ def build(folder: Path | None = None) -> tuple[Motor, ...]:
     return build_all(folder)[0]
 
 
-def build_all(folder: Path | None = None) -> tuple[tuple[Motor, ...], dict[str, Motor]]:
-    """(the merged catalogue, every parsed curve by its OpenRocket digest)."""
+def build_all(folder: Path | None = None) -> tuple[tuple[Motor, ...], dict[str, Motor], dict[str, str]]:
+    """(the merged catalogue, every parsed curve by its OpenRocket digest, why each refused motor whose
+    designation the catalogue lacks is left out)."""
     from .motor_digest import digests as digests_of
+    from .motors import split_designation
     folder = folder or _folder()
     entries: list[list] = []     # [preference, motor, delays, from a single file, curves] per distinct motor
     by_key: dict[tuple, list[list]] = {}
-    for rank, _, motors in _sources(folder):
+    refusals: list = []
+    for rank, _, motors in _sources(folder, refusals):
         for m in motors:
             same = next((e for e in by_key.get(identity(m), []) if abs(e[1].length - m.length) <= SAME_LENGTH),
                         None)
@@ -178,4 +192,11 @@ def build_all(folder: Path | None = None) -> tuple[tuple[Motor, ...], dict[str, 
         for m in curves:
             for d in digests_of(m):
                 digests.setdefault(d, replace(m, delays=normalise_delays(delays)))
-    return tuple(replace(m, delays=normalise_delays(delays)) for _, m, delays, _, _ in entries), digests
+    flown = {identity(e[1])[1] for e in entries}
+    left_out = {}
+    for designation, exc in refusals:
+        base = split_designation(designation)[0].upper().replace(" ", "") if designation.strip() else ""
+        if base and base not in flown:
+            left_out.setdefault(base, f"{Path(exc.file.removeprefix('bundled:')).name} ({exc.field}): {exc.message}")
+    return (tuple(replace(m, delays=normalise_delays(delays)) for _, m, delays, _, _ in entries), digests,
+            left_out)

@@ -35,10 +35,11 @@ MAKERS = {
 _DELAY_SUFFIX = re.compile(r"^(?P<base>.+?)(?:-(?P<delay>\d+(?:\.\d+)?|P))?$", re.IGNORECASE)
 
 
-def parse_eng(text: str, source: str = "", strict: bool = True) -> list[Motor]:
+def parse_eng(text: str, source: str = "", strict: bool = True, refused: list | None = None) -> list[Motor]:
     """All motors in a RASP file; raises InputError naming the line that is wrong.
 
-    With ``strict=False`` (the bundled 884-motor database) a malformed motor is skipped instead.
+    With ``strict=False`` (the bundled 884-motor database) a malformed motor is skipped instead, and
+    (designation, InputError) added to ``refused`` when given.
     """
     motors: list[Motor] = []
     header: list[str] | None = None
@@ -53,9 +54,11 @@ def parse_eng(text: str, source: str = "", strict: bool = True) -> list[Motor]:
             if not points:
                 raise InputError(source, f"line {header_line}", f"motor {header[0]} has no thrust points")
             motors.append(_make_motor(header, points, lines, source, header_line))
-        except InputError:
+        except InputError as exc:
             if strict:
                 raise
+            if refused is not None:
+                refused.append((header[0], exc))
 
     for number, raw in enumerate(text.splitlines(), start=1):
         line = raw.split(";", 1)[0].strip()
@@ -133,13 +136,12 @@ def physical(motor: Motor, source: str, where: str) -> Motor:
     if not limits.RANGES["motor_density"].low <= density <= limits.RANGES["motor_density"].high:
         raise InputError(source, f"{where} total mass", f"{motor.total_mass * 1000:.4g} g in a "
                          f"{motor.diameter * 1000:g} × {motor.length * 1000:g} mm motor is "
-                         f"{density / 1000:.3g} g/cm³ (published motors: 0.4–5 g/cm³): is the mass, the diameter or "
-                         "the length in another unit?")
+                         f"{density / 1000:.3g} g/cm³ (published motors: 0.4–5): a mass or size in another unit?")
     isp = motor.total_impulse / (motor.total_mass * G0)
     if isp > limits.RANGES["motor_specific_impulse"].high:
         raise InputError(source, f"{where} total mass", f"{motor.total_mass * 1000:.4g} g cannot deliver the "
                          f"curve's {motor.total_impulse:.4g} N·s ({isp:.0f} s of specific impulse for the whole "
-                         "motor; real motors give at most about 160): is the mass in another unit?")
+                         "motor; published motors: at most 160): a mass in another unit?")
     return motor
 
 
@@ -162,12 +164,6 @@ def maker_name(code: str) -> str:
     code = code.strip()
     spaced = " ".join(code.replace("_", " ").replace("-", " ").split())
     return MAKERS.get(code.upper()) or MAKERS.get(spaced.upper()) or MAKER_SPELLINGS.get(spaced.lower(), spaced)
-
-
-def load_eng(path: str | Path) -> Motor:
-    """The motor of a RASP file."""
-    from . import files
-    return only_motor(parse_eng(files.read_text(path, "motor file", lenient=True), str(path)), str(path))
 
 
 def only_motor(found: list[Motor], source: str) -> Motor:
@@ -226,34 +222,85 @@ def split_designation(designation: str) -> tuple[str, float | None]:
 def find(designation: str, manufacturer: str | None = None) -> tuple[Motor, float | None]:
     """Look a motor up in the bundled library by designation (and maker); returns it with the delay asked for."""
     if manufacturer is None:              # "Estes C6-5", the maker's name as it is printed on the motor
-        text = designation.strip()
-        for maker in _makers():
-            if text.lower().startswith(maker.lower() + " "):
-                try:
-                    return find(text[len(maker):].strip(), maker)
-                except KeyError as exc:   # named as the user wrote it
-                    raise KeyError(designation if exc.args[0] == text[len(maker):].strip() else exc.args[0]) from None
-    base, delay = split_designation(designation)
-    candidates = of_base(base)
-    if manufacturer:
-        candidates = [m for m in candidates if m.manufacturer.lower().startswith(manufacturer.lower())]
-    if not candidates:
-        raise KeyError(designation)
+        maker, text = _split_maker(designation.strip())
+        if maker:
+            try:
+                return _find_reading(text, maker)
+            except KeyError as exc:   # named as the user wrote it
+                raise KeyError(designation if exc.args[0] == text else exc.args[0]) from None
+    return _find_reading(designation.strip(), manufacturer)
+
+
+def _split_maker(text: str) -> tuple[str | None, str]:
+    """(the library's maker ``text`` starts with, the rest): "Estes C6-5" → ("Estes", "C6-5"); (None, text)."""
+    for maker in _makers():
+        if text.lower() == maker.lower() or text.lower().startswith(maker.lower() + " "):
+            return maker, text[len(maker):].strip()
+    return None, text
+
+
+def _find_reading(text: str, manufacturer: str | None) -> tuple[Motor, float | None]:
+    """``find`` once the maker is known: the first reading of ``text`` (motor_names.py) that names bundled
+    motors, with the delay asked for offered; a plugged one ("C6-P") is that motor with only "P" offered,
+    so that no flight fires a charge it does not have."""
+    from dataclasses import replace
+
+    from . import motor_names
+    maker = (manufacturer + " ") if manufacturer else ""
+    for reading in motor_names.readings(text, split_designation):
+        candidates = [m for m in of_base(reading.base)
+                      if not manufacturer or m.manufacturer.lower().startswith(manufacturer.lower())]
+        if candidates:
+            break
+    else:
+        letter = motor_names.delay_letter(text)
+        named = [m for m in of_base(letter[0])] if letter else []
+        if named:
+            seconds = sorted({d for m in named for d in m.delays if d != PLUGGED}, key=_delay_order) or ["0"]
+            example = seconds[{"short": 0, "medium": len(seconds) // 2, "long": -1}[letter[1]]]
+            raise KeyError(f"{text}: '{text[-1]}' is AeroTech's {letter[1]} delay, whose seconds differ from motor "
+                           f"to motor: give them, e.g. {letter[0]}-{example} (the bundled {letter[0]} offers "
+                           f"{', '.join(seconds)} s)")
+        raise KeyError(text)
+    base, delay = reading.base, reading.delay
+    if reading.plugged:
+        plugged = [m for m in candidates if PLUGGED in m.delays or m.designation.upper() == text.upper()]
+        if not plugged:
+            raise KeyError(f"{text}: no bundled {maker}{base} is sold plugged (delays: {_offered(candidates)})")
+        return replace(plugged[0], delays=(PLUGGED,)), None
     if delay is not None:
         with_delay = [m for m in candidates if _offers_delay(m, delay)]
         if not with_delay:
-            offered = sorted({d for m in candidates for d in m.delays}, key=_delay_order)
-            raise KeyError(f"{designation}: no bundled {(manufacturer + ' ') if manufacturer else ''}{base} offers a "
-                           f"{delay:g} s delay (delays: {', '.join(offered)})")
+            raise KeyError(f"{text}: no bundled {maker}{base} offers a {delay:g} s delay (delays: "
+                           f"{_offered(candidates)})")
         candidates = with_delay
     return candidates[0], delay
 
 
-def not_found(exc: KeyError, designation: str) -> str:
-    """What ``find``'s KeyError for ``designation`` tells a user, with where to look."""
-    detail = (exc.args[0] if exc.args and exc.args[0] != designation
-              else f"no motor {designation!r} in the bundled library")
-    return f"{detail} (windtunnel motors lists them)"
+def _offered(candidates) -> str:
+    return ", ".join(sorted({d for m in candidates for d in m.delays}, key=_delay_order))
+
+
+def not_found(exc: KeyError, designation: str, listing: str = "windtunnel motors lists them") -> str:
+    """What ``find``'s KeyError for ``designation`` tells a user: why, the bundled designations it is the start
+    of ("1/2A3": 1/2A3T) or how to fly a motor the library lacks, and (``listing``) where to look."""
+    from . import motor_names
+    after = f" ({listing})" if listing else ""
+    if exc.args and exc.args[0] != designation:
+        return f"{exc.args[0]}{after}"
+    try:
+        base = split_designation(_split_maker(designation.strip())[1])[0]
+    except KeyError:
+        base = ""
+    from .motor_catalogue import refused
+    why = refused().get(base.upper().replace(" ", ""))
+    if why:
+        return f"{designation!r}: its bundled file is left out (give a corrected .eng or .rse instead): {why}"
+    near = motor_names.similar(base, _by_base()) if base else []
+    if near:
+        return f"no motor {designation!r} in the bundled library; did you mean {' or '.join(near[:3])}?{after}"
+    return (f"no motor {designation!r} in the bundled library: give its thrust-curve file instead (.eng or .rse, "
+            f"from thrustcurve.org){after}")
 
 
 def _delay_order(delay: str) -> tuple:
@@ -271,24 +318,30 @@ def _offers_delay(motor: Motor, delay: float) -> bool:
 def search(query: str = "", diameter: float | None = None) -> list[Motor]:
     """Bundled motors matching ``query`` (case-insensitive), optionally of one ``diameter`` (m, ±0.5 mm).
 
-    A designation with a delay ("D12-5") lists the motors of that designation offering that delay; a bare
-    class letter ("G", "1/2A") lists that class only; anything else matches part of a designation or maker.
+    A designation with a delay ("D12-5", "Estes C6-P", "1/2A3-4T") lists the motors ``find`` reads it as,
+    offering that delay; a bare class letter ("G", "1/2A") lists that class only; anything else matches a
+    maker in part, or a designation from the start of one of its words and not into a longer number ("C12"
+    is not Hypertek's I205-300CC125J, nor "A8" the 1/2A8).
     """
+    pool = [m for m in library() if diameter is None or abs(m.diameter - diameter) <= 0.0005]
     q = query.strip().lower()
-    class_only = re.fullmatch(r"(1/\d+)?[a-z]", q) is not None
-    base, delay = split_designation(query) if q else ("", None)
-    with_delay = q and delay is not None or q.upper().endswith("-P")
-    found = []
-    for m in library():
-        if diameter is not None and abs(m.diameter - diameter) > 0.0005:
-            continue
-        if class_only:
-            ok = q == m.impulse_class.lower()
-        elif with_delay:
-            ok = split_designation(m.designation)[0].upper() == base.upper().replace(" ", "") and (
-                PLUGGED in m.delays if delay is None else _offers_delay(m, delay))
-        else:
-            ok = not q or q in m.designation.lower() or q in m.manufacturer.lower() or q == m.impulse_class.lower()
-        if ok:
-            found.append(m)
-    return found
+    if not q:
+        return pool
+    if re.fullmatch(r"(1/\d+)?[a-z]", q):
+        return [m for m in pool if m.impulse_class.lower() == q]
+    maker, text = _split_maker(query.strip())
+    if maker:
+        pool = [m for m in pool if m.manufacturer == maker]
+        if not text:
+            return pool
+    from . import motor_names
+    readings = motor_names.readings(text, split_designation)
+    if any(r.delay is not None or r.plugged for r in readings):
+        for r in readings:
+            found = [m for m in pool if split_designation(m.designation)[0].upper() == r.base.upper().replace(" ", "")
+                     and (PLUGGED in m.delays if r.plugged else r.delay is not None and _offers_delay(m, r.delay))]
+            if found:
+                return found
+        return []
+    word = re.compile(rf"(?<![a-z0-9]){re.escape(text.lower())}(?!\d)")
+    return [m for m in pool if word.search(m.designation.lower()) or (not maker and q in m.manufacturer.lower())]

@@ -16,8 +16,9 @@ from .curve import in_time_order, later_of_repeated_times
 from .motors import maker_name, physical
 
 
-def parse_rse(data: bytes | str, source: str = "", strict: bool = True) -> list[Motor]:
-    """All engines in a RockSim file; with ``strict=False`` (the bundled catalogue) a bad one is skipped."""
+def parse_rse(data: bytes | str, source: str = "", strict: bool = True, refused: list | None = None) -> list[Motor]:
+    """All engines in a RockSim file; with ``strict=False`` (the bundled catalogue) a bad one is skipped, and
+    (its code, InputError) added to ``refused`` when given."""
     import defusedxml
     import defusedxml.ElementTree as SafeET
     from xml.etree.ElementTree import ParseError
@@ -30,9 +31,11 @@ def parse_rse(data: bytes | str, source: str = "", strict: bool = True) -> list[
     for index, el in enumerate(root.iter("engine")):
         try:
             motors.append(_engine(el, source, index))
-        except InputError:
+        except InputError as exc:
             if strict:
                 raise
+            if refused is not None:
+                refused.append(((el.get("code") or "").strip(), exc))
     if not motors:
         raise InputError(source, "", "no <engine> found (not a RockSim .rse file?)")
     return motors

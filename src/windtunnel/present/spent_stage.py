@@ -55,8 +55,10 @@ def safety_notes(flight, how) -> list[str]:
 def motor_delay(rocket, staged) -> str:
     """", delay 7 s" for a motor line; nothing for a staged stack's, whose bottom motor lights the stage above
     (its delay is the staging event's, not a recovery's: the recovery is the upper stage's)."""
-    if staged is not None or rocket.motor is None or rocket.motor.delay is None:
+    if staged is not None or rocket.motor is None:
         return ""
+    if rocket.motor.delay is None:
+        return ", plugged" if rocket.motor.motor.delays == ("P",) else ""
     return f", delay {rocket.motor.delay:g} s"
 
 
