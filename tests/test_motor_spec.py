@@ -1,0 +1,143 @@
+"""What a user types for a motor (``--motor``, ``designation =``, ``windtunnel motors``): either a flight to
+trust or one line (exit 2) naming what is wrong and what to do."""
+import json
+import math
+import zipfile
+
+import pytest
+
+from conftest import EXAMPLES
+from windtunnel.errors import InputError
+from windtunnel.inputs import motors
+
+ALPHA = EXAMPLES / "alpha.toml"
+
+
+def _checks(run_cli, *args) -> tuple[str, dict]:
+    code, out, err = run_cli("analyze", ALPHA, "--json", *args)
+    assert code == 0, err
+    result = json.loads(out)
+    return result["ready"], {c["name"]: c for c in result["checks"]}
+
+
+def test_a_plugged_motor_fires_no_charge(run_cli):
+    """"C6-P" flew the Alpha with the C6's best delay, GO: a plugged motor has no ejection charge, so nothing
+    opens the parachute of a rocket without electronics."""
+    motor, delay = motors.find("C6-P")
+    assert motor.delays == ("P",) and delay is None and motor.total_impulse == motors.find("C6")[0].total_impulse
+    ready, checks = _checks(run_cli, "--motor", "C6-P")
+    assert ready == "no-go" and checks["deployment"]["status"] == "fail"
+    assert _checks(run_cli, "--motor", "Estes C6-5")[0] == "go"
+    with pytest.raises(KeyError, match=r"no bundled G80 is sold plugged \(delays: 4, 7, 10\)"):
+        motors.find("G80-P")
+
+
+def test_a_booster_motor_in_a_single_stage_is_no_go(run_cli):
+    """"C6-0" was GO with two warnings: the charge fires at burnout, seconds before apogee, at the rocket's top
+    speed. Its ejection check now fails, naming the booster and the delay to fly; at apogee by electronics
+    (no charge needed) it is no booster's failure."""
+    ready, checks = _checks(run_cli, "--motor", "C6-0")
+    check = checks["ejection_delay"]
+    assert ready == "no-go" and check["status"] == "fail"
+    assert "C6-0 is a booster motor" in check["message"] and "fly a C6-5" in check["message"]
+    # The charge fires at burnout (the C6's 1.86 s): before apogee by the flight's own coast time.
+    assert check["value"] < -3 and checks["deployment_speed"]["value"] > 100
+
+
+def test_a_booster_with_electronic_deployment_is_not_failed_for_its_charge(run_cli, tmp_path):
+    text = ALPHA.read_text().replace('kind = "parachute"', 'kind = "parachute"\ndeploy = "apogee"')
+    design = tmp_path / "electronic.toml"
+    design.write_text(text)
+    code, out, err = run_cli("analyze", design, "--json", "--motor", "C6-0")
+    checks = {c["name"]: c for c in json.loads(out)["checks"]}
+    assert code == 0 and not [c for c in checks.values() if "booster" in c["message"]]
+    assert checks["deployment_speed"]["status"] == "pass"
+
+
+@pytest.mark.parametrize("typed, base, delay", [("1/2A3-4T", "1/2A3T", 4.0), ("Estes 1/2A3-4T", "1/2A3T", 4.0),
+                                                ("G80-7T", "G80T", 7.0), ("H128W-14A", "H128W", 14.0),
+                                                ("c6-5", "C6", 5.0), ("Estes C6", "C6", None)])
+def test_designations_as_makers_print_them(typed, base, delay):
+    """Estes prints 1/2A3-4T (thrustcurve.org files the motor as 1/2A3T), AeroTech G80-7T and H128W-14A (A: an
+    adjustable delay): each was "no motor"."""
+    motor, got = motors.find(typed)
+    assert (motor.designation, got) == (base, delay)
+
+
+@pytest.mark.parametrize("typed, message", [
+    ("H128W-M", "'M' is AeroTech's medium delay, whose seconds differ from motor to motor: give them, e.g. H128W-10 "
+                "(the bundled H128W offers 6, 10, 14 s)"),
+    ("1/2A3", "no motor '1/2A3' in the bundled library; did you mean 1/2A3T?"),
+    ("C12", "no motor 'C12' in the bundled library: give its thrust-curve file instead (.eng or .rse"),
+    ("D8", "'D8': its bundled file is left out (give a corrected .eng or .rse instead): Quest_D8.eng"),
+    ("C6-9", "C6-9: no bundled C6 offers a 9 s delay")])
+def test_a_motor_not_flown_is_one_line_saying_what_to_do(run_cli, typed, message):
+    code, out, err = run_cli("analyze", ALPHA, "--motor", typed)
+    assert code == 2 and message in err and err.count("\n") == 1 and "Traceback" not in err
+    code, out, err = run_cli("motors", typed)
+    if typed == "1/2A3":      # the listing shows what it is the start of
+        assert code == 0 and out.splitlines()[2].startswith("1/2A3T")
+    else:
+        assert code == 2 and message in err
+
+
+@pytest.mark.parametrize("spec, message", [("/nonexistent/x.eng", "no such file"), ("{tmp}", "is a folder, not a "
+                                           "motor file"), ("{tmp}/curve.txt", "not a motor file: give a RASP .eng or "
+                                           "a RockSim .rse file")])
+def test_a_motor_path_that_is_no_motor_file(run_cli, tmp_path, spec, message):
+    """A folder or a .txt was "no motor '/tmp' in the bundled library": it is a path, and said as one."""
+    (tmp_path / "curve.txt").write_text("C6 18 70 0 0.01 0.02 E\n0.5 10\n1 0\n")
+    spec = spec.format(tmp=tmp_path)
+    code, _, err = run_cli("analyze", ALPHA, "--motor", spec)
+    assert code == 2 and err.startswith(f"windtunnel: error: {spec}: {message}") and "Traceback" not in err
+
+
+def test_a_bundled_file_by_its_name_and_an_rse_file_in_a_design(run_cli, tmp_path):
+    """`--motor AeroTech_G80.eng` was "no such file" though a design file's `file =` finds it; an .rse (the
+    file with every delay and the mass through the burn) was refused in a design file."""
+    g80 = motors.bundled_file("AeroTech_G80.eng")
+    ready, checks = _checks(run_cli, "--motor", "AeroTech_G80.eng")
+    assert "G80" in checks["motor_fit"]["message"]
+    with zipfile.ZipFile(motors.bundled_file("thrustcurve-org-2015.zip")) as z:
+        (tmp_path / "Estes_C6.rse").write_bytes(z.read("Estes_C6.rse"))
+    design = tmp_path / "alpha.toml"
+    design.write_text(ALPHA.read_text().replace('file = "Estes_C6.eng"', 'file = "Estes_C6.rse"'))
+    code, out, err = run_cli("analyze", design, "--json")
+    assert code == 0, err
+    from windtunnel import load
+    rocket = load(design)
+    assert rocket.motor.motor.mass_curve is not None and rocket.motor.motor.source.endswith("Estes_C6.rse")
+    from windtunnel.inputs.motor_file import load as load_motor_file
+    assert checks["motor_fit"]["value"] == pytest.approx(load_motor_file(g80).diameter)
+
+
+def test_motors_query_matches_designations_from_a_words_start():
+    """`motors C12` listed Hypertek's I205-300CC125J (a "c12" inside a word), and "C1" the C11: a designation
+    is matched from the start of one of its words, not into a longer number."""
+    assert motors.search("C12") == []
+    assert {m.designation for m in motors.search("I175")} >= {"I175-WH-14A"}
+    assert all(m.designation.upper().startswith("C11") for m in motors.search("C11"))
+    assert motors.search("C1") == []
+    assert [m.designation for m in motors.search("1/2A3")] == ["1/2A3T"]
+
+
+def test_a_motor_mass_no_motor_can_have_is_refused():
+    """thrustcurve.org's Quest D8 .eng gives 454 g for a 24 × 70 mm motor: over the cylinder it fills, denser
+    than lead (the D8 weighs about 45 g); the database's Hist J125, 2.4 g for a 1,233 N·s curve."""
+    with zipfile.ZipFile(motors.bundled_file("thrustcurve-org-2015.zip")) as z:
+        d8 = z.read("Quest_D8.eng").decode("latin-1")
+    density = 0.454 / (math.pi * 0.012 ** 2 * 0.070) / 1000      # g/cm³
+    with pytest.raises(InputError, match=f"454 g in a 24 × 70 mm motor is {density:.3g} g/cm³"):
+        motors.parse_eng(d8, "Quest_D8.eng")
+    database = motors.bundled_file("thrustcurve-database.eng").read_text(errors="replace")
+    start = database.index("\nJ125 54 334")
+    entry = database[start:database.index(";", start)]
+    density = 0.002425 / (math.pi * 0.027 ** 2 * 0.334) / 1000
+    with pytest.raises(InputError, match=f"2.425 g in a 54 × 334 mm motor is {density:.3g} g/cm³"):
+        motors.parse_eng(entry, "j125.eng")
+    # A C6's 10 N·s from a 1 g motor (18 × 7 mm, 0.56 g/cm³): 1,020 s of specific impulse, no propellant's.
+    tiny = "C6 18 7 0 0.0005 0.001 E\n0.5 10\n1.0 10\n1.5 0\n"
+    with pytest.raises(InputError, match=f"1 g cannot deliver the curve's 10 N·s \\({10 / 0.001 / 9.80665:.0f} s"):
+        motors.parse_eng(tiny, "tiny.eng")
+    # The same bounds pass every other curve of the archive and the database (the whole catalogue reads them).
+    assert all(motors.physical(m, "", "") is m for m in motors.library())
