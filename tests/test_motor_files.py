@@ -82,8 +82,7 @@ def test_published_files_that_repeat_a_time_load_with_their_rse_twins_impulse():
     """18 of thrustcurve.org's .eng files round two samples to the same time (a step in thrust). They are
     real files OpenRocket reads; each must load strictly, deliver the impulse class its designation names,
     and where the same motor's RockSim file is there (an independent digitisation), its impulse to 2 %."""
-    from windtunnel.model import impulse_class_number
-    from windtunnel.plausibility import _CLASS_LETTER
+    from windtunnel.model import impulse_class_number, named_class
     from windtunnel.inputs import rse
     files = _archive()
     repeated = []
@@ -99,8 +98,7 @@ def test_published_files_that_repeat_a_time_load_with_their_rse_twins_impulse():
     for name in repeated:
         (motor,) = motors.parse_eng(files[name], name)          # strict: no error
         assert np.all(np.diff(motor.time) > 0)
-        letter = _CLASS_LETTER.match(motor.designation.upper())
-        assert abs(impulse_class_number(motor.total_impulse) - (ord(letter[2]) - ord("A"))) <= 1, name
+        assert abs(impulse_class_number(motor.total_impulse) - named_class(motor.designation)[0]) <= 1, name
         twin = files.get(name[:-4] + ".rse")
         if twin and name != "Cesaroni_O5100.eng":   # that .rse's last time goes backwards: refused
             other = [m for m in rse.parse_rse(twin, name) if m.designation == motor.designation]
@@ -249,3 +247,15 @@ def test_motor_curve_reads_only_the_fractional_classes_there_are(designation, ch
     motor = dataclasses.replace(rocket.motor.motor, designation=designation)   # a C6's 8.8 N·s curve
     found = motor_curve(dataclasses.replace(rocket, motor=dataclasses.replace(rocket.motor, motor=motor)))
     assert (len(found) == 1 and found[0].status == "fail") if checked else found == []
+
+
+def test_a_curve_in_its_designations_class_is_flown_before_one_a_class_off():
+    """AeroTech's H128W: a user's .rse delivers 155.8 N·s (class G), the .eng from its TMT certification test
+    177.8 N·s (H, as named). The catalogue flew the .rse (RockSim files first); it now flies the .eng, with
+    the delays of both."""
+    from windtunnel.model import impulse_class_number
+    rse_curve, eng_curve = _published("AeroTech_H128.rse"), _published("AeroTech_H128.eng")
+    assert impulse_class_number(rse_curve.total_impulse) == 6 and impulse_class_number(eng_curve.total_impulse) == 7
+    flown, _ = motors.find("H128W-10")
+    assert flown.impulse_class == "H" and flown.total_impulse == pytest.approx(eng_curve.total_impulse)
+    assert set(flown.delays) >= set(rse_curve.delays) | set(eng_curve.delays)

@@ -141,3 +141,25 @@ def test_a_motor_mass_no_motor_can_have_is_refused():
         motors.parse_eng(tiny, "tiny.eng")
     # The same bounds pass every other curve of the archive and the database (the whole catalogue reads them).
     assert all(motors.physical(m, "", "") is m for m in motors.library())
+
+
+def test_a_plugged_motor_in_an_openrocket_file_fires_no_charge(run_cli, tmp_path):
+    """OpenRocket writes a plugged motor's delay as "none": it was flown with the motor's best delay."""
+    from pathlib import Path
+
+    from windtunnel import load
+    source = Path(__file__).parent / "data" / "ork" / "a-simple-model-rocket.ork"
+    with zipfile.ZipFile(source) as z:
+        members = {n: z.read(n) for n in z.namelist()}
+    import re
+    members["rocket.ork"] = re.sub(rb"<delay>[^<]*</delay>", b"<delay>none</delay>", members["rocket.ork"])
+    plugged = tmp_path / "plugged.ork"
+    with zipfile.ZipFile(plugged, "w") as z:
+        for name, data in members.items():
+            z.writestr(name, data)
+    mount = load(plugged).motor
+    assert (mount.motor.designation, mount.motor.delays, mount.delay) == ("C6", ("P",), None)
+    code, out, err = run_cli("analyze", plugged, "--json")
+    checks = {c["name"]: c for c in json.loads(out)["checks"]}
+    assert code == 0 and checks["deployment"]["status"] == "fail"
+    assert load(source).motor.delay == 5.0     # as OpenRocket stored it: C6-5

@@ -7,6 +7,7 @@ carry their planform polygon; everything that has mass but no shape of its own i
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass, field, replace
 
 import numpy as np
@@ -172,6 +173,21 @@ def impulse_class_number(impulse: float) -> int:
     """The impulse class as a number: A (1.25–2.5 N·s) is 0, B 1, …; 1/2A (0.625–1.25 N·s) is −1, 1/4A −2
     (NFPA 1122: each class doubles the one below; a class includes its upper bound)."""
     return math.ceil(math.log2(max(impulse, 1e-9) / 1.25) - 1e-12) - 1
+
+
+# "C6-5", "1/2A3T", "G101T", Cesaroni's "2245-K1075-SK-P" (its impulse first); not "Micro Maxx", nor a
+# fraction that is no class ("1/3A", "1/0A": each fractional class halves the one above)
+_CLASS_LETTER = re.compile(r"(?:\d+[- ]?)?(?:1/(2|4|8|16|32|64)A|([A-Z]))\d")
+
+
+def named_class(designation: str) -> tuple[int, str] | None:
+    """(the impulse class number its designation's letter names, the class as written): "C6-5" → (2, "C"),
+    "1/2A6" → (−1, "1/2A"); None for a designation that names no class."""
+    letter = _CLASS_LETTER.match(designation.strip().upper())
+    if letter is None:
+        return None
+    return ((-int(math.log2(int(letter[1]))), f"1/{letter[1]}A") if letter[1] else
+            (ord(letter[2]) - ord("A"), letter[2]))
 
 
 @dataclass(frozen=True)

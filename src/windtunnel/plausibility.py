@@ -8,8 +8,6 @@ whether neighbouring body parts meet. Each finding is a ``Finding`` that ``check
 """
 from __future__ import annotations
 
-import math
-import re
 from dataclasses import dataclass
 
 import numpy as np
@@ -17,7 +15,7 @@ import numpy as np
 from . import units
 from .errors import InputError
 from .limits import RANGES, fitting_unit
-from .model import BodySegment, Rocket, impulse_class_number
+from .model import BodySegment, Rocket, impulse_class_number, named_class
 
 WIDE_BORE = 1.15       # a bore this much wider than the motor, with no mount tube, leaves it loose
 DIAMETER_STEP = 0.01   # relative step between neighbouring body parts that counts as a mismatch
@@ -113,9 +111,6 @@ def motor_fit(rocket: Rocket) -> list[Finding]:
 
 
 CLASS_SLIP = 2   # impulse classes between a curve and its designation's letter that no published file shows
-# "C6-5", "1/2A3T", "G101T", Cesaroni's "2245-K1075-SK-P" (its impulse first); not "Micro Maxx", nor a
-# fraction that is no class ("1/3A", "1/0A": each fractional class halves the one above)
-_CLASS_LETTER = re.compile(r"(?:\d+[- ]?)?(?:1/(2|4|8|16|32|64)A|([A-Z]))\d")
 
 
 def motor_curve(rocket: Rocket) -> list[Finding]:
@@ -130,18 +125,16 @@ def motor_curve(rocket: Rocket) -> list[Finding]:
     motor = rocket.motor.motor
     # What reading its file changed (times put in order): the curve flown is not the file's as written.
     out = [Finding("motor_curve", "warn", "reordered", "times in order", note) for note in motor.notes]
-    letter = _CLASS_LETTER.match(motor.designation.strip().upper())
-    if letter is None:
+    named = named_class(motor.designation)
+    if named is None:
         return out
-    named, named_class = ((-int(math.log2(int(letter[1]))), f"1/{letter[1]}A") if letter[1] else
-                          (ord(letter[2]) - ord("A"), letter[2]))
-    off = impulse_class_number(motor.total_impulse) - named
+    off = impulse_class_number(motor.total_impulse) - named[0]
     if abs(off) < CLASS_SLIP:
         return out
     which = "below" if off < 0 else "above"
-    return out + [Finding("motor_curve", "fail", f"{motor.total_impulse:.4g} N·s", f"class {named_class}",
+    return out + [Finding("motor_curve", "fail", f"{motor.total_impulse:.4g} N·s", f"class {named[1]}",
                           f"the {motor.designation}'s thrust curve delivers {motor.total_impulse:.4g} N·s (class "
-                          f"{motor.impulse_class}), {abs(off)} classes {which} the {named_class} its designation "
+                          f"{motor.impulse_class}), {abs(off)} classes {which} the {named[1]} its designation "
                           f"names: check the curve is in newtons and seconds ({motor.source or 'its file'})",
                           motor.total_impulse, None, "N·s")]
 

@@ -1,7 +1,8 @@
 """The bundled motor catalogue: indexed once, then read from a cache file.
 
-Sources, in order of preference when two describe the same motor (same maker, designation and size):
-thrustcurve.org's RockSim ``.rse`` files (every delay the maker offers, mass and CG through the burn), the
+Sources, in order of preference when two describe the same motor (same maker, designation and size), after
+a file read as written over one whose times were put in order, and a curve in its designation's impulse
+class over one a class off: thrustcurve.org's RockSim ``.rse`` files (every delay the maker offers, mass and CG through the burn), the
 single ``.eng`` files shipped beside them, the thrustcurve.org ``.eng`` files of December 2015 (the ones
 OpenRocket 15.03 shipped; in ``thrustcurve-org-2015.zip`` with thrustcurve.org's 00INDEX.txt), and the
 concatenated thrustcurve database. A motor's delays are the union of every source's for it.
@@ -147,6 +148,16 @@ def _sources(folder: Path, refused: list):
 SAME_LENGTH = 0.003   # m: RASP and RockSim files of one motor round its length differently
 
 
+def in_its_class(m: Motor) -> bool:
+    """Whether the curve's impulse is in the class its designation names (or it names none). A curve a class
+    off gives way to another file of the motor that is in it, as one the reader had to put in time order
+    (``Motor.notes``) gives way to a file read as written: AeroTech's H128W is 155.8 N·s (class G) in a
+    user's .rse, 177.8 N·s in the .eng from its certification test (thrustcurve.org's index)."""
+    from ..model import impulse_class_number, named_class
+    named = named_class(m.designation)
+    return named is None or impulse_class_number(m.total_impulse) == named[0]
+
+
 def identity(m: Motor) -> tuple:
     """Two files describe the same motor when maker, designation (no delay) and diameter agree, and the
     lengths within SAME_LENGTH."""
@@ -173,8 +184,7 @@ def build_all(folder: Path | None = None) -> tuple[tuple[Motor, ...], dict[str, 
         for m in motors:
             same = next((e for e in by_key.get(identity(m), []) if abs(e[1].length - m.length) <= SAME_LENGTH),
                         None)
-            # A curve the reader had to put in time order (Motor.notes) gives way to a clean file of the motor.
-            preference = (bool(m.notes), rank)
+            preference = (bool(m.notes), not in_its_class(m), rank)
             if same is None:
                 same = [preference, m, set(), False, []]
                 entries.append(same)

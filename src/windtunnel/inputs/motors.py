@@ -130,7 +130,6 @@ def physical(motor: Motor, source: str, where: str) -> Motor:
     Outside them a mass is in the wrong unit or misplaced by a decimal: thrustcurve.org's Quest D8 .eng
     (454 g for a 24 × 70 mm motor: 14 g/cm³, denser than lead), the database's Hist J125 (2.4 g for
     1,233 N·s)."""
-    import math
     volume = math.pi * motor.diameter ** 2 / 4.0 * motor.length
     density = motor.total_mass / volume
     if not limits.RANGES["motor_density"].low <= density <= limits.RANGES["motor_density"].high:
@@ -254,7 +253,7 @@ def _find_reading(text: str, manufacturer: str | None) -> tuple[Motor, float | N
             break
     else:
         letter = motor_names.delay_letter(text)
-        named = [m for m in of_base(letter[0])] if letter else []
+        named = of_base(letter[0]) if letter else ()
         if named:
             seconds = sorted({d for m in named for d in m.delays if d != PLUGGED}, key=_delay_order) or ["0"]
             example = seconds[{"short": 0, "medium": len(seconds) // 2, "long": -1}[letter[1]]]

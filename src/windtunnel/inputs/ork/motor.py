@@ -12,6 +12,7 @@ from ...errors import InputError
 from ...model import Motor, MotorMount
 from ...stacking import unlit_motor
 from .. import motors
+from ..delays import PLUGGED, PLUGGED_SECONDS
 
 
 def configurations(rocket_el) -> list[dict]:
@@ -92,12 +93,17 @@ def motor_mount(m, mm, mount_name: str, mount_aft: float, count: int, stage_inde
         delay = delay if math.isfinite(delay) else None
     except ValueError:
         delay = None
+    # OpenRocket writes a plugged motor's delay as "none" (RockSim's 100 s and more mean the same): no charge
+    plugged = delay_text == "none" or (delay is not None and delay >= PLUGGED_SECONDS)
+    delay = None if plugged else delay
     digest = (chosen.findtext("digest") or "").strip().lower() or None
     motor = _by_digest(m, digest, delay, mount_name) or \
         _find_motor(m, designation, maker, delay, mount_name, m.number(chosen, "length"), digest,
                     m.number(chosen, "diameter"))
     if motor is None:
         return
+    if plugged:   # flown with no ejection charge, as motors.find gives "C6-P"
+        motor = replace(motor, delays=(PLUGGED,))
     if count > 1:
         motor = _clustered(motor, count)
     overhang = m.number(mm, "overhang", 0.0)
