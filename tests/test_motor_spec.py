@@ -163,3 +163,16 @@ def test_a_plugged_motor_in_an_openrocket_file_fires_no_charge(run_cli, tmp_path
     checks = {c["name"]: c for c in json.loads(out)["checks"]}
     assert code == 0 and checks["deployment"]["status"] == "fail"
     assert load(source).motor.delay == 5.0     # as OpenRocket stored it: C6-5
+
+
+@pytest.mark.parametrize("design", [EXAMPLES / "two_stage.toml",
+                                    EXAMPLES.parent / "tests" / "data" / "ork" / "two-stage-high-power-rocket.ork"])
+def test_a_stacks_booster_is_no_booster_failure(design):
+    """A stack assessed as one rocket (as a batch or sweep row assesses it): its bottom motor's -0 charge lights
+    the stage above, so the booster check is not made; the stage carries its upper motors as masses."""
+    from windtunnel import load
+    from windtunnel.studies.assess import assess
+    rocket = load(design)
+    assert rocket.upper_motors == 1 and rocket.motor.delay == 0
+    assert not [c for c in assess(rocket).checks if "booster" in c.message]
+    assert load(design, stage=1).upper_motors == 0

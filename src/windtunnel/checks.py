@@ -466,7 +466,7 @@ def _recovery(a, flight) -> list[Check]:
                          f"The main opens at {flight.main_deployment.altitude:.0f} m, falling at {v:.1f} m/s"
                          + (": risk of a torn canopy or a zippered tube." if status == "warn" else ".")))
     err = flight.ejection_error
-    if flight.delay == 0:
+    if flight.delay == 0 and not rocket.upper_motors:   # a stack's booster lights the stage above instead
         out.append(_booster(rocket, flight))
         return out
     ideal = f"ideal delay {flight.ideal_delay:.1f} s" + (f", best offered {flight.best_delay:g} s"

@@ -354,6 +354,9 @@ class Rocket:
     # ``recovery`` waits for its altitude; None there: a free fall to the main.
     drogue: Recovery | None = None
     assumed_cg: AssumedCG | None = None   # its reason is one of ``incomplete``; None: the CG is not assumed
+    # Motors of stages above the burning one, carried as fixed masses (``stacking.unlit_motor``): the burning
+    # motor's charge or burnout lights the next, so its delay (a booster's 0) is no recovery's.
+    upper_motors: int = 0
 
     @property
     def length(self) -> float:

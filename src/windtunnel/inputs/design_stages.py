@@ -153,7 +153,7 @@ def _together(stages: list[Stage], name: str, common: dict) -> Rocket:
             warnings.append(warning)
     return Rocket(name=name, **field, masses=tuple(masses), motor=lit.parts.motor if lit else None,
                   recovery=stages[0].parts.recovery, drogue=stages[0].parts.drogue, warnings=tuple(warnings),
-                  **common)
+                  upper_motors=len(warnings), **common)   # a warning per unlit motor
 
 
 def _alone(stage: Stage, number: int, n: int, name: str, common: dict) -> Rocket:

@@ -49,6 +49,7 @@ class _Lists:
     recovery: list = field(default_factory=list)     # (stage index, Recovery, name)
     tube_fins: list = field(default_factory=list)
     pods: list = field(default_factory=list)
+    upper_motors: int = 0                            # of stages above the burning one (ork/motor.choose_motor)
 
     def mark(self) -> tuple[int, int, int, int, int]:
         return len(self.segments), len(self.fins), len(self.lugs), len(self.masses), len(self.tube_fins)
@@ -125,7 +126,8 @@ class Mapper(Reader):
                       masses=tuple(m for m in self.out.masses if m.mass > 0), motor=motor, recovery=recovery,
                       lugs=tuple(self.out.lugs), tube_fins=tuple(self.out.tube_fins), pods=tuple(self.out.pods),
                       source=self.file, length_unit="mm", mass_unit="g", drogue=drogue,
-                      warnings=tuple(self.warnings), incomplete=tuple(self.incomplete))
+                      warnings=tuple(self.warnings), incomplete=tuple(self.incomplete),
+                      upper_motors=self.out.upper_motors)
 
     def _motor_configuration(self, rocket_el) -> str | None:
         """The chosen flight configuration's id (ork_compare asks for it too)."""

@@ -284,4 +284,5 @@ def choose_motor(m) -> MotorMount | None:
         item, warning = unlit_motor(other, other_name, mount.motor.designation, same_stage=index == found[0][0])
         m.out.masses.append(item)
         m.warnings.append(warning)
+    m.out.upper_motors = sum(1 for index, _, _ in rest if index != found[0][0])
     return mount
