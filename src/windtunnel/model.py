@@ -7,6 +7,7 @@ carry their planform polygon; everything that has mass but no shape of its own i
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass, field, replace
 
 import numpy as np
@@ -174,6 +175,21 @@ def impulse_class_number(impulse: float) -> int:
     return math.ceil(math.log2(max(impulse, 1e-9) / 1.25) - 1e-12) - 1
 
 
+# "C6-5", "1/2A3T", "G101T", Cesaroni's "2245-K1075-SK-P" (its impulse first); not "Micro Maxx", nor a
+# fraction that is no class ("1/3A", "1/0A": each fractional class halves the one above)
+_CLASS_LETTER = re.compile(r"(?:\d+[- ]?)?(?:1/(2|4|8|16|32|64)A|([A-Z]))\d")
+
+
+def named_class(designation: str) -> tuple[int, str] | None:
+    """(the impulse class number its designation's letter names, the class as written): "C6-5" → (2, "C"),
+    "1/2A6" → (−1, "1/2A"); None for a designation that names no class."""
+    letter = _CLASS_LETTER.match(designation.strip().upper())
+    if letter is None:
+        return None
+    return ((-int(math.log2(int(letter[1]))), f"1/{letter[1]}A") if letter[1] else
+            (ord(letter[2]) - ord("A"), letter[2]))
+
+
 @dataclass(frozen=True)
 class Motor:
     """A motor from a RASP .eng or RockSim .rse curve.
@@ -194,6 +210,7 @@ class Motor:
     source: str = ""
     mass_curve: tuple[float, ...] | None = None   # kg at each ``time`` point (None: proportional to impulse)
     cg_curve: tuple[float, ...] | None = None     # m from the fore end at each ``time`` (None: mid-length)
+    notes: tuple[str, ...] = ()   # what reading the file changed in its curve (points put in time order)
 
     @property
     def burnout_mass(self) -> float:
@@ -337,6 +354,9 @@ class Rocket:
     # ``recovery`` waits for its altitude; None there: a free fall to the main.
     drogue: Recovery | None = None
     assumed_cg: AssumedCG | None = None   # its reason is one of ``incomplete``; None: the CG is not assumed
+    # Motors of stages above the burning one, carried as fixed masses (``stacking.unlit_motor``): the burning
+    # motor's charge or burnout lights the next, so its delay (a booster's 0) is no recovery's.
+    upper_motors: int = 0
 
     @property
     def length(self) -> float:

@@ -8,8 +8,6 @@ whether neighbouring body parts meet. Each finding is a ``Finding`` that ``check
 """
 from __future__ import annotations
 
-import math
-import re
 from dataclasses import dataclass
 
 import numpy as np
@@ -17,7 +15,7 @@ import numpy as np
 from . import units
 from .errors import InputError
 from .limits import RANGES, fitting_unit
-from .model import BodySegment, Rocket, impulse_class_number
+from .model import BodySegment, Rocket, impulse_class_number, named_class
 
 WIDE_BORE = 1.15       # a bore this much wider than the motor, with no mount tube, leaves it loose
 DIAMETER_STEP = 0.01   # relative step between neighbouring body parts that counts as a mismatch
@@ -113,33 +111,32 @@ def motor_fit(rocket: Rocket) -> list[Finding]:
 
 
 CLASS_SLIP = 2   # impulse classes between a curve and its designation's letter that no published file shows
-# "C6-5", "1/2A3T", "G101T", Cesaroni's "2245-K1075-SK-P" (its impulse first); not "Micro Maxx", nor a
-# fraction that is no class ("1/3A", "1/0A": each fractional class halves the one above)
-_CLASS_LETTER = re.compile(r"(?:\d+[- ]?)?(?:1/(2|4|8|16|32|64)A|([A-Z]))\d")
 
 
 def motor_curve(rocket: Rocket) -> list[Finding]:
     """The thrust curve's total impulse against the class its designation names. Of the 3,300 motors of
     thrustcurve.org's files, 98 % are in their letter's class and the rest one class off (a motor at a
     class boundary); two or more classes off is a file in other units (thrust in kgf or lbf, a time in
-    ms) or another motor's curve, and every flight number would rest on it."""
+    ms) or another motor's curve, and every flight number would rest on it. A curve whose file listed
+    its times out of order (inputs/curve.py) is flown sorted, with a warning naming the file and the point;
+    its impulse is checked the same."""
     if rocket.motor is None:
         return []
     motor = rocket.motor.motor
-    letter = _CLASS_LETTER.match(motor.designation.strip().upper())
-    if letter is None:
-        return []
-    named, named_class = ((-int(math.log2(int(letter[1]))), f"1/{letter[1]}A") if letter[1] else
-                          (ord(letter[2]) - ord("A"), letter[2]))
-    off = impulse_class_number(motor.total_impulse) - named
+    # What reading its file changed (times put in order): the curve flown is not the file's as written.
+    out = [Finding("motor_curve", "warn", "reordered", "times in order", note) for note in motor.notes]
+    named = named_class(motor.designation)
+    if named is None:
+        return out
+    off = impulse_class_number(motor.total_impulse) - named[0]
     if abs(off) < CLASS_SLIP:
-        return []
+        return out
     which = "below" if off < 0 else "above"
-    return [Finding("motor_curve", "fail", f"{motor.total_impulse:.4g} N·s", f"class {named_class}",
-                    f"the {motor.designation}'s thrust curve delivers {motor.total_impulse:.4g} N·s (class "
-                    f"{motor.impulse_class}), {abs(off)} classes {which} the {named_class} its designation "
-                    f"names: check the curve is in newtons and seconds ({motor.source or 'its file'})",
-                    motor.total_impulse, None, "N·s")]
+    return out + [Finding("motor_curve", "fail", f"{motor.total_impulse:.4g} N·s", f"class {named[1]}",
+                          f"the {motor.designation}'s thrust curve delivers {motor.total_impulse:.4g} N·s (class "
+                          f"{motor.impulse_class}), {abs(off)} classes {which} the {named[1]} its designation "
+                          f"names: check the curve is in newtons and seconds ({motor.source or 'its file'})",
+                          motor.total_impulse, None, "N·s")]
 
 
 def _mount_hint(rocket: Rocket) -> str:
