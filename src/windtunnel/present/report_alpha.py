@@ -35,14 +35,25 @@ def alpha_grid_text(exp) -> str:
 
 
 def alpha_page(pages: Pages, a: Analysis):
-    """The page of CP against α and the pivot experiment; returns the experiment (None when unavailable)."""
+    """The page of CP against α and the pivot experiment; returns the experiment (None when unavailable).
+    The pivot map's legend stands below its panels, or in the map's corner when below it the page would
+    spill onto the next (a tall outline)."""
+    start = len(pages.figures)
+    exp = _alpha_page(pages, a, legend_below=True)
+    if exp is not None and len(pages.figures) - start > 1:
+        del pages.figures[start:]
+        _alpha_page(pages, a, legend_below=False, exp=exp)
+    return exp
+
+
+def _alpha_page(pages: Pages, a: Analysis, legend_below: bool, exp=None):
     r = a.rocket
     u = r.length_unit
     pages.new_page("Angle of attack")
     try:
         from .. import pivot
         from . import pivot_plots
-        exp = experiment(a)
+        exp = exp or experiment(a)
     except (ImportError, AttributeError) as exc:   # a version without the angle-of-attack modules
         pages.text(f"The angle-of-attack analysis and the pivot experiment are not available in this version "
                    f"of windtunnel ({exc}), so this page is left without them rather than estimated.", size=8.5)
@@ -62,7 +73,8 @@ def alpha_page(pages: Pages, a: Analysis):
     half = (width - gap) / 2
     outline = pivot_plots.outline_height(exp, half)
     pages.y += 8.0                                       # the plots' titles
-    map_height = float(np.clip(pages.bottom - pages.y - tables - outline - 24.0 - MAP_LEGEND, MAP_MIN, 95.0))
+    below = MAP_LEGEND if legend_below else 0.0
+    map_height = float(np.clip(pages.bottom - pages.y - tables - outline - 24.0 - below, MAP_MIN, 95.0))
     top = pages.y
     pivot_plots.draw_cp_vs_alpha(pages.axes(map_height + 1.0 + outline, left=left, width=half), exp)
     pages.y = top
@@ -70,9 +82,9 @@ def alpha_page(pages: Pages, a: Analysis):
     pages.y += 1.0
     ax_outline = pages.axes(outline, left=left + half + gap, width=half, sharex=ax_map)
     pages.y += 11.0                                      # the outline's axis label
-    pivot_plots.draw_pivot_map(ax_map, ax_outline, exp, legend_at=(pages.fx(left + half + gap + half / 2),
-                                                                   pages.fy(pages.y)))
-    pages.y += MAP_LEGEND + 1.0
+    at = (pages.fx(left + half + gap + half / 2), pages.fy(pages.y)) if legend_below else None
+    pivot_plots.draw_pivot_map(ax_map, ax_outline, exp, legend_at=at)
+    pages.y += below + 1.0
 
     pages.heading("The memo's pivot readings, emulated")
     readings = [pivot.emulate(exp.sweep, math.radians(EXTRA_READING))] + list(exp.readings)
