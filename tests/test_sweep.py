@@ -4,16 +4,18 @@ from __future__ import annotations
 import csv
 import io
 import json
+import re
 import time
 import tomllib
 
 import pytest
 
 import windtunnel
+from windtunnel.errors import InputError
 from windtunnel.inputs import design
 from windtunnel.studies import vary
 
-from conftest import EXAMPLES
+from conftest import EXAMPLES, ROOT
 
 ALPHA = EXAMPLES / "alpha.toml"
 
@@ -62,7 +64,7 @@ def test_the_full_grid_last_field_fastest_and_a_motor_list(run_cli):
     assert code == 0, err
     data = json.loads(out)
     rows = data["rows"]
-    assert [(r["fins[0].span"], r["motor.designation"]) for r in rows] == [
+    assert [(r["fins[0].span_mm"], r["motor.designation"]) for r in rows] == [
         (40, "C6-5"), (40, "D12-5"), (50, "C6-5"), (50, "D12-5")]
     assert [r["variant"] for r in rows] == [0, 1, 2, 3]
     # The heavier D12 moves the launch CG aft: a smaller launch margin than the C6 with the same fins.
@@ -124,6 +126,45 @@ def test_range_values_units_and_whole_numbers():
     v = vary.parse("fins[0].span=0.1:0.3:3", data, "x.toml")
     assert v.values[-1] == 0.3   # the ends exactly as given
     assert vary.grid([v, vary.parse("fins[0].count=3,4", data, "x.toml")])[:3] == [(0, 0), (0, 1), (1, 0)]
+
+
+def test_bare_numbers_are_in_the_files_unit_and_the_column_says_which(run_cli):
+    """alpha.toml is in mm and g: `span=30:50:3` is 30–50 mm, and its column says mm as `30 mm:50 mm:3`'s does
+    (it was `fins[0].span`, whose numbers a reader could take for cm or inches); an end without a unit is in
+    the file's unit even when the other names one (`30:5 cm:3` was 30 cm down to 5 cm)."""
+    def sweep(spec):
+        code, out, err = run_cli("sweep", ALPHA, "--vary", spec, "--workers", "1", "--json")
+        assert code == 0, err
+        return json.loads(out)
+    typed = sweep("fins[0].span=30 mm:50 mm:3")
+    for spec in ("fins[0].span=30:50:3", "fins[0].span=30:5 cm:3", "fins[0].span=30,4 cm,50 mm"):
+        data = sweep(spec)
+        assert data["fields"][0]["unit"] == "mm" and "fins[0].span" not in data["columns"], spec
+        assert [r["fins[0].span_mm"] for r in data["rows"]] == pytest.approx([30.0, 40.0, 50.0]), spec
+        assert [r["launch_margin_cal"] for r in data["rows"]] == [r["launch_margin_cal"] for r in typed["rows"]]
+
+
+def test_a_list_in_several_units_is_one_numeric_column():
+    data = {"units": {"length": "mm", "mass": "g"}, "component": [{"kind": "nose"}], "fins": [{"span": 50}],
+            "mass": [{"mass": 8, "position": 100}], "launch": {"wind": 3}}
+    v = vary.parse("fins[0].span=30 mm,4 cm,2 in", data, "x.toml")
+    assert v.unit == "mm" and v.numbers == pytest.approx((30.0, 40.0, 50.8))
+    assert v.values == ("30 mm", "4 cm", "2 in")          # each read by the design reader as typed
+    v = vary.parse("mass[0].mass=0.001:0.005:3", data, "x.toml")   # kilograms meant, grams read: the column says g
+    assert v.column == "mass[0].mass_g" and v.values == (0.001, 0.003, 0.005)
+    assert vary.parse("fins[0].roll=0:30:2", data, "x.toml").column == "fins[0].roll_deg"
+    assert vary.parse("launch.wind=2,4", data, "x.toml").column == "launch.wind_m_s"
+    assert vary.parse("fins[0].count=3,4", data, "x.toml").column == "fins[0].count"
+    with pytest.raises(InputError, match="different quantities"):
+        vary.parse("fins[0].span=30 mm,4 g", data, "x.toml")
+
+
+def test_every_field_the_reader_reads_as_a_quantity_has_its_bare_unit():
+    """design.BARE_KIND names each key the reader reads with ``length(``, ``mass(`` or ``angle(``."""
+    source = "".join((ROOT / "src" / "windtunnel" / "inputs" / f).read_text() for f in ("design.py", "design_stages.py"))
+    for method, kind in (("length", "length"), ("mass", "mass"), ("angle", "angle")):
+        for key in set(re.findall(rf'\.{method}\("(\w+)"', source)):
+            assert design.BARE_KIND.get(key) == kind, key
 
 
 @pytest.mark.parametrize("spec, words", [

@@ -55,7 +55,7 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
         from ..present.study_plots import check_plottable
         check_plottable(varies)
     options = SweepOptions(mach=mach, min_margin=min_margin, max_margin=max_margin, fly=fly,
-                           rail_length=rail_length(rail_text, _length_unit(data)))
+                           rail_length=rail_length(rail_text, vary.bare_unit(data, "rail_length")))
     grid = vary.grid(varies)
     items = [(i, tuple(v.values[j] for v, j in zip(varies, combo))) for i, combo in enumerate(grid)]
     paths = tuple(v.path for v in varies)
@@ -80,15 +80,6 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
         wrote = " and ".join(p for p in (output, plot_path) if p)
         click.echo(f"wrote {wrote}: {len(rows)} variants, {failed} with an error", err=True)
     exit_on_bugs(rows)
-
-
-def _length_unit(data: dict) -> str:
-    """The design's length unit (metres without a valid ``[units]`` table, as the design reader takes it):
-    a bare ``--rail`` is read in it, as ``analyze`` reads it."""
-    from .. import units
-    table = data.get("units")
-    unit = table.get("length") if isinstance(table, dict) else None
-    return unit if unit in units.LENGTH else "m"
 
 
 def _read(path: Path) -> tuple[str, dict]:

@@ -51,7 +51,19 @@ KIND_KEYS = {
     "lug": {"length": {"lug"}, "inner_diameter": {"lug"}, "height": {"button"}, "side_area": {"button"}},
 }
 DEFAULT_KIND = {"fins": "trapezoidal", "recovery": "parachute", "lug": "lug"}
+# The quantity a bare number of each field is read as (the _Table reader it goes through): a length or a mass
+# in the file's [units], an angle in degrees, the [launch] wind in m/s. Whoever writes or varies a field
+# (sweep --vary) says the unit its bare numbers are in by this.
+BARE_KIND = {**dict.fromkeys(("length", "diameter", "fore_diameter", "aft_diameter", "thickness", "cg", "root_chord",
+                              "tip_chord", "span", "sweep", "position", "offset", "inner_diameter", "height", "width",
+                              "mount_diameter", "deploy_altitude", "rail_length", "wind_height"), "length"),
+             "mass": "mass", **dict.fromkeys(("roll", "cant", "rail_angle", "rail_bearing", "wind_from"), "angle"),
+             "wind": "speed"}
 _NOUNS = {"component": "component", "fins": "fin set", "recovery": "recovery device", "lug": "launch guide"}
+
+
+def _article(word: str) -> str:
+    return "an" if word[:1].lower() in "aeiou" else "a"
 
 
 def kind_keys(section: str, allowed: set[str], kind: str | None) -> set[str]:
@@ -89,7 +101,7 @@ class _Table:
         kind = self.text("kind", DEFAULT_KIND.get(section), choices=choices)
         for key, kinds in KIND_KEYS.get(section, {}).items():
             if key in self.data and kind is not None and kind not in kinds:
-                raise self.error(key, f"does not apply to a {kind} {_NOUNS[section]} (only to "
+                raise self.error(key, f"does not apply to {_article(kind)} {kind} {_NOUNS[section]} (only to "
                                       f"{' and '.join(sorted(kinds))}): remove it, or change its kind")
         return kind
 

@@ -61,7 +61,8 @@ def sweep_plot(varies, grid, rows, path: str | Path, min_margin: float = 1.0, ti
         _map(fig, ax, varies, fields, combos, margin, min_margin)
     else:
         _lines(ax, varies, fields, combos, margin, min_margin)
-    fixed = [f"{v.path} = {v.values[0]}" for v in varies if len(v.values) == 1]
+    fixed = [f"{v.path} = {v.cell(0):g} {v.unit}".rstrip() if v.numbers is not None else f"{v.path} = {v.values[0]}"
+             for v in varies if len(v.values) == 1]
     failed = int(np.isnan(margin).sum())
     note = f" ({failed} of {len(rows)} variants failed or incomplete: see the table)" if failed else ""
     fig.suptitle(" · ".join([title or "sweep", *fixed]) + note, fontsize=11)

@@ -61,11 +61,27 @@ def parse(spec: str, data: dict, file: str) -> Vary:
         raise _error(spec, "expected FIELD=START:STOP:COUNT or FIELD=A,B,… (e.g. fins[0].span=\"30 mm:60 mm:16\")")
     steps = parse_path(path, spec)
     check_path(data, steps, path, file)
+    bare = bare_unit(data, steps[-1][0])
     if ":" in text:
-        values, numbers, unit = _range(text, spec)
+        values, numbers, unit = _range(text, spec, bare)
     else:
-        values, numbers, unit = _list(text, spec)
+        values, numbers, unit = _list(text, spec, bare)
     return Vary(path=path, steps=steps, values=values, numbers=numbers, unit=unit)
+
+
+def bare_unit(data: dict, key: str) -> str:
+    """The unit the design reader reads a bare number of field ``key`` in (``design.BARE_KIND``): the file's
+    own ``[units]`` for a length or a mass (metres and kilograms without a valid table, as the reader takes
+    it), degrees, m/s; "" for a plain number (a count, a C_D)."""
+    kind = design.BARE_KIND.get(key)
+    if kind in ("length", "mass"):
+        table = data.get("units")
+        written = table.get(kind) if isinstance(table, dict) else None
+        try:
+            return units.unit_name(written, kind) if isinstance(written, str) else {"length": "m", "mass": "kg"}[kind]
+        except units.UnitError:
+            return {"length": "m", "mass": "kg"}[kind]
+    return {"angle": "deg", "speed": "m/s"}.get(kind, "")
 
 
 def parse_path(path: str, spec: str | None = None) -> tuple[tuple[str, int | None], ...]:
@@ -130,11 +146,15 @@ def _kind(unit: str) -> str | None:
     return next((kind for kind, table in units.KINDS.items() if unit in table), None)
 
 
-def _range(text: str, spec: str):
+def _range(text: str, spec: str, bare: str):
+    """``START:STOP:COUNT``; an end without a unit is in ``bare`` (the file's unit for the field)."""
     parts = text.split(":")
     if len(parts) != 3:
         raise _error(spec, f"{text!r} is not a range START:STOP:COUNT (e.g. \"30 mm:60 mm:16\")")
-    (start, u0), (stop, u1) = _quantity(parts[0], spec, "start"), _quantity(parts[1], spec, "stop")
+    (start, typed0), (stop, typed1) = _quantity(parts[0], spec, "start"), _quantity(parts[1], spec, "stop")
+    u0, u1 = (typed0 or bare) if (typed0 or typed1) else "", (typed1 or bare) if (typed0 or typed1) else ""
+    if (typed0 or typed1) and not (u0 and u1):
+        raise _error(spec, f"{text!r} gives a unit on one end only: give it on both (\"30 mm:60 mm:16\")")
     count_text = parts[2].strip()
     if not re.fullmatch(r"[-+]?\d+", count_text) or int(count_text) < 1:
         raise _error(spec, f"the count {count_text!r} must be a whole number ≥ 1")
@@ -148,16 +168,18 @@ def _range(text: str, spec: str):
     if u0 and u1 and u0 != u1:
         if _kind(u0) != _kind(u1):
             raise _error(spec, f"the start is in {u0} and the stop in {u1}: not the same kind of quantity")
-        stop = units.to(units.parse(parts[1], _kind(u1), u1), u0, _kind(u0))   # the stop in the start's unit
+        stop = units.to(units.parse(stop, _kind(u1), u1), u0, _kind(u0))   # the stop in the start's unit
     # Evenly spaced with both ends exact, as numpy.linspace.
     numbers = tuple(start + (stop - start) * i / (count - 1) for i in range(count - 1)) + (stop,)
     whole = not unit and all(re.fullmatch(r"\s*[-+]?\d+\s*", p) for p in parts[:2]) \
         and all(float(n).is_integer() for n in numbers)
     values = tuple(int(n) if whole else (f"{n!r} {unit}" if unit else n) for n in numbers)
-    return values, numbers, unit
+    return values, numbers, unit or bare   # bare numbers are written as typed, read in the file's unit
 
 
-def _list(text: str, spec: str):
+def _list(text: str, spec: str, bare: str):
+    """``A,B,…``: numbers (each with its own unit, or none: then in ``bare``, the file's unit for the field,
+    whose numbers are all given in the first one's unit) or words such as motor designations."""
     items = [item.strip() for item in text.split(",")]
     if any(not item for item in items):
         raise _error(spec, f"{text!r} has an empty value in its list")
@@ -166,14 +188,20 @@ def _list(text: str, spec: str):
         if m and m.group(2) and _kind(m.group(2).strip()) is None:
             raise _error(spec, f"{item!r} has an unknown unit {m.group(2).strip()!r} (a range is START:STOP:COUNT, "
                          "a list A,B,…)")
-    units_seen = {(m.group(2) or "").strip() for m in parsed if m}
-    if all(parsed) and len(units_seen) == 1:
-        unit = units_seen.pop()
-        numbers = tuple(float(m.group(1)) for m in parsed)
-        values = tuple(item if unit else (int(item) if re.fullmatch(r"[-+]?\d+", item) else float(item))
-                       for item in items)
-        return values, numbers, unit
-    return tuple(items), None, ""
+    if not all(parsed):
+        return tuple(items), None, ""
+    typed = [(m.group(2) or "").strip() for m in parsed]
+    if any(typed) and not all(typed) and not bare:
+        raise _error(spec, f"{text!r} mixes numbers with and without a unit: give each its unit")
+    written = [u or bare for u in typed]
+    unit = written[0]
+    if unit and len({_kind(u) for u in written}) > 1:
+        raise _error(spec, f"{text!r} mixes units of different quantities ({', '.join(dict.fromkeys(written))})")
+    numbers = tuple(units.to(units.parse(float(m.group(1)), _kind(u), u), unit, _kind(u)) if unit
+                    else float(m.group(1)) for m, u in zip(parsed, written))
+    values = tuple(item if u else (int(item) if re.fullmatch(r"[-+]?\d+", item) else float(item))
+                   for item, u in zip(items, typed))
+    return values, numbers, unit
 
 
 def grid(varies: list[Vary]) -> list[tuple[int, ...]]:
