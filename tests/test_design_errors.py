@@ -57,6 +57,8 @@ CASES = [
                                        "[50, 0]]"), "fins[0].root_chord", "only to elliptical and trapezoidal"),
     ("points on a trapezoidal fin", variant("count = 3", "count = 3\npoints = [[0, 0], [20, 40], [50, 0]]"),
      "fins[0].points", "does not apply to a trapezoidal fin set"),
+    ("tip chord of an elliptical fin", variant("count = 3", 'count = 3\nkind = "elliptical"'), "fins[0].tip_chord",
+     "does not apply to an elliptical fin set"),
     ("shape of a body tube", variant("length = 200", 'length = 200\nshape = "ogive"'), "component[1].shape",
      "does not apply to a body component (only to nose and transition)"),
     ("fore diameter of a nose", variant("length = 70", "length = 70\nfore_diameter = 10"),
