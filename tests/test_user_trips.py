@@ -16,6 +16,7 @@ ROOT = Path(__file__).resolve().parents[1]
 CANDIDATES = [ROOT.parent / "shared" / "reference" / "realmesh", ROOT.parent.parent / "shared" / "reference" / "realmesh"]
 REAL = next((p for p in CANDIDATES if p.is_dir()), CANDIDATES[0])
 needs_real = pytest.mark.skipif(not REAL.is_dir(), reason=f"the real meshes are not here ({REAL})")
+ALPHA = ROOT / "examples" / "alpha.toml"
 MARGIN = re.compile(r"-?\d+\.\d\d cal\b")      # a margin as the report and the terminal print one
 
 
@@ -360,3 +361,27 @@ def test_json_of_a_mesh_of_no_one_body_holds_no_segments(run_cli, tmp_path):
         assert d[key] is None, key
     _, text, _ = run_cli("analyze", path)                          # the terminal says the same numbers
     assert f"mass {d['launch']['mass'] * 1000:.1f} g, CG {d['launch']['cg'] * 1000:.1f} mm" in text
+
+
+@pytest.mark.parametrize("args", [("fly", ALPHA, "--wind", "20"), ("analyze", ALPHA, "--wind", "15"),
+                                  ("dispersion", ALPHA, "-n", "2", "--wind", "20±5", "--workers", "1")])
+def test_a_bare_wind_above_the_safety_limit_asks_for_its_unit(run_cli, args):
+    """`--wind 20` meant 20 mph (the NAR limit) or km/h far more often than 20 m/s (45 mph): it was flown at
+    20 m/s without a word. Above 20 mph (8.94 m/s) a bare number is refused, naming the readings."""
+    code, out, err = run_cli(*args)
+    assert code == 2 and out == "" and len(err.strip().splitlines()) == 1, err
+    number = args[-1].split("±")[0] if args[0] != "dispersion" else "20"
+    assert f"--wind: {number} has no unit" in err and f'"{number} mph"' in err and f'"{number} m/s"' in err
+
+
+def test_a_wind_with_its_unit_or_within_the_limit_is_flown(run_cli):
+    """20 mph is 8.94 m/s (the limit itself), 20 m/s is flown as asked, and a bare 8 is 8 m/s."""
+    for typed, shown in (("20 mph", "wind 8.94 m/s"), ("20 m/s", "wind 20 m/s"), ("8", "wind 8 m/s")):
+        code, out, err = run_cli("fly", ALPHA, "--wind", typed)
+        assert code == 0 and shown in out, (typed, err)
+
+
+def test_a_bare_wind_in_the_launch_table_is_asked_for_its_unit_too(run_cli, write_design):
+    path = write_design(GOOD + '[motor]\ndesignation = "C6-5"\n[launch]\nwind = 12\n')
+    code, _, err = run_cli("fly", path)
+    assert code == 2 and f"{path}: launch.wind: 12 has no unit" in err, err

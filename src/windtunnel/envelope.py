@@ -20,7 +20,9 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-WIND_LIMIT = 20 * 0.44704            # m/s: 20 mph, 8.94 m/s (NFPA 1122; NAR safety code)
+from .limits import SAFETY_CODE_WIND
+
+WIND_LIMIT = SAFETY_CODE_WIND        # m/s: 20 mph, 8.94 m/s (NFPA 1122; NAR safety code)
 COARSE = np.radians(np.arange(0.0, 90.5, 1.0))   # the α grid, rad
 FINE = 41                            # points of the refinement inside one coarse step (0.025°)
 

@@ -103,6 +103,22 @@ COUNTS: dict[str, tuple[int, str]] = {
 MAX_TEXT = 200     # characters of a name or material (a 2 MB name would make a 70-page report)
 
 
+SAFETY_CODE_WIND = 20 * 0.44704     # m/s: 20 mph, 8.94 m/s, the launch limit of NFPA 1122 and the NAR safety code
+
+
+def check_bare_wind(raw, speed: float, file: str = "", field: str = "") -> float:
+    """A wind ``speed`` (m/s) read from ``raw`` as typed: a number without its unit is read in m/s, and above the
+    safety code's 20 mph it is more likely mph or km/h whose unit was left out (``--wind 20``): refused,
+    asking for the unit, rather than flown at 20 m/s."""
+    from . import units
+    bare = not isinstance(raw, str) or not units.split(raw, "")[1]
+    if bare and speed > SAFETY_CODE_WIND:
+        n = f"{speed:g}"
+        raise InputError(file, field, f"{n} has no unit: {n} m/s would be above the safety code's 20 mph "
+                         f"(8.9 m/s) launch limit; give its unit (\"{n} mph\", \"{n} km/h\", \"{n} m/s\")")
+    return speed
+
+
 # The readings a bare or mistyped length could have been meant in, for "did you mean" hints.
 READINGS = ("mm", "cm", "m", "in", "ft")
 

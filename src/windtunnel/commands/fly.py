@@ -82,7 +82,8 @@ def _with_motor(rocket, spec: str, delay: float | None):
 @click.option("--rail", "rail_text", metavar="LENGTH", help='Launch rail or rod length [default: 1 m], e.g. "36 in" (a bare number is in the design\'s length unit).')
 @click.option("--angle", type=Finite(0, 60), help="Rail angle from the vertical, degrees [default: 0].")
 @click.option("--wind", "wind_text", metavar="SPEED",
-              help='Mean wind at the reference height, e.g. "5 m/s", "12 mph", "10 kn" [default: still air].')
+              help='Mean wind at the reference height, e.g. "5 m/s", "12 mph", "10 kn" (a bare number is m/s; above '
+                   '20 mph it needs its unit) [default: still air].')
 @click.option("--wind-from", type=Finite(0, 360), metavar="DEG",
               help="Where the wind blows from, degrees clockwise from north [default: 270, a westerly]. "
                    "The rail leans into it.")

@@ -731,6 +731,7 @@ def launch_conditions(path: str | Path) -> dict:
             speed = units.parse(t.data["wind"], "speed", "m/s")
         except units.UnitError as exc:
             raise t.error("wind", str(exc)) from None
+        limits.check_bare_wind(t.data["wind"], speed, file, t.name("wind"))
         out["wind"] = limits.check("wind_speed", speed, file, t.name("wind"))
     if t.has("wind_profile"):
         out["wind_profile"] = t.text("wind_profile", choices=WIND_PROFILES)

@@ -54,6 +54,8 @@ def quantity(text: str, option: str, kind: str | None, default_unit: str, nomina
     except ValueError:
         raise InputError("", option, f"{text!r} is not a number ± its spread (such as \"270±30\")") from None
     if head:
+        if nominal_range == "wind_speed":   # "20±5": 20 m/s, or 20 mph without its unit?
+            limits.check_bare_wind(head, nominal, "", option)
         limits.check(nominal_range, nominal, "", option)
     return Normal(nominal, limits.check(sigma_range, sigma, "", f"{option} (its ±)"))
 
