@@ -119,6 +119,14 @@ def test_the_uncertainties_read_as_typed():
             fraction(bad, "--mass")
 
 
+@pytest.mark.parametrize("typed, said", [("±300%", "300 % is outside 0–30 %"), ("±-2%", "-2 % is outside 0–30 %"),
+                                         ("±0.5", "50 % is outside 0–30 %")])
+def test_a_relative_spread_out_of_range_is_told_in_percent_as_typed(typed, said):
+    """It said "3 is outside 0–0.3" of a typed ±300%."""
+    with pytest.raises(InputError, match=said):
+        fraction(typed, "--impulse")
+
+
 @pytest.mark.parametrize("args, field", [
     (("-n", "0"), "-n"), (("-n", "-5"), "-n"), (("--wind", "4 m/s±"), "--wind"), (("--mass", "2%"), "--mass"),
     (("--cg", "±3 parsecs"), "--cg"), (("--angle", "±x"), "--angle"),

@@ -55,7 +55,7 @@ RANGES: dict[str, Range] = {
     "dispersion_bearing_sigma": Range(0.0, 180.0, "°", "a dispersion's 1σ of the wind direction"),
     "dispersion_cg_shift": Range(-0.5, 0.5, "m", "a shift of the CG"),
     "dispersion_cg_sigma": Range(0.0, 0.1, "m", "a dispersion's 1σ of the CG"),
-    "dispersion_fraction": Range(0.0, 0.3, "", "a dispersion's relative 1σ (at most 30 %)"),
+    "dispersion_fraction": Range(0.0, 30.0, "%", "a dispersion's relative 1σ"),   # checked in percent, as typed
     "dispersion_samples": Range(1, 1_000_000, "", "flights in one dispersion (-n)"),
     "dispersion_wind_sigma": Range(0.0, 15.0, "m/s", "a dispersion's 1σ of the wind speed"),
     "drag_coefficient": Range(0.01, 5.0, "", "a drag coefficient"),

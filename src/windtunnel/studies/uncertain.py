@@ -70,4 +70,5 @@ def fraction(text: str, option: str) -> Normal:
     except ValueError:
         raise InputError("", option, f"{text!r} is not a relative spread such as \"±2%\"") from None
     value = value / 100.0 if not spread.endswith("%") and value > 1 else value
-    return Normal(1.0, limits.check("dispersion_fraction", value, "", option))
+    limits.check("dispersion_fraction", 100.0 * value, "", option)   # in percent, as it is typed
+    return Normal(1.0, value)
