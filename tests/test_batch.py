@@ -8,6 +8,8 @@ from pathlib import Path
 
 import pytest
 
+import windtunnel
+
 from windtunnel.studies.batch import report_names
 
 from conftest import EXAMPLES, ROOT
@@ -86,3 +88,23 @@ def test_report_names_never_collide():
 def test_a_bare_rail_length_is_refused_since_each_file_has_its_own_unit(run_cli):
     code, _, err = run_cli("batch", EXAMPLES / "alpha.toml", "--rail", "36", "--workers", "1")
     assert code == 2 and '"36 in"' in err and len(err.strip().splitlines()) == 1
+
+
+def test_a_folder_says_what_it_left_out_and_why_a_row_is_incomplete(run_cli, tmp_path):
+    """A class folder holds a README, photos and a subfolder beside the meshes: they were left out without a
+    word (a student's file in a subfolder simply missing from the table). A bare mesh's row said only
+    "incomplete": now the reason, with what to give, is under the table and in its row."""
+    import shutil
+    shutil.copy(EXAMPLES / "alpha.toml", tmp_path / "alpha.toml")
+    shutil.copy(ROOT / "meshes" / "alpha.stl", tmp_path / "student.stl")
+    (tmp_path / "README.md").write_text("# class of 2026\n")
+    (tmp_path / "late").mkdir()
+    shutil.copy(ROOT / "meshes" / "alpha.stl", tmp_path / "late" / "late.stl")
+    code, out, err = run_cli("batch", tmp_path, "--workers", "1")
+    assert code == 0, err
+    assert "left out 2" in err and "README.md" in err and f"{tmp_path / 'late'}/" in err
+    said = windtunnel.load(ROOT / "meshes" / "alpha.stl").incomplete
+    assert f"incomplete: {tmp_path / 'student.stl'}: {said[0]}" in out
+    code, out, _ = run_cli("batch", tmp_path, "--workers", "1", "--json")
+    rows = {Path(r["file"]).name: r for r in json.loads(out)["rows"]}
+    assert rows["student.stl"]["incomplete"] == " ".join(said) and rows["alpha.toml"].get("incomplete") is None

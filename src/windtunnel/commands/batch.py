@@ -29,7 +29,10 @@ def command(files, output, as_json, report_dir, paper, workers, scheduler, timeo
     from ..studies.rows import columns, to_csv
     from .fly import rail_length
 
-    paths = batch.expand(list(files))
+    paths, left_out = batch.expand(list(files))
+    if left_out:   # a folder's README, its photos, its subfolders: said, so no file is missed unseen
+        click.echo(f"batch: left out {len(left_out)} (not a design, mesh or .ork file; a folder inside is not "
+                   f"searched: name it, or a glob such as 'dir/**/*.stl'): {', '.join(left_out)}", err=True)
     if rail_text is not None and _bare(rail_text):
         raise InputError("", "--rail", f'{rail_text!r} has no unit, and the files of a batch have their own length '
                          f'units: give one ("{rail_text.strip()} in", "{rail_text.strip()} m")')

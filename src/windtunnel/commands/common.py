@@ -332,7 +332,17 @@ def study_table(rows: list[dict], names: list[str], inputs: list[str]) -> str:
     widths = [max([len(n)] + [len(c[k]) for c in cells]) for k, n in enumerate(shown)]
     lines = ["  ".join(n.ljust(w) for n, w in zip(shown, widths)).rstrip()]
     lines += ["  ".join(c.ljust(w) for c, w in zip(cell, widths)).rstrip() for cell in cells]
-    return "\n".join(lines)
+    return "\n".join(lines + _why_incomplete(rows))
+
+
+def _why_incomplete(rows: list[dict]) -> list[str]:
+    """Below the table, why each incomplete row is not assessed (a bare mesh's build, a part alone), once per
+    reason with the files (or variants) it holds for: the table shows only "incomplete"."""
+    reasons: dict[str, list[str]] = {}
+    for row in rows:
+        if row.get("incomplete"):
+            reasons.setdefault(row["incomplete"], []).append(row.get("file") or f"variant {row.get('variant')}")
+    return [f"incomplete: {', '.join(which)}: {why}" for why, which in reasons.items()]
 
 
 def exit_on_bugs(rows: list[dict]) -> None:

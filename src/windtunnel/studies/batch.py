@@ -24,11 +24,14 @@ def suffixes() -> set[str]:
     return {".toml", ".ork", *MESH_SUFFIXES}
 
 
-def expand(arguments: list[str]) -> list[Path]:
-    """The files named: a folder gives its design, mesh and .ork files, a quoted glob its matches; a plain
-    name is kept as given (a missing one becomes its row's error). Each file once, in the order named."""
+def expand(arguments: list[str]) -> tuple[list[Path], list[str]]:
+    """The files named, and what a folder held that is left out (its other files, its folders: not searched).
+
+    A folder gives its design, mesh and .ork files, a quoted glob its matches; a plain name is kept as given
+    (a missing one becomes its row's error). Each file once, in the order named."""
     known = suffixes()
     out: list[Path] = []
+    left: list[str] = []
     for arg in arguments:
         path = Path(arg)
         if path.is_dir():
@@ -36,6 +39,8 @@ def expand(arguments: list[str]) -> list[Path]:
             if not found:
                 raise InputError(arg, "", f"the folder holds no design, mesh or .ork file ({', '.join(sorted(known))})")
             out += found
+            left += [str(p) + ("/" if p.is_dir() else "") for p in sorted(path.iterdir())
+                     if p not in found and not p.name.startswith(".")]
         elif glob.has_magic(arg) and not path.exists():
             found = sorted(Path(p) for p in glob.glob(arg, recursive=True)
                            if Path(p).is_file() and Path(p).suffix.lower() in known)
@@ -45,7 +50,7 @@ def expand(arguments: list[str]) -> list[Path]:
         else:
             out.append(path)
     seen: set[Path] = set()
-    return [p for p in out if not (p.resolve() in seen or seen.add(p.resolve()))]
+    return [p for p in out if not (p.resolve() in seen or seen.add(p.resolve()))], left
 
 
 def report_names(files: list[Path], folder: Path) -> list[Path]:

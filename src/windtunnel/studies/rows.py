@@ -11,7 +11,7 @@ import math
 ANALYSIS_COLUMNS = ("ready", "verdict", "failed_checks", "min_margin_cal", "launch_margin_cal", "burnout_margin_cal",
                     "at_max_mach_margin_cal", "at_max_q_margin_cal", "cp", "launch_cg", "burnout_cg", "launch_mass",
                     "lateral_area_centroid", "memo_rule_ok", "envelope_alpha_limit_deg",
-                    "envelope_alpha_unstable_deg", "envelope_max_crosswind", "warning_count")
+                    "envelope_alpha_unstable_deg", "envelope_max_crosswind", "warning_count", "incomplete")
 RAIL_COLUMNS = ("rail_exit_speed", "rail_exit_margin_cal")
 FLIGHT_COLUMNS = ("apogee_altitude", "max_speed", "max_mach", "deployment_speed", "descent_rate")
 
@@ -20,7 +20,7 @@ def analysis_row(result) -> dict:
     """The go / no-go, margins, CP, CG, envelope and verdict of an ``analysis.Analysis`` (from ``assess``);
     ``failed_checks`` names the checks that fail, space-separated; ``min_margin_cal`` is the smallest margin
     the verdict weighs (launch, burnout, max Mach and max q with a motor, and each upper stage's flight
-    configuration); ``warning_count`` counts the warnings."""
+    configuration); ``warning_count`` counts the warnings; ``incomplete`` says why a model is not assessed."""
     margins = {"launch_margin_cal": result.launch_margin.calibers, "burnout_margin_cal": result.burnout_margin.calibers}
     for key in ("max_mach", "max_q"):
         if result.extras.get(key):
@@ -43,6 +43,7 @@ def analysis_row(result) -> dict:
         row.update(rail_exit_speed=rail["speed"], rail_exit_margin_cal=rail["margin_cal"])
     if result.rocket.incomplete:    # no margin of what the model cannot assess, not even in a spreadsheet
         row.update({k: math.nan for k in row if k.endswith("margin_cal")})
+        row["incomplete"] = " ".join(result.rocket.incomplete)   # and why (a bare mesh: how to give its build)
     return _plain(row)
 
 
