@@ -241,3 +241,16 @@ def test_a_field_the_reader_would_ignore_is_refused(run_cli):
     code, out, err = run_cli("sweep", EXAMPLES / "freeform.toml", "--vary", "fins[0].span=30 mm:60 mm:3",
                              "--workers", "1")
     assert code == 2 and out == "" and "fins[0] is freeform: 'span' applies only to elliptical and trapezoidal" in err
+
+
+def test_the_terminal_table_says_why_a_variant_is_no_go(run_cli):
+    """A D12 in the Alpha's 18 mm mount: `no-go` and nothing more on the terminal (the reason only in the CSV).
+    The table shows the failing checks, those analyze gives for the file with that motor."""
+    code, out, err = run_cli("sweep", ALPHA, "--vary", "fins[0].span=50 mm:50 mm:1", "--vary",
+                             "motor.designation=D12-5", "--workers", "1")
+    assert code == 0, err
+    header, row = out.splitlines()[:2]
+    assert "failed_checks" in header.split()
+    code, said, _ = run_cli("analyze", ALPHA, "--motor", "D12-5", "--json")
+    failing = [c["name"] for c in json.loads(said)["checks"] if c["status"] == "fail"]
+    assert "motor_fit" in failing and f"no-go  {json.loads(said)['verdict']}  {' '.join(failing)}  " in row

@@ -314,12 +314,12 @@ def write_table(path: str, text: str) -> None:
         raise InputError(path, "-o", f"cannot write the table: {exc.strerror or exc}") from None
 
 
-TABLE_SHOWN = ("ready", "verdict", "min_margin_cal", "launch_margin_cal", "burnout_margin_cal", "apogee_altitude")
+TABLE_SHOWN = ("ready", "verdict", "failed_checks", "min_margin_cal", "launch_margin_cal", "burnout_margin_cal", "apogee_altitude")
 
 
 def study_table(rows: list[dict], names: list[str], inputs: list[str]) -> str:
-    """A study's table on the terminal: the ``inputs`` columns, go / no-go, the verdict, the governing, launch
-    and burnout margins (and apogee), and any error."""
+    """A study's table on the terminal: the ``inputs`` columns, go / no-go, the verdict, the checks that fail
+    (why a stable variant is no-go), the governing, launch and burnout margins (and apogee), and any error."""
     shown = inputs + [n for n in TABLE_SHOWN if n in names] + ["error"]
 
     def fmt(value):
