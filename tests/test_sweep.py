@@ -254,3 +254,12 @@ def test_the_terminal_table_says_why_a_variant_is_no_go(run_cli):
     code, said, _ = run_cli("analyze", ALPHA, "--motor", "D12-5", "--json")
     failing = [c["name"] for c in json.loads(said)["checks"] if c["status"] == "fail"]
     assert "motor_fit" in failing and f"no-go  {json.loads(said)['verdict']}  {' '.join(failing)}  " in row
+
+
+def test_a_staged_designs_field_is_pointed_into_its_stages(run_cli):
+    code, out, err = run_cli("sweep", EXAMPLES / "two_stage.toml", "--vary", "fins[0].span=30:50:2")
+    assert code == 2 and out == "" and "no fins table" in err and "stage[0].fins[0].span" in err
+    code, out, err = run_cli("sweep", EXAMPLES / "two_stage.toml", "--vary", "stage[0].fins[0].span=30:50:2",
+                             "--workers", "1", "--json")
+    assert code == 0, err
+    assert json.loads(out)["columns"][1] == "stage[0].fins[0].span_mm"

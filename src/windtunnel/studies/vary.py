@@ -103,7 +103,10 @@ def check_path(data: dict, steps, path: str, file: str) -> None:
     for key, index in steps[:-1]:
         here = f"{where}.{key}" if where else key
         if key not in table:
-            raise InputError(file, f"--vary {path}", f"the design has no {here} table")
+            stages = data.get("stage") if table is data else None
+            hint = (f": a staged design's parts are in its stages (stage[0].{path}: the first [[stage]], the top)"
+                    if isinstance(stages, list) and stages else "")
+            raise InputError(file, f"--vary {path}", f"the design has no {here} table{hint}")
         value = table[key]
         if index is None:
             if isinstance(value, list):
