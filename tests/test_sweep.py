@@ -263,3 +263,15 @@ def test_a_staged_designs_field_is_pointed_into_its_stages(run_cli):
                              "--workers", "1", "--json")
     assert code == 0, err
     assert json.loads(out)["columns"][1] == "stage[0].fins[0].span_mm"
+
+
+@pytest.mark.parametrize("command, args", [("sweep", (ALPHA, "--vary", "fins[0].span=40:50:2")),
+                                           ("batch", (ALPHA, EXAMPLES / "unstable.toml"))])
+def test_o_json_writes_what_json_prints(run_cli, tmp_path, command, args):
+    """`-o x.json` was refused ("name the file .csv") while dispersion wrote JSON: it writes --json's document."""
+    out = tmp_path / "table.json"
+    code, printed, err = run_cli(command, *args, "--workers", "1", "--json", "-o", out)
+    assert code == 0, err
+    assert out.read_text() == printed and json.loads(printed)["rows"]
+    code, _, err = run_cli(command, *args, "-o", tmp_path / "table.xlsx")
+    assert code == 2 and "(.csv) or as --json prints it (.json)" in err

@@ -15,7 +15,8 @@ SHARED = ("mach", "min_margin", "max_margin", "rail_text", "units", "axis", "nos
 
 @click.command("batch")
 @click.argument("files", nargs=-1, required=True)
-@click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write the table as CSV.")
+@click.option("-o", "--output", type=click.Path(dir_okay=False), metavar="FILE.csv|.json",
+              help="Write the table as CSV, or as the --json document.")
 @click.option("--json", "as_json", is_flag=True, help="Print the table as one JSON object (SI units).")
 @click.option("--report-dir", type=click.Path(file_okay=False), metavar="DIR",
               help="Also write each file's report PDF into DIR (made if missing), named after the file.")
@@ -26,7 +27,7 @@ def command(files, output, as_json, report_dir, paper, workers, scheduler, timeo
             rail_text, **mesh):
     """Analyse FILES (designs, meshes, .ork; folders and quoted globs too): one row each, errors in their row."""
     from ..studies import batch, engine
-    from ..studies.rows import columns, to_csv
+    from ..studies.rows import columns
     from .fly import rail_length
 
     paths, left_out = batch.expand(list(files))
@@ -54,10 +55,11 @@ def command(files, output, as_json, report_dir, paper, workers, scheduler, timeo
     for row, path in zip(rows, paths):
         row["file"] = str(path)
     names = columns(rows, ("file", "name"))
+    document = {"columns": names, "rows": [{n: row.get(n) for n in names} for row in rows]}
     if output:
-        write_table(output, to_csv(rows, names))
+        write_table(output, rows, names, document)
     if as_json:
-        click.echo(to_json({"columns": names, "rows": [{n: row.get(n) for n in names} for row in rows]}))
+        click.echo(to_json(document))
     else:
         click.echo(study_table(rows, names, ["file", "name"]))
     failed = sum(1 for row in rows if row.get("error"))

@@ -297,24 +297,29 @@ def check_target(option: str, target: str | None, inputs=()) -> None:
 
 
 def check_table_target(target: str | None, inputs=()) -> None:
-    """``-o`` of a study's table: as ``check_target``, and named .csv (a CSV named .xlsx is what a
+    """``-o`` of a study's table: as ``check_target``, and named .csv or .json (a CSV named .xlsx is what a
     spreadsheet then refuses to open)."""
     check_target("-o", target, inputs)
-    if target is not None and Path(target).suffix.lower() != ".csv":
-        raise InputError(target, "-o", "the table is written as CSV: name the file .csv")
+    if target is not None and Path(target).suffix.lower() not in (".csv", ".json"):
+        raise InputError(target, "-o", "writes the table as CSV (.csv) or as --json prints it (.json): name the "
+                                       "file so")
 
 
-def write_table(path: str, text: str) -> None:
-    """Write a study's table (CSV) atomically (``check_target`` it before the study runs)."""
+def write_table(path: str, rows: list[dict], names: list[str], document: dict) -> None:
+    """Write a study's table atomically (``check_table_target`` it before the study runs): the ``rows`` as CSV,
+    or for a .json name the ``document`` ``--json`` prints."""
     from ..outputs import write_text
+    from ..studies.rows import to_csv
 
+    text = to_json(document) + "\n" if path.lower().endswith(".json") else to_csv(rows, names)
     try:
         write_text(path, text)
     except OSError as exc:
         raise InputError(path, "-o", f"cannot write the table: {exc.strerror or exc}") from None
 
 
-TABLE_SHOWN = ("ready", "verdict", "failed_checks", "min_margin_cal", "launch_margin_cal", "burnout_margin_cal", "apogee_altitude")
+TABLE_SHOWN = ("ready", "verdict", "failed_checks", "min_margin_cal", "launch_margin_cal", "burnout_margin_cal",
+               "apogee_altitude")
 
 
 def study_table(rows: list[dict], names: list[str], inputs: list[str]) -> str:

@@ -8,7 +8,7 @@ import click
 
 from ..errors import InputError
 from . import analyze as analyze_command
-from .common import check_target, engine_options, exit_on_bugs, load_input, to_json, write_table
+from .common import check_table_target, check_target, engine_options, exit_on_bugs, load_input, to_json, write_table
 
 SHARED = ("mach", "min_margin", "max_margin", "rail_text")   # analyze's own options, so both read alike
 NORMAL = "normal, the ± as 1σ"
@@ -48,16 +48,13 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
     from ..studies import engine
     from ..studies.dispersion import COLUMNS, DispersionOptions, run_chunk
     from ..studies.dispersion_summary import summary, summary_text
-    from ..studies.rows import to_csv
     from .fly import _turbulence, launch_from, rail_length
 
     limits.check("dispersion_samples", count, "", "-n")
     if plot_path and Path(plot_path).suffix.lower() != ".png":
         raise InputError(plot_path, "--plot", "draws a PNG: name the file .png")
-    if output and Path(output).suffix.lower() not in (".csv", ".json"):
-        raise InputError(output, "-o", "writes .csv or .json: name the file so")
-    for option, target in (("-o", output), ("--plot", plot_path)):
-        check_target(option, target, (design,))
+    check_table_target(output, (design,))
+    check_target("--plot", plot_path, (design,))
     path, rocket = load_input(design, None, None, None, None, None, None, None, None, None, None, None)
     if rocket.motor is None:
         raise InputError(str(path), "motor", f"missing: a dispersion flies the rocket (add {rocket.where_a_motor_goes})")
@@ -75,7 +72,7 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
                 "uncertainties": u.to_dict(), "summary": facts, "columns": names,
                 "rows": [{n: row.get(n) for n in names} for row in rows]}
     if output:
-        write_table(output, to_json(document) if output.lower().endswith(".json") else to_csv(rows, names))
+        write_table(output, rows, names, document)
     if plot_path:
         from ..present.dispersion_plot import dispersion_plot
         dispersion_plot(rows, facts, plot_path, min_margin, title=f"{rocket.name}: {count} flights")

@@ -21,7 +21,8 @@ SHARED = ("mach", "min_margin", "max_margin", "rail_text")   # analyze's own opt
                    '(fins[0].span="30 mm:60 mm:16", ends included) or a list (motor.designation=C6-5,D12-5). '
                    'Repeat for the full grid of several fields.')
 @click.option("--fly", is_flag=True, help="Also fly each variant (apogee, speeds; the design needs a motor).")
-@click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write the table as CSV.")
+@click.option("-o", "--output", type=click.Path(dir_okay=False), metavar="FILE.csv|.json",
+              help="Write the table as CSV, or as the --json document.")
 @click.option("--json", "as_json", is_flag=True, help="Print the table as one JSON object (SI units).")
 @click.option("--plot", "plot_path", type=click.Path(dir_okay=False), metavar="FILE.png",
               help="Draw the margin against the varied field (one curve per value of the others), or a map "
@@ -32,7 +33,7 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
     """Analyse every variant of DESIGN (.toml) over the grid of the --vary fields; one table row each."""
     from .. import limits
     from ..studies import engine, vary
-    from ..studies.rows import columns, to_csv
+    from ..studies.rows import columns
     from ..studies.sweep import SweepOptions, run_chunk
     from .fly import rail_length
 
@@ -64,15 +65,16 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
     for row, combo in zip(rows, grid):
         row.update({v.column: v.cell(j) for v, j in zip(varies, combo)})
     names = columns(rows, ("variant", *(v.column for v in varies)))
+    document = {"design": design, "fields": [{"path": v.path, "unit": v.unit, "values": list(v.values)}
+                                             for v in varies],
+                "columns": names, "rows": [{n: row.get(n) for n in names} for row in rows]}
     if output:
-        write_table(output, to_csv(rows, names))
+        write_table(output, rows, names, document)
     if plot_path:
         from ..present.study_plots import sweep_plot
         sweep_plot(varies, grid, rows, plot_path, min_margin, title=data.get("name") or path.stem)
     if as_json:
-        click.echo(to_json({"design": design, "fields": [{"path": v.path, "unit": v.unit, "values": list(v.values)}
-                                                         for v in varies],
-                            "columns": names, "rows": [{n: row.get(n) for n in names} for row in rows]}))
+        click.echo(to_json(document))
     else:
         click.echo(study_table(rows, names, [v.column for v in varies]))
     failed = sum(1 for row in rows if row.get("error"))
