@@ -173,3 +173,19 @@ def test_a_design_without_a_motor_is_told_where_one_goes(run_cli, tmp_path):
     path.write_text(re.sub(r"\[motor\][^\[]*", "", (EXAMPLES / "alpha.toml").read_text()))
     code, out, err = run_cli("dispersion", path, "-n", "5", "--workers", "1")
     assert code == 2 and "motor: missing: a dispersion flies the rocket (add [motor] in the design file)" in err
+
+
+def test_one_flight_is_one_flight_and_the_histograms_count_whole_flights(run_cli, tmp_path, monkeypatch):
+    """"1 flights" in the summary and the plot's title; "17.5 flights" on a histogram's axis."""
+    import matplotlib.pyplot as plt
+    shown = []
+    monkeypatch.setattr(plt, "close", lambda fig: shown.append(fig))
+    code, out, err = run_cli("dispersion", ALPHA, "-n", "1", "--workers", "1", "--plot", tmp_path / "d.png")
+    assert code == 0, err
+    assert out.startswith("Alpha-like: 1 flight (") and shown[0]._suptitle.get_text() == "Alpha-like: 1 flight"
+    code, _, err = run_cli("dispersion", ALPHA, "-n", "40", "--workers", "1", "--wind", "4 m/s±2",
+                           "--plot", tmp_path / "d.png")
+    assert code == 0, err
+    for ax in shown[1].axes[1:]:
+        ticks = ax.get_yticks()
+        assert len(ticks) > 2 and all(float(t).is_integer() for t in ticks), ticks

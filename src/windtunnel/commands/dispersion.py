@@ -47,7 +47,7 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
     from ..flight.atmosphere import Atmosphere
     from ..studies import engine
     from ..studies.dispersion import COLUMNS, DispersionOptions, run_chunk
-    from ..studies.dispersion_summary import summary, summary_text
+    from ..studies.dispersion_summary import flights, summary, summary_text
     from .fly import _turbulence, launch_from, rail_length
 
     limits.check("dispersion_samples", count, "", "-n")
@@ -75,7 +75,7 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
         write_table(output, rows, names, document)
     if plot_path:
         from ..present.dispersion_plot import dispersion_plot
-        dispersion_plot(rows, facts, plot_path, min_margin, title=f"{rocket.name}: {count} flights")
+        dispersion_plot(rows, facts, plot_path, min_margin, title=f"{rocket.name}: {flights(count)}")
     click.echo(to_json(document) if as_json else summary_text(facts, u, launch, rocket))
     if output or plot_path:
         click.echo(f"wrote {' and '.join(p for p in (output, plot_path) if p)}", err=True)

@@ -52,6 +52,7 @@ def dispersion_plot(rows: list[dict], facts: dict, path: str, required: float, t
 
 
 def _histogram(ax, values, xlabel: str, title: str, facts: dict, key: str) -> None:
+    from matplotlib.ticker import MaxNLocator
     ax.hist(values, bins=min(40, max(5, len(values) // 10)), color="tab:gray", alpha=0.8)
     p = facts.get("percentiles", {}).get(key, {})
     for name, style in (("p5", ":"), ("p50", "-"), ("p95", ":")):
@@ -59,5 +60,6 @@ def _histogram(ax, values, xlabel: str, title: str, facts: dict, key: str) -> No
             ax.axvline(p[name], color="black", linestyle=style, linewidth=1)
     ax.set_xlabel(xlabel, fontsize=8)
     ax.set_ylabel("flights")
+    ax.yaxis.set_major_locator(MaxNLocator(integer=True))   # a count of flights: no 17.5 on the axis
     ax.set_title(f"{title} (5/50/95 %)", fontsize=9)
     ax.grid(alpha=0.3)

@@ -44,9 +44,13 @@ def summary(rows: list[dict], required: float) -> dict:
     return out
 
 
+def flights(n: int) -> str:
+    return f"{n} flight{'' if n == 1 else 's'}"
+
+
 def summary_text(facts: dict, u, launch, rocket) -> str:
     """The summary on the terminal."""
-    lines = [f"{rocket.name}: {facts['samples']} flights (rigid body, {launch.wind.profile} wind profile"
+    lines = [f"{rocket.name}: {flights(facts['samples'])} (rigid body, {launch.wind.profile} wind profile"
              + (f", turbulence {100 * launch.wind.turbulence:g} %" if launch.wind.turbulence else "") + ")"]
     spreads = [f"{k} {_normal(getattr(u, k), k)}" for k in ("wind", "wind_from", "mass", "cg", "cd", "angle",
                                                               "impulse") if getattr(u, k).sigma > 0]
