@@ -5,6 +5,7 @@ from __future__ import annotations
 import csv
 import io
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -189,3 +190,14 @@ def test_one_flight_is_one_flight_and_the_histograms_count_whole_flights(run_cli
     for ax in shown[1].axes[1:]:
         ticks = ax.get_yticks()
         assert len(ticks) > 2 and all(float(t).is_integer() for t in ticks), ticks
+
+
+@pytest.mark.parametrize("staged", [EXAMPLES / "two_stage.toml",
+                                    Path("/work/shared/reference/openrocket/two-stage-high-power-rocket.ork")])
+def test_a_staged_rocket_is_not_dispersed_as_its_booster_alone(run_cli, staged):
+    """Flown as one rocket the two-stage example climbed to 100 m on its booster's C6 (staged: 569 m), and
+    OpenRocket's two-stage file to 223 m (654 m): every sample a confident wrong apogee and landing."""
+    if not staged.exists():
+        pytest.skip(f"{staged} is not here")
+    code, out, err = run_cli("dispersion", staged, "-n", "2", "--workers", "1")
+    assert code == 2 and out == "" and "a multi-stage rocket flies staged" in err and len(err.splitlines()) == 1

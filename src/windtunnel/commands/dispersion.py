@@ -55,6 +55,11 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
         raise InputError(plot_path, "--plot", "draws a PNG: name the file .png")
     check_table_target(output, (design,))
     check_target("--plot", plot_path, (design,))
+    from .fly_staged import is_staged
+    if is_staged(design, {}):   # flown as one rocket it would climb on the booster alone (a third of the apogee)
+        raise InputError(design, "", "a multi-stage rocket flies staged (`windtunnel fly` flies it); dispersion "
+                                     "flies single-stage rockets, and this one flown as one would climb on its "
+                                     "booster's motor alone")
     path, rocket = load_input(design, None, None, None, None, None, None, None, None, None, None, None)
     if rocket.motor is None:
         raise InputError(str(path), "motor", f"missing: a dispersion flies the rocket (add {rocket.where_a_motor_goes})")
