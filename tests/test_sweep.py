@@ -275,3 +275,9 @@ def test_o_json_writes_what_json_prints(run_cli, tmp_path, command, args):
     assert out.read_text() == printed and json.loads(printed)["rows"]
     code, _, err = run_cli(command, *args, "-o", tmp_path / "table.xlsx")
     assert code == 2 and "(.csv) or as --json prints it (.json)" in err
+
+
+def test_a_plot_in_no_image_format_is_refused_before_the_sweep(run_cli, tmp_path):
+    """`--plot map.txt` ran the whole sweep, then ended in matplotlib's traceback."""
+    code, out, err = run_cli("sweep", ALPHA, "--vary", "fins[0].span=30:50:2", "--plot", tmp_path / "map.txt")
+    assert code == 2 and out == "" and "--plot: unknown image format (use .png" in err and len(err.splitlines()) == 1

@@ -296,6 +296,15 @@ def check_target(option: str, target: str | None, inputs=()) -> None:
         check(target, option, inputs)
 
 
+PLOT_FORMATS = (".png", ".pdf", ".svg", ".jpg", ".jpeg")
+
+
+def check_plot_format(plot_path: str | None) -> None:
+    """``--plot FILE`` names one of the image formats the plots are written in (before any work is done)."""
+    if plot_path and Path(plot_path).suffix.lower() not in PLOT_FORMATS:
+        raise InputError(plot_path, "--plot", f"unknown image format (use {', '.join(PLOT_FORMATS)})")
+
+
 def check_table_target(target: str | None, inputs=()) -> None:
     """``-o`` of a study's table: as ``check_target``, and named .csv or .json (a CSV named .xlsx is what a
     spreadsheet then refuses to open)."""

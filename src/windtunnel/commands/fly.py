@@ -9,10 +9,8 @@ import click
 
 from .. import limits, units
 from ..errors import InputError, printable
-from .common import (Finite, as_it_is, check_outputs, input_files, input_options, load_input, needs_a_body,
-                     parse_length, parse_speed, resolve_design, stage_drag_coefficients, to_json)
-
-PLOT_FORMATS = (".png", ".pdf", ".svg", ".jpg", ".jpeg")
+from .common import (Finite, as_it_is, check_outputs, check_plot_format, input_files, input_options, load_input,
+                     needs_a_body, parse_length, parse_speed, resolve_design, stage_drag_coefficients, to_json)
 
 
 def rail_length(text: str | None, default_unit: str = "m") -> float:
@@ -127,8 +125,7 @@ def command(design, motor_spec, delay, eject, rail_text, angle, wind_text, wind_
     from ..flight.memo import hand_method
     from ..flight.trajectory import fly
 
-    if plot_path and Path(plot_path).suffix.lower() not in PLOT_FORMATS:
-        raise InputError(plot_path, "--plot", f"unknown image format (use {', '.join(PLOT_FORMATS)})")
+    check_plot_format(plot_path)
     site = site_altitude(site_text)
     atmosphere = Atmosphere.at_site(site, None if temperature is None else temperature + 273.15)
     wind_height = parse_length(wind_height_text, "--wind-height", "m") if wind_height_text else None

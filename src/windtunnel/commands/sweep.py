@@ -9,7 +9,8 @@ import click
 
 from ..errors import InputError
 from . import analyze as analyze_command
-from .common import check_table_target, check_target, engine_options, exit_on_bugs, study_table, to_json, write_table
+from .common import (check_plot_format, check_table_target, check_target, engine_options, exit_on_bugs, study_table,
+                     to_json, write_table)
 
 SHARED = ("mach", "min_margin", "max_margin", "rail_text")   # analyze's own options, so both read alike
 
@@ -44,6 +45,7 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
     text, data = _read(path)
     check_table_target(output, (path,))
     check_target("--plot", plot_path, (path,))
+    check_plot_format(plot_path)
     if fly and isinstance(data.get("stage"), list):
         raise InputError(design, "--fly", "a multi-stage design flies staged with `windtunnel fly`; sweep --fly "
                          "flies single-stage designs (leave --fly out to sweep the stability of every stage)")
