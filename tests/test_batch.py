@@ -104,7 +104,12 @@ def test_a_folder_says_what_it_left_out_and_why_a_row_is_incomplete(run_cli, tmp
     assert code == 0, err
     assert "left out 2" in err and "README.md" in err and f"{tmp_path / 'late'}/" in err
     said = windtunnel.load(ROOT / "meshes" / "alpha.stl").incomplete
-    assert f"incomplete: {tmp_path / 'student.stl'}: {said[0]}" in out
+    assert f"incomplete: {tmp_path / 'student.stl'}: Cannot assess the stability: {said[0]}" in out
     code, out, _ = run_cli("batch", tmp_path, "--workers", "1", "--json")
     rows = {Path(r["file"]).name: r for r in json.loads(out)["rows"]}
-    assert rows["student.stl"]["incomplete"] == " ".join(said) and rows["alpha.toml"].get("incomplete") is None
+    assert said[0] in rows["student.stl"]["incomplete"] and rows["alpha.toml"]["incomplete"] is None
+    # built (--material) but without a motor: ready is incomplete for that reason, as analyze's ready line says
+    code, out, _ = run_cli("batch", tmp_path / "student.stl", "--material", "PLA", "--workers", "1")
+    code, said, _ = run_cli("analyze", tmp_path / "student.stl", "--material", "PLA")
+    ready = next(line for line in said.splitlines() if line.strip().startswith("ready: INCOMPLETE — "))
+    assert f"incomplete: {tmp_path / 'student.stl'}: {ready.split(' — ', 1)[1]}" in out

@@ -20,7 +20,7 @@ def analysis_row(result) -> dict:
     """The go / no-go, margins, CP, CG, envelope and verdict of an ``analysis.Analysis`` (from ``assess``);
     ``failed_checks`` names the checks that fail, space-separated; ``min_margin_cal`` is the smallest margin
     the verdict weighs (launch, burnout, max Mach and max q with a motor, and each upper stage's flight
-    configuration); ``warning_count`` counts the warnings; ``incomplete`` says why a model is not assessed."""
+    configuration); ``warning_count`` counts the warnings; ``incomplete`` says why the go / no-go is incomplete."""
     margins = {"launch_margin_cal": result.launch_margin.calibers, "burnout_margin_cal": result.burnout_margin.calibers}
     for key in ("max_mach", "max_q"):
         if result.extras.get(key):
@@ -43,7 +43,9 @@ def analysis_row(result) -> dict:
         row.update(rail_exit_speed=rail["speed"], rail_exit_margin_cal=rail["margin_cal"])
     if result.rocket.incomplete:    # no margin of what the model cannot assess, not even in a spreadsheet
         row.update({k: math.nan for k in row if k.endswith("margin_cal")})
-        row["incomplete"] = " ".join(result.rocket.incomplete)   # and why (a bare mesh: how to give its build)
+    if result.ready == "incomplete":   # and why, as analyze's ready line says it (a bare mesh's build, no motor)
+        from ..checks import headline
+        row["incomplete"] = headline(result)
     return _plain(row)
 
 
