@@ -201,3 +201,23 @@ def test_a_staged_rocket_is_not_dispersed_as_its_booster_alone(run_cli, staged):
         pytest.skip(f"{staged} is not here")
     code, out, err = run_cli("dispersion", staged, "-n", "2", "--workers", "1")
     assert code == 2 and out == "" and "a multi-stage rocket flies staged" in err and len(err.splitlines()) == 1
+
+
+def test_what_it_prints_is_what_its_rows_say(run_cli, tmp_path):
+    """The printed probabilities and percentiles, recomputed from the CSV it writes; a landing 1.2 km away is
+    printed in metres (it was "1.21e+03")."""
+    out = tmp_path / "d.csv"
+    code, text, err = run_cli("dispersion", ALPHA, "-n", "24", "--workers", "1", "--wind", "7 m/s±1", "--cg",
+                              "+12 mm±6", "-o", out)
+    assert code == 0, err
+    rows = list(csv.DictReader(out.open()))
+    n = len(rows)
+    no_go = sum(r["ready"] == "no-go" for r in rows) / n
+    below = sum(not float(r["min_margin_cal"]) >= 1.0 for r in rows) / n
+    assert 0 < no_go < 1 and f"P(no-go) {100 * no_go:.1f} %; P(smallest margin below 1 cal) {100 * below:.1f} %" in text
+    for name in {c for r in rows for c in r["failed_checks"].split()}:
+        assert f"{name} {100 * sum(name in r['failed_checks'].split() for r in rows) / n:.1f} %" in text
+    landing = np.percentile([float(r["landing_distance"]) for r in rows], (5, 50, 95))
+    assert max(landing) > 1000 and "e+0" not in text
+    line = next(x for x in text.splitlines() if x.strip().startswith("landing from the pad"))
+    assert [float(v) for v in line.split()[-3:]] == pytest.approx(landing, rel=5e-3)

@@ -64,7 +64,7 @@ def summary_text(facts: dict, u, launch, rocket) -> str:
                        ("min_margin_cal", "smallest margin, cal"), ("alpha_max_deg", "max angle of attack, °"),
                        ("max_speed", "max speed, m/s"), ("descent_rate", "descent rate, m/s")):
         p = facts["percentiles"][key]
-        lines.append(f"  {label:<24}" + "".join(f"{p[f'p{q}']:>10.3g}" for q in PERCENTILES))
+        lines.append(f"  {label:<24}" + "".join(f"{_figures(p[f'p{q}']):>10}" for q in PERCENTILES))
     for e in facts["landing_ellipses"]:
         lines.append(f"  landing {e['sigma']}σ ellipse: {e['semi_major']:.0f} m × {e['semi_minor']:.0f} m"
                      f" (semi-axes), major axis {e['bearing_deg']:.0f}°, centre {e['east']:.0f} m east, "
@@ -77,6 +77,11 @@ def summary_text(facts: dict, u, launch, rocket) -> str:
     else:
         lines.append("  no check fails in any sample")
     return "\n".join(lines)
+
+
+def _figures(value: float) -> str:
+    """Three significant figures, a landing 1.2 km away as 1214 rather than 1.21e+03."""
+    return f"{value:.0f}" if abs(value) >= 1000 else f"{value:.3g}"
 
 
 def _normal(n, key: str) -> str:
