@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import csv
 import io
+import json
 import math
 from pathlib import Path
 
@@ -221,3 +222,36 @@ def test_what_it_prints_is_what_its_rows_say(run_cli, tmp_path):
     assert max(landing) > 1000 and "e+0" not in text
     line = next(x for x in text.splitlines() if x.strip().startswith("landing from the pad"))
     assert [float(v) for v in line.split()[-3:]] == pytest.approx(landing, rel=5e-3)
+
+
+def test_a_bare_cg_spread_is_in_the_designs_unit(run_cli, write_design):
+    """`--cg ±0.1` on a design in inches was 0.1 mm (no spread to speak of); analyze's --cg and --rail read a
+    bare number in the design's unit, and so does the dispersion's."""
+    inches = write_design("""
+        name = "inches"
+        units = { length = "in", mass = "oz" }
+        [[component]]
+        kind = "nose"
+        length = 3
+        diameter = 1
+        material = "balsa"
+        [[component]]
+        kind = "body"
+        length = 8
+        diameter = 1
+        thickness = 0.02
+        material = "cardboard"
+        [[fins]]
+        count = 3
+        root_chord = 2
+        tip_chord = 1.2
+        span = 2
+        sweep = 0.8
+        thickness = 0.08
+        material = "balsa"
+        [motor]
+        designation = "C6-5"
+        """, "inches.toml")
+    code, out, err = run_cli("dispersion", inches, "-n", "1", "--workers", "1", "--cg", "±0.1", "--json")
+    assert code == 0, err
+    assert json.loads(out)["uncertainties"]["cg_shift"]["sigma"] == pytest.approx(0.00254)

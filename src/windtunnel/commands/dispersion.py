@@ -24,7 +24,8 @@ NORMAL = "normal, the ± as 1σ"
 @click.option("--turbulence", "turbulence_text", metavar="PCT",
               help='Gust intensity σ/U, e.g. "10%": each sample has its own gusts [default: none].')
 @click.option("--mass", "mass_text", metavar="±PCT", help=f'Structure mass (all but the motor), e.g. "±2%" ({NORMAL}).')
-@click.option("--cg", "cg_text", metavar="±LENGTH", help=f'Launch CG, e.g. "±3 mm" ({NORMAL}; aft positive).')
+@click.option("--cg", "cg_text", metavar="±LENGTH",
+              help=f'Launch CG, e.g. "±3 mm" ({NORMAL}; aft positive; a bare number is in the design\'s length unit).')
 @click.option("--cd", "cd_text", metavar="±PCT", help=f'Drag coefficient of the flight, e.g. "±5%" ({NORMAL}).')
 @click.option("--angle", "angle_text", metavar="[DEG]±SIGMA",
               help=f'Rail angle from the vertical, degrees, e.g. "±1" or "5±1" ({NORMAL}; a negative draw leans '
@@ -65,7 +66,8 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
         raise InputError(str(path), "motor", f"missing: a dispersion flies the rocket (add {rocket.where_a_motor_goes})")
     rail = rail_length(rail_text, rocket.length_unit) if rail_text else None
     launch = launch_from(path, {"rail_length": rail, "turbulence": _turbulence(turbulence_text)}, Atmosphere())
-    u = _uncertainties(launch, wind_text, wind_from_text, mass_text, cg_text, cd_text, angle_text, impulse_text)
+    u = _uncertainties(launch, rocket.length_unit, wind_text, wind_from_text, mass_text, cg_text, cd_text, angle_text,
+                       impulse_text)
     options = DispersionOptions(mach=mach, min_margin=min_margin, max_margin=max_margin,
                                 rail_length=launch.rail_length, seed=seed)
     rows = engine.run(run_chunk, lambda chunk: (rocket, launch, u, chunk, options), list(range(count)),
@@ -87,8 +89,10 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
     exit_on_bugs(rows)
 
 
-def _uncertainties(launch, wind_text, wind_from_text, mass_text, cg_text, cd_text, angle_text, impulse_text):
-    """The options as normals; what is not given is the launch's own (the design's [launch] table, else calm)."""
+def _uncertainties(launch, length_unit, wind_text, wind_from_text, mass_text, cg_text, cd_text, angle_text,
+                   impulse_text):
+    """The options as normals; what is not given is the launch's own (the design's [launch] table, else calm).
+    A bare --cg is in the design's length unit, as analyze's --cg and --rail are."""
     import dataclasses
 
     from ..studies.dispersion import Uncertainties
@@ -102,7 +106,8 @@ def _uncertainties(launch, wind_text, wind_from_text, mass_text, cg_text, cd_tex
                                                  "dispersion_bearing_sigma", launch.wind.from_bearing),
         "angle": angle_text and quantity(angle_text, "--angle", None, "deg", "rail_angle",
                                          "dispersion_angle_sigma", math.degrees(launch.angle)),
-        "cg": cg_text and quantity(cg_text, "--cg", "length", "mm", "dispersion_cg_shift", "dispersion_cg_sigma"),
+        "cg": cg_text and quantity(cg_text, "--cg", "length", length_unit, "dispersion_cg_shift",
+                                   "dispersion_cg_sigma"),
         "mass": mass_text and fraction(mass_text, "--mass"), "cd": cd_text and fraction(cd_text, "--cd"),
         "impulse": impulse_text and fraction(impulse_text, "--impulse")}
     return dataclasses.replace(u, **{k: v for k, v in given.items() if v})
