@@ -385,3 +385,15 @@ def test_a_bare_wind_in_the_launch_table_is_asked_for_its_unit_too(run_cli, writ
     path = write_design(GOOD + '[motor]\ndesignation = "C6-5"\n[launch]\nwind = 12\n')
     code, _, err = run_cli("fly", path)
     assert code == 2 and f"{path}: launch.wind: 12 has no unit" in err, err
+
+
+@pytest.mark.parametrize("method", ["point", "memo"])
+def test_a_flight_that_flies_no_wind_does_not_head_with_one(run_cli, method):
+    """`fly --method memo --wind "5 m/s"` headed its flight "wind 5 m/s from 270°" and said at the very end
+    that it flew in still air. The header says still air, and why."""
+    code, out, err = run_cli("fly", ALPHA, "--method", method, "--wind", "5 m/s")
+    assert code == 0, err
+    header = out.splitlines()[3]
+    assert header.startswith(f"  still air: the {method} method flies no wind") and "--method rigid" in header
+    code, out, err = run_cli("fly", ALPHA, "--wind", "5 m/s")
+    assert out.splitlines()[3].startswith("  wind 5 m/s from 270°")

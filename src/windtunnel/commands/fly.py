@@ -250,6 +250,13 @@ def _json(rocket, launch, drag, flight, hand, plot_path) -> dict:
     }
 
 
+def _air(launch, method: str) -> str:
+    """The air flown in: the wind, or still air for the point mass and the memo's steps (which fly no wind)."""
+    if method == "rigid" or launch.wind.calm:
+        return launch.wind.describe()
+    return f"still air: the {method} method flies no wind (the {launch.wind.describe()} needs --method rigid)"
+
+
 def render(rocket, launch, drag, flight, hand) -> str:
     from ..inputs.delays import delays_text
     m = rocket.motor.motor
@@ -268,7 +275,8 @@ def render(rocket, launch, drag, flight, hand) -> str:
              + (f"measured C_D {drag.value:g}" if drag.finish == "measured" else
                 f"drag build-up ({drag.finish} finish, {drag.fin_section} fin edges)")
              + f"; method {f.method}",
-             f"  {launch.wind.describe()}" + (f"; rail leaning towards {launch.rail_bearing:g}°" if launch.angle else ""),
+             f"  {_air(launch, f.method)}"
+             + (f"; rail leaning towards {launch.rail_bearing:g}°" if launch.angle else ""),
              "",
              f"  {'':<20}{'with drag (' + f.method + ')':<38}memo hand method, no drag"]
 
