@@ -281,3 +281,15 @@ def test_a_plot_in_no_image_format_is_refused_before_the_sweep(run_cli, tmp_path
     """`--plot map.txt` ran the whole sweep, then ended in matplotlib's traceback."""
     code, out, err = run_cli("sweep", ALPHA, "--vary", "fins[0].span=30:50:2", "--plot", tmp_path / "map.txt")
     assert code == 2 and out == "" and "--plot: unknown image format (use .png" in err and len(err.splitlines()) == 1
+
+
+def test_a_value_quoted_as_in_toml_is_read_as_its_value():
+    """The issue's own `fins[0].span="30 mm:60 mm:16"`, typed inside the shell's single quotes, kept its double
+    quotes: "the start '"30 mm' is not a number", and motor "C6-5" was no motor."""
+    data = {"units": {"length": "mm"}, "component": [{"kind": "nose"}], "fins": [{"span": 50}],
+            "motor": {"designation": "C6-5"}}
+    plain = vary.parse("fins[0].span=30 mm:60 mm:16", data, "x.toml")
+    for spec in ('fins[0].span="30 mm:60 mm:16"', "fins[0].span='30 mm:60 mm:16'", 'fins[0].span="30 mm":"60 mm":16'):
+        assert vary.parse(spec, data, "x.toml").values == plain.values, spec
+    for spec in ('motor.designation="C6-5","D12-5"', 'motor.designation="C6-5,D12-5"'):
+        assert vary.parse(spec, data, "x.toml").values == ("C6-5", "D12-5"), spec

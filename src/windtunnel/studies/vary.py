@@ -56,7 +56,7 @@ def _error(spec: str, message: str) -> InputError:
 def parse(spec: str, data: dict, file: str) -> Vary:
     """``FIELD=START:STOP:COUNT`` or ``FIELD=A,B,…`` against the parsed design ``data`` (from ``file``)."""
     path, sep, text = spec.partition("=")
-    path, text = path.strip(), text.strip()
+    path, text = path.strip(), _unquoted(text)
     if not sep or not path or not text:
         raise _error(spec, "expected FIELD=START:STOP:COUNT or FIELD=A,B,… (e.g. fins[0].span=\"30 mm:60 mm:16\")")
     steps = parse_path(path, spec)
@@ -82,6 +82,13 @@ def bare_unit(data: dict, key: str) -> str:
         except units.UnitError:
             return {"length": "m", "mass": "kg"}[kind]
     return {"angle": "deg", "speed": "m/s"}.get(kind, "")
+
+
+def _unquoted(text: str) -> str:
+    """A value as TOML would quote it (``span="30 mm:60 mm:16"`` inside the shell's own quotes), unquoted."""
+    text = text.strip()
+    quoted = len(text) >= 2 and text[0] == text[-1] and text[0] in "\"'" and text[0] not in text[1:-1]
+    return text[1:-1].strip() if quoted else text
 
 
 def parse_path(path: str, spec: str | None = None) -> tuple[tuple[str, int | None], ...]:
@@ -151,7 +158,7 @@ def _kind(unit: str) -> str | None:
 
 def _range(text: str, spec: str, bare: str):
     """``START:STOP:COUNT``; an end without a unit is in ``bare`` (the file's unit for the field)."""
-    parts = text.split(":")
+    parts = [_unquoted(part) for part in text.split(":")]
     if len(parts) != 3:
         raise _error(spec, f"{text!r} is not a range START:STOP:COUNT (e.g. \"30 mm:60 mm:16\")")
     (start, typed0), (stop, typed1) = _quantity(parts[0], spec, "start"), _quantity(parts[1], spec, "stop")
@@ -183,7 +190,7 @@ def _range(text: str, spec: str, bare: str):
 def _list(text: str, spec: str, bare: str):
     """``A,B,…``: numbers (each with its own unit, or none: then in ``bare``, the file's unit for the field,
     whose numbers are all given in the first one's unit) or words such as motor designations."""
-    items = [item.strip() for item in text.split(",")]
+    items = [_unquoted(item) for item in text.split(",")]
     if any(not item for item in items):
         raise _error(spec, f"{text!r} has an empty value in its list")
     parsed = [_NUMBER.match(item) for item in items]
