@@ -113,3 +113,14 @@ def test_a_folder_says_what_it_left_out_and_why_a_row_is_incomplete(run_cli, tmp
     code, said, _ = run_cli("analyze", tmp_path / "student.stl", "--material", "PLA")
     ready = next(line for line in said.splitlines() if line.strip().startswith("ready: INCOMPLETE — "))
     assert f"incomplete: {tmp_path / 'student.stl'}: {ready.split(' — ', 1)[1]}" in out
+
+
+def test_a_file_of_no_known_type_names_every_type_read(run_cli, tmp_path):
+    """It said "expected .toml, .stl or .ork" to a class whose meshes are .obj, .ply and .3mf too."""
+    from windtunnel.inputs import MESH_SUFFIXES
+    notes = tmp_path / "notes.md"
+    notes.write_text("# notes\n")
+    code, out, _ = run_cli("batch", notes, EXAMPLES / "alpha.toml", "--workers", "1", "--json")
+    assert code == 0
+    error = json.loads(out)["rows"][0]["error"]
+    assert "unknown file type '.md'" in error and all(s in error for s in (".toml", ".ork", *MESH_SUFFIXES))

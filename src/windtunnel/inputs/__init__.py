@@ -37,7 +37,8 @@ def load(path: str | Path, **options) -> Rocket:
     if suffix == ".ork":
         from .ork import load as ork_load
         return ork_load(path, **options)
-    raise InputError(str(path), "", f"unknown file type {suffix!r} (expected .toml, .stl or .ork)")
+    raise InputError(str(path), "", f"unknown file type {suffix!r} (expected a design .toml, a mesh "
+                                    f"{', '.join(sorted(MESH_SUFFIXES))} or an OpenRocket .ork)")
 
 
 def stage_count(path: str | Path) -> int:
