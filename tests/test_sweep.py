@@ -293,3 +293,10 @@ def test_a_value_quoted_as_in_toml_is_read_as_its_value():
         assert vary.parse(spec, data, "x.toml").values == plain.values, spec
     for spec in ('motor.designation="C6-5","D12-5"', 'motor.designation="C6-5,D12-5"'):
         assert vary.parse(spec, data, "x.toml").values == ("C6-5", "D12-5"), spec
+
+
+def test_fly_without_a_motor_is_refused_before_the_sweep(run_cli, write_design):
+    """Every row's error said "the design has no motor" after the whole sweep had run."""
+    from test_design_errors import GOOD
+    code, out, err = run_cli("sweep", write_design(GOOD), "--vary", "fins[0].span=30:50:2", "--fly")
+    assert code == 2 and out == "" and "--fly: the design has no [motor] table to fly" in err

@@ -49,6 +49,9 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
     if fly and isinstance(data.get("stage"), list):
         raise InputError(design, "--fly", "a multi-stage design flies staged with `windtunnel fly`; sweep --fly "
                          "flies single-stage designs (leave --fly out to sweep the stability of every stage)")
+    if fly and "motor" not in data:   # each variant's row would only say so
+        raise InputError(design, "--fly", "the design has no [motor] table to fly: add one (then --vary "
+                                          "motor.designation=… sweeps motors too), or leave out --fly")
     varies = [vary.parse(spec, data, design) for spec in specs]
     twice = sorted({v.path for v in varies if [w.path for w in varies].count(v.path) > 1})
     if twice:
