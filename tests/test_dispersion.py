@@ -255,3 +255,21 @@ def test_a_bare_cg_spread_is_in_the_designs_unit(run_cli, write_design):
     code, out, err = run_cli("dispersion", inches, "-n", "1", "--workers", "1", "--cg", "±0.1", "--json")
     assert code == 0, err
     assert json.loads(out)["uncertainties"]["cg_shift"]["sigma"] == pytest.approx(0.00254)
+
+
+def test_a_sample_that_never_leaves_the_rail_is_a_no_go_in_the_probabilities(run_cli, write_design, tmp_path):
+    """The Alpha with 350 g of payload on its C6, its structure ±30 %: the heaviest draws never leave the rail.
+    They were left out of every probability ("P(no-go) 0.0 %" with 3 of 20 grounded): each is now assessed as
+    analyze assesses it — no-go, thrust-to-weight failing — and counted."""
+    heavy = write_design(ALPHA.read_text().replace("mass = 8\n", "mass = 350\n", 1).replace(
+        'file = "Estes_C6.eng"', 'designation = "C6-5"'), "heavy.toml")
+    out = tmp_path / "d.csv"
+    code, text, err = run_cli("dispersion", heavy, "-n", "20", "--mass", "±30%", "--workers", "1", "-o", out)
+    assert code == 0, err
+    rows = list(csv.DictReader(out.open()))
+    grounded = [r for r in rows if "never leaves the launch rail" in r["error"]]
+    assert 0 < len(grounded) < len(rows)
+    assert all(r["ready"] == "no-go" and "thrust_to_weight" in r["failed_checks"].split() for r in grounded)
+    no_go = sum(r["ready"] == "no-go" for r in rows) / len(rows)
+    assert no_go >= len(grounded) / len(rows) and f"P(no-go) {100 * no_go:.1f} %" in text
+    assert f"{len(grounded)} never left the rail" in text

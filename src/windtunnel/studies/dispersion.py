@@ -159,13 +159,27 @@ def sample_row(lumped: Lumped, drag, launch, u: Uncertainties, i: int, options: 
         sample_launch = dataclasses.replace(launch, wind=wind, angle=math.radians(abs(angle)))
         if angle < 0:   # a tilt the other way: the rail leans away from where it would
             sample_launch = dataclasses.replace(sample_launch, bearing=(sample_launch.rail_bearing + 180.0) % 360.0)
-        flight = fly(rocket, sample_launch, drag=ScaledDrag(drag, given["cd_factor"]), method="rigid")
+        try:
+            flight = fly(rocket, sample_launch, drag=ScaledDrag(drag, given["cd_factor"]), method="rigid")
+        except ValueError as exc:   # it never leaves the rail: no flight, but analyze's checks say it is no-go
+            row.update(_grounded(rocket, options), error=str(exc))
+            return row
         result = _assess(rocket, flight, options)
     except Exception as exc:   # noqa: BLE001 — the dispersion goes on; rows.failure marks our own bugs as such
         row["error"] = failure(exc)
         return row
     row.update(_results(result, flight))
     return row
+
+
+def _grounded(rocket, options: DispersionOptions) -> dict:
+    """A sample that cannot be flown (too heavy for its motor's draw to leave the rail) assessed as analyze
+    assesses it, so it counts as the no-go it is (thrust-to-weight, rail exit) in the probabilities."""
+    from .assess import assess
+    from .rows import analysis_row
+    a = analysis_row(assess(rocket, options))
+    return {k: a.get(k) for k in ("ready", "verdict", "failed_checks", "min_margin_cal", "launch_margin_cal",
+                                  "burnout_margin_cal", "launch_mass", "launch_cg")}
 
 
 def _assess(rocket, flight, c: DispersionOptions):

@@ -27,7 +27,14 @@ def ellipse(east: np.ndarray, north: np.ndarray, k: float) -> dict:
 
 def summary(rows: list[dict], required: float) -> dict:
     flown = [r for r in rows if not r.get("error")]
-    out = {"samples": len(rows), "flown": len(flown), "errors": len(rows) - len(flown)}
+    # a sample that never left the rail is assessed (no-go) though not flown: it counts in the probabilities
+    assessed = [r for r in rows if r.get("ready")]
+    out = {"samples": len(rows), "flown": len(flown), "errors": len(rows) - len(flown),
+           "assessed": len(assessed)}
+    if assessed:
+        names = sorted({n for r in assessed for n in r["failed_checks"].split()})
+        out["p_fail"] = {n: sum(n in r["failed_checks"].split() for r in assessed) / len(assessed) for n in names}
+        out["p_no_go"] = sum(r["ready"] == "no-go" for r in assessed) / len(assessed)
     if not flown:
         return out
     out["percentiles"] = {key: dict(zip((f"p{p}" for p in PERCENTILES),
@@ -36,9 +43,6 @@ def summary(rows: list[dict], required: float) -> dict:
     east = np.array([r["landing_east"] for r in flown])
     north = np.array([r["landing_north"] for r in flown])
     out["landing_ellipses"] = [ellipse(east, north, k) for k in SIGMAS]
-    names = sorted({n for r in flown for n in r["failed_checks"].split()})
-    out["p_fail"] = {n: sum(n in r["failed_checks"].split() for r in flown) / len(flown) for n in names}
-    out["p_no_go"] = sum(r["ready"] == "no-go" for r in flown) / len(flown)
     out["p_below_required_margin"] = sum(not r["min_margin_cal"] >= required for r in flown) / len(flown)
     out["required_margin_cal"] = required
     return out
@@ -56,21 +60,26 @@ def summary_text(facts: dict, u, launch, rocket) -> str:
                                                               "impulse") if getattr(u, k).sigma > 0]
     lines.append("  uncertain (normal, ± 1σ): " + (", ".join(spreads) or "nothing"))
     if facts["errors"]:
-        lines.append(f"  {facts['errors']} sample(s) could not be flown (see their error in -o)")
-    if not facts["flown"]:
+        grounded = facts["assessed"] - facts["flown"]
+        lines.append(f"  {facts['errors']} sample(s) could not be flown (see their error in -o)"
+                     + (f"; {grounded} never left the rail: no-go, and counted so below" if grounded else ""))
+    if facts["flown"]:
+        lines.append(f"  {'':<24}{'5 %':>10}{'50 %':>10}{'95 %':>10}")
+        for key, label in (("apogee_altitude", "apogee, m"), ("landing_distance", "landing from the pad, m"),
+                           ("min_margin_cal", "smallest margin, cal"), ("alpha_max_deg", "max angle of attack, °"),
+                           ("max_speed", "max speed, m/s"), ("descent_rate", "descent rate, m/s")):
+            p = facts["percentiles"][key]
+            lines.append(f"  {label:<24}" + "".join(f"{_figures(p[f'p{q}']):>10}" for q in PERCENTILES))
+        for e in facts["landing_ellipses"]:
+            lines.append(f"  landing {e['sigma']}σ ellipse: {e['semi_major']:.0f} m × {e['semi_minor']:.0f} m"
+                         f" (semi-axes), major axis {e['bearing_deg']:.0f}°, centre {e['east']:.0f} m east, "
+                         f"{e['north']:.0f} m north")
+    if not facts["assessed"]:
         return "\n".join(lines)
-    lines.append(f"  {'':<24}{'5 %':>10}{'50 %':>10}{'95 %':>10}")
-    for key, label in (("apogee_altitude", "apogee, m"), ("landing_distance", "landing from the pad, m"),
-                       ("min_margin_cal", "smallest margin, cal"), ("alpha_max_deg", "max angle of attack, °"),
-                       ("max_speed", "max speed, m/s"), ("descent_rate", "descent rate, m/s")):
-        p = facts["percentiles"][key]
-        lines.append(f"  {label:<24}" + "".join(f"{_figures(p[f'p{q}']):>10}" for q in PERCENTILES))
-    for e in facts["landing_ellipses"]:
-        lines.append(f"  landing {e['sigma']}σ ellipse: {e['semi_major']:.0f} m × {e['semi_minor']:.0f} m"
-                     f" (semi-axes), major axis {e['bearing_deg']:.0f}°, centre {e['east']:.0f} m east, "
-                     f"{e['north']:.0f} m north")
-    lines.append(f"  P(no-go) {100 * facts['p_no_go']:.1f} %; P(smallest margin below "
-                 f"{facts['required_margin_cal']:g} cal) {100 * facts['p_below_required_margin']:.1f} %")
+    below = (f"; P(smallest margin below {facts['required_margin_cal']:g} cal) "
+             f"{100 * facts['p_below_required_margin']:.1f} %"
+             + (" of those flown" if facts["flown"] < facts["assessed"] else "") if facts["flown"] else "")
+    lines.append(f"  P(no-go) {100 * facts['p_no_go']:.1f} %{below}")
     if facts["p_fail"]:
         lines.append("  checks that fail: " + ", ".join(f"{n} {100 * p:.1f} %" for n, p in
                                                        sorted(facts["p_fail"].items(), key=lambda kv: -kv[1])))
