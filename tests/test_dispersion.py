@@ -273,3 +273,17 @@ def test_a_sample_that_never_leaves_the_rail_is_a_no_go_in_the_probabilities(run
     no_go = sum(r["ready"] == "no-go" for r in rows) / len(rows)
     assert no_go >= len(grounded) / len(rows) and f"P(no-go) {100 * no_go:.1f} %" in text
     assert f"{len(grounded)} never left the rail" in text
+
+
+def test_a_plot_of_samples_not_flown_says_so(tmp_path, monkeypatch):
+    """Every sample grounded: the plot was three empty panels with made-up axes, titled "3 flights"."""
+    import matplotlib.pyplot as plt
+
+    from windtunnel.present.dispersion_plot import dispersion_plot
+    shown = []
+    monkeypatch.setattr(plt, "close", lambda fig: shown.append(fig))
+    rows = [{"sample": i, "ready": "no-go", "error": "the rocket never leaves the launch rail"} for i in range(3)]
+    dispersion_plot(rows, {}, str(tmp_path / "d.png"), 1.0, "t: 3 flights")
+    fig = shown[0]
+    assert "3 not flown" in fig._suptitle.get_text()
+    assert all(any(t.get_text() == "no sample was flown" for t in ax.texts) for ax in fig.axes)

@@ -18,7 +18,15 @@ def dispersion_plot(rows: list[dict], facts: dict, path: str, required: float, t
 
     flown = [r for r in rows if not r.get("error")]
     fig, (ground, apogee, margin) = plt.subplots(1, 3, figsize=(13, 4.4), gridspec_kw={"width_ratios": [1.3, 1, 1]})
-    fig.suptitle(title)
+    missing = len(rows) - len(flown)
+    fig.suptitle(title + (f" ({missing} not flown: see the table's error)" if missing else ""))
+    if not flown:   # every sample grounded (or failed): empty panels say so rather than show bare axes
+        for ax in (ground, apogee, margin):
+            ax.text(0.5, 0.5, "no sample was flown", ha="center", va="center", transform=ax.transAxes)
+            ax.set_xticks([])
+            ax.set_yticks([])
+        _save(fig, path)
+        return
     east = np.array([r["landing_east"] for r in flown])
     north = np.array([r["landing_north"] for r in flown])
     nogo = np.array([r["ready"] == "no-go" for r in flown], dtype=bool)
@@ -44,6 +52,11 @@ def dispersion_plot(rows: list[dict], facts: dict, path: str, required: float, t
                "min_margin_cal")
     margin.axvline(required, color="tab:red", linewidth=1.5, label=f"required {required:g} cal")
     margin.legend(fontsize=7)
+    _save(fig, path)
+
+
+def _save(fig, path: str) -> None:
+    import matplotlib.pyplot as plt
     fig.tight_layout()
     target = Path(path)
     with atomic_path(target) as tmp:
