@@ -300,3 +300,22 @@ def test_fly_without_a_motor_is_refused_before_the_sweep(run_cli, write_design):
     from test_design_errors import GOOD
     code, out, err = run_cli("sweep", write_design(GOOD), "--vary", "fins[0].span=30:50:2", "--fly")
     assert code == 2 and out == "" and "--fly: the design has no [motor] table to fly" in err
+
+
+def test_fly_flies_each_variant_in_its_launch_table_as_fly_does(run_cli, write_design):
+    """sweep --fly flew every variant in still air from a 1 m rail: a [launch] wind (or a varied one) was
+    ignored, so `launch.wind=2,12 mph` gave two identical apogees. Each row is now what `fly` says of the file
+    edited so; --rail still overrides the table's rail, as in fly."""
+    path = write_design(ALPHA.read_text() + '\n[launch]\nwind = "3 m/s"\nrail_length = "1.5 m"\n', "windy.toml")
+    code, out, err = run_cli("sweep", path, "--vary", 'launch.wind=2 m/s,12 mph', "--fly", "--workers", "1", "--json")
+    assert code == 0, err
+    rows = json.loads(out)["rows"]
+    for row, wind in zip(rows, ("2 m/s", "12 mph")):
+        code, said, err = run_cli("fly", path, "--wind", wind, "--json")
+        assert code == 0, err
+        assert row["apogee_altitude"] == json.loads(said)["flight"]["apogee"]["altitude"]
+    assert rows[0]["apogee_altitude"] != rows[1]["apogee_altitude"]
+    code, out, _ = run_cli("sweep", path, "--vary", 'launch.wind=2 m/s', "--fly", "--rail", "36 in", "--workers",
+                           "1", "--json")
+    code, said, _ = run_cli("fly", path, "--wind", "2 m/s", "--rail", "36 in", "--json")
+    assert json.loads(out)["rows"][0]["apogee_altitude"] == json.loads(said)["flight"]["apogee"]["altitude"]

@@ -41,7 +41,6 @@ def launch_from(path: Path, given: dict, atmosphere):
     """The Launch: the command-line options over the design file's [launch] table over the defaults."""
     from .. import limits
     from ..flight.trajectory import Launch
-    from ..flight.wind import REFERENCE_HEIGHT, Wind
     table = {}
     if path.suffix.lower() == ".toml":
         from ..inputs.design import launch_conditions
@@ -49,11 +48,7 @@ def launch_from(path: Path, given: dict, atmosphere):
     c = {**table, **{k: v for k, v in given.items() if v is not None}}
     if "wind_height" in c:
         limits.check("wind_height", c["wind_height"], "", "--wind-height")
-    wind = Wind(speed=c.get("wind", 0.0), from_bearing=c.get("wind_from", 270.0),
-                profile=c.get("wind_profile", "power"), reference_height=c.get("wind_height", REFERENCE_HEIGHT),
-                turbulence=c.get("turbulence", 0.0), seed=c.get("seed", 1))
-    return Launch(rail_length=c.get("rail_length", 1.0), angle=math.radians(c.get("rail_angle", 0.0)),
-                  atmosphere=atmosphere, wind=wind, bearing=c.get("rail_bearing"))
+    return Launch.from_conditions(c, atmosphere)
 
 
 def _with_motor(rocket, spec: str, delay: float | None):

@@ -61,6 +61,7 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
         from ..present.study_plots import check_plottable
         check_plottable(varies)
     options = SweepOptions(mach=mach, min_margin=min_margin, max_margin=max_margin, fly=fly,
+                           rail_given=rail_text is not None,
                            rail_length=rail_length(rail_text, vary.bare_unit(data, "rail_length")))
     grid = vary.grid(varies)
     items = [(i, tuple(v.values[j] for v, j in zip(varies, combo))) for i, combo in enumerate(grid)]

@@ -32,6 +32,17 @@ class Launch:
     wind: Wind = CALM
     bearing: float | None = None
 
+    @classmethod
+    def from_conditions(cls, c: dict, atmosphere: Atmosphere = Atmosphere()) -> "Launch":
+        """The launch of a design's ``[launch]`` conditions (``inputs.design.launch_conditions``: SI, angles in
+        degrees), with the defaults for what they leave out: a 1 m rail, vertical, still air."""
+        from .wind import REFERENCE_HEIGHT
+        wind = Wind(speed=c.get("wind", 0.0), from_bearing=c.get("wind_from", 270.0),
+                    profile=c.get("wind_profile", "power"), reference_height=c.get("wind_height", REFERENCE_HEIGHT),
+                    turbulence=c.get("turbulence", 0.0), seed=c.get("seed", 1))
+        return cls(rail_length=c.get("rail_length", 1.0), angle=math.radians(c.get("rail_angle", 0.0)),
+                   atmosphere=atmosphere, wind=wind, bearing=c.get("rail_bearing"))
+
     @property
     def rail_bearing(self) -> float:
         if self.bearing is not None:

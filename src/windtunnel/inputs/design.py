@@ -712,10 +712,13 @@ def launch_conditions(path: str | Path) -> dict:
     wind_height (the reference height of the wind speed), turbulence (intensity: 0.1 or "10%"), seed.
     """
     path = Path(path)
-    data = _read_toml(path, "design file")
+    return launch_table(_read_toml(path, "design file"), str(path))
+
+
+def launch_table(data: dict, file: str) -> dict:
+    """``launch_conditions`` of a design file's parsed ``data`` (a sweep's variant)."""
     if "launch" not in data:
         return {}
-    file = str(path)
     table, _, _ = _tables(data, file)
     t = table(data["launch"], "launch", LAUNCH_KEYS)
     out: dict = {}

@@ -15,6 +15,7 @@ from .assess import Conditions
 @dataclass(frozen=True)
 class SweepOptions(Conditions):
     fly: bool = False   # also fly each variant, as `windtunnel fly` flies it (the rigid body)
+    rail_given: bool = False   # --rail given: it overrides a [launch] rail_length in the flight, as in fly
 
 
 def run_chunk(text: str, file: str, paths: tuple[str, ...], variants: list[tuple[int, tuple]],
@@ -45,8 +46,11 @@ def variant_row(data: dict, file: str, options: SweepOptions) -> dict:
     row = analysis_row(result)
     if options.fly:
         from ..flight.trajectory import Launch, fly
-        try:
-            row.update(flight_row(fly(rocket, Launch(rail_length=options.rail_length), method="rigid")))   # as `fly`
+        try:   # as `fly` flies the variant's file: in its [launch] conditions (wind, rail), --rail over them
+            conditions = design.launch_table(data, file)
+            if options.rail_given or "rail_length" not in conditions:
+                conditions["rail_length"] = options.rail_length
+            row.update(flight_row(fly(rocket, Launch.from_conditions(conditions), method="rigid")))
         except Exception as exc:   # noqa: BLE001
             row["error"] = failure(exc)
     return row
