@@ -397,3 +397,25 @@ def test_a_flight_that_flies_no_wind_does_not_head_with_one(run_cli, method):
     assert header.startswith(f"  still air: the {method} method flies no wind") and "--method rigid" in header
     code, out, err = run_cli("fly", ALPHA, "--wind", "5 m/s")
     assert out.splitlines()[3].startswith("  wind 5 m/s from 270°")
+
+
+def test_a_designs_own_launch_rail_is_the_one_analyze_and_the_studies_check(run_cli, write_design):
+    """A design launched from its own 0.5 m rod ([launch] rail_length): fly left it at 11.6 m/s (below the
+    15 m/s guideline), while analyze, batch and sweep checked a 1 m rail — 19.8 m/s, and a safe crosswind of
+    9.6 m/s instead of 5.6. All take the file's rail now (--rail still overrides it)."""
+    import json
+    path = write_design(ALPHA.read_text() + '\n[launch]\nrail_length = "0.5 m"\n', "rod.toml")
+    code, out, err = run_cli("fly", path, "--json")
+    flown = json.loads(out)["flight"]["rail_exit"]["speed"]
+    assert code == 0 and flown < 15.0, err
+    code, out, err = run_cli("analyze", path, "--json")
+    said = json.loads(out)
+    assert said["rail_exit"]["rail_length"] == 0.5 and said["rail_exit"]["speed"] == pytest.approx(flown, rel=1e-3)
+    assert any(c["name"] == "rail_exit_speed" and c["status"] == "warn" for c in said["checks"])
+    for study in (("batch", path), ("sweep", path, "--vary", "fins[0].span=50:50:1")):
+        code, out, err = run_cli(*study, "--workers", "1", "--json")
+        assert code == 0 and json.loads(out)["rows"][0]["rail_exit_speed"] == said["rail_exit"]["speed"], study
+    code, out, _ = run_cli("analyze", path, "--rail", "1 m", "--json")
+    assert json.loads(out)["rail_exit"]["rail_length"] == 1.0
+    code, out, _ = run_cli("pivot", path)
+    assert f"leaving the rail at {said['rail_exit']['speed']:.1f} m/s" in out

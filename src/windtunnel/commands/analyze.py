@@ -105,12 +105,12 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_tex
     when it flies staged, its recovery checks and flight facts are the staged flight's."""
     from .. import analyze
     from ..checks import assess
-    from .fly import rail_length
+    from .fly import design_rail
 
     cg = balance_point(cg_text, "--cg", rocket)
     if cg is not None:    # measured: the flights and checks below see the rocket the analysis judges
         rocket = rocket.with_measured_cg()
-    rail = rail_length(rail_text, rocket.length_unit)
+    rail = design_rail(design, rail_text, rocket.length_unit)
     wind = wind_limit(wind_text)
     options = {"alpha": alpha} if alpha is not None else {}
     result = analyze(rocket, mach=mach, cg=cg, thresholds=thresholds(min_margin, max_margin), **options)

@@ -47,7 +47,7 @@ def command(files, output, as_json, report_dir, paper, workers, scheduler, timeo
             raise InputError(report_dir, "--report-dir", f"cannot make the folder ({exc.strerror or exc})") from None
         reports = [str(p) for p in batch.report_names(paths, folder)]
     options = batch.BatchOptions(mach=mach, min_margin=min_margin, max_margin=max_margin,
-                                 rail_length=rail_length(rail_text), paper=paper,
+                                 rail_length=rail_length(rail_text), rail_given=rail_text is not None, paper=paper,
                                  mesh={k: v for k, v in mesh.items() if v is not None})
     items = [(i, str(p), r) for i, (p, r) in enumerate(zip(paths, reports))]
     rows = engine.run(batch.run_chunk, lambda chunk: (chunk, options), items, workers=workers, scheduler=scheduler,

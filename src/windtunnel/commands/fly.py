@@ -20,6 +20,15 @@ def rail_length(text: str | None, default_unit: str = "m") -> float:
     return 1.0 if text is None else parse_length(text, "--rail", default_unit, RANGES["rail_length"])
 
 
+def design_rail(path, text: str | None, default_unit: str = "m") -> float:
+    """The rail a design is launched from: --rail, else its file's ``[launch] rail_length`` (as fly takes it),
+    else 1 m. analyze's rail-exit speed, crosswind envelope and checks are those of the rail fly flies from."""
+    if text is None and path is not None and Path(path).suffix.lower() == ".toml" and Path(path).is_file():
+        from ..inputs.design import launch_conditions
+        return launch_conditions(path).get("rail_length", 1.0)
+    return rail_length(text, default_unit)
+
+
 def site_altitude(text: str | None) -> float:
     """The --site-altitude option in metres (default sea level); a bare number is in metres, since a
     site's altitude is never meant in the rocket's millimetres."""

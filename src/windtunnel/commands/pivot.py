@@ -54,18 +54,19 @@ def coefficients_from(cdc, eta, fin_cn90, roll):
     return Coefficients(cdc=cdc, eta=eta, fin_cn90=fin_cn90, roll=None if roll is None else math.radians(roll))
 
 
-def stability_envelope(exp, rocket, min_margin: float, rail_text, wind_text, launch_cg):
+def stability_envelope(exp, rocket, min_margin: float, rail_text, wind_text, launch_cg, path=None):
     """The envelope of the pivot's own CP curve (its coefficients) at the launch CG and, with a motor, at
     rail exit with its crosswind (envelope.py)."""
     from ..envelope import envelope, with_rail_exit
     from .analyze import wind_limit
-    from .fly import rail_length
+    from .fly import design_rail
 
     env = envelope(exp.model, {"launch": exp.cg}, min_margin, wind_limit=wind_limit(wind_text))
     if rocket.motor is None or rocket.incomplete:
         return env if not rocket.incomplete else None
     from ..flight.rail import Launch, rail_exit
-    state = rail_exit(rocket, Launch(rail_length=rail_length(rail_text, rocket.length_unit)), launch_cg=launch_cg)
+    state = rail_exit(rocket, Launch(rail_length=design_rail(path, rail_text, rocket.length_unit)),
+                      launch_cg=launch_cg)
     return with_rail_exit(env, state.cg, state.speed) if state is not None else env
 
 
@@ -156,7 +157,7 @@ def command(design, alpha_text, pivots, low, high, mach, cg_text, cdc, eta, fin_
     if cg is not None:    # measured: an assumed mass distribution no longer keeps the model incomplete
         rocket = rocket.with_measured_cg()
         exp = dataclasses.replace(exp, cg=cg, rocket=rocket)
-    env = stability_envelope(exp, rocket, min_margin, rail_text, wind_text, cg)
+    env = stability_envelope(exp, rocket, min_margin, rail_text, wind_text, cg, path)
     if plot:
         from ..present import pivot_plots
         pivot_plots.save(pivot_plots.pivot_figure(exp), plot)

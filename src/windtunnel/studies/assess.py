@@ -12,6 +12,16 @@ class Conditions:
     min_margin: float = 1.0
     max_margin: float = 3.0
     rail_length: float = 1.0
+    rail_given: bool = False   # --rail given: it overrides a design's own [launch] rail_length
+
+
+def with_own_rail(conditions: Conditions, launch: dict) -> Conditions:
+    """The conditions on a design's own ``[launch]`` rail (``launch``: its table in SI) unless --rail gave one,
+    as analyze and fly take it."""
+    from dataclasses import replace
+    if conditions.rail_given or "rail_length" not in launch:
+        return conditions
+    return replace(conditions, rail_length=launch["rail_length"])
 
 
 def assess(rocket, conditions: Conditions = Conditions()):

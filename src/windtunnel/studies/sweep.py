@@ -15,7 +15,6 @@ from .assess import Conditions
 @dataclass(frozen=True)
 class SweepOptions(Conditions):
     fly: bool = False   # also fly each variant, as `windtunnel fly` flies it (the rigid body)
-    rail_given: bool = False   # --rail given: it overrides a [launch] rail_length in the flight, as in fly
 
 
 def run_chunk(text: str, file: str, paths: tuple[str, ...], variants: list[tuple[int, tuple]],
@@ -32,12 +31,14 @@ def variant_row(data: dict, file: str, options: SweepOptions) -> dict:
     """The analysis (and with ``options.fly`` the flight) of one variant's design data; a failure is its row's
     ``error`` (the flight's own failure leaves the analysis columns in place)."""
     from ..inputs import design
-    from .assess import assess, with_upper_stages
+    from .assess import assess, with_own_rail, with_upper_stages
     from .rows import analysis_row, failure, flight_row
 
     base = Path(file).parent
     stages = data.get("stage")
     try:
+        launch = design.launch_table(data, file)
+        options = with_own_rail(options, launch)   # the variant's own [launch] rail, as analyze takes it
         rocket = design.from_dict(data, file, base=base)
         result = with_upper_stages(assess(rocket, options), len(stages) if isinstance(stages, list) else 1,
                                    lambda k: design.from_dict(data, file, base=base, stage=k), options)
@@ -47,9 +48,7 @@ def variant_row(data: dict, file: str, options: SweepOptions) -> dict:
     if options.fly:
         from ..flight.trajectory import Launch, fly
         try:   # as `fly` flies the variant's file: in its [launch] conditions (wind, rail), --rail over them
-            conditions = design.launch_table(data, file)
-            if options.rail_given or "rail_length" not in conditions:
-                conditions["rail_length"] = options.rail_length
+            conditions = {**launch, "rail_length": options.rail_length}
             row.update(flight_row(fly(rocket, Launch.from_conditions(conditions), method="rigid")))
         except Exception as exc:   # noqa: BLE001
             row["error"] = failure(exc)
