@@ -74,14 +74,15 @@ def bare_unit(data: dict, key: str) -> str:
     own ``[units]`` for a length or a mass (metres and kilograms without a valid table, as the reader takes
     it), degrees, m/s; "" for a plain number (a count, a C_D)."""
     kind = design.BARE_KIND.get(key)
+    fixed = {"length": "m", "mass": "kg", "angle": "deg", "speed": "m/s"}
     if kind in ("length", "mass"):
         table = data.get("units")
         written = table.get(kind) if isinstance(table, dict) else None
         try:
-            return units.unit_name(written, kind) if isinstance(written, str) else {"length": "m", "mass": "kg"}[kind]
+            return units.unit_name(written, kind) if isinstance(written, str) else fixed[kind]
         except units.UnitError:
-            return {"length": "m", "mass": "kg"}[kind]
-    return {"angle": "deg", "speed": "m/s"}.get(kind, "")
+            return fixed[kind]
+    return fixed.get(kind, "")
 
 
 def _unquoted(text: str) -> str:
@@ -162,8 +163,9 @@ def _range(text: str, spec: str, bare: str):
     if len(parts) != 3:
         raise _error(spec, f"{text!r} is not a range START:STOP:COUNT (e.g. \"30 mm:60 mm:16\")")
     (start, typed0), (stop, typed1) = _quantity(parts[0], spec, "start"), _quantity(parts[1], spec, "stop")
-    u0, u1 = (typed0 or bare) if (typed0 or typed1) else "", (typed1 or bare) if (typed0 or typed1) else ""
-    if (typed0 or typed1) and not (u0 and u1):
+    # an end without a unit is in the file's; both bare, they are written as typed (the reader reads them so)
+    u0, u1 = (typed0 or bare, typed1 or bare) if typed0 or typed1 else ("", "")
+    if not (u0 and u1) and (typed0 or typed1):
         raise _error(spec, f"{text!r} gives a unit on one end only: give it on both (\"30 mm:60 mm:16\")")
     count_text = parts[2].strip()
     if not re.fullmatch(r"[-+]?\d+", count_text) or int(count_text) < 1:
@@ -184,7 +186,7 @@ def _range(text: str, spec: str, bare: str):
     whole = not unit and all(re.fullmatch(r"\s*[-+]?\d+\s*", p) for p in parts[:2]) \
         and all(float(n).is_integer() for n in numbers)
     values = tuple(int(n) if whole else (f"{n!r} {unit}" if unit else n) for n in numbers)
-    return values, numbers, unit or bare   # bare numbers are written as typed, read in the file's unit
+    return values, numbers, unit or bare
 
 
 def _list(text: str, spec: str, bare: str):
