@@ -130,8 +130,8 @@ def test_fly_wind_mistakes_are_one_line(run_cli, tmp_path):
                       .replace('file = "Estes_C6.eng"', 'designation = "C6-5"'))
     code, _, err = run_cli("fly", design)
     assert code == 2 and "launch.wnd" in err and "did you mean 'wind'" in err
-    code, _, err = run_cli("analyze", design)          # analyze reads the rocket; the [launch] table is fly's
-    assert code == 0, err
+    code, _, err = run_cli("analyze", design)   # analyze checks the rail of the [launch] table too: the same line
+    assert code == 2 and "launch.wnd" in err and "did you mean 'wind'" in err
 
 
 def test_recovery_deploy_at_apogee_from_the_design(run_cli, write_design):
