@@ -102,8 +102,9 @@ def test_a_mesh_units_option_takes_the_spelled_out_unit(run_cli, tmp_path):
 @pytest.mark.parametrize("args, says", [
     (("report", ALPHA, "-o", "{tmp}/report.png"), "the report is written as .pdf"),
     (("report", ALPHA, "-o", "{tmp}/report.pdf", "--png", "{tmp}/forum.jpg"), "the picture is written as .png"),
-    (("batch", ALPHA, "-o", "{tmp}/results.xlsx"), "the table is written as CSV"),
-    (("sweep", ALPHA, "--vary", "fins[0].span=30:60:2", "-o", "{tmp}/sweep.txt"), "the table is written as CSV"),
+    (("batch", ALPHA, "-o", "{tmp}/results.xlsx"), "as CSV (.csv) or as --json prints it (.json)"),
+    (("sweep", ALPHA, "--vary", "fins[0].span=30:60:2", "-o", "{tmp}/sweep.txt"),
+     "as CSV (.csv) or as --json prints it (.json)"),
 ])
 def test_an_output_named_for_another_format_is_refused(run_cli, tmp_path, args, says):
     """A PDF saved as report.png, or CSV as results.xlsx, opens as nothing the user expects; nothing is written."""
