@@ -1,7 +1,8 @@
 """The bundled motor catalogue: indexed once, then read from a cache file.
 
-Sources, in order of preference when two describe the same motor (same maker, designation and size):
-thrustcurve.org's RockSim ``.rse`` files (every delay the maker offers, mass and CG through the burn), the
+Sources, in order of preference when two describe the same motor (same maker, designation and size), after
+a file read as written over one whose times were put in order, and a curve in its designation's impulse
+class over one a class off: thrustcurve.org's RockSim ``.rse`` files (every delay the maker offers, mass and CG through the burn), the
 single ``.eng`` files shipped beside them, the thrustcurve.org ``.eng`` files of December 2015 (the ones
 OpenRocket 15.03 shipped; in ``thrustcurve-org-2015.zip`` with thrustcurve.org's 00INDEX.txt), and the
 concatenated thrustcurve database. A motor's delays are the union of every source's for it.
@@ -30,7 +31,7 @@ from .delays import normalise_delays
 
 ARCHIVE = "thrustcurve-org-2015.zip"
 DATABASE = "thrustcurve-database.eng"
-FORMAT = 1          # bump when the cached structure changes
+FORMAT = 3          # bump when the cached structure changes
 
 
 def _folder() -> Path:
@@ -48,7 +49,8 @@ def _key(folder: Path) -> str:
     """Changes with the bundled files and with the readers that parse them."""
     h = hashlib.sha1(f"format {FORMAT}".encode())
     here = Path(__file__).parent
-    readers = [here / n for n in ("motor_catalogue.py", "motors.py", "rse.py", "delays.py", "motor_digest.py")]
+    readers = [here / n for n in ("motor_catalogue.py", "motors.py", "rse.py", "curve.py", "delays.py",
+                                    "motor_digest.py")]
     for f in sorted(folder.iterdir()) + readers:
         if f.is_file():
             st = f.stat()
@@ -69,23 +71,33 @@ def by_digest() -> Mapping[str, Motor]:
     return MappingProxyType(_cached("digests"))
 
 
+@lru_cache(maxsize=1)
+def refused() -> Mapping[str, str]:
+    """Why a bundled file's motor is left out, by its designation without delay in upper case ("D8": the
+    Quest D8 .eng's 454 g): what a user asking for it is told. Read only when a motor is not found."""
+    return MappingProxyType(_cached("refused"))
+
+
 def _cached(which: str):
-    """``which`` ("motors" or "digests") from its JSON cache file, building and writing both when stale."""
+    """``which`` ("motors", "digests" or "refused") from its JSON cache file, building and writing all when
+    stale."""
     folder = _folder()
     key = _key(folder)
     try:
         data = json.loads((cache_dir() / f"{which}-{key}.json").read_text(encoding="utf-8"))
-        return tuple(map(_motor, data)) if which == "motors" else {d: _motor(m) for d, m in data.items()}
+        return tuple(map(_motor, data)) if which == "motors" else data if which == "refused" else \
+            {d: _motor(m) for d, m in data.items()}
     except (OSError, ValueError, KeyError, TypeError):
         pass
-    motors, digests = build_all(folder)
-    built = {"motors": motors, "digests": digests}
+    motors, digests, left_out = build_all(folder)
+    built = {"motors": motors, "digests": digests, "refused": left_out}
     for name, value in built.items():
         try:   # JSON, not pickle: a cache file is data, never code
             path = cache_dir() / f"{name}-{key}.json"
             path.parent.mkdir(parents=True, exist_ok=True)
             tmp = path.with_suffix(f".{os.getpid()}.tmp")
-            plain = [asdict(m) for m in value] if name == "motors" else {d: asdict(m) for d, m in value.items()}
+            plain = [asdict(m) for m in value] if name == "motors" else value if name == "refused" else \
+                {d: asdict(m) for d, m in value.items()}
             tmp.write_text(json.dumps(plain), encoding="utf-8")
             os.replace(tmp, path)
             for old in path.parent.glob(f"{name}-*.json"):   # caches of other versions of the files
@@ -96,25 +108,26 @@ def _cached(which: str):
     return built[which]
 
 
-_TUPLES = ("delays", "time", "thrust", "mass_curve", "cg_curve")
+_TUPLES = ("delays", "time", "thrust", "mass_curve", "cg_curve", "notes")
 
 
 def _motor(d: dict) -> Motor:
     return Motor(**{k: tuple(v) if k in _TUPLES and v is not None else v for k, v in d.items()})
 
 
-def _sources(folder: Path):
-    """(rank, label, motors) of every bundled file: lower rank is preferred."""
+def _sources(folder: Path, refused: list):
+    """(rank, label, motors) of every bundled file: lower rank is preferred. The motors the readers refuse
+    (a mass no motor has, a wrong time) are left out, (designation, InputError) added to ``refused``."""
     from .motors import parse_eng
     from .rse import parse_rse
     from ..errors import InputError
 
     def read(rank, label, data: bytes, rse: bool):
         try:
-            found = parse_rse(data, label, strict=False) if rse else \
-                parse_eng(data.decode("utf-8", errors="replace"), label, strict=False)
+            found = parse_rse(data, label, strict=False, refused=refused) if rse else \
+                parse_eng(data.decode("utf-8", errors="replace"), label, strict=False, refused=refused)
         except InputError:
-            return None      # a published file the readers refuse (e.g. repeated times); left out
+            return None      # a file with no motor the readers take: each refusal is in ``refused``
         return rank, label, found
 
     out = []
@@ -135,6 +148,16 @@ def _sources(folder: Path):
 SAME_LENGTH = 0.003   # m: RASP and RockSim files of one motor round its length differently
 
 
+def in_its_class(m: Motor) -> bool:
+    """Whether the curve's impulse is in the class its designation names (or it names none). A curve a class
+    off gives way to another file of the motor that is in it, as one the reader had to put in time order
+    (``Motor.notes``) gives way to a file read as written: AeroTech's H128W is 155.8 N·s (class G) in a
+    user's .rse, 177.8 N·s in the .eng from its certification test (thrustcurve.org's index)."""
+    from ..model import impulse_class_number, named_class
+    named = named_class(m.designation)
+    return named is None or impulse_class_number(m.total_impulse) == named[0]
+
+
 def identity(m: Motor) -> tuple:
     """Two files describe the same motor when maker, designation (no delay) and diameter agree, and the
     lengths within SAME_LENGTH."""
@@ -148,22 +171,26 @@ def build(folder: Path | None = None) -> tuple[Motor, ...]:
     return build_all(folder)[0]
 
 
-def build_all(folder: Path | None = None) -> tuple[tuple[Motor, ...], dict[str, Motor]]:
-    """(the merged catalogue, every parsed curve by its OpenRocket digest)."""
+def build_all(folder: Path | None = None) -> tuple[tuple[Motor, ...], dict[str, Motor], dict[str, str]]:
+    """(the merged catalogue, every parsed curve by its OpenRocket digest, why each refused motor whose
+    designation the catalogue lacks is left out)."""
     from .motor_digest import digests as digests_of
+    from .motors import split_designation
     folder = folder or _folder()
-    entries: list[list] = []     # [rank, motor, delays, from a single file, curves] per distinct motor
+    entries: list[list] = []     # [preference, motor, delays, from a single file, curves] per distinct motor
     by_key: dict[tuple, list[list]] = {}
-    for rank, _, motors in _sources(folder):
+    refusals: list = []
+    for rank, _, motors in _sources(folder, refusals):
         for m in motors:
             same = next((e for e in by_key.get(identity(m), []) if abs(e[1].length - m.length) <= SAME_LENGTH),
                         None)
+            preference = (bool(m.notes), not in_its_class(m), rank)
             if same is None:
-                same = [rank, m, set(), False, []]
+                same = [preference, m, set(), False, []]
                 entries.append(same)
                 by_key.setdefault(identity(m), []).append(same)
-            elif rank < same[0]:
-                same[0], same[1] = rank, m
+            elif preference < same[0]:
+                same[0], same[1] = preference, m
             same[2].update(m.delays)
             same[3] = same[3] or rank == 1
             same[4].append(m)
@@ -175,4 +202,11 @@ def build_all(folder: Path | None = None) -> tuple[tuple[Motor, ...], dict[str, 
         for m in curves:
             for d in digests_of(m):
                 digests.setdefault(d, replace(m, delays=normalise_delays(delays)))
-    return tuple(replace(m, delays=normalise_delays(delays)) for _, m, delays, _, _ in entries), digests
+    flown = {identity(e[1])[1] for e in entries}
+    left_out = {}
+    for designation, exc in refusals:
+        base = split_designation(designation)[0].upper().replace(" ", "") if designation.strip() else ""
+        if base and base not in flown:
+            left_out.setdefault(base, f"{Path(exc.file.removeprefix('bundled:')).name} ({exc.field}): {exc.message}")
+    return (tuple(replace(m, delays=normalise_delays(delays)) for _, m, delays, _, _ in entries), digests,
+            left_out)
