@@ -1,5 +1,6 @@
 """The staged flight (flight/staging.py) against OpenRocket's stored staged simulations and a closed form."""
 import json
+import re
 import math
 from pathlib import Path
 
@@ -122,3 +123,28 @@ def test_unflown_separation_events_are_refused():
     never = [events[0], {**events[1], "separation": ("never", 0.0)}]
     with pytest.raises(ValueError, match="never"):
         fly_staged(phases, parts, never, Launch(rail_length=1.0), drag_mod.build)
+
+
+def test_analyze_in_wind_checks_the_staged_flight_not_the_stack_coasting(run_cli):
+    """`analyze --wind` on a two-stage design checks the margin at the angles of attack the staged flight in
+    that wind reaches: the stack from rail exit to separation, then the sustainer after it. The stack's is
+    the crosswind it meets leaving the rail, α ≈ atan(U(z)/V) with the wind's power-law profile at the rail
+    exit's height (the rocket has not turned into the wind yet); the sustainer, already flying into the
+    wind, meets less."""
+    from windtunnel.commands.analyze import flight_wind, staged_flight
+    from windtunnel.flight.wind import Wind
+
+    code, out, err = run_cli("analyze", TWO_STAGE, "--wind", "5 m/s", "--json")
+    assert code == 0, err
+    doc = json.loads(out)
+    check = next(c for c in doc["checks"] if c["name"] == "margin_in_wind")
+    assert "separation" in check["message"] and "Sustainer" in check["message"]
+    staged = staged_flight(TWO_STAGE, ({}, ()), doc["rail_exit"]["rail_length"], flight_wind("5 m/s"))
+    boost = staged.phases[0]
+    exit_height = 1.0 * doc["rail_exit"]["rail_length"]   # a vertical rail: the rail exit's height above it
+    crosswind = Wind(speed=5.0).mean_speed(exit_height)
+    assert math.degrees(boost.alpha_max) == pytest.approx(
+        math.degrees(math.atan2(crosswind, doc["rail_exit"]["speed"])), abs=1.5)
+    assert staged.flight.dynamics.alpha_max < boost.alpha_max
+    alpha = float(re.search(r"at α ([\d.]+)°, the most the stack", check["message"]).group(1))
+    assert alpha == pytest.approx(math.degrees(boost.alpha_max), abs=0.06)

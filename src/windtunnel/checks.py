@@ -105,6 +105,8 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     checks += [*_stability(a, rail), *_motor(a, rail, rail_length), *_recovery(a, flight)]
     if wind_flight is not None and not rocket.incomplete and env is not None:
         checks.append(_wind_flight_check(a, wind_flight, rail))
+    elif staged is not None and _in_wind(staged.flight) and not rocket.incomplete and env is not None:
+        checks.append(_staged_wind_check(a, staged, rail))
     if staged is not None:
         checks += _spent_stages(staged)
     # What the model cannot assess: parts it lacks, or a margin in flight (max Mach) outside its methods.
@@ -303,6 +305,37 @@ def _wind_flight_check(a, flight, rail) -> Check:
     status = "fail" if not m >= t.unstable else "pass" if m >= t.stable else "warn"
     return Check("margin_in_wind", status, _cal(m), f"≥ {t.stable:g} cal", m, t.stable, "cal",
                  f"The margin at {where}, is {_cal(m)}.")
+
+
+def _in_wind(flight) -> bool:
+    w = flight.dynamics.wind if flight.dynamics is not None else None
+    return bool(w) and (w["speed"] > 0 or w["turbulence"] > 0)
+
+
+def _staged_wind_check(a, staged, rail) -> Check:
+    """A staged flight in the wind: the margin at the largest angle of attack of the stack's boost (rail exit
+    to separation, the stack's CP(α) and its CG at rail exit) and of the last upper stage's flight after its
+    separation (its own CP(α) and launch CG, aero/alpha.py); the smaller governs. A middle configuration of a
+    three-stage stack is checked statically only (``with_configurations``)."""
+    from .analysis import analyze
+    t, dyn = a.thresholds, staged.flight.dynamics
+    wind = f"{dyn.wind['speed']:g} m/s of wind"
+    if dyn.tumbled:
+        return Check("margin_in_wind", "fail", "tumbles", f"≥ {t.stable:g} cal", None, t.stable, "cal",
+                     f"Unstable in flight in {wind}: {staged.flight_name}: {dyn.tumbled}")
+    upper = analyze(staged.last)
+
+    def margin(analysis, alpha, cg):
+        alpha = min(alpha, math.pi / 2)      # nose-first flight: the CP against α to 90°
+        return alpha, float((analysis.envelope.model.cp(np.array([alpha]))[0] - cg) / analysis.rocket.reference_diameter)
+    boost = margin(a, staged.phases[0].alpha_max, rail.cg if rail is not None else a.launch.cg)
+    coast = margin(upper, dyn.alpha_max, upper.launch.cg)
+    m = min(boost[1], coast[1])
+    status = "fail" if not m >= t.unstable else "pass" if m >= t.stable else "warn"
+    text = (f"In {wind} the margin is {_cal(boost[1])} at α {math.degrees(boost[0]):.1f}°, the most the stack reaches "
+            f"from rail exit to separation, and {_cal(coast[1])} at α {math.degrees(coast[0]):.1f}°, the most "
+            f"'{staged.flight_stage or staged.flight_name}' reaches after it.")
+    return Check("margin_in_wind", status, _cal(m), f"≥ {t.stable:g} cal", m, t.stable, "cal", text)
 
 
 def _envelope_check(env, rail) -> Check:

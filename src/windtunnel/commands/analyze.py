@@ -120,8 +120,10 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_tex
     vehicle = None   # with a motor: one for the max-Mach flight, the rail exit and the recovery flight
     if rocket.motor is not None:
         result, vehicle = add_flight_margins(result, rail, cg, design)
-    in_wind = wind_flight(rocket, flight_wind_text, rail, cg) if flight_wind_text else None
-    staged = staged_flight(design, staged_inputs, rail) if staged_inputs is not None and rocket.motor else None
+    day = flight_wind(flight_wind_text) if flight_wind_text else None
+    staged = staged_flight(design, staged_inputs, rail, day) if staged_inputs is not None and rocket.motor else None
+    # One rocket in the wind; a staged design's flight in it is the staged one (its boost and upper stage).
+    in_wind = wind_flight(rocket, day, rail, cg) if day is not None and staged is None else None
     try:
         return assess(result, rail_length=rail, wind_limit=wind, launch_cg=cg, wind_flight=in_wind, staged=staged,
                       vehicle=vehicle)
@@ -129,25 +131,30 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_tex
         raise InputError(str(design or ""), "motor", str(exc)) from None
 
 
-def staged_flight(design, staged_inputs, rail: float):
-    """The still-air staged flight of a multi-stage DESIGN (None for one that does not fly staged): its last
-    upper stage's recovery is what the recovery checks are about, not the stack's booster charge."""
+def staged_flight(design, staged_inputs, rail: float, wind=None):
+    """The staged flight of a multi-stage DESIGN, in still air or ``wind`` (None for one that does not fly
+    staged): its last upper stage's recovery is what the recovery checks are about, not the stack's booster
+    charge; in a wind, its boost and upper stage give the margin in the wind."""
     from .fly_staged import fly_staged_design, is_staged
     inputs, motor_specs = staged_inputs
     if design is None or not is_staged(design, inputs):
         return None
     from ..flight import drag as drag_mod
     from ..flight.trajectory import Launch
-    return fly_staged_design(design, inputs, motor_specs, Launch(rail_length=rail), drag_mod.build, None, None,
-                             "rigid")[2]
+    launch = Launch(rail_length=rail) if wind is None else Launch(rail_length=rail, wind=wind)
+    return fly_staged_design(design, inputs, motor_specs, launch, drag_mod.build, None, None, "rigid")[2]
 
 
-def wind_flight(rocket, text: str, rail: float, cg):
-    """The rigid-body flight in the wind of ``--wind`` (flight/rigid.py), for the margin at the angle of
-    attack it reaches; None without a motor (nothing flies)."""
-    from ..flight.trajectory import Launch, fly
+def flight_wind(text: str):
+    """The wind of ``--wind``."""
     from ..flight.wind import Wind
-    wind = Wind(speed=parse_speed(text, "--wind", "wind_speed"))
+    return Wind(speed=parse_speed(text, "--wind", "wind_speed"))
+
+
+def wind_flight(rocket, wind, rail: float, cg):
+    """The rigid-body flight in ``wind`` (flight/rigid.py), for the margin at the angle of attack it reaches;
+    None without a motor (nothing flies)."""
+    from ..flight.trajectory import Launch, fly
     if rocket.motor is None:
         return None
     try:

@@ -56,6 +56,7 @@ class Phase:
     rail_exit_time: float | None = None
     track: Track | None = None        # the configuration's samples from its start to the separation
     delay: float | None = None        # its motor's delay charge (a booster's 0: it lights the stage above)
+    alpha_max: float = 0.0            # rad: the largest angle of attack from rail exit (or its start) to separation
 
 
 @dataclass(frozen=True)
@@ -68,6 +69,7 @@ class StagedFlight:
     flight_motor: str = ""            # and its motor
     flight_stage: str = ""            # the own name of its top stage ("sustainer")
     descents: tuple = ()              # spent.SpentDescent per spent stage: how it comes down
+    last: object = None               # the last upper stage's Rocket (its configuration), as flown
 
     @property
     def motors(self) -> str:
@@ -162,7 +164,8 @@ def fly_staged(phases, dropped, events, launch: Launch, drag_for, eject: str | N
                           _event("burnout", burnout, offset), _event("separation", (t, s), offset),
                           _speed(evs["rail_exit"][1]) if "rail_exit" in evs else None, stage=lower["name"],
                           rail_exit_time=evs["rail_exit"][0] + offset if "rail_exit" in evs else None,
-                          track=_track(flown, offset), delay=ejection_delay))
+                          track=_track(flown, offset), delay=ejection_delay,
+                          alpha_max=_alpha_max(flown, (evs.get("rail_exit") or evs["start"])[0])))
         flight, descent = fly_spent(dropped[k], launch, drag_for(dropped[k]), (t, s))
         spent.append((dropped[k].name, flight, offset))
         descents.append(descent)
@@ -171,7 +174,13 @@ def fly_staged(phases, dropped, events, launch: Launch, drag_for, eject: str | N
     flight = fly(last, launch, drag=drag_for(last), eject=eject, delay=delay, method="rigid", start=start)
     return StagedFlight(tuple(done), flight, offset, tuple(spent), flight_name=last.name,
                         flight_motor=last.motor.motor.designation, flight_stage=events[0]["name"],
-                        descents=tuple(descents))
+                        descents=tuple(descents), last=last)
+
+
+def _alpha_max(segments, t_from: float) -> float:
+    """The largest angle of attack of a phase's samples (Recorder rows: accel, Mach, α, axial) from ``t_from``."""
+    alpha = [seg[3][2][seg[0] >= t_from] for seg in segments]
+    return float(max((a.max() for a in alpha if len(a)), default=0.0))
 
 
 def _track(segments, offset: float) -> Track:
