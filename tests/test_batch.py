@@ -65,6 +65,17 @@ def test_an_empty_folder_or_glob_is_one_line_and_exit_2(run_cli, tmp_path, make,
     assert code == 2 and words in err and len(err.strip().splitlines()) == 1
 
 
+def test_an_empty_folder_among_others_is_said_and_the_batch_goes_on(run_cli, tmp_path):
+    """One student's folder empty in `batch class/*/`: it stopped the whole class's batch."""
+    (tmp_path / "empty").mkdir()
+    out_csv = tmp_path / "results.csv"
+    code, _, err = run_cli("batch", tmp_path / "empty", EXAMPLES / "alpha.toml", "--workers", "1", "-o", out_csv)
+    assert code == 0, err
+    assert "nothing to analyse in" in err and "empty" in err
+    rows = out_csv.read_text().splitlines()
+    assert len(rows) == 2 and "alpha.toml" in rows[1]
+
+
 def test_report_dir_writes_each_files_report(run_cli, tmp_path):
     import pypdf
     code, _, err = run_cli("batch", EXAMPLES / "alpha.toml", "--workers", "1", "--report-dir", tmp_path / "reports")

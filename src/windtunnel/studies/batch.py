@@ -24,20 +24,24 @@ def suffixes() -> set[str]:
     return {".toml", ".ork", *MESH_SUFFIXES}
 
 
-def expand(arguments: list[str]) -> tuple[list[Path], list[str]]:
-    """The files named, and what a folder held that is left out (its other files, its folders: not searched).
+def expand(arguments: list[str]) -> tuple[list[Path], list[str], list[str]]:
+    """The files named; what a folder held that is left out (its other files, its folders: not searched); and
+    the one-line error of each folder or glob with nothing to analyse, which does not stop the others
+    (InputError when nothing is left at all).
 
     A folder gives its design, mesh and .ork files, a quoted glob its matches; a plain name is kept as given
     (a missing one becomes its row's error). Each file once, in the order named."""
     known = suffixes()
     out: list[Path] = []
     left: list[str] = []
+    empty: list[InputError] = []
     for arg in arguments:
         path = Path(arg)
         if path.is_dir():
             found = sorted(p for p in path.iterdir() if p.is_file() and p.suffix.lower() in known)
             if not found:
-                raise InputError(arg, "", f"the folder holds no design, mesh or .ork file ({', '.join(sorted(known))})")
+                empty.append(InputError(arg, "", "the folder holds no design, mesh or .ork file "
+                                                 f"({', '.join(sorted(known))})"))
             out += found
             left += [str(p) + ("/" if p.is_dir() else "") for p in sorted(path.iterdir())
                      if p not in found and not p.name.startswith(".")]
@@ -45,12 +49,14 @@ def expand(arguments: list[str]) -> tuple[list[Path], list[str]]:
             found = sorted(Path(p) for p in glob.glob(arg, recursive=True)
                            if Path(p).is_file() and Path(p).suffix.lower() in known)
             if not found:
-                raise InputError(arg, "", "matches no design, mesh or .ork file")
+                empty.append(InputError(arg, "", "matches no design, mesh or .ork file"))
             out += found
         else:
             out.append(path)
+    if not out and empty:
+        raise empty[0]
     seen: set[Path] = set()
-    return [p for p in out if not (p.resolve() in seen or seen.add(p.resolve()))], left
+    return [p for p in out if not (p.resolve() in seen or seen.add(p.resolve()))], left, [e.line() for e in empty]
 
 
 def report_names(files: list[Path], folder: Path) -> list[Path]:
