@@ -104,6 +104,16 @@ def test_the_ellipses_of_a_known_normal_cloud():
     assert inside.mean() == pytest.approx(1 - math.exp(-2), abs=0.01)   # the 2σ ellipse holds 86 %
 
 
+def test_too_few_landings_draw_no_ellipse():
+    """Three landings made a "99 %" ellipse from a three-point covariance (0 m wide with two): none below
+    MIN_ELLIPSE_FLIGHTS, and the summary says why."""
+    def rows(n):
+        return [{"landing_east": float(i), "landing_north": float(i * i), "min_margin_cal": 2.0,
+                 **{k: 1.0 for k in ds.SPREAD}, "ready": "go", "failed_checks": ""} for i in range(n)]
+    assert ds.summary(rows(3), 1.0)["landing_ellipses"] == []
+    assert len(ds.summary(rows(ds.MIN_ELLIPSE_FLIGHTS), 1.0)["landing_ellipses"]) == 3
+
+
 def test_the_uncertainties_read_as_typed():
     assert quantity("4 m/s±2", "--wind", "speed", "m/s", "wind_speed", "dispersion_wind_sigma") == Normal(4.0, 2.0)
     assert quantity("10 mph +/- 5", "--wind", "speed", "m/s", "wind_speed",
@@ -141,10 +151,11 @@ def test_bad_inputs_are_one_line_and_exit_2(run_cli, args, field):
 
 def test_the_command_writes_samples_summary_and_plot(run_cli, tmp_path):
     out, plot = tmp_path / "d.csv", tmp_path / "d.png"
-    code, text, err = run_cli("dispersion", ALPHA, "-n", "8", *SPREADS, "--workers", "1", "-o", out, "--plot", plot)
+    n = ds.MIN_ELLIPSE_FLIGHTS     # enough for the ellipses
+    code, text, err = run_cli("dispersion", ALPHA, "-n", n, *SPREADS, "--workers", "1", "-o", out, "--plot", plot)
     assert code == 0, err
     rows = list(csv.DictReader(io.StringIO(out.read_text())))
-    assert [int(r["sample"]) for r in rows] == list(range(8)) and not any(r["error"] for r in rows)
+    assert [int(r["sample"]) for r in rows] == list(range(n)) and not any(r["error"] for r in rows)
     assert all(float(r["wind_speed"]) >= 0 for r in rows)
     assert plot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert "1σ ellipse" in text and "P(no-go)" in text

@@ -42,7 +42,8 @@ def dispersion_plot(rows: list[dict], facts: dict, path: str, required: float, t
     ground.set_aspect("equal", adjustable="datalim")
     ground.set_xlabel("east of the pad (m)")
     ground.set_ylabel("north of the pad (m)")
-    ground.set_title("where it lands")
+    ground.set_title("where it lands" if facts.get("landing_ellipses") else
+                     f"where it lands (no ellipses: {len(flown)} flights)")
     ground.grid(alpha=0.3)
     ground.legend(fontsize=7, loc="best")
     _histogram(apogee, [r["apogee_altitude"] for r in flown], "apogee (m)", "apogee", facts, "apogee_altitude")

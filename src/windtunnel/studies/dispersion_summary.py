@@ -9,15 +9,14 @@ PERCENTILES = (5, 50, 95)
 SPREAD = ("apogee_altitude", "landing_distance", "min_margin_cal", "alpha_max_deg", "max_speed", "descent_rate")
 # For a 2-D normal the k-σ ellipse holds 1 − exp(−k²/2) of the points: 39 %, 86 %, 99 % for k = 1, 2, 3.
 SIGMAS = (1, 2, 3)
+# Fewer landings give a covariance too rough for a 99 % ellipse to mean anything: none is drawn or printed.
+MIN_ELLIPSE_FLIGHTS = 10
 
 
 def ellipse(east: np.ndarray, north: np.ndarray, k: float) -> dict:
     """The k-σ ellipse of the landing points: the centre, the semi-axes k√λ of their covariance's
     eigenvalues λ, and the major axis's bearing (degrees clockwise from north)."""
     centre = (float(np.mean(east)), float(np.mean(north)))
-    if len(east) < 3:
-        return {"sigma": k, "east": centre[0], "north": centre[1], "semi_major": 0.0, "semi_minor": 0.0,
-                "bearing_deg": 0.0}
     values, vectors = np.linalg.eigh(np.cov(np.vstack([east, north])))
     major = vectors[:, 1]
     return {"sigma": k, "east": centre[0], "north": centre[1], "semi_major": k * math.sqrt(max(values[1], 0.0)),
@@ -42,7 +41,7 @@ def summary(rows: list[dict], required: float) -> dict:
                           for key in SPREAD}
     east = np.array([r["landing_east"] for r in flown])
     north = np.array([r["landing_north"] for r in flown])
-    out["landing_ellipses"] = [ellipse(east, north, k) for k in SIGMAS]
+    out["landing_ellipses"] = [ellipse(east, north, k) for k in SIGMAS] if len(flown) >= MIN_ELLIPSE_FLIGHTS else []
     out["p_below_required_margin"] = sum(not r["min_margin_cal"] >= required for r in flown) / len(flown)
     out["required_margin_cal"] = required
     return out
@@ -70,6 +69,8 @@ def summary_text(facts: dict, u, launch, rocket) -> str:
                            ("max_speed", "max speed, m/s"), ("descent_rate", "descent rate, m/s")):
             p = facts["percentiles"][key]
             lines.append(f"  {label:<24}" + "".join(f"{_figures(p[f'p{q}']):>10}" for q in PERCENTILES))
+        if not facts["landing_ellipses"]:
+            lines.append(f"  landing ellipses: too few flights ({facts['flown']}; at least {MIN_ELLIPSE_FLIGHTS})")
         for e in facts["landing_ellipses"]:
             lines.append(f"  landing {e['sigma']}σ ellipse: {e['semi_major']:.0f} m × {e['semi_minor']:.0f} m"
                          f" (semi-axes), major axis {e['bearing_deg']:.0f}°, centre {e['east']:.0f} m east, "
