@@ -8,6 +8,8 @@ from pathlib import Path
 
 import pytest
 
+import windtunnel
+
 from windtunnel.studies.batch import report_names
 
 from conftest import EXAMPLES, ROOT
@@ -63,6 +65,17 @@ def test_an_empty_folder_or_glob_is_one_line_and_exit_2(run_cli, tmp_path, make,
     assert code == 2 and words in err and len(err.strip().splitlines()) == 1
 
 
+def test_an_empty_folder_among_others_is_said_and_the_batch_goes_on(run_cli, tmp_path):
+    """One student's folder empty in `batch class/*/`: it stopped the whole class's batch."""
+    (tmp_path / "empty").mkdir()
+    out_csv = tmp_path / "results.csv"
+    code, _, err = run_cli("batch", tmp_path / "empty", EXAMPLES / "alpha.toml", "--workers", "1", "-o", out_csv)
+    assert code == 0, err
+    assert "nothing to analyse in" in err and "empty" in err
+    rows = out_csv.read_text().splitlines()
+    assert len(rows) == 2 and "alpha.toml" in rows[1]
+
+
 def test_report_dir_writes_each_files_report(run_cli, tmp_path):
     import pypdf
     code, _, err = run_cli("batch", EXAMPLES / "alpha.toml", "--workers", "1", "--report-dir", tmp_path / "reports")
@@ -86,3 +99,39 @@ def test_report_names_never_collide():
 def test_a_bare_rail_length_is_refused_since_each_file_has_its_own_unit(run_cli):
     code, _, err = run_cli("batch", EXAMPLES / "alpha.toml", "--rail", "36", "--workers", "1")
     assert code == 2 and '"36 in"' in err and len(err.strip().splitlines()) == 1
+
+
+def test_a_folder_says_what_it_left_out_and_why_a_row_is_incomplete(run_cli, tmp_path):
+    """A class folder holds a README, photos and a subfolder beside the meshes: they were left out without a
+    word (a student's file in a subfolder simply missing from the table). A bare mesh's row said only
+    "incomplete": now the reason, with what to give, is under the table and in its row."""
+    import shutil
+    shutil.copy(EXAMPLES / "alpha.toml", tmp_path / "alpha.toml")
+    shutil.copy(ROOT / "meshes" / "alpha.stl", tmp_path / "student.stl")
+    (tmp_path / "README.md").write_text("# class of 2026\n")
+    (tmp_path / "late").mkdir()
+    shutil.copy(ROOT / "meshes" / "alpha.stl", tmp_path / "late" / "late.stl")
+    code, out, err = run_cli("batch", tmp_path, "--workers", "1")
+    assert code == 0, err
+    assert "left out 2" in err and "README.md" in err and f"{tmp_path / 'late'}/" in err
+    said = windtunnel.load(ROOT / "meshes" / "alpha.stl").incomplete
+    assert f"incomplete: {tmp_path / 'student.stl'}: Cannot assess the stability: {said[0]}" in out
+    code, out, _ = run_cli("batch", tmp_path, "--workers", "1", "--json")
+    rows = {Path(r["file"]).name: r for r in json.loads(out)["rows"]}
+    assert said[0] in rows["student.stl"]["incomplete"] and rows["alpha.toml"]["incomplete"] is None
+    # built (--material) but without a motor: ready is incomplete for that reason, as analyze's ready line says
+    code, out, _ = run_cli("batch", tmp_path / "student.stl", "--material", "PLA", "--workers", "1")
+    code, said, _ = run_cli("analyze", tmp_path / "student.stl", "--material", "PLA")
+    ready = next(line for line in said.splitlines() if line.strip().startswith("ready: INCOMPLETE — "))
+    assert f"incomplete: {tmp_path / 'student.stl'}: {ready.split(' — ', 1)[1]}" in out
+
+
+def test_a_file_of_no_known_type_names_every_type_read(run_cli, tmp_path):
+    """It said "expected .toml, .stl or .ork" to a class whose meshes are .obj, .ply and .3mf too."""
+    from windtunnel.inputs import MESH_SUFFIXES
+    notes = tmp_path / "notes.md"
+    notes.write_text("# notes\n")
+    code, out, _ = run_cli("batch", notes, EXAMPLES / "alpha.toml", "--workers", "1", "--json")
+    assert code == 0
+    error = json.loads(out)["rows"][0]["error"]
+    assert "unknown file type '.md'" in error and all(s in error for s in (".toml", ".ork", *MESH_SUFFIXES))

@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import csv
 import io
+import json
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -102,6 +104,16 @@ def test_the_ellipses_of_a_known_normal_cloud():
     assert inside.mean() == pytest.approx(1 - math.exp(-2), abs=0.01)   # the 2σ ellipse holds 86 %
 
 
+def test_too_few_landings_draw_no_ellipse():
+    """Three landings made a "99 %" ellipse from a three-point covariance (0 m wide with two): none below
+    MIN_ELLIPSE_FLIGHTS, and the summary says why."""
+    def rows(n):
+        return [{"landing_east": float(i), "landing_north": float(i * i), "min_margin_cal": 2.0,
+                 **{k: 1.0 for k in ds.SPREAD}, "ready": "go", "failed_checks": ""} for i in range(n)]
+    assert ds.summary(rows(3), 1.0)["landing_ellipses"] == []
+    assert len(ds.summary(rows(ds.MIN_ELLIPSE_FLIGHTS), 1.0)["landing_ellipses"]) == 3
+
+
 def test_the_uncertainties_read_as_typed():
     assert quantity("4 m/s±2", "--wind", "speed", "m/s", "wind_speed", "dispersion_wind_sigma") == Normal(4.0, 2.0)
     assert quantity("10 mph +/- 5", "--wind", "speed", "m/s", "wind_speed",
@@ -119,6 +131,14 @@ def test_the_uncertainties_read_as_typed():
             fraction(bad, "--mass")
 
 
+@pytest.mark.parametrize("typed, said", [("±300%", "300 % is outside 0–30 %"), ("±-2%", "-2 % is outside 0–30 %"),
+                                         ("±0.5", "50 % is outside 0–30 %")])
+def test_a_relative_spread_out_of_range_is_told_in_percent_as_typed(typed, said):
+    """It said "3 is outside 0–0.3" of a typed ±300%."""
+    with pytest.raises(InputError, match=said):
+        fraction(typed, "--impulse")
+
+
 @pytest.mark.parametrize("args, field", [
     (("-n", "0"), "-n"), (("-n", "-5"), "-n"), (("--wind", "4 m/s±"), "--wind"), (("--mass", "2%"), "--mass"),
     (("--cg", "±3 parsecs"), "--cg"), (("--angle", "±x"), "--angle"),
@@ -131,10 +151,11 @@ def test_bad_inputs_are_one_line_and_exit_2(run_cli, args, field):
 
 def test_the_command_writes_samples_summary_and_plot(run_cli, tmp_path):
     out, plot = tmp_path / "d.csv", tmp_path / "d.png"
-    code, text, err = run_cli("dispersion", ALPHA, "-n", "8", *SPREADS, "--workers", "1", "-o", out, "--plot", plot)
+    n = ds.MIN_ELLIPSE_FLIGHTS     # enough for the ellipses
+    code, text, err = run_cli("dispersion", ALPHA, "-n", n, *SPREADS, "--workers", "1", "-o", out, "--plot", plot)
     assert code == 0, err
     rows = list(csv.DictReader(io.StringIO(out.read_text())))
-    assert [int(r["sample"]) for r in rows] == list(range(8)) and not any(r["error"] for r in rows)
+    assert [int(r["sample"]) for r in rows] == list(range(n)) and not any(r["error"] for r in rows)
     assert all(float(r["wind_speed"]) >= 0 for r in rows)
     assert plot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert "1σ ellipse" in text and "P(no-go)" in text
@@ -165,3 +186,115 @@ def test_a_design_without_a_motor_is_told_where_one_goes(run_cli, tmp_path):
     path.write_text(re.sub(r"\[motor\][^\[]*", "", (EXAMPLES / "alpha.toml").read_text()))
     code, out, err = run_cli("dispersion", path, "-n", "5", "--workers", "1")
     assert code == 2 and "motor: missing: a dispersion flies the rocket (add [motor] in the design file)" in err
+
+
+def test_one_flight_is_one_flight_and_the_histograms_count_whole_flights(run_cli, tmp_path, monkeypatch):
+    """"1 flights" in the summary and the plot's title; "17.5 flights" on a histogram's axis."""
+    import matplotlib.pyplot as plt
+    shown = []
+    monkeypatch.setattr(plt, "close", lambda fig: shown.append(fig))
+    code, out, err = run_cli("dispersion", ALPHA, "-n", "1", "--workers", "1", "--plot", tmp_path / "d.png")
+    assert code == 0, err
+    assert out.startswith("Alpha-like: 1 flight (") and shown[0]._suptitle.get_text() == "Alpha-like: 1 flight"
+    code, _, err = run_cli("dispersion", ALPHA, "-n", "40", "--workers", "1", "--wind", "4 m/s±2",
+                           "--plot", tmp_path / "d.png")
+    assert code == 0, err
+    for ax in shown[1].axes[1:]:
+        ticks = ax.get_yticks()
+        assert len(ticks) > 2 and all(float(t).is_integer() for t in ticks), ticks
+
+
+@pytest.mark.parametrize("staged", [EXAMPLES / "two_stage.toml",
+                                    Path("/work/shared/reference/openrocket/two-stage-high-power-rocket.ork")])
+def test_a_staged_rocket_is_not_dispersed_as_its_booster_alone(run_cli, staged):
+    """Flown as one rocket the two-stage example climbed to 100 m on its booster's C6 (staged: 569 m), and
+    OpenRocket's two-stage file to 223 m (654 m): every sample a confident wrong apogee and landing."""
+    if not staged.exists():
+        pytest.skip(f"{staged} is not here")
+    code, out, err = run_cli("dispersion", staged, "-n", "2", "--workers", "1")
+    assert code == 2 and out == "" and "a multi-stage rocket flies staged" in err and len(err.splitlines()) == 1
+
+
+def test_what_it_prints_is_what_its_rows_say(run_cli, tmp_path):
+    """The printed probabilities and percentiles, recomputed from the CSV it writes; a landing 1.2 km away is
+    printed in metres (it was "1.21e+03")."""
+    out = tmp_path / "d.csv"
+    code, text, err = run_cli("dispersion", ALPHA, "-n", "24", "--workers", "1", "--wind", "7 m/s±1", "--cg",
+                              "+12 mm±6", "-o", out)
+    assert code == 0, err
+    rows = list(csv.DictReader(out.open()))
+    n = len(rows)
+    no_go = sum(r["ready"] == "no-go" for r in rows) / n
+    below = sum(not float(r["min_margin_cal"]) >= 1.0 for r in rows) / n
+    assert 0 < no_go < 1 and f"P(no-go) {100 * no_go:.1f} %; P(smallest margin below 1 cal) {100 * below:.1f} %" in text
+    for name in {c for r in rows for c in r["failed_checks"].split()}:
+        assert f"{name} {100 * sum(name in r['failed_checks'].split() for r in rows) / n:.1f} %" in text
+    landing = np.percentile([float(r["landing_distance"]) for r in rows], (5, 50, 95))
+    assert max(landing) > 1000 and "e+0" not in text
+    line = next(x for x in text.splitlines() if x.strip().startswith("landing from the pad"))
+    assert [float(v) for v in line.split()[-3:]] == pytest.approx(landing, rel=5e-3)
+
+
+def test_a_bare_cg_spread_is_in_the_designs_unit(run_cli, write_design):
+    """`--cg ±0.1` on a design in inches was 0.1 mm (no spread to speak of); analyze's --cg and --rail read a
+    bare number in the design's unit, and so does the dispersion's."""
+    inches = write_design("""
+        name = "inches"
+        units = { length = "in", mass = "oz" }
+        [[component]]
+        kind = "nose"
+        length = 3
+        diameter = 1
+        material = "balsa"
+        [[component]]
+        kind = "body"
+        length = 8
+        diameter = 1
+        thickness = 0.02
+        material = "cardboard"
+        [[fins]]
+        count = 3
+        root_chord = 2
+        tip_chord = 1.2
+        span = 2
+        sweep = 0.8
+        thickness = 0.08
+        material = "balsa"
+        [motor]
+        designation = "C6-5"
+        """, "inches.toml")
+    code, out, err = run_cli("dispersion", inches, "-n", "1", "--workers", "1", "--cg", "±0.1", "--json")
+    assert code == 0, err
+    assert json.loads(out)["uncertainties"]["cg_shift"]["sigma"] == pytest.approx(0.00254)
+
+
+def test_a_sample_that_never_leaves_the_rail_is_a_no_go_in_the_probabilities(run_cli, write_design, tmp_path):
+    """The Alpha with 350 g of payload on its C6, its structure ±30 %: the heaviest draws never leave the rail.
+    They were left out of every probability ("P(no-go) 0.0 %" with 3 of 20 grounded): each is now assessed as
+    analyze assesses it — no-go, thrust-to-weight failing — and counted."""
+    heavy = write_design(ALPHA.read_text().replace("mass = 8\n", "mass = 350\n", 1).replace(
+        'file = "Estes_C6.eng"', 'designation = "C6-5"'), "heavy.toml")
+    out = tmp_path / "d.csv"
+    code, text, err = run_cli("dispersion", heavy, "-n", "20", "--mass", "±30%", "--workers", "1", "-o", out)
+    assert code == 0, err
+    rows = list(csv.DictReader(out.open()))
+    grounded = [r for r in rows if "never leaves the launch rail" in r["error"]]
+    assert 0 < len(grounded) < len(rows)
+    assert all(r["ready"] == "no-go" and "thrust_to_weight" in r["failed_checks"].split() for r in grounded)
+    no_go = sum(r["ready"] == "no-go" for r in rows) / len(rows)
+    assert no_go >= len(grounded) / len(rows) and f"P(no-go) {100 * no_go:.1f} %" in text
+    assert f"{len(grounded)} never left the rail" in text
+
+
+def test_a_plot_of_samples_not_flown_says_so(tmp_path, monkeypatch):
+    """Every sample grounded: the plot was three empty panels with made-up axes, titled "3 flights"."""
+    import matplotlib.pyplot as plt
+
+    from windtunnel.present.dispersion_plot import dispersion_plot
+    shown = []
+    monkeypatch.setattr(plt, "close", lambda fig: shown.append(fig))
+    rows = [{"sample": i, "ready": "no-go", "error": "the rocket never leaves the launch rail"} for i in range(3)]
+    dispersion_plot(rows, {}, str(tmp_path / "d.png"), 1.0, "t: 3 flights")
+    fig = shown[0]
+    assert "3 not flown" in fig._suptitle.get_text()
+    assert all(any(t.get_text() == "no sample was flown" for t in ax.texts) for ax in fig.axes)

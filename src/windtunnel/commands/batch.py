@@ -15,7 +15,8 @@ SHARED = ("mach", "min_margin", "max_margin", "rail_text", "units", "axis", "nos
 
 @click.command("batch")
 @click.argument("files", nargs=-1, required=True)
-@click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write the table as CSV.")
+@click.option("-o", "--output", type=click.Path(dir_okay=False), metavar="FILE.csv|.json",
+              help="Write the table as CSV, or as the --json document.")
 @click.option("--json", "as_json", is_flag=True, help="Print the table as one JSON object (SI units).")
 @click.option("--report-dir", type=click.Path(file_okay=False), metavar="DIR",
               help="Also write each file's report PDF into DIR (made if missing), named after the file.")
@@ -26,10 +27,15 @@ def command(files, output, as_json, report_dir, paper, workers, scheduler, timeo
             rail_text, **mesh):
     """Analyse FILES (designs, meshes, .ork; folders and quoted globs too): one row each, errors in their row."""
     from ..studies import batch, engine
-    from ..studies.rows import columns, to_csv
+    from ..studies.rows import columns
     from .fly import rail_length
 
-    paths = batch.expand(list(files))
+    paths, left_out, empty = batch.expand(list(files))
+    for line in empty:   # one empty folder among the class's does not stop the batch
+        click.echo(f"batch: nothing to analyse in {line}", err=True)
+    if left_out:   # a folder's README, its photos, its subfolders: said, so no file is missed unseen
+        click.echo(f"batch: left out {len(left_out)} (not a design, mesh or .ork file; a folder inside is not "
+                   f"searched: name it, or a glob such as 'dir/**/*.stl'): {', '.join(left_out)}", err=True)
     if rail_text is not None and _bare(rail_text):
         raise InputError("", "--rail", f'{rail_text!r} has no unit, and the files of a batch have their own length '
                          f'units: give one ("{rail_text.strip()} in", "{rail_text.strip()} m")')
@@ -43,7 +49,7 @@ def command(files, output, as_json, report_dir, paper, workers, scheduler, timeo
             raise InputError(report_dir, "--report-dir", f"cannot make the folder ({exc.strerror or exc})") from None
         reports = [str(p) for p in batch.report_names(paths, folder)]
     options = batch.BatchOptions(mach=mach, min_margin=min_margin, max_margin=max_margin,
-                                 rail_length=rail_length(rail_text), paper=paper,
+                                 rail_length=rail_length(rail_text), rail_given=rail_text is not None, paper=paper,
                                  mesh={k: v for k, v in mesh.items() if v is not None})
     items = [(i, str(p), r) for i, (p, r) in enumerate(zip(paths, reports))]
     rows = engine.run(batch.run_chunk, lambda chunk: (chunk, options), items, workers=workers, scheduler=scheduler,
@@ -51,10 +57,11 @@ def command(files, output, as_json, report_dir, paper, workers, scheduler, timeo
     for row, path in zip(rows, paths):
         row["file"] = str(path)
     names = columns(rows, ("file", "name"))
+    document = {"columns": names, "rows": [{n: row.get(n) for n in names} for row in rows]}
     if output:
-        write_table(output, to_csv(rows, names))
+        write_table(output, rows, names, document)
     if as_json:
-        click.echo(to_json({"columns": names, "rows": [{n: row.get(n) for n in names} for row in rows]}))
+        click.echo(to_json(document))
     else:
         click.echo(study_table(rows, names, ["file", "name"]))
     failed = sum(1 for row in rows if row.get("error"))

@@ -86,12 +86,15 @@ def balance_point(value: str | None, option: str, rocket, fore: float = 0.1):
 
 
 def parse_speed(text: str, option: str, range_name: str) -> float:
-    """A CLI speed such as "5 m/s" or "20 mph" in m/s (a bare number is in m/s), inside its limits range."""
+    """A CLI speed such as "5 m/s" or "20 mph" in m/s (a bare number is in m/s), inside its limits range; a
+    wind to launch in (``wind_speed``) given bare above the safety code's limit is asked for its unit."""
     from .. import limits
     try:
         speed = units.parse(text, "speed", "m/s")
     except units.UnitError as exc:
         raise InputError("", option, str(exc)) from None
+    if range_name == "wind_speed":
+        limits.check_bare_wind(text, speed, "", option)
     return limits.check(range_name, speed, "", option)
 
 
@@ -286,30 +289,44 @@ def check_target(option: str, target: str | None, inputs=()) -> None:
         check(target, option, inputs)
 
 
+PLOT_FORMATS = (".png", ".pdf", ".svg", ".jpg", ".jpeg")
+
+
+def check_plot_format(plot_path: str | None) -> None:
+    """``--plot FILE`` names one of the image formats the plots are written in (before any work is done)."""
+    if plot_path and Path(plot_path).suffix.lower() not in PLOT_FORMATS:
+        raise InputError(plot_path, "--plot", f"unknown image format (use {', '.join(PLOT_FORMATS)})")
+
+
 def check_table_target(target: str | None, inputs=()) -> None:
-    """``-o`` of a study's table: as ``check_target``, and named .csv (a CSV named .xlsx is what a
+    """``-o`` of a study's table: as ``check_target``, and named .csv or .json (a CSV named .xlsx is what a
     spreadsheet then refuses to open)."""
     check_target("-o", target, inputs)
-    if target is not None and Path(target).suffix.lower() != ".csv":
-        raise InputError(target, "-o", "the table is written as CSV: name the file .csv")
+    if target is not None and Path(target).suffix.lower() not in (".csv", ".json"):
+        raise InputError(target, "-o", "writes the table as CSV (.csv) or as --json prints it (.json): name the "
+                                       "file so")
 
 
-def write_table(path: str, text: str) -> None:
-    """Write a study's table (CSV) atomically (``check_target`` it before the study runs)."""
+def write_table(path: str, rows: list[dict], names: list[str], document: dict) -> None:
+    """Write a study's table atomically (``check_table_target`` it before the study runs): the ``rows`` as CSV,
+    or for a .json name the ``document`` ``--json`` prints."""
     from ..outputs import write_text
+    from ..studies.rows import to_csv
 
+    text = to_json(document) + "\n" if path.lower().endswith(".json") else to_csv(rows, names)
     try:
         write_text(path, text)
     except OSError as exc:
         raise InputError(path, "-o", f"cannot write the table: {exc.strerror or exc}") from None
 
 
-TABLE_SHOWN = ("ready", "verdict", "min_margin_cal", "launch_margin_cal", "burnout_margin_cal", "apogee_altitude")
+TABLE_SHOWN = ("ready", "verdict", "failed_checks", "min_margin_cal", "launch_margin_cal", "burnout_margin_cal",
+               "apogee_altitude")
 
 
 def study_table(rows: list[dict], names: list[str], inputs: list[str]) -> str:
-    """A study's table on the terminal: the ``inputs`` columns, go / no-go, the verdict, the governing, launch
-    and burnout margins (and apogee), and any error."""
+    """A study's table on the terminal: the ``inputs`` columns, go / no-go, the verdict, the checks that fail
+    (why a stable variant is no-go), the governing, launch and burnout margins (and apogee), and any error."""
     shown = inputs + [n for n in TABLE_SHOWN if n in names] + ["error"]
 
     def fmt(value):
@@ -322,7 +339,17 @@ def study_table(rows: list[dict], names: list[str], inputs: list[str]) -> str:
     widths = [max([len(n)] + [len(c[k]) for c in cells]) for k, n in enumerate(shown)]
     lines = ["  ".join(n.ljust(w) for n, w in zip(shown, widths)).rstrip()]
     lines += ["  ".join(c.ljust(w) for c, w in zip(cell, widths)).rstrip() for cell in cells]
-    return "\n".join(lines)
+    return "\n".join(lines + _why_incomplete(rows))
+
+
+def _why_incomplete(rows: list[dict]) -> list[str]:
+    """Below the table, why each incomplete row is not assessed (a bare mesh's build, a part alone), once per
+    reason with the files (or variants) it holds for: the table shows only "incomplete"."""
+    reasons: dict[str, list[str]] = {}
+    for row in rows:
+        if row.get("incomplete"):
+            reasons.setdefault(row["incomplete"], []).append(row.get("file") or f"variant {row.get('variant')}")
+    return [f"incomplete: {', '.join(which)}: {why}" for why, which in reasons.items()]
 
 
 def exit_on_bugs(rows: list[dict]) -> None:

@@ -9,10 +9,8 @@ import click
 
 from .. import limits, units
 from ..errors import InputError, printable
-from .common import (Finite, as_it_is, check_outputs, input_files, input_options, load_input, needs_a_body,
-                     parse_length, parse_speed, resolve_design, stage_drag_coefficients, to_json)
-
-PLOT_FORMATS = (".png", ".pdf", ".svg", ".jpg", ".jpeg")
+from .common import (Finite, as_it_is, check_outputs, check_plot_format, input_files, input_options, load_input,
+                     needs_a_body, parse_length, parse_speed, resolve_design, stage_drag_coefficients, to_json)
 
 
 def rail_length(text: str | None, default_unit: str = "m") -> float:
@@ -20,6 +18,15 @@ def rail_length(text: str | None, default_unit: str = "m") -> float:
     (in metres where there is no one design, as for batch and sweep)."""
     from ..limits import RANGES
     return 1.0 if text is None else parse_length(text, "--rail", default_unit, RANGES["rail_length"])
+
+
+def design_rail(path, text: str | None, default_unit: str = "m") -> float:
+    """The rail a design is launched from: --rail, else its file's ``[launch] rail_length`` (as fly takes it),
+    else 1 m. analyze's rail-exit speed, crosswind envelope and checks are those of the rail fly flies from."""
+    if text is None and path is not None and Path(path).suffix.lower() == ".toml" and Path(path).is_file():
+        from ..inputs.design import launch_conditions
+        return launch_conditions(path).get("rail_length", 1.0)
+    return rail_length(text, default_unit)
 
 
 def site_altitude(text: str | None) -> float:
@@ -43,7 +50,6 @@ def launch_from(path: Path, given: dict, atmosphere):
     """The Launch: the command-line options over the design file's [launch] table over the defaults."""
     from .. import limits
     from ..flight.trajectory import Launch
-    from ..flight.wind import REFERENCE_HEIGHT, Wind
     table = {}
     if path.suffix.lower() == ".toml":
         from ..inputs.design import launch_conditions
@@ -51,11 +57,7 @@ def launch_from(path: Path, given: dict, atmosphere):
     c = {**table, **{k: v for k, v in given.items() if v is not None}}
     if "wind_height" in c:
         limits.check("wind_height", c["wind_height"], "", "--wind-height")
-    wind = Wind(speed=c.get("wind", 0.0), from_bearing=c.get("wind_from", 270.0),
-                profile=c.get("wind_profile", "power"), reference_height=c.get("wind_height", REFERENCE_HEIGHT),
-                turbulence=c.get("turbulence", 0.0), seed=c.get("seed", 1))
-    return Launch(rail_length=c.get("rail_length", 1.0), angle=math.radians(c.get("rail_angle", 0.0)),
-                  atmosphere=atmosphere, wind=wind, bearing=c.get("rail_bearing"))
+    return Launch.from_conditions(c, atmosphere)
 
 
 def _with_motor(rocket, spec: str, delay: float | None):
@@ -82,7 +84,8 @@ def _with_motor(rocket, spec: str, delay: float | None):
 @click.option("--rail", "rail_text", metavar="LENGTH", help='Launch rail or rod length [default: 1 m], e.g. "36 in" (a bare number is in the design\'s length unit).')
 @click.option("--angle", type=Finite(0, 60), help="Rail angle from the vertical, degrees [default: 0].")
 @click.option("--wind", "wind_text", metavar="SPEED",
-              help='Mean wind at the reference height, e.g. "5 m/s", "12 mph", "10 kn" [default: still air].')
+              help='Mean wind at the reference height, e.g. "5 m/s", "12 mph", "10 kn" (a bare number is m/s; above '
+                   '20 mph it needs its unit) [default: still air].')
 @click.option("--wind-from", type=Finite(0, 360), metavar="DEG",
               help="Where the wind blows from, degrees clockwise from north [default: 270, a westerly]. "
                    "The rail leans into it.")
@@ -126,8 +129,7 @@ def command(design, motor_spec, delay, eject, rail_text, angle, wind_text, wind_
     from ..flight.memo import hand_method
     from ..flight.trajectory import fly
 
-    if plot_path and Path(plot_path).suffix.lower() not in PLOT_FORMATS:
-        raise InputError(plot_path, "--plot", f"unknown image format (use {', '.join(PLOT_FORMATS)})")
+    check_plot_format(plot_path)
     site = site_altitude(site_text)
     atmosphere = Atmosphere.at_site(site, None if temperature is None else temperature + 273.15)
     wind_height = parse_length(wind_height_text, "--wind-height", "m") if wind_height_text else None
@@ -252,6 +254,13 @@ def _json(rocket, launch, drag, flight, hand, plot_path) -> dict:
     }
 
 
+def _air(launch, method: str) -> str:
+    """The air flown in: the wind, or still air for the point mass and the memo's steps (which fly no wind)."""
+    if method == "rigid" or launch.wind.calm:
+        return launch.wind.describe()
+    return f"still air: the {method} method flies no wind (the {launch.wind.describe()} needs --method rigid)"
+
+
 def render(rocket, launch, drag, flight, hand) -> str:
     from ..inputs.delays import delays_text
     m = rocket.motor.motor
@@ -270,7 +279,8 @@ def render(rocket, launch, drag, flight, hand) -> str:
              + (f"measured C_D {drag.value:g}" if drag.finish == "measured" else
                 f"drag build-up ({drag.finish} finish, {drag.fin_section} fin edges)")
              + f"; method {f.method}",
-             f"  {launch.wind.describe()}" + (f"; rail leaning towards {launch.rail_bearing:g}°" if launch.angle else ""),
+             f"  {_air(launch, f.method)}"
+             + (f"; rail leaning towards {launch.rail_bearing:g}°" if launch.angle else ""),
              "",
              f"  {'':<20}{'with drag (' + f.method + ')':<38}memo hand method, no drag"]
 

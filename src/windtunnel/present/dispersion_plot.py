@@ -18,7 +18,15 @@ def dispersion_plot(rows: list[dict], facts: dict, path: str, required: float, t
 
     flown = [r for r in rows if not r.get("error")]
     fig, (ground, apogee, margin) = plt.subplots(1, 3, figsize=(13, 4.4), gridspec_kw={"width_ratios": [1.3, 1, 1]})
-    fig.suptitle(title)
+    missing = len(rows) - len(flown)
+    fig.suptitle(title + (f" ({missing} not flown: see the table's error)" if missing else ""))
+    if not flown:   # every sample grounded (or failed): empty panels say so rather than show bare axes
+        for ax in (ground, apogee, margin):
+            ax.text(0.5, 0.5, "no sample was flown", ha="center", va="center", transform=ax.transAxes)
+            ax.set_xticks([])
+            ax.set_yticks([])
+        _save(fig, path)
+        return
     east = np.array([r["landing_east"] for r in flown])
     north = np.array([r["landing_north"] for r in flown])
     nogo = np.array([r["ready"] == "no-go" for r in flown], dtype=bool)
@@ -34,7 +42,8 @@ def dispersion_plot(rows: list[dict], facts: dict, path: str, required: float, t
     ground.set_aspect("equal", adjustable="datalim")
     ground.set_xlabel("east of the pad (m)")
     ground.set_ylabel("north of the pad (m)")
-    ground.set_title("where it lands")
+    ground.set_title("where it lands" if facts.get("landing_ellipses") else
+                     f"where it lands (no ellipses: {len(flown)} flights)")
     ground.grid(alpha=0.3)
     ground.legend(fontsize=7, loc="best")
     _histogram(apogee, [r["apogee_altitude"] for r in flown], "apogee (m)", "apogee", facts, "apogee_altitude")
@@ -44,6 +53,11 @@ def dispersion_plot(rows: list[dict], facts: dict, path: str, required: float, t
                "min_margin_cal")
     margin.axvline(required, color="tab:red", linewidth=1.5, label=f"required {required:g} cal")
     margin.legend(fontsize=7)
+    _save(fig, path)
+
+
+def _save(fig, path: str) -> None:
+    import matplotlib.pyplot as plt
     fig.tight_layout()
     target = Path(path)
     with atomic_path(target) as tmp:
@@ -52,6 +66,7 @@ def dispersion_plot(rows: list[dict], facts: dict, path: str, required: float, t
 
 
 def _histogram(ax, values, xlabel: str, title: str, facts: dict, key: str) -> None:
+    from matplotlib.ticker import MaxNLocator
     ax.hist(values, bins=min(40, max(5, len(values) // 10)), color="tab:gray", alpha=0.8)
     p = facts.get("percentiles", {}).get(key, {})
     for name, style in (("p5", ":"), ("p50", "-"), ("p95", ":")):
@@ -59,5 +74,6 @@ def _histogram(ax, values, xlabel: str, title: str, facts: dict, key: str) -> No
             ax.axvline(p[name], color="black", linestyle=style, linewidth=1)
     ax.set_xlabel(xlabel, fontsize=8)
     ax.set_ylabel("flights")
+    ax.yaxis.set_major_locator(MaxNLocator(integer=True))   # a count of flights: no 17.5 on the axis
     ax.set_title(f"{title} (5/50/95 %)", fontsize=9)
     ax.grid(alpha=0.3)

@@ -24,28 +24,39 @@ def suffixes() -> set[str]:
     return {".toml", ".ork", *MESH_SUFFIXES}
 
 
-def expand(arguments: list[str]) -> list[Path]:
-    """The files named: a folder gives its design, mesh and .ork files, a quoted glob its matches; a plain
-    name is kept as given (a missing one becomes its row's error). Each file once, in the order named."""
+def expand(arguments: list[str]) -> tuple[list[Path], list[str], list[str]]:
+    """The files named; what a folder held that is left out (its other files, its folders: not searched); and
+    the one-line error of each folder or glob with nothing to analyse, which does not stop the others
+    (InputError when nothing is left at all).
+
+    A folder gives its design, mesh and .ork files, a quoted glob its matches; a plain name is kept as given
+    (a missing one becomes its row's error). Each file once, in the order named."""
     known = suffixes()
     out: list[Path] = []
+    left: list[str] = []
+    empty: list[InputError] = []
     for arg in arguments:
         path = Path(arg)
         if path.is_dir():
             found = sorted(p for p in path.iterdir() if p.is_file() and p.suffix.lower() in known)
             if not found:
-                raise InputError(arg, "", f"the folder holds no design, mesh or .ork file ({', '.join(sorted(known))})")
+                empty.append(InputError(arg, "", "the folder holds no design, mesh or .ork file "
+                                                 f"({', '.join(sorted(known))})"))
             out += found
+            left += [str(p) + ("/" if p.is_dir() else "") for p in sorted(path.iterdir())
+                     if p not in found and not p.name.startswith(".")]
         elif glob.has_magic(arg) and not path.exists():
             found = sorted(Path(p) for p in glob.glob(arg, recursive=True)
                            if Path(p).is_file() and Path(p).suffix.lower() in known)
             if not found:
-                raise InputError(arg, "", "matches no design, mesh or .ork file")
+                empty.append(InputError(arg, "", "matches no design, mesh or .ork file"))
             out += found
         else:
             out.append(path)
+    if not out and empty:
+        raise empty[0]
     seen: set[Path] = set()
-    return [p for p in out if not (p.resolve() in seen or seen.add(p.resolve()))]
+    return [p for p in out if not (p.resolve() in seen or seen.add(p.resolve()))], left, [e.line() for e in empty]
 
 
 def report_names(files: list[Path], folder: Path) -> list[Path]:
@@ -74,12 +85,15 @@ def run_chunk(items: list[tuple[int, str, str | None]], options: BatchOptions) -
 def file_row(path: Path, report: Path | None, options: BatchOptions) -> dict:
     from .. import load
     from ..inputs import MESH_SUFFIXES, stage_count
-    from .assess import assess, with_upper_stages
+    from .assess import assess, with_own_rail, with_upper_stages
     from .rows import analysis_row, failure
 
     try:
         given = options.mesh if path.suffix.lower() in MESH_SUFFIXES else {}
         rocket = load(path, **given)
+        if path.suffix.lower() == ".toml":   # a design's own [launch] rail, as analyze takes it
+            from ..inputs.design import launch_conditions
+            options = with_own_rail(options, launch_conditions(path))
         result = with_upper_stages(assess(rocket, options), stage_count(path), lambda k: load(path, stage=k),
                                    options)
     except Exception as exc:   # noqa: BLE001 — one bad file never stops the batch; rows.failure marks our bugs

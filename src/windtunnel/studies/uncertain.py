@@ -54,6 +54,8 @@ def quantity(text: str, option: str, kind: str | None, default_unit: str, nomina
     except ValueError:
         raise InputError("", option, f"{text!r} is not a number ± its spread (such as \"270±30\")") from None
     if head:
+        if nominal_range == "wind_speed":   # "20±5": 20 m/s, or 20 mph without its unit?
+            limits.check_bare_wind(head, nominal, "", option)
         limits.check(nominal_range, nominal, "", option)
     return Normal(nominal, limits.check(sigma_range, sigma, "", f"{option} (its ±)"))
 
@@ -68,4 +70,5 @@ def fraction(text: str, option: str) -> Normal:
     except ValueError:
         raise InputError("", option, f"{text!r} is not a relative spread such as \"±2%\"") from None
     value = value / 100.0 if not spread.endswith("%") and value > 1 else value
-    return Normal(1.0, limits.check("dispersion_fraction", value, "", option))
+    limits.check("dispersion_fraction", 100.0 * value, "", option)   # in percent, as it is typed
+    return Normal(1.0, value)
