@@ -79,8 +79,10 @@ def test_motor_per_stage(run_cli):
 def test_catalogue_has_the_motors_people_fly():
     b6, delay = motors.find("B6-4")
     assert (b6.manufacturer, delay) == ("Estes", 4.0) and set(b6.delays) >= {"0", "2", "4", "6"}
-    assert b6.mass_curve is not None and b6.mass_curve[0] == pytest.approx(b6.total_mass)
-    assert b6.mass_curve[-1] == pytest.approx(b6.burnout_mass)
+    assert b6.data_source == "cert"        # its certification .eng, with the delays of the user's .rse
+    a8, _ = motors.find("A8-3")            # a .rse flown (the certification points): its mass through the burn
+    assert a8.mass_curve is not None and a8.mass_curve[0] == pytest.approx(a8.total_mass)
+    assert a8.mass_curve[-1] == pytest.approx(a8.burnout_mass)
     e12, _ = motors.find("E12", "Estes")
     assert 25 < e12.total_impulse < 32 and e12.impulse_class == "E"   # not Ellis Mountain's 41 N·s F
     assert [m.designation for m in motors.search("D12-5")] == ["D12"]

@@ -211,6 +211,10 @@ class Motor:
     mass_curve: tuple[float, ...] | None = None   # kg at each ``time`` point (None: proportional to impulse)
     cg_curve: tuple[float, ...] | None = None     # m from the fore end at each ``time`` (None: mid-length)
     notes: tuple[str, ...] = ()   # what reading the file changed in its curve (points put in time order)
+    # who measured the curve, as thrustcurve.org's 00INDEX.txt states it for a bundled file of these points:
+    # "cert" (a NAR, TRA or CAR certification test), "mfr" (the maker), "user" (a user digitised it); "": not
+    # stated (a user's own file, one the index leaves out)
+    data_source: str = ""
 
     @property
     def burnout_mass(self) -> float:

@@ -11,7 +11,7 @@ def motor_row(m) -> dict:
             "total_impulse": m.total_impulse, "burn_time": m.burn_time, "average_thrust": m.average_thrust,
             "peak_thrust": max(m.thrust), "delays": list(m.delays), "diameter": m.diameter, "length": m.length,
             "propellant_mass": m.propellant_mass, "total_mass": m.total_mass, "source": m.source,
-            "mass_tabulated": m.mass_curve is not None}
+            "data_source": m.data_source or None, "mass_tabulated": m.mass_curve is not None}
 
 
 @click.command("motors")
@@ -20,10 +20,12 @@ def motor_row(m) -> dict:
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object: the motors as a list (SI units).")
 def command(query, diameter_text, as_json):
     """List the bundled motors matching QUERY: a designation with or without its delay ("D12-5", "C6"),
-    a maker ("estes") or a class ("G"). Delays in seconds; P = plugged (no ejection charge)."""
+    a maker ("estes") or a class ("G"). Delays in seconds; P = plugged (no ejection charge). Before the
+    delays: where the curve flown comes from (thrustcurve.org's data source: cert, mfr or user) and its file."""
     from ..errors import InputError
     from ..inputs import motors
     from ..inputs.delays import delays_text
+    from ..inputs.motor_catalogue import ARCHIVE, CURVE_FROM
     from .common import parse_length
 
     diameter = parse_length(diameter_text, "--diameter", "mm")
@@ -41,14 +43,20 @@ def command(query, diameter_text, as_json):
     if as_json:
         click.echo(to_json({"motors": [motor_row(m) for m in found]}))
         return
+    files = [m.source.removeprefix("bundled:").removeprefix(f"{ARCHIVE}/") for m in found]
+    width = max(len("file"), *map(len, files))
     header = (f"{'motor':<16}{'maker':<22}{'class':>5}{'impulse':>11}{'burn':>8}{'avg':>8}{'peak':>8}"
-              f"{'dia':>6}{'mass':>8}  delays")
+              f"{'dia':>6}{'mass':>8}  data  {'file':<{width}}  delays")
     lines = [header, f"{'':<43}{'N·s':>11}{'s':>8}{'N':>8}{'N':>8}{'mm':>6}{'g':>8}"]
-    for m in found:
+    for m, file in zip(found, files):
         lines.append(f"{m.designation[:15]:<16}{m.manufacturer[:21]:<22}{m.impulse_class:>5}"
                      f"{m.total_impulse:>11.2f}{m.burn_time:>8.2f}{m.average_thrust:>8.1f}{max(m.thrust):>8.1f}"
-                     f"{m.diameter * 1000:>6.0f}{m.total_mass * 1000:>8.1f}  {delays_text(m.delays)}")
+                     f"{m.diameter * 1000:>6.0f}{m.total_mass * 1000:>8.1f}  {m.data_source or '-':<4}  "
+                     f"{file:<{width}}  {delays_text(m.delays)}")
     lines.append(f"{len(found)} motor{'s' if len(found) != 1 else ''}"
                  + (f" matching {query!r}" if query else " in the bundled catalogue")
                  + (f" of {diameter * 1000:g} mm" if diameter else "") + "; P = plugged (no ejection charge)")
+    lines.append("data: where the curve flown comes from (thrustcurve.org's index): "
+                 + ", ".join(f"{k} = {v}" for k, v in CURVE_FROM.items()) + ", - = not stated")
+    lines.append(f"file: in the bundled {ARCHIVE}, or beside it (the single .eng files, the database)")
     click.echo("\n".join(lines))

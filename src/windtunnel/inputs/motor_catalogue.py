@@ -1,11 +1,12 @@
 """The bundled motor catalogue: indexed once, then read from a cache file.
 
-Sources, in order of preference when two describe the same motor (same maker, designation and size), after
-a file read as written over one whose times were put in order, and a curve in its designation's impulse
-class over one a class off: thrustcurve.org's RockSim ``.rse`` files (every delay the maker offers, mass and CG through the burn), the
-single ``.eng`` files shipped beside them, the thrustcurve.org ``.eng`` files of December 2015 (the ones
-OpenRocket 15.03 shipped; in ``thrustcurve-org-2015.zip`` with thrustcurve.org's 00INDEX.txt), and the
-concatenated thrustcurve database. A motor's delays are the union of every source's for it.
+When several files describe the same motor (same maker, designation and size) one curve is flown: a file
+read as written before one whose times were put in order, a curve in its designation's impulse class before
+one a class off, then the most authoritative data source (``AUTHORITY``), then the format: thrustcurve.org's
+RockSim ``.rse`` files (every delay the maker offers, mass and CG through the burn), the single ``.eng``
+files shipped beside them, the thrustcurve.org ``.eng`` files of December 2015 (the ones OpenRocket 15.03
+shipped; in ``thrustcurve-org-2015.zip`` with thrustcurve.org's 00INDEX.txt), and the concatenated
+thrustcurve database. A motor's delays are the union of every file's for it.
 
 Parsing the ~2,600 curves takes about a second, so the merged catalogue (and every curve by its OpenRocket
 digest, for .ork files) is cached as JSON (data, never code: no pickle) under the user cache directory
@@ -31,7 +32,28 @@ from .delays import normalise_delays
 
 ARCHIVE = "thrustcurve-org-2015.zip"
 DATABASE = "thrustcurve-database.eng"
-FORMAT = 3          # bump when the cached structure changes
+INDEX = "00INDEX.txt"   # in the archive: each file's maker, designation, format and data source
+FORMAT = 4          # bump when the cached structure changes
+
+# The order of the files' present ranks within one data source.
+RSE, SINGLE, ARCHIVE_ENG, IN_DATABASE = 0, 1, 2, 3
+
+# Who measured a curve, most authoritative first (thrustcurve.org's "Data Source": a NAR/TRA/CAR
+# certification test, the maker's own, a user's digitisation). A curve is as authoritative as the best file
+# that publishes it point for point: a user's .rse that adds the mass through the burn to the certification
+# curve is that curve (the Estes A8), and the single .eng files beside the archive, which state no
+# source, are each a copy of an archive file (checked by hand to be the motor they name: data/motors'
+# README, the Estes E12 replaced). A single file that copied none would rank with the users' files (a hand
+# check says which motor, not who measured it); archive files the index leaves out (OpenRocket's manual/
+# additions, some Cesaroni) and the database's other curves state nothing about it: after all the others.
+AUTHORITY = {"cert": 0, "mfr": 1, "user": 2}
+UNSTATED = 3
+CURVE_FROM = {"cert": "a NAR, TRA or CAR certification test", "mfr": "the maker", "user": "a user's digitisation"}
+
+
+def authority(m: Motor, rank: int) -> int:
+    """How authoritative the curve of ``m``, read from a file of ``rank``, is: lower is preferred."""
+    return AUTHORITY.get(m.data_source, AUTHORITY["user"] if rank == SINGLE else UNSTATED)
 
 
 def _folder() -> Path:
@@ -115,34 +137,55 @@ def _motor(d: dict) -> Motor:
     return Motor(**{k: tuple(v) if k in _TUPLES and v is not None else v for k, v in d.items()})
 
 
+def data_sources(index: str) -> dict[str, str]:
+    """File name → its "Data Source" ("cert", "mfr", "user") from thrustcurve.org's 00INDEX.txt: a file name
+    at the start of a line, then indented ``Key: value`` lines about it."""
+    out, name = {}, None
+    for line in index.splitlines():
+        if line[:1].strip():
+            name = line.strip()
+        elif name and line.strip().lower().startswith("data source:"):
+            out[name] = line.split(":", 1)[1].strip().lower()
+    return out
+
+
 def _sources(folder: Path, refused: list):
-    """(rank, label, motors) of every bundled file: lower rank is preferred. The motors the readers refuse
-    (a mass no motor has, a wrong time) are left out, (designation, InputError) added to ``refused``."""
+    """(rank, label, motors) of every bundled file: lower rank is preferred within one data source; each
+    motor carries the ``data_source`` of its curve (``AUTHORITY``). The motors the readers refuse (a mass no
+    motor has, a wrong time) are left out, (designation, InputError) added to ``refused``."""
     from .motors import parse_eng
     from .rse import parse_rse
     from ..errors import InputError
 
-    def read(rank, label, data: bytes, rse: bool):
+    def read(rank, label, data: bytes, rse: bool, source: str = ""):
         try:
             found = parse_rse(data, label, strict=False, refused=refused) if rse else \
                 parse_eng(data.decode("utf-8", errors="replace"), label, strict=False, refused=refused)
         except InputError:
             return None      # a file with no motor the readers take: each refusal is in ``refused``
-        return rank, label, found
+        return rank, label, [replace(m, data_source=source) for m in found]
 
     out = []
     archive = folder / ARCHIVE
     if archive.is_file():
         with zipfile.ZipFile(archive) as z:
-            for name in sorted(z.namelist()):
-                if name.endswith(".rse"):
-                    out.append(read(0, f"bundled:{ARCHIVE}/{name}", z.read(name), True))
-                elif name.endswith(".eng"):
-                    out.append(read(2, f"bundled:{ARCHIVE}/{name}", z.read(name), False))
+            names = z.namelist()
+            stated = data_sources(z.read(INDEX).decode("utf-8", errors="replace")) if INDEX in names else {}
+            for name in sorted(names):
+                if name.endswith((".rse", ".eng")):
+                    rse = name.endswith(".rse")
+                    out.append(read(RSE if rse else ARCHIVE_ENG, f"bundled:{ARCHIVE}/{name}", z.read(name), rse,
+                                    stated.get(name, "")))
     for f in sorted(folder.glob("*.eng")):
-        rank = 3 if f.name == DATABASE else 1
-        out.append(read(rank, f"bundled:{f.name}", f.read_bytes(), False))
-    return [s for s in out if s is not None]
+        out.append(read(IN_DATABASE if f.name == DATABASE else SINGLE, f"bundled:{f.name}", f.read_bytes(), False))
+    out = [s for s in out if s is not None]
+    best: dict[tuple, str] = {}      # (times, thrusts) → the most authoritative source stated for them
+    for _, _, found in out:
+        for m in found:
+            if AUTHORITY.get(m.data_source, UNSTATED) < AUTHORITY.get(best.get((m.time, m.thrust)), UNSTATED):
+                best[m.time, m.thrust] = m.data_source
+    return [(rank, label, [replace(m, data_source=best.get((m.time, m.thrust), m.data_source)) for m in found])
+            for rank, label, found in out]
 
 
 SAME_LENGTH = 0.003   # m: RASP and RockSim files of one motor round its length differently
@@ -184,7 +227,7 @@ def build_all(folder: Path | None = None) -> tuple[tuple[Motor, ...], dict[str, 
         for m in motors:
             same = next((e for e in by_key.get(identity(m), []) if abs(e[1].length - m.length) <= SAME_LENGTH),
                         None)
-            preference = (bool(m.notes), not in_its_class(m), rank)
+            preference = (bool(m.notes), not in_its_class(m), authority(m, rank), rank)
             if same is None:
                 same = [preference, m, set(), False, []]
                 entries.append(same)
@@ -192,16 +235,26 @@ def build_all(folder: Path | None = None) -> tuple[tuple[Motor, ...], dict[str, 
             elif preference < same[0]:
                 same[0], same[1] = preference, m
             same[2].update(m.delays)
-            same[3] = same[3] or rank == 1
+            same[3] = same[3] or rank == SINGLE
             same[4].append(m)
     # The motors of the single files (the common Estes and AeroTech ones) first: a designation several
     # makers share ("C6-7") means theirs, as before the catalogue grew.
     entries.sort(key=lambda e: not e[3])
+    # An .ork flies the very curve its digest names, whatever its file's source (a digest two entries
+    # share: the first in this order).
     digests: dict[str, Motor] = {}
     for _, _, delays, _, curves in entries:
         for m in curves:
             for d in digests_of(m):
                 digests.setdefault(d, replace(m, delays=normalise_delays(delays)))
+    # Files of one maker's designation too far apart in length to be one motor stay two entries, the more
+    # authoritative curve first: what a bare "L1500T" flies (the certification .eng of 443 mm, not a user's
+    # .rse that says 665 mm).
+    group: dict[tuple, tuple[bool, int]] = {}    # (maker, designation) → (no single file, first seen)
+    for i, e in enumerate(entries):
+        single, first = group.get(identity(e[1])[:2], (True, i))
+        group[identity(e[1])[:2]] = (single and not e[3], first)
+    entries.sort(key=lambda e: (*group[identity(e[1])[:2]], e[0]))
     flown = {identity(e[1])[1] for e in entries}
     left_out = {}
     for designation, exc in refusals:

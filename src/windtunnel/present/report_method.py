@@ -126,7 +126,9 @@ def method_page(pages: Pages, a: Analysis, context: Context, exp=None) -> None:
         inputs.append("Masses given rather than computed: " + ", ".join(measured) + ".")
     if r.motor is not None:
         m = r.motor.motor
-        src = f" from {Path(m.source).name}" if m.source else ""
+        src = f" from {Path(m.source.removeprefix('bundled:')).name}" if m.source else ""
+        if m.data_source:   # who measured the curve (thrustcurve.org: cert, mfr, user), for the officer who signs
+            src += f" ({m.data_source} curve)"
         inputs.append(f"Motor {m.designation}{src}: total {mass_text(m.total_mass, r.mass_unit)}, propellant "
                       f"{mass_text(m.propellant_mass, r.mass_unit)}, Ø{length_text(m.diameter, u)} × "
                       f"{length_text(m.length, u)}.")
