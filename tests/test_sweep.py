@@ -4,16 +4,18 @@ from __future__ import annotations
 import csv
 import io
 import json
+import re
 import time
 import tomllib
 
 import pytest
 
 import windtunnel
+from windtunnel.errors import InputError
 from windtunnel.inputs import design
 from windtunnel.studies import vary
 
-from conftest import EXAMPLES
+from conftest import EXAMPLES, ROOT
 
 ALPHA = EXAMPLES / "alpha.toml"
 
@@ -62,7 +64,7 @@ def test_the_full_grid_last_field_fastest_and_a_motor_list(run_cli):
     assert code == 0, err
     data = json.loads(out)
     rows = data["rows"]
-    assert [(r["fins[0].span"], r["motor.designation"]) for r in rows] == [
+    assert [(r["fins[0].span_mm"], r["motor.designation"]) for r in rows] == [
         (40, "C6-5"), (40, "D12-5"), (50, "C6-5"), (50, "D12-5")]
     assert [r["variant"] for r in rows] == [0, 1, 2, 3]
     # The heavier D12 moves the launch CG aft: a smaller launch margin than the C6 with the same fins.
@@ -124,6 +126,45 @@ def test_range_values_units_and_whole_numbers():
     v = vary.parse("fins[0].span=0.1:0.3:3", data, "x.toml")
     assert v.values[-1] == 0.3   # the ends exactly as given
     assert vary.grid([v, vary.parse("fins[0].count=3,4", data, "x.toml")])[:3] == [(0, 0), (0, 1), (1, 0)]
+
+
+def test_bare_numbers_are_in_the_files_unit_and_the_column_says_which(run_cli):
+    """alpha.toml is in mm and g: `span=30:50:3` is 30–50 mm, and its column says mm as `30 mm:50 mm:3`'s does
+    (it was `fins[0].span`, whose numbers a reader could take for cm or inches); an end without a unit is in
+    the file's unit even when the other names one (`30:5 cm:3` was 30 cm down to 5 cm)."""
+    def sweep(spec):
+        code, out, err = run_cli("sweep", ALPHA, "--vary", spec, "--workers", "1", "--json")
+        assert code == 0, err
+        return json.loads(out)
+    typed = sweep("fins[0].span=30 mm:50 mm:3")
+    for spec in ("fins[0].span=30:50:3", "fins[0].span=30:5 cm:3", "fins[0].span=30,4 cm,50 mm"):
+        data = sweep(spec)
+        assert data["fields"][0]["unit"] == "mm" and "fins[0].span" not in data["columns"], spec
+        assert [r["fins[0].span_mm"] for r in data["rows"]] == pytest.approx([30.0, 40.0, 50.0]), spec
+        assert [r["launch_margin_cal"] for r in data["rows"]] == [r["launch_margin_cal"] for r in typed["rows"]]
+
+
+def test_a_list_in_several_units_is_one_numeric_column():
+    data = {"units": {"length": "mm", "mass": "g"}, "component": [{"kind": "nose"}], "fins": [{"span": 50}],
+            "mass": [{"mass": 8, "position": 100}], "launch": {"wind": 3}}
+    v = vary.parse("fins[0].span=30 mm,4 cm,2 in", data, "x.toml")
+    assert v.unit == "mm" and v.numbers == pytest.approx((30.0, 40.0, 50.8))
+    assert v.values == ("30 mm", "4 cm", "2 in")          # each read by the design reader as typed
+    v = vary.parse("mass[0].mass=0.001:0.005:3", data, "x.toml")   # kilograms meant, grams read: the column says g
+    assert v.column == "mass[0].mass_g" and v.values == (0.001, 0.003, 0.005)
+    assert vary.parse("fins[0].roll=0:30:2", data, "x.toml").column == "fins[0].roll_deg"
+    assert vary.parse("launch.wind=2,4", data, "x.toml").column == "launch.wind_m_s"
+    assert vary.parse("fins[0].count=3,4", data, "x.toml").column == "fins[0].count"
+    with pytest.raises(InputError, match="different quantities"):
+        vary.parse("fins[0].span=30 mm,4 g", data, "x.toml")
+
+
+def test_every_field_the_reader_reads_as_a_quantity_has_its_bare_unit():
+    """design.BARE_KIND names each key the reader reads with ``length(``, ``mass(`` or ``angle(``."""
+    source = "".join((ROOT / "src" / "windtunnel" / "inputs" / f).read_text() for f in ("design.py", "design_stages.py"))
+    for method, kind in (("length", "length"), ("mass", "mass"), ("angle", "angle")):
+        for key in set(re.findall(rf'\.{method}\("(\w+)"', source)):
+            assert design.BARE_KIND.get(key) == kind, key
 
 
 @pytest.mark.parametrize("spec, words", [
@@ -200,3 +241,81 @@ def test_a_field_the_reader_would_ignore_is_refused(run_cli):
     code, out, err = run_cli("sweep", EXAMPLES / "freeform.toml", "--vary", "fins[0].span=30 mm:60 mm:3",
                              "--workers", "1")
     assert code == 2 and out == "" and "fins[0] is freeform: 'span' applies only to elliptical and trapezoidal" in err
+
+
+def test_the_terminal_table_says_why_a_variant_is_no_go(run_cli):
+    """A D12 in the Alpha's 18 mm mount: `no-go` and nothing more on the terminal (the reason only in the CSV).
+    The table shows the failing checks, those analyze gives for the file with that motor."""
+    code, out, err = run_cli("sweep", ALPHA, "--vary", "fins[0].span=50 mm:50 mm:1", "--vary",
+                             "motor.designation=D12-5", "--workers", "1")
+    assert code == 0, err
+    header, row = out.splitlines()[:2]
+    assert "failed_checks" in header.split()
+    code, said, _ = run_cli("analyze", ALPHA, "--motor", "D12-5", "--json")
+    failing = [c["name"] for c in json.loads(said)["checks"] if c["status"] == "fail"]
+    assert "motor_fit" in failing and f"no-go  {json.loads(said)['verdict']}  {' '.join(failing)}  " in row
+
+
+def test_a_staged_designs_field_is_pointed_into_its_stages(run_cli):
+    code, out, err = run_cli("sweep", EXAMPLES / "two_stage.toml", "--vary", "fins[0].span=30:50:2")
+    assert code == 2 and out == "" and "no fins table" in err and "stage[0].fins[0].span" in err
+    code, out, err = run_cli("sweep", EXAMPLES / "two_stage.toml", "--vary", "stage[0].fins[0].span=30:50:2",
+                             "--workers", "1", "--json")
+    assert code == 0, err
+    assert json.loads(out)["columns"][1] == "stage[0].fins[0].span_mm"
+
+
+@pytest.mark.parametrize("command, args", [("sweep", (ALPHA, "--vary", "fins[0].span=40:50:2")),
+                                           ("batch", (ALPHA, EXAMPLES / "unstable.toml"))])
+def test_o_json_writes_what_json_prints(run_cli, tmp_path, command, args):
+    """`-o x.json` was refused ("name the file .csv") while dispersion wrote JSON: it writes --json's document."""
+    out = tmp_path / "table.json"
+    code, printed, err = run_cli(command, *args, "--workers", "1", "--json", "-o", out)
+    assert code == 0, err
+    assert out.read_text() == printed and json.loads(printed)["rows"]
+    code, _, err = run_cli(command, *args, "-o", tmp_path / "table.xlsx")
+    assert code == 2 and "(.csv) or as --json prints it (.json)" in err
+
+
+def test_a_plot_in_no_image_format_is_refused_before_the_sweep(run_cli, tmp_path):
+    """`--plot map.txt` ran the whole sweep, then ended in matplotlib's traceback."""
+    code, out, err = run_cli("sweep", ALPHA, "--vary", "fins[0].span=30:50:2", "--plot", tmp_path / "map.txt")
+    assert code == 2 and out == "" and "--plot: unknown image format (use .png" in err and len(err.splitlines()) == 1
+
+
+def test_a_value_quoted_as_in_toml_is_read_as_its_value():
+    """The issue's own `fins[0].span="30 mm:60 mm:16"`, typed inside the shell's single quotes, kept its double
+    quotes: "the start '"30 mm' is not a number", and motor "C6-5" was no motor."""
+    data = {"units": {"length": "mm"}, "component": [{"kind": "nose"}], "fins": [{"span": 50}],
+            "motor": {"designation": "C6-5"}}
+    plain = vary.parse("fins[0].span=30 mm:60 mm:16", data, "x.toml")
+    for spec in ('fins[0].span="30 mm:60 mm:16"', "fins[0].span='30 mm:60 mm:16'", 'fins[0].span="30 mm":"60 mm":16'):
+        assert vary.parse(spec, data, "x.toml").values == plain.values, spec
+    for spec in ('motor.designation="C6-5","D12-5"', 'motor.designation="C6-5,D12-5"'):
+        assert vary.parse(spec, data, "x.toml").values == ("C6-5", "D12-5"), spec
+
+
+def test_fly_without_a_motor_is_refused_before_the_sweep(run_cli, write_design):
+    """Every row's error said "the design has no motor" after the whole sweep had run."""
+    from test_design_errors import GOOD
+    code, out, err = run_cli("sweep", write_design(GOOD), "--vary", "fins[0].span=30:50:2", "--fly")
+    assert code == 2 and out == "" and "--fly: the design has no [motor] table to fly" in err
+
+
+def test_fly_flies_each_variant_in_its_launch_table_as_fly_does(run_cli, write_design):
+    """sweep --fly flew every variant in still air from a 1 m rail: a [launch] wind (or a varied one) was
+    ignored, so `launch.wind=2,12 mph` gave two identical apogees. Each row is now what `fly` says of the file
+    edited so; --rail still overrides the table's rail, as in fly."""
+    path = write_design(ALPHA.read_text() + '\n[launch]\nwind = "3 m/s"\nrail_length = "1.5 m"\n', "windy.toml")
+    code, out, err = run_cli("sweep", path, "--vary", 'launch.wind=2 m/s,12 mph', "--fly", "--workers", "1", "--json")
+    assert code == 0, err
+    rows = json.loads(out)["rows"]
+    for row, wind in zip(rows, ("2 m/s", "12 mph")):
+        code, said, err = run_cli("fly", path, "--wind", wind, "--json")
+        assert code == 0, err
+        assert row["apogee_altitude"] == json.loads(said)["flight"]["apogee"]["altitude"]
+    assert rows[0]["apogee_altitude"] != rows[1]["apogee_altitude"]
+    code, out, _ = run_cli("sweep", path, "--vary", 'launch.wind=2 m/s', "--fly", "--rail", "36 in", "--workers",
+                           "1", "--json")
+    code, said, _ = run_cli("fly", path, "--wind", "2 m/s", "--rail", "36 in", "--json")
+    assert json.loads(out)["rows"][0]["apogee_altitude"] == json.loads(said)["flight"]["apogee"]["altitude"]

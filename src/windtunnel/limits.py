@@ -55,7 +55,7 @@ RANGES: dict[str, Range] = {
     "dispersion_bearing_sigma": Range(0.0, 180.0, "°", "a dispersion's 1σ of the wind direction"),
     "dispersion_cg_shift": Range(-0.5, 0.5, "m", "a shift of the CG"),
     "dispersion_cg_sigma": Range(0.0, 0.1, "m", "a dispersion's 1σ of the CG"),
-    "dispersion_fraction": Range(0.0, 0.3, "", "a dispersion's relative 1σ (at most 30 %)"),
+    "dispersion_fraction": Range(0.0, 30.0, "%", "a dispersion's relative 1σ"),   # checked in percent, as typed
     "dispersion_samples": Range(1, 1_000_000, "", "flights in one dispersion (-n)"),
     "dispersion_wind_sigma": Range(0.0, 15.0, "m/s", "a dispersion's 1σ of the wind speed"),
     "drag_coefficient": Range(0.01, 5.0, "", "a drag coefficient"),
@@ -104,6 +104,22 @@ COUNTS: dict[str, tuple[int, str]] = {
     "thrust_points": (100_000, "thrust points"),                    # of one thrust curve
 }
 MAX_TEXT = 200     # characters of a name or material (a 2 MB name would make a 70-page report)
+
+
+SAFETY_CODE_WIND = 20 * 0.44704     # m/s: 20 mph, 8.94 m/s, the launch limit of NFPA 1122 and the NAR safety code
+
+
+def check_bare_wind(raw, speed: float, file: str = "", field: str = "") -> float:
+    """A wind ``speed`` (m/s) read from ``raw`` as typed: a number without its unit is read in m/s, and above the
+    safety code's 20 mph it is more likely mph or km/h whose unit was left out (``--wind 20``): refused,
+    asking for the unit, rather than flown at 20 m/s."""
+    from . import units
+    bare = not isinstance(raw, str) or not units.split(raw, "")[1]
+    if bare and speed > SAFETY_CODE_WIND:
+        n = f"{speed:g}"
+        raise InputError(file, field, f"{n} has no unit: {n} m/s would be above the safety code's 20 mph "
+                         f"(8.9 m/s) launch limit; give its unit (\"{n} mph\", \"{n} km/h\", \"{n} m/s\")")
+    return speed
 
 
 # The readings a bare or mistyped length could have been meant in, for "did you mean" hints.

@@ -8,7 +8,7 @@ import click
 
 from ..errors import InputError
 from . import analyze as analyze_command
-from .common import check_target, engine_options, exit_on_bugs, load_input, to_json, write_table
+from .common import check_table_target, check_target, engine_options, exit_on_bugs, load_input, to_json, write_table
 
 SHARED = ("mach", "min_margin", "max_margin", "rail_text")   # analyze's own options, so both read alike
 NORMAL = "normal, the ± as 1σ"
@@ -24,7 +24,8 @@ NORMAL = "normal, the ± as 1σ"
 @click.option("--turbulence", "turbulence_text", metavar="PCT",
               help='Gust intensity σ/U, e.g. "10%": each sample has its own gusts [default: none].')
 @click.option("--mass", "mass_text", metavar="±PCT", help=f'Structure mass (all but the motor), e.g. "±2%" ({NORMAL}).')
-@click.option("--cg", "cg_text", metavar="±LENGTH", help=f'Launch CG, e.g. "±3 mm" ({NORMAL}; aft positive).')
+@click.option("--cg", "cg_text", metavar="±LENGTH",
+              help=f'Launch CG, e.g. "±3 mm" ({NORMAL}; aft positive; a bare number is in the design\'s length unit).')
 @click.option("--cd", "cd_text", metavar="±PCT", help=f'Drag coefficient of the flight, e.g. "±5%" ({NORMAL}).')
 @click.option("--angle", "angle_text", metavar="[DEG]±SIGMA",
               help=f'Rail angle from the vertical, degrees, e.g. "±1" or "5±1" ({NORMAL}; a negative draw leans '
@@ -47,23 +48,26 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
     from ..flight.atmosphere import Atmosphere
     from ..studies import engine
     from ..studies.dispersion import COLUMNS, DispersionOptions, run_chunk
-    from ..studies.dispersion_summary import summary, summary_text
-    from ..studies.rows import to_csv
+    from ..studies.dispersion_summary import flights, summary, summary_text
     from .fly import _turbulence, launch_from, rail_length
 
     limits.check("dispersion_samples", count, "", "-n")
     if plot_path and Path(plot_path).suffix.lower() != ".png":
         raise InputError(plot_path, "--plot", "draws a PNG: name the file .png")
-    if output and Path(output).suffix.lower() not in (".csv", ".json"):
-        raise InputError(output, "-o", "writes .csv or .json: name the file so")
-    for option, target in (("-o", output), ("--plot", plot_path)):
-        check_target(option, target, (design,))
+    check_table_target(output, (design,))
+    check_target("--plot", plot_path, (design,))
+    from .fly_staged import is_staged
+    if is_staged(design, {}):   # flown as one rocket it would climb on the booster alone (a third of the apogee)
+        raise InputError(design, "", "a multi-stage rocket flies staged (`windtunnel fly` flies it); dispersion "
+                                     "flies single-stage rockets, and this one flown as one would climb on its "
+                                     "booster's motor alone")
     path, rocket = load_input(design, None, None, None, None, None, None, None, None, None, None, None)
     if rocket.motor is None:
         raise InputError(str(path), "motor", f"missing: a dispersion flies the rocket (add {rocket.where_a_motor_goes})")
     rail = rail_length(rail_text, rocket.length_unit) if rail_text else None
     launch = launch_from(path, {"rail_length": rail, "turbulence": _turbulence(turbulence_text)}, Atmosphere())
-    u = _uncertainties(launch, wind_text, wind_from_text, mass_text, cg_text, cd_text, angle_text, impulse_text)
+    u = _uncertainties(launch, rocket.length_unit, wind_text, wind_from_text, mass_text, cg_text, cd_text, angle_text,
+                       impulse_text)
     options = DispersionOptions(mach=mach, min_margin=min_margin, max_margin=max_margin,
                                 rail_length=launch.rail_length, seed=seed)
     rows = engine.run(run_chunk, lambda chunk: (rocket, launch, u, chunk, options), list(range(count)),
@@ -75,18 +79,20 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
                 "uncertainties": u.to_dict(), "summary": facts, "columns": names,
                 "rows": [{n: row.get(n) for n in names} for row in rows]}
     if output:
-        write_table(output, to_json(document) if output.lower().endswith(".json") else to_csv(rows, names))
+        write_table(output, rows, names, document)
     if plot_path:
         from ..present.dispersion_plot import dispersion_plot
-        dispersion_plot(rows, facts, plot_path, min_margin, title=f"{rocket.name}: {count} flights")
+        dispersion_plot(rows, facts, plot_path, min_margin, title=f"{rocket.name}: {flights(count)}")
     click.echo(to_json(document) if as_json else summary_text(facts, u, launch, rocket))
     if output or plot_path:
         click.echo(f"wrote {' and '.join(p for p in (output, plot_path) if p)}", err=True)
     exit_on_bugs(rows)
 
 
-def _uncertainties(launch, wind_text, wind_from_text, mass_text, cg_text, cd_text, angle_text, impulse_text):
-    """The options as normals; what is not given is the launch's own (the design's [launch] table, else calm)."""
+def _uncertainties(launch, length_unit, wind_text, wind_from_text, mass_text, cg_text, cd_text, angle_text,
+                   impulse_text):
+    """The options as normals; what is not given is the launch's own (the design's [launch] table, else calm).
+    A bare --cg is in the design's length unit, as analyze's --cg and --rail are."""
     import dataclasses
 
     from ..studies.dispersion import Uncertainties
@@ -100,7 +106,8 @@ def _uncertainties(launch, wind_text, wind_from_text, mass_text, cg_text, cd_tex
                                                  "dispersion_bearing_sigma", launch.wind.from_bearing),
         "angle": angle_text and quantity(angle_text, "--angle", None, "deg", "rail_angle",
                                          "dispersion_angle_sigma", math.degrees(launch.angle)),
-        "cg": cg_text and quantity(cg_text, "--cg", "length", "mm", "dispersion_cg_shift", "dispersion_cg_sigma"),
+        "cg": cg_text and quantity(cg_text, "--cg", "length", length_unit, "dispersion_cg_shift",
+                                   "dispersion_cg_sigma"),
         "mass": mass_text and fraction(mass_text, "--mass"), "cd": cd_text and fraction(cd_text, "--cd"),
         "impulse": impulse_text and fraction(impulse_text, "--impulse")}
     return dataclasses.replace(u, **{k: v for k, v in given.items() if v})

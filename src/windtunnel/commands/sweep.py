@@ -9,7 +9,8 @@ import click
 
 from ..errors import InputError
 from . import analyze as analyze_command
-from .common import check_table_target, check_target, engine_options, exit_on_bugs, study_table, to_json, write_table
+from .common import (check_plot_format, check_table_target, check_target, engine_options, exit_on_bugs, study_table,
+                     to_json, write_table)
 
 SHARED = ("mach", "min_margin", "max_margin", "rail_text")   # analyze's own options, so both read alike
 
@@ -21,7 +22,8 @@ SHARED = ("mach", "min_margin", "max_margin", "rail_text")   # analyze's own opt
                    '(fins[0].span="30 mm:60 mm:16", ends included) or a list (motor.designation=C6-5,D12-5). '
                    'Repeat for the full grid of several fields.')
 @click.option("--fly", is_flag=True, help="Also fly each variant (apogee, speeds; the design needs a motor).")
-@click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write the table as CSV.")
+@click.option("-o", "--output", type=click.Path(dir_okay=False), metavar="FILE.csv|.json",
+              help="Write the table as CSV, or as the --json document.")
 @click.option("--json", "as_json", is_flag=True, help="Print the table as one JSON object (SI units).")
 @click.option("--plot", "plot_path", type=click.Path(dir_okay=False), metavar="FILE.png",
               help="Draw the margin against the varied field (one curve per value of the others), or a map "
@@ -32,7 +34,7 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
     """Analyse every variant of DESIGN (.toml) over the grid of the --vary fields; one table row each."""
     from .. import limits
     from ..studies import engine, vary
-    from ..studies.rows import columns, to_csv
+    from ..studies.rows import columns
     from ..studies.sweep import SweepOptions, run_chunk
     from .fly import rail_length
 
@@ -43,9 +45,13 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
     text, data = _read(path)
     check_table_target(output, (path,))
     check_target("--plot", plot_path, (path,))
+    check_plot_format(plot_path)
     if fly and isinstance(data.get("stage"), list):
         raise InputError(design, "--fly", "a multi-stage design flies staged with `windtunnel fly`; sweep --fly "
                          "flies single-stage designs (leave --fly out to sweep the stability of every stage)")
+    if fly and "motor" not in data:   # each variant's row would only say so
+        raise InputError(design, "--fly", "the design has no [motor] table to fly: add one (then --vary "
+                                          "motor.designation=… sweeps motors too), or leave out --fly")
     varies = [vary.parse(spec, data, design) for spec in specs]
     twice = sorted({v.path for v in varies if [w.path for w in varies].count(v.path) > 1})
     if twice:
@@ -55,7 +61,8 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
         from ..present.study_plots import check_plottable
         check_plottable(varies)
     options = SweepOptions(mach=mach, min_margin=min_margin, max_margin=max_margin, fly=fly,
-                           rail_length=rail_length(rail_text, _length_unit(data)))
+                           rail_given=rail_text is not None,
+                           rail_length=rail_length(rail_text, vary.bare_unit(data, "rail_length")))
     grid = vary.grid(varies)
     items = [(i, tuple(v.values[j] for v, j in zip(varies, combo))) for i, combo in enumerate(grid)]
     paths = tuple(v.path for v in varies)
@@ -64,15 +71,16 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
     for row, combo in zip(rows, grid):
         row.update({v.column: v.cell(j) for v, j in zip(varies, combo)})
     names = columns(rows, ("variant", *(v.column for v in varies)))
+    document = {"design": design, "fields": [{"path": v.path, "unit": v.unit, "values": list(v.values)}
+                                             for v in varies],
+                "columns": names, "rows": [{n: row.get(n) for n in names} for row in rows]}
     if output:
-        write_table(output, to_csv(rows, names))
+        write_table(output, rows, names, document)
     if plot_path:
         from ..present.study_plots import sweep_plot
         sweep_plot(varies, grid, rows, plot_path, min_margin, title=data.get("name") or path.stem)
     if as_json:
-        click.echo(to_json({"design": design, "fields": [{"path": v.path, "unit": v.unit, "values": list(v.values)}
-                                                         for v in varies],
-                            "columns": names, "rows": [{n: row.get(n) for n in names} for row in rows]}))
+        click.echo(to_json(document))
     else:
         click.echo(study_table(rows, names, [v.column for v in varies]))
     failed = sum(1 for row in rows if row.get("error"))
@@ -80,15 +88,6 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
         wrote = " and ".join(p for p in (output, plot_path) if p)
         click.echo(f"wrote {wrote}: {len(rows)} variants, {failed} with an error", err=True)
     exit_on_bugs(rows)
-
-
-def _length_unit(data: dict) -> str:
-    """The design's length unit (metres without a valid ``[units]`` table, as the design reader takes it):
-    a bare ``--rail`` is read in it, as ``analyze`` reads it."""
-    from .. import units
-    table = data.get("units")
-    unit = table.get("length") if isinstance(table, dict) else None
-    return unit if unit in units.LENGTH else "m"
 
 
 def _read(path: Path) -> tuple[str, dict]:
