@@ -207,6 +207,25 @@ def test_a_curve_at_odds_with_its_designation_fails_motor_curve(factor, finding)
         assert f.status == "fail" and finding in f.message and f.number == pytest.approx(motor.total_impulse)
 
 
+def test_a_motor_file_without_propellant_mass_is_said():
+    """Estes' C6 with its header's propellant mass written 0: the flight carries the propellant to burnout,
+    silently; it is now a motor_curve warning naming the file."""
+    import dataclasses
+
+    from windtunnel import load
+    from windtunnel.plausibility import motor_curve
+    from conftest import EXAMPLES
+    lines = motors.bundled_file("Estes_C6.eng").read_text().splitlines()
+    header = next(i for i, line in enumerate(lines) if line.strip() and not line.startswith(";"))
+    fields = lines[header].split()
+    fields[4] = "0"
+    lines[header] = " ".join(fields)
+    (motor,) = motors.parse_eng("\n".join(lines), "c6-no-propellant.eng")
+    rocket = load(EXAMPLES / "alpha.toml")
+    (f,) = motor_curve(dataclasses.replace(rocket, motor=dataclasses.replace(rocket.motor, motor=motor)))
+    assert f.status == "warn" and "no propellant mass" in f.message and "c6-no-propellant.eng" in f.message
+
+
 def test_every_catalogue_motor_but_one_broken_file_is_in_its_designations_class():
     """The catalogue's own motors pass motor_curve: the one two classes off is the concatenated database's
     Cesaroni J425BS, whose curve delivers 176 N·s (class H) for a J."""

@@ -125,6 +125,11 @@ def motor_curve(rocket: Rocket) -> list[Finding]:
     motor = rocket.motor.motor
     # What reading its file changed (times put in order): the curve flown is not the file's as written.
     out = [Finding("motor_curve", "warn", "reordered", "times in order", note) for note in motor.notes]
+    if motor.propellant_mass <= 0 and motor.total_impulse > 0 and not motor.mass_curve:
+        out.append(Finding("motor_curve", "warn", "no propellant", "propellant mass > 0",
+                           f"the {motor.designation}'s file gives no propellant mass ({motor.source or 'its file'}): "
+                           "its weight is taken as constant through the burn, so the burnout CG and the flight "
+                           "carry propellant that has burned (a lower apogee, a smaller burnout margin)"))
     named = named_class(motor.designation)
     if named is None:
         return out
