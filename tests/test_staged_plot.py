@@ -87,6 +87,25 @@ def test_the_legend_covers_no_panel(example):
         assert not any(box.overlaps(ax.get_window_extent(renderer)) for ax in fig.axes)
 
 
+def test_the_landing_labels_stay_on_the_ground_track():
+    """In a wind the sustainer lands far downwind, at the ground track's east edge: its label ran off the
+    panel (and the figure)."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    from windtunnel.flight.wind import Wind
+    staged = fly_staged(*design_stages.stack(EXAMPLE), Launch(wind=Wind(speed=4.0)), drag_mod.build)
+    fig = staged_figure(staged)
+    renderer = FigureCanvasAgg(fig).get_renderer()
+    fig.draw(renderer)
+    ground = next(ax for ax in fig.axes if ax.get_title().startswith("ground track"))
+    labels = [t for t in ground.texts if "towards" in t.get_text()]
+    assert len(labels) == 2
+    panel = ground.get_window_extent(renderer)
+    for t in labels:
+        box = t.get_window_extent(renderer)
+        assert panel.x0 <= box.x0 and box.x1 <= panel.x1, t.get_text()
+
+
 def test_a_staged_ork_is_drawn_too(tmp_path, run_cli):
     plot = tmp_path / "ork.png"
     code, out, err = run_cli("fly", TWO_STAGE_ORK, "--plot", plot)

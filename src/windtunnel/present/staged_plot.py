@@ -178,6 +178,8 @@ def staged_figure(staged, title: str = ""):
     ax_v = _time_axes(fig, grid[0, 1], split, end, "time after launch (s)")
     ax_p, ax_g = fig.add_subplot(grid[1, 0]), fig.add_subplot(grid[1, 1])
     landed = 0
+    east = np.concatenate([[0.0]] + [p[2] for c in drawn for p in c["pieces"]])
+    middle = 0.5 * (float(east.min()) + float(east.max()))
     for c in drawn:
         for phase, t, x, y, z, v in c["pieces"]:
             style = {"color": c["colour"], **STYLE.get(phase, {})}
@@ -191,9 +193,11 @@ def staged_figure(staged, title: str = ""):
             ax_h[0].plot([f.apogee.time + c["offset"]], [f.apogee.altitude], "^", color=c["colour"],
                          gid=f"apogee {c['label']}")
             ax_g.plot([f.landing.x], [f.landing.y], "v", color=c["colour"])
+            east_side = f.landing.x > middle    # its label towards the track, not off the panel's edge
             ax_g.annotate(f"{c['stage']}: {f.landing.distance:.0f} m towards {f.landing.bearing:.0f}°"
                           if f.landing.distance >= 1 else f"{c['stage']}: at the pad", (f.landing.x, f.landing.y),
-                          fontsize=8, textcoords="offset points", xytext=(4, 6 + 11 * landed))
+                          fontsize=8, textcoords="offset points", xytext=(-4 if east_side else 4, 6 + 11 * landed),
+                          ha="right" if east_side else "left")
             landed += 1
     top = max(max(float(p[4].max()) for c in drawn for p in c["pieces"]), 1e-9)
     for axes in (ax_h, ax_v):
