@@ -185,3 +185,24 @@ def test_the_fast_cd_is_the_term_by_term_sum_everywhere():
             for _ in range(60):
                 mach, re = rng.uniform(0.0, 3.2), 10 ** rng.uniform(0.0, 8.0)
                 assert model.cd(mach, re) == pytest.approx(model.terms(mach, re).total, rel=1e-12), (file, finish)
+
+
+def test_a_measured_nose_flies_subsonic_and_is_refused_above_the_wave_drag_onset():
+    """A CAD mesh's nose that no named shape fits is its measured profile ('table'), for which no transonic
+    wave-drag data exist: building the drag refused every flight of such a rocket, even a C6's at Mach 0.4
+    (a real printed rocket, epr1_sestava.stl, could not be flown at all). The subsonic build-up does not use
+    that term, so only a flight past its onset (Mach 0.8) is refused, saying why."""
+    import dataclasses
+
+    from windtunnel import load
+    rocket = load(EXAMPLES / "alpha.toml")
+    nose = rocket.body[0]
+    x = np.linspace(0.0, nose.length, 40)
+    profile = tuple((float(a), float(r)) for a, r in zip(x, nose.radius(nose.x0 + x)))
+    measured = dataclasses.replace(nose, shape="table", parameter=None, table=profile)
+    rocket = dataclasses.replace(rocket, body=(measured, *rocket.body[1:]))
+    model = drag.build(rocket)
+    named = drag.build(load(EXAMPLES / "alpha.toml"))
+    assert model.cd(0.4, 2e6) == pytest.approx(named.cd(0.4, 2e6), rel=0.02)   # the same cone, measured
+    with pytest.raises(ValueError, match="measured profile"):
+        model.cd(0.9, 4e6)

@@ -78,6 +78,13 @@ def test_epr1_whole_rocket():
     close(max(g.x for g in r.lugs) + max(g.length for g in r.lugs), 0.4076, 0.01)
     continuous(r)
     assert windtunnel.analyze(r).verdict != "incomplete"
+    # Its nose fits no named shape (a measured profile): a C6 flight (Mach 0.4) still flies, with no wave drag
+    from windtunnel.flight.trajectory import fly
+    from windtunnel.inputs.motors import find
+    from windtunnel.model import MotorMount
+    motor, delay = find("C6-5")
+    flown = fly(dataclasses.replace(r, motor=MotorMount(motor, x_aft=r.length, delay=delay)))
+    assert r.body[0].shape == "table" and 0.2 < flown.max_mach < 0.8
 
 
 @needs_real

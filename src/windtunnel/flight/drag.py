@@ -196,10 +196,17 @@ class DragModel:
     tube_pressure_area: float = 0.0  # Σ N·(0.7·end annulus + interstice), m², × (stagnation + base)
     tube_bores: tuple = ()           # (N·bore area m², length m, bore diameter m, roughness m) per tube-fin set
     nose_wave: tuple = ()            # (Mach grid, noses' and shoulders' transonic rise): drag_mach.nose_wave_rise
+    unknown_wave: str = ""           # a nose or shoulder whose shape has no transonic data (a measured profile)
 
     def nose_cd(self, mach: float) -> float:
         """Nose and shoulder pressure drag at ``mach``: Hoerner's value, with the transonic rise above M 0.8."""
-        if not self.nose_wave or mach <= MACH_LIMIT:
+        if mach <= MACH_LIMIT:
+            return self.nose_pressure
+        if self.unknown_wave:   # subsonic flights need no wave drag; a faster one cannot be given it
+            raise ValueError(f"the flight passes Mach {MACH_LIMIT:g}, where the nose's wave drag sets in, and the "
+                             f"transonic drag of {self.unknown_wave} is not known (no named shape fits it): a "
+                             "slower motor, or a design file naming the nose's shape")
+        if not self.nose_wave:
             return self.nose_pressure
         grid, values = self.nose_wave
         i = min(bisect_right(grid, mach), len(grid) - 1)
@@ -288,7 +295,7 @@ class DragModel:
             out += sum(button_cd_area(b, reynolds, m, self.length) for b in self.buttons)
         if self.tube_wet:
             out += self._tube_cd(reynolds, stag + base)
-        nose = self.nose_pressure if m <= MACH_LIMIT or not self.nose_wave else self.nose_cd(m)
+        nose = self.nose_pressure if m <= MACH_LIMIT else self.nose_cd(m)
         return out / self.reference_area + nose
 
     @cached_property
@@ -396,7 +403,10 @@ def build(rocket: Rocket, finish: str | None = None, fin_section: str | None = N
                      wet_body=sum(body_wet.values()) * body_factor, wet_fins=sum(fin_wet.values()),
                      tube_wet=tube_wet, tube_pressure_area=tube_pressure, tube_bores=bores,
                      nose_wave=drag_mach.nose_wave_rise([(rocket.body, 1)] + [(p.body, p.count) for p in rocket.pods],
-                                                        a_ref))
+                                                        a_ref),
+                     unknown_wave=", ".join(f"'{s.name}' (a measured profile)" for s in rocket.body
+                                            + tuple(s for p in rocket.pods for s in p.body)
+                                            if s.r_aft > s.r_fore and not drag_mach.has_wave_data(s)))
 
 
 def _body_areas(segments, a_ref: float, finish_of, wet: dict, count: int) -> tuple[float, float, float]:

@@ -32,6 +32,7 @@ from functools import lru_cache
 
 import numpy as np
 
+from .. import shapes
 from ..aero.supersonic import GAMMA, MAX_MACH
 from ..model import BodySegment
 
@@ -206,14 +207,21 @@ def openrocket_nose_curve(seg: BodySegment, machs: np.ndarray) -> np.ndarray:
     return values
 
 
+def has_wave_data(seg: BodySegment) -> bool:
+    """Whether TR-R-100 / OpenRocket give the transonic rise of this nose or shoulder's shape (a measured
+    profile, ``table``, has none)."""
+    return seg.shape in shapes.SHAPES
+
+
 def nose_wave_rise(bodies, reference_area: float) -> tuple[tuple[float, ...], tuple[float, ...]]:
     """(Mach grid, Σ transonic and supersonic rise of the nose and shoulder C_D on A_ref) over ``bodies``,
     (segments, count) pairs: OpenRocket's curve above its own value at ``ONSET``, zero up to it (the subsonic
-    build-up keeps Hoerner's 0.8 sin²φ there and adds this on top)."""
+    build-up keeps Hoerner's 0.8 sin²φ there and adds this on top). A shape without data (``has_wave_data``)
+    is left out here: the drag model refuses a Mach above ONSET for it."""
     total = np.zeros_like(GRID)
     for segments, count in bodies:
         for seg in segments:
-            if not seg.r_aft > seg.r_fore:
+            if not seg.r_aft > seg.r_fore or not has_wave_data(seg):
                 continue
             area = count * math.pi * (seg.r_aft**2 - seg.r_fore**2) / reference_area
             total += _rise(seg) * area
