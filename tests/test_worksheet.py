@@ -115,6 +115,8 @@ def test_without_a_motor_the_sheet_says_so(tmp_path):
     sheet = worksheet.write(rocket, tmp_path / "nomotor.pdf")
     assert sheet.hand_method == () and "no motor" in sheet.hand_method_missing
     assert "no motor" in PdfReader(tmp_path / "nomotor.pdf").pages[3].extract_text()
+    answers = " ".join(p.extract_text() for p in PdfReader(tmp_path / "nomotor.pdf").pages).replace("\n", " ")
+    assert "burnt out" not in answers    # no motor burns in a model without one
 
 
 @pytest.mark.parametrize("args,field", [(["-o", "x.png"], "-o"), (["--paper", "a3"], "--paper")])

@@ -298,8 +298,8 @@ def _answer_page(pages: Pages, a, givens, hand, missing: str, predictions, readi
                    f"Measure it as (b) says. The CP by Barrowman's method is {mm(cp)} (verdict: {a.verdict}).",
                    size=9.5, after=2)
     else:
-        pages.text(f"(b) The CG ready to fly is {mm(cg)} from the nose tip ({mm(a.burnout.cg)} once the motor has "
-                   f"burnt out). It is {abs(cla - cg) * 1000:.0f} mm {'ahead of' if cg < cla else 'behind'} the "
+        burnt = f" ({mm(a.burnout.cg)} once the motor has burnt out)" if r.motor is not None else ""
+        pages.text(f"(b) The CG ready to fly is {mm(cg)} from the nose tip{burnt}. It is {abs(cla - cg) * 1000:.0f} mm {'ahead of' if cg < cla else 'behind'} the "
                    "centre of lateral area" + ("; the memo's rule of thumb (at least one body diameter ahead) "
                                                "says stable." if a.memo_rule_ok else
                                                "; the memo's rule of thumb (at least one body diameter ahead) is "
