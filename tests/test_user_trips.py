@@ -419,3 +419,14 @@ def test_a_designs_own_launch_rail_is_the_one_analyze_and_the_studies_check(run_
     assert json.loads(out)["rail_exit"]["rail_length"] == 1.0
     code, out, _ = run_cli("pivot", path)
     assert f"leaving the rail at {said['rail_exit']['speed']:.1f} m/s" in out
+
+
+def test_fly_of_a_bare_mesh_names_the_options_fly_takes(run_cli):
+    """fly's incomplete line passed on "give --cg (measured)", and fly has no --cg ("No such option"):
+    it says which of the build options it takes, and where a measured balance point goes."""
+    code, out, err = run_cli("fly", ROOT / "meshes" / "alpha.stl", "--motor", "C6-5")
+    assert code == 0, err
+    line = next(ln for ln in out.splitlines() if "incomplete" in ln)
+    assert "--wall and --infill or --material" in line and "--cg is for analyze" in line
+    code, _, err = run_cli("fly", ROOT / "meshes" / "alpha.stl", "--motor", "C6-5", "--material", "pla")
+    assert code == 0, err

@@ -167,6 +167,15 @@ def as_it_is(rocket) -> str:
     return "as it is, at the CG assumed" if only_cg else "as it is, not of a whole rocket"
 
 
+def without_cg_option(rocket, command: str) -> str:
+    """What to give ``command``, which takes no measured balance point (its motion follows the mass model),
+    when the reason a model is incomplete says "give --cg": the build options it does take."""
+    if rocket.assumed_cg is None:
+        return ""
+    return (f" ({command} moves the mass as modelled, so it takes the build: --wall and --infill or --material; "
+            "a measured --cg is for analyze, report and pivot)")
+
+
 def needs_a_body(path, rocket, what: str) -> None:
     """Refuse a mesh that is no body of revolution for ``what`` (a pivot test, a demo, a worksheet): each is
     built on the body's profile, and along no one axis there is none (analyze shows what the mesh holds)."""

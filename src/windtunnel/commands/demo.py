@@ -6,7 +6,7 @@ import math
 import click
 
 from .common import (Finite, as_it_is, balance_point, check_outputs, input_files, input_options, load_input,
-                     mach_option, needs_a_body)
+                     mach_option, needs_a_body, without_cg_option)
 from .pivot import coefficient_options, coefficients_from
 
 
@@ -65,7 +65,7 @@ def command(design, output, pivots, start, speed, duration, fps, dpi, free_fligh
     if rocket.incomplete:     # as pivot and fly say it: the model as it is (its free-flight CG assumed, say)
         from ..errors import printable
         click.echo(f"incomplete — the demo of this model {as_it_is(rocket)}: "
-                   f"{printable('; '.join(rocket.incomplete), 400)}")
+                   f"{printable('; '.join(rocket.incomplete), 400)}{without_cg_option(rocket, 'demo')}")
     click.echo(f"wrote {output}: {demo.frames} frames at {fps:g} fps")
     for tunnel, outcome, angle in zip(demo.tunnels, demo.outcomes, demo.final_angles_deg):
         click.echo(f"  {tunnel.label}: {animate.outcome_text(outcome, start, angle)}")

@@ -10,7 +10,8 @@ import click
 from .. import limits, units
 from ..errors import InputError, printable
 from .common import (Finite, as_it_is, check_outputs, check_plot_format, input_files, input_options, load_input,
-                     needs_a_body, parse_length, parse_speed, resolve_design, stage_drag_coefficients, to_json)
+                     needs_a_body, parse_length, parse_speed, resolve_design, stage_drag_coefficients, to_json,
+                     without_cg_option)
 
 
 def rail_length(text: str | None, default_unit: str = "m") -> float:
@@ -270,7 +271,8 @@ def render(rocket, launch, drag, flight, hand) -> str:
     lines = [f"{printable(rocket.name, 120)}  ({printable(rocket.source)})",
              # a part alone (Rocket.incomplete) flies as the part it is, not as the rocket it belongs to
              *([f"  incomplete — the flight of this model {as_it_is(rocket)}: "
-                f"{printable('; '.join(rocket.incomplete), 400)}"] if rocket.incomplete else []),
+                f"{printable('; '.join(rocket.incomplete), 400)}{without_cg_option(rocket, 'fly')}"]
+               if rocket.incomplete else []),
              *([f"  *** {f.dynamics.tumbled} ***"] if f.dynamics and f.dynamics.tumbled else []),
              f"  motor {m.manufacturer} {m.designation} ({m.impulse_class}, {m.total_impulse:.2f} N·s, "
              f"burn {m.burn_time:.2f} s, average {m.average_thrust:.1f} N, delays {delays_text(m.delays)})",
