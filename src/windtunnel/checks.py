@@ -323,7 +323,7 @@ def _staged_wind_check(a, staged, rail) -> Check:
     if dyn.tumbled:
         return Check("margin_in_wind", "fail", "tumbles", f"≥ {t.stable:g} cal", None, t.stable, "cal",
                      f"Unstable in flight in {wind}: {staged.flight_name}: {dyn.tumbled}")
-    upper = analyze(staged.last)
+    upper = analyze(staged.last, mach=a.mach)
 
     def margin(analysis, alpha, cg):
         alpha = min(alpha, math.pi / 2)      # nose-first flight: the CP against α to 90°
