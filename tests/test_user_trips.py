@@ -421,12 +421,28 @@ def test_a_designs_own_launch_rail_is_the_one_analyze_and_the_studies_check(run_
     assert f"leaving the rail at {said['rail_exit']['speed']:.1f} m/s" in out
 
 
-def test_fly_of_a_bare_mesh_names_the_options_fly_takes(run_cli):
-    """fly's incomplete line passed on "give --cg (measured)", and fly has no --cg ("No such option"):
-    it says which of the build options it takes, and where a measured balance point goes."""
-    code, out, err = run_cli("fly", ROOT / "meshes" / "alpha.stl", "--motor", "C6-5")
+def test_fly_of_a_mesh_takes_the_measured_balance_point(run_cli):
+    """fly's incomplete line said "give --cg (measured)", and fly had no --cg ("No such option"). It now
+    places the mesh's own mass so the rocket, motor in, balances at the given point: the flight is no longer
+    incomplete, and its rail-exit margin is the one analyze gives with the same --cg (there the CG curve is
+    shifted to start at the point, here the mass is moved: the two must agree)."""
+    import json
+    mesh = ROOT / "meshes" / "alpha.stl"
+    code, out, err = run_cli("fly", mesh, "--motor", "C6-5", "--json")
+    assumed = json.loads(out)   # a script is told, and given no margin (docs/json.md), as by analyze --json
+    assert code == 0 and "the CG is not known" in assumed["incomplete"][0], err
+    assert assumed["flight"]["rail_exit"]["margin_cal"] is None and assumed["flight"]["at_max_q"]["margin_cal"] is None
+    code, out, err = run_cli("fly", mesh, "--motor", "C6-5", "--cg", "185 mm", "--json")
     assert code == 0, err
-    line = next(ln for ln in out.splitlines() if "incomplete" in ln)
-    assert "--wall and --infill or --material" in line and "--cg is for analyze" in line
-    code, _, err = run_cli("fly", ROOT / "meshes" / "alpha.stl", "--motor", "C6-5", "--material", "pla")
+    flown = json.loads(out)
+    assert flown["incomplete"] == []
+    code, out, err = run_cli("analyze", mesh, "--motor", "C6-5", "--cg", "185 mm", "--json")
     assert code == 0, err
+    analysed = json.loads(out)
+    assert flown["flight"]["rail_exit"]["margin_cal"] == pytest.approx(analysed["rail_exit"]["margin_cal"], abs=0.01)
+    assert analysed["launch"]["cg"] == pytest.approx(0.185)
+    # a light mesh with its motor aft cannot balance near the nose: its own mass would sit ahead of the tip
+    code, _, err = run_cli("fly", mesh, "--motor", "C6-5", "--mass", "20 g", "--cg", "40 mm")
+    assert code == 2 and "outside the rocket" in err and len(err.strip().splitlines()) == 1
+    code, _, err = run_cli("fly", ROOT / "examples" / "alpha.toml", "--cg", "185 mm")
+    assert code == 2 and "a design's CG comes from its parts" in err

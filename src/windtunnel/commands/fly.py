@@ -11,7 +11,7 @@ from .. import limits, units
 from ..errors import InputError, printable
 from .common import (Finite, as_it_is, check_outputs, check_plot_format, input_files, input_options, load_input,
                      needs_a_body, parse_length, parse_speed, resolve_design, stage_drag_coefficients, to_json,
-                     without_cg_option)
+                     balance_point)
 
 
 def rail_length(text: str | None, default_unit: str = "m") -> float:
@@ -82,6 +82,9 @@ def _with_motor(rocket, spec: str, delay: float | None):
               help="When the recovery deploys: the motor's delay charge, at apogee (plugged motor with "
                    "electronic deployment), or never [default: the recovery's own deployment event "
                    "(OpenRocket's, or deploy = \"apogee\" in [recovery]), else the delay].")
+@click.option("--cg", "cg_text", metavar="X", help='Mesh: the measured balance point from the nose tip, motor in, '
+              'e.g. "221 mm" (a bare number is in the mesh\'s length unit): the mesh\'s own mass is placed so the '
+              'rocket balances there.')
 @click.option("--rail", "rail_text", metavar="LENGTH", help='Launch rail or rod length [default: 1 m], e.g. "36 in" (a bare number is in the design\'s length unit).')
 @click.option("--angle", type=Finite(0, 60), help="Rail angle from the vertical, degrees [default: 0].")
 @click.option("--wind", "wind_text", metavar="SPEED",
@@ -121,7 +124,7 @@ def _with_motor(rocket, spec: str, delay: float | None):
 @click.option("--all-configs", is_flag=True, help="OpenRocket: fly every motor configuration (a "
               "multi-stage one staged) and tabulate them.")
 @input_options
-def command(design, motor_spec, delay, eject, rail_text, angle, wind_text, wind_from, wind_profile,
+def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_text, wind_from, wind_profile,
             wind_height_text, turbulence_text, seed, site_text, temperature, cd_specs, finish, fin_section, method, dt,
             as_json, plot_path, all_configs, **inputs):
     """Fly DESIGN (.toml, .stl or .ork; default: the bundled Alpha-like example)."""
@@ -205,6 +208,8 @@ def command(design, motor_spec, delay, eject, rail_text, angle, wind_text, wind_
     if rocket.motor is None:
         raise InputError(str(path), "motor",
                          f"missing: a flight needs a motor ({rocket.where_a_motor_goes}, or --motor)")
+    if cg_text is not None:
+        rocket = _balanced(path, rocket, cg_text)
     launch = launch_for(path, rocket.length_unit)
     drag = drag_for(rocket)
     try:
@@ -238,10 +243,19 @@ def _with_motor_fit(rocket, flight):
                                                  "that cannot be built so",) + tuple(flight.warnings))
 
 
+def _cal(rocket, margin: float) -> str:
+    """A margin as fly shows it: none for a model the analysis cannot assess (Rocket.incomplete), as analyze."""
+    return "not assessed, incomplete" if rocket.incomplete else f"{margin:.2f} cal"
+
+
 def _json(rocket, launch, drag, flight, hand, plot_path) -> dict:
     m = rocket.motor.motor
+    summary = flight.summary()
+    if rocket.incomplete:   # no margin of what the model cannot assess (docs/json.md), as analyze --json
+        from ..analysis import _no_margins
+        _no_margins(summary)
     return {
-        "name": rocket.name, "source": rocket.source,
+        "name": rocket.name, "source": rocket.source, "incomplete": list(rocket.incomplete),
         "motor": {"designation": m.designation, "manufacturer": m.manufacturer, "class": m.impulse_class,
                   "total_impulse": m.total_impulse, "burn_time": m.burn_time, "average_thrust": m.average_thrust,
                   "delays": list(m.delays)},
@@ -251,7 +265,7 @@ def _json(rocket, launch, drag, flight, hand, plot_path) -> dict:
                        "ground_temperature_c": launch.atmosphere.state(0.0).temperature - 273.15,
                        "drag": "measured" if drag.finish == "measured" else "build-up",
                        "finish": drag.finish, "fin_section": drag.fin_section},
-        "flight": flight.summary(), "hand_method": hand.to_dict(), "plot": plot_path,
+        "flight": summary, "hand_method": hand.to_dict(), "plot": plot_path,
     }
 
 
@@ -260,6 +274,17 @@ def _air(launch, method: str) -> str:
     if method == "rigid" or launch.wind.calm:
         return launch.wind.describe()
     return f"still air: the {method} method flies no wind (the {launch.wind.describe()} needs --method rigid)"
+
+
+def _balanced(path, rocket, cg_text: str):
+    """The mesh's rocket balanced at the measured --cg (its own mass placed so, inputs/mesh/construction.py).
+    A design's CG comes from its parts, each where the file puts it: there is no one mass to move."""
+    if rocket.mesh is None:
+        raise InputError(str(path), "--cg", "places a mesh's own mass so the rocket balances there; a design's CG "
+                                            "comes from its parts (analyze --cg compares a measured balance point "
+                                            "with it; a nose weight in [[mass]] moves it)")
+    from ..inputs.mesh.construction import balanced_at
+    return balanced_at(rocket, balance_point(cg_text, "--cg", rocket), str(path))
 
 
 def render(rocket, launch, drag, flight, hand) -> str:
@@ -271,8 +296,7 @@ def render(rocket, launch, drag, flight, hand) -> str:
     lines = [f"{printable(rocket.name, 120)}  ({printable(rocket.source)})",
              # a part alone (Rocket.incomplete) flies as the part it is, not as the rocket it belongs to
              *([f"  incomplete — the flight of this model {as_it_is(rocket)}: "
-                f"{printable('; '.join(rocket.incomplete), 400)}{without_cg_option(rocket, 'fly')}"]
-               if rocket.incomplete else []),
+                f"{printable('; '.join(rocket.incomplete), 400)}"] if rocket.incomplete else []),
              *([f"  *** {f.dynamics.tumbled} ***"] if f.dynamics and f.dynamics.tumbled else []),
              f"  motor {m.manufacturer} {m.designation} ({m.impulse_class}, {m.total_impulse:.2f} N·s, "
              f"burn {m.burn_time:.2f} s, average {m.average_thrust:.1f} N, delays {delays_text(m.delays)})",
@@ -294,7 +318,7 @@ def render(rocket, launch, drag, flight, hand) -> str:
     if re:
         ok = "ok" if re.guideline_ok else "LOW"
         row("rail exit", f"{re.speed:.1f} m/s at {re.time:.2f} s (15 m/s guideline: {ok})")
-        row("  margin there", f"{re.margin_calibers:.2f} cal (CG {units.to(re.cg, lu):.4g} {lu}, "
+        row("  margin there", f"{_cal(rocket, re.margin_calibers)} (CG {units.to(re.cg, lu):.4g} {lu}, "
                               f"CP {units.to(re.cp, lu):.4g} {lu})")
     if dyn:
         row("  angle of attack", f"{math.degrees(dyn.alpha_rail_exit):.1f}° at rail exit, "
@@ -310,7 +334,7 @@ def render(rocket, launch, drag, flight, hand) -> str:
         if p is not None:
             where = (f"{p.dynamic_pressure / 1e3:.1f} kPa at {p.time:.2f} s, Mach {p.mach:.2f}: "
                      if p.what == "max q" else "")
-            row(label, f"{where}{p.margin_calibers:.2f} cal (CG {units.to(p.cg, lu):.4g} {lu}, "
+            row(label, f"{where}{_cal(rocket, p.margin_calibers)} (CG {units.to(p.cg, lu):.4g} {lu}, "
                        f"CP {units.to(p.cp, lu):.4g} {lu})")
     row("max acceleration", f"{f.max_acceleration:.0f} m/s² ({f.max_acceleration / 9.80665:.1f} g)")
     where = f", {f.apogee.distance:.0f} m towards {f.apogee.bearing:.0f}°" if f.apogee.distance >= 1 else ""

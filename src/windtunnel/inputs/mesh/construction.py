@@ -40,3 +40,25 @@ def restate(rocket: Rocket) -> Rocket:
     reason = f"the CG is not known: {a.why} ({said}); {a.remedy}"
     kept = tuple(r for r in rocket.incomplete if r != a.reason)
     return dataclasses.replace(rocket, assumed_cg=dataclasses.replace(a, reason=reason), incomplete=kept + (reason,))
+
+
+def balanced_at(rocket: Rocket, x: float, file: str = "", option: str = "--cg") -> Rocket:
+    """The mesh's rocket with the mesh's own mass moved along the axis so that, ready to fly (its motor and
+    the masses given with it in place), it balances at ``x``, a measured balance point: the moment balance
+    m_mesh·Δx = M·(x − CG). Its mass and its inertia about its own CG stay; the assumed build no longer decides
+    the CG (``Rocket.with_measured_cg``). A point the mesh's mass cannot reach inside the rocket is refused."""
+    from ...errors import InputError
+    item = rocket.mesh.item
+    launch = mass.at_time(rocket)
+    moved_x = item.x + (x - launch.cg) * launch.mass / item.mass
+    if not 0.0 <= moved_x <= rocket.length:
+        unit = rocket.length_unit
+        raise InputError(file, option, f"for the rocket to balance at {units.to(x, unit):.4g} {unit} the mesh's own "
+                                       f"{item.mass * 1000:.4g} g would sit at {units.to(moved_x, unit):.4g} {unit}, "
+                                       "outside the rocket: measure the balance point with the motor and everything "
+                                       "carried in place (and give their masses with --with)")
+    moved = dataclasses.replace(item, name=f"{item.name}, placed to balance at the measured CG", x=moved_x)
+    masses = tuple(moved if m is item else m for m in rocket.masses)
+    return dataclasses.replace(rocket, masses=masses, mesh=dataclasses.replace(rocket.mesh, item=moved)
+                               ).with_measured_cg()
+

@@ -24,7 +24,7 @@ from pathlib import Path
 import numpy as np
 
 from ...errors import InputError
-from ...model import Rocket
+from ...model import MassItem, Rocket
 from . import classify as mesh_classify, construction, fins as mesh_fins, protrusions as mesh_protrusions
 from . import read as mesh_read, recognise as mesh_recognise, scale as mesh_scale, sections as mesh_sections
 from . import solid as mesh_solid
@@ -40,6 +40,7 @@ class MeshData:
     triangles: np.ndarray                     # (n, 3, 3) float32, rocket frame, m
     recognition: mesh_recognise.Recognition
     info: dict = field(default_factory=dict)  # the ``mesh`` key of --json
+    item: MassItem | None = None              # the mesh's own mass among ``Rocket.masses`` (by identity)
 
 
 @dataclass(frozen=True)
@@ -243,7 +244,7 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
                     recovery=recovery, drogue=drogue, lugs=rec.lugs, source=file, length_unit=unit,
                     mass_unit=mass_unit, warnings=tuple(warnings),
                     incomplete=kind.reasons + (guessed if o.extras is not None or o.wall is not None else ()),
-                    mesh=MeshData(triangles=t.astype(np.float32), recognition=rec, info=info))
+                    mesh=MeshData(triangles=t.astype(np.float32), recognition=rec, info=info, item=item))
     if built or kind.reasons:   # a part or an exploded view has no margin to question the CG of
         return rocket
     if solid is None:    # open: only the shell it is already spread as
