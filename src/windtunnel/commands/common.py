@@ -173,7 +173,7 @@ def without_cg_option(rocket, command: str) -> str:
     if rocket.assumed_cg is None:
         return ""
     return (f" ({command} moves the mass as modelled, so it takes the build: --wall and --infill or --material; "
-            "a measured --cg is for analyze, report and pivot)")
+            "a measured --cg is for analyze, report, pivot and fly)")
 
 
 def needs_a_body(path, rocket, what: str) -> None:
