@@ -89,7 +89,7 @@ class Analysis:
             out["ready"] = self.ready
             out["checks"] = [c.to_dict() for c in self.checks]
         if r.incomplete:   # no margin of what the model cannot assess, for a program reading it either
-            _no_margins(out)
+            no_margins(out)
         if r.unrecognised:   # along no one body's axis there is no CP or caliber, as the terminal shows none
             out.update({key: None for key in UNRECOGNISED_NULL if key in out})
         return plain(out)
@@ -99,17 +99,17 @@ class Analysis:
 UNRECOGNISED_NULL = ("cn_alpha", "cp", "cp_high_alpha", "reference_diameter", "memo_rule_ok")
 
 
-def _no_margins(doc) -> None:
+def no_margins(doc) -> None:
     """Every ``margin_cal`` and ``margin_percent`` in the document (nested) set to None, in place."""
     if isinstance(doc, dict):
         for key, value in doc.items():
             if key in ("margin_cal", "margin_percent"):
                 doc[key] = None
             else:
-                _no_margins(value)
+                no_margins(value)
     elif isinstance(doc, list):
         for item in doc:
-            _no_margins(item)
+            no_margins(item)
 
 
 def margin_bands(t: stability.Thresholds) -> dict:

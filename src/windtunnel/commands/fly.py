@@ -252,8 +252,8 @@ def _json(rocket, launch, drag, flight, hand, plot_path) -> dict:
     m = rocket.motor.motor
     summary = flight.summary()
     if rocket.incomplete:   # no margin of what the model cannot assess (docs/json.md), as analyze --json
-        from ..analysis import _no_margins
-        _no_margins(summary)
+        from ..analysis import no_margins
+        no_margins(summary)
     return {
         "name": rocket.name, "source": rocket.source, "incomplete": list(rocket.incomplete),
         "motor": {"designation": m.designation, "manufacturer": m.manufacturer, "class": m.impulse_class,
