@@ -444,5 +444,6 @@ def test_fly_of_a_mesh_takes_the_measured_balance_point(run_cli):
     # a light mesh with its motor aft cannot balance near the nose: its own mass would sit ahead of the tip
     code, _, err = run_cli("fly", mesh, "--motor", "C6-5", "--mass", "20 g", "--cg", "40 mm")
     assert code == 2 and "outside the rocket" in err and len(err.strip().splitlines()) == 1
-    code, _, err = run_cli("fly", ROOT / "examples" / "alpha.toml", "--cg", "185 mm")
-    assert code == 2 and "a design's CG comes from its parts" in err
+    for design in ("alpha.toml", "two_stage.toml"):   # a staged design too: not ignored on its way
+        code, _, err = run_cli("fly", ROOT / "examples" / design, "--cg", "185 mm")
+        assert code == 2 and "a design's CG comes from its parts" in err

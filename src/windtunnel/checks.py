@@ -293,18 +293,31 @@ def _flight_states(a) -> list[tuple[str, str, float]]:
 def _wind_flight_check(a, flight, rail) -> Check:
     """The margin at the largest angle of attack the rigid flight in the wind reaches after rail exit, with
     the CG at rail exit (the slowest, most wind-sensitive moment; aero/alpha.py's CP at that α)."""
-    dyn, t = flight.dynamics, a.thresholds
+    dyn = flight.dynamics
     wind = f"{dyn.wind['speed']:g} m/s of wind" if dyn.wind else "still air"
     if dyn.tumbled:
-        return Check("margin_in_wind", "fail", "tumbles", f"≥ {t.stable:g} cal", None, t.stable, "cal",
-                     f"Unstable in flight in {wind}: {dyn.tumbled}")
-    alpha = min(dyn.alpha_max, math.pi / 2)     # nose-first flight: the CP against α to 90°
-    cg = rail.cg if rail is not None else a.launch.cg
-    m = float((a.envelope.model.cp(np.array([alpha]))[0] - cg) / a.rocket.reference_diameter)
+        return _tumbles(a, f"Unstable in flight in {wind}: {dyn.tumbled}")
+    alpha, m = margin_at(a, dyn.alpha_max, rail.cg if rail is not None else a.launch.cg)
     where = f"α {math.degrees(alpha):.1f}°, the most the flight in {wind} reaches after rail exit"
+    return _in_wind_check(a, m, f"The margin at {where}, is {_cal(m)}.")
+
+
+def margin_at(a, alpha: float, cg: float) -> tuple[float, float]:
+    """(α, the margin there in calibers) of analysis ``a``: aero/alpha.py's CP at α against ``cg``; a nose-first
+    flight's α, to 90° at most."""
+    alpha = min(alpha, math.pi / 2)
+    return alpha, float((a.envelope.model.cp(np.array([alpha]))[0] - cg) / a.rocket.reference_diameter)
+
+
+def _in_wind_check(a, m: float, text: str) -> Check:
+    t = a.thresholds
     status = "fail" if not m >= t.unstable else "pass" if m >= t.stable else "warn"
-    return Check("margin_in_wind", status, _cal(m), f"≥ {t.stable:g} cal", m, t.stable, "cal",
-                 f"The margin at {where}, is {_cal(m)}.")
+    return Check("margin_in_wind", status, _cal(m), f"≥ {t.stable:g} cal", m, t.stable, "cal", text)
+
+
+def _tumbles(a, text: str) -> Check:
+    t = a.thresholds
+    return Check("margin_in_wind", "fail", "tumbles", f"≥ {t.stable:g} cal", None, t.stable, "cal", text)
 
 
 def _in_wind(flight) -> bool:
@@ -318,24 +331,17 @@ def _staged_wind_check(a, staged, rail) -> Check:
     separation (its own CP(α) and launch CG, aero/alpha.py); the smaller governs. A middle configuration of a
     three-stage stack is checked statically only (``with_configurations``)."""
     from .analysis import analyze
-    t, dyn = a.thresholds, staged.flight.dynamics
+    dyn = staged.flight.dynamics
     wind = f"{dyn.wind['speed']:g} m/s of wind"
     if dyn.tumbled:
-        return Check("margin_in_wind", "fail", "tumbles", f"≥ {t.stable:g} cal", None, t.stable, "cal",
-                     f"Unstable in flight in {wind}: {staged.flight_name}: {dyn.tumbled}")
+        return _tumbles(a, f"Unstable in flight in {wind}: {staged.flight_name}: {dyn.tumbled}")
     upper = analyze(staged.last, mach=a.mach)
-
-    def margin(analysis, alpha, cg):
-        alpha = min(alpha, math.pi / 2)      # nose-first flight: the CP against α to 90°
-        return alpha, float((analysis.envelope.model.cp(np.array([alpha]))[0] - cg) / analysis.rocket.reference_diameter)
-    boost = margin(a, staged.phases[0].alpha_max, rail.cg if rail is not None else a.launch.cg)
-    coast = margin(upper, dyn.alpha_max, upper.launch.cg)
-    m = min(boost[1], coast[1])
-    status = "fail" if not m >= t.unstable else "pass" if m >= t.stable else "warn"
+    boost = margin_at(a, staged.phases[0].alpha_max, rail.cg if rail is not None else a.launch.cg)
+    coast = margin_at(upper, dyn.alpha_max, upper.launch.cg)
     text = (f"In {wind} the margin is {_cal(boost[1])} at α {math.degrees(boost[0]):.1f}°, the most the stack reaches "
             f"from rail exit to separation, and {_cal(coast[1])} at α {math.degrees(coast[0]):.1f}°, the most "
             f"'{staged.flight_stage or staged.flight_name}' reaches after it.")
-    return Check("margin_in_wind", status, _cal(m), f"≥ {t.stable:g} cal", m, t.stable, "cal", text)
+    return _in_wind_check(a, min(boost[1], coast[1]), text)
 
 
 def _envelope_check(env, rail) -> Check:

@@ -152,6 +152,8 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
     def drag_for(r):   # the one --cd of a flight flown as one rocket, else the build-up
         return drag_mod.constant(r, cds[0]) if 0 in cds else build_up(r)
     if all_configs:
+        if cg_text is not None:   # an OpenRocket design's configurations: their CG is their parts'
+            _no_design_cg(design)
         launch = launch_for(Path(design or ""), "mm")   # configurations are an OpenRocket design's, read in mm
         if motor_spec or plot_path:
             raise InputError("", "--all-configs", "flies each configuration's own motor; leave out --motor and --plot")
@@ -179,6 +181,8 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
     from .fly_staged import is_staged
     design = str(resolve_design(design))   # once: the bundled example is announced once
     if is_staged(design, inputs):
+        if cg_text is not None:
+            _no_design_cg(design)
         from . import fly_staged as staged_cmd
         path = Path(design)
         unit = "mm" if path.suffix.lower() == ".ork" else load_input(design, **inputs)[1].length_unit
@@ -276,13 +280,17 @@ def _air(launch, method: str) -> str:
     return f"still air: the {method} method flies no wind (the {launch.wind.describe()} needs --method rigid)"
 
 
+def _no_design_cg(path) -> None:
+    raise InputError(str(path), "--cg", "places a mesh's own mass so the rocket balances there; a design's CG "
+                                        "comes from its parts (analyze --cg compares a measured balance point "
+                                        "with it; a nose weight in [[mass]] moves it)")
+
+
 def _balanced(path, rocket, cg_text: str):
     """The mesh's rocket balanced at the measured --cg (its own mass placed so, inputs/mesh/construction.py).
     A design's CG comes from its parts, each where the file puts it: there is no one mass to move."""
     if rocket.mesh is None:
-        raise InputError(str(path), "--cg", "places a mesh's own mass so the rocket balances there; a design's CG "
-                                            "comes from its parts (analyze --cg compares a measured balance point "
-                                            "with it; a nose weight in [[mass]] moves it)")
+        _no_design_cg(path)
     from ..inputs.mesh.construction import balanced_at
     return balanced_at(rocket, balance_point(cg_text, "--cg", rocket), str(path))
 

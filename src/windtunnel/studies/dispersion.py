@@ -220,7 +220,6 @@ def _wind_margin(result, flight) -> float:
         return -math.inf
     if result.envelope is None or result.rocket.incomplete:
         return math.nan
+    from ..checks import margin_at
     rail = result.extras.get("rail_exit")
-    cg = rail["cg"] if rail else result.launch.cg
-    alpha = min(dyn.alpha_max, math.pi / 2)
-    return float((result.envelope.model.cp(np.array([alpha]))[0] - cg) / result.rocket.reference_diameter)
+    return margin_at(result, dyn.alpha_max, rail["cg"] if rail else result.launch.cg)[1]
