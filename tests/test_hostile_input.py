@@ -210,8 +210,7 @@ def write_bytes(tmp_path, name, data: bytes) -> Path:
 
 @pytest.mark.parametrize("data,fragment", [
     (BASE.replace('"t"', '"t\xe9"').encode("latin-1"), "not UTF-8"),
-    (BASE.encode("utf-16"), "UTF-16"),
-    (BASE.encode("utf-16-le"), "UTF-16"),
+    (BASE.encode("utf-16-le"), "UTF-16"),     # with its byte-order mark it is read: test_real_files
     (b"a = " + b"[" * 10_000 + b"]" * 10_000, "nested too deeply"),
     (b"a = " + b"{b = " * 10_000 + b"}" * 10_000, ""),
     (BASE.replace("[[fins]]", "fins = 3\n[[fins_]]").encode(), "fins"),

@@ -128,7 +128,8 @@ def test_truncated_and_corrupt_archives(tmp_path):
 
 
 def test_zip_without_rocket_ork(tmp_path):
-    path = zipped(tmp_path / "other.ork", {"design.xml": MINIMAL.encode()})
+    # one .xml alone is read as the design (test_real_files); two, or none, name no design
+    path = zipped(tmp_path / "other.ork", {"design.xml": MINIMAL.encode(), "notes.xml": b"<notes/>"})
     with pytest.raises(InputError, match="no rocket.ork"):
         load(path)
 

@@ -117,10 +117,20 @@ def _run(argv) -> None:
         sys.exit(1)
     except click.UsageError as exc:     # one line, as for every other mistake (click prints four)
         where = exc.ctx.command_path if exc.ctx is not None else "windtunnel"
-        click.echo(f"windtunnel: error: {printable(exc.format_message(), 500)} (see '{where} --help')", err=True)
+        click.echo(f"windtunnel: error: {printable(exc.format_message(), 500)}{_comma_hint(exc)} "
+                   f"(see '{where} --help')", err=True)
         sys.exit(exc.exit_code)
     except click.ClickException as exc:
         exc.show()
         sys.exit(exc.exit_code)
     except click.exceptions.Exit as exc:
         sys.exit(exc.exit_code)
+
+
+def _comma_hint(exc: click.UsageError) -> str:
+    """For click's "'0,3' is not a valid float.": what to write instead (a German or French decimal comma)."""
+    from .units import with_decimal_point
+
+    typed = re.search(r"'([^']*)' is not a valid (?:float|number)", exc.format_message())
+    dotted = with_decimal_point(typed.group(1).strip()) if typed else None
+    return f" Write {dotted}: a decimal point, not a comma." if dotted else ""

@@ -9,6 +9,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from . import units
 from .errors import InputError
 
 
@@ -30,6 +31,11 @@ class Range:
         try:
             v = float(value)
         except (TypeError, ValueError, OverflowError):
+            if isinstance(value, str):
+                try:
+                    units.refuse_decimal_comma(value)
+                except units.UnitError as exc:
+                    raise InputError(file, field, str(exc)) from None
             raise InputError(file, field, f"expected a number, got {value!r}") from None
         if not math.isfinite(v):
             raise InputError(file, field, f"must be a finite number (got {value!r})")

@@ -26,8 +26,26 @@ ALIASES = {"inch": "in", "inches": "in", '"': "in", "foot": "ft", "feet": "ft", 
 _QUANTITY = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*([^\s\d].*?)?\s*$")
 
 
+_DECIMAL_COMMA = re.compile(r"[-+]?\d*,\d+(?:[eE][-+]?\d+)?")
+
+
 class UnitError(ValueError):
     """A value that is not a number with a known unit; the message says why."""
+
+
+def with_decimal_point(word: str) -> str | None:
+    """A number written with a decimal comma ("2,5", as German or French users write it) with a decimal
+    point instead ("2.5"); None for any other word."""
+    return word.replace(",", ".") if _DECIMAL_COMMA.fullmatch(word) else None
+
+
+def refuse_decimal_comma(value: str) -> None:
+    """A ``UnitError`` saying what to write if ``value`` starts with a number written with a decimal comma."""
+    number = re.match(r"\s*([-+]?\d*,\d+(?:[eE][-+]?\d+)?)(?![\d,])", value)
+    if number:
+        shown = value.strip().replace(number.group(1), with_decimal_point(number.group(1)), 1)
+        raise UnitError(f"{value!r} is written with a decimal comma: write {shown!r} (a decimal point, "
+                        "no thousands separator)")
 
 
 def parse(value, kind: str, default_unit: str) -> float:
@@ -43,6 +61,7 @@ def parse(value, kind: str, default_unit: str) -> float:
         return _finite(float(value) * table[default_unit], value)
     if not isinstance(value, str):
         raise UnitError(f"expected a {kind} (a number or a string such as \"24 mm\"), got {value!r}")
+    refuse_decimal_comma(value)
     match = _QUANTITY.match(value)
     if not match:
         raise UnitError(f"{value!r} is not a number with a unit (such as \"24.8 mm\")")
@@ -62,6 +81,7 @@ def split(value, default_unit: str) -> tuple[float, str]:
     """(number, unit) of a quantity as written: ``"36"`` → (36.0, default_unit), ``"2 in"`` → (2.0, "in")."""
     if isinstance(value, (int, float)) and not isinstance(value, bool):
         return float(value), default_unit
+    refuse_decimal_comma(str(value))
     match = _QUANTITY.match(str(value))
     if not match:
         raise UnitError(f"{value!r} is not a number with a unit (such as \"24.8 mm\")")

@@ -43,6 +43,9 @@ def command(files, output, as_json, report_dir, paper, workers, scheduler, timeo
     reports = [None] * len(paths)
     if report_dir:
         folder = Path(report_dir)
+        if folder.exists() and not folder.is_dir():
+            raise InputError(report_dir, "--report-dir", "is a file, not a folder: give the folder to write the "
+                                                         "reports in (a new name makes one)")
         try:
             folder.mkdir(parents=True, exist_ok=True)
         except OSError as exc:

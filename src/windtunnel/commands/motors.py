@@ -20,10 +20,11 @@ def motor_row(m) -> dict:
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object: the motors as a list (SI units).")
 def command(query, diameter_text, as_json):
     """List the bundled motors matching QUERY: a designation with or without its delay ("D12-5", "C6"),
-    a maker ("estes") or a class ("G"). Delays in seconds; P = plugged (no ejection charge). Before the
-    delays: where the curve flown comes from (thrustcurve.org's data source: cert, mfr or user) and its file."""
+    a maker ("estes") or a class ("G"); or the motors of a thrust-curve file (QUERY a .eng or .rse file,
+    as --motor takes it). Delays in seconds; P = plugged (no ejection charge). Before the delays: where the
+    curve flown comes from (thrustcurve.org's data source: cert, mfr or user) and its file."""
     from ..errors import InputError
-    from ..inputs import motors
+    from ..inputs import motor_file, motors
     from ..inputs.delays import delays_text
     from ..inputs.motor_catalogue import ARCHIVE, CURVE_FROM
     from .common import parse_length
@@ -31,7 +32,13 @@ def command(query, diameter_text, as_json):
     diameter = parse_length(diameter_text, "--diameter", "mm")
     if diameter is not None and diameter <= 0:
         raise InputError("", "--diameter", f"must be > 0 (got {diameter_text!r})")
-    found = motors.search(query, diameter)
+    from_file = bool(query) and motor_file.looks_like_a_file(query)
+    if from_file:
+        found = [m for m in motor_file.load_all(query) if diameter is None or abs(m.diameter - diameter) <= 0.0005]
+    else:
+        found = motors.search(query, diameter)
+    if from_file and not found:
+        raise InputError(query, "--diameter", f"no motor in the file is {diameter * 1000:g} mm across")
     if not found:
         try:
             motors.find(query)       # there is one, of another diameter
@@ -54,9 +61,10 @@ def command(query, diameter_text, as_json):
                      f"{m.diameter * 1000:>6.0f}{m.total_mass * 1000:>8.1f}  {m.data_source or '-':<4}  "
                      f"{file:<{width}}  {delays_text(m.delays)}")
     lines.append(f"{len(found)} motor{'s' if len(found) != 1 else ''}"
-                 + (f" matching {query!r}" if query else " in the bundled catalogue")
+                 + (f" in {query}" if from_file else f" matching {query!r}" if query else " in the bundled catalogue")
                  + (f" of {diameter * 1000:g} mm" if diameter else "") + "; P = plugged (no ejection charge)")
     lines.append("data: where the curve flown comes from (thrustcurve.org's index): "
                  + ", ".join(f"{k} = {v}" for k, v in CURVE_FROM.items()) + ", - = not stated")
-    lines.append(f"file: in the bundled {ARCHIVE}, or beside it (the single .eng files, the database)")
+    if not from_file:
+        lines.append(f"file: in the bundled {ARCHIVE}, or beside it (the single .eng files, the database)")
     click.echo("\n".join(lines))

@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 import math
-import tomllib
 from pathlib import Path
 
 import click
@@ -36,13 +35,14 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
     from ..studies import engine, vary
     from ..studies.rows import columns
     from ..studies.sweep import SweepOptions, run_chunk
+    from ..inputs.design import read_toml_text
     from .fly import rail_length
 
     path = Path(design)
     if path.suffix.lower() != ".toml":
         raise InputError(design, "", "sweep varies the fields of a design file (.toml); batch analyses meshes "
                          "and .ork files")
-    text, data = _read(path)
+    text, data = read_toml_text(path, "design file")
     check_table_target(output, (path,))
     check_target("--plot", plot_path, (path,))
     check_plot_format(plot_path)
@@ -88,17 +88,6 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
         wrote = " and ".join(p for p in (output, plot_path) if p)
         click.echo(f"wrote {wrote}: {len(rows)} variants, {failed} with an error", err=True)
     exit_on_bugs(rows)
-
-
-def _read(path: Path) -> tuple[str, dict]:
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise InputError(str(path), "", f"cannot read the design file ({exc.strerror})") from None
-    try:
-        return text, tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        raise InputError(str(path), "", f"TOML syntax error: {exc}") from None
 
 
 command.params += [p for p in analyze_command.command.params if p.name in SHARED]

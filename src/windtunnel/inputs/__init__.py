@@ -18,7 +18,8 @@ def load(path: str | Path, **options) -> Rocket:
     path = Path(path)
     suffix = path.suffix.lower()
     if not path.exists():
-        raise InputError(str(path), "", "no such file")
+        from .files import other_case
+        raise InputError(str(path), "", "no such file" + other_case(path))
     ork_only, staged = {"stage", "config", "motors"}, {"stage", "motors"}   # a design file has stages too
     mesh_only = set(options) - ork_only
     for key in sorted(ork_only & set(options)):
@@ -37,8 +38,10 @@ def load(path: str | Path, **options) -> Rocket:
     if suffix == ".ork":
         from .ork import load as ork_load
         return ork_load(path, **options)
+    from .files import added_txt
     raise InputError(str(path), "", f"unknown file type {suffix!r} (expected a design .toml, a mesh "
-                                    f"{', '.join(sorted(MESH_SUFFIXES))} or an OpenRocket .ork)")
+                                    f"{', '.join(sorted(MESH_SUFFIXES))} or an OpenRocket .ork)"
+                                    + added_txt(path, MESH_SUFFIXES | {".toml", ".ork"}))
 
 
 def stage_count(path: str | Path) -> int:

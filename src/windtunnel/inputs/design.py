@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from .. import limits, materials, shapes, units
-from ..errors import InputError
+from ..errors import InputError, printable
 from ..model import (PARACHUTE_CD, BodySegment, FinSet, LaunchLug, MassItem, MotorMount, Pod, Recovery,
                      Rocket, Structure, TubeFinSet)
 from . import files, motors
@@ -209,9 +209,14 @@ def _array(data: dict, key: str, file: str, where: str | None = None) -> list:
 
 
 def _read_toml(path: Path, what: str) -> dict:
+    return read_toml_text(path, what)[1]
+
+
+def read_toml_text(path: Path, what: str) -> tuple[str, dict]:
+    """(the file's text as decoded, its TOML data), read through ``files`` as every input file is."""
     text = files.read_text(path, what)
     try:
-        return tomllib.loads(text)
+        return text, tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise InputError(str(path), "", f"TOML syntax error: {exc}{_unquoted_hint(text, str(exc))}") from None
     except RecursionError:   # tomllib parses nested arrays and inline tables recursively
@@ -225,16 +230,31 @@ def _unquoted_hint(text: str, error: str) -> str:
     lines = text.splitlines()
     if not at or not 0 < int(at.group(1)) <= len(lines):
         return ""
+    backslashed = re.match(r"\s*([\w.\[\]\"-]+)\s*=\s*\"([^\"]*\\[^\"]*)\"", lines[int(at.group(1)) - 1])
+    if backslashed and re.match(r"Unescaped '\\'|Invalid hex value|Unescaped", error):
+        return _backslash_hint(*backslashed.groups())
     line = re.match(r"\s*([\w.\[\]\"-]+)\s*=\s*([^\s#\"'\[{][^#]*?)\s*(#.*)?$", lines[int(at.group(1)) - 1])
     if not line:
         return ""
     key, value = line.groups()[:2]
     shown = value if len(value) <= 60 else value[:57] + "…"   # shortened inside its quotes, which stay
+    comma = re.match(r"[-+]?\d*,\d+(?![\d,])", shown)
+    if comma:       # 70,5 or 2,5 cm: a decimal comma, which TOML reads as the end of the value
+        fixed = shown.replace(comma.group(), units.with_decimal_point(comma.group()), 1)
+        written = fixed if fixed == comma.group().replace(",", ".") else f'"{fixed}"'
+        return f"; a number is written with a decimal point, not a comma: {key[:40]} = {written}"
     if re.fullmatch(r"[-+]?[\d.]+(e[-+]?\d+)?\s*[^\d\s].*", value, re.I):
         return f"; a number with its unit goes in quotes: {key[:40]} = \"{shown}\""
     if re.fullmatch(r"[A-Za-z].*", value) and value.split()[0] not in ("true", "false", "inf", "nan"):
         return f"; text goes in quotes: {key[:40]} = \"{shown}\""
     return ""
+
+
+def _backslash_hint(key: str, path: str) -> str:
+    """For a Windows path in a "…" string (``file = "motors\\C6.eng"``): TOML reads a backslash there as
+    the start of an escape (TOML 1.0 §String)."""
+    return (f"; in a \"…\" string a backslash starts an escape: write the path with / ({key[:40]} = "
+            f"\"{path[:60].replace(chr(92), '/')}\") or in single quotes ({key[:40]} = '{path[:60]}')")
 
 
 def load(path: str | Path, stage: int | None = None, motors: dict | None = None) -> Rocket:
@@ -603,11 +623,16 @@ def _motor(t: _Table, base: Path, rocket_length: float) -> MotorMount:
         from .motor_file import SUFFIXES, load as load_motor_file
         if Path(file_name).suffix.lower() not in SUFFIXES:   # never read (nor echo) a file that is not a motor's
             raise t.error("file", "a motor file is a RASP .eng or a RockSim .rse file")
+        if re.search(r"[\b\t\n\f\r]", file_name):    # "motors\new.eng": TOML read \n as a newline
+            raise t.error("file", f"'{printable(file_name)}' holds a control character: in a \"…\" string a "
+                                  "backslash starts an escape; write the path with / or in single quotes ('…')")
         path = base / file_name
+        if not path.is_file() and (base / file_name.replace("\\", "/")).is_file():   # a Windows path (motors\C6.eng)
+            path = base / file_name.replace("\\", "/")
         if not path.is_file():
             bundled = motors.bundled_file(Path(file_name).name)
             if bundled is None:
-                raise t.error("file", f"motor file not found: {path}")
+                raise t.error("file", f"motor file not found: {path}{files.other_case(path)}")
             path = bundled
         motor = load_motor_file(path)
     else:

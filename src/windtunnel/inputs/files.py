@@ -1,12 +1,16 @@
-"""Reading an input file safely: only a regular file, no more than a stated size, text only in UTF-8.
+"""Reading an input file safely: only a regular file, no more than a stated size, text in UTF-8.
 
 Every reader (design, extras, motor, mesh, .ork) opens its file here. The size is checked on the bytes
-actually read, never on what ``stat`` or a header claims (``/proc`` files report 0 bytes, a FIFO or a
-device has no size), so ``/dev/zero``, a FIFO or a sparse 5 GB file is one clear error, not a hang.
+actually read, never only on what ``stat`` or a header claims (``/proc`` files report 0 bytes, a FIFO or
+a device has no size), so ``/dev/zero``, a FIFO or a sparse 5 GB file is one clear error, not a hang; a
+regular file whose size is already over the limit is refused unread. Text as Windows writes it (a
+byte-order mark, CRLF line ends, UTF-16 with its BOM from PowerShell or an old Notepad) is read as it
+means; a compressed file under a text file's name is named as what it is.
 """
 from __future__ import annotations
 
 import os
+import re
 import stat
 from pathlib import Path
 
@@ -18,6 +22,16 @@ MB = 1024 * 1024
 MAX_BYTES = {"design file": 4 * MB, "extras file": 4 * MB, "motor file": 8 * MB, "mesh file": 256 * MB,
              "OpenRocket file": 64 * MB}
 CHUNK = MB
+BOM = b"\xef\xbb\xbf"
+# The byte-order marks of the encodings read besides UTF-8 (UTF-32's first: FF FE 00 00 begins with UTF-16's).
+WIDE_BOMS = ((b"\xff\xfe\x00\x00", "utf-32"), (b"\x00\x00\xfe\xff", "utf-32"), (b"\xff\xfe", "utf-16"),
+             (b"\xfe\xff", "utf-16"))
+# The first bytes of compressed files and archives (each format's magic number): a user's file renamed.
+PACKED = tuple((re.compile(re.escape(magic) + rest), kind) for magic, rest, kind in (
+    (b"\x1f\x8b", b"", "gzip-compressed file"), (b"PK\x03\x04", b"", "zip archive"),
+    (b"BZh", b"[1-9]1AY&SY", "bzip2-compressed file"), (b"\xfd7zXZ\x00", b"", "xz-compressed file"),
+    (b"7z\xbc\xaf\x27\x1c", b"", "7-Zip archive"), (b"Rar!\x1a\x07", b"", "RAR archive"),
+    (b"\x28\xb5\x2f\xfd", b"", "zstd-compressed file")))
 
 
 def regular(path: str | Path, what: str) -> Path:
@@ -26,7 +40,7 @@ def regular(path: str | Path, what: str) -> Path:
     try:
         mode = os.stat(path).st_mode
     except FileNotFoundError:
-        raise InputError(str(path), "", "no such file") from None
+        raise InputError(str(path), "", "no such file" + other_case(path)) from None
     except OSError as exc:
         raise InputError(str(path), "", f"cannot read {what} ({exc.strerror or exc})") from None
     if not stat.S_ISREG(mode):
@@ -35,6 +49,28 @@ def regular(path: str | Path, what: str) -> Path:
                 else "not a regular file")
         raise InputError(str(path), "", f"is {kind}, not {_a(what)}")
     return path
+
+
+def other_case(path: str | Path) -> str:
+    """For a missing ``Rocket.STL`` beside ``rocket.stl`` (a name typed on Windows or macOS, whose file
+    systems ignore case): "; did you mean …?"; else ""."""
+    path = Path(path)
+    try:
+        same = [p for p in path.parent.iterdir() if p.name.lower() == path.name.lower()] if path.name else []
+    except OSError:
+        return ""
+    return f"; did you mean {path.parent / same[0].name}? (names differ in upper and lower case here)" \
+        if len(same) == 1 else ""
+
+
+def added_txt(path: str | Path, suffixes) -> str:
+    """For ``design.toml.txt`` (Notepad adds .txt to a name it saves as a text document): a hint to rename
+    it, when the name under the .txt ends in one of ``suffixes``; else ""."""
+    path = Path(path)
+    inner = Path(path.stem).suffix
+    if path.suffix.lower() != ".txt" or inner.lower() not in suffixes:
+        return ""
+    return f"; an editor added .txt to its name: rename it to {path.stem}"
 
 
 def _a(what: str) -> str:
@@ -48,6 +84,8 @@ def read_bytes(path: str | Path, what: str) -> bytes:
     limit = MAX_BYTES[what]
     parts, total = [], 0
     try:
+        if path.stat().st_size > limit:     # a regular file's size is true when it is over: refused unread
+            raise InputError(str(path), "", f"is larger than {limit // MB} MB, the limit for a {what}; refused")
         with path.open("rb") as fh:
             while chunk := fh.read(CHUNK):
                 total += len(chunk)
@@ -61,17 +99,24 @@ def read_bytes(path: str | Path, what: str) -> bytes:
 
 
 def read_text(path: str | Path, what: str, lenient: bool = False) -> str:
-    """The file as text: UTF-8 (a UTF-8 byte-order mark is dropped); UTF-16/32 or binary data are refused,
-    and so are other bytes that are not UTF-8 unless ``lenient`` (they become U+FFFD: motor files carry
-    Latin-1 comments)."""
+    """The file as text: UTF-8 (a UTF-8 byte-order mark is dropped), or UTF-16/32 that starts with its
+    byte-order mark; UTF-16 without one, compressed or binary data are refused, and so are other bytes
+    that are not UTF-8 unless ``lenient`` (they become U+FFFD: motor files carry Latin-1 comments)."""
     return decode(read_bytes(path, what), str(path), what, lenient)
 
 
 def decode(data: bytes, file: str, what: str, lenient: bool = False) -> str:
-    if data.startswith(b"\xef\xbb\xbf"):
-        data = data[3:]
-    if data.startswith((b"\xff\xfe", b"\xfe\xff")) or (len(data) > 1 and (data[0] == 0) != (data[1] == 0)):
-        raise InputError(file, "", f"is UTF-16 or UTF-32 text; save the {what} as UTF-8")
+    data = without_bom(data)
+    for mark, codec in WIDE_BOMS:
+        if data.startswith(mark):
+            try:
+                return data.decode(codec)       # the codec reads the mark for the byte order and drops it
+            except UnicodeDecodeError:
+                raise InputError(file, "", f"is not valid {codec.upper()} text though it starts with its "
+                                           f"byte-order mark; save the {what} as UTF-8") from None
+    refuse_packed(data, file, what)
+    if len(data) > 1 and (data[0] == 0) != (data[1] == 0):
+        raise InputError(file, "", f"is UTF-16 or UTF-32 text without a byte-order mark; save the {what} as UTF-8")
     if b"\x00" in data:
         raise InputError(file, "", f"holds NUL bytes: a binary file, not {_a(what)}")
     if lenient:
@@ -82,6 +127,18 @@ def decode(data: bytes, file: str, what: str, lenient: bool = False) -> str:
         line = data.count(b"\n", 0, exc.start) + 1
         raise InputError(file, f"line {line}", f"byte 0x{data[exc.start]:02x} is not UTF-8; save the {what} "
                                                "as UTF-8") from None
+
+
+def without_bom(data: bytes) -> bytes:
+    """``data`` without a leading UTF-8 byte-order mark (Windows Notepad writes one)."""
+    return data[len(BOM):] if data.startswith(BOM) else data
+
+
+def refuse_packed(data: bytes, file: str, what: str) -> None:
+    """An ``InputError`` if ``data`` is a compressed file or an archive (a ``.stl`` that is really a gzip)."""
+    for magic, kind in PACKED:
+        if magic.match(data):
+            raise InputError(file, "", f"is a {kind}, not {_a(what)}: unpack it and give the file inside")
 
 
 def read_capped(stream, limit: int, file: str, what: str, cap: int | None = None) -> bytes:

@@ -15,6 +15,11 @@ SUFFIXES = (".eng", ".rse")
 def load(path: str | Path) -> Motor:
     """The one motor of the file at ``path``; a bare file name not found there is the bundled file of that
     name ("AeroTech_G80.eng", as a design file's ``[motor] file`` has always found it)."""
+    return only_motor(load_all(path), str(path))
+
+
+def load_all(path: str | Path) -> list[Motor]:
+    """Every motor of the file at ``path`` (a RASP file may hold several), found as ``load`` finds it."""
     path = Path(path)
     if not path.exists() and path.name == str(path) and path.suffix.lower() in SUFFIXES:
         path = bundled_file(path.name) or path
@@ -22,12 +27,13 @@ def load(path: str | Path) -> Motor:
         files.regular(path, "motor file")     # a folder or a FIFO said as such, before its name is judged
     if path.suffix.lower() not in SUFFIXES:
         raise InputError(str(path), "", "not a motor file: give a RASP .eng or a RockSim .rse file (thrustcurve.org "
-                                        "publishes both)")
+                                        "publishes both)" + files.added_txt(path, SUFFIXES))
     data = files.read_bytes(path, "motor file")
+    files.refuse_packed(data, str(path), "motor file")
     if path.suffix.lower() == ".rse":
         from .rse import parse_rse
-        return only_motor(parse_rse(data, str(path)), str(path))
-    return only_motor(parse_eng(files.decode(data, str(path), "motor file", lenient=True), str(path)), str(path))
+        return parse_rse(data, str(path))
+    return parse_eng(files.decode(data, str(path), "motor file", lenient=True), str(path))
 
 
 def looks_like_a_file(spec: str) -> bool:

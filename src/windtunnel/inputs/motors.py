@@ -11,7 +11,7 @@ from functools import lru_cache
 from importlib import resources
 from pathlib import Path
 
-from .. import limits
+from .. import limits, units
 from ..errors import InputError
 from ..model import Motor
 from .curve import in_time_order, later_of_repeated_times
@@ -65,6 +65,7 @@ def parse_eng(text: str, source: str = "", strict: bool = True, refused: list | 
         if not line:
             continue
         fields = line.split()
+        _refuse_decimal_commas(fields, header is not None, source, number)
         if is_number(fields[0]) and header is not None:
             if len(fields) != 2 or not is_number(fields[1]):
                 raise InputError(source, f"line {number}", f"expected 'time thrust', got {line!r}")
@@ -80,6 +81,17 @@ def parse_eng(text: str, source: str = "", strict: bool = True, refused: list | 
     if not motors:
         raise InputError(source, "", "no motor found (not a RASP .eng file?)")
     return motors
+
+
+def _refuse_decimal_commas(fields: list[str], in_motor: bool, source: str, number: int) -> None:
+    """An ``InputError`` saying what to write for a curve point ("0,031 0,946") or a header's dimensions or
+    masses written with decimal commas (a European spreadsheet's export); a header's delays ("4,7") are a list."""
+    point = in_motor and bool(fields) and (is_number(fields[0]) or units.with_decimal_point(fields[0]))
+    checked = range(len(fields)) if point else [i for i in (1, 2, 4, 5) if i < len(fields)]
+    if any(units.with_decimal_point(fields[i]) for i in checked):
+        fixed = [units.with_decimal_point(f) or f if i in checked else f for i, f in enumerate(fields)]
+        raise InputError(source, f"line {number}", f"{' '.join(fields)!r} is written with decimal commas: write "
+                                                   f"{' '.join(fixed)!r} (a decimal point)")
 
 
 def _make_motor(header: list[str], points: list[tuple[float, float]], lines: list[int], source: str,

@@ -61,18 +61,19 @@ def expand(arguments: list[str]) -> tuple[list[Path], list[str], list[str]]:
 
 def report_names(files: list[Path], folder: Path) -> list[Path]:
     """One report path per file in ``folder``: ``<stem>.pdf``, with the suffix (and then a number) added
-    where stems repeat, so no report replaces another."""
+    where stems repeat, so no report replaces another; stems that differ only in case repeat (``ROCKET.STL``
+    and ``rocket.stl`` would be one report on Windows' and macOS' file systems)."""
     names, taken = [], set()
     for f in files:
         for candidate in (f.stem, f"{f.stem}-{f.suffix.lstrip('.')}"):
-            if candidate not in taken:
+            if candidate.casefold() not in taken:
                 break
         else:
             n = 2
-            while f"{candidate}-{n}" in taken:
+            while f"{candidate}-{n}".casefold() in taken:
                 n += 1
             candidate = f"{candidate}-{n}"
-        taken.add(candidate)
+        taken.add(candidate.casefold())
         names.append(folder / f"{candidate}.pdf")
     return names
 

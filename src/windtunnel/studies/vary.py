@@ -160,6 +160,11 @@ def _kind(unit: str) -> str | None:
 def _range(text: str, spec: str, bare: str):
     """``START:STOP:COUNT``; an end without a unit is in ``bare`` (the file's unit for the field)."""
     parts = [_unquoted(part) for part in text.split(":")]
+    for part in parts[:2]:
+        try:
+            units.refuse_decimal_comma(part)
+        except units.UnitError as exc:
+            raise _error(spec, str(exc)) from None
     if len(parts) != 3:
         raise _error(spec, f"{text!r} is not a range START:STOP:COUNT (e.g. \"30 mm:60 mm:16\")")
     (start, typed0), (stop, typed1) = _quantity(parts[0], spec, "start"), _quantity(parts[1], spec, "stop")

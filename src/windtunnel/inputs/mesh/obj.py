@@ -14,6 +14,7 @@ import warnings
 
 import numpy as np
 
+from ... import units
 from ...errors import InputError
 from . import polygons as mesh_polygons
 
@@ -135,7 +136,10 @@ def _numbers(coords: list[bytes], file: str) -> np.ndarray:
     values = _floats(b" ".join(coords))
     if values is None:
         bad = next(w for c in coords for w in c.split() if _floats(w) is None)
-        raise InputError(file, "v", f"a vertex coordinate is not a number: {_shown(bad)}")
+        comma = units.with_decimal_point(bad.decode("latin-1"))
+        raise InputError(file, "v", f"a vertex coordinate is not a number: {_shown(bad)}"
+                                    + (f" (a decimal comma: OBJ takes {comma}; export with '.' as the decimal "
+                                       "separator)" if comma else ""))
     if not np.isfinite(values).all():
         k = int(np.flatnonzero(~np.isfinite(values))[0]) // 3
         raise InputError(file, "v", f"vertex {k + 1} has a NaN or infinite coordinate")

@@ -41,7 +41,8 @@ def read(path: Path) -> tuple[np.ndarray, str, list[str]]:
         triangles, fmt, warnings = _stl(data, file)
     elif path.suffix.lower() in OWN_READERS:
         name, reader = OWN_READERS[path.suffix.lower()]
-        triangles, fmt, warnings = reader(data, file, MAX_TRIANGLES), name, []
+        files.refuse_packed(data, file, "mesh file")
+        triangles, fmt, warnings = reader(files.without_bom(data), file, MAX_TRIANGLES), name, []
     else:
         suffix = path.suffix.lower()
         if data.startswith(b"PK"):       # 3MF is a zip: inflate it under the cap before anyone else does
@@ -157,9 +158,11 @@ def _stl(data: bytes, file: str) -> tuple[np.ndarray, str, list[str]]:
         if len(data) == expected:
             _check_count(count, file)
             return _binary(data, count), "binary STL", warnings
-    head = data[:512].lstrip().lower()
-    if head.startswith(b"solid") and (b"facet" in data[:4096].lower() or len(data) < 4096):
-        return _ascii(data, file), "ASCII STL", warnings
+    text = files.without_bom(data)    # an ASCII STL saved by a Windows editor
+    head = text[:512].lstrip().lower()
+    if head.startswith(b"solid") and (b"facet" in text[:4096].lower() or len(text) < 4096):
+        return _ascii(text, file), "ASCII STL", warnings
+    files.refuse_packed(data, file, "mesh file")
     if len(data) < HEADER:
         raise InputError(file, "", f"not an STL file: {len(data)} bytes is shorter than a binary STL header "
                                    "and it is not ASCII STL")
@@ -201,8 +204,11 @@ def _ascii(data: bytes, file: str) -> np.ndarray:
     if not found and facets == 0:
         raise InputError(file, "", "ASCII STL without any facets (no triangles)")
     if len(found) != 3 * facets or lower.count(b"vertex") != len(found):
+        comma = re.search(rb"vertex\s+[-+]?\d*,\d", data, re.I)
         raise InputError(file, "", f"malformed ASCII STL: {facets} facets but {len(found)} readable vertex lines "
-                                   f"(each facet needs 3 'vertex x y z' lines)")
+                                   + ("(its coordinates are written with decimal commas: STL takes decimal points; "
+                                      "export with '.' as the decimal separator)" if comma else
+                                      "(each facet needs 3 'vertex x y z' lines)"))
     try:
         values = np.array(found, dtype=np.float64)
     except ValueError:

@@ -50,20 +50,32 @@ def _from_zip(fh, file: str) -> bytes:
         raise InputError(file, "zip", f"corrupt or truncated zip archive ({exc})") from None
     with archive:
         names = archive.namelist()
-        if "rocket.ork" not in names:
+        name = _design_member(names)
+        if name is None:
             raise InputError(file, "zip", "the archive has no rocket.ork (not an OpenRocket design); it holds: "
                                           + (", ".join(names[:5]) or "nothing"))
-        info = archive.getinfo("rocket.ork")
+        info = archive.getinfo(name)
         if info.flag_bits & 0x1:    # zip's "encrypted" flag: OpenRocket never writes one
-            raise InputError(file, "rocket.ork", "is encrypted (password-protected zip); refused")
+            raise InputError(file, name, "is encrypted (password-protected zip); refused")
         if info.file_size > MAX_XML_BYTES:
-            raise InputError(file, "rocket.ork", f"declares {info.file_size / 1e6:.0f} MB uncompressed, more than "
-                                                 f"the {MAX_XML_BYTES // (1024 * 1024)} MB limit; refused")
+            raise InputError(file, name, f"declares {info.file_size / 1e6:.0f} MB uncompressed, more than "
+                                         f"the {MAX_XML_BYTES // (1024 * 1024)} MB limit; refused")
         try:
             with archive.open(info) as member:
-                return _read_capped(member, file, "rocket.ork")
+                return _read_capped(member, file, name)
         except (zipfile.BadZipFile, zlib.error, EOFError, OSError, NotImplementedError) as exc:
-            raise InputError(file, "rocket.ork", f"corrupt or truncated zip archive ({exc})") from None
+            raise InputError(file, name, f"corrupt or truncated zip archive ({exc})") from None
+
+
+def _design_member(names: list[str]) -> str | None:
+    """The archive member that holds the design: ``rocket.ork`` as OpenRocket writes it, else the first
+    ``*.ork`` (OpenRocket's own loader, GeneralRocketLoader, takes the first entry so named: a zip a user
+    made of "My Rocket.ork"), else the one ``*.xml`` (an uncompressed save, zipped under another name)."""
+    if "rocket.ork" in names:
+        return "rocket.ork"
+    orks = [n for n in names if n.lower().endswith(".ork")]
+    xmls = [n for n in names if n.lower().endswith(".xml")]
+    return orks[0] if orks else xmls[0] if len(xmls) == 1 else None
 
 
 def parse(path: str | Path):
