@@ -281,3 +281,32 @@ def test_a_fifo_as_the_report_folder(run_cli, tmp_path):
     target = tmp_path / "reports"
     os.mkfifo(target)
     refused(run_cli("batch", EXAMPLE, "--report-dir", target), "--report-dir", "not a folder")
+
+
+def test_a_link_to_nothing_says_so(run_cli, tmp_path):
+    link = tmp_path / "rocket.toml"
+    link.symlink_to(tmp_path / "moved away.toml")
+    refused(run_cli("analyze", link), "symbolic link to", "moved away.toml", "does not exist")
+    loop = tmp_path / "loop.stl"
+    loop.symlink_to(loop)
+    refused(run_cli("analyze", loop), "symbolic link that cannot be followed")
+
+
+@pytest.mark.parametrize("name", ["d.toml", "rocket.stl", "rocket.ork", "C6.eng"])
+def test_an_unreadable_file_is_one_line(run_cli, tmp_path, monkeypatch, name):
+    """As root a chmod 000 does not stop a read, so the kernel's refusal is simulated."""
+    source = {".toml": EXAMPLE, ".stl": MESH, ".ork": ORK, ".eng": ENG}[Path(name).suffix]
+    path = example(tmp_path, source.read_bytes(), name)
+    real_open = Path.open
+
+    def locked(self, *args, **kwargs):
+        if self.name == name:
+            raise PermissionError(13, "Permission denied")
+        return real_open(self, *args, **kwargs)
+    monkeypatch.setattr(Path, "open", locked)
+    args = ("analyze", EXAMPLE, "--motor", path) if name.endswith(".eng") else ("analyze", path)
+    refused(run_cli(*args), name, "Permission denied")
+
+
+def test_dispersion_of_a_mesh_says_where_its_motor_can_come_from(run_cli):
+    refused(run_cli("dispersion", MESH, "-n", "2"), "takes no --with", "windtunnel fly")

@@ -46,6 +46,7 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
     """Fly N samples of DESIGN as rigid bodies in their wind: landing scatter, apogee, margins, P(check fails)."""
     from .. import limits
     from ..flight.atmosphere import Atmosphere
+    from ..inputs import MESH_SUFFIXES
     from ..studies import engine
     from ..studies.dispersion import COLUMNS, DispersionOptions, run_chunk
     from ..studies.dispersion_summary import flights, summary, summary_text
@@ -62,6 +63,10 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
                                      "flies single-stage rockets, and this one flown as one would climb on its "
                                      "booster's motor alone")
     path, rocket = load_input(design, None, None, None, None, None, None, None, None, None, None, None)
+    if rocket.motor is None and path.suffix.lower() in MESH_SUFFIXES:   # its motor would come from --with
+        raise InputError(str(path), "motor", "missing: a mesh has no motor, and dispersion takes no --with (nor "
+                                             "the mesh options): fly it with `windtunnel fly --with`; dispersion "
+                                             "flies design (.toml) and OpenRocket (.ork) files")
     if rocket.motor is None:
         raise InputError(str(path), "motor", f"missing: a dispersion flies the rocket (add {rocket.where_a_motor_goes})")
     rail = rail_length(rail_text, rocket.length_unit) if rail_text else None

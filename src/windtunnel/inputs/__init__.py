@@ -18,8 +18,8 @@ def load(path: str | Path, **options) -> Rocket:
     path = Path(path)
     suffix = path.suffix.lower()
     if not path.exists():
-        from .files import other_case
-        raise InputError(str(path), "", "no such file" + other_case(path))
+        from .files import missing
+        raise InputError(str(path), "", missing(path))
     ork_only, staged = {"stage", "config", "motors"}, {"stage", "motors"}   # a design file has stages too
     mesh_only = set(options) - ork_only
     for key in sorted(ork_only & set(options)):

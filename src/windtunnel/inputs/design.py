@@ -632,7 +632,7 @@ def _motor(t: _Table, base: Path, rocket_length: float) -> MotorMount:
         if not path.is_file():
             bundled = motors.bundled_file(Path(file_name).name)
             if bundled is None:
-                raise t.error("file", f"motor file not found: {path}{files.other_case(path)}")
+                raise t.error("file", f"motor file {path}: {files.missing(path)}")
             path = bundled
         motor = load_motor_file(path)
     else:

@@ -40,7 +40,7 @@ def regular(path: str | Path, what: str) -> Path:
     try:
         mode = os.stat(path).st_mode
     except FileNotFoundError:
-        raise InputError(str(path), "", "no such file" + other_case(path)) from None
+        raise InputError(str(path), "", missing(path)) from None
     except OSError as exc:
         raise InputError(str(path), "", f"cannot read {what} ({exc.strerror or exc})") from None
     if not stat.S_ISREG(mode):
@@ -51,16 +51,24 @@ def regular(path: str | Path, what: str) -> Path:
     return path
 
 
-def other_case(path: str | Path) -> str:
-    """For a missing ``Rocket.STL`` beside ``rocket.stl`` (a name typed on Windows or macOS, whose file
-    systems ignore case): "; did you mean …?"; else ""."""
+def missing(path: str | Path) -> str:
+    """What is wrong with a path that names no file: a symbolic link to nothing, or "no such file" with the
+    name in the other case when there is one (``Rocket.STL`` beside ``rocket.stl``: a name typed on Windows or
+    macOS, whose file systems ignore case)."""
     path = Path(path)
+    if path.is_symlink():
+        try:
+            os.stat(path)
+        except FileNotFoundError:
+            return f"is a symbolic link to {os.readlink(path)}, which does not exist"
+        except OSError as exc:      # a loop of links
+            return f"is a symbolic link that cannot be followed ({exc.strerror or exc})"
     try:
-        same = [p for p in path.parent.iterdir() if p.name.lower() == path.name.lower()] if path.name else []
+        same = [p for p in path.parent.iterdir() if p.name.lower() == path.name.lower() and p.name != path.name]
     except OSError:
-        return ""
-    return f"; did you mean {path.parent / same[0].name}? (names differ in upper and lower case here)" \
-        if len(same) == 1 else ""
+        same = []
+    return "no such file" + (f"; did you mean {path.parent / same[0].name}? (names differ in upper and lower "
+                             "case here)" if len(same) == 1 else "")
 
 
 def added_txt(path: str | Path, suffixes) -> str:
