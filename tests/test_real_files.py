@@ -310,3 +310,17 @@ def test_an_unreadable_file_is_one_line(run_cli, tmp_path, monkeypatch, name):
 
 def test_dispersion_of_a_mesh_says_where_its_motor_can_come_from(run_cli):
     refused(run_cli("dispersion", MESH, "-n", "2"), "takes no --with", "windtunnel fly")
+
+
+@pytest.mark.parametrize("separator,decimal", [(",", "."), (";", ","), (";", ".")])
+def test_a_thrust_curve_saved_from_a_spreadsheet_says_what_to_write(run_cli, tmp_path, separator, decimal):
+    """RASP separates a point's time and thrust by spaces and reads ';' as a comment: "0,031;0,946" would
+    lose its thrust."""
+    lines = ENG.read_text(encoding="utf-8").splitlines()
+    header = next(i for i, line in enumerate(lines) if line.startswith("C6 "))
+    time, thrust = lines[header + 1].split()
+    lines[header + 1:] = [line.replace(" ", separator).replace(".", decimal) for line in lines[header + 1:]]
+    path = tmp_path / "from excel.eng"
+    path.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    refused(run_cli("analyze", EXAMPLE, "--motor", path), f"line {header + 2}", "spreadsheet",
+            f"write '{time} {thrust}'")

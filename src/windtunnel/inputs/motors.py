@@ -61,6 +61,8 @@ def parse_eng(text: str, source: str = "", strict: bool = True, refused: list | 
                 refused.append((header[0], exc))
 
     for number, raw in enumerate(text.splitlines(), start=1):
+        if header is not None and ("," in raw or ";" in raw):
+            _refuse_spreadsheet_row(raw.strip(), source, number)
         line = raw.split(";", 1)[0].strip()
         if not line:
             continue
@@ -81,6 +83,22 @@ def parse_eng(text: str, source: str = "", strict: bool = True, refused: list | 
     if not motors:
         raise InputError(source, "", "no motor found (not a RASP .eng file?)")
     return motors
+
+
+_SPREADSHEET_ROW = re.compile(r"[-+]?[\d.,]+\s*(;|,(?=\s*[-+]?\d))\s*[-+]?[\d.,]+\s*[;,]?")
+
+
+def _refuse_spreadsheet_row(line: str, source: str, number: int) -> None:
+    """An ``InputError`` for a curve point a spreadsheet wrote ("0.031,0.946", or "0,031;0,946" in a
+    European locale), which RASP would read as one number (and ``;`` as the start of a comment)."""
+    row = _SPREADSHEET_ROW.fullmatch(line)
+    if not row:
+        return
+    cells = [c.strip() for c in line.rstrip(";,").split(row.group(1))]
+    fixed = [c if is_number(c) else units.with_decimal_point(c) for c in cells]
+    example = f": write {' '.join(fixed)!r}" if len(cells) == 2 and all(fixed) else ""
+    raise InputError(source, f"line {number}", f"{line!r} is a spreadsheet's row: a curve point is 'time thrust' "
+                                               f"separated by spaces, with decimal points{example}")
 
 
 def _refuse_decimal_commas(fields: list[str], in_motor: bool, source: str, number: int) -> None:
