@@ -135,7 +135,8 @@ def test_zip_without_rocket_ork(tmp_path):
 
 
 @pytest.mark.parametrize("text,message", [
-    ("<html><body>not a rocket</body></html>", "not <openrocket>"),
+    ("<svg><g>not a rocket</g></svg>", "not <openrocket>"),   # an HTML page: test_real_files
+    ("<RockSimDocument><FileVersion>4</FileVersion></RockSimDocument>", "a RockSim design"),
     ("<openrocket version='1.10'><rocket><name>x", "not well-formed"),
     (MINIMAL.replace("1.10", "2.5"), "unknown file version '2.5'"),
     ("<openrocket version='1.10'></openrocket>", "no <rocket>"),

@@ -324,3 +324,17 @@ def test_a_thrust_curve_saved_from_a_spreadsheet_says_what_to_write(run_cli, tmp
     path.write_text("\n".join(lines) + "\n", encoding="utf-8")
     refused(run_cli("analyze", EXAMPLE, "--motor", path), f"line {header + 2}", "spreadsheet",
             f"write '{time} {thrust}'")
+
+
+@pytest.mark.parametrize("name", ["C6.eng", "rocket.stl", "rocket.obj", "d.toml", "rocket.ork"])
+def test_a_web_page_saved_in_place_of_the_file(run_cli, tmp_path, name):
+    page = tmp_path / name
+    page.write_bytes(windows("<!DOCTYPE html>\n<html><head><title>Sign in</title></head></html>\n"))
+    args = ("analyze", EXAMPLE, "--motor", page) if name.endswith(".eng") else ("analyze", page)
+    refused(run_cli(*args), "is a web page (HTML), not a", "download the file itself")
+
+
+def test_a_design_textedit_saved_as_rich_text(run_cli, tmp_path):
+    path = tmp_path / "d.toml"
+    path.write_text("{\\rtf1\\ansi\\ansicpg1252\\cocoartf2639\n{\\fonttbl}\n" + BASE + "}", encoding="utf-8")
+    refused(run_cli("analyze", path), "rich-text (RTF) document, not a design file", "plain text")

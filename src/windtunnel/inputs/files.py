@@ -83,7 +83,7 @@ def added_txt(path: str | Path, suffixes) -> str:
 
 def _a(what: str) -> str:
     """``what`` with its indefinite article ("an extras file", "a mesh file")."""
-    return ("an " if what[:1] in "aeiou" else "a ") + what
+    return ("an " if what[:1].lower() in "aeiou" else "a ") + what
 
 
 def read_bytes(path: str | Path, what: str) -> bytes:
@@ -122,7 +122,7 @@ def decode(data: bytes, file: str, what: str, lenient: bool = False) -> str:
             except UnicodeDecodeError:
                 raise InputError(file, "", f"is not valid {codec.upper()} text though it starts with its "
                                            f"byte-order mark; save the {what} as UTF-8") from None
-    refuse_packed(data, file, what)
+    refuse_disguised(data, file, what)
     if len(data) > 1 and (data[0] == 0) != (data[1] == 0):
         raise InputError(file, "", f"is UTF-16 or UTF-32 text without a byte-order mark; save the {what} as UTF-8")
     if b"\x00" in data:
@@ -142,11 +142,20 @@ def without_bom(data: bytes) -> bytes:
     return data[len(BOM):] if data.startswith(BOM) else data
 
 
-def refuse_packed(data: bytes, file: str, what: str) -> None:
-    """An ``InputError`` if ``data`` is a compressed file or an archive (a ``.stl`` that is really a gzip)."""
+def refuse_disguised(data: bytes, file: str, what: str) -> None:
+    """An ``InputError`` if ``data`` is a file of another kind under this name: a compressed file or an
+    archive (a ``.stl`` that is really a gzip), a web page saved in place of the file it links to, or a
+    rich-text document (TextEdit's and WordPad's default)."""
     for magic, kind in PACKED:
         if magic.match(data):
             raise InputError(file, "", f"is a {kind}, not {_a(what)}: unpack it and give the file inside")
+    head = without_bom(data[:512]).lstrip().lower()
+    if head.startswith((b"<!doctype html", b"<html")):
+        raise InputError(file, "", f"is a web page (HTML), not {_a(what)}: the browser saved the page instead "
+                                   "of the file it links to; download the file itself")
+    if head.startswith(b"{\\rtf"):
+        raise InputError(file, "", f"is a rich-text (RTF) document, not {_a(what)}: save it as plain text "
+                                   "(TextEdit: Format > Make Plain Text; WordPad: Save as > Plain text document)")
 
 
 def read_capped(stream, limit: int, file: str, what: str, cap: int | None = None) -> bytes:

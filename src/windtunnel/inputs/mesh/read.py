@@ -41,7 +41,7 @@ def read(path: Path) -> tuple[np.ndarray, str, list[str]]:
         triangles, fmt, warnings = _stl(data, file)
     elif path.suffix.lower() in OWN_READERS:
         name, reader = OWN_READERS[path.suffix.lower()]
-        files.refuse_packed(data, file, "mesh file")
+        files.refuse_disguised(data, file, "mesh file")
         triangles, fmt, warnings = reader(files.without_bom(data), file, MAX_TRIANGLES), name, []
     else:
         suffix = path.suffix.lower()
@@ -162,7 +162,7 @@ def _stl(data: bytes, file: str) -> tuple[np.ndarray, str, list[str]]:
     head = text[:512].lstrip().lower()
     if head.startswith(b"solid") and (b"facet" in text[:4096].lower() or len(text) < 4096):
         return _ascii(text, file), "ASCII STL", warnings
-    files.refuse_packed(data, file, "mesh file")
+    files.refuse_disguised(data, file, "mesh file")
     if len(data) < HEADER:
         raise InputError(file, "", f"not an STL file: {len(data)} bytes is shorter than a binary STL header "
                                    "and it is not ASCII STL")

@@ -40,7 +40,9 @@ def read_xml_bytes(path: str | Path) -> bytes:
                     raise InputError(file, "gzip", f"corrupt or truncated gzip data ({exc})") from None
     except OSError as exc:
         raise InputError(file, "", f"cannot read OpenRocket file ({exc.strerror or exc})") from None
-    return files.read_bytes(path, "OpenRocket file")      # plain XML
+    data = files.read_bytes(path, "OpenRocket file")      # plain XML
+    files.refuse_disguised(data, file, "OpenRocket file")  # a web page saved for the file, a bzip2 of it
+    return data
 
 
 def _from_zip(fh, file: str) -> bytes:
@@ -99,6 +101,9 @@ def parse(path: str | Path):
         raise InputError(file, "XML", f"not well-formed ({exc}); not an OpenRocket design?") from None
     except (ValueError, LookupError) as exc:   # expat: "multi-byte encodings are not supported", unknown ones
         raise InputError(file, "XML", f"unsupported text encoding ({exc}); OpenRocket writes UTF-8") from None
+    if root.tag == "RockSimDocument":   # a RockSim .rkt renamed: OpenRocket opens those (RockSim import)
+        raise InputError(file, "XML", "is a RockSim design (<RockSimDocument>), not an OpenRocket one: open it in "
+                                      "OpenRocket and save it as .ork")
     if root.tag != "openrocket":
         raise InputError(file, "XML", f"root element is <{root.tag}>, not <openrocket>: not an OpenRocket design")
     version = root.get("version", "")
