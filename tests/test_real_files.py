@@ -48,7 +48,9 @@ def example(tmp_path: Path, data: bytes, name: str = "d.toml") -> Path:
 # --- what must just work ------------------------------------------------------------------------------------
 
 @pytest.mark.parametrize("encode", [windows, lambda t: t.encode("utf-16"), lambda t: t.encode("utf-32"),
-                                    lambda t: b"\xff\xfe" + t.encode("utf-16-le")])
+                                    lambda t: b"\xff\xfe" + t.encode("utf-16-le"),
+                                    lambda t: t.replace("\n", "\r").encode(),      # a classic Mac's line ends
+                                    lambda t: windows(t) + b"\x1a"])               # MS-DOS's end-of-file mark
 def test_a_design_in_any_encoding_a_windows_editor_writes_reads_as_utf8(run_cli, tmp_path, encode):
     folder = tmp_path / "Überschall ordner (final)"
     folder.mkdir()
@@ -338,3 +340,15 @@ def test_a_design_textedit_saved_as_rich_text(run_cli, tmp_path):
     path = tmp_path / "d.toml"
     path.write_text("{\\rtf1\\ansi\\ansicpg1252\\cocoartf2639\n{\\fonttbl}\n" + BASE + "}", encoding="utf-8")
     refused(run_cli("analyze", path), "rich-text (RTF) document, not a design file", "plain text")
+
+
+def test_a_vendors_motor_file_reads_as_the_plain_one(run_cli, tmp_path):
+    """Latin-1 comments, tabs, CRLF, a ';' comment after a point, blank lines, no final newline, Ctrl-Z."""
+    lines = ENG.read_text(encoding="utf-8").splitlines()
+    header = next(i for i, line in enumerate(lines) if line.startswith("C6 "))
+    vendor = (["; Schubkurve f\xfcr Raketen \xa9 Hersteller"] + lines[:header]
+              + ["\t".join(lines[header].split()) + " ; Estes"]
+              + [f"\t{line}\t; Punkt" for line in lines[header + 1:]] + ["", "   ", ""])
+    path = tmp_path / "Mein Motor (v2).ENG"
+    path.write_bytes("\r\n".join(vendor).encode("latin-1") + b"\x1a")
+    assert answer(run_cli, EXAMPLE, "--motor", path) == answer(run_cli, EXAMPLE, "--motor", ENG)

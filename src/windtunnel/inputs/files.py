@@ -114,6 +114,13 @@ def read_text(path: str | Path, what: str, lenient: bool = False) -> str:
 
 
 def decode(data: bytes, file: str, what: str, lenient: bool = False) -> str:
+    """``data`` as text (as ``read_text`` says), with the line ends of old machines made plain: a classic
+    Mac's lone CR read as a line end, an MS-DOS end-of-file mark (Ctrl-Z, wRASP's) after the last line dropped."""
+    text = _decoded(data, file, what, lenient).removesuffix("\x1a")
+    return text.replace("\r", "\n") if "\r" in text and "\n" not in text else text
+
+
+def _decoded(data: bytes, file: str, what: str, lenient: bool) -> str:
     data = without_bom(data)
     for mark, codec in WIDE_BOMS:
         if data.startswith(mark):
