@@ -352,3 +352,15 @@ def test_a_vendors_motor_file_reads_as_the_plain_one(run_cli, tmp_path):
     path = tmp_path / "Mein Motor (v2).ENG"
     path.write_bytes("\r\n".join(vendor).encode("latin-1") + b"\x1a")
     assert answer(run_cli, EXAMPLE, "--motor", path) == answer(run_cli, EXAMPLE, "--motor", ENG)
+
+
+def test_output_redirected_on_windows_is_written_not_a_traceback(tmp_path):
+    """Windows gives a redirected stdout its ANSI code page (cp1252), which has no α or ≥."""
+    import os
+    import subprocess
+    import sys
+    env = {**os.environ, "PYTHONIOENCODING": "cp1252", "PYTHONPATH": str(ROOT / "src")}
+    run = subprocess.run([sys.executable, str(ROOT / "cli.py"), "analyze", str(EXAMPLE)], capture_output=True,
+                         env=env, cwd=tmp_path, timeout=120)
+    assert run.returncode == 0, run.stderr.decode("utf-8", "replace")[-800:]
+    assert "α" in run.stdout.decode("utf-8")

@@ -91,7 +91,20 @@ class _SafeText:
         return getattr(self._stream, name)
 
 
+def _unicode_safe(stream) -> None:
+    """Make ``stream`` able to write what windtunnel prints (α, ≥, N·s, °). Windows gives a redirected
+    stdout its ANSI code page (``windtunnel analyze x.toml > result.txt`` would end in a traceback at the
+    first α): a file or pipe gets UTF-8, a console that cannot show a character a '?'."""
+    try:
+        "α≥·°²—×±".encode(stream.encoding or "ascii")
+    except (UnicodeEncodeError, LookupError):
+        if hasattr(stream, "reconfigure"):
+            stream.reconfigure(**({"errors": "replace"} if stream.isatty() else {"encoding": "utf-8"}))
+
+
 def main(argv=None) -> None:
+    for stream in (sys.stdout, sys.stderr):
+        _unicode_safe(stream)
     out, err = sys.stdout, sys.stderr
     sys.stdout, sys.stderr = _SafeText(out), _SafeText(err)
     try:
