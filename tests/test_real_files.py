@@ -364,3 +364,14 @@ def test_output_redirected_on_windows_is_written_not_a_traceback(tmp_path):
                          env=env, cwd=tmp_path, timeout=120)
     assert run.returncode == 0, run.stderr.decode("utf-8", "replace")[-800:]
     assert "α" in run.stdout.decode("utf-8")
+
+
+@pytest.mark.parametrize("name", ["d.toml", "C6.eng", "rocket.stl", "rocket.ork", "extras.toml"])
+@pytest.mark.parametrize("data,fragment", [(b"", "is empty (0 bytes)"), (b"\xef\xbb\xbf\r\n  \r\n", "only blank")])
+def test_an_empty_file_says_so(run_cli, tmp_path, name, data, fragment):
+    """A cloud sync's placeholder (OneDrive, iCloud) or a download that did not finish is 0 bytes."""
+    path = tmp_path / name
+    path.write_bytes(data)
+    args = {"C6.eng": ("--motor", path), "extras.toml": ("--with", path)}
+    target = MESH if name == "extras.toml" else EXAMPLE
+    refused(run_cli("analyze", *((target, *args[name]) if name in args else (path,))), name, fragment)

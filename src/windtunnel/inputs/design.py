@@ -632,7 +632,8 @@ def _motor(t: _Table, base: Path, rocket_length: float) -> MotorMount:
         if not path.is_file():
             bundled = motors.bundled_file(Path(file_name).name)
             if bundled is None:
-                raise t.error("file", f"motor file {path}: {files.missing(path)}")
+                reason = files.missing(path).removeprefix("no such file").removeprefix("; ")
+                raise t.error("file", f"motor file not found: {path}" + (f"; {reason}" if reason else ""))
             path = bundled
         motor = load_motor_file(path)
     else:

@@ -103,7 +103,11 @@ def read_bytes(path: str | Path, what: str) -> bytes:
                 parts.append(chunk)
     except OSError as exc:
         raise InputError(str(path), "", f"cannot read {what} ({exc.strerror or exc})") from None
-    return b"".join(parts)
+    data = b"".join(parts)
+    if not without_bom(data).strip():   # a copy, download or cloud sync (OneDrive, iCloud) not finished?
+        raise InputError(str(path), "", f"holds only blank lines and spaces, not {_a(what)}" if total else
+                         f"is empty (0 bytes), not {_a(what)}: a copy or download that did not finish?")
+    return data
 
 
 def read_text(path: str | Path, what: str, lenient: bool = False) -> str:

@@ -35,8 +35,6 @@ def read(path: Path) -> tuple[np.ndarray, str, list[str]]:
     """(triangles, format name, warnings)."""
     file = str(path)
     data = files.read_bytes(path, "mesh file")
-    if not data.strip():
-        raise InputError(file, "", "the file is empty (0 bytes of mesh data)")
     if path.suffix.lower() == ".stl":
         triangles, fmt, warnings = _stl(data, file)
     elif path.suffix.lower() in OWN_READERS:
