@@ -375,3 +375,16 @@ def test_an_empty_file_says_so(run_cli, tmp_path, name, data, fragment):
     args = {"C6.eng": ("--motor", path), "extras.toml": ("--with", path)}
     target = MESH if name == "extras.toml" else EXAMPLE
     refused(run_cli("analyze", *((target, *args[name]) if name in args else (path,))), name, fragment)
+
+
+def test_a_motor_file_in_the_home_folder(run_cli, tmp_path, monkeypatch):
+    home = tmp_path / "home"
+    (home / "motors").mkdir(parents=True)
+    (home / "motors" / "C6.eng").write_bytes(ENG.read_bytes())
+    monkeypatch.setenv("HOME", str(home))
+    path = tmp_path / "d.toml"
+    path.write_text(BASE.replace('designation = "C6-5"', 'file = "~/motors/C6.eng"\ndelay = 5'), encoding="utf-8")
+    same = tmp_path / "same.toml"
+    same.write_text(BASE.replace('designation = "C6-5"', f'file = "{home}/motors/C6.eng"\ndelay = 5'),
+                    encoding="utf-8")
+    assert answer(run_cli, path) == answer(run_cli, same)

@@ -626,9 +626,7 @@ def _motor(t: _Table, base: Path, rocket_length: float) -> MotorMount:
         if re.search(r"[\b\t\n\f\r]", file_name):    # "motors\new.eng": TOML read \n as a newline
             raise t.error("file", f"'{printable(file_name)}' holds a control character: in a \"…\" string a "
                                   "backslash starts an escape; write the path with / or in single quotes ('…')")
-        path = base / file_name
-        if not path.is_file() and (base / file_name.replace("\\", "/")).is_file():   # a Windows path (motors\C6.eng)
-            path = base / file_name.replace("\\", "/")
+        path = files.named_in(base, file_name)
         if not path.is_file():
             bundled = motors.bundled_file(Path(file_name).name)
             if bundled is None:

@@ -51,6 +51,15 @@ def regular(path: str | Path, what: str) -> Path:
     return path
 
 
+def named_in(base: Path, name: str) -> Path:
+    """The file a design file in the folder ``base`` names: relative to that folder, ``~`` as the home
+    folder, and a Windows path's backslashes (``motors\\C6.eng``, written on Windows) as separators when
+    that is the file there."""
+    path = base / Path(name).expanduser()
+    windows = base / Path(name.replace("\\", "/")).expanduser()
+    return windows if not path.exists() and windows.exists() else path
+
+
 def missing(path: str | Path) -> str:
     """What is wrong with a path that names no file: a symbolic link to nothing, or "no such file" with the
     name in the other case when there is one (``Rocket.STL`` beside ``rocket.stl``: a name typed on Windows or
