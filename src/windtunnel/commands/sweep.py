@@ -32,10 +32,10 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
             max_margin, rail_text):
     """Analyse every variant of DESIGN (.toml) over the grid of the --vary fields; one table row each."""
     from .. import limits
+    from ..inputs.design import read_toml_text
     from ..studies import engine, vary
     from ..studies.rows import columns
     from ..studies.sweep import SweepOptions, run_chunk
-    from ..inputs.design import read_toml_text
     from .fly import rail_length
 
     path = Path(design)

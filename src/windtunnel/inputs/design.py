@@ -231,7 +231,7 @@ def _unquoted_hint(text: str, error: str) -> str:
     if not at or not 0 < int(at.group(1)) <= len(lines):
         return ""
     backslashed = re.match(r"\s*([\w.\[\]\"-]+)\s*=\s*\"([^\"]*\\[^\"]*)\"", lines[int(at.group(1)) - 1])
-    if backslashed and re.match(r"Unescaped '\\'|Invalid hex value|Unescaped", error):
+    if backslashed and error.startswith(("Unescaped", "Invalid hex value")):   # tomllib's words for a bad escape
         return _backslash_hint(*backslashed.groups())
     line = re.match(r"\s*([\w.\[\]\"-]+)\s*=\s*([^\s#\"'\[{][^#]*?)\s*(#.*)?$", lines[int(at.group(1)) - 1])
     if not line:
