@@ -140,7 +140,7 @@ def test_zip_without_rocket_ork(tmp_path):
     ("<openrocket version='1.10'><rocket><name>x", "not well-formed"),
     (MINIMAL.replace("1.10", "2.5"), "unknown file version '2.5'"),
     ("<openrocket version='1.10'></openrocket>", "no <rocket>"),
-    ("", "not well-formed"),
+    ("", "is empty (0 bytes)"),
 ])
 def test_not_openrocket_xml(tmp_path, text, message):
     line = hostile_error(tmp_path, text.encode())
