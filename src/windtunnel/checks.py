@@ -400,12 +400,12 @@ def _motor(a, rail, rail_length: float) -> list[Check]:
     elif rail.speed < RAIL_SPEED_GUIDELINE:
         out.append(Check("rail_exit_speed", "warn", f"{rail.speed:.1f} m/s", f"≥ {RAIL_SPEED_GUIDELINE:g} m/s",
                          rail.speed, RAIL_SPEED_GUIDELINE, "m/s",
-                         f"It leaves the {rail_length:g} m rail at {rail.speed:.1f} m/s, below the "
+                         f"It leaves the {rail_length:.3g} m rail at {rail.speed:.1f} m/s, below the "
                          f"{RAIL_SPEED_GUIDELINE:g} m/s guideline: use a longer rail or a motor with more thrust."))
     else:
         out.append(Check("rail_exit_speed", "pass", f"{rail.speed:.1f} m/s", f"≥ {RAIL_SPEED_GUIDELINE:g} m/s",
                          rail.speed, RAIL_SPEED_GUIDELINE, "m/s",
-                         f"It leaves the {rail_length:g} m rail at {rail.speed:.1f} m/s."))
+                         f"It leaves the {rail_length:.3g} m rail at {rail.speed:.1f} m/s."))
     status = "fail" if ratio <= 1 else "warn" if ratio < THRUST_TO_WEIGHT_WARN else "pass"
     words = {"fail": "it cannot climb off the rail", "warn": f"below {THRUST_TO_WEIGHT_WARN:g}: a slow, "
              "wind-prone departure", "pass": f"at least {THRUST_TO_WEIGHT_WARN:g}"}
@@ -499,10 +499,12 @@ def _recovery(a, flight) -> list[Check]:
                      f"The recovery deploys at {v:.1f} m/s" + (": risk of a torn canopy or a zippered tube."
                                                               if status == "warn" else ".")))
     if flight.main_deployment is not None:   # dual deploy: the main opens on the way down, at its altitude
+        from .flight.ejection import main_set_above
         v = flight.main_deployment.speed
-        status = "warn" if v > DEPLOYMENT_SPEED_WARNING else "pass"
+        high = main_set_above(rocket, flight.ejection)   # it opens at once, beside the drogue: the long drift
+        status = "warn" if v > DEPLOYMENT_SPEED_WARNING or high else "pass"
         out.append(Check("main_opening", status, f"{v:.1f} m/s", f"≤ {DEPLOYMENT_SPEED_WARNING:g} m/s", v,
-                         DEPLOYMENT_SPEED_WARNING, "m/s",
+                         DEPLOYMENT_SPEED_WARNING, "m/s", _sentence(high) if high else
                          f"The main opens at {flight.main_deployment.altitude:.0f} m, falling at {v:.1f} m/s"
                          + (": risk of a torn canopy or a zippered tube." if status == "warn" else ".")))
     err = flight.ejection_error

@@ -48,7 +48,10 @@ RANGES: dict[str, Range] = {
     "cant": Range(-30.0, 30.0, "°", "a fin cant angle"),
     "delay": Range(0.0, 60.0, "s", "an ejection delay"),
     "density": Range(0.1, 25_000.0, "kg/m³", "a material; osmium is 22,590 kg/m³"),
-    "deploy_altitude": Range(1.0, 20_000.0, "m", "a main parachute's deployment altitude above the site"),
+    # From 30 m (100 ft): lower, a main has not the height to open and slow the rocket (Knacke, Parachute
+    # Recovery Systems Design Manual, 1992: a flat canopy fills in t ≈ 8 D0/V, 0.7 s and 15 m for a 1.8 m main
+    # falling at 20 m/s, before it slows to its sink rate); "500" in an inch file (12.7 m) was meant in feet.
+    "deploy_altitude": Range(30.0, 20_000.0, "m", "a main parachute's deployment altitude above the site"),
     "diameter": Range(1e-4, 20.0, "m", "a rocket part's diameter"),
     "dispersion_angle_sigma": Range(0.0, 15.0, "°", "a dispersion's 1σ of the rail angle"),
     "dispersion_bearing": Range(0.0, 360.0, "°", "a wind direction, clockwise from north"),

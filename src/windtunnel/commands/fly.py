@@ -296,6 +296,7 @@ def _balanced(path, rocket, cg_text: str):
 
 
 def render(rocket, launch, drag, flight, hand) -> str:
+    from ..flight.ejection import main_set_above
     from ..inputs.delays import delays_text
     m = rocket.motor.motor
     atm = launch.atmosphere
@@ -363,7 +364,8 @@ def render(rocket, launch, drag, flight, hand) -> str:
         m_ev = f.main_deployment
         row("main opens", f"{m_ev.time:.2f} s, {m_ev.altitude:.0f} m, {m_ev.speed:.1f} m/s",
             f"{h.main_time:.2f} s, {h.main_altitude:.0f} m" if h.main_time is not None else "")
-        row("", f"after {f.drogue_rate:.2f} m/s under the drogue" if rocket.drogue is not None else
+        row("", "at once (set above that height)" if main_set_above(rocket, f.ejection) else
+            f"after {f.drogue_rate:.2f} m/s under the drogue" if rocket.drogue is not None else
             f"after falling free at {f.drogue_rate:.2f} m/s",
             f"after {h.drogue_rate:.2f} m/s under the drogue (eq. 26)" if h.drogue_rate is not None else "")
     best = f"{f.best_delay:g} s" if f.best_delay is not None else "none offered"

@@ -36,6 +36,20 @@ def main_deployment(rocket: Rocket) -> tuple[float, float] | None:
     return rec.deploy_altitude, recovery_cds(rocket)
 
 
+def main_set_above(rocket: Rocket, ejection) -> str | None:
+    """The sentence for a main whose altitude is above where the first device deploys (``ejection``, an
+    Event; a main set for 150 m on a flight that peaks at 80 m, or 2500 m on one to 1900 m): it opens there at
+    once, and the rocket drifts under it from that height (an altimeter fires the main as soon as it is below
+    its altitude after apogee); None when the main waits for its altitude, as set."""
+    rec = rocket.recovery
+    if rec is None or rec.deploy != "altitude" or ejection is None or rec.deploy_altitude <= ejection.altitude:
+        return None
+    first = "the drogue deploys" if rocket.drogue is not None else "the recovery deploys"
+    return (f"the main is set to open at {rec.deploy_altitude:.0f} m, above the {ejection.altitude:.0f} m where "
+            f"{first}: it opens there at once and drifts down under it from that height; set its altitude "
+            "below the apogee")
+
+
 def plan_ejection(rocket: Rocket, eject: str | None, delay: float | None, warnings: list[str]) -> tuple[str, float | None]:
     """('delay', s) | ('apogee', None) | ('none', None) | ('best', None): when the recovery is deployed.
 

@@ -119,6 +119,13 @@ def powered_flight(rocket: Rocket, launch: Launch = Launch(), drag=None, h_max: 
     return t_arr, y_arr, speed / a, 0.5 * rho * speed**2
 
 
+def too_fast(mach: float) -> str:
+    """Why a flight past ``MAX_MACH`` is refused, and what to do: its methods are not extrapolated."""
+    return (f"the flight reaches Mach {mach:.2f}, above {drag_mod.MAX_MACH:g}, the range the aerodynamics and "
+            f"drag cover: nothing is extrapolated past it, so fly a smaller motor (one that keeps it below Mach "
+            f"{drag_mod.MAX_MACH:g}) or check this flight with a tool made for higher speeds")
+
+
 def margin_check(point: FlightPoint, thresholds: Thresholds = Thresholds()) -> tuple[bool, str]:
     """(go, one line) for the margin at a flight point against the stable threshold (the go/no-go list)."""
     ok = point.margin_calibers >= thresholds.stable
@@ -149,8 +156,7 @@ def add_max_mach(analysis, rail_length: float = 1.0, launch_cg: float | None = N
             return analysis   # add_rail_exit already says it never leaves the rail
         t, y, mach, q = run
         if float(mach.max()) > drag_mod.MAX_MACH:
-            raise ValueError(f"the flight reaches Mach {mach.max():.2f}, above {drag_mod.MAX_MACH:g}, the range "
-                             "the aerodynamics and drag cover")
+            raise ValueError(too_fast(float(mach.max())))
         try:
             fastest, hardest = peaks(rocket, t, mach, np.hypot(y[2], y[3]), y[1], q, launch_cg, vehicle.parts)
         except ValueError as exc:   # the CP at that Mach is outside what the method covers for this rocket

@@ -12,8 +12,8 @@ import numpy as np
 
 from . import drag as drag_mod
 from .atmosphere import G0
-from .ejection import numeric_delays
-from .max_mach import FlightPoint, margin_check, peaks
+from .ejection import main_set_above, numeric_delays
+from .max_mach import FlightPoint, margin_check, peaks, too_fast
 from .rail import RAIL_SPEED_GUIDELINE, Launch, RailExit, rail_exit_state
 from .recovery import terminal_speed
 from .vehicle import Vehicle, direction
@@ -194,6 +194,9 @@ def assemble(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, me
         apogee = Event("apogee", float(t[i]), float(y[0, i]), float(y[2, i]), float(speed[i]), float(y[1, i]))
     burnout, ejection, landing = event("burnout"), event("ejection"), event("landing")
     main = event("main")
+    high = main_set_above(rocket, ejection) if main is not None else None
+    if high is not None:
+        warnings.append(high)
     ascent = t <= (ejection.time if ejection else landing.time)
     coast_apogee = event("coast_apogee") or apogee   # the ballistic peak, had nothing deployed
     ideal = coast_apogee.time - v.burn_time
@@ -234,8 +237,7 @@ def assemble(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, me
         warnings.append(f"no ejection before landing: the rocket hits the ground at {landing.speed:.0f} m/s")
     max_mach = float(mach[ascent].max())
     if float(mach.max()) > drag_mod.MAX_MACH:
-        raise ValueError(f"the flight reaches Mach {mach.max():.2f}, above {drag_mod.MAX_MACH:g}, the range the "
-                         "aerodynamics and drag cover")
+        raise ValueError(too_fast(float(mach.max())))
     if max_mach > drag_mod.MACH_LIMIT:
         warnings.append(f"max Mach {max_mach:.2f}: above Mach {drag_mod.MACH_LIMIT} the drag and the CP follow "
                         "OpenRocket's transonic and supersonic methods, less certain than the subsonic ones "

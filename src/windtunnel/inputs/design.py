@@ -657,14 +657,19 @@ def _rail_button(t: _Table, rocket_length: float) -> LaunchLug:
                      structure=st, finish=t.text("finish", choices=FINISHES), kind="button", frontal_area=side)
 
 
+MAIN_ALTITUDE_TYPICAL = 150.0   # m: the usual main setting (500 ft); a bare 500 reads as feet, a bare 150 as metres
+
+
 def _deploy_altitude_plausible(t: _Table, altitude: float) -> None:
     """A main's altitude within its range; a bare number outside it (read in the file's length unit, often
-    mm) is answered with the unit it fits: 150 in a millimetre file is 0.15 m, "did you mean 150 m?"."""
+    mm or inches) is answered with the unit it fits nearest a usual main altitude: 150 in a millimetre file is
+    0.15 m, "did you mean 150 m?"; 500 in an inch file is 12.7 m, "did you mean 500 ft?"."""
     bounds, raw = limits.RANGES["deploy_altitude"], t.data["deploy_altitude"]
     if bounds.low <= altitude <= bounds.high or isinstance(raw, str):
         limits.check("deploy_altitude", altitude, t.file, t.name("deploy_altitude"))
         return
-    alt = limits.fitting_unit(float(raw), bounds.low, bounds.high, t.length_unit, ("m", "ft"))
+    alt = limits.fitting_unit(float(raw), bounds.low, bounds.high, t.length_unit, ("m", "ft"),
+                              prefer=MAIN_ALTITUDE_TYPICAL)
     hint = f'; did you mean "{raw:g} {alt}"?' if alt else ""
     raise t.error("deploy_altitude", f"{raw:g} {t.length_unit} is outside {bounds.low:g}–{bounds.high:g} m "
                                      f"({bounds.what}){hint}")

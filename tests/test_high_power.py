@@ -1,0 +1,154 @@
+"""A high-power flyer's certification day: a 98 mm L2 rocket on a 54 mm K motor, dual deploy, an 8 ft rail,
+checked against closed forms (the ideal rocket equation, the drag-free coast, memo eq. 26) and the mistakes
+such a flyer makes (a main set above the apogee, a main altitude in feet without its unit)."""
+import json
+import math
+
+import pytest
+
+from windtunnel import load
+from windtunnel.flight import drag as drag_mod
+from windtunnel.flight.atmosphere import G0
+from windtunnel.flight.trajectory import Launch, fly
+from windtunnel.flight.vehicle import structure_mass
+
+L2 = """
+name = "L2 dual deploy"
+units = {{ length = "{unit}", mass = "g" }}
+[[component]]
+kind = "nose"
+shape = "ogive"
+length = {nose}
+diameter = {dia}
+thickness = {wall}
+material = "fibreglass"
+[[component]]
+kind = "body"
+length = {body}
+diameter = {dia}
+thickness = {wall}
+material = "fibreglass"
+[[fins]]
+count = 3
+root_chord = {root}
+tip_chord = {tip}
+span = {span}
+sweep = {sweep}
+thickness = {fin}
+material = "fibreglass"
+[[mass]]
+name = "avionics bay and recovery"
+mass = 1100
+position = {bay}
+[motor]
+designation = "K550W"
+mount_diameter = "54.4 mm"
+[[recovery]]
+diameter = "600 mm"
+deploy = "apogee"
+[[recovery]]
+diameter = "1800 mm"
+deploy = "altitude"
+deploy_altitude = {main}
+[launch]
+rail_length = "8 ft"
+"""
+MM = dict(unit="mm", nose=400, body=1400, dia=98, wall=2, root=250, tip=100, span=110, sweep=120, fin=4, bay=800)
+INCHES = {**{k: round(v / 25.4, 4) for k, v in MM.items() if k != "unit"}, "unit": "in"}
+
+
+def _design(write_design, main='"150 m"', sizes=MM, name="l2.toml"):
+    return write_design(L2.format(main=main, **sizes), name)
+
+
+def test_the_burnout_speed_and_apogee_against_the_closed_forms(write_design):
+    """Drag-free and vertical, the burnout speed is the ideal rocket equation less the gravity loss,
+    v_b = v_e ln(m0/m1) − g t_b with v_e = I_t/m_prop (the propellant burning in proportion to impulse), and
+    the apogee the burnout height plus the coast v_b²/2g; with the drag build-up the apogee must sit well
+    below that bound (a 98 mm K550W rocket loses most of its coast to drag: OpenRocket-class tools give about
+    40 % of it)."""
+    rocket = load(_design(write_design))
+    motor = rocket.motor.motor
+    m0 = structure_mass(rocket) + motor.total_mass
+    m1 = m0 - motor.propellant_mass
+    v_b = motor.total_impulse / motor.propellant_mass * math.log(m0 / m1) - G0 * motor.burn_time
+    near_vacuum = fly(rocket, Launch(rail_length=2.4384), drag=drag_mod.constant(rocket, 1e-6), method="point")
+    assert near_vacuum.burnout.speed == pytest.approx(v_b, rel=0.01)
+    bound = near_vacuum.burnout.altitude + v_b**2 / (2 * G0)
+    assert near_vacuum.apogee.altitude == pytest.approx(bound, rel=0.01)
+    real = fly(rocket, Launch(rail_length=2.4384), method="point")
+    assert 0.2 * bound < real.apogee.altitude < 0.6 * bound
+
+
+def test_a_main_set_above_the_apogee_is_said(write_design, run_cli):
+    """A main set for 2,500 m on a flight that peaks near 1,900 m opens at apogee beside the drogue (as an
+    altimeter fires it, below its altitude at once) and drifts from there: fly warns and analyze's
+    main_opening warns, naming both heights; a main set below the apogee still passes."""
+    high = _design(write_design, main='"2500 m"')
+    code, out, err = run_cli("fly", high)
+    assert code == 0, err
+    assert "warning: the main is set to open at 2500 m, above the" in out and "at once" in out
+    checks = {c["name"]: c for c in json.loads(run_cli("analyze", high, "--json")[1])["checks"]}
+    assert checks["main_opening"]["status"] == "warn"
+    assert "2500 m, above the" in checks["main_opening"]["message"]
+    low = {c["name"]: c for c in json.loads(run_cli("analyze", _design(write_design, name="low.toml"),
+                                                    "--json")[1])["checks"]}
+    assert low["main_opening"]["status"] == "pass"
+
+
+@pytest.mark.parametrize("sizes, read", [(INCHES, "500 in"), (MM, "500 mm")])
+def test_a_bare_main_altitude_in_a_small_unit_is_asked_about(write_design, run_cli, sizes, read):
+    """`deploy_altitude = 500` in an inch file was 12.7 m, accepted: a main opening a second before impact.
+    A main needs some 30 m to open (Knacke), so the bare number is refused with the reading that fits."""
+    code, out, err = run_cli("fly", _design(write_design, main="500", sizes=sizes))
+    assert code == 2, out
+    assert f"recovery[1].deploy_altitude: {read} is outside 30–20000 m" in err and 'did you mean "500 ft"?' in err
+
+
+def test_the_rail_and_the_sea_level_air_are_stated(write_design, run_cli):
+    """analyze states the 8 ft rail as 2.44 m (not 2.4384), and that its flights are at sea level: at Black
+    Rock (1,190 m) on a 40 °C day fly lands the same rocket faster by √(ρ0/ρ), memo eq. 26."""
+    path = _design(write_design)
+    out = run_cli("analyze", path)[1]
+    assert "rail exit (2.44 m rail)" in out and "flights at sea level, 15 °C" in out
+    sea = json.loads(run_cli("fly", path, "--json", "--method", "point")[1])["flight"]["descent_rate"]
+    site = json.loads(run_cli("fly", path, "--json", "--method", "point", "--site-altitude", "3904 ft",
+                              "--temperature", "40")[1])["flight"]["descent_rate"]
+    t = 288.15 - 0.0065 * 1190.0                       # ISA troposphere (US Standard Atmosphere 1976)
+    rho = 101325.0 * (t / 288.15) ** 5.25588 / (287.053 * 313.15)
+    assert site / sea == pytest.approx(math.sqrt(1.225 / rho), rel=0.01)
+
+
+def test_past_mach_3_the_refusal_says_what_to_do(write_design, run_cli):
+    """A 54 mm minimum-diameter dart on a Cesaroni K1440 passes Mach 3: refused (nothing is extrapolated), and
+    the line says what to do."""
+    path = write_design("""
+        name = "dart"
+        units = { length = "mm", mass = "g" }
+        [[component]]
+        kind = "nose"
+        shape = "vonkarman"
+        length = 285
+        diameter = 57.5
+        thickness = 2
+        material = "fibreglass"
+        [[component]]
+        kind = "body"
+        length = 660
+        diameter = 57.5
+        thickness = 1.7
+        material = "fibreglass"
+        [[fins]]
+        count = 4
+        root_chord = 120
+        tip_chord = 50
+        span = 50
+        sweep = 110
+        thickness = 3
+        material = "fibreglass"
+        [motor]
+        designation = "K1440WT"
+        """)
+    code, out, err = run_cli("analyze", path)
+    assert code == 2, out
+    assert "above 3" in err and "fly a smaller motor" in err and err.count("\n") == 1
