@@ -152,3 +152,14 @@ def test_past_mach_3_the_refusal_says_what_to_do(write_design, run_cli):
     code, out, err = run_cli("analyze", path)
     assert code == 2, out
     assert "above 3" in err and "fly a smaller motor" in err and err.count("\n") == 1
+
+
+def test_a_mount_wider_than_its_body_is_no_go(write_design, run_cli):
+    """`mount_diameter = 54` in an inch file was a 54 in bore inside a 3.86 in body, only "loose" (a warning,
+    go): no rocket can be built so. motor_fit fails it and names the reading that fits its motor."""
+    path = write_design(L2.format(main='"150 m"', **INCHES).replace('mount_diameter = "54.4 mm"',
+                                                                    "mount_diameter = 54"))
+    checks = {c["name"]: c for c in json.loads(run_cli("analyze", path, "--json")[1])["checks"]}
+    assert checks["motor_fit"]["status"] == "fail"
+    assert "wider than the inside of 'body'" in checks["motor_fit"]["message"]
+    assert "did you mean 54 mm?" in checks["motor_fit"]["message"]

@@ -88,6 +88,15 @@ def motor_fit(rocket: Rocket) -> list[Finding]:
         return [Finding("motor_fit", "warn", d, "", f"the {motor.designation} sits in no body tube")]
     value, limit = f"{d} motor", f"{_text(rocket, bore)} bore"
     numbers = {"number": motor.diameter, "bound": bore, "unit": "m", "comparison": "at_most"}
+    inner = 2.0 * (tube.r_fore - (tube.structure.thickness or 0.0)) if tube is not None else None
+    if mount.bore is not None and inner is not None and bore > inner + 1e-5:   # "54" in an inch file: 54 in
+        u = rocket.length_unit
+        fits = fitting_unit(units.to(bore, u), motor.diameter - 1e-5, inner, exclude=u, readings=("mm", "cm", "in"))
+        hint = f"; did you mean {units.to(bore, u):g} {fits}?" if fits else ""
+        return [Finding("motor_fit", "fail", value, f"{_text(rocket, inner)} tube",
+                        f"the motor mount's bore ({_text(rocket, bore)}) is wider than the inside of "
+                        f"'{tube.name}' ({_text(rocket, inner)}) it stands in: no rocket is built so, its size or "
+                        f"unit is off{hint}", bore, inner, "m", "at_most")]
     if motor.diameter > bore + 1e-5:
         return [Finding("motor_fit", "fail", value, limit,
                         f"the {motor.designation} is {d} wide, {where} only {_text(rocket, bore)}: it does not fit",
