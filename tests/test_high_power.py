@@ -163,3 +163,24 @@ def test_a_mount_wider_than_its_body_is_no_go(write_design, run_cli):
     assert checks["motor_fit"]["status"] == "fail"
     assert "wider than the inside of 'body'" in checks["motor_fit"]["message"]
     assert "did you mean 54 mm?" in checks["motor_fit"]["message"]
+
+
+def test_cesaroni_motors_by_the_names_flyers_use(write_design, run_cli):
+    """Cesaroni prints the total impulse first and the adjustable delay inside the name ("2377-K711-WH-18A",
+    thrustcurve.org's .rse code): the listing cut it to "2377-K711-WH-18", a name --motor refused, and
+    "K711-WH-14" or "CTI K711-WH-14" (the K711 White Thunder cut to 14 s) were unknown. The curve flown is the
+    certification file's, 2,374 N·s as thrustcurve.org's index gives it."""
+    listing = run_cli("motors", "K711")[1]
+    assert "2377-K711-WH-18A " in listing
+    for name in ("2377-K711-WH-18A", "K711-WH-14", "CTI K711-WH-14", "Cesaroni K711-WH-10"):
+        code, out, err = run_cli("motors", name, "--json")
+        assert code == 0, err
+        found = json.loads(out)["motors"]
+        assert {m["designation"] for m in found} <= {"2377-K711-WH-18A", "K711-WH-18A"}
+        assert found[0]["total_impulse"] == pytest.approx(2374.14, abs=0.01)
+    code, out, err = run_cli("analyze", _design(write_design), "--motor", "K711-WH-14")
+    assert code == 0 and "motor Cesaroni 2377-K711-WH-18A" in out and "delay 14 s" in out, err
+    code, _, err = run_cli("fly", "--motor", "K711")
+    assert code == 2 and "did you mean K711-WH" in err
+    code, _, err = run_cli("motors", "K711-WH-14", "--diameter", "38")
+    assert code == 2 and err.count("\n") == 1 and "Traceback" not in err

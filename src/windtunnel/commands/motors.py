@@ -34,22 +34,27 @@ def command(query, diameter_text, as_json):
     found = motors.search(query, diameter)
     if not found:
         try:
-            motors.find(query)       # there is one, of another diameter
+            known = motors.find(query)[0]       # there is one, of another diameter
         except KeyError as exc:
             if query:
                 raise InputError("", "motors", motors.not_found(exc, query, listing="")) from None
-        what = f"{query!r} of {diameter * 1000:g} mm" if query else f"the diameter {diameter * 1000:g} mm"
-        raise InputError("", "motors", f"no bundled motor matches {what}")
+            known = None
+        if known is None or diameter is not None:
+            what = f"{query!r} of {diameter * 1000:g} mm" if query else f"the diameter {diameter * 1000:g} mm"
+            raise InputError("", "motors", f"no bundled motor matches {what}")
+        found = [known]      # a name --motor takes that the search does not list: the motor it flies
     if as_json:
         click.echo(to_json({"motors": [motor_row(m) for m in found]}))
         return
     files = [m.source.removeprefix("bundled:").removeprefix(f"{ARCHIVE}/") for m in found]
     width = max(len("file"), *map(len, files))
-    header = (f"{'motor':<16}{'maker':<22}{'class':>5}{'impulse':>11}{'burn':>8}{'avg':>8}{'peak':>8}"
+    # the designation whole, never cut: it is what --motor takes ("2377-K711-WH-18A" is 16 characters)
+    name = max(15, *(len(m.designation) for m in found)) + 1
+    header = (f"{'motor':<{name}}{'maker':<22}{'class':>5}{'impulse':>11}{'burn':>8}{'avg':>8}{'peak':>8}"
               f"{'dia':>6}{'mass':>8}  data  {'file':<{width}}  delays")
-    lines = [header, f"{'':<43}{'N·s':>11}{'s':>8}{'N':>8}{'N':>8}{'mm':>6}{'g':>8}"]
+    lines = [header, f"{'':<{name + 27}}{'N·s':>11}{'s':>8}{'N':>8}{'N':>8}{'mm':>6}{'g':>8}"]
     for m, file in zip(found, files):
-        lines.append(f"{m.designation[:15]:<16}{m.manufacturer[:21]:<22}{m.impulse_class:>5}"
+        lines.append(f"{m.designation:<{name}}{m.manufacturer[:21]:<22}{m.impulse_class:>5}"
                      f"{m.total_impulse:>11.2f}{m.burn_time:>8.2f}{m.average_thrust:>8.1f}{max(m.thrust):>8.1f}"
                      f"{m.diameter * 1000:>6.0f}{m.total_mass * 1000:>8.1f}  {m.data_source or '-':<4}  "
                      f"{file:<{width}}  {delays_text(m.delays)}")

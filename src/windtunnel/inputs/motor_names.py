@@ -13,6 +13,7 @@ from dataclasses import dataclass
 _SUFFIXED = re.compile(r"^(?P<base>.+?)-(?P<delay>\d+(?:\.\d+)?)(?P<suffix>[A-Z]{1,3})$", re.IGNORECASE)
 _LETTER = re.compile(r"^(?P<base>.+?)-(?P<letter>[SML])$", re.IGNORECASE)
 LETTERS = {"S": "short", "M": "medium", "L": "long"}
+MAKER_SHORT = {"CTI": "Cesaroni", "AT": "AeroTech"}   # as flyers write them ("CTI K711-WH-14", "AT J350W-14A")
 
 
 @dataclass(frozen=True)
@@ -45,6 +46,30 @@ def delay_letter(text: str) -> tuple[str, str] | None:
 
 def similar(base: str, bases) -> list[str]:
     """The library's designations that are ``base`` with letters after it (what a maker adds for a case or
-    a propellant: "1/2A3" → 1/2A3T, "G80" → G80T), upper case, shortest first."""
-    wanted = base.upper().replace(" ", "")
-    return sorted((b for b in bases if b.startswith(wanted) and b[len(wanted):].isalpha()), key=len)
+    a propellant: "1/2A3" → 1/2A3T, "G80" → G80T, Cesaroni's "K711" → K711-WH), or ``base`` written with
+    other hyphens ("K711WH"), upper case, shortest first; never one with another number ("C1" is no C11)."""
+    wanted = _compact(base)
+
+    def fits(b: str) -> bool:
+        rest = _compact(b)[len(wanted):]
+        return _compact(b).startswith(wanted) and (rest[:1].isalpha() or not rest and b != base.upper())
+    return sorted((b for b in bases if fits(b)), key=len)
+
+
+def _compact(name: str) -> str:
+    return name.upper().replace(" ", "").replace("-", "").replace("_", "")
+
+
+# Cesaroni prints the total impulse before the designation and its adjustable delay in it ("2377-K711-WH-18A":
+# 2,377 N·s, K711 White Thunder, 18 s cut down to taste); flyers say "K711-WH" and "K711-WH-14".
+_IMPULSE_FIRST = re.compile(r"^\d+[- ]?(?=(?:1/\d+)?[A-O]\d)", re.IGNORECASE)
+_ADJUSTABLE = re.compile(r"-\d+A$", re.IGNORECASE)
+
+
+def aliases(base: str) -> list[str]:
+    """Other names a library designation (without its delay) answers to: without Cesaroni's total impulse in
+    front and without an adjustable delay printed in it ("2377-K711-WH-18A": K711-WH-18A, K711-WH,
+    2377-K711-WH); none for most ("C6")."""
+    short = _IMPULSE_FIRST.sub("", base)
+    names = (short, _ADJUSTABLE.sub("", short), _ADJUSTABLE.sub("", base))
+    return list(dict.fromkeys(n for n in names if n and n != base))

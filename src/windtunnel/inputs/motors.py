@@ -187,9 +187,13 @@ def library() -> tuple[Motor, ...]:
 def _by_base() -> dict[str, tuple[Motor, ...]]:
     """The library's motors by designation without its delay, upper case ("C6"), in library order: ``find``
     looks a design's motor up in every sweep variant, so the ~1,300 designations are split once."""
+    from .motor_names import aliases
     index: dict[str, list[Motor]] = {}
     for m in library():
         index.setdefault(split_designation(m.designation)[0].upper(), []).append(m)
+    for m in library():   # then the shorter names (motor_names.aliases), after every motor of that exact name
+        for alias in aliases(split_designation(m.designation)[0].upper()):
+            index.setdefault(alias, []).append(m)
     return {base: tuple(found) for base, found in index.items()}
 
 
@@ -232,9 +236,10 @@ def find(designation: str, manufacturer: str | None = None) -> tuple[Motor, floa
 
 def _split_maker(text: str) -> tuple[str | None, str]:
     """(the library's maker ``text`` starts with, the rest): "Estes C6-5" → ("Estes", "C6-5"); (None, text)."""
-    for maker in _makers():
+    from .motor_names import MAKER_SHORT
+    for maker in (*_makers(), *MAKER_SHORT):
         if text.lower() == maker.lower() or text.lower().startswith(maker.lower() + " "):
-            return maker, text[len(maker):].strip()
+            return MAKER_SHORT.get(maker, maker), text[len(maker):].strip()
     return None, text
 
 
@@ -337,7 +342,8 @@ def search(query: str = "", diameter: float | None = None) -> list[Motor]:
     readings = motor_names.readings(text, split_designation)
     if any(r.delay is not None or r.plugged for r in readings):
         for r in readings:
-            found = [m for m in pool if split_designation(m.designation)[0].upper() == r.base.upper().replace(" ", "")
+            named = {id(m) for m in of_base(r.base)}     # its designation or a shorter name of it ("K711-WH")
+            found = [m for m in pool if id(m) in named
                      and (PLUGGED in m.delays if r.plugged else r.delay is not None and _offers_delay(m, r.delay))]
             if found:
                 return found
