@@ -184,3 +184,15 @@ def test_cesaroni_motors_by_the_names_flyers_use(write_design, run_cli):
     assert code == 2 and "did you mean K711-WH" in err
     code, _, err = run_cli("motors", "K711-WH-14", "--diameter", "38")
     assert code == 2 and err.count("\n") == 1 and "Traceback" not in err
+
+
+def test_the_flight_plot_marks_where_the_main_opens(write_design):
+    """The plot marked rail exit, burnout, apogee, ejection and landing, but not the main of a dual deploy,
+    the kink in the descent two minutes after apogee."""
+    from windtunnel.present.flight_plots import flight_figure
+    flight = fly(load(_design(write_design)), Launch(rail_length=2.4384), method="point")
+    fig = flight_figure(flight)
+    fig.canvas.draw()
+    texts = " ".join(t.get_text() for ax in fig.axes for t in ax.texts)
+    assert f"main opens {flight.main_deployment.time:.1f} s" in texts
+    assert flight.main_deployment.time - flight.ejection.time > 60

@@ -69,14 +69,24 @@ def events(flight) -> list[tuple[str, float]]:
     """(label, time) of the flight's events that happened, in time order."""
     marks = [("rail exit", flight.rail_exit.time if flight.rail_exit else None),
              ("burnout", flight.burnout.time if flight.burnout else None), ("apogee", flight.apogee.time),
-             ("ejection", flight.ejection.time if flight.ejection else None), ("landing", flight.landing.time)]
+             ("ejection", flight.ejection.time if flight.ejection else None),
+             ("main opens", _main_time(flight)), ("landing", flight.landing.time)]
     return sorted(((label, when) for label, when in marks if when is not None), key=lambda m: m[1])
+
+
+def _main_time(flight) -> float | None:
+    """When a dual deploy's main opened on the way down; None without one, or when it opened with the first
+    device (set above where that deployed: the ejection's mark is its)."""
+    main, first = flight.main_deployment, flight.ejection
+    if main is None or (first is not None and main.time - first.time < 1e-6):
+        return None
+    return main.time
 
 
 def _event_altitudes(flight) -> dict[str, float]:
     return {"rail exit": 0.0, "burnout": flight.burnout.altitude if flight.burnout else 0.0,
             "apogee": flight.apogee.altitude, "ejection": flight.ejection.altitude if flight.ejection else 0.0,
-            "landing": 0.0}
+            "main opens": flight.main_deployment.altitude if flight.main_deployment else 0.0, "landing": 0.0}
 
 
 def time_split(flight) -> float | None:
@@ -236,7 +246,7 @@ def _ground_track(ax, flight, phases) -> None:
         b = math.radians(wind["from_deg"])
         ax.annotate("", xy=(0.12 - 0.08 * math.sin(b), 0.85 - 0.08 * math.cos(b)), xytext=(0.12, 0.85),
                     xycoords="axes fraction", arrowprops={"arrowstyle": "->", "color": "#555"})
-        ax.annotate(f"wind {wind['speed']:g} m/s", (0.12, 0.92), xycoords="axes fraction", fontsize=8, ha="center")
+        ax.annotate(f"wind {wind['speed']:.3g} m/s", (0.12, 0.92), xycoords="axes fraction", fontsize=8, ha="center")
     ax.set_aspect("equal", adjustable="datalim")
     ax.set_xlabel("east of the pad (m)")
     ax.set_ylabel("north of the pad (m)")
