@@ -196,3 +196,15 @@ def test_the_flight_plot_marks_where_the_main_opens(write_design):
     texts = " ".join(t.get_text() for ax in fig.axes for t in ax.texts)
     assert f"main opens {flight.main_deployment.time:.1f} s" in texts
     assert flight.main_deployment.time - flight.ejection.time > 60
+
+
+def test_an_ork_flown_from_another_rail_than_openrocket_s_says_so(run_cli):
+    """The two-stage high-power example's first configuration was simulated by OpenRocket from a 10 ft
+    (3.048 m) rod, as its <launchrodlength> says; analyze and fly use 1 m unless told (an .ork's simulation
+    settings are not the design's), and so warned "rail exit 10.7 m/s, LOW" with no word of the 10 ft rod."""
+    from pathlib import Path
+    ork = Path(__file__).parent / "data" / "ork" / "two-stage-high-power-rocket.ork"
+    out = run_cli("analyze", ork, "--stage", "1")[1]
+    assert 'launched from a 3.05 m rod; here the rail is 1 m (--rail "3.048 m"' in out
+    assert "launched from" not in run_cli("analyze", ork, "--stage", "1", "--rail", "10 ft")[1]
+    assert "launched from" not in run_cli("analyze", ork, "--stage", "1", "--config", "2")[1]   # 1.016 m: the same

@@ -4,7 +4,8 @@ from __future__ import annotations
 import click
 
 from ..errors import InputError
-from .common import Finite, balance_point, input_options, load_input, mach_option, parse_speed, to_json
+from .common import (Finite, balance_point, input_options, load_input, mach_option, ork_rail_note, parse_speed,
+                     to_json)
 
 
 def thresholds(min_margin: float, max_margin: float):
@@ -120,6 +121,9 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_tex
     vehicle = None   # with a motor: one for the max-Mach flight, the rail exit and the recovery flight
     if rocket.motor is not None:
         result, vehicle = add_flight_margins(result, rail, cg, design)
+        note = ork_rail_note(design, config, rail) if rail_text is None else None
+        if note:
+            result.extras.setdefault("summary_lines", []).append(note)
     day = flight_wind(flight_wind_text) if flight_wind_text else None
     staged = staged_flight(design, staged_inputs, rail, day) if staged_inputs is not None and rocket.motor else None
     # One rocket in the wind; a staged design's flight in it is the staged one (its boost and upper stage).

@@ -160,6 +160,19 @@ def load_input(design, units, axis, nose, material, density, wall, infill, mass_
     return path, rocket
 
 
+def ork_rail_note(design, config, rail: float) -> str | None:
+    """For an .ork flown from another rail than its saved OpenRocket simulation's launch rod (the rail is
+    --rail's, else 1 m: an .ork's simulation settings are not the design's), the sentence saying so."""
+    if design is None or Path(design).suffix.lower() != ".ork":
+        return None
+    from ..inputs.ork.load import stored_launch_rod
+    rod = stored_launch_rod(design, config)
+    if rod is None or abs(rod - rail) <= 0.05 * rail:   # a 40 in rod for the 1 m default is the same launch
+        return None
+    return (f"OpenRocket's saved simulation of this configuration launched from a {rod:.3g} m rod; here the rail "
+            f"is {rail:.3g} m (--rail \"{rod:.4g} m\" for OpenRocket's)")
+
+
 def as_it_is(rocket) -> str:
     """What a pivot test or flight of an incomplete model is of, for its first line: a part (or what the
     model lacks) is not the whole rocket; a whole mesh whose build is only assumed flies at an assumed CG."""

@@ -195,6 +195,8 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
             plot_staged(staged, plot_path, title=f"{stack.name}: staged flight, {staged.motors_fired}")
         click.echo((staged_cmd.as_json if as_json else staged_cmd.render)(path, stack, launch, staged, plot_path,
                                                                           cds))
+        if not as_json:
+            _rail_note(path, rail_text, inputs, launch)
         if plot_path and not as_json:
             click.echo(f"  plot written to {plot_path}")
         return
@@ -232,8 +234,17 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
         click.echo(to_json(_json(rocket, launch, drag, flight, hand, plot_path)))
     else:
         click.echo(render(rocket, launch, drag, flight, hand))
+        _rail_note(path, rail_text, inputs, launch)
         if plot_path:
             click.echo(f"  plot written to {plot_path}")
+
+
+def _rail_note(path, rail_text, inputs, launch) -> None:
+    """An .ork flown from the default rail where its OpenRocket simulation had another launch rod: said."""
+    from .common import ork_rail_note
+    note = ork_rail_note(path, inputs.get("config"), launch.rail_length) if rail_text is None else None
+    if note:
+        click.echo(f"  note: {note}")
 
 
 def _with_motor_fit(rocket, flight):

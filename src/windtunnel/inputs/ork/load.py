@@ -77,3 +77,29 @@ def configurations(path: str | Path) -> list[dict]:
     """The file's motor configurations (see ``motor.configurations``)."""
     from .motor import configurations as listed
     return listed(ork_container.parse(path).find("rocket"))
+
+
+def stored_launch_rod(path: str | Path, config: str | None = None) -> float | None:
+    """The launch rod length (m) OpenRocket's saved simulations of the motor configuration flew from (its
+    <launchrodlength>); None when none is saved, the saved ones differ, or it is no launch rail."""
+    import math
+
+    from .motor import motor_configuration
+    from .read import Reader
+    root = ork_container.parse(path)
+    reader = Reader(str(path))
+    reader.warnings = []
+    wanted = motor_configuration(reader, root.find("rocket"), config) or ""
+    sims = root.find("simulations")
+    rods = set()
+    for sim in (sims if sims is not None else ()):
+        if (sim.findtext("conditions/configid") or "") != wanted:
+            continue
+        try:
+            rod = float(sim.findtext("conditions/launchrodlength") or "nan")
+        except ValueError:
+            continue
+        low, high = limits.RANGES["rail_length"].bounds
+        if math.isfinite(rod) and low <= rod <= high:
+            rods.add(round(rod, 4))
+    return rods.pop() if len(rods) == 1 else None
