@@ -122,8 +122,8 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_tex
     if rocket.motor is not None:
         result, vehicle = add_flight_margins(result, rail, cg, design)
         note = ork_rail_note(design, config, rail) if rail_text is None else None
-        if note:
-            result.extras.setdefault("summary_lines", []).append(note)
+        if note:   # with the OpenRocket comparison's lines: the report's method page, not its crowded summary
+            result.extras.setdefault("openrocket_lines", []).append(note)
     day = flight_wind(flight_wind_text) if flight_wind_text else None
     staged = staged_flight(design, staged_inputs, rail, day) if staged_inputs is not None and rocket.motor else None
     # One rocket in the wind; a staged design's flight in it is the staged one (its boost and upper stage).

@@ -178,13 +178,6 @@ def rail_exit_state(rocket: Rocket, v: Vehicle, t: float, y, uz: float, launch_c
                     margin_calibers=(cp - cg) / rocket.reference_diameter)
 
 
-# The flights of analyze's checks are flown in the standard atmosphere from sea level; a high or hot site's
-# thinner air lands the rocket faster (memo eq. 26: V ∝ 1/√ρ, +12 % at 1,190 m on a 40 °C day) and flies it
-# higher, which only fly's --site-altitude and --temperature show.
-SEA_LEVEL_NOTE = ("flights at sea level, 15 °C: a high or hot site lands faster and flies higher "
-                  "(fly --site-altitude, --temperature)")
-
-
 def add_rail_exit(analysis, rail_length: float = 1.0, launch_cg: float | None = None,
                   vehicle: Vehicle | None = None) -> RailExit | None:
     """Attach the rail-exit state to an ``Analysis`` (extras["rail_exit"] and a summary line); return it.
@@ -204,5 +197,4 @@ def add_rail_exit(analysis, rail_length: float = 1.0, launch_cg: float | None = 
     analysis.extras["rail_exit"] = {"rail_length": rail_length, **state.to_dict()}
     margin = "" if rocket.incomplete else f", margin {state.margin_calibers:.2f} cal"   # no margin unassessed
     lines.append(f"rail exit ({rail_length:.3g} m rail): {state.speed:.1f} m/s at {state.time:.2f} s{margin}")
-    lines.append(SEA_LEVEL_NOTE)
     return state

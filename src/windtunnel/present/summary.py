@@ -9,6 +9,13 @@ from ..errors import printable
 from . import spent_stage
 
 
+# The flights of analyze's checks are flown in the standard atmosphere from sea level; a high or hot site's
+# thinner air lands the rocket faster (memo eq. 26: V ∝ 1/√ρ, +12 % at 1,190 m on a 40 °C day) and flies it
+# higher, which only fly's --site-altitude and --temperature show.
+SEA_LEVEL_NOTE = ("flights at sea level, 15 °C: a high or hot site lands faster and flies higher "
+                  "(fly --site-altitude, --temperature)")
+
+
 def _fmt(value_si: float | None, unit: str, kind: str = "length", digits: int = 1) -> str:
     if value_si is None or (isinstance(value_si, float) and math.isnan(value_si)):
         return "—"
@@ -106,6 +113,8 @@ def _tables(a: Analysis) -> list[str]:
                  f"{a.burnout.inertia:.4g} kg·m² at burnout")
     for line in a.extras.get("summary_lines", []):
         lines.append(f"  {line}")
+    if a.extras.get("rail_exit") is not None:
+        lines.append(f"  {SEA_LEVEL_NOTE}")
     if a.extras.get("openrocket_lines"):     # analyze --compare
         lines += [""] + [f"  {line}" for line in a.extras["openrocket_lines"]]
     if a.envelope is not None:
