@@ -208,3 +208,18 @@ def test_an_ork_flown_from_another_rail_than_openrocket_s_says_so(run_cli):
     assert 'launched from a 3.05 m rod; here the rail is 1 m (--rail "3.048 m"' in out
     assert "launched from" not in run_cli("analyze", ork, "--stage", "1", "--rail", "10 ft")[1]
     assert "launched from" not in run_cli("analyze", ork, "--stage", "1", "--config", "2")[1]   # 1.016 m: the same
+
+
+def test_the_hand_method_is_no_bound_for_a_slow_front_loaded_climb(write_design, run_cli):
+    """The 5 kg L2 rocket on an H128W (thrust-to-weight 4.4, a curve peaking early) flies higher with drag
+    than the memo's drag-free hand column (which flies the average thrust throughout, fig. 9-5): fly says the
+    column is no upper bound there; the true drag-free flight of the curve is above both."""
+    path = _design(write_design)
+    out = run_cli("fly", path, "--motor", "H128W-14", "--method", "point")[1]
+    assert "no upper bound" in out
+    data = json.loads(run_cli("fly", path, "--motor", "H128W-14", "--method", "point", "--json")[1])
+    hand, flown = data["hand_method"]["apogee_altitude"], data["flight"]["apogee"]["altitude"]
+    vacuum = json.loads(run_cli("fly", path, "--motor", "H128W-14", "--method", "point", "--cd", "0.01",
+                                "--json")[1])["flight"]["apogee"]["altitude"]
+    assert hand < flown < vacuum
+    assert "no upper bound" not in run_cli("fly", path, "--method", "point")[1]   # on its K550W: 5.5 km, 1.9 km

@@ -406,4 +406,8 @@ def render(rocket, launch, drag, flight, hand) -> str:
     if f.warnings:
         lines.append("")
         lines += [f"  warning: {w}" for w in f.warnings if not (f.dynamics and w == f.dynamics.tumbled)]
+    if h.apogee < f.apogee.altitude:   # a slow, front-loaded climb: the hand column is then no upper bound
+        lines += ["", f"  note: the memo's drag-free apogee ({h.apogee:.0f} m) is below this flight's: it flies the "
+                      "average thrust throughout (fig. 9-5), where this curve's early peak climbs higher by burnout, "
+                      "so here it is no upper bound"]
     return "\n".join(lines)
