@@ -153,11 +153,12 @@ def test_a_command_misspelt_is_named_and_the_british_spelling_runs(run_cli):
     _one_line_refusal(run_cli("xyz", ALPHA), "No such command 'xyz'")
 
 
-@pytest.mark.parametrize("mount, loose", [("mount_diameter = 18", False), ("mount_diameter = 24", True),
+@pytest.mark.parametrize("mount, loose", [("mount_diameter = 18", False), ("mount_diameter = 22", True),
                                           ("mount_diameter = 19", False)])
 def test_a_motor_loose_in_its_mount_is_not_said_to_fit(write_design, mount, loose):
-    """An 18 mm C6 in a 24 mm mount (or a mount in the wrong unit) was "pass: the C6 fits the motor mount's
-    bore"; it needs an adapter the model does not hold."""
+    """An 18 mm C6 in a 22 mm mount (or a mount in the wrong unit) was "pass: the C6 fits the motor mount's
+    bore"; it needs an adapter the model does not hold. (A 24 mm mount, wider than the 23 mm inside of the
+    Alpha's tube, is no loose fit but no rocket at all: motor_fit fails it, tests/test_high_power.py.)"""
     from windtunnel.plausibility import motor_fit
     text = (ROOT / "examples" / "alpha.toml").read_text(encoding="utf-8")
     text = re.sub(r"mount_diameter = 18", mount, text).replace('file = "Estes_C6.eng"', 'designation = "C6-5"')
