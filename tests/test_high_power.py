@@ -223,3 +223,10 @@ def test_the_hand_method_is_no_bound_for_a_slow_front_loaded_climb(write_design,
                                 "--json")[1])["flight"]["apogee"]["altitude"]
     assert hand < flown < vacuum
     assert "no upper bound" not in run_cli("fly", path, "--method", "point")[1]   # on its K550W: 5.5 km, 1.9 km
+
+
+def test_a_rail_in_feet_as_flyers_write_it(run_cli, write_design):
+    """`--rail "8'"` (an 8-foot 1515 rail as it is written on the field) was an unknown unit; '36"' was read."""
+    path = _design(write_design)
+    for rail in ("8'", "8 ft", '96"'):
+        assert "rail exit (2.44 m rail)" in run_cli("analyze", path, "--rail", rail)[1], rail

@@ -14,8 +14,8 @@ DENSITY = {"kg/m3": 1.0, "kg/m^3": 1.0, "g/cm3": 1000.0, "g/cm^3": 1000.0}
 ANGLE = {"deg": 1.0, "°": 1.0}
 SPEED = {"m/s": 1.0, "km/h": 1.0 / 3.6, "mph": 0.44704, "kn": 1852.0 / 3600.0, "ft/s": 0.3048}
 KINDS = {"length": LENGTH, "mass": MASS, "density": DENSITY, "angle": ANGLE, "speed": SPEED}
-# What people also type for those units ("36 inches", '36"', "5 knots"), read as the unit itself.
-ALIASES = {"inch": "in", "inches": "in", '"': "in", "foot": "ft", "feet": "ft", "meter": "m", "meters": "m",
+# What people also type for those units ("36 inches", '36"', "8'" for a rail, "5 knots"), read as the unit itself.
+ALIASES = {"inch": "in", "inches": "in", '"': "in", "'": "ft", "foot": "ft", "feet": "ft", "meter": "m", "meters": "m",
            "metre": "m", "metres": "m", "millimeter": "mm", "millimeters": "mm", "millimetre": "mm",
            "millimetres": "mm", "centimeter": "cm", "centimeters": "cm", "centimetre": "cm", "centimetres": "cm",
            "gram": "g", "grams": "g", "kilo": "kg", "kilos": "kg", "kilogram": "kg", "kilograms": "kg",
