@@ -65,8 +65,8 @@ def test_the_burnout_speed_and_apogee_against_the_closed_forms(write_design):
     """Drag-free and vertical, the burnout speed is the ideal rocket equation less the gravity loss,
     v_b = v_e ln(m0/m1) − g t_b with v_e = I_t/m_prop (the propellant burning in proportion to impulse), and
     the apogee the burnout height plus the coast v_b²/2g; with the drag build-up the apogee must sit well
-    below that bound (a 98 mm K550W rocket loses most of its coast to drag: OpenRocket-class tools give about
-    40 % of it)."""
+    below that bound (drag takes most of the coast of a 98 mm rocket leaving burnout at 240 m/s: 35 % of the
+    bound here)."""
     rocket = load(_design(write_design))
     motor = rocket.motor.motor
     m0 = structure_mass(rocket) + motor.total_mass
