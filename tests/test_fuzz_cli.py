@@ -281,7 +281,6 @@ def _cylinder():
 
 @st.composite
 def mesh_file(draw) -> tuple[str, bytes]:
-    import trimesh
     mesh = _cylinder()
     vertices = np.array(mesh.vertices)
     faces = np.array(mesh.faces)

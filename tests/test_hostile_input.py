@@ -5,7 +5,6 @@ wrong — or, for the files-destroyed cases, that nothing outside the requested 
 """
 from __future__ import annotations
 
-import gzip
 import io
 import json
 import os

@@ -66,7 +66,6 @@ def _alpha_page(pages: Pages, a: Analysis, legend_below: bool, exp=None):
     row = Pages.line_height(8) + 1.2
     wrapped = sum(len(Pages.wrap(g.behaviour, pages.text_width * 0.70 - 1.5, 8)) for g in exp.ranges)
     tables = 2 * 11.0 + (len(exp.readings) + 4) * row + wrapped * row + row + 22.0
-    budget = float(np.clip(pages.bottom - pages.y - tables - 30.0, 75.0, 120.0))
     # Side by side: CP(α) on the left; on the right the map over the rocket at its true shape (which a
     # half-width panel keeps short enough for one page).
     gap = 16.0

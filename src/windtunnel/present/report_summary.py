@@ -44,7 +44,6 @@ def summary_page(pages: Pages, a: Analysis, context: Context, when: datetime) ->
 
     Returns whether the side view found room here (else the Components page opens with it)."""
     r = a.rocket
-    u = r.length_unit
     pages.new_page("Summary", heading=False)
     pages.text(r.name or "unnamed design", size=18, weight="bold", after=0.5)
     pages.text(f"Static stability report · {when:%Y-%m-%d %H:%M} UTC · windtunnel {version()}", size=8.5,

@@ -157,7 +157,7 @@ def compare_with_openrocket(result: Analysis, config: str | None = None) -> Anal
     row("CG (same time)", ours["cg"], theirs["cg"])
     row(f"CP at α {a_deg:.1f}° (ours)", cp_at, theirs["cp"])
     row("CP Barrowman α 0", cp0, theirs["cp"])
-    row(f"CP Barrowman + OR body lift", cp_alpha, theirs["cp"])
+    row("CP Barrowman + OR body lift", cp_alpha, theirs["cp"])
     if "margin" in theirs:
         for label, value in ((f"margin at α {a_deg:.1f}°", ours["margin_at_alpha"]), ("margin α 0", ours["margin"])):
             lines.append(f"  {label:<30}{value:>7.2f} cal{theirs['margin']:>8.2f} cal"

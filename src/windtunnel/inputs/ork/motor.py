@@ -279,7 +279,7 @@ def choose_motor(m) -> MotorMount | None:
     found = sorted(m.out.motors, key=lambda item: -item[0])
     if not found:
         return None
-    (_, mount, name), rest = found[0], found[1:]
+    (_, mount, _), rest = found[0], found[1:]
     for index, other, other_name in rest:
         item, warning = unlit_motor(other, other_name, mount.motor.designation, same_stage=index == found[0][0])
         m.out.masses.append(item)
