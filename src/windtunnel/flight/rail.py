@@ -192,9 +192,9 @@ def add_rail_exit(analysis, rail_length: float = 1.0, launch_cg: float | None = 
     lines = analysis.extras.setdefault("summary_lines", [])
     if state is None:
         analysis.extras["rail_exit"] = None
-        lines.append(f"rail exit ({rail_length:g} m rail): the rocket never leaves it (thrust below weight)")
+        lines.append(f"rail exit ({rail_length:.3g} m rail): the rocket never leaves it (thrust below weight)")
         return None
     analysis.extras["rail_exit"] = {"rail_length": rail_length, **state.to_dict()}
     margin = "" if rocket.incomplete else f", margin {state.margin_calibers:.2f} cal"   # no margin unassessed
-    lines.append(f"rail exit ({rail_length:g} m rail): {state.speed:.1f} m/s at {state.time:.2f} s{margin}")
+    lines.append(f"rail exit ({rail_length:.3g} m rail): {state.speed:.1f} m/s at {state.time:.2f} s{margin}")
     return state
