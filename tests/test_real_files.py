@@ -388,3 +388,10 @@ def test_a_motor_file_in_the_home_folder(run_cli, tmp_path, monkeypatch):
     same.write_text(BASE.replace('designation = "C6-5"', f'file = "{home}/motors/C6.eng"\ndelay = 5'),
                     encoding="utf-8")
     assert answer(run_cli, path) == answer(run_cli, same)
+
+
+def test_a_glob_in_the_other_case_says_what_it_would_match(run_cli, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "class").mkdir()
+    (tmp_path / "class" / "ROCKET.STL").write_bytes(MESH.read_bytes())
+    refused(run_cli("batch", "class/*.stl"), "case-sensitive", "class/ROCKET.STL")

@@ -49,7 +49,7 @@ def expand(arguments: list[str]) -> tuple[list[Path], list[str], list[str]]:
             found = sorted(Path(p) for p in glob.glob(arg, recursive=True)
                            if Path(p).is_file() and Path(p).suffix.lower() in known)
             if not found:
-                empty.append(InputError(arg, "", "matches no design, mesh or .ork file"))
+                empty.append(InputError(arg, "", "matches no design, mesh or .ork file" + _other_case(arg, known)))
             out += found
         else:
             out.append(path)
@@ -57,6 +57,17 @@ def expand(arguments: list[str]) -> tuple[list[Path], list[str], list[str]]:
         raise empty[0]
     seen: set[Path] = set()
     return [p for p in out if not (p.resolve() in seen or seen.add(p.resolve()))], left, [e.line() for e in empty]
+
+
+def _other_case(pattern: str, known: set[str]) -> str:
+    """For a glob that matches nothing as typed but would ignoring case ('class/*.stl' and ROCKET.STL: a
+    Windows or macOS habit), how many it would match; else ""."""
+    if "[" in pattern:
+        return ""
+    anycase = "".join(f"[{c.lower()}{c.upper()}]" if c.isalpha() else c for c in pattern)
+    found = sorted(p for p in glob.glob(anycase, recursive=True) if Path(p).is_file() and Path(p).suffix.lower() in known)
+    return (f" (names are case-sensitive here: {len(found)} file{'s' if len(found) > 1 else ''} would match "
+            f"ignoring case, such as {found[0]})") if found else ""
 
 
 def report_names(files: list[Path], folder: Path) -> list[Path]:
