@@ -160,7 +160,8 @@ def _stl(data: bytes, file: str) -> tuple[np.ndarray, str, list[str]]:
     head = text[:512].lstrip().lower()
     if head.startswith(b"solid") and (b"facet" in text[:4096].lower() or len(text) < 4096):
         return _ascii(text, file), "ASCII STL", warnings
-    files.refuse_disguised(data, file, "mesh file")
+    if len(data) < HEADER or len(data) < expected:   # no binary STL either (a padded one is read below)
+        files.refuse_disguised(data, file, "mesh file")
     if len(data) < HEADER:
         raise InputError(file, "", f"not an STL file: {len(data)} bytes is shorter than a binary STL header "
                                    "and it is not ASCII STL")
