@@ -13,7 +13,7 @@ import numpy as np
 from .. import geometry
 from ..model import FinSet, Rocket
 
-ROLL_SAMPLES = 16        # over the half period π/N: mirror symmetry covers the rest
+ROLL_SAMPLES = 16        # over the half period π/N (mirror symmetry covers the rest), and the crossings
 FIN_STATIONS = 400       # axial strips across the finned region for the roll search
 
 
@@ -76,9 +76,38 @@ def search_roll(rocket: Rocket) -> float:
     if not rocket.fins:
         return 0.0
     period = 2 * math.pi / math.lcm(*[f.count for f in rocket.fins])
-    rolls = np.linspace(0.0, period / 2, ROLL_SAMPLES)
+    half = period / 2 if _mirror_symmetric(rocket.fins) else period   # else the shadow at −φ is not φ's
+    grid = np.linspace(0.0, half, ROLL_SAMPLES if half < period else 2 * ROLL_SAMPLES - 1)
+    rolls = _with(grid, _crossings(rocket.fins, period))
     _, centroid = shadow_centroids(rocket, rolls)
     return float(rolls[_first_lowest(centroid, rocket.length)])
+
+
+def _crossings(fin_sets, period: float) -> np.ndarray:
+    """The rolls in [0, period) where two fins' projections meet, or a fin stands vertical or edge-on in the
+    view: cos(ψ_i + φ) = ±cos(ψ_j + φ) at φ = −(ψ_i + ψ_j)/2 + kπ/2. The centroid has a corner there (two
+    fins' shadows start or stop overlapping), often its minimum, which a grid steps over: two crossed pairs
+    of fins searched on their own period's grid missed it by 1.9 mm (four_fin_cone), 4.4 mm (supersonic)."""
+    psi = np.concatenate([f.fin_angles() for f in fin_sets])
+    base = -0.5 * (psi[:, None] + psi[None, :]).ravel()
+    return np.mod((base[:, None] + 0.5 * math.pi * np.arange(4)[None, :]).ravel(), period)
+
+
+def _with(grid: np.ndarray, extra: np.ndarray) -> np.ndarray:
+    """The grid and, in order, the extra rolls inside its range that are not already on it (to 1e-9 rad), so a
+    crossing that is a grid point keeps the grid's exact value (45°, not 45° − 2e-11)."""
+    extra = extra[(extra <= grid[-1] + 1e-9) & (np.abs(extra[:, None] - grid[None, :]).min(axis=1) > 1e-9)]
+    merged = np.sort(np.concatenate([grid, extra]))
+    return merged[np.concatenate([[True], np.diff(merged) > 1e-9])]
+
+
+def _mirror_symmetric(fin_sets) -> bool:
+    """Whether the fins' span angles, all sets together, are the same set mirrored (ψ → −ψ): then the shadows
+    at rolls φ and −φ are mirror images and half the period covers the search."""
+    psi = np.mod(np.concatenate([f.fin_angles() for f in fin_sets]), 2 * math.pi)
+    mirrored = np.mod(-psi, 2 * math.pi)
+    gap = np.abs(np.mod(psi[:, None] - mirrored[None, :] + math.pi, 2 * math.pi) - math.pi)
+    return bool((gap.min(axis=1) < 1e-9).all())
 
 
 def _first_lowest(centroids, length: float) -> int:
