@@ -150,8 +150,9 @@ def test_no_restoring_force_when_nose_lift_is_cancelled():
 
 
 def test_roll_search_takes_the_most_forward_cp_of_every_roll():
-    """barrowman's roll search (all 181 rolls at once) picks the roll whose CP, worked out at that roll alone
-    (``roll=``), is the furthest forward: a 2-fin set and a 1-fin set at 30° to it."""
+    """barrowman's roll search picks a roll whose CP, worked out at that roll alone (``roll=``), is at least as
+    far forward as at every one of 181 rolls: a 2-fin set and a 1-fin set at 30° to it. (It samples finer
+    than those rolls around the best one, so it may find a CP further forward between them.)"""
     import numpy as np
     fin = {"root_chord": 1.6, "tip_chord": 0.85, "span": 1.65, "sweep": 0.75, "thickness": 0.0625,
            "material": "balsa"}
@@ -164,6 +165,6 @@ def test_roll_search_takes_the_most_forward_cp_of_every_roll():
         rolls = np.linspace(0.0, math.pi, 181)
         each = [barrowman(rocket, mach, roll=float(r)) for r in rolls]
         worst = min(range(len(rolls)), key=lambda i: each[i].cp)
-        got = barrowman(rocket, mach)
-        assert got.roll == pytest.approx(rolls[worst], abs=1e-12)
-        assert got.cp == each[worst].cp and got.cn_alpha == each[worst].cn_alpha
+        got, alone = barrowman(rocket, mach), barrowman(rocket, mach, roll=barrowman(rocket, mach).roll)
+        assert got.cp <= each[worst].cp and abs(got.roll - rolls[worst]) <= rolls[1]
+        assert got.cp == alone.cp and got.cn_alpha == alone.cn_alpha

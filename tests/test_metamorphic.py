@@ -50,6 +50,15 @@ FAST = settings(max_examples=6, deadline=None)
 FUZZ = settings(max_examples=80, deadline=None)
 
 
+def relation(**strategies):
+    """The relation as a fast test (FAST examples) and, under ``pytest -m fuzz``, as its twin ``…_fuzz`` (FUZZ)."""
+    def wrap(check):
+        twin = pytest.mark.fuzz(FUZZ(given(**strategies)(check)))
+        globals()[check.__name__ + "_fuzz"] = twin
+        return FAST(given(**strategies)(check))
+    return wrap
+
+
 def data_of(name: str) -> dict:
     return tomllib.loads((EXAMPLES / f"{name}.toml").read_text(encoding="utf-8"))
 
@@ -113,8 +122,7 @@ def in_units(data: dict, length: str, mass: str) -> dict:
 
 # ---------------------------------------------------------------------------------------------- invariance
 
-@FAST
-@given(name=st.sampled_from(ALL), length=st.sampled_from(sorted(METRES)), mass=st.sampled_from(sorted(KILOGRAMS)))
+@relation(name=st.sampled_from(ALL), length=st.sampled_from(sorted(METRES)), mass=st.sampled_from(sorted(KILOGRAMS)))
 def test_the_unit_system_changes_nothing(name, length, mass):
     """mm, cm, m, inches or feet; grams, kg, ounces or pounds: SI inside, so the answers agree to rounding
     (1e-9 relative: the conversion's float error is 1e-16; the apogee 1e-5, the integration's, see RTOL)."""
@@ -167,6 +175,43 @@ def test_four_fins_as_two_pairs_at_90_degrees(name):
     assert_same(answers(build(as_pairs(data))), answers(build(data)), rel=1e-9)
 
 
+FIN_SETS = st.lists(st.tuples(st.integers(1, 6), st.floats(0.0, 360.0), st.floats(0.0, 0.06)), min_size=1, max_size=3)
+
+
+def with_fin_sets(rocket, sets):
+    """The rocket's first fin set as (count, roll in degrees, moved forward by m) sets, all of that planform."""
+    f = rocket.fins[0]
+    return dataclasses.replace(rocket, fins=tuple(
+        dataclasses.replace(f, count=n, roll=math.radians(roll), x_root_le=f.x_root_le - ahead, name=f"set {i}")
+        for i, (n, roll, ahead) in enumerate(sets)))
+
+
+@relation(sets=FIN_SETS)
+def test_the_conservative_roll_is_the_forward_most_one(sets):
+    """The centre of lateral area is given at the roll that puts it furthest forward: no roll of a brute-force
+    sweep (2881 rolls over a whole turn) may find it further forward, whatever fin sets the rocket carries."""
+    from windtunnel.aero.lateral import shadow_centroids
+    rocket = with_fin_sets(build(data_of("alpha")), sets)
+    roll = windtunnel.analyze(rocket).lateral.roll_angle
+    (_, got), (_, dense) = (shadow_centroids(rocket, rolls) for rolls in (np.array([roll]), np.linspace(0, 2 * math.pi, 2881)))
+    assert got[0] <= dense.min() + 1e-12 * rocket.length
+
+
+@relation(sets=FIN_SETS, turn=st.floats(0.0, 360.0))
+def test_rolling_the_whole_rocket_changes_nothing(sets, turn):
+    """Every fin set turned by one angle is the same rocket seen from elsewhere: the same mass and CG, the same CP
+    (at its worst roll for fewer than three fins) and conservative centre of lateral area. Both worst rolls are
+    searched by sampling, to 2°/64 at the last (lateral.py; the CP's 1°/256): a minimum between samples
+    moves by its slope times that, up to 1.2e-5 of the length over 80 fuzz examples, so 5e-5 of it here."""
+    base = with_fin_sets(build(data_of("alpha")), sets)
+    turned = with_fin_sets(build(data_of("alpha")), [(n, roll + turn, ahead) for n, roll, ahead in sets])
+    a, b = answers(base, flight=False), answers(turned, flight=False)
+    for key in ("cg", "mass"):
+        assert b[key] == pytest.approx(a[key], rel=1e-9), key
+    for key in ("cp", "cla"):
+        assert b[key] == pytest.approx(a[key], abs=5e-5 * base.length), key
+
+
 # ---------------------------------------------------------------------------------------------- monotonic
 
 def with_fins(data: dict, **scale) -> dict:
@@ -183,8 +228,7 @@ def with_fins(data: dict, **scale) -> dict:
     return new
 
 
-@FAST
-@given(name=st.sampled_from(["alpha", "four_fin_cone", "unstable"]), k=st.floats(1.05, 2.0))
+@relation(name=st.sampled_from(["alpha", "four_fin_cone", "unstable"]), k=st.floats(1.05, 2.0))
 def test_a_longer_span_moves_the_cp_aft_and_raises_the_margin(name, k):
     """More span, the fins' leading edge fixed: more fin lift behind the rest of the rocket's, so the CP moves aft
     (Barrowman 1967: the fin term's CNα grows as (s/d)², its CP moves aft with the mean chord's position)."""
@@ -194,8 +238,7 @@ def test_a_longer_span_moves_the_cp_aft_and_raises_the_margin(name, k):
     assert b["margin"] > a["margin"]
 
 
-@FAST
-@given(name=st.sampled_from(["alpha", "four_fin_cone", "unstable"]), k=st.floats(0.5, 0.95))
+@relation(name=st.sampled_from(["alpha", "four_fin_cone", "unstable"]), k=st.floats(0.5, 0.95))
 def test_a_longer_root_chord_moves_the_cp_aft(name, k):
     """A longer root chord, its leading edge and tip fixed, adds fin area behind the shorter one's (the shorter
     fin is inside the longer): the CP moves aft and the margin grows. (The longer fin is the example's own:
@@ -213,8 +256,7 @@ def with_mass(data: dict, grams: float, at_fraction: float) -> dict:
     return new
 
 
-@FAST
-@given(name=st.sampled_from(SINGLE), grams=st.floats(1.0, 200.0), where=st.floats(0.02, 0.12))
+@relation(name=st.sampled_from(SINGLE), grams=st.floats(1.0, 200.0), where=st.floats(0.02, 0.12))
 def test_nose_weight_moves_the_cg_forward_and_raises_the_margin(name, grams, where):
     """Weight in the nose (the first 2–12 % of the length, ahead of any CG) pulls the CG towards it; the CP is a
     property of the shape and does not move, so the margin grows, at launch and at burnout."""
@@ -225,8 +267,7 @@ def test_nose_weight_moves_the_cg_forward_and_raises_the_margin(name, grams, whe
     assert b["margin"] > a["margin"] and b["margin_burnout"] > a["margin_burnout"]
 
 
-@FAST
-@given(name=st.sampled_from(SINGLE), grams=st.floats(1.0, 100.0))
+@relation(name=st.sampled_from(SINGLE), grams=st.floats(1.0, 100.0))
 def test_a_heavier_motor_casing_moves_the_cg_aft(name, grams):
     """The motor sits at the aft end, behind the rocket's CG: more casing mass there moves the CG aft at launch and
     at burnout (the casing stays) and lowers both margins."""
@@ -245,8 +286,7 @@ def rigid(rocket, wind: float, **launch):
     return windtunnel.fly(rocket, Launch(wind=Wind(speed=wind, from_bearing=270.0), **launch), method="rigid")
 
 
-@FAST
-@given(name=st.sampled_from(["alpha", "four_fin_cone"]), w1=st.floats(0.5, 8.0), extra=st.floats(0.5, 4.0))
+@relation(name=st.sampled_from(["alpha", "four_fin_cone"]), w1=st.floats(0.5, 8.0), extra=st.floats(0.5, 4.0))
 def test_more_wind_more_angle_of_attack_at_rail_exit_and_more_drift(name, w1, extra):
     """The wind across the rail-exit velocity sets α there (tan α = w / V for a vertical rail): more wind, more α.
     Under the canopy the rocket drifts with the wind (memo: drift = wind × descent time): more wind, more
@@ -259,8 +299,7 @@ def test_more_wind_more_angle_of_attack_at_rail_exit_and_more_drift(name, w1, ex
     assert drift_b > drift_a > 0
 
 
-@FAST
-@given(name=st.sampled_from(SINGLE), l1=st.floats(0.3, 1.5), extra=st.floats(0.1, 1.5))
+@relation(name=st.sampled_from(SINGLE), l1=st.floats(0.3, 1.5), extra=st.floats(0.1, 1.5))
 def test_a_longer_rail_gives_a_faster_rail_exit(name, l1, extra):
     """On the rail the thrust exceeds weight and drag while the motor burns: the rocket accelerates all the way,
     so a longer rail (within the burn) releases it faster."""
@@ -270,8 +309,7 @@ def test_a_longer_rail_gives_a_faster_rail_exit(name, l1, extra):
     assert b.speed > a.speed > 0
 
 
-@FAST
-@given(name=st.sampled_from(SINGLE), cd=st.floats(0.2, 1.0), extra=st.floats(0.02, 0.5))
+@relation(name=st.sampled_from(SINGLE), cd=st.floats(0.2, 1.0), extra=st.floats(0.02, 0.5))
 def test_more_drag_a_lower_apogee(name, cd, extra):
     """More drag on the same flight takes energy at every instant of the climb: a lower apogee (memo eq. 28)."""
     rocket = build(data_of(name))
@@ -282,8 +320,7 @@ def test_more_drag_a_lower_apogee(name, cd, extra):
     assert apogee(cd + extra) < apogee(cd)
 
 
-@FAST
-@given(name=st.sampled_from(SINGLE), deg=st.floats(0.0, 25.0), extra=st.floats(1.0, 10.0))
+@relation(name=st.sampled_from(SINGLE), deg=st.floats(0.0, 25.0), extra=st.floats(1.0, 10.0))
 def test_a_steeper_lean_a_lower_apogee_and_a_longer_range(name, deg, extra):
     """Leaning the rail further from the vertical (up to 35°) spends more of the impulse horizontally: less apogee,
     more ground covered to the ballistic landing (memo eq. 34: the path bends over sooner)."""
@@ -296,8 +333,7 @@ def test_a_steeper_lean_a_lower_apogee_and_a_longer_range(name, deg, extra):
     assert abs(b.landing.x) > abs(a.landing.x)
 
 
-@FAST
-@given(name=st.sampled_from(["alpha", "four_fin_cone", "big_vonkarman"]), k=st.floats(1.1, 2.5))
+@relation(name=st.sampled_from(["alpha", "four_fin_cone", "big_vonkarman"]), k=st.floats(1.1, 2.5))
 def test_a_bigger_parachute_a_slower_descent(name, k):
     """memo eq. 26: the terminal speed v = sqrt(2W / (ρ C_D S)), S = π D²/4, so v ∝ 1/D: the descent rate at
     landing scales as the inverse of the canopy's diameter (1 %: both have settled; the same air)."""
@@ -355,8 +391,7 @@ def test_fins_shrinking_to_nothing_leave_the_body_alone(name):
     assert got["margin"] < 0 and got["verdict"] == "unstable"
 
 
-@FAST
-@given(name=st.sampled_from(SINGLE), mach=st.floats(0.05, 0.6))
+@relation(name=st.sampled_from(SINGLE), mach=st.floats(0.05, 0.6))
 def test_cp_at_vanishing_alpha_is_barrowmans(name, mach):
     """The CP(α) curve starts at the Barrowman CP: the body-lift term is ∝ sin²α (OpenRocket tech. doc. §3.2.2),
     so it vanishes at α → 0 faster than the linear terms (0.05°: 1e-3 of the length)."""
@@ -374,12 +409,3 @@ def test_the_centre_of_lateral_area_is_inside_the_rocket(name):
     bare = windtunnel.analyze(dataclasses.replace(rocket, fins=())).lateral
     assert 0 < got.centroid < rocket.length
     assert got.centroid > bare.centroid and got.area > bare.area
-
-
-# ---------------------------------------------------------------------------------------------- fuzz
-
-@pytest.mark.fuzz
-@FUZZ
-@given(name=st.sampled_from(ALL), length=st.sampled_from(sorted(METRES)), mass=st.sampled_from(sorted(KILOGRAMS)))
-def test_fuzz_the_unit_system_changes_nothing(name, length, mass):
-    test_the_unit_system_changes_nothing.hypothesis.inner_test(name, length, mass)

@@ -184,6 +184,20 @@ def _forward_cps(bodies: list[ComponentCP], own: list[tuple], pods: list[tuple],
     return np.where(np.isnan(cp), -np.inf, cp)
 
 
+def _worst_roll(rocket: Rocket, bodies: list[ComponentCP], own: list[tuple], pods: list[tuple]) -> float:
+    """The roll in [0, π) that puts the CP furthest forward: a 1° grid, the rolls that put a fin of a 1- or
+    2-fin set in the pitch plane (such a set's own worst, where it lifts nothing), then finer sampling between
+    the best one's neighbours (the CP is smooth in roll): a grid alone gave 0.13 mm of CP for a fin rolled 1.5°."""
+    angles = [f.fin_angles() for f in rocket.fins if f.count < 3]
+    angles += [f.fin_angles(a) for p in rocket.pods for f in p.fins if f.count < 3 for a in p.pod_angles()]
+    in_plane = np.mod(-np.concatenate(angles), math.pi) if angles else np.zeros(0)
+    rolls = np.union1d(np.linspace(0.0, math.pi, 181), in_plane)
+    for _ in range(4):
+        best = int(np.argmin(_forward_cps(bodies, own, pods, rolls)))
+        rolls = np.union1d(rolls, np.linspace(rolls[max(best - 1, 0)], rolls[min(best + 1, len(rolls) - 1)], 9))
+    return float(rolls[int(np.argmin(_forward_cps(bodies, own, pods, rolls)))])
+
+
 def barrowman(rocket: Rocket, mach: float = 0.3, roll: float | None = None) -> Barrowman:
     """Whole rocket: CNα = Σ CNα_i, X_cp = Σ CNα_i X_i / Σ CNα_i (Barrowman 1967 eqs. 3-106, 3-107).
 
@@ -207,8 +221,7 @@ def barrowman(rocket: Rocket, mach: float = 0.3, roll: float | None = None) -> B
 
     if roll is None:
         few = any(f.count < 3 for f in rocket.fins) or any(f.count < 3 for p in rocket.pods for f in p.fins)
-        rolls = np.linspace(0.0, math.pi, 181)
-        roll = rolls[int(np.argmin(_forward_cps(bodies, own, pods, rolls)))] if few else 0.0
+        roll = _worst_roll(rocket, bodies, own, pods) if few else 0.0
     comps = at(roll)
     total, cp = _total(comps)
     return Barrowman(cn_alpha=total, cp=cp, components=tuple(comps), mach=mach, roll=float(roll))

@@ -13,7 +13,9 @@ import numpy as np
 from .. import geometry
 from ..model import FinSet, Rocket
 
-ROLL_SAMPLES = 16        # over the half period π/N (mirror symmetry covers the rest), and the crossings
+ROLL_SAMPLES = 16        # tubes and pods: exact outlines over the period
+ROLL_STEP = math.radians(2.0)   # plates: strips at rolls this far apart, the crossings, then finer sampling
+REFINE_ROUNDS, REFINE_SAMPLES = 2, 17   # then between the best sample's neighbours, each round 8× finer
 FIN_STATIONS = 400       # axial strips across the finned region for the roll search
 
 
@@ -71,16 +73,34 @@ def search_roll(rocket: Rocket) -> float:
         # Tubes and pods are not plates: search the exact outline over a whole period (pods need not be
         # mirror-symmetric in roll).
         counts = [f.count for f in rocket.fins] + [t.count for t in rocket.tube_fins] + [p.count for p in rocket.pods]
-        rolls = np.linspace(0.0, 2 * math.pi / math.lcm(*counts), ROLL_SAMPLES, endpoint=False)
+        rolls = np.linspace(0.0, shadow_period(counts), ROLL_SAMPLES, endpoint=False)
         return float(rolls[_first_lowest([outline(rocket, r).centroid.x for r in rolls], rocket.length)])
     if not rocket.fins:
         return 0.0
-    period = 2 * math.pi / math.lcm(*[f.count for f in rocket.fins])
+    period = shadow_period([f.count for f in rocket.fins])
     half = period / 2 if _mirror_symmetric(rocket.fins) else period   # else the shadow at −φ is not φ's
-    grid = np.linspace(0.0, half, ROLL_SAMPLES if half < period else 2 * ROLL_SAMPLES - 1)
+    # A fin's shadow also has a corner where it slips behind the body's: as sharp a minimum, found by the grid
+    # (two single fins 66.5° apart: a 6° grid settled on a crossing 0.12 mm aft of it).
+    grid = np.linspace(0.0, half, math.ceil(half / ROLL_STEP) + 1)
     rolls = _with(grid, _crossings(rocket.fins, period))
     _, centroid = shadow_centroids(rocket, rolls)
+    for _ in range(REFINE_ROUNDS):   # a smooth minimum between two samples: sample finer around the best one
+        best = _first_lowest(centroid, rocket.length)
+        lo, hi = rolls[max(best - 1, 0)], rolls[min(best + 1, len(rolls) - 1)]
+        new = _with(rolls, np.linspace(lo, hi, REFINE_SAMPLES))
+        new = new[~np.isin(new, rolls)]
+        rolls, centroid = np.concatenate([rolls, new]), np.concatenate([centroid, shadow_centroids(rocket, new)[1]])
+        order = np.argsort(rolls, kind="stable")
+        rolls, centroid = rolls[order], centroid[order]
     return float(rolls[_first_lowest(centroid, rocket.length)])
+
+
+def shadow_period(counts) -> float:
+    """The roll period of the side shadow's centroid for sets of ``counts`` evenly spaced parts each: a turn
+    of 2π/gcd brings every set onto itself (2π/lcm does not: a pair and a triple repeat only after 2π), and a
+    half turn mirrors the shadow top to bottom, its centroid unmoved, so the period is that or π/gcd."""
+    g = math.gcd(*counts)
+    return 2 * math.pi / math.lcm(g, 2)
 
 
 def _crossings(fin_sets, period: float) -> np.ndarray:
@@ -102,12 +122,15 @@ def _with(grid: np.ndarray, extra: np.ndarray) -> np.ndarray:
 
 
 def _mirror_symmetric(fin_sets) -> bool:
-    """Whether the fins' span angles, all sets together, are the same set mirrored (ψ → −ψ): then the shadows
-    at rolls φ and −φ are mirror images and half the period covers the search."""
-    psi = np.mod(np.concatenate([f.fin_angles() for f in fin_sets]), 2 * math.pi)
-    mirrored = np.mod(-psi, 2 * math.pi)
-    gap = np.abs(np.mod(psi[:, None] - mirrored[None, :] + math.pi, 2 * math.pi) - math.pi)
-    return bool((gap.min(axis=1) < 1e-9).all())
+    """Whether the fins' span angles, all sets together, mirrored (ψ → −ψ) are the same angles, or all of them
+    turned half a turn: then the shadows at rolls φ and −φ have one centroid and half the period covers the
+    search."""
+    psi = np.concatenate([f.fin_angles() for f in fin_sets])
+
+    def same(a, b):
+        gap = np.abs(np.mod(a[:, None] - b[None, :] + math.pi, 2 * math.pi) - math.pi)
+        return bool((gap.min(axis=1) < 1e-9).all())
+    return same(-psi, psi) or same(-psi, psi + math.pi)
 
 
 def _first_lowest(centroids, length: float) -> int:
