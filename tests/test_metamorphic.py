@@ -13,15 +13,18 @@ from __future__ import annotations
 
 import copy
 import dataclasses
+import functools
 import math
 import tomllib
 from pathlib import Path
 
 import numpy as np
 import pytest
-from hypothesis import given, settings, strategies as st
+from hypothesis import settings, strategies as st
 
+import relations
 import windtunnel
+from test_realmesh import REAL
 from windtunnel.flight.drag import ConstantDrag
 from windtunnel.flight.trajectory import Launch, rail_exit
 from windtunnel.flight.wind import Wind
@@ -50,13 +53,7 @@ FAST = settings(max_examples=6, deadline=None)
 FUZZ = settings(max_examples=80, deadline=None)
 
 
-def relation(**strategies):
-    """The relation as a fast test (FAST examples) and, under ``pytest -m fuzz``, as its twin ``…_fuzz`` (FUZZ)."""
-    def wrap(check):
-        twin = pytest.mark.fuzz(FUZZ(given(**strategies)(check)))
-        globals()[check.__name__ + "_fuzz"] = twin
-        return FAST(given(**strategies)(check))
-    return wrap
+relation = functools.partial(relations.relation, FAST, FUZZ)   # the fast test and its fuzz twin
 
 
 def data_of(name: str) -> dict:
@@ -210,6 +207,30 @@ def test_rolling_the_whole_rocket_changes_nothing(sets, turn):
         assert b[key] == pytest.approx(a[key], rel=1e-9), key
     for key in ("cp", "cla"):
         assert b[key] == pytest.approx(a[key], abs=5e-5 * base.length), key
+
+
+ORK = sorted((REAL.parent / "openrocket").glob("*.ork"))   # beside the real meshes (test_realmesh finds them)
+
+
+def turned(rocket, degrees: float):
+    """The whole rocket turned about its axis: every fin set, tube fin set and pod (its fins go round with it)."""
+    d = math.radians(degrees)
+    return dataclasses.replace(rocket, fins=tuple(dataclasses.replace(f, roll=f.roll + d) for f in rocket.fins),
+                               tube_fins=tuple(dataclasses.replace(t, roll=t.roll + d) for t in rocket.tube_fins),
+                               pods=tuple(dataclasses.replace(p, roll=p.roll + d) for p in rocket.pods))
+
+
+@pytest.mark.parametrize("path", ORK, ids=lambda p: p.stem)
+@pytest.mark.parametrize("degrees", [7.0, 100.0])
+def test_an_openrocket_design_turned_about_its_axis(path, degrees):
+    """OpenRocket's example rockets (pods, tube fins, single fins, two stages) turned about their axis: the same
+    CP, the same centre of lateral area and CP at 90° (5e-5 of the length, the roll searches' sampling; measured
+    ≤ 2e-5). Found by it: a pod's edge-on fin was left out of the outline at exactly 0°, 0.38 mm of centroid."""
+    rocket = windtunnel.load(path)
+    a, b = windtunnel.analyze(rocket), windtunnel.analyze(turned(rocket, degrees))
+    assert b.aero.cp == pytest.approx(a.aero.cp, rel=1e-9)
+    assert b.lateral.centroid == pytest.approx(a.lateral.centroid, abs=5e-5 * rocket.length)
+    assert b.extras["cp_high_alpha"] == pytest.approx(a.extras["cp_high_alpha"], abs=5e-5 * rocket.length)
 
 
 # ---------------------------------------------------------------------------------------------- monotonic

@@ -16,16 +16,19 @@ Fast by default; ``pytest -m fuzz`` runs many more examples.
 """
 from __future__ import annotations
 
+import functools
 import math
 from pathlib import Path
 
 import numpy as np
 import pytest
-from hypothesis import given, settings, strategies as st
+from hypothesis import settings, strategies as st
 
+import relations
 import windtunnel
 from windtunnel import meshing
 from test_realmesh import REAL, needs_real
+from test_stl_agreement import random_rigid
 
 pytestmark = needs_real
 
@@ -40,13 +43,7 @@ _triangles: dict[str, np.ndarray] = {}
 _answers: dict[tuple, dict] = {}
 
 
-def relation(**strategies):
-    """The relation as a fast test (FAST examples) and, under ``pytest -m fuzz``, as its twin ``…_fuzz`` (FUZZ)."""
-    def wrap(check):
-        twin = pytest.mark.fuzz(FUZZ(given(**strategies)(check)))
-        globals()[check.__name__ + "_fuzz"] = twin
-        return FAST(given(**strategies)(check))
-    return wrap
+relation = functools.partial(relations.relation, FAST, FUZZ)   # the fast test and its fuzz twin
 
 
 def triangles(name: str) -> np.ndarray:
@@ -126,20 +123,12 @@ def test_rolled_moved_mirrored_reordered_or_inside_out_it_is_the_same_rocket(nam
     assert_same(answers(path), original(name))
 
 
-def random_turn(seed: int) -> np.ndarray:
-    """A rotation drawn uniformly (a normalised Gaussian quaternion)."""
-    w, x, y, z = (q := np.random.default_rng(seed).normal(size=4)) / np.linalg.norm(q)
-    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-                     [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-                     [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
-
-
 @relation(name=st.sampled_from(sorted(MESHES)), seed=st.integers(0, 2**31 - 1))
 def test_any_orientation_is_the_same_rocket(name, seed, tmp_path_factory):
     """Drawn along no coordinate axis at all (a CAD file exported from a tilted view): the axis is found, and the
     answers are the rocket's (the oblique axis is the only change)."""
     tris = triangles(name)
-    path = write(tmp_path_factory.mktemp("turned") / "turned.stl", tris @ random_turn(seed).T)
+    path = write(tmp_path_factory.mktemp("turned") / "turned.stl", tris @ random_rigid(seed)[0].T)
     assert_same(answers(path), original(name))
 
 

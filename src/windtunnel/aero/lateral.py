@@ -13,9 +13,10 @@ import numpy as np
 from .. import geometry
 from ..model import FinSet, Rocket
 
-ROLL_SAMPLES = 16        # tubes and pods: exact outlines over the period
-ROLL_STEP = math.radians(2.0)   # plates: strips at rolls this far apart, the crossings, then finer sampling
-REFINE_ROUNDS, REFINE_SAMPLES = 2, 17   # then between the best sample's neighbours, each round 8× finer
+ROLL_SAMPLES = 16        # tubes and pods: exact outlines over the period,
+OUTLINE_REFINE = (6, 5)  # then (rounds, samples) between the best one's neighbours: each round 2× finer
+ROLL_STEP = math.radians(2.0)   # plates: strips at rolls this far apart and at the corners,
+PLATE_REFINE = (2, 17)          # then each round 8× finer
 FIN_STATIONS = 400       # axial strips across the finned region for the roll search
 
 
@@ -73,26 +74,29 @@ def search_roll(rocket: Rocket) -> float:
         # Tubes and pods are not plates: search the exact outline over a whole period (pods need not be
         # mirror-symmetric in roll).
         counts = [f.count for f in rocket.fins] + [t.count for t in rocket.tube_fins] + [p.count for p in rocket.pods]
-        rolls = np.linspace(0.0, shadow_period(counts), ROLL_SAMPLES, endpoint=False)
-        return float(rolls[_first_lowest([outline(rocket, r).centroid.x for r in rolls], rocket.length)])
+        return _refined(rocket, lambda rolls: np.array([outline(rocket, r).centroid.x for r in rolls]),
+                        np.linspace(0.0, shadow_period(counts), ROLL_SAMPLES + 1), *OUTLINE_REFINE)
     if not rocket.fins:
         return 0.0
     period = shadow_period([f.count for f in rocket.fins])
     half = period / 2 if _mirror_symmetric(rocket.fins) else period   # else the shadow at −φ is not φ's
-    # A fin's shadow also has a corner where it slips behind the body's: as sharp a minimum, found by the grid
-    # (two single fins 66.5° apart: a 6° grid settled on a crossing 0.12 mm aft of it).
     grid = np.linspace(0.0, half, math.ceil(half / ROLL_STEP) + 1)
-    rolls = _with(grid, _crossings(rocket.fins, period))
-    _, centroid = shadow_centroids(rocket, rolls)
-    for _ in range(REFINE_ROUNDS):   # a smooth minimum between two samples: sample finer around the best one
-        best = _first_lowest(centroid, rocket.length)
-        lo, hi = rolls[max(best - 1, 0)], rolls[min(best + 1, len(rolls) - 1)]
-        new = _with(rolls, np.linspace(lo, hi, REFINE_SAMPLES))
+    return _refined(rocket, lambda rolls: shadow_centroids(rocket, rolls)[1], _with(grid, _corners(rocket.fins, period)),
+                    *PLATE_REFINE)
+
+
+def _refined(rocket: Rocket, centroids, rolls: np.ndarray, rounds: int, samples: int) -> float:
+    """The roll of the furthest-forward ``centroids(rolls)``, sampled ``rounds`` times more finely (``samples``
+    across) between the best roll's neighbours: a smooth minimum between two samples, or a corner."""
+    values = centroids(rolls)
+    for _ in range(rounds):
+        best = _first_lowest(values, rocket.length)
+        new = _with(rolls, np.linspace(rolls[max(best - 1, 0)], rolls[min(best + 1, len(rolls) - 1)], samples))
         new = new[~np.isin(new, rolls)]
-        rolls, centroid = np.concatenate([rolls, new]), np.concatenate([centroid, shadow_centroids(rocket, new)[1]])
+        rolls, values = np.concatenate([rolls, new]), np.concatenate([values, centroids(new)])
         order = np.argsort(rolls, kind="stable")
-        rolls, centroid = rolls[order], centroid[order]
-    return float(rolls[_first_lowest(centroid, rocket.length)])
+        rolls, values = rolls[order], values[order]
+    return float(rolls[_first_lowest(values, rocket.length)])
 
 
 def shadow_period(counts) -> float:
@@ -103,14 +107,21 @@ def shadow_period(counts) -> float:
     return 2 * math.pi / math.lcm(g, 2)
 
 
-def _crossings(fin_sets, period: float) -> np.ndarray:
-    """The rolls in [0, period) where two fins' projections meet, or a fin stands vertical or edge-on in the
-    view: cos(ψ_i + φ) = ±cos(ψ_j + φ) at φ = −(ψ_i + ψ_j)/2 + kπ/2. The centroid has a corner there (two
-    fins' shadows start or stop overlapping), often its minimum, which a grid steps over: two crossed pairs
-    of fins searched on their own period's grid missed it by 1.9 mm (four_fin_cone), 4.4 mm (supersonic)."""
+def _corners(fin_sets, period: float) -> np.ndarray:
+    """The rolls in [0, period) where the shadow's centroid has a corner (often its minimum, which a grid steps
+    over): where two fins' projections meet, or a fin stands vertical or edge-on in the view, cos(ψ_i + φ) =
+    ±cos(ψ_j + φ) at φ = −(ψ_i + ψ_j)/2 + kπ/2 (two crossed pairs on their pairs' grid: 1.9 mm aft, four_fin_cone;
+    4.4 mm, supersonic); and where a fin's tip slips behind the body's shadow, (r + s)|cos θ| + h|sin θ| = r
+    (two single fins 66.5° apart: a 6° grid settled 0.12 mm aft)."""
     psi = np.concatenate([f.fin_angles() for f in fin_sets])
     base = -0.5 * (psi[:, None] + psi[None, :]).ravel()
-    return np.mod((base[:, None] + 0.5 * math.pi * np.arange(4)[None, :]).ravel(), period)
+    crossings = (base[:, None] + 0.5 * math.pi * np.arange(4)[None, :]).ravel()
+    hiding = []
+    for f in fin_sets:
+        reach, h = f.body_radius + f.span, 0.5 * f.thickness
+        tip = math.atan2(h, reach) + math.acos(min(f.body_radius / math.hypot(reach, h), 1.0))
+        hiding.append((np.array([tip, -tip, math.pi - tip, math.pi + tip])[:, None] - f.fin_angles()[None, :]).ravel())
+    return np.mod(np.concatenate([crossings, *hiding]), period)
 
 
 def _with(grid: np.ndarray, extra: np.ndarray) -> np.ndarray:
@@ -152,8 +163,9 @@ def _fin_pieces(fins: FinSet, angles, z_axis: float = 0.0) -> list:
     pieces = []
     for psi in angles:
         c, h = math.cos(psi), 0.5 * fins.thickness * abs(math.sin(psi))
-        if abs(c) < 1e-9:
-            continue  # edge-on: a strip of the fin's thickness, inside the body's shadow
+        if abs(c) < 1e-9 and h == 0:
+            continue  # edge-on and of no thickness: nothing to see (with a thickness, a strip: on a pod with no
+            # body of its own it is outside every body's shadow, and leaving it out moved a centroid 0.38 mm)
         pts = np.column_stack([fins.x_root_le + p[:, 0], z_axis + (fins.body_radius + p[:, 1]) * c])
         # The plate's thickness sweeps the projected planform by ±h in z (a Minkowski sum): for a convex
         # planform (its projection is one too) the hull of its two offset copies, else those copies and the
