@@ -11,7 +11,7 @@ import numpy as np
 
 from .. import geometry
 from ..model import BodySegment, FinSet, Pod, Rocket
-from . import supersonic, tube_fins
+from . import roll_search, supersonic, tube_fins
 
 # Fin–fin interference for 5–8 fins (MIL-HDBK-762 via OpenRocket tech. doc. §3.2.2, eq. 3.51); more than
 # 8 fins at one station: 0.75 (OpenRocket FinSetCalc, "assume 75 % efficiency").
@@ -184,18 +184,21 @@ def _forward_cps(bodies: list[ComponentCP], own: list[tuple], pods: list[tuple],
     return np.where(np.isnan(cp), -np.inf, cp)
 
 
-def _worst_roll(rocket: Rocket, bodies: list[ComponentCP], own: list[tuple], pods: list[tuple]) -> float:
-    """The roll in [0, π) that puts the CP furthest forward: a 1° grid, the rolls that put a fin of a 1- or
-    2-fin set in the pitch plane (such a set's own worst, where it lifts nothing), then finer sampling between
-    the best one's neighbours (the CP is smooth in roll): a grid alone gave 0.13 mm of CP for a fin rolled 1.5°."""
+def roll_candidates(rocket: Rocket) -> np.ndarray:
+    """The rolls in [0, π] searched for the least stable one with 1- or 2-fin sets: a 1° grid and the rolls that
+    put a fin of such a set in the pitch plane (the set's own worst, where it lifts nothing; the grid alone gave
+    0.13 mm of CP for a fin rolled 1.5°)."""
     angles = [f.fin_angles() for f in rocket.fins if f.count < 3]
     angles += [f.fin_angles(a) for p in rocket.pods for f in p.fins if f.count < 3 for a in p.pod_angles()]
     in_plane = np.mod(-np.concatenate(angles), math.pi) if angles else np.zeros(0)
-    rolls = np.union1d(np.linspace(0.0, math.pi, 181), in_plane)
-    for _ in range(4):
-        best = int(np.argmin(_forward_cps(bodies, own, pods, rolls)))
-        rolls = np.union1d(rolls, np.linspace(rolls[max(best - 1, 0)], rolls[min(best + 1, len(rolls) - 1)], 9))
-    return float(rolls[int(np.argmin(_forward_cps(bodies, own, pods, rolls)))])
+    return roll_search.merged(np.linspace(0.0, math.pi, 181), in_plane)
+
+
+def _worst_roll(rocket: Rocket, bodies: list[ComponentCP], own: list[tuple], pods: list[tuple]) -> float:
+    """The roll that puts the CP furthest forward: the candidates, then finer between the best one's neighbours
+    (with several such sets the CP's minimum is a smooth one between them)."""
+    return roll_search.lowest(lambda r: _forward_cps(bodies, own, pods, r), roll_candidates(rocket), rocket.length,
+                              4, 9)
 
 
 def barrowman(rocket: Rocket, mach: float = 0.3, roll: float | None = None) -> Barrowman:

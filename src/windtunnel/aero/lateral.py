@@ -11,6 +11,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .. import geometry
+from . import roll_search
 from ..model import FinSet, Rocket
 
 ROLL_SAMPLES = 16        # tubes and pods: exact outlines over the period,
@@ -74,29 +75,16 @@ def search_roll(rocket: Rocket) -> float:
         # Tubes and pods are not plates: search the exact outline over a whole period (pods need not be
         # mirror-symmetric in roll).
         counts = [f.count for f in rocket.fins] + [t.count for t in rocket.tube_fins] + [p.count for p in rocket.pods]
-        return _refined(rocket, lambda rolls: np.array([outline(rocket, r).centroid.x for r in rolls]),
-                        np.linspace(0.0, shadow_period(counts), ROLL_SAMPLES + 1), *OUTLINE_REFINE)
+        return roll_search.lowest(lambda rolls: np.array([outline(rocket, r).centroid.x for r in rolls]),
+                                  np.linspace(0.0, shadow_period(counts), ROLL_SAMPLES + 1), rocket.length,
+                                  *OUTLINE_REFINE)
     if not rocket.fins:
         return 0.0
     period = shadow_period([f.count for f in rocket.fins])
     half = period / 2 if _mirror_symmetric(rocket.fins) else period   # else the shadow at −φ is not φ's
     grid = np.linspace(0.0, half, math.ceil(half / ROLL_STEP) + 1)
-    return _refined(rocket, lambda rolls: shadow_centroids(rocket, rolls)[1], _with(grid, _corners(rocket.fins, period)),
-                    *PLATE_REFINE)
-
-
-def _refined(rocket: Rocket, centroids, rolls: np.ndarray, rounds: int, samples: int) -> float:
-    """The roll of the furthest-forward ``centroids(rolls)``, sampled ``rounds`` times more finely (``samples``
-    across) between the best roll's neighbours: a smooth minimum between two samples, or a corner."""
-    values = centroids(rolls)
-    for _ in range(rounds):
-        best = _first_lowest(values, rocket.length)
-        new = _with(rolls, np.linspace(rolls[max(best - 1, 0)], rolls[min(best + 1, len(rolls) - 1)], samples))
-        new = new[~np.isin(new, rolls)]
-        rolls, values = np.concatenate([rolls, new]), np.concatenate([values, centroids(new)])
-        order = np.argsort(rolls, kind="stable")
-        rolls, values = rolls[order], values[order]
-    return float(rolls[_first_lowest(values, rocket.length)])
+    rolls = roll_search.merged(grid, _corners(rocket.fins, period))
+    return roll_search.lowest(lambda r: shadow_centroids(rocket, r)[1], rolls, rocket.length, *PLATE_REFINE)
 
 
 def shadow_period(counts) -> float:
@@ -108,8 +96,8 @@ def shadow_period(counts) -> float:
 
 
 def _corners(fin_sets, period: float) -> np.ndarray:
-    """The rolls in [0, period) where the shadow's centroid has a corner (often its minimum, which a grid steps
-    over): where two fins' projections meet, or a fin stands vertical or edge-on in the view, cos(ψ_i + φ) =
+    """The rolls in [0, period) where the shadow's centroid has a corner, often its minimum, which a grid steps
+    over: where two fins' projections meet, or a fin stands vertical or edge-on in the view, cos(ψ_i + φ) =
     ±cos(ψ_j + φ) at φ = −(ψ_i + ψ_j)/2 + kπ/2 (two crossed pairs on their pairs' grid: 1.9 mm aft, four_fin_cone;
     4.4 mm, supersonic); and where a fin's tip slips behind the body's shadow, (r + s)|cos θ| + h|sin θ| = r
     (two single fins 66.5° apart: a 6° grid settled 0.12 mm aft)."""
@@ -124,14 +112,6 @@ def _corners(fin_sets, period: float) -> np.ndarray:
     return np.mod(np.concatenate([crossings, *hiding]), period)
 
 
-def _with(grid: np.ndarray, extra: np.ndarray) -> np.ndarray:
-    """The grid and, in order, the extra rolls inside its range that are not already on it (to 1e-9 rad), so a
-    crossing that is a grid point keeps the grid's exact value (45°, not 45° − 2e-11)."""
-    extra = extra[(extra <= grid[-1] + 1e-9) & (np.abs(extra[:, None] - grid[None, :]).min(axis=1) > 1e-9)]
-    merged = np.sort(np.concatenate([grid, extra]))
-    return merged[np.concatenate([[True], np.diff(merged) > 1e-9])]
-
-
 def _mirror_symmetric(fin_sets) -> bool:
     """Whether the fins' span angles, all sets together, mirrored (ψ → −ψ) are the same angles, or all of them
     turned half a turn: then the shadows at rolls φ and −φ have one centroid and half the period covers the
@@ -142,14 +122,6 @@ def _mirror_symmetric(fin_sets) -> bool:
         gap = np.abs(np.mod(a[:, None] - b[None, :] + math.pi, 2 * math.pi) - math.pi)
         return bool((gap.min(axis=1) < 1e-9).all())
     return same(-psi, psi) or same(-psi, psi + math.pi)
-
-
-def _first_lowest(centroids, length: float) -> int:
-    """The first roll whose centroid is the furthest forward, ties within 1e-12 of the length going to the
-    smaller roll: mirror-image rolls (0 and π/3 for three fins) cast the same shadow, and rounding alone must
-    not choose between them."""
-    c = np.asarray(centroids, dtype=float)
-    return int(np.flatnonzero(c <= c.min() + 1e-12 * length)[0])
 
 
 def _fin_pieces(fins: FinSet, angles, z_axis: float = 0.0) -> list:

@@ -3,11 +3,11 @@
 The body terms do not depend on Mach (slender-body theory, Barrowman 1967 eq. 3-64), nor do the tube fins'
 and the pods' bodies here; each fin set's slope and CP do (aero/supersonic.py), the pods' fin sets summed over
 their instances as in ``barrowman()``. With 1- or 2-fin sets the least stable roll is found at every Mach, as
-``barrowman()`` does, from one (roll × Mach) array.
+``barrowman()`` does, from one (roll × Mach) array of its candidate rolls (without its finer sampling between
+them, which only several such sets at odd rolls to each other need).
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -15,10 +15,8 @@ import numpy as np
 from ..model import Rocket
 from . import tube_fins
 from .barrowman import (MIN_CN_ALPHA, body_component, fin_cp, fins_at_station, interference, pod_body_components,
-                        pod_instance_fins, roll_factor, single_fin_cn_alpha)
+                        pod_instance_fins, roll_candidates, roll_factor, single_fin_cn_alpha)
 from .supersonic import MAX_MACH, check_mach
-
-ROLLS = np.linspace(0.0, math.pi, 181)   # the roll angles barrowman() searches for 1- and 2-fin sets
 
 
 @dataclass(frozen=True)
@@ -53,7 +51,7 @@ def mach_sweep(rocket: Rocket, machs=None) -> MachSweep:
     # The body's fin sets count the fins of every set at their station for the fin–fin interference (as barrowman).
     sets = [(f, [f], fins_at_station(f, rocket.fins)) for f in rocket.fins] + \
         [(f, pod_instance_fins(p, f), None) for p in rocket.pods for f in p.fins]
-    rolls = ROLLS if any(f.count < 3 for f, _, _ in sets) else np.zeros(1)
+    rolls = roll_candidates(rocket) if any(f.count < 3 for f, _, _ in sets) else np.zeros(1)
     fin_cna = np.zeros((len(rolls), len(m)))
     fin_moment = np.zeros_like(fin_cna)
     for f, instances, station in sets:

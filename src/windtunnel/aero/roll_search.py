@@ -1,0 +1,39 @@
+"""The roll angle that makes a quantity least (the CP, the centroid of the side shadow furthest forward).
+
+A grid over the period with the rolls where the quantity has a corner, then ``rounds`` of finer sampling
+between the best roll's neighbours: a smooth minimum lies between two samples, a corner off the grid in
+the sampled bracket.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+
+def lowest(values_at, rolls: np.ndarray, length: float, rounds: int, samples: int) -> float:
+    """The roll of the least ``values_at(rolls)`` (ties as ``first_lowest``), ``rolls`` sampled ``rounds`` times
+    more finely (``samples`` across) between the best one's neighbours."""
+    values = np.asarray(values_at(rolls), dtype=float)
+    for _ in range(rounds):
+        best = first_lowest(values, length)
+        new = merged(rolls, np.linspace(rolls[max(best - 1, 0)], rolls[min(best + 1, len(rolls) - 1)], samples))
+        new = new[~np.isin(new, rolls)]
+        rolls, values = np.concatenate([rolls, new]), np.concatenate([values, values_at(new)])
+        order = np.argsort(rolls, kind="stable")
+        rolls, values = rolls[order], values[order]
+    return float(rolls[first_lowest(values, length)])
+
+
+def merged(grid: np.ndarray, extra: np.ndarray) -> np.ndarray:
+    """The grid and, in order, the extra rolls inside its range that are not already on it (to 1e-9 rad), so a
+    corner that is a grid point keeps the grid's exact value (45°, not 45° − 2e-11)."""
+    extra = extra[(extra <= grid[-1] + 1e-9) & (np.abs(extra[:, None] - grid[None, :]).min(axis=1) > 1e-9)]
+    out = np.sort(np.concatenate([grid, extra]))
+    return out[np.concatenate([[True], np.diff(out) > 1e-9])]
+
+
+def first_lowest(values, length: float) -> int:
+    """The first roll whose value is the least, ties within 1e-12 of the length going to the smaller roll:
+    mirror-image rolls (0 and π/3 for three fins) cast the same shadow, and rounding alone must not choose
+    between them."""
+    c = np.asarray(values, dtype=float)
+    return int(np.flatnonzero(c <= c.min() + 1e-12 * length)[0])
