@@ -3,7 +3,7 @@
 Each test builds two (or more) variants of a bundled example and checks a relation physics or geometry
 imposes between their answers, whatever the numbers themselves are; none is taken from our own output.
 - Invariance: the same rocket written in other units, with a body tube split in two, with four fins given as
-  two pairs at 90°.
+  two pairs at 90°, turned about its axis (any fin sets; OpenRocket's example rockets with pods and tube fins).
 - Monotonic: bigger fins, nose weight, a heavier motor, wind, rail length, drag, launch angle, canopy size.
 - Limits: fins shrinking to nothing (the body-alone CP, Barrowman 1967's nose term), CP(α → 0) = Barrowman's
   CP, the centre of lateral area inside the rocket.
@@ -106,8 +106,6 @@ def in_units(data: dict, length: str, mass: str) -> dict:
                 out[key] = value * k_mass * k_len ** 2
             elif key == "points":
                 out[key] = [[p * k_len for p in point] for point in value]
-            elif key == "units":
-                out[key] = value
             else:
                 out[key] = convert(value)
         return out
@@ -190,23 +188,9 @@ def test_the_conservative_roll_is_the_forward_most_one(sets):
     from windtunnel.aero.lateral import shadow_centroids
     rocket = with_fin_sets(build(data_of("alpha")), sets)
     roll = windtunnel.analyze(rocket).lateral.roll_angle
-    (_, got), (_, dense) = (shadow_centroids(rocket, rolls) for rolls in (np.array([roll]), np.linspace(0, 2 * math.pi, 2881)))
+    _, got = shadow_centroids(rocket, np.array([roll]))
+    _, dense = shadow_centroids(rocket, np.linspace(0, 2 * math.pi, 2881))
     assert got[0] <= dense.min() + 1e-12 * rocket.length
-
-
-@relation(sets=FIN_SETS, turn=st.floats(0.0, 360.0))
-def test_rolling_the_whole_rocket_changes_nothing(sets, turn):
-    """Every fin set turned by one angle is the same rocket seen from elsewhere: the same mass and CG, the same CP
-    (at its worst roll for fewer than three fins) and conservative centre of lateral area. Both worst rolls are
-    searched by sampling, to 2°/64 at the last (lateral.py; the CP's 1°/256): a minimum between samples
-    moves by its slope times that, up to 1.2e-5 of the length over 80 fuzz examples, so 5e-5 of it here."""
-    base = with_fin_sets(build(data_of("alpha")), sets)
-    turned = with_fin_sets(build(data_of("alpha")), [(n, roll + turn, ahead) for n, roll, ahead in sets])
-    a, b = answers(base, flight=False), answers(turned, flight=False)
-    for key in ("cg", "mass"):
-        assert b[key] == pytest.approx(a[key], rel=1e-9), key
-    for key in ("cp", "cla"):
-        assert b[key] == pytest.approx(a[key], abs=5e-5 * base.length), key
 
 
 ORK = sorted((REAL.parent / "openrocket").glob("*.ork"))   # beside the real meshes (test_realmesh finds them)
@@ -218,6 +202,20 @@ def turned(rocket, degrees: float):
     return dataclasses.replace(rocket, fins=tuple(dataclasses.replace(f, roll=f.roll + d) for f in rocket.fins),
                                tube_fins=tuple(dataclasses.replace(t, roll=t.roll + d) for t in rocket.tube_fins),
                                pods=tuple(dataclasses.replace(p, roll=p.roll + d) for p in rocket.pods))
+
+
+@relation(sets=FIN_SETS, turn=st.floats(0.0, 360.0))
+def test_rolling_the_whole_rocket_changes_nothing(sets, turn):
+    """Every fin set turned by one angle is the same rocket seen from elsewhere: the same mass and CG, the same CP
+    (at its worst roll for fewer than three fins) and conservative centre of lateral area. Both worst rolls are
+    searched by sampling, to 2°/64 at the last (lateral.py; the CP's 1°/256): a minimum between samples
+    moves by its slope times that, up to 1.2e-5 of the length over 80 fuzz examples, so 5e-5 of it here."""
+    base = with_fin_sets(build(data_of("alpha")), sets)
+    a, b = answers(base, flight=False), answers(turned(base, turn), flight=False)
+    for key in ("cg", "mass"):
+        assert b[key] == pytest.approx(a[key], rel=1e-9), key
+    for key in ("cp", "cla"):
+        assert b[key] == pytest.approx(a[key], abs=5e-5 * base.length), key
 
 
 @pytest.mark.parametrize("path", ORK, ids=lambda p: p.stem)
@@ -380,9 +378,9 @@ def metres(value, unit: float) -> float:
 
 
 def nose_cp(nose: dict, unit: float) -> float:
-    """The nose's own CP, Barrowman 1967 (eq. 3-31; OpenRocket tech. doc. eq. 3.30): X = L − V/A(L), its volume
-    integrated here by quadrature of the tangent ogive's or the cone's radius; with no fins and a plain tube
-    behind it that is the whole rocket's CP at α → 0 (the tube adds no normal force)."""
+    """The nose's own CP, Barrowman 1967 eq. 3-67: X = (L·A(L) − V)/(A(L) − A(0)) = L − V/A(L) for a pointed nose,
+    its volume integrated here by quadrature of the tangent ogive's or the cone's radius; with no fins and a
+    plain tube behind it that is the whole rocket's CP at α → 0 (the tube adds no normal force)."""
     from scipy.integrate import quad
     length, radius = metres(nose["length"], unit), metres(nose["diameter"], unit) / 2
     if nose["shape"] == "conical":

@@ -98,9 +98,9 @@ def shadow_period(counts) -> float:
 def _corners(fin_sets, period: float) -> np.ndarray:
     """The rolls in [0, period) where the shadow's centroid has a corner, often its minimum, which a grid steps
     over: where two fins' projections meet, or a fin stands vertical or edge-on in the view, cos(ψ_i + φ) =
-    ±cos(ψ_j + φ) at φ = −(ψ_i + ψ_j)/2 + kπ/2 (two crossed pairs on their pairs' grid: 1.9 mm aft, four_fin_cone;
-    4.4 mm, supersonic); and where a fin's tip slips behind the body's shadow, (r + s)|cos θ| + h|sin θ| = r
-    (two single fins 66.5° apart: a 6° grid settled 0.12 mm aft)."""
+    ±cos(ψ_j + φ) at φ = −(ψ_i + ψ_j)/2 + kπ/2 (two crossed pairs on their pairs' grid: 1.9 mm aft,
+    four_fin_cone; 4.4 mm, supersonic); and where a fin's tip slips behind the body's shadow,
+    (r + s)|cos θ| + h|sin θ| = r (two single fins 66.5° apart: a 6° grid settled 0.12 mm aft)."""
     psi = np.concatenate([f.fin_angles() for f in fin_sets])
     base = -0.5 * (psi[:, None] + psi[None, :]).ravel()
     crossings = (base[:, None] + 0.5 * math.pi * np.arange(4)[None, :]).ravel()
