@@ -83,8 +83,9 @@ def search_roll(rocket: Rocket) -> float:
     period = shadow_period([f.count for f in rocket.fins])
     half = period / 2 if _mirror_symmetric(rocket.fins) else period   # else the shadow at −φ is not φ's
     grid = np.linspace(0.0, half, math.ceil(half / ROLL_STEP) + 1)
-    rolls = roll_search.merged(grid, _corners(rocket.fins, period))
-    return roll_search.lowest(lambda r: shadow_centroids(rocket, r)[1], rolls, rocket.length, *PLATE_REFINE)
+    corners = _corners(rocket.fins, period)
+    return roll_search.lowest(lambda r: shadow_centroids(rocket, r)[1], roll_search.merged(grid, corners),
+                              rocket.length, *PLATE_REFINE, corners=corners)
 
 
 def shadow_period(counts) -> float:
