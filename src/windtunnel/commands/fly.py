@@ -195,6 +195,8 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
             plot_staged(staged, plot_path, title=f"{stack.name}: staged flight, {staged.motors_fired}")
         click.echo((staged_cmd.as_json if as_json else staged_cmd.render)(path, stack, launch, staged, plot_path,
                                                                           cds))
+        if not as_json:
+            _rail_note(path, rail_text, inputs, launch)
         if plot_path and not as_json:
             click.echo(f"  plot written to {plot_path}")
         return
@@ -232,8 +234,17 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
         click.echo(to_json(_json(rocket, launch, drag, flight, hand, plot_path)))
     else:
         click.echo(render(rocket, launch, drag, flight, hand))
+        _rail_note(path, rail_text, inputs, launch)
         if plot_path:
             click.echo(f"  plot written to {plot_path}")
+
+
+def _rail_note(path, rail_text, inputs, launch) -> None:
+    """An .ork flown from the default rail where its OpenRocket simulation had another launch rod: said."""
+    from .common import ork_rail_note
+    note = ork_rail_note(path, inputs.get("config"), launch.rail_length) if rail_text is None else None
+    if note:
+        click.echo(f"  note: {note}")
 
 
 def _with_motor_fit(rocket, flight):
@@ -296,6 +307,7 @@ def _balanced(path, rocket, cg_text: str):
 
 
 def render(rocket, launch, drag, flight, hand) -> str:
+    from ..flight.ejection import main_set_above
     from ..inputs.delays import delays_text
     m = rocket.motor.motor
     atm = launch.atmosphere
@@ -363,7 +375,8 @@ def render(rocket, launch, drag, flight, hand) -> str:
         m_ev = f.main_deployment
         row("main opens", f"{m_ev.time:.2f} s, {m_ev.altitude:.0f} m, {m_ev.speed:.1f} m/s",
             f"{h.main_time:.2f} s, {h.main_altitude:.0f} m" if h.main_time is not None else "")
-        row("", f"after {f.drogue_rate:.2f} m/s under the drogue" if rocket.drogue is not None else
+        row("", "at once (set above that height)" if main_set_above(rocket, f.ejection) else
+            f"after {f.drogue_rate:.2f} m/s under the drogue" if rocket.drogue is not None else
             f"after falling free at {f.drogue_rate:.2f} m/s",
             f"after {h.drogue_rate:.2f} m/s under the drogue (eq. 26)" if h.drogue_rate is not None else "")
     best = f"{f.best_delay:g} s" if f.best_delay is not None else "none offered"
@@ -393,4 +406,8 @@ def render(rocket, launch, drag, flight, hand) -> str:
     if f.warnings:
         lines.append("")
         lines += [f"  warning: {w}" for w in f.warnings if not (f.dynamics and w == f.dynamics.tumbled)]
+    if h.apogee < f.apogee.altitude:   # a slow, front-loaded climb: the hand column is then no upper bound
+        lines += ["", f"  note: the memo's drag-free apogee ({h.apogee:.0f} m) is below this flight's: it flies the "
+                      "average thrust throughout (fig. 9-5), where this curve's early peak climbs higher by burnout, "
+                      "so here it is no upper bound"]
     return "\n".join(lines)
