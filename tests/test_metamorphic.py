@@ -378,9 +378,9 @@ def metres(value, unit: float) -> float:
 
 
 def nose_cp(nose: dict, unit: float) -> float:
-    """The nose's own CP, Barrowman 1967 eq. 3-67: X = (L·A(L) − V)/(A(L) − A(0)) = L − V/A(L) for a pointed nose,
-    its volume integrated here by quadrature of the tangent ogive's or the cone's radius; with no fins and a
-    plain tube behind it that is the whole rocket's CP at α → 0 (the tube adds no normal force)."""
+    """The nose's own CP, Barrowman 1967 eq. 3-67: X = (L·A(L) − V)/(A(L) − A(0)) = L − V/A(L) for a pointed
+    nose, its volume integrated here by quadrature of the tangent ogive's or the cone's radius; with no fins and
+    a plain tube behind it that is the whole rocket's CP at α → 0 (the tube adds no normal force)."""
     from scipy.integrate import quad
     length, radius = metres(nose["length"], unit), metres(nose["diameter"], unit) / 2
     if nose["shape"] == "conical":

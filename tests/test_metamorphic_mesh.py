@@ -2,8 +2,9 @@
 turned inside out, rescaled or re-encoded are the same rockets, with the same answers.
 
 What each answer may move by, and why:
-- mass, volume, CG: integrals over the triangles, exact up to float32 rounding of the moved coordinates
-  (2⁻²⁴ ≈ 6e-8 of the largest coordinate): 1e-6 relative.
+- mass, volume, CG: integrals over the triangles, exact up to float32 rounding of the moved coordinates: each
+  by up to 2⁻²⁴ ≈ 6e-8 of its magnitude, which next to the body's radius is 2⁻²⁴ × |largest| / r (a 14 mm
+  rocket moved 285 mm from the origin: 2.5e-6): 1e-6 relative, or 8 times that rounding when it is larger.
 - CP, fin count and planform, length, axis: the recognition samples cross-sections at stations along the found
   axis and around it; a turn moves those samples against the triangles (test_cad_formats: ~1e-4, the
   recognition's own resolution): 1e-4 relative, margins 1e-3 calibers.
@@ -72,9 +73,11 @@ def original(name: str, **options) -> dict:
     return _answers[key]
 
 
-def assert_same(got: dict, want: dict) -> None:
+def assert_same(got: dict, want: dict, largest_mm: float = 0.0) -> None:
+    """``largest_mm``: the largest coordinate of the moved mesh (its float32 rounding bounds the integrals)."""
+    rounding = 2.0 ** -24 * largest_mm * 1e-3 / (want["diameter"] / 2)
     for key in ("mass", "volume", "cg"):
-        assert got[key] == pytest.approx(want[key], rel=REL_INTEGRAL), key
+        assert got[key] == pytest.approx(want[key], rel=max(REL_INTEGRAL, 8 * rounding)), key
     for key in ("cp", "length", "diameter"):
         assert got[key] == pytest.approx(want[key], rel=REL_RECOGNITION), key
     assert got["cla"] == pytest.approx(want["cla"], rel=REL_CENTROID)
@@ -120,7 +123,7 @@ def test_rolled_moved_mirrored_reordered_or_inside_out_it_is_the_same_rocket(nam
     if flip:
         moved = moved[:, ::-1]
     path = write(tmp_path_factory.mktemp("moved") / "moved.stl", moved)
-    assert_same(answers(path), original(name))
+    assert_same(answers(path), original(name), largest_mm=float(np.abs(moved).max()))
 
 
 @relation(name=st.sampled_from(sorted(MESHES)), seed=st.integers(0, 2**31 - 1))

@@ -11,8 +11,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .. import geometry
-from . import roll_search
 from ..model import FinSet, Rocket
+from . import roll_search
 
 ROLL_SAMPLES = 16        # tubes and pods: exact outlines over the period,
 OUTLINE_REFINE = (6, 5)  # then (rounds, samples) between the best one's neighbours: each round 2× finer
@@ -109,7 +109,8 @@ def _corners(fin_sets, period: float) -> np.ndarray:
     for f in fin_sets:
         reach, h = f.body_radius + f.span, 0.5 * f.thickness
         tip = math.atan2(h, reach) + math.acos(min(f.body_radius / math.hypot(reach, h), 1.0))
-        hiding.append((np.array([tip, -tip, math.pi - tip, math.pi + tip])[:, None] - f.fin_angles()[None, :]).ravel())
+        thetas = np.array([tip, -tip, math.pi - tip, math.pi + tip])
+        hiding.append((thetas[:, None] - f.fin_angles()[None, :]).ravel())
     return np.mod(np.concatenate([crossings, *hiding]), period)
 
 
