@@ -12,8 +12,12 @@ import numpy as np
 
 from .. import geometry
 from ..model import FinSet, Rocket
+from . import roll_search
 
-ROLL_SAMPLES = 16        # over the half period π/N: mirror symmetry covers the rest
+ROLL_SAMPLES = 16        # tubes and pods: exact outlines over the period,
+OUTLINE_REFINE = (6, 5)  # then (rounds, samples) between the best one's neighbours: each round 2× finer
+ROLL_STEP = math.radians(2.0)   # plates: strips at rolls this far apart and at the corners,
+PLATE_REFINE = (2, 17)          # then each round 8× finer
 FIN_STATIONS = 400       # axial strips across the finned region for the roll search
 
 
@@ -71,22 +75,55 @@ def search_roll(rocket: Rocket) -> float:
         # Tubes and pods are not plates: search the exact outline over a whole period (pods need not be
         # mirror-symmetric in roll).
         counts = [f.count for f in rocket.fins] + [t.count for t in rocket.tube_fins] + [p.count for p in rocket.pods]
-        rolls = np.linspace(0.0, 2 * math.pi / math.lcm(*counts), ROLL_SAMPLES, endpoint=False)
-        return float(rolls[_first_lowest([outline(rocket, r).centroid.x for r in rolls], rocket.length)])
+        return roll_search.lowest(lambda rolls: np.array([outline(rocket, r).centroid.x for r in rolls]),
+                                  np.linspace(0.0, shadow_period(counts), ROLL_SAMPLES + 1), rocket.length,
+                                  *OUTLINE_REFINE)
     if not rocket.fins:
         return 0.0
-    period = 2 * math.pi / math.lcm(*[f.count for f in rocket.fins])
-    rolls = np.linspace(0.0, period / 2, ROLL_SAMPLES)
-    _, centroid = shadow_centroids(rocket, rolls)
-    return float(rolls[_first_lowest(centroid, rocket.length)])
+    period = shadow_period([f.count for f in rocket.fins])
+    half = period / 2 if _mirror_symmetric(rocket.fins) else period   # else the shadow at −φ is not φ's
+    grid = np.linspace(0.0, half, math.ceil(half / ROLL_STEP) + 1)
+    corners = _corners(rocket.fins, period)
+    return roll_search.lowest(lambda r: shadow_centroids(rocket, r)[1], roll_search.merged(grid, corners),
+                              rocket.length, *PLATE_REFINE, corners=corners)
 
 
-def _first_lowest(centroids, length: float) -> int:
-    """The first roll whose centroid is the furthest forward, ties within 1e-12 of the length going to the
-    smaller roll: mirror-image rolls (0 and π/3 for three fins) cast the same shadow, and rounding alone must
-    not choose between them."""
-    c = np.asarray(centroids, dtype=float)
-    return int(np.flatnonzero(c <= c.min() + 1e-12 * length)[0])
+def shadow_period(counts) -> float:
+    """The roll period of the side shadow's centroid for sets of ``counts`` evenly spaced parts each: a turn
+    of 2π/gcd brings every set onto itself (2π/lcm does not: a pair and a triple repeat only after 2π), and a
+    half turn mirrors the shadow top to bottom, its centroid unmoved, so the period is that or π/gcd."""
+    g = math.gcd(*counts)
+    return 2 * math.pi / math.lcm(g, 2)
+
+
+def _corners(fin_sets, period: float) -> np.ndarray:
+    """The rolls in [0, period) where the shadow's centroid has a corner, often its minimum, which a grid steps
+    over: where two fins' projections meet, or a fin stands vertical or edge-on in the view, cos(ψ_i + φ) =
+    ±cos(ψ_j + φ) at φ = −(ψ_i + ψ_j)/2 + kπ/2 (two crossed pairs on their pairs' grid: 1.9 mm aft,
+    four_fin_cone; 4.4 mm, supersonic); and where a fin's tip slips behind the body's shadow,
+    (r + s)|cos θ| + h|sin θ| = r (two single fins 66.5° apart: a 6° grid settled 0.12 mm aft)."""
+    psi = np.concatenate([f.fin_angles() for f in fin_sets])
+    base = -0.5 * (psi[:, None] + psi[None, :]).ravel()
+    crossings = (base[:, None] + 0.5 * math.pi * np.arange(4)[None, :]).ravel()
+    hiding = []
+    for f in fin_sets:
+        reach, h = f.body_radius + f.span, 0.5 * f.thickness
+        tip = math.atan2(h, reach) + math.acos(min(f.body_radius / math.hypot(reach, h), 1.0))
+        thetas = np.array([tip, -tip, math.pi - tip, math.pi + tip])
+        hiding.append((thetas[:, None] - f.fin_angles()[None, :]).ravel())
+    return np.mod(np.concatenate([crossings, *hiding]), period)
+
+
+def _mirror_symmetric(fin_sets) -> bool:
+    """Whether the fins' span angles, all sets together, mirrored (ψ → −ψ) are the same angles, or all of them
+    turned half a turn: then the shadows at rolls φ and −φ have one centroid and half the period covers the
+    search."""
+    psi = np.concatenate([f.fin_angles() for f in fin_sets])
+
+    def same(a, b):
+        gap = np.abs(np.mod(a[:, None] - b[None, :] + math.pi, 2 * math.pi) - math.pi)
+        return bool((gap.min(axis=1) < 1e-9).all())
+    return same(-psi, psi) or same(-psi, psi + math.pi)
 
 
 def _fin_pieces(fins: FinSet, angles, z_axis: float = 0.0) -> list:
@@ -100,8 +137,9 @@ def _fin_pieces(fins: FinSet, angles, z_axis: float = 0.0) -> list:
     pieces = []
     for psi in angles:
         c, h = math.cos(psi), 0.5 * fins.thickness * abs(math.sin(psi))
-        if abs(c) < 1e-9:
-            continue  # edge-on: a strip of the fin's thickness, inside the body's shadow
+        if abs(c) < 1e-9 and h == 0:
+            continue  # edge-on and of no thickness: nothing to see (with a thickness, a strip: on a pod with no
+            # body of its own it is outside every body's shadow, and leaving it out moved a centroid 0.38 mm)
         pts = np.column_stack([fins.x_root_le + p[:, 0], z_axis + (fins.body_radius + p[:, 1]) * c])
         # The plate's thickness sweeps the projected planform by ±h in z (a Minkowski sum): for a convex
         # planform (its projection is one too) the hull of its two offset copies, else those copies and the
