@@ -76,8 +76,9 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     of attack it reaches after rail exit is then checked too, and the recovery checks are that flight's.
     ``staged``: the staged flight of a multi-stage design (flight/staging.py): its last upper stage's
     recovery is checked instead, not the booster's charge (that flight is in still air).
-    ``vehicle``: the rocket's ``flight.vehicle.Vehicle`` in the standard air, shared with ``add_max_mach``
-    (the rail phase is then flown once for both)."""
+    ``vehicle``: the rocket's ``flight.vehicle.Vehicle`` in the launch site's air (flight.rail.site_air),
+    shared with ``add_max_mach`` (the rail phase is then flown once for both); every flight here flies in
+    its air, the standard air at sea level without one."""
     from .flight.rail import add_rail_exit
     from .plausibility import review
 
@@ -209,9 +210,10 @@ FLIGHT_STEP = 0.02   # s: the memo's fixed step; deployment speed within 0.4 m/s
 
 def _flight(rocket, rail_length: float, launch_cg, vehicle=None):
     """The flight to landing for the recovery checks (memo's fixed steps: no scipy; None if it cannot fly)."""
-    from .flight.trajectory import Launch, fly
+    from .flight.rail import launch_in
+    from .flight.trajectory import fly
     try:
-        return fly(rocket, Launch(rail_length=rail_length), method="memo", dt=FLIGHT_STEP, launch_cg=launch_cg,
+        return fly(rocket, launch_in(rail_length, vehicle), method="memo", dt=FLIGHT_STEP, launch_cg=launch_cg,
                    vehicle=vehicle)
     except ValueError:
         return None
@@ -566,6 +568,8 @@ def _goal_parachute(a, rate: float) -> str:
         d = rec.diameter * rate / DESCENT_GOAL
     else:   # a streamer: the parachute (nominal diameter, model.PARACHUTE_CD) of that weight at the goal rate
         from .flight.atmosphere import G0
+        from .flight.rail import air_of
         from .model import PARACHUTE_CD
-        d = math.sqrt(8 * a.burnout.mass * G0 / (math.pi * 1.225 * PARACHUTE_CD * DESCENT_GOAL**2))
+        rho = air_of(a.extras.get("site")).state(0.0).density   # at the ground of the site the flights flew at
+        d = math.sqrt(8 * a.burnout.mass * G0 / (math.pi * rho * PARACHUTE_CD * DESCENT_GOAL**2))
     return f"a {to(d, u):.4g} {u} parachute"

@@ -89,6 +89,7 @@ RANGES: dict[str, Range] = {
     # A design file without a units table is read in metres; a rocket outside this is read in the wrong unit.
     "rocket_length_in_metres": Range(0.05, 10.0, "m", "a model rocket's length"),
     "site_altitude": Range(-500.0, 6000.0, "m", "a launch site's altitude"),
+    "site_temperature": Range(-60.0, 60.0, "°C", "a launch site's ground temperature"),
     "stage_delay": Range(0.0, 60.0, "s", "a staging delay (separation or ignition after its event)"),
     "study_timeout": Range(0.1, 3600.0, "s", "a wait for a Dask scheduler"),
     "study_variants": Range(1, 1_000_000, "", "variants in one sweep: the product of the --vary counts"),

@@ -6,6 +6,7 @@ import click
 from ..errors import InputError
 from .common import (Finite, balance_point, input_options, load_input, mach_option, ork_rail_note, parse_speed,
                      to_json)
+from .fly import site_options
 
 
 def thresholds(min_margin: float, max_margin: float):
@@ -18,13 +19,13 @@ def thresholds(min_margin: float, max_margin: float):
     return Thresholds(0.0, min_margin, max_margin)
 
 
-def add_flight_margins(result, rail: float, cg, design):
+def add_flight_margins(result, rail: float, cg, design, atmosphere):
     """(``result`` with the margins at max Mach and max q of the powered flight (flight/max_mach.py), the
-    rocket's ``Vehicle``, which the checks' flights share)."""
+    rocket's ``Vehicle`` in the site's ``atmosphere``, which the checks' flights share)."""
     from ..flight.max_mach import add_max_mach
     from ..flight.vehicle import vehicle_of
     try:
-        vehicle = vehicle_of(result.rocket)
+        vehicle = vehicle_of(result.rocket, atmosphere)
         return add_max_mach(result, rail, launch_cg=cg, vehicle=vehicle), vehicle
     except ValueError as exc:
         raise InputError(str(design or ""), "motor", str(exc)) from None
@@ -59,10 +60,10 @@ def add_flight_margins(result, rail: float, cg, design):
 @click.option("--motor", "motor_specs", multiple=True, metavar="[STAGE=]MOTOR",
               help='Use this motor instead: "C6-5" or a .eng/.rse file; per stage of an .ork stack, numbered '
                    'from the top: --motor 1=C6-7 --motor 2=C6-0.')
+@site_options
 @click.option("--all-configs", is_flag=True, help="OpenRocket: tabulate every motor configuration of the file.")
 def command(design, mach, cg_text, alpha, min_margin, max_margin, wind_text, flight_wind_text, check_only, as_json,
-            sweep,
-            compare, rail_text, motor_specs, all_configs, **inputs):
+            sweep, compare, rail_text, motor_specs, site_text, temperature, all_configs, **inputs):
     """Analyse DESIGN (.toml, .stl or .ork; default: the bundled Alpha-like example)."""
     from ..present import summary
 
@@ -73,7 +74,8 @@ def command(design, mach, cg_text, alpha, min_margin, max_margin, wind_text, fli
     path, rocket = load_input(design, **inputs, motor_specs=motor_specs)
     result = run(rocket, mach=mach, cg_text=cg_text, min_margin=min_margin, max_margin=max_margin,
                  wind_text=wind_text, rail_text=rail_text, alpha=alpha, compare=compare, design=path,
-                 config=inputs.get("config"), flight_wind_text=flight_wind_text, staged_inputs=(inputs, motor_specs))
+                 config=inputs.get("config"), flight_wind_text=flight_wind_text, staged_inputs=(inputs, motor_specs),
+                 site_text=site_text, temperature=temperature)
     from .. import configurations
     from ..checks import with_configurations
     from . import stage_configs
@@ -100,18 +102,21 @@ def command(design, mach, cg_text, alpha, min_margin, max_margin, wind_text, fli
 
 
 def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_text=None, rail_text=None,
-        alpha=None, compare=False, design=None, config=None, flight_wind_text=None, staged_inputs=None):
+        alpha=None, compare=False, design=None, config=None, flight_wind_text=None, staged_inputs=None,
+        site_text=None, temperature=None):
     """The analysis, its margins in flight (max Mach, max q), its rail exit and envelope, and its checks,
     from the options as typed (analyze, report). ``staged_inputs``: (input options, --motor values) of DESIGN;
-    when it flies staged, its recovery checks and flight facts are the staged flight's."""
+    when it flies staged, its recovery checks and flight facts are the staged flight's. Every flight flies in
+    the site's air (--site-altitude, --temperature over the design's [launch]; else sea level)."""
     from .. import analyze
     from ..checks import assess
-    from .fly import design_rail
+    from .fly import design_rail, design_site
 
     cg = balance_point(cg_text, "--cg", rocket)
     if cg is not None:    # measured: the flights and checks below see the rocket the analysis judges
         rocket = rocket.with_measured_cg()
     rail = design_rail(design, rail_text, rocket.length_unit)
+    air = design_site(design, site_text, temperature)
     wind = wind_limit(wind_text)
     options = {"alpha": alpha} if alpha is not None else {}
     result = analyze(rocket, mach=mach, cg=cg, thresholds=thresholds(min_margin, max_margin), **options)
@@ -120,14 +125,15 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_tex
         result = compare_with_openrocket(result, config=config)
     vehicle = None   # with a motor: one for the max-Mach flight, the rail exit and the recovery flight
     if rocket.motor is not None:
-        result, vehicle = add_flight_margins(result, rail, cg, design)
+        result, vehicle = add_flight_margins(result, rail, cg, design, air)
         note = ork_rail_note(design, config, rail) if rail_text is None else None
         if note:   # with the OpenRocket comparison's lines: the report's method page, not its crowded summary
             result.extras.setdefault("openrocket_lines", []).append(note)
     day = flight_wind(flight_wind_text) if flight_wind_text else None
-    staged = staged_flight(design, staged_inputs, rail, day) if staged_inputs is not None and rocket.motor else None
+    staged = (staged_flight(design, staged_inputs, rail, air, day) if staged_inputs is not None and rocket.motor
+              else None)
     # One rocket in the wind; a staged design's flight in it is the staged one (its boost and upper stage).
-    in_wind = wind_flight(rocket, day, rail, cg) if day is not None and staged is None else None
+    in_wind = wind_flight(rocket, day, rail, cg, air) if day is not None and staged is None else None
     try:
         return assess(result, rail_length=rail, wind_limit=wind, launch_cg=cg, wind_flight=in_wind, staged=staged,
                       vehicle=vehicle)
@@ -135,17 +141,17 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_tex
         raise InputError(str(design or ""), "motor", str(exc)) from None
 
 
-def staged_flight(design, staged_inputs, rail: float, wind=None):
-    """The staged flight of a multi-stage DESIGN, in still air or ``wind`` (None for one that does not fly
-    staged): its last upper stage's recovery is what the recovery checks are about, not the stack's booster
-    charge; in a wind, its boost and upper stage give the margin in the wind."""
+def staged_flight(design, staged_inputs, rail: float, atmosphere, wind=None):
+    """The staged flight of a multi-stage DESIGN in ``atmosphere``, in still air or ``wind`` (None for one that
+    does not fly staged): its last upper stage's recovery is what the recovery checks are about, not the
+    stack's booster charge; in a wind, its boost and upper stage give the margin in the wind."""
     from .fly_staged import fly_staged_design, is_staged
     inputs, motor_specs = staged_inputs
     if design is None or not is_staged(design, inputs):
         return None
     from ..flight import drag as drag_mod
     from ..flight.trajectory import Launch
-    launch = Launch(rail_length=rail) if wind is None else Launch(rail_length=rail, wind=wind)
+    launch = Launch(rail_length=rail, atmosphere=atmosphere, **({} if wind is None else {"wind": wind}))
     return fly_staged_design(design, inputs, motor_specs, launch, drag_mod.build, None, None, "rigid")[2]
 
 
@@ -155,14 +161,14 @@ def flight_wind(text: str):
     return Wind(speed=parse_speed(text, "--wind", "wind_speed"))
 
 
-def wind_flight(rocket, wind, rail: float, cg):
-    """The rigid-body flight in ``wind`` (flight/rigid.py), for the margin at the angle of attack it reaches;
-    None without a motor (nothing flies)."""
+def wind_flight(rocket, wind, rail: float, cg, atmosphere):
+    """The rigid-body flight in ``wind`` and ``atmosphere`` (flight/rigid.py), for the margin at the angle of
+    attack it reaches; None without a motor (nothing flies)."""
     from ..flight.trajectory import Launch, fly
     if rocket.motor is None:
         return None
     try:
-        return fly(rocket, Launch(rail_length=rail, wind=wind), method="rigid", launch_cg=cg)
+        return fly(rocket, Launch(rail_length=rail, wind=wind, atmosphere=atmosphere), method="rigid", launch_cg=cg)
     except ValueError:
         return None     # it never leaves the rail: the rail-exit check says so
 

@@ -24,18 +24,16 @@ def rail_length(text: str | None, default_unit: str = "m") -> float:
 def design_rail(path, text: str | None, default_unit: str = "m") -> float:
     """The rail a design is launched from: --rail, else its file's ``[launch] rail_length`` (as fly takes it),
     else 1 m. analyze's rail-exit speed, crosswind envelope and checks are those of the rail fly flies from."""
-    if text is None and path is not None and Path(path).suffix.lower() == ".toml" and Path(path).is_file():
-        from ..inputs.design import launch_conditions
-        return launch_conditions(path).get("rail_length", 1.0)
+    if text is None:
+        return _conditions(path, {}).get("rail_length", 1.0)
     return rail_length(text, default_unit)
 
 
-def site_altitude(text: str | None) -> float:
-    """The --site-altitude option in metres (default sea level); a bare number is in metres, since a
-    site's altitude is never meant in the rocket's millimetres."""
+def site_altitude(text: str) -> float:
+    """The --site-altitude option in metres; a bare number is in metres, since a site's altitude is never
+    meant in the rocket's millimetres."""
     from ..limits import RANGES
-    return 0.0 if text is None else parse_length(text, "--site-altitude", "m", RANGES["site_altitude"],
-                                                 readings=("m", "ft"))
+    return parse_length(text, "--site-altitude", "m", RANGES["site_altitude"], readings=("m", "ft"))
 
 
 def _wind_speed(text: str | None) -> float | None:
@@ -47,18 +45,49 @@ def _turbulence(text: str | None) -> float | None:
     return None if text is None else turbulence_fraction(text, "", "--turbulence")
 
 
-def launch_from(path: Path, given: dict, atmosphere):
-    """The Launch: the command-line options over the design file's [launch] table over the defaults."""
-    from .. import limits
-    from ..flight.trajectory import Launch
+def site_options(command):
+    """fly's, analyze's and report's --site-altitude and --temperature (one definition)."""
+    command = click.option("--temperature", type=Finite(*limits.RANGES["site_temperature"].bounds), metavar="°C",
+                           help="Ground temperature at the site [default: the design's [launch] temperature, else "
+                                "the standard day].")(command)
+    return click.option("--site-altitude", "site_text", metavar="LENGTH",
+                        help='Launch site above sea level, e.g. "1400 m" or "4600 ft" (a bare number is in metres) '
+                             "[default: the design's [launch] site_altitude, else sea level].")(command)
+
+
+def site_given(site_text: str | None, temperature: float | None) -> dict:
+    """The launch conditions --site-altitude and --temperature give (None: not given, the design's then)."""
+    return {"site_altitude": None if site_text is None else site_altitude(site_text), "temperature": temperature}
+
+
+def _conditions(path, given: dict) -> dict:
+    """The command-line options over the design file's [launch] table (SI)."""
     table = {}
-    if path.suffix.lower() == ".toml":
+    if path is not None and Path(path).suffix.lower() == ".toml" and Path(path).is_file():
         from ..inputs.design import launch_conditions
         table = launch_conditions(path)
-    c = {**table, **{k: v for k, v in given.items() if v is not None}}
+    return {**table, **{k: v for k, v in given.items() if v is not None}}
+
+
+def design_site(path, site_text: str | None, temperature: float | None):
+    """The air a design is launched in: --site-altitude and --temperature over its file's ``[launch]``
+    site_altitude and temperature (as fly takes them), else the standard day at sea level."""
+    from ..flight.rail import site_air
+    return site_air(_conditions(path, site_given(site_text, temperature)))
+
+
+def launch_from(path: Path, given: dict, atmosphere=None):
+    """The Launch: the command-line options over the design file's [launch] table over the defaults (its air
+    from them too unless ``atmosphere`` is given)."""
+    import dataclasses
+
+    from .. import limits
+    from ..flight.trajectory import Launch
+    c = _conditions(path, given)
     if "wind_height" in c:
         limits.check("wind_height", c["wind_height"], "", "--wind-height")
-    return Launch.from_conditions(c, atmosphere)
+    launch = Launch.from_conditions(c)
+    return launch if atmosphere is None else dataclasses.replace(launch, atmosphere=atmosphere)
 
 
 def _with_motor(rocket, spec: str, delay: float | None):
@@ -101,9 +130,7 @@ def _with_motor(rocket, spec: str, delay: float | None):
               help='Gust intensity σ/U, e.g. "10%" [default: none].')
 @click.option("--seed", type=click.IntRange(min=0), help="Seed of the gusts: the same seed, the same flight "
               "[default: 1].")
-@click.option("--site-altitude", "site_text", metavar="LENGTH", help='Launch site above sea level, e.g. "1400 m" or "4600 ft" (a bare number is in metres).')
-@click.option("--temperature", type=Finite(-60, 60), metavar="°C",
-              help="Ground temperature at the site (default: the standard day).")
+@site_options
 @click.option("--cd", "cd_specs", multiple=True, metavar="[STAGE=]CD", help="A measured drag coefficient to use "
               "instead of the build-up (on the body cross-section); a staged design takes one per stage, numbered "
               "from the top like --motor: --cd 2=0.62 for stages 1–2 on stage 2's motor, --cd 1=0.48 for stage 1 "
@@ -129,20 +156,18 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
             as_json, plot_path, all_configs, **inputs):
     """Fly DESIGN (.toml, .stl or .ork; default: the bundled Alpha-like example)."""
     from ..flight import drag as drag_mod
-    from ..flight.atmosphere import Atmosphere
     from ..flight.memo import hand_method
     from ..flight.trajectory import fly
 
     check_plot_format(plot_path)
-    site = site_altitude(site_text)
-    atmosphere = Atmosphere.at_site(site, None if temperature is None else temperature + 273.15)
+    site = site_given(site_text, temperature)
     wind_height = parse_length(wind_height_text, "--wind-height", "m") if wind_height_text else None
 
     def launch_for(path: Path, length_unit: str):   # a bare --rail number is in the design's length unit
         given = dict(rail_length=rail_length(rail_text, length_unit) if rail_text is not None else None,
                      rail_angle=angle, wind=_wind_speed(wind_text), wind_from=wind_from, wind_profile=wind_profile,
-                     wind_height=wind_height, turbulence=_turbulence(turbulence_text), seed=seed)
-        return launch_from(path, given, atmosphere)
+                     wind_height=wind_height, turbulence=_turbulence(turbulence_text), seed=seed, **site)
+        return launch_from(path, given)
 
     cds = stage_drag_coefficients(cd_specs)
 
@@ -264,6 +289,7 @@ def _cal(rocket, margin: float) -> str:
 
 
 def _json(rocket, launch, drag, flight, hand, plot_path) -> dict:
+    from ..flight.rail import site_dict
     m = rocket.motor.motor
     summary = flight.summary()
     if rocket.incomplete:   # no margin of what the model cannot assess (docs/json.md), as analyze --json
@@ -276,8 +302,7 @@ def _json(rocket, launch, drag, flight, hand, plot_path) -> dict:
                   "delays": list(m.delays)},
         "conditions": {"rail_length": launch.rail_length, "rail_angle_deg": math.degrees(launch.angle),
                        "rail_bearing_deg": launch.rail_bearing, "wind": launch.wind.to_dict(),
-                       "site_altitude": launch.atmosphere.site_altitude,
-                       "ground_temperature_c": launch.atmosphere.state(0.0).temperature - 273.15,
+                       **site_dict(launch.atmosphere),
                        "drag": "measured" if drag.finish == "measured" else "build-up",
                        "finish": drag.finish, "fin_section": drag.fin_section},
         "flight": summary, "hand_method": hand.to_dict(), "plot": plot_path,

@@ -13,7 +13,8 @@ from .common import check_outputs, input_files, load_input
 
 # The analysis and input options are analyze's own, so both commands always accept the same ones.
 SHARED = ("mach", "cg_text", "min_margin", "max_margin", "units", "axis", "nose", "material", "density", "wall",
-          "infill", "mass_text", "extras", "stage", "config", "rail_text", "wind_text", "motor_specs")
+          "infill", "mass_text", "extras", "stage", "config", "rail_text", "wind_text", "motor_specs",
+          "site_text", "temperature")
 INPUT_OPTIONS = ("units", "axis", "nose", "material", "density", "wall", "infill", "mass_text", "extras", "stage",
                  "config")   # load_input's, as analyze reads its input
 
@@ -40,7 +41,8 @@ def command(design, output, paper, png, **options):
                                  min_margin=options["min_margin"], max_margin=options["max_margin"],
                                  wind_text=options["wind_text"], rail_text=options["rail_text"], design=path,
                                  compare=path.suffix.lower() == ".ork", config=options.get("config"),
-                                 staged_inputs=(inputs, motor_specs))
+                                 staged_inputs=(inputs, motor_specs), site_text=options["site_text"],
+                                 temperature=options["temperature"])
     sources = tuple(p for p in (path, options.get("extras")) if p)
     from .. import configurations
     from ..checks import with_configurations

@@ -22,7 +22,7 @@ from .. import units
 from ..model import Rocket
 from ..stability import Thresholds
 from . import drag as drag_mod
-from .rail import Launch, rail_phase
+from .rail import Launch, launch_in, rail_phase
 from .vehicle import DIVERGED, Vehicle, direction, diverged, free_rhs, rk4_step, vehicle_of
 
 
@@ -151,7 +151,7 @@ def add_max_mach(analysis, rail_length: float = 1.0, launch_cg: float | None = N
         fastest, hardest = flight.at_max_mach, flight.at_max_q
     else:
         vehicle = vehicle or vehicle_of(rocket)
-        run = powered_flight(rocket, Launch(rail_length=rail_length), vehicle=vehicle)
+        run = powered_flight(rocket, launch_in(rail_length, vehicle), vehicle=vehicle)
         if run is None:
             return analysis   # add_rail_exit already says it never leaves the rail
         t, y, mach, q = run

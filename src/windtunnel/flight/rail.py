@@ -33,15 +33,15 @@ class Launch:
     bearing: float | None = None
 
     @classmethod
-    def from_conditions(cls, c: dict, atmosphere: Atmosphere = Atmosphere()) -> "Launch":
+    def from_conditions(cls, c: dict) -> "Launch":
         """The launch of a design's ``[launch]`` conditions (``inputs.design.launch_conditions``: SI, angles in
-        degrees), with the defaults for what they leave out: a 1 m rail, vertical, still air."""
+        degrees), with the defaults for what they leave out: a 1 m rail, vertical, still air, sea level."""
         from .wind import REFERENCE_HEIGHT
         wind = Wind(speed=c.get("wind", 0.0), from_bearing=c.get("wind_from", 270.0),
                     profile=c.get("wind_profile", "power"), reference_height=c.get("wind_height", REFERENCE_HEIGHT),
                     turbulence=c.get("turbulence", 0.0), seed=c.get("seed", 1))
         return cls(rail_length=c.get("rail_length", 1.0), angle=math.radians(c.get("rail_angle", 0.0)),
-                   atmosphere=atmosphere, wind=wind, bearing=c.get("rail_bearing"))
+                   atmosphere=site_air(c), wind=wind, bearing=c.get("rail_bearing"))
 
     @property
     def rail_bearing(self) -> float:
@@ -54,6 +54,31 @@ class Launch:
         b = math.radians(self.rail_bearing)
         h = math.sin(self.angle)
         return h * math.sin(b), h * math.cos(b), math.cos(self.angle)
+
+
+def site_air(c: dict) -> Atmosphere:
+    """The air of launch conditions ``c`` (as ``Launch.from_conditions``): ``site_altitude`` m above sea level,
+    ``temperature`` °C at the ground (absent: the standard day there)."""
+    temperature = c.get("temperature")
+    return Atmosphere.at_site(c.get("site_altitude", 0.0), None if temperature is None else temperature + 273.15)
+
+
+def site_dict(atmosphere: Atmosphere) -> dict:
+    """The site's JSON keys (docs/json.md), as ``fly --json`` gives them in its conditions."""
+    return {"site_altitude": atmosphere.site_altitude,
+            "ground_temperature_c": atmosphere.state(0.0).temperature - 273.15}
+
+
+def air_of(site: dict | None) -> Atmosphere:
+    """The air of a ``site_dict`` (an analysis's extras["site"]; None: the standard day at sea level)."""
+    site = site or {}
+    return site_air({"site_altitude": site.get("site_altitude", 0.0), "temperature": site.get("ground_temperature_c")})
+
+
+def launch_in(rail_length: float, vehicle: Vehicle | None) -> Launch:
+    """The still-air launch from a ``rail_length`` rail in ``vehicle``'s air (the standard air without one):
+    the checks' flights share the vehicle, so their air is the one it was made for."""
+    return Launch(rail_length=rail_length, atmosphere=Atmosphere() if vehicle is None else vehicle.atmosphere)
 
 
 @dataclass(frozen=True)
@@ -188,7 +213,9 @@ def add_rail_exit(analysis, rail_length: float = 1.0, launch_cg: float | None = 
     rocket = analysis.rocket
     if rocket.motor is None:
         return None
-    state = rail_exit(rocket, Launch(rail_length=rail_length), launch_cg=launch_cg, vehicle=vehicle)
+    launch = launch_in(rail_length, vehicle)
+    state = rail_exit(rocket, launch, launch_cg=launch_cg, vehicle=vehicle)
+    analysis.extras["site"] = site_dict(launch.atmosphere)   # the air the checks' flights fly in
     lines = analysis.extras.setdefault("summary_lines", [])
     if state is None:
         analysis.extras["rail_exit"] = None

@@ -33,7 +33,7 @@ MASS_KEYS = {"name", "mass", "position", "inertia"}
 MOTOR_KEYS = {"file", "designation", "manufacturer", "position", "delay", "digest", "mount_diameter"}
 RECOVERY_KEYS = {"kind", "diameter", "cd", "length", "width", "deploy", "deploy_altitude"}
 LAUNCH_KEYS = {"rail_length", "rail_angle", "rail_bearing", "wind", "wind_from", "wind_profile", "wind_height",
-               "turbulence", "seed"}
+               "turbulence", "seed", "site_altitude", "temperature"}
 TUBE_FIN_KEYS = {"name", "count", "length", "diameter", "thickness", "position", "roll", "material", "density",
                  "mass", "cg", "finish"}
 POD_KEYS = {"name", "count", "offset", "roll", "position", "component", "fins"}
@@ -56,7 +56,8 @@ DEFAULT_KIND = {"fins": "trapezoidal", "recovery": "parachute", "lug": "lug"}
 # (sweep --vary) says the unit its bare numbers are in by this.
 BARE_KIND = {**dict.fromkeys(("length", "diameter", "fore_diameter", "aft_diameter", "thickness", "cg", "root_chord",
                               "tip_chord", "span", "sweep", "position", "offset", "inner_diameter", "height", "width",
-                              "mount_diameter", "deploy_altitude", "rail_length", "wind_height"), "length"),
+                              "mount_diameter", "deploy_altitude", "rail_length", "wind_height", "site_altitude"),
+                             "length"),
              "mass": "mass", **dict.fromkeys(("roll", "cant", "rail_angle", "rail_bearing", "wind_from"), "angle"),
              "wind": "speed"}
 _NOUNS = {"component": "component", "fins": "fin set", "recovery": "recovery device", "lug": "launch guide"}
@@ -739,7 +740,8 @@ def launch_conditions(path: str | Path) -> dict:
 
     rail_length (a length), rail_angle from the vertical and rail_bearing (degrees), wind (a speed: "5 m/s",
     a bare number in m/s), wind_from (degrees clockwise from north), wind_profile (power | log | uniform),
-    wind_height (the reference height of the wind speed), turbulence (intensity: 0.1 or "10%"), seed.
+    wind_height (the reference height of the wind speed), turbulence (intensity: 0.1 or "10%"), seed,
+    site_altitude (a length above sea level) and temperature (°C at the ground; absent: the standard day).
     """
     path = Path(path)
     return launch_table(_read_toml(path, "design file"), str(path))
@@ -777,6 +779,11 @@ def launch_table(data: dict, file: str) -> dict:
         if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
             raise t.error("seed", f"must be a whole number ≥ 0 (got {seed!r})")
         out["seed"] = seed
+    if t.has("site_altitude"):
+        out["site_altitude"] = limits.check("site_altitude", t.length("site_altitude", limit=None), file,
+                                            t.name("site_altitude"))
+    if t.has("temperature"):
+        out["temperature"] = limits.check("site_temperature", t.number("temperature"), file, t.name("temperature"))
     return out
 
 

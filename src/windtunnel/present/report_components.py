@@ -126,8 +126,9 @@ def components_page(pages: Pages, a: Analysis, side_view: bool = False) -> None:
                                **({"sharex": axes[0]} if axes else {})))
     burn_plot(axes, a)
     pages.y += 9.0
-    pages.text("The CP is Barrowman's at each instant's Mach of the point-mass powered flight (vertical, standard "
-               "day); the propellant burns in proportion to the impulse delivered, the motor's CG fixed at its "
+    from .summary import site_words
+    pages.text("The CP is Barrowman's at each instant's Mach of the point-mass powered flight (vertical, "
+               f"{site_words(a.extras.get('site'))}); the propellant burns in proportion to the impulse delivered, the motor's CG fixed at its "
                "mid-length. Margin bands: red unstable, yellow marginal, blue overstable.", size=7, color=GREY)
 
 
@@ -135,9 +136,10 @@ def burn_mach(a: Analysis, t: np.ndarray) -> np.ndarray | None:
     """The Mach number at times ``t`` of the point-mass powered flight (flight/max_mach.py); None if it
     never leaves the rail."""
     from ..flight.max_mach import powered_flight
-    from ..flight.rail import Launch
+    from ..flight.rail import Launch, air_of
     rail = (a.extras.get("rail_exit") or {}).get("rail_length", 1.0)
-    run = powered_flight(a.rocket, Launch(rail_length=rail))
+    # in the air the checks' flights flew in
+    run = powered_flight(a.rocket, Launch(rail_length=rail, atmosphere=air_of(a.extras.get("site"))))
     return None if run is None else np.interp(t, run[0], run[2], left=0.0)
 
 

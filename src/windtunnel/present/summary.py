@@ -9,11 +9,26 @@ from ..errors import printable
 from . import spent_stage
 
 
-# The flights of analyze's checks are flown in the standard atmosphere from sea level; a high or hot site's
-# thinner air lands the rocket faster (memo eq. 26: V ∝ 1/√ρ, +12 % at 1,190 m on a 40 °C day) and flies it
-# higher, which only fly's --site-altitude and --temperature show.
+# The flights of analyze's checks are flown in the launch site's air (the design's [launch] site_altitude and
+# temperature, or --site-altitude, --temperature), the standard atmosphere at sea level without one; a high or
+# hot site's thinner air lands the rocket faster (memo eq. 26: V ∝ 1/√ρ, +12 % at 1,190 m on a 40 °C day) and
+# flies it higher, so a sea-level answer says so.
 SEA_LEVEL_NOTE = ("flights at sea level, 15 °C: a high or hot site lands faster and flies higher "
-                  "(fly --site-altitude, --temperature)")
+                  "(set it in the design's [launch] site_altitude, temperature, or --site-altitude, --temperature)")
+
+
+def site_words(site: dict | None) -> str:
+    """The air the checks' flights flew in (extras["site"], flight.rail.site_dict): "sea level, 15 °C" or
+    "site 1190 m, 40 °C"."""
+    if not site or (site["site_altitude"] == 0.0 and abs(site["ground_temperature_c"] - 15.0) < 1e-9):
+        return "sea level, 15 °C"
+    return f"site {site['site_altitude']:.0f} m, {round(site['ground_temperature_c'], 1):g} °C"
+
+
+def site_note(site: dict | None) -> str:
+    """The terminal's line on the flights' air: the sea-level note, or where they flew."""
+    words = site_words(site)
+    return SEA_LEVEL_NOTE if words.startswith("sea level") else f"flights at {words} (the launch site's air)"
 
 
 def _fmt(value_si: float | None, unit: str, kind: str = "length", digits: int = 1) -> str:
@@ -114,7 +129,7 @@ def _tables(a: Analysis) -> list[str]:
     for line in a.extras.get("summary_lines", []):
         lines.append(f"  {line}")
     if a.extras.get("rail_exit") is not None:
-        lines.append(f"  {SEA_LEVEL_NOTE}")
+        lines.append(f"  {site_note(a.extras.get('site'))}")
     if a.extras.get("openrocket_lines"):     # analyze --compare
         lines += [""] + [f"  {line}" for line in a.extras["openrocket_lines"]]
     if a.envelope is not None:

@@ -2,26 +2,30 @@
 a motor the rail exit and the margins at max Mach and max q, which the verdict weighs too."""
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
+
+from ..flight.atmosphere import Atmosphere
 
 
 @dataclass(frozen=True)
 class Conditions:
-    """What ``analyze``'s options set: Mach, the verdict's thresholds, the launch rail."""
+    """What ``analyze``'s options set: Mach, the verdict's thresholds, the launch rail, the site's air."""
     mach: float = 0.3
     min_margin: float = 1.0
     max_margin: float = 3.0
     rail_length: float = 1.0
     rail_given: bool = False   # --rail given: it overrides a design's own [launch] rail_length
+    atmosphere: Atmosphere = Atmosphere()   # the standard day at sea level unless the design's [launch] says
 
 
-def with_own_rail(conditions: Conditions, launch: dict) -> Conditions:
+def with_own_launch(conditions: Conditions, launch: dict) -> Conditions:
     """The conditions on a design's own ``[launch]`` rail (``launch``: its table in SI) unless --rail gave one,
-    as analyze and fly take it."""
-    from dataclasses import replace
-    if conditions.rail_given or "rail_length" not in launch:
-        return conditions
-    return replace(conditions, rail_length=launch["rail_length"])
+    and in its site's air (site_altitude, temperature), as analyze and fly take them."""
+    from ..flight.rail import site_air
+    c = replace(conditions, atmosphere=site_air(launch))
+    if c.rail_given or "rail_length" not in launch:
+        return c
+    return replace(c, rail_length=launch["rail_length"])
 
 
 def assess(rocket, conditions: Conditions = Conditions()):
@@ -37,7 +41,8 @@ def assess(rocket, conditions: Conditions = Conditions()):
     if rocket.motor is not None:
         from ..flight.max_mach import add_max_mach
         from ..flight.vehicle import vehicle_of
-        vehicle = vehicle_of(rocket)   # one for the max-Mach flight, the rail exit and the recovery flight
+        # one, in the site's air, for the max-Mach flight, the rail exit and the recovery flight
+        vehicle = vehicle_of(rocket, c.atmosphere)
         result = add_max_mach(result, c.rail_length, vehicle=vehicle)
     return go_no_go(result, rail_length=c.rail_length, vehicle=vehicle)   # the rail exit, envelope, checks, ready
 

@@ -97,15 +97,15 @@ def run_chunk(items: list[tuple[int, str, str | None]], options: BatchOptions) -
 def file_row(path: Path, report: Path | None, options: BatchOptions) -> dict:
     from .. import load
     from ..inputs import MESH_SUFFIXES, stage_count
-    from .assess import assess, with_own_rail, with_upper_stages
+    from .assess import assess, with_own_launch, with_upper_stages
     from .rows import analysis_row, failure
 
     try:
         given = options.mesh if path.suffix.lower() in MESH_SUFFIXES else {}
         rocket = load(path, **given)
-        if path.suffix.lower() == ".toml":   # a design's own [launch] rail, as analyze takes it
+        if path.suffix.lower() == ".toml":   # a design's own [launch] rail and site, as analyze
             from ..inputs.design import launch_conditions
-            options = with_own_rail(options, launch_conditions(path))
+            options = with_own_launch(options, launch_conditions(path))
         result = with_upper_stages(assess(rocket, options), stage_count(path), lambda k: load(path, stage=k),
                                    options)
     except Exception as exc:   # noqa: BLE001 — one bad file never stops the batch; rows.failure marks our bugs

@@ -31,14 +31,14 @@ def variant_row(data: dict, file: str, options: SweepOptions) -> dict:
     """The analysis (and with ``options.fly`` the flight) of one variant's design data; a failure is its row's
     ``error`` (the flight's own failure leaves the analysis columns in place)."""
     from ..inputs import design
-    from .assess import assess, with_own_rail, with_upper_stages
+    from .assess import assess, with_own_launch, with_upper_stages
     from .rows import analysis_row, failure, flight_row
 
     base = Path(file).parent
     stages = data.get("stage")
     try:
         launch = design.launch_table(data, file)
-        options = with_own_rail(options, launch)   # the variant's own [launch] rail, as analyze takes it
+        options = with_own_launch(options, launch)   # the variant's own [launch] rail and site
         rocket = design.from_dict(data, file, base=base)
         result = with_upper_stages(assess(rocket, options), len(stages) if isinstance(stages, list) else 1,
                                    lambda k: design.from_dict(data, file, base=base, stage=k), options)

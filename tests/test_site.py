@@ -1,0 +1,125 @@
+"""The launch site's air (``[launch] site_altitude``, ``temperature``; ``--site-altitude``, ``--temperature``) in
+every flight analyze's checks fly, as fly flies there.
+
+Independent numbers: the US Standard Atmosphere 1976 troposphere in closed form (T = 288.15 − 0.0065 H,
+P = 101325 (T/288.15)^5.25588, ρ = P/(R T) with the measured ground temperature), and the terminal speed
+under a canopy ∝ 1/√ρ (memo eq. 26).
+"""
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import pytest
+
+ALPHA = (Path(__file__).resolve().parents[1] / "examples" / "alpha.toml").read_text(encoding="utf-8")
+SITE = 3904 * 0.3048    # m: Black Rock's playa, 3904 ft
+# The Alpha lands at 3.0 m/s under its 300 mm canopy; with a 160 mm one it lands at 5.5–5.9 m/s at sea level
+# (checked below), under the 6 m/s descent limit, which the same rocket crosses in Black Rock's hot air.
+SMALL_CANOPY = "diameter = 160 "
+
+
+def _rho_ratio(altitude: float, celsius: float) -> float:
+    """ρ0/ρ at a site ``altitude`` m above sea level on a ``celsius`` day (USSA76 troposphere, closed form)."""
+    h = 6356766.0 * altitude / (6356766.0 + altitude)    # geopotential altitude (USSA76 eq. 18)
+    pressure = 101325.0 * ((288.15 - 0.0065 * h) / 288.15) ** 5.25588
+    return 1.225 / (pressure / (287.053 * (celsius + 273.15)))
+
+
+def _design(write_design, launch: str = "", name: str = "site.toml") -> Path:
+    motor = str(Path(__file__).resolve().parents[1] / "src" / "windtunnel" / "data" / "motors" / "Estes_C6.eng")
+    text = ALPHA.replace('file = "Estes_C6.eng"', f"file = {json.dumps(motor)}")
+    text = text.replace("diameter = 300 ", SMALL_CANOPY)
+    assert SMALL_CANOPY in text and motor in text   # the example still reads so
+    if launch:
+        text = text.replace("[motor]", f"[launch]\n{launch}\n\n[motor]")
+    return write_design(text, name)
+
+
+HOT_PLAYA = 'site_altitude = "3904 ft"\ntemperature = 40'
+
+
+def _analyze(run_cli, path, *args) -> dict:
+    code, out, err = run_cli("analyze", path, "--json", *args)
+    assert code == 0, err
+    return json.loads(out)
+
+
+def _check(document: dict, name: str) -> dict:
+    return next(c for c in document["checks"] if c["name"] == name)
+
+
+def test_the_design_s_site_lands_it_faster_by_the_closed_form_and_the_check_warns(write_design, run_cli):
+    sea = _analyze(run_cli, _design(write_design, name="sea.toml"))
+    site = _analyze(run_cli, _design(write_design, HOT_PLAYA))
+    assert 5.5 <= sea["flight_facts"]["descent_rate"] <= 5.9
+    ratio = site["flight_facts"]["descent_rate"] / sea["flight_facts"]["descent_rate"]
+    assert ratio == pytest.approx(math.sqrt(_rho_ratio(SITE, 40.0)), rel=0.01)
+    assert _check(sea, "descent_rate")["status"] == "pass"
+    assert _check(site, "descent_rate")["status"] == "warn"
+    assert site["site"]["site_altitude"] == pytest.approx(SITE)
+    assert site["site"]["ground_temperature_c"] == pytest.approx(40.0)
+    assert sea["site"] == {"site_altitude": 0.0, "ground_temperature_c": pytest.approx(15.0)}
+    # the thinner air drags less: it climbs higher
+    assert site["flight_facts"]["apogee_altitude"] > sea["flight_facts"]["apogee_altitude"]
+
+
+def test_the_options_give_the_same_air_as_the_table_and_override_it(write_design, run_cli):
+    table = _analyze(run_cli, _design(write_design, HOT_PLAYA))
+    plain = _design(write_design, name="plain.toml")
+    given = _analyze(run_cli, plain, "--site-altitude", "3904 ft", "--temperature", "40")
+    assert given["flight_facts"] == table["flight_facts"] and given["rail_exit"] == table["rail_exit"]
+    assert given["at_max_mach"] == table["at_max_mach"]
+    # the option over the file's value, as --rail over [launch] rail_length
+    back = _analyze(run_cli, _design(write_design, HOT_PLAYA), "--site-altitude", "0 m", "--temperature", "15")
+    assert back["flight_facts"]["descent_rate"] == pytest.approx(
+        _analyze(run_cli, plain)["flight_facts"]["descent_rate"], rel=1e-6)
+
+
+def test_fly_of_the_design_is_fly_at_the_site(write_design, run_cli):
+    def flight(*args):
+        code, out, err = run_cli("fly", *args, "--json", "--method", "point")
+        assert code == 0, err
+        return json.loads(out)
+
+    table = flight(_design(write_design, HOT_PLAYA))
+    given = flight(_design(write_design, name="plain.toml"), "--site-altitude", "3904 ft", "--temperature", "40")
+    assert table["flight"] == given["flight"] and table["conditions"] == given["conditions"]
+    cooler = flight(_design(write_design, HOT_PLAYA), "--temperature", "0")
+    assert cooler["conditions"]["ground_temperature_c"] == pytest.approx(0.0)
+    assert cooler["conditions"]["site_altitude"] == pytest.approx(SITE)
+
+
+def test_the_terminal_says_where_the_flights_are(write_design, run_cli):
+    out = run_cli("analyze", _design(write_design, HOT_PLAYA))[1]
+    assert "flights at site 1190 m, 40 °C" in out and "sea level" not in out
+    out = run_cli("analyze", _design(write_design, name="plain.toml"))[1]
+    assert "flights at sea level, 15 °C" in out and "[launch] site_altitude" in out
+
+
+@pytest.mark.parametrize("launch, field, words", [
+    ('site_altitude = "9000 m"', "launch.site_altitude", "9000 m is outside -500–6000 m"),
+    ("temperature = 90", "launch.temperature", "90 °C is outside -60–60 °C"),
+    ('temperature = "hot"', "launch.temperature", "must be a number"),
+])
+def test_a_bad_site_is_one_line_exit_2(write_design, run_cli, launch, field, words):
+    code, out, err = run_cli("analyze", _design(write_design, launch))
+    assert code == 2 and out == ""
+    assert len(err.strip().splitlines()) == 1 and field in err and words in err, err
+
+
+def test_batch_assesses_a_design_at_its_own_site(write_design, run_cli):
+    """batch takes the design's [launch] air as analyze does: the same rail exit and max-Mach margin, not
+    the sea-level ones."""
+    def row(path):
+        code, out, err = run_cli("batch", path, "--json")
+        assert code in (0, 1), err
+        return json.loads(out)["rows"][0]
+
+    path = _design(write_design, HOT_PLAYA)
+    site, alone = row(path), _analyze(run_cli, path)
+    sea = row(_design(write_design, name="plain.toml"))
+    assert site["rail_exit_speed"] == pytest.approx(alone["rail_exit"]["speed"], rel=1e-12)
+    assert site["at_max_mach_margin_cal"] == pytest.approx(alone["at_max_mach"]["margin_cal"], rel=1e-12)
+    assert site["rail_exit_speed"] != pytest.approx(sea["rail_exit_speed"], rel=1e-6)
