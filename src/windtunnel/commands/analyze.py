@@ -130,7 +130,7 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_tex
         if note:   # with the OpenRocket comparison's lines: the report's method page, not its crowded summary
             result.extras.setdefault("openrocket_lines", []).append(note)
     day = flight_wind(flight_wind_text) if flight_wind_text else None
-    staged = (staged_flight(design, staged_inputs, rail, air, day) if staged_inputs is not None and rocket.motor
+    staged = (staged_flight(design, staged_inputs, rail, day, air) if staged_inputs is not None and rocket.motor
               else None)
     # One rocket in the wind; a staged design's flight in it is the staged one (its boost and upper stage).
     in_wind = wind_flight(rocket, day, rail, cg, air) if day is not None and staged is None else None
@@ -141,9 +141,9 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_tex
         raise InputError(str(design or ""), "motor", str(exc)) from None
 
 
-def staged_flight(design, staged_inputs, rail: float, atmosphere, wind=None):
-    """The staged flight of a multi-stage DESIGN in ``atmosphere``, in still air or ``wind`` (None for one that
-    does not fly staged): its last upper stage's recovery is what the recovery checks are about, not the
+def staged_flight(design, staged_inputs, rail: float, wind=None, atmosphere=None):
+    """The staged flight of a multi-stage DESIGN in ``atmosphere`` (None: sea level), in still air or ``wind``
+    (None for one that does not fly staged): its last upper stage's recovery is what the recovery checks are about, not the
     stack's booster charge; in a wind, its boost and upper stage give the margin in the wind."""
     from .fly_staged import fly_staged_design, is_staged
     inputs, motor_specs = staged_inputs
@@ -151,7 +151,8 @@ def staged_flight(design, staged_inputs, rail: float, atmosphere, wind=None):
         return None
     from ..flight import drag as drag_mod
     from ..flight.trajectory import Launch
-    launch = Launch(rail_length=rail, atmosphere=atmosphere, **({} if wind is None else {"wind": wind}))
+    air = {} if atmosphere is None else {"atmosphere": atmosphere}
+    launch = Launch(rail_length=rail, **air, **({} if wind is None else {"wind": wind}))
     return fly_staged_design(design, inputs, motor_specs, launch, drag_mod.build, None, None, "rigid")[2]
 
 
