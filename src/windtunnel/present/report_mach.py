@@ -87,6 +87,7 @@ def mach_page(pages: Pages, a: Analysis) -> None:
     pages.table([Column("", w * 0.16), Column("time", w * 0.12, "right"), Column("Mach", w * 0.10, "right"),
                  Column("½ρV²", w * 0.14, "right"), Column("CG", w * 0.16, "right"), Column("CP", w * 0.16, "right"),
                  Column("margin", w * 0.16, "right")], rows, size=8)
-    pages.text("From the point-mass powered flight (vertical, the analysis's rail length, the standard day): the CG "
-               "at that instant's mass and the CP at that instant's Mach. The verdict takes the smallest of the "
+    from .summary import site_words
+    pages.text("From the point-mass powered flight (vertical, the analysis's rail length, "
+               f"{site_words(a.extras.get('site'))}): the CG at that instant's mass and the CP at that instant's Mach. The verdict takes the smallest of the "
                "launch, burnout, max-Mach and max-q margins.", size=7, color=GREY)
