@@ -123,3 +123,12 @@ def test_batch_assesses_a_design_at_its_own_site(write_design, run_cli):
     assert site["rail_exit_speed"] == pytest.approx(alone["rail_exit"]["speed"], rel=1e-12)
     assert site["at_max_mach_margin_cal"] == pytest.approx(alone["at_max_mach"]["margin_cal"], rel=1e-12)
     assert site["rail_exit_speed"] != pytest.approx(sea["rail_exit_speed"], rel=1e-6)
+
+
+
+def test_a_bare_site_altitude_in_a_millimetre_file_asks_for_its_unit(write_design, run_cli):
+    """1190 in a mm file would be a site 1.19 m above sea level, inside the plausible range: a silent
+    sea-level flight for a 1,190 m site. A bare number is taken only where the file's unit is m or ft."""
+    code, _, err = run_cli("analyze", _design(write_design, "site_altitude = 1190"))
+    assert code == 2
+    assert "launch.site_altitude" in err and '"1190 m"' in err and len(err.strip().splitlines()) == 1
