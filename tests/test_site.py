@@ -132,3 +132,16 @@ def test_a_bare_site_altitude_in_a_millimetre_file_asks_for_its_unit(write_desig
     code, _, err = run_cli("analyze", _design(write_design, "site_altitude = 1190"))
     assert code == 2
     assert "launch.site_altitude" in err and '"1190 m"' in err and len(err.strip().splitlines()) == 1
+
+
+def test_a_dispersion_flies_at_the_design_s_site(write_design, run_cli):
+    """Each sample flies in the design's site air: with no spread, its descent is the sea-level one × √(ρ0/ρ)
+    (memo eq. 26), as analyze's is."""
+    def first_row(path) -> dict:
+        code, out, err = run_cli("dispersion", path, "-n", "1", "--workers", "1", "--json")
+        assert code == 0, err
+        return json.loads(out)["rows"][0]
+    sea, site = first_row(_design(write_design, name="sea.toml")), first_row(_design(write_design, HOT_PLAYA))
+    ratio = site["descent_rate"] / sea["descent_rate"]
+    assert ratio == pytest.approx(math.sqrt(_rho_ratio(SITE, 40.0)), rel=0.01)
+    assert site["apogee_altitude"] > sea["apogee_altitude"]   # the thinner air drags less

@@ -45,8 +45,8 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
             max_margin, rail_text):
     """Fly N samples of DESIGN as rigid bodies in their wind: landing scatter, apogee, margins, P(check fails)."""
     from .. import limits
-    from ..flight.atmosphere import Atmosphere
     from ..inputs import MESH_SUFFIXES
+    from ..flight.rail import site_dict
     from ..studies import engine
     from ..studies.dispersion import COLUMNS, DispersionOptions, run_chunk
     from ..studies.dispersion_summary import flights, summary, summary_text
@@ -70,17 +70,19 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
     if rocket.motor is None:
         raise InputError(str(path), "motor", f"missing: a dispersion flies the rocket (add {rocket.where_a_motor_goes})")
     rail = rail_length(rail_text, rocket.length_unit) if rail_text else None
-    launch = launch_from(path, {"rail_length": rail, "turbulence": _turbulence(turbulence_text)}, Atmosphere())
+    # in the design's [launch] conditions, its site's air too
+    launch = launch_from(path, {"rail_length": rail, "turbulence": _turbulence(turbulence_text)})
     u = _uncertainties(launch, rocket.length_unit, wind_text, wind_from_text, mass_text, cg_text, cd_text, angle_text,
                        impulse_text)
     options = DispersionOptions(mach=mach, min_margin=min_margin, max_margin=max_margin,
-                                rail_length=launch.rail_length, seed=seed)
+                                rail_length=launch.rail_length, atmosphere=launch.atmosphere, seed=seed)
     rows = engine.run(run_chunk, lambda chunk: (rocket, launch, u, chunk, options), list(range(count)),
                       workers=workers, scheduler=scheduler, progress=not as_json, timeout=timeout, label="dispersion")
     facts = summary(rows, min_margin)
     names = list(COLUMNS)
     document = {"design": design, "n": count, "seed": seed, "rail_length": launch.rail_length,
                 "wind_profile": launch.wind.profile, "turbulence": launch.wind.turbulence,
+                "site": site_dict(launch.atmosphere),
                 "uncertainties": u.to_dict(), "summary": facts, "columns": names,
                 "rows": [{n: row.get(n) for n in names} for row in rows]}
     if output:

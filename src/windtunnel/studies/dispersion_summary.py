@@ -53,8 +53,11 @@ def flights(n: int) -> str:
 
 def summary_text(facts: dict, u, launch, rocket) -> str:
     """The summary on the terminal."""
+    from ..flight.rail import site_dict
+    from ..present.summary import site_words
     lines = [f"{rocket.name}: {flights(facts['samples'])} (rigid body, {launch.wind.profile} wind profile"
-             + (f", turbulence {100 * launch.wind.turbulence:g} %" if launch.wind.turbulence else "") + ")"]
+             + (f", turbulence {100 * launch.wind.turbulence:g} %" if launch.wind.turbulence else "")
+             + f"; {site_words(site_dict(launch.atmosphere))})"]
     spreads = [f"{k} {_normal(getattr(u, k), k)}" for k in ("wind", "wind_from", "mass", "cg", "cd", "angle",
                                                               "impulse") if getattr(u, k).sigma > 0]
     lines.append("  uncertain (normal, ± 1σ): " + (", ".join(spreads) or "nothing"))
