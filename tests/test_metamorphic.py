@@ -189,8 +189,11 @@ def test_the_conservative_roll_is_the_forward_most_one(sets):
     rocket = with_fin_sets(build(data_of("alpha")), sets)
     roll = windtunnel.analyze(rocket).lateral.roll_angle
     _, got = shadow_centroids(rocket, np.array([roll]))
-    _, dense = shadow_centroids(rocket, np.linspace(0, 2 * math.pi, 2881))
-    assert got[0] <= dense.min() + 1e-12 * rocket.length
+    # In blocks of ~100 rolls: one call over all 2881 builds a (roll × strip × edge) array too large for the
+    # cache, 5× slower than the same numbers in blocks.
+    dense = min(shadow_centroids(rocket, block)[1].min()
+                for block in np.array_split(np.linspace(0, 2 * math.pi, 2881), 29))
+    assert got[0] <= dense + 1e-12 * rocket.length
 
 
 ORK = sorted((REAL.parent / "openrocket").glob("*.ork"))   # beside the real meshes (test_realmesh finds them)
