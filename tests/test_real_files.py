@@ -131,15 +131,12 @@ def test_motors_lists_the_motors_of_a_file(run_cli, tmp_path):
     assert listed[0]["total_impulse"] == listed[1]["total_impulse"] == pytest.approx(impulse)
 
 
-def test_batch_reports_of_names_differing_in_case_are_two_files(run_cli, tmp_path):
-    (tmp_path / "a").mkdir()
-    upper, lower = tmp_path / "ROCKET.toml", tmp_path / "a" / "rocket.toml"
-    for path in (upper, lower):
-        path.write_text(BASE, encoding="utf-8")
-    code, _, err = run_cli("batch", upper, lower, "--report-dir", tmp_path / "out", "--workers", "1")
-    assert code == 0, err
-    names = sorted(p.name.casefold() for p in (tmp_path / "out").iterdir())
-    assert len(set(names)) == 2, names
+def test_batch_reports_of_names_differing_in_case_are_two_files():
+    """ROCKET.toml and a/rocket.toml would write one report on Windows' and macOS' file systems, which ignore
+    case (batch writes its reports under these names: test_batch.test_report_dir_writes_each_files_report)."""
+    from windtunnel.studies.batch import report_names
+    names = report_names([Path("ROCKET.toml"), Path("a/rocket.toml"), Path("b/Rocket.stl")], Path("out"))
+    assert len({p.name.casefold() for p in names}) == 3, names
 
 
 # --- what must be one line saying what to do ---------------------------------------------------------------
