@@ -46,8 +46,7 @@ def expand(arguments: list[str]) -> tuple[list[Path], list[str], list[str]]:
             left += [str(p) + ("/" if p.is_dir() else "") for p in sorted(path.iterdir())
                      if p not in found and not p.name.startswith(".")]
         elif glob.has_magic(arg) and not path.exists():
-            found = sorted(Path(p) for p in glob.glob(arg, recursive=True)
-                           if Path(p).is_file() and Path(p).suffix.lower() in known)
+            found = _matching(arg, known)
             if not found:
                 empty.append(InputError(arg, "", "matches no design, mesh or .ork file" + _other_case(arg, known)))
             out += found
@@ -59,13 +58,18 @@ def expand(arguments: list[str]) -> tuple[list[Path], list[str], list[str]]:
     return [p for p in out if not (p.resolve() in seen or seen.add(p.resolve()))], left, [e.line() for e in empty]
 
 
+def _matching(pattern: str, known: set[str]) -> list[Path]:
+    """The design, mesh and .ork files (``known`` suffixes) a glob matches, in order."""
+    return sorted(p for p in map(Path, glob.glob(pattern, recursive=True)) if p.is_file() and p.suffix.lower() in known)
+
+
 def _other_case(pattern: str, known: set[str]) -> str:
     """For a glob that matches nothing as typed but would ignoring case ('class/*.stl' and ROCKET.STL: a
     Windows or macOS habit), how many it would match; else ""."""
     if "[" in pattern:
         return ""
     anycase = "".join(f"[{c.lower()}{c.upper()}]" if c.isalpha() else c for c in pattern)
-    found = sorted(p for p in glob.glob(anycase, recursive=True) if Path(p).is_file() and Path(p).suffix.lower() in known)
+    found = _matching(anycase, known)
     return (f" (names are case-sensitive here: {len(found)} file{'s' if len(found) > 1 else ''} would match "
             f"ignoring case, such as {found[0]})") if found else ""
 
