@@ -5,16 +5,17 @@ actually read, never only on what ``stat`` or a header claims (``/proc`` files r
 a device has no size), so ``/dev/zero``, a FIFO or a sparse 5 GB file is one clear error, not a hang; a
 regular file whose size is already over the limit is refused unread. Text as Windows writes it (a
 byte-order mark, CRLF line ends, UTF-16 with its BOM from PowerShell or an old Notepad) is read as it
-means; a compressed file under a text file's name is named as what it is.
+means; a compressed file, a web page or an RTF document under a text or mesh file's name is named as
+what it is (``file_kind`` reads that from the first bytes).
 """
 from __future__ import annotations
 
 import os
-import re
 import stat
 from pathlib import Path
 
 from ..errors import InputError
+from .file_kind import other_kind, without_bom
 
 MB = 1024 * 1024
 # The largest file of each kind read. Real design and motor files are a few kB (the bundled 884-motor
@@ -22,16 +23,9 @@ MB = 1024 * 1024
 MAX_BYTES = {"design file": 4 * MB, "extras file": 4 * MB, "motor file": 8 * MB, "mesh file": 256 * MB,
              "OpenRocket file": 64 * MB}
 CHUNK = MB
-BOM = b"\xef\xbb\xbf"
 # The byte-order marks of the encodings read besides UTF-8 (UTF-32's first: FF FE 00 00 begins with UTF-16's).
 WIDE_BOMS = ((b"\xff\xfe\x00\x00", "utf-32"), (b"\x00\x00\xfe\xff", "utf-32"), (b"\xff\xfe", "utf-16"),
              (b"\xfe\xff", "utf-16"))
-# The first bytes of compressed files and archives (each format's magic number): a user's file renamed.
-PACKED = tuple((re.compile(re.escape(magic) + rest), kind) for magic, rest, kind in (
-    (b"\x1f\x8b", b"", "gzip-compressed file"), (b"PK\x03\x04", b"", "zip archive"),
-    (b"BZh", b"[1-9]1AY&SY", "bzip2-compressed file"), (b"\xfd7zXZ\x00", b"", "xz-compressed file"),
-    (b"7z\xbc\xaf\x27\x1c", b"", "7-Zip archive"), (b"Rar!\x1a\x07", b"", "RAR archive"),
-    (b"\x28\xb5\x2f\xfd", b"", "zstd-compressed file")))
 
 
 def regular(path: str | Path, what: str) -> Path:
@@ -99,16 +93,16 @@ def read_bytes(path: str | Path, what: str) -> bytes:
     """The whole file, refused beyond ``MAX_BYTES[what]`` (counted while reading)."""
     path = regular(path, what)
     limit = MAX_BYTES[what]
+    too_big = InputError(str(path), "", f"is larger than {limit // MB} MB, the limit for {_a(what)}; refused")
     parts, total = [], 0
     try:
         if path.stat().st_size > limit:     # a regular file's size is true when it is over: refused unread
-            raise InputError(str(path), "", f"is larger than {limit // MB} MB, the limit for a {what}; refused")
+            raise too_big
         with path.open("rb") as fh:
             while chunk := fh.read(CHUNK):
                 total += len(chunk)
                 if total > limit:
-                    raise InputError(str(path), "", f"is larger than {limit // MB} MB, the limit for a {what}; "
-                                                    "refused")
+                    raise too_big
                 parts.append(chunk)
     except OSError as exc:
         raise InputError(str(path), "", f"cannot read {what} ({exc.strerror or exc})") from None
@@ -157,25 +151,13 @@ def _decoded(data: bytes, file: str, what: str, lenient: bool) -> str:
                                                "as UTF-8") from None
 
 
-def without_bom(data: bytes) -> bytes:
-    """``data`` without a leading UTF-8 byte-order mark (Windows Notepad writes one)."""
-    return data[len(BOM):] if data.startswith(BOM) else data
-
-
 def refuse_disguised(data: bytes, file: str, what: str) -> None:
-    """An ``InputError`` if ``data`` is a file of another kind under this name: a compressed file or an
-    archive (a ``.stl`` that is really a gzip), a web page saved in place of the file it links to, or a
-    rich-text document (TextEdit's and WordPad's default)."""
-    for magic, kind in PACKED:
-        if magic.match(data):
-            raise InputError(file, "", f"is a {kind}, not {_a(what)}: unpack it and give the file inside")
-    head = without_bom(data[:512]).lstrip().lower()
-    if head.startswith((b"<!doctype html", b"<html")):
-        raise InputError(file, "", f"is a web page (HTML), not {_a(what)}: the browser saved the page instead "
-                                   "of the file it links to; download the file itself")
-    if head.startswith(b"{\\rtf"):
-        raise InputError(file, "", f"is a rich-text (RTF) document, not {_a(what)}: save it as plain text "
-                                   "(TextEdit: Format > Make Plain Text; WordPad: Save as > Plain text document)")
+    """An ``InputError`` if ``data`` is a file of another kind under this name (``file_kind.other_kind``: a
+    ``.stl`` that is really a gzip, a web page saved in place of the file it links to)."""
+    found = other_kind(data)
+    if found:
+        kind, remedy = found
+        raise InputError(file, "", f"is {kind}, not {_a(what)}: {remedy}")
 
 
 def read_capped(stream, limit: int, file: str, what: str, cap: int | None = None) -> bytes:

@@ -15,6 +15,7 @@ import numpy as np
 
 from ...errors import InputError
 from .. import files
+from ..file_kind import without_bom
 from . import obj as mesh_obj, ply as mesh_ply
 
 STL_RECORD = np.dtype([("normal", "<f4", (3,)), ("vertices", "<f4", (3, 3)), ("attribute", "<u2")])
@@ -40,7 +41,7 @@ def read(path: Path) -> tuple[np.ndarray, str, list[str]]:
     elif path.suffix.lower() in OWN_READERS:
         name, reader = OWN_READERS[path.suffix.lower()]
         files.refuse_disguised(data, file, "mesh file")
-        triangles, fmt, warnings = reader(files.without_bom(data), file, MAX_TRIANGLES), name, []
+        triangles, fmt, warnings = reader(without_bom(data), file, MAX_TRIANGLES), name, []
     else:
         suffix = path.suffix.lower()
         if data.startswith(b"PK"):       # 3MF is a zip: inflate it under the cap before anyone else does
@@ -156,7 +157,7 @@ def _stl(data: bytes, file: str) -> tuple[np.ndarray, str, list[str]]:
         if len(data) == expected:
             _check_count(count, file)
             return _binary(data, count), "binary STL", warnings
-    text = files.without_bom(data)    # an ASCII STL saved by a Windows editor
+    text = without_bom(data)    # an ASCII STL saved by a Windows editor
     head = text[:512].lstrip().lower()
     if head.startswith(b"solid") and (b"facet" in text[:4096].lower() or len(text) < 4096):
         return _ascii(text, file), "ASCII STL", warnings
