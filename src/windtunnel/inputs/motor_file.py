@@ -29,9 +29,9 @@ def load_all(path: str | Path) -> list[Motor]:
         raise InputError(str(path), "", "not a motor file: give a RASP .eng or a RockSim .rse file (thrustcurve.org "
                                         "publishes both)" + files.added_txt(path, SUFFIXES))
     data = files.read_bytes(path, "motor file")
-    files.refuse_disguised(data, str(path), "motor file")
     if path.suffix.lower() == ".rse":
         from .rse import parse_rse
+        files.refuse_disguised(data, str(path), "motor file")   # XML read as bytes (a .eng's decode checks it)
         return parse_rse(data, str(path))
     return parse_eng(files.decode(data, str(path), "motor file", lenient=True), str(path))
 
