@@ -41,7 +41,7 @@ def with_decimal_point(word: str) -> str | None:
 
 def refuse_decimal_comma(value: str) -> None:
     """A ``UnitError`` saying what to write if ``value`` starts with a number written with a decimal comma."""
-    number = re.match(r"\s*([-+]?\d*,\d+(?:[eE][-+]?\d+)?)(?![\d,])", value)
+    number = re.match(rf"\s*({_DECIMAL_COMMA.pattern})(?![\d,])", value)
     if number:
         shown = value.strip().replace(number.group(1), with_decimal_point(number.group(1)), 1)
         raise UnitError(f"{value!r} is written with a decimal comma: write {shown!r} (a decimal point, "
