@@ -35,18 +35,16 @@ def command(query, diameter_text, as_json):
     from_file = bool(query) and motor_file.looks_like_a_file(query)
     if from_file:
         found = [m for m in motor_file.load_all(query) if diameter is None or abs(m.diameter - diameter) <= 0.0005]
+        if not found:
+            raise InputError(query, "--diameter", f"no motor in the file is {diameter * 1000:g} mm across")
     else:
         found = motors.search(query, diameter)
-    if from_file and not found:
-        raise InputError(query, "--diameter", f"no motor in the file is {diameter * 1000:g} mm across")
     if not found:
         try:
-            known = motors.find(query)[0]       # there is one, of another diameter
+            known = motors.find(query)[0] if query else None
         except KeyError as exc:
-            if query:
-                raise InputError("", "motors", motors.not_found(exc, query, listing="")) from None
-            known = None
-        if known is None or diameter is not None:
+            raise InputError("", "motors", motors.not_found(exc, query, listing="")) from None
+        if known is None or diameter is not None:   # the motor is there, of another diameter
             what = f"{query!r} of {diameter * 1000:g} mm" if query else f"the diameter {diameter * 1000:g} mm"
             raise InputError("", "motors", f"no bundled motor matches {what}")
         found = [known]      # a name --motor takes that the search does not list: the motor it flies
