@@ -5,6 +5,7 @@ from the nose (stage 1 alone is the sustainer/upper stage).
 """
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 from ... import limits
@@ -82,13 +83,11 @@ def configurations(path: str | Path) -> list[dict]:
 def stored_launch_rod(path: str | Path, config: str | None = None) -> float | None:
     """The launch rod length (m) OpenRocket's saved simulations of the motor configuration flew from (its
     <launchrodlength>); None when none is saved, the saved ones differ, or it is no launch rail."""
-    import math
-
     from .motor import motor_configuration
     from .read import Reader
     root = ork_container.parse(path)
     reader = Reader(str(path))
-    reader.warnings = []
+    reader.warnings = []     # motor_configuration's (a stage left out): the loaded design's, said with it
     wanted = motor_configuration(reader, root.find("rocket"), config) or ""
     sims = root.find("simulations")
     rods = set()
