@@ -27,7 +27,8 @@ def other_kind(data: bytes) -> tuple[str, str] | None:
             return f"a {kind}", "unpack it and give the file inside"
     head = without_bom(data[:512]).lstrip().lower()
     if head.startswith((b"<!doctype html", b"<html")):
-        return "a web page (HTML)", "the browser saved the page instead of the file it links to; download the file itself"
+        return ("a web page (HTML)", "the browser saved the page instead of the file it links to; download the "
+                                     "file itself")
     if head.startswith(b"{\\rtf"):
         return ("a rich-text (RTF) document", "save it as plain text (TextEdit: Format > Make Plain Text; WordPad: "
                                               "Save as > Plain text document)")

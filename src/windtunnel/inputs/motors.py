@@ -105,6 +105,7 @@ def _refuse_decimal_commas(fields: list[str], in_motor: bool, source: str, numbe
     """An ``InputError`` saying what to write for a curve point ("0,031 0,946") or a header's dimensions or
     masses written with decimal commas (a European spreadsheet's export); a header's delays ("4,7") are a list."""
     point = in_motor and bool(fields) and (is_number(fields[0]) or units.with_decimal_point(fields[0]))
+    # A header's diameter, length, propellant and total mass (RASP: name dia len delays prop total maker).
     checked = range(len(fields)) if point else [i for i in (1, 2, 4, 5) if i < len(fields)]
     if any(units.with_decimal_point(fields[i]) for i in checked):
         fixed = [units.with_decimal_point(f) or f if i in checked else f for i, f in enumerate(fields)]
