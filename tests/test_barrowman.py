@@ -165,6 +165,7 @@ def test_roll_search_takes_the_most_forward_cp_of_every_roll():
         rolls = np.linspace(0.0, math.pi, 181)
         each = [barrowman(rocket, mach, roll=float(r)) for r in rolls]
         worst = min(range(len(rolls)), key=lambda i: each[i].cp)
-        got, alone = barrowman(rocket, mach), barrowman(rocket, mach, roll=barrowman(rocket, mach).roll)
+        got = barrowman(rocket, mach)
+        alone = barrowman(rocket, mach, roll=got.roll)
         assert got.cp <= each[worst].cp and abs(got.roll - rolls[worst]) <= rolls[1]
         assert got.cp == alone.cp and got.cn_alpha == alone.cn_alpha
