@@ -159,14 +159,13 @@ def as_pairs(data: dict) -> dict:
     return new
 
 
-@pytest.mark.parametrize("name", ["four_fin_cone", "big_vonkarman", "supersonic"])
+@pytest.mark.parametrize("name", ["four_fin_cone", "supersonic"])   # the bundled four-fin designs
 def test_four_fins_as_two_pairs_at_90_degrees(name):
     """Two pairs crossed at 90° are the four fins: the same fins in the same places (mass, CG) and, since a pair's
     normal force goes as sin² of its roll to the flow and sin² + cos² = 1, the cross's normal force at any roll
     (Barrowman 1967: N/2 fins' worth for N = 4) and the same CP, drag and apogee."""
     data = data_of(name)
-    if not any(f.get("count") == 4 for f in data["fins"]):
-        pytest.skip("no four-fin set")
+    assert any(f.get("count") == 4 for f in data["fins"])
     assert_same(answers(build(as_pairs(data))), answers(build(data)), rel=1e-9)
 
 
