@@ -145,3 +145,26 @@ def test_a_dispersion_flies_at_the_design_s_site(write_design, run_cli):
     ratio = site["descent_rate"] / sea["descent_rate"]
     assert ratio == pytest.approx(math.sqrt(_rho_ratio(SITE, 40.0)), rel=0.01)
     assert site["apogee_altitude"] > sea["apogee_altitude"]   # the thinner air drags less
+
+
+def test_an_ork_simulated_at_a_site_says_so_where_it_is_flown_at_sea_level(tmp_path, run_cli):
+    """OpenRocket's saved simulations record their launch site (<launchaltitude>); an .ork's simulation
+    settings are not the design's, so analyze and fly fly at sea level unless told, and say where OpenRocket
+    flew it (its stored results are at that site) and how to match it."""
+    import re
+    import zipfile
+    source = Path(__file__).parent / "data" / "ork" / "a-simple-model-rocket.ork"
+    ork = tmp_path / "at_1400_m.ork"
+    with zipfile.ZipFile(source) as z, zipfile.ZipFile(ork, "w") as out:
+        for name in z.namelist():
+            data = z.read(name)
+            if name.endswith(".ork"):
+                data, n = re.subn(rb"<launchaltitude>[^<]*</launchaltitude>", b"<launchaltitude>1400.0</launchaltitude>",
+                                  data)
+                assert n > 0
+            out.writestr(name, data)
+    note = 'launched from a site 1400 m above sea level; here it is 0 m (--site-altitude "1400 m"'
+    assert note in run_cli("fly", ork)[1]
+    assert note in run_cli("analyze", ork)[1]
+    assert "launched from a site" not in run_cli("fly", ork, "--site-altitude", "1400 m")[1]
+    assert "launched from a site" not in run_cli("analyze", source)[1]   # simulated at sea level: nothing to say

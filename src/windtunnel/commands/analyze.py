@@ -4,7 +4,7 @@ from __future__ import annotations
 import click
 
 from ..errors import InputError
-from .common import (Finite, balance_point, input_options, load_input, mach_option, ork_rail_note, parse_speed,
+from .common import (Finite, balance_point, input_options, load_input, mach_option, ork_launch_notes, parse_speed,
                      to_json)
 from .fly import site_options
 
@@ -126,9 +126,10 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_tex
     vehicle = None   # with a motor: one for the max-Mach flight, the rail exit and the recovery flight
     if rocket.motor is not None:
         result, vehicle = add_flight_margins(result, rail, cg, design, air)
-        note = ork_rail_note(design, config, rail) if rail_text is None else None
-        if note:   # with the OpenRocket comparison's lines: the report's method page, not its crowded summary
-            result.extras.setdefault("openrocket_lines", []).append(note)
+        notes = ork_launch_notes(design, config, rail if rail_text is None else None,
+                                 air.site_altitude if site_text is None else None)
+        if notes:   # with the OpenRocket comparison's lines: the report's method page, not its crowded summary
+            result.extras.setdefault("openrocket_lines", []).extend(notes)
     day = flight_wind(flight_wind_text) if flight_wind_text else None
     staged = (staged_flight(design, staged_inputs, rail, day, air) if staged_inputs is not None and rocket.motor
               else None)

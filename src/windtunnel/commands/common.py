@@ -160,17 +160,23 @@ def load_input(design, units, axis, nose, material, density, wall, infill, mass_
     return path, rocket
 
 
-def ork_rail_note(design, config, rail: float) -> str | None:
-    """For an .ork flown from another rail than its saved OpenRocket simulation's launch rod (the rail is
-    --rail's, else 1 m: an .ork's simulation settings are not the design's), the sentence saying so."""
+def ork_launch_notes(design, config, rail: float | None, site_altitude: float | None) -> list[str]:
+    """For an .ork flown from another rail or site than its saved OpenRocket simulations (an .ork's simulation
+    settings are not the design's: the rail is --rail's, else 1 m; the site --site-altitude's, else sea level),
+    the sentences saying so and how to match them. ``rail`` / ``site_altitude``: None where the user gave it."""
     if design is None or Path(design).suffix.lower() != ".ork":
-        return None
-    from ..inputs.ork.load import stored_launch_rod
-    rod = stored_launch_rod(design, config)
-    if rod is None or abs(rod - rail) <= 0.05 * rail:   # a 40 in rod for the 1 m default is the same launch
-        return None
-    return (f"OpenRocket's saved simulation of this configuration launched from a {rod:.3g} m rod; here the rail "
-            f"is {rail:.3g} m (--rail \"{rod:.4g} m\" for OpenRocket's)")
+        return []
+    from ..inputs.ork.load import stored_launch_altitude, stored_launch_rod
+    out = []
+    rod = stored_launch_rod(design, config) if rail is not None else None
+    if rod is not None and abs(rod - rail) > 0.05 * rail:   # a 40 in rod for the 1 m default is the same launch
+        out.append(f"OpenRocket's saved simulation of this configuration launched from a {rod:.3g} m rod; here the "
+                   f"rail is {rail:.3g} m (--rail \"{rod:.4g} m\" for OpenRocket's)")
+    site = stored_launch_altitude(design, config) if site_altitude is not None else None
+    if site is not None and abs(site - site_altitude) > 50.0:   # 50 m: under 0.5 % of the air's density
+        out.append(f"OpenRocket's saved simulation of this configuration launched from a site {site:.0f} m above sea "
+                   f"level; here it is {site_altitude:.0f} m (--site-altitude \"{site:.0f} m\" for OpenRocket's)")
+    return out
 
 
 def as_it_is(rocket) -> str:

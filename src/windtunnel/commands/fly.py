@@ -221,7 +221,7 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
         click.echo((staged_cmd.as_json if as_json else staged_cmd.render)(path, stack, launch, staged, plot_path,
                                                                           cds))
         if not as_json:
-            _rail_note(path, rail_text, inputs, launch)
+            _launch_notes(path, rail_text, site_text, inputs, launch)
         if plot_path and not as_json:
             click.echo(f"  plot written to {plot_path}")
         return
@@ -259,16 +259,16 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
         click.echo(to_json(_json(rocket, launch, drag, flight, hand, plot_path)))
     else:
         click.echo(render(rocket, launch, drag, flight, hand))
-        _rail_note(path, rail_text, inputs, launch)
+        _launch_notes(path, rail_text, site_text, inputs, launch)
         if plot_path:
             click.echo(f"  plot written to {plot_path}")
 
 
-def _rail_note(path, rail_text, inputs, launch) -> None:
-    """An .ork flown from the default rail where its OpenRocket simulation had another launch rod: said."""
-    from .common import ork_rail_note
-    note = ork_rail_note(path, inputs.get("config"), launch.rail_length) if rail_text is None else None
-    if note:
+def _launch_notes(path, rail_text, site_text, inputs, launch) -> None:
+    """An .ork flown from the default rail or site where its OpenRocket simulation had another: said."""
+    from .common import ork_launch_notes
+    for note in ork_launch_notes(path, inputs.get("config"), launch.rail_length if rail_text is None else None,
+                                 launch.atmosphere.site_altitude if site_text is None else None):
         click.echo(f"  note: {note}")
 
 

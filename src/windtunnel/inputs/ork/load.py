@@ -83,6 +83,17 @@ def configurations(path: str | Path) -> list[dict]:
 def stored_launch_rod(path: str | Path, config: str | None = None) -> float | None:
     """The launch rod length (m) OpenRocket's saved simulations of the motor configuration flew from (its
     <launchrodlength>); None when none is saved, the saved ones differ, or it is no launch rail."""
+    return _stored_condition(path, config, "launchrodlength", "rail_length")
+
+
+def stored_launch_altitude(path: str | Path, config: str | None = None) -> float | None:
+    """The launch site's altitude above sea level (m) of those simulations (<launchaltitude>), as above."""
+    return _stored_condition(path, config, "launchaltitude", "site_altitude")
+
+
+def _stored_condition(path: str | Path, config: str | None, tag: str, plausible: str) -> float | None:
+    """The value of ``conditions/<tag>`` all the saved simulations of the motor configuration agree on, within
+    ``limits.RANGES[plausible]``; None when none is saved or they differ."""
     from .motor import motor_configuration
     from .read import Reader
     root = ork_container.parse(path)
@@ -90,15 +101,15 @@ def stored_launch_rod(path: str | Path, config: str | None = None) -> float | No
     reader.warnings = []     # motor_configuration's (a stage left out): the loaded design's, said with it
     wanted = motor_configuration(reader, root.find("rocket"), config) or ""
     sims = root.find("simulations")
-    rods = set()
+    values = set()
     for sim in (sims if sims is not None else ()):
         if (sim.findtext("conditions/configid") or "") != wanted:
             continue
         try:
-            rod = float(sim.findtext("conditions/launchrodlength") or "nan")
+            value = float(sim.findtext(f"conditions/{tag}") or "nan")
         except ValueError:
             continue
-        low, high = limits.RANGES["rail_length"].bounds
-        if math.isfinite(rod) and low <= rod <= high:
-            rods.add(round(rod, 4))
-    return rods.pop() if len(rods) == 1 else None
+        low, high = limits.RANGES[plausible].bounds
+        if math.isfinite(value) and low <= value <= high:
+            values.add(round(value, 4))
+    return values.pop() if len(values) == 1 else None
