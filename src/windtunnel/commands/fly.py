@@ -425,7 +425,7 @@ def render(rocket, launch, drag, flight, hand) -> str:
                          f"{st.damping:>14.5f}{fn}{zeta}  {st.guidance}")
         lines.append("  ζ about 0.05–0.3 is well behaved; far below, the rocket oscillates long after a gust; "
                      "far above, it is sluggish and weathercocks")
-    lines += ["", "  drag coefficient against Mach (sea-level Reynolds number at the site):"]
+    lines += ["", "  drag coefficient against Mach (at the Reynolds numbers of the ground air at the site):"]
     for i in range(0, len(f.cd_table), 8):
         lines.append("  " + "  ".join(f"M {mach:.1f}: {c:.3f}" for mach, c in f.cd_table[i:i + 8]))
     if f.warnings:
