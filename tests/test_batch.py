@@ -76,6 +76,19 @@ def test_an_empty_folder_among_others_is_said_and_the_batch_goes_on(run_cli, tmp
     assert len(rows) == 2 and "alpha.toml" in rows[1]
 
 
+
+def test_a_file_named_twice_is_one_row_and_said(run_cli, tmp_path):
+    """A file named and also matched by a glob (`batch alpha.toml 'examples/*.toml'`) is one row: the
+    table does not count it twice, and the terminal says so rather than dropping it unseen."""
+    import shutil
+    shutil.copy(EXAMPLES / "alpha.toml", tmp_path / "alpha.toml")
+    out_csv = tmp_path / "results.csv"
+    code, _, err = run_cli("batch", tmp_path / "alpha.toml", str(tmp_path / "*.toml"), "--workers", "1",
+                           "-o", out_csv)
+    assert code == 0, err
+    assert len(out_csv.read_text().splitlines()) == 2
+    assert "alpha.toml is named 2 times" in err and "one row" in err
+
 def test_report_dir_writes_each_files_report(run_cli, tmp_path):
     import pypdf
     code, _, err = run_cli("batch", EXAMPLES / "alpha.toml", "--workers", "1", "--report-dir", tmp_path / "reports")

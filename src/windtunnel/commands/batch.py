@@ -30,9 +30,9 @@ def command(files, output, as_json, report_dir, paper, workers, scheduler, timeo
     from ..studies.rows import columns
     from .fly import rail_length
 
-    paths, left_out, empty = batch.expand(list(files))
-    for line in empty:   # one empty folder among the class's does not stop the batch
-        click.echo(f"batch: nothing to analyse in {line}", err=True)
+    paths, left_out, notes = batch.expand(list(files))
+    for line in notes:   # one empty folder among the class's does not stop the batch; a repeat is one row
+        click.echo(f"batch: {line}", err=True)
     if left_out:   # a folder's README, its photos, its subfolders: said, so no file is missed unseen
         click.echo(f"batch: left out {len(left_out)} (not a design, mesh or .ork file; a folder inside is not "
                    f"searched: name it, or a glob such as 'dir/**/*.stl'): {', '.join(left_out)}", err=True)

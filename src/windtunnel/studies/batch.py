@@ -26,11 +26,11 @@ def suffixes() -> set[str]:
 
 def expand(arguments: list[str]) -> tuple[list[Path], list[str], list[str]]:
     """The files named; what a folder held that is left out (its other files, its folders: not searched); and
-    the one-line error of each folder or glob with nothing to analyse, which does not stop the others
-    (InputError when nothing is left at all).
+    the notes for the terminal: each folder or glob with nothing to analyse (which does not stop the others;
+    InputError when nothing is left at all), and each file named more than once.
 
     A folder gives its design, mesh and .ork files, a quoted glob its matches; a plain name is kept as given
-    (a missing one becomes its row's error). Each file once, in the order named."""
+    (a missing one becomes its row's error). Each file once, in the order named: one row, however often named."""
     known = suffixes()
     out: list[Path] = []
     left: list[str] = []
@@ -54,8 +54,16 @@ def expand(arguments: list[str]) -> tuple[list[Path], list[str], list[str]]:
             out.append(path)
     if not out and empty:
         raise empty[0]
-    seen: set[Path] = set()
-    return [p for p in out if not (p.resolve() in seen or seen.add(p.resolve()))], left, [e.line() for e in empty]
+    files, times = [], {}
+    for p in out:
+        key = p.resolve()
+        times[key] = times.get(key, 0) + 1
+        if times[key] == 1:
+            files.append(p)
+    notes = [f"nothing to analyse in {e.line()}" for e in empty]
+    notes += [f"{p} is named {times[p.resolve()]} times (by its name, a folder or a glob): one row"
+              for p in files if times[p.resolve()] > 1]
+    return files, left, notes
 
 
 def _matching(pattern: str, known: set[str]) -> list[Path]:
