@@ -168,3 +168,12 @@ def test_an_ork_simulated_at_a_site_says_so_where_it_is_flown_at_sea_level(tmp_p
     assert note in run_cli("analyze", ork)[1]
     assert "launched from a site" not in run_cli("fly", ork, "--site-altitude", "1400 m")[1]
     assert "launched from a site" not in run_cli("analyze", source)[1]   # simulated at sea level: nothing to say
+
+
+def test_pivot_s_rail_exit_is_analyze_s_at_the_site(write_design, run_cli):
+    """The pivot's envelope at rail exit flies the rail in the design's site air, as analyze's does."""
+    path = _design(write_design, HOT_PLAYA)
+    code, out, err = run_cli("pivot", path, "--json")
+    assert code == 0, err
+    assert json.loads(out)["envelope"]["rail_speed"] == pytest.approx(_analyze(run_cli, path)["rail_exit"]["speed"],
+                                                                      rel=1e-12)

@@ -59,14 +59,15 @@ def stability_envelope(exp, rocket, min_margin: float, rail_text, wind_text, lau
     rail exit with its crosswind (envelope.py)."""
     from ..envelope import envelope, with_rail_exit
     from .analyze import wind_limit
-    from .fly import design_rail
+    from .fly import design_rail, design_site
 
     env = envelope(exp.model, {"launch": exp.cg}, min_margin, wind_limit=wind_limit(wind_text))
     if rocket.motor is None or rocket.incomplete:
         return env if not rocket.incomplete else None
     from ..flight.rail import Launch, rail_exit
-    state = rail_exit(rocket, Launch(rail_length=design_rail(path, rail_text, rocket.length_unit)),
-                      launch_cg=launch_cg)
+    launch = Launch(rail_length=design_rail(path, rail_text, rocket.length_unit),
+                    atmosphere=design_site(path, None, None))
+    state = rail_exit(rocket, launch, launch_cg=launch_cg)   # from the design's rail, in its site's air
     return with_rail_exit(env, state.cg, state.speed) if state is not None else env
 
 
