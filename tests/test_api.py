@@ -73,3 +73,24 @@ def test_cli_shim_without_the_dependencies_says_how_to_install(tmp_path):
                          cwd=tmp_path)
     lines = run.stderr.strip().splitlines()
     assert run.returncode == 1 and len(lines) == 1 and "pip install" in lines[0] and "click" in lines[0]
+
+
+def test_a_report_from_python_is_the_command_s_on_the_design_s_own_rail(tmp_path, run_cli):
+    """``windtunnel.report(path)`` assesses the design as ``windtunnel report`` does, from its own
+    ``[launch]`` rail: a 0.5 m rod leaves the Alpha slower, and the crosswind it stands is smaller. It used to
+    fly a 1 m rail whatever the file said, and gave no checks."""
+    import re
+
+    import pypdf
+    text = (EXAMPLES / "alpha.toml").read_text().replace("[motor]", '[launch]\nrail_length = "0.5 m"\n\n[motor]')
+    design = tmp_path / "rod.toml"
+    design.write_text(text.replace('file = "Estes_C6.eng"', 'designation = "C6-5"'))
+
+    def crosswind(pdf) -> str:
+        page = pypdf.PdfReader(pdf).pages[0].extract_text()
+        assert "Rail-exit speed" in page   # the checks are there
+        return re.search(r"crosswind at rail exit, m/s · max ([0-9.]+)", page).group(1)
+    windtunnel.report(design, tmp_path / "api.pdf")
+    assert run_cli("report", design, "-o", tmp_path / "cmd.pdf")[0] == 0
+    windtunnel.report(EXAMPLES / "alpha.toml", tmp_path / "one_metre.pdf")
+    assert crosswind(tmp_path / "api.pdf") == crosswind(tmp_path / "cmd.pdf") != crosswind(tmp_path / "one_metre.pdf")

@@ -40,19 +40,24 @@ def report(design, path, paper: str = "a4", png=None) -> int:
         >>> windtunnel.report("examples/alpha.toml", "alpha-report.pdf")
         5
     """
-    from .analysis import Analysis, analyze
+    from .analysis import Analysis
     from .present import report as report_mod
 
     report_mod.check_names(path, png, fields=("path", "png"))
-    analysis = design if isinstance(design, Analysis) else analyze(_rocket(design))
-    if not isinstance(design, Analysis) and analysis.rocket.motor is not None:   # as ``windtunnel report`` does
-        from .flight.max_mach import add_max_mach
-        from .flight.rail import add_rail_exit
-        from .flight.vehicle import vehicle_of
-        vehicle = vehicle_of(analysis.rocket)   # the rail phase flown once for both
-        add_rail_exit(analysis, vehicle=vehicle)
-        analysis = add_max_mach(analysis, vehicle=vehicle)
+    analysis = design if isinstance(design, Analysis) else _assessed(design)
     return report_mod.write(analysis, path, paper, png=png)
+
+
+def _assessed(design):
+    """The design assessed as ``windtunnel analyze`` assesses it: its checks and go / no-go, and a design
+    file's flights from its own ``[launch]`` rail and site (a ``Rocket`` carries no launch: 1 m, sea level)."""
+    from .model import Rocket
+    from .studies.assess import Conditions, assess, with_own_launch
+    conditions = Conditions()
+    if not isinstance(design, Rocket) and Path(design).suffix.lower() == ".toml":
+        from .inputs.design import launch_conditions
+        conditions = with_own_launch(conditions, launch_conditions(design))
+    return assess(_rocket(design), conditions)
 
 
 def demo(design, path="pivot.gif", start_deg: float = 15.0, free_flight: bool = False, speed: float = 10.0,
