@@ -159,8 +159,8 @@ def test_an_ork_simulated_at_a_site_says_so_where_it_is_flown_at_sea_level(tmp_p
         for name in z.namelist():
             data = z.read(name)
             if name.endswith(".ork"):
-                data, n = re.subn(rb"<launchaltitude>[^<]*</launchaltitude>", b"<launchaltitude>1400.0</launchaltitude>",
-                                  data)
+                data, n = re.subn(rb"<launchaltitude>[^<]*</launchaltitude>",
+                                  b"<launchaltitude>1400.0</launchaltitude>", data)
                 assert n > 0
             out.writestr(name, data)
     note = 'launched from a site 1400 m above sea level; here it is 0 m (--site-altitude "1400 m"'

@@ -10,14 +10,14 @@ import numpy as np
 
 
 def lowest(values_at, rolls: np.ndarray, length: float, rounds: int, samples: int,
-           corners: np.ndarray = np.zeros(0)) -> float:
+           corners: np.ndarray | None = None) -> float:
     """The roll of the least ``values_at(rolls)`` (ties as ``first_lowest``), ``rolls`` sampled ``rounds`` times
     more finely (``samples`` across) between the best one's neighbours, unless the best is one of the
     ``corners`` (a V-shaped minimum is at its corner: nothing between it and its neighbours is lower)."""
     values = np.asarray(values_at(rolls), dtype=float)
     for _ in range(rounds):
         best = first_lowest(values, length)
-        if len(corners) and np.abs(corners - rolls[best]).min() < 1e-9:
+        if corners is not None and len(corners) and np.abs(corners - rolls[best]).min() < 1e-9:
             break
         new = merged(rolls, np.linspace(rolls[max(best - 1, 0)], rolls[min(best + 1, len(rolls) - 1)], samples))
         new = new[~np.isin(new, rolls)]

@@ -144,8 +144,8 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_tex
 
 def staged_flight(design, staged_inputs, rail: float, wind=None, atmosphere=None):
     """The staged flight of a multi-stage DESIGN in ``atmosphere`` (None: sea level), in still air or ``wind``
-    (None for one that does not fly staged): its last upper stage's recovery is what the recovery checks are about, not the
-    stack's booster charge; in a wind, its boost and upper stage give the margin in the wind."""
+    (None for one that does not fly staged): its last upper stage's recovery is what the recovery checks are
+    about, not the stack's booster charge; in a wind, its boost and upper stage give the margin in the wind."""
     from .fly_staged import fly_staged_design, is_staged
     inputs, motor_specs = staged_inputs
     if design is None or not is_staged(design, inputs):

@@ -76,18 +76,15 @@ def design_site(path, site_text: str | None, temperature: float | None):
     return site_air(_conditions(path, site_given(site_text, temperature)))
 
 
-def launch_from(path: Path, given: dict, atmosphere=None):
+def launch_from(path: Path, given: dict):
     """The Launch: the command-line options over the design file's [launch] table over the defaults (its air
-    from them too unless ``atmosphere`` is given)."""
-    import dataclasses
-
+    from them too: the site's)."""
     from .. import limits
     from ..flight.trajectory import Launch
     c = _conditions(path, given)
     if "wind_height" in c:
         limits.check("wind_height", c["wind_height"], "", "--wind-height")
-    launch = Launch.from_conditions(c)
-    return launch if atmosphere is None else dataclasses.replace(launch, atmosphere=atmosphere)
+    return Launch.from_conditions(c)
 
 
 def _with_motor(rocket, spec: str, delay: float | None):

@@ -781,7 +781,8 @@ def launch_table(data: dict, file: str) -> dict:
         out["seed"] = seed
     if t.has("site_altitude"):
         raw = t.data["site_altitude"]
-        if not isinstance(raw, (str, bool)) and t.length_unit not in ("m", "ft"):   # 1190 in a mm file is 1.19 m: a plausible site
+        # 1190 in a mm file is 1.19 m, a plausible site: a bare number only in a file of metres or feet
+        if not isinstance(raw, (str, bool)) and t.length_unit not in ("m", "ft"):
             raise t.error("site_altitude", f"a bare {raw:g} is {raw:g} {t.length_unit} in this file: give the "
                                            f"unit, \"{raw:g} m\" or \"{raw:g} ft\"")
         out["site_altitude"] = limits.check("site_altitude", t.length("site_altitude", limit=None), file,

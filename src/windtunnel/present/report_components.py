@@ -128,8 +128,9 @@ def components_page(pages: Pages, a: Analysis, side_view: bool = False) -> None:
     pages.y += 9.0
     from .summary import site_words
     pages.text("The CP is Barrowman's at each instant's Mach of the point-mass powered flight (vertical, "
-               f"{site_words(a.extras.get('site'))}); the propellant burns in proportion to the impulse delivered, the motor's CG fixed at its "
-               "mid-length. Margin bands: red unstable, yellow marginal, blue overstable.", size=7, color=GREY)
+               f"{site_words(a.extras.get('site'))}); the propellant burns in proportion to the impulse delivered, "
+               "the motor's CG fixed at its mid-length. Margin bands: red unstable, yellow marginal, blue "
+               "overstable.", size=7, color=GREY)
 
 
 def burn_mach(a: Analysis, t: np.ndarray) -> np.ndarray | None:

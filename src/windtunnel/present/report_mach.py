@@ -89,5 +89,6 @@ def mach_page(pages: Pages, a: Analysis) -> None:
                  Column("margin", w * 0.16, "right")], rows, size=8)
     from .summary import site_words
     pages.text("From the point-mass powered flight (vertical, the analysis's rail length, "
-               f"{site_words(a.extras.get('site'))}): the CG at that instant's mass and the CP at that instant's Mach. The verdict takes the smallest of the "
-               "launch, burnout, max-Mach and max-q margins.", size=7, color=GREY)
+               f"{site_words(a.extras.get('site'))}): the CG at that instant's mass and the CP at that instant's "
+               "Mach. The verdict takes the smallest of the launch, burnout, max-Mach and max-q margins.", size=7,
+               color=GREY)

@@ -234,7 +234,8 @@ def _flight_facts(a: Analysis) -> list[str]:
     if f:
         top = f["apogee_altitude"]
         from .summary import site_words
-        text = (f"Flight (no wind, {site_words(a.extras.get('site'))}, {f['method']} method): apogee {top:.0f} m ({top / 0.3048:.0f} ft) "
+        text = (f"Flight (no wind, {site_words(a.extras.get('site'))}, {f['method']} method): "
+                f"apogee {top:.0f} m ({top / 0.3048:.0f} ft) "
                 f"at {f['apogee_time']:.1f} s, max {f['max_speed']:.0f} m/s (Mach {f['max_mach']:.2f})")
         if f["deployment_speed"] is not None:
             err = f["ejection_minus_apogee"]
