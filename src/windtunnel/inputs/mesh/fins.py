@@ -16,6 +16,7 @@ from .protrusions import Protrusion, reference_radius
 
 FIN_MIN_SPAN = 0.25     # of the body radius: a plate standing out less is a ridge or sliver, not a fin
 FIN_MIN_CHORD = 0.5     # of the body radius: the shortest fin root
+TIP_LEVEL = 1e-3        # of the span: outline corners this close below the highest are on the fin's tip edge
 
 
 @dataclass(frozen=True)
@@ -162,6 +163,11 @@ def fin_planform(tris: np.ndarray, p: Protrusion, root_radius: float, dx: float,
         tail = np.arange(last + 1, len(pts))
         keep.append(int(tail[np.argmax(pts[tail, 0])]))
     pts = pts[keep]
+    # One tip edge, not corners microns apart: the axis fitted to a faceted body is off by ~1e-5 rad, which
+    # tilts a straight tip over its chord; the mid-chord sweep is taken between the root's and the tip's
+    # mid-chord, and a tip read as one corner would be the wrong end of it.
+    span = pts[:, 1].max()
+    pts[pts[:, 1] >= (1.0 - TIP_LEVEL) * span, 1] = span
     x_le = float(pts[0, 0])
     pts[:, 0] -= x_le
     return pts, x_le

@@ -1,0 +1,39 @@
+"""What meshes made by other people's tools do that ours did not: each test a reproduction, built here, of
+something a third-party export (OpenSCAD, Fusion 360, yapCAD, …) showed, checked against an independent number.
+"""
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import windtunnel
+from windtunnel import geometry, meshing
+from windtunnel.aero import barrowman
+
+EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
+
+
+def write_stl(path: Path, triangles_m: np.ndarray) -> Path:
+    path.write_bytes(meshing.stl_bytes(triangles_m * 1000.0))     # in mm, as CAD tools write
+    return path
+
+
+def fins_cn_alpha(rocket, mach: float = 0.0) -> float:
+    return sum(c.cn_alpha for c in barrowman.barrowman(rocket, mach=mach).components if c.kind == "fins")
+
+
+def test_swept_fins_on_a_coarsely_faceted_body_keep_their_mid_chord_sweep(tmp_path):
+    """OpenSCAD's $fn = 25 body: the axis fitted to it is off by ~1e-5 rad, so a straight fin tip came out as
+    two corners a micron apart in height, the tip was read as one corner and the mid-chord sweep from the
+    wrong end of it (cos 0.94 for 0.82): the fins' CNα 5 % high, the CP aft, the margin too large."""
+    design = windtunnel.load(EXAMPLES / "alpha.toml")
+    swept = dataclasses.replace(design.fins[0], planform=((0.0, 0.0), (0.04, 0.04), (0.065, 0.04), (0.05, 0.0)))
+    design = dataclasses.replace(design, fins=(swept,))
+    mesh = windtunnel.load(write_stl(tmp_path / "faceted.stl", meshing.rocket_mesh(design, around=25)), units="mm")
+    measured = geometry.fin_planform(mesh.fins[0]).midchord_sweep_cos
+    assert measured == pytest.approx(geometry.fin_planform(swept).midchord_sweep_cos, abs=0.005)
+    # Barrowman on the design's exact planform: the independent number.
+    assert fins_cn_alpha(mesh) == pytest.approx(fins_cn_alpha(design), rel=0.005)
