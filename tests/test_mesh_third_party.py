@@ -37,3 +37,28 @@ def test_swept_fins_on_a_coarsely_faceted_body_keep_their_mid_chord_sweep(tmp_pa
     assert measured == pytest.approx(geometry.fin_planform(swept).midchord_sweep_cos, abs=0.005)
     # Barrowman on the design's exact planform: the independent number.
     assert fins_cn_alpha(mesh) == pytest.approx(fins_cn_alpha(design), rel=0.005)
+
+
+def test_a_strip_along_one_side_does_not_tilt_the_centre_line(tmp_path):
+    """An Estes LTV Scout scale model (OpenSCAD) has two wiring conduits along one side of its lower body:
+    they tilt the principal axis by 0.15°, and the section circles meant to correct it came back to the
+    tilted axis (their points were chosen at the body's radius from that axis), so one of four fins read as
+    a lug. Here: the Alpha design with a 6 mm strip along 60 % of its body, between two fins; the rocket is
+    built along x, so the true axis is known."""
+    import math
+
+    import trimesh
+
+    design = windtunnel.load(EXAMPLES / "alpha.toml")
+    length = max(s.x0 + s.length for s in design.body)
+    radius = max(max(s.r_fore, s.r_aft) for s in design.body)
+    strip = trimesh.creation.cylinder(radius=0.003, height=0.6 * length, sections=64)
+    strip.apply_transform(trimesh.transformations.rotation_matrix(math.pi / 2, [0, 1, 0]))     # along x
+    roll = design.fins[0].roll + math.pi / design.fins[0].count
+    strip.apply_translation([0.98 * length - 0.3 * length, radius * math.cos(roll), radius * math.sin(roll)])
+    tris = np.concatenate([meshing.rocket_mesh(design, lugs=False), strip.triangles.astype(np.float32)])
+    mesh = windtunnel.load(write_stl(tmp_path / "strip.stl", tris), units="mm")
+    axis = np.asarray(mesh.mesh.info["axis_vector"])
+    assert math.degrees(math.acos(min(1.0, abs(axis[0])))) < 0.01      # 0.08° on the old fit
+    assert [f.count for f in mesh.fins] == [design.fins[0].count]
+    assert fins_cn_alpha(mesh) == pytest.approx(fins_cn_alpha(design), rel=0.005)

@@ -10,6 +10,7 @@ from . import sections as mesh_sections
 from .recognise import station_grid
 
 SYMMETRY_CHECK = 4.0    # principal moments closer than this: check which axis the mesh is round about
+CIRCLE_REFITS = 3       # fits of each section's circle to the rays within 3 % of the one before
 
 
 def axis_name(v: np.ndarray) -> str:
@@ -26,29 +27,44 @@ def basis(e1: np.ndarray) -> np.ndarray:
     return np.stack([e1, e2, np.cross(e1, e2)])
 
 
-def circle_centres(st: mesh_sections.Stations, radius: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Least-squares circle (Kåsa) through the body's section points at each station: (x, cy, cz) where good."""
-    pts = np.concatenate([st.a, st.b])
-    k = np.concatenate([st.station, st.station])
-    rho = np.hypot(pts[:, 0], pts[:, 1])
-    near = np.abs(rho - radius[k]) < 0.03 * np.maximum(radius[k], 1e-12)
-    pts, k = pts[near], k[near]
-    y, z = pts[:, 0], pts[:, 1]
-    w = y * y + z * z
-    n = len(st.x)
+def circle_centres(x: np.ndarray, envelope: np.ndarray, radius: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The circle (Kåsa 1976) of the body's outer surface at each station: (x, cy, cz) where good.
+
+    Its points are the outer envelope along each ray (``radial_envelope``: one point per ray, so a finely
+    faceted strip or lug weighs no more than its width, and a tube's inner wall is not among them). First
+    the rays within 20 % of the body radius, then again and again those within 3 % of the circle fitted:
+    a band about the provisional axis instead keeps only the arcs that lie at that distance from it, on both
+    sides of it alike, and the fit comes back to the axis it started from. A strip glued along one side
+    (an Estes scale model's conduits) tilts the principal axis by 0.15°; the centre line must correct it."""
+    bins = envelope.shape[1]
+    theta = (np.arange(bins) + 0.5) * 2 * np.pi / bins       # the rays of radial_envelope
+    y, z = envelope * np.cos(theta), envelope * np.sin(theta)
+    use = np.abs(envelope - radius[:, None]) < 0.2 * radius[:, None]
+    for _ in range(CIRCLE_REFITS):
+        cy, cz, r = _kasa(y, z, use)
+        use = np.abs(np.hypot(y - cy[:, None], z - cz[:, None]) - r[:, None]) < 0.03 * r[:, None]
+    cy, cz, r = _kasa(y, z, use)
+    good = (use.sum(axis=1) >= bins // 4) & (radius > 0.3 * radius.max()) & np.isfinite(cy) & np.isfinite(cz)
+    return x[good], cy[good], cz[good]
+
+
+def _kasa(y: np.ndarray, z: np.ndarray, use: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Per row (station), the least-squares circle y² + z² = 2·cy·y + 2·cz·z + c through the points ``use``
+    marks (Kåsa 1976): (cy, cz, r), NaN where the points do not fix a circle."""
+    w = np.where(use, 1.0, 0.0)
+    q = y * y + z * z
 
     def s(v):
-        return np.bincount(k, weights=v, minlength=n)
+        return (w * v).sum(axis=1)
     m = np.stack([np.stack([4 * s(y * y), 4 * s(y * z), 2 * s(y)], -1),
                   np.stack([4 * s(y * z), 4 * s(z * z), 2 * s(z)], -1),
                   np.stack([2 * s(y), 2 * s(z), s(np.ones_like(y))], -1)], -2)
-    rhs = np.stack([2 * s(y * w), 2 * s(z * w), s(w)], -1)
-    count = np.bincount(k, minlength=n)
-    good = (count >= 8) & (radius > 0.3 * radius.max())
-    good &= np.abs(np.linalg.det(np.where(good[:, None, None], m, np.eye(3)))) > 0
-    sol = np.linalg.solve(np.where(good[:, None, None], m, np.eye(3)[None]),
-                          np.where(good[:, None], rhs, 0.0)[..., None])[..., 0]
-    return st.x[good], sol[good, 0], sol[good, 1]
+    rhs = np.stack([2 * s(y * q), 2 * s(z * q), s(q)], -1)
+    ok = (use.sum(axis=1) >= 8) & (np.abs(np.linalg.det(m)) > 0)
+    sol = np.full((len(y), 3), np.nan)
+    sol[ok] = np.linalg.solve(m[ok], rhs[ok][..., None])[..., 0]
+    r = np.sqrt(np.maximum(sol[:, 2] + sol[:, 0] ** 2 + sol[:, 1] ** 2, 0.0))
+    return sol[:, 0], sol[:, 1], r
 
 
 class Frame:
@@ -166,11 +182,11 @@ def principal_frame(moments, tris32: np.ndarray, centre: np.ndarray, axis: str |
     return Frame(basis(e1), -centroid @ basis(e1).T)
 
 
-def on_centre_line(frame: Frame, st: mesh_sections.Stations, radius: np.ndarray, axis: str | None,
-                   warnings: list[str]) -> Frame:
+def on_centre_line(frame: Frame, st: mesh_sections.Stations, envelope: np.ndarray, radius: np.ndarray,
+                   axis: str | None, warnings: list[str]) -> Frame:
     """``frame`` moved onto the body's own centre line: a line through the circles fitted to its sections
     (with ``--axis`` only shifted onto it, not tilted)."""
-    cx, cy, cz = circle_centres(st, radius)
+    cx, cy, cz = circle_centres(st.x, envelope, radius)
     if len(cx) < 3:
         return frame
     if axis is None:

@@ -183,7 +183,7 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     plates = [q for q in prot if mesh_fins.is_fin(q, float(radius.max()))]
     shape_notes = len(warnings)     # from here on, notes about the rocket's shape (nose end, profile, fins)
     flip = mesh_frame.nose_at_plus(st, radius, plates, o.nose, warnings)
-    frame = mesh_frame.on_centre_line(frame, st, radius, o.axis, warnings)
+    frame = mesh_frame.on_centre_line(frame, st, env, radius, o.axis, warnings)
 
     # --- units: declared by the file, given, or from the body's length and the fins' thickness ----------------
     # The body is measured from the nose to the fins' aft end: a motor or plume sticking out of the tail
