@@ -62,3 +62,32 @@ def test_a_strip_along_one_side_does_not_tilt_the_centre_line(tmp_path):
     assert math.degrees(math.acos(min(1.0, abs(axis[0])))) < 0.01      # 0.08° on the old fit
     assert [f.count for f in mesh.fins] == [design.fins[0].count]
     assert fins_cn_alpha(mesh) == pytest.approx(fins_cn_alpha(design), rel=0.005)
+
+
+@pytest.mark.parametrize("corners", [None, [0, -2, -1]])
+def test_fins_drawn_as_single_surfaces_are_named_not_called_missing(tmp_path, corners):
+    """Blender models (a ground-station rocket; a procedural low-poly one, OBJ) draw fins as planes with no
+    thickness: edge-on they fall between the rays of the section envelope, so the rocket read as 'no fins: a
+    nose and body without fins'; a triangle fin whose open edges the repair closed into a flat pancake then
+    gave a 0.6 mm sliver as its outline, and a verdict. Here: the Alpha body with its three fins as single
+    surfaces (the planform, or a triangle on its root); the verdict must stay incomplete, for the reason that
+    the fins are there and cannot be measured."""
+    import math
+
+    design = windtunnel.load(EXAMPLES / "alpha.toml")
+    fins = design.fins[0]
+    body = meshing.rocket_mesh(dataclasses.replace(design, fins=()), lugs=False)
+    outline = np.asarray(fins.planform) if corners is None else np.asarray(fins.planform)[corners]
+    surfaces = []
+    for roll in fins.fin_angles():
+        c, s = math.cos(roll), math.sin(roll)
+        corner = [np.array([fins.x_root_le + x, (fins.body_radius + y) * c, (fins.body_radius + y) * s])
+                  for x, y in outline]
+        surfaces += [[corner[0], corner[k], corner[k + 1]] for k in range(1, len(corner) - 1)]
+    tris = np.concatenate([body, np.asarray(surfaces, np.float32)])
+    mesh = windtunnel.load(write_stl(tmp_path / "planes.stl", tris), units="mm", mass="50 g")
+    assert mesh.mesh.info["part"] == "unmeasured fins"
+    assert mesh.incomplete and f"{fins.count} fin-sized plate(s)" in mesh.incomplete[0]
+    assert not any("no fins" in w for w in mesh.warnings + mesh.incomplete)
+    result = windtunnel.analyze(mesh)
+    assert result.verdict == "incomplete"

@@ -57,6 +57,13 @@ def _floating_fins(rec: Recognition) -> list[float]:
     return out
 
 
+def _unmeasured_fins(rec: Recognition) -> int:
+    """Fin-sized plates that are in no fin set: their outline could not be cut from the mesh."""
+    members = {i for m in rec.fin_members for i in m}
+    r_max = float(rec.radius.max())
+    return sum(1 for i, p in enumerate(rec.protrusions) if i not in members and is_fin(p, r_max))
+
+
 def _out_of_round(rec: Recognition) -> float:
     """The median over the body's stations of the outline's spread around the axis, in body radii."""
     inside = rec.radius > 0
@@ -88,6 +95,12 @@ def classify(rec: Recognition) -> Kind:
     nose = not rec.front_face
     body = rec.body
     r_max = max(max(s.r_fore, s.r_aft) for s in body)
+    unmeasured = _unmeasured_fins(rec)
+    if unmeasured:     # a fin left out of the CP moves it, either way: no verdict on the rest
+        return Kind("whole" if nose else "part", "unmeasured fins", (
+            f"{unmeasured} fin-sized plate(s) stand out from the body, but no fin outline could be cut from them "
+            "(fins drawn as single surfaces, with no thickness?), so their lift and CP are unknown; give the "
+            "fins their thickness in CAD and export again",))
     if nose and rec.fins:
         return Kind("whole", "rocket", ())
     if rec.fins:

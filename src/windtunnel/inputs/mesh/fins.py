@@ -17,6 +17,7 @@ from .protrusions import Protrusion, reference_radius
 FIN_MIN_SPAN = 0.25     # of the body radius: a plate standing out less is a ridge or sliver, not a fin
 FIN_MIN_CHORD = 0.5     # of the body radius: the shortest fin root
 TIP_LEVEL = 1e-3        # of the span: outline corners this close below the highest are on the fin's tip edge
+CUT_SPAN = 0.5          # of the height a plate stands out: a cut outline reaching less missed the plate
 
 
 @dataclass(frozen=True)
@@ -227,6 +228,11 @@ def fin_sets(tris, st, radius, protrusions, piece, warnings):
                 notes.append(f"a fin's outline could not be cut from the mesh ({type(exc).__name__}): that fin "
                              "is left out of the set's planform")
                 res = None
+            if res is not None and res[0][:, 1].max() < CUT_SPAN * protrusions[i].height:
+                # The cut missed the plate (a fin with no thickness, cut edge-on): a sliver is no outline.
+                notes.append(f"a fin's outline cut from the mesh reaches {res[0][:, 1].max() * 1000:.2f} mm out, "
+                             f"not the {protrusions[i].height * 1000:.1f} mm the fin stands out: left out")
+                res = None
             if res is not None:
                 planforms.append((i, res))
         warnings += sorted(set(notes))
@@ -265,15 +271,20 @@ def fin_sets(tris, st, radius, protrusions, piece, warnings):
     return tuple(out), tuple(member_sets)    # the main (aft-most) set first, as a design lists it
 
 
-def other_parts(protrusions: list[Protrusion], fins: set[int], warnings: list[str]) -> tuple[LaunchLug, ...]:
-    """Protrusions that are not fins: recorded as lugs/buttons (drag and outline, no lift), each explained."""
+def other_parts(protrusions: list[Protrusion], fins: set[int], body_radius: float,
+                warnings: list[str]) -> tuple[LaunchLug, ...]:
+    """Protrusions that are not fins: recorded as lugs/buttons (drag and outline, no lift), each explained.
+    A fin-sized plate whose outline could not be cut is among them, and said to be one."""
     out = []
     for i, p in enumerate(protrusions):
         if i in fins:
             continue
         out.append(LaunchLug(name=f"protrusion {len(out) + 1} (lug?)", x=p.x0, length=p.x1 - p.x0, outer_diameter=p.height,
                              structure=Structure(density=0.0)))
-        warnings.append(f"a protrusion that is not a fin ({p.height * 1000:.1f} mm high, {(p.x1 - p.x0) * 1000:.1f} mm "
-                        f"long at x = {p.x0 * 1000:.1f} mm, roll {math.degrees(p.angle):.0f}°: a launch lug, rail "
-                        "button or pod?) is in the mass and the lateral outline but not in the Barrowman CP")
+        what = "a fin-sized plate whose outline could not be cut" if is_fin(p, body_radius) else \
+            "a protrusion that is not a fin"
+        guess = "" if is_fin(p, body_radius) else ": a launch lug, rail button or pod?"
+        warnings.append(f"{what} ({p.height * 1000:.1f} mm high, {(p.x1 - p.x0) * 1000:.1f} mm long at x = "
+                        f"{p.x0 * 1000:.1f} mm, roll {math.degrees(p.angle):.0f}°{guess}) is in the mass and the "
+                        "lateral outline but not in the Barrowman CP")
     return tuple(out)

@@ -168,7 +168,7 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     cut = np.flatnonzero(np.floor((t_hi - grid[0]) / dx) >= np.ceil((t_lo - grid[0]) / dx))
     t = frame.apply(tris32[cut], centre)
     st = mesh_sections.stations(t, grid)
-    env, outer = mesh_sections.radial_envelope(st, COARSE_BINS, hits=True)
+    env, outer = mesh_sections.radial_envelope(st, COARSE_BINS, hits=True, surfaces=not read.watertight)
     radius = mesh_recognise.body_radius(env)
     if radius.max() <= 0:
         raise InputError(file, "", "no body of revolution found along the long axis (is it a rocket?)")
@@ -203,7 +203,7 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
 
     # --- recognition -----------------------------------------------------------------------------------------
     try:
-        rec = mesh_recognise.recognise(t, warnings)
+        rec = mesh_recognise.recognise(t, warnings, surfaces=not read.watertight)
     except ValueError as exc:
         raise InputError(file, "", f"cannot recognise a rocket in the mesh: {exc}") from None
     kind = mesh_classify.classify(rec)

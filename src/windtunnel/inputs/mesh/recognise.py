@@ -74,11 +74,12 @@ def turned(rec: Recognition, angle: float) -> Recognition:
 
 
 def recognise(tris: np.ndarray, warnings: list[str], stations_count: int = STATIONS,
-              bins: int = ROLL_BINS) -> Recognition:
+              bins: int = ROLL_BINS, surfaces: bool = False) -> Recognition:
+    """``surfaces``: the mesh is open, and may draw fins as single surfaces (``radial_envelope``)."""
     x_min, x_max = float(tris[:, :, 0].min()), float(tris[:, :, 0].max())
     x = station_grid(x_min, x_max, stations_count)
     st = mesh_sections.stations(tris, x)
-    env = mesh_sections.radial_envelope(st, bins)
+    env = mesh_sections.radial_envelope(st, bins, surfaces=surfaces)
     radius = body_radius(env)
     if radius.max() <= 0:
         raise ValueError("no body of revolution found")
@@ -114,7 +115,7 @@ def recognise(tris: np.ndarray, warnings: list[str], stations_count: int = STATI
         pr[gap] = np.interp(px[gap], px[~gap], pr[~gap])
     body = profile_segments(px - x_min, pr, warnings)
     fins, members = fin_sets(tris, st, radius, prot, piece, warnings)
-    lugs = other_parts(prot, {i for m in members for i in m}, warnings)
+    lugs = other_parts(prot, {i for m in members for i in m}, float(radius.max()), warnings)
     _report_pointed_tail(body, fins, warnings)
     _report_tail_tube(body, fins, warnings)
     return Recognition(stations=st, radius=radius, envelope=env, length=length - x_min, body=body, fins=fins,

@@ -68,11 +68,14 @@ def _cut(p: np.ndarray, q: np.ndarray, xs: np.ndarray) -> np.ndarray:
     return p[:, 1:] + t * (q[:, 1:] - p[:, 1:])
 
 
-def radial_envelope(st: Stations, bins: int, hits: bool = False):
+def radial_envelope(st: Stations, bins: int, hits: bool = False, surfaces: bool = False):
     """ρ(x_k, θ_j): the farthest crossing of the section boundary along the ray at θ_j = (j + ½)·2π/bins.
 
     Each segment is tested only against the rays inside its own angular span. 0 where a ray meets nothing.
     With ``hits``, also the triangles that make the outer envelope (for checking their normals point out).
+    With ``surfaces`` (an open mesh, which may draw a fin as one surface with no thickness), a segment that
+    runs outward between two rays (such a fin cut edge-on) counts at the ray nearest it, as far out as it
+    reaches; a closed mesh's envelope stays the exact crossings, whatever its triangulation.
     """
     a, b = st.a, st.b
     ta, tb = np.arctan2(a[:, 1], a[:, 0]), np.arctan2(b[:, 1], b[:, 0])
@@ -92,6 +95,12 @@ def radial_envelope(st: Stations, bins: int, hits: bool = False):
     with np.errstate(invalid="ignore", divide="ignore"):
         rho = (pa[:, 0] * dd[:, 1] - pa[:, 1] * dd[:, 0]) / denom
     rho = np.where(np.isfinite(rho), rho, np.hypot(pa[:, 0], pa[:, 1]))
+    if surfaces:
+        ra, rb = np.hypot(a[:, 0], a[:, 1]), np.hypot(b[:, 0], b[:, 1])
+        lone = np.flatnonzero((n == 0) & (np.abs(rb - ra) > np.maximum(ra, rb) * np.abs(d)))
+        rep = np.concatenate([rep, lone])
+        j = np.concatenate([j, np.floor((ta[lone] + 0.5 * d[lone]) / step).astype(np.int64)])
+        rho = np.concatenate([rho, np.maximum(ra[lone], rb[lone])])
     out = np.zeros(len(st.x) * bins)
     cell = st.station[rep] * bins + (j % bins)
     np.maximum.at(out, cell, rho)
