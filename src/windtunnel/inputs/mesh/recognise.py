@@ -75,7 +75,8 @@ def turned(rec: Recognition, angle: float) -> Recognition:
 
 def recognise(tris: np.ndarray, warnings: list[str], stations_count: int = STATIONS,
               bins: int = ROLL_BINS, surfaces: bool = False) -> Recognition:
-    """``surfaces``: the mesh is open, and may draw fins as single surfaces (``radial_envelope``)."""
+    """``surfaces``: the file was not closed (open, or closed by repair), and may draw fins as single
+    surfaces (``radial_envelope``)."""
     x_min, x_max = float(tris[:, :, 0].min()), float(tris[:, :, 0].max())
     x = station_grid(x_min, x_max, stations_count)
     st = mesh_sections.stations(tris, x)

@@ -73,9 +73,9 @@ def radial_envelope(st: Stations, bins: int, hits: bool = False, surfaces: bool 
 
     Each segment is tested only against the rays inside its own angular span. 0 where a ray meets nothing.
     With ``hits``, also the triangles that make the outer envelope (for checking their normals point out).
-    With ``surfaces`` (an open mesh, which may draw a fin as one surface with no thickness), a segment that
-    runs outward between two rays (such a fin cut edge-on) counts at the ray nearest it, as far out as it
-    reaches; a closed mesh's envelope stays the exact crossings, whatever its triangulation.
+    With ``surfaces`` (a file that was not closed, which may draw a fin as one surface with no thickness),
+    a segment that runs outward between two rays (such a fin cut edge-on) counts at the ray nearest it, as
+    far out as it reaches; a closed file's envelope stays the exact crossings, whatever its triangulation.
     """
     a, b = st.a, st.b
     ta, tb = np.arctan2(a[:, 1], a[:, 0]), np.arctan2(b[:, 1], b[:, 0])
