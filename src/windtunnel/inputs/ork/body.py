@@ -126,15 +126,16 @@ def segment(m, spec: dict) -> BodySegment:
     if thickness_text == "filled" or flag(el, "filled"):
         thickness = None                      # a solid part
     else:
-        thickness = m.length(el, "thickness", default=None)
-        if thickness is not None and thickness >= r_max:
+        # None given: SymmetricComponent.DEFAULT_THICKNESS, clamped to the radius (setThickness)
+        thickness = m.default(el, "thickness", 0.002, "SymmetricComponent's wall")
+        if thickness >= r_max:
             thickness = None                  # a wall as thick as the radius is solid
         elif thickness == 0:
             m.warnings.append(f"{name}: zero wall thickness; counted as massless")
             return _segment(m, spec, kind, name, shape, parameter, Structure(density=0.0, thickness=None,
                                                                           material=material))
     if density == 0:
-        m.warnings.append(f"{name}: no material density in the file; counted as massless")
+        m.warnings.append(f"{name}: material density 0 in the file; counted as massless")
     return _segment(m, spec, kind, name, shape, parameter,
                     Structure(density=density, thickness=thickness, material=material))
 
@@ -149,7 +150,9 @@ def _shape(m, el, spec) -> tuple[str, float | None]:
     name = name_of(el)
     raw = (el.findtext("shape") or "conical").strip().lower()
     if raw not in SHAPES:
-        raise m.error(el, "shape", f"unknown shape {raw!r} (conical, ogive, ellipsoid, power, parabolic, haack)")
+        hint = "; a Von Kármán nose is haack with shapeparameter 0, an LV-Haack 0.333" if "karman" in raw or \
+            "haack" in raw else ""
+        raise m.error(el, "shape", f"unknown shape {raw!r} (conical, ogive, ellipsoid, power, parabolic, haack{hint})")
     shape = SHAPES[raw]
     p = m.number(el, "shapeparameter")
     if shape == "ogive":
@@ -188,7 +191,12 @@ def shoulders(m, spec, seg: BodySegment) -> None:
         radius = m.length(el, f"{which}shoulderradius", 0.0)
         if length <= 1e-3 or radius <= 0:   # OpenRocket ignores shoulders of 1 mm or less
             continue
-        t = min(m.length(el, f"{which}shoulderthickness", radius), radius)
+        t = min(m.length(el, f"{which}shoulderthickness", 0.0), radius)   # Transition: 0 unless given
+        if t <= 0:
+            if el.find(f"{which}shoulderthickness") is None:
+                m.say(f"{seg.name}: the {which} shoulder has no <{which}shoulderthickness>; massless, as in "
+                      "OpenRocket (Transition: 0 unless given)")
+            continue
         inner = max(radius - t, 0.0)
         centre = x_joint + direction * length / 2.0
         parts = [tube(density, radius, inner, length, centre)]

@@ -101,6 +101,8 @@ def parse(path: str | Path):
         raise InputError(file, "XML", f"not well-formed ({exc}); not an OpenRocket design?") from None
     except (ValueError, LookupError) as exc:   # expat: "multi-byte encodings are not supported", unknown ones
         raise InputError(file, "XML", f"unsupported text encoding ({exc}); OpenRocket writes UTF-8") from None
+    if root.tag.startswith("{"):   # a generator's xmlns="…": OpenRocket's own files have none; read the tags bare
+        _strip_namespaces(root)
     if root.tag == "RockSimDocument":   # a RockSim .rkt renamed: OpenRocket opens those (RockSim import)
         raise InputError(file, "XML", "is a RockSim design (<RockSimDocument>), not an OpenRocket one: open it in "
                                       "OpenRocket and save it as .ork")
@@ -115,3 +117,12 @@ def parse(path: str | Path):
     return root
 
 
+
+
+def _strip_namespaces(root) -> None:
+    """Tags and attribute names without their ``{namespace}`` (ElementTree spells a namespaced tag so)."""
+    for el in root.iter():
+        if isinstance(el.tag, str) and el.tag.startswith("{"):
+            el.tag = el.tag.split("}", 1)[1]
+        for key in [k for k in el.attrib if k.startswith("{")]:
+            el.attrib[key.split("}", 1)[1]] = el.attrib.pop(key)

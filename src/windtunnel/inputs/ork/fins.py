@@ -22,7 +22,7 @@ def fin_set(m, el, frame: Frame, in_pod: bool = False) -> None:
     limits.check_count("fin_sets", len(m.out.fins) + 1, m.file, "fin sets")
     count = int(limits.check("fin_count", m.number(el, "fincount", m.number(el, "instancecount", 3)),
                              m.file, f"{el.tag} '{name}'.fincount"))
-    thickness = m.length(el, "thickness", required=True)
+    thickness = m.default(el, "thickness", 0.003, "FinSet's")
     if thickness <= 0:
         raise m.error(el, "thickness", "must be > 0")
     kind, points = planform(m, el)

@@ -15,7 +15,7 @@ ork_recovery, ork_motor and ork_overrides (mass/CG overrides).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -122,12 +122,15 @@ class Mapper(Reader):
         ref = (rocket_el.findtext("referencetype") or "maximum").strip()
         if ref not in ("maximum", ""):
             self.warnings.append(f"OpenRocket reference type '{ref}' replaced by the maximum body diameter")
-        return Rocket(name=name, body=tuple(self.out.segments), fins=tuple(self.out.fins),
-                      masses=tuple(m for m in self.out.masses if m.mass > 0), motor=motor, recovery=recovery,
-                      lugs=tuple(self.out.lugs), tube_fins=tuple(self.out.tube_fins), pods=tuple(self.out.pods),
-                      source=self.file, length_unit="mm", mass_unit="g", drogue=drogue,
-                      warnings=tuple(self.warnings), incomplete=tuple(self.incomplete),
-                      upper_motors=self.out.upper_motors)
+        rocket = Rocket(name=name, body=tuple(self.out.segments), fins=tuple(self.out.fins),
+                        masses=tuple(m for m in self.out.masses if m.mass > 0), motor=motor, recovery=recovery,
+                        lugs=tuple(self.out.lugs), tube_fins=tuple(self.out.tube_fins), pods=tuple(self.out.pods),
+                        source=self.file, length_unit="mm", mass_unit="g", drogue=drogue,
+                        warnings=tuple(self.warnings), upper_motors=self.out.upper_motors)
+        if mass_mod.combine(mass_mod.structure_parts(rocket)).mass <= 0:   # a CG at the nose tip, or the motor's
+            self.incomplete.append("no part of the airframe has mass in the file (each material's density or "
+                                   "mass override is 0), so it has no CG: give the parts their materials")
+        return replace(rocket, incomplete=tuple(self.incomplete))
 
     def _motor_configuration(self, rocket_el) -> str | None:
         """The chosen flight configuration's id (ork_compare asks for it too)."""
@@ -177,7 +180,7 @@ class Mapper(Reader):
         radial offset; their inner parts are mass items of the rocket. Side boosters are mapped as pods:
         their motors are not fired."""
         name = name_of(el)
-        count = int(limits.check("pod_count", self.number(el, "instancecount", 1), self.file,
+        count = int(limits.check("pod_count", self.number(el, "instancecount", 2), self.file,   # PodSet: 2
                                  f"{el.tag} '{name}'.instancecount"))
         sub = Mapper(self.file, self.root)
         sub.config = self.config
@@ -233,7 +236,7 @@ class Mapper(Reader):
         relative = value + parent's outer radius + the pod's own, surface = parent's + pod's."""
         p = el.find("radiusoffset")
         value = self.number(el, "radiusoffset", 0.0)
-        method = (p.get("method", "free") if p is not None else "free").lower()
+        method = (p.get("method", "relative") if p is not None else "relative").lower()   # PodSet: RELATIVE
         own = max((max(s.r_fore, s.r_aft) for s in segments), default=0.0)
         parent = frame.inner_radius if frame.outer is None else float(np.max(frame.outer(
             np.array([frame.x0, frame.x0 + frame.length]))))

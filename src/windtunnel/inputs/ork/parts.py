@@ -34,7 +34,7 @@ def inner_tube_ranges(m, siblings, frame: Frame) -> list[tuple[float, float, flo
         if s.tag == "innertube":
             length = m.length(s, "length", 0.0)
             x0 = m.place(s, frame, length)
-            out.append((x0, x0 + length, m.length(s, "outerradius", 0.0)))
+            out.append((x0, x0 + length, m.length(s, "outerradius", 0.0095)))   # InnerTube default
     return out
 
 
@@ -45,9 +45,8 @@ def _last_mass(m) -> list[tuple[str, int]]:
 def inner_tube(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, float]:
     name = name_of(el, "inner tube")
     length = m.length(el, "length", required=True)
-    ro = m.length(el, "outerradius", frame.inner_radius)
-    t = m.length(el, "thickness", ro)
-    ri = max(ro - t, 0.0)
+    ro = m.default(el, "outerradius", 0.0095, "InnerTube's, an A–C motor tube")
+    ri = max(ro - m.default(el, "thickness", 0.0005, "InnerTube's"), 0.0)
     x0 = m.place(el, frame, length)
     config = (el.findtext("clusterconfiguration") or "single").strip().lower()
     count = CLUSTER.get(config) or next((int(c) for c in config if c.isdigit()), 1)
@@ -66,7 +65,7 @@ def coupler(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, float]:
     name = name_of(el, "tube coupler")
     length = m.length(el, "length", required=True)
     ro = m.outer_radius(el, frame)
-    ri = max(ro - m.length(el, "thickness", ro), 0.0)
+    ri = max(ro - m.default(el, "thickness", 0.002, "TubeCoupler's"), 0.0)
     x0 = m.place(el, frame, length)
     density, _ = m.material(el)
     m.out.masses.append(MassItem(name, *tube(density, ro, ri, length, x0 + length / 2)))
@@ -85,7 +84,7 @@ def ring(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, float]:
     if el.tag == "bulkhead":
         ri = 0.0
     elif el.tag == "engineblock":
-        ri = max(ro - m.length(el, "thickness", ro), 0.0)
+        ri = max(ro - m.default(el, "thickness", 0.005, "EngineBlock's"), 0.0)
     elif is_auto(el, "innerradius") or el.find("innerradius") is None:
         ri = max((r for a, b, r in tubes if b >= x0 and a <= x0 + length), default=0.0)
     else:
@@ -100,9 +99,9 @@ def ring(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, float]:
 
 def launch_lug(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, float]:
     name = name_of(el, "launch lug")
-    length = m.length(el, "length", required=True)
-    ro = m.length(el, "radius", required=True)
-    ri = max(ro - m.length(el, "thickness", 0.0), 0.0)
+    length = m.default(el, "length", 0.03, "LaunchLug's")
+    ro = m.default(el, "radius", 0.005, "LaunchLug's")
+    ri = max(ro - m.default(el, "thickness", 0.001, "LaunchLug's"), 0.0)
     x0 = m.place(el, frame, length)
     density, material = m.material(el)
     l0 = len(m.out.lugs)

@@ -35,16 +35,37 @@ def name_of(el, default: str | None = None) -> str:
 # OpenRocket ExternalComponent.Finish → flight/drag.py FINISHES (the same roughness heights, Niskanen Table 3.2).
 FINISHES = {"rough": "rough", "unfinished": "unfinished", "normal": "regular", "smooth": "smooth",
             "polished": "polished", "mirror": "polished"}
+# Newer OpenRocket finishes with no equal in FINISHES (ExternalComponent.Finish: 250, 5 and 0.5 µm) → the drag
+# finish of the nearest roughness height on a log scale (flight/drag.py: unfinished 150 µm, polished 2 µm).
+OTHER_FINISHES = {"roughunfinished": ("unfinished", 250), "optimum": ("polished", 5), "finishpolished": ("polished", 0.5)}
 FIN_SECTIONS = ("square", "rounded", "airfoil")
+# OpenRocket's default materials when a file names none (ApplicationPreferences: the user's per-component
+# preference, Cardboard / Ripstop nylon / Elastic cord unless changed; RailButton's constructor: Delrin).
+DEFAULT_MATERIALS = {"bulk": (680.0, "Cardboard"), "surface": (0.067, "Ripstop nylon"),
+                     "line": (0.0018, "Elastic cord (round 2 mm, 1/16 in)"), "railbutton": (1420.0, "Delrin")}
+DENSITY_UNITS = {"bulk": "kg/m³", "surface": "kg/m²", "line": "kg/m"}
+# Where a component with no <axialoffset>/<position> sits in its parent: its OpenRocket constructor's AxialMethod
+# (FinSet, TubeFinSet, InternalComponent, PodSet: BOTTOM; MassObject: TOP; LaunchLug, RailButton: MIDDLE).
+AXIAL_DEFAULTS = {**dict.fromkeys(("trapezoidfinset", "ellipticalfinset", "freeformfinset", "tubefinset",
+                                   "innertube", "tubecoupler", "centeringring", "bulkhead", "engineblock",
+                                   "podset", "parallelstage", "boosterset"), "bottom"),
+                  **dict.fromkeys(("masscomponent", "shockcord", "parachute", "streamer"), "top"),
+                  **dict.fromkeys(("launchlug", "railbutton"), "middle")}
 
 
 def finish(m, el) -> str:
-    """A component's ``<finish>`` as a drag finish; OpenRocket's default "normal" (regular paint) when absent."""
+    """A component's ``<finish>`` as a drag finish; OpenRocket's default "normal" (regular paint) when absent.
+    A finish of newer OpenRocket with no equal among ours takes the nearest roughness, said once."""
     raw = (el.findtext("finish") or "normal").strip().lower()
-    if raw not in FINISHES:
-        m.warnings.append(f"{name_of(el)}: finish {raw!r} is not known; regular paint used for its friction")
-        return "regular"
-    return FINISHES[raw]
+    if raw in FINISHES:
+        return FINISHES[raw]
+    if raw in OTHER_FINISHES:
+        near, microns = OTHER_FINISHES[raw]
+        m.say(f"{name_of(el)}: OpenRocket finish {raw!r} ({microns:g} µm) taken as {near}, the nearest roughness "
+              "windtunnel models, for its friction")
+        return near
+    m.say(f"{name_of(el)}: finish {raw!r} is not known; regular paint used for its friction")
+    return "regular"
 
 
 def fin_section(m, el) -> str:
@@ -71,6 +92,7 @@ class Reader:
 
     def __init__(self, file: str):
         self.file = file
+        self.warnings: list[str] = []
 
     def error(self, el, tag: str, message: str) -> InputError:
         return InputError(self.file, f"{el.tag} '{el.findtext('name', '?')}'.{tag}", message)
@@ -104,12 +126,18 @@ class Reader:
             limits.check("length", value, self.file, f"{el.tag} '{el.findtext('name', '?')}'.{tag}")
         return value
 
-    def material(self, el, tag: str = "material") -> tuple[float, str]:
+    def material(self, el, tag: str = "material", kind: str = "bulk") -> tuple[float, str]:
+        """(density, name) of the component's ``<tag>``. None given, or one without a density (OpenRocket's
+        MaterialSetter ignores that one): OpenRocket's default material of the ``kind`` (bulk, surface, line),
+        said in a warning."""
         m = el.find(tag)
-        if m is None:
-            return 0.0, ""
+        if m is None or m.get("density") is None:
+            density, name = DEFAULT_MATERIALS["railbutton" if el.tag == "railbutton" else kind]
+            self.say(f"{name_of(el)}: no <{tag}>{' density' if m is not None else ''} in the file; OpenRocket's "
+                     f"default {name} ({density:g} {DENSITY_UNITS[kind]}) used")
+            return density, name
         try:
-            density = float(m.get("density", "0"))
+            density = float(m.get("density"))
         except ValueError:
             raise self.error(el, tag, f"density {m.get('density')!r} is not a number") from None
         if density < 0 or not math.isfinite(density):
@@ -118,21 +146,46 @@ class Reader:
             limits.check("density", density, self.file, f"{el.tag} '{el.findtext('name', '?')}'.{tag}")
         return density, (m.text or "").strip()
 
+    def say(self, warning: str) -> None:
+        """A warning, once (a component's material is read for its body and again for its shoulders)."""
+        if warning not in self.warnings:
+            self.warnings.append(warning)
+
+    def default(self, el, tag: str, value: float, what: str, unit: str = "mm") -> float:
+        """``<tag>`` as a length, else OpenRocket's default ``value`` (``what`` names its source), said once."""
+        given = self.length(el, tag)
+        if given is not None:
+            return given
+        shown = f"{1000 * value:g} mm" if unit == "mm" else f"{value:g} {unit}"
+        self.say(f"{name_of(el)}: no <{tag}> in the file; OpenRocket's default {shown} used ({what})")
+        return value
+
     def placement(self, el) -> tuple[str, float]:
-        """(method, value) of ``axialoffset`` (1.5+) or ``position`` (older files)."""
+        """(method, value) of ``axialoffset`` (1.5+) or ``position`` (older files); OpenRocket writes both, the
+        same. None: ("", 0) (the component's default place, ``AXIAL_DEFAULTS``)."""
+        found = []
         for tag, attr in (("axialoffset", "method"), ("position", "type")):
             p = el.find(tag)
-            if p is not None:
-                try:
-                    return p.get(attr, "top").lower(), float((p.text or "0").strip())
-                except ValueError:
-                    raise self.error(el, tag, f"not a number ({p.text!r})") from None
-        return "", 0.0
+            if p is None:
+                continue
+            method = (p.get(attr) or p.get("method") or p.get("type") or "").strip().lower()
+            if not method:   # OpenRocket's AxialPositionSetter ignores it: the part would move to its default
+                raise self.error(el, tag, f"has no {attr}= attribute (top, middle, bottom, absolute, after): "
+                                          "where the offset is measured from is not said")
+            value = self.number(el, tag, 0.0)
+            found.append((tag, method, value))
+        if len(found) == 2 and (found[0][1] != found[1][1] or not math.isclose(found[0][2], found[1][2],
+                                                                                 rel_tol=0, abs_tol=1e-9)):
+            (_, m1, v1), (_, m2, v2) = found
+            raise self.error(el, "axialoffset", f"says {m1} {v1:g} m but <position> says {m2} {v2:g} m (OpenRocket "
+                                                "writes both the same; was one edited by hand or by a script?)")
+        return (found[0][1], found[0][2]) if found else ("", 0.0)
 
     def place(self, el, frame: Frame, length: float) -> float:
         """Fore end of a component of ``length`` inside ``frame``, from the nose tip."""
         method, value = self.placement(el)
-        if method in ("", "top"):
+        method = method or AXIAL_DEFAULTS.get(el.tag, "top")
+        if method == "top":
             return frame.x0 + value
         if method == "middle":
             return frame.x0 + (frame.length - length) / 2.0 + value

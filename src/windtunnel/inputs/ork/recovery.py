@@ -14,8 +14,8 @@ STREAMER_CD = 0.3        # the design-file default for streamers (OpenRocket est
 
 def _packed(m, el, frame: Frame, name: str, mass: float) -> tuple[list, float]:
     """Add a packed item (CG at the middle of its packed length); (its reference, its fore end)."""
-    length = m.length(el, "packedlength", 0.0)
-    radius = m.length(el, "packedradius", 0.0)
+    length = m.default(el, "packedlength", 0.025, "MassObject's packed length")   # MassObject(): 25 × 12.5 mm
+    radius = m.length(el, "packedradius", 0.0125)
     x0 = m.place(el, frame, length)
     m.out.masses.append(MassItem(name, mass, x0 + length / 2, mass * (radius**2 / 4 + length**2 / 12)))
     return [("mass", len(m.out.masses) - 1)], x0
@@ -27,20 +27,20 @@ def mass_component(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, 
 
 def shock_cord(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, float]:
     name = name_of(el, "shock cord")
-    density, _ = m.material(el)   # line material, kg/m
-    return _packed(m, el, frame, name, density * m.length(el, "cordlength", 0.0))
+    density, _ = m.material(el, kind="line")   # kg/m
+    return _packed(m, el, frame, name, density * m.length(el, "cordlength", 0.4))   # ShockCord(): 0.4 m
 
 
 def recovery_device(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, float]:
     """Parachute: canopy area × surface density + lines × line density (OpenRocket Parachute)."""
     name = name_of(el)
-    density, _ = m.material(el)    # surface material, kg/m²
+    density, _ = m.material(el, kind="surface")    # kg/m²
     cd_text = (el.findtext("cd") or "auto").strip()
     if el.tag == "parachute":
-        d = m.length(el, "diameter", required=True)
-        line_density, _ = m.material(el, "linematerial")
-        mass = density * math.pi * d * d / 4 + (m.number(el, "linecount", 0.0) *
-                                               m.length(el, "linelength", 0.0) * line_density)
+        d = m.default(el, "diameter", 0.3, "Parachute's")
+        lines = m.number(el, "linecount", 6.0) * m.length(el, "linelength", 0.3)   # Parachute(): 6 lines of 0.3 m
+        line_density = m.material(el, "linematerial", "line")[0] if lines > 0 else 0.0
+        mass = density * math.pi * d * d / 4 + lines * line_density
         cd = PARACHUTE_CD if cd_text == "auto" else m.number(el, "cd")
         rec = Recovery(kind="parachute", diameter=d, cd=cd)
     else:
