@@ -128,6 +128,9 @@ def segment(m, spec: dict) -> BodySegment:
     else:
         # None given: SymmetricComponent.DEFAULT_THICKNESS, clamped to the radius (setThickness)
         thickness = m.default(el, "thickness", 0.002, "SymmetricComponent's wall")
+        if thickness > 2 * r_max:             # OpenRocket never writes a wall over the radius (it clamps it)
+            raise m.error(el, "thickness", f"{1000 * thickness:g} mm is more than the whole diameter "
+                                           f"({2000 * r_max:g} mm); a solid part is <thickness>filled</thickness>")
         if thickness >= r_max:
             thickness = None                  # a wall as thick as the radius is solid
         elif thickness == 0:

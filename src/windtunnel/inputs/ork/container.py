@@ -109,7 +109,7 @@ def parse(path: str | Path):
     if root.tag != "openrocket":
         raise InputError(file, "XML", f"root element is <{root.tag}>, not <openrocket>: not an OpenRocket design")
     version = root.get("version", "")
-    if version not in KNOWN_VERSIONS:
+    if version not in KNOWN_VERSIONS and not (version == "" or version.startswith("1.")):   # 1.x: a warning (map)
         raise InputError(file, "openrocket.version", f"unknown file version {version!r} "
                                                      f"(this reader knows {KNOWN_VERSIONS[0]}–{KNOWN_VERSIONS[-1]})")
     if root.find("rocket") is None:

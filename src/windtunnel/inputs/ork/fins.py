@@ -25,6 +25,7 @@ def fin_set(m, el, frame: Frame, in_pod: bool = False) -> None:
     thickness = m.default(el, "thickness", 0.003, "FinSet's")
     if thickness <= 0:
         raise m.error(el, "thickness", "must be > 0")
+    limits.check("fin_thickness", thickness, m.file, f"{el.tag} '{name}'.thickness")
     kind, points = planform(m, el)
     root = float(points[-1, 0] - points[0, 0])
     x_le = m.place(el, frame, root)

@@ -22,7 +22,7 @@ import numpy as np
 from ... import limits, mass as mass_mod
 from ...errors import InputError
 from ...model import MassItem, Pod, Rocket
-from . import body as ork_body, fins as ork_fins, motor as ork_motor
+from . import body as ork_body, container as ork_container, fins as ork_fins, motor as ork_motor
 from . import overrides as ork_overrides, parts as ork_parts, recovery as ork_recovery
 from .body import BODY_TAGS
 from .fins import FIN_TAGS
@@ -93,6 +93,12 @@ class Mapper(Reader):
         if unknown:
             raise InputError(self.file, "--motor", f"stage {unknown[0]} is not in the design "
                                                   f"(stages 1–{len(chosen)}, numbered from the top)")
+        version = self.root.get("version")
+        if version not in ork_container.KNOWN_VERSIONS:   # OpenRocketHandler: "attempting to read file anyway"
+            said = f"'s version {version!r} is not one" if version else " has no version, so not one"
+            self.say(f"the OpenRocket file{said} this reader knows ({ork_container.KNOWN_VERSIONS[0]}–"
+                     f"{ork_container.KNOWN_VERSIONS[-1]}); read as {ork_container.KNOWN_VERSIONS[-1]}, as OpenRocket "
+                     "reads an unknown version")
         self.config = self._motor_configuration(rocket_el)
         frames = ork_body.stack(self, chosen)
         if not self.out.segments:
@@ -154,10 +160,12 @@ class Mapper(Reader):
             mark = self.out.mark()
             own, x0 = handler(self, el, frame, stage_index, tubes)
             ork_overrides.apply(self, el, x0, own, ork_overrides.refs_since(self, mark))
-        elif tag in BODY_TAGS:
-            self.warnings.append(f"{name_of(el)}: a {tag} inside another component is not modelled; ignored")
-        else:
-            self.warnings.append(f"{name_of(el)}: OpenRocket component <{tag}> is not mapped; ignored")
+        elif tag == "subcomponents" and not len(el):
+            return   # a generator's stray empty <subcomponents/>: nothing in it
+        else:   # its mass, drag or lift would be missing from the margin (a newer OpenRocket's part, a plugin's)
+            what = f"a {tag} inside another component" if tag in BODY_TAGS else f"OpenRocket component <{tag}>"
+            self.warnings.append(f"{name_of(el)}: {what} is not mapped; ignored")
+            self.incomplete.append(f"{name_of(el)}: {what} is not modelled (its mass and aerodynamics are missing)")
 
     def _body_children(self, spec: dict, seg_index: int, stage_index: int) -> None:
         """A body component's shoulders, its parts, its motor mount, then its overrides."""

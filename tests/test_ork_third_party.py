@@ -1,0 +1,230 @@
+""".ork files OpenRocket did not write: web tools, simulators' exports, scripts, older and newer OpenRocket.
+
+Such files leave out what OpenRocket always writes (materials, walls, placements, ids, finishes, motor
+configurations). OpenRocket opens them with each component's constructor defaults (core/rocketcomponent:
+Cardboard 680 kg/m³, a 2 mm wall, 3 mm fins at the BOTTOM of their tube, mass objects at the TOP, lugs in
+the MIDDLE, ...); so must we, saying so, and refuse what it would not read or what is not physical.
+The expected numbers are written out by hand: ρ·V of tubes and plates, Barrowman (1967) for the CP.
+"""
+from __future__ import annotations
+
+import math
+import xml.etree.ElementTree as ET
+import zipfile
+from pathlib import Path
+
+import pytest
+
+from windtunnel import analyze, load
+from windtunnel.errors import InputError
+from windtunnel.mass import structure_parts
+
+DATA = Path(__file__).parent / "data" / "ork"
+CARDBOARD = 680.0      # OpenRocket's default bulk material (ApplicationPreferences)
+
+# A script's rocket: a conical nose, a tube and trapezoidal fins, with only the shape given.
+BARE = """<?xml version="1.0" encoding="utf-8"?>
+<openrocket version="{version}" creator="rocket-gen.py 0.3">
+  <rocket><name>Script rocket</name>
+    <subcomponents><stage><name>Sustainer</name><subcomponents>
+      <nosecone><name>Nose</name><length>0.1</length><shape>conical</shape><aftradius>0.0125</aftradius></nosecone>
+      <bodytube><name>Body</name><length>0.3</length><radius>0.0125</radius>
+        <subcomponents>
+          <trapezoidfinset><name>Fins</name><fincount>3</fincount><rootchord>0.05</rootchord>
+            <tipchord>0.03</tipchord><height>0.03</height><sweeplength>0.02</sweeplength></trapezoidfinset>
+          {extra}
+        </subcomponents></bodytube>
+    </subcomponents></stage></subcomponents>
+  </rocket>
+</openrocket>
+"""
+
+
+def write(tmp_path, text: str, name: str = "third.ork") -> Path:
+    path = tmp_path / name
+    path.write_text(text, encoding="utf-8")
+    return path
+
+
+def bare(tmp_path, extra: str = "", version: str = "1.10", name: str = "third.ork") -> Path:
+    return write(tmp_path, BARE.format(extra=extra, version=version), name)
+
+
+def part(rocket, name):
+    return next(p for p in structure_parts(rocket) if p.name == name)
+
+
+def test_missing_elements_take_openrocket_defaults_and_the_barrowman_cp(tmp_path):
+    rocket = load(bare(tmp_path))
+    # Body: Cardboard, SymmetricComponent's 2 mm wall: ρπ(R² − (R − t)²)L.
+    assert part(rocket, "Body").mass == pytest.approx(CARDBOARD * math.pi * (0.0125**2 - 0.0105**2) * 0.3)
+    # Fins: FinSet's 3 mm, Cardboard, three trapezoids of (a + b)/2 · s.
+    assert part(rocket, "Fins").mass == pytest.approx(CARDBOARD * 0.003 * (0.05 + 0.03) / 2 * 0.03 * 3)
+    (fins,) = rocket.fins
+    assert fins.x_root_le == pytest.approx(0.4 - 0.05)          # FinSet(): AxialMethod.BOTTOM of the tube
+    text = " | ".join(rocket.warnings)
+    assert "Cardboard" in text and "2 mm" in text and "3 mm" in text
+    # Barrowman 1967 by hand (Mach 0): a cone's CNα = 2 at 2L/3; the fins' K(1 + R/(s + R))·4N(s/d)² /
+    # (1 + √(1 + (2 l_m/(a + b))²)) at x_LE + x_r(a + 2b)/(3(a + b)) + (a + b − ab/(a + b))/6.
+    R, d, s, a, b, sweep = 0.0125, 0.025, 0.03, 0.05, 0.03, 0.02
+    l_m = math.hypot(s, sweep + b / 2 - a / 2)
+    cn_f = (1 + R / (s + R)) * 4 * 3 * (s / d) ** 2 / (1 + math.sqrt(1 + (2 * l_m / (a + b)) ** 2))
+    x_f = 0.35 + sweep * (a + 2 * b) / (3 * (a + b)) + (a + b - a * b / (a + b)) / 6
+    cp = (2 * 0.1 * 2 / 3 + cn_f * x_f) / (2 + cn_f)
+    assert analyze(rocket, mach=0.0).aero.cp == pytest.approx(cp, rel=1e-9)
+
+
+def test_internal_parts_take_their_constructors_sizes_and_places(tmp_path):
+    extra = ("<innertube><name>Mount</name><length>0.07</length></innertube>"
+             "<tubecoupler><name>Coupler</name><length>0.04</length><axialoffset method='top'>0</axialoffset>"
+             "</tubecoupler>"
+             "<masscomponent><name>Altimeter</name><mass>0.02</mass></masscomponent>"
+             "<launchlug><name>Lug</name></launchlug>"
+             "<parachute><name>Chute</name></parachute>")
+    rocket = load(bare(tmp_path, extra))
+    # InnerTube(): 19 mm outside, 0.5 mm wall, at the BOTTOM; a hollow tube, not a solid rod.
+    mount = part(rocket, "Mount")
+    assert mount.mass == pytest.approx(CARDBOARD * math.pi * (0.0095**2 - 0.009**2) * 0.07)
+    assert mount.cg == pytest.approx(0.4 - 0.035)
+    # TubeCoupler(): auto radius (the tube's inside, 10.5 mm) and a 2 mm wall.
+    assert part(rocket, "Coupler").mass == pytest.approx(CARDBOARD * math.pi * (0.0105**2 - 0.0085**2) * 0.04)
+    # MassObject(): 25 mm packed, at the TOP of its parent: CG 12.5 mm behind the tube's fore end.
+    assert part(rocket, "Altimeter").cg == pytest.approx(0.1 + 0.0125)
+    # LaunchLug(): 30 mm × 10 mm, 1 mm wall, in the MIDDLE of the tube.
+    (lug,) = rocket.lugs
+    assert lug.x == pytest.approx(0.1 + (0.3 - 0.03) / 2) and lug.outer_diameter == pytest.approx(0.01)
+    assert part(rocket, "Lug").mass == pytest.approx(CARDBOARD * math.pi * (0.005**2 - 0.004**2) * 0.03)
+    # Parachute(): 0.3 m of Ripstop nylon 0.067 kg/m² and six 0.3 m lines of elastic cord 0.0018 kg/m.
+    assert rocket.recovery.diameter == pytest.approx(0.3)
+    assert part(rocket, "Chute").mass == pytest.approx(0.067 * math.pi * 0.3**2 / 4 + 6 * 0.3 * 0.0018)
+
+
+def strip_defaults(xml: bytes) -> bytes:
+    """An OpenRocket-written design as a sparse generator writes it: no ids, appearances or finishes, no legacy
+    <position> beside <axialoffset>, no Cardboard materials, no 2 mm walls, no placement that is the part's
+    default (the fins' bottom 0), no motor configurations: the default one's motor alone."""
+    root = ET.fromstring(xml)
+    rocket = root.find("rocket")
+    for el in list(rocket.iter()):
+        for child in list(el):
+            tag, text = child.tag, (child.text or "").strip()
+            drop = (tag in ("id", "appearance", "insideappearance", "comment", "preset")
+                    or (tag == "finish" and text == "normal")
+                    or (tag == "position" and el.find("axialoffset") is not None)
+                    or (tag == "material" and child.get("density") == "680.0" and child.get("type") == "bulk")
+                    or (tag == "thickness" and text == "0.002" and el.tag in ("nosecone", "bodytube", "transition"))
+                    or (tag == "axialoffset" and el.tag.endswith("finset") and child.get("method") == "bottom"
+                        and float(text) == 0.0 and el.find("position") is None))
+            if drop:
+                el.remove(child)
+    default = next(c for c in rocket.findall("motorconfiguration") if c.get("default") == "true").get("configid")
+    for c in rocket.findall("motorconfiguration"):
+        rocket.remove(c)
+    for mount in rocket.iter("motormount"):   # the one motor it flies, as a generator writes one
+        for motor in [m for m in mount.findall("motor") if m.get("configid") != default]:
+            mount.remove(motor)
+    return ET.tostring(root, encoding="utf-8")
+
+
+def test_an_openrocket_file_stripped_to_what_a_script_writes_gives_the_same_rocket(tmp_path):
+    """Against what we did not make: the OpenRocket example (whose numbers test_ork_reference checks against
+    OpenRocket's stored simulations), with every element a generator leaves out removed."""
+    source = DATA / "a-simple-model-rocket.ork"
+    with zipfile.ZipFile(source) as z:
+        xml = z.read("rocket.ork")
+    stripped = strip_defaults(xml)
+    sparse_rocket = ET.tostring(ET.fromstring(stripped).find("rocket"))
+    assert all(word not in sparse_rocket for word in (b">Cardboard</material>", b"<finish>", b"<position", b"<id>"))
+    full, sparse = load(source), load(write(tmp_path, stripped.decode("utf-8"), "sparse.ork"))
+    a, b = analyze(full), analyze(sparse)
+    assert b.launch.mass == pytest.approx(a.launch.mass, rel=1e-9)
+    assert b.launch.cg == pytest.approx(a.launch.cg, rel=1e-9) and b.aero.cp == pytest.approx(a.aero.cp, rel=1e-9)
+    assert b.verdict == a.verdict and sparse.motor.motor.designation == full.motor.motor.designation
+
+
+def test_a_massless_airframe_is_incomplete_not_a_margin_from_the_nose_tip(tmp_path):
+    text = BARE.format(extra="", version="1.10").replace(
+        "<length>0.3</length>", "<length>0.3</length><material type='bulk' density='0'>None</material>").replace(
+        "<length>0.1</length>", "<length>0.1</length><material type='bulk' density='0.0'>None</material>").replace(
+        "<fincount>3</fincount>", "<fincount>3</fincount><material type='bulk' density='0'>None</material>")
+    result = analyze(load(write(tmp_path, text)))
+    assert result.verdict == "incomplete" and "no part of the airframe has mass" in result.reason
+
+
+@pytest.mark.parametrize("placement,message", [
+    ("<axialoffset>0.01</axialoffset>", "has no method= attribute"),
+    ("<axialoffset method='bottom'>-0.01</axialoffset><position type='bottom'>0.0</position>",
+     "says bottom -0.01 m but <position> says bottom 0 m"),
+    ("<axialoffset method='sideways'>0</axialoffset>", "unknown method 'sideways'"),
+])
+def test_a_placement_that_says_no_place_is_one_line(tmp_path, run_cli, placement, message):
+    path = bare(tmp_path, f"<masscomponent><name>Ballast</name><mass>0.01</mass>{placement}</masscomponent>")
+    code, out, err = run_cli("analyze", path)
+    assert code == 2 and "Traceback" not in err and err.count("\n") == 1
+    assert str(path) in err and "masscomponent 'Ballast'" in err and message in err
+
+
+@pytest.mark.parametrize("old,new,field", [
+    ("<rootchord>0.05</rootchord>", "<rootchord>0.05</rootchord><thickness>3</thickness>", "thickness"),   # mm as m
+    ("<radius>0.0125</radius>", "<radius>0.0125</radius><thickness>0.2</thickness>", "more than the whole diameter"),
+    ("<length>0.3</length>", "<length>NaN</length>", "not a finite number"),
+    ("<length>0.3</length>", "<length>0,3</length>", "not a number"),
+    ("<shape>conical</shape>", "<shape>vonkarman</shape>", "haack with shapeparameter 0"),
+])
+def test_implausible_values_are_one_line(tmp_path, run_cli, old, new, field):
+    path = write(tmp_path, BARE.format(extra="", version="1.10").replace(old, new, 1))
+    code, out, err = run_cli("analyze", path)
+    assert code == 2 and "Traceback" not in err and field in err and str(path) in err
+
+
+def test_a_component_we_do_not_model_makes_the_verdict_incomplete(tmp_path):
+    # A stray empty <subcomponents/> is nothing; a plugin's air brakes have mass and drag we would drop.
+    rocket = load(bare(tmp_path, "<subcomponents/><airbrakes><name>Brakes</name><mass>0.05</mass></airbrakes>"))
+    assert any("<airbrakes>" in r for r in rocket.incomplete)
+    assert not any("subcomponents" in w for w in rocket.warnings)
+    assert analyze(rocket).verdict == "incomplete"
+
+
+def test_namespaces_comments_cdata_and_number_spellings_read_as_plain(tmp_path):
+    plain = load(bare(tmp_path, name="plain.ork"))
+    odd = BARE.format(extra="", version="1.10").replace(
+        "<openrocket ", "<openrocket xmlns='http://example.org/ork' ").replace(
+        "<length>0.3</length>", "<length><!-- metres -->3.0e-1</length>").replace(
+        "<name>Body</name>", "<name><![CDATA[Body]]></name>").replace(
+        "<radius>0.0125</radius>", "<radius> 0.012500 </radius>")
+    rocket = load(write(tmp_path, "\ufeff" + odd, "odd.ork"))
+    assert rocket.body == plain.body and rocket.fins == plain.fins
+
+
+@pytest.mark.parametrize("version", ["1.11", ""])
+def test_an_unknown_1x_version_is_read_as_openrocket_does_with_a_warning(tmp_path, version):
+    text = BARE.format(extra="", version=version).replace(' version=""', "")
+    rocket = load(write(tmp_path, text))
+    assert rocket.body == load(bare(tmp_path, name="known.ork")).body
+    assert any("this reader knows" in w for w in rocket.warnings)
+
+
+def test_newer_finishes_take_the_nearest_roughness(tmp_path):
+    text = BARE.format(extra="", version="1.10").replace("<shape>conical</shape>",
+                                                         "<shape>conical</shape><finish>optimum</finish>")
+    rocket = load(write(tmp_path, text))
+    assert rocket.body[0].finish == "polished"        # 5 µm: nearer 2 µm (polished) than 20 µm (smooth)
+    assert any("'optimum'" in w for w in rocket.warnings)
+
+
+@pytest.mark.parametrize("command", [("analyze",), ("analyze", "--json"), ("pivot",), ("fly",)])
+def test_a_sparse_file_with_a_motor_runs_every_command(tmp_path, run_cli, command):
+    mount = ("<innertube><name>Mount</name><length>0.07</length><motormount><overhang>0.005</overhang>"
+             "<motor configid='c1'><manufacturer>Estes</manufacturer><designation>C6</designation>"
+             "<diameter>0.018</diameter><length>0.07</length><delay>5</delay></motor></motormount></innertube>")
+    code, out, err = run_cli(*command, bare(tmp_path, mount))
+    assert code == 0 and "Traceback" not in err and "Script rocket" in out
+
+
+def test_the_default_wall_of_a_cone_is_measured_across_its_slant(tmp_path):
+    """The nose's 2 mm default wall, as OpenRocket's SymmetricComponent lays it: the inner surface r − t·√(1 + (R/L)²)
+    is a cone again, from x₀ = t·√(1 + (R/L)²)·L/R to the base: m = ρπ/3 (R²L − (R − tk)²(L − x₀))."""
+    R, L, t = 0.0125, 0.1, 0.002
+    k = math.sqrt(1 + (R / L) ** 2)
+    hand = CARDBOARD * math.pi / 3 * (R**2 * L - (R - t * k) ** 2 * (L - t * k * L / R))
+    assert part(load(bare(tmp_path)), "Nose").mass == pytest.approx(hand, rel=1e-5)
