@@ -228,3 +228,20 @@ def test_the_default_wall_of_a_cone_is_measured_across_its_slant(tmp_path):
     k = math.sqrt(1 + (R / L) ** 2)
     hand = CARDBOARD * math.pi / 3 * (R**2 * L - (R - t * k) ** 2 * (L - t * k * L / R))
     assert part(load(bare(tmp_path)), "Nose").mass == pytest.approx(hand, rel=1e-5)
+
+
+def test_an_automatic_cd_with_its_last_value_stays_automatic(tmp_path):
+    # DoubleSetter reads "auto 1.5" as the flag with the last value beside it: OpenRocket's own CD (0.8), not 1.5.
+    rocket = load(bare(tmp_path, "<parachute><name>Chute</name><cd>auto 1.5</cd></parachute>"))
+    assert rocket.recovery.cd == pytest.approx(0.8)
+
+
+def test_a_motor_under_an_undeclared_configuration_is_said(tmp_path):
+    mount = ("<innertube><name>Mount</name><length>0.07</length><motormount><motor configid='typo'>"
+             "<manufacturer>Estes</manufacturer><designation>C6</designation><delay>5</delay></motor></motormount>"
+             "</innertube>")
+    text = BARE.format(extra=mount, version="1.10").replace(
+        "<rocket><name>Script rocket</name>", "<rocket><name>Script rocket</name>"
+        "<motorconfiguration configid='c1' default='true'/>")
+    rocket = load(write(tmp_path, text))
+    assert rocket.motor is None and any("'typo', which the file does not declare" in w for w in rocket.warnings)

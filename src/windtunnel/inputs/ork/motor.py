@@ -83,6 +83,11 @@ def motor_mount(m, mm, mount_name: str, mount_aft: float, count: int, stage_inde
     chosen = next((e for e in motors_el if e.get("configid") == m.config), None)
     if chosen is None:
         if m.config is not None and any(e.get("configid") for e in motors_el):
+            declared = {c["id"] for c in configurations(m.root.find("rocket"))}
+            strays = sorted({e.get("configid", "") for e in motors_el} - declared)
+            if strays:   # a generator's ids that do not match: the motor would vanish unseen
+                m.say(f"{mount_name}: its motor is for configuration {', '.join(map(repr, strays))}, which the "
+                      f"file does not declare (its <motorconfiguration>s: {', '.join(sorted(declared))}); not flown")
             return  # this mount is empty in the chosen configuration
         chosen = motors_el[0]
     designation = (chosen.findtext("designation") or "").strip()

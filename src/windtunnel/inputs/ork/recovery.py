@@ -35,18 +35,19 @@ def recovery_device(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list,
     """Parachute: canopy area × surface density + lines × line density (OpenRocket Parachute)."""
     name = name_of(el)
     density, _ = m.material(el, kind="surface")    # kg/m²
-    cd_text = (el.findtext("cd") or "auto").strip()
+    # "auto", or "auto 0.8" (the last value beside the flag, DoubleSetter's separator): OpenRocket's own CD
+    automatic = (el.findtext("cd") or "auto").strip().lower().startswith("auto")
     if el.tag == "parachute":
         d = m.default(el, "diameter", 0.3, "Parachute's")
         lines = m.number(el, "linecount", 6.0) * m.length(el, "linelength", 0.3)   # Parachute(): 6 lines of 0.3 m
         line_density = m.material(el, "linematerial", "line")[0] if lines > 0 else 0.0
         mass = density * math.pi * d * d / 4 + lines * line_density
-        cd = PARACHUTE_CD if cd_text == "auto" else m.number(el, "cd")
+        cd = PARACHUTE_CD if automatic else m.number(el, "cd")
         rec = Recovery(kind="parachute", diameter=d, cd=cd)
     else:
         length, width = m.length(el, "striplength", required=True), m.length(el, "stripwidth", required=True)
         mass = density * length * width
-        cd = STREAMER_CD if cd_text == "auto" else m.number(el, "cd")
+        cd = STREAMER_CD if automatic else m.number(el, "cd")
         rec = Recovery(kind="streamer", length=length, width=width, cd=cd)
     # The flight configuration's own <deploymentconfiguration>, else the device's defaults (OpenRocket
     # DeploymentConfiguration: ejection, apogee, altitude, lowerstageseparation, never).
