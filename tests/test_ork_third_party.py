@@ -245,3 +245,26 @@ def test_a_motor_under_an_undeclared_configuration_is_said(tmp_path):
         "<motorconfiguration configid='c1' default='true'/>")
     rocket = load(write(tmp_path, text))
     assert rocket.motor is None and any("'typo', which the file does not declare" in w for w in rocket.warnings)
+
+
+@pytest.mark.parametrize("old,new,message", [
+    ("<tipchord>0.03</tipchord>", "", "tipchord: missing"),
+    ("<sweeplength>0.02</sweeplength>", "", "sweeplength: missing"),
+    ("<fincount>3</fincount>", "<fincount>3.5</fincount>", "not a whole number"),
+])
+def test_a_fin_planform_or_count_that_is_not_given_is_one_line(tmp_path, run_cli, old, new, message):
+    # OpenRocket would draw TrapezoidFinSet()'s 50 mm tip and 25 mm sweep: a verdict on a planform nobody gave.
+    path = write(tmp_path, BARE.format(extra="", version="1.10").replace(old, new))
+    code, out, err = run_cli("analyze", path)
+    assert code == 2 and "Traceback" not in err and message in err and "trapezoidfinset 'Fins'" in err
+
+
+def test_repeated_buttons_and_lugs_take_their_constructors_spacing(tmp_path):
+    extra = ("<railbutton><name>Buttons</name><instancecount>2</instancecount>"
+             "<axialoffset method='top'>0.05</axialoffset></railbutton>"
+             "<launchlug><name>Lugs</name><instancecount>2</instancecount><length>0.02</length>"
+             "<axialoffset method='top'>0.1</axialoffset></launchlug>")
+    lugs = {g.name: g.x for g in load(bare(tmp_path, extra)).lugs}
+    # RailButton(): 6 × its 9.7 mm diameter apart; LaunchLug(): 2 × its length apart.
+    assert lugs["Buttons 2"] - lugs["Buttons 1"] == pytest.approx(6 * 0.0097)
+    assert lugs["Lugs 2"] - lugs["Lugs 1"] == pytest.approx(2 * 0.02)

@@ -20,7 +20,7 @@ def fin_set(m, el, frame: Frame, in_pod: bool = False) -> None:
     """A fin set on the body, or (``in_pod``) on a pod's body, which may be a zero-radius phantom."""
     name = name_of(el)
     limits.check_count("fin_sets", len(m.out.fins) + 1, m.file, "fin sets")
-    count = int(limits.check("fin_count", m.number(el, "fincount", m.number(el, "instancecount", 3)),
+    count = int(limits.check("fin_count", m.whole(el, "fincount", m.whole(el, "instancecount", 3)),
                              m.file, f"{el.tag} '{name}'.fincount"))
     thickness = m.default(el, "thickness", 0.003, "FinSet's")
     if thickness <= 0:
@@ -96,9 +96,15 @@ def planform(m, el) -> tuple[str, np.ndarray]:
         pts = [(root / 2.0 * (1.0 - math.cos(p)), span * math.sin(p)) for p in phi]
         pts = [(0.0, 0.0)] + pts[1:-1] + [(root, 0.0)]
         return "elliptical", np.asarray(pts)
-    tip = m.length(el, "tipchord", 0.0)
+    # The planform is the verdict's: no guess of it (OpenRocket would draw TrapezoidFinSet()'s 50 mm tip and 25 mm
+    # sweep), one line instead.
+    tip = m.length(el, "tipchord")
+    if tip is None:
+        raise m.error(el, "tipchord", "missing (give the tip chord; 0 for a triangular fin)")
     sweep = m.number(el, "sweeplength", None)
     if sweep is None:
+        if el.find("sweepangle") is None:
+            raise m.error(el, "sweeplength", "missing (give the leading edge's sweep length, or <sweepangle>)")
         sweep = span * math.tan(math.radians(m.number(el, "sweepangle", 0.0)))
     pts = [(0.0, 0.0), (sweep, span), (sweep + tip, span), (root, 0.0)] if tip > 0 else \
         [(0.0, 0.0), (sweep, span), (root, 0.0)]

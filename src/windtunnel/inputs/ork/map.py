@@ -188,7 +188,7 @@ class Mapper(Reader):
         radial offset; their inner parts are mass items of the rocket. Side boosters are mapped as pods:
         their motors are not fired."""
         name = name_of(el)
-        count = int(limits.check("pod_count", self.number(el, "instancecount", 2), self.file,   # PodSet: 2
+        count = int(limits.check("pod_count", self.whole(el, "instancecount", 2), self.file,   # PodSet: 2
                                  f"{el.tag} '{name}'.instancecount"))
         sub = Mapper(self.file, self.root)
         sub.config = self.config

@@ -105,7 +105,7 @@ def launch_lug(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, floa
     x0 = m.place(el, frame, length)
     density, material = m.material(el)
     l0 = len(m.out.lugs)
-    for label, offset in m.instances(el, name):
+    for label, offset in m.instances(el, name, 2 * length):   # LaunchLug(): two lengths apart
         m.out.lugs.append(LaunchLug(label, x0 + offset, length, 2 * ro, 2 * ri,
                                     Structure(density=density, material=material), finish=finish(m, el)))
     return [("lug", i) for i in range(l0, len(m.out.lugs))], x0
@@ -125,7 +125,7 @@ def rail_button(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, flo
     x0 = m.place(el, frame, d_out)
     side_on = height * d_out - (d_out - d_in) * post   # OpenRocket RailButtonCalc: less the notch by the post
     l0 = len(m.out.lugs)
-    for label, offset in m.instances(el, name):
+    for label, offset in m.instances(el, name, 6 * d_out):   # RailButton(): six diameters apart
         x = x0 + offset
         m.out.lugs.append(LaunchLug(label, x, d_out, height, 0.0, Structure(density=density, material=material,
                                                                             mass=density * volume,
@@ -138,7 +138,7 @@ def tube_fins(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, float
     """Tube fins (OpenRocket TubeFinSet): an "auto" radius makes the tubes touch each other and the body,
     r = R sin(π/N)/(1 − sin(π/N)) for N > 2, else the body's radius R."""
     name = name_of(el, "tube fins")
-    count = int(limits.check("tube_fin_count", m.number(el, "fincount", m.number(el, "instancecount", 6)), m.file,
+    count = int(limits.check("tube_fin_count", m.whole(el, "fincount", m.whole(el, "instancecount", 6)), m.file,
                              f"tubefinset '{name}'.fincount"))
     length = m.length(el, "length", required=True)
     x0 = m.place(el, frame, length)

@@ -118,6 +118,13 @@ class Reader:
             raise self.error(el, tag, f"not a finite number ({text[:40]!r})")
         return value
 
+    def whole(self, el, tag: str, default: int) -> int:
+        """A count (fins, pods, instances): a whole number; "3.5" is no count (OpenRocket's IntSetter refuses it)."""
+        value = self.number(el, tag, default)
+        if value != int(value):
+            raise self.error(el, tag, f"is {value:g}, not a whole number")
+        return int(value)
+
     def length(self, el, tag: str, default=None, required=False) -> float | None:
         value = self.number(el, tag, default, required)
         if value is not None and value < 0:
@@ -197,11 +204,12 @@ class Reader:
             return frame.x0 + frame.length + value
         raise self.error(el, "axialoffset", f"unknown method {method!r} (top, middle, bottom, absolute, after)")
 
-    def instances(self, el, name: str) -> list[tuple[str, float]]:
-        """(label, offset from the first) of each of ``instancecount`` copies ``instanceseparation`` apart."""
-        count = int(self.number(el, "instancecount", 1))
+    def instances(self, el, name: str, separation: float = 0.0) -> list[tuple[str, float]]:
+        """(label, offset from the first) of each of ``instancecount`` copies ``instanceseparation`` apart (none
+        given: ``separation``, the component's constructor default)."""
+        count = self.whole(el, "instancecount", 1)
         limits.check_count("instances", count, self.file, f"{el.tag} '{el.findtext('name', '?')}'.instancecount")
-        sep = self.number(el, "instanceseparation", 0.0)
+        sep = self.number(el, "instanceseparation", separation)
         return [(name if count <= 1 else f"{name} {k + 1}", k * sep) for k in range(max(count, 1))]
 
     def outer_radius(self, el, frame: Frame) -> float:
