@@ -268,3 +268,9 @@ def test_repeated_buttons_and_lugs_take_their_constructors_spacing(tmp_path):
     # RailButton(): 6 × its 9.7 mm diameter apart; LaunchLug(): 2 × its length apart.
     assert lugs["Buttons 2"] - lugs["Buttons 1"] == pytest.approx(6 * 0.0097)
     assert lugs["Lugs 2"] - lugs["Lugs 1"] == pytest.approx(2 * 0.02)
+
+
+def test_a_drag_override_we_do_not_use_is_said(tmp_path):
+    text = BARE.format(extra="", version="1.10").replace("<radius>0.0125</radius>",
+                                                         "<radius>0.0125</radius><overridecd>0.45</overridecd>")
+    assert any("<overridecd> 0.45" in w for w in load(write(tmp_path, text)).warnings)
