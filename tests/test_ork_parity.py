@@ -67,6 +67,14 @@ def test_cli_all_configs_flies_the_staged_configurations(run_cli):
     assert [r["motor"] for r in rows] == ["H148R → H148R", "I357T → I59WN-P"] and all(r["staged"] for r in rows)
 
 
+@pytest.mark.parametrize("option", [("--rail", "3 m"), ("--site-altitude", "1400 m"), ("--temperature", "35"),
+                                    ("--wind", "5 m/s"), ("--cg", "300 mm"), ("--check",)])
+def test_all_configs_refuses_an_option_it_would_ignore(run_cli, option):
+    """The table is each configuration's static margins: a flight or site option would look applied."""
+    code, out, err = run_cli("analyze", DATA / "a-simple-model-rocket.ork", "--all-configs", *option)
+    assert code == 2 and option[0] in err and "--config N" in err and "Traceback" not in err
+
+
 def test_motor_per_stage(run_cli):
     path = DATA / "two-stage-high-power-rocket.ork"
     rocket = load(path, motors={1: motors.find("I357T-14"), 2: motors.find("H148R-0")})

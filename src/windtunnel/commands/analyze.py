@@ -69,6 +69,13 @@ def command(design, mach, cg_text, alpha, min_margin, max_margin, wind_text, fli
 
     if all_configs:
         from .configs import analyze_all
+        unused = {"--cg": cg_text, "--alpha": alpha, "--wind-limit": wind_text, "--wind": flight_wind_text,
+                  "--check": check_only or None, "--mach-sweep": sweep or None, "--compare": compare or None,
+                  "--rail": rail_text, "--site-altitude": site_text, "--temperature": temperature}
+        given = [name for name, value in unused.items() if value is not None]
+        if given:   # silently dropped, they would look applied to the table
+            raise InputError(str(design or ""), given[0], "has no effect on --all-configs, a table of each "
+                             "configuration's static margins; analyse one configuration with --config N")
         click.echo(analyze_all(design, inputs, motor_specs, mach, thresholds(min_margin, max_margin), as_json))
         return
     path, rocket = load_input(design, **inputs, motor_specs=motor_specs)
