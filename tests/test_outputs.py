@@ -25,3 +25,26 @@ def test_failure_keeps_the_old_file_and_leaves_no_temporary(tmp_path):
             raise RuntimeError("renderer crashed")
     assert target.read_text() == "good old report"
     assert [p.name for p in tmp_path.iterdir()] == ["report.pdf"]
+
+
+def test_a_symlinked_output_is_written_through_the_link(tmp_path):
+    """As a plain open() writes: the link stays a link, the file it names gets the output."""
+    (tmp_path / "results").mkdir()
+    real = tmp_path / "results" / "latest.csv"
+    real.write_text("old")
+    link = tmp_path / "latest.csv"
+    link.symlink_to(real)
+    write_text(link, "new")
+    assert link.is_symlink() and real.read_text() == "new"
+    assert sorted(p.name for p in (tmp_path / "results").iterdir()) == ["latest.csv"]
+
+
+def test_cli_output_through_a_symlink_to_its_input_is_refused(tmp_path, run_cli):
+    from conftest import EXAMPLES
+    text = (EXAMPLES / "alpha.toml").read_text()
+    design = tmp_path / "r.toml"
+    design.write_text(text)
+    link = tmp_path / "out.csv"
+    link.symlink_to(design)
+    code, out, err = run_cli("sweep", design, "--vary", "fins[0].span=30 mm:40 mm:2", "-o", link)
+    assert code == 2 and "input file" in err and design.read_text() == text

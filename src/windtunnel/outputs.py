@@ -25,28 +25,35 @@ def _kind(mode: int) -> str:
             else "not a regular file")
 
 
+def _through_links(target: Path) -> Path:
+    """The file a symlinked ``target`` names, so the write goes through the link as a plain open() would (the
+    rename would otherwise replace the link itself with a file)."""
+    return Path(os.path.realpath(target)) if target.is_symlink() else target
+
+
 def check_target(target: str | Path, option: str, inputs=()) -> Path:
     """``target`` as a Path if it may be written: its folder exists and is writable, it is a regular file or
     a new name, and it is none of ``inputs`` (the design, its motor file, the mesh, the ``--with`` file)."""
     target = Path(target)
+    shown, target = target, _through_links(target)
     folder = _folder(target)
     if not folder.is_dir():
-        raise InputError(str(target), option, f"the folder {folder} does not exist")
+        raise InputError(str(shown), option, f"the folder {folder} does not exist")
     if not os.access(folder, os.W_OK | os.X_OK):
-        raise InputError(str(target), option, f"the folder {folder} is not writable")
+        raise InputError(str(shown), option, f"the folder {folder} is not writable")
     try:
         mode = os.stat(target).st_mode
     except FileNotFoundError:
-        return target       # a new file (or a dangling symlink, which the rename replaces)
+        return shown        # a new file (or one a dangling symlink names)
     except OSError as exc:
-        raise InputError(str(target), option, f"cannot write here ({exc.strerror or exc})") from None
+        raise InputError(str(shown), option, f"cannot write here ({exc.strerror or exc})") from None
     if not stat.S_ISREG(mode):
-        raise InputError(str(target), option, f"is {_kind(mode)}; give the name of a file to write")
+        raise InputError(str(shown), option, f"is {_kind(mode)}; give the name of a file to write")
     for source in inputs:
         if source is not None and _same_file(target, Path(source)):
-            raise InputError(str(target), option, f"is an input file of this command ({Path(source).name}); "
-                                                  "choose another name for the output")
-    return target
+            raise InputError(str(shown), option, f"is an input file of this command ({Path(source).name}); "
+                                                 "choose another name for the output")
+    return shown
 
 
 def _same_file(a: Path, b: Path) -> bool:
@@ -58,8 +65,9 @@ def _same_file(a: Path, b: Path) -> bool:
 
 @contextmanager
 def atomic_path(target: str | Path):
-    """Yield a temporary path beside ``target``; on success it replaces ``target``, on failure it is removed."""
-    target = Path(target)
+    """Yield a temporary path beside ``target`` (the file it links to, if a symlink); on success it replaces
+    that file, on failure it is removed."""
+    target = _through_links(Path(target))
     try:
         mode = os.stat(target).st_mode
     except OSError:
