@@ -55,13 +55,29 @@ def test_library_lookup_with_delay():
 
 def test_library_lookup_is_the_first_library_motor_of_the_designation():
     """``find`` (by its index of designations) gives what a scan of the whole library gives: the first motor
-    whose designation without its delay matches, in any case and with spaces ignored."""
+    whose designation without its delay matches, in any case and with spaces ignored (its curve; the delays
+    offered are the motor's, test_a_motors_delays_are_the_products_not_one_files)."""
     library = motors.library()
     for asked in ("C6-5", "c6", "D12-3", "f 32-6", "M1939W", "1/2A6-2"):
         base = motors.split_designation(asked)[0].upper().replace(" ", "")
         first = next(m for m in library if motors.split_designation(m.designation)[0].upper() == base)
-        assert motors.find(asked)[0] is first, asked
+        found = motors.find(asked)[0]
+        assert found.source == first.source and found.thrust is first.thrust, asked
     assert motors.of_base("NO SUCH") == ()
+
+
+def test_a_motors_delays_are_the_products_not_one_files():
+    """The AeroTech K1100T's certification .eng lists delay "0" (RASP's placeholder in many high-power
+    certification files); its other file lists 6-10-14-18. A bare K1100T is the certification curve with
+    the motor's delays, not a booster; K1100T-14 flies the certification curve too (it flew the .rse)."""
+    files = [m for m in motors.library() if m.designation == "K1100T"]
+    assert sorted(m.delays for m in files) == [("0",), ("6", "10", "14", "18")]
+    bare, delay = motors.find("K1100T")
+    assert bare.data_source == "cert" and bare.delays == ("6", "10", "14", "18") and delay is None
+    assert motors.find("K1100T-14")[0].source == bare.source
+    m1939 = motors.find("M1939W")[0]   # cert "0", the other file "P": a plugged motor
+    assert m1939.data_source == "cert" and m1939.delays == ("P",)
+    assert "0" in motors.find("C6-0")[0].delays   # a real booster delay stays
 
 
 def test_whole_database_loads():

@@ -39,8 +39,10 @@ def test_l1500t_flies_its_certification_curve():
     m, _ = motors.find("L1500T")
     assert m.source.endswith("/AeroTech_L1500.eng") and m.data_source == "cert"
     assert m.total_impulse == pytest.approx(_eng_impulse("AeroTech_L1500.eng"), rel=0.01)
-    plugged, _ = motors.find("L1500T-P")     # the user's .rse says 665 mm: another entry, the only plugged one
-    assert plugged.source.endswith("/AeroTech_L1500.rse") and plugged.data_source == "user"
+    # The user's .rse (665 mm: another entry) is the only file that says "P"; the certification .eng's "0" is
+    # RASP's placeholder. The delays are the motor's: L1500T-P is the certification curve, plugged.
+    plugged, _ = motors.find("L1500T-P")
+    assert plugged.source.endswith("/AeroTech_L1500.eng") and plugged.delays == ("P",)
 
 
 def test_a_certification_curve_before_a_users_rse_of_the_same_motor_and_its_delays_kept():

@@ -298,6 +298,7 @@ def _find_reading(text: str, manufacturer: str | None) -> tuple[Motor, float | N
                            f"{', '.join(seconds)} s)")
         raise KeyError(text)
     base, delay = reading.base, reading.delay
+    candidates = _with_product_delays(candidates)
     if reading.plugged:
         plugged = [m for m in candidates if PLUGGED in m.delays or m.designation.upper() == text.upper()]
         if not plugged:
@@ -310,6 +311,27 @@ def _find_reading(text: str, manufacturer: str | None) -> tuple[Motor, float | N
                            f"{_offered(candidates)})")
         candidates = with_delay
     return candidates[0], delay
+
+
+def _with_product_delays(candidates: list[Motor]) -> list[Motor]:
+    """Each file with the delays of its motor, the union over every bundled file of the same maker,
+    designation and diameter: the delays are the product's, not the curve's (nor its length's, by which the
+    catalogue keeps some files of one motor apart). Many high-power certification ``.eng`` files
+    list only "0", RASP's placeholder there, where the same motor's other file gives ``6-10-14`` or ``P``: a
+    lone "0" beside another file's delays is dropped, else a bare ``K1100T`` would fly as a booster."""
+    from dataclasses import replace
+    def product(m: Motor) -> tuple:
+        return m.manufacturer, m.designation, round(m.diameter * 1000)
+    groups: dict[tuple, list[Motor]] = {}
+    for m in candidates:
+        groups.setdefault(product(m), []).append(m)
+    out = []
+    for m in candidates:
+        listed = [f.delays for f in groups[product(m)]]
+        real = [d for d in listed if d != ("0",)]
+        delays = normalise_delays(d for ds in (real or listed) for d in ds)
+        out.append(m if delays == m.delays else replace(m, delays=delays))
+    return out
 
 
 def _offered(candidates) -> str:
@@ -356,8 +378,12 @@ def search(query: str = "", diameter: float | None = None) -> list[Motor]:
     A designation with a delay ("D12-5", "Estes C6-P", "1/2A3-4T") lists the motors ``find`` reads it as,
     offering that delay; a bare class letter ("G", "1/2A") lists that class only; anything else matches a
     maker in part, or a designation from the start of one of its words and not into a longer number ("C12"
-    is not Hypertek's I205-300CC125J, nor "A8" the 1/2A8).
+    is not Hypertek's I205-300CC125J, nor "A8" the 1/2A8). Each with its motor's delays, as ``find`` offers them.
     """
+    return _with_product_delays(_matching(query, diameter))
+
+
+def _matching(query: str, diameter: float | None) -> list[Motor]:
     pool = [m for m in library() if diameter is None or abs(m.diameter - diameter) <= 0.0005]
     q = query.strip().lower()
     if not q:
@@ -374,8 +400,8 @@ def search(query: str = "", diameter: float | None = None) -> list[Motor]:
     if any(r.delay is not None or r.plugged for r in readings):
         for r in readings:
             named = {id(m) for m in of_base(r.base)}     # its designation or a shorter name of it ("K711-WH")
-            found = [m for m in pool if id(m) in named
-                     and (PLUGGED in m.delays if r.plugged else r.delay is not None and _offers_delay(m, r.delay))]
+            found = [m for m in _with_product_delays([m for m in pool if id(m) in named])
+                     if (PLUGGED in m.delays if r.plugged else r.delay is not None and _offers_delay(m, r.delay))]
             if found:
                 return found
         return []
