@@ -274,3 +274,19 @@ def test_a_drag_override_we_do_not_use_is_said(tmp_path):
     text = BARE.format(extra="", version="1.10").replace("<radius>0.0125</radius>",
                                                          "<radius>0.0125</radius><overridecd>0.45</overridecd>")
     assert any("<overridecd> 0.45" in w for w in load(write(tmp_path, text)).warnings)
+
+
+def test_an_element_openrocket_would_not_read_is_named_with_the_one_meant(tmp_path):
+    # XML is case-sensitive: <finCount>4</finCount> leaves OpenRocket's 3 fins; an inner tube has no <radius>.
+    text = BARE.format(extra="<innertube><name>Mount</name><length>0.07</length><radius>0.012</radius></innertube>",
+                       version="1.10").replace("<fincount>3</fincount>", "<finCount>4</finCount>")
+    rocket = load(write(tmp_path, text))
+    assert rocket.fins[0].count == 3
+    text = " | ".join(rocket.warnings)
+    assert "<finCount> is not an element OpenRocket reads inside <trapezoidfinset> (<fincount>?)" in text
+    assert "<radius> is not an element OpenRocket reads inside <innertube>" in text
+
+
+@pytest.mark.parametrize("path", sorted(DATA.glob("*.ork")), ids=lambda p: p.name)
+def test_openrocket_written_files_hold_no_element_it_would_not_read(path):
+    assert not [w for w in load(path).warnings if "not an element OpenRocket reads" in w]

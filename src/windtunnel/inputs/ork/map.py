@@ -25,6 +25,7 @@ from ...model import MassItem, Pod, Rocket
 from . import body as ork_body, container as ork_container, fins as ork_fins, motor as ork_motor
 from . import overrides as ork_overrides, parts as ork_parts, recovery as ork_recovery
 from .body import BODY_TAGS
+from .elements import name_unread
 from .fins import FIN_TAGS
 from .read import Frame, Reader, kids, name_of
 
@@ -99,6 +100,7 @@ class Mapper(Reader):
             self.say(f"the OpenRocket file{said} this reader knows ({ork_container.KNOWN_VERSIONS[0]}–"
                      f"{ork_container.KNOWN_VERSIONS[-1]}); read as {ork_container.KNOWN_VERSIONS[-1]}, as OpenRocket "
                      "reads an unknown version")
+        name_unread(self, rocket_el)
         self.config = self._motor_configuration(rocket_el)
         frames = ork_body.stack(self, chosen)
         if not self.out.segments:
