@@ -170,6 +170,8 @@ def test_a_placement_that_says_no_place_is_one_line(tmp_path, run_cli, placement
     ("<length>0.3</length>", "<length>NaN</length>", "not a finite number"),
     ("<length>0.3</length>", "<length>0,3</length>", "not a number"),
     ("<shape>conical</shape>", "<shape>vonkarman</shape>", "haack with shapeparameter 0"),
+    ("<radius>0.0125</radius>", "<radius>0.0125</radius><material type='bulk' density='0.68'>Card</material>",
+     "0.68 kg/m³ is outside 5–25000 kg/m³"),                                         # g/cm³ written as kg/m³
 ])
 def test_implausible_values_are_one_line(tmp_path, run_cli, old, new, field):
     path = write(tmp_path, BARE.format(extra="", version="1.10").replace(old, new, 1))

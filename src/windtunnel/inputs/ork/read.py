@@ -149,8 +149,9 @@ class Reader:
             raise self.error(el, tag, f"density {m.get('density')!r} is not a number") from None
         if density < 0 or not math.isfinite(density):
             raise self.error(el, tag, f"density must be ≥ 0 (got {m.get('density')})")
-        if density > limits.RANGES["density"].high:
-            limits.check("density", density, self.file, f"{el.tag} '{el.findtext('name', '?')}'.{tag}")
+        plausible = "bulk_density" if kind == "bulk" else "density"   # 0 stays: a part the file makes massless
+        if density > limits.RANGES[plausible].high or (kind == "bulk" and 0 < density < limits.RANGES[plausible].low):
+            limits.check(plausible, density, self.file, f"{el.tag} '{el.findtext('name', '?')}'.{tag}")
         return density, (m.text or "").strip()
 
     def say(self, warning: str) -> None:
