@@ -292,3 +292,31 @@ def test_an_element_openrocket_would_not_read_is_named_with_the_one_meant(tmp_pa
 @pytest.mark.parametrize("path", sorted(DATA.glob("*.ork")), ids=lambda p: p.name)
 def test_openrocket_written_files_hold_no_element_it_would_not_read(path):
     assert not [w for w in load(path).warnings if "not an element OpenRocket reads" in w]
+
+
+FREEFORM = ("<freeformfinset><name>Fins</name><fincount>3</fincount><thickness>0.003</thickness><finpoints>"
+            "{points}</finpoints></freeformfinset>")
+
+
+def points(*xy) -> str:
+    return "".join(f"<point x='{x}' y='{y}'/>" for x, y in xy)
+
+
+def test_a_closed_freeform_outline_is_the_open_one(tmp_path):
+    """A drawing program closes its polygon on the first point: the root chord is not 0 (which put the fins
+    behind the tail and gave a confident 4.4 cal)."""
+    outline = [(0, 0), (0.035, 0.045), (0.065, 0.045), (0.075, 0)]
+    text = BARE.format(extra="", version="1.10")
+    trapezoid = text[text.index("<trapezoidfinset>"):text.index("</trapezoidfinset>") + len("</trapezoidfinset>")]
+    open_, closed = (load(write(tmp_path, text.replace(trapezoid, FREEFORM.format(points=points(*p))), name))
+                     for p, name in ((outline, "open.ork"), (outline + outline[:1], "closed.ork")))
+    assert closed.fins == open_.fins and closed.fins[0].x_root_le == pytest.approx(0.4 - 0.075)
+    assert any("closed polygon" in w for w in closed.warnings)
+
+
+def test_a_freeform_outline_drawn_backwards_is_one_line(tmp_path, run_cli):
+    text = BARE.format(extra="", version="1.10")
+    trapezoid = text[text.index("<trapezoidfinset>"):text.index("</trapezoidfinset>") + len("</trapezoidfinset>")]
+    backwards = points((0.075, 0), (0.065, 0.045), (0.035, 0.045), (0, 0))
+    code, out, err = run_cli("analyze", write(tmp_path, text.replace(trapezoid, FREEFORM.format(points=backwards))))
+    assert code == 2 and "finpoints: the points must run from the root's leading edge" in err

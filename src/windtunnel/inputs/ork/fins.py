@@ -81,10 +81,17 @@ def planform(m, el) -> tuple[str, np.ndarray]:
                 pts.append((float(p.get("x")), float(p.get("y"))))
             except (TypeError, ValueError):
                 raise m.error(el, "finpoints", f"point {p.attrib} is not two numbers") from None
+        if len(pts) > 3 and pts[-1] == pts[0]:   # a drawing program's closed outline: the first point again
+            pts.pop()
+            m.say(f"{name_of(el)}: the fin outline ends on its first point again (a closed polygon); that last "
+                  "point dropped, as OpenRocket's outlines run from the root's leading edge to its trailing edge")
         if len(pts) < 3:
             raise m.error(el, "finpoints", "a freeform fin needs at least 3 points")
         arr = np.asarray(pts)
         arr[:, 0] -= arr[0, 0]
+        if arr[-1, 0] <= 0:
+            raise m.error(el, "finpoints", "the points must run from the root's leading edge (first) to its trailing "
+                                           "edge (last); these end at or ahead of where they start")
         return "freeform", arr
     root = m.length(el, "rootchord", required=True)
     span = m.length(el, "height", required=True)
