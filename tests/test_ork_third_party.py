@@ -320,3 +320,15 @@ def test_a_freeform_outline_drawn_backwards_is_one_line(tmp_path, run_cli):
     backwards = points((0.075, 0), (0.065, 0.045), (0.035, 0.045), (0, 0))
     code, out, err = run_cli("analyze", write(tmp_path, text.replace(trapezoid, FREEFORM.format(points=backwards))))
     assert code == 2 and "finpoints: the points must run from the root's leading edge" in err
+
+
+@pytest.mark.parametrize("placement", ["<axialoffset method='absolute'>0.2</axialoffset>",     # a 100 mm gap
+                                       "<axialoffset method='after'>-0.05</axialoffset>",     # inside the nose
+                                       "<position type='top'>0.0</position>"])
+def test_body_components_stack_end_to_end_as_openrocket_stacks_them(tmp_path, placement):
+    # RocketComponent.setAfter: a nose, tube or transition follows the previous one with offset 0, whatever the file says.
+    plain = load(bare(tmp_path, name="plain.ork"))
+    text = BARE.format(extra="", version="1.10").replace("<name>Body</name>", "<name>Body</name>" + placement)
+    rocket = load(write(tmp_path, text))
+    assert rocket.body == plain.body and rocket.length == pytest.approx(0.4)
+    assert any("stacked right after the previous one" in w for w in rocket.warnings)

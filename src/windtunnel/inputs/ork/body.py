@@ -28,16 +28,11 @@ def stack(m, stages) -> list[tuple[Frame, list]]:
                 continue
             spec = body_spec(m, comp)
             method, value = m.placement(comp)
-            if method in ("", "after"):
-                x0 = x + value
-            elif method == "absolute":
-                x0 = value
-            else:
-                m.warnings.append(f"{comp.findtext('name')}: body component placed '{method}' within its "
-                                  "stage; stacked after the previous one instead")
-                x0 = x + value
-            spec["x0"] = x0
-            x = x0 + spec["length"]
+            if method not in ("", "after") or abs(value) > 1e-9:   # RocketComponent.setAfter: offset 0, always
+                m.say(f"{name_of(comp)}: a body component placed '{method} {value:g} m'; stacked right after the "
+                      "previous one, as OpenRocket stacks every nose, tube and transition (no gap, no overlap)")
+            spec["x0"] = x
+            x += spec["length"]
             specs.append(spec)
             stage_of.append(index)
     resolve_auto_radii(m, specs)
