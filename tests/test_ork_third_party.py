@@ -80,7 +80,8 @@ def test_internal_parts_take_their_constructors_sizes_and_places(tmp_path):
              "</tubecoupler>"
              "<masscomponent><name>Altimeter</name><mass>0.02</mass></masscomponent>"
              "<launchlug><name>Lug</name></launchlug>"
-             "<parachute><name>Chute</name></parachute>")
+             "<parachute><name>Chute</name></parachute>"
+             "<centeringring><name>Ring</name></centeringring><engineblock><name>Block</name></engineblock>")
     rocket = load(bare(tmp_path, extra))
     # InnerTube(): 19 mm outside, 0.5 mm wall, at the BOTTOM; a hollow tube, not a solid rod.
     mount = part(rocket, "Mount")
@@ -94,6 +95,10 @@ def test_internal_parts_take_their_constructors_sizes_and_places(tmp_path):
     (lug,) = rocket.lugs
     assert lug.x == pytest.approx(0.1 + (0.3 - 0.03) / 2) and lug.outer_diameter == pytest.approx(0.01)
     assert part(rocket, "Lug").mass == pytest.approx(CARDBOARD * math.pi * (0.005**2 - 0.004**2) * 0.03)
+    # CenteringRing(): 2 mm, at the BOTTOM, its auto hole the mount's 9.5 mm; EngineBlock(): 5 mm long, 5 mm wall.
+    assert part(rocket, "Ring").mass == pytest.approx(CARDBOARD * math.pi * (0.0105**2 - 0.0095**2) * 0.002)
+    assert part(rocket, "Ring").cg == pytest.approx(0.4 - 0.001)
+    assert part(rocket, "Block").mass == pytest.approx(CARDBOARD * math.pi * (0.0105**2 - 0.0055**2) * 0.005)
     # Parachute(): 0.3 m of Ripstop nylon 0.067 kg/m² and six 0.3 m lines of elastic cord 0.0018 kg/m.
     assert rocket.recovery.diameter == pytest.approx(0.3)
     assert part(rocket, "Chute").mass == pytest.approx(0.067 * math.pi * 0.3**2 / 4 + 6 * 0.3 * 0.0018)

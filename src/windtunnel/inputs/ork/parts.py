@@ -32,7 +32,7 @@ def inner_tube_ranges(m, siblings, frame: Frame) -> list[tuple[float, float, flo
     out = []
     for s in siblings:
         if s.tag == "innertube":
-            length = m.length(s, "length", 0.0)
+            length = m.length(s, "length", 0.07)   # InnerTube(): 70 mm
             x0 = m.place(s, frame, length)
             out.append((x0, x0 + length, m.length(s, "outerradius", 0.0095)))   # InnerTube default
     return out
@@ -44,7 +44,7 @@ def _last_mass(m) -> list[tuple[str, int]]:
 
 def inner_tube(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, float]:
     name = name_of(el, "inner tube")
-    length = m.length(el, "length", required=True)
+    length = m.default(el, "length", 0.07, "InnerTube's")
     ro = m.default(el, "outerradius", 0.0095, "InnerTube's, an A–C motor tube")
     ri = max(ro - m.default(el, "thickness", 0.0005, "InnerTube's"), 0.0)
     x0 = m.place(el, frame, length)
@@ -63,7 +63,7 @@ def inner_tube(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, floa
 
 def coupler(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, float]:
     name = name_of(el, "tube coupler")
-    length = m.length(el, "length", required=True)
+    length = m.default(el, "length", 0.06, "TubeCoupler's")
     ro = m.outer_radius(el, frame)
     ri = max(ro - m.default(el, "thickness", 0.002, "TubeCoupler's"), 0.0)
     x0 = m.place(el, frame, length)
@@ -78,7 +78,8 @@ def ring(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, float]:
     """Centering ring, bulkhead or engine block: a ring of the parent's inner radius (OpenRocket
     RadiusRingComponent); an "auto" centering-ring hole fits the largest inner tube it overlaps."""
     name = name_of(el)
-    length = m.length(el, "length", required=True)
+    # CenteringRing(), Bulkhead(): 2 mm; EngineBlock(): 5 mm
+    length = m.default(el, "length", 0.005 if el.tag == "engineblock" else 0.002, f"{el.tag}'s")
     x0 = m.place(el, frame, length)
     ro = m.outer_radius(el, frame)
     if el.tag == "bulkhead":
