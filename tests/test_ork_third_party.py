@@ -9,6 +9,8 @@ The expected numbers are written out by hand: ρ·V of tubes and plates, Barrowm
 from __future__ import annotations
 
 import math
+import random
+import warnings
 import xml.etree.ElementTree as ET
 import zipfile
 from pathlib import Path
@@ -17,6 +19,7 @@ import pytest
 
 from windtunnel import analyze, load
 from windtunnel.errors import InputError
+from windtunnel.inputs.ork import container
 from windtunnel.mass import structure_parts
 
 DATA = Path(__file__).parent / "data" / "ork"
@@ -337,3 +340,56 @@ def test_body_components_stack_end_to_end_as_openrocket_stacks_them(tmp_path, pl
     rocket = load(write(tmp_path, text))
     assert rocket.body == plain.body and rocket.length == pytest.approx(0.4)
     assert any("stacked right after the previous one" in w for w in rocket.warnings)
+
+
+def test_an_overhang_that_puts_the_motor_behind_its_mount_is_one_line(tmp_path, run_cli):
+    # 1e300 m of overhang overflowed the inertia sum (a traceback) before.
+    mount = ("<innertube><name>Mount</name><length>0.07</length><motormount><overhang>1e300</overhang>"
+             "<motor configid='c1'><manufacturer>Estes</manufacturer><designation>C6</designation><delay>5</delay>"
+             "</motor></motormount></innertube>")
+    code, out, err = run_cli("analyze", bare(tmp_path, mount))
+    assert code == 2 and "Traceback" not in err and "motormount" in err and "wholly behind 'Mount'" in err
+
+
+@pytest.mark.parametrize("old,new", [
+    ("<sweeplength>0.02</sweeplength>", "<sweeplength>1e300</sweeplength>"),
+    ("<name>Fins</name>", "<name>Fins</name><axialoffset method='top'>1e300</axialoffset>"),
+])
+def test_a_position_or_sweep_beyond_any_rocket_is_one_line(tmp_path, run_cli, old, new):
+    # Both overflowed to inf and NaN inside the analysis before (numpy's RuntimeWarnings, a NaN margin).
+    code, out, err = run_cli("analyze", write(tmp_path, BARE.format(extra="", version="1.10").replace(old, new)))
+    assert code == 2 and "Traceback" not in err and "trapezoidfinset 'Fins'" in err and "outside" in err
+
+
+def test_a_length_under_ten_microns_is_none(tmp_path):
+    # OpenRocket's own files carry float noise (1.39e-17); a generator's 1e-300 tip is a triangle's 0, not a NaN.
+    tiny = load(write(tmp_path, BARE.format(extra="", version="1.10").replace("<tipchord>0.03</tipchord>",
+                                                                              "<tipchord>1e-300</tipchord>")))
+    points = tiny.fins[0].planform
+    assert len(points) == 3 and all(math.isfinite(v) for xy in points for v in xy)
+
+
+ODD = ["", " ", "auto", "auto x", "1e309", "-1e309", "nan", "-0", "1e-300", "1e300", "0x10", "1_000", "+0.1", "true",
+       "∞", "0.1 0.2", "-5", "0"]
+
+
+@pytest.mark.fuzz
+@pytest.mark.parametrize("seed", range(8))
+def test_openrocket_files_with_odd_values_give_a_rocket_or_one_line(tmp_path, seed):
+    """Every OpenRocket example with leaf values swapped for what scripts write: a result with no NaN on the
+    way (RuntimeWarnings are errors here) or an InputError, never another exception."""
+    rng = random.Random(seed)
+    path = tmp_path / "odd.ork"
+    for source in sorted(DATA.glob("*.ork")):
+        root = ET.fromstring(container.read_xml_bytes(source))
+        leaves = [c for c in root.find("rocket").iter() if len(c) == 0 and (c.text or "").strip()]
+        for leaf in rng.sample(leaves, min(40, len(leaves))):
+            kept, leaf.text = leaf.text, rng.choice(ODD)
+            path.write_bytes(ET.tostring(root))
+            leaf.text = kept
+            with warnings.catch_warnings():
+                warnings.simplefilter("error", RuntimeWarning)
+                try:
+                    analyze(load(path))
+                except InputError:
+                    pass

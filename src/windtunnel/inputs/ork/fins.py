@@ -27,6 +27,10 @@ def fin_set(m, el, frame: Frame, in_pod: bool = False) -> None:
         raise m.error(el, "thickness", "must be > 0")
     limits.check("fin_thickness", thickness, m.file, f"{el.tag} '{name}'.thickness")
     kind, points = planform(m, el)
+    reach = float(np.abs(points).max())   # a sweep or a point is no length reader's: bounded here
+    if reach > limits.RANGES["length"].high:
+        field = "finpoints" if kind == "freeform" else "sweeplength"
+        limits.check("length", reach, m.file, f"{el.tag} '{name}'.{field}")
     root = float(points[-1, 0] - points[0, 0])
     x_le = m.place(el, frame, root)
     if frame.outer is not None:

@@ -74,7 +74,7 @@ def motor_mount(m, mm, mount_name: str, mount_aft: float, count: int, stage_inde
     if given is not None:
         motor, delay = given
         motor = _clustered(motor, count) if count > 1 else motor
-        m.out.motors.append((stage_index, MotorMount(motor=motor, x_aft=mount_aft + m.number(mm, "overhang", 0.0),
+        m.out.motors.append((stage_index, MotorMount(motor=motor, x_aft=mount_aft + _overhang(m, mm, motor, mount_name),
                                                      delay=delay, bore=bore), mount_name))
         return
     motors_el = mm.findall("motor")
@@ -111,12 +111,21 @@ def motor_mount(m, mm, mount_name: str, mount_aft: float, count: int, stage_inde
         motor = replace(motor, delays=(PLUGGED,))
     if count > 1:
         motor = _clustered(motor, count)
-    overhang = m.number(mm, "overhang", 0.0)
+    overhang = _overhang(m, mm, motor, mount_name)
     if mount_aft + overhang < motor.length:
         raise m.error(mm, "overhang", f"the {1000 * motor.length:g} mm motor {motor.designation} in "
                                       f"'{mount_name}' reaches ahead of the nose tip")
     m.out.motors.append((stage_index, MotorMount(motor=motor, x_aft=mount_aft + overhang, delay=delay,
                                                            bore=bore), mount_name))
+
+
+def _overhang(m, mm, motor: Motor, mount: str) -> float:
+    """How far the motor's aft end stands out of its mount: a motor wholly behind the mount holds to nothing."""
+    overhang = m.number(mm, "overhang", 0.0)
+    if overhang > motor.length:
+        raise m.error(mm, "overhang", f"{1000 * overhang:g} mm puts the {1000 * motor.length:g} mm motor "
+                                      f"{motor.designation} wholly behind '{mount}'")
+    return overhang
 
 
 def _by_digest(m, digest: str | None, delay: float | None, mount: str) -> Motor | None:

@@ -129,6 +129,8 @@ class Reader:
         value = self.number(el, tag, default, required)
         if value is not None and value < 0:
             raise self.error(el, tag, f"must be ≥ 0 (got {value:g} m)")
+        if value is not None and 0 < value < limits.RANGES["length"].low:
+            return 0.0   # under 10 µm is no dimension: a float's noise (1e-17), a degenerate tip (1e-300)
         if value is not None and value > limits.RANGES["length"].high:
             limits.check("length", value, self.file, f"{el.tag} '{el.findtext('name', '?')}'.{tag}")
         return value
@@ -181,6 +183,8 @@ class Reader:
                 raise self.error(el, tag, f"has no {attr}= attribute (top, middle, bottom, absolute, after): "
                                           "where the offset is measured from is not said")
             value = self.number(el, tag, 0.0)
+            if abs(value) > limits.RANGES["length"].high:
+                limits.check("length", abs(value), self.file, f"{el.tag} '{el.findtext('name', '?')}'.{tag}")
             found.append((tag, method, value))
         if len(found) == 2 and (found[0][1] != found[1][1] or not math.isclose(found[0][2], found[1][2],
                                                                                  rel_tol=0, abs_tol=1e-9)):
