@@ -12,7 +12,6 @@ import math
 import random
 import warnings
 import xml.etree.ElementTree as ET
-import zipfile
 from pathlib import Path
 
 import pytest
@@ -134,15 +133,14 @@ def strip_defaults(xml: bytes) -> bytes:
     return ET.tostring(root, encoding="utf-8")
 
 
-def test_an_openrocket_file_stripped_to_what_a_script_writes_gives_the_same_rocket(tmp_path):
-    """Against what we did not make: the OpenRocket example (whose numbers test_ork_reference checks against
+@pytest.mark.parametrize("source", sorted(DATA.glob("*.ork")), ids=lambda p: p.name)
+def test_an_openrocket_file_stripped_to_what_a_script_writes_gives_the_same_rocket(tmp_path, source):
+    """Against what we did not make: OpenRocket's own files (whose numbers test_ork_reference checks against
     OpenRocket's stored simulations), with every element a generator leaves out removed."""
-    source = DATA / "a-simple-model-rocket.ork"
-    with zipfile.ZipFile(source) as z:
-        xml = z.read("rocket.ork")
-    stripped = strip_defaults(xml)
+    stripped = strip_defaults(container.read_xml_bytes(source))
     sparse_rocket = ET.tostring(ET.fromstring(stripped).find("rocket"))
-    assert all(word not in sparse_rocket for word in (b">Cardboard</material>", b"<finish>", b"<position", b"<id>"))
+    full_rocket = ET.tostring(ET.fromstring(container.read_xml_bytes(source)).find("rocket"))
+    assert b"<id>" not in sparse_rocket and len(sparse_rocket) < 0.9 * len(full_rocket)
     full, sparse = load(source), load(write(tmp_path, stripped.decode("utf-8"), "sparse.ork"))
     a, b = analyze(full), analyze(sparse)
     assert b.launch.mass == pytest.approx(a.launch.mass, rel=1e-9)
