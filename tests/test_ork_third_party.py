@@ -230,8 +230,9 @@ def test_a_sparse_file_with_a_motor_runs_every_command(tmp_path, run_cli, comman
 
 
 def test_the_default_wall_of_a_cone_is_measured_across_its_slant(tmp_path):
-    """The nose's 2 mm default wall, as OpenRocket's SymmetricComponent lays it: the inner surface r − t·√(1 + (R/L)²)
-    is a cone again, from x₀ = t·√(1 + (R/L)²)·L/R to the base: m = ρπ/3 (R²L − (R − tk)²(L − x₀))."""
+    """The nose's 2 mm default wall, as OpenRocket's SymmetricComponent lays it: the inner surface
+    r − t·√(1 + (R/L)²) is a cone again, from x₀ = t·√(1 + (R/L)²)·L/R to the base:
+    m = ρπ/3 (R²L − (R − tk)²(L − x₀))."""
     R, L, t = 0.0125, 0.1, 0.002
     k = math.sqrt(1 + (R / L) ** 2)
     hand = CARDBOARD * math.pi / 3 * (R**2 * L - (R - t * k) ** 2 * (L - t * k * L / R))
@@ -332,7 +333,7 @@ def test_a_freeform_outline_drawn_backwards_is_one_line(tmp_path, run_cli):
                                        "<axialoffset method='after'>-0.05</axialoffset>",     # inside the nose
                                        "<position type='top'>0.0</position>"])
 def test_body_components_stack_end_to_end_as_openrocket_stacks_them(tmp_path, placement):
-    # RocketComponent.setAfter: a nose, tube or transition follows the previous one with offset 0, whatever the file says.
+    # RocketComponent.setAfter: a nose, tube or transition follows the previous one, offset 0, whatever the file says.
     plain = load(bare(tmp_path, name="plain.ork"))
     text = BARE.format(extra="", version="1.10").replace("<name>Body</name>", "<name>Body</name>" + placement)
     rocket = load(write(tmp_path, text))

@@ -54,7 +54,7 @@ RANGES: dict[str, Range] = {
     "cant": Range(-30.0, 30.0, "°", "a fin cant angle"),
     "delay": Range(0.0, 60.0, "s", "an ejection delay"),
     "density": Range(0.1, 25_000.0, "kg/m³", "a material; osmium is 22,590 kg/m³"),
-    # An .ork's bulk material (a surface's kg/m² and a line's kg/m are other units): g/cm³ written as kg/m³ is under 25.
+    # An .ork's bulk material (a surface's kg/m², a line's kg/m are other units); g/cm³ written as kg/m³ is under 25.
     "bulk_density": Range(5.0, 25_000.0, "kg/m³", "a bulk material; the lightest foams are 15–40 kg/m³"),
     # From 30 m (100 ft): lower, a main has not the height to open and slow the rocket (Knacke, Parachute
     # Recovery Systems Design Manual, 1992: a flat canopy fills in t ≈ 8 D0/V, 0.7 s and 15 m for a 1.8 m main

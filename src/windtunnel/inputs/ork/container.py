@@ -117,8 +117,6 @@ def parse(path: str | Path):
     return root
 
 
-
-
 def _strip_namespaces(root) -> None:
     """Tags and attribute names without their ``{namespace}`` (ElementTree spells a namespaced tag so)."""
     for el in root.iter():

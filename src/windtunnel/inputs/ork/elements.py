@@ -19,7 +19,8 @@ _SYMMETRIC = _EXTERNAL | {"length", "thickness"}
 _TRANSITION = _SYMMETRIC | {"shape", "shapeclipped", "shapeparameter", "foreradius", "aftradius"} | {
     f"{end}shoulder{what}" for end in ("fore", "aft") for what in ("radius", "length", "thickness", "capped")}
 _FINSET = _EXTERNAL | {"fincount", "instancecount", "rotation", "angleoffset", "radiusoffset", "thickness",
-                       "crosssection", "cant", "tabheight", "tablength", "tabposition", "filletradius", "filletmaterial"}
+                       "crosssection", "cant", "tabheight", "tablength", "tabposition", "filletradius",
+                       "filletmaterial"}
 _RING = _COMPONENT | {"material", "length", "radialposition", "radialdirection"}
 _THICKNESS_RING = _RING | {"thickness", "outerradius"}
 _RADIUS_RING = _RING | {"instancecount", "instanceseparation", "innerradius", "outerradius"}

@@ -97,8 +97,7 @@ def _stored_condition(path: str | Path, config: str | None, tag: str, plausible:
     from .motor import motor_configuration
     from .read import Reader
     root = ork_container.parse(path)
-    reader = Reader(str(path))
-    reader.warnings = []     # motor_configuration's (a stage left out): the loaded design's, said with it
+    reader = Reader(str(path))   # its warnings (a stage left out) are the loaded design's, said with it
     wanted = motor_configuration(reader, root.find("rocket"), config) or ""
     sims = root.find("simulations")
     values = set()

@@ -84,8 +84,9 @@ def apply(m, el, x0: float, own: list, subtree: list) -> None:
     """OpenRocket's overrides: the component's own mass/CG, or (``overridesubcomponents…``) its subtree's,
     the override acting at the subtree's computed CG unless the CG is overridden too."""
     if el.find("overridecd") is not None:   # OpenRocket 22.02+: a drag coefficient typed in for the part
-        m.say(f"{name_of(el)}: its drag coefficient override (<overridecd> {el.findtext('overridecd', '').strip()[:20]}) "
-              "is not used: windtunnel builds each part's drag itself, so a flight's drag is not OpenRocket's")
+        cd = el.findtext("overridecd", "").strip()[:20]
+        m.say(f"{name_of(el)}: its drag coefficient override (<overridecd> {cd}) is not used: windtunnel builds "
+              "each part's drag itself, so a flight's drag is not OpenRocket's")
     mass, cg, sub_mass, sub_cg = read(m, el)
     if mass is None and cg is None:
         return

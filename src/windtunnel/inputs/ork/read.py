@@ -37,7 +37,8 @@ FINISHES = {"rough": "rough", "unfinished": "unfinished", "normal": "regular", "
             "polished": "polished", "mirror": "polished"}
 # Newer OpenRocket finishes with no equal in FINISHES (ExternalComponent.Finish: 250, 5 and 0.5 µm) → the drag
 # finish of the nearest roughness height on a log scale (flight/drag.py: unfinished 150 µm, polished 2 µm).
-OTHER_FINISHES = {"roughunfinished": ("unfinished", 250), "optimum": ("polished", 5), "finishpolished": ("polished", 0.5)}
+OTHER_FINISHES = {"roughunfinished": ("unfinished", 250), "optimum": ("polished", 5),
+                  "finishpolished": ("polished", 0.5)}
 FIN_SECTIONS = ("square", "rounded", "airfoil")
 # OpenRocket's default materials when a file names none (ApplicationPreferences: the user's per-component
 # preference, Cardboard / Ripstop nylon / Elastic cord unless changed; RailButton's constructor: Delrin).
