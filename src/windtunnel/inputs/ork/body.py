@@ -28,16 +28,11 @@ def stack(m, stages) -> list[tuple[Frame, list]]:
                 continue
             spec = body_spec(m, comp)
             method, value = m.placement(comp)
-            if method in ("", "after"):
-                x0 = x + value
-            elif method == "absolute":
-                x0 = value
-            else:
-                m.warnings.append(f"{comp.findtext('name')}: body component placed '{method}' within its "
-                                  "stage; stacked after the previous one instead")
-                x0 = x + value
-            spec["x0"] = x0
-            x = x0 + spec["length"]
+            if method not in ("", "after") or abs(value) > 1e-9:   # RocketComponent.setAfter: offset 0, always
+                m.say(f"{name_of(comp)}: a body component placed '{method} {value:g} m'; stacked right after the "
+                      "previous one, as OpenRocket stacks every nose, tube and transition (no gap, no overlap)")
+            spec["x0"] = x
+            x += spec["length"]
             specs.append(spec)
             stage_of.append(index)
     resolve_auto_radii(m, specs)
@@ -126,15 +121,19 @@ def segment(m, spec: dict) -> BodySegment:
     if thickness_text == "filled" or flag(el, "filled"):
         thickness = None                      # a solid part
     else:
-        thickness = m.length(el, "thickness", default=None)
-        if thickness is not None and thickness >= r_max:
+        # None given: SymmetricComponent.DEFAULT_THICKNESS, clamped to the radius (setThickness)
+        thickness = m.default(el, "thickness", 0.002, "SymmetricComponent's wall")
+        if thickness > 2 * r_max:             # OpenRocket never writes a wall over the radius (it clamps it)
+            raise m.error(el, "thickness", f"{1000 * thickness:g} mm is more than the whole diameter "
+                                           f"({2000 * r_max:g} mm); a solid part is <thickness>filled</thickness>")
+        if thickness >= r_max:
             thickness = None                  # a wall as thick as the radius is solid
         elif thickness == 0:
             m.warnings.append(f"{name}: zero wall thickness; counted as massless")
             return _segment(m, spec, kind, name, shape, parameter, Structure(density=0.0, thickness=None,
                                                                           material=material))
     if density == 0:
-        m.warnings.append(f"{name}: no material density in the file; counted as massless")
+        m.warnings.append(f"{name}: material density 0 in the file; counted as massless")
     return _segment(m, spec, kind, name, shape, parameter,
                     Structure(density=density, thickness=thickness, material=material))
 
@@ -149,7 +148,9 @@ def _shape(m, el, spec) -> tuple[str, float | None]:
     name = name_of(el)
     raw = (el.findtext("shape") or "conical").strip().lower()
     if raw not in SHAPES:
-        raise m.error(el, "shape", f"unknown shape {raw!r} (conical, ogive, ellipsoid, power, parabolic, haack)")
+        hint = "; a Von Kármán nose is haack with shapeparameter 0, an LV-Haack 0.333" if "karman" in raw or \
+            "haack" in raw else ""
+        raise m.error(el, "shape", f"unknown shape {raw!r} (conical, ogive, ellipsoid, power, parabolic, haack{hint})")
     shape = SHAPES[raw]
     p = m.number(el, "shapeparameter")
     if shape == "ogive":
@@ -188,7 +189,12 @@ def shoulders(m, spec, seg: BodySegment) -> None:
         radius = m.length(el, f"{which}shoulderradius", 0.0)
         if length <= 1e-3 or radius <= 0:   # OpenRocket ignores shoulders of 1 mm or less
             continue
-        t = min(m.length(el, f"{which}shoulderthickness", radius), radius)
+        t = min(m.length(el, f"{which}shoulderthickness", 0.0), radius)   # Transition: 0 unless given
+        if t <= 0:
+            if el.find(f"{which}shoulderthickness") is None:
+                m.say(f"{seg.name}: the {which} shoulder has no <{which}shoulderthickness>; massless, as in "
+                      "OpenRocket (Transition: 0 unless given)")
+            continue
         inner = max(radius - t, 0.0)
         centre = x_joint + direction * length / 2.0
         parts = [tube(density, radius, inner, length, centre)]

@@ -20,12 +20,17 @@ def fin_set(m, el, frame: Frame, in_pod: bool = False) -> None:
     """A fin set on the body, or (``in_pod``) on a pod's body, which may be a zero-radius phantom."""
     name = name_of(el)
     limits.check_count("fin_sets", len(m.out.fins) + 1, m.file, "fin sets")
-    count = int(limits.check("fin_count", m.number(el, "fincount", m.number(el, "instancecount", 3)),
+    count = int(limits.check("fin_count", m.whole(el, "fincount", m.whole(el, "instancecount", 3)),
                              m.file, f"{el.tag} '{name}'.fincount"))
-    thickness = m.length(el, "thickness", required=True)
+    thickness = m.default(el, "thickness", 0.003, "FinSet's")
     if thickness <= 0:
         raise m.error(el, "thickness", "must be > 0")
+    limits.check("fin_thickness", thickness, m.file, f"{el.tag} '{name}'.thickness")
     kind, points = planform(m, el)
+    reach = float(np.abs(points).max())   # a sweep or a point is no length reader's: bounded here
+    if reach > limits.RANGES["length"].high:
+        field = "finpoints" if kind == "freeform" else "sweeplength"
+        limits.check("length", reach, m.file, f"{el.tag} '{name}'.{field}")
     root = float(points[-1, 0] - points[0, 0])
     x_le = m.place(el, frame, root)
     if frame.outer is not None:
@@ -80,10 +85,17 @@ def planform(m, el) -> tuple[str, np.ndarray]:
                 pts.append((float(p.get("x")), float(p.get("y"))))
             except (TypeError, ValueError):
                 raise m.error(el, "finpoints", f"point {p.attrib} is not two numbers") from None
+        if len(pts) > 3 and pts[-1] == pts[0]:   # a drawing program's closed outline: the first point again
+            pts.pop()
+            m.say(f"{name_of(el)}: the fin outline ends on its first point again (a closed polygon); that last "
+                  "point dropped, as OpenRocket's outlines run from the root's leading edge to its trailing edge")
         if len(pts) < 3:
             raise m.error(el, "finpoints", "a freeform fin needs at least 3 points")
         arr = np.asarray(pts)
         arr[:, 0] -= arr[0, 0]
+        if arr[-1, 0] <= 0:
+            raise m.error(el, "finpoints", "the points must run from the root's leading edge (first) to its trailing "
+                                           "edge (last); these end at or ahead of where they start")
         return "freeform", arr
     root = m.length(el, "rootchord", required=True)
     span = m.length(el, "height", required=True)
@@ -95,9 +107,15 @@ def planform(m, el) -> tuple[str, np.ndarray]:
         pts = [(root / 2.0 * (1.0 - math.cos(p)), span * math.sin(p)) for p in phi]
         pts = [(0.0, 0.0)] + pts[1:-1] + [(root, 0.0)]
         return "elliptical", np.asarray(pts)
-    tip = m.length(el, "tipchord", 0.0)
+    # The planform is the verdict's: no guess of it (OpenRocket would draw TrapezoidFinSet()'s 50 mm tip and 25 mm
+    # sweep), one line instead.
+    tip = m.length(el, "tipchord")
+    if tip is None:
+        raise m.error(el, "tipchord", "missing (give the tip chord; 0 for a triangular fin)")
     sweep = m.number(el, "sweeplength", None)
     if sweep is None:
+        if el.find("sweepangle") is None:
+            raise m.error(el, "sweeplength", "missing (give the leading edge's sweep length, or <sweepangle>)")
         sweep = span * math.tan(math.radians(m.number(el, "sweepangle", 0.0)))
     pts = [(0.0, 0.0), (sweep, span), (sweep + tip, span), (root, 0.0)] if tip > 0 else \
         [(0.0, 0.0), (sweep, span), (root, 0.0)]

@@ -15,16 +15,17 @@ ork_recovery, ork_motor and ork_overrides (mass/CG overrides).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
 from ... import limits, mass as mass_mod
 from ...errors import InputError
 from ...model import MassItem, Pod, Rocket
-from . import body as ork_body, fins as ork_fins, motor as ork_motor
+from . import body as ork_body, container as ork_container, fins as ork_fins, motor as ork_motor
 from . import overrides as ork_overrides, parts as ork_parts, recovery as ork_recovery
 from .body import BODY_TAGS
+from .elements import name_unread
 from .fins import FIN_TAGS
 from .read import Frame, Reader, kids, name_of
 
@@ -93,6 +94,13 @@ class Mapper(Reader):
         if unknown:
             raise InputError(self.file, "--motor", f"stage {unknown[0]} is not in the design "
                                                   f"(stages 1–{len(chosen)}, numbered from the top)")
+        version = self.root.get("version")
+        if version not in ork_container.KNOWN_VERSIONS:   # OpenRocketHandler: "attempting to read file anyway"
+            said = f"'s version {version!r} is not one" if version else " has no version, so not one"
+            self.say(f"the OpenRocket file{said} this reader knows ({ork_container.KNOWN_VERSIONS[0]}–"
+                     f"{ork_container.KNOWN_VERSIONS[-1]}); read as {ork_container.KNOWN_VERSIONS[-1]}, as OpenRocket "
+                     "reads an unknown version")
+        name_unread(self, rocket_el)
         self.config = self._motor_configuration(rocket_el)
         frames = ork_body.stack(self, chosen)
         if not self.out.segments:
@@ -122,12 +130,15 @@ class Mapper(Reader):
         ref = (rocket_el.findtext("referencetype") or "maximum").strip()
         if ref not in ("maximum", ""):
             self.warnings.append(f"OpenRocket reference type '{ref}' replaced by the maximum body diameter")
-        return Rocket(name=name, body=tuple(self.out.segments), fins=tuple(self.out.fins),
-                      masses=tuple(m for m in self.out.masses if m.mass > 0), motor=motor, recovery=recovery,
-                      lugs=tuple(self.out.lugs), tube_fins=tuple(self.out.tube_fins), pods=tuple(self.out.pods),
-                      source=self.file, length_unit="mm", mass_unit="g", drogue=drogue,
-                      warnings=tuple(self.warnings), incomplete=tuple(self.incomplete),
-                      upper_motors=self.out.upper_motors)
+        rocket = Rocket(name=name, body=tuple(self.out.segments), fins=tuple(self.out.fins),
+                        masses=tuple(m for m in self.out.masses if m.mass > 0), motor=motor, recovery=recovery,
+                        lugs=tuple(self.out.lugs), tube_fins=tuple(self.out.tube_fins), pods=tuple(self.out.pods),
+                        source=self.file, length_unit="mm", mass_unit="g", drogue=drogue,
+                        warnings=tuple(self.warnings), upper_motors=self.out.upper_motors)
+        if mass_mod.combine(mass_mod.structure_parts(rocket)).mass <= 0:   # a CG at the nose tip, or the motor's
+            self.incomplete.append("no part of the airframe has mass in the file (each material's density or "
+                                   "mass override is 0), so it has no CG: give the parts their materials")
+        return replace(rocket, incomplete=tuple(self.incomplete))
 
     def _motor_configuration(self, rocket_el) -> str | None:
         """The chosen flight configuration's id (ork_compare asks for it too)."""
@@ -151,10 +162,12 @@ class Mapper(Reader):
             mark = self.out.mark()
             own, x0 = handler(self, el, frame, stage_index, tubes)
             ork_overrides.apply(self, el, x0, own, ork_overrides.refs_since(self, mark))
-        elif tag in BODY_TAGS:
-            self.warnings.append(f"{name_of(el)}: a {tag} inside another component is not modelled; ignored")
-        else:
-            self.warnings.append(f"{name_of(el)}: OpenRocket component <{tag}> is not mapped; ignored")
+        elif tag == "subcomponents" and not len(el):
+            return   # a generator's stray empty <subcomponents/>: nothing in it
+        else:   # its mass, drag or lift would be missing from the margin (a newer OpenRocket's part, a plugin's)
+            what = f"a {tag} inside another component" if tag in BODY_TAGS else f"OpenRocket component <{tag}>"
+            self.warnings.append(f"{name_of(el)}: {what} is not mapped; ignored")
+            self.incomplete.append(f"{name_of(el)}: {what} is not modelled (its mass and aerodynamics are missing)")
 
     def _body_children(self, spec: dict, seg_index: int, stage_index: int) -> None:
         """A body component's shoulders, its parts, its motor mount, then its overrides."""
@@ -177,7 +190,7 @@ class Mapper(Reader):
         radial offset; their inner parts are mass items of the rocket. Side boosters are mapped as pods:
         their motors are not fired."""
         name = name_of(el)
-        count = int(limits.check("pod_count", self.number(el, "instancecount", 1), self.file,
+        count = int(limits.check("pod_count", self.whole(el, "instancecount", 2), self.file,   # PodSet: 2
                                  f"{el.tag} '{name}'.instancecount"))
         sub = Mapper(self.file, self.root)
         sub.config = self.config
@@ -233,7 +246,7 @@ class Mapper(Reader):
         relative = value + parent's outer radius + the pod's own, surface = parent's + pod's."""
         p = el.find("radiusoffset")
         value = self.number(el, "radiusoffset", 0.0)
-        method = (p.get("method", "free") if p is not None else "free").lower()
+        method = (p.get("method", "relative") if p is not None else "relative").lower()   # PodSet: RELATIVE
         own = max((max(s.r_fore, s.r_aft) for s in segments), default=0.0)
         parent = frame.inner_radius if frame.outer is None else float(np.max(frame.outer(
             np.array([frame.x0, frame.x0 + frame.length]))))
