@@ -64,30 +64,57 @@ def test_a_strip_along_one_side_does_not_tilt_the_centre_line(tmp_path):
     assert fins_cn_alpha(mesh) == pytest.approx(fins_cn_alpha(design), rel=0.005)
 
 
-@pytest.mark.parametrize("corners", [None, [0, -2, -1]])
-def test_fins_drawn_as_single_surfaces_are_named_not_called_missing(tmp_path, corners):
-    """Blender models (a ground-station rocket; a procedural low-poly one, OBJ) draw fins as planes with no
-    thickness: edge-on they fall between the rays of the section envelope, so the rocket read as 'no fins: a
-    nose and body without fins'; a triangle fin whose open edges the repair closed into a flat pancake then
-    gave a 0.6 mm sliver as its outline, and a verdict. Here: the Alpha body with its three fins as single
-    surfaces (the planform, or a triangle on its root); the verdict must stay incomplete, for the reason that
-    the fins are there and cannot be measured."""
+def single_surface_fins(design, outline, cant: float = 0.0) -> np.ndarray:
+    """The design's body with its fins as single surfaces (triangle fans of ``outline``, no thickness),
+    canted by ``cant`` rad about each fin's mid-chord span line."""
     import math
 
-    design = windtunnel.load(EXAMPLES / "alpha.toml")
     fins = design.fins[0]
     body = meshing.rocket_mesh(dataclasses.replace(design, fins=()), lugs=False)
-    outline = np.asarray(fins.planform) if corners is None else np.asarray(fins.planform)[corners]
+    x_mid = fins.x_root_le + 0.5 * fins.root_chord
     surfaces = []
     for roll in fins.fin_angles():
         c, s = math.cos(roll), math.sin(roll)
-        corner = [np.array([fins.x_root_le + x, (fins.body_radius + y) * c, (fins.body_radius + y) * s])
-                  for x, y in outline]
+        corner = []
+        for x, y in outline:
+            along = fins.x_root_le + x - x_mid
+            # the fin's plane turned by the cant about its span line: tangential offset grows with the chord
+            t = along * math.sin(cant)
+            rad = fins.body_radius + y
+            corner.append(np.array([x_mid + along * math.cos(cant), rad * c - t * s, rad * s + t * c]))
         surfaces += [[corner[0], corner[k], corner[k + 1]] for k in range(1, len(corner) - 1)]
-    tris = np.concatenate([body, np.asarray(surfaces, np.float32)])
-    mesh = windtunnel.load(write_stl(tmp_path / "planes.stl", tris), units="mm", mass="50 g")
+    return np.concatenate([body, np.asarray(surfaces, np.float32)])
+
+
+@pytest.mark.parametrize("corners", [None, [0, -2, -1]])
+def test_fins_drawn_as_single_surfaces_are_measured(tmp_path, corners):
+    """Blender models (a ground-station rocket; a procedural low-poly one, OBJ) draw fins as planes with no
+    thickness: edge-on they fell between the rays of the section envelope, so the rocket read as 'no fins: a
+    nose and body without fins'; a triangle fin whose open edges the repair closed into a flat pancake gave a
+    0.6 mm sliver as its outline, and a verdict. Here: the Alpha body with its three fins as single surfaces
+    (its planform, or a triangle on its root): the fins are found, their outline is the surface itself, and
+    their CNα is Barrowman's on the exact planform."""
+    design = windtunnel.load(EXAMPLES / "alpha.toml")
+    outline = np.asarray(design.fins[0].planform)
+    outline = outline if corners is None else outline[corners]
+    drawn = dataclasses.replace(design, fins=(dataclasses.replace(design.fins[0], planform=tuple(map(tuple, outline))),))
+    mesh = windtunnel.load(write_stl(tmp_path / "planes.stl", single_surface_fins(drawn, outline)), units="mm",
+                           mass="50 g")
+    assert mesh.mesh.info["part"] == "rocket"
+    assert [f.count for f in mesh.fins] == [design.fins[0].count]
+    assert fins_cn_alpha(mesh) == pytest.approx(fins_cn_alpha(drawn), rel=0.01)
+
+
+def test_fins_that_cannot_be_measured_are_named_not_called_missing(tmp_path):
+    """Single-surface fins canted 5°, so no plane through the axis holds them and no outline can be cut: the
+    rocket is incomplete for the reason that its fins are there and unmeasured (not 'no fins'), and no fin's
+    lift is silently left out of a verdict."""
+    import math
+
+    design = windtunnel.load(EXAMPLES / "alpha.toml")
+    tris = single_surface_fins(design, np.asarray(design.fins[0].planform), cant=math.radians(5.0))
+    mesh = windtunnel.load(write_stl(tmp_path / "canted.stl", tris), units="mm", mass="50 g")
     assert mesh.mesh.info["part"] == "unmeasured fins"
-    assert mesh.incomplete and f"{fins.count} fin-sized plate(s)" in mesh.incomplete[0]
+    assert mesh.incomplete and "fin-sized plate(s) stand out from the body" in mesh.incomplete[0]
     assert not any("no fins" in w for w in mesh.warnings + mesh.incomplete)
-    result = windtunnel.analyze(mesh)
-    assert result.verdict == "incomplete"
+    assert windtunnel.analyze(mesh).verdict == "incomplete"

@@ -18,6 +18,9 @@ FIN_MIN_SPAN = 0.25     # of the body radius: a plate standing out less is a rid
 FIN_MIN_CHORD = 0.5     # of the body radius: the shortest fin root
 TIP_LEVEL = 1e-3        # of the span: outline corners this close below the highest are on the fin's tip edge
 CUT_SPAN = 0.5          # of the height a plate stands out: a cut outline reaching less missed the plate
+SURFACE_PLANE = 1e-4    # rad: a single-surface fin's triangle has its corners at one roll angle, to this
+SURFACE_NEAR = 0.02     # rad: and lies this close to the roll angle its plate was seen at
+SURFACE_ROOT = 0.05     # of the body radius: a 12-sided body's corners stand 3.4 % above its median radius
 
 
 @dataclass(frozen=True)
@@ -121,6 +124,14 @@ def fin_planform(tris: np.ndarray, p: Protrusion, root_radius: float, dx: float,
             fin = None
     if fin is None:
         fin = shapely.intersection(mesh_sections.axial_section(tris, p.angle + 1e-5), clip)
+    if fin.is_empty or fin.bounds[3] - root_radius < CUT_SPAN * p.height:
+        # Nothing, or a sliver: a fin drawn as one surface has no inside for the plane to cut. Its root edge
+        # may stand on a coarse body polygon's corner, above the median radius: the root is then that edge.
+        surface = _surface_outline(tris, p)
+        if not surface.is_empty and root_radius < surface.bounds[1] <= (1 + SURFACE_ROOT) * root_radius:
+            root_radius = surface.bounds[1]
+            clip = shapely.box(p.x0 - 2 * dx, root_radius + delta, p.x1 + 2 * dx, root_radius + 4 * p.height + 1.0)
+        fin = shapely.intersection(surface, clip)
     if fin.is_empty:
         return None
     if fin.geom_type != "Polygon":
@@ -172,6 +183,24 @@ def fin_planform(tris: np.ndarray, p: Protrusion, root_radius: float, dx: float,
     x_le = float(pts[0, 0])
     pts[:, 0] -= x_le
     return pts, x_le
+
+
+def _surface_outline(tris: np.ndarray, p: Protrusion):
+    """A fin drawn as a single surface (a Blender plane): the union of its own triangles, those lying in one
+    plane through the axis (their corners at one roll angle, within SURFACE_PLANE rad) near the plate's roll
+    angle (the envelope's rays are 2 × SURFACE_NEAR apart at most), as (x, ρ) polygons."""
+    import shapely
+
+    roll = np.arctan2(tris[:, :, 2], tris[:, :, 1]).astype(np.float64)
+    spread = np.abs(np.angle(np.exp(1j * (roll - roll[:, :1])))).max(axis=1)
+    off = np.abs(np.angle(np.exp(1j * (roll[:, 0] - p.angle))))
+    x = tris[:, :, 0]
+    own = (spread <= SURFACE_PLANE) & (off <= SURFACE_NEAR) & (x.max(axis=1) >= p.x0) & (x.min(axis=1) <= p.x1)
+    if not own.any():
+        return shapely.Polygon()
+    radial = np.hypot(tris[own, :, 1], tris[own, :, 2]).astype(np.float64)
+    rings = np.stack([x[own].astype(np.float64), radial], axis=-1)
+    return shapely.union_all(shapely.make_valid(shapely.polygons(rings)))
 
 
 def is_fin(p: Protrusion, body_radius: float) -> bool:
