@@ -336,8 +336,9 @@ def test_cluster_and_missing_motor(ork):
     assert rocket.motor.motor.total_mass == pytest.approx(2 * single.total_mass)
     missing = cluster.replace("C6", "Z999").replace("double", "single")
     rocket = load(ork(nose() + tube(children=missing), name="m.ork"))
-    assert rocket.motor is None
-    assert any("Z999" in w and "not in the bundled library" in w for w in rocket.warnings)
+    assert rocket.motor is None   # its mass is missing from the CG: no margin verdict on the rocket without it
+    assert any("Z999" in r and "not in the bundled library" in r for r in rocket.incomplete)
+    assert analyze(rocket).verdict == "incomplete"
 
 
 def test_mass_and_cg_overrides(ork):
