@@ -1,5 +1,5 @@
 """What meshes made by other people's tools do that ours did not: each test a reproduction, built here, of
-something a third-party export (OpenSCAD, Fusion 360, yapCAD, …) showed, checked against an independent number.
+something a third-party export (OpenSCAD, Blender, …) showed, checked against an independent number.
 """
 from __future__ import annotations
 
