@@ -22,6 +22,10 @@ class Finite(click.FloatRange):
             self.fail(f"{value!r} is not a finite number.", param, ctx)
         return number
 
+    def _describe_range(self) -> str:
+        # click writes an unbounded range as "[x<=None]" in --help
+        return "" if self.min is None and self.max is None else super()._describe_range()
+
 
 class MeshUnit(click.Choice):
     """A mesh's length unit, short or spelled out as a design file's ``units`` takes it ("inches" → "in")."""
