@@ -35,7 +35,7 @@ def test_the_api_is_listed_and_documented():
         assert name in names and name in windtunnel.__all__
         obj = getattr(windtunnel, name)
         doc = (obj.run if name == "pivot" else obj).__doc__ or ""
-        assert ">>>" in doc or name in ("load", "analyze"), name
+        assert ">>>" in doc, name      # the README: "each docstring has an example"
     assert callable(windtunnel.pivot) and callable(windtunnel.pivot.run)
 
 

@@ -153,6 +153,9 @@ def analyze(rocket: Rocket, mach: float = 0.3, cg: float | None = None,
     ``cg`` (m from the nose tip) replaces the computed launch CG with a measured balance point; the
     burnout CG then moves by the computed shift. ``alpha`` (degrees) adds the CP and CN there to the
     extras (``cp_at_alpha``); the CP at 90° (``cp_high_alpha``) is always added. ``cp`` stays Barrowman's.
+
+        >>> result = windtunnel.analyze(windtunnel.load("examples/alpha.toml"), mach=0.3)
+        >>> result.verdict, result.launch_margin.calibers
     """
     warnings = list(rocket.warnings)
     if not 0 <= mach <= MAX_MACH:

@@ -14,6 +14,9 @@ def load(path: str | Path, **options) -> Rocket:
     """Read a design file (.toml), a mesh (.stl, …) or an OpenRocket file (.ork) into a ``Rocket``.
 
     ``options`` go to the mesh reader (units, axis, nose, material, density, …).
+
+        >>> rocket = windtunnel.load("examples/alpha.toml")
+        >>> windtunnel.load("meshes/alpha.stl", material="PLA").length   # m
     """
     path = Path(path)
     suffix = path.suffix.lower()
