@@ -264,3 +264,20 @@ def test_a_parachute_written_in_another_unit_is_no_go(run_cli, tmp_path, diamete
     check = next(c for c in data["checks"] if c["name"] == "descent_rate")
     assert check["status"] == status and words in check["message"]
     assert (data["ready"] == "no-go") == (status == "fail")
+
+
+@pytest.mark.parametrize("diameter, status, words", [
+    (60, "warn", "parachute gives 4.5 m/s"),     # 6.6 m/s: small; as 60 in, 2.6 m/s would be further off
+    (30, "fail", 'is its diameter in in, not the file\'s cm? As "30 in"'),   # 13 m/s, as inches 5.2 m/s
+])
+def test_a_canopy_a_little_small_is_not_called_a_unit_slip(run_cli, tmp_path, diameter, status, words):
+    """The bundled big_vonkarman.toml (a cm file) lands at 6.6 m/s under its 60 cm canopy: a warning naming
+    the canopy for 4.5 m/s, not a no-go asking whether it meant 60 in (2.6 m/s, further from the goal; V ∝ 1/D,
+    memo eq. 26). Half that canopy, 13 m/s, reads better as inches and is named so."""
+    text = (EXAMPLES / "big_vonkarman.toml").read_text()
+    assert "diameter = 60\n" in text
+    path = tmp_path / "big.toml"
+    path.write_text(text.replace("diameter = 60\n", f"diameter = {diameter}\n", 1))
+    code, out, _ = run_cli("analyze", path, "--json")
+    check = next(c for c in json.loads(out)["checks"] if c["name"] == "descent_rate")
+    assert check["status"] == status and words in check["message"], check["message"]

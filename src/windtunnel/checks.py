@@ -543,15 +543,18 @@ def _size_slip(rocket, rate: float) -> str | None:
     """The sentence for a design file's recovery size that reads as another unit: a parachute of "30" in a
     millimetre file (meant 30 cm) lands the rocket at 30 m/s. The descent rate goes as 1/size (memo eq. 26:
     V ∝ 1/D, and a streamer's length and width scale together), so the reading that brings it into the
-    usual range (DESCENT_GOAL/2 … DESCENT_WARN) is named; None if no larger unit does."""
+    usual range (DESCENT_GOAL/2 … DESCENT_WARN), and nearer the goal than the file's own reading, is named; None
+    if no larger unit does (a 60 cm canopy landing at 6.6 m/s is small, not in inches: 60 in would give 2.6 m/s,
+    further from the 4.5 m/s goal)."""
     from .units import LENGTH, to
     rec, u = rocket.recovery, rocket.length_unit
     if not rocket.source.lower().endswith(".toml") or u not in ("mm", "cm"):
         return None
     size = rec.diameter if rec.kind == "parachute" else rec.length
+    off = abs(math.log(rate / DESCENT_GOAL))     # how far the file's own reading is from the goal
     fits = [(abs(math.log(rate / k / DESCENT_GOAL)), other, rate / k)
             for other in ("cm", "in") if (k := LENGTH[other] / LENGTH[u]) > 1
-            and DESCENT_GOAL / 2 <= rate / k <= DESCENT_WARN]
+            and DESCENT_GOAL / 2 <= rate / k <= DESCENT_WARN and abs(math.log(rate / k / DESCENT_GOAL)) < off]
     if not fits:
         return None
     _, other, slower = min(fits)
