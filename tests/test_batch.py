@@ -14,7 +14,7 @@ from windtunnel.studies.batch import report_names
 
 from conftest import EXAMPLES, ROOT
 
-ORK = Path("/work/shared/reference/openrocket/a-simple-model-rocket.ork")
+ORK = Path(__file__).parent / "data" / "ork" / "a-simple-model-rocket.ork"
 
 
 def test_each_row_is_what_analyze_says_and_bad_files_get_their_error(run_cli, tmp_path, write_design):

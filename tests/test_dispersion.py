@@ -205,7 +205,7 @@ def test_one_flight_is_one_flight_and_the_histograms_count_whole_flights(run_cli
 
 
 @pytest.mark.parametrize("staged", [EXAMPLES / "two_stage.toml",
-                                    Path("/work/shared/reference/openrocket/two-stage-high-power-rocket.ork")])
+                                    Path(__file__).parent / "data" / "ork" / "two-stage-high-power-rocket.ork"])
 def test_a_staged_rocket_is_not_dispersed_as_its_booster_alone(run_cli, staged):
     """Flown as one rocket the two-stage example climbed to 100 m on its booster's C6 (staged: 569 m), and
     OpenRocket's two-stage file to 223 m (654 m): every sample a confident wrong apogee and landing."""

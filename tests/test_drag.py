@@ -176,7 +176,7 @@ def test_the_fast_cd_is_the_term_by_term_sum_everywhere():
     from polished (laminar branches) to rough."""
     import random
     from windtunnel import load
-    files = sorted(EXAMPLES.glob("*.toml")) + sorted(Path("/work/shared/reference/openrocket").glob("*.ork"))
+    files = sorted(EXAMPLES.glob("*.toml")) + sorted((Path(__file__).parent / "data" / "ork").glob("*.ork"))
     rng = random.Random(7)
     for file in files:
         rocket = load(file)

@@ -16,8 +16,8 @@ from click.testing import CliRunner
 
 from conftest import EXAMPLES, ROOT
 
-ORK_SIMPLE = "/work/shared/reference/openrocket/a-simple-model-rocket.ork"
-ORK_STAGED = "/work/shared/reference/openrocket/two-stage-high-power-rocket.ork"
+ORK_SIMPLE = str(ROOT / "tests" / "data" / "ork" / "a-simple-model-rocket.ork")
+ORK_STAGED = str(ROOT / "tests" / "data" / "ork" / "two-stage-high-power-rocket.ork")
 ALPHA = str(EXAMPLES / "alpha.toml")
 WIND = "5 m/s"
 

@@ -106,8 +106,8 @@ def test_mirror_image_rolls_tie_to_the_smaller_one():
 
     from windtunnel import load
     from windtunnel.aero import lateral
-    for path in [Path("/work/shared/reference/openrocket/simplerocket-v1.2.ork"),
-                 Path("/work/shared/reference/openrocket/two-stage-high-power-rocket.ork")]:
+    data = Path(__file__).parent / "data" / "ork"
+    for path in [data / "simplerocket-v1.2.ork", data / "two-stage-high-power-rocket.ork"]:
         rocket = load(path)
         assert {f.count for f in rocket.fins} == {3}
         _, c = lateral.shadow_centroids(rocket, np.array([0.0, math.pi / 3]))

@@ -17,7 +17,7 @@ from conftest import ROOT
 
 REAL = Path("/work/shared/reference/realmesh")
 DOM = REAL / "dom_rocket_seated.stl"
-needs_real = pytest.mark.skipif(not DOM.is_file(), reason="the real meshes are not here")
+needs_real = pytest.mark.skipif(not (DOM.is_file() and (REAL / "olx_nose.stl").is_file()), reason="the real meshes are not here")
 C6 = '[motor]\ndesignation = "C6-3"\n'
 
 
@@ -143,6 +143,7 @@ def test_batch_row_of_a_bare_mesh_is_incomplete_with_empty_margins(run_cli, tmp_
     assert float(row["launch_cg"]) > 0      # what is there (mass, CG, CP) is still shown
 
 
+@needs_real
 def test_a_no_go_names_its_own_failure_not_the_incomplete_reason(run_cli, tmp_path):
     """dom with a C6-3 and no recovery: the verdict is incomplete (the CG is assumed), the rocket no-go because
     nothing deploys; the ready line said "for the reason above", which was the CG's."""
@@ -153,12 +154,14 @@ def test_a_no_go_names_its_own_failure_not_the_incomplete_reason(run_cli, tmp_pa
     assert "NO-GO" in ready and "for the reason above" not in ready and "deploys" in ready
 
 
+@needs_real
 def test_a_part_alone_is_not_also_told_its_cg(run_cli):
     code, out, _ = run_cli("analyze", "/work/shared/reference/realmesh/olx_nose.stl")
     verdict = next(line for line in out.splitlines() if line.strip().startswith("verdict:"))
     assert "nose cone alone" in verdict and "CG is not known" not in verdict
 
 
+@needs_real
 def test_the_tables_do_not_show_an_assumed_cg_as_the_cg(run_cli, tmp_path):
     """The states showed "CG 236.3 mm" beside "not assessed": the solid reading, as if it were the rocket's."""
     extras = tmp_path / "ex.toml"

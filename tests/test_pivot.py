@@ -335,7 +335,11 @@ def test_pivot_plot_draws_the_rocket_true_to_shape_and_names_the_regions():
 def test_pivot_json_says_when_the_model_is_incomplete(run_cli):
     """A script reading ``pivot --json`` of a nose cone alone had no way to tell it from a whole rocket's."""
     import json
-    nose = json.loads(run_cli("pivot", "/work/shared/reference/realmesh/olx_nose.stl", "--json")[1])
+    from pathlib import Path
+    path = Path("/work/shared/reference/realmesh/olx_nose.stl")
+    if not path.is_file():
+        pytest.skip("the real meshes are not here")
+    nose = json.loads(run_cli("pivot", path, "--json")[1])
     assert nose["incomplete"] and "nose cone alone" in nose["incomplete"][0]
     from conftest import EXAMPLES
     assert json.loads(run_cli("pivot", EXAMPLES / "alpha.toml", "--json")[1])["incomplete"] == []

@@ -19,7 +19,7 @@ from windtunnel.present.report_summary import stations, summary_page
 from conftest import EXAMPLES
 
 REALMESH = Path("/work/shared/reference/realmesh")
-ORK = Path("/work/shared/reference/openrocket")
+ORK = Path(__file__).parent / "data" / "ork"
 needs_realmesh = pytest.mark.skipif(not REALMESH.is_dir(), reason="no real meshes here")
 
 

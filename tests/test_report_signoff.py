@@ -8,7 +8,7 @@ import pytest
 from conftest import EXAMPLES
 from windtunnel.cli import main
 
-ORK = sorted(Path("/work/shared/reference/openrocket").glob("*.ork"))
+ORK = sorted((Path(__file__).parent / "data" / "ork").glob("*.ork"))
 DESIGNS = sorted(EXAMPLES.glob("*.toml")) + ORK
 
 
