@@ -24,7 +24,7 @@ COMMANDS = {
     "fly": "Fly the rocket: trajectory, drag, ejection and parachute descent.",
     "worksheet": "Write a printable classroom worksheet: the cutout at 1:1, exercises and answers.",
     "export": "Write a design as a watertight STL mesh or a design file.",
-    "motors": "List the bundled motors.",
+    "motors": "List the bundled motors, or the motors of a thrust-curve file.",
     "sweep": "Vary design fields over a grid (--vary): a table and a margin map, on Dask.",
     "batch": "Analyse many designs, meshes and .ork files: one table row each, on Dask.",
     "dispersion": "Monte Carlo flights in an uncertain wind and build: landing scatter, P(check fails), on Dask.",
