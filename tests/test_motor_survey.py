@@ -1,10 +1,10 @@
 """Every published motor file through the whole pipeline (slow: ``pytest -m fuzz``, about a minute).
 
 Each of the bundled archive's 1,721 files (thrustcurve.org's 1,707 as OpenRocket shipped them, and its 14
-hand-added ones) is read strictly and flown in a rocket sized for it: body 4 mm wider than the motor, 15 calibers long, three fins of 1.5 calibers'
-span, launch mass three times the motor's, a parachute for 5 m/s (deployed at apogee when the motor has no
-delay to deploy it). Each must either be refused with one line naming the file, or be assessed as
-``analyze`` assesses it with finite, plausible flight numbers.
+hand-added ones) is read strictly and flown in a rocket sized for it: body 4 mm wider than the motor, 15
+calibers long, three fins of 1.5 calibers' span, launch mass three times the motor's, a parachute for 5 m/s
+(deployed at apogee when the motor has no delay to deploy it). Each must either be refused with one line
+naming the file, or be assessed as ``analyze`` assesses it with finite, plausible flight numbers.
 """
 import dataclasses
 import math
