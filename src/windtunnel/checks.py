@@ -551,10 +551,10 @@ def _size_slip(rocket, rate: float) -> str | None:
     if not rocket.source.lower().endswith(".toml") or u not in ("mm", "cm"):
         return None
     size = rec.diameter if rec.kind == "parachute" else rec.length
-    off = abs(math.log(rate / DESCENT_GOAL))     # how far the file's own reading is from the goal
     fits = [(abs(math.log(rate / k / DESCENT_GOAL)), other, rate / k)
             for other in ("cm", "in") if (k := LENGTH[other] / LENGTH[u]) > 1
-            and DESCENT_GOAL / 2 <= rate / k <= DESCENT_WARN and abs(math.log(rate / k / DESCENT_GOAL)) < off]
+            and DESCENT_GOAL / 2 <= rate / k <= DESCENT_WARN]
+    fits = [f for f in fits if f[0] < abs(math.log(rate / DESCENT_GOAL))]   # nearer the goal than as written
     if not fits:
         return None
     _, other, slower = min(fits)
