@@ -17,7 +17,7 @@ from conftest import ROOT
 
 REAL = Path("/work/shared/reference/realmesh")
 DOM = REAL / "dom_rocket_seated.stl"
-needs_real = pytest.mark.skipif(not (DOM.is_file() and (REAL / "olx_nose.stl").is_file()), reason="the real meshes are not here")
+needs_real = pytest.mark.skipif(not REAL.is_dir(), reason="the real meshes are not here")
 C6 = '[motor]\ndesignation = "C6-3"\n'
 
 
