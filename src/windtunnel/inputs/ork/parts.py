@@ -32,9 +32,9 @@ def inner_tube_ranges(m, siblings, frame: Frame) -> list[tuple[float, float, flo
     out = []
     for s in siblings:
         if s.tag == "innertube":
-            length = m.length(s, "length", 0.0)
+            length = m.length(s, "length", 0.07)   # InnerTube(): 70 mm
             x0 = m.place(s, frame, length)
-            out.append((x0, x0 + length, m.length(s, "outerradius", 0.0)))
+            out.append((x0, x0 + length, m.length(s, "outerradius", 0.0095)))   # InnerTube default
     return out
 
 
@@ -44,10 +44,9 @@ def _last_mass(m) -> list[tuple[str, int]]:
 
 def inner_tube(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, float]:
     name = name_of(el, "inner tube")
-    length = m.length(el, "length", required=True)
-    ro = m.length(el, "outerradius", frame.inner_radius)
-    t = m.length(el, "thickness", ro)
-    ri = max(ro - t, 0.0)
+    length = m.default(el, "length", 0.07, "InnerTube's")
+    ro = m.default(el, "outerradius", 0.0095, "InnerTube's, an A–C motor tube")
+    ri = max(ro - m.default(el, "thickness", 0.0005, "InnerTube's"), 0.0)
     x0 = m.place(el, frame, length)
     config = (el.findtext("clusterconfiguration") or "single").strip().lower()
     count = CLUSTER.get(config) or next((int(c) for c in config if c.isdigit()), 1)
@@ -64,9 +63,9 @@ def inner_tube(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, floa
 
 def coupler(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, float]:
     name = name_of(el, "tube coupler")
-    length = m.length(el, "length", required=True)
+    length = m.default(el, "length", 0.06, "TubeCoupler's")
     ro = m.outer_radius(el, frame)
-    ri = max(ro - m.length(el, "thickness", ro), 0.0)
+    ri = max(ro - m.default(el, "thickness", 0.002, "TubeCoupler's"), 0.0)
     x0 = m.place(el, frame, length)
     density, _ = m.material(el)
     m.out.masses.append(MassItem(name, *tube(density, ro, ri, length, x0 + length / 2)))
@@ -79,13 +78,14 @@ def ring(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, float]:
     """Centering ring, bulkhead or engine block: a ring of the parent's inner radius (OpenRocket
     RadiusRingComponent); an "auto" centering-ring hole fits the largest inner tube it overlaps."""
     name = name_of(el)
-    length = m.length(el, "length", required=True)
+    # CenteringRing(), Bulkhead(): 2 mm; EngineBlock(): 5 mm
+    length = m.default(el, "length", 0.005 if el.tag == "engineblock" else 0.002, f"{el.tag}'s")
     x0 = m.place(el, frame, length)
     ro = m.outer_radius(el, frame)
     if el.tag == "bulkhead":
         ri = 0.0
     elif el.tag == "engineblock":
-        ri = max(ro - m.length(el, "thickness", ro), 0.0)
+        ri = max(ro - m.default(el, "thickness", 0.005, "EngineBlock's"), 0.0)
     elif is_auto(el, "innerradius") or el.find("innerradius") is None:
         ri = max((r for a, b, r in tubes if b >= x0 and a <= x0 + length), default=0.0)
     else:
@@ -100,13 +100,13 @@ def ring(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, float]:
 
 def launch_lug(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, float]:
     name = name_of(el, "launch lug")
-    length = m.length(el, "length", required=True)
-    ro = m.length(el, "radius", required=True)
-    ri = max(ro - m.length(el, "thickness", 0.0), 0.0)
+    length = m.default(el, "length", 0.03, "LaunchLug's")
+    ro = m.default(el, "radius", 0.005, "LaunchLug's")
+    ri = max(ro - m.default(el, "thickness", 0.001, "LaunchLug's"), 0.0)
     x0 = m.place(el, frame, length)
     density, material = m.material(el)
     l0 = len(m.out.lugs)
-    for label, offset in m.instances(el, name):
+    for label, offset in m.instances(el, name, 2 * length):   # LaunchLug(): two lengths apart
         m.out.lugs.append(LaunchLug(label, x0 + offset, length, 2 * ro, 2 * ri,
                                     Structure(density=density, material=material), finish=finish(m, el)))
     return [("lug", i) for i in range(l0, len(m.out.lugs))], x0
@@ -126,7 +126,7 @@ def rail_button(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, flo
     x0 = m.place(el, frame, d_out)
     side_on = height * d_out - (d_out - d_in) * post   # OpenRocket RailButtonCalc: less the notch by the post
     l0 = len(m.out.lugs)
-    for label, offset in m.instances(el, name):
+    for label, offset in m.instances(el, name, 6 * d_out):   # RailButton(): six diameters apart
         x = x0 + offset
         m.out.lugs.append(LaunchLug(label, x, d_out, height, 0.0, Structure(density=density, material=material,
                                                                             mass=density * volume,
@@ -139,7 +139,7 @@ def tube_fins(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, float
     """Tube fins (OpenRocket TubeFinSet): an "auto" radius makes the tubes touch each other and the body,
     r = R sin(π/N)/(1 − sin(π/N)) for N > 2, else the body's radius R."""
     name = name_of(el, "tube fins")
-    count = int(limits.check("tube_fin_count", m.number(el, "fincount", m.number(el, "instancecount", 6)), m.file,
+    count = int(limits.check("tube_fin_count", m.whole(el, "fincount", m.whole(el, "instancecount", 6)), m.file,
                              f"tubefinset '{name}'.fincount"))
     length = m.length(el, "length", required=True)
     x0 = m.place(el, frame, length)
