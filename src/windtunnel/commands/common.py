@@ -22,6 +22,10 @@ class Finite(click.FloatRange):
             self.fail(f"{value!r} is not a finite number.", param, ctx)
         return number
 
+    def _describe_range(self) -> str:
+        # click writes an unbounded range as "[x<=None]" in --help
+        return "" if self.min is None and self.max is None else super()._describe_range()
+
 
 class MeshUnit(click.Choice):
     """A mesh's length unit, short or spelled out as a design file's ``units`` takes it ("inches" → "in")."""
@@ -127,7 +131,8 @@ def input_options(f):
         click.option("--density", type=Finite(min=0, min_open=True), help="Mesh: solid density, kg/m³."),
         click.option("--wall", help='Mesh, 3D print: wall (perimeter) thickness, e.g. "1.2 mm".'),
         click.option("--infill", type=Finite(0, 100), help="Mesh, 3D print: infill percentage."),
-        click.option("--mass", "mass_text", help='Mesh: measured total mass, e.g. "85 g".'),
+        click.option("--mass", "mass_text",
+                     help='Mesh: the weighed mass of what the mesh shows, e.g. "85 g" (--with parts are added).'),
         click.option("--with", "extras", type=click.Path(dir_okay=False, exists=True),
                      help="Mesh: a TOML file with [[mass]] and [motor] tables for parts the mesh lacks."),
         click.option("--stage", type=click.IntRange(min=1), help="OpenRocket: analyse from this stage up."),
