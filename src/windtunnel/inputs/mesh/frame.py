@@ -11,6 +11,7 @@ from .recognise import station_grid
 
 SYMMETRY_CHECK = 4.0    # principal moments closer than this: check which axis the mesh is round about
 CIRCLE_REFITS = 3       # fits of each section's circle to the rays within 3 % of the one before
+CENTRE_TOLERANCE = 1e-3  # of the body radius: section centres this close to the centre line are on it
 
 
 def axis_name(v: np.ndarray) -> str:
@@ -182,6 +183,22 @@ def principal_frame(moments, tris32: np.ndarray, centre: np.ndarray, axis: str |
     return Frame(basis(e1), -centroid @ basis(e1).T)
 
 
+def centre_line(cx: np.ndarray, cy: np.ndarray, cz: np.ndarray, r_max: float) -> tuple[float, float, float, float]:
+    """(by, ay, bz, az): the line cy = ay + by·x, cz = az + bz·x through the section circles' centres, fitted
+    again without the centres off it by more than 3 median deviations (and 0.1 % of the radius): a few bad
+    circles (a nose tip's coarse facets, the step onto a lug) must not tilt it, by an amount that changes
+    with the mesh's roll against the rays."""
+    keep = np.ones(len(cx), bool)
+    for _ in range(3):
+        (by, ay), (bz, az) = np.polyfit(cx[keep], cy[keep], 1), np.polyfit(cx[keep], cz[keep], 1)
+        off = np.hypot(cy - (ay + by * cx), cz - (az + bz * cx))
+        now = off <= max(3.0 * float(np.median(off[keep])), CENTRE_TOLERANCE * r_max)
+        if now.sum() < 3 or np.array_equal(now, keep):
+            break
+        keep = now
+    return float(by), float(ay), float(bz), float(az)
+
+
 def on_centre_line(frame: Frame, st: mesh_sections.Stations, envelope: np.ndarray, radius: np.ndarray,
                    axis: str | None, warnings: list[str]) -> Frame:
     """``frame`` moved onto the body's own centre line: a line through the circles fitted to its sections
@@ -190,7 +207,7 @@ def on_centre_line(frame: Frame, st: mesh_sections.Stations, envelope: np.ndarra
     if len(cx) < 3:
         return frame
     if axis is None:
-        (by, ay), (bz, az) = np.polyfit(cx, cy, 1), np.polyfit(cx, cz, 1)
+        by, ay, bz, az = centre_line(cx, cy, cz, float(radius.max()))
     else:
         by = bz = 0.0
         ay, az = float(np.median(cy)), float(np.median(cz))
