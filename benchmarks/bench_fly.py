@@ -71,7 +71,8 @@ def rocketpy_comparison(rocket, launch, ours: float) -> None:
         "motor_dry_mass": motor.burnout_mass, "propellant": motor.propellant_mass, "motor_length": motor.length,
         "motor_radius": motor.diameter / 2, "motor_aft": rocket.motor.x_aft,
         "nose_length": rocket.body[0].length, "nose_kind": "ogive",
-        "fin_count": fins.count, "root": fins.root_chord, "tip": float(fins.points[2, 0] - fins.points[1, 0]), "span": fins.span, "fin_le": fins.x_root_le,
+        "fin_count": fins.count, "root": fins.root_chord, "tip": float(fins.points[2, 0] - fins.points[1, 0]),
+        "span": fins.span, "fin_le": fins.x_root_le,
         "sweep": float(fins.points[1, 0]), "cds": recovery_cds(rocket), "rail": launch.rail_length,
         "wind": launch.wind.speed, "our_cp": aero.cp,
     }

@@ -12,7 +12,8 @@ from test_design_errors import GOOD
 
 # The error tests' good design (Alpha-like) with a hollow nose, a motor in its mount, a parachute and its
 # mass: each test changes one thing.
-BASE = GOOD.replace('material = "balsa"\n[[component]]', 'thickness = 1.5\nmaterial = "polystyrene"\n[[component]]') + """
+BASE = GOOD.replace('material = "balsa"\n[[component]]',
+                    'thickness = 1.5\nmaterial = "polystyrene"\n[[component]]') + """
 [[mass]]
 name = "parachute"
 mass = 8
@@ -143,7 +144,8 @@ def test_thrust_to_weight(run_cli, write_design, extra, status):
     text = BASE + f"[[mass]]\nname = \"ballast\"\nmass = {extra}\nposition = 100\n" if extra else BASE
     data, checks = run(run_cli, write_design, text)
     motor, _ = motors.find("C6-5")
-    ratio = average_thrust_until(motor.time, motor.thrust, data["rail_exit"]["time"]) / (data["launch"]["mass"] * 9.80665)
+    ratio = (average_thrust_until(motor.time, motor.thrust, data["rail_exit"]["time"])
+             / (data["launch"]["mass"] * 9.80665))
     assert checks["thrust_to_weight"]["value"] == pytest.approx(ratio, rel=1e-9)
     assert checks["thrust_to_weight"]["status"] == status and (ratio >= 5) == (status == "pass")
 

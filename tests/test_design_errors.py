@@ -94,7 +94,8 @@ def test_malformed_motor_file_names_the_line(write_design, run_cli, tmp_path):
     path = write_design(GOOD + '[motor]\nfile = "broken.eng"\n')
     code, _, err = run_cli("analyze", path)
     assert code == 2
-    assert err.strip() == f"windtunnel: error: {tmp_path / 'broken.eng'}: line 4: expected 'time thrust', got '0.092 four'"
+    assert err.strip() == (f"windtunnel: error: {tmp_path / 'broken.eng'}: line 4: expected 'time thrust', "
+                           "got '0.092 four'")
 
 
 def test_not_a_motor_file(write_design, run_cli, tmp_path):

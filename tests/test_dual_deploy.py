@@ -196,7 +196,8 @@ def test_the_hand_method_descends_under_each_device_in_turn(write_design, run_cl
     assert hand["main_deployment_time"] == pytest.approx(opens, rel=1e-3)
     assert hand["landing_time"] == pytest.approx(opens + 100 / both, rel=1e-3)
     out = run_cli("fly", path)[1]
-    assert f"{hand['main_deployment_time']:.2f} s, 100 m" in out and f"after {drogue:.2f} m/s under the drogue (eq. 26)" in out
+    assert (f"{hand['main_deployment_time']:.2f} s, 100 m" in out
+            and f"after {drogue:.2f} m/s under the drogue (eq. 26)" in out)
 
 
 def test_the_hand_method_falls_free_to_a_main_alone(write_design, run_cli):

@@ -89,7 +89,9 @@ def mutated_design(draw) -> str:
         elif action == "duplicate":
             lines.insert(i, lines[i])
         else:
-            lines[i] = f"{draw(st.sampled_from(['cant', 'roll', 'delay', 'cd', 'density', 'inertia', 'position', 'points', 'count']))} = {draw(TOML_VALUE)}"
+            new_key = draw(st.sampled_from(["cant", "roll", "delay", "cd", "density", "inertia", "position",
+                                            "points", "count"]))
+            lines[i] = f"{new_key} = {draw(TOML_VALUE)}"
     return "\n".join(lines) + "\n"
 
 

@@ -123,7 +123,8 @@ def test_a_newline_in_an_ork_material_adds_no_toml_key(run_cli, tmp_path):
 @pytest.mark.parametrize("args,fragment", [
     (("fly", "--delay", "nan"), "--delay"), (("fly", "--dt", "nan", "--method", "memo"), "--dt"),
     (("demo", "--fps", "nan"), "--fps"), (("demo", "--speed", "1e-6"), "--speed"),
-    (("pivot", "--alpha", "0:90:1e-9"), "--alpha"), (("pivot", "--pivots", "100000", "--alpha", "0:90:0.5"), "--pivots"),
+    (("pivot", "--alpha", "0:90:1e-9"), "--alpha"),
+    (("pivot", "--pivots", "100000", "--alpha", "0:90:0.5"), "--pivots"),
 ])
 def test_options_that_would_hang(run_cli, design, args, fragment):
     refused(run_cli(args[0], design(), *args[1:]), fragment)

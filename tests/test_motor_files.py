@@ -35,8 +35,8 @@ def test_propellant_burns_in_proportion_to_impulse():
     assert m.mass_at(5.0) == pytest.approx(0.0231 - 0.0108)
 
 
-@pytest.mark.parametrize("impulse, letter", [(0.3, "1/8A"), (0.5, "1/4A"), (1.0, "1/2A"), (2.0, "A"), (2.6, "B"), (9.9, "C"),
-                                             (20, "D"), (40, "E"), (80, "F"), (160, "G"), (5000, "L")])
+@pytest.mark.parametrize("impulse, letter", [(0.3, "1/8A"), (0.5, "1/4A"), (1.0, "1/2A"), (2.0, "A"), (2.6, "B"),
+                                             (9.9, "C"), (20, "D"), (40, "E"), (80, "F"), (160, "G"), (5000, "L")])
 def test_impulse_class_letters(impulse, letter):
     """NFPA 1122/1127: A is 1.25–2.5 N·s and each letter doubles."""
     t = (0.0, 1.0, 2.0)

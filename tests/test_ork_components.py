@@ -23,7 +23,8 @@ TUBE = """<bodytube><name>{name}</name><material type="bulk" density="{density}"
 
 
 def ork_xml(components: str, version: str = "1.10", rocket_extra: str = "", stages: str | None = None) -> str:
-    body = stages if stages is not None else f"<stage><name>Sustainer</name><subcomponents>{components}</subcomponents></stage>"
+    body = stages if stages is not None else (f"<stage><name>Sustainer</name><subcomponents>{components}"
+                                              "</subcomponents></stage>")
     return (f"<?xml version='1.0' encoding='utf-8'?>\n<openrocket version=\"{version}\" creator=\"test\">"
             f"<rocket><name>Test rocket</name>{rocket_extra}<subcomponents>{body}</subcomponents></rocket>"
             "</openrocket>")

@@ -46,7 +46,8 @@ def test_the_plot_is_written_and_draws_the_flown_numbers(example, tmp_path, run_
     assert top == pytest.approx(flight["apogee_altitude"], rel=1e-4)
     assert max(float(np.max(ln.get_ydata())) for ln in spent) == pytest.approx(booster["apogee"]["altitude"], rel=1e-4)
     # each stage ends where it lands, on the time since launch
-    for gid, landing in (("stage sustainer", upper["landing"]["time"]), ("stage booster (spent)", booster["landing"]["time"])):
+    for gid, landing in (("stage sustainer", upper["landing"]["time"]),
+                         ("stage booster (spent)", booster["landing"]["time"])):
         end = max(float(np.max(ln.get_xdata())) for ln in _lines(fig, gid))
         assert end == pytest.approx(landing, abs=1e-6)
     # the stack from the pad to its separation, then the sustainer on from there

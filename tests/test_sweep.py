@@ -161,7 +161,8 @@ def test_a_list_in_several_units_is_one_numeric_column():
 
 def test_every_field_the_reader_reads_as_a_quantity_has_its_bare_unit():
     """design.BARE_KIND names each key the reader reads with ``length(``, ``mass(`` or ``angle(``."""
-    source = "".join((ROOT / "src" / "windtunnel" / "inputs" / f).read_text() for f in ("design.py", "design_stages.py"))
+    source = "".join((ROOT / "src" / "windtunnel" / "inputs" / f).read_text()
+                     for f in ("design.py", "design_stages.py"))
     for method, kind in (("length", "length"), ("mass", "mass"), ("angle", "angle")):
         for key in set(re.findall(rf'\.{method}\("(\w+)"', source)):
             assert design.BARE_KIND.get(key) == kind, key

@@ -62,7 +62,8 @@ def test_tube_fin_interstice_and_wetted_area_closed_forms():
 
 
 def test_tube_fin_pipe_friction_follows_swamee_jain():
-    """The bore's drag f·L/D on its area: at Re_D = 1e5 and ε/D = 6e-5/0.0392, Swamee–Jain f = 0.024 (the Moody chart reads 0.024 there)."""
+    """The bore's drag f·L/D on its area: at Re_D = 1e5 and ε/D = 6e-5/0.0392, Swamee–Jain f = 0.024 (the
+    Moody chart reads 0.024 there)."""
     r = design(tube_fins=[{"count": 6, "length": 70, "thickness": 0.4, "density": 900}])
     model = drag_mod.build(r)
     re_length = 1e5 * model.length / 0.0392                   # the rocket-length Reynolds number giving Re_D = 1e5

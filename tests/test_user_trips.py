@@ -13,7 +13,8 @@ from test_design_errors import GOOD
 from windtunnel import meshing
 
 ROOT = Path(__file__).resolve().parents[1]
-CANDIDATES = [ROOT.parent / "shared" / "reference" / "realmesh", ROOT.parent.parent / "shared" / "reference" / "realmesh"]
+CANDIDATES = [ROOT.parent / "shared" / "reference" / "realmesh",
+              ROOT.parent.parent / "shared" / "reference" / "realmesh"]
 REAL = next((p for p in CANDIDATES if p.is_dir()), CANDIDATES[0])
 needs_real = pytest.mark.skipif(not REAL.is_dir(), reason=f"the real meshes are not here ({REAL})")
 ALPHA = ROOT / "examples" / "alpha.toml"
@@ -110,7 +111,8 @@ def test_another_motor_keeps_the_motor_mount(run_cli, command):
     code, out, _ = run_cli(command, ROOT / "examples" / "alpha.toml", "--motor", "D12-5")
     assert code == 0
     assert "The D12 is 24 mm wide, the motor mount's bore only 18 mm: it does not fit" in out if command == "analyze" \
-        else "warning: the D12 is 24 mm wide, the motor mount's bore only 18 mm: it does not fit (analyze: no-go)" in out
+        else ("warning: the D12 is 24 mm wide, the motor mount's bore only 18 mm: it does not fit "
+              "(analyze: no-go)") in out
 
 
 def _inch_alpha(tmp_path) -> Path:

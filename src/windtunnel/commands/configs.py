@@ -37,7 +37,8 @@ def analyze_all(design, inputs, motor_specs, mach, thresholds, as_json) -> str:
     if as_json:
         return to_json({"source": str(path), "motor_configurations": rows})
     lines = [f"{path}: {len(rows)} motor configuration{'s' if len(rows) != 1 else ''} (stack stability at launch "
-             "and burnout)", f"  {'#':>2}  {'configuration':<28}{'mass':>9}{'CG':>9}{'launch':>9}{'burnout':>9}  verdict",
+             "and burnout)",
+             f"  {'#':>2}  {'configuration':<28}{'mass':>9}{'CG':>9}{'launch':>9}{'burnout':>9}  verdict",
              f"  {'':>2}  {'':<28}{'g':>9}{'mm':>9}{'cal':>9}{'cal':>9}"]
     for r in rows:
         mark = "*" if r["default"] else " "

@@ -68,7 +68,8 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
                                              "the mesh options): fly it with `windtunnel fly --with`; dispersion "
                                              "flies design (.toml) and OpenRocket (.ork) files")
     if rocket.motor is None:
-        raise InputError(str(path), "motor", f"missing: a dispersion flies the rocket (add {rocket.where_a_motor_goes})")
+        raise InputError(str(path), "motor",
+                         f"missing: a dispersion flies the rocket (add {rocket.where_a_motor_goes})")
     rail = rail_length(rail_text, rocket.length_unit) if rail_text else None
     # in the design's [launch] conditions, its site's air too
     launch = launch_from(path, {"rail_length": rail, "turbulence": _turbulence(turbulence_text)})

@@ -111,7 +111,9 @@ def _with_motor(rocket, spec: str, delay: float | None):
 @click.option("--cg", "cg_text", metavar="X", help='Mesh: the measured balance point from the nose tip, motor in, '
               'e.g. "221 mm" (a bare number is in the mesh\'s length unit): the mesh\'s own mass is placed so the '
               'rocket balances there.')
-@click.option("--rail", "rail_text", metavar="LENGTH", help='Launch rail or rod length [default: 1 m], e.g. "36 in" (a bare number is in the design\'s length unit).')
+@click.option("--rail", "rail_text", metavar="LENGTH",
+              help='Launch rail or rod length [default: 1 m], e.g. "36 in" (a bare number is in the design\'s '
+                   'length unit).')
 @click.option("--angle", type=Finite(0, 60), help="Rail angle from the vertical, degrees [default: 0].")
 @click.option("--wind", "wind_text", metavar="SPEED",
               help='Mean wind at the reference height, e.g. "5 m/s", "12 mph", "10 kn" (a bare number is m/s; above '

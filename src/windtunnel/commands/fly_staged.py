@@ -109,13 +109,16 @@ def render(path: Path, stack, launch, staged, plot_path=None, cds=None) -> str:
     if f.burnout is not None:
         lines.append(f"    burnout {f.burnout.time + t0:.2f} s, {f.burnout.altitude:.0f} m, {f.burnout.speed:.1f} m/s")
     lines.append(f"    max speed {f.max_speed:.1f} m/s, Mach {f.max_mach:.2f}")
-    lines.append(f"    apogee {f.apogee.altitude:.0f} m ({f.apogee.altitude / 0.3048:.0f} ft) at {f.apogee.time + t0:.2f} s")
+    lines.append(f"    apogee {f.apogee.altitude:.0f} m ({f.apogee.altitude / 0.3048:.0f} ft) "
+                 f"at {f.apogee.time + t0:.2f} s")
     if f.ejection is not None:
-        lines.append(f"    ejection {f.ejection.time + t0:.2f} s, {f.ejection.altitude:.0f} m, {f.deployment_speed:.1f} m/s")
+        lines.append(f"    ejection {f.ejection.time + t0:.2f} s, {f.ejection.altitude:.0f} m, "
+                     f"{f.deployment_speed:.1f} m/s")
     if f.main_deployment is not None:
         m = f.main_deployment
         lines.append(f"    main opens {m.time + t0:.2f} s, {m.altitude:.0f} m, falling at {f.drogue_rate:.1f} m/s")
-    lines.append(f"    landing {f.landing.time + t0:.2f} s at {f.descent_rate:.1f} m/s, {f.landing.distance:.0f} m from the pad")
+    lines.append(f"    landing {f.landing.time + t0:.2f} s at {f.descent_rate:.1f} m/s, "
+                 f"{f.landing.distance:.0f} m from the pad")
     notes = low + list(f.warnings)
     for p, (_, d, off), how in zip(staged.phases, staged.dropped, staged.descents):   # no verdict: how it lands
         lines.append(f"  {p.stage} (spent, on its own from {p.separation.time:.2f} s)")

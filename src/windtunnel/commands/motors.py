@@ -16,7 +16,8 @@ def motor_row(m) -> dict:
 
 @click.command("motors")
 @click.argument("query", required=False, default="")
-@click.option("--diameter", "diameter_text", metavar="D", help='Only motors of this diameter, e.g. "18" (mm) or "29 mm".')
+@click.option("--diameter", "diameter_text", metavar="D",
+              help='Only motors of this diameter, e.g. "18" (mm) or "29 mm".')
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object: the motors as a list (SI units).")
 def command(query, diameter_text, as_json):
     """List the bundled motors matching QUERY: a designation with or without its delay ("D12-5", "C6"),

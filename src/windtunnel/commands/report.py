@@ -25,8 +25,9 @@ INPUT_OPTIONS = ("units", "axis", "nose", "material", "density", "wall", "infill
               help="The PDF to write (replaced only when the new one is complete).")
 @click.option("--paper", type=click.Choice(["a4", "letter"]), default="a4", show_default=True,
               help="Paper size; the side view is drawn to a true scale on it.")
-@click.option("--png", type=click.Path(dir_okay=False), help="Also write a 1200×600 PNG for a forum post: the verdict with go / no-go, the side "
-              "view with CG and CP, the margins.")
+@click.option("--png", type=click.Path(dir_okay=False),
+              help="Also write a 1200×600 PNG for a forum post: the verdict with go / no-go, the side "
+                   "view with CG and CP, the margins.")
 def command(design, output, paper, png, **options):
     """Write the stability report of DESIGN (.toml, .stl or .ork; default: the bundled example)."""
     from ..present import report

@@ -50,7 +50,8 @@ def main_set_above(rocket: Rocket, ejection) -> str | None:
             "below the apogee")
 
 
-def plan_ejection(rocket: Rocket, eject: str | None, delay: float | None, warnings: list[str]) -> tuple[str, float | None]:
+def plan_ejection(rocket: Rocket, eject: str | None, delay: float | None,
+                  warnings: list[str]) -> tuple[str, float | None]:
     """('delay', s) | ('apogee', None) | ('none', None) | ('best', None): when the recovery is deployed.
 
     'best' asks the caller to fly to the ballistic apogee first and pick the offered delay closest to it.

@@ -5,10 +5,11 @@ velocity; no roll) is integrated by Dormand & Prince's 5(4) pair with error cont
 step follows what changes — short while a gust or the rail exit sets the rocket oscillating at its pitch
 frequency (3–30 Hz for a sport rocket), long in a quiet coast (up to 0.25 s) — and steps on every point of
 the thrust curve. The rail phase is classical RK4 (no rotation there). Events (rail exit, apogee,
-ejection, landing) are located by re-stepping from the step before them (secant on the step length). Under a recovery device the rocket
-is a point mass drifting with the mean wind (memo eq. 25 against the airspeed); once it sinks at memo
-eq. 26's terminal speed V_p(z) and drifts at the wind's speed, the rest of the descent is a closed form:
-t = ∫ dz / V_p(z), x = ∫ w(z) / V_p(z) dz (memo eq. 27 with the wind), so a long descent costs no steps.
+ejection, landing) are located by re-stepping from the step before them (secant on the step length). Under a
+recovery device the rocket is a point mass drifting with the mean wind (memo eq. 25 against the airspeed);
+once it sinks at memo eq. 26's terminal speed V_p(z) and drifts at the wind's speed, the rest of the descent
+is a closed form: t = ∫ dz / V_p(z), x = ∫ w(z) / V_p(z) dz (memo eq. 27 with the wind), so a long descent
+costs no steps.
 
 On the rail the rocket is guided along it (the along-rail forces only); it leaves when its aft launch lug
 or rail button clears the rail's top end (OpenRocket's effective rod length), with no rotation.
@@ -436,8 +437,8 @@ def dynamics(flight, rf: RigidFlight, run: dict):
     if wild.any():
         k = int(np.argmax(wild))
         tumbled = (f"TUMBLED: the angle of attack reached {math.degrees(float(alpha[after].max())):.0f}° "
-                   f"({math.degrees(float(alpha[k])):.0f}° at {t[k]:.2f} s, {airspeed[k]:.0f} m/s): the rocket does not "
-                   "fly nose first, so the apogee, drift and landing here are not a flight to expect")
+                   f"({math.degrees(float(alpha[k])):.0f}° at {t[k]:.2f} s, {airspeed[k]:.0f} m/s): the rocket "
+                   "does not fly nose first, so the apogee, drift and landing here are not a flight to expect")
     elif figures[0].corrective <= 0:
         where = "rail exit" if "rail_exit" in run else "the start (separation)"
         tumbled = (f"UNSTABLE at {where}: no corrective moment, so the smallest disturbance grows instead of "

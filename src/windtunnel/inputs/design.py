@@ -189,7 +189,8 @@ class _Table:
             except KeyError:
                 near = difflib.get_close_matches(material.lower(), sorted(materials.DENSITY), n=1)
                 hint = f" (did you mean '{near[0]}'?)" if near else ""
-                raise self.error("material", f"unknown material {material!r}{hint}; or give density = … kg/m³") from None
+                raise self.error("material",
+                                 f"unknown material {material!r}{hint}; or give density = … kg/m³") from None
         thickness = self.length("thickness", positive=True)
         mass = self.mass("mass")
         if density is None and mass is None:
@@ -713,7 +714,8 @@ def _recovery(t: _Table) -> Recovery:
     when = dict(deploy=deploy, deploy_altitude=altitude)
     if kind == "parachute":
         return Recovery(kind=kind, diameter=t.length("diameter", required=True, positive=True), **when,
-                        cd=t.number("cd", PARACHUTE_CD, positive=True, limit="drag_coefficient"))   # on the nominal diameter
+                        # on the nominal diameter
+                        cd=t.number("cd", PARACHUTE_CD, positive=True, limit="drag_coefficient"))
     return Recovery(kind=kind, length=t.length("length", required=True, positive=True), **when,
                     width=t.length("width", required=True, positive=True), cd=t.number("cd", 0.3, positive=True,
                                                                            limit="drag_coefficient"))

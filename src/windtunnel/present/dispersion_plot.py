@@ -48,7 +48,8 @@ def dispersion_plot(rows: list[dict], facts: dict, path: str, required: float, t
     ground.legend(fontsize=7, loc="best")
     _histogram(apogee, [r["apogee_altitude"] for r in flown], "apogee (m)", "apogee", facts, "apogee_altitude")
     margins = [r["min_margin_cal"] for r in flown if math.isfinite(r["min_margin_cal"])]
-    _histogram(margin, margins, "smallest margin (cal): launch, rail exit, burnout,\nmax Mach and max q, at the α of its wind",
+    _histogram(margin, margins,
+               "smallest margin (cal): launch, rail exit, burnout,\nmax Mach and max q, at the α of its wind",
                f"margin: P(< {required:g} cal) = {100 * facts.get('p_below_required_margin', 0):.1f} %", facts,
                "min_margin_cal")
     margin.axvline(required, color="tab:red", linewidth=1.5, label=f"required {required:g} cal")

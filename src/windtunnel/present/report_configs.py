@@ -31,7 +31,8 @@ def _table(pages: Pages, configs) -> None:
     rows = []
     for n, (label, a) in enumerate(configs, start=1):
         r = a.rocket
-        rows.append([f"{n}. {label}", r.motor.motor.designation if r.motor else "—", mass_text(a.launch.mass, r.mass_unit),
+        rows.append([f"{n}. {label}", r.motor.motor.designation if r.motor else "—",
+                     mass_text(a.launch.mass, r.mass_unit),
                      length_text(a.launch.cg, r.length_unit), length_text(a.aero.cp, r.length_unit),
                      caliber_text(a.launch_margin.calibers), caliber_text(a.burnout_margin.calibers), a.verdict])
     pages.table(cols, rows)

@@ -11,8 +11,8 @@ from .. import stability
 from ..analysis import Analysis
 from . import drawing, spent_stage
 from .envelope_plot import envelope_plot
-from .report_layout import (GREY, INK, MONO, PT, READY_COLORS, STATUS_COLORS, VERDICT_COLORS, VERDICT_TEXT, WARN, Column,
-                            Pages, paper_name)
+from .report_layout import (GREY, INK, MONO, PT, READY_COLORS, STATUS_COLORS, VERDICT_COLORS, VERDICT_TEXT, WARN,
+                            Column, Pages, paper_name)
 from .report_text import caliber_text, length_text, mass_text, percent_text, sha256, version
 
 if TYPE_CHECKING:
@@ -261,9 +261,11 @@ def _checks_height(pages: Pages, a: Analysis) -> float:
 CHECK_SIZE = 7.0
 CHECK_LABELS = {"margin_launch": "Margin at launch", "margin_rail_exit": "Margin at rail exit",
                 "margin_burnout": "Margin at burnout", "margin_max_mach": "Margin at max Mach",
-                "margin_max_q": "Margin at max q", "margin_in_wind": "Margin in wind", "overstable": "Overstability", "envelope": "Crosswind",
+                "margin_max_q": "Margin at max q", "margin_in_wind": "Margin in wind",
+                "overstable": "Overstability", "envelope": "Crosswind",
                 "memo_rule": "Memo's design rule", "rail_exit_speed": "Rail-exit speed",
-                "thrust_to_weight": "Thrust-to-weight", "motor_fit": "Motor fit", "motor_curve": "Motor curve", "descent_rate": "Descent rate",
+                "thrust_to_weight": "Thrust-to-weight", "motor_fit": "Motor fit", "motor_curve": "Motor curve",
+                "descent_rate": "Descent rate",
                 "deployment_speed": "Deployment speed", "main_opening": "Main opening",
                 "ejection_delay": "Ejection delay",
                 "deployment": "Deployment",

@@ -110,7 +110,8 @@ def _tables(a: Analysis) -> list[str]:
     lines += ["",
               f"  CP (Barrowman)          {_fmt(a.aero.cp, lu, digits=ld):>12}   CNα {a.aero.cn_alpha:.2f} /rad",
               f"  centre of lateral area  {_fmt(a.lateral.centroid, lu, digits=ld):>12}   at roll "
-              f"{math.degrees(a.lateral.roll_angle):.0f}°, area {units.to(a.lateral.area, lu) * units.to(1, lu):.4g} {lu}²"]
+              f"{math.degrees(a.lateral.roll_angle):.0f}°, "
+              f"area {units.to(a.lateral.area, lu) * units.to(1, lu):.4g} {lu}²"]
     for key, label in (("cp_high_alpha", "CP at 90° (high α)"),):
         if key in a.extras:
             lines.append(f"  {label:<24}{_fmt(a.extras[key], lu, digits=ld):>12}")

@@ -196,7 +196,8 @@ def _pivot_predictions(rocket, a) -> tuple[list[dict], tuple]:
 
 def _said(outcome: str, end_deg: float) -> str:
     return {"returns": "returns (to 0°)", "holds": "holds where released",
-            "points downstream": "turns away (ends tail first, 180°)"}.get(outcome, f"turns away, stops at {end_deg:.0f}°")
+            "points downstream": "turns away (ends tail first, 180°)"}.get(outcome,
+                                                                          f"turns away, stops at {end_deg:.0f}°")
 
 
 # --- the pages -----------------------------------------------------------------------------------------
@@ -299,7 +300,8 @@ def _answer_page(pages: Pages, a, givens, hand, missing: str, predictions, readi
                    size=9.5, after=2)
     else:
         burnt = f" ({mm(a.burnout.cg)} once the motor has burnt out)" if r.motor is not None else ""
-        pages.text(f"(b) The CG ready to fly is {mm(cg)} from the nose tip{burnt}. It is {abs(cla - cg) * 1000:.0f} mm {'ahead of' if cg < cla else 'behind'} the "
+        pages.text(f"(b) The CG ready to fly is {mm(cg)} from the nose tip{burnt}. "
+                   f"It is {abs(cla - cg) * 1000:.0f} mm {'ahead of' if cg < cla else 'behind'} the "
                    "centre of lateral area" + ("; the memo's rule of thumb (at least one body diameter ahead) "
                                                "says stable." if a.memo_rule_ok else
                                                "; the memo's rule of thumb (at least one body diameter ahead) is "

@@ -4,8 +4,9 @@ OpenRocket stores SI units and angles in degrees. Body components (nose cones, t
 aft inside each stage; every other component is placed relative to its parent by ``axialoffset``
 (top | middle | bottom | absolute | after). Parts with no aerodynamic shape in the model (inner tubes,
 rings, bulkheads, couplers, engine blocks, shoulders, recovery gear, motors of later-igniting stages,
-the inner parts of pods) become ``MassItem``s with the mass, CG and pitch inertia OpenRocket's own component formulas give
-(OpenRocket 24.12 ``core/rocketcomponent``). What cannot be mapped is named in ``Rocket.warnings``.
+the inner parts of pods) become ``MassItem``s with the mass, CG and pitch inertia OpenRocket's own component
+formulas give (OpenRocket 24.12 ``core/rocketcomponent``). What cannot be mapped is named in
+``Rocket.warnings``.
 
 The ``Mapper`` holds one mapping's state (the file, the flight configuration, the parts so far, the
 warnings) and walks the tree; each kind of component is mapped by plain functions that take the mapper:

@@ -29,7 +29,8 @@ def configurations(rocket_el) -> list[dict]:
                 text = "P" if delay.lower() in ("none", "") or float(delay) >= 100 else f"{float(delay):g}"
             except ValueError:
                 text = "P"
-            motors_by_config.setdefault(cid, []).append((index + 1, f"{(el.findtext('designation') or '?').strip()}-{text}"))
+            designation = (el.findtext("designation") or "?").strip()
+            motors_by_config.setdefault(cid, []).append((index + 1, f"{designation}-{text}"))
     out = []
     for number, c in enumerate(rocket_el.findall("motorconfiguration"), start=1):
         cid = c.get("configid", "")
@@ -189,7 +190,8 @@ def _find_motor(m, designation: str, maker: str | None, delay: float | None, mou
                   "gram" if stored["motor_mass"] is not None else "the bundled curve's masses")
         m.warnings.append(f"{mount}: no bundled curve has the .ork's motor digest {digest[:8]}…; flown with the "
                           f"thrust OpenRocket stored in its simulation '{stored['simulation']}' "
-                          f"({flown.total_impulse:.2f} N·s; {masses}); the closest bundled curve, {motor.manufacturer} {motor.designation} "
+                          f"({flown.total_impulse:.2f} N·s; {masses}); the closest bundled curve, "
+                          f"{motor.manufacturer} {motor.designation} "
                           f"({motor.source.rsplit('/', 1)[-1]}), is {motor.total_impulse:.2f} N·s "
                           f"({100 * (motor.total_impulse / flown.total_impulse - 1):+.0f} %) and its thrust "
                           f"{100 * scored[0][0]:.0f} % RMS of the stored peak apart")
