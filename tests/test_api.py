@@ -94,3 +94,25 @@ def test_a_report_from_python_is_the_command_s_on_the_design_s_own_rail(tmp_path
     assert run_cli("report", design, "-o", tmp_path / "cmd.pdf")[0] == 0
     windtunnel.report(EXAMPLES / "alpha.toml", tmp_path / "one_metre.pdf")
     assert crosswind(tmp_path / "api.pdf") == crosswind(tmp_path / "cmd.pdf") != crosswind(tmp_path / "one_metre.pdf")
+
+
+def test_a_report_from_python_takes_a_launch_as_the_command_takes_rail_and_site(tmp_path, run_cli):
+    """``launch=`` gives a Rocket the rail and air ``--rail``, ``--site-altitude`` and ``--temperature`` give
+    the command: the same rail exit and landing in both; wind or an angle is refused, not dropped."""
+    from windtunnel.api import _assessed
+    from windtunnel.flight.trajectory import Launch
+    from windtunnel.flight.rail import site_air
+    rocket = windtunnel.load(EXAMPLES / "alpha.toml")
+    launch = Launch(rail_length=0.5, atmosphere=site_air({"site_altitude": 1400.0, "temperature": 35.0}))
+    ours = _assessed(rocket, launch).to_dict()
+    code, out, err = run_cli("analyze", EXAMPLES / "alpha.toml", "--json", "--rail", "0.5 m",
+                             "--site-altitude", "1400 m", "--temperature", "35")
+    assert code == 0, err
+    theirs = json.loads(out)
+    assert ours["rail_exit"]["speed"] == pytest.approx(theirs["rail_exit"]["speed"], rel=1e-9)
+    descent = [next(c["value"] for c in d["checks"] if c["name"] == "descent_rate") for d in (ours, theirs)]
+    assert descent[0] == pytest.approx(descent[1], rel=1e-9)
+    assert ours["rail_exit"]["speed"] < _assessed(rocket).to_dict()["rail_exit"]["speed"]   # 0.5 m, not 1 m
+    assert windtunnel.report(rocket, tmp_path / "site.pdf", launch=launch) >= 3
+    with pytest.raises(ValueError, match="still air"):
+        windtunnel.report(rocket, tmp_path / "wind.pdf", launch=Launch(angle=0.05))

@@ -32,10 +32,13 @@ def fly(design, launch=None, method: str = "rigid", **options):
     return fly_trajectory(_rocket(design), Launch() if launch is None else launch, method=method, **options)
 
 
-def report(design, path, paper: str = "a4", png=None) -> int:
+def report(design, path, paper: str = "a4", png=None, launch=None) -> int:
     """Write the stability report PDF (and with ``png`` the 1200×600 forum picture); returns the page count.
 
     ``design`` may also be an ``Analysis`` (from ``windtunnel.analyze``), to report its conditions.
+    ``launch``: a ``flight.trajectory.Launch`` whose rail and air (site, temperature) the checks fly from, as
+    ``--rail``, ``--site-altitude`` and ``--temperature`` give them (default: a design file's own ``[launch]``,
+    else a 1 m rail at sea level: a ``Rocket`` carries no launch); its wind and angle are ``windtunnel.fly``'s.
 
         >>> windtunnel.report("examples/alpha.toml", "alpha-report.pdf")
         5
@@ -44,17 +47,24 @@ def report(design, path, paper: str = "a4", png=None) -> int:
     from .present import report as report_mod
 
     report_mod.check_names(path, png, fields=("path", "png"))
-    analysis = design if isinstance(design, Analysis) else _assessed(design)
+    if isinstance(design, Analysis) and launch is not None:
+        raise ValueError("an Analysis is reported in its own conditions: give the design to report with a launch")
+    analysis = design if isinstance(design, Analysis) else _assessed(design, launch)
     return report_mod.write(analysis, path, paper, png=png)
 
 
-def _assessed(design):
-    """The design assessed as ``windtunnel analyze`` assesses it: its checks and go / no-go, and a design
-    file's flights from its own ``[launch]`` rail and site (a ``Rocket`` carries no launch: 1 m, sea level)."""
+def _assessed(design, launch=None):
+    """The design assessed as ``windtunnel analyze`` assesses it: its checks and go / no-go, flown from
+    ``launch``'s rail and air, else a design file's own ``[launch]`` (a ``Rocket`` carries none: 1 m, sea level)."""
     from .model import Rocket
     from .studies.assess import Conditions, assess, with_own_launch
     conditions = Conditions()
-    if not isinstance(design, Rocket) and Path(design).suffix.lower() == ".toml":
+    if launch is not None:
+        if not launch.wind.calm or launch.angle != 0.0:   # silently dropped, they would look applied
+            raise ValueError("the report's checks fly from a vertical rail in still air: a launch's wind and angle "
+                             "are for windtunnel.fly")
+        conditions = Conditions(rail_length=launch.rail_length, rail_given=True, atmosphere=launch.atmosphere)
+    elif not isinstance(design, Rocket) and Path(design).suffix.lower() == ".toml":
         from .inputs.design import launch_conditions
         conditions = with_own_launch(conditions, launch_conditions(design))
     return assess(_rocket(design), conditions)
