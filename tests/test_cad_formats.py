@@ -150,7 +150,8 @@ def test_analyze_agrees_with_the_stl(run_cli, exported, mesh, fmt):
     # inch: every coordinate rounded to float32 once more (2⁻²⁴ relative) moves the answers by < 6e-7.
     agree(compared(got), compared(want), rel=1e-6)
     if relation == "y_up":      # the axis the rocket's own axis went to: z → y (and Fusion's y → z)
-        assert got["mesh"]["axis"] == {"x": "x", "y": "z", "z": "y"}[analysed(run_cli, REAL / mesh, mesh)["mesh"]["axis"]]
+        original = analysed(run_cli, REAL / mesh, mesh)["mesh"]["axis"]
+        assert got["mesh"]["axis"] == {"x": "x", "y": "z", "z": "y"}[original]
     if FORMATS[fmt][0] == ".3mf":      # read from the root part, whichever part holds the mesh
         assert got["mesh"]["units_declared"] == ("in" if relation == "inch" else OPTION[MESHES[mesh]])
         assert got["mesh"]["units_inferred"] is False

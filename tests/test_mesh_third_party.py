@@ -97,7 +97,8 @@ def test_fins_drawn_as_single_surfaces_are_measured(tmp_path, corners):
     design = windtunnel.load(EXAMPLES / "alpha.toml")
     outline = np.asarray(design.fins[0].planform)
     outline = outline if corners is None else outline[corners]
-    drawn = dataclasses.replace(design, fins=(dataclasses.replace(design.fins[0], planform=tuple(map(tuple, outline))),))
+    fins = dataclasses.replace(design.fins[0], planform=tuple(map(tuple, outline)))
+    drawn = dataclasses.replace(design, fins=(fins,))
     mesh = windtunnel.load(write_stl(tmp_path / "planes.stl", single_surface_fins(drawn, outline)), units="mm",
                            mass="50 g")
     assert mesh.mesh.info["part"] == "rocket"

@@ -20,7 +20,8 @@ from windtunnel import meshing
 
 ROOT = Path(__file__).resolve().parents[1]
 # /work/main → /work/shared; a git worktree one level deeper (/work/wt/i10) → /work/shared as well.
-CANDIDATES = [ROOT.parent / "shared" / "reference" / "realmesh", ROOT.parent.parent / "shared" / "reference" / "realmesh"]
+CANDIDATES = [ROOT.parent / "shared" / "reference" / "realmesh",
+              ROOT.parent.parent / "shared" / "reference" / "realmesh"]
 REAL = next((p for p in CANDIDATES if p.is_dir()), CANDIDATES[0])
 needs_real = pytest.mark.skipif(not REAL.is_dir(), reason=f"the real meshes are not here ({REAL})")
 

@@ -225,7 +225,8 @@ def fin_sets(tris, st, radius, protrusions, piece, warnings):
             groups.append([i])
     dx = float(st.x[1] - st.x[0])
     tx = tris[:, :, 0]
-    x_range = (np.minimum(np.minimum(tx[:, 0], tx[:, 1]), tx[:, 2]), np.maximum(np.maximum(tx[:, 0], tx[:, 1]), tx[:, 2]))
+    x_range = (np.minimum(np.minimum(tx[:, 0], tx[:, 1]), tx[:, 2]),
+               np.maximum(np.maximum(tx[:, 0], tx[:, 1]), tx[:, 2]))
     out, member_sets = [], []
     for g_index, group in enumerate(reversed(groups)):
         members = sorted(group, key=lambda i: protrusions[i].angle)
@@ -266,7 +267,8 @@ def fin_sets(tris, st, radius, protrusions, piece, warnings):
                 planforms.append((i, res))
         warnings += sorted(set(notes))
         if not planforms:
-            warnings.append(f"could not cut a planform from the fins at x = {lead.x0 * 1000:.1f} mm: left out of the CP")
+            warnings.append(f"could not cut a planform from the fins at x = {lead.x0 * 1000:.1f} mm: "
+                            "left out of the CP")
             continue
         areas = []
         from shapely.geometry import Polygon
@@ -308,8 +310,8 @@ def other_parts(protrusions: list[Protrusion], fins: set[int], body_radius: floa
     for i, p in enumerate(protrusions):
         if i in fins:
             continue
-        out.append(LaunchLug(name=f"protrusion {len(out) + 1} (lug?)", x=p.x0, length=p.x1 - p.x0, outer_diameter=p.height,
-                             structure=Structure(density=0.0)))
+        out.append(LaunchLug(name=f"protrusion {len(out) + 1} (lug?)", x=p.x0, length=p.x1 - p.x0,
+                             outer_diameter=p.height, structure=Structure(density=0.0)))
         what = "a fin-sized plate whose outline could not be cut" if is_fin(p, body_radius) else \
             "a protrusion that is not a fin"
         guess = "" if is_fin(p, body_radius) else ": a launch lug, rail button or pod?"

@@ -28,7 +28,8 @@ def basis(e1: np.ndarray) -> np.ndarray:
     return np.stack([e1, e2, np.cross(e1, e2)])
 
 
-def circle_centres(x: np.ndarray, envelope: np.ndarray, radius: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def circle_centres(x: np.ndarray, envelope: np.ndarray,
+                   radius: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The circle (Kåsa 1976) of the body's outer surface at each station: (x, cy, cz) where good.
 
     Its points are the outer envelope along each ray (``radial_envelope``: one point per ray, so a finely
