@@ -232,18 +232,20 @@ def _unquoted_hint(text: str, error: str) -> str:
     lines = text.splitlines()
     if not at or not 0 < int(at.group(1)) <= len(lines):
         return ""
-    backslashed = re.match(r"\s*([\w.\[\]\"-]+)\s*=\s*\"([^\"]*\\[^\"]*)\"", lines[int(at.group(1)) - 1])
+    here = lines[int(at.group(1)) - 1]
+    backslashed = re.match(r"\s*([\w.\[\]\"-]+)\s*=\s*\"([^\"]*\\[^\"]*)\"", here)
     if backslashed and error.startswith(("Unescaped", "Invalid hex value")):   # tomllib's words for a bad escape
         return _backslash_hint(*backslashed.groups())
-    line = re.match(r"\s*([\w.\[\]\"-]+)\s*=\s*([^\s#\"'\[{][^#]*?)\s*(#.*)?$", lines[int(at.group(1)) - 1])
+    line = re.match(r"\s*([\w.\[\]\"-]+)\s*=\s*([^\s#\"'\[{][^#]*?)\s*(#.*)?$", here)
     if not line:
         return ""
     key, value = line.groups()[:2]
     shown = value if len(value) <= 60 else value[:57] + "…"   # shortened inside its quotes, which stay
     comma = re.match(r"[-+]?\d*,\d+(?![\d,])", shown)
     if comma:       # 70,5 or 2,5 cm: a decimal comma, which TOML reads as the end of the value
-        fixed = shown.replace(comma.group(), units.with_decimal_point(comma.group()), 1)
-        written = fixed if fixed == comma.group().replace(",", ".") else f'"{fixed}"'
+        number = units.with_decimal_point(comma.group())
+        fixed = shown.replace(comma.group(), number, 1)
+        written = fixed if fixed == number else f'"{fixed}"'
         return f"; a number is written with a decimal point, not a comma: {key[:40]} = {written}"
     if re.fullmatch(r"[-+]?[\d.]+(e[-+]?\d+)?\s*[^\d\s].*", value, re.I):
         return f"; a number with its unit goes in quotes: {key[:40]} = \"{shown}\""

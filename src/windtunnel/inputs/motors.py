@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import math
 import re
+from dataclasses import replace
 from functools import lru_cache
 from importlib import resources
 from pathlib import Path
@@ -279,8 +280,6 @@ def _find_reading(text: str, manufacturer: str | None) -> tuple[Motor, float | N
     """``find`` once the maker is known: the first reading of ``text`` (motor_names.py) that names bundled
     motors, with the delay asked for offered; a plugged one ("C6-P") is that motor with only "P" offered,
     so that no flight fires a charge it does not have."""
-    from dataclasses import replace
-
     from . import motor_names
     maker = (manufacturer + " ") if manufacturer else ""
     for reading in motor_names.readings(text, split_designation):
@@ -320,7 +319,6 @@ def _with_product_delays(candidates: list[Motor]) -> list[Motor]:
     catalogue keeps some files of one motor apart). Many high-power certification ``.eng`` files
     list only "0", RASP's placeholder there, where the same motor's other file gives ``6-10-14`` or ``P``: a
     lone "0" beside another file's delays is dropped, else a bare ``K1100T`` would fly as a booster."""
-    from dataclasses import replace
     def product(m: Motor) -> tuple:
         return m.manufacturer, m.designation, round(m.diameter * 1000)
     groups: dict[tuple, list[Motor]] = {}

@@ -312,9 +312,8 @@ def other_parts(protrusions: list[Protrusion], fins: set[int], body_radius: floa
             continue
         out.append(LaunchLug(name=f"protrusion {len(out) + 1} (lug?)", x=p.x0, length=p.x1 - p.x0,
                              outer_diameter=p.height, structure=Structure(density=0.0)))
-        what = "a fin-sized plate whose outline could not be cut" if is_fin(p, body_radius) else \
-            "a protrusion that is not a fin"
-        guess = "" if is_fin(p, body_radius) else ": a launch lug, rail button or pod?"
+        what, guess = ("a fin-sized plate whose outline could not be cut", "") if is_fin(p, body_radius) else \
+            ("a protrusion that is not a fin", ": a launch lug, rail button or pod?")
         warnings.append(f"{what} ({p.height * 1000:.1f} mm high, {(p.x1 - p.x0) * 1000:.1f} mm long at x = "
                         f"{p.x0 * 1000:.1f} mm, roll {math.degrees(p.angle):.0f}°{guess}) is in the mass and the "
                         "lateral outline but not in the Barrowman CP")

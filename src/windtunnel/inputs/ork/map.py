@@ -63,7 +63,6 @@ class Mapper(Reader):
         self.wanted_config = config          # --config: a configuration's number or name (None: the default)
         self.motor_overrides = motors or {}  # stage number (from 1) → (Motor, delay) given on the command line
         self.root = root
-        self.warnings: list[str] = []
         self.incomplete: list[str] = []     # why no margin verdict can be given (Rocket.incomplete)
         self.out = _Lists()
         self.config: str | None = None      # the flight configuration whose motors are used

@@ -96,7 +96,12 @@ class Reader:
         self.warnings: list[str] = []
 
     def error(self, el, tag: str, message: str) -> InputError:
-        return InputError(self.file, f"{el.tag} '{el.findtext('name', '?')}'.{tag}", message)
+        return InputError(self.file, self.field(el, tag), message)
+
+    @staticmethod
+    def field(el, tag: str) -> str:
+        """How a message names ``<tag>`` of the component ``el``: ``bodytube 'Body'.length``."""
+        return f"{el.tag} '{el.findtext('name', '?')}'.{tag}"
 
     def number(self, el, tag: str, default: float | None = None, required: bool = False) -> float | None:
         text = el.findtext(tag)
@@ -133,7 +138,7 @@ class Reader:
         if value is not None and 0 < value < limits.RANGES["length"].low:
             return 0.0   # under 10 µm is no dimension: a float's noise (1e-17), a degenerate tip (1e-300)
         if value is not None and value > limits.RANGES["length"].high:
-            limits.check("length", value, self.file, f"{el.tag} '{el.findtext('name', '?')}'.{tag}")
+            limits.check("length", value, self.file, self.field(el, tag))
         return value
 
     def material(self, el, tag: str = "material", kind: str = "bulk") -> tuple[float, str]:
@@ -154,7 +159,7 @@ class Reader:
             raise self.error(el, tag, f"density must be ≥ 0 (got {m.get('density')})")
         plausible = "bulk_density" if kind == "bulk" else "density"   # 0 stays: a part the file makes massless
         if density > limits.RANGES[plausible].high or (kind == "bulk" and 0 < density < limits.RANGES[plausible].low):
-            limits.check(plausible, density, self.file, f"{el.tag} '{el.findtext('name', '?')}'.{tag}")
+            limits.check(plausible, density, self.file, self.field(el, tag))
         return density, (m.text or "").strip()
 
     def say(self, warning: str) -> None:
@@ -162,13 +167,12 @@ class Reader:
         if warning not in self.warnings:
             self.warnings.append(warning)
 
-    def default(self, el, tag: str, value: float, what: str, unit: str = "mm") -> float:
+    def default(self, el, tag: str, value: float, what: str) -> float:
         """``<tag>`` as a length, else OpenRocket's default ``value`` (``what`` names its source), said once."""
         given = self.length(el, tag)
         if given is not None:
             return given
-        shown = f"{1000 * value:g} mm" if unit == "mm" else f"{value:g} {unit}"
-        self.say(f"{name_of(el)}: no <{tag}> in the file; OpenRocket's default {shown} used ({what})")
+        self.say(f"{name_of(el)}: no <{tag}> in the file; OpenRocket's default {1000 * value:g} mm used ({what})")
         return value
 
     def placement(self, el) -> tuple[str, float]:
@@ -185,7 +189,7 @@ class Reader:
                                           "where the offset is measured from is not said")
             value = self.number(el, tag, 0.0)
             if abs(value) > limits.RANGES["length"].high:
-                limits.check("length", abs(value), self.file, f"{el.tag} '{el.findtext('name', '?')}'.{tag}")
+                limits.check("length", abs(value), self.file, self.field(el, tag))
             found.append((tag, method, value))
         if len(found) == 2 and (found[0][1] != found[1][1] or not math.isclose(found[0][2], found[1][2],
                                                                                  rel_tol=0, abs_tol=1e-9)):
@@ -214,7 +218,7 @@ class Reader:
         """(label, offset from the first) of each of ``instancecount`` copies ``instanceseparation`` apart (none
         given: ``separation``, the component's constructor default)."""
         count = self.whole(el, "instancecount", 1)
-        limits.check_count("instances", count, self.file, f"{el.tag} '{el.findtext('name', '?')}'.instancecount")
+        limits.check_count("instances", count, self.file, self.field(el, "instancecount"))
         sep = self.number(el, "instanceseparation", separation)
         return [(name if count <= 1 else f"{name} {k + 1}", k * sep) for k in range(max(count, 1))]
 
