@@ -48,8 +48,13 @@ def write(tmp_path, text: str, name: str = "third.ork") -> Path:
     return path
 
 
+def sparse_xml(extra: str = "", version: str = "1.10") -> str:
+    """The script's rocket, with ``extra`` inside its body tube."""
+    return BARE.format(extra=extra, version=version)
+
+
 def bare(tmp_path, extra: str = "", version: str = "1.10", name: str = "third.ork") -> Path:
-    return write(tmp_path, BARE.format(extra=extra, version=version), name)
+    return write(tmp_path, sparse_xml(extra, version), name)
 
 
 def part(rocket, name):
@@ -149,7 +154,7 @@ def test_an_openrocket_file_stripped_to_what_a_script_writes_gives_the_same_rock
 
 
 def test_a_massless_airframe_is_incomplete_not_a_margin_from_the_nose_tip(tmp_path):
-    text = BARE.format(extra="", version="1.10").replace(
+    text = sparse_xml().replace(
         "<length>0.3</length>", "<length>0.3</length><material type='bulk' density='0'>None</material>").replace(
         "<length>0.1</length>", "<length>0.1</length><material type='bulk' density='0.0'>None</material>").replace(
         "<fincount>3</fincount>", "<fincount>3</fincount><material type='bulk' density='0'>None</material>")
@@ -180,7 +185,7 @@ def test_a_placement_that_says_no_place_is_one_line(tmp_path, run_cli, placement
      "0.68 kg/m³ is outside 5–25000 kg/m³"),                                         # g/cm³ written as kg/m³
 ])
 def test_implausible_values_are_one_line(tmp_path, run_cli, old, new, field):
-    path = write(tmp_path, BARE.format(extra="", version="1.10").replace(old, new, 1))
+    path = write(tmp_path, sparse_xml().replace(old, new, 1))
     code, out, err = run_cli("analyze", path)
     assert code == 2 and "Traceback" not in err and field in err and str(path) in err
 
@@ -195,7 +200,7 @@ def test_a_component_we_do_not_model_makes_the_verdict_incomplete(tmp_path):
 
 def test_namespaces_comments_cdata_and_number_spellings_read_as_plain(tmp_path):
     plain = load(bare(tmp_path, name="plain.ork"))
-    odd = BARE.format(extra="", version="1.10").replace(
+    odd = sparse_xml().replace(
         "<openrocket ", "<openrocket xmlns='http://example.org/ork' ").replace(
         "<length>0.3</length>", "<length><!-- metres -->3.0e-1</length>").replace(
         "<name>Body</name>", "<name><![CDATA[Body]]></name>").replace(
@@ -206,15 +211,14 @@ def test_namespaces_comments_cdata_and_number_spellings_read_as_plain(tmp_path):
 
 @pytest.mark.parametrize("version", ["1.11", ""])
 def test_an_unknown_1x_version_is_read_as_openrocket_does_with_a_warning(tmp_path, version):
-    text = BARE.format(extra="", version=version).replace(' version=""', "")
+    text = sparse_xml(version=version).replace(' version=""', "")
     rocket = load(write(tmp_path, text))
     assert rocket.body == load(bare(tmp_path, name="known.ork")).body
     assert any("this reader knows" in w for w in rocket.warnings)
 
 
 def test_newer_finishes_take_the_nearest_roughness(tmp_path):
-    text = BARE.format(extra="", version="1.10").replace("<shape>conical</shape>",
-                                                         "<shape>conical</shape><finish>optimum</finish>")
+    text = sparse_xml().replace("<shape>conical</shape>", "<shape>conical</shape><finish>optimum</finish>")
     rocket = load(write(tmp_path, text))
     assert rocket.body[0].finish == "polished"        # 5 µm: nearer 2 µm (polished) than 20 µm (smooth)
     assert any("'optimum'" in w for w in rocket.warnings)
@@ -249,7 +253,7 @@ def test_a_motor_under_an_undeclared_configuration_is_said(tmp_path):
     mount = ("<innertube><name>Mount</name><length>0.07</length><motormount><motor configid='typo'>"
              "<manufacturer>Estes</manufacturer><designation>C6</designation><delay>5</delay></motor></motormount>"
              "</innertube>")
-    text = BARE.format(extra=mount, version="1.10").replace(
+    text = sparse_xml(mount).replace(
         "<rocket><name>Script rocket</name>", "<rocket><name>Script rocket</name>"
         "<motorconfiguration configid='c1' default='true'/>")
     rocket = load(write(tmp_path, text))
@@ -263,7 +267,7 @@ def test_a_motor_under_an_undeclared_configuration_is_said(tmp_path):
 ])
 def test_a_fin_planform_or_count_that_is_not_given_is_one_line(tmp_path, run_cli, old, new, message):
     # OpenRocket would draw TrapezoidFinSet()'s 50 mm tip and 25 mm sweep: a verdict on a planform nobody gave.
-    path = write(tmp_path, BARE.format(extra="", version="1.10").replace(old, new))
+    path = write(tmp_path, sparse_xml().replace(old, new))
     code, out, err = run_cli("analyze", path)
     assert code == 2 and "Traceback" not in err and message in err and "trapezoidfinset 'Fins'" in err
 
@@ -280,15 +284,14 @@ def test_repeated_buttons_and_lugs_take_their_constructors_spacing(tmp_path):
 
 
 def test_a_drag_override_we_do_not_use_is_said(tmp_path):
-    text = BARE.format(extra="", version="1.10").replace("<radius>0.0125</radius>",
-                                                         "<radius>0.0125</radius><overridecd>0.45</overridecd>")
+    text = sparse_xml().replace("<radius>0.0125</radius>", "<radius>0.0125</radius><overridecd>0.45</overridecd>")
     assert any("<overridecd> 0.45" in w for w in load(write(tmp_path, text)).warnings)
 
 
 def test_an_element_openrocket_would_not_read_is_named_with_the_one_meant(tmp_path):
     # XML is case-sensitive: <finCount>4</finCount> leaves OpenRocket's 3 fins; an inner tube has no <radius>.
-    text = BARE.format(extra="<innertube><name>Mount</name><length>0.07</length><radius>0.012</radius></innertube>",
-                       version="1.10").replace("<fincount>3</fincount>", "<finCount>4</finCount>")
+    text = sparse_xml("<innertube><name>Mount</name><length>0.07</length><radius>0.012</radius></innertube>").replace(
+        "<fincount>3</fincount>", "<finCount>4</finCount>")
     rocket = load(write(tmp_path, text))
     assert rocket.fins[0].count == 3
     text = " | ".join(rocket.warnings)
@@ -309,23 +312,26 @@ def points(*xy) -> str:
     return "".join(f"<point x='{x}' y='{y}'/>" for x, y in xy)
 
 
+def with_freeform(points_xml: str) -> str:
+    """The script's rocket with freeform fins of ``points_xml`` in place of its trapezoidal ones."""
+    text = sparse_xml()
+    trapezoid = text[text.index("<trapezoidfinset>"):text.index("</trapezoidfinset>") + len("</trapezoidfinset>")]
+    return text.replace(trapezoid, FREEFORM.format(points=points_xml))
+
+
 def test_a_closed_freeform_outline_is_the_open_one(tmp_path):
     """A drawing program closes its polygon on the first point: the root chord is not 0 (which put the fins
     behind the tail and gave a confident 4.4 cal)."""
     outline = [(0, 0), (0.035, 0.045), (0.065, 0.045), (0.075, 0)]
-    text = BARE.format(extra="", version="1.10")
-    trapezoid = text[text.index("<trapezoidfinset>"):text.index("</trapezoidfinset>") + len("</trapezoidfinset>")]
-    open_, closed = (load(write(tmp_path, text.replace(trapezoid, FREEFORM.format(points=points(*p))), name))
+    open_, closed = (load(write(tmp_path, with_freeform(points(*p)), name))
                      for p, name in ((outline, "open.ork"), (outline + outline[:1], "closed.ork")))
     assert closed.fins == open_.fins and closed.fins[0].x_root_le == pytest.approx(0.4 - 0.075)
     assert any("closed polygon" in w for w in closed.warnings)
 
 
 def test_a_freeform_outline_drawn_backwards_is_one_line(tmp_path, run_cli):
-    text = BARE.format(extra="", version="1.10")
-    trapezoid = text[text.index("<trapezoidfinset>"):text.index("</trapezoidfinset>") + len("</trapezoidfinset>")]
     backwards = points((0.075, 0), (0.065, 0.045), (0.035, 0.045), (0, 0))
-    code, out, err = run_cli("analyze", write(tmp_path, text.replace(trapezoid, FREEFORM.format(points=backwards))))
+    code, out, err = run_cli("analyze", write(tmp_path, with_freeform(backwards)))
     assert code == 2 and "finpoints: the points must run from the root's leading edge" in err
 
 
@@ -335,7 +341,7 @@ def test_a_freeform_outline_drawn_backwards_is_one_line(tmp_path, run_cli):
 def test_body_components_stack_end_to_end_as_openrocket_stacks_them(tmp_path, placement):
     # RocketComponent.setAfter: a nose, tube or transition follows the previous one, offset 0, whatever the file says.
     plain = load(bare(tmp_path, name="plain.ork"))
-    text = BARE.format(extra="", version="1.10").replace("<name>Body</name>", "<name>Body</name>" + placement)
+    text = sparse_xml().replace("<name>Body</name>", "<name>Body</name>" + placement)
     rocket = load(write(tmp_path, text))
     assert rocket.body == plain.body and rocket.length == pytest.approx(0.4)
     assert any("stacked right after the previous one" in w for w in rocket.warnings)
@@ -356,14 +362,13 @@ def test_an_overhang_that_puts_the_motor_behind_its_mount_is_one_line(tmp_path, 
 ])
 def test_a_position_or_sweep_beyond_any_rocket_is_one_line(tmp_path, run_cli, old, new):
     # Both overflowed to inf and NaN inside the analysis before (numpy's RuntimeWarnings, a NaN margin).
-    code, out, err = run_cli("analyze", write(tmp_path, BARE.format(extra="", version="1.10").replace(old, new)))
+    code, out, err = run_cli("analyze", write(tmp_path, sparse_xml().replace(old, new)))
     assert code == 2 and "Traceback" not in err and "trapezoidfinset 'Fins'" in err and "outside" in err
 
 
 def test_a_length_under_ten_microns_is_none(tmp_path):
     # OpenRocket's own files carry float noise (1.39e-17); a generator's 1e-300 tip is a triangle's 0, not a NaN.
-    tiny = load(write(tmp_path, BARE.format(extra="", version="1.10").replace("<tipchord>0.03</tipchord>",
-                                                                              "<tipchord>1e-300</tipchord>")))
+    tiny = load(write(tmp_path, sparse_xml().replace("<tipchord>0.03</tipchord>", "<tipchord>1e-300</tipchord>")))
     points = tiny.fins[0].planform
     assert len(points) == 3 and all(math.isfinite(v) for xy in points for v in xy)
 

@@ -37,6 +37,12 @@ def windows(text: str) -> bytes:
     return b"\xef\xbb\xbf" + text.replace("\n", "\r\n").encode("utf-8")
 
 
+def eng_lines() -> tuple[list[str], int]:
+    """The bundled C6 motor file's lines and the index of its header line."""
+    lines = ENG.read_text(encoding="utf-8").splitlines()
+    return lines, next(i for i, line in enumerate(lines) if line.startswith("C6 "))
+
+
 def example(tmp_path: Path, data: bytes, name: str = "d.toml") -> Path:
     """The bundled Alpha example's bytes as ``data`` under ``name`` beside its motor file."""
     (tmp_path / "Estes_C6.eng").write_bytes(ENG.read_bytes())
@@ -167,8 +173,7 @@ def test_a_decimal_comma_in_a_sweep_range(run_cli):
 
 @pytest.mark.parametrize("where", ["points", "header"])
 def test_a_motor_file_with_decimal_commas_says_what_to_write(run_cli, tmp_path, where):
-    lines = ENG.read_text(encoding="utf-8").splitlines()
-    header = next(i for i, line in enumerate(lines) if line.startswith("C6 "))
+    lines, header = eng_lines()
     if where == "points":
         lines[header + 1] = lines[header + 1].replace(".", ",")
         fragment = f"write '{lines[header + 1].replace(',', '.')}'"
@@ -315,8 +320,7 @@ def test_dispersion_of_a_mesh_says_where_its_motor_can_come_from(run_cli):
 def test_a_thrust_curve_saved_from_a_spreadsheet_says_what_to_write(run_cli, tmp_path, separator, decimal):
     """RASP separates a point's time and thrust by spaces and reads ';' as a comment: "0,031;0,946" would
     lose its thrust."""
-    lines = ENG.read_text(encoding="utf-8").splitlines()
-    header = next(i for i, line in enumerate(lines) if line.startswith("C6 "))
+    lines, header = eng_lines()
     time, thrust = lines[header + 1].split()
     lines[header + 1:] = [line.replace(" ", separator).replace(".", decimal) for line in lines[header + 1:]]
     path = tmp_path / "from excel.eng"
@@ -341,8 +345,7 @@ def test_a_design_textedit_saved_as_rich_text(run_cli, tmp_path):
 
 def test_a_vendors_motor_file_reads_as_the_plain_one(run_cli, tmp_path):
     """Latin-1 comments, tabs, CRLF, a ';' comment after a point, blank lines, no final newline, Ctrl-Z."""
-    lines = ENG.read_text(encoding="utf-8").splitlines()
-    header = next(i for i, line in enumerate(lines) if line.startswith("C6 "))
+    lines, header = eng_lines()
     vendor = (["; Schubkurve f\xfcr Raketen \xa9 Hersteller"] + lines[:header]
               + ["\t".join(lines[header].split()) + " ; Estes"]
               + [f"\t{line}\t; Punkt" for line in lines[header + 1:]] + ["", "   ", ""])
