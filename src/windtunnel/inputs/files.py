@@ -107,7 +107,9 @@ def read_bytes(path: str | Path, what: str) -> bytes:
     except OSError as exc:
         raise InputError(str(path), "", f"cannot read {what} ({exc.strerror or exc})") from None
     data = b"".join(parts)
-    if not without_bom(data).strip():   # a copy, download or cloud sync (OneDrive, iCloud) not finished?
+    # A copy, download or cloud sync (OneDrive, iCloud) not finished? The first MB decides for all but a blank
+    # one: strip() copies what it is given, and a mesh may be 256 MB.
+    if not without_bom(data[:CHUNK]).strip() and not without_bom(data).strip():
         raise InputError(str(path), "", f"holds only blank lines and spaces, not {_a(what)}" if total else
                          f"is empty (0 bytes), not {_a(what)}: a copy or download that did not finish?")
     return data
