@@ -112,11 +112,14 @@ def fin_planform(tris: np.ndarray, p: Protrusion, root_radius: float, dx: float,
     import shapely
 
     delta = 5e-3 * root_radius
-    clip = shapely.box(p.x0 - 2 * dx, root_radius + delta, p.x1 + 2 * dx, root_radius + 4 * p.height + 1.0)
+
+    def above(root: float):
+        return shapely.box(p.x0 - 2 * dx, root + delta, p.x1 + 2 * dx, root + 4 * p.height + 1.0)
+    clip = above(root_radius)
     # A hair off the fin's centre plane, so the plane does not pass exactly through body vertices. First only
     # the triangles near the fin (enough for a fin that is its own shell); if that linework does not close
     # into the fin (a fin fused with the body into one shell), the whole mesh.
-    fin = None
+    fin = near = None
     if x_range is not None:
         near = np.flatnonzero((x_range[1] >= p.x0 - 3 * dx) & (x_range[0] <= p.x1 + 3 * dx))
         fin = shapely.intersection(mesh_sections.axial_section(tris, p.angle + 1e-5, near), clip)
@@ -127,10 +130,10 @@ def fin_planform(tris: np.ndarray, p: Protrusion, root_radius: float, dx: float,
     if fin.is_empty or fin.bounds[3] - root_radius < CUT_SPAN * p.height:
         # Nothing, or a sliver: a fin drawn as one surface has no inside for the plane to cut. Its root edge
         # may stand on a coarse body polygon's corner, above the median radius: the root is then that edge.
-        surface = _surface_outline(tris, p)
+        surface = _surface_outline(tris if near is None else tris[near], p)   # its triangles are all near
         if not surface.is_empty and root_radius < surface.bounds[1] <= (1 + SURFACE_ROOT) * root_radius:
             root_radius = surface.bounds[1]
-            clip = shapely.box(p.x0 - 2 * dx, root_radius + delta, p.x1 + 2 * dx, root_radius + 4 * p.height + 1.0)
+            clip = above(root_radius)
         fin = shapely.intersection(surface, clip)
     if fin.is_empty:
         return None
