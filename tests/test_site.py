@@ -125,7 +125,6 @@ def test_batch_assesses_a_design_at_its_own_site(write_design, run_cli):
     assert site["rail_exit_speed"] != pytest.approx(sea["rail_exit_speed"], rel=1e-6)
 
 
-
 def test_a_bare_site_altitude_in_a_millimetre_file_asks_for_its_unit(write_design, run_cli):
     """1190 in a mm file would be a site 1.19 m above sea level, inside the plausible range: a silent
     sea-level flight for a 1,190 m site. A bare number is taken only where the file's unit is m or ft."""

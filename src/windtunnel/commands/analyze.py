@@ -158,9 +158,11 @@ def staged_flight(design, staged_inputs, rail: float, wind=None, atmosphere=None
     if design is None or not is_staged(design, inputs):
         return None
     from ..flight import drag as drag_mod
+    from ..flight.atmosphere import Atmosphere
     from ..flight.trajectory import Launch
-    air = {} if atmosphere is None else {"atmosphere": atmosphere}
-    launch = Launch(rail_length=rail, **air, **({} if wind is None else {"wind": wind}))
+    from ..flight.wind import CALM
+    launch = Launch(rail_length=rail, atmosphere=Atmosphere() if atmosphere is None else atmosphere,
+                    wind=CALM if wind is None else wind)
     return fly_staged_design(design, inputs, motor_specs, launch, drag_mod.build, None, None, "rigid")[2]
 
 

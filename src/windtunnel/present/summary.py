@@ -17,18 +17,22 @@ SEA_LEVEL_NOTE = ("flights at sea level, 15 °C: a high or hot site lands faster
                   "(set it in the design's [launch] site_altitude, temperature, or --site-altitude, --temperature)")
 
 
+def _standard_day(site: dict | None) -> bool:
+    """Whether extras["site"] (flight.rail.site_dict) is the standard day at sea level (None: it is)."""
+    return not site or (site["site_altitude"] == 0.0 and abs(site["ground_temperature_c"] - 15.0) < 1e-9)
+
+
 def site_words(site: dict | None) -> str:
     """The air the checks' flights flew in (extras["site"], flight.rail.site_dict): "sea level, 15 °C" or
     "site 1190 m, 40 °C"."""
-    if not site or (site["site_altitude"] == 0.0 and abs(site["ground_temperature_c"] - 15.0) < 1e-9):
+    if _standard_day(site):
         return "sea level, 15 °C"
     return f"site {site['site_altitude']:.0f} m, {round(site['ground_temperature_c'], 1):g} °C"
 
 
 def site_note(site: dict | None) -> str:
     """The terminal's line on the flights' air: the sea-level note, or where they flew."""
-    words = site_words(site)
-    return SEA_LEVEL_NOTE if words.startswith("sea level") else f"flights at {words} (the launch site's air)"
+    return SEA_LEVEL_NOTE if _standard_day(site) else f"flights at {site_words(site)} (the launch site's air)"
 
 
 def _fmt(value_si: float | None, unit: str, kind: str = "length", digits: int = 1) -> str:
