@@ -45,8 +45,8 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
             max_margin, rail_text):
     """Fly N samples of DESIGN as rigid bodies in their wind: landing scatter, apogee, margins, P(check fails)."""
     from .. import limits
-    from ..inputs import MESH_SUFFIXES
     from ..flight.rail import site_dict
+    from ..inputs import MESH_SUFFIXES
     from ..studies import engine
     from ..studies.dispersion import COLUMNS, DispersionOptions, run_chunk
     from ..studies.dispersion_summary import flights, summary, summary_text

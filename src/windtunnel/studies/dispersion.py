@@ -187,10 +187,10 @@ def _assess(rocket, flight, c: DispersionOptions):
     from ..analysis import analyze
     from ..checks import assess
     from ..flight.max_mach import add_max_mach
+    from ..flight.vehicle import vehicle_of
     from ..stability import Thresholds
 
     result = analyze(rocket, mach=c.mach, thresholds=Thresholds(0.0, c.min_margin, c.max_margin))
-    from ..flight.vehicle import vehicle_of
     result = add_max_mach(result, c.rail_length, flight=flight)   # its max Mach and max q, in its wind
     # the rail exit in the site's air, as the flight flew (its drag the build-up's, as analyze's)
     return assess(result, rail_length=c.rail_length, wind_flight=flight, vehicle=vehicle_of(rocket, c.atmosphere))
