@@ -18,6 +18,7 @@ from windtunnel import analyze, load
 
 DATA = Path(__file__).parent / "data" / "ork" / "third-party"
 CENTURI = DATA / "centuri-arrow-300.ork"
+PODS = DATA.parent / "pods-airframes-and-winglets.ork"     # OpenRocket 24.12, stored flights
 
 # The script rocket's tube with a pod set of ``count`` pods ``offset`` off the axis, each tube a C6's mount.
 POD = ("<podset><name>Pods</name><instancecount>{count}</instancecount>"
@@ -203,3 +204,52 @@ def test_a_saved_flight_in_a_high_sites_own_air_is_not_called_other_air(tmp_path
         code, out, err = run_cli("fly", path, "--site-altitude", "1500 m")
         assert code == 0, err
         assert ("extended ISA" in out) is said and ("930 hPa at its 1500 m site" in out) is said, out
+
+
+def _without_first_points(tmp_path, drop: int):
+    """The pods file (OpenRocket 24.12) with the first ``drop`` datapoints of every simulation removed."""
+    import xml.etree.ElementTree as ET
+
+    from windtunnel.inputs.ork import container
+    root = container.parse(PODS)
+    for branch in root.iter("databranch"):
+        for point in branch.findall("datapoint")[:drop]:
+            branch.remove(point)
+    path = tmp_path / f"cut{drop}.ork"
+    path.write_bytes(ET.tostring(root))
+    return path
+
+
+def test_a_stored_thrust_that_starts_one_step_after_ignition_is_flown(tmp_path):
+    """OpenRocket 23.09 stores no datapoint at ignition: its first is one time step later, already thrusting (a
+    team's K400C file: 227.6 N at 0.01 s, then 438 N). That stored thrust was refused as not starting from zero, so
+    a motor no bundled curve has (the K400C; here the pods file's Quest C12) had no mass and no flight: "incomplete".
+    The ignition instant is put back (zero thrust, as a RASP curve starts): the pods file with its t = 0 rows
+    removed flies as the whole file does (OpenRocket's stored apogee within 1 %, the same as the whole file)."""
+    from windtunnel.flight.trajectory import Launch, fly
+    whole, cut = load(PODS, config="4"), load(_without_first_points(tmp_path, 1), config="4")
+    assert cut.motor is not None and "flown with the thrust OpenRocket stored" in " ".join(cut.warnings)
+    assert cut.motor.motor.total_impulse == pytest.approx(whole.motor.motor.total_impulse, rel=1e-9)
+    assert cut.motor.motor.total_mass == pytest.approx(whole.motor.motor.total_mass, abs=5e-4)   # stored to 1 g
+    stored = next(float(s.find("flightdata").get("maxaltitude")) for s in container_sims(PODS)
+                  if s.findtext("conditions/configid") == _config_id(PODS, 4))
+    apogee = fly(cut, Launch(rail_length=1.0)).apogee.altitude
+    assert apogee == pytest.approx(fly(whole, Launch(rail_length=1.0)).apogee.altitude, rel=2e-3)
+    assert apogee == pytest.approx(stored, rel=0.01)
+
+
+def test_a_stored_thrust_that_starts_on_its_plateau_is_not_flown_from_zero(tmp_path):
+    # A record whose first rows are lost up to the C12's plateau (10.4 N at 0.061 s, falling) has lost part of the
+    # burn: no curve from ignition, still refused (the motor is not bundled: incomplete).
+    cut = load(_without_first_points(tmp_path, 12), config="4")
+    assert cut.motor is None and analyze(cut).verdict == "incomplete"
+
+
+def container_sims(path):
+    from windtunnel.inputs.ork import container
+    return list(container.parse(path).find("simulations"))
+
+
+def _config_id(path, number):
+    from windtunnel.inputs.ork import container
+    return container.parse(path).find("rocket").findall("motorconfiguration")[number - 1].get("configid")

@@ -258,6 +258,8 @@ def stored_thrust(root, config_id: str | None, file: str = "") -> dict | None:
         ignition = min((float(e.get("time", "nan")) for e in branch.findall("event")
                         if e.get("type") == "ignition"), default=0.0)
         data = np.array([r for r in rows if r[0] >= ignition and all(map(math.isfinite, r))])
+        if len(data) >= 3 and data[0, 1] > 0 and data[0, 0] > ignition:
+            data = _from_ignition(data, ignition)
         if len(data) < 3 or data[:, 1].max() <= 0 or data[0, 1] > 0:
             continue
         end = min(int(np.nonzero(data[:, 1])[0][-1]) + 2, len(data))     # the burn and the first zero after it
@@ -274,6 +276,23 @@ def stored_thrust(root, config_id: str | None, file: str = "") -> dict | None:
         return {"simulation": (sim.findtext("name") or "").strip(), "time": data[:, 0] - ignition,
                 "thrust": data[:, 1], "motor_mass": data[:, 2] if len(columns) == 3 else None}
     return None
+
+
+def _from_ignition(data, ignition: float):
+    """Stored rows whose first point comes after ignition, already thrusting (OpenRocket 23.09 stores no point at
+    t = 0: its first is one step later), with the ignition instant put back: zero thrust, as a RASP curve starts,
+    and the motor mass the proportional burn gives there (propellant spent ∝ impulse, as in _stored_motor). Only
+    while the first two points still rise as a line from zero at ignition (met within half the first interval):
+    a record that starts on the plateau has lost part of its burn, and is left as it is (refused)."""
+    (t0, f0, *mass0), (t1, f1, *_) = data[0], data[1]
+    if not f1 > f0 or abs((t0 - f0 * (t1 - t0) / (f1 - f0)) - ignition) > (t0 - ignition) / 2:
+        return data
+    row = [ignition, 0.0]
+    if mass0:
+        impulse = float(np.sum(np.diff(data[:, 0]) * (data[1:, 1] + data[:-1, 1]) / 2))
+        ramp = (t0 - ignition) * f0 / 2
+        row.append(mass0[0] + (mass0[0] - data[-1, 2]) * ramp / impulse if impulse > 0 else mass0[0])
+    return np.vstack(([row], data))
 
 
 def _of_class(designation: str, stored: dict) -> bool:
