@@ -206,8 +206,9 @@ def test_a_saved_flight_in_a_high_sites_own_air_is_not_called_other_air(tmp_path
         assert ("extended ISA" in out) is said and ("930 hPa at its 1500 m site" in out) is said, out
 
 
-def _without_first_points(tmp_path, drop: int):
-    """The pods file (OpenRocket 24.12) with the first ``drop`` datapoints of every simulation removed."""
+def _without_first_points(tmp_path, drop: int, first_thrust: float | None = None):
+    """The pods file (OpenRocket 24.12) with the first ``drop`` datapoints of every simulation removed (and the
+    thrust of the first one left set to ``first_thrust``)."""
     import xml.etree.ElementTree as ET
 
     from windtunnel.inputs.ork import container
@@ -215,6 +216,11 @@ def _without_first_points(tmp_path, drop: int):
     for branch in root.iter("databranch"):
         for point in branch.findall("datapoint")[:drop]:
             branch.remove(point)
+        if first_thrust is not None:
+            first, column = branch.find("datapoint"), branch.get("types").split(",").index("Thrust")
+            values = first.text.split(",")
+            values[column] = str(first_thrust)
+            first.text = ",".join(values)
     path = tmp_path / f"cut{drop}.ork"
     path.write_bytes(ET.tostring(root))
     return path
@@ -236,6 +242,13 @@ def test_a_stored_thrust_that_starts_one_step_after_ignition_is_flown(tmp_path):
     apogee = fly(cut, Launch(rail_length=1.0)).apogee.altitude
     assert apogee == pytest.approx(fly(whole, Launch(rail_length=1.0)).apogee.altitude, rel=2e-3)
     assert apogee == pytest.approx(stored, rel=0.01)
+
+
+def test_a_stored_thrust_lit_late_in_its_first_step_is_flown(tmp_path):
+    # A team's AeroTech O5500 (OpenRocket 23.09): 21 N at 0.01 s, 1236 N at 0.02 s, the rise starting just before
+    # its first point; here the C12's first point (8 ms) so nearly zero that its rise meets zero 0.02 ms before it.
+    cut = load(_without_first_points(tmp_path, 1, first_thrust=0.002), config="4")
+    assert cut.motor is not None and "flown with the thrust OpenRocket stored" in " ".join(cut.warnings)
 
 
 def test_a_stored_thrust_that_starts_on_its_plateau_is_not_flown_from_zero(tmp_path):

@@ -282,10 +282,12 @@ def _from_ignition(data, ignition: float):
     """Stored rows whose first point comes after ignition, already thrusting (OpenRocket 23.09 stores no point at
     t = 0: its first is one step later), with the ignition instant put back: zero thrust, as a RASP curve starts,
     and the motor mass the proportional burn gives there (propellant spent ∝ impulse, as in _stored_motor). Only
-    while the first two points still rise as a line from zero at ignition (met within half the first interval):
-    a record that starts on the plateau has lost part of its burn, and is left as it is (refused)."""
+    while the first two points still rise from zero since ignition: the line through them meets zero after it
+    (an O5500 lit late in the first step: 21 N at 0.01 s, 1236 N at 0.02 s) or at most half the first interval
+    before (a K400C's concave rise). A record that starts on its plateau has lost part of its burn, and is left as
+    it is (refused)."""
     (t0, f0, *mass0), (t1, f1, *_) = data[0], data[1]
-    if not f1 > f0 or abs((t0 - f0 * (t1 - t0) / (f1 - f0)) - ignition) > (t0 - ignition) / 2:
+    if not f1 > f0 or t0 - f0 * (t1 - t0) / (f1 - f0) < ignition - (t0 - ignition) / 2:
         return data
     row = [ignition, 0.0]
     if mass0:
