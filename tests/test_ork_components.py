@@ -190,6 +190,28 @@ def test_fin_cross_section_and_tabs(ork):
     assert tabs.cg == pytest.approx(0.34 + 0.01 + 0.02)
 
 
+@pytest.mark.parametrize("radius", [0.02, 0.065405])
+def test_fin_fillets_fill_the_corner_between_the_fin_and_the_tube(ork, radius):
+    """OpenRocket FinSet (calculateFilletCrossSection): a concave fillet tangent to the fin and to the tube, on each
+    side of each fin along the root. The corner's area measured here as a region (shapely): the triangle of the
+    tube's axis, the fillet arc's centre and its foot on the fin, less the tube's and the arc's discs. It was
+    r²(1 − π/4), a fillet between two planes: a team's L3 rocket (19 mm fillets on 131 mm fiberglass, four fins;
+    OpenRocket 23.09) came out 87 g heavier than the launch mass OpenRocket stored (32.621 kg; now to 0.1 g)."""
+    from shapely.geometry import Point, Polygon
+    r_fillet = 0.008
+    fins = (TRAP.format(count=4, roll=0, method="bottom", offset=0, cant=0)
+            .replace("</trapezoidfinset>", f"<filletradius>{r_fillet}</filletradius><filletmaterial type='bulk' "
+                                           "density='1100'>Epoxy</filletmaterial></trapezoidfinset>"))
+    rocket = load(ork(nose() + tube(children=fins, radius=str(radius))))
+    centre = (math.sqrt((radius + r_fillet) ** 2 - r_fillet**2), r_fillet)      # tangent to both
+    corner = Polygon([(0, 0), (centre[0], 0), centre]).difference(Point(0, 0).buffer(radius, 4096)) \
+        .difference(Point(*centre).buffer(r_fillet, 4096))
+    fillets = part(rocket, "Fins fillets")
+    assert fillets.mass == pytest.approx(1100 * 2 * corner.area * 0.06 * 4, rel=1e-4)
+    assert corner.area < r_fillet**2 * (1 - math.pi / 4)       # the flat-body value, the old one
+    assert fillets.cg == pytest.approx(0.1 + 0.3 - 0.06 / 2)
+
+
 def test_elliptical_and_freeform_fins(ork):
     ell = ("<ellipticalfinset><name>Ell</name><fincount>3</fincount><axialoffset method='bottom'>0</axialoffset>"
            "<material type='bulk' density='200'>B</material><thickness>0.002</thickness>"

@@ -134,8 +134,19 @@ def _onto_surface(points: np.ndarray, x_le: float, frame: Frame) -> np.ndarray:
     return out
 
 
+def fillet_section(r: float, body_radius: float) -> float:
+    """Cross-section of one concave fillet of radius ``r`` in the corner between a fin and a tube of radius
+    ``body_radius`` (OpenRocket FinSet.calculateFilletCrossSection): the triangle of the tube's axis, the fillet
+    arc's centre (R + r from the axis, r off the fin) and its foot on the fin, less the arc's and the tube's
+    sectors in it. On a flat body (R → ∞) r²(1 − π/4); on a tube less, the tube's curve filling the corner."""
+    h = r + body_radius
+    outer, inner = math.acos(r / h), math.asin(r / h)
+    return max(math.tan(outer) * r * r / 2 - outer * r * r / 2 - inner * body_radius**2 / 2, 0.0)
+
+
 def _fin_extras(m, el, fins: FinSet, density: float, root: float) -> None:
-    """Fin tabs and fillets (OpenRocket FinSet: tab volume counted with the fins; fillet r²(1 − π/4) per side)."""
+    """Fin tabs and fillets (OpenRocket FinSet: tab volume counted with the fins; a fillet on each side of each
+    fin along the root, its section ``fillet_section`` on the body at mid-root)."""
     tab_h, tab_l = m.length(el, "tabheight", 0.0), m.length(el, "tablength", 0.0)
     if tab_h > 0 and tab_l > 0:
         pos_el = el.find("tabposition")
@@ -148,5 +159,5 @@ def _fin_extras(m, el, fins: FinSet, density: float, root: float) -> None:
     fillet = m.length(el, "filletradius", 0.0)
     if fillet > 0:
         fd, _ = m.material(el, "filletmaterial")
-        mass = fd * 2 * fillet**2 * (1 - math.pi / 4) * root * fins.count
+        mass = fd * 2 * fillet_section(fillet, fins.body_radius) * root * fins.count
         m.out.masses.append(MassItem(f"{fins.name} fillets", mass, fins.x_root_le + root / 2, mass * root**2 / 12))
