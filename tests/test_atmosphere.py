@@ -60,3 +60,28 @@ def test_ground_temperature_offsets_the_standard_day():
     assert s.density == pytest.approx(std.pressure / (R_AIR * 308.15))
     assert s.speed_of_sound == pytest.approx(math.sqrt(1.4 * R_AIR * 308.15))
     assert hot.state(1000.0).temperature == pytest.approx(Atmosphere().state(1000.0).temperature + 20.0)
+
+
+@pytest.mark.parametrize("site,ground_c", [(1400.556, 37.78), (0.0, -20.0), (4000.0, 10.0)])
+def test_a_hot_or_cold_days_air_is_in_hydrostatic_balance(site, ground_c):
+    """dp/dH = −ρ g0 (H geopotential, USSA76 eq. 18) integrated here by quadrature of our own temperatures from
+    the site's (standard) pressure, up to 16 km through the tropopause: our pressure within 1e-6. Before, the
+    standard pressure was kept at every height under the shifted temperature, which is no column of air: on a
+    team's hot Spaceport day (1401 m, 37.8 °C; OpenRocket's stored flight 9534 m) it left the air 12 % thin at
+    9.4 km, and the flight 5.3 % high (2.0 % now; OpenRocket's own hot-day lapse, 9.3 K/km in its stored air
+    temperatures, makes the rest)."""
+    from scipy.integrate import quad
+    atm = Atmosphere.at_site(site, 273.15 + ground_c)
+    p0 = atm.state(0.0).pressure
+    assert p0 == pytest.approx(Atmosphere(site_altitude=site).state(0.0).pressure)   # the site's own: standard
+    geopotential = lambda z: 6356766.0 * z / (6356766.0 + z)       # noqa: E731
+    for height in (500.0, 3600.0, 8000.0, 16000.0 - site):
+        z = site + height
+        # ∫ dH / T over geopotential height, T of each geometric height our model gives
+        def inverse_t(h_geo):
+            return 1.0 / atm.state(6356766.0 * h_geo / (6356766.0 - h_geo) - site).temperature
+        integral, _ = quad(inverse_t, geopotential(site), geopotential(z), points=[11000.0], limit=200)
+        expected = p0 * math.exp(-9.80665 / R_AIR * integral)
+        assert atm.state(height).pressure == pytest.approx(expected, rel=1e-6), height
+        rho = atm.fast(height)[0]
+        assert rho == pytest.approx(expected / (R_AIR * atm.state(height).temperature), rel=1e-6)

@@ -8,13 +8,17 @@ The ``ambiance`` package (ICAO 1993, identical to USSA76 below 32 km) was weighe
 0.3 ms a call, and a flight asks the atmosphere a few thousand times. The tests compare these values with
 the published USSA76 table instead.
 
-A launch site is an altitude above sea level and a temperature offset from the standard day (the
-"ISA + ΔT" convention: the pressure at a given altitude is the standard one, the temperature shifted).
+A launch site is an altitude above sea level and a temperature offset ΔT from the standard day: the site's
+pressure is the standard one at its altitude, the temperature is shifted by ΔT at every height, and the pressure
+above the site follows from hydrostatic balance (dp/dz = −ρ g) in that shifted column, the layer formulas with
+Tb + ΔT, as OpenRocket's ExtendedISAModel builds its air up from the launch site. (Keeping the standard pressure
+at every height, aviation's "ISA + ΔT" in pressure altitude, is not that column at geometric heights: on a
++32 K day it left the air 5 % thin at 5 km and 12 % at 9.4 km, and a 10 km flight 5 % high.)
 """
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 G0 = 9.80665            # m/s², standard gravity (USSA76)
 R_STAR = 8314.32        # J/(kmol·K), USSA76 gas constant
@@ -55,6 +59,29 @@ _T0, _LAPSE0 = _LAYERS[0][1], _LAYERS[0][2]
 _EXPONENT0 = _GMR / _LAPSE0
 
 
+def column_pressures(site_altitude: float, offset: float) -> tuple[float, ...]:
+    """The layers' base pressures of the standard day shifted by ``offset`` K, hydrostatic, scaled so that the
+    pressure at ``site_altitude`` is the standard day's there (hydrostatic balance is kept by any scale)."""
+    if offset == 0.0:
+        return _PRESSURES
+    shifted = [SEA_LEVEL_PRESSURE]
+    for (hb, tb, lapse), (h_next, _, _) in zip(_LAYERS, _LAYERS[1:]):
+        shifted.append(_layer_pressure(shifted[-1], tb + offset, lapse, h_next - hb))
+    scale = standard(site_altitude)[1] / column(site_altitude, offset, tuple(shifted))[1]
+    return tuple(p * scale for p in shifted)
+
+
+def column(z: float, offset: float, pressures: tuple[float, ...]) -> tuple[float, float]:
+    """(temperature K, pressure Pa) at geometric altitude ``z`` in the column ``offset`` K off the standard day
+    with layer base ``pressures`` (``column_pressures``)."""
+    h = R0 * z / (R0 + z)
+    i = len(_LAYERS) - 1
+    while i > 0 and h < _LAYERS[i][0]:
+        i -= 1
+    hb, tb, lapse = _LAYERS[i]
+    return tb + offset + lapse * (h - hb), _layer_pressure(pressures[i], tb + offset, lapse, h - hb)
+
+
 def standard(z: float) -> tuple[float, float]:
     """(temperature K, pressure Pa) of the standard day at geometric altitude ``z`` m above sea level.
 
@@ -70,15 +97,16 @@ def standard(z: float) -> tuple[float, float]:
     return tb + lapse * (h - hb), _layer_pressure(_PRESSURES[i], tb, lapse, h - hb)
 
 
-def standard_array(z) -> tuple:
-    """``standard`` for an array of altitudes (post-processing a flight's samples)."""
+def standard_array(z, offset: float = 0.0, pressures: tuple[float, ...] = _PRESSURES) -> tuple:
+    """``standard`` for an array of altitudes (post-processing a flight's samples); with ``offset`` and its
+    ``pressures`` (``column_pressures``), the shifted column's."""
     import numpy as np
     z = np.asarray(z, dtype=float)
     h = R0 * z / (R0 + z)
     bases = np.array([layer[0] for layer in _LAYERS])
     i = np.clip(np.searchsorted(bases, h, side="right") - 1, 0, len(_LAYERS) - 1)
-    hb, tb = bases[i], np.array([layer[1] for layer in _LAYERS])[i]
-    lapse, pb = np.array([layer[2] for layer in _LAYERS])[i], np.array(_PRESSURES)[i]
+    hb, tb = bases[i], np.array([layer[1] for layer in _LAYERS])[i] + offset
+    lapse, pb = np.array([layer[2] for layer in _LAYERS])[i], np.array(pressures)[i]
     t = tb + lapse * (h - hb)
     flat = lapse == 0.0
     safe = np.where(flat, 1.0, lapse)
@@ -111,6 +139,10 @@ class Atmosphere:
     """The air at a launch site: heights passed to its methods are above the site (launch-pad level)."""
     site_altitude: float = 0.0       # m above sea level
     temperature_offset: float = 0.0  # K added to the standard temperature at every height
+    _pressures: tuple = field(default=_PRESSURES, init=False, repr=False, compare=False)   # column_pressures
+
+    def __post_init__(self):
+        object.__setattr__(self, "_pressures", column_pressures(self.site_altitude, self.temperature_offset))
 
     @classmethod
     def at_site(cls, altitude: float = 0.0, temperature: float | None = None) -> "Atmosphere":
@@ -121,22 +153,25 @@ class Atmosphere:
 
     def state(self, height: float) -> State:
         z = self.site_altitude + height
-        t_std, pressure = standard(z)
-        t = t_std + self.temperature_offset
+        t, pressure = self._air(z)
         rho = pressure / (R_AIR * t)
         return State(z, t, pressure, rho, math.sqrt(GAMMA * R_AIR * t), viscosity(t))
 
     def fast(self, height: float) -> tuple[float, float, float]:
         """(density, speed of sound, kinematic viscosity) at ``height`` above the site: the flight's inner loop."""
-        t_std, pressure = standard(self.site_altitude + height)
-        t = t_std + self.temperature_offset
+        t, pressure = self._air(self.site_altitude + height)
         rho = pressure / (R_AIR * t)
         return rho, math.sqrt(GAMMA * R_AIR * t), SUTHERLAND_BETA * t**1.5 / (t + SUTHERLAND_S) / rho
+
+    def _air(self, z: float) -> tuple[float, float]:
+        if self.temperature_offset == 0.0:
+            return standard(z)
+        return column(z, self.temperature_offset, self._pressures)
 
     def fast_array(self, height):
         """``fast`` for an array of heights above the site."""
         import numpy as np
-        t_std, pressure = standard_array(self.site_altitude + np.asarray(height, dtype=float))
-        t = t_std + self.temperature_offset
+        t, pressure = standard_array(self.site_altitude + np.asarray(height, dtype=float), self.temperature_offset,
+                                     self._pressures)
         rho = pressure / (R_AIR * t)
         return rho, np.sqrt(GAMMA * R_AIR * t), SUTHERLAND_BETA * t**1.5 / (t + SUTHERLAND_S) / rho
