@@ -266,3 +266,38 @@ def container_sims(path):
 def _config_id(path, number):
     from windtunnel.inputs.ork import container
     return container.parse(path).find("rocket").findall("motorconfiguration")[number - 1].get("configid")
+
+
+def _renamed_columns(tmp_path, names: dict, name: str):
+    """The pods file with its stored flights' column names replaced by ``names`` (English → another language)."""
+    import xml.etree.ElementTree as ET
+
+    from windtunnel.inputs.ork import container
+    root = container.parse(PODS)
+    for branch in root.iter("databranch"):
+        branch.set("types", ",".join(names.get(t, t) for t in branch.get("types").split(",")))
+    path = tmp_path / name
+    path.write_bytes(ET.tostring(root))
+    return path
+
+
+def test_stored_flights_saved_by_a_portuguese_openrocket_are_read(tmp_path):
+    """OpenRocket names a databranch's columns in the language it ran in (a Brazilian team's 24.12 file: "Tempo",
+    "Impulso", "Localização do CP", …, OpenRocket's messages_pt.properties). Read by the English names only, the
+    comparison said the file "stores no simulation data" and the Quest C12, no bundled curve, was not flown
+    (incomplete). With the pods file's columns so renamed, both are what they are in English."""
+    from windtunnel.inputs.ork import compare_with_openrocket
+    from windtunnel.inputs.ork.columns import READ, TRANSLATIONS
+    path = _renamed_columns(tmp_path, dict(zip(READ, TRANSLATIONS["pt"])), "pt.ork")
+    whole, pt = load(PODS, config="4"), load(path, config="4")
+    assert pt.motor is not None and pt.motor.motor.total_impulse == pytest.approx(whole.motor.motor.total_impulse)
+    ours, theirs = (compare_with_openrocket(analyze(r), "4").extras["openrocket"] for r in (pt, whole))
+    assert ours is not None and ours["openrocket"] == theirs["openrocket"]
+
+
+def test_stored_flights_in_a_language_not_read_are_said_to_be(tmp_path):
+    # German names (not in the table): no comparison, and not "stores no simulation data", which it does.
+    from windtunnel.inputs.ork import compare_with_openrocket
+    path = _renamed_columns(tmp_path, {"Time": "Zeit", "CP location": "Druckpunkt", "Thrust": "Schub"}, "de.ork")
+    (line,) = compare_with_openrocket(analyze(load(path, config="1")), "1").extras["openrocket_lines"]
+    assert "in a language windtunnel does not read" in line and "'Zeit'" in line

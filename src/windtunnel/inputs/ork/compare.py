@@ -17,6 +17,7 @@ from ... import geometry, mass as mass_mod
 from ...aero.barrowman import barrowman
 from ...analysis import NOT_ASSESSED, Analysis, unassessed_keys
 from ...model import Rocket
+from .columns import english, unread_language
 
 BODY_LIFT_K = 1.1   # OpenRocket's body-lift constant (Galejs; OpenRocket tech. doc. §3.2.1: CN = K·A_plan/A_ref·sin²α)
 COLUMNS = {"time": "Time", "cp": "CP location", "cg": "CG location", "margin": "Stability margin calibers",
@@ -35,7 +36,7 @@ def stored_point(root, config_id: str | None, stages_total: int, stage: int | No
         branch = sim.find("flightdata/databranch")
         if branch is None:
             continue
-        types = (branch.get("types") or "").split(",")
+        types = english((branch.get("types") or "").split(","))
         if not all(c in types for c in ("Time", "CP location", "CG location")):
             continue
         index = {k: types.index(v) for k, v in COLUMNS.items() if v in types}
@@ -64,6 +65,21 @@ def stored_point(root, config_id: str | None, stages_total: int, stage: int | No
                        since_ignition=row["time"] - ignition)
             return row
     return None
+
+
+def _no_point(root, config_id: str | None) -> str:
+    """Why there is nothing to compare: no stored data, or data whose columns are in a language not read."""
+    sims = root.find("simulations")
+    branches = [s.find("flightdata/databranch") for s in (sims if sims is not None else [])
+                if not config_id or (s.findtext("conditions/configid") or "") == config_id]
+    unread = [b for b in branches if b is not None and unread_language((b.get("types") or "").split(","))]
+    if unread:
+        first = (unread[0].get("types") or "").split(",")[0].strip()
+        return ("OpenRocket comparison: the file's stored flight data for this motor configuration name their "
+                f"columns in a language windtunnel does not read (the first is '{first[:40]}'): resave the "
+                "simulation from an OpenRocket in English")
+    return ("OpenRocket comparison: the file stores no simulation data for this motor configuration "
+            "(run and save a simulation in OpenRocket)")
 
 
 def cp_with_body_lift(rocket: Rocket, mach: float, alpha: float, aero=None) -> float:
@@ -117,8 +133,7 @@ def compare_with_openrocket(result: Analysis, config: str | None = None) -> Anal
     point = stored_point(root, config, total, stage)
     lines = []
     if point is None:
-        lines.append("OpenRocket comparison: the file stores no simulation data for this motor configuration "
-                     "(run and save a simulation in OpenRocket)")
+        lines.append(_no_point(root, config))
         return replace(result, extras={**result.extras, "openrocket": None, "openrocket_lines": lines})
     d, length = rocket.reference_diameter, rocket.length
     props = mass_mod.at_time(rocket, point["since_ignition"])

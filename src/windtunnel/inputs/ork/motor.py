@@ -13,6 +13,7 @@ from ...model import MOTOR_MASS_MISSING, Motor, MotorMount
 from ...stacking import unlit_motor
 from .. import motors
 from ..delays import PLUGGED, PLUGGED_SECONDS
+from .columns import english
 
 
 def configurations(rocket_el) -> list[dict]:
@@ -244,7 +245,7 @@ def stored_thrust(root, config_id: str | None, file: str = "") -> dict | None:
         if (sim.findtext("conditions/configid") or "") != config["id"] or branch is None \
                 or sim.get("status", "").lower() == "outdated":
             continue        # an outdated simulation may have flown another motor
-        types = (branch.get("types") or "").split(",")
+        types = english((branch.get("types") or "").split(","))
         if "Time" not in types or "Thrust" not in types:
             continue
         columns = [types.index(n) for n in ("Time", "Thrust", "Motor mass") if n in types]
