@@ -115,3 +115,35 @@ def test_an_apogee_ejection_with_no_delay_is_not_called_the_devices_delay(run_cl
         code, out, err = run_cli("fly", path, "--method", "memo")
         assert code == 0, err
         assert ("the device's deployment delay: " in out) is said and ("at apogee, " in out) is not said, out
+
+
+def test_a_main_that_never_opens_leaves_the_descent_to_what_did_open(tmp_path):
+    """Beside "the main never opens", the descent check advised "It lands at 7.6 m/s: a 2539 mm parachute gives
+    4.5 m/s" (the main's own size scaled, as if it had opened), and with no drogue "a 2.236e+04 mm parachute"
+    for a 67 m/s fall; the flight's eq. 26 speed was the main's. Each now says what it lands under: the drogue
+    alone (its eq. 26 speed, memo eq. 26 by hand), or a free fall, a no-go as with no recovery device."""
+    import math
+
+    from windtunnel import analyze
+    from windtunnel.checks import assess
+    from windtunnel.flight import drag as drag_mod
+    from windtunnel.flight.atmosphere import G0
+    from windtunnel.flight.vehicle import Vehicle, structure_mass
+    late = _rocket(tmp_path, main=60.0)
+    for rocket in (late, dataclasses.replace(late, drogue=None)):
+        flight = fly(rocket, LAUNCH, method="point")
+        checks = {c.name: c for c in assess(analyze(rocket)).checks}
+        descent = checks["descent_rate"]
+        assert checks["main_opening"].status == "fail" and "parachute gives" not in descent.message
+        assert "main never opens" in descent.message
+        assert descent.number == pytest.approx(flight.descent_rate, rel=0.01)   # (the checks' own flight)
+        if rocket.drogue is None:
+            assert descent.status == "fail" and "falling free" in descent.message and flight.terminal_speed is None
+            continue
+        assert "under the drogue alone" in descent.message
+        # memo eq. 26 under the drogue alone: V = sqrt(2 m g / (ρ C_D π d²/4)), at the ground's density
+        m = Vehicle(rocket, drag_mod.build(rocket), LAUNCH.atmosphere, structure_mass(rocket)).mass(flight.landing.time)
+        d = rocket.drogue
+        v = math.sqrt(2 * m * G0 / (LAUNCH.atmosphere.fast(0.0)[0] * d.cd * math.pi * d.diameter**2 / 4))
+        assert flight.terminal_speed == pytest.approx(v, rel=1e-3)
+        assert flight.descent_rate == pytest.approx(v, rel=0.02)

@@ -778,8 +778,9 @@ def test_windtunnel_fly_refuses_a_rocket_built_with_an_airframe_of_no_mass(ork):
     bare = dataclasses.replace(rocket, incomplete=(), mass_only=(), motors_missing=())
     with pytest.raises(ValueError) as refused:
         windtunnel.fly(bare)
-    assert str(refused.value).startswith("mass: not known: no part of the rocket has mass but its motor")
-    assert str(refused.value).endswith("a flight needs the rocket's mass")
+    assert str(refused.value).startswith(f"{rocket.source}: mass: not known, and a flight needs it: no part of the "
+                                         "rocket has mass but its motor")   # the file named, as the command's line
+    assert str(refused.value).endswith("give its parts their masses or materials")
     assert windtunnel.fly(windtunnel.load(ork("C6"))).apogee.altitude > 0
 
 
@@ -791,3 +792,67 @@ def test_a_dispersion_says_a_motor_named_but_not_found_as_analyze_does(run_cli, 
     words = "Estes Z999-3 in 'MMT' named but not found"
     assert words in said and "missing" not in said
     assert words in next(c for c in analysis_json(run_cli, path)["checks"] if c["name"] == "motor")["message"]
+
+
+def test_each_flight_refusal_is_one_sentence_naming_the_file_and_the_field_once(run_cli, ork, tmp_path):
+    """The refusals read "mass: its mass is only assumed…", "motor: motor Estes Z999-3…", and windtunnel.fly's
+    text named no file. Each now reads "FILE: FIELD: what is wrong, and a flight needs it: …" with the field said
+    once, what to give named, and windtunnel.fly's ValueError is the command's line word for word."""
+    mesh = ROOT / "meshes" / "alpha.stl"
+    cases = [((mesh, "--motor", "C6-5"), "mass", ("--mass", "--material", "--density", "--wall")),
+             ((ork("Z999"),), "motor", ("--motor FILE.eng",)),
+             ((mesh,), "motor", ("--with extras.toml", "--motor")),
+             ((ork("C6", massless=True),), "mass", ("give the parts their materials",))]
+    for args, field, remedies in cases:
+        code, _, err = run_cli("fly", *args)
+        assert code == 2 and len(err.strip().splitlines()) == 1, err
+        line = err.strip().removeprefix("windtunnel: error: ")
+        path = str(args[0])
+        assert line.startswith(f"{path}: {field}: "), line
+        said = line.removeprefix(f"{path}: {field}: ")
+        assert field not in said.split(", and a flight needs")[0].split(), line   # "mass: its mass", "motor: motor"
+        assert ", and a flight needs" in said and all(r in said for r in remedies), line
+    from dataclasses import replace
+
+    from windtunnel.inputs.motors import find
+    from windtunnel.model import MotorMount
+    rocket = windtunnel.load(mesh)
+    flown = replace(rocket, motor=MotorMount(find("C6-5", "Estes")[0], rocket.length, delay=5.0))
+    code, _, err = run_cli("fly", mesh, "--motor", "C6-5")
+    with pytest.raises(ValueError) as refused:
+        windtunnel.fly(flown)
+    assert f"windtunnel: error: {refused.value}" == err.strip()
+
+
+def _pods(tmp_path, name: str, designation: str, mount_r: float, pod_r: float, body_r: float = 0.0205) -> Path:
+    """Two side pods fired with their stage, each a ``pod_r`` tube holding an inner tube of ``mount_r`` (0.5 mm
+    wall) with ``designation``, on a ``body_r`` main tube with no motor of its own."""
+    inner = ("<innertube><name>Pod MMT</name><axialoffset method='bottom'>0</axialoffset><material type='bulk' "
+             f"density='700'>P</material><length>0.07</length><outerradius>{mount_r}</outerradius><thickness>0.0005"
+             "</thickness>" + MOUNT.format(overhang=0, designation=designation, delay="3") + "</innertube>")
+    pod = ("<podset><name>Side pod</name><instancecount>2</instancecount><radiusoffset method='relative'>0"
+           "</radiusoffset><axialoffset method='bottom'>0</axialoffset><subcomponents>"
+           + tube(name="Pod body", length=0.1, radius=str(pod_r), children=inner) + "</subcomponents></podset>")
+    path = tmp_path / f"{name}.ork"
+    path.write_text(ork_xml(nose().replace("<aftradius>0.02<", f"<aftradius>{body_r}<")
+                            + tube(radius=str(body_r), children=FINS + pod)), encoding="utf-8")
+    return path
+
+
+def test_a_pods_motor_fits_its_own_mount_never_the_main_tube(tmp_path):
+    """Pods fired with their stage: the motor fit compared the pod's mount with the main tube it is beside, so a
+    24 mm pod mount on a 24 mm main tube was a no-go ("wider than the inside of 'Body' it stands in"). The fit
+    is now to the pod's own mount and tube: an 18 mm mount refuses a 24 mm motor on a 41 mm main tube, a 24 mm
+    one takes it on a 24 mm main tube, and a mount wider than its pod's tube is named against that tube."""
+    from windtunnel.plausibility import motor_fit
+
+    def fit(*args):
+        (found,) = motor_fit(windtunnel.load(_pods(tmp_path, *args)))
+        return found
+
+    small = fit("small", "D12", 0.0095, 0.012)   # 18 mm bore (19 mm tube, 0.5 mm wall), a 24 mm D12
+    assert small.status == "fail" and small.bound == pytest.approx(0.018) and "only 18 mm" in small.message
+    beside = fit("beside", "D12", 0.0125, 0.016, 0.012)   # its 24 mm bore, on a main tube of 22 mm inside
+    assert beside.status == "pass" and beside.bound == pytest.approx(0.024), beside.message
+    wide = fit("wide", "D12", 0.0125, 0.012)    # a 24 mm bore in a 24 mm pod tube of 22 mm inside
+    assert wide.status == "fail" and "'Pod body' (22 mm)" in wide.message, wide.message

@@ -511,3 +511,32 @@ def test_side_view_labels_never_overlap(design, options, paper):
                 for b in parts:   # shrunk by half a pixel each side: a leader may graze an edge, not cross
                     inside = b.padded(-0.5)
                     assert not Polyline(points).intersects_bbox(inside, filled=False), (name, "crossed by", owner)
+
+
+@pytest.mark.parametrize("options, label", [
+    ({}, "assumed: not weighed, no material given"),
+    ({"material": "PETG"}, "computed from the mesh's volume and density"),
+    ({"wall": "1.2 mm", "infill": 15}, "computed from the mesh's volume and density"),
+    ({"mass": "40 g"}, "given with --mass (weighed)")])
+def test_a_meshs_mass_is_labelled_by_where_it_came_from(options, label):
+    """The report's components table called a mesh's mass "given mass" however it was found: computed from its
+    volume and --material, or only assumed as solid PLA. Each is now said as it came, as Rocket.mass_assumed
+    decides it; "given" only when --mass gave it."""
+    rocket = windtunnel.load(EXAMPLES.parent / "meshes" / "alpha.stl", **options)
+    assert rocket.mass_assumed is label.startswith("assumed")
+    figures = report.build(windtunnel.analyze(rocket))
+    words = " ".join(" ".join(t.get_text() for f in figures for t in f.texts).split())
+    assert f"{rocket.masses[0].name} mass {label}" in words
+    assert ("given mass" in words) is False
+    assert ("Masses given rather than computed: mesh" in words) is ("mass" in options)
+
+
+def test_an_ork_parts_computed_mass_is_not_called_given():
+    """An OpenRocket file's centering ring, inner tube, shoulder, shock cord and parachute have masses computed
+    from their materials (OpenRocket's component formulas); only its mass component (the wadding) is given."""
+    from windtunnel.present.report_components import mass_sources
+    said = mass_sources(windtunnel.load(Path(__file__).parent / "data" / "ork" / "a-simple-model-rocket.ork"))
+    given = sorted(name for name, how in said.items() if how == "given mass")
+    assert given == ["Wadding"], said
+    for name in ("Centering ring", "Inner Tube", "Nose cone shoulder", "Shock cord", "Parachute"):
+        assert said[name] == "computed from its material and size", (name, said)

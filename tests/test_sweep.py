@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import csv
+import dataclasses
 import io
 import json
 import re
@@ -320,3 +321,31 @@ def test_fly_flies_each_variant_in_its_launch_table_as_fly_does(run_cli, write_d
                            "1", "--json")
     code, said, _ = run_cli("fly", path, "--wind", "2 m/s", "--rail", "36 in", "--json")
     assert json.loads(out)["rows"][0]["apogee_altitude"] == json.loads(said)["flight"]["apogee"]["altitude"]
+
+
+def test_fly_refuses_each_variant_that_fly_refuses_in_its_words(run_cli, write_design):
+    """sweep --fly flew a variant `windtunnel fly` refuses (a model not of the whole rocket: its flight is another
+    rocket's), its apogee in the table as the rocket's. Each such row now holds fly's own refusal line as its
+    error, beside its analysis, and no flight."""
+    path = write_design('incomplete = ["its tube fins are not modelled"]\n' + ALPHA.read_text(), "part.toml")
+    code, _, refused = run_cli("fly", path)
+    assert code == 2
+    code, out, err = run_cli("sweep", path, "--vary", "fins[0].span=40 mm,50 mm", "--fly", "--workers", "1", "--json")
+    assert code == 0, err
+    rows = json.loads(out)["rows"]
+    assert len(rows) == 2
+    for row in rows:
+        assert f"windtunnel: error: {row['error']}" == refused.strip()   # the same rule, the same words
+        assert row.get("apogee_altitude") is None and row["verdict"] == "incomplete"
+
+
+def test_a_studys_assessment_flies_what_analyze_flies():
+    """batch and sweep rows (studies.assess) flew the max-Mach flight of a model analyze does not fly (a part
+    missing): each now flies exactly when analyze does."""
+    from windtunnel.commands import analyze as analyze_command
+    from windtunnel.studies.assess import assess
+    whole = windtunnel.load(ALPHA)
+    part = dataclasses.replace(whole, incomplete=("its tube fins are not modelled",))
+    for rocket, flown in ((whole, True), (part, False)):
+        ours, analyze_s = assess(rocket), analyze_command.run(rocket, design=ALPHA)
+        assert ("max_mach" in ours.extras) is ("max_mach" in analyze_s.extras) is flown

@@ -290,7 +290,7 @@ def test_fly_of_a_part_says_it_is_incomplete(run_cli, write_design):
                           name="extras.toml")
     code, _, err = run_cli("fly", REAL / "c18_mala_raketka1.stl", "--with", extras)
     assert code == 2 and len(err.strip().splitlines()) == 1
-    assert "not of the whole rocket: a fin can alone" in err
+    assert "model: not of the whole rocket, and a flight needs every part: a fin can alone" in err
 
 
 @needs_real

@@ -32,7 +32,7 @@ def fly(design, launch=None, method: str = "rigid", **options):
     from .flight.trajectory import fly as fly_trajectory
     from .refusals import no_flight, refuse
     rocket = _rocket(design)
-    refuse(no_flight(rocket))   # as windtunnel fly: no motor, its mass or a part missing is no flight of the rocket
+    refuse(no_flight(rocket), rocket.source)   # as windtunnel fly: no motor, its mass or a part missing: no flight
     return fly_trajectory(rocket, Launch() if launch is None else launch, method=method, **options)
 
 
@@ -87,9 +87,9 @@ def demo(design, path="pivot.gif", start_deg: float = 15.0, free_flight: bool = 
     from .refusals import no_body, no_swing, refuse
 
     rocket = _rocket(design)
-    refuse(no_body(rocket, "demo"))
+    refuse(no_body(rocket, "demo"), rocket.source)
     exp = run(rocket, displacements=(start_deg, 90.0), mach=mach)
-    refuse(no_swing(exp.mass))
+    refuse(no_swing(exp.mass), rocket.source)
     start = math.radians(start_deg)
     return animate.render(exp, animate.memo_tunnels(exp, start, free_flight), path, displacement=start,
                           speed=speed, duration=duration, fps=fps, dpi=dpi)
@@ -106,7 +106,7 @@ def worksheet(design, path="worksheet.pdf", paper: str = "a4"):
     from .refusals import no_body, refuse
 
     rocket = _rocket(design)
-    refuse(no_body(rocket, "worksheet"))
+    refuse(no_body(rocket, "worksheet"), rocket.source)
     return worksheet_mod.write(rocket, path, paper)
 
 
@@ -123,7 +123,7 @@ def export(design, path, unit: str = "mm") -> Path:
     if out.suffix.lower() == ".toml":
         from .design_writer import file_stages, write
         from .refusals import no_design_file, refuse
-        refuse(no_design_file(rocket))
+        refuse(no_design_file(rocket), rocket.source)
         write(rocket, out, None if isinstance(design, Rocket) else file_stages(design))   # a file's stages, as export
     elif out.suffix.lower() in (".stl", ".obj", ".ply"):
         from .meshing import write_mesh

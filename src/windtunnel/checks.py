@@ -421,9 +421,10 @@ def _motor(a, rail, rail_length: float) -> list[Check]:
                           "(see the coverage), and a flight of the parts modelled is another rocket's, so "
                           f"{NOT_CHECKED}.")
     if rocket.motor is not None and rocket.mass_assumed:   # a bare mesh's solid-PLA weight: no rocket's flight
-        from .refusals import MASS_ASSUMED
+        from .refusals import MASS_ASSUMED, MASS_REMEDY
         return _not_flown("not flown", "a rocket's mass",
-                          f"The {rocket.motor.motor.designation} is not flown, as {MASS_ASSUMED}; {NOT_CHECKED}.")
+                          f"The {rocket.motor.motor.designation} is not flown: its mass is only assumed "
+                          f"({MASS_ASSUMED}), so {NOT_CHECKED}; {MASS_REMEDY}.")
     if rocket.motor is None:
         return _not_flown("none", "a motor", f"No motor in the design: {NOT_CHECKED} (add one: "
                                              f"{rocket.motor_advice}).")
@@ -524,7 +525,14 @@ def _recovery(a, flight) -> list[Check]:
     if flight.ejection is None:
         return [Check("deployment", "fail", "none", "before landing", None, None, "",
                       f"Nothing deploys before landing: it hits the ground at {flight.landing.speed:.0f} m/s.")]
-    if rocket.recovery is None:
+    v = flight.deployment_speed
+    main = flight.main_deployment
+    from .flight.ejection import first_delay, main_never_opens, main_set_above
+    high = main_set_above(rocket, flight.ejection)   # it opens at once, beside the drogue: the long drift
+    never = main_never_opens(rocket, flight.ejection, main)   # its deployment delay outlasts the fall
+    if never is not None:   # it lands under the drogue, or falling free: that is the descent to judge
+        out.append(_descent_without_main(rocket, flight.descent_rate))
+    elif rocket.recovery is None:
         out.append(Check("descent_rate", "fail", f"{flight.descent_rate:.1f} m/s", f"≤ {DESCENT_WARN:g} m/s",
                          flight.descent_rate, DESCENT_WARN, "m/s",
                          f"No recovery device: it falls at {flight.descent_rate:.0f} m/s (NAR safety code: use a "
@@ -543,11 +551,6 @@ def _recovery(a, flight) -> list[Check]:
             out.append(Check("descent_rate", "pass", f"{rate:.1f} m/s", f"≤ {DESCENT_WARN:g} m/s", rate,
                              DESCENT_WARN, "m/s",
                              f"It lands at {rate:.1f} m/s under the {rocket.recovery.kind}."))
-    v = flight.deployment_speed
-    main = flight.main_deployment
-    from .flight.ejection import first_delay, main_never_opens, main_set_above
-    high = main_set_above(rocket, flight.ejection)   # it opens at once, beside the drogue: the long drift
-    never = main_never_opens(rocket, flight.ejection, main)   # its deployment delay outlasts the fall
     # A drogue-less dual deploy falls free to its main; one set above the first event opens there at once
     free_fall = (main is not None or never is not None) and rocket.drogue is None and not high
     if free_fall:   # nothing opens at the first event
@@ -587,6 +590,19 @@ def _recovery(a, flight) -> list[Check]:
                      f"±{EJECTION_SLACK:g} s", err, EJECTION_SLACK, "s",
                      f"{flown} fires {abs(err):.1f} s {when} apogee ({ideal})."))
     return out
+
+
+def _descent_without_main(rocket, rate: float) -> Check:
+    """The landing of a dual deploy whose main never opens (main_opening says why, a no-go): under the drogue,
+    judged as any descent, or with no drogue a free fall, as with no recovery device. No larger parachute
+    is advised: the main it carries would do, opening in time."""
+    if rocket.drogue is None:
+        return Check("descent_rate", "fail", f"{rate:.1f} m/s", f"≤ {DESCENT_WARN:g} m/s", rate, DESCENT_WARN, "m/s",
+                     f"It lands falling free at {rate:.0f} m/s: it has no drogue and its main never opens (see "
+                     "main_opening).")
+    return Check("descent_rate", "warn" if rate > DESCENT_WARN else "pass", f"{rate:.1f} m/s",
+                 f"≤ {DESCENT_WARN:g} m/s", rate, DESCENT_WARN, "m/s",
+                 f"It lands at {rate:.1f} m/s under the drogue alone: its main never opens (see main_opening).")
 
 
 def _opening(a, name: str, v: float, said: str, advice: str | None) -> Check:

@@ -167,6 +167,10 @@ class MassItem:
     mass: float
     x: float                 # its CG from the nose tip
     inertia: float = 0.0     # pitch moment of inertia about its own CG, kg·m²
+    # Where the mass came from, for the report: "given" (stated: a design's [[mass]], an OpenRocket mass
+    # component or override), "weighed" (a mesh's --mass), "computed" (a volume and a density: an OpenRocket
+    # part's material, a mesh's --material, --density or --wall) or "assumed" (a bare mesh as solid PLA).
+    origin: str = "given"
 
 
 def impulse_class_number(impulse: float) -> int:
@@ -273,6 +277,9 @@ class MotorMount:
     delay: float | None = None   # ejection delay chosen, s (None: not given)
     bore: float | None = None    # inner diameter of the motor mount tube (None: the motor sits in the body tube)
     count: int = 1               # identical motors lit together (an .ork cluster): ``motor`` is their sum
+    # The pod whose tube holds it (an .ork pod set's motors, fired with their stage): its fit is to that pod's
+    # mount, never to the rocket's own tubes beside it. None: the rocket's own body holds it.
+    pod: Pod | None = None
 
     @property
     def each(self) -> str:

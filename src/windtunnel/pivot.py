@@ -424,7 +424,7 @@ def run(rocket, alpha=None, pivots: int | np.ndarray = 200, displacements=(15.0,
     from .aero.lateral import lateral_area
     from .refusals import no_body, refuse
 
-    refuse(no_body(rocket, "pivot"))   # the pivot command's rule: no profile to pivot along no one axis
+    refuse(no_body(rocket, "pivot"), rocket.source)   # the pivot command's rule: no profile to pivot along no one axis
     lateral = lateral_area(rocket)
     model = alpha_model(rocket, mach, coefficients or Coefficients(), lateral=lateral)
     alpha = alpha_grid() if alpha is None else np.asarray(alpha, dtype=float)

@@ -75,23 +75,25 @@ def _size(rocket: Rocket) -> list[Finding]:
                     f"{problem}: check the design's units")]
 
 
-def holding_tube(rocket: Rocket, x0: float, x1: float) -> BodySegment | None:
-    """The body tube that holds the motor spanning ``x0``…``x1``: the one it lies along the most (a motor that
-    overhangs its mount ends in a tail piece behind it), else the last one ahead of it."""
+def holding_tube(body: tuple[BodySegment, ...], x0: float, x1: float) -> BodySegment | None:
+    """The body tube of ``body`` (the rocket's, or a pod's) that holds the motor spanning ``x0``…``x1``: the one
+    it lies along the most (a motor that overhangs its mount ends in a tail piece behind it), else the last one
+    ahead of it."""
     def along(s: BodySegment) -> float:
         return min(s.x1, x1) - max(s.x0, x0)
-    tubes = [s for s in rocket.body if s.kind == "body" and s.x0 < x1]
+    tubes = [s for s in body if s.kind == "body" and s.x0 < x1]
     most = max(tubes, key=along, default=None)
     return most if most is None or along(most) > 0 else tubes[-1]
 
 
 def motor_fit(rocket: Rocket) -> list[Finding]:
     """The motor against its bore: the mount tube's (or its centering rings') inner diameter, else that of the body
-    tube it lies along."""
+    tube it lies along: the rocket's, or for a pod's motor the pod's own (its axis is not the rocket's)."""
     if rocket.motor is None:
         return []
     mount, motor = rocket.motor, rocket.motor.motor
-    tube = holding_tube(rocket, mount.x_aft - motor.length, mount.x_aft)
+    body = rocket.body if mount.pod is None else mount.pod.body
+    tube = holding_tube(body, mount.x_aft - motor.length, mount.x_aft)
     d = _text(rocket, motor.diameter)
     if mount.bore is not None:
         bore, where = mount.bore, "the motor mount's bore"

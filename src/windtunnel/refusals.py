@@ -3,17 +3,18 @@
 of the same words (``refuse``), so ``windtunnel.fly`` never flies what ``windtunnel fly`` will not."""
 from __future__ import annotations
 
-# What settles a bare mesh's assumed mass (Rocket.mass_assumed), in every message that needs the mass.
-MASS_ASSUMED = ("its mass is only assumed (the mesh, read as solid PLA, gives the shape, not what it weighs): weigh "
-                "it (--mass), or give --material, --density or --wall and --infill")
+# Why a bare mesh's mass (Rocket.mass_assumed) is no rocket's, and what settles it, in every message that needs it.
+MASS_ASSUMED = "the mesh read as solid PLA gives the shape, not the weight"
+MASS_REMEDY = ("weigh it (--mass), or say how it is built (--material or --density, or --wall and --infill for a 3D "
+               "print)")
 
 
 def no_body(rocket, what: str) -> tuple[str, str] | None:
     """A mesh that is no body of revolution, for ``what`` (a flight, a pivot test, a demo, a worksheet): each
     is built on the body's profile, and along no one axis there is none (analyze shows what the mesh holds)."""
     if rocket.unrecognised:
-        return what, ("not a body of revolution (two bodies side by side, a flat-sided shape?): nothing to build "
-                      "it on; analyze says more")
+        return what, ("not a body of revolution (two bodies side by side, a flat-sided shape?), so there is "
+                      "nothing to build it on (analyze shows what the mesh holds)")
     return None
 
 
@@ -22,18 +23,21 @@ def no_flight(rocket) -> tuple[str, str] | None:
     mass missing (what flew would be its motor alone), a part missing (the parts modelled are another rocket)."""
     if rocket.unrecognised:
         return no_body(rocket, "fly")
+    # Each "FIELD: what is wrong, and a flight needs it: why (and what to give)": the field said once.
     if rocket.motor is None:
-        return "motor", (f"{rocket.no_motor_words}: a flight needs its thrust curve (--motor FILE.eng)"
-                         if rocket.motors_missing else
-                         f"missing: a flight needs a motor ({rocket.where_a_motor_goes}, or --motor)")
+        if rocket.motors_missing:   # "motor Estes Z999-3 in 'MMT' named but not found…", under the field "motor"
+            return "motor", (f"{rocket.no_motor_words.removeprefix('motor ')}, and a flight needs its thrust curve: "
+                             "give --motor FILE.eng")
+        return "motor", f"none, and a flight needs one: add {rocket.where_a_motor_goes}, or give --motor"
     from .mass import unweighed
-    missing = rocket.mass_only[0] if rocket.mass_only else unweighed(rocket)   # a Rocket built so: as analyze says
-    if missing:
-        return "mass", f"not known: {missing}; a flight needs the rocket's mass"
+    if rocket.mass_only:   # as the input says it, with what to give
+        return "mass", f"not known, and a flight needs it: {rocket.mass_only[0]}"
+    if missing := unweighed(rocket):   # a Rocket built so in code: as analyze says it
+        return "mass", f"not known, and a flight needs it: {missing}; give its parts their masses or materials"
     if not rocket.cp_assessed:
-        return "model", f"not of the whole rocket: {'; '.join(rocket.incomplete)}; a flight needs every part"
+        return "model", f"not of the whole rocket, and a flight needs every part: {'; '.join(rocket.incomplete)}"
     if rocket.mass_assumed:
-        return "mass", f"{MASS_ASSUMED}; a flight needs the rocket's mass"
+        return "mass", f"only assumed, and a flight needs the rocket's own: {MASS_ASSUMED}; {MASS_REMEDY}"
     return None
 
 
@@ -50,7 +54,9 @@ def no_design_file(rocket) -> tuple[str, str] | None:
                   "(analyze and report read the mesh itself)")
 
 
-def refuse(reason: tuple[str, str] | None) -> None:
-    """The API's refusal: a ValueError of the command's words, "field: what is wrong"."""
+def refuse(reason: tuple[str, str] | None, file: str = "") -> None:
+    """The API's refusal: a ValueError of the command's line, "file: field: what is wrong" (``file``: the
+    Rocket's source; a Rocket built in code has none)."""
     if reason is not None:
-        raise ValueError(": ".join(reason))
+        from .errors import InputError
+        raise ValueError(InputError(file, *reason).line())

@@ -411,7 +411,8 @@ def render(rocket, launch, drag, flight, hand) -> str:
     row("best delay", f"{best} (ideal {f.ideal_delay:.2f} s)")
     memo_rate = f"{h.descent_rate:.2f} m/s (eq. 26)" if h.descent_rate else ""
     if f.ejection is not None:
-        terminal = f" (eq. 26: {f.terminal_speed:.2f})" if f.terminal_speed else " (no recovery device)"
+        terminal = f" (eq. 26: {f.terminal_speed:.2f})" if f.terminal_speed else \
+            " (no recovery device)" if rocket.recovery is None else " (falling free: nothing open)"   # a main too late
         row("descent rate", f"{f.descent_rate:.2f} m/s{terminal}", memo_rate)
     else:
         row("impact speed", f"{f.landing.speed:.1f} m/s (nothing deployed)", memo_rate)

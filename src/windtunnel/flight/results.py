@@ -152,9 +152,12 @@ def assemble(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, me
              launch_cg, first_cds=None, after: float = 0.0) -> Flight:
     """The Flight of a run. A point-mass run's states are [x, z, vx, vz]; a rigid run's [x, y, z, vx, vy, vz]
     with a fourth segment item [acceleration, Mach, α] per sample. ``cds``: C_D·S of the device it lands
-    under; ``first_cds``: of the one opened at the ejection when a main opens later (dual deploy); ``after``:
-    the seconds from the charge to that device's opening (``ejection.first_delay``)."""
+    under once its main opens; ``first_cds``: of the one opened at the ejection when a main opens later (dual
+    deploy); ``after``: the seconds from the charge to that device's opening (``ejection.first_delay``)."""
     ux, uz = direction(launch.angle)
+    # what it lands under: the main (beside the drogue) once it opens; a main that never opens (its deployment
+    # delay outlasts the fall, ejection.main_never_opens) leaves the first device, the drogue or nothing
+    landing_cds = cds if "main" in run or first_cds is None else first_cds
     t = np.concatenate([s[0] for s in run["segments"]])
     y = np.concatenate([s[1] for s in run["segments"]], axis=1)
     descending = np.concatenate([np.full(len(s[0]), s[2]) for s in run["segments"]])
@@ -166,7 +169,7 @@ def assemble(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, me
         accel, mach, alpha, axial = extra
         speed = np.sqrt(y[3] ** 2 + y[4] ** 2 + y[5] ** 2)
     else:
-        under = cds if "main" not in run else np.where(t >= run["main"][0], cds, first_cds)
+        under = landing_cds if "main" not in run else np.where(t >= run["main"][0], cds, first_cds)
         # the drag a run's steps found at its samples (the memo's climb), NaN where it is to be worked out
         drag = np.concatenate([s[3] if len(s) > 3 else np.full(len(s[0]), np.nan) for s in run["segments"]])[keep]
         accel, mach, axial = _point_kinematics(v, y, t, descending, under, _start(run)[0], ux, uz, drag)
@@ -208,7 +211,7 @@ def assemble(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, me
     best = min(offered, key=lambda d: abs(d - ideal)) if offered else None
     rho_ground = launch.atmosphere.fast(0.0)[0]
     m_end = v.mass(landing.time)
-    terminal = terminal_speed(m_end * G0, cds, rho_ground) if cds > 0 and mode != "none" else None
+    terminal = terminal_speed(m_end * G0, landing_cds, rho_ground) if landing_cds > 0 and mode != "none" else None
     deployment = ejection.speed if ejection else None
 
     rail = None

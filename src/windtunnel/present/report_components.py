@@ -41,8 +41,19 @@ def mass_source(rocket, part) -> str:
         if obj is part:
             return _how(rocket, obj, st)
     if any(m is part for m in rocket.masses):
-        return "given mass"
+        return origin_text(rocket, part)
     return ""
+
+
+# How each ``MassItem.origin`` reads in the "mass from" column and the method page's list of masses given.
+ORIGINS = {"given": "given mass", "weighed": "given with --mass (weighed)",
+           "computed": "computed from its material and size", "assumed": "assumed: not weighed, no material given"}
+
+
+def origin_text(rocket, item) -> str:
+    if item.origin == "computed" and rocket.mesh is not None and item is rocket.mesh.item:
+        return "computed from the mesh's volume and density"
+    return ORIGINS[item.origin]
 
 
 def motor_source(rocket) -> str:
@@ -56,7 +67,7 @@ def mass_sources(rocket) -> dict[str, str]:
     for name, obj, st in _named_structures(rocket):
         out.setdefault(name, _how(rocket, obj, st))
     for m in rocket.masses:
-        out.setdefault(m.name, "given mass")
+        out.setdefault(m.name, origin_text(rocket, m))
     if rocket.motor is not None:
         out[f"motor {rocket.motor.motor.designation}"] = motor_source(rocket)
     return out

@@ -38,7 +38,7 @@ def assess(rocket, conditions: Conditions = Conditions()):
     c = conditions
     result = analyze(rocket, mach=c.mach, thresholds=Thresholds(0.0, c.min_margin, c.max_margin))
     vehicle = None
-    if rocket.motor is not None:
+    if rocket.motor is not None and rocket.flies_whole:   # as analyze: a part or a mass missing flies another rocket
         from ..flight.max_mach import add_max_mach
         from ..flight.vehicle import vehicle_of
         # one, in the site's air, for the max-Mach flight, the rail exit and the recovery flight

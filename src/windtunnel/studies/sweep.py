@@ -29,7 +29,7 @@ def run_chunk(text: str, file: str, paths: tuple[str, ...], variants: list[tuple
 
 def variant_row(data: dict, file: str, options: SweepOptions) -> dict:
     """The analysis (and with ``options.fly`` the flight) of one variant's design data; a failure is its row's
-    ``error`` (the flight's own failure leaves the analysis columns in place)."""
+    ``error`` (the flight's own failure, or fly's refusal of the variant, leaves the analysis columns in place)."""
     from ..inputs import design
     from .assess import assess, with_own_launch, with_upper_stages
     from .rows import analysis_row, failure, flight_row
@@ -46,7 +46,12 @@ def variant_row(data: dict, file: str, options: SweepOptions) -> dict:
         return {"error": failure(exc)}
     row = analysis_row(result)
     if options.fly:
+        from ..errors import InputError
         from ..flight.trajectory import Launch, fly
+        from ..refusals import no_flight
+        refused = no_flight(rocket)   # what `windtunnel fly` refuses (a mass or a part missing) is not flown
+        if refused:
+            return {**row, "error": InputError(file, *refused).line()}
         try:   # as `fly` flies the variant's file: in its [launch] conditions (wind, rail), --rail over them
             conditions = {**launch, "rail_length": options.rail_length}
             row.update(flight_row(fly(rocket, Launch.from_conditions(conditions), method="rigid")))

@@ -128,10 +128,12 @@ def mass_item(solid, surface, frame: Frame, scale: float, rho: float, material_l
                             "balance point)")
         c = c * (mass_kg / total)
         total = mass_kg
+    # as Rocket.mass_assumed: neither weighed nor built of a material given (--density's label is its material)
+    origin = "weighed" if mass_kg is not None else "computed" if material_label or wall_m is not None else "assumed"
     inertia = float(c[0, 0] + 0.5 * (c[1, 1] + c[2, 2]))   # pitch: mean of the two transverse axes
     d = 2 * max(s.r_fore for s in rec.body) if rec.body else 0.0
     offset = math.hypot(cg[1], cg[2])
     if d > 0 and offset > 0.01 * d:
         warnings.append(f"the mesh's CG is {offset * 1000:.1f} mm off the axis (asymmetric parts, such as a "
                         "launch lug): the axial CG is used")
-    return MassItem(name=name, mass=float(total), x=float(cg[0]), inertia=inertia), volume
+    return MassItem(name=name, mass=float(total), x=float(cg[0]), inertia=inertia, origin=origin), volume

@@ -209,4 +209,5 @@ def shoulders(m, spec, seg: BodySegment) -> None:
             parts.append(tube(density, inner, 0.0, t, x_joint + direction * (length - t / 2.0)))
         props = mass_mod.combine([mass_mod.Part("", "", *p) for p in parts])
         if props.mass > 0:   # of a material of no density: no mass, no CG
-            m.out.masses.append(MassItem(f"{seg.name} shoulder", props.mass, props.cg, props.inertia))
+            m.out.masses.append(MassItem(f"{seg.name} shoulder", props.mass, props.cg, props.inertia,
+                                         origin="computed"))

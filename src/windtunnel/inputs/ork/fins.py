@@ -144,9 +144,10 @@ def _fin_extras(m, el, fins: FinSet, density: float, root: float) -> None:
         front = {"front": pos, "center": root / 2 - tab_l / 2 + pos, "end": root - tab_l + pos}.get(rel, pos)
         mass = density * fins.thickness * tab_h * tab_l * fins.count
         m.out.masses.append(MassItem(f"{fins.name} tabs", mass, fins.x_root_le + front + tab_l / 2,
-                                     mass * tab_l**2 / 12))
+                                     mass * tab_l**2 / 12, origin="computed"))
     fillet = m.length(el, "filletradius", 0.0)
     if fillet > 0:
         fd, _ = m.material(el, "filletmaterial")
         mass = fd * 2 * fillet**2 * (1 - math.pi / 4) * root * fins.count
-        m.out.masses.append(MassItem(f"{fins.name} fillets", mass, fins.x_root_le + root / 2, mass * root**2 / 12))
+        m.out.masses.append(MassItem(f"{fins.name} fillets", mass, fins.x_root_le + root / 2, mass * root**2 / 12,
+                                     origin="computed"))

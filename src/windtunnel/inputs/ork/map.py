@@ -248,11 +248,12 @@ class Mapper(Reader):
                 bore = 2.0 * (seg.r_aft - (seg.structure.thickness or 0.0))   # its bore, not the rocket's tube's
                 ork_motor.motor_mount(sub, mm, seg.name, seg.x1, 1, stage_index, bore=bore)
         offset = self._pod_offset(el, frame, sub.out.segments)
-        self.out.pods.append(Pod(name, count, offset, math.radians(self.number(el, "angleoffset", 0.0)),
-                                 tuple(sub.out.segments), tuple(sub.out.fins)))
+        pod = Pod(name, count, offset, math.radians(self.number(el, "angleoffset", 0.0)), tuple(sub.out.segments),
+                  tuple(sub.out.fins))
+        self.out.pods.append(pod)
         fired = el.tag == "podset" and (count > 1 or abs(offset) < 1e-9)
         if fired:   # the motors of all ``count`` pods burn together: a cluster on the axis (thrusts, masses × count)
-            self.out.motors += [(index, ork_motor.clustered_mount(mount, count), f"{name}: {where}")
+            self.out.motors += [(index, replace(ork_motor.clustered_mount(mount, count), pod=pod), f"{name}: {where}")
                                 for index, mount, where in sub.out.motors]
         # The pods' inner parts, lugs and tube fins count as mass (OpenRocket component formulas).
         parts = [mass_mod.lug_part(g) for g in sub.out.lugs] + [mass_mod.tube_fin_part(t) for t in sub.out.tube_fins]

@@ -61,7 +61,7 @@ def _set(m, ref, mass: float, cg: float) -> None:
     else:
         item = m.out.masses[i]
         scale = mass / item.mass if item.mass > 0 else 0.0
-        m.out.masses[i] = MassItem(item.name, mass, cg, item.inertia * scale)
+        m.out.masses[i] = MassItem(item.name, mass, cg, item.inertia * scale)   # origin: the override's, given
 
 
 def _centre(parts) -> mass_mod.MassProperties:

@@ -51,7 +51,8 @@ def inner_tube(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, floa
     count = CLUSTER.get(config) or next((int(c) for c in config if c.isdigit()), 1)
     density, _ = m.material(el)
     mass, x, i = tube(density, ro, ri, length, x0 + length / 2)
-    m.out.masses.append(MassItem(name if count == 1 else f"{name} ×{count}", mass * count, x, i * count))
+    m.out.masses.append(MassItem(name if count == 1 else f"{name} ×{count}", mass * count, x, i * count,
+                                 origin="computed"))
     own = _last_mass(m)
     mm = el.find("motormount")
     if mm is not None:
@@ -67,7 +68,7 @@ def coupler(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, float]:
     ri = max(ro - m.default(el, "thickness", 0.002, "TubeCoupler's"), 0.0)
     x0 = m.place(el, frame, length)
     density, _ = m.material(el)
-    m.out.masses.append(MassItem(name, *tube(density, ro, ri, length, x0 + length / 2)))
+    m.out.masses.append(MassItem(name, *tube(density, ro, ri, length, x0 + length / 2), origin="computed"))
     own = _last_mass(m)
     m.children(el, Frame(x0, length, ri), stage_index)
     return own, x0
@@ -93,7 +94,8 @@ def ring(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, float]:
     density, _ = m.material(el)
     m0 = len(m.out.masses)
     for label, offset in m.instances(el, name):
-        m.out.masses.append(MassItem(label, *tube(density, ro, ri, length, x0 + offset + length / 2)))
+        m.out.masses.append(MassItem(label, *tube(density, ro, ri, length, x0 + offset + length / 2),
+                                     origin="computed"))
         if el.tag == "centeringring":
             m.out.rings.append((x0 + offset, x0 + offset + length, ri))
     return [("mass", i) for i in range(m0, len(m.out.masses))], x0

@@ -12,17 +12,18 @@ from .read import Frame, name_of
 STREAMER_CD = 0.3        # the design-file default for streamers (OpenRocket estimates one from the aspect ratio)
 
 
-def _packed(m, el, frame: Frame, name: str, mass: float) -> tuple[list, float]:
-    """Add a packed item (CG at the middle of its packed length); (its reference, its fore end)."""
+def _packed(m, el, frame: Frame, name: str, mass: float, origin: str = "computed") -> tuple[list, float]:
+    """Add a packed item (CG at the middle of its packed length); (its reference, its fore end). ``origin``:
+    ``MassItem.origin`` (a mass component's is given, a cord's or a canopy's computed from its material)."""
     length = m.default(el, "packedlength", 0.025, "MassObject's packed length")   # MassObject(): 25 × 12.5 mm
     radius = m.length(el, "packedradius", 0.0125)
     x0 = m.place(el, frame, length)
-    m.out.masses.append(MassItem(name, mass, x0 + length / 2, mass * (radius**2 / 4 + length**2 / 12)))
+    m.out.masses.append(MassItem(name, mass, x0 + length / 2, mass * (radius**2 / 4 + length**2 / 12), origin=origin))
     return [("mass", len(m.out.masses) - 1)], x0
 
 
 def mass_component(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, float]:
-    return _packed(m, el, frame, name_of(el, "mass"), m.length(el, "mass", 0.0))
+    return _packed(m, el, frame, name_of(el, "mass"), m.length(el, "mass", 0.0), origin="given")
 
 
 def shock_cord(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, float]:
