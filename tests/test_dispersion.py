@@ -185,7 +185,7 @@ def test_a_design_without_a_motor_is_told_where_one_goes(run_cli, tmp_path):
     path = tmp_path / "nomotor.toml"
     path.write_text(re.sub(r"\[motor\][^\[]*", "", (EXAMPLES / "alpha.toml").read_text()))
     code, out, err = run_cli("dispersion", path, "-n", "5", "--workers", "1")
-    assert code == 2 and "motor: missing: a dispersion flies the rocket (add [motor] in the design file)" in err
+    assert code == 2 and "motor: none, and a dispersion needs one: add [motor] in the design file" in err
 
 
 def test_one_flight_is_one_flight_and_the_histograms_count_whole_flights(run_cli, tmp_path, monkeypatch):

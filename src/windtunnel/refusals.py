@@ -18,6 +18,12 @@ def no_body(rocket, what: str) -> tuple[str, str] | None:
     return None
 
 
+def named_motors(rocket) -> str:
+    """The motors named but not found, said under the field "motor" ("Estes Z999-3 in 'MMT' named but not
+    found…", never "motor: motor Estes…")."""
+    return rocket.no_motor_words.removeprefix("motor ")
+
+
 def no_flight(rocket) -> tuple[str, str] | None:
     """Why a flight of ``rocket`` would not be the rocket's: no body, no motor (or one named but not found), its
     mass missing (what flew would be its motor alone), a part missing (the parts modelled are another rocket)."""
@@ -25,9 +31,8 @@ def no_flight(rocket) -> tuple[str, str] | None:
         return no_body(rocket, "fly")
     # Each "FIELD: what is wrong, and a flight needs it: why (and what to give)": the field said once.
     if rocket.motor is None:
-        if rocket.motors_missing:   # "motor Estes Z999-3 in 'MMT' named but not found…", under the field "motor"
-            return "motor", (f"{rocket.no_motor_words.removeprefix('motor ')}, and a flight needs its thrust curve: "
-                             "give --motor FILE.eng")
+        if rocket.motors_missing:
+            return "motor", f"{named_motors(rocket)}, and a flight needs its thrust curve: give --motor FILE.eng"
         return "motor", f"none, and a flight needs one: add {rocket.where_a_motor_goes}, or give --motor"
     from .mass import unweighed
     if rocket.mass_only:   # as the input says it, with what to give
@@ -43,7 +48,7 @@ def no_flight(rocket) -> tuple[str, str] | None:
 
 def no_swing(mass: float) -> tuple[str, str] | None:
     """A demo's model of no ``mass`` (kg) has no inertia to swing on its pivot with."""
-    return ("mass", "the model has no mass, so it has no inertia to swing with") if mass <= 0 else None
+    return ("mass", "none, so the model has no inertia to swing with on its pivot") if mass <= 0 else None
 
 
 def no_design_file(rocket) -> tuple[str, str] | None:

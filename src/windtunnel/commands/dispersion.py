@@ -68,11 +68,11 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
         raise InputError(str(path), "motor", "missing: a mesh has no motor, and dispersion takes no --with (nor "
                                              "the mesh options): fly it with `windtunnel fly --with`; dispersion "
                                              "flies design (.toml) and OpenRocket (.ork) files")
+    from ..refusals import named_motors, no_flight
     if rocket.motor is None:   # a motor named but not found said as analyze says it, not "missing"
-        raise InputError(str(path), "motor", f"{rocket.no_motor_words}: a dispersion flies the rocket (name in the "
-                                             "file a motor `windtunnel motors` lists)" if rocket.motors_missing else
-                         f"missing: a dispersion flies the rocket (add {rocket.where_a_motor_goes})")
-    from ..refusals import no_flight
+        raise InputError(str(path), "motor", f"{named_motors(rocket)}, and a dispersion flies the rocket: name in "
+                                             "the file a motor `windtunnel motors` lists" if rocket.motors_missing else
+                         f"none, and a dispersion needs one: add {rocket.where_a_motor_goes}")   # as fly says it
     refused(path, no_flight(rocket))   # its mass or a part missing: each sample would fly another rocket
     rail = rail_length(rail_text, rocket.length_unit) if rail_text else None
     # in the design's [launch] conditions, its site's air too
