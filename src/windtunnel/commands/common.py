@@ -260,7 +260,8 @@ def with_motor(rocket, motor, delay):
     from ..model import MotorMount
     old = rocket.motor
     rocket = dataclasses.replace(rocket, motor=MotorMount(motor=motor, x_aft=old.x_aft if old else rocket.length,
-                                                          delay=delay, bore=old.bore if old else None))
+                                                          delay=delay, bore=old.bore if old else None,
+                                                          pod=old.pod if old else None))   # in a pod: its mount
     if rocket.assumed_cg is None:
         return rocket
     from ..inputs.mesh.construction import restate
