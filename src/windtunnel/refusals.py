@@ -33,7 +33,7 @@ def no_flight(rocket) -> tuple[str, str] | None:
     if rocket.motor is None:
         if rocket.motors_missing:
             return "motor", f"{named_motors(rocket)}, and a flight needs its thrust curve: give --motor FILE.eng"
-        return "motor", f"none, and a flight needs one: add {rocket.where_a_motor_goes}, or give --motor"
+        return "motor", f"none, and a flight needs one: add {rocket.where_a_motor_goes}, or --motor"
     from .mass import unweighed
     if rocket.mass_only:   # as the input says it, with what to give
         return "mass", f"not known, and a flight needs it: {rocket.mass_only[0]}"
