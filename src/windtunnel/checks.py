@@ -598,11 +598,10 @@ def _descent_without_main(rocket, rate: float) -> Check:
     is advised: the main it carries would do, opening in time."""
     if rocket.drogue is None:
         return Check("descent_rate", "fail", f"{rate:.1f} m/s", f"≤ {DESCENT_WARN:g} m/s", rate, DESCENT_WARN, "m/s",
-                     f"It lands falling free at {rate:.0f} m/s: it has no drogue and its main never opens (see "
-                     "main_opening).")
+                     f"It lands falling free at {rate:.0f} m/s: it has no drogue, and its main never opens.")
     return Check("descent_rate", "warn" if rate > DESCENT_WARN else "pass", f"{rate:.1f} m/s",
                  f"≤ {DESCENT_WARN:g} m/s", rate, DESCENT_WARN, "m/s",
-                 f"It lands at {rate:.1f} m/s under the drogue alone: its main never opens (see main_opening).")
+                 f"It lands at {rate:.1f} m/s under the drogue alone, as its main never opens.")
 
 
 def _opening(a, name: str, v: float, said: str, advice: str | None) -> Check:
