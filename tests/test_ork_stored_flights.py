@@ -296,8 +296,8 @@ def test_stored_flights_saved_by_a_portuguese_openrocket_are_read(tmp_path):
 
 
 def test_stored_flights_in_a_language_not_read_are_said_to_be(tmp_path):
-    # German names (not in the table): no comparison, and not "stores no simulation data", which it does.
+    # Swedish names (OpenRocket ships no Swedish): no comparison, and not "stores no simulation data", which it does.
     from windtunnel.inputs.ork import compare_with_openrocket
-    path = _renamed_columns(tmp_path, {"Time": "Zeit", "CP location": "Druckpunkt", "Thrust": "Schub"}, "de.ork")
+    path = _renamed_columns(tmp_path, {"Time": "Tid", "CP location": "Tryckcentrum", "Thrust": "Dragkraft"}, "sv.ork")
     (line,) = compare_with_openrocket(analyze(load(path, config="1")), "1").extras["openrocket_lines"]
-    assert "in a language windtunnel does not read" in line and "'Zeit'" in line
+    assert "in a language windtunnel does not read" in line and "'Tid'" in line
