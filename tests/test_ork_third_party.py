@@ -356,9 +356,12 @@ def test_repeated_buttons_and_lugs_take_their_constructors_spacing(tmp_path):
     assert lugs["Lugs 2"] - lugs["Lugs 1"] == pytest.approx(2 * 0.02)
 
 
-def test_a_drag_override_we_do_not_use_is_said(tmp_path):
+def test_a_drag_override_is_flown_and_said(tmp_path):
+    # The body tube's typed-in C_D replaces its own drag (tests/test_ork_drag_override.py has OpenRocket's cases).
     text = sparse_xml().replace("<radius>0.0125</radius>", "<radius>0.0125</radius><overridecd>0.45</overridecd>")
-    assert any("<overridecd> 0.45" in w for w in load(write(tmp_path, text)).warnings)
+    rocket = load(write(tmp_path, text))
+    assert [(o.name, o.cd) for o in rocket.drag_overrides] == [("Body", 0.45)] and rocket.body[1].drag_given
+    assert any("Body: drag coefficient 0.45 typed in (<overridecd>)" in w for w in rocket.warnings)
 
 
 def test_an_element_openrocket_would_not_read_is_named_with_the_one_meant(tmp_path):

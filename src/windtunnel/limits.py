@@ -77,6 +77,8 @@ RANGES: dict[str, Range] = {
     "dispersion_samples": Range(1, 1_000_000, "", "flights in one dispersion (-n)"),
     "dispersion_wind_sigma": Range(0.0, 15.0, "m/s", "a dispersion's 1σ of the wind speed"),
     "drag_coefficient": Range(0.01, 5.0, "", "a drag coefficient"),
+    # An .ork's <overridecd>: 0 is a real instruction (OpenRocket's "base drag hack" makes a part dragless).
+    "drag_override": Range(0.0, 5.0, "", "a drag coefficient typed in for a component"),
     "fin_count": Range(1, 24, "", "the fins of one set"),
     # From the thinnest fin stock sold (1/50 in G10, a single 0.4–0.5 mm printed wall) to a big rocket's 1 in.
     "fin_thickness": Range(0.0005, 0.025, "m", "a model rocket fin's thickness"),

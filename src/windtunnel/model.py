@@ -38,6 +38,7 @@ class BodySegment:
     parameter: float | None = None
     structure: Structure = Structure()
     finish: str | None = None    # surface finish for skin friction (flight/drag.py FINISHES); None: the rocket's
+    drag_given: bool = False     # its drag is in a typed-in C_D (Rocket.drag_overrides): the build-up leaves it out
     # A measured profile no named shape fits (a mesh's nose, say): (x from x0, r) points from (0, r_fore) to
     # (length, r_aft), r linear between them; ``shape`` is then "table".
     table: tuple[tuple[float, float], ...] | None = None
@@ -87,6 +88,7 @@ class FinSet:
     structure: Structure = Structure()
     finish: str | None = None   # surface finish for skin friction; None: the rocket's
     section: str | None = None  # edge profile for drag: square | rounded | airfoil; None: the rocket's
+    drag_given: bool = False     # its drag is in a typed-in C_D (Rocket.drag_overrides): the build-up leaves it out
 
     @property
     def points(self) -> np.ndarray:
@@ -127,6 +129,7 @@ class TubeFinSet:
     roll: float = 0.0           # roll angle of the first tube, rad
     structure: Structure = Structure()
     finish: str | None = None   # surface finish for skin friction; None: the rocket's
+    drag_given: bool = False     # its drag is in a typed-in C_D (Rocket.drag_overrides): the build-up leaves it out
 
     @property
     def x1(self) -> float:
@@ -314,6 +317,7 @@ class LaunchLug:
     finish: str | None = None    # the bore's roughness for its internal friction; None: the rocket's
     kind: str = "lug"            # lug | button
     frontal_area: float = 0.0    # rail button: the area its drag acts on, m²
+    drag_given: bool = False     # its drag is in a typed-in C_D (Rocket.drag_overrides): the build-up leaves it out
 
 
 @dataclass(frozen=True)
@@ -380,6 +384,16 @@ class Recovery:
 
 
 @dataclass(frozen=True)
+class DragOverride:
+    """A drag coefficient typed in for a component (OpenRocket's ``<overridecd>``), as OpenRocket flies it
+    (BarrowmanCalculator.calculateOverrideCD): ``cd`` on the rocket's reference area at every Mach, added to the
+    build-up of the parts it does not cover; the parts it covers (the component's own, or with its
+    "override subcomponents" every part inside it too) carry ``drag_given`` and add nothing of their own."""
+    name: str
+    cd: float        # × the component's instances (a pod set's pods)
+
+
+@dataclass(frozen=True)
 class Rocket:
     name: str
     body: tuple[BodySegment, ...]
@@ -428,6 +442,9 @@ class Rocket:
     # ``--cg`` settles the CG, not this. Nothing that rests on the mass being the rocket's (its class by NFPA 1122's
     # 1,500 g, safety_code.classify; any flight, ``flies_whole``) is decided by it.
     mass_assumed: bool = False
+    # Drag coefficients typed in for components (an .ork's <overridecd>): flight/drag.py adds them, and leaves out
+    # the parts marked ``drag_given``.
+    drag_overrides: tuple[DragOverride, ...] = ()
 
     @property
     def length(self) -> float:

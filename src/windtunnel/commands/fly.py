@@ -346,9 +346,7 @@ def render(rocket, launch, drag, flight, hand) -> str:
              f"burn {m.burn_time:.2f} s, average {m.average_thrust:.1f} N, delays {delays_text(m.delays)})",
              f"  rail {launch.rail_length:.2f} m at {math.degrees(launch.angle):g}° from vertical; site "
              f"{atm.site_altitude:.0f} m, {atm.state(0.0).temperature - 273.15:.1f} °C; "
-             + (f"measured C_D {drag.value:g}" if drag.finish == "measured" else
-                f"drag build-up ({drag.finish} finish, {drag.fin_section} fin edges)")
-             + f"; method {f.method}",
+             + _drag_text(drag, rocket) + f"; method {f.method}",
              f"  {_air(launch, f.method)}"
              + (f"; rail leaning towards {launch.rail_bearing:g}°" if launch.angle else ""),
              "",
@@ -440,3 +438,13 @@ def render(rocket, launch, drag, flight, hand) -> str:
                       "average thrust throughout (fig. 9-5), where this curve's early peak climbs higher by burnout, "
                       "so here it is no upper bound"]
     return "\n".join(lines)
+
+
+def _drag_text(drag, rocket) -> str:
+    """The drag the flight used, for its header: a measured C_D, or the build-up with any C_D typed in for a part
+    (an .ork's <overridecd>, Rocket.drag_overrides)."""
+    if drag.finish == "measured":
+        return f"measured C_D {drag.value:g}"
+    built = f"{drag.finish} finish, {drag.fin_section} fin edges" if drag.finish else "no part's own drag"
+    typed = "; ".join(f"{o.name} {o.cd:g}" for o in rocket.drag_overrides)
+    return f"drag build-up ({built}{', C_D typed in: ' + typed if typed else ''})"

@@ -200,11 +200,12 @@ class Terms:
     fin_edges: float
     lugs: float
     tube_fins: float = 0.0   # their pressure drag: bore friction, tube ends and interstices (friction is above)
+    given: float = 0.0       # drag coefficients typed in for components (Rocket.drag_overrides)
 
     @property
     def total(self) -> float:
         return (self.friction + self.nose_pressure + self.stagnation + self.base + self.fin_edges + self.lugs
-                + self.tube_fins)
+                + self.tube_fins + self.given)
 
 
 @dataclass(frozen=True)
@@ -237,6 +238,7 @@ class DragModel:
     tube_bores: tuple = ()           # (N·bore area m², length m, bore diameter m, roughness m) per tube-fin set
     nose_wave: tuple = ()            # (Mach grid, noses' and shoulders' transonic rise): drag_mach.nose_wave_rise
     unknown_wave: str = ""           # a nose or shoulder whose shape has no transonic data (a measured profile)
+    given: float = 0.0               # Σ typed-in C_D (Rocket.drag_overrides), on A_ref, the same at every Mach
 
     def nose_cd(self, mach: float) -> float:
         """Nose and shoulder pressure drag at ``mach``: Hoerner's value, with the transonic rise above M 0.8."""
@@ -293,7 +295,7 @@ class DragModel:
                      nose_pressure=self.nose_cd(m), stagnation=stagnation_cd(m) * self.stagnation_area / a,
                      base=base_cd(m) * self.base_area / a, fin_edges=self._edges(m) / a,
                      lugs=self._protrusions(m, reynolds) / a,
-                     tube_fins=self._tube_cd(reynolds, stagnation_cd(m) + base_cd(m)) / a)
+                     tube_fins=self._tube_cd(reynolds, stagnation_cd(m) + base_cd(m)) / a, given=self.given)
 
     def cd(self, mach: float, reynolds: float) -> float:
         """Total drag coefficient; the flight's inner loop (plain floats, no arrays): ``terms(...).total``
@@ -336,7 +338,7 @@ class DragModel:
         if self.tube_wet:
             out += self._tube_cd(reynolds, stag + base)
         nose = self.nose_pressure if m <= MACH_LIMIT else self.nose_cd(m)
-        return out / self.reference_area + nose
+        return out / self.reference_area + nose + self.given
 
     @cached_property
     def _constants(self) -> "_Constants":
@@ -413,40 +415,58 @@ def build(rocket: Rocket, finish: str | None = None, fin_section: str | None = N
     nose_p, stag, base = _body_areas(rocket.body, a_ref, finish_of, body_wet, 1)
     fin_wet: dict[str, float] = {}
     edges: dict[str, list[float]] = {}
-    fin_names = _fin_areas(rocket.fins, finish_of, section_of, fin_wet, edges, 1)
+    # A part whose drag a typed-in C_D replaces adds none of its own (OpenRocket BarrowmanCalculator: friction,
+    # pressure and base drag skip a component isCDOverridden() or isCDOverriddenByAncestor()).
+    fin_names = _fin_areas(_built(rocket.fins), finish_of, section_of, fin_wet, edges, 1)
     for pod in rocket.pods:     # each pod's nose, tubes, tail and fins as the main body's (OpenRocket: per instance)
         pn, ps, pb = _body_areas(pod.body, a_ref, finish_of, body_wet, pod.count, _inline_previous_r(rocket, pod))
         nose_p, stag, base = nose_p + pod.count * pn, stag + pod.count * ps, base + pod.count * pb
-        fin_names += _fin_areas(pod.fins, finish_of, section_of, fin_wet, edges, pod.count)
-    body_factor = 1.0 + 1.0 / (2.0 * rocket.length / d)   # f_B: the body's own fineness, not the fins' reach
+        fin_names += _fin_areas(_built(pod.fins), finish_of, section_of, fin_wet, edges, pod.count)
+    body_factor = 1.0 + 1.0 / (2.0 * _body_span(rocket) / d)   # f_B: the body's own fineness, not the fins' reach
     wet = {name: area * body_factor for name, area in body_wet.items()}
     for name, area in fin_wet.items():
         wet[name] = wet.get(name, 0.0) + area
     tube_wet = 0.0
-    for t in rocket.tube_fins:
+    tubes, protrusions = _built(rocket.tube_fins), _built(rocket.lugs)
+    for t in tubes:
         area = tube_fins.wetted_area(t)
         wet[finish_of(t)] = wet.get(finish_of(t), 0.0) + area
         tube_wet += area
     tube_pressure = sum(t.count * (0.7 * math.pi * (t.outer_radius**2 - t.inner_radius**2)
-                                   + tube_fins.interstice_area(t)) for t in rocket.tube_fins)
+                                   + tube_fins.interstice_area(t)) for t in tubes)
     bores = tuple((t.count * math.pi * t.inner_radius**2, t.length, 2 * t.inner_radius, FINISHES[finish_of(t)])
-                  for t in rocket.tube_fins if t.inner_radius > 0)
-    lugs = tuple((g, FINISHES[finish_of(g)]) for g in rocket.lugs if g.kind != "button")
-    buttons = tuple(g for g in rocket.lugs if g.kind == "button")
-    names = sorted(set(wet) | {finish_of(g) for g in rocket.lugs if g.kind != "button"})
+                  for t in tubes if t.inner_radius > 0)
+    lugs = tuple((g, FINISHES[finish_of(g)]) for g in protrusions if g.kind != "button")
+    buttons = tuple(g for g in protrusions if g.kind == "button")
+    names = sorted(set(wet) | {finish_of(g) for g in protrusions if g.kind != "button"})
+    bodies = [(_built(rocket.body), 1)] + [(_built(p.body), p.count) for p in rocket.pods]
     return DragModel(reference_area=a_ref, length=length, roughness=FINISHES[default_finish],
-                     finish="/".join(names),
+                     finish="/".join(names),   # none: every part's C_D typed in
                      fin_section=_described(fin_names, default_section), nose_pressure=nose_p,
                      stagnation_area=stag, base_area=base,
                      friction=tuple((FINISHES[n], a) for n, a in wet.items()),
                      fin_edges=tuple((k, le, te) for k, (le, te) in edges.items()), lugs=lugs, buttons=buttons,
                      wet_body=sum(body_wet.values()) * body_factor, wet_fins=sum(fin_wet.values()),
                      tube_wet=tube_wet, tube_pressure_area=tube_pressure, tube_bores=bores,
-                     nose_wave=drag_mach.nose_wave_rise([(rocket.body, 1)] + [(p.body, p.count) for p in rocket.pods],
-                                                        a_ref),
-                     unknown_wave=", ".join(f"'{s.name}' (a measured profile)" for s in rocket.body
-                                            + tuple(s for p in rocket.pods for s in p.body)
-                                            if s.r_aft > s.r_fore and not drag_mach.has_wave_data(s)))
+                     nose_wave=drag_mach.nose_wave_rise(bodies, a_ref),
+                     unknown_wave=", ".join(f"'{s.name}' (a measured profile)" for segs, _ in bodies for s in segs
+                                            if s.r_aft > s.r_fore and not drag_mach.has_wave_data(s)),
+                     given=sum(o.cd for o in rocket.drag_overrides))
+
+
+def _built(parts) -> tuple:
+    """The parts whose drag the build-up gives: not those a typed-in C_D covers (``drag_given``)."""
+    return tuple(p for p in parts if not p.drag_given)
+
+
+def _body_span(rocket: Rocket) -> float:
+    """The length of the fineness f_B = L/d: the rocket's, or with some body parts' drag typed in, the span of
+    the others (OpenRocket BarrowmanCalculator.calculateFrictionCD takes f_B over the components it builds)."""
+    segments = rocket.body + tuple(s for p in rocket.pods for s in p.body)
+    built = _built(segments)
+    if len(built) == len(segments) or not built:
+        return rocket.length
+    return max(s.x1 for s in built) - min(s.x0 for s in built)
 
 
 def _inline_previous_r(rocket, pod) -> float:
@@ -464,25 +484,28 @@ def _body_areas(segments, a_ref: float, finish_of, wet: dict, count: int,
     """(nose pressure C_D, blunt forward area, base area) of a stack of body segments that follows a radius
     ``previous_r``; their wetted area × ``count`` is added to ``wet`` by finish."""
     nose_p, stag, base = 0.0, 0.0, 0.0
+    ahead = None                           # the segment before, whose base a step down is (OpenRocket calculateBaseCD)
     for seg in segments:
+        own = not seg.drag_given           # its drag typed in: none of its own terms (drag_overrides has its C_D)
         x = seg.stations()
         r = seg.radius(x)
-        name = finish_of(seg)
-        wet[name] = wet.get(name, 0.0) + count * _frustum_area(x, r)
+        if own:
+            name = finish_of(seg)
+            wet[name] = wet.get(name, 0.0) + count * _frustum_area(x, r)
         # A radius jump between segments is a blunt face (forward) or a small base (aft).
         if seg.r_fore > previous_r:
-            stag += math.pi * (seg.r_fore**2 - previous_r**2)
-        elif seg.r_fore < previous_r and seg is not segments[0]:   # an inline pod's parent has its own base
-            base += math.pi * (previous_r**2 - seg.r_fore**2)
-        if seg.r_aft > seg.r_fore:      # nose or shoulder: Hoerner's 0.8 sin²φ at the aft joint angle
+            stag += math.pi * (seg.r_fore**2 - previous_r**2) if own else 0.0
+        elif seg.r_fore < previous_r and ahead is not None and not ahead.drag_given:   # an inline pod's parent has
+            base += math.pi * (previous_r**2 - seg.r_fore**2)                          # its own base
+        if own and seg.r_aft > seg.r_fore:      # nose or shoulder: Hoerner's 0.8 sin²φ at the aft joint angle
             phi = math.atan2(float(r[-1] - r[-2]), float(x[-1] - x[-2]))
             nose_p += 0.8 * math.sin(phi) ** 2 * math.pi * (seg.r_aft**2 - seg.r_fore**2) / a_ref
-        elif seg.r_aft < seg.r_fore:    # boattail: base drag × 1, (3 − γ)/2 or 0 by γ = l/(d_fore − d_aft)
+        elif own and seg.r_aft < seg.r_fore:    # boattail: base drag × 1, (3 − γ)/2 or 0 by γ = l/(d_fore − d_aft)
             gamma = seg.length / (2.0 * (seg.r_fore - seg.r_aft))
             weight = 1.0 if gamma <= 1.0 else 0.0 if gamma >= 3.0 else (3.0 - gamma) / 2.0
             base += weight * math.pi * (seg.r_fore**2 - seg.r_aft**2)
-        previous_r = seg.r_aft
-    if segments:
+        previous_r, ahead = seg.r_aft, seg
+    if segments and not segments[-1].drag_given:
         base += math.pi * previous_r**2     # the aft end
     return nose_p, stag, base
 

@@ -22,7 +22,7 @@ import numpy as np
 
 from ... import limits, mass as mass_mod
 from ...errors import InputError
-from ...model import AIRFRAME_CG_MISSING, MassItem, Pod, Rocket, open_front
+from ...model import AIRFRAME_CG_MISSING, DragOverride, MassItem, Pod, Rocket, open_front
 from ...stacking import unlit_motor
 from . import body as ork_body, container as ork_container, fins as ork_fins, motor as ork_motor
 from . import overrides as ork_overrides, parts as ork_parts, recovery as ork_recovery
@@ -73,6 +73,7 @@ class Mapper(Reader):
         self.out = _Lists()
         self.config: str | None = None      # the flight configuration whose motors are used
         self.partial: Rocket | None = None  # the body alone, for radii at a station
+        self.drag_overrides: list = []      # (element, name, C_D) per typed-in drag coefficient (ork_overrides.drag)
 
     def mass_missing(self, reason: str, motor: str | None = None) -> None:
         """``reason`` in ``incomplete`` and ``mass_only`` (the aerodynamics is whole, the CP stands); ``motor``:
@@ -155,7 +156,8 @@ class Mapper(Reader):
                         lugs=tuple(self.out.lugs), tube_fins=tuple(self.out.tube_fins), pods=tuple(self.out.pods),
                         source=self.file, length_unit="mm", mass_unit="g", drogue=drogue,
                         warnings=tuple(self.warnings), upper_motors=self.out.upper_motors,
-                        unlit_motors=self.out.unlit_motors, pod_motors=tuple(self.out.pod_motors))
+                        unlit_motors=self.out.unlit_motors, pod_motors=tuple(self.out.pod_motors),
+                        drag_overrides=tuple(DragOverride(name, cd) for _, name, cd in self.drag_overrides))
         if mass_mod.combine(mass_mod.structure_parts(rocket)).mass <= 0:   # a CG at the nose tip, or the motor's
             self.mass_missing("no part of the airframe has mass in the file (each material's density or "
                               f"mass override is 0), {AIRFRAME_CG_MISSING}: give the parts their materials")
@@ -235,6 +237,7 @@ class Mapper(Reader):
         for spec in specs:
             seg = segs.get(id(spec))
             pod_frame = Frame(spec["x0"], spec["length"], 0.0, outer=seg.radius if seg else None)
+            mark = sub.out.mark()
             for c in kids(spec["el"]):
                 if c.tag in FIN_TAGS:
                     ork_fins.fin_set(sub, c, pod_frame, in_pod=True)
@@ -247,6 +250,10 @@ class Mapper(Reader):
             if mm is not None and seg is not None and spec["el"].tag == "bodytube":   # a pod's tube as its mount:
                 bore = 2.0 * (seg.r_aft - (seg.structure.thickness or 0.0))   # its bore, not the rocket's tube's
                 ork_motor.motor_mount(sub, mm, seg.name, seg.x1, 1, stage_index, bore=bore)
+            own = [("seg", next(i for i, s in enumerate(sub.out.segments) if s is seg))] if seg else []
+            ork_overrides.drag(sub, spec["el"], own, own + ork_overrides.refs_since(sub, mark))
+        ork_overrides.drag(sub, el, [], ork_overrides.refs_since(sub, (0, 0, 0, 0, 0)))   # the pod set's own
+        self.drag_overrides += [(e, n, cd * count) for e, n, cd in sub.drag_overrides]   # once per pod
         offset = self._pod_offset(el, frame, sub.out.segments)
         pod = Pod(name, count, offset, math.radians(self.number(el, "angleoffset", 0.0)), tuple(sub.out.segments),
                   tuple(sub.out.fins))

@@ -1,4 +1,4 @@
-"""OpenRocket's mass and CG overrides, applied to the parts already mapped.
+"""OpenRocket's mass, CG and drag coefficient overrides, applied to the parts already mapped.
 
 A part is referred to by ``(kind, index)`` into the mapper's lists (``seg``, ``fin``, ``lug``, ``mass``, ``tube``), so
 an override can rescale a component's own parts or its whole subtree after they are built.
@@ -7,9 +7,15 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from ... import mass as mass_mod
+from ... import limits, mass as mass_mod
 from ...model import MassItem
 from .read import flag, name_of
+
+# The components a typed-in C_D counts for (OpenRocket BarrowmanCalculator.calculateOverrideCD: isAerodynamic(),
+# or a ComponentAssembly): the parts in the airflow (ork/body.BODY_TAGS, ork/fins.FIN_TAGS, lugs, rail buttons,
+# tube fins) and the stages and pod sets; an inner part's override is not used.
+DRAG_TAGS = ("nosecone", "bodytube", "transition", "trapezoidfinset", "ellipticalfinset", "freeformfinset",
+             "launchlug", "railbutton", "tubefinset", "stage", "podset", "parallelstage", "boosterset")
 
 
 def mass_part(item: MassItem) -> mass_mod.Part:
@@ -93,10 +99,7 @@ def _retarget(m, refs, mass: float | None, cg: float | None) -> None:
 def apply(m, el, x0: float, own: list, subtree: list) -> None:
     """OpenRocket's overrides: the component's own mass/CG, or (``overridesubcomponents…``) its subtree's,
     the override acting at the subtree's computed CG unless the CG is overridden too."""
-    if el.find("overridecd") is not None:   # OpenRocket 22.02+: a drag coefficient typed in for the part
-        cd = el.findtext("overridecd", "").strip()[:20]
-        m.say(f"{name_of(el)}: its drag coefficient override (<overridecd> {cd}) is not used: windtunnel builds "
-              "each part's drag itself, so a flight's drag is not OpenRocket's")
+    drag(m, el, own, subtree)
     mass, cg, sub_mass, sub_cg = read(m, el)
     if mass is None and cg is None:
         return
@@ -119,7 +122,43 @@ def apply(m, el, x0: float, own: list, subtree: list) -> None:
     _retarget(m, own, own_m, own_x)
 
 
+def drag(m, el, own: list, subtree: list) -> None:
+    """OpenRocket's ``<overridecd>`` as BarrowmanCalculator flies it (OpenRocket 22.02+; info.openrocket.core
+    .aerodynamics.BarrowmanCalculator, calculateFrictionCD/PressureCD/BaseCD and calculateOverrideCD): the typed-in
+    C_D, on the rocket's reference area and the same at every Mach, is added once per instance, and the
+    component's own friction, pressure and base drag are left out; with ``<overridesubcomponentscd>`` (before
+    OpenRocket 23.09 the one ``<overridesubcomponents>``) every component inside it is left out too, its own
+    override with it (RocketComponent.isCDOverriddenByAncestor). The parts left out are marked ``drag_given``;
+    the C_D goes in ``m.drag_overrides`` (Rocket.drag_overrides)."""
+    if el.find("overridecd") is None:
+        return
+    name = name_of(el)
+    cd = limits.check("drag_override", m.number(el, "overridecd", required=True), m.file, f"{name}.overridecd")
+    if el.tag not in DRAG_TAGS:
+        m.say(f"{name}: its drag coefficient override (<overridecd> {cd:g}) is not used: OpenRocket counts a "
+              "typed-in C_D only for a part in the airflow or an assembly, not a part inside the airframe")
+        return
+    inside = flag(el, "overridesubcomponentscd", flag(el, "overridesubcomponents"))
+    for kind, i in subtree if inside else own:
+        parts = {"seg": m.out.segments, "fin": m.out.fins, "lug": m.out.lugs, "tube": m.out.tube_fins}.get(kind)
+        if parts is not None:
+            parts[i] = replace(parts[i], drag_given=True)
+    if inside:   # a component inside it has no override of its own any more
+        within = {id(e) for e in el.iter() if e is not el}
+        for e, inner, _ in m.drag_overrides:
+            if id(e) in within:
+                m.say(f"{inner}: its drag coefficient override is not used: {name}'s covers every part inside it "
+                      "(as OpenRocket flies it)")
+        m.drag_overrides[:] = [o for o in m.drag_overrides if id(o[0]) not in within]
+    m.drag_overrides.append((el, name, cd))
+    covers = "it and every part inside it" if inside else "its own parts (those inside it keep theirs)"
+    m.say(f"{name}: drag coefficient {cd:g} typed in (<overridecd>): flown in place of the drag of {covers}, on the "
+          "rocket's reference area at every Mach, as OpenRocket flies it")
+
+
 def ignore_rocket_level(m, rocket_el) -> None:
     mass, cg, _, _ = read(m, rocket_el)
     if mass is not None or cg is not None:
         m.warnings.append("rocket-level mass/CG override ignored (override the stages or components instead)")
+    if rocket_el.find("overridecd") is not None:
+        m.warnings.append("rocket-level drag coefficient override ignored (override the stages instead)")
