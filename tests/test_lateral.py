@@ -113,3 +113,85 @@ def test_mirror_image_rolls_tie_to_the_smaller_one():
         _, c = lateral.shadow_centroids(rocket, np.array([0.0, math.pi / 3]))
         assert abs(c[0] - c[1]) < 1e-12 * rocket.length
         assert lateral.search_roll(rocket) == 0.0
+
+
+def _plate_inputs():
+    """The bundled examples and the reference .ork files whose outline is a body with plate fins."""
+    from pathlib import Path
+
+    from windtunnel import load
+    from windtunnel.aero.lateral import plates_only
+    root = Path(__file__).parent.parent
+    paths = sorted((root / "examples").glob("*.toml")) + sorted((root / "tests" / "data" / "ork").glob("*.ork"))
+    rockets = [(p.name, load(p)) for p in paths]
+    return [(name, r) for name, r in rockets if plates_only(r) and r.fins]
+
+
+def test_exact_outline_moments_are_shapely_outlines():
+    """The area and centroid of the side outline worked out from its z-intervals (lateral.plate_moments, no
+    polygon union) are those of the shapely union lateral.outline draws, at every roll, on every bundled
+    example and reference .ork file with plate fins (swept tips reaching past the root chord, freeform and
+    elliptical planforms, fins past the tail, thick fins turned edge-on among them)."""
+    from windtunnel.aero.lateral import outline, plate_moments
+    inputs = _plate_inputs()
+    assert len(inputs) >= 8
+    for name, rocket in inputs:
+        for roll in np.linspace(0.0, math.pi, 13):
+            shape = outline(rocket, roll)
+            area, centroid = plate_moments(rocket, roll)
+            assert area == pytest.approx(shape.area, rel=1e-12), (name, roll)
+            assert centroid == pytest.approx(shape.centroid.x, rel=1e-12), (name, roll)
+
+
+def test_exact_outline_of_two_rectangular_fins_is_the_closed_form():
+    """Two rectangular fins (chord c, span s, thickness t) on a tube of radius R, rolled φ from the view's
+    vertical: each shows (R + s)cos φ + (t/2) sin φ above the body's edge R over its chord, the one up and
+    the one down alike; the body is the cone's triangle and the tube's rectangle."""
+    from windtunnel.aero.lateral import plate_moments
+    c, s, t = 0.05, 0.04, 0.003
+    rocket = design({"root_chord": c, "tip_chord": c, "span": s, "sweep": 0.0, "thickness": t, "count": 2,
+                     "density": 200})
+    x_mid = rocket.fins[0].x_root_le + c / 2
+    a_tri, a_rect = R * LN, 2 * R * LB
+    body, moment = a_tri + a_rect, a_tri * 2 * LN / 3 + a_rect * (LN + LB / 2)
+    for phi in (0.0, math.radians(30), math.radians(60), math.radians(89)):
+        added = 2 * c * max(0.0, (R + s) * math.cos(phi) + t / 2 * math.sin(phi) - R)
+        area, centroid = plate_moments(rocket, phi)
+        assert area == pytest.approx(body + added, rel=1e-12)
+        assert centroid == pytest.approx((moment + added * x_mid) / (body + added), rel=1e-12)
+
+
+def test_lateral_area_draws_its_outline_only_when_asked(monkeypatch):
+    """lateral_area gives the centroid and area without the shapely outline; the outline, asked for, is the one
+    at the chosen roll, drawn once."""
+    from windtunnel.aero import lateral
+    rocket = design({**FIN, "count": 3})
+    drawn = []
+    real = lateral.outline
+    monkeypatch.setattr(lateral, "outline", lambda r, roll=0.0: drawn.append(roll) or real(r, roll))
+    result = lateral.lateral_area(rocket)
+    assert drawn == []
+    shape = result.outline
+    assert result.outline is shape and drawn == [result.roll_angle]
+    assert shape.area == pytest.approx(result.area, rel=1e-12)
+    assert shape.centroid.x == pytest.approx(result.centroid, rel=1e-12)
+
+
+def test_added_width_is_the_union_beyond_the_body():
+    """lateral.added_width (each side: the body's edge to the farthest end where every interval reaching past it
+    starts inside the body, else the union) against geometry.union_length of the body's and the intervals'
+    union less the body's width, on random intervals: inside the body, reaching past it, detached from it,
+    straddling it, empty (NaN)."""
+    from windtunnel import geometry
+    from windtunnel.aero.lateral import added_width
+    rng = np.random.default_rng(15)
+    r = rng.uniform(0.5, 1.5, 4000)
+    a, b = rng.uniform(-4, 4, (2, 4000, 5))
+    lo, hi = np.minimum(a, b), np.maximum(a, b)
+    lo[rng.random(lo.shape) < 0.1] = np.nan
+    hi[np.isnan(lo)] = np.nan
+    union = geometry.union_length(np.concatenate([-r[:, None], lo], 1), np.concatenate([r[:, None], hi], 1))
+    assert np.allclose(added_width(r, lo, hi), union - 2 * r, rtol=0, atol=1e-12)
+    starts = np.where(np.isnan(lo), np.nan, np.minimum(lo, 0.0))   # every interval starting inside the body
+    union = geometry.union_length(np.concatenate([-r[:, None], starts], 1), np.concatenate([r[:, None], hi], 1))
+    assert np.allclose(added_width(r, starts, hi), union - 2 * r, rtol=0, atol=1e-12)

@@ -19,7 +19,7 @@ _G48_X, _G48_W = 0.5 * (_G48_X + 1.0), 0.5 * _G48_W
 def polygon_moments(points: np.ndarray) -> tuple[float, float, float, float, float]:
     """Area, centroid (cx, cy) and second moments ∫x² dA, ∫y² dA of a simple polygon (shoelace/Green)."""
     x, y = points[:, 0], points[:, 1]
-    xn, yn = np.roll(x, -1), np.roll(y, -1)
+    xn, yn = np.concatenate([x[1:], x[:1]]), np.concatenate([y[1:], y[:1]])   # the next vertex, round the loop
     cross = x * yn - xn * y
     area = cross.sum() / 2.0
     cx = ((x + xn) * cross).sum() / (6.0 * area)
@@ -37,14 +37,14 @@ def slice_intervals(points: np.ndarray, levels: np.ndarray, axis: int = 1) -> tu
     Levels exactly at a vertex are the caller's to avoid (use interior quadrature points).
     """
     other = 1 - axis
-    a, b = points, np.roll(points, -1, axis=0)
+    a, b = points, np.concatenate([points[1:], points[:1]])   # each edge's two ends, round the loop
     la, lb = a[:, axis], b[:, axis]
     lv = np.asarray(levels, dtype=float)[:, None]
     lo, hi = np.minimum(la, lb), np.maximum(la, lb)
     crosses = (lv > lo) & (lv < hi)
-    with np.errstate(divide="ignore", invalid="ignore"):
+    with np.errstate(divide="ignore", invalid="ignore"):   # an edge along the levels crosses none of them
         t = (lv - la) / (lb - la)
-    pos = a[:, other] + t * (b[:, other] - a[:, other])
+        pos = a[:, other] + t * (b[:, other] - a[:, other])
     pos = np.where(crosses, pos, np.inf)
     pos.sort(axis=1)
     count = crosses.sum(axis=1)

@@ -9,6 +9,7 @@ from __future__ import annotations
 import math
 import re
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 
 import numpy as np
 
@@ -227,8 +228,17 @@ class Motor:
         return self.total_mass - self.propellant_mass
 
     def _cumulative_impulse(self) -> np.ndarray:
+        """The impulse delivered by each ``time`` point, N·s (read-only)."""
+        return self._impulses
+
+    @cached_property
+    def _impulses(self) -> np.ndarray:
+        # An assessment asks it a score of times of one motor (the total impulse, the mass along each flight):
+        # the curve is frozen, so it is worked out once.
         t, f = np.asarray(self.time), np.asarray(self.thrust)
-        return np.concatenate([[0.0], np.cumsum(0.5 * (f[1:] + f[:-1]) * np.diff(t))])
+        out = np.concatenate([[0.0], np.cumsum(0.5 * (f[1:] + f[:-1]) * np.diff(t))])
+        out.setflags(write=False)
+        return out
 
     @property
     def total_impulse(self) -> float:

@@ -179,35 +179,32 @@ def _segment_planform(seg) -> tuple[float, float]:
 
 def _body_polygon_moments(rocket: Rocket) -> tuple[float, float]:
     """Area and axial centroid of the body's side profile polygon, exactly as ``lateral.outline`` draws it."""
-    x, r = rocket.profile()
-    pts = np.column_stack([np.concatenate([x, x[::-1]]), np.concatenate([r, -r[::-1]])])
-    area, cx, _, _, _ = geometry.polygon_moments(pts)
-    return area, cx
+    from .lateral import side_profile
+    return side_profile(rocket)[2:]
 
 
-def fin_shadows(rocket: Rocket, roll: float, outline=None) -> list[tuple[float, float]]:
+def fin_shadows(rocket: Rocket, roll: float, whole=None) -> list[tuple[float, float]]:
     """Per fin set: (area, axial centroid) of the side shadow it adds beyond the body's, at ``roll``.
 
     This is the fins' share of the memo's cardboard cutout: fins turned away from the view plane cast a
-    foreshortened shadow, fins behind one another or behind the body cast none. ``outline`` (the whole
-    rocket's, at this roll) is reused for a single fin set.
+    foreshortened shadow, fins behind one another or behind the body cast none. ``whole``: (area, centroid)
+    of the whole rocket's outline at this roll, reused for a single fin set.
     """
-    from .lateral import outline as side_outline
+    from .lateral import plate_moments
 
     body_area, body_x = _body_polygon_moments(rocket)
     bare = replace(rocket, fins=(), tube_fins=(), pods=())     # the pods' and tubes' shadows are their own terms
     alone = len(rocket.fins) == 1 and not rocket.tube_fins and not rocket.pods
     out = []
     for fins in rocket.fins:
-        if outline is not None and alone:
-            shape = outline
-        else:
-            shape = side_outline(replace(bare, fins=(fins,)), roll)
-        area = float(shape.area) - body_area
+        # the outline of the body and this fin set (lateral.outline's), its area and centroid worked out exactly
+        shape_area, shape_x = whole if whole is not None and alone else plate_moments(replace(bare, fins=(fins,)),
+                                                                                     roll)
+        area = shape_area - body_area
         if area <= 1e-12 * body_area:
             out.append((0.0, fins.x_root_le + geometry.fin_planform(fins).centroid_x))
             continue
-        out.append((area, (float(shape.area) * float(shape.centroid.x) - body_area * body_x) / area))
+        out.append((area, (shape_area * shape_x - body_area * body_x) / area))
     return out
 
 
@@ -305,7 +302,7 @@ def alpha_model(rocket: Rocket, mach: float = 0.3, coefficients: Coefficients = 
     else:
         from .lateral import search_roll
         roll = search_roll(rocket)
-    outline = lateral.outline if lateral is not None and math.isclose(lateral.roll_angle, roll) else None
+    whole = lateral.outline_moments() if lateral is not None and math.isclose(lateral.roll_angle, roll) else None
 
     terms: list[Term] = []
     for seg in rocket.body:
@@ -314,7 +311,7 @@ def alpha_model(rocket: Rocket, mach: float = 0.3, coefficients: Coefficients = 
             terms.append(Term(seg.name, seg.kind, "potential", bc.cn_alpha, 0.0, bc.cp, bc.cp))
         area, xc = _segment_planform(seg)
         terms.append(Term(seg.name, seg.kind, "crossflow", 0.0, eta * c.cdc * area / a_ref, xc, xc))
-    for fins, (shadow, x_shadow) in zip(rocket.fins, fin_shadows(rocket, roll, outline)):
+    for fins, (shadow, x_shadow) in zip(rocket.fins, fin_shadows(rocket, roll, whole)):
         fc = of_part(aero, fins)
         plate = c.fin_cn90 * _projected_planform(fins, [roll])[0] / a_ref
         terms.append(_lifting_term(fins.name, "fins", "fin", fc.cn_alpha, c.fin_cn90 * shadow / a_ref, plate,

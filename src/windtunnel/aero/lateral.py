@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from functools import cached_property, lru_cache
 
 import numpy as np
 
@@ -26,7 +27,21 @@ class LateralArea:
     centroid: float          # axial position of the outline's centroid from the nose tip, m
     area: float              # m²
     roll_angle: float        # rad, of the first fin from the viewing plane's vertical
-    outline: object = field(default=None, compare=False, repr=False)  # shapely geometry in (x, z)
+    drawn: object = field(default=None, compare=False, repr=False)   # the outline when already drawn (a mesh's)
+    rocket: Rocket | None = field(default=None, compare=False, repr=False)   # else the rocket to draw it of
+
+    @cached_property
+    def outline(self):
+        """The side outline as shapely geometry in (x, z), drawn the first time a picture asks for it (the
+        centroid and area are worked out without it)."""
+        return self.drawn if self.drawn is not None else outline(self.rocket, self.roll_angle)
+
+    def outline_moments(self) -> tuple[float, float]:
+        """(area, centroid) of ``outline`` itself, without drawing it where it is not drawn yet (a mesh's drawn
+        outline need not have the numbers of the shadow found from the mesh)."""
+        if self.drawn is None:
+            return self.area, self.centroid
+        return float(self.drawn.area), float(self.drawn.centroid.x)
 
 
 def _body_area(rocket: Rocket) -> tuple[float, float]:
@@ -49,6 +64,24 @@ def _fin_intervals(fins: FinSet, x: np.ndarray, rolls: np.ndarray) -> tuple[np.n
     return np.moveaxis(lo, 3, 1).reshape(shape), np.moveaxis(hi, 3, 1).reshape(shape)
 
 
+def added_width(r: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """The width that intervals [lo, hi] (NaN: none; the last axis) add to a body's [−r, r] at each station.
+
+    Beyond each side of the body only what reaches past it counts. Where every interval that reaches past a
+    side starts inside the body (a fin's slice from its root: the usual case), the union there is the body's
+    edge to the farthest end; elsewhere (a swept tip past the root chord) the union of them all
+    (``geometry.union_length``) less the body's width."""
+    top, bottom = r[..., None], -r[..., None]
+    above, below = hi > top, lo < bottom
+    detached = ((above & (lo > top)) | (below & (hi < bottom))).any(axis=-1)
+    out = (np.where(above, hi, top).max(axis=-1) - r) + (-r - np.where(below, lo, bottom).min(axis=-1))
+    if detached.any():
+        rr = r[detached][:, None]
+        out[detached] = geometry.union_length(np.concatenate([-rr, lo[detached]], axis=-1),
+                                              np.concatenate([rr, hi[detached]], axis=-1)) - 2 * rr[:, 0]
+    return out
+
+
 def shadow_centroids(rocket: Rocket, rolls: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(area, centroid) of the side shadow at each extra roll angle, by strips across the finned region."""
     body_area, body_moment = _body_area(rocket)
@@ -57,13 +90,9 @@ def shadow_centroids(rocket: Rocket, rolls: np.ndarray) -> tuple[np.ndarray, np.
     edges = np.linspace(min(f.x_root_le for f in rocket.fins), max(f.x_aft for f in rocket.fins), FIN_STATIONS + 1)
     x = 0.5 * (edges[1:] + edges[:-1])
     r = rocket.radius(x)
-    los = [np.broadcast_to(-r[None, :, None], (len(rolls), len(x), 1))]
-    his = [np.broadcast_to(r[None, :, None], (len(rolls), len(x), 1))]
-    for fins in rocket.fins:
-        lo, hi = _fin_intervals(fins, x, rolls)
-        los.append(lo)
-        his.append(hi)
-    extra = geometry.union_length(np.concatenate(los, -1), np.concatenate(his, -1)) - 2 * r   # fins' added width
+    fins = [_fin_intervals(f, x, rolls) for f in rocket.fins]
+    extra = added_width(np.broadcast_to(r, (len(rolls), len(x))), np.concatenate([lo for lo, _ in fins], -1),
+                        np.concatenate([hi for _, hi in fins], -1))   # the fins' added width
     dx = edges[1] - edges[0]
     area = body_area + extra.sum(axis=1) * dx
     return area, (body_moment + (extra * x).sum(axis=1) * dx) / area
@@ -166,11 +195,16 @@ def _convex(points: np.ndarray) -> bool:
     return one_way and abs(abs(float(np.arctan2(cross, (u * w).sum(axis=1)).sum())) - 2 * math.pi) < 1e-6
 
 
-def _profile_polygon(segments, z_axis: float = 0.0):
-    from shapely.geometry import Polygon
+def _profile_points(segments, z_axis: float = 0.0) -> np.ndarray:
+    """The side profile of a body of revolution as a polygon's points (x, z), about an axis at ``z_axis``."""
     x = np.concatenate([s.stations() for s in segments])
     r = np.concatenate([s.radius(s.stations()) for s in segments])
-    return Polygon(np.column_stack([np.concatenate([x, x[::-1]]), z_axis + np.concatenate([r, -r[::-1]])]))
+    return np.column_stack([np.concatenate([x, x[::-1]]), z_axis + np.concatenate([r, -r[::-1]])])
+
+
+def _profile_polygon(segments, z_axis: float = 0.0):
+    from shapely.geometry import Polygon
+    return Polygon(_profile_points(segments, z_axis))
 
 
 def outline(rocket: Rocket, roll: float = 0.0):
@@ -196,11 +230,93 @@ def outline(rocket: Rocket, roll: float = 0.0):
     return shapely.union_all(pieces).buffer(0)
 
 
+def _gauss2(edges: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """2-point Gauss–Legendre stations and weights on each interval between ``edges`` (exact to cubics)."""
+    a, w = edges[:-1], np.diff(edges)
+    u = 0.5 * np.array([1 - 1 / math.sqrt(3), 1 + 1 / math.sqrt(3)])
+    return (a[:, None] + w[:, None] * u).ravel(), np.repeat(0.5 * w, 2)
+
+
+def plate_moments(rocket: Rocket, roll: float) -> tuple[float, float]:
+    """(area, centroid) of ``outline(rocket, roll)`` for a body of revolution with plate fins (no tubes, pods
+    or mesh), without building it: the body's profile polygon by the shoelace formula, plus the width the fins
+    add beyond it, the union of the profile's and every fin's z-intervals (a fin's Minkowski sum with its
+    thickness is its slice widened by ±h), integrated along x. Between the stations where a polygon has a
+    vertex or two interval ends cross, every end is linear in x and so is the union's width: there 2-point
+    Gauss–Legendre is exact."""
+    px, pr, body_area, body_x = side_profile(rocket)
+    if not rocket.fins:
+        return body_area, body_x
+    rolls = np.array([roll])
+
+    def extra(x):   # the width the fins add beyond the profile's (whose polygon has no corner at these x)
+        r = np.interp(x, px, pr, left=0.0, right=0.0)
+        fins = [_fin_intervals(f, x, rolls) for f in rocket.fins]
+        lo = np.concatenate([-r[:, None]] + [lo[0] for lo, _ in fins], axis=1)
+        hi = np.concatenate([r[:, None]] + [hi[0] for _, hi in fins], axis=1)
+        return lo, hi, added_width(r, lo[:, 1:], hi[:, 1:])
+
+    start = min(f.x_root_le for f in rocket.fins)
+    end = max(f.x_aft for f in rocket.fins)
+    corners = np.unique(np.concatenate([px] + [f.x_root_le + f.points[:, 0] for f in rocket.fins]))
+    edges = np.concatenate([[start], corners[(corners > start) & (corners < end)], [end]])
+    # Where two ends cross inside an interval: from each end's values at the interval's two Gauss stations.
+    xg, wg = _gauss2(edges)
+    lo, hi, width = extra(xg)
+    e = np.concatenate([lo, hi], axis=1).reshape(len(edges) - 1, 2, -1)
+    d1, d2 = e[:, 0, :, None] - e[:, 0, None, :], e[:, 1, :, None] - e[:, 1, None, :]
+    x1, x2 = xg[0::2, None, None], xg[1::2, None, None]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        cross = x1 + d1 / (d1 - d2) * (x2 - x1)
+    inside = np.isfinite(cross) & (cross > edges[:-1, None, None]) & (cross < edges[1:, None, None])
+    if inside.any():   # the intervals with a crossing split there and sampled again, the others as they are
+        split = inside.any(axis=(1, 2))
+        fine = np.union1d(edges, cross[inside])
+        inner = np.repeat(split[np.searchsorted(edges, fine[:-1], side="right") - 1], 2)   # in a split interval
+        xf, wf = _gauss2(fine)
+        kept = ~np.repeat(split, 2)
+        xg = np.concatenate([xg[kept], xf[inner]])
+        wg = np.concatenate([wg[kept], wf[inner]])
+        width = np.concatenate([width[kept], extra(xf[inner])[2]])
+    area = body_area + float((width * wg).sum())
+    return area, (body_area * body_x + float((width * xg * wg).sum())) / area
+
+
+def side_profile(rocket: Rocket) -> tuple[np.ndarray, np.ndarray, float, float]:
+    """(x, r) of the body's side profile as ``outline`` draws it (``Rocket.profile``), and that polygon's area and
+    centroid. An assessment asks them several times of one body (and a sweep of the fins, of every variant); the
+    segments are frozen values, so the last bodies asked are kept, by value (read-only arrays)."""
+    try:
+        return _kept_profile(rocket.body)
+    except TypeError:   # a segment that cannot be hashed (built by hand with a list)
+        return _profile_moments(rocket.body)
+
+
+def _profile_moments(body) -> tuple[np.ndarray, np.ndarray, float, float]:
+    points = _profile_points(body)
+    area, cx, _, _, _ = geometry.polygon_moments(points)
+    x, r = points[: len(points) // 2].T.copy()
+    x.setflags(write=False)
+    r.setflags(write=False)
+    return x, r, area, cx
+
+
+_kept_profile = lru_cache(maxsize=64)(_profile_moments)
+
+
+def plates_only(rocket: Rocket) -> bool:
+    """Whether the side outline is a body of revolution's profile and plate fins only (``plate_moments``)."""
+    return rocket.mesh is None and not rocket.tube_fins and not rocket.pods
+
+
 def lateral_area(rocket: Rocket) -> LateralArea:
     """Centre of lateral area at the conservative roll angle (from the true outline when built from a mesh)."""
     if rocket.mesh is not None:
         from .mesh_outline import lateral_area as from_mesh
         return from_mesh(rocket, rocket.mesh)
     roll = search_roll(rocket)
+    if plates_only(rocket):
+        area, centroid = plate_moments(rocket, roll)
+        return LateralArea(centroid=float(centroid), area=float(area), roll_angle=roll, rocket=rocket)
     shape = outline(rocket, roll)
-    return LateralArea(centroid=float(shape.centroid.x), area=float(shape.area), roll_angle=roll, outline=shape)
+    return LateralArea(centroid=float(shape.centroid.x), area=float(shape.area), roll_angle=roll, drawn=shape)

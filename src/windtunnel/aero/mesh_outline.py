@@ -115,4 +115,4 @@ def lateral_area(rocket, mesh):
         roll = (fins.roll - view) % period
         roll = min(roll, period - roll)
     return LateralArea(centroid=float(centroid[i]), area=float(area[i]), roll_angle=float(roll),
-                       outline=_outline(rec, boxes, view))
+                       drawn=_outline(rec, boxes, view))

@@ -34,7 +34,7 @@ from __future__ import annotations
 import math
 from bisect import bisect_right
 from dataclasses import dataclass
-from functools import cached_property
+from functools import cached_property, lru_cache
 
 import numpy as np
 
@@ -465,17 +465,15 @@ def _body_areas(segments, a_ref: float, finish_of, wet: dict, count: int,
     ``previous_r``; their wetted area × ``count`` is added to ``wet`` by finish."""
     nose_p, stag, base = 0.0, 0.0, 0.0
     for seg in segments:
-        x = seg.stations()
-        r = seg.radius(x)
+        area, phi = _surface(seg)
         name = finish_of(seg)
-        wet[name] = wet.get(name, 0.0) + count * _frustum_area(x, r)
+        wet[name] = wet.get(name, 0.0) + count * area
         # A radius jump between segments is a blunt face (forward) or a small base (aft).
         if seg.r_fore > previous_r:
             stag += math.pi * (seg.r_fore**2 - previous_r**2)
         elif seg.r_fore < previous_r and seg is not segments[0]:   # an inline pod's parent has its own base
             base += math.pi * (previous_r**2 - seg.r_fore**2)
         if seg.r_aft > seg.r_fore:      # nose or shoulder: Hoerner's 0.8 sin²φ at the aft joint angle
-            phi = math.atan2(float(r[-1] - r[-2]), float(x[-1] - x[-2]))
             nose_p += 0.8 * math.sin(phi) ** 2 * math.pi * (seg.r_aft**2 - seg.r_fore**2) / a_ref
         elif seg.r_aft < seg.r_fore:    # boattail: base drag × 1, (3 − γ)/2 or 0 by γ = l/(d_fore − d_aft)
             gamma = seg.length / (2.0 * (seg.r_fore - seg.r_aft))
@@ -485,6 +483,25 @@ def _body_areas(segments, a_ref: float, finish_of, wet: dict, count: int,
     if segments:
         base += math.pi * previous_r**2     # the aft end
     return nose_p, stag, base
+
+
+def _surface(seg) -> tuple[float, float]:
+    """(wetted area, profile angle at the aft joint) of a body segment. Every assessment's drag asks them, and a
+    sweep of other fields asks them of the same segments in every variant; a segment is a frozen value, so the
+    last ones asked are kept, by value."""
+    try:
+        return _kept_surface(seg)
+    except TypeError:   # a field that cannot be hashed (a segment built by hand with a list)
+        return _segment_surface(seg)
+
+
+def _segment_surface(seg) -> tuple[float, float]:
+    x = seg.stations()
+    r = seg.radius(x)
+    return _frustum_area(x, r), math.atan2(float(r[-1] - r[-2]), float(x[-1] - x[-2]))
+
+
+_kept_surface = lru_cache(maxsize=256)(_segment_surface)
 
 
 def _fin_areas(fin_sets, finish_of, section_of, wet: dict, edges: dict, count: int) -> list[str]:
