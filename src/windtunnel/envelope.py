@@ -99,7 +99,7 @@ def _deg(angle: float | None) -> float | None:
 def envelope(model, cgs: dict[str, float], required: float = 1.0, rail_speed: float | None = None,
              wind_limit: float = WIND_LIMIT) -> Envelope:
     """The envelope of ``model`` (an ``aero.alpha.AlphaModel``) for the CG of each state in ``cgs``."""
-    cp = model.cp(COARSE)
+    cp = _cp_on(model, 0)
     states = tuple(_state(model, cp, name, x_cg, required) for name, x_cg in cgs.items())
     return Envelope(alpha=COARSE, required=required, states=states, rail_speed=rail_speed,
                     wind_limit=wind_limit, model=model)
@@ -108,7 +108,7 @@ def envelope(model, cgs: dict[str, float], required: float = 1.0, rail_speed: fl
 def with_rail_exit(env: Envelope, cg: float, speed: float | None) -> Envelope:
     """``env`` with the rail-exit state (its CG) added after the launch and the crosswind taken at its speed;
     the other states stand as they are (the CP against α does not depend on the CG)."""
-    rail = _state(env.model, env.model.cp(COARSE), "rail exit", cg, env.required)
+    rail = _state(env.model, _cp_on(env.model, 0), "rail exit", cg, env.required)
     kept = [s for s in env.states if s.state != "rail exit"]
     states = (*(s for s in kept if s.state == "launch"), rail, *(s for s in kept if s.state != "launch"))
     return replace(env, states=states, rail_speed=speed)
@@ -122,6 +122,18 @@ def _state(model, cp: np.ndarray, name: str, cg: float, required: float) -> Stat
                          _crossing(model, margin, cg, d, 0.0))
 
 
+def _cp_on(model, i: int) -> np.ndarray:
+    """The model's CP on COARSE (``i`` 0) or on the fine grid between COARSE[i − 1] and COARSE[i]: every state's
+    crossings look there, and the CP against α is the same for them all (it does not depend on the CG), so
+    each grid's is worked out once and kept on the model (read-only; a model with no ``kept`` works it out)."""
+    kept, key = getattr(model, "kept", {}), ("envelope", i)
+    if key not in kept:
+        cp = np.asarray(model.cp(COARSE if i == 0 else np.linspace(COARSE[i - 1], COARSE[i], FINE)))
+        cp.setflags(write=False)
+        kept[key] = cp
+    return kept[key]
+
+
 def _crossing(model, margin: np.ndarray, cg: float, d: float, level: float) -> float | None:
     """The first α where ``margin`` (on COARSE) drops below ``level``: refined on a fine grid, interpolated."""
     below = np.flatnonzero(~(margin >= level))       # NaN (no normal force) counts as below
@@ -131,7 +143,7 @@ def _crossing(model, margin: np.ndarray, cg: float, d: float, level: float) -> f
     if i == 0:
         return 0.0
     fine = np.linspace(COARSE[i - 1], COARSE[i], FINE)
-    m = (model.cp(fine) - cg) / d
+    m = (_cp_on(model, i) - cg) / d
     j = int(np.flatnonzero(~(m >= level))[0]) if np.any(~(m >= level)) else FINE - 1
     j = max(j, 1)
     a0, a1, m0, m1 = fine[j - 1], fine[j], m[j - 1], m[j]

@@ -125,6 +125,9 @@ class AlphaModel:
     eta: float                  # the η used
     roll: float                 # the extra fin roll used for the high-α terms, rad
     barrowman: Barrowman = field(compare=False, repr=False)
+    # CP grids asked of it more than once (the envelope's, envelope._cp_on), by what they are on; init=False: a
+    # model made from this one by ``replace`` starts with none
+    kept: dict = field(default_factory=dict, init=False, compare=False, repr=False)
 
     @property
     def cn_alpha(self) -> float:

@@ -2,6 +2,7 @@
 through ``files.py`` (a folder, a FIFO or a huge file is one clear error), or a bundled file by its name."""
 from __future__ import annotations
 
+from functools import lru_cache
 from pathlib import Path
 
 from ..errors import InputError
@@ -28,12 +29,18 @@ def load_all(path: str | Path) -> list[Motor]:
     if path.suffix.lower() not in SUFFIXES:
         raise InputError(str(path), "", "not a motor file: give a RASP .eng or a RockSim .rse file (thrustcurve.org "
                                         "publishes both)" + files.added_txt(path, SUFFIXES))
-    data = files.read_bytes(path, "motor file")
-    if path.suffix.lower() == ".rse":
+    return list(_parsed(files.read_bytes(path, "motor file"), str(path), path.suffix.lower() == ".rse"))
+
+
+@lru_cache(maxsize=8)
+def _parsed(data: bytes, source: str, rse: bool) -> tuple[Motor, ...]:
+    """The motors of a file's bytes. A sweep reads its design's motor file in every variant: the file is read
+    each time (a changed file is seen), and bytes already parsed are not parsed again (Motors are frozen)."""
+    if rse:
         from .rse import parse_rse
-        files.refuse_disguised(data, str(path), "motor file")   # XML read as bytes (a .eng's decode checks it)
-        return parse_rse(data, str(path))
-    return parse_eng(files.decode(data, str(path), "motor file", lenient=True), str(path))
+        files.refuse_disguised(data, source, "motor file")   # XML read as bytes (a .eng's decode checks it)
+        return tuple(parse_rse(data, source))
+    return tuple(parse_eng(files.decode(data, source, "motor file", lenient=True), source))
 
 
 def looks_like_a_file(spec: str) -> bool:
