@@ -100,7 +100,7 @@ class FinSet:
     @property
     def root_chord(self) -> float:
         p = self.points
-        root = p[np.isclose(p[:, 1], 0.0, atol=1e-12)]
+        root = p[np.abs(p[:, 1]) <= 1e-12]   # np.isclose(y, 0, atol=1e-12), without its generality
         return float(root[:, 0].max() - root[:, 0].min()) if len(root) >= 2 else 0.0
 
     @property
