@@ -66,6 +66,8 @@ def fin_cn_alpha(mach, span: float, area: float, cos_sweep: float, reference_are
     """One fin's CNα (per radian, on ``reference_area``) at Mach ``mach`` (number or array), α → 0."""
     m = check_mach(mach)
     sub, _ = _subsonic(np.minimum(m, SUBSONIC_END), span, area, cos_sweep, reference_area)
+    if m.ndim == 0 and m <= SUBSONIC_END:   # one subsonic Mach (a flight's): nothing to blend
+        return sub[()]
     sup, _ = _supersonic(np.maximum(m, SUPERSONIC_START), area, reference_area)
     # Transonic quartic in u = M − 0.9 over h = 0.6: p = a + b u + d u³ + e u⁴ (p''(0) = 0), b the slope at
     # M 0.9 itself (OpenRocket's code evaluates that slope at the current Mach instead, a slip).
@@ -97,6 +99,8 @@ def cp_fraction(mach, aspect_ratio: float) -> np.ndarray:
     if np.any(m > CP_SUBSONIC_END) and aspect_ratio * np.sqrt(3.0) < MIN_SUPERSONIC_AR_BETA:
         raise ValueError(f"fin aspect ratio 2s²/A = {aspect_ratio:.3f} is below the "
                          f"{MIN_SUPERSONIC_AR_BETA / np.sqrt(3.0):.2f} the supersonic fin-CP formula covers")
+    if m.ndim == 0 and m <= CP_SUBSONIC_END:   # one Mach (a flight's) with the CP at the quarter chord
+        return np.float64(0.25)
     f2, s2 = _supersonic_cp(CP_SUPERSONIC_START, aspect_ratio)
     # Quintic about M 2: p = f2 + s2 u + A u⁴ + B u⁵, u = M − 2; p(−1.5) = 0.25, p'(−1.5) = 0.
     w = CP_SUBSONIC_END - CP_SUPERSONIC_START
