@@ -124,6 +124,7 @@ def _plate_inputs():
     root = Path(__file__).parent.parent
     paths = sorted((root / "examples").glob("*.toml")) + sorted((root / "tests" / "data" / "ork").glob("*.ork"))
     rockets = [(p.name, load(p)) for p in paths]
+    rockets.append(("forward-swept tips", design({**FIN, "sweep": -0.03, "count": 3})))
     return [(name, r) for name, r in rockets if plates_only(r) and r.fins]
 
 
@@ -131,7 +132,8 @@ def test_exact_outline_moments_are_shapely_outlines():
     """The area and centroid of the side outline worked out from its z-intervals (lateral.plate_moments, no
     polygon union) are those of the shapely union lateral.outline draws, at every roll, on every bundled
     example and reference .ork file with plate fins (swept tips reaching past the root chord, freeform and
-    elliptical planforms, fins past the tail, thick fins turned edge-on among them)."""
+    elliptical planforms, fins past the tail, thick fins turned edge-on among them), and on fins whose tips
+    lead their roots."""
     from windtunnel.aero.lateral import outline, plate_moments
     inputs = _plate_inputs()
     assert len(inputs) >= 8

@@ -200,9 +200,10 @@ def fin_shadows(rocket: Rocket, roll: float, whole=None) -> list[tuple[float, fl
     alone = len(rocket.fins) == 1 and not rocket.tube_fins and not rocket.pods
     out = []
     for fins in rocket.fins:
-        # the outline of the body and this fin set (lateral.outline's), its area and centroid worked out exactly
-        shape_area, shape_x = whole if whole is not None and alone else plate_moments(replace(bare, fins=(fins,)),
-                                                                                     roll)
+        if whole is not None and alone:
+            shape_area, shape_x = whole
+        else:   # the outline of the body and this fin set (lateral.outline's), its area and centroid exactly
+            shape_area, shape_x = plate_moments(replace(bare, fins=(fins,)), roll)
         area = shape_area - body_area
         if area <= 1e-12 * body_area:
             out.append((0.0, fins.x_root_le + geometry.fin_planform(fins).centroid_x))

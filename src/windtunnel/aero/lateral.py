@@ -256,7 +256,7 @@ def plate_moments(rocket: Rocket, roll: float) -> tuple[float, float]:
         hi = np.concatenate([r[:, None]] + [hi[0] for _, hi in fins], axis=1)
         return lo, hi, added_width(r, lo[:, 1:], hi[:, 1:])
 
-    start = min(f.x_root_le for f in rocket.fins)
+    start = min(f.x_root_le + float(f.points[:, 0].min()) for f in rocket.fins)   # a tip may lead the root
     end = max(f.x_aft for f in rocket.fins)
     corners = np.unique(np.concatenate([px] + [f.x_root_le + f.points[:, 0] for f in rocket.fins]))
     edges = np.concatenate([[start], corners[(corners > start) & (corners < end)], [end]])
