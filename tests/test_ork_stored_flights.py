@@ -18,6 +18,7 @@ from windtunnel import analyze, load
 
 DATA = Path(__file__).parent / "data" / "ork" / "third-party"
 CENTURI = DATA / "centuri-arrow-300.ork"
+PODS = DATA.parent / "pods-airframes-and-winglets.ork"     # OpenRocket 24.12, stored flights
 
 # The script rocket's tube with a pod set of ``count`` pods ``offset`` off the axis, each tube a C6's mount.
 POD = ("<podset><name>Pods</name><instancecount>{count}</instancecount>"
@@ -203,3 +204,100 @@ def test_a_saved_flight_in_a_high_sites_own_air_is_not_called_other_air(tmp_path
         code, out, err = run_cli("fly", path, "--site-altitude", "1500 m")
         assert code == 0, err
         assert ("extended ISA" in out) is said and ("930 hPa at its 1500 m site" in out) is said, out
+
+
+def _without_first_points(tmp_path, drop: int, first_thrust: float | None = None):
+    """The pods file (OpenRocket 24.12) with the first ``drop`` datapoints of every simulation removed (and the
+    thrust of the first one left set to ``first_thrust``)."""
+    import xml.etree.ElementTree as ET
+
+    from windtunnel.inputs.ork import container
+    root = container.parse(PODS)
+    for branch in root.iter("databranch"):
+        for point in branch.findall("datapoint")[:drop]:
+            branch.remove(point)
+        if first_thrust is not None:
+            first, column = branch.find("datapoint"), branch.get("types").split(",").index("Thrust")
+            values = first.text.split(",")
+            values[column] = str(first_thrust)
+            first.text = ",".join(values)
+    path = tmp_path / f"cut{drop}.ork"
+    path.write_bytes(ET.tostring(root))
+    return path
+
+
+def test_a_stored_thrust_that_starts_one_step_after_ignition_is_flown(tmp_path):
+    """OpenRocket 23.09 stores no datapoint at ignition: its first is one time step later, already thrusting (a
+    team's K400C file: 227.6 N at 0.01 s, then 438 N). That stored thrust was refused as not starting from zero, so
+    a motor no bundled curve has (the K400C; here the pods file's Quest C12) had no mass and no flight: "incomplete".
+    The ignition instant is put back (zero thrust, as a RASP curve starts): the pods file with its t = 0 rows
+    removed flies as the whole file does (OpenRocket's stored apogee within 1 %, the same as the whole file)."""
+    from windtunnel.flight.trajectory import Launch, fly
+    whole, cut = load(PODS, config="4"), load(_without_first_points(tmp_path, 1), config="4")
+    assert cut.motor is not None and "flown with the thrust OpenRocket stored" in " ".join(cut.warnings)
+    assert cut.motor.motor.total_impulse == pytest.approx(whole.motor.motor.total_impulse, rel=1e-9)
+    assert cut.motor.motor.total_mass == pytest.approx(whole.motor.motor.total_mass, abs=5e-4)   # stored to 1 g
+    stored = next(float(s.find("flightdata").get("maxaltitude")) for s in container_sims(PODS)
+                  if s.findtext("conditions/configid") == _config_id(PODS, 4))
+    apogee = fly(cut, Launch(rail_length=1.0)).apogee.altitude
+    assert apogee == pytest.approx(fly(whole, Launch(rail_length=1.0)).apogee.altitude, rel=2e-3)
+    assert apogee == pytest.approx(stored, rel=0.01)
+
+
+def test_a_stored_thrust_lit_late_in_its_first_step_is_flown(tmp_path):
+    # A team's AeroTech O5500 (OpenRocket 23.09): 21 N at 0.01 s, 1236 N at 0.02 s, the rise starting just before
+    # its first point; here the C12's first point (8 ms) so nearly zero that its rise meets zero 0.02 ms before it.
+    cut = load(_without_first_points(tmp_path, 1, first_thrust=0.002), config="4")
+    assert cut.motor is not None and "flown with the thrust OpenRocket stored" in " ".join(cut.warnings)
+
+
+def test_a_stored_thrust_that_starts_on_its_plateau_is_not_flown_from_zero(tmp_path):
+    # A record whose first rows are lost up to the C12's plateau (10.4 N at 0.061 s, falling) has lost part of the
+    # burn: no curve from ignition, still refused (the motor is not bundled: incomplete).
+    cut = load(_without_first_points(tmp_path, 12), config="4")
+    assert cut.motor is None and analyze(cut).verdict == "incomplete"
+
+
+def container_sims(path):
+    from windtunnel.inputs.ork import container
+    return list(container.parse(path).find("simulations"))
+
+
+def _config_id(path, number):
+    from windtunnel.inputs.ork import container
+    return container.parse(path).find("rocket").findall("motorconfiguration")[number - 1].get("configid")
+
+
+def _renamed_columns(tmp_path, names: dict, name: str):
+    """The pods file with its stored flights' column names replaced by ``names`` (English → another language)."""
+    import xml.etree.ElementTree as ET
+
+    from windtunnel.inputs.ork import container
+    root = container.parse(PODS)
+    for branch in root.iter("databranch"):
+        branch.set("types", ",".join(names.get(t, t) for t in branch.get("types").split(",")))
+    path = tmp_path / name
+    path.write_bytes(ET.tostring(root))
+    return path
+
+
+def test_stored_flights_saved_by_a_portuguese_openrocket_are_read(tmp_path):
+    """OpenRocket names a databranch's columns in the language it ran in (a Brazilian team's 24.12 file: "Tempo",
+    "Impulso", "Localização do CP", …, OpenRocket's messages_pt.properties). Read by the English names only, the
+    comparison said the file "stores no simulation data" and the Quest C12, no bundled curve, was not flown
+    (incomplete). With the pods file's columns so renamed, both are what they are in English."""
+    from windtunnel.inputs.ork import compare_with_openrocket
+    from windtunnel.inputs.ork.columns import READ, TRANSLATIONS
+    path = _renamed_columns(tmp_path, dict(zip(READ, TRANSLATIONS["pt"])), "pt.ork")
+    whole, pt = load(PODS, config="4"), load(path, config="4")
+    assert pt.motor is not None and pt.motor.motor.total_impulse == pytest.approx(whole.motor.motor.total_impulse)
+    ours, theirs = (compare_with_openrocket(analyze(r), "4").extras["openrocket"] for r in (pt, whole))
+    assert ours is not None and ours["openrocket"] == theirs["openrocket"]
+
+
+def test_stored_flights_in_a_language_not_read_are_said_to_be(tmp_path):
+    # German names (not in the table): no comparison, and not "stores no simulation data", which it does.
+    from windtunnel.inputs.ork import compare_with_openrocket
+    path = _renamed_columns(tmp_path, {"Time": "Zeit", "CP location": "Druckpunkt", "Thrust": "Schub"}, "de.ork")
+    (line,) = compare_with_openrocket(analyze(load(path, config="1")), "1").extras["openrocket_lines"]
+    assert "in a language windtunnel does not read" in line and "'Zeit'" in line
