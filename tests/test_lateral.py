@@ -197,3 +197,14 @@ def test_added_width_is_the_union_beyond_the_body():
     starts = np.where(np.isnan(lo), np.nan, np.minimum(lo, 0.0))   # every interval starting inside the body
     union = geometry.union_length(np.concatenate([-r[:, None], starts], 1), np.concatenate([r[:, None], hi], 1))
     assert np.allclose(added_width(r, starts, hi), union - 2 * r, rtol=0, atol=1e-12)
+
+
+def test_roll_search_sees_a_forward_swept_tip_ahead_of_its_root():
+    """The roll search's strips cover the whole fin: a tip swept forward of its root's leading edge (negative
+    sweep) is part of the shadow the search compares, so its strip area is the exact outline's to the strips'
+    resolution (the strips started at the root's leading edge and saw 6 % too little of these fins)."""
+    from windtunnel.aero.lateral import plate_moments, shadow_centroids
+    rocket = design({**FIN, "sweep": -0.03, "count": 3})
+    for roll in (0.0, 0.4, 1.0):
+        area, _ = shadow_centroids(rocket, np.array([roll]))
+        assert area[0] == pytest.approx(plate_moments(rocket, roll)[0], rel=2e-3)

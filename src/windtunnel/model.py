@@ -107,6 +107,11 @@ class FinSet:
     def x_aft(self) -> float:
         return self.x_root_le + float(self.points[:, 0].max())
 
+    @property
+    def x_fore(self) -> float:
+        """The fin's foremost point: the root's leading edge, or a forward-swept tip that leads it."""
+        return self.x_root_le + float(self.points[:, 0].min())
+
     def fin_angles(self, extra_roll: float = 0.0) -> np.ndarray:
         """Roll angle of each fin's span direction, rad."""
         return self.roll + extra_roll + 2.0 * math.pi * np.arange(self.count) / self.count

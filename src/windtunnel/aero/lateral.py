@@ -87,7 +87,7 @@ def shadow_centroids(rocket: Rocket, rolls: np.ndarray) -> tuple[np.ndarray, np.
     body_area, body_moment = _body_area(rocket)
     if not rocket.fins:
         return np.full(len(rolls), body_area), np.full(len(rolls), body_moment / body_area)
-    edges = np.linspace(min(f.x_root_le for f in rocket.fins), max(f.x_aft for f in rocket.fins), FIN_STATIONS + 1)
+    edges = np.linspace(min(f.x_fore for f in rocket.fins), max(f.x_aft for f in rocket.fins), FIN_STATIONS + 1)
     x = 0.5 * (edges[1:] + edges[:-1])
     r = rocket.radius(x)
     fins = [_fin_intervals(f, x, rolls) for f in rocket.fins]
@@ -256,7 +256,7 @@ def plate_moments(rocket: Rocket, roll: float) -> tuple[float, float]:
         hi = np.concatenate([r[:, None]] + [hi[0] for _, hi in fins], axis=1)
         return lo, hi, added_width(r, lo[:, 1:], hi[:, 1:])
 
-    start = min(f.x_root_le + float(f.points[:, 0].min()) for f in rocket.fins)   # a tip may lead the root
+    start = min(f.x_fore for f in rocket.fins)
     end = max(f.x_aft for f in rocket.fins)
     corners = np.unique(np.concatenate([px] + [f.x_root_le + f.points[:, 0] for f in rocket.fins]))
     edges = np.concatenate([[start], corners[(corners > start) & (corners < end)], [end]])
