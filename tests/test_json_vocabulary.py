@@ -64,6 +64,8 @@ def docs(tmp_path_factory) -> dict[str, dict]:
         "motors": _run("motors", "C6", "--json"),
         "sweep": _run("sweep", ALPHA, "--vary", "fins[0].span=30 mm:40 mm:2", "--fly", "--json", "--workers", "1"),
         "batch": _run("batch", ALPHA, str(EXAMPLES / "unstable.toml"), "--json", "--workers", "1"),
+        "batch --report-dir": _run("batch", ALPHA, "--json", "--workers", "1", "--report-dir",
+                                   tmp_path_factory.mktemp("reports")),   # adds each row's `report`
         "dispersion": _run("dispersion", ALPHA, "-n", "4", "--wind", WIND, "--json", "--workers", "1"),
     }
 

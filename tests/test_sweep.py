@@ -320,3 +320,73 @@ def test_fly_flies_each_variant_in_its_launch_table_as_fly_does(run_cli, write_d
                            "1", "--json")
     code, said, _ = run_cli("fly", path, "--wind", "2 m/s", "--rail", "36 in", "--json")
     assert json.loads(out)["rows"][0]["apogee_altitude"] == json.loads(said)["flight"]["apogee"]["altitude"]
+
+
+def _line_figure(run_cli, *specs, min_margin=1.0):
+    """The sweep's line plot of alpha.toml over ``specs``, from the rows the sweep gives."""
+    from windtunnel.present.study_plots import sweep_figure
+    args = [a for spec in specs for a in ("--vary", spec)]
+    code, out, err = run_cli("sweep", ALPHA, *args, "--min-margin", str(min_margin), "--workers", "1", "--json")
+    assert code == 0, err
+    data = tomllib.loads(ALPHA.read_text())
+    varies = [vary.parse(spec, data, str(ALPHA)) for spec in specs]
+    rows = json.loads(out)["rows"]
+    return sweep_figure(varies, vary.grid(varies), rows, min_margin, title="Alpha-like"), rows
+
+
+def test_a_line_plots_caliber_labels_sit_inside_the_axes_clear_of_its_spine(run_cli):
+    """The 1-cal and --min-margin labels at the right end of their lines: flush with the right spine, "1 cal"
+    read as "1 ca|" (trial 3); each must lie inside the axes, its last letter at least 2 px from the spine."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    from windtunnel.present.study_plots import DPI
+    fig, _ = _line_figure(run_cli, "fins[0].span=30 mm:60 mm:4", min_margin=1.5)
+    fig.set_dpi(DPI)   # as saved
+    renderer = FigureCanvasAgg(fig).get_renderer()
+    fig.draw(renderer)
+    ax = fig.axes[0]
+    box = ax.get_window_extent(renderer)
+    labels = [t for t in ax.texts if "cal" in t.get_text()]
+    assert {t.get_text() for t in labels} == {"1 cal", "1.5 cal (--min-margin)"}
+    for text in labels:
+        extent = text.get_window_extent(renderer)
+        assert box.x0 <= extent.x0 and extent.x1 <= box.x1 - 2, (text.get_text(), extent, box)
+        assert box.y0 <= extent.y0 and extent.y1 <= box.y1
+
+
+def test_a_no_go_variant_is_drawn_hollow_on_a_line_plot(run_cli):
+    """A D12 (24 mm) does not fit alpha.toml's 18 mm mount: every D12 variant is no-go whatever its margin, and
+    its curve must not read as fins that would fly; each no-go point is drawn hollow, each go point filled."""
+    fig, rows = _line_figure(run_cli, "fins[0].span=30 mm:60 mm:4", "motor.designation=C6-5,D12-5")
+    assert all("motor_fit" in r["failed_checks"].split() for r in rows if r["motor.designation"] == "D12-5")
+    ax = fig.axes[0]
+    hollow = sum(len(line.get_xdata()) for line in ax.lines if line.get_markerfacecolor() == "white")
+    assert hollow == sum(r["ready"] == "no-go" for r in rows) > 4
+    assert any("no-go" in t.get_text() for t in ax.get_legend().get_texts())
+
+
+def test_a_launch_field_is_varied_whether_or_not_the_file_writes_it(run_cli, write_design):
+    """`--vary launch.rail_length=…` on a file without [launch] was refused ("no launch table"), and on one whose
+    [launch] gives only a wind, every other launch field was ("known: wind"). Each variant is now the file with
+    the table written by hand, and says what analyze says of that file."""
+    code, out, err = run_cli("sweep", ALPHA, "--vary", "launch.rail_length=0.5 m,2 m", "--workers", "1", "--json")
+    assert code == 0, err
+    rows = json.loads(out)["rows"]
+    for row, rail in zip(rows, ("0.5 m", "2 m")):
+        path = write_design(ALPHA.read_text() + f'\n[launch]\nrail_length = "{rail}"\n', "rail.toml")
+        code, said, err = run_cli("analyze", path, "--json")
+        assert code == 0, err
+        assert row["rail_exit_speed"] == json.loads(said)["rail_exit"]["speed"]
+    assert rows[0]["rail_exit_speed"] < rows[1]["rail_exit_speed"]   # a longer rail, a faster exit
+    windy = write_design(ALPHA.read_text() + '\n[launch]\nwind = "4 m/s"\n', "windy.toml")
+    code, out, err = run_cli("sweep", windy, "--vary", "launch.wind_from=0,90", "--fly", "--workers", "1", "--json")
+    assert code == 0, err
+    assert [r["error"] for r in json.loads(out)["rows"]] == [None, None]
+
+
+def test_a_wind_varied_without_fly_is_refused(run_cli):
+    """analyze's checks are in still air: launch.wind without --fly gave rows all alike, read as "the wind does
+    not matter"."""
+    code, out, err = run_cli("sweep", ALPHA, "--vary", "launch.wind=2 m/s,8 m/s", "--workers", "1")
+    assert code == 2 and out == "" and len(err.strip().splitlines()) == 1
+    assert "--vary launch.wind: changes only the flight" in err and "add --fly" in err

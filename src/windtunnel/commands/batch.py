@@ -30,6 +30,7 @@ def command(files, output, as_json, report_dir, paper, workers, scheduler, timeo
     from ..studies.rows import columns
     from .fly import rail_length
 
+    analyze_command.thresholds(min_margin, max_margin)   # 0 ≤ min < max, as analyze asks
     paths, left_out, notes = batch.expand(list(files))
     for line in notes:   # one empty folder among the class's does not stop the batch; a repeat is one row
         click.echo(f"batch: {line}", err=True)

@@ -53,6 +53,7 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
     from ..studies.dispersion_summary import flights, summary, summary_text
     from .fly import _turbulence, launch_from, rail_length
 
+    analyze_command.thresholds(min_margin, max_margin)   # 0 ≤ min < max, as analyze asks
     limits.check("dispersion_samples", count, "", "-n")
     if plot_path and Path(plot_path).suffix.lower() != ".png":
         raise InputError(plot_path, "--plot", "draws a PNG: name the file .png")

@@ -38,6 +38,7 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
     from ..studies.sweep import SweepOptions, run_chunk
     from .fly import rail_length
 
+    analyze_command.thresholds(min_margin, max_margin)   # 0 ≤ min < max, as analyze asks
     path = Path(design)
     if path.suffix.lower() != ".toml":
         raise InputError(design, "", "sweep varies the fields of a design file (.toml); batch analyses meshes "
@@ -53,6 +54,10 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
         raise InputError(design, "--fly", "the design has no [motor] table to fly: add one (then --vary "
                                           "motor.designation=… sweeps motors too), or leave out --fly")
     varies = [vary.parse(spec, data, design) for spec in specs]
+    still = next((v.path for v in varies if (v.steps[0][0], v.steps[-1][0]) in vary.FLIGHT_ONLY), None)
+    if still and not fly:
+        raise InputError(design, f"--vary {still}", "changes only the flight (analyze's checks are in still air), "
+                                                    "so every row would be the same: add --fly")
     twice = sorted({v.path for v in varies if [w.path for w in varies].count(v.path) > 1})
     if twice:
         raise InputError(design, "--vary", f"{twice[0]} is varied twice")

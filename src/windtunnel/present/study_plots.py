@@ -13,6 +13,7 @@ from ..outputs import atomic_path
 
 MAX_CURVES = 12
 MARGIN_LABEL = "stability margin, the smallest the verdict weighs (calibers)"
+DPI = 110
 MAP_RANGE = (-1.0, 3.0)    # calibers: the colour scale, red (unstable) through yellow at the 1-caliber rule to green
 
 
@@ -47,7 +48,8 @@ def _governing(rows) -> np.ndarray:
                      for row in rows], dtype=float)
 
 
-def sweep_plot(varies, grid, rows, path: str | Path, min_margin: float = 1.0, title: str = "") -> Path:
+def sweep_figure(varies, grid, rows, min_margin: float = 1.0, title: str = ""):
+    """The matplotlib ``Figure`` of the sweep (``sweep_plot`` saves it)."""
     import matplotlib
     matplotlib.use("Agg")
     from matplotlib.figure import Figure
@@ -60,15 +62,21 @@ def sweep_plot(varies, grid, rows, path: str | Path, min_margin: float = 1.0, ti
     if kind == "map":
         _map(fig, ax, varies, fields, combos, margin, min_margin)
     else:
-        _lines(ax, varies, fields, combos, margin, min_margin)
+        no_go = np.array([row.get("ready") == "no-go" for row in rows], dtype=bool)
+        _lines(ax, varies, fields, combos, margin, no_go, min_margin)
     fixed = [f"{v.path} = {v.cell(0):g} {v.unit}".rstrip() if v.numbers is not None else f"{v.path} = {v.values[0]}"
              for v in varies if len(v.values) == 1]
     failed = int(np.isnan(margin).sum())
     note = f" ({failed} of {len(rows)} variants failed or incomplete: see the table)" if failed else ""
     fig.suptitle(" · ".join([title or "sweep", *fixed]) + note, fontsize=11)
+    return fig
+
+
+def sweep_plot(varies, grid, rows, path: str | Path, min_margin: float = 1.0, title: str = "") -> Path:
+    fig = sweep_figure(varies, grid, rows, min_margin, title)
     target = Path(path)
     with atomic_path(target) as tmp:
-        fig.savefig(tmp, dpi=110, format=target.suffix.lstrip(".") or "png")
+        fig.savefig(tmp, dpi=DPI, format=target.suffix.lstrip(".") or "png")
     return target
 
 
@@ -76,7 +84,7 @@ def _axis_label(v) -> str:
     return f"{v.path} ({v.unit})" if v.unit else v.path
 
 
-def _lines(ax, varies, fields, combos, margin, min_margin):
+def _lines(ax, varies, fields, combos, margin, no_go, min_margin):
     x_field, others = varies[fields[0]], fields[1:]
     numeric = x_field.numbers is not None
     xs = np.array(x_field.numbers if numeric else range(len(x_field.values)), dtype=float)
@@ -84,16 +92,24 @@ def _lines(ax, varies, fields, combos, margin, min_margin):
         sel = np.all(combos[:, others] == values, axis=1) if others else np.ones(len(combos), bool)
         order = combos[sel, fields[0]]
         label = ", ".join(f"{varies[k].path} = {varies[k].values[j]}" for k, j in zip(others, values))
-        ax.plot(xs[order], margin[sel], "o-", ms=3.5, label=label or None)
+        (line,) = ax.plot(xs[order], margin[sel], "o-", ms=3.5, label=label or None)
+        # a no-go variant (any check failing: the margin, or a motor that does not fit) is hollow, so a curve
+        # is not read as a design that flies where a check other than the margin fails
+        hollow = no_go[sel]
+        ax.plot(xs[order][hollow], margin[sel][hollow], "o", ms=5, color=line.get_color(), mfc="white")
+    if no_go.any():
+        ax.plot([], [], "o", ms=5, color="k", mfc="white", label="no-go (a check fails: see failed_checks)")
     if not numeric:
         ax.set_xticks(xs, [str(v) for v in x_field.values])
     for level, style, text in _levels(min_margin):
         ax.axhline(level, color="k", ls=style, lw=0.9)
-        ax.annotate(text, (1.0, level), xycoords=("axes fraction", "data"), ha="right", va="bottom", fontsize=8)
+        # inside the axes, clear of the right spine (flush with it, "1 cal" read as "1 ca|")
+        ax.annotate(text, (1.0, level), xycoords=("axes fraction", "data"), xytext=(-4, 2),
+                    textcoords="offset points", ha="right", va="bottom", fontsize=8)
     ax.set_xlabel(_axis_label(x_field))
     ax.set_ylabel(MARGIN_LABEL)
     ax.grid(alpha=0.3)
-    if others:
+    if others or no_go.any():
         ax.legend(fontsize=8)
 
 

@@ -60,7 +60,11 @@ def summary_text(facts: dict, u, launch, rocket) -> str:
              + f"; {site_words(site_dict(launch.atmosphere))})"]
     spreads = [f"{k} {_normal(getattr(u, k), k)}" for k in ("wind", "wind_from", "mass", "cg", "cd", "angle",
                                                               "impulse") if getattr(u, k).sigma > 0]
-    lines.append("  uncertain (normal, ± 1σ): " + (", ".join(spreads) or "nothing"))
+    same = "" if spreads or launch.wind.turbulence else (" — every flight is the same: give a spread "
+                                                         "(--wind \"4 m/s±2\", --mass ±2%, …) or --turbulence")
+    lines.append("  uncertain (normal, ± 1σ): " + (", ".join(spreads) or "nothing") + same)
+    if _fixed(u):   # what every sample flies in, as read: a bare --wind 4 is 4 m/s
+        lines.append("  fixed: " + ", ".join(_fixed(u)))
     if facts["errors"]:
         grounded = facts["assessed"] - facts["flown"]
         lines.append(f"  {facts['errors']} sample(s) could not be flown (see their error in -o)"
@@ -90,6 +94,22 @@ def summary_text(facts: dict, u, launch, rocket) -> str:
     else:
         lines.append("  no check fails in any sample")
     return "\n".join(lines)
+
+
+def _fixed(u) -> list[str]:
+    """The launch inputs given without a spread (or left at the design's or the default), as flown."""
+    out = []
+    blows_from = (f" from {u.wind_from.nominal:.3g}°" if not u.wind_from.sigma and (u.wind.nominal or u.wind.sigma)
+                  else "")
+    if not u.wind.sigma:
+        out.append(f"wind {u.wind.nominal:.3g} m/s{blows_from}" if u.wind.nominal else "calm")
+    elif blows_from:
+        out.append(f"wind{blows_from}")
+    if not u.angle.sigma:
+        out.append(f"rail {u.angle.nominal:.3g}° from the vertical")
+    if not u.cg.sigma and u.cg.nominal:
+        out.append(f"cg shifted {1e3 * u.cg.nominal:+.3g} mm")
+    return out
 
 
 def _figures(value: float) -> str:

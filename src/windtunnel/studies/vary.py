@@ -17,7 +17,14 @@ from ..inputs import design
 # The keys each kind of table accepts (the design reader's own sets), for fields a file leaves at their default.
 TABLE_KEYS = {"": design.TOP_KEYS, "component": design.COMPONENT_KEYS, "fins": design.FIN_KEYS,
               "mass": design.MASS_KEYS, "motor": design.MOTOR_KEYS, "recovery": design.RECOVERY_KEYS,
-              "lug": design.LUG_KEYS, "tube_fins": design.TUBE_FIN_KEYS, "pod": design.POD_KEYS}
+              "lug": design.LUG_KEYS, "tube_fins": design.TUBE_FIN_KEYS, "pod": design.POD_KEYS,
+              "launch": design.LAUNCH_KEYS}
+# Tables whose every key is optional: a --vary into one the file leaves out writes it, as adding it by hand would.
+OPTIONAL_TABLES = {"launch"}
+# [launch] fields only a flight reads (analyze's checks take the rail length and the site's air, in still air):
+# varied without --fly, every row would be the same.
+FLIGHT_ONLY = {("launch", key) for key in ("wind", "wind_from", "wind_profile", "wind_height", "turbulence", "seed",
+                                           "rail_angle", "rail_bearing")}
 # A motor is named by either a file or a designation: varying one replaces the other.
 EXCLUSIVE = {("motor", "designation"): "file", ("motor", "file"): "designation"}
 
@@ -110,6 +117,9 @@ def check_path(data: dict, steps, path: str, file: str) -> None:
     table, kind, where = data, "", ""
     for key, index in steps[:-1]:
         here = f"{where}.{key}" if where else key
+        if key not in table and table is data and key in OPTIONAL_TABLES and index is None:
+            table, kind, where = {}, key, here
+            continue
         if key not in table:
             stages = data.get("stage") if table is data else None
             hint = (f": a staged design's parts are in its stages (stage[0].{path}: the first [[stage]], the top)"
@@ -233,7 +243,7 @@ def apply(data: dict, steps_list, values) -> dict:
         table, kind = out, ""
         for key, index in steps[:-1]:
             if index is None:
-                table[key] = dict(table[key])
+                table[key] = dict(table.get(key, {}))   # an optional table the file leaves out: written
                 table, kind = table[key], key
             else:
                 table[key] = list(table[key])

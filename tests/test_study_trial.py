@@ -1,0 +1,39 @@
+"""What a club designer, a contest organiser and a flyer stumbled on trying sweep, batch and dispersion on a
+fresh clone (trial 3): each test fails on the code they tried."""
+from __future__ import annotations
+
+import pytest
+
+from conftest import EXAMPLES
+
+ALPHA = EXAMPLES / "alpha.toml"
+
+
+@pytest.mark.parametrize("command", [
+    ["sweep", ALPHA, "--vary", "fins[0].span=30 mm:60 mm:2"],
+    ["batch", ALPHA],
+    ["dispersion", ALPHA, "-n", "2"],
+])
+def test_a_max_margin_not_above_the_min_margin_is_refused_as_analyze_refuses_it(run_cli, command):
+    """`--min-margin 1.5 --max-margin 1` ran every study, and a 1.6-caliber variant came out "go, overstable":
+    analyze refuses the band; so do the studies, before any variant runs."""
+    code, said, err = run_cli("analyze", ALPHA, "--min-margin", "1.5", "--max-margin", "1")
+    assert code == 2
+    code, out, err2 = run_cli(*command, "--min-margin", "1.5", "--max-margin", "1", "--workers", "1")
+    assert code == 2 and out == "" and err2 == err and len(err2.strip().splitlines()) == 1
+
+
+def test_a_dispersion_says_what_it_holds_fixed_and_when_every_flight_is_the_same(run_cli):
+    """`dispersion --wind 4` (no ±: a fixed 4 m/s, a bare speed in m/s as fly reads it) printed "uncertain:
+    nothing" and percentiles all alike, with no word of the wind it flew in: the summary now names the fixed
+    inputs as read, and says when nothing varies."""
+    import json
+    code, out, err = run_cli("dispersion", ALPHA, "-n", "2", "--wind", "4", "--workers", "1")
+    assert code == 0, err
+    assert "fixed: wind 4 m/s from 270°, rail 0° from the vertical" in out
+    assert "every flight is the same" in out
+    code, doc, _ = run_cli("dispersion", ALPHA, "-n", "2", "--wind", "4", "--workers", "1", "--json")
+    assert [row["wind_speed"] for row in json.loads(doc)["rows"]] == [4.0, 4.0]   # what the line says was flown
+    code, out, err = run_cli("dispersion", ALPHA, "-n", "2", "--wind", "4 m/s±2", "--angle", "5", "--workers", "1")
+    assert code == 0, err
+    assert "fixed: wind from 270°, rail 5° from the vertical" in out and "every flight is the same" not in out
