@@ -37,3 +37,25 @@ def test_a_dispersion_says_what_it_holds_fixed_and_when_every_flight_is_the_same
     code, out, err = run_cli("dispersion", ALPHA, "-n", "2", "--wind", "4 m/s±2", "--angle", "5", "--workers", "1")
     assert code == 0, err
     assert "fixed: wind from 270°, rail 5° from the vertical" in out and "every flight is the same" not in out
+
+
+def test_the_readmes_first_sweep_gives_the_fin_spans_it_states(run_cli):
+    """The README's first sweep asked for 1.5 calibers without --min-margin: run as written, its first `go` was at
+    25 and 35 mm (1 caliber), not the 35 and 45 mm it stated. Its command, as the README writes it, must give
+    the spans its sentence states."""
+    import re
+    import shlex
+
+    from conftest import ROOT
+    readme = (ROOT / "README.md").read_text()
+    line = next(ln for ln in readme.splitlines() if ln.startswith("windtunnel sweep examples/alpha.toml")
+                and "B6-4,C6-5" in ln)
+    stated = re.search(r"first\s+`go` is at (\d+) mm with the B6 and (\d+) mm with the C6", readme)
+    args = shlex.split(line)[2:]
+    args[0] = str(ROOT / args[0])
+    code, out, err = run_cli("sweep", *args, "--workers", "1", "--json")
+    assert code == 0, err
+    rows = __import__("json").loads(out)["rows"]
+    first = {m: min(r["fins[0].span_mm"] for r in rows if r["motor.designation"] == m and r["ready"] == "go")
+             for m in ("B6-4", "C6-5")}
+    assert stated and first == {"B6-4": float(stated.group(1)), "C6-5": float(stated.group(2))}

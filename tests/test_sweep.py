@@ -322,8 +322,8 @@ def test_fly_flies_each_variant_in_its_launch_table_as_fly_does(run_cli, write_d
     assert json.loads(out)["rows"][0]["apogee_altitude"] == json.loads(said)["flight"]["apogee"]["altitude"]
 
 
-def _line_figure(run_cli, *specs, min_margin=1.0):
-    """The sweep's line plot of alpha.toml over ``specs``, from the rows the sweep gives."""
+def _sweep_figure(run_cli, *specs, min_margin=1.0):
+    """The sweep plot of alpha.toml over ``specs`` (a line or a map), from the rows the sweep gives."""
     from windtunnel.present.study_plots import sweep_figure
     args = [a for spec in specs for a in ("--vary", spec)]
     code, out, err = run_cli("sweep", ALPHA, *args, "--min-margin", str(min_margin), "--workers", "1", "--json")
@@ -340,7 +340,7 @@ def test_a_line_plots_caliber_labels_sit_inside_the_axes_clear_of_its_spine(run_
     from matplotlib.backends.backend_agg import FigureCanvasAgg
 
     from windtunnel.present.study_plots import DPI
-    fig, _ = _line_figure(run_cli, "fins[0].span=30 mm:60 mm:4", min_margin=1.5)
+    fig, _ = _sweep_figure(run_cli, "fins[0].span=30 mm:60 mm:4", min_margin=1.5)
     fig.set_dpi(DPI)   # as saved
     renderer = FigureCanvasAgg(fig).get_renderer()
     fig.draw(renderer)
@@ -357,7 +357,7 @@ def test_a_line_plots_caliber_labels_sit_inside_the_axes_clear_of_its_spine(run_
 def test_a_no_go_variant_is_drawn_hollow_on_a_line_plot(run_cli):
     """A D12 (24 mm) does not fit alpha.toml's 18 mm mount: every D12 variant is no-go whatever its margin, and
     its curve must not read as fins that would fly; each no-go point is drawn hollow, each go point filled."""
-    fig, rows = _line_figure(run_cli, "fins[0].span=30 mm:60 mm:4", "motor.designation=C6-5,D12-5")
+    fig, rows = _sweep_figure(run_cli, "fins[0].span=30 mm:60 mm:4", "motor.designation=C6-5,D12-5")
     assert all("motor_fit" in r["failed_checks"].split() for r in rows if r["motor.designation"] == "D12-5")
     ax = fig.axes[0]
     hollow = sum(len(line.get_xdata()) for line in ax.lines if line.get_markerfacecolor() == "white")
@@ -390,3 +390,14 @@ def test_a_wind_varied_without_fly_is_refused(run_cli):
     code, out, err = run_cli("sweep", ALPHA, "--vary", "launch.wind=2 m/s,8 m/s", "--workers", "1")
     assert code == 2 and out == "" and len(err.strip().splitlines()) == 1
     assert "--vary launch.wind: changes only the flight" in err and "add --fly" in err
+
+
+def test_a_map_marks_the_cells_no_go_by_a_check_other_than_the_margin(run_cli):
+    """A map over the fins with the D12 coloured every cell by its margin alone: the green right half read as
+    fins that fly, though the 24 mm motor fits none of them. Each no-go cell whose margin is met is marked."""
+    fig, rows = _sweep_figure(run_cli, "fins[0].span=40 mm:70 mm:4", "fins[0].tip_chord=10 mm:30 mm:3",
+                             "motor.designation=D12-5")
+    marked = sum(len(line.get_xdata()) for line in fig.axes[0].lines if line.get_marker() == "x")
+    expected = sum(r["ready"] == "no-go" and r["min_margin_cal"] >= 1.0 for r in rows)
+    assert marked == expected > 0
+    assert all("motor_fit" in r["failed_checks"].split() for r in rows)

@@ -59,10 +59,10 @@ def sweep_figure(varies, grid, rows, min_margin: float = 1.0, title: str = ""):
     combos = np.array(grid, dtype=int).reshape(len(rows), len(varies))
     fig = Figure(figsize=(8, 5.5), layout="constrained")
     ax = fig.subplots()
+    no_go = np.array([row.get("ready") == "no-go" for row in rows], dtype=bool)
     if kind == "map":
-        _map(fig, ax, varies, fields, combos, margin, min_margin)
+        _map(fig, ax, varies, fields, combos, margin, no_go, min_margin)
     else:
-        no_go = np.array([row.get("ready") == "no-go" for row in rows], dtype=bool)
         _lines(ax, varies, fields, combos, margin, no_go, min_margin)
     fixed = [f"{v.path} = {v.cell(0):g} {v.unit}".rstrip() if v.numbers is not None else f"{v.path} = {v.values[0]}"
              for v in varies if len(v.values) == 1]
@@ -113,7 +113,7 @@ def _lines(ax, varies, fields, combos, margin, no_go, min_margin):
         ax.legend(fontsize=8)
 
 
-def _map(fig, ax, varies, fields, combos, margin, min_margin):
+def _map(fig, ax, varies, fields, combos, margin, no_go, min_margin):
     vx, vy = varies[fields[0]], varies[fields[1]]
     nx, ny = len(vx.values), len(vy.values)
     z = np.full((ny, nx), np.nan)
@@ -129,6 +129,13 @@ def _map(fig, ax, varies, fields, combos, margin, min_margin):
     if np.isnan(z).any():   # failed or incomplete variants: hatched, so a gap is not read as a colour
         ax.pcolormesh(x, y, np.where(np.isnan(z), 1.0, np.nan), shading="nearest", cmap="Greys", vmin=0, vmax=2,
                       hatch="xx", alpha=0.4)
+    # no-go though the margin is met (a motor too wide for its mount, the crosswind envelope): marked, so its
+    # colour is not read as fins that would fly
+    other = no_go & (margin >= min_margin)
+    if other.any():
+        ax.plot(x[combos[other, fields[0]]], y[combos[other, fields[1]]], "x", color="k", ms=5, mew=1.2,
+                label="no-go by another check (see failed_checks)")
+        ax.legend(fontsize=8, loc="upper left")
     ax.set_xlabel(_axis_label(vx))
     ax.set_ylabel(_axis_label(vy))
 
