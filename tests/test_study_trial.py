@@ -59,3 +59,43 @@ def test_the_readmes_first_sweep_gives_the_fin_spans_it_states(run_cli):
     first = {m: min(r["fins[0].span_mm"] for r in rows if r["motor.designation"] == m and r["ready"] == "go")
              for m in ("B6-4", "C6-5")}
     assert stated and first == {"B6-4": float(stated.group(1)), "C6-5": float(stated.group(2))}
+
+
+def test_a_dispersion_of_flights_that_tumble_says_so_rather_than_nan(run_cli, tmp_path):
+    """Every flight of the unstable example tumbles (analyze --wind: margin_in_wind "tumbles"): its smallest
+    margin printed "nan nan nan" and its histogram was an empty panel with a broken axis. Now the percentiles
+    say "tumbles", and the panel says every flight tumbled."""
+    unstable = EXAMPLES / "unstable.toml"
+    code, said, _ = run_cli("analyze", unstable, "--wind", "4 m/s", "--json")
+    assert next(c for c in __import__("json").loads(said)["checks"]
+                if c["name"] == "margin_in_wind")["value_text"] == "tumbles"
+    code, out, err = run_cli("dispersion", unstable, "-n", "3", "--wind", "4 m/s±1", "--workers", "1",
+                             "--plot", tmp_path / "d.png")
+    assert code == 0, err
+    line = next(x for x in out.splitlines() if x.strip().startswith("smallest margin"))
+    assert line.split()[-3:] == ["tumbles"] * 3 and "nan" not in out
+
+
+def test_a_percentile_next_to_a_tumble_is_a_samples_own_margin():
+    """Interpolating between two -inf margins gave NaN; with tumbles each percentile is a sample's value."""
+    import math
+
+    from windtunnel.studies.dispersion_summary import _percentiles
+    margins = [-math.inf] * 3 + [0.5 + 0.1 * i for i in range(17)]   # 3 of 20 tumbled
+    p = _percentiles(margins)
+    assert p["p5"] == -math.inf and p["p50"] in margins and p["p95"] in margins
+    assert _percentiles([1.0, 2.0, 3.0])["p50"] == 2.0   # no tumble: as before (linear)
+
+
+def test_the_margin_panel_counts_the_flights_that_tumbled(tmp_path, monkeypatch):
+    import math
+
+    from windtunnel.present import dispersion_plot as dp
+    shown = {}
+    monkeypatch.setattr(dp, "_save", lambda fig, path: shown.setdefault("fig", fig))
+    rows = [{"landing_east": 10.0 * i, "landing_north": 0.0, "ready": "no-go", "apogee_altitude": 20.0 + i,
+             "min_margin_cal": -math.inf} for i in range(4)]
+    dp.dispersion_plot(rows, {"percentiles": {}}, str(tmp_path / "x.png"), 1.0, "t")
+    ground, _, margin = shown["fig"].axes
+    assert any(t.get_text() == "every flight tumbled (4)" for t in margin.texts)
+    assert "landing (go)" not in [t.get_text() for t in ground.get_legend().get_texts()]   # none is go

@@ -30,7 +30,8 @@ def dispersion_plot(rows: list[dict], facts: dict, path: str, required: float, t
     east = np.array([r["landing_east"] for r in flown])
     north = np.array([r["landing_north"] for r in flown])
     nogo = np.array([r["ready"] == "no-go" for r in flown], dtype=bool)
-    ground.scatter(east[~nogo], north[~nogo], s=6, alpha=0.5, color="tab:blue", label="landing (go)")
+    if not nogo.all():
+        ground.scatter(east[~nogo], north[~nogo], s=6, alpha=0.5, color="tab:blue", label="landing (go)")
     if nogo.any():
         ground.scatter(east[nogo], north[nogo], s=8, alpha=0.7, color="tab:red", label="landing (no-go)")
     ground.plot([0], [0], marker="^", color="black", markersize=9, linestyle="none", label="pad")
@@ -48,10 +49,17 @@ def dispersion_plot(rows: list[dict], facts: dict, path: str, required: float, t
     ground.legend(fontsize=7, loc="best")
     _histogram(apogee, [r["apogee_altitude"] for r in flown], "apogee (m)", "apogee", facts, "apogee_altitude")
     margins = [r["min_margin_cal"] for r in flown if math.isfinite(r["min_margin_cal"])]
+    # a tumble has no margin to put on an axis (-inf): counted in words, so an empty panel is not read as none
+    tumbled = sum(r["min_margin_cal"] == -math.inf for r in flown)
     _histogram(margin, margins,
-               "smallest margin (cal): launch, rail exit, burnout,\nmax Mach and max q, at the α of its wind",
+               "smallest margin (cal): launch, rail exit, burnout,\nmax Mach and max q, at the α of its wind"
+               + (f"\n({tumbled} tumbled: no margin, not drawn)" if tumbled else ""),
                f"margin: P(< {required:g} cal) = {100 * facts.get('p_below_required_margin', 0):.1f} %", facts,
                "min_margin_cal")
+    if not margins:
+        margin.text(0.5, 0.5, f"every flight tumbled ({tumbled})" if tumbled == len(flown) else
+                    "no margin assessed", ha="center", va="center", transform=margin.transAxes)
+        margin.set_yticks([])
     margin.axvline(required, color="tab:red", linewidth=1.5, label=f"required {required:g} cal")
     margin.legend(fontsize=7)
     _save(fig, path)
@@ -71,7 +79,7 @@ def _histogram(ax, values, xlabel: str, title: str, facts: dict, key: str) -> No
     ax.hist(values, bins=min(40, max(5, len(values) // 10)), color="tab:gray", alpha=0.8)
     p = facts.get("percentiles", {}).get(key, {})
     for name, style in (("p5", ":"), ("p50", "-"), ("p95", ":")):
-        if name in p:
+        if name in p and p[name] is not None and math.isfinite(p[name]):
             ax.axvline(p[name], color="black", linestyle=style, linewidth=1)
     ax.set_xlabel(xlabel, fontsize=8)
     ax.set_ylabel("flights")

@@ -36,15 +36,22 @@ def summary(rows: list[dict], required: float) -> dict:
         out["p_no_go"] = sum(r["ready"] == "no-go" for r in assessed) / len(assessed)
     if not flown:
         return out
-    out["percentiles"] = {key: dict(zip((f"p{p}" for p in PERCENTILES),
-                                        np.nanpercentile([r[key] for r in flown], PERCENTILES).tolist()))
-                          for key in SPREAD}
+    out["percentiles"] = {key: _percentiles([r[key] for r in flown]) for key in SPREAD}
     east = np.array([r["landing_east"] for r in flown])
     north = np.array([r["landing_north"] for r in flown])
     out["landing_ellipses"] = [ellipse(east, north, k) for k in SIGMAS] if len(flown) >= MIN_ELLIPSE_FLIGHTS else []
     out["p_below_required_margin"] = sum(not r["min_margin_cal"] >= required for r in flown) / len(flown)
     out["required_margin_cal"] = required
     return out
+
+
+def _percentiles(values) -> dict:
+    """The 5th, 50th and 95th percentiles. A tumble's margin is -inf: interpolating next to it gives NaN (-inf
+    minus -inf), so with one the percentile is a sample's own value (numpy's "inverted_cdf"): -inf, "tumbles",
+    where that share of the flights tumbled."""
+    values = np.asarray(values, dtype=float)
+    method = "inverted_cdf" if np.isneginf(values).any() else "linear"
+    return dict(zip((f"p{p}" for p in PERCENTILES), np.nanpercentile(values, PERCENTILES, method=method).tolist()))
 
 
 def flights(n: int) -> str:
@@ -113,7 +120,12 @@ def _fixed(u) -> list[str]:
 
 
 def _figures(value: float) -> str:
-    """Three significant figures, a landing 1.2 km away as 1214 rather than 1.21e+03."""
+    """Three significant figures, a landing 1.2 km away as 1214 rather than 1.21e+03; a tumble's margin
+    (-inf) as "tumbles", a number not assessed (NaN) as "—"."""
+    if math.isnan(value):
+        return "—"
+    if value == -math.inf:
+        return "tumbles"
     return f"{value:.0f}" if abs(value) >= 1000 else f"{value:.3g}"
 
 
