@@ -99,3 +99,23 @@ def test_the_margin_panel_counts_the_flights_that_tumbled(tmp_path, monkeypatch)
     ground, _, margin = shown["fig"].axes
     assert any(t.get_text() == "every flight tumbled (4)" for t in margin.texts)
     assert "landing (go)" not in [t.get_text() for t in ground.get_legend().get_texts()]   # none is go
+
+
+def test_an_ork_to_sweep_is_pointed_to_the_export_that_makes_it_a_design_file(run_cli, tmp_path, monkeypatch):
+    """`sweep rocket.ork` said only "sweep varies a design file; batch analyses .ork files": the way there,
+    export, was not named. The command it names works, and what it writes sweeps."""
+    import re
+    import shlex
+    import shutil
+
+    from conftest import ROOT
+    ork = tmp_path / "simple.ork"
+    shutil.copy(ROOT / "tests" / "data" / "ork" / "a-simple-model-rocket.ork", ork)
+    monkeypatch.chdir(tmp_path)
+    code, out, err = run_cli("sweep", "simple.ork", "--vary", "fins[0].span=20 mm:40 mm:2")
+    assert code == 2 and out == "" and len(err.strip().splitlines()) == 1
+    named = re.search(r"\((windtunnel export [^)]*)\)", err).group(1)
+    code, _, err = run_cli(*shlex.split(named)[1:])
+    assert code == 0, err
+    code, out, err = run_cli("sweep", "simple.toml", "--vary", "fins[0].span=20 mm:40 mm:2", "--workers", "1")
+    assert code == 0 and "error" in out.splitlines()[0] and len(out.splitlines()) == 3, err

@@ -40,6 +40,9 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
 
     analyze_command.thresholds(min_margin, max_margin)   # 0 ≤ min < max, as analyze asks
     path = Path(design)
+    if path.suffix.lower() == ".ork":   # export writes the design file a sweep can vary
+        raise InputError(design, "", "sweep varies the fields of a design file (.toml): export this one first "
+                         f"(windtunnel export {design} -o {path.stem}.toml) and sweep that; batch analyses .ork files")
     if path.suffix.lower() != ".toml":
         raise InputError(design, "", "sweep varies the fields of a design file (.toml); batch analyses meshes "
                          "and .ork files")
