@@ -119,3 +119,29 @@ def test_an_ork_to_sweep_is_pointed_to_the_export_that_makes_it_a_design_file(ru
     assert code == 0, err
     code, out, err = run_cli("sweep", "simple.toml", "--vary", "fins[0].span=20 mm:40 mm:2", "--workers", "1")
     assert code == 0 and "error" in out.splitlines()[0] and len(out.splitlines()) == 3, err
+
+
+def test_every_check_a_study_row_names_is_in_the_readmes_table(run_cli, tmp_path):
+    """A contest organiser's CSV said `failed_checks: coverage` or `motor_fit envelope` with no word anywhere of
+    what each name means. Every name these batches and a dispersion give is in the README's table."""
+    import csv
+    import json
+    import re
+
+    from conftest import ROOT
+    readme = (ROOT / "README.md").read_text()
+    table = readme[readme.index("| name | fails when |"):]
+    table = table[:table.index("\n\n")]
+    listed = {n for row in table.splitlines()[2:] for n in re.findall(r"`([a-z_0-9]+)`", row.split("|")[1])}
+    d12 = tmp_path / "d12.toml"
+    d12.write_text(ALPHA.read_text().replace('file = "Estes_C6.eng"', 'designation = "D12-5"'))
+    out = tmp_path / "b.csv"
+    code, _, err = run_cli("batch", EXAMPLES, ROOT / "meshes" / "alpha.stl", d12,
+                           ROOT / "tests" / "data" / "ork" / "a-simple-model-rocket.ork", "--workers", "1", "-o", out)
+    assert code == 0, err
+    named = {n for row in csv.DictReader(out.open()) for n in row["failed_checks"].split()}
+    code, doc, err = run_cli("dispersion", EXAMPLES / "unstable.toml", "-n", "2", "--wind", "4 m/s", "--workers", "1",
+                             "--json")
+    named |= set(json.loads(doc)["summary"]["p_fail"])
+    assert {"coverage", "motor_fit", "margin_in_wind", "margin_launch"} <= named
+    assert named <= listed, named - listed
