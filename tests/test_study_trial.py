@@ -145,3 +145,16 @@ def test_every_check_a_study_row_names_is_in_the_readmes_table(run_cli, tmp_path
     named |= set(json.loads(doc)["summary"]["p_fail"])
     assert {"coverage", "motor_fit", "margin_in_wind", "margin_launch"} <= named
     assert named <= listed, named - listed
+
+
+def test_a_bare_relative_spread_of_one_is_one_percent():
+    """`--cd ±1` was read as the fraction 1 (100 %) and refused, while ±1.5 was 1.5 %: a bare spread of 1 or more
+    is a percentage (a 1σ of 100 % is no build tolerance); below 1 it is a fraction, and the refusal of one out
+    of range says how to write half a percent."""
+    from windtunnel.errors import InputError
+    from windtunnel.studies.uncertain import fraction
+    assert fraction("±1", "--cd") == fraction("±1%", "--cd")
+    assert fraction("±1", "--cd").sigma == pytest.approx(0.01)
+    assert fraction("±0.05", "--cd") == fraction("±5%", "--cd")   # as before: a fraction
+    with pytest.raises(InputError, match=r"write ±0\.5% for 0\.5 %"):
+        fraction("±0.5", "--cd")

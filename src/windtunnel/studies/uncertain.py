@@ -61,7 +61,7 @@ def quantity(text: str, option: str, kind: str | None, default_unit: str, nomina
 
 
 def fraction(text: str, option: str) -> Normal:
-    """``"±2%"`` or ``"±0.02"``: a factor 1 ± σ (a bare spread above 1 is read as a percentage)."""
+    """``"±2%"`` or ``"±0.02"``: a factor 1 ± σ (a bare spread of 1 or more is read as a percentage)."""
     head, spread = _split(text, option)
     if head or spread is None:
         raise InputError("", option, f"{text!r} is not a relative spread such as \"±2%\"")
@@ -69,6 +69,14 @@ def fraction(text: str, option: str) -> Normal:
         value = float(spread[:-1]) / 100.0 if spread.endswith("%") else float(spread)
     except ValueError:
         raise InputError("", option, f"{text!r} is not a relative spread such as \"±2%\"") from None
-    value = value / 100.0 if not spread.endswith("%") and value > 1 else value
-    limits.check("dispersion_fraction", 100.0 * value, "", option)   # in percent, as it is typed
+    # a bare spread of 1 or more is a percentage ("±1" is 1 %: a 1σ of 100 % is no tolerance), below 1 a fraction
+    bare, typed = not spread.endswith("%"), value
+    value = value / 100.0 if bare and typed >= 1 else value
+    try:
+        limits.check("dispersion_fraction", 100.0 * value, "", option)   # in percent, as it is typed
+    except InputError as exc:
+        if bare and typed < 1:   # "±0.5" meant as half a percent?
+            raise InputError("", option, f"{exc.message}: a bare {spread} is the fraction {spread}; write "
+                                         f"±{spread}% for {spread} %") from None
+        raise
     return Normal(1.0, value)
