@@ -401,3 +401,12 @@ def test_a_map_marks_the_cells_no_go_by_a_check_other_than_the_margin(run_cli):
     expected = sum(r["ready"] == "no-go" and r["min_margin_cal"] >= 1.0 for r in rows)
     assert marked == expected > 0
     assert all("motor_fit" in r["failed_checks"].split() for r in rows)
+
+
+def test_a_line_plot_over_motors_draws_points_not_a_line_through_them(run_cli):
+    """Over motor.designation the curve joined A8 to D12 as if a motor between them had a margin between."""
+    fig, _ = _sweep_figure(run_cli, "motor.designation=B6-4,C6-5,D12-5")
+    curves = [line for line in fig.axes[0].lines if len(line.get_xdata()) == 3]
+    assert curves and all(line.get_linestyle() == "None" for line in curves)
+    fig, _ = _sweep_figure(run_cli, "fins[0].span=30 mm:60 mm:3")
+    assert any(line.get_linestyle() == "-" for line in fig.axes[0].lines if len(line.get_xdata()) == 3)

@@ -92,7 +92,9 @@ def _lines(ax, varies, fields, combos, margin, no_go, min_margin):
         sel = np.all(combos[:, others] == values, axis=1) if others else np.ones(len(combos), bool)
         order = combos[sel, fields[0]]
         label = ", ".join(f"{varies[k].path} = {varies[k].values[j]}" for k, j in zip(others, values))
-        (line,) = ax.plot(xs[order], margin[sel], "o-", ms=3.5, label=label or None)
+        # values with no order between them (motors, finishes): points, not a line through the gaps
+        (line,) = ax.plot(xs[order], margin[sel], "o-" if numeric else "o", ms=3.5 if numeric else 5,
+                          label=label or None)
         # a no-go variant (any check failing: the margin, or a motor that does not fit) is hollow, so a curve
         # is not read as a design that flies where a check other than the margin fails
         hollow = no_go[sel]
