@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import math
+import shlex
 from pathlib import Path
 
 import click
@@ -42,7 +43,8 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
     path = Path(design)
     if path.suffix.lower() == ".ork":   # export writes the design file a sweep can vary
         raise InputError(design, "", "sweep varies the fields of a design file (.toml): export this one first "
-                         f"(windtunnel export {design} -o {path.stem}.toml) and sweep that; batch analyses .ork files")
+                         f"(windtunnel export {shlex.quote(design)} -o {shlex.quote(path.stem + '.toml')}) and sweep "
+                         "that; batch analyses .ork files")
     if path.suffix.lower() != ".toml":
         raise InputError(design, "", "sweep varies the fields of a design file (.toml); batch analyses meshes "
                          "and .ork files")
