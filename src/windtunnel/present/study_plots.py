@@ -13,6 +13,7 @@ from ..outputs import atomic_path
 
 MAX_CURVES = 12
 MARGIN_LABEL = "stability margin, the smallest the verdict weighs (calibers)"
+DPI = 110
 MAP_RANGE = (-1.0, 3.0)    # calibers: the colour scale, red (unstable) through yellow at the 1-caliber rule to green
 
 
@@ -47,7 +48,8 @@ def _governing(rows) -> np.ndarray:
                      for row in rows], dtype=float)
 
 
-def sweep_plot(varies, grid, rows, path: str | Path, min_margin: float = 1.0, title: str = "") -> Path:
+def sweep_figure(varies, grid, rows, min_margin: float = 1.0, title: str = ""):
+    """The matplotlib ``Figure`` of the sweep (``sweep_plot`` saves it)."""
     import matplotlib
     matplotlib.use("Agg")
     from matplotlib.figure import Figure
@@ -57,18 +59,24 @@ def sweep_plot(varies, grid, rows, path: str | Path, min_margin: float = 1.0, ti
     combos = np.array(grid, dtype=int).reshape(len(rows), len(varies))
     fig = Figure(figsize=(8, 5.5), layout="constrained")
     ax = fig.subplots()
+    no_go = np.array([row.get("ready") == "no-go" for row in rows], dtype=bool)
     if kind == "map":
-        _map(fig, ax, varies, fields, combos, margin, min_margin)
+        _map(fig, ax, varies, fields, combos, margin, no_go, min_margin)
     else:
-        _lines(ax, varies, fields, combos, margin, min_margin)
+        _lines(ax, varies, fields, combos, margin, no_go, min_margin)
     fixed = [f"{v.path} = {v.cell(0):g} {v.unit}".rstrip() if v.numbers is not None else f"{v.path} = {v.values[0]}"
              for v in varies if len(v.values) == 1]
     failed = int(np.isnan(margin).sum())
     note = f" ({failed} of {len(rows)} variants failed or incomplete: see the table)" if failed else ""
     fig.suptitle(" · ".join([title or "sweep", *fixed]) + note, fontsize=11)
+    return fig
+
+
+def sweep_plot(varies, grid, rows, path: str | Path, min_margin: float = 1.0, title: str = "") -> Path:
+    fig = sweep_figure(varies, grid, rows, min_margin, title)
     target = Path(path)
     with atomic_path(target) as tmp:
-        fig.savefig(tmp, dpi=110, format=target.suffix.lstrip(".") or "png")
+        fig.savefig(tmp, dpi=DPI, format=target.suffix.lstrip(".") or "png")
     return target
 
 
@@ -76,7 +84,7 @@ def _axis_label(v) -> str:
     return f"{v.path} ({v.unit})" if v.unit else v.path
 
 
-def _lines(ax, varies, fields, combos, margin, min_margin):
+def _lines(ax, varies, fields, combos, margin, no_go, min_margin):
     x_field, others = varies[fields[0]], fields[1:]
     numeric = x_field.numbers is not None
     xs = np.array(x_field.numbers if numeric else range(len(x_field.values)), dtype=float)
@@ -84,20 +92,30 @@ def _lines(ax, varies, fields, combos, margin, min_margin):
         sel = np.all(combos[:, others] == values, axis=1) if others else np.ones(len(combos), bool)
         order = combos[sel, fields[0]]
         label = ", ".join(f"{varies[k].path} = {varies[k].values[j]}" for k, j in zip(others, values))
-        ax.plot(xs[order], margin[sel], "o-", ms=3.5, label=label or None)
+        # values with no order between them (motors, finishes): points, not a line through the gaps
+        (line,) = ax.plot(xs[order], margin[sel], "o-" if numeric else "o", ms=3.5 if numeric else 5,
+                          label=label or None)
+        # a no-go variant (any check failing: the margin, or a motor that does not fit) is hollow, so a curve
+        # is not read as a design that flies where a check other than the margin fails
+        hollow = no_go[sel]
+        ax.plot(xs[order][hollow], margin[sel][hollow], "o", ms=5, color=line.get_color(), mfc="white")
+    if no_go.any():
+        ax.plot([], [], "o", ms=5, color="k", mfc="white", label="no-go (a check fails: see failed_checks)")
     if not numeric:
         ax.set_xticks(xs, [str(v) for v in x_field.values])
     for level, style, text in _levels(min_margin):
         ax.axhline(level, color="k", ls=style, lw=0.9)
-        ax.annotate(text, (1.0, level), xycoords=("axes fraction", "data"), ha="right", va="bottom", fontsize=8)
+        # inside the axes, clear of the right spine (flush with it, "1 cal" read as "1 ca|")
+        ax.annotate(text, (1.0, level), xycoords=("axes fraction", "data"), xytext=(-4, 2),
+                    textcoords="offset points", ha="right", va="bottom", fontsize=8)
     ax.set_xlabel(_axis_label(x_field))
     ax.set_ylabel(MARGIN_LABEL)
     ax.grid(alpha=0.3)
-    if others:
+    if others or no_go.any():
         ax.legend(fontsize=8)
 
 
-def _map(fig, ax, varies, fields, combos, margin, min_margin):
+def _map(fig, ax, varies, fields, combos, margin, no_go, min_margin):
     vx, vy = varies[fields[0]], varies[fields[1]]
     nx, ny = len(vx.values), len(vy.values)
     z = np.full((ny, nx), np.nan)
@@ -113,6 +131,13 @@ def _map(fig, ax, varies, fields, combos, margin, min_margin):
     if np.isnan(z).any():   # failed or incomplete variants: hatched, so a gap is not read as a colour
         ax.pcolormesh(x, y, np.where(np.isnan(z), 1.0, np.nan), shading="nearest", cmap="Greys", vmin=0, vmax=2,
                       hatch="xx", alpha=0.4)
+    # no-go though the margin is met (a motor too wide for its mount, the crosswind envelope): marked, so its
+    # colour is not read as fins that would fly
+    other = no_go & (margin >= min_margin)
+    if other.any():
+        ax.plot(x[combos[other, fields[0]]], y[combos[other, fields[1]]], "x", color="k", ms=5, mew=1.2,
+                label="no-go by another check (see failed_checks)")
+        ax.legend(fontsize=8, loc="upper left")
     ax.set_xlabel(_axis_label(vx))
     ax.set_ylabel(_axis_label(vy))
 

@@ -36,15 +36,22 @@ def summary(rows: list[dict], required: float) -> dict:
         out["p_no_go"] = sum(r["ready"] == "no-go" for r in assessed) / len(assessed)
     if not flown:
         return out
-    out["percentiles"] = {key: dict(zip((f"p{p}" for p in PERCENTILES),
-                                        np.nanpercentile([r[key] for r in flown], PERCENTILES).tolist()))
-                          for key in SPREAD}
+    out["percentiles"] = {key: _percentiles([r[key] for r in flown]) for key in SPREAD}
     east = np.array([r["landing_east"] for r in flown])
     north = np.array([r["landing_north"] for r in flown])
     out["landing_ellipses"] = [ellipse(east, north, k) for k in SIGMAS] if len(flown) >= MIN_ELLIPSE_FLIGHTS else []
     out["p_below_required_margin"] = sum(not r["min_margin_cal"] >= required for r in flown) / len(flown)
     out["required_margin_cal"] = required
     return out
+
+
+def _percentiles(values) -> dict:
+    """The 5th, 50th and 95th percentiles. A tumble's margin is -inf: interpolating next to it gives NaN (-inf
+    minus -inf), so with one the percentile is a sample's own value (numpy's "inverted_cdf"): -inf, "tumbles",
+    where that share of the flights tumbled."""
+    values = np.asarray(values, dtype=float)
+    method = "inverted_cdf" if np.isneginf(values).any() else "linear"
+    return dict(zip((f"p{p}" for p in PERCENTILES), np.nanpercentile(values, PERCENTILES, method=method).tolist()))
 
 
 def flights(n: int) -> str:
@@ -60,7 +67,11 @@ def summary_text(facts: dict, u, launch, rocket) -> str:
              + f"; {site_words(site_dict(launch.atmosphere))})"]
     spreads = [f"{k} {_normal(getattr(u, k), k)}" for k in ("wind", "wind_from", "mass", "cg", "cd", "angle",
                                                               "impulse") if getattr(u, k).sigma > 0]
-    lines.append("  uncertain (normal, ± 1σ): " + (", ".join(spreads) or "nothing"))
+    same = "" if spreads or launch.wind.turbulence else (" — every flight is the same: give a spread "
+                                                         "(--wind \"4 m/s±2\", --mass ±2%, …) or --turbulence")
+    lines.append("  uncertain (normal, ± 1σ): " + (", ".join(spreads) or "nothing") + same)
+    if _fixed(u):   # what every sample flies in, as read: a bare --wind 4 is 4 m/s
+        lines.append("  fixed: " + ", ".join(_fixed(u)))
     if facts["errors"]:
         grounded = facts["assessed"] - facts["flown"]
         lines.append(f"  {facts['errors']} sample(s) could not be flown (see their error in -o)"
@@ -92,8 +103,29 @@ def summary_text(facts: dict, u, launch, rocket) -> str:
     return "\n".join(lines)
 
 
+def _fixed(u) -> list[str]:
+    """The launch inputs given without a spread (or left at the design's or the default), as flown."""
+    out = []
+    blows_from = (f" from {u.wind_from.nominal:.3g}°" if not u.wind_from.sigma and (u.wind.nominal or u.wind.sigma)
+                  else "")
+    if not u.wind.sigma:
+        out.append(f"wind {u.wind.nominal:.3g} m/s{blows_from}" if u.wind.nominal else "calm")
+    elif blows_from:
+        out.append(f"wind{blows_from}")
+    if not u.angle.sigma:
+        out.append(f"rail {u.angle.nominal:.3g}° from the vertical")
+    if not u.cg.sigma and u.cg.nominal:
+        out.append(f"cg shifted {1e3 * u.cg.nominal:+.3g} mm")
+    return out
+
+
 def _figures(value: float) -> str:
-    """Three significant figures, a landing 1.2 km away as 1214 rather than 1.21e+03."""
+    """Three significant figures, a landing 1.2 km away as 1214 rather than 1.21e+03; a tumble's margin
+    (-inf) as "tumbles", a number not assessed (NaN) as "—"."""
+    if math.isnan(value):
+        return "—"
+    if value == -math.inf:
+        return "tumbles"
     return f"{value:.0f}" if abs(value) >= 1000 else f"{value:.3g}"
 
 
