@@ -152,3 +152,11 @@ def test_a_pod_set_typed_in_counts_once_per_pod_and_covers_its_pods(tmp_path):
     wing = next(p for p in one.pods if p.name == "Wing pods")
     assert [s.drag_given for s in wing.body] == [False, True, False]
     assert DragOverride(wing.body[1].name, 0.1) in one.drag_overrides           # 0.05 in each of the 2 pods
+
+
+def test_a_fin_sets_typed_in_cd_counts_once_per_fin(tmp_path):
+    # OpenRocket's InstanceMap holds a fin set once per fin (FinSet.getInstanceCount() = the fin count), and
+    # calculateOverrideCD adds instanceCount × getOverrideCD(): 3 fins typed in at 0.1 add 0.3.
+    rocket = load(write(tmp_path, _overridden(sparse_xml(), "trapezoidfinset", 0.1, False)))
+    assert rocket.drag_overrides == (DragOverride("Fins", pytest.approx(0.3)),) and rocket.fins[0].drag_given
+    assert not rocket.body[1].drag_given

@@ -125,7 +125,9 @@ def apply(m, el, x0: float, own: list, subtree: list) -> None:
 def drag(m, el, own: list, subtree: list) -> None:
     """OpenRocket's ``<overridecd>`` as BarrowmanCalculator flies it (OpenRocket 22.02+; info.openrocket.core
     .aerodynamics.BarrowmanCalculator, calculateFrictionCD/PressureCD/BaseCD and calculateOverrideCD): the typed-in
-    C_D, on the rocket's reference area and the same at every Mach, is added once per instance, and the
+    C_D, on the rocket's reference area and the same at every Mach, is added once per instance (a fin set's fins,
+    a tube fin set's tubes, each of a row of lugs or buttons: FlightConfiguration.getActiveInstances lists each
+    getInstanceCount(); a pod set's pods, map._pod), and the
     component's own friction, pressure and base drag are left out; with ``<overridesubcomponentscd>`` (before
     OpenRocket 23.09 the one ``<overridesubcomponents>``) every component inside it is left out too, its own
     override with it (RocketComponent.isCDOverriddenByAncestor). The parts left out are marked ``drag_given``;
@@ -150,10 +152,21 @@ def drag(m, el, own: list, subtree: list) -> None:
                 m.say(f"{inner}: its drag coefficient override is not used: {name}'s covers every part inside it "
                       "(as OpenRocket flies it)")
         m.drag_overrides[:] = [o for o in m.drag_overrides if id(o[0]) not in within]
-    m.drag_overrides.append((el, name, cd))
+    n = _instances(m, el, own)
+    m.drag_overrides.append((el, name, cd * n))
     covers = "it and every part inside it" if inside else "its own parts (those inside it keep theirs)"
-    m.say(f"{name}: drag coefficient {cd:g} typed in (<overridecd>): flown in place of the drag of {covers}, on the "
-          "rocket's reference area at every Mach, as OpenRocket flies it")
+    each = f", counted for each of its {n} instances ({cd * n:g} in all)" if n > 1 else ""
+    m.say(f"{name}: drag coefficient {cd:g} typed in (<overridecd>){each}: flown in place of the drag of {covers}, "
+          "on the rocket's reference area at every Mach, as OpenRocket flies it")
+
+
+def _instances(m, el, own: list) -> int:
+    """OpenRocket's getInstanceCount() of a component from the parts it became: FinSet and TubeFinSet, their fin
+    count; LaunchLug and RailButton, one part each; a body component or a stage, 1."""
+    if el.tag in ("launchlug", "railbutton"):
+        return max(sum(kind == "lug" for kind, _ in own), 1)
+    lists = {"fin": m.out.fins, "tube": m.out.tube_fins}
+    return max(sum(lists[kind][i].count for kind, i in own if kind in lists), 1)
 
 
 def ignore_rocket_level(m, rocket_el) -> None:
