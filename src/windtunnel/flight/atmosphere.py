@@ -40,10 +40,11 @@ _GMR = G0 / R_AIR
 SEA_LEVEL_PRESSURE = 101325.0   # Pa, USSA76
 
 
-def _base_pressures() -> tuple[float, ...]:
+def _base_pressures(offset: float = 0.0) -> tuple[float, ...]:
+    """The layers' base pressures from sea level up, hydrostatic, in the column ``offset`` K off the standard day."""
     pressures = [SEA_LEVEL_PRESSURE]
     for (hb, tb, lapse), (h_next, _, _) in zip(_LAYERS, _LAYERS[1:]):
-        pressures.append(_layer_pressure(pressures[-1], tb, lapse, h_next - hb))
+        pressures.append(_layer_pressure(pressures[-1], tb + offset, lapse, h_next - hb))
     return tuple(pressures)
 
 
@@ -64,10 +65,8 @@ def column_pressures(site_altitude: float, offset: float) -> tuple[float, ...]:
     pressure at ``site_altitude`` is the standard day's there (hydrostatic balance is kept by any scale)."""
     if offset == 0.0:
         return _PRESSURES
-    shifted = [SEA_LEVEL_PRESSURE]
-    for (hb, tb, lapse), (h_next, _, _) in zip(_LAYERS, _LAYERS[1:]):
-        shifted.append(_layer_pressure(shifted[-1], tb + offset, lapse, h_next - hb))
-    scale = standard(site_altitude)[1] / column(site_altitude, offset, tuple(shifted))[1]
+    shifted = _base_pressures(offset)
+    scale = standard(site_altitude)[1] / column(site_altitude, offset, shifted)[1]
     return tuple(p * scale for p in shifted)
 
 
@@ -90,11 +89,7 @@ def standard(z: float) -> tuple[float, float]:
     h = R0 * z / (R0 + z)    # geopotential altitude (USSA76 eq. 18)
     if h < _TROPOPAUSE:      # the first layer, where every model rocket flies: _layer_pressure inlined
         return _T0 + _LAPSE0 * h, _PRESSURES[0] * (_T0 / (_T0 + _LAPSE0 * h)) ** _EXPONENT0
-    i = len(_LAYERS) - 1
-    while i > 0 and h < _LAYERS[i][0]:
-        i -= 1
-    hb, tb, lapse = _LAYERS[i]
-    return tb + lapse * (h - hb), _layer_pressure(_PRESSURES[i], tb, lapse, h - hb)
+    return column(z, 0.0, _PRESSURES)
 
 
 def standard_array(z, offset: float = 0.0, pressures: tuple[float, ...] = _PRESSURES) -> tuple:
