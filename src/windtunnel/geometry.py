@@ -3,10 +3,10 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from functools import lru_cache
 
 import numpy as np
 
+from . import kept
 from .model import BodySegment
 
 # Gauss–Legendre nodes on [0, 1]: 3 per piece integrates the quadratic chord moments of a polygon exactly.
@@ -97,13 +97,10 @@ def fin_planform(fins) -> Planform:
     """``planform`` of a fin set's outline (``FinSet.planform``). One assessment asks it of the same fins a
     dozen times (Barrowman at each Mach, the drag, the CP against α); the outline is an immutable tuple of
     points, so the planforms of the last outlines asked are kept, by value."""
-    try:
-        return _planform_of(fins.planform)
-    except TypeError:   # an outline that cannot be hashed (built by hand with lists)
-        return planform(fins.points)
+    return _planform_of(fins.planform)
 
 
-@lru_cache(maxsize=256)
+@kept.by_value(256)   # an outline built by hand with lists is worked out each time
 def _planform_of(outline: tuple) -> Planform:
     return planform(np.asarray(outline, dtype=float))
 
@@ -139,19 +136,13 @@ def nodes(seg: BodySegment) -> tuple[np.ndarray, np.ndarray]:
     return x, weights
 
 
+@kept.by_value(256)
 def revolution(seg: BodySegment, inner: bool = False) -> Revolution:
     """Integrals of the segment's outer solid, or (``inner``) of the cavity left by its wall thickness.
 
     The mass and Barrowman's body terms ask them of the same segments many times in one assessment (and a
     sweep of other fields, over all its variants); a segment is a frozen value, so the last ones asked are
     kept, by value."""
-    try:
-        return _kept_revolution(seg, inner)
-    except TypeError:   # a field that cannot be hashed (a segment built by hand with a list)
-        return _revolution(seg, inner)
-
-
-def _revolution(seg: BodySegment, inner: bool) -> Revolution:
     x, w = nodes(seg)
     r = seg.radius(x)
     if inner:
@@ -164,9 +155,6 @@ def _revolution(seg: BodySegment, inner: bool) -> Revolution:
     a = np.pi * r * r
     return Revolution(volume=float((a * w).sum()), first=float((a * x * w).sum()),
                       second=float((a * x * x * w).sum()), quartic=float((a * r * r / 4.0 * w).sum()))
-
-
-_kept_revolution = lru_cache(maxsize=256)(_revolution)
 
 
 def side_area(seg: BodySegment) -> tuple[float, float]:

@@ -7,11 +7,11 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from functools import cached_property, lru_cache
+from functools import cached_property
 
 import numpy as np
 
-from .. import geometry
+from .. import geometry, kept
 from ..model import FinSet, Rocket
 from . import roll_search
 
@@ -286,12 +286,10 @@ def side_profile(rocket: Rocket) -> tuple[np.ndarray, np.ndarray, float, float]:
     """(x, r) of the body's side profile as ``outline`` draws it (``Rocket.profile``), and that polygon's area and
     centroid. An assessment asks them several times of one body (and a sweep of the fins, of every variant); the
     segments are frozen values, so the last bodies asked are kept, by value (read-only arrays)."""
-    try:
-        return _kept_profile(rocket.body)
-    except TypeError:   # a segment that cannot be hashed (built by hand with a list)
-        return _profile_moments(rocket.body)
+    return _profile_moments(rocket.body)
 
 
+@kept.by_value(64)
 def _profile_moments(body) -> tuple[np.ndarray, np.ndarray, float, float]:
     points = _profile_points(body)
     area, cx, _, _, _ = geometry.polygon_moments(points)
@@ -299,9 +297,6 @@ def _profile_moments(body) -> tuple[np.ndarray, np.ndarray, float, float]:
     x.setflags(write=False)
     r.setflags(write=False)
     return x, r, area, cx
-
-
-_kept_profile = lru_cache(maxsize=64)(_profile_moments)
 
 
 def plates_only(rocket: Rocket) -> bool:

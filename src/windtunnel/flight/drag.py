@@ -34,11 +34,11 @@ from __future__ import annotations
 import math
 from bisect import bisect_right
 from dataclasses import dataclass
-from functools import cached_property, lru_cache
+from functools import cached_property
 
 import numpy as np
 
-from .. import geometry
+from .. import geometry, kept
 from ..aero import tube_fins
 from ..model import Rocket
 from . import drag_mach
@@ -485,23 +485,14 @@ def _body_areas(segments, a_ref: float, finish_of, wet: dict, count: int,
     return nose_p, stag, base
 
 
+@kept.by_value(256)
 def _surface(seg) -> tuple[float, float]:
     """(wetted area, profile angle at the aft joint) of a body segment. Every assessment's drag asks them, and a
     sweep of other fields asks them of the same segments in every variant; a segment is a frozen value, so the
     last ones asked are kept, by value."""
-    try:
-        return _kept_surface(seg)
-    except TypeError:   # a field that cannot be hashed (a segment built by hand with a list)
-        return _segment_surface(seg)
-
-
-def _segment_surface(seg) -> tuple[float, float]:
     x = seg.stations()
     r = seg.radius(x)
     return _frustum_area(x, r), math.atan2(float(r[-1] - r[-2]), float(x[-1] - x[-2]))
-
-
-_kept_surface = lru_cache(maxsize=256)(_segment_surface)
 
 
 def _fin_areas(fin_sets, finish_of, section_of, wet: dict, edges: dict, count: int) -> list[str]:

@@ -35,11 +35,10 @@ of OpenRocket's, on their base areas.)
 from __future__ import annotations
 
 import math
-from functools import lru_cache
 
 import numpy as np
 
-from .. import shapes
+from .. import kept, shapes
 from ..aero.supersonic import GAMMA, MAX_MACH
 from ..model import BodySegment
 
@@ -236,25 +235,16 @@ def nose_wave_rise(bodies, reference_area: float) -> tuple[tuple[float, ...], tu
     return tuple(GRID.tolist()), tuple(total.tolist())
 
 
+@kept.by_value(64)
 def _rise(seg: BodySegment) -> np.ndarray:
     """A nose's or shoulder's C_D on its annulus above Hoerner's 0.8 sin²φ, on GRID: 0 up to ``ONSET``,
     OpenRocket's curve − 0.8 sin²φ from ``FULL_CURVE``, and between them that less the curve's own excess at
     ONSET, faded out linearly (continuous at both ends). Every variant of a sweep (and every sample of a
     dispersion) asks it of the same nose; a segment is a frozen value, so the last ones asked are kept, by
     value (as ``geometry.revolution``)."""
-    try:
-        return _kept_rise(seg)
-    except TypeError:   # a field that cannot be hashed (a segment built by hand with a list)
-        return _rise_of(seg)
-
-
-def _rise_of(seg: BodySegment) -> np.ndarray:
     curve = openrocket_nose_curve(seg, np.append(GRID, ONSET))
     hoerner = 0.8 * joint_sin(seg) ** 2                     # the subsonic build-up's value (Niskanen eq. 3.86)
     fading = np.clip((FULL_CURVE - GRID) / (FULL_CURVE - ONSET), 0.0, 1.0) * (curve[-1] - hoerner)
     rise = np.maximum(curve[:-1] - hoerner - fading, 0.0) * (GRID > ONSET)
     rise.flags.writeable = False   # kept and shared
     return rise
-
-
-_kept_rise = lru_cache(maxsize=64)(_rise_of)

@@ -1,0 +1,22 @@
+"""Results of pure functions of frozen values (body segments, a body's tuple of them), kept by value."""
+from __future__ import annotations
+
+from functools import lru_cache, wraps
+
+
+def by_value(maxsize: int):
+    """``fn`` with the results for the last ``maxsize`` arguments asked kept (``functools.lru_cache``): one
+    assessment asks them of the same segments many times, and a sweep of other fields of the same segments in
+    every variant. Arguments that cannot be hashed (a segment built by hand with a list) are worked out each
+    time. What is kept is shared: a function returning an array returns it read-only."""
+    def wrap(fn):
+        kept = lru_cache(maxsize=maxsize)(fn)
+
+        @wraps(fn)
+        def call(*args, **kwargs):
+            try:
+                return kept(*args, **kwargs)
+            except TypeError:   # unhashable
+                return fn(*args, **kwargs)
+        return call
+    return wrap
