@@ -195,20 +195,15 @@ def fin_shadows(rocket: Rocket, roll: float, whole=None) -> list[tuple[float, fl
     """
     from .lateral import plate_moments
 
-    body_area, body_x = _body_polygon_moments(rocket)
     bare = replace(rocket, fins=(), tube_fins=(), pods=())     # the pods' and tubes' shadows are their own terms
     alone = len(rocket.fins) == 1 and not rocket.tube_fins and not rocket.pods
     out = []
     for fins in rocket.fins:
         if whole is not None and alone:
-            shape_area, shape_x = whole
+            shape = whole
         else:   # the outline of the body and this fin set (lateral.outline's), its area and centroid exactly
-            shape_area, shape_x = plate_moments(replace(bare, fins=(fins,)), roll)
-        area = shape_area - body_area
-        if area <= 1e-12 * body_area:
-            out.append((0.0, fins.x_root_le + geometry.fin_planform(fins).centroid_x))
-            continue
-        out.append((area, (shape_area * shape_x - body_area * body_x) / area))
+            shape = plate_moments(replace(bare, fins=(fins,)), roll)
+        out.append(_beyond_body(rocket, *shape, fins.x_root_le + geometry.fin_planform(fins).centroid_x))
     return out
 
 
@@ -216,12 +211,18 @@ def _added_shadow(rocket: Rocket, part: Rocket, roll: float, fallback_x: float) 
     """(area, centroid) of the side shadow ``part`` (the body with one set of tubes or one pod) adds to the
     body's at ``roll``."""
     from .lateral import outline as side_outline
-    body_area, body_x = _body_polygon_moments(rocket)
     shape = side_outline(part, roll)
-    area = float(shape.area) - body_area
+    return _beyond_body(rocket, float(shape.area), float(shape.centroid.x), fallback_x)
+
+
+def _beyond_body(rocket: Rocket, shape_area: float, shape_x: float, fallback_x: float) -> tuple[float, float]:
+    """(area, centroid) of what an outline of ``shape_area`` and centroid ``shape_x`` (the body's and a part's)
+    adds to the body's profile polygon; none (at ``fallback_x``) where it adds nothing."""
+    body_area, body_x = _body_polygon_moments(rocket)
+    area = shape_area - body_area
     if area <= 1e-12 * body_area:
         return 0.0, fallback_x
-    return area, (float(shape.area) * float(shape.centroid.x) - body_area * body_x) / area
+    return area, (shape_area * shape_x - body_area * body_x) / area
 
 
 def _tube_and_pod_terms(rocket: Rocket, aero: Barrowman, roll: float, eta: float, c: Coefficients) -> list[Term]:

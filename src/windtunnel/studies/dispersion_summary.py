@@ -70,8 +70,8 @@ def summary_text(facts: dict, u, launch, rocket) -> str:
     same = "" if spreads or launch.wind.turbulence else (" — every flight is the same: give a spread "
                                                          "(--wind \"4 m/s±2\", --mass ±2%, …) or --turbulence")
     lines.append("  uncertain (normal, ± 1σ): " + (", ".join(spreads) or "nothing") + same)
-    if _fixed(u):   # what every sample flies in, as read: a bare --wind 4 is 4 m/s
-        lines.append("  fixed: " + ", ".join(_fixed(u)))
+    if fixed := _fixed(u):   # what every sample flies in, as read: a bare --wind 4 is 4 m/s
+        lines.append("  fixed: " + ", ".join(fixed))
     if facts["errors"]:
         grounded = facts["assessed"] - facts["flown"]
         lines.append(f"  {facts['errors']} sample(s) could not be flown (see their error in -o)"

@@ -30,4 +30,4 @@ def english(types: list[str]) -> list[str]:
 def unread_language(types: list[str]) -> bool:
     """Whether a databranch has columns but names none of them as any language windtunnel knows does: its
     time column is missing after translation, so it was saved in another language."""
-    return bool([t for t in types if t.strip()]) and "Time" not in english(types)
+    return any(t.strip() for t in types) and "Time" not in english(types)
