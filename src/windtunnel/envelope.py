@@ -128,10 +128,15 @@ def _cp_on(model, i: int) -> np.ndarray:
     each grid's is worked out once and kept on the model (read-only; a model with no ``kept`` works it out)."""
     kept, key = getattr(model, "kept", {}), ("envelope", i)
     if key not in kept:
-        cp = np.asarray(model.cp(COARSE if i == 0 else np.linspace(COARSE[i - 1], COARSE[i], FINE)))
+        cp = np.asarray(model.cp(_grid(i)))
         cp.setflags(write=False)
         kept[key] = cp
     return kept[key]
+
+
+def _grid(i: int) -> np.ndarray:
+    """COARSE (``i`` 0), or the fine grid between COARSE[i − 1] and COARSE[i] (``_cp_on``'s)."""
+    return COARSE if i == 0 else np.linspace(COARSE[i - 1], COARSE[i], FINE)
 
 
 def _crossing(model, margin: np.ndarray, cg: float, d: float, level: float) -> float | None:
@@ -142,7 +147,7 @@ def _crossing(model, margin: np.ndarray, cg: float, d: float, level: float) -> f
     i = int(below[0])
     if i == 0:
         return 0.0
-    fine = np.linspace(COARSE[i - 1], COARSE[i], FINE)
+    fine = _grid(i)
     m = (_cp_on(model, i) - cg) / d
     j = int(np.flatnonzero(~(m >= level))[0]) if np.any(~(m >= level)) else FINE - 1
     j = max(j, 1)
