@@ -530,27 +530,21 @@ def _recovery(a, flight) -> list[Check]:
     from .flight.ejection import first_delay, main_never_opens, main_set_above
     high = main_set_above(rocket, flight.ejection)   # it opens at once, beside the drogue: the long drift
     never = main_never_opens(rocket, flight.ejection, main)   # its deployment delay outlasts the fall
+    rate = flight.descent_rate
     if never is not None:   # it lands under the drogue, or falling free: that is the descent to judge
-        out.append(_descent_without_main(rocket, flight.descent_rate))
+        out.append(_descent_without_main(rocket, rate))
     elif rocket.recovery is None:
-        out.append(Check("descent_rate", "fail", f"{flight.descent_rate:.1f} m/s", f"≤ {DESCENT_WARN:g} m/s",
-                         flight.descent_rate, DESCENT_WARN, "m/s",
-                         f"No recovery device: it falls at {flight.descent_rate:.0f} m/s (NAR safety code: use a "
-                         "parachute or streamer)."))
+        out.append(_descent("fail", rate, f"No recovery device: it falls at {rate:.0f} m/s (NAR safety code: use a "
+                                          "parachute or streamer)."))
     else:
-        rate = flight.descent_rate
         slip = _size_slip(rocket, rate) if rate > DESCENT_WARN else None
         if slip is not None:   # a size written in another unit than the file's: an everyday slip, no-go
-            out.append(Check("descent_rate", "fail", f"{rate:.1f} m/s", f"≤ {DESCENT_WARN:g} m/s", rate,
-                             DESCENT_WARN, "m/s", slip))
+            out.append(_descent("fail", rate, slip))
         elif rate > DESCENT_WARN:
-            out.append(Check("descent_rate", "warn", f"{rate:.1f} m/s", f"≤ {DESCENT_WARN:g} m/s", rate,
-                             DESCENT_WARN, "m/s",
-                             f"It lands at {rate:.1f} m/s: {_goal_parachute(a, rate)} gives {DESCENT_GOAL:g} m/s."))
+            out.append(_descent("warn", rate, f"It lands at {rate:.1f} m/s: {_goal_parachute(a, rate)} gives "
+                                              f"{DESCENT_GOAL:g} m/s."))
         else:
-            out.append(Check("descent_rate", "pass", f"{rate:.1f} m/s", f"≤ {DESCENT_WARN:g} m/s", rate,
-                             DESCENT_WARN, "m/s",
-                             f"It lands at {rate:.1f} m/s under the {rocket.recovery.kind}."))
+            out.append(_descent("pass", rate, f"It lands at {rate:.1f} m/s under the {rocket.recovery.kind}."))
     # A drogue-less dual deploy falls free to its main; one set above the first event opens there at once
     free_fall = (main is not None or never is not None) and rocket.drogue is None and not high
     if free_fall:   # nothing opens at the first event
@@ -597,11 +591,16 @@ def _descent_without_main(rocket, rate: float) -> Check:
     judged as any descent, or with no drogue a free fall, as with no recovery device. No larger parachute
     is advised: the main it carries would do, opening in time."""
     if rocket.drogue is None:
-        return Check("descent_rate", "fail", f"{rate:.1f} m/s", f"≤ {DESCENT_WARN:g} m/s", rate, DESCENT_WARN, "m/s",
-                     f"It lands falling free at {rate:.0f} m/s: it has no drogue, and its main never opens.")
-    return Check("descent_rate", "warn" if rate > DESCENT_WARN else "pass", f"{rate:.1f} m/s",
-                 f"≤ {DESCENT_WARN:g} m/s", rate, DESCENT_WARN, "m/s",
-                 f"It lands at {rate:.1f} m/s under the drogue alone, as its main never opens.")
+        return _descent("fail", rate, f"It lands falling free at {rate:.0f} m/s: it has no drogue, and its main "
+                                      "never opens.")
+    return _descent("warn" if rate > DESCENT_WARN else "pass", rate,
+                    f"It lands at {rate:.1f} m/s under the drogue alone, as its main never opens.")
+
+
+def _descent(status: str, rate: float, message: str) -> Check:
+    """The descent_rate check of a landing at ``rate`` m/s against DESCENT_WARN."""
+    return Check("descent_rate", status, f"{rate:.1f} m/s", f"≤ {DESCENT_WARN:g} m/s", rate, DESCENT_WARN, "m/s",
+                 message)
 
 
 def _opening(a, name: str, v: float, said: str, advice: str | None) -> Check:
