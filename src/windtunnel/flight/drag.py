@@ -486,22 +486,21 @@ def _body_areas(segments, a_ref: float, finish_of, wet: dict, count: int,
     nose_p, stag, base = 0.0, 0.0, 0.0
     ahead = None                           # the segment before, whose base a step down is (OpenRocket calculateBaseCD)
     for seg in segments:
-        own = not seg.drag_given           # its drag typed in: none of its own terms (drag_overrides has its C_D)
-        if own:
+        # A radius jump between segments is a small base (aft: the segment before's) or a blunt face (forward).
+        if seg.r_fore < previous_r and ahead is not None and not ahead.drag_given:   # an inline pod's parent has
+            base += math.pi * (previous_r**2 - seg.r_fore**2)                          # its own base
+        if not seg.drag_given:      # its drag typed in: none of its own terms (drag_overrides has its C_D)
             area, phi = _surface(seg)
             name = finish_of(seg)
             wet[name] = wet.get(name, 0.0) + count * area
-        # A radius jump between segments is a blunt face (forward) or a small base (aft).
-        if seg.r_fore > previous_r:
-            stag += math.pi * (seg.r_fore**2 - previous_r**2) if own else 0.0
-        elif seg.r_fore < previous_r and ahead is not None and not ahead.drag_given:   # an inline pod's parent has
-            base += math.pi * (previous_r**2 - seg.r_fore**2)                          # its own base
-        if own and seg.r_aft > seg.r_fore:      # nose or shoulder: Hoerner's 0.8 sin²φ at the aft joint angle
-            nose_p += 0.8 * math.sin(phi) ** 2 * math.pi * (seg.r_aft**2 - seg.r_fore**2) / a_ref
-        elif own and seg.r_aft < seg.r_fore:    # boattail: base drag × 1, (3 − γ)/2 or 0 by γ = l/(d_fore − d_aft)
-            gamma = seg.length / (2.0 * (seg.r_fore - seg.r_aft))
-            weight = 1.0 if gamma <= 1.0 else 0.0 if gamma >= 3.0 else (3.0 - gamma) / 2.0
-            base += weight * math.pi * (seg.r_fore**2 - seg.r_aft**2)
+            if seg.r_fore > previous_r:
+                stag += math.pi * (seg.r_fore**2 - previous_r**2)
+            if seg.r_aft > seg.r_fore:      # nose or shoulder: Hoerner's 0.8 sin²φ at the aft joint angle
+                nose_p += 0.8 * math.sin(phi) ** 2 * math.pi * (seg.r_aft**2 - seg.r_fore**2) / a_ref
+            elif seg.r_aft < seg.r_fore:    # boattail: base drag × 1, (3 − γ)/2 or 0 by γ = l/(d_fore − d_aft)
+                gamma = seg.length / (2.0 * (seg.r_fore - seg.r_aft))
+                weight = 1.0 if gamma <= 1.0 else 0.0 if gamma >= 3.0 else (3.0 - gamma) / 2.0
+                base += weight * math.pi * (seg.r_fore**2 - seg.r_aft**2)
         previous_r, ahead = seg.r_aft, seg
     if segments and not segments[-1].drag_given:
         base += math.pi * previous_r**2     # the aft end

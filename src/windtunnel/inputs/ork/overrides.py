@@ -58,9 +58,14 @@ def _part(m, ref) -> mass_mod.Part:
     return mass_part(m.out.masses[i])
 
 
+def _lists(m) -> dict[str, list]:
+    """The mapper's lists of parts in the airflow, by a reference's kind (every kind but ``mass``)."""
+    return {"seg": m.out.segments, "fin": m.out.fins, "lug": m.out.lugs, "tube": m.out.tube_fins}
+
+
 def _set(m, ref, mass: float, cg: float) -> None:
     kind, i = ref
-    lists = {"seg": m.out.segments, "fin": m.out.fins, "lug": m.out.lugs, "tube": m.out.tube_fins}
+    lists = _lists(m)
     if kind in lists:
         item = lists[kind][i]
         lists[kind][i] = replace(item, structure=replace(item.structure, mass=mass, cg=cg))
@@ -141,10 +146,10 @@ def drag(m, el, own: list, subtree: list) -> None:
               "typed-in C_D only for a part in the airflow or an assembly, not a part inside the airframe")
         return
     inside = flag(el, "overridesubcomponentscd", flag(el, "overridesubcomponents"))
+    lists = _lists(m)
     for kind, i in subtree if inside else own:
-        parts = {"seg": m.out.segments, "fin": m.out.fins, "lug": m.out.lugs, "tube": m.out.tube_fins}.get(kind)
-        if parts is not None:
-            parts[i] = replace(parts[i], drag_given=True)
+        if kind in lists:
+            lists[kind][i] = replace(lists[kind][i], drag_given=True)
     if inside:   # a component inside it has no override of its own any more
         within = {id(e) for e in el.iter() if e is not el}
         for e, inner, _ in m.drag_overrides:
@@ -165,8 +170,8 @@ def _instances(m, el, own: list) -> int:
     count; LaunchLug and RailButton, one part each; a body component or a stage, 1."""
     if el.tag in ("launchlug", "railbutton"):
         return max(sum(kind == "lug" for kind, _ in own), 1)
-    lists = {"fin": m.out.fins, "tube": m.out.tube_fins}
-    return max(sum(lists[kind][i].count for kind, i in own if kind in lists), 1)
+    lists = _lists(m)
+    return max(sum(lists[kind][i].count for kind, i in own if kind in ("fin", "tube")), 1)
 
 
 def ignore_rocket_level(m, rocket_el) -> None:
