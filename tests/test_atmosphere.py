@@ -1,7 +1,11 @@
 """US Standard Atmosphere 1976 against its published table, and the launch-site options."""
 import math
 
+from pathlib import Path
+
 import pytest
+
+from windtunnel import load
 
 from windtunnel.flight.atmosphere import R_AIR, Atmosphere, standard
 
@@ -52,29 +56,53 @@ def test_site_altitude_shifts_the_origin():
     assert site.state(500.0).pressure == pytest.approx(Atmosphere().state(2000.0).pressure)
 
 
-def test_ground_temperature_offsets_the_standard_day():
+def geopotential(z):
+    return 6356766.0 * z / (6356766.0 + z)      # USSA76 eq. 18
+
+
+def test_ground_temperature_sets_the_site_and_the_line_to_the_tropopause():
     hot = Atmosphere.at_site(0.0, temperature=273.15 + 35.0)
     s, std = hot.state(0.0), Atmosphere().state(0.0)
     assert s.temperature == pytest.approx(308.15)
-    assert s.pressure == pytest.approx(std.pressure)            # ISA + ΔT keeps the pressure
+    assert s.pressure == pytest.approx(std.pressure)            # the site keeps its standard pressure
     assert s.density == pytest.approx(std.pressure / (R_AIR * 308.15))
     assert s.speed_of_sound == pytest.approx(math.sqrt(1.4 * R_AIR * 308.15))
-    assert hot.state(1000.0).temperature == pytest.approx(Atmosphere().state(1000.0).temperature + 20.0)
+    # OpenRocket's ExtendedISAModel: linear from the ground's 308.15 K to 216.65 K at (geopotential) 11 km ...
+    for z in (1000.0, 5000.0, 10000.0):
+        assert hot.state(z).temperature == pytest.approx(308.15 - 91.5 * geopotential(z) / 11000.0, abs=1e-9)
+    # ... and the standard day's temperatures above it, where a ground's warmth does not reach
+    for z in (11100.0, 15000.0, 25000.0, 40000.0):
+        assert hot.state(z).temperature == pytest.approx(standard(z)[0], abs=1e-9)
+
+
+def test_below_a_site_the_same_line_continues_to_sea_level():
+    site, ground = 1400.556, 310.9277777777778     # a team's 37.8 °C Spaceport day (OpenRocket 23.09 stored)
+    atm = Atmosphere.at_site(site, ground)
+    lapse = (216.65 - ground) / (11000.0 - geopotential(site))
+    assert lapse * 1000.0 == pytest.approx(-9.82, abs=0.005)          # not the standard −6.5 K/km
+    assert atm.state(-site).temperature == pytest.approx(ground - lapse * geopotential(site), abs=1e-9)
+    assert atm.state(-site).pressure > atm.state(0.0).pressure
+
+
+@pytest.mark.parametrize("site", [0.0, 1400.556, -300.0, 4000.0])
+def test_the_standard_day_is_unchanged_by_a_site(site):
+    """ΔT = 0 takes the standard day's own path: every number equal to ``standard`` at the same altitude."""
+    atm = Atmosphere.at_site(site, standard(site)[0])
+    assert atm.temperature_offset == 0.0
+    for height in (0.0, 700.0, 9000.0, 30000.0):
+        assert (atm.state(height).temperature, atm.state(height).pressure) == standard(site + height)
 
 
 @pytest.mark.parametrize("site,ground_c", [(1400.556, 37.78), (0.0, -20.0), (4000.0, 10.0)])
 def test_a_hot_or_cold_days_air_is_in_hydrostatic_balance(site, ground_c):
     """dp/dH = −ρ g0 (H geopotential, USSA76 eq. 18) integrated here by quadrature of our own temperatures from
-    the site's (standard) pressure, up to 16 km through the tropopause: our pressure within 1e-6. Before, the
-    standard pressure was kept at every height under the shifted temperature, which is no column of air: on a
-    team's hot Spaceport day (1401 m, 37.8 °C; OpenRocket's stored flight 9534 m) it left the air 12 % thin at
-    9.4 km, and the flight 5.3 % high (2.0 % now; OpenRocket's own hot-day lapse, 9.3 K/km in its stored air
-    temperatures, makes the rest)."""
+    the site's (standard) pressure, up to 16 km through the tropopause: our pressure within 1e-6. (Keeping the
+    standard pressure at every height under a warmer temperature is no column of air: on a team's hot Spaceport
+    day, 1401 m and 37.8 °C, it left the air 12 % thin at 9.4 km and the flight 5.3 % over OpenRocket's.)"""
     from scipy.integrate import quad
     atm = Atmosphere.at_site(site, 273.15 + ground_c)
     p0 = atm.state(0.0).pressure
     assert p0 == pytest.approx(Atmosphere(site_altitude=site).state(0.0).pressure)   # the site's own: standard
-    geopotential = lambda z: 6356766.0 * z / (6356766.0 + z)       # noqa: E731
     for height in (500.0, 3600.0, 8000.0, 16000.0 - site):
         z = site + height
         # ∫ dH / T over geopotential height, T of each geometric height our model gives
@@ -85,3 +113,37 @@ def test_a_hot_or_cold_days_air_is_in_hydrostatic_balance(site, ground_c):
         assert atm.state(height).pressure == pytest.approx(expected, rel=1e-6), height
         rho = atm.fast(height)[0]
         assert rho == pytest.approx(expected / (R_AIR * atm.state(height).temperature), rel=1e-6)
+
+
+def test_hydrostatic_balance_by_finite_differences():
+    """dp/dz = −ρ g(z) at geometric heights, g = g0 (r0/(r0 + z))² (the gravity USSA76's geopotential stands
+    for), by central differences of our own pressures: within 1e-6 of ρ g, below, through and above the tropopause."""
+    atm = Atmosphere.at_site(1400.556, 310.9277777777778)
+    for height in (-1000.0, 10.0, 5000.0, 9617.0, 9700.0, 20000.0):
+        step = 0.5
+        dp = (atm.state(height + step).pressure - atm.state(height - step).pressure) / (2 * step)
+        z = 1400.556 + height
+        g = 9.80665 * (6356766.0 / (6356766.0 + z)) ** 2
+        assert -dp == pytest.approx(atm.state(height).density * g, rel=1e-6), height
+
+
+SAC = Path("/tmp/corpus2/ericcadar_sac2025_o5500_23.09.ork")   # EricCadar/LRA-OpenRocket (no licence: not in data)
+
+
+@pytest.mark.skipif(not SAC.exists(), reason="the team's SAC 2025 .ork is not here")
+def test_a_hot_spaceport_flight_reaches_openrockets_stored_apogee():
+    """A team's O5500 to 9.5 km on a 37.8 °C day at 1401 m, flown rigid in the conditions OpenRocket stored with
+    its simulation: within 1 % of its stored apogee (9534 m; ours 9561 m, +0.3 %). The column shifted by the same
+    ΔT at every height reached 9726 m (+2.0 %), its upper air 6 % too thin. 1 %: the tolerance of the other stored
+    flights (drag build-up and motor alike differ from OpenRocket's by about that)."""
+    from windtunnel.flight.rail import Launch
+    from windtunnel.flight.trajectory import fly
+    from windtunnel.flight.wind import Wind
+    from windtunnel.inputs.ork import container
+    sim = next(iter(container.parse(str(SAC)).find("simulations")))
+    number = lambda key: float(sim.findtext("conditions/" + key))    # noqa: E731
+    air = Atmosphere.at_site(number("launchaltitude"), number("atmosphere/basetemperature"))
+    launch = Launch(rail_length=number("launchrodlength"), angle=math.radians(number("launchrodangle")),
+                    atmosphere=air, wind=Wind(number("windaverage")))
+    stored = float(sim.find("flightdata").get("maxaltitude"))
+    assert fly(load(SAC), launch, method="rigid").apogee.altitude == pytest.approx(stored, rel=0.01)

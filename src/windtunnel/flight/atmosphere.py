@@ -8,12 +8,20 @@ The ``ambiance`` package (ICAO 1993, identical to USSA76 below 32 km) was weighe
 0.3 ms a call, and a flight asks the atmosphere a few thousand times. The tests compare these values with
 the published USSA76 table instead.
 
-A launch site is an altitude above sea level and a temperature offset ΔT from the standard day: the site's
-pressure is the standard one at its altitude, the temperature is shifted by ΔT at every height, and the pressure
-above the site follows from hydrostatic balance (dp/dz = −ρ g) in that shifted column, the layer formulas with
-Tb + ΔT, as OpenRocket's ExtendedISAModel builds its air up from the launch site. (Keeping the standard pressure
-at every height, aviation's "ISA + ΔT" in pressure altitude, is not that column at geometric heights: on a
-+32 K day it left the air 5 % thin at 5 km and 12 % at 9.4 km, and a 10 km flight 5 % high.)
+A launch site is an altitude above sea level and a ground temperature (kept as its offset ΔT from the standard
+day there), and its air is the column OpenRocket's ExtendedISAModel builds (core/.../atmosphere/ExtendedISAModel.java,
+the model OpenRocket's users compare our flights with): from the site's temperature the temperature falls linearly
+to the standard 216.65 K at the tropopause (11 km), lapse L = (216.65 − T_site)/(11000 − H_site), the same line
+extended below the site to sea level; the standard layers above 11 km; the site's pressure the standard one at its
+altitude and the pressure everywhere hydrostatic (dp/dH = −ρ g0) through that column. Shifting the standard
+temperature by ΔT at every height instead (the column before) carried a 37.8 °C Spaceport ground into the
+stratosphere, which varies far less than the surface does; it left a team's O5500 flight to 9.5 km 2.0 % over
+OpenRocket's stored apogee.
+
+Heights: the layers are in geopotential height H, as USSA76's (and so the standard day, ΔT = 0, is exactly the
+USSA76 column above, not a number changed). OpenRocket puts the same layer bounds at geometric heights with
+constant g0: at 9.5 km above a 1401 m site on a 37.8 °C day the two columns differ by 0.18 K and 0.2 % in density
+(geopotential is the right one of the two: it is the height gravity's fall with altitude makes hydrostatic).
 """
 from __future__ import annotations
 
@@ -40,11 +48,11 @@ _GMR = G0 / R_AIR
 SEA_LEVEL_PRESSURE = 101325.0   # Pa, USSA76
 
 
-def _base_pressures(offset: float = 0.0) -> tuple[float, ...]:
-    """The layers' base pressures from sea level up, hydrostatic, in the column ``offset`` K off the standard day."""
+def _base_pressures(layers=_LAYERS) -> tuple[float, ...]:
+    """The base pressures of ``layers`` from sea level up, hydrostatic, from the standard sea-level pressure."""
     pressures = [SEA_LEVEL_PRESSURE]
-    for (hb, tb, lapse), (h_next, _, _) in zip(_LAYERS, _LAYERS[1:]):
-        pressures.append(_layer_pressure(pressures[-1], tb + offset, lapse, h_next - hb))
+    for (hb, tb, lapse), (h_next, _, _) in zip(layers, layers[1:]):
+        pressures.append(_layer_pressure(pressures[-1], tb, lapse, h_next - hb))
     return tuple(pressures)
 
 
@@ -60,25 +68,33 @@ _T0, _LAPSE0 = _LAYERS[0][1], _LAYERS[0][2]
 _EXPONENT0 = _GMR / _LAPSE0
 
 
-def column_pressures(site_altitude: float, offset: float) -> tuple[float, ...]:
-    """The layers' base pressures of the standard day shifted by ``offset`` K, hydrostatic, scaled so that the
-    pressure at ``site_altitude`` is the standard day's there (hydrostatic balance is kept by any scale)."""
+def site_column(site_altitude: float, offset: float) -> tuple[tuple, tuple[float, ...]]:
+    """(layers, base pressures) of OpenRocket's extended ISA (ExtendedISAModel) for a site at ``site_altitude`` m
+    whose ground is ``offset`` K off the standard day: the first layer the line from the site's temperature to
+    216.65 K at the tropopause, extended down to sea level; the pressures hydrostatic, scaled so that the site's
+    pressure is the standard day's there (hydrostatic balance is kept by any scale)."""
     if offset == 0.0:
-        return _PRESSURES
-    shifted = _base_pressures(offset)
-    scale = standard(site_altitude)[1] / column(site_altitude, offset, shifted)[1]
-    return tuple(p * scale for p in shifted)
+        return _LAYERS, _PRESSURES
+    h_site = R0 * site_altitude / (R0 + site_altitude)
+    t_site = standard(site_altitude)[0] + offset
+    lapse = (_LAYERS[1][1] - t_site) / (_TROPOPAUSE - h_site)
+    if abs(lapse) < 1e-9:     # a ground at the tropopause's 216.65 K: the isothermal limit (< 1e-5 K off)
+        lapse = 0.0
+    layers = ((0.0, t_site - lapse * h_site, lapse),) + _LAYERS[1:]
+    unscaled = _base_pressures(layers)
+    scale = standard(site_altitude)[1] / column(site_altitude, layers, unscaled)[1]
+    return layers, tuple(p * scale for p in unscaled)
 
 
-def column(z: float, offset: float, pressures: tuple[float, ...]) -> tuple[float, float]:
-    """(temperature K, pressure Pa) at geometric altitude ``z`` in the column ``offset`` K off the standard day
-    with layer base ``pressures`` (``column_pressures``)."""
+def column(z: float, layers, pressures: tuple[float, ...]) -> tuple[float, float]:
+    """(temperature K, pressure Pa) at geometric altitude ``z`` in the column of ``layers`` (base geopotential
+    height, temperature, lapse) with base ``pressures`` (``site_column``)."""
     h = R0 * z / (R0 + z)
-    i = len(_LAYERS) - 1
-    while i > 0 and h < _LAYERS[i][0]:
+    i = len(layers) - 1
+    while i > 0 and h < layers[i][0]:
         i -= 1
-    hb, tb, lapse = _LAYERS[i]
-    return tb + offset + lapse * (h - hb), _layer_pressure(pressures[i], tb + offset, lapse, h - hb)
+    hb, tb, lapse = layers[i]
+    return tb + lapse * (h - hb), _layer_pressure(pressures[i], tb, lapse, h - hb)
 
 
 def standard(z: float) -> tuple[float, float]:
@@ -89,19 +105,19 @@ def standard(z: float) -> tuple[float, float]:
     h = R0 * z / (R0 + z)    # geopotential altitude (USSA76 eq. 18)
     if h < _TROPOPAUSE:      # the first layer, where every model rocket flies: _layer_pressure inlined
         return _T0 + _LAPSE0 * h, _PRESSURES[0] * (_T0 / (_T0 + _LAPSE0 * h)) ** _EXPONENT0
-    return column(z, 0.0, _PRESSURES)
+    return column(z, _LAYERS, _PRESSURES)
 
 
-def standard_array(z, offset: float = 0.0, pressures: tuple[float, ...] = _PRESSURES) -> tuple:
-    """``standard`` for an array of altitudes (post-processing a flight's samples); with ``offset`` and its
-    ``pressures`` (``column_pressures``), the shifted column's."""
+def standard_array(z, layers=_LAYERS, pressures: tuple[float, ...] = _PRESSURES) -> tuple:
+    """``standard`` for an array of altitudes (post-processing a flight's samples); with ``layers`` and their
+    ``pressures`` (``site_column``), that column's."""
     import numpy as np
     z = np.asarray(z, dtype=float)
     h = R0 * z / (R0 + z)
-    bases = np.array([layer[0] for layer in _LAYERS])
-    i = np.clip(np.searchsorted(bases, h, side="right") - 1, 0, len(_LAYERS) - 1)
-    hb, tb = bases[i], np.array([layer[1] for layer in _LAYERS])[i] + offset
-    lapse, pb = np.array([layer[2] for layer in _LAYERS])[i], np.array(pressures)[i]
+    bases = np.array([layer[0] for layer in layers])
+    i = np.clip(np.searchsorted(bases, h, side="right") - 1, 0, len(layers) - 1)
+    hb, tb = bases[i], np.array([layer[1] for layer in layers])[i]
+    lapse, pb = np.array([layer[2] for layer in layers])[i], np.array(pressures)[i]
     t = tb + lapse * (h - hb)
     flat = lapse == 0.0
     safe = np.where(flat, 1.0, lapse)
@@ -133,11 +149,14 @@ class State:
 class Atmosphere:
     """The air at a launch site: heights passed to its methods are above the site (launch-pad level)."""
     site_altitude: float = 0.0       # m above sea level
-    temperature_offset: float = 0.0  # K added to the standard temperature at every height
-    _pressures: tuple = field(default=_PRESSURES, init=False, repr=False, compare=False)   # column_pressures
+    temperature_offset: float = 0.0  # K: the ground's temperature less the standard day's at the site
+    _layers: tuple = field(default=_LAYERS, init=False, repr=False, compare=False)         # site_column
+    _pressures: tuple = field(default=_PRESSURES, init=False, repr=False, compare=False)   # site_column
 
     def __post_init__(self):
-        object.__setattr__(self, "_pressures", column_pressures(self.site_altitude, self.temperature_offset))
+        layers, pressures = site_column(self.site_altitude, self.temperature_offset)
+        object.__setattr__(self, "_layers", layers)
+        object.__setattr__(self, "_pressures", pressures)
 
     @classmethod
     def at_site(cls, altitude: float = 0.0, temperature: float | None = None) -> "Atmosphere":
@@ -161,12 +180,12 @@ class Atmosphere:
     def _air(self, z: float) -> tuple[float, float]:
         if self.temperature_offset == 0.0:
             return standard(z)
-        return column(z, self.temperature_offset, self._pressures)
+        return column(z, self._layers, self._pressures)
 
     def fast_array(self, height):
         """``fast`` for an array of heights above the site."""
         import numpy as np
-        t, pressure = standard_array(self.site_altitude + np.asarray(height, dtype=float), self.temperature_offset,
+        t, pressure = standard_array(self.site_altitude + np.asarray(height, dtype=float), self._layers,
                                      self._pressures)
         rho = pressure / (R_AIR * t)
         return rho, np.sqrt(GAMMA * R_AIR * t), SUTHERLAND_BETA * t**1.5 / (t + SUTHERLAND_S) / rho
