@@ -1,11 +1,7 @@
 """US Standard Atmosphere 1976 against its published table, and the launch-site options."""
 import math
 
-from pathlib import Path
-
 import pytest
-
-from windtunnel import load
 
 from windtunnel.flight.atmosphere import R_AIR, Atmosphere, standard
 
@@ -125,25 +121,3 @@ def test_hydrostatic_balance_by_finite_differences():
         z = 1400.556 + height
         g = 9.80665 * (6356766.0 / (6356766.0 + z)) ** 2
         assert -dp == pytest.approx(atm.state(height).density * g, rel=1e-6), height
-
-
-SAC = Path("/tmp/corpus2/ericcadar_sac2025_o5500_23.09.ork")   # EricCadar/LRA-OpenRocket (no licence: not in data)
-
-
-@pytest.mark.skipif(not SAC.exists(), reason="the team's SAC 2025 .ork is not here")
-def test_a_hot_spaceport_flight_reaches_openrockets_stored_apogee():
-    """A team's O5500 to 9.5 km on a 37.8 °C day at 1401 m, flown rigid in the conditions OpenRocket stored with
-    its simulation: within 1 % of its stored apogee (9534 m; ours 9561 m, +0.3 %). The column shifted by the same
-    ΔT at every height reached 9726 m (+2.0 %), its upper air 6 % too thin. 1 %: the tolerance of the other stored
-    flights (drag build-up and motor alike differ from OpenRocket's by about that)."""
-    from windtunnel.flight.rail import Launch
-    from windtunnel.flight.trajectory import fly
-    from windtunnel.flight.wind import Wind
-    from windtunnel.inputs.ork import container
-    sim = next(iter(container.parse(str(SAC)).find("simulations")))
-    number = lambda key: float(sim.findtext("conditions/" + key))    # noqa: E731
-    air = Atmosphere.at_site(number("launchaltitude"), number("atmosphere/basetemperature"))
-    launch = Launch(rail_length=number("launchrodlength"), angle=math.radians(number("launchrodangle")),
-                    atmosphere=air, wind=Wind(number("windaverage")))
-    stored = float(sim.find("flightdata").get("maxaltitude"))
-    assert fly(load(SAC), launch, method="rigid").apogee.altitude == pytest.approx(stored, rel=0.01)

@@ -350,10 +350,10 @@ def render(rocket, launch, drag, flight, hand) -> str:
              f"  {_air(launch, f.method)}"
              + (f"; rail leaning towards {launch.rail_bearing:g}°" if launch.angle else ""),
              "",
-             f"  {'':<20}{'with drag (' + f.method + ')':<38}memo hand method, no drag"]
+             f"  {'':<20}{'with drag (' + f.method + ')':<36}  memo hand method, no drag"]
 
     def row(label, numeric, memo=""):
-        lines.append(f"  {label:<20}{numeric:<38}{memo}".rstrip())
+        lines.append(f"  {label:<20}{numeric:<36}  {memo}".rstrip())   # a long number still apart from the memo's
 
     dyn = f.dynamics
     lu = rocket.length_unit
