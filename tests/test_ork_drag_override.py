@@ -160,3 +160,89 @@ def test_a_fin_sets_typed_in_cd_counts_once_per_fin(tmp_path):
     rocket = load(write(tmp_path, _overridden(sparse_xml(), "trapezoidfinset", 0.1, False)))
     assert rocket.drag_overrides == (DragOverride("Fins", pytest.approx(0.3)),) and rocket.fins[0].drag_given
     assert not rocket.body[1].drag_given
+
+
+def _pods_typed_in(tmp_path, typed: dict, name: str):
+    """The pods reference .ork with each named component's C_D typed in (name → (C_D, with its subcomponents))."""
+    from windtunnel.inputs.ork import container
+    from test_ork_stored_flights import PODS
+    root = container.parse(PODS)
+    for el in [e for e in root.iter() if e.findtext("name") in typed]:
+        cd, inside = typed[el.findtext("name")]
+        ET.SubElement(el, "overridecd").text = repr(cd)
+        ET.SubElement(el, "overridesubcomponentscd").text = "true" if inside else "false"
+    return load(write(tmp_path, ET.tostring(root, encoding="unicode"), name))
+
+
+def test_a_stage_typed_in_whole_covers_its_pods_too(tmp_path):
+    """OpenRocket's isCDOverriddenByAncestor walks up through a pod set: a stage typed in at 0.3 for all its parts
+    is 0.3 at every Mach with pod sets inside (before, the pods' own drag came on top: 0.472 at Mach 0.3); the pod
+    set's own override is an inner one, not used, and said, as its pod's tube's is under it."""
+    rocket = _pods_typed_in(tmp_path, {"Sustainer": (0.3, True), "Wing pods": (0.1, True), "Pod body": (0.05, False)},
+                            "stage.ork")
+    assert rocket.drag_overrides == (DragOverride("Sustainer", 0.3),)
+    assert all(p.drag_given for pod in rocket.pods for p in pod.body + pod.fins)
+    model = drag_mod.build(rocket)
+    for mach in MACHS:
+        assert model.cd(mach, _reynolds(rocket, mach)) == pytest.approx(0.3, abs=1e-15)
+    said = " ".join(rocket.warnings)
+    for inner, outer in (("Wing pods", "Sustainer"), ("Pod body", "Wing pods")):
+        assert f"{inner}: its drag coefficient override is not used: {outer}'s covers every part inside it" in said
+
+
+def test_a_tube_typed_in_whole_covers_the_pod_sets_it_holds(tmp_path):
+    """The Airframe tube holds both pod sets: typed in at 0.3 with its subcomponents, and the nose cone (with its
+    cockpit fin) at 0.1 with its own, nothing of the rocket is built: 0.1 + 0.3 at every Mach."""
+    rocket = _pods_typed_in(tmp_path, {"Airframe": (0.3, True), "Nose Cone": (0.1, True)}, "tube.ork")
+    assert {o.name: o.cd for o in rocket.drag_overrides} == {"Airframe": 0.3, "Nose Cone": 0.1}
+    assert [pod.name for pod in rocket.pods] == ["Wing pods", "Horizontal stab pod"]
+    assert all(p.drag_given for pod in rocket.pods for p in pod.body + pod.fins)
+    model = drag_mod.build(rocket)
+    for mach in MACHS:
+        assert model.cd(mach, _reynolds(rocket, mach)) == pytest.approx(0.1 + 0.3, abs=1e-15)
+
+
+def test_a_pod_sets_typed_in_cd_is_said_once_by_name_with_its_pods(tmp_path):
+    # The pod set's line names it once and says the count, as a fin set's says its fins; a pod's part, every pod's.
+    rocket = _pods_typed_in(tmp_path, {"Wing pods": (0.1, False), "Pod body": (0.05, False)}, "said.ork")
+    assert [w[:w.index("):") + 2] for w in rocket.warnings if "typed in" in w] == [
+        "Wing pods: Pod body: drag coefficient 0.05 typed in (<overridecd>), counted for each of the 2 pods "
+        "(0.05 × 2 = 0.1 in all):",
+        "Wing pods: drag coefficient 0.1 typed in (<overridecd>), counted for each of its 2 pods (0.1 × 2 = 0.2 in all):"]
+    assert {o.name: o.cd for o in rocket.drag_overrides} == {"Pod body": 0.1, "Wing pods": 0.2}
+    fins = load(write(tmp_path, _overridden(sparse_xml(), "trapezoidfinset", 0.1, False)))
+    assert any(w.startswith("Fins: drag coefficient 0.1 typed in (<overridecd>), counted for each of its 3 fins "
+                            "(0.1 × 3 = 0.3 in all): ") for w in fins.warnings)
+
+
+# The script rocket's tube with a lug, and a pod set of two pods reaching 60 mm behind the tail (two 80 mm tubes).
+LUG_AND_LONG_PODS = (
+    "<launchlug><name>Lug</name><length>0.05</length><radius>0.003</radius></launchlug>"
+    "<podset><name>Pods</name><instancecount>2</instancecount><radiusoffset method='free'>0.03</radiusoffset>"
+    "<axialoffset method='bottom'>0.06</axialoffset><subcomponents>"
+    "<bodytube><name>Pod fore</name><length>0.08</length><radius>0.0095</radius></bodytube>"
+    "<bodytube><name>Pod aft</name><length>0.08</length><radius>0.0095</radius></bodytube>"
+    "</subcomponents></podset>")
+
+
+@pytest.mark.parametrize("typed", ["launchlug", "bodytube:Pod fore"])
+def test_the_bodys_fineness_is_the_main_bodys_whatever_is_typed_in(tmp_path, typed):
+    """f_B = L/d of the body friction's (1 + 1/(2 f_B)) (Niskanen eq. 3.84) is the main body's, nose tip to tail
+    (0.4 m), as with nothing typed in, though the pods reach 0.46 m: a lug typed in leaves the body's friction term
+    as it was; a pod's fore tube typed in takes its own area out, nothing else. The wetted areas by hand: the cone
+    π R √(R² + L²), the tubes 2π r l."""
+    tag, _, name = typed.partition(":")
+    text = sparse_xml(LUG_AND_LONG_PODS)
+    root = ET.fromstring(text)
+    el = next(e for e in root.iter(tag) if not name or e.findtext("name") == name)
+    ET.SubElement(el, "overridecd").text = "0.2"
+    rocket = load(write(tmp_path, ET.tostring(root, encoding="unicode")))
+    plain = load(write(tmp_path, text, "plain.ork"))
+    assert max(s.x1 for s in plain.pods[0].body) == pytest.approx(0.46)
+    R, d = 0.0125, 0.025
+    pod_tube = 2 * math.pi * 0.0095 * 0.08
+    wet = math.pi * R * math.hypot(R, 0.1) + 2 * math.pi * R * 0.3 + 2 * pod_tube * (1 if name else 2)
+    model, re = drag_mod.build(rocket), _reynolds(plain, 0.3)
+    assert model.wet_body == pytest.approx(wet * (1 + d / (2 * 0.4)), rel=1e-9)
+    if not name:
+        assert model.terms(0.3, re).friction == drag_mod.build(plain).terms(0.3, re).friction

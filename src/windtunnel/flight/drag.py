@@ -460,11 +460,12 @@ def _built(parts) -> tuple:
 
 
 def _body_span(rocket: Rocket) -> float:
-    """The length of the fineness f_B = L/d: the rocket's, or with some body parts' drag typed in, the span of
-    the others (OpenRocket BarrowmanCalculator.calculateFrictionCD takes f_B over the components it builds)."""
-    segments = rocket.body + tuple(s for p in rocket.pods for s in p.body)
-    built = _built(segments)
-    if len(built) == len(segments) or not built:
+    """The length of the fineness f_B = L/d: the main body's span, nose tip to tail, over the segments whose drag
+    is built (OpenRocket BarrowmanCalculator.calculateFrictionCD takes f_B over the components it builds); the
+    pods never, whatever is typed in (the rule with nothing typed in, pinned by OpenRocket's stored flights). With
+    every segment's drag typed in there is no body friction left: the rocket's length."""
+    built = _built(rocket.body)
+    if not built:
         return rocket.length
     return max(s.x1 for s in built) - min(s.x0 for s in built)
 

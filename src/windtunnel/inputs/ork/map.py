@@ -29,9 +29,9 @@ from . import overrides as ork_overrides, parts as ork_parts, recovery as ork_re
 from .body import BODY_TAGS
 from .elements import name_unread
 from .fins import FIN_TAGS
+from .overrides import POD_TAGS
 from .read import Frame, Reader, kids, name_of
 
-POD_TAGS = ("podset", "parallelstage", "boosterset")
 # Components placed inside a parent, mapped by fn(mapper, el, frame, stage_index, sibling inner tubes).
 HANDLERS = {
     "innertube": ork_parts.inner_tube, "tubecoupler": ork_parts.coupler, "centeringring": ork_parts.ring,
@@ -57,8 +57,9 @@ class _Lists:
     pod_motors: list = field(default_factory=list)   # MotorMount: a pod set's motors, every pod's together (_pod)
     rings: list = field(default_factory=list)        # (x0, x1, hole radius) of each centering ring (parts.ring)
 
-    def mark(self) -> tuple[int, int, int, int, int]:
-        return len(self.segments), len(self.fins), len(self.lugs), len(self.masses), len(self.tube_fins)
+    def mark(self) -> tuple[int, int, int, int, int, int]:
+        return (len(self.segments), len(self.fins), len(self.lugs), len(self.masses), len(self.tube_fins),
+                len(self.pods))
 
 
 class Mapper(Reader):
@@ -74,6 +75,7 @@ class Mapper(Reader):
         self.config: str | None = None      # the flight configuration whose motors are used
         self.partial: Rocket | None = None  # the body alone, for radii at a station
         self.drag_overrides: list = []      # (element, name, C_D) per typed-in drag coefficient (ork_overrides.drag)
+        self.pod_copies = 1                 # a pod set's sub-mapper: its pods, each with the parts mapped once (_pod)
 
     def mass_missing(self, reason: str, motor: str | None = None) -> None:
         """``reason`` in ``incomplete`` and ``mass_only`` (the aerodynamics is whole, the CP stands); ``motor``:
@@ -219,7 +221,7 @@ class Mapper(Reader):
         count = int(limits.check("pod_count", self.whole(el, "instancecount", 2), self.file,   # PodSet: 2
                                  f"{el.tag} '{name}'.instancecount"))
         sub = Mapper(self.file, self.root)
-        sub.config, sub.motor_overrides = self.config, self.motor_overrides
+        sub.config, sub.motor_overrides, sub.pod_copies = self.config, self.motor_overrides, count
         specs = [ork_body.body_spec(sub, c, allow_zero=True) for c in kids(el) if c.tag in BODY_TAGS]
         x = self.place(el, frame, sum(s["length"] for s in specs))
         for spec in specs:
@@ -252,8 +254,7 @@ class Mapper(Reader):
                 ork_motor.motor_mount(sub, mm, seg.name, seg.x1, 1, stage_index, bore=bore)
             own = [("seg", next(i for i, s in enumerate(sub.out.segments) if s is seg))] if seg else []
             ork_overrides.drag(sub, spec["el"], own, own + ork_overrides.refs_since(sub, mark))
-        ork_overrides.drag(sub, el, [], ork_overrides.refs_since(sub, (0, 0, 0, 0, 0)))   # the pod set's own
-        self.drag_overrides += [(e, n, cd * count) for e, n, cd in sub.drag_overrides]   # once per pod
+        self.drag_overrides += sub.drag_overrides   # each once per pod (ork_overrides.drag: pod_copies)
         offset = self._pod_offset(el, frame, sub.out.segments)
         pod = Pod(name, count, offset, math.radians(self.number(el, "angleoffset", 0.0)), tuple(sub.out.segments),
                   tuple(sub.out.fins))
@@ -274,6 +275,7 @@ class Mapper(Reader):
             self.out.masses.append(MassItem(f"{name} parts{' ×' + str(count) if count > 1 else ''}",
                                             props.mass * count, props.cg, props.inertia * count))
         self.warnings += [f"{name}: {w}" for w in sub.warnings]
+        ork_overrides.drag(self, el, [], [("pod", len(self.out.pods) - 1)])   # the pod set's own, once per pod
         self.incomplete += sub.incomplete
         self.mass_only += sub.mass_only             # a pod's motor not found reads as the main one's
         self.motors_missing += sub.motors_missing

@@ -1,7 +1,7 @@
 """OpenRocket's mass, CG and drag coefficient overrides, applied to the parts already mapped.
 
-A part is referred to by ``(kind, index)`` into the mapper's lists (``seg``, ``fin``, ``lug``, ``mass``, ``tube``), so
-an override can rescale a component's own parts or its whole subtree after they are built.
+A part is referred to by ``(kind, index)`` into the mapper's lists (``seg``, ``fin``, ``lug``, ``mass``, ``tube``,
+``pod``), so an override can rescale a component's own parts or its whole subtree after they are built.
 """
 from __future__ import annotations
 
@@ -14,8 +14,9 @@ from .read import flag, name_of
 # The components a typed-in C_D counts for (OpenRocket BarrowmanCalculator.calculateOverrideCD: isAerodynamic(),
 # or a ComponentAssembly): the parts in the airflow (ork/body.BODY_TAGS, ork/fins.FIN_TAGS, lugs, rail buttons,
 # tube fins) and the stages and pod sets; an inner part's override is not used.
+POD_TAGS = ("podset", "parallelstage", "boosterset")   # OpenRocket's PodSet and ParallelStage (map._pod)
 DRAG_TAGS = ("nosecone", "bodytube", "transition", "trapezoidfinset", "ellipticalfinset", "freeformfinset",
-             "launchlug", "railbutton", "tubefinset", "stage", "podset", "parallelstage", "boosterset")
+             "launchlug", "railbutton", "tubefinset", "stage") + POD_TAGS
 
 
 def mass_part(item: MassItem) -> mass_mod.Part:
@@ -35,14 +36,15 @@ def read(m, el) -> tuple[float | None, float | None, bool, bool]:
 
 
 def refs_since(m, mark) -> list[tuple[str, int]]:
-    """The parts added since ``mark`` (``m.out.mark()``)."""
-    s0, f0, l0, m0, t0 = mark
+    """The parts added since ``mark`` (``m.out.mark()``); a pod set's pods as one ``("pod", i)`` each."""
+    s0, f0, l0, m0, t0, p0 = mark
     out = m.out
     return ([("seg", i) for i in range(s0, len(out.segments))]
             + [("tube", i) for i in range(t0, len(out.tube_fins))]
             + [("fin", i) for i in range(f0, len(out.fins))]
             + [("lug", i) for i in range(l0, len(out.lugs))]
-            + [("mass", i) for i in range(m0, len(out.masses))])
+            + [("mass", i) for i in range(m0, len(out.masses))]
+            + [("pod", i) for i in range(p0, len(out.pods))])
 
 
 def _part(m, ref) -> mass_mod.Part:
@@ -105,6 +107,7 @@ def apply(m, el, x0: float, own: list, subtree: list) -> None:
     """OpenRocket's overrides: the component's own mass/CG, or (``overridesubcomponents…``) its subtree's,
     the override acting at the subtree's computed CG unless the CG is overridden too."""
     drag(m, el, own, subtree)
+    subtree = [r for r in subtree if r[0] != "pod"]   # a pod for the drag only: its body and fins keep their mass
     mass, cg, sub_mass, sub_cg = read(m, el)
     if mass is None and cg is None:
         return
@@ -132,11 +135,11 @@ def drag(m, el, own: list, subtree: list) -> None:
     .aerodynamics.BarrowmanCalculator, calculateFrictionCD/PressureCD/BaseCD and calculateOverrideCD): the typed-in
     C_D, on the rocket's reference area and the same at every Mach, is added once per instance (a fin set's fins,
     a tube fin set's tubes, each of a row of lugs or buttons: FlightConfiguration.getActiveInstances lists each
-    getInstanceCount(); a pod set's pods, map._pod), and the
-    component's own friction, pressure and base drag are left out; with ``<overridesubcomponentscd>`` (before
-    OpenRocket 23.09 the one ``<overridesubcomponents>``) every component inside it is left out too, its own
-    override with it (RocketComponent.isCDOverriddenByAncestor). The parts left out are marked ``drag_given``;
-    the C_D goes in ``m.drag_overrides`` (Rocket.drag_overrides)."""
+    getInstanceCount(); a pod set's pods, and a pod's part in every pod: map._pod), and the component's own
+    friction, pressure and base drag are left out; with ``<overridesubcomponentscd>`` (before OpenRocket 23.09
+    the one ``<overridesubcomponents>``) every component inside it is left out too, a pod set's pods included,
+    its own override with it (RocketComponent.isCDOverriddenByAncestor). The parts left out are marked
+    ``drag_given``; the C_D goes in ``m.drag_overrides`` (Rocket.drag_overrides)."""
     if el.find("overridecd") is None:
         return
     name = name_of(el)
@@ -150,6 +153,8 @@ def drag(m, el, own: list, subtree: list) -> None:
     for kind, i in subtree if inside else own:
         if kind in lists:
             lists[kind][i] = replace(lists[kind][i], drag_given=True)
+        elif kind == "pod":   # a pod set inside it: every pod's parts too (isCDOverriddenByAncestor walks up pods)
+            _cover_pod(m, i)
     if inside:   # a component inside it has no override of its own any more
         within = {id(e) for e in el.iter() if e is not el}
         for e, inner, _ in m.drag_overrides:
@@ -157,21 +162,39 @@ def drag(m, el, own: list, subtree: list) -> None:
                 m.say(f"{inner}: its drag coefficient override is not used: {name}'s covers every part inside it "
                       "(as OpenRocket flies it)")
         m.drag_overrides[:] = [o for o in m.drag_overrides if id(o[0]) not in within]
-    n = _instances(m, el, own)
+    n, what = _instances(m, el, own, subtree)
+    counted = ([f"each of its {n} {what}"] if n > 1 else []) + (
+        [f"each of the {m.pod_copies} pods"] if m.pod_copies > 1 else [])   # a part of a pod: in every pod
+    n *= m.pod_copies
     m.drag_overrides.append((el, name, cd * n))
     covers = "it and every part inside it" if inside else "its own parts (those inside it keep theirs)"
-    each = f", counted for each of its {n} instances ({cd * n:g} in all)" if n > 1 else ""
+    each = f", counted for {' in '.join(counted)} ({cd:g} × {n} = {cd * n:g} in all)" if counted else ""
     m.say(f"{name}: drag coefficient {cd:g} typed in (<overridecd>){each}: flown in place of the drag of {covers}, "
           "on the rocket's reference area at every Mach, as OpenRocket flies it")
 
 
-def _instances(m, el, own: list) -> int:
-    """OpenRocket's getInstanceCount() of a component from the parts it became: FinSet and TubeFinSet, their fin
-    count; LaunchLug and RailButton, one part each; a body component or a stage, 1."""
+def _cover_pod(m, i: int) -> None:
+    """Mark every body segment and fin set of pod set ``i`` covered (``drag_given``); a pod's motor mount keeps
+    pointing at its pod (model.MotorMount.pod)."""
+    pod = m.out.pods[i]
+    covered = replace(pod, body=tuple(replace(s, drag_given=True) for s in pod.body),
+                      fins=tuple(replace(f, drag_given=True) for f in pod.fins))
+    m.out.pods[i] = covered
+    m.out.motors[:] = [(index, replace(mount, pod=covered) if mount.pod is pod else mount, where)
+                       for index, mount, where in m.out.motors]
+
+
+def _instances(m, el, own: list, subtree: list) -> tuple[int, str]:
+    """OpenRocket's getInstanceCount() of a component from the parts it became, and what they are: FinSet and
+    TubeFinSet, their fin count; LaunchLug and RailButton, one part each; a pod set, its pods (its subtree, the
+    pod: map._pod); a body component or a stage, 1."""
     if el.tag in ("launchlug", "railbutton"):
-        return max(sum(kind == "lug" for kind, _ in own), 1)
+        return max(sum(kind == "lug" for kind, _ in own), 1), "buttons" if el.tag == "railbutton" else "lugs"
+    if el.tag in POD_TAGS:
+        return sum(m.out.pods[i].count for kind, i in subtree if kind == "pod"), "pods"
     lists = _lists(m)
-    return max(sum(lists[kind][i].count for kind, i in own if kind in ("fin", "tube")), 1)
+    return (max(sum(lists[kind][i].count for kind, i in own if kind in ("fin", "tube")), 1),
+            "tubes" if el.tag == "tubefinset" else "fins")
 
 
 def ignore_rocket_level(m, rocket_el) -> None:
