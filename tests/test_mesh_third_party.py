@@ -135,3 +135,27 @@ def test_a_cone_meeting_its_tube_between_two_stations_is_a_cone(tmp_path, nose_l
     assert not any("no named shape" in w for w in rocket.warnings)
     (cone,) = [c for c in barrowman.barrowman(rocket, mach=0.0).components if c.kind == "nose"]
     assert cone.cn_alpha == pytest.approx(2.0) and cone.cp == pytest.approx(2 / 3 * nose_length, rel=0.01)
+
+
+def test_a_fin_can_whose_fins_run_its_length_is_a_fin_can_not_unround(tmp_path):
+    """Rockit (Giles Hall, OpenSCAD) makes a fin can whose four 2 mm fins run 99 % of its 32 mm tube: the fins
+    covered 8 % of the rays round the axis at every station, a launch lug 5 % more, so the outline's 10th to
+    90th percentile spread (25 % of the radius) called the can "not a body of revolution … two bodies side by
+    side?". Here: four fins 2.5 mm thick on a 12 mm tube, along 55 of its 60 mm (12 % of the rays, a closed
+    form: 4 · 2 · asin(t/2 / r) / 2π); the can is said to be a fin can, its fins measured."""
+    import math
+
+    radius, length, t = 0.012, 0.060, 0.0025
+    share = 4 * 2 * math.asin(t / 2 / radius) / (2 * math.pi)
+    assert share > 0.10                       # more than the 10th–90th percentile spread leaves out
+    x, r = np.array([0.0, 0.0, length, length]), np.array([0.0, radius, radius, 0.0])    # flat ends: no nose
+    fins = windtunnel.model.FinSet(name="fins", count=4, planform=((0.0, 0.0), (0.02, 0.03), (0.045, 0.03),
+                                                                  (0.055, 0.0)),
+                                   x_root_le=length - 0.055, thickness=t, body_radius=radius)
+    tris = np.concatenate([meshing.revolve(x, r, 96)] + [meshing.fin_plate(fins, a) for a in fins.fin_angles()])
+    can = windtunnel.load(write_stl(tmp_path / "fin_can.stl", tris), units="mm")
+    assert can.mesh.info["kind"] == "part"
+    assert can.incomplete and can.incomplete[0].startswith("a fin can alone"), can.incomplete
+    assert len(can.fins) == 1 and can.fins[0].count == 4
+    # Barrowman on the planform drawn: the independent number.
+    assert fins_cn_alpha(can) == pytest.approx(fins_cn_alpha(dataclasses.replace(can, fins=(fins,))), rel=0.03)

@@ -20,7 +20,9 @@ TOUCH = 0.03          # of the body radius: a fin whose inner edge stands furthe
 NOSE_ALONE = 1.5      # body diameters: less than this behind a nose, and no fins: a nose cone alone
 NOT_ROUND = 0.2       # of the body radius: a wider spread of the outline around the axis (10th to 90th
                       # percentile of the rays) is no body of revolution (a 12-sided facet export spreads 3 %,
-                      # a hexagon 12 %, a square 33 %); fins and lugs cover too few rays to matter
+                      # a hexagon 12 %, a square 33 %); the fins' rays are left out (four fins 2 mm thick on a
+                      # 16 mm tube cover 8 % of them, and in a fin can they run its whole length), a lug
+                      # covers too few to matter
 
 
 @dataclass(frozen=True)
@@ -65,11 +67,17 @@ def _unmeasured_fins(rec: Recognition) -> int:
 
 
 def _out_of_round(rec: Recognition) -> float:
-    """The median over the body's stations of the outline's spread around the axis, in body radii."""
+    """The median over the body's stations of the outline's spread around the axis, in body radii, on the
+    rays no fin stands on."""
     inside = rec.radius > 0
     if not inside.any():
         return 0.0
-    lo, hi = np.percentile(rec.envelope[inside], [10, 90], axis=1)
+    envelope = rec.envelope.astype(float)
+    r_max = float(rec.radius.max())
+    for p in rec.protrusions:
+        if is_fin(p, r_max):
+            envelope[np.ix_(p.stations, p.bins)] = np.nan
+    lo, hi = np.nanpercentile(envelope[inside], [10, 90], axis=1)
     return float(np.median((hi - lo) / rec.radius[inside]))
 
 
