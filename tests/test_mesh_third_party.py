@@ -137,6 +137,17 @@ def test_a_cone_meeting_its_tube_between_two_stations_is_a_cone(tmp_path, nose_l
     assert cone.cn_alpha == pytest.approx(2.0) and cone.cp == pytest.approx(2 / 3 * nose_length, rel=0.01)
 
 
+def _fin_can(tmp_path):
+    """A fin can alone: four fins 2.5 mm thick along 55 mm of a 60 mm tube 24 mm across, flat ends (no nose)."""
+    radius, length = 0.012, 0.060
+    x, r = np.array([0.0, 0.0, length, length]), np.array([0.0, radius, radius, 0.0])
+    fins = windtunnel.model.FinSet(name="fins", count=4, planform=((0.0, 0.0), (0.02, 0.03), (0.045, 0.03),
+                                                                  (0.055, 0.0)),
+                                   x_root_le=length - 0.055, thickness=0.0025, body_radius=radius)
+    tris = np.concatenate([meshing.revolve(x, r, 96)] + [meshing.fin_plate(fins, a) for a in fins.fin_angles()])
+    return write_stl(tmp_path / "fin_can.stl", tris), fins
+
+
 def test_a_fin_can_whose_fins_run_its_length_is_a_fin_can_not_unround(tmp_path):
     """Rockit (Giles Hall, OpenSCAD) makes a fin can whose four 2 mm fins run 99 % of its 32 mm tube: the fins
     covered 8 % of the rays round the axis at every station, a launch lug 5 % more, so the outline's 10th to
@@ -145,17 +156,29 @@ def test_a_fin_can_whose_fins_run_its_length_is_a_fin_can_not_unround(tmp_path):
     form: 4 · 2 · asin(t/2 / r) / 2π); the can is said to be a fin can, its fins measured."""
     import math
 
-    radius, length, t = 0.012, 0.060, 0.0025
-    share = 4 * 2 * math.asin(t / 2 / radius) / (2 * math.pi)
+    path, fins = _fin_can(tmp_path)
+    share = 4 * 2 * math.asin(fins.thickness / 2 / fins.body_radius) / (2 * math.pi)
     assert share > 0.10                       # more than the 10th–90th percentile spread leaves out
-    x, r = np.array([0.0, 0.0, length, length]), np.array([0.0, radius, radius, 0.0])    # flat ends: no nose
-    fins = windtunnel.model.FinSet(name="fins", count=4, planform=((0.0, 0.0), (0.02, 0.03), (0.045, 0.03),
-                                                                  (0.055, 0.0)),
-                                   x_root_le=length - 0.055, thickness=t, body_radius=radius)
-    tris = np.concatenate([meshing.revolve(x, r, 96)] + [meshing.fin_plate(fins, a) for a in fins.fin_angles()])
-    can = windtunnel.load(write_stl(tmp_path / "fin_can.stl", tris), units="mm")
+    can = windtunnel.load(path, units="mm")
     assert can.mesh.info["kind"] == "part"
     assert can.incomplete and can.incomplete[0].startswith("a fin can alone"), can.incomplete
     assert len(can.fins) == 1 and can.fins[0].count == 4
     # Barrowman on the planform drawn: the independent number.
     assert fins_cn_alpha(can) == pytest.approx(fins_cn_alpha(dataclasses.replace(can, fins=(fins,))), rel=0.03)
+
+
+def test_a_short_hollow_part_is_round_about_its_own_axis(tmp_path):
+    """SmoothDragon's SS21 transition (OpenSCAD): a cone 23.95 → 11 mm across, 23.3 mm long, bored 10.42 mm
+    through. Its principal moments are close, so the axis is the one it is most nearly a body of revolution
+    about; the circle fitted to each cross-section went through the bore and the outside alike and fitted
+    neither, a sideways axis won, and the part was "not a body of revolution". Here the same kind of part,
+    built along z: its axis is z, and it is a transition alone, its length and diameters as drawn."""
+    x = np.array([0.0, 0.0, 0.0233, 0.0233])
+    r = np.array([0.0052, 0.012, 0.0055, 0.0052])
+    tris = meshing.revolve(x, r, 128, closed=True)[:, :, [1, 2, 0]]            # the part's axis along z
+    part = windtunnel.load(write_stl(tmp_path / "transition.stl", tris), units="mm")
+    assert part.incomplete and part.incomplete[0].startswith("a transition or body part alone"), part.incomplete
+    (cone,) = part.body
+    assert cone.length == pytest.approx(0.0233, rel=0.01)
+    assert sorted([2 * cone.r_fore, 2 * cone.r_aft]) == pytest.approx([0.011, 0.024], rel=0.02)
+

@@ -123,6 +123,23 @@ def nose_at_plus(st, radius, plates, nose: str | None, warnings: list[str]) -> b
     return aft < fore
 
 
+OUTLINE_SECTORS = 64    # a section's outline for the circle fit: its farthest point in each of these sectors
+
+
+def _outline(pts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """A section's outer outline: in each sector round the axis through the centroid, its farthest point. The
+    bore of a hollow part (a printed tube, transition or nose shell) is a second circle inside the first; a
+    circle fitted through both fits neither, so a short hollow part was found round about no axis, or a
+    wrong one."""
+    if len(pts) == 0:
+        return pts[:, 0], pts[:, 1]
+    rho = np.hypot(pts[:, 0], pts[:, 1])
+    sector = np.floor((np.arctan2(pts[:, 1], pts[:, 0]) + math.pi) / (2 * math.pi) * OUTLINE_SECTORS)
+    order = np.lexsort((-rho, sector))
+    first = order[np.r_[True, np.diff(sector[order]) != 0]]       # the farthest point of each sector
+    return pts[first, 0], pts[first, 1]
+
+
 def symmetry_axis(tris32: np.ndarray, centre: np.ndarray, vectors: np.ndarray, centroid: np.ndarray) -> np.ndarray:
     """Of the principal axes, the one the mesh is most nearly a body of revolution about: its cross-sections
     across that axis, a least-squares circle (Kåsa 1976) through each, and the median relative misfit of the
@@ -138,7 +155,7 @@ def symmetry_axis(tris32: np.ndarray, centre: np.ndarray, vectors: np.ndarray, c
         k = np.concatenate([st.station, st.station])
         misfit = []
         for kk in range(24):
-            yy, zz = pts[k == kk, 0], pts[k == kk, 1]
+            yy, zz = _outline(pts[k == kk])
             if len(yy) < 8:
                 continue
             a = np.column_stack([yy, zz, np.ones_like(yy)])
