@@ -182,3 +182,32 @@ def test_a_short_hollow_part_is_round_about_its_own_axis(tmp_path):
     assert cone.length == pytest.approx(0.0233, rel=0.01)
     assert sorted([2 * cone.r_fore, 2 * cone.r_aft]) == pytest.approx([0.011, 0.024], rel=0.02)
 
+
+def test_a_part_shorter_than_any_rocket_leaves_its_units_a_guess(tmp_path):
+    """The same SS21 transition without --units: 23.3 mm is shorter than any whole rocket, so mm was "ruled
+    out" and cm (a 4.8 kg cone) assumed as if the size had settled it. A part alone may be shorter than a
+    rocket: both readings fit it, and its mass is marked as a guess. A part whose other sizes still rule a
+    reading out (a 4-fin can read in cm has 20 mm thick fins) keeps its one unit."""
+    x = np.array([0.0, 0.0, 0.0233, 0.0233])
+    r = np.array([0.0052, 0.012, 0.0055, 0.0052])
+    part = windtunnel.load(write_stl(tmp_path / "transition.stl", meshing.revolve(x, r, 128, closed=True)))
+    guess = [s for s in part.incomplete if "units are a guess" in s]
+    assert guess and "mm: 0.0233 m" in guess[0] and "cm: 0.233 m" in guess[0], part.incomplete
+    assert part.mass_only == tuple(guess) and "?" in part.masses[0].name
+    can = windtunnel.load(_fin_can(tmp_path)[0])
+    assert can.length_unit == "mm" and not any("units are a guess" in s for s in can.incomplete), can.incomplete
+
+
+def test_a_part_shorter_than_any_rocket_is_analysed_in_the_units_given(run_cli, tmp_path):
+    """Given --units mm as the note asks, the 23.3 mm transition was refused on loading ("the rocket is 23.3 mm
+    long, outside the 0.05–20 m …; did you mean --units cm?"): a whole rocket's length asked of a part. It is
+    shown as the part it is, with no verdict; a whole rocket that short is still refused."""
+    x = np.array([0.0, 0.0, 0.0233, 0.0233])
+    r = np.array([0.0052, 0.012, 0.0055, 0.0052])
+    path = write_stl(tmp_path / "transition.stl", meshing.revolve(x, r, 128, closed=True))
+    code, out, err = run_cli("analyze", path, "--units", "mm")
+    assert code == 0 and "a transition or body part alone" in out and "length 23.3 mm" in out, err
+    design = windtunnel.load(EXAMPLES / "alpha.toml")
+    small = write_stl(tmp_path / "small.stl", meshing.rocket_mesh(design) / 10)       # a 27 mm Alpha
+    code, _, err = run_cli("analyze", small, "--units", "mm")
+    assert code == 2 and "long, outside the 0.05–20 m" in err, err

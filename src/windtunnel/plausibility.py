@@ -61,6 +61,8 @@ def size_problem(rocket: Rocket) -> str | None:
     r = RANGES["rocket_length"]
     if r.low <= rocket.length <= r.high:
         return None
+    if rocket.length < r.low and rocket.mesh is not None and rocket.mesh.info.get("kind") == "part":
+        return None     # a part alone (a transition, a nose cone) is shorter than a rocket, and gets no verdict
     return (f"the rocket is {_text(rocket, rocket.length)} long, outside the {r.low:g}–{r.high:g} m of model and "
             "high-power rockets")
 

@@ -225,6 +225,11 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
             unit, guessed = settled[0], ()
     scale = units_mod.LENGTH[unit]
     kind = mesh_classify.classify(rec)
+    # One unit fitted a whole rocket's sizes (not two, one settled by the tube sold), but a part alone is shorter.
+    if kind.kind == "part" and kind.what != mesh_classify.UNROUND and len(fitting) == 1 and o.units is None \
+            and read.declared is None and (part := mesh_scale.part_guess(size, unit, kind.what)):
+        guessed, units_notes = (part[0],), [part[1]] + units_notes[1:]
+        warnings[units_from] = part[1]
     if kind.what == mesh_classify.UNROUND:
         # No one axis: the nose end, profile, fins and protrusions found along it are noise, not parts; only
         # the mesh's own volume, mass and CG (and the units they are in) stay.

@@ -116,18 +116,40 @@ def choose_unit(size: Size, given: str | None, declared: str | None,
         warnings.append(f"units: {declared}, as the file declares")
         return declared, (), ()
     unit, fitting, how = infer_units(size)
+    why = {"fits": "",
+           "ambiguous": f"{' and '.join(described(size, u) for u in fitting)} fit a model rocket alike",
+           "out of range": f"no unit gives a model rocket's sizes, read as {described(size, unit)}"}[how]
+    # A reading the sizes cannot single out decides the mass (1000× from mm to cm) and so a flight: not assessed.
+    guessed = (f"the units are a guess ({why}), and the mass and a flight depend on them: give --units",) if why else ()
+    warnings.append(units_note(size, unit, fitting, why))
+    return unit, guessed, fitting
+
+
+def units_note(size: Size, unit: str, fitting: tuple[str, ...], why: str) -> str:
+    """The note on an inferred unit: the reading taken, why it is a guess (``why``, "" if it is not) and the
+    readings the sizes rule out."""
+    extent = size.length
     note = (f"units: assumed {unit} (the body is {extent:.4g} units long, {extent * units.LENGTH[unit]:.3g} m "
             f"in {unit}); give --units if that is wrong")
     ruled_out = [described(size, u) for u in ORDER
                  if u not in fitting and u != unit and 0.01 <= extent * units.LENGTH[u] <= 10.0]
-    why = {"fits": "",
-           "ambiguous": f"{' and '.join(described(size, u) for u in fitting)} fit a model rocket alike",
-           "out of range": f"no unit gives a model rocket's sizes, read as {described(size, unit)}"}[how]
     if why:
         note += f"; a guess: {why}"
     if ruled_out:
         note += f" (ruled out: {'; '.join(ruled_out)})"
-    # A reading the sizes cannot single out decides the mass (1000× from mm to cm) and so a flight: not assessed.
-    guessed = (f"the units are a guess ({why}), and the mass and a flight depend on them: give --units",) if why else ()
-    warnings.append(note)
-    return unit, guessed, fitting
+    return note
+
+
+def part_guess(size: Size, unit: str, what: str) -> tuple[str, str] | None:
+    """For a part alone (a nose cone, a fin can, a transition), whose unit was read against a whole rocket's
+    sizes: (the reason the units are a guess, the units note) when more than one reading fits a part, which
+    may be shorter than any rocket; None when one reading still stands out."""
+    low = limits.RANGES["usual_rocket_length"].low
+    fitting = tuple(u for u in ORDER if all(words.endswith(" long") and size.length * units.LENGTH[u] < low
+                                            for words, _ in outside(size, u)))
+    if len(fitting) < 2:
+        return None
+    why = (f"{' and '.join(described(size, u) for u in fitting)} fit a {what} alone alike, a part being shorter "
+           "than a rocket")
+    return f"the units are a guess ({why}), and the mass depends on them: give --units", \
+        units_note(size, unit, fitting, why)
