@@ -135,3 +135,79 @@ def test_a_cone_meeting_its_tube_between_two_stations_is_a_cone(tmp_path, nose_l
     assert not any("no named shape" in w for w in rocket.warnings)
     (cone,) = [c for c in barrowman.barrowman(rocket, mach=0.0).components if c.kind == "nose"]
     assert cone.cn_alpha == pytest.approx(2.0) and cone.cp == pytest.approx(2 / 3 * nose_length, rel=0.01)
+
+
+def _fin_can(tmp_path):
+    """A fin can alone: four fins 2.5 mm thick along 55 mm of a 60 mm tube 24 mm across, flat ends (no nose)."""
+    radius, length = 0.012, 0.060
+    x, r = np.array([0.0, 0.0, length, length]), np.array([0.0, radius, radius, 0.0])
+    fins = windtunnel.model.FinSet(name="fins", count=4, planform=((0.0, 0.0), (0.02, 0.03), (0.045, 0.03),
+                                                                  (0.055, 0.0)),
+                                   x_root_le=length - 0.055, thickness=0.0025, body_radius=radius)
+    tris = np.concatenate([meshing.revolve(x, r, 96)] + [meshing.fin_plate(fins, a) for a in fins.fin_angles()])
+    return write_stl(tmp_path / "fin_can.stl", tris), fins
+
+
+def test_a_fin_can_whose_fins_run_its_length_is_a_fin_can_not_unround(tmp_path):
+    """Rockit (Giles Hall, OpenSCAD) makes a fin can whose four 2 mm fins run 99 % of its 32 mm tube: the fins
+    covered 8 % of the rays round the axis at every station, a launch lug 5 % more, so the outline's 10th to
+    90th percentile spread (25 % of the radius) called the can "not a body of revolution … two bodies side by
+    side?". Here: four fins 2.5 mm thick on a 12 mm tube, along 55 of its 60 mm (12 % of the rays, a closed
+    form: 4 · 2 · asin(t/2 / r) / 2π); the can is said to be a fin can, its fins measured."""
+    import math
+
+    path, fins = _fin_can(tmp_path)
+    share = 4 * 2 * math.asin(fins.thickness / 2 / fins.body_radius) / (2 * math.pi)
+    assert share > 0.10                       # more than the 10th–90th percentile spread leaves out
+    can = windtunnel.load(path, units="mm")
+    assert can.mesh.info["kind"] == "part"
+    assert can.incomplete and can.incomplete[0].startswith("a fin can alone"), can.incomplete
+    assert len(can.fins) == 1 and can.fins[0].count == 4
+    # Barrowman on the planform drawn: the independent number.
+    assert fins_cn_alpha(can) == pytest.approx(fins_cn_alpha(dataclasses.replace(can, fins=(fins,))), rel=0.03)
+
+
+def test_a_short_hollow_part_is_round_about_its_own_axis(tmp_path):
+    """SmoothDragon's SS21 transition (OpenSCAD): a cone 23.95 → 11 mm across, 23.3 mm long, bored 10.42 mm
+    through. Its principal moments are close, so the axis is the one it is most nearly a body of revolution
+    about; the circle fitted to each cross-section went through the bore and the outside alike and fitted
+    neither, a sideways axis won, and the part was "not a body of revolution". Here the same kind of part,
+    built along z: its axis is z, and it is a transition alone, its length and diameters as drawn."""
+    x = np.array([0.0, 0.0, 0.0233, 0.0233])
+    r = np.array([0.0052, 0.012, 0.0055, 0.0052])
+    tris = meshing.revolve(x, r, 128, closed=True)[:, :, [1, 2, 0]]            # the part's axis along z
+    part = windtunnel.load(write_stl(tmp_path / "transition.stl", tris), units="mm")
+    assert part.incomplete and part.incomplete[0].startswith("a transition or body part alone"), part.incomplete
+    (cone,) = part.body
+    assert cone.length == pytest.approx(0.0233, rel=0.01)
+    assert sorted([2 * cone.r_fore, 2 * cone.r_aft]) == pytest.approx([0.011, 0.024], rel=0.02)
+
+
+def test_a_part_shorter_than_any_rocket_leaves_its_units_a_guess(tmp_path):
+    """The same SS21 transition without --units: 23.3 mm is shorter than any whole rocket, so mm was "ruled
+    out" and cm (a 4.8 kg cone) assumed as if the size had settled it. A part alone may be shorter than a
+    rocket: both readings fit it, and its mass is marked as a guess. A part whose other sizes still rule a
+    reading out (a 4-fin can read in cm has 20 mm thick fins) keeps its one unit."""
+    x = np.array([0.0, 0.0, 0.0233, 0.0233])
+    r = np.array([0.0052, 0.012, 0.0055, 0.0052])
+    part = windtunnel.load(write_stl(tmp_path / "transition.stl", meshing.revolve(x, r, 128, closed=True)))
+    guess = [s for s in part.incomplete if "units are a guess" in s]
+    assert guess and "mm: 0.0233 m" in guess[0] and "cm: 0.233 m" in guess[0], part.incomplete
+    assert part.mass_only == tuple(guess) and "?" in part.masses[0].name
+    can = windtunnel.load(_fin_can(tmp_path)[0])
+    assert can.length_unit == "mm" and not any("units are a guess" in s for s in can.incomplete), can.incomplete
+
+
+def test_a_part_shorter_than_any_rocket_is_analysed_in_the_units_given(run_cli, tmp_path):
+    """Given --units mm as the note asks, the 23.3 mm transition was refused on loading ("the rocket is 23.3 mm
+    long, outside the 0.05–20 m …; did you mean --units cm?"): a whole rocket's length asked of a part. It is
+    shown as the part it is, with no verdict; a whole rocket that short is still refused."""
+    x = np.array([0.0, 0.0, 0.0233, 0.0233])
+    r = np.array([0.0052, 0.012, 0.0055, 0.0052])
+    path = write_stl(tmp_path / "transition.stl", meshing.revolve(x, r, 128, closed=True))
+    code, out, err = run_cli("analyze", path, "--units", "mm")
+    assert code == 0 and "a transition or body part alone" in out and "length 23.3 mm" in out, err
+    design = windtunnel.load(EXAMPLES / "alpha.toml")
+    small = write_stl(tmp_path / "small.stl", meshing.rocket_mesh(design) / 10)       # a 27 mm Alpha
+    code, _, err = run_cli("analyze", small, "--units", "mm")
+    assert code == 2 and "long, outside the 0.05–20 m" in err, err
