@@ -167,15 +167,21 @@ def test_a_fin_can_whose_fins_run_its_length_is_a_fin_can_not_unround(tmp_path):
     assert fins_cn_alpha(can) == pytest.approx(fins_cn_alpha(dataclasses.replace(can, fins=(fins,))), rel=0.03)
 
 
+def _ss21_transition():
+    """SS21's transition as the tests below draw it, along x: a cone 24 → 11 mm across, 23.3 mm long, bored
+    10.4 mm through."""
+    x = np.array([0.0, 0.0, 0.0233, 0.0233])
+    r = np.array([0.0052, 0.012, 0.0055, 0.0052])
+    return meshing.revolve(x, r, 128, closed=True)
+
+
 def test_a_short_hollow_part_is_round_about_its_own_axis(tmp_path):
     """SmoothDragon's SS21 transition (OpenSCAD): a cone 23.95 → 11 mm across, 23.3 mm long, bored 10.42 mm
     through. Its principal moments are close, so the axis is the one it is most nearly a body of revolution
     about; the circle fitted to each cross-section went through the bore and the outside alike and fitted
     neither, a sideways axis won, and the part was "not a body of revolution". Here the same kind of part,
     built along z: its axis is z, and it is a transition alone, its length and diameters as drawn."""
-    x = np.array([0.0, 0.0, 0.0233, 0.0233])
-    r = np.array([0.0052, 0.012, 0.0055, 0.0052])
-    tris = meshing.revolve(x, r, 128, closed=True)[:, :, [1, 2, 0]]            # the part's axis along z
+    tris = _ss21_transition()[:, :, [1, 2, 0]]            # the part's axis along z
     part = windtunnel.load(write_stl(tmp_path / "transition.stl", tris), units="mm")
     assert part.incomplete and part.incomplete[0].startswith("a transition or body part alone"), part.incomplete
     (cone,) = part.body
@@ -188,9 +194,7 @@ def test_a_part_shorter_than_any_rocket_leaves_its_units_a_guess(tmp_path):
     out" and cm (a 4.8 kg cone) assumed as if the size had settled it. A part alone may be shorter than a
     rocket: both readings fit it, and its mass is marked as a guess. A part whose other sizes still rule a
     reading out (a 4-fin can read in cm has 20 mm thick fins) keeps its one unit."""
-    x = np.array([0.0, 0.0, 0.0233, 0.0233])
-    r = np.array([0.0052, 0.012, 0.0055, 0.0052])
-    part = windtunnel.load(write_stl(tmp_path / "transition.stl", meshing.revolve(x, r, 128, closed=True)))
+    part = windtunnel.load(write_stl(tmp_path / "transition.stl", _ss21_transition()))
     guess = [s for s in part.incomplete if "units are a guess" in s]
     assert guess and "mm: 0.0233 m" in guess[0] and "cm: 0.233 m" in guess[0], part.incomplete
     assert part.mass_only == tuple(guess) and "?" in part.masses[0].name
@@ -202,9 +206,7 @@ def test_a_part_shorter_than_any_rocket_is_analysed_in_the_units_given(run_cli, 
     """Given --units mm as the note asks, the 23.3 mm transition was refused on loading ("the rocket is 23.3 mm
     long, outside the 0.05–20 m …; did you mean --units cm?"): a whole rocket's length asked of a part. It is
     shown as the part it is, with no verdict; a whole rocket that short is still refused."""
-    x = np.array([0.0, 0.0, 0.0233, 0.0233])
-    r = np.array([0.0052, 0.012, 0.0055, 0.0052])
-    path = write_stl(tmp_path / "transition.stl", meshing.revolve(x, r, 128, closed=True))
+    path = write_stl(tmp_path / "transition.stl", _ss21_transition())
     code, out, err = run_cli("analyze", path, "--units", "mm")
     assert code == 0 and "a transition or body part alone" in out and "length 23.3 mm" in out, err
     design = windtunnel.load(EXAMPLES / "alpha.toml")

@@ -225,9 +225,10 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
             unit, guessed = settled[0], ()
     scale = units_mod.LENGTH[unit]
     kind = mesh_classify.classify(rec)
-    # One unit fitted a whole rocket's sizes (not two, one settled by the tube sold), but a part alone is shorter.
-    if kind.kind == "part" and kind.what != mesh_classify.UNROUND and len(fitting) == 1 and o.units is None \
-            and read.declared is None and (part := mesh_scale.part_guess(size, unit, kind.what)):
+    # One unit fitted a whole rocket's sizes (not two, one settled by the tube sold; none given or declared:
+    # choose_unit's fitting is then empty), but a part alone is shorter.
+    if kind.kind == "part" and kind.what != mesh_classify.UNROUND and len(fitting) == 1 \
+            and (part := mesh_scale.part_guess(size, unit, kind.what)):
         guessed, units_notes = (part[0],), [part[1]] + units_notes[1:]
         warnings[units_from] = part[1]
     if kind.what == mesh_classify.UNROUND:
