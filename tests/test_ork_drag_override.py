@@ -208,7 +208,8 @@ def test_a_pod_sets_typed_in_cd_is_said_once_by_name_with_its_pods(tmp_path):
     assert [w[:w.index("):") + 2] for w in rocket.warnings if "typed in" in w] == [
         "Wing pods: Pod body: drag coefficient 0.05 typed in (<overridecd>), counted for each of the 2 pods "
         "(0.05 × 2 = 0.1 in all):",
-        "Wing pods: drag coefficient 0.1 typed in (<overridecd>), counted for each of its 2 pods (0.1 × 2 = 0.2 in all):"]
+        "Wing pods: drag coefficient 0.1 typed in (<overridecd>), counted for each of its 2 pods "
+        "(0.1 × 2 = 0.2 in all):"]
     assert {o.name: o.cd for o in rocket.drag_overrides} == {"Pod body": 0.1, "Wing pods": 0.2}
     fins = load(write(tmp_path, _overridden(sparse_xml(), "trapezoidfinset", 0.1, False)))
     assert any(w.startswith("Fins: drag coefficient 0.1 typed in (<overridecd>), counted for each of its 3 fins "
