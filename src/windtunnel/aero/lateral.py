@@ -274,10 +274,10 @@ def plate_moments(rocket: Rocket, roll: float) -> tuple[float, float]:
         fine = np.union1d(edges, cross[inside])
         inner = np.repeat(split[np.searchsorted(edges, fine[:-1], side="right") - 1], 2)   # in a split interval
         xf, wf = _gauss2(fine)
-        kept = ~np.repeat(split, 2)
-        xg = np.concatenate([xg[kept], xf[inner]])
-        wg = np.concatenate([wg[kept], wf[inner]])
-        width = np.concatenate([width[kept], extra(xf[inner])[2]])
+        whole = ~np.repeat(split, 2)   # the stations of the intervals not split
+        xg = np.concatenate([xg[whole], xf[inner]])
+        wg = np.concatenate([wg[whole], wf[inner]])
+        width = np.concatenate([width[whole], extra(xf[inner])[2]])
     area = body_area + float((width * wg).sum())
     return area, (body_area * body_x + float((width * xg * wg).sum())) / area
 
