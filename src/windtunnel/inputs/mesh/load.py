@@ -271,7 +271,7 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
                     recovery=recovery, drogue=drogue, lugs=rec.lugs, source=file, length_unit=unit,
                     mass_unit=mass_unit, warnings=tuple(warnings),
                     incomplete=kind.reasons + guessed, mass_only=guessed,
-                    mass_assumed=o.mass is None and not o.material and o.wall is None,   # ``material``: --density's too
+                    mass_assumed=item.origin == "assumed",   # neither weighed nor of a material given (mass_item)
                     mesh=MeshData(triangles=t.astype(np.float32), recognition=rec, info=info, item=item))
     if built or kind.reasons:   # a part or an exploded view has no margin to question the CG of
         return rocket
