@@ -324,11 +324,12 @@ def _alpha_extras(rocket: Rocket, mach: float, aero: Barrowman, lateral: Lateral
     import numpy as np
 
     from .aero.alpha import alpha_model
+    from .envelope import coarse_cp
 
     if alpha is not None and not 0 <= alpha <= 90:
         raise ValueError(f"angle of attack {alpha}° is outside 0–90°")
     model = alpha_model(rocket, mach, aero=aero, lateral=lateral)
-    out = {"cp_high_alpha": float(model.cp(np.array([math.pi / 2]))[0])}
+    out = {"cp_high_alpha": float(coarse_cp(model)[-1])}   # at 90°: the envelope's grid ends there, kept for it
     if alpha is not None:
         cn, cp = model.cn_and_cp(np.array([math.radians(alpha)]))
         out["cp_at_alpha"] = {"alpha_deg": float(alpha), "cp": float(cp[0]), "cn": float(cn[0])}

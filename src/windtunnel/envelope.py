@@ -99,27 +99,32 @@ def _deg(angle: float | None) -> float | None:
 def envelope(model, cgs: dict[str, float], required: float = 1.0, rail_speed: float | None = None,
              wind_limit: float = WIND_LIMIT) -> Envelope:
     """The envelope of ``model`` (an ``aero.alpha.AlphaModel``) for the CG of each state in ``cgs``."""
-    cp = _cp_on(model, 0)
-    states = tuple(_state(model, cp, name, x_cg, required) for name, x_cg in cgs.items())
-    return Envelope(alpha=COARSE, required=required, states=states, rail_speed=rail_speed,
+    return Envelope(alpha=COARSE, required=required, states=_states(model, cgs, required), rail_speed=rail_speed,
                     wind_limit=wind_limit, model=model)
 
 
 def with_rail_exit(env: Envelope, cg: float, speed: float | None) -> Envelope:
     """``env`` with the rail-exit state (its CG) added after the launch and the crosswind taken at its speed;
     the other states stand as they are (the CP against α does not depend on the CG)."""
-    rail = _state(env.model, _cp_on(env.model, 0), "rail exit", cg, env.required)
+    rail, = _states(env.model, {"rail exit": cg}, env.required)
     kept = [s for s in env.states if s.state != "rail exit"]
     states = (*(s for s in kept if s.state == "launch"), rail, *(s for s in kept if s.state != "launch"))
     return replace(env, states=states, rail_speed=speed)
 
 
-def _state(model, cp: np.ndarray, name: str, cg: float, required: float) -> StateEnvelope:
-    """One state's margin on COARSE (``cp`` there) and its two critical angles."""
+def _states(model, cgs: dict[str, float], required: float) -> tuple[StateEnvelope, ...]:
+    """Each state's margin on COARSE and its two critical angles; the fine grids all their crossings look in
+    are evaluated together first (one CP evaluation, ``_keep_fine``)."""
     d = model.reference_diameter
-    margin = (cp - cg) / d
-    return StateEnvelope(name, float(cg), margin, _crossing(model, margin, cg, d, required),
-                         _crossing(model, margin, cg, d, 0.0))
+    margins = {name: (coarse_cp(model) - cg) / d for name, cg in cgs.items()}
+    _keep_fine(model, {_bracket(m, level) for m in margins.values() for level in (required, 0.0)})
+    return tuple(StateEnvelope(name, float(cg), margins[name], _crossing(model, margins[name], cg, d, required),
+                               _crossing(model, margins[name], cg, d, 0.0)) for name, cg in cgs.items())
+
+
+def coarse_cp(model) -> np.ndarray:
+    """The model's CP on COARSE, 0° to 90° (its last point π/2 exactly), kept on the model (``_cp_on``)."""
+    return _cp_on(model, 0)
 
 
 def _cp_on(model, i: int) -> np.ndarray:
@@ -134,6 +139,27 @@ def _cp_on(model, i: int) -> np.ndarray:
     return kept[key]
 
 
+def _keep_fine(model, brackets) -> None:
+    """The CP on the fine grids of ``brackets`` (COARSE indices; None and 0 have none) not yet kept on the model,
+    worked out in one evaluation over them all and kept as ``_cp_on`` keeps each (the CP at an α does not
+    depend on the other angles evaluated with it)."""
+    kept = getattr(model, "kept", None)
+    todo = sorted(i for i in brackets if i and kept is not None and ("envelope", i) not in kept)
+    if not todo:
+        return
+    cp = np.asarray(model.cp(np.concatenate([_grid(i) for i in todo])))
+    cp.setflags(write=False)
+    for k, i in enumerate(todo):
+        kept[("envelope", i)] = cp[k * FINE:(k + 1) * FINE]
+
+
+def _bracket(margin: np.ndarray, level: float) -> int | None:
+    """The index on COARSE where ``margin`` first drops below ``level`` (NaN, no normal force, counts as below);
+    None where it never does."""
+    below = np.flatnonzero(~(margin >= level))
+    return int(below[0]) if below.size else None
+
+
 def _grid(i: int) -> np.ndarray:
     """COARSE (``i`` 0), or the fine grid between COARSE[i − 1] and COARSE[i] (``_cp_on``'s)."""
     return COARSE if i == 0 else np.linspace(COARSE[i - 1], COARSE[i], FINE)
@@ -141,10 +167,9 @@ def _grid(i: int) -> np.ndarray:
 
 def _crossing(model, margin: np.ndarray, cg: float, d: float, level: float) -> float | None:
     """The first α where ``margin`` (on COARSE) drops below ``level``: refined on a fine grid, interpolated."""
-    below = np.flatnonzero(~(margin >= level))       # NaN (no normal force) counts as below
-    if below.size == 0:
+    i = _bracket(margin, level)
+    if i is None:
         return None
-    i = int(below[0])
     if i == 0:
         return 0.0
     fine = _grid(i)

@@ -85,8 +85,9 @@ def planform(points: np.ndarray) -> Planform:
     mac_le = float((x_le * chord * ws).sum() / area)
     mac_y = float((ys * chord * ws).sum() / area)
     span = float(points[:, 1].max())
-    root = points[np.isclose(points[:, 1], 0.0)][:, 0]
-    tip = points[np.isclose(points[:, 1], span)][:, 0]
+    y = points[:, 1]   # np.isclose's test (atol 1e-8, rtol 1e-5), written out: isclose costs more than the rest
+    root = points[np.abs(y) <= 1e-8][:, 0]
+    tip = points[np.abs(y - span) <= 1e-8 + 1e-5 * abs(span)][:, 0]
     dx = 0.5 * (tip.min() + tip.max()) - 0.5 * (root.min() + root.max())
     _, cx, cy, _, _ = polygon_moments(points)
     return Planform(area=area, span=span, mac=mac, mac_le=mac_le, mac_y=mac_y,
@@ -157,8 +158,10 @@ def revolution(seg: BodySegment, inner: bool = False) -> Revolution:
                       second=float((a * x * x * w).sum()), quartic=float((a * r * r / 4.0 * w).sum()))
 
 
+@kept.by_value(256)
 def side_area(seg: BodySegment) -> tuple[float, float]:
-    """Side (planform) area ∫2r dx of a segment and its first moment ∫2r x dx."""
+    """Side (planform) area ∫2r dx of a segment and its first moment ∫2r x dx (kept by value, as
+    ``revolution``: the lateral area's search and the CP against α ask it of the same segments)."""
     x, w = nodes(seg)
     r = seg.radius(x)
     return float((2 * r * w).sum()), float((2 * r * x * w).sum())

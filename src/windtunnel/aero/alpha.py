@@ -65,10 +65,12 @@ def crossflow_eta(fineness: float) -> float:
     return float(np.interp(fineness, _ETA_FINENESS, _ETA))
 
 
-def joessel_travel(alpha) -> np.ndarray:
+def joessel_travel(alpha, sin_alpha=None) -> np.ndarray:
     """Share of the fin CP's way from the quarter chord (0) to mid-chord (1) at α: Joessel's flat-plate law
-    x/c = 0.2 + 0.3 sin α (Hoerner 1965), held at the quarter chord of attached flow (Barrowman) below ~10°."""
-    return np.clip((0.3 * np.sin(np.asarray(alpha, dtype=float)) - 0.05) / 0.25, 0.0, 1.0)
+    x/c = 0.2 + 0.3 sin α (Hoerner 1965), held at the quarter chord of attached flow (Barrowman) below ~10°.
+    ``sin_alpha``: sin α when already worked out."""
+    s = np.sin(np.asarray(alpha, dtype=float)) if sin_alpha is None else sin_alpha
+    return np.clip((0.3 * s - 0.05) / 0.25, 0.0, 1.0)
 
 
 @dataclass(frozen=True)
@@ -91,7 +93,10 @@ class Term:
     def cn(self, alpha: np.ndarray) -> np.ndarray:
         """Normal-force coefficient at α (rad, 0–π), ≥ 0 in the sense of the crossflow."""
         a = np.asarray(alpha, dtype=float)
-        s = np.sin(a)
+        return self._cn(a, np.sin(a))
+
+    def _cn(self, a: np.ndarray, s: np.ndarray) -> np.ndarray:
+        """``cn`` at α array ``a`` given s = sin α (a model's terms share it)."""
         if self.term == "potential":
             # Jorgensen's potential term; dropped beyond 90° (reversed flow, see the module note).
             return np.where(a <= math.pi / 2, 0.5 * self.cn_alpha * np.sin(2 * a) * np.cos(a / 2), 0.0)
@@ -105,9 +110,14 @@ class Term:
 
     def cp(self, alpha: np.ndarray) -> np.ndarray:
         a = np.asarray(alpha, dtype=float)
+        x = self._cp(a, np.sin(a))
+        return x if isinstance(x, np.ndarray) else np.full_like(a, x)
+
+    def _cp(self, a: np.ndarray, s: np.ndarray):
+        """``cp`` at α array ``a`` given s = sin α: a number where it does not move with α (body terms)."""
         if self.term not in ("fin", "tube"):
-            return np.full_like(a, self.x0 if self.term == "potential" else self.x90)
-        travel = joessel_travel(a)
+            return self.x0 if self.term == "potential" else self.x90
+        travel = joessel_travel(a, s)
         # mirrored beyond 90° (the trailing edge now leads)
         return np.where(a <= math.pi / 2, self.x0 + (self.x90 - self.x0) * travel,
                         self.x90 + (self.x90 - self.x0) * (1.0 - travel))
@@ -151,7 +161,11 @@ class AlphaModel:
     def cn_and_cp(self, alpha) -> tuple[np.ndarray, np.ndarray]:
         """CN and CP at α; at α = 0 the CP is its limit, Barrowman's CP."""
         a = np.asarray(alpha, dtype=float)
-        cn, mom = self.cn(a), self.moment(a)
+        s = np.sin(a)
+        cn, mom = np.zeros_like(a), np.zeros_like(a)
+        for t in self.terms:   # ``cn`` and ``moment`` summed alike, each term's CN(α) worked out once for both
+            term_cn = t._cn(a, s)
+            cn, mom = cn + term_cn, mom + term_cn * t._cp(a, s)
         with np.errstate(divide="ignore", invalid="ignore"):
             cp = np.where(cn > 0, mom / cn, np.nan)
         return cn, np.where(a == 0, self.cp0, cp)

@@ -76,10 +76,35 @@ def added_width(r: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     detached = ((above & (lo > top)) | (below & (hi < bottom))).any(axis=-1)
     out = (np.where(above, hi, top).max(axis=-1) - r) + (-r - np.where(below, lo, bottom).min(axis=-1))
     if detached.any():
-        rr = r[detached][:, None]
-        out[detached] = geometry.union_length(np.concatenate([-rr, lo[detached]], axis=-1),
-                                              np.concatenate([rr, hi[detached]], axis=-1)) - 2 * rr[:, 0]
+        out[detached] = _union_width(r[detached], lo[detached], hi[detached])
     return out
+
+
+def _union_width(r: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """The width intervals [lo, hi] (rows, the last axis) add to a body's [−r, r]: their union with it, less it."""
+    rr = r[:, None]
+    return geometry.union_length(np.concatenate([-rr, lo], axis=-1), np.concatenate([rr, hi], axis=-1)) - 2 * r
+
+
+def _attached_width(fin_sets, x: np.ndarray, rolls: np.ndarray, r: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(``added_width`` of the fins' intervals at stations ``x``, body radius ``r``, for every roll, and where it
+    is not that: (n_roll, n_x) each). Where every interval that reaches past a side of the body starts inside it,
+    each side adds the body's edge to the farthest end, the greatest ``hi`` and least ``lo`` (NaN, no interval,
+    left out by fmax / fmin), so the intervals are reduced over the fins as they are made, never gathered into one
+    array; the stations where one starts off the body are marked ``detached`` (added_width takes their union)."""
+    side = np.broadcast_to(r, (len(rolls), len(x)))
+    top, bottom, detached = side, -side, np.zeros(side.shape, dtype=bool)
+    for fins in fin_sets:
+        starts, ends = geometry.slice_intervals(fins.points, x - fins.x_root_le, axis=0)   # (n_x, k) in y
+        psi = fins.fin_angles()[None, :] + rolls[:, None]                                   # (n_roll, N)
+        c = np.cos(psi)[:, :, None]
+        h = 0.5 * fins.thickness * np.abs(np.sin(psi))[:, :, None]
+        for k in range(starts.shape[1]):   # as _fin_intervals: (r_b + y)·cos ψ ± h, (n_roll, N, n_x)
+            z0, z1 = (fins.body_radius + starts[:, k]) * c, (fins.body_radius + ends[:, k]) * c
+            lo, hi = np.minimum(z0, z1) - h, np.maximum(z0, z1) + h
+            detached |= (np.fmax.reduce(lo, axis=1) > side) | (np.fmin.reduce(hi, axis=1) < -side)
+            top, bottom = np.fmax(top, np.fmax.reduce(hi, axis=1)), np.fmin(bottom, np.fmin.reduce(lo, axis=1))
+    return (top - r) + (-r - bottom), detached
 
 
 def shadow_centroids(rocket: Rocket, rolls: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -90,9 +115,14 @@ def shadow_centroids(rocket: Rocket, rolls: np.ndarray) -> tuple[np.ndarray, np.
     edges = np.linspace(min(f.x_fore for f in rocket.fins), max(f.x_aft for f in rocket.fins), FIN_STATIONS + 1)
     x = 0.5 * (edges[1:] + edges[:-1])
     r = rocket.radius(x)
-    fins = [_fin_intervals(f, x, rolls) for f in rocket.fins]
-    extra = added_width(np.broadcast_to(r, (len(rolls), len(x))), np.concatenate([lo for lo, _ in fins], -1),
-                        np.concatenate([hi for _, hi in fins], -1))   # the fins' added width
+    extra, detached = _attached_width(rocket.fins, x, rolls, r)   # the fins' added width
+    if detached.any():   # where an interval beyond the body starts off it: the union of them all (added_width's)
+        at = np.flatnonzero(detached.any(axis=0))   # the stations where it does, at some roll
+        fins = [_fin_intervals(f, x[at], rolls) for f in rocket.fins]
+        lo, hi = (np.concatenate([f[i] for f in fins], -1) for i in (0, 1))
+        rows, sub = detached[:, at], extra[:, at]
+        sub[rows] = _union_width(np.broadcast_to(r[at], rows.shape)[rows], lo[rows], hi[rows])
+        extra[:, at] = sub
     dx = edges[1] - edges[0]
     area = body_area + extra.sum(axis=1) * dx
     return area, (body_moment + (extra * x).sum(axis=1) * dx) / area
