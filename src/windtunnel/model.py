@@ -91,25 +91,30 @@ class FinSet:
     section: str | None = None  # edge profile for drag: square | rounded | airfoil; None: the rocket's
     drag_given: bool = False     # its drag is in a typed-in C_D (Rocket.drag_overrides): the build-up leaves it out
 
-    @property
+    # The planform's array and the numbers read off it: an assessment asks them of one fin set a hundred times
+    # (Barrowman at each Mach, the lateral area, the mass, the drag); the fin set is frozen, so each is worked
+    # out once (the array read-only: it is shared).
+    @cached_property
     def points(self) -> np.ndarray:
-        return np.asarray(self.planform, dtype=float)
+        p = np.asarray(self.planform, dtype=float)
+        p.setflags(write=False)
+        return p
 
-    @property
+    @cached_property
     def span(self) -> float:
         return float(self.points[:, 1].max())
 
-    @property
+    @cached_property
     def root_chord(self) -> float:
         p = self.points
         root = p[np.abs(p[:, 1]) <= 1e-12]   # np.isclose(y, 0, atol=1e-12), without its generality
         return float(root[:, 0].max() - root[:, 0].min()) if len(root) >= 2 else 0.0
 
-    @property
+    @cached_property
     def x_aft(self) -> float:
         return self.x_root_le + float(self.points[:, 0].max())
 
-    @property
+    @cached_property
     def x_fore(self) -> float:
         """The fin's foremost point: the root's leading edge, or a forward-swept tip that leads it."""
         return self.x_root_le + float(self.points[:, 0].min())
@@ -534,9 +539,10 @@ class Rocket:
         """Body radius at absolute stations (0 outside the body)."""
         x = np.asarray(x, dtype=float)
         r = np.zeros_like(x)
-        for seg in self.body:
+        for seg in self.body:   # each segment's profile worked out at its own stations only
             inside = (x >= seg.x0) & (x <= seg.x1)
-            r = np.where(inside, np.maximum(r, seg.radius(x)), r)
+            if inside.any():
+                r[inside] = np.maximum(r[inside], seg.radius(x[inside]))
         return r
 
     def profile(self) -> tuple[np.ndarray, np.ndarray]:

@@ -209,14 +209,14 @@ def fin_shadows(rocket: Rocket, roll: float, whole=None) -> list[tuple[float, fl
     """
     from .lateral import plate_moments
 
-    bare = replace(rocket, fins=(), tube_fins=(), pods=())     # the pods' and tubes' shadows are their own terms
     alone = len(rocket.fins) == 1 and not rocket.tube_fins and not rocket.pods
     out = []
     for fins in rocket.fins:
         if whole is not None and alone:
             shape = whole
-        else:   # the outline of the body and this fin set (lateral.outline's), its area and centroid exactly
-            shape = plate_moments(replace(bare, fins=(fins,)), roll)
+        else:   # the outline of the body and this fin set (lateral.outline's), its area and centroid exactly; the
+            # pods' and tubes' shadows are their own terms
+            shape = plate_moments(replace(rocket, fins=(fins,), tube_fins=(), pods=()), roll)
         out.append(_beyond_body(rocket, *shape, fins.x_root_le + geometry.fin_planform(fins).centroid_x))
     return out
 
@@ -243,6 +243,8 @@ def _tube_and_pod_terms(rocket: Rocket, aero: Barrowman, roll: float, eta: float
     """Tube fins: ring-wing lift saturating to a cylinder's crossflow C_dc on their side shadow; pods: each
     segment's potential and crossflow terms × the pod count (its planform counted whole), each fin set's
     lift saturating to a flat plate's C_N90 on the pods' fins' shadow (as the body's and fins' terms above)."""
+    if not rocket.tube_fins and not rocket.pods:
+        return []
     a_ref = rocket.reference_area
     bare = replace(rocket, fins=(), tube_fins=(), pods=())
     terms = []

@@ -102,7 +102,11 @@ def _attached_width(fin_sets, x: np.ndarray, rolls: np.ndarray, r: np.ndarray) -
         for k in range(starts.shape[1]):   # as _fin_intervals: (r_b + y)·cos ψ ± h, (n_roll, N, n_x)
             z0, z1 = (fins.body_radius + starts[:, k]) * c, (fins.body_radius + ends[:, k]) * c
             lo, hi = np.minimum(z0, z1) - h, np.maximum(z0, z1) + h
-            detached |= (np.fmax.reduce(lo, axis=1) > side) | (np.fmin.reduce(hi, axis=1) < -side)
+            cut = ~np.isnan(starts[:, k])
+            # Slices from the root (y = 0) on a body no narrower than the fins' body radius start inside it
+            # (lo ≤ r_b·|cos ψ| ≤ r, hi ≥ −r_b·|cos ψ| ≥ −r): only other slices need the test
+            if (starts[cut, k] != 0).any() or (r[cut] < fins.body_radius).any():
+                detached |= (np.fmax.reduce(lo, axis=1) > side) | (np.fmin.reduce(hi, axis=1) < -side)
             top, bottom = np.fmax(top, np.fmax.reduce(hi, axis=1)), np.fmin(bottom, np.fmin.reduce(lo, axis=1))
     return (top - r) + (-r - bottom), detached
 

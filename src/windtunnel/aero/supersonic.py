@@ -40,6 +40,8 @@ MIN_SUPERSONIC_AR_BETA = 0.84   # below it the empirical CP formula puts the CP 
 def check_mach(mach, what: str = "the aerodynamics") -> np.ndarray:
     """Mach as a float array, or a ValueError naming the range the methods cover."""
     m = np.asarray(mach, dtype=float)
+    if isinstance(mach, float) and 0 <= mach <= MAX_MACH:   # one Mach (a flight's) in range: no array tests
+        return m
     bad = ~np.isfinite(m) | (m < 0) | (m > MAX_MACH)
     if np.any(bad):
         worst = float(np.atleast_1d(m)[np.atleast_1d(bad)][0])

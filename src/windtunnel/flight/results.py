@@ -168,16 +168,17 @@ def assemble(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, me
         extra = np.concatenate([s[3] for s in run["segments"]], axis=1)[:, keep]
         accel, mach, alpha, axial = extra
         speed = np.sqrt(y[3] ** 2 + y[4] ** 2 + y[5] ** 2)
+        rho, sound, _ = v.atmosphere.fast_array(np.maximum(y[2], -500.0))
     else:
         under = landing_cds if "main" not in run else np.where(t >= run["main"][0], cds, first_cds)
         # the drag a run's steps found at its samples (the memo's climb), NaN where it is to be worked out
         drag = np.concatenate([s[3] if len(s) > 3 else np.full(len(s[0]), np.nan) for s in run["segments"]])[keep]
-        accel, mach, axial = _point_kinematics(v, y, t, descending, under, _start(run)[0], ux, uz, drag)
+        accel, mach, axial, (rho, sound) = _point_kinematics(v, y, t, descending, under, _start(run)[0], ux, uz,
+                                                             drag)
         speed = np.hypot(y[2], y[3])
         east, north = _downrange(launch)
         y = np.array([y[0] * east, y[0] * north, y[1], y[2] * east, y[2] * north, y[3]])
     t_exit = _start(run)[0]
-    rho, sound, _ = v.atmosphere.fast_array(np.maximum(y[2], -500.0))
     airspeed = mach * sound                # the rigid flight's through the wind; the point mass's own speed
     q = 0.5 * rho * airspeed**2
 
@@ -286,9 +287,9 @@ def _downrange(launch: Launch) -> tuple[float, float]:
 
 
 def _point_kinematics(v: Vehicle, y, t, descending, cds: float, t_exit: float, ux: float, uz: float, drag):
-    """Kinematic acceleration (magnitude, and signed along the path: the nose follows it), Mach at every
-    sample of a point-mass run, from its force model (vectorised); ``drag``: the drag where the run's steps
-    found it already, N (NaN elsewhere)."""
+    """Kinematic acceleration (magnitude, and signed along the path: the nose follows it), Mach and the air
+    (density, speed of sound) at every sample of a point-mass run, from its force model (vectorised); ``drag``:
+    the drag where the run's steps found it already, N (NaN elsewhere)."""
     speed = np.hypot(y[2], y[3])
     f, m = v.thrust_array(t), v.mass_array(t)
     rho, a, nu = v.atmosphere.fast_array(np.maximum(y[1], -500.0))
@@ -308,7 +309,7 @@ def _point_kinematics(v: Vehicle, y, t, descending, cds: float, t_exit: float, u
     accel = np.where(on_rail, np.where(speed <= 0, np.maximum(along, 0.0), np.abs(along)), accel)
     axial = np.where(on_rail, np.where(speed <= 0, np.maximum(along, 0.0), along), axial)
     accel = np.where(~on_rail & ~moving & (f <= 0), G0, accel)
-    return accel, mach, axial
+    return accel, mach, axial, (rho, a)
 
 
 def drag_table(model, machs, speed_of_sound: float, kinematic_viscosity: float):
