@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, replace
+from functools import lru_cache
 
 import numpy as np
 
@@ -160,9 +161,15 @@ def _bracket(margin: np.ndarray, level: float) -> int | None:
     return int(below[0]) if below.size else None
 
 
+@lru_cache(maxsize=None)
 def _grid(i: int) -> np.ndarray:
-    """COARSE (``i`` 0), or the fine grid between COARSE[i − 1] and COARSE[i] (``_cp_on``'s)."""
-    return COARSE if i == 0 else np.linspace(COARSE[i - 1], COARSE[i], FINE)
+    """COARSE (``i`` 0), or the fine grid between COARSE[i − 1] and COARSE[i] (``_cp_on``'s); read-only, as each
+    is asked for again by every state's crossings there."""
+    if i == 0:
+        return COARSE
+    fine = np.linspace(COARSE[i - 1], COARSE[i], FINE)
+    fine.setflags(write=False)
+    return fine
 
 
 def _crossing(model, margin: np.ndarray, cg: float, d: float, level: float) -> float | None:
@@ -174,9 +181,9 @@ def _crossing(model, margin: np.ndarray, cg: float, d: float, level: float) -> f
         return 0.0
     fine = _grid(i)
     m = (_cp_on(model, i) - cg) / d
-    j = int(np.flatnonzero(~(m >= level))[0]) if np.any(~(m >= level)) else FINE - 1
-    j = max(j, 1)
-    a0, a1, m0, m1 = fine[j - 1], fine[j], m[j - 1], m[j]
+    j = _bracket(m, level)
+    j = FINE - 1 if j is None else max(j, 1)
+    a0, a1, m0, m1 = float(fine[j - 1]), float(fine[j]), float(m[j - 1]), float(m[j])
     if not (math.isfinite(m0) and math.isfinite(m1)) or m0 == m1:
         return float(a1)
     return float(a0 + (m0 - level) * (a1 - a0) / (m0 - m1))   # linear between the two fine points

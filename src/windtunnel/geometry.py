@@ -42,10 +42,9 @@ def slice_intervals(points: np.ndarray, levels: np.ndarray, axis: int = 1) -> tu
     lv = np.asarray(levels, dtype=float)[:, None]
     lo, hi = np.minimum(la, lb), np.maximum(la, lb)
     crosses = (lv > lo) & (lv < hi)
-    with np.errstate(divide="ignore", invalid="ignore"):   # an edge along the levels crosses none of them
-        t = (lv - la) / (lb - la)
-        pos = a[:, other] + t * (b[:, other] - a[:, other])
-    pos = np.where(crosses, pos, np.inf)
+    run = lb - la
+    t = (lv - la) / np.where(run == 0, 1.0, run)   # an edge along the levels crosses none of them
+    pos = np.where(crosses, a[:, other] + t * (b[:, other] - a[:, other]), np.inf)
     pos.sort(axis=1)
     count = crosses.sum(axis=1)
     k = max(int(count.max(initial=0)) // 2, 1)
@@ -53,7 +52,7 @@ def slice_intervals(points: np.ndarray, levels: np.ndarray, axis: int = 1) -> tu
     if pos.shape[1] < 2 * k:
         pos = np.pad(pos, ((0, 0), (0, 2 * k - pos.shape[1])), constant_values=np.inf)
     starts, ends = pos[:, 0::2], pos[:, 1::2]
-    empty = ~np.isfinite(starts) | ~np.isfinite(ends)
+    empty = np.isinf(ends)   # sorted, the crossings lead each row: an end after the last of them has none
     return np.where(empty, np.nan, starts), np.where(empty, np.nan, ends)
 
 
@@ -78,8 +77,9 @@ def planform(points: np.ndarray) -> Planform:
     ys = (lo[:, None] + (hi - lo)[:, None] * _G3_X[None, :]).ravel()
     ws = ((hi - lo)[:, None] * _G3_W[None, :]).ravel()
     starts, ends = slice_intervals(points, ys, axis=1)
-    chord = np.nansum(ends - starts, axis=1)
-    x_le = np.nanmin(starts, axis=1)
+    lengths = ends - starts
+    chord = np.where(np.isnan(lengths), 0.0, lengths).sum(axis=1)   # np.nansum's sum, without its checks
+    x_le = np.fmin.reduce(starts, axis=1)                            # np.nanmin's
     area = float((chord * ws).sum())
     mac = float((chord**2 * ws).sum() / area)
     mac_le = float((x_le * chord * ws).sum() / area)
