@@ -1,4 +1,5 @@
-"""Results of pure functions of frozen values (body segments, a body's tuple of them), kept by value."""
+"""Results of pure functions of frozen values (body segments, a body's tuple of them) kept by value, or kept on
+the value itself (a rocket's, for one assessment)."""
 from __future__ import annotations
 
 from functools import lru_cache, wraps
@@ -20,3 +21,17 @@ def by_value(maxsize: int):
                 return fn(*args, **kwargs)
         return call
     return wrap
+
+
+def on(owner, key, make):
+    """``make()``, kept on ``owner`` (a frozen value with a ``kept`` dict: ``model.Rocket``) under ``key``: a result
+    of a pure function of it that one assessment asks more than once. An owner with no ``kept`` (a stand-in built
+    by hand) has it worked out each time. What is kept is shared: keep only what nobody changes."""
+    store = getattr(owner, "kept", None)
+    try:
+        return store[key]
+    except KeyError:
+        store[key] = value = make()
+        return value
+    except TypeError:   # no ``kept``, or a key that cannot be hashed (an array of Machs)
+        return make()

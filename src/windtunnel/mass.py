@@ -6,7 +6,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import geometry
+from . import geometry, kept
 from .model import BodySegment, FinSet, LaunchLug, Pod, Rocket, TubeFinSet
 
 
@@ -114,7 +114,11 @@ def pod_parts(pod: Pod) -> list[Part]:
 
 
 def structure_parts(rocket: Rocket) -> list[Part]:
-    """Every part except the motor."""
+    """Every part except the motor (kept with the rocket: analyze and its flights ask them alike)."""
+    return list(kept.on(rocket, "structure_parts", lambda: tuple(_structure_parts(rocket))))
+
+
+def _structure_parts(rocket: Rocket) -> list[Part]:
     parts = [body_part(s) for s in rocket.body]
     parts += [fin_part(f) for f in rocket.fins]
     parts += [tube_fin_part(t) for t in rocket.tube_fins]

@@ -465,6 +465,10 @@ class Rocket:
     # Drag coefficients typed in for components (an .ork's <overridecd>): flight/drag.py adds them, and leaves out
     # the parts marked ``drag_given``.
     drag_overrides: tuple[DragOverride, ...] = ()
+    # Results of pure functions of this rocket that one assessment asks more than once (its structure's mass parts,
+    # for analyze and its flights; Barrowman at the rail exit's Mach), kept with it (``kept.on``); a rocket made
+    # from it by ``replace`` starts with none.
+    kept: dict = field(default_factory=dict, init=False, compare=False, repr=False)
 
     @property
     def length(self) -> float:

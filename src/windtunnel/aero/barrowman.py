@@ -9,7 +9,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from .. import geometry
+from .. import geometry, kept
 from ..model import BodySegment, FinSet, Pod, Rocket
 from . import roll_search, supersonic, tube_fins
 
@@ -205,8 +205,13 @@ def barrowman(rocket: Rocket, mach: float = 0.3, roll: float | None = None) -> B
     """Whole rocket: CNα = Σ CNα_i, X_cp = Σ CNα_i X_i / Σ CNα_i (Barrowman 1967 eqs. 3-106, 3-107).
 
     With 1- or 2-fin sets the result depends on the roll angle; the roll that puts the CP furthest
-    forward (the least stable) governs, taken for all fin sets together.
+    forward (the least stable) governs, taken for all fin sets together. Kept with the rocket: one assessment
+    asks it at the rail exit's Mach twice (its check, and the memo flight's).
     """
+    return kept.on(rocket, ("barrowman", mach, roll), lambda: _barrowman(rocket, mach, roll))
+
+
+def _barrowman(rocket: Rocket, mach: float, roll: float | None) -> Barrowman:
     supersonic.check_mach(mach)
     a_ref = rocket.reference_area
     bodies = [body_component(s, a_ref) for s in rocket.body]
