@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 
 import numpy as np
 
@@ -70,7 +71,25 @@ def joessel_travel(alpha, sin_alpha=None) -> np.ndarray:
     x/c = 0.2 + 0.3 sin α (Hoerner 1965), held at the quarter chord of attached flow (Barrowman) below ~10°.
     ``sin_alpha``: sin α when already worked out."""
     s = np.sin(np.asarray(alpha, dtype=float)) if sin_alpha is None else sin_alpha
-    return np.clip((0.3 * s - 0.05) / 0.25, 0.0, 1.0)
+    return np.minimum(np.maximum((0.3 * s - 0.05) / 0.25, 0.0), 1.0)   # np.clip's, without its overhead
+
+
+class _Angles:
+    """An α array (rad) and what the terms take of it, each worked out once for all of a model's terms: sin α,
+    the side of 90° it is on, and the potential terms' sin 2α and cos α/2."""
+
+    def __init__(self, alpha):
+        self.a = np.asarray(alpha, dtype=float)
+        self.s = np.sin(self.a)
+
+    @cached_property
+    def ahead(self) -> np.ndarray:
+        """α ≤ 90°: the flow meets the nose (beyond, reversed flow: see the module note)."""
+        return self.a <= math.pi / 2
+
+    @cached_property
+    def potential(self) -> tuple[np.ndarray, np.ndarray]:
+        return np.sin(2 * self.a), np.cos(self.a / 2)
 
 
 @dataclass(frozen=True)
@@ -92,14 +111,15 @@ class Term:
 
     def cn(self, alpha: np.ndarray) -> np.ndarray:
         """Normal-force coefficient at α (rad, 0–π), ≥ 0 in the sense of the crossflow."""
-        a = np.asarray(alpha, dtype=float)
-        return self._cn(a, np.sin(a))
+        return self._cn(_Angles(alpha))
 
-    def _cn(self, a: np.ndarray, s: np.ndarray) -> np.ndarray:
-        """``cn`` at α array ``a`` given s = sin α (a model's terms share it)."""
+    def _cn(self, angles: _Angles) -> np.ndarray:
+        """``cn`` at ``angles`` (a model's terms share what they take of them)."""
+        a, s = angles.a, angles.s
         if self.term == "potential":
             # Jorgensen's potential term; dropped beyond 90° (reversed flow, see the module note).
-            return np.where(a <= math.pi / 2, 0.5 * self.cn_alpha * np.sin(2 * a) * np.cos(a / 2), 0.0)
+            sin_2a, cos_half = angles.potential
+            return np.where(angles.ahead, 0.5 * self.cn_alpha * sin_2a * cos_half, 0.0)
         if self.term == "crossflow":
             return self.cn90 * s * s
         if self.k > 0:
@@ -109,17 +129,17 @@ class Term:
         return self.cn_alpha * s * np.abs(np.cos(a)) + self.cn90 * s * s
 
     def cp(self, alpha: np.ndarray) -> np.ndarray:
-        a = np.asarray(alpha, dtype=float)
-        x = self._cp(a, np.sin(a))
-        return x if isinstance(x, np.ndarray) else np.full_like(a, x)
+        angles = _Angles(alpha)
+        x = self._cp(angles)
+        return x if isinstance(x, np.ndarray) else np.full_like(angles.a, x)
 
-    def _cp(self, a: np.ndarray, s: np.ndarray):
-        """``cp`` at α array ``a`` given s = sin α: a number where it does not move with α (body terms)."""
+    def _cp(self, angles: _Angles):
+        """``cp`` at ``angles``: a number where it does not move with α (body terms)."""
         if self.term not in ("fin", "tube"):
             return self.x0 if self.term == "potential" else self.x90
-        travel = joessel_travel(a, s)
+        travel = joessel_travel(angles.a, angles.s)
         # mirrored beyond 90° (the trailing edge now leads)
-        return np.where(a <= math.pi / 2, self.x0 + (self.x90 - self.x0) * travel,
+        return np.where(angles.ahead, self.x0 + (self.x90 - self.x0) * travel,
                         self.x90 + (self.x90 - self.x0) * (1.0 - travel))
 
 
@@ -160,14 +180,14 @@ class AlphaModel:
 
     def cn_and_cp(self, alpha) -> tuple[np.ndarray, np.ndarray]:
         """CN and CP at α; at α = 0 the CP is its limit, Barrowman's CP."""
-        a = np.asarray(alpha, dtype=float)
-        s = np.sin(a)
+        angles = _Angles(alpha)
+        a = angles.a
         cn, mom = np.zeros_like(a), np.zeros_like(a)
         for t in self.terms:   # ``cn`` and ``moment`` summed alike, each term's CN(α) worked out once for both
-            term_cn = t._cn(a, s)
-            cn, mom = cn + term_cn, mom + term_cn * t._cp(a, s)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            cp = np.where(cn > 0, mom / cn, np.nan)
+            term_cn = t._cn(angles)
+            cn, mom = cn + term_cn, mom + term_cn * t._cp(angles)
+        lifting = cn > 0
+        cp = np.where(lifting, mom / np.where(lifting, cn, 1.0), np.nan)
         return cn, np.where(a == 0, self.cp0, cp)
 
     def cp(self, alpha) -> np.ndarray:
