@@ -30,6 +30,13 @@ def polygon_moments(points: np.ndarray) -> tuple[float, float, float, float, flo
     return abs(area), cx, cy, ixx * sign, iyy * sign
 
 
+def sorted_unique(values: np.ndarray) -> np.ndarray:
+    """``np.unique`` of finite numbers (sorted, each once), without its generality: on the few numbers of an
+    outline's corners its overhead is most of the cost."""
+    v = np.sort(values)
+    return v[np.concatenate(([True], v[1:] != v[:-1]))]
+
+
 def slice_intervals(points: np.ndarray, levels: np.ndarray, axis: int = 1) -> tuple[np.ndarray, np.ndarray]:
     """Where lines ``coordinate[axis] = level`` cross a polygon: (starts, ends), each (len(levels), k).
 
@@ -71,7 +78,7 @@ class Planform:
 
 def planform(points: np.ndarray) -> Planform:
     """Integrate chord c(y) over the span: exact for polygons (c is piecewise linear between vertex heights)."""
-    y_levels = np.unique(points[:, 1])
+    y_levels = sorted_unique(points[:, 1])
     keep = np.diff(y_levels) > 1e-12 * (y_levels[-1] - y_levels[0])
     lo, hi = y_levels[:-1][keep], y_levels[1:][keep]
     ys = (lo[:, None] + (hi - lo)[:, None] * _G3_X[None, :]).ravel()

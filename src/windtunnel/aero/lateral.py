@@ -265,11 +265,13 @@ def outline(rocket: Rocket, roll: float = 0.0):
     return shapely.union_all(pieces).buffer(0)
 
 
+_GAUSS2 = 0.5 * np.array([1 - 1 / math.sqrt(3), 1 + 1 / math.sqrt(3)])   # the 2 Gauss–Legendre nodes on [0, 1]
+
+
 def _gauss2(edges: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """2-point Gauss–Legendre stations and weights on each interval between ``edges`` (exact to cubics)."""
     a, w = edges[:-1], np.diff(edges)
-    u = 0.5 * np.array([1 - 1 / math.sqrt(3), 1 + 1 / math.sqrt(3)])
-    return (a[:, None] + w[:, None] * u).ravel(), np.repeat(0.5 * w, 2)
+    return (a[:, None] + w[:, None] * _GAUSS2).ravel(), np.repeat(0.5 * w, 2)
 
 
 def plate_moments(rocket: Rocket, roll: float) -> tuple[float, float]:
@@ -293,7 +295,7 @@ def plate_moments(rocket: Rocket, roll: float) -> tuple[float, float]:
 
     start = min(f.x_fore for f in rocket.fins)
     end = max(f.x_aft for f in rocket.fins)
-    corners = np.unique(np.concatenate([px] + [f.x_root_le + f.points[:, 0] for f in rocket.fins]))
+    corners = geometry.sorted_unique(np.concatenate([px] + [f.x_root_le + f.points[:, 0] for f in rocket.fins]))
     edges = np.concatenate([[start], corners[(corners > start) & (corners < end)], [end]])
     # Where two ends cross inside an interval: from each end's values at the interval's two Gauss stations.
     xg, wg = _gauss2(edges)
@@ -306,7 +308,7 @@ def plate_moments(rocket: Rocket, roll: float) -> tuple[float, float]:
     inside = np.isfinite(cross) & (cross > edges[:-1, None, None]) & (cross < edges[1:, None, None])
     if inside.any():   # the intervals with a crossing split there and sampled again, the others as they are
         split = inside.any(axis=(1, 2))
-        fine = np.union1d(edges, cross[inside])
+        fine = geometry.sorted_unique(np.concatenate([edges, cross[inside]]))   # np.union1d's
         inner = np.repeat(split[np.searchsorted(edges, fine[:-1], side="right") - 1], 2)   # in a split interval
         xf, wf = _gauss2(fine)
         whole = ~np.repeat(split, 2)   # the stations of the intervals not split
