@@ -46,20 +46,27 @@ def slice_intervals(points: np.ndarray, levels: np.ndarray, axis: int = 1) -> tu
     other = 1 - axis
     a, b = points, np.concatenate([points[1:], points[:1]])   # each edge's two ends, round the loop
     la, lb = a[:, axis], b[:, axis]
-    lv = np.asarray(levels, dtype=float)[:, None]
-    lo, hi = np.minimum(la, lb), np.maximum(la, lb)
-    crosses = (lv > lo) & (lv < hi)
-    run = lb - la
-    t = (lv - la) / np.where(run == 0, 1.0, run)   # an edge along the levels crosses none of them
-    pos = np.where(crosses, a[:, other] + t * (b[:, other] - a[:, other]), np.inf)
-    pos.sort(axis=1)
-    count = crosses.sum(axis=1)
+    lv = np.asarray(levels, dtype=float)
+    # The (level, edge) pairs that cross, lo < level < hi, found per edge as a run of the sorted levels (not
+    # tested level by level against every edge: an elliptical fin's outline has hundreds of edges)
+    order = np.argsort(lv, kind="stable")
+    ranked = lv[order]
+    first = np.searchsorted(ranked, np.minimum(la, lb), side="right")
+    n = np.maximum(np.searchsorted(ranked, np.maximum(la, lb), side="left") - first, 0)
+    edge = np.repeat(np.arange(len(la)), n)
+    level = order[np.arange(n.sum()) - np.repeat(np.cumsum(n) - n - first, n)]
+    pos = a[edge, other] + (lv[level] - la[edge]) / (lb - la)[edge] * (b[:, other] - a[:, other])[edge]
+    # Each level's crossings in order along the other axis, paired: slot j of a level's row is its j-th
+    count = np.bincount(level, minlength=len(lv))
     k = max(int(count.max(initial=0)) // 2, 1)
-    pos = pos[:, : 2 * k]
-    if pos.shape[1] < 2 * k:
-        pos = np.pad(pos, ((0, 0), (0, 2 * k - pos.shape[1])), constant_values=np.inf)
-    starts, ends = pos[:, 0::2], pos[:, 1::2]
-    empty = np.isinf(ends)   # sorted, the crossings lead each row: an end after the last of them has none
+    by = np.lexsort((pos, level))
+    level, pos = level[by], pos[by]
+    rank = np.arange(len(level)) - (np.cumsum(count) - count)[level]
+    keep = rank < 2 * k
+    out = np.full((len(lv), 2 * k), np.inf)
+    out[level[keep], rank[keep]] = pos[keep]
+    starts, ends = out[:, 0::2], out[:, 1::2]
+    empty = np.isinf(ends)   # the crossings lead each row: an end after the last of them has none
     return np.where(empty, np.nan, starts), np.where(empty, np.nan, ends)
 
 
