@@ -87,29 +87,39 @@ def _union_width(r: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     return geometry.union_length(np.concatenate([-rr, lo], axis=-1), np.concatenate([rr, hi], axis=-1)) - 2 * r
 
 
-def _attached_width(fin_sets, x: np.ndarray, rolls: np.ndarray, r: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _attached_width(fin_sets, x: np.ndarray, rolls: np.ndarray, r: np.ndarray):
     """(``added_width`` of the fins' intervals at stations ``x``, body radius ``r``, for every roll, and where it
-    is not that: (n_roll, n_x) each). Where every interval that reaches past a side of the body starts inside it,
-    each side adds the body's edge to the farthest end, the greatest ``hi`` and least ``lo`` (NaN, no interval,
-    left out by fmax / fmin), so the intervals are reduced over the fins as they are made, never gathered into one
-    array; the stations where one starts off the body are marked ``detached`` (added_width takes their union)."""
+    is not that, (n_roll, n_x) each, and ``intervals(at)``: every fin's (lo, hi) at the stations ``at``, as
+    ``_fin_intervals`` gives them, for added_width's union there). Where every interval that reaches past a side
+    of the body starts inside it, each side adds the body's edge to the farthest end, the greatest ``hi`` and
+    least ``lo`` (NaN, no interval, left out by fmax / fmin), so the intervals are reduced over the fins as they
+    are made, never gathered into one array; the stations where one starts off the body are marked ``detached``."""
     side = np.broadcast_to(r, (len(rolls), len(x)))
     top, bottom, detached = side, -side, np.zeros(side.shape, dtype=bool)
+    made = []   # per fin set, each slot's (lo, hi), (n_roll, N, n_x)
     for fins in fin_sets:
         starts, ends = geometry.slice_intervals(fins.points, x - fins.x_root_le, axis=0)   # (n_x, k) in y
         psi = fins.fin_angles()[None, :] + rolls[:, None]                                   # (n_roll, N)
         c = np.cos(psi)[:, :, None]
         h = 0.5 * fins.thickness * np.abs(np.sin(psi))[:, :, None]
+        made.append([])
         for k in range(starts.shape[1]):   # as _fin_intervals: (r_b + y)·cos ψ ± h, (n_roll, N, n_x)
             z0, z1 = (fins.body_radius + starts[:, k]) * c, (fins.body_radius + ends[:, k]) * c
             lo, hi = np.minimum(z0, z1) - h, np.maximum(z0, z1) + h
+            made[-1].append((lo, hi))
             cut = ~np.isnan(starts[:, k])
             # Slices from the root (y = 0) on a body no narrower than the fins' body radius start inside it
             # (lo ≤ r_b·|cos ψ| ≤ r, hi ≥ −r_b·|cos ψ| ≥ −r): only other slices need the test
             if (starts[cut, k] != 0).any() or (r[cut] < fins.body_radius).any():
                 detached |= (np.fmax.reduce(lo, axis=1) > side) | (np.fmin.reduce(hi, axis=1) < -side)
             top, bottom = np.fmax(top, np.fmax.reduce(hi, axis=1)), np.fmin(bottom, np.fmin.reduce(lo, axis=1))
-    return (top - r) + (-r - bottom), detached
+
+    def intervals(at: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        def gathered(end: int) -> np.ndarray:   # (n_roll, N, len(at), k) → (n_roll, len(at), N·k), set by set
+            return np.concatenate([np.stack([slot[end][:, :, at] for slot in slots], axis=-1).transpose(0, 2, 1, 3)
+                                   .reshape(len(rolls), len(at), -1) for slots in made], axis=-1)
+        return gathered(0), gathered(1)
+    return (top - r) + (-r - bottom), detached, intervals
 
 
 def shadow_centroids(rocket: Rocket, rolls: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -120,11 +130,10 @@ def shadow_centroids(rocket: Rocket, rolls: np.ndarray) -> tuple[np.ndarray, np.
     edges = np.linspace(min(f.x_fore for f in rocket.fins), max(f.x_aft for f in rocket.fins), FIN_STATIONS + 1)
     x = 0.5 * (edges[1:] + edges[:-1])
     r = rocket.radius(x)
-    extra, detached = _attached_width(rocket.fins, x, rolls, r)   # the fins' added width
+    extra, detached, intervals = _attached_width(rocket.fins, x, rolls, r)   # the fins' added width
     if detached.any():   # where an interval beyond the body starts off it: the union of them all (added_width's)
         at = np.flatnonzero(detached.any(axis=0))   # the stations where it does, at some roll
-        fins = [_fin_intervals(f, x[at], rolls) for f in rocket.fins]
-        lo, hi = (np.concatenate([f[i] for f in fins], -1) for i in (0, 1))
+        lo, hi = intervals(at)
         rows, sub = detached[:, at], extra[:, at]
         sub[rows] = _union_width(np.broadcast_to(r[at], rows.shape)[rows], lo[rows], hi[rows])
         extra[:, at] = sub
