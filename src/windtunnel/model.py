@@ -367,6 +367,17 @@ UNROUND = "not round"   # a mesh's info["part"] when it has no one axis: nothing
 PARACHUTE_CD = 0.8   # on the nominal canopy area (OpenRocket Parachute.DEFAULT_CD; physics notes: 0.75–0.8)
 
 
+def body_radius(body: tuple[BodySegment, ...], x) -> np.ndarray:
+    """The radius of the body of ``body`` segments at absolute stations ``x`` (0 outside it)."""
+    x = np.asarray(x, dtype=float)
+    r = np.zeros_like(x)
+    for seg in body:   # each segment's profile worked out at its own stations only
+        inside = (x >= seg.x0) & (x <= seg.x1)
+        if inside.any():
+            r[inside] = np.maximum(r[inside], seg.radius(x[inside]))
+    return r
+
+
 def open_front(body) -> str | None:
     """Why no margin can be given for a body whose first segment starts with a flat face (a bare tube, no nose
     cone), else None: the face's jump from nothing to the tube's area is a Barrowman area change (CNα = 2·A/A_ref
@@ -541,13 +552,7 @@ class Rocket:
 
     def radius(self, x) -> np.ndarray:
         """Body radius at absolute stations (0 outside the body)."""
-        x = np.asarray(x, dtype=float)
-        r = np.zeros_like(x)
-        for seg in self.body:   # each segment's profile worked out at its own stations only
-            inside = (x >= seg.x0) & (x <= seg.x1)
-            if inside.any():
-                r[inside] = np.maximum(r[inside], seg.radius(x[inside]))
-        return r
+        return body_radius(self.body, x)
 
     def profile(self) -> tuple[np.ndarray, np.ndarray]:
         """(x, r) of the whole outer profile, nose tip to tail, with steps kept as vertical edges."""

@@ -12,7 +12,7 @@ from functools import cached_property
 import numpy as np
 
 from .. import geometry, kept
-from ..model import FinSet, Rocket
+from ..model import FinSet, Rocket, body_radius
 from . import roll_search
 
 ROLL_SAMPLES = 16        # tubes and pods: exact outlines over the period,
@@ -127,9 +127,7 @@ def shadow_centroids(rocket: Rocket, rolls: np.ndarray) -> tuple[np.ndarray, np.
     body_area, body_moment = _body_area(rocket)
     if not rocket.fins:
         return np.full(len(rolls), body_area), np.full(len(rolls), body_moment / body_area)
-    edges = np.linspace(min(f.x_fore for f in rocket.fins), max(f.x_aft for f in rocket.fins), FIN_STATIONS + 1)
-    x = 0.5 * (edges[1:] + edges[:-1])
-    r = rocket.radius(x)
+    x, r, dx = _strips(rocket.body, min(f.x_fore for f in rocket.fins), max(f.x_aft for f in rocket.fins))
     extra, detached, intervals = _attached_width(rocket.fins, x, rolls, r)   # the fins' added width
     if detached.any():   # where an interval beyond the body starts off it: the union of them all (added_width's)
         at = np.flatnonzero(detached.any(axis=0))   # the stations where it does, at some roll
@@ -137,9 +135,21 @@ def shadow_centroids(rocket: Rocket, rolls: np.ndarray) -> tuple[np.ndarray, np.
         rows, sub = detached[:, at], extra[:, at]
         sub[rows] = _union_width(np.broadcast_to(r[at], rows.shape)[rows], lo[rows], hi[rows])
         extra[:, at] = sub
-    dx = edges[1] - edges[0]
     area = body_area + extra.sum(axis=1) * dx
     return area, (body_moment + (extra * x).sum(axis=1) * dx) / area
+
+
+@kept.by_value(64)
+def _strips(body, start: float, end: float) -> tuple[np.ndarray, np.ndarray, float]:
+    """(mid-stations x, the body's radius there, the width) of ``shadow_centroids``' strips from ``start`` to
+    ``end``: a sweep of the fins' span or thickness asks them of the same body and finned region in every
+    variant, so they are kept by value (read-only)."""
+    edges = np.linspace(start, end, FIN_STATIONS + 1)
+    x = 0.5 * (edges[1:] + edges[:-1])
+    r = body_radius(body, x)
+    x.setflags(write=False)
+    r.setflags(write=False)
+    return x, r, float(edges[1] - edges[0])
 
 
 def search_roll(rocket: Rocket) -> float:
@@ -154,7 +164,8 @@ def search_roll(rocket: Rocket) -> float:
     if not rocket.fins:
         return 0.0
     period = shadow_period([f.count for f in rocket.fins])
-    half = period / 2 if _mirror_symmetric(rocket.fins) else period   # else the shadow at −φ is not φ's
+    mirrored = _mirror_symmetric(tuple((f.count, f.roll) for f in rocket.fins))
+    half = period / 2 if mirrored else period   # else the shadow at −φ is not φ's
     grid = np.linspace(0.0, half, math.ceil(half / ROLL_STEP) + 1)
     corners = _corners(rocket.fins, period)
     return roll_search.lowest(lambda r: shadow_centroids(rocket, r)[1], roll_search.merged(grid, corners),
@@ -187,11 +198,12 @@ def _corners(fin_sets, period: float) -> np.ndarray:
     return np.mod(np.concatenate([crossings, *hiding]), period)
 
 
-def _mirror_symmetric(fin_sets) -> bool:
-    """Whether the fins' span angles, all sets together, mirrored (ψ → −ψ) are the same angles, or all of them
-    turned half a turn: then the shadows at rolls φ and −φ have one centroid and half the period covers the
-    search."""
-    psi = np.concatenate([f.fin_angles() for f in fin_sets])
+@kept.by_value(64)
+def _mirror_symmetric(sets: tuple[tuple[int, float], ...]) -> bool:
+    """Whether the fins' span angles, all sets (count, roll of the first fin) together, mirrored (ψ → −ψ) are the
+    same angles, or all of them turned half a turn: then the shadows at rolls φ and −φ have one centroid and half
+    the period covers the search. Kept by value: a sweep of other fields asks it of the same angles."""
+    psi = np.concatenate([roll + 2.0 * math.pi * np.arange(count) / count for count, roll in sets])
 
     def same(a, b):
         gap = np.abs(np.mod(a[:, None] - b[None, :] + math.pi, 2 * math.pi) - math.pi)
