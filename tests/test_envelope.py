@@ -112,3 +112,27 @@ def test_rail_exit_state_added_is_the_envelope_of_all_three():
     for a, b in zip(added.states, fresh.states):
         assert np.array_equal(a.margin, b.margin)
     assert with_rail_exit(added, cgs["launch"], 15.0).to_dict() == with_rail_exit(env, cgs["launch"], 15.0).to_dict()
+
+
+def test_fine_grids_evaluated_together_give_each_grid_alone():
+    """The envelope evaluates the CP on all its crossings' fine grids at once, kept on the model: the same
+    envelope as a model keeping nothing, whose every grid is evaluated alone; and the analysis's CP at 90°, taken
+    from the envelope's grid, is the model's own there."""
+    import windtunnel
+    from windtunnel.envelope import COARSE, envelope
+
+    result = windtunnel.analyze(windtunnel.load(EXAMPLES / "alpha.toml"))
+    model = result.envelope.model
+
+    class Alone:   # the same CP(α), no ``kept``: each grid worked out on its own
+        reference_diameter = model.reference_diameter
+
+        def cp(self, alpha):
+            return model.cp(alpha)
+
+    cgs = {"launch": result.launch.cg, "rail exit": result.launch.cg + 0.002, "burnout": result.burnout.cg}
+    for required in (0.5, 1.0, 2.0):
+        together, alone = envelope(model, cgs, required, 15.0), envelope(Alone(), cgs, required, 15.0)
+        assert together.to_dict() == alone.to_dict()
+    assert COARSE[-1] == math.pi / 2
+    assert result.extras["cp_high_alpha"] == float(model.cp(np.array([math.pi / 2]))[0])

@@ -33,3 +33,33 @@ def test_union_length_is_the_merged_length(count):
     for i, j in np.ndindex(*got.shape):
         row = [(a, b) for a, b in zip(lo[i, j], hi[i, j]) if not np.isnan(a)]
         assert got[i, j] == pytest.approx(merged_length(row), rel=1e-12, abs=1e-15)
+
+
+def test_slice_intervals_are_the_crossings_level_by_level():
+    """geometry.slice_intervals (each edge's crossing levels found as a run of the sorted levels) against the
+    crossings worked out level by level in Python: star-shaped, non-convex polygons, levels unsorted, repeated
+    and outside, along either axis; each row's crossings sorted and paired, unused slots NaN."""
+    from windtunnel.geometry import slice_intervals
+
+    rng = np.random.default_rng(7)
+    for _ in range(60):
+        n = int(rng.integers(3, 40))
+        angle = np.sort(rng.uniform(0.0, 2 * np.pi, n))
+        radius = rng.uniform(0.2, 1.0, n)
+        points = np.column_stack([radius * np.cos(angle), radius * np.sin(angle)])
+        levels = rng.uniform(-1.2, 1.2, int(rng.integers(1, 30)))
+        levels = np.concatenate([levels, levels[:2]])
+        for axis in (0, 1):
+            starts, ends = slice_intervals(points, levels, axis=axis)
+            for row, level in enumerate(levels):
+                found = []
+                for i in range(n):
+                    a, b = points[i], points[(i + 1) % n]
+                    if min(a[axis], b[axis]) < level < max(a[axis], b[axis]):
+                        t = (level - a[axis]) / (b[axis] - a[axis])
+                        found.append(a[1 - axis] + t * (b[1 - axis] - a[1 - axis]))
+                found = sorted(found)[: 2 * starts.shape[1]]
+                pairs = len(found) // 2
+                assert np.allclose(starts[row, :pairs], found[0:2 * pairs:2], rtol=0, atol=1e-12)
+                assert np.allclose(ends[row, :pairs], found[1:2 * pairs:2], rtol=0, atol=1e-12)
+                assert np.isnan(starts[row, pairs:]).all() and np.isnan(ends[row, pairs:]).all()

@@ -95,3 +95,20 @@ def test_parallel_axis_combination():
     total = mass.combine(parts)
     assert total.cg == pytest.approx(0.75)
     assert total.inertia == pytest.approx(0.1 + 0.2 + 1.0 * 0.75**2 + 3.0 * 0.25**2)
+
+
+def test_structure_parts_kept_with_the_rocket_are_its_own():
+    """The structure's parts are kept with the rocket (analyze and its flights ask them alike): each call gives a
+    list of its own, a rocket made from it with another mass (dataclasses.replace) its own parts."""
+    import dataclasses
+
+    from windtunnel import load
+    from conftest import EXAMPLES
+    rocket = load(EXAMPLES / "alpha.toml")
+    first = mass.structure_parts(rocket)
+    first.append(first[0])
+    assert len(mass.structure_parts(rocket)) == len(first) - 1
+    assert [p.source for p in mass.structure_parts(rocket)][0] is rocket.body[0]
+    heavier = dataclasses.replace(rocket, masses=tuple(dataclasses.replace(m, mass=2 * m.mass) for m in rocket.masses))
+    assert heavier.kept == {}
+    assert mass.combine(mass.structure_parts(heavier)).mass > mass.combine(mass.structure_parts(rocket)).mass

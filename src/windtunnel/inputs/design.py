@@ -496,7 +496,7 @@ def _fins(t: _Table, rocket: Rocket, pod_aft: float | None = None, rocket_length
             planform = ((0.0, 0.0),) + planform[1:-1] + ((root, 0.0),)  # the root chord exactly on y = 0
     thickness = t.length("thickness", required=True, positive=True)
     points = np.asarray(planform)
-    root_te = points[np.isclose(points[:, 1], 0.0)][:, 0].max()
+    root_te = points[np.abs(points[:, 1]) <= 1e-8][:, 0].max()   # np.isclose(y, 0) written out (its overhead)
     if thickness > root_te:     # a plate thicker than its own chord is not a fin (a slip of unit or digit)
         raise t.error("thickness", f"is thicker than the fin's root chord ({units.to(root_te, t.length_unit):.4g} "
                                    f"{t.length_unit})")
