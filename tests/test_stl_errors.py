@@ -1,6 +1,7 @@
 """Bad meshes: one clear line naming the file and the problem, exit code 2, no traceback."""
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import numpy as np
@@ -86,6 +87,23 @@ def test_open_mesh_with_measured_mass_uses_the_shell_model(tmp_path, alpha_mm):
     result = windtunnel.analyze(rocket)
     assert result.launch.mass == pytest.approx(0.040)
     assert 0 < result.launch.cg < rocket.length
+
+
+def test_an_open_mesh_shows_the_mass_it_was_weighed_at(tmp_path, run_cli, alpha_mm):
+    """Open (the nose tip's triangles removed: a 96-sided hole repair does not fill) and --mass 40 g: its CG is
+    an assumption (one reading, a thin shell), but the mass is the one weighed. It was shown "not assessed"
+    (one reading could not "agree" with another); the CG stays not known, as for a closed mesh."""
+    tip = alpha_mm[:, :, 0].min(axis=1) < 1e-3
+    path = tmp_path / "open.stl"
+    path.write_bytes(meshing.stl_bytes(alpha_mm[~tip]))
+    code, out, err = run_cli("analyze", path, "--mass", "40 g", "--json")
+    said = json.loads(out)
+    assert code == 0 and said["mesh"]["watertight"] is False and said["verdict"] == "incomplete", err
+    assert said["launch"]["mass"] == pytest.approx(0.040) and said["burnout"]["mass"] == pytest.approx(0.040)
+    assert said["launch"]["cg"] is None
+    launch = next(line for line in run_cli("analyze", path, "--mass", "40 g")[1].splitlines()
+                  if line.strip().startswith("launch "))
+    assert "40.0 g" in launch and "not known" in launch, launch
 
 
 def test_small_hole_is_repaired(tmp_path, alpha_mm):

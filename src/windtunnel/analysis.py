@@ -132,8 +132,8 @@ def _assumed_keys(assumed) -> tuple[str, ...]:
     was weighed (--mass: every reading then has that mass; bare, solid PLA and a thin shell weigh apart)."""
     if assumed is None:
         return ()
-    masses = [item.mass for _, item in assumed.readings]
-    weighed = len(masses) > 1 and max(masses) - min(masses) <= 1e-9 * max(masses)
+    # weighed: every reading carries the mass given (one reading too: an open mesh spread as a thin shell)
+    weighed = all(item.origin == "weighed" for _, item in assumed.readings)
     return ("cg", "inertia") if weighed else MASS_KEYS
 
 
