@@ -213,3 +213,27 @@ def test_a_part_shorter_than_any_rocket_is_analysed_in_the_units_given(run_cli, 
     small = write_stl(tmp_path / "small.stl", meshing.rocket_mesh(design) / 10)       # a 27 mm Alpha
     code, _, err = run_cli("analyze", small, "--units", "mm")
     assert code == 2 and "long, outside the 0.05–20 m" in err, err
+
+
+def test_units_given_to_a_part_are_questioned_as_the_parts(run_cli, tmp_path):
+    """--units on a part alone was weighed against a whole rocket: the 23.3 mm transition in mm was "the rocket is
+    0.0233 m long: check the units", in metres "the rocket is 23.3 m long …; did you mean --units in (0.592 m)?"
+    (its length against a 0.5 m rocket's). The sentences name the part, a part's shortness is not questioned, and
+    the unit named is the one its 24 mm width fits an airframe in (limits.py airframe_diameter: mm, not in)."""
+    path = write_stl(tmp_path / "transition.stl", _ss21_transition())
+    code, out, err = run_cli("analyze", path, "--units", "mm")
+    assert code == 0 and "check the units" not in out and "rocket is" not in out, out
+    code, out, err = run_cli("analyze", path, "--units", "m")
+    assert code == 2 and "the transition is 23.3 m long, longer than any model" in err, err
+    assert "did you mean --units mm (0.0233 m)?" in err, err
+    code, out, err = run_cli("analyze", path, "--units", "in")   # 606 mm wide: a part of no model rocket
+    assert "the transition is 0.592 m long, but its size reads as mm (0.0233 m) or cm (0.233 m)" in out, out
+
+
+@pytest.mark.skipif(not Path("/work/shared/reference/realmesh").is_dir(), reason="the real meshes are not here")
+def test_units_given_to_a_real_nose_cone_name_the_nose_cone(run_cli):
+    """olx_nose.stl (README: an LV-Haack nose 72 long on a 15 mm shoulder, 41.4 mm across) in cm."""
+    nose = "/work/shared/reference/realmesh/olx_nose.stl"
+    code, out, err = run_cli("analyze", nose, "--units", "cm")
+    assert code == 0 and "the nose cone is 0.87 m long, but its size reads as mm (0.087 m)" in out, out
+    assert "rocket is" not in out

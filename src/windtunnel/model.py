@@ -359,6 +359,13 @@ _MEASURED_CG = {MOTOR_MASS_MISSING: "the motor's mass and burn are missing from 
                 AIRFRAME_CG_MISSING: "so it has no burnout CG (the launch CG is the one measured)"}
 
 UNROUND = "not round"   # a mesh's info["part"] when it has no one axis: nothing found along the one taken is a part
+ONE_PART = ("nose cone", "fin can", "transition", "body tube")   # the kinds of part a mesh alone is (classify)
+
+
+def mesh_subject(kind: str, what: str) -> str:
+    """What a mesh of ``kind`` (its info["kind"]: "whole", "part", …) and ``what`` (info["part"]) is, as a
+    sentence's subject: "rocket", the part it is ("nose cone"), else "part" (a nose and body, fins alone)."""
+    return "rocket" if kind != "part" else what if what in ONE_PART else "part"
 PARACHUTE_CD = 0.8   # on the nominal canopy area (OpenRocket Parachute.DEFAULT_CD; physics notes: 0.75–0.8)
 
 

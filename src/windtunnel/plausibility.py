@@ -15,7 +15,7 @@ import numpy as np
 from . import units
 from .errors import InputError
 from .limits import RANGES, fitting_unit
-from .model import BodySegment, Rocket, impulse_class_number, named_class
+from .model import BodySegment, Rocket, impulse_class_number, mesh_subject, named_class
 
 WIDE_BORE = 1.15       # a bore this much wider than the motor, with no mount tube, leaves it loose
 DIAMETER_STEP = 0.01   # relative step between neighbouring body parts that counts as a mismatch
@@ -61,10 +61,19 @@ def size_problem(rocket: Rocket) -> str | None:
     r = RANGES["rocket_length"]
     if r.low <= rocket.length <= r.high:
         return None
-    if rocket.length < r.low and rocket.mesh is not None and rocket.mesh.info.get("kind") == "part":
+    what = subject(rocket)
+    if what == "rocket":
+        return (f"the rocket is {_text(rocket, rocket.length)} long, outside the {r.low:g}–{r.high:g} m of model and "
+                "high-power rockets")
+    if rocket.length < r.low:
         return None     # a part alone (a transition, a nose cone) is shorter than a rocket, and gets no verdict
-    return (f"the rocket is {_text(rocket, rocket.length)} long, outside the {r.low:g}–{r.high:g} m of model and "
-            "high-power rockets")
+    return f"the {what} is {_text(rocket, rocket.length)} long, longer than any model or high-power rocket ({r.high:g} m)"
+
+
+def subject(rocket: Rocket) -> str:
+    """What the model is, as a sentence's subject: "rocket", or a mesh's part alone ("nose cone", "part")."""
+    info = rocket.mesh.info if rocket.mesh is not None else {}
+    return mesh_subject(info.get("kind", "whole"), info.get("part", ""))
 
 
 def _size(rocket: Rocket) -> list[Finding]:

@@ -176,7 +176,7 @@ def plausible_size(path: Path, rocket, units: str | None) -> None:
     the wrong unit (--units m on a millimetre export: a 400 m rocket of 43,000 t), a design's units table off.
     Every number of it would be confidently wrong; the reading that fits is named."""
     from .. import limits
-    from ..plausibility import size_problem
+    from ..plausibility import size_problem, subject
     from ..units import LENGTH, to
     problem = size_problem(rocket)
     if problem is None:
@@ -184,7 +184,11 @@ def plausible_size(path: Path, rocket, units: str | None) -> None:
     r = limits.RANGES["rocket_length"]
     unit = rocket.length_unit
     number = to(rocket.length, unit)
-    fits = limits.fitting_unit(number, r.low, r.high, exclude=unit, prefer=TYPICAL_LENGTH)
+    if subject(rocket) == "rocket":
+        fits = limits.fitting_unit(number, r.low, r.high, exclude=unit, prefer=TYPICAL_LENGTH)
+    else:   # a part alone may be shorter than any rocket: the reading its width fits an airframe in says more
+        d = limits.RANGES["airframe_diameter"]
+        fits = limits.fitting_unit(to(rocket.reference_diameter, unit), d.low, d.high, exclude=unit)
     suffix = path.suffix.lower()
     field = "--units" if units is not None or rocket.mesh is not None else "units" if suffix == ".toml" else "length"
     # An .ork has no unit to give (OpenRocket stores SI): the length itself is off, no other reading is named

@@ -24,7 +24,7 @@ from pathlib import Path
 import numpy as np
 
 from ...errors import InputError
-from ...model import MassItem, Rocket
+from ...model import MassItem, Rocket, mesh_subject
 from . import classify as mesh_classify, construction, fins as mesh_fins, protrusions as mesh_protrusions
 from . import read as mesh_read, recognise as mesh_recognise, scale as mesh_scale, sections as mesh_sections
 from . import solid as mesh_solid
@@ -231,6 +231,9 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
             and (part := mesh_scale.part_guess(size, unit, kind.what)):
         guessed, units_notes = (part[0],), [part[1]] + units_notes[1:]
         warnings[units_from] = part[1]
+    elif kind.kind == "part" and o.units is not None:   # --units questioned by the part's sizes, not a rocket's
+        note = mesh_scale.given_note(size, o.units, mesh_subject(kind.kind, kind.what))
+        warnings[units_from:units_from + len(units_notes)] = units_notes = [note] if note else []
     if kind.what == mesh_classify.UNROUND:
         # No one axis: the nose end, profile, fins and protrusions found along it are noise, not parts; only
         # the mesh's own volume, mass and CG (and the units they are in) stay.

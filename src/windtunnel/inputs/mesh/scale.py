@@ -102,15 +102,9 @@ def choose_unit(size: Size, given: str | None, declared: str | None,
     """(the unit, the reason the mass and flight are not assessed or (), the readings that fit: more than one
     when the sizes leave it open, for ``on_sold_tube``) for a mesh of ``size`` (file units),
     ``given`` by --units or ``declared`` by the file; what was decided is said in ``warnings``."""
-    extent = size.length
     if given is not None:
-        implied = extent * units.LENGTH[given]
-        sized, _, how = infer_units(size)
-        if not 0.05 <= implied <= 5.0:
-            warnings.append(f"with --units {given} the rocket is {implied:.3g} m long: check the units")
-        elif sized != given and how == "fits":   # its size says another unit clearly
-            warnings.append(f"with --units {given} the rocket is {implied:.3g} m long, but its size reads as "
-                            f"{sized} ({extent * units.LENGTH[sized]:.3g} m): check the units")
+        if note := given_note(size, given):
+            warnings.append(note)
         return given, (), ()
     if declared is not None:
         warnings.append(f"units: {declared}, as the file declares")
@@ -123,6 +117,20 @@ def choose_unit(size: Size, given: str | None, declared: str | None,
     guessed = (f"the units are a guess ({why}), and the mass and a flight depend on them: give --units",) if why else ()
     warnings.append(units_note(size, unit, fitting, why))
     return unit, guessed, fitting
+
+
+def given_note(size: Size, given: str, what: str = "rocket") -> str | None:
+    """The warning on a unit given with --units that ``size`` questions, None if it does not; ``what`` the mesh is
+    ("rocket", or a part alone: "nose cone"), whose sizes are read as a part's (``part_fitting``)."""
+    implied = size.length * units.LENGTH[given]
+    low = 0.05 if what == "rocket" else 0.0   # a part alone may be shorter than any rocket
+    if not low <= implied <= 5.0:
+        return f"with --units {given} the {what} is {implied:.3g} m long: check the units"
+    fitting = infer_units(size)[1] if what == "rocket" else part_fitting(size)
+    if fitting and given not in fitting:   # its size reads as another unit
+        read = " or ".join(f"{u} ({size.length * units.LENGTH[u]:.3g} m)" for u in fitting)
+        return f"with --units {given} the {what} is {implied:.3g} m long, but its size reads as {read}: check the units"
+    return None
 
 
 def units_note(size: Size, unit: str, fitting: tuple[str, ...], why: str) -> str:
@@ -140,13 +148,19 @@ def units_note(size: Size, unit: str, fitting: tuple[str, ...], why: str) -> str
     return note
 
 
+def part_fitting(size: Size) -> tuple[str, ...]:
+    """The readings of ``size`` that fit a part alone: none of a rocket's sizes is out but a length shorter
+    than any rocket's."""
+    low = limits.RANGES["usual_rocket_length"].low
+    return tuple(u for u in ORDER if all(words.endswith(" long") and size.length * units.LENGTH[u] < low
+                                         for words, _ in outside(size, u)))
+
+
 def part_guess(size: Size, unit: str, what: str) -> tuple[str, str] | None:
     """For a part alone (a nose cone, a fin can, a transition), whose unit was read against a whole rocket's
     sizes: (the reason the units are a guess, the units note) when more than one reading fits a part, which
     may be shorter than any rocket; None when one reading still stands out."""
-    low = limits.RANGES["usual_rocket_length"].low
-    fitting = tuple(u for u in ORDER if all(words.endswith(" long") and size.length * units.LENGTH[u] < low
-                                            for words, _ in outside(size, u)))
+    fitting = part_fitting(size)
     if len(fitting) < 2:
         return None
     why = (f"{' and '.join(described(size, u) for u in fitting)} fit a {what} alone alike, a part being shorter "
