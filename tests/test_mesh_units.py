@@ -104,3 +104,28 @@ def test_json_of_a_units_guess_names_it(tmp_path, run_cli):
     doc = json.loads(out)
     assert code == 0 and doc["mesh"]["units_assumed"] == "mm" and doc["launch"]["mass"] is None
     assert any("the units are a guess" in r for r in doc["incomplete"])
+
+
+@pytest.mark.skipif(REAL is None, reason="the real meshes are not here")
+@pytest.mark.parametrize("name", ["epr1_sestava.stl", "dom_rocket_seated.stl"])
+def test_a_3_5_m_rocket_drawn_in_metres_is_not_read_in_inches_unsaid(tmp_path, name):
+    """A real mesh scaled to a 3.5 m rocket and written in metres: 3.5 in (89 mm) is also a rocket's length.
+    EP-R1 (README: 407.6 long, hull 22.6, fins 0.8 thick; slender) is then 0.19 m wide with 6.9 mm fins in m, and in
+    inches 5 mm wide with 0.17 mm fins (no tube nor fin stock is so thin): no reading fits all, so metres (nearest)
+    is a guess said so and the mass is not assessed until --units says. dom (496 long, 49.6 wide, thick PETG fins)
+    scaled so is 350 mm wide with 30 mm fins in metres (none of limits.py's airframes or fin stock): inches is
+    taken, said with why metres is ruled out and how to give --units."""
+    import trimesh
+    mesh = trimesh.load(REAL / name)
+    mesh.apply_scale(3.5 / max(mesh.extents))
+    path = tmp_path / name
+    mesh.export(path)
+    rocket = windtunnel.load(path)
+    (note,) = [w for w in rocket.warnings if w.startswith("units: assumed")]
+    assert "give --units if that is wrong" in note
+    if name.startswith("epr1"):
+        assert rocket.length_unit == "m" and rocket.mesh.info["units_inferred"]
+        assert any("the units are a guess" in r and "give --units" in r for r in rocket.mass_only), rocket.incomplete
+        assert windtunnel.load(path, units="m").mass_only == ()
+    else:
+        assert rocket.length_unit == "in" and "ruled out: m: 3.5 m long, 350 mm wide, fins 30 mm thick" in note, note
