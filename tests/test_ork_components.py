@@ -509,3 +509,62 @@ def test_a_motor_overhanging_its_body_tube_mount_is_held_by_its_centering_rings(
                     + tube(name="Tail tube", length=0.02, radius="0.0325") + tail, name="b.ork", rocket_extra=config))
     (loose,) = motor_fit(bare)
     assert loose.status == "warn" and "'Body'" in loose.message and "reaches forward" not in loose.message
+
+
+@pytest.mark.parametrize("tag,name", [("stage", "Sustainer"), ("bodytube", "Airframe"), ("podset", "Wing pods")])
+def test_an_override_of_subcomponents_rescales_the_pods_inside_it(tmp_path, tag, name):
+    """OpenRocket's pods-airframes-and-winglets.ork (two wing pods and a stabiliser pod on the airframe) with its
+    stage, or its airframe tube, given 100 g "overriding subcomponents": 100 g is the component with every child
+    (OpenRocket MassCalculation.calculateStructure: the children's mass replaced by the override under
+    isSubcomponentsOverriddenMass), its pods' included. The pods' noses, tubes and fins were left out: the stage
+    weighed 104.1 g. A pod set's own override (it has no mass of its own) is its pods' together: it was not read."""
+    import xml.etree.ElementTree as ET
+
+    from test_ork_stored_flights import PODS
+    from windtunnel.inputs.ork import container
+    root = container.parse(PODS)
+    el = next(e for e in root.iter(tag) if e.findtext("name") == name)
+    ET.SubElement(el, "overridemass").text = "0.1"
+    ET.SubElement(el, "overridesubcomponentsmass").text = "true"
+    path = tmp_path / "overridden.ork"
+    path.write_text(ET.tostring(root, encoding="unicode"), encoding="utf-8")
+    plain, rocket = load(PODS), load(path)
+    assert rocket.pods and [p.name for p in rocket.pods] == [p.name for p in plain.pods]
+    nose = {"Nose Cone", "Cockpit", "Nose Cone shoulder", "Mass Component"}   # the parts ahead of the airframe
+
+    def covered(r):   # the parts the override covers
+        parts = structure_parts(r)
+        if tag == "podset":
+            return [p for p in parts if p.name.startswith(name)]
+        return [p for p in parts if tag == "stage" or p.name not in nose]
+    before, after = covered(plain), covered(rocket)
+    assert sum(p.mass for p in after) == pytest.approx(0.1, rel=1e-9)
+    # A stage or pod set (no mass of its own) scales its parts alike; a tube keeps its parts' and takes the rest
+    # itself, as the payload in test_mass_and_cg_overrides: the pods' among them either way.
+    scale = 1.0 if tag == "bodytube" else 0.1 / sum(p.mass for p in before)
+    pods = ("Wing pods", "Horizontal stab pod")[:1 if tag == "podset" else 2]
+    pods_before = [p for p in before if p.name.startswith(pods)]
+    pods_after = [p for p in after if p.name.startswith(pods)]
+    assert len(pods_after) == len(pods_before) >= 4
+    assert [p.mass for p in pods_after] == pytest.approx([p.mass * scale for p in pods_before])
+    # the override acts at the subcomponents' own CG (no <overridecg>): the CG stays where it was
+    assert sum(p.mass * p.cg for p in after) / 0.1 == pytest.approx(
+        sum(p.mass * p.cg for p in before) / sum(p.mass for p in before), abs=1e-9)
+
+
+@pytest.mark.parametrize("inside,origin", [("mass", "given"), ("mass ring", "computed")])
+def test_a_pods_inner_parts_are_labelled_by_their_origin(ork, inside, origin):
+    """A pod set's inner parts are summed into one mass item; it was "given" whatever they were, so the report
+    said "given mass" of a centering ring computed from its material. Its origin is now its parts' (the least sure
+    of them): a mass component alone is given, with a ring computed from its density."""
+    from windtunnel.present.report_components import ORIGINS, mass_sources
+    kids = "<masscomponent><name>Ballast</name><packedlength>0.01</packedlength><mass>0.005</mass></masscomponent>"
+    if "ring" in inside:
+        kids += ("<centeringring><name>Pod ring</name><material type='bulk' density='700'>P</material>"
+                 "<length>0.003</length><innerradius>0.005</innerradius></centeringring>")
+    pod = ("<podset><name>Side pod</name><instancecount>2</instancecount><radiusoffset method='relative'>0"
+           "</radiusoffset><axialoffset method='bottom'>0</axialoffset><subcomponents>"
+           + tube(name="Pod body", length=0.1, radius="0.01", children=kids) + "</subcomponents></podset>")
+    rocket = load(ork(nose() + tube(children=pod)))
+    (item,) = [m for m in rocket.masses if m.name == "Side pod parts ×2"]
+    assert item.origin == origin and mass_sources(rocket)[item.name] == ORIGINS[origin]

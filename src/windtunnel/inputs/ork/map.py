@@ -62,6 +62,10 @@ class _Lists:
                 len(self.pods))
 
 
+# MassItem.origin from the least sure up: a sum of parts of several origins is said by the least sure of them
+ORIGIN_TRUST = ("assumed", "computed", "weighed", "given")
+
+
 class Mapper(Reader):
     def __init__(self, file: str, root, config: str | None = None, motors: dict | None = None):
         super().__init__(file)
@@ -223,7 +227,7 @@ class Mapper(Reader):
         sub = Mapper(self.file, self.root)
         sub.config, sub.motor_overrides, sub.pod_copies = self.config, self.motor_overrides, count
         specs = [ork_body.body_spec(sub, c, allow_zero=True) for c in kids(el) if c.tag in BODY_TAGS]
-        x = self.place(el, frame, sum(s["length"] for s in specs))
+        x = fore = self.place(el, frame, sum(s["length"] for s in specs))
         for spec in specs:
             spec["x0"] = x
             x += spec["length"]
@@ -265,17 +269,24 @@ class Mapper(Reader):
                                 for index, mount, where in sub.out.motors]
         # The pods' inner parts, lugs and tube fins count as mass (OpenRocket component formulas).
         parts = [mass_mod.lug_part(g) for g in sub.out.lugs] + [mass_mod.tube_fin_part(t) for t in sub.out.tube_fins]
-        parts += [ork_overrides.mass_part(m) for m in sub.out.masses]
+        items = list(sub.out.masses)
         if not fired:   # its motors too, not fired (below): as a fixed mass, as a stage's unlit motor is
-            parts += [ork_overrides.mass_part(unlit_motor(mount, where, "")[0]) for _, mount, where in sub.out.motors]
+            items += [unlit_motor(mount, where, "")[0] for _, mount, where in sub.out.motors]
             # and they count in the rocket's class (safety_code.carried): each mount's motors in every pod
             self.out.pod_motors += [ork_motor.clustered_mount(mount, count) for _, mount, _ in sub.out.motors]
+        parts += [ork_overrides.mass_part(m) for m in items]
         props = mass_mod.combine(parts)
+        inner = []
         if props.mass > 0:
+            inner = [("mass", len(self.out.masses))]
+            # the lugs' and tube fins' from their material, each item's its own: the sum as sure as the least sure
+            origin = min({m.origin for m in items} | ({"computed"} if len(parts) > len(items) else set()),
+                         key=ORIGIN_TRUST.index)
             self.out.masses.append(MassItem(f"{name} parts{' ×' + str(count) if count > 1 else ''}",
-                                            props.mass * count, props.cg, props.inertia * count))
+                                            props.mass * count, props.cg, props.inertia * count, origin))
         self.warnings += [f"{name}: {w}" for w in sub.warnings]
-        ork_overrides.drag(self, el, [], [("pod", len(self.out.pods) - 1)])   # the pod set's own, once per pod
+        # the pod set's own overrides: its C_D once per pod; its mass (no mass of its own) all its pods' together
+        ork_overrides.apply(self, el, fore, [], [("pod", len(self.out.pods) - 1)] + inner)
         self.incomplete += sub.incomplete
         self.mass_only += sub.mass_only             # a pod's motor not found reads as the main one's
         self.motors_missing += sub.motors_missing

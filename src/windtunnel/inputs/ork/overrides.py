@@ -47,7 +47,15 @@ def refs_since(m, mark) -> list[tuple[str, int]]:
             + [("pod", i) for i in range(p0, len(out.pods))])
 
 
+def _pod_refs(m, ref) -> list:
+    """A pod set's ``("pod", i)`` as its pods' body segments and fins, ``("pod part", i, j)`` (j in body + fins)."""
+    pod = m.out.pods[ref[1]]
+    return [("pod part", ref[1], j) for j in range(len(pod.body) + len(pod.fins))]
+
+
 def _part(m, ref) -> mass_mod.Part:
+    if ref[0] == "pod part":   # every pod's: × the pod count (mass.pod_parts)
+        return mass_mod.pod_parts(m.out.pods[ref[1]])[ref[2]]
     kind, i = ref
     if kind == "seg":
         return mass_mod.body_part(m.out.segments[i])
@@ -66,6 +74,12 @@ def _lists(m) -> dict[str, list]:
 
 
 def _set(m, ref, mass: float, cg: float) -> None:
+    if ref[0] == "pod part":   # ``mass`` is every pod's: each pod's part carries its share
+        pod, j = m.out.pods[ref[1]], ref[2]
+        parts = list(pod.body + pod.fins)
+        parts[j] = replace(parts[j], structure=replace(parts[j].structure, mass=mass / pod.count, cg=cg))
+        _replace_pod(m, ref[1], replace(pod, body=tuple(parts[:len(pod.body)]), fins=tuple(parts[len(pod.body):])))
+        return
     kind, i = ref
     lists = _lists(m)
     if kind in lists:
@@ -107,7 +121,10 @@ def apply(m, el, x0: float, own: list, subtree: list) -> None:
     """OpenRocket's overrides: the component's own mass/CG, or (``overridesubcomponents…``) its subtree's,
     the override acting at the subtree's computed CG unless the CG is overridden too."""
     drag(m, el, own, subtree)
-    subtree = [r for r in subtree if r[0] != "pod"]   # a pod for the drag only: its body and fins keep their mass
+    # A pod set's pods are parts of the subtree too: an override of its subcomponents' mass zeroes every child of
+    # the component, pods included, and puts the override in their place (OpenRocket MassCalculation.
+    # calculateStructure: children.setCM(…setWeight(0)) under isSubcomponentsOverriddenMass).
+    subtree = [q for r in subtree for q in (_pod_refs(m, r) if r[0] == "pod" else [r])]
     mass, cg, sub_mass, sub_cg = read(m, el)
     if mass is None and cg is None:
         return
@@ -174,13 +191,17 @@ def drag(m, el, own: list, subtree: list) -> None:
 
 
 def _cover_pod(m, i: int) -> None:
-    """Mark every body segment and fin set of pod set ``i`` covered (``drag_given``); a pod's motor mount keeps
-    pointing at its pod (model.MotorMount.pod)."""
+    """Mark every body segment and fin set of pod set ``i`` covered (``drag_given``)."""
     pod = m.out.pods[i]
-    covered = replace(pod, body=tuple(replace(s, drag_given=True) for s in pod.body),
-                      fins=tuple(replace(f, drag_given=True) for f in pod.fins))
-    m.out.pods[i] = covered
-    m.out.motors[:] = [(index, replace(mount, pod=covered) if mount.pod is pod else mount, where)
+    _replace_pod(m, i, replace(pod, body=tuple(replace(s, drag_given=True) for s in pod.body),
+                               fins=tuple(replace(f, drag_given=True) for f in pod.fins)))
+
+
+def _replace_pod(m, i: int, new) -> None:
+    """Pod set ``i`` replaced by ``new``; a pod's motor mount keeps pointing at its pod (model.MotorMount.pod)."""
+    old = m.out.pods[i]
+    m.out.pods[i] = new
+    m.out.motors[:] = [(index, replace(mount, pod=new) if mount.pod is old else mount, where)
                        for index, mount, where in m.out.motors]
 
 
