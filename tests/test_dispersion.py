@@ -298,3 +298,40 @@ def test_a_plot_of_samples_not_flown_says_so(tmp_path, monkeypatch):
     fig = shown[0]
     assert "3 not flown" in fig._suptitle.get_text()
     assert all(any(t.get_text() == "no sample was flown" for t in ax.texts) for ax in fig.axes)
+
+
+def test_a_bare_fraction_is_read_aloud(run_cli):
+    """`--mass ±0.1` is the fraction 10 % (a bare spread below 1, as documented); meant as 0.1 % it is 100× too wide,
+    and nothing said how it was read. The reading is shown where the inputs are listed and warned of, in the text
+    and the JSON; the number flown is as before (σ 0.1), and a spread typed with its % is not questioned."""
+    code, text, err = run_cli("dispersion", ALPHA, "-n", "2", "--mass", "±0.1", "--cd", "±5%", "--workers", "1")
+    assert code == 0, err
+    assert "mass ±0.1 → ±10 %" in text and "cd ±5 %" in text, text
+    assert "warning: --mass ±0.1 is read as the fraction ±10 %; write ±10% or ±0.1% to say which" in text
+    assert "--cd" not in text.split("warning:", 1)[1]
+    code, text, err = run_cli("dispersion", ALPHA, "-n", "2", "--impulse", "+/-0.03", "--workers", "1", "--json")
+    doc = json.loads(text)
+    assert doc["uncertainties"]["impulse_factor"]["sigma"] == pytest.approx(0.03)
+    assert doc["warnings"] == ["--impulse ±0.03 is read as the fraction ±3 %; write ±3% or ±0.03% to say which"]
+    code, text, err = run_cli("dispersion", ALPHA, "-n", "2", "--mass", "±2", "--workers", "1", "--json")
+    assert json.loads(text)["warnings"] == [] and json.loads(text)["uncertainties"]["mass_factor"]["sigma"] == 0.02
+
+
+def test_what_each_probability_counts_is_said(run_cli, tmp_path):
+    """P(smallest margin below 1 cal) 16.7 % beside P(no-go) 0.0 % with no word why: the smallest margin counts the
+    one at the angle of attack reached in wind, which below 1 cal only warns (as analyze --wind). The gap is the
+    flights below it yet go, recomputed here from the CSV: each has margin_in_wind among its warned checks."""
+    out, plot = tmp_path / "d.csv", tmp_path / "d.png"
+    code, text, err = run_cli("dispersion", ALPHA, "-n", "12", "--wind", "12 m/s±4", "--workers", "1", "-o", out,
+                              "--plot", plot)
+    assert code == 0, err
+    rows = list(csv.DictReader(out.open()))
+    below = [r for r in rows if not float(r["min_margin_cal"]) >= 1.0]
+    go = [r for r in below if r["ready"] == "go"]
+    no_go = sum(r["ready"] == "no-go" for r in rows) / len(rows)
+    assert go and len(below) / len(rows) > no_go     # the case: more below 1 cal than no-go
+    assert all("margin_in_wind" in r["warned_checks"].split() and float(r["wind_margin_cal"]) < 1.0 for r in go)
+    assert "no-go counts the samples a check fails in" in text and "only warns, as analyze --wind" in text
+    assert f"{100 * len(go) / len(rows):.1f} % of the flights are below 1 cal yet go" in text, text
+    code, text, err = run_cli("dispersion", ALPHA, "-n", "12", "--wind", "12 m/s±4", "--workers", "1", "--json")
+    assert json.loads(text)["summary"]["p_below_required_margin_go"] == pytest.approx(len(go) / len(rows))

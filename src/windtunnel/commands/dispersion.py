@@ -80,6 +80,10 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
     launch = launch_from(path, {"rail_length": rail, "turbulence": _turbulence(turbulence_text)})
     u = _uncertainties(launch, rocket.length_unit, wind_text, wind_from_text, mass_text, cg_text, cd_text, angle_text,
                        impulse_text)
+    from ..studies.uncertain import bare_fraction, bare_fraction_warning
+    bare = {key: spread for key, text in (("mass", mass_text), ("cd", cd_text), ("impulse", impulse_text))
+            if text and (spread := bare_fraction(text))}
+    warnings = [bare_fraction_warning(f"--{key}", spread) for key, spread in bare.items()]
     options = DispersionOptions(mach=mach, min_margin=min_margin, max_margin=max_margin,
                                 rail_length=launch.rail_length, atmosphere=launch.atmosphere, seed=seed)
     rows = engine.run(run_chunk, lambda chunk: (rocket, launch, u, chunk, options), list(range(count)),
@@ -89,14 +93,14 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
     document = {"design": design, "n": count, "seed": seed, "rail_length": launch.rail_length,
                 "wind_profile": launch.wind.profile, "turbulence": launch.wind.turbulence,
                 "site": site_dict(launch.atmosphere),
-                "uncertainties": u.to_dict(), "summary": facts, "columns": names,
+                "uncertainties": u.to_dict(), "warnings": warnings, "summary": facts, "columns": names,
                 "rows": [{n: row.get(n) for n in names} for row in rows]}
     if output:
         write_table(output, rows, names, document)
     if plot_path:
         from ..present.dispersion_plot import dispersion_plot
         dispersion_plot(rows, facts, plot_path, min_margin, title=f"{rocket.name}: {flights(count)}")
-    click.echo(to_json(document) if as_json else summary_text(facts, u, launch, rocket))
+    click.echo(to_json(document) if as_json else summary_text(facts, u, launch, rocket, bare, warnings))
     if output or plot_path:
         click.echo(f"wrote {' and '.join(p for p in (output, plot_path) if p)}", err=True)
     exit_on_bugs(rows)

@@ -54,8 +54,11 @@ def dispersion_plot(rows: list[dict], facts: dict, path: str, required: float, t
     _histogram(margin, margins,
                "smallest margin (cal): launch, rail exit, burnout,\nmax Mach and max q, at the α of its wind"
                + (f"\n({tumbled} tumbled: no margin, not drawn)" if tumbled else ""),
-               f"margin: P(< {required:g} cal) = {100 * facts.get('p_below_required_margin', 0):.1f} %", facts,
-               "min_margin_cal")
+               f"margin: P(< {required:g} cal) = {100 * facts.get('p_below_required_margin', 0):.1f} %, "
+               f"P(no-go) = {100 * facts.get('p_no_go', 0):.1f} %\n"
+               # the share below it that is go: in wind a margin under the required only warns (checks.py)
+               f"({100 * facts.get('p_below_required_margin_go', 0):.1f} % below {required:g} cal yet go: in wind "
+               "it only warns)\n", facts, "min_margin_cal")
     if not margins:
         margin.text(0.5, 0.5, f"every flight tumbled ({tumbled})" if tumbled == len(flown) else
                     "no margin assessed", ha="center", va="center", transform=margin.transAxes)

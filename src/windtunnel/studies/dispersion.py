@@ -25,7 +25,7 @@ from .uncertain import Normal
 DRAWS = ("wind", "wind_from", "mass", "cg", "cd", "angle", "impulse")   # the order of a sample's draws
 INPUT_COLUMNS = ("wind_speed", "wind_from_deg", "mass_factor", "cg_shift", "cd_factor", "rail_angle_deg",
                  "impulse_factor", "gust_seed")
-RESULT_COLUMNS = ("ready", "verdict", "failed_checks", "min_margin_cal", "wind_margin_cal", "launch_margin_cal",
+RESULT_COLUMNS = ("ready", "verdict", "failed_checks", "warned_checks", "min_margin_cal", "wind_margin_cal", "launch_margin_cal",
                   "rail_exit_margin_cal", "burnout_margin_cal", "at_max_mach_margin_cal", "alpha_max_deg",
                   "apogee_altitude", "max_speed", "max_mach", "landing_east", "landing_north",
                   "landing_distance", "landing_bearing_deg", "descent_rate", "launch_mass", "launch_cg")
@@ -177,9 +177,15 @@ def _grounded(rocket, options: DispersionOptions) -> dict:
     assesses it, so it counts as the no-go it is (thrust-to-weight, rail exit) in the probabilities."""
     from .assess import assess
     from .rows import analysis_row
-    a = analysis_row(assess(rocket, options))
-    return {k: a.get(k) for k in ("ready", "verdict", "failed_checks", "min_margin_cal", "launch_margin_cal",
-                                  "burnout_margin_cal", "launch_mass", "launch_cg")}
+    result = assess(rocket, options)
+    a = analysis_row(result)
+    return {**{k: a.get(k) for k in ("ready", "verdict", "failed_checks", "min_margin_cal", "launch_margin_cal",
+                                     "burnout_margin_cal", "launch_mass", "launch_cg")}, "warned_checks": _warned(result)}
+
+
+def _warned(result) -> str:
+    """The names of the checks that warn, space-separated (a margin in wind below the required: go, warned)."""
+    return " ".join(c.name for c in result.checks if c.status == "warn")
 
 
 def _assess(rocket, flight, c: DispersionOptions):
@@ -204,7 +210,7 @@ def _results(result, flight) -> dict:
                if m is not None and not math.isnan(m)]
     land = flight.landing
     return _plain({
-        **{k: a[k] for k in ("ready", "verdict", "failed_checks")},
+        **{k: a[k] for k in ("ready", "verdict", "failed_checks")}, "warned_checks": _warned(result),
         "min_margin_cal": min(margins, default=math.nan), "wind_margin_cal": wind_margin,
         **{k: a.get(k) for k in ("launch_margin_cal", "rail_exit_margin_cal", "burnout_margin_cal",
                                  "at_max_mach_margin_cal", "launch_mass", "launch_cg")},

@@ -40,7 +40,11 @@ def summary(rows: list[dict], required: float) -> dict:
     east = np.array([r["landing_east"] for r in flown])
     north = np.array([r["landing_north"] for r in flown])
     out["landing_ellipses"] = [ellipse(east, north, k) for k in SIGMAS] if len(flown) >= MIN_ELLIPSE_FLIGHTS else []
-    out["p_below_required_margin"] = sum(not r["min_margin_cal"] >= required for r in flown) / len(flown)
+    below = [r for r in flown if not r["min_margin_cal"] >= required]
+    out["p_below_required_margin"] = len(below) / len(flown)
+    # below it and still go: a margin at the angle of attack reached in wind from 0 to the required only warns
+    # (checks.margin_in_wind, as analyze --wind), the static margins (launch, rail exit, burnout, max Mach) fail
+    out["p_below_required_margin_go"] = sum(r["ready"] == "go" for r in below) / len(flown)
     out["required_margin_cal"] = required
     return out
 
@@ -58,15 +62,17 @@ def flights(n: int) -> str:
     return f"{n} flight{'' if n == 1 else 's'}"
 
 
-def summary_text(facts: dict, u, launch, rocket) -> str:
-    """The summary on the terminal."""
+def summary_text(facts: dict, u, launch, rocket, bare: dict | None = None, warnings=()) -> str:
+    """The summary on the terminal; ``bare``: {input: the bare spread typed, read as a fraction} (each spread shows
+    its reading), ``warnings`` said last."""
     from ..flight.rail import site_dict
     from ..present.summary import site_words
+    bare = bare or {}
     lines = [f"{rocket.name}: {flights(facts['samples'])} (rigid body, {launch.wind.profile} wind profile"
              + (f", turbulence {100 * launch.wind.turbulence:g} %" if launch.wind.turbulence else "")
              + f"; {site_words(site_dict(launch.atmosphere))})"]
-    spreads = [f"{k} {_normal(getattr(u, k), k)}" for k in ("wind", "wind_from", "mass", "cg", "cd", "angle",
-                                                              "impulse") if getattr(u, k).sigma > 0]
+    spreads = [f"{k} " + (f"±{bare[k]} → " if k in bare else "") + _normal(getattr(u, k), k)   # a bare ±0.1: 10 %
+               for k in ("wind", "wind_from", "mass", "cg", "cd", "angle", "impulse") if getattr(u, k).sigma > 0]
     same = "" if spreads or launch.wind.turbulence else (" — every flight is the same: give a spread "
                                                          "(--wind \"4 m/s±2\", --mass ±2%, …) or --turbulence")
     lines.append("  uncertain (normal, ± 1σ): " + (", ".join(spreads) or "nothing") + same)
@@ -89,18 +95,36 @@ def summary_text(facts: dict, u, launch, rocket) -> str:
             lines.append(f"  landing {e['sigma']}σ ellipse: {e['semi_major']:.0f} m × {e['semi_minor']:.0f} m"
                          f" (semi-axes), major axis {e['bearing_deg']:.0f}°, centre {e['east']:.0f} m east, "
                          f"{e['north']:.0f} m north")
-    if not facts["assessed"]:
-        return "\n".join(lines)
+    if facts["assessed"]:
+        lines += _probabilities(facts)
+    return "\n".join(lines + [f"  warning: {w}" for w in warnings])
+
+
+def _probabilities(facts: dict) -> list[str]:
+    """The probabilities' lines, and what each counts."""
+    lines = []
     below = (f"; P(smallest margin below {facts['required_margin_cal']:g} cal) "
              f"{100 * facts['p_below_required_margin']:.1f} %"
              + (" of those flown" if facts["flown"] < facts["assessed"] else "") if facts["flown"] else "")
     lines.append(f"  P(no-go) {100 * facts['p_no_go']:.1f} %{below}")
+    if facts["flown"]:
+        lines.append("  " + counts_words(facts))
     if facts["p_fail"]:
         lines.append("  checks that fail: " + ", ".join(f"{n} {100 * p:.1f} %" for n, p in
                                                        sorted(facts["p_fail"].items(), key=lambda kv: -kv[1])))
     else:
         lines.append("  no check fails in any sample")
-    return "\n".join(lines)
+    return lines
+
+
+def counts_words(facts: dict) -> str:
+    """What P(no-go) and P(smallest margin below the required) each count, and why the second may be larger."""
+    required = f"{facts['required_margin_cal']:g} cal"
+    words = ("no-go counts the samples a check fails in; the smallest margin is of launch, rail exit, burnout, max "
+             f"Mach and max q, and at the angle of attack its wind gave (there 0–{required} only warns, as analyze "
+             "--wind)")
+    go = facts.get("p_below_required_margin_go", 0.0)
+    return words + (f": {100 * go:.1f} % of the flights are below {required} yet go" if go else "")
 
 
 def _fixed(u) -> list[str]:

@@ -60,6 +60,23 @@ def quantity(text: str, option: str, kind: str | None, default_unit: str, nomina
     return Normal(nominal, limits.check(sigma_range, sigma, "", f"{option} (its ±)"))
 
 
+def bare_fraction(text: str) -> str | None:
+    """The spread of ``text`` when it is a bare number below 1 that ``fraction`` reads as a fraction ("0.1" of
+    "±0.1": 10 %), else None: meant as 0.1 %, it would be 100× too wide, so the reading is said."""
+    parts = _PM.split(text.strip())
+    spread = parts[-1] if len(parts) == 2 and not parts[0] else ""
+    try:
+        return spread if not spread.endswith("%") and 0 < float(spread) < 1 else None
+    except ValueError:
+        return None
+
+
+def bare_fraction_warning(option: str, spread: str) -> str:
+    """The warning on a bare spread read as a fraction (``bare_fraction``)."""
+    return (f"{option} ±{spread} is read as the fraction ±{100 * float(spread):g} %; write ±{100 * float(spread):g}% "
+            f"or ±{spread}% to say which")
+
+
 def fraction(text: str, option: str) -> Normal:
     """``"±2%"`` or ``"±0.02"``: a factor 1 ± σ (a bare spread of 1 or more is read as a percentage)."""
     head, spread = _split(text, option)
