@@ -366,6 +366,8 @@ def mesh_subject(kind: str, what: str) -> str:
     """What a mesh of ``kind`` (its info["kind"]: "whole", "part", …) and ``what`` (info["part"]) is, as a
     sentence's subject: "rocket", the part it is ("nose cone"), else "part" (a nose and body, fins alone)."""
     return "rocket" if kind != "part" else what if what in ONE_PART else "part"
+
+
 PARACHUTE_CD = 0.8   # on the nominal canopy area (OpenRocket Parachute.DEFAULT_CD; physics notes: 0.75–0.8)
 
 

@@ -67,7 +67,8 @@ def size_problem(rocket: Rocket) -> str | None:
                 "high-power rockets")
     if rocket.length < r.low:
         return None     # a part alone (a transition, a nose cone) is shorter than a rocket, and gets no verdict
-    return f"the {what} is {_text(rocket, rocket.length)} long, longer than any model or high-power rocket ({r.high:g} m)"
+    return (f"the {what} is {_text(rocket, rocket.length)} long, longer than any model or high-power rocket "
+            f"({r.high:g} m)")
 
 
 def subject(rocket: Rocket) -> str:

@@ -25,8 +25,9 @@ from .uncertain import Normal
 DRAWS = ("wind", "wind_from", "mass", "cg", "cd", "angle", "impulse")   # the order of a sample's draws
 INPUT_COLUMNS = ("wind_speed", "wind_from_deg", "mass_factor", "cg_shift", "cd_factor", "rail_angle_deg",
                  "impulse_factor", "gust_seed")
-RESULT_COLUMNS = ("ready", "verdict", "failed_checks", "warned_checks", "min_margin_cal", "wind_margin_cal", "launch_margin_cal",
-                  "rail_exit_margin_cal", "burnout_margin_cal", "at_max_mach_margin_cal", "alpha_max_deg",
+RESULT_COLUMNS = ("ready", "verdict", "failed_checks", "warned_checks", "min_margin_cal", "wind_margin_cal",
+                  "launch_margin_cal", "rail_exit_margin_cal", "burnout_margin_cal", "at_max_mach_margin_cal",
+                  "alpha_max_deg",
                   "apogee_altitude", "max_speed", "max_mach", "landing_east", "landing_north",
                   "landing_distance", "landing_bearing_deg", "descent_rate", "launch_mass", "launch_cg")
 COLUMNS = ("sample", *INPUT_COLUMNS, *RESULT_COLUMNS, "error")
@@ -180,7 +181,8 @@ def _grounded(rocket, options: DispersionOptions) -> dict:
     result = assess(rocket, options)
     a = analysis_row(result)
     return {**{k: a.get(k) for k in ("ready", "verdict", "failed_checks", "min_margin_cal", "launch_margin_cal",
-                                     "burnout_margin_cal", "launch_mass", "launch_cg")}, "warned_checks": _warned(result)}
+                                     "burnout_margin_cal", "launch_mass", "launch_cg")},
+            "warned_checks": _warned(result)}
 
 
 def _warned(result) -> str:

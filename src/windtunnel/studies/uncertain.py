@@ -73,8 +73,8 @@ def bare_fraction(text: str) -> str | None:
 
 def bare_fraction_warning(option: str, spread: str) -> str:
     """The warning on a bare spread read as a fraction (``bare_fraction``)."""
-    return (f"{option} ±{spread} is read as the fraction ±{100 * float(spread):g} %; write ±{100 * float(spread):g}% "
-            f"or ±{spread}% to say which")
+    percent = f"{100 * float(spread):g}"
+    return f"{option} ±{spread} is read as the fraction ±{percent} %; write ±{percent}% or ±{spread}% to say which"
 
 
 def fraction(text: str, option: str) -> Normal:
