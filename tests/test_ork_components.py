@@ -12,6 +12,7 @@ import pytest
 
 from windtunnel import analyze, load
 from windtunnel.errors import InputError
+from windtunnel import mass as mass_mod
 from windtunnel.mass import structure_parts
 
 NOSE = """<nosecone><name>Nose</name><material type="bulk" density="1000.0">Test</material>
@@ -369,17 +370,20 @@ def test_mass_and_cg_overrides(ork):
     rocket = load(ork(nose() + tube().replace("</bodytube>", own + "</bodytube>")))
     body = part(rocket, "Body")
     assert (body.mass, body.cg) == pytest.approx((0.05, 0.1 + 0.1))   # CG from the component's fore end
-    # Subcomponents: the tube and its 30 g payload together weigh 0.08 kg at their computed CG.
+    # Subcomponents: the tube and its 30 g payload together weigh 0.08 kg, at the tube's own CG (OpenRocket 23.09+
+    # MassCalculation.calculateStructure: the override is the component's own mass, at its own CG, and its
+    # children weigh nothing), not at the CG of the two.
     kids = ("<masscomponent><name>Payload</name><axialoffset method='top'>0</axialoffset><packedlength>0.02"
             "</packedlength><mass>0.03</mass></masscomponent>")
     sub = "<overridemass>0.08</overridemass><overridesubcomponentsmass>true</overridesubcomponentsmass>"
     plain = load(ork(nose() + tube(children=kids), name="p.ork"))
-    before = [part(plain, "Body"), part(plain, "Payload")]
-    cg_before = sum(p.mass * p.cg for p in before) / sum(p.mass for p in before)
+    tube_cg = part(plain, "Body").cg
+    assert tube_cg == pytest.approx(0.1 + 0.3 / 2)   # a uniform tube's middle
     rocket = load(ork(nose() + tube(children=kids).replace("<subcomponents>", sub + "<subcomponents>"), name="s.ork"))
     after = [part(rocket, "Body"), part(rocket, "Payload")]
     assert sum(p.mass for p in after) == pytest.approx(0.08)
-    assert sum(p.mass * p.cg for p in after) / 0.08 == pytest.approx(cg_before)
+    assert sum(p.mass * p.cg for p in after) / 0.08 == pytest.approx(tube_cg)
+    assert any("placed at its own CG" in w for w in rocket.warnings)   # not where its parts put it: said
     assert after[1].mass == pytest.approx(0.03)   # the payload keeps its own mass
 
 
@@ -547,9 +551,11 @@ def test_an_override_of_subcomponents_rescales_the_pods_inside_it(tmp_path, tag,
     pods_after = [p for p in after if p.name.startswith(pods)]
     assert len(pods_after) == len(pods_before) >= 4
     assert [p.mass for p in pods_after] == pytest.approx([p.mass * scale for p in pods_before])
-    # the override acts at the subcomponents' own CG (no <overridecg>): the CG stays where it was
-    assert sum(p.mass * p.cg for p in after) / 0.1 == pytest.approx(
-        sum(p.mass * p.cg for p in before) / sum(p.mass for p in before), abs=1e-9)
+    # the override acts (no <overridecg>) at a stage's or pod set's children's CG, where they were, and at a tube's
+    # own CG (OpenRocket 23.09+ MassCalculation.calculateStructure: compCM, children.getCM() if not isMassive())
+    cg = next(p.cg for p in structure_parts(plain) if p.name == name) if tag == "bodytube" else \
+        sum(p.mass * p.cg for p in before) / sum(p.mass for p in before)
+    assert sum(p.mass * p.cg for p in after) / 0.1 == pytest.approx(cg, abs=1e-9)
 
 
 @pytest.mark.parametrize("inside,origin", [("mass", "given"), ("mass ring", "computed")])
@@ -568,3 +574,93 @@ def test_a_pods_inner_parts_are_labelled_by_their_origin(ork, inside, origin):
     rocket = load(ork(nose() + tube(children=pod)))
     (item,) = [m for m in rocket.masses if m.name == "Side pod parts ×2"]
     assert item.origin == origin and mass_sources(rocket)[item.name] == ORIGINS[origin]
+
+
+def _edited_pods(tmp_path, name: str, **overrides):
+    """OpenRocket's pods-airframes-and-winglets.ork with ``overrides`` (tag → text) added to component ``name``."""
+    import xml.etree.ElementTree as ET
+
+    from test_ork_stored_flights import PODS
+    from windtunnel.inputs.ork import container
+    root = container.parse(PODS)
+    el = next(e for e in root.iter() if e.findtext("name") == name)
+    for tag, text in overrides.items():
+        ET.SubElement(el, tag).text = text
+    path = tmp_path / "edited.ork"
+    path.write_text(ET.tostring(root, encoding="unicode"), encoding="utf-8")
+    return load(PODS), load(path)
+
+
+# The pods' nose and tail have solid shoulders (thickness = radius): density, radius, length from the file
+@pytest.mark.parametrize("name,cg,shoulder", [("Pod body", 0.01, (0, 0, 0)), ("Pod body", None, (0, 0, 0)),
+                                              ("Pod nose", None, (1050, 0.0065405, 0.00635)),
+                                              ("Pod tail", None, (112, 0.0065405, 0.010414))])
+def test_a_mass_override_of_a_pods_own_body_is_applied_in_each_pod(tmp_path, name, cg, shoulder):
+    """A wing pod's body tube (with a CG 10 mm aft of its front, or none), nose or tail given 20 g: the override is that
+    component's in each of the two pods (OpenRocket MassCalculation.calculateStructure runs a pod set's children
+    once per instance, each with its own override), so the rocket weighs the plain one's computed parts with the
+    two pods' component (a nose with its shoulder, ρπr²L) replaced by 2 × 20 g. It was ignored: the computed mass
+    was kept."""
+    extra = {"overridemass": "0.02"} | ({} if cg is None else {"overridecg": str(cg)})
+    plain, rocket = _edited_pods(tmp_path, name, **extra)
+    label = f"Wing pods: {name}"
+    (old,) = [p for p in structure_parts(plain) if p.name == label]
+    (new,) = [p for p in structure_parts(rocket) if p.name == label]
+    (pod,) = [p for p in plain.pods if p.name == "Wing pods"]
+    assert pod.count == 2 and old.mass != pytest.approx(0.04)
+    density, radius, length = shoulder
+    shoulders = 2 * density * math.pi * radius**2 * length
+    total = sum(p.mass for p in structure_parts(plain)) - old.mass - shoulders + 2 * 0.02   # the hand sum
+    assert sum(p.mass for p in structure_parts(rocket)) == pytest.approx(total, rel=1e-9)
+    assert new.mass == pytest.approx(2 * 0.02 * old.mass / (old.mass + shoulders))   # a nose, its shoulder alike
+    fore = next(s.x0 for s in pod.body if s.name == name)
+    assert new.cg == pytest.approx(old.cg if cg is None else fore + cg)   # a CG override from its own front
+
+
+# OpenRocket's own unit test of a stage's overrides (MassCalculatorTest.testStageOverride, OpenRocket 23.09+): two
+# tubes of 1 kg (0–1 m) and 2 kg (1–3 m) in a stage, the stage's overrides → the rocket's mass (kg) and CG (m).
+STAGE_OVERRIDES = [
+    ({}, 3.0, 1.5),
+    ({"overridemass": "1"}, 4.0, 1.5),   # added to its parts, at their CG: an assembly has no mass of its own
+    ({"overridemass": "1", "overridesubcomponentsmass": "true"}, 1.0, 1.5),
+    ({"overridemass": "1", "overridesubcomponentsmass": "true", "overridecg": "1"}, 1.0, 1.0),
+    ({"overridemass": "1", "overridesubcomponentsmass": "true", "overridecg": "1",
+      "overridesubcomponentscg": "true"}, 1.0, 1.0),
+    ({"overridemass": "1", "overridecg": "1", "overridesubcomponentscg": "true"}, 4.0, 1.0),
+    ({"overridemass": "1", "overridecg": "1"}, 4.0, 1.375),
+]
+
+
+@pytest.mark.parametrize("overrides,mass,cg", STAGE_OVERRIDES)
+def test_a_stages_overrides_as_openrockets_own_test_has_them(ork, overrides, mass, cg):
+    """A stage's mass override without "override subcomponents" was ignored without a word: OpenRocket adds it
+    at the stage's parts' CG (or its CG override), and the file's reader now does the same and says so."""
+    def own(m):
+        return f"<overridemass>{m}</overridemass>"
+    tubes = (tube(name="Tube 1", length=1.0).replace("</bodytube>", own(1.0) + "</bodytube>")
+             + tube(name="Tube 2", length=2.0).replace("</bodytube>", own(2.0) + "</bodytube>"))
+    given = "".join(f"<{tag}>{text}</{tag}>" for tag, text in overrides.items())
+    rocket = load(ork("", stages=f"<stage><name>Booster</name>{given}<subcomponents>{tubes}</subcomponents></stage>"))
+    total = mass_mod.combine(structure_parts(rocket))
+    assert (total.mass, total.cg) == pytest.approx((mass, cg), abs=1e-9)
+    added = "overridemass" in overrides and "overridesubcomponentsmass" not in overrides
+    assert any(w.startswith("Booster: its mass override 1000 g") and "is added" in w
+               for w in rocket.warnings) == added
+
+
+def test_a_pod_sets_own_mass_override_adds_to_its_pods(tmp_path):
+    """The wing pod set (two pods) given 10 g not covering its subcomponents: 10 g more on the rocket, at the pods'
+    CG (OpenRocket: a ComponentAssembly's override at children.getCM()), said by name; a CG override alone moves
+    nothing (an assembly's own mass is zero) unless it covers its subcomponents, which then move to it."""
+    plain, rocket = _edited_pods(tmp_path, "Wing pods", overridemass="0.01")
+    before, after = (mass_mod.combine(structure_parts(r)) for r in (plain, rocket))
+    pods = mass_mod.combine([p for p in structure_parts(plain) if p.name.startswith("Wing pods")])
+    assert after.mass == pytest.approx(before.mass + 0.01, rel=1e-12)
+    assert after.cg == pytest.approx((before.mass * before.cg + 0.01 * pods.cg) / after.mass, rel=1e-12)
+    assert any(w.startswith("Wing pods: its mass override 10 g") for w in rocket.warnings)
+    _, moved = _edited_pods(tmp_path, "Wing pods", overridecg="0.0")
+    assert mass_mod.combine(structure_parts(moved)).cg == pytest.approx(before.cg, rel=1e-12)
+    _, moved = _edited_pods(tmp_path, "Wing pods", overridecg="0.0", overridesubcomponentscg="true")
+    fore = min(s.x0 for p in plain.pods if p.name == "Wing pods" for s in p.body)
+    moved_pods = mass_mod.combine([p for p in structure_parts(moved) if p.name.startswith("Wing pods")])
+    assert moved_pods.mass == pytest.approx(pods.mass) and moved_pods.cg == pytest.approx(fore)

@@ -233,12 +233,14 @@ class Mapper(Reader):
             x += spec["length"]
         solid = [s for s in specs if s["length"] > 0]
         ork_body.resolve_auto_radii(sub, solid)
-        segs = {}
+        segs, own = {}, {}   # a body component's segment, and its own parts (the segment, its shoulders)
         for spec in solid:
             seg = ork_body.segment(sub, spec)
             sub.out.segments.append(seg)
+            m0 = len(sub.out.masses)
             ork_body.shoulders(sub, spec, seg)
             segs[id(spec)] = seg
+            own[id(spec)] = [("seg", len(sub.out.segments) - 1)] + [("mass", i) for i in range(m0, len(sub.out.masses))]
         sub.partial = Rocket(name="", body=tuple(sub.out.segments)) if sub.out.segments else None
         for spec in specs:
             seg = segs.get(id(spec))
@@ -256,8 +258,9 @@ class Mapper(Reader):
             if mm is not None and seg is not None and spec["el"].tag == "bodytube":   # a pod's tube as its mount:
                 bore = 2.0 * (seg.r_aft - (seg.structure.thickness or 0.0))   # its bore, not the rocket's tube's
                 ork_motor.motor_mount(sub, mm, seg.name, seg.x1, 1, stage_index, bore=bore)
-            own = [("seg", next(i for i, s in enumerate(sub.out.segments) if s is seg))] if seg else []
-            ork_overrides.drag(sub, spec["el"], own, own + ork_overrides.refs_since(sub, mark))
+            # its overrides in one pod, as OpenRocket applies them in each (calculateStructure: per instance)
+            parts = own.get(id(spec), [])
+            ork_overrides.apply(sub, spec["el"], spec["x0"], parts, parts + ork_overrides.refs_since(sub, mark))
         self.drag_overrides += sub.drag_overrides   # each once per pod (ork_overrides.drag: pod_copies)
         offset = self._pod_offset(el, frame, sub.out.segments)
         pod = Pod(name, count, offset, math.radians(self.number(el, "angleoffset", 0.0)), tuple(sub.out.segments),

@@ -5,6 +5,7 @@ A part is referred to by ``(kind, index)`` into the mapper's lists (``seg``, ``f
 """
 from __future__ import annotations
 
+import math
 from dataclasses import replace
 
 from ... import limits, mass as mass_mod
@@ -15,6 +16,7 @@ from .read import flag, name_of
 # or a ComponentAssembly): the parts in the airflow (ork/body.BODY_TAGS, ork/fins.FIN_TAGS, lugs, rail buttons,
 # tube fins) and the stages and pod sets; an inner part's override is not used.
 POD_TAGS = ("podset", "parallelstage", "boosterset")   # OpenRocket's PodSet and ParallelStage (map._pod)
+ASSEMBLY_TAGS = ("stage",) + POD_TAGS   # OpenRocket's ComponentAssembly: no mass of its own
 DRAG_TAGS = ("nosecone", "bodytube", "transition", "trapezoidfinset", "ellipticalfinset", "freeformfinset",
              "launchlug", "railbutton", "tubefinset", "stage") + POD_TAGS
 
@@ -118,8 +120,13 @@ def _retarget(m, refs, mass: float | None, cg: float | None) -> None:
 
 
 def apply(m, el, x0: float, own: list, subtree: list) -> None:
-    """OpenRocket's overrides: the component's own mass/CG, or (``overridesubcomponents…``) its subtree's,
-    the override acting at the subtree's computed CG unless the CG is overridden too."""
+    """OpenRocket's overrides as MassCalculation.calculateStructure (OpenRocket 23.09+) applies them: the
+    component's own mass is the override, at the override CG, else at its own CG, or (a stage, a pod set: no
+    mass of its own, ComponentAssembly.isMassive() false) at its children's CG. With
+    ``overridesubcomponentsmass`` its children weigh nothing and the override is the whole subtree's, there;
+    without, an assembly's override is added to its children's mass (OpenRocket's unit test
+    MassCalculatorTest.testStageOverride: 3 kg of tubes + 1 kg on the stage = 4 kg). With
+    ``overridesubcomponentscg`` the children are moved to the override CG too."""
     drag(m, el, own, subtree)
     # A pod set's pods are parts of the subtree too: an override of its subcomponents' mass zeroes every child of
     # the component, pods included, and puts the override in their place (OpenRocket MassCalculation.
@@ -129,13 +136,32 @@ def apply(m, el, x0: float, own: list, subtree: list) -> None:
     if mass is None and cg is None:
         return
     x_cg = None if cg is None else x0 + cg      # OpenRocket's override CG is from the component's fore end
+    whole_mass, whole_cg = sub_mass and mass is not None, sub_cg and x_cg is not None
+    children = [r for r in subtree if r not in own]
+    assembly = el.tag in ASSEMBLY_TAGS
+    # where the component's own mass sits (calculateStructure's compCM: children.getCM() if not isMassive())
+    placed = children if assembly else own
+    comp_x = x_cg if x_cg is not None else _centre([_part(m, r) for r in placed]).cg
+    if math.isnan(comp_x):   # nothing to place it by (an empty stage, a part of no length): at its fore end
+        comp_x = x0
     _retarget(m, own, None if sub_mass else mass, None if sub_cg else x_cg)
-    if not ((sub_mass and mass is not None) or (sub_cg and x_cg is not None)):
+    if not own and mass is not None and not whole_mass and mass > 0:   # an assembly's, or a part of no length
+        m.out.masses.append(MassItem(f"{name_of(el)} mass override", mass, comp_x))
+        subtree.append(("mass", len(m.out.masses) - 1))
+        if assembly:   # OpenRocket issue 2393: easily meant as the stage's whole mass, which it is not
+            m.say(f"{name_of(el)}: its mass override {1000 * mass:g} g (without 'override for all subcomponents') "
+                  "is added to the mass of the parts inside it, as OpenRocket adds it; tick 'override for all "
+                  "subcomponents' in OpenRocket if it is what the whole weighs")
+    if not (whole_mass or whole_cg):
         return
     total = _centre([_part(m, r) for r in subtree])
-    target_m = mass if sub_mass and mass is not None else total.mass
-    target_x = x_cg if sub_cg and x_cg is not None else total.cg
-    rest = mass_mod.combine([_part(m, r) for r in subtree if r not in own])
+    target_m = mass if whole_mass else total.mass
+    target_x = comp_x if whole_mass else x_cg
+    if whole_mass and own and x_cg is None and children and abs(comp_x - total.cg) > 1e-3:
+        m.say(f"{name_of(el)}: its mass override {1000 * mass:g} g covering its subcomponents is placed at its "
+              f"own CG ({1000 * comp_x:.0f} mm from the nose tip), as OpenRocket places it, not at the CG of its "
+              f"parts ({1000 * total.cg:.0f} mm); give the CG you measure as its CG override")
+    rest = mass_mod.combine([_part(m, r) for r in children])
     own_m = target_m - rest.mass
     if not own or own_m < 0:
         if own:
