@@ -62,6 +62,10 @@ class _Lists:
                 len(self.pods))
 
 
+# MassItem.origin from the least sure up: a sum of parts of several origins is said by the least sure of them
+ORIGIN_TRUST = ("assumed", "computed", "weighed", "given")
+
+
 class Mapper(Reader):
     def __init__(self, file: str, root, config: str | None = None, motors: dict | None = None):
         super().__init__(file)
@@ -223,18 +227,20 @@ class Mapper(Reader):
         sub = Mapper(self.file, self.root)
         sub.config, sub.motor_overrides, sub.pod_copies = self.config, self.motor_overrides, count
         specs = [ork_body.body_spec(sub, c, allow_zero=True) for c in kids(el) if c.tag in BODY_TAGS]
-        x = self.place(el, frame, sum(s["length"] for s in specs))
+        x = fore = self.place(el, frame, sum(s["length"] for s in specs))
         for spec in specs:
             spec["x0"] = x
             x += spec["length"]
         solid = [s for s in specs if s["length"] > 0]
         ork_body.resolve_auto_radii(sub, solid)
-        segs = {}
+        segs, own = {}, {}   # a body component's segment, and its own parts (the segment, its shoulders)
         for spec in solid:
             seg = ork_body.segment(sub, spec)
             sub.out.segments.append(seg)
+            m0 = len(sub.out.masses)
             ork_body.shoulders(sub, spec, seg)
             segs[id(spec)] = seg
+            own[id(spec)] = [("seg", len(sub.out.segments) - 1)] + [("mass", i) for i in range(m0, len(sub.out.masses))]
         sub.partial = Rocket(name="", body=tuple(sub.out.segments)) if sub.out.segments else None
         for spec in specs:
             seg = segs.get(id(spec))
@@ -252,8 +258,9 @@ class Mapper(Reader):
             if mm is not None and seg is not None and spec["el"].tag == "bodytube":   # a pod's tube as its mount:
                 bore = 2.0 * (seg.r_aft - (seg.structure.thickness or 0.0))   # its bore, not the rocket's tube's
                 ork_motor.motor_mount(sub, mm, seg.name, seg.x1, 1, stage_index, bore=bore)
-            own = [("seg", next(i for i, s in enumerate(sub.out.segments) if s is seg))] if seg else []
-            ork_overrides.drag(sub, spec["el"], own, own + ork_overrides.refs_since(sub, mark))
+            # its overrides in one pod, as OpenRocket applies them in each (calculateStructure: per instance)
+            parts = own.get(id(spec), [])
+            ork_overrides.apply(sub, spec["el"], spec["x0"], parts, parts + ork_overrides.refs_since(sub, mark))
         self.drag_overrides += sub.drag_overrides   # each once per pod (ork_overrides.drag: pod_copies)
         offset = self._pod_offset(el, frame, sub.out.segments)
         pod = Pod(name, count, offset, math.radians(self.number(el, "angleoffset", 0.0)), tuple(sub.out.segments),
@@ -265,17 +272,24 @@ class Mapper(Reader):
                                 for index, mount, where in sub.out.motors]
         # The pods' inner parts, lugs and tube fins count as mass (OpenRocket component formulas).
         parts = [mass_mod.lug_part(g) for g in sub.out.lugs] + [mass_mod.tube_fin_part(t) for t in sub.out.tube_fins]
-        parts += [ork_overrides.mass_part(m) for m in sub.out.masses]
+        items = list(sub.out.masses)
         if not fired:   # its motors too, not fired (below): as a fixed mass, as a stage's unlit motor is
-            parts += [ork_overrides.mass_part(unlit_motor(mount, where, "")[0]) for _, mount, where in sub.out.motors]
+            items += [unlit_motor(mount, where, "")[0] for _, mount, where in sub.out.motors]
             # and they count in the rocket's class (safety_code.carried): each mount's motors in every pod
             self.out.pod_motors += [ork_motor.clustered_mount(mount, count) for _, mount, _ in sub.out.motors]
+        parts += [ork_overrides.mass_part(m) for m in items]
         props = mass_mod.combine(parts)
+        inner = []
         if props.mass > 0:
+            inner = [("mass", len(self.out.masses))]
+            # the lugs' and tube fins' from their material, each item's its own: the sum as sure as the least sure
+            origin = min({m.origin for m in items} | ({"computed"} if len(parts) > len(items) else set()),
+                         key=ORIGIN_TRUST.index)
             self.out.masses.append(MassItem(f"{name} parts{' ×' + str(count) if count > 1 else ''}",
-                                            props.mass * count, props.cg, props.inertia * count))
+                                            props.mass * count, props.cg, props.inertia * count, origin))
         self.warnings += [f"{name}: {w}" for w in sub.warnings]
-        ork_overrides.drag(self, el, [], [("pod", len(self.out.pods) - 1)])   # the pod set's own, once per pod
+        # the pod set's own overrides: its C_D once per pod; its mass (no mass of its own) all its pods' together
+        ork_overrides.apply(self, el, fore, [], [("pod", len(self.out.pods) - 1)] + inner)
         self.incomplete += sub.incomplete
         self.mass_only += sub.mass_only             # a pod's motor not found reads as the main one's
         self.motors_missing += sub.motors_missing
