@@ -114,6 +114,10 @@ def standard_array(z, layers=_LAYERS, pressures: tuple[float, ...] = _PRESSURES)
     import numpy as np
     z = np.asarray(z, dtype=float)
     h = R0 * z / (R0 + z)
+    hb, tb, lapse = layers[0]
+    if lapse != 0.0 and h.max() < layers[1][0]:   # all in the first layer (a model rocket's flight): its formulas
+        t = tb + lapse * (h - hb)
+        return t, pressures[0] * (tb / t) ** (_GMR / lapse)
     bases = np.array([layer[0] for layer in layers])
     i = np.clip(np.searchsorted(bases, h, side="right") - 1, 0, len(layers) - 1)
     hb, tb = bases[i], np.array([layer[1] for layer in layers])[i]

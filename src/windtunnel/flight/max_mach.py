@@ -22,7 +22,7 @@ from .. import units
 from ..model import Rocket
 from ..stability import Thresholds
 from . import drag as drag_mod
-from .rail import Launch, launch_in, rail_phase
+from .rail import Launch, launch_in, rail_key, rail_phase
 from .vehicle import DIVERGED, Vehicle, direction, diverged, free_rhs, rk4_step, vehicle_of
 
 
@@ -84,19 +84,31 @@ def peaks(rocket: Rocket, t, mach, speed, altitude, q, launch_cg: float | None =
     return at_mach, _point(rocket, "max q", hardest, *args)
 
 
-def powered_flight(rocket: Rocket, launch: Launch = Launch(), drag=None, h_max: float = 0.02,
+POWERED_STEP = 0.02   # s: the powered flight's longest RK4 step
+
+
+def powered_key(v: Vehicle, launch: Launch, h_max: float) -> tuple:
+    """A powered flight's key in ``Vehicle.kept``: what it depends on besides the vehicle (its rail phase's)."""
+    return ("powered", *rail_key(v, launch)[1:], h_max)
+
+
+def powered_flight(rocket: Rocket, launch: Launch = Launch(), drag=None, h_max: float = POWERED_STEP,
                    vehicle: Vehicle | None = None):
     """(t, [x, z, vx, vz], Mach, ½ρV²) from ignition to burnout: the rail by ``rail._rail_rk4``, then RK4
     on a grid through every thrust-curve point (memo eqs. 28 and 34 as ``vehicle.free_rhs``).
 
     None if the rocket never leaves the rail. ``vehicle``: the rocket's ``Vehicle`` in ``launch``'s air,
-    shared with the assessment's other flights (the rail phase is flown once for them all).
+    shared with the assessment's other flights (the rail phase is flown once for them all); a flight kept on
+    it (``powered_key``: flown with others in lock-step, lockstep.py) is taken as it is.
     """
     v = vehicle or vehicle_of(rocket, launch.atmosphere, drag)
     ux, uz = direction(launch.angle)
     exit_state = rail_phase(v, launch)
     if exit_state is None:
         return None
+    kept = v.kept.get(powered_key(v, launch, h_max))
+    if kept is not None:
+        return kept
     t, y = float(exit_state[0]), [float(c) for c in exit_state[1]]
     rhs = free_rhs(v, ux, uz, False)
     ts, ys = [t], [y]

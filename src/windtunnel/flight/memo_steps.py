@@ -104,10 +104,15 @@ def _fall(v: Vehicle, m: float, x: float, h: float, vz: float, t: float, dt: flo
 
 def climb(v: Vehicle, launch: Launch, dt: float) -> "Climb":
     """The vehicle's climb from ``launch`` with step ``dt``, kept on it for the flights that follow."""
-    key = ("memo climb", launch, dt)
+    key = climb_key(launch, dt)
     if key not in v.kept:
         v.kept[key] = Climb(v, launch, dt)
     return v.kept[key]
+
+
+def climb_key(launch: Launch, dt: float) -> tuple:
+    """A climb's key in ``Vehicle.kept``."""
+    return ("memo climb", launch, dt)
 
 
 class Climb:

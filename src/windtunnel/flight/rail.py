@@ -125,11 +125,15 @@ def rail_phase(v: Vehicle, launch: Launch):
     the vehicle: the rail exit and the max-Mach flight of one assessment share it."""
     if v.atmosphere != launch.atmosphere:
         raise ValueError("the vehicle was made for other air than the launch's")
-    ux, uz = direction(launch.angle)
-    key = ("rail", v.rail_travel(launch.rail_length), ux, uz)
+    key = rail_key(v, launch)
     if key not in v.kept:
-        v.kept[key] = _rail_rk4(v, key[1], ux, uz)
+        v.kept[key] = _rail_rk4(v, *key[1:])
     return v.kept[key]
+
+
+def rail_key(v: Vehicle, launch: Launch) -> tuple:
+    """What the rail phase depends on besides the vehicle: ("rail", travel, ux, uz), its key in ``Vehicle.kept``."""
+    return ("rail", v.rail_travel(launch.rail_length), *direction(launch.angle))
 
 
 # s: RK4 steps on the rail, between the thrust curve's points. Against 1e-4 s on the bundled examples the exit

@@ -28,8 +28,9 @@ def with_own_launch(conditions: Conditions, launch: dict) -> Conditions:
     return replace(c, rail_length=launch["rail_length"])
 
 
-def assess(rocket, conditions: Conditions = Conditions()):
-    """The ``Analysis`` the analyze command shows (ValueError: a flight past the Mach range covered)."""
+def assess(rocket, conditions: Conditions = Conditions(), vehicle=None):
+    """The ``Analysis`` the analyze command shows (ValueError: a flight past the Mach range covered).
+    ``vehicle``: ``vehicle_for``'s, made beforehand (a sweep chunk's, its flights flown in lock-step)."""
     from ..analysis import analyze
     from ..stability import Thresholds
 
@@ -37,14 +38,21 @@ def assess(rocket, conditions: Conditions = Conditions()):
 
     c = conditions
     result = analyze(rocket, mach=c.mach, thresholds=Thresholds(0.0, c.min_margin, c.max_margin))
-    vehicle = None
-    if rocket.motor is not None and rocket.flies_whole:   # as analyze: a part or a mass missing flies another rocket
+    vehicle = vehicle or vehicle_for(rocket, c)
+    if vehicle is not None:
         from ..flight.max_mach import add_max_mach
-        from ..flight.vehicle import vehicle_of
-        # one, in the site's air, for the max-Mach flight, the rail exit and the recovery flight
-        vehicle = vehicle_of(rocket, c.atmosphere)
         result = add_max_mach(result, c.rail_length, vehicle=vehicle)
     return go_no_go(result, rail_length=c.rail_length, vehicle=vehicle)   # the rail exit, envelope, checks, ready
+
+
+def vehicle_for(rocket, conditions: Conditions):
+    """The one vehicle, in the site's air, of the assessment's flights (the max-Mach flight, the rail exit and
+    the recovery flight); None without a motor or, as analyze, with a part or a mass missing (it would fly
+    another rocket)."""
+    if rocket.motor is None or not rocket.flies_whole:
+        return None
+    from ..flight.vehicle import vehicle_of
+    return vehicle_of(rocket, conditions.atmosphere)
 
 
 def with_upper_stages(result, n: int, load_stage, conditions: Conditions = Conditions()):

@@ -24,23 +24,73 @@ def run_chunk(text: str, file: str, paths: tuple[str, ...], variants: list[tuple
 
     data = tomllib.loads(text)
     steps = [vary.parse_path(p) for p in paths]
-    return [{"variant": i, **variant_row(vary.apply(data, steps, values), file, options)} for i, values in variants]
+    rows = chunk_rows([vary.apply(data, steps, values) for _, values in variants], file, options)
+    return [{"variant": i, **row} for (i, _), row in zip(variants, rows)]
+
+
+def chunk_rows(datas: list[dict], file: str, options: SweepOptions) -> list[dict]:
+    """``variant_row`` of each design data in ``datas``: every variant's rocket and vehicle built first, the
+    flights its checks need flown for the whole chunk at once (flight/lockstep.py), then each assessed as
+    ``variant_row`` assesses it alone, finding its flights flown."""
+    from ..checks import FLIGHT_STEP
+    from ..flight.lockstep import fly_ahead
+    from ..flight.rail import launch_in
+
+    built = [_build(data, file, options) for data in datas]
+    fly_ahead([(b.rocket, b.vehicle, launch_in(b.options.rail_length, b.vehicle)) for b in built
+               if b.vehicle is not None], FLIGHT_STEP)
+    return [_row(b, file) for b in built]
 
 
 def variant_row(data: dict, file: str, options: SweepOptions) -> dict:
     """The analysis (and with ``options.fly`` the flight) of one variant's design data; a failure is its row's
     ``error`` (the flight's own failure, or fly's refusal of the variant, leaves the analysis columns in place)."""
+    return _row(_build(data, file, options), file)
+
+
+@dataclass
+class _Variant:
+    data: dict
+    options: SweepOptions | None = None   # with the variant's own [launch] rail and site
+    launch: dict | None = None            # its [launch] table, SI
+    rocket: object = None
+    vehicle: object = None                # its assessment's flights' (studies.assess.vehicle_for)
+    error: Exception | None = None
+
+
+def _build(data: dict, file: str, options: SweepOptions) -> _Variant:
+    """A variant's rocket and its flights' vehicle, or the error that stops it."""
     from ..inputs import design
-    from .assess import assess, with_own_launch, with_upper_stages
+    from .assess import vehicle_for, with_own_launch
+
+    out = _Variant(data)
+    try:
+        out.launch = design.launch_table(data, file)
+        out.options = with_own_launch(options, out.launch)   # the variant's own [launch] rail and site
+        out.rocket = design.from_dict(data, file, base=Path(file).parent)
+    except Exception as exc:   # noqa: BLE001 — the sweep goes on; rows.failure marks our own bugs as such
+        out.error = exc
+        return out
+    try:
+        out.vehicle = vehicle_for(out.rocket, out.options)
+    except Exception:   # noqa: BLE001 — the assessment meets it again in its own place (after the analysis)
+        pass
+    return out
+
+
+def _row(variant: _Variant, file: str) -> dict:
+    from ..inputs import design
+    from .assess import assess, with_upper_stages
     from .rows import analysis_row, failure, flight_row
 
+    if variant.error is not None:
+        return {"error": failure(variant.error)}
+    data, options, rocket = variant.data, variant.options, variant.rocket
     base = Path(file).parent
     stages = data.get("stage")
     try:
-        launch = design.launch_table(data, file)
-        options = with_own_launch(options, launch)   # the variant's own [launch] rail and site
-        rocket = design.from_dict(data, file, base=base)
-        result = with_upper_stages(assess(rocket, options), len(stages) if isinstance(stages, list) else 1,
+        result = with_upper_stages(assess(rocket, options, variant.vehicle),
+                                   len(stages) if isinstance(stages, list) else 1,
                                    lambda k: design.from_dict(data, file, base=base, stage=k), options)
     except Exception as exc:   # noqa: BLE001 — the sweep goes on; rows.failure marks our own bugs as such
         return {"error": failure(exc)}
@@ -53,7 +103,7 @@ def variant_row(data: dict, file: str, options: SweepOptions) -> dict:
         if refused:
             return {**row, "error": InputError(file, *refused).line()}
         try:   # as `fly` flies the variant's file: in its [launch] conditions (wind, rail), --rail over them
-            conditions = {**launch, "rail_length": options.rail_length}
+            conditions = {**variant.launch, "rail_length": options.rail_length}
             row.update(flight_row(fly(rocket, Launch.from_conditions(conditions), method="rigid")))
         except Exception as exc:   # noqa: BLE001
             row["error"] = failure(exc)

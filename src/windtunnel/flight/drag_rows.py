@@ -1,0 +1,153 @@
+"""``DragModel.cd`` for many drag models at once: their constants stacked in arrays, one row per model.
+
+The lock-step flights (lockstep.py) step many variants of a sweep together; their drag is the scalar
+build-up's (drag.py, Niskanen 2013 §3.4 term by term: ``DragModel.cd``), evaluated with the same operations
+in the same order on arrays, so each row gives the scalar's number (numpy's log and powers may differ from
+math's by an ulp). Only models of one structure stack (``signature``): the same finish groups, fin-edge
+sections, lugs, rail buttons and nose-wave grid, turbulent flow. Tube fins, a polished (laminar) rocket and a
+measured C_D are left to the scalar flights.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .drag import CYLINDER_CD, CYLINDER_MACH, LAMINAR_PIPE, MACH_LIMIT, MAX_MACH, DragModel
+
+
+def signature(model) -> tuple | None:
+    """What must be the same for models to stack; None: a model the arrays do not cover."""
+    if type(model) is not DragModel:
+        return None
+    k = model._constants
+    if k.laminar_possible or model.tube_wet or model.tube_bores:
+        return None
+    return (len(k.friction), tuple(section for section, _, _ in model.fin_edges), k.rounded_edges,
+            tuple(bore for _, bore, _, _, _ in k.lugs), len(model.buttons),
+            model.nose_wave[0] if model.nose_wave else ())
+
+
+def _rows(values) -> np.ndarray:
+    return np.array(values, dtype=float)
+
+
+def _stack(per_model, width: int) -> np.ndarray:
+    """Each model's list of parts' ``width`` numbers as one (parts, width, models) array."""
+    return _rows(per_model).reshape(len(per_model), len(per_model[0]), width).transpose(1, 2, 0)
+
+
+class DragRows:
+    """The stacked constants of models of one ``signature``; every array has the models on its last axis."""
+
+    def __init__(self, models):
+        first = models[0]
+        k0 = first._constants
+        self.sections = tuple(section for section, _, _ in first.fin_edges)
+        self.rounded = k0.rounded_edges
+        self.bores = tuple(bore for _, bore, _, _, _ in k0.lugs)
+        self.grid = np.array(first.nose_wave[0]) if first.nose_wave else None
+        ks = [m._constants for m in models]
+        self.reference_area = _rows([m.reference_area for m in models])
+        self.length = _rows([m.length for m in models])
+        self.stagnation_area = _rows([m.stagnation_area for m in models])
+        self.base_area = _rows([m.base_area for m in models])
+        self.nose_pressure = _rows([m.nose_pressure for m in models])
+        self.given = _rows([m.given for m in models])
+        # per part: (its numbers, the models) arrays, shaped (parts, numbers, models)
+        self.friction = _stack([k.friction for k in ks], 2)                                  # (R_s limit, area)
+        self.edges = _stack([[(le, te) for _, le, te in m.fin_edges] for m in models], 2)
+        self.lugs = _stack([[(a, r, e, d) for a, _, r, e, d in k.lugs] for k in ks], 4)
+        self.buttons = _stack([[(b.x + b.length / 2, b.outer_diameter, b.frontal_area) for b in m.buttons]
+                               for m in models], 3)
+        self.wave = _rows([m.nose_wave[1] for m in models]).T if self.grid is not None else None  # (Mach, models)
+        self.unknown_wave = np.array([bool(m.unknown_wave) for m in models])
+
+    def take(self, rows) -> "DragRows":
+        """The rows ``rows`` (an index array) of every array."""
+        out = object.__new__(DragRows)
+        for name, value in vars(self).items():
+            setattr(out, name, value[..., rows] if isinstance(value, np.ndarray) and name != "grid" else value)
+        return out
+
+    def cd(self, mach, reynolds):
+        """(C_D per row, rows where the scalar ``cd`` raises: a nose of unknown wave drag past MACH_LIMIT)."""
+        m = np.minimum(mach, MAX_MACH)
+        top = m.max()
+        m2 = m * m
+        if top <= 1.0:   # drag_mach.stagnation_scalar, base_cd subsonic
+            stag = 0.85 * (1.0 + m2 / 4.0 + m2 * m2 / 40.0)
+            base = 0.12 + 0.13 * m * m
+        else:
+            stag = np.where(m2 <= 1.0, 0.85 * (1.0 + m2 / 4.0 + m2 * m2 / 40.0),
+                            0.85 * (1.84 - 0.76 / m2 + 0.166 / (m2 * m2) + 0.035 / (m2 * m2 * m2)))
+            base = np.where(m <= 1.0, 0.12 + 0.13 * m * m, 0.25 / m)
+        # friction: _turbulent_cf per group, the Reynolds-number part shared (Niskanen eq. 3.81–3.82)
+        if top <= 0.9:   # drag_mach.friction_compressibility
+            turbulent = rough_factor = 1.0 - 0.1 * m ** 2
+        else:
+            turbulent, rough_factor = _compressibility(m)
+        cf = np.where(reynolds < 1e4, 1.48e-2, 1.0 / (1.50 * np.log(reynolds) - 5.6) ** 2) * turbulent
+        friction = 0.0
+        for rough, area in self.friction:
+            limit = rough * rough_factor
+            friction = friction + np.where(limit > cf, limit, cf) * area
+        out = friction + stag * self.stagnation_area + base * self.base_area
+        if self.sections:
+            rounded_le = _rounded_le(m, top) if self.rounded else 0.0
+            for section, (le_area, te_area) in zip(self.sections, self.edges):
+                if section == "square":
+                    out = out + (stag * le_area + base * te_area)
+                elif section == "rounded":
+                    out = out + (rounded_le * le_area + base / 2.0 * te_area)
+                else:                                       # airfoil: no trailing-edge base drag
+                    out = out + rounded_le * le_area
+        if self.bores:
+            lug_pressure = 0.7 * (stag + base)
+            for bore, (annulus, re_scale, eps, darcy) in zip(self.bores, self.lugs):
+                out = out + lug_pressure * annulus
+                if bore:   # drag.lug_cd_area: Hagen–Poiseuille below LAMINAR_PIPE, else Swamee–Jain
+                    re_d = np.maximum(reynolds * re_scale, 1.0)
+                    f = np.where(re_d < LAMINAR_PIPE, 64.0 / re_d,
+                                 0.25 / np.log10(eps + 5.74 / re_d ** 0.9) ** 2)
+                    out = out + f * darcy
+        if len(self.buttons):   # drag.button_cd_area each (OpenRocket RailButtonCalc)
+            buttons = 0.0
+            for x, height, frontal in self.buttons:
+                re_x = np.maximum(reynolds * x / self.length, 1.0)
+                delta = 0.37 * x / re_x**0.2
+                ratio = np.where(height > delta, (height - 0.5 * delta) / height, height / 2 / delta)
+                cd = np.interp(ratio * m, CYLINDER_MACH, CYLINDER_CD) * ratio * ratio
+                buttons = buttons + cd * stag * frontal
+            out = out + buttons
+        nose, bad = self.nose_pressure, None
+        if top > MACH_LIMIT:   # DragModel.nose_cd
+            fast = m > MACH_LIMIT
+            bad = fast & self.unknown_wave
+            if self.grid is not None:
+                grid, values = self.grid, self.wave
+                i = np.minimum(np.searchsorted(grid, m, side="right"), len(grid) - 1)
+                cols = np.arange(len(m))
+                lo, hi = values[i - 1, cols], values[i, cols]
+                w = (m - grid[i - 1]) / (grid[i] - grid[i - 1])
+                nose = np.where(fast, self.nose_pressure + lo + w * (hi - lo), self.nose_pressure)
+        return out / self.reference_area + nose + self.given, bad
+
+
+def _compressibility(m):
+    """(``drag_mach.turbulent_compressibility``, ``roughness_compressibility``) on arrays (Niskanen eq. 3.83–3.84)."""
+    subsonic = 1.0 - 0.1 * np.minimum(m, 0.9) ** 2
+    high = np.maximum(m, 1.1) ** 2
+    w = (m - 0.9) / 0.2
+
+    def blend(supersonic):   # drag_mach._blend
+        return np.where(m <= 0.9, subsonic, np.where(m >= 1.1, supersonic, (1.0 - w) * subsonic + w * supersonic))
+    return blend((1.0 + 0.15 * high) ** -0.58), blend(1.0 / (1.0 + 0.18 * high))
+
+
+def _rounded_le(m, top):
+    """``drag_mach.rounded_le_cd`` on an array (Niskanen eq. 3.92)."""
+    low = (1.0 - m * m) ** -0.417 - 1.0
+    if top < 0.9:
+        return low
+    m2 = m * m
+    return np.where(m < 0.9, low, np.where(m < 1.0, 1.0 - 1.785 * (m - 0.9), 1.214 - 0.502 / m2 + 0.1095 / (m2 * m2)))
+

@@ -1,0 +1,379 @@
+"""The three flights an assessment's checks need, for many vehicles at once, stepping in lock-step over arrays.
+
+``checks.assess`` flies, per vehicle, the rail phase (``rail._rail_rk4``), the powered flight to burnout
+(``max_mach.powered_flight``) and the memo's climb (``memo_steps.Climb``). A sweep chunk's variants fly the same
+motor in the same air, so here they step together (``fleet.Fleet``: one numpy operation for every variant of a
+group where the scalar flights make one Python call each), by the same equations term by term, and each result
+goes into the variant's ``Vehicle.kept`` under the key the scalar flight looks up first (``rail.rail_key``,
+``max_mach.powered_key``, ``memo_steps.climb_key``), as the very object the scalar code would make: the
+assessment then runs unchanged and finds its flights flown.
+
+A variant meeting anything its scalar flight would raise on (divergence, a nose without transonic data past
+Mach 0.8, a climb that never ends), or any number that is not finite, is left unfilled, as is a vehicle the
+arrays do not cover (``fleet.group_key``): its scalar flight runs as before, and raises as before.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .atmosphere import G0
+from .fleet import Fleet, group_key
+from .max_mach import POWERED_STEP, powered_key
+from .memo_steps import Climb, climb_key
+from .rail import RAIL_RK4_STEP, rail_key
+from .recovery import MAX_DESCENT
+from .vehicle import Vehicle, direction
+
+LEFT = object()   # a flight left to the scalar code
+# Fewer vehicles than this fly faster one by one: a lock-step step costs about a hundred numpy calls whatever
+# the group's size (on 2 cores, 20 alpha.toml variants: 9 ms each in lock-step, 8 ms one by one; 50: 2 and 6).
+MIN_GROUP = 24
+
+
+def fly_ahead(entries, dt: float) -> None:
+    """Fly the checks' flights of ``entries`` [(rocket, vehicle, launch)] in lock-step, grouped by ``group_key``,
+    into each vehicle's ``kept`` (``launch``: in the vehicle's air, still, as ``rail.launch_in`` makes it for
+    the checks); ``dt``: the memo climb's step (``checks.FLIGHT_STEP``)."""
+    groups: dict = {}
+    for rocket, v, launch in entries:
+        key = group_key(v)
+        if key is not None:
+            groups.setdefault(key, []).append((rocket, v, launch))
+    with np.errstate(all="ignore"):   # what is not finite is found and left to the scalar flights
+        for members in groups.values():
+            if len(members) >= MIN_GROUP:
+                _fly_group(members, dt)
+
+
+def _fly_group(members, dt: float) -> None:
+    vehicles = [v for _, v, _ in members]
+    fleet = Fleet(vehicles)
+    ux, uz = (np.array(c) for c in zip(*(direction(launch.angle) for _, _, launch in members)))
+    travel = np.array([v.rail_travel(launch.rail_length) for _, v, launch in members])
+    exits = _rails(fleet, vehicles, travel, ux, uz)
+    for (_, v, launch), state in zip(members, exits):
+        if state is not LEFT:
+            v.kept.setdefault(rail_key(v, launch), state)
+    off = [i for i, state in enumerate(exits) if isinstance(state, tuple)]
+    if off:
+        rows = np.array(off)
+        for i, run in zip(off, _powered(fleet.take(rows), [exits[i] for i in off], ux[rows], uz[rows])):
+            if run is not LEFT:
+                v, launch = members[i][1], members[i][2]
+                v.kept.setdefault(powered_key(v, launch, POWERED_STEP), run)
+    _climbs(fleet, members, dt)
+
+
+def _rk4(rhs, t, y, h):
+    """``vehicle.rk4_step`` on a (4, n) state, ``t`` and ``h`` one number or one per row; (state, bad rows)."""
+    half = h / 2
+    k1, b1 = rhs(t, y)
+    k2, b2 = rhs(t + half, y + half * k1)
+    k3, b3 = rhs(t + half, y + half * k2)
+    k4, b4 = rhs(t + h, y + h * k3)
+    sixth = h / 6
+    return y + sixth * (k1 + 2 * k2 + 2 * k3 + k4), b1 | b2 | b3 | b4
+
+
+def _diverged(y) -> np.ndarray:
+    """``vehicle.diverged`` of each row."""
+    return ~np.isfinite(y).all(axis=0) | (np.abs(y[1]) > 1e6) | (np.abs(y[2]) + np.abs(y[3]) > 1e5)
+
+
+def _rail_rhs(fleet: Fleet, ux, uz):
+    """``vehicle.rail_rhs`` of each row."""
+    def rhs(t, y):
+        vel = y[2] * ux + y[3] * uz
+        f = fleet.thrust(t)
+        m = fleet.mass(t, f)
+        d, bad = fleet.drag_force(np.abs(vel), y[1])
+        a = (f - np.copysign(d, vel)) / m - G0 * uz
+        a = np.where((vel <= 0.0) & (a < 0.0) & (y[0] * ux + y[1] * uz <= 1e-9), 0.0, a)   # on the pad
+        return np.array([vel * ux, vel * uz, a * ux, a * uz]), bad
+    return rhs
+
+
+def _free_rhs(fleet: Fleet, ux0, uz0):
+    """``vehicle.free_rhs`` of each row, not descending."""
+    def rhs(t, y):
+        vx, vz = y[2], y[3]
+        speed = np.hypot(vx, vz)
+        f = fleet.thrust(t)
+        m = fleet.mass(t, f)
+        d, bad = fleet.drag_force(speed, y[1])
+        moving = speed > 1e-9
+        ux, uz = np.where(moving, vx / speed, ux0), np.where(moving, vz / speed, uz0)
+        k = np.where(moving | (f > 0), (f - d) / m, 0.0)
+        return np.array([vx, vz, k * ux, k * uz - G0]), bad
+    return rhs
+
+
+def _rails(fleet: Fleet, vehicles, travel, ux, uz) -> list:
+    """``rail._rail_rk4`` of each row: (exit time, state), None (never leaves) or LEFT."""
+    out: list = [LEFT] * len(vehicles)
+    live = []
+    for i, v in enumerate(vehicles):
+        if travel[i] <= 0:
+            out[i] = (0.0, np.zeros(4))
+        elif not v.can_lift(float(uz[i])):
+            out[i] = None
+        else:
+            live.append(i)
+    if not live:
+        return out
+    model = fleet.model
+    rows = np.array(live)
+    group, length, x_dir, z_dir = fleet.take(rows), travel[rows], ux[rows], uz[rows]
+    rhs = _rail_rhs(group, x_dir, z_dir)
+    crossed = []   # (rows, step start t, state there, after the step, step) of the rows that left in a step
+    t, y = 0.0, np.zeros((4, len(rows)))
+    for knot in [tk for tk in model.times if tk > 0] + [model.burn_time + 5.0]:
+        n = max(1, math.ceil((knot - t) / RAIL_RK4_STEP))
+        h = (knot - t) / n
+        for _ in range(n):
+            y1, bad = _rk4(rhs, t, y, h)
+            bad |= _diverged(y1)
+            over = ~bad & (y1[0] * x_dir + y1[1] * z_dir >= length)
+            if over.any():
+                crossed.append((rows[over], t, y[:, over], y1[:, over], h))
+            keep = ~bad & ~over
+            t, y = t + h, y1
+            if t > model.burn_time:   # burned out on the rail and stopped
+                stopped = keep & (y[2] * x_dir + y[3] * z_dir <= 0)
+                for i in rows[stopped]:
+                    out[i] = None
+                keep &= ~stopped
+            if not keep.all():
+                rows, y, length, x_dir, z_dir = rows[keep], y[:, keep], length[keep], x_dir[keep], z_dir[keep]
+                group = group.take(np.flatnonzero(keep))
+                rhs = _rail_rhs(group, x_dir, z_dir)
+                if not len(rows):
+                    break
+        if not len(rows):
+            break
+    for i in rows:
+        out[i] = None
+    if crossed:
+        _secants(fleet, crossed, travel, ux, uz, out)
+    return out
+
+
+def _secants(fleet: Fleet, crossed, travel, ux, uz, out) -> None:
+    """The exact exits of the rows that crossed the rail's end in a step: ``_rail_rk4``'s secant on the step
+    size, for all of them at once (each from its own step's start)."""
+    rows = np.concatenate([r for r, *_ in crossed])
+    t0 = np.concatenate([np.full(len(r), t) for r, t, *_ in crossed])
+    y0 = np.concatenate([y for _, _, y, _, _ in crossed], axis=1)
+    y1 = np.concatenate([y for _, _, _, y, _ in crossed], axis=1)
+    hi = np.concatenate([np.full(len(r), h) for r, *_, h in crossed])
+    group, length, x_dir, z_dir = fleet.take(rows), travel[rows], ux[rows], uz[rows]
+    lo = np.zeros(len(rows))
+    s_lo, s_hi = y0[0] * x_dir + y0[1] * z_dir - length, y1[0] * x_dir + y1[1] * z_dir - length
+    tol = 1e-12 * np.maximum(length, 1.0)
+    mid_at, y_at, bad_at = np.zeros(len(rows)), np.zeros((4, len(rows))), np.zeros(len(rows), dtype=bool)
+    left = np.arange(len(rows))   # the rows still iterating, as indices into ``rows``
+    for _ in range(30):
+        mid = np.where(s_hi != s_lo, lo + (hi - lo) * s_lo / (s_lo - s_hi), 0.5 * (lo + hi))
+        ym, bad = _rk4(_rail_rhs(group, x_dir, z_dir), t0, y0, mid)
+        s_mid = ym[0] * x_dir + ym[1] * z_dir - length
+        mid_at[left], y_at[:, left] = mid, ym
+        bad_at[left] |= bad | ~np.isfinite(ym).all(axis=0)
+        below = s_mid < 0
+        lo, s_lo = np.where(below, mid, lo), np.where(below, s_mid, s_lo)
+        hi, s_hi = np.where(below, hi, mid), np.where(below, s_hi, s_mid)
+        go_on = ~(np.abs(s_mid) < tol)
+        if not go_on.any():
+            break
+        left, group = left[go_on], group.take(np.flatnonzero(go_on))
+        lo, hi, s_lo, s_hi, t0, y0 = lo[go_on], hi[go_on], s_lo[go_on], s_hi[go_on], t0[go_on], y0[:, go_on]
+        length, x_dir, z_dir, tol = length[go_on], x_dir[go_on], z_dir[go_on], tol[go_on]
+    starts = np.concatenate([np.full(len(r), t) for r, t, *_ in crossed])
+    for j, i in enumerate(rows):
+        if not bad_at[j]:
+            out[i] = (float(starts[j] + mid_at[j]), y_at[:, j].copy())
+
+
+def _powered(fleet: Fleet, exits, ux, uz) -> list:
+    """``max_mach.powered_flight``'s (t, [x, z, vx, vz], Mach, q) of each row from its rail exit, or LEFT."""
+    model = fleet.model
+    times, steps = [], []
+    for t_exit, _ in exits:   # each row's grid through the curve's points after its exit, as powered_flight's
+        t = float(t_exit)
+        ts, hs = [t], []
+        for knot in [tk for tk in model.times if tk > t] or [t]:
+            n = max(1, math.ceil((knot - t) / POWERED_STEP))
+            h = (knot - t) / n
+            for _ in range(n):
+                t += h
+                ts.append(t)
+                hs.append(h)
+        times.append(ts)
+        steps.append(hs)
+    order = np.argsort([-len(hs) for hs in steps], kind="stable")   # the rows still stepping: a prefix
+    counts = np.array([len(steps[i]) for i in order])
+    longest = int(counts[0])
+    T, H = np.zeros((longest + 1, len(order))), np.zeros((longest, len(order)))
+    for j, i in enumerate(order):
+        T[:counts[j] + 1, j], H[:counts[j], j] = times[i], steps[i]
+    Y = np.zeros((longest + 1, 4, len(order)))
+    Y[0] = np.array([exits[i][1] for i in order], dtype=float).T
+    bad = np.zeros(len(order), dtype=bool)
+    group, x0, z0, active = fleet.take(order), ux[order], uz[order], len(order)
+    rhs = _free_rhs(group, x0, z0)
+    for k in range(longest):
+        n = int(np.count_nonzero(counts > k))
+        if n < active:
+            active, group = n, group.take(np.arange(n))
+            rhs = _free_rhs(group, x0[:n], z0[:n])
+        y, b = _rk4(rhs, T[k, :n], Y[k, :, :n], H[k, :n])
+        bad[:n] |= b | _diverged(y)
+        Y[k + 1, :, :n] = y
+    rho, a, _ = model.atmosphere.fast_array(np.maximum(Y[:, 1], -500.0))   # as powered_flight's last lines
+    speed = np.hypot(Y[:, 2], Y[:, 3])
+    mach, q = speed / a, 0.5 * rho * speed**2
+    out: list = [LEFT] * len(exits)
+    for j, i in enumerate(order):
+        if not bad[j]:
+            end = counts[j] + 1
+            out[i] = (T[:end, j].copy(), Y[:end, :, j].T.copy(), mach[:end, j].copy(), q[:end, j].copy())
+    return out
+
+
+def climb_stop(rocket, v: Vehicle):
+    """How the recovery flight (``checks._flight``: ``fly(method="memo")`` with its default ejection) asks for the
+    climb (``Climb.until``): (whether it asks for the apogee first, which stops the stepping at the apogee's step
+    before its landing check; the time it then asks for, given the apogee's): the motor's delay, the offered one
+    nearest the ballistic apogee, the apogee (+ the drogue's delay) or the landing. A bound on the stepping only:
+    a climb stepped less far is stepped on by ``until``, one stepped farther has samples no flight reads."""
+    from .ejection import first_delay, numeric_delays, plan_ejection
+    mode, chosen = plan_ejection(rocket, None, None, [])
+    after, burn = first_delay(rocket), v.burn_time
+    if mode == "delay":
+        return False, lambda t_apogee: burn + chosen + after
+    if mode == "best":   # trajectory._ballistic_apogee_time first
+        offered = numeric_delays(rocket.motor.motor)
+        return True, lambda t_apogee: burn + min(offered, key=lambda d: abs(d - (t_apogee - burn - after))) + after
+    if mode == "apogee":
+        return True, lambda t_apogee: t_apogee + after
+    return False, lambda t_apogee: math.inf
+
+
+EVENTS = ("rail_exit", "burnout", "apogee", "landing")   # the order Climb._steps finds them in within a step
+
+
+def _climbs(fleet: Fleet, members, dt: float) -> None:
+    """``memo_steps.Climb`` of each row, stepped as ``Climb._steps`` steps it to ``climb_stop``'s time or the
+    landing (or while enough rows are left), put in its vehicle's ``kept`` to go on from there."""
+    climbs, rows = [], []
+    for i, (rocket, v, launch) in enumerate(members):
+        if climb_key(launch, dt) in v.kept:
+            continue
+        try:
+            climbs.append((Climb(v, launch, dt), *climb_stop(rocket, v), v, launch))
+        except ValueError:   # it cannot lift off: the scalar Climb says so
+            continue
+        rows.append(i)
+    if not rows:
+        return
+    model = fleet.model
+    group = fleet.take(np.array(rows))
+    n = len(rows)
+    rate = model.propellant / model.impulse if model.impulse > 0 else 0.0   # kg per N·s (memo eq. 33)
+    burn_time, limit = model.burn_time, model.burn_time + MAX_DESCENT
+    theta = np.array([c.theta for c, *_ in climbs])
+    pause = np.array([first for _, first, *_ in climbs])
+    on_rail = np.array([c.on_rail for c, *_ in climbs])
+    travel = np.array([c.travel for c, *_ in climbs])
+    speed, s, x, h, vz_before = np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(n)
+    m, burnt = group.launch_mass.copy(), group.burnt
+    exit_at = np.where(on_rail, -1, 0)
+    apogee_at, stop = np.full(n, -1), np.full(n, math.inf)
+    z_top, z_arg = np.zeros(n), np.zeros(n, dtype=int)
+    sin_t, cos_t = np.sin(theta), np.cos(theta)
+    ts, burnout_at = [0.0], -1
+    ends: list = [None] * n       # per row: (end step, found, state) once it stops, LEFT if left to the scalar
+    blocks, block, ids = [], [], np.arange(n)   # samples (x, z, vx, vz, m, drag) per step of rows ``ids``
+    t, i, alive = 0.0, 0, np.ones(n, dtype=bool)
+    while True:
+        f = model.thrust(t)
+        d, bad = group.drag_force(np.abs(speed), h)
+        accel = (f - np.copysign(d, speed)) / m - G0 * sin_t                         # eq. 28
+        accel = np.where(on_rail & (speed <= 0.0) & (accel < 0.0) & (s <= 0.0), 0.0, accel)   # on the pad
+        dv = accel * dt                                                               # eq. 29
+        ds = (speed + 0.5 * dv) * dt                                                  # eq. 31
+        turn = ~on_rail & (np.abs(speed) > G0 * dt)
+        if turn.any():                                                                # eqs. 34–35
+            theta = np.where(turn, np.maximum(theta + -G0 * cos_t * dt / speed, -math.pi / 2), theta)
+            sin_t, cos_t = np.sin(theta), np.cos(theta)
+        speed = speed + dv                                                            # eq. 30
+        s = s + ds
+        x = x + ds * cos_t
+        h = h + ds * sin_t
+        m = np.maximum(m - f * rate * dt, burnt)                                      # eqs. 32–33
+        t += dt
+        i += 1
+        ts.append(t)
+        vz = speed * sin_t
+        block.append((x, h, speed * cos_t, vz, m, d))
+        leaving = on_rail & (s >= travel)
+        if leaving.any():
+            exit_at, on_rail = np.where(leaving, i, exit_at), on_rail & ~leaving
+        if burnout_at < 0 and t >= burn_time:
+            burnout_at = i
+        higher = h > z_top
+        z_top, z_arg = np.where(higher, h, z_top), np.where(higher, i, z_arg)
+        top = alive & (apogee_at < 0) & (exit_at >= 0) & (vz < 0.0) & (0.0 <= vz_before)
+        for j in np.flatnonzero(top):
+            apogee_at[j] = i
+            stop[j] = climbs[ids[j]][2](ts[z_arg[j]])
+        vz_before = vz
+        stopped = (apogee_at >= 0) & (t >= stop)
+        going = ~stopped & ~(top & pause)   # the rows whose scalar stepping goes on to this step's last checks
+        landed = going & (h < 0.0) & (exit_at >= 0)
+        over = alive & (bad | (going & ~landed & (t > limit)))
+        ending = alive & (stopped | landed | over)
+        if np.count_nonzero(alive & ~ending) < MIN_GROUP // 2:   # too few left to pay: scalar from this step on
+            ending = alive
+        for j in np.flatnonzero(ending):
+            if over[j]:
+                ends[ids[j]] = LEFT
+                continue
+            found = [("rail_exit", (int(exit_at[j]),) * 2), ("burnout", (burnout_at, burnout_at)),
+                     ("apogee", (int(z_arg[j]), int(apogee_at[j]))), ("landing", (i, i) if landed[j] else (-1, -1))]
+            found = sorted(((name, at) for name, at in found if 0 <= at[1] <= i),
+                           key=lambda item: (item[1][1], EVENTS.index(item[0])))
+            ends[ids[j]] = (i, dict(found), float(speed[j]), float(s[j]), float(theta[j]), bool(on_rail[j]))
+        alive &= ~ending
+        if not alive.any() or np.count_nonzero(alive) * 2 < len(alive):   # a new block for the rest
+            blocks.append((ids, np.array(block)))
+            block = []
+            if not alive.any():
+                break
+            keep = np.flatnonzero(alive)
+            ids, group, alive = ids[keep], group.take(keep), alive[keep]
+            theta, on_rail, travel, speed, s, x, h, m, burnt, pause = (
+                a[keep] for a in (theta, on_rail, travel, speed, s, x, h, m, burnt, pause))
+            vz_before, exit_at, apogee_at, stop = vz_before[keep], exit_at[keep], apogee_at[keep], stop[keep]
+            z_top, z_arg, sin_t, cos_t = z_top[keep], z_arg[keep], sin_t[keep], cos_t[keep]
+    _fill(climbs, ends, blocks, ts)
+
+
+def _fill(climbs, ends, blocks, ts) -> None:
+    """Each climb's samples, events and state as ``Climb._steps`` leaves them, into its vehicle's ``kept``."""
+    pieces: dict[int, list] = {}
+    for ids, samples in blocks:
+        for j, row in enumerate(ids):
+            pieces.setdefault(int(row), []).append(samples[:, :, j])
+    for row, ((c, _, _, v, launch), end) in enumerate(zip(climbs, ends)):
+        if end is None or end is LEFT:
+            continue
+        i, found, c.speed, c.s, c.theta, c.on_rail = end
+        samples = np.concatenate(pieces[row])[:i]          # steps 1…i: (x, z, vx, vz, m, drag)
+        c.t = ts[:i + 1]
+        c.x, c.z, c.vx, c.vz, c.m = ([start] + samples[:, k].tolist() for k, start in
+                                     enumerate((0.0, 0.0, 0.0, 0.0, v.launch_mass)))
+        c.drag = samples[:, 5].tolist()
+        c.found = {**c.found, **found}
+        v.kept[climb_key(launch, c.dt)] = c

@@ -1,0 +1,188 @@
+"""The lock-step flights of a sweep chunk (flight/lockstep.py) against the scalar flights, variant by variant.
+
+The independent number is the scalar code's own: the same variant's vehicle flown one at a time by
+``rail._rail_rk4``, ``max_mach.powered_flight`` and ``memo_steps.Climb``. Each lock-step result must be the scalar
+one to 1e-12 relative (1e-9 absolute near zero: numpy's log and powers may differ from math's by an ulp), with
+the same events at the same steps, and every variant the scalar flights refuse must be left to them.
+"""
+from __future__ import annotations
+
+import dataclasses
+import math
+import tomllib
+
+import numpy as np
+import pytest
+
+import windtunnel
+from windtunnel.checks import FLIGHT_STEP
+from windtunnel.flight import lockstep
+from windtunnel.flight.fleet import Fleet
+from windtunnel.flight.max_mach import POWERED_STEP, powered_flight, powered_key
+from windtunnel.flight.memo_steps import climb, climb_key
+from windtunnel.flight.rail import Launch, launch_in, rail_key, rail_phase
+from windtunnel.flight.trajectory import fly
+from windtunnel.flight.vehicle import DIVERGED, vehicle_of
+from windtunnel.inputs import design
+from windtunnel.studies import sweep, vary
+
+from conftest import EXAMPLES, ROOT
+
+ORK = ROOT / "tests" / "data" / "ork"
+N = lockstep.MIN_GROUP + 2   # a group large enough to step in lock-step
+
+
+def close(a, b) -> bool:
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    return a.shape == b.shape and bool(np.all((np.abs(a - b) <= 1e-12 * np.abs(b) + 1e-9) | np.isnan(a) & np.isnan(b)))
+
+
+def variants(path, field: str, values, *more) -> list:
+    """The rockets of a sweep of ``field`` over ``values`` (the design reader's, as ``windtunnel sweep``'s);
+    ``more``: (field, values) pairs varied with it, value by value."""
+    data = tomllib.loads(path.read_text())
+    fields = [field] + [f for f, _ in more]
+    steps = [vary.parse_path(f) for f in fields]
+    return [design.from_dict(vary.apply(data, steps, list(row)), str(path), path.parent)
+            for row in zip(values, *(v for _, v in more))]
+
+
+def fly_both(rockets, launches):
+    """(vehicles flown in lock-step, the same variants' fresh vehicles for the scalar flights)."""
+    ahead = [vehicle_of(r, launch.atmosphere) for r, launch in zip(rockets, launches)]
+    lockstep.fly_ahead(list(zip(rockets, ahead, launches)), FLIGHT_STEP)
+    return ahead, [vehicle_of(r, launch.atmosphere) for r, launch in zip(rockets, launches)]
+
+
+def assert_same_flights(rockets, launches) -> int:
+    """Every flight of each variant as the scalar code flies it; returns how many were flown in lock-step."""
+    ahead, alone = fly_both(rockets, launches)
+    flown = 0
+    for rocket, a, b, launch in zip(rockets, ahead, alone, launches):
+        flown += climb_key(launch, FLIGHT_STEP) in a.kept
+        exit_a, exit_b = rail_phase(a, launch), rail_phase(b, launch)
+        assert (exit_a is None) == (exit_b is None)
+        if exit_b is None:
+            continue
+        assert close(exit_a[0], exit_b[0]) and close(exit_a[1], exit_b[1])
+        for x, y in zip(powered_flight(rocket, launch, vehicle=a), powered_flight(rocket, launch, vehicle=b)):
+            assert close(x, y)
+        # the recovery flight, as the checks fly it, on the climb kept; then on from it, scalar again, 3 s further
+        flights = [_recovery(rocket, launch, v) for v in (a, b)]
+        assert flights[0] == flights[1] if isinstance(flights[1], str) else close(*flights)
+        ca, cb = climb(a, launch, FLIGHT_STEP), climb(b, launch, FLIGHT_STEP)
+        later = cb.t[-1] + 3.0
+        assert ca.until(later) == cb.until(later)
+        assert list(ca.found.items()) == list(cb.found.items())
+        n = len(cb.t)
+        for name in ("t", "x", "z", "vx", "vz", "m", "drag"):
+            assert close(getattr(ca, name)[:n], getattr(cb, name)), name
+    return flown
+
+
+def _recovery(rocket, launch, vehicle):
+    """The memo flight's apogee and landing as the checks fly it (``checks._flight``), or its error."""
+    try:
+        flight = fly(rocket, launch, method="memo", dt=FLIGHT_STEP, vehicle=vehicle)
+    except ValueError as exc:
+        return str(exc)
+    return [math.nan if x is None else x for x in (flight.apogee.altitude, flight.apogee.time, flight.landing.time,
+                                                   flight.deployment_speed, flight.max_speed)]
+
+
+def still(rockets, rail: float = 1.0) -> list:
+    return [launch_in(rail, vehicle_of(r)) for r in rockets]
+
+
+SWEEPS = [
+    (EXAMPLES / "alpha.toml", "fins[0].span", np.linspace(0.02, 0.07, N)),
+    (EXAMPLES / "alpha.toml", "mass[0].mass", np.linspace(0.001, 2.0, N)),          # the heaviest cannot lift
+    (EXAMPLES / "two_stage.toml", "stage[0].fins[0].span", np.linspace(0.02, 0.04, N)),
+    (EXAMPLES / "freeform.toml", "mass[0].mass", np.linspace(0.005, 0.3, N)),         # a motor's mass table
+    (EXAMPLES / "supersonic.toml", "fins[0].span", np.linspace(0.04, 0.08, N)),       # past Mach 1: wave drag
+]
+
+
+@pytest.mark.parametrize("path, field, values", SWEEPS, ids=lambda p: getattr(p, "stem", None))
+def test_sweeps_of_the_bundled_examples_fly_as_the_scalar_flights(path, field, values):
+    rockets = variants(path, field, values.tolist())
+    lifting = sum(vehicle_of(r).can_lift(1.0) for r in rockets)
+    assert assert_same_flights(rockets, still(rockets)) == lifting > lockstep.MIN_GROUP // 2
+
+
+def test_two_motors_with_different_curves_each_step_as_a_group():
+    spans = ("fins[0].span", np.linspace(0.03, 0.06, 2 * N).tolist())   # and their own fin sizes
+    rockets = variants(EXAMPLES / "alpha.toml", "motor.designation", ["C6-5"] * N + ["D12-5"] * N, spans)
+    assert assert_same_flights(rockets, still(rockets)) == 2 * N
+
+
+def test_rail_lengths_and_launch_angles():
+    rockets = variants(EXAMPLES / "alpha.toml", "fins[0].span", [0.04] * N)
+    rails = [Launch(rail_length=length, angle=math.radians(angle))
+             for length, angle in zip(np.linspace(0.0, 2.0, N), np.linspace(0.0, 30.0, N))]
+    assert assert_same_flights(rockets, rails) == N
+
+
+@pytest.mark.parametrize("name", ["a-simple-model-rocket.ork", "two-stage-high-power-rocket.ork"])
+def test_an_openrocket_file_on_rails_of_every_length(name):
+    """The .ork's rocket (the high-power one with four rail buttons) from rails 0.3 to 3 m, at its site."""
+    rocket = windtunnel.load(ORK / name)
+    rockets = [rocket] * N
+    assert assert_same_flights(rockets, [launch_in(x, vehicle_of(rocket)) for x in np.linspace(0.3, 3.0, N)]) == N
+
+
+def test_a_diverging_variant_and_one_on_the_pad_are_left_to_the_scalar_flights():
+    rockets = variants(EXAMPLES / "alpha.toml", "fins[0].span", np.linspace(0.03, 0.06, N).tolist())
+    launches = still(rockets)
+    vehicles = [vehicle_of(r) for r in rockets]
+    huge = vehicles[0].drag
+    vehicles[3] = vehicle_of(rockets[3], drag=dataclasses.replace(huge, given=1e5))   # the same structure
+    heavy = dataclasses.replace(rockets[5], masses=tuple(dataclasses.replace(m, mass=5.0) for m in rockets[5].masses))
+    rockets[5], vehicles[5] = heavy, vehicle_of(heavy)
+    lockstep.fly_ahead(list(zip(rockets, vehicles, launches)), FLIGHT_STEP)
+    diverging, pad = vehicles[3], vehicles[5]
+    assert powered_key(diverging, launches[3], POWERED_STEP) not in diverging.kept   # left to the scalar flight,
+    with pytest.raises(ValueError, match=DIVERGED[:40]):                              # which refuses it
+        powered_flight(rockets[3], launches[3], vehicle=diverging)
+    assert pad.kept[rail_key(pad, launches[5])] is None and climb_key(launches[5], FLIGHT_STEP) not in pad.kept
+    with pytest.raises(ValueError, match="never leaves the launch rail"):
+        climb(pad, launches[5], FLIGHT_STEP)
+    others = [v for i, v in enumerate(vehicles) if i not in (3, 5)]
+    assert all(powered_key(v, launches[0], POWERED_STEP) in v.kept for v in others)
+
+
+def test_a_mixed_chunk_gives_each_variant_the_row_it_has_alone():
+    """Rows of a chunk mixing structures (a rail button for the lug, fins off the body, a rocket its motor cannot
+    lift, a second motor) are the rows of its variants one at a time."""
+    path = EXAMPLES / "alpha.toml"
+    data = tomllib.loads(path.read_text())
+    datas = [vary.apply(data, [vary.parse_path("fins[0].span")], [f"{span} mm"]) for span in range(30, 30 + N)]
+    button = {**data["lug"][0], "kind": "button", "height": 5, "diameter": 8, "side_area": 20}
+    for key in ("inner_diameter", "length"):
+        button.pop(key)
+    datas += [{**data, "lug": [button]},
+              vary.apply(data, [vary.parse_path("fins[0].position")], ["2000 mm"]),
+              vary.apply(data, [vary.parse_path("mass[0].mass")], ["3000 g"]),
+              vary.apply(data, [vary.parse_path("motor.designation")], ["D12-5"])]
+    options = sweep.SweepOptions()
+    together, alone = sweep.chunk_rows(datas, str(path), options), [sweep.variant_row(d, str(path), options)
+                                                                    for d in datas]
+    assert [set(r) for r in together] == [set(r) for r in alone]
+    assert "error" in together[N + 1] and "error" not in together[N] and together[N + 2]["ready"] == "no-go"
+    for a, b in zip(together, alone):
+        for key in b:
+            assert close(a[key], b[key]) if isinstance(b[key], float) else a[key] == b[key], key
+
+
+def test_a_mass_table_is_interpolated_as_numpy_interpolates():
+    """Fleet's row-by-row np.interp (a motor file's mass table) against np.interp itself, bit for bit, at the
+    curve's points, between them and beyond both ends."""
+    rockets = variants(EXAMPLES / "freeform.toml", "mass[0].mass", np.linspace(0.005, 0.3, 7).tolist())
+    vehicles = [vehicle_of(r) for r in rockets]
+    fleet = Fleet(vehicles)
+    times = vehicles[0].times
+    probes = sorted(set(times) | {-1.0, 1e3} | {0.5 * (a + b) for a, b in zip(times, times[1:])})
+    for t in probes:
+        expected = [float(np.interp(t, v.times, v.mass_table)) for v in vehicles]
+        assert fleet.mass(float(t), None).tolist() == expected
+        assert fleet.mass(np.full(len(vehicles), t), None).tolist() == expected
