@@ -6,7 +6,8 @@ design (``studies.assess``: ``analyze`` plus, with a motor, the rail exit and th
 its verdict weighs), their rockets built beforehand: what the sweep adds is reading each variant with the
 design reader and making its row. ``analyze()`` alone is printed for reference.
 - in this process: the sweep's chunk function against the baseline, both in CPU time (robust on a shared
-  machine) and in wall time, interleaved, best of 3;
+  machine) and in wall time, interleaved, best of 3; and the checks' three flights of one chunk's variants,
+  flown in lock-step as the sweep flies them (flight/lockstep.py) against one by one;
 - on a local cluster of 1 and 2 worker processes, counting their start-up, and on an already running
   2-process cluster (as with ``--scheduler``), in wall time against the baseline's wall time per worker;
 - the whole ``windtunnel sweep --workers 1`` command, cold.
@@ -87,6 +88,36 @@ def dispersion() -> None:
     print(f"windtunnel dispersion -n 1000 with wind, cold, default workers: {seconds:6.1f} s (target < 60 s)")
 
 
+def flights(rockets, chunk) -> None:
+    """The checks' three flights (rail phase, powered flight, memo climb) of one sweep chunk's variants: in
+    lock-step (flight/lockstep.py, as the sweep flies them) against one by one (as analyze flies them)."""
+    import math
+
+    from windtunnel.checks import FLIGHT_STEP
+    from windtunnel.flight.lockstep import climb_stop, fly_ahead
+    from windtunnel.flight.max_mach import powered_flight
+    from windtunnel.flight.memo_steps import climb
+    from windtunnel.flight.rail import launch_in
+    from windtunnel.flight.vehicle import vehicle_of
+
+    chosen = [rockets[i] for i, _ in chunk]
+    vehicles = [[vehicle_of(r) for r in chosen] for _ in range(6)]
+
+    def ahead(v):
+        fly_ahead([(r, x, launch_in(1.0, x)) for r, x in zip(chosen, v)], FLIGHT_STEP)
+
+    def alone(v):   # the climb as far as the recovery flight asks for it (lockstep.climb_stop)
+        for r, x in zip(chosen, v):
+            powered_flight(r, launch_in(1.0, x), vehicle=x)
+            c = climb(x, launch_in(1.0, x), FLIGHT_STEP)
+            c.until(climb_stop(r, x)[1](c.event("apogee")[0]) if not c.until(-math.inf)[1] else math.inf)
+
+    lock = min(clocks(lambda: ahead(vehicles.pop()))[0] for _ in range(3))
+    one = min(clocks(lambda: alone(vehicles.pop()))[0] for _ in range(3))
+    print(f"the checks' flights of a {len(chosen)}-variant chunk, per variant: {lock / len(chosen) * 1e3:6.3f} ms CPU in "
+          f"lock-step, {one / len(chosen) * 1e3:6.3f} ms one by one ({one / lock:4.1f}× faster)")
+
+
 def main() -> None:
     import windtunnel
     from windtunnel.inputs import design
@@ -125,6 +156,7 @@ def main() -> None:
     print(f"sweep in this process, per variant:     {s_cpu / N * 1e3:6.3f} ms CPU   {s_wall / N * 1e3:6.3f} ms wall"
           f"   overhead {(s_cpu / a_cpu - 1) * 100:+.1f} % CPU, {(s_wall / a_wall - 1) * 100:+.1f} % wall"
           f"   (targets: < 20 %, < 1 ms/variant)")
+    flights(rockets, engine.chunked(items, 1)[0])
 
     def cluster(label, seconds):
         per = seconds / N
