@@ -57,13 +57,13 @@ def _fly_group(members, dt: float) -> None:
         if state is not LEFT:
             v.kept.setdefault(rail_key(v, launch), state)
     off = [i for i, state in enumerate(exits) if isinstance(state, tuple)]
-    if off:
+    if off:   # only these fly on (a rocket that never leaves the rail has no flight in the checks)
         rows = np.array(off)
         for i, run in zip(off, _powered(fleet.take(rows), [exits[i] for i in off], ux[rows], uz[rows])):
             if run is not LEFT:
                 v, launch = members[i][1], members[i][2]
                 v.kept.setdefault(powered_key(v, launch, POWERED_STEP), run)
-    _climbs(fleet, members, dt)
+        _climbs(fleet.take(rows), [members[i] for i in off], dt)
 
 
 def _rk4(rhs, t, y, h):
@@ -265,7 +265,8 @@ EVENTS = ("rail_exit", "burnout", "apogee", "landing")   # the order Climb._step
 
 def _climbs(fleet: Fleet, members, dt: float) -> None:
     """``memo_steps.Climb`` of each row, stepped as ``Climb._steps`` steps it to ``climb_stop``'s time or the
-    landing (or while enough rows are left), put in its vehicle's ``kept`` to go on from there."""
+    landing (or while enough rows are left, or until it rests on the pad burnt out), put in its vehicle's
+    ``kept`` for ``until`` to go on from there."""
     climbs, rows = [], []
     for i, (rocket, v, launch) in enumerate(members):
         if climb_key(launch, dt) in v.kept:
@@ -333,7 +334,9 @@ def _climbs(fleet: Fleet, members, dt: float) -> None:
         going = ~stopped & ~(top & pause)   # the rows whose scalar stepping goes on to this step's last checks
         landed = going & (h < 0.0) & (exit_at >= 0)
         over = alive & (bad | (going & ~landed & (t > limit)))
-        ending = alive & (stopped | landed | over)
+        # on the rail, burnt out and at rest: its climb never ends (the scalar one raises at ``limit``)
+        stuck = on_rail & (t > burn_time) & (speed <= 0.0)
+        ending = alive & (stopped | landed | over | stuck)
         if np.count_nonzero(alive & ~ending) < MIN_GROUP // 2:   # too few left to pay: scalar from this step on
             ending = alive
         for j in np.flatnonzero(ending):
