@@ -115,7 +115,7 @@ def standard_array(z, layers=_LAYERS, pressures: tuple[float, ...] = _PRESSURES)
     z = np.asarray(z, dtype=float)
     h = R0 * z / (R0 + z)
     hb, tb, lapse = layers[0]
-    if lapse != 0.0 and h.max() < layers[1][0]:   # all in the first layer (a model rocket's flight): its formulas
+    if lapse != 0.0 and h.size and h.max() < layers[1][0]:   # all in the first layer (a model rocket's flight)
         t = tb + lapse * (h - hb)
         return t, pressures[0] * (tb / t) ** (_GMR / lapse)
     bases = np.array([layer[0] for layer in layers])
