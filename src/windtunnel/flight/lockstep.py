@@ -164,7 +164,7 @@ def _secants(fleet: Fleet, crossed, travel, ux, uz, out) -> None:
     """The exact exits of the rows that crossed the rail's end in a step: ``_rail_rk4``'s secant on the step
     size, for all of them at once (each from its own step's start)."""
     rows = np.concatenate([r for r, *_ in crossed])
-    t0 = np.concatenate([np.full(len(r), t) for r, t, *_ in crossed])
+    t0 = starts = np.concatenate([np.full(len(r), t) for r, t, *_ in crossed])
     y0 = np.concatenate([y for _, _, y, _, _ in crossed], axis=1)
     y1 = np.concatenate([y for _, _, _, y, _ in crossed], axis=1)
     hi = np.concatenate([np.full(len(r), h) for r, *_, h in crossed])
@@ -189,7 +189,6 @@ def _secants(fleet: Fleet, crossed, travel, ux, uz, out) -> None:
         left, group = left[go_on], group.take(np.flatnonzero(go_on))
         lo, hi, s_lo, s_hi, t0, y0 = lo[go_on], hi[go_on], s_lo[go_on], s_hi[go_on], t0[go_on], y0[:, go_on]
         length, x_dir, z_dir, tol = length[go_on], x_dir[go_on], z_dir[go_on], tol[go_on]
-    starts = np.concatenate([np.full(len(r), t) for r, t, *_ in crossed])
     for j, i in enumerate(rows):
         if not bad_at[j]:
             out[i] = (float(starts[j] + mid_at[j]), y_at[:, j].copy())
