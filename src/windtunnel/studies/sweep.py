@@ -79,6 +79,7 @@ def _build(data: dict, file: str, options: SweepOptions) -> _Variant:
 
 
 def _row(variant: _Variant, file: str) -> dict:
+    """A built variant's row: its assessment (with its vehicle's flights as they are kept), or its error."""
     from ..inputs import design
     from .assess import assess, with_upper_stages
     from .rows import analysis_row, failure, flight_row
