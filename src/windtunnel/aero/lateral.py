@@ -54,8 +54,8 @@ def _fin_intervals(fins: FinSet, x: np.ndarray, rolls: np.ndarray) -> tuple[np.n
     """Projected z-intervals of every fin at stations x for every extra roll: (n_roll, n_x, n_fins·k)."""
     starts, ends = geometry.slice_intervals(fins.points, x - fins.x_root_le, axis=0)   # (n_x, k) in y
     psi = fins.fin_angles()[None, :] + rolls[:, None]                                   # (n_roll, N)
-    # Worked out as (n_roll, n_x, N, k): the exact outline's few stations (plate_moments), and the shadow's
-    # stations where a fin starts off the body (shadow_centroids), are too few for another order to pay.
+    # Worked out as (n_roll, n_x, N, k): the exact outline's stations (plate_moments) are too few for another
+    # order to pay.
     c = np.cos(psi)[:, None, :, None]
     h = 0.5 * fins.thickness * np.abs(np.sin(psi))[:, None, :, None]
     z0 = (fins.body_radius + starts[:, None, :]) * c
