@@ -6,6 +6,7 @@ masses follow OpenRocket's component formulas, written out in each test.
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -664,3 +665,86 @@ def test_a_pod_sets_own_mass_override_adds_to_its_pods(tmp_path):
     fore = min(s.x0 for p in plain.pods if p.name == "Wing pods" for s in p.body)
     moved_pods = mass_mod.combine([p for p in structure_parts(moved) if p.name.startswith("Wing pods")])
     assert moved_pods.mass == pytest.approx(pods.mass) and moved_pods.cg == pytest.approx(fore)
+
+
+@pytest.mark.parametrize("overrides,mass,cg", STAGE_OVERRIDES)
+def test_the_rockets_own_overrides_are_a_stages(ork, overrides, mass, cg):
+    """The <rocket> element's overrides were ignored with a warning. OpenRocket's Rocket is a ComponentAssembly, as a
+    stage is, and active in every configuration (stage number −1, FlightConfiguration.isStageActive):
+    MassCalculation.calculateStructure gives it a stage's rule, its CG override from its top (the nose tip here,
+    the stage's top too), so testStageOverride's numbers hold for the same tubes' rocket."""
+    tubes = "".join(tube(name=f"Tube {k}", length=float(k)).replace("</bodytube>", f"<overridemass>{k}</overridemass>"
+                                                                   "</bodytube>") for k in (1, 2))
+    given = "".join(f"<{tag}>{text}</{tag}>" for tag, text in overrides.items())
+    rocket = load(ork(tubes, rocket_extra=given))
+    total = mass_mod.combine(structure_parts(rocket))
+    assert (total.mass, total.cg) == pytest.approx((mass, cg), abs=1e-9)
+    assert not any("rocket-level" in w for w in rocket.warnings) and not rocket.mass_only
+    added = "overridemass" in overrides and "overridesubcomponentsmass" not in overrides
+    assert any(w.startswith("Test rocket: its mass override 1000 g") and "is added" in w
+               for w in rocket.warnings) == added
+
+
+def _rocket_edited(tmp_path, path, **overrides):
+    """The .ork at ``path`` with ``overrides`` (tag → text) on its <rocket> element."""
+    import xml.etree.ElementTree as ET
+
+    from windtunnel.inputs.ork import container
+    root = container.parse(path)
+    for tag, text in overrides.items():
+        ET.SubElement(root.find("rocket"), tag).text = text
+    out = tmp_path / "edited.ork"
+    out.write_text(ET.tostring(root, encoding="unicode"), encoding="utf-8")
+    return out
+
+
+REFERENCE = Path(__file__).parent / "data" / "ork"
+
+
+@pytest.mark.parametrize("overrides", [{"overridemass": "0.1"},
+                                       {"overridemass": "0.1", "overridesubcomponentsmass": "true"},
+                                       {"overridemass": "0.1", "overridecg": "0.2"}])
+def test_a_reference_rockets_own_mass_override_by_hand(tmp_path, overrides):
+    """OpenRocket's simple model rocket (one stage) with its Rocket given 100 g: added to its parts at their CG
+    (or at 200 mm from the nose tip), or with its subcomponents all of its structure, at their CG; the motor is not
+    structure (calculateStructure; its motors come from calculateMotors), so it is added after."""
+    plain = load(REFERENCE / "a-simple-model-rocket.ork")
+    rocket = load(_rocket_edited(tmp_path, REFERENCE / "a-simple-model-rocket.ork", **overrides))
+    before, after = (mass_mod.combine(structure_parts(r)) for r in (plain, rocket))
+    whole = "overridesubcomponentsmass" in overrides
+    at = float(overrides.get("overridecg", before.cg))
+    hand = 0.1 if whole else before.mass + 0.1
+    assert after.mass == pytest.approx(hand, rel=1e-12)
+    assert after.cg == pytest.approx(before.cg if whole else (before.mass * before.cg + 0.1 * at) / hand, rel=1e-12)
+    motor = rocket.motor.motor.total_mass
+    assert analyze(rocket).launch.mass == pytest.approx(hand + motor, rel=1e-9)
+
+
+def test_a_rockets_own_cg_override_alone_moves_nothing_and_is_said(tmp_path):
+    # calculateStructure: an assembly's own mass is zero, so a CG for it moves nothing unless its children follow.
+    plain = load(REFERENCE / "a-simple-model-rocket.ork")
+    rocket = load(_rocket_edited(tmp_path, REFERENCE / "a-simple-model-rocket.ork", overridecg="0.1"))
+    assert mass_mod.combine(structure_parts(rocket)) == mass_mod.combine(structure_parts(plain))
+    assert any("its CG override (100 mm from its fore end) moves nothing" in w for w in rocket.warnings)
+    moved = load(_rocket_edited(tmp_path, REFERENCE / "a-simple-model-rocket.ork", overridecg="0.1",
+                                overridesubcomponentscg="true"))
+    assert mass_mod.combine(structure_parts(moved)).cg == pytest.approx(0.1)
+
+
+def test_a_two_stage_rockets_own_override_is_the_stacks_and_its_upper_stage_weight_unknown(tmp_path):
+    """The two-stage reference's Rocket given 3 kg for all its subcomponents, at 1 m from the nose tip: the full stack's
+    structure is 3 kg there, with the sustainer's motor (unlit, a fixed mass, not structure) beside it. OpenRocket
+    gives the stages left after separation the same whole rocket's override; what they weigh is not in the file, so
+    the sustainer alone and the spent booster are incomplete (their mass missing), not given the stack's 3 kg."""
+    from windtunnel.inputs.ork.load import stack
+    path = _rocket_edited(tmp_path, REFERENCE / "two-stage-high-power-rocket.ork", overridemass="3",
+                          overridesubcomponentsmass="true", overridecg="1", overridesubcomponentscg="true")
+    full = load(path)
+    motor = [m for m in full.masses if m.name.startswith("motor ")]
+    airframe = mass_mod.combine([p for p in structure_parts(full) if not p.name.startswith("motor ")])
+    assert len(motor) == 1 and (airframe.mass, airframe.cg) == pytest.approx((3.0, 1.0), rel=1e-12)
+    assert not full.incomplete
+    phases, parts, _ = stack(path)
+    for alone in (phases[1], parts[0], load(path, stage=1)):
+        assert any("mass/CG override is the whole rocket's" in r for r in alone.incomplete)
+        assert alone.mass_only == alone.incomplete and analyze(alone).verdict == "incomplete"

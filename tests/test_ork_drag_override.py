@@ -21,6 +21,7 @@ from windtunnel.flight import drag as drag_mod
 from windtunnel.model import DragOverride
 
 SIMPLE = Path(__file__).parent / "data" / "ork" / "a-simple-model-rocket.ork"   # OpenRocket 23.09, stored flights
+TWO_STAGE = SIMPLE.parent / "two-stage-high-power-rocket.ork"
 MACHS = (0.05, 0.3, 0.6, 0.9, 1.2, 2.0)
 
 
@@ -247,3 +248,56 @@ def test_the_bodys_fineness_is_the_main_bodys_whatever_is_typed_in(tmp_path, typ
     assert model.wet_body == pytest.approx(wet * (1 + d / (2 * 0.4)), rel=1e-9)
     if not name:
         assert model.terms(0.3, re).friction == drag_mod.build(plain).terms(0.3, re).friction
+
+
+def test_the_rockets_own_cd_with_its_subcomponents_is_that_cd_at_every_mach(tmp_path):
+    """OpenRocket's Rocket is a ComponentAssembly in every flight configuration (its stage number −1 is active,
+    FlightConfiguration.isStageActive): calculateOverrideCD adds its C_D once, and with its subcomponents covered
+    every component's own drag and override are left out (isCDOverriddenByAncestor), the stage's among them."""
+    text = _overridden(_overridden(sparse_xml(), "stage", 0.5, True), "rocket", 0.7, True)
+    rocket = load(write(tmp_path, text))
+    name = ET.fromstring(text).findtext("rocket/name")
+    assert rocket.drag_overrides == (DragOverride(name, 0.7),)
+    assert all(p.drag_given for p in rocket.body + rocket.fins)
+    model = drag_mod.build(rocket)
+    for mach in MACHS:
+        assert model.cd(mach, _reynolds(rocket, mach)) == 0.7
+    assert any(w.startswith(f"Sustainer: its drag coefficient override is not used: {name}'s covers")
+               for w in rocket.warnings)
+    assert not any("ignored" in w and "rocket-level" in w for w in rocket.warnings)   # it was only warned about
+
+
+def test_the_rockets_own_cd_alone_adds_to_the_drag_of_its_parts(tmp_path):
+    # Without its subcomponents the Rocket has no drag of its own to replace: its C_D comes on top of the build-up.
+    plain = load(write(tmp_path, sparse_xml(), "plain.ork"))
+    rocket = load(write(tmp_path, _overridden(sparse_xml(), "rocket", 0.2, False)))
+    assert not any(p.drag_given for p in rocket.body + rocket.fins)
+    for mach in MACHS:
+        re = _reynolds(plain, mach)
+        assert drag_mod.build(rocket).cd(mach, re) == pytest.approx(drag_mod.build(plain).cd(mach, re) + 0.2,
+                                                                     abs=1e-12)
+
+
+def test_a_reference_rocket_typed_in_whole_flies_as_fly_cd_does(tmp_path, run_cli):
+    """The reference .ork's Rocket given C_D 1.2 for all its parts flies `fly --cd 1.2`'s apogee (drag.ConstantDrag),
+    as its stage given the same does (test_a_reference_stage_typed_in_whole_flies_as_fly_cd_does)."""
+    from windtunnel.inputs.ork import container
+    text = _overridden(ET.tostring(container.parse(SIMPLE), encoding="unicode"), "rocket", 1.2, True)
+    path = write(tmp_path, text, "simple.ork")
+    typed, measured = (json.loads(run_cli("fly", path, "--json", *extra)[1])["flight"]
+                       for extra in ((), ("--cd", "1.2")))
+    plain = json.loads(run_cli("fly", SIMPLE, "--json")[1])["flight"]
+    assert typed["apogee"] == measured["apogee"]
+    assert typed["apogee"]["altitude"] != pytest.approx(plain["apogee"]["altitude"], rel=1e-2)
+
+
+def test_the_rockets_own_cd_is_flown_by_the_stages_left_after_separation_and_said(tmp_path):
+    # OpenRocket's Rocket is in the sustainer's configuration too: its C_D covers what is left of the stack.
+    from windtunnel.inputs.ork import container
+    path = write(tmp_path, _overridden(ET.tostring(container.parse(TWO_STAGE), encoding="unicode"), "rocket", 0.6,
+                                       True), "two.ork")
+    full, top = load(path), load(path, stage=1)
+    for rocket in (full, top):
+        assert drag_mod.build(rocket).cd(0.3, _reynolds(rocket, 0.3)) == 0.6
+    assert any("these stages fly it too after separation" in w for w in top.warnings)
+    assert not any("these stages fly it too" in w for w in full.warnings)

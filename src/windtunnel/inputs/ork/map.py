@@ -144,7 +144,7 @@ class Mapper(Reader):
             subtree = [("seg", i) for _, i in comps] + [r for r in ork_overrides.refs_since(self, mark)
                                                         if r[0] != "seg"]
             ork_overrides.apply(self, st, frame.x0, [], subtree)
-        ork_overrides.ignore_rocket_level(self, rocket_el)
+        ork_overrides.rocket_level(self, rocket_el, whole=len(chosen) == len(stages))
         motor = ork_motor.choose_motor(self)
         recovery, drogue = ork_recovery.choose_recovery(self)
         name = (rocket_el.findtext("name") or "OpenRocket design").strip()

@@ -16,9 +16,9 @@ from .read import flag, name_of
 # or a ComponentAssembly): the parts in the airflow (ork/body.BODY_TAGS, ork/fins.FIN_TAGS, lugs, rail buttons,
 # tube fins) and the stages and pod sets; an inner part's override is not used.
 POD_TAGS = ("podset", "parallelstage", "boosterset")   # OpenRocket's PodSet and ParallelStage (map._pod)
-ASSEMBLY_TAGS = ("stage",) + POD_TAGS   # OpenRocket's ComponentAssembly: no mass of its own
+ASSEMBLY_TAGS = ("rocket", "stage") + POD_TAGS   # OpenRocket's ComponentAssembly (its Rocket one too): no own mass
 DRAG_TAGS = ("nosecone", "bodytube", "transition", "trapezoidfinset", "ellipticalfinset", "freeformfinset",
-             "launchlug", "railbutton", "tubefinset", "stage") + POD_TAGS
+             "launchlug", "railbutton", "tubefinset") + ASSEMBLY_TAGS
 
 
 def mass_part(item: MassItem) -> mass_mod.Part:
@@ -128,6 +128,11 @@ def apply(m, el, x0: float, own: list, subtree: list) -> None:
     MassCalculatorTest.testStageOverride: 3 kg of tubes + 1 kg on the stage = 4 kg). With
     ``overridesubcomponentscg`` the children are moved to the override CG too."""
     drag(m, el, own, subtree)
+    mass_and_cg(m, el, x0, own, subtree)
+
+
+def mass_and_cg(m, el, x0: float, own: list, subtree: list) -> None:
+    """The mass and CG overrides of ``apply``."""
     # A pod set's pods are parts of the subtree too: an override of its subcomponents' mass zeroes every child of
     # the component, pods included, and puts the override in their place (OpenRocket MassCalculation.
     # calculateStructure: children.setCM(…setWeight(0)) under isSubcomponentsOverriddenMass).
@@ -144,14 +149,21 @@ def apply(m, el, x0: float, own: list, subtree: list) -> None:
     comp_x = x_cg if x_cg is not None else _centre([_part(m, r) for r in placed]).cg
     if math.isnan(comp_x):   # nothing to place it by (an empty stage, a part of no length): at its fore end
         comp_x = x0
+    if assembly and mass is None and not whole_cg:   # its own mass is zero: a CG for it moves nothing
+        m.say(f"{name_of(el)}: its CG override ({1000 * cg:g} mm from its fore end) moves nothing without a mass "
+              "override or 'override for all subcomponents', as OpenRocket has it (it has no mass of its own)")
+        return
     _retarget(m, own, None if sub_mass else mass, None if sub_cg else x_cg)
     if not own and mass is not None and not whole_mass and mass > 0:   # an assembly's, or a part of no length
         m.out.masses.append(MassItem(f"{name_of(el)} mass override", mass, comp_x))
         subtree.append(("mass", len(m.out.masses) - 1))
         if assembly:   # OpenRocket issue 2393: easily meant as the stage's whole mass, which it is not
+            # OpenRocket's editor has no overrides for the rocket itself (RocketConfig): only a file edited by hand
+            fix = ("give it to the stage in OpenRocket instead, 'override for all subcomponents' ticked," if
+                   el.tag == "rocket" else "tick 'override for all subcomponents' in OpenRocket")
             m.say(f"{name_of(el)}: its mass override {1000 * mass:g} g (without 'override for all subcomponents') "
-                  "is added to the mass of the parts inside it, as OpenRocket adds it; tick 'override for all "
-                  "subcomponents' in OpenRocket if it is what the whole weighs")
+                  f"is added to the mass of the parts inside it, as OpenRocket adds it; {fix} if it is what the "
+                  "whole weighs")
     if not (whole_mass or whole_cg):
         return
     total = _centre([_part(m, r) for r in subtree])
@@ -244,9 +256,25 @@ def _instances(m, el, own: list, subtree: list) -> tuple[int, str]:
             "tubes" if el.tag == "tubefinset" else "fins")
 
 
-def ignore_rocket_level(m, rocket_el) -> None:
-    mass, cg, _, _ = read(m, rocket_el)
-    if mass is not None or cg is not None:
-        m.warnings.append("rocket-level mass/CG override ignored (override the stages or components instead)")
-    if rocket_el.find("overridecd") is not None:
-        m.warnings.append("rocket-level drag coefficient override ignored (override the stages instead)")
+def rocket_level(m, rocket_el, whole: bool) -> None:
+    """The ``<rocket>`` element's own overrides, over every part mapped (motors aside: calculateStructure is the
+    structure's), as a stage's are: OpenRocket's Rocket is a ComponentAssembly (no mass of its own) whose stage
+    number is −1, which FlightConfiguration.isStageActive counts active in every configuration, so
+    MassCalculation.calculateStructure applies its mass/CG overrides (from its top, the nose tip) and
+    BarrowmanCalculator.calculateOverrideCD its C_D (once: one instance) as any assembly's. ``whole``: every stage
+    is mapped. Of fewer (an upper stage after separation, a spent booster) OpenRocket still gives the stages left
+    the whole rocket's override, which they do not weigh: their mass is then said missing (Rocket.mass_only), not
+    guessed; its C_D is flown by them too, as OpenRocket flies it, and said."""
+    subtree = refs_since(m, (0, 0, 0, 0, 0, 0))
+    drag(m, rocket_el, [], subtree)
+    name = name_of(rocket_el)
+    if not whole and rocket_el.find("overridecd") is not None:
+        m.say(f"{name}: its drag coefficient is typed in for the whole rocket: these stages fly it too after "
+              "separation, as OpenRocket flies them; type a C_D into each stage if they differ")
+    mass, cg, _, sub_cg = read(m, rocket_el)
+    if whole:
+        mass_and_cg(m, rocket_el, 0.0, [], subtree)
+    elif mass is not None or (cg is not None and sub_cg):
+        m.mass_missing(f"{name}: its mass/CG override is the whole rocket's (the <rocket> element's): what these "
+                       "stages weigh by themselves, and where, is not in the file (OpenRocket would give them the "
+                       "whole rocket's); give each stage its own override instead")
