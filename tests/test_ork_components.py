@@ -731,7 +731,7 @@ def test_a_rockets_own_cg_override_alone_moves_nothing_and_is_said(tmp_path):
     assert mass_mod.combine(structure_parts(moved)).cg == pytest.approx(0.1)
 
 
-def test_a_two_stage_rockets_own_override_is_the_stacks_and_its_upper_stage_weight_unknown(tmp_path):
+def test_a_two_stage_rockets_own_override_is_the_stacks_and_its_upper_stage_weight_unknown(tmp_path, run_cli):
     """The two-stage reference's Rocket given 3 kg for all its subcomponents, at 1 m from the nose tip: the full stack's
     structure is 3 kg there, with the sustainer's motor (unlit, a fixed mass, not structure) beside it. OpenRocket
     gives the stages left after separation the same whole rocket's override; what they weigh is not in the file, so
@@ -746,5 +746,8 @@ def test_a_two_stage_rockets_own_override_is_the_stacks_and_its_upper_stage_weig
     assert not full.incomplete
     phases, parts, _ = stack(path)
     for alone in (phases[1], parts[0], load(path, stage=1)):
-        assert any("mass/CG override is the whole rocket's" in r for r in alone.incomplete)
+        assert any("mass/CG override is the whole rocket's, not these stages'" in r for r in alone.incomplete)
         assert alone.mass_only == alone.incomplete and analyze(alone).verdict == "incomplete"
+    # a design file's [[stage]] weighs its parts: written so, the override would be lost without a word
+    code, _, err = run_cli("export", path, "-o", tmp_path / "out.toml")
+    assert code == 2 and "Sustainer: not writable in a design file" in err and not (tmp_path / "out.toml").exists()

@@ -91,6 +91,8 @@ def to_toml_staged(full: Rocket, stages: list, events: list, file: str = "<desig
             raise InputError(file, f"{ev['name']}.ignitionevent", f"'{ignition}' cannot be written in a design file")
         if not bottom:
             out += [f"ignition = {_str(IGNITION_WORDS[ignition])}", f"ignition_delay = {_num(ign_delay)}"]
+        if stage.mass_only and not full.mass_only:   # a [[stage]]'s mass is its parts': it would be another rocket's
+            raise InputError(file, ev["name"], f"not writable in a design file: {stage.mass_only[0]}")
         out += [""] + _parts(shifted(stage, x0), file, "stage.", lower=j > 0)
         x0 += stage.length
     return "\n".join(out).rstrip() + "\n"

@@ -275,6 +275,5 @@ def rocket_level(m, rocket_el, whole: bool) -> None:
     if whole:
         mass_and_cg(m, rocket_el, 0.0, [], subtree)
     elif mass is not None or (cg is not None and sub_cg):
-        m.mass_missing(f"{name}: its mass/CG override is the whole rocket's (the <rocket> element's): what these "
-                       "stages weigh by themselves, and where, is not in the file (OpenRocket would give them the "
-                       "whole rocket's); give each stage its own override instead")
+        m.mass_missing(f"{name}: the <rocket> element's mass/CG override is the whole rocket's, not these stages' "
+                       "(OpenRocket gives them all of it): give each stage its own override")
