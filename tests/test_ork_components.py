@@ -751,3 +751,19 @@ def test_a_two_stage_rockets_own_override_is_the_stacks_and_its_upper_stage_weig
     # a design file's [[stage]] weighs its parts: written so, the override would be lost without a word
     code, _, err = run_cli("export", path, "-o", tmp_path / "out.toml")
     assert code == 2 and "Sustainer: not writable in a design file" in err and not (tmp_path / "out.toml").exists()
+
+
+def test_an_upper_stage_of_unknown_mass_gets_no_margin_and_no_flight(tmp_path, run_cli):
+    """The same file: the sustainer alone weighs what the file does not say, so its configuration's margin is not
+    judged (it had passed at 1.70 cal on its parts' own masses) and nothing of it is flown; analyze is then
+    incomplete, not a go, and fly refuses the staged flight in one line."""
+    import json
+    path = _rocket_edited(tmp_path, REFERENCE / "two-stage-high-power-rocket.ork", overridemass="3",
+                          overridesubcomponentsmass="true", overridecg="1", overridesubcomponentscg="true")
+    code, out, _ = run_cli("analyze", path, "--json")
+    result = json.loads(out)
+    stage = next(c for c in result["checks"] if c["name"] == "margin_stage_1")
+    assert code == 0 and stage["status"] == "info" and stage["value"] is None and "not assessed" in stage["message"]
+    assert result["ready"] == "incomplete" and result["verdict"] == "incomplete"
+    code, _, err = run_cli("fly", path)
+    assert code == 2 and "cannot be flown on its own: its mass is not known" in err and "Traceback" not in err

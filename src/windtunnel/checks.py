@@ -160,24 +160,34 @@ def with_configurations(analysis, configs):
         except ValueError:   # past the Mach range the methods cover: the static margins stand
             pass
     t = analysis.thresholds
-    added, worst = [], None
+    added, worst, unassessed = [], None, None
     for name, c in configs[1:]:
+        check_name = "margin_" + name.replace(" after separation", "").replace("–", "_").replace(" ", "_")
+        if c.verdict == "incomplete":   # its mass or a part not known alone: no margin of it is judged
+            why = "; ".join(c.rocket.incomplete) or c.reason
+            added.append(Check(check_name, "info", "not assessed", f"≥ {t.stable:g} cal", None, t.stable, "cal",
+                               _sentence(f"{name[:1].upper()}{name[1:]}: not assessed: {why}")))
+            unassessed = unassessed or (name, why)
+            continue
         m, where = _smallest_margin(c)
         ok = m >= t.stable
         what = ("nothing gives a restoring normal force" if not math.isfinite(m) else
                 f"the margin {where} is {_cal(m)}" + ("" if ok else f", below the {t.stable:g} cal required"))
-        added.append(Check("margin_" + name.replace(" after separation", "").replace("–", "_").replace(" ", "_"),
-                           "pass" if ok else "fail", _cal(m), f"≥ {t.stable:g} cal", m, t.stable, "cal",
+        added.append(Check(check_name, "pass" if ok else "fail", _cal(m), f"≥ {t.stable:g} cal", m, t.stable, "cal",
                            _sentence(f"{name[:1].upper()}{name[1:]}: {what}")))
         if worst is None or _ordered(m) < _ordered(worst[0]):
             worst = (m, f"{name} {where}")
     checks = (*analysis.checks, *added)
     failed = any(c.status == "fail" and c.name != "coverage" for c in checks)
-    word, reason = analysis.verdict, analysis.reason
-    if analysis.verdict != "incomplete" and not worst[0] >= t.stable:
+    word, reason, ready = analysis.verdict, analysis.reason, analysis.ready
+    if analysis.verdict != "incomplete" and worst is not None and not worst[0] >= t.stable:
         word, reason = verdict(worst[0], t, f"for {worst[1]}")
-    return (replace(analysis, checks=checks, ready="no-go" if failed else analysis.ready, verdict=word,
-                    reason=reason), configs)
+    elif analysis.verdict != "incomplete" and unassessed:   # a margin not known is no verdict of stability
+        word, reason = "incomplete", _sentence(f"Cannot assess the {unassessed[0]}: {unassessed[1]}")
+    if unassessed and ready == "go":
+        ready = "incomplete"
+    return (replace(analysis, checks=checks, ready="no-go" if failed else ready, verdict=word, reason=reason),
+            configs)
 
 
 def _smallest_margin(a) -> tuple[float, str]:

@@ -159,7 +159,9 @@ def staged_flight(design, staged_inputs, rail: float, wind=None, atmosphere=None
     from ..flight.wind import CALM
     launch = Launch(rail_length=rail, atmosphere=Atmosphere() if atmosphere is None else atmosphere,
                     wind=CALM if wind is None else wind)
-    return fly_staged_design(design, inputs, motor_specs, launch, drag_mod.build, None, None, "rigid")[2]
+    # A stage whose mass is not known alone is not flown (its configuration's margin says so: not assessed).
+    return fly_staged_design(design, inputs, motor_specs, launch, drag_mod.build, None, None, "rigid",
+                             whole_only=True)[2]
 
 
 def flight_wind(text: str):

@@ -130,6 +130,9 @@ def fly_staged(phases, dropped, events, launch: Launch, drag_for, eject: str | N
     from ``phases[k]`` by itself; ``events``: per stage from the nose, {"name", "separation": (event, delay),
     "ignition": (event, delay)}. ``drag_for(rocket)``: its drag model. Rigid flight in ``launch.wind``."""
     from .trajectory import fly
+    why = unflown(phases, dropped)
+    if why:
+        raise ValueError(why)
     n = len(phases)
     start, offset, done, spent, descents = None, 0.0, [], [], []
     for k, rocket in enumerate(phases[:-1]):
@@ -175,6 +178,17 @@ def fly_staged(phases, dropped, events, launch: Launch, drag_for, eject: str | N
     return StagedFlight(tuple(done), flight, offset, tuple(spent), flight_name=last.name,
                         flight_motor=last.motor.motor.designation, flight_stage=events[0]["name"],
                         descents=tuple(descents), last=last)
+
+
+def unflown(phases, dropped) -> str | None:
+    """Why a staged flight of ``phases`` and ``dropped`` would not be the rocket's: a stack, an upper stage or a
+    spent stage whose mass or parts are missing (``Rocket.flies_whole``) would fly another rocket; else None."""
+    from ..refusals import no_flight
+    for rocket in (*phases, *dropped):
+        refused = no_flight(rocket)
+        if refused:
+            return f"{rocket.name} cannot be flown on its own: its {refused[0]} is {refused[1]}"
+    return None
 
 
 def _alpha_max(segments, t_from: float) -> float:
