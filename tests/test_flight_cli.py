@@ -150,3 +150,15 @@ def test_recovery_deploy_at_apogee_from_the_design(run_cli, write_design):
     assert abs(by_charge["ejection"]["time"] - by_charge["apogee"]["time"]) > 0.1   # the 5 s charge is early
     code, out, err = run_cli("fly", write_design(text.replace("[recovery]", '[recovery]\ndeploy = "soon"', 1)))
     assert code == 2 and "recovery.deploy" in err
+
+
+def test_fly_says_the_models_own_warnings(run_cli):
+    """What the model took as it stands (a fin root on a tapering body at one radius) is what flew: fly says it, as
+    analyze does, not only the flight's own warnings."""
+    from pathlib import Path
+    from windtunnel import load
+    path = Path(__file__).parent / "data" / "ork" / "pods-airframes-and-winglets.ork"
+    said = load(path).warnings
+    code, out, err = run_cli("fly", path)
+    assert code == 0 and said, err
+    assert all(f"warning: {w}" in out for w in said)

@@ -430,9 +430,11 @@ def render(rocket, launch, drag, flight, hand) -> str:
     lines += ["", "  drag coefficient against Mach (at the Reynolds numbers of the ground air at the site):"]
     for i in range(0, len(f.cd_table), 8):
         lines.append("  " + "  ".join(f"M {mach:.1f}: {c:.3f}" for mach, c in f.cd_table[i:i + 8]))
-    if f.warnings:
+    # the model's own (a fin root on a tapering body, an override added as OpenRocket adds it): it is what flew
+    said = [*rocket.warnings, *(w for w in f.warnings if not (f.dynamics and w == f.dynamics.tumbled))]
+    if said:
         lines.append("")
-        lines += [f"  warning: {w}" for w in f.warnings if not (f.dynamics and w == f.dynamics.tumbled)]
+        lines += [f"  warning: {w}" for w in dict.fromkeys(said)]
     if h.apogee < f.apogee.altitude:   # a slow, front-loaded climb: the hand column is then no upper bound
         lines += ["", f"  note: the memo's drag-free apogee ({h.apogee:.0f} m) is below this flight's: it flies the "
                       "average thrust throughout (fig. 9-5), where this curve's early peak climbs higher by burnout, "
