@@ -114,8 +114,8 @@ def flights(rockets, chunk) -> None:
 
     lock = min(clocks(lambda: ahead(vehicles.pop()))[0] for _ in range(3))
     one = min(clocks(lambda: alone(vehicles.pop()))[0] for _ in range(3))
-    print(f"the checks' flights of a {len(chosen)}-variant chunk, per variant: {lock / len(chosen) * 1e3:6.3f} ms CPU in "
-          f"lock-step, {one / len(chosen) * 1e3:6.3f} ms one by one ({one / lock:4.1f}× faster)")
+    print(f"the checks' flights of a {len(chosen)}-variant chunk, per variant: {lock / len(chosen) * 1e3:6.3f} ms CPU "
+          f"in lock-step, {one / len(chosen) * 1e3:6.3f} ms one by one ({one / lock:4.1f}× faster)")
 
 
 def main() -> None:
