@@ -331,3 +331,18 @@ def test_memo_kinematics_take_the_drag_the_climb_stepped_with():
     scale = np.abs(b.acceleration).max()
     assert np.abs(a.acceleration - b.acceleration).max() <= 1e-13 * scale
     assert np.abs(a.axial_acceleration - b.axial_acceleration).max() <= 1e-13 * scale
+
+
+def test_a_recovery_only_flight_has_the_full_flights_events_and_recovery_figures():
+    """The checks' recovery flight (``fly(recovery_only=True)``) leaves out the rail-exit state, the margins at
+    max Mach and max q and the C_D table, which its assessment works out for itself; everything else, the
+    facts the checks read, is the full flight's, bit for bit."""
+    from windtunnel.checks import _facts
+    for name in ("alpha.toml", "big_vonkarman.toml", "supersonic.toml"):
+        rocket = load(EXAMPLES / name)
+        full = fly(rocket, method="memo", dt=0.02)
+        lean = fly(rocket, method="memo", dt=0.02, recovery_only=True)
+        assert full.rail_exit is not None and full.at_max_mach is not None and full.cd_table
+        assert lean.rail_exit is None and lean.at_max_mach is None and lean.at_max_q is None and lean.cd_table == ()
+        assert _facts(lean) == _facts(full)
+        _same_flight(lean, full)

@@ -230,12 +230,13 @@ FLIGHT_STEP = 0.02   # s: the memo's fixed step; deployment speed within 0.4 m/s
 
 
 def _flight(rocket, rail_length: float, launch_cg, vehicle=None):
-    """The flight to landing for the recovery checks (memo's fixed steps: no scipy; None if it cannot fly)."""
+    """The flight to landing for the recovery checks (memo's fixed steps: no scipy; None if it cannot fly): its
+    events and recovery figures only (the assessment's rail exit and max-Mach margins are its own)."""
     from .flight.rail import launch_in
     from .flight.trajectory import fly
     try:
         return fly(rocket, launch_in(rail_length, vehicle), method="memo", dt=FLIGHT_STEP, launch_cg=launch_cg,
-                   vehicle=vehicle)
+                   vehicle=vehicle, recovery_only=True)
     except ValueError:
         return None
 

@@ -149,11 +149,14 @@ class Dynamics:
 
 
 def assemble(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, method, warnings,
-             launch_cg, first_cds=None, after: float = 0.0) -> Flight:
+             launch_cg, first_cds=None, after: float = 0.0, recovery_only: bool = False) -> Flight:
     """The Flight of a run. A point-mass run's states are [x, z, vx, vz]; a rigid run's [x, y, z, vx, vy, vz]
     with a fourth segment item [acceleration, Mach, α] per sample. ``cds``: C_D·S of the device it lands
     under once its main opens; ``first_cds``: of the one opened at the ejection when a main opens later (dual
-    deploy); ``after``: the seconds from the charge to that device's opening (``ejection.first_delay``)."""
+    deploy); ``after``: the seconds from the charge to that device's opening (``ejection.first_delay``).
+    ``recovery_only``: a flight only its events and recovery figures are read of (the checks' recovery flight,
+    whose assessment has its own rail exit and max-Mach margins): no rail-exit state, no margins at max Mach
+    and max q, no C_D table, nor their warnings."""
     ux, uz = direction(launch.angle)
     # what it lands under: the main (beside the drogue) once it opens; a main that never opens (its deployment
     # delay outlasts the fall, ejection.main_never_opens) leaves the first device, the drogue or nothing
@@ -216,7 +219,7 @@ def assemble(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, me
     deployment = ejection.speed if ejection else None
 
     rail = None
-    if "rail_exit" in run and launch.rail_length > 0:
+    if "rail_exit" in run and launch.rail_length > 0 and not recovery_only:
         te, ye = run["rail_exit"]
         if len(ye) == 6:   # along the rail: (distance across, height, speed across, vertical speed)
             ye = (math.hypot(ye[0], ye[1]), ye[2], math.hypot(ye[3], ye[4]), ye[5])
@@ -252,16 +255,19 @@ def assemble(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, me
                         "(most of all between Mach 0.9 and 1.5)")
     free = ascent & (t >= t_exit)          # off the rail, before ejection: the CP at each instant's Mach
     at_mach = at_q = None
-    if free.any():
+    if free.any() and not recovery_only:
         try:
             at_mach, at_q = peaks(rocket, t[free], mach[free], airspeed[free], y[2][free], q[free], launch_cg, v.parts)
         except ValueError as exc:   # the CP at that Mach is outside what the method covers for this rocket
             warnings.append(f"no margin at max Mach {max_mach:.2f}: {exc}")
         else:
             warnings += [line for ok, line in map(margin_check, (at_mach, at_q)) if not ok]
-    top = min(drag_mod.MAX_MACH, max(0.8, math.ceil(max_mach * 10.0) / 10.0))
-    machs = np.round(np.arange(0.0, top + 1e-9, 0.1), 2)
-    _, a0, nu0 = launch.atmosphere.fast(0.0)
+    cd_table = ()
+    if not recovery_only:
+        top = min(drag_mod.MAX_MACH, max(0.8, math.ceil(max_mach * 10.0) / 10.0))
+        machs = np.round(np.arange(0.0, top + 1e-9, 0.1), 2)
+        _, a0, nu0 = launch.atmosphere.fast(0.0)
+        cd_table = tuple(drag_table(v.drag, machs, a0, nu0))
     return Flight(method=method, t=t, x=y[0], z=y[2], vx=y[3], vz=y[5], acceleration=accel, mach=mach,
                   phases=_phases(t_exit, v.burn_time, ejection, landing),
                   rail_exit=rail, burnout=burnout, apogee=apogee, ejection=ejection, landing=landing,
@@ -269,7 +275,7 @@ def assemble(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, me
                   max_acceleration=float(accel[ascent].max()), delay=delay if mode == "delay" else None,
                   ideal_delay=ideal, best_delay=best, deployment_speed=deployment,
                   descent_rate=abs(landing.speed if method == "memo" else float(y[5, -1])),
-                  terminal_speed=terminal, cd_table=tuple(drag_table(v.drag, machs, a0, nu0)),
+                  terminal_speed=terminal, cd_table=cd_table,
                   coast_apogee=coast_apogee, at_max_mach=at_mach, at_max_q=at_q, y=y[1], vy=y[4],
                   alpha=alpha, axial_acceleration=axial, warnings=tuple(dict.fromkeys(warnings)),
                   main_deployment=main, drogue_rate=abs(float(run["main"][1][-1])) if main is not None else None)

@@ -63,7 +63,8 @@ METHODS = ("rigid", "point", "memo")
 
 def fly(rocket: Rocket, launch: Launch = Launch(), drag=None, eject: str | None = None, delay: float | None = None,
         method: str = "point", dt: float = 0.005, rtol: float = 1e-7, launch_cg: float | None = None,
-        start=None, vehicle: Vehicle | None = None, descent_cds: float | None = None) -> Flight:
+        start=None, vehicle: Vehicle | None = None, descent_cds: float | None = None,
+        recovery_only: bool = False) -> Flight:
     """Fly ``rocket`` from the launch rail to landing; a pure function of the rocket and the conditions.
 
     ``method``: "rigid" (pitch and yaw in the wind of ``launch.wind``, rigid.py), "point" (a point mass
@@ -79,6 +80,8 @@ def fly(rocket: Rocket, launch: Launch = Launch(), drag=None, eject: str | None 
     with the other flights of one assessment (``checks.assess``), it keeps what they have in common.
     ``descent_cds``: the C_D·S it comes down on from the ejection instead of its recovery's: a tumbling spent
     stage's (flight/spent.py).
+    ``recovery_only``: a point-mass or memo flight only its events and recovery figures are read of
+    (``results.assemble``: the checks' recovery flight).
     """
     if rocket.motor is None:
         raise ValueError("the design has no motor: a flight needs one ([motor] in the design file)")
@@ -124,7 +127,8 @@ def fly(rocket: Rocket, launch: Launch = Launch(), drag=None, eject: str | None 
         return dataclasses.replace(flight, dynamics=extra)
     runner = run_memo if method == "memo" else run_solve
     run = runner(rocket, v, launch, mode, chosen, first, dt, rtol, main, after)
-    return assemble(rocket, v, launch, run, mode, chosen, cds, method, warnings, launch_cg, first, after)
+    return assemble(rocket, v, launch, run, mode, chosen, cds, method, warnings, launch_cg, first, after,
+                    recovery_only)
 
 
 def _ballistic_apogee_time(method: str, rocket: Rocket, v: Vehicle, launch: Launch, dt: float,
