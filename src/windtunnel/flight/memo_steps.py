@@ -53,7 +53,7 @@ def run_memo(rocket, v: Vehicle, launch: Launch, mode: str, delay, cds: float, d
     if mode != "none" and main is not None:
         if h > main[0]:
             if cds > 0:
-                segments.append(settled_descent(v.air, cds, m * G0, t, np.array([x, h, 0.0, 0.0]), main[0]))
+                segments.append(settled_descent(v.atmosphere, cds, m * G0, t, np.array([x, h, 0.0, 0.0]), main[0]))
                 t, vz = float(segments[-1][0][-1]), float(segments[-1][1][3][-1])
             else:
                 fall, t, vz = _fall(v, m, x, h, vz, t, dt, main[0])
@@ -62,7 +62,8 @@ def run_memo(rocket, v: Vehicle, launch: Launch, mode: str, delay, cds: float, d
         if main[2] > 0:   # it opens main[2] s after falling through its altitude (OpenRocket's deployDelay)
             if cds > 0:   # sinking at the drogue's eq. 26 speed there, its change over the delay neglected
                 drop = terminal_speed(m * G0, cds, v.air(h)[0]) * main[2]
-                segments.append(settled_descent(v.air, cds, m * G0, t, np.array([x, h, 0.0, 0.0]), max(h - drop, 0.0)))
+                segments.append(settled_descent(v.atmosphere, cds, m * G0, t, np.array([x, h, 0.0, 0.0]),
+                                                max(h - drop, 0.0)))
                 t, h, vz = float(segments[-1][0][-1]), float(segments[-1][1][1][-1]), float(segments[-1][1][3][-1])
             else:
                 fall, t, vz = _fall(v, m, x, h, vz, t, dt, 0.0, t + main[2])
@@ -74,7 +75,7 @@ def run_memo(rocket, v: Vehicle, launch: Launch, mode: str, delay, cds: float, d
         events["main"] = (t, np.array([x, h, 0.0, vz]))
         cds = main[1]
     if mode != "none" and cds > 0:
-        segments.append(settled_descent(v.air, cds, m * G0, t, np.array([x, h, 0.0, 0.0])))
+        segments.append(settled_descent(v.atmosphere, cds, m * G0, t, np.array([x, h, 0.0, 0.0])))
         events["landing"] = (float(segments[-1][0][-1]), segments[-1][1][:, -1])
         return {"segments": segments, **events}
     fall, t, vz = _fall(v, m, x, h, vz, t, dt, 0.0)

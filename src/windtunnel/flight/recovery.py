@@ -30,16 +30,16 @@ def terminal_speed(weight: float, cds: float, density: float) -> float:
     return math.sqrt(2.0 * weight / (cds * density))
 
 
-def settled_descent(air, cds: float, weight: float, t0: float, y0, z_end: float = 0.0) -> tuple:
+def settled_descent(atmosphere, cds: float, weight: float, t0: float, y0, z_end: float = 0.0) -> tuple:
     """Once the canopy has settled, the rocket sinks at the local terminal speed V_p(z) of memo eq. 26.
 
-    ``air(z)`` gives (density, speed of sound, kinematic viscosity). Landing time t = t0 + ∫ dz / V_p(z)
+    ``atmosphere``: the flight's air (``Atmosphere``), heights above the site. Landing time t = t0 + ∫ dz / V_p(z)
     (memo eq. 27 with the density following the altitude). The speed lags V_p by about (dV_p/dt)·V_p/2g
     ≈ 1e-4 relative (density scale height 9 km), which this neglects. Returns a (t, y, descending) segment
     down to ``z_end`` (the ground, or where a main opens).
     """
     z = np.linspace(float(y0[1]), z_end, 65)
-    vt = np.array([terminal_speed(weight, cds, air(zi)[0]) for zi in z])
+    vt = np.sqrt(2.0 * weight / (cds * atmosphere.fast_array(z)[0]))   # terminal_speed (eq. 26) at each height
     inverse = 1.0 / vt
     dt = 0.5 * (inverse[1:] + inverse[:-1]) * -np.diff(z)
     t = t0 + np.concatenate([[0.0], np.cumsum(dt)])

@@ -112,7 +112,7 @@ def _descend(solve_ivp, v: Vehicle, ux, uz, t0, y0, cds, rtol, segments, events,
         _open_main(solve_ivp, v, ux, uz, *_first(sol, len(found) - 1), cds, rtol, segments, events, main)
     elif cds > 0 and sol.t_events[2].size and not sol.t_events[1].size:
         end = 0.0 if main is None else main[0]
-        segments.append(settled_descent(v.air, cds, weight, float(sol.t[-1]), sol.y[:, -1], end))
+        segments.append(settled_descent(v.atmosphere, cds, weight, float(sol.t[-1]), sol.y[:, -1], end))
         t1, y1 = float(segments[-1][0][-1]), segments[-1][1][:, -1]
         if main is None:
             events["landing"] = (t1, y1)
