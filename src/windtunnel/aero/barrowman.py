@@ -211,13 +211,22 @@ def barrowman(rocket: Rocket, mach: float = 0.3, roll: float | None = None) -> B
     return kept.on(rocket, ("barrowman", mach, roll), lambda: _barrowman(rocket, mach, roll))
 
 
+def _body_components(rocket: Rocket) -> list[ComponentCP]:
+    """The body's, the tube fins' and the pods' bodies' components: the same at every Mach, so kept with the
+    rocket for each Mach one assessment asks Barrowman at (the analysis's, the rail exit's, max Mach, max q)."""
+    def make():
+        a_ref = rocket.reference_area
+        bodies = [body_component(s, a_ref) for s in rocket.body]
+        bodies += [ComponentCP(t.name, "tube fins", tube_fins.cn_alpha(t, a_ref), tube_fins.cp(t), t)
+                   for t in rocket.tube_fins]
+        return tuple(bodies + pod_body_components(rocket, a_ref))
+    return list(kept.on(rocket, "barrowman bodies", make))
+
+
 def _barrowman(rocket: Rocket, mach: float, roll: float | None) -> Barrowman:
     supersonic.check_mach(mach)
     a_ref = rocket.reference_area
-    bodies = [body_component(s, a_ref) for s in rocket.body]
-    bodies += [ComponentCP(t.name, "tube fins", tube_fins.cn_alpha(t, a_ref), tube_fins.cp(t), t)
-               for t in rocket.tube_fins]
-    bodies += pod_body_components(rocket, a_ref)
+    bodies = _body_components(rocket)
 
     # The roll changes only each fin set's Σ sin²φ: the rest is worked out once for the roll search.
     own = [(f, fin_terms(f, a_ref, mach, fins_at_station(f, rocket.fins))) for f in rocket.fins]

@@ -242,8 +242,14 @@ def of_base(base: str) -> tuple[Motor, ...]:
 
 
 def bundled_file(name: str) -> Path | None:
-    path = resources.files("windtunnel") / "data" / "motors" / name
-    return Path(str(path)) if path.is_file() else None
+    path = _bundled_folder() / name
+    return path if path.is_file() else None
+
+
+@lru_cache(maxsize=1)
+def _bundled_folder() -> Path:
+    """The bundled motor files' folder, found once (a sweep's design names its motor file in every variant)."""
+    return Path(str(resources.files("windtunnel") / "data" / "motors"))
 
 
 def split_designation(designation: str) -> tuple[str, float | None]:
