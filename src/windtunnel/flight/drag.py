@@ -180,8 +180,10 @@ def _frustum_area(x: np.ndarray, r: np.ndarray) -> float:
     return float(np.sum(np.pi * (r[1:] + r[:-1]) * np.hypot(np.diff(x), np.diff(r))))
 
 
-def _le_sweep_cos2(points: np.ndarray) -> float:
-    """Span-averaged cos² of the leading-edge sweep angle."""
+@kept.by_value(256)   # a sweep of other fields than the fins' builds the drag of the same outline in every variant
+def _le_sweep_cos2(outline: tuple) -> float:
+    """Span-averaged cos² of the leading-edge sweep angle of a fin outline (``FinSet.planform``)."""
+    points = np.asarray(outline, dtype=float)
     span = float(points[:, 1].max())
     ys = span * (np.arange(64) + 0.5) / 64
     starts, _ = geometry.slice_intervals(points, ys, axis=1)
@@ -530,7 +532,7 @@ def _fin_areas(fin_sets, finish_of, section_of, wet: dict, edges: dict, count: i
         section = section_of(fins)
         sections.append(section)
         le_te = edges.setdefault(section, [0.0, 0.0])
-        le_te[0] += edge * _le_sweep_cos2(fins.points)
+        le_te[0] += edge * _le_sweep_cos2(fins.planform)
         le_te[1] += edge
     return sections
 
