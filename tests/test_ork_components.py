@@ -765,5 +765,9 @@ def test_an_upper_stage_of_unknown_mass_gets_no_margin_and_no_flight(tmp_path, r
     stage = next(c for c in result["checks"] if c["name"] == "margin_stage_1")
     assert code == 0 and stage["status"] == "info" and stage["value"] is None and "not assessed" in stage["message"]
     assert result["ready"] == "incomplete" and result["verdict"] == "incomplete"
+    # nor is the stack's own flight (the booster's charge, the sustainer unlit) judged as its recovery
+    recovery = [c for c in result["checks"] if c["name"] in ("descent_rate", "deployment_speed", "ejection_delay")]
+    said = next(c for c in result["checks"] if c["name"] == "recovery")
+    assert not recovery and said["status"] == "info" and "staged flight is not flown" in said["message"]
     code, _, err = run_cli("fly", path)
     assert code == 2 and "cannot be flown on its own: its mass is not known" in err and "Traceback" not in err

@@ -78,7 +78,7 @@ def _comparison(limit: str) -> str | None:
 
 
 def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, launch_cg: float | None = None,
-           wind_flight=None, staged=None, vehicle=None):
+           wind_flight=None, staged=None, vehicle=None, unflown: str | None = None):
     """``analysis`` with the rail exit, the envelope there, the checks and ``ready`` (a new ``Analysis``).
 
     ``wind_flight``: a rigid-body flight in a given wind (flight/rigid.py); the margin at the largest angle
@@ -87,7 +87,8 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     recovery is checked instead, not the booster's charge (that flight is in still air).
     ``vehicle``: the rocket's ``flight.vehicle.Vehicle`` in the launch site's air (flight.rail.site_air),
     shared with ``add_max_mach`` (the rail phase is then flown once for both); every flight here flies in
-    its air, the standard air at sea level without one."""
+    its air, the standard air at sea level without one. ``unflown``: why a staged design's flight is not flown
+    (a stage of unknown mass alone, ``staging.unflown``): its recovery is then not assessed, not the stack's."""
     from .flight.rail import add_rail_exit
     from .plausibility import review
 
@@ -106,7 +107,7 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     nose_first = rail is not None and (rocket.incomplete or rail.margin_calibers >= 0)
     # The recovery facts from the flight in the wind when there is one (rigid, in the day's air), else from a
     # still-air flight by the memo's steps; a staged design's from its last upper stage's flight.
-    flight = (wind_flight or _flight(rocket, rail_length, launch_cg, vehicle)) if nose_first else None
+    flight = (wind_flight or _flight(rocket, rail_length, launch_cg, vehicle)) if nose_first and not unflown else None
     offset = 0.0
     if staged is not None and flight is not None:
         flight, offset = staged.flight, staged.offset
@@ -115,6 +116,9 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     checks = [Check(f.name, f.status, f.value, f.limit, f.number, f.bound, f.unit, _sentence(f.message),
                     f.comparison) for f in review(rocket)]
     checks += [*_stability(a, rail), *_motor(a, rail, rail_length), *_safety_code(a), *_recovery(a, flight)]
+    if unflown:   # the stack alone with its booster's charge would be another flight than the staged one
+        checks.append(Check("recovery", "info", "not assessed", "", None, None, "",
+                            _sentence(f"Recovery not assessed: the staged flight is not flown: {unflown}")))
     if wind_flight is not None and not rocket.incomplete and env is not None:
         checks.append(_wind_flight_check(a, wind_flight, rail))
     elif staged is not None and _in_wind(staged.flight) and not rocket.incomplete and env is not None:

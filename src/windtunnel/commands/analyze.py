@@ -135,12 +135,18 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_tex
         if notes:   # with the OpenRocket comparison's lines: the report's method page, not its crowded summary
             result.extras.setdefault("openrocket_lines", []).extend(notes)
     day = flight_wind(flight_wind_text) if flight_wind_text else None
-    staged = staged_flight(design, staged_inputs, rail, day, air) if staged_inputs is not None and flies else None
+    staged, unflown = None, None
+    if staged_inputs is not None and flies:
+        from .fly_staged import NotWhole
+        try:
+            staged = staged_flight(design, staged_inputs, rail, day, air)
+        except NotWhole as exc:   # a stage of unknown mass alone: its margin and its recovery are not assessed
+            unflown = exc.message
     # One rocket in the wind; a staged design's flight in it is the staged one (its boost and upper stage).
     in_wind = wind_flight(rocket, day, rail, cg, air) if day is not None and staged is None and flies else None
     try:
         return assess(result, rail_length=rail, wind_limit=wind, launch_cg=cg, wind_flight=in_wind, staged=staged,
-                      vehicle=vehicle)
+                      vehicle=vehicle, unflown=unflown)
     except ValueError as exc:     # the rail phase's fixed step diverged (flight.vehicle.DIVERGED)
         raise InputError(str(design or ""), "motor", str(exc)) from None
 
@@ -159,9 +165,7 @@ def staged_flight(design, staged_inputs, rail: float, wind=None, atmosphere=None
     from ..flight.wind import CALM
     launch = Launch(rail_length=rail, atmosphere=Atmosphere() if atmosphere is None else atmosphere,
                     wind=CALM if wind is None else wind)
-    # A stage whose mass is not known alone is not flown (its configuration's margin says so: not assessed).
-    return fly_staged_design(design, inputs, motor_specs, launch, drag_mod.build, None, None, "rigid",
-                             whole_only=True)[2]
+    return fly_staged_design(design, inputs, motor_specs, launch, drag_mod.build, None, None, "rigid")[2]
 
 
 def flight_wind(text: str):

@@ -31,12 +31,17 @@ def is_staged(design, inputs) -> bool:
     return found is not None and len(found["motor_stages"]) > 1
 
 
-def fly_staged_design(design, inputs, motor_specs, launch, drag_for, eject, delay, method, cds=None,
-                      whole_only=False):
+class NotWhole(InputError):
+    """A staged flight refused: a stage flying or falling alone is not whole (its mass or a part missing,
+    ``staging.unflown``); ``analyze`` then leaves its recovery unassessed, ``fly`` refuses it."""
+
+    def __reduce__(self):
+        return NotWhole, (self.file, self.field, self.message)
+
+
+def fly_staged_design(design, inputs, motor_specs, launch, drag_for, eject, delay, method, cds=None):
     """The StagedFlight of DESIGN in its chosen configuration (each ``--motor STAGE=MOTOR`` replaces one);
-    ``cds``: measured drag coefficients by stage (``stage_drag_coefficients``), ``drag_for`` the rest's.
-    ``whole_only``: None in place of the flight where a stage flying or falling alone is not whole (its mass
-    or a part missing: ``staging.unflown``), which is otherwise refused."""
+    ``cds``: measured drag coefficients by stage (``stage_drag_coefficients``), ``drag_for`` the rest's."""
     from ..flight.staging import fly_staged, unflown
     path = resolve_design(design)
     if method != "rigid":
@@ -49,8 +54,9 @@ def fly_staged_design(design, inputs, motor_specs, launch, drag_for, eject, dela
         from ..inputs.ork.load import stack
         phases, parts, events = stack(path, inputs.get("config"), motors)
     drag = _per_stage_drag(path, phases, drag_for, cds or {})
-    if whole_only and unflown(phases, parts):
-        return path, phases[0], None
+    why = unflown(phases, parts)
+    if why:
+        raise NotWhole(str(path), "flight", why)
     try:
         return path, phases[0], fly_staged(phases, parts, events, launch, drag, eject, delay)
     except ValueError as exc:
