@@ -765,6 +765,8 @@ def test_an_upper_stage_of_unknown_mass_gets_no_margin_and_no_flight(tmp_path, r
     stage = next(c for c in result["checks"] if c["name"] == "margin_stage_1")
     assert code == 0 and stage["status"] == "info" and stage["value"] is None and "not assessed" in stage["message"]
     assert result["ready"] == "incomplete" and result["verdict"] == "incomplete"
+    code, out, _ = run_cli("analyze", path)
+    assert "ready: INCOMPLETE — for the reason above" in out   # the verdict's why, not a count of warnings
     # nor is the stack's own flight (the booster's charge, the sustainer unlit) judged as its recovery
     recovery = [c for c in result["checks"] if c["name"] in ("descent_rate", "deployment_speed", "ejection_delay")]
     said = next(c for c in result["checks"] if c["name"] == "recovery")

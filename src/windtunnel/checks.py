@@ -219,6 +219,8 @@ def headline(analysis) -> str:
     missing = [c for c in analysis.checks if c.name == "motor"]
     if analysis.ready == "incomplete" and missing:
         return missing[0].message
+    if analysis.ready == "incomplete" and analysis.verdict == "incomplete":   # an upper stage not assessed
+        return analysis.reason
     warns = [c for c in analysis.checks if c.status == "warn"]
     if warns:
         return f"{len(warns)} warning{'s' if len(warns) > 1 else ''}, the first: {warns[0].message}"
