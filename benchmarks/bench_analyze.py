@@ -14,9 +14,7 @@ from __future__ import annotations
 import statistics
 import subprocess
 import sys
-import time
 import tomllib
-from pathlib import Path
 from timing import ROOT, best_of  # noqa: E402  (benchmarks/timing.py: puts src/ on the path)
 
 EXAMPLE = ROOT / "examples" / "alpha.toml"

@@ -11,7 +11,6 @@ Run: ``python benchmarks/bench_pivot.py``.
 from __future__ import annotations
 
 import math
-import sys
 import tempfile
 import time
 from pathlib import Path

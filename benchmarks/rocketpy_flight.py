@@ -16,7 +16,7 @@ def main() -> None:
     env = Environment(latitude=0.0, longitude=0.0, elevation=0.0)
     # standard atmosphere, a uniform wind blowing towards the east (from 270°) as in bench_fly.py
     env.set_atmospheric_model(type="custom_atmosphere", wind_u=spec["wind"], wind_v=0.0)
-    length, aft = spec["length"], spec["motor_aft"]
+    aft = spec["motor_aft"]
     motor = GenericMotor(
         thrust_source=[tuple(p) for p in spec["thrust"]], burn_time=spec["burn_time"],
         chamber_radius=spec["motor_radius"], chamber_height=spec["motor_length"],
