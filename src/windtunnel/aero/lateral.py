@@ -50,17 +50,26 @@ def _body_area(rocket: Rocket) -> tuple[float, float]:
     return sum(a for a, _ in pieces), sum(m for _, m in pieces)
 
 
+def _roll_terms(fins: FinSet, rolls: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """cos ψ and the half thickness seen from the side, h = t/2·|sin ψ|, of every fin at every extra roll:
+    (n_roll, N) each."""
+    psi = fins.fin_angles()[None, :] + rolls[:, None]
+    return np.cos(psi), 0.5 * fins.thickness * np.abs(np.sin(psi))
+
+
+def _projected(fins: FinSet, y0, y1, c, h) -> tuple[np.ndarray, np.ndarray]:
+    """A fin's slice [y0, y1] along its span seen from the side: (lo, hi) of (r_b + y)·cos ψ ± h (broadcast)."""
+    z0, z1 = (fins.body_radius + y0) * c, (fins.body_radius + y1) * c
+    return np.minimum(z0, z1) - h, np.maximum(z0, z1) + h
+
+
 def _fin_intervals(fins: FinSet, x: np.ndarray, rolls: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Projected z-intervals of every fin at stations x for every extra roll: (n_roll, n_x, n_fins·k)."""
     starts, ends = geometry.slice_intervals(fins.points, x - fins.x_root_le, axis=0)   # (n_x, k) in y
-    psi = fins.fin_angles()[None, :] + rolls[:, None]                                   # (n_roll, N)
+    c, h = _roll_terms(fins, rolls)
     # Worked out as (n_roll, n_x, N, k): the exact outline's stations (plate_moments) are too few for another
     # order to pay.
-    c = np.cos(psi)[:, None, :, None]
-    h = 0.5 * fins.thickness * np.abs(np.sin(psi))[:, None, :, None]
-    z0 = (fins.body_radius + starts[:, None, :]) * c
-    z1 = (fins.body_radius + ends[:, None, :]) * c
-    lo, hi = np.minimum(z0, z1) - h, np.maximum(z0, z1) + h
+    lo, hi = _projected(fins, starts[:, None, :], ends[:, None, :], c[:, None, :, None], h[:, None, :, None])
     shape = (len(rolls), len(x), -1)
     return lo.reshape(shape), hi.reshape(shape)
 
@@ -99,13 +108,11 @@ def _attached_width(fin_sets, x: np.ndarray, rolls: np.ndarray, r: np.ndarray):
     made = []   # per fin set, each slot's (lo, hi), (n_roll, N, n_x)
     for fins in fin_sets:
         starts, ends = geometry.slice_intervals(fins.points, x - fins.x_root_le, axis=0)   # (n_x, k) in y
-        psi = fins.fin_angles()[None, :] + rolls[:, None]                                   # (n_roll, N)
-        c = np.cos(psi)[:, :, None]
-        h = 0.5 * fins.thickness * np.abs(np.sin(psi))[:, :, None]
+        c, h = _roll_terms(fins, rolls)
+        c, h = c[:, :, None], h[:, :, None]
         made.append([])
-        for k in range(starts.shape[1]):   # as _fin_intervals: (r_b + y)·cos ψ ± h, (n_roll, N, n_x)
-            z0, z1 = (fins.body_radius + starts[:, k]) * c, (fins.body_radius + ends[:, k]) * c
-            lo, hi = np.minimum(z0, z1) - h, np.maximum(z0, z1) + h
+        for k in range(starts.shape[1]):   # as _fin_intervals, (n_roll, N, n_x)
+            lo, hi = _projected(fins, starts[:, k], ends[:, k], c, h)
             made[-1].append((lo, hi))
             cut = ~np.isnan(starts[:, k])
             # Slices from the root (y = 0) on a body no narrower than the fins' body radius start inside it
