@@ -101,7 +101,8 @@ def to_toml_staged(full: Rocket, stages: list, events: list, file: str = "<desig
 def _parts(rocket: Rocket, file: str, prefix: str = "", lower: bool = False) -> list[str]:
     """Every table of ``rocket``'s parts, named ``prefix`` + table ("stage.fins"); a ``lower`` stage's body
     starts without a nose."""
-    for typed in rocket.drag_overrides:   # the design file builds every part's drag: it would fly another rocket
+    if rocket.drag_overrides:   # the design file builds every part's drag: it would fly another rocket
+        typed = rocket.drag_overrides[0]
         raise InputError(file, f"{typed.name}.overridecd", f"a drag coefficient typed in for a part ({typed.cd:g}) "
                                                            "cannot be written in a design file")
     out = _components(rocket.body, rocket.body[0].x0 if lower else 0.0, prefix + "component", file, pod=lower)
