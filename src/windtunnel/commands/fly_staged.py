@@ -32,8 +32,8 @@ def is_staged(design, inputs) -> bool:
 
 
 class NotWhole(InputError):
-    """A staged flight refused: a stage flying or falling alone is not whole (its mass or a part missing,
-    ``staging.unflown``); ``analyze`` then leaves its recovery unassessed, ``fly`` refuses it."""
+    """``staging.NotWhole`` as the command's line: a stage flying or falling alone is not whole (its mass or a part
+    missing); ``analyze`` then leaves its recovery unassessed, ``fly`` refuses it."""
 
     def __reduce__(self):
         return NotWhole, (self.file, self.field, self.message)
@@ -42,7 +42,7 @@ class NotWhole(InputError):
 def fly_staged_design(design, inputs, motor_specs, launch, drag_for, eject, delay, method, cds=None):
     """The StagedFlight of DESIGN in its chosen configuration (each ``--motor STAGE=MOTOR`` replaces one);
     ``cds``: measured drag coefficients by stage (``stage_drag_coefficients``), ``drag_for`` the rest's."""
-    from ..flight.staging import fly_staged, unflown
+    from ..flight import staging
     path = resolve_design(design)
     if method != "rigid":
         raise InputError(str(path), "--method", f"a staged flight is flown by the rigid method, not {method}")
@@ -54,11 +54,10 @@ def fly_staged_design(design, inputs, motor_specs, launch, drag_for, eject, dela
         from ..inputs.ork.load import stack
         phases, parts, events = stack(path, inputs.get("config"), motors)
     drag = _per_stage_drag(path, phases, drag_for, cds or {})
-    why = unflown(phases, parts)
-    if why:
-        raise NotWhole(str(path), "flight", why)
     try:
-        return path, phases[0], fly_staged(phases, parts, events, launch, drag, eject, delay)
+        return path, phases[0], staging.fly_staged(phases, parts, events, launch, drag, eject, delay)
+    except staging.NotWhole as exc:
+        raise NotWhole(str(path), "flight", str(exc)) from None
     except ValueError as exc:
         raise InputError(str(path), "flight", str(exc)) from None
 

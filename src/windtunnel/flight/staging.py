@@ -132,7 +132,7 @@ def fly_staged(phases, dropped, events, launch: Launch, drag_for, eject: str | N
     from .trajectory import fly
     why = unflown(phases, dropped)
     if why:
-        raise ValueError(why)
+        raise NotWhole(why)
     n = len(phases)
     start, offset, done, spent, descents = None, 0.0, [], [], []
     for k, rocket in enumerate(phases[:-1]):
@@ -178,6 +178,10 @@ def fly_staged(phases, dropped, events, launch: Launch, drag_for, eject: str | N
     return StagedFlight(tuple(done), flight, offset, tuple(spent), flight_name=last.name,
                         flight_motor=last.motor.motor.designation, flight_stage=events[0]["name"],
                         descents=tuple(descents), last=last)
+
+
+class NotWhole(ValueError):
+    """A staged flight refused: a stage flying or falling alone is not whole (``unflown``)."""
 
 
 def unflown(phases, dropped) -> str | None:
