@@ -40,10 +40,7 @@ class DragRows:
 
     def __init__(self, models):
         first = models[0]
-        k0 = first._constants
-        self.sections = tuple(section for section, _, _ in first.fin_edges)
-        self.rounded = k0.rounded_edges
-        self.bores = tuple(bore for _, bore, _, _, _ in k0.lugs)
+        _, self.sections, self.rounded, self.bores, _, _ = signature(first)
         self.grid = np.array(first.nose_wave[0]) if first.nose_wave else None
         ks = [m._constants for m in models]
         self.reference_area = _rows([m.reference_area for m in models])

@@ -59,11 +59,12 @@ def _fly_group(members, dt: float) -> None:
     off = [i for i, state in enumerate(exits) if isinstance(state, tuple)]
     if off:   # only these fly on (a rocket that never leaves the rail has no flight in the checks)
         rows = np.array(off)
-        for i, run in zip(off, _powered(fleet.take(rows), [exits[i] for i in off], ux[rows], uz[rows])):
+        flying = fleet.take(rows)
+        for i, run in zip(off, _powered(flying, [exits[i] for i in off], ux[rows], uz[rows])):
             if run is not LEFT:
                 v, launch = members[i][1], members[i][2]
                 v.kept.setdefault(powered_key(v, launch, POWERED_STEP), run)
-        _climbs(fleet.take(rows), [members[i] for i in off], dt)
+        _climbs(flying, [members[i] for i in off], dt)
 
 
 def _rk4(rhs, t, y, h):
