@@ -167,14 +167,14 @@ def main() -> None:
     for w in (1, 2):
         start = time.perf_counter()
         with engine._local(w) as client:
-            engine._on_cluster(client, run_chunk, args, engine.chunked(items, w), lambda n: None)
+            engine._on_cluster(client, run_chunk, args, engine.chunked(items, w, engine.MAX_CHUNK), lambda n: None)
         cluster(f"local cluster of {w}, with its start-up", time.perf_counter() - start)
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None,
                       silence_logs=40) as running, Client(running):
         address = running.scheduler_address
         engine.run(run_chunk, args, items[:20], scheduler=address)   # the workers import windtunnel once
         cluster("running cluster of 2 (--scheduler)", min(clocks(lambda: engine.run(
-            run_chunk, args, items, scheduler=address))[1] for _ in range(2)))
+            run_chunk, args, items, scheduler=address, least=engine.MAX_CHUNK))[1] for _ in range(2)))
     with tempfile.TemporaryDirectory() as folder:
         cli = [sys.executable, str(ROOT / "cli.py"), "sweep", str(DESIGN), "--vary", SPEC, "--workers", "1", "-o",
                str(Path(folder) / "sweep.csv")]

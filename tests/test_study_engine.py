@@ -127,6 +127,14 @@ def test_chunks_cover_every_item_once_in_order():
     assert engine.chunked([], 2) == [] and engine.chunked([1], 4) == [[1]]
 
 
+def test_chunks_no_smaller_than_asked_while_every_worker_has_one():
+    items = list(range(1000))
+    assert [len(c) for c in engine.chunked(items, 2, least=250)] == [250] * 4
+    assert [len(c) for c in engine.chunked(items[:100], 2, least=250)] == [50, 50]   # one for each worker
+    assert len(engine.chunked(items, 16, least=250)) == 16   # a big cluster: no worker idle
+    assert [x for c in engine.chunked(items[:999], 3, least=250) for x in c] == items[:999]
+
+
 def test_the_default_runs_a_short_study_here_without_a_cluster(run_cli, tmp_path, local_table, monkeypatch):
     """Without --workers a study this short is not worth starting processes for: this process runs it."""
     def no_cluster(workers):

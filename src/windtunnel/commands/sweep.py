@@ -76,8 +76,11 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
     grid = vary.grid(varies)
     items = [(i, tuple(v.values[j] for v, j in zip(varies, combo))) for i, combo in enumerate(grid)]
     paths = tuple(v.path for v in varies)
+    # Chunks as large as the progress bar allows while every worker has one: a chunk's variants are worked
+    # together (their flights in lock-step), cheaper per variant the more there are.
     rows = engine.run(run_chunk, lambda chunk: (text, design, paths, chunk, options), items, workers=workers,
-                      scheduler=scheduler, progress=not as_json, timeout=timeout, label="sweep")
+                      scheduler=scheduler, progress=not as_json, timeout=timeout, label="sweep",
+                      least=engine.MAX_CHUNK)
     for row, combo in zip(rows, grid):
         row.update({v.column: v.cell(j) for v, j in zip(varies, combo)})
     names = columns(rows, ("variant", *(v.column for v in varies)))
