@@ -3,7 +3,8 @@ from __future__ import annotations
 
 import re
 
-MAX_PART = 240   # characters of a file name, field or message shown (a 2 MB name must not flood the terminal)
+MAX_PART = 240      # characters of a file name or field shown (a 2 MB name must not flood the terminal)
+MAX_MESSAGE = 600   # of the message: ours, with its remedy at the end, may quote the user's words
 # C0 controls (newline, escape, BEL, NUL, …), DEL and C1 controls: never written raw to a terminal.
 _CONTROL = re.compile(r"[\x00-\x1f\x7f-\x9f]")
 
@@ -28,5 +29,6 @@ class InputError(Exception):
 
     def line(self) -> str:
         """One line, whatever the file, field or message hold (control characters escaped, long parts cut)."""
-        parts = [printable(p, MAX_PART) for p in (self.file, self.field, self.message) if p]
-        return ": ".join(parts)
+        parts = [(p, limit) for p, limit in ((self.file, MAX_PART), (self.field, MAX_PART),
+                                             (self.message, MAX_MESSAGE)) if p]
+        return ": ".join(printable(p, limit) for p, limit in parts)

@@ -17,8 +17,12 @@ def by_value(maxsize: int):
         def call(*args, **kwargs):
             try:
                 return kept(*args, **kwargs)
-            except TypeError:   # unhashable
-                return fn(*args, **kwargs)
+            except TypeError:
+                try:
+                    hash((args, tuple(kwargs.items())))
+                except TypeError:   # unhashable arguments: worked out each time
+                    return fn(*args, **kwargs)
+                raise   # fn's own TypeError, raised once (not worked out a second time)
         return call
     return wrap
 
