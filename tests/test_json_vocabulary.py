@@ -192,13 +192,14 @@ def test_a_study_row_names_each_number_as_the_nested_document_does(docs):
     row = docs["batch"]["rows"][0]
     shared = [c for c in row if c in nested]
     own = set(row) - set(shared)
-    assert own <= {"file", "min_margin_cal", "warning_count", "failed_checks", "error"}, own
+    assert own <= {"file", "min_margin_cal", "warning_count", "failed_checks", "warned_checks", "error"}, own
     assert len(shared) >= 12
     for c in shared:
         assert same(row[c], nested[c]), c
     # The go / no-go and the envelope are in the row (issue 15), as analyze gives them.
     assert {"ready", "envelope_max_crosswind", "envelope_alpha_limit_deg"} <= set(shared)
-    assert row["failed_checks"].split() == [c["name"] for c in docs["analyze"]["checks"] if c["status"] == "fail"]
+    for column, status in (("failed_checks", "fail"), ("warned_checks", "warn")):
+        assert row[column].split() == [c["name"] for c in docs["analyze"]["checks"] if c["status"] == status]
 
 
 def test_a_dispersion_row_names_the_flight_as_fly_does(docs):

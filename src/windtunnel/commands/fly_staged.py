@@ -12,23 +12,8 @@ from .common import resolve_design, stage_motors, to_json
 def is_staged(design, inputs) -> bool:
     """An .ork whose chosen configuration has motors in more than one stage, or a design file of more than
     one ``[[stage]]``, flown whole (no --stage)."""
-    path = resolve_design(design)
-    if inputs.get("stage"):
-        return False
-    if path.suffix.lower() == ".toml" and path.is_file():
-        from ..inputs.design_stages import count
-        return count(path) > 1
-    if path.suffix.lower() != ".ork":
-        return False
-    from ..inputs.ork import container
-    from ..inputs.ork.motor import configurations, motor_configuration
-    from ..inputs.ork.read import Reader
-    root = container.parse(path)
-    reader = Reader(str(path))
-    reader.warnings = []
-    config = motor_configuration(reader, root.find("rocket"), inputs.get("config"))
-    found = next((c for c in configurations(root.find("rocket")) if c["id"] == config), None)
-    return found is not None and len(found["motor_stages"]) > 1
+    from ..inputs.staged import flies_staged
+    return not inputs.get("stage") and flies_staged(resolve_design(design), inputs.get("config"))
 
 
 class NotWhole(InputError):
@@ -47,12 +32,8 @@ def fly_staged_design(design, inputs, motor_specs, launch, drag_for, eject, dela
     if method != "rigid":
         raise InputError(str(path), "--method", f"a staged flight is flown by the rigid method, not {method}")
     motors = stage_motors(motor_specs or ()) or None
-    if path.suffix.lower() == ".toml":
-        from ..inputs.design_stages import stack
-        phases, parts, events = stack(path, motors)
-    else:
-        from ..inputs.ork.load import stack
-        phases, parts, events = stack(path, inputs.get("config"), motors)
+    from ..inputs.staged import stack
+    phases, parts, events = stack(path, inputs.get("config"), motors)
     drag = _per_stage_drag(path, phases, drag_for, cds or {})
     try:
         return path, phases[0], staging.fly_staged(phases, parts, events, launch, drag, eject, delay)

@@ -196,11 +196,14 @@ def stack(path: str | Path, motors: dict | None = None):
     """The staged flight's pieces, as ``inputs/ork/load.stack`` gives them: (phases, parts, events) with
     ``phases[k]`` stages 1…n−k, ``parts[k]`` stage n−k alone, ``events`` per stage from the top."""
     path = Path(path)
-    file = str(path)
-    data = design._read_toml(path, "design file")
+    return stack_of(design._read_toml(path, "design file"), str(path), path.parent, motors)
+
+
+def stack_of(data: dict, file: str, base: Path, motors: dict | None = None):
+    """``stack`` of a design file's data (a sweep's variant of it), read as from ``file`` in folder ``base``."""
     if "stage" not in data:
         raise InputError(file, "stage", "a staged flight needs [[stage]] groups")
-    stages = read(data, file, path.parent)
+    stages = read(data, file, base)
     stages = _with_motors(stages, motors, file, len(stages))
     n, name, common = len(stages), _name(data, file), _common(data, file)
     phases = [_together(stages, name, common)] + [_together(stages[:k], _label(name, stages, k), common)

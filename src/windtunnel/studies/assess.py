@@ -28,9 +28,11 @@ def with_own_launch(conditions: Conditions, launch: dict) -> Conditions:
     return replace(c, rail_length=launch["rail_length"])
 
 
-def assess(rocket, conditions: Conditions = Conditions(), vehicle=None):
+def assess(rocket, conditions: Conditions = Conditions(), vehicle=None, stack=None):
     """The ``Analysis`` the analyze command shows (ValueError: a flight past the Mach range covered).
-    ``vehicle``: ``vehicle_for``'s, made beforehand (a sweep chunk's, its flights flown in lock-step)."""
+    ``vehicle``: ``vehicle_for``'s, made beforehand (a sweep chunk's, its flights flown in lock-step).
+    ``stack``: a design that flies staged, its staged flight's pieces (``inputs.staged.stack``): as analyze, its
+    recovery checks are its staged flight's (its last upper stage's charge, not the stack's booster's)."""
     from ..analysis import analyze
     from ..stability import Thresholds
 
@@ -42,7 +44,22 @@ def assess(rocket, conditions: Conditions = Conditions(), vehicle=None):
     if vehicle is not None:
         from ..flight.max_mach import add_max_mach
         result = add_max_mach(result, c.rail_length, vehicle=vehicle)
-    return go_no_go(result, rail_length=c.rail_length, vehicle=vehicle)   # the rail exit, envelope, checks, ready
+    staged, unflown = staged_flight(stack, c) if stack is not None and vehicle is not None else (None, None)
+    # the rail exit, envelope, checks and ready
+    return go_no_go(result, rail_length=c.rail_length, vehicle=vehicle, staged=staged, unflown=unflown)
+
+
+def staged_flight(stack, conditions: Conditions):
+    """(the staged flight of ``stack``'s pieces in still air and the site's air, None) as analyze flies it; (None,
+    why) when a stage flying or falling alone is not whole: its recovery is then not assessed."""
+    from ..flight import drag
+    from ..flight.staging import NotWhole, fly_staged
+    from ..flight.trajectory import Launch
+    launch = Launch(rail_length=conditions.rail_length, atmosphere=conditions.atmosphere)
+    try:
+        return fly_staged(*stack, launch, drag.build), None
+    except NotWhole as exc:
+        return None, str(exc)
 
 
 def vehicle_for(rocket, conditions: Conditions):

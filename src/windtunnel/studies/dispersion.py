@@ -180,14 +180,8 @@ def _grounded(rocket, options: DispersionOptions) -> dict:
     from .rows import analysis_row
     result = assess(rocket, options)
     a = analysis_row(result)
-    return {**{k: a.get(k) for k in ("ready", "verdict", "failed_checks", "min_margin_cal", "launch_margin_cal",
-                                     "burnout_margin_cal", "launch_mass", "launch_cg")},
-            "warned_checks": _warned(result)}
-
-
-def _warned(result) -> str:
-    """The names of the checks that warn, space-separated (a margin in wind below the required: go, warned)."""
-    return " ".join(c.name for c in result.checks if c.status == "warn")
+    return {k: a.get(k) for k in ("ready", "verdict", "failed_checks", "warned_checks", "min_margin_cal",
+                                  "launch_margin_cal", "burnout_margin_cal", "launch_mass", "launch_cg")}
 
 
 def _assess(rocket, flight, c: DispersionOptions):
@@ -212,7 +206,7 @@ def _results(result, flight) -> dict:
                if m is not None and not math.isnan(m)]
     land = flight.landing
     return _plain({
-        **{k: a[k] for k in ("ready", "verdict", "failed_checks")}, "warned_checks": _warned(result),
+        **{k: a[k] for k in ("ready", "verdict", "failed_checks", "warned_checks")},
         "min_margin_cal": min(margins, default=math.nan), "wind_margin_cal": wind_margin,
         **{k: a.get(k) for k in ("launch_margin_cal", "rail_exit_margin_cal", "burnout_margin_cal",
                                  "at_max_mach_margin_cal", "launch_mass", "launch_cg")},

@@ -10,7 +10,7 @@ import math
 from ..analysis import without_unassessed
 
 # Every result column, in table order (a row holds those its study computed; the rest stay empty).
-ANALYSIS_COLUMNS = ("ready", "verdict", "failed_checks", "min_margin_cal", "launch_margin_cal", "burnout_margin_cal",
+ANALYSIS_COLUMNS = ("ready", "verdict", "failed_checks", "warned_checks", "min_margin_cal", "launch_margin_cal", "burnout_margin_cal",
                     "at_max_mach_margin_cal", "at_max_q_margin_cal", "cp", "launch_cg", "burnout_cg", "launch_mass",
                     "lateral_area_centroid", "memo_rule_ok", "envelope_alpha_limit_deg",
                     "envelope_alpha_unstable_deg", "envelope_max_crosswind", "warning_count", "incomplete")
@@ -20,7 +20,8 @@ FLIGHT_COLUMNS = ("apogee_altitude", "max_speed", "max_mach", "deployment_speed"
 
 def analysis_row(result) -> dict:
     """The go / no-go, margins, CP, CG, envelope and verdict of an ``analysis.Analysis`` (from ``assess``);
-    ``failed_checks`` names the checks that fail, space-separated; ``min_margin_cal`` is the smallest margin
+    ``failed_checks`` names the checks that fail, space-separated, ``warned_checks`` those that warn (a deployment
+    too fast, a margin in wind below the required: go, warned); ``min_margin_cal`` is the smallest margin
     the verdict weighs (launch, burnout, max Mach and max q with a motor, and each upper stage's flight
     configuration); ``warning_count`` counts the warnings; ``incomplete`` says why the go / no-go is incomplete."""
     margins = {"launch_margin_cal": result.launch_margin.calibers, "burnout_margin_cal": result.burnout_margin.calibers}
@@ -31,6 +32,7 @@ def analysis_row(result) -> dict:
     stages = [c.number for c in result.checks if c.name.startswith("margin_stage") and c.number is not None]
     row = {"ready": result.ready, "verdict": result.verdict,
            "failed_checks": " ".join(c.name for c in result.checks if c.status == "fail"),
+           "warned_checks": " ".join(c.name for c in result.checks if c.status == "warn"),
            "min_margin_cal": min([*margins.values(), *stages]), **margins,
            "cp": result.aero.cp,
            "launch_cg": result.launch.cg, "burnout_cg": result.burnout.cg, "launch_mass": result.launch.mass,

@@ -80,7 +80,7 @@ def _build(data: dict, file: str, options: SweepOptions) -> _Variant:
 
 def _row(variant: _Variant, file: str) -> dict:
     """A built variant's row: its assessment (with its vehicle's flights as they are kept), or its error."""
-    from ..inputs import design
+    from ..inputs import design, design_stages
     from .assess import assess, with_upper_stages
     from .rows import analysis_row, failure, flight_row
 
@@ -89,9 +89,11 @@ def _row(variant: _Variant, file: str) -> dict:
     data, options, rocket = variant.data, variant.options, variant.rocket
     base = Path(file).parent
     stages = data.get("stage")
+    n = len(stages) if isinstance(stages, list) else 1
     try:
-        result = with_upper_stages(assess(rocket, options, variant.vehicle),
-                                   len(stages) if isinstance(stages, list) else 1,
+        # a staged design's recovery checks are its staged flight's, as analyze's
+        stack = design_stages.stack_of(data, file, base) if n > 1 and variant.vehicle is not None else None
+        result = with_upper_stages(assess(rocket, options, variant.vehicle, stack), n,
                                    lambda k: design.from_dict(data, file, base=base, stage=k), options)
     except Exception as exc:   # noqa: BLE001 — the sweep goes on; rows.failure marks our own bugs as such
         return {"error": failure(exc)}

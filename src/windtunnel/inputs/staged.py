@@ -1,0 +1,33 @@
+"""Whether a design flies staged, and the staged flight's pieces, from a design file or an ``.ork`` alike."""
+from __future__ import annotations
+
+from pathlib import Path
+
+
+def flies_staged(path: Path, config: str | None = None) -> bool:
+    """A design file of more than one ``[[stage]]``, or an .ork whose motor configuration ``config`` (None: its
+    default) has motors in more than one stage."""
+    if path.suffix.lower() == ".toml" and path.is_file():
+        from .design_stages import count
+        return count(path) > 1
+    if path.suffix.lower() != ".ork":
+        return False
+    from .ork import container
+    from .ork.motor import configurations, motor_configuration
+    from .ork.read import Reader
+    root = container.parse(path)
+    reader = Reader(str(path))
+    reader.warnings = []
+    chosen = motor_configuration(reader, root.find("rocket"), config)
+    found = next((c for c in configurations(root.find("rocket")) if c["id"] == chosen), None)
+    return found is not None and len(found["motor_stages"]) > 1
+
+
+def stack(path: Path, config: str | None = None, motors: dict | None = None):
+    """The staged flight's pieces (phases, parts, events: ``flight/staging.fly_staged``'s) of a design file or an
+    .ork in its motor configuration ``config``; ``motors``: motors replacing some stages' by stage number."""
+    if path.suffix.lower() == ".toml":
+        from .design_stages import stack as of_design
+        return of_design(path, motors)
+    from .ork.load import stack as of_ork
+    return of_ork(path, config, motors)

@@ -1,0 +1,37 @@
+"""kept.by_value: results kept by value, unhashable arguments worked out each time, a function's own errors once."""
+import pytest
+
+from windtunnel import kept
+from windtunnel.errors import MAX_MESSAGE, MAX_PART, InputError
+
+
+def test_kept_by_value_keeps_hashable_calls_and_works_out_unhashable_ones_each_time():
+    calls = []
+
+    @kept.by_value(8)
+    def total(values):
+        calls.append(values)
+        return sum(values)
+
+    assert total((1, 2)) == total((1, 2)) == 3 and len(calls) == 1
+    assert total([1, 2]) == total([1, 2]) == 3 and len(calls) == 3
+
+
+def test_a_kept_functions_own_type_error_is_raised_once_not_retried():
+    calls = []
+
+    @kept.by_value(8)
+    def broken(value):
+        calls.append(value)
+        raise TypeError("its own")
+
+    with pytest.raises(TypeError, match="its own"):
+        broken(1.0)
+    assert calls == [1.0]
+
+
+def test_a_long_message_keeps_its_remedy_while_a_huge_file_name_is_cut():
+    remedy = "give --motor FILE.eng"
+    line = InputError("x" * 5000, "motor", "m" * 400 + remedy).line()
+    assert line.endswith(remedy) and line.startswith("x" * (MAX_PART - 1) + "…")
+    assert len(InputError("", "f", "y" * 5000).line()) == len("f: ") + MAX_MESSAGE

@@ -1,0 +1,55 @@
+"""A staged design in a sweep or a batch is assessed as ``analyze`` assesses it: its recovery checks are its
+staged flight's (the sustainer's own charge and chute, each spent stage's fall), not the stack's, which flies
+on the booster's motor with the sustainer's chute carrying the whole stack."""
+import json
+
+import pytest
+from conftest import EXAMPLES, ROOT
+
+TWO_STAGE = EXAMPLES / "two_stage.toml"
+TWO_STAGE_ORK = ROOT / "tests" / "data" / "ork" / "two-stage-high-power-rocket.ork"
+
+
+def _checks(run_cli, path):
+    code, out, err = run_cli("analyze", path, "--json")
+    assert code == 0, err
+    return {status: " ".join(c["name"] for c in json.loads(out)["checks"] if c["status"] == status)
+            for status in ("fail", "warn")}
+
+
+@pytest.mark.parametrize("path", [TWO_STAGE, TWO_STAGE_ORK], ids=["design file", "ork"])
+def test_a_batch_row_of_a_staged_design_has_analyzes_checks(run_cli, tmp_path, path):
+    out = tmp_path / "b.json"
+    code, _, err = run_cli("batch", path, "-o", out)
+    assert code == 0, err
+    row = json.loads(out.read_text())["rows"][0]
+    checks = _checks(run_cli, path)
+    assert (row["failed_checks"], row["warned_checks"]) == (checks["fail"], checks["warn"])
+    assert "spent_stage_2" in row["warned_checks"]   # the booster's own fall, from the staged flight
+
+
+def test_a_sweep_row_of_a_staged_design_has_analyzes_checks(run_cli, tmp_path):
+    """The variant at the file's own value is the file: its row's checks are analyze's of it. The stack's own
+    flight would open the sustainer's chute at the booster's burnout, at 87 m/s (deployment_speed warned)."""
+    out = tmp_path / "s.json"
+    code, _, err = run_cli("sweep", TWO_STAGE, "--vary", "stage[0].fins[0].span=42 mm:50 mm:2", "-o", out)
+    assert code == 0, err
+    row = json.loads(out.read_text())["rows"][0]
+    checks = _checks(run_cli, TWO_STAGE)
+    assert (row["failed_checks"], row["warned_checks"]) == (checks["fail"], checks["warn"])
+    assert "deployment_speed" not in row["warned_checks"]
+
+
+def test_a_study_assessment_of_a_staged_flight_equals_analyzes_check_by_check():
+    from windtunnel import load
+    from windtunnel.commands.analyze import run
+    from windtunnel.inputs import staged
+    from windtunnel.inputs.design import launch_conditions
+    from windtunnel.studies.assess import Conditions, assess, with_own_launch
+
+    for path in (TWO_STAGE, TWO_STAGE_ORK):
+        own = launch_conditions(path) if path.suffix == ".toml" else {}
+        study = assess(load(path), with_own_launch(Conditions(), own), stack=staged.stack(path))
+        command = run(load(path), design=path, staged_inputs=({}, ()))
+        assert [(c.name, c.status, c.value) for c in study.checks] == [(c.name, c.status, c.value)
+                                                                       for c in command.checks]
