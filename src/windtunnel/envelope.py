@@ -117,10 +117,12 @@ def _states(model, cgs: dict[str, float], required: float) -> tuple[StateEnvelop
     """Each state's margin on COARSE and its two critical angles; the fine grids all their crossings look in
     are evaluated together first (one CP evaluation, ``_keep_fine``)."""
     d = model.reference_diameter
-    margins = {name: (coarse_cp(model) - cg) / d for name, cg in cgs.items()}
-    _keep_fine(model, {_bracket(m, level) for m in margins.values() for level in (required, 0.0)})
-    return tuple(StateEnvelope(name, float(cg), margins[name], _crossing(model, margins[name], cg, d, required),
-                               _crossing(model, margins[name], cg, d, 0.0)) for name, cg in cgs.items())
+    coarse = coarse_cp(model)
+    margins = {name: (coarse - cg) / d for name, cg in cgs.items()}
+    brackets = {name: (_bracket(m, required), _bracket(m, 0.0)) for name, m in margins.items()}
+    _keep_fine(model, {i for pair in brackets.values() for i in pair})
+    return tuple(StateEnvelope(name, float(cg), margins[name], _crossing(model, brackets[name][0], cg, d, required),
+                               _crossing(model, brackets[name][1], cg, d, 0.0)) for name, cg in cgs.items())
 
 
 def coarse_cp(model) -> np.ndarray:
@@ -134,7 +136,7 @@ def _cp_on(model, i: int) -> np.ndarray:
     each grid's is worked out once and kept on the model (read-only; a model with no ``kept`` works it out)."""
     kept, key = getattr(model, "kept", {}), ("envelope", i)
     if key not in kept:
-        cp = np.asarray(model.cp(_grid(i)))
+        cp = np.asarray(model.cp(_angles((i,))))
         cp.setflags(write=False)
         kept[key] = cp
     return kept[key]
@@ -148,7 +150,7 @@ def _keep_fine(model, brackets) -> None:
     todo = sorted(i for i in brackets if i and kept is not None and ("envelope", i) not in kept)
     if not todo:
         return
-    cp = np.asarray(model.cp(np.concatenate([_grid(i) for i in todo])))
+    cp = np.asarray(model.cp(_angles(tuple(todo))))
     cp.setflags(write=False)
     for k, i in enumerate(todo):
         kept[("envelope", i)] = cp[k * FINE:(k + 1) * FINE]
@@ -157,8 +159,9 @@ def _keep_fine(model, brackets) -> None:
 def _bracket(margin: np.ndarray, level: float) -> int | None:
     """The index on COARSE where ``margin`` first drops below ``level`` (NaN, no normal force, counts as below);
     None where it never does."""
-    below = np.flatnonzero(~(margin >= level))
-    return int(below[0]) if below.size else None
+    held = margin >= level
+    i = int(held.argmin())   # the first False
+    return None if held[i] else i
 
 
 @lru_cache(maxsize=None)
@@ -172,9 +175,19 @@ def _grid(i: int) -> np.ndarray:
     return fine
 
 
-def _crossing(model, margin: np.ndarray, cg: float, d: float, level: float) -> float | None:
-    """The first α where ``margin`` (on COARSE) drops below ``level``: refined on a fine grid, interpolated."""
-    i = _bracket(margin, level)
+@lru_cache(maxsize=1024)
+def _angles(grids: tuple[int, ...]):
+    """The ``aero.alpha.Angles`` of ``_grid``'s grids ``grids`` one after another: shared, as the envelopes of
+    every model evaluate the same few again (what each model's body terms give on them is kept by value). It is
+    array-like (its α), for a model that takes an array."""
+    from .aero.alpha import Angles
+    alpha = _grid(grids[0]) if len(grids) == 1 else np.concatenate([_grid(i) for i in grids])
+    return Angles(alpha, shared=True)
+
+
+def _crossing(model, i: int | None, cg: float, d: float, level: float) -> float | None:
+    """The first α where the margin drops below ``level``, from ``i``, the COARSE index where it first does
+    (``_bracket``): refined on a fine grid, interpolated."""
     if i is None:
         return None
     if i == 0:

@@ -28,7 +28,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, replace
-from functools import cached_property
+from functools import cached_property, lru_cache
 
 import numpy as np
 
@@ -74,13 +74,21 @@ def joessel_travel(alpha, sin_alpha=None) -> np.ndarray:
     return np.minimum(np.maximum((0.3 * s - 0.05) / 0.25, 0.0), 1.0)   # np.clip's, without its overhead
 
 
-class _Angles:
+class Angles:
     """An α array (rad) and what the terms take of it, each worked out once for all of a model's terms: sin α,
-    the side of 90° it is on, and the potential terms' sin 2α and cos α/2."""
+    the side of 90° it is on, the potential terms' sin 2α and cos α/2, the fins' CP travel.
 
-    def __init__(self, alpha):
+    ``shared``: a fixed grid kept and asked again by every model (the envelope's): the sums of a model's body
+    terms on it are then kept by value (``_body_sums``), the same in every variant of a sweep of its fins."""
+
+    def __init__(self, alpha, shared: bool = False):
         self.a = np.asarray(alpha, dtype=float)
         self.s = np.sin(self.a)
+        self.shared = shared
+
+    def __array__(self, dtype=None, copy=None) -> np.ndarray:
+        """The α array itself: a model that is not an ``AlphaModel`` (a stand-in) takes the angles as an array."""
+        return self.a if dtype is None else self.a.astype(dtype)
 
     @cached_property
     def ahead(self) -> np.ndarray:
@@ -88,8 +96,22 @@ class _Angles:
         return self.a <= math.pi / 2
 
     @cached_property
+    def all_ahead(self) -> bool:
+        """Every α ≤ 90° (the envelope's grids): no reversed flow to mirror."""
+        return bool(self.ahead.all())
+
+    @cached_property
+    def any_zero(self) -> bool:
+        """Some α is 0, where the CP is its limit (``AlphaModel.cn_and_cp``)."""
+        return bool((self.a == 0).any())
+
+    @cached_property
     def potential(self) -> tuple[np.ndarray, np.ndarray]:
         return np.sin(2 * self.a), np.cos(self.a / 2)
+
+    @cached_property
+    def travel(self) -> np.ndarray:
+        return joessel_travel(self.a, self.s)
 
 
 @dataclass(frozen=True)
@@ -111,15 +133,16 @@ class Term:
 
     def cn(self, alpha: np.ndarray) -> np.ndarray:
         """Normal-force coefficient at α (rad, 0–π), ≥ 0 in the sense of the crossflow."""
-        return self._cn(_Angles(alpha))
+        return self._cn(Angles(alpha))
 
-    def _cn(self, angles: _Angles) -> np.ndarray:
+    def _cn(self, angles: Angles) -> np.ndarray:
         """``cn`` at ``angles`` (a model's terms share what they take of them)."""
         a, s = angles.a, angles.s
         if self.term == "potential":
             # Jorgensen's potential term; dropped beyond 90° (reversed flow, see the module note).
             sin_2a, cos_half = angles.potential
-            return np.where(angles.ahead, 0.5 * self.cn_alpha * sin_2a * cos_half, 0.0)
+            cn = 0.5 * self.cn_alpha * sin_2a * cos_half
+            return cn if angles.all_ahead else np.where(angles.ahead, cn, 0.0)
         if self.term == "crossflow":
             return self.cn90 * s * s
         if self.k > 0:
@@ -129,18 +152,20 @@ class Term:
         return self.cn_alpha * s * np.abs(np.cos(a)) + self.cn90 * s * s
 
     def cp(self, alpha: np.ndarray) -> np.ndarray:
-        angles = _Angles(alpha)
+        angles = Angles(alpha)
         x = self._cp(angles)
         return x if isinstance(x, np.ndarray) else np.full_like(angles.a, x)
 
-    def _cp(self, angles: _Angles):
+    def _cp(self, angles: Angles):
         """``cp`` at ``angles``: a number where it does not move with α (body terms)."""
         if self.term not in ("fin", "tube"):
             return self.x0 if self.term == "potential" else self.x90
-        travel = joessel_travel(angles.a, angles.s)
+        travel = angles.travel
+        x = self.x0 + (self.x90 - self.x0) * travel
+        if angles.all_ahead:
+            return x
         # mirrored beyond 90° (the trailing edge now leads)
-        return np.where(angles.ahead, self.x0 + (self.x90 - self.x0) * travel,
-                        self.x90 + (self.x90 - self.x0) * (1.0 - travel))
+        return np.where(angles.ahead, x, self.x90 + (self.x90 - self.x0) * (1.0 - travel))
 
 
 @dataclass(frozen=True)
@@ -178,20 +203,50 @@ class AlphaModel:
         a = np.asarray(alpha, dtype=float)
         return sum((t.cn(a) * t.cp(a) for t in self.terms), np.zeros_like(a))
 
+    @cached_property
+    def _body_count(self) -> int:
+        """How many of the terms lead with the body's own (potential and crossflow, before any fin's)."""
+        return next((i for i, t in enumerate(self.terms) if t.term not in BODY_TERMS), len(self.terms))
+
     def cn_and_cp(self, alpha) -> tuple[np.ndarray, np.ndarray]:
-        """CN and CP at α; at α = 0 the CP is its limit, Barrowman's CP."""
-        angles = _Angles(alpha)
-        a = angles.a
-        cn, mom = np.zeros_like(a), np.zeros_like(a)
-        for t in self.terms:   # ``cn`` and ``moment`` summed alike, each term's CN(α) worked out once for both
-            term_cn = t._cn(angles)
-            cn, mom = cn + term_cn, mom + term_cn * t._cp(angles)
+        """CN and CP at α (rad, or ``Angles``); at α = 0 the CP is its limit, Barrowman's CP. On a shared grid
+        CN may be read-only (the body's sums, kept)."""
+        angles = alpha if isinstance(alpha, Angles) else Angles(alpha)
+        lead = self._body_count if angles.shared else 0
+        cn, mom = _body_sums(self.terms[:lead], angles) if lead else _sums((), angles)
+        cn, mom = _add_terms(cn, mom, self.terms[lead:], angles)
         lifting = cn > 0
         cp = np.where(lifting, mom / np.where(lifting, cn, 1.0), np.nan)
-        return cn, np.where(a == 0, self.cp0, cp)
+        return cn, (np.where(angles.a == 0, self.cp0, cp) if angles.any_zero else cp)
 
     def cp(self, alpha) -> np.ndarray:
         return self.cn_and_cp(alpha)[1]
+
+
+BODY_TERMS = ("potential", "crossflow")
+
+
+def _add_terms(cn: np.ndarray, mom: np.ndarray, terms, angles: Angles) -> tuple[np.ndarray, np.ndarray]:
+    """``cn`` and ``mom`` (Σ CN·x) with ``terms`` added in their order, each term's CN(α) worked out once."""
+    for t in terms:
+        term_cn = t._cn(angles)
+        cn, mom = cn + term_cn, mom + term_cn * t._cp(angles)
+    return cn, mom
+
+
+def _sums(terms: tuple, angles: Angles) -> tuple[np.ndarray, np.ndarray]:
+    a = angles.a
+    return _add_terms(np.zeros_like(a), np.zeros_like(a), terms, angles)
+
+
+@lru_cache(maxsize=512)
+def _body_sums(terms: tuple, angles: Angles) -> tuple[np.ndarray, np.ndarray]:
+    """``_sums`` of a model's leading body terms on a shared grid (hashed by identity), kept by value: the
+    fins' terms are added after them in the same order, so the totals are as if summed at once. Read-only."""
+    cn, mom = _sums(terms, angles)
+    cn.setflags(write=False)
+    mom.setflags(write=False)
+    return cn, mom
 
 
 @dataclass(frozen=True)

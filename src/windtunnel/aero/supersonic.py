@@ -24,6 +24,8 @@ drag terms stop at the same Mach): a ``ValueError`` says so instead of extrapola
 """
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from ..limits import RANGES
@@ -58,6 +60,17 @@ def _subsonic(mach, span: float, area: float, cos_sweep: float, reference_area: 
     return value, slope
 
 
+def _subsonic_value(mach: float, span: float, area: float, cos_sweep: float, reference_area: float):
+    """``_subsonic``'s value at one Mach, the same operations on plain floats (a numpy float, as the array
+    path's); None where a float would raise where numpy does not (a fin of no area)."""
+    try:
+        k2 = (span * span / (area * cos_sweep)) ** 2
+        root = math.sqrt(1.0 + (1.0 - mach * mach) * k2)
+        return np.float64(2.0 * math.pi * span * span / reference_area / (1.0 + root))
+    except (ZeroDivisionError, OverflowError, ValueError):
+        return None
+
+
 def _supersonic(mach, area: float, reference_area: float):
     """A K1 / A_ref = 2 A / (A_ref √(M² − 1)) and its derivative d/dM (Barrowman 1967 eq. 3-26)."""
     b2 = mach * mach - 1.0
@@ -66,6 +79,10 @@ def _supersonic(mach, area: float, reference_area: float):
 
 def fin_cn_alpha(mach, span: float, area: float, cos_sweep: float, reference_area: float) -> np.ndarray:
     """One fin's CNα (per radian, on ``reference_area``) at Mach ``mach`` (number or array), α → 0."""
+    if isinstance(mach, float) and 0 <= mach <= SUBSONIC_END:   # one subsonic Mach (a flight's): plain floats
+        value = _subsonic_value(mach, span, area, cos_sweep, reference_area)
+        if value is not None:
+            return value
     m = check_mach(mach)
     sub, _ = _subsonic(np.minimum(m, SUBSONIC_END), span, area, cos_sweep, reference_area)
     if m.ndim == 0 and m <= SUBSONIC_END:   # one subsonic Mach (a flight's): nothing to blend
@@ -97,6 +114,8 @@ def cp_fraction(mach, aspect_ratio: float) -> np.ndarray:
     ``aspect_ratio`` is 2 s²/A_fin (the fin pair's). Raises ValueError above Mach 0.5 for fins so stubby
     that the empirical supersonic formula would put the CP ahead of the quarter chord.
     """
+    if isinstance(mach, float) and 0 <= mach <= CP_SUBSONIC_END:   # one Mach (a flight's): the quarter chord
+        return np.float64(0.25)
     m = check_mach(mach)
     if np.any(m > CP_SUBSONIC_END) and aspect_ratio * np.sqrt(3.0) < MIN_SUPERSONIC_AR_BETA:
         raise ValueError(f"fin aspect ratio 2s²/A = {aspect_ratio:.3f} is below the "
