@@ -277,3 +277,40 @@ def test_shadow_roll_looks_along_the_crossflow_of_the_flight_roll():
     assert fin[0.0].cn_alpha == pytest.approx(0.0, abs=1e-12) and fin[0.0].cn90 == pytest.approx(0.0, abs=1e-9)
     assert fin[math.pi / 2].cn_alpha > 1
     assert fin[math.pi / 2].cn90 == pytest.approx(1.2 * 2 * c * s / (math.pi * R * R), rel=1e-6)
+
+
+def test_a_shared_grid_gives_what_a_fresh_array_gives_exactly():
+    """The envelope's shared grids (their angles worked out once, the body terms' sums kept by value) give every
+    model the CN and CP a fresh array of the same angles gives, bit for bit: models that share their body and
+    differ in their fins (one after another, the second finding the first's body sums), pods after the fins, a
+    body alone, and a grid that reaches past 90° (reversed flow)."""
+    from windtunnel.aero.alpha import Angles
+    from windtunnel.envelope import _angles
+
+    pods = from_dict({"component": [{"kind": "nose", "length": LN, "diameter": 2 * R, "density": 1000},
+                                    {"kind": "body", "length": LB, "diameter": 2 * R, "thickness": 0.001,
+                                     "density": 1000}],
+                      "pod": [{"name": "side", "count": 2, "offset": 0.035, "position": 0.3,
+                               "component": [{"kind": "body", "length": 0.1, "diameter": 0.02,
+                                              "thickness": 0.001, "density": 700}]}]}).pods
+    models = [alpha_model(r) for r in (finned(3, span=0.03), finned(3, span=0.05), finned(4, span=0.04),
+                                       dataclasses.replace(finned(4), pods=pods), body_alone())]
+    beyond = Angles(np.radians(np.linspace(0.0, 150.0, 31)), shared=True)
+    for grid in (_angles((0,)), _angles((1,)), _angles((26, 54)), beyond):
+        for model in models:
+            cn, cp = model.cn_and_cp(grid)
+            fresh_cn, fresh_cp = model.cn_and_cp(np.array(grid.a))
+            assert np.array_equal(cn, fresh_cn) and np.array_equal(cp, fresh_cp, equal_nan=True)
+
+
+def test_the_projected_planform_kept_by_count_and_roll_is_the_fins_own():
+    """Σ |cos ψ| kept by the fins' count and own roll: another fin set of those (another outline) gets its own
+    angles' sum, as worked out afresh."""
+    from windtunnel.aero.alpha import _projected_planform
+    from windtunnel.geometry import fin_planform
+
+    for fins in (finned(3).fins[0], finned(3, span=0.07).fins[0], finned(4).fins[0],
+                 dataclasses.replace(finned(4).fins[0], roll=0.3)):
+        for roll in (0.0, 0.25, math.pi / 4):
+            expected = fin_planform(fins).area * float(np.sum(np.abs(np.cos(fins.fin_angles(roll)))))
+            assert _projected_planform(fins, [roll]) == [expected]

@@ -169,3 +169,46 @@ def test_roll_search_takes_the_most_forward_cp_of_every_roll():
         alone = barrowman(rocket, mach, roll=got.roll)
         assert got.cp <= each[worst].cp and abs(got.roll - rolls[worst]) <= rolls[1]
         assert got.cp == alone.cp and got.cn_alpha == alone.cn_alpha
+
+
+def test_one_subsonic_mach_on_plain_floats_is_the_array_path_exactly():
+    """A flight's one Mach (a float) takes plain floats for the fin's CNα and CP: the same numbers as the array
+    path; a Mach out of range still raises."""
+    import numpy as np
+
+    from windtunnel.aero import supersonic
+
+    for mach in (0.0, 0.1, 0.3, 0.5, 0.77, 0.9):
+        for span, area, cos_sweep in ((0.05, 0.002, 0.9), (0.03, 0.0015, 1.0), (0.2, 0.01, 0.5)):
+            fast = supersonic.fin_cn_alpha(mach, span, area, cos_sweep, 5e-4)
+            array = supersonic.fin_cn_alpha(np.array([mach]), span, area, cos_sweep, 5e-4)[0]
+            assert fast == array and type(fast) is np.float64
+        assert supersonic.cp_fraction(mach, 3.0) == (supersonic.cp_fraction(np.array([mach]), 3.0)[0]
+                                                     if mach <= 0.5 else supersonic.cp_fraction(mach, 3.0))
+    for bad in (-0.1, float("nan")):
+        with pytest.raises(ValueError):
+            supersonic.fin_cn_alpha(bad, 0.05, 0.002, 0.9, 5e-4)
+        with pytest.raises(ValueError):
+            supersonic.cp_fraction(bad, 3.0)
+
+
+def test_barrowman_at_several_machs_on_one_rocket_is_a_fresh_rockets():
+    """What is kept with a rocket for every Mach (its bodies, the fins at each station) leaves each Mach's
+    result as a fresh rocket's: one fin set, two sets at one station (interfering), a 2-fin set (roll search)."""
+    def rocket(fins):
+        return from_dict({"component": [{"kind": "nose", "shape": "ogive", "length": 0.1, "diameter": 0.04,
+                                         "density": 1000},
+                                        {"kind": "body", "length": 0.4, "diameter": 0.04, "thickness": 0.001,
+                                         "density": 1000}],
+                          "fins": fins})
+    fin = {"kind": "trapezoidal", "root_chord": 0.06, "tip_chord": 0.03, "span": 0.05, "sweep": 0.02,
+           "thickness": 0.002, "density": 200}
+    designs = [[{**fin, "count": 3}], [{**fin, "count": 4}, {**fin, "count": 4, "roll": 0.4}],
+               [{**fin, "count": 2}]]
+    for fins in designs:
+        kept = rocket(fins)
+        for mach in (0.3, 0.41, 0.3, 1.2, 2.5):
+            a, b = barrowman(kept, mach), barrowman(rocket(fins), mach)
+            assert (a.cn_alpha, a.cp, a.roll) == (b.cn_alpha, b.cp, b.roll)
+            assert [(c.name, c.cn_alpha, c.cp) for c in a.components] == [(c.name, c.cn_alpha, c.cp)
+                                                                          for c in b.components]

@@ -112,3 +112,17 @@ def test_structure_parts_kept_with_the_rocket_are_its_own():
     heavier = dataclasses.replace(rocket, masses=tuple(dataclasses.replace(m, mass=2 * m.mass) for m in rocket.masses))
     assert heavier.kept == {}
     assert mass.combine(mass.structure_parts(heavier)).mass > mass.combine(mass.structure_parts(rocket)).mass
+
+
+def test_the_motor_at_ignition_kept_with_the_rocket_is_a_fresh_rockets():
+    """analyze asks the motor at ignition twice (the launch state, the parts): kept with the rocket, it is the
+    part a fresh rocket gives; at a later time it is worked out."""
+    import windtunnel
+    from windtunnel.mass import motor_part
+
+    from conftest import EXAMPLES
+
+    rocket = windtunnel.load(EXAMPLES / "alpha.toml")
+    assert motor_part(rocket, None) is motor_part(rocket, None)
+    assert motor_part(rocket, None) == motor_part(windtunnel.load(EXAMPLES / "alpha.toml"), None)
+    assert motor_part(rocket, 0.5).mass < motor_part(rocket, None).mass

@@ -129,9 +129,16 @@ def _structure_parts(rocket: Rocket) -> list[Part]:
 
 
 def motor_part(rocket: Rocket, t: float | None) -> Part | None:
-    """The motor at time t (None: at ignition), a uniform cylinder whose mass falls with impulse delivered."""
+    """The motor at time t (None: at ignition, kept with the rocket: analyze asks it for the launch state and for
+    the parts), a uniform cylinder whose mass falls with impulse delivered."""
     if rocket.motor is None:
         return None
+    if t is None:
+        return kept.on(rocket, "motor at ignition", lambda: _motor_part(rocket, None))
+    return _motor_part(rocket, t)
+
+
+def _motor_part(rocket: Rocket, t: float | None) -> Part:
     m = rocket.motor.motor
     mass = m.total_mass if t is None else float(m.mass_at(t))
     radius, length = m.diameter / 2, m.length

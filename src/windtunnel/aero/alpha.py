@@ -32,7 +32,7 @@ from functools import cached_property, lru_cache
 
 import numpy as np
 
-from .. import geometry
+from .. import geometry, kept
 from ..model import Rocket
 from .barrowman import Barrowman, barrowman, of_part
 
@@ -61,6 +61,7 @@ _ETA_FINENESS = (1.5, 2.5, 4.0, 6.0, 8.0, 10.0, 12.0, 14.0, 16.0, 18.0, 20.0, 25
 _ETA = (0.557, 0.580, 0.611, 0.639, 0.662, 0.682, 0.701, 0.718, 0.730, 0.741, 0.753, 0.776, 0.793, 0.806, 0.814)
 
 
+@kept.by_value(256)   # a sweep of other fields than the body's asks it of the same fineness in every variant
 def crossflow_eta(fineness: float) -> float:
     """Jorgensen's η at the body's fineness (his fig. 3), held at the curve's ends outside 1.5–40."""
     return float(np.interp(fineness, _ETA_FINENESS, _ETA))
@@ -349,7 +350,21 @@ def _projected_planform(fins, rolls) -> list[float]:
     """The fins' planform area as the 90° crossflow sees it at each extra roll (outline convention: a fin at
     ψ = 0 from the view's vertical is seen flat), before the body or the other fins hide any of it."""
     area = geometry.fin_planform(fins).area
-    return [area * float(np.sum(np.abs(np.cos(fins.fin_angles(r))))) for r in rolls]
+    return [area * _abs_cos_sum(fins, float(r)) for r in rolls]
+
+
+_ABS_COS_SUMS: dict = {}   # (count, own roll, extra roll) → Σ |cos ψ|, ``_abs_cos_sum``'s
+
+
+def _abs_cos_sum(fins, roll: float) -> float:
+    """Σ |cos ψ| over the fins at the extra ``roll``, kept by the fins' count and own roll, which are all their
+    angles depend on (``FinSet.fin_angles``): the same in every variant of a sweep of their outline."""
+    key = (fins.count, fins.roll, roll)
+    if key not in _ABS_COS_SUMS:
+        if len(_ABS_COS_SUMS) >= 1024:
+            _ABS_COS_SUMS.clear()
+        _ABS_COS_SUMS[key] = float(np.sum(np.abs(np.cos(fins.fin_angles(roll)))))
+    return _ABS_COS_SUMS[key]
 
 
 def _lifting_term(name, kind, term, cn_alpha, cn90, plate, x0, x90) -> Term:

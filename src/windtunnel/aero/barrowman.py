@@ -79,6 +79,8 @@ def fins_at_station(fins: FinSet, all_fins) -> int:
     """The fins that interfere with ``fins``: its own and those of every set whose root chord overlaps its
     root by more than 5 mm (OpenRocket FinSetCalc.calculateInterferenceFinCount; two 4-fin sets at one
     station count as 8 fins)."""
+    if all(f is fins for f in all_fins):   # no other set (its root chord, worked out from its outline, not asked)
+        return fins.count
     lead, trail = fins.x_root_le, fins.x_root_le + fins.root_chord
     if trail - lead < SHORT_ROOT:
         return fins.count
@@ -211,34 +213,43 @@ def barrowman(rocket: Rocket, mach: float = 0.3, roll: float | None = None) -> B
     return kept.on(rocket, ("barrowman", mach, roll), lambda: _barrowman(rocket, mach, roll))
 
 
-def _body_components(rocket: Rocket) -> list[ComponentCP]:
-    """The body's, the tube fins' and the pods' bodies' components: the same at every Mach, so kept with the
-    rocket for each Mach one assessment asks Barrowman at (the analysis's, the rail exit's, max Mach, max q)."""
+@dataclass(frozen=True)
+class _AtEveryMach:
+    """What Barrowman takes of a rocket that is the same at every Mach one assessment asks it at (the
+    analysis's, the rail exit's, max Mach, max q), kept with the rocket."""
+    reference_area: float
+    bodies: tuple[ComponentCP, ...]   # the body's, the tube fins' and the pods' bodies' components
+    stations: tuple[int, ...]         # the fins at each own fin set's station (``fins_at_station``)
+    few: bool                         # a set of 1 or 2 fins: the roll is searched
+
+
+def _at_every_mach(rocket: Rocket) -> _AtEveryMach:
     def make():
         a_ref = rocket.reference_area
         bodies = [body_component(s, a_ref) for s in rocket.body]
         bodies += [ComponentCP(t.name, "tube fins", tube_fins.cn_alpha(t, a_ref), tube_fins.cp(t), t)
                    for t in rocket.tube_fins]
-        return tuple(bodies + pod_body_components(rocket, a_ref))
-    return list(kept.on(rocket, "barrowman bodies", make))
+        few = any(f.count < 3 for f in rocket.fins) or any(f.count < 3 for p in rocket.pods for f in p.fins)
+        return _AtEveryMach(a_ref, tuple(bodies + pod_body_components(rocket, a_ref)),
+                            tuple(fins_at_station(f, rocket.fins) for f in rocket.fins), few)
+    return kept.on(rocket, "barrowman at every Mach", make)
 
 
 def _barrowman(rocket: Rocket, mach: float, roll: float | None) -> Barrowman:
     supersonic.check_mach(mach)
-    a_ref = rocket.reference_area
-    bodies = _body_components(rocket)
+    fixed = _at_every_mach(rocket)
+    a_ref, bodies = fixed.reference_area, list(fixed.bodies)
 
     # The roll changes only each fin set's Σ sin²φ: the rest is worked out once for the roll search.
-    own = [(f, fin_terms(f, a_ref, mach, fins_at_station(f, rocket.fins))) for f in rocket.fins]
-    pods = _pod_fin_sets(rocket, a_ref, mach)
+    own = [(f, fin_terms(f, a_ref, mach, n)) for f, n in zip(rocket.fins, fixed.stations)]
+    pods = _pod_fin_sets(rocket, a_ref, mach) if rocket.pods else []
 
     def at(roll: float) -> list[ComponentCP]:
         return bodies + [fin_component(f, a_ref, mach, roll, terms=terms) for f, terms in own] \
             + _pod_fins_at(pods, a_ref, mach, roll)
 
     if roll is None:
-        few = any(f.count < 3 for f in rocket.fins) or any(f.count < 3 for p in rocket.pods for f in p.fins)
-        roll = _worst_roll(rocket, bodies, own, pods) if few else 0.0
+        roll = _worst_roll(rocket, bodies, own, pods) if fixed.few else 0.0
     comps = at(roll)
     total, cp = _total(comps)
     return Barrowman(cn_alpha=total, cp=cp, components=tuple(comps), mach=mach, roll=float(roll))
