@@ -35,6 +35,16 @@ def finned(count=4, chord=0.05, span=0.04, sweep=0.0, tip=None, thickness=0.002)
     return rocket
 
 
+def side_pods():
+    """Two pods beside the body of ``finned``'s and ``body_alone``'s rockets."""
+    return from_dict({"component": [{"kind": "nose", "length": LN, "diameter": 2 * R, "density": 1000},
+                                    {"kind": "body", "length": LB, "diameter": 2 * R, "thickness": 0.001,
+                                     "density": 1000}],
+                      "pod": [{"name": "side", "count": 2, "offset": 0.035, "position": 0.3,
+                               "component": [{"kind": "body", "length": 0.1, "diameter": 0.02,
+                                              "thickness": 0.001, "density": 700}]}]}).pods
+
+
 def rockets():
     return [windtunnel.load(p) for p in EXAMPLE_FILES] + [body_alone(), finned(3), finned(4), finned(6)]
 
@@ -247,12 +257,7 @@ def test_a_fin_the_body_hides_at_90_degrees_still_lifts_at_small_alpha():
 
 def test_fin_shadow_leaves_the_pods_to_their_own_terms():
     """Two pods beside the fins change neither the fin set's 90° shadow nor its centroid, at any roll."""
-    pods = from_dict({"component": [{"kind": "nose", "length": LN, "diameter": 2 * R, "density": 1000},
-                                    {"kind": "body", "length": LB, "diameter": 2 * R, "thickness": 0.001,
-                                     "density": 1000}],
-                      "pod": [{"name": "side", "count": 2, "offset": 0.035, "position": 0.3,
-                               "component": [{"kind": "body", "length": 0.1, "diameter": 0.02,
-                                              "thickness": 0.001, "density": 700}]}]}).pods
+    pods = side_pods()
     plain = finned(4)
     with_pods = dataclasses.replace(plain, pods=pods)
     for roll in (0.0, 0.4, math.pi / 4):
@@ -287,12 +292,7 @@ def test_a_shared_grid_gives_what_a_fresh_array_gives_exactly():
     from windtunnel.aero.alpha import Angles
     from windtunnel.envelope import _angles
 
-    pods = from_dict({"component": [{"kind": "nose", "length": LN, "diameter": 2 * R, "density": 1000},
-                                    {"kind": "body", "length": LB, "diameter": 2 * R, "thickness": 0.001,
-                                     "density": 1000}],
-                      "pod": [{"name": "side", "count": 2, "offset": 0.035, "position": 0.3,
-                               "component": [{"kind": "body", "length": 0.1, "diameter": 0.02,
-                                              "thickness": 0.001, "density": 700}]}]}).pods
+    pods = side_pods()
     models = [alpha_model(r) for r in (finned(3, span=0.03), finned(3, span=0.05), finned(4, span=0.04),
                                        dataclasses.replace(finned(4), pods=pods), body_alone())]
     beyond = Angles(np.radians(np.linspace(0.0, 150.0, 31)), shared=True)
