@@ -28,7 +28,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, replace
-from functools import cached_property, lru_cache
+from functools import cached_property
 
 import numpy as np
 
@@ -89,7 +89,7 @@ class Angles:
 
     def __array__(self, dtype=None, copy=None) -> np.ndarray:
         """The α array itself: a model that is not an ``AlphaModel`` (a stand-in) takes the angles as an array."""
-        return self.a if dtype is None else self.a.astype(dtype)
+        return np.array(self.a, dtype=dtype, copy=True) if copy or dtype is not None else self.a
 
     @cached_property
     def ahead(self) -> np.ndarray:
@@ -205,16 +205,18 @@ class AlphaModel:
         return sum((t.cn(a) * t.cp(a) for t in self.terms), np.zeros_like(a))
 
     @cached_property
-    def _body_count(self) -> int:
-        """How many of the terms lead with the body's own (potential and crossflow, before any fin's)."""
-        return next((i for i, t in enumerate(self.terms) if t.term not in BODY_TERMS), len(self.terms))
+    def _body(self) -> tuple[int, tuple]:
+        """How many of the terms lead with the body's own (potential and crossflow, before any fin's), and the
+        numbers their CN and CP are of: the key their sums on a shared grid are kept by (``_body_sums``)."""
+        n = next((i for i, t in enumerate(self.terms) if t.term not in BODY_TERMS), len(self.terms))
+        return n, tuple((t.term, t.cn_alpha, t.cn90, t.x0, t.x90, t.k, t.plate) for t in self.terms[:n])
 
     def cn_and_cp(self, alpha) -> tuple[np.ndarray, np.ndarray]:
         """CN and CP at α (rad, or ``Angles``); at α = 0 the CP is its limit, Barrowman's CP. On a shared grid
         CN may be read-only (the body's sums, kept)."""
         angles = alpha if isinstance(alpha, Angles) else Angles(alpha)
-        lead = self._body_count if angles.shared else 0
-        cn, mom = _body_sums(self.terms[:lead], angles) if lead else _sums((), angles)
+        lead, key = self._body if angles.shared else (0, ())
+        cn, mom = _body_sums(self.terms[:lead], key, angles) if lead else _sums((), angles)
         cn, mom = _add_terms(cn, mom, self.terms[lead:], angles)
         lifting = cn > 0
         cp = np.where(lifting, mom / np.where(lifting, cn, 1.0), np.nan)
@@ -240,14 +242,23 @@ def _sums(terms: tuple, angles: Angles) -> tuple[np.ndarray, np.ndarray]:
     return _add_terms(np.zeros_like(a), np.zeros_like(a), terms, angles)
 
 
-@lru_cache(maxsize=512)
-def _body_sums(terms: tuple, angles: Angles) -> tuple[np.ndarray, np.ndarray]:
-    """``_sums`` of a model's leading body terms on a shared grid (hashed by identity), kept by value: the
-    fins' terms are added after them in the same order, so the totals are as if summed at once. Read-only."""
-    cn, mom = _sums(terms, angles)
-    cn.setflags(write=False)
-    mom.setflags(write=False)
-    return cn, mom
+_BODY_SUMS: dict = {}   # (a model's body key, shared Angles) → the body terms' (CN, CN·x) sums, ``_body_sums``'s
+
+
+def _body_sums(terms: tuple, key: tuple, angles: Angles) -> tuple[np.ndarray, np.ndarray]:
+    """``_sums`` of a model's leading body ``terms`` (their numbers ``key``) on a shared grid (hashed by
+    identity), kept by value: the fins' terms are added after them in the same order, so the totals are as if
+    summed at once. Read-only."""
+    whose = (key, angles)
+    sums = _BODY_SUMS.get(whose)
+    if sums is None:
+        if len(_BODY_SUMS) >= 512:
+            _BODY_SUMS.clear()
+        sums = _sums(terms, angles)
+        for array in sums:
+            array.setflags(write=False)
+        _BODY_SUMS[whose] = sums
+    return sums
 
 
 @dataclass(frozen=True)
@@ -360,11 +371,12 @@ def _abs_cos_sum(fins, roll: float) -> float:
     """Σ |cos ψ| over the fins at the extra ``roll``, kept by the fins' count and own roll, which are all their
     angles depend on (``FinSet.fin_angles``): the same in every variant of a sweep of their outline."""
     key = (fins.count, fins.roll, roll)
-    if key not in _ABS_COS_SUMS:
+    total = _ABS_COS_SUMS.get(key)
+    if total is None:
         if len(_ABS_COS_SUMS) >= 1024:
             _ABS_COS_SUMS.clear()
-        _ABS_COS_SUMS[key] = float(np.sum(np.abs(np.cos(fins.fin_angles(roll)))))
-    return _ABS_COS_SUMS[key]
+        total = _ABS_COS_SUMS[key] = float(np.sum(np.abs(np.cos(fins.fin_angles(roll)))))
+    return total
 
 
 def _lifting_term(name, kind, term, cn_alpha, cn90, plate, x0, x90) -> Term:

@@ -60,15 +60,12 @@ def _subsonic(mach, span: float, area: float, cos_sweep: float, reference_area: 
     return value, slope
 
 
-def _subsonic_value(mach: float, span: float, area: float, cos_sweep: float, reference_area: float):
-    """``_subsonic``'s value at one Mach, the same operations on plain floats (a numpy float, as the array
-    path's); None where a float would raise where numpy does not (a fin of no area)."""
-    try:
-        k2 = (span * span / (area * cos_sweep)) ** 2
-        root = math.sqrt(1.0 + (1.0 - mach * mach) * k2)
-        return np.float64(2.0 * math.pi * span * span / reference_area / (1.0 + root))
-    except (ZeroDivisionError, OverflowError, ValueError):
-        return None
+def _subsonic_value(mach: float, span: float, area: float, cos_sweep: float, reference_area: float) -> float:
+    """``_subsonic``'s value at one Mach to 0.9, the same operations on plain floats (a numpy float, as the array
+    path's; the square root's argument is ≥ 1 or NaN there, so math.sqrt meets nothing numpy would not take)."""
+    k2 = (span * span / (area * cos_sweep)) ** 2
+    root = math.sqrt(1.0 + (1.0 - mach * mach) * k2)
+    return np.float64(2.0 * math.pi * span * span / reference_area / (1.0 + root))
 
 
 def _supersonic(mach, area: float, reference_area: float):
@@ -80,9 +77,7 @@ def _supersonic(mach, area: float, reference_area: float):
 def fin_cn_alpha(mach, span: float, area: float, cos_sweep: float, reference_area: float) -> np.ndarray:
     """One fin's CNα (per radian, on ``reference_area``) at Mach ``mach`` (number or array), α → 0."""
     if isinstance(mach, float) and 0 <= mach <= SUBSONIC_END:   # one subsonic Mach (a flight's): plain floats
-        value = _subsonic_value(mach, span, area, cos_sweep, reference_area)
-        if value is not None:
-            return value
+        return _subsonic_value(mach, span, area, cos_sweep, reference_area)
     m = check_mach(mach)
     sub, _ = _subsonic(np.minimum(m, SUBSONIC_END), span, area, cos_sweep, reference_area)
     if m.ndim == 0 and m <= SUBSONIC_END:   # one subsonic Mach (a flight's): nothing to blend
