@@ -18,7 +18,7 @@ from .. import limits, materials, shapes, units
 from ..errors import InputError, printable
 from ..model import (PARACHUTE_CD, BodySegment, FinSet, LaunchLug, MassItem, MotorMount, Pod, Recovery,
                      Rocket, Structure, TubeFinSet)
-from . import files, motors
+from . import files, kept_parts, motors
 
 TOP_KEYS = {"name", "units", "component", "fins", "mass", "motor", "recovery", "lug", "finish", "fin_section",
             "tube_fins", "pod", "incomplete", "launch", "stage"}
@@ -291,7 +291,7 @@ def _unit(unit_table: _Table, kind: str, default: str) -> str:
 def _loose_parts(data: dict, table, base: Path, rocket_length: float, file: str, where: str = ""):
     """The ``[[mass]]``, ``[motor]`` and ``[recovery]`` tables: (masses, motor mount or None, recovery or None,
     drogue or None); ``where`` prefixes their names in messages ("stage 2.")."""
-    masses = tuple(_mass_item(table(m, f"{where}mass[{i}]", MASS_KEYS), rocket_length)
+    masses = tuple(kept_parts.part(_mass_item, table(m, f"{where}mass[{i}]", MASS_KEYS), rocket_length)
                    for i, m in enumerate(_array(data, "mass", file, where + "mass")))
     motor = _motor(table(data["motor"], where + "motor", MOTOR_KEYS), base, rocket_length) \
         if "motor" in data else None
@@ -306,9 +306,9 @@ def _recoveries(data: dict, table, file: str, where: str) -> tuple:
     if raw is None:
         return None, None
     if isinstance(raw, dict):
-        return _recovery(table(raw, where, RECOVERY_KEYS)), None
-    devices = [_recovery(table(r, f"{where}[{i}]", RECOVERY_KEYS)) for i, r in enumerate(_array(data, "recovery",
-                                                                                                   file, where))]
+        return kept_parts.part(_recovery, table(raw, where, RECOVERY_KEYS)), None
+    devices = [kept_parts.part(_recovery, table(r, f"{where}[{i}]", RECOVERY_KEYS))
+               for i, r in enumerate(_array(data, "recovery", file, where))]
     mains = [i for i, d in enumerate(devices) if d.deploy == "altitude"]
     if len(devices) > 2 or len(devices) == 2 and len(mains) != 1:
         raise InputError(file, where, "give one device, or two for a dual deploy: a drogue and a main with "
@@ -325,11 +325,12 @@ def parts(data: dict, table, base: Path, partial: Rocket, file: str, where: str 
     masses, motor, recovery, lugs, tube fins and pods, as ``Rocket`` fields; ``where`` as for ``_loose_parts``."""
     raw_fins = _array(data, "fins", file, where + "fins")
     limits.check_count("fin_sets", len(raw_fins), file, where + "fins")
-    fins = tuple(_fins(table(f, f"{where}fins[{i}]", FIN_KEYS), partial) for i, f in enumerate(raw_fins))
+    fins = tuple(kept_parts.part(_fins, table(f, f"{where}fins[{i}]", FIN_KEYS), partial)
+                 for i, f in enumerate(raw_fins))
     masses, motor, recovery, drogue = _loose_parts(data, table, base, partial.length, file, where)
-    lugs = tuple(_lug(table(g, f"{where}lug[{i}]", LUG_KEYS), partial.length)
+    lugs = tuple(kept_parts.part(_lug, table(g, f"{where}lug[{i}]", LUG_KEYS), partial.length)
                  for i, g in enumerate(_array(data, "lug", file, where + "lug")))
-    tube_fins = tuple(_tube_fins(table(g, f"{where}tube_fins[{i}]", TUBE_FIN_KEYS), partial)
+    tube_fins = tuple(kept_parts.part(_tube_fins, table(g, f"{where}tube_fins[{i}]", TUBE_FIN_KEYS), partial)
                       for i, g in enumerate(_array(data, "tube_fins", file, where + "tube_fins")))
     pods = tuple(_pod(table(g, f"{where}pod[{i}]", POD_KEYS), table, partial)
                  for i, g in enumerate(_array(data, "pod", file, where + "pod")))
@@ -368,8 +369,8 @@ def body_of(data: dict, table, file: str, where: str = "", x: float = 0.0, lower
                                                     "nose cone ([[component]] kind = \"nose\")")
     from ..plausibility import units_missing
     try:
-        body = _body([table(c, f"{where}component[{i}]", COMPONENT_KEYS) for i, c in enumerate(raw_components)], x,
-                     lower=lower)
+        tables = tuple(table(c, f"{where}component[{i}]", COMPONENT_KEYS) for i, c in enumerate(raw_components))
+        body = list(kept_parts.part(_body, tables, x, False, lower))
     except InputError:
         lengths = [c["length"] for c in raw_components if isinstance(c.get("length"), (int, float))
                    and not isinstance(c["length"], bool) and math.isfinite(c["length"])]
@@ -407,7 +408,7 @@ def load_extras(path: str | Path, rocket_length: float):
     return _loose_parts(data, table, path.parent, rocket_length, str(path))
 
 
-def _body(tables: list[_Table], x: float = 0.0, pod: bool = False, lower: bool = False) -> list[BodySegment]:
+def _body(tables, x: float = 0.0, pod: bool = False, lower: bool = False) -> tuple[BodySegment, ...]:
     """The components stacked aft from ``x``; a pod's may start without a nose cone (an open or tailed pod),
     and a ``lower`` stage's has none (the nose is stage 1's, the top)."""
     segments: list[BodySegment] = []
@@ -450,7 +451,7 @@ def _body(tables: list[_Table], x: float = 0.0, pod: bool = False, lower: bool =
                                     shape=shape, parameter=parameter, structure=structure,
                                     finish=t.text("finish", choices=FINISHES)))
         x += length
-    return segments
+    return tuple(segments)
 
 
 def _shape_parameter(t: _Table, shape: str) -> float | None:
@@ -622,6 +623,17 @@ def _mass_item(t: _Table, rocket_length: float) -> MassItem:
 
 
 def _motor(t: _Table, base: Path, rocket_length: float) -> MotorMount:
+    """The ``[motor]`` table's mount, kept by the table's value and the state of the file it names (a file
+    changed since is read again)."""
+    name = t.data.get("file")
+    try:
+        state = files.state(files.named_in(base, name)) if isinstance(name, str) else None
+    except (OSError, ValueError, RuntimeError):   # no state to keep it by: read, and its own error said in its place
+        return _read_motor(t, base, rocket_length)
+    return kept_parts.part(_read_motor, t, base, rocket_length, state)
+
+
+def _read_motor(t: _Table, base: Path, rocket_length: float, _file_state=None) -> MotorMount:
     file_name, designation = t.text("file"), t.text("designation")
     if designation is not None and not designation.strip():
         raise t.error("designation", "is empty (give a motor such as \"C6-5\")")

@@ -50,8 +50,20 @@ def named_in(base: Path, name: str) -> Path:
     folder, and a Windows path's backslashes (``motors\\C6.eng``, written on Windows) as separators when
     that is the file there."""
     path = base / Path(name).expanduser()
+    if "\\" not in name or path.exists():    # without a backslash the Windows reading is the same path
+        return path
     windows = base / Path(name.replace("\\", "/")).expanduser()
-    return windows if not path.exists() and windows.exists() else path
+    return windows if windows.exists() else path
+
+
+def state(path: Path) -> tuple:
+    """What says whether the file at ``path`` changed, without reading it: (its name, device, inode, size,
+    modified and changed times in ns); (its name,) where there is no file."""
+    try:
+        st = os.stat(path)
+    except (OSError, ValueError):
+        return (str(path),)
+    return str(path), st.st_dev, st.st_ino, st.st_size, st.st_mtime_ns, st.st_ctime_ns
 
 
 def missing(path: str | Path) -> str:

@@ -1,0 +1,55 @@
+"""A design table's part kept by the table's value. A sweep builds every variant from data whose tables are nearly
+all the same (only the varied fields differ), and a part is a frozen value: a table read before (the same fields in
+the same place of a file with the same units, read against the same things) gives the part it gave then. Only a
+part read whole is kept: a table that fails is read again, and its error is its own.
+
+Parts are compared by identity only within one rocket (``barrowman``'s ``c.part is part``); the table's place
+(``fins[1]``) is in the key, so two places of one rocket never share a part."""
+from __future__ import annotations
+
+from .. import kept
+
+
+def part(reader, table, *context):
+    """``reader(table, *context)``, or what it gave for a ``_Table`` (or a tuple of them, a body's) of the same
+    value and the same ``context`` (hashable values: the rocket the part goes on, a length)."""
+    try:
+        read = _Read(table)
+    except TypeError:     # a value TOML never gives (a set put in by hand): read every time
+        return reader(table, *context)
+    return _kept(reader, read, *context)
+
+
+@kept.by_value(256)
+def _kept(reader, read: "_Read", *context):
+    return reader(read.table, *context)
+
+
+class _Read:
+    """A table to read (or a tuple of them) and the value it is kept by: its place, file, units and fields."""
+    __slots__ = ("table", "key", "hash")
+
+    def __init__(self, table):
+        self.table = table
+        tables = table if isinstance(table, tuple) else (table,)
+        self.key = tuple((t.where, t.file, t.length_unit, t.mass_unit, frozen(t.data)) for t in tables)
+        self.hash = hash(self.key)
+
+    def __eq__(self, other) -> bool:
+        return isinstance(other, _Read) and self.key == other.key
+
+    def __hash__(self) -> int:
+        return self.hash
+
+
+def frozen(value):
+    """A hashable stand-in of a parsed TOML value, equal to another's only when the two read alike: each value
+    with its type (Python has 1 == 1.0 == True) and a float by its bits (-0.0 == 0.0 too)."""
+    kind = type(value)
+    if kind is dict:
+        return kind, tuple([(key, frozen(v)) for key, v in value.items()])
+    if kind is list or kind is tuple:
+        return kind, tuple([frozen(v) for v in value])
+    if kind is float:
+        return kind, value.hex()
+    return kind, value
