@@ -30,7 +30,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from . import stability
+from . import kept, stability
 from .envelope import WIND_LIMIT, with_rail_exit
 
 THRUST_TO_WEIGHT_WARN = 5.0     # NAR / Tripoli practice: at least 5:1 for a straight climb off the rail
@@ -89,20 +89,21 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     shared with ``add_max_mach`` (the rail phase is then flown once for both); every flight here flies in
     its air, the standard air at sea level without one. ``unflown``: why a staged design's flight is not flown
     (a stage of unknown mass alone, ``staging.unflown``): its recovery is then not assessed, not the stack's."""
-    from .flight.rail import add_rail_exit
+    from .flight.rail import rail_exit_into
     from .plausibility import review
 
     rocket = analysis.rocket
     # A copy to attach the rail exit to: the analysis given stays as it was.
-    a = replace(analysis, extras={**analysis.extras, "summary_lines": list(analysis.extras.get("summary_lines", []))})
+    extras = {**analysis.extras, "summary_lines": list(analysis.extras.get("summary_lines", []))}
     # A model missing a part or a mass (an airframe of no mass flies as its motor alone) would fly another rocket:
     # no flight of it says anything (Rocket.flies_whole).
-    rail = add_rail_exit(a, rail_length, launch_cg=launch_cg, vehicle=vehicle) if rocket.flies_whole else None
-    env = a.envelope
+    rail = rail_exit_into(extras, rocket, rail_length, launch_cg, vehicle) if rocket.flies_whole else None
+    env = analysis.envelope
     if env is not None:
         env = replace(env, wind_limit=wind_limit)
         if rail is not None:
             env = with_rail_exit(env, rail.cg, rail.speed)
+    a = replace(analysis, extras=extras, envelope=env)
     # The flight assumes nose-first flight, which a rocket unstable at rail exit does not fly.
     nose_first = rail is not None and (rocket.incomplete or rail.margin_calibers >= 0)
     # The recovery facts from the flight in the wind when there is one (rigid, in the day's air), else from a
@@ -111,7 +112,6 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     offset = 0.0
     if staged is not None and flight is not None:
         flight, offset = staged.flight, staged.offset
-    a = replace(a, envelope=env)
     # Whether it can be built as described first (a motor that does not fit is the plainest no-go).
     checks = [Check(f.name, f.status, f.value, f.limit, f.number, f.bound, f.unit, _sentence(f.message),
                     f.comparison) for f in review(rocket)]
@@ -483,10 +483,9 @@ def _average_thrust(motor, t_end: float) -> float:
     """The mean thrust over [0, t_end] (trapezoids through every curve point)."""
     if t_end <= 0:
         return float(motor.thrust_at(0.0))
-    knots = np.asarray(motor.time)
-    t = np.unique(np.concatenate([knots[knots < t_end], [0.0, t_end]]))
+    t = np.array(sorted({0.0, t_end, *(k for k in motor.time if k < t_end)}))   # np.unique of them, without its cost
     f = motor.thrust_at(t)
-    return float(np.sum(0.5 * (f[1:] + f[:-1]) * np.diff(t)) / t_end)
+    return float(np.sum(0.5 * (f[1:] + f[:-1]) * (t[1:] - t[:-1])) / t_end)
 
 
 def _stage_words(name: str, number: int) -> str:
@@ -643,8 +642,13 @@ def _lift_off_mass(a) -> float | None:
 def high_power(rocket, launch_mass: float | None) -> bool:
     """Whether the rocket is high power (NFPA 1127) by every motor it carries and its lift-off mass
     (safety_code.classify)."""
+    return _class_of(rocket, launch_mass).rocket_class == "high_power"
+
+
+def _class_of(rocket, launch_mass: float | None):
+    """``safety_code.classify``, kept with the rocket: the class check and each canopy opening's ask it alike."""
     from .safety_code import classify
-    return classify(rocket, launch_mass).rocket_class == "high_power"
+    return kept.on(rocket, ("safety_code", launch_mass), lambda: classify(rocket, launch_mass))
 
 
 def _safety_code(a) -> list[Check]:
@@ -652,8 +656,7 @@ def _safety_code(a) -> list[Check]:
     class): information, a warning when it cannot be told (a motor's propellant not given, a mass missing) or no
     certification level covers it; its numbers go in ``extras["safety_code"]``. No motor and within 1,500 g: none
     (the motor check says there is none to class it by)."""
-    from .safety_code import classify
-    found = classify(a.rocket, _lift_off_mass(a))
+    found = _class_of(a.rocket, _lift_off_mass(a))
     a.extras["safety_code"] = found.to_dict()
     if a.rocket.motor is None and found.rocket_class is None:
         return []

@@ -317,7 +317,8 @@ class MotorMount:
         return self.cg_at(0.0)
 
     def cg_at(self, t: float) -> float:
-        return self.x_aft - self.motor.length + float(self.motor.cg_at(t))
+        motor = self.motor   # mid-length (``Motor.cg_at``) read off without its array
+        return self.x_aft - motor.length + (motor.length / 2.0 if motor.cg_curve is None else float(motor.cg_at(t)))
 
 
 @dataclass(frozen=True)
@@ -384,6 +385,18 @@ def body_radius(body: tuple[BodySegment, ...], x) -> np.ndarray:
         inside = (x >= seg.x0) & (x <= seg.x1)
         if inside.any():
             r[inside] = np.maximum(r[inside], seg.radius(x[inside]))
+    return r
+
+
+def body_radius_at(body: tuple[BodySegment, ...], x: float) -> float:
+    """``body_radius`` at the one station ``x``, as a float: a straight segment's radius read off (the design
+    reader asks it of every fin set it reads), a shaped one's profile worked out as ``body_radius`` does."""
+    r = 0.0
+    for seg in body:
+        if seg.x0 <= x <= seg.x1:
+            if seg.table is not None or not (seg.kind == "body" or seg.r_fore == seg.r_aft):
+                return float(body_radius(body, np.array([x]))[0])
+            r = max(r, seg.r_fore)
     return r
 
 
@@ -490,7 +503,9 @@ class Rocket:
     # from it by ``replace`` starts with none.
     kept: dict = field(default_factory=dict, init=False, compare=False, repr=False)
 
-    @property
+    # The rocket is frozen, so what is read off its parts (its length, reference diameter, whether it is assessed
+    # whole) is worked out once: an assessment asks each of them hundreds of times.
+    @cached_property
     def length(self) -> float:
         return max(s.x1 for s in self.body)
 
@@ -507,7 +522,7 @@ class Rocket:
         return replace(self, assumed_cg=None, incomplete=tuple(said(r) for r in self.incomplete if r != assumed),
                        mass_only=tuple(map(said, self.mass_only)), cg_measured=True)
 
-    @property
+    @cached_property
     def cp_assessed(self) -> bool:
         """Whether the whole rocket's CP means something: a complete model, or one incomplete in its mass
         alone (``mass_only``, a mesh's assumed build), whose aerodynamics is all there. A part alone (a nose
@@ -515,7 +530,7 @@ class Rocket:
         own = set(self.mass_only) | ({self.assumed_cg.reason} if self.assumed_cg is not None else set())
         return all(reason in own for reason in self.incomplete)
 
-    @property
+    @cached_property
     def flies_whole(self) -> bool:
         """Whether a flight of the model is the rocket's: its mass and its aerodynamics all there. A part missing
         (a component not modelled, a pod inside a pod, side boosters) or a mass missing (``mass_only``) would fly
@@ -550,12 +565,12 @@ class Rocket:
         commands that print them (analyze, report) and fly take, for a user trying motors out."""
         return f"{self.where_a_motor_goes}, or --motor C6-5 with analyze, report or fly"
 
-    @property
+    @cached_property
     def reference_diameter(self) -> float:
         """The maximum body diameter (Barrowman's reference length)."""
         return 2.0 * max(max(s.r_fore, s.r_aft) for s in self.body)
 
-    @property
+    @cached_property
     def reference_area(self) -> float:
         return math.pi * self.reference_diameter**2 / 4.0
 

@@ -23,7 +23,7 @@ from ..model import Rocket
 from ..stability import Thresholds
 from . import drag as drag_mod
 from .rail import Launch, launch_in, rail_key, rail_phase
-from .vehicle import DIVERGED, Vehicle, direction, diverged, free_rhs, rk4_step, vehicle_of
+from .vehicle import DIVERGED, Vehicle, direction, diverged, free_rhs, rk4_step, structure_sum, vehicle_of
 
 
 @dataclass(frozen=True)
@@ -49,11 +49,11 @@ def cg_at(rocket: Rocket, t, launch_cg: float | None = None, parts=None) -> np.n
     """The rocket's CG at times ``t`` (array): the structure fixed, the motor's mass falling at its fixed CG.
 
     ``launch_cg`` (a measured balance point) shifts the whole curve so that it starts there. ``parts``: the
-    structure's (``mass.structure_parts``) when already known.
+    structure's (``mass.structure_parts``) when already known; None: the rocket's own, their sum kept with it
+    (each flight point asks it).
     """
     from .. import mass
-    parts = mass.structure_parts(rocket) if parts is None else parts
-    structure = mass.combine(parts)
+    structure = structure_sum(rocket) if parts is None else mass.combine(parts)
     t = np.asarray(t, dtype=float)
     if rocket.motor is None:
         return np.full_like(t, structure.cg)
@@ -170,7 +170,8 @@ def add_max_mach(analysis, rail_length: float = 1.0, launch_cg: float | None = N
         if float(mach.max()) > drag_mod.MAX_MACH:
             raise ValueError(too_fast(float(mach.max())))
         try:
-            fastest, hardest = peaks(rocket, t, mach, np.hypot(y[2], y[3]), y[1], q, launch_cg, vehicle.parts)
+            # (the vehicle's parts are the rocket's own: vehicle_of)
+            fastest, hardest = peaks(rocket, t, mach, np.hypot(y[2], y[3]), y[1], q, launch_cg)
         except ValueError as exc:   # the CP at that Mach is outside what the method covers for this rocket
             analysis.extras["max_mach"] = analysis.extras["max_q"] = None
             lines.append(f"margin at max Mach ({mach.max():.2f}): not assessed: {exc}")

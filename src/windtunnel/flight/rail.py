@@ -97,11 +97,11 @@ class RailExit:
         return self.speed >= RAIL_SPEED_GUIDELINE
 
     def to_dict(self) -> dict:
-        from ..plain import plain
-
-        return plain({"time": self.time, "speed": self.speed, "acceleration": self.acceleration, "mach": self.mach,
-                "mass": self.mass, "cg": self.cg, "cp": self.cp, "margin_cal": self.margin_calibers,
-                "guideline_speed": RAIL_SPEED_GUIDELINE, "guideline_ok": self.guideline_ok})
+        """Plain numbers (``plain.plain`` of them: numpy scalars as Python's), each of which is one."""
+        out = {"time": self.time, "speed": self.speed, "acceleration": self.acceleration, "mach": self.mach,
+               "mass": self.mass, "cg": self.cg, "cp": self.cp, "margin_cal": self.margin_calibers,
+               "guideline_speed": RAIL_SPEED_GUIDELINE, "guideline_ok": self.guideline_ok}
+        return {k: v.tolist() if hasattr(v, "tolist") else v for k, v in out.items()}
 
 
 def rail_exit(rocket: Rocket, launch: Launch = Launch(), drag=None, launch_cg: float | None = None,
@@ -214,18 +214,23 @@ def add_rail_exit(analysis, rail_length: float = 1.0, launch_cg: float | None = 
     Used by ``checks.assess`` when the design names a motor: the margin where the rocket is slowest. The
     line states the numbers only; the judgement of each is a check. ``vehicle``: as for ``rail_exit``.
     """
-    rocket = analysis.rocket
+    return rail_exit_into(analysis.extras, analysis.rocket, rail_length, launch_cg, vehicle)
+
+
+def rail_exit_into(extras: dict, rocket: Rocket, rail_length: float = 1.0, launch_cg: float | None = None,
+                   vehicle: Vehicle | None = None) -> RailExit | None:
+    """``add_rail_exit`` into an analysis's ``extras`` (``checks.assess`` makes the analysis it goes in after)."""
     if rocket.motor is None:
         return None
     launch = launch_in(rail_length, vehicle)
     state = rail_exit(rocket, launch, launch_cg=launch_cg, vehicle=vehicle)
-    analysis.extras["site"] = site_dict(launch.atmosphere)   # the air the checks' flights fly in
-    lines = analysis.extras.setdefault("summary_lines", [])
+    extras["site"] = site_dict(launch.atmosphere)   # the air the checks' flights fly in
+    lines = extras.setdefault("summary_lines", [])
     if state is None:
-        analysis.extras["rail_exit"] = None
+        extras["rail_exit"] = None
         lines.append(f"rail exit ({rail_length:.3g} m rail): the rocket never leaves it (thrust below weight)")
         return None
-    analysis.extras["rail_exit"] = {"rail_length": rail_length, **state.to_dict()}
+    extras["rail_exit"] = {"rail_length": rail_length, **state.to_dict()}
     margin = "" if rocket.incomplete else f", margin {state.margin_calibers:.2f} cal"   # no margin unassessed
     short = rail_short(rocket, rail_length)
     lines.append(f"rail exit ({rail_length:.3g} m rail): {state.speed:.1f} m/s at {state.time:.2f} s{margin}"

@@ -128,9 +128,8 @@ def vehicle_of(rocket: Rocket, atmosphere: Atmosphere = Atmosphere(), drag=None)
     if drag is None:
         from . import drag as drag_mod
         drag = drag_mod.build(rocket)
-    parts = mass.structure_parts(rocket)
-    v = Vehicle(rocket, drag, atmosphere, float(mass.combine(parts).mass))
-    v.parts = parts   # for the CG along the flight (max_mach.cg_at, rail.rail_exit_state)
+    v = Vehicle(rocket, drag, atmosphere, float(structure_sum(rocket).mass))
+    v.parts = mass.structure_parts(rocket)   # for the CG along the flight (max_mach.cg_at, rail.rail_exit_state)
     return v
 
 
@@ -174,8 +173,14 @@ def rail_short(rocket: Rocket, rail_length: float) -> str | None:
 
 
 def structure_mass(rocket: Rocket) -> float:
-    from .. import mass
-    return float(mass.combine(mass.structure_parts(rocket)).mass)
+    return float(structure_sum(rocket).mass)
+
+
+def structure_sum(rocket: Rocket):
+    """``mass.combine`` of the rocket's structure (every part but the motor), kept with it: its vehicle's mass and
+    the CG at each point of its flights (max_mach.cg_at) ask it."""
+    from .. import kept, mass
+    return kept.on(rocket, "structure_sum", lambda: mass.combine(mass.structure_parts(rocket)))
 
 
 def direction(angle: float) -> tuple[float, float]:

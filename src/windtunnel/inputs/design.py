@@ -17,7 +17,7 @@ import numpy as np
 from .. import limits, materials, shapes, units
 from ..errors import InputError, printable
 from ..model import (PARACHUTE_CD, BodySegment, FinSet, LaunchLug, MassItem, MotorMount, Pod, Recovery,
-                     Rocket, Structure, TubeFinSet)
+                     Rocket, Structure, TubeFinSet, body_radius_at)
 from . import files, kept_parts, motors
 
 TOP_KEYS = {"name", "units", "component", "fins", "mass", "motor", "recovery", "lug", "finish", "fin_section",
@@ -512,7 +512,7 @@ def _fins(t: _Table, rocket: Rocket, pod_aft: float | None = None, rocket_length
     if x_le + points[:, 0].min() < -1e-9:    # a forward sweep past the nose tip: the CP would lie ahead of it
         raise t.error("sweep", "the fin reaches ahead of the nose tip")
     root_mid = x_le + 0.5 * root_te
-    body_radius = float(rocket.radius(np.array([root_mid]))[0]) if rocket.body else 0.0
+    body_radius = body_radius_at(rocket.body, root_mid)
     if body_radius <= 0 and not phantom_ok:
         raise t.error("position", "the fin root is not on the body")
     structure = t.structure(solid_default=True)
@@ -536,7 +536,7 @@ def _tube_fins(t: _Table, rocket: Rocket) -> TubeFinSet:
     x0 = t.length("position", default=rocket.length - length, nonnegative=True)
     if x0 + length > rocket.length + 1e-9:
         raise t.error("position", "puts the tubes behind the rocket's aft end")
-    body_radius = float(rocket.radius(np.array([x0 + length / 2]))[0])
+    body_radius = body_radius_at(rocket.body, x0 + length / 2)
     if body_radius <= 0:
         raise t.error("position", "the tubes are not on the body")
     s = math.sin(math.pi / count)

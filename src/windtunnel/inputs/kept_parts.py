@@ -20,7 +20,9 @@ def part(reader, table, *context):
     return _kept(reader, read, *context)
 
 
-@kept.by_value(256)
+# A design's tables that stay the same are asked for again in every variant, so they stay among the last asked; a
+# varied one is new in each (a few more than a design's tables, never a whole sweep, which would be seen once).
+@kept.by_value(64)
 def _kept(reader, read: "_Read", *context):
     return reader(read.table, *context)
 
