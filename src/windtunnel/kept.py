@@ -19,6 +19,7 @@ def by_value(maxsize: int):
                 return kept(*args, **kwargs)
             except TypeError:   # unhashable
                 return fn(*args, **kwargs)
+        call.cache_clear = kept.cache_clear   # nothing kept: a test's fresh result to compare the kept one with
         return call
     return wrap
 

@@ -496,8 +496,8 @@ def _fins(t: _Table, rocket: Rocket, pod_aft: float | None = None, rocket_length
             planform = tuple((root / 2.0 * (1.0 - math.cos(p)), span * math.sin(p)) for p in phi)
             planform = ((0.0, 0.0),) + planform[1:-1] + ((root, 0.0),)  # the root chord exactly on y = 0
     thickness = t.length("thickness", required=True, positive=True)
-    points = np.asarray(planform)
-    root_te = points[np.abs(points[:, 1]) <= 1e-8][:, 0].max()   # np.isclose(y, 0) written out (its overhead)
+    # The root's trailing edge: the aftmost point on y = 0 (np.isclose(y, 0) written out), as numpy's max gave it
+    root_te = np.float64(max(x for x, y in planform if abs(y) <= 1e-8))
     if thickness > root_te:     # a plate thicker than its own chord is not a fin (a slip of unit or digit)
         raise t.error("thickness", f"is thicker than the fin's root chord ({units.to(root_te, t.length_unit):.4g} "
                                    f"{t.length_unit})")
@@ -509,7 +509,7 @@ def _fins(t: _Table, rocket: Rocket, pod_aft: float | None = None, rocket_length
     if overhang > 1e-9:
         raise t.error("position", f"the fin root reaches {units.to(overhang, t.length_unit):.4g} "
                                   f"{t.length_unit} behind the rocket's aft end")
-    if x_le + points[:, 0].min() < -1e-9:    # a forward sweep past the nose tip: the CP would lie ahead of it
+    if x_le + min(x for x, _ in planform) < -1e-9:   # a forward sweep past the nose tip: the CP would lie ahead of it
         raise t.error("sweep", "the fin reaches ahead of the nose tip")
     root_mid = x_le + 0.5 * root_te
     body_radius = body_radius_at(rocket.body, root_mid)
@@ -627,8 +627,10 @@ def _motor(t: _Table, base: Path, rocket_length: float) -> MotorMount:
     changed since is read again)."""
     name = t.data.get("file")
     try:
-        state = files.state(files.named_in(base, name)) if isinstance(name, str) else None
+        state = files.state(files.named_in(base, name)) if isinstance(name, str) else ("designation",)
     except (OSError, ValueError, RuntimeError):   # no state to keep it by: read, and its own error said in its place
+        state = None
+    if state is None:   # (or a file that changed a moment ago)
         return _read_motor(t, base, rocket_length)
     return kept_parts.part(_read_motor, t, base, rocket_length, state)
 

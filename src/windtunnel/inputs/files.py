@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import os
 import stat
+import time
 from pathlib import Path
 
 from ..errors import InputError
@@ -56,13 +57,21 @@ def named_in(base: Path, name: str) -> Path:
     return windows if windows.exists() else path
 
 
-def state(path: Path) -> tuple:
+# ns: a file changed this recently may change again within its clock's tick, leaving its times and size as they
+# were (file times move in ticks of a few ms); its state says nothing yet (git's "racily clean" entries).
+SETTLED_NS = 2_000_000_000
+
+
+def state(path: Path) -> tuple | None:
     """What says whether the file at ``path`` changed, without reading it: (its name, device, inode, size,
-    modified and changed times in ns); (its name,) where there is no file."""
+    modified and changed times in ns); (its name,) where there is no file; None for a file changed in the last
+    ``SETTLED_NS`` (or in the future, by its clock), which is to be read every time."""
     try:
         st = os.stat(path)
     except (OSError, ValueError):
         return (str(path),)
+    if time.time_ns() - max(st.st_mtime_ns, st.st_ctime_ns) < SETTLED_NS:   # (a time ahead of ours too)
+        return None
     return str(path), st.st_dev, st.st_ino, st.st_size, st.st_mtime_ns, st.st_ctime_ns
 
 

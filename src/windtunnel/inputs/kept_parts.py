@@ -13,11 +13,7 @@ from .. import kept
 def part(reader, table, *context):
     """``reader(table, *context)``, or what it gave for a ``_Table`` (or a tuple of them, a body's) of the same
     value and the same ``context`` (hashable values: the rocket the part goes on, a length)."""
-    try:
-        read = _Read(table)
-    except TypeError:     # a value TOML never gives (a set put in by hand): read every time
-        return reader(table, *context)
-    return _kept(reader, read, *context)
+    return _kept(reader, _Read(table), *context)
 
 
 # A design's tables that stay the same are asked for again in every variant, so they stay among the last asked; a
@@ -28,13 +24,15 @@ def _kept(reader, read: "_Read", *context):
 
 
 class _Read:
-    """A table to read (or a tuple of them) and the value it is kept by: its place, file, units and fields."""
+    """A table to read (or a tuple of them) and the value it is kept by: its place, file, units and fields, the
+    fields by their ``repr``, Python's literal of parsed TOML: it tells 1, 1.0 and true apart (equal in Python)
+    and a float by its bits (-0.0 from 0.0), and a number put in by hand by its type too (numpy's)."""
     __slots__ = ("table", "key", "hash")
 
     def __init__(self, table):
         self.table = table
         tables = table if isinstance(table, tuple) else (table,)
-        self.key = tuple((t.where, t.file, t.length_unit, t.mass_unit, frozen(t.data)) for t in tables)
+        self.key = tuple((t.where, t.file, t.length_unit, t.mass_unit, repr(t.data)) for t in tables)
         self.hash = hash(self.key)
 
     def __eq__(self, other) -> bool:
@@ -42,16 +40,3 @@ class _Read:
 
     def __hash__(self) -> int:
         return self.hash
-
-
-def frozen(value):
-    """A hashable stand-in of a parsed TOML value, equal to another's only when the two read alike: each value
-    with its type (Python has 1 == 1.0 == True) and a float by its bits (-0.0 == 0.0 too)."""
-    kind = type(value)
-    if kind is dict:
-        return kind, tuple([(key, frozen(v)) for key, v in value.items()])
-    if kind is list or kind is tuple:
-        return kind, tuple([frozen(v) for v in value])
-    if kind is float:
-        return kind, value.hex()
-    return kind, value
