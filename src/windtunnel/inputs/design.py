@@ -636,6 +636,7 @@ def _motor(t: _Table, base: Path, rocket_length: float) -> MotorMount:
 
 
 def _read_motor(t: _Table, base: Path, rocket_length: float, _file_state=None) -> MotorMount:
+    """The ``[motor]`` table read (``_file_state``: what ``_motor`` keeps it by, unread here)."""
     file_name, designation = t.text("file"), t.text("designation")
     if designation is not None and not designation.strip():
         raise t.error("designation", "is empty (give a motor such as \"C6-5\")")
