@@ -23,6 +23,7 @@ def by_value(maxsize: int):
                 except TypeError:   # unhashable arguments: worked out each time
                     return fn(*args, **kwargs)
                 raise   # fn's own TypeError, raised once (not worked out a second time)
+        call.cache_clear = kept.cache_clear   # nothing kept: a test's fresh result to compare the kept one with
         return call
     return wrap
 

@@ -17,8 +17,8 @@ import numpy as np
 from .. import limits, materials, shapes, units
 from ..errors import InputError, printable
 from ..model import (PARACHUTE_CD, BodySegment, FinSet, LaunchLug, MassItem, MotorMount, Pod, Recovery,
-                     Rocket, Structure, TubeFinSet)
-from . import files, motors
+                     Rocket, Structure, TubeFinSet, body_radius_at)
+from . import files, kept_parts, motors
 
 TOP_KEYS = {"name", "units", "component", "fins", "mass", "motor", "recovery", "lug", "finish", "fin_section",
             "tube_fins", "pod", "incomplete", "launch", "stage"}
@@ -291,7 +291,7 @@ def _unit(unit_table: _Table, kind: str, default: str) -> str:
 def _loose_parts(data: dict, table, base: Path, rocket_length: float, file: str, where: str = ""):
     """The ``[[mass]]``, ``[motor]`` and ``[recovery]`` tables: (masses, motor mount or None, recovery or None,
     drogue or None); ``where`` prefixes their names in messages ("stage 2.")."""
-    masses = tuple(_mass_item(table(m, f"{where}mass[{i}]", MASS_KEYS), rocket_length)
+    masses = tuple(kept_parts.part(_mass_item, table(m, f"{where}mass[{i}]", MASS_KEYS), rocket_length)
                    for i, m in enumerate(_array(data, "mass", file, where + "mass")))
     motor = _motor(table(data["motor"], where + "motor", MOTOR_KEYS), base, rocket_length) \
         if "motor" in data else None
@@ -306,9 +306,9 @@ def _recoveries(data: dict, table, file: str, where: str) -> tuple:
     if raw is None:
         return None, None
     if isinstance(raw, dict):
-        return _recovery(table(raw, where, RECOVERY_KEYS)), None
-    devices = [_recovery(table(r, f"{where}[{i}]", RECOVERY_KEYS)) for i, r in enumerate(_array(data, "recovery",
-                                                                                                   file, where))]
+        return kept_parts.part(_recovery, table(raw, where, RECOVERY_KEYS)), None
+    devices = [kept_parts.part(_recovery, table(r, f"{where}[{i}]", RECOVERY_KEYS))
+               for i, r in enumerate(_array(data, "recovery", file, where))]
     mains = [i for i, d in enumerate(devices) if d.deploy == "altitude"]
     if len(devices) > 2 or len(devices) == 2 and len(mains) != 1:
         raise InputError(file, where, "give one device, or two for a dual deploy: a drogue and a main with "
@@ -325,11 +325,12 @@ def parts(data: dict, table, base: Path, partial: Rocket, file: str, where: str 
     masses, motor, recovery, lugs, tube fins and pods, as ``Rocket`` fields; ``where`` as for ``_loose_parts``."""
     raw_fins = _array(data, "fins", file, where + "fins")
     limits.check_count("fin_sets", len(raw_fins), file, where + "fins")
-    fins = tuple(_fins(table(f, f"{where}fins[{i}]", FIN_KEYS), partial) for i, f in enumerate(raw_fins))
+    fins = tuple(kept_parts.part(_fins, table(f, f"{where}fins[{i}]", FIN_KEYS), partial)
+                 for i, f in enumerate(raw_fins))
     masses, motor, recovery, drogue = _loose_parts(data, table, base, partial.length, file, where)
-    lugs = tuple(_lug(table(g, f"{where}lug[{i}]", LUG_KEYS), partial.length)
+    lugs = tuple(kept_parts.part(_lug, table(g, f"{where}lug[{i}]", LUG_KEYS), partial.length)
                  for i, g in enumerate(_array(data, "lug", file, where + "lug")))
-    tube_fins = tuple(_tube_fins(table(g, f"{where}tube_fins[{i}]", TUBE_FIN_KEYS), partial)
+    tube_fins = tuple(kept_parts.part(_tube_fins, table(g, f"{where}tube_fins[{i}]", TUBE_FIN_KEYS), partial)
                       for i, g in enumerate(_array(data, "tube_fins", file, where + "tube_fins")))
     pods = tuple(_pod(table(g, f"{where}pod[{i}]", POD_KEYS), table, partial)
                  for i, g in enumerate(_array(data, "pod", file, where + "pod")))
@@ -368,8 +369,8 @@ def body_of(data: dict, table, file: str, where: str = "", x: float = 0.0, lower
                                                     "nose cone ([[component]] kind = \"nose\")")
     from ..plausibility import units_missing
     try:
-        body = _body([table(c, f"{where}component[{i}]", COMPONENT_KEYS) for i, c in enumerate(raw_components)], x,
-                     lower=lower)
+        tables = tuple(table(c, f"{where}component[{i}]", COMPONENT_KEYS) for i, c in enumerate(raw_components))
+        body = list(kept_parts.part(_body, tables, x, False, lower))
     except InputError:
         lengths = [c["length"] for c in raw_components if isinstance(c.get("length"), (int, float))
                    and not isinstance(c["length"], bool) and math.isfinite(c["length"])]
@@ -407,7 +408,7 @@ def load_extras(path: str | Path, rocket_length: float):
     return _loose_parts(data, table, path.parent, rocket_length, str(path))
 
 
-def _body(tables: list[_Table], x: float = 0.0, pod: bool = False, lower: bool = False) -> list[BodySegment]:
+def _body(tables, x: float = 0.0, pod: bool = False, lower: bool = False) -> tuple[BodySegment, ...]:
     """The components stacked aft from ``x``; a pod's may start without a nose cone (an open or tailed pod),
     and a ``lower`` stage's has none (the nose is stage 1's, the top)."""
     segments: list[BodySegment] = []
@@ -450,7 +451,7 @@ def _body(tables: list[_Table], x: float = 0.0, pod: bool = False, lower: bool =
                                     shape=shape, parameter=parameter, structure=structure,
                                     finish=t.text("finish", choices=FINISHES)))
         x += length
-    return segments
+    return tuple(segments)
 
 
 def _shape_parameter(t: _Table, shape: str) -> float | None:
@@ -495,8 +496,8 @@ def _fins(t: _Table, rocket: Rocket, pod_aft: float | None = None, rocket_length
             planform = tuple((root / 2.0 * (1.0 - math.cos(p)), span * math.sin(p)) for p in phi)
             planform = ((0.0, 0.0),) + planform[1:-1] + ((root, 0.0),)  # the root chord exactly on y = 0
     thickness = t.length("thickness", required=True, positive=True)
-    points = np.asarray(planform)
-    root_te = points[np.abs(points[:, 1]) <= 1e-8][:, 0].max()   # np.isclose(y, 0) written out (its overhead)
+    # The root's trailing edge: the aftmost point on y = 0 (np.isclose(y, 0) written out), as numpy's max gave it
+    root_te = np.float64(max(x for x, y in planform if abs(y) <= 1e-8))
     if thickness > root_te:     # a plate thicker than its own chord is not a fin (a slip of unit or digit)
         raise t.error("thickness", f"is thicker than the fin's root chord ({units.to(root_te, t.length_unit):.4g} "
                                    f"{t.length_unit})")
@@ -508,10 +509,10 @@ def _fins(t: _Table, rocket: Rocket, pod_aft: float | None = None, rocket_length
     if overhang > 1e-9:
         raise t.error("position", f"the fin root reaches {units.to(overhang, t.length_unit):.4g} "
                                   f"{t.length_unit} behind the rocket's aft end")
-    if x_le + points[:, 0].min() < -1e-9:    # a forward sweep past the nose tip: the CP would lie ahead of it
+    if x_le + min(x for x, _ in planform) < -1e-9:   # a forward sweep past the nose tip: the CP would lie ahead of it
         raise t.error("sweep", "the fin reaches ahead of the nose tip")
     root_mid = x_le + 0.5 * root_te
-    body_radius = float(rocket.radius(np.array([root_mid]))[0]) if rocket.body else 0.0
+    body_radius = body_radius_at(rocket.body, root_mid)
     if body_radius <= 0 and not phantom_ok:
         raise t.error("position", "the fin root is not on the body")
     structure = t.structure(solid_default=True)
@@ -535,7 +536,7 @@ def _tube_fins(t: _Table, rocket: Rocket) -> TubeFinSet:
     x0 = t.length("position", default=rocket.length - length, nonnegative=True)
     if x0 + length > rocket.length + 1e-9:
         raise t.error("position", "puts the tubes behind the rocket's aft end")
-    body_radius = float(rocket.radius(np.array([x0 + length / 2]))[0])
+    body_radius = body_radius_at(rocket.body, x0 + length / 2)
     if body_radius <= 0:
         raise t.error("position", "the tubes are not on the body")
     s = math.sin(math.pi / count)
@@ -622,6 +623,20 @@ def _mass_item(t: _Table, rocket_length: float) -> MassItem:
 
 
 def _motor(t: _Table, base: Path, rocket_length: float) -> MotorMount:
+    """The ``[motor]`` table's mount, kept by the table's value and the state of the file it names (a file
+    changed since is read again)."""
+    name = t.data.get("file")
+    try:
+        state = files.state(files.named_in(base, name)) if isinstance(name, str) else ("designation",)
+    except (OSError, ValueError, RuntimeError):   # no state to keep it by: read, and its own error said in its place
+        state = None
+    if state is None:   # (or a file that changed a moment ago)
+        return _read_motor(t, base, rocket_length)
+    return kept_parts.part(_read_motor, t, base, rocket_length, state)
+
+
+def _read_motor(t: _Table, base: Path, rocket_length: float, _file_state=None) -> MotorMount:
+    """The ``[motor]`` table read (``_file_state``: what ``_motor`` keeps it by, unread here)."""
     file_name, designation = t.text("file"), t.text("designation")
     if designation is not None and not designation.strip():
         raise t.error("designation", "is empty (give a motor such as \"C6-5\")")
