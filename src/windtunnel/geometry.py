@@ -47,14 +47,7 @@ def slice_intervals(points: np.ndarray, levels: np.ndarray, axis: int = 1) -> tu
     a, b = points, np.concatenate([points[1:], points[:1]])   # each edge's two ends, round the loop
     la, lb = a[:, axis], b[:, axis]
     lv = np.asarray(levels, dtype=float)
-    # The (level, edge) pairs that cross, lo < level < hi, found per edge as a run of the sorted levels (not
-    # tested level by level against every edge: an elliptical fin's outline has hundreds of edges)
-    order = np.argsort(lv, kind="stable")
-    ranked = lv[order]
-    first = np.searchsorted(ranked, np.minimum(la, lb), side="right")
-    n = np.maximum(np.searchsorted(ranked, np.maximum(la, lb), side="left") - first, 0)
-    edge = np.repeat(np.arange(len(la)), n)
-    level = order[np.arange(n.sum()) - np.repeat(np.cumsum(n) - n - first, n)]
+    edge, level = _crossing_pairs(la, lb, lv)
     pos = a[edge, other] + (lv[level] - la[edge]) / (lb - la)[edge] * (b[:, other] - a[:, other])[edge]
     # Each level's crossings in order along the other axis, paired: slot j of a level's row is its j-th
     count = np.bincount(level, minlength=len(lv))
@@ -65,9 +58,60 @@ def slice_intervals(points: np.ndarray, levels: np.ndarray, axis: int = 1) -> tu
     keep = rank < 2 * k
     out = np.full((len(lv), 2 * k), np.inf)
     out[level[keep], rank[keep]] = pos[keep]
-    starts, ends = out[:, 0::2], out[:, 1::2]
+    return _paired(out)
+
+
+def _crossing_pairs(la: np.ndarray, lb: np.ndarray, lv: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(edge, level) of every crossing of edges from ``la`` to ``lb`` (along the slicing axis) by levels ``lv``,
+    lo < level < hi, found per edge as a run of the sorted levels (not tested level by level against every
+    edge: an elliptical fin's outline has hundreds of edges), edge by edge."""
+    order = np.argsort(lv, kind="stable")
+    ranked = lv[order]
+    first = np.searchsorted(ranked, np.minimum(la, lb), side="right")
+    n = np.maximum(np.searchsorted(ranked, np.maximum(la, lb), side="left") - first, 0)
+    edge = np.repeat(np.arange(len(la)), n)
+    return edge, order[np.arange(n.sum()) - np.repeat(np.cumsum(n) - n - first, n)]
+
+
+def _paired(out: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(starts, ends) of a level's crossings in order along the last axis (inf after the last): pairs of them,
+    NaN where a slot has none."""
+    starts, ends = out[..., 0::2], out[..., 1::2]
     empty = np.isinf(ends)   # the crossings lead each row: an end after the last of them has none
     return np.where(empty, np.nan, starts), np.where(empty, np.nan, ends)
+
+
+def slice_intervals_rows(points: np.ndarray, levels: np.ndarray, axis: int = 1) -> tuple[np.ndarray, np.ndarray]:
+    """``slice_intervals`` of each row's polygon (``points`` (n, P, 2), every row's of P points) at its own
+    ``levels`` (n, L): (starts, ends), each (n, L, k), with k the most slots of any row (a row's own fewer slots
+    are followed by NaN ones, as empty as its own unused ones). Each crossing is worked out as
+    ``slice_intervals`` works it out, to the last bit. Where every row's levels and coordinates along ``axis``
+    are the same (a sweep of the span or the thickness), which edges each level crosses is found once."""
+    other = 1 - axis
+    a, b = points, np.concatenate([points[:, 1:], points[:, :1]], axis=1)
+    la, lb, lv = a[..., axis], b[..., axis], np.asarray(levels, dtype=float)
+    n, n_levels = lv.shape
+    if (la == la[0]).all() and (lv == lv[0]).all():
+        edge, level = _crossing_pairs(la[0], lb[0], lv[0])
+        t = (lv[0][level] - la[0][edge]) / (lb[0] - la[0])[edge]
+        pos = a[:, edge, other] + t * (b[..., other] - a[..., other])[:, edge]    # (n, crossings)
+        count = np.bincount(level, minlength=n_levels)
+        order = np.argsort(level, kind="stable")   # each level's crossings as a row of a table, inf after them
+        rank = np.arange(len(level)) - (np.cumsum(count) - count)[level[order]]
+        table = np.full((n, n_levels, max(int(count.max(initial=0)), 1)), np.inf)
+        table[:, level[order], rank] = pos[:, order]
+    else:   # every level against every edge
+        low, high = np.minimum(la, lb)[:, None, :], np.maximum(la, lb)[:, None, :]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            pos = a[:, None, :, other] + (lv[:, :, None] - la[:, None, :]) / (lb - la)[:, None, :] * (
+                b[..., other] - a[..., other])[:, None, :]
+        table = np.where((low < lv[..., None]) & (lv[..., None] < high), pos, np.inf)
+        count = np.isfinite(table).sum(axis=-1)
+    table.sort(axis=-1)
+    k = max(int(count.max(initial=0)) // 2, 1)
+    if table.shape[-1] < 2 * k:   # a level crossed once at most: one slot, empty
+        table = np.concatenate([table, np.full(table.shape[:-1] + (2 * k - table.shape[-1],), np.inf)], axis=-1)
+    return _paired(table[..., :2 * k])
 
 
 @dataclass(frozen=True)

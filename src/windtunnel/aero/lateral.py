@@ -81,13 +81,19 @@ def added_width(r: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     side starts inside the body (a fin's slice from its root: the usual case), the union there is the body's
     edge to the farthest end; elsewhere (a swept tip past the root chord) the union of them all
     (``geometry.union_length``) less the body's width."""
-    top, bottom = r[..., None], -r[..., None]
-    above, below = hi > top, lo < bottom
-    detached = ((above & (lo > top)) | (below & (hi < bottom))).any(axis=-1)
-    out = (np.where(above, hi, top).max(axis=-1) - r) + (-r - np.where(below, lo, bottom).min(axis=-1))
+    out, detached = attached_added_width(r, lo, hi)
     if detached.any():
         out[detached] = _union_width(r[detached], lo[detached], hi[detached])
     return out
+
+
+def attached_added_width(r: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``added_width`` where every interval that reaches past a side of the body starts inside it, and where
+    one does not (``detached``: there the width is the union's)."""
+    top, bottom = r[..., None], -r[..., None]
+    above, below = hi > top, lo < bottom
+    detached = ((above & (lo > top)) | (below & (hi < bottom))).any(axis=-1)
+    return (np.where(above, hi, top).max(axis=-1) - r) + (-r - np.where(below, lo, bottom).min(axis=-1)), detached
 
 
 def _union_width(r: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
@@ -170,13 +176,19 @@ def search_roll(rocket: Rocket) -> float:
                                   *OUTLINE_REFINE)
     if not rocket.fins:
         return 0.0
+    return roll_search.lowest(lambda r: shadow_centroids(rocket, r)[1], *plate_search(rocket))
+
+
+def plate_search(rocket: Rocket) -> tuple:
+    """``roll_search.lowest``'s arguments after ``values_at`` for a rocket of plate fins: the rolls first
+    sampled (a grid over the shadow's period, or half of it where the fins are mirror-symmetric, and the
+    corners in it), the length, the refinement and the corners."""
     period = shadow_period([f.count for f in rocket.fins])
     mirrored = _mirror_symmetric(tuple((f.count, f.roll) for f in rocket.fins))
     half = period / 2 if mirrored else period   # else the shadow at −φ is not φ's
     grid = np.linspace(0.0, half, math.ceil(half / ROLL_STEP) + 1)
     corners = _corners(rocket.fins, period)
-    return roll_search.lowest(lambda r: shadow_centroids(rocket, r)[1], roll_search.merged(grid, corners),
-                              rocket.length, *PLATE_REFINE, corners=corners)
+    return roll_search.merged(grid, corners), rocket.length, *PLATE_REFINE, corners
 
 
 def shadow_period(counts) -> float:
@@ -297,9 +309,10 @@ _GAUSS2 = 0.5 * np.array([1 - 1 / math.sqrt(3), 1 + 1 / math.sqrt(3)])   # the 2
 
 
 def _gauss2(edges: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """2-point Gauss–Legendre stations and weights on each interval between ``edges`` (exact to cubics)."""
-    a, w = edges[:-1], np.diff(edges)
-    return (a[:, None] + w[:, None] * _GAUSS2).ravel(), np.repeat(0.5 * w, 2)
+    """2-point Gauss–Legendre stations and weights on each interval between ``edges`` (the last axis; exact to
+    cubics)."""
+    a, w = edges[..., :-1], np.diff(edges, axis=-1)
+    return (a[..., None] + w[..., None] * _GAUSS2).reshape(edges.shape[:-1] + (-1,)), np.repeat(0.5 * w, 2, axis=-1)
 
 
 def plate_moments(rocket: Rocket, roll: float) -> tuple[float, float]:
@@ -321,28 +334,52 @@ def plate_moments(rocket: Rocket, roll: float) -> tuple[float, float]:
         hi = np.concatenate([r[:, None]] + [hi[0] for _, hi in fins], axis=1)
         return lo, hi, added_width(r, lo[:, 1:], hi[:, 1:])
 
+    edges = plate_edges(rocket, px)
+    xg, wg = _gauss2(edges)
+    lo, hi, width = extra(xg)
+    cross, inside = crossings(edges, xg, lo, hi)
+    if inside.any():   # the intervals with a crossing split there and sampled again, the others as they are
+        xg, wg, width, x_new, w_new = split_at_crossings(edges, xg, wg, width, cross, inside)
+        xg, wg, width = np.concatenate([xg, x_new]), np.concatenate([wg, w_new]), np.concatenate(
+            [width, extra(x_new)[2]])
+    return outline_moments(body_area, body_x, width, xg, wg)
+
+
+def plate_edges(rocket: Rocket, px: np.ndarray) -> np.ndarray:
+    """The stations across the finned region between which ``plate_moments``' ends are linear in x but where
+    two cross: its ends, and where the body's profile (stations ``px``) or a fin's outline has a corner."""
     start = min(f.x_fore for f in rocket.fins)
     end = max(f.x_aft for f in rocket.fins)
     corners = geometry.sorted_unique(np.concatenate([px] + [f.x_root_le + f.points[:, 0] for f in rocket.fins]))
-    edges = np.concatenate([[start], corners[(corners > start) & (corners < end)], [end]])
-    # Where two ends cross inside an interval: from each end's values at the interval's two Gauss stations.
-    xg, wg = _gauss2(edges)
-    lo, hi, width = extra(xg)
-    e = np.concatenate([lo, hi], axis=1).reshape(len(edges) - 1, 2, -1)
-    d1, d2 = e[:, 0, :, None] - e[:, 0, None, :], e[:, 1, :, None] - e[:, 1, None, :]
-    x1, x2 = xg[0::2, None, None], xg[1::2, None, None]
+    return np.concatenate([[start], corners[(corners > start) & (corners < end)], [end]])
+
+
+def crossings(edges: np.ndarray, xg: np.ndarray, lo: np.ndarray, hi: np.ndarray):
+    """Where two interval ends (``lo``, ``hi``: (…, stations, ends) at ``_gauss2(edges)``' stations ``xg``)
+    cross inside an interval between ``edges``, from each end's values at the interval's two Gauss stations:
+    (the crossings (…, intervals, ends, ends), whether each is inside its interval). Leading axes: rockets."""
+    e = np.concatenate([lo, hi], axis=-1).reshape(lo.shape[:-2] + (edges.shape[-1] - 1, 2, -1))
+    d1, d2 = e[..., 0, :, None] - e[..., 0, None, :], e[..., 1, :, None] - e[..., 1, None, :]
+    x1, x2 = xg[..., 0::2, None, None], xg[..., 1::2, None, None]
     with np.errstate(divide="ignore", invalid="ignore"):
         cross = x1 + d1 / (d1 - d2) * (x2 - x1)
-    inside = np.isfinite(cross) & (cross > edges[:-1, None, None]) & (cross < edges[1:, None, None])
-    if inside.any():   # the intervals with a crossing split there and sampled again, the others as they are
-        split = inside.any(axis=(1, 2))
-        fine = geometry.sorted_unique(np.concatenate([edges, cross[inside]]))   # np.union1d's
-        inner = np.repeat(split[np.searchsorted(edges, fine[:-1], side="right") - 1], 2)   # in a split interval
-        xf, wf = _gauss2(fine)
-        whole = ~np.repeat(split, 2)   # the stations of the intervals not split
-        xg = np.concatenate([xg[whole], xf[inner]])
-        wg = np.concatenate([wg[whole], wf[inner]])
-        width = np.concatenate([width[whole], extra(xf[inner])[2]])
+    return cross, np.isfinite(cross) & (cross > edges[..., :-1, None, None]) & (cross < edges[..., 1:, None, None])
+
+
+def split_at_crossings(edges, xg, wg, width, cross, inside) -> tuple:
+    """The stations ``xg``, weights ``wg`` and widths of the intervals between ``edges`` with no crossing inside
+    (``crossings``'), and the Gauss stations and weights of the others split at their crossings."""
+    split = inside.any(axis=(1, 2))
+    fine = geometry.sorted_unique(np.concatenate([edges, cross[inside]]))   # np.union1d's
+    inner = np.repeat(split[np.searchsorted(edges, fine[:-1], side="right") - 1], 2)   # in a split interval
+    xf, wf = _gauss2(fine)
+    whole = ~np.repeat(split, 2)   # the stations of the intervals not split
+    return xg[whole], wg[whole], width[whole], xf[inner], wf[inner]
+
+
+def outline_moments(body_area: float, body_x: float, width: np.ndarray, xg: np.ndarray, wg: np.ndarray):
+    """(area, centroid) of the body's profile polygon (``body_area``, centroid ``body_x``) and the ``width`` the
+    fins add beyond it at stations ``xg`` of weights ``wg``."""
     area = body_area + float((width * wg).sum())
     return area, (body_area * body_x + float((width * xg * wg).sum())) / area
 
@@ -369,8 +406,16 @@ def plates_only(rocket: Rocket) -> bool:
     return rocket.mesh is None and not rocket.tube_fins and not rocket.pods
 
 
+KEPT = "lateral area"   # the key of a rocket's ``lateral_area`` in its ``kept`` (aero/lateral_chunk.py fills it)
+
+
 def lateral_area(rocket: Rocket) -> LateralArea:
-    """Centre of lateral area at the conservative roll angle (from the true outline when built from a mesh)."""
+    """Centre of lateral area at the conservative roll angle (from the true outline when built from a mesh),
+    kept on the rocket: a sweep chunk works out its variants' together beforehand (aero/lateral_chunk.py)."""
+    return kept.on(rocket, KEPT, lambda: _lateral_area(rocket))
+
+
+def _lateral_area(rocket: Rocket) -> LateralArea:
     if rocket.mesh is not None:
         from .mesh_outline import lateral_area as from_mesh
         return from_mesh(rocket, rocket.mesh)

@@ -14,14 +14,27 @@ def lowest(values_at, rolls: np.ndarray, length: float, rounds: int, samples: in
     """The roll of the least ``values_at(rolls)`` (ties as ``first_lowest``), ``rolls`` sampled ``rounds`` times
     more finely (``samples`` across) between the best one's neighbours, unless the best is one of the
     ``corners`` (a V-shaped minimum is at its corner: nothing between it and its neighbours is lower)."""
-    values = np.asarray(values_at(rolls), dtype=float)
+    search = searching(rolls, length, rounds, samples, corners)
+    asked = next(search)
+    while True:
+        try:
+            asked = search.send(np.asarray(values_at(asked), dtype=float))
+        except StopIteration as found:
+            return found.value
+
+
+def searching(rolls: np.ndarray, length: float, rounds: int, samples: int, corners: np.ndarray | None = None):
+    """``lowest``'s search as a generator: it yields the rolls whose values it needs next, is sent them (a float
+    array), and returns the roll found. A sweep chunk runs the searches of many rockets side by side this way,
+    each round's values worked out for them all at once (aero/lateral_chunk.py)."""
+    values = yield rolls
     for _ in range(rounds):
         best = first_lowest(values, length)
         if corners is not None and len(corners) and np.abs(corners - rolls[best]).min() < 1e-9:
             break
         new = merged(rolls, np.linspace(rolls[max(best - 1, 0)], rolls[min(best + 1, len(rolls) - 1)], samples))
         new = new[~np.isin(new, rolls)]
-        rolls, values = np.concatenate([rolls, new]), np.concatenate([values, values_at(new)])
+        rolls, values = np.concatenate([rolls, new]), np.concatenate([values, (yield new)])
         order = np.argsort(rolls, kind="stable")
         rolls, values = rolls[order], values[order]
     return float(rolls[first_lowest(values, length)])

@@ -32,11 +32,13 @@ def chunk_rows(datas: list[dict], file: str, options: SweepOptions) -> list[dict
     """``variant_row`` of each design data in ``datas``: every variant's rocket and vehicle built first, the
     flights its checks need flown for the whole chunk at once (flight/lockstep.py), then each assessed as
     ``variant_row`` assesses it alone, finding its flights flown."""
+    from ..aero import lateral_chunk
     from ..checks import FLIGHT_STEP
     from ..flight.lockstep import fly_ahead
     from ..flight.rail import launch_in
 
     built = [_build(data, file, options) for data in datas]
+    lateral_chunk.fill([b.rocket for b in built])   # every variant's lateral area, worked out together
     fly_ahead([(b.rocket, b.vehicle, launch_in(b.options.rail_length, b.vehicle)) for b in built
                if b.vehicle is not None], FLIGHT_STEP)
     return [_row(b, file) for b in built]

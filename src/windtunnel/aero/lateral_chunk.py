@@ -1,0 +1,228 @@
+"""``lateral_area`` of a sweep chunk's rockets worked out together, each kept on its rocket for ``lateral_area``.
+
+Rockets of plate fins alike in structure (the same fin sets: counts, rolls and outline point counts) are a
+group: their roll searches run side by side (``roll_search.searching``), each round's shadows at every rocket's
+rolls worked out as arrays with a leading rocket axis, then the exact outline's moments at the rolls found.
+Every number is worked out as ``lateral.shadow_centroids`` and ``lateral.plate_moments`` work it out for one
+rocket, the same operations in the same order (sums over the same contiguous last axis; maxima and minima, which
+do not round, in any order), so each result is the one-rocket one to the last bit. What a group does not cover
+(a fin slice off the root, a body narrower than the fins' root, fewer rockets alike than ``SMALLEST_GROUP``) is
+left to ``lateral_area`` to work out rocket by rocket.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .. import geometry
+from . import lateral, roll_search
+
+SMALLEST_GROUP = 8     # fewer rockets alike are worked out one by one
+BLOCK = 30_000         # elements of a block of the shadows' (rockets, rolls, stations) arrays: in cache
+
+
+def fill(rockets) -> None:
+    """Keep ``lateral.lateral_area`` on each of ``rockets`` (None: a variant that failed) that a group covers."""
+    groups: dict[tuple, list] = {}
+    for rocket in rockets:
+        if _coverable(rocket):
+            groups.setdefault(_structure(rocket), []).append(rocket)
+    for members in groups.values():
+        if len(members) >= SMALLEST_GROUP:
+            for rocket, found in zip(members, _lateral_areas(members)):
+                if found is not None:
+                    rocket.kept[lateral.KEPT] = found
+
+
+def _coverable(rocket) -> bool:
+    return (rocket is not None and isinstance(getattr(rocket, "kept", None), dict)
+            and lateral.KEPT not in rocket.kept and lateral.plates_only(rocket) and bool(rocket.fins))
+
+
+def _structure(rocket) -> tuple:
+    """What the rockets of a group share: their fin sets' counts, first fins' rolls and outline point counts (so
+    one roll grid and one layout of every array)."""
+    return tuple((f.count, f.roll, len(f.points)) for f in rocket.fins)
+
+
+class _Group:
+    """Rockets alike, their fin sets as arrays over the rockets (points (n, P, 2); root LE, body radius and
+    thickness (n,); span angles (N,), the same for all)."""
+
+    def __init__(self, members):
+        self.members = members
+        fin_sets = list(zip(*(m.fins for m in members)))
+        self.points = [np.stack([f.points for f in fs]) for fs in fin_sets]
+        self.x_root_le = [np.array([f.x_root_le for f in fs]) for fs in fin_sets]
+        self.body_radius = [np.array([f.body_radius for f in fs]) for fs in fin_sets]
+        self.half_thickness = [0.5 * np.array([f.thickness for f in fs]) for fs in fin_sets]
+        self.angles = [fs[0].fin_angles() for fs in fin_sets]
+
+    def roll_terms(self, s: int, rows: np.ndarray, rolls: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """``lateral._roll_terms`` of set ``s`` of rockets ``rows`` at their ``rolls`` (m, R): (m, R, N) each."""
+        psi = self.angles[s][None, None, :] + rolls[:, :, None]
+        return np.cos(psi), self.half_thickness[s][rows, None, None] * np.abs(np.sin(psi))
+
+    def slices(self, s: int, rows: np.ndarray, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Set ``s``'s fin slices (y from its root) of rockets ``rows`` at their stations ``x`` (m, L): (m, L, k)."""
+        return geometry.slice_intervals_rows(self.points[s][rows], x - self.x_root_le[s][rows, None], axis=0)
+
+
+def _lateral_areas(members) -> list:
+    """``lateral_area`` of each of ``members`` (rockets alike), None where it is left to be worked out alone."""
+    group = _Group(members)
+    rolls = _search(group, _Shadows(group))
+    moments = _moments(group, rolls)
+    return [None if m is None else lateral.LateralArea(centroid=float(m[1]), area=float(m[0]), roll_angle=roll,
+                                                        rocket=rocket)
+            for rocket, roll, m in zip(members, rolls, moments)]
+
+
+class _Shadows:
+    """``lateral.shadow_centroids`` of a group's rockets: their strips and fin slices once, the centroids at any
+    rolls of theirs (``at``)."""
+
+    def __init__(self, group: _Group):
+        self.group = group
+        strips = [lateral._strips(m.body, min(f.x_fore for f in m.fins), max(f.x_aft for f in m.fins))
+                  for m in group.members]
+        self.x, self.r = np.stack([s[0] for s in strips]), np.stack([s[1] for s in strips])
+        self.dx = np.array([s[2] for s in strips])
+        body = np.array([lateral._body_area(m) for m in group.members])
+        self.body_area, self.body_moment = body[:, 0], body[:, 1]
+        every = np.arange(len(group.members))
+        self.slices = [group.slices(s, every, self.x) for s in range(len(group.points))]
+        # Where a slice starts off the fins' root or the body is narrower than their root, shadow_centroids
+        # tests for intervals detached from the body: those rockets are worked out alone.
+        self.covered = np.ones(len(every), dtype=bool)
+        for (starts, _), radius in zip(self.slices, group.body_radius):
+            cut = ~np.isnan(starts)
+            self.covered &= ~((cut & (starts != 0)) | (cut & (self.r[..., None] < radius[:, None, None]))).any(
+                axis=(1, 2))
+
+    def at(self, rows: list[int], rolls: list[np.ndarray]) -> list[np.ndarray]:
+        """The centroids of rockets ``rows`` at their ``rolls`` each (as many as each asks: the shorter lists
+        padded with their last roll, whose centroid is that roll's again)."""
+        most = max(len(r) for r in rolls)
+        if most == 0:
+            return [np.zeros(0) for _ in rows]
+        padded = np.array([np.concatenate([r, np.full(most - len(r), r[-1] if len(r) else 0.0)]) for r in rolls])
+        rows = np.asarray(rows)
+        per_rocket = most * self.x.shape[1]
+        step = max(BLOCK // per_rocket, 1)
+        out = np.concatenate([self._centroids(rows[i:i + step], padded[i:i + step])
+                              for i in range(0, len(rows), step)])
+        return [c[:len(r)] for c, r in zip(out, rolls)]
+
+    def _centroids(self, rows: np.ndarray, rolls: np.ndarray) -> np.ndarray:
+        """``shadow_centroids``' centroids of rockets ``rows`` at ``rolls`` (m, R): (m, R).
+
+        A fin's slice [0, y] (every covered one starts at the root) seen from the side spans (r_b·c, (r_b + y)·c)
+        ± h: its top is the greater of (r_b + y)·c + h and r_b·c + h, which are what the scalar's
+        ``max(z0, z1) + h`` rounds to (rounding keeps order), its bottom likewise; so the body's side is
+        widened by each fin's two ends in turn, the root's once per roll."""
+        g, r = self.group, self.r[rows][:, None, :]
+        shape = rolls.shape + r.shape[-1:]
+        top, spare, end = np.empty(shape), np.empty(shape), np.empty(shape)
+        top[...] = r
+        bottom = -top
+        for s, (_, ends) in enumerate(self.slices):
+            c, h = g.roll_terms(s, rows, rolls)   # (m, R, N)
+            radius = g.body_radius[s][rows]
+            root = radius[:, None, None] * c
+            root_top, root_bottom = np.fmax.reduce(root + h, axis=-1), np.fmin.reduce(root - h, axis=-1)
+            for k in range(ends.shape[-1]):
+                reach = (radius[:, None] + ends[rows, :, k])[:, None, :]   # r_b + y, (m, 1, stations)
+                for i in range(c.shape[-1]):
+                    np.multiply(reach, c[:, :, i, None], out=end)
+                    np.fmax(top, np.add(end, h[:, :, i, None], out=spare), out=top)
+                    np.fmin(bottom, np.subtract(end, h[:, :, i, None], out=spare), out=bottom)
+                cut = ~np.isnan(reach)
+                if cut.all():
+                    np.fmax(top, root_top[..., None], out=top)
+                    np.fmin(bottom, root_bottom[..., None], out=bottom)
+                else:
+                    np.fmax(top, np.where(cut, root_top[..., None], np.nan), out=top)
+                    np.fmin(bottom, np.where(cut, root_bottom[..., None], np.nan), out=bottom)
+        extra = (top - r) + (-r - bottom)
+        dx = self.dx[rows, None]
+        area = self.body_area[rows, None] + extra.sum(axis=-1) * dx
+        return (self.body_moment[rows, None] + (extra * self.x[rows][:, None, :]).sum(axis=-1) * dx) / area
+
+
+def _search(group: _Group, shadows: _Shadows) -> list:
+    """``lateral.search_roll`` of each covered rocket of the group (None for the others), the searches run side by
+    side: each round, the centroids at the rolls every search asks for worked out together."""
+    found = [None] * len(group.members)
+    searches, asked = {}, {}
+    for i in np.flatnonzero(shadows.covered):
+        searches[i] = roll_search.searching(*lateral.plate_search(group.members[i]))
+        asked[i] = next(searches[i])
+    while asked:
+        rows = list(asked)
+        answers, asked = shadows.at(rows, [asked[i] for i in rows]), {}
+        for i, values in zip(rows, answers):
+            try:
+                asked[i] = searches[i].send(values)
+            except StopIteration as done:
+                found[i] = done.value
+    return found
+
+
+def _moments(group: _Group, rolls: list) -> list:
+    """``lateral.plate_moments`` (area, centroid) of each rocket of the group at its roll (None: not found, or
+    an interval detached from the body), worked out together for the rockets of as many stations."""
+    out = [None] * len(group.members)
+    profiles = [lateral.side_profile(m) for m in group.members]
+    edges, by_count = {}, {}
+    for i, roll in enumerate(rolls):
+        if roll is not None:
+            edges[i] = lateral.plate_edges(group.members[i], profiles[i][0])
+            by_count.setdefault(len(edges[i]), []).append(i)
+    for rows in by_count.values():
+        rows = np.array(rows)
+        e = np.stack([edges[i] for i in rows])
+        roll = np.array([rolls[i] for i in rows])[:, None]
+        xg, wg = lateral._gauss2(e)
+        lo, hi, width, detached = _added(group, profiles, rows, xg, roll)
+        cross, inside = lateral.crossings(e, xg, lo, hi)
+        kept, split = {}, []
+        for j, i in enumerate(rows):
+            if detached[j]:
+                continue
+            if inside[j].any():   # as plate_moments: the intervals with a crossing split there, sampled again
+                kept[i] = lateral.split_at_crossings(e[j], xg[j], wg[j], width[j], cross[j], inside[j])
+                split.append(j)
+            else:
+                out[i] = lateral.outline_moments(*profiles[i][2:], width[j], xg[j], wg[j])
+        if split:
+            new = [kept[rows[j]][3] for j in split]
+            most = max(len(x) for x in new)
+            padded = np.array([np.concatenate([x, np.full(most - len(x), x[-1])]) for x in new])
+            _, _, width_new, detached_new = _added(group, profiles, rows[split], padded, roll[split])
+            for j, w_new, off in zip(split, width_new, detached_new):
+                i = rows[j]
+                x_old, w_old, width_old, x_new, wg_new = kept[i]
+                if not off:
+                    out[i] = lateral.outline_moments(
+                        *profiles[i][2:], np.concatenate([width_old, w_new[:len(x_new)]]),
+                        np.concatenate([x_old, x_new]), np.concatenate([w_old, wg_new]))
+    return out
+
+
+def _added(group: _Group, profiles: list, rows: np.ndarray, x: np.ndarray, roll: np.ndarray):
+    """``plate_moments``' ``extra`` of rockets ``rows`` at their stations ``x`` (m, L) and ``roll`` (m, 1): the
+    ends (m, L, ends), the profile's first, the fins' width beyond the profile (m, L), and whether any of a
+    rocket's stations has an interval detached from the body (m,)."""
+    r = np.stack([np.interp(x[j], profiles[i][0], profiles[i][1], left=0.0, right=0.0) for j, i in enumerate(rows)])
+    los, his = [-r[..., None]], [r[..., None]]
+    for s in range(len(group.points)):
+        starts, ends = group.slices(s, rows, x)
+        c, h = group.roll_terms(s, rows, roll)   # (m, 1, N)
+        c, h = c[:, :, :, None], h[:, :, :, None]
+        radius = group.body_radius[s][rows, None, None, None]
+        z0, z1 = (radius + starts[:, :, None, :]) * c, (radius + ends[:, :, None, :]) * c   # (m, L, N, k)
+        los.append((np.minimum(z0, z1) - h).reshape(len(rows), x.shape[1], -1))
+        his.append((np.maximum(z0, z1) + h).reshape(len(rows), x.shape[1], -1))
+    lo, hi = np.concatenate(los, axis=-1), np.concatenate(his, axis=-1)
+    width, detached = lateral.attached_added_width(r, lo[..., 1:], hi[..., 1:])
+    return lo, hi, width, detached.any(axis=-1)
