@@ -107,7 +107,10 @@ def slice_intervals_rows(points: np.ndarray, levels: np.ndarray, axis: int = 1) 
                 b[..., other] - a[..., other])[:, None, :]
         table = np.where((low < lv[..., None]) & (lv[..., None] < high), pos, np.inf)
         count = np.isfinite(table).sum(axis=-1)
-    table.sort(axis=-1)
+    if table.shape[-1] == 2:   # a pair of crossings at most (a convex outline): in order, the lesser first
+        table = np.stack([np.minimum(table[..., 0], table[..., 1]), np.maximum(table[..., 0], table[..., 1])], axis=-1)
+    else:
+        table.sort(axis=-1)
     k = max(int(count.max(initial=0)) // 2, 1)
     if table.shape[-1] < 2 * k:   # a level crossed once at most: one slot, empty
         table = np.concatenate([table, np.full(table.shape[:-1] + (2 * k - table.shape[-1],), np.inf)], axis=-1)

@@ -181,14 +181,19 @@ def search_roll(rocket: Rocket) -> float:
 
 def plate_search(rocket: Rocket) -> tuple:
     """``roll_search.lowest``'s arguments after ``values_at`` for a rocket of plate fins: the rolls first
-    sampled (a grid over the shadow's period, or half of it where the fins are mirror-symmetric, and the
-    corners in it), the length, the refinement and the corners."""
-    period = shadow_period([f.count for f in rocket.fins])
-    mirrored = _mirror_symmetric(tuple((f.count, f.roll) for f in rocket.fins))
-    half = period / 2 if mirrored else period   # else the shadow at −φ is not φ's
-    grid = np.linspace(0.0, half, math.ceil(half / ROLL_STEP) + 1)
+    sampled (``roll_grid``'s and the corners in it), the length, the refinement and the corners."""
+    period, grid = roll_grid(rocket.fins)
     corners = _corners(rocket.fins, period)
     return roll_search.merged(grid, corners), rocket.length, *PLATE_REFINE, corners
+
+
+def roll_grid(fin_sets) -> tuple[float, np.ndarray]:
+    """(the shadow's period in roll, the grid searched over it, or over half of it where the fins are
+    mirror-symmetric)."""
+    period = shadow_period([f.count for f in fin_sets])
+    mirrored = _mirror_symmetric(tuple((f.count, f.roll) for f in fin_sets))
+    half = period / 2 if mirrored else period   # else the shadow at −φ is not φ's
+    return period, np.linspace(0.0, half, math.ceil(half / ROLL_STEP) + 1)
 
 
 def shadow_period(counts) -> float:
@@ -205,16 +210,24 @@ def _corners(fin_sets, period: float) -> np.ndarray:
     ±cos(ψ_j + φ) at φ = −(ψ_i + ψ_j)/2 + kπ/2 (two crossed pairs on their pairs' grid: 1.9 mm aft,
     four_fin_cone; 4.4 mm, supersonic); and where a fin's tip slips behind the body's shadow,
     (r + s)|cos θ| + h|sin θ| = r (two single fins 66.5° apart: a 6° grid settled 0.12 mm aft)."""
+    hiding = [(np.array(tip_hiding(f))[:, None] - f.fin_angles()[None, :]).ravel() for f in fin_sets]
+    return np.mod(np.concatenate([fin_crossings(fin_sets), *hiding]), period)
+
+
+def fin_crossings(fin_sets) -> np.ndarray:
+    """``_corners``' rolls where two fins' projections meet or a fin stands vertical or edge-on (not yet taken
+    into the period)."""
     psi = np.concatenate([f.fin_angles() for f in fin_sets])
     base = -0.5 * (psi[:, None] + psi[None, :]).ravel()
-    crossings = (base[:, None] + 0.5 * math.pi * np.arange(4)[None, :]).ravel()
-    hiding = []
-    for f in fin_sets:
-        reach, h = f.body_radius + f.span, 0.5 * f.thickness
-        tip = math.atan2(h, reach) + math.acos(min(f.body_radius / math.hypot(reach, h), 1.0))
-        thetas = np.array([tip, -tip, math.pi - tip, math.pi + tip])
-        hiding.append((thetas[:, None] - f.fin_angles()[None, :]).ravel())
-    return np.mod(np.concatenate([crossings, *hiding]), period)
+    return (base[:, None] + 0.5 * math.pi * np.arange(4)[None, :]).ravel()
+
+
+def tip_hiding(fins: FinSet) -> list[float]:
+    """The view angles θ of a fin's span (from the vertical) at which its tip slips behind the body's shadow, four
+    (``_corners``' less each fin's angle)."""
+    reach, h = fins.body_radius + fins.span, 0.5 * fins.thickness
+    tip = math.atan2(h, reach) + math.acos(min(fins.body_radius / math.hypot(reach, h), 1.0))
+    return [tip, -tip, math.pi - tip, math.pi + tip]
 
 
 @kept.by_value(64)

@@ -50,7 +50,7 @@ class _Group:
 
     def __init__(self, members):
         self.members = members
-        fin_sets = list(zip(*(m.fins for m in members)))
+        self.fin_sets = fin_sets = list(zip(*(m.fins for m in members)))
         self.points = [np.stack([f.points for f in fs]) for fs in fin_sets]
         self.x_root_le = [np.array([f.x_root_le for f in fs]) for fs in fin_sets]
         self.body_radius = [np.array([f.body_radius for f in fs]) for fs in fin_sets]
@@ -133,9 +133,14 @@ class _Shadows:
             for k in range(ends.shape[-1]):
                 reach = (radius[:, None] + ends[rows, :, k])[:, None, :]   # r_b + y, (m, 1, stations)
                 for i in range(c.shape[-1]):
+                    # A fin turned down (c ≤ 0) at every roll: its outer end's top is below its root's (and
+                    # turned up, its bottom above): left out, the greatest and least stay what they are
+                    up, down = (c[:, :, i] > 0).any(), (c[:, :, i] < 0).any()
                     np.multiply(reach, c[:, :, i, None], out=end)
-                    np.fmax(top, np.add(end, h[:, :, i, None], out=spare), out=top)
-                    np.fmin(bottom, np.subtract(end, h[:, :, i, None], out=spare), out=bottom)
+                    if up:
+                        np.fmax(top, np.add(end, h[:, :, i, None], out=spare), out=top)
+                    if down:
+                        np.fmin(bottom, np.subtract(end, h[:, :, i, None], out=spare), out=bottom)
                 cut = ~np.isnan(reach)
                 if cut.all():
                     np.fmax(top, root_top[..., None], out=top)
@@ -154,8 +159,9 @@ def _search(group: _Group, shadows: _Shadows) -> list:
     side: each round, the centroids at the rolls every search asks for worked out together."""
     found = [None] * len(group.members)
     searches, asked = {}, {}
+    rolls, corners = _first_rolls(group)
     for i in np.flatnonzero(shadows.covered):
-        searches[i] = roll_search.searching(*lateral.plate_search(group.members[i]))
+        searches[i] = roll_search.searching(rolls[i], group.members[i].length, *lateral.PLATE_REFINE, corners[i])
         asked[i] = next(searches[i])
     while asked:
         rows = list(asked)
@@ -166,6 +172,18 @@ def _search(group: _Group, shadows: _Shadows) -> list:
             except StopIteration as done:
                 found[i] = done.value
     return found
+
+
+def _first_rolls(group: _Group) -> tuple[list, np.ndarray]:
+    """``lateral.plate_search``'s first rolls and corners of each rocket of the group: one grid and the fins'
+    crossings for them all (their fin angles are the same), the rolls where a tip hides each rocket's own."""
+    period, grid = lateral.roll_grid(group.members[0].fins)
+    crossings = lateral.fin_crossings(group.members[0].fins)
+    n = len(group.members)
+    hiding = [(np.array([lateral.tip_hiding(f) for f in fs])[:, :, None] - angles).reshape(n, -1)
+              for fs, angles in zip(group.fin_sets, group.angles)]
+    corners = np.mod(np.concatenate([np.broadcast_to(crossings, (n, len(crossings))), *hiding], axis=1), period)
+    return roll_search.merged_rows(grid, corners), corners
 
 
 def _moments(group: _Group, rolls: list) -> list:

@@ -48,6 +48,18 @@ def merged(grid: np.ndarray, extra: np.ndarray) -> np.ndarray:
     return out[np.concatenate([[True], np.diff(out) > 1e-9])]
 
 
+def merged_rows(grid: np.ndarray, extra: np.ndarray) -> list[np.ndarray]:
+    """``merged(grid, row)`` of each row of ``extra`` (n, k), the rows' tests done together (the extra rolls left
+    out as +inf, sorted after the others)."""
+    kept = (extra <= grid[-1] + 1e-9) & (np.abs(extra[..., None] - grid).min(axis=-1) > 1e-9)
+    out = np.sort(np.concatenate([np.broadcast_to(grid, (len(extra), len(grid))), np.where(kept, extra, np.inf)],
+                                 axis=1), axis=1)
+    with np.errstate(invalid="ignore"):   # inf − inf past the last roll kept
+        apart = np.diff(out, axis=1) > 1e-9
+    new = np.isfinite(out) & np.concatenate([np.ones((len(out), 1), dtype=bool), apart], axis=1)
+    return [row[keep] for row, keep in zip(out, new)]
+
+
 def first_lowest(values, length: float) -> int:
     """The first roll whose value is the least, ties within 1e-12 of the length going to the smaller roll:
     mirror-image rolls (0 and π/3 for three fins) cast the same shadow, and rounding alone must not choose

@@ -1,0 +1,122 @@
+"""A sweep chunk's lateral areas worked out together (aero/lateral_chunk.py) against each rocket's own.
+
+The independent number is the per-rocket code's: the same variant built afresh, its ``lateral_area`` worked out
+alone. The chunk's centroid, area and roll must be it to the last bit (the sweep's rows to 1e-12 relative at the
+least), and what the chunk does not cover (tube fins or pods, a failed variant, a fin slice off the root, a group
+too small) must be left to it.
+"""
+from __future__ import annotations
+
+import dataclasses
+import tomllib
+
+import numpy as np
+import pytest
+
+from windtunnel.aero import lateral, lateral_chunk, roll_search
+from windtunnel.inputs import design
+from windtunnel.studies import vary
+
+from conftest import EXAMPLES
+
+N = lateral_chunk.SMALLEST_GROUP + 1   # a group large enough to be worked out together
+
+
+def variants(name: str, *fields) -> list:
+    """The rockets of example ``name`` with (field, values) pairs varied together, value by value."""
+    path = EXAMPLES / f"{name}.toml"
+    data = tomllib.loads(path.read_text())
+    steps = [vary.parse_path(f) for f, _ in fields]
+    return [design.from_dict(vary.apply(data, steps, list(row)), str(path), path.parent)
+            for row in zip(*(values for _, values in fields))]
+
+
+def assert_as_alone(chunk: list, alone: list) -> list[bool]:
+    """Each rocket of ``chunk`` (None: a failed variant) after ``fill`` has the lateral area its fresh twin in
+    ``alone`` has worked out alone; returns which the chunk worked out."""
+    lateral_chunk.fill(chunk)
+    filled = [a is not None and lateral.KEPT in a.kept for a in chunk]
+    for a, b in zip(chunk, alone):
+        if a is not None:
+            x, y = lateral.lateral_area(a), lateral.lateral_area(b)
+            assert (x.centroid, x.area, x.roll_angle) == (y.centroid, y.area, y.roll_angle)
+    return filled
+
+
+SPANS = [("alpha", "fins[0].span", 10, 70), ("four_fin_cone", "fins[0].span", 20, 50),
+         ("big_vonkarman", "fins[0].span", 60, 140), ("supersonic", "fins[0].span", 40, 80),
+         ("alpha", "fins[0].thickness", 0.5, 8)]
+TIPS_PAST_THE_ROOT = [("alpha", "fins[0].root_chord", 30, 80, 5), ("four_fin_cone", "fins[0].sweep", 0, 50, 6)]
+
+
+@pytest.mark.parametrize("name, field, low, high", SPANS)
+def test_sweeps_of_the_bundled_examples_as_each_alone(name, field, low, high):
+    values = [f"{v} mm" for v in np.linspace(low, high, N)]
+    assert all(assert_as_alone(variants(name, (field, values)), variants(name, (field, values))))
+
+
+@pytest.mark.parametrize("name, field, low, high, covered", TIPS_PAST_THE_ROOT)
+def test_the_variants_whose_tips_pass_the_root_are_left_to_each_rocket(name, field, low, high, covered):
+    """A tip past the root's trailing edge (a short root, a long sweep): slices there start off the root."""
+    values = [f"{v} mm" for v in np.linspace(low, high, N)]
+    chunk = variants(name, (field, values))
+    filled = assert_as_alone(chunk, variants(name, (field, values)))
+    assert filled == [r.fins[0].points[:, 0].max() <= r.fins[0].root_chord + 1e-12 for r in chunk]
+    assert sum(filled) == covered
+
+
+def test_a_chunk_of_mixed_structures():
+    """Fin counts 3 to 6 (groups of their own), one variant with pods, one that failed, a group too small."""
+    counts = [3, 4, 5, 6] * N + [2] * (N - 3)
+    fields = (("fins[0].count", counts), ("fins[0].span", [f"{v} mm" for v in np.linspace(20, 60, len(counts))]))
+    chunk, alone = variants("four_fin_cone", *fields), variants("four_fin_cone", *fields)
+    chunk[1], alone[1] = dataclasses.replace(chunk[1], pods=_pods()), dataclasses.replace(alone[1], pods=_pods())
+    chunk[2] = alone[2] = None
+    filled = assert_as_alone(chunk, alone)
+    assert filled == [c is not None and c.pods == () and c.fins[0].count != 2 for c in chunk]
+
+
+def _pods():
+    return design.from_dict({"component": [{"kind": "nose", "length": 0.05, "diameter": 0.025, "density": 1000},
+                                           {"kind": "body", "length": 0.2, "diameter": 0.025, "thickness": 0.001,
+                                            "density": 1000}],
+                             "pod": [{"name": "side", "count": 2, "offset": 0.035, "position": 0.1,
+                                      "component": [{"kind": "body", "length": 0.1, "diameter": 0.02,
+                                                     "thickness": 0.001, "density": 700}]}]}).pods
+
+
+def test_a_tip_past_the_root_is_left_to_each_rocket():
+    """The freeform example's tip reaches past its root's trailing edge: its slices there start off the root."""
+    values = [f"{v} mm" for v in np.linspace(2, 4, N)]
+    chunk = variants("freeform", ("fins[0].thickness", values))
+    assert not any(assert_as_alone(chunk, variants("freeform", ("fins[0].thickness", values))))
+
+
+def test_a_search_that_refines_between_grid_rolls():
+    """A single fin and a pair turned 30° from it: the shadow's least centroid lies between the grid's rolls and
+    is found by the refinement rounds, the group's searches side by side."""
+    path = EXAMPLES / "alpha.toml"
+    data = tomllib.loads(path.read_text())
+    fin = data["fins"][0]
+
+    def rocket(span):
+        return design.from_dict({**data, "fins": [{**fin, "count": 1, "span": span},
+                                                  {**fin, "count": 2, "roll": 30, "span": 30}]}, str(path), path.parent)
+    spans = np.linspace(35, 60, N)
+    rounds, alone = [], roll_search.searching
+
+    def searching(*args):   # roll_search.searching, counting the rolls it asks for
+        search = alone(*args)
+        asked = next(search)
+        try:
+            while True:
+                rounds.append(asked)
+                asked = search.send((yield asked))
+        except StopIteration as found:
+            return found.value
+    chunk = [rocket(s) for s in spans]
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(roll_search, "searching", searching)
+        lateral_chunk.fill(chunk)
+    assert len(rounds) > 2 * N   # the first rolls, then a round or two of each search
+    assert all(assert_as_alone(chunk, [rocket(s) for s in spans]))
