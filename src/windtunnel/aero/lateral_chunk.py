@@ -120,35 +120,36 @@ class _Shadows:
         ± h: its top is the greater of (r_b + y)·c + h and r_b·c + h, which are what the scalar's
         ``max(z0, z1) + h`` rounds to (rounding keeps order), its bottom likewise; so the body's side is
         widened by each fin's two ends in turn, the root's once per roll."""
-        g, r = self.group, self.r[rows][:, None, :]
-        shape = rolls.shape + r.shape[-1:]
-        top, spare, end = np.empty(shape), np.empty(shape), np.empty(shape)
-        top[...] = r
-        bottom = -top
+        g = self.group
+        shape = rolls.shape + self.r.shape[-1:]
+        side, spare, end = np.empty(shape), np.empty(shape), np.empty(shape)
+        side[...] = self.r[rows][:, None, :]   # the body's edge at every roll: the sums below need not broadcast it
+        top, bottom = side.copy(), -side
+        below = bottom.copy()
         for s, (_, ends) in enumerate(self.slices):
             c, h = g.roll_terms(s, rows, rolls)   # (m, R, N)
             radius = g.body_radius[s][rows]
             root = radius[:, None, None] * c
             root_top, root_bottom = np.fmax.reduce(root + h, axis=-1), np.fmin.reduce(root - h, axis=-1)
             for k in range(ends.shape[-1]):
-                reach = (radius[:, None] + ends[rows, :, k])[:, None, :]   # r_b + y, (m, 1, stations)
+                reach = radius[:, None] + ends[rows, :, k]   # r_b + y, (m, stations)
                 for i in range(c.shape[-1]):
                     # A fin turned down (c ≤ 0) at every roll: its outer end's top is below its root's (and
                     # turned up, its bottom above): left out, the greatest and least stay what they are
                     up, down = (c[:, :, i] > 0).any(), (c[:, :, i] < 0).any()
-                    np.multiply(reach, c[:, :, i, None], out=end)
+                    np.einsum("mr,mx->mrx", c[:, :, i], reach, out=end)   # (r_b + y)·c, an outer product
                     if up:
                         np.fmax(top, np.add(end, h[:, :, i, None], out=spare), out=top)
                     if down:
                         np.fmin(bottom, np.subtract(end, h[:, :, i, None], out=spare), out=bottom)
-                cut = ~np.isnan(reach)
+                cut = ~np.isnan(reach[:, None, :])
                 if cut.all():
                     np.fmax(top, root_top[..., None], out=top)
                     np.fmin(bottom, root_bottom[..., None], out=bottom)
                 else:
                     np.fmax(top, np.where(cut, root_top[..., None], np.nan), out=top)
                     np.fmin(bottom, np.where(cut, root_bottom[..., None], np.nan), out=bottom)
-        extra = (top - r) + (-r - bottom)
+        extra = (top - side) + (below - bottom)
         dx = self.dx[rows, None]
         area = self.body_area[rows, None] + extra.sum(axis=-1) * dx
         return (self.body_moment[rows, None] + (extra * self.x[rows][:, None, :]).sum(axis=-1) * dx) / area
@@ -191,47 +192,85 @@ def _moments(group: _Group, rolls: list) -> list:
     an interval detached from the body), worked out together for the rockets of as many stations."""
     out = [None] * len(group.members)
     profiles = [lateral.side_profile(m) for m in group.members]
+    one_body = all(p[0] is profiles[0][0] for p in profiles)   # the profiles kept by value: one object
+    one_outline = one_body and all((x == x[0]).all() for x in group.x_root_le) and all(
+        (p[..., 0] == p[0, :, 0]).all() for p in group.points)
     edges, by_count = {}, {}
     for i, roll in enumerate(rolls):
         if roll is not None:
-            edges[i] = lateral.plate_edges(group.members[i], profiles[i][0])
+            edges[i] = edges[next(iter(edges))] if one_outline and edges else lateral.plate_edges(
+                group.members[i], profiles[i][0])
             by_count.setdefault(len(edges[i]), []).append(i)
-    for rows in by_count.values():
-        rows = np.array(rows)
-        e = np.stack([edges[i] for i in rows])
-        roll = np.array([rolls[i] for i in rows])[:, None]
-        xg, wg = lateral._gauss2(e)
-        lo, hi, width, detached = _added(group, profiles, rows, xg, roll)
-        cross, inside = lateral.crossings(e, xg, lo, hi)
-        kept, split = {}, []
-        for j, i in enumerate(rows):
-            if detached[j]:
-                continue
-            if inside[j].any():   # as plate_moments: the intervals with a crossing split there, sampled again
-                kept[i] = lateral.split_at_crossings(e[j], xg[j], wg[j], width[j], cross[j], inside[j])
-                split.append(j)
-            else:
-                out[i] = lateral.outline_moments(*profiles[i][2:], width[j], xg[j], wg[j])
-        if split:
-            new = [kept[rows[j]][3] for j in split]
-            most = max(len(x) for x in new)
-            padded = np.array([np.concatenate([x, np.full(most - len(x), x[-1])]) for x in new])
-            _, _, width_new, detached_new = _added(group, profiles, rows[split], padded, roll[split])
-            for j, w_new, off in zip(split, width_new, detached_new):
-                i = rows[j]
-                x_old, w_old, width_old, x_new, wg_new = kept[i]
-                if not off:
-                    out[i] = lateral.outline_moments(
-                        *profiles[i][2:], np.concatenate([width_old, w_new[:len(x_new)]]),
-                        np.concatenate([x_old, x_new]), np.concatenate([w_old, wg_new]))
+    ends_per_station = 2 * (1 + sum(len(a) for a in group.angles))   # with one slot a fin: most outlines'
+    for same in by_count.values():
+        pairs = (len(edges[same[0]]) - 1) * ends_per_station ** 2   # a rocket's crossings worked out
+        step = max(4 * BLOCK // pairs, 1)
+        for start in range(0, len(same), step):
+            _moments_of(group, profiles, one_body, one_outline, out, np.array(same[start:start + step]),
+                        np.stack([edges[i] for i in same[start:start + step]]),
+                        np.array([rolls[i] for i in same[start:start + step]])[:, None])
     return out
 
 
-def _added(group: _Group, profiles: list, rows: np.ndarray, x: np.ndarray, roll: np.ndarray):
+def _moments_of(group: _Group, profiles: list, one_body: bool, one_outline: bool, out: list, rows: np.ndarray,
+                e: np.ndarray, roll: np.ndarray) -> None:
+    """``_moments``' of rockets ``rows`` of as many ``edges`` at their ``roll`` (m, 1), into ``out``."""
+    xg, wg = lateral._gauss2(e)
+    lo, hi, width, detached = _added(group, profiles, one_body, rows, xg, roll)
+    cross, inside = lateral.crossings(e, xg, lo, hi)
+    split = inside.any(axis=(2, 3))   # (rockets, intervals)
+    plain = ~detached & ~split.any(axis=1)
+    _put(out, profiles, rows[plain], width[plain], xg[plain], wg[plain])
+    # The others as plate_moments splits them: the intervals with a crossing split there, sampled again. The
+    # edges and crossings sorted, each once (split_at_crossings' sorted_unique), for rockets of as many.
+    at, _, _, _ = np.nonzero(inside)   # the rocket of each crossing inside, the rockets' in turn
+    count = np.bincount(at, minlength=len(rows))
+    table = np.full((len(rows), max(count.max(initial=0), 1)), np.inf)
+    table[at, np.arange(len(at)) - (np.cumsum(count) - count)[at]] = cross[inside]
+    ends = np.sort(np.concatenate([e, table], axis=1), axis=1)
+    first = np.isfinite(ends) & np.concatenate([np.ones((len(rows), 1), dtype=bool), ends[:, 1:] != ends[:, :-1]],
+                                                axis=1)
+    alike: dict[tuple, list] = {}
+    for j in np.flatnonzero(~detached & split.any(axis=1)):
+        alike.setdefault((split[j].tobytes(), int(first[j].sum())), []).append(j)
+    for sub in map(np.array, alike.values()):
+        fine = ends[sub][first[sub]].reshape(len(sub), -1)
+        if one_outline:   # one set of edges
+            within = np.searchsorted(e[0], fine[:, :-1], side="right") - 1
+        else:             # searchsorted's, side="right", row by row
+            within = (fine[:, :-1, None] >= e[sub][:, None, :]).sum(axis=-1) - 1
+        inner = np.repeat(np.take_along_axis(split[sub], within, axis=1), 2, axis=1)   # in a split interval
+        xf, wf = lateral._gauss2(fine)
+        whole = ~np.repeat(split[sub[0]], 2)   # the stations of the intervals not split, alike in all
+        x_new, w_new = xf[inner].reshape(len(sub), -1), wf[inner].reshape(len(sub), -1)
+        _, _, width_new, off = _added(group, profiles, one_body, rows[sub], x_new, roll[sub])
+        sub, on = sub[~off], ~off
+        _put(out, profiles, rows[sub], np.concatenate([width[sub][:, whole], width_new[on]], axis=1),
+             np.concatenate([xg[sub][:, whole], x_new[on]], axis=1),
+             np.concatenate([wg[sub][:, whole], w_new[on]], axis=1))
+
+
+def _put(out: list, profiles: list, rows: np.ndarray, width: np.ndarray, x: np.ndarray, w: np.ndarray) -> None:
+    """``lateral.outline_moments`` of rockets ``rows`` (m,), the fins' ``width`` at stations ``x`` of weights ``w``
+    (m, L) each, into ``out``: each row's sums are the one-rocket ones (over its contiguous last axis)."""
+    body_area = np.array([profiles[i][2] for i in rows])
+    body_x = np.array([profiles[i][3] for i in rows])
+    area = body_area + (width * w).sum(axis=-1)
+    centroid = (body_area * body_x + (width * x * w).sum(axis=-1)) / area
+    for i, a, c in zip(rows, area.tolist(), centroid.tolist()):
+        out[i] = (a, c)
+
+
+def _added(group: _Group, profiles: list, one_body: bool, rows: np.ndarray, x: np.ndarray, roll: np.ndarray):
     """``plate_moments``' ``extra`` of rockets ``rows`` at their stations ``x`` (m, L) and ``roll`` (m, 1): the
     ends (m, L, ends), the profile's first, the fins' width beyond the profile (m, L), and whether any of a
-    rocket's stations has an interval detached from the body (m,)."""
-    r = np.stack([np.interp(x[j], profiles[i][0], profiles[i][1], left=0.0, right=0.0) for j, i in enumerate(rows)])
+    rocket's stations has an interval detached from the body (m,). ``one_body``: every rocket's profile is the
+    first's."""
+    if one_body:
+        r = np.interp(x.ravel(), profiles[0][0], profiles[0][1], left=0.0, right=0.0).reshape(x.shape)
+    else:
+        r = np.stack([np.interp(x[j], profiles[i][0], profiles[i][1], left=0.0, right=0.0)
+                      for j, i in enumerate(rows)])
     los, his = [-r[..., None]], [r[..., None]]
     for s in range(len(group.points)):
         starts, ends = group.slices(s, rows, x)
