@@ -97,9 +97,12 @@ def slice_intervals_rows(points: np.ndarray, levels: np.ndarray, axis: int = 1) 
         pos = a[:, edge, other] + t * (b[..., other] - a[..., other])[:, edge]    # (n, crossings)
         count = np.bincount(level, minlength=n_levels)
         order = np.argsort(level, kind="stable")   # each level's crossings as a row of a table, inf after them
-        rank = np.arange(len(level)) - (np.cumsum(count) - count)[level[order]]
-        table = np.full((n, n_levels, max(int(count.max(initial=0)), 1)), np.inf)
-        table[:, level[order], rank] = pos[:, order]
+        if count.min(initial=0) == count.max(initial=0) > 0:   # as many at every level (a convex outline: two)
+            table = pos[:, order].reshape(n, n_levels, -1)
+        else:
+            rank = np.arange(len(level)) - (np.cumsum(count) - count)[level[order]]
+            table = np.full((n, n_levels, max(int(count.max(initial=0)), 1)), np.inf)
+            table[:, level[order], rank] = pos[:, order]
     else:   # every level against every edge
         low, high = np.minimum(la, lb)[:, None, :], np.maximum(la, lb)[:, None, :]
         with np.errstate(divide="ignore", invalid="ignore"):

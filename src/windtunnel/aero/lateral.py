@@ -44,7 +44,7 @@ class LateralArea:
         return float(self.drawn.area), float(self.drawn.centroid.x)
 
 
-def _body_area(rocket: Rocket) -> tuple[float, float]:
+def body_side_area(rocket: Rocket) -> tuple[float, float]:
     """Planform area ∫2r dx of the body and its first moment ∫2r x dx."""
     pieces = [geometry.side_area(seg) for seg in rocket.body]
     return sum(a for a, _ in pieces), sum(m for _, m in pieces)
@@ -137,10 +137,10 @@ def _attached_width(fin_sets, x: np.ndarray, rolls: np.ndarray, r: np.ndarray):
 
 def shadow_centroids(rocket: Rocket, rolls: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(area, centroid) of the side shadow at each extra roll angle, by strips across the finned region."""
-    body_area, body_moment = _body_area(rocket)
+    body_area, body_moment = body_side_area(rocket)
     if not rocket.fins:
         return np.full(len(rolls), body_area), np.full(len(rolls), body_moment / body_area)
-    x, r, dx = _strips(rocket.body, min(f.x_fore for f in rocket.fins), max(f.x_aft for f in rocket.fins))
+    x, r, dx = shadow_strips(rocket.body, min(f.x_fore for f in rocket.fins), max(f.x_aft for f in rocket.fins))
     extra, detached, intervals = _attached_width(rocket.fins, x, rolls, r)   # the fins' added width
     if detached.any():   # where an interval beyond the body starts off it: the union of them all (added_width's)
         at = np.flatnonzero(detached.any(axis=0))   # the stations where it does, at some roll
@@ -153,7 +153,7 @@ def shadow_centroids(rocket: Rocket, rolls: np.ndarray) -> tuple[np.ndarray, np.
 
 
 @kept.by_value(64)
-def _strips(body, start: float, end: float) -> tuple[np.ndarray, np.ndarray, float]:
+def shadow_strips(body, start: float, end: float) -> tuple[np.ndarray, np.ndarray, float]:
     """(mid-stations x, the body's radius there, the width) of ``shadow_centroids``' strips from ``start`` to
     ``end``: a sweep of the fins' span or thickness asks them of the same body and finned region in every
     variant, so they are kept by value (read-only)."""
@@ -321,7 +321,7 @@ def outline(rocket: Rocket, roll: float = 0.0):
 _GAUSS2 = 0.5 * np.array([1 - 1 / math.sqrt(3), 1 + 1 / math.sqrt(3)])   # the 2 Gauss–Legendre nodes on [0, 1]
 
 
-def _gauss2(edges: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def gauss2(edges: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """2-point Gauss–Legendre stations and weights on each interval between ``edges`` (the last axis; exact to
     cubics)."""
     a, w = edges[..., :-1], np.diff(edges, axis=-1)
@@ -348,7 +348,7 @@ def plate_moments(rocket: Rocket, roll: float) -> tuple[float, float]:
         return lo, hi, added_width(r, lo[:, 1:], hi[:, 1:])
 
     edges = plate_edges(rocket, px)
-    xg, wg = _gauss2(edges)
+    xg, wg = gauss2(edges)
     lo, hi, width = extra(xg)
     cross, inside = crossings(edges, xg, lo, hi)
     if inside.any():   # the intervals with a crossing split there and sampled again, the others as they are
@@ -368,7 +368,7 @@ def plate_edges(rocket: Rocket, px: np.ndarray) -> np.ndarray:
 
 
 def crossings(edges: np.ndarray, xg: np.ndarray, lo: np.ndarray, hi: np.ndarray):
-    """Where two interval ends (``lo``, ``hi``: (…, stations, ends) at ``_gauss2(edges)``' stations ``xg``)
+    """Where two interval ends (``lo``, ``hi``: (…, stations, ends) at ``gauss2(edges)``' stations ``xg``)
     cross inside an interval between ``edges``, from each end's values at the interval's two Gauss stations:
     (the crossings (…, intervals, ends, ends), whether each is inside its interval). Leading axes: rockets."""
     e = np.concatenate([lo, hi], axis=-1).reshape(lo.shape[:-2] + (edges.shape[-1] - 1, 2, -1))
@@ -385,7 +385,7 @@ def split_at_crossings(edges, xg, wg, width, cross, inside) -> tuple:
     split = inside.any(axis=(1, 2))
     fine = geometry.sorted_unique(np.concatenate([edges, cross[inside]]))   # np.union1d's
     inner = np.repeat(split[np.searchsorted(edges, fine[:-1], side="right") - 1], 2)   # in a split interval
-    xf, wf = _gauss2(fine)
+    xf, wf = gauss2(fine)
     whole = ~np.repeat(split, 2)   # the stations of the intervals not split
     return xg[whole], wg[whole], width[whole], xf[inner], wf[inner]
 

@@ -83,11 +83,11 @@ class _Shadows:
 
     def __init__(self, group: _Group):
         self.group = group
-        strips = [lateral._strips(m.body, min(f.x_fore for f in m.fins), max(f.x_aft for f in m.fins))
+        strips = [lateral.shadow_strips(m.body, min(f.x_fore for f in m.fins), max(f.x_aft for f in m.fins))
                   for m in group.members]
         self.x, self.r = np.stack([s[0] for s in strips]), np.stack([s[1] for s in strips])
         self.dx = np.array([s[2] for s in strips])
-        body = np.array([lateral._body_area(m) for m in group.members])
+        body = np.array([lateral.body_side_area(m) for m in group.members])
         self.body_area, self.body_moment = body[:, 0], body[:, 1]
         every = np.arange(len(group.members))
         self.slices = [group.slices(s, every, self.x) for s in range(len(group.points))]
@@ -215,7 +215,7 @@ def _moments(group: _Group, rolls: list) -> list:
 def _moments_of(group: _Group, profiles: list, one_body: bool, one_outline: bool, out: list, rows: np.ndarray,
                 e: np.ndarray, roll: np.ndarray) -> None:
     """``_moments``' of rockets ``rows`` of as many ``edges`` at their ``roll`` (m, 1), into ``out``."""
-    xg, wg = lateral._gauss2(e)
+    xg, wg = lateral.gauss2(e)
     lo, hi, width, detached = _added(group, profiles, one_body, rows, xg, roll)
     cross, inside = lateral.crossings(e, xg, lo, hi)
     split = inside.any(axis=(2, 3))   # (rockets, intervals)
@@ -240,7 +240,7 @@ def _moments_of(group: _Group, profiles: list, one_body: bool, one_outline: bool
         else:             # searchsorted's, side="right", row by row
             within = (fine[:, :-1, None] >= e[sub][:, None, :]).sum(axis=-1) - 1
         inner = np.repeat(np.take_along_axis(split[sub], within, axis=1), 2, axis=1)   # in a split interval
-        xf, wf = lateral._gauss2(fine)
+        xf, wf = lateral.gauss2(fine)
         whole = ~np.repeat(split[sub[0]], 2)   # the stations of the intervals not split, alike in all
         x_new, w_new = xf[inner].reshape(len(sub), -1), wf[inner].reshape(len(sub), -1)
         _, _, width_new, off = _added(group, profiles, one_body, rows[sub], x_new, roll[sub])
