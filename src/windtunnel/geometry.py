@@ -94,15 +94,16 @@ def slice_intervals_rows(points: np.ndarray, levels: np.ndarray, axis: int = 1) 
     if (la == la[0]).all() and (lv == lv[0]).all():
         edge, level = _crossing_pairs(la[0], lb[0], lv[0])
         t = (lv[0][level] - la[0][edge]) / (lb[0] - la[0])[edge]
-        pos = a[:, edge, other] + t * (b[..., other] - a[..., other])[:, edge]    # (n, crossings)
+        pos = np.take(a[..., other], edge, axis=1) + t * np.take(b[..., other] - a[..., other], edge, axis=1)
         count = np.bincount(level, minlength=n_levels)
         order = np.argsort(level, kind="stable")   # each level's crossings as a row of a table, inf after them
-        if count.min(initial=0) == count.max(initial=0) > 0:   # as many at every level (a convex outline: two)
-            table = pos[:, order].reshape(n, n_levels, -1)
-        else:
-            rank = np.arange(len(level)) - (np.cumsum(count) - count)[level[order]]
-            table = np.full((n, n_levels, max(int(count.max(initial=0)), 1)), np.inf)
-            table[:, level[order], rank] = pos[:, order]
+        if n_levels and count.min() == count.max() == 2:   # a pair at every level (a convex outline): in order
+            pairs = pos[:, order]
+            return (np.minimum(pairs[:, 0::2], pairs[:, 1::2])[..., None],
+                    np.maximum(pairs[:, 0::2], pairs[:, 1::2])[..., None])
+        rank = np.arange(len(level)) - (np.cumsum(count) - count)[level[order]]
+        table = np.full((n, n_levels, max(int(count.max(initial=0)), 1)), np.inf)
+        table[:, level[order], rank] = pos[:, order]
     else:   # every level against every edge
         low, high = np.minimum(la, lb)[:, None, :], np.maximum(la, lb)[:, None, :]
         with np.errstate(divide="ignore", invalid="ignore"):
@@ -110,10 +111,7 @@ def slice_intervals_rows(points: np.ndarray, levels: np.ndarray, axis: int = 1) 
                 b[..., other] - a[..., other])[:, None, :]
         table = np.where((low < lv[..., None]) & (lv[..., None] < high), pos, np.inf)
         count = np.isfinite(table).sum(axis=-1)
-    if table.shape[-1] == 2:   # a pair of crossings at most (a convex outline): in order, the lesser first
-        table = np.stack([np.minimum(table[..., 0], table[..., 1]), np.maximum(table[..., 0], table[..., 1])], axis=-1)
-    else:
-        table.sort(axis=-1)
+    table.sort(axis=-1)
     k = max(int(count.max(initial=0)) // 2, 1)
     if table.shape[-1] < 2 * k:   # a level crossed once at most: one slot, empty
         table = np.concatenate([table, np.full(table.shape[:-1] + (2 * k - table.shape[-1],), np.inf)], axis=-1)
