@@ -44,7 +44,7 @@ class LateralArea:
         return float(self.drawn.area), float(self.drawn.centroid.x)
 
 
-def _body_area(rocket: Rocket) -> tuple[float, float]:
+def body_side_area(rocket: Rocket) -> tuple[float, float]:
     """Planform area ∫2r dx of the body and its first moment ∫2r x dx."""
     pieces = [geometry.side_area(seg) for seg in rocket.body]
     return sum(a for a, _ in pieces), sum(m for _, m in pieces)
@@ -81,13 +81,19 @@ def added_width(r: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     side starts inside the body (a fin's slice from its root: the usual case), the union there is the body's
     edge to the farthest end; elsewhere (a swept tip past the root chord) the union of them all
     (``geometry.union_length``) less the body's width."""
-    top, bottom = r[..., None], -r[..., None]
-    above, below = hi > top, lo < bottom
-    detached = ((above & (lo > top)) | (below & (hi < bottom))).any(axis=-1)
-    out = (np.where(above, hi, top).max(axis=-1) - r) + (-r - np.where(below, lo, bottom).min(axis=-1))
+    out, detached = attached_added_width(r, lo, hi)
     if detached.any():
         out[detached] = _union_width(r[detached], lo[detached], hi[detached])
     return out
+
+
+def attached_added_width(r: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``added_width`` where every interval that reaches past a side of the body starts inside it, and where
+    one does not (``detached``: there the width is the union's)."""
+    top, bottom = r[..., None], -r[..., None]
+    above, below = hi > top, lo < bottom
+    detached = ((above & (lo > top)) | (below & (hi < bottom))).any(axis=-1)
+    return (np.where(above, hi, top).max(axis=-1) - r) + (-r - np.where(below, lo, bottom).min(axis=-1)), detached
 
 
 def _union_width(r: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
@@ -131,10 +137,10 @@ def _attached_width(fin_sets, x: np.ndarray, rolls: np.ndarray, r: np.ndarray):
 
 def shadow_centroids(rocket: Rocket, rolls: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(area, centroid) of the side shadow at each extra roll angle, by strips across the finned region."""
-    body_area, body_moment = _body_area(rocket)
+    body_area, body_moment = body_side_area(rocket)
     if not rocket.fins:
         return np.full(len(rolls), body_area), np.full(len(rolls), body_moment / body_area)
-    x, r, dx = _strips(rocket.body, min(f.x_fore for f in rocket.fins), max(f.x_aft for f in rocket.fins))
+    x, r, dx = shadow_strips(rocket.body, min(f.x_fore for f in rocket.fins), max(f.x_aft for f in rocket.fins))
     extra, detached, intervals = _attached_width(rocket.fins, x, rolls, r)   # the fins' added width
     if detached.any():   # where an interval beyond the body starts off it: the union of them all (added_width's)
         at = np.flatnonzero(detached.any(axis=0))   # the stations where it does, at some roll
@@ -147,7 +153,7 @@ def shadow_centroids(rocket: Rocket, rolls: np.ndarray) -> tuple[np.ndarray, np.
 
 
 @kept.by_value(64)
-def _strips(body, start: float, end: float) -> tuple[np.ndarray, np.ndarray, float]:
+def shadow_strips(body, start: float, end: float) -> tuple[np.ndarray, np.ndarray, float]:
     """(mid-stations x, the body's radius there, the width) of ``shadow_centroids``' strips from ``start`` to
     ``end``: a sweep of the fins' span or thickness asks them of the same body and finned region in every
     variant, so they are kept by value (read-only)."""
@@ -170,13 +176,24 @@ def search_roll(rocket: Rocket) -> float:
                                   *OUTLINE_REFINE)
     if not rocket.fins:
         return 0.0
-    period = shadow_period([f.count for f in rocket.fins])
-    mirrored = _mirror_symmetric(tuple((f.count, f.roll) for f in rocket.fins))
-    half = period / 2 if mirrored else period   # else the shadow at −φ is not φ's
-    grid = np.linspace(0.0, half, math.ceil(half / ROLL_STEP) + 1)
+    return roll_search.lowest(lambda r: shadow_centroids(rocket, r)[1], *plate_search(rocket))
+
+
+def plate_search(rocket: Rocket) -> tuple:
+    """``roll_search.lowest``'s arguments after ``values_at`` for a rocket of plate fins: the rolls first
+    sampled (``roll_grid``'s and the corners in it), the length, the refinement and the corners."""
+    period, grid = roll_grid(rocket.fins)
     corners = _corners(rocket.fins, period)
-    return roll_search.lowest(lambda r: shadow_centroids(rocket, r)[1], roll_search.merged(grid, corners),
-                              rocket.length, *PLATE_REFINE, corners=corners)
+    return roll_search.merged(grid, corners), rocket.length, *PLATE_REFINE, corners
+
+
+def roll_grid(fin_sets) -> tuple[float, np.ndarray]:
+    """(the shadow's period in roll, the grid searched over it, or over half of it where the fins are
+    mirror-symmetric)."""
+    period = shadow_period([f.count for f in fin_sets])
+    mirrored = _mirror_symmetric(tuple((f.count, f.roll) for f in fin_sets))
+    half = period / 2 if mirrored else period   # else the shadow at −φ is not φ's
+    return period, np.linspace(0.0, half, math.ceil(half / ROLL_STEP) + 1)
 
 
 def shadow_period(counts) -> float:
@@ -193,16 +210,24 @@ def _corners(fin_sets, period: float) -> np.ndarray:
     ±cos(ψ_j + φ) at φ = −(ψ_i + ψ_j)/2 + kπ/2 (two crossed pairs on their pairs' grid: 1.9 mm aft,
     four_fin_cone; 4.4 mm, supersonic); and where a fin's tip slips behind the body's shadow,
     (r + s)|cos θ| + h|sin θ| = r (two single fins 66.5° apart: a 6° grid settled 0.12 mm aft)."""
+    hiding = [(np.array(tip_hiding(f))[:, None] - f.fin_angles()[None, :]).ravel() for f in fin_sets]
+    return np.mod(np.concatenate([fin_crossings(fin_sets), *hiding]), period)
+
+
+def fin_crossings(fin_sets) -> np.ndarray:
+    """``_corners``' rolls where two fins' projections meet or a fin stands vertical or edge-on (not yet taken
+    into the period)."""
     psi = np.concatenate([f.fin_angles() for f in fin_sets])
     base = -0.5 * (psi[:, None] + psi[None, :]).ravel()
-    crossings = (base[:, None] + 0.5 * math.pi * np.arange(4)[None, :]).ravel()
-    hiding = []
-    for f in fin_sets:
-        reach, h = f.body_radius + f.span, 0.5 * f.thickness
-        tip = math.atan2(h, reach) + math.acos(min(f.body_radius / math.hypot(reach, h), 1.0))
-        thetas = np.array([tip, -tip, math.pi - tip, math.pi + tip])
-        hiding.append((thetas[:, None] - f.fin_angles()[None, :]).ravel())
-    return np.mod(np.concatenate([crossings, *hiding]), period)
+    return (base[:, None] + 0.5 * math.pi * np.arange(4)[None, :]).ravel()
+
+
+def tip_hiding(fins: FinSet) -> list[float]:
+    """The view angles θ of a fin's span (from the vertical) at which its tip slips behind the body's shadow, four
+    (``_corners``' less each fin's angle)."""
+    reach, h = fins.body_radius + fins.span, 0.5 * fins.thickness
+    tip = math.atan2(h, reach) + math.acos(min(fins.body_radius / math.hypot(reach, h), 1.0))
+    return [tip, -tip, math.pi - tip, math.pi + tip]
 
 
 @kept.by_value(64)
@@ -296,10 +321,11 @@ def outline(rocket: Rocket, roll: float = 0.0):
 _GAUSS2 = 0.5 * np.array([1 - 1 / math.sqrt(3), 1 + 1 / math.sqrt(3)])   # the 2 Gauss–Legendre nodes on [0, 1]
 
 
-def _gauss2(edges: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """2-point Gauss–Legendre stations and weights on each interval between ``edges`` (exact to cubics)."""
-    a, w = edges[:-1], np.diff(edges)
-    return (a[:, None] + w[:, None] * _GAUSS2).ravel(), np.repeat(0.5 * w, 2)
+def gauss2(edges: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """2-point Gauss–Legendre stations and weights on each interval between ``edges`` (the last axis; exact to
+    cubics)."""
+    a, w = edges[..., :-1], np.diff(edges, axis=-1)
+    return (a[..., None] + w[..., None] * _GAUSS2).reshape(edges.shape[:-1] + (-1,)), np.repeat(0.5 * w, 2, axis=-1)
 
 
 def plate_moments(rocket: Rocket, roll: float) -> tuple[float, float]:
@@ -321,28 +347,52 @@ def plate_moments(rocket: Rocket, roll: float) -> tuple[float, float]:
         hi = np.concatenate([r[:, None]] + [hi[0] for _, hi in fins], axis=1)
         return lo, hi, added_width(r, lo[:, 1:], hi[:, 1:])
 
+    edges = plate_edges(rocket, px)
+    xg, wg = gauss2(edges)
+    lo, hi, width = extra(xg)
+    cross, inside = crossings(edges, xg, lo, hi)
+    if inside.any():   # the intervals with a crossing split there and sampled again, the others as they are
+        xg, wg, width, x_new, w_new = split_at_crossings(edges, xg, wg, width, cross, inside)
+        xg, wg, width = np.concatenate([xg, x_new]), np.concatenate([wg, w_new]), np.concatenate(
+            [width, extra(x_new)[2]])
+    return outline_moments(body_area, body_x, width, xg, wg)
+
+
+def plate_edges(rocket: Rocket, px: np.ndarray) -> np.ndarray:
+    """The stations across the finned region between which ``plate_moments``' ends are linear in x but where
+    two cross: its ends, and where the body's profile (stations ``px``) or a fin's outline has a corner."""
     start = min(f.x_fore for f in rocket.fins)
     end = max(f.x_aft for f in rocket.fins)
     corners = geometry.sorted_unique(np.concatenate([px] + [f.x_root_le + f.points[:, 0] for f in rocket.fins]))
-    edges = np.concatenate([[start], corners[(corners > start) & (corners < end)], [end]])
-    # Where two ends cross inside an interval: from each end's values at the interval's two Gauss stations.
-    xg, wg = _gauss2(edges)
-    lo, hi, width = extra(xg)
-    e = np.concatenate([lo, hi], axis=1).reshape(len(edges) - 1, 2, -1)
-    d1, d2 = e[:, 0, :, None] - e[:, 0, None, :], e[:, 1, :, None] - e[:, 1, None, :]
-    x1, x2 = xg[0::2, None, None], xg[1::2, None, None]
+    return np.concatenate([[start], corners[(corners > start) & (corners < end)], [end]])
+
+
+def crossings(edges: np.ndarray, xg: np.ndarray, lo: np.ndarray, hi: np.ndarray):
+    """Where two interval ends (``lo``, ``hi``: (…, stations, ends) at ``gauss2(edges)``' stations ``xg``)
+    cross inside an interval between ``edges``, from each end's values at the interval's two Gauss stations:
+    (the crossings (…, intervals, ends, ends), whether each is inside its interval). Leading axes: rockets."""
+    e = np.concatenate([lo, hi], axis=-1).reshape(lo.shape[:-2] + (edges.shape[-1] - 1, 2, -1))
+    d1, d2 = e[..., 0, :, None] - e[..., 0, None, :], e[..., 1, :, None] - e[..., 1, None, :]
+    x1, x2 = xg[..., 0::2, None, None], xg[..., 1::2, None, None]
     with np.errstate(divide="ignore", invalid="ignore"):
         cross = x1 + d1 / (d1 - d2) * (x2 - x1)
-    inside = np.isfinite(cross) & (cross > edges[:-1, None, None]) & (cross < edges[1:, None, None])
-    if inside.any():   # the intervals with a crossing split there and sampled again, the others as they are
-        split = inside.any(axis=(1, 2))
-        fine = geometry.sorted_unique(np.concatenate([edges, cross[inside]]))   # np.union1d's
-        inner = np.repeat(split[np.searchsorted(edges, fine[:-1], side="right") - 1], 2)   # in a split interval
-        xf, wf = _gauss2(fine)
-        whole = ~np.repeat(split, 2)   # the stations of the intervals not split
-        xg = np.concatenate([xg[whole], xf[inner]])
-        wg = np.concatenate([wg[whole], wf[inner]])
-        width = np.concatenate([width[whole], extra(xf[inner])[2]])
+    return cross, np.isfinite(cross) & (cross > edges[..., :-1, None, None]) & (cross < edges[..., 1:, None, None])
+
+
+def split_at_crossings(edges, xg, wg, width, cross, inside) -> tuple:
+    """The stations ``xg``, weights ``wg`` and widths of the intervals between ``edges`` with no crossing inside
+    (``crossings``'), and the Gauss stations and weights of the others split at their crossings."""
+    split = inside.any(axis=(1, 2))
+    fine = geometry.sorted_unique(np.concatenate([edges, cross[inside]]))   # np.union1d's
+    inner = np.repeat(split[np.searchsorted(edges, fine[:-1], side="right") - 1], 2)   # in a split interval
+    xf, wf = gauss2(fine)
+    whole = ~np.repeat(split, 2)   # the stations of the intervals not split
+    return xg[whole], wg[whole], width[whole], xf[inner], wf[inner]
+
+
+def outline_moments(body_area: float, body_x: float, width: np.ndarray, xg: np.ndarray, wg: np.ndarray):
+    """(area, centroid) of the body's profile polygon (``body_area``, centroid ``body_x``) and the ``width`` the
+    fins add beyond it at stations ``xg`` of weights ``wg``."""
     area = body_area + float((width * wg).sum())
     return area, (body_area * body_x + float((width * xg * wg).sum())) / area
 
@@ -369,8 +419,16 @@ def plates_only(rocket: Rocket) -> bool:
     return rocket.mesh is None and not rocket.tube_fins and not rocket.pods
 
 
+KEPT = "lateral area"   # the key of a rocket's ``lateral_area`` in its ``kept`` (aero/lateral_chunk.py fills it)
+
+
 def lateral_area(rocket: Rocket) -> LateralArea:
-    """Centre of lateral area at the conservative roll angle (from the true outline when built from a mesh)."""
+    """Centre of lateral area at the conservative roll angle (from the true outline when built from a mesh),
+    kept on the rocket: a sweep chunk works out its variants' together beforehand (aero/lateral_chunk.py)."""
+    return kept.on(rocket, KEPT, lambda: _lateral_area(rocket))
+
+
+def _lateral_area(rocket: Rocket) -> LateralArea:
     if rocket.mesh is not None:
         from .mesh_outline import lateral_area as from_mesh
         return from_mesh(rocket, rocket.mesh)
