@@ -1,8 +1,8 @@
 """A sweep chunk's lateral areas worked out together (aero/lateral_chunk.py) against each rocket's own.
 
 The independent number is the per-rocket code's: the same variant built afresh, its ``lateral_area`` worked out
-alone. The chunk's centroid, area and roll must be it to the last bit (the sweep's rows to 1e-12 relative at the
-least), and what the chunk does not cover (tube fins or pods, a failed variant, a fin slice off the root, a group
+alone. The chunk's centroid, area and roll must be it to 1e-12 relative (here, to the last bit; another CPU's
+vector code may round a row's sums apart), and what the chunk does not cover (tube fins or pods, a failed variant, a fin slice off the root, a group
 too small) must be left to it.
 """
 from __future__ import annotations
@@ -39,7 +39,8 @@ def assert_as_alone(chunk: list, alone: list) -> list[bool]:
     for a, b in zip(chunk, alone):
         if a is not None:
             x, y = lateral.lateral_area(a), lateral.lateral_area(b)
-            assert (x.centroid, x.area, x.roll_angle) == (y.centroid, y.area, y.roll_angle)
+            assert (x.centroid, x.area) == pytest.approx((y.centroid, y.area), rel=1e-12, abs=0)
+            assert x.roll_angle == pytest.approx(y.roll_angle, rel=0, abs=1e-12)
     return filled
 
 
