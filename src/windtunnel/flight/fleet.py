@@ -87,8 +87,22 @@ class Fleet:
                           self.launch_mass - v.propellant * burned / v.impulse)
         return np.where(t >= v.burn_time, self.burnt, during)
 
-    def _interp(self, t):
-        """``np.interp(t, times, table)`` row by row, as numpy computes it (its slope × (t − x_j) + y_j)."""
+    def mass_array(self, t, rows):
+        """``Vehicle.mass_array`` at the times ``t`` (a flight's samples), each of the row ``rows`` gives."""
+        v = self.model
+        if self.table is not None:
+            return self._interp(t, rows)
+        if v.impulse <= 0:
+            return self.launch_mass[rows]
+        times, thrusts = self.times, self.thrusts
+        i = np.clip(np.searchsorted(times, t, side="right") - 1, 0, len(times) - 2)
+        burned = self.cumulative[i] + 0.5 * (thrusts[i] + v.thrust_array(t)) * (t - times[i])
+        burned = np.clip(np.where(t >= v.burn_time, v.impulse, np.where(t <= 0, 0.0, burned)), 0.0, v.impulse)
+        return self.launch_mass[rows] - v.propellant * burned / v.impulse
+
+    def _interp(self, t, rows=None):
+        """``np.interp(t, times, table)`` row by row, as numpy computes it (its slope × (t − x_j) + y_j); ``rows``:
+        the row of each time (default: one time per row)."""
         times, table = self.times, self.table
         if isinstance(t, float):
             if t < times[0]:
@@ -98,10 +112,10 @@ class Fleet:
             j = bisect_right(self.model.times, t) - 1
             return table[j] if times[j] == t else self.slope[j] * (t - times[j]) + table[j]
         j = np.clip(np.searchsorted(times, t, side="right") - 1, 0, len(times) - 2)
-        cols = np.arange(len(t))
+        cols = np.arange(len(t)) if rows is None else rows
         x_j, y_j = times[j], table[j, cols]
         out = np.where(x_j == t, y_j, self.slope[j, cols] * (t - x_j) + y_j)
-        return np.where(t < times[0], table[0], np.where(t >= times[-1], table[-1], out))
+        return np.where(t < times[0], table[0, cols], np.where(t >= times[-1], table[-1, cols], out))
 
     def drag_force(self, speed, z):
         """(``Vehicle.drag_force``'s drag, N, not descending; rows whose scalar flight would raise or whose drag

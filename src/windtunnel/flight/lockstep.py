@@ -20,6 +20,7 @@ import numpy as np
 
 from .atmosphere import G0
 from .fleet import Fleet, group_key
+from .landings import land_ahead
 from .max_mach import POWERED_STEP, powered_key
 from .memo_steps import Climb, climb_key
 from .rail import RAIL_RK4_STEP, rail_key
@@ -64,7 +65,8 @@ def _fly_group(members, dt: float) -> None:
             if run is not LEFT:
                 v, launch = members[i][1], members[i][2]
                 v.kept.setdefault(powered_key(v, launch, POWERED_STEP), run)
-        _climbs(flying, [members[i] for i in off], dt)
+        landing = [members[i] for i in off]
+        land_ahead(flying, [(row, *landing[row], c) for row, c in _climbs(flying, landing, dt)], dt)
 
 
 def _rk4(rhs, t, y, h):
@@ -263,10 +265,10 @@ def climb_stop(rocket, v: Vehicle):
 EVENTS = ("rail_exit", "burnout", "apogee", "landing")   # the order Climb._steps finds them in within a step
 
 
-def _climbs(fleet: Fleet, members, dt: float) -> None:
+def _climbs(fleet: Fleet, members, dt: float) -> list:
     """``memo_steps.Climb`` of each row, stepped as ``Climb._steps`` steps it to ``climb_stop``'s time or the
     landing (or while enough rows are left, or until it rests on the pad burnt out), put in its vehicle's
-    ``kept`` for ``until`` to go on from there."""
+    ``kept`` for ``until`` to go on from there; [(row, its climb)] of those put there."""
     climbs, rows = [], []
     for i, (rocket, v, launch) in enumerate(members):
         if climb_key(launch, dt) in v.kept:
@@ -277,7 +279,7 @@ def _climbs(fleet: Fleet, members, dt: float) -> None:
             continue
         rows.append(i)
     if not rows:
-        return
+        return []
     model = fleet.model
     group = fleet.take(np.array(rows))
     n = len(rows)
@@ -360,23 +362,30 @@ def _climbs(fleet: Fleet, members, dt: float) -> None:
                 a[keep] for a in (theta, on_rail, travel, speed, s, x, h, m, burnt, pause))
             vz_before, exit_at, apogee_at, stop = vz_before[keep], exit_at[keep], apogee_at[keep], stop[keep]
             z_top, z_arg, sin_t, cos_t = z_top[keep], z_arg[keep], sin_t[keep], cos_t[keep]
-    _fill(climbs, ends, blocks, ts)
+    return [(rows[k], climbs[k][0]) for k in _fill(climbs, ends, blocks, ts)]
 
 
-def _fill(climbs, ends, blocks, ts) -> None:
-    """Each climb's samples, events and state as ``Climb._steps`` leaves them, into its vehicle's ``kept``."""
-    pieces: dict[int, list] = {}
-    for ids, samples in blocks:
-        for j, row in enumerate(ids):
-            pieces.setdefault(int(row), []).append(samples[:, :, j])
+def _fill(climbs, ends, blocks, ts) -> list:
+    """Each climb's samples, events and state as ``Climb._steps`` leaves them, into its vehicle's ``kept``; the
+    rows (indices into ``climbs``) filled."""
+    samples = np.empty((len(ts), 7, len(climbs)))   # per sample: x, z, vx, vz, m, the drag of the step from it, t
+    samples[0, :4] = 0.0
+    samples[0, 4] = [v.launch_mass for *_, v, _ in climbs]
+    samples[:, 6] = np.array(ts)[:, None]
+    at = 0
+    for ids, block in blocks:   # block: (steps, (x, z, vx, vz, m after the step, drag at its start), rows)
+        samples[at + 1:at + 1 + len(block), :5, ids] = block[:, :5]
+        samples[at:at + len(block), 5, ids] = block[:, 5]
+        at += len(block)
+    filled = []
     for row, ((c, _, _, v, launch), end) in enumerate(zip(climbs, ends)):
         if end is None or end is LEFT:
             continue
         i, found, c.speed, c.s, c.theta, c.on_rail = end
-        samples = np.concatenate(pieces[row])[:i]          # steps 1…i: (x, z, vx, vz, m, drag)
+        samples[i, 5, row] = np.nan   # not stepped from yet
         c.t = ts[:i + 1]
-        c.x, c.z, c.vx, c.vz, c.m = ([start] + samples[:, k].tolist() for k, start in
-                                     enumerate((0.0, 0.0, 0.0, 0.0, v.launch_mass)))
-        c.drag = samples[:, 5].tolist()
+        c.keep_columns(samples[:i + 1, :, row])
         c.found = {**c.found, **found}
         v.kept[climb_key(launch, c.dt)] = c
+        filled.append(row)
+    return filled

@@ -22,21 +22,7 @@ def run_memo(rocket, v: Vehicle, launch: Launch, mode: str, delay, cds: float, d
     ``solve.run_solve`` has, so ``fly`` calls either.
     """
     c = climb(v, launch, dt)
-    # The climb stops at the first step that has both the apogee and the ejection (at or after burnout).
-    # (``after``: the first device opens that many seconds after its event, ``ejection.first_delay``)
-    if mode == "delay":
-        t_stop = v.burn_time + delay + after
-    elif mode == "apogee" and after > 0 and not c.until(-math.inf)[1]:
-        t_stop = c.event("apogee")[0] + after
-    else:
-        t_stop = -math.inf if mode == "apogee" else math.inf
-    n, landed = c.until(t_stop)
-    events = {name: c.event(name) for name, (_, at) in c.found.items() if at <= n}   # what this flight saw
-    events["coast_apogee"] = events.get("apogee")
-    # The ejection: at apogee, or at the delay's step (the climb may have gone on past it to the apogee).
-    e = bisect_left(c.t, t_stop) if math.isfinite(t_stop) and not landed else n
-    if "apogee" in events and not landed and events["apogee"][0] > c.t[e]:
-        del events["apogee"]      # the recovery device ends the climb at the ejection (memo: at once)
+    events, e, landed = climb_events(c, v, mode, delay, after)
     # The drag the climb found at each sample it stepped from; the last one's is left to the kinematics (NaN),
     # whether or not a longer flight of this vehicle stepped on from it: the same flight either way.
     drag = np.append(c.drag[:e], np.nan)
@@ -84,6 +70,27 @@ def run_memo(rocket, v: Vehicle, launch: Launch, mode: str, delay, cds: float, d
     return {"segments": segments, **events}
 
 
+def climb_events(c: "Climb", v: Vehicle, mode: str, delay, after: float) -> tuple[dict, int, bool]:
+    """(the events the flight's climb saw, the sample of its ejection or landing, whether it landed first): the
+    climb ``c`` stepped as far as the flight needs (``run_memo``'s arguments)."""
+    # The climb stops at the first step that has both the apogee and the ejection (at or after burnout).
+    # (``after``: the first device opens that many seconds after its event, ``ejection.first_delay``)
+    if mode == "delay":
+        t_stop = v.burn_time + delay + after
+    elif mode == "apogee" and after > 0 and not c.until(-math.inf)[1]:
+        t_stop = c.event("apogee")[0] + after
+    else:
+        t_stop = -math.inf if mode == "apogee" else math.inf
+    n, landed = c.until(t_stop)
+    events = {name: c.event(name) for name, (_, at) in c.found.items() if at <= n}   # what this flight saw
+    events["coast_apogee"] = events.get("apogee")
+    # The ejection: at apogee, or at the delay's step (the climb may have gone on past it to the apogee).
+    e = bisect_left(c.t, t_stop) if math.isfinite(t_stop) and not landed else n
+    if "apogee" in events and not landed and events["apogee"][0] > c.t[e]:
+        del events["apogee"]      # the recovery device ends the climb at the ejection (memo: at once)
+    return events, e, landed
+
+
 def _fall(v: Vehicle, m: float, x: float, h: float, vz: float, t: float, dt: float, z_end: float,
           t_end: float = math.inf):
     """A ballistic fall on the rocket's own drag, stepped like the ascent, down to ``z_end`` (or until
@@ -116,6 +123,9 @@ def climb_key(launch: Launch, dt: float) -> tuple:
     return ("memo climb", launch, dt)
 
 
+SAMPLES = ("x", "z", "vx", "vz", "m", "drag")   # a Climb's lists of samples besides their times
+
+
 class Climb:
     """The climb with nothing deployed, memo eqs. 28–35 stepped with a fixed Δt from the pad: the same
     whatever the ejection (the memo's recovery device acts only from the ejection on), so it is stepped once,
@@ -144,7 +154,35 @@ class Climb:
 
     def event(self, name: str) -> tuple[float, np.ndarray]:
         i = self.found[name][0]
-        return self.t[i], np.array([self.x[i], self.z[i], self.vx[i], self.vz[i]])
+        return self.t[i], self.state(i)
+
+    def state(self, i: int) -> np.ndarray:
+        """[x, z, vx, vz] at sample ``i``."""
+        if self.__dict__.get("_columns") is not None:
+            return self._columns[i, :4].copy()
+        return np.array([self.x[i], self.z[i], self.vx[i], self.vz[i]])
+
+    def keep_columns(self, columns: np.ndarray) -> None:
+        """Take the samples of a climb stepped elsewhere (lockstep.py) as one (samples, 7) array of x, z, vx, vz,
+        m, the drag of the step from each sample (NaN after the last) and t: listed only when first read
+        (``t``, which ``until`` searches, is given as a list besides)."""
+        for name in SAMPLES:
+            self.__dict__.pop(name, None)
+        self._columns = columns
+
+    def columns(self) -> np.ndarray:
+        """The samples as ``keep_columns`` takes them."""
+        if self.__dict__.get("_columns") is not None:
+            return self._columns
+        return np.array([self.x, self.z, self.vx, self.vz, self.m, self.drag + [np.nan], self.t]).T
+
+    def __getattr__(self, name: str):
+        columns = self.__dict__.get("_columns")
+        if name not in SAMPLES or columns is None:
+            raise AttributeError(name)
+        self.x, self.z, self.vx, self.vz, self.m, drag = columns[:, :6].T.tolist()
+        self.drag, self._columns = drag[:-1], None
+        return getattr(self, name)
 
     def until(self, t_stop: float) -> tuple[int, bool]:
         """(index of the first step at or after ``t_stop`` with the apogee found, False), stepping on as far as

@@ -8,6 +8,7 @@ import numpy as np
 from ..model import Rocket
 
 MAX_DESCENT = 3600.0          # s: give up on a descent that has not landed in an hour
+DESCENT_POINTS = 65           # heights a settled descent is sampled at
 
 
 def recovery_cds(rocket: Rocket) -> float:
@@ -38,10 +39,16 @@ def settled_descent(atmosphere, cds: float, weight: float, t0: float, y0, z_end:
     ≈ 1e-4 relative (density scale height 9 km), which this neglects. Returns a (t, y, descending) segment
     down to ``z_end`` (the ground, or where a main opens).
     """
-    z = np.linspace(float(y0[1]), z_end, 65)
-    vt = np.sqrt(2.0 * weight / (cds * atmosphere.fast_array(z)[0]))   # terminal_speed (eq. 26) at each height
-    inverse = 1.0 / vt
-    dt = 0.5 * (inverse[1:] + inverse[:-1]) * -np.diff(z)
-    t = t0 + np.concatenate([[0.0], np.cumsum(dt)])
+    z = np.linspace(float(y0[1]), z_end, DESCENT_POINTS)
+    t, vt = descent_times(atmosphere, cds, weight, t0, z)
     n = len(z)
     return t, np.array([np.full(n, y0[0]), z, np.zeros(n), -vt]), True
+
+
+def descent_times(atmosphere, cds, weight, t0, z) -> tuple:
+    """``settled_descent``'s (times, terminal speeds) down the heights ``z`` (axis 0; a second axis: many
+    descents at once, ``cds``, ``weight`` and ``t0`` then one number per descent or the same for all)."""
+    vt = np.sqrt(2.0 * weight / (cds * atmosphere.fast_array(z)[0]))   # terminal_speed (eq. 26) at each height
+    inverse = 1.0 / vt
+    dt = 0.5 * (inverse[1:] + inverse[:-1]) * -np.diff(z, axis=0)
+    return t0 + np.concatenate([np.zeros((1,) + z.shape[1:]), np.cumsum(dt, axis=0)]), vt

@@ -148,6 +148,21 @@ class Dynamics:
                 "tumbled": self.tumbled, "wind": self.wind}
 
 
+@dataclass(frozen=True)
+class Samples:
+    """A run's samples, joined and in time order, and what the kinematics found at each: the states are
+    [x, y, z, vx, vy, vz] (the point mass's turned onto the ground by its downrange direction)."""
+    t: np.ndarray
+    y: np.ndarray
+    speed: np.ndarray
+    accel: np.ndarray
+    mach: np.ndarray
+    axial: np.ndarray
+    alpha: np.ndarray | None     # the rigid flight's angle of attack
+    rho: np.ndarray
+    sound: np.ndarray
+
+
 def assemble(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, method, warnings,
              launch_cg, first_cds=None, after: float = 0.0, recovery_only: bool = False) -> Flight:
     """The Flight of a run. A point-mass run's states are [x, z, vx, vz]; a rigid run's [x, y, z, vx, vy, vz]
@@ -158,39 +173,58 @@ def assemble(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, me
     whose assessment has its own rail exit and max-Mach margins): no rail-exit state, no margins at max Mach
     and max q, no C_D table, nor their warnings."""
     ux, uz = direction(launch.angle)
-    # what it lands under: the main (beside the drogue) once it opens; a main that never opens (its deployment
-    # delay outlasts the fall, ejection.main_never_opens) leaves the first device, the drogue or nothing
-    landing_cds = cds if "main" in run or first_cds is None else first_cds
     t = np.concatenate([s[0] for s in run["segments"]])
     y = np.concatenate([s[1] for s in run["segments"]], axis=1)
     descending = np.concatenate([np.full(len(s[0]), s[2]) for s in run["segments"]])
     t, keep = np.unique(t, return_index=True)
     y, descending = y[:, keep], descending[keep]
-    alpha = None
     if y.shape[0] == 6:      # rigid: acceleration, Mach and α recorded with each sample
         extra = np.concatenate([s[3] for s in run["segments"]], axis=1)[:, keep]
         accel, mach, alpha, axial = extra
         speed = np.sqrt(y[3] ** 2 + y[4] ** 2 + y[5] ** 2)
         rho, sound, _ = v.atmosphere.fast_array(np.maximum(y[2], -500.0))
+        samples = Samples(t, y, speed, accel, mach, axial, alpha, rho, sound)
     else:
+        landing_cds = _landing_cds(run, cds, first_cds)
         under = landing_cds if "main" not in run else np.where(t >= run["main"][0], cds, first_cds)
         # the drag a run's steps found at its samples (the memo's climb), NaN where it is to be worked out
         drag = np.concatenate([s[3] if len(s) > 3 else np.full(len(s[0]), np.nan) for s in run["segments"]])[keep]
-        accel, mach, axial, (rho, sound) = _point_kinematics(v, y, t, descending, under, _start(run)[0], ux, uz,
-                                                             drag)
-        speed = np.hypot(y[2], y[3])
-        east, north = _downrange(launch)
-        y = np.array([y[0] * east, y[0] * north, y[1], y[2] * east, y[2] * north, y[3]])
+
+        def build_up(need, q, mach, speed, nu):   # the rocket's own drag where the run did not find it
+            return q[need] * v.area * v.drag.cd_array(mach[need], np.maximum(speed[need] * v.length / nu[need], 1.0))
+        accel, mach, axial, (rho, sound) = point_kinematics(v.thrust_array(t), v.mass_array(t), v.atmosphere, y, t,
+                                                            descending, under, _start(run)[0], ux, uz, drag, build_up)
+        east, north = downrange(launch)
+        samples = Samples(t, on_ground(y, east, north), np.hypot(y[2], y[3]), accel, mach, axial, None, rho, sound)
+    return flight_of(rocket, v, launch, run, mode, delay, cds, method, warnings, launch_cg, first_cds, after,
+                     recovery_only, samples)
+
+
+def _landing_cds(run: dict, cds, first_cds):
+    """What it lands under: the main (beside the drogue) once it opens; a main that never opens (its deployment
+    delay outlasts the fall, ejection.main_never_opens) leaves the first device, the drogue or nothing."""
+    return cds if "main" in run or first_cds is None else first_cds
+
+
+def on_ground(y, east, north) -> np.ndarray:
+    """A point mass's states [x, z, vx, vz] as [x, y, z, vx, vy, vz]: downrange along (``east``, ``north``)."""
+    return np.array([y[0] * east, y[0] * north, y[1], y[2] * east, y[2] * north, y[3]])
+
+
+def flight_of(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, method, warnings, launch_cg,
+              first_cds, after: float, recovery_only: bool, samples: Samples) -> Flight:
+    """``assemble``'s Flight from the run's ``samples``: its events, peaks, delays and warnings."""
+    ux, uz = direction(launch.angle)
+    t, y, speed, accel, mach, alpha = samples.t, samples.y, samples.speed, samples.accel, samples.mach, samples.alpha
+    landing_cds = _landing_cds(run, cds, first_cds)
     t_exit = _start(run)[0]
-    airspeed = mach * sound                # the rigid flight's through the wind; the point mass's own speed
-    q = 0.5 * rho * airspeed**2
 
     def event(name):
         if name not in run or run[name] is None:
             return None
         te, ye = run[name]
         if len(ye) == 4:     # the point mass: downrange along the rail's lean
-            east, north = _downrange(launch)
+            east, north = downrange(launch)
             return Event(name, float(te), float(ye[0] * east), float(ye[1]), float(math.hypot(ye[2], ye[3])),
                          float(ye[0] * north))
         return Event(name, float(te), float(ye[0]), float(ye[2]), float(math.sqrt(ye[3]**2 + ye[4]**2 + ye[5]**2)),
@@ -255,7 +289,9 @@ def assemble(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, me
                         "(most of all between Mach 0.9 and 1.5)")
     free = ascent & (t >= t_exit)          # off the rail, before ejection: the CP at each instant's Mach
     at_mach = at_q = None
-    if free.any() and not recovery_only:
+    if not recovery_only and free.any():
+        airspeed = mach * samples.sound    # the rigid flight's through the wind; the point mass's own speed
+        q = 0.5 * samples.rho * airspeed**2
         try:
             at_mach, at_q = peaks(rocket, t[free], mach[free], airspeed[free], y[2][free], q[free], launch_cg, v.parts)
         except ValueError as exc:   # the CP at that Mach is outside what the method covers for this rocket
@@ -277,7 +313,7 @@ def assemble(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, me
                   descent_rate=abs(landing.speed if method == "memo" else float(y[5, -1])),
                   terminal_speed=terminal, cd_table=cd_table,
                   coast_apogee=coast_apogee, at_max_mach=at_mach, at_max_q=at_q, y=y[1], vy=y[4],
-                  alpha=alpha, axial_acceleration=axial, warnings=tuple(dict.fromkeys(warnings)),
+                  alpha=alpha, axial_acceleration=samples.axial, warnings=tuple(dict.fromkeys(warnings)),
                   main_deployment=main, drogue_rate=abs(float(run["main"][1][-1])) if main is not None else None)
 
 
@@ -286,24 +322,25 @@ def _start(run: dict):
     return run["rail_exit"] if "rail_exit" in run else run["start"]
 
 
-def _downrange(launch: Launch) -> tuple[float, float]:
+def downrange(launch: Launch) -> tuple[float, float]:
     """(east, north) components of the point mass's downrange direction: the rail's lean."""
     b = math.radians(launch.rail_bearing)
     return math.sin(b), math.cos(b)
 
 
-def _point_kinematics(v: Vehicle, y, t, descending, cds: float, t_exit: float, ux: float, uz: float, drag):
+def point_kinematics(f, m, atmosphere, y, t, descending, cds, t_exit, ux, uz, drag, build_up):
     """Kinematic acceleration (magnitude, and signed along the path: the nose follows it), Mach and the air
-    (density, speed of sound) at every sample of a point-mass run, from its force model (vectorised); ``drag``:
-    the drag where the run's steps found it already, N (NaN elsewhere)."""
+    (density, speed of sound) at every sample of a point-mass run, from its force model (vectorised): ``f``
+    and ``m`` the thrust and mass at each sample; ``drag``: the drag where the run's steps found it already, N
+    (NaN elsewhere), ``build_up(need, q, mach, speed, nu)`` the rocket's own drag at the samples ``need``.
+    The other numbers may be one per sample (lockstep_landings: many flights' samples at once)."""
     speed = np.hypot(y[2], y[3])
-    f, m = v.thrust_array(t), v.mass_array(t)
-    rho, a, nu = v.atmosphere.fast_array(np.maximum(y[1], -500.0))
+    rho, a, nu = atmosphere.fast_array(np.maximum(y[1], -500.0))
     q = 0.5 * rho * speed**2
     mach = speed / a
     d = np.where(descending & (cds > 0), q * cds, drag)     # under a canopy its C_D·S drags, not the rocket
     need = np.isnan(d)
-    d[need] = q[need] * v.area * v.drag.cd_array(mach[need], np.maximum(speed[need] * v.length / nu[need], 1.0))
+    d[need] = build_up(need, q, mach, speed, nu)
     k = (f - d) / m
     moving = speed > 1e-9
     ux_s = np.where(moving, y[2] / np.where(moving, speed, 1.0), ux)

@@ -98,23 +98,13 @@ def fly(rocket: Rocket, launch: Launch = Launch(), drag=None, eject: str | None 
     if start is None and v.thrusts and max(v.thrusts) <= v.launch_mass * G0 * math.cos(launch.angle):
         raise ValueError(f"the motor's peak thrust {max(v.thrusts):.1f} N never exceeds the rocket's weight "
                          f"{v.launch_mass * G0:.1f} N: it cannot lift off")
-    mode, chosen = plan_ejection(rocket, eject, delay, warnings)
-    cds = recovery_cds(rocket) if descent_cds is None else descent_cds
-    # Dual deploy: the drogue (or nothing) from the first event, the main from its altitude on the way down.
-    main = main_deployment(rocket) if mode != "none" and descent_cds is None else None
-    first = cds if main is None else device_cds(rocket.drogue)
-    after = first_delay(rocket) if descent_cds is None else 0.0   # the first device's deployDelay (OpenRocket)
-    if rocket.recovery is None and descent_cds is None:
-        warnings.append("no [recovery] in the design: the rocket falls ballistically after ejection")
+    if recovery_only and method == "memo" and vehicle is not None and (eject, delay, descent_cds) == (None,) * 3:
+        kept = vehicle.kept.get(recovery_key(launch, dt))
+        if kept is not None:   # flown with its sweep chunk's (lockstep_landings.py) as it is flown below
+            return kept
     body = RigidFlight(rocket, v, launch, start) if method == "rigid" else None
-    if mode == "best":
-        # Fly to the ballistic apogee first (no ejection), then fly the offered delay closest to it.
-        ideal = _ballistic_apogee_time(method, rocket, v, launch, dt, rtol, body) - v.burn_time - after
-        offered = numeric_delays(rocket.motor.motor)
-        chosen = min(offered, key=lambda d: abs(d - ideal))
-        mode = "delay"
-        warnings.append(f"no delay given: flying {chosen:g} s, the {rocket.motor.motor.designation} delay "
-                        "closest to apogee")
+    mode, chosen, cds, main, first, after = ejection_plan(rocket, v, launch, method, eject, delay, descent_cds, dt,
+                                                          rtol, body, warnings)
     if body is not None:
         run = run_rigid(rocket, v, launch, mode, chosen, first, body, main, after)
         flight = assemble(rocket, v, launch, run, mode, chosen, cds, method, warnings, launch_cg, first, after)
@@ -129,6 +119,35 @@ def fly(rocket: Rocket, launch: Launch = Launch(), drag=None, eject: str | None 
     run = runner(rocket, v, launch, mode, chosen, first, dt, rtol, main, after)
     return assemble(rocket, v, launch, run, mode, chosen, cds, method, warnings, launch_cg, first, after,
                     recovery_only)
+
+
+def recovery_key(launch: Launch, dt: float) -> tuple:
+    """The checks' recovery flight's key in ``Vehicle.kept``: ``fly(method="memo", dt=dt, recovery_only=True)``
+    from ``launch`` with the recovery's own ejection (its ``launch_cg`` is not read of such a flight)."""
+    return ("recovery flight", launch, dt)
+
+
+def ejection_plan(rocket: Rocket, v: Vehicle, launch: Launch, method: str, eject, delay, descent_cds, dt: float,
+                  rtol: float, body, warnings: list) -> tuple:
+    """``fly``'s (mode, delay, C_D·S it lands under, the main's deployment, the first device's C_D·S, the seconds
+    from the first event to its opening), the best delay flown out when the design asks for it."""
+    mode, chosen = plan_ejection(rocket, eject, delay, warnings)
+    cds = recovery_cds(rocket) if descent_cds is None else descent_cds
+    # Dual deploy: the drogue (or nothing) from the first event, the main from its altitude on the way down.
+    main = main_deployment(rocket) if mode != "none" and descent_cds is None else None
+    first = cds if main is None else device_cds(rocket.drogue)
+    after = first_delay(rocket) if descent_cds is None else 0.0   # the first device's deployDelay (OpenRocket)
+    if rocket.recovery is None and descent_cds is None:
+        warnings.append("no [recovery] in the design: the rocket falls ballistically after ejection")
+    if mode == "best":
+        # Fly to the ballistic apogee first (no ejection), then fly the offered delay closest to it.
+        ideal = _ballistic_apogee_time(method, rocket, v, launch, dt, rtol, body) - v.burn_time - after
+        offered = numeric_delays(rocket.motor.motor)
+        chosen = min(offered, key=lambda d: abs(d - ideal))
+        mode = "delay"
+        warnings.append(f"no delay given: flying {chosen:g} s, the {rocket.motor.motor.designation} delay "
+                        "closest to apogee")
+    return mode, chosen, cds, main, first, after
 
 
 def _ballistic_apogee_time(method: str, rocket: Rocket, v: Vehicle, launch: Launch, dt: float,

@@ -1,0 +1,126 @@
+"""The checks' recovery flights of a sweep chunk at once: ``fly(method="memo", recovery_only=True)`` on climbs
+flown in lock-step (lockstep.py), its array work done for every variant together.
+
+Each variant's flight is the scalar one's: its ejection plan and climb events by the scalar code
+(``trajectory.ejection_plan``, ``memo_steps.climb_events``), its settled descent (``recovery.descent_times``) and
+its samples' kinematics (``results.point_kinematics``) evaluated on arrays holding every variant's samples one
+after another, by the same operations, and its Flight made by ``results.flight_of``. It goes into the variant's
+``Vehicle.kept`` under ``trajectory.recovery_key``, where ``fly`` finds it.
+
+Covered: a still-air launch, an ejection by the motor's delay or at apogee under a parachute or streamer with no
+dual deploy, and a flight that lands under it. Anything else, a sample series ``np.unique`` would reorder and
+whatever the scalar flight raises on, is left to ``fly``, which flies it (and raises) as before.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .atmosphere import G0
+from .fleet import Fleet
+from .memo_steps import climb_events
+from .recovery import DESCENT_POINTS, descent_times
+from .results import Samples, downrange, flight_of, on_ground, point_kinematics
+from .vehicle import direction
+
+
+def land_ahead(fleet: Fleet, members, dt: float) -> None:
+    """The recovery flight of each of ``members`` [(its row in ``fleet``, rocket, vehicle, launch, its climb)]
+    into its vehicle's ``kept`` (the climbs: the memo's, step ``dt``, kept on the vehicles)."""
+    from .trajectory import recovery_key
+    plans = [plan for plan in map(_plan, members, [dt] * len(members)) if plan is not None]
+    if not plans:
+        return
+    with np.errstate(all="ignore"):
+        flights = _flights(fleet, plans)
+    for (_, _, v, launch, *_), flight in zip(plans, flights):
+        if flight is not None:
+            v.kept[recovery_key(launch, dt)] = flight
+
+
+def _plan(member, dt: float):
+    """(row, rocket, vehicle, launch, the climb's samples to its ejection (``Climb.columns``), run, mode, delay,
+    C_D·S, first, after, warnings) of a flight ``_flights`` covers, as ``fly`` and ``run_memo`` begin it; None:
+    one left to ``fly``."""
+    from .trajectory import ejection_plan
+    row, rocket, v, launch, c = member
+    if rocket.motor is None or not launch.wind.calm or v.atmosphere != launch.atmosphere or (
+            v.thrusts and max(v.thrusts) <= v.launch_mass * G0 * math.cos(launch.angle)):
+        return None
+    warnings: list[str] = []
+    try:
+        mode, delay, cds, main, first, after = ejection_plan(rocket, v, launch, "memo", None, None, None, dt, 1e-7,
+                                                             None, warnings)
+        if mode == "none" or main is not None or not cds > 0:   # a ballistic fall or a dual deploy
+            return None
+        run, e, landed = climb_events(c, v, mode, delay, after)
+    except ValueError:
+        return None
+    if landed or "rail_exit" not in run:
+        return None
+    state = c.state(e)
+    if not state[1] / (DESCENT_POINTS - 1) > 0.0:   # its descent's heights would not fall
+        return None
+    run["ejection"] = (c.t[e], state)
+    return row, rocket, v, launch, c.columns()[:e + 1], run, mode, delay, cds, first, after, warnings
+
+
+def _flights(fleet: Fleet, plans) -> list:
+    """The Flight of each plan (None: left to ``fly``), every variant's samples in one array, one after another:
+    its climb's to the ejection, then its descent's after the first."""
+    model = fleet.model
+    k = len(plans)
+    cds = np.array([p[8] for p in plans])
+    climbs = [p[4] for p in plans]   # each climb's samples 0…e: x, z, vx, vz, m, drag, t
+    ejection = np.array([c[-1] for c in climbs])
+    heights = np.linspace(ejection[:, 1], 0.0, DESCENT_POINTS)                       # settled_descent's
+    down_t, vt = descent_times(model.atmosphere, cds, ejection[:, 4] * G0, ejection[:, 6], heights)
+    for p, t_land, v_land in zip(plans, down_t[-1], vt[-1]):
+        p[5]["landing"] = (float(t_land), np.array([p[5]["ejection"][1][0], 0.0, 0.0, -v_land]))
+    # the climb's samples 0…e, then the descent's 1…: the samples np.unique keeps, when the descent's times rise
+    sizes = np.array([len(c) + DESCENT_POINTS - 1 for c in climbs])
+    ends = np.cumsum(sizes)
+    owner = np.repeat(np.arange(k), sizes)
+    descent = np.ones(len(owner), dtype=bool)
+    descent[np.concatenate([np.arange(e - s, e - s + len(c)) for c, e, s in zip(climbs, ends, sizes)])] = False
+    climbed = np.concatenate(climbs)
+    t, y, drag = np.empty(len(owner)), np.empty((4, len(owner))), np.full(len(owner), np.nan)
+    t[~descent], y[:, ~descent], drag[~descent] = climbed[:, 6], climbed[:, :4].T, climbed[:, 5]
+    drag[ends - sizes + [len(c) - 1 for c in climbs]] = np.nan   # the ejection's: to be worked out
+    t[descent] = down_t[1:].T.ravel()
+    y[0, descent] = np.repeat(ejection[:, 0], DESCENT_POINTS - 1)
+    y[1, descent], y[2, descent], y[3, descent] = heights[1:].T.ravel(), 0.0, -vt[1:].T.ravel()
+    rising = np.ones(len(owner), dtype=bool)
+    rising[1:] = t[1:] > t[:-1]
+    rising[ends - sizes] = True
+    ok = np.logical_and.reduceat(rising, ends - sizes)   # np.unique would keep every sample, in this order
+    rows = np.array([p[0] for p in plans])[owner]
+    ux, uz = (np.array(u)[owner] for u in zip(*(direction(p[3].angle) for p in plans)))
+    t_exit = np.array([p[5]["rail_exit"][0] for p in plans])[owner]
+    models = [p[2].drag for p in plans]
+
+    def build_up(need, q, mach, speed, nu):   # each sample's own rocket's drag (results.assemble's)
+        at = np.flatnonzero(need)
+        reynolds = np.maximum(speed[at] * fleet.length[rows[at]] / nu[at], 1.0)
+        cd = [models[i].cd(m, r) for i, m, r in zip(owner[at].tolist(), mach[at].tolist(), reynolds.tolist())]
+        return q[at] * fleet.area[rows[at]] * np.array(cd)
+    accel, mach, axial, (rho, sound) = point_kinematics(
+        model.thrust_array(t), fleet.mass_array(t, rows), model.atmosphere, y, t, descent, cds[owner], t_exit,
+        ux, uz, drag, build_up)
+    east, north = (np.array(u)[owner] for u in zip(*(downrange(p[3]) for p in plans)))
+    ground, speed = on_ground(y, east, north), np.hypot(y[2], y[3])
+    out = []
+    for i, (p, end, size) in enumerate(zip(plans, ends.tolist(), sizes.tolist())):
+        _, rocket, v, launch, _, run, mode, delay, cds_i, first, after, warnings = p
+        if not ok[i]:
+            out.append(None)
+            continue
+        at = slice(end - size, end)
+        samples = Samples(t[at], ground[:, at], speed[at], accel[at], mach[at], axial[at], None, rho[at], sound[at])
+        try:
+            out.append(flight_of(rocket, v, launch, run, mode, delay, cds_i, "memo", warnings, None, first, after,
+                                 True, samples))
+        except ValueError:   # fly raises it too
+            out.append(None)
+    return out
