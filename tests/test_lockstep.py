@@ -21,7 +21,7 @@ from windtunnel.flight.fleet import Fleet
 from windtunnel.flight.max_mach import POWERED_STEP, powered_flight, powered_key
 from windtunnel.flight.memo_steps import climb, climb_key
 from windtunnel.flight.rail import Launch, launch_in, rail_key, rail_phase
-from windtunnel.flight.trajectory import fly
+from windtunnel.flight.trajectory import fly, recovery_key
 from windtunnel.flight.vehicle import DIVERGED, vehicle_of
 from windtunnel.inputs import design
 from windtunnel.studies import sweep, vary
@@ -186,3 +186,72 @@ def test_a_mass_table_is_interpolated_as_numpy_interpolates():
         expected = [float(np.interp(t, v.times, v.mass_table)) for v in vehicles]
         assert fleet.mass(float(t), None).tolist() == expected
         assert fleet.mass(np.full(len(vehicles), t), None).tolist() == expected
+
+
+def same_flight(a, b) -> bool:
+    """Two Flights alike, field by field: numbers to 1e-12 (``close``), the rest equal."""
+    for field in dataclasses.fields(b):
+        x, y = getattr(a, field.name), getattr(b, field.name)
+        if dataclasses.is_dataclass(y) and x is not None:
+            x, y = dataclasses.asdict(x), dataclasses.asdict(y)
+            if x.keys() != y.keys() or not all(close(x[k], y[k]) if isinstance(y[k], float) else x[k] == y[k]
+                                               for k in y):
+                return False
+        elif isinstance(y, (np.ndarray, float)) and not isinstance(x, type(None)):
+            if not close(x, y):
+                return False
+        elif x != y:
+            return False
+    return True
+
+
+def recovery_flight(rocket, launch, vehicle):
+    """``checks._flight``'s flight (its launch_cg left out: a recovery-only flight does not read it), or its error."""
+    try:
+        return fly(rocket, launch, method="memo", dt=FLIGHT_STEP, vehicle=vehicle, recovery_only=True)
+    except ValueError as exc:
+        return str(exc)
+
+
+def assert_same_recovery_flights(rockets, launches) -> int:
+    """The checks' recovery flight of each variant, as the chunk flies it (kept, landings.py) and as ``fly`` flies
+    it alone on the same lock-step climb; returns how many the chunk flew."""
+    ahead = [vehicle_of(r, launch.atmosphere) for r, launch in zip(rockets, launches)]
+    alone = [vehicle_of(r, launch.atmosphere) for r, launch in zip(rockets, launches)]
+    for vehicles in (ahead, alone):
+        lockstep.fly_ahead(list(zip(rockets, vehicles, launches)), FLIGHT_STEP)
+    kept = 0
+    for rocket, a, b, launch in zip(rockets, ahead, alone, launches):
+        kept += b.kept.pop(recovery_key(launch, FLIGHT_STEP), None) is not None
+        x, y = recovery_flight(rocket, launch, a), recovery_flight(rocket, launch, b)
+        assert x == y if isinstance(y, str) else same_flight(x, y)
+    return kept
+
+
+@pytest.mark.parametrize("path, field, values", SWEEPS, ids=lambda p: getattr(p, "stem", None))
+def test_the_recovery_flights_of_a_chunk_are_the_scalar_ones(path, field, values):
+    rockets = variants(path, field, values.tolist())
+    assert assert_same_recovery_flights(rockets, still(rockets)) > lockstep.MIN_GROUP // 2
+
+
+def test_a_mixed_chunk_s_recovery_flights():
+    """A chunk of one motor mixing fin counts, recovery devices (a streamer, none, a dual deploy, an ejection at
+    apogee), tube fins (their drag left to the scalar flights), a rail at an angle and a rocket its motor cannot
+    lift: each flight as ``fly`` flies it on the same climb."""
+    path = EXAMPLES / "alpha.toml"
+    data = tomllib.loads(path.read_text())
+    datas = [vary.apply(data, [vary.parse_path("fins[0].span")], [f"{span} mm"]) for span in range(30, 30 + N)]
+    tube = {"count": 6, "length": 40, "diameter": 12, "thickness": 0.5, "position": 230, "material": "cardboard"}
+    drogue = {"kind": "parachute", "diameter": 150, "deploy": "apogee"}
+    main = {"kind": "parachute", "diameter": 300, "deploy": "altitude", "deploy_altitude": "30 m"}
+    datas += [vary.apply(data, [vary.parse_path("fins[0].count")], [4]),
+              {**data, "recovery": {"kind": "streamer", "length": 600, "width": 50}},
+              {k: d for k, d in data.items() if k != "recovery"},
+              {**data, "recovery": [drogue, main]},
+              {**data, "recovery": {**data["recovery"], "deploy": "apogee"}},
+              {**data, "tube_fins": [tube]},
+              vary.apply(data, [vary.parse_path("mass[0].mass")], ["3000 g"])]
+    rockets = [design.from_dict(d, str(path), path.parent) for d in datas]
+    launches = still(rockets)
+    launches[3] = dataclasses.replace(launches[3], angle=math.radians(10.0))
+    assert assert_same_recovery_flights(rockets, launches) >= N + 2

@@ -102,7 +102,7 @@ class Fleet:
 
     def _interp(self, t, rows=None):
         """``np.interp(t, times, table)`` row by row, as numpy computes it (its slope × (t − x_j) + y_j); ``rows``:
-        the row of each time (default: one time per row)."""
+        the row of each time (default: the rows on the last axis)."""
         times, table = self.times, self.table
         if isinstance(t, float):
             if t < times[0]:
@@ -112,7 +112,7 @@ class Fleet:
             j = bisect_right(self.model.times, t) - 1
             return table[j] if times[j] == t else self.slope[j] * (t - times[j]) + table[j]
         j = np.clip(np.searchsorted(times, t, side="right") - 1, 0, len(times) - 2)
-        cols = np.arange(len(t)) if rows is None else rows
+        cols = np.arange(t.shape[-1]) if rows is None else rows
         x_j, y_j = times[j], table[j, cols]
         out = np.where(x_j == t, y_j, self.slope[j, cols] * (t - x_j) + y_j)
         return np.where(t < times[0], table[0, cols], np.where(t >= times[-1], table[-1, cols], out))

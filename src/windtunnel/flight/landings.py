@@ -79,22 +79,24 @@ def _flights(fleet: Fleet, plans) -> list:
     for p, t_land, v_land in zip(plans, down_t[-1], vt[-1]):
         p[5]["landing"] = (float(t_land), np.array([p[5]["ejection"][1][0], 0.0, 0.0, -v_land]))
     # the climb's samples 0…e, then the descent's 1…: the samples np.unique keeps, when the descent's times rise
-    sizes = np.array([len(c) + DESCENT_POINTS - 1 for c in climbs])
+    climbed = np.array([len(c) for c in climbs])
+    sizes = climbed + DESCENT_POINTS - 1
     ends = np.cumsum(sizes)
+    starts = ends - sizes
     owner = np.repeat(np.arange(k), sizes)
-    descent = np.ones(len(owner), dtype=bool)
-    descent[np.concatenate([np.arange(e - s, e - s + len(c)) for c, e, s in zip(climbs, ends, sizes)])] = False
-    climbed = np.concatenate(climbs)
+    descent = np.arange(len(owner)) - starts[owner] >= climbed[owner]
+    up, down = np.flatnonzero(~descent), np.flatnonzero(descent)
+    samples = np.concatenate(climbs)
     t, y, drag = np.empty(len(owner)), np.empty((4, len(owner))), np.full(len(owner), np.nan)
-    t[~descent], y[:, ~descent], drag[~descent] = climbed[:, 6], climbed[:, :4].T, climbed[:, 5]
-    drag[ends - sizes + [len(c) - 1 for c in climbs]] = np.nan   # the ejection's: to be worked out
-    t[descent] = down_t[1:].T.ravel()
-    y[0, descent] = np.repeat(ejection[:, 0], DESCENT_POINTS - 1)
-    y[1, descent], y[2, descent], y[3, descent] = heights[1:].T.ravel(), 0.0, -vt[1:].T.ravel()
+    t[up], y[:, up], drag[up] = samples[:, 6], samples[:, :4].T, samples[:, 5]
+    drag[starts + climbed - 1] = np.nan   # the ejection's: to be worked out
+    t[down] = down_t[1:].T.ravel()
+    y[0, down] = np.repeat(ejection[:, 0], DESCENT_POINTS - 1)
+    y[1, down], y[2, down], y[3, down] = heights[1:].T.ravel(), 0.0, -vt[1:].T.ravel()
     rising = np.ones(len(owner), dtype=bool)
     rising[1:] = t[1:] > t[:-1]
-    rising[ends - sizes] = True
-    ok = np.logical_and.reduceat(rising, ends - sizes)   # np.unique would keep every sample, in this order
+    rising[starts] = True
+    ok = np.logical_and.reduceat(rising, starts)   # np.unique would keep every sample, in this order
     rows = np.array([p[0] for p in plans])[owner]
     ux, uz = (np.array(u)[owner] for u in zip(*(direction(p[3].angle) for p in plans)))
     t_exit = np.array([p[5]["rail_exit"][0] for p in plans])[owner]

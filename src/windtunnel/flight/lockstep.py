@@ -69,15 +69,26 @@ def _fly_group(members, dt: float) -> None:
         land_ahead(flying, [(row, *landing[row], c) for row, c in _climbs(flying, landing, dt)], dt)
 
 
-def _rk4(rhs, t, y, h):
-    """``vehicle.rk4_step`` on a (4, n) state, ``t`` and ``h`` one number or one per row; (state, bad rows)."""
+def _rk4(rhs, y, h, forces):
+    """``vehicle.rk4_step`` on a (4, n) state, ``h`` one number or one per row, ``forces`` the thrust and mass at
+    the step's start, middle and end (``_forces``); (state, bad rows)."""
     half = h / 2
-    k1, b1 = rhs(t, y)
-    k2, b2 = rhs(t + half, y + half * k1)
-    k3, b3 = rhs(t + half, y + half * k2)
-    k4, b4 = rhs(t + h, y + h * k3)
+    (f0, m0), (f1, m1), (f2, m2) = forces
+    k1, b1 = rhs(y, f0, m0)
+    k2, b2 = rhs(y + half * k1, f1, m1)
+    k3, b3 = rhs(y + half * k2, f1, m1)
+    k4, b4 = rhs(y + h * k3, f2, m2)
     sixth = h / 6
     return y + sixth * (k1 + 2 * k2 + 2 * k3 + k4), b1 | b2 | b3 | b4
+
+
+def _forces(fleet: Fleet, t, h) -> list:
+    """The thrust and mass at ``t``, ``t + h/2`` and ``t + h``: ``Vehicle.thrust_and_mass`` where RK4 asks."""
+    out = []
+    for at in (t, t + h / 2, t + h):
+        f = fleet.thrust(at)
+        out.append((f, fleet.mass(at, f)))
+    return out
 
 
 def _diverged(y) -> np.ndarray:
@@ -86,11 +97,9 @@ def _diverged(y) -> np.ndarray:
 
 
 def _rail_rhs(fleet: Fleet, ux, uz):
-    """``vehicle.rail_rhs`` of each row."""
-    def rhs(t, y):
+    """``vehicle.rail_rhs`` of each row, given the thrust ``f`` and mass ``m``."""
+    def rhs(y, f, m):
         vel = y[2] * ux + y[3] * uz
-        f = fleet.thrust(t)
-        m = fleet.mass(t, f)
         d, bad = fleet.drag_force(np.abs(vel), y[1])
         a = (f - np.copysign(d, vel)) / m - G0 * uz
         a = np.where((vel <= 0.0) & (a < 0.0) & (y[0] * ux + y[1] * uz <= 1e-9), 0.0, a)   # on the pad
@@ -99,12 +108,10 @@ def _rail_rhs(fleet: Fleet, ux, uz):
 
 
 def _free_rhs(fleet: Fleet, ux0, uz0):
-    """``vehicle.free_rhs`` of each row, not descending."""
-    def rhs(t, y):
+    """``vehicle.free_rhs`` of each row, not descending, given the thrust ``f`` and mass ``m``."""
+    def rhs(y, f, m):
         vx, vz = y[2], y[3]
         speed = np.hypot(vx, vz)
-        f = fleet.thrust(t)
-        m = fleet.mass(t, f)
         d, bad = fleet.drag_force(speed, y[1])
         moving = speed > 1e-9
         ux, uz = np.where(moving, vx / speed, ux0), np.where(moving, vz / speed, uz0)
@@ -136,7 +143,7 @@ def _rails(fleet: Fleet, vehicles, travel, ux, uz) -> list:
         n = max(1, math.ceil((knot - t) / RAIL_RK4_STEP))
         h = (knot - t) / n
         for _ in range(n):
-            y1, bad = _rk4(rhs, t, y, h)
+            y1, bad = _rk4(rhs, y, h, _forces(group, t, h))
             bad |= _diverged(y1)
             over = ~bad & (y1[0] * x_dir + y1[1] * z_dir >= length)
             if over.any():
@@ -179,7 +186,7 @@ def _secants(fleet: Fleet, crossed, travel, ux, uz, out) -> None:
     left = np.arange(len(rows))   # the rows still iterating, as indices into ``rows``
     for _ in range(30):
         mid = np.where(s_hi != s_lo, lo + (hi - lo) * s_lo / (s_lo - s_hi), 0.5 * (lo + hi))
-        ym, bad = _rk4(_rail_rhs(group, x_dir, z_dir), t0, y0, mid)
+        ym, bad = _rk4(_rail_rhs(group, x_dir, z_dir), y0, mid, _forces(group, t0, mid))
         s_mid = ym[0] * x_dir + ym[1] * z_dir - length
         mid_at[left], y_at[:, left] = mid, ym
         bad_at[left] |= bad | ~np.isfinite(ym).all(axis=0)
@@ -223,13 +230,16 @@ def _powered(fleet: Fleet, exits, ux, uz) -> list:
     Y[0] = np.array([exits[i][1] for i in order], dtype=float).T
     bad = np.zeros(len(order), dtype=bool)
     group, x0, z0, active = fleet.take(order), ux[order], uz[order], len(order)
+    at = np.array([T[:-1], T[:-1] + H / 2, T[:-1] + H])   # every step's times RK4 asks the forces at, at once
+    F = group.thrust(at)
+    M = group.mass(at, F)
     rhs = _free_rhs(group, x0, z0)
     for k in range(longest):
         n = int(np.count_nonzero(counts > k))
         if n < active:
             active, group = n, group.take(np.arange(n))
             rhs = _free_rhs(group, x0[:n], z0[:n])
-        y, b = _rk4(rhs, T[k, :n], Y[k, :, :n], H[k, :n])
+        y, b = _rk4(rhs, Y[k, :, :n], H[k, :n], [(F[i, k, :n], M[i, k, :n]) for i in range(3)])
         bad[:n] |= b | _diverged(y)
         Y[k + 1, :, :n] = y
     rho, a, _ = model.atmosphere.fast_array(np.maximum(Y[:, 1], -500.0))   # as powered_flight's last lines

@@ -218,13 +218,13 @@ def flight_of(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, m
     t, y, speed, accel, mach, alpha = samples.t, samples.y, samples.speed, samples.accel, samples.mach, samples.alpha
     landing_cds = _landing_cds(run, cds, first_cds)
     t_exit = _start(run)[0]
+    east, north = downrange(launch)
 
     def event(name):
         if name not in run or run[name] is None:
             return None
         te, ye = run[name]
         if len(ye) == 4:     # the point mass: downrange along the rail's lean
-            east, north = downrange(launch)
             return Event(name, float(te), float(ye[0] * east), float(ye[1]), float(math.hypot(ye[2], ye[3])),
                          float(ye[0] * north))
         return Event(name, float(te), float(ye[0]), float(ye[2]), float(math.sqrt(ye[3]**2 + ye[4]**2 + ye[5]**2)),
@@ -287,9 +287,9 @@ def flight_of(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, m
         warnings.append(f"max Mach {max_mach:.2f}: above Mach {drag_mod.MACH_LIMIT} the drag and the CP follow "
                         "OpenRocket's transonic and supersonic methods, less certain than the subsonic ones "
                         "(most of all between Mach 0.9 and 1.5)")
-    free = ascent & (t >= t_exit)          # off the rail, before ejection: the CP at each instant's Mach
     at_mach = at_q = None
-    if not recovery_only and free.any():
+    free = None if recovery_only else ascent & (t >= t_exit)   # off the rail, before ejection: the CP at its Mach
+    if free is not None and free.any():
         airspeed = mach * samples.sound    # the rigid flight's through the wind; the point mass's own speed
         q = 0.5 * samples.rho * airspeed**2
         try:
