@@ -87,8 +87,9 @@ class Fleet:
                           self.launch_mass - v.propellant * burned / v.impulse)
         return np.where(t >= v.burn_time, self.burnt, during)
 
-    def mass_array(self, t, rows):
-        """``Vehicle.mass_array`` at the times ``t`` (a flight's samples), each of the row ``rows`` gives."""
+    def mass_array(self, t, rows, thrust):
+        """``Vehicle.mass_array`` at the times ``t`` (a flight's samples), each of the row ``rows`` gives; ``thrust``:
+        ``Vehicle.thrust_array(t)``."""
         v = self.model
         if self.table is not None:
             return self._interp(t, rows)
@@ -96,7 +97,7 @@ class Fleet:
             return self.launch_mass[rows]
         times, thrusts = self.times, self.thrusts
         i = np.clip(np.searchsorted(times, t, side="right") - 1, 0, len(times) - 2)
-        burned = self.cumulative[i] + 0.5 * (thrusts[i] + v.thrust_array(t)) * (t - times[i])
+        burned = self.cumulative[i] + 0.5 * (thrusts[i] + thrust) * (t - times[i])
         burned = np.clip(np.where(t >= v.burn_time, v.impulse, np.where(t <= 0, 0.0, burned)), 0.0, v.impulse)
         return self.launch_mass[rows] - v.propellant * burned / v.impulse
 

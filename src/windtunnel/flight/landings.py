@@ -107,9 +107,9 @@ def _flights(fleet: Fleet, plans) -> list:
         reynolds = np.maximum(speed[at] * fleet.length[rows[at]] / nu[at], 1.0)
         cd = [models[i].cd(m, r) for i, m, r in zip(owner[at].tolist(), mach[at].tolist(), reynolds.tolist())]
         return q[at] * fleet.area[rows[at]] * np.array(cd)
-    accel, mach, axial, (rho, sound) = point_kinematics(
-        model.thrust_array(t), fleet.mass_array(t, rows), model.atmosphere, y, t, descent, cds[owner], t_exit,
-        ux, uz, drag, build_up)
+    thrust = model.thrust_array(t)
+    accel, mach, axial, (rho, sound) = point_kinematics(thrust, fleet.mass_array(t, rows, thrust), model.atmosphere,
+                                                        y, t, descent, cds[owner], t_exit, ux, uz, drag, build_up)
     east, north = (np.array(u)[owner] for u in zip(*(downrange(p[3]) for p in plans)))
     ground, speed = on_ground(y, east, north), np.hypot(y[2], y[3])
     out = []

@@ -224,9 +224,9 @@ def flight_of(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, m
         if name not in run or run[name] is None:
             return None
         te, ye = run[name]
-        if len(ye) == 4:     # the point mass: downrange along the rail's lean
-            return Event(name, float(te), float(ye[0] * east), float(ye[1]), float(math.hypot(ye[2], ye[3])),
-                         float(ye[0] * north))
+        if len(ye) == 4:     # the point mass: downrange along the rail's lean (in plain floats, the same numbers)
+            x, z, vx, vz = ye.tolist() if isinstance(ye, np.ndarray) else map(float, ye)
+            return Event(name, float(te), x * east, z, math.hypot(vx, vz), x * north)
         return Event(name, float(te), float(ye[0]), float(ye[2]), float(math.sqrt(ye[3]**2 + ye[4]**2 + ye[5]**2)),
                      float(ye[1]))
 
