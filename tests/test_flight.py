@@ -270,9 +270,9 @@ def test_an_unstable_design_is_flagged():
     assert not any(w.startswith("UNSTABLE") for w in fly(load(EXAMPLES / "alpha.toml")).warnings)
 
 
-def _same_flight(a, b):
+def _same_flight(a, b, fields=("t", "z", "vz", "acceleration", "mach")):
     """Two flights with the same samples and events (bit for bit: the same arithmetic)."""
-    for field in ("t", "z", "vz", "acceleration", "mach"):
+    for field in fields:
         assert np.array_equal(getattr(a, field), getattr(b, field)), field
     for event in ("burnout", "apogee", "coast_apogee", "ejection", "landing"):
         assert getattr(a, event) == getattr(b, event), event
@@ -335,8 +335,8 @@ def test_memo_kinematics_take_the_drag_the_climb_stepped_with():
 
 def test_a_recovery_only_flight_has_the_full_flights_events_and_recovery_figures():
     """The checks' recovery flight (``fly(recovery_only=True)``) leaves out the rail-exit state, the margins at
-    max Mach and max q and the C_D table, which its assessment works out for itself; everything else, the
-    facts the checks read, is the full flight's, bit for bit."""
+    max Mach and max q and the C_D table, which its assessment works out for itself, and the accelerations, which
+    no check reads; everything else, the facts the checks read, is the full flight's, bit for bit."""
     from windtunnel.checks import _facts
     for name in ("alpha.toml", "big_vonkarman.toml", "supersonic.toml"):
         rocket = load(EXAMPLES / name)
@@ -344,5 +344,6 @@ def test_a_recovery_only_flight_has_the_full_flights_events_and_recovery_figures
         lean = fly(rocket, method="memo", dt=0.02, recovery_only=True)
         assert full.rail_exit is not None and full.at_max_mach is not None and full.cd_table
         assert lean.rail_exit is None and lean.at_max_mach is None and lean.at_max_q is None and lean.cd_table == ()
+        assert lean.acceleration is None and lean.axial_acceleration is None and math.isnan(lean.max_acceleration)
         assert _facts(lean) == _facts(full)
-        _same_flight(lean, full)
+        _same_flight(lean, full, ("t", "z", "vz", "mach"))

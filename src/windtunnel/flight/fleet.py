@@ -87,23 +87,9 @@ class Fleet:
                           self.launch_mass - v.propellant * burned / v.impulse)
         return np.where(t >= v.burn_time, self.burnt, during)
 
-    def mass_array(self, t, rows, thrust):
-        """``Vehicle.mass_array`` at the times ``t`` (a flight's samples), each of the row ``rows`` gives; ``thrust``:
-        ``Vehicle.thrust_array(t)``."""
-        v = self.model
-        if self.table is not None:
-            return self._interp(t, rows)
-        if v.impulse <= 0:
-            return self.launch_mass[rows]
-        times, thrusts = self.times, self.thrusts
-        i = np.clip(np.searchsorted(times, t, side="right") - 1, 0, len(times) - 2)
-        burned = self.cumulative[i] + 0.5 * (thrusts[i] + thrust) * (t - times[i])
-        burned = np.clip(np.where(t >= v.burn_time, v.impulse, np.where(t <= 0, 0.0, burned)), 0.0, v.impulse)
-        return self.launch_mass[rows] - v.propellant * burned / v.impulse
-
-    def _interp(self, t, rows=None):
-        """``np.interp(t, times, table)`` row by row, as numpy computes it (its slope × (t − x_j) + y_j); ``rows``:
-        the row of each time (default: the rows on the last axis)."""
+    def _interp(self, t):
+        """``np.interp(t, times, table)`` row by row, as numpy computes it (its slope × (t − x_j) + y_j), the rows on
+        the last axis."""
         times, table = self.times, self.table
         if isinstance(t, float):
             if t < times[0]:
@@ -113,7 +99,7 @@ class Fleet:
             j = bisect_right(self.model.times, t) - 1
             return table[j] if times[j] == t else self.slope[j] * (t - times[j]) + table[j]
         j = np.clip(np.searchsorted(times, t, side="right") - 1, 0, len(times) - 2)
-        cols = np.arange(t.shape[-1]) if rows is None else rows
+        cols = np.arange(t.shape[-1])
         x_j, y_j = times[j], table[j, cols]
         out = np.where(x_j == t, y_j, self.slope[j, cols] * (t - x_j) + y_j)
         return np.where(t < times[0], table[0, cols], np.where(t >= times[-1], table[-1, cols], out))

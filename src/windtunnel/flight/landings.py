@@ -3,7 +3,7 @@ flown in lock-step (lockstep.py), its array work done for every variant together
 
 Each variant's flight is the scalar one's: its ejection plan and climb events by the scalar code
 (``trajectory.ejection_plan``, ``memo_steps.climb_events``), its settled descent (``recovery.descent_times``) and
-its samples' kinematics (``results.point_kinematics``) evaluated on arrays holding every variant's samples one
+its samples' Mach and drag (``results.air_and_drag``) evaluated on arrays holding every variant's samples one
 after another, by the same operations, and its Flight made by ``results.flight_of``. It goes into the variant's
 ``Vehicle.kept`` under ``trajectory.recovery_key``, where ``fly`` finds it.
 
@@ -21,8 +21,7 @@ from .atmosphere import G0
 from .fleet import Fleet
 from .memo_steps import climb_events
 from .recovery import DESCENT_POINTS, descent_times
-from .results import Samples, downrange, flight_of, on_ground, point_kinematics
-from .vehicle import direction
+from .results import Samples, air_and_drag, downrange, flight_of, on_ground
 
 
 def land_ahead(fleet: Fleet, members, dt: float) -> None:
@@ -98,8 +97,6 @@ def _flights(fleet: Fleet, plans) -> list:
     rising[starts] = True
     ok = np.logical_and.reduceat(rising, starts)   # np.unique would keep every sample, in this order
     rows = np.array([p[0] for p in plans])[owner]
-    ux, uz = (np.array(u)[owner] for u in zip(*(direction(p[3].angle) for p in plans)))
-    t_exit = np.array([p[5]["rail_exit"][0] for p in plans])[owner]
     models = [p[2].drag for p in plans]
 
     def build_up(need, q, mach, speed, nu):   # each sample's own rocket's drag (results.assemble's)
@@ -107,11 +104,9 @@ def _flights(fleet: Fleet, plans) -> list:
         reynolds = np.maximum(speed[at] * fleet.length[rows[at]] / nu[at], 1.0)
         cd = [models[i].cd(m, r) for i, m, r in zip(owner[at].tolist(), mach[at].tolist(), reynolds.tolist())]
         return q[at] * fleet.area[rows[at]] * np.array(cd)
-    thrust = model.thrust_array(t)
-    accel, mach, axial, (rho, sound) = point_kinematics(thrust, fleet.mass_array(t, rows, thrust), model.atmosphere,
-                                                        y, t, descent, cds[owner], t_exit, ux, uz, drag, build_up)
+    speed, mach, (rho, sound), _ = air_and_drag(model.atmosphere, y, descent, cds[owner], drag, build_up)
     east, north = (np.array(u)[owner] for u in zip(*(downrange(p[3]) for p in plans)))
-    ground, speed = on_ground(y, east, north), np.hypot(y[2], y[3])
+    ground = on_ground(y, east, north)
     out = []
     for i, (p, end, size) in enumerate(zip(plans, ends.tolist(), sizes.tolist())):
         _, rocket, v, launch, _, run, mode, delay, cds_i, first, after, warnings = p
@@ -119,7 +114,7 @@ def _flights(fleet: Fleet, plans) -> list:
             out.append(None)
             continue
         at = slice(end - size, end)
-        samples = Samples(t[at], ground[:, at], speed[at], accel[at], mach[at], axial[at], None, rho[at], sound[at])
+        samples = Samples(t[at], ground[:, at], speed[at], None, mach[at], None, None, rho[at], sound[at])
         try:
             out.append(flight_of(rocket, v, launch, run, mode, delay, cds_i, "memo", warnings, None, first, after,
                                  True, samples))

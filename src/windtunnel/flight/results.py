@@ -54,7 +54,7 @@ class Flight:
     z: np.ndarray
     vx: np.ndarray
     vz: np.ndarray
-    acceleration: np.ndarray     # magnitude of the kinematic acceleration dv/dt, m/s²
+    acceleration: np.ndarray | None   # magnitude of the kinematic acceleration dv/dt, m/s² (None: recovery_only)
     mach: np.ndarray
     phases: tuple[tuple[str, float, float], ...]   # (name, start, end)
     rail_exit: RailExit | None
@@ -64,7 +64,7 @@ class Flight:
     landing: Event
     max_speed: float
     max_mach: float
-    max_acceleration: float      # during the ascent (up to ejection), m/s²
+    max_acceleration: float      # during the ascent (up to ejection), m/s² (NaN: recovery_only)
     delay: float | None          # the ejection delay flown, s after burnout
     ideal_delay: float           # apogee time − burnout time
     best_delay: float | None     # the motor's offered delay closest to the ideal one
@@ -155,9 +155,9 @@ class Samples:
     t: np.ndarray
     y: np.ndarray
     speed: np.ndarray
-    accel: np.ndarray
+    accel: np.ndarray | None     # None: a recovery-only flight (``assemble``)
     mach: np.ndarray
-    axial: np.ndarray
+    axial: np.ndarray | None
     alpha: np.ndarray | None     # the rigid flight's angle of attack
     rho: np.ndarray
     sound: np.ndarray
@@ -171,7 +171,7 @@ def assemble(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, me
     deploy); ``after``: the seconds from the charge to that device's opening (``ejection.first_delay``).
     ``recovery_only``: a flight only its events and recovery figures are read of (the checks' recovery flight,
     whose assessment has its own rail exit and max-Mach margins): no rail-exit state, no margins at max Mach
-    and max q, no C_D table, nor their warnings."""
+    and max q, no C_D table, nor their warnings, and no accelerations (a point mass's: None, their peak NaN)."""
     ux, uz = direction(launch.angle)
     t = np.concatenate([s[0] for s in run["segments"]])
     y = np.concatenate([s[1] for s in run["segments"]], axis=1)
@@ -192,8 +192,13 @@ def assemble(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, me
 
         def build_up(need, q, mach, speed, nu):   # the rocket's own drag where the run did not find it
             return q[need] * v.area * v.drag.cd_array(mach[need], np.maximum(speed[need] * v.length / nu[need], 1.0))
-        accel, mach, axial, (rho, sound) = point_kinematics(v.thrust_array(t), v.mass_array(t), v.atmosphere, y, t,
-                                                            descending, under, _start(run)[0], ux, uz, drag, build_up)
+        if recovery_only:   # the Mach its peaks are read of, the drag where the flight meets it (it may raise)
+            _, mach, (rho, sound), _ = air_and_drag(v.atmosphere, y, descending, under, drag, build_up)
+            accel = axial = None
+        else:
+            accel, mach, axial, (rho, sound) = point_kinematics(v.thrust_array(t), v.mass_array(t), v.atmosphere, y,
+                                                                t, descending, under, _start(run)[0], ux, uz, drag,
+                                                                build_up)
         east, north = downrange(launch)
         samples = Samples(t, on_ground(y, east, north), np.hypot(y[2], y[3]), accel, mach, axial, None, rho, sound)
     return flight_of(rocket, v, launch, run, mode, delay, cds, method, warnings, launch_cg, first_cds, after,
@@ -308,7 +313,8 @@ def flight_of(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, m
                   phases=_phases(t_exit, v.burn_time, ejection, landing),
                   rail_exit=rail, burnout=burnout, apogee=apogee, ejection=ejection, landing=landing,
                   max_speed=float(speed[ascent].max()), max_mach=max_mach,
-                  max_acceleration=float(accel[ascent].max()), delay=delay if mode == "delay" else None,
+                  max_acceleration=math.nan if accel is None else float(accel[ascent].max()),
+                  delay=delay if mode == "delay" else None,
                   ideal_delay=ideal, best_delay=best, deployment_speed=deployment,
                   descent_rate=abs(landing.speed if method == "memo" else float(y[5, -1])),
                   terminal_speed=terminal, cd_table=cd_table,
@@ -328,12 +334,9 @@ def downrange(launch: Launch) -> tuple[float, float]:
     return math.sin(b), math.cos(b)
 
 
-def point_kinematics(f, m, atmosphere, y, t, descending, cds, t_exit, ux, uz, drag, build_up):
-    """Kinematic acceleration (magnitude, and signed along the path: the nose follows it), Mach and the air
-    (density, speed of sound) at every sample of a point-mass run, from its force model (vectorised): ``f``
-    and ``m`` the thrust and mass at each sample; ``drag``: the drag where the run's steps found it already, N
-    (NaN elsewhere), ``build_up(need, q, mach, speed, nu)`` the rocket's own drag at the samples ``need``.
-    The other numbers may be one per sample (lockstep_landings: many flights' samples at once)."""
+def air_and_drag(atmosphere, y, descending, cds, drag, build_up) -> tuple:
+    """(speed, Mach, (density, speed of sound), drag N) at every sample of a point-mass run (``point_kinematics``'s
+    arguments)."""
     speed = np.hypot(y[2], y[3])
     rho, a, nu = atmosphere.fast_array(np.maximum(y[1], -500.0))
     q = 0.5 * rho * speed**2
@@ -341,6 +344,16 @@ def point_kinematics(f, m, atmosphere, y, t, descending, cds, t_exit, ux, uz, dr
     d = np.where(descending & (cds > 0), q * cds, drag)     # under a canopy its C_D·S drags, not the rocket
     need = np.isnan(d)
     d[need] = build_up(need, q, mach, speed, nu)
+    return speed, mach, (rho, a), d
+
+
+def point_kinematics(f, m, atmosphere, y, t, descending, cds, t_exit, ux, uz, drag, build_up):
+    """Kinematic acceleration (magnitude, and signed along the path: the nose follows it), Mach and the air
+    (density, speed of sound) at every sample of a point-mass run, from its force model (vectorised): ``f``
+    and ``m`` the thrust and mass at each sample; ``drag``: the drag where the run's steps found it already, N
+    (NaN elsewhere), ``build_up(need, q, mach, speed, nu)`` the rocket's own drag at the samples ``need``.
+    The other numbers may be one per sample (lockstep_landings: many flights' samples at once)."""
+    speed, mach, (rho, a), d = air_and_drag(atmosphere, y, descending, cds, drag, build_up)
     k = (f - d) / m
     moving = speed > 1e-9
     ux_s = np.where(moving, y[2] / np.where(moving, speed, 1.0), ux)
