@@ -79,17 +79,16 @@ class DragRows:
             base = np.where(m <= 1.0, 0.12 + 0.13 * m * m, 0.25 / m)
         # friction: _turbulent_cf per group, the Reynolds-number part shared (Niskanen eq. 3.81–3.82)
         if top <= 0.9:   # drag_mach.friction_compressibility
-            turbulent = rough_factor = 1.0 - 0.1 * m ** 2
+            turbulent = rough_factor = 1.0 - 0.1 * m2   # m ** 2: numpy squares it, m * m
         else:
             turbulent, rough_factor = _compressibility(m)
         cf = np.where(reynolds < 1e4, 1.48e-2, 1.0 / (1.50 * np.log(reynolds) - 5.6) ** 2) * turbulent
-        friction = 0.0
-        for rough, area in self.friction:
-            limit = rough * rough_factor
-            friction = friction + np.where(limit > cf, limit, cf) * area
+        # max(cf, limit) × area per group (where the limit is NaN, so is cf: both of a NaN Mach), summed in order
+        terms = [np.maximum(rough * rough_factor, cf) * area for rough, area in self.friction]
+        friction = sum(terms[1:], terms[0]) if terms else 0.0
         out = friction + stag * self.stagnation_area + base * self.base_area
         if self.sections:
-            rounded_le = _rounded_le(m, top) if self.rounded else 0.0
+            rounded_le = _rounded_le(m, m2, top) if self.rounded else 0.0
             for section, (le_area, te_area) in zip(self.sections, self.edges):
                 if section == "square":
                     out = out + (stag * le_area + base * te_area)
@@ -140,11 +139,10 @@ def _compressibility(m):
     return blend((1.0 + 0.15 * high) ** -0.58), blend(1.0 / (1.0 + 0.18 * high))
 
 
-def _rounded_le(m, top):
-    """``drag_mach.rounded_le_cd`` on an array (Niskanen eq. 3.92)."""
-    low = (1.0 - m * m) ** -0.417 - 1.0
+def _rounded_le(m, m2, top):
+    """``drag_mach.rounded_le_cd`` on an array (Niskanen eq. 3.92); ``m2``: m * m."""
+    low = (1.0 - m2) ** -0.417 - 1.0
     if top < 0.9:
         return low
-    m2 = m * m
     return np.where(m < 0.9, low, np.where(m < 1.0, 1.0 - 1.785 * (m - 0.9), 1.214 - 0.502 / m2 + 0.1095 / (m2 * m2)))
 

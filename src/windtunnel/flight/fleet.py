@@ -110,7 +110,7 @@ class Fleet:
         rho, a, nu = self.model.atmosphere.fast_array(np.maximum(z, -500.0))
         q = 0.5 * rho * speed * speed
         reynolds = speed * self.length / nu
-        cd, bad = self.drag.cd(speed / a, np.where(1.0 > reynolds, 1.0, reynolds))
+        cd, bad = self.drag.cd(speed / a, np.maximum(reynolds, 1.0))   # Re at least 1 (NaN stays NaN)
         d = q * self.area * cd
         finite = np.isfinite(d)
         return d, ~finite if bad is None else bad | ~finite
