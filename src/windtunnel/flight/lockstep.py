@@ -308,49 +308,61 @@ def _climbs(fleet: Fleet, members, dt: float) -> list:
     ts, burnout_at = [0.0], -1
     ends: list = [None] * n       # per row: (end step, found, state) once it stops, LEFT if left to the scalar
     blocks, block, ids = [], [], np.arange(n)   # samples (x, z, vx, vz, m, drag) per step of rows ``ids``
-    t, i, alive = 0.0, 0, np.ones(n, dtype=bool)
+    t, i, alive, n_alive = 0.0, 0, np.ones(n, dtype=bool), n
+    railed = bool(np.count_nonzero(on_rail))   # whether a row is on the rail: the pad's and the rail's checks
     while True:
         f = model.thrust(t)
         d, bad = group.drag_force(np.abs(speed), h)
         accel = (f - np.copysign(d, speed)) / m - G0 * sin_t                         # eq. 28
-        accel = np.where(on_rail & (speed <= 0.0) & (accel < 0.0) & (s <= 0.0), 0.0, accel)   # on the pad
+        if railed:                                                                    # sitting on the pad
+            accel = np.where(on_rail & (speed <= 0.0) & (accel < 0.0) & (s <= 0.0), 0.0, accel)
         dv = accel * dt                                                               # eq. 29
         ds = (speed + 0.5 * dv) * dt                                                  # eq. 31
-        turn = ~on_rail & (np.abs(speed) > G0 * dt)
-        if turn.any():                                                                # eqs. 34–35
+        turn = (np.abs(speed) > G0 * dt) & ~on_rail if railed else np.abs(speed) > G0 * dt
+        if np.count_nonzero(turn):                                                    # eqs. 34–35
             theta = np.where(turn, np.maximum(theta + -G0 * cos_t * dt / speed, -math.pi / 2), theta)
             sin_t, cos_t = np.sin(theta), np.cos(theta)
         speed = speed + dv                                                            # eq. 30
         s = s + ds
         x = x + ds * cos_t
         h = h + ds * sin_t
-        m = np.maximum(m - f * rate * dt, burnt)                                      # eqs. 32–33
+        if f != 0.0:   # burnt out, the mass stays (m − 0 is m, and m is at least ``burnt`` already)
+            m = np.maximum(m - f * rate * dt, burnt)                                  # eqs. 32–33
         t += dt
         i += 1
         ts.append(t)
         vz = speed * sin_t
         block.append((x, h, speed * cos_t, vz, m, d))
-        leaving = on_rail & (s >= travel)
-        if leaving.any():
-            exit_at, on_rail = np.where(leaving, i, exit_at), on_rail & ~leaving
+        if railed:
+            leaving = on_rail & (s >= travel)
+            if np.count_nonzero(leaving):
+                exit_at, on_rail = np.where(leaving, i, exit_at), on_rail & ~leaving
+                railed = bool(np.count_nonzero(on_rail))
         if burnout_at < 0 and t >= burn_time:
             burnout_at = i
         higher = h > z_top
         z_top, z_arg = np.where(higher, h, z_top), np.where(higher, i, z_arg)
-        top = alive & (apogee_at < 0) & (exit_at >= 0) & (vz < 0.0) & (0.0 <= vz_before)
-        for j in np.flatnonzero(top):
-            apogee_at[j] = i
-            stop[j] = climbs[ids[j]][2](ts[z_arg[j]])
+        top = alive & (apogee_at < 0) & (vz < 0.0) & (0.0 <= vz_before)
+        if railed:   # off the rail every row has its exit
+            top &= exit_at >= 0
+        if np.count_nonzero(top):
+            for j in np.flatnonzero(top):
+                apogee_at[j] = i
+                stop[j] = climbs[ids[j]][2](ts[z_arg[j]])
         vz_before = vz
-        stopped = (apogee_at >= 0) & (t >= stop)
+        stopped = t >= stop   # (inf until its apogee is found)
         going = ~stopped & ~(top & pause)   # the rows whose scalar stepping goes on to this step's last checks
-        landed = going & (h < 0.0) & (exit_at >= 0)
-        over = alive & (bad | (going & ~landed & (t > limit)))
-        # on the rail, burnt out and at rest: its climb never ends (the scalar one raises at ``limit``)
-        stuck = on_rail & (t > burn_time) & (speed <= 0.0)
-        ending = alive & (stopped | landed | over | stuck)
-        if np.count_nonzero(alive & ~ending) < MIN_GROUP // 2:   # too few left to pay: scalar from this step on
-            ending = alive
+        landed = going & (h < 0.0) & (exit_at >= 0) if railed else going & (h < 0.0)
+        over = alive & (bad | (going & ~landed)) if t > limit else alive & bad
+        ending = stopped | landed | over
+        if railed and t > burn_time:   # on the rail, burnt out and at rest: its climb never ends (the scalar one
+            ending |= on_rail & (speed <= 0.0)   # raises at ``limit``)
+        ending &= alive
+        n_end = int(np.count_nonzero(ending))
+        if n_alive - n_end < MIN_GROUP // 2:   # too few left to pay: scalar from this step on
+            ending, n_end = alive, n_alive
+        if not n_end:
+            continue
         for j in np.flatnonzero(ending):
             if over[j]:
                 ends[ids[j]] = LEFT
@@ -361,10 +373,11 @@ def _climbs(fleet: Fleet, members, dt: float) -> list:
                            key=lambda item: (item[1][1], EVENTS.index(item[0])))
             ends[ids[j]] = (i, dict(found), float(speed[j]), float(s[j]), float(theta[j]), bool(on_rail[j]))
         alive &= ~ending
-        if not alive.any() or np.count_nonzero(alive) * 2 < len(alive):   # a new block for the rest
+        n_alive -= n_end
+        if not n_alive or n_alive * 2 < len(alive):   # a new block for the rest
             blocks.append((ids, np.array(block)))
             block = []
-            if not alive.any():
+            if not n_alive:
                 break
             keep = np.flatnonzero(alive)
             ids, group, alive = ids[keep], group.take(keep), alive[keep]
@@ -372,6 +385,7 @@ def _climbs(fleet: Fleet, members, dt: float) -> list:
                 a[keep] for a in (theta, on_rail, travel, speed, s, x, h, m, burnt, pause))
             vz_before, exit_at, apogee_at, stop = vz_before[keep], exit_at[keep], apogee_at[keep], stop[keep]
             z_top, z_arg, sin_t, cos_t = z_top[keep], z_arg[keep], sin_t[keep], cos_t[keep]
+            railed = bool(np.count_nonzero(on_rail))
     return [(rows[k], climbs[k][0]) for k in _fill(climbs, ends, blocks, ts)]
 
 
