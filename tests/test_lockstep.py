@@ -255,3 +255,21 @@ def test_a_mixed_chunk_s_recovery_flights():
     launches = still(rockets)
     launches[3] = dataclasses.replace(launches[3], angle=math.radians(10.0))
     assert assert_same_recovery_flights(rockets, launches) >= N + 2
+
+
+def test_a_recovery_flight_whose_drag_refuses_is_left_to_fly():
+    """Where the recovery flight works the drag out itself (its ejection's sample) and the drag model refuses (a
+    nose of unknown wave drag past Mach 0.8), that flight is left to ``fly``, which refuses it too; the others of
+    the chunk are flown."""
+    rockets = variants(EXAMPLES / "alpha.toml", "fins[0].span", np.linspace(0.03, 0.06, N).tolist())
+    launches = still(rockets)
+    vehicles = [vehicle_of(r) for r in rockets]
+
+    def refuse(mach, reynolds):
+        raise ValueError("the flight passes Mach 0.8 (a test's refusal)")
+    object.__setattr__(vehicles[4].drag, "cd", refuse)   # read by the flight's kinematics, not by the climb
+    lockstep.fly_ahead(list(zip(rockets, vehicles, launches)), FLIGHT_STEP)
+    kept = [recovery_key(launch, FLIGHT_STEP) in v.kept for v, launch in zip(vehicles, launches)]
+    assert kept == [i != 4 for i in range(N)]
+    with pytest.raises(ValueError, match="a test's refusal"):
+        fly(rockets[4], launches[4], method="memo", dt=FLIGHT_STEP, vehicle=vehicles[4], recovery_only=True)

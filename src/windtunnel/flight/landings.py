@@ -96,21 +96,29 @@ def _flights(fleet: Fleet, plans) -> list:
     rising[1:] = t[1:] > t[:-1]
     rising[starts] = True
     ok = np.logical_and.reduceat(rising, starts)   # np.unique would keep every sample, in this order
-    rows = np.array([p[0] for p in plans])[owner]
+    rows = np.array([p[0] for p in plans])
     models = [p[2].drag for p in plans]
+    refused = set()   # the flights whose drag raises where fly works it out (as fly then does)
 
     def build_up(need, q, mach, speed, nu):   # each sample's own rocket's drag (results.assemble's)
         at = np.flatnonzero(need)
-        reynolds = np.maximum(speed[at] * fleet.length[rows[at]] / nu[at], 1.0)
-        cd = [models[i].cd(m, r) for i, m, r in zip(owner[at].tolist(), mach[at].tolist(), reynolds.tolist())]
-        return q[at] * fleet.area[rows[at]] * np.array(cd)
+        rows_at = rows[owner[at]]
+        reynolds = np.maximum(speed[at] * fleet.length[rows_at] / nu[at], 1.0)
+        cd = []
+        for i, m, r in zip(owner[at].tolist(), mach[at].tolist(), reynolds.tolist()):
+            try:
+                cd.append(models[i].cd(m, r))
+            except ValueError:
+                refused.add(i)
+                cd.append(math.nan)
+        return q[at] * fleet.area[rows_at] * np.array(cd)
     speed, mach, (rho, sound), _ = air_and_drag(model.atmosphere, y, descent, cds[owner], drag, build_up)
     east, north = (np.array(u)[owner] for u in zip(*(downrange(p[3]) for p in plans)))
     ground = on_ground(y, east, north)
     out = []
     for i, (p, end, size) in enumerate(zip(plans, ends.tolist(), sizes.tolist())):
         _, rocket, v, launch, _, run, mode, delay, cds_i, first, after, warnings = p
-        if not ok[i]:
+        if not ok[i] or i in refused:
             out.append(None)
             continue
         at = slice(end - size, end)

@@ -6,7 +6,8 @@ motor in the same air, so here they step together (``fleet.Fleet``: one numpy op
 group where the scalar flights make one Python call each), by the same equations term by term, and each result
 goes into the variant's ``Vehicle.kept`` under the key the scalar flight looks up first (``rail.rail_key``,
 ``max_mach.powered_key``, ``memo_steps.climb_key``), as the very object the scalar code would make: the
-assessment then runs unchanged and finds its flights flown.
+assessment then runs unchanged and finds its flights flown. The recovery flight the checks fly on from the climb
+is made for the chunk at once too (landings.py).
 
 A variant meeting anything its scalar flight would raise on (divergence, a nose without transonic data past
 Mach 0.8, a climb that never ends), or any number that is not finite, is left unfilled, as is a vehicle the

@@ -177,6 +177,8 @@ class Climb:
         return np.array([self.x, self.z, self.vx, self.vz, self.m, self.drag + [np.nan], self.t]).T
 
     def __getattr__(self, name: str):
+        """A sample list of a climb kept as columns (``keep_columns``): all of them listed now, as ``_steps`` keeps
+        them."""
         columns = self.__dict__.get("_columns")
         if name not in SAMPLES or columns is None:
             raise AttributeError(name)

@@ -30,6 +30,7 @@ from here.
     ejection.py    when the recovery deploys: the delay flown, apogee or never
     solve.py       the solve_ivp flight with events (ascent, powered phase, descent)
     memo_steps.py  the memo's fixed-step recipe (``method="memo"``)
+    lockstep.py    the checks' flights of a sweep chunk's variants at once (landings.py: their recovery flights)
     results.py     Flight, Event and Dynamics, and their assembly from a run
     wind.py        the wind: profile with height and seeded gusts
     body.py        the rigid body's forces and moments (CN(α) at CP(α), damping), the stability figures
