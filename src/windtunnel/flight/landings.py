@@ -54,7 +54,7 @@ def _plan(member, dt: float):
         if mode == "none" or main is not None or not cds > 0:   # a ballistic fall or a dual deploy
             return None
         run, e, landed = climb_events(c, v, mode, delay, after)
-    except ValueError:
+    except Exception:   # noqa: BLE001 — fly meets it again in its own place (the assessment's), as before
         return None
     if landed or "rail_exit" not in run:
         return None
@@ -108,7 +108,7 @@ def _flights(fleet: Fleet, plans) -> list:
         for i, m, r in zip(owner[at].tolist(), mach[at].tolist(), reynolds.tolist()):
             try:
                 cd.append(models[i].cd(m, r))
-            except ValueError:
+            except Exception:   # noqa: BLE001 — as fly does when it works this drag out
                 refused.add(i)
                 cd.append(math.nan)
         return q[at] * fleet.area[rows_at] * np.array(cd)
@@ -126,6 +126,6 @@ def _flights(fleet: Fleet, plans) -> list:
         try:
             out.append(flight_of(rocket, v, launch, run, mode, delay, cds_i, "memo", warnings, None, first, after,
                                  True, samples))
-        except ValueError:   # fly raises it too
+        except Exception:   # noqa: BLE001 — fly raises it too, in its own place
             out.append(None)
     return out
