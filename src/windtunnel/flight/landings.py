@@ -77,13 +77,15 @@ def _flights(fleet: Fleet, plans) -> list:
     down_t, vt = descent_times(model.atmosphere, cds, ejection[:, 4] * G0, ejection[:, 6], heights)
     for p, t_land, v_land in zip(plans, down_t[-1], vt[-1]):
         p[5]["landing"] = (float(t_land), np.array([p[5]["ejection"][1][0], 0.0, 0.0, -v_land]))
-    # the climb's samples 0…e, then the descent's 1…: the samples np.unique keeps, when the descent's times rise
+    # the climb's samples 0…e, then the descent's 1…: the samples np.unique keeps (in this order) when the descent's
+    # times rise from the ejection's (a climb's times rise step by step)
+    ok = (np.diff(down_t, axis=0) > 0.0).all(axis=0)
     climbed = np.array([len(c) for c in climbs])
     sizes = climbed + DESCENT_POINTS - 1
     ends = np.cumsum(sizes)
     starts = ends - sizes
     owner = np.repeat(np.arange(k), sizes)
-    descent = np.arange(len(owner)) - starts[owner] >= climbed[owner]
+    descent = np.repeat(np.tile([False, True], k), np.stack([climbed, sizes - climbed], axis=1).ravel())
     up, down = np.flatnonzero(~descent), np.flatnonzero(descent)
     samples = np.concatenate(climbs)
     t, y, drag = np.empty(len(owner)), np.empty((4, len(owner))), np.full(len(owner), np.nan)
@@ -92,10 +94,6 @@ def _flights(fleet: Fleet, plans) -> list:
     t[down] = down_t[1:].T.ravel()
     y[0, down] = np.repeat(ejection[:, 0], DESCENT_POINTS - 1)
     y[1, down], y[2, down], y[3, down] = heights[1:].T.ravel(), 0.0, -vt[1:].T.ravel()
-    rising = np.ones(len(owner), dtype=bool)
-    rising[1:] = t[1:] > t[:-1]
-    rising[starts] = True
-    ok = np.logical_and.reduceat(rising, starts)   # np.unique would keep every sample, in this order
     rows = np.array([p[0] for p in plans])
     models = [p[2].drag for p in plans]
     refused = set()   # the flights whose drag raises where fly works it out (as fly then does)
