@@ -336,7 +336,7 @@ def downrange(launch: Launch) -> tuple[float, float]:
 
 def air_and_drag(atmosphere, y, descending, cds, drag, build_up) -> tuple:
     """(speed, Mach, (density, speed of sound), drag N) at every sample of a point-mass run (``point_kinematics``'s
-    arguments)."""
+    arguments; ``cds`` may be one per sample: landings.py, many flights' samples at once)."""
     speed = np.hypot(y[2], y[3])
     rho, a, nu = atmosphere.fast_array(np.maximum(y[1], -500.0))
     q = 0.5 * rho * speed**2
@@ -351,8 +351,7 @@ def point_kinematics(f, m, atmosphere, y, t, descending, cds, t_exit, ux, uz, dr
     """Kinematic acceleration (magnitude, and signed along the path: the nose follows it), Mach and the air
     (density, speed of sound) at every sample of a point-mass run, from its force model (vectorised): ``f``
     and ``m`` the thrust and mass at each sample; ``drag``: the drag where the run's steps found it already, N
-    (NaN elsewhere), ``build_up(need, q, mach, speed, nu)`` the rocket's own drag at the samples ``need``.
-    The other numbers may be one per sample (lockstep_landings: many flights' samples at once)."""
+    (NaN elsewhere), ``build_up(need, q, mach, speed, nu)`` the rocket's own drag at the samples ``need``."""
     speed, mach, (rho, a), d = air_and_drag(atmosphere, y, descending, cds, drag, build_up)
     k = (f - d) / m
     moving = speed > 1e-9

@@ -84,6 +84,9 @@ def fly(rocket: Rocket, launch: Launch = Launch(), drag=None, eject: str | None 
     ``recovery_only``: a point-mass or memo flight only its events and recovery figures are read of
     (``results.assemble``: the checks' recovery flight).
     """
+    if recovery_only and method == "memo" and vehicle is not None and (drag, eject, delay, start, descent_cds) == (
+            None,) * 5 and (kept := vehicle.kept.get(recovery_key(launch, dt))) is not None:
+        return kept   # flown with its sweep chunk's (landings.py) as below, having passed the checks below
     if rocket.motor is None:
         raise ValueError("the design has no motor: a flight needs one ([motor] in the design file)")
     if method not in METHODS:
@@ -99,10 +102,6 @@ def fly(rocket: Rocket, launch: Launch = Launch(), drag=None, eject: str | None 
     if start is None and v.thrusts and max(v.thrusts) <= v.launch_mass * G0 * math.cos(launch.angle):
         raise ValueError(f"the motor's peak thrust {max(v.thrusts):.1f} N never exceeds the rocket's weight "
                          f"{v.launch_mass * G0:.1f} N: it cannot lift off")
-    if recovery_only and method == "memo" and vehicle is not None and (eject, delay, descent_cds) == (None,) * 3:
-        kept = vehicle.kept.get(recovery_key(launch, dt))
-        if kept is not None:   # flown with its sweep chunk's (lockstep_landings.py) as it is flown below
-            return kept
     body = RigidFlight(rocket, v, launch, start) if method == "rigid" else None
     mode, chosen, cds, main, first, after = ejection_plan(rocket, v, launch, method, eject, delay, descent_cds, dt,
                                                           rtol, body, warnings)
