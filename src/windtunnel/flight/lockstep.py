@@ -66,8 +66,8 @@ def _fly_group(members, dt: float) -> None:
             if run is not LEFT:
                 v, launch = members[i][1], members[i][2]
                 v.kept.setdefault(powered_key(v, launch, POWERED_STEP), run)
-        landing = [members[i] for i in off]
-        land_ahead(flying, [(row, *landing[row], c) for row, c in _climbs(flying, landing, dt)], dt)
+        aloft = [members[i] for i in off]   # (rocket, vehicle, launch) of the rows of ``flying``
+        land_ahead(flying, [(row, *aloft[row], c) for row, c in _climbs(flying, aloft, dt)], dt)
 
 
 def _rk4(rhs, y, h, forces):
