@@ -237,7 +237,8 @@ def test_the_recovery_flights_of_a_chunk_are_the_scalar_ones(path, field, values
 def test_a_mixed_chunk_s_recovery_flights():
     """A chunk of one motor mixing fin counts, recovery devices (a streamer, none, a dual deploy, an ejection at
     apogee), tube fins (their drag left to the scalar flights), a rail at an angle and a rocket its motor cannot
-    lift: each flight as ``fly`` flies it on the same climb."""
+    lift: each flight as ``fly`` flies it on the same climb and, to 1e-12, as it flies a fresh vehicle alone; and
+    the chunk's rows are the rows of its variants one at a time."""
     path = EXAMPLES / "alpha.toml"
     data = tomllib.loads(path.read_text())
     datas = [vary.apply(data, [vary.parse_path("fins[0].span")], [f"{span} mm"]) for span in range(30, 30 + N)]
@@ -255,6 +256,18 @@ def test_a_mixed_chunk_s_recovery_flights():
     launches = still(rockets)
     launches[3] = dataclasses.replace(launches[3], angle=math.radians(10.0))
     assert assert_same_recovery_flights(rockets, launches) >= N + 2
+    ahead = [vehicle_of(r, launch.atmosphere) for r, launch in zip(rockets, launches)]
+    lockstep.fly_ahead(list(zip(rockets, ahead, launches)), FLIGHT_STEP)
+    for rocket, v, launch in zip(rockets, ahead, launches):
+        x, y = recovery_flight(rocket, launch, v), recovery_flight(rocket, launch, vehicle_of(rocket))
+        assert x == y if isinstance(y, str) else same_flight(x, y)
+    options = sweep.SweepOptions()
+    together, alone = sweep.chunk_rows(datas, str(path), options), [sweep.variant_row(d, str(path), options)
+                                                                    for d in datas]
+    assert [set(r) for r in together] == [set(r) for r in alone]
+    for a, b in zip(together, alone):
+        for key in b:
+            assert close(a[key], b[key]) if isinstance(b[key], float) else a[key] == b[key], key
 
 
 def test_a_recovery_flight_whose_drag_refuses_is_left_to_fly():
