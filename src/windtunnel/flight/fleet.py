@@ -88,7 +88,8 @@ class Fleet:
         return np.where(t >= v.burn_time, self.burnt, during)
 
     def _interp(self, t):
-        """``np.interp(t, times, table)`` row by row, as numpy computes it (its slope × (t − x_j) + y_j)."""
+        """``np.interp(t, times, table)`` row by row, as numpy computes it (its slope × (t − x_j) + y_j), the rows on
+        the last axis."""
         times, table = self.times, self.table
         if isinstance(t, float):
             if t < times[0]:
@@ -98,10 +99,10 @@ class Fleet:
             j = bisect_right(self.model.times, t) - 1
             return table[j] if times[j] == t else self.slope[j] * (t - times[j]) + table[j]
         j = np.clip(np.searchsorted(times, t, side="right") - 1, 0, len(times) - 2)
-        cols = np.arange(len(t))
+        cols = np.arange(t.shape[-1])
         x_j, y_j = times[j], table[j, cols]
         out = np.where(x_j == t, y_j, self.slope[j, cols] * (t - x_j) + y_j)
-        return np.where(t < times[0], table[0], np.where(t >= times[-1], table[-1], out))
+        return np.where(t < times[0], table[0, cols], np.where(t >= times[-1], table[-1, cols], out))
 
     def drag_force(self, speed, z):
         """(``Vehicle.drag_force``'s drag, N, not descending; rows whose scalar flight would raise or whose drag
@@ -109,7 +110,7 @@ class Fleet:
         rho, a, nu = self.model.atmosphere.fast_array(np.maximum(z, -500.0))
         q = 0.5 * rho * speed * speed
         reynolds = speed * self.length / nu
-        cd, bad = self.drag.cd(speed / a, np.where(1.0 > reynolds, 1.0, reynolds))
+        cd, bad = self.drag.cd(speed / a, np.maximum(reynolds, 1.0))   # Re at least 1 (NaN stays NaN)
         d = q * self.area * cd
         finite = np.isfinite(d)
         return d, ~finite if bad is None else bad | ~finite

@@ -6,7 +6,8 @@ motor in the same air, so here they step together (``fleet.Fleet``: one numpy op
 group where the scalar flights make one Python call each), by the same equations term by term, and each result
 goes into the variant's ``Vehicle.kept`` under the key the scalar flight looks up first (``rail.rail_key``,
 ``max_mach.powered_key``, ``memo_steps.climb_key``), as the very object the scalar code would make: the
-assessment then runs unchanged and finds its flights flown.
+assessment then runs unchanged and finds its flights flown. The recovery flight the checks fly on from the climb
+is made for the chunk at once too (landings.py).
 
 A variant meeting anything its scalar flight would raise on (divergence, a nose without transonic data past
 Mach 0.8, a climb that never ends), or any number that is not finite, is left unfilled, as is a vehicle the
@@ -20,6 +21,7 @@ import numpy as np
 
 from .atmosphere import G0
 from .fleet import Fleet, group_key
+from .landings import land_ahead
 from .max_mach import POWERED_STEP, powered_key
 from .memo_steps import Climb, climb_key
 from .rail import RAIL_RK4_STEP, rail_key
@@ -64,18 +66,30 @@ def _fly_group(members, dt: float) -> None:
             if run is not LEFT:
                 v, launch = members[i][1], members[i][2]
                 v.kept.setdefault(powered_key(v, launch, POWERED_STEP), run)
-        _climbs(flying, [members[i] for i in off], dt)
+        aloft = [members[i] for i in off]   # (rocket, vehicle, launch) of the rows of ``flying``
+        land_ahead(flying, [(row, *aloft[row], c) for row, c in _climbs(flying, aloft, dt)], dt)
 
 
-def _rk4(rhs, t, y, h):
-    """``vehicle.rk4_step`` on a (4, n) state, ``t`` and ``h`` one number or one per row; (state, bad rows)."""
+def _rk4(rhs, y, h, forces):
+    """``vehicle.rk4_step`` on a (4, n) state, ``h`` one number or one per row, ``forces`` the thrust and mass at
+    the step's start, middle and end (``_forces``); (state, bad rows)."""
     half = h / 2
-    k1, b1 = rhs(t, y)
-    k2, b2 = rhs(t + half, y + half * k1)
-    k3, b3 = rhs(t + half, y + half * k2)
-    k4, b4 = rhs(t + h, y + h * k3)
+    (f0, m0), (f1, m1), (f2, m2) = forces
+    k1, b1 = rhs(y, f0, m0)
+    k2, b2 = rhs(y + half * k1, f1, m1)
+    k3, b3 = rhs(y + half * k2, f1, m1)
+    k4, b4 = rhs(y + h * k3, f2, m2)
     sixth = h / 6
     return y + sixth * (k1 + 2 * k2 + 2 * k3 + k4), b1 | b2 | b3 | b4
+
+
+def _forces(fleet: Fleet, t, h) -> list:
+    """The thrust and mass at ``t``, ``t + h/2`` and ``t + h``: ``Vehicle.thrust_and_mass`` where RK4 asks."""
+    out = []
+    for at in (t, t + h / 2, t + h):
+        f = fleet.thrust(at)
+        out.append((f, fleet.mass(at, f)))
+    return out
 
 
 def _diverged(y) -> np.ndarray:
@@ -84,11 +98,9 @@ def _diverged(y) -> np.ndarray:
 
 
 def _rail_rhs(fleet: Fleet, ux, uz):
-    """``vehicle.rail_rhs`` of each row."""
-    def rhs(t, y):
+    """``vehicle.rail_rhs`` of each row, given the thrust ``f`` and mass ``m``."""
+    def rhs(y, f, m):
         vel = y[2] * ux + y[3] * uz
-        f = fleet.thrust(t)
-        m = fleet.mass(t, f)
         d, bad = fleet.drag_force(np.abs(vel), y[1])
         a = (f - np.copysign(d, vel)) / m - G0 * uz
         a = np.where((vel <= 0.0) & (a < 0.0) & (y[0] * ux + y[1] * uz <= 1e-9), 0.0, a)   # on the pad
@@ -97,12 +109,10 @@ def _rail_rhs(fleet: Fleet, ux, uz):
 
 
 def _free_rhs(fleet: Fleet, ux0, uz0):
-    """``vehicle.free_rhs`` of each row, not descending."""
-    def rhs(t, y):
+    """``vehicle.free_rhs`` of each row, not descending, given the thrust ``f`` and mass ``m``."""
+    def rhs(y, f, m):
         vx, vz = y[2], y[3]
         speed = np.hypot(vx, vz)
-        f = fleet.thrust(t)
-        m = fleet.mass(t, f)
         d, bad = fleet.drag_force(speed, y[1])
         moving = speed > 1e-9
         ux, uz = np.where(moving, vx / speed, ux0), np.where(moving, vz / speed, uz0)
@@ -134,7 +144,7 @@ def _rails(fleet: Fleet, vehicles, travel, ux, uz) -> list:
         n = max(1, math.ceil((knot - t) / RAIL_RK4_STEP))
         h = (knot - t) / n
         for _ in range(n):
-            y1, bad = _rk4(rhs, t, y, h)
+            y1, bad = _rk4(rhs, y, h, _forces(group, t, h))
             bad |= _diverged(y1)
             over = ~bad & (y1[0] * x_dir + y1[1] * z_dir >= length)
             if over.any():
@@ -177,7 +187,7 @@ def _secants(fleet: Fleet, crossed, travel, ux, uz, out) -> None:
     left = np.arange(len(rows))   # the rows still iterating, as indices into ``rows``
     for _ in range(30):
         mid = np.where(s_hi != s_lo, lo + (hi - lo) * s_lo / (s_lo - s_hi), 0.5 * (lo + hi))
-        ym, bad = _rk4(_rail_rhs(group, x_dir, z_dir), t0, y0, mid)
+        ym, bad = _rk4(_rail_rhs(group, x_dir, z_dir), y0, mid, _forces(group, t0, mid))
         s_mid = ym[0] * x_dir + ym[1] * z_dir - length
         mid_at[left], y_at[:, left] = mid, ym
         bad_at[left] |= bad | ~np.isfinite(ym).all(axis=0)
@@ -221,13 +231,16 @@ def _powered(fleet: Fleet, exits, ux, uz) -> list:
     Y[0] = np.array([exits[i][1] for i in order], dtype=float).T
     bad = np.zeros(len(order), dtype=bool)
     group, x0, z0, active = fleet.take(order), ux[order], uz[order], len(order)
+    at = np.array([T[:-1], T[:-1] + H / 2, T[:-1] + H])   # every step's times RK4 asks the forces at, at once
+    F = group.thrust(at)
+    M = group.mass(at, F)
     rhs = _free_rhs(group, x0, z0)
     for k in range(longest):
         n = int(np.count_nonzero(counts > k))
         if n < active:
             active, group = n, group.take(np.arange(n))
             rhs = _free_rhs(group, x0[:n], z0[:n])
-        y, b = _rk4(rhs, T[k, :n], Y[k, :, :n], H[k, :n])
+        y, b = _rk4(rhs, Y[k, :, :n], H[k, :n], [(F[i, k, :n], M[i, k, :n]) for i in range(3)])
         bad[:n] |= b | _diverged(y)
         Y[k + 1, :, :n] = y
     rho, a, _ = model.atmosphere.fast_array(np.maximum(Y[:, 1], -500.0))   # as powered_flight's last lines
@@ -263,10 +276,10 @@ def climb_stop(rocket, v: Vehicle):
 EVENTS = ("rail_exit", "burnout", "apogee", "landing")   # the order Climb._steps finds them in within a step
 
 
-def _climbs(fleet: Fleet, members, dt: float) -> None:
+def _climbs(fleet: Fleet, members, dt: float) -> list:
     """``memo_steps.Climb`` of each row, stepped as ``Climb._steps`` steps it to ``climb_stop``'s time or the
     landing (or while enough rows are left, or until it rests on the pad burnt out), put in its vehicle's
-    ``kept`` for ``until`` to go on from there."""
+    ``kept`` for ``until`` to go on from there; [(row, its climb)] of those put there."""
     climbs, rows = [], []
     for i, (rocket, v, launch) in enumerate(members):
         if climb_key(launch, dt) in v.kept:
@@ -277,7 +290,7 @@ def _climbs(fleet: Fleet, members, dt: float) -> None:
             continue
         rows.append(i)
     if not rows:
-        return
+        return []
     model = fleet.model
     group = fleet.take(np.array(rows))
     n = len(rows)
@@ -296,49 +309,61 @@ def _climbs(fleet: Fleet, members, dt: float) -> None:
     ts, burnout_at = [0.0], -1
     ends: list = [None] * n       # per row: (end step, found, state) once it stops, LEFT if left to the scalar
     blocks, block, ids = [], [], np.arange(n)   # samples (x, z, vx, vz, m, drag) per step of rows ``ids``
-    t, i, alive = 0.0, 0, np.ones(n, dtype=bool)
+    t, i, alive, n_alive = 0.0, 0, np.ones(n, dtype=bool), n
+    railed = bool(np.count_nonzero(on_rail))   # whether a row is on the rail: the pad's and the rail's checks
     while True:
         f = model.thrust(t)
         d, bad = group.drag_force(np.abs(speed), h)
         accel = (f - np.copysign(d, speed)) / m - G0 * sin_t                         # eq. 28
-        accel = np.where(on_rail & (speed <= 0.0) & (accel < 0.0) & (s <= 0.0), 0.0, accel)   # on the pad
+        if railed:                                                                    # sitting on the pad
+            accel = np.where(on_rail & (speed <= 0.0) & (accel < 0.0) & (s <= 0.0), 0.0, accel)
         dv = accel * dt                                                               # eq. 29
         ds = (speed + 0.5 * dv) * dt                                                  # eq. 31
-        turn = ~on_rail & (np.abs(speed) > G0 * dt)
-        if turn.any():                                                                # eqs. 34–35
+        turn = (np.abs(speed) > G0 * dt) & ~on_rail if railed else np.abs(speed) > G0 * dt
+        if np.count_nonzero(turn):                                                    # eqs. 34–35
             theta = np.where(turn, np.maximum(theta + -G0 * cos_t * dt / speed, -math.pi / 2), theta)
             sin_t, cos_t = np.sin(theta), np.cos(theta)
         speed = speed + dv                                                            # eq. 30
         s = s + ds
         x = x + ds * cos_t
         h = h + ds * sin_t
-        m = np.maximum(m - f * rate * dt, burnt)                                      # eqs. 32–33
+        if f != 0.0:   # burnt out, the mass stays (m − 0 is m, and m is at least ``burnt`` already)
+            m = np.maximum(m - f * rate * dt, burnt)                                  # eqs. 32–33
         t += dt
         i += 1
         ts.append(t)
         vz = speed * sin_t
         block.append((x, h, speed * cos_t, vz, m, d))
-        leaving = on_rail & (s >= travel)
-        if leaving.any():
-            exit_at, on_rail = np.where(leaving, i, exit_at), on_rail & ~leaving
+        if railed:
+            leaving = on_rail & (s >= travel)
+            if np.count_nonzero(leaving):
+                exit_at, on_rail = np.where(leaving, i, exit_at), on_rail & ~leaving
+                railed = bool(np.count_nonzero(on_rail))
         if burnout_at < 0 and t >= burn_time:
             burnout_at = i
         higher = h > z_top
         z_top, z_arg = np.where(higher, h, z_top), np.where(higher, i, z_arg)
-        top = alive & (apogee_at < 0) & (exit_at >= 0) & (vz < 0.0) & (0.0 <= vz_before)
-        for j in np.flatnonzero(top):
-            apogee_at[j] = i
-            stop[j] = climbs[ids[j]][2](ts[z_arg[j]])
+        top = alive & (apogee_at < 0) & (vz < 0.0) & (0.0 <= vz_before)
+        if railed:   # off the rail every row has its exit
+            top &= exit_at >= 0
+        if np.count_nonzero(top):
+            for j in np.flatnonzero(top):
+                apogee_at[j] = i
+                stop[j] = climbs[ids[j]][2](ts[z_arg[j]])
         vz_before = vz
-        stopped = (apogee_at >= 0) & (t >= stop)
+        stopped = t >= stop   # (inf until its apogee is found)
         going = ~stopped & ~(top & pause)   # the rows whose scalar stepping goes on to this step's last checks
-        landed = going & (h < 0.0) & (exit_at >= 0)
-        over = alive & (bad | (going & ~landed & (t > limit)))
-        # on the rail, burnt out and at rest: its climb never ends (the scalar one raises at ``limit``)
-        stuck = on_rail & (t > burn_time) & (speed <= 0.0)
-        ending = alive & (stopped | landed | over | stuck)
-        if np.count_nonzero(alive & ~ending) < MIN_GROUP // 2:   # too few left to pay: scalar from this step on
-            ending = alive
+        landed = going & (h < 0.0) & (exit_at >= 0) if railed else going & (h < 0.0)
+        over = alive & (bad | (going & ~landed)) if t > limit else alive & bad
+        ending = stopped | landed | over
+        if railed and t > burn_time:   # on the rail, burnt out and at rest: its climb never ends (the scalar one
+            ending |= on_rail & (speed <= 0.0)   # raises at ``limit``)
+        ending &= alive
+        n_end = int(np.count_nonzero(ending))
+        if n_alive - n_end < MIN_GROUP // 2:   # too few left to pay: scalar from this step on
+            ending, n_end = alive, n_alive
+        if not n_end:
+            continue
         for j in np.flatnonzero(ending):
             if over[j]:
                 ends[ids[j]] = LEFT
@@ -349,10 +374,11 @@ def _climbs(fleet: Fleet, members, dt: float) -> None:
                            key=lambda item: (item[1][1], EVENTS.index(item[0])))
             ends[ids[j]] = (i, dict(found), float(speed[j]), float(s[j]), float(theta[j]), bool(on_rail[j]))
         alive &= ~ending
-        if not alive.any() or np.count_nonzero(alive) * 2 < len(alive):   # a new block for the rest
+        n_alive -= n_end
+        if not n_alive or n_alive * 2 < len(alive):   # a new block for the rest
             blocks.append((ids, np.array(block)))
             block = []
-            if not alive.any():
+            if not n_alive:
                 break
             keep = np.flatnonzero(alive)
             ids, group, alive = ids[keep], group.take(keep), alive[keep]
@@ -360,23 +386,31 @@ def _climbs(fleet: Fleet, members, dt: float) -> None:
                 a[keep] for a in (theta, on_rail, travel, speed, s, x, h, m, burnt, pause))
             vz_before, exit_at, apogee_at, stop = vz_before[keep], exit_at[keep], apogee_at[keep], stop[keep]
             z_top, z_arg, sin_t, cos_t = z_top[keep], z_arg[keep], sin_t[keep], cos_t[keep]
-    _fill(climbs, ends, blocks, ts)
+            railed = bool(np.count_nonzero(on_rail))
+    return [(rows[k], climbs[k][0]) for k in _fill(climbs, ends, blocks, ts)]
 
 
-def _fill(climbs, ends, blocks, ts) -> None:
-    """Each climb's samples, events and state as ``Climb._steps`` leaves them, into its vehicle's ``kept``."""
-    pieces: dict[int, list] = {}
-    for ids, samples in blocks:
-        for j, row in enumerate(ids):
-            pieces.setdefault(int(row), []).append(samples[:, :, j])
+def _fill(climbs, ends, blocks, ts) -> list:
+    """Each climb's samples, events and state as ``Climb._steps`` leaves them, into its vehicle's ``kept``; the
+    rows (indices into ``climbs``) filled."""
+    samples = np.empty((len(ts), 7, len(climbs)))   # per sample: x, z, vx, vz, m, the drag of the step from it, t
+    samples[0, :4] = 0.0
+    samples[0, 4] = [v.launch_mass for *_, v, _ in climbs]
+    samples[:, 6] = np.array(ts)[:, None]
+    at = 0
+    for ids, block in blocks:   # block: (steps, (x, z, vx, vz, m after the step, drag at its start), rows)
+        samples[at + 1:at + 1 + len(block), :5, ids] = block[:, :5]
+        samples[at:at + len(block), 5, ids] = block[:, 5]
+        at += len(block)
+    filled = []
     for row, ((c, _, _, v, launch), end) in enumerate(zip(climbs, ends)):
         if end is None or end is LEFT:
             continue
         i, found, c.speed, c.s, c.theta, c.on_rail = end
-        samples = np.concatenate(pieces[row])[:i]          # steps 1…i: (x, z, vx, vz, m, drag)
+        samples[i, 5, row] = np.nan   # not stepped from yet
         c.t = ts[:i + 1]
-        c.x, c.z, c.vx, c.vz, c.m = ([start] + samples[:, k].tolist() for k, start in
-                                     enumerate((0.0, 0.0, 0.0, 0.0, v.launch_mass)))
-        c.drag = samples[:, 5].tolist()
+        c.keep_columns(samples[:i + 1, :, row])
         c.found = {**c.found, **found}
         v.kept[climb_key(launch, c.dt)] = c
+        filled.append(row)
+    return filled

@@ -1,0 +1,129 @@
+"""The checks' recovery flights of a sweep chunk at once: ``fly(method="memo", recovery_only=True)`` on climbs
+flown in lock-step (lockstep.py), its array work done for every variant together.
+
+Each variant's flight is the scalar one's: its ejection plan and climb events by the scalar code
+(``trajectory.ejection_plan``, ``memo_steps.climb_events``), its settled descent (``recovery.descent_times``) and
+its samples' Mach and drag (``results.air_and_drag``) evaluated on arrays holding every variant's samples one
+after another, by the same operations, and its Flight made by ``results.flight_of``. It goes into the variant's
+``Vehicle.kept`` under ``trajectory.recovery_key``, where ``fly`` finds it.
+
+Covered: a still-air launch, an ejection by the motor's delay or at apogee under a parachute or streamer with no
+dual deploy, and a flight that lands under it. Anything else, a sample series ``np.unique`` would reorder and
+whatever the scalar flight raises on, is left to ``fly``, which flies it (and raises) as before.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .atmosphere import G0
+from .fleet import Fleet
+from .memo_steps import climb_events
+from .recovery import DESCENT_POINTS, descent_times
+from .results import Samples, air_and_drag, downrange, flight_of, on_ground
+
+
+def land_ahead(fleet: Fleet, members, dt: float) -> None:
+    """The recovery flight of each of ``members`` [(its row in ``fleet``, rocket, vehicle, launch, its climb)]
+    into its vehicle's ``kept`` (the climbs: the memo's, step ``dt``, kept on the vehicles)."""
+    from .trajectory import recovery_key
+    plans = [plan for plan in map(_plan, members, [dt] * len(members)) if plan is not None]
+    if not plans:
+        return
+    with np.errstate(all="ignore"):
+        flights = _flights(fleet, plans)
+    for (_, _, v, launch, *_), flight in zip(plans, flights):
+        if flight is not None:
+            v.kept[recovery_key(launch, dt)] = flight
+
+
+def _plan(member, dt: float):
+    """(row, rocket, vehicle, launch, the climb's samples to its ejection (``Climb.columns``), run, mode, delay,
+    C_D·S, first, after, warnings) of a flight ``_flights`` covers, as ``fly`` and ``run_memo`` begin it; None:
+    one left to ``fly``."""
+    from .trajectory import ejection_plan
+    row, rocket, v, launch, c = member
+    if rocket.motor is None or not launch.wind.calm or v.atmosphere != launch.atmosphere or (
+            v.thrusts and max(v.thrusts) <= v.launch_mass * G0 * math.cos(launch.angle)):
+        return None
+    warnings: list[str] = []
+    try:
+        mode, delay, cds, main, first, after = ejection_plan(rocket, v, launch, "memo", None, None, None, dt, 1e-7,
+                                                             None, warnings)
+        if mode == "none" or main is not None or not cds > 0:   # a ballistic fall or a dual deploy
+            return None
+        run, e, landed = climb_events(c, v, mode, delay, after)
+    except Exception:   # noqa: BLE001 — fly meets it again in its own place (the assessment's), as before
+        return None
+    if landed or "rail_exit" not in run:
+        return None
+    state = c.state(e)
+    if not state[1] / (DESCENT_POINTS - 1) > 0.0:   # its descent's heights would not fall
+        return None
+    run["ejection"] = (c.t[e], state)
+    return row, rocket, v, launch, c.columns()[:e + 1], run, mode, delay, cds, first, after, warnings
+
+
+def _flights(fleet: Fleet, plans) -> list:
+    """The Flight of each plan (None: left to ``fly``), every variant's samples in one array, one after another:
+    its climb's to the ejection, then its descent's after the first."""
+    model = fleet.model
+    k = len(plans)
+    cds = np.array([p[8] for p in plans])
+    climbs = [p[4] for p in plans]   # each climb's samples 0…e: x, z, vx, vz, m, drag, t
+    ejection = np.array([c[-1] for c in climbs])
+    heights = np.linspace(ejection[:, 1], 0.0, DESCENT_POINTS)                       # settled_descent's
+    down_t, vt = descent_times(model.atmosphere, cds, ejection[:, 4] * G0, ejection[:, 6], heights)
+    for p, t_land, v_land in zip(plans, down_t[-1], vt[-1]):
+        p[5]["landing"] = (float(t_land), np.array([p[5]["ejection"][1][0], 0.0, 0.0, -v_land]))
+    # the climb's samples 0…e, then the descent's 1…: the samples np.unique keeps (in this order) when the descent's
+    # times rise from the ejection's (a climb's times rise step by step)
+    ok = (np.diff(down_t, axis=0) > 0.0).all(axis=0)
+    climbed = np.array([len(c) for c in climbs])
+    sizes = climbed + DESCENT_POINTS - 1
+    ends = np.cumsum(sizes)
+    starts = ends - sizes
+    owner = np.repeat(np.arange(k), sizes)
+    descent = np.repeat(np.tile([False, True], k), np.stack([climbed, sizes - climbed], axis=1).ravel())
+    up, down = np.flatnonzero(~descent), np.flatnonzero(descent)
+    samples = np.concatenate(climbs)
+    t, y, drag = np.empty(len(owner)), np.empty((4, len(owner))), np.full(len(owner), np.nan)
+    t[up], y[:, up], drag[up] = samples[:, 6], samples[:, :4].T, samples[:, 5]
+    drag[starts + climbed - 1] = np.nan   # the ejection's: to be worked out
+    t[down] = down_t[1:].T.ravel()
+    y[0, down] = np.repeat(ejection[:, 0], DESCENT_POINTS - 1)
+    y[1, down], y[2, down], y[3, down] = heights[1:].T.ravel(), 0.0, -vt[1:].T.ravel()
+    rows = np.array([p[0] for p in plans])
+    models = [p[2].drag for p in plans]
+    refused = set()   # the flights whose drag raises where fly works it out (as fly then does)
+
+    def build_up(need, q, mach, speed, nu):   # each sample's own rocket's drag (results.assemble's)
+        at = np.flatnonzero(need)
+        rows_at = rows[owner[at]]
+        reynolds = np.maximum(speed[at] * fleet.length[rows_at] / nu[at], 1.0)
+        cd = []
+        for i, m, r in zip(owner[at].tolist(), mach[at].tolist(), reynolds.tolist()):
+            try:
+                cd.append(models[i].cd(m, r))
+            except Exception:   # noqa: BLE001 — as fly does when it works this drag out
+                refused.add(i)
+                cd.append(math.nan)
+        return q[at] * fleet.area[rows_at] * np.array(cd)
+    speed, mach, (rho, sound), _ = air_and_drag(model.atmosphere, y, descent, cds[owner], drag, build_up)
+    east, north = (np.array(u)[owner] for u in zip(*(downrange(p[3]) for p in plans)))
+    ground = on_ground(y, east, north)
+    out = []
+    for i, (p, end, size) in enumerate(zip(plans, ends.tolist(), sizes.tolist())):
+        _, rocket, v, launch, _, run, mode, delay, cds_i, first, after, warnings = p
+        if not ok[i] or i in refused:
+            out.append(None)
+            continue
+        at = slice(end - size, end)
+        samples = Samples(t[at], ground[:, at], speed[at], None, mach[at], None, None, rho[at], sound[at])
+        try:
+            out.append(flight_of(rocket, v, launch, run, mode, delay, cds_i, "memo", warnings, None, first, after,
+                                 True, samples))
+        except Exception:   # noqa: BLE001 — fly raises it too, in its own place
+            out.append(None)
+    return out
