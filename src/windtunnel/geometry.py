@@ -16,8 +16,17 @@ _G48_X, _G48_W = np.polynomial.legendre.leggauss(48)
 _G48_X, _G48_W = 0.5 * (_G48_X + 1.0), 0.5 * _G48_W
 
 
+SEQUENTIAL_SUM = 8   # numpy sums fewer numbers than this one after another, left to right (its pairwise sum's base)
+
+
 def polygon_moments(points: np.ndarray) -> tuple[float, float, float, float, float]:
     """Area, centroid (cx, cy) and second moments ∫x² dA, ∫y² dA of a simple polygon (shoelace/Green)."""
+    if len(points) < SEQUENTIAL_SUM:
+        return _polygon_moments_floats(points.tolist())
+    return _polygon_moments_arrays(points)
+
+
+def _polygon_moments_arrays(points: np.ndarray) -> tuple:
     x, y = points[:, 0], points[:, 1]
     xn, yn = np.concatenate([x[1:], x[:1]]), np.concatenate([y[1:], y[:1]])   # the next vertex, round the loop
     cross = x * yn - xn * y
@@ -28,6 +37,31 @@ def polygon_moments(points: np.ndarray) -> tuple[float, float, float, float, flo
     iyy = ((y * y + y * yn + yn * yn) * cross).sum() / (12.0 * area) * area  # ∫y² dA
     sign = 1.0 if area > 0 else -1.0
     return abs(area), cx, cy, ixx * sign, iyy * sign
+
+
+def _polygon_moments_floats(points: list) -> tuple:
+    """``polygon_moments`` of a polygon of fewer than ``SEQUENTIAL_SUM`` corners in plain floats, numpy's overhead on
+    so few numbers being most of its cost: the same operations, each sum added left to right as numpy adds so
+    few, and numpy's float64 results."""
+    n = len(points)
+    area2 = cx6 = cy6 = ixx12 = iyy12 = 0.0
+    for i in range(n):
+        x, y = points[i]
+        xn, yn = points[i + 1 - n]   # the next vertex, round the loop
+        cross = x * yn - xn * y
+        area2 += cross
+        cx6 += (x + xn) * cross
+        cy6 += (y + yn) * cross
+        ixx12 += (x * x + x * xn + xn * xn) * cross
+        iyy12 += (y * y + y * yn + yn * yn) * cross
+    area = area2 / 2.0
+    if area == 0.0:   # no area: numpy's infinities and NaNs, where plain floats would raise
+        return _polygon_moments_arrays(np.asarray(points, dtype=float))
+    ixx = ixx12 / (12.0 * area) * area
+    iyy = iyy12 / (12.0 * area) * area
+    sign = 1.0 if area > 0 else -1.0
+    f = np.float64
+    return f(abs(area)), f(cx6 / (6.0 * area)), f(cy6 / (6.0 * area)), f(ixx * sign), f(iyy * sign)
 
 
 def sorted_unique(values: np.ndarray) -> np.ndarray:
@@ -163,9 +197,81 @@ def fin_planform(fins) -> Planform:
     return _planform_of(fins.planform)
 
 
+# Planforms of a sweep chunk's fin outlines worked out together (``planform_rows``; flight/drag_chunk.py)
+PLANFORMS_AHEAD = kept.Ahead()
+
+
 @kept.by_value(256)   # an outline built by hand with lists is worked out each time
 def _planform_of(outline: tuple) -> Planform:
-    return planform(np.asarray(outline, dtype=float))
+    found = PLANFORMS_AHEAD.get(outline)
+    return found if found is not None else planform(np.asarray(outline, dtype=float))
+
+
+def planform_rows(points: np.ndarray) -> list[Planform | None]:
+    """``planform`` of each row's outline (``points`` (n, P, 2), every row's of P points), the same operations on
+    rows (sums over the same contiguous last axis; minima and maxima, which do not round, in any order), so each is
+    ``planform``'s to the last bit. None for a row left to ``planform`` alone: one with no root or tip vertex or no
+    area (where ``planform`` fails or warns), or one whose slices have fewer slots than its group's (its chord
+    summed over more slots)."""
+    points = np.asarray(points, dtype=float)
+    out: list[Planform | None] = [None] * len(points)
+    if points.ndim != 3 or not len(points) or not np.isfinite(points).all():
+        return out
+    y_sorted = np.sort(points[..., 1], axis=-1)
+    # sorted_unique's levels, their repeats left in: a repeat's zero gap is never kept, the others are the same
+    keep = np.diff(y_sorted, axis=-1) > 1e-12 * (y_sorted[:, -1:] - y_sorted[:, :1])
+    pieces = keep.sum(axis=-1)
+    for m in np.unique(pieces[pieces > 0]).tolist():
+        rows = np.flatnonzero(pieces == m)
+        for i, found in zip(rows.tolist(), _planform_rows(points[rows], y_sorted[rows], keep[rows], m)):
+            out[i] = found
+    return out
+
+
+def _planform_rows(points: np.ndarray, y_sorted: np.ndarray, keep: np.ndarray, m: int) -> list[Planform | None]:
+    """``planform_rows`` of rows whose outlines have ``m`` spans of chord between vertex heights each."""
+    n = len(points)
+    lo, hi = y_sorted[:, :-1][keep].reshape(n, m), y_sorted[:, 1:][keep].reshape(n, m)
+    ys = (lo[:, :, None] + (hi - lo)[:, :, None] * _G3_X[None, None, :]).reshape(n, -1)
+    ws = ((hi - lo)[:, :, None] * _G3_W[None, None, :]).reshape(n, -1)
+    starts, ends = slice_intervals_rows(points, ys, axis=1)
+    lengths = ends - starts
+    chord = _row_sums(np.where(np.isnan(lengths), 0.0, lengths))
+    x_le = np.fmin.reduce(starts, axis=-1)
+    own_slots = (~np.isnan(starts)).sum(axis=-1).max(axis=-1)   # slice_intervals' slots of each row alone
+    area = _row_sums(chord * ws)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        mac = _row_sums(chord**2 * ws) / area
+        mac_le = _row_sums(x_le * chord * ws) / area
+        mac_y = _row_sums(ys * chord * ws) / area
+        x, y = points[..., 0], points[..., 1]
+        span = y.max(axis=-1)
+        root, tip = np.abs(y) <= 1e-8, np.abs(y - span[:, None]) <= 1e-8 + 1e-5 * np.abs(span)[:, None]
+        dx = (0.5 * (np.where(tip, x, np.inf).min(axis=-1) + np.where(tip, x, -np.inf).max(axis=-1))
+              - 0.5 * (np.where(root, x, np.inf).min(axis=-1) + np.where(root, x, -np.inf).max(axis=-1)))
+        sweep_cos = span / np.hypot(span, dx)
+        cx, cy = _polygon_centroids(points)
+    good = (area > 0) & root.any(axis=-1) & tip.any(axis=-1) & (np.maximum(own_slots, 1) == starts.shape[-1])
+    good &= np.isfinite(mac) & np.isfinite(cx) & np.isfinite(cy) & np.isfinite(sweep_cos)
+    columns = zip(good.tolist(), area.tolist(), span.tolist(), mac.tolist(), mac_le.tolist(), mac_y.tolist(),
+                  sweep_cos.tolist(), cx.tolist(), cy.tolist())
+    return [Planform(area=a, span=s, mac=c, mac_le=le, mac_y=my, midchord_sweep_cos=sc, centroid_x=x0, centroid_y=y0)
+            if ok else None for ok, a, s, c, le, my, sc, x0, y0 in columns]
+
+
+def _polygon_centroids(points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``polygon_moments``' centroid (cx, cy) of each row's polygon (``points`` (n, P, 2)), its operations row-wise."""
+    x, y = points[..., 0], points[..., 1]
+    xn, yn = np.concatenate([x[:, 1:], x[:, :1]], axis=1), np.concatenate([y[:, 1:], y[:, :1]], axis=1)
+    cross = x * yn - xn * y
+    area = _row_sums(cross) / 2.0
+    return _row_sums((x + xn) * cross) / (6.0 * area), _row_sums((y + yn) * cross) / (6.0 * area)
+
+
+def _row_sums(a: np.ndarray) -> np.ndarray:
+    """Each row's sum over the last axis, laid out contiguous: numpy then sums a row as it sums that row alone
+    (pairwise, in the same order); along a strided axis it would add in another order."""
+    return np.ascontiguousarray(a).sum(axis=-1)
 
 
 @dataclass(frozen=True)

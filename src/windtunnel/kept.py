@@ -40,3 +40,24 @@ def on(owner, key, make):
         return value
     except TypeError:   # no ``kept``, or a key that cannot be hashed (an array of Machs)
         return make()
+
+
+class Ahead:
+    """Results of a pure function of frozen values worked out ahead for a batch (a sweep chunk's, together), found by
+    value by the function's own per-value code before it works one out. Only the latest batch's are held: a new
+    batch replaces them (a result not found is worked out as ever, so a batch another thread replaced only costs
+    time)."""
+
+    def __init__(self):
+        self._found: dict = {}
+
+    def keep(self, found: dict) -> None:
+        """Hold ``found`` (value → result) in place of the batch before."""
+        self._found = found
+
+    def get(self, value):
+        """The result kept for ``value``, None when there is none (or ``value`` cannot be hashed)."""
+        try:
+            return self._found.get(value)
+        except TypeError:
+            return None

@@ -167,7 +167,7 @@ def aerodynamic_length(rocket: Rocket) -> float:
     rocket"; OpenRocket FlightConfiguration.getLengthAerodynamic, the axial span of every aerodynamic part's
     bounds): fins whose tips sweep past the tail, lugs, tube fins and pods count to their ends."""
     spans = [(s.x0, s.x1) for s in rocket.body]
-    spans += [(f.x_root_le + float(f.points[:, 0].min()), f.x_aft)
+    spans += [(f.x_fore, f.x_aft)   # kept on the fin set, which the lateral area and Barrowman ask too
               for f in rocket.fins + tuple(f for p in rocket.pods for f in p.fins)]
     spans += [(s.x0, s.x1) for p in rocket.pods for s in p.body]
     spans += [(g.x, g.x + g.length) for g in rocket.lugs]
@@ -180,16 +180,51 @@ def _frustum_area(x: np.ndarray, r: np.ndarray) -> float:
     return float(np.sum(np.pi * (r[1:] + r[:-1]) * np.hypot(np.diff(x), np.diff(r))))
 
 
+# cos² of the LE sweep of a sweep chunk's fin outlines worked out together (``le_sweep_cos2_rows``; drag_chunk.py)
+LE_SWEEPS_AHEAD = kept.Ahead()
+SWEEP_LEVELS = 64   # spanwise stations of the LE sweep's average
+
+
 @kept.by_value(256)   # a sweep of other fields than the fins' builds the drag of the same outline in every variant
 def _le_sweep_cos2(outline: tuple) -> float:
     """Span-averaged cos² of the leading-edge sweep angle of a fin outline (``FinSet.planform``)."""
+    found = LE_SWEEPS_AHEAD.get(outline)
+    if found is not None:
+        return found
     points = np.asarray(outline, dtype=float)
     span = float(points[:, 1].max())
-    ys = span * (np.arange(64) + 0.5) / 64
+    ys = span * (np.arange(SWEEP_LEVELS) + 0.5) / SWEEP_LEVELS
     starts, _ = geometry.slice_intervals(points, ys, axis=1)
     x_le = np.nanmin(starts, axis=1)
     slope = np.gradient(x_le, ys)
     return float(np.mean(1.0 / (1.0 + slope**2)))
+
+
+def le_sweep_cos2_rows(points: np.ndarray) -> list[float | None]:
+    """``_le_sweep_cos2`` of each row's outline (``points`` (n, P, 2)), the same operations row by row (numpy.gradient's
+    with its stations as given, or as evenly spaced where their steps are all equal, as it tests); None where a
+    row's leading edge is not found at every station (left to ``_le_sweep_cos2`` alone)."""
+    points = np.asarray(points, dtype=float)
+    if points.ndim != 3 or not len(points) or not np.isfinite(points).all():
+        return [None] * len(points)
+    span = points[..., 1].max(axis=-1)
+    ys = span[:, None] * (np.arange(SWEEP_LEVELS) + 0.5) / SWEEP_LEVELS
+    starts, _ = geometry.slice_intervals_rows(points, ys, axis=1)
+    x_le = np.fmin.reduce(starts, axis=-1)                # np.nanmin's
+    step = np.diff(ys, axis=-1)
+    even = (step == step[:, :1]).all(axis=-1)
+    d1, d2 = step[:, :-1], step[:, 1:]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        uneven_inside = (-(d2) / (d1 * (d1 + d2)) * x_le[:, :-2] + (d2 - d1) / (d1 * d2) * x_le[:, 1:-1]
+                         + d1 / (d2 * (d1 + d2)) * x_le[:, 2:])
+        even_inside = (x_le[:, 2:] - x_le[:, :-2]) / (2. * step[:, :1])
+        slope = np.empty(x_le.shape)   # C order: the mean sums each row as the one-outline code sums it
+        slope[:, 1:-1] = np.where(even[:, None], even_inside, uneven_inside)
+        slope[:, 0] = (x_le[:, 1] - x_le[:, 0]) / step[:, 0]
+        slope[:, -1] = (x_le[:, -1] - x_le[:, -2]) / np.where(even, step[:, 0], step[:, -1])
+        cos2 = np.mean(np.ascontiguousarray(1.0 / (1.0 + slope**2)), axis=-1)
+    found = np.isfinite(x_le).all(axis=-1) & np.isfinite(cos2)
+    return [c if ok else None for ok, c in zip(found.tolist(), cos2.tolist())]
 
 
 @dataclass(frozen=True)

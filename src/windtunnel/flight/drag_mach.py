@@ -45,6 +45,7 @@ from ..model import BodySegment
 ONSET = 0.8                                     # the subsonic build-up holds to about here
 FULL_CURVE = 1.0                                # OpenRocket's nose curve in full from here (cones', ogives' data start)
 GRID = np.round(np.arange(0.0, MAX_MACH + 1e-9, 0.02), 2)   # Mach points of a nose's tabulated curve
+GRID_POINTS = tuple(GRID.tolist())   # the same as plain floats, as every drag model holds them
 
 # Nose pressure drag at fineness 3 against Mach (NASA TR-R-100 p. 16, via OpenRocket SymmetricComponentCalc);
 # beyond the last point the value is held.
@@ -232,7 +233,7 @@ def nose_wave_rise(bodies, reference_area: float) -> tuple[tuple[float, ...], tu
                 continue
             area = count * math.pi * (seg.r_aft**2 - seg.r_fore**2) / reference_area
             total += _rise(seg) * area
-    return tuple(GRID.tolist()), tuple(total.tolist())
+    return GRID_POINTS, tuple(total.tolist())
 
 
 @kept.by_value(64)

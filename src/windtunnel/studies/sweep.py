@@ -34,10 +34,14 @@ def chunk_rows(datas: list[dict], file: str, options: SweepOptions) -> list[dict
     ``variant_row`` assesses it alone, finding its flights flown."""
     from ..aero import lateral_chunk
     from ..checks import FLIGHT_STEP
+    from ..flight import drag_chunk
     from ..flight.lockstep import fly_ahead
     from ..flight.rail import launch_in
 
-    built = [_build(data, file, options) for data in datas]
+    built = [_build(data, file, options, with_vehicle=False) for data in datas]
+    drag_chunk.fill([b.rocket for b in built])      # the fins' planforms and LE sweeps the drag build-up asks
+    for b in built:
+        _add_vehicle(b)
     lateral_chunk.fill([b.rocket for b in built])   # every variant's lateral area, worked out together
     fly_ahead([(b.rocket, b.vehicle, launch_in(b.options.rail_length, b.vehicle)) for b in built
                if b.vehicle is not None], FLIGHT_STEP)
@@ -60,10 +64,10 @@ class _Variant:
     error: Exception | None = None
 
 
-def _build(data: dict, file: str, options: SweepOptions) -> _Variant:
-    """A variant's rocket and its flights' vehicle, or the error that stops it."""
+def _build(data: dict, file: str, options: SweepOptions, with_vehicle: bool = True) -> _Variant:
+    """A variant's rocket and (``with_vehicle``) its flights' vehicle, or the error that stops it."""
     from ..inputs import design
-    from .assess import vehicle_for, with_own_launch
+    from .assess import with_own_launch
 
     out = _Variant(data)
     try:
@@ -73,11 +77,19 @@ def _build(data: dict, file: str, options: SweepOptions) -> _Variant:
     except Exception as exc:   # noqa: BLE001 — the sweep goes on; rows.failure marks our own bugs as such
         out.error = exc
         return out
-    try:
-        out.vehicle = vehicle_for(out.rocket, out.options)
-    except Exception:   # noqa: BLE001 — the assessment meets it again in its own place (after the analysis)
-        pass
-    return out
+    return _add_vehicle(out) if with_vehicle else out
+
+
+def _add_vehicle(variant: _Variant) -> _Variant:
+    """The built variant with its flights' vehicle (none for one that failed)."""
+    from .assess import vehicle_for
+
+    if variant.error is None:
+        try:
+            variant.vehicle = vehicle_for(variant.rocket, variant.options)
+        except Exception:   # noqa: BLE001 — the assessment meets it again in its own place (after the analysis)
+            pass
+    return variant
 
 
 def _row(variant: _Variant, file: str) -> dict:

@@ -1,0 +1,155 @@
+"""A sweep chunk's fin planforms and LE sweeps worked out together (flight/drag_chunk.py) against each rocket's own.
+
+The independent numbers are the one-outline code's: the same variant built afresh, with nothing kept (the
+chunk's results dropped, the by-value caches cleared), its drag model and vehicle built alone. The chunk's
+must be them to 1e-12 relative (here, to the last bit); what the chunk leaves (a group too small, a failed
+variant) is worked out alone.
+"""
+from __future__ import annotations
+
+import dataclasses
+import math
+import tomllib
+
+import numpy as np
+import pytest
+
+from windtunnel import geometry
+from windtunnel.flight import drag, drag_chunk
+from windtunnel.flight.vehicle import vehicle_of
+from windtunnel.inputs import design
+from windtunnel.studies import sweep, vary
+
+from conftest import EXAMPLES
+from test_lateral_chunk import variants   # the example's rockets, fields varied together
+
+N = drag_chunk.SMALLEST_GROUP + 2   # a group large enough to be worked out together
+
+
+def forget() -> None:
+    """Nothing kept: neither a chunk's results nor the by-value caches."""
+    geometry.PLANFORMS_AHEAD.keep({})
+    drag.LE_SWEEPS_AHEAD.keep({})
+    geometry._planform_of.cache_clear()
+    drag._le_sweep_cos2.cache_clear()
+
+
+def same(a, b) -> bool:
+    """Equal to 1e-12 relative, number by number, through tuples and dataclasses."""
+    if isinstance(a, float) or isinstance(b, float):
+        return a == pytest.approx(b, rel=1e-12, abs=0) or (math.isnan(a) and math.isnan(b))
+    if isinstance(a, tuple) and isinstance(b, tuple):
+        return len(a) == len(b) and all(same(x, y) for x, y in zip(a, b))
+    if dataclasses.is_dataclass(a) and type(a) is type(b) and not isinstance(a, type):
+        return all(same(getattr(a, f.name), getattr(b, f.name)) for f in dataclasses.fields(a))
+    return a == b
+
+
+def assert_as_alone(chunk: list, alone: list) -> int:
+    """After ``fill`` of ``chunk`` (None: a failed variant), each rocket's drag model and vehicle are its fresh twin's
+    in ``alone`` built with nothing kept; returns how many of the chunk's outlines the fill worked out."""
+    forget()
+    drag_chunk.fill(chunk)
+    held = sum(geometry.PLANFORMS_AHEAD.get(f.planform) is not None for r in chunk if r is not None
+               for f in drag_chunk._fin_sets(r))
+    together = [None if r is None else (drag.build(r), vehicle_of(r)) for r in chunk]
+    for found, twin in zip(together, alone):
+        if twin is not None:
+            forget()
+            model, vehicle = drag.build(twin), vehicle_of(twin)
+            assert same(found[0], model)
+            assert same((found[1].launch_mass, found[1].length, found[1].area),
+                        (vehicle.launch_mass, vehicle.length, vehicle.area))
+            for mach in (0.1, 0.5, 0.95, 1.5):
+                assert same(found[1].cd(mach, 1e6), vehicle.cd(mach, 1e6))
+    forget()
+    return held
+
+
+SWEEPS = [("alpha", "fins[0].span", 10, 70), ("alpha", "fins[0].sweep", -20, 60),
+          ("alpha", "fins[0].root_chord", 20, 90), ("four_fin_cone", "fins[0].span", 20, 50),
+          ("big_vonkarman", "fins[0].span", 60, 140), ("supersonic", "fins[0].span", 40, 80),
+          ("freeform", "fins[0].thickness", 2, 4)]
+
+
+@pytest.mark.parametrize("name, field, low, high", SWEEPS)
+def test_sweeps_of_the_bundled_examples_as_each_alone(name, field, low, high):
+    values = [f"{v} mm" for v in np.linspace(low, high, N)]
+    chunk, alone = variants(name, (field, values)), variants(name, (field, values))
+    distinct = len({f.planform for r in chunk for f in r.fins})
+    assert assert_as_alone(chunk, alone) == (sum(len(r.fins) for r in chunk) if distinct >= N else 0)
+
+
+def test_a_chunk_of_mixed_structures():
+    """Fin counts 3 to 6, elliptical fins among trapezoidal ones, a variant with tube fins, one with pods (their
+    fins' outlines too), one that failed, and outlines too few alike to be worked out together."""
+    path = EXAMPLES / "alpha.toml"
+    data = tomllib.loads(path.read_text())
+    fin = data["fins"][0]
+    tube = {"count": 6, "length": 40, "diameter": 12, "thickness": 0.5, "position": 230, "material": "cardboard"}
+    pod = {"name": "side", "count": 2, "offset": 35, "position": 100,   # mm, as the design's units
+           "component": [{"kind": "body", "length": 100, "diameter": 20, "thickness": 1, "density": 700}],
+           "fins": [{**fin, "span": 20, "root_chord": 30, "tip_chord": 10, "sweep": 10, "position": 160}]}
+    datas = [{**data, "fins": [{**fin, "count": 3 + i % 4, "span": 30 + 2 * i}]} for i in range(2 * N)]
+    datas += [{**data, "fins": [{"kind": "elliptical", "count": 3, "root_chord": 50, "span": 20 + i,
+                                 "thickness": 2, "material": "balsa"}]} for i in range(3)]
+    datas += [{**data, "tube_fins": [tube]}, {**data, "pod": [pod]}]
+    chunk = [design.from_dict(d, str(path), path.parent) for d in datas]
+    alone = [design.from_dict(d, str(path), path.parent) for d in datas]
+    assert chunk[-1].pods and chunk[-2].tube_fins
+    chunk[3] = alone[3] = None
+    held = assert_as_alone(chunk, alone)
+    assert held == 2 * N - 1 + 1 + 2   # the trapezoids, the tube-fin one's, the pod rocket's two; not the ellipses
+
+
+def test_the_chunk_rows_are_the_variants_rows_alone():
+    """``sweep.chunk_rows`` (with the fill) against ``variant_row`` of each variant with nothing kept."""
+    path = EXAMPLES / "alpha.toml"
+    data = tomllib.loads(path.read_text())
+    datas = [vary.apply(data, [vary.parse_path("fins[0].span")], [f"{30 + 3 * i} mm"]) for i in range(N)]
+    datas.append(vary.apply(data, [vary.parse_path("fins[0].span")], ["-5 mm"]))   # a variant that fails
+    options = sweep.SweepOptions()
+    forget()
+    together = sweep.chunk_rows(datas, str(path), options)
+    alone = []
+    for d in datas:
+        forget()
+        alone.append(sweep.variant_row(d, str(path), options))
+    assert "error" in alone[-1] and [set(r) for r in together] == [set(r) for r in alone]
+    for a, b in zip(together, alone):
+        for key in b:
+            assert same(a[key], b[key]), key
+
+
+def test_planform_rows_are_planform_s_to_the_last_bit():
+    """Random convex and non-convex outlines of 4 to 9 points, each row's planform and LE sweep as alone."""
+    rng = np.random.default_rng(7)
+    for points in (5, 6, 9):
+        outlines = []
+        for _ in range(20):
+            y = np.sort(rng.random(points - 2)) * 0.05
+            x = rng.random(points - 2) * 0.04 + y * rng.random()
+            outlines.append(np.vstack([[0.0, 0.0], np.column_stack([x, y]), [0.06, 0.0]]))
+        rows = np.stack(outlines)
+        for p, found, sweep_found in zip(rows, geometry.planform_rows(rows), drag.le_sweep_cos2_rows(rows)):
+            if found is not None:
+                assert found == geometry.planform(p)
+            if sweep_found is not None:
+                forget()
+                assert sweep_found == drag._le_sweep_cos2(tuple(map(tuple, p.tolist())))
+
+
+def test_an_outline_without_area_is_left_alone():
+    rows = np.array([[[0.0, 0.0], [0.05, 0.0], [0.02, 0.0]]] * 3)
+    assert geometry.planform_rows(rows) == [None] * 3
+
+
+def test_polygon_moments_of_few_corners_in_plain_floats_are_numpy_s():
+    rng = np.random.default_rng(3)
+    for corners in range(3, geometry.SEQUENTIAL_SUM):
+        for _ in range(200):
+            p = rng.random((corners, 2)) * 10.0 ** rng.integers(-3, 1)
+            assert geometry.polygon_moments(p) == geometry._polygon_moments_arrays(p)
+    flat = np.array([[0.0, 0.0], [1.0, 0.0], [2.0, 0.0]])
+    with np.errstate(all="ignore"):
+        assert np.isnan(geometry.polygon_moments(flat)[1])
