@@ -2,8 +2,8 @@
 
 The independent numbers are the one-outline code's: the same variant built afresh, with nothing kept (the
 chunk's results dropped, the by-value caches cleared), its drag model and vehicle built alone. The chunk's
-must be them to 1e-12 relative (here, to the last bit); what the chunk leaves (a group too small, a failed
-variant) is worked out alone.
+must be them to 1e-12 relative (here, to the last bit; another CPU's vector code may round a row's sums apart);
+what the chunk leaves (a group too small, a failed variant) is worked out alone.
 """
 from __future__ import annotations
 
@@ -121,7 +121,7 @@ def test_the_chunk_rows_are_the_variants_rows_alone():
             assert same(a[key], b[key]), key
 
 
-def test_planform_rows_are_planform_s_to_the_last_bit():
+def test_planform_rows_are_planform_s():
     """Random convex and non-convex outlines of 4 to 9 points, each row's planform and LE sweep as alone."""
     rng = np.random.default_rng(7)
     for points in (5, 6, 9):
@@ -133,10 +133,10 @@ def test_planform_rows_are_planform_s_to_the_last_bit():
         rows = np.stack(outlines)
         for p, found, sweep_found in zip(rows, geometry.planform_rows(rows), drag.le_sweep_cos2_rows(rows)):
             if found is not None:
-                assert found == geometry.planform(p)
+                assert same(found, geometry.planform(p))
             if sweep_found is not None:
                 forget()
-                assert sweep_found == drag._le_sweep_cos2(tuple(map(tuple, p.tolist())))
+                assert same(sweep_found, drag._le_sweep_cos2(tuple(map(tuple, p.tolist()))))
 
 
 def test_an_outline_without_area_is_left_alone():
@@ -149,7 +149,9 @@ def test_polygon_moments_of_few_corners_in_plain_floats_are_numpy_s():
     for corners in range(3, geometry.SEQUENTIAL_SUM):
         for _ in range(200):
             p = rng.random((corners, 2)) * 10.0 ** rng.integers(-3, 1)
-            assert geometry.polygon_moments(p) == geometry._polygon_moments_arrays(p)
+            found, arrays = geometry.polygon_moments(p), geometry._polygon_moments_arrays(p)
+            assert same(tuple(map(float, found)), tuple(map(float, arrays)))
+            assert all(type(a) is type(b) for a, b in zip(found, arrays))
     flat = np.array([[0.0, 0.0], [1.0, 0.0], [2.0, 0.0]])
     with np.errstate(all="ignore"):
         assert np.isnan(geometry.polygon_moments(flat)[1])
