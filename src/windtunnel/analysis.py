@@ -153,6 +153,8 @@ def without_unassessed(row: dict, rocket, missing=None) -> dict:
     """``row`` of flat names (``launch_cg``, ``cp``, ``burnout_margin_cal``) with ``missing`` where an incomplete
     ``rocket`` has no number (``unassessed_keys``), as analyze --json has null: a configuration's row, a study's."""
     keys = unassessed_keys(rocket)
+    if not keys:   # a complete rocket has a number everywhere (a new dict, as the one below)
+        return dict(row)
     kept = {path.replace(".", "_") for path in measured_keys(rocket)}
     return {k: missing if k not in kept and any(k == key or k.endswith("_" + key) for key in keys) else v
             for k, v in row.items()}

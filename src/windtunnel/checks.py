@@ -99,10 +99,9 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     # no flight of it says anything (Rocket.flies_whole).
     rail = rail_exit_into(extras, rocket, rail_length, launch_cg, vehicle) if rocket.flies_whole else None
     env = analysis.envelope
-    if env is not None:
-        env = replace(env, wind_limit=wind_limit)
-        if rail is not None:
-            env = with_rail_exit(env, rail.cg, rail.speed)
+    if env is not None:   # (one copy of it: with the rail exit, or with the wind limit alone)
+        env = with_rail_exit(env, rail.cg, rail.speed, wind_limit) if rail is not None else \
+            replace(env, wind_limit=wind_limit)
     a = replace(analysis, extras=extras, envelope=env)
     # The flight assumes nose-first flight, which a rocket unstable at rail exit does not fly.
     nose_first = rail is not None and (rocket.incomplete or rail.margin_calibers >= 0)
@@ -483,9 +482,10 @@ def _average_thrust(motor, t_end: float) -> float:
     """The mean thrust over [0, t_end] (trapezoids through every curve point)."""
     if t_end <= 0:
         return float(motor.thrust_at(0.0))
-    t = np.array(sorted({0.0, t_end, *(k for k in motor.time if k < t_end)}))   # np.unique of them, without its cost
-    f = motor.thrust_at(t)
-    return float(np.sum(0.5 * (f[1:] + f[:-1]) * (t[1:] - t[:-1])) / t_end)
+    t = sorted({0.0, t_end, *(k for k in motor.time if k < t_end)})   # np.unique of them, without its cost
+    f = motor.thrust_at(t).tolist()
+    # a few trapezoids: summed on plain floats (numpy's sum of them agrees to rounding), without its overhead
+    return sum(0.5 * (f[i + 1] + f[i]) * (t[i + 1] - t[i]) for i in range(len(t) - 1)) / t_end
 
 
 def _stage_words(name: str, number: int) -> str:

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, replace
-from functools import lru_cache
+from functools import cached_property, lru_cache
 
 import numpy as np
 
@@ -55,19 +55,24 @@ class Envelope:
         found = [(getattr(s, attr), i, s.state) for i, s in enumerate(self.states) if getattr(s, attr) is not None]
         return min(found)[::2] if found else (None, None)   # ties: the earlier state
 
+    # (worked out once: the checks, the row and the JSON each ask them; a frozen envelope's states do not change)
+    @cached_property
+    def _limit(self) -> tuple[float | None, str | None]:
+        return self._smallest("alpha_limit")
+
     @property
     def alpha_limit(self) -> float | None:
         """The smallest angle, over the states, at which the margin falls below the required one (rad)."""
-        return self._smallest("alpha_limit")[0]
+        return self._limit[0]
 
-    @property
+    @cached_property
     def alpha_unstable(self) -> float | None:
         return self._smallest("alpha_unstable")[0]
 
     @property
     def governing(self) -> str | None:
         """The state whose margin falls below the required one first."""
-        return self._smallest("alpha_limit")[1]
+        return self._limit[1]
 
     def crosswind(self, alpha: float | None) -> float | None:
         """The crosswind at rail exit that gives angle of attack ``alpha``: W = V·tan α (inf when α is None)."""
@@ -104,13 +109,15 @@ def envelope(model, cgs: dict[str, float], required: float = 1.0, rail_speed: fl
                     wind_limit=wind_limit, model=model)
 
 
-def with_rail_exit(env: Envelope, cg: float, speed: float | None) -> Envelope:
-    """``env`` with the rail-exit state (its CG) added after the launch and the crosswind taken at its speed;
-    the other states stand as they are (the CP against α does not depend on the CG)."""
+def with_rail_exit(env: Envelope, cg: float, speed: float | None, wind_limit: float | None = None) -> Envelope:
+    """``env`` with the rail-exit state (its CG) added after the launch and the crosswind taken at its speed
+    (against ``wind_limit``, None: ``env``'s); the other states stand as they are (the CP against α does not
+    depend on the CG)."""
     rail, = _states(env.model, {"rail exit": cg}, env.required)
     kept = [s for s in env.states if s.state != "rail exit"]
     states = (*(s for s in kept if s.state == "launch"), rail, *(s for s in kept if s.state != "launch"))
-    return replace(env, states=states, rail_speed=speed)
+    return replace(env, states=states, rail_speed=speed,
+                   wind_limit=env.wind_limit if wind_limit is None else wind_limit)
 
 
 def _states(model, cgs: dict[str, float], required: float) -> tuple[StateEnvelope, ...]:

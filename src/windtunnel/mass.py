@@ -37,10 +37,13 @@ def combine(parts) -> MassProperties:
     """Parallel-axis sum of parts. A group with no mass has no CG: NaN, never a position (a 0 would read as the
     nose tip); a caller that can meet one asks ``mass > 0`` first."""
     parts = [p for p in parts if p.mass > 0]
-    mass = sum(p.mass for p in parts)
+    mass = moment = 0   # summed in the parts' order, as sum() sums them (from the int 0)
+    for p in parts:
+        mass += p.mass
+        moment += p.mass * p.cg
     if mass <= 0:
         return MassProperties(0.0, math.nan, 0.0)
-    cg = sum(p.mass * p.cg for p in parts) / mass
+    cg = moment / mass
     inertia = sum(p.inertia + p.mass * (p.cg - cg) ** 2 for p in parts)
     return MassProperties(mass, cg, inertia)
 

@@ -68,7 +68,7 @@ def cg_at(rocket: Rocket, t, launch_cg: float | None = None, parts=None) -> np.n
 def _point(rocket: Rocket, what: str, i: int, t, mach, speed, altitude, q, launch_cg, parts) -> FlightPoint:
     from ..aero.barrowman import barrowman
     cp = barrowman(rocket, float(mach[i])).cp
-    cg = float(cg_at(rocket, np.array([t[i]]), launch_cg, parts)[0])
+    cg = float(cg_at(rocket, t[i], launch_cg, parts))   # (at one instant: no array of one around it)
     return FlightPoint(what=what, time=float(t[i]), mach=float(mach[i]), speed=float(speed[i]),
                        altitude=float(altitude[i]), dynamic_pressure=float(q[i]), cg=cg, cp=cp,
                        margin_calibers=(cp - cg) / rocket.reference_diameter)

@@ -40,8 +40,9 @@ def analysis_row(result) -> dict:
            "warning_count": len(result.warnings)}
     env = result.envelope
     if env is not None:   # how far off the wind it may fly (envelope.py), as analyze's envelope gives it
-        row.update(envelope_alpha_limit_deg=_deg(env.alpha_limit),
-                   envelope_alpha_unstable_deg=_deg(env.alpha_unstable), envelope_max_crosswind=env.max_crosswind)
+        limit = env.alpha_limit   # (its max_crosswind is the crosswind there)
+        row.update(envelope_alpha_limit_deg=_deg(limit),
+                   envelope_alpha_unstable_deg=_deg(env.alpha_unstable), envelope_max_crosswind=env.crosswind(limit))
     rail = result.extras.get("rail_exit")
     if rail:
         row.update(rail_exit_speed=rail["speed"], rail_exit_margin_cal=rail["margin_cal"])
