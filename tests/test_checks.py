@@ -299,3 +299,19 @@ def test_a_rail_no_longer_than_the_aft_guide_stands_above_the_tail_is_named():
     longer = assess(windtunnel.analyze(rocket), rail_length=1.1 * reach)
     assert not any("never guides it" in c.message for c in longer.checks)
     assert not any("never guides it" in line for line in longer.extras["summary_lines"])
+
+
+def test_an_analysis_changed_is_the_one_replace_makes():
+    """``analysis.changed``, the assessment's cheap copy, gives the Analysis ``dataclasses.replace`` gives, leaves the
+    one it is given as it was, and refuses a field an Analysis does not have."""
+    import dataclasses
+
+    from windtunnel.analysis import changed
+    a = windtunnel.analyze(windtunnel.load(EXAMPLES / "alpha.toml"))
+    new = changed(a, verdict="marginal", ready="go")
+    assert type(new) is type(a) and new == dataclasses.replace(a, verdict="marginal", ready="go")
+    assert all(getattr(new, f.name) is getattr(a, f.name) for f in dataclasses.fields(a)
+               if f.name not in ("verdict", "ready"))
+    assert (a.verdict, a.ready) != ("marginal", "go")
+    with pytest.raises(TypeError):
+        changed(a, no_such_field=1)

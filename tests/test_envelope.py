@@ -136,3 +136,19 @@ def test_fine_grids_evaluated_together_give_each_grid_alone():
         assert together.to_dict() == alone.to_dict()
     assert COARSE[-1] == math.pi / 2
     assert result.extras["cp_high_alpha"] == float(model.cp(np.array([math.pi / 2]))[0])
+
+
+def test_rail_exit_added_with_a_wind_limit_is_the_envelope_of_that_limit():
+    """``with_rail_exit`` given a wind limit is the envelope with the rail exit added and that limit set (checks.assess
+    makes the one copy), the smallest angles worked out once as they are asked again."""
+    import dataclasses
+
+    import windtunnel
+    from windtunnel.envelope import with_rail_exit
+    env = windtunnel.analyze(windtunnel.load(EXAMPLES / "alpha.toml")).envelope
+    cg = env.states[0].cg + 0.004
+    added = with_rail_exit(env, cg, 14.0, 5.0)
+    assert added.to_dict() == with_rail_exit(dataclasses.replace(env, wind_limit=5.0), cg, 14.0).to_dict()
+    assert added.wind_limit == 5.0 and with_rail_exit(env, cg, 14.0).wind_limit == env.wind_limit
+    assert (added.alpha_limit, added.governing, added.alpha_unstable) == \
+        (added._smallest("alpha_limit")[0], added._smallest("alpha_limit")[1], added._smallest("alpha_unstable")[0])

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import math
 from collections import Counter
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field, fields, replace
 
 from . import mass as mass_mod
 from . import stability
@@ -95,6 +95,23 @@ class Analysis:
         if r.unrecognised:   # along no one body's axis there is no CP or caliber, as the terminal shows none
             out.update({key: None for key in UNRECOGNISED_NULL if key in out})
         return plain(out)
+
+
+_FIELDS = frozenset(f.name for f in fields(Analysis))
+
+
+def changed(analysis: Analysis, **changes) -> Analysis:
+    """``dataclasses.replace(analysis, **changes)`` without ``__init__`` run again over every field (an assessment
+    copies its analysis a few times, each variant of a sweep as often): an ``Analysis`` has no ``__post_init__``
+    and no field left out of ``__init__``, so its fields copied with ``changes`` are the same new Analysis."""
+    if type(analysis) is not Analysis:   # a subclass's or a stand-in's own ways: replace's
+        return replace(analysis, **changes)
+    unknown = changes.keys() - _FIELDS
+    if unknown:
+        raise TypeError(f"Analysis has no field {', '.join(sorted(unknown))}")
+    new = object.__new__(Analysis)
+    new.__dict__.update(analysis.__dict__, **changes)
+    return new
 
 
 # What a mesh of no one body (two side by side, a cube) cannot have: its own volume, mass and CG stay.

@@ -89,6 +89,7 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     shared with ``add_max_mach`` (the rail phase is then flown once for both); every flight here flies in
     its air, the standard air at sea level without one. ``unflown``: why a staged design's flight is not flown
     (a stage of unknown mass alone, ``staging.unflown``): its recovery is then not assessed, not the stack's."""
+    from .analysis import changed
     from .flight.rail import rail_exit_into
     from .plausibility import review
 
@@ -102,7 +103,7 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     if env is not None:   # (one copy of it: with the rail exit, or with the wind limit alone)
         env = with_rail_exit(env, rail.cg, rail.speed, wind_limit) if rail is not None else \
             replace(env, wind_limit=wind_limit)
-    a = replace(analysis, extras=extras, envelope=env)
+    a = changed(analysis, extras=extras, envelope=env)
     # The flight assumes nose-first flight, which a rocket unstable at rail exit does not fly.
     nose_first = rail is not None and (rocket.incomplete or rail.margin_calibers >= 0)
     # The recovery facts from the flight in the wind when there is one (rigid, in the day's air), else from a
@@ -136,7 +137,7 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
         a.extras["flight_facts"] = _facts(flight, offset, staged is not None)
     if staged is not None:
         a.extras["staged_flight"] = staged   # for with_configurations: the last upper stage's own burn
-    return replace(a, checks=tuple(checks), ready=ready)
+    return changed(a, checks=tuple(checks), ready=ready)
 
 
 def with_configurations(analysis, configs):

@@ -155,6 +155,7 @@ def add_max_mach(analysis, rail_length: float = 1.0, launch_cg: float | None = N
     ``flight``: a ``Flight`` already flown (a dispersion sample's, in its wind), whose own max-Mach and max-q
     points are taken instead of flying the powered flight again. ``vehicle``: as for ``powered_flight``."""
     from .. import stability
+    from ..analysis import changed
     rocket = analysis.rocket
     if rocket.motor is None:
         return analysis
@@ -175,7 +176,7 @@ def add_max_mach(analysis, rail_length: float = 1.0, launch_cg: float | None = N
         except ValueError as exc:   # the CP at that Mach is outside what the method covers for this rocket
             analysis.extras["max_mach"] = analysis.extras["max_q"] = None
             lines.append(f"margin at max Mach ({mach.max():.2f}): not assessed: {exc}")
-            return replace(analysis, verdict="incomplete", reason=(
+            return changed(analysis, verdict="incomplete", reason=(
                 f"Cannot assess the margin in flight at Mach {mach.max():.2f}: {exc}."))
     analysis.extras["max_mach"] = fastest.to_dict()
     analysis.extras["max_q"] = hardest.to_dict()
@@ -195,4 +196,4 @@ def add_max_mach(analysis, rail_length: float = 1.0, launch_cg: float | None = N
                   (hardest.margin_calibers, f"at max q (Mach {hardest.mach:.2f})")]
     governing, when = min(candidates, key=lambda pair: pair[0])
     word, reason = stability.verdict(governing, analysis.thresholds, when)
-    return replace(analysis, verdict=word, reason=reason)
+    return changed(analysis, verdict=word, reason=reason)
