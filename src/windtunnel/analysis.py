@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import math
 from collections import Counter
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field, fields, replace
 
 from . import mass as mass_mod
 from . import stability
@@ -97,6 +97,23 @@ class Analysis:
         return plain(out)
 
 
+_FIELDS = frozenset(f.name for f in fields(Analysis))
+
+
+def changed(analysis: Analysis, **changes) -> Analysis:
+    """``dataclasses.replace(analysis, **changes)`` without ``__init__`` run again over every field (an assessment
+    copies its analysis a few times, each variant of a sweep as often): an ``Analysis`` has no ``__post_init__``
+    and no field left out of ``__init__``, so its fields copied with ``changes`` are the same new Analysis."""
+    if type(analysis) is not Analysis:   # a subclass's or a stand-in's own ways: replace's
+        return replace(analysis, **changes)
+    unknown = changes.keys() - _FIELDS
+    if unknown:
+        raise TypeError(f"Analysis has no field {', '.join(sorted(unknown))}")
+    new = object.__new__(Analysis)
+    new.__dict__.update(analysis.__dict__, **changes)
+    return new
+
+
 # What a mesh of no one body (two side by side, a cube) cannot have: its own volume, mass and CG stay.
 UNRECOGNISED_NULL = ("cn_alpha", "cp", "cp_high_alpha", "reference_diameter", "memo_rule_ok")
 
@@ -153,6 +170,8 @@ def without_unassessed(row: dict, rocket, missing=None) -> dict:
     """``row`` of flat names (``launch_cg``, ``cp``, ``burnout_margin_cal``) with ``missing`` where an incomplete
     ``rocket`` has no number (``unassessed_keys``), as analyze --json has null: a configuration's row, a study's."""
     keys = unassessed_keys(rocket)
+    if not keys:   # a complete rocket has a number everywhere (a new dict, as the one below)
+        return dict(row)
     kept = {path.replace(".", "_") for path in measured_keys(rocket)}
     return {k: missing if k not in kept and any(k == key or k.endswith("_" + key) for key in keys) else v
             for k, v in row.items()}

@@ -89,6 +89,7 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     shared with ``add_max_mach`` (the rail phase is then flown once for both); every flight here flies in
     its air, the standard air at sea level without one. ``unflown``: why a staged design's flight is not flown
     (a stage of unknown mass alone, ``staging.unflown``): its recovery is then not assessed, not the stack's."""
+    from .analysis import changed
     from .flight.rail import rail_exit_into
     from .plausibility import review
 
@@ -99,11 +100,10 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     # no flight of it says anything (Rocket.flies_whole).
     rail = rail_exit_into(extras, rocket, rail_length, launch_cg, vehicle) if rocket.flies_whole else None
     env = analysis.envelope
-    if env is not None:
-        env = replace(env, wind_limit=wind_limit)
-        if rail is not None:
-            env = with_rail_exit(env, rail.cg, rail.speed)
-    a = replace(analysis, extras=extras, envelope=env)
+    if env is not None:   # (one copy of it: with the rail exit, or with the wind limit alone)
+        env = with_rail_exit(env, rail.cg, rail.speed, wind_limit) if rail is not None else \
+            replace(env, wind_limit=wind_limit)
+    a = changed(analysis, extras=extras, envelope=env)
     # The flight assumes nose-first flight, which a rocket unstable at rail exit does not fly.
     nose_first = rail is not None and (rocket.incomplete or rail.margin_calibers >= 0)
     # The recovery facts from the flight in the wind when there is one (rigid, in the day's air), else from a
@@ -137,7 +137,7 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
         a.extras["flight_facts"] = _facts(flight, offset, staged is not None)
     if staged is not None:
         a.extras["staged_flight"] = staged   # for with_configurations: the last upper stage's own burn
-    return replace(a, checks=tuple(checks), ready=ready)
+    return changed(a, checks=tuple(checks), ready=ready)
 
 
 def with_configurations(analysis, configs):
@@ -483,9 +483,10 @@ def _average_thrust(motor, t_end: float) -> float:
     """The mean thrust over [0, t_end] (trapezoids through every curve point)."""
     if t_end <= 0:
         return float(motor.thrust_at(0.0))
-    t = np.array(sorted({0.0, t_end, *(k for k in motor.time if k < t_end)}))   # np.unique of them, without its cost
-    f = motor.thrust_at(t)
-    return float(np.sum(0.5 * (f[1:] + f[:-1]) * (t[1:] - t[:-1])) / t_end)
+    t = sorted({0.0, t_end, *(k for k in motor.time if k < t_end)})   # np.unique of them, without its cost
+    f = motor.thrust_at(t).tolist()
+    # a few trapezoids: summed on plain floats (numpy's sum of them agrees to rounding), without its overhead
+    return sum(0.5 * (f[i + 1] + f[i]) * (t[i + 1] - t[i]) for i in range(len(t) - 1)) / t_end
 
 
 def _stage_words(name: str, number: int) -> str:
