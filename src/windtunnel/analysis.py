@@ -109,8 +109,8 @@ def changed(analysis: Analysis, **changes) -> Analysis:
     unknown = changes.keys() - _FIELDS
     if unknown:
         raise TypeError(f"Analysis has no field {', '.join(sorted(unknown))}")
-    new = object.__new__(Analysis)
-    new.__dict__.update(analysis.__dict__, **changes)
+    new = object.__new__(Analysis)   # its fields alone: nothing worked out from the old ones comes along
+    new.__dict__.update({name: analysis.__dict__[name] for name in _FIELDS}, **changes)
     return new
 
 
