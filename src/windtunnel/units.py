@@ -107,7 +107,8 @@ def parse(value, kind: str, default_unit: str) -> float:
         return _finite(float(value) * table[default_unit], value)
     if not isinstance(value, str):
         raise UnitError(f"expected a {kind} (a number or a string such as \"24 mm\"), got {value!r}")
-    refuse_decimal_comma(value)
+    if "," in value:   # (a number written with a comma has one; most have none)
+        refuse_decimal_comma(value)
     match = _QUANTITY.match(value)
     if not match:
         raise UnitError(f"{value!r} is not a number with a unit (such as \"24.8 mm\")")

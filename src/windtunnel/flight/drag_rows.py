@@ -49,6 +49,7 @@ class DragRows:
         self.base_area = _rows([m.base_area for m in models])
         self.nose_pressure = _rows([m.nose_pressure for m in models])
         self.given = _rows([m.given for m in models])
+        self.any_given = bool(self.given.any())   # none: adding the zeros is left out (x + 0.0 is x)
         # per part: (its numbers, the models) arrays, shaped (parts, numbers, models)
         self.friction = _stack([k.friction for k in ks], 2)                                  # (R_s limit, area)
         self.edges = _stack([[(le, te) for _, le, te in m.fin_edges] for m in models], 2)
@@ -82,7 +83,11 @@ class DragRows:
             turbulent = rough_factor = 1.0 - 0.1 * m2   # m ** 2: numpy squares it, m * m
         else:
             turbulent, rough_factor = _compressibility(m)
-        cf = np.where(reynolds < 1e4, 1.48e-2, 1.0 / (1.50 * np.log(reynolds) - 5.6) ** 2) * turbulent
+        cf = 1.0 / (1.50 * np.log(reynolds) - 5.6) ** 2
+        low = reynolds < 1e4
+        if np.count_nonzero(low):   # the where only where it picks something (a launch's first steps)
+            cf = np.where(low, 1.48e-2, cf)
+        cf = cf * turbulent
         # max(cf, limit) × area per group (where the limit is NaN, so is cf: both of a NaN Mach), summed in order
         terms = [np.maximum(rough * rough_factor, cf) * area for rough, area in self.friction]
         friction = sum(terms[1:], terms[0]) if terms else 0.0
@@ -102,8 +107,10 @@ class DragRows:
                 out = out + lug_pressure * annulus
                 if bore:   # drag.lug_cd_area: Hagen–Poiseuille below LAMINAR_PIPE, else Swamee–Jain
                     re_d = np.maximum(reynolds * re_scale, 1.0)
-                    f = np.where(re_d < LAMINAR_PIPE, 64.0 / re_d,
-                                 0.25 / np.log10(eps + 5.74 / re_d ** 0.9) ** 2)
+                    f = 0.25 / np.log10(eps + 5.74 / re_d ** 0.9) ** 2
+                    laminar = re_d < LAMINAR_PIPE
+                    if np.count_nonzero(laminar):
+                        f = np.where(laminar, 64.0 / re_d, f)
                     out = out + f * darcy
         if len(self.buttons):   # drag.button_cd_area each (OpenRocket RailButtonCalc)
             buttons = 0.0
@@ -125,7 +132,8 @@ class DragRows:
                 lo, hi = values[i - 1, cols], values[i, cols]
                 w = (m - grid[i - 1]) / (grid[i] - grid[i - 1])
                 nose = np.where(fast, self.nose_pressure + lo + w * (hi - lo), self.nose_pressure)
-        return out / self.reference_area + nose + self.given, bad
+        cd = out / self.reference_area + nose
+        return (cd + self.given if self.any_given else cd), bad
 
 
 def _compressibility(m):

@@ -82,6 +82,8 @@ class _Table:
             raise InputError(file, where, f"expected a table, got {data!r}")
         self.data, self.where, self.file = data, where, file
         self.length_unit, self.mass_unit = length_unit, mass_unit
+        if data.keys() <= allowed:   # (the usual case, checked at once; else the first unknown key is named)
+            return
         for key in data:
             if key not in allowed:
                 near = difflib.get_close_matches(key, sorted(allowed), n=1)
@@ -351,7 +353,8 @@ def from_dict(data: dict, file: str = "<design>", base: Path = Path("."), stage:
     table, length_unit, mass_unit = _tables(data, file)
     body = body_of(data, table, file)
     partial = Rocket(name="", body=tuple(body))
-    return Rocket(name=top.text("name", Path(file).stem), body=tuple(body), **parts(data, table, base, partial, file),
+    name = top.text("name") if "name" in data else Path(file).stem
+    return Rocket(name=name, body=tuple(body), **parts(data, table, base, partial, file),
                   finish=top.text("finish", choices=FINISHES),
                   fin_section=top.text("fin_section", choices=FIN_SECTIONS),
                   source=file, length_unit=length_unit, mass_unit=mass_unit, incomplete=_incomplete(data, file))
@@ -367,7 +370,6 @@ def body_of(data: dict, table, file: str, where: str = "", x: float = 0.0, lower
         raise InputError(file, where + "component", "missing: each stage needs its own body ([[stage.component]] "
                                                     "tables)" if where else "missing: a design needs at least a "
                                                     "nose cone ([[component]] kind = \"nose\")")
-    from ..plausibility import units_missing
     try:
         tables = tuple(table(c, f"{where}component[{i}]", COMPONENT_KEYS) for i, c in enumerate(raw_components))
         body = list(kept_parts.part(_body, tables, x, False, lower))
@@ -375,9 +377,11 @@ def body_of(data: dict, table, file: str, where: str = "", x: float = 0.0, lower
         lengths = [c["length"] for c in raw_components if isinstance(c.get("length"), (int, float))
                    and not isinstance(c["length"], bool) and math.isfinite(c["length"])]
         if metres and lengths and min(lengths) > 0:   # a size out of range in a file read in
-            units_missing(sum(lengths), file)                        # metres: the missing unit is the slip
+            from ..plausibility import units_missing   # metres: the missing unit is the slip
+            units_missing(sum(lengths), file)
         raise
     if metres:   # every number was read in metres: a size no rocket has means another unit
+        from ..plausibility import units_missing
         units_missing(body[-1].x1, file)
     return body
 
@@ -632,11 +636,14 @@ def _motor(t: _Table, base: Path, rocket_length: float) -> MotorMount:
         state = None
     if state is None:   # (or a file that changed a moment ago)
         return _read_motor(t, base, rocket_length)
-    return kept_parts.part(_read_motor, t, base, rocket_length, state)
+    # the folder by its name: a sweep's variant brings a new Path of it, slower to hash and compare than a string
+    return kept_parts.part(_read_motor, t, str(base), rocket_length, state)
 
 
-def _read_motor(t: _Table, base: Path, rocket_length: float, _file_state=None) -> MotorMount:
-    """The ``[motor]`` table read (``_file_state``: what ``_motor`` keeps it by, unread here)."""
+def _read_motor(t: _Table, base: Path | str, rocket_length: float, _file_state=None) -> MotorMount:
+    """The ``[motor]`` table read in the folder ``base`` (``_file_state``: what ``_motor`` keeps it by, unread
+    here)."""
+    base = Path(base)
     file_name, designation = t.text("file"), t.text("designation")
     if designation is not None and not designation.strip():
         raise t.error("designation", "is empty (give a motor such as \"C6-5\")")
