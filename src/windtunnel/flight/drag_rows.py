@@ -58,12 +58,14 @@ class DragRows:
                                for m in models], 3)
         self.wave = _rows([m.nose_wave[1] for m in models]).T if self.grid is not None else None  # (Mach, models)
         self.unknown_wave = np.array([bool(m.unknown_wave) for m in models])
+        self.parts = _parts(self)
 
     def take(self, rows) -> "DragRows":
         """The rows ``rows`` (an index array) of every array."""
         out = object.__new__(DragRows)
         for name, value in vars(self).items():
             setattr(out, name, value[..., rows] if isinstance(value, np.ndarray) and name != "grid" else value)
+        out.parts = _parts(out)
         return out
 
     def cd(self, mach, reynolds):
@@ -89,12 +91,13 @@ class DragRows:
             cf = np.where(low, 1.48e-2, cf)
         cf = cf * turbulent
         # max(cf, limit) × area per group (where the limit is NaN, so is cf: both of a NaN Mach), summed in order
-        terms = [np.maximum(rough * rough_factor, cf) * area for rough, area in self.friction]
+        friction_parts, edge_parts, lug_parts = self.parts
+        terms = [np.maximum(rough * rough_factor, cf) * area for rough, area in friction_parts]
         friction = sum(terms[1:], terms[0]) if terms else 0.0
         out = friction + stag * self.stagnation_area + base * self.base_area
         if self.sections:
             rounded_le = _rounded_le(m, m2, top) if self.rounded else 0.0
-            for section, (le_area, te_area) in zip(self.sections, self.edges):
+            for section, (le_area, te_area) in zip(self.sections, edge_parts):
                 if section == "square":
                     out = out + (stag * le_area + base * te_area)
                 elif section == "rounded":
@@ -103,7 +106,7 @@ class DragRows:
                     out = out + rounded_le * le_area
         if self.bores:
             lug_pressure = 0.7 * (stag + base)
-            for bore, (annulus, re_scale, eps, darcy) in zip(self.bores, self.lugs):
+            for bore, (annulus, re_scale, eps, darcy) in zip(self.bores, lug_parts):
                 out = out + lug_pressure * annulus
                 if bore:   # drag.lug_cd_area: Hagen–Poiseuille below LAMINAR_PIPE, else Swamee–Jain
                     re_d = np.maximum(reynolds * re_scale, 1.0)
@@ -134,6 +137,12 @@ class DragRows:
                 nose = np.where(fast, self.nose_pressure + lo + w * (hi - lo), self.nose_pressure)
         cd = out / self.reference_area + nose
         return (cd + self.given if self.any_given else cd), bad
+
+
+def _parts(rows: DragRows) -> tuple:
+    """The friction groups', fin edges' and lugs' numbers of ``rows`` as tuples of per-row arrays, made once (a
+    step's ``cd`` would make each array's views anew, looping over it)."""
+    return tuple(tuple(map(tuple, parts)) for parts in (rows.friction, rows.edges, rows.lugs))
 
 
 def _compressibility(m):

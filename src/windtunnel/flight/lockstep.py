@@ -103,7 +103,9 @@ def _rail_rhs(fleet: Fleet, ux, uz):
         vel = y[2] * ux + y[3] * uz
         d, bad = fleet.drag_force(np.abs(vel), y[1])
         a = (f - np.copysign(d, vel)) / m - G0 * uz
-        a = np.where((vel <= 0.0) & (a < 0.0) & (y[0] * ux + y[1] * uz <= 1e-9), 0.0, a)   # on the pad
+        resting = vel <= 0.0
+        if np.count_nonzero(resting):   # (a row may be on the pad: none is, past the first steps)
+            a = np.where(resting & (a < 0.0) & (y[0] * ux + y[1] * uz <= 1e-9), 0.0, a)   # on the pad
         return np.array([vel * ux, vel * uz, a * ux, a * uz]), bad
     return rhs
 
@@ -115,8 +117,11 @@ def _free_rhs(fleet: Fleet, ux0, uz0):
         speed = np.hypot(vx, vz)
         d, bad = fleet.drag_force(speed, y[1])
         moving = speed > 1e-9
-        ux, uz = np.where(moving, vx / speed, ux0), np.where(moving, vz / speed, uz0)
-        k = np.where(moving | (f > 0), (f - d) / m, 0.0)
+        if np.count_nonzero(moving) == len(speed):   # every row moving: each where would pick its first
+            ux, uz, k = vx / speed, vz / speed, (f - d) / m
+        else:
+            ux, uz = np.where(moving, vx / speed, ux0), np.where(moving, vz / speed, uz0)
+            k = np.where(moving | (f > 0), (f - d) / m, 0.0)
         return np.array([vx, vz, k * ux, k * uz - G0]), bad
     return rhs
 
