@@ -325,8 +325,10 @@ def _climbs(fleet: Fleet, members, dt: float) -> list:
         dv = accel * dt                                                               # eq. 29
         ds = (speed + 0.5 * dv) * dt                                                  # eq. 31
         turn = (np.abs(speed) > G0 * dt) & ~on_rail if railed else np.abs(speed) > G0 * dt
-        if np.count_nonzero(turn):                                                    # eqs. 34–35
-            theta = np.where(turn, np.maximum(theta + -G0 * cos_t * dt / speed, -math.pi / 2), theta)
+        turning = np.count_nonzero(turn)
+        if turning:                                                                   # eqs. 34–35
+            turned = np.maximum(theta + -G0 * cos_t * dt / speed, -math.pi / 2)
+            theta = turned if turning == len(turn) else np.where(turn, turned, theta)
             sin_t, cos_t = np.sin(theta), np.cos(theta)
         speed = speed + dv                                                            # eq. 30
         s = s + ds
@@ -347,11 +349,13 @@ def _climbs(fleet: Fleet, members, dt: float) -> list:
         if burnout_at < 0 and t >= burn_time:
             burnout_at = i
         higher = h > z_top
-        z_top, z_arg = np.where(higher, h, z_top), np.where(higher, i, z_arg)
-        top = alive & (apogee_at < 0) & (vz < 0.0) & (0.0 <= vz_before)
-        if railed:   # off the rail every row has its exit
-            top &= exit_at >= 0
+        np.copyto(z_top, h, where=higher)   # (z_top and z_arg are this loop's own: changed in place)
+        np.copyto(z_arg, i, where=higher)
+        top = (vz < 0.0) & (0.0 <= vz_before)   # turned over in this step (then: still looking, off the rail)
         if np.count_nonzero(top):
+            top &= alive & (apogee_at < 0)
+            if railed:   # off the rail every row has its exit
+                top &= exit_at >= 0
             for j in np.flatnonzero(top):
                 apogee_at[j] = i
                 stop[j] = climbs[ids[j]][2](ts[z_arg[j]])
