@@ -286,3 +286,19 @@ def test_a_recovery_flight_whose_drag_refuses_is_left_to_fly():
     assert kept == [i != 4 for i in range(N)]
     with pytest.raises(ValueError, match="a test's refusal"):
         fly(rockets[4], launches[4], method="memo", dt=FLIGHT_STEP, vehicle=vehicles[4], recovery_only=True)
+
+
+@pytest.mark.parametrize("reynolds", [(1e2, 1e8), (1e2, 5e3), (2e5, 1e8)], ids=["mixed", "all-low", "all-high"])
+def test_the_stacked_drag_is_each_row_s_scalar_drag(reynolds):
+    """DragRows.cd row by row against DragModel.cd: rows below Re 1e4 (the laminar plate's friction) and with a lug's
+    pipe flow laminar beside rows without, all of one kind, and the rows a group keeps (take)."""
+    from windtunnel.flight.drag_rows import DragRows
+    models = [vehicle_of(r, Launch().atmosphere).drag
+              for r in variants(EXAMPLES / "alpha.toml", "fins[0].span", [f"{30 + k} mm" for k in range(N)])]
+    rows = DragRows(models)
+    rng = np.random.default_rng(3)
+    mach, re = rng.uniform(0.0, 0.8, N), np.exp(rng.uniform(*np.log(reynolds), N))
+    for keep in (np.arange(N), np.arange(0, N, 3)):
+        cd, bad = rows.take(keep).cd(mach[keep], re[keep])
+        assert bad is None
+        assert close(cd, [models[i].cd(float(mach[i]), float(re[i])) for i in keep])

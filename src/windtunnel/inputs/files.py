@@ -13,6 +13,7 @@ from __future__ import annotations
 import os
 import stat
 import time
+from functools import lru_cache
 from pathlib import Path
 
 from ..errors import InputError
@@ -50,11 +51,20 @@ def named_in(base: Path, name: str) -> Path:
     """The file a design file in the folder ``base`` names: relative to that folder, ``~`` as the home
     folder, and a Windows path's backslashes (``motors\\C6.eng``, written on Windows) as separators when
     that is the file there."""
+    if "\\" not in name and not name.startswith("~"):   # the path a function of the two names alone
+        return _joined(str(base), name)
     path = base / Path(name).expanduser()
     if "\\" not in name or path.exists():    # without a backslash the Windows reading is the same path
         return path
     windows = base / Path(name.replace("\\", "/")).expanduser()
     return windows if windows.exists() else path
+
+
+@lru_cache(maxsize=64)
+def _joined(base: str, name: str) -> Path:
+    """``Path(base) / name``, kept: each variant of a sweep names the same motor file in the same folder (a
+    ``Path`` is a frozen value)."""
+    return Path(base) / name
 
 
 # ns: a file changed this recently may change again within its clock's tick, leaving its times and size as they
