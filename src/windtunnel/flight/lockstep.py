@@ -103,7 +103,9 @@ def _rail_rhs(fleet: Fleet, ux, uz):
         vel = y[2] * ux + y[3] * uz
         d, bad = fleet.drag_force(np.abs(vel), y[1])
         a = (f - np.copysign(d, vel)) / m - G0 * uz
-        a = np.where((vel <= 0.0) & (a < 0.0) & (y[0] * ux + y[1] * uz <= 1e-9), 0.0, a)   # on the pad
+        resting = vel <= 0.0
+        if np.count_nonzero(resting):   # (a row may be on the pad: none is, past the first steps)
+            a = np.where(resting & (a < 0.0) & (y[0] * ux + y[1] * uz <= 1e-9), 0.0, a)   # on the pad
         return np.array([vel * ux, vel * uz, a * ux, a * uz]), bad
     return rhs
 
@@ -115,8 +117,11 @@ def _free_rhs(fleet: Fleet, ux0, uz0):
         speed = np.hypot(vx, vz)
         d, bad = fleet.drag_force(speed, y[1])
         moving = speed > 1e-9
-        ux, uz = np.where(moving, vx / speed, ux0), np.where(moving, vz / speed, uz0)
-        k = np.where(moving | (f > 0), (f - d) / m, 0.0)
+        if np.count_nonzero(moving) == len(speed):   # every row moving: each where would pick its first
+            ux, uz, k = vx / speed, vz / speed, (f - d) / m
+        else:
+            ux, uz = np.where(moving, vx / speed, ux0), np.where(moving, vz / speed, uz0)
+            k = np.where(moving | (f > 0), (f - d) / m, 0.0)
         return np.array([vx, vz, k * ux, k * uz - G0]), bad
     return rhs
 
@@ -320,8 +325,10 @@ def _climbs(fleet: Fleet, members, dt: float) -> list:
         dv = accel * dt                                                               # eq. 29
         ds = (speed + 0.5 * dv) * dt                                                  # eq. 31
         turn = (np.abs(speed) > G0 * dt) & ~on_rail if railed else np.abs(speed) > G0 * dt
-        if np.count_nonzero(turn):                                                    # eqs. 34–35
-            theta = np.where(turn, np.maximum(theta + -G0 * cos_t * dt / speed, -math.pi / 2), theta)
+        turning = np.count_nonzero(turn)
+        if turning:                                                                   # eqs. 34–35
+            turned = np.maximum(theta + -G0 * cos_t * dt / speed, -math.pi / 2)
+            theta = turned if turning == len(turn) else np.where(turn, turned, theta)
             sin_t, cos_t = np.sin(theta), np.cos(theta)
         speed = speed + dv                                                            # eq. 30
         s = s + ds
@@ -342,11 +349,13 @@ def _climbs(fleet: Fleet, members, dt: float) -> list:
         if burnout_at < 0 and t >= burn_time:
             burnout_at = i
         higher = h > z_top
-        z_top, z_arg = np.where(higher, h, z_top), np.where(higher, i, z_arg)
-        top = alive & (apogee_at < 0) & (vz < 0.0) & (0.0 <= vz_before)
-        if railed:   # off the rail every row has its exit
-            top &= exit_at >= 0
+        np.copyto(z_top, h, where=higher)   # (z_top and z_arg are this loop's own: changed in place)
+        np.copyto(z_arg, i, where=higher)
+        top = (vz < 0.0) & (0.0 <= vz_before)   # turned over in this step (then: still looking, off the rail)
         if np.count_nonzero(top):
+            top &= alive & (apogee_at < 0)
+            if railed:   # off the rail every row has its exit
+                top &= exit_at >= 0
             for j in np.flatnonzero(top):
                 apogee_at[j] = i
                 stop[j] = climbs[ids[j]][2](ts[z_arg[j]])
