@@ -2,8 +2,8 @@
 
 The independent number is the per-rocket code's: the same variant built afresh, its ``lateral_area`` worked out
 alone. The chunk's centroid, area and roll must be it to 1e-12 relative (here, to the last bit; another CPU's
-vector code may round a row's sums apart), and what the chunk does not cover (tube fins or pods, a failed variant, a fin slice off the root, a group
-too small) must be left to it.
+vector code may round a row's sums apart), and what the chunk does not cover (tube fins or pods, a failed
+variant, a fin slice off the root, a group too small) must be left to it.
 """
 from __future__ import annotations
 

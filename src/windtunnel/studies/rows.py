@@ -10,8 +10,8 @@ import math
 from ..analysis import without_unassessed
 
 # Every result column, in table order (a row holds those its study computed; the rest stay empty).
-ANALYSIS_COLUMNS = ("ready", "verdict", "failed_checks", "warned_checks", "min_margin_cal", "launch_margin_cal", "burnout_margin_cal",
-                    "at_max_mach_margin_cal", "at_max_q_margin_cal", "cp", "launch_cg", "burnout_cg", "launch_mass",
+ANALYSIS_COLUMNS = ("ready", "verdict", "failed_checks", "warned_checks", "min_margin_cal", "launch_margin_cal",
+                    "burnout_margin_cal", "at_max_mach_margin_cal", "at_max_q_margin_cal", "cp", "launch_cg", "burnout_cg", "launch_mass",
                     "lateral_area_centroid", "memo_rule_ok", "envelope_alpha_limit_deg",
                     "envelope_alpha_unstable_deg", "envelope_max_crosswind", "warning_count", "incomplete")
 RAIL_COLUMNS = ("rail_exit_speed", "rail_exit_margin_cal")
