@@ -29,9 +29,10 @@ def run_chunk(text: str, file: str, paths: tuple[str, ...], variants: list[tuple
 
 
 def chunk_rows(datas: list[dict], file: str, options: SweepOptions) -> list[dict]:
-    """``variant_row`` of each design data in ``datas``: every variant's rocket and vehicle built first, the
-    flights its checks need flown for the whole chunk at once (flight/lockstep.py), then each assessed as
-    ``variant_row`` assesses it alone, finding its flights flown."""
+    """``variant_row`` of each design data in ``datas``: every variant's rocket built first; what the chunk's
+    variants can work out together as arrays (their fins' planforms, lateral areas, and the flights the checks
+    need: flight/drag_chunk.py, aero/lateral_chunk.py, flight/lockstep.py) kept where the per-variant code
+    finds it; then each assessed as ``variant_row`` assesses it alone."""
     from ..aero import lateral_chunk
     from ..checks import FLIGHT_STEP
     from ..flight import drag_chunk
