@@ -121,7 +121,12 @@ class FinSet:
 
     def fin_angles(self, extra_roll: float = 0.0) -> np.ndarray:
         """Roll angle of each fin's span direction, rad."""
-        return self.roll + extra_roll + 2.0 * math.pi * np.arange(self.count) / self.count
+        return span_angles(self.count, self.roll, extra_roll)
+
+
+def span_angles(count: int, roll: float, extra_roll: float = 0.0) -> np.ndarray:
+    """The span directions of ``count`` evenly spaced fins, the first at ``roll``, turned by ``extra_roll``, rad."""
+    return roll + extra_roll + 2.0 * math.pi * np.arange(count) / count
 
 
 @dataclass(frozen=True)

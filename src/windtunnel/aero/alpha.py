@@ -33,7 +33,7 @@ from functools import cached_property
 import numpy as np
 
 from .. import geometry, kept
-from ..model import Rocket
+from ..model import Rocket, span_angles
 from .barrowman import Barrowman, barrowman, of_part
 
 SOURCES = {
@@ -205,18 +205,17 @@ class AlphaModel:
         return sum((t.cn(a) * t.cp(a) for t in self.terms), np.zeros_like(a))
 
     @cached_property
-    def _body(self) -> tuple[int, tuple]:
-        """How many of the terms lead with the body's own (potential and crossflow, before any fin's), and the
-        numbers their CN and CP are of: the key their sums on a shared grid are kept by (``_body_sums``)."""
-        n = next((i for i, t in enumerate(self.terms) if t.term not in BODY_TERMS), len(self.terms))
-        return n, tuple((t.term, t.cn_alpha, t.cn90, t.x0, t.x90, t.k, t.plate) for t in self.terms[:n])
+    def _body_lead(self) -> int:
+        """How many of the terms lead with the body's own (potential and crossflow, before any fin's): their sums
+        on a shared grid are kept by value (``_body_sums``)."""
+        return next((i for i, t in enumerate(self.terms) if t.term not in BODY_TERMS), len(self.terms))
 
     def cn_and_cp(self, alpha) -> tuple[np.ndarray, np.ndarray]:
         """CN and CP at α (rad, or ``Angles``); at α = 0 the CP is its limit, Barrowman's CP. On a shared grid
         CN may be read-only (the body's sums, kept)."""
         angles = alpha if isinstance(alpha, Angles) else Angles(alpha)
-        lead, key = self._body if angles.shared else (0, ())
-        cn, mom = _body_sums(self.terms[:lead], key, angles) if lead else _sums((), angles)
+        lead = self._body_lead if angles.shared else 0
+        cn, mom = _body_sums(self.terms[:lead], angles) if lead else _sums((), angles)
         cn, mom = _add_terms(cn, mom, self.terms[lead:], angles)
         lifting = cn > 0
         cp = np.where(lifting, mom / np.where(lifting, cn, 1.0), np.nan)
@@ -242,22 +241,13 @@ def _sums(terms: tuple, angles: Angles) -> tuple[np.ndarray, np.ndarray]:
     return _add_terms(np.zeros_like(a), np.zeros_like(a), terms, angles)
 
 
-_BODY_SUMS: dict = {}   # (a model's body key, shared Angles) → the body terms' (CN, CN·x) sums, ``_body_sums``'s
-
-
-def _body_sums(terms: tuple, key: tuple, angles: Angles) -> tuple[np.ndarray, np.ndarray]:
-    """``_sums`` of a model's leading body ``terms`` (their numbers ``key``) on a shared grid (hashed by
-    identity), kept by value: the fins' terms are added after them in the same order, so the totals are as if
-    summed at once. Read-only."""
-    whose = (key, angles)
-    sums = _BODY_SUMS.get(whose)
-    if sums is None:
-        if len(_BODY_SUMS) >= 512:
-            _BODY_SUMS.clear()
-        sums = _sums(terms, angles)
-        for array in sums:
-            array.setflags(write=False)
-        _BODY_SUMS[whose] = sums
+@kept.by_value(512)
+def _body_sums(terms: tuple, angles: Angles) -> tuple[np.ndarray, np.ndarray]:
+    """``_sums`` of a model's leading body ``terms`` on a shared grid (hashed by identity), kept by value: the fins'
+    terms are added after them in the same order, so the totals are as if summed at once. Read-only."""
+    sums = _sums(terms, angles)
+    for array in sums:
+        array.setflags(write=False)
     return sums
 
 
@@ -361,22 +351,14 @@ def _projected_planform(fins, rolls) -> list[float]:
     """The fins' planform area as the 90° crossflow sees it at each extra roll (outline convention: a fin at
     ψ = 0 from the view's vertical is seen flat), before the body or the other fins hide any of it."""
     area = geometry.fin_planform(fins).area
-    return [area * _abs_cos_sum(fins, float(r)) for r in rolls]
+    return [area * _abs_cos_sum(fins.count, fins.roll, float(r)) for r in rolls]
 
 
-_ABS_COS_SUMS: dict = {}   # (count, own roll, extra roll) → Σ |cos ψ|, ``_abs_cos_sum``'s
-
-
-def _abs_cos_sum(fins, roll: float) -> float:
-    """Σ |cos ψ| over the fins at the extra ``roll``, kept by the fins' count and own roll, which are all their
-    angles depend on (``FinSet.fin_angles``): the same in every variant of a sweep of their outline."""
-    key = (fins.count, fins.roll, roll)
-    total = _ABS_COS_SUMS.get(key)
-    if total is None:
-        if len(_ABS_COS_SUMS) >= 1024:
-            _ABS_COS_SUMS.clear()
-        total = _ABS_COS_SUMS[key] = float(np.sum(np.abs(np.cos(fins.fin_angles(roll)))))
-    return total
+@kept.by_value(1024)
+def _abs_cos_sum(count: int, roll: float, extra_roll: float) -> float:
+    """Σ |cos ψ| over ``count`` fins (the first at ``roll``) at the ``extra_roll``: kept by those numbers, all their
+    angles depend on, so the same in every variant of a sweep of their outline."""
+    return float(np.sum(np.abs(np.cos(span_angles(count, roll, extra_roll)))))
 
 
 def _lifting_term(name, kind, term, cn_alpha, cn90, plate, x0, x90) -> Term:

@@ -13,9 +13,9 @@ from __future__ import annotations
 import os
 import stat
 import time
-from functools import lru_cache
 from pathlib import Path
 
+from .. import kept
 from ..errors import InputError
 from .file_kind import other_kind, without_bom
 
@@ -60,7 +60,7 @@ def named_in(base: Path, name: str) -> Path:
     return windows if windows.exists() else path
 
 
-@lru_cache(maxsize=64)
+@kept.by_value(64)
 def _joined(base: str, name: str) -> Path:
     """``Path(base) / name``, kept: each variant of a sweep names the same motor file in the same folder (a
     ``Path`` is a frozen value)."""
