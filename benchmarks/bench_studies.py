@@ -6,8 +6,9 @@ design (``studies.assess``: ``analyze`` plus, with a motor, the rail exit and th
 its verdict weighs), their rockets built beforehand: what the sweep adds is reading each variant with the
 design reader and making its row. ``analyze()`` alone is printed for reference.
 - in this process: the sweep's chunk function against the baseline, both in CPU time (robust on a shared
-  machine) and in wall time, interleaved, best of 3; and the checks' three flights of one chunk's variants,
-  flown in lock-step as the sweep flies them (flight/lockstep.py) against one by one;
+  machine) and in wall time, interleaved, best of 3, each on variants not seen before; and the checks' three
+  flights of one chunk's variants, flown in lock-step as the sweep flies them (flight/lockstep.py) against one
+  by one;
 - on a local cluster of 1 and 2 worker processes, counting their start-up, and on an already running
   2-process cluster (as with ``--scheduler``), in wall time against the baseline's wall time per worker;
 - the whole ``windtunnel sweep --workers 1`` command, cold.
@@ -123,31 +124,40 @@ def main() -> None:
     from windtunnel.inputs import design
     from windtunnel.studies import engine, vary
     from windtunnel.studies.assess import assess
-    from windtunnel.studies.sweep import SweepOptions, run_chunk
+    from windtunnel.studies.sweep import CHUNK, SweepOptions, run_chunk
 
     print(f"load average {os.getloadavg()[0]:.1f} on {engine.cores()} cores; {N} variants of {SPEC}")
     text = DESIGN.read_text()
     data = tomllib.loads(text)
-    v = vary.parse(SPEC, data, str(DESIGN))
-    items = [(i, (value,)) for i, value in enumerate(v.values)]
-    rockets = [design.from_dict(vary.apply(data, [v.steps], [value]), str(DESIGN), DESIGN.parent)
-               for value in v.values]
     options = SweepOptions()
 
-    def args(chunk):
-        return text, str(DESIGN), (v.path,), chunk, options
+    def study(shift: float):
+        """The sweep's variants with every span ``shift`` mm longer, and their rockets, built: each run works
+        variants it has not seen (the by-value caches and each rocket's ``kept`` would flatter a repeat)."""
+        v = vary.parse(SPEC.replace("30 mm", f"{30 + shift} mm").replace("60 mm", f"{60 + shift} mm"), data,
+                       str(DESIGN))
+        items = [(i, (value,)) for i, value in enumerate(v.values)]
+        rockets = [design.from_dict(vary.apply(data, [v.steps], [value]), str(DESIGN), DESIGN.parent)
+                   for value in v.values]
+        return v.path, items, rockets
 
-    def baseline():
+    def args_of(path):
+        return lambda chunk: (text, str(DESIGN), (path,), chunk, options)
+
+    def baseline(rockets):
         for r in rockets:
             assess(r)
 
+    def here(path, items):   # as the sweep command runs it with --workers 1
+        engine.run(run_chunk, args_of(path), items, workers=1, least=CHUNK, most=CHUNK)
+
+    path, items, rockets = study(0.0)
     static = clocks(lambda: [windtunnel.analyze(r) for r in rockets])
-
-    def here():
-        engine.run(run_chunk, args, items, workers=1)
-
-    baseline()
-    runs = [(clocks(baseline), clocks(here)) for _ in range(3)]
+    baseline(study(0.5)[2])   # warm: every import and table made once
+    runs = []
+    for k in range(3):
+        _, fresh, fresh_rockets = study(0.001 * (k + 1))
+        runs.append((clocks(lambda: baseline(fresh_rockets)), clocks(lambda: here(path, fresh))))
     a_cpu, a_wall = (min(base[k] for base, _ in runs) for k in (0, 1))
     s_cpu, s_wall = (min(sweep[k] for _, sweep in runs) for k in (0, 1))
     print(f"analyze() alone, per variant:           {static[0] / N * 1e3:6.3f} ms CPU   "
@@ -156,7 +166,8 @@ def main() -> None:
     print(f"sweep in this process, per variant:     {s_cpu / N * 1e3:6.3f} ms CPU   {s_wall / N * 1e3:6.3f} ms wall"
           f"   overhead {(s_cpu / a_cpu - 1) * 100:+.1f} % CPU, {(s_wall / a_wall - 1) * 100:+.1f} % wall"
           f"   (targets: < 20 %, < 1 ms/variant)")
-    flights(rockets, engine.chunked(items, 1)[0])
+    args = args_of(path)
+    flights(rockets, engine.chunked(items, 1, CHUNK, CHUNK)[0])
 
     def cluster(label, seconds):
         per = seconds / N
@@ -167,14 +178,15 @@ def main() -> None:
     for w in (1, 2):
         start = time.perf_counter()
         with engine._local(w) as client:
-            engine._on_cluster(client, run_chunk, args, engine.chunked(items, w, engine.MAX_CHUNK), lambda n: None)
+            engine._on_cluster(client, run_chunk, args, engine.chunked(items, w, CHUNK, CHUNK), lambda n: None)
         cluster(f"local cluster of {w}, with its start-up", time.perf_counter() - start)
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None,
                       silence_logs=40) as running, Client(running):
         address = running.scheduler_address
         engine.run(run_chunk, args, items[:20], scheduler=address)   # the workers import windtunnel once
+        unseen = [study(0.01 * (k + 1))[1] for k in range(2)]
         cluster("running cluster of 2 (--scheduler)", min(clocks(lambda: engine.run(
-            run_chunk, args, items, scheduler=address, least=engine.MAX_CHUNK))[1] for _ in range(2)))
+            run_chunk, args, fresh, scheduler=address, least=CHUNK, most=CHUNK))[1] for fresh in unseen))
     with tempfile.TemporaryDirectory() as folder:
         cli = [sys.executable, str(ROOT / "cli.py"), "sweep", str(DESIGN), "--vary", SPEC, "--workers", "1", "-o",
                str(Path(folder) / "sweep.csv")]

@@ -133,6 +133,7 @@ def test_chunks_no_smaller_than_asked_while_every_worker_has_one():
     assert [len(c) for c in engine.chunked(items[:100], 2, least=250)] == [50, 50]   # one for each worker
     assert len(engine.chunked(items, 16, least=250)) == 16   # a big cluster: no worker idle
     assert [x for c in engine.chunked(items[:999], 3, least=250) for x in c] == items[:999]
+    assert [len(c) for c in engine.chunked(items * 3, 2, least=1000, most=1000)] == [1000] * 3   # a sweep's
 
 
 def test_the_default_runs_a_short_study_here_without_a_cluster(run_cli, tmp_path, local_table, monkeypatch):

@@ -36,7 +36,7 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
     from ..inputs.design import read_toml_text
     from ..studies import engine, vary
     from ..studies.rows import columns
-    from ..studies.sweep import SweepOptions, run_chunk
+    from ..studies.sweep import CHUNK, FLOWN_CHUNK, SweepOptions, run_chunk
     from .fly import rail_length
 
     analyze_command.thresholds(min_margin, max_margin)   # 0 ≤ min < max, as analyze asks
@@ -76,11 +76,10 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
     grid = vary.grid(varies)
     items = [(i, tuple(v.values[j] for v, j in zip(varies, combo))) for i, combo in enumerate(grid)]
     paths = tuple(v.path for v in varies)
-    # Chunks as large as the progress bar allows while every worker has one: a chunk's variants are worked
-    # together (their flights in lock-step), cheaper per variant the more there are.
+    size = FLOWN_CHUNK if fly else CHUNK   # variants per task while every worker has one (studies/sweep.py)
     rows = engine.run(run_chunk, lambda chunk: (text, design, paths, chunk, options), items, workers=workers,
                       scheduler=scheduler, progress=not as_json, timeout=timeout, label="sweep",
-                      least=engine.MAX_CHUNK)
+                      least=size, most=size)
     for row, combo in zip(rows, grid):
         row.update({v.column: v.cell(j) for v, j in zip(varies, combo)})
     names = columns(rows, ("variant", *(v.column for v in varies)))

@@ -29,19 +29,19 @@ from contextlib import contextmanager
 from ..errors import InputError
 
 CHUNKS_PER_WORKER = 4       # a few chunks per worker balance the load; each chunk is one task
-MAX_CHUNK = 250             # variants per task, so the progress bar moves
+MAX_CHUNK = 250             # items per task unless a study asks otherwise, so the progress bar moves
 CLUSTER_START = 3.0         # s, about what starting and closing a local cluster of spawned processes costs
 
 
-def chunked(items: list, workers: int, least: int = 1) -> list[list]:
-    """``items`` in contiguous chunks: about CHUNKS_PER_WORKER per worker, at most MAX_CHUNK each, and none
-    under ``least`` (a study whose chunks cost less per item the larger they are: a sweep's flights in
-    lock-step) unless that would leave a worker without one."""
+def chunked(items: list, workers: int, least: int = 1, most: int = MAX_CHUNK) -> list[list]:
+    """``items`` in contiguous chunks: about CHUNKS_PER_WORKER per worker, at most ``most`` each, and none
+    under ``least`` (a study whose chunks cost less per item the larger they are: a sweep's variants worked
+    together) unless that would leave a worker without one."""
     if not items:
         return []
     workers = max(workers, 1)
     floor = min(least, math.ceil(len(items) / workers))
-    size = max(1, min(MAX_CHUNK, max(floor, math.ceil(len(items) / (CHUNKS_PER_WORKER * workers)))))
+    size = max(1, min(most, max(floor, math.ceil(len(items) / (CHUNKS_PER_WORKER * workers)))))
     return [items[i:i + size] for i in range(0, len(items), size)]
 
 
@@ -50,9 +50,10 @@ def cores() -> int:
 
 
 def run(fn, make_args, items: list, workers: int | None = None, scheduler: str | None = None,
-        progress: bool = False, timeout: float = 10.0, label: str = "study", least: int = 1) -> list:
-    """``fn(*make_args(chunk))`` over ``items`` in chunks (``chunked``'s, none under ``least`` items unless a
-    worker would have none), concatenated in order (one result per item)."""
+        progress: bool = False, timeout: float = 10.0, label: str = "study", least: int = 1,
+        most: int = MAX_CHUNK) -> list:
+    """``fn(*make_args(chunk))`` over ``items`` in chunks (``chunked``'s: at most ``most`` items, none under
+    ``least`` unless a worker would have none), concatenated in order (one result per item)."""
     from .. import limits
 
     if workers is not None:
@@ -66,8 +67,8 @@ def run(fn, make_args, items: list, workers: int | None = None, scheduler: str |
         if scheduler is not None:
             with _client(scheduler, timeout) as client:
                 n = len(client.scheduler_info(n_workers=-1)["workers"])
-                return _on_cluster(client, fn, make_args, chunked(items, n, least), advance)
-        chunks = chunked(items, size, least)
+                return _on_cluster(client, fn, make_args, chunked(items, n, least, most), advance)
+        chunks = chunked(items, size, least, most)
         if size == 1 or len(chunks) == 1:
             return _here(fn, make_args, chunks, advance)
         if workers is None:   # time the first chunk here; a cluster only when the rest is worth its start
@@ -76,7 +77,7 @@ def run(fn, make_args, items: list, workers: int | None = None, scheduler: str |
             rest = (time.perf_counter() - start) * (len(chunks) - 1)
             if rest < CLUSTER_START + rest / size:
                 return first + _here(fn, make_args, chunks[1:], advance)
-            chunks = chunked(items[len(first):], size, least)
+            chunks = chunked(items[len(first):], size, least, most)
             with _local(size) as client:
                 return first + _on_cluster(client, fn, make_args, chunks, advance)
         with _local(size) as client:

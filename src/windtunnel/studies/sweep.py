@@ -10,6 +10,12 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from .assess import Conditions
+from .collector import paused
+
+# Variants per task: a chunk's variants are worked together (their flights in lock-step, each step one numpy
+# operation over all of them), cheaper per variant the more there are; at about 1 ms each, a second per task.
+# Flown (--fly) each variant takes tens of ms: a chunk as small as the progress bar asks.
+CHUNK, FLOWN_CHUNK = 1000, 250
 
 
 @dataclass(frozen=True)
@@ -17,6 +23,7 @@ class SweepOptions(Conditions):
     fly: bool = False   # also fly each variant, as `windtunnel fly` flies it (the rigid body)
 
 
+@paused
 def run_chunk(text: str, file: str, paths: tuple[str, ...], variants: list[tuple[int, tuple]],
               options: SweepOptions) -> list[dict]:
     """Rows ``{"variant": i, **results}`` (or ``error``) for ``variants`` [(i, values in ``paths`` order)]."""
