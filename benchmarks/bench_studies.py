@@ -16,7 +16,8 @@ Dispersion (issue 15): 2,000 flights with wind and every build tolerance on loca
 processes (target: at least 1.7× faster with 2), their CPU time per flight in this process, and the whole
 ``windtunnel dispersion -n 1000`` command with wind (target: under 60 s on 2 cores).
 The machine's load average is printed first: on a busy machine the cluster times mean little.
-Run: ``python benchmarks/bench_studies.py`` (about five minutes on 2 cores; ``--dispersion`` for its part alone).
+Every bundled example's sweep per variant against its variants assessed one by one (``--examples`` alone).
+Run: ``python benchmarks/bench_studies.py`` (about six minutes on 2 cores; ``--dispersion`` for its part alone).
 """
 from __future__ import annotations
 
@@ -119,6 +120,51 @@ def flights(rockets, chunk) -> None:
           f"in lock-step, {one / len(chosen) * 1e3:6.3f} ms one by one ({one / lock:4.1f}× faster)")
 
 
+# Every bundled example, a 1,000-variant sweep of one of its fins' fields (a staged design's 40: each variant's
+# assessment flies it staged, as analyze does, ~50 ms)
+EXAMPLE_SWEEPS = [("alpha", "fins[0].span=30 mm:60 mm:1000"), ("big_vonkarman", "fins[0].span=60 mm:140 mm:1000"),
+                  ("four_fin_cone", "fins[0].span=20 mm:50 mm:1000"), ("freeform", "fins[0].thickness=1 mm:5 mm:1000"),
+                  ("supersonic", "fins[0].span=40 mm:80 mm:1000"), ("unstable", "fins[0].span=10 mm:70 mm:1000"),
+                  ("two_stage", "stage[0].fins[0].span=20 mm:60 mm:40")]
+
+
+def bundled() -> None:
+    """Each bundled example's sweep per variant, CPU in this process, against its variants assessed one by one
+    as analyze assesses them (a warm-up of 20 other variants first; every variant timed is one not seen before)."""
+    from windtunnel.inputs import design, design_stages
+    from windtunnel.studies import engine, vary
+    from windtunnel.studies.assess import assess, with_upper_stages
+    from windtunnel.studies.sweep import CHUNK, SweepOptions, run_chunk
+
+    for name, spec in EXAMPLE_SWEEPS:
+        path = EXAMPLES / f"{name}.toml"
+        text = path.read_text()
+        data = tomllib.loads(text)
+        v = vary.parse(spec, data, str(path))
+        n = len(v.values)
+
+        def args(chunk, field=v.path, text=text, path=path):
+            return text, str(path), (field,), chunk, SweepOptions()
+
+        def run(items):
+            return engine.run(run_chunk, args, items, workers=1, least=CHUNK, most=CHUNK)
+
+        run([(i, (f"{x} mm",)) for i, x in enumerate(range(71, 91))])   # warm
+        cpu = clocks(lambda: run([(i, (x,)) for i, x in enumerate(v.values)]))[0]
+        stages = len(data.get("stage", [])) or 1
+
+        def alone(value, data=data, path=path, stages=stages, steps=v.steps):   # analyze's assessment of it
+            varied = vary.apply(data, [steps], [value])
+            rocket = design.from_dict(varied, str(path), path.parent)
+            stack = design_stages.stack_of(varied, str(path), path.parent) if stages > 1 else None   # flown staged
+            return with_upper_stages(assess(rocket, stack=stack), stages,
+                                     lambda k: design.from_dict(varied, str(path), path.parent, stage=k))
+        values = [f"{float(x.split()[0]) * (1 + 1e-6)} mm" for x in v.values]   # others, not seen
+        base = clocks(lambda: [alone(x) for x in values])[0]
+        print(f"{name:<14} sweep {cpu / n * 1e3:6.3f} ms CPU/variant, one by one {base / n * 1e3:6.3f} ms "
+              f"(building included)   {n} variants of {spec.split('=')[0]}")
+
+
 def main() -> None:
     import windtunnel
     from windtunnel.inputs import design
@@ -195,6 +241,10 @@ def main() -> None:
 
 
 if __name__ == "__main__":
-    if "--dispersion" not in sys.argv:
-        main()
-    dispersion()
+    if "--examples" in sys.argv:
+        bundled()
+    else:
+        if "--dispersion" not in sys.argv:
+            main()
+            bundled()
+        dispersion()
