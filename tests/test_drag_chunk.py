@@ -68,8 +68,8 @@ def assert_as_alone(chunk: list, alone: list) -> int:
 
 SWEEPS = [("alpha", "fins[0].span", 10, 70), ("alpha", "fins[0].sweep", -20, 60),
           ("alpha", "fins[0].root_chord", 20, 90), ("four_fin_cone", "fins[0].span", 20, 50),
-          ("big_vonkarman", "fins[0].span", 60, 140), ("supersonic", "fins[0].span", 40, 80),
-          ("freeform", "fins[0].thickness", 2, 4)]
+          ("big_vonkarman", "fins[0].span", 60, 140), ("big_vonkarman", "fins[0].root_chord", 60, 140),
+          ("supersonic", "fins[0].span", 40, 80), ("freeform", "fins[0].thickness", 2, 4)]
 
 
 @pytest.mark.parametrize("name, field, low, high", SWEEPS)
@@ -155,3 +155,22 @@ def test_polygon_moments_of_few_corners_in_plain_floats_are_numpy_s():
     flat = np.array([[0.0, 0.0], [1.0, 0.0], [2.0, 0.0]])
     with np.errstate(all="ignore"):
         assert np.isnan(geometry.polygon_moments(flat)[1])
+
+
+def test_levels_cross_the_same_edges_only_in_the_same_order_among_the_vertices():
+    heights = np.array([[0.0, 1.0, 2.0, 1.5], [0.0, 2.0, 4.0, 3.0]])
+    assert geometry.same_crossings(heights, np.array([[0.5, 1.7], [1.0, 3.4]]))     # scaled together
+    assert not geometry.same_crossings(heights, np.array([[0.5, 1.7], [1.0, 2.9]]))  # a level past a vertex
+    assert not geometry.same_crossings(heights, np.array([[0.5, 1.5], [1.0, 3.0]]))  # a level on a vertex
+
+
+def test_many_vertices_crossed_differently_are_left_to_their_own_planform():
+    """An elliptical outline's 181 points, spans scaled (each row's levels cross the same edges: worked together,
+    each row's planform to the last bit) and then one row's vertex moved past a level (left alone: testing
+    every level against every edge would cost more than each row's planform)."""
+    t = np.linspace(0.0, np.pi, 181)
+    ellipse = np.column_stack([0.03 - 0.03 * np.cos(t), 0.05 * np.sin(t)])
+    rows = np.stack([ellipse * [1.0, 1.0 + 0.01 * i] for i in range(30)])
+    assert all(found == geometry.planform(p) for found, p in zip(geometry.planform_rows(rows), rows))
+    rows[5, 90, 1] *= 0.9
+    assert geometry.planform_rows(rows) == [None] * 30

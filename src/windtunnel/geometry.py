@@ -107,6 +107,25 @@ def _crossing_pairs(la: np.ndarray, lb: np.ndarray, lv: np.ndarray) -> tuple[np.
     return edge, order[np.arange(n.sum()) - np.repeat(np.cumsum(n) - n - first, n)]
 
 
+def same_crossings(heights: np.ndarray, levels: np.ndarray) -> bool:
+    """Whether in each row (n rows of vertex ``heights`` (n, P) and ``levels`` (n, L)) the same levels lie below
+    each vertex as in the first row, and none on it: then each level crosses the same edges in every row (the
+    order of vertices of about one height among themselves may differ: an ellipse's pairs, rounded apart)."""
+    if (heights == heights[0]).all() and (levels == levels[0]).all():
+        return True
+    n, p = heights.shape
+    both = np.concatenate([heights, levels], axis=1)
+    order = np.argsort(both, axis=1, kind="stable")
+    is_level = order >= p
+    ranked = np.take_along_axis(both, order, axis=1)
+    if ((ranked[:, 1:] == ranked[:, :-1]) & (is_level[:, 1:] != is_level[:, :-1])).any():   # a level on a vertex
+        return False
+    below = np.empty((n, p), dtype=np.intp)   # each vertex's count of levels under it
+    row, at = np.nonzero(~is_level)
+    below[row, order[row, at]] = np.cumsum(is_level, axis=1)[row, at]
+    return bool((below == below[0]).all())
+
+
 def _paired(out: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(starts, ends) of a level's crossings in order along the last axis (inf after the last): pairs of them,
     NaN where a slot has none."""
@@ -119,15 +138,16 @@ def slice_intervals_rows(points: np.ndarray, levels: np.ndarray, axis: int = 1) 
     """``slice_intervals`` of each row's polygon (``points`` (n, P, 2), every row's of P points) at its own
     ``levels`` (n, L): (starts, ends), each (n, L, k), with k the most slots of any row (a row's own fewer slots
     are followed by NaN ones, as empty as its own unused ones). Each crossing is worked out as
-    ``slice_intervals`` works it out, to the last bit. Where every row's levels and coordinates along ``axis``
-    are the same (a sweep of the span or the thickness), which edges each level crosses is found once."""
+    ``slice_intervals`` works it out, to the last bit. Where every row's levels fall among its vertices as the
+    first row's do (``same_crossings``: a sweep of the span, the chord or the thickness), which edges each level
+    crosses is found once."""
     other = 1 - axis
     a, b = points, np.concatenate([points[:, 1:], points[:, :1]], axis=1)
     la, lb, lv = a[..., axis], b[..., axis], np.asarray(levels, dtype=float)
     n, n_levels = lv.shape
-    if (la == la[0]).all() and (lv == lv[0]).all():
+    if same_crossings(la, lv):
         edge, level = _crossing_pairs(la[0], lb[0], lv[0])
-        t = (lv[0][level] - la[0][edge]) / (lb[0] - la[0])[edge]
+        t = (np.take(lv, level, axis=1) - np.take(la, edge, axis=1)) / np.take(lb - la, edge, axis=1)
         pos = np.take(a[..., other], edge, axis=1) + t * np.take(b[..., other] - a[..., other], edge, axis=1)
         count = np.bincount(level, minlength=n_levels)
         order = np.argsort(level, kind="stable")   # each level's crossings as a row of a table, inf after them
@@ -207,12 +227,18 @@ def _planform_of(outline: tuple) -> Planform:
     return found if found is not None else planform(np.asarray(outline, dtype=float))
 
 
+# Levels × edges of one row past which rows whose levels cross different edges are each left to ``planform``:
+# slice_intervals_rows then tests every level against every edge, for an elliptical fin's 181-point outline
+# (270 levels) 10× the cost of its own planform (which finds each edge's levels as a run of them).
+_DENSE_MOST = 2048
+
+
 def planform_rows(points: np.ndarray) -> list[Planform | None]:
     """``planform`` of each row's outline (``points`` (n, P, 2), every row's of P points), the same operations on
     rows (sums over the same contiguous last axis; minima and maxima, which do not round, in any order), so each is
     ``planform``'s to the last bit. None for a row left to ``planform`` alone: one with no root or tip vertex or no
-    area (where ``planform`` fails or warns), or one whose slices have fewer slots than its group's (its chord
-    summed over more slots)."""
+    area (where ``planform`` fails or warns), one whose slices have fewer slots than its group's (its chord
+    summed over more slots), and rows of many vertices whose levels cross different edges (``_DENSE_MOST``)."""
     points = np.asarray(points, dtype=float)
     out: list[Planform | None] = [None] * len(points)
     if points.ndim != 3 or not len(points) or not np.isfinite(points).all():
@@ -233,6 +259,8 @@ def _planform_rows(points: np.ndarray, y_sorted: np.ndarray, keep: np.ndarray, m
     n = len(points)
     lo, hi = y_sorted[:, :-1][keep].reshape(n, m), y_sorted[:, 1:][keep].reshape(n, m)
     ys = (lo[:, :, None] + (hi - lo)[:, :, None] * _G3_X[None, None, :]).reshape(n, -1)
+    if points.shape[1] * ys.shape[1] > _DENSE_MOST and not same_crossings(points[..., 1], ys):
+        return [None] * n   # slice_intervals_rows would test every level against every edge
     ws = ((hi - lo)[:, :, None] * _G3_W[None, None, :]).reshape(n, -1)
     starts, ends = slice_intervals_rows(points, ys, axis=1)
     lengths = ends - starts
