@@ -5,12 +5,16 @@ import math
 from collections import Counter
 from dataclasses import dataclass, field, fields, replace
 
+import numpy as np
+
 from . import mass as mass_mod
 from . import stability
+from .aero import tube_fins
+from .aero.alpha import kept_model
 from .aero.barrowman import Barrowman, barrowman
 from .aero.lateral import LateralArea, lateral_area
 from .aero.supersonic import MAX_MACH, SUBSONIC_END, SUPERSONIC_START
-from .envelope import Envelope
+from .envelope import Envelope, coarse_cp, envelope
 from .model import Rocket
 from .plain import plain
 
@@ -300,7 +304,6 @@ def analyze(rocket: Rocket, mach: float = 0.3, cg: float | None = None,
     extras, model = _alpha_extras(rocket, mach, aero, lateral, alpha)
     env = None
     if not rocket.incomplete:   # the margin against α, at launch and burnout (checks.assess adds rail exit)
-        from .envelope import envelope
         states = {"launch": launch.cg} if rocket.motor is None else {"launch": launch.cg, "burnout": burnout.cg}
         env = envelope(model, states, thresholds.stable)
     return Analysis(rocket=rocket, mach=mach, aero=aero, lateral=lateral, launch=launch, burnout=burnout,
@@ -324,7 +327,6 @@ def _few_fins(sets, roll: float) -> list[str]:
 
 
 def _tube_fin_warnings(rocket: Rocket) -> list[str]:
-    from .aero import tube_fins
     out = []
     for t in rocket.tube_fins:
         gap = tube_fins.separation(t)
@@ -340,14 +342,9 @@ def _tube_fin_warnings(rocket: Rocket) -> list[str]:
 def _alpha_extras(rocket: Rocket, mach: float, aero: Barrowman, lateral: LateralArea, alpha: float | None):
     """(extras, the α model): the high-α CP (at 90°, m from the tip) and, when asked, CP and CN at ``alpha``
     degrees (aero/alpha.py)."""
-    import numpy as np
-
-    from .aero.alpha import alpha_model
-    from .envelope import coarse_cp
-
     if alpha is not None and not 0 <= alpha <= 90:
         raise ValueError(f"angle of attack {alpha}° is outside 0–90°")
-    model = alpha_model(rocket, mach, aero=aero, lateral=lateral)
+    model = kept_model(rocket, mach, aero, lateral)
     out = {"cp_high_alpha": float(coarse_cp(model)[-1])}   # at 90°: the envelope's grid ends there, kept for it
     if alpha is not None:
         cn, cp = model.cn_and_cp(np.array([math.radians(alpha)]))

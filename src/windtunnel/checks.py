@@ -31,7 +31,15 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from . import kept, stability
+from .analysis import assessed, changed
 from .envelope import WIND_LIMIT, with_rail_exit
+from .flight.atmosphere import G0
+from .flight.ejection import first_delay, main_never_opens, main_set_above
+from .flight.rail import RAIL_SPEED_GUIDELINE, air_of, launch_in, rail_exit_into
+from .flight.results import DEPLOYMENT_SPEED_WARNING
+from .flight.vehicle import rail_short
+from .plausibility import review
+from .safety_code import classify
 
 THRUST_TO_WEIGHT_WARN = 5.0     # NAR / Tripoli practice: at least 5:1 for a straight climb off the rail
 DESCENT_WARN = 6.0              # m/s: above it a model is likely damaged on landing
@@ -89,10 +97,6 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     shared with ``add_max_mach`` (the rail phase is then flown once for both); every flight here flies in
     its air, the standard air at sea level without one. ``unflown``: why a staged design's flight is not flown
     (a stage of unknown mass alone, ``staging.unflown``): its recovery is then not assessed, not the stack's."""
-    from .analysis import changed
-    from .flight.rail import rail_exit_into
-    from .plausibility import review
-
     rocket = analysis.rocket
     # A copy to attach the rail exit to: the analysis given stays as it was.
     extras = {**analysis.extras, "summary_lines": list(analysis.extras.get("summary_lines", []))}
@@ -238,7 +242,6 @@ FLIGHT_STEP = 0.02   # s: the memo's fixed step; deployment speed within 0.4 m/s
 def _flight(rocket, rail_length: float, launch_cg, vehicle=None):
     """The flight to landing for the recovery checks (memo's fixed steps: no scipy; None if it cannot fly): its
     events and recovery figures only (the assessment's rail exit and max-Mach margins are its own)."""
-    from .flight.rail import launch_in
     from .flight.trajectory import fly
     try:
         return fly(rocket, launch_in(rail_length, vehicle), method="memo", dt=FLIGHT_STEP, launch_cg=launch_cg,
@@ -418,10 +421,6 @@ def _not_flown(value_text: str, limit_text: str, message: str) -> list[Check]:
 
 def _motor(a, rail, rail_length: float) -> list[Check]:
     """Rail-exit speed and thrust-to-weight (nothing without a motor but a note)."""
-    from .flight.atmosphere import G0
-    from .flight.rail import RAIL_SPEED_GUIDELINE
-    from .flight.vehicle import rail_short
-
     rocket = a.rocket
     if rocket.motor is None and rocket.motors_missing:   # named in the design: the reason says what to give
         return _not_flown("not flown", "a motor", _sentence(f"{rocket.no_motor_words}: {NOT_CHECKED} (give its thrust "
@@ -501,7 +500,6 @@ def _spent_stages(staged) -> list[Check]:
     classifies it. No stability verdict: a spent booster tumbles, or falls under its own recovery; what is
     checked is that it lands safely."""
     from .flight import spent
-    from .flight.results import DEPLOYMENT_SPEED_WARNING
     out, n = [], len(staged.phases) + 1
     for k, (p, (_, f, _), how) in enumerate(zip(staged.phases, staged.dropped, staged.descents)):
         name, who, land = f"spent_stage_{n - k}", f"The spent {_stage_words(p.stage, n - k)}", how.landing_speed
@@ -544,7 +542,6 @@ def _recovery(a, flight) -> list[Check]:
                       f"Nothing deploys before landing: it hits the ground at {flight.landing.speed:.0f} m/s.")]
     v = flight.deployment_speed
     main = flight.main_deployment
-    from .flight.ejection import first_delay, main_never_opens, main_set_above
     high = main_set_above(rocket, flight.ejection)   # it opens at once, beside the drogue: the long drift
     never = main_never_opens(rocket, flight.ejection, main)   # its deployment delay outlasts the fall
     rate = flight.descent_rate
@@ -623,7 +620,6 @@ def _descent(status: str, rate: float, message: str) -> Check:
 def _opening(a, name: str, v: float, said: str, advice: str | None) -> Check:
     """A canopy opening at ``v`` m/s: pass up to DEPLOYMENT_SPEED_WARNING, then warn; no-go above OPENING_NO_GO
     for a high-power rocket (above), with ``advice``: how to slow it first (None: a sentence after says)."""
-    from .flight.results import DEPLOYMENT_SPEED_WARNING
     if high_power(a.rocket, _lift_off_mass(a)) and v > OPENING_NO_GO:
         return Check(name, "fail", f"{v:.1f} m/s", f"≤ {OPENING_NO_GO:g} m/s", v, OPENING_NO_GO, "m/s",
                      f"{said}: a high-power rocket's canopy opening above {OPENING_NO_GO:g} m/s (100 ft/s) tears or "
@@ -636,7 +632,6 @@ def _opening(a, name: str, v: float, said: str, advice: str | None) -> Check:
 def _lift_off_mass(a) -> float | None:
     """The rocket's lift-off mass where analyze gives one (None: its mass missing, or the model not of the whole
     rocket: the parts modelled weigh less than it)."""
-    from .analysis import assessed
     return a.launch.mass if assessed(a.rocket, "launch.mass") else None
 
 
@@ -648,7 +643,6 @@ def high_power(rocket, launch_mass: float | None) -> bool:
 
 def _class_of(rocket, launch_mass: float | None):
     """``safety_code.classify``, kept with the rocket: the class check and each canopy opening's ask it alike."""
-    from .safety_code import classify
     return kept.on(rocket, ("safety_code", launch_mass), lambda: classify(rocket, launch_mass))
 
 
@@ -711,8 +705,6 @@ def _goal_parachute(a, rate: float) -> str:
     if rec.kind == "parachute" and rec.diameter > 0:
         d = rec.diameter * rate / DESCENT_GOAL
     else:   # a streamer: the parachute (nominal diameter, model.PARACHUTE_CD) of that weight at the goal rate
-        from .flight.atmosphere import G0
-        from .flight.rail import air_of
         from .model import PARACHUTE_CD
         rho = air_of(a.extras.get("site")).state(0.0).density   # at the ground of the site the flights flew at
         d = math.sqrt(8 * a.burnout.mass * G0 / (math.pi * rho * PARACHUTE_CD * DESCENT_GOAL**2))

@@ -167,7 +167,12 @@ def unweighed(rocket: Rocket, parts: list[Part] | None = None) -> str | None:
 
 
 def launch_and_burnout(rocket: Rocket) -> tuple[MassProperties, MassProperties, list[Part]]:
+    """The mass properties at launch and at burnout (kept with the rocket: a sweep chunk's envelopes ask their CGs
+    before the analysis does, envelope_chunk.py), and the structure's parts."""
     parts = structure_parts(rocket)
-    launch = at_time(rocket, None, parts)
-    burnout = at_time(rocket, rocket.motor.motor.burn_time, parts) if rocket.motor else launch
+
+    def make():
+        launch = at_time(rocket, None, parts)
+        return launch, at_time(rocket, rocket.motor.motor.burn_time, parts) if rocket.motor else launch
+    launch, burnout = kept.on(rocket, "launch and burnout", make)
     return launch, burnout, parts

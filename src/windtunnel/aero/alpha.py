@@ -210,6 +210,13 @@ class AlphaModel:
         on a shared grid are kept by value (``_body_sums``)."""
         return next((i for i, t in enumerate(self.terms) if t.term not in BODY_TERMS), len(self.terms))
 
+    @cached_property
+    def _kinds(self) -> tuple | None:
+        """Its terms' kinds in order, as ``cp_rows`` groups models (None: a term of another type than ``Term``)."""
+        if not all(type(t) is Term for t in self.terms):
+            return None
+        return tuple((t.term, t.k > 0) for t in self.terms)
+
     def cn_and_cp(self, alpha) -> tuple[np.ndarray, np.ndarray]:
         """CN and CP at α (rad, or ``Angles``); at α = 0 the CP is its limit, Barrowman's CP. On a shared grid
         CN may be read-only (the body's sums, kept)."""
@@ -424,6 +431,76 @@ def alpha_model(rocket: Rocket, mach: float = 0.3, coefficients: Coefficients = 
     terms += _tube_and_pod_terms(rocket, aero, roll, eta, c)
     return AlphaModel(terms=tuple(terms), reference_area=a_ref, reference_diameter=d, length=rocket.length,
                       mach=mach, coefficients=c, eta=eta, roll=roll, barrowman=aero)
+
+
+def kept_model(rocket: Rocket, mach: float, aero: Barrowman, lateral) -> AlphaModel:
+    """``alpha_model`` of ``rocket`` at ``mach`` with the analysis's ``aero`` (``barrowman`` at that Mach) and
+    ``lateral`` (``lateral_area``), kept with the rocket: a sweep chunk's pass makes it first (envelope_chunk.py)."""
+    return kept.on(rocket, ("alpha model", mach), lambda: alpha_model(rocket, mach, aero=aero, lateral=lateral))
+
+
+def cp_rows(models, angles: Angles) -> list[np.ndarray]:
+    """``model.cn_and_cp(angles)[1]`` of each of ``models`` (``AlphaModel``s), worked out together: those whose
+    terms are of the same kinds in the same order as rows of one array, each row by the same operations, in the
+    same order, as ``cn_and_cp`` on its model alone (elementwise: so to the last bit; its body terms' sums kept by
+    value are the same sums from 0, ``_body_sums``). A model of another type is worked out alone."""
+    out: list = [None] * len(models)
+    groups: dict = {}
+    for n, m in enumerate(models):
+        kinds = m._kinds if type(m) is AlphaModel else None
+        if kinds is None:
+            out[n] = m.cn_and_cp(angles)[1]
+        else:
+            groups.setdefault(kinds, []).append(n)
+    shape = angles.a.shape
+    for kinds, members in groups.items():
+        group = [models[n] for n in members]
+        cn, mom = np.zeros((len(group), *shape)), np.zeros((len(group), *shape))
+        for j in range(len(kinds)):
+            terms = [m.terms[j] for m in group]
+            term_cn = _rows_cn(terms, angles)
+            cn, mom = cn + term_cn, mom + term_cn * _rows_cp(terms, angles)
+        lifting = cn > 0
+        cp = np.where(lifting, mom / np.where(lifting, cn, 1.0), np.nan)
+        if angles.any_zero:
+            cp = np.where(angles.a == 0, np.array([m.cp0 for m in group])[:, None], cp)
+        for n, row in zip(members, cp):
+            out[n] = row
+    return out
+
+
+def _column(values) -> np.ndarray:
+    return np.array(values, dtype=float)[:, None]
+
+
+def _rows_cn(terms: list[Term], angles: Angles) -> np.ndarray:
+    """``Term._cn`` of terms of one kind (one each row), the same operations on columns of their numbers."""
+    a, s, t0 = angles.a, angles.s, terms[0]
+    if t0.term == "potential":
+        sin_2a, cos_half = angles.potential
+        cn = _column([0.5 * t.cn_alpha for t in terms]) * sin_2a * cos_half
+        return cn if angles.all_ahead else np.where(angles.ahead, cn, 0.0)
+    if t0.term == "crossflow":
+        return _column([t.cn90 for t in terms]) * s * s
+    if t0.k > 0:
+        shade = 1.0 - _column([1.0 - t.cn90 / t.plate for t in terms]) * s * s
+        return _column([t.plate for t in terms]) * np.tanh(_column([t.k for t in terms]) * s) \
+            / _column([math.tanh(t.k) for t in terms]) * shade
+    return _column([t.cn_alpha for t in terms]) * s * np.abs(np.cos(a)) + _column([t.cn90 for t in terms]) * s * s
+
+
+def _rows_cp(terms: list[Term], angles: Angles) -> np.ndarray:
+    """``Term._cp`` of terms of one kind (one each row): a column where it does not move with α (body terms)."""
+    t0 = terms[0]
+    if t0.term not in ("fin", "tube"):
+        return _column([t.x0 if t.term == "potential" else t.x90 for t in terms])
+    travel = angles.travel
+    x0, x90 = _column([t.x0 for t in terms]), _column([t.x90 for t in terms])
+    span = _column([t.x90 - t.x0 for t in terms])
+    x = x0 + span * travel
+    if angles.all_ahead:
+        return x
+    return np.where(angles.ahead, x, x90 + span * (1.0 - travel))
 
 
 def cp_vs_alpha(model: AlphaModel, alpha) -> AlphaCurve:

@@ -18,7 +18,9 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from .. import units
+from .. import mass, stability, units
+from ..aero.barrowman import barrowman
+from ..analysis import changed
 from ..model import Rocket
 from ..stability import Thresholds
 from . import drag as drag_mod
@@ -52,7 +54,6 @@ def cg_at(rocket: Rocket, t, launch_cg: float | None = None, parts=None) -> np.n
     structure's (``mass.structure_parts``) when already known; None: the rocket's own, their sum kept with it
     (each flight point asks it).
     """
-    from .. import mass
     structure = structure_sum(rocket) if parts is None else mass.combine(parts)
     t = np.asarray(t, dtype=float)
     if rocket.motor is None:
@@ -66,7 +67,6 @@ def cg_at(rocket: Rocket, t, launch_cg: float | None = None, parts=None) -> np.n
 
 
 def _point(rocket: Rocket, what: str, i: int, t, mach, speed, altitude, q, launch_cg, parts) -> FlightPoint:
-    from ..aero.barrowman import barrowman
     cp = barrowman(rocket, float(mach[i])).cp
     cg = float(cg_at(rocket, t[i], launch_cg, parts))   # (at one instant: no array of one around it)
     return FlightPoint(what=what, time=float(t[i]), mach=float(mach[i]), speed=float(speed[i]),
@@ -154,8 +154,6 @@ def add_max_mach(analysis, rail_length: float = 1.0, launch_cg: float | None = N
 
     ``flight``: a ``Flight`` already flown (a dispersion sample's, in its wind), whose own max-Mach and max-q
     points are taken instead of flying the powered flight again. ``vehicle``: as for ``powered_flight``."""
-    from .. import stability
-    from ..analysis import changed
     rocket = analysis.rocket
     if rocket.motor is None:
         return analysis

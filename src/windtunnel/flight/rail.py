@@ -11,6 +11,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .. import mass
+from ..aero.barrowman import barrowman
 from ..model import Rocket
 from .atmosphere import G0, Atmosphere
 from .vehicle import DIVERGED, Vehicle, direction, diverged, rail_rhs, rail_short, rk4_step, vehicle_of
@@ -117,7 +119,15 @@ def rail_exit(rocket: Rocket, launch: Launch = Launch(), drag=None, launch_cg: f
     state = rail_phase(v, launch)
     if state is None:
         return None
-    return rail_exit_state(rocket, v, state[0], state[1], direction(launch.angle)[1], launch_cg)
+    # kept on the vehicle with the rocket it is of (by identity): a sweep chunk's pass asks it first (its CG for the
+    # envelope, envelope_chunk.py), the assessment after
+    key = ("rail exit", *rail_key(v, launch)[1:], launch_cg)
+    found = v.kept.get(key)
+    if found is not None and found[0] is rocket:
+        return found[1]
+    exit_state = rail_exit_state(rocket, v, state[0], state[1], direction(launch.angle)[1], launch_cg)
+    v.kept[key] = (rocket, exit_state)
+    return exit_state
 
 
 def rail_phase(v: Vehicle, launch: Launch):
@@ -192,8 +202,6 @@ def _rail_rk4(v: Vehicle, length: float, ux: float, uz: float, h_max: float = RA
 
 def rail_exit_state(rocket: Rocket, v: Vehicle, t: float, y, uz: float, launch_cg: float | None) -> RailExit:
     """Speed, acceleration along the rail (``uz`` its vertical component), mass and margin at exit time ``t``."""
-    from .. import mass
-    from ..aero.barrowman import barrowman
     speed = math.hypot(y[2], y[3])
     d, mach = v.drag_force(speed, y[1], False)
     m = v.mass(t)

@@ -4,7 +4,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 
+from ..analysis import analyze
+from ..checks import assess as go_no_go
 from ..flight.atmosphere import Atmosphere
+from ..flight.max_mach import add_max_mach
+from ..stability import Thresholds
 
 
 @dataclass(frozen=True)
@@ -33,16 +37,10 @@ def assess(rocket, conditions: Conditions = Conditions(), vehicle=None, stack=No
     ``vehicle``: ``vehicle_for``'s, made beforehand (a sweep chunk's, its flights flown in lock-step).
     ``stack``: a design that flies staged, its staged flight's pieces (``inputs.staged.stack``): as analyze, its
     recovery checks are its staged flight's (its last upper stage's charge, not the stack's booster's)."""
-    from ..analysis import analyze
-    from ..stability import Thresholds
-
-    from ..checks import assess as go_no_go
-
     c = conditions
     result = analyze(rocket, mach=c.mach, thresholds=Thresholds(0.0, c.min_margin, c.max_margin))
     vehicle = vehicle or vehicle_for(rocket, c)
     if vehicle is not None:
-        from ..flight.max_mach import add_max_mach
         result = add_max_mach(result, c.rail_length, vehicle=vehicle)
     staged, unflown = staged_flight(stack, c) if stack is not None and vehicle is not None else (None, None)
     # the rail exit, envelope, checks and ready

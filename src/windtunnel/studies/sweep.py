@@ -9,7 +9,9 @@ import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 
-from .assess import Conditions
+from ..inputs import design, design_stages
+from .assess import Conditions, assess, vehicle_for, with_own_launch, with_upper_stages
+from .rows import analysis_row, failure, flight_row
 from .collector import paused
 
 # Variants per task: a chunk's variants are worked together (their flights in lock-step, each step one numpy
@@ -40,6 +42,7 @@ def chunk_rows(datas: list[dict], file: str, options: SweepOptions) -> list[dict
     variants can work out together as arrays (their fins' planforms, lateral areas, and the flights the checks
     need: flight/drag_chunk.py, aero/lateral_chunk.py, flight/lockstep.py) kept where the per-variant code
     finds it; then each assessed as ``variant_row`` assesses it alone."""
+    from .. import envelope_chunk
     from ..aero import lateral_chunk
     from ..checks import FLIGHT_STEP
     from ..flight import drag_chunk
@@ -53,6 +56,7 @@ def chunk_rows(datas: list[dict], file: str, options: SweepOptions) -> list[dict
     lateral_chunk.fill([b.rocket for b in built])   # every variant's lateral area, worked out together
     fly_ahead([(b.rocket, b.vehicle, launch_in(b.options.rail_length, b.vehicle)) for b in built
                if b.vehicle is not None], FLIGHT_STEP)
+    envelope_chunk.fill([(b.rocket, b.vehicle, b.options) for b in built if b.error is None])
     return [_row(b, file) for b in built]
 
 
@@ -74,9 +78,6 @@ class _Variant:
 
 def _build(data: dict, file: str, options: SweepOptions, with_vehicle: bool = True) -> _Variant:
     """A variant's rocket and (``with_vehicle``) its flights' vehicle, or the error that stops it."""
-    from ..inputs import design
-    from .assess import with_own_launch
-
     out = _Variant(data)
     try:
         out.launch = design.launch_table(data, file)
@@ -90,8 +91,6 @@ def _build(data: dict, file: str, options: SweepOptions, with_vehicle: bool = Tr
 
 def _add_vehicle(variant: _Variant) -> _Variant:
     """The built variant with its flights' vehicle (none for one that failed)."""
-    from .assess import vehicle_for
-
     if variant.error is None:
         try:
             variant.vehicle = vehicle_for(variant.rocket, variant.options)
@@ -102,10 +101,6 @@ def _add_vehicle(variant: _Variant) -> _Variant:
 
 def _row(variant: _Variant, file: str) -> dict:
     """A built variant's row: its assessment (with its vehicle's flights as they are kept), or its error."""
-    from ..inputs import design, design_stages
-    from .assess import assess, with_upper_stages
-    from .rows import analysis_row, failure, flight_row
-
     if variant.error is not None:
         return {"error": failure(variant.error)}
     data, options, rocket = variant.data, variant.options, variant.rocket

@@ -1,0 +1,109 @@
+"""A sweep chunk's envelope CP grids worked out together (envelope_chunk.py, aero.alpha.cp_rows) against each
+rocket's own.
+
+The independent numbers are the per-variant code's: the same variant built afresh and assessed alone. Every CP
+grid the chunk keeps must be that rocket's α model's own on the grid (to 1e-12 relative; here to the last bit,
+the rows being the same elementwise operations), and the assessment that finds them (its envelope, every check)
+the fresh twin's. What the chunk does not cover (a variant that fails, an incomplete one) is left to it.
+"""
+from __future__ import annotations
+
+import dataclasses
+import tomllib
+
+import numpy as np
+import pytest
+
+from windtunnel import envelope, envelope_chunk
+from windtunnel.aero.alpha import alpha_model, cp_rows
+from windtunnel.inputs import design
+from windtunnel.studies import assess, sweep, vary
+
+from conftest import EXAMPLES
+
+OPTIONS = sweep.SweepOptions()
+
+
+def datas(name: str, *fields) -> list[dict]:
+    """The design data of example ``name`` with (field, values) pairs varied together, value by value."""
+    data = tomllib.loads((EXAMPLES / f"{name}.toml").read_text())
+    steps = [vary.parse_path(f) for f, _ in fields]
+    return [vary.apply(data, steps, list(row)) for row in zip(*(values for _, values in fields))]
+
+
+def built(name: str, variants: list[dict]) -> list:
+    path = EXAMPLES / f"{name}.toml"
+    return [design.from_dict(d, str(path), path.parent) for d in variants]
+
+
+def assert_as_alone(rockets: list, twins: list, options=OPTIONS) -> list[int]:
+    """``fill`` over ``rockets``, each then assessed as a sweep assesses it, against its fresh twin assessed alone;
+    returns how many CP grids the chunk kept on each rocket's α model."""
+    vehicles = [assess.vehicle_for(r, options) for r in rockets]
+    envelope_chunk.fill([(r, v, options) for r, v in zip(rockets, vehicles)])
+    kept = []
+    for rocket, vehicle, twin in zip(rockets, vehicles, twins):
+        model = rocket.kept.get(("alpha model", options.mach))
+        grids = [key[1] for key in (model.kept if model is not None else ()) if key[0] == "envelope"]
+        if grids:
+            own = alpha_model(twin, options.mach)
+            for i in grids:
+                np.testing.assert_allclose(model.kept[("envelope", i)], own.cp(envelope._angles((i,))),
+                                           rtol=1e-12, atol=0)
+        kept.append(len(grids))
+        try:
+            a = assess.assess(rocket, options, vehicle).to_dict()
+        except ValueError as exc:
+            with pytest.raises(ValueError, match=str(exc)[:40]):
+                assess.assess(twin, options)
+            continue
+        b = assess.assess(twin, options).to_dict()
+        assert a["envelope"] == b["envelope"]
+        assert a["checks"] == b["checks"] and a["ready"] == b["ready"]
+    return kept
+
+
+def test_a_sweep_of_fin_spans_as_each_alone():
+    spans = datas("alpha", ("fins[0].span", [f"{v} mm" for v in np.linspace(10, 70, 12)]))
+    kept = assert_as_alone(built("alpha", spans), built("alpha", spans))
+    assert all(kept) and any(k >= 3 for k in kept)   # the coarse grid, and the fine grids of the crossings
+
+
+def test_a_chunk_of_mixed_structures():
+    """Fin counts 3 to 6 (rows of one kind of terms each), a variant with tube fins and one with pods (terms of
+    other kinds), one past the Mach range covered (it fails) and one the model cannot assess (no envelope)."""
+    counts = [3, 4, 5, 6, 2, 3]
+    fields = (("fins[0].count", counts), ("fins[0].span", [f"{v} mm" for v in np.linspace(20, 60, len(counts))]))
+    tube = {"count": 6, "length": 40, "diameter": 12, "thickness": 0.5, "position": 230, "material": "cardboard"}
+    variants = datas("four_fin_cone", *fields) + [{**datas("four_fin_cone", *fields)[0], "tube_fins": [tube]}]
+    rockets, twins = built("four_fin_cone", variants), built("four_fin_cone", variants)
+    pods = design.from_dict({"component": [{"kind": "nose", "length": 0.05, "diameter": 0.025, "density": 1000},
+                                           {"kind": "body", "length": 0.2, "diameter": 0.025, "thickness": 0.001,
+                                            "density": 1000}],
+                             "pod": [{"name": "side", "count": 2, "offset": 0.035, "position": 0.1,
+                                      "component": [{"kind": "body", "length": 0.1, "diameter": 0.02,
+                                                     "thickness": 0.001, "density": 700}]}]}).pods
+    rockets[1], twins[1] = dataclasses.replace(rockets[1], pods=pods), dataclasses.replace(twins[1], pods=pods)
+    unassessed = ("a part the model cannot assess (a test's)",)
+    rockets[2] = dataclasses.replace(rockets[2], incomplete=unassessed)
+    twins[2] = dataclasses.replace(twins[2], incomplete=unassessed)
+    kept = assert_as_alone(rockets, twins)
+    assert kept[2] == 0 and all(k for i, k in enumerate(kept) if i != 2)
+    fast = dataclasses.replace(OPTIONS, mach=9.0)   # past the Mach range: barrowman refuses, in the chunk too
+    assert assert_as_alone(rockets[:1], twins[:1], fast) == [0]
+
+
+def test_rows_of_models_of_different_kinds_are_each_model_s_own():
+    """cp_rows over models of several kinds of terms, on a grid with α = 0 (the CP there its limit) and on one of
+    reversed flow beyond 90° (the terms mirrored), each row as the model's own cn_and_cp."""
+    spans = datas("four_fin_cone", ("fins[0].count", [3, 4, 2, 4]), ("fins[0].span", ["20 mm", "30 mm", "40 mm",
+                                                                                      "50 mm"]))
+    models = [alpha_model(r) for r in built("four_fin_cone", spans)]
+    for alpha in (np.radians(np.arange(0.0, 91.0, 5.0)), np.radians(np.linspace(80.0, 170.0, 7))):
+        for row, model in zip(cp_rows(models, alpha_angles(alpha)), models):
+            np.testing.assert_array_equal(row, model.cp(alpha))
+
+
+def alpha_angles(alpha):
+    from windtunnel.aero.alpha import Angles
+    return Angles(alpha)
