@@ -37,8 +37,8 @@ def built(name: str, variants: list[dict]) -> list:
 
 
 def assert_as_alone(rockets: list, twins: list, options=OPTIONS) -> list[int]:
-    """``fill`` over ``rockets``, each then assessed as a sweep assesses it, against its fresh twin assessed alone;
-    returns how many CP grids the chunk kept on each rocket's α model."""
+    """``fill`` over ``rockets``, each then assessed as a sweep assesses it (its envelope's states, each check),
+    against its fresh twin assessed alone; returns how many CP grids the chunk kept on each rocket's α model."""
     vehicles = [assess.vehicle_for(r, options) for r in rockets]
     envelope_chunk.fill([(r, v, options) for r, v in zip(rockets, vehicles)])
     kept = []
@@ -52,14 +52,17 @@ def assert_as_alone(rockets: list, twins: list, options=OPTIONS) -> list[int]:
                                            rtol=1e-12, atol=0)
         kept.append(len(grids))
         try:
-            a = assess.assess(rocket, options, vehicle).to_dict()
+            x = assess.assess(rocket, options, vehicle)
         except ValueError as exc:
             with pytest.raises(ValueError, match=str(exc)[:40]):
                 assess.assess(twin, options)
             continue
-        b = assess.assess(twin, options).to_dict()
+        y = assess.assess(twin, options)
+        a, b = x.to_dict(), y.to_dict()
         assert a["envelope"] == b["envelope"]
         assert a["checks"] == b["checks"] and a["ready"] == b["ready"]
+        for s, t in zip(*(z.envelope.states if z.envelope else () for z in (x, y))):
+            np.testing.assert_allclose(s.margin, t.margin, rtol=1e-12, atol=0)
     return kept
 
 

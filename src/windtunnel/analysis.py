@@ -114,7 +114,8 @@ def changed(analysis: Analysis, **changes) -> Analysis:
     if unknown:
         raise TypeError(f"Analysis has no field {', '.join(sorted(unknown))}")
     new = object.__new__(Analysis)   # its fields alone: nothing worked out from the old ones comes along
-    new.__dict__.update({name: analysis.__dict__[name] for name in _FIELDS}, **changes)
+    old = analysis.__dict__
+    new.__dict__.update(old if len(old) == len(_FIELDS) else {name: old[name] for name in _FIELDS}, **changes)
     return new
 
 

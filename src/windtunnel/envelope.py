@@ -16,7 +16,7 @@ is refined on a fine grid inside its bracket, so the whole envelope costs a few 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from functools import cached_property, lru_cache
 
 import numpy as np
@@ -116,13 +116,25 @@ def with_rail_exit(env: Envelope, cg: float, speed: float | None, wind_limit: fl
     rail, = _states(env.model, {"rail exit": cg}, env.required)
     kept = [s for s in env.states if s.state != "rail exit"]
     states = (*(s for s in kept if s.state == "launch"), rail, *(s for s in kept if s.state != "launch"))
-    return replace(env, states=states, rail_speed=speed,
-                   wind_limit=env.wind_limit if wind_limit is None else wind_limit)
+    # (made afresh, as ``replace`` makes it, without its overhead: no cached property of the old one comes along)
+    return type(env)(alpha=env.alpha, required=env.required, states=states, rail_speed=speed,
+                     wind_limit=env.wind_limit if wind_limit is None else wind_limit, model=env.model)
+
+
+def state_key(name: str, cg: float, required: float) -> tuple:
+    """A ``StateEnvelope``'s key in its model's ``kept``: a sweep chunk's are worked out together ahead
+    (envelope_chunk.py), each as ``_states`` works it out."""
+    return ("state", name, cg, required)
 
 
 def _states(model, cgs: dict[str, float], required: float) -> tuple[StateEnvelope, ...]:
-    """Each state's margin on COARSE and its two critical angles; the fine grids all their crossings look in
-    are evaluated together first (one CP evaluation, ``_keep_fine``)."""
+    """Each state's margin on COARSE and its two critical angles (as kept on the model, ``state_key``); the fine
+    grids all their crossings look in are evaluated together first (one CP evaluation, ``_keep_fine``)."""
+    kept = getattr(model, "kept", None)
+    if kept is not None:
+        found = tuple(kept.get(state_key(name, cg, required)) for name, cg in cgs.items())
+        if None not in found:
+            return found
     d = model.reference_diameter
     coarse = coarse_cp(model)
     margins = {name: (coarse - cg) / d for name, cg in cgs.items()}

@@ -1,56 +1,80 @@
-"""A sweep chunk's stability envelopes: the CP against α of every variant's α model on the envelope's grids,
-worked out together (``aero.alpha.cp_rows``) and kept on each model where ``envelope._cp_on`` finds it.
+"""A sweep chunk's stability envelopes worked out together: the CP against α of every variant's α model on the
+envelope's grids (``aero.alpha.cp_rows``), then each state's margin and critical angles as rows of arrays, kept
+on each model where ``envelope._states`` finds them (``envelope.state_key``, ``_cp_on``).
 
-Each variant's envelope (analyze's, at launch and burnout, and ``checks.assess``'s rail-exit state) then looks
-only at what is kept: the coarse grid, and the fine grids where its states' margins cross the required margin
-and 0, found here as ``envelope._states`` finds them. The α model, the launch and burnout mass properties and the
-rail exit are made here as the assessment makes them, kept with the rocket (``alpha.kept_model``,
-``mass.launch_and_burnout``) and its vehicle (``rail.rail_exit``), so it finds those too. What is not kept here
-(a variant that fails, another CG) the per-variant code works out as ever.
+Each variant's envelope (analyze's, at launch and burnout, and ``checks.assess``'s rail-exit state) is then the
+states kept. They are worked out here by ``envelope._states``'s operations, elementwise on rows (so to the last
+bit): the margin on the coarse grid, the coarse index where it first falls below the required margin and 0,
+the fine grid there, and the crossing interpolated between its two fine points. The α model, the launch and
+burnout mass properties and the rail exit are made here as the assessment makes them, kept with the rocket
+(``alpha.kept_model``, ``mass.launch_and_burnout``) and its vehicle (``rail.rail_exit``), so it finds those too.
+What is not kept here (a variant that fails, another CG) the per-variant code works out as ever.
 """
 from __future__ import annotations
+
+import numpy as np
 
 from . import envelope as env_mod
 from .stability import Thresholds
 
 
 def fill(variants) -> None:
-    """Keep the envelope CP grids of ``variants`` [(rocket, vehicle or None, studies.assess.Conditions)]."""
+    """Keep the envelope states of ``variants`` [(rocket, vehicle or None, studies.assess.Conditions)]."""
+    from .aero.alpha import cp_rows
+
+    models, states = [], []   # states: (model's index, state, CG, the required margin)
+    for rocket, vehicle, c in variants:
+        found = _states_of(rocket, vehicle, c)
+        if found is not None:
+            model, cgs = found
+            required = Thresholds(0.0, c.min_margin, c.max_margin).stable
+            states += [(len(models), name, cg, required) for name, cg in cgs]
+            models.append(model)
+    if not states:
+        return
+    todo = [m for m in models if ("envelope", 0) not in m.kept]
+    _keep(todo, 0, cp_rows(todo, env_mod._angles((0,))))
+    which = np.array([k for k, _, _, _ in states])
+    cg, required = np.array([s[2] for s in states]), np.array([s[3] for s in states])
+    d = np.array([m.reference_diameter for m in models])[which]
+    margin = (np.stack([m.kept[("envelope", 0)] for m in models])[which] - cg[:, None]) / d[:, None]
+    margin.setflags(write=False)   # each state's row, shared as kept
+    brackets = [_bracket(margin, level) for level in (required, np.zeros(len(states)))]
+    fine: dict[int, dict] = {}   # COARSE index → the models whose states cross there (by identity)
+    for i, k in zip(np.concatenate(brackets).tolist(), which.tolist() * 2):
+        if i > 0 and ("envelope", i) not in models[k].kept:
+            fine.setdefault(i, {})[id(models[k])] = models[k]
+    for i, group in fine.items():
+        group = list(group.values())
+        _keep(group, i, cp_rows(group, env_mod._angles((i,))))
+    limit, unstable = (_crossings([models[k] for k in which.tolist()], i, cg, d, level)
+                       for i, level in zip(brackets, (required, np.zeros(len(states)))))
+    for n, (k, name, x, need) in enumerate(states):
+        models[k].kept[env_mod.state_key(name, x, need)] = env_mod.StateEnvelope(name, float(x), margin[n],
+                                                                                 limit[n], unstable[n])
+
+
+def _states_of(rocket, vehicle, c):
+    """(the α model, [(state, CG)]) of a variant's envelope as its assessment makes them (None: it has none, or
+    fails on the way: it meets that again in its own place)."""
     from . import mass
-    from .aero.alpha import cp_rows, kept_model
+    from .aero.alpha import kept_model
     from .aero.barrowman import barrowman
     from .aero.lateral import lateral_area
     from .flight.rail import launch_in, rail_exit
 
-    models, cgs = [], []
-    for rocket, vehicle, c in variants:
-        if rocket.incomplete:   # no envelope (analyze's rule)
-            continue
-        try:
-            model = kept_model(rocket, c.mach, barrowman(rocket, c.mach), lateral_area(rocket))
-            launch, burnout, _ = mass.launch_and_burnout(rocket)
-            states = [launch.cg] if rocket.motor is None else [launch.cg, burnout.cg]
-            if vehicle is not None and rocket.flies_whole:   # checks.assess's rail exit (its CG: another state)
-                rail = rail_exit(rocket, launch_in(c.rail_length, vehicle), vehicle=vehicle)
-                states += [rail.cg] if rail is not None else []
-        except Exception:   # noqa: BLE001 — the assessment meets it again in its own place
-            continue
-        models.append(model)
-        cgs.append((states, Thresholds(0.0, c.min_margin, c.max_margin).stable))
-    todo = [m for m in models if ("envelope", 0) not in m.kept]
-    _keep(todo, 0, cp_rows(todo, env_mod._angles((0,))))
-    fine: dict[int, dict] = {}   # COARSE index → the models whose states cross there (by identity)
-    for model, (states, required) in zip(models, cgs):
-        coarse, d = model.kept[("envelope", 0)], model.reference_diameter
-        for cg in states:
-            margin = (coarse - cg) / d
-            for level in (required, 0.0):
-                i = env_mod._bracket(margin, level)
-                if i and ("envelope", i) not in model.kept:
-                    fine.setdefault(i, {})[id(model)] = model
-    for i, group in fine.items():
-        group = list(group.values())
-        _keep(group, i, cp_rows(group, env_mod._angles((i,))))
+    if rocket.incomplete:   # no envelope (analyze's rule)
+        return None
+    try:
+        model = kept_model(rocket, c.mach, barrowman(rocket, c.mach), lateral_area(rocket))
+        launch, burnout, _ = mass.launch_and_burnout(rocket)
+        cgs = [("launch", launch.cg)] if rocket.motor is None else [("launch", launch.cg), ("burnout", burnout.cg)]
+        if vehicle is not None and rocket.flies_whole:   # checks.assess's rail exit, after the launch
+            rail = rail_exit(rocket, launch_in(c.rail_length, vehicle), vehicle=vehicle)
+            cgs += [("rail exit", rail.cg)] if rail is not None else []
+    except Exception:   # noqa: BLE001
+        return None
+    return model, cgs
 
 
 def _keep(models, i: int, rows) -> None:
@@ -58,3 +82,33 @@ def _keep(models, i: int, rows) -> None:
     for model, cp in zip(models, rows):
         cp.setflags(write=False)
         model.kept[("envelope", i)] = cp
+
+
+def _bracket(margin: np.ndarray, level: np.ndarray) -> np.ndarray:
+    """``envelope._bracket`` of each row against its ``level``: the first index below it, -1 where none is."""
+    held = margin >= level[:, None]
+    first = held.argmin(axis=1)
+    return np.where(held[np.arange(len(held)), first], -1, first)
+
+
+def _crossings(models, brackets: np.ndarray, cg: np.ndarray, d: np.ndarray, level: np.ndarray) -> list:
+    """``envelope._crossing`` of each row (its model, COARSE bracket, CG, diameter and level): None where it has
+    no bracket, 0 at the first coarse point, else refined on the fine grid kept there, interpolated."""
+    out: list = [None if i < 0 else 0.0 for i in brackets.tolist()]
+    rows = np.flatnonzero(brackets > 0)
+    if not len(rows):
+        return out
+    at = brackets[rows].tolist()
+    fine = np.stack([env_mod._grid(i) for i in at])
+    m = (np.stack([models[r].kept[("envelope", i)] for r, i in zip(rows.tolist(), at)]) - cg[rows, None]) \
+        / d[rows, None]
+    j = _bracket(m, level[rows])
+    j = np.where(j < 0, env_mod.FINE - 1, np.maximum(j, 1))
+    n = np.arange(len(rows))
+    a0, a1, m0, m1 = fine[n, j - 1], fine[n, j], m[n, j - 1], m[n, j]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        between = a0 + (m0 - level[rows]) * (a1 - a0) / (m0 - m1)   # linear between the two fine points
+    ends = ~(np.isfinite(m0) & np.isfinite(m1)) | (m0 == m1)
+    for r, x in zip(rows.tolist(), np.where(ends, a1, between).tolist()):
+        out[r] = x
+    return out

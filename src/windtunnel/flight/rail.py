@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -67,8 +68,12 @@ def site_air(c: dict) -> Atmosphere:
 
 def site_dict(atmosphere: Atmosphere) -> dict:
     """The site's JSON keys (docs/json.md), as ``fly --json`` gives them in its conditions."""
-    return {"site_altitude": atmosphere.site_altitude,
-            "ground_temperature_c": atmosphere.state(0.0).temperature - 273.15}
+    return {"site_altitude": atmosphere.site_altitude, "ground_temperature_c": _ground_celsius(atmosphere)}
+
+
+@lru_cache(maxsize=64)   # by value (a frozen Atmosphere): every variant of a sweep asks it of the same air
+def _ground_celsius(atmosphere: Atmosphere) -> float:
+    return atmosphere.state(0.0).temperature - 273.15
 
 
 def air_of(site: dict | None) -> Atmosphere:
