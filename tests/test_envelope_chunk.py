@@ -20,6 +20,7 @@ from windtunnel.inputs import design
 from windtunnel.studies import assess, sweep, vary
 
 from conftest import EXAMPLES
+from test_lateral_chunk import _pods as side_pods   # two side pods of one body tube each
 
 OPTIONS = sweep.SweepOptions()
 
@@ -80,12 +81,7 @@ def test_a_chunk_of_mixed_structures():
     tube = {"count": 6, "length": 40, "diameter": 12, "thickness": 0.5, "position": 230, "material": "cardboard"}
     variants = datas("four_fin_cone", *fields) + [{**datas("four_fin_cone", *fields)[0], "tube_fins": [tube]}]
     rockets, twins = built("four_fin_cone", variants), built("four_fin_cone", variants)
-    pods = design.from_dict({"component": [{"kind": "nose", "length": 0.05, "diameter": 0.025, "density": 1000},
-                                           {"kind": "body", "length": 0.2, "diameter": 0.025, "thickness": 0.001,
-                                            "density": 1000}],
-                             "pod": [{"name": "side", "count": 2, "offset": 0.035, "position": 0.1,
-                                      "component": [{"kind": "body", "length": 0.1, "diameter": 0.02,
-                                                     "thickness": 0.001, "density": 700}]}]}).pods
+    pods = side_pods()
     rockets[1], twins[1] = dataclasses.replace(rockets[1], pods=pods), dataclasses.replace(twins[1], pods=pods)
     unassessed = ("a part the model cannot assess (a test's)",)
     rockets[2] = dataclasses.replace(rockets[2], incomplete=unassessed)

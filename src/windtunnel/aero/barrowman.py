@@ -255,6 +255,64 @@ def _barrowman(rocket: Rocket, mach: float, roll: float | None) -> Barrowman:
     return Barrowman(cn_alpha=total, cp=cp, components=tuple(comps), mach=mach, roll=float(roll))
 
 
+def barrowman_cp(rocket: Rocket, mach: float) -> float:
+    """``barrowman(rocket, mach).cp``, as ``keep_cps`` kept it when a sweep chunk worked it out ahead."""
+    found = getattr(rocket, "kept", {}).get(("barrowman cp", mach))
+    return found if found is not None else barrowman(rocket, mach).cp
+
+
+def keep_cps(pairs) -> None:
+    """``barrowman(rocket, mach).cp`` of each (rocket, mach) of ``pairs`` (a sweep chunk's max-Mach and max-q
+    Machs), worked out together and kept with the rocket for ``barrowman_cp``: the rockets of one number of body
+    components and fin sets as rows, each by ``_barrowman``'s operations in its order (elementwise: to the last
+    bit). Only where the fins' CP stays at the quarter chord (Mach to 0.5) and no roll is searched, of rockets
+    without pods; the others are left to ``barrowman``."""
+    groups: dict = {}
+    for rocket, mach in pairs:
+        fixed = _low_mach_terms(rocket, mach)
+        if fixed is not None:
+            groups.setdefault((len(fixed[0]), len(fixed[1])), []).append((rocket, mach, fixed))
+    for group in groups.values():
+        machs = np.array([mach for _, mach, _ in group])
+        total = moment = np.zeros(len(group))
+        for k in range(len(group[0][2][0])):   # the body's components, as summed from 0 by ``_total``
+            total = total + np.array([bodies[k][0] for _, _, (bodies, _) in group])
+            moment = moment + np.array([bodies[k][1] for _, _, (bodies, _) in group])
+        for k in range(len(group[0][2][1])):   # each fin set: one fin's CNα (``_subsonic_value``) × Σ sin²φ × K
+            prefix, k2, rf, kfb, cp = (np.array(column) for column in zip(*(fins[k] for _, _, (_, fins) in group)))
+            one = prefix / (1.0 + np.sqrt(1.0 + (1.0 - machs * machs) * k2))
+            cn_alpha = one * rf * kfb
+            total, moment = total + cn_alpha, moment + cn_alpha * cp
+        with np.errstate(divide="ignore", invalid="ignore"):
+            cps = np.where(total > MIN_CN_ALPHA, moment / total, np.nan)
+        for (rocket, mach, _), cp in zip(group, cps):
+            rocket.kept[("barrowman cp", mach)] = cp
+
+
+def _low_mach_terms(rocket: Rocket, mach) -> tuple | None:
+    """(the body's (CNα, CNα·x) per component, each fin set's (2π s²/A_ref, Diederich's k², Σ sin²φ, K, CP)) that
+    ``keep_cps`` sums at ``mach``, kept with the rocket; None where it leaves the rocket to ``barrowman``."""
+    if type(mach) is not float or not 0 <= mach <= supersonic.CP_SUBSONIC_END or rocket.pods or not rocket.fins \
+            or type(getattr(rocket, "kept", None)) is not dict:
+        return None
+
+    def make():
+        fixed = _at_every_mach(rocket)
+        if fixed.few:
+            return None
+        a_ref = fixed.reference_area
+        fins = []
+        for f, n in zip(rocket.fins, fixed.stations):
+            pf = geometry.fin_planform(f)
+            # (_subsonic_value's and fin_cp's operations on plain floats, in their order)
+            prefix = 2.0 * math.pi * pf.span * pf.span / a_ref
+            k2 = (pf.span * pf.span / (pf.area * pf.midchord_sweep_cos)) ** 2
+            cp = f.x_root_le + pf.mac_le + np.float64(0.25) * pf.mac
+            fins.append((prefix, k2, roll_factor(f, 0.0), interference(f, n), cp))
+        return tuple((c.cn_alpha, c.cn_alpha * c.cp) for c in fixed.bodies), tuple(fins)
+    return kept.on(rocket, "barrowman at low Mach", make)
+
+
 def of_part(aero: Barrowman, part) -> ComponentCP | None:
     """The component computed for ``part`` (the same object, not one with the same name)."""
     return next((c for c in aero.components if c.part is part), None)

@@ -19,7 +19,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from .. import mass, stability, units
-from ..aero.barrowman import barrowman
+from ..aero.barrowman import barrowman_cp
 from ..analysis import changed
 from ..model import Rocket
 from ..stability import Thresholds
@@ -67,11 +67,26 @@ def cg_at(rocket: Rocket, t, launch_cg: float | None = None, parts=None) -> np.n
 
 
 def _point(rocket: Rocket, what: str, i: int, t, mach, speed, altitude, q, launch_cg, parts) -> FlightPoint:
-    cp = barrowman(rocket, float(mach[i])).cp
+    cp = barrowman_cp(rocket, float(mach[i]))
     cg = float(cg_at(rocket, t[i], launch_cg, parts))   # (at one instant: no array of one around it)
     return FlightPoint(what=what, time=float(t[i]), mach=float(mach[i]), speed=float(speed[i]),
                        altitude=float(altitude[i]), dynamic_pressure=float(q[i]), cg=cg, cp=cp,
                        margin_calibers=(cp - cg) / rocket.reference_diameter)
+
+
+def peak_machs(rocket: Rocket, rail_length: float, vehicle: Vehicle) -> tuple[float, float] | None:
+    """The Machs of ``add_max_mach``'s max-Mach and max-q points (its powered flight's, kept on ``vehicle``), for a
+    sweep chunk to work Barrowman's CP there out ahead (barrowman.keep_cps); None where it has no such points."""
+    if rocket.motor is None:
+        return None
+    try:
+        run = powered_flight(rocket, launch_in(rail_length, vehicle), vehicle=vehicle)
+    except ValueError:   # it diverges: add_max_mach meets it in its own place
+        return None
+    if run is None or float(run[2].max()) > drag_mod.MAX_MACH:
+        return None
+    mach, q = run[2], run[3]
+    return float(mach[int(np.argmax(mach))]), float(mach[int(np.argmax(q))])
 
 
 def peaks(rocket: Rocket, t, mach, speed, altitude, q, launch_cg: float | None = None, parts=None):

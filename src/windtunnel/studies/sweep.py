@@ -40,13 +40,16 @@ def run_chunk(text: str, file: str, paths: tuple[str, ...], variants: list[tuple
 def chunk_rows(datas: list[dict], file: str, options: SweepOptions) -> list[dict]:
     """``variant_row`` of each design data in ``datas``: every variant's rocket built first; what the chunk's
     variants can work out together as arrays (their fins' planforms, lateral areas, and the flights the checks
-    need: flight/drag_chunk.py, aero/lateral_chunk.py, flight/lockstep.py) kept where the per-variant code
-    finds it; then each assessed as ``variant_row`` assesses it alone."""
+    need: flight/drag_chunk.py, aero/lateral_chunk.py, flight/lockstep.py; their envelopes and Barrowman's CP at
+    max Mach and max q: envelope_chunk.py, aero/barrowman.keep_cps) kept where the per-variant code finds it;
+    then each assessed as ``variant_row`` assesses it alone."""
     from .. import envelope_chunk
     from ..aero import lateral_chunk
+    from ..aero.barrowman import keep_cps
     from ..checks import FLIGHT_STEP
     from ..flight import drag_chunk
     from ..flight.lockstep import fly_ahead
+    from ..flight.max_mach import peak_machs
     from ..flight.rail import launch_in
 
     built = [_build(data, file, options, with_vehicle=False) for data in datas]
@@ -57,6 +60,8 @@ def chunk_rows(datas: list[dict], file: str, options: SweepOptions) -> list[dict
     fly_ahead([(b.rocket, b.vehicle, launch_in(b.options.rail_length, b.vehicle)) for b in built
                if b.vehicle is not None], FLIGHT_STEP)
     envelope_chunk.fill([(b.rocket, b.vehicle, b.options) for b in built if b.error is None])
+    keep_cps([(b.rocket, m) for b in built if b.vehicle is not None   # Barrowman's CP at max Mach and max q
+              for m in peak_machs(b.rocket, b.options.rail_length, b.vehicle) or ()])
     return [_row(b, file) for b in built]
 
 
