@@ -85,7 +85,12 @@ def air_of(site: dict | None) -> Atmosphere:
 def launch_in(rail_length: float, vehicle: Vehicle | None) -> Launch:
     """The still-air launch from a ``rail_length`` rail in ``vehicle``'s air (the standard air without one):
     the checks' flights share the vehicle, so their air is the one it was made for."""
-    return Launch(rail_length=rail_length, atmosphere=Atmosphere() if vehicle is None else vehicle.atmosphere)
+    return _still_launch(rail_length, Atmosphere() if vehicle is None else vehicle.atmosphere)
+
+
+@lru_cache(maxsize=64)   # by value (a frozen Launch of frozen air): every variant of a sweep asks the same
+def _still_launch(rail_length: float, atmosphere: Atmosphere) -> Launch:
+    return Launch(rail_length=rail_length, atmosphere=atmosphere)
 
 
 @dataclass(frozen=True)
@@ -147,8 +152,13 @@ def rail_phase(v: Vehicle, launch: Launch):
 
 
 def rail_key(v: Vehicle, launch: Launch) -> tuple:
-    """What the rail phase depends on besides the vehicle: ("rail", travel, ux, uz), its key in ``Vehicle.kept``."""
-    return ("rail", v.rail_travel(launch.rail_length), *direction(launch.angle))
+    """What the rail phase depends on besides the vehicle: ("rail", travel, ux, uz), its key in ``Vehicle.kept``
+    (itself kept there by the rail's length and angle: one assessment's flights ask it a few times)."""
+    asked = ("rail key", launch.rail_length, launch.angle)
+    key = v.kept.get(asked)
+    if key is None:
+        key = v.kept[asked] = ("rail", v.rail_travel(launch.rail_length), *direction(launch.angle))
+    return key
 
 
 # s: RK4 steps on the rail, between the thrust curve's points. Against 1e-4 s on the bundled examples the exit

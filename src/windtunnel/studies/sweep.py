@@ -109,7 +109,7 @@ def _row(variant: _Variant, file: str) -> dict:
     if variant.error is not None:
         return {"error": failure(variant.error)}
     data, options, rocket = variant.data, variant.options, variant.rocket
-    base = Path(file).parent
+    base = Path(file).parent if isinstance(data.get("stage"), list) else None   # (only a staged design's asks)
     stages = data.get("stage")
     n = len(stages) if isinstance(stages, list) else 1
     try:
