@@ -53,7 +53,7 @@ EJECTION_SLACK = 1.0            # s: ejection this far from apogee is worth chan
 OPENING_NO_GO = 30.0            # m/s
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, init=False)
 class Check:
     name: str
     status: str                 # pass | warn | fail | info
@@ -64,6 +64,13 @@ class Check:
     unit: str                   # "cal", "m/s", "s", "deg", "m", "" (a ratio)
     message: str
     comparison: str | None = None   # what the limit demands (None: as the limit's sign says, "≥ 1 cal")
+
+    def __init__(self, name: str, status: str, value: str, limit: str, number: float | None, bound: float | None,
+                 unit: str, message: str, comparison: str | None = None):
+        # the fields set at once (a frozen dataclass's own __init__ sets them one by one: an assessment makes a
+        # dozen checks, a sweep's every variant as many)
+        self.__dict__.update(name=name, status=status, value=value, limit=limit, number=number, bound=bound,
+                             unit=unit, message=message, comparison=comparison)
 
     def to_dict(self) -> dict:
         """The JSON row (docs/json.md): ``value`` and ``limit`` as numbers with their ``unit`` and the

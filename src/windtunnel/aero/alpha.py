@@ -115,7 +115,7 @@ class Angles:
         return joessel_travel(self.a, self.s)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, init=False)
 class Term:
     """One normal-force term: CN(α) and its CP x(α); ``cn_alpha`` is its slope at α = 0 (per rad)."""
     name: str
@@ -127,6 +127,13 @@ class Term:
     x90: float           # CP at 90°
     k: float = 0.0       # fin saturation constant (0: linear + crossflow form)
     plate: float = 0.0   # fins: C_N90 on their own projected planform, unshaded (≥ cn90); sets k
+
+    def __init__(self, name: str, kind: str, term: str, cn_alpha: float, cn90: float, x0: float, x90: float,
+                 k: float = 0.0, plate: float = 0.0):
+        # the fields set at once (a frozen dataclass's own __init__ sets them one by one: a model is a dozen terms,
+        # a sweep's every variant as many)
+        self.__dict__.update(name=name, kind=kind, term=term, cn_alpha=cn_alpha, cn90=cn90, x0=x0, x90=x90, k=k,
+                             plate=plate)
 
     @property
     def source(self) -> str:

@@ -14,7 +14,7 @@ forward as the propellant burns, so the margin at burnout speed is not the margi
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -95,7 +95,7 @@ def peaks(rocket: Rocket, t, mach, speed, altitude, q, launch_cg: float | None =
     fastest, hardest = int(np.argmax(mach)), int(np.argmax(q))
     at_mach = _point(rocket, "max Mach", fastest, *args)
     if hardest == fastest:   # one sample: its CP (a Barrowman build-up) is not worked out twice
-        return at_mach, replace(at_mach, what="max q")
+        return at_mach, FlightPoint(**{**vars(at_mach), "what": "max q"})   # (replace's, without its overhead)
     return at_mach, _point(rocket, "max q", hardest, *args)
 
 
