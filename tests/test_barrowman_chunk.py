@@ -49,9 +49,9 @@ def test_a_mixed_chunk_as_each_alone():
             assert cp == pytest.approx(own, rel=1e-12, abs=0) and type(cp) is type(own)
 
 
-def test_a_sweep_s_max_mach_cps_are_kept_ahead():
-    """A chunk of the sweep: every variant's max-Mach (and max-q) CP is kept ahead, and its row is the row of the
-    variant alone."""
+def test_a_sweep_chunk_s_rows_with_the_cps_kept_ahead():
+    """A chunk of the sweep, its variants' CPs at rail exit, max Mach and max q kept ahead (sweep.chunk_rows): each
+    row is the row of the variant assessed alone."""
     path = EXAMPLES / "alpha.toml"
     data = tomllib.loads(path.read_text())
     datas = [vary.apply(data, [vary.parse_path("fins[0].span")], [f"{span} mm"]) for span in range(30, 36)]

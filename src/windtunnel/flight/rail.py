@@ -13,7 +13,7 @@ from functools import lru_cache
 import numpy as np
 
 from .. import mass
-from ..aero.barrowman import barrowman
+from ..aero.barrowman import barrowman_cp
 from ..model import Rocket
 from .atmosphere import G0, Atmosphere
 from .vehicle import DIVERGED, Vehicle, direction, diverged, rail_rhs, rail_short, rk4_step, vehicle_of
@@ -215,6 +215,21 @@ def _rail_rk4(v: Vehicle, length: float, ux: float, uz: float, h_max: float = RA
     return None
 
 
+def exit_mach(rocket: Rocket, launch: Launch, vehicle: Vehicle) -> float | None:
+    """The Mach at rail exit, as ``rail_exit_state`` takes it (for a sweep chunk to work Barrowman's CP there out
+    ahead, barrowman.keep_cps); None: no motor, or it never leaves the rail (or diverges on it)."""
+    if rocket.motor is None:
+        return None
+    try:
+        state = rail_phase(vehicle, launch)
+    except ValueError:
+        return None
+    if state is None:
+        return None
+    y = state[1]
+    return vehicle.drag_force(math.hypot(y[2], y[3]), y[1], False)[1]
+
+
 def rail_exit_state(rocket: Rocket, v: Vehicle, t: float, y, uz: float, launch_cg: float | None) -> RailExit:
     """Speed, acceleration along the rail (``uz`` its vertical component), mass and margin at exit time ``t``."""
     speed = math.hypot(y[2], y[3])
@@ -225,7 +240,7 @@ def rail_exit_state(rocket: Rocket, v: Vehicle, t: float, y, uz: float, launch_c
     cg = props.cg
     if launch_cg is not None:
         cg = launch_cg + (props.cg - mass.at_time(rocket, None, v.parts).cg)
-    cp = barrowman(rocket, mach).cp
+    cp = barrowman_cp(rocket, mach)
     return RailExit(time=t, speed=speed, acceleration=accel, mach=mach, mass=m, cg=cg, cp=cp,
                     margin_calibers=(cp - cg) / rocket.reference_diameter)
 
