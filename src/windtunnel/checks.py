@@ -291,18 +291,18 @@ def _stability(a, rail) -> list[Check]:
     if a.rocket.motor is not None:
         states.append(("margin_burnout", "at burnout", a.burnout_margin.calibers))
     states += [(name, f"at {state}", m) for name, state, m in _flight_states(a)]
-    out = []
+    out, need = [], f"≥ {t.stable:g} cal"   # (the limit's words, as each state's check shows them)
     for name, where, m in states:
+        shown = _cal(m)
         if not m >= t.unstable:
-            out.append(Check(name, "fail", _cal(m), f"≥ {t.stable:g} cal", m, t.stable, "cal",
+            out.append(Check(name, "fail", shown, need, m, t.stable, "cal",
                              f"Unstable {where}: the CP is {_cal(-m)} ahead of the CG." if math.isfinite(m)
                              else f"Unstable {where}: nothing gives a restoring normal force."))
         elif m < t.stable:
-            out.append(Check(name, "fail", _cal(m), f"≥ {t.stable:g} cal", m, t.stable, "cal",
-                             f"The margin {where} is {_cal(m)}, below the {t.stable:g} cal required."))
+            out.append(Check(name, "fail", shown, need, m, t.stable, "cal",
+                             f"The margin {where} is {shown}, below the {t.stable:g} cal required."))
         else:
-            out.append(Check(name, "pass", _cal(m), f"≥ {t.stable:g} cal", m, t.stable, "cal",
-                             f"The margin {where} is {_cal(m)}."))
+            out.append(Check(name, "pass", shown, need, m, t.stable, "cal", f"The margin {where} is {shown}."))
     finite = [(m, where) for _, where, m in states if math.isfinite(m)]
     if finite and max(finite)[0] > t.overstable:
         m, where = max(finite)

@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import geometry, kept
-from .model import BodySegment, FinSet, LaunchLug, Pod, Rocket, TubeFinSet
+from .model import AIRFRAME_CG_MISSING, BodySegment, FinSet, LaunchLug, Pod, Rocket, TubeFinSet
 
 
 @dataclass(frozen=True)
@@ -160,7 +160,6 @@ def unweighed(rocket: Rocket, parts: list[Part] | None = None) -> str | None:
     """Why a Rocket built with an airframe of no mass has no CG (its motor's alone is none), when its input did not
     say so itself (``mass_only``, as inputs/ork does); None when it has mass or its input says why not. ``parts``:
     its ``structure_parts`` when already at hand."""
-    from .model import AIRFRAME_CG_MISSING
     if rocket.mass_only or any(p.mass > 0 for p in (structure_parts(rocket) if parts is None else parts)):
         return None
     return f"no part of the rocket has mass{' but its motor' if rocket.motor else ''}, {AIRFRAME_CG_MISSING}"

@@ -73,10 +73,10 @@ def vehicle_for(rocket, conditions: Conditions):
 def with_upper_stages(result, n: int, load_stage, conditions: Conditions = Conditions()):
     """A multi-stage rocket's assessment (``n`` stages; ``load_stage(k)``: the Rocket of stages 1…k) with each
     upper flight configuration's margin checked and the worst governing, as ``analyze`` gives it."""
-    from .. import configurations
-    from ..checks import with_configurations
     if n < 2:
         return result
+    from .. import configurations
+    from ..checks import with_configurations
     c = conditions
     analyse = configurations.static(c.mach, c.min_margin, c.max_margin)
     return with_configurations(result, configurations.each(n, load_stage, analyse, full=result))[0]
