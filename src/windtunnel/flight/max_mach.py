@@ -19,12 +19,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import mass, stability, units
-from ..aero.barrowman import barrowman_cp
+from ..aero.barrowman import barrowman_cp, keep_cps
 from ..analysis import changed
 from ..model import Rocket
 from ..stability import Thresholds
 from . import drag as drag_mod
-from .rail import Launch, launch_in, rail_key, rail_phase
+from .rail import Launch, exit_mach, launch_in, rail_key, rail_phase
 from .vehicle import DIVERGED, Vehicle, direction, diverged, free_rhs, rk4_step, structure_sum, vehicle_of
 
 
@@ -66,27 +66,61 @@ def cg_at(rocket: Rocket, t, launch_cg: float | None = None, parts=None) -> np.n
     return cg
 
 
+def keep_cgs(pairs) -> None:
+    """``cg_at(rocket, t)`` (no launch CG given, the rocket's own parts) of each (rocket, t) of ``pairs`` (a sweep
+    chunk's max-Mach and max-q instants), worked out together and kept with the rocket for ``_point``: the rockets
+    of one motor as rows, each by ``cg_at``'s operations (elementwise: to the last bit)."""
+    by_motor: dict = {}
+    for rocket, t in pairs:
+        if rocket.motor is not None and type(getattr(rocket, "kept", None)) is dict:
+            by_motor.setdefault(id(rocket.motor.motor), []).append((rocket, t))
+    for group in by_motor.values():
+        structures = [structure_sum(rocket) for rocket, _ in group]
+        m_motor = group[0][0].motor.motor.mass_at(np.array([t for _, t in group], dtype=float))
+        moment, total = np.array([s.moment for s in structures]), np.array([s.mass for s in structures])
+        cg = (moment + m_motor * np.array([rocket.motor.cg for rocket, _ in group])) / (total + m_motor)
+        for (rocket, t), x in zip(group, cg.tolist()):
+            rocket.kept[("cg at", t)] = x
+
+
 def _point(rocket: Rocket, what: str, i: int, t, mach, speed, altitude, q, launch_cg, parts) -> FlightPoint:
     cp = barrowman_cp(rocket, float(mach[i]))
-    cg = float(cg_at(rocket, t[i], launch_cg, parts))   # (at one instant: no array of one around it)
+    found = getattr(rocket, "kept", {}).get(("cg at", float(t[i]))) if launch_cg is None and parts is None else None
+    # (at one instant: no array of one around it)
+    cg = found if found is not None else float(cg_at(rocket, t[i], launch_cg, parts))
     return FlightPoint(what=what, time=float(t[i]), mach=float(mach[i]), speed=float(speed[i]),
                        altitude=float(altitude[i]), dynamic_pressure=float(q[i]), cg=cg, cp=cp,
                        margin_calibers=(cp - cg) / rocket.reference_diameter)
 
 
-def peak_machs(rocket: Rocket, rail_length: float, vehicle: Vehicle) -> tuple[float, float] | None:
-    """The Machs of ``add_max_mach``'s max-Mach and max-q points (its powered flight's, kept on ``vehicle``), for a
-    sweep chunk to work Barrowman's CP there out ahead (barrowman.keep_cps); None where it has no such points."""
+def keep_ahead(flown) -> None:
+    """For a sweep chunk's flown variants [(rocket, rail length, vehicle)]: Barrowman's CP at the Machs of their rail
+    exit, max Mach and max q (barrowman.keep_cps) and the CG at the last two's instants (``keep_cgs``), worked out
+    together and kept where their assessments' ``rail.rail_exit_state`` and ``_point`` find them."""
+    machs, instants = [], []
+    for rocket, rail_length, vehicle in flown:
+        launch = launch_in(rail_length, vehicle)
+        machs += [(rocket, m) for m in (exit_mach(rocket, launch, vehicle),) if m is not None]
+        for t, m in _peak_samples(rocket, launch, vehicle):
+            machs.append((rocket, m))
+            instants.append((rocket, t))
+    keep_cps(machs)
+    keep_cgs(instants)
+
+
+def _peak_samples(rocket: Rocket, launch: Launch, vehicle: Vehicle) -> list[tuple[float, float]]:
+    """(time, Mach) of ``add_max_mach``'s max-Mach and max-q points (its powered flight's, kept on ``vehicle``);
+    none where it has no such points."""
     if rocket.motor is None:
-        return None
+        return []
     try:
-        run = powered_flight(rocket, launch_in(rail_length, vehicle), vehicle=vehicle)
+        run = powered_flight(rocket, launch, vehicle=vehicle)
     except ValueError:   # it diverges: add_max_mach meets it in its own place
-        return None
+        return []
     if run is None or float(run[2].max()) > drag_mod.MAX_MACH:
-        return None
-    mach, q = run[2], run[3]
-    return float(mach[int(np.argmax(mach))]), float(mach[int(np.argmax(q))])
+        return []
+    t, mach, q = run[0], run[2], run[3]
+    return [(float(t[i]), float(mach[i])) for i in (int(np.argmax(mach)), int(np.argmax(q)))]
 
 
 def peaks(rocket: Rocket, t, mach, speed, altitude, q, launch_cg: float | None = None, parts=None):

@@ -41,14 +41,14 @@ def chunk_rows(datas: list[dict], file: str, options: SweepOptions) -> list[dict
     """``variant_row`` of each design data in ``datas``: every variant's rocket built first; what the chunk's
     variants can work out together as arrays (their fins' planforms, lateral areas, and the flights the checks
     need: flight/drag_chunk.py, aero/lateral_chunk.py, flight/lockstep.py; Barrowman's CP at rail exit, max Mach and
-    max q and their envelopes: aero/barrowman.keep_cps, envelope_chunk.py) kept where the per-variant code finds it;
-    then each assessed as ``variant_row`` assesses it alone."""
+    max q, the CG at the last two, their envelopes: flight/max_mach.keep_ahead, envelope_chunk.py) kept where the
+    per-variant code finds it; then each assessed as ``variant_row`` assesses it alone."""
     from .. import envelope_chunk
     from ..aero import lateral_chunk
-    from ..aero.barrowman import keep_cps
     from ..checks import FLIGHT_STEP
     from ..flight import drag_chunk
     from ..flight.lockstep import fly_ahead
+    from ..flight.max_mach import keep_ahead
     from ..flight.rail import launch_in
 
     built = [_build(data, file, options, with_vehicle=False) for data in datas]
@@ -58,20 +58,9 @@ def chunk_rows(datas: list[dict], file: str, options: SweepOptions) -> list[dict
     lateral_chunk.fill([b.rocket for b in built])   # every variant's lateral area, worked out together
     fly_ahead([(b.rocket, b.vehicle, launch_in(b.options.rail_length, b.vehicle)) for b in built
                if b.vehicle is not None], FLIGHT_STEP)
-    keep_cps([(b.rocket, mach) for b in built if b.vehicle is not None for mach in _machs_asked(b)])
+    keep_ahead([(b.rocket, b.options.rail_length, b.vehicle) for b in built if b.vehicle is not None])
     envelope_chunk.fill([(b.rocket, b.vehicle, b.options) for b in built if b.error is None])
     return [_row(b, file) for b in built]
-
-
-def _machs_asked(variant: _Variant) -> list[float]:
-    """The Machs a flown variant's assessment asks Barrowman's CP at besides the analysis's: at rail exit, max Mach
-    and max q (as its flights kept on its vehicle give them)."""
-    from ..flight.max_mach import peak_machs
-    from ..flight.rail import exit_mach, launch_in
-
-    rocket, vehicle, rail = variant.rocket, variant.vehicle, variant.options.rail_length
-    machs = [exit_mach(rocket, launch_in(rail, vehicle), vehicle), *(peak_machs(rocket, rail, vehicle) or ())]
-    return [m for m in machs if m is not None]
 
 
 def variant_row(data: dict, file: str, options: SweepOptions) -> dict:
