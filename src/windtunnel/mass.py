@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import geometry, kept
-from .model import BodySegment, FinSet, LaunchLug, Pod, Rocket, TubeFinSet
+from .model import AIRFRAME_CG_MISSING, BodySegment, FinSet, LaunchLug, Pod, Rocket, TubeFinSet
 
 
 @dataclass(frozen=True)
@@ -160,14 +160,18 @@ def unweighed(rocket: Rocket, parts: list[Part] | None = None) -> str | None:
     """Why a Rocket built with an airframe of no mass has no CG (its motor's alone is none), when its input did not
     say so itself (``mass_only``, as inputs/ork does); None when it has mass or its input says why not. ``parts``:
     its ``structure_parts`` when already at hand."""
-    from .model import AIRFRAME_CG_MISSING
     if rocket.mass_only or any(p.mass > 0 for p in (structure_parts(rocket) if parts is None else parts)):
         return None
     return f"no part of the rocket has mass{' but its motor' if rocket.motor else ''}, {AIRFRAME_CG_MISSING}"
 
 
 def launch_and_burnout(rocket: Rocket) -> tuple[MassProperties, MassProperties, list[Part]]:
+    """The mass properties at launch and at burnout (kept with the rocket: a sweep chunk's envelopes ask their CGs
+    before the analysis does, envelope_chunk.py), and the structure's parts."""
     parts = structure_parts(rocket)
-    launch = at_time(rocket, None, parts)
-    burnout = at_time(rocket, rocket.motor.motor.burn_time, parts) if rocket.motor else launch
+
+    def make():
+        launch = at_time(rocket, None, parts)
+        return launch, at_time(rocket, rocket.motor.motor.burn_time, parts) if rocket.motor else launch
+    launch, burnout = kept.on(rocket, "launch and burnout", make)
     return launch, burnout, parts

@@ -14,15 +14,17 @@ forward as the propellant burns, so the margin at burnout speed is not the margi
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 
-from .. import units
+from .. import mass, stability, units
+from ..aero.barrowman import barrowman_cp, keep_cps
+from ..analysis import changed
 from ..model import Rocket
 from ..stability import Thresholds
 from . import drag as drag_mod
-from .rail import Launch, launch_in, rail_key, rail_phase
+from .rail import Launch, exit_mach, launch_in, rail_key, rail_phase
 from .vehicle import DIVERGED, Vehicle, direction, diverged, free_rhs, rk4_step, structure_sum, vehicle_of
 
 
@@ -52,7 +54,6 @@ def cg_at(rocket: Rocket, t, launch_cg: float | None = None, parts=None) -> np.n
     structure's (``mass.structure_parts``) when already known; None: the rocket's own, their sum kept with it
     (each flight point asks it).
     """
-    from .. import mass
     structure = structure_sum(rocket) if parts is None else mass.combine(parts)
     t = np.asarray(t, dtype=float)
     if rocket.motor is None:
@@ -65,13 +66,61 @@ def cg_at(rocket: Rocket, t, launch_cg: float | None = None, parts=None) -> np.n
     return cg
 
 
+def keep_cgs(pairs) -> None:
+    """``cg_at(rocket, t)`` (no launch CG given, the rocket's own parts) of each (rocket, t) of ``pairs`` (a sweep
+    chunk's max-Mach and max-q instants), worked out together and kept with the rocket for ``_point``: the rockets
+    of one motor as rows, each by ``cg_at``'s operations (elementwise: to the last bit)."""
+    by_motor: dict = {}
+    for rocket, t in pairs:
+        if rocket.motor is not None and type(getattr(rocket, "kept", None)) is dict:
+            by_motor.setdefault(id(rocket.motor.motor), []).append((rocket, t))
+    for group in by_motor.values():
+        structures = [structure_sum(rocket) for rocket, _ in group]
+        m_motor = group[0][0].motor.motor.mass_at(np.array([t for _, t in group], dtype=float))
+        moment, total = np.array([s.moment for s in structures]), np.array([s.mass for s in structures])
+        cg = (moment + m_motor * np.array([rocket.motor.cg for rocket, _ in group])) / (total + m_motor)
+        for (rocket, t), x in zip(group, cg.tolist()):
+            rocket.kept[("cg at", t)] = x
+
+
 def _point(rocket: Rocket, what: str, i: int, t, mach, speed, altitude, q, launch_cg, parts) -> FlightPoint:
-    from ..aero.barrowman import barrowman
-    cp = barrowman(rocket, float(mach[i])).cp
-    cg = float(cg_at(rocket, t[i], launch_cg, parts))   # (at one instant: no array of one around it)
+    cp = barrowman_cp(rocket, float(mach[i]))
+    found = getattr(rocket, "kept", {}).get(("cg at", float(t[i]))) if launch_cg is None and parts is None else None
+    # (at one instant: no array of one around it)
+    cg = found if found is not None else float(cg_at(rocket, t[i], launch_cg, parts))
     return FlightPoint(what=what, time=float(t[i]), mach=float(mach[i]), speed=float(speed[i]),
                        altitude=float(altitude[i]), dynamic_pressure=float(q[i]), cg=cg, cp=cp,
                        margin_calibers=(cp - cg) / rocket.reference_diameter)
+
+
+def keep_ahead(flown) -> None:
+    """For a sweep chunk's flown variants [(rocket, rail length, vehicle)]: Barrowman's CP at the Machs of their rail
+    exit, max Mach and max q (barrowman.keep_cps) and the CG at the last two's instants (``keep_cgs``), worked out
+    together and kept where their assessments' ``rail.rail_exit_state`` and ``_point`` find them."""
+    machs, instants = [], []
+    for rocket, rail_length, vehicle in flown:
+        launch = launch_in(rail_length, vehicle)
+        machs += [(rocket, m) for m in (exit_mach(rocket, launch, vehicle),) if m is not None]
+        for t, m in _peak_samples(rocket, launch, vehicle):
+            machs.append((rocket, m))
+            instants.append((rocket, t))
+    keep_cps(machs)
+    keep_cgs(instants)
+
+
+def _peak_samples(rocket: Rocket, launch: Launch, vehicle: Vehicle) -> list[tuple[float, float]]:
+    """(time, Mach) of ``add_max_mach``'s max-Mach and max-q points (its powered flight's, kept on ``vehicle``);
+    none where it has no such points."""
+    if rocket.motor is None:
+        return []
+    try:
+        run = powered_flight(rocket, launch, vehicle=vehicle)
+    except ValueError:   # it diverges: add_max_mach meets it in its own place
+        return []
+    if run is None or float(run[2].max()) > drag_mod.MAX_MACH:
+        return []
+    t, mach, q = run[0], run[2], run[3]
+    return [(float(t[i]), float(mach[i])) for i in (int(np.argmax(mach)), int(np.argmax(q)))]
 
 
 def peaks(rocket: Rocket, t, mach, speed, altitude, q, launch_cg: float | None = None, parts=None):
@@ -80,7 +129,7 @@ def peaks(rocket: Rocket, t, mach, speed, altitude, q, launch_cg: float | None =
     fastest, hardest = int(np.argmax(mach)), int(np.argmax(q))
     at_mach = _point(rocket, "max Mach", fastest, *args)
     if hardest == fastest:   # one sample: its CP (a Barrowman build-up) is not worked out twice
-        return at_mach, replace(at_mach, what="max q")
+        return at_mach, FlightPoint(**{**vars(at_mach), "what": "max q"})   # (replace's, without its overhead)
     return at_mach, _point(rocket, "max q", hardest, *args)
 
 
@@ -154,8 +203,6 @@ def add_max_mach(analysis, rail_length: float = 1.0, launch_cg: float | None = N
 
     ``flight``: a ``Flight`` already flown (a dispersion sample's, in its wind), whose own max-Mach and max-q
     points are taken instead of flying the powered flight again. ``vehicle``: as for ``powered_flight``."""
-    from .. import stability
-    from ..analysis import changed
     rocket = analysis.rocket
     if rocket.motor is None:
         return analysis

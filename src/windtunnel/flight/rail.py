@@ -8,9 +8,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
+from .. import mass
+from ..aero.barrowman import barrowman_cp
 from ..model import Rocket
 from .atmosphere import G0, Atmosphere
 from .vehicle import DIVERGED, Vehicle, direction, diverged, rail_rhs, rail_short, rk4_step, vehicle_of
@@ -65,8 +68,12 @@ def site_air(c: dict) -> Atmosphere:
 
 def site_dict(atmosphere: Atmosphere) -> dict:
     """The site's JSON keys (docs/json.md), as ``fly --json`` gives them in its conditions."""
-    return {"site_altitude": atmosphere.site_altitude,
-            "ground_temperature_c": atmosphere.state(0.0).temperature - 273.15}
+    return {"site_altitude": atmosphere.site_altitude, "ground_temperature_c": _ground_celsius(atmosphere)}
+
+
+@lru_cache(maxsize=64)   # by value (a frozen Atmosphere): every variant of a sweep asks it of the same air
+def _ground_celsius(atmosphere: Atmosphere) -> float:
+    return atmosphere.state(0.0).temperature - 273.15
 
 
 def air_of(site: dict | None) -> Atmosphere:
@@ -78,7 +85,12 @@ def air_of(site: dict | None) -> Atmosphere:
 def launch_in(rail_length: float, vehicle: Vehicle | None) -> Launch:
     """The still-air launch from a ``rail_length`` rail in ``vehicle``'s air (the standard air without one):
     the checks' flights share the vehicle, so their air is the one it was made for."""
-    return Launch(rail_length=rail_length, atmosphere=Atmosphere() if vehicle is None else vehicle.atmosphere)
+    return _still_launch(rail_length, Atmosphere() if vehicle is None else vehicle.atmosphere)
+
+
+@lru_cache(maxsize=64)   # by value (a frozen Launch of frozen air): every variant of a sweep asks the same
+def _still_launch(rail_length: float, atmosphere: Atmosphere) -> Launch:
+    return Launch(rail_length=rail_length, atmosphere=atmosphere)
 
 
 @dataclass(frozen=True)
@@ -117,7 +129,15 @@ def rail_exit(rocket: Rocket, launch: Launch = Launch(), drag=None, launch_cg: f
     state = rail_phase(v, launch)
     if state is None:
         return None
-    return rail_exit_state(rocket, v, state[0], state[1], direction(launch.angle)[1], launch_cg)
+    # kept on the vehicle with the rocket it is of (by identity): a sweep chunk's pass asks it first (its CG for the
+    # envelope, envelope_chunk.py), the assessment after
+    key = ("rail exit", *rail_key(v, launch)[1:], launch_cg)
+    found = v.kept.get(key)
+    if found is not None and found[0] is rocket:
+        return found[1]
+    exit_state = rail_exit_state(rocket, v, state[0], state[1], direction(launch.angle)[1], launch_cg)
+    v.kept[key] = (rocket, exit_state)
+    return exit_state
 
 
 def rail_phase(v: Vehicle, launch: Launch):
@@ -132,8 +152,13 @@ def rail_phase(v: Vehicle, launch: Launch):
 
 
 def rail_key(v: Vehicle, launch: Launch) -> tuple:
-    """What the rail phase depends on besides the vehicle: ("rail", travel, ux, uz), its key in ``Vehicle.kept``."""
-    return ("rail", v.rail_travel(launch.rail_length), *direction(launch.angle))
+    """What the rail phase depends on besides the vehicle: ("rail", travel, ux, uz), its key in ``Vehicle.kept``
+    (itself kept there by the rail's length and angle: one assessment's flights ask it a few times)."""
+    asked = ("rail key", launch.rail_length, launch.angle)
+    key = v.kept.get(asked)
+    if key is None:
+        key = v.kept[asked] = ("rail", v.rail_travel(launch.rail_length), *direction(launch.angle))
+    return key
 
 
 # s: RK4 steps on the rail, between the thrust curve's points. Against 1e-4 s on the bundled examples the exit
@@ -190,10 +215,23 @@ def _rail_rk4(v: Vehicle, length: float, ux: float, uz: float, h_max: float = RA
     return None
 
 
+def exit_mach(rocket: Rocket, launch: Launch, vehicle: Vehicle) -> float | None:
+    """The Mach at rail exit, as ``rail_exit_state`` takes it (for a sweep chunk to work Barrowman's CP there out
+    ahead, barrowman.keep_cps); None: no motor, or it never leaves the rail (or diverges on it)."""
+    if rocket.motor is None:
+        return None
+    try:
+        state = rail_phase(vehicle, launch)
+    except ValueError:
+        return None
+    if state is None:
+        return None
+    y = state[1]
+    return vehicle.drag_force(math.hypot(y[2], y[3]), y[1], False)[1]
+
+
 def rail_exit_state(rocket: Rocket, v: Vehicle, t: float, y, uz: float, launch_cg: float | None) -> RailExit:
     """Speed, acceleration along the rail (``uz`` its vertical component), mass and margin at exit time ``t``."""
-    from .. import mass
-    from ..aero.barrowman import barrowman
     speed = math.hypot(y[2], y[3])
     d, mach = v.drag_force(speed, y[1], False)
     m = v.mass(t)
@@ -202,7 +240,7 @@ def rail_exit_state(rocket: Rocket, v: Vehicle, t: float, y, uz: float, launch_c
     cg = props.cg
     if launch_cg is not None:
         cg = launch_cg + (props.cg - mass.at_time(rocket, None, v.parts).cg)
-    cp = barrowman(rocket, mach).cp
+    cp = barrowman_cp(rocket, mach)
     return RailExit(time=t, speed=speed, acceleration=accel, mach=mach, mass=m, cg=cg, cp=cp,
                     margin_calibers=(cp - cg) / rocket.reference_diameter)
 
