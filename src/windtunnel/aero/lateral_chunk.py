@@ -17,7 +17,7 @@ from .. import geometry
 from . import lateral, roll_search
 
 SMALLEST_GROUP = 8     # fewer rockets alike are worked out one by one
-BLOCK = 30_000         # elements of a block of the shadows' (rockets, rolls, stations) arrays: in cache
+BLOCK = 120000         # elements of a block of the shadows' (rockets, rolls, stations) arrays: in cache
 
 
 def fill(rockets) -> None:
@@ -119,40 +119,45 @@ class _Shadows:
         A fin's slice [0, y] (every covered one starts at the root) seen from the side spans (r_b·c, (r_b + y)·c)
         ± h: its top is the greater of (r_b + y)·c + h and r_b·c + h, which are what the scalar's
         ``max(z0, z1) + h`` rounds to (rounding keeps order), its bottom likewise; so the body's side is
-        widened by each fin's two ends in turn, the root's once per roll."""
+        widened by each fin's two ends in turn, the root's once per roll. The bottom is kept as its depth below
+        the axis, ``under`` = −bottom (the greatest of −(z − h) = h − z, exactly: rounding is symmetric), so the
+        scalar's (−r) − bottom is under − r to the bit and the body's edge is never copied out as −r."""
         g = self.group
         shape = rolls.shape + self.r.shape[-1:]
-        side, spare, end = np.empty(shape), np.empty(shape), np.empty(shape)
-        side[...] = self.r[rows][:, None, :]   # the body's edge at every roll: the sums below need not broadcast it
-        top, bottom = side.copy(), -side
-        below = bottom.copy()
+        side = self.r[rows][:, None, :]   # the body's edge (m, 1, stations), the same at every roll
+        top, under, spare, end = np.empty(shape), np.empty(shape), np.empty(shape), np.empty(shape)
+        top[...] = side
+        under[...] = side
         for s, (_, ends) in enumerate(self.slices):
             c, h = g.roll_terms(s, rows, rolls)   # (m, R, N)
             radius = g.body_radius[s][rows]
             root = radius[:, None, None] * c
-            root_top, root_bottom = np.fmax.reduce(root + h, axis=-1), np.fmin.reduce(root - h, axis=-1)
+            root_top, root_under = np.fmax.reduce(root + h, axis=-1), -np.fmin.reduce(root - h, axis=-1)
             for k in range(ends.shape[-1]):
                 reach = radius[:, None] + ends[rows, :, k]   # r_b + y, (m, stations)
                 for i in range(c.shape[-1]):
                     # A fin turned down (c ≤ 0) at every roll: its outer end's top is below its root's (and
                     # turned up, its bottom above): left out, the greatest and least stay what they are
                     up, down = (c[:, :, i] > 0).any(), (c[:, :, i] < 0).any()
+                    if not (up or down):
+                        continue
                     np.einsum("mr,mx->mrx", c[:, :, i], reach, out=end)   # (r_b + y)·c, an outer product
                     if up:
                         np.fmax(top, np.add(end, h[:, :, i, None], out=spare), out=top)
                     if down:
-                        np.fmin(bottom, np.subtract(end, h[:, :, i, None], out=spare), out=bottom)
+                        np.fmax(under, np.subtract(h[:, :, i, None], end, out=spare), out=under)
                 cut = ~np.isnan(reach[:, None, :])
                 if cut.all():
                     np.fmax(top, root_top[..., None], out=top)
-                    np.fmin(bottom, root_bottom[..., None], out=bottom)
+                    np.fmax(under, root_under[..., None], out=under)
                 else:
                     np.fmax(top, np.where(cut, root_top[..., None], np.nan), out=top)
-                    np.fmin(bottom, np.where(cut, root_bottom[..., None], np.nan), out=bottom)
-        extra = (top - side) + (below - bottom)
+                    np.fmax(under, np.where(cut, root_under[..., None], np.nan), out=under)
+        extra = np.add(np.subtract(top, side, out=top), np.subtract(under, side, out=under), out=top)
         dx = self.dx[rows, None]
         area = self.body_area[rows, None] + extra.sum(axis=-1) * dx
-        return (self.body_moment[rows, None] + (extra * self.x[rows][:, None, :]).sum(axis=-1) * dx) / area
+        return (self.body_moment[rows, None] + np.multiply(extra, self.x[rows][:, None, :], out=under).sum(
+            axis=-1) * dx) / area
 
 
 def _search(group: _Group, shadows: _Shadows) -> list:

@@ -432,10 +432,7 @@ def build(rocket: Rocket, finish: str | None = None, fin_section: str | None = N
     default_section = fin_section or rocket.fin_section or DEFAULT_FIN_SECTION
 
     def finish_of(part) -> str:
-        name = finish or part.finish or default_finish
-        if name not in FINISHES:
-            raise ValueError(f"unknown surface finish {name!r} (choose from {', '.join(FINISHES)})")
-        return name
+        return _finish_of(part, finish, default_finish)
 
     def section_of(fins) -> str:
         name = fin_section or fins.section or default_section
@@ -448,8 +445,9 @@ def build(rocket: Rocket, finish: str | None = None, fin_section: str | None = N
     if default_section not in FIN_SECTIONS:
         raise ValueError(f"unknown fin section {default_section!r} (choose from {', '.join(FIN_SECTIONS)})")
     a_ref, length, d = rocket.reference_area, aerodynamic_length(rocket), rocket.reference_diameter
-    body_wet: dict[str, float] = {}
-    nose_p, stag, base = _body_areas(rocket.body, a_ref, finish_of, body_wet, 1)
+    body = _body_drag(rocket.body, finish, default_finish)
+    body_wet: dict[str, float] = dict(body.wet)
+    nose_p, stag, base = body.nose_pressure, body.stagnation_area, body.base_area
     fin_wet: dict[str, float] = {}
     edges: dict[str, list[float]] = {}
     # A part whose drag a typed-in C_D replaces adds none of its own (OpenRocket BarrowmanCalculator: friction,
@@ -476,7 +474,11 @@ def build(rocket: Rocket, finish: str | None = None, fin_section: str | None = N
     lugs = tuple((g, FINISHES[finish_of(g)]) for g in protrusions if g.kind != "button")
     buttons = tuple(g for g in protrusions if g.kind == "button")
     names = sorted(set(wet) | {finish_of(g) for g in protrusions if g.kind != "button"})
-    bodies = [(_built(rocket.body), 1)] + [(_built(p.body), p.count) for p in rocket.pods]
+    if rocket.pods:
+        bodies = [(_built(rocket.body), 1)] + [(_built(p.body), p.count) for p in rocket.pods]
+        nose_wave, unknown_wave = drag_mach.nose_wave_rise(bodies, a_ref), _unknown_wave(bodies)
+    else:
+        nose_wave, unknown_wave = body.nose_wave, body.unknown_wave
     return DragModel(reference_area=a_ref, length=length, roughness=FINISHES[default_finish],
                      finish="/".join(names),   # none: every part's C_D typed in
                      fin_section=_described(fin_names, default_section), nose_pressure=nose_p,
@@ -485,10 +487,45 @@ def build(rocket: Rocket, finish: str | None = None, fin_section: str | None = N
                      fin_edges=tuple((k, le, te) for k, (le, te) in edges.items()), lugs=lugs, buttons=buttons,
                      wet_body=sum(body_wet.values()) * body_factor, wet_fins=sum(fin_wet.values()),
                      tube_wet=tube_wet, tube_pressure_area=tube_pressure, tube_bores=bores,
-                     nose_wave=drag_mach.nose_wave_rise(bodies, a_ref),
-                     unknown_wave=", ".join(f"'{s.name}' (a measured profile)" for segs, _ in bodies for s in segs
-                                            if s.r_aft > s.r_fore and not drag_mach.has_wave_data(s)),
+                     nose_wave=nose_wave, unknown_wave=unknown_wave,
                      given=sum(o.cd for o in rocket.drag_overrides))
+
+
+def _finish_of(part, finish: str | None, default_finish: str) -> str:
+    """The finish a part's friction takes: ``finish`` (the command line's) over the part's own over the rocket's."""
+    name = finish or part.finish or default_finish
+    if name not in FINISHES:
+        raise ValueError(f"unknown surface finish {name!r} (choose from {', '.join(FINISHES)})")
+    return name
+
+
+@dataclass(frozen=True)
+class _BodyDrag:
+    """What ``build`` takes of the body's segments alone: their pressure and base terms, wetted areas by finish
+    (in the order the segments first name them, as ``_body_areas`` adds them), and, for a rocket without pods,
+    the noses' wave drag."""
+    nose_pressure: float
+    stagnation_area: float
+    base_area: float
+    wet: tuple
+    nose_wave: tuple
+    unknown_wave: str
+
+
+@kept.by_value(64)   # a sweep of the fins (or the mass, the motor) builds the drag of the same body in every variant
+def _body_drag(body: tuple, finish: str | None, default_finish: str) -> _BodyDrag:
+    a_ref = Rocket(name="", body=body).reference_area   # the rocket's: its body's greatest section
+    wet: dict[str, float] = {}
+    nose_p, stag, base = _body_areas(body, a_ref, lambda part: _finish_of(part, finish, default_finish), wet, 1)
+    alone = [(_built(body), 1)]
+    return _BodyDrag(nose_p, stag, base, tuple(wet.items()), drag_mach.nose_wave_rise(alone, a_ref),
+                     _unknown_wave(alone))
+
+
+def _unknown_wave(bodies) -> str:
+    """``DragModel.unknown_wave`` of ``bodies``, (segments, count) pairs."""
+    return ", ".join(f"'{s.name}' (a measured profile)" for segs, _ in bodies for s in segs
+                     if s.r_aft > s.r_fore and not drag_mach.has_wave_data(s))
 
 
 def _built(parts) -> tuple:

@@ -13,7 +13,9 @@ from functools import partial
 
 import numpy as np
 
+from .. import kept, mass
 from ..model import Rocket
+from . import drag as drag_build
 from .atmosphere import G0, Atmosphere
 
 
@@ -34,7 +36,7 @@ class Vehicle:
         self.times = list(motor.time) if motor else [0.0, 1e-9]
         self.thrusts = list(motor.thrust) if motor else [0.0, 0.0]
         cumulative = motor._cumulative_impulse() if motor else np.zeros(2)
-        self.cumulative = [float(c) for c in cumulative]
+        self.cumulative = cumulative.tolist()   # plain floats, each the array's to the bit
         self.impulse = self.cumulative[-1]
         self.burn_time = self.times[-1] if motor else 0.0
         self.propellant = motor.propellant_mass if motor else 0.0
@@ -124,12 +126,11 @@ def vehicle_of(rocket: Rocket, atmosphere: Atmosphere = Atmosphere(), drag=None)
     """The rocket as the integrators see it, with its drag build-up unless ``drag`` is given: one for every
     flight of an assessment (rail exit, max Mach, the memo's flight), which then share what they have in
     common (``Vehicle.kept``)."""
-    from .. import mass
     if drag is None:
-        from . import drag as drag_mod
-        drag = drag_mod.build(rocket)
-    v = Vehicle(rocket, drag, atmosphere, float(structure_sum(rocket).mass))
-    v.parts = mass.structure_parts(rocket)   # for the CG along the flight (max_mach.cg_at, rail.rail_exit_state)
+        drag = drag_build.build(rocket)
+    parts = mass.structure_parts(rocket)
+    v = Vehicle(rocket, drag, atmosphere, float(_structure_sum(rocket, parts).mass))
+    v.parts = parts   # for the CG along the flight (max_mach.cg_at, rail.rail_exit_state)
     return v
 
 
@@ -179,8 +180,12 @@ def structure_mass(rocket: Rocket) -> float:
 def structure_sum(rocket: Rocket):
     """``mass.combine`` of the rocket's structure (every part but the motor), kept with it: its vehicle's mass and
     the CG at each point of its flights (max_mach.cg_at) ask it."""
-    from .. import kept, mass
-    return kept.on(rocket, "structure_sum", lambda: mass.combine(mass.structure_parts(rocket)))
+    return _structure_sum(rocket, mass.structure_parts(rocket))
+
+
+def _structure_sum(rocket: Rocket, parts: list) -> "mass.MassProperties":
+    """``structure_sum`` of the rocket whose ``mass.structure_parts`` are ``parts``."""
+    return kept.on(rocket, "structure_sum", lambda: mass.combine(parts))
 
 
 def direction(angle: float) -> tuple[float, float]:
