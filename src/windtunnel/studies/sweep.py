@@ -46,7 +46,10 @@ def chunk_rows(datas: list[dict], file: str, options: SweepOptions) -> list[dict
     from ..flight.lockstep import fly_ahead
     from ..flight.rail import launch_in
 
-    built = [_build(data, file, options, with_vehicle=False) for data in datas]
+    from ..inputs.variant_reader import Reader
+
+    read = _ChunkReader(file, options, Reader(file, Path(file).parent))
+    built = [_build(data, file, options, with_vehicle=False, read=read) for data in datas]
     drag_chunk.fill([b.rocket for b in built])      # the fins' planforms and LE sweeps the drag build-up asks
     for b in built:
         _add_vehicle(b)
@@ -72,20 +75,46 @@ class _Variant:
     error: Exception | None = None
 
 
-def _build(data: dict, file: str, options: SweepOptions, with_vehicle: bool = True) -> _Variant:
-    """A variant's rocket and (``with_vehicle``) its flights' vehicle, or the error that stops it."""
+def _build(data: dict, file: str, options: SweepOptions, with_vehicle: bool = True,
+           read: "_ChunkReader | None" = None) -> _Variant:
+    """A variant's rocket and (``with_vehicle``) its flights' vehicle, or the error that stops it; ``read``: the
+    chunk's, which reads its variants one after another."""
     from ..inputs import design
     from .assess import with_own_launch
 
     out = _Variant(data)
     try:
         out.launch = design.launch_table(data, file)
-        out.options = with_own_launch(options, out.launch)   # the variant's own [launch] rail and site
-        out.rocket = design.from_dict(data, file, base=Path(file).parent)
+        if read is None:
+            out.options = with_own_launch(options, out.launch)   # the variant's own [launch] rail and site
+            out.rocket = design.from_dict(data, file, base=Path(file).parent)
+        else:
+            out.options = read.options(out.launch)
+            out.rocket = read.rocket(data)
     except Exception as exc:   # noqa: BLE001 — the sweep goes on; rows.failure marks our own bugs as such
         out.error = exc
         return out
     return _add_vehicle(out) if with_vehicle else out
+
+
+class _ChunkReader:
+    """``_build``'s reading of a chunk's variants: their rockets by ``inputs.variant_reader``, and the conditions
+    on each one's own ``[launch]`` (``with_own_launch``, a pure function of the table) kept by the table's value."""
+
+    def __init__(self, file: str, options: SweepOptions, reader):
+        self.file, self.conditions, self.reader = file, options, reader
+        self._options: dict[str, SweepOptions] = {}
+
+    def options(self, launch: dict) -> SweepOptions:
+        from .assess import with_own_launch
+
+        key = repr(launch)   # the table in SI, by its literal (1 and 1.0 apart)
+        if key not in self._options:
+            self._options[key] = with_own_launch(self.conditions, launch)
+        return self._options[key]
+
+    def rocket(self, data: dict):
+        return self.reader.rocket(data)
 
 
 def _add_vehicle(variant: _Variant) -> _Variant:

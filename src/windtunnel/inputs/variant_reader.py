@@ -1,0 +1,80 @@
+"""A sweep chunk's variants read as ``design.from_dict`` reads each, the tables a variant shares with one read
+before taken as read then.
+
+A sweep's variants are its design's data with the varied fields' tables copied (``studies.vary.apply``): every
+other table is the same object in each. A variant whose data differ from the last one read whole only in some of
+its ``[[fins]]``, ``[[mass]]`` and ``[[lug]]`` tables is that rocket with those tables read again, each as
+``from_dict`` reads it (kept by value, ``kept_parts``) and in the order it reads them, so its first error is the
+one ``from_dict`` would meet first: the tables shared read the same (the same values read against the same
+body), and none of them depends on another (a fin set on the body, a mass and a guide on its length). Any other
+difference (a body, a motor, a key added; a staged design) is read whole."""
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+from ..model import Rocket
+from . import design, kept_parts
+
+# The tables read again alone, in ``from_dict``'s order: (key, the Rocket field, its reader, its keys, context)
+# (the very readers from_dict keeps their parts by, so either finds what the other read)
+_ALONE = (("fins", "fins", design._fins, design.FIN_KEYS, "body"),
+          ("mass", "masses", design._mass_item, design.MASS_KEYS, "length"),
+          ("lug", "lugs", design._lug, design.LUG_KEYS, "length"))
+_KEYS = {key for key, *_ in _ALONE}
+
+
+@dataclass
+class _Read:
+    data: dict
+    rocket: Rocket
+    table: object    # design._tables' factory in the file's units
+    body: Rocket     # the rocket's body alone, what its fin sets are read against (``from_dict``'s ``partial``)
+
+
+class Reader:
+    """``design.from_dict(data, file, base=base)`` of a chunk's variants' ``data``, one after another."""
+
+    def __init__(self, file: str, base: Path):
+        self.file, self.base = file, base
+        self._last: _Read | None = None   # the last variant read whole that built
+
+    def rocket(self, data: dict) -> Rocket:
+        last = self._last
+        changed = None if last is None else _changed(last.data, data)
+        if changed is None:
+            rocket = design.from_dict(data, self.file, base=self.base)
+            table, _, _ = design._tables(data, self.file)
+            self._last = _Read(data, rocket, table, Rocket(name="", body=rocket.body))
+            return rocket
+        return _read_again(last, data, changed)
+
+
+def _changed(known: dict, data: dict) -> dict | None:
+    """{key: indices} of the tables of ``_ALONE``'s arrays where ``data`` differs from ``known`` (tables not the
+    same object), None where it differs elsewhere, or in an array's length or in one not all tables."""
+    if data.keys() != known.keys() or "stage" in data:
+        return None
+    changed = {}
+    for key, value in data.items():
+        old = known[key]
+        if value is old:
+            continue
+        if key not in _KEYS or not isinstance(value, list) or not isinstance(old, list) or len(value) != len(old) \
+                or not all(isinstance(t, dict) for t in value):
+            return None
+        changed[key] = [i for i, (a, b) in enumerate(zip(value, old)) if a is not b]
+    return changed
+
+
+def _read_again(last: _Read, data: dict, changed: dict) -> Rocket:
+    """The last rocket read whole with the ``changed`` tables of ``data`` read in place of its own."""
+    rocket, fields = last.rocket, {}
+    for key, field, reader, keys, context in _ALONE:
+        if key in changed:
+            parts = list(getattr(rocket, field))
+            for i in changed[key]:
+                parts[i] = kept_parts.part(reader, last.table(data[key][i], f"{key}[{i}]", keys),
+                                           last.body if context == "body" else last.body.length)
+            fields[field] = tuple(parts)
+    return replace(rocket, **fields)
