@@ -124,6 +124,33 @@ class FinSet:
         return span_angles(self.count, self.roll, extra_roll)
 
 
+def keep_planform_numbers(fin_sets) -> None:
+    """Work out what ``FinSet`` keeps of its planform (``points``, ``span``, ``root_chord``, ``x_aft``, ``x_fore``)
+    for many fin sets at once (a sweep chunk's), as arrays over the sets of as many outline points, each kept on
+    its set as the set would keep it: maxima and minima do not round, so every number is the set's own to the bit.
+    A set that has them already is left as it is."""
+    alike: dict[int, list] = {}
+    for fins in {id(f): f for f in fin_sets}.values():
+        if "points" not in fins.__dict__:
+            alike.setdefault(len(fins.planform), []).append(fins)
+    for group in alike.values():
+        try:
+            points = np.array([f.planform for f in group], dtype=float)   # (sets, points, 2)
+        except ValueError:   # a planform not of (x, y) pairs: each set works its numbers out alone
+            continue
+        if points.ndim != 3 or points.shape[2] != 2:
+            continue
+        x, y = points[..., 0], points[..., 1]
+        root = np.abs(y) <= 1e-12   # as root_chord finds the root
+        root_aft, root_fore = np.where(root, x, -np.inf).max(axis=1), np.where(root, x, np.inf).min(axis=1)
+        chords = np.where(root.sum(axis=1) >= 2, root_aft - root_fore, 0.0).tolist()
+        spans, aft, fore = y.max(axis=1).tolist(), x.max(axis=1).tolist(), x.min(axis=1).tolist()
+        points.setflags(write=False)
+        for j, fins in enumerate(group):
+            fins.__dict__.update(points=points[j], span=spans[j], root_chord=chords[j],
+                                 x_aft=fins.x_root_le + aft[j], x_fore=fins.x_root_le + fore[j])
+
+
 def span_angles(count: int, roll: float, extra_roll: float = 0.0) -> np.ndarray:
     """The span directions of ``count`` evenly spaced fins, the first at ``roll``, turned by ``extra_roll``, rad."""
     return roll + extra_roll + 2.0 * math.pi * np.arange(count) / count

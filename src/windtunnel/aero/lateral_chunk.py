@@ -17,7 +17,7 @@ from .. import geometry
 from . import lateral, roll_search
 
 SMALLEST_GROUP = 8     # fewer rockets alike are worked out one by one
-BLOCK = 120000         # elements of a block of the shadows' (rockets, rolls, stations) arrays: in cache
+BLOCK = 30_000         # elements of a block of the shadows' (rockets, rolls, stations) arrays: in cache
 
 
 def fill(rockets) -> None:

@@ -10,7 +10,7 @@ body), and none of them depends on another (a fin set on the body, a mass and a 
 difference (a body, a motor, a key added; a staged design) is read whole."""
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, fields
 from pathlib import Path
 
 from ..model import Rocket
@@ -30,6 +30,7 @@ class _Read:
     rocket: Rocket
     table: object    # design._tables' factory in the file's units
     body: Rocket     # the rocket's body alone, what its fin sets are read against (``from_dict``'s ``partial``)
+    given: dict      # the rocket's fields as given to Rocket(): a variant's are these with its own tables' parts
 
 
 class Reader:
@@ -45,7 +46,8 @@ class Reader:
         if changed is None:
             rocket = design.from_dict(data, self.file, base=self.base)
             table, _, _ = design._tables(data, self.file)
-            self._last = _Read(data, rocket, table, Rocket(name="", body=rocket.body))
+            given = {f.name: getattr(rocket, f.name) for f in fields(Rocket) if f.init}   # dataclasses.replace's
+            self._last = _Read(data, rocket, table, Rocket(name="", body=rocket.body), given)
             return rocket
         return _read_again(last, data, changed)
 
@@ -69,12 +71,12 @@ def _changed(known: dict, data: dict) -> dict | None:
 
 def _read_again(last: _Read, data: dict, changed: dict) -> Rocket:
     """The last rocket read whole with the ``changed`` tables of ``data`` read in place of its own."""
-    rocket, fields = last.rocket, {}
+    given = dict(last.given)
     for key, field, reader, keys, context in _ALONE:
         if key in changed:
-            parts = list(getattr(rocket, field))
+            parts = list(given[field])
             for i in changed[key]:
                 parts[i] = kept_parts.part(reader, last.table(data[key][i], f"{key}[{i}]", keys),
                                            last.body if context == "body" else last.body.length)
-            fields[field] = tuple(parts)
-    return replace(rocket, **fields)
+            given[field] = tuple(parts)
+    return Rocket(**given)

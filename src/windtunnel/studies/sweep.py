@@ -45,11 +45,12 @@ def chunk_rows(datas: list[dict], file: str, options: SweepOptions) -> list[dict
     from ..flight import drag_chunk
     from ..flight.lockstep import fly_ahead
     from ..flight.rail import launch_in
-
     from ..inputs.variant_reader import Reader
+    from ..model import keep_planform_numbers
 
     read = _ChunkReader(file, options, Reader(file, Path(file).parent))
     built = [_build(data, file, options, with_vehicle=False, read=read) for data in datas]
+    keep_planform_numbers([f for b in built if b.rocket is not None for f in b.rocket.fins])   # their extents
     drag_chunk.fill([b.rocket for b in built])      # the fins' planforms and LE sweeps the drag build-up asks
     for b in built:
         _add_vehicle(b)
