@@ -106,12 +106,13 @@ class _Shadows:
         if most == 0:
             return [np.zeros(0) for _ in rows]
         padded = np.array([np.concatenate([r, np.full(most - len(r), r[-1] if len(r) else 0.0)]) for r in rolls])
-        rows = np.asarray(rows)
-        per_rocket = most * self.x.shape[1]
-        step = max(BLOCK // per_rocket, 1)
-        out = np.concatenate([self._centroids(rows[i:i + step], padded[i:i + step])
-                              for i in range(0, len(rows), step)])
-        return [c[:len(r)] for c, r in zip(out, rolls)]
+        return [c[:len(r)] for c, r in zip(self.at_rows(np.asarray(rows), padded), rolls)]
+
+    def at_rows(self, rows: np.ndarray, rolls: np.ndarray) -> np.ndarray:
+        """The centroids of rockets ``rows`` (m,) at their ``rolls`` (m, R), block by block: (m, R)."""
+        step = max(BLOCK // (rolls.shape[1] * self.x.shape[1]), 1)
+        return np.concatenate([self._centroids(rows[i:i + step], rolls[i:i + step])
+                               for i in range(0, len(rows), step)])
 
     def _centroids(self, rows: np.ndarray, rolls: np.ndarray) -> np.ndarray:
         """``shadow_centroids``' centroids of rockets ``rows`` at ``rolls`` (m, R): (m, R).
@@ -162,13 +163,33 @@ class _Shadows:
 
 def _search(group: _Group, shadows: _Shadows) -> list:
     """``lateral.search_roll`` of each covered rocket of the group (None for the others), the searches run side by
-    side: each round, the centroids at the rolls every search asks for worked out together."""
+    side: each round, the centroids at the rolls every search asks for worked out together. The first round's
+    test (``roll_search.searching``'s), whether the least centroid is at a corner, which ends most searches, is
+    made for them all at once, ``roll_search.first_lowest`` row by row."""
     found = [None] * len(group.members)
+    rolls, counts, corners = _first_rolls(group)
+    rows = np.flatnonzero(shadows.covered)
+    if not len(rows):
+        return found
+    values = shadows.at_rows(rows, rolls[rows])   # each row padded with its last roll's centroid
+    lengths = np.array([group.members[i].length for i in rows])
+    best = (values <= (values.min(axis=1) + 1e-12 * lengths)[:, None]).argmax(axis=1)
+    at_best = rolls[rows, best]
+    stops = ~np.isnan(values).any(axis=1) & (np.abs(corners[rows] - at_best[:, None]).min(axis=1) < 1e-9)
+    if lateral.PLATE_REFINE[0] < 1:   # no round: no test
+        stops[:] = False
+    for j in np.flatnonzero(stops):
+        found[rows[j]] = float(at_best[j])
     searches, asked = {}, {}
-    rolls, corners = _first_rolls(group)
-    for i in np.flatnonzero(shadows.covered):
-        searches[i] = roll_search.searching(rolls[i], group.members[i].length, *lateral.PLATE_REFINE, corners[i])
-        asked[i] = next(searches[i])
+    for j in np.flatnonzero(~stops):   # the others go on as searching goes, sent the first round's centroids
+        i, n = rows[j], counts[rows[j]]
+        searches[i] = roll_search.searching(rolls[i, :n], group.members[i].length, *lateral.PLATE_REFINE,
+                                            corners[i])
+        next(searches[i])
+        try:
+            asked[i] = searches[i].send(values[j, :n])
+        except StopIteration as done:
+            found[i] = done.value
     while asked:
         rows = list(asked)
         answers, asked = shadows.at(rows, [asked[i] for i in rows]), {}
@@ -180,16 +201,17 @@ def _search(group: _Group, shadows: _Shadows) -> list:
     return found
 
 
-def _first_rolls(group: _Group) -> tuple[list, np.ndarray]:
+def _first_rolls(group: _Group) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """``lateral.plate_search``'s first rolls and corners of each rocket of the group: one grid and the fins'
-    crossings for them all (their fin angles are the same), the rolls where a tip hides each rocket's own."""
+    crossings for them all (their fin angles are the same), the rolls where a tip hides each rocket's own;
+    the rolls as ``roll_search.merged_rows`` gives them (padded; how many each)."""
     period, grid = lateral.roll_grid(group.members[0].fins)
     crossings = lateral.fin_crossings(group.members[0].fins)
     n = len(group.members)
     hiding = [(np.array([lateral.tip_hiding(f) for f in fs])[:, :, None] - angles).reshape(n, -1)
               for fs, angles in zip(group.fin_sets, group.angles)]
     corners = np.mod(np.concatenate([np.broadcast_to(crossings, (n, len(crossings))), *hiding], axis=1), period)
-    return roll_search.merged_rows(grid, corners), corners
+    return *roll_search.merged_rows(grid, corners), corners
 
 
 def _moments(group: _Group, rolls: list) -> list:

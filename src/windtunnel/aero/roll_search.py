@@ -48,16 +48,20 @@ def merged(grid: np.ndarray, extra: np.ndarray) -> np.ndarray:
     return out[np.concatenate([[True], np.diff(out) > 1e-9])]
 
 
-def merged_rows(grid: np.ndarray, extra: np.ndarray) -> list[np.ndarray]:
+def merged_rows(grid: np.ndarray, extra: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """``merged(grid, row)`` of each row of ``extra`` (n, k), the rows' tests done together (the extra rolls left
-    out as +inf, sorted after the others)."""
+    out as +inf, sorted after the others): (the rows, each padded with its last roll to the longest's length;
+    how many rolls each has)."""
     kept = (extra <= grid[-1] + 1e-9) & (np.abs(extra[..., None] - grid).min(axis=-1) > 1e-9)
     out = np.sort(np.concatenate([np.broadcast_to(grid, (len(extra), len(grid))), np.where(kept, extra, np.inf)],
                                  axis=1), axis=1)
     with np.errstate(invalid="ignore"):   # inf − inf past the last roll kept
         apart = np.diff(out, axis=1) > 1e-9
     new = np.isfinite(out) & np.concatenate([np.ones((len(out), 1), dtype=bool), apart], axis=1)
-    return [row[keep] for row, keep in zip(out, new)]
+    counts = new.sum(axis=1)   # at least the grid's first roll each
+    rolls = np.take_along_axis(out, np.argsort(~new, axis=1, kind="stable"), axis=1)[:, :counts.max(initial=1)]
+    last = rolls[np.arange(len(rolls)), counts - 1]
+    return np.where(np.arange(rolls.shape[1]) < counts[:, None], rolls, last[:, None]), counts
 
 
 def first_lowest(values, length: float) -> int:
