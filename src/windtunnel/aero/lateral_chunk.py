@@ -83,11 +83,23 @@ class _Shadows:
 
     def __init__(self, group: _Group):
         self.group = group
-        strips = [lateral.shadow_strips(m.body, min(f.x_fore for f in m.fins), max(f.x_aft for f in m.fins))
-                  for m in group.members]
-        self.x, self.r = np.stack([s[0] for s in strips]), np.stack([s[1] for s in strips])
-        self.dx = np.array([s[2] for s in strips])
-        body = np.array([lateral.body_side_area(m) for m in group.members])
+        # a sweep's variants share their body (one object) and often their finned region: each worked out once
+        strips, sides, keys = {}, {}, []
+        for m in group.members:
+            keys.append((id(m.body), min(f.x_fore for f in m.fins), max(f.x_aft for f in m.fins)))
+            if keys[-1] not in strips:
+                strips[keys[-1]] = lateral.shadow_strips(m.body, *keys[-1][1:])
+            if keys[-1][0] not in sides:
+                sides[keys[-1][0]] = lateral.body_side_area(m)
+        n = len(group.members)
+        if len(strips) == 1:   # one set of strips: rows of one array (read-only views)
+            x, r, dx = next(iter(strips.values()))
+            self.x, self.r, self.dx = np.broadcast_to(x, (n, len(x))), np.broadcast_to(r, (n, len(r))), np.full(n, dx)
+        else:
+            each = [strips[k] for k in keys]
+            self.x, self.r = np.stack([s[0] for s in each]), np.stack([s[1] for s in each])
+            self.dx = np.array([s[2] for s in each])
+        body = np.array([sides[id(m.body)] for m in group.members])
         self.body_area, self.body_moment = body[:, 0], body[:, 1]
         every = np.arange(len(group.members))
         self.slices = [group.slices(s, every, self.x) for s in range(len(group.points))]
@@ -127,38 +139,54 @@ class _Shadows:
         shape = rolls.shape + self.r.shape[-1:]
         side = self.r[rows][:, None, :]   # the body's edge (m, 1, stations), the same at every roll
         top, under, spare, end = np.empty(shape), np.empty(shape), np.empty(shape), np.empty(shape)
-        top[...] = side
-        under[...] = side
+        widened = [False, False]   # whether top, under hold a greatest yet (else the body's edge is theirs)
+
+        def widen(which: int, out: np.ndarray, by: np.ndarray) -> None:   # out = fmax(out, by), out the edge at first
+            np.fmax(out if widened[which] else side, by, out=out)
+            widened[which] = True
         for s, (_, ends) in enumerate(self.slices):
             c, h = g.roll_terms(s, rows, rolls)   # (m, R, N)
             radius = g.body_radius[s][rows]
             root = radius[:, None, None] * c
-            root_top, root_under = np.fmax.reduce(root + h, axis=-1), -np.fmin.reduce(root - h, axis=-1)
+            root_ups, root_downs = root + h, root - h
+            root_top, root_under = np.fmax.reduce(root_ups, axis=-1), -np.fmin.reduce(root_downs, axis=-1)
+            # A fin turned down (c ≤ 0) at every roll: its outer end's top is below its root's (and turned up, its
+            # bottom above): left out, the greatest and least stay what they are
+            ups, downs = (c > 0).any(axis=(0, 1)), (c < 0).any(axis=(0, 1))
             for k in range(ends.shape[-1]):
                 reach = radius[:, None] + ends[rows, :, k]   # r_b + y, (m, stations)
-                for i in range(c.shape[-1]):
-                    # A fin turned down (c ≤ 0) at every roll: its outer end's top is below its root's (and
-                    # turned up, its bottom above): left out, the greatest and least stay what they are
-                    up, down = (c[:, :, i] > 0).any(), (c[:, :, i] < 0).any()
-                    if not (up or down):
-                        continue
+                for i in np.flatnonzero(ups | downs):
                     np.einsum("mr,mx->mrx", c[:, :, i], reach, out=end)   # (r_b + y)·c, an outer product
-                    if up:
-                        np.fmax(top, np.add(end, h[:, :, i, None], out=spare), out=top)
-                    if down:
-                        np.fmax(under, np.subtract(h[:, :, i, None], end, out=spare), out=under)
+                    if ups[i]:
+                        widen(0, top, np.add(end, h[:, :, i, None], out=spare))
+                    if downs[i]:
+                        widen(1, under, np.subtract(h[:, :, i, None], end, out=spare))
+                if not (reach < radius[:, None]).any() and _past_root(root_ups.argmax(axis=-1), c >= 0, ups) \
+                        and _past_root(root_downs.argmin(axis=-1), c <= 0, downs):
+                    continue   # every roll's root term is a fin's taken in, whose outer end is past it
                 cut = ~np.isnan(reach[:, None, :])
                 if cut.all():
-                    np.fmax(top, root_top[..., None], out=top)
-                    np.fmax(under, root_under[..., None], out=under)
+                    widen(0, top, root_top[..., None])
+                    widen(1, under, root_under[..., None])
                 else:
-                    np.fmax(top, np.where(cut, root_top[..., None], np.nan), out=top)
-                    np.fmax(under, np.where(cut, root_under[..., None], np.nan), out=under)
+                    widen(0, top, np.where(cut, root_top[..., None], np.nan))
+                    widen(1, under, np.where(cut, root_under[..., None], np.nan))
+        for which, out in enumerate((top, under)):
+            if not widened[which]:
+                out[...] = side
         extra = np.add(np.subtract(top, side, out=top), np.subtract(under, side, out=under), out=top)
         dx = self.dx[rows, None]
         area = self.body_area[rows, None] + extra.sum(axis=-1) * dx
         return (self.body_moment[rows, None] + np.multiply(extra, self.x[rows][:, None, :], out=under).sum(
             axis=-1) * dx) / area
+
+
+def _past_root(fin: np.ndarray, turned: np.ndarray, taken: np.ndarray) -> bool:
+    """Whether at every (rocket, roll) the ``fin`` (m, R) whose root term is the greatest (the top's; the bottom's,
+    the least) is one whose outer ends were taken in (``taken``, (N,)) and that is ``turned`` (m, R, N) so that its
+    ends lie past its root, where the station's reach is no less than the root's radius: (r_b + y)·c ≥ r_b·c for
+    c ≥ 0 (and ≤ for c ≤ 0) after rounding too, which keeps order. Then the root's term widens nothing."""
+    return bool((taken[fin] & np.take_along_axis(turned, fin[..., None], axis=-1)[..., 0]).all())
 
 
 def _search(group: _Group, shadows: _Shadows) -> list:
