@@ -44,6 +44,11 @@ def _structure(rocket) -> tuple:
     return tuple((f.count, f.roll, len(f.points)) for f in rocket.fins)
 
 
+def _identity(body: tuple) -> tuple:
+    """A body told by its segments' identity (a sweep's variants share them: kept by value) within one chunk."""
+    return tuple(map(id, body))
+
+
 class _Group:
     """Rockets alike, their fin sets as arrays over the rockets (points (n, P, 2); root LE, body radius and
     thickness (n,); span angles (N,), the same for all)."""
@@ -86,7 +91,7 @@ class _Shadows:
         # a sweep's variants share their body (one object) and often their finned region: each worked out once
         strips, sides, keys = {}, {}, []
         for m in group.members:
-            keys.append((id(m.body), min(f.x_fore for f in m.fins), max(f.x_aft for f in m.fins)))
+            keys.append((_identity(m.body), min(f.x_fore for f in m.fins), max(f.x_aft for f in m.fins)))
             if keys[-1] not in strips:
                 strips[keys[-1]] = lateral.shadow_strips(m.body, *keys[-1][1:])
             if keys[-1][0] not in sides:
@@ -99,7 +104,7 @@ class _Shadows:
             each = [strips[k] for k in keys]
             self.x, self.r = np.stack([s[0] for s in each]), np.stack([s[1] for s in each])
             self.dx = np.array([s[2] for s in each])
-        body = np.array([sides[id(m.body)] for m in group.members])
+        body = np.array([sides[key[0]] for key in keys])
         self.body_area, self.body_moment = body[:, 0], body[:, 1]
         every = np.arange(len(group.members))
         self.slices = [group.slices(s, every, self.x) for s in range(len(group.points))]
@@ -161,8 +166,8 @@ class _Shadows:
                         widen(0, top, np.add(end, h[:, :, i, None], out=spare))
                     if downs[i]:
                         widen(1, under, np.subtract(h[:, :, i, None], end, out=spare))
-                if not (reach < radius[:, None]).any() and _past_root(root_ups.argmax(axis=-1), c >= 0, ups) \
-                        and _past_root(root_downs.argmin(axis=-1), c <= 0, downs):
+                if not (reach < radius[:, None]).any() and _past_root(root_ups, root_top, (c >= 0) & ups) \
+                        and _past_root(-root_downs, root_under, (c <= 0) & downs):
                     continue   # every roll's root term is a fin's taken in, whose outer end is past it
                 cut = ~np.isnan(reach[:, None, :])
                 if cut.all():
@@ -181,12 +186,12 @@ class _Shadows:
             axis=-1) * dx) / area
 
 
-def _past_root(fin: np.ndarray, turned: np.ndarray, taken: np.ndarray) -> bool:
-    """Whether at every (rocket, roll) the ``fin`` (m, R) whose root term is the greatest (the top's; the bottom's,
-    the least) is one whose outer ends were taken in (``taken``, (N,)) and that is ``turned`` (m, R, N) so that its
-    ends lie past its root, where the station's reach is no less than the root's radius: (r_b + y)·c ≥ r_b·c for
+def _past_root(terms: np.ndarray, greatest: np.ndarray, past: np.ndarray) -> bool:
+    """Whether at every (rocket, roll) the ``greatest`` (m, R) of the fins' root ``terms`` (m, R, N) is the term of
+    a fin whose outer ends were taken in and lie past its root (``past``, (m, R, N): up, c ≥ 0, for the top; down,
+    c ≤ 0, for the bottom), where each station's reach is no less than the root's radius: (r_b + y)·c ≥ r_b·c for
     c ≥ 0 (and ≤ for c ≤ 0) after rounding too, which keeps order. Then the root's term widens nothing."""
-    return bool((taken[fin] & np.take_along_axis(turned, fin[..., None], axis=-1)[..., 0]).all())
+    return bool((np.fmax.reduce(np.where(past, terms, -np.inf), axis=-1) == greatest).all())
 
 
 def _search(group: _Group, shadows: _Shadows) -> list:
@@ -246,7 +251,12 @@ def _moments(group: _Group, rolls: list) -> list:
     """``lateral.plate_moments`` (area, centroid) of each rocket of the group at its roll (None: not found, or
     an interval detached from the body), worked out together for the rockets of as many stations."""
     out = [None] * len(group.members)
-    profiles = [lateral.side_profile(m) for m in group.members]
+    profiles, by_body = [], {}
+    for m in group.members:   # each body's once (its segments kept by value: the same objects in each variant)
+        key = _identity(m.body)
+        if key not in by_body:
+            by_body[key] = lateral.side_profile(m)
+        profiles.append(by_body[key])
     one_body = all(p[0] is profiles[0][0] for p in profiles)   # the profiles kept by value: one object
     one_outline = one_body and all((x == x[0]).all() for x in group.x_root_le) and all(
         (p[..., 0] == p[0, :, 0]).all() for p in group.points)
