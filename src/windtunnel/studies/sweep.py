@@ -9,7 +9,7 @@ import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 
-from .assess import Conditions
+from .assess import Conditions, vehicle_for, with_own_launch
 from .collector import paused
 
 # Variants per task: a chunk's variants are worked together (their flights in lock-step, each step one numpy
@@ -45,10 +45,9 @@ def chunk_rows(datas: list[dict], file: str, options: SweepOptions) -> list[dict
     from ..flight import drag_chunk
     from ..flight.lockstep import fly_ahead
     from ..flight.rail import launch_in
-    from ..inputs.variant_reader import Reader
     from ..model import keep_planform_numbers
 
-    read = _ChunkReader(file, options, Reader(file, Path(file).parent))
+    read = _ChunkReader(file, options)
     built = [_build(data, file, options, with_vehicle=False, read=read) for data in datas]
     keep_planform_numbers([f for b in built if b.rocket is not None for f in b.rocket.fins])   # their extents
     drag_chunk.fill([b.rocket for b in built])      # the fins' planforms and LE sweeps the drag build-up asks
@@ -79,19 +78,16 @@ class _Variant:
 def _build(data: dict, file: str, options: SweepOptions, with_vehicle: bool = True,
            read: "_ChunkReader | None" = None) -> _Variant:
     """A variant's rocket and (``with_vehicle``) its flights' vehicle, or the error that stops it; ``read``: the
-    chunk's, which reads its variants one after another."""
-    from ..inputs import design
-    from .assess import with_own_launch
-
+    chunk's reader of ``file``'s variants in ``options``, which reads them one after another."""
     out = _Variant(data)
     try:
-        out.launch = design.launch_table(data, file)
         if read is None:
+            from ..inputs import design
+            out.launch = design.launch_table(data, file)
             out.options = with_own_launch(options, out.launch)   # the variant's own [launch] rail and site
             out.rocket = design.from_dict(data, file, base=Path(file).parent)
         else:
-            out.options = read.options(out.launch)
-            out.rocket = read.rocket(data)
+            out.launch, out.options, out.rocket = read(data)
     except Exception as exc:   # noqa: BLE001 — the sweep goes on; rows.failure marks our own bugs as such
         out.error = exc
         return out
@@ -99,29 +95,29 @@ def _build(data: dict, file: str, options: SweepOptions, with_vehicle: bool = Tr
 
 
 class _ChunkReader:
-    """``_build``'s reading of a chunk's variants: their rockets by ``inputs.variant_reader``, and the conditions
-    on each one's own ``[launch]`` (``with_own_launch``, a pure function of the table) kept by the table's value."""
+    """``_build``'s reading of a chunk's variants of ``file``: their rockets by ``inputs.variant_reader``, and the
+    conditions on each one's own ``[launch]`` (``with_own_launch``, a pure function of the table) kept by the
+    table's value."""
 
-    def __init__(self, file: str, options: SweepOptions, reader):
-        self.file, self.conditions, self.reader = file, options, reader
+    def __init__(self, file: str, options: SweepOptions):
+        from ..inputs import design
+        from ..inputs.variant_reader import Reader
+
+        self.file, self.conditions, self.launch_table = file, options, design.launch_table
+        self.reader = Reader(file, Path(file).parent)
         self._options: dict[str, SweepOptions] = {}
 
-    def options(self, launch: dict) -> SweepOptions:
-        from .assess import with_own_launch
-
+    def __call__(self, data: dict) -> tuple[dict, SweepOptions, object]:
+        """(the variant's [launch] table in SI, its conditions, its rocket), as ``_build`` reads one alone."""
+        launch = self.launch_table(data, self.file)
         key = repr(launch)   # the table in SI, by its literal (1 and 1.0 apart)
         if key not in self._options:
             self._options[key] = with_own_launch(self.conditions, launch)
-        return self._options[key]
-
-    def rocket(self, data: dict):
-        return self.reader.rocket(data)
+        return launch, self._options[key], self.reader.rocket(data)
 
 
 def _add_vehicle(variant: _Variant) -> _Variant:
     """The built variant with its flights' vehicle (none for one that failed)."""
-    from .assess import vehicle_for
-
     if variant.error is None:
         try:
             variant.vehicle = vehicle_for(variant.rocket, variant.options)
