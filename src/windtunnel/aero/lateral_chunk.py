@@ -128,11 +128,35 @@ class _Shadows:
     def at_rows(self, rows: np.ndarray, rolls: np.ndarray) -> np.ndarray:
         """The centroids of rockets ``rows`` (m,) at their ``rolls`` (m, R), block by block: (m, R)."""
         step = max(BLOCK // (rolls.shape[1] * self.x.shape[1]), 1)
-        return np.concatenate([self._centroids(rows[i:i + step], rolls[i:i + step])
+        needed = self._needed(rows, rolls)
+        return np.concatenate([self._centroids(rows[i:i + step], rolls[i:i + step],
+                                               [[(up[i:i + step], down[i:i + step]) for up, down in slots]
+                                                for slots in needed])
                                for i in range(0, len(rows), step)])
 
-    def _centroids(self, rows: np.ndarray, rolls: np.ndarray) -> np.ndarray:
-        """``shadow_centroids``' centroids of rockets ``rows`` at ``rolls`` (m, R): (m, R).
+    def _needed(self, rows: np.ndarray, rolls: np.ndarray) -> list:
+        """Which fins' outer ends ``_centroids`` takes in, for each fin set and slot: (up, down), (m, R, N) each,
+        where a fin's end may be the greatest top (up: (r_b + y)·c + h) or the greatest depth below the axis
+        (down: h − (r_b + y)·c). Each is a line in the reach ρ = r_b + y; over the rocket's reaches [ρ_lo, ρ_hi]
+        a fin whose line lies below the best one's (the greatest at both ends together) at both ends, by more
+        than rounding could ever move them (1e-9 of the reach), lies below it throughout: its end is never the
+        greatest, the best one's is, and the best one is taken in. Only fins turned up (down) at some roll are."""
+        g, out = self.group, []
+        for s, (_, ends) in enumerate(self.slices):
+            c, h = g.roll_terms(s, rows, rolls)   # (m, R, N)
+            radius = g.body_radius[s][rows, None]
+            out.append([])
+            for k in range(ends.shape[-1]):
+                reach = radius + ends[rows, :, k]
+                lo, hi = np.fmin.reduce(reach, axis=1)[:, None, None], np.fmax.reduce(reach, axis=1)[:, None, None]
+                margin = 1e-9 * hi
+                out[-1].append(tuple(_not_below(slope * lo + h, slope * hi + h, margin, (slope > 0).any(axis=(0, 1)))
+                                     for slope in (c, -c)))
+        return out
+
+    def _centroids(self, rows: np.ndarray, rolls: np.ndarray, needed: list) -> np.ndarray:
+        """``shadow_centroids``' centroids of rockets ``rows`` at ``rolls`` (m, R): (m, R), of the fins' outer ends
+        those ``needed`` (``_needed``' of these rows).
 
         A fin's slice [0, y] (every covered one starts at the root) seen from the side spans (r_b·c, (r_b + y)·c)
         ± h: its top is the greater of (r_b + y)·c + h and r_b·c + h, which are what the scalar's
@@ -149,23 +173,38 @@ class _Shadows:
         def widen(which: int, out: np.ndarray, by: np.ndarray) -> None:   # out = fmax(out, by), out the edge at first
             np.fmax(out if widened[which] else side, by, out=out)
             widened[which] = True
+
+        def widen_at(which: int, out: np.ndarray, at: np.ndarray, by) -> None:   # widen at (rocket, roll)s ``at``
+            if not widened[which]:
+                out[...] = side
+                widened[which] = True
+            out[at] = np.fmax(out[at], by)
         for s, (_, ends) in enumerate(self.slices):
             c, h = g.roll_terms(s, rows, rolls)   # (m, R, N)
             radius = g.body_radius[s][rows]
             root = radius[:, None, None] * c
             root_ups, root_downs = root + h, root - h
             root_top, root_under = np.fmax.reduce(root_ups, axis=-1), -np.fmin.reduce(root_downs, axis=-1)
-            # A fin turned down (c ≤ 0) at every roll: its outer end's top is below its root's (and turned up, its
-            # bottom above): left out, the greatest and least stay what they are
-            ups, downs = (c > 0).any(axis=(0, 1)), (c < 0).any(axis=(0, 1))
             for k in range(ends.shape[-1]):
                 reach = radius[:, None] + ends[rows, :, k]   # r_b + y, (m, stations)
-                for i in np.flatnonzero(ups | downs):
-                    np.einsum("mr,mx->mrx", c[:, :, i], reach, out=end)   # (r_b + y)·c, an outer product
-                    if ups[i]:
+                ups, downs = needed[s][k]
+                for i in np.flatnonzero(ups.any(axis=(0, 1)) | downs.any(axis=(0, 1))):
+                    up, down = ups[:, :, i], downs[:, :, i]
+                    whole = up.all() or down.all()
+                    if whole:
+                        np.einsum("mr,mx->mrx", c[:, :, i], reach, out=end)   # (r_b + y)·c, an outer product
+                    if up.all():
                         widen(0, top, np.add(end, h[:, :, i, None], out=spare))
-                    if downs[i]:
+                    elif up.any():   # at the rolls where it may be the greatest: the same products, fewer
+                        at = np.nonzero(up)
+                        ends_at = end[at] if whole else c[:, :, i][at][:, None] * reach[at[0]]
+                        widen_at(0, top, at, ends_at + h[:, :, i][at][:, None])
+                    if down.all():
                         widen(1, under, np.subtract(h[:, :, i, None], end, out=spare))
+                    elif down.any():
+                        at = np.nonzero(down)
+                        ends_at = end[at] if whole else c[:, :, i][at][:, None] * reach[at[0]]
+                        widen_at(1, under, at, h[:, :, i][at][:, None] - ends_at)
                 if not (reach < radius[:, None]).any() and _past_root(root_ups, root_top, (c >= 0) & ups) \
                         and _past_root(-root_downs, root_under, (c <= 0) & downs):
                     continue   # every roll's root term is a fin's taken in, whose outer end is past it
@@ -184,6 +223,14 @@ class _Shadows:
         area = self.body_area[rows, None] + extra.sum(axis=-1) * dx
         return (self.body_moment[rows, None] + np.multiply(extra, self.x[rows][:, None, :], out=under).sum(
             axis=-1) * dx) / area
+
+
+def _not_below(at_lo: np.ndarray, at_hi: np.ndarray, margin: np.ndarray, turned: np.ndarray) -> np.ndarray:
+    """``_needed``' test of one direction: the fins (of those ``turned`` that way, (N,)) whose line, ``at_lo`` and
+    ``at_hi`` (m, R, N) at the reach's ends, is not below the best one's at both by more than ``margin``."""
+    best = np.where(turned, at_lo + at_hi, -np.inf).argmax(axis=-1)[..., None]
+    lo_best, hi_best = np.take_along_axis(at_lo, best, axis=-1), np.take_along_axis(at_hi, best, axis=-1)
+    return turned & ~((at_lo < lo_best - margin) & (at_hi < hi_best - margin))
 
 
 def _past_root(terms: np.ndarray, greatest: np.ndarray, past: np.ndarray) -> bool:
