@@ -457,12 +457,13 @@ def build(rocket: Rocket, finish: str | None = None, fin_section: str | None = N
         pn, ps, pb = _body_areas(pod.body, a_ref, finish_of, body_wet, pod.count, _inline_previous_r(rocket, pod))
         nose_p, stag, base = nose_p + pod.count * pn, stag + pod.count * ps, base + pod.count * pb
         fin_names += _fin_areas(_built(pod.fins), finish_of, section_of, fin_wet, edges, pod.count)
-    body_factor = 1.0 + 1.0 / (2.0 * _body_span(rocket) / d)   # f_B: the body's own fineness, not the fins' reach
+    # f_B: the body's own fineness, not the fins' reach (a body of no length or width: its error in its place)
+    body_factor = body.factor if body.factor is not None else 1.0 + 1.0 / (2.0 * _body_span(rocket) / d)
     wet = {name: area * body_factor for name, area in body_wet.items()}
     for name, area in fin_wet.items():
         wet[name] = wet.get(name, 0.0) + area
     tube_wet = 0.0
-    tubes, protrusions = _built(rocket.tube_fins), _built(rocket.lugs)
+    tubes = _built(rocket.tube_fins)
     for t in tubes:
         area = tube_fins.wetted_area(t)
         wet[finish_of(t)] = wet.get(finish_of(t), 0.0) + area
@@ -471,9 +472,8 @@ def build(rocket: Rocket, finish: str | None = None, fin_section: str | None = N
                                    + tube_fins.interstice_area(t)) for t in tubes)
     bores = tuple((t.count * math.pi * t.inner_radius**2, t.length, 2 * t.inner_radius, FINISHES[finish_of(t)])
                   for t in tubes if t.inner_radius > 0)
-    lugs = tuple((g, FINISHES[finish_of(g)]) for g in protrusions if g.kind != "button")
-    buttons = tuple(g for g in protrusions if g.kind == "button")
-    names = sorted(set(wet) | {finish_of(g) for g in protrusions if g.kind != "button"})
+    lugs, buttons, lug_finishes = _guides(rocket.lugs, finish, default_finish)
+    names = sorted(set(wet) | lug_finishes)
     if rocket.pods:
         bodies = [(_built(rocket.body), 1)] + [(_built(p.body), p.count) for p in rocket.pods]
         nose_wave, unknown_wave = drag_mach.nose_wave_rise(bodies, a_ref), _unknown_wave(bodies)
@@ -510,16 +510,29 @@ class _BodyDrag:
     wet: tuple
     nose_wave: tuple
     unknown_wave: str
+    factor: float | None   # f_B's 1 + 1/(2 f_B); None for a body of no length or width (build raises there)
 
 
 @kept.by_value(64)   # a sweep of the fins (or the mass, the motor) builds the drag of the same body in every variant
 def _body_drag(body: tuple, finish: str | None, default_finish: str) -> _BodyDrag:
-    a_ref = Rocket(name="", body=body).reference_area   # the rocket's: its body's greatest section
+    own = Rocket(name="", body=body)
+    a_ref = own.reference_area   # the rocket's: its body's greatest section
     wet: dict[str, float] = {}
     nose_p, stag, base = _body_areas(body, a_ref, lambda part: _finish_of(part, finish, default_finish), wet, 1)
     alone = [(_built(body), 1)]
+    span, d = _body_span(own), own.reference_diameter
     return _BodyDrag(nose_p, stag, base, tuple(wet.items()), drag_mach.nose_wave_rise(alone, a_ref),
-                     _unknown_wave(alone))
+                     _unknown_wave(alone), 1.0 + 1.0 / (2.0 * span / d) if span and d else None)
+
+
+@kept.by_value(64)   # the same guides in every variant of a sweep of other parts
+def _guides(lugs: tuple, finish: str | None, default_finish: str) -> tuple[tuple, tuple, frozenset]:
+    """(the launch lugs with their bores' roughness, the rail buttons, the lugs' finishes) of the guides whose drag
+    the build-up gives."""
+    built = _built(lugs)
+    return (tuple((g, FINISHES[_finish_of(g, finish, default_finish)]) for g in built if g.kind != "button"),
+            tuple(g for g in built if g.kind == "button"),
+            frozenset(_finish_of(g, finish, default_finish) for g in built if g.kind != "button"))
 
 
 def _unknown_wave(bodies) -> str:
