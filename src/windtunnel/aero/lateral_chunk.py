@@ -128,35 +128,13 @@ class _Shadows:
     def at_rows(self, rows: np.ndarray, rolls: np.ndarray) -> np.ndarray:
         """The centroids of rockets ``rows`` (m,) at their ``rolls`` (m, R), block by block: (m, R)."""
         step = max(BLOCK // (rolls.shape[1] * self.x.shape[1]), 1)
-        needed = self._needed(rows, rolls)
-        return np.concatenate([self._centroids(rows[i:i + step], rolls[i:i + step],
-                                               [[(up[i:i + step], down[i:i + step]) for up, down in slots]
-                                                for slots in needed])
+        terms = [_SetTerms(self.group, s, rows, rolls, ends) for s, (_, ends) in enumerate(self.slices)]
+        return np.concatenate([self._centroids(rows[i:i + step], rolls.shape, [t.rows(i, i + step) for t in terms])
                                for i in range(0, len(rows), step)])
 
-    def _needed(self, rows: np.ndarray, rolls: np.ndarray) -> list:
-        """Which fins' outer ends ``_centroids`` takes in, for each fin set and slot: (up, down), (m, R, N) each,
-        where a fin's end may be the greatest top (up: (r_b + y)·c + h) or the greatest depth below the axis
-        (down: h − (r_b + y)·c). Each is a line in the reach ρ = r_b + y; over the rocket's reaches [ρ_lo, ρ_hi]
-        a fin whose line lies below the best one's (the greatest at both ends together) at both ends, by more
-        than rounding could ever move them (1e-9 of the reach), lies below it throughout: its end is never the
-        greatest, the best one's is, and the best one is taken in. Only fins turned up (down) at some roll are."""
-        g, out = self.group, []
-        for s, (_, ends) in enumerate(self.slices):
-            c, h = g.roll_terms(s, rows, rolls)   # (m, R, N)
-            radius = g.body_radius[s][rows, None]
-            out.append([])
-            for k in range(ends.shape[-1]):
-                reach = radius + ends[rows, :, k]
-                lo, hi = np.fmin.reduce(reach, axis=1)[:, None, None], np.fmax.reduce(reach, axis=1)[:, None, None]
-                margin = 1e-9 * hi
-                out[-1].append(tuple(_not_below(slope * lo + h, slope * hi + h, margin, (slope > 0).any(axis=(0, 1)))
-                                     for slope in (c, -c)))
-        return out
-
-    def _centroids(self, rows: np.ndarray, rolls: np.ndarray, needed: list) -> np.ndarray:
-        """``shadow_centroids``' centroids of rockets ``rows`` at ``rolls`` (m, R): (m, R), of the fins' outer ends
-        those ``needed`` (``_needed``' of these rows).
+    def _centroids(self, rows: np.ndarray, shape: tuple, terms: list) -> np.ndarray:
+        """``shadow_centroids``' centroids of rockets ``rows`` at their rolls (``shape``: (m, R)): (m, R), of each
+        fin set's ``terms`` (``_SetTerms.rows``' of these rows).
 
         A fin's slice [0, y] (every covered one starts at the root) seen from the side spans (r_b·c, (r_b + y)·c)
         ± h: its top is the greater of (r_b + y)·c + h and r_b·c + h, which are what the scalar's
@@ -164,8 +142,7 @@ class _Shadows:
         widened by each fin's two ends in turn, the root's once per roll. The bottom is kept as its depth below
         the axis, ``under`` = −bottom (the greatest of −(z − h) = h − z, exactly: rounding is symmetric), so the
         scalar's (−r) − bottom is under − r to the bit and the body's edge is never copied out as −r."""
-        g = self.group
-        shape = rolls.shape + self.r.shape[-1:]
+        shape = (len(rows), shape[1], self.r.shape[-1])
         side = self.r[rows][:, None, :]   # the body's edge (m, 1, stations), the same at every roll
         top, under, spare, end = np.empty(shape), np.empty(shape), np.empty(shape), np.empty(shape)
         widened = [False, False]   # whether top, under hold a greatest yet (else the body's edge is theirs)
@@ -179,37 +156,27 @@ class _Shadows:
                 out[...] = side
                 widened[which] = True
             out[at] = np.fmax(out[at], by)
-        for s, (_, ends) in enumerate(self.slices):
-            c, h = g.roll_terms(s, rows, rolls)   # (m, R, N)
-            radius = g.body_radius[s][rows]
-            root = radius[:, None, None] * c
-            root_ups, root_downs = root + h, root - h
-            root_top, root_under = np.fmax.reduce(root_ups, axis=-1), -np.fmin.reduce(root_downs, axis=-1)
-            for k in range(ends.shape[-1]):
-                reach = radius[:, None] + ends[rows, :, k]   # r_b + y, (m, stations)
-                ups, downs = needed[s][k]
-                for i in np.flatnonzero(ups.any(axis=(0, 1)) | downs.any(axis=(0, 1))):
-                    up, down = ups[:, :, i], downs[:, :, i]
-                    whole = up.all() or down.all()
+        for c, h, root_top, root_under, slots in terms:
+            for reach, ups, downs, fins, root_needed, cut in slots:
+                for i, (up_all, up_any, down_all, down_any) in fins:
+                    whole = up_all or down_all
                     if whole:
                         np.einsum("mr,mx->mrx", c[:, :, i], reach, out=end)   # (r_b + y)·c, an outer product
-                    if up.all():
+                    if up_all:
                         widen(0, top, np.add(end, h[:, :, i, None], out=spare))
-                    elif up.any():   # at the rolls where it may be the greatest: the same products, fewer
-                        at = np.nonzero(up)
+                    elif up_any:   # at the rolls where it may be the greatest: the same products, fewer
+                        at = np.nonzero(ups[:, :, i])
                         ends_at = end[at] if whole else c[:, :, i][at][:, None] * reach[at[0]]
                         widen_at(0, top, at, ends_at + h[:, :, i][at][:, None])
-                    if down.all():
+                    if down_all:
                         widen(1, under, np.subtract(h[:, :, i, None], end, out=spare))
-                    elif down.any():
-                        at = np.nonzero(down)
+                    elif down_any:
+                        at = np.nonzero(downs[:, :, i])
                         ends_at = end[at] if whole else c[:, :, i][at][:, None] * reach[at[0]]
                         widen_at(1, under, at, h[:, :, i][at][:, None] - ends_at)
-                if not (reach < radius[:, None]).any() and _past_root(root_ups, root_top, (c >= 0) & ups) \
-                        and _past_root(-root_downs, root_under, (c <= 0) & downs):
+                if not root_needed:
                     continue   # every roll's root term is a fin's taken in, whose outer end is past it
-                cut = ~np.isnan(reach[:, None, :])
-                if cut.all():
+                if cut is None:   # a slice at every station
                     widen(0, top, root_top[..., None])
                     widen(1, under, root_under[..., None])
                 else:
@@ -225,20 +192,65 @@ class _Shadows:
             axis=-1) * dx) / area
 
 
+class _SetTerms:
+    """One fin set's terms of ``_Shadows._centroids`` for rockets ``rows`` at their ``rolls``, worked out for them
+    all at once (a block takes its rows'): ``roll_terms``' c and h (m, R, N), the greatest of the roots' tops and
+    depths (m, R), and for each of the set's slots (``ends`` (n, stations, k), the slices' ends) its reach
+    r_b + y (m, stations), the fins' ends needed there (up, down: (m, R, N) each; which fins may be the greatest
+    top or depth at a roll, ``_not_below``), whether the root's terms can be left out, and where a slice is."""
+
+    def __init__(self, group: _Group, s: int, rows: np.ndarray, rolls: np.ndarray, ends: np.ndarray):
+        c, h = group.roll_terms(s, rows, rolls)
+        radius = group.body_radius[s][rows]
+        root = radius[:, None, None] * c
+        root_ups, root_downs = root + h, root - h
+        self.c, self.h = c, h
+        self.root_top, self.root_under = np.fmax.reduce(root_ups, axis=-1), -np.fmin.reduce(root_downs, axis=-1)
+        self.slots = []
+        for k in range(ends.shape[-1]):
+            reach = radius[:, None] + ends[rows, :, k]
+            # Over the rocket's reaches [ρ_lo, ρ_hi] each fin's end is a line in ρ (up: ρ·c + h; down: h − ρ·c)
+            lo, hi = np.fmin.reduce(reach, axis=1)[:, None, None], np.fmax.reduce(reach, axis=1)[:, None, None]
+            ups, downs = (_not_below(slope * lo + h, slope * hi + h, 1e-9 * hi, (slope > 0).any(axis=(0, 1)))
+                          for slope in (c, -c))
+            # A root's terms widen nothing where the greatest is a fin's taken in whose end lies past it: c ≥ 0
+            # (up; c ≤ 0 down) and a reach no less than the root's radius
+            past = ~(reach < radius[:, None]).any(axis=1) & _past_root(root_ups, self.root_top, (c >= 0) & ups) \
+                & _past_root(-root_downs, self.root_under, (c <= 0) & downs)
+            cut = ~np.isnan(reach)
+            fins = [(i, ups[:, :, i].all(axis=1).tolist(), ups[:, :, i].any(axis=1).tolist(),
+                     downs[:, :, i].all(axis=1).tolist(), downs[:, :, i].any(axis=1).tolist())
+                    for i in np.flatnonzero(ups.any(axis=(0, 1)) | downs.any(axis=(0, 1)))]   # per row, as lists
+            self.slots.append((reach, ups, downs, past.tolist(), cut, cut.all(axis=1).tolist(), fins))
+
+    def rows(self, a: int, b: int) -> tuple:
+        """(c, h, root top, root depth, slots) of rows ``a``…``b``: each slot (reach, up, down, [(fin, (up at
+        every roll, up at some, down at every, at some))], whether the roots' terms are needed, where a slice is
+        (None: at every station))."""
+        slots = []
+        for reach, ups, downs, past, cut, cut_all, fins in self.slots:
+            slots.append((reach[a:b], ups[a:b], downs[a:b],
+                          [(i, (all(up_all[a:b]), any(up_any[a:b]), all(down_all[a:b]), any(down_any[a:b])))
+                           for i, up_all, up_any, down_all, down_any in fins],
+                          not all(past[a:b]), None if all(cut_all[a:b]) else cut[a:b, None, :]))
+        return self.c[a:b], self.h[a:b], self.root_top[a:b], self.root_under[a:b], slots
+
+
 def _not_below(at_lo: np.ndarray, at_hi: np.ndarray, margin: np.ndarray, turned: np.ndarray) -> np.ndarray:
-    """``_needed``' test of one direction: the fins (of those ``turned`` that way, (N,)) whose line, ``at_lo`` and
+    """``_SetTerms``' test of one direction: the fins (of those ``turned`` that way, (N,)) whose line, ``at_lo`` and
     ``at_hi`` (m, R, N) at the reach's ends, is not below the best one's at both by more than ``margin``."""
     best = np.where(turned, at_lo + at_hi, -np.inf).argmax(axis=-1)[..., None]
     lo_best, hi_best = np.take_along_axis(at_lo, best, axis=-1), np.take_along_axis(at_hi, best, axis=-1)
     return turned & ~((at_lo < lo_best - margin) & (at_hi < hi_best - margin))
 
 
-def _past_root(terms: np.ndarray, greatest: np.ndarray, past: np.ndarray) -> bool:
-    """Whether at every (rocket, roll) the ``greatest`` (m, R) of the fins' root ``terms`` (m, R, N) is the term of
-    a fin whose outer ends were taken in and lie past its root (``past``, (m, R, N): up, c ≥ 0, for the top; down,
-    c ≤ 0, for the bottom), where each station's reach is no less than the root's radius: (r_b + y)·c ≥ r_b·c for
-    c ≥ 0 (and ≤ for c ≤ 0) after rounding too, which keeps order. Then the root's term widens nothing."""
-    return bool((np.fmax.reduce(np.where(past, terms, -np.inf), axis=-1) == greatest).all())
+def _past_root(terms: np.ndarray, greatest: np.ndarray, past: np.ndarray) -> np.ndarray:
+    """Whether at every roll of each rocket (m,) the ``greatest`` (m, R) of the fins' root ``terms`` (m, R, N) is
+    the term of a fin whose outer ends were taken in and lie past its root (``past``, (m, R, N): up, c ≥ 0, for
+    the top; down, c ≤ 0, for the bottom), where each station's reach is no less than the root's radius:
+    (r_b + y)·c ≥ r_b·c for c ≥ 0 (and ≤ for c ≤ 0) after rounding too, which keeps order. Then the root's term
+    widens nothing."""
+    return (np.fmax.reduce(np.where(past, terms, -np.inf), axis=-1) == greatest).all(axis=1)
 
 
 def _search(group: _Group, shadows: _Shadows) -> list:
