@@ -52,7 +52,7 @@ def merged_rows(grid: np.ndarray, extra: np.ndarray) -> tuple[np.ndarray, np.nda
     """``merged(grid, row)`` of each row of ``extra`` (n, k), the rows' tests done together (the extra rolls left
     out as +inf, sorted after the others): (the rows, each padded with its last roll to the longest's length;
     how many rolls each has)."""
-    kept = (extra <= grid[-1] + 1e-9) & (np.abs(extra[..., None] - grid).min(axis=-1) > 1e-9)
+    kept = (extra <= grid[-1] + 1e-9) & (_nearest_gap(grid, extra) > 1e-9)
     out = np.sort(np.concatenate([np.broadcast_to(grid, (len(extra), len(grid))), np.where(kept, extra, np.inf)],
                                  axis=1), axis=1)
     with np.errstate(invalid="ignore"):   # inf − inf past the last roll kept
@@ -62,6 +62,15 @@ def merged_rows(grid: np.ndarray, extra: np.ndarray) -> tuple[np.ndarray, np.nda
     rolls = np.take_along_axis(out, np.argsort(~new, axis=1, kind="stable"), axis=1)[:, :counts.max(initial=1)]
     last = rolls[np.arange(len(rolls)), counts - 1]
     return np.where(np.arange(rolls.shape[1]) < counts[:, None], rolls, last[:, None]), counts
+
+
+def _nearest_gap(grid: np.ndarray, values: np.ndarray) -> np.ndarray:
+    """``np.abs(values[..., None] - grid).min(axis=-1)`` for a sorted ``grid``: the least is at one of each value's
+    two neighbours on it, |v − g| rounded being no less further away (rounding keeps order)."""
+    if len(grid) < 2:
+        return np.abs(values[..., None] - grid).min(axis=-1)
+    j = np.clip(np.searchsorted(grid, values), 1, len(grid) - 1)
+    return np.minimum(np.abs(values - grid[j - 1]), np.abs(values - grid[j]))
 
 
 def first_lowest(values, length: float) -> int:
