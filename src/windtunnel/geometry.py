@@ -128,13 +128,15 @@ def slice_intervals_rows(points: np.ndarray, levels: np.ndarray, axis: int = 1) 
     if (la == la[0]).all() and (lv == lv[0]).all():
         edge, level = _crossing_pairs(la[0], lb[0], lv[0])
         t = (lv[0][level] - la[0][edge]) / (lb[0] - la[0])[edge]
-        pos = np.take(a[..., other], edge, axis=1) + t * np.take(b[..., other] - a[..., other], edge, axis=1)
+        start, step = a[..., other], b[..., other] - a[..., other]
         count = np.bincount(level, minlength=n_levels)
         order = np.argsort(level, kind="stable")   # each level's crossings as a row of a table, inf after them
-        if n_levels and count.min() == count.max() == 2:   # a pair at every level (a convex outline): in order
-            pairs = pos[:, order]
-            return (np.minimum(pairs[:, 0::2], pairs[:, 1::2])[..., None],
-                    np.maximum(pairs[:, 0::2], pairs[:, 1::2])[..., None])
+        if n_levels and count.min() == count.max() == 2:   # a pair at every level (a convex outline): in order,
+            first, second = order[0::2], order[1::2]        # each level's two crossings worked out apart
+            p0 = np.take(start, edge[first], axis=1) + t[first] * np.take(step, edge[first], axis=1)
+            p1 = np.take(start, edge[second], axis=1) + t[second] * np.take(step, edge[second], axis=1)
+            return np.minimum(p0, p1)[..., None], np.maximum(p0, p1)[..., None]
+        pos = np.take(start, edge, axis=1) + t * np.take(step, edge, axis=1)
         rank = np.arange(len(level)) - (np.cumsum(count) - count)[level[order]]
         table = np.full((n, n_levels, max(int(count.max(initial=0)), 1)), np.inf)
         table[:, level[order], rank] = pos[:, order]
