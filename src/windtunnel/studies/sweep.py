@@ -36,10 +36,12 @@ def run_chunk(text: str, file: str, paths: tuple[str, ...], variants: list[tuple
 
 
 def chunk_rows(datas: list[dict], file: str, options: SweepOptions) -> list[dict]:
-    """``variant_row`` of each design data in ``datas``: every variant's rocket built first; what the chunk's
-    variants can work out together as arrays (their fins' planforms, lateral areas, and the flights the checks
-    need: flight/drag_chunk.py, aero/lateral_chunk.py, flight/lockstep.py) kept where the per-variant code
-    finds it; then each assessed as ``variant_row`` assesses it alone."""
+    """``variant_row`` of each design data in ``datas``: every variant's rocket built first (one after another:
+    a variant that differs from the last read whole only in some fin, mass or lug tables has those read alone,
+    inputs/variant_reader.py); what the chunk's variants can work out together as arrays (their fins' planform
+    numbers and planforms, lateral areas, and the flights the checks need: model.keep_planform_numbers,
+    flight/drag_chunk.py, aero/lateral_chunk.py, flight/lockstep.py) kept where the per-variant code finds it;
+    then each assessed as ``variant_row`` assesses it alone."""
     from ..aero import lateral_chunk
     from ..checks import FLIGHT_STEP
     from ..flight import drag_chunk
