@@ -44,6 +44,11 @@ def _structure(rocket) -> tuple:
     return tuple((f.count, f.roll, len(f.points)) for f in rocket.fins)
 
 
+def _identity(body: tuple) -> tuple:
+    """A body told by its segments' identity (a sweep's variants share them: kept by value) within one chunk."""
+    return tuple(map(id, body))
+
+
 class _Group:
     """Rockets alike, their fin sets as arrays over the rockets (points (n, P, 2); root LE, body radius and
     thickness (n,); span angles (N,), the same for all)."""
@@ -83,11 +88,23 @@ class _Shadows:
 
     def __init__(self, group: _Group):
         self.group = group
-        strips = [lateral.shadow_strips(m.body, min(f.x_fore for f in m.fins), max(f.x_aft for f in m.fins))
-                  for m in group.members]
-        self.x, self.r = np.stack([s[0] for s in strips]), np.stack([s[1] for s in strips])
-        self.dx = np.array([s[2] for s in strips])
-        body = np.array([lateral.body_side_area(m) for m in group.members])
+        # a sweep's variants share their body (one object) and often their finned region: each worked out once
+        strips, sides, keys = {}, {}, []
+        for m in group.members:
+            keys.append((_identity(m.body), min(f.x_fore for f in m.fins), max(f.x_aft for f in m.fins)))
+            if keys[-1] not in strips:
+                strips[keys[-1]] = lateral.shadow_strips(m.body, *keys[-1][1:])
+            if keys[-1][0] not in sides:
+                sides[keys[-1][0]] = lateral.body_side_area(m)
+        n = len(group.members)
+        if len(strips) == 1:   # one set of strips: rows of one array (read-only views)
+            x, r, dx = next(iter(strips.values()))
+            self.x, self.r, self.dx = np.broadcast_to(x, (n, len(x))), np.broadcast_to(r, (n, len(r))), np.full(n, dx)
+        else:
+            each = [strips[k] for k in keys]
+            self.x, self.r = np.stack([s[0] for s in each]), np.stack([s[1] for s in each])
+            self.dx = np.array([s[2] for s in each])
+        body = np.array([sides[key[0]] for key in keys])
         self.body_area, self.body_moment = body[:, 0], body[:, 1]
         every = np.arange(len(group.members))
         self.slices = [group.slices(s, every, self.x) for s in range(len(group.points))]
@@ -106,64 +123,165 @@ class _Shadows:
         if most == 0:
             return [np.zeros(0) for _ in rows]
         padded = np.array([np.concatenate([r, np.full(most - len(r), r[-1] if len(r) else 0.0)]) for r in rolls])
-        rows = np.asarray(rows)
-        per_rocket = most * self.x.shape[1]
-        step = max(BLOCK // per_rocket, 1)
-        out = np.concatenate([self._centroids(rows[i:i + step], padded[i:i + step])
-                              for i in range(0, len(rows), step)])
-        return [c[:len(r)] for c, r in zip(out, rolls)]
+        return [c[:len(r)] for c, r in zip(self.at_rows(np.asarray(rows), padded), rolls)]
 
-    def _centroids(self, rows: np.ndarray, rolls: np.ndarray) -> np.ndarray:
-        """``shadow_centroids``' centroids of rockets ``rows`` at ``rolls`` (m, R): (m, R).
+    def at_rows(self, rows: np.ndarray, rolls: np.ndarray) -> np.ndarray:
+        """The centroids of rockets ``rows`` (m,) at their ``rolls`` (m, R), block by block: (m, R)."""
+        step = max(BLOCK // (rolls.shape[1] * self.x.shape[1]), 1)
+        terms = [_SetTerms(self.group, s, rows, rolls, ends) for s, (_, ends) in enumerate(self.slices)]
+        return np.concatenate([self._centroids(rows[i:i + step], rolls.shape, [t.rows(i, i + step) for t in terms])
+                               for i in range(0, len(rows), step)])
+
+    def _centroids(self, rows: np.ndarray, shape: tuple, terms: list) -> np.ndarray:
+        """``shadow_centroids``' centroids of rockets ``rows`` at their rolls (``shape``: (m, R)): (m, R), of each
+        fin set's ``terms`` (``_SetTerms.rows``' of these rows).
 
         A fin's slice [0, y] (every covered one starts at the root) seen from the side spans (r_b·c, (r_b + y)·c)
         ± h: its top is the greater of (r_b + y)·c + h and r_b·c + h, which are what the scalar's
         ``max(z0, z1) + h`` rounds to (rounding keeps order), its bottom likewise; so the body's side is
-        widened by each fin's two ends in turn, the root's once per roll."""
-        g = self.group
-        shape = rolls.shape + self.r.shape[-1:]
-        side, spare, end = np.empty(shape), np.empty(shape), np.empty(shape)
-        side[...] = self.r[rows][:, None, :]   # the body's edge at every roll: the sums below need not broadcast it
-        top, bottom = side.copy(), -side
-        below = bottom.copy()
-        for s, (_, ends) in enumerate(self.slices):
-            c, h = g.roll_terms(s, rows, rolls)   # (m, R, N)
-            radius = g.body_radius[s][rows]
-            root = radius[:, None, None] * c
-            root_top, root_bottom = np.fmax.reduce(root + h, axis=-1), np.fmin.reduce(root - h, axis=-1)
-            for k in range(ends.shape[-1]):
-                reach = radius[:, None] + ends[rows, :, k]   # r_b + y, (m, stations)
-                for i in range(c.shape[-1]):
-                    # A fin turned down (c ≤ 0) at every roll: its outer end's top is below its root's (and
-                    # turned up, its bottom above): left out, the greatest and least stay what they are
-                    up, down = (c[:, :, i] > 0).any(), (c[:, :, i] < 0).any()
-                    np.einsum("mr,mx->mrx", c[:, :, i], reach, out=end)   # (r_b + y)·c, an outer product
-                    if up:
-                        np.fmax(top, np.add(end, h[:, :, i, None], out=spare), out=top)
-                    if down:
-                        np.fmin(bottom, np.subtract(end, h[:, :, i, None], out=spare), out=bottom)
-                cut = ~np.isnan(reach[:, None, :])
-                if cut.all():
-                    np.fmax(top, root_top[..., None], out=top)
-                    np.fmin(bottom, root_bottom[..., None], out=bottom)
+        widened by each fin's two ends in turn, the root's once per roll. The bottom is kept as its depth below
+        the axis, ``under`` = −bottom (the greatest of −(z − h) = h − z, exactly: rounding is symmetric), so the
+        scalar's (−r) − bottom is under − r to the bit and the body's edge is never copied out as −r."""
+        shape = (len(rows), shape[1], self.r.shape[-1])
+        side = self.r[rows][:, None, :]   # the body's edge (m, 1, stations), the same at every roll
+        top, under, spare, end = np.empty(shape), np.empty(shape), np.empty(shape), np.empty(shape)
+        widened = [False, False]   # whether top, under hold a greatest yet (else the body's edge is theirs)
+
+        def widen(which: int, out: np.ndarray, by: np.ndarray) -> None:   # out = fmax(out, by), out the edge at first
+            np.fmax(out if widened[which] else side, by, out=out)
+            widened[which] = True
+
+        def widen_at(which: int, out: np.ndarray, at: np.ndarray, by) -> None:   # widen at (rocket, roll)s ``at``
+            if not widened[which]:
+                out[...] = side
+                widened[which] = True
+            out[at] = np.fmax(out[at], by)
+        for c, h, root_top, root_under, slots in terms:
+            for reach, ups, downs, fins, root_needed, cut in slots:
+                for i, (up_all, up_any, down_all, down_any) in fins:
+                    whole = up_all or down_all
+                    if whole:
+                        np.einsum("mr,mx->mrx", c[:, :, i], reach, out=end)   # (r_b + y)·c, an outer product
+                    if up_all:
+                        widen(0, top, np.add(end, h[:, :, i, None], out=spare))
+                    elif up_any:   # at the rolls where it may be the greatest: the same products, fewer
+                        at = np.nonzero(ups[:, :, i])
+                        ends_at = end[at] if whole else c[:, :, i][at][:, None] * reach[at[0]]
+                        widen_at(0, top, at, ends_at + h[:, :, i][at][:, None])
+                    if down_all:
+                        widen(1, under, np.subtract(h[:, :, i, None], end, out=spare))
+                    elif down_any:
+                        at = np.nonzero(downs[:, :, i])
+                        ends_at = end[at] if whole else c[:, :, i][at][:, None] * reach[at[0]]
+                        widen_at(1, under, at, h[:, :, i][at][:, None] - ends_at)
+                if not root_needed:
+                    continue   # every roll's root term is a fin's taken in, whose outer end is past it
+                if cut is None:   # a slice at every station
+                    widen(0, top, root_top[..., None])
+                    widen(1, under, root_under[..., None])
                 else:
-                    np.fmax(top, np.where(cut, root_top[..., None], np.nan), out=top)
-                    np.fmin(bottom, np.where(cut, root_bottom[..., None], np.nan), out=bottom)
-        extra = (top - side) + (below - bottom)
+                    widen(0, top, np.where(cut, root_top[..., None], np.nan))
+                    widen(1, under, np.where(cut, root_under[..., None], np.nan))
+        for which, out in enumerate((top, under)):
+            if not widened[which]:
+                out[...] = side
+        extra = np.add(np.subtract(top, side, out=top), np.subtract(under, side, out=under), out=top)
         dx = self.dx[rows, None]
         area = self.body_area[rows, None] + extra.sum(axis=-1) * dx
-        return (self.body_moment[rows, None] + (extra * self.x[rows][:, None, :]).sum(axis=-1) * dx) / area
+        return (self.body_moment[rows, None] + np.multiply(extra, self.x[rows][:, None, :], out=under).sum(
+            axis=-1) * dx) / area
+
+
+class _SetTerms:
+    """One fin set's terms of ``_Shadows._centroids`` for rockets ``rows`` at their ``rolls``, worked out for them
+    all at once (a block takes its rows'): ``roll_terms``' c and h (m, R, N), the greatest of the roots' tops and
+    depths (m, R), and for each of the set's slots (``ends`` (n, stations, k), the slices' ends) its reach
+    r_b + y (m, stations), the fins' ends needed there (up, down: (m, R, N) each; which fins may be the greatest
+    top or depth at a roll, ``_not_below``), whether the root's terms can be left out, and where a slice is."""
+
+    def __init__(self, group: _Group, s: int, rows: np.ndarray, rolls: np.ndarray, ends: np.ndarray):
+        c, h = group.roll_terms(s, rows, rolls)
+        radius = group.body_radius[s][rows]
+        root = radius[:, None, None] * c
+        root_ups, root_downs = root + h, root - h
+        self.c, self.h = c, h
+        self.root_top, self.root_under = np.fmax.reduce(root_ups, axis=-1), -np.fmin.reduce(root_downs, axis=-1)
+        self.slots = []
+        for k in range(ends.shape[-1]):
+            reach = radius[:, None] + ends[rows, :, k]
+            # Over the rocket's reaches [ρ_lo, ρ_hi] each fin's end is a line in ρ (up: ρ·c + h; down: h − ρ·c)
+            lo, hi = np.fmin.reduce(reach, axis=1)[:, None, None], np.fmax.reduce(reach, axis=1)[:, None, None]
+            ups, downs = (_not_below(slope * lo + h, slope * hi + h, 1e-9 * hi, (slope > 0).any(axis=(0, 1)))
+                          for slope in (c, -c))
+            # A root's terms widen nothing where the greatest is a fin's taken in whose end lies past it: c ≥ 0
+            # (up; c ≤ 0 down) and a reach no less than the root's radius
+            past = ~(reach < radius[:, None]).any(axis=1) & _past_root(root_ups, self.root_top, (c >= 0) & ups) \
+                & _past_root(-root_downs, self.root_under, (c <= 0) & downs)
+            cut = ~np.isnan(reach)
+            fins = [(i, ups[:, :, i].all(axis=1).tolist(), ups[:, :, i].any(axis=1).tolist(),
+                     downs[:, :, i].all(axis=1).tolist(), downs[:, :, i].any(axis=1).tolist())
+                    for i in np.flatnonzero(ups.any(axis=(0, 1)) | downs.any(axis=(0, 1)))]   # per row, as lists
+            self.slots.append((reach, ups, downs, past.tolist(), cut, cut.all(axis=1).tolist(), fins))
+
+    def rows(self, a: int, b: int) -> tuple:
+        """(c, h, root top, root depth, slots) of rows ``a``…``b``: each slot (reach, up, down, [(fin, (up at
+        every roll, up at some, down at every, at some))], whether the roots' terms are needed, where a slice is
+        (None: at every station))."""
+        slots = []
+        for reach, ups, downs, past, cut, cut_all, fins in self.slots:
+            slots.append((reach[a:b], ups[a:b], downs[a:b],
+                          [(i, (all(up_all[a:b]), any(up_any[a:b]), all(down_all[a:b]), any(down_any[a:b])))
+                           for i, up_all, up_any, down_all, down_any in fins],
+                          not all(past[a:b]), None if all(cut_all[a:b]) else cut[a:b, None, :]))
+        return self.c[a:b], self.h[a:b], self.root_top[a:b], self.root_under[a:b], slots
+
+
+def _not_below(at_lo: np.ndarray, at_hi: np.ndarray, margin: np.ndarray, turned: np.ndarray) -> np.ndarray:
+    """``_SetTerms``' test of one direction: the fins (of those ``turned`` that way, (N,)) whose line, ``at_lo`` and
+    ``at_hi`` (m, R, N) at the reach's ends, is not below the best one's at both by more than ``margin``."""
+    best = np.where(turned, at_lo + at_hi, -np.inf).argmax(axis=-1)[..., None]
+    lo_best, hi_best = np.take_along_axis(at_lo, best, axis=-1), np.take_along_axis(at_hi, best, axis=-1)
+    return turned & ~((at_lo < lo_best - margin) & (at_hi < hi_best - margin))
+
+
+def _past_root(terms: np.ndarray, greatest: np.ndarray, past: np.ndarray) -> np.ndarray:
+    """Whether at every roll of each rocket (m,) the ``greatest`` (m, R) of the fins' root ``terms`` (m, R, N) is
+    the term of a fin whose outer ends were taken in and lie past its root (``past``, (m, R, N): up, c ≥ 0, for
+    the top; down, c ≤ 0, for the bottom), where each station's reach is no less than the root's radius:
+    (r_b + y)·c ≥ r_b·c for c ≥ 0 (and ≤ for c ≤ 0) after rounding too, which keeps order. Then the root's term
+    widens nothing."""
+    return (np.fmax.reduce(np.where(past, terms, -np.inf), axis=-1) == greatest).all(axis=1)
 
 
 def _search(group: _Group, shadows: _Shadows) -> list:
     """``lateral.search_roll`` of each covered rocket of the group (None for the others), the searches run side by
-    side: each round, the centroids at the rolls every search asks for worked out together."""
+    side: each round, the centroids at the rolls every search asks for worked out together. The first round's
+    test (``roll_search.searching``'s), whether the least centroid is at a corner, which ends most searches, is
+    made for them all at once, ``roll_search.first_lowest`` row by row."""
     found = [None] * len(group.members)
+    rolls, counts, corners = _first_rolls(group)
+    rows = np.flatnonzero(shadows.covered)
+    if not len(rows):
+        return found
+    values = shadows.at_rows(rows, rolls[rows])   # each row padded with its last roll's centroid
+    lengths = np.array([group.members[i].length for i in rows])
+    best = (values <= (values.min(axis=1) + 1e-12 * lengths)[:, None]).argmax(axis=1)
+    at_best = rolls[rows, best]
+    stops = ~np.isnan(values).any(axis=1) & (np.abs(corners[rows] - at_best[:, None]).min(axis=1) < 1e-9)
+    if lateral.PLATE_REFINE[0] < 1:   # no round: no test
+        stops[:] = False
+    for j in np.flatnonzero(stops):
+        found[rows[j]] = float(at_best[j])
     searches, asked = {}, {}
-    rolls, corners = _first_rolls(group)
-    for i in np.flatnonzero(shadows.covered):
-        searches[i] = roll_search.searching(rolls[i], group.members[i].length, *lateral.PLATE_REFINE, corners[i])
-        asked[i] = next(searches[i])
+    for j in np.flatnonzero(~stops):   # the others go on as searching goes, sent the first round's centroids
+        i, n = rows[j], counts[rows[j]]
+        searches[i] = roll_search.searching(rolls[i, :n], group.members[i].length, *lateral.PLATE_REFINE,
+                                            corners[i])
+        next(searches[i])
+        try:
+            asked[i] = searches[i].send(values[j, :n])
+        except StopIteration as done:
+            found[i] = done.value
     while asked:
         rows = list(asked)
         answers, asked = shadows.at(rows, [asked[i] for i in rows]), {}
@@ -175,23 +293,29 @@ def _search(group: _Group, shadows: _Shadows) -> list:
     return found
 
 
-def _first_rolls(group: _Group) -> tuple[list, np.ndarray]:
+def _first_rolls(group: _Group) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """``lateral.plate_search``'s first rolls and corners of each rocket of the group: one grid and the fins'
-    crossings for them all (their fin angles are the same), the rolls where a tip hides each rocket's own."""
+    crossings for them all (their fin angles are the same), the rolls where a tip hides each rocket's own;
+    the rolls as ``roll_search.merged_rows`` gives them (padded; how many each)."""
     period, grid = lateral.roll_grid(group.members[0].fins)
     crossings = lateral.fin_crossings(group.members[0].fins)
     n = len(group.members)
     hiding = [(np.array([lateral.tip_hiding(f) for f in fs])[:, :, None] - angles).reshape(n, -1)
               for fs, angles in zip(group.fin_sets, group.angles)]
     corners = np.mod(np.concatenate([np.broadcast_to(crossings, (n, len(crossings))), *hiding], axis=1), period)
-    return roll_search.merged_rows(grid, corners), corners
+    return *roll_search.merged_rows(grid, corners), corners
 
 
 def _moments(group: _Group, rolls: list) -> list:
     """``lateral.plate_moments`` (area, centroid) of each rocket of the group at its roll (None: not found, or
     an interval detached from the body), worked out together for the rockets of as many stations."""
     out = [None] * len(group.members)
-    profiles = [lateral.side_profile(m) for m in group.members]
+    profiles, by_body = [], {}
+    for m in group.members:   # each body's once (its segments kept by value: the same objects in each variant)
+        key = _identity(m.body)
+        if key not in by_body:
+            by_body[key] = lateral.side_profile(m)
+        profiles.append(by_body[key])
     one_body = all(p[0] is profiles[0][0] for p in profiles)   # the profiles kept by value: one object
     one_outline = one_body and all((x == x[0]).all() for x in group.x_root_le) and all(
         (p[..., 0] == p[0, :, 0]).all() for p in group.points)

@@ -432,10 +432,7 @@ def build(rocket: Rocket, finish: str | None = None, fin_section: str | None = N
     default_section = fin_section or rocket.fin_section or DEFAULT_FIN_SECTION
 
     def finish_of(part) -> str:
-        name = finish or part.finish or default_finish
-        if name not in FINISHES:
-            raise ValueError(f"unknown surface finish {name!r} (choose from {', '.join(FINISHES)})")
-        return name
+        return _finish_of(part, finish, default_finish)
 
     def section_of(fins) -> str:
         name = fin_section or fins.section or default_section
@@ -448,8 +445,9 @@ def build(rocket: Rocket, finish: str | None = None, fin_section: str | None = N
     if default_section not in FIN_SECTIONS:
         raise ValueError(f"unknown fin section {default_section!r} (choose from {', '.join(FIN_SECTIONS)})")
     a_ref, length, d = rocket.reference_area, aerodynamic_length(rocket), rocket.reference_diameter
-    body_wet: dict[str, float] = {}
-    nose_p, stag, base = _body_areas(rocket.body, a_ref, finish_of, body_wet, 1)
+    body = _body_drag(rocket.body, finish, default_finish)
+    body_wet: dict[str, float] = dict(body.wet)
+    nose_p, stag, base = body.nose_pressure, body.stagnation_area, body.base_area
     fin_wet: dict[str, float] = {}
     edges: dict[str, list[float]] = {}
     # A part whose drag a typed-in C_D replaces adds none of its own (OpenRocket BarrowmanCalculator: friction,
@@ -459,12 +457,13 @@ def build(rocket: Rocket, finish: str | None = None, fin_section: str | None = N
         pn, ps, pb = _body_areas(pod.body, a_ref, finish_of, body_wet, pod.count, _inline_previous_r(rocket, pod))
         nose_p, stag, base = nose_p + pod.count * pn, stag + pod.count * ps, base + pod.count * pb
         fin_names += _fin_areas(_built(pod.fins), finish_of, section_of, fin_wet, edges, pod.count)
-    body_factor = 1.0 + 1.0 / (2.0 * _body_span(rocket) / d)   # f_B: the body's own fineness, not the fins' reach
+    # f_B: the body's own fineness, not the fins' reach (a body of no length or width: its error in its place)
+    body_factor = body.factor if body.factor is not None else 1.0 + 1.0 / (2.0 * _body_span(rocket) / d)
     wet = {name: area * body_factor for name, area in body_wet.items()}
     for name, area in fin_wet.items():
         wet[name] = wet.get(name, 0.0) + area
     tube_wet = 0.0
-    tubes, protrusions = _built(rocket.tube_fins), _built(rocket.lugs)
+    tubes = _built(rocket.tube_fins)
     for t in tubes:
         area = tube_fins.wetted_area(t)
         wet[finish_of(t)] = wet.get(finish_of(t), 0.0) + area
@@ -473,10 +472,13 @@ def build(rocket: Rocket, finish: str | None = None, fin_section: str | None = N
                                    + tube_fins.interstice_area(t)) for t in tubes)
     bores = tuple((t.count * math.pi * t.inner_radius**2, t.length, 2 * t.inner_radius, FINISHES[finish_of(t)])
                   for t in tubes if t.inner_radius > 0)
-    lugs = tuple((g, FINISHES[finish_of(g)]) for g in protrusions if g.kind != "button")
-    buttons = tuple(g for g in protrusions if g.kind == "button")
-    names = sorted(set(wet) | {finish_of(g) for g in protrusions if g.kind != "button"})
-    bodies = [(_built(rocket.body), 1)] + [(_built(p.body), p.count) for p in rocket.pods]
+    lugs, buttons, lug_finishes = _guides(rocket.lugs, finish, default_finish)
+    names = sorted(set(wet) | lug_finishes)
+    if rocket.pods:
+        bodies = [(_built(rocket.body), 1)] + [(_built(p.body), p.count) for p in rocket.pods]
+        nose_wave, unknown_wave = drag_mach.nose_wave_rise(bodies, a_ref), _unknown_wave(bodies)
+    else:
+        nose_wave, unknown_wave = body.nose_wave, body.unknown_wave
     return DragModel(reference_area=a_ref, length=length, roughness=FINISHES[default_finish],
                      finish="/".join(names),   # none: every part's C_D typed in
                      fin_section=_described(fin_names, default_section), nose_pressure=nose_p,
@@ -485,10 +487,58 @@ def build(rocket: Rocket, finish: str | None = None, fin_section: str | None = N
                      fin_edges=tuple((k, le, te) for k, (le, te) in edges.items()), lugs=lugs, buttons=buttons,
                      wet_body=sum(body_wet.values()) * body_factor, wet_fins=sum(fin_wet.values()),
                      tube_wet=tube_wet, tube_pressure_area=tube_pressure, tube_bores=bores,
-                     nose_wave=drag_mach.nose_wave_rise(bodies, a_ref),
-                     unknown_wave=", ".join(f"'{s.name}' (a measured profile)" for segs, _ in bodies for s in segs
-                                            if s.r_aft > s.r_fore and not drag_mach.has_wave_data(s)),
+                     nose_wave=nose_wave, unknown_wave=unknown_wave,
                      given=sum(o.cd for o in rocket.drag_overrides))
+
+
+def _finish_of(part, finish: str | None, default_finish: str) -> str:
+    """The finish a part's friction takes: ``finish`` (the command line's) over the part's own over the rocket's."""
+    name = finish or part.finish or default_finish
+    if name not in FINISHES:
+        raise ValueError(f"unknown surface finish {name!r} (choose from {', '.join(FINISHES)})")
+    return name
+
+
+@dataclass(frozen=True)
+class _BodyDrag:
+    """What ``build`` takes of the body's segments alone: their pressure and base terms, wetted areas by finish
+    (in the order the segments first name them, as ``_body_areas`` adds them), and, for a rocket without pods,
+    the noses' wave drag."""
+    nose_pressure: float
+    stagnation_area: float
+    base_area: float
+    wet: tuple
+    nose_wave: tuple
+    unknown_wave: str
+    factor: float | None   # f_B's 1 + 1/(2 f_B); None for a body of no length or width (build raises there)
+
+
+@kept.by_value(64)   # a sweep of the fins (or the mass, the motor) builds the drag of the same body in every variant
+def _body_drag(body: tuple, finish: str | None, default_finish: str) -> _BodyDrag:
+    own = Rocket(name="", body=body)
+    a_ref = own.reference_area   # the rocket's: its body's greatest section
+    wet: dict[str, float] = {}
+    nose_p, stag, base = _body_areas(body, a_ref, lambda part: _finish_of(part, finish, default_finish), wet, 1)
+    alone = [(_built(body), 1)]
+    span, d = _body_span(own), own.reference_diameter
+    return _BodyDrag(nose_p, stag, base, tuple(wet.items()), drag_mach.nose_wave_rise(alone, a_ref),
+                     _unknown_wave(alone), 1.0 + 1.0 / (2.0 * span / d) if span and d else None)
+
+
+@kept.by_value(64)   # the same guides in every variant of a sweep of other parts
+def _guides(lugs: tuple, finish: str | None, default_finish: str) -> tuple[tuple, tuple, frozenset]:
+    """(the launch lugs with their bores' roughness, the rail buttons, the lugs' finishes) of the guides whose drag
+    the build-up gives."""
+    built = _built(lugs)
+    return (tuple((g, FINISHES[_finish_of(g, finish, default_finish)]) for g in built if g.kind != "button"),
+            tuple(g for g in built if g.kind == "button"),
+            frozenset(_finish_of(g, finish, default_finish) for g in built if g.kind != "button"))
+
+
+def _unknown_wave(bodies) -> str:
+    """``DragModel.unknown_wave`` of ``bodies``, (segments, count) pairs."""
+    return ", ".join(f"'{s.name}' (a measured profile)" for segs, _ in bodies for s in segs
+                     if s.r_aft > s.r_fore and not drag_mach.has_wave_data(s))
 
 
 def _built(parts) -> tuple:

@@ -38,11 +38,13 @@ def run_chunk(text: str, file: str, paths: tuple[str, ...], variants: list[tuple
 
 
 def chunk_rows(datas: list[dict], file: str, options: SweepOptions) -> list[dict]:
-    """``variant_row`` of each design data in ``datas``: every variant's rocket built first; what the chunk's
-    variants can work out together as arrays (their fins' planforms, lateral areas, and the flights the checks
-    need: flight/drag_chunk.py, aero/lateral_chunk.py, flight/lockstep.py; Barrowman's CP at rail exit, max Mach and
-    max q, the CG at the last two, their envelopes: flight/max_mach.keep_ahead, envelope_chunk.py) kept where the
-    per-variant code finds it; then each assessed as ``variant_row`` assesses it alone."""
+    """``variant_row`` of each design data in ``datas``: every variant's rocket built first (one after another:
+    a variant that differs from the last read whole only in some fin, mass or lug tables has those read alone,
+    inputs/variant_reader.py); what the chunk's variants can work out together as arrays (their fins' planform
+    numbers and planforms, lateral areas, and the flights the checks need: model.keep_planform_numbers,
+    flight/drag_chunk.py, aero/lateral_chunk.py, flight/lockstep.py; Barrowman's CP at rail exit, max Mach and
+    max q, the CG at the last two, their envelopes: flight/max_mach.keep_ahead, envelope_chunk.py) kept where
+    the per-variant code finds it; then each assessed as ``variant_row`` assesses it alone."""
     from .. import envelope_chunk
     from ..aero import lateral_chunk
     from ..checks import FLIGHT_STEP
@@ -50,8 +52,11 @@ def chunk_rows(datas: list[dict], file: str, options: SweepOptions) -> list[dict
     from ..flight.lockstep import fly_ahead
     from ..flight.max_mach import keep_ahead
     from ..flight.rail import launch_in
+    from ..model import keep_planform_numbers
 
-    built = [_build(data, file, options, with_vehicle=False) for data in datas]
+    read = _ChunkReader(file, options)
+    built = [_build(data, file, options, with_vehicle=False, read=read) for data in datas]
+    keep_planform_numbers([f for b in built if b.rocket is not None for f in b.rocket.fins])   # their extents
     drag_chunk.fill([b.rocket for b in built])      # the fins' planforms and LE sweeps the drag build-up asks
     for b in built:
         _add_vehicle(b)
@@ -79,17 +84,44 @@ class _Variant:
     error: Exception | None = None
 
 
-def _build(data: dict, file: str, options: SweepOptions, with_vehicle: bool = True) -> _Variant:
-    """A variant's rocket and (``with_vehicle``) its flights' vehicle, or the error that stops it."""
+def _build(data: dict, file: str, options: SweepOptions, with_vehicle: bool = True,
+           read: "_ChunkReader | None" = None) -> _Variant:
+    """A variant's rocket and (``with_vehicle``) its flights' vehicle, or the error that stops it; ``read``: the
+    chunk's reader of ``file``'s variants in ``options``, which reads them one after another."""
     out = _Variant(data)
     try:
-        out.launch = design.launch_table(data, file)
-        out.options = with_own_launch(options, out.launch)   # the variant's own [launch] rail and site
-        out.rocket = design.from_dict(data, file, base=Path(file).parent)
+        if read is None:
+            out.launch = design.launch_table(data, file)
+            out.options = with_own_launch(options, out.launch)   # the variant's own [launch] rail and site
+            out.rocket = design.from_dict(data, file, base=Path(file).parent)
+        else:
+            out.launch, out.options, out.rocket = read(data)
     except Exception as exc:   # noqa: BLE001 — the sweep goes on; rows.failure marks our own bugs as such
         out.error = exc
         return out
     return _add_vehicle(out) if with_vehicle else out
+
+
+class _ChunkReader:
+    """``_build``'s reading of a chunk's variants of ``file``: their rockets by ``inputs.variant_reader``, and the
+    conditions on each one's own ``[launch]`` (``with_own_launch``, a pure function of the table) kept by the
+    table's value."""
+
+    def __init__(self, file: str, options: SweepOptions):
+        from ..inputs import design
+        from ..inputs.variant_reader import Reader
+
+        self.file, self.conditions, self.launch_table = file, options, design.launch_table
+        self.reader = Reader(file, Path(file).parent)
+        self._options: dict[str, SweepOptions] = {}
+
+    def __call__(self, data: dict) -> tuple[dict, SweepOptions, object]:
+        """(the variant's [launch] table in SI, its conditions, its rocket), as ``_build`` reads one alone."""
+        launch = self.launch_table(data, self.file)
+        key = repr(launch)   # the table in SI, by its literal (1 and 1.0 apart)
+        if key not in self._options:
+            self._options[key] = with_own_launch(self.conditions, launch)
+        return launch, self._options[key], self.reader.rocket(data)
 
 
 def _add_vehicle(variant: _Variant) -> _Variant:
