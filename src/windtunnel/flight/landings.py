@@ -86,14 +86,16 @@ def _flights(fleet: Fleet, plans) -> list:
     starts = ends - sizes
     owner = np.repeat(np.arange(k), sizes)
     descent = np.repeat(np.tile([False, True], k), np.stack([climbed, sizes - climbed], axis=1).ravel())
-    up, down = np.flatnonzero(~descent), np.flatnonzero(descent)
-    samples = np.concatenate(climbs)
-    t, y, drag = np.empty(len(owner)), np.empty((4, len(owner))), np.full(len(owner), np.nan)
-    t[up], y[:, up], drag[up] = samples[:, 6], samples[:, :4].T, samples[:, 5]
-    drag[starts + climbed - 1] = np.nan   # the ejection's: to be worked out
-    t[down] = down_t[1:].T.ravel()
-    y[0, down] = np.repeat(ejection[:, 0], DESCENT_POINTS - 1)
-    y[1, down], y[2, down], y[3, down] = heights[1:].T.ravel(), 0.0, -vt[1:].T.ravel()
+    # each descent's samples 1… as a climb's columns (x, z, vx, vz, m: unread, drag: to be worked out, t), and
+    # every flight's columns, climb then descent, one flight after another, in one (columns, samples) array
+    down = np.empty((k, 7, DESCENT_POINTS - 1))
+    down[:, 0] = ejection[:, :1]
+    down[:, 1], down[:, 2], down[:, 3] = heights[1:].T, 0.0, -vt[1:].T
+    down[:, 4:6] = np.nan
+    down[:, 6] = down_t[1:].T
+    columns = np.concatenate([part for pair in zip((c.T for c in climbs), down) for part in pair], axis=1)
+    columns[5, starts + climbed - 1] = np.nan   # the ejection's drag: to be worked out
+    t, y, drag = columns[6], columns[:4], columns[5]
     rows = np.array([p[0] for p in plans])
     models = [p[2].drag for p in plans]
     refused = set()   # the flights whose drag raises where fly works it out (as fly then does)
@@ -110,8 +112,8 @@ def _flights(fleet: Fleet, plans) -> list:
                 refused.add(i)
                 cd.append(math.nan)
         return q[at] * fleet.area[rows_at] * np.array(cd)
-    speed, mach, (rho, sound), _ = air_and_drag(model.atmosphere, y, descent, cds[owner], drag, build_up)
-    east, north = (np.array(u)[owner] for u in zip(*(downrange(p[3]) for p in plans)))
+    speed, mach, (rho, sound), _ = air_and_drag(model.atmosphere, y, descent, np.repeat(cds, sizes), drag, build_up)
+    east, north = (np.repeat(np.array(u), sizes) for u in zip(*(downrange(p[3]) for p in plans)))
     ground = on_ground(y, east, north)
     out = []
     for i, (p, end, size) in enumerate(zip(plans, ends.tolist(), sizes.tolist())):

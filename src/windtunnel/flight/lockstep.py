@@ -213,25 +213,10 @@ def _secants(fleet: Fleet, crossed, travel, ux, uz, out) -> None:
 def _powered(fleet: Fleet, exits, ux, uz) -> list:
     """``max_mach.powered_flight``'s (t, [x, z, vx, vz], Mach, q) of each row from its rail exit, or LEFT."""
     model = fleet.model
-    times, steps = [], []
-    for t_exit, _ in exits:   # each row's grid through the curve's points after its exit, as powered_flight's
-        t = float(t_exit)
-        ts, hs = [t], []
-        for knot in [tk for tk in model.times if tk > t] or [t]:
-            n = max(1, math.ceil((knot - t) / POWERED_STEP))
-            h = (knot - t) / n
-            for _ in range(n):
-                t += h
-                ts.append(t)
-                hs.append(h)
-        times.append(ts)
-        steps.append(hs)
-    order = np.argsort([-len(hs) for hs in steps], kind="stable")   # the rows still stepping: a prefix
-    counts = np.array([len(steps[i]) for i in order])
+    T, H, counts = _grids(model.times, [float(t_exit) for t_exit, _ in exits])
+    order = np.argsort(-counts, kind="stable")   # the rows still stepping: a prefix
+    T, H, counts = T[:, order], H[:, order], counts[order]
     longest = int(counts[0])
-    T, H = np.zeros((longest + 1, len(order))), np.zeros((longest, len(order)))
-    for j, i in enumerate(order):
-        T[:counts[j] + 1, j], H[:counts[j], j] = times[i], steps[i]
     Y = np.zeros((longest + 1, 4, len(order)))
     Y[0] = np.array([exits[i][1] for i in order], dtype=float).T
     bad = np.zeros(len(order), dtype=bool)
@@ -257,6 +242,43 @@ def _powered(fleet: Fleet, exits, ux, uz) -> list:
             end = counts[j] + 1
             out[i] = (T[:end, j].copy(), Y[:end, :, j].T.copy(), mach[:end, j].copy(), q[:end, j].copy())
     return out
+
+
+def _grids(knots, starts: list) -> tuple:
+    """``powered_flight``'s grid of each row from its rail exit ``starts[row]`` through the curve's points
+    ``knots`` after it (a step of nothing where none is after it), stepped for all rows at once by the same
+    operations (``t += h`` as the scalar loop adds): (times (steps + 1, rows), steps (steps, rows), steps per
+    row), zeros past a row's last."""
+    points = np.array(knots, dtype=float)
+    t = np.array(starts, dtype=float)
+    first = np.searchsorted(points, t, side="right")   # the row's first point after its exit (tk > t)
+    count = np.zeros(len(t), dtype=int)
+    records = []   # (rows, their step's index, time after it, its size)
+    for q in range(int(first.min()), len(points) + 1):
+        rows = np.flatnonzero(first <= q) if q < len(points) else np.flatnonzero(first == len(points))
+        if not len(rows):
+            continue
+        at = t[rows]
+        knot = points[q] if q < len(points) else at   # (none after: ``or [t]``)
+        n = np.maximum(1.0, np.ceil((knot - at) / POWERED_STEP))
+        h = (knot - at) / n
+        for k in range(int(n.max())):
+            stepping = n > k
+            if np.count_nonzero(stepping) == len(rows):
+                at = at + h
+                records.append((rows, count[rows], at, h))
+                count[rows] += 1
+            else:
+                at = np.where(stepping, at + h, at)
+                moved = rows[stepping]
+                records.append((moved, count[moved], at[stepping], h[stepping]))
+                count[moved] += 1
+        t[rows] = at
+    T, H = np.zeros((int(count.max()) + 1, len(t))), np.zeros((int(count.max()), len(t)))
+    T[0] = starts
+    for rows, k, at, h in records:
+        T[k + 1, rows], H[k, rows] = at, h
+    return T, H, count
 
 
 def climb_stop(rocket, v: Vehicle):
@@ -408,8 +430,9 @@ def _fill(climbs, ends, blocks, ts) -> list:
     samples[:, 6] = np.array(ts)[:, None]
     at = 0
     for ids, block in blocks:   # block: (steps, (x, z, vx, vz, m after the step, drag at its start), rows)
-        samples[at + 1:at + 1 + len(block), :5, ids] = block[:, :5]
-        samples[at:at + len(block), 5, ids] = block[:, 5]
+        cols = _as_slice(ids)
+        samples[at + 1:at + 1 + len(block), :5, cols] = block[:, :5]
+        samples[at:at + len(block), 5, cols] = block[:, 5]
         at += len(block)
     filled = []
     for row, ((c, _, _, v, launch), end) in enumerate(zip(climbs, ends)):
@@ -423,3 +446,11 @@ def _fill(climbs, ends, blocks, ts) -> list:
         v.kept[climb_key(launch, c.dt)] = c
         filled.append(row)
     return filled
+
+
+def _as_slice(ids: np.ndarray):
+    """Rows ``ids`` (ascending) as a slice where they are a run (a slice copies many times faster than an index
+    array), else as they are."""
+    if len(ids) and ids[-1] - ids[0] + 1 == len(ids):
+        return slice(int(ids[0]), int(ids[-1]) + 1)
+    return ids

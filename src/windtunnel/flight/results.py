@@ -213,7 +213,14 @@ def _landing_cds(run: dict, cds, first_cds):
 
 def on_ground(y, east, north) -> np.ndarray:
     """A point mass's states [x, z, vx, vz] as [x, y, z, vx, vy, vz]: downrange along (``east``, ``north``)."""
-    return np.array([y[0] * east, y[0] * north, y[1], y[2] * east, y[2] * north, y[3]])
+    out = np.empty((6, y.shape[1]))   # (filled row by row: one pass fewer over many flights' samples)
+    np.multiply(y[0], east, out=out[0])
+    np.multiply(y[0], north, out=out[1])
+    out[2] = y[1]
+    np.multiply(y[2], east, out=out[3])
+    np.multiply(y[2], north, out=out[4])
+    out[5] = y[3]
+    return out
 
 
 def flight_of(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, method, warnings, launch_cg,
