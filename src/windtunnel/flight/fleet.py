@@ -67,6 +67,27 @@ class Fleet:
         inside = (i >= 0) & (i < len(times) - 1)
         return np.where(inside, f0 + (thrusts[j + 1] - f0) * (t - t0) / (t1 - t0), 0.0)
 
+    def thrust_and_mass(self, t):
+        """(``thrust(t)``, ``mass(t, thrust(t))``); of each row's times, the curve's segment looked up once for
+        both."""
+        v = self.model
+        if isinstance(t, float) or self.table is not None or v.burn_time != v.times[-1]:
+            f = self.thrust(t)
+            return f, self.mass(t, f)
+        times, thrusts = self.times, self.thrusts
+        i = np.searchsorted(times, t, side="right") - 1
+        j = np.clip(i, 0, len(times) - 2)
+        t0, f0 = times[j], thrusts[j]
+        since = t - t0
+        inside = (i >= 0) & (i < len(times) - 1)
+        f = np.where(inside, f0 + (thrusts[j + 1] - f0) * since / (times[j + 1] - t0), 0.0)
+        # ``mass``'s segment j is this one wherever its number is taken: past the last point (i = len − 1, where
+        # the two differ) t is at or past the burn time, and the mass the burnt one
+        burned = self.cumulative[j] + 0.5 * (f0 + f) * since
+        during = np.where((i < 0) | (v.impulse <= 0), self.launch_mass,
+                          self.launch_mass - v.propellant * burned / v.impulse)
+        return f, np.where(t >= v.burn_time, self.burnt, during)
+
     def mass(self, t, thrust):
         """``Vehicle.mass`` with ``thrust`` = ``thrust(t)``, of one time or of each row's."""
         v = self.model

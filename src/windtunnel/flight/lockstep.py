@@ -85,11 +85,7 @@ def _rk4(rhs, y, h, forces):
 
 def _forces(fleet: Fleet, t, h) -> list:
     """The thrust and mass at ``t``, ``t + h/2`` and ``t + h``: ``Vehicle.thrust_and_mass`` where RK4 asks."""
-    out = []
-    for at in (t, t + h / 2, t + h):
-        f = fleet.thrust(at)
-        out.append((f, fleet.mass(at, f)))
-    return out
+    return [fleet.thrust_and_mass(at) for at in (t, t + h / 2, t + h)]
 
 
 def _diverged(y) -> np.ndarray:
@@ -222,8 +218,7 @@ def _powered(fleet: Fleet, exits, ux, uz) -> list:
     bad = np.zeros(len(order), dtype=bool)
     group, x0, z0, active = fleet.take(order), ux[order], uz[order], len(order)
     at = np.array([T[:-1], T[:-1] + H / 2, T[:-1] + H])   # every step's times RK4 asks the forces at, at once
-    F = group.thrust(at)
-    M = group.mass(at, F)
+    F, M = group.thrust_and_mass(at)
     rhs = _free_rhs(group, x0, z0)
     for k in range(longest):
         n = int(np.count_nonzero(counts > k))
@@ -236,11 +231,12 @@ def _powered(fleet: Fleet, exits, ux, uz) -> list:
     rho, a, _ = model.atmosphere.fast_array(np.maximum(Y[:, 1], -500.0))   # as powered_flight's last lines
     speed = np.hypot(Y[:, 2], Y[:, 3])
     mach, q = speed / a, 0.5 * rho * speed**2
+    # each row's run as views of the arrays turned row-major: one copy each, not one per row
+    T, Y, mach, q = T.T.copy(), Y.transpose(2, 1, 0).copy(), mach.T.copy(), q.T.copy()
     out: list = [LEFT] * len(exits)
-    for j, i in enumerate(order):
+    for j, (i, end) in enumerate(zip(order.tolist(), (counts + 1).tolist())):
         if not bad[j]:
-            end = counts[j] + 1
-            out[i] = (T[:end, j].copy(), Y[:end, :, j].T.copy(), mach[:end, j].copy(), q[:end, j].copy())
+            out[i] = (T[j, :end], Y[j, :, :end], mach[j, :end], q[j, :end])
     return out
 
 
@@ -300,6 +296,7 @@ def climb_stop(rocket, v: Vehicle):
     return False, lambda t_apogee: math.inf
 
 
+CLIMB_STEPS = 1024   # the room a chunk's climbs start with, in steps (pages not written to cost nothing)
 EVENTS = ("rail_exit", "burnout", "apogee", "landing")   # the order Climb._steps finds them in within a step
 
 
@@ -335,12 +332,16 @@ def _climbs(fleet: Fleet, members, dt: float) -> list:
     sin_t, cos_t = np.sin(theta), np.cos(theta)
     ts, burnout_at = [0.0], -1
     ends: list = [None] * n       # per row: (end step, found, state) once it stops, LEFT if left to the scalar
-    blocks, block, ids = [], [], np.arange(n)   # samples (x, z, vx, vz, m, drag) per step of rows ``ids``
+    # per sample, its rows' x, z, vx, vz, m, the drag of the step from it and t (``_fill``): written as stepped
+    samples, ids, cols = np.empty((CLIMB_STEPS, 7, n)), np.arange(n), slice(0, n)   # (rows ``ids`` stepping)
     t, i, alive, n_alive = 0.0, 0, np.ones(n, dtype=bool), n
     railed = bool(np.count_nonzero(on_rail))   # whether a row is on the rail: the pad's and the rail's checks
     while True:
         f = model.thrust(t)
         d, bad = group.drag_force(np.abs(speed), h)
+        if i + 1 == len(samples):   # more steps than room: twice the room
+            samples = np.concatenate([samples, np.empty_like(samples)])
+        samples[i, 5, cols] = d
         accel = (f - np.copysign(d, speed)) / m - G0 * sin_t                         # eq. 28
         if railed:                                                                    # sitting on the pad
             accel = np.where(on_rail & (speed <= 0.0) & (accel < 0.0) & (s <= 0.0), 0.0, accel)
@@ -362,7 +363,8 @@ def _climbs(fleet: Fleet, members, dt: float) -> list:
         i += 1
         ts.append(t)
         vz = speed * sin_t
-        block.append((x, h, speed * cos_t, vz, m, d))
+        samples[i, 0, cols], samples[i, 1, cols], samples[i, 2, cols] = x, h, speed * cos_t
+        samples[i, 3, cols], samples[i, 4, cols] = vz, m
         if railed:
             leaving = on_rail & (s >= travel)
             if np.count_nonzero(leaving):
@@ -406,34 +408,27 @@ def _climbs(fleet: Fleet, members, dt: float) -> list:
             ends[ids[j]] = (i, dict(found), float(speed[j]), float(s[j]), float(theta[j]), bool(on_rail[j]))
         alive &= ~ending
         n_alive -= n_end
-        if not n_alive or n_alive * 2 < len(alive):   # a new block for the rest
-            blocks.append((ids, np.array(block)))
-            block = []
+        if not n_alive or n_alive * 2 < len(alive):   # the rest on their own
             if not n_alive:
                 break
             keep = np.flatnonzero(alive)
             ids, group, alive = ids[keep], group.take(keep), alive[keep]
+            cols = _as_slice(ids)
             theta, on_rail, travel, speed, s, x, h, m, burnt, pause = (
                 a[keep] for a in (theta, on_rail, travel, speed, s, x, h, m, burnt, pause))
             vz_before, exit_at, apogee_at, stop = vz_before[keep], exit_at[keep], apogee_at[keep], stop[keep]
             z_top, z_arg, sin_t, cos_t = z_top[keep], z_arg[keep], sin_t[keep], cos_t[keep]
             railed = bool(np.count_nonzero(on_rail))
-    return [(rows[k], climbs[k][0]) for k in _fill(climbs, ends, blocks, ts)]
+    return [(rows[k], climbs[k][0]) for k in _fill(climbs, ends, samples, ts)]
 
 
-def _fill(climbs, ends, blocks, ts) -> list:
+def _fill(climbs, ends, samples, ts) -> list:
     """Each climb's samples, events and state as ``Climb._steps`` leaves them, into its vehicle's ``kept``; the
-    rows (indices into ``climbs``) filled."""
-    samples = np.empty((len(ts), 7, len(climbs)))   # per sample: x, z, vx, vz, m, the drag of the step from it, t
+    rows (indices into ``climbs``) filled. ``samples``: (steps, (x, z, vx, vz, m after the step, the drag of the
+    step from it, t), rows), as ``_climbs`` stepped them (t, the start and the first drag to come here)."""
     samples[0, :4] = 0.0
     samples[0, 4] = [v.launch_mass for *_, v, _ in climbs]
-    samples[:, 6] = np.array(ts)[:, None]
-    at = 0
-    for ids, block in blocks:   # block: (steps, (x, z, vx, vz, m after the step, drag at its start), rows)
-        cols = _as_slice(ids)
-        samples[at + 1:at + 1 + len(block), :5, cols] = block[:, :5]
-        samples[at:at + len(block), 5, cols] = block[:, 5]
-        at += len(block)
+    samples[:len(ts), 6] = np.array(ts)[:, None]
     filled = []
     for row, ((c, _, _, v, launch), end) in enumerate(zip(climbs, ends)):
         if end is None or end is LEFT:
