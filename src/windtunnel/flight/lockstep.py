@@ -217,15 +217,18 @@ def _powered(fleet: Fleet, exits, ux, uz) -> list:
     Y[0] = np.array([exits[i][1] for i in order], dtype=float).T
     bad = np.zeros(len(order), dtype=bool)
     group, x0, z0, active = fleet.take(order), ux[order], uz[order], len(order)
-    at = np.array([T[:-1], T[:-1] + H / 2, T[:-1] + H])   # every step's times RK4 asks the forces at, at once
-    F, M = group.thrust_and_mass(at)
+    # the thrust and mass at every time RK4 asks them: each step's start and middle (its end, T[:-1] + H, is the
+    # next step's start, as _grids adds it), of every step at once
+    F, M = group.thrust_and_mass(T)
+    F_mid, M_mid = group.thrust_and_mass(T[:-1] + H / 2)
     rhs = _free_rhs(group, x0, z0)
     for k in range(longest):
         n = int(np.count_nonzero(counts > k))
         if n < active:
             active, group = n, group.take(np.arange(n))
             rhs = _free_rhs(group, x0[:n], z0[:n])
-        y, b = _rk4(rhs, Y[k, :, :n], H[k, :n], [(F[i, k, :n], M[i, k, :n]) for i in range(3)])
+        y, b = _rk4(rhs, Y[k, :, :n], H[k, :n], [(F[k, :n], M[k, :n]), (F_mid[k, :n], M_mid[k, :n]),
+                                                 (F[k + 1, :n], M[k + 1, :n])])
         bad[:n] |= b | _diverged(y)
         Y[k + 1, :, :n] = y
     rho, a, _ = model.atmosphere.fast_array(np.maximum(Y[:, 1], -500.0))   # as powered_flight's last lines
