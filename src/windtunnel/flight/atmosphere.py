@@ -116,7 +116,7 @@ def standard_array(z, layers=_LAYERS, pressures: tuple[float, ...] = _PRESSURES)
     h = R0 * z / (R0 + z)
     hb, tb, lapse = layers[0]
     if lapse != 0.0 and h.size and h.max() < layers[1][0]:   # all in the first layer (a model rocket's flight)
-        t = tb + lapse * (h - hb)
+        t = tb + lapse * (h - hb if hb else h)   # (x − 0.0 is x)
         return t, pressures[0] * (tb / t) ** (_GMR / lapse)
     bases = np.array([layer[0] for layer in layers])
     i = np.clip(np.searchsorted(bases, h, side="right") - 1, 0, len(layers) - 1)
@@ -188,8 +188,21 @@ class Atmosphere:
 
     def fast_array(self, height):
         """``fast`` for an array of heights above the site."""
+        rho, a, t = self.air_array(height)
+        return rho, a, kinematic_viscosity(t, rho)
+
+    def air_array(self, height):
+        """(density, speed of sound, temperature) at an array of heights above the site: ``fast_array`` less the
+        viscosity, for what needs that at few of the heights or none (``kinematic_viscosity``)."""
         import numpy as np
-        t, pressure = standard_array(self.site_altitude + np.asarray(height, dtype=float), self._layers,
-                                     self._pressures)
+        z = np.asarray(height, dtype=float)
+        if self.site_altitude != 0.0:   # (at sea level z as it is: 0.0 + z is z, a zero's sign changes nothing)
+            z = self.site_altitude + z
+        t, pressure = standard_array(z, self._layers, self._pressures)
         rho = pressure / (R_AIR * t)
-        return rho, np.sqrt(GAMMA * R_AIR * t), SUTHERLAND_BETA * t**1.5 / (t + SUTHERLAND_S) / rho
+        return rho, np.sqrt(GAMMA * R_AIR * t), t
+
+
+def kinematic_viscosity(t, rho):
+    """ν = μ/ρ at temperature ``t`` and density ``rho`` (Sutherland's μ, ``viscosity``): as ``fast`` works it out."""
+    return SUTHERLAND_BETA * t**1.5 / (t + SUTHERLAND_S) / rho

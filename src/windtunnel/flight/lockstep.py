@@ -231,7 +231,7 @@ def _powered(fleet: Fleet, exits, ux, uz) -> list:
                                                  (F[k + 1, :n], M[k + 1, :n])])
         bad[:n] |= b | _diverged(y)
         Y[k + 1, :, :n] = y
-    rho, a, _ = model.atmosphere.fast_array(np.maximum(Y[:, 1], -500.0))   # as powered_flight's last lines
+    rho, a, _ = model.atmosphere.air_array(np.maximum(Y[:, 1], -500.0))   # as powered_flight's last lines
     speed = np.hypot(Y[:, 2], Y[:, 3])
     mach, q = speed / a, 0.5 * rho * speed**2
     # each row's run as views of the arrays turned row-major: one copy each, not one per row

@@ -48,7 +48,7 @@ def settled_descent(atmosphere, cds: float, weight: float, t0: float, y0, z_end:
 def descent_times(atmosphere, cds, weight, t0, z) -> tuple:
     """``settled_descent``'s (times, terminal speeds) down the heights ``z`` (axis 0; a second axis: many
     descents at once, ``cds``, ``weight`` and ``t0`` then one number per descent or the same for all)."""
-    vt = np.sqrt(2.0 * weight / (cds * atmosphere.fast_array(z)[0]))   # terminal_speed (eq. 26) at each height
+    vt = np.sqrt(2.0 * weight / (cds * atmosphere.air_array(z)[0]))   # terminal_speed (eq. 26) at each height
     inverse = 1.0 / vt
     dt = 0.5 * (inverse[1:] + inverse[:-1]) * -np.diff(z, axis=0)
     return t0 + np.concatenate([np.zeros((1,) + z.shape[1:]), np.cumsum(dt, axis=0)]), vt

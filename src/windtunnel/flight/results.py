@@ -11,7 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import drag as drag_mod
-from .atmosphere import G0
+from .atmosphere import G0, kinematic_viscosity
 from .ejection import main_never_opens, main_set_above, numeric_delays
 from .max_mach import FlightPoint, margin_check, peaks, too_fast
 from .rail import RAIL_SPEED_GUIDELINE, Launch, RailExit, rail_exit_state
@@ -182,7 +182,7 @@ def assemble(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, me
         extra = np.concatenate([s[3] for s in run["segments"]], axis=1)[:, keep]
         accel, mach, alpha, axial = extra
         speed = np.sqrt(y[3] ** 2 + y[4] ** 2 + y[5] ** 2)
-        rho, sound, _ = v.atmosphere.fast_array(np.maximum(y[2], -500.0))
+        rho, sound, _ = v.atmosphere.air_array(np.maximum(y[2], -500.0))
         samples = Samples(t, y, speed, accel, mach, axial, alpha, rho, sound)
     else:
         landing_cds = _landing_cds(run, cds, first_cds)
@@ -345,11 +345,13 @@ def air_and_drag(atmosphere, y, descending, cds, drag, build_up) -> tuple:
     """(speed, Mach, (density, speed of sound), drag N) at every sample of a point-mass run (``point_kinematics``'s
     arguments; ``cds`` may be one per sample: landings.py, many flights' samples at once)."""
     speed = np.hypot(y[2], y[3])
-    rho, a, nu = atmosphere.fast_array(np.maximum(y[1], -500.0))
+    rho, a, temperature = atmosphere.air_array(np.maximum(y[1], -500.0))
     q = 0.5 * rho * speed**2
     mach = speed / a
     d = np.where(descending & (cds > 0), q * cds, drag)     # under a canopy its C_D·S drags, not the rocket
     need = np.isnan(d)
+    nu = np.full(len(d), np.nan)   # the kinematic viscosity where the build-up asks it (``fast_array``'s there)
+    nu[need] = kinematic_viscosity(temperature[need], rho[need])
     d[need] = build_up(need, q, mach, speed, nu)
     return speed, mach, (rho, a), d
 
