@@ -188,6 +188,51 @@ def test_a_mass_table_is_interpolated_as_numpy_interpolates():
         assert fleet.mass(np.full(len(vehicles), t), None).tolist() == expected
 
 
+def test_the_powered_grids_are_the_scalar_flight_s_time_for_time():
+    """``_grids`` against ``powered_flight``'s own loop (``t += h`` through the curve's points after the exit), bit
+    for bit: exits before the first point, on a point, between points and at or past the last (one step of 0)."""
+    knots = [0.0, 0.013, 0.1, 0.35, 0.351, 1.2, 1.9]
+
+    def scalar(t):
+        ts, hs = [t], []
+        for knot in [tk for tk in knots if tk > t] or [t]:
+            n = max(1, math.ceil((knot - t) / POWERED_STEP))
+            h = (knot - t) / n
+            for _ in range(n):
+                t += h
+                ts.append(t)
+                hs.append(h)
+        return ts, hs
+    starts = [0.0, 0.0001, 0.013, 0.2, 0.3509, 0.351, 1.0, 1.9, 2.5]
+    T, H, counts = lockstep._grids(knots, starts)
+    for j, start in enumerate(starts):
+        ts, hs = scalar(start)
+        assert counts[j] == len(hs)
+        assert T[:counts[j] + 1, j].tolist() == ts and H[:counts[j], j].tolist() == hs
+        assert not T[counts[j] + 1:, j].any() and not H[counts[j]:, j].any()
+
+
+def test_thrust_and_mass_of_each_row_s_times_are_thrust_and_mass_bit_for_bit():
+    """``Fleet.thrust_and_mass`` (the curve's segment looked up once) against ``thrust`` and ``mass``, at the
+    curve's points, between them, before ignition and past burnout; a mass table's the same way."""
+    for path in (EXAMPLES / "alpha.toml", EXAMPLES / "freeform.toml"):
+        rockets = variants(path, "mass[0].mass", np.linspace(0.005, 0.3, 5).tolist())
+        fleet = Fleet([vehicle_of(r) for r in rockets])
+        times = fleet.model.times
+        probes = sorted(set(times) | {-1.0, 1e3} | {0.5 * (a + b) for a, b in zip(times, times[1:])})
+        at = np.array([[t + 1e-3 * k for k in range(len(rockets))] for t in probes])   # (probes, rows)
+        f, m = fleet.thrust_and_mass(at)
+        assert f.tolist() == fleet.thrust(at).tolist() and m.tolist() == fleet.mass(at, fleet.thrust(at)).tolist()
+
+
+def test_climbs_longer_than_their_first_room_are_the_scalar_ones(monkeypatch):
+    """A chunk's climbs stepped past the room they start with (``CLIMB_STEPS``, doubled as they go on) are the
+    scalar climbs."""
+    monkeypatch.setattr(lockstep, "CLIMB_STEPS", 16)
+    rockets = variants(EXAMPLES / "alpha.toml", "fins[0].span", np.linspace(0.02, 0.07, N).tolist())
+    assert assert_same_flights(rockets, still(rockets)) == N
+
+
 def same_flight(a, b) -> bool:
     """Two Flights alike, field by field: numbers to 1e-12 (``close``), the rest equal."""
     for field in dataclasses.fields(b):
