@@ -121,3 +121,17 @@ def test_hydrostatic_balance_by_finite_differences():
         z = 1400.556 + height
         g = 9.80665 * (6356766.0 / (6356766.0 + z)) ** 2
         assert -dp == pytest.approx(atm.state(height).density * g, rel=1e-6), height
+
+
+def test_the_array_air_is_fast_air_and_its_parts_the_whole():
+    """``air_array`` and ``sound_array`` (the temperature's part alone) are ``fast_array``'s numbers bit for bit, of
+    heights in the first layer alone and through the layers above, at sea level and at a hot high site."""
+    import numpy as np
+    for atm in (Atmosphere(), Atmosphere.at_site(1400.556, 310.9277777777778)):
+        for heights in (np.linspace(-600.0, 9000.0, 50), np.linspace(-600.0, 60000.0, 50)):
+            rho, a, nu = atm.fast_array(heights)
+            air_rho, air_a, _ = atm.air_array(heights)
+            assert air_rho.tolist() == rho.tolist() and air_a.tolist() == a.tolist()
+            assert atm.sound_array(heights).tolist() == a.tolist()
+            for h, *air in zip(heights[:3].tolist(), rho, a, nu):
+                assert atm.fast(h) == pytest.approx(air, rel=1e-12)

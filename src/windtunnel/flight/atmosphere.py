@@ -112,22 +112,32 @@ def standard_array(z, layers=_LAYERS, pressures: tuple[float, ...] = _PRESSURES)
     """``standard`` for an array of altitudes (post-processing a flight's samples); with ``layers`` and their
     ``pressures`` (``site_column``), that column's."""
     import numpy as np
-    z = np.asarray(z, dtype=float)
-    h = R0 * z / (R0 + z)
-    hb, tb, lapse = layers[0]
-    if lapse != 0.0 and h.size and h.max() < layers[1][0]:   # all in the first layer (a model rocket's flight)
-        t = tb + lapse * (h - hb if hb else h)   # (x − 0.0 is x)
+    h, t, i = _temperature_array(z, layers)
+    if i is None:   # all in the first layer (a model rocket's flight)
+        _, tb, lapse = layers[0]
         return t, pressures[0] * (tb / t) ** (_GMR / lapse)
-    bases = np.array([layer[0] for layer in layers])
-    i = np.clip(np.searchsorted(bases, h, side="right") - 1, 0, len(layers) - 1)
-    hb, tb = bases[i], np.array([layer[1] for layer in layers])[i]
+    hb, tb = np.array([layer[0] for layer in layers])[i], np.array([layer[1] for layer in layers])[i]
     lapse, pb = np.array([layer[2] for layer in layers])[i], np.array(pressures)[i]
-    t = tb + lapse * (h - hb)
     flat = lapse == 0.0
     safe = np.where(flat, 1.0, lapse)
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         p = np.where(flat, pb * np.exp(-_GMR * (h - hb) / tb), pb * (tb / t) ** (_GMR / safe))
     return t, p
+
+
+def _temperature_array(z, layers) -> tuple:
+    """(geopotential heights, temperatures, each one's layer: None when all are in the first, not isothermal) at
+    the geometric altitudes ``z`` in the column of ``layers``: ``standard_array``'s."""
+    import numpy as np
+    z = np.asarray(z, dtype=float)
+    h = R0 * z / (R0 + z)
+    hb, tb, lapse = layers[0]
+    if lapse != 0.0 and h.size and h.max() < layers[1][0]:
+        return h, tb + lapse * (h - hb if hb else h), None   # (x − 0.0 is x)
+    bases = np.array([layer[0] for layer in layers])
+    i = np.clip(np.searchsorted(bases, h, side="right") - 1, 0, len(layers) - 1)
+    tb, lapse = np.array([layer[1] for layer in layers])[i], np.array([layer[2] for layer in layers])[i]
+    return h, tb + lapse * (h - bases[i]), i
 
 
 def viscosity(temperature: float) -> float:
@@ -195,14 +205,24 @@ class Atmosphere:
         """(density, speed of sound, temperature) at an array of heights above the site: ``fast_array`` less the
         viscosity, for what needs that at few of the heights or none (``kinematic_viscosity``)."""
         import numpy as np
-        z = np.asarray(height, dtype=float)
-        if self.site_altitude != 0.0:   # (at sea level z as it is: 0.0 + z is z, a zero's sign changes nothing)
-            z = self.site_altitude + z
-        t, pressure = standard_array(z, self._layers, self._pressures)
+        t, pressure = standard_array(self._altitudes(height), self._layers, self._pressures)
         rho = pressure / (R_AIR * t)
         return rho, np.sqrt(GAMMA * R_AIR * t), t
 
+    def sound_array(self, height):
+        """``air_array``'s speed of sound alone (of the temperature alone: no pressure worked out)."""
+        import numpy as np
+        return np.sqrt(GAMMA * R_AIR * _temperature_array(self._altitudes(height), self._layers)[1])
+
+    def _altitudes(self, height):
+        """Heights above the site (an array) above sea level."""
+        import numpy as np
+        z = np.asarray(height, dtype=float)
+        if self.site_altitude != 0.0:   # (at sea level as it is: 0.0 + z is z, a zero's sign changes nothing)
+            z = self.site_altitude + z
+        return z
+
 
 def kinematic_viscosity(t, rho):
-    """ν = μ/ρ at temperature ``t`` and density ``rho`` (Sutherland's μ, ``viscosity``): as ``fast`` works it out."""
+    """ν = μ/ρ at temperature ``t`` and density ``rho`` (Sutherland's μ, ``viscosity``), as ``fast`` has it."""
     return SUTHERLAND_BETA * t**1.5 / (t + SUTHERLAND_S) / rho

@@ -3,7 +3,7 @@ flown in lock-step (lockstep.py), its array work done for every variant together
 
 Each variant's flight is the scalar one's: its ejection plan and climb events by the scalar code
 (``trajectory.ejection_plan``, ``memo_steps.climb_events``), its settled descent (``recovery.descent_times``) and
-its samples' Mach and drag (``results.air_and_drag``) evaluated on arrays holding every variant's samples one
+its samples' Mach and drag (``results.air_and_drag``'s) evaluated on arrays holding every variant's samples one
 after another, by the same operations, and its Flight made by ``results.flight_of``. It goes into the variant's
 ``Vehicle.kept`` under ``trajectory.recovery_key``, where ``fly`` finds it.
 
@@ -17,11 +17,11 @@ import math
 
 import numpy as np
 
-from .atmosphere import G0
+from .atmosphere import G0, kinematic_viscosity
 from .fleet import Fleet
 from .memo_steps import climb_events
 from .recovery import DESCENT_POINTS, descent_times
-from .results import Samples, air_and_drag, downrange, flight_of, on_ground
+from .results import Samples, downrange, flight_of, on_ground
 
 
 def land_ahead(fleet: Fleet, members, dt: float) -> None:
@@ -96,23 +96,7 @@ def _flights(fleet: Fleet, plans) -> list:
     columns = np.concatenate([part for pair in zip((c.T for c in climbs), down) for part in pair], axis=1)
     columns[5, starts + climbed - 1] = np.nan   # the ejection's drag: to be worked out
     t, y, drag = columns[6], columns[:4], columns[5]
-    rows = np.array([p[0] for p in plans])
-    models = [p[2].drag for p in plans]
-    refused = set()   # the flights whose drag raises where fly works it out (as fly then does)
-
-    def build_up(need, q, mach, speed, nu):   # each sample's own rocket's drag (results.assemble's)
-        at = np.flatnonzero(need)
-        rows_at = rows[owner[at]]
-        reynolds = np.maximum(speed[at] * fleet.length[rows_at] / nu[at], 1.0)
-        cd = []
-        for i, m, r in zip(owner[at].tolist(), mach[at].tolist(), reynolds.tolist()):
-            try:
-                cd.append(models[i].cd(m, r))
-            except Exception:   # noqa: BLE001 — as fly does when it works this drag out
-                refused.add(i)
-                cd.append(math.nan)
-        return q[at] * fleet.area[rows_at] * np.array(cd)
-    speed, mach, (rho, sound), _ = air_and_drag(model.atmosphere, y, descent, np.repeat(cds, sizes), drag, build_up)
+    speed, mach, refused = _air_and_drag(fleet, plans, y, drag, descent, np.repeat(cds, sizes), owner)
     east, north = (np.repeat(np.array(u), sizes) for u in zip(*(downrange(p[3]) for p in plans)))
     ground = on_ground(y, east, north)
     out = []
@@ -122,10 +106,37 @@ def _flights(fleet: Fleet, plans) -> list:
             out.append(None)
             continue
         at = slice(end - size, end)
-        samples = Samples(t[at], ground[:, at], speed[at], None, mach[at], None, None, rho[at], sound[at])
+        samples = Samples(t[at], ground[:, at], speed[at], None, mach[at], None, None, None, None)
         try:
             out.append(flight_of(rocket, v, launch, run, mode, delay, cds_i, "memo", warnings, None, first, after,
                                  True, samples))
         except Exception:   # noqa: BLE001 — fly raises it too, in its own place
             out.append(None)
     return out
+
+
+def _air_and_drag(fleet: Fleet, plans, y, drag, descent, cds, owner) -> tuple:
+    """``results.air_and_drag`` of every plan's samples (``y``: x, z, vx, vz; ``owner``: each one's plan) as a
+    recovery flight needs it: (speed, Mach, the plans whose drag raises where ``fly`` works it out). Its drag is
+    read by no recovery flight, only whether working it out raises (fly then raises too): so the rocket's drag
+    (the scalar ``cd``, as fly's build-up) is worked out where fly works it out, the air's density only where
+    that or the canopy's drag asks it, and elsewhere only the temperature the speed of sound asks."""
+    atmosphere = fleet.model.atmosphere
+    speed = np.hypot(y[2], y[3])
+    z = np.maximum(y[1], -500.0)
+    mach = speed / atmosphere.sound_array(z)
+    need = np.isnan(drag)   # the climb's samples: where it found none (its ejection); under a canopy its C_D·S's
+    down = np.flatnonzero(descent)
+    need[down] = np.isnan(np.where(cds[down] > 0, 0.5 * atmosphere.air_array(z[down])[0] * speed[down]**2 * cds[down],
+                                   drag[down]))
+    at = np.flatnonzero(need)
+    rho, _, temperature = atmosphere.air_array(z[at])
+    rows = np.array([p[0] for p in plans])[owner[at]]
+    reynolds = np.maximum(speed[at] * fleet.length[rows] / kinematic_viscosity(temperature, rho), 1.0)
+    refused = set()
+    for i, m, r in zip(owner[at].tolist(), mach[at].tolist(), reynolds.tolist()):
+        try:
+            plans[i][2].drag.cd(m, r)
+        except Exception:   # noqa: BLE001 — as fly does when it works this drag out
+            refused.add(i)
+    return speed, mach, refused

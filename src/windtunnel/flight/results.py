@@ -159,8 +159,8 @@ class Samples:
     mach: np.ndarray
     axial: np.ndarray | None
     alpha: np.ndarray | None     # the rigid flight's angle of attack
-    rho: np.ndarray
-    sound: np.ndarray
+    rho: np.ndarray | None       # None: a recovery-only flight's (``flight_of`` reads neither then: landings.py)
+    sound: np.ndarray | None
 
 
 def assemble(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, method, warnings,
