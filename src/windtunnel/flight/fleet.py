@@ -6,6 +6,7 @@ from bisect import bisect_right
 
 import numpy as np
 
+from .. import kept
 from . import drag_rows
 from .vehicle import Vehicle
 
@@ -13,11 +14,17 @@ from .vehicle import Vehicle
 def group_key(v: Vehicle):
     """What the vehicles that step together share (the motor's curve, the air, the drag's structure); None: a
     vehicle left to the scalar flights (a drag model the arrays do not cover, a curve with repeated times)."""
-    structure = drag_rows.signature(v.drag)
-    if structure is None or v.recovery_cds or any(b <= a for a, b in zip(v.times, v.times[1:])):
+    structure, times = drag_rows.signature(v.drag), tuple(v.times)
+    if structure is None or v.recovery_cds or not _rising(times):
         return None
-    return (structure, tuple(v.times), tuple(v.thrusts), tuple(v.cumulative), v.propellant,
-            v.mass_table is None, v.atmosphere)
+    return (structure, times, tuple(v.thrusts), tuple(v.cumulative), v.propellant, v.mass_table is None,
+            v.atmosphere)
+
+
+@kept.by_value(64)
+def _rising(times: tuple) -> bool:
+    """Whether a curve's ``times`` rise point by point (a chunk's variants share their motor's: asked once)."""
+    return not any(b <= a for a, b in zip(times, times[1:]))
 
 
 def _rows(values) -> np.ndarray:

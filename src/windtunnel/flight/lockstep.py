@@ -341,7 +341,8 @@ def _climbs(fleet: Fleet, members, dt: float) -> list:
     railed = bool(np.count_nonzero(on_rail))   # whether a row is on the rail: the pad's and the rail's checks
     while True:
         f = model.thrust(t)
-        d, bad = group.drag_force(np.abs(speed), h)
+        magnitude = np.abs(speed)
+        d, bad = group.drag_force(magnitude, h)
         if i + 1 == len(samples):   # more steps than room: twice the room
             samples = np.concatenate([samples, np.empty_like(samples)])
         samples[i, 5, cols] = d
@@ -350,7 +351,7 @@ def _climbs(fleet: Fleet, members, dt: float) -> list:
             accel = np.where(on_rail & (speed <= 0.0) & (accel < 0.0) & (s <= 0.0), 0.0, accel)
         dv = accel * dt                                                               # eq. 29
         ds = (speed + 0.5 * dv) * dt                                                  # eq. 31
-        turn = (np.abs(speed) > G0 * dt) & ~on_rail if railed else np.abs(speed) > G0 * dt
+        turn = (magnitude > G0 * dt) & ~on_rail if railed else magnitude > G0 * dt
         turning = np.count_nonzero(turn)
         if turning:                                                                   # eqs. 34–35
             turned = np.maximum(theta + -G0 * cos_t * dt / speed, -math.pi / 2)
@@ -388,6 +389,9 @@ def _climbs(fleet: Fleet, members, dt: float) -> list:
                 stop[j] = climbs[ids[j]][2](ts[z_arg[j]])
         vz_before = vz
         stopped = t >= stop   # (inf until its apogee is found)
+        if t <= limit and not (railed and t > burn_time) and n_alive >= MIN_GROUP // 2 and not (
+                np.count_nonzero(stopped) or np.count_nonzero(bad) or np.count_nonzero(h < 0.0)):
+            continue   # none stops, lands or is left to the scalar climb: none ends in this step
         going = ~stopped & ~(top & pause)   # the rows whose scalar stepping goes on to this step's last checks
         landed = going & (h < 0.0) & (exit_at >= 0) if railed else going & (h < 0.0)
         over = alive & (bad | (going & ~landed)) if t > limit else alive & bad
