@@ -61,7 +61,7 @@ class DragRows:
         self.parts = _parts(self)
 
     def take(self, rows) -> "DragRows":
-        """The rows ``rows`` (an index array) of every array."""
+        """The rows ``rows`` (an index array, or a slice: views) of every array."""
         out = object.__new__(DragRows)
         for name, value in vars(self).items():
             setattr(out, name, value[..., rows] if isinstance(value, np.ndarray) and name != "grid" else value)

@@ -225,7 +225,7 @@ def _powered(fleet: Fleet, exits, ux, uz) -> list:
     for k in range(longest):
         n = int(np.count_nonzero(counts > k))
         if n < active:
-            active, group = n, group.take(np.arange(n))
+            active, group = n, group.take(slice(0, n))   # (a prefix: views)
             rhs = _free_rhs(group, x0[:n], z0[:n])
         y, b = _rk4(rhs, Y[k, :, :n], H[k, :n], [(F[k, :n], M[k, :n]), (F_mid[k, :n], M_mid[k, :n]),
                                                  (F[k + 1, :n], M[k + 1, :n])])
