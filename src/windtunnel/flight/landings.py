@@ -27,8 +27,8 @@ from .results import Samples, downrange, flight_of, on_ground
 def land_ahead(fleet: Fleet, members, dt: float) -> None:
     """The recovery flight of each of ``members`` [(its row in ``fleet``, rocket, vehicle, launch, its climb)]
     into its vehicle's ``kept`` (the climbs: the memo's, step ``dt``, kept on the vehicles)."""
-    from .trajectory import recovery_key
-    plans = [plan for plan in map(_plan, members, [dt] * len(members)) if plan is not None]
+    from .trajectory import ejection_plan, recovery_key
+    plans = [plan for plan in (_plan(member, dt, ejection_plan) for member in members) if plan is not None]
     if not plans:
         return
     with np.errstate(all="ignore"):
@@ -38,11 +38,10 @@ def land_ahead(fleet: Fleet, members, dt: float) -> None:
             v.kept[recovery_key(launch, dt)] = flight
 
 
-def _plan(member, dt: float):
+def _plan(member, dt: float, ejection_plan):
     """(row, rocket, vehicle, launch, the climb's samples to its ejection (``Climb.columns``), run, mode, delay,
     C_D·S, first, after, warnings) of a flight ``_flights`` covers, as ``fly`` and ``run_memo`` begin it; None:
-    one left to ``fly``."""
-    from .trajectory import ejection_plan
+    one left to ``fly``. ``ejection_plan``: trajectory's (imported by the caller once for all)."""
     row, rocket, v, launch, c = member
     if rocket.motor is None or not launch.wind.calm or v.atmosphere != launch.atmosphere or (
             v.thrusts and max(v.thrusts) <= v.launch_mass * G0 * math.cos(launch.angle)):

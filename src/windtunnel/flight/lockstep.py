@@ -20,6 +20,7 @@ import math
 import numpy as np
 
 from .atmosphere import G0
+from .ejection import first_delay, numeric_delays, plan_ejection
 from .fleet import Fleet, group_key
 from .landings import land_ahead
 from .max_mach import POWERED_STEP, powered_key
@@ -67,7 +68,8 @@ def _fly_group(members, dt: float) -> None:
                 v, launch = members[i][1], members[i][2]
                 v.kept.setdefault(powered_key(v, launch, POWERED_STEP), run)
         aloft = [members[i] for i in off]   # (rocket, vehicle, launch) of the rows of ``flying``
-        land_ahead(flying, [(row, *aloft[row], c) for row, c in _climbs(flying, aloft, dt)], dt)
+        climbs = _climbs(flying, aloft, travel[rows].tolist(), dt)
+        land_ahead(flying, [(row, *aloft[row], c) for row, c in climbs], dt)
 
 
 def _rk4(rhs, y, h, forces):
@@ -286,7 +288,6 @@ def climb_stop(rocket, v: Vehicle):
     before its landing check; the time it then asks for, given the apogee's): the motor's delay, the offered one
     nearest the ballistic apogee, the apogee (+ the drogue's delay) or the landing. A bound on the stepping only:
     a climb stepped less far is stepped on by ``until``, one stepped farther has samples no flight reads."""
-    from .ejection import first_delay, numeric_delays, plan_ejection
     mode, chosen = plan_ejection(rocket, None, None, [])
     after, burn = first_delay(rocket), v.burn_time
     if mode == "delay":
@@ -303,16 +304,17 @@ CLIMB_STEPS = 1024   # the room a chunk's climbs start with, in steps (pages not
 EVENTS = ("rail_exit", "burnout", "apogee", "landing")   # the order Climb._steps finds them in within a step
 
 
-def _climbs(fleet: Fleet, members, dt: float) -> list:
+def _climbs(fleet: Fleet, members, travels: list, dt: float) -> list:
     """``memo_steps.Climb`` of each row, stepped as ``Climb._steps`` steps it to ``climb_stop``'s time or the
     landing (or while enough rows are left, or until it rests on the pad burnt out), put in its vehicle's
-    ``kept`` for ``until`` to go on from there; [(row, its climb)] of those put there."""
+    ``kept`` for ``until`` to go on from there; [(row, its climb)] of those put there. ``travels``: each member's
+    ``rail_travel``, as the rail phase has it."""
     climbs, rows = [], []
     for i, (rocket, v, launch) in enumerate(members):
         if climb_key(launch, dt) in v.kept:
             continue
         try:
-            climbs.append((Climb(v, launch, dt), *climb_stop(rocket, v), v, launch))
+            climbs.append((Climb(v, launch, dt, travels[i]), *climb_stop(rocket, v), v, launch))
         except ValueError:   # it cannot lift off: the scalar Climb says so
             continue
         rows.append(i)

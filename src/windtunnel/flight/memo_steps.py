@@ -138,7 +138,8 @@ class Climb:
     the apogee is found one step after its highest sample).
     """
 
-    def __init__(self, v: Vehicle, launch: Launch, dt: float):
+    def __init__(self, v: Vehicle, launch: Launch, dt: float, travel: float | None = None):
+        """``travel``: ``v.rail_travel(launch.rail_length)`` when known (lockstep.py's, of its rail phase)."""
         theta = math.pi / 2 - launch.angle          # path angle from the horizontal
         if launch.rail_length > 0 and not v.can_lift(math.sin(theta)):
             raise ValueError("the rocket never leaves the launch rail (its thrust never exceeds its weight)")
@@ -149,7 +150,7 @@ class Climb:
         self.on_rail = launch.rail_length > 0
         if not self.on_rail:
             self.found["rail_exit"] = (0, 0)
-        self.travel = v.rail_travel(launch.rail_length)
+        self.travel = v.rail_travel(launch.rail_length) if travel is None else travel
         self.speed, self.s, self.theta = 0.0, 0.0, theta
 
     def event(self, name: str) -> tuple[float, np.ndarray]:
