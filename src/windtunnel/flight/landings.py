@@ -3,9 +3,10 @@ flown in lock-step (lockstep.py), its array work done for every variant together
 
 Each variant's flight is the scalar one's: its ejection plan and climb events by the scalar code
 (``trajectory.ejection_plan``, ``memo_steps.climb_events``), its settled descent (``recovery.descent_times``) and
-its samples' Mach and drag (``results.air_and_drag``'s) evaluated on arrays holding every variant's samples one
-after another, by the same operations, and its Flight made by ``results.flight_of``. It goes into the variant's
-``Vehicle.kept`` under ``trajectory.recovery_key``, where ``fly`` finds it.
+its samples' Mach (``results.air_and_drag``'s, and whether their drag raises where it works it out: ``_air_and_drag``)
+evaluated on arrays holding every variant's samples one after another, by the same operations, and its Flight made
+by ``results.flight_of``. It goes into the variant's ``Vehicle.kept`` under ``trajectory.recovery_key``, where
+``fly`` finds it.
 
 Covered: a still-air launch, an ejection by the motor's delay or at apogee under a parachute or streamer with no
 dual deploy, and a flight that lands under it. Anything else, a sample series ``np.unique`` would reorder and
