@@ -97,7 +97,11 @@ def _flights(fleet: Fleet, plans) -> list:
     columns[5, starts + climbed - 1] = np.nan   # the ejection's drag: to be worked out
     t, y, drag = columns[6], columns[:4], columns[5]
     speed, mach, refused = _air_and_drag(fleet, plans, y, drag, descent, np.repeat(cds, sizes), owner)
-    east, north = (np.repeat(np.array(u), sizes) for u in zip(*(downrange(p[3]) for p in plans)))
+    ways = [downrange(p[3]) for p in plans]
+    if len(set(ways)) == 1:   # one launch bearing for all (as a sweep's): its two numbers, not one per sample
+        east, north = ways[0]
+    else:
+        east, north = (np.repeat(np.array(u), sizes) for u in zip(*ways))
     ground = on_ground(y, east, north)
     out = []
     for i, (p, end, size) in enumerate(zip(plans, ends.tolist(), sizes.tolist())):

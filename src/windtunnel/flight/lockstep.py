@@ -434,7 +434,7 @@ def _climbs(fleet: Fleet, members, travels: list, dt: float) -> list:
 def _fill(climbs, ends, samples, ts) -> list:
     """Each climb's samples, events and state as ``Climb._steps`` leaves them, into its vehicle's ``kept``; the
     rows (indices into ``climbs``) filled. ``samples``: (steps, (x, z, vx, vz, m after the step, the drag of the
-    step from it, t), rows), as ``_climbs`` stepped them (t, the start and the first drag to come here)."""
+    step from it, t), rows), as ``_climbs`` stepped them (the times and the start's x, z, vx, vz, m filled here)."""
     samples[0, :4] = 0.0
     samples[0, 4] = [v.launch_mass for *_, v, _ in climbs]
     samples[:len(ts), 6] = np.array(ts)[:, None]
