@@ -337,8 +337,9 @@ def _climbs(fleet: Fleet, members, travels: list, dt: float) -> list:
     sin_t, cos_t = np.sin(theta), np.cos(theta)
     ts, burnout_at = [0.0], -1
     ends: list = [None] * n       # per row: (end step, found, state) once it stops, LEFT if left to the scalar
-    # per sample, its rows' x, z, vx, vz, m, the drag of the step from it and t (``_fill``): written as stepped
-    samples, ids, cols = np.empty((CLIMB_STEPS, 7, n)), np.arange(n), slice(0, n)   # (rows ``ids`` stepping)
+    # per sample and row, its x, z, vx, vz, m, the drag of the step from it and t (``_fill``): written as stepped,
+    # a row's seven numbers side by side (read so: each climb's samples, landings.py)
+    samples, ids, cols = np.empty((CLIMB_STEPS, n, 7)), np.arange(n), slice(0, n)   # (rows ``ids`` stepping)
     t, i, alive, n_alive = 0.0, 0, np.ones(n, dtype=bool), n
     railed = bool(np.count_nonzero(on_rail))   # whether a row is on the rail: the pad's and the rail's checks
     while True:
@@ -347,7 +348,7 @@ def _climbs(fleet: Fleet, members, travels: list, dt: float) -> list:
         d, bad = group.drag_force(magnitude, h)
         if i + 1 == len(samples):   # more steps than room: twice the room
             samples = np.concatenate([samples, np.empty_like(samples)])
-        samples[i, 5, cols] = d
+        samples[i, cols, 5] = d
         accel = (f - np.copysign(d, speed)) / m - G0 * sin_t                         # eq. 28
         if railed:                                                                    # sitting on the pad
             accel = np.where(on_rail & (speed <= 0.0) & (accel < 0.0) & (s <= 0.0), 0.0, accel)
@@ -369,8 +370,8 @@ def _climbs(fleet: Fleet, members, travels: list, dt: float) -> list:
         i += 1
         ts.append(t)
         vz = speed * sin_t
-        samples[i, 0, cols], samples[i, 1, cols], samples[i, 2, cols] = x, h, speed * cos_t
-        samples[i, 3, cols], samples[i, 4, cols] = vz, m
+        samples[i, cols, 0], samples[i, cols, 1], samples[i, cols, 2] = x, h, speed * cos_t
+        samples[i, cols, 3], samples[i, cols, 4] = vz, m
         if railed:
             leaving = on_rail & (s >= travel)
             if np.count_nonzero(leaving):
@@ -433,19 +434,19 @@ def _climbs(fleet: Fleet, members, travels: list, dt: float) -> list:
 
 def _fill(climbs, ends, samples, ts) -> list:
     """Each climb's samples, events and state as ``Climb._steps`` leaves them, into its vehicle's ``kept``; the
-    rows (indices into ``climbs``) filled. ``samples``: (steps, (x, z, vx, vz, m after the step, the drag of the
-    step from it, t), rows), as ``_climbs`` stepped them (the times and the start's x, z, vx, vz, m filled here)."""
-    samples[0, :4] = 0.0
-    samples[0, 4] = [v.launch_mass for *_, v, _ in climbs]
-    samples[:len(ts), 6] = np.array(ts)[:, None]
+    rows (indices into ``climbs``) filled. ``samples``: (steps, rows, (x, z, vx, vz, m after the step, the drag of
+    the step from it, t)), as ``_climbs`` stepped them (the times and the start's x, z, vx, vz, m filled here)."""
+    samples[0, :, :4] = 0.0
+    samples[0, :, 4] = [v.launch_mass for *_, v, _ in climbs]
+    samples[:len(ts), :, 6] = np.array(ts)[:, None]
     filled = []
     for row, ((c, _, _, v, launch), end) in enumerate(zip(climbs, ends)):
         if end is None or end is LEFT:
             continue
         i, found, c.speed, c.s, c.theta, c.on_rail = end
-        samples[i, 5, row] = np.nan   # not stepped from yet
+        samples[i, row, 5] = np.nan   # not stepped from yet
         c.t = ts[:i + 1]
-        c.keep_columns(samples[:i + 1, :, row])
+        c.keep_columns(samples[:i + 1, row])
         c.found = {**c.found, **found}
         v.kept[climb_key(launch, c.dt)] = c
         filled.append(row)
