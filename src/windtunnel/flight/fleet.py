@@ -6,6 +6,7 @@ from bisect import bisect_right
 
 import numpy as np
 
+from .. import kept
 from . import drag_rows
 from .vehicle import Vehicle
 
@@ -13,11 +14,17 @@ from .vehicle import Vehicle
 def group_key(v: Vehicle):
     """What the vehicles that step together share (the motor's curve, the air, the drag's structure); None: a
     vehicle left to the scalar flights (a drag model the arrays do not cover, a curve with repeated times)."""
-    structure = drag_rows.signature(v.drag)
-    if structure is None or v.recovery_cds or any(b <= a for a, b in zip(v.times, v.times[1:])):
+    structure, times = drag_rows.signature(v.drag), tuple(v.times)
+    if structure is None or v.recovery_cds or not _rising(times):
         return None
-    return (structure, tuple(v.times), tuple(v.thrusts), tuple(v.cumulative), v.propellant,
-            v.mass_table is None, v.atmosphere)
+    return (structure, times, tuple(v.thrusts), tuple(v.cumulative), v.propellant, v.mass_table is None,
+            v.atmosphere)
+
+
+@kept.by_value(64)
+def _rising(times: tuple) -> bool:
+    """Whether a curve's ``times`` rise point by point (a chunk's variants share their motor's: asked once)."""
+    return not any(b <= a for a, b in zip(times, times[1:]))
 
 
 def _rows(values) -> np.ndarray:
@@ -66,6 +73,27 @@ class Fleet:
         t0, t1, f0 = times[j], times[j + 1], thrusts[j]
         inside = (i >= 0) & (i < len(times) - 1)
         return np.where(inside, f0 + (thrusts[j + 1] - f0) * (t - t0) / (t1 - t0), 0.0)
+
+    def thrust_and_mass(self, t):
+        """(``thrust(t)``, ``mass(t, thrust(t))``); of each row's times, the curve's segment looked up once for
+        both."""
+        v = self.model
+        if isinstance(t, float) or self.table is not None or v.burn_time != v.times[-1]:
+            f = self.thrust(t)
+            return f, self.mass(t, f)
+        times, thrusts = self.times, self.thrusts
+        i = np.searchsorted(times, t, side="right") - 1
+        j = np.clip(i, 0, len(times) - 2)
+        t0, f0 = times[j], thrusts[j]
+        since = t - t0
+        inside = (i >= 0) & (i < len(times) - 1)
+        f = np.where(inside, f0 + (thrusts[j + 1] - f0) * since / (times[j + 1] - t0), 0.0)
+        # ``mass``'s segment j is this one wherever its number is taken: past the last point (i = len − 1, where
+        # the two differ) t is at or past the burn time, and the mass the burnt one
+        burned = self.cumulative[j] + 0.5 * (f0 + f) * since
+        during = np.where((i < 0) | (v.impulse <= 0), self.launch_mass,
+                          self.launch_mass - v.propellant * burned / v.impulse)
+        return f, np.where(t >= v.burn_time, self.burnt, during)
 
     def mass(self, t, thrust):
         """``Vehicle.mass`` with ``thrust`` = ``thrust(t)``, of one time or of each row's."""

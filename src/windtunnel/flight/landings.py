@@ -3,9 +3,10 @@ flown in lock-step (lockstep.py), its array work done for every variant together
 
 Each variant's flight is the scalar one's: its ejection plan and climb events by the scalar code
 (``trajectory.ejection_plan``, ``memo_steps.climb_events``), its settled descent (``recovery.descent_times``) and
-its samples' Mach and drag (``results.air_and_drag``) evaluated on arrays holding every variant's samples one
-after another, by the same operations, and its Flight made by ``results.flight_of``. It goes into the variant's
-``Vehicle.kept`` under ``trajectory.recovery_key``, where ``fly`` finds it.
+its samples' Mach (``results.air_and_drag``'s, and whether their drag raises where it works it out: ``_air_and_drag``)
+evaluated on arrays holding every variant's samples one after another, by the same operations, and its Flight made
+by ``results.flight_of``. It goes into the variant's ``Vehicle.kept`` under ``trajectory.recovery_key``, where
+``fly`` finds it.
 
 Covered: a still-air launch, an ejection by the motor's delay or at apogee under a parachute or streamer with no
 dual deploy, and a flight that lands under it. Anything else, a sample series ``np.unique`` would reorder and
@@ -17,18 +18,18 @@ import math
 
 import numpy as np
 
-from .atmosphere import G0
+from .atmosphere import G0, kinematic_viscosity
 from .fleet import Fleet
 from .memo_steps import climb_events
 from .recovery import DESCENT_POINTS, descent_times
-from .results import Samples, air_and_drag, downrange, flight_of, on_ground
+from .results import Samples, downrange, flight_of, on_ground
 
 
 def land_ahead(fleet: Fleet, members, dt: float) -> None:
     """The recovery flight of each of ``members`` [(its row in ``fleet``, rocket, vehicle, launch, its climb)]
     into its vehicle's ``kept`` (the climbs: the memo's, step ``dt``, kept on the vehicles)."""
-    from .trajectory import recovery_key
-    plans = [plan for plan in map(_plan, members, [dt] * len(members)) if plan is not None]
+    from .trajectory import ejection_plan, recovery_key
+    plans = [plan for plan in (_plan(member, dt, ejection_plan) for member in members) if plan is not None]
     if not plans:
         return
     with np.errstate(all="ignore"):
@@ -38,11 +39,10 @@ def land_ahead(fleet: Fleet, members, dt: float) -> None:
             v.kept[recovery_key(launch, dt)] = flight
 
 
-def _plan(member, dt: float):
+def _plan(member, dt: float, ejection_plan):
     """(row, rocket, vehicle, launch, the climb's samples to its ejection (``Climb.columns``), run, mode, delay,
     C_D·S, first, after, warnings) of a flight ``_flights`` covers, as ``fly`` and ``run_memo`` begin it; None:
-    one left to ``fly``."""
-    from .trajectory import ejection_plan
+    one left to ``fly``. ``ejection_plan``: trajectory's (imported by the caller once for all)."""
     row, rocket, v, launch, c = member
     if rocket.motor is None or not launch.wind.calm or v.atmosphere != launch.atmosphere or (
             v.thrusts and max(v.thrusts) <= v.launch_mass * G0 * math.cos(launch.angle)):
@@ -86,32 +86,22 @@ def _flights(fleet: Fleet, plans) -> list:
     starts = ends - sizes
     owner = np.repeat(np.arange(k), sizes)
     descent = np.repeat(np.tile([False, True], k), np.stack([climbed, sizes - climbed], axis=1).ravel())
-    up, down = np.flatnonzero(~descent), np.flatnonzero(descent)
-    samples = np.concatenate(climbs)
-    t, y, drag = np.empty(len(owner)), np.empty((4, len(owner))), np.full(len(owner), np.nan)
-    t[up], y[:, up], drag[up] = samples[:, 6], samples[:, :4].T, samples[:, 5]
-    drag[starts + climbed - 1] = np.nan   # the ejection's: to be worked out
-    t[down] = down_t[1:].T.ravel()
-    y[0, down] = np.repeat(ejection[:, 0], DESCENT_POINTS - 1)
-    y[1, down], y[2, down], y[3, down] = heights[1:].T.ravel(), 0.0, -vt[1:].T.ravel()
-    rows = np.array([p[0] for p in plans])
-    models = [p[2].drag for p in plans]
-    refused = set()   # the flights whose drag raises where fly works it out (as fly then does)
-
-    def build_up(need, q, mach, speed, nu):   # each sample's own rocket's drag (results.assemble's)
-        at = np.flatnonzero(need)
-        rows_at = rows[owner[at]]
-        reynolds = np.maximum(speed[at] * fleet.length[rows_at] / nu[at], 1.0)
-        cd = []
-        for i, m, r in zip(owner[at].tolist(), mach[at].tolist(), reynolds.tolist()):
-            try:
-                cd.append(models[i].cd(m, r))
-            except Exception:   # noqa: BLE001 — as fly does when it works this drag out
-                refused.add(i)
-                cd.append(math.nan)
-        return q[at] * fleet.area[rows_at] * np.array(cd)
-    speed, mach, (rho, sound), _ = air_and_drag(model.atmosphere, y, descent, cds[owner], drag, build_up)
-    east, north = (np.array(u)[owner] for u in zip(*(downrange(p[3]) for p in plans)))
+    # each descent's samples 1… as a climb's columns (x, z, vx, vz, m: unread, drag: to be worked out, t), and
+    # every flight's columns, climb then descent, one flight after another, in one (columns, samples) array
+    down = np.empty((k, 7, DESCENT_POINTS - 1))
+    down[:, 0] = ejection[:, :1]
+    down[:, 1], down[:, 2], down[:, 3] = heights[1:].T, 0.0, -vt[1:].T
+    down[:, 4:6] = np.nan
+    down[:, 6] = down_t[1:].T
+    columns = np.concatenate([part for pair in zip((c.T for c in climbs), down) for part in pair], axis=1)
+    columns[5, starts + climbed - 1] = np.nan   # the ejection's drag: to be worked out
+    t, y, drag = columns[6], columns[:4], columns[5]
+    speed, mach, refused = _air_and_drag(fleet, plans, y, drag, descent, np.repeat(cds, sizes), owner)
+    ways = [downrange(p[3]) for p in plans]
+    if len(set(ways)) == 1:   # one launch bearing for all (as a sweep's): its two numbers, not one per sample
+        east, north = ways[0]
+    else:
+        east, north = (np.repeat(np.array(u), sizes) for u in zip(*ways))
     ground = on_ground(y, east, north)
     out = []
     for i, (p, end, size) in enumerate(zip(plans, ends.tolist(), sizes.tolist())):
@@ -120,10 +110,37 @@ def _flights(fleet: Fleet, plans) -> list:
             out.append(None)
             continue
         at = slice(end - size, end)
-        samples = Samples(t[at], ground[:, at], speed[at], None, mach[at], None, None, rho[at], sound[at])
+        samples = Samples(t[at], ground[:, at], speed[at], None, mach[at], None, None, None, None)
         try:
             out.append(flight_of(rocket, v, launch, run, mode, delay, cds_i, "memo", warnings, None, first, after,
                                  True, samples))
         except Exception:   # noqa: BLE001 — fly raises it too, in its own place
             out.append(None)
     return out
+
+
+def _air_and_drag(fleet: Fleet, plans, y, drag, descent, cds, owner) -> tuple:
+    """``results.air_and_drag`` of every plan's samples (``y``: x, z, vx, vz; ``owner``: each one's plan) as a
+    recovery flight needs it: (speed, Mach, the plans whose drag raises where ``fly`` works it out). Its drag is
+    read by no recovery flight, only whether working it out raises (fly then raises too): so the rocket's drag
+    (the scalar ``cd``, as fly's build-up) is worked out where fly works it out, the air's density only where
+    that or the canopy's drag asks it, and elsewhere only the temperature the speed of sound asks."""
+    atmosphere = fleet.model.atmosphere
+    speed = np.hypot(y[2], y[3])
+    z = np.maximum(y[1], -500.0)
+    mach = speed / atmosphere.sound_array(z)
+    need = np.isnan(drag)   # the climb's samples: where it found none (its ejection); under a canopy its C_D·S's
+    down = np.flatnonzero(descent)
+    need[down] = np.isnan(np.where(cds[down] > 0, 0.5 * atmosphere.air_array(z[down])[0] * speed[down]**2 * cds[down],
+                                   drag[down]))
+    at = np.flatnonzero(need)
+    rho, _, temperature = atmosphere.air_array(z[at])
+    rows = np.array([p[0] for p in plans])[owner[at]]
+    reynolds = np.maximum(speed[at] * fleet.length[rows] / kinematic_viscosity(temperature, rho), 1.0)
+    refused = set()
+    for i, m, r in zip(owner[at].tolist(), mach[at].tolist(), reynolds.tolist()):
+        try:
+            plans[i][2].drag.cd(m, r)
+        except Exception:   # noqa: BLE001 — as fly does when it works this drag out
+            refused.add(i)
+    return speed, mach, refused

@@ -20,6 +20,7 @@ import math
 import numpy as np
 
 from .atmosphere import G0
+from .ejection import first_delay, numeric_delays, plan_ejection
 from .fleet import Fleet, group_key
 from .landings import land_ahead
 from .max_mach import POWERED_STEP, powered_key
@@ -67,7 +68,8 @@ def _fly_group(members, dt: float) -> None:
                 v, launch = members[i][1], members[i][2]
                 v.kept.setdefault(powered_key(v, launch, POWERED_STEP), run)
         aloft = [members[i] for i in off]   # (rocket, vehicle, launch) of the rows of ``flying``
-        land_ahead(flying, [(row, *aloft[row], c) for row, c in _climbs(flying, aloft, dt)], dt)
+        climbs = _climbs(flying, aloft, travel[rows].tolist(), dt)
+        land_ahead(flying, [(row, *aloft[row], c) for row, c in climbs], dt)
 
 
 def _rk4(rhs, y, h, forces):
@@ -85,11 +87,7 @@ def _rk4(rhs, y, h, forces):
 
 def _forces(fleet: Fleet, t, h) -> list:
     """The thrust and mass at ``t``, ``t + h/2`` and ``t + h``: ``Vehicle.thrust_and_mass`` where RK4 asks."""
-    out = []
-    for at in (t, t + h / 2, t + h):
-        f = fleet.thrust(at)
-        out.append((f, fleet.mass(at, f)))
-    return out
+    return [fleet.thrust_and_mass(at) for at in (t, t + h / 2, t + h)]
 
 
 def _diverged(y) -> np.ndarray:
@@ -213,50 +211,75 @@ def _secants(fleet: Fleet, crossed, travel, ux, uz, out) -> None:
 def _powered(fleet: Fleet, exits, ux, uz) -> list:
     """``max_mach.powered_flight``'s (t, [x, z, vx, vz], Mach, q) of each row from its rail exit, or LEFT."""
     model = fleet.model
-    times, steps = [], []
-    for t_exit, _ in exits:   # each row's grid through the curve's points after its exit, as powered_flight's
-        t = float(t_exit)
-        ts, hs = [t], []
-        for knot in [tk for tk in model.times if tk > t] or [t]:
-            n = max(1, math.ceil((knot - t) / POWERED_STEP))
-            h = (knot - t) / n
-            for _ in range(n):
-                t += h
-                ts.append(t)
-                hs.append(h)
-        times.append(ts)
-        steps.append(hs)
-    order = np.argsort([-len(hs) for hs in steps], kind="stable")   # the rows still stepping: a prefix
-    counts = np.array([len(steps[i]) for i in order])
+    T, H, counts = _grids(model.times, [float(t_exit) for t_exit, _ in exits])
+    order = np.argsort(-counts, kind="stable")   # the rows still stepping: a prefix
+    T, H, counts = T[:, order], H[:, order], counts[order]
     longest = int(counts[0])
-    T, H = np.zeros((longest + 1, len(order))), np.zeros((longest, len(order)))
-    for j, i in enumerate(order):
-        T[:counts[j] + 1, j], H[:counts[j], j] = times[i], steps[i]
     Y = np.zeros((longest + 1, 4, len(order)))
     Y[0] = np.array([exits[i][1] for i in order], dtype=float).T
     bad = np.zeros(len(order), dtype=bool)
     group, x0, z0, active = fleet.take(order), ux[order], uz[order], len(order)
-    at = np.array([T[:-1], T[:-1] + H / 2, T[:-1] + H])   # every step's times RK4 asks the forces at, at once
-    F = group.thrust(at)
-    M = group.mass(at, F)
+    # the thrust and mass at every time RK4 asks them: each step's start and middle (its end, T[:-1] + H, is the
+    # next step's start, as _grids adds it), of every step at once
+    F, M = group.thrust_and_mass(T)
+    F_mid, M_mid = group.thrust_and_mass(T[:-1] + H / 2)
     rhs = _free_rhs(group, x0, z0)
     for k in range(longest):
         n = int(np.count_nonzero(counts > k))
         if n < active:
-            active, group = n, group.take(np.arange(n))
+            active, group = n, group.take(slice(0, n))   # (a prefix: views)
             rhs = _free_rhs(group, x0[:n], z0[:n])
-        y, b = _rk4(rhs, Y[k, :, :n], H[k, :n], [(F[i, k, :n], M[i, k, :n]) for i in range(3)])
+        y, b = _rk4(rhs, Y[k, :, :n], H[k, :n], [(F[k, :n], M[k, :n]), (F_mid[k, :n], M_mid[k, :n]),
+                                                 (F[k + 1, :n], M[k + 1, :n])])
         bad[:n] |= b | _diverged(y)
         Y[k + 1, :, :n] = y
-    rho, a, _ = model.atmosphere.fast_array(np.maximum(Y[:, 1], -500.0))   # as powered_flight's last lines
+    rho, a, _ = model.atmosphere.air_array(np.maximum(Y[:, 1], -500.0))   # as powered_flight's last lines
     speed = np.hypot(Y[:, 2], Y[:, 3])
     mach, q = speed / a, 0.5 * rho * speed**2
+    # each row's run as views of the arrays turned row-major: one copy each, not one per row
+    T, Y, mach, q = T.T.copy(), Y.transpose(2, 1, 0).copy(), mach.T.copy(), q.T.copy()
     out: list = [LEFT] * len(exits)
-    for j, i in enumerate(order):
+    for j, (i, end) in enumerate(zip(order.tolist(), (counts + 1).tolist())):
         if not bad[j]:
-            end = counts[j] + 1
-            out[i] = (T[:end, j].copy(), Y[:end, :, j].T.copy(), mach[:end, j].copy(), q[:end, j].copy())
+            out[i] = (T[j, :end], Y[j, :, :end], mach[j, :end], q[j, :end])
     return out
+
+
+def _grids(knots, starts: list) -> tuple:
+    """``powered_flight``'s grid of each row from its rail exit ``starts[row]`` through the curve's points
+    ``knots`` after it (a step of nothing where none is after it), stepped for all rows at once by the same
+    operations (``t += h`` as the scalar loop adds): (times (steps + 1, rows), steps (steps, rows), steps per
+    row), zeros past a row's last."""
+    points = np.array(knots, dtype=float)
+    t = np.array(starts, dtype=float)
+    first = np.searchsorted(points, t, side="right")   # the row's first point after its exit (tk > t)
+    count = np.zeros(len(t), dtype=int)
+    records = []   # (rows, their step's index, time after it, its size)
+    for q in range(int(first.min()), len(points) + 1):
+        rows = np.flatnonzero(first <= q) if q < len(points) else np.flatnonzero(first == len(points))
+        if not len(rows):
+            continue
+        at = t[rows]
+        knot = points[q] if q < len(points) else at   # (none after: ``or [t]``)
+        n = np.maximum(1.0, np.ceil((knot - at) / POWERED_STEP))
+        h = (knot - at) / n
+        for k in range(int(n.max())):
+            stepping = n > k
+            if np.count_nonzero(stepping) == len(rows):
+                at = at + h
+                records.append((rows, count[rows], at, h))
+                count[rows] += 1
+            else:
+                at = np.where(stepping, at + h, at)
+                moved = rows[stepping]
+                records.append((moved, count[moved], at[stepping], h[stepping]))
+                count[moved] += 1
+        t[rows] = at
+    T, H = np.zeros((int(count.max()) + 1, len(t))), np.zeros((int(count.max()), len(t)))
+    T[0] = starts
+    for rows, k, at, h in records:
+        T[k + 1, rows], H[k, rows] = at, h
+    return T, H, count
 
 
 def climb_stop(rocket, v: Vehicle):
@@ -265,7 +288,6 @@ def climb_stop(rocket, v: Vehicle):
     before its landing check; the time it then asks for, given the apogee's): the motor's delay, the offered one
     nearest the ballistic apogee, the apogee (+ the drogue's delay) or the landing. A bound on the stepping only:
     a climb stepped less far is stepped on by ``until``, one stepped farther has samples no flight reads."""
-    from .ejection import first_delay, numeric_delays, plan_ejection
     mode, chosen = plan_ejection(rocket, None, None, [])
     after, burn = first_delay(rocket), v.burn_time
     if mode == "delay":
@@ -278,19 +300,21 @@ def climb_stop(rocket, v: Vehicle):
     return False, lambda t_apogee: math.inf
 
 
+CLIMB_STEPS = 1024   # the room a chunk's climbs start with, in steps (pages not written to cost nothing)
 EVENTS = ("rail_exit", "burnout", "apogee", "landing")   # the order Climb._steps finds them in within a step
 
 
-def _climbs(fleet: Fleet, members, dt: float) -> list:
+def _climbs(fleet: Fleet, members, travels: list, dt: float) -> list:
     """``memo_steps.Climb`` of each row, stepped as ``Climb._steps`` steps it to ``climb_stop``'s time or the
     landing (or while enough rows are left, or until it rests on the pad burnt out), put in its vehicle's
-    ``kept`` for ``until`` to go on from there; [(row, its climb)] of those put there."""
+    ``kept`` for ``until`` to go on from there; [(row, its climb)] of those put there. ``travels``: each member's
+    ``rail_travel``, as the rail phase has it."""
     climbs, rows = [], []
     for i, (rocket, v, launch) in enumerate(members):
         if climb_key(launch, dt) in v.kept:
             continue
         try:
-            climbs.append((Climb(v, launch, dt), *climb_stop(rocket, v), v, launch))
+            climbs.append((Climb(v, launch, dt, travels[i]), *climb_stop(rocket, v), v, launch))
         except ValueError:   # it cannot lift off: the scalar Climb says so
             continue
         rows.append(i)
@@ -313,18 +337,24 @@ def _climbs(fleet: Fleet, members, dt: float) -> list:
     sin_t, cos_t = np.sin(theta), np.cos(theta)
     ts, burnout_at = [0.0], -1
     ends: list = [None] * n       # per row: (end step, found, state) once it stops, LEFT if left to the scalar
-    blocks, block, ids = [], [], np.arange(n)   # samples (x, z, vx, vz, m, drag) per step of rows ``ids``
+    # per sample and row, its x, z, vx, vz, m, the drag of the step from it and t (``_fill``): written as stepped,
+    # a row's seven numbers side by side (read so: each climb's samples, landings.py)
+    samples, ids, cols = np.empty((CLIMB_STEPS, n, 7)), np.arange(n), slice(0, n)   # (rows ``ids`` stepping)
     t, i, alive, n_alive = 0.0, 0, np.ones(n, dtype=bool), n
     railed = bool(np.count_nonzero(on_rail))   # whether a row is on the rail: the pad's and the rail's checks
     while True:
         f = model.thrust(t)
-        d, bad = group.drag_force(np.abs(speed), h)
+        magnitude = np.abs(speed)
+        d, bad = group.drag_force(magnitude, h)
+        if i + 1 == len(samples):   # more steps than room: twice the room
+            samples = np.concatenate([samples, np.empty_like(samples)])
+        samples[i, cols, 5] = d
         accel = (f - np.copysign(d, speed)) / m - G0 * sin_t                         # eq. 28
         if railed:                                                                    # sitting on the pad
             accel = np.where(on_rail & (speed <= 0.0) & (accel < 0.0) & (s <= 0.0), 0.0, accel)
         dv = accel * dt                                                               # eq. 29
         ds = (speed + 0.5 * dv) * dt                                                  # eq. 31
-        turn = (np.abs(speed) > G0 * dt) & ~on_rail if railed else np.abs(speed) > G0 * dt
+        turn = (magnitude > G0 * dt) & ~on_rail if railed else magnitude > G0 * dt
         turning = np.count_nonzero(turn)
         if turning:                                                                   # eqs. 34–35
             turned = np.maximum(theta + -G0 * cos_t * dt / speed, -math.pi / 2)
@@ -340,7 +370,8 @@ def _climbs(fleet: Fleet, members, dt: float) -> list:
         i += 1
         ts.append(t)
         vz = speed * sin_t
-        block.append((x, h, speed * cos_t, vz, m, d))
+        samples[i, cols, 0], samples[i, cols, 1], samples[i, cols, 2] = x, h, speed * cos_t
+        samples[i, cols, 3], samples[i, cols, 4] = vz, m
         if railed:
             leaving = on_rail & (s >= travel)
             if np.count_nonzero(leaving):
@@ -361,6 +392,9 @@ def _climbs(fleet: Fleet, members, dt: float) -> list:
                 stop[j] = climbs[ids[j]][2](ts[z_arg[j]])
         vz_before = vz
         stopped = t >= stop   # (inf until its apogee is found)
+        if t <= limit and not (railed and t > burn_time) and n_alive >= MIN_GROUP // 2 and not (
+                np.count_nonzero(stopped) or np.count_nonzero(bad) or np.count_nonzero(h < 0.0)):
+            continue   # none stops, lands or is left to the scalar climb: none ends in this step
         going = ~stopped & ~(top & pause)   # the rows whose scalar stepping goes on to this step's last checks
         landed = going & (h < 0.0) & (exit_at >= 0) if railed else going & (h < 0.0)
         over = alive & (bad | (going & ~landed)) if t > limit else alive & bad
@@ -384,42 +418,44 @@ def _climbs(fleet: Fleet, members, dt: float) -> list:
             ends[ids[j]] = (i, dict(found), float(speed[j]), float(s[j]), float(theta[j]), bool(on_rail[j]))
         alive &= ~ending
         n_alive -= n_end
-        if not n_alive or n_alive * 2 < len(alive):   # a new block for the rest
-            blocks.append((ids, np.array(block)))
-            block = []
+        if not n_alive or n_alive * 2 < len(alive):   # the rest on their own
             if not n_alive:
                 break
             keep = np.flatnonzero(alive)
             ids, group, alive = ids[keep], group.take(keep), alive[keep]
+            cols = _as_slice(ids)
             theta, on_rail, travel, speed, s, x, h, m, burnt, pause = (
                 a[keep] for a in (theta, on_rail, travel, speed, s, x, h, m, burnt, pause))
             vz_before, exit_at, apogee_at, stop = vz_before[keep], exit_at[keep], apogee_at[keep], stop[keep]
             z_top, z_arg, sin_t, cos_t = z_top[keep], z_arg[keep], sin_t[keep], cos_t[keep]
             railed = bool(np.count_nonzero(on_rail))
-    return [(rows[k], climbs[k][0]) for k in _fill(climbs, ends, blocks, ts)]
+    return [(rows[k], climbs[k][0]) for k in _fill(climbs, ends, samples, ts)]
 
 
-def _fill(climbs, ends, blocks, ts) -> list:
+def _fill(climbs, ends, samples, ts) -> list:
     """Each climb's samples, events and state as ``Climb._steps`` leaves them, into its vehicle's ``kept``; the
-    rows (indices into ``climbs``) filled."""
-    samples = np.empty((len(ts), 7, len(climbs)))   # per sample: x, z, vx, vz, m, the drag of the step from it, t
-    samples[0, :4] = 0.0
-    samples[0, 4] = [v.launch_mass for *_, v, _ in climbs]
-    samples[:, 6] = np.array(ts)[:, None]
-    at = 0
-    for ids, block in blocks:   # block: (steps, (x, z, vx, vz, m after the step, drag at its start), rows)
-        samples[at + 1:at + 1 + len(block), :5, ids] = block[:, :5]
-        samples[at:at + len(block), 5, ids] = block[:, 5]
-        at += len(block)
+    rows (indices into ``climbs``) filled. ``samples``: (steps, rows, (x, z, vx, vz, m after the step, the drag of
+    the step from it, t)), as ``_climbs`` stepped them (the times and the start's x, z, vx, vz, m filled here)."""
+    samples[0, :, :4] = 0.0
+    samples[0, :, 4] = [v.launch_mass for *_, v, _ in climbs]
+    samples[:len(ts), :, 6] = np.array(ts)[:, None]
     filled = []
     for row, ((c, _, _, v, launch), end) in enumerate(zip(climbs, ends)):
         if end is None or end is LEFT:
             continue
         i, found, c.speed, c.s, c.theta, c.on_rail = end
-        samples[i, 5, row] = np.nan   # not stepped from yet
+        samples[i, row, 5] = np.nan   # not stepped from yet
         c.t = ts[:i + 1]
-        c.keep_columns(samples[:i + 1, :, row])
+        c.keep_columns(samples[:i + 1, row])
         c.found = {**c.found, **found}
         v.kept[climb_key(launch, c.dt)] = c
         filled.append(row)
     return filled
+
+
+def _as_slice(ids: np.ndarray):
+    """Rows ``ids`` (ascending) as a slice where they are a run (a slice copies many times faster than an index
+    array), else as they are."""
+    if len(ids) and ids[-1] - ids[0] + 1 == len(ids):
+        return slice(int(ids[0]), int(ids[-1]) + 1)
+    return ids
