@@ -238,6 +238,8 @@ def _powered(fleet: Fleet, exits, ux, uz) -> list:
     mach, q = speed / a, 0.5 * rho * speed**2
     # each row's run as views of the arrays turned row-major: one copy each, not one per row
     T, Y, mach, q = T.T.copy(), Y.transpose(2, 1, 0).copy(), mach.T.copy(), q.T.copy()
+    for shared in (T, Y, mach, q):   # one row's result changed in place would change the others'
+        shared.flags.writeable = False
     out: list = [LEFT] * len(exits)
     for j, (i, end) in enumerate(zip(order.tolist(), (counts + 1).tolist())):
         if not bad[j]:
