@@ -1,7 +1,8 @@
 """A chunk of sweep variants → table rows: a pure, top-level function the Dask workers import by name.
 
 The design file's text travels with the chunk and is parsed once per chunk; each variant is that data with
-its fields replaced, built by the design reader (``inputs.design.from_dict``) as the user's own file would be.
+its fields replaced, built by the design reader (``inputs.design.from_dict``) as the user's own file would be
+(one after another: the tables it shares with the variant read before taken as read, inputs/variant_reader.py).
 """
 from __future__ import annotations
 
