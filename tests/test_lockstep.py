@@ -16,7 +16,7 @@ import pytest
 
 import windtunnel
 from windtunnel.checks import FLIGHT_STEP
-from windtunnel.flight import lockstep
+from windtunnel.flight import landings, lockstep
 from windtunnel.flight.fleet import Fleet
 from windtunnel.flight.max_mach import POWERED_STEP, powered_flight, powered_key
 from windtunnel.flight.memo_steps import climb, climb_key
@@ -347,3 +347,27 @@ def test_the_stacked_drag_is_each_row_s_scalar_drag(reynolds):
         cd, bad = rows.take(keep).cd(mach[keep], re[keep])
         assert bad is None
         assert close(cd, [models[i].cd(float(mach[i]), float(re[i])) for i in keep])
+
+
+def test_the_peaks_of_many_flights_at_once_are_each_flight_s_own():
+    """``landings._peaks`` (every flight's samples one after another) gives what ``flight_of`` finds of each flight
+    alone: the first highest sample, the max speed and Mach up to the ejection, the max Mach; None for a flight
+    with a NaN height or no sample up to its ejection."""
+    rng = np.random.default_rng(7)
+    sizes = np.array([5, 1, 7, 4, 6, 3])
+    ejected = [0.5, 0.3, 0.9, -1.0, 0.2, 0.4]
+    t = np.concatenate([np.sort(rng.random(n)) for n in sizes])
+    z, speed, mach = rng.random(t.size).round(1), rng.random(t.size), rng.random(t.size)
+    z[8] = np.nan                     # in the third flight: its top is NaN
+    z[0:3] = [0.9, 0.9, 0.1]          # a tie: the first
+    mach[20] = np.nan                 # in the fifth flight
+    starts = np.cumsum(sizes) - sizes
+    plans = [tuple(None for _ in range(5)) + ({"ejection": (e, None)},) for e in ejected]
+    for s, n, e, got in zip(starts, sizes, ejected, landings._peaks(plans, t, z, speed, mach, starts, sizes)):
+        at = slice(s, s + n)
+        up = t[at] <= e
+        if not up.any() or np.isnan(z[at]).any():
+            assert got is None
+            continue
+        want = (int(np.argmax(z[at])), float(speed[at][up].max()), float(mach[at][up].max()), float(mach[at].max()))
+        assert got[0] == want[0] and np.array_equal(got[1:], want[1:], equal_nan=True)

@@ -103,6 +103,7 @@ def _flights(fleet: Fleet, plans) -> list:
     else:
         east, north = (np.repeat(np.array(u), sizes) for u in zip(*ways))
     ground = on_ground(y, east, north)
+    peaks = _peaks(plans, t, y[1], speed, mach, starts, sizes)
     out = []
     for i, (p, end, size) in enumerate(zip(plans, ends.tolist(), sizes.tolist())):
         _, rocket, v, launch, _, run, mode, delay, cds_i, first, after, warnings = p
@@ -110,13 +111,33 @@ def _flights(fleet: Fleet, plans) -> list:
             out.append(None)
             continue
         at = slice(end - size, end)
-        samples = Samples(t[at], ground[:, at], speed[at], None, mach[at], None, None, None, None)
+        samples = Samples(t[at], ground[:, at], speed[at], None, mach[at], None, None, None, None, peaks[i])
         try:
             out.append(flight_of(rocket, v, launch, run, mode, delay, cds_i, "memo", warnings, None, first, after,
                                  True, samples))
         except Exception:   # noqa: BLE001 — fly raises it too, in its own place
             out.append(None)
     return out
+
+
+def _peaks(plans, t, z, speed, mach, starts, sizes) -> list:
+    """``Samples.peaks`` of every plan's flight (its samples ``starts``…, ``sizes`` of them, one flight after
+    another), as ``flight_of`` finds them on its own: the first highest sample (``np.argmax``), the max speed and
+    Mach up to the ejection (``t`` at most its time) and the max Mach, each a maximum by the same ``np.maximum``;
+    None for a flight with a NaN height or no sample up to its ejection (``flight_of`` finds its own)."""
+    ascent = t <= np.repeat([float(p[5]["ejection"][0]) for p in plans], sizes)
+    lowest = -np.inf   # below every sample not up to the ejection: no maximum up to it takes them
+    fast_up = np.maximum.reduceat(np.where(ascent, speed, lowest), starts)
+    mach_up = np.maximum.reduceat(np.where(ascent, mach, lowest), starts)
+    fastest = np.maximum.reduceat(mach, starts)
+    top = np.maximum.reduceat(z, starts)
+    # each flight's first sample at its top (none in a flight whose top is NaN: it takes the sentinel's, unread)
+    at_top = np.append(np.flatnonzero(z == np.repeat(top, sizes)), 0)
+    first = at_top[np.searchsorted(at_top[:-1], starts)] - starts
+    whole = np.add.reduceat(ascent, starts) > 0
+    whole &= ~np.isnan(top)
+    return [(i, a, b, c) if w else None for i, a, b, c, w in zip(first.tolist(), fast_up.tolist(), mach_up.tolist(),
+                                                                   fastest.tolist(), whole.tolist())]
 
 
 def _air_and_drag(fleet: Fleet, plans, y, drag, descent, cds, owner) -> tuple:

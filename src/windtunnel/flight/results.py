@@ -161,6 +161,9 @@ class Samples:
     alpha: np.ndarray | None     # the rigid flight's angle of attack
     rho: np.ndarray | None       # None: a recovery-only flight's (``flight_of`` reads neither then: landings.py)
     sound: np.ndarray | None
+    # (the highest sample's index, the max speed and Mach up to the ejection, the max Mach) when worked out for many
+    # flights at once (landings.py), by the same operations; None: ``flight_of`` works them out
+    peaks: tuple[int, float, float, float] | None = None
 
 
 def assemble(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, method, warnings,
@@ -244,7 +247,7 @@ def flight_of(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, m
 
     apogee = event("apogee")
     if apogee is None:   # landed before turning over (e.g. a flat trajectory): the highest sample
-        i = int(np.argmax(y[2]))
+        i = int(np.argmax(y[2])) if samples.peaks is None else samples.peaks[0]
         apogee = Event("apogee", float(t[i]), float(y[0, i]), float(y[2, i]), float(speed[i]), float(y[1, i]))
     burnout, ejection, landing = event("burnout"), event("ejection"), event("landing")
     main = event("main")
@@ -253,7 +256,6 @@ def flight_of(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, m
         warnings.append(high)
     if (never := main_never_opens(rocket, ejection, main)) is not None:
         warnings.append(never)
-    ascent = t <= (ejection.time if ejection else landing.time)
     coast_apogee = event("coast_apogee") or apogee   # the ballistic peak, had nothing deployed
     # the charge's delay that opens the device at apogee (it opens ``after`` s after the charge)
     ideal = coast_apogee.time - v.burn_time - (after if mode == "delay" else 0.0)
@@ -292,9 +294,14 @@ def flight_of(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, m
             warnings.append(f"the main opens at {main.speed:.0f} m/s: risk of a torn canopy or zippered tube")
     else:
         warnings.append(f"no ejection before landing: the rocket hits the ground at {landing.speed:.0f} m/s")
-    max_mach = float(mach[ascent].max())
-    if float(mach.max()) > drag_mod.MAX_MACH:
-        raise ValueError(too_fast(float(mach.max())))
+    if samples.peaks is None:
+        ascent = t <= (ejection.time if ejection else landing.time)
+        max_mach, fastest, max_speed = float(mach[ascent].max()), float(mach.max()), float(speed[ascent].max())
+    else:   # a recovery-only flight's (no accelerations, no margins: nothing else reads ``ascent``)
+        ascent = None
+        _, max_speed, max_mach, fastest = samples.peaks
+    if fastest > drag_mod.MAX_MACH:
+        raise ValueError(too_fast(fastest))
     if max_mach > drag_mod.MACH_LIMIT:
         warnings.append(f"max Mach {max_mach:.2f}: above Mach {drag_mod.MACH_LIMIT} the drag and the CP follow "
                         "OpenRocket's transonic and supersonic methods, less certain than the subsonic ones "
@@ -319,7 +326,7 @@ def flight_of(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, m
     return Flight(method=method, t=t, x=y[0], z=y[2], vx=y[3], vz=y[5], acceleration=accel, mach=mach,
                   phases=_phases(t_exit, v.burn_time, ejection, landing),
                   rail_exit=rail, burnout=burnout, apogee=apogee, ejection=ejection, landing=landing,
-                  max_speed=float(speed[ascent].max()), max_mach=max_mach,
+                  max_speed=max_speed, max_mach=max_mach,
                   max_acceleration=math.nan if accel is None else float(accel[ascent].max()),
                   delay=delay if mode == "delay" else None,
                   ideal_delay=ideal, best_delay=best, deployment_speed=deployment,
