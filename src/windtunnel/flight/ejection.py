@@ -1,18 +1,24 @@
 """When the recovery device deploys: the motor's delay, apogee (electronic deployment) or never."""
 from __future__ import annotations
 
+from .. import kept
 from ..model import Rocket
 
 
 def numeric_delays(motor) -> list[float]:
     """The delays (s) a motor is offered with; "P" (plugged) and other words are not delays."""
+    return list(_numeric(motor.delays))
+
+
+@kept.by_value(64)   # a sweep's flights ask them of the same motor's delays three times a variant
+def _numeric(delays) -> tuple[float, ...]:
     out = []
-    for d in motor.delays:
+    for d in delays:
         try:
             out.append(float(d))
         except ValueError:
             pass
-    return out
+    return tuple(out)
 
 
 def first_event(rocket: Rocket) -> str:
