@@ -75,8 +75,11 @@ def _flights(fleet: Fleet, plans) -> list:
     ejection = np.array([c[-1] for c in climbs])
     heights = np.linspace(ejection[:, 1], 0.0, DESCENT_POINTS)                       # settled_descent's
     down_t, vt = descent_times(model.atmosphere, cds, ejection[:, 4] * G0, ejection[:, 6], heights)
-    for p, t_land, v_land in zip(plans, down_t[-1], vt[-1]):
-        p[5]["landing"] = (float(t_land), np.array([p[5]["ejection"][1][0], 0.0, 0.0, -v_land]))
+    landed = np.zeros((k, 4))   # each landing's state [x, 0, 0, −v], one row a plan
+    landed[:, 0] = [p[5]["ejection"][1][0] for p in plans]
+    landed[:, 3] = -vt[-1]
+    for p, t_land, state in zip(plans, down_t[-1].tolist(), landed):
+        p[5]["landing"] = (t_land, state)
     # the climb's samples 0…e, then the descent's 1…: the samples np.unique keeps (in this order) when the descent's
     # times rise from the ejection's (a climb's times rise step by step)
     ok = (np.diff(down_t, axis=0) > 0.0).all(axis=0)
