@@ -3,6 +3,7 @@ from __future__ import annotations
 
 from .. import kept
 from ..model import Rocket
+from .recovery import recovery_cds
 
 
 def numeric_delays(motor) -> list[float]:
@@ -53,7 +54,6 @@ def ejection_time(mode: str, delay: float | None, burn_time: float, t_apogee: fl
 def main_deployment(rocket: Rocket) -> tuple[float, float, float] | None:
     """(altitude above the site, the C_D·S from there: the main's and the drogue's, the seconds from falling
     through that altitude to its opening) of a main that opens on the way down; None: no dual deploy."""
-    from .recovery import recovery_cds
     rec = rocket.recovery
     if rec is None or rec.deploy != "altitude":
         return None
