@@ -92,6 +92,25 @@ def test_a_chunk_of_mixed_structures():
     assert assert_as_alone(rockets[:1], twins[:1], fast) == [0]
 
 
+def test_variants_sharing_a_motor_mount_keep_their_own_mass_properties():
+    """The chunk makes the motor's part at burnout once for the variants that share a motor mount (as a sweep's
+    do): each rocket's launch and burnout mass properties are its fresh twin's, alone; a variant with a mount of
+    its own (the motor further forward) gets its own."""
+    from windtunnel import mass
+    variants = datas("four_fin_cone", ("fins[0].count", [3, 4, 5, 4]),
+                     ("fins[0].span", ["20 mm", "30 mm", "40 mm", "50 mm"]))
+    rockets, twins = built("four_fin_cone", variants), built("four_fin_cone", variants)
+    shared = rockets[0].motor
+    moved = dataclasses.replace(shared, x_aft=shared.x_aft - 0.02)
+    rockets = [dataclasses.replace(r, motor=shared if i < 3 else moved) for i, r in enumerate(rockets)]
+    twins = [dataclasses.replace(t, motor=dataclasses.replace(t.motor, x_aft=moved.x_aft)) if i == 3 else t
+             for i, t in enumerate(twins)]
+    assert all(assert_as_alone(rockets, twins))
+    for rocket, twin in zip(rockets, twins):
+        assert rocket.kept["launch and burnout"] == mass.launch_and_burnout(twin)[:2]
+    assert rockets[3].kept["launch and burnout"][1].cg != rockets[2].kept["launch and burnout"][1].cg
+
+
 def test_rows_of_models_of_different_kinds_are_each_model_s_own():
     """cp_rows over models of several kinds of terms, on a grid with α = 0 (the CP there its limit) and on one of
     reversed flow beyond 90° (the terms mirrored), each row as the model's own cn_and_cp."""

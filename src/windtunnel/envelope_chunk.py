@@ -15,16 +15,20 @@ from __future__ import annotations
 import numpy as np
 
 from . import envelope as env_mod
+from . import mass
+from .aero.alpha import cp_rows, kept_model
+from .aero.barrowman import barrowman
+from .aero.lateral import lateral_area
+from .flight.rail import launch_in, rail_exit
 from .stability import Thresholds
 
 
 def fill(variants) -> None:
     """Keep the envelope states of ``variants`` [(rocket, vehicle or None, studies.assess.Conditions)]."""
-    from .aero.alpha import cp_rows
-
     models, states = [], []   # states: (model's index, state, CG, the required margin)
+    motors: dict = {}   # id(motor mount) → (the mount, its part at burnout), shared by the variants that share it
     for rocket, vehicle, c in variants:
-        found = _states_of(rocket, vehicle, c)
+        found = _states_of(rocket, vehicle, c, motors)
         if found is not None:
             model, cgs = found
             required = Thresholds(0.0, c.min_margin, c.max_margin).stable
@@ -54,20 +58,15 @@ def fill(variants) -> None:
                                                                                  limit[n], unstable[n])
 
 
-def _states_of(rocket, vehicle, c):
+def _states_of(rocket, vehicle, c, motors: dict):
     """(the α model, [(state, CG)]) of a variant's envelope as its assessment makes them (None: it has none, or
-    fails on the way: it meets that again in its own place)."""
-    from . import mass
-    from .aero.alpha import kept_model
-    from .aero.barrowman import barrowman
-    from .aero.lateral import lateral_area
-    from .flight.rail import launch_in, rail_exit
-
+    fails on the way: it meets that again in its own place). ``motors``: the burnout motor parts of the chunk so
+    far (``_burnout_motor``)."""
     if rocket.incomplete:   # no envelope (analyze's rule)
         return None
     try:
         model = kept_model(rocket, c.mach, barrowman(rocket, c.mach), lateral_area(rocket))
-        launch, burnout, _ = mass.launch_and_burnout(rocket)
+        launch, burnout, _ = mass.launch_and_burnout(rocket, _burnout_motor(rocket, motors))
         cgs = [("launch", launch.cg)] if rocket.motor is None else [("launch", launch.cg), ("burnout", burnout.cg)]
         if vehicle is not None and rocket.flies_whole:   # checks.assess's rail exit, after the launch
             rail = rail_exit(rocket, launch_in(c.rail_length, vehicle), vehicle=vehicle)
@@ -75,6 +74,18 @@ def _states_of(rocket, vehicle, c):
     except Exception:   # noqa: BLE001
         return None
     return model, cgs
+
+
+def _burnout_motor(rocket, motors: dict):
+    """``mass.motor_part`` of ``rocket`` at burnout, made once for the variants that share its motor mount (it is
+    a function of the mount alone; held with the mount, so its id is not reused); None without a motor."""
+    mount = rocket.motor
+    if mount is None:
+        return None
+    found = motors.get(id(mount))
+    if found is None:
+        found = motors[id(mount)] = (mount, mass.motor_part(rocket, mount.motor.burn_time))
+    return found[1]
 
 
 def _keep(models, i: int, rows) -> None:

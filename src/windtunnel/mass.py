@@ -165,13 +165,19 @@ def unweighed(rocket: Rocket, parts: list[Part] | None = None) -> str | None:
     return f"no part of the rocket has mass{' but its motor' if rocket.motor else ''}, {AIRFRAME_CG_MISSING}"
 
 
-def launch_and_burnout(rocket: Rocket) -> tuple[MassProperties, MassProperties, list[Part]]:
+def launch_and_burnout(rocket: Rocket, burnout_motor: Part | None = None) -> tuple[MassProperties, MassProperties,
+                                                                                    list[Part]]:
     """The mass properties at launch and at burnout (kept with the rocket: a sweep chunk's envelopes ask their CGs
-    before the analysis does, envelope_chunk.py), and the structure's parts."""
+    before the analysis does, envelope_chunk.py), and the structure's parts. ``burnout_motor``: ``motor_part`` at
+    burnout when at hand (it is a function of the motor mount alone: a sweep chunk's variants share theirs)."""
     parts = structure_parts(rocket)
 
     def make():
         launch = at_time(rocket, None, parts)
-        return launch, at_time(rocket, rocket.motor.motor.burn_time, parts) if rocket.motor else launch
+        if rocket.motor is None:
+            return launch, launch
+        if burnout_motor is None:
+            return launch, at_time(rocket, rocket.motor.motor.burn_time, parts)
+        return launch, combine(parts + [burnout_motor])   # at_time's sum with that motor
     launch, burnout = kept.on(rocket, "launch and burnout", make)
     return launch, burnout, parts
