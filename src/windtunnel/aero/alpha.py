@@ -176,7 +176,7 @@ class Term:
         return np.where(angles.ahead, x, self.x90 + (self.x90 - self.x0) * (1.0 - travel))
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, init=False)
 class AlphaModel:
     """The rocket's CN(α) and CP(α), term by term; evaluate at any α array (rad)."""
     terms: tuple[Term, ...]
@@ -191,6 +191,13 @@ class AlphaModel:
     # CP grids asked of it more than once (the envelope's, envelope._cp_on), by what they are on; init=False: a
     # model made from this one by ``replace`` starts with none
     kept: dict = field(default_factory=dict, init=False, compare=False, repr=False)
+
+    def __init__(self, terms: tuple[Term, ...], reference_area: float, reference_diameter: float, length: float,
+                 mach: float, coefficients: Coefficients, eta: float, roll: float, barrowman: Barrowman):
+        # the fields set at once, as ``Term``'s (a sweep makes a model for every variant)
+        self.__dict__.update(terms=terms, reference_area=reference_area, reference_diameter=reference_diameter,
+                             length=length, mach=mach, coefficients=coefficients, eta=eta, roll=roll,
+                             barrowman=barrowman, kept={})
 
     @property
     def cn_alpha(self) -> float:
@@ -385,7 +392,7 @@ def _fin_k(cn_alpha: float, cn90: float) -> float:
     """k with k/tanh k = CNα/CN90, so CN90·tanh(k sin α)/tanh k has slope CNα at 0 (0: no such k)."""
     if cn90 <= 0 or cn_alpha <= cn90 * (1 + 1e-9):
         return 0.0
-    ratio = cn_alpha / cn90
+    ratio = float(cn_alpha) / float(cn90)   # plain floats (numpy scalars cost 3× as much in the steps), same values
     k = ratio if ratio > 2 else math.sqrt(3 * (ratio - 1))   # k/tanh k ≈ k for large k, 1 + k²/3 for small
     for _ in range(50):                                      # Newton on f(k) = k/tanh k − ratio
         t = math.tanh(k)

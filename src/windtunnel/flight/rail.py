@@ -93,7 +93,7 @@ def _still_launch(rail_length: float, atmosphere: Atmosphere) -> Launch:
     return Launch(rail_length=rail_length, atmosphere=atmosphere)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, init=False)
 class RailExit:
     time: float
     speed: float
@@ -103,6 +103,13 @@ class RailExit:
     cg: float
     cp: float
     margin_calibers: float
+
+    def __init__(self, time: float, speed: float, acceleration: float, mach: float, mass: float, cg: float,
+                 cp: float, margin_calibers: float):
+        # the fields set at once (a frozen dataclass's own __init__ sets them one by one: a sweep's every variant
+        # makes one)
+        self.__dict__.update(time=time, speed=speed, acceleration=acceleration, mach=mach, mass=mass, cg=cg, cp=cp,
+                             margin_calibers=margin_calibers)
 
     @property
     def guideline_ok(self) -> bool:
