@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import geometry, kept
-from .model import AIRFRAME_CG_MISSING, BodySegment, FinSet, LaunchLug, Pod, Rocket, TubeFinSet
+from .model import AIRFRAME_CG_MISSING, BodySegment, FinSet, LaunchLug, Pod, Rocket, TubeFinSet, span_angles
 
 
 @dataclass(frozen=True)
@@ -83,8 +83,15 @@ def fin_part(fins: FinSet) -> Part:
     axial = fins.structure.density * fins.thickness * (ixx - area * cx * cx)
     radial = fins.structure.density * fins.thickness * (iyy + 2 * fins.body_radius * cy * area
                                                         + fins.body_radius**2 * area)
-    inertia = fins.count * axial + radial * float(np.sum(np.cos(fins.fin_angles()) ** 2))
+    inertia = fins.count * axial + radial * _cos_squared_sum(fins.count, fins.roll)
     return _override(Part(fins.name, "fins", mass, cg, inertia, fins), fins.structure.mass, fins.structure.cg)
+
+
+@kept.by_value(1024)
+def _cos_squared_sum(count: int, roll: float) -> float:
+    """Σ cos² of the span angles of ``count`` fins, the first at ``roll`` (``FinSet.fin_angles``'s): kept by the two
+    numbers they depend on, the same in every variant of a sweep of the fins' outline."""
+    return float(np.sum(np.cos(span_angles(count, roll, 0.0)) ** 2))
 
 
 def lug_part(lug: LaunchLug) -> Part:
