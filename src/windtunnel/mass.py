@@ -44,7 +44,7 @@ def combine(parts) -> MassProperties:
     if mass <= 0:
         return MassProperties(0.0, math.nan, 0.0)
     cg = moment / mass
-    inertia = sum(p.inertia + p.mass * (p.cg - cg) ** 2 for p in parts)
+    inertia = sum([p.inertia + p.mass * (p.cg - cg) ** 2 for p in parts])   # a list: quicker than a generator
     return MassProperties(mass, cg, inertia)
 
 

@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 
 from .model import MotorMount, Rocket, impulse_class_name, impulse_class_number
 
@@ -52,21 +53,22 @@ class Carried:
     (lit on the pad), "unlit" (a stage above, or a second motor in the burning stage) or "pod" (side boosters)."""
     mount: MotorMount
     role: str
+    # its numbers (cached_property): the class, the JSON row and the sentence ask each of them several times
 
     @property
     def count(self) -> int:
         return self.mount.count
 
-    @property
+    @cached_property
     def impulse(self) -> float:
         """One motor's total impulse, N·s."""
         return self.mount.motor.total_impulse / self.count
 
-    @property
+    @cached_property
     def average_thrust(self) -> float:
         return self.mount.motor.average_thrust / self.count
 
-    @property
+    @cached_property
     def propellant(self) -> float | None:
         """One motor's propellant, kg, as its file gives it (the header's, else the fall of its tabulated mass
         through the burn); None when the file gives none (an .eng header's 0)."""
