@@ -60,16 +60,25 @@ def _override(part: Part, mass: float | None, cg: float | None) -> Part:
 def body_part(seg: BodySegment) -> Part:
     """Solid or shell of revolution: density × exact volume; I = ρ∫πr²(r²/4 + (x − x̄)²)dx."""
     st = seg.structure
+    mass, cg, inertia = _body_numbers(seg)
+    return _override(Part(seg.name, seg.kind, mass, cg, inertia, seg), st.mass, st.cg)
+
+
+@kept.by_value(256)   # a sweep of other fields than the body's has the same segments in every variant
+def _body_numbers(seg: BodySegment) -> tuple[float, float, float]:
+    """``body_part``'s mass, CG and inertia before a measured override (its Part is made for each segment: the
+    part's source is that segment itself)."""
+    st = seg.structure
     integrals = geometry.revolution(seg)
     if st.thickness is not None:
         integrals = integrals - geometry.revolution(seg, inner=True)
     if integrals.volume <= 0:
-        return _override(Part(seg.name, seg.kind, 0.0, seg.x0 + seg.length / 2, 0.0, seg), st.mass, st.cg)
+        return 0.0, seg.x0 + seg.length / 2, 0.0
     mass = st.density * integrals.volume
     cg = integrals.first / integrals.volume
     inertia = st.density * (integrals.quartic + integrals.second - 2 * cg * integrals.first
                             + cg * cg * integrals.volume)
-    return _override(Part(seg.name, seg.kind, mass, cg, inertia, seg), st.mass, st.cg)
+    return mass, cg, inertia
 
 
 def fin_part(fins: FinSet) -> Part:
