@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import geometry, kept
-from .model import AIRFRAME_CG_MISSING, BodySegment, FinSet, LaunchLug, Pod, Rocket, TubeFinSet
+from .model import AIRFRAME_CG_MISSING, BodySegment, FinSet, LaunchLug, Pod, Rocket, TubeFinSet, span_angles
 
 
 @dataclass(frozen=True)
@@ -44,7 +44,7 @@ def combine(parts) -> MassProperties:
     if mass <= 0:
         return MassProperties(0.0, math.nan, 0.0)
     cg = moment / mass
-    inertia = sum(p.inertia + p.mass * (p.cg - cg) ** 2 for p in parts)
+    inertia = sum([p.inertia + p.mass * (p.cg - cg) ** 2 for p in parts])   # a list: quicker than a generator
     return MassProperties(mass, cg, inertia)
 
 
@@ -60,16 +60,25 @@ def _override(part: Part, mass: float | None, cg: float | None) -> Part:
 def body_part(seg: BodySegment) -> Part:
     """Solid or shell of revolution: density × exact volume; I = ρ∫πr²(r²/4 + (x − x̄)²)dx."""
     st = seg.structure
+    mass, cg, inertia = _body_numbers(seg)
+    return _override(Part(seg.name, seg.kind, mass, cg, inertia, seg), st.mass, st.cg)
+
+
+@kept.by_value(256)   # a sweep of other fields than the body's has the same segments in every variant
+def _body_numbers(seg: BodySegment) -> tuple[float, float, float]:
+    """``body_part``'s mass, CG and inertia before a measured override (its Part is made for each segment: the
+    part's source is that segment itself)."""
+    st = seg.structure
     integrals = geometry.revolution(seg)
     if st.thickness is not None:
         integrals = integrals - geometry.revolution(seg, inner=True)
     if integrals.volume <= 0:
-        return _override(Part(seg.name, seg.kind, 0.0, seg.x0 + seg.length / 2, 0.0, seg), st.mass, st.cg)
+        return 0.0, seg.x0 + seg.length / 2, 0.0
     mass = st.density * integrals.volume
     cg = integrals.first / integrals.volume
     inertia = st.density * (integrals.quartic + integrals.second - 2 * cg * integrals.first
                             + cg * cg * integrals.volume)
-    return _override(Part(seg.name, seg.kind, mass, cg, inertia, seg), st.mass, st.cg)
+    return mass, cg, inertia
 
 
 def fin_part(fins: FinSet) -> Part:
@@ -83,8 +92,15 @@ def fin_part(fins: FinSet) -> Part:
     axial = fins.structure.density * fins.thickness * (ixx - area * cx * cx)
     radial = fins.structure.density * fins.thickness * (iyy + 2 * fins.body_radius * cy * area
                                                         + fins.body_radius**2 * area)
-    inertia = fins.count * axial + radial * float(np.sum(np.cos(fins.fin_angles()) ** 2))
+    inertia = fins.count * axial + radial * _cos_squared_sum(fins.count, fins.roll)
     return _override(Part(fins.name, "fins", mass, cg, inertia, fins), fins.structure.mass, fins.structure.cg)
+
+
+@kept.by_value(1024)
+def _cos_squared_sum(count: int, roll: float) -> float:
+    """Σ cos² of the span angles of ``count`` fins, the first at ``roll`` (``FinSet.fin_angles``'s): kept by the two
+    numbers they depend on, the same in every variant of a sweep of the fins' outline."""
+    return float(np.sum(np.cos(span_angles(count, roll, 0.0)) ** 2))
 
 
 def lug_part(lug: LaunchLug) -> Part:
@@ -165,13 +181,19 @@ def unweighed(rocket: Rocket, parts: list[Part] | None = None) -> str | None:
     return f"no part of the rocket has mass{' but its motor' if rocket.motor else ''}, {AIRFRAME_CG_MISSING}"
 
 
-def launch_and_burnout(rocket: Rocket) -> tuple[MassProperties, MassProperties, list[Part]]:
+def launch_and_burnout(rocket: Rocket, burnout_motor: Part | None = None) -> tuple[MassProperties, MassProperties,
+                                                                                    list[Part]]:
     """The mass properties at launch and at burnout (kept with the rocket: a sweep chunk's envelopes ask their CGs
-    before the analysis does, envelope_chunk.py), and the structure's parts."""
+    before the analysis does, envelope_chunk.py), and the structure's parts. ``burnout_motor``: ``motor_part`` at
+    burnout when at hand (it is a function of the motor mount alone: a sweep chunk's variants share theirs)."""
     parts = structure_parts(rocket)
 
     def make():
         launch = at_time(rocket, None, parts)
-        return launch, at_time(rocket, rocket.motor.motor.burn_time, parts) if rocket.motor else launch
+        if rocket.motor is None:
+            return launch, launch
+        if burnout_motor is None:
+            return launch, at_time(rocket, rocket.motor.motor.burn_time, parts)
+        return launch, combine(parts + [burnout_motor])   # at_time's sum with that motor
     launch, burnout = kept.on(rocket, "launch and burnout", make)
     return launch, burnout, parts
