@@ -226,8 +226,10 @@ def main() -> None:
         with engine._local(w) as client:
             engine._on_cluster(client, run_chunk, args, engine.chunked(items, w, CHUNK, CHUNK), lambda n: None)
         cluster(f"local cluster of {w}, with its start-up", time.perf_counter() - start)
-    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None,
-                      silence_logs=40) as running, Client(running):
+    import dask
+    with dask.config.set(engine.QUIET_WORKERS), LocalCluster(   # a cluster's workers started as the README says
+            n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None,
+            silence_logs=40) as running, Client(running):
         address = running.scheduler_address
         engine.run(run_chunk, args, items[:20], scheduler=address)   # the workers import windtunnel once
         unseen = [study(0.01 * (k + 1))[1] for k in range(2)]

@@ -154,3 +154,12 @@ def test_help_and_analyze_do_not_import_dask():
         out = subprocess.run([sys.executable, "-c", code, *args], capture_output=True, text=True, env=env,
                              timeout=60).stdout
         assert out.strip().endswith("NONE"), out[-200:]
+
+
+def test_a_local_cluster_s_workers_keep_quiet_while_they_compute():
+    """The workers of the engine's own cluster run without the wake-ups that slow a chunk (engine.QUIET_WORKERS)."""
+    def settings():
+        import dask
+        return {key: dask.config.get(key) for key in engine.QUIET_WORKERS}
+    with engine._local(1) as client:
+        assert list(client.run(settings).values()) == [engine.QUIET_WORKERS]

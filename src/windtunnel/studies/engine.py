@@ -118,15 +118,25 @@ def _raise_remote(future) -> None:
     future.result()
 
 
+# A worker's own periodic wake-ups (its statistical profiler every 10 ms, the event loop's tick every 20 ms, the
+# system and memory monitors) each take the GIL from the thread computing a chunk: measured, a sweep chunk's CPU
+# +30–60 % in a worker against a plain process, and as a plain process with these. A local cluster has no
+# dashboard to show what they gather; the memory monitor still checks each second. (README: the same for a cluster.)
+QUIET_WORKERS = {"distributed.worker.profile.enabled": False, "distributed.admin.tick.interval": "1s",
+                 "distributed.admin.system-monitor.interval": "1s", "distributed.worker.memory.monitor-interval": "1s"}
+
+
 @contextmanager
 def _local(workers: int):
+    import dask
     from distributed import Client, LocalCluster
 
     # No dashboard; the scheduler's own HTTP routes on a free port, not 8787 (a Jupyter cluster's dashboard may
     # hold it: distributed would warn "Port 8787 is already in use" into the study's output).
-    with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, host="127.0.0.1",
-                      dashboard_address=None, scheduler_kwargs={"dashboard_address": "127.0.0.1:0"},
-                      silence_logs=logging.ERROR) as cluster, Client(cluster) as client:
+    with dask.config.set(QUIET_WORKERS), LocalCluster(
+            n_workers=workers, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None,
+            scheduler_kwargs={"dashboard_address": "127.0.0.1:0"}, silence_logs=logging.ERROR) as cluster, \
+            Client(cluster) as client:
         yield client
 
 
