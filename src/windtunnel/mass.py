@@ -165,10 +165,12 @@ def _motor_part(rocket: Rocket, t: float | None) -> Part:
                 mass * (radius**2 / 4 + length**2 / 12))
 
 
-def at_time(rocket: Rocket, t: float | None = None, parts: list[Part] | None = None) -> MassProperties:
-    """Whole-rocket mass properties t seconds after ignition (None: at launch)."""
+def at_time(rocket: Rocket, t: float | None = None, parts: list[Part] | None = None,
+            motor: Part | None = None) -> MassProperties:
+    """Whole-rocket mass properties t seconds after ignition (None: at launch); ``parts`` its structure's and
+    ``motor`` its ``motor_part`` at t, when at hand."""
     parts = structure_parts(rocket) if parts is None else parts
-    motor = motor_part(rocket, t)
+    motor = motor_part(rocket, t) if motor is None else motor
     return combine(parts + ([motor] if motor else []))
 
 
@@ -192,8 +194,6 @@ def launch_and_burnout(rocket: Rocket, burnout_motor: Part | None = None) -> tup
         launch = at_time(rocket, None, parts)
         if rocket.motor is None:
             return launch, launch
-        if burnout_motor is None:
-            return launch, at_time(rocket, rocket.motor.motor.burn_time, parts)
-        return launch, combine(parts + [burnout_motor])   # at_time's sum with that motor
+        return launch, at_time(rocket, rocket.motor.motor.burn_time, parts, burnout_motor)
     launch, burnout = kept.on(rocket, "launch and burnout", make)
     return launch, burnout, parts

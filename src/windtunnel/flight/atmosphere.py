@@ -225,4 +225,4 @@ class Atmosphere:
 
 def kinematic_viscosity(t, rho):
     """ν = μ/ρ at temperature ``t`` and density ``rho`` (Sutherland's μ, ``viscosity``), as ``fast`` has it."""
-    return SUTHERLAND_BETA * t**1.5 / (t + SUTHERLAND_S) / rho
+    return viscosity(t) / rho

@@ -294,7 +294,7 @@ def flight_of(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, m
             warnings.append(f"the main opens at {main.speed:.0f} m/s: risk of a torn canopy or zippered tube")
     else:
         warnings.append(f"no ejection before landing: the rocket hits the ground at {landing.speed:.0f} m/s")
-    if samples.peaks is None:
+    if samples.peaks is None or accel is not None:
         ascent = t <= (ejection.time if ejection else landing.time)
         max_mach, fastest, max_speed = float(mach[ascent].max()), float(mach.max()), float(speed[ascent].max())
     else:   # a recovery-only flight's (no accelerations, no margins: nothing else reads ``ascent``)

@@ -109,16 +109,15 @@ class _ChunkReader:
     table's value."""
 
     def __init__(self, file: str, options: SweepOptions):
-        from ..inputs import design
         from ..inputs.variant_reader import Reader
 
-        self.file, self.conditions, self.launch_table = file, options, design.launch_table
+        self.file, self.conditions = file, options
         self.reader = Reader(file, Path(file).parent)
         self._options: dict[str, SweepOptions] = {}
 
     def __call__(self, data: dict) -> tuple[dict, SweepOptions, object]:
         """(the variant's [launch] table in SI, its conditions, its rocket), as ``_build`` reads one alone."""
-        launch = self.launch_table(data, self.file)
+        launch = design.launch_table(data, self.file)
         key = repr(launch)   # the table in SI, by its literal (1 and 1.0 apart)
         if key not in self._options:
             self._options[key] = with_own_launch(self.conditions, launch)
@@ -140,9 +139,9 @@ def _row(variant: _Variant, file: str) -> dict:
     if variant.error is not None:
         return {"error": failure(variant.error)}
     data, options, rocket = variant.data, variant.options, variant.rocket
-    base = Path(file).parent if isinstance(data.get("stage"), list) else None   # (only a staged design's asks)
     stages = data.get("stage")
     n = len(stages) if isinstance(stages, list) else 1
+    base = Path(file).parent if n > 1 else None   # (only a staged design's reading asks it)
     try:
         # a staged design's recovery checks are its staged flight's, as analyze's
         stack = design_stages.stack_of(data, file, base) if n > 1 and variant.vehicle is not None else None
