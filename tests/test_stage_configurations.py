@@ -55,9 +55,6 @@ def test_batch_and_sweep_weigh_the_upper_stages_too(run_cli, stubby, tmp_path):
     small, full = json.loads(out)["rows"]
     assert small["verdict"] == "unstable" and small["min_margin_cal"] == pytest.approx(rows[0]["min_margin_cal"])
     assert full["verdict"] == rows[1]["verdict"]
-    # a staged design flies staged with fly, not as a stack on its booster: sweep --fly says so
-    code, _, err = run_cli("sweep", TWO_STAGE, "--vary", "stage[0].fins[0].span=14 mm:42 mm:2", "--fly")
-    assert code == 2 and "multi-stage" in err
 
 
 def test_the_last_stage_is_judged_at_its_own_max_mach_too():

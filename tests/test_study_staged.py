@@ -53,3 +53,21 @@ def test_a_study_assessment_of_a_staged_flight_equals_analyzes_check_by_check():
         command = run(load(path), design=path, staged_inputs=({}, ()))
         assert [(c.name, c.status, c.value) for c in study.checks] == [(c.name, c.status, c.value)
                                                                        for c in command.checks]
+
+
+def test_a_sweep_flies_a_staged_design_staged_as_fly_flies_it(run_cli):
+    """sweep --fly of a staged design: each row's flight is fly's staged flight of that variant (its last upper
+    stage's apogee, speeds and descent), in the file's [launch] conditions; the stack on its booster's motor
+    alone would climb to about a sixth of it."""
+    code, out, err = run_cli("sweep", TWO_STAGE, "--vary", "stage[0].fins[0].span=42 mm,30 mm", "--fly",
+                             "--workers", "1", "--json")
+    assert code == 0, err
+    own, smaller = json.loads(out)["rows"]
+    code, out, err = run_cli("fly", TWO_STAGE, "--json")
+    assert code == 0, err
+    flight = json.loads(out)["flight"]
+    upper = flight["upper_stage"]
+    assert own["apogee_altitude"] == pytest.approx(flight["apogee_altitude"], rel=1e-12)
+    assert (own["max_speed"], own["max_mach"], own["descent_rate"]) == pytest.approx(
+        (upper["max_speed"], upper["max_mach"], upper["descent_rate"]), rel=1e-12)
+    assert smaller["apogee_altitude"] > own["apogee_altitude"]   # smaller fins, less drag

@@ -21,7 +21,8 @@ SHARED = ("mach", "min_margin", "max_margin", "rail_text")   # analyze's own opt
               help='A field of the design file by its TOML path and its values: a range '
                    '(fins[0].span="30 mm:60 mm:16", ends included) or a list (motor.designation=C6-5,D12-5). '
                    'Repeat for the full grid of several fields.')
-@click.option("--fly", is_flag=True, help="Also fly each variant (apogee, speeds; the design needs a motor).")
+@click.option("--fly", is_flag=True, help="Also fly each variant as fly does (apogee, speeds; the design needs a motor; a "
+                   "staged design staged, its row the last upper stage's flight).")
 @click.option("-o", "--output", type=click.Path(dir_okay=False), metavar="FILE.csv|.json",
               help="Write the table as CSV, or as the --json document.")
 @click.option("--json", "as_json", is_flag=True, help="Print the table as one JSON object (SI units).")
@@ -52,10 +53,8 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
     check_table_target(output, (path,))
     check_target("--plot", plot_path, (path,))
     check_plot_format(plot_path)
-    if fly and isinstance(data.get("stage"), list):
-        raise InputError(design, "--fly", "a multi-stage design flies staged with `windtunnel fly`; sweep --fly "
-                         "flies single-stage designs (leave --fly out to sweep the stability of every stage)")
-    if fly and "motor" not in data:   # each variant's row would only say so
+    stages = data.get("stage") if isinstance(data.get("stage"), list) else [data]
+    if fly and not any(isinstance(s, dict) and "motor" in s for s in stages):   # each row would only say so
         raise InputError(design, "--fly", "the design has no [motor] table to fly: add one (then --vary "
                                           "motor.designation=… sweeps motors too), or leave out --fly")
     varies = [vary.parse(spec, data, design) for spec in specs]

@@ -151,15 +151,28 @@ def _row(variant: _Variant, file: str) -> dict:
         return {"error": failure(exc)}
     row = analysis_row(result)
     if options.fly:
-        from ..errors import InputError
-        from ..flight.trajectory import Launch, fly
-        from ..refusals import no_flight
-        refused = no_flight(rocket)   # what `windtunnel fly` refuses (a mass or a part missing) is not flown
-        if refused:
-            return {**row, "error": InputError(file, *refused).line()}
-        try:   # as `fly` flies the variant's file: in its [launch] conditions (wind, rail), --rail over them
-            conditions = {**variant.launch, "rail_length": options.rail_length}
-            row.update(flight_row(fly(rocket, Launch.from_conditions(conditions), method="rigid")))
-        except Exception as exc:   # noqa: BLE001
+        try:
+            row.update(flight_row(_flown(variant, file, base if n > 1 else None)))
+        except Exception as exc:   # noqa: BLE001 — fly's refusal, or the flight's own failure, is the row's error
             row["error"] = failure(exc)
     return row
+
+
+def _flown(variant: _Variant, file: str, staged_from: Path | None):
+    """The variant flown as `windtunnel fly` flies its file: in its [launch] conditions (wind, rail), --rail over
+    them; a staged design (``staged_from``: its folder) staged, its row the last upper stage's flight."""
+    from ..errors import InputError
+    from ..flight.trajectory import Launch, fly
+    from ..refusals import no_flight
+    launch = Launch.from_conditions({**variant.launch, "rail_length": variant.options.rail_length})
+    if staged_from is not None:
+        from ..flight import drag, staging
+        try:
+            return staging.fly_staged(*design_stages.stack_of(variant.data, file, staged_from), launch,
+                                      drag.build).flight
+        except staging.NotWhole as exc:   # as fly refuses it
+            raise InputError(file, "flight", str(exc)) from None
+    refused = no_flight(variant.rocket)   # what `windtunnel fly` refuses (a mass or a part missing) is not flown
+    if refused:
+        raise InputError(file, *refused)
+    return fly(variant.rocket, launch, method="rigid")
