@@ -297,6 +297,20 @@ def test_a_value_quoted_as_in_toml_is_read_as_its_value():
         assert vary.parse(spec, data, "x.toml").values == ("C6-5", "D12-5"), spec
 
 
+def test_a_text_field_takes_words_that_start_as_numbers_do(run_cli):
+    """`motor.designation=1/2A6,A8-3` (Estes' smallest motors) was refused: "'1/2A6' has an unknown unit
+    '/2A6'"; a name list of numbers became numbers, which the reader refuses as a name."""
+    data = {"name": "x", "component": [{"kind": "nose", "material": "balsa"}], "motor": {"designation": "C6-5"}}
+    assert vary.parse("motor.designation=1/2A6,A8-3", data, "x.toml").values == ("1/2A6", "A8-3")
+    assert vary.parse("name=1,2.5", data, "x.toml").values == ("1", "2.5")
+    assert vary.parse("component[0].material=a:b", data, "x.toml").values == ("a:b",)
+    code, out, err = run_cli("sweep", ALPHA, "--vary", "motor.designation=1/2A6,C6-5", "--workers", "1", "--json")
+    assert code == 0, err
+    rows = json.loads(out)["rows"]
+    assert [r["motor.designation"] for r in rows] == ["1/2A6", "C6-5"]
+    assert all(r.get("error") is None and r["launch_mass"] > 0 for r in rows)
+
+
 def test_fly_without_a_motor_is_refused_before_the_sweep(run_cli, write_design):
     """Every row's error said "the design has no motor" after the whole sweep had run."""
     from test_design_errors import GOOD

@@ -60,6 +60,11 @@ def _error(spec: str, message: str) -> InputError:
     return InputError("", f"--vary {spec}", message)
 
 
+# The fields the design reader reads as text (``design._Table.text``): their values are words, never numbers.
+TEXT_KEYS = frozenset({"name", "finish", "fin_section", "wind_profile", "shape", "separation", "ignition", "material",
+                       "manufacturer", "kind", "file", "digest", "designation", "deploy"})
+
+
 def parse(spec: str, data: dict, file: str) -> Vary:
     """``FIELD=START:STOP:COUNT`` or ``FIELD=A,B,…`` against the parsed design ``data`` (from ``file``)."""
     path, sep, text = spec.partition("=")
@@ -69,7 +74,9 @@ def parse(spec: str, data: dict, file: str) -> Vary:
     steps = parse_path(path, spec)
     check_path(data, steps, path, file)
     bare = bare_unit(data, steps[-1][0])
-    if ":" in text:
+    if steps[-1][0] in TEXT_KEYS:   # words, even those that start as a number would ("1/2A6", a motor)
+        values, numbers, unit = _words(text, spec), None, ""
+    elif ":" in text:
         values, numbers, unit = _range(text, spec, bare)
     else:
         values, numbers, unit = _list(text, spec, bare)
@@ -207,19 +214,25 @@ def _range(text: str, spec: str, bare: str):
     return values, numbers, unit or bare
 
 
+def _words(text: str, spec: str) -> tuple[str, ...]:
+    """``A,B,…`` as they are written."""
+    items = tuple(_unquoted(item) for item in text.split(","))
+    if any(not item for item in items):
+        raise _error(spec, f"{text!r} has an empty value in its list")
+    return items
+
+
 def _list(text: str, spec: str, bare: str):
     """``A,B,…``: numbers (each with its own unit, or none: then in ``bare``, the file's unit for the field,
     whose numbers are all given in the first one's unit) or words such as motor designations."""
-    items = [_unquoted(item) for item in text.split(",")]
-    if any(not item for item in items):
-        raise _error(spec, f"{text!r} has an empty value in its list")
+    items = _words(text, spec)
     parsed = [_NUMBER.match(item) for item in items]
     for item, m in zip(items, parsed):
         if m and m.group(2) and _kind(m.group(2).strip()) is None:
             raise _error(spec, f"{item!r} has an unknown unit {m.group(2).strip()!r} (a range is START:STOP:COUNT, "
                          "a list A,B,…)")
     if not all(parsed):
-        return tuple(items), None, ""
+        return items, None, ""
     typed = [(m.group(2) or "").strip() for m in parsed]
     if any(typed) and not all(typed) and not bare:
         raise _error(spec, f"{text!r} mixes numbers with and without a unit: give each its unit")
