@@ -206,13 +206,46 @@ def test_one_flight_is_one_flight_and_the_histograms_count_whole_flights(run_cli
 
 @pytest.mark.parametrize("staged", [EXAMPLES / "two_stage.toml",
                                     Path(__file__).parent / "data" / "ork" / "two-stage-high-power-rocket.ork"])
-def test_a_staged_rocket_is_not_dispersed_as_its_booster_alone(run_cli, staged):
+def test_a_staged_rocket_is_dispersed_staged_as_fly_flies_it(run_cli, staged):
     """Flown as one rocket the two-stage example climbed to 100 m on its booster's C6 (staged: 569 m), and
-    OpenRocket's two-stage file to 223 m (654 m): every sample a confident wrong apogee and landing."""
-    if not staged.exists():
-        pytest.skip(f"{staged} is not here")
-    code, out, err = run_cli("dispersion", staged, "-n", "2", "--workers", "1")
-    assert code == 2 and out == "" and "a multi-stage rocket flies staged" in err and len(err.splitlines()) == 1
+    OpenRocket's two-stage file to 223 m (654 m): every sample a confident wrong apogee and landing. Without a
+    spread every sample is fly's staged flight, and its checks analyze's."""
+    code, out, err = run_cli("dispersion", staged, "-n", "2", "--workers", "1", "--json")
+    assert code == 0, err
+    rows = json.loads(out)["rows"]
+    code, out, err = run_cli("fly", staged, "--json")
+    assert code == 0, err
+    flight = json.loads(out)["flight"]
+    analyzed = json.loads(run_cli("analyze", staged, "--json")[1])
+    for row in rows:
+        assert not row.get("error")
+        assert row["apogee_altitude"] == pytest.approx(flight["apogee_altitude"], rel=1e-6)
+        assert row["descent_rate"] == pytest.approx(flight["upper_stage"]["descent_rate"], rel=1e-6)
+        assert row["ready"] == analyzed["ready"]
+        for status, column in (("fail", "failed_checks"), ("warn", "warned_checks")):
+            assert row[column].split() == [c["name"] for c in analyzed["checks"] if c["status"] == status]
+
+
+def test_a_staged_dispersion_moves_the_flying_configurations_and_flies_them_in_its_wind():
+    """Each flying configuration's launch CG moved by the sample's shift (a spent stage falls as built); in a wind the
+    sustainer drifts downwind and the margin in the wind is the staged check's (the boost's and the upper
+    stage's angles of attack)."""
+    from windtunnel.flight.trajectory import Launch
+    from windtunnel.inputs.staged import stack
+    from windtunnel.studies import dispersion_staged
+
+    pieces = stack(EXAMPLES / "two_stage.toml")
+    u = Uncertainties(wind=Normal(6.0), wind_from=Normal(270.0), cg=Normal(0.0, 0.003))
+    rows = dispersion_staged.run_chunk(pieces, Launch(), u, [0, 1, 2], DispersionOptions())
+    calm = dispersion_staged.run_chunk(pieces, Launch(), Uncertainties(), [0], DispersionOptions())[0]
+    for row in rows:
+        assert not row.get("error"), row.get("error")
+        assert row["landing_east"] > 50.0                        # a wind from the west carries it east
+        assert 0.0 < row["wind_margin_cal"] <= row["launch_margin_cal"] + 1e-9
+        assert row["alpha_max_deg"] > calm["alpha_max_deg"]
+        assert row["launch_cg"] == pytest.approx(calm["launch_cg"] + row["cg_shift"], abs=1e-9)
+        assert row["launch_mass"] == pytest.approx(calm["launch_mass"], rel=1e-12)
+    assert math.isnan(calm["wind_margin_cal"]) and calm["landing_distance"] == pytest.approx(0.0, abs=1e-6)
 
 
 def test_what_it_prints_is_what_its_rows_say(run_cli, tmp_path):

@@ -771,5 +771,7 @@ def test_an_upper_stage_of_unknown_mass_gets_no_margin_and_no_flight(tmp_path, r
     recovery = [c for c in result["checks"] if c["name"] in ("descent_rate", "deployment_speed", "ejection_delay")]
     said = next(c for c in result["checks"] if c["name"] == "recovery")
     assert not recovery and said["status"] == "info" and "staged flight is not flown" in said["message"]
-    code, _, err = run_cli("fly", path)
-    assert code == 2 and "cannot be flown on its own: its mass is not known" in err and "Traceback" not in err
+    for args in (("fly", path), ("dispersion", path, "-n", "2")):   # refused alike
+        code, _, err = run_cli(*args)
+        assert code == 2 and "cannot be flown on its own: its mass is not known" in err and "Traceback" not in err
+        assert len(err.splitlines()) == 1

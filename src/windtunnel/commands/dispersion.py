@@ -44,12 +44,13 @@ NORMAL = "normal, the ± as 1σ"
 def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text, cg_text, cd_text, angle_text,
             impulse_text, seed, output, as_json, plot_path, workers, scheduler, timeout, mach, min_margin,
             max_margin, rail_text):
-    """Fly N samples of DESIGN as rigid bodies in their wind: landing scatter, apogee, margins, P(check fails)."""
+    """Fly N samples of DESIGN as rigid bodies in their wind (a staged design staged): landing scatter, apogee,
+    margins, P(check fails)."""
     from .. import limits
     from ..flight.rail import site_dict
     from ..inputs import MESH_SUFFIXES
     from ..studies import engine
-    from ..studies.dispersion import COLUMNS, DispersionOptions, run_chunk
+    from ..studies.dispersion import COLUMNS, DispersionOptions
     from ..studies.dispersion_summary import flights, summary, summary_text
     from .fly import _turbulence, launch_from, rail_length
 
@@ -59,11 +60,6 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
         raise InputError(plot_path, "--plot", "draws a PNG: name the file .png")
     check_table_target(output, (design,))
     check_target("--plot", plot_path, (design,))
-    from .fly_staged import is_staged
-    if is_staged(design, {}):   # flown as one rocket it would climb on the booster alone (a third of the apogee)
-        raise InputError(design, "", "a multi-stage rocket flies staged (`windtunnel fly` flies it); dispersion "
-                                     "flies single-stage rockets, and this one flown as one would climb on its "
-                                     "booster's motor alone")
     path, rocket = load_input(design, None, None, None, None, None, None, None, None, None, None, None)
     if rocket.motor is None and path.suffix.lower() in MESH_SUFFIXES:   # its motor would come from --with
         raise InputError(str(path), "motor", "missing: a mesh has no motor, and dispersion takes no --with (nor "
@@ -75,6 +71,7 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
                                              "the file a motor `windtunnel motors` lists" if rocket.motors_missing else
                          f"none, and a dispersion needs one: add {rocket.where_a_motor_goes}")   # as fly says it
     refused(path, no_flight(rocket))   # its mass or a part missing: each sample would fly another rocket
+    stack = _stack(design)   # flown as one rocket a staged design would climb on its booster alone
     rail = rail_length(rail_text, rocket.length_unit) if rail_text else None
     # in the design's [launch] conditions, its site's air too
     launch = launch_from(path, {"rail_length": rail, "turbulence": _turbulence(turbulence_text)})
@@ -86,11 +83,14 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
     warnings = [bare_fraction_warning(f"--{key}", spread) for key, spread in bare.items()]
     options = DispersionOptions(mach=mach, min_margin=min_margin, max_margin=max_margin,
                                 rail_length=launch.rail_length, atmosphere=launch.atmosphere, seed=seed)
-    rows = engine.run(run_chunk, lambda chunk: (rocket, launch, u, chunk, options), list(range(count)),
+    from ..studies import dispersion, dispersion_staged
+    run_chunk, flown = (dispersion.run_chunk, rocket) if stack is None else (dispersion_staged.run_chunk, stack)
+    rows = engine.run(run_chunk, lambda chunk: (flown, launch, u, chunk, options), list(range(count)),
                       workers=workers, scheduler=scheduler, progress=not as_json, timeout=timeout, label="dispersion")
     facts = summary(rows, min_margin)
     names = list(COLUMNS)
-    document = {"design": design, "n": count, "seed": seed, "rail_length": launch.rail_length,
+    document = {"design": design, "n": count, "seed": seed, "staged": stack is not None,
+                "rail_length": launch.rail_length,
                 "wind_profile": launch.wind.profile, "turbulence": launch.wind.turbulence,
                 "site": site_dict(launch.atmosphere),
                 "uncertainties": u.to_dict(), "warnings": warnings, "summary": facts, "columns": names,
@@ -100,10 +100,26 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
     if plot_path:
         from ..present.dispersion_plot import dispersion_plot
         dispersion_plot(rows, facts, plot_path, min_margin, title=f"{rocket.name}: {flights(count)}")
-    click.echo(to_json(document) if as_json else summary_text(facts, u, launch, rocket, bare, warnings))
+    click.echo(to_json(document) if as_json else summary_text(facts, u, launch, rocket, bare, warnings,
+                                                                   stack and (stack[2][0]["name"] or "stage 1")))
     if output or plot_path:
         click.echo(f"wrote {' and '.join(p for p in (output, plot_path) if p)}", err=True)
     exit_on_bugs(rows)
+
+
+def _stack(design):
+    """The staged flight's pieces of a design that flies staged (None for one that does not); one whose stages
+    cannot fly alone (a mass or a part missing) is refused, as fly refuses it."""
+    from ..flight.staging import unflown
+    from ..inputs.staged import stack
+    from .fly_staged import is_staged
+    if not is_staged(design, {}):
+        return None
+    pieces = stack(Path(design))
+    why = unflown(*pieces[:2])
+    if why:
+        raise InputError(design, "flight", why)
+    return pieces
 
 
 def _uncertainties(launch, length_unit, wind_text, wind_from_text, mass_text, cg_text, cd_text, angle_text,

@@ -146,34 +146,40 @@ def run_chunk(rocket, launch, u: Uncertainties, items: list[int], options: Dispe
 
 def sample_row(lumped: Lumped, drag, launch, u: Uncertainties, i: int, options: DispersionOptions) -> dict:
     from ..flight.trajectory import fly
-    from ..flight.wind import Wind
     from .rows import failure
 
     given = draw(u, options.seed, i)
     row = {"sample": i, **given}
     try:
         rocket = lumped.sample(given["mass_factor"], given["cg_shift"], given["impulse_factor"])
-        w = launch.wind
-        wind = Wind(speed=given["wind_speed"], from_bearing=given["wind_from_deg"], profile=w.profile,
-                    reference_height=w.reference_height, turbulence=w.turbulence, seed=given["gust_seed"])
-        angle = given["rail_angle_deg"]
-        sample_launch = dataclasses.replace(launch, wind=wind, angle=math.radians(abs(angle)))
-        if angle < 0:   # a tilt the other way: the rail leans away from where it would
-            sample_launch = dataclasses.replace(sample_launch, bearing=(sample_launch.rail_bearing + 180.0) % 360.0)
         try:
-            flight = fly(rocket, sample_launch, drag=ScaledDrag(drag, given["cd_factor"]), method="rigid")
+            flight = fly(rocket, sample_launch(launch, given), drag=ScaledDrag(drag, given["cd_factor"]),
+                         method="rigid")
         except ValueError as exc:   # it never leaves the rail: no flight, but analyze's checks say it is no-go
-            row.update(_grounded(rocket, options), error=str(exc))
+            row.update(grounded(rocket, options), error=str(exc))
             return row
         result = _assess(rocket, flight, options)
     except Exception as exc:   # noqa: BLE001 — the dispersion goes on; rows.failure marks our own bugs as such
         row["error"] = failure(exc)
         return row
-    row.update(_results(result, flight))
+    row.update(results(result, flight, _wind_margin(result, flight), flight.dynamics.alpha_max))
     return row
 
 
-def _grounded(rocket, options: DispersionOptions) -> dict:
+def sample_launch(launch, given: dict):
+    """``launch`` in sample ``given``'s wind (its speed, bearing and gusts) and rail angle."""
+    from ..flight.wind import Wind
+    w = launch.wind
+    wind = Wind(speed=given["wind_speed"], from_bearing=given["wind_from_deg"], profile=w.profile,
+                reference_height=w.reference_height, turbulence=w.turbulence, seed=given["gust_seed"])
+    angle = given["rail_angle_deg"]
+    out = dataclasses.replace(launch, wind=wind, angle=math.radians(abs(angle)))
+    if angle < 0:   # a tilt the other way: the rail leans away from where it would
+        out = dataclasses.replace(out, bearing=(out.rail_bearing + 180.0) % 360.0)
+    return out
+
+
+def grounded(rocket, options: DispersionOptions) -> dict:
     """A sample that cannot be flown (too heavy for its motor's draw to leave the rail) assessed as analyze
     assesses it, so it counts as the no-go it is (thrust-to-weight, rail exit) in the probabilities."""
     from .assess import assess
@@ -198,10 +204,11 @@ def _assess(rocket, flight, c: DispersionOptions):
     return assess(result, rail_length=c.rail_length, wind_flight=flight, vehicle=vehicle_of(rocket, c.atmosphere))
 
 
-def _results(result, flight) -> dict:
+def results(result, flight, wind_margin: float, alpha_max: float) -> dict:
+    """A flown sample's result columns: its assessment's, and its flight's (``alpha_max``: rad, the largest angle
+    of attack it reached; ``wind_margin``: the margin there)."""
     from .rows import _plain, analysis_row
     a = analysis_row(result)
-    wind_margin = _wind_margin(result, flight)
     margins = [m for m in (a["min_margin_cal"], a.get("rail_exit_margin_cal"), wind_margin)
                if m is not None and not math.isnan(m)]
     land = flight.landing
@@ -210,7 +217,7 @@ def _results(result, flight) -> dict:
         "min_margin_cal": min(margins, default=math.nan), "wind_margin_cal": wind_margin,
         **{k: a.get(k) for k in ("launch_margin_cal", "rail_exit_margin_cal", "burnout_margin_cal",
                                  "at_max_mach_margin_cal", "launch_mass", "launch_cg")},
-        "alpha_max_deg": math.degrees(flight.dynamics.alpha_max), "apogee_altitude": flight.apogee.altitude,
+        "alpha_max_deg": math.degrees(alpha_max), "apogee_altitude": flight.apogee.altitude,
         "max_speed": flight.max_speed, "max_mach": flight.max_mach, "landing_east": land.x,
         "landing_north": land.y, "landing_distance": land.distance, "landing_bearing_deg": land.bearing,
         "descent_rate": flight.descent_rate})

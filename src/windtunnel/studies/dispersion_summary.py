@@ -62,15 +62,19 @@ def flights(n: int) -> str:
     return f"{n} flight{'' if n == 1 else 's'}"
 
 
-def summary_text(facts: dict, u, launch, rocket, bare: dict | None = None, warnings=()) -> str:
+def summary_text(facts: dict, u, launch, rocket, bare: dict | None = None, warnings=(),
+                 staged: str | None = None) -> str:
     """The summary on the terminal; ``bare``: {input: the bare spread typed, read as a fraction} (each spread shows
-    its reading), ``warnings`` said last."""
+    its reading), ``warnings`` said last; ``staged``: the last upper stage of a design flown staged."""
     from ..flight.rail import site_dict
     from ..present.summary import site_words
     bare = bare or {}
     lines = [f"{rocket.name}: {flights(facts['samples'])} (rigid body, {launch.wind.profile} wind profile"
              + (f", turbulence {100 * launch.wind.turbulence:g} %" if launch.wind.turbulence else "")
              + f"; {site_words(site_dict(launch.atmosphere))})"]
+    if staged:
+        lines.append(f"  flown staged: the apogee, speeds, landing and descent are the last upper stage's "
+                     f"('{staged}'); each spent stage's fall is checked (spent_stage_K), its landing is not mapped")
     spreads = [f"{k} " + (f"±{bare[k]} → " if k in bare else "") + _normal(getattr(u, k), k)   # a bare ±0.1: 10 %
                for k in ("wind", "wind_from", "mass", "cg", "cd", "angle", "impulse") if getattr(u, k).sigma > 0]
     same = "" if spreads or launch.wind.turbulence else (" — every flight is the same: give a spread "

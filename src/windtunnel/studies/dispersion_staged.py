@@ -1,0 +1,76 @@
+"""A dispersion of a staged design: each sample's pieces drawn as a single-stage sample is drawn, flown staged in
+its wind and assessed as ``windtunnel analyze --wind`` assesses a staged design.
+
+The pieces are the staged flight's (``inputs.staged.stack``): each flying configuration (the stack, then the
+upper stages alone) and each spent stage falling on its own. Every piece is drawn as ``dispersion.Lumped`` draws
+a rocket, with the sample's one draw of each: its structure's mass by the --mass factor, its launch CG moved by
+the --cg shift (a flying configuration's: a spent stage falls with its CG as built), its motor's thrust curve
+and propellant by the --impulse factor (every stage's motor alike), and its drag by the --cd factor. The row is
+the last upper stage's flight (its apogee, speeds, landing and descent, as ``fly`` shows a staged flight), the
+margins of the stack and of each upper configuration, and the margin at the angles of attack the boost and the
+upper stage reach in the sample's wind (checks.py's ``margin_in_wind``).
+"""
+from __future__ import annotations
+
+import math
+
+from .dispersion import DispersionOptions, Lumped, ScaledDrag, Uncertainties, draw, grounded, results, sample_launch
+
+
+def run_chunk(stack, launch, u: Uncertainties, items: list[int], options: DispersionOptions) -> list[dict]:
+    """Rows ``{"sample": i, inputs…, results…}`` (or ``error``) for the sample numbers ``items`` of the staged
+    flight's pieces ``stack`` (phases, dropped stages, events)."""
+    from ..flight import drag as drag_mod
+    phases, dropped, events = stack
+    pieces = [*phases, *dropped]
+    lumped = [Lumped(r) for r in pieces]
+    drags = [drag_mod.build(r) for r in pieces]   # from the outlines alone: the same for every sample
+    return [_sample_row(lumped, drags, len(phases), events, launch, u, i, options) for i in items]
+
+
+def _sample_row(lumped, drags, n_phases: int, events, launch, u: Uncertainties, i: int,
+                options: DispersionOptions) -> dict:
+    from ..flight.staging import fly_staged
+    from .rows import failure
+
+    given = draw(u, options.seed, i)
+    row = {"sample": i, **given}
+    try:
+        # a spent stage falls as built (its mass by the factor): the --cg shift is the flying configurations'
+        pieces = [piece.sample(given["mass_factor"], given["cg_shift"] if k < n_phases else 0.0,
+                               given["impulse_factor"]) for k, piece in enumerate(lumped)]
+        drag_of = {id(r): ScaledDrag(d, given["cd_factor"]) for r, d in zip(pieces, drags)}   # by identity
+        phases, dropped = pieces[:n_phases], pieces[n_phases:]
+        try:
+            staged = fly_staged(phases, dropped, events, sample_launch(launch, given), lambda r: drag_of[id(r)])
+        except ValueError as exc:   # it never leaves the rail: no flight, but analyze's checks say it is no-go
+            row.update(grounded(phases[0], options), error=str(exc))
+            return row
+        result = _assess(phases, staged, options)
+    except Exception as exc:   # noqa: BLE001 — the dispersion goes on; rows.failure marks our own bugs as such
+        row["error"] = failure(exc)
+        return row
+    in_wind = next((c for c in result.checks if c.name == "margin_in_wind"), None)
+    wind_margin = math.nan if in_wind is None else -math.inf if in_wind.number is None else in_wind.number
+    alpha_max = max([staged.flight.dynamics.alpha_max, *(p.alpha_max for p in staged.phases)])
+    row.update(results(result, staged.flight, wind_margin, alpha_max))
+    return row
+
+
+def _assess(phases, staged, c: DispersionOptions):
+    """As ``analyze --wind`` of a staged design: the stack's analysis with its max-Mach flight on its booster (in
+    the site's still air, as analyze's), the checks with the staged flight in the wind (its recovery, its spent
+    stages, its margin in the wind), and each upper configuration's margin (``phases[n − k]``: stages 1…k)."""
+    from ..analysis import analyze
+    from ..checks import assess
+    from ..flight.max_mach import add_max_mach
+    from ..flight.vehicle import vehicle_of
+    from ..stability import Thresholds
+    from .assess import with_upper_stages
+
+    n = len(phases)
+    result = analyze(phases[0], mach=c.mach, thresholds=Thresholds(0.0, c.min_margin, c.max_margin))
+    vehicle = vehicle_of(phases[0], c.atmosphere)
+    result = add_max_mach(result, c.rail_length, vehicle=vehicle)
+    result = assess(result, rail_length=c.rail_length, staged=staged, vehicle=vehicle)
+    return with_upper_stages(result, n, lambda k: phases[n - k], c)
