@@ -72,6 +72,7 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
                          f"none, and a dispersion needs one: add {rocket.where_a_motor_goes}")   # as fly says it
     refused(path, no_flight(rocket))   # its mass or a part missing: each sample would fly another rocket
     stack = _stack(design)   # flown as one rocket a staged design would climb on its booster alone
+    upper = stack and (stack[2][0]["name"] or "stage 1")   # its last upper stage, whose flight the rows give
     rail = rail_length(rail_text, rocket.length_unit) if rail_text else None
     # in the design's [launch] conditions, its site's air too
     launch = launch_from(path, {"rail_length": rail, "turbulence": _turbulence(turbulence_text)})
@@ -99,9 +100,9 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
         write_table(output, rows, names, document)
     if plot_path:
         from ..present.dispersion_plot import dispersion_plot
-        dispersion_plot(rows, facts, plot_path, min_margin, title=f"{rocket.name}: {flights(count)}")
-    click.echo(to_json(document) if as_json else summary_text(facts, u, launch, rocket, bare, warnings,
-                                                                   stack and (stack[2][0]["name"] or "stage 1")))
+        dispersion_plot(rows, facts, plot_path, min_margin, title=f"{rocket.name}: {flights(count)}"
+                        + (f", flown staged (the landing and apogee of '{upper}')" if upper else ""))
+    click.echo(to_json(document) if as_json else summary_text(facts, u, launch, rocket, bare, warnings, upper))
     if output or plot_path:
         click.echo(f"wrote {' and '.join(p for p in (output, plot_path) if p)}", err=True)
     exit_on_bugs(rows)
