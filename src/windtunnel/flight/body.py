@@ -31,6 +31,7 @@ from ..aero.barrowman import barrowman
 from .drag import MAX_MACH, axial_factor
 from ..model import Rocket
 from .atmosphere import G0
+from .motor_curve import thrust_and_mass
 from .vehicle import Vehicle
 
 ALPHA_POINTS = 721          # CN(α) table over 0–180° (0.25° apart)
@@ -48,6 +49,7 @@ class DragTable:
 
     def __init__(self, cd):
         self.cd, self.values = cd, {}
+        self.cells: dict = {}    # (i, j) → the cell's four corners: one look-up a call
 
     def _at(self, i: int, j: int) -> float:
         value = self.values.get((i, j))
@@ -55,12 +57,18 @@ class DragTable:
             value = self.values[(i, j)] = self.cd(i * self.MACH_STEP, 10.0 ** (j * self.LOG_RE_STEP))
         return value
 
+    def cell(self, i: int, j: int) -> tuple[float, float, float, float]:
+        """The C_D at the corners (i, j), (i + 1, j), (i, j + 1), (i + 1, j + 1) of a cell, kept."""
+        corners = self.cells[(i, j)] = (self._at(i, j), self._at(i + 1, j), self._at(i, j + 1),
+                                        self._at(i + 1, j + 1))
+        return corners
+
     def __call__(self, mach: float, reynolds: float) -> float:
         x = mach / self.MACH_STEP
         y = math.log10(reynolds if reynolds > 1.0 else 1.0) / self.LOG_RE_STEP
         i, j = int(x), int(y)
         wx, wy = x - i, y - j
-        c00, c10, c01, c11 = self._at(i, j), self._at(i + 1, j), self._at(i, j + 1), self._at(i + 1, j + 1)
+        c00, c10, c01, c11 = self.cells.get((i, j)) or self.cell(i, j)
         return c00 + wx * (c10 - c00) + wy * (c01 - c00 + wx * (c11 - c01 - c10 + c00))
 
 
@@ -213,6 +221,7 @@ class RigidBody:
         self.k2_m = (motor.diameter / 2) ** 2 / 4 + motor.length ** 2 / 12
         self.x_nozzle = rocket.motor.x_aft
         self.mdot_per_newton = v.propellant / v.impulse if v.impulse > 0 else 0.0
+        self.thrust_and_mass = thrust_and_mass(v)   # (v.thrust(t), v.mass(t))
         self._burnt = None
         self._burnt = self.mass_properties(v.burn_time)
         self.free = self._make_free()
@@ -221,7 +230,7 @@ class RigidBody:
         """(mass, CG, pitch inertia about the CG) at ``t``: ``mass.at_time`` in closed form."""
         if t >= self.v.burn_time and self._burnt is not None:
             return self._burnt
-        m = self.v.mass(t)
+        m = self.thrust_and_mass(t)[1]
         mm = m - self.m_s
         cg = (self.m_s * self.x_s + mm * self.x_m) / m
         inertia = (self.i_s + self.m_s * (self.x_s - cg) ** 2 + mm * self.k2_m + mm * (self.x_m - cg) ** 2)
@@ -244,18 +253,25 @@ class RigidBody:
         """ds/dt in free flight, as a closure over the rocket's constants (the integrator's inner loop: local
         names instead of attribute look-ups make it a third faster)."""
         v, wind, air, body = self.v, self.wind, self.air, self
-        thrust, cd, area, length, burn = v.thrust, DragTable(v.cd), v.area, v.length, v.burn_time
+        thrust_mass, cd, area, length, burn = self.thrust_and_mass, DragTable(v.cd), v.area, v.length, v.burn_time
         nf = self.normal
         (cn_body, mom_body), (cn_lift, mom_lift), step, last_index = nf.body, nf.lifting, nf.step, ALPHA_POINTS - 2
         (b0, b1, b2), (f0, f1, f2), ratio = nf.sums_body, nf.sums_lifting, nf.ratio
         m2_step, x_top, i_top = MACH_GRID_M2[1], (len(MACH_GRID_M2) - 1) * 1.0, len(MACH_GRID_M2) - 2
         x_nozzle, mdot_per_newton = self.x_nozzle, self.mdot_per_newton
-        mass_properties, calm, wind_at = self.mass_properties, wind.speed == 0.0, wind.at
+        m_s, x_s, i_s, x_m, k2_m, burnt = self.m_s, self.x_s, self.i_s, self.x_m, self.k2_m, self._burnt
+        calm, wind_at = wind.speed == 0.0, wind.at
         acos, sqrt = math.acos, math.sqrt
 
         def free(t: float, s) -> list:
             x, y, z, vx, vy, vz, ux, uy, uz, wx, wy, wz = s
-            m, cg, inertia = mass_properties(t)
+            if t < burn:   # mass_properties(t), written out
+                f, m = thrust_mass(t)
+                mm = m - m_s
+                cg = (m_s * x_s + mm * x_m) / m
+                inertia = (i_s + m_s * (x_s - cg) ** 2 + mm * k2_m + mm * (x_m - cg) ** 2)
+            else:
+                m, cg, inertia = burnt
             if calm:
                 rx, ry, rz = vx, vy, vz
             else:
@@ -304,7 +320,6 @@ class RigidBody:
             else:
                 body.last = (0.0, 0.0, a)
             if t < burn:
-                f = thrust(t)
                 c2 += mdot_per_newton * f * (x_nozzle - cg) ** 2      # jet damping ṁ (x_nozzle − x_cg)²
                 fx += f * ux
                 fy += f * uy
@@ -332,8 +347,7 @@ class RigidBody:
         """ds/dt on the rail along (ux, uy, uz): only the along-rail forces act; held on the pad until T > W."""
         v = self.v
         speed_along = s[3] * ux + s[4] * uy + s[5] * uz
-        m = v.mass(t)
-        f = v.thrust(t)
+        f, m = self.thrust_and_mass(t)
         gx, gy, gz = self.wind.at(s[2], t)
         rx, ry, rz = s[3] - gx, s[4] - gy, s[5] - gz
         speed = math.sqrt(rx * rx + ry * ry + rz * rz)
@@ -354,7 +368,7 @@ class RigidBody:
     def descent(self, t: float, s, cds: float) -> list:
         """ds/dt of a point mass under its recovery device (C_D·S = ``cds``; 0: the rocket's own drag)."""
         v = self.v
-        m = v.mass(t)
+        m = self.thrust_and_mass(t)[1]
         gx, gy, gz = self.wind.mean(s[2])      # the gusts average out over a descent of a minute or more
         rx, ry, rz = s[3] - gx, s[4] - gy, s[5] - gz
         speed = math.sqrt(rx * rx + ry * ry + rz * rz)

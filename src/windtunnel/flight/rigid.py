@@ -72,22 +72,88 @@ RTOL = 1e-5
 
 
 def _dp45(fn, t, s, h, k1):
-    """One Dormand–Prince step: (new state, its derivative, scaled error norm ≤ 1 to accept)."""
+    """One Dormand–Prince step: (new state, its derivative, scaled error norm ≤ 1 to accept).
+
+    Written out over the 12 named components (a loop over them costs more than an evaluation of ``fn``): each
+    component's expression is the tableau's sum in its order, y + h (a_1 k1 + a_2 k2 + …)."""
     (a21,), (a31, a32), (a41, a42, a43), (a51, a52, a53, a54), (a61, a62, a63, a64, a65) = _DP_A
     c2, c3, c4, c5, c6 = _DP_C
-    k2 = fn(t + c2 * h, [y + h * a21 * p for y, p in zip(s, k1)])
-    k3 = fn(t + c3 * h, [y + h * (a31 * p + a32 * q) for y, p, q in zip(s, k1, k2)])
-    k4 = fn(t + c4 * h, [y + h * (a41 * p + a42 * q + a43 * r) for y, p, q, r in zip(s, k1, k2, k3)])
-    k5 = fn(t + c5 * h, [y + h * (a51 * p + a52 * q + a53 * r + a54 * u)
-                         for y, p, q, r, u in zip(s, k1, k2, k3, k4)])
-    k6 = fn(t + c6 * h, [y + h * (a61 * p + a62 * q + a63 * r + a64 * u + a65 * w)
-                         for y, p, q, r, u, w in zip(s, k1, k2, k3, k4, k5)])
     b1, _, b3, b4, b5, b6 = _DP_B
-    new = [y + h * (b1 * p + b3 * r + b4 * u + b5 * w + b6 * x) for y, p, r, u, w, x in zip(s, k1, k3, k4, k5, k6)]
-    k7 = fn(t + h, new)
     e1, _, e3, e4, e5, e6, e7 = _DP_E
-    err = max([abs(h * (e1 * p + e3 * r + e4 * u + e5 * w + e6 * x + e7 * z)) / (tol + RTOL * abs(n))
-               for p, r, u, w, x, z, n, tol in zip(k1, k3, k4, k5, k6, k7, new, _ATOL)])
+    tp, tv, tu, tw = _ATOL[0], _ATOL[3], _ATOL[6], _ATOL[9]   # position, velocity, axis, rotation
+    y0, y1, y2, y3, y4, y5, y6, y7, y8, y9, y10, y11 = s
+    p0, p1, p2, p3, p4, p5, p6, p7, p8, p9, p10, p11 = k1
+    h21 = h * a21   # (h a21) p as h * a21 * p is evaluated
+    k2 = fn(t + c2 * h, [y0 + h21 * p0, y1 + h21 * p1, y2 + h21 * p2, y3 + h21 * p3, y4 + h21 * p4, y5 + h21 * p5,
+                         y6 + h21 * p6, y7 + h21 * p7, y8 + h21 * p8, y9 + h21 * p9, y10 + h21 * p10, y11 + h21 * p11])
+    q0, q1, q2, q3, q4, q5, q6, q7, q8, q9, q10, q11 = k2
+    k3 = fn(t + c3 * h, [y0 + h * (a31 * p0 + a32 * q0), y1 + h * (a31 * p1 + a32 * q1), y2 + h * (a31 * p2 + a32 * q2),
+                         y3 + h * (a31 * p3 + a32 * q3), y4 + h * (a31 * p4 + a32 * q4), y5 + h * (a31 * p5 + a32 * q5),
+                         y6 + h * (a31 * p6 + a32 * q6), y7 + h * (a31 * p7 + a32 * q7), y8 + h * (a31 * p8 + a32 * q8),
+                         y9 + h * (a31 * p9 + a32 * q9), y10 + h * (a31 * p10 + a32 * q10),
+                         y11 + h * (a31 * p11 + a32 * q11)])
+    r0, r1, r2, r3, r4, r5, r6, r7, r8, r9, r10, r11 = k3
+    k4 = fn(t + c4 * h, [y0 + h * (a41 * p0 + a42 * q0 + a43 * r0), y1 + h * (a41 * p1 + a42 * q1 + a43 * r1),
+                         y2 + h * (a41 * p2 + a42 * q2 + a43 * r2), y3 + h * (a41 * p3 + a42 * q3 + a43 * r3),
+                         y4 + h * (a41 * p4 + a42 * q4 + a43 * r4), y5 + h * (a41 * p5 + a42 * q5 + a43 * r5),
+                         y6 + h * (a41 * p6 + a42 * q6 + a43 * r6), y7 + h * (a41 * p7 + a42 * q7 + a43 * r7),
+                         y8 + h * (a41 * p8 + a42 * q8 + a43 * r8), y9 + h * (a41 * p9 + a42 * q9 + a43 * r9),
+                         y10 + h * (a41 * p10 + a42 * q10 + a43 * r10), y11 + h * (a41 * p11 + a42 * q11 + a43 * r11)])
+    u0, u1, u2, u3, u4, u5, u6, u7, u8, u9, u10, u11 = k4
+    k5 = fn(t + c5 * h, [y0 + h * (a51 * p0 + a52 * q0 + a53 * r0 + a54 * u0),
+                         y1 + h * (a51 * p1 + a52 * q1 + a53 * r1 + a54 * u1),
+                         y2 + h * (a51 * p2 + a52 * q2 + a53 * r2 + a54 * u2),
+                         y3 + h * (a51 * p3 + a52 * q3 + a53 * r3 + a54 * u3),
+                         y4 + h * (a51 * p4 + a52 * q4 + a53 * r4 + a54 * u4),
+                         y5 + h * (a51 * p5 + a52 * q5 + a53 * r5 + a54 * u5),
+                         y6 + h * (a51 * p6 + a52 * q6 + a53 * r6 + a54 * u6),
+                         y7 + h * (a51 * p7 + a52 * q7 + a53 * r7 + a54 * u7),
+                         y8 + h * (a51 * p8 + a52 * q8 + a53 * r8 + a54 * u8),
+                         y9 + h * (a51 * p9 + a52 * q9 + a53 * r9 + a54 * u9),
+                         y10 + h * (a51 * p10 + a52 * q10 + a53 * r10 + a54 * u10),
+                         y11 + h * (a51 * p11 + a52 * q11 + a53 * r11 + a54 * u11)])
+    w0, w1, w2, w3, w4, w5, w6, w7, w8, w9, w10, w11 = k5
+    k6 = fn(t + c6 * h, [y0 + h * (a61 * p0 + a62 * q0 + a63 * r0 + a64 * u0 + a65 * w0),
+                         y1 + h * (a61 * p1 + a62 * q1 + a63 * r1 + a64 * u1 + a65 * w1),
+                         y2 + h * (a61 * p2 + a62 * q2 + a63 * r2 + a64 * u2 + a65 * w2),
+                         y3 + h * (a61 * p3 + a62 * q3 + a63 * r3 + a64 * u3 + a65 * w3),
+                         y4 + h * (a61 * p4 + a62 * q4 + a63 * r4 + a64 * u4 + a65 * w4),
+                         y5 + h * (a61 * p5 + a62 * q5 + a63 * r5 + a64 * u5 + a65 * w5),
+                         y6 + h * (a61 * p6 + a62 * q6 + a63 * r6 + a64 * u6 + a65 * w6),
+                         y7 + h * (a61 * p7 + a62 * q7 + a63 * r7 + a64 * u7 + a65 * w7),
+                         y8 + h * (a61 * p8 + a62 * q8 + a63 * r8 + a64 * u8 + a65 * w8),
+                         y9 + h * (a61 * p9 + a62 * q9 + a63 * r9 + a64 * u9 + a65 * w9),
+                         y10 + h * (a61 * p10 + a62 * q10 + a63 * r10 + a64 * u10 + a65 * w10),
+                         y11 + h * (a61 * p11 + a62 * q11 + a63 * r11 + a64 * u11 + a65 * w11)])
+    x0, x1, x2, x3, x4, x5, x6, x7, x8, x9, x10, x11 = k6
+    new = [y0 + h * (b1 * p0 + b3 * r0 + b4 * u0 + b5 * w0 + b6 * x0),
+           y1 + h * (b1 * p1 + b3 * r1 + b4 * u1 + b5 * w1 + b6 * x1),
+           y2 + h * (b1 * p2 + b3 * r2 + b4 * u2 + b5 * w2 + b6 * x2),
+           y3 + h * (b1 * p3 + b3 * r3 + b4 * u3 + b5 * w3 + b6 * x3),
+           y4 + h * (b1 * p4 + b3 * r4 + b4 * u4 + b5 * w4 + b6 * x4),
+           y5 + h * (b1 * p5 + b3 * r5 + b4 * u5 + b5 * w5 + b6 * x5),
+           y6 + h * (b1 * p6 + b3 * r6 + b4 * u6 + b5 * w6 + b6 * x6),
+           y7 + h * (b1 * p7 + b3 * r7 + b4 * u7 + b5 * w7 + b6 * x7),
+           y8 + h * (b1 * p8 + b3 * r8 + b4 * u8 + b5 * w8 + b6 * x8),
+           y9 + h * (b1 * p9 + b3 * r9 + b4 * u9 + b5 * w9 + b6 * x9),
+           y10 + h * (b1 * p10 + b3 * r10 + b4 * u10 + b5 * w10 + b6 * x10),
+           y11 + h * (b1 * p11 + b3 * r11 + b4 * u11 + b5 * w11 + b6 * x11)]
+    k7 = fn(t + h, new)
+    z0, z1, z2, z3, z4, z5, z6, z7, z8, z9, z10, z11 = k7
+    n0, n1, n2, n3, n4, n5, n6, n7, n8, n9, n10, n11 = new
+    err = max(abs(h * (e1 * p0 + e3 * r0 + e4 * u0 + e5 * w0 + e6 * x0 + e7 * z0)) / (tp + RTOL * abs(n0)),
+              abs(h * (e1 * p1 + e3 * r1 + e4 * u1 + e5 * w1 + e6 * x1 + e7 * z1)) / (tp + RTOL * abs(n1)),
+              abs(h * (e1 * p2 + e3 * r2 + e4 * u2 + e5 * w2 + e6 * x2 + e7 * z2)) / (tp + RTOL * abs(n2)),
+              abs(h * (e1 * p3 + e3 * r3 + e4 * u3 + e5 * w3 + e6 * x3 + e7 * z3)) / (tv + RTOL * abs(n3)),
+              abs(h * (e1 * p4 + e3 * r4 + e4 * u4 + e5 * w4 + e6 * x4 + e7 * z4)) / (tv + RTOL * abs(n4)),
+              abs(h * (e1 * p5 + e3 * r5 + e4 * u5 + e5 * w5 + e6 * x5 + e7 * z5)) / (tv + RTOL * abs(n5)),
+              abs(h * (e1 * p6 + e3 * r6 + e4 * u6 + e5 * w6 + e6 * x6 + e7 * z6)) / (tu + RTOL * abs(n6)),
+              abs(h * (e1 * p7 + e3 * r7 + e4 * u7 + e5 * w7 + e6 * x7 + e7 * z7)) / (tu + RTOL * abs(n7)),
+              abs(h * (e1 * p8 + e3 * r8 + e4 * u8 + e5 * w8 + e6 * x8 + e7 * z8)) / (tu + RTOL * abs(n8)),
+              abs(h * (e1 * p9 + e3 * r9 + e4 * u9 + e5 * w9 + e6 * x9 + e7 * z9)) / (tw + RTOL * abs(n9)),
+              abs(h * (e1 * p10 + e3 * r10 + e4 * u10 + e5 * w10 + e6 * x10 + e7 * z10)) / (tw + RTOL * abs(n10)),
+              abs(h * (e1 * p11 + e3 * r11 + e4 * u11 + e5 * w11 + e6 * x11 + e7 * z11)) / (tw + RTOL * abs(n11)))
+
     return new, k7, err
 
 
@@ -269,7 +335,7 @@ class RigidFlight:
         (altitude, C_D·S, delay): the main of a dual deploy, opening ``delay`` s (OpenRocket's deployDelay) after
         it falls through that altitude."""
         body = self.body
-        weight = self.v.mass(t) * 9.80665
+        weight = body.thrust_and_mass(t)[1] * 9.80665
         opens = math.inf   # when the main opens, once it has fallen through its altitude
         if main is not None and s[2] <= main[0]:   # already below it: its event is now
             opens = t + main[2]
