@@ -205,6 +205,24 @@ def _tables(rocket: Rocket, mach: float) -> NormalForce:
 _normal_force_tables = functools.lru_cache(maxsize=16)(_tables)
 
 
+@functools.lru_cache(maxsize=16)
+def _kept_drag_table(drag) -> DragTable:
+    return DragTable(drag.cd)
+
+
+def drag_table(v: Vehicle) -> DragTable:
+    """The drag table of ``v``'s drag model, shared by the flights of every equal model (C_D(M, Re) is a pure
+    function of the model's value): a staged flight's spent stage is flown twice, a sweep's variants share a
+    booster. A model that cannot be hashed, or a vehicle whose C_D is not its model's, has its own."""
+    drag = getattr(v, "drag", None)
+    if drag is not None and v.cd == drag.cd:
+        try:
+            return _kept_drag_table(drag)
+        except TypeError:
+            pass
+    return DragTable(v.cd)
+
+
 class RigidBody:
     """Plain-float forces and moments of a rocket in the air: the rigid integrator's inner loop."""
 
@@ -251,9 +269,13 @@ class RigidBody:
 
     def _make_free(self):
         """ds/dt in free flight, as a closure over the rocket's constants (the integrator's inner loop: local
-        names instead of attribute look-ups make it a third faster)."""
+        names instead of attribute look-ups make it a third faster; the air and drag tables' look-ups written out,
+        the same operations as ``AirTable.__call__`` and ``DragTable.__call__``)."""
         v, wind, air, body = self.v, self.wind, self.air, self
-        thrust_mass, cd, area, length, burn = self.thrust_and_mass, DragTable(v.cd), v.area, v.length, v.burn_time
+        thrust_mass, area, length, burn = self.thrust_and_mass, v.area, v.length, v.burn_time
+        drag = drag_table(v)
+        cells, drag_cell, mach_step, re_step = drag.cells, drag.cell, drag.MACH_STEP, drag.LOG_RE_STEP
+        rows, air_top, air_bottom, air_step = air.rows, AIR_TOP - AIR_STEP, AIR_BOTTOM, AIR_STEP
         nf = self.normal
         (cn_body, mom_body), (cn_lift, mom_lift), step, last_index = nf.body, nf.lifting, nf.step, ALPHA_POINTS - 2
         (b0, b1, b2), (f0, f1, f2), ratio = nf.sums_body, nf.sums_lifting, nf.ratio
@@ -261,7 +283,7 @@ class RigidBody:
         x_nozzle, mdot_per_newton = self.x_nozzle, self.mdot_per_newton
         m_s, x_s, i_s, x_m, k2_m, burnt = self.m_s, self.x_s, self.i_s, self.x_m, self.k2_m, self._burnt
         calm, wind_at = wind.speed == 0.0, wind.at
-        acos, sqrt = math.acos, math.sqrt
+        acos, sqrt, log10 = math.acos, math.sqrt, math.log10
 
         def free(t: float, s) -> list:
             x, y, z, vx, vy, vz, ux, uy, uz, wx, wy, wz = s
@@ -278,10 +300,22 @@ class RigidBody:
                 gx, gy, gz = wind_at(z, t)
                 rx, ry, rz = vx - gx, vy - gy, vz - gz
             speed = sqrt(rx * rx + ry * ry + rz * rz)
-            rho, a, nu = air(z)
+            if z >= air_top:   # air(z): above the table, the atmosphere itself
+                rho, a, nu = air(z)
+            else:
+                xa = ((air_bottom if air_bottom > z else z) - air_bottom) / air_step
+                ia = int(xa)
+                if ia + 1 >= len(rows):   # past the rows so far: air(z) extends them
+                    rho, a, nu = air(z)
+                else:
+                    wa = xa - ia
+                    r0, r1 = rows[ia], rows[ia + 1]
+                    rho, a, nu = (r0[0] + wa * (r1[0] - r0[0]), r0[1] + wa * (r1[1] - r0[1]),
+                                  r0[2] + wa * (r1[2] - r0[2]))
             fx = fy = fz = mx = my = mz = c2 = 0.0
             if speed > 1e-9:
-                qa = 0.5 * rho * speed * speed * area
+                half_rho_v = 0.5 * rho * speed
+                qa = half_rho_v * speed * area
                 cos_a = (rx * ux + ry * uy + rz * uz) / speed
                 cos_a = 1.0 if cos_a > 1.0 else -1.0 if cos_a < -1.0 else cos_a
                 alpha = acos(cos_a)
@@ -302,7 +336,14 @@ class RigidBody:
                         + r * (cn_lift[i] + w * (cn_lift[i + 1] - cn_lift[i])))
                 mom_s = (mom_body[i] + w * (mom_body[i + 1] - mom_body[i])
                          + r * (mom_lift[i] + w * (mom_lift[i + 1] - mom_lift[i])))
-                axial = -qa * cd(mach, speed * length / nu) * axial_factor(alpha)
+                reynolds = speed * length / nu                      # cd(mach, reynolds) of the drag table
+                xd = mach / mach_step
+                yd = log10(reynolds if reynolds > 1.0 else 1.0) / re_step
+                id_, jd = int(xd), int(yd)
+                wxd, wyd = xd - id_, yd - jd
+                c00, c10, c01, c11 = cells.get((id_, jd)) or drag_cell(id_, jd)
+                cd = c00 + wxd * (c10 - c00) + wyd * (c01 - c00 + wxd * (c11 - c01 - c10 + c00))
+                axial = -qa * cd * axial_factor(alpha)
                 # normal force −qA (CN/sin α) v_⊥/V, v_⊥ = v_rel − (v_rel·u) u
                 along = speed * cos_a
                 kn = -qa * cn_s / speed
@@ -315,7 +356,7 @@ class RigidBody:
                 my = km * (uz * rx - ux * rz)
                 mz = km * (ux * ry - uy * rx)
                 # aerodynamic pitch damping ½ρVA Σ CNα_i (x_i − x_cg)² (Mandell et al.)
-                c2 = 0.5 * rho * speed * area * (b2 + r * f2 - 2 * cg * (b1 + r * f1) + cg * cg * (b0 + r * f0))
+                c2 = half_rho_v * area * (b2 + r * f2 - 2 * cg * (b1 + r * f1) + cg * cg * (b0 + r * f0))
                 body.last = (alpha, speed, a)
             else:
                 body.last = (0.0, 0.0, a)

@@ -17,6 +17,7 @@ or rail button clears the rail's top end (OpenRocket's effective rod length), wi
 from __future__ import annotations
 
 import math
+from bisect import bisect_right
 
 import numpy as np
 
@@ -52,11 +53,29 @@ def _descent_step(s, k1, wind) -> float:
 
 
 def _rk4(fn, t, s, h, k1):
-    k2 = fn(t + 0.5 * h, [a + 0.5 * h * b for a, b in zip(s, k1)])
-    k3 = fn(t + 0.5 * h, [a + 0.5 * h * b for a, b in zip(s, k2)])
-    k4 = fn(t + h, [a + h * b for a, b in zip(s, k3)])
+    """One classical Runge–Kutta step, written out over the 12 components as ``_dp45``."""
+    half = 0.5 * h   # (0.5 h) k as 0.5 * h * k is evaluated
+    y0, y1, y2, y3, y4, y5, y6, y7, y8, y9, y10, y11 = s
+    p0, p1, p2, p3, p4, p5, p6, p7, p8, p9, p10, p11 = k1
+    k2 = fn(t + half, [y0 + half * p0, y1 + half * p1, y2 + half * p2, y3 + half * p3, y4 + half * p4, y5 + half * p5,
+                       y6 + half * p6, y7 + half * p7, y8 + half * p8, y9 + half * p9, y10 + half * p10,
+                       y11 + half * p11])
+    q0, q1, q2, q3, q4, q5, q6, q7, q8, q9, q10, q11 = k2
+    k3 = fn(t + half, [y0 + half * q0, y1 + half * q1, y2 + half * q2, y3 + half * q3, y4 + half * q4, y5 + half * q5,
+                       y6 + half * q6, y7 + half * q7, y8 + half * q8, y9 + half * q9, y10 + half * q10,
+                       y11 + half * q11])
+    r0, r1, r2, r3, r4, r5, r6, r7, r8, r9, r10, r11 = k3
+    k4 = fn(t + h, [y0 + h * r0, y1 + h * r1, y2 + h * r2, y3 + h * r3, y4 + h * r4, y5 + h * r5, y6 + h * r6,
+                    y7 + h * r7, y8 + h * r8, y9 + h * r9, y10 + h * r10, y11 + h * r11])
+    u0, u1, u2, u3, u4, u5, u6, u7, u8, u9, u10, u11 = k4
     h6 = h / 6.0
-    return [a + h6 * (b + 2.0 * (c + d) + e) for a, b, c, d, e in zip(s, k1, k2, k3, k4)]
+    return [y0 + h6 * (p0 + 2.0 * (q0 + r0) + u0), y1 + h6 * (p1 + 2.0 * (q1 + r1) + u1),
+            y2 + h6 * (p2 + 2.0 * (q2 + r2) + u2), y3 + h6 * (p3 + 2.0 * (q3 + r3) + u3),
+            y4 + h6 * (p4 + 2.0 * (q4 + r4) + u4), y5 + h6 * (p5 + 2.0 * (q5 + r5) + u5),
+            y6 + h6 * (p6 + 2.0 * (q6 + r6) + u6), y7 + h6 * (p7 + 2.0 * (q7 + r7) + u7),
+            y8 + h6 * (p8 + 2.0 * (q8 + r8) + u8), y9 + h6 * (p9 + 2.0 * (q9 + r9) + u9),
+            y10 + h6 * (p10 + 2.0 * (q10 + r10) + u10), y11 + h6 * (p11 + 2.0 * (q11 + r11) + u11)]
+
 
 
 # Dormand & Prince (1980) 5(4) tableau; the 5th-order solution is propagated, FSAL.
@@ -230,10 +249,9 @@ class RigidFlight:
                 axial_acceleration(s, k, along_path))
 
     def _next_knot(self, t):
-        for tk in self.knots:
-            if tk > t + 1e-12:
-                return tk
-        return math.inf
+        """The first thrust-curve point after ``t`` (inf: none)."""
+        i = bisect_right(self.knots, t + 1e-12)
+        return self.knots[i] if i < len(self.knots) else math.inf
 
     # --- phases ----------------------------------------------------------------------------------------
     def rail(self, rec):
@@ -260,8 +278,9 @@ class RigidFlight:
                 return None
         return None
 
-    def free(self, rec, t, s, stop: float, events: dict, want_apogee=True):
-        """Free flight from (t, s) until ``stop``, apogee (if wanted) or landing: (t, s, what ended it).
+    def free(self, rec, t, s, stop: float, events: dict, want_apogee=True, until: float = math.inf):
+        """Free flight from (t, s) until ``stop``, apogee (if wanted) or landing: (t, s, what ended it); or at its
+        first sample at or past ``until`` ("until": the steps are those of the flight on, not shortened to it).
 
         Dormand–Prince 5(4) with error control: where nothing oscillates the step grows to what the
         translation needs (and the stability limit of the pitch motion); a gust or a tumble shortens it.
@@ -274,6 +293,8 @@ class RigidFlight:
             self._sample(rec, t, s, k1)
             if t >= stop - 1e-12:
                 return t, s, "stop"
+            if t >= until:
+                return t, s, "until"
             h_cap = min(COAST_STEP if t >= burn else BURN_STEP, self._next_knot(t) - t, stop - t)
             while True:
                 step = min(h, h_cap)
@@ -300,8 +321,10 @@ class RigidFlight:
             if t > MAX_DESCENT + burn:
                 raise ValueError(f"the rocket had not landed {MAX_DESCENT:.0f} s after launch")
 
-    def ascent(self):
-        """Rail, burn and coast to the ballistic apogee (or landing): (segments, events, (t, state) at the end)."""
+    def ascent(self, until: float = math.inf):
+        """Rail, burn and coast to the ballistic apogee (or landing): (segments, events, (t, state) at the end).
+        ``until``: the coast ends at its first sample at or past it (a stack separating then, whose flight on is
+        not read; nor kept), unless it peaks or lands before."""
         if self._ascent is not None:
             return self._ascent
         rec = Recorder()
@@ -325,10 +348,12 @@ class RigidFlight:
             events["burnout"] = (t, np.array(s[:6]))
             why = "stop"
         if why == "stop":
-            t, s, why = self.free(rec, t, s, t + MAX_DESCENT, events)
+            t, s, why = self.free(rec, t, s, t + MAX_DESCENT, events, until=until)
         rec.close(False)
-        self._ascent = (rec.segments, events, (t, s))
-        return self._ascent
+        flown = (rec.segments, events, (t, s))
+        if why != "until":
+            self._ascent = flown
+        return flown
 
     def descent(self, rec, t, s, cds: float, events: dict, main=None):
         """Point mass under the recovery device (or the rocket's own drag) from (t, s) to the ground; ``main``

@@ -142,16 +142,22 @@ def fly_staged(phases, dropped, events, launch: Launch, drag_for, eject: str | N
                              "configuration: a staged flight needs one in every stage")
         v = Vehicle(rocket, drag_for(rocket), launch.atmosphere, structure_mass(rocket))
         body = RigidFlight(rocket, v, launch, start)
-        segments, evs, _ = body.ascent()
         ejection_delay = rocket.motor.delay
-        t_ign = _time_of(*upper["ignition"], v.burn_time, ejection_delay, None,
-                         f"the {upper['name']} motor's ignition")
-        t_sep = _time_of(*lower["separation"], v.burn_time, ejection_delay, t_ign,
-                         f"the {lower['name']} separation")
+        try:
+            t_ign = _time_of(*upper["ignition"], v.burn_time, ejection_delay, None,
+                             f"the {upper['name']} motor's ignition")
+            t_sep = _time_of(*lower["separation"], v.burn_time, ejection_delay, t_ign,
+                             f"the {lower['name']} separation")
+        except ValueError:
+            body.ascent()   # the ascent's own refusal (it never leaves the rail) is said first
+            raise
+        # The stack is flown to its separation (the first sample past it): what it would fly on is never read.
+        segments, evs, _ = body.ascent(until=t_sep)
         if t_sep > t_ign + 1e-9:
             raise ValueError(f"the {lower['name']} separates {t_sep - t_ign:.2f} s after the {upper['name']} motor "
                              "ignites: an upper motor firing inside the stack is not flown")
-        top = (evs.get("apogee") or evs["landing"])[0]
+        peak = evs.get("apogee") or evs.get("landing")   # none: flown past the separation, so it peaks after it
+        top = peak[0] if peak is not None else t_sep
         if t_sep > top:
             waits = (upper["ignition"][0] in ("ejection", "automatic") and ejection_delay
                      and t_ign > v.burn_time + upper["ignition"][1])
