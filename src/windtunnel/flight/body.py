@@ -72,19 +72,36 @@ class DragTable:
         return c00 + wx * (c10 - c00) + wy * (c01 - c00 + wx * (c11 - c01 - c10 + c00))
 
 
+FIRST_TOP = 3000.0   # m, the rows every table starts with
+
+
+def _rows(atmosphere, start: int, top: float) -> list:
+    """``AirTable``'s rows from the ``start``-th to the first past ``top``."""
+    top = min(top, AIR_TOP)
+    n = int((top - AIR_BOTTOM) / AIR_STEP) + 2
+    heights = AIR_BOTTOM + AIR_STEP * np.arange(start, n)
+    return list(zip(*(column.tolist() for column in atmosphere.fast_array(heights))))
+
+
+@functools.lru_cache(maxsize=8)
+def _first_rows(atmosphere) -> tuple:
+    """The rows to ``FIRST_TOP`` of an atmosphere (a value), worked out as every table's first: the flights of a
+    sweep or a dispersion share them."""
+    return tuple(_rows(atmosphere, 0, FIRST_TOP))
+
+
 class AirTable:
     """``Atmosphere.fast`` tabulated every 5 m and interpolated linearly: the same air, ten times cheaper."""
 
     def __init__(self, atmosphere):
         self.atmosphere = atmosphere
-        self.rows: list = []
-        self._extend(3000.0)
+        try:
+            self.rows: list = list(_first_rows(atmosphere))
+        except TypeError:   # an atmosphere that cannot be hashed: its own
+            self.rows = _rows(atmosphere, 0, FIRST_TOP)
 
     def _extend(self, top: float) -> None:
-        top = min(top, AIR_TOP)
-        n = int((top - AIR_BOTTOM) / AIR_STEP) + 2
-        heights = AIR_BOTTOM + AIR_STEP * np.arange(len(self.rows), n)
-        self.rows += list(zip(*(column.tolist() for column in self.atmosphere.fast_array(heights))))
+        self.rows += _rows(self.atmosphere, len(self.rows), top)   # in place: ds/dt holds the list
 
     def __call__(self, z: float) -> tuple[float, float, float]:
         if z >= AIR_TOP - AIR_STEP:
@@ -178,8 +195,10 @@ def _tables(rocket: Rocket, mach: float) -> NormalForce:
     s = np.sin(alpha)
 
     def table(terms):   # CN/sin α and Σ CN_i x_i / sin α: the force and moment need no division by sin α
-        cn = sum((t.cn(alpha) for t in terms), np.zeros_like(alpha))
-        moment = sum((t.cn(alpha) * t.cp(alpha) for t in terms), np.zeros_like(alpha))
+        cn = moment = np.zeros_like(alpha)
+        for t in terms:
+            term_cn = t.cn(alpha)
+            cn, moment = cn + term_cn, moment + term_cn * t.cp(alpha)
         return (cn / s).tolist(), (moment / s).tolist()
 
     lifting = [t for t in model.terms if t.term in LIFTING]
@@ -228,6 +247,7 @@ class RigidBody:
 
     def __init__(self, rocket: Rocket, v: Vehicle, wind, mach: float = 0.3):
         self.rocket, self.v, self.wind = rocket, v, wind
+        self.wind_at, self.wind_mean = wind.at_function(), wind.mean_function()   # wind.at and wind.mean
         self.air = AirTable(v.atmosphere)
         self.last = (0.0, 0.0, 1.0)      # (α, airspeed, speed of sound) of the latest ``free`` call
         self.normal = _normal_force_tables(rocket, mach) if rocket.mesh is None else _tables(rocket, mach)
@@ -282,7 +302,7 @@ class RigidBody:
         m2_step, x_top, i_top = MACH_GRID_M2[1], (len(MACH_GRID_M2) - 1) * 1.0, len(MACH_GRID_M2) - 2
         x_nozzle, mdot_per_newton = self.x_nozzle, self.mdot_per_newton
         m_s, x_s, i_s, x_m, k2_m, burnt = self.m_s, self.x_s, self.i_s, self.x_m, self.k2_m, self._burnt
-        calm, wind_at = wind.speed == 0.0, wind.at
+        calm, wind_at = wind.speed == 0.0, self.wind_at
         acos, sqrt, log10 = math.acos, math.sqrt, math.log10
 
         def free(t: float, s) -> list:
@@ -389,7 +409,7 @@ class RigidBody:
         v = self.v
         speed_along = s[3] * ux + s[4] * uy + s[5] * uz
         f, m = self.thrust_and_mass(t)
-        gx, gy, gz = self.wind.at(s[2], t)
+        gx, gy, gz = self.wind_at(s[2], t)
         rx, ry, rz = s[3] - gx, s[4] - gy, s[5] - gz
         speed = math.sqrt(rx * rx + ry * ry + rz * rz)
         drag = 0.0
@@ -408,15 +428,24 @@ class RigidBody:
 
     def descent(self, t: float, s, cds: float) -> list:
         """ds/dt of a point mass under its recovery device (C_D·S = ``cds``; 0: the rocket's own drag)."""
-        v = self.v
-        m = self.thrust_and_mass(t)[1]
-        gx, gy, gz = self.wind.mean(s[2])      # the gusts average out over a descent of a minute or more
-        rx, ry, rz = s[3] - gx, s[4] - gy, s[5] - gz
-        speed = math.sqrt(rx * rx + ry * ry + rz * rz)
-        k = 0.0
-        rho, a, nu = self.air(s[2])
-        self.last = (0.0, speed, a)     # under canopy the rocket hangs below it: no angle of attack to speak of
-        if speed > 1e-9:
-            area = cds if cds > 0 else v.area * v.cd(speed / a, max(speed * v.length / nu, 1.0))
-            k = -0.5 * rho * speed * area / m          # memo eq. 25 against the airspeed
-        return [s[3], s[4], s[5], k * rx, k * ry, k * rz - G0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+        return self.descent_of(cds)(t, s)
+
+    def descent_of(self, cds: float):
+        """``descent`` with its ``cds``, as a closure over the rocket's constants (the descent's inner loop)."""
+        v, body, mean, air, thrust_mass = self.v, self, self.wind_mean, self.air, self.thrust_and_mass
+        area, cd, length, burn, burnt = v.area, v.cd, v.length, v.burn_time, self._burnt[0]
+        sqrt = math.sqrt
+
+        def descent(t: float, s) -> list:
+            m = burnt if t >= burn else thrust_mass(t)[1]   # (the mass at burnout from then on)
+            gx, gy, gz = mean(s[2])      # the gusts average out over a descent of a minute or more
+            rx, ry, rz = s[3] - gx, s[4] - gy, s[5] - gz
+            speed = sqrt(rx * rx + ry * ry + rz * rz)
+            k = 0.0
+            rho, a, nu = air(s[2])
+            body.last = (0.0, speed, a)     # under canopy the rocket hangs below it: no angle of attack to speak of
+            if speed > 1e-9:
+                drag_area = cds if cds > 0 else area * cd(speed / a, max(speed * length / nu, 1.0))
+                k = -0.5 * rho * speed * drag_area / m          # memo eq. 25 against the airspeed
+            return [s[3], s[4], s[5], k * rx, k * ry, k * rz - G0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+        return descent

@@ -364,17 +364,18 @@ class RigidFlight:
         opens = math.inf   # when the main opens, once it has fallen through its altitude
         if main is not None and s[2] <= main[0]:   # already below it: its event is now
             opens = t + main[2]
-        fn = lambda tt, y: body.descent(tt, y, cds)   # noqa: E731
+        fn = body.descent_of(cds)
         while True:
             if t >= opens - 1e-9:   # (the step before it ends on it)
                 events["main"] = (t, np.array(s[:6]))
                 cds, main, opens = main[1], None, math.inf
-                fn = lambda tt, y: body.descent(tt, y, cds)   # noqa: E731
+                fn = body.descent_of(cds)
             k1 = fn(t, s)
             self._sample(rec, t, s, k1, along_path=True)
+            mean = body.wind_mean(s[2])
             if cds > 0 and opens == math.inf:
                 vt = terminal_speed(weight, cds, self.v.air(max(s[2], -500.0))[0])
-                gx, gy, _ = body.wind.mean(s[2])
+                gx, gy, _ = mean
                 if math.sqrt((s[3] - gx) ** 2 + (s[4] - gy) ** 2 + (s[5] + vt) ** 2) < SETTLED * vt and s[2] > 0:
                     rec.close(True)
                     t, s = self._settled(rec, t, s, cds, weight, events, 0.0 if main is None else main[0])
@@ -382,7 +383,7 @@ class RigidFlight:
                         return
                     opens = t + main[2]
                     continue
-            h = min(_descent_step(s, k1, body.wind.mean(s[2])), opens - t)
+            h = min(_descent_step(s, k1, mean), opens - t)
             try:
                 s1 = _rk4(fn, t, s, h, k1)
             except (ZeroDivisionError, OverflowError):   # the state ran out of the atmosphere table
@@ -414,15 +415,17 @@ class RigidFlight:
         the ground (its landing) or to ``z_end`` (where a main opens): (t, 12-state) at its end."""
         wind = self.body.wind
         z = np.linspace(float(s0[2]), z_end, 97)
-        vt = np.array([terminal_speed(weight, cds, self.v.air(zi)[0]) for zi in z])
-        mean = np.array([wind.mean(zi) for zi in z])
+        heights = z.tolist()   # (plain floats: the same numbers, a fraction of numpy scalars' cost)
+        air = [self.v.air(zi) for zi in heights]
+        vt = np.array([terminal_speed(weight, cds, rho) for rho, _, _ in air])
+        mean = np.array([wind.mean(zi) for zi in heights])
         dz = -np.diff(z)
         inverse = 1.0 / vt
         t = t0 + np.concatenate([[0.0], np.cumsum(0.5 * (inverse[1:] + inverse[:-1]) * dz)])
         drift = [np.concatenate([[s0[i]], s0[i] + np.cumsum(0.5 * (mean[1:, i] * inverse[1:]
                                                                  + mean[:-1, i] * inverse[:-1]) * dz)])
                  for i in (0, 1)]
-        a = np.array([self.v.air(zi)[1] for zi in z])
+        a = np.array([sound for _, sound, _ in air])
         y = np.array([drift[0], drift[1], z, mean[:, 0], mean[:, 1], -vt])
         extra = np.array([np.zeros_like(z), vt / a, np.zeros_like(z), np.zeros_like(z)])
         rec.segments.append((t, y, True, extra, None))

@@ -93,6 +93,46 @@ class Wind:
         u = self.mean_speed(z)
         return u * ex, u * ey, 0.0
 
+    def mean_speed_function(self):
+        """``mean_speed`` as a function of z with the wind's constants bound (the rigid flight's inner loop):
+        the same operations."""
+        speed, ref = self.speed, self.reference_height
+        if speed == 0.0:
+            return lambda z: 0.0
+        if self.profile == "uniform":
+            return lambda z: speed
+        if self.profile == "power":
+            return lambda z: speed * ((MIN_HEIGHT if MIN_HEIGHT > z else z) / ref) ** POWER_EXPONENT   # max(z, …)
+        scale = math.log(ref / ROUGHNESS_LENGTH)
+        return lambda z: speed * math.log((MIN_HEIGHT if MIN_HEIGHT > z else z) / ROUGHNESS_LENGTH) / scale
+
+    def at_function(self):
+        """``at`` as a function of (z, t) with the wind's constants bound: the same operations."""
+        if self.speed == 0.0:
+            return lambda z, t: (0.0, 0.0, 0.0)
+        (ex, ey), mean_speed = self.downwind, self.mean_speed_function()
+        if self.turbulence <= 0.0:
+            def at(z: float, t: float) -> tuple[float, float, float]:
+                u = mean_speed(z)
+                return u * ex, u * ey, 0.0
+            return at
+        gust = self.gust
+
+        def gusty(z: float, t: float) -> tuple[float, float, float]:
+            gu, gv, gw = gust(t)
+            u = mean_speed(z) + gu
+            return u * ex - gv * ey, u * ey + gv * ex, gw
+        return gusty
+
+    def mean_function(self):
+        """``mean`` as a function of z with the wind's constants bound: the same operations."""
+        (ex, ey), mean_speed = self.downwind, self.mean_speed_function()
+
+        def mean(z: float) -> tuple[float, float, float]:
+            u = mean_speed(z)
+            return u * ex, u * ey, 0.0
+        return mean
+
     def gust(self, t: float) -> tuple[float, float, float]:
         """Gust components (along, across, up) m/s at time ``t``, interpolated on the precomputed grid."""
         grid = self._gusts.get("grid")
