@@ -1,0 +1,97 @@
+"""The rigid flight's shortcuts fly the same flights to the bit: a staged stack flown only to its separation, a drag
+table shared by equal drag models, an air table's first rows shared by equal atmospheres, and the wind's closures."""
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+
+from windtunnel import load
+from windtunnel.flight import body, drag as drag_mod, rigid
+from windtunnel.flight.atmosphere import Atmosphere
+from windtunnel.flight.staging import fly_staged
+from windtunnel.flight.trajectory import Launch, fly
+from windtunnel.flight.vehicle import vehicle_of
+from windtunnel.flight.wind import Wind
+from windtunnel.inputs.staged import stack
+
+from conftest import EXAMPLES
+
+GUSTY = Launch(rail_length=1.0, wind=Wind(speed=4.0, turbulence=0.2, seed=3))
+
+
+def _same(a, b) -> bool:
+    """Every number of two results equal (dataclasses, dicts, sequences, arrays; NaN equal to NaN)."""
+    if dataclasses.is_dataclass(a) and not isinstance(a, type):
+        return type(a) is type(b) and all(_same(getattr(a, f.name), getattr(b, f.name))
+                                          for f in dataclasses.fields(a))
+    if isinstance(a, dict):
+        return isinstance(b, dict) and a.keys() == b.keys() and all(_same(a[k], b[k]) for k in a)
+    if isinstance(a, (list, tuple)):
+        return isinstance(b, (list, tuple)) and len(a) == len(b) and all(_same(x, y) for x, y in zip(a, b))
+    if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
+        return np.array_equal(np.asarray(a), np.asarray(b), equal_nan=True)
+    if isinstance(a, float) and isinstance(b, float):
+        return a == b or (math.isnan(a) and math.isnan(b))
+    return a == b
+
+
+def test_a_stack_flown_to_its_separation_stages_as_one_flown_to_its_apogee(monkeypatch):
+    pieces = stack(EXAMPLES / "two_stage.toml")
+    staged = fly_staged(*pieces, Launch(rail_length=1.0), drag_mod.build)
+    whole = rigid.RigidFlight.ascent
+    monkeypatch.setattr(rigid.RigidFlight, "ascent", lambda self, until=math.inf: whole(self))
+    reference = fly_staged(*stack(EXAMPLES / "two_stage.toml"), Launch(rail_length=1.0), drag_mod.build)
+    assert _same(staged.phases, reference.phases) and _same(staged.dropped, reference.dropped)
+    assert _same(staged.flight, reference.flight) and staged.summary() == reference.summary()
+
+
+def test_the_stack_stops_at_its_first_sample_past_the_separation():
+    rocket = stack(EXAMPLES / "two_stage.toml")[0][0]
+    flight = rigid.RigidFlight(rocket, vehicle_of(rocket), Launch(rail_length=1.0))
+    segments, events, (t, _) = flight.ascent(until=2.0)
+    assert "apogee" not in events and t >= 2.0 > segments[-1][0][-2]
+    assert flight.ascent()[1]["apogee"][0] > t   # not kept: the whole ascent is flown when asked
+
+
+def test_a_shared_drag_table_flies_as_a_fresh_one():
+    rocket = load(EXAMPLES / "alpha.toml")
+    body._kept_drag_table.cache_clear()
+    fresh = fly(rocket, GUSTY, method="rigid")
+    fly(rocket, Launch(rail_length=1.0, wind=Wind(speed=9.0, from_bearing=40.0)), method="rigid")   # more cells
+    shared = fly(rocket, GUSTY, method="rigid")
+    assert _same(fresh, shared)
+
+
+def test_a_drag_table_is_its_models_and_a_cell_its_corners():
+    model = drag_mod.build(load(EXAMPLES / "alpha.toml"))
+    table = body.DragTable(model.cd)
+    for mach, reynolds in [(0.0, 1.0), (0.123, 3.4e5), (0.3, 1e6), (0.85, 2.5e7)]:
+        x, y = mach / table.MACH_STEP, math.log10(reynolds) / table.LOG_RE_STEP
+        i, j = int(x), int(y)
+        assert table.cell(i, j) == tuple(model.cd(a * table.MACH_STEP, 10.0 ** (b * table.LOG_RE_STEP))
+                                         for a, b in ((i, j), (i + 1, j), (i, j + 1), (i + 1, j + 1)))
+        c00, c10, c01, c11 = table.cells[(i, j)]
+        wx, wy = x - i, y - j
+        assert table(mach, reynolds) == c00 + wx * (c10 - c00) + wy * (c01 - c00 + wx * (c11 - c01 - c10 + c00))
+
+
+@pytest.mark.parametrize("atmosphere", [Atmosphere(), Atmosphere.at_site(1500.0, 300.0)])
+def test_air_tables_share_their_first_rows_and_extend_their_own(atmosphere):
+    first = body._first_rows(atmosphere)
+    assert list(first) == body._rows(atmosphere, 0, body.FIRST_TOP)
+    high = body.AirTable(atmosphere)
+    high(9000.0)   # extends its own rows, as a table of its own would
+    assert high.rows == body._rows(atmosphere, 0, body.FIRST_TOP) + body._rows(atmosphere, len(first), 19000.0)
+    assert body._first_rows(atmosphere) is first and len(first) == len(body.AirTable(atmosphere).rows)
+
+
+@pytest.mark.parametrize("wind", [Wind(), Wind(5.0, 250.0), Wind(5.0, profile="log"), Wind(5.0, profile="uniform"),
+                                  Wind(3.0, 80.0, profile="log", turbulence=0.15, seed=4),
+                                  Wind(6.0, turbulence=0.3, reference_height=2.0)])
+def test_the_winds_closures_are_its_methods(wind):
+    at, mean = wind.at_function(), wind.mean_function()
+    for z in (-3.0, 0.0, 0.2, 0.5, 2.0, 10.0, 123.4, 2500.0):
+        assert mean(z) == wind.mean(z)
+        for t in (0.0, 0.013, 1.7, 31.0, 95.5):
+            assert at(z, t) == wind.at(z, t)
