@@ -63,15 +63,15 @@ def test_a_shared_drag_table_flies_as_a_fresh_one():
     assert _same(fresh, shared)
 
 
-def test_a_drag_table_is_its_models_and_a_cell_its_corners():
+def test_a_drag_table_interpolates_its_models_corners_bilinearly():
     model = drag_mod.build(load(EXAMPLES / "alpha.toml"))
     table = body.DragTable(model.cd)
     for mach, reynolds in [(0.0, 1.0), (0.123, 3.4e5), (0.3, 1e6), (0.85, 2.5e7)]:
         x, y = mach / table.MACH_STEP, math.log10(reynolds) / table.LOG_RE_STEP
         i, j = int(x), int(y)
-        assert table.cell(i, j) == tuple(model.cd(a * table.MACH_STEP, 10.0 ** (b * table.LOG_RE_STEP))
-                                         for a, b in ((i, j), (i + 1, j), (i, j + 1), (i + 1, j + 1)))
-        c00, c10, c01, c11 = table.cells[(i, j)]
+        c00, c10, c01, c11 = (model.cd(a * table.MACH_STEP, 10.0 ** (b * table.LOG_RE_STEP))
+                              for a, b in ((i, j), (i + 1, j), (i, j + 1), (i + 1, j + 1)))
+        table.cell(i, j)
         wx, wy = x - i, y - j
         assert table(mach, reynolds) == c00 + wx * (c10 - c00) + wy * (c01 - c00 + wx * (c11 - c01 - c10 + c00))
 

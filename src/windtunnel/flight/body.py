@@ -49,7 +49,7 @@ class DragTable:
 
     def __init__(self, cd):
         self.cd, self.values = cd, {}
-        self.cells: dict = {}    # (i, j) → the cell's four corners: one look-up a call
+        self.cells: dict = {}    # (i, j) → the cell's bilinear coefficients: one look-up a call
 
     def _at(self, i: int, j: int) -> float:
         value = self.values.get((i, j))
@@ -58,18 +58,19 @@ class DragTable:
         return value
 
     def cell(self, i: int, j: int) -> tuple[float, float, float, float]:
-        """The C_D at the corners (i, j), (i + 1, j), (i, j + 1), (i + 1, j + 1) of a cell, kept."""
-        corners = self.cells[(i, j)] = (self._at(i, j), self._at(i + 1, j), self._at(i, j + 1),
-                                        self._at(i + 1, j + 1))
-        return corners
+        """A cell's C_D at its corner (i, j) and its bilinear coefficients from the corners c00, c10 = (i + 1, j),
+        c01, c11, kept: (c00, c10 − c00, c01 − c00, c11 − c01 − c10 + c00)."""
+        c00, c10, c01, c11 = self._at(i, j), self._at(i + 1, j), self._at(i, j + 1), self._at(i + 1, j + 1)
+        coefficients = self.cells[(i, j)] = (c00, c10 - c00, c01 - c00, c11 - c01 - c10 + c00)
+        return coefficients
 
     def __call__(self, mach: float, reynolds: float) -> float:
         x = mach / self.MACH_STEP
         y = math.log10(reynolds if reynolds > 1.0 else 1.0) / self.LOG_RE_STEP
         i, j = int(x), int(y)
         wx, wy = x - i, y - j
-        c00, c10, c01, c11 = self.cells.get((i, j)) or self.cell(i, j)
-        return c00 + wx * (c10 - c00) + wy * (c01 - c00 + wx * (c11 - c01 - c10 + c00))
+        c00, c_x, c_y, c_xy = self.cells.get((i, j)) or self.cell(i, j)
+        return c00 + wx * c_x + wy * (c_y + wx * c_xy)
 
 
 FIRST_TOP = 3000.0   # m, the rows every table starts with
@@ -179,6 +180,7 @@ class NormalForce:
     ratio: tuple[float, ...]             # r at MACH_GRID_M2
     sums_body: tuple[float, float, float]    # Σ CNα_i, Σ CNα_i x_i, Σ CNα_i x_i² (Barrowman components)
     sums_lifting: tuple[float, float, float]
+    rows: tuple = ()    # per row i: each of the four columns' value and its step to row i + 1 (the inner loop's)
 
 
 def _sums(components) -> tuple[float, float, float]:
@@ -215,9 +217,13 @@ def _tables(rocket: Rocket, mach: float) -> NormalForce:
             ratio.append(ratio[-1])
             continue
         ratio.append(sum(c.cn_alpha for c in at_mach if c.kind in LIFTING_KINDS) / base if base > 0 else 1.0)
-    return NormalForce(step=math.pi / (ALPHA_POINTS - 1), body=table([t for t in model.terms if t not in lifting]),
-                       lifting=table(lifting), ratio=tuple(ratio),
-                       sums_body=_sums(c for c in comps if c.kind not in LIFTING_KINDS), sums_lifting=_sums(lift_comps))
+    body, lifting = table([t for t in model.terms if t not in lifting]), table(lifting)
+    columns = [body[0], lifting[0], body[1], lifting[1]]
+    steps = [[b - a for a, b in zip(column, column[1:])] for column in columns]
+    rows = tuple(zip(columns[0], steps[0], columns[1], steps[1], columns[2], steps[2], columns[3], steps[3]))
+    return NormalForce(step=math.pi / (ALPHA_POINTS - 1), body=body, lifting=lifting, ratio=tuple(ratio),
+                       sums_body=_sums(c for c in comps if c.kind not in LIFTING_KINDS), sums_lifting=_sums(lift_comps),
+                       rows=rows)
 
 
 # A Rocket is immutable: flying it again (other winds, seeds, delays) reuses its tables (4–15 ms to build).
@@ -297,7 +303,7 @@ class RigidBody:
         cells, drag_cell, mach_step, re_step = drag.cells, drag.cell, drag.MACH_STEP, drag.LOG_RE_STEP
         rows, air_top, air_bottom, air_step = air.rows, AIR_TOP - AIR_STEP, AIR_BOTTOM, AIR_STEP
         nf = self.normal
-        (cn_body, mom_body), (cn_lift, mom_lift), step, last_index = nf.body, nf.lifting, nf.step, ALPHA_POINTS - 2
+        rows_cn, step, last_index = nf.rows, nf.step, ALPHA_POINTS - 2
         (b0, b1, b2), (f0, f1, f2), ratio = nf.sums_body, nf.sums_lifting, nf.ratio
         m2_step, x_top, i_top = MACH_GRID_M2[1], (len(MACH_GRID_M2) - 1) * 1.0, len(MACH_GRID_M2) - 2
         x_nozzle, mdot_per_newton = self.x_nozzle, self.mdot_per_newton
@@ -352,17 +358,16 @@ class RigidBody:
                 if j > i_top:
                     j = i_top
                 r = ratio[j] + (xm - j) * (ratio[j + 1] - ratio[j])
-                cn_s = (cn_body[i] + w * (cn_body[i + 1] - cn_body[i])
-                        + r * (cn_lift[i] + w * (cn_lift[i + 1] - cn_lift[i])))
-                mom_s = (mom_body[i] + w * (mom_body[i + 1] - mom_body[i])
-                         + r * (mom_lift[i] + w * (mom_lift[i + 1] - mom_lift[i])))
+                cn_b, d_cn_b, cn_f, d_cn_f, mom_b, d_mom_b, mom_f, d_mom_f = rows_cn[i]
+                cn_s = cn_b + w * d_cn_b + r * (cn_f + w * d_cn_f)
+                mom_s = mom_b + w * d_mom_b + r * (mom_f + w * d_mom_f)
                 reynolds = speed * length / nu                      # cd(mach, reynolds) of the drag table
                 xd = mach / mach_step
                 yd = log10(reynolds if reynolds > 1.0 else 1.0) / re_step
                 id_, jd = int(xd), int(yd)
                 wxd, wyd = xd - id_, yd - jd
-                c00, c10, c01, c11 = cells.get((id_, jd)) or drag_cell(id_, jd)
-                cd = c00 + wxd * (c10 - c00) + wyd * (c01 - c00 + wxd * (c11 - c01 - c10 + c00))
+                c00, c_x, c_y, c_xy = cells.get((id_, jd)) or drag_cell(id_, jd)
+                cd = c00 + wxd * c_x + wyd * (c_y + wxd * c_xy)
                 axial = -qa * cd * axial_factor(alpha)
                 # normal force −qA (CN/sin α) v_⊥/V, v_⊥ = v_rel − (v_rel·u) u
                 along = speed * cos_a
