@@ -217,11 +217,11 @@ def _tables(rocket: Rocket, mach: float) -> NormalForce:
             ratio.append(ratio[-1])
             continue
         ratio.append(sum(c.cn_alpha for c in at_mach if c.kind in LIFTING_KINDS) / base if base > 0 else 1.0)
-    body, lifting = table([t for t in model.terms if t not in lifting]), table(lifting)
-    columns = [body[0], lifting[0], body[1], lifting[1]]
+    body_table, lift_table = table([t for t in model.terms if t not in lifting]), table(lifting)
+    columns = [body_table[0], lift_table[0], body_table[1], lift_table[1]]
     steps = [[b - a for a, b in zip(column, column[1:])] for column in columns]
     rows = tuple(zip(columns[0], steps[0], columns[1], steps[1], columns[2], steps[2], columns[3], steps[3]))
-    return NormalForce(step=math.pi / (ALPHA_POINTS - 1), body=body, lifting=lifting, ratio=tuple(ratio),
+    return NormalForce(step=math.pi / (ALPHA_POINTS - 1), body=body_table, lifting=lift_table, ratio=tuple(ratio),
                        sums_body=_sums(c for c in comps if c.kind not in LIFTING_KINDS), sums_lifting=_sums(lift_comps),
                        rows=rows)
 
