@@ -20,6 +20,11 @@ def interp(t: float, xs: list, ys: list) -> float:
         return ys[0]
     if j >= len(xs) - 1:   # at or past the last knot (or NaN, which bisects past it)
         return ys[-1] if t == t else float(np.interp(t, xs, ys))
+    return _within(j, t, xs, ys)
+
+
+def _within(j: int, t: float, xs: list, ys: list) -> float:
+    """``interp`` with x_j ≤ t < x_{j+1}."""
     x0, y0 = xs[j], ys[j]
     if t == x0:
         return y0
@@ -41,8 +46,8 @@ def thrust_and_mass(v):
         else:
             t0, f0 = times[i], thrusts[i]
             f = f0 + (thrusts[i + 1] - f0) * (t - t0) / (times[i + 1] - t0)
-        if table is not None:
-            return f, interp(t, times, table)
+        if table is not None:   # within the curve, np.interp's interval is the thrust's
+            return f, interp(t, times, table) if i < 0 or i >= last else _within(i, t, times, table)
         if t >= burn:
             return f, launch - propellant
         if i < 0 or impulse <= 0:
