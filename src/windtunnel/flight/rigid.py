@@ -413,12 +413,11 @@ class RigidFlight:
     def _settled(self, rec, t0, s0, cds, weight, events, z_end: float = 0.0):
         """The settled descent in closed form: sinking at V_p(z) (memo eq. 26), drifting with the mean wind, to
         the ground (its landing) or to ``z_end`` (where a main opens): (t, 12-state) at its end."""
-        wind = self.body.wind
         z = np.linspace(float(s0[2]), z_end, 97)
         heights = z.tolist()   # (plain floats: the same numbers, a fraction of numpy scalars' cost)
         air = [self.v.air(zi) for zi in heights]
         vt = np.array([terminal_speed(weight, cds, rho) for rho, _, _ in air])
-        mean = np.array([wind.mean(zi) for zi in heights])
+        mean = np.array([self.body.wind_mean(zi) for zi in heights])
         dz = -np.diff(z)
         inverse = 1.0 / vt
         t = t0 + np.concatenate([[0.0], np.cumsum(0.5 * (inverse[1:] + inverse[:-1]) * dz)])
