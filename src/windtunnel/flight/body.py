@@ -31,6 +31,7 @@ from ..aero.barrowman import barrowman
 from .drag import MAX_MACH, axial_factor
 from ..model import Rocket
 from .atmosphere import G0
+from .motor_curve import thrust_and_mass
 from .vehicle import Vehicle
 
 ALPHA_POINTS = 721          # CN(α) table over 0–180° (0.25° apart)
@@ -48,6 +49,7 @@ class DragTable:
 
     def __init__(self, cd):
         self.cd, self.values = cd, {}
+        self.cells: dict = {}    # (i, j) → the cell's bilinear coefficients: one look-up a call
 
     def _at(self, i: int, j: int) -> float:
         value = self.values.get((i, j))
@@ -55,13 +57,38 @@ class DragTable:
             value = self.values[(i, j)] = self.cd(i * self.MACH_STEP, 10.0 ** (j * self.LOG_RE_STEP))
         return value
 
+    def cell(self, i: int, j: int) -> tuple[float, float, float, float]:
+        """A cell's C_D at its corner (i, j) and its bilinear coefficients from the corners c00, c10 = (i + 1, j),
+        c01, c11, kept: (c00, c10 − c00, c01 − c00, c11 − c01 − c10 + c00)."""
+        c00, c10, c01, c11 = self._at(i, j), self._at(i + 1, j), self._at(i, j + 1), self._at(i + 1, j + 1)
+        coefficients = self.cells[(i, j)] = (c00, c10 - c00, c01 - c00, c11 - c01 - c10 + c00)
+        return coefficients
+
     def __call__(self, mach: float, reynolds: float) -> float:
         x = mach / self.MACH_STEP
         y = math.log10(reynolds if reynolds > 1.0 else 1.0) / self.LOG_RE_STEP
         i, j = int(x), int(y)
         wx, wy = x - i, y - j
-        c00, c10, c01, c11 = self._at(i, j), self._at(i + 1, j), self._at(i, j + 1), self._at(i + 1, j + 1)
-        return c00 + wx * (c10 - c00) + wy * (c01 - c00 + wx * (c11 - c01 - c10 + c00))
+        c00, c_x, c_y, c_xy = self.cells.get((i, j)) or self.cell(i, j)
+        return c00 + wx * c_x + wy * (c_y + wx * c_xy)
+
+
+FIRST_TOP = 3000.0   # m, the rows every table starts with
+
+
+def _rows(atmosphere, start: int, top: float) -> list:
+    """``AirTable``'s rows from the ``start``-th to the first past ``top``."""
+    top = min(top, AIR_TOP)
+    n = int((top - AIR_BOTTOM) / AIR_STEP) + 2
+    heights = AIR_BOTTOM + AIR_STEP * np.arange(start, n)
+    return list(zip(*(column.tolist() for column in atmosphere.fast_array(heights))))
+
+
+@functools.lru_cache(maxsize=8)
+def _first_rows(atmosphere) -> tuple:
+    """The rows to ``FIRST_TOP`` of an atmosphere (a value), worked out as every table's first: the flights of a
+    sweep or a dispersion share them."""
+    return tuple(_rows(atmosphere, 0, FIRST_TOP))
 
 
 class AirTable:
@@ -69,14 +96,13 @@ class AirTable:
 
     def __init__(self, atmosphere):
         self.atmosphere = atmosphere
-        self.rows: list = []
-        self._extend(3000.0)
+        try:
+            self.rows: list = list(_first_rows(atmosphere))
+        except TypeError:   # an atmosphere that cannot be hashed: its own
+            self.rows = _rows(atmosphere, 0, FIRST_TOP)
 
     def _extend(self, top: float) -> None:
-        top = min(top, AIR_TOP)
-        n = int((top - AIR_BOTTOM) / AIR_STEP) + 2
-        heights = AIR_BOTTOM + AIR_STEP * np.arange(len(self.rows), n)
-        self.rows += list(zip(*(column.tolist() for column in self.atmosphere.fast_array(heights))))
+        self.rows += _rows(self.atmosphere, len(self.rows), top)   # in place: ds/dt holds the list
 
     def __call__(self, z: float) -> tuple[float, float, float]:
         if z >= AIR_TOP - AIR_STEP:
@@ -154,6 +180,7 @@ class NormalForce:
     ratio: tuple[float, ...]             # r at MACH_GRID_M2
     sums_body: tuple[float, float, float]    # Σ CNα_i, Σ CNα_i x_i, Σ CNα_i x_i² (Barrowman components)
     sums_lifting: tuple[float, float, float]
+    rows: tuple = ()    # per row i: each of the four columns' value and its step to row i + 1 (the inner loop's)
 
 
 def _sums(components) -> tuple[float, float, float]:
@@ -170,8 +197,10 @@ def _tables(rocket: Rocket, mach: float) -> NormalForce:
     s = np.sin(alpha)
 
     def table(terms):   # CN/sin α and Σ CN_i x_i / sin α: the force and moment need no division by sin α
-        cn = sum((t.cn(alpha) for t in terms), np.zeros_like(alpha))
-        moment = sum((t.cn(alpha) * t.cp(alpha) for t in terms), np.zeros_like(alpha))
+        cn = moment = np.zeros_like(alpha)
+        for t in terms:
+            term_cn = t.cn(alpha)
+            cn, moment = cn + term_cn, moment + term_cn * t.cp(alpha)
         return (cn / s).tolist(), (moment / s).tolist()
 
     lifting = [t for t in model.terms if t.term in LIFTING]
@@ -188,13 +217,35 @@ def _tables(rocket: Rocket, mach: float) -> NormalForce:
             ratio.append(ratio[-1])
             continue
         ratio.append(sum(c.cn_alpha for c in at_mach if c.kind in LIFTING_KINDS) / base if base > 0 else 1.0)
-    return NormalForce(step=math.pi / (ALPHA_POINTS - 1), body=table([t for t in model.terms if t not in lifting]),
-                       lifting=table(lifting), ratio=tuple(ratio),
-                       sums_body=_sums(c for c in comps if c.kind not in LIFTING_KINDS), sums_lifting=_sums(lift_comps))
+    body_table, lift_table = table([t for t in model.terms if t not in lifting]), table(lifting)
+    columns = [body_table[0], lift_table[0], body_table[1], lift_table[1]]
+    steps = [[b - a for a, b in zip(column, column[1:])] for column in columns]
+    rows = tuple(zip(columns[0], steps[0], columns[1], steps[1], columns[2], steps[2], columns[3], steps[3]))
+    return NormalForce(step=math.pi / (ALPHA_POINTS - 1), body=body_table, lifting=lift_table, ratio=tuple(ratio),
+                       sums_body=_sums(c for c in comps if c.kind not in LIFTING_KINDS), sums_lifting=_sums(lift_comps),
+                       rows=rows)
 
 
 # A Rocket is immutable: flying it again (other winds, seeds, delays) reuses its tables (4–15 ms to build).
 _normal_force_tables = functools.lru_cache(maxsize=16)(_tables)
+
+
+@functools.lru_cache(maxsize=16)
+def _kept_drag_table(drag) -> DragTable:
+    return DragTable(drag.cd)
+
+
+def drag_table(v: Vehicle) -> DragTable:
+    """The drag table of ``v``'s drag model, shared by the flights of every equal model (C_D(M, Re) is a pure
+    function of the model's value): a staged flight's spent stage is flown twice, a sweep's variants share a
+    booster. A model that cannot be hashed, or a vehicle whose C_D is not its model's, has its own."""
+    drag = getattr(v, "drag", None)
+    if drag is not None and v.cd == drag.cd:
+        try:
+            return _kept_drag_table(drag)
+        except TypeError:
+            pass
+    return DragTable(v.cd)
 
 
 class RigidBody:
@@ -202,6 +253,7 @@ class RigidBody:
 
     def __init__(self, rocket: Rocket, v: Vehicle, wind, mach: float = 0.3):
         self.rocket, self.v, self.wind = rocket, v, wind
+        self.wind_at, self.wind_mean = wind.at_function(), wind.mean_function()   # wind.at and wind.mean
         self.air = AirTable(v.atmosphere)
         self.last = (0.0, 0.0, 1.0)      # (α, airspeed, speed of sound) of the latest ``free`` call
         self.normal = _normal_force_tables(rocket, mach) if rocket.mesh is None else _tables(rocket, mach)
@@ -213,6 +265,7 @@ class RigidBody:
         self.k2_m = (motor.diameter / 2) ** 2 / 4 + motor.length ** 2 / 12
         self.x_nozzle = rocket.motor.x_aft
         self.mdot_per_newton = v.propellant / v.impulse if v.impulse > 0 else 0.0
+        self.thrust_and_mass = thrust_and_mass(v)   # (v.thrust(t), v.mass(t))
         self._burnt = None
         self._burnt = self.mass_properties(v.burn_time)
         self.free = self._make_free()
@@ -221,7 +274,7 @@ class RigidBody:
         """(mass, CG, pitch inertia about the CG) at ``t``: ``mass.at_time`` in closed form."""
         if t >= self.v.burn_time and self._burnt is not None:
             return self._burnt
-        m = self.v.mass(t)
+        m = self.thrust_and_mass(t)[1]
         mm = m - self.m_s
         cg = (self.m_s * self.x_s + mm * self.x_m) / m
         inertia = (self.i_s + self.m_s * (self.x_s - cg) ** 2 + mm * self.k2_m + mm * (self.x_m - cg) ** 2)
@@ -242,30 +295,53 @@ class RigidBody:
 
     def _make_free(self):
         """ds/dt in free flight, as a closure over the rocket's constants (the integrator's inner loop: local
-        names instead of attribute look-ups make it a third faster)."""
+        names instead of attribute look-ups make it a third faster; the air and drag tables' look-ups written out,
+        the same operations as ``AirTable.__call__`` and ``DragTable.__call__``)."""
         v, wind, air, body = self.v, self.wind, self.air, self
-        thrust, cd, area, length, burn = v.thrust, DragTable(v.cd), v.area, v.length, v.burn_time
+        thrust_mass, area, length, burn = self.thrust_and_mass, v.area, v.length, v.burn_time
+        drag = drag_table(v)
+        cells, drag_cell, mach_step, re_step = drag.cells, drag.cell, drag.MACH_STEP, drag.LOG_RE_STEP
+        rows, air_top, air_bottom, air_step = air.rows, AIR_TOP - AIR_STEP, AIR_BOTTOM, AIR_STEP
         nf = self.normal
-        (cn_body, mom_body), (cn_lift, mom_lift), step, last_index = nf.body, nf.lifting, nf.step, ALPHA_POINTS - 2
+        rows_cn, step, last_index = nf.rows, nf.step, ALPHA_POINTS - 2
         (b0, b1, b2), (f0, f1, f2), ratio = nf.sums_body, nf.sums_lifting, nf.ratio
         m2_step, x_top, i_top = MACH_GRID_M2[1], (len(MACH_GRID_M2) - 1) * 1.0, len(MACH_GRID_M2) - 2
         x_nozzle, mdot_per_newton = self.x_nozzle, self.mdot_per_newton
-        mass_properties, calm, wind_at = self.mass_properties, wind.speed == 0.0, wind.at
-        acos, sqrt = math.acos, math.sqrt
+        m_s, x_s, i_s, x_m, k2_m, burnt = self.m_s, self.x_s, self.i_s, self.x_m, self.k2_m, self._burnt
+        calm, wind_at = wind.speed == 0.0, self.wind_at
+        acos, sqrt, log10 = math.acos, math.sqrt, math.log10
 
         def free(t: float, s) -> list:
             x, y, z, vx, vy, vz, ux, uy, uz, wx, wy, wz = s
-            m, cg, inertia = mass_properties(t)
+            if t < burn:   # mass_properties(t), written out
+                f, m = thrust_mass(t)
+                mm = m - m_s
+                cg = (m_s * x_s + mm * x_m) / m
+                inertia = (i_s + m_s * (x_s - cg) ** 2 + mm * k2_m + mm * (x_m - cg) ** 2)
+            else:
+                m, cg, inertia = burnt
             if calm:
                 rx, ry, rz = vx, vy, vz
             else:
                 gx, gy, gz = wind_at(z, t)
                 rx, ry, rz = vx - gx, vy - gy, vz - gz
             speed = sqrt(rx * rx + ry * ry + rz * rz)
-            rho, a, nu = air(z)
+            if z >= air_top:   # air(z): above the table, the atmosphere itself
+                rho, a, nu = air(z)
+            else:
+                xa = ((air_bottom if air_bottom > z else z) - air_bottom) / air_step
+                ia = int(xa)
+                if ia + 1 >= len(rows):   # past the rows so far: air(z) extends them
+                    rho, a, nu = air(z)
+                else:
+                    wa = xa - ia
+                    r0, r1 = rows[ia], rows[ia + 1]
+                    rho, a, nu = (r0[0] + wa * (r1[0] - r0[0]), r0[1] + wa * (r1[1] - r0[1]),
+                                  r0[2] + wa * (r1[2] - r0[2]))
             fx = fy = fz = mx = my = mz = c2 = 0.0
             if speed > 1e-9:
-                qa = 0.5 * rho * speed * speed * area
+                half_rho_v = 0.5 * rho * speed
+                qa = half_rho_v * speed * area
                 cos_a = (rx * ux + ry * uy + rz * uz) / speed
                 cos_a = 1.0 if cos_a > 1.0 else -1.0 if cos_a < -1.0 else cos_a
                 alpha = acos(cos_a)
@@ -282,11 +358,17 @@ class RigidBody:
                 if j > i_top:
                     j = i_top
                 r = ratio[j] + (xm - j) * (ratio[j + 1] - ratio[j])
-                cn_s = (cn_body[i] + w * (cn_body[i + 1] - cn_body[i])
-                        + r * (cn_lift[i] + w * (cn_lift[i + 1] - cn_lift[i])))
-                mom_s = (mom_body[i] + w * (mom_body[i + 1] - mom_body[i])
-                         + r * (mom_lift[i] + w * (mom_lift[i + 1] - mom_lift[i])))
-                axial = -qa * cd(mach, speed * length / nu) * axial_factor(alpha)
+                cn_b, d_cn_b, cn_f, d_cn_f, mom_b, d_mom_b, mom_f, d_mom_f = rows_cn[i]
+                cn_s = cn_b + w * d_cn_b + r * (cn_f + w * d_cn_f)
+                mom_s = mom_b + w * d_mom_b + r * (mom_f + w * d_mom_f)
+                reynolds = speed * length / nu                      # cd(mach, reynolds) of the drag table
+                xd = mach / mach_step
+                yd = log10(reynolds if reynolds > 1.0 else 1.0) / re_step
+                id_, jd = int(xd), int(yd)
+                wxd, wyd = xd - id_, yd - jd
+                c00, c_x, c_y, c_xy = cells.get((id_, jd)) or drag_cell(id_, jd)
+                cd = c00 + wxd * c_x + wyd * (c_y + wxd * c_xy)
+                axial = -qa * cd * axial_factor(alpha)
                 # normal force −qA (CN/sin α) v_⊥/V, v_⊥ = v_rel − (v_rel·u) u
                 along = speed * cos_a
                 kn = -qa * cn_s / speed
@@ -299,12 +381,11 @@ class RigidBody:
                 my = km * (uz * rx - ux * rz)
                 mz = km * (ux * ry - uy * rx)
                 # aerodynamic pitch damping ½ρVA Σ CNα_i (x_i − x_cg)² (Mandell et al.)
-                c2 = 0.5 * rho * speed * area * (b2 + r * f2 - 2 * cg * (b1 + r * f1) + cg * cg * (b0 + r * f0))
+                c2 = half_rho_v * area * (b2 + r * f2 - 2 * cg * (b1 + r * f1) + cg * cg * (b0 + r * f0))
                 body.last = (alpha, speed, a)
             else:
                 body.last = (0.0, 0.0, a)
             if t < burn:
-                f = thrust(t)
                 c2 += mdot_per_newton * f * (x_nozzle - cg) ** 2      # jet damping ṁ (x_nozzle − x_cg)²
                 fx += f * ux
                 fy += f * uy
@@ -332,9 +413,8 @@ class RigidBody:
         """ds/dt on the rail along (ux, uy, uz): only the along-rail forces act; held on the pad until T > W."""
         v = self.v
         speed_along = s[3] * ux + s[4] * uy + s[5] * uz
-        m = v.mass(t)
-        f = v.thrust(t)
-        gx, gy, gz = self.wind.at(s[2], t)
+        f, m = self.thrust_and_mass(t)
+        gx, gy, gz = self.wind_at(s[2], t)
         rx, ry, rz = s[3] - gx, s[4] - gy, s[5] - gz
         speed = math.sqrt(rx * rx + ry * ry + rz * rz)
         drag = 0.0
@@ -353,15 +433,24 @@ class RigidBody:
 
     def descent(self, t: float, s, cds: float) -> list:
         """ds/dt of a point mass under its recovery device (C_D·S = ``cds``; 0: the rocket's own drag)."""
-        v = self.v
-        m = v.mass(t)
-        gx, gy, gz = self.wind.mean(s[2])      # the gusts average out over a descent of a minute or more
-        rx, ry, rz = s[3] - gx, s[4] - gy, s[5] - gz
-        speed = math.sqrt(rx * rx + ry * ry + rz * rz)
-        k = 0.0
-        rho, a, nu = self.air(s[2])
-        self.last = (0.0, speed, a)     # under canopy the rocket hangs below it: no angle of attack to speak of
-        if speed > 1e-9:
-            area = cds if cds > 0 else v.area * v.cd(speed / a, max(speed * v.length / nu, 1.0))
-            k = -0.5 * rho * speed * area / m          # memo eq. 25 against the airspeed
-        return [s[3], s[4], s[5], k * rx, k * ry, k * rz - G0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+        return self.descent_of(cds)(t, s)
+
+    def descent_of(self, cds: float):
+        """``descent`` with its ``cds``, as a closure over the rocket's constants (the descent's inner loop)."""
+        v, body, mean, air, thrust_mass = self.v, self, self.wind_mean, self.air, self.thrust_and_mass
+        area, cd, length, burn, burnt = v.area, v.cd, v.length, v.burn_time, self._burnt[0]
+        sqrt = math.sqrt
+
+        def descent(t: float, s) -> list:
+            m = burnt if t >= burn else thrust_mass(t)[1]   # (the mass at burnout from then on)
+            gx, gy, gz = mean(s[2])      # the gusts average out over a descent of a minute or more
+            rx, ry, rz = s[3] - gx, s[4] - gy, s[5] - gz
+            speed = sqrt(rx * rx + ry * ry + rz * rz)
+            k = 0.0
+            rho, a, nu = air(s[2])
+            body.last = (0.0, speed, a)     # under canopy the rocket hangs below it: no angle of attack to speak of
+            if speed > 1e-9:
+                drag_area = cds if cds > 0 else area * cd(speed / a, max(speed * length / nu, 1.0))
+                k = -0.5 * rho * speed * drag_area / m          # memo eq. 25 against the airspeed
+            return [s[3], s[4], s[5], k * rx, k * ry, k * rz - G0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+        return descent
