@@ -21,8 +21,8 @@ SHARED = ("mach", "min_margin", "max_margin", "rail_text")   # analyze's own opt
               help='A field of the design file by its TOML path and its values: a range '
                    '(fins[0].span="30 mm:60 mm:16", ends included) or a list (motor.designation=C6-5,D12-5). '
                    'Repeat for the full grid of several fields.')
-@click.option("--fly", is_flag=True, help="Also fly each variant as fly does (apogee, speeds; the design needs a motor; a "
-                   "staged design staged, its row the last upper stage's flight).")
+@click.option("--fly", is_flag=True, help="Also fly each variant as fly does (apogee, speeds; the design needs a "
+                   "motor; a staged design staged, its row the last upper stage's flight).")
 @click.option("-o", "--output", type=click.Path(dir_okay=False), metavar="FILE.csv|.json",
               help="Write the table as CSV, or as the --json document.")
 @click.option("--json", "as_json", is_flag=True, help="Print the table as one JSON object (SI units).")
