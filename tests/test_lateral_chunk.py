@@ -3,7 +3,8 @@
 The independent number is the per-rocket code's: the same variant built afresh, its ``lateral_area`` worked out
 alone. The chunk's centroid, area and roll must be it to 1e-12 relative (here, to the last bit; another CPU's
 vector code may round a row's sums apart), and what the chunk does not cover (tube fins or pods, a failed
-variant, a fin slice off the root, a group too small) must be left to it.
+variant, a group too small) must be left to it. Fin slices off the root (a tip past the root's trailing edge) and
+fins on a body narrower than their root, whose intervals may start off the body, the chunk covers too.
 """
 from __future__ import annotations
 
@@ -47,7 +48,7 @@ def assert_as_alone(chunk: list, alone: list) -> list[bool]:
 SPANS = [("alpha", "fins[0].span", 10, 70), ("four_fin_cone", "fins[0].span", 20, 50),
          ("big_vonkarman", "fins[0].span", 60, 140), ("supersonic", "fins[0].span", 40, 80),
          ("alpha", "fins[0].thickness", 0.5, 8)]
-TIPS_PAST_THE_ROOT = [("alpha", "fins[0].root_chord", 30, 80, 5), ("four_fin_cone", "fins[0].sweep", 0, 50, 6)]
+TIPS_PAST_THE_ROOT = [("alpha", "fins[0].root_chord", 30, 80, 4), ("four_fin_cone", "fins[0].sweep", 0, 50, 3)]
 
 
 @pytest.mark.parametrize("name, field, low, high", SPANS)
@@ -56,14 +57,14 @@ def test_sweeps_of_the_bundled_examples_as_each_alone(name, field, low, high):
     assert all(assert_as_alone(variants(name, (field, values)), variants(name, (field, values))))
 
 
-@pytest.mark.parametrize("name, field, low, high, covered", TIPS_PAST_THE_ROOT)
-def test_the_variants_whose_tips_pass_the_root_are_left_to_each_rocket(name, field, low, high, covered):
-    """A tip past the root's trailing edge (a short root, a long sweep): slices there start off the root."""
+@pytest.mark.parametrize("name, field, low, high, past", TIPS_PAST_THE_ROOT)
+def test_the_variants_whose_tips_pass_the_root_as_each_alone(name, field, low, high, past):
+    """A tip past the root's trailing edge (a short root, a long sweep): slices there start off the root, and
+    their intervals off the body, whose union the chunk works out."""
     values = [f"{v} mm" for v in np.linspace(low, high, N)]
     chunk = variants(name, (field, values))
-    filled = assert_as_alone(chunk, variants(name, (field, values)))
-    assert filled == [r.fins[0].points[:, 0].max() <= r.fins[0].root_chord + 1e-12 for r in chunk]
-    assert sum(filled) == covered
+    assert sum(r.fins[0].points[:, 0].max() > r.fins[0].root_chord + 1e-12 for r in chunk) == past
+    assert all(assert_as_alone(chunk, variants(name, (field, values))))
 
 
 def test_a_chunk_of_mixed_structures():
@@ -86,11 +87,34 @@ def _pods():
                                                      "thickness": 0.001, "density": 700}]}]}).pods
 
 
-def test_a_tip_past_the_root_is_left_to_each_rocket():
+def test_a_freeform_fin_whose_trailing_edge_comes_forward_below_the_tip():
     """The freeform example's tip reaches past its root's trailing edge: its slices there start off the root."""
     values = [f"{v} mm" for v in np.linspace(2, 4, N)]
     chunk = variants("freeform", ("fins[0].thickness", values))
-    assert not any(assert_as_alone(chunk, variants("freeform", ("fins[0].thickness", values))))
+    assert all(assert_as_alone(chunk, variants("freeform", ("fins[0].thickness", values))))
+
+
+def test_fins_on_a_boattail_narrower_than_their_root():
+    """Elliptical fins moved onto the boattail: the body there is narrower than their root, so an interval may
+    start off the body."""
+    fields = (("fins[0].position", ["88 cm"] * N), ("fins[0].root_chord", ["10 cm"] * N),
+              ("fins[0].span", [f"{v} mm" for v in np.linspace(40, 120, N)]))
+    chunk = variants("big_vonkarman", *fields)
+    assert all(r.fins[0].body_radius > r.body[-1].r_aft for r in chunk)
+    assert all(assert_as_alone(chunk, variants("big_vonkarman", *fields)))
+
+
+def test_a_chunk_of_mixed_structures_and_slices_off_the_root():
+    """Fin counts 3 and 4 (groups of their own), tips past the root in some variants of each, one variant with
+    pods, one that failed."""
+    counts = [3, 4] * N
+    fields = (("fins[0].count", counts), ("fins[0].sweep", [f"{v} mm" for v in np.linspace(0, 50, len(counts))]))
+    chunk, alone = variants("four_fin_cone", *fields), variants("four_fin_cone", *fields)
+    chunk[1], alone[1] = dataclasses.replace(chunk[1], pods=_pods()), dataclasses.replace(alone[1], pods=_pods())
+    chunk[2] = alone[2] = None
+    assert any(r.fins[0].points[:, 0].max() > r.fins[0].root_chord for r in chunk if r is not None)
+    filled = assert_as_alone(chunk, alone)
+    assert filled == [c is not None and c.pods == () for c in chunk]
 
 
 def test_a_search_that_refines_between_grid_rolls():

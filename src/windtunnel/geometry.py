@@ -367,13 +367,14 @@ def side_area(seg: BodySegment) -> tuple[float, float]:
 
 def union_length(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     """Total length covered by a set of intervals along the last axis (NaN slots are empty)."""
-    lo = np.where(np.isnan(lo), np.inf, lo)
-    hi = np.where(np.isnan(hi), -np.inf, hi)
-    # In order of start (a stable sort: equal starts keep their order), each interval adds what reaches past
-    # every interval before it. A row holds a few intervals: the sort's permutation is applied by flat
-    # indices and the running reach stepped column by column, far cheaper than take_along_axis and
-    # maximum.accumulate along so short an axis.
     n = lo.shape[-1]
+    if 1 < n < FEW:
+        return union_of_columns(list(np.moveaxis(lo, -1, 0)), list(np.moveaxis(hi, -1, 0)))
+    lo, hi = np.fmin(lo, np.inf), np.fmax(hi, -np.inf)   # NaN → ±inf, every other value as it is
+    # In order of start (a stable sort: equal starts keep their order), each interval adds what reaches past
+    # every interval before it. The sort's permutation is applied by flat indices (cheaper than
+    # take_along_axis) and the running reach stepped column by column, far cheaper than maximum.accumulate
+    # along so short an axis.
     order = np.argsort(lo, axis=-1, kind="stable")
     order += n * np.arange(math.prod(order.shape[:-1])).reshape(order.shape[:-1] + (1,))
     lo, hi = lo.reshape(-1)[order], hi.reshape(-1)[order]
@@ -384,3 +385,41 @@ def union_length(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
         reach = np.maximum(reach, hi[..., j])
     covered = np.clip(covered, 0.0, None)
     return np.where(np.isfinite(covered), covered, 0.0).sum(axis=-1)
+
+
+FEW = 8   # fewer intervals a row than this, ``union_length`` works them column by column (numpy sums rows so
+#           short left to right, from 8 on pairwise)
+
+
+def union_of_columns(lo: list, hi: list) -> np.ndarray:
+    """``union_length`` of rows whose intervals are [lo[j], hi[j]] (arrays of one shape, one a row's slot
+    each), the same numbers: each row's intervals in order of start (equal starts in their order, a stable
+    sort's), each adding what reaches past every interval before it, their sum left to right (as numpy sums a
+    row of fewer than ``FEW``)."""
+    if not 1 < len(lo) < FEW:
+        return union_length(np.stack(lo, axis=-1), np.stack(hi, axis=-1))
+    shape = np.shape(lo[0])
+    lo, hi = _in_order([np.fmin(a, np.inf).reshape(-1) for a in lo], [np.fmax(b, -np.inf).reshape(-1) for b in hi])
+    total, reach = np.zeros(lo.shape[1]), np.full(lo.shape[1], -np.inf)
+    for a, b in zip(lo, hi):
+        covered = np.clip(b - np.maximum(a, reach), 0.0, None)
+        total += np.where(np.isfinite(covered), covered, 0.0)
+        reach = np.maximum(reach, b)
+    return total.reshape(shape)
+
+
+def _in_order(lo: list, hi: list) -> tuple[np.ndarray, np.ndarray]:
+    """Columns ``lo`` and ``hi`` (n of (rows,)) as (n, rows) with each row in order of ``lo``, equal ones in
+    their order (a stable sort's): each interval's place is how many come before it, the lesser ones and the
+    equal ones ahead of it (n² comparisons of whole columns, far cheaper than a sort of each short row)."""
+    n, rows = len(lo), len(lo[0])
+    out_lo, out_hi = np.empty(n * rows), np.empty(n * rows)
+    every = np.arange(rows)
+    for i, a in enumerate(lo):
+        place = np.zeros(rows, dtype=np.intp)
+        for j, other in enumerate(lo):
+            if j != i:
+                place += other <= a if j < i else other < a
+        at = place * rows + every
+        out_lo[at], out_hi[at] = a, hi[i]
+    return out_lo.reshape(n, rows), out_hi.reshape(n, rows)

@@ -57,9 +57,10 @@ def _roll_terms(fins: FinSet, rolls: np.ndarray) -> tuple[np.ndarray, np.ndarray
     return np.cos(psi), 0.5 * fins.thickness * np.abs(np.sin(psi))
 
 
-def _projected(fins: FinSet, y0, y1, c, h) -> tuple[np.ndarray, np.ndarray]:
-    """A fin's slice [y0, y1] along its span seen from the side: (lo, hi) of (r_b + y)·cos ψ ± h (broadcast)."""
-    z0, z1 = (fins.body_radius + y0) * c, (fins.body_radius + y1) * c
+def projected(radius, y0, y1, c, h) -> tuple[np.ndarray, np.ndarray]:
+    """A fin's slice [y0, y1] along its span, on a body of ``radius`` r_b, seen from the side: (lo, hi) of
+    (r_b + y)·cos ψ ± h (broadcast)."""
+    z0, z1 = (radius + y0) * c, (radius + y1) * c
     return np.minimum(z0, z1) - h, np.maximum(z0, z1) + h
 
 
@@ -69,7 +70,7 @@ def _fin_intervals(fins: FinSet, x: np.ndarray, rolls: np.ndarray) -> tuple[np.n
     c, h = _roll_terms(fins, rolls)
     # Worked out as (n_roll, n_x, N, k): the exact outline's stations (plate_moments) are too few for another
     # order to pay.
-    lo, hi = _projected(fins, starts[:, None, :], ends[:, None, :], c[:, None, :, None], h[:, None, :, None])
+    lo, hi = projected(fins.body_radius, starts[:, None, :], ends[:, None, :], c[:, None, :, None], h[:, None, :, None])
     shape = (len(rolls), len(x), -1)
     return lo.reshape(shape), hi.reshape(shape)
 
@@ -83,7 +84,7 @@ def added_width(r: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     (``geometry.union_length``) less the body's width."""
     out, detached = attached_added_width(r, lo, hi)
     if detached.any():
-        out[detached] = _union_width(r[detached], lo[detached], hi[detached])
+        out[detached] = union_width(r[detached], lo[detached], hi[detached])
     return out
 
 
@@ -96,10 +97,14 @@ def attached_added_width(r: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> tuple
     return (np.where(above, hi, top).max(axis=-1) - r) + (-r - np.where(below, lo, bottom).min(axis=-1)), detached
 
 
-def _union_width(r: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+def union_width(r: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     """The width intervals [lo, hi] (rows, the last axis) add to a body's [−r, r]: their union with it, less it."""
-    rr = r[:, None]
-    return geometry.union_length(np.concatenate([-rr, lo], axis=-1), np.concatenate([rr, hi], axis=-1)) - 2 * r
+    return union_width_of_columns(r, list(np.moveaxis(lo, -1, 0)), list(np.moveaxis(hi, -1, 0)))
+
+
+def union_width_of_columns(r: np.ndarray, lo: list, hi: list) -> np.ndarray:
+    """``union_width`` of intervals given as columns, [lo[j], hi[j]] (each of r's shape) a row's slot j."""
+    return geometry.union_of_columns([-r, *lo], [r, *hi]) - 2 * r
 
 
 def _attached_width(fin_sets, x: np.ndarray, rolls: np.ndarray, r: np.ndarray):
@@ -118,7 +123,7 @@ def _attached_width(fin_sets, x: np.ndarray, rolls: np.ndarray, r: np.ndarray):
         c, h = c[:, :, None], h[:, :, None]
         made.append([])
         for k in range(starts.shape[1]):   # as _fin_intervals, (n_roll, N, n_x)
-            lo, hi = _projected(fins, starts[:, k], ends[:, k], c, h)
+            lo, hi = projected(fins.body_radius, starts[:, k], ends[:, k], c, h)
             made[-1].append((lo, hi))
             cut = ~np.isnan(starts[:, k])
             # Slices from the root (y = 0) on a body no narrower than the fins' body radius start inside it
@@ -146,7 +151,7 @@ def shadow_centroids(rocket: Rocket, rolls: np.ndarray) -> tuple[np.ndarray, np.
         at = np.flatnonzero(detached.any(axis=0))   # the stations where it does, at some roll
         lo, hi = intervals(at)
         rows, sub = detached[:, at], extra[:, at]
-        sub[rows] = _union_width(np.broadcast_to(r[at], rows.shape)[rows], lo[rows], hi[rows])
+        sub[rows] = union_width(np.broadcast_to(r[at], rows.shape)[rows], lo[rows], hi[rows])
         extra[:, at] = sub
     area = body_area + extra.sum(axis=1) * dx
     return area, (body_moment + (extra * x).sum(axis=1) * dx) / area

@@ -5,9 +5,10 @@ group: their roll searches run side by side (``roll_search.searching``), each ro
 rolls worked out as arrays with a leading rocket axis, then the exact outline's moments at the rolls found.
 Every number is worked out as ``lateral.shadow_centroids`` and ``lateral.plate_moments`` work it out for one
 rocket, the same operations in the same order (sums over the same contiguous last axis; maxima and minima, which
-do not round, in any order), so each result is the one-rocket one to the last bit. What a group does not cover
-(a fin slice off the root, a body narrower than the fins' root, fewer rockets alike than ``SMALLEST_GROUP``) is
-left to ``lateral_area`` to work out rocket by rocket.
+do not round, in any order), so each result is the one-rocket one to the last bit; where a fin's interval
+starts off the body (a slice off the root: a tip past the root's trailing edge; a body narrower than the fins'
+root) the union of the intervals there is worked out as the one-rocket code works it out, at those points only.
+Groups of fewer rockets alike than ``SMALLEST_GROUP`` are left to ``lateral_area`` to work out rocket by rocket.
 """
 from __future__ import annotations
 
@@ -108,13 +109,13 @@ class _Shadows:
         self.body_area, self.body_moment = body[:, 0], body[:, 1]
         every = np.arange(len(group.members))
         self.slices = [group.slices(s, every, self.x) for s in range(len(group.points))]
+        self.slots = _own_slots(self.slices)
         # Where a slice starts off the fins' root or the body is narrower than their root, shadow_centroids
-        # tests for intervals detached from the body: those rockets are worked out alone.
-        self.covered = np.ones(len(every), dtype=bool)
+        # tests for intervals detached from the body (elsewhere none is: lo ≤ r_b·|cos ψ| ≤ r, hi ≥ −r)
+        self.tested = np.zeros(self.r.shape, dtype=bool)
         for (starts, _), radius in zip(self.slices, group.body_radius):
-            cut = ~np.isnan(starts)
-            self.covered &= ~((cut & (starts != 0)) | (cut & (self.r[..., None] < radius[:, None, None]))).any(
-                axis=(1, 2))
+            self.tested |= (~np.isnan(starts) & ((starts != 0) | (self.r[..., None] < radius[:, None, None]))).any(
+                axis=-1)
 
     def at(self, rows: list[int], rolls: list[np.ndarray]) -> list[np.ndarray]:
         """The centroids of rockets ``rows`` at their ``rolls`` each (as many as each asks: the shorter lists
@@ -128,20 +129,23 @@ class _Shadows:
     def at_rows(self, rows: np.ndarray, rolls: np.ndarray) -> np.ndarray:
         """The centroids of rockets ``rows`` (m,) at their ``rolls`` (m, R), block by block: (m, R)."""
         step = max(BLOCK // (rolls.shape[1] * self.x.shape[1]), 1)
-        terms = [_SetTerms(self.group, s, rows, rolls, ends) for s, (_, ends) in enumerate(self.slices)]
-        return np.concatenate([self._centroids(rows[i:i + step], rolls.shape, [t.rows(i, i + step) for t in terms])
-                               for i in range(0, len(rows), step)])
+        terms = [_SetTerms(self.group, s, rows, rolls, *slices) for s, slices in enumerate(self.slices)]
+        united = self._unions(rows, terms)
+        return np.concatenate([self._centroids(rows[i:i + step], rolls.shape, [t.rows(i, i + step) for t in terms],
+                                               united.rows(i, i + step)) for i in range(0, len(rows), step)])
 
-    def _centroids(self, rows: np.ndarray, shape: tuple, terms: list) -> np.ndarray:
+    def _centroids(self, rows: np.ndarray, shape: tuple, terms: list, united: tuple) -> np.ndarray:
         """``shadow_centroids``' centroids of rockets ``rows`` at their rolls (``shape``: (m, R)): (m, R), of each
-        fin set's ``terms`` (``_SetTerms.rows``' of these rows).
+        fin set's ``terms`` (``_SetTerms.rows``' of these rows) and the unions' widths ``united`` (``_Points.rows``'
+        of these rows).
 
-        A fin's slice [0, y] (every covered one starts at the root) seen from the side spans (r_b·c, (r_b + y)·c)
-        ± h: its top is the greater of (r_b + y)·c + h and r_b·c + h, which are what the scalar's
-        ``max(z0, z1) + h`` rounds to (rounding keeps order), its bottom likewise; so the body's side is
-        widened by each fin's two ends in turn, the root's once per roll. The bottom is kept as its depth below
-        the axis, ``under`` = −bottom (the greatest of −(z − h) = h − z, exactly: rounding is symmetric), so the
-        scalar's (−r) − bottom is under − r to the bit and the body's edge is never copied out as −r."""
+        A fin's slice [y0, y1] seen from the side spans ((r_b + y0)·c, (r_b + y1)·c) ± h: its top is the greater
+        of (r_b + y1)·c + h and (r_b + y0)·c + h, which are what the scalar's ``max(z0, z1) + h`` rounds to
+        (rounding keeps order), its bottom likewise; so the body's side is widened by each fin's two ends in
+        turn, for a slice from the root (y0 = 0) the root's once per roll. Where an interval starts off the body
+        the union's width is put in (``_unions``). The bottom is kept as its depth below the axis, ``under`` =
+        −bottom (the greatest of −(z − h) = h − z, exactly: rounding is symmetric), so the scalar's (−r) − bottom
+        is under − r to the bit and the body's edge is never copied out as −r."""
         shape = (len(rows), shape[1], self.r.shape[-1])
         side = self.r[rows][:, None, :]   # the body's edge (m, 1, stations), the same at every roll
         top, under, spare, end = np.empty(shape), np.empty(shape), np.empty(shape), np.empty(shape)
@@ -157,8 +161,8 @@ class _Shadows:
                 widened[which] = True
             out[at] = np.fmax(out[at], by)
         for c, h, root_top, root_under, slots in terms:
-            for reach, ups, downs, fins, root_needed, cut in slots:
-                for i, (up_all, up_any, down_all, down_any) in fins:
+            for fins, root_needed, cut in slots:
+                for reach, ups, downs, i, (up_all, up_any, down_all, down_any) in fins:
                     whole = up_all or down_all
                     if whole:
                         np.einsum("mr,mx->mrx", c[:, :, i], reach, out=end)   # (r_b + y)·c, an outer product
@@ -186,20 +190,68 @@ class _Shadows:
             if not widened[which]:
                 out[...] = side
         extra = np.add(np.subtract(top, side, out=top), np.subtract(under, side, out=under), out=top)
+        rocket, roll, station, width = united
+        extra[rocket, roll, station] = width
         dx = self.dx[rows, None]
         area = self.body_area[rows, None] + extra.sum(axis=-1) * dx
         return (self.body_moment[rows, None] + np.multiply(extra, self.x[rows][:, None, :], out=under).sum(
             axis=-1) * dx) / area
 
+    def _unions(self, rows: np.ndarray, terms: list) -> "_Points":
+        """``shadow_centroids``' union of rockets ``rows`` at the rolls of their ``terms`` (``_SetTerms``): where
+        an interval beyond the body starts off it (at the stations ``tested``), the fins' added width is their
+        union's with the body, less it (``lateral.union_width`` of every fin's interval, set by set, fin by fin,
+        slot by slot). Worked out for many rockets at a time (few, larger array operations): each point's."""
+        at = np.flatnonzero(self.tested[rows].any(axis=0))
+        points = [np.zeros(0, dtype=np.intp)] * 3 + [np.zeros(0)]
+        if not len(at):
+            return _Points(*points)
+        rolls = terms[0].c.shape[1]
+        intervals = sum(t.c.shape[-1] * starts.shape[-1] for t, (starts, _) in zip(terms, self.slices))
+        step = max(BLOCK // (rolls * len(at) * intervals), 1)   # in cache
+        parts = []
+        for a in range(0, len(rows), step):
+            sub = rows[a:a + step]
+            r = self.r[sub][:, at]
+            side = r[:, None, :]   # (m, 1, S) against the intervals (N, k, m, R, S)
+            detached, intervals = np.zeros((len(sub), rolls, len(at)), dtype=bool), []
+            for s, (starts, ends) in enumerate(self.slices):
+                c, h = (t[a:a + step].transpose(2, 0, 1)[:, None, :, :, None] for t in (terms[s].c, terms[s].h))
+                y0, y1 = (y[sub][:, at].transpose(2, 0, 1)[None, :, :, None, :] for y in (starts, ends))
+                lo, hi = lateral.projected(self.group.body_radius[s][sub, None, None], y0, y1, c, h)
+                detached |= ((lo > side) | (hi < -side)).any(axis=(0, 1))
+                intervals.append((lo, hi))
+            flat = np.flatnonzero(detached)
+            m, roll, j = np.unravel_index(flat, detached.shape)
+            parts.append((m + a, roll, at[j], _united(r[m, j], [(lo.reshape(lo.shape[:2] + (-1,))[:, :, flat],
+                                                                 hi.reshape(hi.shape[:2] + (-1,))[:, :, flat])
+                                                                for lo, hi in intervals], self.slots[sub], m)))
+        return _Points(*(np.concatenate(p) for p in zip(*parts)))
+
+
+class _Points:
+    """Values at points (rocket, roll, station) of a round's (m, R, stations) arrays, the rockets' in turn."""
+
+    def __init__(self, rocket: np.ndarray, roll: np.ndarray, station: np.ndarray, value: np.ndarray):
+        self.rocket, self.roll, self.station, self.value = rocket, roll, station, value
+
+    def rows(self, a: int, b: int) -> tuple:
+        """(rocket less ``a``, roll, station, value) of the points of rockets ``a``…``b``."""
+        i, j = np.searchsorted(self.rocket, (a, b))
+        return self.rocket[i:j] - a, self.roll[i:j], self.station[i:j], self.value[i:j]
+
 
 class _SetTerms:
     """One fin set's terms of ``_Shadows._centroids`` for rockets ``rows`` at their ``rolls``, worked out for them
     all at once (a block takes its rows'): ``roll_terms``' c and h (m, R, N), the greatest of the roots' tops and
-    depths (m, R), and for each of the set's slots (``ends`` (n, stations, k), the slices' ends) its reach
-    r_b + y (m, stations), the fins' ends needed there (up, down: (m, R, N) each; which fins may be the greatest
-    top or depth at a roll, ``_not_below``), whether the root's terms can be left out, and where a slice is."""
+    depths (m, R), and for each of the set's slots (``starts``, ``ends`` (n, stations, k), the slices' ends) its
+    reaches r_b + y (m, stations): its outer ends', and its inner ends' where a slice starts off the root
+    (else the root's terms stand for them), each with the fins' ends needed there (up, down: (m, R, N) each;
+    which fins may be the greatest top or depth at a roll, ``_not_below``); whether the root's terms can be
+    left out, and where a slice is."""
 
-    def __init__(self, group: _Group, s: int, rows: np.ndarray, rolls: np.ndarray, ends: np.ndarray):
+    def __init__(self, group: _Group, s: int, rows: np.ndarray, rolls: np.ndarray, starts: np.ndarray,
+                 ends: np.ndarray):
         c, h = group.roll_terms(s, rows, rolls)
         radius = group.body_radius[s][rows]
         root = radius[:, None, None] * c
@@ -209,31 +261,70 @@ class _SetTerms:
         self.slots = []
         for k in range(ends.shape[-1]):
             reach = radius[:, None] + ends[rows, :, k]
-            # Over the rocket's reaches [ρ_lo, ρ_hi] each fin's end is a line in ρ (up: ρ·c + h; down: h − ρ·c)
-            lo, hi = np.fmin.reduce(reach, axis=1)[:, None, None], np.fmax.reduce(reach, axis=1)[:, None, None]
-            ups, downs = (_not_below(slope * lo + h, slope * hi + h, 1e-9 * hi, (slope > 0).any(axis=(0, 1)))
-                          for slope in (c, -c))
+            inner = starts[rows, :, k]
+            cut = ~np.isnan(reach)
+            if (inner[cut] != 0).any():   # a slice off the root: its inner ends' terms, the root's left out
+                self.slots.append(([_reach_terms(reach, c, h), _reach_terms(radius[:, None] + inner, c, h)],
+                                   [True] * len(rows), cut, cut.all(axis=1).tolist()))
+                continue
+            ends_terms = _reach_terms(reach, c, h)
+            ups, downs = ends_terms[1], ends_terms[2]
             # A root's terms widen nothing where the greatest is a fin's taken in whose end lies past it: c ≥ 0
             # (up; c ≤ 0 down) and a reach no less than the root's radius
             past = ~(reach < radius[:, None]).any(axis=1) & _past_root(root_ups, self.root_top, (c >= 0) & ups) \
                 & _past_root(-root_downs, self.root_under, (c <= 0) & downs)
-            cut = ~np.isnan(reach)
-            fins = [(i, ups[:, :, i].all(axis=1).tolist(), ups[:, :, i].any(axis=1).tolist(),
-                     downs[:, :, i].all(axis=1).tolist(), downs[:, :, i].any(axis=1).tolist())
-                    for i in np.flatnonzero(ups.any(axis=(0, 1)) | downs.any(axis=(0, 1)))]   # per row, as lists
-            self.slots.append((reach, ups, downs, past.tolist(), cut, cut.all(axis=1).tolist(), fins))
+            self.slots.append(([ends_terms], past.tolist(), cut, cut.all(axis=1).tolist()))
 
     def rows(self, a: int, b: int) -> tuple:
-        """(c, h, root top, root depth, slots) of rows ``a``…``b``: each slot (reach, up, down, [(fin, (up at
-        every roll, up at some, down at every, at some))], whether the roots' terms are needed, where a slice is
-        (None: at every station))."""
+        """(c, h, root top, root depth, slots) of rows ``a``…``b``: each slot ([(reach, up, down, fin, (up at every
+        roll, up at some, down at every, at some)) of each fin taken in at each of its reaches], whether the
+        roots' terms are needed, where a slice is (None: at every station))."""
         slots = []
-        for reach, ups, downs, past, cut, cut_all, fins in self.slots:
-            slots.append((reach[a:b], ups[a:b], downs[a:b],
-                          [(i, (all(up_all[a:b]), any(up_any[a:b]), all(down_all[a:b]), any(down_any[a:b])))
-                           for i, up_all, up_any, down_all, down_any in fins],
+        for reaches, past, cut, cut_all in self.slots:
+            slots.append(([(reach[a:b], ups[a:b], downs[a:b], i,
+                            (all(up_all[a:b]), any(up_any[a:b]), all(down_all[a:b]), any(down_any[a:b])))
+                           for reach, ups, downs, fins in reaches for i, up_all, up_any, down_all, down_any in fins],
                           not all(past[a:b]), None if all(cut_all[a:b]) else cut[a:b, None, :]))
         return self.c[a:b], self.h[a:b], self.root_top[a:b], self.root_under[a:b], slots
+
+
+def _reach_terms(reach: np.ndarray, c: np.ndarray, h: np.ndarray) -> tuple:
+    """``_SetTerms``' of one reach (m, stations): (it, up, down, the fins taken in, each with whether it is up at
+    every roll and at some, down at every roll and at some, per row as lists)."""
+    # Over the rocket's reaches [ρ_lo, ρ_hi] each fin's end is a line in ρ (up: ρ·c + h; down: h − ρ·c)
+    lo, hi = np.fmin.reduce(reach, axis=1)[:, None, None], np.fmax.reduce(reach, axis=1)[:, None, None]
+    ups, downs = (_not_below(slope * lo + h, slope * hi + h, 1e-9 * hi, (slope > 0).any(axis=(0, 1)))
+                  for slope in (c, -c))
+    fins = [(i, ups[:, :, i].all(axis=1).tolist(), ups[:, :, i].any(axis=1).tolist(),
+             downs[:, :, i].all(axis=1).tolist(), downs[:, :, i].any(axis=1).tolist())
+            for i in np.flatnonzero(ups.any(axis=(0, 1)) | downs.any(axis=(0, 1)))]
+    return reach, ups, downs, fins
+
+
+def _own_slots(slices: list) -> np.ndarray:
+    """How many slots each rocket's own ``slice_intervals`` of each fin set has at these stations (n, sets): its
+    slices' most at a station, one at least (a chunk's arrays have the most of any rocket's, the rest NaN)."""
+    return np.stack([np.maximum((~np.isnan(ends)).any(axis=1).sum(axis=-1), 1) for _, ends in slices], axis=1)
+
+
+def _united(r: np.ndarray, intervals: list, slots: np.ndarray, of: np.ndarray) -> np.ndarray:
+    """``lateral.union_width`` at points of a body's radius ``r`` (p,) and each fin set's intervals (lo, hi)
+    (N, k, p), each point's rocket (``of`` (p,), a row of ``slots``) taking its intervals as its own slices give
+    them, fin by fin, slot by slot: its ``slots`` (rockets, sets) of each."""
+    out = np.empty(len(r))
+    if not len(r):
+        return out
+    if (slots == slots[0]).all():
+        kinds, which = slots[:1], None
+    else:
+        kinds, rocket_kind = np.unique(slots, axis=0, return_inverse=True)
+        which = rocket_kind.reshape(-1)[of]
+    for kind, own in enumerate(kinds):
+        at = slice(None) if which is None else which == kind
+        lo, hi = ([ends[end][i, j][at] for ends, k in zip(intervals, own) for i in range(len(ends[end]))
+                   for j in range(k)] for end in (0, 1))
+        out[at] = lateral.union_width_of_columns(r[at], lo, hi)
+    return out
 
 
 def _not_below(at_lo: np.ndarray, at_hi: np.ndarray, margin: np.ndarray, turned: np.ndarray) -> np.ndarray:
@@ -254,15 +345,13 @@ def _past_root(terms: np.ndarray, greatest: np.ndarray, past: np.ndarray) -> np.
 
 
 def _search(group: _Group, shadows: _Shadows) -> list:
-    """``lateral.search_roll`` of each covered rocket of the group (None for the others), the searches run side by
-    side: each round, the centroids at the rolls every search asks for worked out together. The first round's
-    test (``roll_search.searching``'s), whether the least centroid is at a corner, which ends most searches, is
-    made for them all at once, ``roll_search.first_lowest`` row by row."""
+    """``lateral.search_roll`` of each rocket of the group, the searches run side by side: each round, the
+    centroids at the rolls every search asks for worked out together. The first round's test
+    (``roll_search.searching``'s), whether the least centroid is at a corner, which ends most searches, is made
+    for them all at once, ``roll_search.first_lowest`` row by row."""
     found = [None] * len(group.members)
     rolls, counts, corners = _first_rolls(group)
-    rows = np.flatnonzero(shadows.covered)
-    if not len(rows):
-        return found
+    rows = np.arange(len(group.members))
     values = shadows.at_rows(rows, rolls[rows])   # each row padded with its last roll's centroid
     lengths = np.array([group.members[i].length for i in rows])
     best = (values <= (values.min(axis=1) + 1e-12 * lengths)[:, None]).argmax(axis=1)
@@ -307,8 +396,8 @@ def _first_rolls(group: _Group) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 
 
 def _moments(group: _Group, rolls: list) -> list:
-    """``lateral.plate_moments`` (area, centroid) of each rocket of the group at its roll (None: not found, or
-    an interval detached from the body), worked out together for the rockets of as many stations."""
+    """``lateral.plate_moments`` (area, centroid) of each rocket of the group at its roll (None: not found),
+    worked out together for the rockets of as many stations."""
     out = [None] * len(group.members)
     profiles, by_body = [], {}
     for m in group.members:   # each body's once (its segments kept by value: the same objects in each variant)
@@ -340,10 +429,10 @@ def _moments_of(group: _Group, profiles: list, one_body: bool, one_outline: bool
                 e: np.ndarray, roll: np.ndarray) -> None:
     """``_moments``' of rockets ``rows`` of as many ``edges`` at their ``roll`` (m, 1), into ``out``."""
     xg, wg = lateral.gauss2(e)
-    lo, hi, width, detached = _added(group, profiles, one_body, rows, xg, roll)
+    lo, hi, width = _added(group, profiles, one_body, rows, xg, roll)
     cross, inside = lateral.crossings(e, xg, lo, hi)
     split = inside.any(axis=(2, 3))   # (rockets, intervals)
-    plain = ~detached & ~split.any(axis=1)
+    plain = ~split.any(axis=1)
     _put(out, profiles, rows[plain], width[plain], xg[plain], wg[plain])
     # The others as plate_moments splits them: the intervals with a crossing split there, sampled again. The
     # edges and crossings sorted, each once (split_at_crossings' sorted_unique), for rockets of as many.
@@ -355,7 +444,7 @@ def _moments_of(group: _Group, profiles: list, one_body: bool, one_outline: bool
     first = np.isfinite(ends) & np.concatenate([np.ones((len(rows), 1), dtype=bool), ends[:, 1:] != ends[:, :-1]],
                                                 axis=1)
     alike: dict[tuple, list] = {}
-    for j in np.flatnonzero(~detached & split.any(axis=1)):
+    for j in np.flatnonzero(split.any(axis=1)):
         alike.setdefault((split[j].tobytes(), int(first[j].sum())), []).append(j)
     for sub in map(np.array, alike.values()):
         fine = ends[sub][first[sub]].reshape(len(sub), -1)
@@ -367,11 +456,9 @@ def _moments_of(group: _Group, profiles: list, one_body: bool, one_outline: bool
         xf, wf = lateral.gauss2(fine)
         whole = ~np.repeat(split[sub[0]], 2)   # the stations of the intervals not split, alike in all
         x_new, w_new = xf[inner].reshape(len(sub), -1), wf[inner].reshape(len(sub), -1)
-        _, _, width_new, off = _added(group, profiles, one_body, rows[sub], x_new, roll[sub])
-        sub, on = sub[~off], ~off
-        _put(out, profiles, rows[sub], np.concatenate([width[sub][:, whole], width_new[on]], axis=1),
-             np.concatenate([xg[sub][:, whole], x_new[on]], axis=1),
-             np.concatenate([wg[sub][:, whole], w_new[on]], axis=1))
+        _, _, width_new = _added(group, profiles, one_body, rows[sub], x_new, roll[sub])
+        _put(out, profiles, rows[sub], np.concatenate([width[sub][:, whole], width_new], axis=1),
+             np.concatenate([xg[sub][:, whole], x_new], axis=1), np.concatenate([wg[sub][:, whole], w_new], axis=1))
 
 
 def _put(out: list, profiles: list, rows: np.ndarray, width: np.ndarray, x: np.ndarray, w: np.ndarray) -> None:
@@ -387,23 +474,27 @@ def _put(out: list, profiles: list, rows: np.ndarray, width: np.ndarray, x: np.n
 
 def _added(group: _Group, profiles: list, one_body: bool, rows: np.ndarray, x: np.ndarray, roll: np.ndarray):
     """``plate_moments``' ``extra`` of rockets ``rows`` at their stations ``x`` (m, L) and ``roll`` (m, 1): the
-    ends (m, L, ends), the profile's first, the fins' width beyond the profile (m, L), and whether any of a
-    rocket's stations has an interval detached from the body (m,). ``one_body``: every rocket's profile is the
-    first's."""
+    ends (m, L, ends), the profile's first, and the fins' width beyond the profile (m, L) (``added_width``'s:
+    where an interval starts off the body, the union's). ``one_body``: every rocket's profile is the first's."""
     if one_body:
         r = np.interp(x.ravel(), profiles[0][0], profiles[0][1], left=0.0, right=0.0).reshape(x.shape)
     else:
         r = np.stack([np.interp(x[j], profiles[i][0], profiles[i][1], left=0.0, right=0.0)
                       for j, i in enumerate(rows)])
-    los, his = [-r[..., None]], [r[..., None]]
+    los, his, intervals, slices = [-r[..., None]], [r[..., None]], [], []
     for s in range(len(group.points)):
         starts, ends = group.slices(s, rows, x)
         c, h = group.roll_terms(s, rows, roll)   # (m, 1, N)
-        c, h = c[:, :, :, None], h[:, :, :, None]
-        radius = group.body_radius[s][rows, None, None, None]
-        z0, z1 = (radius + starts[:, :, None, :]) * c, (radius + ends[:, :, None, :]) * c   # (m, L, N, k)
-        los.append((np.minimum(z0, z1) - h).reshape(len(rows), x.shape[1], -1))
-        his.append((np.maximum(z0, z1) + h).reshape(len(rows), x.shape[1], -1))
+        lo, hi = lateral.projected(group.body_radius[s][rows, None, None, None], starts[:, :, None, :],
+                                   ends[:, :, None, :], c[:, :, :, None], h[:, :, :, None])   # (m, L, N, k)
+        intervals.append((lo, hi))
+        slices.append((starts, ends))
+        los.append(lo.reshape(len(rows), x.shape[1], -1))
+        his.append(hi.reshape(len(rows), x.shape[1], -1))
     lo, hi = np.concatenate(los, axis=-1), np.concatenate(his, axis=-1)
     width, detached = lateral.attached_added_width(r, lo[..., 1:], hi[..., 1:])
-    return lo, hi, width, detached.any(axis=-1)
+    if detached.any():
+        at = np.nonzero(detached)
+        width[at] = _united(r[at], [(lo[at].transpose(1, 2, 0), hi[at].transpose(1, 2, 0)) for lo, hi in intervals],
+                            _own_slots(slices), at[0])
+    return lo, hi, width
