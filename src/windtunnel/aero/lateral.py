@@ -5,6 +5,7 @@ roll angle that puts the centroid furthest forward (the conservative one) is sea
 """
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field
 from functools import cached_property
@@ -91,10 +92,18 @@ def added_width(r: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
 def attached_added_width(r: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """``added_width`` where every interval that reaches past a side of the body starts inside it, and where
     one does not (``detached``: there the width is the union's)."""
-    top, bottom = r[..., None], -r[..., None]
-    above, below = hi > top, lo < bottom
-    detached = ((above & (lo > top)) | (below & (hi < bottom))).any(axis=-1)
-    return (np.where(above, hi, top).max(axis=-1) - r) + (-r - np.where(below, lo, bottom).min(axis=-1)), detached
+    return attached_added_width_of_columns(r, list(np.moveaxis(lo, -1, 0)), list(np.moveaxis(hi, -1, 0)))
+
+
+def attached_added_width_of_columns(r: np.ndarray, lo: list, hi: list) -> tuple[np.ndarray, np.ndarray]:
+    """``attached_added_width`` of intervals given as columns, [lo[j], hi[j]] (each of r's shape) a row's slot
+    j: each side of the body widened to the farthest end past it (fmax / fmin leave NaN, no interval, out;
+    maxima and minima do not round), and ``detached`` where an interval lies wholly beyond a side (lo ≤ hi)."""
+    top, bottom, detached = r, -r, np.zeros(np.shape(r), dtype=bool)
+    for a, b in zip(lo, hi):
+        detached |= (a > r) | (b < -r)
+        top, bottom = np.fmax(top, b), np.fmin(bottom, a)
+    return (top - r) + (-r - bottom), detached
 
 
 def union_width(r: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
@@ -375,19 +384,35 @@ def plate_edges(rocket: Rocket, px: np.ndarray) -> np.ndarray:
 def crossings(edges: np.ndarray, xg: np.ndarray, lo: np.ndarray, hi: np.ndarray):
     """Where two interval ends (``lo``, ``hi``: (…, stations, ends) at ``gauss2(edges)``' stations ``xg``)
     cross inside an interval between ``edges``, from each end's values at the interval's two Gauss stations:
-    (the crossings (…, intervals, ends, ends), whether each is inside its interval). Leading axes: rockets."""
-    e = np.concatenate([lo, hi], axis=-1).reshape(lo.shape[:-2] + (edges.shape[-1] - 1, 2, -1))
-    d1, d2 = e[..., 0, :, None] - e[..., 0, None, :], e[..., 1, :, None] - e[..., 1, None, :]
-    x1, x2 = xg[..., 0::2, None, None], xg[..., 1::2, None, None]
+    (the crossings (…, intervals, pairs of ends), whether each is inside its interval). Leading axes: rockets."""
+    return crossings_of_columns(edges, xg, [*np.moveaxis(lo, -1, 0), *np.moveaxis(hi, -1, 0)])
+
+
+def crossings_of_columns(edges: np.ndarray, xg: np.ndarray, ends: list):
+    """``crossings`` of ``ends`` given as columns (each of ``xg``'s shape). Each pair once: the pair turned round
+    crosses where it does (a − b = −(b − a) exactly), an end and itself nowhere (0/0)."""
+    first, second = [e[..., 0::2] for e in ends], [e[..., 1::2] for e in ends]
+    x1 = xg[..., 0::2]
+    step = xg[..., 1::2] - x1
+    cross = []
     with np.errstate(divide="ignore", invalid="ignore"):
-        cross = x1 + d1 / (d1 - d2) * (x2 - x1)
-    return cross, np.isfinite(cross) & (cross > edges[..., :-1, None, None]) & (cross < edges[..., 1:, None, None])
+        for i, j in zip(*_pairs(len(ends))):
+            d1, d2 = first[i] - first[j], second[i] - second[j]
+            cross.append(x1 + d1 / (d1 - d2) * step)
+    cross = np.stack(cross, axis=-1)
+    return cross, np.isfinite(cross) & (cross > edges[..., :-1, None]) & (cross < edges[..., 1:, None])
+
+
+@functools.cache
+def _pairs(n: int) -> tuple[np.ndarray, np.ndarray]:
+    """The pairs (i < j) of ``n`` ends."""
+    return np.triu_indices(n, 1)
 
 
 def split_at_crossings(edges, xg, wg, width, cross, inside) -> tuple:
     """The stations ``xg``, weights ``wg`` and widths of the intervals between ``edges`` with no crossing inside
     (``crossings``'), and the Gauss stations and weights of the others split at their crossings."""
-    split = inside.any(axis=(1, 2))
+    split = inside.any(axis=1)
     fine = geometry.sorted_unique(np.concatenate([edges, cross[inside]]))   # np.union1d's
     inner = np.repeat(split[np.searchsorted(edges, fine[:-1], side="right") - 1], 2)   # in a split interval
     xf, wf = gauss2(fine)

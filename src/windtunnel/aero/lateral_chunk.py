@@ -416,8 +416,8 @@ def _moments(group: _Group, rolls: list) -> list:
             by_count.setdefault(len(edges[i]), []).append(i)
     ends_per_station = 2 * (1 + sum(len(a) for a in group.angles))   # with one slot a fin: most outlines'
     for same in by_count.values():
-        pairs = (len(edges[same[0]]) - 1) * ends_per_station ** 2   # a rocket's crossings worked out
-        step = max(4 * BLOCK // pairs, 1)
+        pairs = (len(edges[same[0]]) - 1) * ends_per_station * (ends_per_station - 1) // 2   # a rocket's crossings
+        step = max(8 * BLOCK // pairs, 1)
         for start in range(0, len(same), step):
             _moments_of(group, profiles, one_body, one_outline, out, np.array(same[start:start + step]),
                         np.stack([edges[i] for i in same[start:start + step]]),
@@ -429,14 +429,14 @@ def _moments_of(group: _Group, profiles: list, one_body: bool, one_outline: bool
                 e: np.ndarray, roll: np.ndarray) -> None:
     """``_moments``' of rockets ``rows`` of as many ``edges`` at their ``roll`` (m, 1), into ``out``."""
     xg, wg = lateral.gauss2(e)
-    lo, hi, width = _added(group, profiles, one_body, rows, xg, roll)
-    cross, inside = lateral.crossings(e, xg, lo, hi)
-    split = inside.any(axis=(2, 3))   # (rockets, intervals)
+    ends, width = _added(group, profiles, one_body, rows, xg, roll)
+    cross, inside = lateral.crossings_of_columns(e, xg, ends)
+    split = inside.any(axis=2)   # (rockets, intervals)
     plain = ~split.any(axis=1)
     _put(out, profiles, rows[plain], width[plain], xg[plain], wg[plain])
     # The others as plate_moments splits them: the intervals with a crossing split there, sampled again. The
     # edges and crossings sorted, each once (split_at_crossings' sorted_unique), for rockets of as many.
-    at, _, _, _ = np.nonzero(inside)   # the rocket of each crossing inside, the rockets' in turn
+    at, _, _ = np.nonzero(inside)   # the rocket of each crossing inside, the rockets' in turn
     count = np.bincount(at, minlength=len(rows))
     table = np.full((len(rows), max(count.max(initial=0), 1)), np.inf)
     table[at, np.arange(len(at)) - (np.cumsum(count) - count)[at]] = cross[inside]
@@ -456,7 +456,7 @@ def _moments_of(group: _Group, profiles: list, one_body: bool, one_outline: bool
         xf, wf = lateral.gauss2(fine)
         whole = ~np.repeat(split[sub[0]], 2)   # the stations of the intervals not split, alike in all
         x_new, w_new = xf[inner].reshape(len(sub), -1), wf[inner].reshape(len(sub), -1)
-        _, _, width_new = _added(group, profiles, one_body, rows[sub], x_new, roll[sub])
+        _, width_new = _added(group, profiles, one_body, rows[sub], x_new, roll[sub])
         _put(out, profiles, rows[sub], np.concatenate([width[sub][:, whole], width_new], axis=1),
              np.concatenate([xg[sub][:, whole], x_new], axis=1), np.concatenate([wg[sub][:, whole], w_new], axis=1))
 
@@ -474,27 +474,29 @@ def _put(out: list, profiles: list, rows: np.ndarray, width: np.ndarray, x: np.n
 
 def _added(group: _Group, profiles: list, one_body: bool, rows: np.ndarray, x: np.ndarray, roll: np.ndarray):
     """``plate_moments``' ``extra`` of rockets ``rows`` at their stations ``x`` (m, L) and ``roll`` (m, 1): the
-    ends (m, L, ends), the profile's first, and the fins' width beyond the profile (m, L) (``added_width``'s:
-    where an interval starts off the body, the union's). ``one_body``: every rocket's profile is the first's."""
+    ends as columns (m, L) each (the profile's lower, every fin's slots' lower, the profile's upper, the fins'
+    upper, as ``extra``'s lo and hi), and the fins' width beyond the profile (m, L) (``added_width``'s: where an
+    interval starts off the body, the union's). ``one_body``: every rocket's profile is the first's."""
     if one_body:
         r = np.interp(x.ravel(), profiles[0][0], profiles[0][1], left=0.0, right=0.0).reshape(x.shape)
     else:
         r = np.stack([np.interp(x[j], profiles[i][0], profiles[i][1], left=0.0, right=0.0)
                       for j, i in enumerate(rows)])
-    los, his, intervals, slices = [-r[..., None]], [r[..., None]], [], []
+    los, his, sets = [], [], []   # each fin's slots in turn, set by set (``_fin_intervals``' order)
     for s in range(len(group.points)):
         starts, ends = group.slices(s, rows, x)
         c, h = group.roll_terms(s, rows, roll)   # (m, 1, N)
-        lo, hi = lateral.projected(group.body_radius[s][rows, None, None, None], starts[:, :, None, :],
-                                   ends[:, :, None, :], c[:, :, :, None], h[:, :, :, None])   # (m, L, N, k)
-        intervals.append((lo, hi))
-        slices.append((starts, ends))
-        los.append(lo.reshape(len(rows), x.shape[1], -1))
-        his.append(hi.reshape(len(rows), x.shape[1], -1))
-    lo, hi = np.concatenate(los, axis=-1), np.concatenate(his, axis=-1)
-    width, detached = lateral.attached_added_width(r, lo[..., 1:], hi[..., 1:])
+        radius = group.body_radius[s][rows, None]
+        sets.append((c.shape[-1], starts.shape[-1], len(los), ends))
+        for i in range(c.shape[-1]):
+            for k in range(starts.shape[-1]):
+                lo, hi = lateral.projected(radius, starts[:, :, k], ends[:, :, k], c[:, :, i], h[:, :, i])
+                los.append(lo)
+                his.append(hi)
+    width, detached = lateral.attached_added_width_of_columns(r, los, his)
     if detached.any():
         at = np.nonzero(detached)
-        width[at] = _united(r[at], [(lo[at].transpose(1, 2, 0), hi[at].transpose(1, 2, 0)) for lo, hi in intervals],
-                            _own_slots(slices), at[0])
-    return lo, hi, width
+        intervals = [tuple(np.array([column[at] for column in columns[first:first + n * k]]).reshape(n, k, -1)
+                           for columns in (los, his)) for n, k, first, _ in sets]   # each set's (N, k, points)
+        width[at] = _united(r[at], intervals, _own_slots([(None, ends) for _, _, _, ends in sets]), at[0])
+    return [-r, *los, r, *his], width
