@@ -364,9 +364,9 @@ def plate_moments(rocket: Rocket, roll: float) -> tuple[float, float]:
     edges = plate_edges(rocket, px)
     xg, wg = gauss2(edges)
     lo, hi, width = extra(xg)
-    cross, inside = crossings(edges, xg, lo, hi)
-    if inside.any():   # the intervals with a crossing split there and sampled again, the others as they are
-        xg, wg, width, x_new, w_new = split_at_crossings(edges, xg, wg, width, cross, inside)
+    split, _, cross = crossings(edges, xg, lo, hi)
+    if len(cross):   # the intervals with a crossing split there and sampled again, the others as they are
+        xg, wg, width, x_new, w_new = split_at_crossings(edges, xg, wg, width, split, cross)
         xg, wg, width = np.concatenate([xg, x_new]), np.concatenate([wg, w_new]), np.concatenate(
             [width, extra(x_new)[2]])
     return outline_moments(body_area, body_x, width, xg, wg)
@@ -384,23 +384,42 @@ def plate_edges(rocket: Rocket, px: np.ndarray) -> np.ndarray:
 def crossings(edges: np.ndarray, xg: np.ndarray, lo: np.ndarray, hi: np.ndarray):
     """Where two interval ends (``lo``, ``hi``: (…, stations, ends) at ``gauss2(edges)``' stations ``xg``)
     cross inside an interval between ``edges``, from each end's values at the interval's two Gauss stations:
-    (the crossings (…, intervals, pairs of ends), whether each is inside its interval). Leading axes: rockets."""
+    (whether an interval has one (…, intervals), the index (…, interval) of each, the crossings), in no
+    particular order. Leading axes: rockets."""
     return crossings_of_columns(edges, xg, [*np.moveaxis(lo, -1, 0), *np.moveaxis(hi, -1, 0)])
 
 
 def crossings_of_columns(edges: np.ndarray, xg: np.ndarray, ends: list):
     """``crossings`` of ``ends`` given as columns (each of ``xg``'s shape). Each pair once: the pair turned round
-    crosses where it does (a − b = −(b − a) exactly), an end and itself nowhere (0/0)."""
+    crosses where it does (a − b = −(b − a) exactly), an end and itself nowhere (0/0).
+
+    Two ends' difference d1, d2 at the Gauss stations x1, x2 (at 0.211 and 0.789 of an interval [a, b]) is
+    zero at x1 + t·(x2 − x1), t = d1 / (d1 − d2): inside the interval for t in (−0.366, 1.366). Only where t is
+    in (−0.4, 1.4) is the crossing worked out and tested (outside it, it lies at least 0.019 (b − a) beyond
+    the interval, far more than its rounding unless the interval is within 1e-9 of its stations: there every
+    crossing is)."""
     first, second = [e[..., 0::2] for e in ends], [e[..., 1::2] for e in ends]
-    x1 = xg[..., 0::2]
+    x1, lower, upper = xg[..., 0::2], edges[..., :-1], edges[..., 1:]
     step = xg[..., 1::2] - x1
-    cross = []
+    tiny = upper - lower <= 1e-9 * (np.abs(lower) + np.abs(upper))
+    at, t_at = [], []
     with np.errstate(divide="ignore", invalid="ignore"):
         for i, j in zip(*_pairs(len(ends))):
-            d1, d2 = first[i] - first[j], second[i] - second[j]
-            cross.append(x1 + d1 / (d1 - d2) * step)
-    cross = np.stack(cross, axis=-1)
-    return cross, np.isfinite(cross) & (cross > edges[..., :-1, None]) & (cross < edges[..., 1:, None])
+            d1 = first[i] - first[j]
+            t = d1 / (d1 - (second[i] - second[j]))
+            near = (t > -0.4) & (t < 1.4) | tiny
+            if near.any():
+                at.append(np.nonzero(near))
+                t_at.append(t[at[-1]])
+    split = np.zeros(x1.shape, dtype=bool)
+    if not at:
+        return split, tuple(np.zeros(0, dtype=np.intp) for _ in x1.shape), np.zeros(0)
+    at = tuple(np.concatenate(axis) for axis in zip(*at))
+    cross = x1[at] + np.concatenate(t_at) * step[at]
+    inside = np.isfinite(cross) & (cross > lower[at]) & (cross < upper[at])
+    at = tuple(axis[inside] for axis in at)
+    split[at] = True
+    return split, at, cross[inside]
 
 
 @functools.cache
@@ -409,11 +428,11 @@ def _pairs(n: int) -> tuple[np.ndarray, np.ndarray]:
     return np.triu_indices(n, 1)
 
 
-def split_at_crossings(edges, xg, wg, width, cross, inside) -> tuple:
+def split_at_crossings(edges, xg, wg, width, split, cross) -> tuple:
     """The stations ``xg``, weights ``wg`` and widths of the intervals between ``edges`` with no crossing inside
-    (``crossings``'), and the Gauss stations and weights of the others split at their crossings."""
-    split = inside.any(axis=1)
-    fine = geometry.sorted_unique(np.concatenate([edges, cross[inside]]))   # np.union1d's
+    (``crossings``': ``split`` the others, ``cross`` the crossings), and the Gauss stations and weights of the
+    others split at their crossings."""
+    fine = geometry.sorted_unique(np.concatenate([edges, cross]))   # np.union1d's
     inner = np.repeat(split[np.searchsorted(edges, fine[:-1], side="right") - 1], 2)   # in a split interval
     xf, wf = gauss2(fine)
     whole = ~np.repeat(split, 2)   # the stations of the intervals not split

@@ -430,16 +430,16 @@ def _moments_of(group: _Group, profiles: list, one_body: bool, one_outline: bool
     """``_moments``' of rockets ``rows`` of as many ``edges`` at their ``roll`` (m, 1), into ``out``."""
     xg, wg = lateral.gauss2(e)
     ends, width = _added(group, profiles, one_body, rows, xg, roll)
-    cross, inside = lateral.crossings_of_columns(e, xg, ends)
-    split = inside.any(axis=2)   # (rockets, intervals)
+    split, (at, _), cross = lateral.crossings_of_columns(e, xg, ends)   # split: (rockets, intervals)
     plain = ~split.any(axis=1)
     _put(out, profiles, rows[plain], width[plain], xg[plain], wg[plain])
     # The others as plate_moments splits them: the intervals with a crossing split there, sampled again. The
     # edges and crossings sorted, each once (split_at_crossings' sorted_unique), for rockets of as many.
-    at, _, _ = np.nonzero(inside)   # the rocket of each crossing inside, the rockets' in turn
+    order = np.argsort(at, kind="stable")   # the rocket of each crossing, the rockets' in turn
+    at, cross = at[order], cross[order]
     count = np.bincount(at, minlength=len(rows))
     table = np.full((len(rows), max(count.max(initial=0), 1)), np.inf)
-    table[at, np.arange(len(at)) - (np.cumsum(count) - count)[at]] = cross[inside]
+    table[at, np.arange(len(at)) - (np.cumsum(count) - count)[at]] = cross
     ends = np.sort(np.concatenate([e, table], axis=1), axis=1)
     first = np.isfinite(ends) & np.concatenate([np.ones((len(rows), 1), dtype=bool), ends[:, 1:] != ends[:, :-1]],
                                                 axis=1)
