@@ -72,6 +72,8 @@ def kind_keys(section: str, allowed: set[str], kind: str | None) -> set[str]:
     only = KIND_KEYS.get(section, {})
     return {k for k in allowed if k not in only or kind in only[k]}
 ELLIPSE_POINTS = 181  # planform vertices for an elliptical fin (area error < 0.01 %)
+# (cos φ, sin φ) of each of the ellipse's vertices, worked out once
+_ELLIPSE = tuple((math.cos(p), math.sin(p)) for p in np.linspace(0.0, math.pi, ELLIPSE_POINTS))
 
 
 class _Table:
@@ -483,8 +485,10 @@ def _fins(t: _Table, rocket: Rocket, pod_aft: float | None = None, rocket_length
     if isinstance(count, bool) or not isinstance(count, int) or not fin_count.low <= count <= fin_count.high:
         raise t.error("count", f"must be a whole number of fins from {fin_count.low:g} to {fin_count.high:g} "
                                f"(got {count!r})")
-    if kind == "freeform":
-        planform = _freeform_points(t)
+    if kind == "freeform":   # the points kept by their value: a sweep of another field reads the same ones
+        planform = kept_parts.part(_freeform_points, _Table({"points": t.data["points"]} if "points" in t.data
+                                                            else {}, t.where, t.file, {"points"}, t.length_unit,
+                                                            t.mass_unit))
     else:
         root = t.length("root_chord", required=True, positive=True)
         span = t.length("span", required=True, positive=True)
@@ -496,12 +500,13 @@ def _fins(t: _Table, rocket: Rocket, pod_aft: float | None = None, rocket_length
                 planform = ((0.0, 0.0), (sweep, span), (root, 0.0))
         else:
             # Ellipse with the root chord as major axis: x_le(y) = c_r/2 (1 − sqrt(1 − (y/s)²)).
-            phi = np.linspace(0.0, math.pi, ELLIPSE_POINTS)
-            planform = tuple((root / 2.0 * (1.0 - math.cos(p)), span * math.sin(p)) for p in phi)
-            planform = ((0.0, 0.0),) + planform[1:-1] + ((root, 0.0),)  # the root chord exactly on y = 0
+            half = root / 2.0
+            planform = ((0.0, 0.0),) + tuple((half * (1.0 - c), span * s) for c, s in _ELLIPSE[1:-1]) + (
+                (root, 0.0),)  # the root chord exactly on y = 0
     thickness = t.length("thickness", required=True, positive=True)
-    # The root's trailing edge: the aftmost point on y = 0 (np.isclose(y, 0) written out), as numpy's max gave it
-    root_te = np.float64(max(x for x, y in planform if abs(y) <= 1e-8))
+    # The root's trailing edge: the aftmost point on y = 0 (np.isclose(y, 0) written out), as numpy's max gave it;
+    # an ellipse's is its root chord (every point's x, c_r/2 (1 − cos φ), is no more)
+    root_te = np.float64(root if kind == "elliptical" else max(x for x, y in planform if abs(y) <= 1e-8))
     if thickness > root_te:     # a plate thicker than its own chord is not a fin (a slip of unit or digit)
         raise t.error("thickness", f"is thicker than the fin's root chord ({units.to(root_te, t.length_unit):.4g} "
                                    f"{t.length_unit})")
@@ -513,14 +518,15 @@ def _fins(t: _Table, rocket: Rocket, pod_aft: float | None = None, rocket_length
     if overhang > 1e-9:
         raise t.error("position", f"the fin root reaches {units.to(overhang, t.length_unit):.4g} "
                                   f"{t.length_unit} behind the rocket's aft end")
-    if x_le + min(x for x, _ in planform) < -1e-9:   # a forward sweep past the nose tip: the CP would lie ahead of it
+    fore = 0.0 if kind == "elliptical" else min(x for x, _ in planform)   # (an ellipse's x are ≥ 0)
+    if x_le + fore < -1e-9:   # a forward sweep past the nose tip: the CP would lie ahead of it
         raise t.error("sweep", "the fin reaches ahead of the nose tip")
     root_mid = x_le + 0.5 * root_te
     body_radius = body_radius_at(rocket.body, root_mid)
     if body_radius <= 0 and not phantom_ok:
         raise t.error("position", "the fin root is not on the body")
     structure = t.structure(solid_default=True)
-    return FinSet(name=t.text("name", f"{count} {kind} fins"), count=count, planform=tuple(map(tuple, planform)),
+    return FinSet(name=t.text("name", f"{count} {kind} fins"), count=count, planform=planform,
                   x_root_le=x_le, thickness=thickness, body_radius=body_radius, kind=kind,
                   roll=t.angle("roll"), cant=t.angle("cant", "cant"), structure=structure,
                   finish=t.text("finish", choices=FINISHES), section=t.text("fin_section", choices=FIN_SECTIONS))
