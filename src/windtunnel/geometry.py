@@ -174,6 +174,22 @@ def slice_intervals_rows(points: np.ndarray, levels: np.ndarray, axis: int = 1) 
     return _paired(table[..., :2 * k])
 
 
+class Outline(tuple):
+    """A fin outline's points ((x, y), …) as a tuple (``FinSet.planform``) whose hash is worked out once: the
+    outline is a key of what is kept by value (its planform, its fin set's drag and Barrowman terms), asked a
+    dozen times a variant, and an elliptical fin's 181 points take 4 µs to hash each time."""
+
+    def __hash__(self) -> int:
+        try:
+            return self.__dict__["hash"]
+        except KeyError:
+            found = self.__dict__["hash"] = tuple.__hash__(self)
+            return found
+
+    def __reduce__(self):   # pickled as its points (the hash is worked out again where it is read)
+        return Outline, (tuple(self),)
+
+
 @dataclass(frozen=True)
 class Planform:
     """Chord integrals of a fin planform (Barrowman 1967 §3.3; OpenRocket tech. doc. §3.2.2)."""

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import limits, materials, shapes, units
+from .. import geometry, limits, materials, shapes, units
 from ..errors import InputError, printable
 from ..model import (PARACHUTE_CD, BodySegment, FinSet, LaunchLug, MassItem, MotorMount, Pod, Recovery,
                      Rocket, Structure, TubeFinSet, body_radius_at)
@@ -500,9 +500,9 @@ def _fins(t: _Table, rocket: Rocket, pod_aft: float | None = None, rocket_length
                 planform = ((0.0, 0.0), (sweep, span), (root, 0.0))
         else:
             # Ellipse with the root chord as major axis: x_le(y) = c_r/2 (1 − sqrt(1 − (y/s)²)).
-            half = root / 2.0
-            planform = ((0.0, 0.0),) + tuple((half * (1.0 - c), span * s) for c, s in _ELLIPSE[1:-1]) + (
-                (root, 0.0),)  # the root chord exactly on y = 0
+            half = root / 2.0   # (an outline of many points: its hash kept)
+            planform = geometry.Outline(((0.0, 0.0),) + tuple((half * (1.0 - c), span * s) for c, s in
+                                                              _ELLIPSE[1:-1]) + ((root, 0.0),))  # the root on y = 0
     thickness = t.length("thickness", required=True, positive=True)
     # The root's trailing edge: the aftmost point on y = 0 (np.isclose(y, 0) written out), as numpy's max gave it;
     # an ellipse's is its root chord (every point's x, c_r/2 (1 − cos φ), is no more)
