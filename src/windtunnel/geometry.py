@@ -113,6 +113,16 @@ def same_crossings(heights: np.ndarray, levels: np.ndarray) -> bool:
     order of vertices of about one height among themselves may differ: an ellipse's pairs, rounded apart)."""
     if (heights == heights[0]).all() and (levels == levels[0]).all():
         return True
+    if levels.shape[1] and np.isfinite(levels).all() and (np.diff(levels, axis=1) >= 0).all():
+        # Levels in order in every row (slices' stations): the first row's count of levels under each vertex is
+        # every row's, and none on it, where in every row the vertex lies strictly between that many levels'
+        # last and the next
+        n_levels = levels.shape[1]
+        below = np.searchsorted(levels[0], heights[0], side="left")
+        with np.errstate(invalid="ignore"):
+            under = np.take(levels, np.maximum(below - 1, 0), axis=1) < heights
+            over = np.take(levels, np.minimum(below, n_levels - 1), axis=1) > heights
+        return bool(((below == 0) | under).all() and ((below == n_levels) | over).all())
     n, p = heights.shape
     both = np.concatenate([heights, levels], axis=1)
     order = np.argsort(both, axis=1, kind="stable")

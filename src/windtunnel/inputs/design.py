@@ -72,8 +72,8 @@ def kind_keys(section: str, allowed: set[str], kind: str | None) -> set[str]:
     only = KIND_KEYS.get(section, {})
     return {k for k in allowed if k not in only or kind in only[k]}
 ELLIPSE_POINTS = 181  # planform vertices for an elliptical fin (area error < 0.01 %)
-# (cos φ, sin φ) of each of the ellipse's vertices, worked out once
-_ELLIPSE = tuple((math.cos(p), math.sin(p)) for p in np.linspace(0.0, math.pi, ELLIPSE_POINTS))
+# (1 − cos φ, sin φ) of the ellipse's vertices between its root's ends, worked out once (by math's cos and sin)
+_ELLIPSE = np.array([(1.0 - math.cos(p), math.sin(p)) for p in np.linspace(0.0, math.pi, ELLIPSE_POINTS)[1:-1]]).T
 
 
 class _Table:
@@ -500,9 +500,9 @@ def _fins(t: _Table, rocket: Rocket, pod_aft: float | None = None, rocket_length
                 planform = ((0.0, 0.0), (sweep, span), (root, 0.0))
         else:
             # Ellipse with the root chord as major axis: x_le(y) = c_r/2 (1 − sqrt(1 − (y/s)²)).
-            half = root / 2.0   # (an outline of many points: its hash kept)
-            planform = geometry.Outline(((0.0, 0.0),) + tuple((half * (1.0 - c), span * s) for c, s in
-                                                              _ELLIPSE[1:-1]) + ((root, 0.0),))  # the root on y = 0
+            # (each product an IEEE one, numpy's as Python's; an outline of many points: its hash kept)
+            x, y = (root / 2.0 * _ELLIPSE[0]).tolist(), (span * _ELLIPSE[1]).tolist()
+            planform = geometry.Outline(((0.0, 0.0), *zip(x, y), (root, 0.0)))  # the root chord exactly on y = 0
     thickness = t.length("thickness", required=True, positive=True)
     # The root's trailing edge: the aftmost point on y = 0 (np.isclose(y, 0) written out), as numpy's max gave it;
     # an ellipse's is its root chord (every point's x, c_r/2 (1 − cos φ), is no more)
