@@ -63,3 +63,41 @@ def test_slice_intervals_are_the_crossings_level_by_level():
                 assert np.allclose(starts[row, :pairs], found[0:2 * pairs:2], rtol=0, atol=1e-12)
                 assert np.allclose(ends[row, :pairs], found[1:2 * pairs:2], rtol=0, atol=1e-12)
                 assert np.isnan(starts[row, pairs:]).all() and np.isnan(ends[row, pairs:]).all()
+
+
+@pytest.mark.parametrize("count", [2, 4, 7])
+def test_union_length_of_few_intervals_is_the_sorted_sum_to_the_bit(count):
+    """Rows of fewer intervals than geometry.FEW, worked out column by column, against the sum written out in
+    Python as the sort's path works it: in order of start (ties in their order), each interval's reach past the
+    ones before it, added left to right; ties and repeats among them."""
+    rng = np.random.default_rng(count)
+    lo = np.round(rng.normal(size=(400, count)), 1)
+    hi = lo + np.round(rng.exponential(size=lo.shape), 1) * rng.choice([1.0, -0.1], size=lo.shape)
+    absent = rng.random(lo.shape) < 0.2
+    lo[absent], hi[absent] = np.nan, np.nan
+    got = union_length(lo, hi)
+    for row, (a, b) in enumerate(zip(lo.tolist(), hi.tolist())):
+        a = [np.inf if np.isnan(v) else v for v in a]
+        b = [-np.inf if np.isnan(v) else v for v in b]
+        total, reach = 0.0, -np.inf
+        for j in sorted(range(count), key=lambda j: a[j]):
+            covered = max(b[j] - max(a[j], reach), 0.0)
+            total += covered if np.isfinite(covered) else 0.0
+            reach = max(reach, b[j])
+        assert got[row] == total
+
+
+def test_same_crossings_counts_the_levels_under_each_vertex():
+    """geometry.same_crossings (levels in order: the first row's counts tested row by row) against its definition:
+    rows all alike, or in every row the same number of levels under each vertex and none on one."""
+    from windtunnel.geometry import same_crossings
+
+    rng = np.random.default_rng(5)
+    for _ in range(3000):
+        n, p, levels = int(rng.integers(1, 5)), int(rng.integers(1, 7)), int(rng.integers(0, 8))
+        heights = np.round(rng.normal(size=(1, p)) * 2) / 2 + np.round(rng.normal(size=(n, p)) * rng.random()) / 4
+        at = np.sort(np.round(rng.normal(size=(1, levels)) * 4) / 4, axis=1) + (rng.random((n, 1)) < 0.3) / 4
+        under = (at[:, None, :] < heights[:, :, None]).sum(axis=-1)
+        on = (at[:, None, :] == heights[:, :, None]).any()
+        alike = (heights == heights[0]).all() and (at == at[0]).all()
+        assert same_crossings(heights, at) == (alike or (not on and bool((under == under[0]).all())))
