@@ -14,6 +14,7 @@ import tomllib
 import numpy as np
 import pytest
 
+from windtunnel import geometry
 from windtunnel.aero import lateral, lateral_chunk, roll_search
 from windtunnel.inputs import design
 from windtunnel.studies import vary
@@ -92,6 +93,23 @@ def test_a_freeform_fin_whose_trailing_edge_comes_forward_below_the_tip():
     values = [f"{v} mm" for v in np.linspace(2, 4, N)]
     chunk = variants("freeform", ("fins[0].thickness", values))
     assert all(assert_as_alone(chunk, variants("freeform", ("fins[0].thickness", values))))
+
+
+def test_freeform_fins_sliced_into_one_interval_in_some_variants_two_in_others():
+    """The freeform fin's trailing-edge vertex moved forward past the root's end: a notch, whose slices have two
+    intervals in some variants, one in the others, a group of both (each rocket's union over its own slots)."""
+    path = EXAMPLES / "freeform.toml"
+    data = tomllib.loads(path.read_text())
+
+    def rocket(x):
+        fin = {**data["fins"][0], "points": [[0, 0], [45, 40], [70, 55], [85, 55], [x, 20], [75, 0]]}
+        return design.from_dict({**data, "fins": [fin]}, str(path), path.parent)
+    xs = np.linspace(55, 82, N + 3)
+    chunk = [rocket(x) for x in xs]
+    slots = {geometry.slice_intervals(r.fins[0].points, r.fins[0].points[:, 0].min() + np.linspace(1e-3, 0.084, 200),
+                                      axis=0)[0].shape[1] for r in chunk}
+    assert slots == {1, 2}
+    assert all(assert_as_alone(chunk, [rocket(x) for x in xs]))
 
 
 def test_fins_on_a_boattail_narrower_than_their_root():

@@ -222,10 +222,11 @@ class _Shadows:
                 detached |= ((lo > side) | (hi < -side)).any(axis=(0, 1))
                 intervals.append((lo, hi))
             flat = np.flatnonzero(detached)
-            m, roll, j = np.unravel_index(flat, detached.shape)
-            parts.append((m + a, roll, at[j], _united(r[m, j], [(lo.reshape(lo.shape[:2] + (-1,))[:, :, flat],
-                                                                 hi.reshape(hi.shape[:2] + (-1,))[:, :, flat])
-                                                                for lo, hi in intervals], self.slots[sub], m)))
+            m, roll = np.divmod(flat, rolls * len(at))   # (np.unravel_index's, cheaper)
+            roll, j = np.divmod(roll, len(at))
+            parts.append((m + a, roll, at[j], _united(r[m, j], [tuple(np.take(end.reshape(end.shape[:2] + (-1,)),
+                                                                              flat, axis=2) for end in ends)
+                                                                for ends in intervals], self.slots[sub], m)))
         return _Points(*(np.concatenate(p) for p in zip(*parts)))
 
 
