@@ -157,7 +157,10 @@ def slice_intervals_rows(points: np.ndarray, levels: np.ndarray, axis: int = 1) 
     n, n_levels = lv.shape
     if same_crossings(la, lv):
         edge, level = _crossing_pairs(la[0], lb[0], lv[0])
-        t = (np.take(lv, level, axis=1) - np.take(la, edge, axis=1)) / np.take(lb - la, edge, axis=1)
+        if (la == la[0]).all() and (lv == lv[0]).all():   # each crossing's fraction of its edge alike in all rows
+            t = ((lv[0, level] - la[0, edge]) / (lb[0] - la[0])[edge])[None]
+        else:
+            t = (np.take(lv, level, axis=1) - np.take(la, edge, axis=1)) / np.take(lb - la, edge, axis=1)
         start, step = a[..., other], b[..., other] - a[..., other]
         count = np.bincount(level, minlength=n_levels)
         order = np.argsort(level, kind="stable")   # each level's crossings as a row of a table, inf after them
