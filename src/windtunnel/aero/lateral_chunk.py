@@ -207,8 +207,8 @@ class _Shadows:
         if not len(at):
             return _Points(*points)
         rolls = terms[0].c.shape[1]
-        intervals = sum(t.c.shape[-1] * starts.shape[-1] for t, (starts, _) in zip(terms, self.slices))
-        step = max(BLOCK // (rolls * len(at) * intervals), 1)   # in cache
+        each = sum(t.c.shape[-1] * starts.shape[-1] for t, (starts, _) in zip(terms, self.slices))   # intervals
+        step = max(BLOCK // (rolls * len(at) * each), 1)   # in cache
         parts = []
         for a in range(0, len(rows), step):
             sub = rows[a:a + step]
