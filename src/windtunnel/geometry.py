@@ -188,9 +188,19 @@ def slice_intervals_rows(points: np.ndarray, levels: np.ndarray, axis: int = 1) 
 
 
 class Outline(tuple):
-    """A fin outline's points ((x, y), …) as a tuple (``FinSet.planform``) whose hash is worked out once: the
-    outline is a key of what is kept by value (its planform, its fin set's drag and Barrowman terms), asked a
-    dozen times a variant, and an elliptical fin's 181 points take 4 µs to hash each time."""
+    """A fin outline's points ((x, y), …) as a tuple (``FinSet.planform``) whose hash is worked out once and whose
+    numpy array is kept: the outline is a key of what is kept by value (its planform, its fin set's drag and
+    Barrowman terms), asked a dozen times a variant, and an elliptical fin's 181 points take 4 µs to hash each
+    time and 40 µs to make an array of (``FinSet.points``; a sweep chunk's outlines stacked together,
+    ``model.keep_planform_numbers``)."""
+
+    @classmethod
+    def of_points(cls, points: np.ndarray) -> "Outline":
+        """The outline of ``points`` (P, 2), kept (read-only) as its array."""
+        outline = cls(map(tuple, points.tolist()))
+        points.setflags(write=False)
+        outline.__dict__["array"] = points
+        return outline
 
     def __hash__(self) -> int:
         try:
@@ -199,7 +209,17 @@ class Outline(tuple):
             found = self.__dict__["hash"] = tuple.__hash__(self)
             return found
 
-    def __reduce__(self):   # pickled as its points (the hash is worked out again where it is read)
+    def __array__(self, dtype=None, copy=None) -> np.ndarray:
+        points = self.__dict__.get("array")
+        if points is None:   # (an outline of tuples: its array made once)
+            points = np.array(tuple(self))
+            points.setflags(write=False)
+            self.__dict__["array"] = points
+        if dtype is not None and np.dtype(dtype) != points.dtype:
+            return points.astype(dtype)
+        return points.copy() if copy else points
+
+    def __reduce__(self):   # pickled as its points (the hash and the array are worked out again where it is read)
         return Outline, (tuple(self),)
 
 

@@ -500,9 +500,10 @@ def _fins(t: _Table, rocket: Rocket, pod_aft: float | None = None, rocket_length
                 planform = ((0.0, 0.0), (sweep, span), (root, 0.0))
         else:
             # Ellipse with the root chord as major axis: x_le(y) = c_r/2 (1 − sqrt(1 − (y/s)²)).
-            # (each product an IEEE one, numpy's as Python's; an outline of many points: its hash kept)
-            x, y = (root / 2.0 * _ELLIPSE[0]).tolist(), (span * _ELLIPSE[1]).tolist()
-            planform = geometry.Outline(((0.0, 0.0), *zip(x, y), (root, 0.0)))  # the root chord exactly on y = 0
+            # (each product an IEEE one, numpy's as Python's; an outline of many points: its hash and array kept)
+            points = np.zeros((ELLIPSE_POINTS, 2))   # the root chord exactly on y = 0
+            points[1:-1, 0], points[1:-1, 1], points[-1, 0] = root / 2.0 * _ELLIPSE[0], span * _ELLIPSE[1], root
+            planform = geometry.Outline.of_points(points)
     thickness = t.length("thickness", required=True, positive=True)
     # The root's trailing edge: the aftmost point on y = 0 (np.isclose(y, 0) written out), as numpy's max gave it;
     # an ellipse's is its root chord (every point's x, c_r/2 (1 − cos φ), is no more)
