@@ -101,3 +101,24 @@ def test_same_crossings_counts_the_levels_under_each_vertex():
         on = (at[:, None, :] == heights[:, :, None]).any()
         alike = (heights == heights[0]).all() and (at == at[0]).all()
         assert same_crossings(heights, at) == (alike or (not on and bool((under == under[0]).all())))
+
+
+def test_an_outline_is_its_tuple_of_points():
+    """geometry.Outline (an elliptical fin's: its hash and array kept) against the plain tuple of its points:
+    equal, of one hash, the same array (a copy where asked for, the kept one read-only), pickled as its points."""
+    import pickle
+
+    from windtunnel.geometry import Outline
+
+    points = np.array([[0.0, 0.0], [0.01, 0.02], [0.03, 0.025], [0.05, 0.0]])
+    plain = tuple(map(tuple, points.tolist()))
+    for outline in (Outline.of_points(points.copy()), Outline(plain)):
+        assert outline == plain and hash(outline) == hash(plain) and hash(outline) == hash(outline)
+        kept = np.asarray(outline, dtype=float)
+        assert np.array_equal(kept, np.array(plain)) and not kept.flags.writeable
+        copied = np.array(outline)
+        copied[0, 0] = 1.0
+        assert outline[0] == (0.0, 0.0) and np.asarray(outline)[0, 0] == 0.0
+        assert np.array_equal(np.array([outline, outline]), np.array([plain, plain]))
+        again = pickle.loads(pickle.dumps(outline))
+        assert type(again) is Outline and again == plain and np.array_equal(np.asarray(again), kept)
