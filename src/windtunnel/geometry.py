@@ -197,7 +197,7 @@ class Outline(tuple):
     @classmethod
     def of_points(cls, points: np.ndarray) -> "Outline":
         """The outline of ``points`` (P, 2), kept (read-only) as its array."""
-        outline = cls(map(tuple, points.tolist()))
+        outline = cls(zip(*points.T.tolist()))
         points.setflags(write=False)
         outline.__dict__["array"] = points
         return outline
