@@ -449,11 +449,12 @@ def union_of_columns(lo: list, hi: list) -> np.ndarray:
         return union_length(np.stack(lo, axis=-1), np.stack(hi, axis=-1))
     shape = np.shape(lo[0])
     lo, hi = _in_order([np.fmin(a, np.inf).reshape(-1) for a in lo], [np.fmax(b, -np.inf).reshape(-1) for b in hi])
-    total, reach = np.zeros(lo.shape[1]), np.full(lo.shape[1], -np.inf)
-    for a, b in zip(lo, hi):
-        covered = np.clip(b - np.maximum(a, reach), 0.0, None)
+    total, reach = np.zeros(lo.shape[1]), hi[0]
+    for j, (a, b) in enumerate(zip(lo, hi)):   # (the first past no reach: reach −inf, max(a, −inf) = a)
+        covered = np.maximum(b - (np.maximum(a, reach) if j else a), 0.0)   # clip's (but for a zero's sign)
         total += np.where(np.isfinite(covered), covered, 0.0)
-        reach = np.maximum(reach, b)
+        if j:
+            reach = np.maximum(reach, b)
     return total.reshape(shape)
 
 
