@@ -113,6 +113,16 @@ def same_crossings(heights: np.ndarray, levels: np.ndarray) -> bool:
     order of vertices of about one height among themselves may differ: an ellipse's pairs, rounded apart)."""
     if (heights == heights[0]).all() and (levels == levels[0]).all():
         return True
+    if levels.shape[1] and np.isfinite(levels).all() and (np.diff(levels, axis=1) >= 0).all():
+        # Levels in order in every row (slices' stations): the first row's count of levels under each vertex is
+        # every row's, and none on it, where in every row the vertex lies strictly between that many levels'
+        # last and the next
+        n_levels = levels.shape[1]
+        below = np.searchsorted(levels[0], heights[0], side="left")
+        with np.errstate(invalid="ignore"):
+            under = np.take(levels, np.maximum(below - 1, 0), axis=1) < heights
+            over = np.take(levels, np.minimum(below, n_levels - 1), axis=1) > heights
+        return bool(((below == 0) | under).all() and ((below == n_levels) | over).all())
     n, p = heights.shape
     both = np.concatenate([heights, levels], axis=1)
     order = np.argsort(both, axis=1, kind="stable")
@@ -147,7 +157,10 @@ def slice_intervals_rows(points: np.ndarray, levels: np.ndarray, axis: int = 1) 
     n, n_levels = lv.shape
     if same_crossings(la, lv):
         edge, level = _crossing_pairs(la[0], lb[0], lv[0])
-        t = (np.take(lv, level, axis=1) - np.take(la, edge, axis=1)) / np.take(lb - la, edge, axis=1)
+        if (la == la[0]).all() and (lv == lv[0]).all():   # each crossing's fraction of its edge alike in all rows
+            t = ((lv[0, level] - la[0, edge]) / (lb[0] - la[0])[edge])[None]
+        else:
+            t = (np.take(lv, level, axis=1) - np.take(la, edge, axis=1)) / np.take(lb - la, edge, axis=1)
         start, step = a[..., other], b[..., other] - a[..., other]
         count = np.bincount(level, minlength=n_levels)
         order = np.argsort(level, kind="stable")   # each level's crossings as a row of a table, inf after them
@@ -172,6 +185,42 @@ def slice_intervals_rows(points: np.ndarray, levels: np.ndarray, axis: int = 1) 
     if table.shape[-1] < 2 * k:   # a level crossed once at most: one slot, empty
         table = np.concatenate([table, np.full(table.shape[:-1] + (2 * k - table.shape[-1],), np.inf)], axis=-1)
     return _paired(table[..., :2 * k])
+
+
+class Outline(tuple):
+    """A fin outline's points ((x, y), …) as a tuple (``FinSet.planform``) whose hash is worked out once and whose
+    numpy array is kept: the outline is a key of what is kept by value (its planform, its fin set's drag and
+    Barrowman terms), asked a dozen times a variant, and an elliptical fin's 181 points take 4 µs to hash each
+    time and 40 µs to make an array of (``FinSet.points``; a sweep chunk's outlines stacked together,
+    ``model.keep_planform_numbers``)."""
+
+    @classmethod
+    def of_points(cls, points: np.ndarray) -> "Outline":
+        """The outline of ``points`` (P, 2), kept (read-only) as its array."""
+        outline = cls(zip(*points.T.tolist()))
+        points.setflags(write=False)
+        outline.__dict__["array"] = points
+        return outline
+
+    def __hash__(self) -> int:
+        try:
+            return self.__dict__["hash"]
+        except KeyError:
+            found = self.__dict__["hash"] = tuple.__hash__(self)
+            return found
+
+    def __array__(self, dtype=None, copy=None) -> np.ndarray:
+        points = self.__dict__.get("array")
+        if points is None:   # (an outline of tuples: its array made once)
+            points = np.array(tuple(self))
+            points.setflags(write=False)
+            self.__dict__["array"] = points
+        if dtype is not None and np.dtype(dtype) != points.dtype:
+            return points.astype(dtype)
+        return points.copy() if copy else points
+
+    def __reduce__(self):   # pickled as its points (the hash and the array are worked out again where it is read)
+        return Outline, (tuple(self),)
 
 
 @dataclass(frozen=True)
@@ -367,13 +416,14 @@ def side_area(seg: BodySegment) -> tuple[float, float]:
 
 def union_length(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     """Total length covered by a set of intervals along the last axis (NaN slots are empty)."""
-    lo = np.where(np.isnan(lo), np.inf, lo)
-    hi = np.where(np.isnan(hi), -np.inf, hi)
-    # In order of start (a stable sort: equal starts keep their order), each interval adds what reaches past
-    # every interval before it. A row holds a few intervals: the sort's permutation is applied by flat
-    # indices and the running reach stepped column by column, far cheaper than take_along_axis and
-    # maximum.accumulate along so short an axis.
     n = lo.shape[-1]
+    if 1 < n < FEW:
+        return union_of_columns(list(np.moveaxis(lo, -1, 0)), list(np.moveaxis(hi, -1, 0)))
+    lo, hi = np.fmin(lo, np.inf), np.fmax(hi, -np.inf)   # NaN → ±inf, every other value as it is
+    # In order of start (a stable sort: equal starts keep their order), each interval adds what reaches past
+    # every interval before it. The sort's permutation is applied by flat indices (cheaper than
+    # take_along_axis) and the running reach stepped column by column, far cheaper than maximum.accumulate
+    # along so short an axis.
     order = np.argsort(lo, axis=-1, kind="stable")
     order += n * np.arange(math.prod(order.shape[:-1])).reshape(order.shape[:-1] + (1,))
     lo, hi = lo.reshape(-1)[order], hi.reshape(-1)[order]
@@ -384,3 +434,42 @@ def union_length(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
         reach = np.maximum(reach, hi[..., j])
     covered = np.clip(covered, 0.0, None)
     return np.where(np.isfinite(covered), covered, 0.0).sum(axis=-1)
+
+
+FEW = 8   # fewer intervals a row than this, ``union_length`` works them column by column (numpy sums rows so
+#           short left to right, from 8 on pairwise)
+
+
+def union_of_columns(lo: list, hi: list) -> np.ndarray:
+    """``union_length`` of rows whose intervals are [lo[j], hi[j]] (arrays of one shape, one a row's slot
+    each), the same numbers: each row's intervals in order of start (equal starts in their order, a stable
+    sort's), each adding what reaches past every interval before it, their sum left to right (as numpy sums a
+    row of fewer than ``FEW``)."""
+    if not 1 < len(lo) < FEW:
+        return union_length(np.stack(lo, axis=-1), np.stack(hi, axis=-1))
+    shape = np.shape(lo[0])
+    lo, hi = _in_order([np.fmin(a, np.inf).reshape(-1) for a in lo], [np.fmax(b, -np.inf).reshape(-1) for b in hi])
+    total, reach = np.zeros(lo.shape[1]), hi[0]
+    for j, (a, b) in enumerate(zip(lo, hi)):   # (the first past no reach: reach −inf, max(a, −inf) = a)
+        covered = np.maximum(b - (np.maximum(a, reach) if j else a), 0.0)   # clip's (but for a zero's sign)
+        total += np.where(np.isfinite(covered), covered, 0.0)
+        if j:
+            reach = np.maximum(reach, b)
+    return total.reshape(shape)
+
+
+def _in_order(lo: list, hi: list) -> tuple[np.ndarray, np.ndarray]:
+    """Columns ``lo`` and ``hi`` (n of (rows,)) as (n, rows) with each row in order of ``lo``, equal ones in
+    their order (a stable sort's): each interval's place is how many come before it, the lesser ones and the
+    equal ones ahead of it (n² comparisons of whole columns, far cheaper than a sort of each short row)."""
+    n, rows = len(lo), len(lo[0])
+    out_lo, out_hi = np.empty(n * rows), np.empty(n * rows)
+    every = np.arange(rows)
+    for i, a in enumerate(lo):
+        place = np.zeros(rows, dtype=np.intp)
+        for j, other in enumerate(lo):
+            if j != i:
+                place += other <= a if j < i else other < a
+        at = place * rows + every
+        out_lo[at], out_hi[at] = a, hi[i]
+    return out_lo.reshape(n, rows), out_hi.reshape(n, rows)

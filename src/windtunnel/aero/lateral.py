@@ -5,6 +5,7 @@ roll angle that puts the centroid furthest forward (the conservative one) is sea
 """
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field
 from functools import cached_property
@@ -57,9 +58,10 @@ def _roll_terms(fins: FinSet, rolls: np.ndarray) -> tuple[np.ndarray, np.ndarray
     return np.cos(psi), 0.5 * fins.thickness * np.abs(np.sin(psi))
 
 
-def _projected(fins: FinSet, y0, y1, c, h) -> tuple[np.ndarray, np.ndarray]:
-    """A fin's slice [y0, y1] along its span seen from the side: (lo, hi) of (r_b + y)·cos ψ ± h (broadcast)."""
-    z0, z1 = (fins.body_radius + y0) * c, (fins.body_radius + y1) * c
+def projected(radius, y0, y1, c, h) -> tuple[np.ndarray, np.ndarray]:
+    """A fin's slice [y0, y1] along its span, on a body of ``radius`` r_b, seen from the side: (lo, hi) of
+    (r_b + y)·cos ψ ± h (broadcast)."""
+    z0, z1 = (radius + y0) * c, (radius + y1) * c
     return np.minimum(z0, z1) - h, np.maximum(z0, z1) + h
 
 
@@ -69,7 +71,7 @@ def _fin_intervals(fins: FinSet, x: np.ndarray, rolls: np.ndarray) -> tuple[np.n
     c, h = _roll_terms(fins, rolls)
     # Worked out as (n_roll, n_x, N, k): the exact outline's stations (plate_moments) are too few for another
     # order to pay.
-    lo, hi = _projected(fins, starts[:, None, :], ends[:, None, :], c[:, None, :, None], h[:, None, :, None])
+    lo, hi = projected(fins.body_radius, starts[:, None, :], ends[:, None, :], c[:, None, :, None], h[:, None, :, None])
     shape = (len(rolls), len(x), -1)
     return lo.reshape(shape), hi.reshape(shape)
 
@@ -83,23 +85,35 @@ def added_width(r: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     (``geometry.union_length``) less the body's width."""
     out, detached = attached_added_width(r, lo, hi)
     if detached.any():
-        out[detached] = _union_width(r[detached], lo[detached], hi[detached])
+        out[detached] = union_width(r[detached], lo[detached], hi[detached])
     return out
 
 
 def attached_added_width(r: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """``added_width`` where every interval that reaches past a side of the body starts inside it, and where
     one does not (``detached``: there the width is the union's)."""
-    top, bottom = r[..., None], -r[..., None]
-    above, below = hi > top, lo < bottom
-    detached = ((above & (lo > top)) | (below & (hi < bottom))).any(axis=-1)
-    return (np.where(above, hi, top).max(axis=-1) - r) + (-r - np.where(below, lo, bottom).min(axis=-1)), detached
+    return attached_added_width_of_columns(r, list(np.moveaxis(lo, -1, 0)), list(np.moveaxis(hi, -1, 0)))
 
 
-def _union_width(r: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+def attached_added_width_of_columns(r: np.ndarray, lo: list, hi: list) -> tuple[np.ndarray, np.ndarray]:
+    """``attached_added_width`` of intervals given as columns, [lo[j], hi[j]] (each of r's shape) a row's slot
+    j: each side of the body widened to the farthest end past it (fmax / fmin leave NaN, no interval, out;
+    maxima and minima do not round), and ``detached`` where an interval lies wholly beyond a side (lo ≤ hi)."""
+    top, bottom, detached = r, -r, np.zeros(np.shape(r), dtype=bool)
+    for a, b in zip(lo, hi):
+        detached |= (a > r) | (b < -r)
+        top, bottom = np.fmax(top, b), np.fmin(bottom, a)
+    return (top - r) + (-r - bottom), detached
+
+
+def union_width(r: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     """The width intervals [lo, hi] (rows, the last axis) add to a body's [−r, r]: their union with it, less it."""
-    rr = r[:, None]
-    return geometry.union_length(np.concatenate([-rr, lo], axis=-1), np.concatenate([rr, hi], axis=-1)) - 2 * r
+    return union_width_of_columns(r, list(np.moveaxis(lo, -1, 0)), list(np.moveaxis(hi, -1, 0)))
+
+
+def union_width_of_columns(r: np.ndarray, lo: list, hi: list) -> np.ndarray:
+    """``union_width`` of intervals given as columns, [lo[j], hi[j]] (each of r's shape) a row's slot j."""
+    return geometry.union_of_columns([-r, *lo], [r, *hi]) - 2 * r
 
 
 def _attached_width(fin_sets, x: np.ndarray, rolls: np.ndarray, r: np.ndarray):
@@ -118,7 +132,7 @@ def _attached_width(fin_sets, x: np.ndarray, rolls: np.ndarray, r: np.ndarray):
         c, h = c[:, :, None], h[:, :, None]
         made.append([])
         for k in range(starts.shape[1]):   # as _fin_intervals, (n_roll, N, n_x)
-            lo, hi = _projected(fins, starts[:, k], ends[:, k], c, h)
+            lo, hi = projected(fins.body_radius, starts[:, k], ends[:, k], c, h)
             made[-1].append((lo, hi))
             cut = ~np.isnan(starts[:, k])
             # Slices from the root (y = 0) on a body no narrower than the fins' body radius start inside it
@@ -146,7 +160,7 @@ def shadow_centroids(rocket: Rocket, rolls: np.ndarray) -> tuple[np.ndarray, np.
         at = np.flatnonzero(detached.any(axis=0))   # the stations where it does, at some roll
         lo, hi = intervals(at)
         rows, sub = detached[:, at], extra[:, at]
-        sub[rows] = _union_width(np.broadcast_to(r[at], rows.shape)[rows], lo[rows], hi[rows])
+        sub[rows] = union_width(np.broadcast_to(r[at], rows.shape)[rows], lo[rows], hi[rows])
         extra[:, at] = sub
     area = body_area + extra.sum(axis=1) * dx
     return area, (body_moment + (extra * x).sum(axis=1) * dx) / area
@@ -350,9 +364,9 @@ def plate_moments(rocket: Rocket, roll: float) -> tuple[float, float]:
     edges = plate_edges(rocket, px)
     xg, wg = gauss2(edges)
     lo, hi, width = extra(xg)
-    cross, inside = crossings(edges, xg, lo, hi)
-    if inside.any():   # the intervals with a crossing split there and sampled again, the others as they are
-        xg, wg, width, x_new, w_new = split_at_crossings(edges, xg, wg, width, cross, inside)
+    split, _, cross = crossings(edges, xg, lo, hi)
+    if len(cross):   # the intervals with a crossing split there and sampled again, the others as they are
+        xg, wg, width, x_new, w_new = split_at_crossings(edges, xg, wg, width, split, cross)
         xg, wg, width = np.concatenate([xg, x_new]), np.concatenate([wg, w_new]), np.concatenate(
             [width, extra(x_new)[2]])
     return outline_moments(body_area, body_x, width, xg, wg)
@@ -370,20 +384,55 @@ def plate_edges(rocket: Rocket, px: np.ndarray) -> np.ndarray:
 def crossings(edges: np.ndarray, xg: np.ndarray, lo: np.ndarray, hi: np.ndarray):
     """Where two interval ends (``lo``, ``hi``: (…, stations, ends) at ``gauss2(edges)``' stations ``xg``)
     cross inside an interval between ``edges``, from each end's values at the interval's two Gauss stations:
-    (the crossings (…, intervals, ends, ends), whether each is inside its interval). Leading axes: rockets."""
-    e = np.concatenate([lo, hi], axis=-1).reshape(lo.shape[:-2] + (edges.shape[-1] - 1, 2, -1))
-    d1, d2 = e[..., 0, :, None] - e[..., 0, None, :], e[..., 1, :, None] - e[..., 1, None, :]
-    x1, x2 = xg[..., 0::2, None, None], xg[..., 1::2, None, None]
+    (whether an interval has one (…, intervals), the index (…, interval) of each, the crossings), in no
+    particular order. Leading axes: rockets."""
+    return crossings_of_columns(edges, xg, [*np.moveaxis(lo, -1, 0), *np.moveaxis(hi, -1, 0)])
+
+
+def crossings_of_columns(edges: np.ndarray, xg: np.ndarray, ends: list):
+    """``crossings`` of ``ends`` given as columns (each of ``xg``'s shape). Each pair once: the pair turned round
+    crosses where it does (a − b = −(b − a) exactly), an end and itself nowhere (0/0).
+
+    Two ends' difference d1, d2 at the Gauss stations x1, x2 (at 0.211 and 0.789 of an interval [a, b]) is
+    zero at x1 + t·(x2 − x1), t = d1 / (d1 − d2): inside the interval for t in (−0.366, 1.366). Only where t is
+    in (−0.4, 1.4) is the crossing worked out and tested (outside it, it lies at least 0.019 (b − a) beyond
+    the interval, far more than its rounding unless the interval is within 1e-9 of its stations: there every
+    crossing is)."""
+    first, second = [e[..., 0::2] for e in ends], [e[..., 1::2] for e in ends]
+    x1, lower, upper = xg[..., 0::2], edges[..., :-1], edges[..., 1:]
+    step = xg[..., 1::2] - x1
+    tiny = upper - lower <= 1e-9 * (np.abs(lower) + np.abs(upper))
+    at, t_at = [], []
     with np.errstate(divide="ignore", invalid="ignore"):
-        cross = x1 + d1 / (d1 - d2) * (x2 - x1)
-    return cross, np.isfinite(cross) & (cross > edges[..., :-1, None, None]) & (cross < edges[..., 1:, None, None])
+        for i, j in zip(*_pairs(len(ends))):
+            d1 = first[i] - first[j]
+            t = d1 / (d1 - (second[i] - second[j]))
+            near = (t > -0.4) & (t < 1.4) | tiny
+            if near.any():
+                at.append(np.nonzero(near))
+                t_at.append(t[at[-1]])
+    split = np.zeros(x1.shape, dtype=bool)
+    if not at:
+        return split, tuple(np.zeros(0, dtype=np.intp) for _ in x1.shape), np.zeros(0)
+    at = tuple(np.concatenate(axis) for axis in zip(*at))
+    cross = x1[at] + np.concatenate(t_at) * step[at]
+    inside = np.isfinite(cross) & (cross > lower[at]) & (cross < upper[at])
+    at = tuple(axis[inside] for axis in at)
+    split[at] = True
+    return split, at, cross[inside]
 
 
-def split_at_crossings(edges, xg, wg, width, cross, inside) -> tuple:
+@functools.cache
+def _pairs(n: int) -> tuple[np.ndarray, np.ndarray]:
+    """The pairs (i < j) of ``n`` ends."""
+    return np.triu_indices(n, 1)
+
+
+def split_at_crossings(edges, xg, wg, width, split, cross) -> tuple:
     """The stations ``xg``, weights ``wg`` and widths of the intervals between ``edges`` with no crossing inside
-    (``crossings``'), and the Gauss stations and weights of the others split at their crossings."""
-    split = inside.any(axis=(1, 2))
-    fine = geometry.sorted_unique(np.concatenate([edges, cross[inside]]))   # np.union1d's
+    (``crossings``': ``split`` the others, ``cross`` the crossings), and the Gauss stations and weights of the
+    others split at their crossings."""
+    fine = geometry.sorted_unique(np.concatenate([edges, cross]))   # np.union1d's
     inner = np.repeat(split[np.searchsorted(edges, fine[:-1], side="right") - 1], 2)   # in a split interval
     xf, wf = gauss2(fine)
     whole = ~np.repeat(split, 2)   # the stations of the intervals not split
