@@ -4,8 +4,8 @@ worked out together (aero/barrowman.keep_cps, flight/max_mach.keep_cgs and keep_
 The independent numbers are the per-rocket ones: the same variant built afresh, ``barrowman(rocket, mach).cp``
 and ``max_mach.cg_at(rocket, t)`` worked out alone. The chunk's must be them to 1e-12 relative (here to the last
 bit: the rows are the same elementwise operations), and what the chunk does not cover (a roll searched for 1 or 2
-fins, pods, a Mach past 0.5 where the fins' CP moves, a Mach that is not a plain float, no motor) must be left to
-the per-rocket code.
+fins, pods, a Mach past the range covered, fins too stubby for the supersonic CP past Mach 0.5, a Mach that is not
+a plain float, no motor) must be left to the per-rocket code.
 """
 from __future__ import annotations
 
@@ -35,22 +35,31 @@ def rockets(name: str, *fields, extra: list[dict] = ()) -> list:
 
 
 def test_a_mixed_chunk_as_each_alone():
-    """Fin counts 3 to 6 (and 2: its roll searched), tube fins, pods, Machs in and past the range covered."""
-    counts = [3, 4, 5, 6, 2, 4]
-    fields = (("fins[0].count", counts), ("fins[0].span", [f"{v} mm" for v in np.linspace(20, 60, len(counts))]))
+    """Fin counts 3 to 6 (and 2: its roll searched), tube fins, pods, fins too stubby for the supersonic CP, Machs
+    subsonic, transonic and supersonic for the fins' CNα and CP, and past the range covered."""
+    counts = [3, 4, 5, 6, 2, 4, 3, 4]
+    spans = [f"{v} mm" for v in np.linspace(20, 60, len(counts) - 1)] + ["4 mm"]
+    fields = (("fins[0].count", counts), ("fins[0].span", spans))
     tube = {"count": 6, "length": 40, "diameter": 12, "thickness": 0.5, "position": 230, "material": "cardboard"}
     chunk = rockets("four_fin_cone", *fields, extra=[{"tube_fins": [tube]}])
     alone = rockets("four_fin_cone", *fields, extra=[{"tube_fins": [tube]}])
     pods = side_pods()
     chunk[5], alone[5] = dataclasses.replace(chunk[5], pods=pods), dataclasses.replace(alone[5], pods=pods)
-    machs = [0.0, 0.12, 0.3, 0.5, 0.61, np.float64(0.2)]
+    machs = [0.0, 0.12, 0.3, 0.5, 0.61, np.float64(0.2), 0.9, 0.95, 1.2, 1.5, 1.56, 1.99, 2.0, 2.7, 3.0, 3.2]
     keep_cps([(r, m) for r in chunk for m in machs])
     for r, twin in zip(chunk, alone):
         for m in machs:
             covered = ("barrowman cp", m) in r.kept
-            assert covered == (r.fins[0].count >= 3 and not r.pods and type(m) is float and m <= 0.5)
+            stubby = r.fins[0].span < 0.005
+            assert covered == (r.fins[0].count >= 3 and not r.pods and type(m) is float and m <= 3.0
+                               and not (stubby and m > 0.5))
+            if m > 3.0 or (stubby and m > 0.5):
+                with pytest.raises(ValueError):
+                    barrowman(twin, m)
+                continue
             cp, own = barrowman_cp(r, m), barrowman(twin, m).cp
             assert cp == pytest.approx(own, rel=1e-12, abs=0) and type(cp) is type(own)
+            assert cp == own   # (the same operations: to the last bit)
 
 
 def test_a_sweep_chunk_s_rows_with_the_cps_kept_ahead():

@@ -105,8 +105,13 @@ def fin_cp(fins: FinSet, mach: float = 0.0) -> float:
     """Along the mean aerodynamic chord: its quarter chord to M 0.5 (Barrowman 1967 eq. 3-33), moving aft
     towards mid-chord at supersonic speeds (OpenRocket tech. doc. eq. 3.51–3.52, aero/supersonic.py)."""
     pf = geometry.fin_planform(fins)
-    fraction = supersonic.cp_fraction(mach, 2.0 * pf.span**2 / pf.area)
+    fraction = supersonic.cp_fraction(mach, _aspect_ratio(pf))
     return fins.x_root_le + pf.mac_le + fraction * pf.mac
+
+
+def _aspect_ratio(pf) -> float:
+    """2 s²/A_fin of a fin planform: the fin pair's aspect ratio, that the supersonic fin CP takes."""
+    return 2.0 * pf.span**2 / pf.area
 
 
 def fin_terms(fins: FinSet, reference_area: float, mach: float, station_count: int | None = None) -> tuple:
@@ -262,25 +267,32 @@ def barrowman_cp(rocket: Rocket, mach: float) -> float:
 
 
 def keep_cps(pairs) -> None:
-    """``barrowman(rocket, mach).cp`` of each (rocket, mach) of ``pairs`` (a sweep chunk's max-Mach and max-q
-    Machs), worked out together and kept with the rocket for ``barrowman_cp``: the rockets of one number of body
-    components and fin sets as rows, each by ``_barrowman``'s operations in its order (elementwise: to the last
-    bit). Only where the fins' CP stays at the quarter chord (Mach to 0.5) and no roll is searched, of rockets
-    without pods; the others are left to ``barrowman``."""
+    """``barrowman(rocket, mach).cp`` of each (rocket, mach) of ``pairs`` (a sweep chunk's rail-exit, max-Mach and
+    max-q Machs), worked out together and kept with the rocket for ``barrowman_cp``: the rockets of one number of
+    body components and fin sets as rows, each by ``_barrowman``'s operations in its order (elementwise: to the
+    last bit; aero/supersonic.py's ``*_rows``). Only where no roll is searched, of rockets without pods, at Machs in
+    the range covered (fins too stubby for the supersonic CP past Mach 0.5 raise there); the others are left to
+    ``barrowman``."""
     groups: dict = {}
     for rocket, mach in pairs:
-        fixed = _low_mach_terms(rocket, mach)
+        fixed = _chunk_terms(rocket, mach)
         if fixed is not None:
             groups.setdefault((len(fixed[0]), len(fixed[1])), []).append((rocket, mach, fixed))
     for group in groups.values():
         machs = np.array([mach for _, mach, _ in group])
+        transonic = np.count_nonzero((machs > supersonic.SUBSONIC_END) & (machs < supersonic.SUPERSONIC_START))
+        moving = np.count_nonzero(machs > supersonic.CP_SUBSONIC_END)   # the fins' CP moves aft of the quarter chord
         total = moment = np.zeros(len(group))
         for k in range(len(group[0][2][0])):   # the body's components, as summed from 0 by ``_total``
             total = total + np.array([bodies[k][0] for _, _, (bodies, _) in group])
             moment = moment + np.array([bodies[k][1] for _, _, (bodies, _) in group])
-        for k in range(len(group[0][2][1])):   # each fin set: one fin's CNα (``_subsonic_value``) × Σ sin²φ × K
-            prefix, k2, rf, kfb, cp = (np.array(column) for column in zip(*(fins[k] for _, _, (_, fins) in group)))
-            one = prefix / (1.0 + np.sqrt(1.0 + (1.0 - machs * machs) * k2))
+        for k in range(len(group[0][2][1])):   # each fin set: one fin's CNα × Σ sin²φ × K at its CP
+            sets = [fins[k] for _, _, (_, fins) in group]
+            prefix, k2, two_area, a_ref, rf, kfb, base, mac, ar = _columns(t[:9] for t in sets)
+            quartic = _columns(supersonic.transonic_quartic(*t[9]) for t in sets) if transonic else None
+            quintic = _columns(supersonic.cp_quintic(t[8]) for t in sets) if moving else None
+            one = supersonic.fin_cn_alpha_rows(machs, prefix, k2, two_area, a_ref, quartic)
+            cp = base + supersonic.cp_fraction_rows(machs, ar, quintic) * mac
             cn_alpha = one * rf * kfb
             total, moment = total + cn_alpha, moment + cn_alpha * cp
         with np.errstate(divide="ignore", invalid="ignore"):
@@ -289,10 +301,17 @@ def keep_cps(pairs) -> None:
             rocket.kept[("barrowman cp", mach)] = cp
 
 
-def _low_mach_terms(rocket: Rocket, mach) -> tuple | None:
-    """(the body's (CNα, CNα·x) per component, each fin set's (2π s²/A_ref, Diederich's k², Σ sin²φ, K, CP)) that
-    ``keep_cps`` sums at ``mach``, kept with the rocket; None where it leaves the rocket to ``barrowman``."""
-    if type(mach) is not float or not 0 <= mach <= supersonic.CP_SUBSONIC_END or rocket.pods or not rocket.fins \
+def _columns(rows) -> tuple:
+    """Rows of numbers as a tuple of column arrays."""
+    return tuple(np.array(c) for c in zip(*rows))
+
+
+def _chunk_terms(rocket: Rocket, mach) -> tuple | None:
+    """What ``keep_cps`` sums at ``mach`` of ``rocket``'s, kept with it: (the body's (CNα, CNα·x) per component, each
+    fin set's (2π s²/A_ref, Diederich's k², 2 A, A_ref, Σ sin²φ, K, the mean aerodynamic chord's leading edge from
+    the nose, its length, 2 s²/A, ``supersonic.transonic_quartic``'s arguments)); None where it leaves the rocket
+    to ``barrowman``."""
+    if type(mach) is not float or not 0 <= mach <= supersonic.MAX_MACH or rocket.pods or not rocket.fins \
             or type(getattr(rocket, "kept", None)) is not dict:
         return None
 
@@ -304,13 +323,18 @@ def _low_mach_terms(rocket: Rocket, mach) -> tuple | None:
         fins = []
         for f, n in zip(rocket.fins, fixed.stations):
             pf = geometry.fin_planform(f)
-            # (_subsonic_value's and fin_cp's operations on plain floats, in their order)
+            # (supersonic.fin_cn_alpha's and fin_cp's operations on plain floats, in their order)
             prefix = 2.0 * math.pi * pf.span * pf.span / a_ref
             k2 = (pf.span * pf.span / (pf.area * pf.midchord_sweep_cos)) ** 2
-            cp = f.x_root_le + pf.mac_le + np.float64(0.25) * pf.mac
-            fins.append((prefix, k2, roll_factor(f, 0.0), interference(f, n), cp))
+            fins.append((prefix, k2, 2.0 * pf.area, a_ref, roll_factor(f, 0.0), interference(f, n),
+                         f.x_root_le + pf.mac_le, pf.mac, _aspect_ratio(pf),
+                         (pf.span, pf.area, pf.midchord_sweep_cos, a_ref)))
         return tuple((c.cn_alpha, c.cn_alpha * c.cp) for c in fixed.bodies), tuple(fins)
-    return kept.on(rocket, "barrowman at low Mach", make)
+    fixed = kept.on(rocket, "barrowman in a chunk", make)
+    if fixed is not None and mach > supersonic.CP_SUBSONIC_END \
+            and any(supersonic.cp_too_stubby(fins[8]) for fins in fixed[1]):
+        return None   # cp_fraction raises: barrowman says so in its place
+    return fixed
 
 
 def of_part(aero: Barrowman, part) -> ComponentCP | None:

@@ -83,17 +83,23 @@ def fin_cn_alpha(mach, span: float, area: float, cos_sweep: float, reference_are
     if m.ndim == 0 and m <= SUBSONIC_END:   # one subsonic Mach (a flight's): nothing to blend
         return sub[()]
     sup, _ = _supersonic(np.maximum(m, SUPERSONIC_START), area, reference_area)
-    # Transonic quartic in u = M − 0.9 over h = 0.6: p = a + b u + d u³ + e u⁴ (p''(0) = 0), b the slope at
-    # M 0.9 itself (OpenRocket's code evaluates that slope at the current Mach instead, a slip).
+    a, b, d, e = transonic_quartic(span, area, cos_sweep, reference_area)
+    u = m - SUBSONIC_END
+    trans = a + b * u + d * u**3 + e * u**4
+    return np.where(m <= SUBSONIC_END, sub, np.where(m >= SUPERSONIC_START, sup, trans))[()]
+
+
+def transonic_quartic(span: float, area: float, cos_sweep: float, reference_area: float) -> tuple:
+    """(a, b, d, e) of ``fin_cn_alpha``'s transonic quartic in u = M − 0.9 over h = 0.6: p = a + b u + d u³ + e u⁴
+    (p''(0) = 0), b the slope at M 0.9 itself (OpenRocket's code evaluates that slope at the current Mach
+    instead, a slip)."""
     a, b = _subsonic(SUBSONIC_END, span, area, cos_sweep, reference_area)
     v1, s1 = _supersonic(SUPERSONIC_START, area, reference_area)
     h = SUPERSONIC_START - SUBSONIC_END
     r1, r2 = v1 - a - b * h, s1 - b
     e = (r2 - 3.0 * r1 / h) / h**3
     d = (r1 - e * h**4) / h**3
-    u = m - SUBSONIC_END
-    trans = a + b * u + d * u**3 + e * u**4
-    return np.where(m <= SUBSONIC_END, sub, np.where(m >= SUPERSONIC_START, sup, trans))[()]
+    return a, b, d, e
 
 
 def _supersonic_cp(mach, aspect_ratio: float):
@@ -112,18 +118,64 @@ def cp_fraction(mach, aspect_ratio: float) -> np.ndarray:
     if isinstance(mach, float) and 0 <= mach <= CP_SUBSONIC_END:   # one Mach (a flight's): the quarter chord
         return np.float64(0.25)
     m = check_mach(mach)
-    if np.any(m > CP_SUBSONIC_END) and aspect_ratio * np.sqrt(3.0) < MIN_SUPERSONIC_AR_BETA:
+    if np.any(m > CP_SUBSONIC_END) and cp_too_stubby(aspect_ratio):
         raise ValueError(f"fin aspect ratio 2s²/A = {aspect_ratio:.3f} is below the "
                          f"{MIN_SUPERSONIC_AR_BETA / np.sqrt(3.0):.2f} the supersonic fin-CP formula covers")
     if m.ndim == 0 and m <= CP_SUBSONIC_END:   # one Mach (a flight's) with the CP at the quarter chord
         return np.float64(0.25)
-    f2, s2 = _supersonic_cp(CP_SUPERSONIC_START, aspect_ratio)
-    # Quintic about M 2: p = f2 + s2 u + A u⁴ + B u⁵, u = M − 2; p(−1.5) = 0.25, p'(−1.5) = 0.
-    w = CP_SUBSONIC_END - CP_SUPERSONIC_START
-    r1, r2 = 0.25 - f2 - s2 * w, -s2
-    big_b = (r2 - 4.0 * r1 / w) / w**4            # from 4A w³ + 5B w⁴ = r2 and A w⁴ + B w⁵ = r1
-    big_a = (r1 - big_b * w**5) / w**4
+    f2, s2, big_a, big_b = cp_quintic(aspect_ratio)
     u = m - CP_SUPERSONIC_START
     trans = f2 + s2 * u + big_a * u**4 + big_b * u**5
     sup, _ = _supersonic_cp(np.maximum(m, CP_SUPERSONIC_START), aspect_ratio)
     return np.where(m <= CP_SUBSONIC_END, 0.25, np.where(m >= CP_SUPERSONIC_START, sup, trans))[()]
+
+
+def cp_too_stubby(aspect_ratio: float) -> bool:
+    """Whether ``cp_fraction`` refuses fins of ``aspect_ratio`` above Mach 0.5 (the supersonic formula would put the
+    CP ahead of the quarter chord)."""
+    return aspect_ratio * np.sqrt(3.0) < MIN_SUPERSONIC_AR_BETA
+
+
+def cp_quintic(aspect_ratio: float) -> tuple:
+    """(f2, s2, A, B) of ``cp_fraction``'s quintic about M 2: p = f2 + s2 u + A u⁴ + B u⁵, u = M − 2;
+    p(−1.5) = 0.25, p'(−1.5) = 0."""
+    f2, s2 = _supersonic_cp(CP_SUPERSONIC_START, aspect_ratio)
+    w = CP_SUBSONIC_END - CP_SUPERSONIC_START
+    r1, r2 = 0.25 - f2 - s2 * w, -s2
+    big_b = (r2 - 4.0 * r1 / w) / w**4            # from 4A w³ + 5B w⁴ = r2 and A w⁴ + B w⁵ = r1
+    big_a = (r1 - big_b * w**5) / w**4
+    return f2, s2, big_a, big_b
+
+
+def fin_cn_alpha_rows(m: np.ndarray, prefix, k2, two_area, reference_area, quartic) -> np.ndarray:
+    """``fin_cn_alpha`` of rows of fins, each at its Mach ``m`` (in range), each number by its operations in its
+    order (elementwise: to the last bit): ``prefix`` 2π s²/A_ref, ``k2`` Diederich's (s²/(A cos Λ))², ``two_area``
+    2 A, per row; ``quartic``: the rows' ``transonic_quartic`` (a, b, d, e), None where no row is transonic."""
+    with np.errstate(invalid="ignore"):   # (the subsonic form past Mach 1: not picked)
+        out = prefix / (1.0 + np.sqrt(1.0 + (1.0 - m * m) * k2))
+    if quartic is not None:
+        a, b, d, e = quartic
+        u = m - SUBSONIC_END
+        out = np.where(m <= SUBSONIC_END, out, a + b * u + d * u**3 + e * u**4)
+    fast = m >= SUPERSONIC_START
+    if np.count_nonzero(fast):
+        with np.errstate(invalid="ignore", divide="ignore"):
+            out = np.where(fast, two_area / (reference_area * np.sqrt(m * m - 1.0)), out)
+    return out
+
+
+def cp_fraction_rows(m: np.ndarray, aspect_ratio, quintic) -> np.ndarray:
+    """``cp_fraction`` of rows of fins, each at its Mach ``m`` (in range, fins not ``cp_too_stubby`` where past
+    Mach 0.5), by its operations (elementwise: to the last bit); ``quintic``: the rows' ``cp_quintic``
+    (f2, s2, A, B), None where no row is past Mach 0.5."""
+    if quintic is None:
+        return np.full(len(m), 0.25)
+    f2, s2, big_a, big_b = quintic
+    u = m - CP_SUPERSONIC_START
+    out = np.where(m <= CP_SUBSONIC_END, 0.25, f2 + s2 * u + big_a * u**4 + big_b * u**5)
+    fast = m >= CP_SUPERSONIC_START
+    if np.count_nonzero(fast):
+        with np.errstate(invalid="ignore"):
+            g = aspect_ratio * np.sqrt(m * m - 1.0)
+            out = np.where(fast, (g - 0.67) / (2.0 * g - 1.0), out)
+    return out
