@@ -302,7 +302,10 @@ def climb_stop(rocket, v: Vehicle):
     return False, lambda t_apogee: math.inf
 
 
-CLIMB_STEPS = 1024   # the room a chunk's climbs start with, in steps (pages not written to cost nothing)
+# The room a chunk's climbs start with, in steps (82 s at the checks' 0.02 s; pages not written to cost nothing):
+# doubling it copies every sample written so far into fresh pages (supersonic.toml's 1081 steps, past 1024: up to
+# 0.3 ms a variant)
+CLIMB_STEPS = 4096
 EVENTS = ("rail_exit", "burnout", "apogee", "landing")   # the order Climb._steps finds them in within a step
 
 
