@@ -280,8 +280,8 @@ def keep_cps(pairs) -> None:
             groups.setdefault((len(fixed[0]), len(fixed[1])), []).append((rocket, mach, fixed))
     for group in groups.values():
         machs = np.array([mach for _, mach, _ in group])
-        transonic = np.count_nonzero((machs > supersonic.SUBSONIC_END) & (machs < supersonic.SUPERSONIC_START))
-        moving = np.count_nonzero(machs > supersonic.CP_SUBSONIC_END)   # the fins' CP moves aft of the quarter chord
+        transonic = (machs > supersonic.SUBSONIC_END) & (machs < supersonic.SUPERSONIC_START)
+        moving = machs > supersonic.CP_SUBSONIC_END   # the fins' CP moves aft of the quarter chord
         total = moment = np.zeros(len(group))
         for k in range(len(group[0][2][0])):   # the body's components, as summed from 0 by ``_total``
             total = total + np.array([bodies[k][0] for _, _, (bodies, _) in group])
@@ -289,8 +289,8 @@ def keep_cps(pairs) -> None:
         for k in range(len(group[0][2][1])):   # each fin set: one fin's CNα × Σ sin²φ × K at its CP
             sets = [fins[k] for _, _, (_, fins) in group]
             prefix, k2, two_area, a_ref, rf, kfb, base, mac, ar = _columns(t[:9] for t in sets)
-            quartic = _columns(supersonic.transonic_quartic(*t[9]) for t in sets) if transonic else None
-            quintic = _columns(supersonic.cp_quintic(t[8]) for t in sets) if moving else None
+            quartic = _where_needed(transonic, supersonic.transonic_quartic, [t[9] for t in sets])
+            quintic = _where_needed(moving, supersonic.cp_quintic, [(t[8],) for t in sets])
             one = supersonic.fin_cn_alpha_rows(machs, prefix, k2, two_area, a_ref, quartic)
             cp = base + supersonic.cp_fraction_rows(machs, ar, quintic) * mac
             cn_alpha = one * rf * kfb
@@ -304,6 +304,20 @@ def keep_cps(pairs) -> None:
 def _columns(rows) -> tuple:
     """Rows of numbers as a tuple of column arrays."""
     return tuple(np.array(c) for c in zip(*rows))
+
+
+def _where_needed(need: np.ndarray, make, args: list) -> tuple | None:
+    """``make(*args[row])`` as column arrays, at the rows where ``need`` is (each worked out once for the rows of
+    the same arguments: a rocket's max Mach and max q), NaN at the others (where the rows' functions do not pick
+    it); None where no row needs it."""
+    rows = np.flatnonzero(need).tolist()
+    if not rows:
+        return None
+    made: dict = {}
+    values = [made[a] if a in made else made.setdefault(a, make(*a)) for a in (args[row] for row in rows)]
+    out = np.full((len(values[0]), len(need)), np.nan)
+    out[:, rows] = np.array(values, dtype=float).T
+    return tuple(out)
 
 
 def _chunk_terms(rocket: Rocket, mach) -> tuple | None:
