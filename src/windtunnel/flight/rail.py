@@ -234,13 +234,23 @@ def exit_mach(rocket: Rocket, launch: Launch, vehicle: Vehicle) -> float | None:
     if state is None:
         return None
     y = state[1]
-    return vehicle.drag_force(math.hypot(y[2], y[3]), y[1], False)[1]
+    return _drag_at(vehicle, math.hypot(y[2], y[3]), y[1])[1]
+
+
+def _drag_at(v: Vehicle, speed: float, z) -> tuple[float, float]:
+    """``v.drag_force(speed, z, False)``, kept on the vehicle: a sweep chunk asks the rail exit's Mach ahead
+    (``exit_mach``), its assessment the drag there (``rail_exit_state``)."""
+    key = ("drag at", speed, z)
+    found = v.kept.get(key)
+    if found is None:
+        found = v.kept[key] = v.drag_force(speed, z, False)
+    return found
 
 
 def rail_exit_state(rocket: Rocket, v: Vehicle, t: float, y, uz: float, launch_cg: float | None) -> RailExit:
     """Speed, acceleration along the rail (``uz`` its vertical component), mass and margin at exit time ``t``."""
     speed = math.hypot(y[2], y[3])
-    d, mach = v.drag_force(speed, y[1], False)
+    d, mach = _drag_at(v, speed, y[1])
     m = v.mass(t)
     accel = (v.thrust(t) - d) / m - G0 * uz
     props = mass.at_time(rocket, t, v.parts)
