@@ -376,7 +376,8 @@ def _climbs(fleet: Fleet, members, travels: list, dt: float) -> list:
         ts.append(t)
         vz = speed * sin_t
         samples[i, cols, 0], samples[i, cols, 1], samples[i, cols, 2] = x, h, speed * cos_t
-        samples[i, cols, 3], samples[i, cols, 4] = vz, m
+        # (the time too, while the rows' lines are at hand: not in a pass over every row's samples after)
+        samples[i, cols, 3], samples[i, cols, 4], samples[i, cols, 6] = vz, m, t
         if railed:
             leaving = on_rail & (s >= travel)
             if np.count_nonzero(leaving):
@@ -440,10 +441,10 @@ def _climbs(fleet: Fleet, members, travels: list, dt: float) -> list:
 def _fill(climbs, ends, samples, ts) -> list:
     """Each climb's samples, events and state as ``Climb._steps`` leaves them, into its vehicle's ``kept``; the
     rows (indices into ``climbs``) filled. ``samples``: (steps, rows, (x, z, vx, vz, m after the step, the drag of
-    the step from it, t)), as ``_climbs`` stepped them (the times and the start's x, z, vx, vz, m filled here)."""
+    the step from it, t)), as ``_climbs`` stepped them (the start's x, z, vx, vz, m and t filled here)."""
     samples[0, :, :4] = 0.0
     samples[0, :, 4] = [v.launch_mass for *_, v, _ in climbs]
-    samples[:len(ts), :, 6] = np.array(ts)[:, None]
+    samples[0, :, 6] = ts[0]
     filled = []
     for row, ((c, _, _, v, launch), end) in enumerate(zip(climbs, ends)):
         if end is None or end is LEFT:
