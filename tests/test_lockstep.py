@@ -350,23 +350,23 @@ def test_the_stacked_drag_is_each_row_s_scalar_drag(reynolds):
 
 
 def test_the_peaks_of_many_flights_at_once_are_each_flight_s_own():
-    """``landings._peaks`` (every flight's samples one after another) gives what ``flight_of`` finds of each flight
-    alone: the first highest sample, the max speed and Mach up to the ejection, the max Mach; None for a flight
-    with a NaN height or no sample up to its ejection."""
+    """``landings._peaks`` (every flight's samples one after another, its climb's then its descent's) gives what
+    ``flight_of`` finds of each flight alone: the first highest sample, the max speed and Mach up to the ejection
+    (the climb's last sample), the max Mach; None for a flight with a NaN height."""
     rng = np.random.default_rng(7)
-    sizes = np.array([5, 1, 7, 4, 6, 3])
-    ejected = [0.5, 0.3, 0.9, -1.0, 0.2, 0.4]
+    sizes = np.array([5, 2, 7, 4, 6, 3])
+    climbed = np.array([3, 1, 5, 2, 5, 1])
     t = np.concatenate([np.sort(rng.random(n)) for n in sizes])
     z, speed, mach = rng.random(t.size).round(1), rng.random(t.size), rng.random(t.size)
-    z[8] = np.nan                     # in the third flight: its top is NaN
+    z[9] = np.nan                     # in the third flight: its top is NaN
     z[0:3] = [0.9, 0.9, 0.1]          # a tie: the first
-    mach[20] = np.nan                 # in the fifth flight
+    mach[20] = np.nan                 # in the fifth flight's climb
+    speed[23] = np.nan                # in the fifth flight's descent: not up to its ejection
     starts = np.cumsum(sizes) - sizes
-    plans = [tuple(None for _ in range(5)) + ({"ejection": (e, None)},) for e in ejected]
-    for s, n, e, got in zip(starts, sizes, ejected, landings._peaks(plans, t, z, speed, mach, starts, sizes)):
+    for s, n, c, got in zip(starts, sizes, climbed, landings._peaks(z, speed, mach, starts, climbed, sizes)):
         at = slice(s, s + n)
-        up = t[at] <= e
-        if not up.any() or np.isnan(z[at]).any():
+        up = t[at] <= t[s + c - 1]   # up to the ejection, as flight_of takes it
+        if np.isnan(z[at]).any():
             assert got is None
             continue
         want = (int(np.argmax(z[at])), float(speed[at][up].max()), float(mach[at][up].max()), float(mach[at].max()))

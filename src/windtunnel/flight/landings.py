@@ -87,8 +87,6 @@ def _flights(fleet: Fleet, plans) -> list:
     sizes = climbed + DESCENT_POINTS - 1
     ends = np.cumsum(sizes)
     starts = ends - sizes
-    owner = np.repeat(np.arange(k), sizes)
-    descent = np.repeat(np.tile([False, True], k), np.stack([climbed, sizes - climbed], axis=1).ravel())
     # each descent's samples 1… as a climb's columns (x, z, vx, vz, m: unread, drag: to be worked out, t), and
     # every flight's columns, climb then descent, one flight after another, in one (columns, samples) array
     down = np.empty((k, 7, DESCENT_POINTS - 1))
@@ -99,14 +97,14 @@ def _flights(fleet: Fleet, plans) -> list:
     columns = np.concatenate([part for pair in zip((c.T for c in climbs), down) for part in pair], axis=1)
     columns[5, starts + climbed - 1] = np.nan   # the ejection's drag: to be worked out
     t, y, drag = columns[6], columns[:4], columns[5]
-    speed, mach, refused = _air_and_drag(fleet, plans, y, drag, descent, np.repeat(cds, sizes), owner)
+    speed, mach, refused = _air_and_drag(fleet, plans, y, drag, starts + climbed, ends, cds)
     ways = [downrange(p[3]) for p in plans]
     if len(set(ways)) == 1:   # one launch bearing for all (as a sweep's): its two numbers, not one per sample
         east, north = ways[0]
     else:
         east, north = (np.repeat(np.array(u), sizes) for u in zip(*ways))
     ground = on_ground(y, east, north)
-    peaks = _peaks(plans, t, y[1], speed, mach, starts, sizes)
+    peaks = _peaks(y[1], speed, mach, starts, climbed, sizes)
     out = []
     for i, (p, end, size) in enumerate(zip(plans, ends.tolist(), sizes.tolist())):
         _, rocket, v, launch, _, run, mode, delay, cds_i, first, after, warnings = p
@@ -123,46 +121,48 @@ def _flights(fleet: Fleet, plans) -> list:
     return out
 
 
-def _peaks(plans, t, z, speed, mach, starts, sizes) -> list:
+def _peaks(z, speed, mach, starts, climbed, sizes) -> list:
     """``Samples.peaks`` of every plan's flight (its samples ``starts``…, ``sizes`` of them, one flight after
-    another), as ``flight_of`` finds them on its own: the first highest sample (``np.argmax``), the max speed and
-    Mach up to the ejection (``t`` at most its time) and the max Mach, each a maximum by the same ``np.maximum``;
-    None for a flight with a NaN height or no sample up to its ejection (``flight_of`` finds its own)."""
-    ascent = t <= np.repeat([float(p[5]["ejection"][0]) for p in plans], sizes)
-    lowest = -np.inf   # below every sample not up to the ejection: no maximum up to it takes them
-    fast_up = np.maximum.reduceat(np.where(ascent, speed, lowest), starts)
-    mach_up = np.maximum.reduceat(np.where(ascent, mach, lowest), starts)
+    another, the first ``climbed`` its climb's), as ``flight_of`` finds them on its own: the first highest sample
+    (``np.argmax``), the max speed and Mach up to the ejection (the climb's samples: its descent's times, where
+    ``_flights`` keeps the flight, are all after the ejection's) and the max Mach, each a maximum by the same
+    ``np.maximum`` of the same samples; None for a flight with a NaN height (``flight_of`` finds its own)."""
+    bounds = np.stack([starts, starts + climbed], axis=1).ravel()   # each climb's samples, then its descent's
+    fast_up = np.maximum.reduceat(speed, bounds)[::2]
+    mach_up = np.maximum.reduceat(mach, bounds)[::2]
     fastest = np.maximum.reduceat(mach, starts)
     top = np.maximum.reduceat(z, starts)
     # each flight's first sample at its top (none in a flight whose top is NaN: it takes the sentinel's, unread)
     at_top = np.append(np.flatnonzero(z == np.repeat(top, sizes)), 0)
     first = at_top[np.searchsorted(at_top[:-1], starts)] - starts
-    whole = np.add.reduceat(ascent, starts) > 0
-    whole &= ~np.isnan(top)
+    whole = ~np.isnan(top)
     return [(i, a, b, c) if w else None for i, a, b, c, w in zip(first.tolist(), fast_up.tolist(), mach_up.tolist(),
                                                                    fastest.tolist(), whole.tolist())]
 
 
-def _air_and_drag(fleet: Fleet, plans, y, drag, descent, cds, owner) -> tuple:
-    """``results.air_and_drag`` of every plan's samples (``y``: x, z, vx, vz; ``owner``: each one's plan) as a
-    recovery flight needs it: (speed, Mach, the plans whose drag raises where ``fly`` works it out). Its drag is
-    read by no recovery flight, only whether working it out raises (fly then raises too): so the rocket's drag
-    (the scalar ``cd``, as fly's build-up) is worked out where fly works it out, the air's density only where
-    that or the canopy's drag asks it, and elsewhere only the temperature the speed of sound asks."""
+def _air_and_drag(fleet: Fleet, plans, y, drag, descents, ends, cds) -> tuple:
+    """``results.air_and_drag`` of every plan's samples (``y``: x, z, vx, vz; each plan's descent's samples from
+    ``descents``, its flight's up to ``ends``, under its ``cds``) as a recovery flight needs it: (speed, Mach, the
+    plans whose drag raises where ``fly`` works it out). Its drag is read by no recovery flight, only whether working
+    it out raises (fly then raises too): so the rocket's drag (the scalar ``cd``, as fly's build-up) is worked out
+    where fly works it out, the air's density only where that or the canopy's drag asks it, and elsewhere only the
+    temperature the speed of sound asks."""
     atmosphere = fleet.model.atmosphere
     speed = np.hypot(y[2], y[3])
     z = np.maximum(y[1], -500.0)
     mach = speed / atmosphere.sound_array(z)
     need = np.isnan(drag)   # the climb's samples: where it found none (its ejection); under a canopy its C_D·S's
-    down = np.flatnonzero(descent)
-    need[down] = np.isnan(np.where(cds[down] > 0, 0.5 * atmosphere.air_array(z[down])[0] * speed[down]**2 * cds[down],
+    down = (descents[:, None] + np.arange(DESCENT_POINTS - 1)).ravel()
+    canopy = np.repeat(cds, DESCENT_POINTS - 1)   # each descent sample's C_D·S
+    need[down] = np.isnan(np.where(canopy > 0, 0.5 * atmosphere.air_array(z[down])[0] * speed[down]**2 * canopy,
                                    drag[down]))
     at = np.flatnonzero(need)
     rho, _, temperature = atmosphere.air_array(z[at])
-    rows = np.array([p[0] for p in plans])[owner[at]]
+    owner = np.searchsorted(ends, at, side="right")   # each sample's plan
+    rows = np.array([p[0] for p in plans])[owner]
     reynolds = np.maximum(speed[at] * fleet.length[rows] / kinematic_viscosity(temperature, rho), 1.0)
     refused = set()
-    for i, m, r in zip(owner[at].tolist(), mach[at].tolist(), reynolds.tolist()):
+    for i, m, r in zip(owner.tolist(), mach[at].tolist(), reynolds.tolist()):
         try:
             plans[i][2].drag.cd(m, r)
         except Exception:   # noqa: BLE001 — as fly does when it works this drag out
