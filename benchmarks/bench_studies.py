@@ -129,8 +129,9 @@ EXAMPLE_SWEEPS = [("alpha", "fins[0].span=30 mm:60 mm:1000"), ("big_vonkarman", 
 
 
 def bundled() -> None:
-    """Each bundled example's sweep per variant, CPU in this process, against its variants assessed one by one
-    as analyze assesses them (a warm-up of 20 other variants first; every variant timed is one not seen before)."""
+    """Each bundled example's sweep per variant, CPU in this process, best of 3 runs, against its variants assessed
+    one by one as analyze assesses them (a warm-up chunk of other variants first; every variant timed is one not
+    seen before)."""
     from windtunnel.inputs import design, design_stages
     from windtunnel.studies import engine, vary
     from windtunnel.studies.assess import assess, with_upper_stages
@@ -149,8 +150,10 @@ def bundled() -> None:
         def run(items):
             return engine.run(run_chunk, args, items, workers=1, least=CHUNK, most=CHUNK)
 
-        run([(i, (f"{x} mm",)) for i, x in enumerate(range(71, 91))])   # warm
-        cpu = clocks(lambda: run([(i, (x,)) for i, x in enumerate(v.values)]))[0]
+        def moved(factor):   # the grid's values × factor: variants not seen before
+            return [(i, (f"{float(x.split()[0]) * factor!r} mm",)) for i, x in enumerate(v.values)]
+        run(moved(1.3))   # warm: a chunk of other variants (every import, table and first page of memory made once)
+        cpu = min(clocks(lambda: run(moved(1 + 1e-5 * (k + 1))))[0] for k in range(3))
         stages = len(data.get("stage", [])) or 1
 
         def alone(value, data=data, path=path, stages=stages, steps=v.steps):   # analyze's assessment of it
