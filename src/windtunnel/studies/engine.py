@@ -28,7 +28,8 @@ from contextlib import contextmanager
 
 from ..errors import InputError
 
-CHUNKS_PER_WORKER = 4       # a few chunks per worker balance the load; each chunk is one task
+CHUNKS_PER_WORKER = 8       # chunks per worker: the last ones balance the load (a worker slowed by its machine
+#                             hands on what it has not begun); each chunk is one task
 MAX_CHUNK = 250             # items per task unless a study asks otherwise, so the progress bar moves
 CLUSTER_START = 3.0         # s, about what starting and closing a local cluster of spawned processes costs
 
