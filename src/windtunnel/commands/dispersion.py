@@ -100,8 +100,9 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
         write_table(output, rows, names, document)
     if plot_path:
         from ..present.dispersion_plot import dispersion_plot
-        dispersion_plot(rows, facts, plot_path, min_margin, title=f"{rocket.name}: {flights(count)}"
-                        + (f", flown staged (the landing and apogee of '{upper}')" if upper else ""))
+        staged = f", flown staged (the landing and apogee of '{upper}')" if upper else ""
+        dispersion_plot(rows, facts, plot_path, min_margin, title=f"{rocket.name}: {flights(count)}{staged}",
+                        staged=bool(upper))
     click.echo(to_json(document) if as_json else summary_text(facts, u, launch, rocket, bare, warnings, upper))
     if output or plot_path:
         click.echo(f"wrote {' and '.join(p for p in (output, plot_path) if p)}", err=True)

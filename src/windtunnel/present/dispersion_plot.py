@@ -3,6 +3,7 @@ apogee and smallest-margin histograms (the required margin marked)."""
 from __future__ import annotations
 
 import math
+import textwrap
 from pathlib import Path
 
 import numpy as np
@@ -10,11 +11,15 @@ import numpy as np
 from ..outputs import atomic_path
 
 
-def dispersion_plot(rows: list[dict], facts: dict, path: str, required: float, title: str) -> None:
+def dispersion_plot(rows: list[dict], facts: dict, path: str, required: float, title: str,
+                    staged: bool = False) -> None:
+    """``staged``: a design flown staged (its upper configurations' margins in the smallest too)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     from matplotlib.patches import Ellipse
+
+    from ..studies.dispersion_summary import margins_words
 
     flown = [r for r in rows if not r.get("error")]
     fig, (ground, apogee, margin) = plt.subplots(1, 3, figsize=(13, 4.4), gridspec_kw={"width_ratios": [1.3, 1, 1]})
@@ -52,7 +57,7 @@ def dispersion_plot(rows: list[dict], facts: dict, path: str, required: float, t
     # a tumble has no margin to put on an axis (-inf): counted in words, so an empty panel is not read as none
     tumbled = sum(r["min_margin_cal"] == -math.inf for r in flown)
     _histogram(margin, margins,
-               "smallest margin (cal): launch, rail exit, burnout,\nmax Mach and max q, at the α of its wind"
+               textwrap.fill(f"smallest margin (cal): {margins_words(staged)}, at the α of its wind", 52)
                + (f"\n({tumbled} tumbled: no margin, not drawn)" if tumbled else ""),
                f"margin: P(< {required:g} cal) = {100 * facts.get('p_below_required_margin', 0):.1f} %, "
                f"P(no-go) = {100 * facts.get('p_no_go', 0):.1f} %\n"

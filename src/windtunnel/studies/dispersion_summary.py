@@ -100,11 +100,11 @@ def summary_text(facts: dict, u, launch, rocket, bare: dict | None = None, warni
                          f" (semi-axes), major axis {e['bearing_deg']:.0f}°, centre {e['east']:.0f} m east, "
                          f"{e['north']:.0f} m north")
     if facts["assessed"]:
-        lines += _probabilities(facts)
+        lines += _probabilities(facts, bool(staged))
     return "\n".join(lines + [f"  warning: {w}" for w in warnings])
 
 
-def _probabilities(facts: dict) -> list[str]:
+def _probabilities(facts: dict, staged: bool) -> list[str]:
     """The probabilities' lines, and what each counts."""
     lines = []
     below = (f"; P(smallest margin below {facts['required_margin_cal']:g} cal) "
@@ -112,7 +112,7 @@ def _probabilities(facts: dict) -> list[str]:
              + (" of those flown" if facts["flown"] < facts["assessed"] else "") if facts["flown"] else "")
     lines.append(f"  P(no-go) {100 * facts['p_no_go']:.1f} %{below}")
     if facts["flown"]:
-        lines.append("  " + counts_words(facts))
+        lines.append("  " + counts_words(facts, staged))
     if facts["p_fail"]:
         lines.append("  checks that fail: " + ", ".join(f"{n} {100 * p:.1f} %" for n, p in
                                                        sorted(facts["p_fail"].items(), key=lambda kv: -kv[1])))
@@ -121,12 +121,17 @@ def _probabilities(facts: dict) -> list[str]:
     return lines
 
 
-def counts_words(facts: dict) -> str:
+def margins_words(staged: bool = False) -> str:
+    """The margins a sample's smallest margin is the smallest of (``staged``: a design flown staged, whose upper
+    configurations' margins count too), but for the one in its wind."""
+    return "launch, rail exit, burnout, max Mach and max q" + (", each upper stage's" if staged else "")
+
+
+def counts_words(facts: dict, staged: bool = False) -> str:
     """What P(no-go) and P(smallest margin below the required) each count, and why the second may be larger."""
     required = f"{facts['required_margin_cal']:g} cal"
-    words = ("no-go counts the samples a check fails in; the smallest margin is of launch, rail exit, burnout, max "
-             f"Mach and max q, and at the angle of attack its wind gave (there 0–{required} only warns, as analyze "
-             "--wind)")
+    words = (f"no-go counts the samples a check fails in; the smallest margin is of {margins_words(staged)}, and "
+             f"at the angle of attack its wind gave (there 0–{required} only warns, as analyze --wind)")
     go = facts.get("p_below_required_margin_go", 0.0)
     return words + (f": {100 * go:.1f} % of the flights are below {required} yet go" if go else "")
 
