@@ -212,7 +212,11 @@ def test_a_staged_rocket_is_dispersed_staged_as_fly_flies_it(run_cli, staged):
     spread every sample is fly's staged flight, and its checks analyze's."""
     code, out, err = run_cli("dispersion", staged, "-n", "2", "--workers", "1", "--json")
     assert code == 0, err
-    rows = json.loads(out)["rows"]
+    document = json.loads(out)
+    rows = document["rows"]
+    assert document["staged"] and document["columns"][-4:] == [
+        "spent_stage_2_landing_east", "spent_stage_2_landing_north", "spent_stage_2_landing_distance", "error"]
+    assert "spent_stage_2_landing_distance" in document["summary"]["percentiles"]
     code, out, err = run_cli("fly", staged, "--json")
     assert code == 0, err
     flight = json.loads(out)["flight"]
@@ -245,6 +249,10 @@ def test_a_staged_dispersion_moves_the_flying_configurations_and_flies_them_in_i
         assert row["alpha_max_deg"] > calm["alpha_max_deg"]
         assert row["launch_cg"] == pytest.approx(calm["launch_cg"] + row["cg_shift"], abs=1e-9)
         assert row["launch_mass"] == pytest.approx(calm["launch_mass"], rel=1e-12)
+        # the spent booster, tumbling down from its own low apogee, lands downwind too, nearer the pad
+        assert 0.0 < row["spent_stage_2_landing_east"] < row["landing_east"]
+        assert row["spent_stage_2_landing_distance"] == pytest.approx(
+            math.hypot(row["spent_stage_2_landing_east"], row["spent_stage_2_landing_north"]))
     assert math.isnan(calm["wind_margin_cal"]) and calm["landing_distance"] == pytest.approx(0.0, abs=1e-6)
 
 

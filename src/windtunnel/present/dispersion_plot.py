@@ -39,6 +39,11 @@ def dispersion_plot(rows: list[dict], facts: dict, path: str, required: float, t
         ground.scatter(east[~nogo], north[~nogo], s=6, alpha=0.5, color="tab:blue", label="landing (go)")
     if nogo.any():
         ground.scatter(east[nogo], north[nogo], s=8, alpha=0.7, color="tab:red", label="landing (no-go)")
+    for k, key in enumerate(sorted({k[:-len("_east")] for r in flown for k in r
+                                    if k.startswith("spent_stage_") and k.endswith("_landing_east")})):
+        ground.scatter([r[f"{key}_east"] for r in flown], [r[f"{key}_north"] for r in flown], s=10, marker="x",
+                       linewidths=0.8, alpha=0.6, color=("tab:gray", "tab:brown", "tab:olive")[k % 3],
+                       label=f"spent stage {key.split('_')[2]} lands")   # a staged design's
     ground.plot([0], [0], marker="^", color="black", markersize=9, linestyle="none", label="pad")
     for e, share in zip(facts.get("landing_ellipses", []), ("39 %", "86 %", "99 %")):
         # the patch's angle is counter-clockwise from east; the ellipse's bearing is clockwise from north

@@ -6,9 +6,9 @@ upper stages alone) and each spent stage falling on its own. Every piece is draw
 a rocket, with the sample's one draw of each: its structure's mass by the --mass factor, its launch CG moved by
 the --cg shift (a flying configuration's: a spent stage falls with its CG as built), its motor's thrust curve
 and propellant by the --impulse factor (every stage's motor alike), and its drag by the --cd factor. The row is
-the last upper stage's flight (its apogee, speeds, landing and descent, as ``fly`` shows a staged flight), the
-margins of the stack and of each upper configuration, and the margin at the angles of attack the boost and the
-upper stage reach in the sample's wind (checks.py's ``margin_in_wind``).
+the last upper stage's flight (its apogee, speeds, landing and descent, as ``fly`` shows a staged flight), where
+each spent stage lands, the margins of the stack and of each upper configuration, and the margin at the angles
+of attack the boost and the upper stage reach in the sample's wind (checks.py's ``margin_in_wind``).
 """
 from __future__ import annotations
 
@@ -54,7 +54,17 @@ def _sample_row(lumped, drags, n_phases: int, events, launch, u: Uncertainties, 
     wind_margin = math.nan if in_wind is None else -math.inf if in_wind.number is None else in_wind.number
     alpha_max = max([staged.flight.dynamics.alpha_max, *(p.alpha_max for p in staged.phases)])
     row.update(results(result, staged.flight, wind_margin, alpha_max))
+    n = len(staged.phases) + 1   # each spent stage by its number from the top, as its check (spent_stage_2, …)
+    for k, (_, fall, _) in enumerate(staged.dropped):
+        where = f"spent_stage_{n - k}_landing"
+        row.update({f"{where}_east": fall.landing.x, f"{where}_north": fall.landing.y,
+                    f"{where}_distance": fall.landing.distance})
     return row
+
+
+def spent_columns(n_stages: int) -> list[str]:
+    """The row columns of where each spent stage of an ``n_stages``-stage design lands (east, north, distance)."""
+    return [f"spent_stage_{k}_landing_{c}" for k in range(2, n_stages + 1) for c in ("east", "north", "distance")]
 
 
 def _assess(phases, staged, c: DispersionOptions):

@@ -36,7 +36,7 @@ def summary(rows: list[dict], required: float) -> dict:
         out["p_no_go"] = sum(r["ready"] == "no-go" for r in assessed) / len(assessed)
     if not flown:
         return out
-    out["percentiles"] = {key: _percentiles([r[key] for r in flown]) for key in SPREAD}
+    out["percentiles"] = {key: _percentiles([r[key] for r in flown]) for key in SPREAD + _spent(flown)}
     east = np.array([r["landing_east"] for r in flown])
     north = np.array([r["landing_north"] for r in flown])
     out["landing_ellipses"] = [ellipse(east, north, k) for k in SIGMAS] if len(flown) >= MIN_ELLIPSE_FLIGHTS else []
@@ -47,6 +47,11 @@ def summary(rows: list[dict], required: float) -> dict:
     out["p_below_required_margin_go"] = sum(r["ready"] == "go" for r in below) / len(flown)
     out["required_margin_cal"] = required
     return out
+
+
+def _spent(flown: list[dict]) -> tuple[str, ...]:
+    """The distances from the pad where the spent stages of a staged design's samples land (``spent_stage_K_…``)."""
+    return tuple(sorted({k for r in flown for k in r if k.startswith("spent_stage_") and k.endswith("_distance")}))
 
 
 def _percentiles(values) -> dict:
@@ -74,7 +79,7 @@ def summary_text(facts: dict, u, launch, rocket, bare: dict | None = None, warni
              + f"; {site_words(site_dict(launch.atmosphere))})"]
     if staged:
         lines.append(f"  flown staged: the apogee, speeds, landing and descent are the last upper stage's "
-                     f"('{staged}'); each spent stage's fall is checked (spent_stage_K), its landing is not mapped")
+                     f"('{staged}'); each spent stage's fall is checked (spent_stage_K), and where it lands given")
     spreads = [f"{k} " + (f"±{bare[k]} → " if k in bare else "") + _normal(getattr(u, k), k)   # a bare ±0.1: 10 %
                for k in ("wind", "wind_from", "mass", "cg", "cd", "angle", "impulse") if getattr(u, k).sigma > 0]
     same = "" if spreads or launch.wind.turbulence else (" — every flight is the same: give a spread "
@@ -88,9 +93,11 @@ def summary_text(facts: dict, u, launch, rocket, bare: dict | None = None, warni
                      + (f"; {grounded} never left the rail: no-go, and counted so below" if grounded else ""))
     if facts["flown"]:
         lines.append(f"  {'':<24}{'5 %':>10}{'50 %':>10}{'95 %':>10}")
+        spent = [(key, f"spent stage {key.split('_')[2]} landing, m") for key in facts["percentiles"]
+                 if key.startswith("spent_stage_")]   # (its distance from the pad)
         for key, label in (("apogee_altitude", "apogee, m"), ("landing_distance", "landing from the pad, m"),
                            ("min_margin_cal", "smallest margin, cal"), ("alpha_max_deg", "max angle of attack, °"),
-                           ("max_speed", "max speed, m/s"), ("descent_rate", "descent rate, m/s")):
+                           ("max_speed", "max speed, m/s"), ("descent_rate", "descent rate, m/s"), *spent):
             p = facts["percentiles"][key]
             lines.append(f"  {label:<24}" + "".join(f"{_figures(p[f'p{q}']):>10}" for q in PERCENTILES))
         if not facts["landing_ellipses"]:
