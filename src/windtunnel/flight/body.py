@@ -431,12 +431,9 @@ class RigidBody:
         return [speed_along * ux, speed_along * uy, speed_along * uz, acc * ux, acc * uy, acc * uz,
                 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
 
-    def descent(self, t: float, s, cds: float) -> list:
-        """ds/dt of a point mass under its recovery device (C_D·S = ``cds``; 0: the rocket's own drag)."""
-        return self.descent_of(cds)(t, s)
-
     def descent_of(self, cds: float):
-        """``descent`` with its ``cds``, as a closure over the rocket's constants (the descent's inner loop)."""
+        """ds/dt of a point mass under its recovery device (C_D·S = ``cds``; 0: the rocket's own drag), as a
+        closure over the rocket's constants (the descent's inner loop)."""
         v, body, mean, air, thrust_mass = self.v, self, self.wind_mean, self.air, self.thrust_and_mass
         area, cd, length, burn, burnt = v.area, v.cd, v.length, v.burn_time, self._burnt[0]
         sqrt = math.sqrt

@@ -12,7 +12,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from .. import mass
+from .. import kept, mass
 from ..aero.barrowman import barrowman_cp
 from ..model import Rocket
 from .atmosphere import G0, Atmosphere
@@ -153,19 +153,14 @@ def rail_phase(v: Vehicle, launch: Launch):
     if v.atmosphere != launch.atmosphere:
         raise ValueError("the vehicle was made for other air than the launch's")
     key = rail_key(v, launch)
-    if key not in v.kept:
-        v.kept[key] = _rail_rk4(v, *key[1:])
-    return v.kept[key]
+    return kept.on(v, key, lambda: _rail_rk4(v, *key[1:]))
 
 
 def rail_key(v: Vehicle, launch: Launch) -> tuple:
     """What the rail phase depends on besides the vehicle: ("rail", travel, ux, uz), its key in ``Vehicle.kept``
     (itself kept there by the rail's length and angle: one assessment's flights ask it a few times)."""
-    asked = ("rail key", launch.rail_length, launch.angle)
-    key = v.kept.get(asked)
-    if key is None:
-        key = v.kept[asked] = ("rail", v.rail_travel(launch.rail_length), *direction(launch.angle))
-    return key
+    return kept.on(v, ("rail key", launch.rail_length, launch.angle),
+                   lambda: ("rail", v.rail_travel(launch.rail_length), *direction(launch.angle)))
 
 
 # s: RK4 steps on the rail, between the thrust curve's points. Against 1e-4 s on the bundled examples the exit
@@ -240,11 +235,7 @@ def exit_mach(rocket: Rocket, launch: Launch, vehicle: Vehicle) -> float | None:
 def _drag_at(v: Vehicle, speed: float, z) -> tuple[float, float]:
     """``v.drag_force(speed, z, False)``, kept on the vehicle: a sweep chunk asks the rail exit's Mach ahead
     (``exit_mach``), its assessment the drag there (``rail_exit_state``)."""
-    key = ("drag at", speed, z)
-    found = v.kept.get(key)
-    if found is None:
-        found = v.kept[key] = v.drag_force(speed, z, False)
-    return found
+    return kept.on(v, ("drag at", speed, z), lambda: v.drag_force(speed, z, False))
 
 
 def rail_exit_state(rocket: Rocket, v: Vehicle, t: float, y, uz: float, launch_cg: float | None) -> RailExit:

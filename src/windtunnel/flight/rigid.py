@@ -77,7 +77,6 @@ def _rk4(fn, t, s, h, k1):
             y10 + h6 * (p10 + 2.0 * (q10 + r10) + u10), y11 + h6 * (p11 + 2.0 * (q11 + r11) + u11)]
 
 
-
 # Dormand & Prince (1980) 5(4) tableau; the 5th-order solution is propagated, FSAL.
 _DP_A = ((1 / 5,), (3 / 40, 9 / 40), (44 / 45, -56 / 15, 32 / 9),
          (19372 / 6561, -25360 / 2187, 64448 / 6561, -212 / 729),

@@ -19,7 +19,7 @@ def dispersion_plot(rows: list[dict], facts: dict, path: str, required: float, t
     import matplotlib.pyplot as plt
     from matplotlib.patches import Ellipse
 
-    from ..studies.dispersion_summary import margins_words
+    from ..studies.dispersion_summary import margins_words, spent_distances
 
     flown = [r for r in rows if not r.get("error")]
     fig, (ground, apogee, margin) = plt.subplots(1, 3, figsize=(13, 4.4), gridspec_kw={"width_ratios": [1.3, 1, 1]})
@@ -39,8 +39,7 @@ def dispersion_plot(rows: list[dict], facts: dict, path: str, required: float, t
         ground.scatter(east[~nogo], north[~nogo], s=6, alpha=0.5, color="tab:blue", label="landing (go)")
     if nogo.any():
         ground.scatter(east[nogo], north[nogo], s=8, alpha=0.7, color="tab:red", label="landing (no-go)")
-    for k, key in enumerate(sorted({k[:-len("_east")] for r in flown for k in r
-                                    if k.startswith("spent_stage_") and k.endswith("_landing_east")})):
+    for k, key in enumerate(d[:-len("_distance")] for d in spent_distances(flown)):
         ground.scatter([r[f"{key}_east"] for r in flown], [r[f"{key}_north"] for r in flown], s=10, marker="x",
                        linewidths=0.8, alpha=0.6, color=("tab:gray", "tab:brown", "tab:olive")[k % 3],
                        label=f"spent stage {key.split('_')[2]} lands")   # a staged design's

@@ -36,7 +36,7 @@ def summary(rows: list[dict], required: float) -> dict:
         out["p_no_go"] = sum(r["ready"] == "no-go" for r in assessed) / len(assessed)
     if not flown:
         return out
-    out["percentiles"] = {key: _percentiles([r[key] for r in flown]) for key in SPREAD + _spent(flown)}
+    out["percentiles"] = {key: _percentiles([r[key] for r in flown]) for key in SPREAD + spent_distances(flown)}
     east = np.array([r["landing_east"] for r in flown])
     north = np.array([r["landing_north"] for r in flown])
     out["landing_ellipses"] = [ellipse(east, north, k) for k in SIGMAS] if len(flown) >= MIN_ELLIPSE_FLIGHTS else []
@@ -49,7 +49,7 @@ def summary(rows: list[dict], required: float) -> dict:
     return out
 
 
-def _spent(flown: list[dict]) -> tuple[str, ...]:
+def spent_distances(flown: list[dict]) -> tuple[str, ...]:
     """The distances from the pad where the spent stages of a staged design's samples land (``spent_stage_K_…``)."""
     return tuple(sorted({k for r in flown for k in r if k.startswith("spent_stage_") and k.endswith("_distance")}))
 
