@@ -256,6 +256,38 @@ def test_a_staged_dispersion_moves_the_flying_configurations_and_flies_them_in_i
     assert math.isnan(calm["wind_margin_cal"]) and calm["landing_distance"] == pytest.approx(0.0, abs=1e-6)
 
 
+def test_each_motor_of_a_staged_dispersion_draws_its_own_impulse():
+    """Motors are made one by one: the booster's factor and the sustainer's are independent draws, each scaling its
+    own motor (the sample flies as the staged flight of the file's pieces with those two motors scaled), and the
+    draws a single-stage sample makes come first and unchanged."""
+    import dataclasses
+
+    from windtunnel.flight import drag
+    from windtunnel.flight.staging import fly_staged
+    from windtunnel.flight.trajectory import Launch
+    from windtunnel.inputs.staged import stack
+    from windtunnel.studies import dispersion_staged
+    from windtunnel.studies.dispersion import _scaled_motor, draw
+
+    phases, dropped, events = stack(EXAMPLES / "two_stage.toml")
+    u = Uncertainties(impulse=Normal(1.0, 0.05))
+    rows = dispersion_staged.run_chunk((phases, dropped, events), Launch(), u, [0, 1], DispersionOptions())
+
+    def scaled(rocket, factor):
+        return dataclasses.replace(rocket, motor=dataclasses.replace(
+            rocket.motor, motor=_scaled_motor(rocket.motor.motor, factor)))
+    for i, row in enumerate(rows):
+        assert not row.get("error"), row.get("error")
+        booster, sustainer = row["impulse_factor"], row["impulse_factor_stage_1"]
+        assert abs(booster - sustainer) > 1e-4
+        single = draw(u, 1, i)
+        assert {k: row[k] for k in single} == single
+        flown = fly_staged([scaled(phases[0], booster), scaled(phases[1], sustainer)], [scaled(dropped[0], booster)],
+                           events, Launch(), drag.build)
+        assert row["apogee_altitude"] == pytest.approx(flown.apogee, rel=1e-6)
+    assert rows[0]["apogee_altitude"] != pytest.approx(rows[1]["apogee_altitude"], rel=1e-3)
+
+
 def test_what_it_prints_is_what_its_rows_say(run_cli, tmp_path):
     """The printed probabilities and percentiles, recomputed from the CSV it writes; a landing 1.2 km away is
     printed in metres (it was "1.21e+03")."""

@@ -90,7 +90,9 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
                       workers=workers, scheduler=scheduler, progress=not as_json, timeout=timeout, label="dispersion")
     facts = summary(rows, min_margin)
     names = list(COLUMNS)
-    if stack is not None:   # where each spent stage lands, before the error
+    if stack is not None:   # each upper motor's own impulse factor, and where each spent stage lands
+        at = names.index("impulse_factor") + 1
+        names[at:at] = dispersion_staged.impulse_columns(len(stack[0]))
         names[-1:-1] = dispersion_staged.spent_columns(len(stack[0]))
     document = {"design": design, "n": count, "seed": seed, "staged": stack is not None,
                 "rail_length": launch.rail_length,

@@ -54,8 +54,10 @@ class DispersionOptions(Conditions):
     seed: int = 1
 
 
-def draw(u: Uncertainties, seed: int, i: int) -> dict:
-    """Sample i's inputs: seven standard normals and a gust seed, from its own stream."""
+def draw(u: Uncertainties, seed: int, i: int, stages: int = 1) -> dict:
+    """Sample i's inputs: seven standard normals and a gust seed, from its own stream; a staged design's
+    (``stages`` > 1) motors are made one by one, so each upper stage K's draws its own impulse factor after
+    them (``impulse_factor_stage_K``, K from the top; ``impulse_factor`` is the motor lit at launch's)."""
     rng = np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(i,)))
     z = dict(zip(DRAWS, rng.standard_normal(len(DRAWS))))
     gust_seed = int(rng.integers(2**31))
@@ -65,11 +67,20 @@ def draw(u: Uncertainties, seed: int, i: int) -> dict:
         while value < 0:
             value = n.nominal + n.sigma * rng.standard_normal()
         return float(value)
-    return {"wind_speed": positive(u.wind, "wind"),
-            "wind_from_deg": float((u.wind_from.nominal + u.wind_from.sigma * z["wind_from"]) % 360.0),
-            "mass_factor": positive(u.mass, "mass"), "cg_shift": float(u.cg.nominal + u.cg.sigma * z["cg"]),
-            "cd_factor": positive(u.cd, "cd"), "rail_angle_deg": float(u.angle.nominal + u.angle.sigma * z["angle"]),
-            "impulse_factor": positive(u.impulse, "impulse"), "gust_seed": gust_seed}
+    given = {"wind_speed": positive(u.wind, "wind"),
+             "wind_from_deg": float((u.wind_from.nominal + u.wind_from.sigma * z["wind_from"]) % 360.0),
+             "mass_factor": positive(u.mass, "mass"), "cg_shift": float(u.cg.nominal + u.cg.sigma * z["cg"]),
+             "cd_factor": positive(u.cd, "cd"), "rail_angle_deg": float(u.angle.nominal + u.angle.sigma * z["angle"]),
+             "impulse_factor": positive(u.impulse, "impulse"), "gust_seed": gust_seed}
+    for k in range(stages - 1, 0, -1):   # in firing order, after every draw a single stage makes (its rows kept)
+        z["impulse"] = rng.standard_normal()
+        given[upper_impulse_column(k)] = positive(u.impulse, "impulse")
+    return given
+
+
+def upper_impulse_column(stage: int) -> str:
+    """The row column of upper stage ``stage``'s (from the top) impulse factor."""
+    return f"impulse_factor_stage_{stage}"
 
 
 @dataclass(frozen=True)

@@ -5,7 +5,9 @@ The pieces are the staged flight's (``inputs.staged.stack``): each flying config
 upper stages alone) and each spent stage falling on its own. Every piece is drawn as ``dispersion.Lumped`` draws
 a rocket, with the sample's one draw of each: its structure's mass by the --mass factor, its launch CG moved by
 the --cg shift (a flying configuration's: a spent stage falls with its CG as built), its motor's thrust curve
-and propellant by the --impulse factor (every stage's motor alike), and its drag by the --cd factor. The row is
+and propellant by its own motor's --impulse factor (each motor is drawn on its own: ``impulse_factor`` the
+booster's, ``impulse_factor_stage_K`` each upper stage's; an upper motor the stack carries unlit is part of the
+stack's structure, so the --mass factor), and its drag by the --cd factor. The row is
 the last upper stage's flight (its apogee, speeds, landing and descent, as ``fly`` shows a staged flight), where
 each spent stage lands, the margins of the stack and of each upper configuration, and the margin at the angles
 of attack the boost and the upper stage reach in the sample's wind (checks.py's ``margin_in_wind``).
@@ -14,7 +16,8 @@ from __future__ import annotations
 
 import math
 
-from .dispersion import DispersionOptions, Lumped, ScaledDrag, Uncertainties, draw, grounded, results, sample_launch
+from .dispersion import (DispersionOptions, Lumped, ScaledDrag, Uncertainties, draw, grounded, results,
+                         sample_launch, upper_impulse_column)
 
 
 def run_chunk(stack, launch, u: Uncertainties, items: list[int], options: DispersionOptions) -> list[dict]:
@@ -33,12 +36,14 @@ def _sample_row(lumped, drags, n_phases: int, events, launch, u: Uncertainties, 
     from ..flight.staging import fly_staged
     from .rows import failure
 
-    given = draw(u, options.seed, i)
+    n = n_phases   # stages: phases[k] flies on stage n − k's motor, and dropped[k] is stage n − k alone
+    given = draw(u, options.seed, i, n)
     row = {"sample": i, **given}
+    impulse = {n: given["impulse_factor"], **{k: given[upper_impulse_column(k)] for k in range(1, n)}}
     try:
         # a spent stage falls as built (its mass by the factor): the --cg shift is the flying configurations'
-        pieces = [piece.sample(given["mass_factor"], given["cg_shift"] if k < n_phases else 0.0,
-                               given["impulse_factor"]) for k, piece in enumerate(lumped)]
+        pieces = [piece.sample(given["mass_factor"], given["cg_shift"] if k < n else 0.0, impulse[n - k % n])
+                  for k, piece in enumerate(lumped)]
         drag_of = {id(r): ScaledDrag(d, given["cd_factor"]) for r, d in zip(pieces, drags)}   # by identity
         phases, dropped = pieces[:n_phases], pieces[n_phases:]
         try:
@@ -54,12 +59,17 @@ def _sample_row(lumped, drags, n_phases: int, events, launch, u: Uncertainties, 
     wind_margin = math.nan if in_wind is None else -math.inf if in_wind.number is None else in_wind.number
     alpha_max = max([staged.flight.dynamics.alpha_max, *(p.alpha_max for p in staged.phases)])
     row.update(results(result, staged.flight, wind_margin, alpha_max))
-    n = len(staged.phases) + 1   # each spent stage by its number from the top, as its check (spent_stage_2, …)
+    # each spent stage by its number from the top, as its check (spent_stage_2, …)
     for k, (_, fall, _) in enumerate(staged.dropped):
         where = f"spent_stage_{n - k}_landing"
         row.update({f"{where}_east": fall.landing.x, f"{where}_north": fall.landing.y,
                     f"{where}_distance": fall.landing.distance})
     return row
+
+
+def impulse_columns(n_stages: int) -> list[str]:
+    """The row columns of the upper stages' own impulse factors, in firing order."""
+    return [upper_impulse_column(k) for k in range(n_stages - 1, 0, -1)]
 
 
 def spent_columns(n_stages: int) -> list[str]:

@@ -81,6 +81,7 @@ def summary_text(facts: dict, u, launch, rocket, bare: dict | None = None, warni
         lines.append(f"  flown staged: the apogee, speeds, landing and descent are the last upper stage's "
                      f"('{staged}'); each spent stage's fall is checked (spent_stage_K), and where it lands given")
     spreads = [f"{k} " + (f"±{bare[k]} → " if k in bare else "") + _normal(getattr(u, k), k)   # a bare ±0.1: 10 %
+               + (" (each motor its own)" if staged and k == "impulse" else "")
                for k in ("wind", "wind_from", "mass", "cg", "cd", "angle", "impulse") if getattr(u, k).sigma > 0]
     same = "" if spreads or launch.wind.turbulence else (" — every flight is the same: give a spread "
                                                          "(--wind \"4 m/s±2\", --mass ±2%, …) or --turbulence")
