@@ -311,6 +311,22 @@ def test_a_text_field_takes_words_that_start_as_numbers_do(run_cli):
     assert all(r.get("error") is None and r["launch_mass"] > 0 for r in rows)
 
 
+def test_a_list_item_in_quotes_keeps_its_comma(run_cli, tmp_path):
+    """Cesaroni's `O25,000-VM-P` (a catalogue designation with a comma) could not be given in a list: it split into
+    "O25" and "000-VM-P". Quoted it is one item; a quote left open is one line, exit 2."""
+    data = {"name": "x", "component": [{"kind": "nose", "material": "balsa"}], "motor": {"designation": "C6-5"}}
+    assert vary.parse("""motor.designation="O25,000-VM-P",C6-5""", data, "x.toml").values == ("O25,000-VM-P", "C6-5")
+    assert vary.parse("name=O'Brien,B", data, "x.toml").values == ("O'Brien", "B")
+    code, out, err = run_cli("sweep", ALPHA, "--vary", 'motor.designation="O25,000-VM-P",C6-5', "--workers", "1",
+                             "--json")
+    assert code == 0, err
+    rows = json.loads(out)["rows"]
+    assert [r["motor.designation"] for r in rows] == ["O25,000-VM-P", "C6-5"]
+    assert "the 1407 mm motor" in rows[0]["error"] and rows[1].get("error") is None   # found: too long for it
+    code, out, err = run_cli("sweep", ALPHA, "--vary", 'motor.designation="O25,000-VM-P,C6-5', "--workers", "1")
+    assert code == 2 and "a quote in its list is not closed" in err and len(err.strip().splitlines()) == 1
+
+
 def test_fly_without_a_motor_is_refused_before_the_sweep(run_cli, write_design):
     """Every row's error said "the design has no motor" after the whole sweep had run."""
     from test_design_errors import GOOD

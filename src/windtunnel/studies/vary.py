@@ -214,9 +214,25 @@ def _range(text: str, spec: str, bare: str):
     return values, numbers, unit or bare
 
 
+# A list's item: quoted (a comma inside it its own, as in the motor "O25,000-VM-P"), or up to the next comma
+_ITEM = re.compile(r"""\s*("[^"]*"|'[^']*'|(?!["'])[^,]*)\s*(,|$)""")
+
+
 def _words(text: str, spec: str) -> tuple[str, ...]:
-    """``A,B,…`` as they are written."""
-    items = tuple(_unquoted(item) for item in text.split(","))
+    """``A,B,…`` as they are written (an item in quotes may hold a comma)."""
+    items, at = [], 0
+    while at < len(text) or not items:
+        m = _ITEM.match(text, at)
+        if m is None:
+            raise _error(spec, f"{text!r}: a quote in its list is not closed, or text follows one (quote a whole "
+                               "item: \"O25,000-VM-P\",C6-5)")
+        items.append(_unquoted(m.group(1)))
+        at = m.end()
+        if not m.group(2):
+            break
+        if at == len(text):   # a comma last: an empty item after it
+            items.append("")
+    items = tuple(items)
     if any(not item for item in items):
         raise _error(spec, f"{text!r} has an empty value in its list")
     return items
