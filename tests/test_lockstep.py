@@ -349,6 +349,27 @@ def test_the_stacked_drag_is_each_row_s_scalar_drag(reynolds):
         assert close(cd, [models[i].cd(float(mach[i]), float(re[i])) for i in keep])
 
 
+@pytest.mark.parametrize("machs", [(0.85, 1.3), (0.95, 1.08), (1.0, 1.09), (1.1, 2.4), (0.5, 1.05)],
+                         ids=["across", "transonic", "past-1", "past-1.1", "below-and-past-1"])
+def test_the_stacked_drag_past_mach_1_is_each_row_s_scalar_drag(machs):
+    """DragRows.cd row by row against DragModel.cd past Mach 0.9 (supersonic.toml: rounded fin edges, a nose of
+    known wave drag), where every row, or only some, takes the supersonic branches; a row of NaN Mach among them."""
+    from windtunnel.flight.drag_rows import DragRows
+    models = [vehicle_of(r, Launch().atmosphere).drag
+              for r in variants(EXAMPLES / "supersonic.toml", "fins[0].span", [f"{40 + k} mm" for k in range(N)])]
+    rows = DragRows(models)
+    rng = np.random.default_rng(5)
+    mach, re = rng.uniform(*machs, N), np.exp(rng.uniform(np.log(1e5), np.log(1e8), N))
+    mach[[0, -1]] = machs   # the range's ends themselves
+    for given in (mach, np.where(np.arange(N) == 3, np.nan, mach)):
+        with np.errstate(all="ignore"):   # as the lock-step flights step (the subsonic terms past Mach 1: NaN)
+            cd, bad = rows.cd(given, re)
+        assert bad is None or not bad.any()
+        assert close(cd[~np.isnan(given)], [models[i].cd(float(given[i]), float(re[i]))
+                                            for i in np.flatnonzero(~np.isnan(given))])
+        assert np.isnan(cd[np.isnan(given)]).all()
+
+
 def test_the_peaks_of_many_flights_at_once_are_each_flight_s_own():
     """``landings._peaks`` (every flight's samples one after another, its climb's then its descent's) gives what
     ``flight_of`` finds of each flight alone: the first highest sample, the max speed and Mach up to the ejection

@@ -73,9 +73,13 @@ class DragRows:
         m = np.minimum(mach, MAX_MACH)
         top = m.max()
         m2 = m * m
+        least = m.min() if top > 0.9 else 0.0   # (past 0.9 the branches all rows take alone, NaN: none, are left out)
         if top <= 1.0:   # drag_mach.stagnation_scalar, base_cd subsonic
             stag = 0.85 * (1.0 + m2 / 4.0 + m2 * m2 / 40.0)
             base = 0.12 + 0.13 * m * m
+        elif least > 1.0:   # every row supersonic (m > 1 is m² > 1)
+            stag = 0.85 * (1.84 - 0.76 / m2 + 0.166 / (m2 * m2) + 0.035 / (m2 * m2 * m2))
+            base = 0.25 / m
         else:
             stag = np.where(m2 <= 1.0, 0.85 * (1.0 + m2 / 4.0 + m2 * m2 / 40.0),
                             0.85 * (1.84 - 0.76 / m2 + 0.166 / (m2 * m2) + 0.035 / (m2 * m2 * m2)))
@@ -84,7 +88,7 @@ class DragRows:
         if top <= 0.9:   # drag_mach.friction_compressibility
             turbulent = rough_factor = 1.0 - 0.1 * m2   # m ** 2: numpy squares it, m * m
         else:
-            turbulent, rough_factor = _compressibility(m)
+            turbulent, rough_factor = _compressibility(m, m2, least)
         cf = 1.0 / (1.50 * np.log(reynolds) - 5.6) ** 2
         low = reynolds < 1e4
         if np.count_nonzero(low):   # the where only where it picks something (a launch's first steps)
@@ -96,7 +100,7 @@ class DragRows:
         friction = sum(terms[1:], terms[0]) if terms else 0.0
         out = friction + stag * self.stagnation_area + base * self.base_area
         if self.sections:
-            rounded_le = _rounded_le(m, m2, top) if self.rounded else 0.0
+            rounded_le = _rounded_le(m, m2, top, least) if self.rounded else 0.0
             for section, (le_area, te_area) in zip(self.sections, edge_parts):
                 if section == "square":
                     out = out + (stag * le_area + base * te_area)
@@ -125,7 +129,7 @@ class DragRows:
                 buttons = buttons + cd * stag * frontal
             out = out + buttons
         nose, bad = self.nose_pressure, None
-        if top > MACH_LIMIT:   # DragModel.nose_cd
+        if not top <= MACH_LIMIT:   # DragModel.nose_cd (a NaN row among them too: not one of those past it)
             fast = m > MACH_LIMIT
             bad = fast & self.unknown_wave
             if self.grid is not None:
@@ -145,8 +149,11 @@ def _parts(rows: DragRows) -> tuple:
     return tuple(tuple(map(tuple, parts)) for parts in (rows.friction, rows.edges, rows.lugs))
 
 
-def _compressibility(m):
-    """(``drag_mach.turbulent_compressibility``, ``roughness_compressibility``) on arrays (Niskanen eq. 3.83–3.84)."""
+def _compressibility(m, m2, least):
+    """(``drag_mach.turbulent_compressibility``, ``roughness_compressibility``) on arrays (Niskanen eq. 3.83–3.84);
+    ``m2``: m * m, ``least``: the least m."""
+    if least >= 1.1:   # every row's the supersonic one (max(m, 1.1) is m, squared m * m)
+        return (1.0 + 0.15 * m2) ** -0.58, 1.0 / (1.0 + 0.18 * m2)
     subsonic = 1.0 - 0.1 * np.minimum(m, 0.9) ** 2
     high = np.maximum(m, 1.1) ** 2
     w = (m - 0.9) / 0.2
@@ -156,8 +163,11 @@ def _compressibility(m):
     return blend((1.0 + 0.15 * high) ** -0.58), blend(1.0 / (1.0 + 0.18 * high))
 
 
-def _rounded_le(m, m2, top):
-    """``drag_mach.rounded_le_cd`` on an array (Niskanen eq. 3.92); ``m2``: m * m."""
+def _rounded_le(m, m2, top, least):
+    """``drag_mach.rounded_le_cd`` on an array (Niskanen eq. 3.92); ``m2``: m * m, ``top`` and ``least``: the
+    greatest and least m."""
+    if least >= 1.0:   # every row's the supersonic one
+        return 1.214 - 0.502 / m2 + 0.1095 / (m2 * m2)
     low = (1.0 - m2) ** -0.417 - 1.0
     if top < 0.9:
         return low

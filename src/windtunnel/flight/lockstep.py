@@ -338,6 +338,7 @@ def _climbs(fleet: Fleet, members, travels: list, dt: float) -> list:
     m, burnt = group.launch_mass.copy(), group.burnt
     exit_at = np.where(on_rail, -1, 0)
     apogee_at, stop = np.full(n, -1), np.full(n, math.inf)
+    first_stop = math.inf   # the least of ``stop`` (a row has stopped once t reaches it: no pass over the rows)
     z_top, z_arg = np.zeros(n), np.zeros(n, dtype=int)
     sin_t, cos_t = np.sin(theta), np.cos(theta)
     ts, burnout_at = [0.0], -1
@@ -396,11 +397,12 @@ def _climbs(fleet: Fleet, members, travels: list, dt: float) -> list:
             for j in np.flatnonzero(top):
                 apogee_at[j] = i
                 stop[j] = climbs[ids[j]][2](ts[z_arg[j]])
+                first_stop = min(first_stop, stop[j])
         vz_before = vz
-        stopped = t >= stop   # (inf until its apogee is found)
         if t <= limit and not (railed and t > burn_time) and n_alive >= MIN_GROUP // 2 and not (
-                np.count_nonzero(stopped) or np.count_nonzero(bad) or np.count_nonzero(h < 0.0)):
+                t >= first_stop or np.count_nonzero(bad) or np.count_nonzero(h < 0.0)):
             continue   # none stops, lands or is left to the scalar climb: none ends in this step
+        stopped = t >= stop   # (inf until its apogee is found)
         going = ~stopped & ~(top & pause)   # the rows whose scalar stepping goes on to this step's last checks
         landed = going & (h < 0.0) & (exit_at >= 0) if railed else going & (h < 0.0)
         over = alive & (bad | (going & ~landed)) if t > limit else alive & bad
@@ -433,6 +435,7 @@ def _climbs(fleet: Fleet, members, travels: list, dt: float) -> list:
             theta, on_rail, travel, speed, s, x, h, m, burnt, pause = (
                 a[keep] for a in (theta, on_rail, travel, speed, s, x, h, m, burnt, pause))
             vz_before, exit_at, apogee_at, stop = vz_before[keep], exit_at[keep], apogee_at[keep], stop[keep]
+            first_stop = float(np.fmin.reduce(stop, initial=math.inf))   # (a NaN stop never stops: left out)
             z_top, z_arg, sin_t, cos_t = z_top[keep], z_arg[keep], sin_t[keep], cos_t[keep]
             railed = bool(np.count_nonzero(on_rail))
     return [(rows[k], climbs[k][0]) for k in _fill(climbs, ends, samples, ts)]

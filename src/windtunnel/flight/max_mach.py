@@ -120,13 +120,13 @@ def _peak_samples(rocket: Rocket, launch: Launch, vehicle: Vehicle) -> list[tupl
     if run is None or float(run[2].max()) > drag_mod.MAX_MACH:
         return []
     t, mach, q = run[0], run[2], run[3]
-    return [(float(t[i]), float(mach[i])) for i in (int(np.argmax(mach)), int(np.argmax(q)))]
+    return [(float(t[i]), float(mach[i])) for i in (int(mach.argmax()), int(q.argmax()))]
 
 
 def peaks(rocket: Rocket, t, mach, speed, altitude, q, launch_cg: float | None = None, parts=None):
     """(max-Mach point, max-q point) of the samples given (the ascent); ``parts`` as for ``cg_at``."""
     args = (t, mach, speed, altitude, q, launch_cg, parts)
-    fastest, hardest = int(np.argmax(mach)), int(np.argmax(q))
+    fastest, hardest = int(mach.argmax()), int(q.argmax())   # (np.argmax: the same, through a wrapper)
     at_mach = _point(rocket, "max Mach", fastest, *args)
     if hardest == fastest:   # one sample: its CP (a Barrowman build-up) is not worked out twice
         return at_mach, FlightPoint(**{**vars(at_mach), "what": "max q"})   # (replace's, without its overhead)

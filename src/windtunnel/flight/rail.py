@@ -85,7 +85,14 @@ def air_of(site: dict | None) -> Atmosphere:
 def launch_in(rail_length: float, vehicle: Vehicle | None) -> Launch:
     """The still-air launch from a ``rail_length`` rail in ``vehicle``'s air (the standard air without one):
     the checks' flights share the vehicle, so their air is the one it was made for."""
-    return _still_launch(rail_length, Atmosphere() if vehicle is None else vehicle.atmosphere)
+    if vehicle is None:
+        return _still_launch(rail_length, Atmosphere())
+    # kept on the vehicle by the rail's length (an assessment asks it of its vehicle a few times; the cache below
+    # hashes the air, a dataclass, each time)
+    found = vehicle.kept.get(("still launch", rail_length))
+    if found is None:
+        found = vehicle.kept[("still launch", rail_length)] = _still_launch(rail_length, vehicle.atmosphere)
+    return found
 
 
 @lru_cache(maxsize=64)   # by value (a frozen Launch of frozen air): every variant of a sweep asks the same
