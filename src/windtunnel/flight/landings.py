@@ -22,7 +22,7 @@ from .atmosphere import G0, kinematic_viscosity
 from .fleet import Fleet
 from .memo_steps import climb_events
 from .recovery import DESCENT_POINTS, descent_times
-from .results import Samples, downrange, flight_of, on_ground
+from .results import Samples, downrange, flight_of
 
 
 def land_ahead(fleet: Fleet, members, dt: float) -> None:
@@ -71,10 +71,10 @@ def _flights(fleet: Fleet, plans) -> list:
     model = fleet.model
     k = len(plans)
     cds = np.array([p[8] for p in plans])
-    climbs = [p[4] for p in plans]   # each climb's samples 0…e: x, z, vx, vz, m, drag, t
+    climbs = [p[4] for p in plans]   # each climb's samples 0…e: x, z, m, vx, vz, drag, t
     ejection = np.array([c[-1] for c in climbs])
     heights = np.linspace(ejection[:, 1], 0.0, DESCENT_POINTS)                       # settled_descent's
-    down_t, vt = descent_times(model.atmosphere, cds, ejection[:, 4] * G0, ejection[:, 6], heights)
+    down_t, vt = descent_times(model.atmosphere, cds, ejection[:, 2] * G0, ejection[:, 6], heights)
     landed = np.zeros((k, 4))   # each landing's state [x, 0, 0, −v], one row a plan
     landed[:, 0] = [p[5]["ejection"][1][0] for p in plans]
     landed[:, 3] = -vt[-1]
@@ -87,24 +87,26 @@ def _flights(fleet: Fleet, plans) -> list:
     sizes = climbed + DESCENT_POINTS - 1
     ends = np.cumsum(sizes)
     starts = ends - sizes
-    # each descent's samples 1… as a climb's columns (x, z, vx, vz, m: unread, drag: to be worked out, t), and
-    # every flight's columns, climb then descent, one flight after another, in one (columns, samples) array
+    # each descent's samples 1… as a climb's columns (x, z, m: unread, vx, vz, drag: to be worked out, t), and
+    # every flight's columns, climb then descent, one flight after another, in rows 1… of one (8, samples) array
     down = np.empty((k, 7, DESCENT_POINTS - 1))
     down[:, 0] = ejection[:, :1]
-    down[:, 1], down[:, 2], down[:, 3] = heights[1:].T, 0.0, -vt[1:].T
-    down[:, 4:6] = np.nan
+    down[:, 1], down[:, 3], down[:, 4] = heights[1:].T, 0.0, -vt[1:].T
+    down[:, 2], down[:, 5] = np.nan, np.nan
     down[:, 6] = down_t[1:].T
-    columns = np.concatenate([part for pair in zip((c.T for c in climbs), down) for part in pair], axis=1)
-    columns[5, starts + climbed - 1] = np.nan   # the ejection's drag: to be worked out
-    t, y, drag = columns[6], columns[:4], columns[5]
-    speed, mach, refused = _air_and_drag(fleet, plans, y, drag, starts + climbed, ends, cds)
+    columns = np.empty((8, int(ends[-1])))
+    np.concatenate([part for pair in zip((c.T for c in climbs), down) for part in pair], axis=1, out=columns[1:])
+    columns[6, starts + climbed - 1] = np.nan   # the ejection's drag: to be worked out
+    t, drag = columns[7], columns[6]
+    x, z, vx, vz = columns[1], columns[2], columns[4], columns[5]
+    speed, mach, refused = _air_and_drag(fleet, plans, (x, z, vx, vz), drag, starts + climbed, ends, cds)
     ways = [downrange(p[3]) for p in plans]
     if len(set(ways)) == 1:   # one launch bearing for all (as a sweep's): its two numbers, not one per sample
         east, north = ways[0]
     else:
         east, north = (np.repeat(np.array(u), sizes) for u in zip(*ways))
-    ground = on_ground(y, east, north)
-    peaks = _peaks(y[1], speed, mach, starts, climbed, sizes)
+    ground = _on_ground(columns, east, north)
+    peaks = _peaks(z, speed, mach, starts, climbed, sizes)
     out = []
     for i, (p, end, size) in enumerate(zip(plans, ends.tolist(), sizes.tolist())):
         _, rocket, v, launch, _, run, mode, delay, cds_i, first, after, warnings = p
@@ -119,6 +121,18 @@ def _flights(fleet: Fleet, plans) -> list:
         except Exception:   # noqa: BLE001 — fly raises it too, in its own place
             out.append(None)
     return out
+
+
+def _on_ground(columns: np.ndarray, east, north) -> np.ndarray:
+    """``results.on_ground`` of the samples ``_flights`` joins (rows x, z, m, vx, vz from the second), made in their
+    own rows (no copy of every flight's samples): [x·east, x·north, z, vx·east, vx·north, vz], the first six (the
+    mass, read by none, gives its row to vx·east)."""
+    np.multiply(columns[1], east, out=columns[0])
+    np.multiply(columns[4], east, out=columns[3])
+    if not (isinstance(north, float) and north == 1.0):   # (x · 1.0 is x, to the bit)
+        np.multiply(columns[1], north, out=columns[1])
+        np.multiply(columns[4], north, out=columns[4])
+    return columns[:6]
 
 
 def _peaks(z, speed, mach, starts, climbed, sizes) -> list:
@@ -141,7 +155,7 @@ def _peaks(z, speed, mach, starts, climbed, sizes) -> list:
 
 
 def _air_and_drag(fleet: Fleet, plans, y, drag, descents, ends, cds) -> tuple:
-    """``results.air_and_drag`` of every plan's samples (``y``: x, z, vx, vz; each plan's descent's samples from
+    """``results.air_and_drag`` of every plan's samples (``y``: their rows x, z, vx, vz; each plan's descent's samples from
     ``descents``, its flight's up to ``ends``, under its ``cds``) as a recovery flight needs it: (speed, Mach, the
     plans whose drag raises where ``fly`` works it out). Its drag is read by no recovery flight, only whether working
     it out raises (fly then raises too): so the rocket's drag (the scalar ``cd``, as fly's build-up) is worked out

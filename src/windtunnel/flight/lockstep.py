@@ -343,8 +343,8 @@ def _climbs(fleet: Fleet, members, travels: list, dt: float) -> list:
     sin_t, cos_t = np.sin(theta), np.cos(theta)
     ts, burnout_at = [0.0], -1
     ends: list = [None] * n       # per row: (end step, found, state) once it stops, LEFT if left to the scalar
-    # per sample and row, its x, z, vx, vz, m, the drag of the step from it and t (``_fill``): written as stepped,
-    # a row's seven numbers side by side (read so: each climb's samples, landings.py)
+    # per sample and row, its x, z, m, vx, vz, the drag of the step from it and t (``Climb.keep_columns``): written
+    # as stepped, a row's seven numbers side by side (read so: each climb's samples, landings.py)
     samples, ids, cols = np.empty((CLIMB_STEPS, n, 7)), np.arange(n), slice(0, n)   # (rows ``ids`` stepping)
     t, i, alive, n_alive = 0.0, 0, np.ones(n, dtype=bool), n
     railed = bool(np.count_nonzero(on_rail))   # whether a row is on the rail: the pad's and the rail's checks
@@ -376,9 +376,9 @@ def _climbs(fleet: Fleet, members, travels: list, dt: float) -> list:
         i += 1
         ts.append(t)
         vz = speed * sin_t
-        samples[i, cols, 0], samples[i, cols, 1], samples[i, cols, 2] = x, h, speed * cos_t
+        samples[i, cols, 0], samples[i, cols, 1], samples[i, cols, 3] = x, h, speed * cos_t
         # (the time too, while the rows' lines are at hand: not in a pass over every row's samples after)
-        samples[i, cols, 3], samples[i, cols, 4], samples[i, cols, 6] = vz, m, t
+        samples[i, cols, 4], samples[i, cols, 2], samples[i, cols, 6] = vz, m, t
         if railed:
             leaving = on_rail & (s >= travel)
             if np.count_nonzero(leaving):
@@ -443,10 +443,10 @@ def _climbs(fleet: Fleet, members, travels: list, dt: float) -> list:
 
 def _fill(climbs, ends, samples, ts) -> list:
     """Each climb's samples, events and state as ``Climb._steps`` leaves them, into its vehicle's ``kept``; the
-    rows (indices into ``climbs``) filled. ``samples``: (steps, rows, (x, z, vx, vz, m after the step, the drag of
-    the step from it, t)), as ``_climbs`` stepped them (the start's x, z, vx, vz, m and t filled here)."""
-    samples[0, :, :4] = 0.0
-    samples[0, :, 4] = [v.launch_mass for *_, v, _ in climbs]
+    rows (indices into ``climbs``) filled. ``samples``: (steps, rows, (x, z, m after the step, vx, vz, the drag of
+    the step from it, t)), as ``_climbs`` stepped them (the start's x, z, m, vx, vz and t filled here)."""
+    samples[0, :, :5] = 0.0
+    samples[0, :, 2] = [v.launch_mass for *_, v, _ in climbs]
     samples[0, :, 6] = ts[0]
     filled = []
     for row, ((c, _, _, v, launch), end) in enumerate(zip(climbs, ends)):

@@ -124,6 +124,7 @@ def climb_key(launch: Launch, dt: float) -> tuple:
 
 
 SAMPLES = ("x", "z", "vx", "vz", "m", "drag")   # a Climb's lists of samples besides their times
+STATE = [0, 1, 3, 4]   # the columns of x, z, vx, vz in ``Climb.keep_columns``' samples
 
 
 class Climb:
@@ -160,13 +161,14 @@ class Climb:
     def state(self, i: int) -> np.ndarray:
         """[x, z, vx, vz] at sample ``i``."""
         if self.__dict__.get("_columns") is not None:
-            return self._columns[i, :4].copy()
+            return self._columns[i, STATE]
         return np.array([self.x[i], self.z[i], self.vx[i], self.vz[i]])
 
     def keep_columns(self, columns: np.ndarray) -> None:
-        """Take the samples of a climb stepped elsewhere (lockstep.py) as one (samples, 7) array of x, z, vx, vz,
-        m, the drag of the step from each sample (NaN after the last) and t: listed only when first read
-        (``t``, which ``until`` searches, is given as a list besides)."""
+        """Take the samples of a climb stepped elsewhere (lockstep.py) as one (samples, 7) array of x, z, m, vx,
+        vz, the drag of the step from each sample (NaN after the last) and t: listed only when first read
+        (``t``, which ``until`` searches, is given as a list besides). (The mass between the height and the
+        velocity: the recovery flights' samples, landings.py, turn the ground's in the rows they are copied to.)"""
         for name in SAMPLES:
             self.__dict__.pop(name, None)
         self._columns = columns
@@ -175,7 +177,7 @@ class Climb:
         """The samples as ``keep_columns`` takes them."""
         if self.__dict__.get("_columns") is not None:
             return self._columns
-        return np.array([self.x, self.z, self.vx, self.vz, self.m, self.drag + [np.nan], self.t]).T
+        return np.array([self.x, self.z, self.m, self.vx, self.vz, self.drag + [np.nan], self.t]).T
 
     def __getattr__(self, name: str):
         """A sample list of a climb kept as columns (``keep_columns``): all of them listed now, as ``_steps`` keeps
@@ -183,7 +185,7 @@ class Climb:
         columns = self.__dict__.get("_columns")
         if name not in SAMPLES or columns is None:
             raise AttributeError(name)
-        self.x, self.z, self.vx, self.vz, self.m, drag = columns[:, :6].T.tolist()
+        self.x, self.z, self.m, self.vx, self.vz, drag = columns[:, :6].T.tolist()
         self.drag, self._columns = drag[:-1], None
         return getattr(self, name)
 
