@@ -158,9 +158,9 @@ def _air_and_drag(fleet: Fleet, plans, y, drag, descents, ends, cds) -> tuple:
     """``results.air_and_drag`` of every plan's samples (``y``: their rows x, z, vx, vz; each plan's descent's
     samples from ``descents``, its flight's up to ``ends``, under its ``cds``) as a recovery flight needs it:
     (speed, Mach, the plans whose drag raises where ``fly`` works it out). Its drag is read by no recovery flight,
-    only whether working it out raises (fly then raises too): so the rocket's drag (the scalar ``cd``, as fly's build-up) is worked out
-    where fly works it out, the air's density only where that or the canopy's drag asks it, and elsewhere only the
-    temperature the speed of sound asks."""
+    only whether working it out raises (fly then raises too): so the rocket's drag (the scalar ``cd``, as fly's
+    build-up) is worked out where fly works it out, the air's density only where that or the canopy's drag asks
+    it, and elsewhere only the temperature the speed of sound asks."""
     atmosphere = fleet.model.atmosphere
     speed = np.hypot(y[2], y[3])
     z = np.maximum(y[1], -500.0)
