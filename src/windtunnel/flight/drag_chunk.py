@@ -25,8 +25,10 @@ def fill(rockets) -> None:
     for rocket in rockets:
         for fins in _fin_sets(rocket):
             outline = fins.planform
-            if _hashable(outline):
+            try:   # (an outline of many points costs a few µs to hash: hashed once here)
                 groups.setdefault(len(outline), {}).setdefault(outline, fins)
+            except TypeError:   # one that cannot be hashed is left to the one-outline code
+                continue
     planforms, sweeps = {}, {}
     for alike in groups.values():
         if len(alike) < SMALLEST_GROUP:
@@ -46,11 +48,3 @@ def _fin_sets(rocket) -> tuple:
     if rocket is None:
         return ()
     return tuple(rocket.fins) + tuple(f for pod in rocket.pods for f in pod.fins)
-
-
-def _hashable(outline) -> bool:
-    try:
-        hash(outline)
-    except TypeError:
-        return False
-    return True

@@ -124,7 +124,7 @@ def climb_key(launch: Launch, dt: float) -> tuple:
 
 
 SAMPLES = ("x", "z", "vx", "vz", "m", "drag")   # a Climb's lists of samples besides their times
-STATE = [0, 1, 3, 4]   # the columns of x, z, vx, vz in ``Climb.keep_columns``' samples
+STATE = np.array([0, 1, 3, 4])   # the columns of x, z, vx, vz in ``Climb.keep_columns``' samples
 
 
 class Climb:
@@ -161,7 +161,7 @@ class Climb:
     def state(self, i: int) -> np.ndarray:
         """[x, z, vx, vz] at sample ``i``."""
         if self.__dict__.get("_columns") is not None:
-            return self._columns[i, STATE]
+            return self._columns[i][STATE]   # (a copy)
         return np.array([self.x[i], self.z[i], self.vx[i], self.vz[i]])
 
     def keep_columns(self, columns: np.ndarray) -> None:
