@@ -138,7 +138,9 @@ class DragRows:
                 cols = np.arange(len(m))
                 lo, hi = values[i - 1, cols], values[i, cols]
                 w = (m - grid[i - 1]) / (grid[i] - grid[i - 1])
-                nose = np.where(fast, self.nose_pressure + lo + w * (hi - lo), self.nose_pressure)
+                nose = self.nose_pressure + lo + w * (hi - lo)
+                if not least > MACH_LIMIT:   # (every row past it: each its own)
+                    nose = np.where(fast, nose, self.nose_pressure)
         cd = out / self.reference_area + nose
         return (cd + self.given if self.any_given else cd), bad
 

@@ -360,11 +360,14 @@ def _climbs(fleet: Fleet, members, travels: list, dt: float) -> list:
             accel = np.where(on_rail & (speed <= 0.0) & (accel < 0.0) & (s <= 0.0), 0.0, accel)
         dv = accel * dt                                                               # eq. 29
         ds = (speed + 0.5 * dv) * dt                                                  # eq. 31
-        turn = (magnitude > G0 * dt) & ~on_rail if railed else magnitude > G0 * dt
-        turning = np.count_nonzero(turn)
+        if not railed and magnitude.min() > G0 * dt:   # every row turns (a NaN speed: told row by row)
+            turning = len(magnitude)
+        else:
+            turn = (magnitude > G0 * dt) & ~on_rail if railed else magnitude > G0 * dt
+            turning = np.count_nonzero(turn)
         if turning:                                                                   # eqs. 34–35
             turned = np.maximum(theta + -G0 * cos_t * dt / speed, -math.pi / 2)
-            theta = turned if turning == len(turn) else np.where(turn, turned, theta)
+            theta = turned if turning == len(magnitude) else np.where(turn, turned, theta)
             sin_t, cos_t = np.sin(theta), np.cos(theta)
         speed = speed + dv                                                            # eq. 30
         s = s + ds
@@ -389,8 +392,9 @@ def _climbs(fleet: Fleet, members, travels: list, dt: float) -> list:
         higher = h > z_top
         np.copyto(z_top, h, where=higher)   # (z_top and z_arg are this loop's own: changed in place)
         np.copyto(z_arg, i, where=higher)
-        top = (vz < 0.0) & (0.0 <= vz_before)   # turned over in this step (then: still looking, off the rail)
-        if np.count_nonzero(top):
+        # turned over in this step (then: still looking, off the rail); None: none did (a NaN: told row by row)
+        top = None if vz.min() >= 0.0 else (vz < 0.0) & (0.0 <= vz_before)
+        if top is not None and np.count_nonzero(top):
             top &= alive & (apogee_at < 0)
             if railed:   # off the rail every row has its exit
                 top &= exit_at >= 0
@@ -400,10 +404,11 @@ def _climbs(fleet: Fleet, members, travels: list, dt: float) -> list:
                 first_stop = min(first_stop, stop[j])
         vz_before = vz
         if t <= limit and not (railed and t > burn_time) and n_alive >= MIN_GROUP // 2 and not (
-                t >= first_stop or np.count_nonzero(bad) or np.count_nonzero(h < 0.0)):
+                t >= first_stop or np.count_nonzero(bad) or not h.min() >= 0.0):
             continue   # none stops, lands or is left to the scalar climb: none ends in this step
         stopped = t >= stop   # (inf until its apogee is found)
-        going = ~stopped & ~(top & pause)   # the rows whose scalar stepping goes on to this step's last checks
+        # the rows whose scalar stepping goes on to this step's last checks
+        going = ~stopped if top is None else ~stopped & ~(top & pause)
         landed = going & (h < 0.0) & (exit_at >= 0) if railed else going & (h < 0.0)
         over = alive & (bad | (going & ~landed)) if t > limit else alive & bad
         ending = stopped | landed | over
