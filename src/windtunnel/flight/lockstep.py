@@ -338,12 +338,13 @@ def _climbs(fleet: Fleet, members, travels: list, dt: float) -> list:
     m, burnt = group.launch_mass.copy(), group.burnt
     exit_at = np.where(on_rail, -1, 0)
     apogee_at, stop = np.full(n, -1), np.full(n, math.inf)
+    first_stop = math.inf   # the least of ``stop`` (a row has stopped once t reaches it: no pass over the rows)
     z_top, z_arg = np.zeros(n), np.zeros(n, dtype=int)
     sin_t, cos_t = np.sin(theta), np.cos(theta)
     ts, burnout_at = [0.0], -1
     ends: list = [None] * n       # per row: (end step, found, state) once it stops, LEFT if left to the scalar
-    # per sample and row, its x, z, vx, vz, m, the drag of the step from it and t (``_fill``): written as stepped,
-    # a row's seven numbers side by side (read so: each climb's samples, landings.py)
+    # per sample and row, its x, z, m, vx, vz, the drag of the step from it and t (``Climb.keep_columns``): written
+    # as stepped, a row's seven numbers side by side (read so: each climb's samples, landings.py)
     samples, ids, cols = np.empty((CLIMB_STEPS, n, 7)), np.arange(n), slice(0, n)   # (rows ``ids`` stepping)
     t, i, alive, n_alive = 0.0, 0, np.ones(n, dtype=bool), n
     railed = bool(np.count_nonzero(on_rail))   # whether a row is on the rail: the pad's and the rail's checks
@@ -359,11 +360,14 @@ def _climbs(fleet: Fleet, members, travels: list, dt: float) -> list:
             accel = np.where(on_rail & (speed <= 0.0) & (accel < 0.0) & (s <= 0.0), 0.0, accel)
         dv = accel * dt                                                               # eq. 29
         ds = (speed + 0.5 * dv) * dt                                                  # eq. 31
-        turn = (magnitude > G0 * dt) & ~on_rail if railed else magnitude > G0 * dt
-        turning = np.count_nonzero(turn)
+        if not railed and magnitude.min() > G0 * dt:   # every row turns (a NaN speed: told row by row)
+            turning = len(magnitude)
+        else:
+            turn = (magnitude > G0 * dt) & ~on_rail if railed else magnitude > G0 * dt
+            turning = np.count_nonzero(turn)
         if turning:                                                                   # eqs. 34–35
             turned = np.maximum(theta + -G0 * cos_t * dt / speed, -math.pi / 2)
-            theta = turned if turning == len(turn) else np.where(turn, turned, theta)
+            theta = turned if turning == len(magnitude) else np.where(turn, turned, theta)
             sin_t, cos_t = np.sin(theta), np.cos(theta)
         speed = speed + dv                                                            # eq. 30
         s = s + ds
@@ -375,9 +379,9 @@ def _climbs(fleet: Fleet, members, travels: list, dt: float) -> list:
         i += 1
         ts.append(t)
         vz = speed * sin_t
-        samples[i, cols, 0], samples[i, cols, 1], samples[i, cols, 2] = x, h, speed * cos_t
+        samples[i, cols, 0], samples[i, cols, 1], samples[i, cols, 3] = x, h, speed * cos_t
         # (the time too, while the rows' lines are at hand: not in a pass over every row's samples after)
-        samples[i, cols, 3], samples[i, cols, 4], samples[i, cols, 6] = vz, m, t
+        samples[i, cols, 4], samples[i, cols, 2], samples[i, cols, 6] = vz, m, t
         if railed:
             leaving = on_rail & (s >= travel)
             if np.count_nonzero(leaving):
@@ -388,20 +392,23 @@ def _climbs(fleet: Fleet, members, travels: list, dt: float) -> list:
         higher = h > z_top
         np.copyto(z_top, h, where=higher)   # (z_top and z_arg are this loop's own: changed in place)
         np.copyto(z_arg, i, where=higher)
-        top = (vz < 0.0) & (0.0 <= vz_before)   # turned over in this step (then: still looking, off the rail)
-        if np.count_nonzero(top):
+        # turned over in this step (then: still looking, off the rail); None: none did (a NaN: told row by row)
+        top = None if vz.min() >= 0.0 else (vz < 0.0) & (0.0 <= vz_before)
+        if top is not None and np.count_nonzero(top):
             top &= alive & (apogee_at < 0)
             if railed:   # off the rail every row has its exit
                 top &= exit_at >= 0
             for j in np.flatnonzero(top):
                 apogee_at[j] = i
                 stop[j] = climbs[ids[j]][2](ts[z_arg[j]])
+                first_stop = min(first_stop, stop[j])
         vz_before = vz
-        stopped = t >= stop   # (inf until its apogee is found)
         if t <= limit and not (railed and t > burn_time) and n_alive >= MIN_GROUP // 2 and not (
-                np.count_nonzero(stopped) or np.count_nonzero(bad) or np.count_nonzero(h < 0.0)):
+                t >= first_stop or np.count_nonzero(bad) or not h.min() >= 0.0):
             continue   # none stops, lands or is left to the scalar climb: none ends in this step
-        going = ~stopped & ~(top & pause)   # the rows whose scalar stepping goes on to this step's last checks
+        stopped = t >= stop   # (inf until its apogee is found)
+        # the rows whose scalar stepping goes on to this step's last checks
+        going = ~stopped if top is None else ~stopped & ~(top & pause)
         landed = going & (h < 0.0) & (exit_at >= 0) if railed else going & (h < 0.0)
         over = alive & (bad | (going & ~landed)) if t > limit else alive & bad
         ending = stopped | landed | over
@@ -433,6 +440,7 @@ def _climbs(fleet: Fleet, members, travels: list, dt: float) -> list:
             theta, on_rail, travel, speed, s, x, h, m, burnt, pause = (
                 a[keep] for a in (theta, on_rail, travel, speed, s, x, h, m, burnt, pause))
             vz_before, exit_at, apogee_at, stop = vz_before[keep], exit_at[keep], apogee_at[keep], stop[keep]
+            first_stop = float(np.fmin.reduce(stop, initial=math.inf))   # (a NaN stop never stops: left out)
             z_top, z_arg, sin_t, cos_t = z_top[keep], z_arg[keep], sin_t[keep], cos_t[keep]
             railed = bool(np.count_nonzero(on_rail))
     return [(rows[k], climbs[k][0]) for k in _fill(climbs, ends, samples, ts)]
@@ -440,10 +448,10 @@ def _climbs(fleet: Fleet, members, travels: list, dt: float) -> list:
 
 def _fill(climbs, ends, samples, ts) -> list:
     """Each climb's samples, events and state as ``Climb._steps`` leaves them, into its vehicle's ``kept``; the
-    rows (indices into ``climbs``) filled. ``samples``: (steps, rows, (x, z, vx, vz, m after the step, the drag of
-    the step from it, t)), as ``_climbs`` stepped them (the start's x, z, vx, vz, m and t filled here)."""
-    samples[0, :, :4] = 0.0
-    samples[0, :, 4] = [v.launch_mass for *_, v, _ in climbs]
+    rows (indices into ``climbs``) filled. ``samples``: (steps, rows, (x, z, m after the step, vx, vz, the drag of
+    the step from it, t)), as ``_climbs`` stepped them (the start's x, z, m, vx, vz and t filled here)."""
+    samples[0, :, :5] = 0.0
+    samples[0, :, 2] = [v.launch_mass for *_, v, _ in climbs]
     samples[0, :, 6] = ts[0]
     filled = []
     for row, ((c, _, _, v, launch), end) in enumerate(zip(climbs, ends)):
