@@ -205,9 +205,32 @@ def stack_of(data: dict, file: str, base: Path, motors: dict | None = None):
         raise InputError(file, "stage", "a staged flight needs [[stage]] groups")
     stages = read(data, file, base)
     stages = _with_motors(stages, motors, file, len(stages))
-    n, name, common = len(stages), _name(data, file), _common(data, file)
-    phases = [_together(stages, name, common)] + [_together(stages[:k], _label(name, stages, k), common)
-                                                  for k in range(n - 1, 0, -1)]
+    name, common = _name(data, file), _common(data, file)
+    return _pieces(stages, _together(stages, name, common), name, common)
+
+
+def _pieces(stages: list[Stage], whole: Rocket, name: str, common: dict):
+    """``stack_of``'s (phases, parts, events) of ``stages`` read, ``whole`` their stack (``phases[0]``)."""
+    n = len(stages)
+    phases = [whole] + [_together(stages[:k], _label(name, stages, k), common) for k in range(n - 1, 0, -1)]
     parts = [_alone(stages[k - 1], k, n, name, common) for k in range(n, 1, -1)]
     events = [{"name": s.name, "separation": s.separation, "ignition": s.ignition} for s in stages]
     return phases, parts, events
+
+
+def rocket_and_stack(data: dict, file: str, base: Path):
+    """(``design.from_dict(data, file, base=base)`` of a staged design's data, its error first as that one raises
+    it; ``stack_of(data, file, base)`` with that very Rocket as ``phases[0]``, or the exception that stops it),
+    read once: the configurations of stages 1…k are the ones ``from_dict(..., stage=k)`` reads (the same value),
+    and the stack, its upper configurations and its spent stages share the parts read, so what is kept on one
+    of them (a rocket's ``kept``, a fin set's numbers) is found by every view of it."""
+    design._Table(data, "", file, design.TOP_KEYS, "m", "kg")   # from_dict's first reading, its errors first
+    stages = read(data, file, base)
+    stages = _with_motors(stages, None, file, len(stages))
+    name = _name(data, file)
+    common = _common(data, file)
+    whole = _together(stages, name, common)   # ``build``'s, in its order
+    try:
+        return whole, _pieces(stages, whole, name, common)
+    except Exception as exc:   # noqa: BLE001 — the staged flight's reading meets it again in its own place
+        return whole, exc

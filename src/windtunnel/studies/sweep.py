@@ -57,11 +57,13 @@ def chunk_rows(datas: list[dict], file: str, options: SweepOptions) -> list[dict
 
     read = _ChunkReader(file, options)
     built = [_build(data, file, options, with_vehicle=False, read=read) for data in datas]
-    keep_planform_numbers([f for b in built if b.rocket is not None for f in b.rocket.fins])   # their extents
-    drag_chunk.fill([b.rocket for b in built])      # the fins' planforms and LE sweeps the drag build-up asks
+    # the rockets, and a staged design's upper configurations and spent stages, which its assessment asks too
+    rockets = [b.rocket for b in built] + [r for b in built if isinstance(b.stack, tuple) for r in _others(b.stack)]
+    keep_planform_numbers([f for r in rockets if r is not None for f in r.fins])   # their extents
+    drag_chunk.fill(rockets)      # the fins' planforms and LE sweeps the drag build-up asks
     for b in built:
         _add_vehicle(b)
-    lateral_chunk.fill([b.rocket for b in built])   # every variant's lateral area, worked out together
+    lateral_chunk.fill(rockets)   # every variant's lateral area, worked out together
     fly_ahead([(b.rocket, b.vehicle, launch_in(b.options.rail_length, b.vehicle)) for b in built
                if b.vehicle is not None], FLIGHT_STEP)
     keep_ahead([(b.rocket, b.options.rail_length, b.vehicle) for b in built if b.vehicle is not None])
@@ -83,6 +85,8 @@ class _Variant:
     rocket: object = None
     vehicle: object = None                # its assessment's flights' (studies.assess.vehicle_for)
     error: Exception | None = None
+    # a staged design's flight pieces (design_stages.stack_of: phases[0] is ``rocket``), or what stopped them
+    stack: tuple | Exception | None = None
 
 
 def _build(data: dict, file: str, options: SweepOptions, with_vehicle: bool = True,
@@ -94,9 +98,9 @@ def _build(data: dict, file: str, options: SweepOptions, with_vehicle: bool = Tr
         if read is None:
             out.launch = design.launch_table(data, file)
             out.options = with_own_launch(options, out.launch)   # the variant's own [launch] rail and site
-            out.rocket = design.from_dict(data, file, base=Path(file).parent)
+            out.rocket, out.stack = _rocket_of(data, file)
         else:
-            out.launch, out.options, out.rocket = read(data)
+            out.launch, out.options, (out.rocket, out.stack) = read(data)
     except Exception as exc:   # noqa: BLE001 — the sweep goes on; rows.failure marks our own bugs as such
         out.error = exc
         return out
@@ -115,13 +119,35 @@ class _ChunkReader:
         self.reader = Reader(file, Path(file).parent)
         self._options: dict[str, SweepOptions] = {}
 
-    def __call__(self, data: dict) -> tuple[dict, SweepOptions, object]:
-        """(the variant's [launch] table in SI, its conditions, its rocket), as ``_build`` reads one alone."""
+    def __call__(self, data: dict) -> tuple[dict, SweepOptions, tuple]:
+        """(the variant's [launch] table in SI, its conditions, (its rocket, its stack)), as ``_build`` reads one
+        alone."""
         launch = design.launch_table(data, self.file)
         key = repr(launch)   # the table in SI, by its literal (1 and 1.0 apart)
         if key not in self._options:
             self._options[key] = with_own_launch(self.conditions, launch)
-        return launch, self._options[key], self.reader.rocket(data)
+        staged = _stages(data) > 1
+        return launch, self._options[key], (_rocket_of(data, self.file) if staged else (self.reader.rocket(data), None))
+
+
+def _stages(data: dict) -> int:
+    """How many stages a design's data has (1: a single-stage design)."""
+    stages = data.get("stage")
+    return len(stages) if isinstance(stages, list) else 1
+
+
+def _rocket_of(data: dict, file: str) -> tuple:
+    """(the variant's rocket as ``design.from_dict`` reads it, its staged flight's pieces or what stops them; None
+    for a single-stage design)."""
+    if _stages(data) > 1:
+        return design_stages.rocket_and_stack(data, file, Path(file).parent)
+    return design.from_dict(data, file, base=Path(file).parent), None
+
+
+def _others(stack: tuple) -> list:
+    """A staged design's upper configurations and spent stages (its stack, ``phases[0]``, is the variant's)."""
+    phases, parts, _ = stack
+    return [*phases[1:], *parts]
 
 
 def _add_vehicle(variant: _Variant) -> _Variant:
@@ -139,14 +165,13 @@ def _row(variant: _Variant, file: str) -> dict:
     if variant.error is not None:
         return {"error": failure(variant.error)}
     data, options, rocket = variant.data, variant.options, variant.rocket
-    stages = data.get("stage")
-    n = len(stages) if isinstance(stages, list) else 1
+    n = _stages(data)
     base = Path(file).parent if n > 1 else None   # (only a staged design's reading asks it)
     try:
         # a staged design's recovery checks are its staged flight's, as analyze's
-        stack = design_stages.stack_of(data, file, base) if n > 1 and variant.vehicle is not None else None
+        stack = _stack(variant, file, base) if n > 1 and variant.vehicle is not None else None
         result = with_upper_stages(assess(rocket, options, variant.vehicle, stack), n,
-                                   lambda k: design.from_dict(data, file, base=base, stage=k), options)
+                                   _stage_loader(variant, file, base), options)
     except Exception as exc:   # noqa: BLE001 — the sweep goes on; rows.failure marks our own bugs as such
         return {"error": failure(exc)}
     row = analysis_row(result)
@@ -168,11 +193,27 @@ def _flown(variant: _Variant, file: str, staged_from: Path | None):
     if staged_from is not None:
         from ..flight import drag, staging
         try:
-            return staging.fly_staged(*design_stages.stack_of(variant.data, file, staged_from), launch,
-                                      drag.build).flight
+            return staging.fly_staged(*_stack(variant, file, staged_from), launch, drag.build).flight
         except staging.NotWhole as exc:   # as fly refuses it
             raise InputError(file, "flight", str(exc)) from None
     refused = no_flight(variant.rocket)   # what `windtunnel fly` refuses (a mass or a part missing) is not flown
     if refused:
         raise InputError(file, *refused)
     return fly(variant.rocket, launch, method="rigid")
+
+
+def _stack(variant: _Variant, file: str, base: Path) -> tuple:
+    """The staged flight's pieces of a staged variant (``design_stages.stack_of``): those read with its rocket,
+    else (what stopped them) read again, to stop as they stop there."""
+    if isinstance(variant.stack, tuple):
+        return variant.stack
+    return design_stages.stack_of(variant.data, file, base)
+
+
+def _stage_loader(variant: _Variant, file: str, base: Path | None):
+    """``with_upper_stages``' Rocket of stages 1…k: the stack's configuration read with the variant's rocket (the
+    value ``design.from_dict(..., stage=k)`` reads), else read so."""
+    if isinstance(variant.stack, tuple):
+        phases = variant.stack[0]
+        return lambda k: phases[len(phases) - k]
+    return lambda k: design.from_dict(variant.data, file, base=base, stage=k)
