@@ -204,7 +204,7 @@ def _tables(rocket: Rocket, mach: float) -> NormalForce:
         for t in terms:
             term_cn = t.cn(alpha)
             cn, moment = cn + term_cn, moment + term_cn * t.cp(alpha)
-        return (cn / s).tolist(), (moment / s).tolist()
+        return cn / s, moment / s
 
     lifting = [t for t in model.terms if t.term in LIFTING]
     comps = model.barrowman.components
@@ -220,10 +220,12 @@ def _tables(rocket: Rocket, mach: float) -> NormalForce:
             ratio.append(ratio[-1])
             continue
         ratio.append(sum(c.cn_alpha for c in at_mach if c.kind in LIFTING_KINDS) / base if base > 0 else 1.0)
-    body_table, lift_table = table([t for t in model.terms if t not in lifting]), table(lifting)
-    columns = [body_table[0], lift_table[0], body_table[1], lift_table[1]]
-    steps = [[b - a for a, b in zip(column, column[1:])] for column in columns]
+    (body_cn, body_mom), (lift_cn, lift_mom) = table([t for t in model.terms if t not in lifting]), table(lifting)
+    arrays = (body_cn, lift_cn, body_mom, lift_mom)
+    columns = [a.tolist() for a in arrays]
+    steps = [np.diff(a).tolist() for a in arrays]   # row i + 1 − row i, as a float subtraction each
     rows = tuple(zip(columns[0], steps[0], columns[1], steps[1], columns[2], steps[2], columns[3], steps[3]))
+    body_table, lift_table = (columns[0], columns[2]), (columns[1], columns[3])
     return NormalForce(step=math.pi / (ALPHA_POINTS - 1), body=body_table, lifting=lift_table, ratio=tuple(ratio),
                        sums_body=_sums(c for c in comps if c.kind not in LIFTING_KINDS), sums_lifting=_sums(lift_comps),
                        rows=rows)

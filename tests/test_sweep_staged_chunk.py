@@ -1,0 +1,80 @@
+"""A sweep chunk of a staged design reads each variant's stack, upper configurations and spent stages once, with its
+rocket (the stack is the variant's rocket, stage k's configuration the stack's), works the chunk's planforms and
+lateral areas out over them all, and shares what is kept: each row is still what the variant assessed alone gives,
+read afresh the old way (``from_dict`` for the whole and for each upper configuration, ``stack_of`` for the staged
+flight), to 1e-12."""
+import math
+import tomllib
+
+from conftest import EXAMPLES
+
+from windtunnel.inputs import design, design_stages
+from windtunnel.studies import sweep, vary
+from windtunnel.studies.assess import Conditions, assess, vehicle_for, with_own_launch, with_upper_stages
+from windtunnel.studies.rows import analysis_row, failure
+
+TWO_STAGE = EXAMPLES / "two_stage.toml"
+
+
+def _alone(data: dict, file: str) -> dict:
+    """The variant's row as the sweep made it before it shared its readings: everything read afresh."""
+    base = TWO_STAGE.parent
+    try:
+        options = with_own_launch(Conditions(), design.launch_table(data, file))
+        rocket = design.from_dict(data, file, base=base)
+    except Exception as exc:   # noqa: BLE001 — the sweep's row of a variant that fails
+        return {"error": failure(exc)}
+    vehicle = vehicle_for(rocket, options)
+    stack = design_stages.stack_of(data, file, base) if vehicle is not None else None
+    n = len(data["stage"])
+    result = with_upper_stages(assess(rocket, options, vehicle, stack), n,
+                               lambda k: design.from_dict(data, file, base=base, stage=k), options)
+    return analysis_row(result)
+
+
+def _same(a, b) -> bool:
+    if isinstance(a, float) and isinstance(b, float):
+        return a == b or (math.isnan(a) and math.isnan(b)) or abs(a - b) <= 1e-12 * max(abs(a), abs(b))
+    return a == b
+
+
+def test_a_staged_chunks_rows_are_each_variants_read_afresh():
+    file = str(TWO_STAGE)
+    data = tomllib.loads(TWO_STAGE.read_text())
+    span, count = [vary.parse_path("stage[0].fins[0].span")], [vary.parse_path("stage[1].fins[0].count")]
+    datas = [vary.apply(data, span, [f"{s} mm"]) for s in range(26, 58, 4)]   # eight alike: the chunk's groups
+    tube = {"count": 6, "length": 40, "diameter": 12, "thickness": 0.5, "position": 230, "material": "cardboard"}
+    sustainer = {**data["stage"][0], "tube_fins": [tube]}
+    datas += [vary.apply(data, count, [4]),                                    # a booster of four fins
+              {**data, "stage": [sustainer, data["stage"][1]]},               # a sustainer with tube fins
+              vary.apply(data, [vary.parse_path("stage[1].motor.designation")], ["Z99-9"]),   # fails: no motor
+              vary.apply(data, span, ["-5 mm"])]                                              # fails: a span < 0
+    rows = sweep.chunk_rows(datas, file, sweep.SweepOptions())
+    assert [("error" in row) for row in rows] == [False] * 10 + [True, True]
+    for row, variant in zip(rows, datas):
+        alone = _alone(variant, file)
+        assert row.keys() == alone.keys()
+        assert all(_same(row[k], alone[k]) for k in row), [(k, row[k], alone[k]) for k in row
+                                                            if not _same(row[k], alone[k])]
+
+
+def test_the_stack_read_with_the_rocket_is_what_from_dict_and_stack_of_read():
+    """``rocket_and_stack``: the rocket ``from_dict`` reads, the pieces ``stack_of`` reads (equal values), its
+    upper configurations ``from_dict(..., stage=k)``'s, and a design's first error as ``from_dict`` raises it."""
+    file = str(TWO_STAGE)
+    data = tomllib.loads(TWO_STAGE.read_text())
+    rocket, (phases, parts, events) = design_stages.rocket_and_stack(data, file, TWO_STAGE.parent)
+    assert rocket is phases[0] and rocket == design.from_dict(data, file, base=TWO_STAGE.parent)
+    assert (phases, parts, events) == tuple(design_stages.stack_of(data, file, TWO_STAGE.parent))
+    assert phases[1] == design.from_dict(data, file, base=TWO_STAGE.parent, stage=1)
+    for bad in ({**data, "colour": "red"}, vary.apply(data, [vary.parse_path("stage[0].fins[0].span")], ["-5 mm"])):
+        try:
+            design.from_dict(bad, file, base=TWO_STAGE.parent)
+        except Exception as exc:   # noqa: BLE001
+            expected = failure(exc)
+        try:
+            design_stages.rocket_and_stack(bad, file, TWO_STAGE.parent)
+        except Exception as exc:   # noqa: BLE001
+            assert failure(exc) == expected
+        else:
+            raise AssertionError("read without its error")
