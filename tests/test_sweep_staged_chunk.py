@@ -78,3 +78,49 @@ def test_the_stack_read_with_the_rocket_is_what_from_dict_and_stack_of_read():
             assert failure(exc) == expected
         else:
             raise AssertionError("read without its error")
+
+
+def _flight_numbers(staged) -> list:
+    """Every number of a staged flight's phases, upper-stage flight and spent stages' flights."""
+    flights = [staged.flight, *(f for _, f, _ in staged.dropped)]
+    tracks = [p.track for p in staged.phases]
+    return [staged.summary(), [(f.t.tolist(), f.z.tolist(), f.alpha.tolist(), f.mach.tolist()) for f in flights],
+            [(tr.t.tolist(), tr.z.tolist(), tr.vz.tolist()) for tr in tracks], [p.alpha_max for p in staged.phases]]
+
+
+def test_staged_flights_stepped_together_are_each_one_flown_alone_to_the_bit():
+    """``rigid_lockstep.fly_together``: flights of other fin counts, one in a wind (its steps taken alone), and one
+    that is refused, each as ``staging.fly_staged`` flies it by itself."""
+    import dataclasses
+
+    from windtunnel.flight import drag, staging
+    from windtunnel.flight.rigid_lockstep import fly_together
+    from windtunnel.flight.trajectory import Launch
+    from windtunnel.flight.wind import Wind
+
+    file = str(TWO_STAGE)
+    data = tomllib.loads(TWO_STAGE.read_text())
+    span, count = [vary.parse_path("stage[0].fins[0].span")], [vary.parse_path("stage[0].fins[0].count")]
+    datas = [vary.apply(data, span, ["30 mm"]), vary.apply(data, span, ["55 mm"]), vary.apply(data, count, [4]),
+             data]
+
+    def jobs():
+        out = []
+        for d in datas:
+            phases, parts, events = design_stages.stack_of(d, file, TWO_STAGE.parent)
+            out.append((phases, parts, events, Launch(rail_length=1.0)))
+        phases, parts, events, launch = out[1]
+        out[1] = (phases, parts, events, dataclasses.replace(launch, wind=Wind(speed=4.0)))
+        phases, parts, events, launch = out[2]
+        out[2] = ([dataclasses.replace(phases[0], motor=None), *phases[1:]], parts, events, launch)   # refused
+        return out
+    alone = []
+    for phases, parts, events, launch in jobs():
+        try:
+            alone.append(_flight_numbers(staging.fly_staged(phases, parts, events, launch, drag.build)))
+        except ValueError as exc:
+            alone.append(str(exc))
+    together = fly_together([staging.fly_staged_steps(p, d, e, launch, drag.build) for p, d, e, launch in jobs()])
+    assert isinstance(together[2], ValueError) and str(together[2]) == alone[2]
+    for n in (0, 1, 3):
+        assert _flight_numbers(together[n]) == alone[n]

@@ -253,6 +253,20 @@ def drag_table(v: Vehicle) -> DragTable:
     return DragTable(v.cd)
 
 
+def force_and_moment(axial, qa, cn_s, mom_s, cg, speed, cos_a, rx, ry, rz, ux, uy, uz) -> tuple:
+    """``free``'s aerodynamic force (its ``axial`` part along the axis u, the normal force towards the crossflow)
+    and restoring moment about the CG, for v_rel = (rx, ry, rz) of ``speed`` at cos α = ``cos_a`` (plain floats,
+    or columns of many bodies: ``FreeRows``)."""
+    # normal force −qA (CN/sin α) v_⊥/V, v_⊥ = v_rel − (v_rel·u) u
+    along = speed * cos_a
+    kn = -qa * cn_s / speed
+    # restoring moment qA (Σ CN_i x_i − CN x_cg)/sin α · (u × v_rel)/V
+    km = qa * (mom_s - cn_s * cg) / speed
+    return (axial * ux + kn * (rx - along * ux), axial * uy + kn * (ry - along * uy),
+            axial * uz + kn * (rz - along * uz), km * (uy * rz - uz * ry), km * (uz * rx - ux * rz),
+            km * (ux * ry - uy * rx))
+
+
 class RigidBody:
     """Plain-float forces and moments of a rocket in the air: the rigid integrator's inner loop."""
 
@@ -273,6 +287,7 @@ class RigidBody:
         self.thrust_and_mass = thrust_and_mass(v)   # (v.thrust(t), v.mass(t))
         self._burnt = None
         self._burnt = self.mass_properties(v.burn_time)
+        self.drag = drag_table(v)   # the C_D cells ``free`` fills (and ``FreeRows`` with it)
         self.free = self._make_free()
 
     def mass_properties(self, t: float) -> tuple[float, float, float]:
@@ -304,7 +319,7 @@ class RigidBody:
         the same operations as ``AirTable.__call__`` and ``DragTable.__call__``)."""
         v, wind, air, body = self.v, self.wind, self.air, self
         thrust_mass, area, length, burn = self.thrust_and_mass, v.area, v.length, v.burn_time
-        drag = drag_table(v)
+        drag = self.drag
         cells, drag_cell, mach_step, re_step = drag.cells, drag.cell, drag.MACH_STEP, drag.LOG_RE_STEP
         rows, air_top, air_bottom, air_step = air.rows, AIR_TOP - AIR_STEP, AIR_BOTTOM, AIR_STEP
         nf = self.normal
@@ -373,18 +388,8 @@ class RigidBody:
                 wxd, wyd = xd - id_, yd - jd
                 c00, c_x, c_y, c_xy = cells.get((id_, jd)) or drag_cell(id_, jd)
                 cd = c00 + wxd * c_x + wyd * (c_y + wxd * c_xy)
-                axial = -qa * cd * axial_factor(alpha)
-                # normal force −qA (CN/sin α) v_⊥/V, v_⊥ = v_rel − (v_rel·u) u
-                along = speed * cos_a
-                kn = -qa * cn_s / speed
-                fx = axial * ux + kn * (rx - along * ux)
-                fy = axial * uy + kn * (ry - along * uy)
-                fz = axial * uz + kn * (rz - along * uz)
-                # restoring moment qA (Σ CN_i x_i − CN x_cg)/sin α · (u × v_rel)/V
-                km = qa * (mom_s - cn_s * cg) / speed
-                mx = km * (uy * rz - uz * ry)
-                my = km * (uz * rx - ux * rz)
-                mz = km * (ux * ry - uy * rx)
+                fx, fy, fz, mx, my, mz = force_and_moment(-qa * cd * axial_factor(alpha), qa, cn_s, mom_s, cg, speed,
+                                                          cos_a, rx, ry, rz, ux, uy, uz)
                 # aerodynamic pitch damping ½ρVA Σ CNα_i (x_i − x_cg)² (Mandell et al.)
                 c2 = half_rho_v * area * (b2 + r * f2 - 2 * cg * (b1 + r * f1) + cg * cg * (b0 + r * f0))
                 body.last = (alpha, speed, a)
@@ -456,3 +461,92 @@ class RigidBody:
                 k = -0.5 * rho * speed * drag_area / m          # memo eq. 25 against the airspeed
             return [s[3], s[4], s[5], k * rx, k * ry, k * rz - G0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
         return descent
+
+
+class FreeRows:
+    """``RigidBody.free`` of many bodies at once, in calm air (flight/rigid_lockstep.py: a sweep chunk's rigid
+    flights stepped together): column n of the states is body n's, and every operation of ``free`` is done on the
+    columns elementwise, in its order (float arithmetic and square roots round alike in numpy); what looks a value
+    up (the air, the CN table's row, the drag cell), the motor's thrust and mass while it burns, acos, log10 and
+    the axial factor are each body's own plain-float calls. So each column is its body's ``free`` to the bit."""
+
+    def __init__(self, bodies: list):
+        self.bodies = bodies
+        for b in bodies:
+            if not b.wind.speed == 0.0:
+                raise ValueError("FreeRows covers bodies in calm air")
+        (self.burn, self.m_s, self.x_s, self.m_burnt, self.cg_burnt, self.i_burnt, self.area, self.length, b0, b1, b2,
+         f0, f1, f2) = np.array([_constants(b) for b in bodies]).T
+        self.sums = (b0, b1, b2, f0, f1, f2)
+        self.ratio = np.array([b.normal.ratio for b in bodies])   # (bodies, Mach grid)
+        self.at = np.arange(len(bodies))
+        self.last = None   # each body's (α, airspeed, speed of sound) of the latest call
+
+    def __call__(self, t: np.ndarray, s: np.ndarray) -> np.ndarray:
+        """ds/dt (12, bodies) of states ``s`` (12, bodies) at times ``t`` (bodies)."""
+        bodies = self.bodies
+        x, y, z, vx, vy, vz, ux, uy, uz, wx, wy, wz = s
+        m, cg, inertia = self.m_burnt.copy(), self.cg_burnt.copy(), self.i_burnt.copy()
+        burning = t < self.burn
+        thrust, jet = np.zeros_like(t), np.zeros_like(t)
+        times = t.tolist()
+        for n in np.flatnonzero(burning).tolist():   # mass_properties(t), the jet damping's ṁ (x_nozzle − x_cg)²
+            b = bodies[n]
+            f, mn = b.thrust_and_mass(times[n])
+            mm = mn - b.m_s
+            cgn = (b.m_s * b.x_s + mm * b.x_m) / mn
+            thrust[n], m[n], cg[n] = f, mn, cgn
+            inertia[n] = (b.i_s + b.m_s * (b.x_s - cgn) ** 2 + mm * b.k2_m + mm * (b.x_m - cgn) ** 2)
+            jet[n] = b.mdot_per_newton * f * (b.x_nozzle - cgn) ** 2
+        speed = np.sqrt(vx * vx + vy * vy + vz * vz)
+        rho, a, nu = np.array([b.air(zn) for b, zn in zip(bodies, z.tolist())]).T
+        moving = speed > 1e-9
+        v = np.where(moving, speed, 1.0)   # (at rest: no aerodynamic force, worked out on a stand-in speed)
+        half_rho_v = 0.5 * rho * v
+        qa = half_rho_v * v * self.area
+        cos_a = np.minimum(np.maximum((vx * ux + vy * uy + vz * uz) / v, -1.0), 1.0)
+        alphas = [math.acos(c) for c in cos_a.tolist()]
+        alpha = np.array(alphas)
+        k = alpha / (math.pi / (ALPHA_POINTS - 1))
+        i = np.minimum(k.astype(np.int64), ALPHA_POINTS - 2)
+        w = k - i
+        mach = v / a
+        xm = np.minimum(mach * mach / MACH_GRID_M2[1], (len(MACH_GRID_M2) - 1) * 1.0)
+        j = np.minimum(xm.astype(np.int64), len(MACH_GRID_M2) - 2)
+        r0 = self.ratio[self.at, j]
+        r = r0 + (xm - j) * (self.ratio[self.at, j + 1] - r0)
+        cn_b, d_cn_b, cn_f, d_cn_f, mom_b, d_mom_b, mom_f, d_mom_f = np.array(
+            [b.normal.rows[ii] for b, ii in zip(bodies, i.tolist())]).T
+        cn_s = cn_b + w * d_cn_b + r * (cn_f + w * d_cn_f)
+        mom_s = mom_b + w * d_mom_b + r * (mom_f + w * d_mom_f)
+        reynolds = v * self.length / nu
+        xd = mach / DragTable.MACH_STEP
+        yd = np.array([math.log10(re) for re in np.where(reynolds > 1.0, reynolds, 1.0).tolist()]) \
+            / DragTable.LOG_RE_STEP
+        id_, jd = xd.astype(np.int64), yd.astype(np.int64)
+        wxd, wyd = xd - id_, yd - jd
+        c00, c_x, c_y, c_xy = np.array([(b.drag.cells.get(key) or b.drag.cell(*key)) if go else (0.0,) * 4
+                                        for b, key, go in zip(bodies, zip(id_.tolist(), jd.tolist()),
+                                                              moving.tolist())]).T
+        cd = c00 + wxd * c_x + wyd * (c_y + wxd * c_xy)
+        axial = -qa * cd * np.array([axial_factor(al) for al in alphas])
+        fx, fy, fz, mx, my, mz = force_and_moment(axial, qa, cn_s, mom_s, cg, v, cos_a, vx, vy, vz, ux, uy, uz)
+        b0, b1, b2, f0, f1, f2 = self.sums
+        c2 = half_rho_v * self.area * (b2 + r * f2 - 2 * cg * (b1 + r * f1) + cg * cg * (b0 + r * f0))
+        if not moving.all():
+            fx, fy, fz, mx, my, mz, c2 = (np.where(moving, q, 0.0) for q in (fx, fy, fz, mx, my, mz, c2))
+        if burning.any():
+            c2 = np.where(burning, c2 + jet, c2)
+            fx, fy, fz = (np.where(burning, q + thrust * u, q) for q, u in ((fx, ux), (fy, uy), (fz, uz)))
+        self.last = [(al, sp, an) if go else (0.0, 0.0, an)
+                     for al, sp, an, go in zip(alphas, speed.tolist(), a.tolist(), moving.tolist())]
+        return np.array([vx, vy, vz, fx / m, fy / m, fz / m - G0, wy * uz - wz * uy, wz * ux - wx * uz,
+                         wx * uy - wy * ux, (mx - c2 * wx) / inertia, (my - c2 * wy) / inertia,
+                         (mz - c2 * wz) / inertia])
+
+
+def _constants(body: RigidBody) -> tuple:
+    """``FreeRows``' columns of one body: what ``free`` takes of it as constants."""
+    nf = body.normal
+    return (body.v.burn_time, body.m_s, body.x_s, *body._burnt, body.v.area, body.v.length, *nf.sums_body,
+            *nf.sums_lifting)

@@ -175,6 +175,20 @@ def _dp45(fn, t, s, h, k1):
     return new, k7, err
 
 
+def drive(steps):
+    """The value of ``steps``, a flight (or a part of one) written as steps: a generator that yields each
+    Dormand–Prince step it takes as (RigidBody, t, state, h, k1) and is sent ``_dp45``'s (new state, its
+    derivative, error) for it. Taken here one by one; a sweep chunk's flights take theirs together
+    (rigid_lockstep.py), the same numbers."""
+    try:
+        step = next(steps)
+        while True:
+            body, t, s, h, k1 = step
+            step = steps.send(_dp45(body.free, t, s, h, k1))
+    except StopIteration as done:
+        return done.value
+
+
 def _normalise(s):
     """Keep the axis a unit vector and the angular velocity perpendicular to it (no roll)."""
     ux, uy, uz = s[6], s[7], s[8]
@@ -284,6 +298,10 @@ class RigidFlight:
         Dormand–Prince 5(4) with error control: where nothing oscillates the step grows to what the
         translation needs (and the stability limit of the pitch motion); a gust or a tumble shortens it.
         """
+        return drive(self.free_steps(rec, t, s, stop, events, want_apogee, until))
+
+    def free_steps(self, rec, t, s, stop: float, events: dict, want_apogee=True, until: float = math.inf):
+        """``free`` as steps (``drive``): each Dormand–Prince step asked of the caller."""
         fn = self.body.free
         burn = self.v.burn_time
         k1 = fn(t, s)
@@ -297,7 +315,7 @@ class RigidFlight:
             h_cap = min(COAST_STEP if t >= burn else BURN_STEP, self._next_knot(t) - t, stop - t)
             while True:
                 step = min(h, h_cap)
-                s1, k7, err = _dp45(fn, t, s, step, k1)
+                s1, k7, err = yield self.body, t, s, step, k1
                 if err <= 1.0:
                     break
                 h = step * max(0.2, 0.9 * err ** -0.2)
@@ -324,6 +342,10 @@ class RigidFlight:
         """Rail, burn and coast to the ballistic apogee (or landing): (segments, events, (t, state) at the end).
         ``until``: the coast ends at its first sample at or past it (a stack separating then, whose flight on is
         not read; nor kept), unless it peaks or lands before."""
+        return drive(self.ascent_steps(until))
+
+    def ascent_steps(self, until: float = math.inf):
+        """``ascent`` as steps (``drive``)."""
         if self._ascent is not None:
             return self._ascent
         rec = Recorder()
@@ -340,14 +362,14 @@ class RigidFlight:
             rec.close(False)
         t_burn = self.v.burn_time
         if t < t_burn:
-            t, s, why = self.free(rec, t, s, t_burn, events)
+            t, s, why = yield from self.free_steps(rec, t, s, t_burn, events)
             if why == "stop":
                 events["burnout"] = (t, np.array(s[:6]))
         else:
             events["burnout"] = (t, np.array(s[:6]))
             why = "stop"
         if why == "stop":
-            t, s, why = self.free(rec, t, s, t + MAX_DESCENT, events, until=until)
+            t, s, why = yield from self.free_steps(rec, t, s, t + MAX_DESCENT, events, until=until)
         rec.close(False)
         flown = (rec.segments, events, (t, s))
         if why != "until":
@@ -437,7 +459,13 @@ def run_rigid(rocket, v, launch, mode: str, delay, cds: float, flight: RigidFlig
     """The run dict ``results.assemble`` reads: segments (t, [x, y, z, vx, vy, vz], descending, extras)
     and events; ejection at the delay (or apogee, or never) and ``after`` s more (``ejection.first_delay``), then
     the descent (``main``: see ``descent``)."""
-    segments, ascent_events, (t_end, s_end) = flight.ascent()
+    return drive(run_rigid_steps(rocket, v, launch, mode, delay, cds, flight, main, after))
+
+
+def run_rigid_steps(rocket, v, launch, mode: str, delay, cds: float, flight: RigidFlight, main=None,
+                    after: float = 0.0):
+    """``run_rigid`` as steps (``drive``)."""
+    segments, ascent_events, (t_end, s_end) = yield from flight.ascent_steps()
     segments, events = list(segments), dict(ascent_events)
     events["coast_apogee"] = events.get("apogee")
     if "landing" in events:
@@ -452,8 +480,8 @@ def run_rigid(rocket, v, launch, mode: str, delay, cds: float, flight: RigidFlig
         if t_eject < t_apogee:
             del events["apogee"]
     else:
-        t0, s0, why = flight.free(rec, t_end, list(s_end), t_eject if t_eject is not None else math.inf, events,
-                                  want_apogee=False)
+        t0, s0, why = yield from flight.free_steps(rec, t_end, list(s_end), t_eject if t_eject is not None else
+                                                   math.inf, events, want_apogee=False)
         rec.close(False)
         segments += rec.segments
         rec = Recorder()

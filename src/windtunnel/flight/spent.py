@@ -39,8 +39,14 @@ class SpentDescent:
 def fly_spent(part, launch, drag, start):
     """(its Flight, its SpentDescent): ``part`` flown by itself (rigid) from ``start`` = (t, 12-state) at
     separation on its own motor's clock, with the drag model ``drag``."""
+    from .rigid import drive
+    return drive(fly_spent_steps(part, launch, drag, start))
+
+
+def fly_spent_steps(part, launch, drag, start):
+    """``fly_spent`` as steps (``rigid.drive``)."""
     from .rigid import RigidBody
-    from .trajectory import fly
+    from .trajectory import fly_steps
     from .vehicle import vehicle_of
     v = vehicle_of(part, launch.atmosphere, drag)
     t, s = start
@@ -48,14 +54,15 @@ def fly_spent(part, launch, drag, start):
     stable = body.stability("start", t, body.airspeed(t, s), s[2]).corrective > 0
     if part.recovery is None and not stable:
         cds = tumble_cds(part)
-        flight = fly(part, launch, vehicle=v, eject="apogee", method="rigid", start=start, descent_cds=cds)
+        flight = yield from fly_steps(part, launch, vehicle=v, eject="apogee", method="rigid", start=start,
+                                      descent_cds=cds)
         return flight, SpentDescent(TUMBLES, False, flight.descent_rate, cds)
     # Its recovery's own event (apogee), else its motor's charge, else at apogee.
     by_motor = part.motor is not None and part.motor.delay is not None
     deploys_at_apogee = part.recovery is not None and first_event(part) == "apogee"
     mode = "delay" if by_motor and not deploys_at_apogee else "apogee"
-    flight = fly(part, launch, vehicle=v, eject=mode, delay=part.motor.delay if mode == "delay" else None,
-                 method="rigid", start=start)
+    flight = yield from fly_steps(part, launch, vehicle=v, eject=mode,
+                                  delay=part.motor.delay if mode == "delay" else None, method="rigid", start=start)
     if part.recovery is None:
         return flight, SpentDescent(NOSE_FIRST, True, flight.landing.speed)
     if flight.ejection is None:

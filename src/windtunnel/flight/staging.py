@@ -22,8 +22,8 @@ import numpy as np
 
 from .rail import Launch
 from .results import Event, Flight
-from .rigid import RigidFlight, _cut
-from .spent import fly_spent
+from .rigid import RigidFlight, _cut, drive
+from .spent import fly_spent_steps
 from .vehicle import Vehicle, structure_mass
 
 
@@ -129,7 +129,14 @@ def fly_staged(phases, dropped, events, launch: Launch, drag_for, eject: str | N
     """``phases``: Rockets, the full stack first, stage 1 alone last; ``dropped[k]``: the stage separating
     from ``phases[k]`` by itself; ``events``: per stage from the nose, {"name", "separation": (event, delay),
     "ignition": (event, delay)}. ``drag_for(rocket)``: its drag model. Rigid flight in ``launch.wind``."""
-    from .trajectory import fly
+    return drive(fly_staged_steps(phases, dropped, events, launch, drag_for, eject, delay))
+
+
+def fly_staged_steps(phases, dropped, events, launch: Launch, drag_for, eject: str | None = None,
+                     delay: float | None = None):
+    """``fly_staged`` as steps (``rigid.drive``): a sweep chunk's staged flights step together
+    (rigid_lockstep.py)."""
+    from .trajectory import fly_steps
     why = unflown(phases, dropped)
     if why:
         raise NotWhole(why)
@@ -152,7 +159,7 @@ def fly_staged(phases, dropped, events, launch: Launch, drag_for, eject: str | N
             body.ascent()   # the ascent's own refusal (it never leaves the rail) is said first
             raise
         # The stack is flown to its separation (the first sample past it): what it would fly on is never read.
-        segments, evs, _ = body.ascent(until=t_sep)
+        segments, evs, _ = yield from body.ascent_steps(until=t_sep)
         if t_sep > t_ign + 1e-9:
             raise ValueError(f"the {lower['name']} separates {t_sep - t_ign:.2f} s after the {upper['name']} motor "
                              "ignites: an upper motor firing inside the stack is not flown")
@@ -175,12 +182,13 @@ def fly_staged(phases, dropped, events, launch: Launch, drag_for, eject: str | N
                           rail_exit_time=evs["rail_exit"][0] + offset if "rail_exit" in evs else None,
                           track=_track(flown, offset), delay=ejection_delay,
                           alpha_max=_alpha_max(flown, (evs.get("rail_exit") or evs["start"])[0])))
-        flight, descent = fly_spent(dropped[k], launch, drag_for(dropped[k]), (t, s))
+        flight, descent = yield from fly_spent_steps(dropped[k], launch, drag_for(dropped[k]), (t, s))
         spent.append((dropped[k].name, flight, offset))
         descents.append(descent)
         start, offset = (t - t_ign, s), offset + t_ign
     last = phases[-1]
-    flight = fly(last, launch, drag=drag_for(last), eject=eject, delay=delay, method="rigid", start=start)
+    flight = yield from fly_steps(last, launch, drag=drag_for(last), eject=eject, delay=delay, method="rigid",
+                                  start=start)
     return StagedFlight(tuple(done), flight, offset, tuple(spent), flight_name=last.name,
                         flight_motor=last.motor.motor.designation, flight_stage=events[0]["name"],
                         descents=tuple(descents), last=last)

@@ -49,7 +49,7 @@ from .rail import RAIL_SPEED_GUIDELINE, Launch, RailExit, add_rail_exit, rail_ex
 from .recovery import MAX_DESCENT, device_cds, recovery_cds, terminal_speed
 from .results import DEPLOYMENT_SPEED_WARNING, Event, Flight, assemble, drag_table
 from .body import TABLE_MACH
-from .rigid import RigidFlight, run_rigid
+from .rigid import RigidFlight, drive, run_rigid_steps
 from .rigid import dynamics as rigid_dynamics
 from .solve import ATOL, ascent_events, run_solve
 from .vehicle import Vehicle, structure_mass, vehicle_of
@@ -84,6 +84,15 @@ def fly(rocket: Rocket, launch: Launch = Launch(), drag=None, eject: str | None 
     ``recovery_only``: a point-mass or memo flight only its events and recovery figures are read of
     (``results.assemble``: the checks' recovery flight).
     """
+    return drive(fly_steps(rocket, launch, drag, eject, delay, method, dt, rtol, launch_cg, start, vehicle,
+                           descent_cds, recovery_only))
+
+
+def fly_steps(rocket: Rocket, launch: Launch = Launch(), drag=None, eject: str | None = None,
+              delay: float | None = None, method: str = "point", dt: float = 0.005, rtol: float = 1e-7,
+              launch_cg: float | None = None, start=None, vehicle: Vehicle | None = None,
+              descent_cds: float | None = None, recovery_only: bool = False):
+    """``fly`` as steps (``rigid.drive``): a rigid flight's Dormand–Prince steps asked of the caller."""
     if recovery_only and method == "memo" and vehicle is not None and (drag, eject, delay, start, descent_cds) == (
             None,) * 5 and (kept := vehicle.kept.get(recovery_key(launch, dt))) is not None:
         return kept   # flown with its sweep chunk's (landings.py) as below, having passed the checks below
@@ -106,7 +115,7 @@ def fly(rocket: Rocket, launch: Launch = Launch(), drag=None, eject: str | None 
     mode, chosen, cds, main, first, after = ejection_plan(rocket, v, launch, method, eject, delay, descent_cds, dt,
                                                           rtol, body, warnings)
     if body is not None:
-        run = run_rigid(rocket, v, launch, mode, chosen, first, body, main, after)
+        run = yield from run_rigid_steps(rocket, v, launch, mode, chosen, first, body, main, after)
         flight = assemble(rocket, v, launch, run, mode, chosen, cds, method, warnings, launch_cg, first, after)
         extra = rigid_dynamics(flight, body, run)
         notes = ((extra.tumbled,) if extra.tumbled else ()) + flight.warnings

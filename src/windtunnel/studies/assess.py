@@ -32,32 +32,45 @@ def with_own_launch(conditions: Conditions, launch: dict) -> Conditions:
     return replace(c, rail_length=launch["rail_length"])
 
 
-def assess(rocket, conditions: Conditions = Conditions(), vehicle=None, stack=None):
+def assess(rocket, conditions: Conditions = Conditions(), vehicle=None, stack=None, flown=None):
     """The ``Analysis`` the analyze command shows (ValueError: a flight past the Mach range covered).
     ``vehicle``: ``vehicle_for``'s, made beforehand (a sweep chunk's, its flights flown in lock-step).
     ``stack``: a design that flies staged, its staged flight's pieces (``inputs.staged.stack``): as analyze, its
-    recovery checks are its staged flight's (its last upper stage's charge, not the stack's booster's)."""
+    recovery checks are its staged flight's (its last upper stage's charge, not the stack's booster's).
+    ``flown``: that staged flight flown beforehand (``staged_steps``: a sweep chunk's together), or what stopped it."""
     c = conditions
     result = analyze(rocket, mach=c.mach, thresholds=Thresholds(0.0, c.min_margin, c.max_margin))
     vehicle = vehicle or vehicle_for(rocket, c)
     if vehicle is not None:
         result = add_max_mach(result, c.rail_length, vehicle=vehicle)
-    staged, unflown = staged_flight(stack, c) if stack is not None and vehicle is not None else (None, None)
+    staged, unflown = staged_flight(stack, c, flown) if stack is not None and vehicle is not None else (None, None)
     # the rail exit, envelope, checks and ready
     return go_no_go(result, rail_length=c.rail_length, vehicle=vehicle, staged=staged, unflown=unflown)
 
 
-def staged_flight(stack, conditions: Conditions):
+def staged_flight(stack, conditions: Conditions, flown=None):
     """(the staged flight of ``stack``'s pieces in still air and the site's air, None) as analyze flies it; (None,
-    why) when a stage flying or falling alone is not whole: its recovery is then not assessed."""
-    from ..flight import drag
-    from ..flight.staging import NotWhole, fly_staged
-    from ..flight.trajectory import Launch
-    launch = Launch(rail_length=conditions.rail_length, atmosphere=conditions.atmosphere)
+    why) when a stage flying or falling alone is not whole: its recovery is then not assessed. ``flown``: the
+    value of ``staged_steps`` already flown, or the exception it raised (raised here)."""
+    from ..flight.rigid import drive
+    from ..flight.staging import NotWhole
     try:
-        return fly_staged(*stack, launch, drag.build), None
+        if flown is None:
+            flown = drive(staged_steps(stack, conditions))
+        elif isinstance(flown, BaseException):
+            raise flown
+        return flown, None
     except NotWhole as exc:
         return None, str(exc)
+
+
+def staged_steps(stack, conditions: Conditions):
+    """``staged_flight``'s flight as steps (``flight.rigid.drive``)."""
+    from ..flight import drag
+    from ..flight.staging import fly_staged_steps
+    from ..flight.trajectory import Launch
+    launch = Launch(rail_length=conditions.rail_length, atmosphere=conditions.atmosphere)
+    return fly_staged_steps(*stack, launch, drag.build)
 
 
 def vehicle_for(rocket, conditions: Conditions):

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..inputs import design, design_stages
-from .assess import Conditions, assess, vehicle_for, with_own_launch, with_upper_stages
+from .assess import Conditions, assess, staged_steps, vehicle_for, with_own_launch, with_upper_stages
 from .rows import analysis_row, failure, flight_row
 from .collector import paused
 
@@ -53,6 +53,7 @@ def chunk_rows(datas: list[dict], file: str, options: SweepOptions) -> list[dict
     from ..flight.lockstep import fly_ahead
     from ..flight.max_mach import keep_ahead
     from ..flight.rail import launch_in
+    from ..flight.rigid_lockstep import fly_together
     from ..model import keep_planform_numbers
 
     read = _ChunkReader(file, options)
@@ -68,6 +69,9 @@ def chunk_rows(datas: list[dict], file: str, options: SweepOptions) -> list[dict
                if b.vehicle is not None], FLIGHT_STEP)
     keep_ahead([(b.rocket, b.options.rail_length, b.vehicle) for b in built if b.vehicle is not None])
     envelope_chunk.fill([(b.rocket, b.vehicle, b.options) for b in built if b.error is None])
+    staged = [b for b in built if isinstance(b.stack, tuple) and b.vehicle is not None]   # as _row flies them
+    for b, flown in zip(staged, fly_together([staged_steps(b.stack, b.options) for b in staged])):
+        b.flown = flown
     return [_row(b, file) for b in built]
 
 
@@ -87,6 +91,7 @@ class _Variant:
     error: Exception | None = None
     # a staged design's flight pieces (design_stages.stack_of: phases[0] is ``rocket``), or what stopped them
     stack: tuple | Exception | None = None
+    flown: object = None                  # its staged flight flown with the chunk's (or what stopped it)
 
 
 def _build(data: dict, file: str, options: SweepOptions, with_vehicle: bool = True,
@@ -170,7 +175,7 @@ def _row(variant: _Variant, file: str) -> dict:
     try:
         # a staged design's recovery checks are its staged flight's, as analyze's
         stack = _stack(variant, file, base) if n > 1 and variant.vehicle is not None else None
-        result = with_upper_stages(assess(rocket, options, variant.vehicle, stack), n,
+        result = with_upper_stages(assess(rocket, options, variant.vehicle, stack, variant.flown), n,
                                    _stage_loader(variant, file, base), options)
     except Exception as exc:   # noqa: BLE001 — the sweep goes on; rows.failure marks our own bugs as such
         return {"error": failure(exc)}

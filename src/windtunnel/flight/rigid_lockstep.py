@@ -1,0 +1,81 @@
+"""Rigid flights stepped together: a sweep chunk's staged flights, each written as steps (``rigid.drive``), take
+their Dormand–Prince steps in rounds, every round's steps of bodies in calm air as one set of array operations.
+
+A flight as steps is a generator that yields each step it takes, (RigidBody, t, state, h, k1), and is sent the
+step's (new state, its derivative, error) (``rigid._dp45``'s). Here each round collects the step every flight
+asks next (one each: each flight goes on its own clock, its own step lengths, its own events), works them out
+together (``dp45_rows``: the tableau's sums on columns, one per flight, in ``_dp45``'s order, and the derivatives
+by ``body.FreeRows``, each column its body's ``free`` to the bit), and sends each flight its own. A flight in a
+wind takes its steps one by one, as ``drive`` takes them.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .body import FreeRows
+from .rigid import _ATOL, _DP_A, _DP_B, _DP_C, _DP_E, RTOL, _dp45
+
+_TOLERANCE = np.array(_ATOL)[:, None]   # per state component, as _dp45 takes them
+
+
+def fly_together(flights: list) -> list:
+    """Each of ``flights`` (generators of steps) run to its end together: its value, or the exception it raised."""
+    out: list = [None] * len(flights)
+    asked: dict = {}
+
+    def go_on(n: int, sent) -> None:
+        try:
+            asked[n] = flights[n].send(sent)
+        except StopIteration as done:
+            out[n] = done.value
+        except Exception as exc:   # noqa: BLE001 — the flight's own refusal, raised where its value is asked
+            out[n] = exc
+
+    for n in range(len(flights)):
+        go_on(n, None)
+    while asked:
+        round_, keys = list(asked.values()), list(asked)
+        asked.clear()
+        for n, result in zip(keys, dp45_rows(round_)):
+            go_on(n, result)
+    return out
+
+
+def dp45_rows(steps: list) -> list:
+    """``_dp45(body.free, t, s, h, k1)`` of each of ``steps`` [(body, t, s, h, k1)]: those in calm air together
+    (each body's ``last`` left as its own last evaluation leaves it)."""
+    out: list = [None] * len(steps)
+    calm = [n for n, (body, *_) in enumerate(steps) if body.wind.speed == 0.0]
+    for n in sorted(set(range(len(steps))) - set(calm)):
+        body, t, s, h, k1 = steps[n]
+        out[n] = _dp45(body.free, t, s, h, k1)
+    if calm:
+        bodies = [steps[n][0] for n in calm]
+        free = FreeRows(bodies)
+        t, h = (np.array([steps[n][i] for n in calm]) for i in (1, 3))
+        s, k1 = (np.array([steps[n][i] for n in calm]).T for i in (2, 4))
+        new, k7, err = _dp45_columns(free, t, s, h, k1)
+        for n, body, seen, row, slope, e in zip(calm, bodies, free.last, new.T.tolist(), k7.T.tolist(), err):
+            body.last = seen
+            out[n] = (row, slope, e)
+    return out
+
+
+def _dp45_columns(fn, t, s, h, k1):
+    """``_dp45`` on columns: (new states, their derivatives, each column's error as a float)."""
+    (a21,), (a31, a32), (a41, a42, a43), (a51, a52, a53, a54), (a61, a62, a63, a64, a65) = _DP_A
+    c2, c3, c4, c5, c6 = _DP_C
+    b1, _, b3, b4, b5, b6 = _DP_B
+    e1, _, e3, e4, e5, e6, e7 = _DP_E
+    k2 = fn(t + c2 * h, s + (h * a21) * k1)
+    k3 = fn(t + c3 * h, s + h * (a31 * k1 + a32 * k2))
+    k4 = fn(t + c4 * h, s + h * (a41 * k1 + a42 * k2 + a43 * k3))
+    k5 = fn(t + c5 * h, s + h * (a51 * k1 + a52 * k2 + a53 * k3 + a54 * k4))
+    k6 = fn(t + c6 * h, s + h * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5))
+    new = s + h * (b1 * k1 + b3 * k3 + b4 * k4 + b5 * k5 + b6 * k6)
+    k7 = fn(t + h, new)
+    scaled = np.abs(h * (e1 * k1 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * k7)) / (_TOLERANCE + RTOL * np.abs(new))
+    err = scaled.max(axis=0).tolist()
+    for n in np.flatnonzero(np.isnan(scaled).any(axis=0)).tolist():   # Python's max of them, in their order
+        err[n] = max(scaled[:, n].tolist())
+    return new, k7, err
