@@ -86,6 +86,12 @@ def _rows(atmosphere, start: int, top: float) -> list:
 
 
 @functools.lru_cache(maxsize=8)
+def _first_rows_array(atmosphere) -> np.ndarray:
+    """``_first_rows`` as one (rows, 3) array (``FreeRows``' look-ups of many heights at once)."""
+    return np.array(_first_rows(atmosphere))
+
+
+@functools.lru_cache(maxsize=8)
 def _first_rows(atmosphere) -> tuple:
     """The rows to ``FIRST_TOP`` of an atmosphere (a value), worked out as every table's first: the flights of a
     sweep or a dispersion share them."""
@@ -98,8 +104,10 @@ class AirTable:
     def __init__(self, atmosphere):
         self.atmosphere = atmosphere
         try:
-            self.rows: list = list(_first_rows(atmosphere))
+            self.first = _first_rows(atmosphere)   # the rows every table of this air starts with (shared)
+            self.rows: list = list(self.first)
         except TypeError:   # an atmosphere that cannot be hashed: its own
+            self.first = None
             self.rows = _rows(atmosphere, 0, FIRST_TOP)
 
     def _extend(self, top: float) -> None:
@@ -253,20 +261,6 @@ def drag_table(v: Vehicle) -> DragTable:
     return DragTable(v.cd)
 
 
-def force_and_moment(axial, qa, cn_s, mom_s, cg, speed, cos_a, rx, ry, rz, ux, uy, uz) -> tuple:
-    """``free``'s aerodynamic force (its ``axial`` part along the axis u, the normal force towards the crossflow)
-    and restoring moment about the CG, for v_rel = (rx, ry, rz) of ``speed`` at cos α = ``cos_a`` (plain floats,
-    or columns of many bodies: ``FreeRows``)."""
-    # normal force −qA (CN/sin α) v_⊥/V, v_⊥ = v_rel − (v_rel·u) u
-    along = speed * cos_a
-    kn = -qa * cn_s / speed
-    # restoring moment qA (Σ CN_i x_i − CN x_cg)/sin α · (u × v_rel)/V
-    km = qa * (mom_s - cn_s * cg) / speed
-    return (axial * ux + kn * (rx - along * ux), axial * uy + kn * (ry - along * uy),
-            axial * uz + kn * (rz - along * uz), km * (uy * rz - uz * ry), km * (uz * rx - ux * rz),
-            km * (ux * ry - uy * rx))
-
-
 class RigidBody:
     """Plain-float forces and moments of a rocket in the air: the rigid integrator's inner loop."""
 
@@ -388,8 +382,18 @@ class RigidBody:
                 wxd, wyd = xd - id_, yd - jd
                 c00, c_x, c_y, c_xy = cells.get((id_, jd)) or drag_cell(id_, jd)
                 cd = c00 + wxd * c_x + wyd * (c_y + wxd * c_xy)
-                fx, fy, fz, mx, my, mz = force_and_moment(-qa * cd * axial_factor(alpha), qa, cn_s, mom_s, cg, speed,
-                                                          cos_a, rx, ry, rz, ux, uy, uz)
+                axial = -qa * cd * axial_factor(alpha)
+                # normal force −qA (CN/sin α) v_⊥/V, v_⊥ = v_rel − (v_rel·u) u
+                along = speed * cos_a
+                kn = -qa * cn_s / speed
+                fx = axial * ux + kn * (rx - along * ux)
+                fy = axial * uy + kn * (ry - along * uy)
+                fz = axial * uz + kn * (rz - along * uz)
+                # restoring moment qA (Σ CN_i x_i − CN x_cg)/sin α · (u × v_rel)/V
+                km = qa * (mom_s - cn_s * cg) / speed
+                mx = km * (uy * rz - uz * ry)
+                my = km * (uz * rx - ux * rz)
+                mz = km * (ux * ry - uy * rx)
                 # aerodynamic pitch damping ½ρVA Σ CNα_i (x_i − x_cg)² (Mandell et al.)
                 c2 = half_rho_v * area * (b2 + r * f2 - 2 * cg * (b1 + r * f1) + cg * cg * (b0 + r * f0))
                 body.last = (alpha, speed, a)
@@ -463,12 +467,17 @@ class RigidBody:
         return descent
 
 
+_NEXT, _AFTER = [1, 2, 0], [2, 0, 1]   # a × b = a[_NEXT] b[_AFTER] − a[_AFTER] b[_NEXT], component by component
+
+
 class FreeRows:
     """``RigidBody.free`` of many bodies at once, in calm air (flight/rigid_lockstep.py: a sweep chunk's rigid
     flights stepped together): column n of the states is body n's, and every operation of ``free`` is done on the
-    columns elementwise, in its order (float arithmetic and square roots round alike in numpy); what looks a value
-    up (the air, the CN table's row, the drag cell), the motor's thrust and mass while it burns, acos, log10 and
-    the axial factor are each body's own plain-float calls. So each column is its body's ``free`` to the bit."""
+    columns elementwise, in its order (float arithmetic and square roots round alike in numpy; three components
+    at once where ``free`` writes the same expression for each); what looks a value up (the CN table's row, the
+    drag cell, the air above the rows every table starts with), the motor's thrust and mass while it burns, acos,
+    log10 and the axial factor (numpy's own acos, log10 and powers differ from libm's in the last bit) are each
+    body's own plain-float calls. So each column is its body's ``free`` to the bit."""
 
     def __init__(self, bodies: list):
         self.bodies = bodies
@@ -480,69 +489,110 @@ class FreeRows:
         self.sums = (b0, b1, b2, f0, f1, f2)
         self.ratio = np.array([b.normal.ratio for b in bodies])   # (bodies, Mach grid)
         self.at = np.arange(len(bodies))
+        self.cn_rows = [b.normal.rows for b in bodies]
+        self.motors = [(b.thrust_and_mass, b.m_s, b.x_s, b.x_m, b.i_s, b.k2_m, b.mdot_per_newton, b.x_nozzle)
+                       for b in bodies]
+        self.drag = [b.drag for b in bodies]
+        first = bodies[0].air.first   # air tables that all start with the same rows: looked up in them at once
+        self.air_rows = _first_rows_array(bodies[0].air.atmosphere) if first is not None and all(
+            b.air.first is first for b in bodies) else None
         self.last = None   # each body's (α, airspeed, speed of sound) of the latest call
 
     def __call__(self, t: np.ndarray, s: np.ndarray) -> np.ndarray:
         """ds/dt (12, bodies) of states ``s`` (12, bodies) at times ``t`` (bodies)."""
-        bodies = self.bodies
-        x, y, z, vx, vy, vz, ux, uy, uz, wx, wy, wz = s
+        z, vel, u, w = s[2], s[3:6], s[6:9], s[9:12]
         m, cg, inertia = self.m_burnt.copy(), self.cg_burnt.copy(), self.i_burnt.copy()
         burning = t < self.burn
-        thrust, jet = np.zeros_like(t), np.zeros_like(t)
-        times = t.tolist()
-        for n in np.flatnonzero(burning).tolist():   # mass_properties(t), the jet damping's ṁ (x_nozzle − x_cg)²
-            b = bodies[n]
-            f, mn = b.thrust_and_mass(times[n])
-            mm = mn - b.m_s
-            cgn = (b.m_s * b.x_s + mm * b.x_m) / mn
-            thrust[n], m[n], cg[n] = f, mn, cgn
-            inertia[n] = (b.i_s + b.m_s * (b.x_s - cgn) ** 2 + mm * b.k2_m + mm * (b.x_m - cgn) ** 2)
-            jet[n] = b.mdot_per_newton * f * (b.x_nozzle - cgn) ** 2
-        speed = np.sqrt(vx * vx + vy * vy + vz * vz)
-        rho, a, nu = np.array([b.air(zn) for b, zn in zip(bodies, z.tolist())]).T
+        thrust, jet = self._burning(t, burning, m, cg, inertia)
+        square = vel * vel
+        speed = np.sqrt(square[0] + square[1] + square[2])
+        rho, a, nu = self._air(z)
         moving = speed > 1e-9
         v = np.where(moving, speed, 1.0)   # (at rest: no aerodynamic force, worked out on a stand-in speed)
         half_rho_v = 0.5 * rho * v
         qa = half_rho_v * v * self.area
-        cos_a = np.minimum(np.maximum((vx * ux + vy * uy + vz * uz) / v, -1.0), 1.0)
-        alphas = [math.acos(c) for c in cos_a.tolist()]
-        alpha = np.array(alphas)
-        k = alpha / (math.pi / (ALPHA_POINTS - 1))
+        dot = vel * u
+        cos_a = np.minimum(np.maximum((dot[0] + dot[1] + dot[2]) / v, -1.0), 1.0)
+        alphas = list(map(math.acos, cos_a.tolist()))
+        k = np.array(alphas) / (math.pi / (ALPHA_POINTS - 1))
         i = np.minimum(k.astype(np.int64), ALPHA_POINTS - 2)
-        w = k - i
+        w_alpha = k - i
         mach = v / a
         xm = np.minimum(mach * mach / MACH_GRID_M2[1], (len(MACH_GRID_M2) - 1) * 1.0)
         j = np.minimum(xm.astype(np.int64), len(MACH_GRID_M2) - 2)
         r0 = self.ratio[self.at, j]
         r = r0 + (xm - j) * (self.ratio[self.at, j + 1] - r0)
         cn_b, d_cn_b, cn_f, d_cn_f, mom_b, d_mom_b, mom_f, d_mom_f = np.array(
-            [b.normal.rows[ii] for b, ii in zip(bodies, i.tolist())]).T
-        cn_s = cn_b + w * d_cn_b + r * (cn_f + w * d_cn_f)
-        mom_s = mom_b + w * d_mom_b + r * (mom_f + w * d_mom_f)
-        reynolds = v * self.length / nu
-        xd = mach / DragTable.MACH_STEP
-        yd = np.array([math.log10(re) for re in np.where(reynolds > 1.0, reynolds, 1.0).tolist()]) \
-            / DragTable.LOG_RE_STEP
-        id_, jd = xd.astype(np.int64), yd.astype(np.int64)
-        wxd, wyd = xd - id_, yd - jd
-        c00, c_x, c_y, c_xy = np.array([(b.drag.cells.get(key) or b.drag.cell(*key)) if go else (0.0,) * 4
-                                        for b, key, go in zip(bodies, zip(id_.tolist(), jd.tolist()),
-                                                              moving.tolist())]).T
-        cd = c00 + wxd * c_x + wyd * (c_y + wxd * c_xy)
-        axial = -qa * cd * np.array([axial_factor(al) for al in alphas])
-        fx, fy, fz, mx, my, mz = force_and_moment(axial, qa, cn_s, mom_s, cg, v, cos_a, vx, vy, vz, ux, uy, uz)
+            list(map(tuple.__getitem__, self.cn_rows, i.tolist()))).T
+        cn_s = cn_b + w_alpha * d_cn_b + r * (cn_f + w_alpha * d_cn_f)
+        mom_s = mom_b + w_alpha * d_mom_b + r * (mom_f + w_alpha * d_mom_f)
+        cd = self._cd(mach, v * self.length / nu, moving)
+        axial = -qa * cd * np.array(list(map(axial_factor, alphas)))
+        along = v * cos_a
+        kn = -qa * cn_s / v
+        force = axial * u + kn * (vel - along * u)   # free's fx, fy, fz
+        km = qa * (mom_s - cn_s * cg) / v
+        moment = km * (u[_NEXT] * vel[_AFTER] - u[_AFTER] * vel[_NEXT])
         b0, b1, b2, f0, f1, f2 = self.sums
         c2 = half_rho_v * self.area * (b2 + r * f2 - 2 * cg * (b1 + r * f1) + cg * cg * (b0 + r * f0))
         if not moving.all():
-            fx, fy, fz, mx, my, mz, c2 = (np.where(moving, q, 0.0) for q in (fx, fy, fz, mx, my, mz, c2))
+            force, moment, c2 = (np.where(moving, q, 0.0) for q in (force, moment, c2))
         if burning.any():
             c2 = np.where(burning, c2 + jet, c2)
-            fx, fy, fz = (np.where(burning, q + thrust * u, q) for q, u in ((fx, ux), (fy, uy), (fz, uz)))
+            force = np.where(burning, force + thrust * u, force)
         self.last = [(al, sp, an) if go else (0.0, 0.0, an)
                      for al, sp, an, go in zip(alphas, speed.tolist(), a.tolist(), moving.tolist())]
-        return np.array([vx, vy, vz, fx / m, fy / m, fz / m - G0, wy * uz - wz * uy, wz * ux - wx * uz,
-                         wx * uy - wy * ux, (mx - c2 * wx) / inertia, (my - c2 * wy) / inertia,
-                         (mz - c2 * wz) / inertia])
+        out = np.empty_like(s)
+        out[0:3] = vel
+        out[3:6] = force / m
+        out[5] -= G0
+        out[6:9] = w[_NEXT] * u[_AFTER] - w[_AFTER] * u[_NEXT]
+        out[9:12] = (moment - c2 * w) / inertia
+        return out
+
+    def _burning(self, t: np.ndarray, burning: np.ndarray, m, cg, inertia) -> tuple:
+        """(thrust, jet damping) of each body, the mass, CG and inertia (in place) of those still burning:
+        ``mass_properties(t)`` and ṁ (x_nozzle − x_cg)², body by body as ``free`` works them out."""
+        thrust, jet = np.zeros_like(t), np.zeros_like(t)
+        if burning.any():
+            times, motors = t.tolist(), self.motors
+            at = np.flatnonzero(burning).tolist()
+            thrust[at], m[at], cg[at], inertia[at], jet[at] = np.array([_burning(*motors[n], times[n])
+                                                                         for n in at]).T
+        return thrust, jet
+
+    def _cd(self, mach: np.ndarray, reynolds: np.ndarray, moving: np.ndarray) -> np.ndarray:
+        """Each moving body's C_D(M, Re) from its drag table, as ``free`` reads it (the rest: 0)."""
+        xd = mach / DragTable.MACH_STEP
+        yd = np.array(list(map(math.log10, np.where(reynolds > 1.0, reynolds, 1.0).tolist()))) / DragTable.LOG_RE_STEP
+        id_, jd = xd.astype(np.int64), yd.astype(np.int64)
+        wxd, wyd = xd - id_, yd - jd
+        c00, c_x, c_y, c_xy = np.array([(d.cells.get(key) or d.cell(*key)) if go else (0.0,) * 4
+                                        for d, key, go in zip(self.drag, zip(id_.tolist(), jd.tolist()),
+                                                              moving.tolist())]).T
+        return c00 + wxd * c_x + wyd * (c_y + wxd * c_xy)
+
+    def _air(self, z: np.ndarray) -> tuple:
+        """Each body's ``air(z)``: in the rows its table starts with, looked up together (the same operations as
+        ``AirTable.__call__``), else (above them) body by body."""
+        rows = self.air_rows
+        if rows is not None:
+            xa = (np.maximum(z, AIR_BOTTOM) - AIR_BOTTOM) / AIR_STEP
+            ia = xa.astype(np.int64)
+            if (z < AIR_TOP - AIR_STEP).all() and (ia + 1 < len(rows)).all():
+                wa = xa - ia
+                r0, r1 = rows[ia].T, rows[ia + 1].T
+                return r0 + wa * (r1 - r0)
+        return np.array([b.air(zn) for b, zn in zip(self.bodies, z.tolist())]).T
+
+
+def _burning(thrust_and_mass, m_s, x_s, x_m, i_s, k2_m, mdot_per_newton, x_nozzle, t: float) -> tuple:
+    """(thrust, mass, CG, inertia, jet damping) of a body whose motor burns at ``t``, as ``free`` works them out."""
+    f, m = thrust_and_mass(t)
+    mm = m - m_s
+    cg = (m_s * x_s + mm * x_m) / m
+    return (f, m, cg, (i_s + m_s * (x_s - cg) ** 2 + mm * k2_m + mm * (x_m - cg) ** 2),
+            mdot_per_newton * f * (x_nozzle - cg) ** 2)
 
 
 def _constants(body: RigidBody) -> tuple:

@@ -33,17 +33,20 @@ def fly_together(flights: list) -> list:
 
     for n in range(len(flights)):
         go_on(n, None)
+    columns: dict = {}   # the FreeRows of each set of bodies met (the set changes as the flights go on)
     while asked:
         round_, keys = list(asked.values()), list(asked)
         asked.clear()
-        for n, result in zip(keys, dp45_rows(round_)):
+        for n, result in zip(keys, dp45_rows(round_, columns)):
             go_on(n, result)
     return out
 
 
-def dp45_rows(steps: list) -> list:
+def dp45_rows(steps: list, columns: dict | None = None) -> list:
     """``_dp45(body.free, t, s, h, k1)`` of each of ``steps`` [(body, t, s, h, k1)]: those in calm air together
-    (each body's ``last`` left as its own last evaluation leaves it)."""
+    (each body's ``last`` left as its own last evaluation leaves it); ``columns``: the ``FreeRows`` of the sets of
+    bodies met before, by the bodies' identities (filled here)."""
+    columns = {} if columns is None else columns
     out: list = [None] * len(steps)
     calm = [n for n, (body, *_) in enumerate(steps) if body.wind.speed == 0.0]
     for n in sorted(set(range(len(steps))) - set(calm)):
@@ -51,7 +54,10 @@ def dp45_rows(steps: list) -> list:
         out[n] = _dp45(body.free, t, s, h, k1)
     if calm:
         bodies = [steps[n][0] for n in calm]
-        free = FreeRows(bodies)
+        key = tuple(map(id, bodies))
+        free = columns.get(key)
+        if free is None:
+            free = columns[key] = FreeRows(bodies)
         t, h = (np.array([steps[n][i] for n in calm]) for i in (1, 3))
         s, k1 = (np.array([steps[n][i] for n in calm]).T for i in (2, 4))
         new, k7, err = _dp45_columns(free, t, s, h, k1)
