@@ -492,14 +492,18 @@ class FreeRows:
         self.cn_rows = [b.normal.rows for b in bodies]
         self.motors = [(b.thrust_and_mass, b.m_s, b.x_s, b.x_m, b.i_s, b.k2_m, b.mdot_per_newton, b.x_nozzle)
                        for b in bodies]
+        self.curves = _curves(bodies)
+        self.motor_columns = np.array([(b.v.launch_mass, b.v.propellant, b.v.impulse, b.m_s, b.x_s, b.x_m, b.i_s,
+                                        b.k2_m, b.mdot_per_newton, b.x_nozzle) for b in bodies]).T
         self.drag = [b.drag for b in bodies]
         first = bodies[0].air.first   # air tables that all start with the same rows: looked up in them at once
         self.air_rows = _first_rows_array(bodies[0].air.atmosphere) if first is not None and all(
             b.air.first is first for b in bodies) else None
         self.last = None   # each body's (α, airspeed, speed of sound) of the latest call
 
-    def __call__(self, t: np.ndarray, s: np.ndarray) -> np.ndarray:
-        """ds/dt (12, bodies) of states ``s`` (12, bodies) at times ``t`` (bodies)."""
+    def __call__(self, t: np.ndarray, s: np.ndarray, last: bool = True) -> np.ndarray:
+        """ds/dt (12, bodies) of states ``s`` (12, bodies) at times ``t`` (bodies); ``last``: keep each body's
+        (α, airspeed, speed of sound) in ``self.last`` (as ``free`` keeps them in ``RigidBody.last``)."""
         z, vel, u, w = s[2], s[3:6], s[6:9], s[9:12]
         m, cg, inertia = self.m_burnt.copy(), self.cg_burnt.copy(), self.i_burnt.copy()
         burning = t < self.burn
@@ -540,8 +544,9 @@ class FreeRows:
         if burning.any():
             c2 = np.where(burning, c2 + jet, c2)
             force = np.where(burning, force + thrust * u, force)
-        self.last = [(al, sp, an) if go else (0.0, 0.0, an)
-                     for al, sp, an, go in zip(alphas, speed.tolist(), a.tolist(), moving.tolist())]
+        if last:
+            self.last = [(al, sp, an) if go else (0.0, 0.0, an)
+                         for al, sp, an, go in zip(alphas, speed.tolist(), a.tolist(), moving.tolist())]
         out = np.empty_like(s)
         out[0:3] = vel
         out[3:6] = force / m
@@ -555,11 +560,37 @@ class FreeRows:
         ``mass_properties(t)`` and ṁ (x_nozzle − x_cg)², body by body as ``free`` works them out."""
         thrust, jet = np.zeros_like(t), np.zeros_like(t)
         if burning.any():
-            times, motors = t.tolist(), self.motors
-            at = np.flatnonzero(burning).tolist()
-            thrust[at], m[at], cg[at], inertia[at], jet[at] = np.array([_burning(*motors[n], times[n])
-                                                                         for n in at]).T
+            for curve, members in self.curves:
+                at = members[burning[members]]
+                if not len(at):
+                    continue
+                if curve is not None:
+                    thrust[at], m[at], cg[at], inertia[at], jet[at] = self._on_curve(curve, t[at], at)
+                else:
+                    times, motors = t.tolist(), self.motors
+                    thrust[at], m[at], cg[at], inertia[at], jet[at] = np.array([_burning(*motors[n], times[n])
+                                                                                 for n in at.tolist()]).T
         return thrust, jet
+
+    def _on_curve(self, curve: tuple, t: np.ndarray, at: np.ndarray) -> tuple:
+        """``_burning`` of the bodies ``at`` (their motors burning at ``t``) on one thrust ``curve`` with no mass table:
+        ``motor_curve.thrust_and_mass``'s operations on columns, its powers (libm's) body by body."""
+        times, thrusts, cumulative = curve
+        launch, propellant, impulse, m_s, x_s, x_m, i_s, k2_m, mdot, x_nozzle = self.motor_columns[:, at]
+        i = np.searchsorted(times, t, side="right") - 1   # bisect_right's; i < last: t is before burnout
+        before = i < 0
+        k = np.maximum(i, 0)
+        t0, f0 = times[k], thrusts[k]
+        f = np.where(before, 0.0, f0 + (thrusts[k + 1] - f0) * (t - t0) / (times[k + 1] - t0))
+        burned = cumulative[k] + 0.5 * (thrusts[k] + f) * (t - times[k])
+        m = np.where(before | (impulse <= 0), launch, launch - propellant * burned / impulse)
+        mm = m - m_s
+        cg = (m_s * x_s + mm * x_m) / m
+
+        def squared(x):
+            return np.array([d ** 2 for d in x.tolist()])
+        inertia = i_s + m_s * squared(x_s - cg) + mm * k2_m + mm * squared(x_m - cg)
+        return f, m, cg, inertia, mdot * f * squared(x_nozzle - cg)
 
     def _cd(self, mach: np.ndarray, reynolds: np.ndarray, moving: np.ndarray) -> np.ndarray:
         """Each moving body's C_D(M, Re) from its drag table, as ``free`` reads it (the rest: 0)."""
@@ -584,6 +615,18 @@ class FreeRows:
                 r0, r1 = rows[ia].T, rows[ia + 1].T
                 return r0 + wa * (r1 - r0)
         return np.array([b.air(zn) for b, zn in zip(self.bodies, z.tolist())]).T
+
+
+def _curves(bodies: list) -> list:
+    """[(thrust curve, the bodies on it)]: the bodies (indices) whose motors are on one thrust curve (times, thrusts,
+    cumulative impulse as arrays) with no mass table (``FreeRows._on_curve``), and (None, the others)."""
+    groups: dict = {}
+    for n, b in enumerate(bodies):
+        v = b.v
+        key = (tuple(v.times), tuple(v.thrusts), tuple(v.cumulative)) if v.mass_table is None else None
+        groups.setdefault(key, []).append(n)
+    return [(None if key is None else tuple(np.array(part) for part in key), np.array(members))
+            for key, members in groups.items()]
 
 
 def _burning(thrust_and_mass, m_s, x_s, x_m, i_s, k2_m, mdot_per_newton, x_nozzle, t: float) -> tuple:

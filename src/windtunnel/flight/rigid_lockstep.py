@@ -68,16 +68,17 @@ def dp45_rows(steps: list, columns: dict | None = None) -> list:
 
 
 def _dp45_columns(fn, t, s, h, k1):
-    """``_dp45`` on columns: (new states, their derivatives, each column's error as a float)."""
+    """``_dp45`` on columns (``fn``: a ``FreeRows``): (new states, their derivatives, each column's error as a
+    float)."""
     (a21,), (a31, a32), (a41, a42, a43), (a51, a52, a53, a54), (a61, a62, a63, a64, a65) = _DP_A
     c2, c3, c4, c5, c6 = _DP_C
     b1, _, b3, b4, b5, b6 = _DP_B
     e1, _, e3, e4, e5, e6, e7 = _DP_E
-    k2 = fn(t + c2 * h, s + (h * a21) * k1)
-    k3 = fn(t + c3 * h, s + h * (a31 * k1 + a32 * k2))
-    k4 = fn(t + c4 * h, s + h * (a41 * k1 + a42 * k2 + a43 * k3))
-    k5 = fn(t + c5 * h, s + h * (a51 * k1 + a52 * k2 + a53 * k3 + a54 * k4))
-    k6 = fn(t + c6 * h, s + h * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5))
+    k2 = fn(t + c2 * h, s + (h * a21) * k1, False)   # (only the last evaluation's α and airspeed are kept)
+    k3 = fn(t + c3 * h, s + h * (a31 * k1 + a32 * k2), False)
+    k4 = fn(t + c4 * h, s + h * (a41 * k1 + a42 * k2 + a43 * k3), False)
+    k5 = fn(t + c5 * h, s + h * (a51 * k1 + a52 * k2 + a53 * k3 + a54 * k4), False)
+    k6 = fn(t + c6 * h, s + h * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5), False)
     new = s + h * (b1 * k1 + b3 * k3 + b4 * k4 + b5 * k5 + b6 * k6)
     k7 = fn(t + h, new)
     scaled = np.abs(h * (e1 * k1 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * k7)) / (_TOLERANCE + RTOL * np.abs(new))
