@@ -305,18 +305,21 @@ def fin_shadows(rocket: Rocket, roll: float, whole=None) -> list[tuple[float, fl
     foreshortened shadow, fins behind one another or behind the body cast none. ``whole``: (area, centroid)
     of the whole rocket's outline at this roll, reused for a single fin set.
     """
-    from .lateral import plate_moments
-
     alone = len(rocket.fins) == 1 and not rocket.tube_fins and not rocket.pods
-    out = []
-    for fins in rocket.fins:
-        if whole is not None and alone:
-            shape = whole
-        else:   # the outline of the body and this fin set (lateral.outline's), its area and centroid exactly; the
-            # pods' and tubes' shadows are their own terms
-            shape = plate_moments(replace(rocket, fins=(fins,), tube_fins=(), pods=()), roll)
-        out.append(_beyond_body(rocket, *shape, fins.x_root_le + geometry.fin_planform(fins).centroid_x))
-    return out
+    if whole is not None and alone:
+        fins = rocket.fins[0]
+        return [_beyond_body(rocket, *whole, fins.x_root_le + geometry.fin_planform(fins).centroid_x)]
+    return [_fin_set_shadow(rocket.body, fins, roll) for fins in rocket.fins]
+
+
+@kept.by_value(256)   # a sweep of one fin set asks the other sets' of the same body, sets and roll in every variant
+def _fin_set_shadow(body: tuple, fins, roll: float) -> tuple[float, float]:
+    """``fin_shadows``' (area, centroid) of one fin set on ``body``: the outline of the body and this set alone
+    (lateral.outline's), its area and centroid exactly (``plate_moments`` reads only the body and the fins); the
+    pods' and tubes' shadows are their own terms."""
+    from .lateral import plate_moments
+    part = Rocket(name="", body=body, fins=(fins,))
+    return _beyond_body(part, *plate_moments(part, roll), fins.x_root_le + geometry.fin_planform(fins).centroid_x)
 
 
 def _added_shadow(rocket: Rocket, part: Rocket, roll: float, fallback_x: float) -> tuple[float, float]:
