@@ -561,29 +561,42 @@ class FreeRows:
         thrust, jet = np.zeros_like(t), np.zeros_like(t)
         if burning.any():
             for curve, members in self.curves:
-                at = members[burning[members]]
-                if not len(at):
+                rows = np.flatnonzero(burning[members])
+                if not len(rows):
                     continue
+                at = members[rows]
                 if curve is not None:
-                    thrust[at], m[at], cg[at], inertia[at], jet[at] = self._on_curve(curve, t[at], at)
+                    thrust[at], m[at], cg[at], inertia[at], jet[at] = self._on_curve(curve, t[at], at, rows)
                 else:
                     times, motors = t.tolist(), self.motors
                     thrust[at], m[at], cg[at], inertia[at], jet[at] = np.array([_burning(*motors[n], times[n])
                                                                                  for n in at.tolist()]).T
         return thrust, jet
 
-    def _on_curve(self, curve: tuple, t: np.ndarray, at: np.ndarray) -> tuple:
-        """``_burning`` of the bodies ``at`` (their motors burning at ``t``) on one thrust ``curve`` with no mass table:
-        ``motor_curve.thrust_and_mass``'s operations on columns, its powers (libm's) body by body."""
-        times, thrusts, cumulative = curve
+    def _on_curve(self, curve: tuple, t: np.ndarray, at: np.ndarray, rows: np.ndarray) -> tuple:
+        """``_burning`` of the bodies ``at`` (their motors burning at ``t``; ``rows``: theirs in the curve's mass
+        tables) on one thrust ``curve``:
+        ``motor_curve.thrust_and_mass``'s operations on columns (a mass table's ``interp`` on a knot, between
+        knots, before the first), its powers (libm's) body by body; a body whose mass comes out NaN (numpy's
+        ``interp`` retries it) as ``_burning`` works it out alone."""
+        times, thrusts, cumulative, tables = curve
         launch, propellant, impulse, m_s, x_s, x_m, i_s, k2_m, mdot, x_nozzle = self.motor_columns[:, at]
         i = np.searchsorted(times, t, side="right") - 1   # bisect_right's; i < last: t is before burnout
         before = i < 0
         k = np.maximum(i, 0)
         t0, f0 = times[k], thrusts[k]
         f = np.where(before, 0.0, f0 + (thrusts[k + 1] - f0) * (t - t0) / (times[k + 1] - t0))
-        burned = cumulative[k] + 0.5 * (thrusts[k] + f) * (t - times[k])
-        m = np.where(before | (impulse <= 0), launch, launch - propellant * burned / impulse)
+        if tables is None:
+            burned = cumulative[k] + 0.5 * (thrusts[k] + f) * (t - times[k])
+            m = np.where(before | (impulse <= 0), launch, launch - propellant * burned / impulse)
+        else:
+            table = tables[rows]
+            y0 = table[np.arange(len(rows)), k]
+            m = (table[np.arange(len(rows)), k + 1] - y0) / (times[k + 1] - t0) * (t - t0) + y0
+            m = np.where(before, table[:, 0], np.where(t == t0, y0, m))
+            if np.isnan(m).any():
+                motors = self.motors
+                return np.array([_burning(*motors[n], tn) for n, tn in zip(at.tolist(), t.tolist())]).T
         mm = m - m_s
         cg = (m_s * x_s + mm * x_m) / m
 
@@ -619,14 +632,23 @@ class FreeRows:
 
 def _curves(bodies: list) -> list:
     """[(thrust curve, the bodies on it)]: the bodies (indices) whose motors are on one thrust curve (times, thrusts,
-    cumulative impulse as arrays) with no mass table (``FreeRows._on_curve``), and (None, the others)."""
+    cumulative impulse as arrays; and each one's mass table, (bodies, times), or None) (``FreeRows._on_curve``),
+    and (None, those whose mass table is not as long as the curve)."""
     groups: dict = {}
     for n, b in enumerate(bodies):
         v = b.v
-        key = (tuple(v.times), tuple(v.thrusts), tuple(v.cumulative)) if v.mass_table is None else None
+        table = v.mass_table
+        key = (tuple(v.times), tuple(v.thrusts), tuple(v.cumulative), table is not None) \
+            if table is None or len(table) == len(v.times) else None
         groups.setdefault(key, []).append(n)
-    return [(None if key is None else tuple(np.array(part) for part in key), np.array(members))
-            for key, members in groups.items()]
+    out = []
+    for key, members in groups.items():
+        curve = None
+        if key is not None:
+            tables = np.array([bodies[n].v.mass_table for n in members]) if key[3] else None
+            curve = (np.array(key[0]), np.array(key[1]), np.array(key[2]), tables)
+        out.append((curve, np.array(members)))
+    return out
 
 
 def _burning(thrust_and_mass, m_s, x_s, x_m, i_s, k2_m, mdot_per_newton, x_nozzle, t: float) -> tuple:
