@@ -124,3 +124,32 @@ def test_staged_flights_stepped_together_are_each_one_flown_alone_to_the_bit():
     assert isinstance(together[2], ValueError) and str(together[2]) == alone[2]
     for n in (0, 1, 3):
         assert _flight_numbers(together[n]) == alone[n]
+
+
+def test_free_rows_are_each_bodys_free_to_the_bit():
+    """``body.FreeRows``: bodies of motors with and without a mass table, burning, before their ignition (an upper
+    stage's clock), coasting and at rest, each column its body's ``free`` (and its α and airspeed kept)."""
+    import numpy as np
+
+    from windtunnel.flight.body import FreeRows, RigidBody
+    from windtunnel.flight.vehicle import vehicle_of
+    from windtunnel.flight.wind import CALM
+
+    alpha = EXAMPLES / "alpha.toml"
+    data = tomllib.loads(alpha.read_text())
+    motor = [vary.parse_path("motor.designation")]
+    rockets = [design.from_dict(vary.apply(data, motor, [m]), str(alpha), alpha.parent)
+               for m in ("B6-4", "B6-4", "D12-5", "C6-5")]
+    rockets.append(design.from_dict(tomllib.loads(TWO_STAGE.read_text()), str(TWO_STAGE), TWO_STAGE.parent))
+    bodies = [RigidBody(r, vehicle_of(r), CALM) for r in rockets]
+    t = np.array([0.4, 5.0, -0.3, 0.9, 0.2])
+    s = np.array([[0.0, 0.1, 30.0, 1.0, 0.5, 40.0, 0.05, 0.0, 0.998749, 0.2, -0.1, 0.0],
+                  [3.0, 1.0, 150.0, 2.0, -1.0, 20.0, 0.0, 0.1, 0.994987, 0.0, 0.3, 0.0],
+                  [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0],
+                  [1.0, 0.0, 60.0, 5.0, 3.0, 70.0, 0.1, 0.05, 0.993730, 0.1, 0.1, 0.0],
+                  [0.5, 0.5, 20.0, 0.0, 0.0, 35.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0]]).T
+    rows = FreeRows(bodies)
+    columns = rows(t, s).T.tolist()
+    for n, body in enumerate(bodies):
+        assert columns[n] == body.free(float(t[n]), s[:, n].tolist())
+        assert rows.last[n] == body.last
