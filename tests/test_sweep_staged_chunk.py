@@ -153,3 +153,38 @@ def test_free_rows_are_each_bodys_free_to_the_bit():
     for n, body in enumerate(bodies):
         assert columns[n] == body.free(float(t[n]), s[:, n].tolist())
         assert rows.last[n] == body.last
+
+
+def test_a_step_that_raises_is_raised_in_its_own_flight_alone():
+    """A drag model that raises past Mach 0.2 (as a nose of unknown wave drag raises past Mach 0.8): the flights
+    stepped together give that flight its own error, raised where it took the step, and the others theirs."""
+    from dataclasses import dataclass
+
+    from windtunnel.flight import drag, staging
+    from windtunnel.flight.rigid_lockstep import fly_together
+    from windtunnel.flight.trajectory import Launch
+
+    @dataclass(frozen=True)
+    class Failing(drag.ConstantDrag):
+        def cd(self, mach, reynolds):
+            if mach > 0.2:
+                raise ValueError("too fast for this drag model")
+            return self.value
+
+    file = str(TWO_STAGE)
+    data = tomllib.loads(TWO_STAGE.read_text())
+    span = [vary.parse_path("stage[0].fins[0].span")]
+    stacks = [design_stages.stack_of(vary.apply(data, span, [f"{s} mm"]), file, TWO_STAGE.parent) for s in (30, 40)]
+    failing = stacks[1][0][0]
+
+    def drag_for(rocket):
+        return Failing(0.5, rocket.reference_area) if rocket is failing else drag.build(rocket)
+    launch = Launch(rail_length=1.0)
+    alone = [staging.fly_staged(*stacks[0], launch, drag_for)]
+    try:
+        staging.fly_staged(*stacks[1], launch, drag_for)
+    except ValueError as exc:
+        alone.append(str(exc))
+    together = fly_together([staging.fly_staged_steps(*stack, launch, drag_for) for stack in stacks])
+    assert alone[1] == "too fast for this drag model" and str(together[1]) == alone[1]
+    assert _flight_numbers(together[0]) == _flight_numbers(alone[0])

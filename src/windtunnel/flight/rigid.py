@@ -178,13 +178,18 @@ def _dp45(fn, t, s, h, k1):
 def drive(steps):
     """The value of ``steps``, a flight (or a part of one) written as steps: a generator that yields each
     Dormand–Prince step it takes as (RigidBody, t, state, h, k1) and is sent ``_dp45``'s (new state, its
-    derivative, error) for it. Taken here one by one; a sweep chunk's flights take theirs together
-    (rigid_lockstep.py), the same numbers."""
+    derivative, error) for it, or thrown what the step raised (where it asked for it, as if taken there). Taken
+    here one by one; a sweep chunk's flights take theirs together (rigid_lockstep.py), the same numbers."""
     try:
         step = next(steps)
         while True:
             body, t, s, h, k1 = step
-            step = steps.send(_dp45(body.free, t, s, h, k1))
+            try:
+                taken = _dp45(body.free, t, s, h, k1)
+            except Exception as exc:   # noqa: BLE001 — raised in the flight, where it took the step
+                step = steps.throw(exc)
+            else:
+                step = steps.send(taken)
     except StopIteration as done:
         return done.value
 

@@ -25,7 +25,7 @@ def fly_together(flights: list) -> list:
 
     def go_on(n: int, sent) -> None:
         try:
-            asked[n] = flights[n].send(sent)
+            asked[n] = flights[n].throw(sent) if isinstance(sent, Exception) else flights[n].send(sent)
         except StopIteration as done:
             out[n] = done.value
         except Exception as exc:   # noqa: BLE001 — the flight's own refusal, raised where its value is asked
@@ -43,28 +43,42 @@ def fly_together(flights: list) -> list:
 
 
 def dp45_rows(steps: list, columns: dict | None = None) -> list:
-    """``_dp45(body.free, t, s, h, k1)`` of each of ``steps`` [(body, t, s, h, k1)]: those in calm air together
-    (each body's ``last`` left as its own last evaluation leaves it); ``columns``: the ``FreeRows`` of the sets of
-    bodies met before, by the bodies' identities (filled here)."""
+    """``_dp45(body.free, t, s, h, k1)`` of each of ``steps`` [(body, t, s, h, k1)], or the exception it raises:
+    those in calm air together (each body's ``last`` left as its own last evaluation leaves it), unless a float
+    overflows, is divided by zero or comes out NaN there (Python's floats raise or go on their own way): then
+    each alone. ``columns``: the ``FreeRows`` of the sets of bodies met before, by their identities (filled)."""
     columns = {} if columns is None else columns
     out: list = [None] * len(steps)
     calm = [n for n, (body, *_) in enumerate(steps) if body.wind.speed == 0.0]
-    for n in sorted(set(range(len(steps))) - set(calm)):
-        body, t, s, h, k1 = steps[n]
-        out[n] = _dp45(body.free, t, s, h, k1)
+    alone = sorted(set(range(len(steps))) - set(calm))
     if calm:
-        bodies = [steps[n][0] for n in calm]
-        key = tuple(map(id, bodies))
-        free = columns.get(key)
-        if free is None:
-            free = columns[key] = FreeRows(bodies)
-        t, h = (np.array([steps[n][i] for n in calm]) for i in (1, 3))
-        s, k1 = (np.array([steps[n][i] for n in calm]).T for i in (2, 4))
-        new, k7, err = _dp45_columns(free, t, s, h, k1)
-        for n, body, seen, row, slope, e in zip(calm, bodies, free.last, new.T.tolist(), k7.T.tolist(), err):
-            body.last = seen
-            out[n] = (row, slope, e)
+        try:
+            with np.errstate(over="raise", divide="raise", invalid="raise", under="ignore"):
+                _together(steps, calm, columns, out)
+        except Exception:   # noqa: BLE001 — each alone, as drive takes it (its own exception, if it has one)
+            alone = range(len(steps))
+    for n in alone:
+        body, t, s, h, k1 = steps[n]
+        try:
+            out[n] = _dp45(body.free, t, s, h, k1)
+        except Exception as exc:   # noqa: BLE001 — thrown into its flight where it took the step
+            out[n] = exc
     return out
+
+
+def _together(steps: list, calm: list, columns: dict, out: list) -> None:
+    """``dp45_rows``' steps ``calm`` worked out as columns, into ``out``."""
+    bodies = [steps[n][0] for n in calm]
+    key = tuple(map(id, bodies))
+    free = columns.get(key)
+    if free is None:
+        free = columns[key] = FreeRows(bodies)
+    t, h = (np.array([steps[n][i] for n in calm]) for i in (1, 3))
+    s, k1 = (np.array([steps[n][i] for n in calm]).T for i in (2, 4))
+    new, k7, err = _dp45_columns(free, t, s, h, k1)
+    for n, body, seen, row, slope, e in zip(calm, bodies, free.last, new.T.tolist(), k7.T.tolist(), err):
+        body.last = seen
+        out[n] = (row, slope, e)
 
 
 def _dp45_columns(fn, t, s, h, k1):
