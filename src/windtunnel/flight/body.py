@@ -28,7 +28,7 @@ import numpy as np
 from .. import mass as mass_mod
 from ..aero.alpha import alpha_model
 from ..aero.barrowman import barrowman
-from ..aero.lateral import lateral_area
+from ..aero.lateral import lateral_area, plates_only
 from .drag import MAX_MACH, axial_factor
 from ..model import Rocket
 from .atmosphere import G0
@@ -200,9 +200,9 @@ def _sums(components) -> tuple[float, float, float]:
 
 
 def _tables(rocket: Rocket, mach: float) -> NormalForce:
-    # the lateral area's roll is ``alpha_model``'s own search (and its outline the one fin set's shadow): the one
-    # kept on the rocket (an assessment's, a sweep chunk's) is found, not searched again
-    model = alpha_model(rocket, mach, lateral=lateral_area(rocket) if rocket.mesh is None else None)
+    # a plate-finned rocket's lateral area has ``alpha_model``'s own roll search (and its outline is the one fin
+    # set's shadow): the one kept on the rocket (an assessment's, a sweep chunk's) is found, not searched again
+    model = alpha_model(rocket, mach, lateral=lateral_area(rocket) if plates_only(rocket) else None)
     alpha = np.linspace(0.0, math.pi, ALPHA_POINTS)
     alpha[0], alpha[-1] = 1e-7, math.pi - 1e-7          # the 0/0 limits of CN/sin α
     s = np.sin(alpha)
