@@ -19,6 +19,8 @@ from .collector import paused
 # operation over all of them), cheaper per variant the more there are; at about 1 ms each, a second per task.
 # Flown (--fly) each variant takes tens of ms: a chunk as small as the progress bar asks.
 CHUNK, FLOWN_CHUNK = 1000, 250
+# A staged design's flights stepped together at most (each holds its samples as it flies, ~150 kB)
+STAGED_TOGETHER = 250
 
 
 @dataclass(frozen=True)
@@ -44,8 +46,10 @@ def chunk_rows(datas: list[dict], file: str, options: SweepOptions) -> list[dict
     inputs/variant_reader.py); what the chunk's variants can work out together as arrays (their fins' planform
     numbers and planforms, lateral areas, and the flights the checks need: model.keep_planform_numbers,
     flight/drag_chunk.py, aero/lateral_chunk.py, flight/lockstep.py; Barrowman's CP at rail exit, max Mach and
-    max q, the CG at the last two, their envelopes: flight/max_mach.keep_ahead, envelope_chunk.py) kept where
-    the per-variant code finds it; then each assessed as ``variant_row`` assesses it alone."""
+    max q, the CG at the last two, their envelopes: flight/max_mach.keep_ahead, envelope_chunk.py; a staged
+    design's upper configurations and spent stages too, and its staged flights stepped together:
+    flight/rigid_lockstep.py) kept where the per-variant code finds it; then each assessed as ``variant_row``
+    assesses it alone."""
     from .. import envelope_chunk
     from ..aero import lateral_chunk
     from ..checks import FLIGHT_STEP
@@ -70,8 +74,10 @@ def chunk_rows(datas: list[dict], file: str, options: SweepOptions) -> list[dict
     keep_ahead([(b.rocket, b.options.rail_length, b.vehicle) for b in built if b.vehicle is not None])
     envelope_chunk.fill([(b.rocket, b.vehicle, b.options) for b in built if b.error is None])
     staged = [b for b in built if isinstance(b.stack, tuple) and b.vehicle is not None]   # as _row flies them
-    for b, flown in zip(staged, fly_together([staged_steps(b.stack, b.options) for b in staged])):
-        b.flown = flown
+    for k in range(0, len(staged), STAGED_TOGETHER):
+        group = staged[k:k + STAGED_TOGETHER]
+        for b, flown in zip(group, fly_together([staged_steps(b.stack, b.options) for b in group])):
+            b.flown = flown
     return [_row(b, file) for b in built]
 
 
