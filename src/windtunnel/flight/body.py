@@ -28,6 +28,7 @@ import numpy as np
 from .. import mass as mass_mod
 from ..aero.alpha import alpha_model
 from ..aero.barrowman import barrowman
+from ..aero.lateral import lateral_area, plates_only
 from .drag import MAX_MACH, axial_factor
 from ..model import Rocket
 from .atmosphere import G0
@@ -85,6 +86,12 @@ def _rows(atmosphere, start: int, top: float) -> list:
 
 
 @functools.lru_cache(maxsize=8)
+def _first_rows_array(atmosphere) -> np.ndarray:
+    """``_first_rows`` as one (rows, 3) array (``FreeRows``' look-ups of many heights at once)."""
+    return np.array(_first_rows(atmosphere))
+
+
+@functools.lru_cache(maxsize=8)
 def _first_rows(atmosphere) -> tuple:
     """The rows to ``FIRST_TOP`` of an atmosphere (a value), worked out as every table's first: the flights of a
     sweep or a dispersion share them."""
@@ -97,8 +104,10 @@ class AirTable:
     def __init__(self, atmosphere):
         self.atmosphere = atmosphere
         try:
-            self.rows: list = list(_first_rows(atmosphere))
+            self.first = _first_rows(atmosphere)   # the rows every table of this air starts with (shared)
+            self.rows: list = list(self.first)
         except TypeError:   # an atmosphere that cannot be hashed: its own
+            self.first = None
             self.rows = _rows(atmosphere, 0, FIRST_TOP)
 
     def _extend(self, top: float) -> None:
@@ -191,7 +200,9 @@ def _sums(components) -> tuple[float, float, float]:
 
 
 def _tables(rocket: Rocket, mach: float) -> NormalForce:
-    model = alpha_model(rocket, mach)
+    # a plate-finned rocket's lateral area has ``alpha_model``'s own roll search (and its outline is the one fin
+    # set's shadow): the one kept on the rocket (an assessment's, a sweep chunk's) is found, not searched again
+    model = alpha_model(rocket, mach, lateral=lateral_area(rocket) if plates_only(rocket) else None)
     alpha = np.linspace(0.0, math.pi, ALPHA_POINTS)
     alpha[0], alpha[-1] = 1e-7, math.pi - 1e-7          # the 0/0 limits of CN/sin α
     s = np.sin(alpha)
@@ -201,7 +212,7 @@ def _tables(rocket: Rocket, mach: float) -> NormalForce:
         for t in terms:
             term_cn = t.cn(alpha)
             cn, moment = cn + term_cn, moment + term_cn * t.cp(alpha)
-        return (cn / s).tolist(), (moment / s).tolist()
+        return cn / s, moment / s
 
     lifting = [t for t in model.terms if t.term in LIFTING]
     comps = model.barrowman.components
@@ -217,10 +228,12 @@ def _tables(rocket: Rocket, mach: float) -> NormalForce:
             ratio.append(ratio[-1])
             continue
         ratio.append(sum(c.cn_alpha for c in at_mach if c.kind in LIFTING_KINDS) / base if base > 0 else 1.0)
-    body_table, lift_table = table([t for t in model.terms if t not in lifting]), table(lifting)
-    columns = [body_table[0], lift_table[0], body_table[1], lift_table[1]]
-    steps = [[b - a for a, b in zip(column, column[1:])] for column in columns]
+    (body_cn, body_mom), (lift_cn, lift_mom) = table([t for t in model.terms if t not in lifting]), table(lifting)
+    arrays = (body_cn, lift_cn, body_mom, lift_mom)
+    columns = [a.tolist() for a in arrays]
+    steps = [np.diff(a).tolist() for a in arrays]   # row i + 1 − row i, as a float subtraction each
     rows = tuple(zip(columns[0], steps[0], columns[1], steps[1], columns[2], steps[2], columns[3], steps[3]))
+    body_table, lift_table = (columns[0], columns[2]), (columns[1], columns[3])
     return NormalForce(step=math.pi / (ALPHA_POINTS - 1), body=body_table, lifting=lift_table, ratio=tuple(ratio),
                        sums_body=_sums(c for c in comps if c.kind not in LIFTING_KINDS), sums_lifting=_sums(lift_comps),
                        rows=rows)
@@ -268,6 +281,7 @@ class RigidBody:
         self.thrust_and_mass = thrust_and_mass(v)   # (v.thrust(t), v.mass(t))
         self._burnt = None
         self._burnt = self.mass_properties(v.burn_time)
+        self.drag = drag_table(v)   # the C_D cells ``free`` fills (and ``FreeRows`` with it)
         self.free = self._make_free()
 
     def mass_properties(self, t: float) -> tuple[float, float, float]:
@@ -299,7 +313,7 @@ class RigidBody:
         the same operations as ``AirTable.__call__`` and ``DragTable.__call__``)."""
         v, wind, air, body = self.v, self.wind, self.air, self
         thrust_mass, area, length, burn = self.thrust_and_mass, v.area, v.length, v.burn_time
-        drag = drag_table(v)
+        drag = self.drag
         cells, drag_cell, mach_step, re_step = drag.cells, drag.cell, drag.MACH_STEP, drag.LOG_RE_STEP
         rows, air_top, air_bottom, air_step = air.rows, AIR_TOP - AIR_STEP, AIR_BOTTOM, AIR_STEP
         nf = self.normal
@@ -451,3 +465,203 @@ class RigidBody:
                 k = -0.5 * rho * speed * drag_area / m          # memo eq. 25 against the airspeed
             return [s[3], s[4], s[5], k * rx, k * ry, k * rz - G0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
         return descent
+
+
+_NEXT, _AFTER = [1, 2, 0], [2, 0, 1]   # a × b = a[_NEXT] b[_AFTER] − a[_AFTER] b[_NEXT], component by component
+
+
+class FreeRows:
+    """``RigidBody.free`` of many bodies at once, in calm air (flight/rigid_lockstep.py: a sweep chunk's rigid
+    flights stepped together): column n of the states is body n's, and every operation of ``free`` is done on the
+    columns elementwise, in its order (float arithmetic and square roots round alike in numpy; three components
+    at once where ``free`` writes the same expression for each); what looks a value up (the CN table's row, the
+    drag cell, the air above the rows every table starts with), the motor's thrust and mass while it burns, acos,
+    log10 and the axial factor (numpy's own acos, log10 and powers differ from libm's in the last bit) are each
+    body's own plain-float calls. So each column is its body's ``free`` to the bit."""
+
+    def __init__(self, bodies: list):
+        self.bodies = bodies
+        for b in bodies:
+            if not b.wind.speed == 0.0:
+                raise ValueError("FreeRows covers bodies in calm air")
+        (self.burn, self.m_s, self.x_s, self.m_burnt, self.cg_burnt, self.i_burnt, self.area, self.length, b0, b1, b2,
+         f0, f1, f2) = np.array([_constants(b) for b in bodies]).T
+        self.sums = (b0, b1, b2, f0, f1, f2)
+        self.ratio = np.array([b.normal.ratio for b in bodies])   # (bodies, Mach grid)
+        self.at = np.arange(len(bodies))
+        self.cn_rows = [b.normal.rows for b in bodies]
+        self.motors = [(b.thrust_and_mass, b.m_s, b.x_s, b.x_m, b.i_s, b.k2_m, b.mdot_per_newton, b.x_nozzle)
+                       for b in bodies]
+        self.curves = _curves(bodies)
+        self.motor_columns = np.array([(b.v.launch_mass, b.v.propellant, b.v.impulse, b.m_s, b.x_s, b.x_m, b.i_s,
+                                        b.k2_m, b.mdot_per_newton, b.x_nozzle) for b in bodies]).T
+        self.drag = [b.drag for b in bodies]
+        first = bodies[0].air.first   # air tables that all start with the same rows: looked up in them at once
+        self.air_rows = _first_rows_array(bodies[0].air.atmosphere) if first is not None and all(
+            b.air.first is first for b in bodies) else None
+        self.last = None   # each body's (α, airspeed, speed of sound) of the latest call
+
+    def __call__(self, t: np.ndarray, s: np.ndarray, last: bool = True) -> np.ndarray:
+        """ds/dt (12, bodies) of states ``s`` (12, bodies) at times ``t`` (bodies); ``last``: keep each body's
+        (α, airspeed, speed of sound) in ``self.last`` (as ``free`` keeps them in ``RigidBody.last``)."""
+        z, vel, u, w = s[2], s[3:6], s[6:9], s[9:12]
+        m, cg, inertia = self.m_burnt.copy(), self.cg_burnt.copy(), self.i_burnt.copy()
+        burning = t < self.burn
+        thrust, jet = self._burning(t, burning, m, cg, inertia)
+        square = vel * vel
+        speed = np.sqrt(square[0] + square[1] + square[2])
+        rho, a, nu = self._air(z)
+        moving = speed > 1e-9
+        v = np.where(moving, speed, 1.0)   # (at rest: no aerodynamic force, worked out on a stand-in speed)
+        half_rho_v = 0.5 * rho * v
+        qa = half_rho_v * v * self.area
+        dot = vel * u
+        cos_a = np.minimum(np.maximum((dot[0] + dot[1] + dot[2]) / v, -1.0), 1.0)
+        alphas = list(map(math.acos, cos_a.tolist()))
+        k = np.array(alphas) / (math.pi / (ALPHA_POINTS - 1))
+        i = np.minimum(k.astype(np.int64), ALPHA_POINTS - 2)
+        w_alpha = k - i
+        mach = v / a
+        xm = np.minimum(mach * mach / MACH_GRID_M2[1], (len(MACH_GRID_M2) - 1) * 1.0)
+        j = np.minimum(xm.astype(np.int64), len(MACH_GRID_M2) - 2)
+        r0 = self.ratio[self.at, j]
+        r = r0 + (xm - j) * (self.ratio[self.at, j + 1] - r0)
+        cn_b, d_cn_b, cn_f, d_cn_f, mom_b, d_mom_b, mom_f, d_mom_f = np.array(
+            list(map(tuple.__getitem__, self.cn_rows, i.tolist()))).T
+        cn_s = cn_b + w_alpha * d_cn_b + r * (cn_f + w_alpha * d_cn_f)
+        mom_s = mom_b + w_alpha * d_mom_b + r * (mom_f + w_alpha * d_mom_f)
+        cd = self._cd(mach, v * self.length / nu, moving)
+        axial = -qa * cd * np.array(list(map(axial_factor, alphas)))
+        along = v * cos_a
+        kn = -qa * cn_s / v
+        force = axial * u + kn * (vel - along * u)   # free's fx, fy, fz
+        km = qa * (mom_s - cn_s * cg) / v
+        moment = km * (u[_NEXT] * vel[_AFTER] - u[_AFTER] * vel[_NEXT])
+        b0, b1, b2, f0, f1, f2 = self.sums
+        c2 = half_rho_v * self.area * (b2 + r * f2 - 2 * cg * (b1 + r * f1) + cg * cg * (b0 + r * f0))
+        if not moving.all():
+            force, moment, c2 = (np.where(moving, q, 0.0) for q in (force, moment, c2))
+        if burning.any():
+            c2 = np.where(burning, c2 + jet, c2)
+            force = np.where(burning, force + thrust * u, force)
+        if last:
+            self.last = [(al, sp, an) if go else (0.0, 0.0, an)
+                         for al, sp, an, go in zip(alphas, speed.tolist(), a.tolist(), moving.tolist())]
+        out = np.empty_like(s)
+        out[0:3] = vel
+        out[3:6] = force / m
+        out[5] -= G0
+        out[6:9] = w[_NEXT] * u[_AFTER] - w[_AFTER] * u[_NEXT]
+        out[9:12] = (moment - c2 * w) / inertia
+        return out
+
+    def _burning(self, t: np.ndarray, burning: np.ndarray, m, cg, inertia) -> tuple:
+        """(thrust, jet damping) of each body, the mass, CG and inertia (in place) of those still burning:
+        ``mass_properties(t)`` and ṁ (x_nozzle − x_cg)², body by body as ``free`` works them out."""
+        thrust, jet = np.zeros_like(t), np.zeros_like(t)
+        if burning.any():
+            for curve, members in self.curves:
+                rows = np.flatnonzero(burning[members])
+                if not len(rows):
+                    continue
+                at = members[rows]
+                if curve is not None:
+                    thrust[at], m[at], cg[at], inertia[at], jet[at] = self._on_curve(curve, t[at], at, rows)
+                else:
+                    times, motors = t.tolist(), self.motors
+                    thrust[at], m[at], cg[at], inertia[at], jet[at] = np.array([_burning(*motors[n], times[n])
+                                                                                 for n in at.tolist()]).T
+        return thrust, jet
+
+    def _on_curve(self, curve: tuple, t: np.ndarray, at: np.ndarray, rows: np.ndarray) -> tuple:
+        """``_burning`` of the bodies ``at`` (their motors burning at ``t``; ``rows``: theirs in the curve's mass
+        tables) on one thrust ``curve``:
+        ``motor_curve.thrust_and_mass``'s operations on columns (a mass table's ``interp`` on a knot, between
+        knots, before the first), its powers (libm's) body by body; a body whose mass comes out NaN (numpy's
+        ``interp`` retries it) as ``_burning`` works it out alone."""
+        times, thrusts, cumulative, tables = curve
+        launch, propellant, impulse, m_s, x_s, x_m, i_s, k2_m, mdot, x_nozzle = self.motor_columns[:, at]
+        i = np.searchsorted(times, t, side="right") - 1   # bisect_right's; i < last: t is before burnout
+        before = i < 0
+        k = np.maximum(i, 0)
+        t0, f0 = times[k], thrusts[k]
+        f = np.where(before, 0.0, f0 + (thrusts[k + 1] - f0) * (t - t0) / (times[k + 1] - t0))
+        if tables is None:
+            burned = cumulative[k] + 0.5 * (thrusts[k] + f) * (t - times[k])
+            m = np.where(before | (impulse <= 0), launch, launch - propellant * burned / impulse)
+        else:
+            table = tables[rows]
+            y0 = table[np.arange(len(rows)), k]
+            m = (table[np.arange(len(rows)), k + 1] - y0) / (times[k + 1] - t0) * (t - t0) + y0
+            m = np.where(before, table[:, 0], np.where(t == t0, y0, m))
+            if np.isnan(m).any():
+                motors = self.motors
+                return np.array([_burning(*motors[n], tn) for n, tn in zip(at.tolist(), t.tolist())]).T
+        mm = m - m_s
+        cg = (m_s * x_s + mm * x_m) / m
+
+        def squared(x):
+            return np.array([d ** 2 for d in x.tolist()])
+        inertia = i_s + m_s * squared(x_s - cg) + mm * k2_m + mm * squared(x_m - cg)
+        return f, m, cg, inertia, mdot * f * squared(x_nozzle - cg)
+
+    def _cd(self, mach: np.ndarray, reynolds: np.ndarray, moving: np.ndarray) -> np.ndarray:
+        """Each moving body's C_D(M, Re) from its drag table, as ``free`` reads it (the rest: 0)."""
+        xd = mach / DragTable.MACH_STEP
+        yd = np.array(list(map(math.log10, np.where(reynolds > 1.0, reynolds, 1.0).tolist()))) / DragTable.LOG_RE_STEP
+        id_, jd = xd.astype(np.int64), yd.astype(np.int64)
+        wxd, wyd = xd - id_, yd - jd
+        c00, c_x, c_y, c_xy = np.array([(d.cells.get(key) or d.cell(*key)) if go else (0.0,) * 4
+                                        for d, key, go in zip(self.drag, zip(id_.tolist(), jd.tolist()),
+                                                              moving.tolist())]).T
+        return c00 + wxd * c_x + wyd * (c_y + wxd * c_xy)
+
+    def _air(self, z: np.ndarray) -> tuple:
+        """Each body's ``air(z)``: in the rows its table starts with, looked up together (the same operations as
+        ``AirTable.__call__``), else (above them) body by body."""
+        rows = self.air_rows
+        if rows is not None:
+            xa = (np.maximum(z, AIR_BOTTOM) - AIR_BOTTOM) / AIR_STEP
+            ia = xa.astype(np.int64)
+            if (z < AIR_TOP - AIR_STEP).all() and (ia + 1 < len(rows)).all():
+                wa = xa - ia
+                r0, r1 = rows[ia].T, rows[ia + 1].T
+                return r0 + wa * (r1 - r0)
+        return np.array([b.air(zn) for b, zn in zip(self.bodies, z.tolist())]).T
+
+
+def _curves(bodies: list) -> list:
+    """[(thrust curve, the bodies on it)]: the bodies (indices) whose motors are on one thrust curve (times, thrusts,
+    cumulative impulse as arrays; and each one's mass table, (bodies, times), or None) (``FreeRows._on_curve``),
+    and (None, those whose mass table is not as long as the curve)."""
+    groups: dict = {}
+    for n, b in enumerate(bodies):
+        v = b.v
+        table = v.mass_table
+        key = (tuple(v.times), tuple(v.thrusts), tuple(v.cumulative), table is not None) \
+            if table is None or len(table) == len(v.times) else None
+        groups.setdefault(key, []).append(n)
+    out = []
+    for key, members in groups.items():
+        curve = None
+        if key is not None:
+            tables = np.array([bodies[n].v.mass_table for n in members]) if key[3] else None
+            curve = (np.array(key[0]), np.array(key[1]), np.array(key[2]), tables)
+        out.append((curve, np.array(members)))
+    return out
+
+
+def _burning(thrust_and_mass, m_s, x_s, x_m, i_s, k2_m, mdot_per_newton, x_nozzle, t: float) -> tuple:
+    """(thrust, mass, CG, inertia, jet damping) of a body whose motor burns at ``t``, as ``free`` works them out."""
+    f, m = thrust_and_mass(t)
+    mm = m - m_s
+    cg = (m_s * x_s + mm * x_m) / m
+    return (f, m, cg, (i_s + m_s * (x_s - cg) ** 2 + mm * k2_m + mm * (x_m - cg) ** 2),
+            mdot_per_newton * f * (x_nozzle - cg) ** 2)
+
+
+def _constants(body: RigidBody) -> tuple:
+    """``FreeRows``' columns of one body: what ``free`` takes of it as constants."""
+    nf = body.normal
+    return (body.v.burn_time, body.m_s, body.x_s, *body._burnt, body.v.area, body.v.length, *nf.sums_body,
+            *nf.sums_lifting)

@@ -1,0 +1,190 @@
+"""A sweep chunk of a staged design reads each variant's stack, upper configurations and spent stages once, with its
+rocket (the stack is the variant's rocket, stage k's configuration the stack's), works the chunk's planforms and
+lateral areas out over them all, and shares what is kept: each row is still what the variant assessed alone gives,
+read afresh the old way (``from_dict`` for the whole and for each upper configuration, ``stack_of`` for the staged
+flight), to 1e-12."""
+import math
+import tomllib
+
+from conftest import EXAMPLES
+
+from windtunnel.inputs import design, design_stages
+from windtunnel.studies import sweep, vary
+from windtunnel.studies.assess import Conditions, assess, vehicle_for, with_own_launch, with_upper_stages
+from windtunnel.studies.rows import analysis_row, failure
+
+TWO_STAGE = EXAMPLES / "two_stage.toml"
+
+
+def _alone(data: dict, file: str) -> dict:
+    """The variant's row as the sweep made it before it shared its readings: everything read afresh."""
+    base = TWO_STAGE.parent
+    try:
+        options = with_own_launch(Conditions(), design.launch_table(data, file))
+        rocket = design.from_dict(data, file, base=base)
+    except Exception as exc:   # noqa: BLE001 — the sweep's row of a variant that fails
+        return {"error": failure(exc)}
+    vehicle = vehicle_for(rocket, options)
+    stack = design_stages.stack_of(data, file, base) if vehicle is not None else None
+    n = len(data["stage"])
+    result = with_upper_stages(assess(rocket, options, vehicle, stack), n,
+                               lambda k: design.from_dict(data, file, base=base, stage=k), options)
+    return analysis_row(result)
+
+
+def _same(a, b) -> bool:
+    if isinstance(a, float) and isinstance(b, float):
+        return a == b or (math.isnan(a) and math.isnan(b)) or abs(a - b) <= 1e-12 * max(abs(a), abs(b))
+    return a == b
+
+
+def test_a_staged_chunks_rows_are_each_variants_read_afresh():
+    file = str(TWO_STAGE)
+    data = tomllib.loads(TWO_STAGE.read_text())
+    span, count = [vary.parse_path("stage[0].fins[0].span")], [vary.parse_path("stage[1].fins[0].count")]
+    datas = [vary.apply(data, span, [f"{s} mm"]) for s in range(26, 58, 4)]   # eight alike: the chunk's groups
+    tube = {"count": 6, "length": 40, "diameter": 12, "thickness": 0.5, "position": 230, "material": "cardboard"}
+    sustainer = {**data["stage"][0], "tube_fins": [tube]}
+    datas += [vary.apply(data, count, [4]),                                    # a booster of four fins
+              {**data, "stage": [sustainer, data["stage"][1]]},               # a sustainer with tube fins
+              vary.apply(data, [vary.parse_path("stage[1].motor.designation")], ["Z99-9"]),   # fails: no motor
+              vary.apply(data, span, ["-5 mm"])]                                              # fails: a span < 0
+    rows = sweep.chunk_rows(datas, file, sweep.SweepOptions())
+    assert [("error" in row) for row in rows] == [False] * 10 + [True, True]
+    for row, variant in zip(rows, datas):
+        alone = _alone(variant, file)
+        assert row.keys() == alone.keys()
+        assert all(_same(row[k], alone[k]) for k in row), [(k, row[k], alone[k]) for k in row
+                                                            if not _same(row[k], alone[k])]
+
+
+def test_the_stack_read_with_the_rocket_is_what_from_dict_and_stack_of_read():
+    """``rocket_and_stack``: the rocket ``from_dict`` reads, the pieces ``stack_of`` reads (equal values), its
+    upper configurations ``from_dict(..., stage=k)``'s, and a design's first error as ``from_dict`` raises it."""
+    file = str(TWO_STAGE)
+    data = tomllib.loads(TWO_STAGE.read_text())
+    rocket, (phases, parts, events) = design_stages.rocket_and_stack(data, file, TWO_STAGE.parent)
+    assert rocket is phases[0] and rocket == design.from_dict(data, file, base=TWO_STAGE.parent)
+    assert (phases, parts, events) == tuple(design_stages.stack_of(data, file, TWO_STAGE.parent))
+    assert phases[1] == design.from_dict(data, file, base=TWO_STAGE.parent, stage=1)
+    for bad in ({**data, "colour": "red"}, vary.apply(data, [vary.parse_path("stage[0].fins[0].span")], ["-5 mm"])):
+        try:
+            design.from_dict(bad, file, base=TWO_STAGE.parent)
+        except Exception as exc:   # noqa: BLE001
+            expected = failure(exc)
+        try:
+            design_stages.rocket_and_stack(bad, file, TWO_STAGE.parent)
+        except Exception as exc:   # noqa: BLE001
+            assert failure(exc) == expected
+        else:
+            raise AssertionError("read without its error")
+
+
+def _flight_numbers(staged) -> list:
+    """Every number of a staged flight's phases, upper-stage flight and spent stages' flights."""
+    flights = [staged.flight, *(f for _, f, _ in staged.dropped)]
+    tracks = [p.track for p in staged.phases]
+    return [staged.summary(), [(f.t.tolist(), f.z.tolist(), f.alpha.tolist(), f.mach.tolist()) for f in flights],
+            [(tr.t.tolist(), tr.z.tolist(), tr.vz.tolist()) for tr in tracks], [p.alpha_max for p in staged.phases]]
+
+
+def test_staged_flights_stepped_together_are_each_one_flown_alone_to_the_bit():
+    """``rigid_lockstep.fly_together``: flights of other fin counts, one in a wind (its steps taken alone), and one
+    that is refused, each as ``staging.fly_staged`` flies it by itself."""
+    import dataclasses
+
+    from windtunnel.flight import drag, staging
+    from windtunnel.flight.rigid_lockstep import fly_together
+    from windtunnel.flight.trajectory import Launch
+    from windtunnel.flight.wind import Wind
+
+    file = str(TWO_STAGE)
+    data = tomllib.loads(TWO_STAGE.read_text())
+    span, count = [vary.parse_path("stage[0].fins[0].span")], [vary.parse_path("stage[0].fins[0].count")]
+    datas = [vary.apply(data, span, ["30 mm"]), vary.apply(data, span, ["55 mm"]), vary.apply(data, count, [4]),
+             data]
+
+    def jobs():
+        out = []
+        for d in datas:
+            phases, parts, events = design_stages.stack_of(d, file, TWO_STAGE.parent)
+            out.append((phases, parts, events, Launch(rail_length=1.0)))
+        phases, parts, events, launch = out[1]
+        out[1] = (phases, parts, events, dataclasses.replace(launch, wind=Wind(speed=4.0)))
+        phases, parts, events, launch = out[2]
+        out[2] = ([dataclasses.replace(phases[0], motor=None), *phases[1:]], parts, events, launch)   # refused
+        return out
+    alone = []
+    for phases, parts, events, launch in jobs():
+        try:
+            alone.append(_flight_numbers(staging.fly_staged(phases, parts, events, launch, drag.build)))
+        except ValueError as exc:
+            alone.append(str(exc))
+    together = fly_together([staging.fly_staged_steps(p, d, e, launch, drag.build) for p, d, e, launch in jobs()])
+    assert isinstance(together[2], ValueError) and str(together[2]) == alone[2]
+    for n in (0, 1, 3):
+        assert _flight_numbers(together[n]) == alone[n]
+
+
+def test_free_rows_are_each_bodys_free_to_the_bit():
+    """``body.FreeRows``: bodies of motors with and without a mass table, burning, before their ignition (an upper
+    stage's clock), coasting and at rest, each column its body's ``free`` (and its α and airspeed kept)."""
+    import numpy as np
+
+    from windtunnel.flight.body import FreeRows, RigidBody
+    from windtunnel.flight.vehicle import vehicle_of
+    from windtunnel.flight.wind import CALM
+
+    alpha = EXAMPLES / "alpha.toml"
+    data = tomllib.loads(alpha.read_text())
+    motor = [vary.parse_path("motor.designation")]
+    rockets = [design.from_dict(vary.apply(data, motor, [m]), str(alpha), alpha.parent)
+               for m in ("B6-4", "B6-4", "D12-5", "C6-5")]
+    rockets.append(design.from_dict(tomllib.loads(TWO_STAGE.read_text()), str(TWO_STAGE), TWO_STAGE.parent))
+    bodies = [RigidBody(r, vehicle_of(r), CALM) for r in rockets]
+    t = np.array([0.4, 5.0, -0.3, 0.9, 0.2])
+    s = np.array([[0.0, 0.1, 30.0, 1.0, 0.5, 40.0, 0.05, 0.0, 0.998749, 0.2, -0.1, 0.0],
+                  [3.0, 1.0, 150.0, 2.0, -1.0, 20.0, 0.0, 0.1, 0.994987, 0.0, 0.3, 0.0],
+                  [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0],
+                  [1.0, 0.0, 60.0, 5.0, 3.0, 70.0, 0.1, 0.05, 0.993730, 0.1, 0.1, 0.0],
+                  [0.5, 0.5, 20.0, 0.0, 0.0, 35.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0]]).T
+    rows = FreeRows(bodies)
+    columns = rows(t, s).T.tolist()
+    for n, body in enumerate(bodies):
+        assert columns[n] == body.free(float(t[n]), s[:, n].tolist())
+        assert rows.last[n] == body.last
+
+
+def test_a_step_that_raises_is_raised_in_its_own_flight_alone():
+    """A drag model that raises past Mach 0.2 (as a nose of unknown wave drag raises past Mach 0.8): the flights
+    stepped together give that flight its own error, raised where it took the step, and the others theirs."""
+    from dataclasses import dataclass
+
+    from windtunnel.flight import drag, staging
+    from windtunnel.flight.rigid_lockstep import fly_together
+    from windtunnel.flight.trajectory import Launch
+
+    @dataclass(frozen=True)
+    class Failing(drag.ConstantDrag):
+        def cd(self, mach, reynolds):
+            if mach > 0.2:
+                raise ValueError("too fast for this drag model")
+            return self.value
+
+    file = str(TWO_STAGE)
+    data = tomllib.loads(TWO_STAGE.read_text())
+    span = [vary.parse_path("stage[0].fins[0].span")]
+    stacks = [design_stages.stack_of(vary.apply(data, span, [f"{s} mm"]), file, TWO_STAGE.parent) for s in (30, 40)]
+    failing = stacks[1][0][0]
+
+    def drag_for(rocket):
+        return Failing(0.5, rocket.reference_area) if rocket is failing else drag.build(rocket)
+    launch = Launch(rail_length=1.0)
+    alone = [staging.fly_staged(*stacks[0], launch, drag_for)]
+    try:
+        staging.fly_staged(*stacks[1], launch, drag_for)
+    except ValueError as exc:
+        alone.append(str(exc))
+    together = fly_together([staging.fly_staged_steps(*stack, launch, drag_for) for stack in stacks])
+    assert alone[1] == "too fast for this drag model" and str(together[1]) == alone[1]
+    assert _flight_numbers(together[0]) == _flight_numbers(alone[0])
