@@ -120,12 +120,12 @@ def flights(rockets, chunk) -> None:
           f"in lock-step, {one / len(chosen) * 1e3:6.3f} ms one by one ({one / lock:4.1f}× faster)")
 
 
-# Every bundled example, a 1,000-variant sweep of one of its fins' fields (a staged design's 40: each variant's
-# assessment flies it staged, as analyze does, ~50 ms)
+# Every bundled example, a 1,000-variant sweep of one of its fins' fields
 EXAMPLE_SWEEPS = [("alpha", "fins[0].span=30 mm:60 mm:1000"), ("big_vonkarman", "fins[0].span=60 mm:140 mm:1000"),
                   ("four_fin_cone", "fins[0].span=20 mm:50 mm:1000"), ("freeform", "fins[0].thickness=1 mm:5 mm:1000"),
                   ("supersonic", "fins[0].span=40 mm:80 mm:1000"), ("unstable", "fins[0].span=10 mm:70 mm:1000"),
-                  ("two_stage", "stage[0].fins[0].span=20 mm:60 mm:40")]
+                  ("two_stage", "stage[0].fins[0].span=20 mm:60 mm:1000")]
+ALONE = {"two_stage": 40}   # one by one, every 25th variant only: each is flown staged, as analyze does (~40 ms)
 
 
 def bundled() -> None:
@@ -163,8 +163,9 @@ def bundled() -> None:
             return with_upper_stages(assess(rocket, stack=stack), stages,
                                      lambda k: design.from_dict(varied, str(path), path.parent, stage=k))
         values = [f"{float(x.split()[0]) * (1 + 1e-6)} mm" for x in v.values]   # others, not seen
+        values = values[::n // ALONE.get(name, n)]
         base = clocks(lambda: [alone(x) for x in values])[0]
-        print(f"{name:<14} sweep {cpu / n * 1e3:6.3f} ms CPU/variant, one by one {base / n * 1e3:6.3f} ms "
+        print(f"{name:<14} sweep {cpu / n * 1e3:6.3f} ms CPU/variant, one by one {base / len(values) * 1e3:6.3f} ms "
               f"(building included)   {n} variants of {spec.split('=')[0]}")
 
 
