@@ -14,7 +14,7 @@ import tomllib
 import numpy as np
 import pytest
 
-from windtunnel import geometry
+from windtunnel import geometry, mass
 from windtunnel.flight import drag, drag_chunk
 from windtunnel.flight.vehicle import vehicle_of
 from windtunnel.inputs import design
@@ -30,6 +30,7 @@ def forget() -> None:
     """Nothing kept: neither a chunk's results nor the by-value caches."""
     geometry.PLANFORMS_AHEAD.keep({})
     drag.LE_SWEEPS_AHEAD.keep({})
+    geometry.MOMENTS_AHEAD.keep({})
     geometry._planform_of.cache_clear()
     drag._le_sweep_cos2.cache_clear()
 
@@ -52,12 +53,14 @@ def assert_as_alone(chunk: list, alone: list) -> int:
     drag_chunk.fill(chunk)
     held = sum(geometry.PLANFORMS_AHEAD.get(f.planform) is not None for r in chunk if r is not None
                for f in drag_chunk._fin_sets(r))
-    together = [None if r is None else (drag.build(r), vehicle_of(r)) for r in chunk]
+    together = [None if r is None else (drag.build(r), vehicle_of(r), mass.launch_and_burnout(r)) for r in chunk]
     for found, twin in zip(together, alone):
         if twin is not None:
             forget()
             model, vehicle = drag.build(twin), vehicle_of(twin)
             assert same(found[0], model)
+            assert same(tuple(found[2][:2]), tuple(mass.launch_and_burnout(twin)[:2]))
+            assert [p.inertia for p in found[2][2]] == [p.inertia for p in mass.structure_parts(twin)]
             assert same((found[1].launch_mass, found[1].length, found[1].area),
                         (vehicle.launch_mass, vehicle.length, vehicle.area))
             for mach in (0.1, 0.5, 0.95, 1.5):
@@ -155,6 +158,22 @@ def test_polygon_moments_of_few_corners_in_plain_floats_are_numpy_s():
     flat = np.array([[0.0, 0.0], [1.0, 0.0], [2.0, 0.0]])
     with np.errstate(all="ignore"):
         assert np.isnan(geometry.polygon_moments(flat)[1])
+
+
+def test_polygon_moments_rows_are_polygon_moments():
+    """Random polygons of 3 to 12 corners (the plain-float and the array code's), each row's moments as alone, to
+    the last bit and of its types; a row of no area left alone."""
+    rng = np.random.default_rng(5)
+    for corners in (3, 5, 7, 8, 12):
+        rows = rng.random((20, corners, 2)) * 10.0 ** rng.integers(-3, 1)
+        rows[4] = [[i, 0.0] for i in range(corners)]   # no area
+        found = geometry.polygon_moments_rows(rows)
+        assert found[4] is None
+        for p, row in zip(rows, found):
+            if row is not None:
+                alone = geometry.polygon_moments(p)
+                assert tuple(map(float, row)) == tuple(map(float, alone))
+                assert all(type(a) is type(b) for a, b in zip(row, alone))
 
 
 def test_levels_cross_the_same_edges_only_in_the_same_order_among_the_vertices():

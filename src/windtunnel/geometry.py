@@ -338,13 +338,46 @@ def _planform_rows(points: np.ndarray, y_sorted: np.ndarray, keep: np.ndarray, m
             if ok else None for ok, a, s, c, le, my, sc, x0, y0 in columns]
 
 
-def _polygon_centroids(points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """``polygon_moments``' centroid (cx, cy) of each row's polygon (``points`` (n, P, 2)), its operations row-wise."""
+def _polygon_centroids(points: np.ndarray, second: bool = False) -> tuple[np.ndarray, ...]:
+    """``polygon_moments``' centroid (cx, cy) of each row's polygon (``points`` (n, P, 2)), its operations row-wise
+    (each row's sums over its contiguous last axis: for fewer than ``SEQUENTIAL_SUM`` corners left to right, as
+    ``_polygon_moments_floats`` adds them); with ``second``, also its signed area and ∫x² dA, ∫y² dA before
+    their sign is taken."""
     x, y = points[..., 0], points[..., 1]
     xn, yn = np.concatenate([x[:, 1:], x[:, :1]], axis=1), np.concatenate([y[:, 1:], y[:, :1]], axis=1)
     cross = x * yn - xn * y
     area = _row_sums(cross) / 2.0
-    return _row_sums((x + xn) * cross) / (6.0 * area), _row_sums((y + yn) * cross) / (6.0 * area)
+    cx, cy = _row_sums((x + xn) * cross) / (6.0 * area), _row_sums((y + yn) * cross) / (6.0 * area)
+    if not second:
+        return cx, cy
+    ixx = _row_sums((x * x + x * xn + xn * xn) * cross) / (12.0 * area) * area
+    iyy = _row_sums((y * y + y * yn + yn * yn) * cross) / (12.0 * area) * area
+    return cx, cy, area, ixx, iyy
+
+
+def polygon_moments_rows(points: np.ndarray) -> list[tuple | None]:
+    """``polygon_moments`` of each row's polygon (``points`` (n, P, 2)), to the last bit (numpy float64s as it
+    gives them); None for a row of no area or a number not finite (left to ``polygon_moments``)."""
+    points = np.asarray(points, dtype=float)
+    if points.ndim != 3 or not len(points):
+        return [None] * len(points)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        cx, cy, area, ixx, iyy = _polygon_centroids(points, second=True)
+    sign = np.where(area > 0, 1.0, -1.0)
+    rows = np.stack([np.abs(area), cx, cy, ixx * sign, iyy * sign], axis=1)
+    good = (area != 0) & np.isfinite(rows).all(axis=1)
+    return [tuple(row) if ok else None for ok, row in zip(good.tolist(), rows)]
+
+
+# polygon_moments of a sweep chunk's fin outlines worked out together (``polygon_moments_rows``;
+# flight/drag_chunk.py), for ``fin_moments``
+MOMENTS_AHEAD = kept.Ahead()
+
+
+def fin_moments(fins) -> tuple:
+    """``polygon_moments`` of a fin set's outline (``FinSet.planform``; its mass, mass.py)."""
+    found = MOMENTS_AHEAD.get(fins.planform)
+    return found if found is not None else polygon_moments(fins.points)
 
 
 def _row_sums(a: np.ndarray) -> np.ndarray:

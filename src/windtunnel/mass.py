@@ -7,7 +7,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import geometry, kept
-from .model import AIRFRAME_CG_MISSING, BodySegment, FinSet, LaunchLug, Pod, Rocket, TubeFinSet, span_angles
+from .model import (AIRFRAME_CG_MISSING, BodySegment, FinSet, LaunchLug, MotorMount, Pod, Rocket, TubeFinSet,
+                    span_angles)
 
 
 @dataclass(frozen=True)
@@ -37,10 +38,20 @@ def combine(parts) -> MassProperties:
     """Parallel-axis sum of parts. A group with no mass has no CG: NaN, never a position (a 0 would read as the
     nose tip); a caller that can meet one asks ``mass > 0`` first."""
     parts = [p for p in parts if p.mass > 0]
-    mass = moment = 0   # summed in the parts' order, as sum() sums them (from the int 0)
+    return _combined(parts, *_first_moments(parts))
+
+
+def _first_moments(parts: list, mass=0, moment=0) -> tuple[float, float]:
+    """The mass and first moment of ``parts`` summed in their order onto ``mass`` and ``moment``: as sum() sums
+    them, from the int 0."""
     for p in parts:
         mass += p.mass
         moment += p.mass * p.cg
+    return mass, moment
+
+
+def _combined(parts: list, mass: float, moment: float) -> MassProperties:
+    """``combine`` of ``parts`` (each of mass), whose mass and first moment summed are these."""
     if mass <= 0:
         return MassProperties(0.0, math.nan, 0.0)
     cg = moment / mass
@@ -83,8 +94,7 @@ def _body_numbers(seg: BodySegment) -> tuple[float, float, float]:
 
 def fin_part(fins: FinSet) -> Part:
     """Fins as flat plates: m = ρ·t·A per fin; pitch inertia counts each fin's roll angle."""
-    points = fins.points
-    area, cx, cy, ixx, iyy = geometry.polygon_moments(points)
+    area, cx, cy, ixx, iyy = geometry.fin_moments(fins)
     per_fin = fins.structure.density * fins.thickness * area
     mass = per_fin * fins.count
     cg = fins.x_root_le + cx
@@ -153,15 +163,20 @@ def motor_part(rocket: Rocket, t: float | None) -> Part | None:
     if rocket.motor is None:
         return None
     if t is None:
-        return kept.on(rocket, "motor at ignition", lambda: _motor_part(rocket, None))
-    return _motor_part(rocket, t)
+        return kept.on(rocket, "motor at ignition", lambda: _ignition_motor(rocket.motor))
+    return _motor_part(rocket.motor, t)
 
 
-def _motor_part(rocket: Rocket, t: float | None) -> Part:
-    m = rocket.motor.motor
+@kept.by_value(64)   # a sweep's variants share their motor mount
+def _ignition_motor(mount: MotorMount) -> Part:
+    return _motor_part(mount, None)
+
+
+def _motor_part(mount: MotorMount, t: float | None) -> Part:
+    m = mount.motor
     mass = m.total_mass if t is None else float(m.mass_at(t))
     radius, length = m.diameter / 2, m.length
-    return Part(f"motor {m.designation}", "motor", mass, rocket.motor.cg_at(0.0 if t is None else t),
+    return Part(f"motor {m.designation}", "motor", mass, mount.cg_at(0.0 if t is None else t),
                 mass * (radius**2 / 4 + length**2 / 12))
 
 
@@ -191,9 +206,16 @@ def launch_and_burnout(rocket: Rocket, burnout_motor: Part | None = None) -> tup
     parts = structure_parts(rocket)
 
     def make():
-        launch = at_time(rocket, None, parts)
         if rocket.motor is None:
+            launch = at_time(rocket, None, parts)
             return launch, launch
-        return launch, at_time(rocket, rocket.motor.motor.burn_time, parts, burnout_motor)
+        # ``at_time`` at launch and at burnout: the structure's sums once, then each motor added to them
+        structure = [p for p in parts if p.mass > 0]
+        sums = _first_moments(structure)
+        out = []
+        for motor in (motor_part(rocket, None), burnout_motor or motor_part(rocket, rocket.motor.motor.burn_time)):
+            added = [motor] if motor.mass > 0 else []
+            out.append(_combined(structure + added, *_first_moments(added, *sums)))
+        return tuple(out)
     launch, burnout = kept.on(rocket, "launch and burnout", make)
     return launch, burnout, parts

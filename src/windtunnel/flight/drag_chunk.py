@@ -29,18 +29,22 @@ def fill(rockets) -> None:
                 groups.setdefault(len(outline), {}).setdefault(outline, fins)
             except TypeError:   # one that cannot be hashed is left to the one-outline code
                 continue
-    planforms, sweeps = {}, {}
+    planforms, sweeps, moments = {}, {}, {}
     for alike in groups.values():
         if len(alike) < SMALLEST_GROUP:
             continue
         points = np.stack([fins.points for fins in alike.values()])
-        for outline, planform, sweep in zip(alike, geometry.planform_rows(points), drag.le_sweep_cos2_rows(points)):
+        for outline, planform, sweep, found in zip(alike, geometry.planform_rows(points), drag.le_sweep_cos2_rows(points),
+                                                   geometry.polygon_moments_rows(points)):
+            if found is not None:
+                moments[outline] = found
             if planform is not None:
                 planforms[outline] = planform
             if sweep is not None:
                 sweeps[outline] = sweep
     geometry.PLANFORMS_AHEAD.keep(planforms)
     drag.LE_SWEEPS_AHEAD.keep(sweeps)
+    geometry.MOMENTS_AHEAD.keep(moments)
 
 
 def _fin_sets(rocket) -> tuple:
