@@ -31,6 +31,7 @@ import math
 from dataclasses import dataclass
 from functools import cached_property
 
+from . import kept
 from .model import MotorMount, Rocket, impulse_class_name, impulse_class_number
 
 MOTOR_IMPULSE = 160.0       # N·s, one model rocket motor at most (a G)
@@ -93,9 +94,7 @@ class Carried:
 def carried(rocket: Rocket) -> tuple[Carried, ...]:
     """Every motor the rocket carries, each mount once: the burning one, every other stage's and a second motor in
     the burning stage (``unlit_motors``), and the side boosters' (``pod_motors``)."""
-    lit = (Carried(rocket.motor, "burning"),) if rocket.motor is not None else ()
-    return (*lit, *(Carried(m, "unlit") for m in rocket.unlit_motors),
-            *(Carried(m, "pod") for m in rocket.pod_motors))
+    return _motor_terms(rocket.motor, rocket.unlit_motors, rocket.pod_motors, rocket.motors_missing)[0]
 
 
 @dataclass(frozen=True)
@@ -195,32 +194,47 @@ def _mass(kg: float) -> str:
 def classify(rocket: Rocket, launch_mass: float | None) -> Classification:
     """The rocket's class by NFPA 1122 / 1127, its certification level and FAA class (the rules above), from every
     motor it carries (``carried``) and ``launch_mass`` (kg, with every motor; None: not known)."""
-    motors = carried(rocket)
-    unknown = [f"the motor{'s' if len(rocket.motors_missing) > 1 else ''} not found"] if rocket.motors_missing else []
+    motors, missing, unknown_propellant, impulse, known, propellant, known_propellant, by_motors = _motor_terms(
+        rocket.motor, rocket.unlit_motors, rocket.pod_motors, rocket.motors_missing)
+    unknown = list(missing)
     if rocket.mass_assumed:   # a bare mesh's solid-PLA weight is no rocket's: the motors alone decide, or nothing
         launch_mass = None
         unknown.append("its lift-off mass (the mesh's build is only assumed: weigh it, --mass)")
     elif launch_mass is None or not math.isfinite(launch_mass):
         launch_mass = None
         unknown.append("its lift-off mass")
-    unknown += [f"the {m.mount.each}'s propellant mass (its file gives none)" for m in motors if m.propellant is None]
-    impulse = None if rocket.motors_missing else sum(m.impulse * m.count for m in motors)
+    unknown += unknown_propellant
+    exceeds = by_motors + (("launch_mass",) if launch_mass is not None and launch_mass > LAUNCH_MASS else ())
+    rocket_class = "high_power" if exceeds else None if unknown or not motors else "model"
+    level, beyond = _level(motors, impulse) if rocket_class == "high_power" else (0 if rocket_class else None, False)
+    faa = _faa_class(propellant, known_propellant, launch_mass, impulse, known) if motors else None
+    return Classification(motors, impulse, propellant, launch_mass, exceeds, tuple(unknown), rocket_class, level,
+                          beyond, faa)
+
+
+@kept.by_value(64)   # a sweep's variants share their motor mounts: only their lift-off masses differ
+def _motor_terms(motor: MotorMount | None, unlit: tuple, pods: tuple, missing: tuple[str, ...]) -> tuple:
+    """What ``classify`` finds of the motors alone (the mounts of ``Rocket.motor``, ``unlit_motors``,
+    ``pod_motors``; ``motors_missing``): (``carried``'s motors, what is unknown of them (a motor not found; the
+    propellants not given), the installed impulse and what is known of it, the propellant and what is known of
+    it, the limits they pass)."""
+    motors = (*((Carried(motor, "burning"),) if motor is not None else ()), *(Carried(m, "unlit") for m in unlit),
+              *(Carried(m, "pod") for m in pods))
+    not_found = (f"the motor{'s' if len(missing) > 1 else ''} not found",) if missing else ()
+    unknown_propellant = tuple(f"the {m.mount.each}'s propellant mass (its file gives none)" for m in motors
+                               if m.propellant is None)
+    impulse = None if missing else sum(m.impulse * m.count for m in motors)
     known = sum(m.impulse * m.count for m in motors)      # what is known of it: a lower bound
-    propellant = None if rocket.motors_missing or any(m.propellant is None for m in motors) else \
+    propellant = None if missing or any(m.propellant is None for m in motors) else \
         sum(m.propellant * m.count for m in motors)
     known_propellant = sum(m.propellant * m.count for m in motors if m.propellant is not None)
     tests = (("motor_impulse", any(m.impulse > MOTOR_IMPULSE for m in motors)),
              ("motor_average_thrust", any(m.average_thrust > MOTOR_THRUST for m in motors)),
              ("installed_impulse", known > INSTALLED_IMPULSE),
              ("motor_propellant", any((m.propellant or 0.0) > PROPELLANT for m in motors)),
-             ("propellant", known_propellant > PROPELLANT),
-             ("launch_mass", launch_mass is not None and launch_mass > LAUNCH_MASS))
-    exceeds = tuple(name for name, passed in tests if passed)
-    rocket_class = "high_power" if exceeds else None if unknown or not motors else "model"
-    level, beyond = _level(motors, impulse) if rocket_class == "high_power" else (0 if rocket_class else None, False)
-    faa = _faa_class(propellant, known_propellant, launch_mass, impulse, known) if motors else None
-    return Classification(motors, impulse, propellant, launch_mass, exceeds, tuple(unknown), rocket_class, level,
-                          beyond, faa)
+             ("propellant", known_propellant > PROPELLANT))
+    return (motors, not_found, unknown_propellant, impulse, known, propellant, known_propellant,
+            tuple(name for name, passed in tests if passed))
 
 
 def _level(motors: tuple[Carried, ...], installed: float | None) -> tuple[int | None, bool]:
