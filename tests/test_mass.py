@@ -126,3 +126,23 @@ def test_the_motor_at_ignition_kept_with_the_rocket_is_a_fresh_rockets():
     assert motor_part(rocket, None) is motor_part(rocket, None)
     assert motor_part(rocket, None) == motor_part(windtunnel.load(EXAMPLES / "alpha.toml"), None)
     assert motor_part(rocket, 0.5).mass < motor_part(rocket, None).mass
+
+
+def test_parts_kept_by_value_are_each_components_own():
+    """A body segment's and a mass item's part are kept by value (a sweep's variants share them), yet each part's
+    source is its own component, not an equal one asked before; their numbers are worked out afresh alike."""
+    import dataclasses
+
+    from windtunnel import load
+    from conftest import EXAMPLES
+    rocket = load(EXAMPLES / "alpha.toml")
+    twin = dataclasses.replace(rocket, body=tuple(dataclasses.replace(s) for s in rocket.body),
+                               masses=tuple(dataclasses.replace(m) for m in rocket.masses))
+    parts, twins = mass.structure_parts(rocket), mass.structure_parts(twin)
+    assert parts == twins and rocket.masses
+    owners = [*twin.body, *twin.fins, *twin.masses]
+    assert all(p.source is o for p, o in zip(twins, owners))
+    mass._body_part.cache_clear()
+    mass._mass_part.cache_clear()
+    fresh = mass._structure_parts(twin)
+    assert [(p.mass, p.cg, p.inertia) for p in fresh] == [(p.mass, p.cg, p.inertia) for p in twins]

@@ -2,7 +2,7 @@
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -70,15 +70,23 @@ def _override(part: Part, mass: float | None, cg: float | None) -> Part:
 
 def body_part(seg: BodySegment) -> Part:
     """Solid or shell of revolution: density × exact volume; I = ρ∫πr²(r²/4 + (x − x̄)²)dx."""
+    return _own(_body_part(seg), seg)
+
+
+def _own(part: Part, source) -> Part:
+    """``part`` (kept by value: of a component equal to ``source``) as the part ``source`` itself is."""
+    return part if part.source is source else replace(part, source=source)
+
+
+@kept.by_value(256)   # a sweep of other fields than the body's has the same segments in every variant
+def _body_part(seg: BodySegment) -> Part:
     st = seg.structure
     mass, cg, inertia = _body_numbers(seg)
     return _override(Part(seg.name, seg.kind, mass, cg, inertia, seg), st.mass, st.cg)
 
 
-@kept.by_value(256)   # a sweep of other fields than the body's has the same segments in every variant
 def _body_numbers(seg: BodySegment) -> tuple[float, float, float]:
-    """``body_part``'s mass, CG and inertia before a measured override (its Part is made for each segment: the
-    part's source is that segment itself)."""
+    """``body_part``'s mass, CG and inertia before a measured override."""
     st = seg.structure
     integrals = geometry.revolution(seg)
     if st.thickness is not None:
@@ -111,6 +119,11 @@ def _cos_squared_sum(count: int, roll: float) -> float:
     """Σ cos² of the span angles of ``count`` fins, the first at ``roll`` (``FinSet.fin_angles``'s): kept by the two
     numbers they depend on, the same in every variant of a sweep of the fins' outline."""
     return float(np.sum(np.cos(span_angles(count, roll, 0.0)) ** 2))
+
+
+@kept.by_value(256)   # the same masses in every variant of a sweep of other fields
+def _mass_part(item) -> Part:
+    return Part(item.name, "mass", item.mass, item.x, item.inertia, item)
 
 
 def lug_part(lug: LaunchLug) -> Part:
@@ -152,7 +165,7 @@ def _structure_parts(rocket: Rocket) -> list[Part]:
     parts += [fin_part(f) for f in rocket.fins]
     parts += [tube_fin_part(t) for t in rocket.tube_fins]
     parts += [p for pod in rocket.pods for p in pod_parts(pod)]
-    parts += [Part(m.name, "mass", m.mass, m.x, m.inertia, m) for m in rocket.masses]
+    parts += [_own(_mass_part(m), m) for m in rocket.masses]
     parts += [lug_part(g) for g in rocket.lugs]
     return parts
 
