@@ -2,7 +2,7 @@
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -70,21 +70,19 @@ def _override(part: Part, mass: float | None, cg: float | None) -> Part:
 
 def body_part(seg: BodySegment) -> Part:
     """Solid or shell of revolution: density × exact volume; I = ρ∫πr²(r²/4 + (x − x̄)²)dx."""
-    return _own(_body_part(seg), seg)
+    return _body_part(seg, id(seg))
 
 
-def _own(part: Part, source) -> Part:
-    """``part`` (kept by value: of a component equal to ``source``) as the part ``source`` itself is."""
-    return part if part.source is source else replace(part, source=source)
-
-
-@kept.by_value(256)   # a sweep of other fields than the body's has the same segments in every variant
-def _body_part(seg: BodySegment) -> Part:
+# Parts kept by their component's value and identity (a sweep chunk's variants share their segments and masses):
+# each part's source is the component itself, which the part keeps alive, so its id is no other's while kept.
+@kept.by_value(256)
+def _body_part(seg: BodySegment, _identity: int) -> Part:
     st = seg.structure
     mass, cg, inertia = _body_numbers(seg)
     return _override(Part(seg.name, seg.kind, mass, cg, inertia, seg), st.mass, st.cg)
 
 
+@kept.by_value(256)   # a sweep of other fields than the body's has equal segments in every variant
 def _body_numbers(seg: BodySegment) -> tuple[float, float, float]:
     """``body_part``'s mass, CG and inertia before a measured override."""
     st = seg.structure
@@ -121,8 +119,8 @@ def _cos_squared_sum(count: int, roll: float) -> float:
     return float(np.sum(np.cos(span_angles(count, roll, 0.0)) ** 2))
 
 
-@kept.by_value(256)   # the same masses in every variant of a sweep of other fields
-def _mass_part(item) -> Part:
+@kept.by_value(256)   # as ``_body_part``: the same masses in every variant of a sweep of other fields
+def _mass_part(item, _identity: int) -> Part:
     return Part(item.name, "mass", item.mass, item.x, item.inertia, item)
 
 
@@ -165,7 +163,7 @@ def _structure_parts(rocket: Rocket) -> list[Part]:
     parts += [fin_part(f) for f in rocket.fins]
     parts += [tube_fin_part(t) for t in rocket.tube_fins]
     parts += [p for pod in rocket.pods for p in pod_parts(pod)]
-    parts += [_own(_mass_part(m), m) for m in rocket.masses]
+    parts += [_mass_part(m, id(m)) for m in rocket.masses]
     parts += [lug_part(g) for g in rocket.lugs]
     return parts
 
