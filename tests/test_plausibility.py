@@ -135,3 +135,17 @@ def test_swept_fins_overhanging_the_aft_end_analyse(run_cli, write_design):
     checks = checks_of(run_cli, write_design(variant("sweep = 20", "sweep = 40")))
     assert checks["fins"]["status"] == "info" and "20 mm behind the aft end" in checks["fins"]["message"]
     assert checks["_data"]["verdict"] in ("stable", "overstable")
+
+
+def test_the_findings_kept_by_body_and_motor_are_each_rockets_own():
+    """``review`` keeps the findings other than the fins' by the body, length, motor, unit and source they read (a
+    sweep of the fins shares them): each example's are the ones worked out afresh, one after another."""
+    from windtunnel import plausibility
+    for path in sorted(EXAMPLES.glob("*.toml")):
+        try:
+            rocket = windtunnel.load(path)
+        except Exception:   # noqa: BLE001 — an example that needs more than its file (a staged design's stage)
+            continue
+        alone = (*plausibility._size(rocket), *plausibility.motor_fit(rocket), *plausibility.motor_curve(rocket),
+                 *plausibility._fins(rocket), *plausibility._body(rocket))
+        assert plausibility.review(rocket) == alone, path.name

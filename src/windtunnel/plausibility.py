@@ -9,10 +9,11 @@ whether neighbouring body parts meet. Each finding is a ``Finding`` that ``check
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
+from typing import NamedTuple
 
 import numpy as np
 
-from . import units
+from . import kept, units
 from .errors import InputError
 from .limits import RANGES, fitting_unit
 from .model import BodySegment, Rocket, impulse_class_number, mesh_subject, named_class
@@ -48,7 +49,27 @@ def units_missing(length: float, file: str) -> None:
 
 def review(rocket: Rocket) -> tuple[Finding, ...]:
     """Every finding about the rocket as a whole (empty for a clean design)."""
-    return (*_size(rocket), *motor_fit(rocket), *motor_curve(rocket), *_fins(rocket), *_body(rocket))
+    if rocket.mesh is not None:   # (its findings read the mesh's own description)
+        return (*_size(rocket), *motor_fit(rocket), *motor_curve(rocket), *_fins(rocket), *_body(rocket))
+    ahead, after = _unfinned(_Unfinned(rocket.body, rocket.length, rocket.motor, rocket.length_unit, rocket.source))
+    return (*ahead, *_fins(rocket), *after)
+
+
+class _Unfinned(NamedTuple):
+    """What of a rocket (not a mesh's) the findings other than its fins' read, as the rocket's fields: its body
+    and length, motor, unit and source."""
+    body: tuple
+    length: float
+    motor: object
+    length_unit: str
+    source: str
+    mesh: None = None
+
+
+@kept.by_value(64)   # a sweep of the fins has the same body and motor in every variant
+def _unfinned(rocket: _Unfinned) -> tuple[tuple[Finding, ...], tuple[Finding, ...]]:
+    """``review``'s findings before the fins' (size, motor fit, motor curve) and after them (body)."""
+    return (*_size(rocket), *motor_fit(rocket), *motor_curve(rocket)), tuple(_body(rocket))
 
 
 def _text(rocket: Rocket, x: float) -> str:

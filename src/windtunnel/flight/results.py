@@ -295,7 +295,8 @@ def flight_of(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, m
     else:
         warnings.append(f"no ejection before landing: the rocket hits the ground at {landing.speed:.0f} m/s")
     if samples.peaks is None or accel is not None:
-        ascent = t <= (ejection.time if ejection else landing.time)
+        # the samples up to the ejection (or the landing): a leading run of them, the samples in time order
+        ascent = slice(0, int(np.searchsorted(t, ejection.time if ejection else landing.time, side="right")))
         max_mach, fastest, max_speed = float(mach[ascent].max()), float(mach.max()), float(speed[ascent].max())
     else:   # a recovery-only flight's (no accelerations, no margins: nothing else reads ``ascent``)
         ascent = None
@@ -307,7 +308,10 @@ def flight_of(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, m
                         "OpenRocket's transonic and supersonic methods, less certain than the subsonic ones "
                         "(most of all between Mach 0.9 and 1.5)")
     at_mach = at_q = None
-    free = None if recovery_only else ascent & (t >= t_exit)   # off the rail, before ejection: the CP at its Mach
+    free = None   # off the rail, before ejection: the CP at its Mach
+    if not recovery_only:
+        free = np.zeros(len(t), dtype=bool)
+        free[ascent] = t[ascent] >= t_exit
     if free is not None and free.any():
         airspeed = mach * samples.sound    # the rigid flight's through the wind; the point mass's own speed
         q = 0.5 * samples.rho * airspeed**2
