@@ -176,6 +176,30 @@ def test_polygon_moments_rows_are_polygon_moments():
                 assert all(type(a) is type(b) for a, b in zip(row, alone))
 
 
+def test_slice_intervals_rows_are_each_rows_own():
+    """An elliptical outline's rows (spans scaled: each level crosses the same two edges in every row; the chords
+    scaled too: the same at stations along the chord) and a non-convex one's, sliced at their own levels each
+    and at one set of levels for all, along either axis: each row's slices are ``slice_intervals``' to the bit,
+    told or not that the levels cross alike."""
+    t = np.linspace(0.0, np.pi, 181)
+    ellipse = np.column_stack([0.03 - 0.03 * np.cos(t), 0.05 * np.sin(t)])
+    notched = np.array([[0.0, 0.0], [0.04, 0.05], [0.05, 0.02], [0.07, 0.05], [0.08, 0.0]])
+    for outline, scale in ((ellipse, [1.0, 0.01]), (ellipse, [0.01, 0.0]), (notched, [0.0, 0.01])):
+        rows = np.stack([outline * (1.0 + np.array(scale) * i) for i in range(12)])
+        for axis in (0, 1):
+            top = rows[..., axis].max(axis=-1, keepdims=True)
+            for levels in (top * np.linspace(0.013, 0.987, 40), np.broadcast_to(top[:1] * np.linspace(
+                    0.013, 0.987, 40), (12, 40))):
+                for alike in (False, True) if geometry.same_crossings(rows[..., axis], levels) else (False,):
+                    starts, ends = geometry.slice_intervals_rows(rows, levels, axis=axis, crossed_alike=alike)
+                    for p, at, s, e in zip(rows, levels, starts, ends):
+                        own_s, own_e = geometry.slice_intervals(p, at, axis=axis)
+                        k = own_s.shape[1]
+                        assert np.array_equal(s[:, :k], own_s, equal_nan=True)
+                        assert np.array_equal(e[:, :k], own_e, equal_nan=True)
+                        assert np.isnan(s[:, k:]).all()
+
+
 def test_levels_cross_the_same_edges_only_in_the_same_order_among_the_vertices():
     heights = np.array([[0.0, 1.0, 2.0, 1.5], [0.0, 2.0, 4.0, 3.0]])
     assert geometry.same_crossings(heights, np.array([[0.5, 1.7], [1.0, 3.4]]))     # scaled together

@@ -144,32 +144,38 @@ def _paired(out: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return np.where(empty, np.nan, starts), np.where(empty, np.nan, ends)
 
 
-def slice_intervals_rows(points: np.ndarray, levels: np.ndarray, axis: int = 1) -> tuple[np.ndarray, np.ndarray]:
+def slice_intervals_rows(points: np.ndarray, levels: np.ndarray, axis: int = 1,
+                         crossed_alike: bool = False) -> tuple[np.ndarray, np.ndarray]:
     """``slice_intervals`` of each row's polygon (``points`` (n, P, 2), every row's of P points) at its own
     ``levels`` (n, L): (starts, ends), each (n, L, k), with k the most slots of any row (a row's own fewer slots
     are followed by NaN ones, as empty as its own unused ones). Each crossing is worked out as
     ``slice_intervals`` works it out, to the last bit. Where every row's levels fall among its vertices as the
-    first row's do (``same_crossings``: a sweep of the span, the chord or the thickness), which edges each level
-    crosses is found once."""
+    first row's do (``same_crossings``: a sweep of the span, the chord or the thickness; ``crossed_alike``: the
+    caller found so already), which edges each level crosses is found once."""
     other = 1 - axis
     a, b = points, np.concatenate([points[:, 1:], points[:, :1]], axis=1)
     la, lb, lv = a[..., axis], b[..., axis], np.asarray(levels, dtype=float)
     n, n_levels = lv.shape
-    if same_crossings(la, lv):
+    if crossed_alike or same_crossings(la, lv):
         edge, level = _crossing_pairs(la[0], lb[0], lv[0])
-        if (la == la[0]).all() and (lv == lv[0]).all():   # each crossing's fraction of its edge alike in all rows
-            t = ((lv[0, level] - la[0, edge]) / (lb[0] - la[0])[edge])[None]
-        else:
-            t = (np.take(lv, level, axis=1) - np.take(la, edge, axis=1)) / np.take(lb - la, edge, axis=1)
-        start, step = a[..., other], b[..., other] - a[..., other]
+        alike = (la == la[0]).all() and (lv == lv[0]).all()   # each crossing's fraction of its edge alike in all rows
+
+        def crossed(at, one_a_level: bool = False) -> np.ndarray:
+            """The crossings ``at``' places along the other axis (rows, at); ``one_a_level``: one of each level's,
+            in the levels' order (their levels are the rows' own)."""
+            e = edge[at]
+            at_levels = lv if one_a_level else np.take(lv, level[at], axis=1)
+            if alike:
+                t = ((at_levels[0] - la[0, e]) / (lb[0] - la[0])[e])[None]
+            else:
+                t = (at_levels - np.take(la, e, axis=1)) / np.take(lb - la, e, axis=1)
+            return np.take(a[..., other], e, axis=1) + t * np.take(b[..., other] - a[..., other], e, axis=1)
         count = np.bincount(level, minlength=n_levels)
         order = np.argsort(level, kind="stable")   # each level's crossings as a row of a table, inf after them
         if n_levels and count.min() == count.max() == 2:   # a pair at every level (a convex outline): in order,
-            first, second = order[0::2], order[1::2]        # each level's two crossings worked out apart
-            p0 = np.take(start, edge[first], axis=1) + t[:, first] * np.take(step, edge[first], axis=1)
-            p1 = np.take(start, edge[second], axis=1) + t[:, second] * np.take(step, edge[second], axis=1)
+            p0, p1 = crossed(order[0::2], True), crossed(order[1::2], True)   # each level's two worked out apart
             return np.minimum(p0, p1)[..., None], np.maximum(p0, p1)[..., None]
-        pos = np.take(start, edge, axis=1) + t * np.take(step, edge, axis=1)
+        pos = crossed(slice(None))
         rank = np.arange(len(level)) - (np.cumsum(count) - count)[level[order]]
         table = np.full((n, n_levels, max(int(count.max(initial=0)), 1)), np.inf)
         table[:, level[order], rank] = pos[:, order]
@@ -310,10 +316,11 @@ def _planform_rows(points: np.ndarray, y_sorted: np.ndarray, keep: np.ndarray, m
     n = len(points)
     lo, hi = y_sorted[:, :-1][keep].reshape(n, m), y_sorted[:, 1:][keep].reshape(n, m)
     ys = (lo[:, :, None] + (hi - lo)[:, :, None] * _G3_X[None, None, :]).reshape(n, -1)
-    if points.shape[1] * ys.shape[1] > _DENSE_MOST and not same_crossings(points[..., 1], ys):
+    checked = points.shape[1] * ys.shape[1] > _DENSE_MOST
+    if checked and not same_crossings(points[..., 1], ys):
         return [None] * n   # slice_intervals_rows would test every level against every edge
     ws = ((hi - lo)[:, :, None] * _G3_W[None, None, :]).reshape(n, -1)
-    starts, ends = slice_intervals_rows(points, ys, axis=1)
+    starts, ends = slice_intervals_rows(points, ys, axis=1, crossed_alike=checked)
     lengths = ends - starts
     chord = _row_sums(np.where(np.isnan(lengths), 0.0, lengths))
     x_le = np.fmin.reduce(starts, axis=-1)
