@@ -14,7 +14,7 @@ import tomllib
 import numpy as np
 import pytest
 
-from windtunnel import geometry
+from windtunnel import geometry, mass
 from windtunnel.flight import drag, drag_chunk
 from windtunnel.flight.vehicle import vehicle_of
 from windtunnel.inputs import design
@@ -30,6 +30,7 @@ def forget() -> None:
     """Nothing kept: neither a chunk's results nor the by-value caches."""
     geometry.PLANFORMS_AHEAD.keep({})
     drag.LE_SWEEPS_AHEAD.keep({})
+    geometry.MOMENTS_AHEAD.keep({})
     geometry._planform_of.cache_clear()
     drag._le_sweep_cos2.cache_clear()
 
@@ -52,12 +53,14 @@ def assert_as_alone(chunk: list, alone: list) -> int:
     drag_chunk.fill(chunk)
     held = sum(geometry.PLANFORMS_AHEAD.get(f.planform) is not None for r in chunk if r is not None
                for f in drag_chunk._fin_sets(r))
-    together = [None if r is None else (drag.build(r), vehicle_of(r)) for r in chunk]
+    together = [None if r is None else (drag.build(r), vehicle_of(r), mass.launch_and_burnout(r)) for r in chunk]
     for found, twin in zip(together, alone):
         if twin is not None:
             forget()
             model, vehicle = drag.build(twin), vehicle_of(twin)
             assert same(found[0], model)
+            assert same(tuple(found[2][:2]), tuple(mass.launch_and_burnout(twin)[:2]))
+            assert [p.inertia for p in found[2][2]] == [p.inertia for p in mass.structure_parts(twin)]
             assert same((found[1].launch_mass, found[1].length, found[1].area),
                         (vehicle.launch_mass, vehicle.length, vehicle.area))
             for mach in (0.1, 0.5, 0.95, 1.5):
@@ -155,6 +158,46 @@ def test_polygon_moments_of_few_corners_in_plain_floats_are_numpy_s():
     flat = np.array([[0.0, 0.0], [1.0, 0.0], [2.0, 0.0]])
     with np.errstate(all="ignore"):
         assert np.isnan(geometry.polygon_moments(flat)[1])
+
+
+def test_polygon_moments_rows_are_polygon_moments():
+    """Random polygons of 3 to 12 corners (the plain-float and the array code's), each row's moments as alone, to
+    the last bit and of its types; a row of no area left alone."""
+    rng = np.random.default_rng(5)
+    for corners in (3, 5, 7, 8, 12):
+        rows = rng.random((20, corners, 2)) * 10.0 ** rng.integers(-3, 1)
+        rows[4] = [[i, 0.0] for i in range(corners)]   # no area
+        found = geometry.polygon_moments_rows(rows)
+        assert found[4] is None
+        for p, row in zip(rows, found):
+            if row is not None:
+                alone = geometry.polygon_moments(p)
+                assert tuple(map(float, row)) == tuple(map(float, alone))
+                assert all(type(a) is type(b) for a, b in zip(row, alone))
+
+
+def test_slice_intervals_rows_are_each_rows_own():
+    """An elliptical outline's rows (spans scaled: each level crosses the same two edges in every row; the chords
+    scaled too: the same at stations along the chord) and a non-convex one's, sliced at their own levels each
+    and at one set of levels for all, along either axis: each row's slices are ``slice_intervals``' to the bit,
+    told or not that the levels cross alike."""
+    t = np.linspace(0.0, np.pi, 181)
+    ellipse = np.column_stack([0.03 - 0.03 * np.cos(t), 0.05 * np.sin(t)])
+    notched = np.array([[0.0, 0.0], [0.04, 0.05], [0.05, 0.02], [0.07, 0.05], [0.08, 0.0]])
+    for outline, scale in ((ellipse, [1.0, 0.01]), (ellipse, [0.01, 0.0]), (notched, [0.0, 0.01])):
+        rows = np.stack([outline * (1.0 + np.array(scale) * i) for i in range(12)])
+        for axis in (0, 1):
+            top = rows[..., axis].max(axis=-1, keepdims=True)
+            for levels in (top * np.linspace(0.013, 0.987, 40), np.broadcast_to(top[:1] * np.linspace(
+                    0.013, 0.987, 40), (12, 40))):
+                for alike in (False, True) if geometry.same_crossings(rows[..., axis], levels) else (False,):
+                    starts, ends = geometry.slice_intervals_rows(rows, levels, axis=axis, crossed_alike=alike)
+                    for p, at, s, e in zip(rows, levels, starts, ends):
+                        own_s, own_e = geometry.slice_intervals(p, at, axis=axis)
+                        k = own_s.shape[1]
+                        assert np.array_equal(s[:, :k], own_s, equal_nan=True)
+                        assert np.array_equal(e[:, :k], own_e, equal_nan=True)
+                        assert np.isnan(s[:, k:]).all()
 
 
 def test_levels_cross_the_same_edges_only_in_the_same_order_among_the_vertices():

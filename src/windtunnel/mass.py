@@ -7,7 +7,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import geometry, kept
-from .model import AIRFRAME_CG_MISSING, BodySegment, FinSet, LaunchLug, Pod, Rocket, TubeFinSet, span_angles
+from .model import (AIRFRAME_CG_MISSING, BodySegment, FinSet, LaunchLug, MotorMount, Pod, Rocket, TubeFinSet,
+                    span_angles)
 
 
 @dataclass(frozen=True)
@@ -37,10 +38,20 @@ def combine(parts) -> MassProperties:
     """Parallel-axis sum of parts. A group with no mass has no CG: NaN, never a position (a 0 would read as the
     nose tip); a caller that can meet one asks ``mass > 0`` first."""
     parts = [p for p in parts if p.mass > 0]
-    mass = moment = 0   # summed in the parts' order, as sum() sums them (from the int 0)
+    return _combined(parts, *_first_moments(parts))
+
+
+def _first_moments(parts: list, mass=0, moment=0) -> tuple[float, float]:
+    """The mass and first moment of ``parts`` summed in their order onto ``mass`` and ``moment``: as sum() sums
+    them, from the int 0."""
     for p in parts:
         mass += p.mass
         moment += p.mass * p.cg
+    return mass, moment
+
+
+def _combined(parts: list, mass: float, moment: float) -> MassProperties:
+    """``combine`` of ``parts`` (each of mass), whose mass and first moment summed are these."""
     if mass <= 0:
         return MassProperties(0.0, math.nan, 0.0)
     cg = moment / mass
@@ -59,15 +70,21 @@ def _override(part: Part, mass: float | None, cg: float | None) -> Part:
 
 def body_part(seg: BodySegment) -> Part:
     """Solid or shell of revolution: density × exact volume; I = ρ∫πr²(r²/4 + (x − x̄)²)dx."""
+    return _body_part(seg, id(seg))
+
+
+# Parts kept by their component's value and identity (a sweep chunk's variants share their segments and masses):
+# each part's source is the component itself, which the part keeps alive, so its id is no other's while kept.
+@kept.by_value(256)
+def _body_part(seg: BodySegment, _identity: int) -> Part:
     st = seg.structure
     mass, cg, inertia = _body_numbers(seg)
     return _override(Part(seg.name, seg.kind, mass, cg, inertia, seg), st.mass, st.cg)
 
 
-@kept.by_value(256)   # a sweep of other fields than the body's has the same segments in every variant
+@kept.by_value(256)   # a sweep of other fields than the body's has equal segments in every variant
 def _body_numbers(seg: BodySegment) -> tuple[float, float, float]:
-    """``body_part``'s mass, CG and inertia before a measured override (its Part is made for each segment: the
-    part's source is that segment itself)."""
+    """``body_part``'s mass, CG and inertia before a measured override."""
     st = seg.structure
     integrals = geometry.revolution(seg)
     if st.thickness is not None:
@@ -83,8 +100,7 @@ def _body_numbers(seg: BodySegment) -> tuple[float, float, float]:
 
 def fin_part(fins: FinSet) -> Part:
     """Fins as flat plates: m = ρ·t·A per fin; pitch inertia counts each fin's roll angle."""
-    points = fins.points
-    area, cx, cy, ixx, iyy = geometry.polygon_moments(points)
+    area, cx, cy, ixx, iyy = geometry.fin_moments(fins)
     per_fin = fins.structure.density * fins.thickness * area
     mass = per_fin * fins.count
     cg = fins.x_root_le + cx
@@ -101,6 +117,11 @@ def _cos_squared_sum(count: int, roll: float) -> float:
     """Σ cos² of the span angles of ``count`` fins, the first at ``roll`` (``FinSet.fin_angles``'s): kept by the two
     numbers they depend on, the same in every variant of a sweep of the fins' outline."""
     return float(np.sum(np.cos(span_angles(count, roll, 0.0)) ** 2))
+
+
+@kept.by_value(256)   # as ``_body_part``: the same masses in every variant of a sweep of other fields
+def _mass_part(item, _identity: int) -> Part:
+    return Part(item.name, "mass", item.mass, item.x, item.inertia, item)
 
 
 def lug_part(lug: LaunchLug) -> Part:
@@ -142,7 +163,7 @@ def _structure_parts(rocket: Rocket) -> list[Part]:
     parts += [fin_part(f) for f in rocket.fins]
     parts += [tube_fin_part(t) for t in rocket.tube_fins]
     parts += [p for pod in rocket.pods for p in pod_parts(pod)]
-    parts += [Part(m.name, "mass", m.mass, m.x, m.inertia, m) for m in rocket.masses]
+    parts += [_mass_part(m, id(m)) for m in rocket.masses]
     parts += [lug_part(g) for g in rocket.lugs]
     return parts
 
@@ -153,15 +174,20 @@ def motor_part(rocket: Rocket, t: float | None) -> Part | None:
     if rocket.motor is None:
         return None
     if t is None:
-        return kept.on(rocket, "motor at ignition", lambda: _motor_part(rocket, None))
-    return _motor_part(rocket, t)
+        return kept.on(rocket, "motor at ignition", lambda: _ignition_motor(rocket.motor))
+    return _motor_part(rocket.motor, t)
 
 
-def _motor_part(rocket: Rocket, t: float | None) -> Part:
-    m = rocket.motor.motor
+@kept.by_value(64)   # a sweep's variants share their motor mount
+def _ignition_motor(mount: MotorMount) -> Part:
+    return _motor_part(mount, None)
+
+
+def _motor_part(mount: MotorMount, t: float | None) -> Part:
+    m = mount.motor
     mass = m.total_mass if t is None else float(m.mass_at(t))
     radius, length = m.diameter / 2, m.length
-    return Part(f"motor {m.designation}", "motor", mass, rocket.motor.cg_at(0.0 if t is None else t),
+    return Part(f"motor {m.designation}", "motor", mass, mount.cg_at(0.0 if t is None else t),
                 mass * (radius**2 / 4 + length**2 / 12))
 
 
@@ -191,9 +217,16 @@ def launch_and_burnout(rocket: Rocket, burnout_motor: Part | None = None) -> tup
     parts = structure_parts(rocket)
 
     def make():
-        launch = at_time(rocket, None, parts)
         if rocket.motor is None:
+            launch = at_time(rocket, None, parts)
             return launch, launch
-        return launch, at_time(rocket, rocket.motor.motor.burn_time, parts, burnout_motor)
+        # ``at_time`` at launch and at burnout: the structure's sums once, then each motor added to them
+        structure = [p for p in parts if p.mass > 0]
+        sums = _first_moments(structure)
+        out = []
+        for motor in (motor_part(rocket, None), burnout_motor or motor_part(rocket, rocket.motor.motor.burn_time)):
+            added = [motor] if motor.mass > 0 else []
+            out.append(_combined(structure + added, *_first_moments(added, *sums)))
+        return tuple(out)
     launch, burnout = kept.on(rocket, "launch and burnout", make)
     return launch, burnout, parts
