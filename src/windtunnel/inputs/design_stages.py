@@ -203,10 +203,14 @@ def stack_of(data: dict, file: str, base: Path, motors: dict | None = None):
     """``stack`` of a design file's data (a sweep's variant of it), read as from ``file`` in folder ``base``."""
     if "stage" not in data:
         raise InputError(file, "stage", "a staged flight needs [[stage]] groups")
-    stages = read(data, file, base)
-    stages = _with_motors(stages, motors, file, len(stages))
-    name, common = _name(data, file), _common(data, file)
+    stages, name, common = _read_all(data, file, base, motors)
     return _pieces(stages, _together(stages, name, common), name, common)
+
+
+def _read_all(data: dict, file: str, base: Path, motors: dict | None) -> tuple[list[Stage], str, dict]:
+    """(every stage read, with ``motors`` replacing theirs; the design's name; its common tables)."""
+    stages = read(data, file, base)
+    return _with_motors(stages, motors, file, len(stages)), _name(data, file), _common(data, file)
 
 
 def _pieces(stages: list[Stage], whole: Rocket, name: str, common: dict):
@@ -225,10 +229,7 @@ def rocket_and_stack(data: dict, file: str, base: Path):
     and the stack, its upper configurations and its spent stages share the parts read, so what is kept on one
     of them (a rocket's ``kept``, a fin set's numbers) is found by every view of it."""
     design._Table(data, "", file, design.TOP_KEYS, "m", "kg")   # from_dict's first reading, its errors first
-    stages = read(data, file, base)
-    stages = _with_motors(stages, None, file, len(stages))
-    name = _name(data, file)
-    common = _common(data, file)
+    stages, name, common = _read_all(data, file, base, None)
     whole = _together(stages, name, common)   # ``build``'s, in its order
     try:
         return whole, _pieces(stages, whole, name, common)

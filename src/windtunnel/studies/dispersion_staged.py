@@ -41,11 +41,11 @@ def _sample_row(lumped, drags, n_phases: int, events, launch, u: Uncertainties, 
     row = {"sample": i, **given}
     impulse = {n: given["impulse_factor"], **{k: given[upper_impulse_column(k)] for k in range(1, n)}}
     try:
+        mass = given["mass_factor"]
+        phases = [piece.sample(mass, given["cg_shift"], impulse[n - k]) for k, piece in enumerate(lumped[:n])]
         # a spent stage falls as built (its mass by the factor): the --cg shift is the flying configurations'
-        pieces = [piece.sample(given["mass_factor"], given["cg_shift"] if k < n else 0.0, impulse[n - k % n])
-                  for k, piece in enumerate(lumped)]
-        drag_of = {id(r): ScaledDrag(d, given["cd_factor"]) for r, d in zip(pieces, drags)}   # by identity
-        phases, dropped = pieces[:n_phases], pieces[n_phases:]
+        dropped = [piece.sample(mass, 0.0, impulse[n - k]) for k, piece in enumerate(lumped[n:])]
+        drag_of = {id(r): ScaledDrag(d, given["cd_factor"]) for r, d in zip(phases + dropped, drags)}   # by identity
         try:
             staged = fly_staged(phases, dropped, events, sample_launch(launch, given), lambda r: drag_of[id(r)])
         except ValueError as exc:   # it never leaves the rail: no flight, but analyze's checks say it is no-go
