@@ -260,6 +260,27 @@ def _barrowman(rocket: Rocket, mach: float, roll: float | None) -> Barrowman:
     return Barrowman(cn_alpha=total, cp=cp, components=tuple(comps), mach=mach, roll=float(roll))
 
 
+LIFTING_KINDS = ("fins", "tube fins")   # the components whose lift slope changes with Mach
+
+
+def lifting_cn_alpha(rocket: Rocket, mach: float) -> float:
+    """Σ CNα of the fin sets' and tube fins' components of ``barrowman(rocket, mach)``, in their order, raising where
+    it raises (a Mach out of range; fins too stubby for the fin CP past Mach 0.5): worked out without its CP sums
+    where no roll is searched and there are no pods (the flight's lift at its Mach grid, flight/body.py), else
+    taken of it."""
+    fixed = _at_every_mach(rocket)
+    if fixed.few or rocket.pods:
+        return sum(c.cn_alpha for c in barrowman(rocket, mach).components if c.kind in LIFTING_KINDS)
+    supersonic.check_mach(mach)
+    a_ref = fixed.reference_area
+    slopes = [c.cn_alpha for c in fixed.bodies if c.kind in LIFTING_KINDS]
+    for f, n in zip(rocket.fins, fixed.stations):   # fin_component's at roll 0 (no roll searched)
+        if supersonic.cp_too_stubby(_aspect_ratio(geometry.fin_planform(f))):
+            fin_cp(f, mach)   # the fin CP's refusal past Mach 0.5, as ``fin_terms`` meets it
+        slopes.append(single_fin_cn_alpha(f, a_ref, mach) * roll_factor(f, 0.0) * interference(f, n))
+    return sum(slopes)
+
+
 def barrowman_cp(rocket: Rocket, mach: float) -> float:
     """``barrowman(rocket, mach).cp``, as ``keep_cps`` kept it when a sweep chunk worked it out ahead."""
     found = getattr(rocket, "kept", {}).get(("barrowman cp", mach))

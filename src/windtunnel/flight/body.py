@@ -26,8 +26,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import mass as mass_mod
-from ..aero.alpha import alpha_model
-from ..aero.barrowman import barrowman
+from .. import kept
+from ..aero.alpha import Angles, alpha_model, kept_model
+from ..aero.barrowman import barrowman, lifting_cn_alpha
 from ..aero.lateral import lateral_area, plates_only
 from .drag import MAX_MACH, axial_factor
 from ..model import Rocket
@@ -184,12 +185,12 @@ class NormalForce:
     Barrowman's and Jorgensen's terms) and the lifting surfaces, whose lift slope Barrowman scales with Mach
     (Diederich's β): CN(α, M) = CN_body(α) + r(M) CN_fins(α), r(M) = CNα_fins(M) / CNα_fins(M_model)."""
     step: float                          # α between table rows, rad
-    body: tuple[list, list]              # CN/sin α and Σ CN_i x_i / sin α of the body terms, per row
-    lifting: tuple[list, list]           # the same for fins and tube fins
     ratio: tuple[float, ...]             # r at MACH_GRID_M2
     sums_body: tuple[float, float, float]    # Σ CNα_i, Σ CNα_i x_i, Σ CNα_i x_i² (Barrowman components)
     sums_lifting: tuple[float, float, float]
-    rows: tuple = ()    # per row i: each of the four columns' value and its step to row i + 1 (the inner loop's)
+    # per row i (of ALPHA_POINTS − 1): the body's and the lifting surfaces' CN/sin α and Σ CN_i x_i / sin α, each
+    # with its step to row i + 1 (the inner loop's), as (cn_b, d_cn_b, cn_f, d_cn_f, mom_b, d_mom_b, mom_f, d_mom_f)
+    rows: tuple = ()
 
 
 def _sums(components) -> tuple[float, float, float]:
@@ -199,44 +200,73 @@ def _sums(components) -> tuple[float, float, float]:
             sum(c.cn_alpha * c.cp ** 2 for c in comps))
 
 
+def _table_angles() -> Angles:
+    """The tables' α grid, 0–180°, its ends moved off the 0/0 limits of CN/sin α (shared by every table)."""
+    alpha = np.linspace(0.0, math.pi, ALPHA_POINTS)
+    alpha[0], alpha[-1] = 1e-7, math.pi - 1e-7
+    return Angles(alpha)
+
+
+TABLE_ANGLES = _table_angles()
+
+
+@kept.by_value(256)   # a sweep of one fin set tabulates the body's and the other sets' same terms in every variant
+def _term_arrays(term) -> tuple[np.ndarray, np.ndarray]:
+    """A term's CN and CN·x on the tables' grid (``Term.cn``, ``Term.cp``: read-only)."""
+    cn = term._cn(TABLE_ANGLES)
+    arrays = cn, cn * term._cp(TABLE_ANGLES)
+    for a in arrays:
+        a.setflags(write=False)
+    return arrays
+
+
+def _table(terms: tuple) -> tuple[np.ndarray, np.ndarray]:
+    """CN/sin α and Σ CN_i x_i / sin α of ``terms``, summed from 0 in their order: the force and moment need no
+    division by sin α."""
+    cn = moment = np.zeros_like(TABLE_ANGLES.a)
+    for t in terms:
+        term_cn, term_moment = _term_arrays(t)
+        cn, moment = cn + term_cn, moment + term_moment
+    arrays = cn / TABLE_ANGLES.s, moment / TABLE_ANGLES.s
+    for a in arrays:
+        a.setflags(write=False)   # (kept by value: shared)
+    return arrays
+
+
+_body_table = kept.by_value(64)(_table)   # the same body's terms in every variant of a sweep of other parts
+
+
 def _tables(rocket: Rocket, mach: float) -> NormalForce:
     # a plate-finned rocket's lateral area has ``alpha_model``'s own roll search (and its outline is the one fin
-    # set's shadow): the one kept on the rocket (an assessment's, a sweep chunk's) is found, not searched again
-    model = alpha_model(rocket, mach, lateral=lateral_area(rocket) if plates_only(rocket) else None)
-    alpha = np.linspace(0.0, math.pi, ALPHA_POINTS)
-    alpha[0], alpha[-1] = 1e-7, math.pi - 1e-7          # the 0/0 limits of CN/sin α
-    s = np.sin(alpha)
-
-    def table(terms):   # CN/sin α and Σ CN_i x_i / sin α: the force and moment need no division by sin α
-        cn = moment = np.zeros_like(alpha)
-        for t in terms:
-            term_cn = t.cn(alpha)
-            cn, moment = cn + term_cn, moment + term_cn * t.cp(alpha)
-        return cn / s, moment / s
-
-    lifting = [t for t in model.terms if t.term in LIFTING]
+    # set's shadow): the one kept on the rocket (an assessment's, a sweep chunk's) is found, not searched again;
+    # so is the α model itself, the one its assessment made at this Mach (the same call: its Barrowman and lateral
+    # area are those kept on the rocket too)
+    if plates_only(rocket):
+        model = kept_model(rocket, mach, barrowman(rocket, mach), lateral_area(rocket))
+    else:
+        model = alpha_model(rocket, mach)
     comps = model.barrowman.components
     lift_comps = [c for c in comps if c.kind in LIFTING_KINDS]
     base = sum(c.cn_alpha for c in lift_comps)
     ratio = []
     for m2 in MACH_GRID_M2:
         try:
-            at_mach = barrowman(rocket, math.sqrt(m2)).components
+            lift = lifting_cn_alpha(rocket, math.sqrt(m2))
         except ValueError:
             # Fins too stubby for the fin-CP method past Mach 0.5 (aero/supersonic.py): the lift is held at
             # the last Mach that has one; a flight that fast has its margin there refused as not assessed.
             ratio.append(ratio[-1])
             continue
-        ratio.append(sum(c.cn_alpha for c in at_mach if c.kind in LIFTING_KINDS) / base if base > 0 else 1.0)
-    (body_cn, body_mom), (lift_cn, lift_mom) = table([t for t in model.terms if t not in lifting]), table(lifting)
-    arrays = (body_cn, lift_cn, body_mom, lift_mom)
-    columns = [a.tolist() for a in arrays]
-    steps = [np.diff(a).tolist() for a in arrays]   # row i + 1 − row i, as a float subtraction each
-    rows = tuple(zip(columns[0], steps[0], columns[1], steps[1], columns[2], steps[2], columns[3], steps[3]))
-    body_table, lift_table = (columns[0], columns[2]), (columns[1], columns[3])
-    return NormalForce(step=math.pi / (ALPHA_POINTS - 1), body=body_table, lifting=lift_table, ratio=tuple(ratio),
+        ratio.append(lift / base if base > 0 else 1.0)
+    (body_cn, body_mom) = _body_table(tuple(t for t in model.terms if t.term not in LIFTING))
+    lift_cn, lift_mom = _table(tuple(t for t in model.terms if t.term in LIFTING))
+    columns = np.empty((ALPHA_POINTS - 1, 8))
+    for n, a in enumerate((body_cn, lift_cn, body_mom, lift_mom)):
+        columns[:, 2 * n] = a[:-1]
+        columns[:, 2 * n + 1] = a[1:] - a[:-1]   # row i + 1 − row i, as a float subtraction each (np.diff's)
+    return NormalForce(step=math.pi / (ALPHA_POINTS - 1), ratio=tuple(ratio),
                        sums_body=_sums(c for c in comps if c.kind not in LIFTING_KINDS), sums_lifting=_sums(lift_comps),
-                       rows=rows)
+                       rows=tuple(map(tuple, columns.tolist())))
 
 
 # A Rocket is immutable: flying it again (other winds, seeds, delays) reuses its tables (4–15 ms to build).
