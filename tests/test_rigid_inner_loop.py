@@ -95,3 +95,21 @@ def test_the_winds_closures_are_its_methods(wind):
         assert mean(z) == wind.mean(z)
         for t in (0.0, 0.013, 1.7, 31.0, 95.5):
             assert at(z, t) == wind.at(z, t)
+
+
+def test_a_drag_tables_corners_from_the_shared_terms_are_its_models_cd():
+    """The corners' Mach and Reynolds-number terms, worked out once for every table, give each model's own
+    ``cd`` to the bit: models of other edges, a staged stack, a laminar (polished) one, past M 0.8 and MAX_MACH."""
+    rocket = load(EXAMPLES / "alpha.toml")
+    tubes = load(EXAMPLES / "two_stage.toml")
+    models = [drag_mod.build(rocket), drag_mod.build(rocket, finish="polished"),
+              drag_mod.build(rocket, fin_section="square"), drag_mod.build(rocket, fin_section="airfoil"),
+              drag_mod.build(tubes), drag_mod.build(load(EXAMPLES / "supersonic.toml"))]
+    for model in models:
+        table = body.DragTable(model.cd)
+        assert table.model is model
+        for i, j in [(0, 0), (3, 150), (30, 290), (85, 330), (120, 360), (int(drag_mod.MAX_MACH * 100) + 5, 400)]:
+            mach, reynolds = i * table.MACH_STEP, 10.0 ** (j * table.LOG_RE_STEP)
+            assert table._at(i, j) == model.cd(mach, reynolds)
+    constant = drag_mod.constant(rocket, 0.5)
+    assert body.DragTable(constant.cd).model is None and body.DragTable(constant.cd)._at(3, 4) == 0.5

@@ -30,7 +30,7 @@ from .. import kept
 from ..aero.alpha import Angles, alpha_model, kept_model
 from ..aero.barrowman import barrowman, lifting_cn_alpha
 from ..aero.lateral import lateral_area, plates_only
-from .drag import MAX_MACH, axial_factor
+from .drag import MAX_MACH, DragModel, axial_factor, mach_terms, reynolds_cf
 from ..model import Rocket
 from .atmosphere import G0
 from .motor_curve import thrust_and_mass
@@ -48,16 +48,39 @@ class DragTable:
     microseconds a call, the grid a fraction (within 0.1 % of the build-up, at its kinks; 1e-4 elsewhere)."""
 
     MACH_STEP, LOG_RE_STEP = 0.01, 0.02
+    # What every drag model takes of a grid column's Mach number and of a row's Reynolds number (drag.mach_terms,
+    # drag.reynolds_cf), worked out once for every table: (M, its terms) by column i, (Re, its C_f) by row j
+    _mach_terms: dict = {}
+    _reynolds_cf: dict = {}
 
     def __init__(self, cd):
         self.cd, self.values = cd, {}
         self.cells: dict = {}    # (i, j) → the cell's bilinear coefficients: one look-up a call
+        model = getattr(cd, "__self__", None)   # a build-up's own cd: its corners from the terms shared
+        self.model = model if type(model) is DragModel and cd == model.cd else None
 
     def _at(self, i: int, j: int) -> float:
         value = self.values.get((i, j))
         if value is None:
-            value = self.values[(i, j)] = self.cd(i * self.MACH_STEP, 10.0 ** (j * self.LOG_RE_STEP))
+            if self.model is None:
+                value = self.cd(i * self.MACH_STEP, 10.0 ** (j * self.LOG_RE_STEP))
+            else:   # DragModel.cd's operations, its Mach's and Reynolds number's terms found
+                m, terms = self._mach_terms.get(i) or self._mach_column(i)
+                reynolds, cf = self._reynolds_cf.get(j) or self._reynolds_row(j)
+                value = self.model.cd_with(m, reynolds, terms, cf)
+            self.values[(i, j)] = value
         return value
+
+    def _mach_column(self, i: int) -> tuple[float, tuple]:
+        mach = i * self.MACH_STEP
+        m = MAX_MACH if MAX_MACH < mach else mach   # DragModel.cd's min(mach, MAX_MACH)
+        found = self._mach_terms[i] = (m, mach_terms(m))
+        return found
+
+    def _reynolds_row(self, j: int) -> tuple[float, float]:
+        reynolds = 10.0 ** (j * self.LOG_RE_STEP)
+        found = self._reynolds_cf[j] = (reynolds, reynolds_cf(reynolds))
+        return found
 
     def cell(self, i: int, j: int) -> tuple[float, float, float, float]:
         """A cell's C_D at its corner (i, j) and its bilinear coefficients from the corners c00, c10 = (i + 1, j),

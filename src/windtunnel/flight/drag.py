@@ -113,6 +113,20 @@ def _turbulent_cf(reynolds: float, mach: float, roughness: float, length: float)
                0.032 * (roughness / length) ** 0.2 * drag_mach.roughness_compressibility(mach))
 
 
+def mach_terms(m: float, rounded_edges: bool = True) -> tuple[float, float, float, float, float]:
+    """What ``DragModel.cd`` takes of the Mach number alone, the same for every model: the stagnation and base C_D,
+    the turbulent and roughness-limited C_f's compressibility factors, a rounded leading edge's C_D (0.0 without
+    ``rounded_edges``: no model's edges need it)."""
+    turbulent, rough_factor = drag_mach.friction_compressibility(m)
+    return (drag_mach.stagnation_scalar(m), base_cd(m), turbulent, rough_factor,
+            drag_mach.rounded_le_cd(m) if rounded_edges else 0.0)
+
+
+def reynolds_cf(reynolds: float) -> float:
+    """A turbulent layer's C_f before its compressibility factor (Niskanen eq. 3.81), as ``DragModel.cd`` takes it."""
+    return 1.48e-2 if reynolds < 1e4 else 1.0 / (1.50 * math.log(reynolds) - 5.6) ** 2
+
+
 def friction_cd_area(groups, reynolds: float, mach: float, length: float) -> float:
     """Σ C_f(finish) × wetted area over (roughness, area) groups, m² (divide by A_ref for a coefficient)."""
     if all(r <= FINISHES["polished"] for r, _ in groups):
@@ -341,20 +355,24 @@ class DragModel:
         Above ``MAX_MACH`` the value is held there; ``fly`` refuses a flight that gets so fast.
         """
         m = MAX_MACH if MAX_MACH < mach else mach          # min(mach, MAX_MACH)
-        stag, base = drag_mach.stagnation_scalar(m), base_cd(m)
+        return self.cd_with(m, reynolds, mach_terms(m, self._constants.rounded_edges), reynolds_cf(reynolds))
+
+    def cd_with(self, m: float, reynolds: float, terms: tuple, cf_reynolds: float) -> float:
+        """``cd`` at Mach ``m`` (≤ ``MAX_MACH``) given what every model takes of ``m`` and of ``reynolds`` alike,
+        ``mach_terms(m)`` and ``reynolds_cf(reynolds)``: a drag table's grid corners, the same in every table,
+        have them worked out once (flight/body.py)."""
+        stag, base, turbulent, rough_factor, rounded_le = terms
         k = self._constants
         if k.laminar_possible:
             friction = friction_cd_area(self.friction, reynolds, m, self.length)
         else:   # _turbulent_cf per group, the Reynolds-number part shared (Niskanen eq. 3.81–3.82)
-            turbulent, rough_factor = drag_mach.friction_compressibility(m)
-            cf = (1.48e-2 if reynolds < 1e4 else 1.0 / (1.50 * math.log(reynolds) - 5.6) ** 2) * turbulent
+            cf = cf_reynolds * turbulent
             friction = 0.0
             for rough, area in k.friction:
                 limit = rough * rough_factor
                 friction += (limit if limit > cf else cf) * area   # max(cf, limit)
         out = friction + stag * self.stagnation_area + base * self.base_area
         if self.fin_edges:
-            rounded_le = drag_mach.rounded_le_cd(m) if k.rounded_edges else 0.0
             for section, le_area, te_area in self.fin_edges:
                 if section == "square":
                     out += stag * le_area + base * te_area
