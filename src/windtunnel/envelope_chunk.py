@@ -16,7 +16,7 @@ import numpy as np
 
 from . import envelope as env_mod
 from . import mass
-from .aero.alpha import cp_rows, kept_model
+from .aero.alpha import cp_rows, keep_shadows_ahead, kept_model
 from .aero.barrowman import barrowman
 from .aero.lateral import lateral_area
 from .flight.rail import launch_in, rail_exit
@@ -25,6 +25,7 @@ from .stability import Thresholds
 
 def fill(variants) -> None:
     """Keep the envelope states of ``variants`` [(rocket, vehicle or None, studies.assess.Conditions)]."""
+    keep_shadows_ahead([rocket for rocket, _, _ in variants])   # the α models' fin shadows (several sets)
     models, states = [], []   # states: (model's index, state, CG, the required margin)
     motors: dict = {}   # id(motor mount) → (the mount, its part at burnout), shared by the variants that share it
     for rocket, vehicle, c in variants:

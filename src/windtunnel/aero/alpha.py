@@ -315,11 +315,44 @@ def fin_shadows(rocket: Rocket, roll: float, whole=None) -> list[tuple[float, fl
 @kept.by_value(256)   # a sweep of one fin set asks the other sets' of the same body, sets and roll in every variant
 def _fin_set_shadow(body: tuple, fins, roll: float) -> tuple[float, float]:
     """``fin_shadows``' (area, centroid) of one fin set on ``body``: the outline of the body and this set alone
-    (lateral.outline's), its area and centroid exactly (``plate_moments`` reads only the body and the fins); the
-    pods' and tubes' shadows are their own terms."""
-    from .lateral import plate_moments
+    (lateral.outline's), its area and centroid exactly (``plate_moments`` reads only the body and the fins, or
+    ``keep_shadows_ahead`` worked them out); the pods' and tubes' shadows are their own terms."""
     part = Rocket(name="", body=body, fins=(fins,))
-    return _beyond_body(part, *plate_moments(part, roll), fins.x_root_le + geometry.fin_planform(fins).centroid_x)
+    moments = SHADOWS_AHEAD.get((body, fins, roll))
+    if moments is None:
+        from .lateral import plate_moments
+        moments = plate_moments(part, roll)
+    return _beyond_body(part, *moments, fins.x_root_le + geometry.fin_planform(fins).centroid_x)
+
+
+# (body, fin set, roll) → ``plate_moments`` of the body with that set alone: a sweep chunk's, worked out together
+SHADOWS_AHEAD = kept.Ahead()
+
+
+def keep_shadows_ahead(rockets) -> None:
+    """The outline moments ``_fin_set_shadow`` asks of ``rockets``' (None: a variant that failed) with more than one
+    set of plate fins, each set alone on the body at the roll of the rocket's lateral area kept (the roll its α
+    model takes: ``alpha_model``), worked out together for parts alike (aero/lateral_chunk.py: each the one-rocket
+    ``plate_moments`` to the bit) and held for it to find. Fewer parts alike are left to it."""
+    from . import lateral, lateral_chunk
+    parts: dict = {}
+    for rocket in rockets:
+        area = rocket.kept.get(lateral.KEPT) if isinstance(getattr(rocket, "kept", None), dict) else None
+        if area is None or len(rocket.fins) < 2 or not lateral.plates_only(rocket):
+            continue
+        for fins in rocket.fins:
+            key = (rocket.body, fins, area.roll_angle)
+            if key not in parts:
+                parts[key] = Rocket(name="", body=rocket.body, fins=(fins,))
+    groups: dict = {}
+    for key, part in parts.items():
+        groups.setdefault(lateral_chunk._structure(part), []).append(key)
+    found = {}
+    for keys in groups.values():
+        if len(keys) >= lateral_chunk.SMALLEST_GROUP:
+            moments = lateral_chunk._moments(lateral_chunk._Group([parts[k] for k in keys]), [k[2] for k in keys])
+            found.update((k, m) for k, m in zip(keys, moments) if m is not None)
+    SHADOWS_AHEAD.keep(found)
 
 
 def _added_shadow(rocket: Rocket, part: Rocket, roll: float, fallback_x: float) -> tuple[float, float]:
