@@ -149,10 +149,17 @@ def test_free_rows_are_each_bodys_free_to_the_bit():
                   [1.0, 0.0, 60.0, 5.0, 3.0, 70.0, 0.1, 0.05, 0.993730, 0.1, 0.1, 0.0],
                   [0.5, 0.5, 20.0, 0.0, 0.0, 35.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0]]).T
     rows = FreeRows(bodies)
-    columns = rows(t, s).T.tolist()
-    for n, body in enumerate(bodies):
-        assert columns[n] == body.free(float(t[n]), s[:, n].tolist())
-        assert rows.last[n] == body.last
+    # again from states a little on (mostly in the cells of the call before: their coefficients taken again), one
+    # far on, the one at rest set moving and another stopped
+    later = s.copy()
+    later[3:6] *= 1.0001
+    later[3:6, 1] *= 3.0
+    later[5, 2], later[3:6, 4] = 1.0, 0.0   # (1 m/s: the stand-in speed at rest, so the same cell)
+    for states in (s, later, s):
+        columns = rows(t, states).T.tolist()
+        for n, body in enumerate(bodies):
+            assert columns[n] == body.free(float(t[n]), states[:, n].tolist())
+            assert rows.last[n] == body.last
 
 
 def test_a_step_that_raises_is_raised_in_its_own_flight_alone():

@@ -658,15 +658,29 @@ class FreeRows:
         inertia = i_s + m_s * squared(x_s - cg) + mm * k2_m + mm * squared(x_m - cg)
         return f, m, cg, inertia, mdot * f * squared(x_nozzle - cg)
 
+    # each body's drag cell at the latest ``_cd`` (its (i, j) as two arrays, -1 where it was not moving) and that
+    # cell's coefficients (4, bodies): a flight's next steps and stages are mostly in the same cell
+    _cells_at = None
+
     def _cd(self, mach: np.ndarray, reynolds: np.ndarray, moving: np.ndarray) -> np.ndarray:
-        """Each moving body's C_D(M, Re) from its drag table, as ``free`` reads it (the rest: 0)."""
+        """Each moving body's C_D(M, Re) from its drag table, as ``free`` reads it (the rest: 0); the bodies still
+        in the cell of their latest call take its coefficients again (a table's cells never change)."""
         xd = mach / DragTable.MACH_STEP
         yd = np.array(list(map(math.log10, np.where(reynolds > 1.0, reynolds, 1.0).tolist()))) / DragTable.LOG_RE_STEP
         id_, jd = xd.astype(np.int64), yd.astype(np.int64)
         wxd, wyd = xd - id_, yd - jd
-        c00, c_x, c_y, c_xy = np.array([(d.cells.get(key) or d.cell(*key)) if go else (0.0,) * 4
-                                        for d, key, go in zip(self.drag, zip(id_.tolist(), jd.tolist()),
-                                                              moving.tolist())]).T
+        if self._cells_at is None:
+            self._cells_at = (np.full(len(mach), -1), np.full(len(mach), -1), np.zeros((4, len(mach))))
+        last_i, last_j, coefficients = self._cells_at
+        moved = np.flatnonzero((id_ != last_i) | (jd != last_j) | ~moving)
+        if len(moved):
+            drag, go = self.drag, moving[moved]
+            coefficients[:, moved] = np.array([(drag[n].cells.get(key) or drag[n].cell(*key)) if g else (0.0,) * 4
+                                               for n, key, g in zip(moved.tolist(), zip(id_[moved].tolist(),
+                                                                                        jd[moved].tolist()),
+                                                                    go.tolist())]).T
+            last_i[moved], last_j[moved] = np.where(go, id_[moved], -1), np.where(go, jd[moved], -1)
+        c00, c_x, c_y, c_xy = coefficients
         return c00 + wxd * c_x + wyd * (c_y + wxd * c_xy)
 
     def _air(self, z: np.ndarray) -> tuple:
