@@ -206,3 +206,14 @@ def test_a_measured_nose_flies_subsonic_and_is_refused_above_the_wave_drag_onset
     assert model.cd(0.4, 2e6) == pytest.approx(named.cd(0.4, 2e6), rel=0.02)   # the same cone, measured
     with pytest.raises(ValueError, match="measured profile"):
         model.cd(0.9, 4e6)
+
+
+def test_the_axial_factors_of_many_angles_are_each_ones_own():
+    """``axial_factors``: each angle's ``axial_factor`` to the bit, either side of the stall angle and of 90°, at
+    the ends and on them, NaN as NaN."""
+    stall, half = drag.STALL_ALPHA, math.pi / 2
+    alphas = np.linspace(0.0, math.pi, 5001).tolist() + [stall, math.pi - stall, half, 1e-300, float("nan")]
+    alphas += [math.nextafter(x, d) for x in (stall, half, math.pi - stall) for d in (0.0, 4.0)]
+    together = drag.axial_factors(alphas).tolist()
+    alone = [drag.axial_factor(a) for a in alphas]
+    assert all(x == y or math.isnan(x) and math.isnan(y) for x, y in zip(together, alone))

@@ -30,7 +30,7 @@ from .. import kept
 from ..aero.alpha import Angles, alpha_model, kept_model
 from ..aero.barrowman import barrowman, lifting_cn_alpha
 from ..aero.lateral import lateral_area, plates_only
-from .drag import MAX_MACH, DragModel, axial_factor, mach_terms, reynolds_cf
+from .drag import MAX_MACH, DragModel, axial_factor, axial_factors, mach_terms, reynolds_cf
 from ..model import Rocket
 from .atmosphere import G0
 from .motor_curve import thrust_and_mass
@@ -579,12 +579,11 @@ class FreeRows:
         j = np.minimum(xm.astype(np.int64), len(MACH_GRID_M2) - 2)
         r0 = self.ratio[self.at, j]
         r = r0 + (xm - j) * (self.ratio[self.at, j + 1] - r0)
-        cn_b, d_cn_b, cn_f, d_cn_f, mom_b, d_mom_b, mom_f, d_mom_f = np.array(
-            list(map(tuple.__getitem__, self.cn_rows, i.tolist()))).T
+        cn_b, d_cn_b, cn_f, d_cn_f, mom_b, d_mom_b, mom_f, d_mom_f = self._cn_rows_at(i)
         cn_s = cn_b + w_alpha * d_cn_b + r * (cn_f + w_alpha * d_cn_f)
         mom_s = mom_b + w_alpha * d_mom_b + r * (mom_f + w_alpha * d_mom_f)
         cd = self._cd(mach, v * self.length / nu, moving)
-        axial = -qa * cd * np.array(list(map(axial_factor, alphas)))
+        axial = -qa * cd * axial_factors(alphas)
         along = v * cos_a
         kn = -qa * cn_s / v
         force = axial * u + kn * (vel - along * u)   # free's fx, fy, fz
@@ -657,6 +656,22 @@ class FreeRows:
             return np.array([d ** 2 for d in x.tolist()])
         inertia = i_s + m_s * squared(x_s - cg) + mm * k2_m + mm * squared(x_m - cg)
         return f, m, cg, inertia, mdot * f * squared(x_nozzle - cg)
+
+    # each body's CN table row at the latest ``_cn_rows_at`` (its index, -1 before the first) and its numbers
+    _rows_at = None
+
+    def _cn_rows_at(self, i: np.ndarray) -> np.ndarray:
+        """Each body's row ``i`` of its CN table (``NormalForce.rows``) as (8, bodies): the bodies whose row is the
+        one of their latest call take it again (a flight's next stages mostly are), the others look theirs up."""
+        if self._rows_at is None:
+            self._rows_at = (np.full(len(i), -1), np.zeros((8, len(i))))
+        last, rows = self._rows_at
+        moved = np.flatnonzero(i != last)
+        if len(moved):
+            tables = self.cn_rows
+            rows[:, moved] = np.array([tables[n][k] for n, k in zip(moved.tolist(), i[moved].tolist())]).T
+            last[moved] = i[moved]
+        return rows
 
     # each body's drag cell at the latest ``_cd`` (its (i, j) as two arrays, -1 where it was not moving) and that
     # cell's coefficients (4, bodies): a flight's next steps and stages are mostly in the same cell

@@ -79,6 +79,21 @@ def axial_factor(alpha: float) -> float:
     return factor if alpha < HALF_PI else -factor
 
 
+def axial_factors(alphas: list) -> np.ndarray:
+    """``axial_factor`` of each of ``alphas`` (rad, 0 … π: many flights' at once): below the stall angle, on either
+    side, its operations elementwise (arithmetic, which numpy rounds as Python does); past it, where the quartic's
+    cube is a power (numpy's may round otherwise than libm's), each one's own ``axial_factor``."""
+    alpha = np.array(alphas, dtype=float)
+    a = np.where(alpha <= HALF_PI, alpha, math.pi - alpha)
+    t = a / STALL_ALPHA
+    factor = 1.0 + 0.3 * t * t * (3.0 - 2.0 * t)
+    out = np.where(alpha < HALF_PI, factor, -factor)
+    past = np.flatnonzero(~(a < STALL_ALPHA))   # (NaN among them, as axial_factor takes it)
+    if len(past):
+        out[past] = [axial_factor(x) for x in alpha[past].tolist()]
+    return out
+
+
 def skin_friction(reynolds: float, mach: float, roughness: float, length: float) -> float:
     """Skin-friction coefficient C_f (Niskanen §3.4.1, as OpenRocket computes it).
 
