@@ -212,7 +212,8 @@ class NormalForce:
     sums_body: tuple[float, float, float]    # Σ CNα_i, Σ CNα_i x_i, Σ CNα_i x_i² (Barrowman components)
     sums_lifting: tuple[float, float, float]
     # per row i (of ALPHA_POINTS − 1): the body's and the lifting surfaces' CN/sin α and Σ CN_i x_i / sin α, each
-    # with its step to row i + 1 (the inner loop's), as (cn_b, d_cn_b, cn_f, d_cn_f, mom_b, d_mom_b, mom_f, d_mom_f)
+    # with its step to row i + 1 (the inner loop's), as [cn_b, d_cn_b, cn_f, d_cn_f, mom_b, d_mom_b, mom_f, d_mom_f]
+    # (lists: made at once from one array; the NormalForce is never hashed)
     rows: tuple = ()
 
 
@@ -289,7 +290,7 @@ def _tables(rocket: Rocket, mach: float) -> NormalForce:
         columns[:, 2 * n + 1] = a[1:] - a[:-1]   # row i + 1 − row i, as a float subtraction each (np.diff's)
     return NormalForce(step=math.pi / (ALPHA_POINTS - 1), ratio=tuple(ratio),
                        sums_body=_sums(c for c in comps if c.kind not in LIFTING_KINDS), sums_lifting=_sums(lift_comps),
-                       rows=tuple(map(tuple, columns.tolist())))
+                       rows=tuple(columns.tolist()))
 
 
 # A Rocket is immutable: flying it again (other winds, seeds, delays) reuses its tables (4–15 ms to build).
