@@ -340,17 +340,23 @@ def keep_shadows_ahead(rockets) -> None:
         area = rocket.kept.get(lateral.KEPT) if isinstance(getattr(rocket, "kept", None), dict) else None
         if area is None or len(rocket.fins) < 2 or not lateral.plates_only(rocket):
             continue
-        for fins in rocket.fins:
-            key = (rocket.body, fins, area.roll_angle)
-            if key not in parts:
-                parts[key] = Rocket(name="", body=rocket.body, fins=(fins,))
+        try:
+            for fins in rocket.fins:
+                key = (rocket.body, fins, area.roll_angle)
+                if key not in parts:
+                    parts[key] = Rocket(name="", body=rocket.body, fins=(fins,))
+        except Exception:   # noqa: BLE001 — (a part that cannot be hashed or built) left to _fin_set_shadow
+            continue
     groups: dict = {}
     for key, part in parts.items():
         groups.setdefault(lateral_chunk._structure(part), []).append(key)
     found = {}
     for keys in groups.values():
         if len(keys) >= lateral_chunk.SMALLEST_GROUP:
-            moments = lateral_chunk._moments(lateral_chunk._Group([parts[k] for k in keys]), [k[2] for k in keys])
+            try:
+                moments = lateral_chunk._moments(lateral_chunk._Group([parts[k] for k in keys]), [k[2] for k in keys])
+            except Exception:   # noqa: BLE001 — left to _fin_set_shadow, which meets it in its own variant
+                continue
             found.update((k, m) for k, m in zip(keys, moments) if m is not None)
     SHADOWS_AHEAD.keep(found)
 

@@ -266,7 +266,8 @@ def _tables(rocket: Rocket, mach: float) -> NormalForce:
     # so is the α model itself, the one its assessment made at this Mach (the same call: its Barrowman and lateral
     # area are those kept on the rocket too)
     if plates_only(rocket):
-        model = kept_model(rocket, mach, barrowman(rocket, mach), lateral_area(rocket))
+        lateral = lateral_area(rocket)   # (before Barrowman's, as alpha_model's argument was)
+        model = kept_model(rocket, mach, barrowman(rocket, mach), lateral)
     else:
         model = alpha_model(rocket, mach)
     comps = model.barrowman.components
