@@ -8,6 +8,7 @@ from ..analysis import analyze
 from ..checks import assess as go_no_go
 from ..flight.atmosphere import Atmosphere
 from ..flight.max_mach import add_max_mach
+from ..flight.vehicle import vehicle_of
 from ..stability import Thresholds
 
 
@@ -79,7 +80,6 @@ def vehicle_for(rocket, conditions: Conditions):
     another rocket)."""
     if rocket.motor is None or not rocket.flies_whole:
         return None
-    from ..flight.vehicle import vehicle_of
     return vehicle_of(rocket, conditions.atmosphere)
 
 
