@@ -188,3 +188,64 @@ def test_a_step_that_raises_is_raised_in_its_own_flight_alone():
     together = fly_together([staging.fly_staged_steps(*stack, launch, drag_for) for stack in stacks])
     assert alone[1] == "too fast for this drag model" and str(together[1]) == alone[1]
     assert _flight_numbers(together[0]) == _flight_numbers(alone[0])
+
+
+
+def _descents(make_flight, cases):
+    from windtunnel.flight.rigid import Descent, Recorder
+    return [Descent(make_flight(windy), Recorder(), t, list(s), cds, {"ejection": (t, s[:6])}, main)
+            for cds, t, s, main, windy in cases]
+
+
+UP = [0.0, 0.0, 1.0, 0.0, 0.0, 0.0]
+# (C_D·S, t, state, main, in a wind): under devices of other sizes, settling high, landing before it settles, ejected
+# before apogee (crossing it on the way), one that diverges, one in a wind and one with a main (those two alone)
+DESCENTS = [(0.05, 4.0, [3.0, 1.0, 150.0, 2.0, -1.0, -8.0] + UP, None, False),
+            (0.2, 5.5, [0.0, 0.0, 400.0, 1.0, 0.0, 0.0] + UP, None, False),
+            (0.01, 7.0, [0.0, 0.0, 12.0, 0.0, 0.0, -30.0] + UP, None, False),
+            (0.08, 3.0, [1.0, 2.0, 90.0, 0.5, 0.3, 25.0] + UP, None, False),
+            (1e-12, 3.0, [0.0, 0.0, 20000.0, 0.0, 0.0, -2.5e7] + UP, None, False),
+            (0.05, 4.0, [3.0, 1.0, 150.0, 2.0, -1.0, -8.0] + UP, None, True),
+            (0.05, 4.0, [0.0, 0.0, 300.0, 0.0, 0.0, -5.0] + UP, (150.0, 0.3, 0.5), False)]
+# with one whose squares overflow (numpy's raise, Python's go on to their own error): all alone
+OVERFLOWING = DESCENTS[:2] + [(0.05, 4.0, [0.0, 0.0, 100.0, 0.0, 0.0, -1e200] + UP, None, False)]
+
+
+def test_descents_flown_together_are_each_one_flown_alone_to_the_bit():
+    """``rigid_phases.descents_together`` (through ``phases_together``): each descent's samples, events, its body's
+    ``last`` and its error, as ``RigidFlight.descent`` flies it by itself."""
+    import numpy as np
+
+    from windtunnel.flight.rail import Launch
+    from windtunnel.flight.rigid import RigidFlight
+    from windtunnel.flight.rigid_phases import phases_together
+    from windtunnel.flight.vehicle import vehicle_of
+    from windtunnel.flight.wind import Wind
+
+    alpha = EXAMPLES / "alpha.toml"
+    rocket = design.from_dict(tomllib.loads(alpha.read_text()), str(alpha), alpha.parent)
+
+    def make_flight(windy):
+        launch = Launch(rail_length=1.0, wind=Wind(speed=4.0) if windy else Wind())
+        return RigidFlight(rocket, vehicle_of(rocket, launch.atmosphere), launch)
+
+    def numbers(d, result):
+        segments = [[np.asarray(x).tolist() if x is not None else None for x in seg] for seg in d.rec.segments]
+        events = {k: (float(v[0]), np.asarray(v[1]).tolist()) for k, v in d.events.items()}
+        return segments, events, d.flight.body.last, repr(result)
+    for cases in (DESCENTS, OVERFLOWING):
+        alone = []
+        for d in _descents(make_flight, cases):
+            try:
+                result = d.alone()
+            except Exception as exc:   # noqa: BLE001 — its own error
+                result = exc
+            alone.append(numbers(d, result))
+        together = _descents(make_flight, cases)
+        results = phases_together(together)
+        assert [numbers(d, result) for d, result in zip(together, results)] == alone
+        assert "Error" in alone[-1][-1] or "diverges" in alone[4][-1]
+    together = _descents(make_flight, DESCENTS)
+    phases_together(together)
+    assert [len(d.rec.segments) for d in together] == [2, 2, 1, 2, 0, 2, 4]   # settled in the closed form, or not
+    assert "apogee" in together[3].events

@@ -665,3 +665,53 @@ def _constants(body: RigidBody) -> tuple:
     nf = body.normal
     return (body.v.burn_time, body.m_s, body.x_s, *body._burnt, body.v.area, body.v.length, *nf.sums_body,
             *nf.sums_lifting)
+
+
+class FallRows:
+    """``RigidBody.descent_of(cds)``'s function of many bodies at once, each under its device (C_D·S = ``cds[n]``
+    > 0) in calm air (flight/rigid_phases.py: a sweep chunk's descents flown together): column n of the states is
+    body n's, every operation of that function done on the columns elementwise in its order (the mass at burnout,
+    or while the motor burns its own ``thrust_and_mass``; the calm air's mean wind, the body's own; the air looked
+    up as ``FreeRows`` looks it up), so each column is its body's to the bit."""
+
+    def __init__(self, bodies: list, cds: list):
+        if not all(b.wind.speed == 0.0 for b in bodies) or not all(c > 0 for c in cds):
+            raise ValueError("FallRows covers bodies under a device in calm air")
+        self.bodies = bodies
+        self.burn, self.burnt, self.cds = np.array([(b.v.burn_time, b._burnt[0], c) for b, c in zip(bodies, cds)]).T
+        self.mean = np.array([b.wind_mean(0.0)[:2] for b in bodies]).T   # calm: the same at every height
+        self.air_rows = _shared_air_rows(bodies)
+        self.seen = None   # (airspeed, speed of sound, density) of each body at the latest call
+
+    _air = FreeRows._air
+
+    def __call__(self, t: np.ndarray, s: np.ndarray) -> np.ndarray:
+        """ds/dt (12, bodies) of states ``s`` (12, bodies) at times ``t`` (bodies)."""
+        m = self.burnt
+        burning = t < self.burn
+        if burning.any():
+            m = m.copy()
+            for n in np.flatnonzero(burning).tolist():
+                m[n] = self.bodies[n].thrust_and_mass(float(t[n]))[1]
+        rx, ry = s[3:5] - self.mean
+        rz = s[5]   # (less the mean wind's vertical 0.0: the same)
+        speed = np.sqrt(rx * rx + ry * ry + rz * rz)
+        rho, a, _ = self._air(s[2])
+        self.seen = speed, a, rho
+        k = -0.5 * rho * speed * self.cds / m
+        if not (speed > 1e-9).all():
+            k = np.where(speed > 1e-9, k, 0.0)
+        out = np.zeros_like(s)
+        out[0:3] = s[3:6]
+        out[3] = k * rx
+        out[4] = k * ry
+        out[5] = k * rz - G0
+        return out
+
+def _shared_air_rows(bodies: list) -> np.ndarray | None:
+    """The rows all of ``bodies``' air tables start with, as one array (``FreeRows._air``), if they all start with
+    the same; else None."""
+    first = bodies[0].air.first
+    if first is not None and all(b.air.first is first for b in bodies):
+        return _first_rows_array(bodies[0].air.atmosphere)
+    return None

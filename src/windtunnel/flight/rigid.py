@@ -178,14 +178,14 @@ def _dp45(fn, t, s, h, k1):
 def drive(steps):
     """The value of ``steps``, a flight (or a part of one) written as steps: a generator that yields each
     Dormand–Prince step it takes as (RigidBody, t, state, h, k1) and is sent ``_dp45``'s (new state, its
-    derivative, error) for it, or thrown what the step raised (where it asked for it, as if taken there). Taken
-    here one by one; a sweep chunk's flights take theirs together (rigid_lockstep.py), the same numbers."""
+    derivative, error) for it, and each whole phase it asks (a ``Descent``) and is sent its ``alone()``; or thrown
+    what the step raised (where it asked for it, as if taken there). Taken here one by one; a sweep chunk's flights
+    take theirs together (rigid_lockstep.py, rigid_phases.py), the same numbers."""
     try:
         step = next(steps)
         while True:
-            body, t, s, h, k1 = step
             try:
-                taken = _dp45(body.free, t, s, h, k1)
+                taken = _dp45(step[0].free, *step[1:]) if type(step) is tuple else step.alone()
             except Exception as exc:   # noqa: BLE001 — raised in the flight, where it took the step
                 step = steps.throw(exc)
             else:
@@ -381,10 +381,14 @@ class RigidFlight:
             self._ascent = flown
         return flown
 
+    def descent_steps(self, rec, t, s, cds: float, events: dict, main=None):
+        """``descent`` as steps (``drive``): the whole descent asked of the caller (``Descent``)."""
+        yield Descent(self, rec, t, s, cds, events, main)
+
     def descent(self, rec, t, s, cds: float, events: dict, main=None):
         """Point mass under the recovery device (or the rocket's own drag) from (t, s) to the ground; ``main``
         (altitude, C_D·S, delay): the main of a dual deploy, opening ``delay`` s (OpenRocket's deployDelay) after
-        it falls through that altitude."""
+        it falls through that altitude. (A sweep chunk's descents are flown together: rigid_phases.py.)"""
         body = self.body
         weight = body.thrust_and_mass(t)[1] * 9.80665
         opens = math.inf   # when the main opens, once it has fallen through its altitude
@@ -459,6 +463,23 @@ class RigidFlight:
         return float(t[-1]), list(y[:, -1]) + list(s0[6:12])
 
 
+class Descent:
+    """A flight's descent (``RigidFlight.descent``'s arguments) asked of the caller of its steps as one phase:
+    ``drive`` flies it ``alone()``, a sweep chunk's flights with the others' (rigid_phases.descents_together)."""
+
+    def __init__(self, flight: RigidFlight, rec: Recorder, t, s, cds: float, events: dict, main):
+        self.flight, self.rec, self.t, self.s, self.cds, self.events, self.main = flight, rec, t, s, cds, events, main
+
+    def alone(self) -> None:
+        self.flight.descent(self.rec, self.t, self.s, self.cds, self.events, self.main)
+
+    @property
+    def together(self) -> bool:
+        """Whether ``rigid_phases.descents_together`` covers it: under one device in calm air, from its start."""
+        return (self.flight.body.wind.speed == 0.0 and self.cds > 0 and self.main is None
+                and not self.rec.t)
+
+
 def run_rigid(rocket, v, launch, mode: str, delay, cds: float, flight: RigidFlight, main=None,
               after: float = 0.0) -> dict:
     """The run dict ``results.assemble`` reads: segments (t, [x, y, z, vx, vy, vz], descending, extras)
@@ -493,7 +514,7 @@ def run_rigid_steps(rocket, v, launch, mode: str, delay, cds: float, flight: Rig
         if why == "landing":
             return {"segments": segments, **events}
     events["ejection"] = (t0, np.array(s0[:6]))
-    flight.descent(rec, t0, list(s0), cds, events, main)
+    yield from flight.descent_steps(rec, t0, list(s0), cds, events, main)
     segments += rec.segments
     return {"segments": segments, **events}
 

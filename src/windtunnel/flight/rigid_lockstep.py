@@ -6,13 +6,15 @@ step's (new state, its derivative, error) (``rigid._dp45``'s). Here each round c
 asks next (one each: each flight goes on its own clock, its own step lengths, its own events), works them out
 together (``dp45_rows``: the tableau's sums on columns, one per flight, in ``_dp45``'s order, and the derivatives
 by ``body.FreeRows``, each column its body's ``free`` to the bit), and sends each flight its own. A flight in a
-wind takes its steps one by one, as ``drive`` takes them.
+wind takes its steps one by one, as ``drive`` takes them. A whole phase a flight asks (``rigid.Descent``) waits
+until every flight waits for one (or is done); then they are flown together (rigid_phases.py).
 """
 from __future__ import annotations
 
 import numpy as np
 
 from .body import FreeRows
+from .rigid_phases import phases_together
 from .rigid import _ATOL, _DP_A, _DP_B, _DP_C, _DP_E, RTOL, _dp45
 
 _TOLERANCE = np.array(_ATOL)[:, None]   # per state component, as _dp45 takes them
@@ -34,7 +36,16 @@ def fly_together(flights: list) -> list:
     for n in range(len(flights)):
         go_on(n, None)
     columns: dict = {}   # the FreeRows of each set of bodies met (the set changes as the flights go on)
-    while asked:
+    waiting: dict = {}   # the flights that ask a whole phase, by their numbers
+    while asked or waiting:
+        for n in [n for n, step in asked.items() if type(step) is not tuple]:
+            waiting[n] = asked.pop(n)
+        if not asked:   # (the flights are independent: one waiting for the others changes none of its numbers)
+            phases, keys = list(waiting.values()), list(waiting)
+            waiting.clear()
+            for n, result in zip(keys, phases_together(phases)):
+                go_on(n, result)
+            continue
         round_, keys = list(asked.values()), list(asked)
         asked.clear()
         for n, result in zip(keys, dp45_rows(round_, columns)):
