@@ -220,13 +220,13 @@ def test_descents_flown_together_are_each_one_flown_alone_to_the_bit():
     from windtunnel.flight.rigid import RigidFlight
     from windtunnel.flight.rigid_phases import phases_together
     from windtunnel.flight.vehicle import vehicle_of
-    from windtunnel.flight.wind import Wind
+    from windtunnel.flight.wind import CALM, Wind
 
     alpha = EXAMPLES / "alpha.toml"
     rocket = design.from_dict(tomllib.loads(alpha.read_text()), str(alpha), alpha.parent)
 
     def make_flight(windy):
-        launch = Launch(rail_length=1.0, wind=Wind(speed=4.0) if windy else Wind())
+        launch = Launch(rail_length=1.0, wind=Wind(speed=4.0) if windy else CALM)
         return RigidFlight(rocket, vehicle_of(rocket, launch.atmosphere), launch)
 
     def numbers(d, result):
@@ -246,6 +246,49 @@ def test_descents_flown_together_are_each_one_flown_alone_to_the_bit():
         assert [numbers(d, result) for d, result in zip(together, results)] == alone
         assert "Error" in alone[-1][-1] or "diverges" in alone[4][-1]
     together = _descents(make_flight, DESCENTS)
+    assert [d.together for d in together] == [True] * 5 + [False] * 2
     phases_together(together)
     assert [len(d.rec.segments) for d in together] == [2, 2, 1, 2, 0, 2, 4]   # settled in the closed form, or not
     assert "apogee" in together[3].events
+
+
+def test_rail_phases_flown_together_are_each_one_flown_alone_to_the_bit():
+    """``rigid_phases.rails_together`` (through ``phases_together``): rockets of other motors (one held on the pad
+    a while: its thrust below its weight at first), on rails of other lengths and leans, one that never leaves
+    (too heavy: it sits until the thrust is gone), and one in a wind (alone): each one's samples, exit and its
+    body's ``last``, as ``RigidFlight.rail`` flies it by itself."""
+    import numpy as np
+
+    from windtunnel.flight.rail import Launch
+    from windtunnel.flight.rigid import Rail, Recorder, RigidFlight
+    from windtunnel.flight.rigid_phases import phases_together
+    from windtunnel.flight.vehicle import vehicle_of
+    from windtunnel.flight.wind import CALM, Wind
+
+    alpha = EXAMPLES / "alpha.toml"
+    data = tomllib.loads(alpha.read_text())
+    motor, mass = [vary.parse_path("motor.designation")], [vary.parse_path("mass[0].mass")]
+    cases = [("B6-4", None, 1.0, 0.0, False), ("D12-5", None, 1.5, 0.1, False), ("C6-5", None, 0.5, 0.05, False),
+             ("B6-4", "1500 g", 1.0, 0.0, False), ("B6-4", "200 g", 1.0, 0.0, False), ("B6-4", None, 1.0, 0.0, True)]
+
+    def rails():
+        out = []
+        for designation, heavy, length, angle, windy in cases:
+            d = vary.apply(data, motor, [designation])
+            d = vary.apply(d, mass, [heavy]) if heavy else d
+            rocket = design.from_dict(d, str(alpha), alpha.parent)
+            launch = Launch(rail_length=length, angle=angle, wind=Wind(speed=4.0) if windy else CALM)
+            out.append(Rail(RigidFlight(rocket, vehicle_of(rocket, launch.atmosphere), launch), Recorder()))
+        return out
+
+    def numbers(r, result):
+        r.rec.close(False)
+        segments = [[np.asarray(x).tolist() for x in seg] for seg in r.rec.segments]
+        return segments, r.flight.body.last, None if result is None else (result[0], list(result[1]))
+    alone = [numbers(r, r.alone()) for r in rails()]
+    together = rails()
+    assert [r.together for r in together] == [True] * 5 + [False]
+    results = phases_together(together)
+    assert [numbers(r, result) for r, result in zip(together, results)] == alone
+    resting = [sum(v == 0.0 for v in numbers[0][0][1][5]) for numbers in alone]   # samples at rest on the pad
+    assert alone[3][2] is None and alone[4][2] is not None and resting[4] > resting[0] > 0   # stays; waits longer

@@ -715,3 +715,55 @@ def _shared_air_rows(bodies: list) -> np.ndarray | None:
     if first is not None and all(b.air.first is first for b in bodies):
         return _first_rows_array(bodies[0].air.atmosphere)
     return None
+
+
+class RailRows:
+    """``RigidBody.rail`` of many bodies at once, each along its rail (``directions[n]``) in calm air
+    (flight/rigid_phases.py: a sweep chunk's rail phases flown together): column n of the states is body n's, every
+    operation of ``rail`` done on the columns elementwise in its order; the motor's thrust and mass, the drag
+    build-up's C_D, acos and the axial factor each body's own plain-float calls (libm's, the drag model's); the air
+    looked up as ``FreeRows`` looks it up. So each column is its body's ``rail`` to the bit."""
+
+    def __init__(self, bodies: list, directions: list):
+        if not all(b.wind.speed == 0.0 for b in bodies):
+            raise ValueError("RailRows covers bodies in calm air")
+        self.bodies = bodies
+        self.u = np.array(directions, dtype=float).T   # (3, bodies)
+        self.area, self.length = np.array([(b.v.area, b.v.length) for b in bodies]).T
+        self.motors = [b.thrust_and_mass for b in bodies]
+        self.cd = [b.v.cd for b in bodies]
+        self.air_rows = _shared_air_rows(bodies)
+        self.seen = None   # (α, airspeed, speed of sound) of each body at the latest call
+
+    _air = FreeRows._air
+
+    def __call__(self, t: np.ndarray, s: np.ndarray) -> np.ndarray:
+        """ds/dt (12, bodies) of states ``s`` (12, bodies) at times ``t`` (bodies)."""
+        ux, uy, uz = self.u
+        speed_along = s[3] * ux + s[4] * uy + s[5] * uz
+        f, m = np.array([motor(tn) for motor, tn in zip(self.motors, t.tolist())]).T
+        rx, ry, rz = s[3:6]   # (less the calm air's wind, 0.0: the same)
+        speed = np.sqrt(rx * rx + ry * ry + rz * rz)
+        rho, a, nu = self._air(s[2])
+        alpha, drag = np.zeros_like(speed), np.zeros_like(speed)
+        moving = np.flatnonzero(speed > 1e-9)
+        if len(moving):
+            on = speed[moving]
+            cos_a = np.maximum(-1.0, np.minimum(1.0, (rx[moving] * ux[moving] + ry[moving] * uy[moving]
+                                                     + rz[moving] * uz[moving]) / on))
+            angles = list(map(math.acos, cos_a.tolist()))
+            reynolds = np.maximum(on * self.length[moving] / nu[moving], 1.0)
+            cd = [self.cd[n](mach, re) for n, mach, re in zip(moving.tolist(), (on / a[moving]).tolist(),
+                                                               reynolds.tolist())]
+            alpha[moving] = angles
+            drag[moving] = (0.5 * rho[moving] * on * on * self.area[moving] * np.array(cd)
+                            * np.array(list(map(axial_factor, angles))))
+        self.seen = alpha, speed, a
+        acc = (f - drag) / m - G0 * uz
+        resting = (speed_along <= 0.0) & (acc < 0.0) & (s[0] * ux + s[1] * uy + s[2] * uz <= 1e-9)
+        if resting.any():
+            acc = np.where(resting, 0.0, acc)   # resting on the pad / the rail's stop
+        out = np.zeros_like(s)
+        out[0:3] = speed_along * self.u
+        out[3:6] = acc * self.u
+        return out

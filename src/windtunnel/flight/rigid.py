@@ -178,9 +178,9 @@ def _dp45(fn, t, s, h, k1):
 def drive(steps):
     """The value of ``steps``, a flight (or a part of one) written as steps: a generator that yields each
     Dormand–Prince step it takes as (RigidBody, t, state, h, k1) and is sent ``_dp45``'s (new state, its
-    derivative, error) for it, and each whole phase it asks (a ``Descent``) and is sent its ``alone()``; or thrown
-    what the step raised (where it asked for it, as if taken there). Taken here one by one; a sweep chunk's flights
-    take theirs together (rigid_lockstep.py, rigid_phases.py), the same numbers."""
+    derivative, error) for it, and each whole phase it asks (``Rail``, ``Descent``) and is sent its ``alone()``; or
+    thrown what the step raised (where it asked for it, as if taken there). Taken here one by one; a sweep chunk's
+    flights take theirs together (rigid_lockstep.py, rigid_phases.py), the same numbers."""
     try:
         step = next(steps)
         while True:
@@ -359,7 +359,7 @@ class RigidFlight:
             t, s = self.start[0], list(self.start[1])
             events["start"] = (t, np.array(s[:6]))
         else:
-            exit_state = self.rail(rec)
+            exit_state = yield Rail(self, rec)
             if exit_state is None:
                 raise ValueError("the rocket never leaves the launch rail")
             t, s = exit_state
@@ -461,6 +461,22 @@ class RigidFlight:
         if z_end <= 0.0:
             events["landing"] = (float(t[-1]), y[:, -1])
         return float(t[-1]), list(y[:, -1]) + list(s0[6:12])
+
+
+class Rail:
+    """A flight's rail phase (``RigidFlight.rail``) asked of the caller of its steps as one phase (``Descent``'s
+    way): flown ``alone()``, or a sweep chunk's with the others' (rigid_phases.rails_together)."""
+
+    def __init__(self, flight: RigidFlight, rec: Recorder):
+        self.flight, self.rec = flight, rec
+
+    def alone(self):
+        return self.flight.rail(self.rec)
+
+    @property
+    def together(self) -> bool:
+        """Whether ``rigid_phases.rails_together`` covers it: in calm air, its samples the first of its recorder's."""
+        return self.flight.body.wind.speed == 0.0 and not self.rec.t
 
 
 class Descent:

@@ -1,7 +1,10 @@
-"""Whole phases of rigid flights flown together: a sweep chunk's descents under their devices in calm air.
+"""Whole phases of rigid flights flown together: a sweep chunk's rail phases, and descents under their devices, in
+calm air.
 
-A flight written as steps (``rigid.drive``) asks its descent as one phase (``rigid.Descent``); ``fly_together``
-(rigid_lockstep.py) hands those of its flights to ``phases_together`` once every flight waits for one.
+A flight written as steps (``rigid.drive``) asks its rail phase and its descent each as one phase (``rigid.Rail``,
+``rigid.Descent``); ``fly_together`` (rigid_lockstep.py) hands those of its flights to ``phases_together`` once
+every flight waits for one. ``rails_together`` flies the rail phases in lock-step as ``RigidFlight.rail`` steps
+each (``body.RailRows``; the rail exit's crossing each one's own scalar code), the same way as these descents.
 ``descents_together`` flies them in lock-step: each step of ``RigidFlight.descent`` (the derivative at the step's
 start by ``body.FallRows``, its sample, the settled test, the step's length, the RK4 step) on columns, one per
 descent, in the descent's order of operations (numpy's +, −, ×, ÷ and square roots round as Python's floats do; the
@@ -16,19 +19,23 @@ import math
 
 import numpy as np
 
-from .body import FallRows
+from .body import FallRows, RailRows
 from .recovery import MAX_DESCENT, terminal_speed
-from .rigid import DESCENT_STEP, SETTLED, Descent, _crossing, axial_acceleration
+from .rigid import DESCENT_STEP, RAIL_STEP, SETTLED, Descent, Rail, _crossing, axial_acceleration
+from .vehicle import MIN_TRAVEL, rail_travel
 
 
 def phases_together(phases: list) -> list:
-    """What each of ``phases`` (``rigid.Descent``) is sent: its value (None), or the exception it raised."""
+    """What each of ``phases`` (``rigid.Rail``, ``rigid.Descent``) is sent: its value, or the exception it raised."""
     out: list = [None] * len(phases)
-    together = [n for n, phase in enumerate(phases) if type(phase) is Descent and phase.together]
-    if together:
-        for n, result in zip(together, descents_together([phases[n] for n in together])):
-            out[n] = result
-    for n in sorted(set(range(len(phases))) - set(together)):
+    flown: set = set()
+    for kind, together in ((Rail, rails_together), (Descent, descents_together)):
+        these = [n for n, phase in enumerate(phases) if type(phase) is kind and phase.together]
+        if these:
+            for n, result in zip(these, together([phases[n] for n in these])):
+                out[n] = result
+            flown.update(these)
+    for n in sorted(set(range(len(phases))) - flown):
         out[n] = _alone(phases[n])
     return out
 
@@ -50,6 +57,15 @@ def descents_together(descents: list) -> list:
     times, states, extras, ends, apogees = flown
     return [_finish(d, end, apogees.get(n), times[:, n], states[:, :, n], extras[:, :, n])
             for n, (d, end) in enumerate(zip(descents, ends))]
+
+
+def _rk4_columns(fn, t: np.ndarray, s: np.ndarray, h: np.ndarray, k1: np.ndarray) -> np.ndarray:
+    """``rigid._rk4`` on columns (``fn``: a ``FallRows`` or ``RailRows``), its sums in its order."""
+    half = 0.5 * h
+    k2 = fn(t + half, s + half * k1)
+    k3 = fn(t + half, s + half * k2)
+    k4 = fn(t + h, s + h * k3)
+    return s + (h / 6.0) * (k1 + 2.0 * (k2 + k3) + k4)
 
 
 def _squares(x: np.ndarray) -> np.ndarray:
@@ -101,11 +117,7 @@ def _descend(descents: list) -> tuple:
         wind = np.sqrt(_squares(s[3] - gx) + _squares(s[4] - gy) + _squares(s[5] - 0.0))   # _descent_step
         h = np.where(accel == 0.0, DESCENT_STEP, np.minimum(DESCENT_STEP, 0.1 * np.maximum(wind, 5.0)
                                                               / np.where(accel == 0.0, 1.0, accel)))
-        half = 0.5 * h
-        k2 = rows(t + half, s + half * k1)
-        k3 = rows(t + half, s + half * k2)
-        k4 = rows(t + h, s + h * k3)
-        s1 = s + (h / 6.0) * (k1 + 2.0 * (k2 + k3) + k4)
+        s1 = _rk4_columns(rows, t, s, h, k1)
         airspeed, a, _ = rows.seen   # (k4's: a descent that ends in an error leaves its body's ``last`` so)
         for n in np.flatnonzero(live & (~np.isfinite(s1).all(axis=0) | (np.abs(s1[2]) > 1e6))).tolist():
             live[n] = False
@@ -172,3 +184,78 @@ def _finish(d: Descent, end: tuple, apogee, times: np.ndarray, states: np.ndarra
     flight.body.last = last
     flight._settled(d.rec, t0, s0, d.cds, weight, events, 0.0)
     return None
+
+
+def rails_together(rails: list) -> list:
+    """Each of ``rails`` (``rigid.Rail``, each ``together``) flown: (time, state) at its exit, None if it never
+    leaves, or the exception it raised."""
+    try:
+        with np.errstate(over="raise", divide="raise", invalid="raise", under="ignore"):
+            times, states, extras, ends = _ride(rails)
+    except Exception:   # noqa: BLE001 — a float that overflowed, was divided by zero or came out NaN: each alone
+        return [_alone(r) for r in rails]
+    out = []
+    for n, (r, (how, step, result)) in enumerate(zip(rails, ends)):
+        rec = r.rec   # its samples, as ``_sample`` adds them
+        rec.t += times[:step + 1, n].tolist()
+        rec.s += states[:step + 1, :, n].tolist()
+        rec.extra += extras[:step + 1, :, n].tolist()
+        if how == "none":
+            r.flight.body.last = result
+        out.append(result if how == "exit" else None)
+    return out
+
+
+def _ride(rails: list) -> tuple:
+    """The rails' lock-step: (times (steps, rails), states (steps, 12, rails), samples (steps, 4, rails), how each
+    ended: ("exit", step, (time, state) or the exception its crossing raised), or ("none", step, its body's
+    ``last``): it never leaves)."""
+    flights = [r.flight for r in rails]
+    rows = RailRows([f.body for f in flights], [f.rail_dir for f in flights])
+    ux, uy, uz = rows.u
+    travel = np.array([max(rail_travel(f.rocket, f.launch.rail_length), MIN_TRAVEL) for f in flights])
+    burn = np.array([f.v.burn_time for f in flights])
+    h_max = [min(RAIL_STEP, max(f.v.burn_time / 100.0, 1e-4)) for f in flights]
+    t = np.zeros(len(rails))
+    s = np.zeros((12, len(rails)))
+    s[6:9] = rows.u
+    live = t < burn + 5.0
+    ends: list = [None if go else ("none", -1, flights[n].body.last) for n, go in enumerate(live.tolist())]
+    times, states, extras = [], [], []
+    while live.any():
+        step = len(times)
+        k1 = rows(t, s)
+        alpha, airspeed, a = rows.seen
+        times.append(t)
+        states.append(s)
+        extras.append((np.sqrt(_squares(k1[3]) + _squares(k1[4]) + _squares(k1[5])), airspeed / a, alpha,
+                       k1[3] * s[6] + k1[4] * s[7] + k1[5] * s[8]))
+        h = np.array([min(cap, f._next_knot(tn) - tn) for cap, f, tn in zip(h_max, flights, t.tolist())])
+        s1 = _rk4_columns(rows, t, s, h, k1)
+        alpha, airspeed, a = rows.seen   # (k4's: a rail phase that never ends leaves its body's ``last`` so)
+        for n in np.flatnonzero(live & (s1[0] * ux + s1[1] * uy + s1[2] * uz - travel >= 0)).tolist():
+            live[n] = False
+            ends[n] = ("exit", step, _exit(flights[n], float(travel[n]), float(t[n]), s[:, n].tolist(),
+                                           k1[:, n].tolist(), float(h[n]), s1[:, n].tolist()))
+        t1 = t + h
+        stop = live & (((t1 > burn) & (s1[3] * ux + s1[4] * uy + s1[5] * uz <= 0)) | ~(t1 < burn + 5.0))
+        for n in np.flatnonzero(stop).tolist():
+            live[n] = False
+            ends[n] = ("none", step, (float(alpha[n]), float(airspeed[n]), float(a[n])))
+        t, s = np.where(live, t1, t), np.where(live, s1, s)
+    return np.array(times), np.array(states), np.array(extras), ends
+
+
+def _exit(flight, travel: float, t: float, s: list, k1: list, h: float, s1: list):
+    """The rail exit within a step of ``flight`` (from (t, s), to s1), as ``RigidFlight.rail`` finds it: (time,
+    state), or the exception it raised."""
+    ux, uy, uz = flight.rail_dir
+    body = flight.body
+
+    def along(y):
+        return y[0] * ux + y[1] * uy + y[2] * uz - travel
+    try:
+        tau, se = _crossing(lambda tn, y: body.rail(tn, y, ux, uy, uz), t, s, k1, h, along(s), along(s1), along)
+    except Exception as exc:   # noqa: BLE001 — its rail phase's own error
+        return exc
+    return t + tau, se
