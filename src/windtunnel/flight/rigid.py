@@ -303,9 +303,13 @@ class RigidFlight:
         Dormand–Prince 5(4) with error control: where nothing oscillates the step grows to what the
         translation needs (and the stability limit of the pitch motion); a gust or a tumble shortens it.
         """
-        return drive(self.free_steps(rec, t, s, stop, events, want_apogee, until))
+        return drive(self.dp45_steps(rec, t, s, stop, events, want_apogee, until))
 
     def free_steps(self, rec, t, s, stop: float, events: dict, want_apogee=True, until: float = math.inf):
+        """``free`` as steps (``drive``): the whole phase asked of the caller (``Free``)."""
+        return (yield Free(self, rec, t, s, stop, events, want_apogee, until))
+
+    def dp45_steps(self, rec, t, s, stop: float, events: dict, want_apogee=True, until: float = math.inf):
         """``free`` as steps (``drive``): each Dormand–Prince step asked of the caller."""
         fn = self.body.free
         burn = self.v.burn_time
@@ -461,6 +465,26 @@ class RigidFlight:
         if z_end <= 0.0:
             events["landing"] = (float(t[-1]), y[:, -1])
         return float(t[-1]), list(y[:, -1]) + list(s0[6:12])
+
+
+class Free:
+    """A flight's free-flight phase (``RigidFlight.free``'s arguments) asked of the caller of its steps as one phase
+    (``Descent``'s way): flown ``alone()`` (``dp45_steps``, driven), or a sweep chunk's with the others'
+    (rigid_phases.frees_together)."""
+
+    def __init__(self, flight: RigidFlight, rec: Recorder, t, s, stop: float, events: dict, want_apogee: bool,
+                 until: float):
+        self.flight, self.rec, self.t, self.s, self.stop = flight, rec, t, s, stop
+        self.events, self.want_apogee, self.until = events, want_apogee, until
+
+    def alone(self):
+        return drive(self.flight.dp45_steps(self.rec, self.t, self.s, self.stop, self.events, self.want_apogee,
+                                            self.until))
+
+    @property
+    def together(self) -> bool:
+        """Whether ``rigid_phases.frees_together`` covers it: in calm air."""
+        return self.flight.body.wind.speed == 0.0
 
 
 class Rail:

@@ -14,10 +14,8 @@ from __future__ import annotations
 import numpy as np
 
 from .body import FreeRows
-from .rigid_phases import phases_together
-from .rigid import _ATOL, _DP_A, _DP_B, _DP_C, _DP_E, RTOL, _dp45
-
-_TOLERANCE = np.array(_ATOL)[:, None]   # per state component, as _dp45 takes them
+from .rigid import _dp45
+from .rigid_phases import _dp45_columns, phases_together
 
 
 def fly_together(flights: list) -> list:
@@ -90,24 +88,3 @@ def _together(steps: list, calm: list, columns: dict, out: list) -> None:
     for n, body, seen, row, slope, e in zip(calm, bodies, free.last, new.T.tolist(), k7.T.tolist(), err):
         body.last = seen
         out[n] = (row, slope, e)
-
-
-def _dp45_columns(fn, t, s, h, k1):
-    """``_dp45`` on columns (``fn``: a ``FreeRows``): (new states, their derivatives, each column's error as a
-    float)."""
-    (a21,), (a31, a32), (a41, a42, a43), (a51, a52, a53, a54), (a61, a62, a63, a64, a65) = _DP_A
-    c2, c3, c4, c5, c6 = _DP_C
-    b1, _, b3, b4, b5, b6 = _DP_B
-    e1, _, e3, e4, e5, e6, e7 = _DP_E
-    k2 = fn(t + c2 * h, s + (h * a21) * k1, False)   # (only the last evaluation's α and airspeed are kept)
-    k3 = fn(t + c3 * h, s + h * (a31 * k1 + a32 * k2), False)
-    k4 = fn(t + c4 * h, s + h * (a41 * k1 + a42 * k2 + a43 * k3), False)
-    k5 = fn(t + c5 * h, s + h * (a51 * k1 + a52 * k2 + a53 * k3 + a54 * k4), False)
-    k6 = fn(t + c6 * h, s + h * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5), False)
-    new = s + h * (b1 * k1 + b3 * k3 + b4 * k4 + b5 * k5 + b6 * k6)
-    k7 = fn(t + h, new)
-    scaled = np.abs(h * (e1 * k1 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * k7)) / (_TOLERANCE + RTOL * np.abs(new))
-    err = scaled.max(axis=0).tolist()
-    for n in np.flatnonzero(np.isnan(scaled).any(axis=0)).tolist():   # Python's max of them, in their order
-        err[n] = max(scaled[:, n].tolist())
-    return new, k7, err

@@ -19,17 +19,23 @@ import math
 
 import numpy as np
 
-from .body import FallRows, RailRows
+from .body import FallRows, FreeRows, RailRows
 from .recovery import MAX_DESCENT, terminal_speed
-from .rigid import DESCENT_STEP, RAIL_STEP, SETTLED, Descent, Rail, _crossing, axial_acceleration
+from .rigid import (_ATOL, _DP_A, _DP_B, _DP_C, _DP_E, BURN_STEP, COAST_STEP, DESCENT_STEP, RAIL_STEP, RTOL, SETTLED,
+                    Descent, Free, Rail, _crossing, _dp45, _normalise, axial_acceleration)
 from .vehicle import MIN_TRAVEL, rail_travel
+
+_TOLERANCE = np.array(_ATOL)[:, None]   # per state component, as _dp45 takes them
+
+REBUILD = 0.7   # the free flights' columns are gathered anew once fewer than this share of them still fly
 
 
 def phases_together(phases: list) -> list:
-    """What each of ``phases`` (``rigid.Rail``, ``rigid.Descent``) is sent: its value, or the exception it raised."""
+    """What each of ``phases`` (``rigid.Rail``, ``rigid.Free``, ``rigid.Descent``) is sent: its value, or the exception
+    it raised."""
     out: list = [None] * len(phases)
     flown: set = set()
-    for kind, together in ((Rail, rails_together), (Descent, descents_together)):
+    for kind, together in ((Rail, rails_together), (Free, frees_together), (Descent, descents_together)):
         these = [n for n, phase in enumerate(phases) if type(phase) is kind and phase.together]
         if these:
             for n, result in zip(these, together([phases[n] for n in these])):
@@ -57,6 +63,27 @@ def descents_together(descents: list) -> list:
     times, states, extras, ends, apogees = flown
     return [_finish(d, end, apogees.get(n), times[:, n], states[:, :, n], extras[:, :, n])
             for n, (d, end) in enumerate(zip(descents, ends))]
+
+
+def _dp45_columns(fn, t, s, h, k1):
+    """``_dp45`` on columns (``fn``: a ``FreeRows``): (new states, their derivatives, each column's error as a
+    float)."""
+    (a21,), (a31, a32), (a41, a42, a43), (a51, a52, a53, a54), (a61, a62, a63, a64, a65) = _DP_A
+    c2, c3, c4, c5, c6 = _DP_C
+    b1, _, b3, b4, b5, b6 = _DP_B
+    e1, _, e3, e4, e5, e6, e7 = _DP_E
+    k2 = fn(t + c2 * h, s + (h * a21) * k1, False)   # (only the last evaluation's α and airspeed are kept)
+    k3 = fn(t + c3 * h, s + h * (a31 * k1 + a32 * k2), False)
+    k4 = fn(t + c4 * h, s + h * (a41 * k1 + a42 * k2 + a43 * k3), False)
+    k5 = fn(t + c5 * h, s + h * (a51 * k1 + a52 * k2 + a53 * k3 + a54 * k4), False)
+    k6 = fn(t + c6 * h, s + h * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5), False)
+    new = s + h * (b1 * k1 + b3 * k3 + b4 * k4 + b5 * k5 + b6 * k6)
+    k7 = fn(t + h, new)
+    scaled = np.abs(h * (e1 * k1 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * k7)) / (_TOLERANCE + RTOL * np.abs(new))
+    err = scaled.max(axis=0).tolist()
+    for n in np.flatnonzero(np.isnan(scaled).any(axis=0)).tolist():   # Python's max of them, in their order
+        err[n] = max(scaled[:, n].tolist())
+    return new, k7, err
 
 
 def _rk4_columns(fn, t: np.ndarray, s: np.ndarray, h: np.ndarray, k1: np.ndarray) -> np.ndarray:
@@ -259,3 +286,185 @@ def _exit(flight, travel: float, t: float, s: list, k1: list, h: float, s1: list
     except Exception as exc:   # noqa: BLE001 — its rail phase's own error
         return exc
     return t + tau, se
+
+
+def frees_together(frees: list) -> list:
+    """Each of ``frees`` (``rigid.Free``, each ``together``) flown: (t, state, what ended it), or the exception it
+    raised."""
+    records, ends, h0 = _fly_free(frees)
+    mask, times, states, extras = (np.array(column) for column in zip(*records)) if records else ([],) * 4
+    out = []
+    for n, (f, end) in enumerate(zip(frees, ends)):
+        rec, flight = f.rec, f.flight
+        if len(mask):
+            at = np.flatnonzero(mask[:, n])
+            rec.t += times[at, n].tolist()
+            rec.s += states[at, :, n].tolist()
+            rec.extra += extras[at, :, n].tolist()
+        flight.h0 = h0[n]
+        how = end[0]
+        if how == "error":
+            flight.body.last = end[2]
+            out.append(end[1])
+            continue
+        if how in ("apogee", "landing"):
+            _, te, se, sample, last = end
+            f.events[how] = (te, np.array(se[:6]))
+            rec.add(te, se, *sample)
+        else:
+            _, te, se, last = end
+        flight.body.last = last
+        out.append((te, se, how))
+    return out
+
+
+def _fly_free(frees: list) -> tuple:
+    """The free flights' lock-step, ``RigidFlight.dp45_steps`` on columns: (per round (which sampled, times, states,
+    samples (4, frees))), how each ended: (what, t, state[, its crossing's sample], its body's ``last``) or ("error",
+    exception, its body's ``last``), each one's next first step ``h0``)."""
+    flights = [f.flight for f in frees]
+    bodies = [fl.body for fl in flights]
+    n_all = len(frees)
+    t = np.array([f.t for f in frees], dtype=float)
+    s = np.array([f.s for f in frees], dtype=float).T
+    stop = np.array([f.stop for f in frees], dtype=float)
+    until = np.array([f.until for f in frees], dtype=float)
+    burn = np.array([fl.v.burn_time for fl in flights])
+    h = [fl.h0 for fl in flights]
+    h0 = list(h)
+    live = np.ones(n_all, dtype=bool)
+    ends: list = [None] * n_all
+    cols = np.arange(n_all)
+    rows = FreeRows(bodies)
+    k1, seen = _first(rows, bodies, t, s, ends, live)
+    fresh = live.copy()
+    h_cap = np.zeros(n_all)
+    step = np.zeros(n_all)
+    records = []
+    while live.any():
+        if fresh.any():   # a new state: its sample, the end of the phase, the cap of the step from it
+            alpha, airspeed, a = seen
+            records.append((fresh, t, s, (np.sqrt(_squares(k1[3]) + _squares(k1[4]) + _squares(k1[5])),
+                                          airspeed / a, alpha, k1[3] * s[6] + k1[4] * s[7] + k1[5] * s[8])))
+            for n in np.flatnonzero(fresh).tolist():
+                tn = float(t[n])
+                if tn >= stop[n] - 1e-12 or tn >= until[n]:
+                    live[n] = False
+                    ends[n] = ("stop" if tn >= stop[n] - 1e-12 else "until", tn, s[:, n].tolist(),
+                               (float(alpha[n]), float(airspeed[n]), float(a[n])))
+                    continue
+                h_cap[n] = min(COAST_STEP if tn >= burn[n] else BURN_STEP, flights[n]._next_knot(tn) - tn,
+                               float(stop[n]) - tn)
+            if not live.any():
+                break
+        step = np.minimum(np.array(h), h_cap)
+        failed = any(ends[n] is not None and ends[n][0] == "error" for n in cols.tolist())   # (its step raises)
+        if failed or live[cols].sum() < REBUILD * len(cols):
+            cols = np.flatnonzero(live)
+            rows = FreeRows([bodies[n] for n in cols.tolist()])
+        new, k7, err, seen7 = _attempt(rows, cols, bodies, t, s, step, k1, live, ends)
+        accepted = live & (err <= 1.0)
+        for n in np.flatnonzero(live & ~accepted).tolist():
+            h[n] = float(step[n]) * max(0.2, 0.9 * float(err[n]) ** -0.2)
+        s1, zero = _normalise_columns(new)
+        for n in np.flatnonzero(accepted & zero).tolist():   # Python's floats raise there
+            accepted[n] = live[n] = False
+            ends[n] = ("error", ZeroDivisionError("float division by zero"), tuple(float(x[n]) for x in seen7))
+        for n in np.flatnonzero(accepted).tolist():
+            e, sn = float(err[n]), float(step[n])
+            h[n] = sn * min(5.0, 0.9 * e ** -0.2) if e > 0 else sn * 5.0
+            h0[n] = min(h[n], COAST_STEP)
+        peaks = accepted & (s[5] > 0) & (s1[5] <= 0) & np.array([f.want_apogee for f in frees])
+        lands = accepted & ~peaks & (s[2] > 0) & (s1[2] <= 0) & (s1[5] < 0)
+        for n in np.flatnonzero(peaks | lands).tolist():
+            live[n] = False
+            ends[n] = _cross(flights[n], "apogee" if peaks[n] else "landing", float(t[n]), s[:, n].tolist(),
+                             k1[:, n].tolist(), float(step[n]), s1[:, n].tolist())
+        t1 = t + step
+        for n in np.flatnonzero(accepted & live & (t1 > MAX_DESCENT + burn)).tolist():
+            live[n] = False
+            ends[n] = ("error", ValueError(f"the rocket had not landed {MAX_DESCENT:.0f} s after launch"),
+                       tuple(float(x[n]) for x in seen7))
+        go = accepted & live
+        t, s, k1 = np.where(go, t1, t), np.where(go, s1, s), np.where(go, k7, k1)
+        seen = tuple(np.where(go, x, y) for x, y in zip(seen7, seen))
+        fresh = go
+    return records, ends, h0
+
+
+def _first(rows: FreeRows, bodies: list, t: np.ndarray, s: np.ndarray, ends: list, live: np.ndarray) -> tuple:
+    """The derivative at each free flight's start (``dp45_steps``' first ``fn(t, s)``) and its (α, airspeed, speed of
+    sound): on columns, or (where that raises) body by body; a flight whose own raises ends in it."""
+    try:
+        with np.errstate(over="raise", divide="raise", invalid="raise", under="ignore"):
+            k1 = rows(t, s)
+        return k1, tuple(np.array(column) for column in zip(*rows.last))
+    except Exception:   # noqa: BLE001 — each alone
+        pass
+    k1, seen = np.zeros_like(s), np.zeros((3, len(bodies)))
+    for n, body in enumerate(bodies):
+        try:
+            k1[:, n] = body.free(float(t[n]), s[:, n].tolist())
+        except Exception as exc:   # noqa: BLE001 — its flight's own error
+            live[n] = False
+            ends[n] = ("error", exc, body.last)
+        seen[:, n] = body.last
+    return k1, tuple(seen)
+
+
+def _attempt(rows: FreeRows, cols: np.ndarray, bodies: list, t, s, step, k1, live, ends) -> tuple:
+    """A Dormand–Prince step of each flight from (t, s) of length ``step`` (``_dp45``'s): (new states, their
+    derivatives, errors, (α, airspeed, speed of sound) at the new states), on ``rows``' columns ``cols`` (those
+    still flying, and some done: their numbers not read), or (where that raises) body by body, a flight whose own
+    raises ending in it."""
+    new, k7 = np.zeros_like(s), np.zeros_like(s)
+    err = np.full(len(bodies), np.nan)
+    seen = np.zeros((3, len(bodies)))
+    try:
+        with np.errstate(over="raise", divide="raise", invalid="raise", under="ignore"):
+            new_c, k7_c, err_c = _dp45_columns(rows, t[cols], s[:, cols], step[cols], k1[:, cols])
+        new[:, cols], k7[:, cols], err[cols] = new_c, k7_c, err_c
+        seen[:, cols] = np.array(rows.last).T
+        return new, k7, err, tuple(seen)
+    except Exception:   # noqa: BLE001 — each alone
+        pass
+    for n in np.flatnonzero(live).tolist():
+        body = bodies[n]
+        try:
+            row, slope, e = _dp45(body.free, float(t[n]), s[:, n].tolist(), float(step[n]), k1[:, n].tolist())
+        except Exception as exc:   # noqa: BLE001 — its flight's own error, where it took the step
+            live[n] = False
+            ends[n] = ("error", exc, body.last)
+            continue
+        new[:, n], k7[:, n], err[n] = row, slope, e
+        seen[:, n] = body.last
+    return new, k7, err, tuple(seen)
+
+
+def _normalise_columns(s: np.ndarray) -> tuple:
+    """``rigid._normalise`` of each column (a copy), and where its axis is zero (which it cannot normalise)."""
+    out = s.copy()
+    ux, uy, uz = s[6:9]
+    norm = np.sqrt(ux * ux + uy * uy + uz * uz)
+    zero = norm == 0.0
+    with np.errstate(divide="ignore", invalid="ignore"):   # (columns not stepped: their numbers not read)
+        ux, uy, uz = ux / norm, uy / norm, uz / norm
+    dot = s[9] * ux + s[10] * uy + s[11] * uz
+    out[6], out[7], out[8] = ux, uy, uz
+    out[9], out[10], out[11] = s[9] - dot * ux, s[10] - dot * uy, s[11] - dot * uz
+    return out, zero
+
+
+def _cross(flight, what: str, t: float, s: list, k1: list, step: float, s1: list) -> tuple:
+    """The apogee or landing (``what``) within a step of ``flight``, as ``dp45_steps`` finds it: (what, its time,
+    state, sample, its body's ``last``), or ("error", exception, its body's ``last``)."""
+    fn, i = flight.body.free, 5 if what == "apogee" else 2
+    try:
+        tau, se = _crossing(fn, t, s, k1, step, s[i], s1[i], lambda y: y[i])
+        te, se = t + tau, _normalise(se)
+        k = fn(te, se)
+    except Exception as exc:   # noqa: BLE001 — its flight's own error
+        return "error", exc, flight.body.last
+    alpha, airspeed, a = last = flight.body.last
+    return what, te, se, (math.sqrt(k[3] ** 2 + k[4] ** 2 + k[5] ** 2), airspeed / a, alpha,
+                          axial_acceleration(se, k)), last
