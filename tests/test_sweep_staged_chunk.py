@@ -5,9 +5,11 @@ read afresh the old way (``from_dict`` for the whole and for each upper configur
 flight), to 1e-12."""
 import math
 import tomllib
+from dataclasses import dataclass
 
 from conftest import EXAMPLES
 
+from windtunnel.flight import drag
 from windtunnel.inputs import design, design_stages
 from windtunnel.studies import sweep, vary
 from windtunnel.studies.assess import Conditions, assess, vehicle_for, with_own_launch, with_upper_stages
@@ -93,7 +95,7 @@ def test_staged_flights_stepped_together_are_each_one_flown_alone_to_the_bit():
     that is refused, each as ``staging.fly_staged`` flies it by itself."""
     import dataclasses
 
-    from windtunnel.flight import drag, staging
+    from windtunnel.flight import staging
     from windtunnel.flight.rigid_lockstep import fly_together
     from windtunnel.flight.trajectory import Launch
     from windtunnel.flight.wind import Wind
@@ -155,21 +157,22 @@ def test_free_rows_are_each_bodys_free_to_the_bit():
         assert rows.last[n] == body.last
 
 
+@dataclass(frozen=True)
+class _Failing(drag.ConstantDrag):
+    """A drag model that raises past Mach 0.2 (as a nose of unknown wave drag raises past Mach 0.8)."""
+
+    def cd(self, mach, reynolds):
+        if mach > 0.2:
+            raise ValueError("too fast for this drag model")
+        return self.value
+
+
 def test_a_step_that_raises_is_raised_in_its_own_flight_alone():
     """A drag model that raises past Mach 0.2 (as a nose of unknown wave drag raises past Mach 0.8): the flights
     stepped together give that flight its own error, raised where it took the step, and the others theirs."""
-    from dataclasses import dataclass
-
-    from windtunnel.flight import drag, staging
+    from windtunnel.flight import staging
     from windtunnel.flight.rigid_lockstep import fly_together
     from windtunnel.flight.trajectory import Launch
-
-    @dataclass(frozen=True)
-    class Failing(drag.ConstantDrag):
-        def cd(self, mach, reynolds):
-            if mach > 0.2:
-                raise ValueError("too fast for this drag model")
-            return self.value
 
     file = str(TWO_STAGE)
     data = tomllib.loads(TWO_STAGE.read_text())
@@ -178,7 +181,7 @@ def test_a_step_that_raises_is_raised_in_its_own_flight_alone():
     failing = stacks[1][0][0]
 
     def drag_for(rocket):
-        return Failing(0.5, rocket.reference_area) if rocket is failing else drag.build(rocket)
+        return _Failing(0.5, rocket.reference_area) if rocket is failing else drag.build(rocket)
     launch = Launch(rail_length=1.0)
     alone = [staging.fly_staged(*stacks[0], launch, drag_for)]
     try:
@@ -292,3 +295,60 @@ def test_rail_phases_flown_together_are_each_one_flown_alone_to_the_bit():
     assert [numbers(r, result) for r, result in zip(together, results)] == alone
     resting = [sum(v == 0.0 for v in numbers[0][0][1][5]) for numbers in alone]   # samples at rest on the pad
     assert alone[3][2] is None and alone[4][2] is not None and resting[4] > resting[0] > 0   # stays; waits longer
+
+
+def test_free_flights_flown_together_are_each_one_flown_alone_to_the_bit():
+    """``rigid_phases.frees_together`` (through ``phases_together``): burning to burnout, coasting to apogee, falling
+    to the ground, flown to a time it stops at (``until``), at its stop already, one whose drag model raises past
+    Mach 0.2 (that step taken body by body, the others on), and one in a wind (alone): each one's samples, events,
+    end, next first step and its body's ``last``, as ``RigidFlight.free`` flies it by itself."""
+    import numpy as np
+
+    from windtunnel.flight.rail import Launch
+    from windtunnel.flight.rigid import Free, Recorder, RigidFlight
+    from windtunnel.flight.rigid_phases import phases_together
+    from windtunnel.flight.vehicle import vehicle_of
+    from windtunnel.flight.wind import CALM, Wind
+
+    alpha = EXAMPLES / "alpha.toml"
+    data = tomllib.loads(alpha.read_text())
+    motor = [vary.parse_path("motor.designation")]
+    up = [0.05, 0.0, 0.998749, 0.2, -0.1, 0.0]
+    cases = [("B6-4", 0.3, [0.0, 0.0, 2.0, 0.5, 0.0, 12.0] + up, "burn", math.inf, True, False),
+             ("C6-5", 2.0, [3.0, 1.0, 120.0, 2.0, -1.0, 40.0] + up, 2.0 + 3600.0, math.inf, True, False),
+             ("B6-4", 9.0, [5.0, 1.0, 60.0, 3.0, 0.0, -20.0] + up, 9.0 + 3600.0, math.inf, False, False),
+             ("C6-5", 2.0, [0.0, 0.0, 150.0, 1.0, 0.0, 60.0] + up, 2.0 + 3600.0, 3.0, True, False),
+             ("B6-4", 5.0, [0.0, 0.0, 150.0, 1.0, 0.0, 10.0] + up, 5.0, math.inf, True, False),
+             ("failing", 0.5, [0.0, 0.0, 30.0, 0.0, 0.0, 63.0] + up, "burn", math.inf, True, False),
+             ("C6-5", 2.0, [3.0, 1.0, 120.0, 2.0, -1.0, 40.0] + up, 2.0 + 3600.0, math.inf, True, True)]
+
+    def frees():
+        out = []
+        for designation, t, s, stop, until, apogee, windy in cases:
+            rocket = design.from_dict(vary.apply(data, motor, ["C6-5" if designation == "failing" else designation]),
+                                      str(alpha), alpha.parent)
+            launch = Launch(rail_length=1.0, wind=Wind(speed=4.0) if windy else CALM)
+            failing = _Failing(0.5, rocket.reference_area) if designation == "failing" else None
+            flight = RigidFlight(rocket, vehicle_of(rocket, launch.atmosphere, failing), launch)
+            stop = flight.v.burn_time if stop == "burn" else stop
+            out.append(Free(flight, Recorder(), t, list(s), stop, {}, apogee, until))
+        return out
+
+    def numbers(f, result):
+        f.rec.close(False)
+        segments = [[np.asarray(x).tolist() for x in seg] for seg in f.rec.segments]
+        events = {k: (v[0], v[1].tolist()) for k, v in f.events.items()}
+        end = repr(result) if isinstance(result, Exception) else (result[0], list(result[1]), result[2])
+        return segments, events, end, f.flight.h0, f.flight.body.last
+    alone = []
+    for f in frees():
+        try:
+            alone.append(numbers(f, f.alone()))
+        except ValueError as exc:
+            alone.append(numbers(f, exc))
+    together = frees()
+    assert [f.together for f in together] == [True] * 6 + [False]
+    results = phases_together(together)
+    assert [numbers(f, result) for f, result in zip(together, results)] == alone
+    assert [end if isinstance(end, str) else end[2] for _, _, end, _, _ in alone] == [
+        "stop", "apogee", "landing", "until", "stop", "ValueError('too fast for this drag model')", "apogee"]

@@ -176,11 +176,11 @@ def _dp45(fn, t, s, h, k1):
 
 
 def drive(steps):
-    """The value of ``steps``, a flight (or a part of one) written as steps: a generator that yields each
-    Dormand–Prince step it takes as (RigidBody, t, state, h, k1) and is sent ``_dp45``'s (new state, its
-    derivative, error) for it, and each whole phase it asks (``Rail``, ``Descent``) and is sent its ``alone()``; or
-    thrown what the step raised (where it asked for it, as if taken there). Taken here one by one; a sweep chunk's
-    flights take theirs together (rigid_lockstep.py, rigid_phases.py), the same numbers."""
+    """The value of ``steps``, a flight (or a part of one) written as steps: a generator that yields each phase it
+    asks (``Rail``, ``Free``, ``Descent``) and is sent its ``alone()``, and each Dormand–Prince step it takes
+    (``dp45_steps``) as (RigidBody, t, state, h, k1) and is sent ``_dp45``'s (new state, its derivative, error) for
+    it; or thrown what the step raised (where it asked for it, as if taken there). Taken here one by one; a sweep
+    chunk's flights fly their phases together (rigid_lockstep.py, rigid_phases.py), the same numbers."""
     try:
         step = next(steps)
         while True:

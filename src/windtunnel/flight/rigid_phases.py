@@ -1,10 +1,12 @@
-"""Whole phases of rigid flights flown together: a sweep chunk's rail phases, and descents under their devices, in
-calm air.
+"""Whole phases of rigid flights flown together: a sweep chunk's rail phases, free flights and descents under their
+devices, in calm air.
 
-A flight written as steps (``rigid.drive``) asks its rail phase and its descent each as one phase (``rigid.Rail``,
-``rigid.Descent``); ``fly_together`` (rigid_lockstep.py) hands those of its flights to ``phases_together`` once
-every flight waits for one. ``rails_together`` flies the rail phases in lock-step as ``RigidFlight.rail`` steps
-each (``body.RailRows``; the rail exit's crossing each one's own scalar code), the same way as these descents.
+A flight written as steps (``rigid.drive``) asks its rail phase, each free-flight phase and its descent as one phase
+(``rigid.Rail``, ``rigid.Free``, ``rigid.Descent``); ``fly_together`` (rigid_lockstep.py) hands those its flights ask
+to ``phases_together``. ``rails_together`` flies the rail phases in lock-step as ``RigidFlight.rail`` steps each
+(``body.RailRows``; the rail exit's crossing each one's own scalar code), ``frees_together`` the free flights as
+``RigidFlight.dp45_steps`` steps each (``body.FreeRows``, ``_dp45_columns``; the apogee's and the ground's crossings
+each one's own), the same way as the descents below.
 ``descents_together`` flies them in lock-step: each step of ``RigidFlight.descent`` (the derivative at the step's
 start by ``body.FallRows``, its sample, the settled test, the step's length, the RK4 step) on columns, one per
 descent, in the descent's order of operations (numpy's +, −, ×, ÷ and square roots round as Python's floats do; the

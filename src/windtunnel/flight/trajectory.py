@@ -35,7 +35,8 @@ from here.
     wind.py        the wind: profile with height and seeded gusts
     body.py        the rigid body's forces and moments (CN(α) at CP(α), damping), the stability figures
     rigid.py       the rigid flight: rail, Dormand–Prince ascent with events, drift under the canopy
-    rigid_lockstep.py  a sweep chunk's staged rigid flights, their Dormand–Prince steps taken together
+    rigid_lockstep.py  a sweep chunk's staged rigid flights flown together, phase by phase
+    rigid_phases.py    their rail phases, free flights and descents in lock-step on columns
 """
 from __future__ import annotations
 
