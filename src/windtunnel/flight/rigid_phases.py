@@ -303,7 +303,7 @@ def frees_together(frees: list) -> list:
             rec.t += times[at, n].tolist()
             rec.s += states[at, :, n].tolist()
             rec.extra += extras[at, :, n].tolist()
-        flight.h0 = h0[n]
+        flight.h0 = float(h0[n])
         how = end[0]
         if how == "error":
             flight.body.last = end[2]
@@ -332,8 +332,10 @@ def _fly_free(frees: list) -> tuple:
     stop = np.array([f.stop for f in frees], dtype=float)
     until = np.array([f.until for f in frees], dtype=float)
     burn = np.array([fl.v.burn_time for fl in flights])
-    h = [fl.h0 for fl in flights]
-    h0 = list(h)
+    last_knot = np.array([fl.knots[-1] for fl in flights])
+    want_apogee = np.array([f.want_apogee for f in frees], dtype=bool)
+    h = np.array([fl.h0 for fl in flights], dtype=float)
+    h0 = h.copy()
     live = np.ones(n_all, dtype=bool)
     ends: list = [None] * n_all
     cols = np.arange(n_all)
@@ -341,25 +343,27 @@ def _fly_free(frees: list) -> tuple:
     k1, seen = _first(rows, bodies, t, s, ends, live)
     fresh = live.copy()
     h_cap = np.zeros(n_all)
-    step = np.zeros(n_all)
     records = []
     while live.any():
         if fresh.any():   # a new state: its sample, the end of the phase, the cap of the step from it
             alpha, airspeed, a = seen
             records.append((fresh, t, s, (np.sqrt(_squares(k1[3]) + _squares(k1[4]) + _squares(k1[5])),
                                           airspeed / a, alpha, k1[3] * s[6] + k1[4] * s[7] + k1[5] * s[8])))
-            for n in np.flatnonzero(fresh).tolist():
-                tn = float(t[n])
-                if tn >= stop[n] - 1e-12 or tn >= until[n]:
-                    live[n] = False
-                    ends[n] = ("stop" if tn >= stop[n] - 1e-12 else "until", tn, s[:, n].tolist(),
-                               (float(alpha[n]), float(airspeed[n]), float(a[n])))
-                    continue
-                h_cap[n] = min(COAST_STEP if tn >= burn[n] else BURN_STEP, flights[n]._next_knot(tn) - tn,
-                               float(stop[n]) - tn)
+            stops = t >= stop - 1e-12
+            done = fresh & (stops | (t >= until))
+            for n in np.flatnonzero(done).tolist():
+                live[n] = False
+                ends[n] = ("stop" if stops[n] else "until", float(t[n]), s[:, n].tolist(),
+                           (float(alpha[n]), float(airspeed[n]), float(a[n])))
+            fresh = fresh & ~done   # (a new array: the one recorded stays)
+            knot = np.full(n_all, math.inf)   # the next thrust-curve point (none past the last: _next_knot's)
+            for n in np.flatnonzero(fresh & (t + 1e-12 < last_knot)).tolist():
+                knot[n] = flights[n]._next_knot(float(t[n]))
+            cap = np.minimum(np.minimum(np.where(t >= burn, COAST_STEP, BURN_STEP), knot - t), stop - t)
+            h_cap = np.where(fresh, cap, h_cap)
             if not live.any():
                 break
-        step = np.minimum(np.array(h), h_cap)
+        step = np.minimum(h, h_cap)
         failed = any(ends[n] is not None and ends[n][0] == "error" for n in cols.tolist())   # (its step raises)
         if failed or live[cols].sum() < REBUILD * len(cols):
             cols = np.flatnonzero(live)
@@ -372,11 +376,12 @@ def _fly_free(frees: list) -> tuple:
         for n in np.flatnonzero(accepted & zero).tolist():   # Python's floats raise there
             accepted[n] = live[n] = False
             ends[n] = ("error", ZeroDivisionError("float division by zero"), tuple(float(x[n]) for x in seen7))
-        for n in np.flatnonzero(accepted).tolist():
-            e, sn = float(err[n]), float(step[n])
-            h[n] = sn * min(5.0, 0.9 * e ** -0.2) if e > 0 else sn * 5.0
-            h0[n] = min(h[n], COAST_STEP)
-        peaks = accepted & (s[5] > 0) & (s1[5] <= 0) & np.array([f.want_apogee for f in frees])
+        taken = np.flatnonzero(accepted)
+        e = err[taken]
+        grow = np.array([x ** -0.2 if x > 0 else 0.0 for x in e.tolist()])   # (libm's pow, as Python's floats)
+        h[taken] = step[taken] * np.where(e > 0, np.minimum(5.0, 0.9 * grow), 5.0)
+        h0[taken] = np.minimum(h[taken], COAST_STEP)
+        peaks = accepted & (s[5] > 0) & (s1[5] <= 0) & want_apogee
         lands = accepted & ~peaks & (s[2] > 0) & (s1[2] <= 0) & (s1[5] < 0)
         for n in np.flatnonzero(peaks | lands).tolist():
             live[n] = False
