@@ -3,17 +3,16 @@ devices, in calm air.
 
 A flight written as steps (``rigid.drive``) asks its rail phase, each free-flight phase and its descent as one phase
 (``rigid.Rail``, ``rigid.Free``, ``rigid.Descent``); ``fly_together`` (rigid_lockstep.py) hands those its flights ask
-to ``phases_together``. ``rails_together`` flies the rail phases in lock-step as ``RigidFlight.rail`` steps each
-(``body.RailRows``; the rail exit's crossing each one's own scalar code), ``frees_together`` the free flights as
-``RigidFlight.dp45_steps`` steps each (``body.FreeRows``, ``_dp45_columns``; the apogee's and the ground's crossings
-each one's own), the same way as the descents below.
-``descents_together`` flies them in lock-step: each step of ``RigidFlight.descent`` (the derivative at the step's
-start by ``body.FallRows``, its sample, the settled test, the step's length, the RK4 step) on columns, one per
-descent, in the descent's order of operations (numpy's +, −, ×, ÷ and square roots round as Python's floats do; the
-squares ``descent`` takes as ``x ** 2``, libm's pow, are taken so here too). What befalls one descent (settling into
-the closed form, crossing the apogee or the ground, an error) is the descent's own scalar code on the same numbers.
-So each descent is ``RigidFlight.descent``'s to the bit; a step that overflows, divides by zero or comes out NaN
-(where Python's floats raise or go on their own way) has them all flown alone instead, from their start.
+to ``phases_together``, which flies those of each kind in lock-step: every step of the phase's own loop
+(``RigidFlight.rail``, ``RigidFlight.dp45_steps``, ``RigidFlight.descent``) on columns, one per flight, in that
+loop's order of operations: the derivatives by ``body.RailRows``, ``body.FreeRows`` and ``body.FallRows``, the
+samples, the step's length (and error control), the RK4 or Dormand–Prince step (numpy's +, −, ×, ÷ and square
+roots round as Python's floats do; what the loop takes as ``x ** 2`` or another power, libm's pow, is taken so here
+too).
+What befalls one flight (its rail exit, apogee or landing crossed, a settled descent's closed form, an error) is its
+phase's own scalar code on the same numbers. So each flight's numbers are those it flies alone, to the bit. Where a
+step overflows, divides by zero or comes out NaN on columns (where Python's floats raise or go on their own way),
+a free-flight step is taken body by body, and a rail phase or a descent is flown alone, from its start.
 """
 from __future__ import annotations
 
