@@ -5,9 +5,11 @@ read afresh the old way (``from_dict`` for the whole and for each upper configur
 flight), to 1e-12."""
 import math
 import tomllib
+from dataclasses import dataclass
 
 from conftest import EXAMPLES
 
+from windtunnel.flight import drag
 from windtunnel.inputs import design, design_stages
 from windtunnel.studies import sweep, vary
 from windtunnel.studies.assess import Conditions, assess, vehicle_for, with_own_launch, with_upper_stages
@@ -93,7 +95,7 @@ def test_staged_flights_stepped_together_are_each_one_flown_alone_to_the_bit():
     that is refused, each as ``staging.fly_staged`` flies it by itself."""
     import dataclasses
 
-    from windtunnel.flight import drag, staging
+    from windtunnel.flight import staging
     from windtunnel.flight.rigid_lockstep import fly_together
     from windtunnel.flight.trajectory import Launch
     from windtunnel.flight.wind import Wind
@@ -162,21 +164,22 @@ def test_free_rows_are_each_bodys_free_to_the_bit():
             assert rows.last[n] == body.last
 
 
+@dataclass(frozen=True)
+class _Failing(drag.ConstantDrag):
+    """A drag model that raises past Mach 0.2 (as a nose of unknown wave drag raises past Mach 0.8)."""
+
+    def cd(self, mach, reynolds):
+        if mach > 0.2:
+            raise ValueError("too fast for this drag model")
+        return self.value
+
+
 def test_a_step_that_raises_is_raised_in_its_own_flight_alone():
     """A drag model that raises past Mach 0.2 (as a nose of unknown wave drag raises past Mach 0.8): the flights
     stepped together give that flight its own error, raised where it took the step, and the others theirs."""
-    from dataclasses import dataclass
-
-    from windtunnel.flight import drag, staging
+    from windtunnel.flight import staging
     from windtunnel.flight.rigid_lockstep import fly_together
     from windtunnel.flight.trajectory import Launch
-
-    @dataclass(frozen=True)
-    class Failing(drag.ConstantDrag):
-        def cd(self, mach, reynolds):
-            if mach > 0.2:
-                raise ValueError("too fast for this drag model")
-            return self.value
 
     file = str(TWO_STAGE)
     data = tomllib.loads(TWO_STAGE.read_text())
@@ -185,7 +188,7 @@ def test_a_step_that_raises_is_raised_in_its_own_flight_alone():
     failing = stacks[1][0][0]
 
     def drag_for(rocket):
-        return Failing(0.5, rocket.reference_area) if rocket is failing else drag.build(rocket)
+        return _Failing(0.5, rocket.reference_area) if rocket is failing else drag.build(rocket)
     launch = Launch(rail_length=1.0)
     alone = [staging.fly_staged(*stacks[0], launch, drag_for)]
     try:
@@ -195,3 +198,164 @@ def test_a_step_that_raises_is_raised_in_its_own_flight_alone():
     together = fly_together([staging.fly_staged_steps(*stack, launch, drag_for) for stack in stacks])
     assert alone[1] == "too fast for this drag model" and str(together[1]) == alone[1]
     assert _flight_numbers(together[0]) == _flight_numbers(alone[0])
+
+
+
+def _descents(make_flight, cases):
+    from windtunnel.flight.rigid import Descent, Recorder
+    return [Descent(make_flight(windy), Recorder(), t, list(s), cds, {"ejection": (t, s[:6])}, main)
+            for cds, t, s, main, windy in cases]
+
+
+UP = [0.0, 0.0, 1.0, 0.0, 0.0, 0.0]
+# (C_D·S, t, state, main, in a wind): under devices of other sizes, settling high, landing before it settles, ejected
+# before apogee (crossing it on the way), one that diverges, one in a wind and one with a main (those two alone)
+DESCENTS = [(0.05, 4.0, [3.0, 1.0, 150.0, 2.0, -1.0, -8.0] + UP, None, False),
+            (0.2, 5.5, [0.0, 0.0, 400.0, 1.0, 0.0, 0.0] + UP, None, False),
+            (0.01, 7.0, [0.0, 0.0, 12.0, 0.0, 0.0, -30.0] + UP, None, False),
+            (0.08, 3.0, [1.0, 2.0, 90.0, 0.5, 0.3, 25.0] + UP, None, False),
+            (1e-12, 3.0, [0.0, 0.0, 20000.0, 0.0, 0.0, -2.5e7] + UP, None, False),
+            (0.05, 4.0, [3.0, 1.0, 150.0, 2.0, -1.0, -8.0] + UP, None, True),
+            (0.05, 4.0, [0.0, 0.0, 300.0, 0.0, 0.0, -5.0] + UP, (150.0, 0.3, 0.5), False)]
+# with one whose squares overflow (numpy's raise, Python's go on to their own error): all alone
+OVERFLOWING = DESCENTS[:2] + [(0.05, 4.0, [0.0, 0.0, 100.0, 0.0, 0.0, -1e200] + UP, None, False)]
+
+
+def test_descents_flown_together_are_each_one_flown_alone_to_the_bit():
+    """``rigid_phases.descents_together`` (through ``phases_together``): each descent's samples, events, its body's
+    ``last`` and its error, as ``RigidFlight.descent`` flies it by itself."""
+    import numpy as np
+
+    from windtunnel.flight.rail import Launch
+    from windtunnel.flight.rigid import RigidFlight
+    from windtunnel.flight.rigid_phases import phases_together
+    from windtunnel.flight.vehicle import vehicle_of
+    from windtunnel.flight.wind import CALM, Wind
+
+    alpha = EXAMPLES / "alpha.toml"
+    rocket = design.from_dict(tomllib.loads(alpha.read_text()), str(alpha), alpha.parent)
+
+    def make_flight(windy):
+        launch = Launch(rail_length=1.0, wind=Wind(speed=4.0) if windy else CALM)
+        return RigidFlight(rocket, vehicle_of(rocket, launch.atmosphere), launch)
+
+    def numbers(d, result):
+        segments = [[np.asarray(x).tolist() if x is not None else None for x in seg] for seg in d.rec.segments]
+        events = {k: (float(v[0]), np.asarray(v[1]).tolist()) for k, v in d.events.items()}
+        return segments, events, d.flight.body.last, repr(result)
+    for cases in (DESCENTS, OVERFLOWING):
+        alone = []
+        for d in _descents(make_flight, cases):
+            try:
+                result = d.alone()
+            except Exception as exc:   # noqa: BLE001 — its own error
+                result = exc
+            alone.append(numbers(d, result))
+        together = _descents(make_flight, cases)
+        results = phases_together(together)
+        assert [numbers(d, result) for d, result in zip(together, results)] == alone
+        assert "Error" in alone[-1][-1] or "diverges" in alone[4][-1]
+    together = _descents(make_flight, DESCENTS)
+    assert [d.together for d in together] == [True] * 5 + [False] * 2
+    phases_together(together)
+    assert [len(d.rec.segments) for d in together] == [2, 2, 1, 2, 0, 2, 4]   # settled in the closed form, or not
+    assert "apogee" in together[3].events
+
+
+def test_rail_phases_flown_together_are_each_one_flown_alone_to_the_bit():
+    """``rigid_phases.rails_together`` (through ``phases_together``): rockets of other motors (one held on the pad
+    a while: its thrust below its weight at first), on rails of other lengths and leans, one that never leaves
+    (too heavy: it sits until the thrust is gone), and one in a wind (alone): each one's samples, exit and its
+    body's ``last``, as ``RigidFlight.rail`` flies it by itself."""
+    import numpy as np
+
+    from windtunnel.flight.rail import Launch
+    from windtunnel.flight.rigid import Rail, Recorder, RigidFlight
+    from windtunnel.flight.rigid_phases import phases_together
+    from windtunnel.flight.vehicle import vehicle_of
+    from windtunnel.flight.wind import CALM, Wind
+
+    alpha = EXAMPLES / "alpha.toml"
+    data = tomllib.loads(alpha.read_text())
+    motor, mass = [vary.parse_path("motor.designation")], [vary.parse_path("mass[0].mass")]
+    cases = [("B6-4", None, 1.0, 0.0, False), ("D12-5", None, 1.5, 0.1, False), ("C6-5", None, 0.5, 0.05, False),
+             ("B6-4", "1500 g", 1.0, 0.0, False), ("B6-4", "200 g", 1.0, 0.0, False), ("B6-4", None, 1.0, 0.0, True)]
+
+    def rails():
+        out = []
+        for designation, heavy, length, angle, windy in cases:
+            d = vary.apply(data, motor, [designation])
+            d = vary.apply(d, mass, [heavy]) if heavy else d
+            rocket = design.from_dict(d, str(alpha), alpha.parent)
+            launch = Launch(rail_length=length, angle=angle, wind=Wind(speed=4.0) if windy else CALM)
+            out.append(Rail(RigidFlight(rocket, vehicle_of(rocket, launch.atmosphere), launch), Recorder()))
+        return out
+
+    def numbers(r, result):
+        r.rec.close(False)
+        segments = [[np.asarray(x).tolist() for x in seg] for seg in r.rec.segments]
+        return segments, r.flight.body.last, None if result is None else (result[0], list(result[1]))
+    alone = [numbers(r, r.alone()) for r in rails()]
+    together = rails()
+    assert [r.together for r in together] == [True] * 5 + [False]
+    results = phases_together(together)
+    assert [numbers(r, result) for r, result in zip(together, results)] == alone
+    resting = [sum(v == 0.0 for v in numbers[0][0][1][5]) for numbers in alone]   # samples at rest on the pad
+    assert alone[3][2] is None and alone[4][2] is not None and resting[4] > resting[0] > 0   # stays; waits longer
+
+
+def test_free_flights_flown_together_are_each_one_flown_alone_to_the_bit():
+    """``rigid_phases.frees_together`` (through ``phases_together``): burning to burnout, coasting to apogee, falling
+    to the ground, flown to a time it stops at (``until``), at its stop already, one whose drag model raises past
+    Mach 0.2 (that step taken body by body, the others on), and one in a wind (alone): each one's samples, events,
+    end, next first step and its body's ``last``, as ``RigidFlight.free`` flies it by itself."""
+    import numpy as np
+
+    from windtunnel.flight.rail import Launch
+    from windtunnel.flight.rigid import Free, Recorder, RigidFlight
+    from windtunnel.flight.rigid_phases import phases_together
+    from windtunnel.flight.vehicle import vehicle_of
+    from windtunnel.flight.wind import CALM, Wind
+
+    alpha = EXAMPLES / "alpha.toml"
+    data = tomllib.loads(alpha.read_text())
+    motor = [vary.parse_path("motor.designation")]
+    up = [0.05, 0.0, 0.998749, 0.2, -0.1, 0.0]
+    cases = [("B6-4", 0.3, [0.0, 0.0, 2.0, 0.5, 0.0, 12.0] + up, "burn", math.inf, True, False),
+             ("C6-5", 2.0, [3.0, 1.0, 120.0, 2.0, -1.0, 40.0] + up, 2.0 + 3600.0, math.inf, True, False),
+             ("B6-4", 9.0, [5.0, 1.0, 60.0, 3.0, 0.0, -20.0] + up, 9.0 + 3600.0, math.inf, False, False),
+             ("C6-5", 2.0, [0.0, 0.0, 150.0, 1.0, 0.0, 60.0] + up, 2.0 + 3600.0, 3.0, True, False),
+             ("B6-4", 5.0, [0.0, 0.0, 150.0, 1.0, 0.0, 10.0] + up, 5.0, math.inf, True, False),
+             ("failing", 0.5, [0.0, 0.0, 30.0, 0.0, 0.0, 63.0] + up, "burn", math.inf, True, False),
+             ("C6-5", 2.0, [3.0, 1.0, 120.0, 2.0, -1.0, 40.0] + up, 2.0 + 3600.0, math.inf, True, True)]
+
+    def frees():
+        out = []
+        for designation, t, s, stop, until, apogee, windy in cases:
+            rocket = design.from_dict(vary.apply(data, motor, ["C6-5" if designation == "failing" else designation]),
+                                      str(alpha), alpha.parent)
+            launch = Launch(rail_length=1.0, wind=Wind(speed=4.0) if windy else CALM)
+            failing = _Failing(0.5, rocket.reference_area) if designation == "failing" else None
+            flight = RigidFlight(rocket, vehicle_of(rocket, launch.atmosphere, failing), launch)
+            stop = flight.v.burn_time if stop == "burn" else stop
+            out.append(Free(flight, Recorder(), t, list(s), stop, {}, apogee, until))
+        return out
+
+    def numbers(f, result):
+        f.rec.close(False)
+        segments = [[np.asarray(x).tolist() for x in seg] for seg in f.rec.segments]
+        events = {k: (v[0], v[1].tolist()) for k, v in f.events.items()}
+        end = repr(result) if isinstance(result, Exception) else (result[0], list(result[1]), result[2])
+        return segments, events, end, f.flight.h0, f.flight.body.last
+    alone = []
+    for f in frees():
+        try:
+            alone.append(numbers(f, f.alone()))
+        except ValueError as exc:
+            alone.append(numbers(f, exc))
+    together = frees()
+    assert [f.together for f in together] == [True] * 6 + [False]
+    results = phases_together(together)
+    assert [numbers(f, result) for f, result in zip(together, results)] == alone
+    assert [end if isinstance(end, str) else end[2] for _, _, end, _, _ in alone] == [
+        "stop", "apogee", "landing", "until", "stop", "ValueError('too fast for this drag model')", "apogee"]
