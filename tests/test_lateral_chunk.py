@@ -135,6 +135,31 @@ def test_a_chunk_of_mixed_structures_and_slices_off_the_root():
     assert filled == [c is not None and c.pods == () for c in chunk]
 
 
+def test_rockets_alike_in_value_worked_out_once():
+    """Rockets the same in value (a staged sweep's spent booster, which a sustainer's field leaves alone): the first
+    worked out alone, the others given its numbers with their own rocket; beside them a group of distinct spans, a
+    variant with pods and one that failed."""
+    spans = [f"{v} mm" for v in [40.0] * 3 + list(np.linspace(20, 60, N + 2)) + [30.0, 30.0]]
+    fields = (("fins[0].span", spans),)
+    chunk, alone = variants("four_fin_cone", *fields), variants("four_fin_cone", *fields)
+    chunk[4], alone[4] = dataclasses.replace(chunk[4], pods=_pods()), dataclasses.replace(alone[4], pods=_pods())
+    chunk[5] = alone[5] = None
+    worked, own = [], lateral._lateral_area
+
+    def counted(rocket):
+        worked.append(rocket)
+        return own(rocket)
+    lateral._lateral_area = counted
+    try:
+        filled = assert_as_alone(chunk, alone)
+    finally:
+        lateral._lateral_area = own
+    assert filled == [c is not None and c.pods == () for c in chunk]
+    assert chunk[1].kept[lateral.KEPT].rocket is chunk[1]
+    # the 40 mm ones and the 30 mm ones each once in the fill, the pods' one in the checks (and the fresh twins)
+    assert sum(any(w is c for w in worked) for c in chunk) == 3
+
+
 def test_a_search_that_refines_between_grid_rolls():
     """A single fin and a pair turned 30° from it: the shadow's least centroid lies between the grid's rolls and
     is found by the refinement rounds, the group's searches side by side."""

@@ -22,11 +22,19 @@ BLOCK = 30_000         # elements of a block of the shadows' (rockets, rolls, st
 
 
 def fill(rockets) -> None:
-    """Keep ``lateral.lateral_area`` on each of ``rockets`` (None: a variant that failed) that a group covers."""
-    groups: dict[tuple, list] = {}
+    """Keep ``lateral.lateral_area`` on each of ``rockets`` (None: a variant that failed) that a group covers.
+    Rockets alike in value (a staged sweep's spent stage that the varied field leaves alone: the same in every
+    variant) have it worked out once, by their first, alone."""
+    alike: dict[tuple, list] = {}
     for rocket in rockets:
         if _coverable(rocket):
-            groups.setdefault(_structure(rocket), []).append(rocket)
+            alike.setdefault(_value(rocket), []).append(rocket)
+    groups: dict[tuple, list] = {}
+    for same in alike.values():
+        if len(same) > 1:
+            _share(same)
+        else:
+            groups.setdefault(_structure(same[0]), []).append(same[0])
     for members in groups.values():
         if len(members) >= SMALLEST_GROUP:
             for rocket, found in zip(members, _lateral_areas(members)):
@@ -37,6 +45,20 @@ def fill(rockets) -> None:
 def _coverable(rocket) -> bool:
     return (rocket is not None and isinstance(getattr(rocket, "kept", None), dict)
             and lateral.KEPT not in rocket.kept and lateral.plates_only(rocket) and bool(rocket.fins))
+
+
+def _value(rocket) -> tuple:
+    """What a plate-finned rocket's lateral area is worked out of: its body and its fin sets, by value."""
+    return rocket.body, tuple((f.count, f.roll, f.planform, f.x_root_le, f.thickness, f.body_radius)
+                              for f in rocket.fins)
+
+
+def _share(same: list) -> None:
+    """Keep on each of ``same`` (rockets of one ``_value``) the lateral area of the first, worked out alone."""
+    found = lateral.lateral_area(same[0])
+    for rocket in same[1:]:
+        rocket.kept[lateral.KEPT] = lateral.LateralArea(centroid=found.centroid, area=found.area,
+                                                        roll_angle=found.roll_angle, rocket=rocket)
 
 
 def _structure(rocket) -> tuple:
