@@ -449,16 +449,19 @@ class RigidFlight:
         the ground (its landing) or to ``z_end`` (where a main opens): (t, 12-state) at its end."""
         z = np.linspace(float(s0[2]), z_end, 97)
         heights = z.tolist()   # (plain floats: the same numbers, a fraction of numpy scalars' cost)
-        air = [self.v.air(zi) for zi in heights]
-        vt = np.array([terminal_speed(weight, cds, rho) for rho, _, _ in air])
-        mean = np.array([self.body.wind_mean(zi) for zi in heights])
+        air = self.v.air
+        rho, a, _ = np.array([air(zi) for zi in heights]).T
+        vt = np.sqrt(2.0 * weight / (cds * rho))   # terminal_speed's (memo eq. 26) on the column: the same operations
+        if self.body.wind.speed == 0.0:   # calm: the mean wind the same at every height
+            mean = np.full((len(heights), 3), self.body.wind_mean(0.0))
+        else:
+            mean = np.array([self.body.wind_mean(zi) for zi in heights])
         dz = -np.diff(z)
         inverse = 1.0 / vt
         t = t0 + np.concatenate([[0.0], np.cumsum(0.5 * (inverse[1:] + inverse[:-1]) * dz)])
         drift = [np.concatenate([[s0[i]], s0[i] + np.cumsum(0.5 * (mean[1:, i] * inverse[1:]
                                                                  + mean[:-1, i] * inverse[:-1]) * dz)])
                  for i in (0, 1)]
-        a = np.array([sound for _, sound, _ in air])
         y = np.array([drift[0], drift[1], z, mean[:, 0], mean[:, 1], -vt])
         extra = np.array([np.zeros_like(z), vt / a, np.zeros_like(z), np.zeros_like(z)])
         rec.segments.append((t, y, True, extra, None))
