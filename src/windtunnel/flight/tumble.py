@@ -36,6 +36,6 @@ def tumble_cds(rocket: Rocket) -> float:
     pods (each pod's own body and fins, for every pod)."""
     def parts(body, fins) -> float:
         side = sum(geometry.side_area(seg)[0] for seg in body)
-        fin = sum(geometry.planform(f.points).area * fin_efficiency(f.count) for f in fins)
+        fin = sum(geometry.fin_planform(f).area * fin_efficiency(f.count) for f in fins)   # (kept by value)
         return BODY_CD * side + FIN_CD * fin
     return parts(rocket.body, rocket.fins) + sum(p.count * parts(p.body, p.fins) for p in rocket.pods)
