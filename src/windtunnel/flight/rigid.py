@@ -594,7 +594,7 @@ def dynamics(flight, rf: RigidFlight, run: dict):
     from .results import Dynamics
     body, launch = rf.body, rf.launch
     t, alpha = flight.t, flight.alpha
-    airspeed = flight.mach * rf.v.atmosphere.fast_array(np.maximum(flight.z, -500.0))[1]
+    airspeed = flight.mach * rf.v.atmosphere.sound_array(np.maximum(flight.z, -500.0))   # fast_array's, alone
     t_exit, s_exit = run["rail_exit"] if "rail_exit" in run else run["start"]
     i_exit = int(np.searchsorted(t, t_exit))
     v_exit = float(airspeed[min(i_exit, len(t) - 1)])
