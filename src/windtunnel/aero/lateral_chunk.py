@@ -12,6 +12,8 @@ Groups of fewer rockets alike than ``SMALLEST_GROUP`` are left to ``lateral_area
 """
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 
 from .. import geometry
@@ -57,8 +59,7 @@ def _share(same: list) -> None:
     """Keep on each of ``same`` (rockets of one ``_value``) the lateral area of the first, worked out alone."""
     found = lateral.lateral_area(same[0])
     for rocket in same[1:]:
-        rocket.kept[lateral.KEPT] = lateral.LateralArea(centroid=found.centroid, area=found.area,
-                                                        roll_angle=found.roll_angle, rocket=rocket)
+        rocket.kept[lateral.KEPT] = dataclasses.replace(found, rocket=rocket)
 
 
 def _structure(rocket) -> tuple:
