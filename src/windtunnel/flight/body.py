@@ -213,8 +213,14 @@ class NormalForce:
     sums_lifting: tuple[float, float, float]
     # per row i (of ALPHA_POINTS − 1): the body's and the lifting surfaces' CN/sin α and Σ CN_i x_i / sin α, each
     # with its step to row i + 1 (the inner loop's), as [cn_b, d_cn_b, cn_f, d_cn_f, mom_b, d_mom_b, mom_f, d_mom_f]
-    # (lists: made at once from one array; the NormalForce is never hashed)
-    rows: tuple = ()
+    # (read-only; the NormalForce is never hashed or compared)
+    columns: np.ndarray = None
+
+    @functools.cached_property
+    def rows(self) -> list:
+        """``columns``' rows as lists of plain floats for ``free``'s look-ups, each made when ``free`` first reaches it
+        (None till then): a body flown with others (``FreeRows``, which reads the array) mostly reaches few."""
+        return [None] * len(self.columns)
 
 
 def _sums(components) -> tuple[float, float, float]:
@@ -289,9 +295,10 @@ def _tables(rocket: Rocket, mach: float) -> NormalForce:
     for n, a in enumerate((body_cn, lift_cn, body_mom, lift_mom)):
         columns[:, 2 * n] = a[:-1]
         columns[:, 2 * n + 1] = a[1:] - a[:-1]   # row i + 1 − row i, as a float subtraction each (np.diff's)
+    columns.setflags(write=False)
     return NormalForce(step=math.pi / (ALPHA_POINTS - 1), ratio=tuple(ratio),
                        sums_body=_sums(c for c in comps if c.kind not in LIFTING_KINDS), sums_lifting=_sums(lift_comps),
-                       rows=tuple(columns.tolist()))
+                       columns=columns)
 
 
 # A Rocket is immutable: flying it again (other winds, seeds, delays) reuses its tables (4–15 ms to build).
@@ -337,7 +344,11 @@ class RigidBody:
         self._burnt = None
         self._burnt = self.mass_properties(v.burn_time)
         self.drag = drag_table(v)   # the C_D cells ``free`` fills (and ``FreeRows`` with it)
-        self.free = self._make_free()
+
+    @functools.cached_property
+    def free(self):
+        """``_make_free``'s ds/dt, made when first asked (a body flown with others in ``FreeRows`` may never be)."""
+        return self._make_free()
 
     def mass_properties(self, t: float) -> tuple[float, float, float]:
         """(mass, CG, pitch inertia about the CG) at ``t``: ``mass.at_time`` in closed form."""
@@ -372,7 +383,7 @@ class RigidBody:
         cells, drag_cell, mach_step, re_step = drag.cells, drag.cell, drag.MACH_STEP, drag.LOG_RE_STEP
         rows, air_top, air_bottom, air_step = air.rows, AIR_TOP - AIR_STEP, AIR_BOTTOM, AIR_STEP
         nf = self.normal
-        rows_cn, step, last_index = nf.rows, nf.step, ALPHA_POINTS - 2
+        rows_cn, columns_cn, step, last_index = nf.rows, nf.columns, nf.step, ALPHA_POINTS - 2
         (b0, b1, b2), (f0, f1, f2), ratio = nf.sums_body, nf.sums_lifting, nf.ratio
         m2_step, x_top, i_top = MACH_GRID_M2[1], (len(MACH_GRID_M2) - 1) * 1.0, len(MACH_GRID_M2) - 2
         x_nozzle, mdot_per_newton = self.x_nozzle, self.mdot_per_newton
@@ -427,7 +438,10 @@ class RigidBody:
                 if j > i_top:
                     j = i_top
                 r = ratio[j] + (xm - j) * (ratio[j + 1] - ratio[j])
-                cn_b, d_cn_b, cn_f, d_cn_f, mom_b, d_mom_b, mom_f, d_mom_f = rows_cn[i]
+                row = rows_cn[i]
+                if row is None:
+                    row = rows_cn[i] = columns_cn[i].tolist()
+                cn_b, d_cn_b, cn_f, d_cn_f, mom_b, d_mom_b, mom_f, d_mom_f = row
                 cn_s = cn_b + w * d_cn_b + r * (cn_f + w * d_cn_f)
                 mom_s = mom_b + w * d_mom_b + r * (mom_f + w * d_mom_f)
                 reynolds = speed * length / nu                      # cd(mach, reynolds) of the drag table
@@ -544,7 +558,7 @@ class FreeRows:
         self.sums = (b0, b1, b2, f0, f1, f2)
         self.ratio = np.array([b.normal.ratio for b in bodies])   # (bodies, Mach grid)
         self.at = np.arange(len(bodies))
-        self.cn_rows = [b.normal.rows for b in bodies]
+        self.cn_rows = [b.normal.columns for b in bodies]
         self.motors = [(b.thrust_and_mass, b.m_s, b.x_s, b.x_m, b.i_s, b.k2_m, b.mdot_per_newton, b.x_nozzle)
                        for b in bodies]
         self.curves = _curves(bodies)
@@ -663,7 +677,7 @@ class FreeRows:
     _rows_at = None
 
     def _cn_rows_at(self, i: np.ndarray) -> np.ndarray:
-        """Each body's row ``i`` of its CN table (``NormalForce.rows``) as (8, bodies): the bodies whose row is the
+        """Each body's row ``i`` of its CN table (``NormalForce.columns``) as (8, bodies): the bodies whose row is the
         one of their latest call take it again (a flight's next stages mostly are), the others look theirs up."""
         if self._rows_at is None:
             self._rows_at = (np.full(len(i), -1), np.zeros((8, len(i))))
