@@ -349,12 +349,12 @@ def keep_shadows_ahead(rockets) -> None:
             continue
     groups: dict = {}
     for key, part in parts.items():
-        groups.setdefault(lateral_chunk._structure(part), []).append(key)
+        groups.setdefault(lateral_chunk.structure(part), []).append(key)
     found = {}
     for keys in groups.values():
         if len(keys) >= lateral_chunk.SMALLEST_GROUP:
             try:
-                moments = lateral_chunk._moments(lateral_chunk._Group([parts[k] for k in keys]), [k[2] for k in keys])
+                moments = lateral_chunk.plate_moments_together([parts[k] for k in keys], [k[2] for k in keys])
             except Exception:   # noqa: BLE001 — left to _fin_set_shadow, which meets it in its own variant
                 continue
             found.update((k, m) for k, m in zip(keys, moments) if m is not None)

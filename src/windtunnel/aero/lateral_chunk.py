@@ -36,7 +36,7 @@ def fill(rockets) -> None:
         if len(same) > 1:
             _share(same)
         else:
-            groups.setdefault(_structure(same[0]), []).append(same[0])
+            groups.setdefault(structure(same[0]), []).append(same[0])
     for members in groups.values():
         if len(members) >= SMALLEST_GROUP:
             for rocket, found in zip(members, _lateral_areas(members)):
@@ -62,7 +62,7 @@ def _share(same: list) -> None:
         rocket.kept[lateral.KEPT] = dataclasses.replace(found, rocket=rocket)
 
 
-def _structure(rocket) -> tuple:
+def structure(rocket) -> tuple:
     """What the rockets of a group share: their fin sets' counts, first fins' rolls and outline point counts (so
     one roll grid and one layout of every array)."""
     return tuple((f.count, f.roll, len(f.points)) for f in rocket.fins)
@@ -417,6 +417,12 @@ def _first_rolls(group: _Group) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
               for fs, angles in zip(group.fin_sets, group.angles)]
     corners = np.mod(np.concatenate([np.broadcast_to(crossings, (n, len(crossings))), *hiding], axis=1), period)
     return *roll_search.merged_rows(grid, corners), corners
+
+
+def plate_moments_together(rockets: list, rolls: list) -> list:
+    """``lateral.plate_moments`` (area, centroid) of each of ``rockets`` (plate fins, of one ``structure``) at its
+    roll in ``rolls`` (None: not found), worked out together, each the one-rocket one to the bit."""
+    return _moments(_Group(rockets), rolls)
 
 
 def _moments(group: _Group, rolls: list) -> list:
