@@ -806,6 +806,7 @@ class FallRows:
         out[5] = k * rz - G0
         return out
 
+
 def _shared_air_rows(bodies: list) -> np.ndarray | None:
     """The rows all of ``bodies``' air tables start with, as one array (``FreeRows._air``), if they all start with
     the same; else None."""

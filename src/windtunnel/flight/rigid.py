@@ -523,17 +523,11 @@ class Descent:
                 and not self.rec.t)
 
 
-def run_rigid(rocket, v, launch, mode: str, delay, cds: float, flight: RigidFlight, main=None,
-              after: float = 0.0) -> dict:
-    """The run dict ``results.assemble`` reads: segments (t, [x, y, z, vx, vy, vz], descending, extras)
-    and events; ejection at the delay (or apogee, or never) and ``after`` s more (``ejection.first_delay``), then
-    the descent (``main``: see ``descent``)."""
-    return drive(run_rigid_steps(rocket, v, launch, mode, delay, cds, flight, main, after))
-
-
 def run_rigid_steps(rocket, v, launch, mode: str, delay, cds: float, flight: RigidFlight, main=None,
                     after: float = 0.0):
-    """``run_rigid`` as steps (``drive``)."""
+    """The run dict ``results.assemble`` reads, as steps (``drive``): segments (t, [x, y, z, vx, vy, vz],
+    descending, extras) and events; ejection at the delay (or apogee, or never) and ``after`` s more
+    (``ejection.first_delay``), then the descent (``main``: see ``descent``)."""
     segments, ascent_events, (t_end, s_end) = yield from flight.ascent_steps()
     segments, events = list(segments), dict(ascent_events)
     events["coast_apogee"] = events.get("apogee")

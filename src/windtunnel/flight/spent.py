@@ -36,15 +36,9 @@ class SpentDescent:
         return {"descent": self.kind, "tumble_cd_area": self.tumble_cds}
 
 
-def fly_spent(part, launch, drag, start):
-    """(its Flight, its SpentDescent): ``part`` flown by itself (rigid) from ``start`` = (t, 12-state) at
-    separation on its own motor's clock, with the drag model ``drag``."""
-    from .rigid import drive
-    return drive(fly_spent_steps(part, launch, drag, start))
-
-
 def fly_spent_steps(part, launch, drag, start):
-    """``fly_spent`` as steps (``rigid.drive``)."""
+    """(its Flight, its SpentDescent), as steps (``rigid.drive``): ``part`` flown by itself (rigid) from ``start`` =
+    (t, 12-state) at separation on its own motor's clock, with the drag model ``drag``."""
     from .rigid import RigidBody
     from .trajectory import fly_steps
     from .vehicle import vehicle_of

@@ -94,7 +94,7 @@ def fly_steps(rocket: Rocket, launch: Launch = Launch(), drag=None, eject: str |
               delay: float | None = None, method: str = "point", dt: float = 0.005, rtol: float = 1e-7,
               launch_cg: float | None = None, start=None, vehicle: Vehicle | None = None,
               descent_cds: float | None = None, recovery_only: bool = False):
-    """``fly`` as steps (``rigid.drive``): a rigid flight's Dormand–Prince steps asked of the caller."""
+    """``fly`` as steps (``rigid.drive``): a rigid flight's phases (rail, free flights, descent) asked of it."""
     if recovery_only and method == "memo" and vehicle is not None and (drag, eject, delay, start, descent_cds) == (
             None,) * 5 and (kept := vehicle.kept.get(recovery_key(launch, dt))) is not None:
         return kept   # flown with its sweep chunk's (landings.py) as below, having passed the checks below
