@@ -231,17 +231,37 @@ class Recorder:
 
     def _open(self):
         self.t, self.s, self.extra = [], [], []
+        self._blocks = []   # the segment's samples so far as arrays (times, states, samples), before ``t``'s
+
+    @property
+    def empty(self) -> bool:
+        """No sample in the open segment yet."""
+        return not self.t and not self._blocks
 
     def add(self, t, s, accel, mach, alpha, axial):
         self.t.append(t)
         self.s.append(list(s))
         self.extra.append((accel, mach, alpha, axial))
 
+    def add_block(self, t, s, extra):
+        """Samples flown on columns (rigid_phases.py): times (m,), states (12, m), [accel, Mach, α, axial] (4, m),
+        after those added so far; the same numbers as ``add`` of each."""
+        if len(t):
+            self._flush()
+            self._blocks.append((t, s, extra))
+
+    def _flush(self):
+        if self.t:
+            self._blocks.append((np.array(self.t), np.array(self.s).T, np.array(self.extra).T))
+            self.t, self.s, self.extra = [], [], []
+
     def close(self, descending: bool):
         """End a segment: (t, [x, y, z, vx, vy, vz], descending, [accel, Mach, α, axial accel], full states)."""
-        if self.t:
-            full = np.array(self.s).T
-            self.segments.append((np.array(self.t), full[:6], descending, np.array(self.extra).T, full))
+        self._flush()
+        if self._blocks:
+            t, full, extra = (self._blocks[0] if len(self._blocks) == 1 else
+                              [np.concatenate(part, axis=-1) for part in zip(*self._blocks)])
+            self.segments.append((t, full[:6], descending, extra, full))
         self._open()
 
 
@@ -503,7 +523,7 @@ class Rail:
     @property
     def together(self) -> bool:
         """Whether ``rigid_phases.rails_together`` covers it: in calm air, its samples the first of its recorder's."""
-        return self.flight.body.wind.speed == 0.0 and not self.rec.t
+        return self.flight.body.wind.speed == 0.0 and self.rec.empty
 
 
 class Descent:
@@ -520,7 +540,7 @@ class Descent:
     def together(self) -> bool:
         """Whether ``rigid_phases.descents_together`` covers it: under one device in calm air, from its start."""
         return (self.flight.body.wind.speed == 0.0 and self.cds > 0 and self.main is None
-                and not self.rec.t)
+                and self.rec.empty)
 
 
 def run_rigid_steps(rocket, v, launch, mode: str, delay, cds: float, flight: RigidFlight, main=None,

@@ -299,9 +299,7 @@ def frees_together(frees: list) -> list:
         rec, flight = f.rec, f.flight
         if len(mask):
             at = np.flatnonzero(mask[:, n])
-            rec.t += times[at, n].tolist()
-            rec.s += states[at, :, n].tolist()
-            rec.extra += extras[at, :, n].tolist()
+            rec.add_block(times[at, n], states[at, :, n].T, extras[at, :, n].T)
         flight.h0 = float(h0[n])
         how = end[0]
         if how == "error":
