@@ -124,8 +124,7 @@ def fly_steps(rocket: Rocket, launch: Launch = Launch(), drag=None, eject: str |
         if flight.max_mach > TABLE_MACH:
             notes += (f"above Mach {TABLE_MACH:.1f} the rigid flight holds the fins' lift at its Mach "
                       f"{TABLE_MACH:.1f} value (the margins and the dynamic-stability figures use the exact Mach)",)
-        flight = dataclasses.replace(flight, warnings=notes)
-        return dataclasses.replace(flight, dynamics=extra)
+        return dataclasses.replace(flight, warnings=notes, dynamics=extra)
     runner = run_memo if method == "memo" else run_solve
     run = runner(rocket, v, launch, mode, chosen, first, dt, rtol, main, after)
     return assemble(rocket, v, launch, run, mode, chosen, cds, method, warnings, launch_cg, first, after,
