@@ -304,6 +304,56 @@ def test_rail_phases_flown_together_are_each_one_flown_alone_to_the_bit():
     assert alone[3][2] is None and alone[4][2] is not None and resting[4] > resting[0] > 0   # stays; waits longer
 
 
+def test_crossings_found_together_are_each_found_alone_to_the_bit():
+    """``rigid_phases._crosses``: the apogee or the ground crossed within a step of each of several flights (other
+    motors, fin counts, a spent booster; the secants' iterations on columns), each as ``_cross`` finds it alone: its
+    time, state, sample and its body's ``last``; and with a flight in a wind among them (the columns refuse it: each
+    found alone)."""
+    import numpy as np
+
+    from windtunnel.flight.rail import Launch
+    from windtunnel.flight.rigid import RigidFlight, _dp45, _normalise
+    from windtunnel.flight.rigid_phases import _cross, _crosses
+    from windtunnel.flight.vehicle import vehicle_of
+    from windtunnel.flight.wind import CALM, Wind
+
+    alpha = EXAMPLES / "alpha.toml"
+    data = tomllib.loads(alpha.read_text())
+    booster = design_stages.stack_of(tomllib.loads(TWO_STAGE.read_text()), str(TWO_STAGE), TWO_STAGE.parent)[1][0]
+    motor, count = [vary.parse_path("motor.designation")], [vary.parse_path("fins[0].count")]
+    up = [0.05, 0.0, 0.998749, 0.2, -0.1, 0.0]
+    cases = [(motor, "C6-5", 4.0, [3.0, 1.0, 120.0, 2.0, -1.0, 2.0] + up, 0.4),    # to its apogee
+             (count, 4, 4.0, [0.0, 0.0, 150.0, 1.0, 0.0, 0.5] + up, 0.3),           # four fins, to its apogee
+             (motor, "B6-4", 9.0, [5.0, 1.0, 1.0, 3.0, 0.0, -20.0] + up, 0.1),      # to the ground
+             (None, None, 3.0, [0.0, 0.0, 80.0, 1.0, 0.5, 1.0] + up, 0.25)]         # the spent booster, to its apogee
+
+    def crossings(windy):
+        flights, crossed = [], []
+        for n, (path, value, t, s, h) in enumerate(cases):
+            rocket = booster if path is None else design.from_dict(vary.apply(data, path, [value]), str(alpha),
+                                                                   alpha.parent)
+            launch = Launch(rail_length=1.0, wind=Wind(speed=4.0) if windy and n == 1 else CALM)
+            flight = RigidFlight(rocket, vehicle_of(rocket, launch.atmosphere), launch)
+            k1 = flight.body.free(t, s)
+            s1 = _normalise(_dp45(flight.body.free, t, list(s), h, k1)[0])
+            what = "apogee" if s[5] > 0 >= s1[5] else "landing"
+            assert what == "apogee" or s1[2] <= 0 < s[2]   # the step crosses it
+            flights.append(flight)
+            crossed.append((n, what, t, list(s), k1, h, s1))
+        return flights, crossed
+
+    def numbers(end, flight):
+        what, te, se, sample, last = end
+        return what, te, np.asarray(se).tolist(), sample, last, flight.body.last
+    for windy in (False, True):
+        flights, crossed = crossings(windy)
+        alone = [numbers(_cross(flights[n], *rest), flights[n]) for n, *rest in crossed]
+        flights, crossed = crossings(windy)
+        together = [numbers(end, f) for end, f in zip(_crosses(flights, crossed), flights)]
+        assert together == alone
+        assert [end[0] for end in together] == ["apogee", "apogee", "landing", "apogee"]
+
+
 def test_free_flights_flown_together_are_each_one_flown_alone_to_the_bit():
     """``rigid_phases.frees_together`` (through ``phases_together``): burning to burnout, coasting to apogee, falling
     to the ground, flown to a time it stops at (``until``), at its stop already, one whose drag model raises past

@@ -341,6 +341,7 @@ def _fly_free(frees: list) -> tuple:
     fresh = live.copy()
     h_cap = np.zeros(n_all)
     records = []
+    crossed = []   # (n, what, t, s, k1, step, s1) of each step that crosses the apogee or the ground: found at the end
     while live.any():
         if fresh.any():   # a new state: its sample, the end of the phase, the cap of the step from it
             alpha, airspeed, a = seen
@@ -382,8 +383,8 @@ def _fly_free(frees: list) -> tuple:
         lands = accepted & ~peaks & (s[2] > 0) & (s1[2] <= 0) & (s1[5] < 0)
         for n in np.flatnonzero(peaks | lands).tolist():
             live[n] = False
-            ends[n] = _cross(flights[n], "apogee" if peaks[n] else "landing", float(t[n]), s[:, n].tolist(),
-                             k1[:, n].tolist(), float(step[n]), s1[:, n].tolist())
+            crossed.append((n, "apogee" if peaks[n] else "landing", float(t[n]), s[:, n].tolist(), k1[:, n].tolist(),
+                            float(step[n]), s1[:, n].tolist()))
         t1 = t + step
         for n in np.flatnonzero(accepted & live & (t1 > MAX_DESCENT + burn)).tolist():
             live[n] = False
@@ -393,6 +394,8 @@ def _fly_free(frees: list) -> tuple:
         t, s, k1 = np.where(go, t1, t), np.where(go, s1, s), np.where(go, k7, k1)
         seen = tuple(np.where(go, x, y) for x, y in zip(seen7, seen))
         fresh = go
+    for (n, *_), end in zip(crossed, _crosses(flights, crossed)):
+        ends[n] = end
     return records, ends, h0
 
 
@@ -459,12 +462,53 @@ def _normalise_columns(s: np.ndarray) -> tuple:
     return out, zero
 
 
-def _cross(flight, what: str, t: float, s: list, k1: list, step: float, s1: list) -> tuple:
+def _crosses(flights: list, crossed: list) -> list:
+    """``_cross`` of each of ``crossed`` (n, what, t, s, k1, step, s1: flight n's step): the secants' RK4 steps on
+    columns (``_secants``), or (where that raises) each flight's own."""
+    found = [None] * len(crossed)
+    if len(crossed) > 1:
+        try:
+            with np.errstate(over="raise", divide="raise", invalid="raise", under="ignore"):
+                found = _secants(FreeRows([flights[c[0]].body for c in crossed]), crossed)
+        except Exception:   # noqa: BLE001 — each alone
+            pass
+    return [_cross(flights[n], what, t, s, k1, step, s1, at)
+            for (n, what, t, s, k1, step, s1), at in zip(crossed, found)]
+
+
+def _secants(rows: FreeRows, crossed: list) -> list:
+    """``rigid._crossing`` of each of ``crossed`` on ``rows``' columns, one per crossing: each column its own secant
+    on τ (its own iterations; one that has stopped keeps its τ and state), the RK4 steps ``_rk4_columns``: (τ, state)
+    of each."""
+    t, s, k1, h = (np.array(column, dtype=float) for column in list(zip(*crossed))[2:6])
+    s, k1 = s.T, k1.T
+    at = np.arange(len(crossed))
+    row = np.array([5 if what == "apogee" else 2 for _, what, *_ in crossed])   # g(y): y[5] or y[2]
+    lo, hi, g_lo, g_hi = np.zeros(len(crossed)), h, s[row, at], np.array([c[6][i] for c, i in zip(crossed, row)])
+    tau, going = h, np.ones(len(crossed), dtype=bool)
+    for _ in range(40):
+        same = g_hi == g_lo
+        tau = np.where(going, np.where(same, 0.5 * (lo + hi), lo + (hi - lo) * g_lo / np.where(same, 1.0, g_lo - g_hi)),
+                       tau)
+        state = _rk4_columns(rows, t, s, tau, k1)
+        value = state[row, at]
+        going = going & ~((np.abs(value) < 1e-10) | (hi - lo < 1e-9))
+        if not going.any():
+            break
+        low = going & ((value > 0) == (g_lo > 0))
+        high = going & ~low
+        lo, g_lo = np.where(low, tau, lo), np.where(low, value, g_lo)
+        hi, g_hi = np.where(high, tau, hi), np.where(high, value, g_hi)
+    return list(zip(tau.tolist(), state.T.tolist()))
+
+
+def _cross(flight, what: str, t: float, s: list, k1: list, step: float, s1: list, found=None) -> tuple:
     """The apogee or landing (``what``) within a step of ``flight``, as ``dp45_steps`` finds it: (what, its time,
-    state, sample, its body's ``last``), or ("error", exception, its body's ``last``)."""
+    state, sample, its body's ``last``), or ("error", exception, its body's ``last``). ``found``: the secant's
+    (τ, state), found with others' (``_secants``)."""
     fn, i = flight.body.free, 5 if what == "apogee" else 2
     try:
-        tau, se = _crossing(fn, t, s, k1, step, s[i], s1[i], lambda y: y[i])
+        tau, se = found or _crossing(fn, t, s, k1, step, s[i], s1[i], lambda y: y[i])
         te, se = t + tau, _normalise(se)
         k = fn(te, se)
     except Exception as exc:   # noqa: BLE001 — its flight's own error
