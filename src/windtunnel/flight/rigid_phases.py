@@ -114,6 +114,7 @@ def _descend(descents: list) -> tuple:
     weight = np.array(weights)
     limit = np.array([MAX_DESCENT + f.v.burn_time for f in flights])
     gx, gy = rows.mean
+    still = not (gx.any() or gy.any())   # no mean wind: _descent_step's airspeed is the speed (x − 0.0 is x)
     t = np.array([d.t for d in descents], dtype=float)
     s = np.array([d.s for d in descents], dtype=float).T
     live = np.ones(len(descents), dtype=bool)
@@ -142,7 +143,7 @@ def _descend(descents: list) -> tuple:
                 live[n] = False
                 ends[n] = ("settled", step, float(t[n]), s[:, n].tolist(), weights[n],
                            (0.0, float(airspeed[n]), float(a[n])))
-        wind = np.sqrt(_squares(s[3] - gx) + _squares(s[4] - gy) + _squares(s[5] - 0.0))   # _descent_step
+        wind = speed if still else np.sqrt(_squares(s[3] - gx) + _squares(s[4] - gy) + _squares(s[5] - 0.0))
         h = np.where(accel == 0.0, DESCENT_STEP, np.minimum(DESCENT_STEP, 0.1 * np.maximum(wind, 5.0)
                                                               / np.where(accel == 0.0, 1.0, accel)))
         s1 = _rk4_columns(rows, t, s, h, k1)
