@@ -346,8 +346,10 @@ def _fly_free(frees: list) -> tuple:
     while live.any():
         if fresh.any():   # a new state: its sample, the end of the phase, the cap of the step from it
             alpha, airspeed, a = seen
-            records.append((fresh, t, s, (np.sqrt(_squares(k1[3]) + _squares(k1[4]) + _squares(k1[5])),
-                                          airspeed / a, alpha, k1[3] * s[6] + k1[4] * s[7] + k1[5] * s[8])))
+            at = np.flatnonzero(fresh)
+            accel = np.zeros(n_all)   # (the others' samples are not read: only the new states' worked out)
+            accel[at] = np.sqrt(_squares(k1[3, at]) + _squares(k1[4, at]) + _squares(k1[5, at]))
+            records.append((fresh, t, s, (accel, airspeed / a, alpha, k1[3] * s[6] + k1[4] * s[7] + k1[5] * s[8])))
             stops = t >= stop - 1e-12
             done = fresh & (stops | (t >= until))
             for n in np.flatnonzero(done).tolist():
