@@ -30,7 +30,8 @@ from .. import kept
 from ..aero.alpha import Angles, alpha_model, kept_model
 from ..aero.barrowman import barrowman, lifting_cn_alpha
 from ..aero.lateral import lateral_area, plates_only
-from .drag import MAX_MACH, DragModel, axial_factor, axial_factors, mach_terms, reynolds_cf
+from .drag import MACH_LIMIT, MAX_MACH, DragModel, axial_factor, axial_factors, mach_terms, reynolds_cf
+from .drag_rows import DragRows, signature, subsonic_terms
 from ..model import Rocket
 from .atmosphere import G0
 from .motor_curve import thrust_and_mass
@@ -58,11 +59,15 @@ class DragTable:
         self.cells: dict = {}    # (i, j) → the cell's bilinear coefficients: one look-up a call
         model = getattr(cd, "__self__", None)   # a build-up's own cd: its corners from the terms shared
         self.model = model if type(model) is DragModel and cd == model.cd else None
+        self.shared = None   # the ``SharedCorners`` its corners are worked out in, with others' (and its row there)
+        self.row = 0
 
     def _at(self, i: int, j: int) -> float:
         value = self.values.get((i, j))
         if value is None:
-            if self.model is None:
+            if self.shared is not None:
+                value = self.shared.at(i, j).item(self.row)
+            elif self.model is None:
                 value = self.cd(i * self.MACH_STEP, 10.0 ** (j * self.LOG_RE_STEP))
             else:   # DragModel.cd's operations, its Mach's and Reynolds number's terms found
                 m, terms = self._mach_terms.get(i) or self._mach_column(i)
@@ -71,15 +76,17 @@ class DragTable:
             self.values[(i, j)] = value
         return value
 
-    def _mach_column(self, i: int) -> tuple[float, tuple]:
-        mach = i * self.MACH_STEP
+    @classmethod
+    def _mach_column(cls, i: int) -> tuple[float, tuple]:
+        mach = i * cls.MACH_STEP
         m = MAX_MACH if MAX_MACH < mach else mach   # DragModel.cd's min(mach, MAX_MACH)
-        found = self._mach_terms[i] = (m, mach_terms(m))
+        found = cls._mach_terms[i] = (m, mach_terms(m))
         return found
 
-    def _reynolds_row(self, j: int) -> tuple[float, float]:
-        reynolds = 10.0 ** (j * self.LOG_RE_STEP)
-        found = self._reynolds_cf[j] = (reynolds, reynolds_cf(reynolds))
+    @classmethod
+    def _reynolds_row(cls, j: int) -> tuple[float, float]:
+        reynolds = 10.0 ** (j * cls.LOG_RE_STEP)
+        found = cls._reynolds_cf[j] = (reynolds, reynolds_cf(reynolds))
         return found
 
     def cell(self, i: int, j: int) -> tuple[float, float, float, float]:
@@ -96,6 +103,54 @@ class DragTable:
         wx, wy = x - i, y - j
         c00, c_x, c_y, c_xy = self.cells.get((i, j)) or self.cell(i, j)
         return c00 + wx * c_x + wy * (c_y + wx * c_xy)
+
+
+class SharedCorners:
+    """The grid corners of many drag tables worked out together: a sweep chunk's flights, flown in lock-step, reach
+    much the same corners of their tables at much the same time, each corner's C_D of every table at once
+    (``DragRows.cd_with``: ``DragModel.cd_with``'s operations elementwise, so each table's corner is its model's
+    own to the bit), kept as one array by corner."""
+
+    SMALLEST = 8   # fewer tables alike are left to fill their corners each alone
+
+    def __init__(self, tables: list):
+        self.rows = DragRows([t.model for t in tables])
+        self.corners: dict = {}   # (i, j) → every table's C_D there, in the order of ``tables``
+        for n, t in enumerate(tables):
+            t.shared, t.row = self, n
+
+    def at(self, i: int, j: int) -> np.ndarray:
+        """Each table's C_D at corner (i, j)."""
+        values = self.corners.get((i, j))
+        if values is None:
+            m, terms = DragTable._mach_terms.get(i) or DragTable._mach_column(i)
+            reynolds, cf = DragTable._reynolds_cf.get(j) or DragTable._reynolds_row(j)
+            values = self.corners[(i, j)] = self.rows.cd_with(m, reynolds, terms, cf)
+        return values
+
+    def cells(self, i: int, j: int, rows: np.ndarray) -> np.ndarray:
+        """The bilinear coefficients (4, len(rows)) of cell (i, j) of the tables ``rows`` (their rows here), as
+        ``DragTable.cell`` makes them."""
+        c00, c10, c01, c11 = (self.at(a, b)[rows] for a, b in ((i, j), (i + 1, j), (i, j + 1), (i + 1, j + 1)))
+        return np.array((c00, c10 - c00, c01 - c00, c11 - c01 - c10 + c00))
+
+    @classmethod
+    def share(cls, tables: list) -> None:
+        """Give the tables not yet sharing their corners, whose models' build-ups stack (``drag_rows.signature``;
+        no rail buttons, no nose of unknown wave drag), a ``SharedCorners`` with the others alike."""
+        groups: dict = {}
+        for t in {id(t): t for t in tables}.values():
+            model = t.model
+            if t.shared is None and model is not None and not model.buttons and not model.unknown_wave:
+                key = signature(model)
+                if key is not None:
+                    groups.setdefault(key, []).append(t)
+        for alike in groups.values():
+            if len(alike) >= cls.SMALLEST:
+                cls(alike)
+
+
+_CELL_CODE = 1 << 20   # a drag cell's (i, j), 0 ≤ i, j < this, and its SharedCorners' index as one number
 
 
 FIRST_TOP = 3000.0   # m, the rows every table starts with
@@ -565,6 +620,12 @@ class FreeRows:
         self.motor_columns = np.array([(b.v.launch_mass, b.v.propellant, b.v.impulse, b.m_s, b.x_s, b.x_m, b.i_s,
                                         b.k2_m, b.mdot_per_newton, b.x_nozzle) for b in bodies]).T
         self.drag = [b.drag for b in bodies]
+        SharedCorners.share(self.drag)
+        sharing: dict = {}   # each body's table's SharedCorners (by its index in ``corner_sharing``; -1: none), row
+        self.corner_groups = np.array([-1 if t.shared is None else sharing.setdefault(id(t.shared), len(sharing))
+                                       for t in self.drag])
+        self.corner_sharing = list({id(t.shared): t.shared for t in self.drag if t.shared is not None}.values())
+        self.corner_rows = np.array([t.row for t in self.drag])
         first = bodies[0].air.first   # air tables that all start with the same rows: looked up in them at once
         self.air_rows = _first_rows_array(bodies[0].air.atmosphere) if first is not None and all(
             b.air.first is first for b in bodies) else None
@@ -705,14 +766,34 @@ class FreeRows:
         last_i, last_j, coefficients = self._cells_at
         moved = np.flatnonzero((id_ != last_i) | (jd != last_j) | ~moving)
         if len(moved):
-            drag, go = self.drag, moving[moved]
-            coefficients[:, moved] = np.array([(drag[n].cells.get(key) or drag[n].cell(*key)) if g else (0.0,) * 4
-                                               for n, key, g in zip(moved.tolist(), zip(id_[moved].tolist(),
-                                                                                        jd[moved].tolist()),
-                                                                    go.tolist())]).T
+            go = moving[moved]
+            coefficients[:, moved] = self._cells(moved, go, id_[moved], jd[moved])
             last_i[moved], last_j[moved] = np.where(go, id_[moved], -1), np.where(go, jd[moved], -1)
         c00, c_x, c_y, c_xy = coefficients
         return c00 + wxd * c_x + wyd * (c_y + wxd * c_xy)
+
+    def _cells(self, moved: np.ndarray, go: np.ndarray, i: np.ndarray, j: np.ndarray) -> np.ndarray:
+        """The coefficients (4, len(moved)) of the bodies ``moved`` in their drag cells (i, j) (0.0 where not ``go``):
+        the bodies of tables sharing their corners (``SharedCorners``) cell by cell, all of them in one cell at once
+        (a chunk's flights in lock-step are mostly in a few), the others each its own table's ``cell``."""
+        out = np.zeros((4, len(moved)))
+        group = self.corner_groups[moved]
+        shared = go & (group >= 0) & (i >= 0) & (i < _CELL_CODE) & (j >= 0) & (j < _CELL_CODE)
+        alone = np.flatnonzero(go & ~shared)
+        if len(alone):
+            drag = self.drag
+            out[:, alone] = np.array([drag[n].cells.get(key) or drag[n].cell(*key) for n, key in
+                                      zip(moved[alone].tolist(), zip(i[alone].tolist(), j[alone].tolist()))]).T
+        if shared.any():
+            rows = self.corner_rows[moved]
+            code = (group * _CELL_CODE + i) * _CELL_CODE + j   # (group, i, j) as one number
+            codes, which = np.unique(np.where(shared, code, -1), return_inverse=True)
+            for k, c in enumerate(codes.tolist()):
+                if c >= 0:
+                    at = np.flatnonzero(which == k)
+                    g, ij = divmod(c, _CELL_CODE * _CELL_CODE)
+                    out[:, at] = self.corner_sharing[g].cells(*divmod(ij, _CELL_CODE), rows[at])
+        return out
 
     def _air(self, z: np.ndarray) -> tuple:
         """Each body's ``air(z)``: in the rows its table starts with, looked up together (the same operations as
@@ -831,6 +912,7 @@ class RailRows:
         self.area, self.length = np.array([(b.v.area, b.v.length) for b in bodies]).T
         self.motors = [b.thrust_and_mass for b in bodies]
         self.cd = [b.v.cd for b in bodies]
+        self.stacks = _drag_stacks([b.v for b in bodies])
         self.air_rows = _shared_air_rows(bodies)
         self.seen = None   # (α, airspeed, speed of sound) of each body at the latest call
 
@@ -852,11 +934,9 @@ class RailRows:
                                                      + rz[moving] * uz[moving]) / on))
             angles = list(map(math.acos, cos_a.tolist()))
             reynolds = np.maximum(on * self.length[moving] / nu[moving], 1.0)
-            cd = [self.cd[n](mach, re) for n, mach, re in zip(moving.tolist(), (on / a[moving]).tolist(),
-                                                               reynolds.tolist())]
+            cd = self._cd(moving, on / a[moving], reynolds)
             alpha[moving] = angles
-            drag[moving] = (0.5 * rho[moving] * on * on * self.area[moving] * np.array(cd)
-                            * np.array(list(map(axial_factor, angles))))
+            drag[moving] = 0.5 * rho[moving] * on * on * self.area[moving] * cd * axial_factors(angles)
         self.seen = alpha, speed, a
         acc = (f - drag) / m - G0 * uz
         resting = (speed_along <= 0.0) & (acc < 0.0) & (s[0] * ux + s[1] * uy + s[2] * uz <= 1e-9)
@@ -866,3 +946,35 @@ class RailRows:
         out[0:3] = speed_along * self.u
         out[3:6] = acc * self.u
         return out
+
+    def _cd(self, moving: np.ndarray, mach: np.ndarray, reynolds: np.ndarray) -> np.ndarray:
+        """C_D of the bodies ``moving`` at ``mach`` and ``reynolds`` (theirs), each its ``v.cd``: the build-ups that
+        stack (``_drag_stacks``) on rows, below ``MACH_LIMIT`` (the subsonic terms: ``drag_rows.subsonic_terms``),
+        the others each its own."""
+        cd = np.empty(len(moving))
+        alone = np.ones(len(moving), dtype=bool)
+        for members, rows in self.stacks:
+            mine = np.flatnonzero(np.isin(moving, members) & (mach <= MACH_LIMIT))
+            if len(mine):
+                stack = rows.take(np.searchsorted(members, moving[mine]))
+                terms, cf = subsonic_terms(mach[mine], reynolds[mine], stack.rounded)
+                cd[mine] = stack.cd_with(mach[mine], reynolds[mine], terms, cf)
+                alone[mine] = False
+        for k in np.flatnonzero(alone).tolist():
+            cd[k] = self.cd[moving[k]](float(mach[k]), float(reynolds[k]))
+        return cd
+
+
+def _drag_stacks(vehicles: list) -> list:
+    """[(the vehicles (indices, ascending), their drag models' ``DragRows``)]: the vehicles whose C_D is their
+    build-up's own, of one ``drag_rows.signature`` with no rail buttons, each stack of at least
+    ``SharedCorners.SMALLEST``."""
+    groups: dict = {}
+    for n, v in enumerate(vehicles):
+        model = getattr(v, "drag", None)
+        if type(model) is DragModel and v.cd == model.cd and not model.buttons:
+            key = signature(model)
+            if key is not None:
+                groups.setdefault(key, []).append(n)
+    return [(np.array(members), DragRows([vehicles[n].drag for n in members]))
+            for members in groups.values() if len(members) >= SharedCorners.SMALLEST]

@@ -9,9 +9,11 @@ measured C_D are left to the scalar flights.
 """
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
-from .drag import CYLINDER_CD, CYLINDER_MACH, LAMINAR_PIPE, MACH_LIMIT, MAX_MACH, DragModel
+from .drag import CYLINDER_CD, CYLINDER_MACH, LAMINAR_PIPE, MACH_LIMIT, MAX_MACH, DragModel, reynolds_cf
 
 
 def signature(model) -> tuple | None:
@@ -95,19 +97,13 @@ class DragRows:
             cf = np.where(low, 1.48e-2, cf)
         cf = cf * turbulent
         # max(cf, limit) × area per group (where the limit is NaN, so is cf: both of a NaN Mach), summed in order
-        friction_parts, edge_parts, lug_parts = self.parts
+        friction_parts, _, lug_parts = self.parts
         terms = [np.maximum(rough * rough_factor, cf) * area for rough, area in friction_parts]
         friction = sum(terms[1:], terms[0]) if terms else 0.0
         out = friction + stag * self.stagnation_area + base * self.base_area
         if self.sections:
             rounded_le = _rounded_le(m, m2, top, least) if self.rounded else 0.0
-            for section, (le_area, te_area) in zip(self.sections, edge_parts):
-                if section == "square":
-                    out = out + (stag * le_area + base * te_area)
-                elif section == "rounded":
-                    out = out + (rounded_le * le_area + base / 2.0 * te_area)
-                else:                                       # airfoil: no trailing-edge base drag
-                    out = out + rounded_le * le_area
+            out = self._with_edges(out, stag, base, rounded_le)
         if self.bores:
             lug_pressure = 0.7 * (stag + base)
             for bore, (annulus, re_scale, eps, darcy) in zip(self.bores, lug_parts):
@@ -143,6 +139,75 @@ class DragRows:
                     nose = np.where(fast, nose, self.nose_pressure)
         cd = out / self.reference_area + nose
         return (cd + self.given if self.any_given else cd), bad
+
+    def _with_edges(self, out, stag, base, rounded_le):
+        """``out`` plus the fin edges' C_D × area, each edge profile's in order (Niskanen eq. 3.89, 3.92)."""
+        for section, (le_area, te_area) in zip(self.sections, self.parts[1]):
+            if section == "square":
+                out = out + (stag * le_area + base * te_area)
+            elif section == "rounded":
+                out = out + (rounded_le * le_area + base / 2.0 * te_area)
+            else:                                       # airfoil: no trailing-edge base drag
+                out = out + rounded_le * le_area
+        return out
+
+    def cd_with(self, m, reynolds, terms: tuple, cf_reynolds):
+        """``DragModel.cd_with`` of every row, its operations in its order elementwise (numpy's arithmetic rounds as
+        Python's; the bores' log10 and powers Python's, of each distinct value): ``m`` (≤ ``MACH_LIMIT`` where an
+        array; a number: any Mach to ``MAX_MACH``), ``reynolds``, the ``terms`` and ``cf_reynolds`` numbers (a drag
+        table's grid corner, the same for every row) or arrays over the rows. Rows of a nose of unknown wave drag
+        past ``MACH_LIMIT`` are not covered (``DragModel.nose_cd`` raises there)."""
+        stag, base, turbulent, rough_factor, rounded_le = terms
+        cf = cf_reynolds * turbulent
+        friction_parts, _, lug_parts = self.parts
+        friction = 0.0
+        for rough, area in friction_parts:
+            limit = rough * rough_factor
+            friction = friction + np.where(limit > cf, limit, cf) * area   # max(cf, limit) × area
+        out = friction + stag * self.stagnation_area + base * self.base_area
+        out = self._with_edges(out, stag, base, rounded_le)
+        if self.bores:
+            lug_pressure = 0.7 * (stag + base)
+            for bore, (annulus, re_scale, eps, darcy) in zip(self.bores, lug_parts):
+                out = out + lug_pressure * annulus
+                if bore:
+                    out = out + _darcy(np.maximum(reynolds * re_scale, 1.0), eps) * darcy
+        if len(self.buttons):
+            raise ValueError("DragRows.cd_with covers no rail buttons")
+        if np.ndim(m):
+            nose = self.nose_pressure   # (m ≤ MACH_LIMIT)
+        elif m <= MACH_LIMIT or self.grid is None:
+            nose = self.nose_pressure
+        else:   # DragModel.nose_cd at one Mach: its grid interval the same in every row
+            grid = self.grid
+            i = min(int(np.searchsorted(grid, m, side="right")), len(grid) - 1)   # bisect_right's
+            w = (m - grid[i - 1]) / (grid[i] - grid[i - 1])
+            lo, hi = self.wave[i - 1], self.wave[i]
+            nose = self.nose_pressure + lo + w * (hi - lo)
+        return out / self.reference_area + nose + self.given
+
+
+def subsonic_terms(m: np.ndarray, reynolds: np.ndarray, rounded_edges: bool) -> tuple:
+    """(``drag.mach_terms(m, rounded_edges)``, ``drag.reynolds_cf(reynolds)``) of each row at Mach ``m`` ≤
+    ``MACH_LIMIT`` (their subsonic branches), as ``DragModel.cd`` takes them: the arithmetic elementwise, the powers
+    and the log (libm's) each row's own Python ones."""
+    m2 = m * m
+    ml = m.tolist()
+    subsonic = 1.0 - 0.1 * np.array([x ** 2 for x in ml])   # friction_compressibility: both factors
+    rounded_le = np.array([(1.0 - x * x) ** -0.417 for x in ml]) - 1.0 if rounded_edges else 0.0
+    terms = (0.85 * (1.0 + m2 / 4.0 + m2 * m2 / 40.0), 0.12 + 0.13 * m * m, subsonic, subsonic, rounded_le)
+    return terms, np.array(list(map(reynolds_cf, reynolds.tolist())))
+
+
+def _darcy(re_d: np.ndarray, eps: np.ndarray) -> np.ndarray | float:
+    """A lug bore's friction factor (``DragModel.cd_with``'s: Hagen–Poiseuille below LAMINAR_PIPE, else
+    Swamee–Jain) at bore Reynolds numbers ``re_d`` with roughnesses ``eps``, each row's by math's log10 and Python's
+    powers: one number where every row has the same."""
+    def f(re: float, e: float) -> float:
+        return 64.0 / re if re < LAMINAR_PIPE else 0.25 / math.log10(e + 5.74 / re**0.9) ** 2
+    if re_d.min() == re_d.max() and eps.min() == eps.max():
+        return f(float(re_d[0]), float(eps[0]))
+    return np.array(list(map(f, re_d.tolist(), eps.tolist())))
 
 
 def _parts(rows: DragRows) -> tuple:
