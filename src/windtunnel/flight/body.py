@@ -116,6 +116,7 @@ class SharedCorners:
     def __init__(self, tables: list):
         self.rows = DragRows([t.model for t in tables])
         self.corners: dict = {}   # (i, j) → every table's C_D there, in the order of ``tables``
+        self.coefficients: dict = {}   # (i, j) → every table's cell coefficients there, (4, tables)
         for n, t in enumerate(tables):
             t.shared, t.row = self, n
 
@@ -130,9 +131,12 @@ class SharedCorners:
 
     def cells(self, i: int, j: int, rows: np.ndarray) -> np.ndarray:
         """The bilinear coefficients (4, len(rows)) of cell (i, j) of the tables ``rows`` (their rows here), as
-        ``DragTable.cell`` makes them."""
-        c00, c10, c01, c11 = (self.at(a, b)[rows] for a, b in ((i, j), (i + 1, j), (i, j + 1), (i + 1, j + 1)))
-        return np.array((c00, c10 - c00, c01 - c00, c11 - c01 - c10 + c00))
+        ``DragTable.cell`` makes them (kept for every table: the chunk's flights come back to the same cells)."""
+        coefficients = self.coefficients.get((i, j))
+        if coefficients is None:
+            c00, c10, c01, c11 = (self.at(a, b) for a, b in ((i, j), (i + 1, j), (i, j + 1), (i + 1, j + 1)))
+            coefficients = self.coefficients[(i, j)] = np.array((c00, c10 - c00, c01 - c00, c11 - c01 - c10 + c00))
+        return coefficients[:, rows]
 
     @classmethod
     def share(cls, tables: list) -> None:
@@ -708,24 +712,12 @@ class FreeRows:
         ``motor_curve.thrust_and_mass``'s operations on columns (a mass table's ``interp`` on a knot, between
         knots, before the first), its powers (libm's) body by body; a body whose mass comes out NaN (numpy's
         ``interp`` retries it) as ``_burning`` works it out alone."""
-        times, thrusts, cumulative, tables = curve
         launch, propellant, impulse, m_s, x_s, x_m, i_s, k2_m, mdot, x_nozzle = self.motor_columns[:, at]
-        i = np.searchsorted(times, t, side="right") - 1   # bisect_right's; i < last: t is before burnout
-        before = i < 0
-        k = np.maximum(i, 0)
-        t0, f0 = times[k], thrusts[k]
-        f = np.where(before, 0.0, f0 + (thrusts[k + 1] - f0) * (t - t0) / (times[k + 1] - t0))
-        if tables is None:
-            burned = cumulative[k] + 0.5 * (thrusts[k] + f) * (t - times[k])
-            m = np.where(before | (impulse <= 0), launch, launch - propellant * burned / impulse)
-        else:
-            table = tables[rows]
-            y0 = table[np.arange(len(rows)), k]
-            m = (table[np.arange(len(rows)), k + 1] - y0) / (times[k + 1] - t0) * (t - t0) + y0
-            m = np.where(before, table[:, 0], np.where(t == t0, y0, m))
-            if np.isnan(m).any():
-                motors = self.motors
-                return np.array([_burning(*motors[n], tn) for n, tn in zip(at.tolist(), t.tolist())]).T
+        found = _thrust_and_mass_columns(curve, t, rows, launch, propellant, impulse)
+        if found is None:
+            motors = self.motors
+            return np.array([_burning(*motors[n], tn) for n, tn in zip(at.tolist(), t.tolist())]).T
+        f, m = found
         mm = m - m_s
         cg = (m_s * x_s + mm * x_m) / m
 
@@ -830,6 +822,31 @@ def _curves(bodies: list) -> list:
     return out
 
 
+def _thrust_and_mass_columns(curve: tuple, t: np.ndarray, rows: np.ndarray, launch: np.ndarray,
+                             propellant: np.ndarray, impulse: np.ndarray) -> tuple | None:
+    """(thrust, mass) of motors on one thrust ``curve`` (``_curves``; ``rows``: theirs in its mass tables) burning
+    at ``t`` (before their burnout), as ``motor_curve.thrust_and_mass`` works them out, its operations on columns (a
+    mass table's ``interp`` on a knot, between knots, before the first); None if a mass comes out NaN (numpy's
+    ``interp`` retries it: each alone)."""
+    times, thrusts, cumulative, tables = curve
+    i = np.searchsorted(times, t, side="right") - 1   # bisect_right's; i < last: t is before burnout
+    before = i < 0
+    k = np.maximum(i, 0)
+    t0, f0 = times[k], thrusts[k]
+    f = np.where(before, 0.0, f0 + (thrusts[k + 1] - f0) * (t - t0) / (times[k + 1] - t0))
+    if tables is None:
+        burned = cumulative[k] + 0.5 * (thrusts[k] + f) * (t - times[k])
+        m = np.where(before | (impulse <= 0), launch, launch - propellant * burned / impulse)
+    else:
+        table = tables[rows]
+        y0 = table[np.arange(len(rows)), k]
+        m = (table[np.arange(len(rows)), k + 1] - y0) / (times[k + 1] - t0) * (t - t0) + y0
+        m = np.where(before, table[:, 0], np.where(t == t0, y0, m))
+        if np.isnan(m).any():
+            return None
+    return f, m
+
+
 def _burning(thrust_and_mass, m_s, x_s, x_m, i_s, k2_m, mdot_per_newton, x_nozzle, t: float) -> tuple:
     """(thrust, mass, CG, inertia, jet damping) of a body whose motor burns at ``t``, as ``free`` works them out."""
     f, m = thrust_and_mass(t)
@@ -911,6 +928,9 @@ class RailRows:
         self.u = np.array(directions, dtype=float).T   # (3, bodies)
         self.area, self.length = np.array([(b.v.area, b.v.length) for b in bodies]).T
         self.motors = [b.thrust_and_mass for b in bodies]
+        self.curves = _curves(bodies)
+        self.burn, self.launch, self.propellant, self.impulse = np.array(
+            [(b.v.burn_time, b.v.launch_mass, b.v.propellant, b.v.impulse) for b in bodies]).T
         self.cd = [b.v.cd for b in bodies]
         self.stacks = _drag_stacks([b.v for b in bodies])
         self.air_rows = _shared_air_rows(bodies)
@@ -922,7 +942,7 @@ class RailRows:
         """ds/dt (12, bodies) of states ``s`` (12, bodies) at times ``t`` (bodies)."""
         ux, uy, uz = self.u
         speed_along = s[3] * ux + s[4] * uy + s[5] * uz
-        f, m = np.array([motor(tn) for motor, tn in zip(self.motors, t.tolist())]).T
+        f, m = self._thrust_and_mass(t)
         rx, ry, rz = s[3:6]   # (less the calm air's wind, 0.0: the same)
         speed = np.sqrt(rx * rx + ry * ry + rz * rz)
         rho, a, nu = self._air(s[2])
@@ -946,6 +966,25 @@ class RailRows:
         out[0:3] = speed_along * self.u
         out[3:6] = acc * self.u
         return out
+
+    def _thrust_and_mass(self, t: np.ndarray) -> tuple:
+        """Each body's ``thrust_and_mass(t)``: of those on a thrust curve before their burnout on columns
+        (``_thrust_and_mass_columns``), the others' (and a NaN mass's) each its own."""
+        f, m = np.empty_like(t), np.empty_like(t)
+        alone = np.ones(len(t), dtype=bool)
+        burning = t < self.burn
+        for curve, members in self.curves:
+            rows = np.flatnonzero(burning[members])
+            if curve is not None and len(rows):
+                at = members[rows]
+                found = _thrust_and_mass_columns(curve, t[at], rows, self.launch[at], self.propellant[at],
+                                                 self.impulse[at])
+                if found is not None:
+                    f[at], m[at] = found
+                    alone[at] = False
+        for n in np.flatnonzero(alone).tolist():
+            f[n], m[n] = self.motors[n](float(t[n]))
+        return f, m
 
     def _cd(self, moving: np.ndarray, mach: np.ndarray, reynolds: np.ndarray) -> np.ndarray:
         """C_D of the bodies ``moving`` at ``mach`` and ``reynolds`` (theirs), each its ``v.cd``: the build-ups that
