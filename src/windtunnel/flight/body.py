@@ -595,7 +595,8 @@ class RigidBody:
         return descent
 
 
-_NEXT, _AFTER = [1, 2, 0], [2, 0, 1]   # a × b = a[_NEXT] b[_AFTER] − a[_AFTER] b[_NEXT], component by component
+# a × b = a[_NEXT] b[_AFTER] − a[_AFTER] b[_NEXT], component by component (index arrays: a list costs its conversion)
+_NEXT, _AFTER = np.array([1, 2, 0]), np.array([2, 0, 1])
 
 
 class FreeRows:
@@ -652,7 +653,8 @@ class FreeRows:
         dot = vel * u
         cos_a = np.minimum(np.maximum((dot[0] + dot[1] + dot[2]) / v, -1.0), 1.0)
         alphas = list(map(math.acos, cos_a.tolist()))
-        k = np.array(alphas) / (math.pi / (ALPHA_POINTS - 1))
+        alpha = np.array(alphas)
+        k = alpha / (math.pi / (ALPHA_POINTS - 1))
         i = np.minimum(k.astype(np.int64), ALPHA_POINTS - 2)
         w_alpha = k - i
         mach = v / a
@@ -664,7 +666,7 @@ class FreeRows:
         cn_s = cn_b + w_alpha * d_cn_b + r * (cn_f + w_alpha * d_cn_f)
         mom_s = mom_b + w_alpha * d_mom_b + r * (mom_f + w_alpha * d_mom_f)
         cd = self._cd(mach, v * self.length / nu, moving)
-        axial = -qa * cd * axial_factors(alphas)
+        axial = -qa * cd * axial_factors(alpha)
         along = v * cos_a
         kn = -qa * cn_s / v
         force = axial * u + kn * (vel - along * u)   # free's fx, fy, fz
@@ -778,11 +780,10 @@ class FreeRows:
                                       zip(moved[alone].tolist(), zip(i[alone].tolist(), j[alone].tolist()))]).T
         if shared.any():
             rows = self.corner_rows[moved]
-            code = (group * _CELL_CODE + i) * _CELL_CODE + j   # (group, i, j) as one number
-            codes, which = np.unique(np.where(shared, code, -1), return_inverse=True)
-            for k, c in enumerate(codes.tolist()):
+            code = np.where(shared, (group * _CELL_CODE + i) * _CELL_CODE + j, -1)   # (group, i, j) as one number
+            for c in np.unique(code).tolist():
                 if c >= 0:
-                    at = np.flatnonzero(which == k)
+                    at = np.flatnonzero(code == c)
                     g, ij = divmod(c, _CELL_CODE * _CELL_CODE)
                     out[:, at] = self.corner_sharing[g].cells(*divmod(ij, _CELL_CODE), rows[at])
         return out
@@ -933,6 +934,9 @@ class RailRows:
             [(b.v.burn_time, b.v.launch_mass, b.v.propellant, b.v.impulse) for b in bodies]).T
         self.cd = [b.v.cd for b in bodies]
         self.stacks = _drag_stacks([b.v for b in bodies])
+        self.stack_of, self.stack_rows = np.full(len(bodies), -1), np.zeros(len(bodies), dtype=np.int64)
+        for g, (members, _) in enumerate(self.stacks):   # each body's stack (-1: none) and its row there
+            self.stack_of[members], self.stack_rows[members] = g, np.arange(len(members))
         self.air_rows = _shared_air_rows(bodies)
         self.seen = None   # (α, airspeed, speed of sound) of each body at the latest call
 
@@ -992,10 +996,11 @@ class RailRows:
         the others each its own."""
         cd = np.empty(len(moving))
         alone = np.ones(len(moving), dtype=bool)
-        for members, rows in self.stacks:
-            mine = np.flatnonzero(np.isin(moving, members) & (mach <= MACH_LIMIT))
+        stack_of = self.stack_of[moving]
+        for g, (members, rows) in enumerate(self.stacks):
+            mine = np.flatnonzero((stack_of == g) & (mach <= MACH_LIMIT))
             if len(mine):
-                stack = rows.take(np.searchsorted(members, moving[mine]))
+                stack = rows if len(mine) == len(members) else rows.take(self.stack_rows[moving[mine]])
                 terms, cf = subsonic_terms(mach[mine], reynolds[mine], stack.rounded)
                 cd[mine] = stack.cd_with(mach[mine], reynolds[mine], terms, cf)
                 alone[mine] = False

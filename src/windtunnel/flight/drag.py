@@ -83,7 +83,7 @@ def axial_factors(alphas: list) -> np.ndarray:
     """``axial_factor`` of each of ``alphas`` (rad, 0 … π: many flights' at once): below the stall angle, on either
     side, its operations elementwise (arithmetic, which numpy rounds as Python does); past it, where the quartic's
     cube is a power (numpy's may round otherwise than libm's), each one's own ``axial_factor``."""
-    alpha = np.array(alphas, dtype=float)
+    alpha = np.asarray(alphas, dtype=float)
     a = np.where(alpha <= HALF_PI, alpha, math.pi - alpha)
     t = a / STALL_ALPHA
     factor = 1.0 + 0.3 * t * t * (3.0 - 2.0 * t)

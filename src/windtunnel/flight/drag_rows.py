@@ -203,11 +203,16 @@ def _darcy(re_d: np.ndarray, eps: np.ndarray) -> np.ndarray | float:
     """A lug bore's friction factor (``DragModel.cd_with``'s: Hagen–Poiseuille below LAMINAR_PIPE, else
     Swamee–Jain) at bore Reynolds numbers ``re_d`` with roughnesses ``eps``, each row's by math's log10 and Python's
     powers: one number where every row has the same."""
-    def f(re: float, e: float) -> float:
-        return 64.0 / re if re < LAMINAR_PIPE else 0.25 / math.log10(e + 5.74 / re**0.9) ** 2
     if re_d.min() == re_d.max() and eps.min() == eps.max():
-        return f(float(re_d[0]), float(eps[0]))
-    return np.array(list(map(f, re_d.tolist(), eps.tolist())))
+        re, e = float(re_d[0]), float(eps[0])
+        return 64.0 / re if re < LAMINAR_PIPE else 0.25 / math.log10(e + 5.74 / re**0.9) ** 2
+    f = 64.0 / re_d
+    turbulent = np.flatnonzero(~(re_d < LAMINAR_PIPE))
+    if len(turbulent):
+        log10 = math.log10
+        f[turbulent] = [0.25 / log10(e + 5.74 / re**0.9) ** 2
+                        for re, e in zip(re_d[turbulent].tolist(), eps[turbulent].tolist())]
+    return f
 
 
 def _parts(rows: DragRows) -> tuple:
