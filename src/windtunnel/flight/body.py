@@ -626,10 +626,10 @@ class FreeRows:
                                         b.k2_m, b.mdot_per_newton, b.x_nozzle) for b in bodies]).T
         self.drag = [b.drag for b in bodies]
         SharedCorners.share(self.drag)
-        sharing: dict = {}   # each body's table's SharedCorners (by its index in ``corner_sharing``; -1: none), row
-        self.corner_groups = np.array([-1 if t.shared is None else sharing.setdefault(id(t.shared), len(sharing))
-                                       for t in self.drag])
+        # the tables' SharedCorners, and each body's table's (its index among them; -1: none) and row there
         self.corner_sharing = list({id(t.shared): t.shared for t in self.drag if t.shared is not None}.values())
+        index = {id(shared): n for n, shared in enumerate(self.corner_sharing)}
+        self.corner_groups = np.array([index.get(id(t.shared), -1) for t in self.drag])
         self.corner_rows = np.array([t.row for t in self.drag])
         first = bodies[0].air.first   # air tables that all start with the same rows: looked up in them at once
         self.air_rows = _first_rows_array(bodies[0].air.atmosphere) if first is not None and all(
