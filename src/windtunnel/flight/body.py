@@ -30,7 +30,8 @@ from .. import kept
 from ..aero.alpha import Angles, alpha_model, kept_model
 from ..aero.barrowman import barrowman, lifting_cn_alpha
 from ..aero.lateral import lateral_area, plates_only
-from .drag import MAX_MACH, DragModel, axial_factor, axial_factors, mach_terms, reynolds_cf
+from .drag import MACH_LIMIT, MAX_MACH, DragModel, axial_factor, axial_factors, mach_terms, reynolds_cf
+from .drag_rows import DragRows, signature, subsonic_terms
 from ..model import Rocket
 from .atmosphere import G0
 from .motor_curve import thrust_and_mass
@@ -58,11 +59,15 @@ class DragTable:
         self.cells: dict = {}    # (i, j) → the cell's bilinear coefficients: one look-up a call
         model = getattr(cd, "__self__", None)   # a build-up's own cd: its corners from the terms shared
         self.model = model if type(model) is DragModel and cd == model.cd else None
+        self.shared = None   # the ``SharedCorners`` its corners are worked out in, with others' (and its row there)
+        self.row = 0
 
     def _at(self, i: int, j: int) -> float:
         value = self.values.get((i, j))
         if value is None:
-            if self.model is None:
+            if self.shared is not None:
+                value = self.shared.at(i, j).item(self.row)
+            elif self.model is None:
                 value = self.cd(i * self.MACH_STEP, 10.0 ** (j * self.LOG_RE_STEP))
             else:   # DragModel.cd's operations, its Mach's and Reynolds number's terms found
                 m, terms = self._mach_terms.get(i) or self._mach_column(i)
@@ -71,15 +76,17 @@ class DragTable:
             self.values[(i, j)] = value
         return value
 
-    def _mach_column(self, i: int) -> tuple[float, tuple]:
-        mach = i * self.MACH_STEP
+    @classmethod
+    def _mach_column(cls, i: int) -> tuple[float, tuple]:
+        mach = i * cls.MACH_STEP
         m = MAX_MACH if MAX_MACH < mach else mach   # DragModel.cd's min(mach, MAX_MACH)
-        found = self._mach_terms[i] = (m, mach_terms(m))
+        found = cls._mach_terms[i] = (m, mach_terms(m))
         return found
 
-    def _reynolds_row(self, j: int) -> tuple[float, float]:
-        reynolds = 10.0 ** (j * self.LOG_RE_STEP)
-        found = self._reynolds_cf[j] = (reynolds, reynolds_cf(reynolds))
+    @classmethod
+    def _reynolds_row(cls, j: int) -> tuple[float, float]:
+        reynolds = 10.0 ** (j * cls.LOG_RE_STEP)
+        found = cls._reynolds_cf[j] = (reynolds, reynolds_cf(reynolds))
         return found
 
     def cell(self, i: int, j: int) -> tuple[float, float, float, float]:
@@ -96,6 +103,58 @@ class DragTable:
         wx, wy = x - i, y - j
         c00, c_x, c_y, c_xy = self.cells.get((i, j)) or self.cell(i, j)
         return c00 + wx * c_x + wy * (c_y + wx * c_xy)
+
+
+class SharedCorners:
+    """The grid corners of many drag tables worked out together: a sweep chunk's flights, flown in lock-step, reach
+    much the same corners of their tables at much the same time, each corner's C_D of every table at once
+    (``DragRows.cd_with``: ``DragModel.cd_with``'s operations elementwise, so each table's corner is its model's
+    own to the bit), kept as one array by corner."""
+
+    SMALLEST = 8   # fewer tables alike are left to fill their corners each alone
+
+    def __init__(self, tables: list):
+        self.rows = DragRows([t.model for t in tables])
+        self.corners: dict = {}   # (i, j) → every table's C_D there, in the order of ``tables``
+        self.coefficients: dict = {}   # (i, j) → every table's cell coefficients there, (4, tables)
+        for n, t in enumerate(tables):
+            t.shared, t.row = self, n
+
+    def at(self, i: int, j: int) -> np.ndarray:
+        """Each table's C_D at corner (i, j)."""
+        values = self.corners.get((i, j))
+        if values is None:
+            m, terms = DragTable._mach_terms.get(i) or DragTable._mach_column(i)
+            reynolds, cf = DragTable._reynolds_cf.get(j) or DragTable._reynolds_row(j)
+            values = self.corners[(i, j)] = self.rows.cd_with(m, reynolds, terms, cf)
+        return values
+
+    def cells(self, i: int, j: int, rows: np.ndarray) -> np.ndarray:
+        """The bilinear coefficients (4, len(rows)) of cell (i, j) of the tables ``rows`` (their rows here), as
+        ``DragTable.cell`` makes them (kept for every table: the chunk's flights come back to the same cells)."""
+        coefficients = self.coefficients.get((i, j))
+        if coefficients is None:
+            c00, c10, c01, c11 = (self.at(a, b) for a, b in ((i, j), (i + 1, j), (i, j + 1), (i + 1, j + 1)))
+            coefficients = self.coefficients[(i, j)] = np.array((c00, c10 - c00, c01 - c00, c11 - c01 - c10 + c00))
+        return coefficients[:, rows]
+
+    @classmethod
+    def share(cls, tables: list) -> None:
+        """Give the tables not yet sharing their corners, whose models' build-ups stack (``drag_rows.signature``;
+        no rail buttons, no nose of unknown wave drag), a ``SharedCorners`` with the others alike."""
+        groups: dict = {}
+        for t in {id(t): t for t in tables}.values():
+            model = t.model
+            if t.shared is None and model is not None and not model.buttons and not model.unknown_wave:
+                key = signature(model)
+                if key is not None:
+                    groups.setdefault(key, []).append(t)
+        for alike in groups.values():
+            if len(alike) >= cls.SMALLEST:
+                cls(alike)
+
+
+_CELL_CODE = 1 << 20   # a drag cell's (i, j), 0 ≤ i, j < this, and its SharedCorners' index as one number
 
 
 FIRST_TOP = 3000.0   # m, the rows every table starts with
@@ -536,7 +595,8 @@ class RigidBody:
         return descent
 
 
-_NEXT, _AFTER = [1, 2, 0], [2, 0, 1]   # a × b = a[_NEXT] b[_AFTER] − a[_AFTER] b[_NEXT], component by component
+# a × b = a[_NEXT] b[_AFTER] − a[_AFTER] b[_NEXT], component by component (index arrays: a list costs its conversion)
+_NEXT, _AFTER = np.array([1, 2, 0]), np.array([2, 0, 1])
 
 
 class FreeRows:
@@ -565,6 +625,12 @@ class FreeRows:
         self.motor_columns = np.array([(b.v.launch_mass, b.v.propellant, b.v.impulse, b.m_s, b.x_s, b.x_m, b.i_s,
                                         b.k2_m, b.mdot_per_newton, b.x_nozzle) for b in bodies]).T
         self.drag = [b.drag for b in bodies]
+        SharedCorners.share(self.drag)
+        # the tables' SharedCorners, and each body's table's (its index among them; -1: none) and row there
+        self.corner_sharing = list({id(t.shared): t.shared for t in self.drag if t.shared is not None}.values())
+        index = {id(shared): n for n, shared in enumerate(self.corner_sharing)}
+        self.corner_groups = np.array([index.get(id(t.shared), -1) for t in self.drag])
+        self.corner_rows = np.array([t.row for t in self.drag])
         first = bodies[0].air.first   # air tables that all start with the same rows: looked up in them at once
         self.air_rows = _first_rows_array(bodies[0].air.atmosphere) if first is not None and all(
             b.air.first is first for b in bodies) else None
@@ -587,7 +653,8 @@ class FreeRows:
         dot = vel * u
         cos_a = np.minimum(np.maximum((dot[0] + dot[1] + dot[2]) / v, -1.0), 1.0)
         alphas = list(map(math.acos, cos_a.tolist()))
-        k = np.array(alphas) / (math.pi / (ALPHA_POINTS - 1))
+        alpha = np.array(alphas)
+        k = alpha / (math.pi / (ALPHA_POINTS - 1))
         i = np.minimum(k.astype(np.int64), ALPHA_POINTS - 2)
         w_alpha = k - i
         mach = v / a
@@ -599,7 +666,7 @@ class FreeRows:
         cn_s = cn_b + w_alpha * d_cn_b + r * (cn_f + w_alpha * d_cn_f)
         mom_s = mom_b + w_alpha * d_mom_b + r * (mom_f + w_alpha * d_mom_f)
         cd = self._cd(mach, v * self.length / nu, moving)
-        axial = -qa * cd * axial_factors(alphas)
+        axial = -qa * cd * axial_factors(alpha)
         along = v * cos_a
         kn = -qa * cn_s / v
         force = axial * u + kn * (vel - along * u)   # free's fx, fy, fz
@@ -647,24 +714,12 @@ class FreeRows:
         ``motor_curve.thrust_and_mass``'s operations on columns (a mass table's ``interp`` on a knot, between
         knots, before the first), its powers (libm's) body by body; a body whose mass comes out NaN (numpy's
         ``interp`` retries it) as ``_burning`` works it out alone."""
-        times, thrusts, cumulative, tables = curve
         launch, propellant, impulse, m_s, x_s, x_m, i_s, k2_m, mdot, x_nozzle = self.motor_columns[:, at]
-        i = np.searchsorted(times, t, side="right") - 1   # bisect_right's; i < last: t is before burnout
-        before = i < 0
-        k = np.maximum(i, 0)
-        t0, f0 = times[k], thrusts[k]
-        f = np.where(before, 0.0, f0 + (thrusts[k + 1] - f0) * (t - t0) / (times[k + 1] - t0))
-        if tables is None:
-            burned = cumulative[k] + 0.5 * (thrusts[k] + f) * (t - times[k])
-            m = np.where(before | (impulse <= 0), launch, launch - propellant * burned / impulse)
-        else:
-            table = tables[rows]
-            y0 = table[np.arange(len(rows)), k]
-            m = (table[np.arange(len(rows)), k + 1] - y0) / (times[k + 1] - t0) * (t - t0) + y0
-            m = np.where(before, table[:, 0], np.where(t == t0, y0, m))
-            if np.isnan(m).any():
-                motors = self.motors
-                return np.array([_burning(*motors[n], tn) for n, tn in zip(at.tolist(), t.tolist())]).T
+        found = _thrust_and_mass_columns(curve, t, rows, launch, propellant, impulse)
+        if found is None:
+            motors = self.motors
+            return np.array([_burning(*motors[n], tn) for n, tn in zip(at.tolist(), t.tolist())]).T
+        f, m = found
         mm = m - m_s
         cg = (m_s * x_s + mm * x_m) / m
 
@@ -705,14 +760,33 @@ class FreeRows:
         last_i, last_j, coefficients = self._cells_at
         moved = np.flatnonzero((id_ != last_i) | (jd != last_j) | ~moving)
         if len(moved):
-            drag, go = self.drag, moving[moved]
-            coefficients[:, moved] = np.array([(drag[n].cells.get(key) or drag[n].cell(*key)) if g else (0.0,) * 4
-                                               for n, key, g in zip(moved.tolist(), zip(id_[moved].tolist(),
-                                                                                        jd[moved].tolist()),
-                                                                    go.tolist())]).T
+            go = moving[moved]
+            coefficients[:, moved] = self._cells(moved, go, id_[moved], jd[moved])
             last_i[moved], last_j[moved] = np.where(go, id_[moved], -1), np.where(go, jd[moved], -1)
         c00, c_x, c_y, c_xy = coefficients
         return c00 + wxd * c_x + wyd * (c_y + wxd * c_xy)
+
+    def _cells(self, moved: np.ndarray, go: np.ndarray, i: np.ndarray, j: np.ndarray) -> np.ndarray:
+        """The coefficients (4, len(moved)) of the bodies ``moved`` in their drag cells (i, j) (0.0 where not ``go``):
+        the bodies of tables sharing their corners (``SharedCorners``) cell by cell, all of them in one cell at once
+        (a chunk's flights in lock-step are mostly in a few), the others each its own table's ``cell``."""
+        out = np.zeros((4, len(moved)))
+        group = self.corner_groups[moved]
+        shared = go & (group >= 0) & (i >= 0) & (i < _CELL_CODE) & (j >= 0) & (j < _CELL_CODE)
+        alone = np.flatnonzero(go & ~shared)
+        if len(alone):
+            drag = self.drag
+            out[:, alone] = np.array([drag[n].cells.get(key) or drag[n].cell(*key) for n, key in
+                                      zip(moved[alone].tolist(), zip(i[alone].tolist(), j[alone].tolist()))]).T
+        if shared.any():
+            rows = self.corner_rows[moved]
+            code = np.where(shared, (group * _CELL_CODE + i) * _CELL_CODE + j, -1)   # (group, i, j) as one number
+            for c in np.unique(code).tolist():
+                if c >= 0:
+                    at = np.flatnonzero(code == c)
+                    g, ij = divmod(c, _CELL_CODE * _CELL_CODE)
+                    out[:, at] = self.corner_sharing[g].cells(*divmod(ij, _CELL_CODE), rows[at])
+        return out
 
     def _air(self, z: np.ndarray) -> tuple:
         """Each body's ``air(z)``: in the rows its table starts with, looked up together (the same operations as
@@ -747,6 +821,31 @@ def _curves(bodies: list) -> list:
             curve = (np.array(key[0]), np.array(key[1]), np.array(key[2]), tables)
         out.append((curve, np.array(members)))
     return out
+
+
+def _thrust_and_mass_columns(curve: tuple, t: np.ndarray, rows: np.ndarray, launch: np.ndarray,
+                             propellant: np.ndarray, impulse: np.ndarray) -> tuple | None:
+    """(thrust, mass) of motors on one thrust ``curve`` (``_curves``; ``rows``: theirs in its mass tables) burning
+    at ``t`` (before their burnout), as ``motor_curve.thrust_and_mass`` works them out, its operations on columns (a
+    mass table's ``interp`` on a knot, between knots, before the first); None if a mass comes out NaN (numpy's
+    ``interp`` retries it: each alone)."""
+    times, thrusts, cumulative, tables = curve
+    i = np.searchsorted(times, t, side="right") - 1   # bisect_right's; i < last: t is before burnout
+    before = i < 0
+    k = np.maximum(i, 0)
+    t0, f0 = times[k], thrusts[k]
+    f = np.where(before, 0.0, f0 + (thrusts[k + 1] - f0) * (t - t0) / (times[k + 1] - t0))
+    if tables is None:
+        burned = cumulative[k] + 0.5 * (thrusts[k] + f) * (t - times[k])
+        m = np.where(before | (impulse <= 0), launch, launch - propellant * burned / impulse)
+    else:
+        table = tables[rows]
+        y0 = table[np.arange(len(rows)), k]
+        m = (table[np.arange(len(rows)), k + 1] - y0) / (times[k + 1] - t0) * (t - t0) + y0
+        m = np.where(before, table[:, 0], np.where(t == t0, y0, m))
+        if np.isnan(m).any():
+            return None
+    return f, m
 
 
 def _burning(thrust_and_mass, m_s, x_s, x_m, i_s, k2_m, mdot_per_newton, x_nozzle, t: float) -> tuple:
@@ -830,7 +929,14 @@ class RailRows:
         self.u = np.array(directions, dtype=float).T   # (3, bodies)
         self.area, self.length = np.array([(b.v.area, b.v.length) for b in bodies]).T
         self.motors = [b.thrust_and_mass for b in bodies]
+        self.curves = _curves(bodies)
+        self.burn, self.launch, self.propellant, self.impulse = np.array(
+            [(b.v.burn_time, b.v.launch_mass, b.v.propellant, b.v.impulse) for b in bodies]).T
         self.cd = [b.v.cd for b in bodies]
+        self.stacks = _drag_stacks([b.v for b in bodies])
+        self.stack_of, self.stack_rows = np.full(len(bodies), -1), np.zeros(len(bodies), dtype=np.int64)
+        for g, (members, _) in enumerate(self.stacks):   # each body's stack (-1: none) and its row there
+            self.stack_of[members], self.stack_rows[members] = g, np.arange(len(members))
         self.air_rows = _shared_air_rows(bodies)
         self.seen = None   # (α, airspeed, speed of sound) of each body at the latest call
 
@@ -840,7 +946,7 @@ class RailRows:
         """ds/dt (12, bodies) of states ``s`` (12, bodies) at times ``t`` (bodies)."""
         ux, uy, uz = self.u
         speed_along = s[3] * ux + s[4] * uy + s[5] * uz
-        f, m = np.array([motor(tn) for motor, tn in zip(self.motors, t.tolist())]).T
+        f, m = self._thrust_and_mass(t)
         rx, ry, rz = s[3:6]   # (less the calm air's wind, 0.0: the same)
         speed = np.sqrt(rx * rx + ry * ry + rz * rz)
         rho, a, nu = self._air(s[2])
@@ -852,11 +958,9 @@ class RailRows:
                                                      + rz[moving] * uz[moving]) / on))
             angles = list(map(math.acos, cos_a.tolist()))
             reynolds = np.maximum(on * self.length[moving] / nu[moving], 1.0)
-            cd = [self.cd[n](mach, re) for n, mach, re in zip(moving.tolist(), (on / a[moving]).tolist(),
-                                                               reynolds.tolist())]
+            cd = self._cd(moving, on / a[moving], reynolds)
             alpha[moving] = angles
-            drag[moving] = (0.5 * rho[moving] * on * on * self.area[moving] * np.array(cd)
-                            * np.array(list(map(axial_factor, angles))))
+            drag[moving] = 0.5 * rho[moving] * on * on * self.area[moving] * cd * axial_factors(angles)
         self.seen = alpha, speed, a
         acc = (f - drag) / m - G0 * uz
         resting = (speed_along <= 0.0) & (acc < 0.0) & (s[0] * ux + s[1] * uy + s[2] * uz <= 1e-9)
@@ -866,3 +970,55 @@ class RailRows:
         out[0:3] = speed_along * self.u
         out[3:6] = acc * self.u
         return out
+
+    def _thrust_and_mass(self, t: np.ndarray) -> tuple:
+        """Each body's ``thrust_and_mass(t)``: of those on a thrust curve before their burnout on columns
+        (``_thrust_and_mass_columns``), the others' (and a NaN mass's) each its own."""
+        f, m = np.empty_like(t), np.empty_like(t)
+        alone = np.ones(len(t), dtype=bool)
+        burning = t < self.burn
+        for curve, members in self.curves:
+            rows = np.flatnonzero(burning[members])
+            if curve is not None and len(rows):
+                at = members[rows]
+                found = _thrust_and_mass_columns(curve, t[at], rows, self.launch[at], self.propellant[at],
+                                                 self.impulse[at])
+                if found is not None:
+                    f[at], m[at] = found
+                    alone[at] = False
+        for n in np.flatnonzero(alone).tolist():
+            f[n], m[n] = self.motors[n](float(t[n]))
+        return f, m
+
+    def _cd(self, moving: np.ndarray, mach: np.ndarray, reynolds: np.ndarray) -> np.ndarray:
+        """C_D of the bodies ``moving`` at ``mach`` and ``reynolds`` (theirs), each its ``v.cd``: the build-ups that
+        stack (``_drag_stacks``) on rows, below ``MACH_LIMIT`` (the subsonic terms: ``drag_rows.subsonic_terms``),
+        the others each its own."""
+        cd = np.empty(len(moving))
+        alone = np.ones(len(moving), dtype=bool)
+        stack_of = self.stack_of[moving]
+        for g, (members, rows) in enumerate(self.stacks):
+            mine = np.flatnonzero((stack_of == g) & (mach <= MACH_LIMIT))
+            if len(mine):
+                stack = rows if len(mine) == len(members) else rows.take(self.stack_rows[moving[mine]])
+                terms, cf = subsonic_terms(mach[mine], reynolds[mine], stack.rounded)
+                cd[mine] = stack.cd_with(mach[mine], reynolds[mine], terms, cf)
+                alone[mine] = False
+        for k in np.flatnonzero(alone).tolist():
+            cd[k] = self.cd[moving[k]](float(mach[k]), float(reynolds[k]))
+        return cd
+
+
+def _drag_stacks(vehicles: list) -> list:
+    """[(the vehicles (indices, ascending), their drag models' ``DragRows``)]: the vehicles whose C_D is their
+    build-up's own, of one ``drag_rows.signature`` with no rail buttons, each stack of at least
+    ``SharedCorners.SMALLEST``."""
+    groups: dict = {}
+    for n, v in enumerate(vehicles):
+        model = getattr(v, "drag", None)
+        if type(model) is DragModel and v.cd == model.cd and not model.buttons:
+            key = signature(model)
+            if key is not None:
+                groups.setdefault(key, []).append(n)
+    return [(np.array(members), DragRows([vehicles[n].drag for n in members]))
+            for members in groups.values() if len(members) >= SharedCorners.SMALLEST]
