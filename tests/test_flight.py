@@ -347,3 +347,18 @@ def test_a_recovery_only_flight_has_the_full_flights_events_and_recovery_figures
         assert lean.acceleration is None and lean.axial_acceleration is None and math.isnan(lean.max_acceleration)
         assert _facts(lean) == _facts(full)
         _same_flight(lean, full, ("t", "z", "vz", "mach"))
+
+
+def test_the_air_on_a_column_is_each_heights_own_to_the_bit():
+    """``Atmosphere.density_and_sound`` (a settled descent's heights at once): ``fast``'s density and speed of sound
+    at each height, on the standard day, at a high site, on a warm day and past the tropopause, in any shape."""
+    import numpy as np
+
+    from windtunnel.flight.atmosphere import Atmosphere
+    heights = np.array([[-500.0, 0.0, 3.25, 1234.5], [2000.0, 8000.0, 10999.0, 0.1]])
+    for air in (Atmosphere(), Atmosphere(1500.0), Atmosphere.at_site(300.0, 290.0)):
+        for h in (heights, np.append(heights, 12000.0), heights[0].tolist()):
+            rho, a = air.density_and_sound(h)
+            alone = np.array([air.fast(z) for z in np.ravel(h).tolist()])
+            assert rho.shape == np.shape(h)
+            assert rho.ravel().tolist() == alone[:, 0].tolist() and a.ravel().tolist() == alone[:, 1].tolist()

@@ -10,6 +10,7 @@ from dataclasses import dataclass
 from conftest import EXAMPLES
 
 from windtunnel.flight import drag
+from windtunnel.flight.atmosphere import Atmosphere
 from windtunnel.inputs import design, design_stages
 from windtunnel.studies import sweep, vary
 from windtunnel.studies.assess import Conditions, assess, vehicle_for, with_own_launch, with_upper_stages
@@ -216,7 +217,12 @@ DESCENTS = [(0.05, 4.0, [3.0, 1.0, 150.0, 2.0, -1.0, -8.0] + UP, None, False),
             (0.08, 3.0, [1.0, 2.0, 90.0, 0.5, 0.3, 25.0] + UP, None, False),
             (1e-12, 3.0, [0.0, 0.0, 20000.0, 0.0, 0.0, -2.5e7] + UP, None, False),
             (0.05, 4.0, [3.0, 1.0, 150.0, 2.0, -1.0, -8.0] + UP, None, True),
-            (0.05, 4.0, [0.0, 0.0, 300.0, 0.0, 0.0, -5.0] + UP, (150.0, 0.3, 0.5), False)]
+            (0.05, 4.0, [0.0, 0.0, 300.0, 0.0, 0.0, -5.0] + UP, (150.0, 0.3, 0.5), False),
+            # settling at a high site, on a warm day (its air each height alone), above the tropopause (so too)
+            (0.1, 4.0, [0.0, 0.0, 250.0, 0.5, 0.0, -3.0] + UP, None, "high site"),
+            (0.1, 4.0, [0.0, 0.0, 250.0, 0.5, 0.0, -3.0] + UP, None, "warm day"),
+            (2.0, 6.0, [0.0, 0.0, 12000.0, 0.0, 0.0, -1.0] + UP, None, False)]
+SITES = {"high site": Atmosphere(1500.0), "warm day": Atmosphere.at_site(0.0, 300.0)}
 # with one whose squares overflow (numpy's raise, Python's go on to their own error): all alone
 OVERFLOWING = DESCENTS[:2] + [(0.05, 4.0, [0.0, 0.0, 100.0, 0.0, 0.0, -1e200] + UP, None, False)]
 
@@ -236,7 +242,10 @@ def test_descents_flown_together_are_each_one_flown_alone_to_the_bit():
     rocket = design.from_dict(tomllib.loads(alpha.read_text()), str(alpha), alpha.parent)
 
     def make_flight(windy):
-        launch = Launch(rail_length=1.0, wind=Wind(speed=4.0) if windy else CALM)
+        if windy in SITES:
+            launch = Launch(rail_length=1.0, atmosphere=SITES[windy])
+        else:
+            launch = Launch(rail_length=1.0, wind=Wind(speed=4.0) if windy else CALM)
         return RigidFlight(rocket, vehicle_of(rocket, launch.atmosphere), launch)
 
     def numbers(d, result):
@@ -256,9 +265,10 @@ def test_descents_flown_together_are_each_one_flown_alone_to_the_bit():
         assert [numbers(d, result) for d, result in zip(together, results)] == alone
         assert "Error" in alone[-1][-1] or "diverges" in alone[4][-1]
     together = _descents(make_flight, DESCENTS)
-    assert [d.together for d in together] == [True] * 5 + [False] * 2
+    assert [d.together for d in together] == [True] * 5 + [False] * 2 + [True] * 3
     phases_together(together)
-    assert [len(d.rec.segments) for d in together] == [2, 2, 1, 2, 0, 2, 4]   # settled in the closed form, or not
+    # settled in the closed form, or not
+    assert [len(d.rec.segments) for d in together] == [2, 2, 1, 2, 0, 2, 4, 2, 2, 2]
     assert "apogee" in together[3].events
 
 

@@ -196,6 +196,22 @@ class Atmosphere:
             return standard(z)
         return column(z, self._layers, self._pressures)
 
+    def density_and_sound(self, heights) -> tuple:
+        """(density, speed of sound) arrays at an array of heights (any shape): ``fast``'s numbers to the bit (its
+        arithmetic elementwise, the power libm's per element: numpy's can differ by an ulp); out of the first layer
+        of the standard day, each height ``fast``'s own."""
+        import numpy as np
+        heights = np.array(heights, dtype=float)
+        z = self.site_altitude + heights if self.site_altitude != 0.0 else heights
+        h = R0 * z / (R0 + z)
+        if self.temperature_offset != 0.0 or not h.size or not h.max() < _TROPOPAUSE:   # (a NaN: each alone)
+            rho, a, _ = np.array([self.fast(x) for x in heights.ravel().tolist()]).T
+            return rho.reshape(heights.shape), a.reshape(heights.shape)
+        t = _T0 + _LAPSE0 * h   # standard's first layer
+        powers = [r ** _EXPONENT0 for r in (_T0 / t).ravel().tolist()]
+        pressure = _PRESSURES[0] * np.array(powers).reshape(t.shape)
+        return pressure / (R_AIR * t), np.sqrt(GAMMA * R_AIR * t)
+
     def fast_array(self, height):
         """``fast`` for an array of heights above the site."""
         rho, a, t = self.air_array(height)

@@ -25,7 +25,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .. import mass as mass_mod
 from .. import kept
 from ..aero.alpha import Angles, alpha_model, kept_model
 from ..aero.barrowman import barrowman, lifting_cn_alpha
@@ -35,7 +34,7 @@ from .drag_rows import DragRows, signature, subsonic_terms
 from ..model import Rocket
 from .atmosphere import G0
 from .motor_curve import thrust_and_mass
-from .vehicle import Vehicle
+from .vehicle import Vehicle, structure_sum
 
 ALPHA_POINTS = 721          # CN(α) table over 0–180° (0.25° apart)
 AIR_STEP = 5.0              # m between the rows of the tabulated atmosphere (error ~1e-7 relative)
@@ -391,7 +390,7 @@ class RigidBody:
         self.air = AirTable(v.atmosphere)
         self.last = (0.0, 0.0, 1.0)      # (α, airspeed, speed of sound) of the latest ``free`` call
         self.normal = _normal_force_tables(rocket, mach) if rocket.mesh is None else _tables(rocket, mach)
-        structure = mass_mod.combine(mass_mod.structure_parts(rocket))
+        structure = structure_sum(rocket)   # (kept with the rocket: its vehicle's mass asked it)
         self.m_s, self.i_s = structure.mass, structure.inertia
         self.x_s = structure.cg if structure.mass > 0 else rocket.motor.cg   # no mass, no CG: its terms vanish
         motor = rocket.motor.motor

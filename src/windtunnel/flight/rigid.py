@@ -21,6 +21,7 @@ from bisect import bisect_right
 
 import numpy as np
 
+from .atmosphere import Atmosphere
 from .body import RigidBody
 from .ejection import ejection_time
 from .recovery import MAX_DESCENT, terminal_speed
@@ -265,6 +266,9 @@ class Recorder:
         self._open()
 
 
+SETTLED_HEIGHTS = 97   # the heights a settled descent's closed form is sampled at (``RigidFlight._settled``)
+
+
 class RigidFlight:
     """One rigid flight of a rocket from the pad; the ascent (to the ballistic apogee) is flown once."""
 
@@ -464,13 +468,20 @@ class RigidFlight:
             if t > MAX_DESCENT + self.v.burn_time:
                 raise ValueError(f"the rocket had not landed {MAX_DESCENT:.0f} s after launch")
 
+    def _air_column(self, heights: list) -> tuple:
+        """(density, speed of sound) at ``heights``, ``v.air``'s: on the column where it is its atmosphere's."""
+        atmosphere = getattr(self.v, "atmosphere", None)
+        if isinstance(atmosphere, Atmosphere) and self.v.air == atmosphere.fast:
+            return atmosphere.density_and_sound(heights)
+        rho, a, _ = np.array([self.v.air(z) for z in heights]).T
+        return rho, a
+
     def _settled(self, rec, t0, s0, cds, weight, events, z_end: float = 0.0):
         """The settled descent in closed form: sinking at V_p(z) (memo eq. 26), drifting with the mean wind, to
         the ground (its landing) or to ``z_end`` (where a main opens): (t, 12-state) at its end."""
-        z = np.linspace(float(s0[2]), z_end, 97)
+        z = np.linspace(float(s0[2]), z_end, SETTLED_HEIGHTS)
         heights = z.tolist()   # (plain floats: the same numbers, a fraction of numpy scalars' cost)
-        air = self.v.air
-        rho, a, _ = np.array([air(zi) for zi in heights]).T
+        rho, a = self._air_column(heights)
         vt = np.sqrt(2.0 * weight / (cds * rho))   # terminal_speed's (memo eq. 26) on the column: the same operations
         if self.body.wind.speed == 0.0:   # calm: the mean wind the same at every height
             mean = np.full((len(heights), 3), self.body.wind_mean(0.0))

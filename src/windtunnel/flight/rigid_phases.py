@@ -20,10 +20,11 @@ import math
 
 import numpy as np
 
+from .atmosphere import Atmosphere
 from .body import FallRows, FreeRows, RailRows
 from .recovery import MAX_DESCENT, terminal_speed
 from .rigid import (_ATOL, _DP_A, _DP_B, _DP_C, _DP_E, BURN_STEP, COAST_STEP, DESCENT_STEP, RAIL_STEP, RTOL, SETTLED,
-                    Descent, Free, Rail, _crossing, _dp45, _normalise, axial_acceleration)
+                    SETTLED_HEIGHTS, Descent, Free, Rail, _crossing, _dp45, _normalise, axial_acceleration)
 from .vehicle import MIN_TRAVEL, rail_travel
 
 _TOLERANCE = np.array(_ATOL)[:, None]   # per state component, as _dp45 takes them
@@ -62,8 +63,11 @@ def descents_together(descents: list) -> list:
     except Exception:   # noqa: BLE001 — a float that overflowed, was divided by zero or came out NaN: each alone
         return [_alone(d) for d in descents]
     times, states, extras, ends, apogees = flown
-    return [_finish(d, end, apogees.get(n), times[:, n], states[:, :, n], extras[:, :, n])
-            for n, (d, end) in enumerate(zip(descents, ends))]
+    settling: list = []
+    results = [_finish(d, end, apogees.get(n), times[:, n], states[:, :, n], extras[:, :, n], settling)
+               for n, (d, end) in enumerate(zip(descents, ends))]
+    _settle_together(settling)
+    return results
 
 
 def _dp45_columns(fn, t, s, h, k1):
@@ -189,9 +193,10 @@ def _crossed(d: Descent, apogees: dict, n: int, peaks: bool, lands: bool, step: 
     return "landed", step, (t + tau, np.array(se[:6])), sample
 
 
-def _finish(d: Descent, end: tuple, apogee, times: np.ndarray, states: np.ndarray, extras: np.ndarray):
+def _finish(d: Descent, end: tuple, apogee, times: np.ndarray, states: np.ndarray, extras: np.ndarray,
+            settling: list):
     """Descent ``d``'s samples (its columns of the lock-step's) and events (``apogee``: crossed on the way) put
-    where ``descent`` puts them."""
+    where ``descent`` puts them; one that settled is put in ``settling`` (d, t, state, weight) for its closed form."""
     if apogee is not None:
         d.events["apogee"] = apogee
     if end[0] == "error":
@@ -211,8 +216,49 @@ def _finish(d: Descent, end: tuple, apogee, times: np.ndarray, states: np.ndarra
     _, _, t0, s0, weight, last = end
     d.rec.segments.append((t.copy(), full[:6], True, extra, full))
     flight.body.last = last
-    flight._settled(d.rec, t0, s0, d.cds, weight, events, 0.0)
+    settling.append((d, t0, s0, weight))
     return None
+
+
+def _settle_together(settling: list) -> None:
+    """The settled descents' closed forms to the ground (``RigidFlight._settled``, after each one's lock-step
+    samples) on columns, one per descent, of each atmosphere together: its operations elementwise. One whose air is
+    not its atmosphere's own, or whose height step is 0 (linspace's other branch), alone."""
+    groups: dict = {}
+    for item in settling:
+        d, t0, s0, weight = item
+        atmosphere = getattr(d.flight.v, "atmosphere", None)
+        if (isinstance(atmosphere, Atmosphere) and d.flight.v.air == atmosphere.fast
+                and (0.0 - s0[2]) / (SETTLED_HEIGHTS - 1) != 0.0):
+            groups.setdefault(atmosphere, []).append(item)
+        else:
+            d.flight._settled(d.rec, t0, s0, d.cds, weight, d.events, 0.0)
+    for atmosphere, items in groups.items():
+        _settle_columns(atmosphere, items)
+
+
+def _settle_columns(atmosphere: Atmosphere, items: list) -> None:
+    """``_settle_together``'s closed forms of the descents in one ``atmosphere`` (calm: one mean wind each)."""
+    descents = [d for d, _, _, _ in items]
+    t0 = np.array([t for _, t, _, _ in items])
+    s0 = np.array([s for _, _, s, _ in items]).T
+    weight, cds = np.array([w for _, _, _, w in items]), np.array([d.cds for d in descents])
+    z = np.linspace(s0[2], 0.0, SETTLED_HEIGHTS)   # (heights, descents)
+    rho, a = atmosphere.density_and_sound(z)
+    vt = np.sqrt(2.0 * weight / (cds * rho))
+    mean = np.array([d.flight.body.wind_mean(0.0) for d in descents]).T
+    dz = -np.diff(z, axis=0)
+    inverse = 1.0 / vt
+    start = np.zeros((1, len(items)))
+    t = t0 + np.concatenate([start, np.cumsum(0.5 * (inverse[1:] + inverse[:-1]) * dz, axis=0)])
+    drift = [np.concatenate([s0[i][None], s0[i] + np.cumsum(0.5 * (mean[i] * inverse[1:] + mean[i] * inverse[:-1])
+                                                            * dz, axis=0)]) for i in (0, 1)]
+    y = np.array([drift[0], drift[1], z, np.broadcast_to(mean[0], z.shape), np.broadcast_to(mean[1], z.shape), -vt])
+    mach, zeros = vt / a, np.zeros(SETTLED_HEIGHTS)
+    for n, d in enumerate(descents):
+        t_n, y_n = t[:, n].copy(), y[:, :, n].copy()
+        d.rec.segments.append((t_n, y_n, True, np.array([zeros, mach[:, n], zeros, zeros]), None))
+        d.events["landing"] = (float(t_n[-1]), y_n[:, -1])
 
 
 def rails_together(rails: list) -> list:
