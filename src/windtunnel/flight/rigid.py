@@ -21,7 +21,7 @@ from bisect import bisect_right
 
 import numpy as np
 
-from .atmosphere import Atmosphere
+from .atmosphere import G0, Atmosphere
 from .body import RigidBody
 from .ejection import ejection_time
 from .recovery import MAX_DESCENT, terminal_speed
@@ -418,7 +418,7 @@ class RigidFlight:
         (altitude, C_D·S, delay): the main of a dual deploy, opening ``delay`` s (OpenRocket's deployDelay) after
         it falls through that altitude. (A sweep chunk's descents are flown together: rigid_phases.py.)"""
         body = self.body
-        weight = body.thrust_and_mass(t)[1] * 9.80665
+        weight = body.thrust_and_mass(t)[1] * G0
         opens = math.inf   # when the main opens, once it has fallen through its altitude
         if main is not None and s[2] <= main[0]:   # already below it: its event is now
             opens = t + main[2]

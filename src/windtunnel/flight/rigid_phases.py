@@ -20,7 +20,7 @@ import math
 
 import numpy as np
 
-from .atmosphere import Atmosphere
+from .atmosphere import G0, Atmosphere
 from .body import FallRows, FreeRows, RailRows
 from .recovery import MAX_DESCENT, terminal_speed
 from .rigid import (_ATOL, _DP_A, _DP_B, _DP_C, _DP_E, BURN_STEP, COAST_STEP, DESCENT_STEP, RAIL_STEP, RTOL, SETTLED,
@@ -114,7 +114,7 @@ def _descend(descents: list) -> tuple:
     bodies = [f.body for f in flights]
     cds = [d.cds for d in descents]
     rows = FallRows(bodies, cds)
-    weights = [b.thrust_and_mass(d.t)[1] * 9.80665 for b, d in zip(bodies, descents)]
+    weights = [b.thrust_and_mass(d.t)[1] * G0 for b, d in zip(bodies, descents)]
     weight = np.array(weights)
     limit = np.array([MAX_DESCENT + f.v.burn_time for f in flights])
     gx, gy = rows.mean
@@ -271,10 +271,7 @@ def rails_together(rails: list) -> list:
         return [_alone(r) for r in rails]
     out = []
     for n, (r, (how, step, result)) in enumerate(zip(rails, ends)):
-        rec = r.rec   # its samples, as ``_sample`` adds them
-        rec.t += times[:step + 1, n].tolist()
-        rec.s += states[:step + 1, :, n].tolist()
-        rec.extra += extras[:step + 1, :, n].tolist()
+        r.rec.add_block(times[:step + 1, n], states[:step + 1, :, n].T, extras[:step + 1, :, n].T)   # its samples
         if how == "none":
             r.flight.body.last = result
         out.append(result if how == "exit" else None)
