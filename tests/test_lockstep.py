@@ -392,3 +392,18 @@ def test_the_peaks_of_many_flights_at_once_are_each_flight_s_own():
             continue
         want = (int(np.argmax(z[at])), float(speed[at][up].max()), float(mach[at][up].max()), float(mach[at].max()))
         assert got[0] == want[0] and np.array_equal(got[1:], want[1:], equal_nan=True)
+
+
+def test_without_recovery_flights_only_the_rail_exits_and_powered_flights_are_flown():
+    """A staged design's sweep asks its stacks' rail exits and powered flights, not their recovery flights (its
+    staged flight's are checked): none is flown, and the two flown are the scalar ones."""
+    rockets = variants(EXAMPLES / "two_stage.toml", "stage[0].fins[0].span", np.linspace(0.02, 0.04, N))
+    launches = still(rockets)
+    ahead = [vehicle_of(r, launch.atmosphere) for r, launch in zip(rockets, launches)]
+    lockstep.fly_ahead(list(zip(rockets, ahead, launches)), FLIGHT_STEP, recovery=False)
+    for rocket, v, launch in zip(rockets, ahead, launches):
+        assert rail_key(v, launch) in v.kept and powered_key(v, launch, POWERED_STEP) in v.kept
+        assert climb_key(launch, FLIGHT_STEP) not in v.kept and recovery_key(launch, FLIGHT_STEP) not in v.kept
+        alone = vehicle_of(rocket, launch.atmosphere)
+        for x, y in zip(powered_flight(rocket, launch, vehicle=v), powered_flight(rocket, launch, vehicle=alone)):
+            assert close(x, y)

@@ -148,3 +148,29 @@ def test_analyze_in_wind_checks_the_staged_flight_not_the_stack_coasting(run_cli
     assert staged.flight.dynamics.alpha_max < boost.alpha_max
     alpha = float(re.search(r"at α ([\d.]+)°, the most the stack", check["message"]).group(1))
     assert alpha == pytest.approx(math.degrees(boost.alpha_max), abs=0.06)
+
+
+
+def test_a_staged_design_s_recovery_is_checked_on_its_staged_flight_alone(monkeypatch):
+    """The recovery checks of a staged design are its last upper stage's staged flight's: the stack's own
+    recovery flight (on its booster's charge) is not flown at all, and the facts are the staged flight's."""
+    import tomllib
+
+    import windtunnel.checks as checks
+    from windtunnel.inputs import design, design_stages
+    from windtunnel.studies.assess import Conditions, assess, staged_flight
+
+    def never(*args, **kwargs):
+        raise AssertionError("the stack's memo recovery flight was flown")
+    monkeypatch.setattr(checks, "_flight", never)
+    path = Path(__file__).parents[1] / "examples" / "two_stage.toml"
+    data = tomllib.loads(path.read_text())
+    rocket = design.from_dict(data, str(path), base=path.parent)
+    stack = design_stages.stack_of(data, str(path), path.parent)
+    result = assess(rocket, stack=stack)
+    staged = staged_flight(stack, Conditions())[0]
+    facts = result.extras["flight_facts"]
+    assert facts["method"] == "staged rigid"
+    assert facts["apogee_altitude"] == staged.flight.apogee.altitude
+    assert facts["landing_time"] == staged.flight.landing.time + staged.offset
+    assert any(c.name == "descent_rate" for c in result.checks)

@@ -117,12 +117,14 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     a = changed(analysis, extras=extras, envelope=env)
     # The flight assumes nose-first flight, which a rocket unstable at rail exit does not fly.
     nose_first = rail is not None and (rocket.incomplete or rail.margin_calibers >= 0)
-    # The recovery facts from the flight in the wind when there is one (rigid, in the day's air), else from a
-    # still-air flight by the memo's steps; a staged design's from its last upper stage's flight.
-    flight = (wind_flight or _flight(rocket, rail_length, launch_cg, vehicle)) if nose_first and not unflown else None
-    offset = 0.0
-    if staged is not None and flight is not None:
-        flight, offset = staged.flight, staged.offset
+    # The recovery facts from a staged design's last upper stage's flight, else from the flight in the wind when
+    # there is one (rigid, in the day's air), else from a still-air flight by the memo's steps.
+    flight, offset = None, 0.0
+    if nose_first and not unflown:
+        if staged is not None:
+            flight, offset = staged.flight, staged.offset
+        else:
+            flight = wind_flight or _flight(rocket, rail_length, launch_cg, vehicle)
     # Whether it can be built as described first (a motor that does not fit is the plainest no-go).
     checks = [Check(f.name, f.status, f.value, f.limit, f.number, f.bound, f.unit, _sentence(f.message),
                     f.comparison) for f in review(rocket)]

@@ -35,10 +35,11 @@ LEFT = object()   # a flight left to the scalar code
 MIN_GROUP = 24
 
 
-def fly_ahead(entries, dt: float) -> None:
+def fly_ahead(entries, dt: float, recovery: bool = True) -> None:
     """Fly the checks' flights of ``entries`` [(rocket, vehicle, launch)] in lock-step, grouped by ``group_key``,
     into each vehicle's ``kept`` (``launch``: in the vehicle's air, still, as ``rail.launch_in`` makes it for
-    the checks); ``dt``: the memo climb's step (``checks.FLIGHT_STEP``)."""
+    the checks); ``dt``: the memo climb's step (``checks.FLIGHT_STEP``). ``recovery``: their recovery flights too
+    (a staged design's are its staged flight's: only its stack's rail exit and powered flight are asked)."""
     groups: dict = {}
     for rocket, v, launch in entries:
         key = group_key(v)
@@ -47,10 +48,10 @@ def fly_ahead(entries, dt: float) -> None:
     with np.errstate(all="ignore"):   # what is not finite is found and left to the scalar flights
         for members in groups.values():
             if len(members) >= MIN_GROUP:
-                _fly_group(members, dt)
+                _fly_group(members, dt, recovery)
 
 
-def _fly_group(members, dt: float) -> None:
+def _fly_group(members, dt: float, recovery: bool) -> None:
     vehicles = [v for _, v, _ in members]
     fleet = Fleet(vehicles)
     ux, uz = (np.array(c) for c in zip(*(direction(launch.angle) for _, _, launch in members)))
@@ -67,6 +68,8 @@ def _fly_group(members, dt: float) -> None:
             if run is not LEFT:
                 v, launch = members[i][1], members[i][2]
                 v.kept.setdefault(powered_key(v, launch, POWERED_STEP), run)
+        if not recovery:
+            return
         aloft = [members[i] for i in off]   # (rocket, vehicle, launch) of the rows of ``flying``
         climbs = _climbs(flying, aloft, travel[rows].tolist(), dt)
         land_ahead(flying, [(row, *aloft[row], c) for row, c in climbs], dt)

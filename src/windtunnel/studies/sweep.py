@@ -19,8 +19,9 @@ from .collector import paused
 # operation over all of them), cheaper per variant the more there are; at about 1 ms each, a second per task.
 # Flown (--fly) each variant takes tens of ms: a chunk as small as the progress bar asks.
 CHUNK, FLOWN_CHUNK = 1000, 250
-# A staged design's flights stepped together at most (each holds its samples as it flies, ~150 kB)
-STAGED_TOGETHER = 250
+# A staged design's flights stepped together at most (each holds its samples as it flies, ~160 kB: a chunk of 1,000
+# together peaks 160 MB higher than 250 at a time, and takes 15 % less time)
+STAGED_TOGETHER = 1000
 
 
 @dataclass(frozen=True)
@@ -69,8 +70,9 @@ def chunk_rows(datas: list[dict], file: str, options: SweepOptions) -> list[dict
     for b in built:
         _add_vehicle(b)
     lateral_chunk.fill(rockets)   # every variant's lateral area, worked out together
-    fly_ahead([(b.rocket, b.vehicle, launch_in(b.options.rail_length, b.vehicle)) for b in built
-               if b.vehicle is not None], FLIGHT_STEP)
+    for staged in (False, True):   # a staged design's recovery flight is its staged flight (flown below)
+        fly_ahead([(b.rocket, b.vehicle, launch_in(b.options.rail_length, b.vehicle)) for b in built
+                   if b.vehicle is not None and (_stages(b.data) > 1) == staged], FLIGHT_STEP, recovery=not staged)
     keep_ahead([(b.rocket, b.options.rail_length, b.vehicle) for b in built if b.vehicle is not None])
     envelope_chunk.fill([(b.rocket, b.vehicle, b.options) for b in built if b.error is None])
     staged = [b for b in built if isinstance(b.stack, tuple) and b.vehicle is not None]   # as _row flies them
