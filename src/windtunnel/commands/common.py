@@ -406,9 +406,17 @@ TABLE_SHOWN = ("ready", "verdict", "failed_checks", "min_margin_cal", "launch_ma
                "apogee_altitude")
 
 
-def study_table(rows: list[dict], names: list[str], inputs: list[str]) -> str:
+# With the whole table written to a file, the terminal shows at most this many of a longer one's rows
+SHOWN_ROWS = 40
+
+
+def study_table(rows: list[dict], names: list[str], inputs: list[str], written: str | None = None,
+                files: bool = False) -> str:
     """A study's table on the terminal: the ``inputs`` columns, go / no-go, the verdict, the checks that fail
-    (why a stable variant is no-go), the governing, launch and burnout margins (and apogee), and any error."""
+    (why a stable variant is no-go), the governing, launch and burnout margins (and apogee), and any error.
+    ``written``: the file the whole table went to (``-o``): of a table longer than SHOWN_ROWS the terminal shows
+    its first and last rows and those where go / no-go changes, or (``files``: a batch's) every file not go
+    (``_shown``), and names a few of the rows each reason of incompleteness holds for."""
     shown = inputs + [n for n in TABLE_SHOWN if n in names] + ["error"]
 
     def fmt(value):
@@ -417,21 +425,64 @@ def study_table(rows: list[dict], names: list[str], inputs: list[str]) -> str:
         if isinstance(value, float) and math.isnan(value):
             return "—"                # not assessed: an incomplete model's margins
         return f"{value:.4g}" if isinstance(value, float) else str(value)
-    cells = [[fmt(row.get(n)) for n in shown] for row in rows]
+    short = written is not None and len(rows) > SHOWN_ROWS
+    at = _shown(rows, files) if short else range(len(rows))
+    cells = [[fmt(rows[i].get(n)) for n in shown] for i in at]
     widths = [max([len(n)] + [len(c[k]) for c in cells]) for k, n in enumerate(shown)]
     lines = ["  ".join(n.ljust(w) for n, w in zip(shown, widths)).rstrip()]
-    lines += ["  ".join(c.ljust(w) for c, w in zip(cell, widths)).rstrip() for cell in cells]
-    return "\n".join(lines + _why_incomplete(rows))
+    previous = -1
+    for i, cell in [*zip(at, cells), (len(rows), None)]:
+        if i > previous + 1:   # rows left out
+            lines.append(f"… {i - previous - 1} row{'s' if i - previous > 2 else ''} more in {written} …")
+        if cell is not None:
+            lines.append("  ".join(c.ljust(w) for c, w in zip(cell, widths)).rstrip())
+        previous = i
+    return "\n".join(lines + _why_incomplete(rows, 5 if short else None))
 
 
-def _why_incomplete(rows: list[dict]) -> list[str]:
+def _shown(rows: list[dict], files: bool) -> list[int]:
+    """The rows a long table shows (ascending): its first and last few, and the two on either side of each change
+    of ``ready`` or of a failure (in a one-field sweep: the size it takes to be go), at most SHOWN_ROWS (where
+    those are too many, the first and last rows alone); of a batch's ``files``, with its first and last few,
+    every one not go (what needs a look)."""
+    end = SHOWN_ROWS // 8
+    ends = set(range(end)) | set(range(len(rows) - end, len(rows)))
+    if files:
+        return sorted(ends | {i for i, row in enumerate(rows) if row.get("ready") != "go"})
+
+    def state(row):
+        return row.get("ready"), bool(row.get("error"))
+    changes = {j for i in range(1, len(rows)) if state(rows[i]) != state(rows[i - 1]) for j in (i - 1, i)}
+    at = sorted(ends | changes)
+    if len(at) > SHOWN_ROWS:   # too many changes: the first and last rows alone
+        half = SHOWN_ROWS // 2
+        at = [*range(half), *range(len(rows) - half, len(rows))]
+    return at
+
+
+def _why_incomplete(rows: list[dict], at_most: int | None = None) -> list[str]:
     """Below the table, why each incomplete row is not assessed (a bare mesh's build, a part alone), once per
-    reason with the files (or variants) it holds for: the table shows only "incomplete"."""
+    reason with the files (or variants) it holds for (``at_most`` of them named, the rest counted): the table
+    shows only "incomplete"."""
     reasons: dict[str, list[str]] = {}
     for row in rows:
         if row.get("incomplete"):
             reasons.setdefault(row["incomplete"], []).append(row.get("file") or f"variant {row.get('variant')}")
-    return [f"incomplete: {', '.join(which)}: {why}" for why, which in reasons.items()]
+    lines = []
+    for why, which in reasons.items():
+        named = which if at_most is None or len(which) <= at_most else which[:at_most] + [
+            f"{len(which) - at_most} more"]
+        lines.append(f"incomplete: {', '.join(named)}: {why}")
+    return lines
+
+
+def ready_counts(rows: list[dict]) -> str:
+    """How many rows are go, no-go and incomplete ("612 go, 388 no-go"): the study at a glance."""
+    counts: dict[str, int] = {}
+    for row in rows:
+        if row.get("ready"):
+            counts[row["ready"]] = counts.get(row["ready"], 0) + 1
+    return ", ".join(f"{counts[k]} {k}" for k in ("go", "no-go", "incomplete") if k in counts)
 
 
 def exit_on_bugs(rows: list[dict]) -> None:

@@ -9,8 +9,8 @@ import click
 
 from ..errors import InputError
 from . import analyze as analyze_command
-from .common import (check_plot_format, check_table_target, check_target, engine_options, exit_on_bugs, study_table,
-                     to_json, write_table)
+from .common import (check_plot_format, check_table_target, check_target, engine_options, exit_on_bugs, ready_counts,
+                     study_table, to_json, write_table)
 
 SHARED = ("mach", "min_margin", "max_margin", "rail_text")   # analyze's own options, so both read alike
 
@@ -93,11 +93,13 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
     if as_json:
         click.echo(to_json(document))
     else:
-        click.echo(study_table(rows, names, [v.column for v in varies]))
+        click.echo(study_table(rows, names, [v.column for v in varies], output))
     failed = sum(1 for row in rows if row.get("error"))
     if output or plot_path:
         wrote = " and ".join(p for p in (output, plot_path) if p)
-        click.echo(f"wrote {wrote}: {len(rows)} variants, {failed} with an error", err=True)
+        counts = ready_counts(rows)
+        click.echo(f"wrote {wrote}: {len(rows)} variants{f' ({counts})' if counts else ''}, {failed} with an error",
+                   err=True)
     exit_on_bugs(rows)
 
 

@@ -1,0 +1,64 @@
+"""A study's table on the terminal (commands/common.study_table): whole, unless the whole went to a file (-o) and it
+is long; then its first and last rows and those on either side of each change of go / no-go, with the rows left
+out counted."""
+import re
+
+from windtunnel.commands.common import SHOWN_ROWS, ready_counts, study_table
+
+NAMES = ["variant", "span_mm", "ready", "verdict", "min_margin_cal", "error", "incomplete"]
+
+
+def rows_of(readies):
+    return [{"variant": i, "span_mm": 20.0 + i, "ready": r, "verdict": "stable" if r == "go" else "marginal",
+             "min_margin_cal": 0.5 + 0.01 * i} for i, r in enumerate(readies)]
+
+
+def shown_spans(text: str) -> list[int]:
+    return [int(float(line.split()[0])) - 20 for line in text.splitlines()[1:] if re.match(r"\d", line)]
+
+
+def skipped(text: str) -> int:
+    return sum(int(m) for m in re.findall(r"… (\d+) rows? more in", text))
+
+
+def test_a_long_table_written_to_a_file_shows_where_it_turns_go():
+    rows = rows_of(["no-go"] * 37 + ["go"] * 63)
+    text = study_table(rows, NAMES, ["span_mm"], "sweep.csv")
+    spans = shown_spans(text)
+    assert 36 in spans and 37 in spans   # the last no-go and the first go
+    assert spans[:5] == [0, 1, 2, 3, 4] and spans[-5:] == [95, 96, 97, 98, 99]
+    assert len(spans) <= SHOWN_ROWS and len(spans) + skipped(text) == 100
+    assert "sweep.csv" in text
+
+
+def test_a_short_table_or_one_not_written_is_shown_whole():
+    for rows, written in ((rows_of(["go"] * SHOWN_ROWS), "sweep.csv"), (rows_of(["no-go", "go"] * 60), None)):
+        text = study_table(rows, NAMES, ["span_mm"], written)
+        assert shown_spans(text) == list(range(len(rows))) and "more in" not in text
+
+
+def test_too_many_changes_show_the_first_and_last_rows():
+    rows = rows_of(["no-go", "go"] * 60)
+    text = study_table(rows, NAMES, ["span_mm"], "sweep.csv")
+    spans = shown_spans(text)
+    assert spans == list(range(SHOWN_ROWS // 2)) + list(range(120 - SHOWN_ROWS // 2, 120))
+    assert skipped(text) == 120 - SHOWN_ROWS
+
+
+def test_the_reasons_of_incompleteness_name_a_few_rows_of_a_long_table():
+    rows = [{**row, "ready": "incomplete", "incomplete": "a nose cone alone"} for row in rows_of(["x"] * 50)]
+    line = study_table(rows, NAMES, ["span_mm"], "sweep.csv").splitlines()[-1]
+    assert line == "incomplete: variant 0, variant 1, variant 2, variant 3, variant 4, 45 more: a nose cone alone"
+    assert ready_counts(rows) == "50 incomplete"
+    assert ready_counts(rows_of(["go", "no-go", "go"])) == "2 go, 1 no-go"
+
+
+def test_a_long_batch_written_to_a_file_shows_every_file_not_go():
+    readies = ["go"] * 80
+    for i in (7, 20, 21, 33, 50, 51, 52, 60, 61, 62, 63, 64, 65, 66):
+        readies[i] = "no-go" if i % 2 else "incomplete"
+    text = study_table(rows_of(readies), NAMES, ["span_mm"], "class.csv", files=True)
+    spans = shown_spans(text)
+    assert {i for i, r in enumerate(readies) if r != "go"} <= set(spans)
+    assert spans[:5] == [0, 1, 2, 3, 4] and spans[-5:] == [75, 76, 77, 78, 79]
+    assert len(spans) + skipped(text) == 80
