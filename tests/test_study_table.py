@@ -3,7 +3,7 @@ is long; then its first and last rows and those on either side of each change of
 out counted."""
 import re
 
-from windtunnel.commands.common import SHOWN_ROWS, ready_counts, study_table
+from windtunnel.commands.common import SHOWN_ROWS, study_table, wrote_line
 
 NAMES = ["variant", "span_mm", "ready", "verdict", "min_margin_cal", "error", "incomplete"]
 
@@ -49,8 +49,10 @@ def test_the_reasons_of_incompleteness_name_a_few_rows_of_a_long_table():
     rows = [{**row, "ready": "incomplete", "incomplete": "a nose cone alone"} for row in rows_of(["x"] * 50)]
     line = study_table(rows, NAMES, ["span_mm"], "sweep.csv").splitlines()[-1]
     assert line == "incomplete: variant 0, variant 1, variant 2, variant 3, variant 4, 45 more: a nose cone alone"
-    assert ready_counts(rows) == "50 incomplete"
-    assert ready_counts(rows_of(["go", "no-go", "go"])) == "2 go, 1 no-go"
+    assert wrote_line("s.csv", rows, "variants") == "wrote s.csv: 50 variants (50 incomplete), 0 with an error"
+    assert wrote_line("b.csv", rows_of(["go", "no-go", "go"]) + [{"error": "x: no such file"}], "files") == \
+        "wrote b.csv: 4 files (2 go, 1 no-go), 1 with an error"
+    assert wrote_line("b.csv", [{"error": "x: no such file"}], "files") == "wrote b.csv: 1 file, 1 with an error"
 
 
 def test_a_long_batch_written_to_a_file_shows_every_file_not_go():

@@ -7,7 +7,7 @@ import click
 
 from ..errors import InputError
 from . import analyze as analyze_command
-from .common import check_table_target, engine_options, exit_on_bugs, ready_counts, study_table, to_json, write_table
+from .common import check_table_target, engine_options, exit_on_bugs, study_table, to_json, write_table, wrote_line
 
 SHARED = ("mach", "min_margin", "max_margin", "rail_text", "units", "axis", "nose", "material", "density", "wall",
           "infill")   # analyze's own options; the mesh ones apply to the meshes alone
@@ -68,12 +68,9 @@ def command(files, output, as_json, report_dir, paper, workers, scheduler, timeo
         click.echo(to_json(document))
     else:
         click.echo(study_table(rows, names, ["file", "name"], output, files=True))
-    failed = sum(1 for row in rows if row.get("error"))
     if output or report_dir:
         wrote = " and ".join(p for p in (output, report_dir and f"the reports in {report_dir}") if p)
-        counts = ready_counts(rows)
-        click.echo(f"wrote {wrote}: {len(rows)} file{'' if len(rows) == 1 else 's'}{f' ({counts})' if counts else ''}, "
-                   f"{failed} with an error", err=True)
+        click.echo(wrote_line(wrote, rows, "files"), err=True)
     exit_on_bugs(rows)
 
 

@@ -476,13 +476,18 @@ def _why_incomplete(rows: list[dict], at_most: int | None = None) -> list[str]:
     return lines
 
 
-def ready_counts(rows: list[dict]) -> str:
-    """How many rows are go, no-go and incomplete ("612 go, 388 no-go"): the study at a glance."""
+def wrote_line(wrote: str, rows: list[dict], noun: str) -> str:
+    """What a study says once it has written ``wrote``: its rows (``noun``: "variants", "files"), how many of them
+    are go, no-go and incomplete, and how many failed ("wrote s.csv: 10 variants (7 go, 3 no-go), 0 with an
+    error")."""
     counts: dict[str, int] = {}
     for row in rows:
         if row.get("ready"):
             counts[row["ready"]] = counts.get(row["ready"], 0) + 1
-    return ", ".join(f"{counts[k]} {k}" for k in ("go", "no-go", "incomplete") if k in counts)
+    ready = ", ".join(f"{counts[k]} {k}" for k in ("go", "no-go", "incomplete") if k in counts)
+    failed = sum(1 for row in rows if row.get("error"))
+    noun = noun if len(rows) != 1 else noun[:-1]
+    return f"wrote {wrote}: {len(rows)} {noun}{f' ({ready})' if ready else ''}, {failed} with an error"
 
 
 def exit_on_bugs(rows: list[dict]) -> None:

@@ -9,8 +9,8 @@ import click
 
 from ..errors import InputError
 from . import analyze as analyze_command
-from .common import (check_plot_format, check_table_target, check_target, engine_options, exit_on_bugs, ready_counts,
-                     study_table, to_json, write_table)
+from .common import (check_plot_format, check_table_target, check_target, engine_options, exit_on_bugs, study_table,
+                     to_json, write_table, wrote_line)
 
 SHARED = ("mach", "min_margin", "max_margin", "rail_text")   # analyze's own options, so both read alike
 
@@ -94,12 +94,8 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
         click.echo(to_json(document))
     else:
         click.echo(study_table(rows, names, [v.column for v in varies], output))
-    failed = sum(1 for row in rows if row.get("error"))
     if output or plot_path:
-        wrote = " and ".join(p for p in (output, plot_path) if p)
-        counts = ready_counts(rows)
-        click.echo(f"wrote {wrote}: {len(rows)} variants{f' ({counts})' if counts else ''}, {failed} with an error",
-                   err=True)
+        click.echo(wrote_line(" and ".join(p for p in (output, plot_path) if p), rows, "variants"), err=True)
     exit_on_bugs(rows)
 
 

@@ -70,9 +70,9 @@ def chunk_rows(datas: list[dict], file: str, options: SweepOptions) -> list[dict
     for b in built:
         _add_vehicle(b)
     lateral_chunk.fill(rockets)   # every variant's lateral area, worked out together
-    for staged in (False, True):   # a staged design's recovery flight is its staged flight (flown below)
+    for multi in (False, True):   # a staged design's recovery flight is its staged flight (flown below)
         fly_ahead([(b.rocket, b.vehicle, launch_in(b.options.rail_length, b.vehicle)) for b in built
-                   if b.vehicle is not None and (_stages(b.data) > 1) == staged], FLIGHT_STEP, recovery=not staged)
+                   if b.vehicle is not None and (_stages(b.data) > 1) == multi], FLIGHT_STEP, recovery=not multi)
     keep_ahead([(b.rocket, b.options.rail_length, b.vehicle) for b in built if b.vehicle is not None])
     envelope_chunk.fill([(b.rocket, b.vehicle, b.options) for b in built if b.error is None])
     staged = [b for b in built if isinstance(b.stack, tuple) and b.vehicle is not None]   # as _row flies them
