@@ -81,6 +81,7 @@ class _SafeText:
 
     def __init__(self, stream):
         self._stream = stream
+        self.unescaped = stream   # for what writes its own control sequences (a progress bar's \r, cursor codes)
 
     def write(self, text):
         if isinstance(text, str):

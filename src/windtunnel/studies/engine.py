@@ -171,5 +171,7 @@ def _progress(total: int, show: bool, label: str):
         yield lambda n: None
         return
     import click
-    with click.progressbar(length=total, label=label, file=sys.stderr, show_pos=True) as bar:
+    # the bar's own carriage returns and cursor codes, past the terminal's escaping of control characters (cli.py)
+    stream = getattr(sys.stderr, "unescaped", sys.stderr)
+    with click.progressbar(length=total, label=label, file=stream, show_pos=True) as bar:
         yield bar.update
