@@ -64,3 +64,11 @@ def test_a_long_batch_written_to_a_file_shows_every_file_not_go():
     assert {i for i, r in enumerate(readies) if r != "go"} <= set(spans)
     assert spans[:5] == [0, 1, 2, 3, 4] and spans[-5:] == [75, 76, 77, 78, 79]
     assert len(spans) + skipped(text) == 80
+
+
+def test_a_change_of_verdict_alone_is_shown_too():
+    rows = rows_of(["go"] * 100)
+    for row in rows[70:]:
+        row["verdict"] = "overstable"   # still go: too much margin warns
+    spans = shown_spans(study_table(rows, NAMES, ["span_mm"], "sweep.csv"))
+    assert 69 in spans and 70 in spans and len(spans) == 12

@@ -415,8 +415,8 @@ def study_table(rows: list[dict], names: list[str], inputs: list[str], written: 
     """A study's table on the terminal: the ``inputs`` columns, go / no-go, the verdict, the checks that fail
     (why a stable variant is no-go), the governing, launch and burnout margins (and apogee), and any error.
     ``written``: the file the whole table went to (``-o``): of a table longer than SHOWN_ROWS the terminal shows
-    its first and last rows and those where go / no-go changes, or (``files``: a batch's) every file not go
-    (``_shown``), and names a few of the rows each reason of incompleteness holds for."""
+    its first and last rows and those where go / no-go or the verdict changes, or (``files``: a batch's) every file
+    not go (``_shown``), and names a few of the rows each reason of incompleteness holds for."""
     shown = inputs + [n for n in TABLE_SHOWN if n in names] + ["error"]
 
     def fmt(value):
@@ -442,16 +442,16 @@ def study_table(rows: list[dict], names: list[str], inputs: list[str], written: 
 
 def _shown(rows: list[dict], files: bool) -> list[int]:
     """The rows a long table shows (ascending): its first and last few, and the two on either side of each change
-    of ``ready`` or of a failure (in a one-field sweep: the size it takes to be go), at most SHOWN_ROWS (where
-    those are too many, the first and last rows alone); of a batch's ``files``, with its first and last few,
-    every one not go (what needs a look)."""
+    of ``ready``, of the verdict or of a failure (in a one-field sweep: the size it takes to be go, and to be
+    overstable), at most SHOWN_ROWS (where those are too many, the first and last rows alone); of a batch's
+    ``files``, with its first and last few, every one not go (what needs a look)."""
     end = SHOWN_ROWS // 8
     ends = set(range(end)) | set(range(len(rows) - end, len(rows)))
     if files:
         return sorted(ends | {i for i, row in enumerate(rows) if row.get("ready") != "go"})
 
     def state(row):
-        return row.get("ready"), bool(row.get("error"))
+        return row.get("ready"), row.get("verdict"), bool(row.get("error"))
     changes = {j for i in range(1, len(rows)) if state(rows[i]) != state(rows[i - 1]) for j in (i - 1, i)}
     at = sorted(ends | changes)
     if len(at) > SHOWN_ROWS:   # too many changes: the first and last rows alone
