@@ -134,11 +134,31 @@ def _local(workers: int):
 
     # No dashboard; the scheduler's own HTTP routes on a free port, not 8787 (a Jupyter cluster's dashboard may
     # hold it: distributed would warn "Port 8787 is already in use" into the study's output).
-    with dask.config.set(QUIET_WORKERS), LocalCluster(
-            n_workers=workers, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None,
-            scheduler_kwargs={"dashboard_address": "127.0.0.1:0"}, silence_logs=logging.ERROR) as cluster, \
-            Client(cluster) as client:
-        yield client
+    with dask.config.set(QUIET_WORKERS):
+        with _interrupt_ignored():   # by the worker processes it starts
+            cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, host="127.0.0.1",
+                                   dashboard_address=None, scheduler_kwargs={"dashboard_address": "127.0.0.1:0"},
+                                   silence_logs=logging.ERROR)
+        with cluster, Client(cluster) as client:
+            yield client
+
+
+@contextmanager
+def _interrupt_ignored():
+    """Ctrl-C ignored here while it lasts, and for good by the processes started meanwhile (a process started with
+    SIGINT ignored keeps it so: Python sets its KeyboardInterrupt only where the signal is not ignored). A
+    terminal sends Ctrl-C to a local cluster's workers too: each would die with its own traceback, where this
+    process alone stops the study and closes them."""
+    import signal
+    import threading
+    if threading.current_thread() is not threading.main_thread():   # (only the main thread sets a handler)
+        yield
+        return
+    held = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, held)
 
 
 @contextmanager
