@@ -11,7 +11,7 @@ import pytest
 
 from conftest import EXAMPLES, ROOT
 
-pytestmark = pytest.mark.skipif(not hasattr(os, "killpg"), reason="POSIX process groups")
+pytestmark = pytest.mark.skipif(not os.path.exists("/proc/self/status"), reason="Linux: process groups, /proc")
 
 
 def group_of(pgid: int) -> list[int]:
@@ -21,6 +21,14 @@ def group_of(pgid: int) -> list[int]:
     return [int(pid) for pid, group in pairs if int(group) == pgid]
 
 
+def ignores_interrupt(pid: int) -> bool:
+    """Whether process ``pid`` ignores SIGINT now (its SigIgn mask in /proc; the study's own process does while it
+    starts its workers)."""
+    with open(f"/proc/{pid}/status") as status:
+        mask = next(line for line in status if line.startswith("SigIgn:")).split()[1]
+    return bool(int(mask, 16) & (1 << (signal.SIGINT - 1)))
+
+
 def test_ctrl_c_stops_a_study_on_a_local_cluster_in_one_line(tmp_path):
     process = subprocess.Popen([sys.executable, str(ROOT / "cli.py"), "sweep", str(EXAMPLES / "alpha.toml"),
                                 "--vary", "fins[0].span=20 mm:60 mm:100", "--vary", "fins[0].root_chord=40 mm:80 mm:100",
@@ -28,10 +36,11 @@ def test_ctrl_c_stops_a_study_on_a_local_cluster_in_one_line(tmp_path):
                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, start_new_session=True)
     try:
         deadline = time.monotonic() + 60
-        while len(group_of(process.pid)) < 3 and time.monotonic() < deadline:   # this one and two workers
-            time.sleep(0.2)
+        # its workers started (this one and two more) and its own Ctrl-C handler back: the study running
+        while (len(group_of(process.pid)) < 3 or ignores_interrupt(process.pid)) and time.monotonic() < deadline:
+            time.sleep(0.1)
         assert process.poll() is None, "the study ended before its workers started"
-        time.sleep(1.0)   # the workers at work
+        time.sleep(0.5)
         os.killpg(process.pid, signal.SIGINT)
         err = process.communicate(timeout=60)[1]
     finally:
