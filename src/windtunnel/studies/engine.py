@@ -157,8 +157,8 @@ def _interrupt_ignored():
     held = signal.signal(signal.SIGINT, signal.SIG_IGN)
     try:
         yield
-    finally:
-        signal.signal(signal.SIGINT, held)
+    finally:   # (None: a handler not set from Python, the default one)
+        signal.signal(signal.SIGINT, signal.SIG_DFL if held is None else held)
 
 
 @contextmanager
