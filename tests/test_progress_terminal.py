@@ -21,14 +21,11 @@ def test_the_progress_bar_draws_on_a_terminal_and_only_it_writes_control_codes(t
                                    stdout=subprocess.DEVNULL, stderr=follower, stdin=subprocess.DEVNULL)
         os.close(follower)
         seen = b""
-        while True:
-            try:
-                chunk = terminal.read(4096)
-            except OSError:   # the terminal closed with the process
-                break
-            if not chunk:
-                break
-            seen += chunk
+        try:
+            while chunk := terminal.read(4096):
+                seen += chunk
+        except OSError:   # the terminal closed with the process (EIO)
+            pass
         assert process.wait(timeout=120) == 0
     text = seen.decode("utf-8", "replace")
     assert "sweep" in text and "30/30" in text

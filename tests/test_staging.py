@@ -150,7 +150,6 @@ def test_analyze_in_wind_checks_the_staged_flight_not_the_stack_coasting(run_cli
     assert alpha == pytest.approx(math.degrees(boost.alpha_max), abs=0.06)
 
 
-
 def test_a_staged_design_s_recovery_is_checked_on_its_staged_flight_alone(monkeypatch):
     """The recovery checks of a staged design are its last upper stage's staged flight's: the stack's own
     recovery flight (on its booster's charge) is not flown at all, and the facts are the staged flight's."""
