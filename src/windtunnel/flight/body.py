@@ -141,16 +141,21 @@ class SharedCorners:
     def share(cls, tables: list) -> None:
         """Give the tables not yet sharing their corners, whose models' build-ups stack (``drag_rows.signature``;
         no rail buttons, no nose of unknown wave drag), a ``SharedCorners`` with the others alike."""
-        groups: dict = {}
-        for t in {id(t): t for t in tables}.values():
-            model = t.model
-            if t.shared is None and model is not None and not model.buttons and not model.unknown_wave:
-                key = signature(model)
-                if key is not None:
-                    groups.setdefault(key, []).append(t)
-        for alike in groups.values():
-            if len(alike) >= cls.SMALLEST:
-                cls(alike)
+        free = [t for t in {id(t): t for t in tables}.values()
+                if t.shared is None and t.model is not None and not t.model.unknown_wave]
+        for members in _stacking([t.model for t in free]):
+            cls([free[n] for n in members])
+
+
+def _stacking(models: list) -> list[list[int]]:
+    """The drag build-ups of ``models`` that stack (one ``drag_rows.signature``, no rail buttons), group by group
+    (their indices, ascending), each group of at least ``SharedCorners.SMALLEST``."""
+    groups: dict = {}
+    for n, model in enumerate(models):
+        key = None if model.buttons else signature(model)
+        if key is not None:
+            groups.setdefault(key, []).append(n)
+    return [members for members in groups.values() if len(members) >= SharedCorners.SMALLEST]
 
 
 _CELL_CODE = 1 << 20   # a drag cell's (i, j), 0 ≤ i, j < this, and its SharedCorners' index as one number
@@ -1012,12 +1017,6 @@ def _drag_stacks(vehicles: list) -> list:
     """[(the vehicles (indices, ascending), their drag models' ``DragRows``)]: the vehicles whose C_D is their
     build-up's own, of one ``drag_rows.signature`` with no rail buttons, each stack of at least
     ``SharedCorners.SMALLEST``."""
-    groups: dict = {}
-    for n, v in enumerate(vehicles):
-        model = getattr(v, "drag", None)
-        if type(model) is DragModel and v.cd == model.cd and not model.buttons:
-            key = signature(model)
-            if key is not None:
-                groups.setdefault(key, []).append(n)
-    return [(np.array(members), DragRows([vehicles[n].drag for n in members]))
-            for members in groups.values() if len(members) >= SharedCorners.SMALLEST]
+    own = [n for n, v in enumerate(vehicles) if type(getattr(v, "drag", None)) is DragModel and v.cd == v.drag.cd]
+    return [(np.array([own[k] for k in members]), DragRows([vehicles[own[k]].drag for k in members]))
+            for members in _stacking([vehicles[n].drag for n in own])]

@@ -174,9 +174,7 @@ class DragRows:
                     out = out + _darcy(np.maximum(reynolds * re_scale, 1.0), eps) * darcy
         if len(self.buttons):
             raise ValueError("DragRows.cd_with covers no rail buttons")
-        if np.ndim(m):
-            nose = self.nose_pressure   # (m ≤ MACH_LIMIT)
-        elif m <= MACH_LIMIT or self.grid is None:
+        if np.ndim(m) or m <= MACH_LIMIT or self.grid is None:   # (an array: m ≤ MACH_LIMIT)
             nose = self.nose_pressure
         else:   # DragModel.nose_cd at one Mach: its grid interval the same in every row
             grid = self.grid

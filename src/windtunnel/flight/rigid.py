@@ -269,6 +269,12 @@ class Recorder:
 SETTLED_HEIGHTS = 97   # the heights a settled descent's closed form is sampled at (``RigidFlight._settled``)
 
 
+def own_atmosphere(v) -> Atmosphere | None:
+    """The vehicle's ``Atmosphere`` where its air is that atmosphere's own (``fast``), else None."""
+    atmosphere = getattr(v, "atmosphere", None)
+    return atmosphere if isinstance(atmosphere, Atmosphere) and v.air == atmosphere.fast else None
+
+
 class RigidFlight:
     """One rigid flight of a rocket from the pad; the ascent (to the ballistic apogee) is flown once."""
 
@@ -470,8 +476,8 @@ class RigidFlight:
 
     def _air_column(self, heights: list) -> tuple:
         """(density, speed of sound) at ``heights``, ``v.air``'s: on the column where it is its atmosphere's."""
-        atmosphere = getattr(self.v, "atmosphere", None)
-        if isinstance(atmosphere, Atmosphere) and self.v.air == atmosphere.fast:
+        atmosphere = own_atmosphere(self.v)
+        if atmosphere is not None:
             return atmosphere.density_and_sound(heights)
         rho, a, _ = np.array([self.v.air(z) for z in heights]).T
         return rho, a

@@ -24,7 +24,8 @@ from .atmosphere import G0, Atmosphere
 from .body import FallRows, FreeRows, RailRows
 from .recovery import MAX_DESCENT, terminal_speed
 from .rigid import (_ATOL, _DP_A, _DP_B, _DP_C, _DP_E, BURN_STEP, COAST_STEP, DESCENT_STEP, RAIL_STEP, RTOL, SETTLED,
-                    SETTLED_HEIGHTS, Descent, Free, Rail, _crossing, _dp45, _normalise, axial_acceleration)
+                    SETTLED_HEIGHTS, Descent, Free, Rail, _crossing, _dp45, _normalise, axial_acceleration,
+                    own_atmosphere)
 from .vehicle import MIN_TRAVEL, rail_travel
 
 _TOLERANCE = np.array(_ATOL)[:, None]   # per state component, as _dp45 takes them
@@ -227,9 +228,8 @@ def _settle_together(settling: list) -> None:
     groups: dict = {}
     for item in settling:
         d, t0, s0, weight = item
-        atmosphere = getattr(d.flight.v, "atmosphere", None)
-        if (isinstance(atmosphere, Atmosphere) and d.flight.v.air == atmosphere.fast
-                and (0.0 - s0[2]) / (SETTLED_HEIGHTS - 1) != 0.0):
+        atmosphere = own_atmosphere(d.flight.v)
+        if atmosphere is not None and (0.0 - s0[2]) / (SETTLED_HEIGHTS - 1) != 0.0:
             groups.setdefault(atmosphere, []).append(item)
         else:
             d.flight._settled(d.rec, t0, s0, d.cds, weight, d.events, 0.0)
