@@ -76,6 +76,16 @@ def test_an_empty_folder_among_others_is_said_and_the_batch_goes_on(run_cli, tmp
     assert len(rows) == 2 and "alpha.toml" in rows[1]
 
 
+def test_a_mistyped_folder_or_files_none_there_is_one_line_and_exit_2(run_cli, tmp_path):
+    """`batch studnets/`: a table of one error row and exit 0 said nothing went wrong."""
+    (tmp_path / "Rocket.STL").write_text("x")
+    code, out, err = run_cli("batch", tmp_path / "studnets", "-o", tmp_path / "r.csv")
+    assert code == 2 and out == "" and not (tmp_path / "r.csv").exists()
+    assert err.strip() == f"windtunnel: error: {tmp_path / 'studnets'}: no such file or folder"
+    code, _, err = run_cli("batch", tmp_path / "rocket.stl", tmp_path / "b.toml", tmp_path / "c.ork")
+    assert code == 2 and len(err.strip().splitlines()) == 1
+    assert "did you mean" in err and "Rocket.STL" in err and "nor any of the 2 others named" in err
+
 
 def test_a_file_named_twice_is_one_row_and_said(run_cli, tmp_path):
     """A file named and also matched by a glob (`batch alpha.toml 'examples/*.toml'`) is one row: the

@@ -177,3 +177,18 @@ def test_the_tables_do_not_show_an_assumed_cg_as_the_cg(run_cli, tmp_path):
     out = run_cli("analyze", mesh, "--with", extras, "--material", "PLA")[1]
     launch = next(line for line in out.splitlines() if line.strip().startswith("launch "))
     assert "236.3 mm" in launch
+
+
+@needs_real
+def test_readings_that_agree_are_said_once_with_trimesh_centroid(run_cli):
+    """EP-R1's walls are all thinner than the nominal print's two 0.8 mm walls (a 0.8 mm shell over 0.8 mm fins
+    and tubes): the print is the solid, and the reason says the one balance point for both readings."""
+    import trimesh
+    path = REAL / "epr1_sestava.stl"
+    said = analyze(run_cli, path)
+    (reason,) = [r for r in said["incomplete"] if r.startswith("the CG is not known")]
+    found = re.search(r"as solid PLA and as a thin shell printed with a 0\.8 mm wall and no infill the rocket "
+                      r"balances at ([\d.]+) mm\)", reason)
+    assert found, reason
+    mesh = trimesh.load(path)   # z-up, nose +z (README)
+    assert float(found.group(1)) == pytest.approx(mesh.bounds[1, 2] - mesh.center_mass[2], abs=0.2)

@@ -27,7 +27,8 @@ def suffixes() -> set[str]:
 def expand(arguments: list[str]) -> tuple[list[Path], list[str], list[str]]:
     """The files named; what a folder held that is left out (its other files, its folders: not searched); and
     the notes for the terminal: each folder or glob with nothing to analyse (which does not stop the others;
-    InputError when nothing is left at all), and each file named more than once.
+    InputError when nothing is left at all, or none of the files named is there), and each file named more than
+    once.
 
     A folder gives its design, mesh and .ork files, a quoted glob its matches; a plain name is kept as given
     (a missing one becomes its row's error). Each file once, in the order named: one row, however often named."""
@@ -54,6 +55,11 @@ def expand(arguments: list[str]) -> tuple[list[Path], list[str], list[str]]:
             out.append(path)
     if not out and empty:
         raise empty[0]
+    if out and not any(p.exists() for p in out):   # a mistyped folder or file: nothing at all to analyse
+        from ..inputs.files import missing
+        raise InputError(str(out[0]), "", missing(out[0]).replace("no such file", "no such file or folder", 1)
+                         + {1: ""}.get(len(out), f" (nor any of the {len(out) - 1} others named)"
+                                           if len(out) > 2 else " (nor the other one named)"))
     files, times = [], {}
     for p in out:
         key = p.resolve()

@@ -35,8 +35,11 @@ def restate(rocket: Rocket) -> Rocket:
         masses = tuple(piece if m is a.item else m for m in rocket.masses)
         x = mass.at_time(dataclasses.replace(rocket, masses=masses)).cg
         return f"{units.to(x, unit):.4g} {unit}"
-    said = ", ".join(f"{how}{' the rocket balances' if i == 0 else ''} at {balance(piece)}"
-                     for i, (how, piece) in enumerate(a.readings))
+    at: dict[str, list[str]] = {}   # readings that agree are said together (walls thinner than the nominal
+    for how, piece in a.readings:   # print's: the print is the solid)
+        at.setdefault(balance(piece), []).append(how)
+    said = ", ".join(f"{' and '.join(hows)}{' the rocket balances' if i == 0 else ''} at {x}"
+                     for i, (x, hows) in enumerate(at.items()))
     reason = f"the CG is not known: {a.why} ({said}); {a.remedy}"
     kept = tuple(r for r in rocket.incomplete if r != a.reason)
     return dataclasses.replace(rocket, assumed_cg=dataclasses.replace(a, reason=reason), incomplete=kept + (reason,))
