@@ -174,6 +174,14 @@ def test_no_recovery_device_fails(run_cli, write_design):
     text = BASE.split("[recovery]")[0]
     data, checks = run(run_cli, write_design, text)
     assert checks["descent_rate"]["status"] == "fail" and data["ready"] == "no-go"
+    # its charge opens nothing: no canopy to tear, no delay to tune (it said "the recovery deploys at 25 m/s:
+    # risk of a torn canopy" beside "No recovery device")
+    assert not {"deployment_speed", "ejection_delay"} & set(checks)
+    assert data["flight_facts"]["deployment_speed"] is not None   # the charge still fires, in the flight's facts
+    from windtunnel.present.report_summary import _flight_facts
+    from windtunnel.studies.assess import assess
+    (said,) = [line for line in _flight_facts(assess(windtunnel.load(write_design(text)))) if line.startswith("Flight")]
+    assert "deploys" not in said and "no recovery device: it lands at" in said   # the report's summary alike
 
 
 def test_late_ejection_warns_on_delay_and_deployment_speed(run_cli, write_design):

@@ -568,6 +568,8 @@ def _recovery(a, flight) -> list[Check]:
                                               f"{DESCENT_GOAL:g} m/s."))
         else:
             out.append(_descent("pass", rate, f"It lands at {rate:.1f} m/s under the {rocket.recovery.kind}."))
+    if rocket.recovery is None and rocket.drogue is None:   # its charge opens nothing: no opening, no delay to judge
+        return out
     # A drogue-less dual deploy falls free to its main; one set above the first event opens there at once
     free_fall = (main is not None or never is not None) and rocket.drogue is None and not high
     if free_fall:   # nothing opens at the first event

@@ -245,7 +245,9 @@ def _flight_facts(a: Analysis) -> list[str]:
         text = (f"Flight (no wind, {site_words(a.extras.get('site'))}, {f['method']} method): "
                 f"apogee {top:.0f} m ({top / 0.3048:.0f} ft) "
                 f"at {f['apogee_time']:.1f} s, max {f['max_speed']:.0f} m/s (Mach {f['max_mach']:.2f})")
-        if f["deployment_speed"] is not None:
+        if r.recovery is None and r.drogue is None:   # its charge opens nothing
+            text += f"; no recovery device: it lands at {f['descent_rate']:.1f} m/s"
+        elif f["deployment_speed"] is not None:
             err = f["ejection_minus_apogee"]
             text += (f"; ejection {abs(err):.1f} s {'before' if err < 0 else 'after'} apogee (ideal delay "
                      f"{f['ideal_delay']:.1f} s), deploys at {f['deployment_speed']:.1f} m/s; descent "
