@@ -118,6 +118,17 @@ def test_fins_on_the_nose_cone_warn(run_cli, write_design):
     assert checks["fins"]["status"] == "warn" and "nose cone" in checks["fins"]["message"]
 
 
+@pytest.mark.parametrize("thickness, status", [("2", None), ("12", None), ("20", "warn")])
+def test_a_fin_as_thick_as_a_block_warns(run_cli, write_design, thickness, status):
+    """20 for 2.0 mm: fins ten times their weight made the base design marginal, with no word why. A thick
+    fin (12 mm, 24 % of the 50 mm root: a printed airfoil) is a fin."""
+    checks = checks_of(run_cli, write_design(variant("thickness = 2\n", f"thickness = {thickness}\n")))
+    assert checks.get("fins", {}).get("status") == status
+    if status:
+        assert checks["fins"]["value"] == pytest.approx(float(thickness) / 50) and checks["fins"]["limit"] == 0.3
+        assert f"are {thickness} mm thick on a 50 mm root chord" in checks["fins"]["message"]
+
+
 def test_fin_root_off_the_body_is_an_error(run_cli, write_design):
     line = error_line(run_cli, "analyze", write_design(variant("sweep = 20\n", "sweep = 20\nposition = 250\n")))
     assert "fins[0].position" in line and "behind the rocket's aft end" in line

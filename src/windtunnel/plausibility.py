@@ -21,6 +21,8 @@ from .model import BodySegment, Rocket, impulse_class_number, mesh_subject, name
 WIDE_BORE = 1.15       # a bore this much wider than the motor, with no mount tube, leaves it loose
 DIAMETER_STEP = 0.01   # relative step between neighbouring body parts that counts as a mismatch
 TAPER_SHARE, TAPER_STEP = 0.05, 0.02   # fins on a taper: over 5 % of the root chord, 2 % of the body radius
+FIN_BLOCK = 0.3   # a fin thicker than this share of its root chord is a block: built fins are 2–12 % (1/8 in balsa
+#                   on a 2 in root, 1/2 in plywood on a high-power one's 6 in)
 
 
 @dataclass(frozen=True)
@@ -222,6 +224,12 @@ def _fins(rocket: Rocket) -> list[Finding]:
             out.append(Finding("fins", "warn", f.name, "on a body tube",
                                f"'{f.name}' stand on {kinds}: their root follows a tapering surface the "
                                "model takes at one radius"))
+        if f.thickness > FIN_BLOCK * f.root_chord:   # a slip of the decimal point or the unit: its mass and drag off
+            out.append(Finding("fins", "warn", _text(rocket, f.thickness), f"≤ {FIN_BLOCK:.0%} of the root chord",
+                               f"'{f.name}' are {_text(rocket, f.thickness)} thick on a {_text(rocket, f.root_chord)} "
+                               f"root chord ({f.thickness / f.root_chord:.0%}): a block, not a fin; check the "
+                               "thickness, which sets their mass and drag", f.thickness / f.root_chord, FIN_BLOCK, "",
+                               "at_most"))
         overhang = f.x_aft - rocket.length
         if overhang > 1e-6:
             out.append(Finding("fins", "info", f.name, "", f"the swept tips of '{f.name}' reach "
