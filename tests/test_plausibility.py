@@ -129,6 +129,17 @@ def test_a_fin_as_thick_as_a_block_warns(run_cli, write_design, thickness, statu
         assert f"are {thickness} mm thick on a 50 mm root chord" in checks["fins"]["message"]
 
 
+@pytest.mark.parametrize("old, slip, fine, name, words", [
+    ("span = 50\n", "span = 500\n", "span = 140\n", "fins", "span 500 mm, 21 diameters of the body they stand on"),
+    ("length = 70\n", "length = 700\n", "length = 280\n", "body", "'nose' is 700 mm long, 29 times its 24 mm base")])
+def test_a_length_ten_times_too_long_warns(run_cli, write_design, old, slip, fine, name, words):
+    """500 for 50 mm: the base design was GO with no word, fins 21 body diameters out, or a nose 29 long. Fins
+    out 5.8 diameters, a nose 11.7 long: odd, and built so."""
+    checks = checks_of(run_cli, write_design(variant(old, slip)))
+    assert checks[name]["status"] == "warn" and words in checks[name]["message"]
+    assert name not in checks_of(run_cli, write_design(variant(old, fine)))
+
+
 def test_fin_root_off_the_body_is_an_error(run_cli, write_design):
     line = error_line(run_cli, "analyze", write_design(variant("sweep = 20\n", "sweep = 20\nposition = 250\n")))
     assert "fins[0].position" in line and "behind the rocket's aft end" in line

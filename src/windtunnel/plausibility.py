@@ -21,6 +21,8 @@ from .model import BodySegment, Rocket, impulse_class_number, mesh_subject, name
 WIDE_BORE = 1.15       # a bore this much wider than the motor, with no mount tube, leaves it loose
 DIAMETER_STEP = 0.01   # relative step between neighbouring body parts that counts as a mismatch
 TAPER_SHARE, TAPER_STEP = 0.05, 0.02   # fins on a taper: over 5 % of the root chord, 2 % of the body radius
+FIN_SPAN = 6.0    # body diameters: no model rocket's fins reach further (built ones: under 3; an Estes Big Bertha's 1.2)
+NOSE_FINENESS = 12.0   # a nose longer than this many base diameters (built noses: 1–8; a blunt one 0.5)
 FIN_BLOCK = 0.3   # a fin thicker than this share of its root chord is a block: built fins are 2–12 % (1/8 in balsa
 #                   on a 2 in root, 1/2 in plywood on a high-power one's 6 in)
 
@@ -230,6 +232,12 @@ def _fins(rocket: Rocket) -> list[Finding]:
                                f"root chord ({f.thickness / f.root_chord:.0%}): a block, not a fin; check the "
                                "thickness, which sets their mass and drag", f.thickness / f.root_chord, FIN_BLOCK, "",
                                "at_most"))
+        reach = f.span / (2.0 * f.body_radius) if f.body_radius > 0 else 0.0
+        if reach > FIN_SPAN:   # 500 for 50 mm: their lift dwarfs the body's, a margin no one could fly
+            out.append(Finding("fins", "warn", _text(rocket, f.span), f"≤ {FIN_SPAN:g} body diameters",
+                               f"'{f.name}' span {_text(rocket, f.span)}, {reach:.0f} diameters of the body they stand "
+                               f"on: no model rocket's fins reach so far; check the span", reach, FIN_SPAN, "",
+                               "at_most"))
         overhang = f.x_aft - rocket.length
         if overhang > 1e-6:
             out.append(Finding("fins", "info", f.name, "", f"the swept tips of '{f.name}' reach "
@@ -247,8 +255,16 @@ def _tapers_under(segment: BodySegment, fins, x0: float, x1: float) -> bool:
 
 
 def _body(rocket: Rocket) -> list[Finding]:
-    """Neighbouring body parts that do not meet: a step in diameter with no transition between them."""
+    """Neighbouring body parts that do not meet: a step in diameter with no transition between them; a nose
+    longer than any built (a slip of its length: the rocket, its CG and CP move with it)."""
     out = []
+    for nose in (s for s in rocket.body if s.kind == "nose" and s.r_aft > 0):
+        fineness = (nose.x1 - nose.x0) / (2.0 * nose.r_aft)
+        if fineness > NOSE_FINENESS:
+            out.append(Finding("body", "warn", _text(rocket, nose.x1 - nose.x0), f"≤ {NOSE_FINENESS:g} diameters",
+                               f"'{nose.name}' is {_text(rocket, nose.x1 - nose.x0)} long, {fineness:.0f} times its "
+                               f"{_text(rocket, 2.0 * nose.r_aft)} base: no nose cone is built so; check its length",
+                               fineness, NOSE_FINENESS, "", "at_most"))
     for fore, aft in zip(rocket.body, rocket.body[1:]):
         a, b = 2 * fore.r_aft, 2 * aft.r_fore
         if abs(a - b) > DIAMETER_STEP * max(a, b):
