@@ -5,7 +5,7 @@ import pytest
 
 import windtunnel
 
-from conftest import EXAMPLES
+from conftest import EXAMPLES, ROOT
 from test_checks import BASE, variant
 
 
@@ -138,6 +138,18 @@ def test_a_length_ten_times_too_long_warns(run_cli, write_design, old, slip, fin
     checks = checks_of(run_cli, write_design(variant(old, slip)))
     assert checks[name]["status"] == "warn" and words in checks[name]["message"]
     assert name not in checks_of(run_cli, write_design(variant(old, fine)))
+
+
+def test_a_density_in_g_per_cm3_is_an_error_that_says_so(run_cli, write_design):
+    """A bare 1.24 (PLA's g/cm³) made a mesh 0.1 g and its C6 the whole rocket: UNSTABLE, with no word why."""
+    line = error_line(run_cli, "analyze", ROOT / "meshes" / "alpha.stl", "--density", "1.24", "--motor", "C6-5")
+    assert line.endswith("--density: 1.24 kg/m³ is lighter than any solid (foams are 15–40 kg/m³): densities are "
+                         "in kg/m³, and 1.24 g/cm³ is --density 1240")
+    path = write_design(variant('material = "balsa"', "density = 0.17"))
+    assert error_line(run_cli, "analyze", path).endswith("fins[0].density: 0.17 kg/m³ is lighter than any solid "
+                                                        "(foams are 15–40 kg/m³): densities are in kg/m³, and 0.17 "
+                                                        "g/cm³ is density = 170")
+    assert checks_of(run_cli, write_design(variant('material = "balsa"', "density = 170")))["_data"]["verdict"]
 
 
 def test_fin_root_off_the_body_is_an_error(run_cli, write_design):

@@ -134,6 +134,15 @@ COUNTS: dict[str, tuple[int, str]] = {
 MAX_TEXT = 200     # characters of a name or material (a 2 MB name would make a 70-page report)
 
 
+def check_density(value: float, file: str = "", field: str = "", written: str = "density = {}") -> float:
+    """A material's density in kg/m³ within ``bulk_density``; one under any solid's is a g/cm³ written bare (0.68 for
+    cardboard, 1.24 for PLA: a part lighter than air), said so with ``written`` (its field, the number in kg/m³)."""
+    if 0 < value < RANGES["bulk_density"].low:
+        raise InputError(file, field, f"{value:g} kg/m³ is lighter than any solid (foams are 15–40 kg/m³): densities "
+                                      f"are in kg/m³, and {value:g} g/cm³ is {written.format(f'{value * 1000:g}')}")
+    return RANGES["bulk_density"].check(value, file, field)
+
+
 SAFETY_CODE_WIND = 20 * 0.44704     # m/s: 20 mph, 8.94 m/s, the launch limit of NFPA 1122 and the NAR safety code
 
 

@@ -184,7 +184,9 @@ class _Table:
     def structure(self, solid_default: bool) -> Structure:
         """Material or density, wall thickness, and measured mass/CG overrides."""
         material = self.text("material")
-        density = self.number("density", positive=True, limit="density")
+        density = self.number("density", positive=True)
+        if density is not None:
+            limits.check_density(density, self.file, self.name("density"))
         if material is not None and density is not None:
             raise self.error("density", "give either material or density, not both")
         if material is not None:

@@ -9,6 +9,7 @@ import numpy as np
 
 from ... import materials, units
 from ...errors import InputError
+from ...limits import check_density
 from ...model import MassItem
 from . import solid as mesh_solid
 from .frame import Frame
@@ -35,6 +36,7 @@ def density_of(material, density, file) -> tuple[float, str]:
     if density is not None:
         if not math.isfinite(float(density)) or float(density) <= 0:
             raise InputError(file, "--density", f"must be > 0 kg/m³ (got {density!r})")
+        check_density(float(density), file, "--density", "--density {}")
         return float(density), f"{float(density):g} kg/m³"
     if material is not None:
         try:
