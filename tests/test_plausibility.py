@@ -152,6 +152,16 @@ def test_a_density_in_g_per_cm3_is_an_error_that_says_so(run_cli, write_design):
     assert checks_of(run_cli, write_design(variant('material = "balsa"', "density = 170")))["_data"]["verdict"]
 
 
+def test_an_infill_as_a_fraction_is_an_error_that_says_so(run_cli):
+    """--infill 0.2 (a slicer's 20 %) printed the mesh hollow: GO at 1.27 cal where 20 % gives 1.64."""
+    mesh = ROOT / "meshes" / "alpha.stl"
+    line = error_line(run_cli, "analyze", mesh, "--wall", "1.2 mm", "--infill", "0.2")
+    assert line.endswith("--infill: is a percentage (0–100): 0.2 % is next to none; for 20 % give --infill 20 "
+                         "(no infill: 0)")
+    for fine in ("0", "1", "20"):
+        assert run_cli("analyze", mesh, "--wall", "1.2 mm", "--infill", fine)[0] == 0
+
+
 def test_fin_root_off_the_body_is_an_error(run_cli, write_design):
     line = error_line(run_cli, "analyze", write_design(variant("sweep = 20\n", "sweep = 20\nposition = 250\n")))
     assert "fins[0].position" in line and "behind the rocket's aft end" in line

@@ -90,6 +90,9 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
         raise InputError(file, "--infill", "needs --wall (the 3D-print model: walls at the surface, infill inside)")
     if infill is not None and not 0 <= infill <= 100:
         raise InputError(file, "--infill", f"must be a percentage from 0 to 100 (got {infill!r})")
+    if infill is not None and 0 < infill < 1:   # a slicer's fraction: 0.2 for 20 %, else a hollow print
+        raise InputError(file, "--infill", f"is a percentage (0–100): {infill:g} % is next to none; for "
+                                           f"{infill * 100:g} % give --infill {infill * 100:g} (no infill: 0)")
     options = _Options(units, axis, nose, wall_m, infill, mass_kg, rho, material_label, extras)
     warnings: list[str] = []
     read = _read(path, units, warnings)
