@@ -77,6 +77,19 @@ def test_the_options_give_the_same_air_as_the_table_and_override_it(write_design
         _analyze(run_cli, plain)["flight_facts"]["descent_rate"], rel=1e-6)
 
 
+def test_a_temperature_in_fahrenheit_or_kelvin_is_that_day(write_design, run_cli):
+    """104 °F and 313.15 K are the hot playa's 40 °C, on the command line and in the file's [launch] table."""
+    table = _analyze(run_cli, _design(write_design, HOT_PLAYA))["flight_facts"]
+    fahrenheit = _design(write_design, HOT_PLAYA.replace("temperature = 40", 'temperature = "104 F"'), "f.toml")
+    plain = _design(write_design, name="plain.toml")
+    kelvin = _analyze(run_cli, plain, "--site-altitude", "3904 ft", "--temperature", "313.15 K")["flight_facts"]
+    for facts in (_analyze(run_cli, fahrenheit)["flight_facts"], kelvin):
+        assert facts.keys() == table.keys()
+        for key, value in table.items():
+            assert facts[key] == (value if not isinstance(value, float) else pytest.approx(value, rel=1e-9)), key
+    assert table["descent_rate"] != _analyze(run_cli, plain)["flight_facts"]["descent_rate"]   # (a hotter day)
+
+
 def test_fly_of_the_design_is_fly_at_the_site(write_design, run_cli):
     def flight(*args):
         code, out, err = run_cli("fly", *args, "--json", "--method", "point")
@@ -100,8 +113,12 @@ def test_the_terminal_says_where_the_flights_are(write_design, run_cli):
 
 @pytest.mark.parametrize("launch, field, words", [
     ('site_altitude = "9000 m"', "launch.site_altitude", "9000 m is outside -500–6000 m"),
-    ("temperature = 90", "launch.temperature", "90 °C is outside -60–60 °C"),
-    ('temperature = "hot"', "launch.temperature", "must be a number"),
+    ('temperature = "90 C"', "launch.temperature", "90 °C is outside -60–60 °C"),
+    # a bare number hotter than any launch day: a °F without its unit (59 °F is the standard day's 15 °C)
+    ("temperature = 59", "launch.temperature", '59 has no unit: 59 °C is hotter than any launch day; give its unit '
+                                               '("59 F" is 15 °C, "59 C")'),
+    ('temperature = "hot"', "launch.temperature", "'hot' is not a temperature"),
+    ('temperature = "20 X"', "launch.temperature", "unknown temperature unit 'X'"),
 ])
 def test_a_bad_site_is_one_line_exit_2(write_design, run_cli, launch, field, words):
     code, out, err = run_cli("analyze", _design(write_design, launch))

@@ -134,6 +134,28 @@ COUNTS: dict[str, tuple[int, str]] = {
 MAX_TEXT = 200     # characters of a name or material (a 2 MB name would make a 70-page report)
 
 
+HOTTEST_AIR = 50.0   # °C: above it a bare number is no launch day's (the hottest air recorded is 56.7 °C, Death Valley)
+_TEMPERATURE_UNITS = {"c": lambda t: t, "°c": lambda t: t, "f": lambda t: (t - 32.0) * 5.0 / 9.0,
+                      "°f": lambda t: (t - 32.0) * 5.0 / 9.0, "k": lambda t: t - 273.15}
+
+
+def temperature_c(raw, file: str = "", field: str = "") -> float:
+    """A site temperature as typed ("30", "30 C", "86 F", "303 K"; bare: °C) in °C, within ``site_temperature``. A
+    bare number hotter than any launch day is a °F without its unit ("--temperature 59", a standard US day): refused,
+    naming both readings, rather than flown in air 44 °C hotter."""
+    try:
+        value, unit = units.split(raw, "")
+    except units.UnitError:
+        raise InputError(file, field, f"{raw!r} is not a temperature (such as \"30 C\" or \"86 F\")") from None
+    if unit and unit.lower() not in _TEMPERATURE_UNITS:
+        raise InputError(file, field, f"unknown temperature unit {unit!r} in {str(raw)!r} (C, F or K)")
+    if not unit and value > HOTTEST_AIR:
+        f_as_c = (value - 32.0) * 5.0 / 9.0
+        raise InputError(file, field, f"{value:g} has no unit: {value:g} °C is hotter than any launch day; give its "
+                                      f"unit (\"{value:g} F\" is {f_as_c:.0f} °C, \"{value:g} C\")")
+    return RANGES["site_temperature"].check(_TEMPERATURE_UNITS[unit.lower() or "c"](value), file, field)
+
+
 def check_density(value: float, file: str = "", field: str = "", written: str = "density = {}") -> float:
     """A material's density in kg/m³ within ``bulk_density``; one under any solid's is a g/cm³ written bare (0.68 for
     cardboard, 1.24 for PLA: a part lighter than air), said so with ``written`` (its field, the number in kg/m³)."""

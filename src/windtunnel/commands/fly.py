@@ -47,17 +47,18 @@ def _turbulence(text: str | None) -> float | None:
 
 def site_options(command):
     """fly's, analyze's and report's --site-altitude and --temperature (one definition)."""
-    command = click.option("--temperature", type=Finite(*limits.RANGES["site_temperature"].bounds), metavar="°C",
-                           help="Ground temperature at the site [default: the design's [launch] temperature, else "
-                                "the standard day].")(command)
+    command = click.option("--temperature", metavar="TEMP",
+                           help='Ground temperature at the site, e.g. "30" (°C), "86 F" [default: the design\'s '
+                                "[launch] temperature, else the standard day].")(command)
     return click.option("--site-altitude", "site_text", metavar="LENGTH",
                         help='Launch site above sea level, e.g. "1400 m" or "4600 ft" (a bare number is in metres) '
                              "[default: the design's [launch] site_altitude, else sea level].")(command)
 
 
-def site_given(site_text: str | None, temperature: float | None) -> dict:
+def site_given(site_text: str | None, temperature: str | None) -> dict:
     """The launch conditions --site-altitude and --temperature give (None: not given, the design's then)."""
-    return {"site_altitude": None if site_text is None else site_altitude(site_text), "temperature": temperature}
+    return {"site_altitude": None if site_text is None else site_altitude(site_text),
+            "temperature": None if temperature is None else limits.temperature_c(temperature, "", "--temperature")}
 
 
 def _conditions(path, given: dict) -> dict:
@@ -69,7 +70,7 @@ def _conditions(path, given: dict) -> dict:
     return {**table, **{k: v for k, v in given.items() if v is not None}}
 
 
-def design_site(path, site_text: str | None, temperature: float | None):
+def design_site(path, site_text: str | None, temperature: str | None):
     """The air a design is launched in: --site-altitude and --temperature over its file's ``[launch]``
     site_altitude and temperature (as fly takes them), else the standard day at sea level."""
     from ..flight.rail import site_air

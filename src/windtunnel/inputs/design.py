@@ -828,7 +828,7 @@ def launch_table(data: dict, file: str) -> dict:
         out["site_altitude"] = limits.check("site_altitude", t.length("site_altitude", limit=None), file,
                                             t.name("site_altitude"))
     if t.has("temperature"):
-        out["temperature"] = limits.check("site_temperature", t.number("temperature"), file, t.name("temperature"))
+        out["temperature"] = limits.temperature_c(t.data["temperature"], file, t.name("temperature"))
     return out
 
 
