@@ -92,3 +92,17 @@ def test_a_mass_item_of_zero_is_no_mass_at_all():
     data["mass"][0]["mass"] = 0
     a, b = (mass.at_time(from_dict(d, "alpha.toml", EXAMPLES), 0.0) for d in (data, without))
     assert a.mass == b.mass and a.cg == pytest.approx(b.cg, rel=1e-12)
+
+
+@pytest.mark.parametrize("angle", ["35 deg", "35°", "-10 degrees"])
+def test_a_sweep_angle_is_the_sweep_length_span_tan_angle(angle, tmp_path):
+    """OpenRocket and plans give a fin's sweep as its leading edge's angle: "35 deg" was an unknown length unit."""
+    text = (EXAMPLES / "alpha.toml").read_text()
+    degrees = float(angle.split()[0].rstrip("°"))
+    as_angle, as_length = tmp_path / "angle.toml", tmp_path / "length.toml"
+    as_angle.write_text(text.replace("sweep = 20 ", f'sweep = "{angle}" '))
+    as_length.write_text(text.replace("sweep = 20 ", f"sweep = {50 * math.tan(math.radians(degrees))!r} "))
+    (fins,) = load(as_angle).fins
+    assert fins.points[1, 0] == pytest.approx(0.05 * math.tan(math.radians(degrees)), rel=1e-12)
+    assert analyze(load(as_angle)).launch_margin.calibers == pytest.approx(
+        analyze(load(as_length)).launch_margin.calibers, rel=1e-12)

@@ -25,6 +25,7 @@ TOP_KEYS = {"name", "units", "component", "fins", "mass", "motor", "recovery", "
 FINISHES = ["rough", "unfinished", "regular", "smooth", "polished"]   # flight/drag.py roughness heights
 FIN_SECTIONS = ["square", "rounded", "airfoil"]
 WIND_PROFILES = ["power", "log", "uniform"]                          # flight/wind.py PROFILES
+SWEEP_ANGLE = 80.0   # degrees: a trapezoidal fin's sweep angle below it (tan 80° puts the tip 5.7 spans aft)
 COMPONENT_KEYS = {"kind", "name", "shape", "length", "diameter", "fore_diameter", "aft_diameter", "parameter",
                   "thickness", "material", "density", "mass", "cg", "finish"}
 FIN_KEYS = {"kind", "name", "count", "root_chord", "tip_chord", "span", "sweep", "thickness", "material",
@@ -496,7 +497,7 @@ def _fins(t: _Table, rocket: Rocket, pod_aft: float | None = None, rocket_length
         span = t.length("span", required=True, positive=True)
         if kind == "trapezoidal":
             tip = t.length("tip_chord", required=True, nonnegative=True)
-            sweep = t.length("sweep", default=0.0)
+            sweep = _sweep(t, span)
             planform = ((0.0, 0.0), (sweep, span), (sweep + tip, span), (root, 0.0))
             if tip == 0:
                 planform = ((0.0, 0.0), (sweep, span), (root, 0.0))
@@ -830,6 +831,21 @@ def launch_table(data: dict, file: str) -> dict:
     if t.has("temperature"):
         out["temperature"] = limits.temperature_c(t.data["temperature"], file, t.name("temperature"))
     return out
+
+
+def _sweep(t: _Table, span: float) -> float:
+    """A trapezoidal fin's sweep: the length its tip's leading edge lies aft of the root's (the file's unit), or the
+    leading edge's angle from the span ("35 deg", OpenRocket's sweep angle): span · tan θ."""
+    raw = t.data.get("sweep")
+    try:
+        angle, unit = units.split(raw, "") if isinstance(raw, str) else (0.0, "")
+    except units.UnitError:
+        unit = ""   # (the length's own error says what is wrong with it)
+    if unit not in units.ANGLE:
+        return t.length("sweep", default=0.0)
+    if not abs(angle) < SWEEP_ANGLE:
+        raise t.error("sweep", f"{angle:g}° is not a fin's sweep angle (from −{SWEEP_ANGLE:g}° to {SWEEP_ANGLE:g}°)")
+    return span * math.tan(math.radians(angle))
 
 
 def turbulence_fraction(raw, file: str, field: str) -> float:
