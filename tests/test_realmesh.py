@@ -165,6 +165,21 @@ def test_c18_fin_can_alone_is_incomplete():
 
 
 @needs_real
+@pytest.mark.parametrize("name, nose", [("dom_rocket_seated.stl", "-"), ("epr1_sestava.stl", "-"),
+                                        ("jorvik_rocket_assembled.stl", "-")])
+def test_a_nose_given_at_the_fins_end_says_so_and_a_fin_can_stays_one(name, nose):
+    """--nose at the fins' end read a whole rocket as "a fin can alone: ... export the whole assembled rocket": a
+    user would export again what was whole. A fin can alone (no pointed end) stays one, whichever end is given."""
+    other = "+" if nose == "-" else "-"
+    reason = windtunnel.analyze(load(name, nose=nose, material="PLA")).reason
+    assert f"--nose {nose} puts the nose at the fins' end: leave --nose out" in reason and f"--nose {other}" in reason
+    assert windtunnel.analyze(load(name, nose=other, material="PLA")).verdict != "incomplete"
+    for given in "+-":
+        can = windtunnel.analyze(load("c18_mala_raketka1.stl", nose=given))
+        assert "a fin can alone: no nose cone" in can.reason and "--nose" not in can.reason
+
+
+@needs_real
 def test_sv_3mf_fin_can_with_guide_tube():
     r = load("sv_engine-mount.3mf", material="PLA")   # built as declared: incomplete as a part
     info = r.mesh.info

@@ -186,6 +186,14 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     plates = [q for q in prot if mesh_fins.is_fin(q, float(radius.max()))]
     shape_notes = len(warnings)     # from here on, notes about the rocket's shape (nose end, profile, fins)
     flip = mesh_frame.nose_at_plus(st, radius, plates, o.nose, warnings)
+    # --nose given at the end the fins stand at, the other end pointed: said with the verdict it leads to ("a fin
+    # can alone"; a fin can alone has no pointed end)
+    against = (f"--nose {o.nose} puts the nose at the fins' end: leave --nose out (the end away from the fins is "
+               f"taken), or give --nose {'-' if o.nose == '+' else '+'}") \
+        if o.nose is not None and plates and flip != mesh_frame.nose_at_plus(st, radius, plates, None, []) \
+        and mesh_frame.pointed_end(radius, not flip) else None
+    if against:
+        warnings.append(against)
     frame = mesh_frame.on_centre_line(frame, st, env, radius, o.axis, warnings)
 
     # --- units: declared by the file, given, or from what the body, the fins (and --mass) measure ------------
@@ -228,6 +236,8 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
             unit, guessed = settled[0], ()
     scale = units_mod.LENGTH[unit]
     kind = mesh_classify.classify(rec)
+    if against and kind.what == "fin can":   # not a part: the option turned the rocket round
+        kind = dataclasses.replace(kind, reasons=(f"{against} (so, it reads as a fin can with no nose cone ahead)",))
     # One unit fitted a whole rocket's sizes (not two, one settled by the tube sold; none given or declared:
     # choose_unit's fitting is then empty), but a part alone is shorter.
     if kind.kind == "part" and kind.what != mesh_classify.UNROUND and len(fitting) == 1 \
