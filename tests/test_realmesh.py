@@ -180,6 +180,15 @@ def test_a_nose_given_at_the_fins_end_says_so_and_a_fin_can_stays_one(name, nose
 
 
 @needs_real
+def test_an_axis_given_across_the_rocket_says_so():
+    """--axis z on the y-up rocket read it as "not a body of revolution: ... export the whole rocket"."""
+    reason = windtunnel.analyze(load("dom_rocket_seated.stl", axis="z", material="PLA")).reason
+    assert reason.startswith("Cannot assess the stability: --axis z lies 90° off the mesh's long axis, and the mesh is "
+                             "not round about it: leave --axis out")
+    assert windtunnel.analyze(load("dom_rocket_seated.stl", axis="y", material="PLA")).verdict != "incomplete"
+
+
+@needs_real
 def test_sv_3mf_fin_can_with_guide_tube():
     r = load("sv_engine-mount.3mf", material="PLA")   # built as declared: incomplete as a part
     info = r.mesh.info

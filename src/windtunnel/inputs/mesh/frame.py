@@ -183,14 +183,16 @@ def symmetry_axis(tris32: np.ndarray, centre: np.ndarray, vectors: np.ndarray, c
 
 
 def principal_frame(moments, tris32: np.ndarray, centre: np.ndarray, axis: str | None,
-                    warnings: list[str]) -> Frame:
-    """The provisional frame (file units, centred on the centroid): x along the long principal axis of the
-    volume (or surface) ``moments``, or ``--axis``; where the principal moments are close, the axis the mesh
-    is most nearly a body of revolution about."""
+                    warnings: list[str]) -> tuple[Frame, float]:
+    """(the provisional frame (file units, centred on the centroid), the degrees ``--axis`` lies off the long
+    principal axis, 0 without it): x along the long principal axis of the volume (or surface) ``moments``, or
+    ``--axis``; where the principal moments are close, the axis the mesh is most nearly a body of revolution
+    about."""
     values, vectors = np.linalg.eigh(moments.central_second())
     principal = vectors[:, -1]
     principal = principal * np.sign(principal[np.argmax(np.abs(principal))])
     centroid = moments.first / moments.size
+    tilt = 0.0
     if axis is not None:
         e1 = np.eye(3)["xyz".index(axis)]
         tilt = math.degrees(math.acos(min(1.0, abs(float(principal @ e1)))))
@@ -207,7 +209,7 @@ def principal_frame(moments, tris32: np.ndarray, centre: np.ndarray, axis: str |
             elif values[-1] / values[-2] < 1.5:
                 warnings.append("the mesh is not clearly longer than it is wide: its long axis is uncertain "
                                 "(give --axis)")
-    return Frame(basis(e1), -centroid @ basis(e1).T)
+    return Frame(basis(e1), -centroid @ basis(e1).T), tilt
 
 
 def centre_line(cx: np.ndarray, cy: np.ndarray, cz: np.ndarray, r_max: float) -> tuple[float, float, float, float]:

@@ -32,6 +32,7 @@ from . import frame as mesh_frame
 from .mass_model import DEFAULT_MATERIAL, density_of, mass_item, parse_option
 
 COARSE_STATIONS, COARSE_BINS = 48, 360
+AXIS_ACROSS = 45.0   # degrees: an --axis this far off the long principal axis lies across the rocket
 
 
 @dataclass
@@ -158,7 +159,8 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     surface = None
     if solid is None or o.wall is not None or not built:
         surface = mesh_solid.surface_integrals(tris32, centre)
-    frame = mesh_frame.principal_frame(solid if solid is not None else surface, tris32, centre, o.axis, warnings)
+    frame, tilt = mesh_frame.principal_frame(solid if solid is not None else surface, tris32, centre, o.axis,
+                                             warnings)
 
     # --- the centre line, and which end is the nose (coarse sections) ------------------------------------------
     # Only the triangles the coarse planes cut are turned into the frame (the axial coordinate first).
@@ -238,6 +240,10 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     kind = mesh_classify.classify(rec)
     if against and kind.what == "fin can":   # not a part: the option turned the rocket round
         kind = dataclasses.replace(kind, reasons=(f"{against} (so, it reads as a fin can with no nose cone ahead)",))
+    if kind.what == mesh_classify.UNROUND and tilt > AXIS_ACROSS:   # --axis across a body that is round along its own
+        kind = dataclasses.replace(kind, reasons=(
+            f"--axis {o.axis} lies {tilt:.0f}° off the mesh's long axis, and the mesh is not round about it: leave "
+            "--axis out (the axis it is round about is found), or give the file axis it lies along",))
     # One unit fitted a whole rocket's sizes (not two, one settled by the tube sold; none given or declared:
     # choose_unit's fitting is then empty), but a part alone is shorter.
     if kind.kind == "part" and kind.what != mesh_classify.UNROUND and len(fitting) == 1 \
