@@ -1,4 +1,6 @@
 """Every kind of bad design input: one line naming file and field, exit code 2, no traceback."""
+from pathlib import Path
+
 import pytest
 
 GOOD = """
@@ -111,6 +113,22 @@ def test_not_a_motor_file(write_design, run_cli, tmp_path):
 def test_missing_design_file(run_cli, tmp_path):
     code, _, err = run_cli("analyze", tmp_path / "none.toml")
     assert code == 2 and err.strip().endswith("none.toml: no such file")
+
+
+@pytest.mark.parametrize("typed, said", [
+    ("rocket", "no such file; did you mean {d}/rocket.toml?"),         # the suffix left out
+    ("rocekt.toml", "no such file; did you mean {d}/rocket.toml?"),    # two letters swapped
+    ("Rocket.toml", "no such file; did you mean {d}/rocket.toml? (names differ in upper and lower case here)"),
+    ("alpha.toml", "no such file here; the bundled example of that name is {bundled}"),   # the README's, elsewhere
+    ("other.toml", "no such file")])
+def test_a_missing_file_names_the_one_meant(run_cli, tmp_path, typed, said):
+    from importlib import resources
+    (tmp_path / "rocket.toml").write_text(GOOD)
+    (tmp_path / "notes.txt").write_text("x")
+    bundled = Path(str(resources.files("windtunnel") / "data" / "examples" / "alpha.toml"))
+    code, out, err = run_cli("analyze", tmp_path / typed)
+    assert code == 2 and out == ""
+    assert err.strip() == f"windtunnel: error: {tmp_path / typed}: " + said.format(d=tmp_path, bundled=bundled)
 
 
 def test_bad_cg_option(run_cli):

@@ -98,11 +98,39 @@ def missing(path: str | Path) -> str:
         except OSError as exc:      # a loop of links
             return f"is a symbolic link that cannot be followed ({exc.strerror or exc})"
     try:
-        same = [p for p in path.parent.iterdir() if p.name.lower() == path.name.lower() and p.name != path.name]
+        names = [p.name for p in path.parent.iterdir()]
     except OSError:
-        same = []
-    return "no such file" + (f"; did you mean {path.parent / same[0].name}? (names differ in upper and lower "
-                             "case here)" if len(same) == 1 else "")
+        names = []
+    same = [n for n in names if n.lower() == path.name.lower() and n != path.name]
+    if len(same) == 1:
+        return f"no such file; did you mean {path.parent / same[0]}? (names differ in upper and lower case here)"
+    near = _near_name(path.name, names)
+    if near is not None:   # "examples/alpha" for alpha.toml, a slip of a letter or two: "alpha.tmol"
+        return f"no such file; did you mean {path.parent / near}?"
+    bundled = _bundled_example(path)
+    if bundled is not None:   # the README's "examples/alpha.toml" typed outside a checkout
+        return f"no such file here; the bundled example of that name is {bundled}"
+    return "no such file"
+
+
+def _near_name(name: str, names: list[str]) -> str | None:
+    """The one input file beside it that ``name`` is a slip of: its stem with a suffix windtunnel reads, or a
+    name a letter or two from it."""
+    import difflib
+    from . import MESH_SUFFIXES
+    readable = [n for n in names if Path(n).suffix.lower() in {".toml", ".ork", ".eng", ".rse", *MESH_SUFFIXES}]
+    stem = [n for n in readable if Path(n).stem == name]
+    if len(stem) == 1:
+        return stem[0]
+    close = difflib.get_close_matches(name, readable, n=2, cutoff=0.85)
+    return close[0] if len(close) == 1 else None
+
+
+def _bundled_example(path: Path) -> Path | None:
+    """The bundled example of ``path``'s name (``examples/alpha.toml`` outside a checkout), if there is one."""
+    from importlib import resources
+    bundled = Path(str(resources.files("windtunnel") / "data" / "examples" / path.name))
+    return bundled if path.suffix.lower() == ".toml" and bundled.is_file() else None
 
 
 def added_txt(path: str | Path, suffixes) -> str:
