@@ -72,6 +72,14 @@ def test_command_line_lengths_name_the_reading_that_fits(run_cli, args, expected
     assert line == f"windtunnel: error: {expected}"
 
 
+def test_a_design_s_bare_rail_names_the_reading_that_fits_as_the_option_does(run_cli, write_design):
+    """[launch] rail_length = 36 in a millimetre file said "0.036 m is outside 0.3–10 m", where --rail 36 asks
+    "did you mean 36 in?"."""
+    path = write_design(BASE.replace("[motor]", "[launch]\nrail_length = 36\n\n[motor]"))
+    assert error_line(run_cli, "analyze", path) == (f"windtunnel: error: {path}: launch.rail_length: 36 mm is not a "
+                                                    'launch rail or rod (300–10000 mm); did you mean "36 in"?')
+
+
 def test_site_altitude_and_pivot_ranges(run_cli, tmp_path):
     line = error_line(run_cli, "fly", EXAMPLES / "alpha.toml", "--site-altitude", "7000 m")
     assert "--site-altitude: 7000 m is not a launch site's altitude (-500–6000 m)" in line

@@ -72,11 +72,8 @@ def parse_length(value: str | None, option: str, default_unit: str, plausible=No
     if not math.isfinite(si):
         raise InputError("", option, f"must be a finite length (got {value!r})")
     if plausible is not None and not plausible.low <= si <= plausible.high:
-        from ..limits import READINGS, fitting_unit
-        alt = fitting_unit(number, plausible.low, plausible.high, unit, readings or READINGS, prefer)
-        span = f"{units.to(plausible.low, unit):.5g}–{units.to(plausible.high, unit):.5g} {unit}"
-        hint = f'; did you mean "{number:g} {alt}"?' if alt else ""
-        raise InputError("", option, f"{number:g} {unit} is not {plausible.what} ({span}){hint}")
+        from ..limits import READINGS, implausible_length
+        raise InputError("", option, implausible_length(number, unit, plausible, readings or READINGS, prefer))
     return si
 
 

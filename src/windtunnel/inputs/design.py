@@ -796,7 +796,11 @@ def launch_table(data: dict, file: str) -> dict:
     t = table(data["launch"], "launch", LAUNCH_KEYS)
     out: dict = {}
     if t.has("rail_length"):
-        out["rail_length"] = limits.check("rail_length", t.length("rail_length"), file, t.name("rail_length"))
+        rail, plausible = t.length("rail_length"), limits.RANGES["rail_length"]
+        if not plausible.low <= rail <= plausible.high:   # a bare 36 in a mm file: "did you mean "36 in"?"
+            raise t.error("rail_length", limits.implausible_length(*units.split(t.data["rail_length"], t.length_unit),
+                                                                   plausible))
+        out["rail_length"] = rail
     for key in ("rail_angle", "rail_bearing", "wind_from"):
         if t.has(key):
             out[key] = math.degrees(t.angle(key))
