@@ -120,9 +120,22 @@ def test_fly_launch_table_and_options_over_it(run_cli, tmp_path):
     assert c["wind"]["from_deg"] == 0.0                   # the file's, not overridden
 
 
+@pytest.mark.parametrize("point, degrees", [("W", 270.0), ("nne", 22.5), ("South-West", 225.0), ("135", 135.0)])
+def test_a_wind_direction_may_be_a_compass_point(run_cli, tmp_path, point, degrees):
+    """--wind-from W (and wind_from = "W" in [launch]) was "not a valid number"."""
+    code, out, err = run_cli("fly", ALPHA, "--wind", "4 m/s", "--wind-from", point, "--json")
+    assert code == 0, err
+    assert json.loads(out)["conditions"]["wind"]["from_deg"] == degrees
+    design = tmp_path / "compass.toml"
+    design.write_text(ALPHA.read_text().replace("[motor]", f'[launch]\nwind = "4 m/s"\nwind_from = "{point}"\n\n'
+                                                "[motor]").replace('file = "Estes_C6.eng"', 'designation = "C6-5"'))
+    assert json.loads(run_cli("fly", design, "--json")[1])["conditions"]["wind"]["from_deg"] == degrees
+
+
 def test_fly_wind_mistakes_are_one_line(run_cli, tmp_path):
     for args, words in ((("--wind", "5 parsecs"), "--wind"), (("--wind", "45 m/s"), "outside"),
-                        (("--turbulence", "300%"), "--turbulence"), (("--turbulence", "gusty"), "turbulence")):
+                        (("--turbulence", "300%"), "--turbulence"), (("--turbulence", "gusty"), "turbulence"),
+                        (("--wind-from", "WEST-ISH"), "is not a direction"), (("--wind-from", "400"), "outside")):
         code, _, err = run_cli("fly", ALPHA, *args)
         assert code == 2 and words in err and "Traceback" not in err and len(err.strip().splitlines()) == 1, err
     design = tmp_path / "bad.toml"

@@ -23,6 +23,13 @@ ALIASES = {"inch": "in", "inches": "in", '"': "in", "'": "ft", "foot": "ft", "fe
            "pound": "lb", "pounds": "lb", "knot": "kn", "knots": "kn", "kt": "kn", "kts": "kn", "kph": "km/h",
            "kmh": "km/h", "mps": "m/s", "fps": "ft/s", "kg/m³": "kg/m3", "g/cm³": "g/cm3", "degrees": "deg"}
 
+# The 16 points of the compass, clockwise from north: a wind "from W" blows from 270°.
+COMPASS = {point: 22.5 * i for i, point in enumerate(("N", "NNE", "NE", "ENE", "E", "ESE", "SE", "SSE", "S", "SSW",
+                                                       "SW", "WSW", "W", "WNW", "NW", "NNW"))}
+
+_SPELLED = {"NORTH": "N", "EAST": "E", "SOUTH": "S", "WEST": "W", "NORTHEAST": "NE", "SOUTHEAST": "SE",
+            "SOUTHWEST": "SW", "NORTHWEST": "NW"}
+
 _QUANTITY = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*([^\s\d].*?)?\s*$")
 
 
@@ -92,6 +99,19 @@ def comma_number(value: str) -> str | None:
     """The number written with a comma that ``value`` starts with, whole ("1,000.5" of "1,000.5 mm"), or None."""
     number = re.match(rf"\s*({_COMMA_NUMBER.pattern})(?![\d,.])", value)
     return number.group(1) if number else None
+
+
+def bearing(value) -> float:
+    """Degrees clockwise from north: a compass point ("W", "nne") or an angle as ``parse`` reads one (bare: °)."""
+    point = value.strip().upper().replace("-", "").replace(" ", "") if isinstance(value, str) else ""
+    point = _SPELLED.get(point, point)
+    if point in COMPASS:
+        return COMPASS[point]
+    try:
+        return parse(value, "angle", "deg")
+    except UnitError:
+        raise UnitError(f"{value!r} is not a direction: degrees clockwise from north (270: from the west) or a "
+                        "compass point (W, NNE, …)") from None
 
 
 def parse(value, kind: str, default_unit: str) -> float:

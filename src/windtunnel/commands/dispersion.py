@@ -141,7 +141,7 @@ def _uncertainties(launch, length_unit, wind_text, wind_from_text, mass_text, cg
     given = {
         "wind": wind_text and quantity(wind_text, "--wind", "speed", "m/s", "wind_speed", "dispersion_wind_sigma",
                                          launch.wind.speed),
-        "wind_from": wind_from_text and quantity(wind_from_text, "--wind-from", None, "deg", "dispersion_bearing",
+        "wind_from": wind_from_text and quantity(wind_from_text, "--wind-from", "bearing", "deg", "dispersion_bearing",
                                                  "dispersion_bearing_sigma", launch.wind.from_bearing),
         "angle": angle_text and quantity(angle_text, "--angle", None, "deg", "rail_angle",
                                          "dispersion_angle_sigma", math.degrees(launch.angle)),

@@ -40,6 +40,17 @@ def _wind_speed(text: str | None) -> float | None:
     return None if text is None else parse_speed(text, "--wind", "wind_speed")
 
 
+def _bearing(text: str | None) -> float | None:
+    """--wind-from in degrees: a number or a compass point (W: 270)."""
+    if text is None:
+        return None
+    try:
+        degrees = units.bearing(text)
+    except units.UnitError as exc:
+        raise InputError("", "--wind-from", str(exc)) from None
+    return limits.check("dispersion_bearing", degrees, "", "--wind-from")
+
+
 def _turbulence(text: str | None) -> float | None:
     from ..inputs.design import turbulence_fraction
     return None if text is None else turbulence_fraction(text, "", "--turbulence")
@@ -119,9 +130,9 @@ def _with_motor(rocket, spec: str, delay: float | None):
 @click.option("--wind", "wind_text", metavar="SPEED",
               help='Mean wind at the reference height, e.g. "5 m/s", "12 mph", "10 kn" (a bare number is m/s; above '
                    '20 mph it needs its unit) [default: still air].')
-@click.option("--wind-from", type=Finite(0, 360), metavar="DEG",
-              help="Where the wind blows from, degrees clockwise from north [default: 270, a westerly]. "
-                   "The rail leans into it.")
+@click.option("--wind-from", "wind_from_text", metavar="DEG",
+              help="Where the wind blows from, degrees clockwise from north or a compass point (W, NNE) "
+                   "[default: 270, a westerly]. The rail leans into it.")
 @click.option("--wind-profile", type=click.Choice(["power", "log", "uniform"]),
               help="Wind against height: power law (1/7), logarithmic (z0 3 cm) or uniform [default: power].")
 @click.option("--wind-height", "wind_height_text", metavar="LENGTH",
@@ -151,7 +162,7 @@ def _with_motor(rocket, spec: str, delay: float | None):
 @click.option("--all-configs", is_flag=True, help="OpenRocket: fly every motor configuration (a "
               "multi-stage one staged) and tabulate them.")
 @input_options
-def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_text, wind_from, wind_profile,
+def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_text, wind_from_text, wind_profile,
             wind_height_text, turbulence_text, seed, site_text, temperature, cd_specs, finish, fin_section, method, dt,
             as_json, plot_path, all_configs, **inputs):
     """Fly DESIGN (.toml, .stl or .ork; default: the bundled Alpha-like example)."""
@@ -165,8 +176,9 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
 
     def launch_for(path: Path, length_unit: str):   # a bare --rail number is in the design's length unit
         given = dict(rail_length=rail_length(rail_text, length_unit) if rail_text is not None else None,
-                     rail_angle=angle, wind=_wind_speed(wind_text), wind_from=wind_from, wind_profile=wind_profile,
-                     wind_height=wind_height, turbulence=_turbulence(turbulence_text), seed=seed, **site)
+                     rail_angle=angle, wind=_wind_speed(wind_text), wind_from=_bearing(wind_from_text),
+                     wind_profile=wind_profile, wind_height=wind_height, turbulence=_turbulence(turbulence_text),
+                     seed=seed, **site)
         return launch_from(path, given)
 
     cds = stage_drag_coefficients(cd_specs)

@@ -159,12 +159,13 @@ class _Table:
         self._limit(key, float(raw), limit)
         return float(raw)
 
-    def angle(self, key, limit: str = "roll", default=0.0):
-        """Degrees in the file (within ``limits.RANGES[limit]``), radians inside."""
+    def angle(self, key, limit: str = "roll", default=0.0, compass: bool = False):
+        """Degrees in the file (within ``limits.RANGES[limit]``), radians inside; ``compass``: a direction, which
+        may be a compass point ("W")."""
         if key not in self.data:
             return default
         try:
-            degrees = units.parse(self.data[key], "angle", "deg")
+            degrees = units.bearing(self.data[key]) if compass else units.parse(self.data[key], "angle", "deg")
         except units.UnitError as exc:
             raise self.error(key, str(exc)) from None
         return math.radians(limits.check(limit, degrees, self.file, self.name(key)))
@@ -803,7 +804,7 @@ def launch_table(data: dict, file: str) -> dict:
         out["rail_length"] = rail
     for key in ("rail_angle", "rail_bearing", "wind_from"):
         if t.has(key):
-            out[key] = math.degrees(t.angle(key))
+            out[key] = math.degrees(t.angle(key, compass=key != "rail_angle"))
     if "rail_angle" in out:
         limits.check("rail_angle", out["rail_angle"], file, t.name("rail_angle"))
     if t.has("wind"):

@@ -35,19 +35,22 @@ def _split(text: str, option: str) -> tuple[str, str | None]:
 def quantity(text: str, option: str, kind: str | None, default_unit: str, nominal_range: str,
              sigma_range: str, default: float = 0.0) -> Normal:
     """``"4 m/s±2"`` (the spread in the nominal's unit unless it names its own), ``"4 m/s"`` (no spread),
-    ``"±3 mm"`` (the nominal ``default``: 0 for a shift); ``kind`` None: plain numbers (degrees), as typed."""
+    ``"±3 mm"`` (the nominal ``default``: 0 for a shift); ``kind`` None: plain numbers (degrees), as typed;
+    ``"bearing"``: a direction, its nominal a number or a compass point ("W±30")."""
     head, spread = _split(text, option)
     unit = default_unit
     try:
-        if kind is None:
-            nominal = float(head) if head else default
-            sigma = 0.0 if spread is None else float(spread)
-        elif head:
+        plain = kind in (None, "bearing")   # degrees as typed, the spread too
+        if not head:
+            nominal = default
+        elif plain:
+            nominal = units.bearing(head) if kind else float(head)
+        else:
             nominal = units.parse(head, kind, default_unit)
             unit = units._QUANTITY.match(head).group(2) or default_unit
+        if plain:
+            sigma = 0.0 if spread is None else float(spread)
         else:
-            nominal = default
-        if kind is not None:
             sigma = 0.0 if spread is None else units.parse(spread, kind, unit)
     except units.UnitError as exc:
         raise InputError("", option, f"{text!r}: {exc}") from None
