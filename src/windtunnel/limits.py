@@ -205,7 +205,6 @@ def implausible_length(number: float, unit: str, plausible: Range, readings=READ
                        prefer: float | None = None) -> str:
     """What is wrong with ``number`` ``unit`` outside ``plausible`` (a length range, m), naming the reading among
     ``readings`` that fits (\"36 mm is not a launch rail or rod (300–10000 mm); did you mean "36 in"?\")."""
-    from . import units
     alt = fitting_unit(number, plausible.low, plausible.high, unit, readings, prefer)
     span = f"{units.to(plausible.low, unit):.5g}–{units.to(plausible.high, unit):.5g} {unit}"
     return f"{number:g} {unit} is not {plausible.what} ({span})" + (f'; did you mean "{number:g} {alt}"?' if alt else "")

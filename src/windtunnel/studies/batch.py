@@ -57,9 +57,10 @@ def expand(arguments: list[str]) -> tuple[list[Path], list[str], list[str]]:
         raise empty[0]
     if out and not any(p.exists() for p in out):   # a mistyped folder or file: nothing at all to analyse
         from ..inputs.files import missing
-        raise InputError(str(out[0]), "", missing(out[0]).replace("no such file", "no such file or folder", 1)
-                         + {1: ""}.get(len(out), f" (nor any of the {len(out) - 1} others named)"
-                                           if len(out) > 2 else " (nor the other one named)"))
+        others = len(out) - 1
+        tail = "" if not others else " (nor the other one named)" if others == 1 else \
+            f" (nor any of the {others} others named)"
+        raise InputError(str(out[0]), "", missing(out[0]).replace("no such file", "no such file or folder", 1) + tail)
     files, times = [], {}
     for p in out:
         key = p.resolve()

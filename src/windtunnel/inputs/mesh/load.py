@@ -194,8 +194,6 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
                f"taken), or give --nose {'-' if o.nose == '+' else '+'}") \
         if o.nose is not None and plates and flip != mesh_frame.nose_at_plus(st, radius, plates, None, []) \
         and mesh_frame.pointed_end(radius, not flip) else None
-    if against:
-        warnings.append(against)
     frame = mesh_frame.on_centre_line(frame, st, env, radius, o.axis, warnings)
 
     # --- units: declared by the file, given, or from what the body, the fins (and --mass) measure ------------
@@ -240,6 +238,8 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     kind = mesh_classify.classify(rec)
     if against and kind.what == "fin can":   # not a part: the option turned the rocket round
         kind = dataclasses.replace(kind, reasons=(f"{against} (so, it reads as a fin can with no nose cone ahead)",))
+    elif against:
+        warnings.append(against)
     if kind.what == mesh_classify.UNROUND and tilt > AXIS_ACROSS:   # --axis across a body that is round along its own
         kind = dataclasses.replace(kind, reasons=(
             f"--axis {o.axis} lies {tilt:.0f}° off the mesh's long axis, and the mesh is not round about it: leave "
