@@ -61,6 +61,13 @@ def test_motors_command_lists_the_figures(run_cli):
     assert "matching 'C6'" in out
 
 
+def test_a_query_of_several_words_unquoted_is_the_quoted_one(run_cli):
+    """`windtunnel motors Estes C6` was "Got unexpected extra argument (C6)"."""
+    code, out, err = run_cli("motors", "Estes", "C6")
+    assert code == 0, err
+    assert out == run_cli("motors", "Estes C6")[1] and "matching 'Estes C6'" in out
+
+
 def test_motors_command_json_and_no_match(run_cli):
     code, out, _ = run_cli("motors", "D12", "--json")
     rows = json.loads(out)["motors"]

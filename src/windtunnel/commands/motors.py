@@ -15,11 +15,11 @@ def motor_row(m) -> dict:
 
 
 @click.command("motors")
-@click.argument("query", required=False, default="")
+@click.argument("words", nargs=-1, metavar="[QUERY]")
 @click.option("--diameter", "diameter_text", metavar="D",
               help='Only motors of this diameter, e.g. "18" (mm) or "29 mm".')
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object: the motors as a list (SI units).")
-def command(query, diameter_text, as_json):
+def command(words, diameter_text, as_json):
     """List the bundled motors matching QUERY: a designation with or without its delay ("D12-5", "C6"),
     a maker ("estes") or a class ("G"); or the motors of a thrust-curve file (QUERY a .eng or .rse file,
     as --motor takes it). Delays in seconds; P = plugged (no ejection charge). Before the delays: where the
@@ -30,6 +30,7 @@ def command(query, diameter_text, as_json):
     from ..inputs.motor_catalogue import ARCHIVE, CURVE_FROM
     from .common import parse_length
 
+    query = " ".join(words)   # unquoted as typed: motors Estes C6
     diameter = parse_length(diameter_text, "--diameter", "mm")
     if diameter is not None and diameter <= 0:
         raise InputError("", "--diameter", f"must be > 0 (got {diameter_text!r})")
