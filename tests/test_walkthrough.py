@@ -151,6 +151,19 @@ def test_a_command_misspelt_is_named_and_the_british_spelling_runs(run_cli):
     _one_line_refusal(run_cli("anlyze", ALPHA), "No such command 'anlyze': did you mean 'analyze'?")
     _one_line_refusal(run_cli("reprot", ALPHA), "did you mean 'report'?")
     _one_line_refusal(run_cli("xyz", ALPHA), "No such command 'xyz'")
+    # an option typed as a command: said so ("version" had "did you mean 'dispersion'?")
+    _one_line_refusal(run_cli("version"), "No such command 'version': the version is 'windtunnel --version'")
+    _one_line_refusal(run_cli("help"), "see 'windtunnel --help', or 'windtunnel COMMAND --help'")
+
+
+def test_windtunnel_alone_shows_its_help():
+    """`windtunnel` with no command printed the help on one line of stderr, its newlines as "\\n", exit 2."""
+    import subprocess
+    import sys
+    done = subprocess.run([sys.executable, "-m", "windtunnel"], capture_output=True, text=True, timeout=60)
+    assert done.returncode == 0 and done.stderr == ""
+    assert done.stdout.startswith("Usage: windtunnel [OPTIONS] COMMAND [ARGS]...\n") and "\\n" not in done.stdout
+    assert "analyze" in done.stdout and "dispersion" in done.stdout
 
 
 @pytest.mark.parametrize("mount, loose", [("mount_diameter = 18", False), ("mount_diameter = 22", True),

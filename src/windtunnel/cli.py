@@ -32,6 +32,10 @@ COMMANDS = {
 
 
 SPELLINGS = {"analyse": "analyze"}   # another spelling of a command's name, run as that command
+# Words typed as commands that are options here (git's "help", "version"): said so, not the nearest command
+# ("version" is nearer "dispersion" than anything)
+AS_OPTIONS = {"version": "the version is 'windtunnel --version'",
+              "help": "see 'windtunnel --help', or 'windtunnel COMMAND --help'"}
 
 
 class LazyGroup(click.Group):
@@ -40,6 +44,8 @@ class LazyGroup(click.Group):
         nearest command named."""
         if args and args[0] in SPELLINGS:
             args = [SPELLINGS[args[0]], *args[1:]]
+        if args and args[0].lower() in AS_OPTIONS:
+            ctx.fail(f"No such command {args[0]!r}: {AS_OPTIONS[args[0].lower()]}")
         if args and args[0] not in COMMANDS and not args[0].startswith("-"):
             import difflib
             near = difflib.get_close_matches(args[0].lower(), self.list_commands(ctx), n=1)   # installed ones
@@ -118,6 +124,9 @@ def main(argv=None) -> None:
         sys.stdout, sys.stderr = out, err
 
 
+NO_ARGS = getattr(click.exceptions, "NoArgsIsHelpError", ())   # click 8.2's; 8.1 shows the help itself
+
+
 def _run(argv) -> None:
     try:
         code = cli.main(args=argv, prog_name="windtunnel", standalone_mode=False)
@@ -129,6 +138,9 @@ def _run(argv) -> None:
     except click.exceptions.Abort:
         click.echo("windtunnel: aborted", err=True)
         sys.exit(1)
+    except NO_ARGS as exc:   # "windtunnel" alone: its help, as --help shows it
+        click.echo(exc.ctx.get_help())
+        sys.exit(0)
     except click.UsageError as exc:     # one line, as for every other mistake (click prints four)
         where = exc.ctx.command_path if exc.ctx is not None else "windtunnel"
         click.echo(f"windtunnel: error: {printable(exc.format_message(), 500)}{_comma_hint(exc)} "
