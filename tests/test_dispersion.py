@@ -123,7 +123,8 @@ def test_the_uncertainties_read_as_typed():
     assert quantity("±30", "--wind-from", None, "deg", "dispersion_bearing", "dispersion_bearing_sigma",
                     270.0) == Normal(270.0, 30.0)
     for typed, want in (("W±30", Normal(270.0, 30.0)), ("nw ± 10", Normal(315.0, 10.0)), ("90±5", Normal(90.0, 5.0))):
-        assert quantity(typed, "--wind-from", "bearing", "deg", "dispersion_bearing", "dispersion_bearing_sigma") == want
+        assert quantity(typed, "--wind-from", "bearing", "deg", "dispersion_bearing",
+                        "dispersion_bearing_sigma") == want
     assert fraction("±2%", "--mass") == Normal(1.0, 0.02)
     for bad in ("4 m/s±", "4±2±1", "fast±2"):
         with pytest.raises(InputError):

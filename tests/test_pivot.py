@@ -343,3 +343,12 @@ def test_pivot_json_says_when_the_model_is_incomplete(run_cli):
     assert nose["incomplete"] and "nose cone alone" in nose["incomplete"][0]
     from conftest import EXAMPLES
     assert json.loads(run_cli("pivot", EXAMPLES / "alpha.toml", "--json")[1])["incomplete"] == []
+
+
+@pytest.mark.parametrize("option, slip", [("--cdc", "12"), ("--eta", "7"), ("--fin-cn90", "12")])
+def test_a_coefficient_out_of_its_physical_range_is_refused(run_cli, option, slip):
+    """--cdc 12 (for 1.2) drew an envelope that failed at 3°: the high-α model's coefficients are bounded by what
+    bodies and plates give (Jorgensen 1977, Hoerner 1965); 0 leaves the term out."""
+    code, out, err = run_cli("pivot", option, slip)
+    assert code == 2 and out == "" and option in err and "is not in the range 0.0<=x<=" in err
+    assert run_cli("pivot", option, "0")[0] == 0

@@ -52,6 +52,12 @@ class Range:
 RANGES: dict[str, Range] = {
     "burn_time": Range(1e-3, 100.0, "s", "a motor's thrust curve; the longest model motors burn ~20 s"),
     "cant": Range(-30.0, 30.0, "°", "a fin cant angle"),
+    # The high-α model's coefficients (aero/alpha.py): 0 leaves a term out; 12 for 1.2 is a slip. A cylinder's
+    # crossflow C_D is 1.2 subcritical, up to ~2 in transonic crossflow (Jorgensen 1977 fig. 4); η, a finite
+    # cylinder's share of the infinite one's, is below 1 (fig. 3); a flat plate's C_N at 90° is 1.17 square to 2.0
+    # infinitely long (Hoerner 1965).
+    "crossflow_cd": Range(0.0, 2.5, "", "a body's crossflow drag coefficient (1.2 for a cylinder)"),
+    "crossflow_eta": Range(0.0, 1.0, "", "the crossflow factor η (a finite cylinder's share of the infinite one's)"),
     "delay": Range(0.0, 60.0, "s", "an ejection delay"),
     "deploy_delay": Range(0.0, 60.0, "s", "a recovery device's delay from its deployment event to its opening"),
     "density": Range(0.1, 25_000.0, "kg/m³", "a material; osmium is 22,590 kg/m³"),
@@ -79,6 +85,7 @@ RANGES: dict[str, Range] = {
     "drag_coefficient": Range(0.01, 5.0, "", "a drag coefficient"),
     # An .ork's <overridecd>: 0 is a real instruction (OpenRocket's "base drag hack" makes a part dragless).
     "drag_override": Range(0.0, 5.0, "", "a drag coefficient typed in for a component"),
+    "fin_cn90": Range(0.0, 2.5, "", "a flat plate's normal-force coefficient at 90° (1.2 to 2)"),
     "fin_count": Range(1, 24, "", "the fins of one set"),
     # From the thinnest fin stock sold (1/50 in G10, a single 0.4–0.5 mm printed wall) to a big rocket's 1 in.
     "fin_thickness": Range(0.0005, 0.025, "m", "a model rocket fin's thickness"),
@@ -134,7 +141,7 @@ COUNTS: dict[str, tuple[int, str]] = {
 MAX_TEXT = 200     # characters of a name or material (a 2 MB name would make a 70-page report)
 
 
-HOTTEST_AIR = 50.0   # °C: above it a bare number is no launch day's (the hottest air recorded is 56.7 °C, Death Valley)
+HOTTEST_AIR = 50.0   # °C: a bare number above it is no launch day's (the hottest air recorded: 56.7 °C, Death Valley)
 _TEMPERATURE_UNITS = {"c": lambda t: t, "°c": lambda t: t, "f": lambda t: (t - 32.0) * 5.0 / 9.0,
                       "°f": lambda t: (t - 32.0) * 5.0 / 9.0, "k": lambda t: t - 273.15}
 
@@ -160,8 +167,9 @@ def check_density(value: float, file: str = "", field: str = "", written: str = 
     """A material's density in kg/m³ within ``bulk_density``; one under any solid's is a g/cm³ written bare (0.68 for
     cardboard, 1.24 for PLA: a part lighter than air), said so with ``written`` (its field, the number in kg/m³)."""
     if 0 < value < RANGES["bulk_density"].low:
-        raise InputError(file, field, f"{value:g} kg/m³ is lighter than any solid (foams are 15–40 kg/m³): densities "
-                                      f"are in kg/m³, and {value:g} g/cm³ is {written.format(f'{value * 1000:g}')}")
+        raise InputError(file, field, f"{value:g} kg/m³ is lighter than any solid (foams are 15–40 kg/m³): "
+                                      f"densities are in kg/m³, and {value:g} g/cm³ is "
+                                      f"{written.format(f'{value * 1000:g}')}")
     return RANGES["bulk_density"].check(value, file, field)
 
 
@@ -207,7 +215,8 @@ def implausible_length(number: float, unit: str, plausible: Range, readings=READ
     ``readings`` that fits (\"36 mm is not a launch rail or rod (300–10000 mm); did you mean "36 in"?\")."""
     alt = fitting_unit(number, plausible.low, plausible.high, unit, readings, prefer)
     span = f"{units.to(plausible.low, unit):.5g}–{units.to(plausible.high, unit):.5g} {unit}"
-    return f"{number:g} {unit} is not {plausible.what} ({span})" + (f'; did you mean "{number:g} {alt}"?' if alt else "")
+    hint = f'; did you mean "{number:g} {alt}"?' if alt else ""
+    return f"{number:g} {unit} is not {plausible.what} ({span}){hint}"
 
 
 def check(name: str, value: float, file: str = "", field: str = "") -> float:

@@ -21,7 +21,7 @@ from .model import BodySegment, Rocket, impulse_class_number, mesh_subject, name
 WIDE_BORE = 1.15       # a bore this much wider than the motor, with no mount tube, leaves it loose
 DIAMETER_STEP = 0.01   # relative step between neighbouring body parts that counts as a mismatch
 TAPER_SHARE, TAPER_STEP = 0.05, 0.02   # fins on a taper: over 5 % of the root chord, 2 % of the body radius
-FIN_SPAN = 6.0    # body diameters: no model rocket's fins reach further (built ones: under 3; an Estes Big Bertha's 1.2)
+FIN_SPAN = 6.0    # body diameters: no model rocket's fins reach further (built: under 3; an Estes Big Bertha's 1.2)
 NOSE_FINENESS = 12.0   # a nose longer than this many base diameters (built noses: 1–8; a blunt one 0.5)
 FIN_BLOCK = 0.3   # a fin thicker than this share of its root chord is a block: built fins are 2–12 % (1/8 in balsa
 #                   on a 2 in root, 1/2 in plywood on a high-power one's 6 in)

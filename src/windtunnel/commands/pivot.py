@@ -38,12 +38,12 @@ def coefficient_options(f):
     """--cdc, --eta, --fin-cn90, --roll: the high-α model's coefficients (aero/alpha.py)."""
     f = click.option("--roll", type=Finite(), metavar="DEG",
                      help="Fin roll angle for the high-α terms [default: the centre-of-lateral-area roll].")(f)
-    f = click.option("--fin-cn90", type=Finite(min=0), default=1.2, show_default=True,
+    f = click.option("--fin-cn90", type=Finite(*limits.RANGES["fin_cn90"].bounds), default=1.2, show_default=True,
                      help="Flat-plate normal-force coefficient of the fins at 90° (Hoerner).")(f)
-    f = click.option("--eta", type=Finite(min=0), metavar="ETA",
+    f = click.option("--eta", type=Finite(*limits.RANGES["crossflow_eta"].bounds), metavar="ETA",
                      help="Body crossflow factor η [default: by fineness, 0.68 at 10 to 0.75 at 20, "
                           "Jorgensen fig. 3].")(f)
-    f = click.option("--cdc", type=Finite(min=0), default=1.2, show_default=True,
+    f = click.option("--cdc", type=Finite(*limits.RANGES["crossflow_cd"].bounds), default=1.2, show_default=True,
                      help="Crossflow drag coefficient of the body (Jorgensen).")(f)
     return f
 
