@@ -1,5 +1,6 @@
 """Everyday slips get a clear error or warning, not a confident wrong answer (issue 11)."""
 import json
+import re
 
 import pytest
 
@@ -60,6 +61,22 @@ def test_a_rocket_outside_5_cm_to_20_m_with_units_is_refused(run_cli, write_desi
     assessed = assess(a)
     size = next(c for c in assessed.checks if c.name == "size")
     assert size.status == "fail" and assessed.ready == "no-go"
+
+
+def test_a_design_in_inches_declared_mm_names_its_units_not_a_part(run_cli, tmp_path):
+    """The Alpha written in inches under a units table of mm: a 10.6 mm rocket, refused as "the 70 mm motor
+    reaches ahead of the nose tip", which sent the user to the motor."""
+    text = (EXAMPLES / "alpha.toml").read_text()
+    scaled = re.sub(r"^(length|diameter|root_chord|tip_chord|span|sweep|thickness|position|mount_diameter|"
+                    r"inner_diameter) = ([\d.]+)", lambda m: f"{m[1]} = {float(m[2]) / 25.4:.4g}", text, flags=re.M)
+    path = tmp_path / "inches.toml"
+    path.write_text(scaled.replace('file = "Estes_C6.eng"', 'designation = "C6-5"'))
+    assert error_line(run_cli, "analyze", path) == (
+        f"windtunnel: error: {path}: units: the rocket is 10.63 mm long, outside the 0.05–20 m of model and "
+        'high-power rockets; did you mean units = { length = "in" } (0.27 m)?')
+    path.write_text(path.read_text().replace('units = { length = "mm", mass = "g" }',
+                                             'units = { length = "in", mass = "g" }'))
+    assert run_cli("analyze", path)[0] == 0
 
 
 @pytest.mark.parametrize("args, expected", [

@@ -96,6 +96,31 @@ def size_problem(rocket: Rocket) -> str | None:
             f"({r.high:g} m)")
 
 
+TYPICAL_LENGTH = 0.5   # m: the reading nearest it is named first (most model rockets are 0.3–1 m long)
+
+
+def size_error(rocket: Rocket, field: str, file: str) -> InputError | None:
+    """The refusal of a rocket whose length no model or high-power rocket has: a mesh read in the wrong unit
+    (--units m on a millimetre export: a 400 m rocket of 43,000 t), a design's units table off (an inch file
+    declared mm: a 11 mm rocket). Every number of it would be confidently wrong; the reading that fits is named
+    (``field``: --units, a design's units, or an .ork's length, which has no unit to give). None: a plausible size."""
+    problem = size_problem(rocket)
+    if problem is None:
+        return None
+    unit = rocket.length_unit
+    number = units.to(rocket.length, unit)
+    if subject(rocket) == "rocket":
+        r = RANGES["rocket_length"]
+        fits = fitting_unit(number, r.low, r.high, exclude=unit, prefer=TYPICAL_LENGTH)
+    else:   # a part alone may be shorter than any rocket: the reading its width fits an airframe in says more
+        d = RANGES["airframe_diameter"]
+        fits = fitting_unit(units.to(rocket.reference_diameter, unit), d.low, d.high, exclude=unit)
+    how = (None if not fits or field == "length" else f"--units {fits}" if field == "--units"
+           else f'units = {{ length = "{fits}" }}')
+    hint = f"; did you mean {how} ({number * units.LENGTH[fits]:.3g} m)?" if how else ""
+    return InputError(file, field, problem + hint)
+
+
 def subject(rocket: Rocket) -> str:
     """What the model is, as a sentence's subject: "rocket", or a mesh's part alone ("nose cone", "part")."""
     info = rocket.mesh.info if rocket.mesh is not None else {}

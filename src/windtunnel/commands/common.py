@@ -165,34 +165,14 @@ def load_input(design, units, axis, nose, material, density, wall, infill, mass_
     return path, rocket
 
 
-TYPICAL_LENGTH = 0.5   # m: the reading nearest it is named first (most model rockets are 0.3–1 m long)
-
-
 def plausible_size(path: Path, rocket, units: str | None) -> None:
-    """Refuse a rocket whose length no model or high-power rocket has (limits.py "rocket_length"): a mesh read in
-    the wrong unit (--units m on a millimetre export: a 400 m rocket of 43,000 t), a design's units table off.
-    Every number of it would be confidently wrong; the reading that fits is named."""
-    from .. import limits
-    from ..plausibility import size_problem, subject
-    from ..units import LENGTH, to
-    problem = size_problem(rocket)
-    if problem is None:
-        return
-    r = limits.RANGES["rocket_length"]
-    unit = rocket.length_unit
-    number = to(rocket.length, unit)
-    if subject(rocket) == "rocket":
-        fits = limits.fitting_unit(number, r.low, r.high, exclude=unit, prefer=TYPICAL_LENGTH)
-    else:   # a part alone may be shorter than any rocket: the reading its width fits an airframe in says more
-        d = limits.RANGES["airframe_diameter"]
-        fits = limits.fitting_unit(to(rocket.reference_diameter, unit), d.low, d.high, exclude=unit)
+    """Refuse a rocket whose length no model or high-power rocket has (``plausibility.size_error``)."""
+    from ..plausibility import size_error
     suffix = path.suffix.lower()
     field = "--units" if units is not None or rocket.mesh is not None else "units" if suffix == ".toml" else "length"
-    # An .ork has no unit to give (OpenRocket stores SI): the length itself is off, no other reading is named
-    how = (None if not fits or field == "length" else f"--units {fits}" if field == "--units"
-           else f'units = {{ length = "{fits}" }}')
-    hint = f"; did you mean {how} ({number * LENGTH[fits]:.3g} m)?" if how else ""
-    raise InputError(str(path), field, problem + hint)
+    error = size_error(rocket, field, str(path))
+    if error is not None:
+        raise error
 
 
 def ork_launch_notes(design, config, rail: float | None, site_altitude: float | None) -> list[str]:

@@ -360,7 +360,15 @@ def from_dict(data: dict, file: str = "<design>", base: Path = Path("."), stage:
     body = body_of(data, table, file)
     partial = Rocket(name="", body=tuple(body))
     name = top.text("name") if "name" in data else Path(file).stem
-    return Rocket(name=name, body=tuple(body), **parts(data, table, base, partial, file),
+    try:
+        placed = parts(data, table, base, partial, file)
+    except InputError:   # a part refused in a rocket of no model's size (an inch file declared mm: "the motor
+        from ..plausibility import size_error   # reaches ahead of the nose tip"): the units are what is off
+        error = size_error(replace(partial, length_unit=length_unit), "units", file) if "units" in data else None
+        if error is not None:
+            raise error from None
+        raise
+    return Rocket(name=name, body=tuple(body), **placed,
                   finish=top.text("finish", choices=FINISHES),
                   fin_section=top.text("fin_section", choices=FIN_SECTIONS),
                   source=file, length_unit=length_unit, mass_unit=mass_unit, incomplete=_incomplete(data, file))
