@@ -1,5 +1,6 @@
 """Everyday slips get a clear error or warning, not a confident wrong answer (issue 11)."""
 import json
+import math
 import re
 
 import pytest
@@ -77,6 +78,26 @@ def test_a_design_in_inches_declared_mm_names_its_units_not_a_part(run_cli, tmp_
     path.write_text(path.read_text().replace('units = { length = "mm", mass = "g" }',
                                              'units = { length = "in", mass = "g" }'))
     assert run_cli("analyze", path)[0] == 0
+
+
+def test_a_rocket_denser_than_steel_is_a_mass_in_another_unit(run_cli, write_design):
+    """A units table with a length and no mass reads the masses in kg: an 8 kg parachute in a 24 mm rocket was
+    "OVERSTABLE", no-go only for its rail exit. The rocket's mass over the volume of its outline (π∫r²dx, closed
+    form for the cylinder and the ogive's solid) beyond steel's 8,000 kg/m³ is a size check that fails."""
+    path = write_design(BASE.replace('units = { length = "mm", mass = "g" }', 'units = { length = "mm" }'))
+    checks = checks_of(run_cli, path)
+    size = checks["size"]
+    assert size["status"] == "fail" and checks["_data"]["ready"] == "no-go"
+    assert "its heaviest part, 'parachute', is 8 kg: is a mass in another unit?" in size["message"]
+    assert 'unless it says mass = "g"' in size["message"]
+    import windtunnel.plausibility as plausibility
+    rocket = windtunnel.load(path)
+    r, length = 0.012, 0.070   # the tangent ogive: ρ = (R² + L²)/2R, V = π[Lρ² − L³/3 − (ρ − R)ρ² asin(L/ρ)]
+    rho = (r * r + length * length) / (2 * r)
+    ogive = math.pi * (length * rho ** 2 - length ** 3 / 3 - (rho - r) * rho ** 2 * math.asin(length / rho))
+    cylinder = math.pi * r ** 2 * 0.200
+    assert plausibility._enclosed(rocket.body) == pytest.approx(ogive + cylinder, rel=1e-4)
+    assert "size" not in checks_of(run_cli, write_design(BASE))   # in grams: 45 g, 380 kg/m³ of its outline
 
 
 @pytest.mark.parametrize("args, expected", [

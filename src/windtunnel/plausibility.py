@@ -23,6 +23,7 @@ DIAMETER_STEP = 0.01   # relative step between neighbouring body parts that coun
 TAPER_SHARE, TAPER_STEP = 0.05, 0.02   # fins on a taper: over 5 % of the root chord, 2 % of the body radius
 FIN_SPAN = 6.0    # body diameters: no model rocket's fins reach further (built: under 3; an Estes Big Bertha's 1.2)
 NOSE_FINENESS = 12.0   # a nose longer than this many base diameters (built noses: 1–8; a blunt one 0.5)
+DENSEST = 8000.0   # kg/m³, steel: no rocket weighs more than its outline full of it (built ones: 100–1,000)
 FIN_BLOCK = 0.3   # a fin thicker than this share of its root chord is a block: built fins are 2–12 % (1/8 in balsa
 #                   on a 2 in root, 1/2 in plywood on a high-power one's 6 in)
 
@@ -56,7 +57,7 @@ def review(rocket: Rocket) -> tuple[Finding, ...]:
     if rocket.mesh is not None:   # (its findings read the mesh's own description)
         return (*_size(rocket), *motor_fit(rocket), *motor_curve(rocket), *_fins(rocket), *_body(rocket))
     ahead, after = _unfinned(_Unfinned(rocket.body, rocket.length, rocket.motor, rocket.length_unit, rocket.source))
-    return (*ahead, *_fins(rocket), *after)
+    return (*ahead, *_density(rocket), *_fins(rocket), *after)
 
 
 class _Unfinned(NamedTuple):
@@ -135,6 +136,39 @@ def _size(rocket: Rocket) -> list[Finding]:
     r = RANGES["rocket_length"]
     return [Finding("size", "fail", _text(rocket, rocket.length), f"{r.low:g}–{r.high:g} m",
                     f"{problem}: check the design's units")]
+
+
+def _density(rocket: Rocket) -> list[Finding]:
+    """A rocket heavier than its outline full of steel: a mass in another unit (8 for 8 g in a file of kilograms,
+    a units table without its mass). A mesh checks its own (its --mass over its volume)."""
+    from .mass import launch_and_burnout
+    volume = _enclosed(rocket.body)
+    if rocket.mass_only or not volume > 0:
+        return []
+    launch, _, parts = launch_and_burnout(rocket)
+    density, unit = launch.mass / volume, rocket.mass_unit
+    if not density > DENSEST:
+        return []
+    heaviest = max(parts, key=lambda p: p.mass, default=None)
+    said = f"the rocket weighs {units.to(launch.mass, unit, 'mass'):.4g} {unit}, more than its outline full of steel"
+    if heaviest is not None:
+        said += f"; its heaviest part, '{heaviest.name}', is {units.to(heaviest.mass, unit, 'mass'):.4g} {unit}"
+    said += ": is a mass in another unit?"
+    if rocket.source.lower().endswith(".toml"):
+        said += ' (a design\'s units table gives masses in kg unless it says mass = "g")'
+    return [Finding("size", "fail", f"{density:,.0f} kg/m³", f"≤ {DENSEST:,.0f} kg/m³", said, density, DENSEST,
+                    "kg/m³", "at_most")]
+
+
+@kept.by_value(64)
+def _enclosed(body: tuple[BodySegment, ...]) -> float:
+    """The volume, m³, inside the body's outline (the solid of revolution of its profile)."""
+    total = 0.0
+    for s in body:
+        x = s.stations()
+        area = np.pi * s.radius(x) ** 2
+        total += float(np.sum(0.5 * (area[1:] + area[:-1]) * np.diff(x)))   # the trapezoid rule
+    return total
 
 
 def holding_tube(body: tuple[BodySegment, ...], x0: float, x1: float) -> BodySegment | None:

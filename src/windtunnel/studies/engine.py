@@ -133,12 +133,14 @@ def _local(workers: int):
     from distributed import Client, LocalCluster
 
     # No dashboard; the scheduler's own HTTP routes on a free port, not 8787 (a Jupyter cluster's dashboard may
-    # hold it: distributed would warn "Port 8787 is already in use" into the study's output).
+    # hold it: distributed would warn "Port 8787 is already in use" into the study's output). Its logs only when
+    # critical: a worker whose heartbeat meets the scheduler closing on Ctrl-C logs an ERROR with a traceback, and
+    # what fails in a study reaches this process as the task's own exception.
     with dask.config.set(QUIET_WORKERS):
         with _interrupt_ignored():   # by the worker processes it starts
             cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, host="127.0.0.1",
                                    dashboard_address=None, scheduler_kwargs={"dashboard_address": "127.0.0.1:0"},
-                                   silence_logs=logging.ERROR)
+                                   silence_logs=logging.CRITICAL)
         with cluster, Client(cluster) as client:
             yield client
 
