@@ -184,6 +184,21 @@ def test_no_recovery_device_fails(run_cli, write_design):
     assert "deploys" not in said and "no recovery device: it lands at" in said   # the report's summary alike
 
 
+def test_a_parachute_ten_times_its_size_warns_of_the_drift(run_cli, write_design):
+    """3000 for 300 mm: it landed at 0.3 m/s, "pass", a drift of kilometres in a breeze. The descent goes as
+    1/D (memo eq. 26): ten times the canopy, a tenth of the 3.0 m/s; the drift is the fall's time in the safety
+    code's 20 mph."""
+    _, checks = run(run_cli, write_design, variant("diameter = 300", "diameter = 3000"))
+    slow = checks["descent_rate"]
+    assert slow["status"] == "warn" and slow["limit"] == 1.5 and slow["comparison"] == "at_least"
+    _, normal = run(run_cli, write_design, BASE)
+    assert slow["value"] == pytest.approx(normal["descent_rate"]["value"] / 10, rel=0.02)
+    apogee = float(slow["message"].split("from its ")[1].split(" m apogee")[0])
+    drift = float(slow["message"].split("drifts about ")[1].split(" km")[0])
+    assert drift == pytest.approx(apogee / slow["value"] * 20 * 0.44704 / 1000, abs=0.06)
+    assert f"a {3000 * slow['value'] / 4.5:.4g} mm parachute gives 4.5 m/s" in slow["message"]   # D ∝ 1/V
+
+
 def test_late_ejection_warns_on_delay_and_deployment_speed(run_cli, write_design):
     data, checks = run(run_cli, write_design, variant('designation = "C6-5"', 'designation = "C6-7"\ndelay = 12'))
     assert checks["ejection_delay"]["status"] == "warn"

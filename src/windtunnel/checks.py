@@ -44,6 +44,7 @@ from .safety_code import classify
 THRUST_TO_WEIGHT_WARN = 5.0     # NAR / Tripoli practice: at least 5:1 for a straight climb off the rail
 DESCENT_WARN = 6.0              # m/s: above it a model is likely damaged on landing
 DESCENT_GOAL = 4.5              # m/s: the usual target descent rate under a parachute
+DESCENT_FLOAT = 1.5             # m/s: below it a parachute is three times the goal's size (a slip of its size)
 EJECTION_SLACK = 1.0            # s: ejection this far from apogee is worth changing the delay
 # A canopy opening faster than about 100 ft/s (30 m/s, the top of the 50–100 ft/s drogue descent rates high-power
 # fliers use) on a high-power rocket is a no-go: the opening load goes as V² (Knacke, Parachute Recovery Systems
@@ -566,6 +567,14 @@ def _recovery(a, flight) -> list[Check]:
         elif rate > DESCENT_WARN:
             out.append(_descent("warn", rate, f"It lands at {rate:.1f} m/s: {_goal_parachute(a, rate)} gives "
                                               f"{DESCENT_GOAL:g} m/s."))
+        elif rate < DESCENT_FLOAT and rocket.recovery.kind == "parachute":   # a size slip (3000 for 300), or
+            from .limits import SAFETY_CODE_WIND                               # a duration contest's: the drift
+            drift = flight.apogee.altitude / rate * SAFETY_CODE_WIND          # is what the field must hold
+            out.append(Check("descent_rate", "warn", f"{rate:.1f} m/s", f"≥ {DESCENT_FLOAT:g} m/s", rate,
+                             DESCENT_FLOAT, "m/s", f"It lands at {rate:.1f} m/s under the parachute: from its "
+                             f"{flight.apogee.altitude:.0f} m apogee it drifts about {drift / 1000:.1f} km in a "
+                             f"20 mph wind; {_goal_parachute(a, rate)} gives {DESCENT_GOAL:g} m/s (check its size).",
+                             "at_least"))
         else:
             out.append(_descent("pass", rate, f"It lands at {rate:.1f} m/s under the {rocket.recovery.kind}."))
     if rocket.recovery is None and rocket.drogue is None:   # its charge opens nothing: no opening, no delay to judge
