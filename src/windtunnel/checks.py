@@ -38,6 +38,7 @@ from .flight.ejection import first_delay, main_never_opens, main_set_above
 from .flight.rail import RAIL_SPEED_GUIDELINE, air_of, launch_in, rail_exit_into
 from .flight.results import DEPLOYMENT_SPEED_WARNING
 from .flight.vehicle import rail_short
+from .limits import SAFETY_CODE_WIND
 from .plausibility import review
 from .safety_code import classify
 
@@ -568,8 +569,8 @@ def _recovery(a, flight) -> list[Check]:
             out.append(_descent("warn", rate, f"It lands at {rate:.1f} m/s: {_goal_parachute(a, rate)} gives "
                                               f"{DESCENT_GOAL:g} m/s."))
         elif rate < DESCENT_FLOAT and rocket.recovery.kind == "parachute":   # a size slip (3000 for 300), or
-            from .limits import SAFETY_CODE_WIND                               # a duration contest's: the drift
-            drift = flight.apogee.altitude / rate * SAFETY_CODE_WIND          # is what the field must hold
+            drift = flight.apogee.altitude / rate * SAFETY_CODE_WIND         # a duration contest's: the drift is
+            #                                                                  what the field must hold
             out.append(Check("descent_rate", "warn", f"{rate:.1f} m/s", f"≥ {DESCENT_FLOAT:g} m/s", rate,
                              DESCENT_FLOAT, "m/s", f"It lands at {rate:.1f} m/s under the parachute: from its "
                              f"{flight.apogee.altitude:.0f} m apogee it drifts about {drift / 1000:.1f} km in a "

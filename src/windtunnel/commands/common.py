@@ -3,7 +3,6 @@ from __future__ import annotations
 
 import json
 import math
-from importlib import resources
 from pathlib import Path
 
 import click
@@ -42,7 +41,8 @@ class MeshUnit(click.Choice):
 
 
 def default_design() -> Path:
-    return Path(str(resources.files("windtunnel") / "data" / "examples" / "alpha.toml"))
+    from ..inputs.files import bundled_examples
+    return bundled_examples() / "alpha.toml"
 
 
 def resolve_design(design: str | None) -> Path:

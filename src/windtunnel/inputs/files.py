@@ -126,10 +126,15 @@ def _near_name(name: str, names: list[str]) -> str | None:
     return close[0] if len(close) == 1 else None
 
 
+def bundled_examples() -> Path:
+    """The folder of the bundled example designs (``examples/`` of a checkout is a link to it)."""
+    from importlib import resources
+    return Path(str(resources.files("windtunnel") / "data" / "examples"))
+
+
 def _bundled_example(path: Path) -> Path | None:
     """The bundled example of ``path``'s name (``examples/alpha.toml`` outside a checkout), if there is one."""
-    from importlib import resources
-    bundled = Path(str(resources.files("windtunnel") / "data" / "examples" / path.name))
+    bundled = bundled_examples() / path.name
     return bundled if path.suffix.lower() == ".toml" and bundled.is_file() else None
 
 

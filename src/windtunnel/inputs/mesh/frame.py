@@ -123,15 +123,6 @@ def nose_at_plus(st, radius, plates, nose: str | None, warnings: list[str]) -> b
     return aft < fore
 
 
-def pointed_end(radius: np.ndarray, at_plus: bool) -> bool:
-    """Whether the body starts near the axis at that end (a nose), not at once at full radius (a flat face: a
-    fin can's or a tube's end), as ``recognise`` tells the front."""
-    r = radius[::-1] if at_plus else radius
-    inside = np.flatnonzero(r > 0)
-    near = r[inside[0]: inside[0] + max(4, len(r) // 20)]
-    return bool(r[inside[0]] <= 0.5 * near.max())
-
-
 OUTLINE_SECTORS = 64    # a section's outline for the circle fit: its farthest point in each of these sectors
 
 

@@ -190,10 +190,11 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     flip = mesh_frame.nose_at_plus(st, radius, plates, o.nose, warnings)
     # --nose given at the end the fins stand at, the other end pointed: said with the verdict it leads to ("a fin
     # can alone"; a fin can alone has no pointed end)
-    against = (f"--nose {o.nose} puts the nose at the fins' end: leave --nose out (the end away from the fins is "
-               f"taken), or give --nose {'-' if o.nose == '+' else '+'}") \
-        if o.nose is not None and plates and flip != mesh_frame.nose_at_plus(st, radius, plates, None, []) \
-        and mesh_frame.pointed_end(radius, not flip) else None
+    against = None
+    if o.nose is not None and plates and flip != mesh_frame.nose_at_plus(st, radius, plates, None, []) \
+            and mesh_recognise.pointed_end(radius, at_plus=not flip):
+        against = (f"--nose {o.nose} puts the nose at the fins' end: leave --nose out (the end away from the fins "
+                   f"is taken), or give --nose {'-' if o.nose == '+' else '+'}")
     frame = mesh_frame.on_centre_line(frame, st, env, radius, o.axis, warnings)
 
     # --- units: declared by the file, given, or from what the body, the fins (and --mass) measure ------------

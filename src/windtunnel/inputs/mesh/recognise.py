@@ -53,6 +53,15 @@ def station_grid(x_min: float, x_max: float, count: int = STATIONS) -> np.ndarra
     return x_min + (np.arange(count) + 0.5) * dx
 
 
+def pointed_end(radius: np.ndarray, at_plus: bool = False) -> bool:
+    """Whether the body profile ``radius`` (by station) starts near the axis at that end (a nose), not at once at
+    full radius (a flat face: a fin can's or a tube's end)."""
+    r = radius[::-1] if at_plus else radius
+    first = int(np.flatnonzero(r > 0)[0])
+    near = r[first: first + max(4, len(r) // 20)]
+    return bool(r[first] <= 0.5 * near.max())
+
+
 def body_radius(envelope: np.ndarray) -> np.ndarray:
     """The median outer radius over roll: the body's own, unaffected by parts covering < ½ of the circumference."""
     return np.median(envelope, axis=1)
@@ -96,9 +105,7 @@ def recognise(tris: np.ndarray, warnings: list[str], stations_count: int = STATI
         length = float(x[k_last] + 0.5 * dx)
         warnings.append("parts extend behind the aft end of the body (fins?): the body's end is placed to within "
                         f"{dx * 500:.2f} mm")
-    # A pointed nose starts near the axis; a flat front face (a fin can or tube alone) at once at full radius.
-    near = radius[k_first: k_first + max(4, stations_count // 20)]
-    front_face = bool(radius[k_first] > 0.5 * near.max())
+    front_face = not pointed_end(radius)   # a fin can or tube alone starts at once at full radius
     start = x_min if k_first == 0 else float(x[k_first] - 0.5 * dx)
     # The aft end lies half a strip behind the last station: continue the profile's last slope to it.
     slope = (radius[k_last] - radius[k_last - 1]) / dx if k_last > k_first else 0.0
