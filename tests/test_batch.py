@@ -49,6 +49,19 @@ def test_each_row_is_what_analyze_says_and_bad_files_get_their_error(run_cli, tm
     assert "margin_launch" in rows[4]["failed_checks"].split()
 
 
+def test_a_file_analyze_refuses_is_an_error_row_not_a_verdict(run_cli, tmp_path, write_design):
+    """A units table with no mass (an 8 kg parachute) and a mesh read in metres: analyze refuses both in one line;
+    the batch row was "no-go, overstable" with a margin. Now each row holds analyze's line, and no verdict."""
+    slip = write_design((EXAMPLES / "alpha.toml").read_text().replace(', mass = "g"', ""), "slip.toml")
+    out = tmp_path / "r.csv"
+    for files, options in (([slip, EXAMPLES / "alpha.toml"], ()), ([ROOT / "meshes" / "alpha.stl"], ("--units", "m"))):
+        code, _, err = run_cli("batch", *files, "--workers", "1", *options, "-o", out)
+        assert code == 0 and "1 with an error" in err, err
+        row = next(csv.DictReader(io.StringIO(out.read_text())))
+        said = run_cli("analyze", files[0], *options)
+        assert said[0] == 2 and row.get("verdict", "") == row.get("ready", "") == "" and row["error"] in said[2], said
+
+
 def test_a_folder_and_a_quoted_glob(run_cli, tmp_path):
     code, out, err = run_cli("batch", EXAMPLES, str(ROOT / "meshes" / "a*.stl"), "--workers", "1", "--json")
     assert code == 0, err

@@ -151,7 +151,9 @@ def test_thrust_to_weight(run_cli, write_design, extra, status):
 
 
 def test_a_motor_too_weak_to_leave_the_rail_fails(run_cli, write_design):
-    data, checks = run(run_cli, write_design, BASE + "[[mass]]\nname = \"lead\"\nmass = 2000\nposition = 100\n")
+    # a 1/2A3T's 7.6 N peak under 800 g of lead (2000 g, as it was, is denser than steel: refused as a unit slip)
+    weak = variant('designation = "C6-5"\nmount_diameter = 18', 'designation = "1/2A3-2T"\nmount_diameter = 13')
+    data, checks = run(run_cli, write_design, weak + "[[mass]]\nname = \"lead\"\nmass = 800\nposition = 100\n")
     assert data["rail_exit"] is None and data["ready"] == "no-go"
     assert checks["rail_exit_speed"]["status"] == "fail" and checks["thrust_to_weight"]["status"] == "fail"
 

@@ -83,13 +83,18 @@ def test_a_design_in_inches_declared_mm_names_its_units_not_a_part(run_cli, tmp_
 def test_a_rocket_denser_than_steel_is_a_mass_in_another_unit(run_cli, write_design):
     """A units table with a length and no mass reads the masses in kg: an 8 kg parachute in a 24 mm rocket was
     "OVERSTABLE", no-go only for its rail exit. The rocket's mass over the volume of its outline (π∫r²dx, closed
-    form for the cylinder and the ogive's solid) beyond steel's 8,000 kg/m³ is a size check that fails."""
+    form for the cylinder and the ogive's solid) beyond steel's 8,000 kg/m³ is refused in one line, as a rocket of
+    no plausible length is: every margin of it would be wrong; the library's analysis has it as a size check that
+    fails."""
     path = write_design(BASE.replace('units = { length = "mm", mass = "g" }', 'units = { length = "mm" }'))
-    checks = checks_of(run_cli, path)
-    size = checks["size"]
-    assert size["status"] == "fail" and checks["_data"]["ready"] == "no-go"
-    assert "its heaviest part, 'parachute', is 8 kg: is a mass in another unit?" in size["message"]
-    assert 'unless it says mass = "g"' in size["message"]
+    for command in ("analyze", "report", "fly"):
+        line = error_line(run_cli, command, path)
+        assert line.startswith(f"windtunnel: error: {path}: mass: the rocket weighs 8."), line
+        assert "its heaviest part, 'parachute', is 8 kg: is a mass in another unit?" in line
+        assert 'unless it says mass = "g"' in line
+    from windtunnel.checks import assess
+    size = next(c for c in assess(windtunnel.analyze(windtunnel.load(path))).checks if c.name == "size")
+    assert size.status == "fail" and "more than its outline full of steel" in size.message
     import windtunnel.plausibility as plausibility
     rocket = windtunnel.load(path)
     r, length = 0.012, 0.070   # the tangent ogive: ρ = (R² + L²)/2R, V = π[Lρ² − L³/3 − (ρ − R)ρ² asin(L/ρ)]

@@ -100,6 +100,17 @@ def size_problem(rocket: Rocket) -> str | None:
 TYPICAL_LENGTH = 0.5   # m: the reading nearest it is named first (most model rockets are 0.3–1 m long)
 
 
+def refuse_implausible(rocket: Rocket, file: str, units_given: bool = False) -> None:
+    """Refuse a rocket whose length no model or high-power rocket has (``size_error``), or that is heavier than
+    its outline full of steel (``density_error``): as every command and a batch's row read a file.
+    ``units_given``: the user gave --units."""
+    field = ("--units" if units_given or rocket.mesh is not None else "units" if file.lower().endswith(".toml")
+             else "length")
+    error = size_error(rocket, field, file) or density_error(rocket, file)
+    if error is not None:
+        raise error
+
+
 def size_error(rocket: Rocket, field: str, file: str) -> InputError | None:
     """The refusal of a rocket whose length no model or high-power rocket has: a mesh read in the wrong unit
     (--units m on a millimetre export: a 400 m rocket of 43,000 t), a design's units table off (an inch file
@@ -139,16 +150,27 @@ def _size(rocket: Rocket) -> list[Finding]:
 
 
 def _density(rocket: Rocket) -> list[Finding]:
-    """A rocket heavier than its outline full of steel: a mass in another unit (8 for 8 g in a file of kilograms,
-    a units table without its mass). A mesh checks its own (its --mass over its volume)."""
+    """A rocket heavier than its outline full of steel (``density_problem``): a size check that fails."""
+    problem = density_problem(rocket)
+    if problem is None:
+        return []
+    density, said = problem
+    return [Finding("size", "fail", f"{density:,.0f} kg/m³", f"≤ {DENSEST:,.0f} kg/m³", said, density, DENSEST,
+                    "kg/m³", "at_most")]
+
+
+def density_problem(rocket: Rocket) -> tuple[float, str] | None:
+    """(kg/m³, the sentence) of a rocket heavier than its outline full of steel: a mass in another unit (8 for 8 g
+    in a file of kilograms, a units table without its mass). None: a plausible mass. A mesh checks its own (its
+    --mass over its volume)."""
     from .mass import launch_and_burnout
     volume = _enclosed(rocket.body)
     if rocket.mass_only or not volume > 0:
-        return []
+        return None
     launch, _, parts = launch_and_burnout(rocket)
     density, unit = launch.mass / volume, rocket.mass_unit
     if not density > DENSEST:
-        return []
+        return None
     heaviest = max(parts, key=lambda p: p.mass, default=None)
     said = f"the rocket weighs {units.to(launch.mass, unit, 'mass'):.4g} {unit}, more than its outline full of steel"
     if heaviest is not None:
@@ -156,8 +178,14 @@ def _density(rocket: Rocket) -> list[Finding]:
     said += ": is a mass in another unit?"
     if rocket.source.lower().endswith(".toml"):
         said += ' (a design\'s units table gives masses in kg unless it says mass = "g")'
-    return [Finding("size", "fail", f"{density:,.0f} kg/m³", f"≤ {DENSEST:,.0f} kg/m³", said, density, DENSEST,
-                    "kg/m³", "at_most")]
+    return density, said
+
+
+def density_error(rocket: Rocket, file: str) -> InputError | None:
+    """The refusal of a rocket heavier than its outline full of steel: every margin of it would be confidently
+    wrong, as a rocket of no plausible length's (``size_error``). None: a plausible mass."""
+    problem = density_problem(rocket)
+    return None if problem is None else InputError(file, "mass", problem[1])
 
 
 @kept.by_value(64)

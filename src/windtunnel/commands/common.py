@@ -148,6 +148,7 @@ def load_input(design, units, axis, nose, material, density, wall, infill, mass_
     """The Rocket from DESIGN (or the bundled example), with only the input options actually given;
     ``motor_specs`` ("C6-5", "2=C6-0", a .eng file) replace the design's motors, per stage for an .ork."""
     from .. import load
+    from ..plausibility import refuse_implausible
 
     path = resolve_design(design)
     motors = stage_motors(motor_specs)
@@ -161,18 +162,8 @@ def load_input(design, units, axis, nose, material, density, wall, infill, mass_
             raise InputError(str(path), "--motor", "a design file or mesh has one stage: give --motor MOTOR")
         motor, delay = motors.get(1) or motors[0]
         rocket = with_motor(rocket, motor, delay)
-    plausible_size(path, rocket, units)
+    refuse_implausible(rocket, str(path), units is not None)
     return path, rocket
-
-
-def plausible_size(path: Path, rocket, units: str | None) -> None:
-    """Refuse a rocket whose length no model or high-power rocket has (``plausibility.size_error``)."""
-    from ..plausibility import size_error
-    suffix = path.suffix.lower()
-    field = "--units" if units is not None or rocket.mesh is not None else "units" if suffix == ".toml" else "length"
-    error = size_error(rocket, field, str(path))
-    if error is not None:
-        raise error
 
 
 def ork_launch_notes(design, config, rail: float | None, site_altitude: float | None) -> list[str]:

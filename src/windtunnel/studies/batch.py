@@ -116,12 +116,14 @@ def run_chunk(items: list[tuple[int, str, str | None]], options: BatchOptions) -
 def file_row(path: Path, report: Path | None, options: BatchOptions) -> dict:
     from .. import load
     from ..inputs import MESH_SUFFIXES, stage_count, staged
+    from ..plausibility import refuse_implausible
     from .assess import assess, with_own_launch, with_upper_stages
     from .rows import analysis_row, failure
 
     try:
         given = options.mesh if path.suffix.lower() in MESH_SUFFIXES else {}
         rocket = load(path, **given)
+        refuse_implausible(rocket, str(path), "units" in given)   # what analyze refuses is this row's error
         if path.suffix.lower() == ".toml":   # a design's own [launch] rail and site, as analyze
             from ..inputs.design import launch_conditions
             options = with_own_launch(options, launch_conditions(path))
