@@ -398,7 +398,9 @@ def test_what_each_probability_counts_is_said(run_cli, tmp_path):
     one at the angle of attack reached in wind, which below 1 cal only warns (as analyze --wind). The gap is the
     flights below it yet go, recomputed here from the CSV: each has margin_in_wind among its warned checks."""
     out, plot = tmp_path / "d.csv", tmp_path / "d.png"
-    code, text, err = run_cli("dispersion", ALPHA, "-n", "12", "--wind", "12 m/s±4", "--workers", "1", "-o", out,
+    # the freeform fins' margin falls below 1 cal from α ≈ 9.5°, in winds within the 20 mph the code allows
+    freeform = EXAMPLES / "freeform.toml"
+    code, text, err = run_cli("dispersion", freeform, "-n", "12", "--wind", "6 m/s±2", "--workers", "1", "-o", out,
                               "--plot", plot)
     assert code == 0, err
     rows = list(csv.DictReader(out.open()))
@@ -409,5 +411,5 @@ def test_what_each_probability_counts_is_said(run_cli, tmp_path):
     assert all("margin_in_wind" in r["warned_checks"].split() and float(r["wind_margin_cal"]) < 1.0 for r in go)
     assert "no-go counts the samples a check fails in" in text and "only warns, as analyze --wind" in text
     assert f"{100 * len(go) / len(rows):.1f} % of the flights are below 1 cal yet go" in text, text
-    code, text, err = run_cli("dispersion", ALPHA, "-n", "12", "--wind", "12 m/s±4", "--workers", "1", "--json")
+    code, text, err = run_cli("dispersion", freeform, "-n", "12", "--wind", "6 m/s±2", "--workers", "1", "--json")
     assert json.loads(text)["summary"]["p_below_required_margin_go"] == pytest.approx(len(go) / len(rows))

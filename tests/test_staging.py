@@ -131,7 +131,7 @@ def test_analyze_in_wind_checks_the_staged_flight_not_the_stack_coasting(run_cli
     the crosswind it meets leaving the rail, α ≈ atan(U(z)/V) with the wind's power-law profile at the rail
     exit's height (the rocket has not turned into the wind yet); the sustainer, already flying into the
     wind, meets less."""
-    from windtunnel.commands.analyze import flight_wind, staged_flight
+    from windtunnel.commands.analyze import staged_flight
     from windtunnel.flight.wind import Wind
 
     code, out, err = run_cli("analyze", TWO_STAGE, "--wind", "5 m/s", "--json")
@@ -139,7 +139,7 @@ def test_analyze_in_wind_checks_the_staged_flight_not_the_stack_coasting(run_cli
     doc = json.loads(out)
     check = next(c for c in doc["checks"] if c["name"] == "margin_in_wind")
     assert "separation" in check["message"] and "Sustainer" in check["message"]
-    staged = staged_flight(TWO_STAGE, ({}, ()), doc["rail_exit"]["rail_length"], flight_wind("5 m/s"))
+    staged = staged_flight(TWO_STAGE, ({}, ()), doc["rail_exit"]["rail_length"], Wind(speed=5.0))
     boost = staged.phases[0]
     exit_height = 1.0 * doc["rail_exit"]["rail_length"]   # a vertical rail: the rail exit's height above it
     crosswind = Wind(speed=5.0).mean_speed(exit_height)

@@ -416,7 +416,7 @@ def test_a_launch_field_is_varied_whether_or_not_the_file_writes_it(run_cli, wri
 
 
 def test_a_wind_varied_without_fly_is_refused(run_cli):
-    """analyze's checks are in still air: launch.wind without --fly gave rows all alike, read as "the wind does
+    """A sweep's checks fly in still air: launch.wind without --fly gave rows all alike, read as "the wind does
     not matter"."""
     code, out, err = run_cli("sweep", ALPHA, "--vary", "launch.wind=2 m/s,8 m/s", "--workers", "1")
     assert code == 2 and out == "" and len(err.strip().splitlines()) == 1

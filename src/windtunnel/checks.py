@@ -95,7 +95,7 @@ def _comparison(limit: str) -> str | None:
 
 
 def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, launch_cg: float | None = None,
-           wind_flight=None, staged=None, vehicle=None, unflown: str | None = None):
+           wind_flight=None, staged=None, vehicle=None, unflown: str | None = None, day=None):
     """``analysis`` with the rail exit, the envelope there, the checks and ``ready`` (a new ``Analysis``).
 
     ``wind_flight``: a rigid-body flight in a given wind (flight/rigid.py); the margin at the largest angle
@@ -105,7 +105,9 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     ``vehicle``: the rocket's ``flight.vehicle.Vehicle`` in the launch site's air (flight.rail.site_air),
     shared with ``add_max_mach`` (the rail phase is then flown once for both); every flight here flies in
     its air, the standard air at sea level without one. ``unflown``: why a staged design's flight is not flown
-    (a stage of unknown mass alone, ``staging.unflown``): its recovery is then not assessed, not the stack's."""
+    (a stage of unknown mass alone, ``staging.unflown``): its recovery is then not assessed, not the stack's.
+    ``day``: the launch as the user gave it (a ``flight.rail.Launch``: --wind or a design's [launch] wind, the
+    launcher's tilt): the wind and the tilt are then checked against the safety code (launch_rules.py)."""
     rocket = analysis.rocket
     # A copy to attach the rail exit to: the analysis given stays as it was.
     extras = {**analysis.extras, "summary_lines": list(analysis.extras.get("summary_lines", []))}
@@ -131,6 +133,8 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     checks = [Check(f.name, f.status, f.value, f.limit, f.number, f.bound, f.unit, _sentence(f.message),
                     f.comparison) for f in review(rocket)]
     checks += [*_stability(a, rail), *_motor(a, rail, rail_length), *_safety_code(a), *_recovery(a, flight)]
+    if day is not None:
+        checks += _day(a, day, wind_limit)
     if unflown:   # the stack alone with its booster's charge would be another flight than the staged one
         checks.append(Check("recovery", "info", "not assessed", "", None, None, "",
                             _sentence(f"Recovery not assessed: the staged flight is not flown: {unflown}")))
@@ -338,7 +342,7 @@ def _wind_flight_check(a, flight, rail) -> Check:
     """The margin at the largest angle of attack the rigid flight in the wind reaches after rail exit, with
     the CG at rail exit (the slowest, most wind-sensitive moment; aero/alpha.py's CP at that α)."""
     dyn = flight.dynamics
-    wind = f"{dyn.wind['speed']:g} m/s of wind" if dyn.wind else "still air"
+    wind = f"{dyn.wind['speed']:.3g} m/s of wind" if dyn.wind else "still air"
     if dyn.tumbled:
         return _tumbles(a, f"Unstable in flight in {wind}: {dyn.tumbled}")
     alpha, m = margin_at(a, dyn.alpha_max, rail.cg if rail is not None else a.launch.cg)
@@ -376,7 +380,7 @@ def _staged_wind_check(a, staged, rail) -> Check:
     three-stage stack is checked statically only (``with_configurations``)."""
     from .analysis import analyze
     dyn = staged.flight.dynamics
-    wind = f"{dyn.wind['speed']:g} m/s of wind"
+    wind = f"{dyn.wind['speed']:.3g} m/s of wind"
     if dyn.tumbled:
         return _tumbles(a, f"Unstable in flight in {wind}: {staged.flight_name}: {dyn.tumbled}")
     upper = analyze(staged.last, mach=a.mach)
@@ -660,6 +664,17 @@ def high_power(rocket, launch_mass: float | None) -> bool:
     """Whether the rocket is high power (NFPA 1127) by every motor it carries and its lift-off mass
     (safety_code.classify)."""
     return _class_of(rocket, launch_mass).rocket_class == "high_power"
+
+
+def _day(a, day, wind_limit: float) -> list[Check]:
+    """The day's wind and the launcher's tilt against the safety code's limits (launch_rules.py): a high-power
+    rocket's launcher is held to 20°, a model rocket's (or one of unknown class) to 30°."""
+    from .launch_rules import day_rules
+    high_power = a.extras.get("safety_code", {}).get("rocket_class") == "high_power"
+    rules = day_rules(day.wind.speed, math.degrees(day.angle), high_power, wind_limit)
+    return [Check(r.name, "pass" if r.ok else "fail", f"{r.value:.1f} m/s" if r.unit == "m/s" else f"{r.value:.0f}°",
+                  f"≤ {r.bound:.1f} m/s" if r.unit == "m/s" else f"≤ {r.bound:.0f}°", r.value, r.bound, r.unit,
+                  _sentence(r.sentence), "at_most") for r in rules]
 
 
 def _class_of(rocket, launch_mass: float | None):

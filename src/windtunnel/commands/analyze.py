@@ -113,13 +113,16 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_tex
     the site's air (--site-altitude, --temperature over the design's [launch]; else sea level)."""
     from .. import analyze
     from ..checks import assess
-    from .fly import design_rail, design_site
+    from .fly import wind_speed, design_rail, launch_from, site_given
 
     cg = balance_point(cg_text, "--cg", rocket)
     if cg is not None:    # measured: the flights and checks below see the rocket the analysis judges
         rocket = rocket.with_measured_cg()
     rail = design_rail(design, rail_text, rocket.length_unit)
-    air = design_site(design, site_text, temperature)
+    # The day, as fly takes it: --wind over the design's [launch] wind, its launcher's tilt, the site's air
+    day = launch_from(design, dict(rail_length=rail, wind=wind_speed(flight_wind_text),
+                                   **site_given(site_text, temperature)))
+    air = day.atmosphere
     wind = wind_limit(wind_text)
     options = {"alpha": alpha} if alpha is not None else {}
     result = analyze(rocket, mach=mach, cg=cg, thresholds=thresholds(min_margin, max_margin), **options)
@@ -134,19 +137,18 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_tex
                                  air.site_altitude if site_text is None else None)
         if notes:   # with the OpenRocket comparison's lines: the report's method page, not its crowded summary
             result.extras.setdefault("openrocket_lines", []).extend(notes)
-    day = flight_wind(flight_wind_text) if flight_wind_text else None
     staged, unflown = None, None
     if staged_inputs is not None and flies:
         from .fly_staged import NotWhole
         try:
-            staged = staged_flight(design, staged_inputs, rail, day, air)
+            staged = staged_flight(design, staged_inputs, rail, None if day.wind.calm else day.wind, air)
         except NotWhole as exc:   # a stage of unknown mass alone: its margin and its recovery are not assessed
             unflown = exc.message
     # One rocket in the wind; a staged design's flight in it is the staged one (its boost and upper stage).
-    in_wind = wind_flight(rocket, day, rail, cg, air) if day is not None and staged is None and flies else None
+    in_wind = wind_flight(rocket, day, cg) if not day.wind.calm and staged is None and flies else None
     try:
         return assess(result, rail_length=rail, wind_limit=wind, launch_cg=cg, wind_flight=in_wind, staged=staged,
-                      vehicle=vehicle, unflown=unflown)
+                      vehicle=vehicle, unflown=unflown, day=day)
     except ValueError as exc:     # the rail phase's fixed step diverged (flight.vehicle.DIVERGED)
         raise InputError(str(design or ""), "motor", str(exc)) from None
 
@@ -168,20 +170,14 @@ def staged_flight(design, staged_inputs, rail: float, wind=None, atmosphere=None
     return fly_staged_design(design, inputs, motor_specs, launch, drag_mod.build, None, None, "rigid")[2]
 
 
-def flight_wind(text: str):
-    """The wind of ``--wind``."""
-    from ..flight.wind import Wind
-    return Wind(speed=parse_speed(text, "--wind", "wind_speed"))
-
-
-def wind_flight(rocket, wind, rail: float, cg, atmosphere):
-    """The rigid-body flight in ``wind`` and ``atmosphere`` (flight/rigid.py), for the margin at the angle of
-    attack it reaches; None without a motor (nothing flies)."""
-    from ..flight.trajectory import Launch, fly
+def wind_flight(rocket, day, cg):
+    """The rigid-body flight on the ``day`` (flight.rail.Launch: its wind, launcher and air; flight/rigid.py), for
+    the margin at the angle of attack it reaches; None without a motor (nothing flies)."""
+    from ..flight.trajectory import fly
     if rocket.motor is None:
         return None
     try:
-        return fly(rocket, Launch(rail_length=rail, wind=wind, atmosphere=atmosphere), method="rigid", launch_cg=cg)
+        return fly(rocket, day, method="rigid", launch_cg=cg)
     except ValueError:
         return None     # it never leaves the rail: the rail-exit check says so
 

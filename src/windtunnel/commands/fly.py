@@ -36,7 +36,8 @@ def site_altitude(text: str) -> float:
     return parse_length(text, "--site-altitude", "m", RANGES["site_altitude"], readings=("m", "ft"))
 
 
-def _wind_speed(text: str | None) -> float | None:
+def wind_speed(text: str | None) -> float | None:
+    """--wind in m/s (None: not given)."""
     return None if text is None else parse_speed(text, "--wind", "wind_speed")
 
 
@@ -176,7 +177,7 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
 
     def launch_for(path: Path, length_unit: str):   # a bare --rail number is in the design's length unit
         given = dict(rail_length=rail_length(rail_text, length_unit) if rail_text is not None else None,
-                     rail_angle=angle, wind=_wind_speed(wind_text), wind_from=_bearing(wind_from_text),
+                     rail_angle=angle, wind=wind_speed(wind_text), wind_from=_bearing(wind_from_text),
                      wind_profile=wind_profile, wind_height=wind_height, turbulence=_turbulence(turbulence_text),
                      seed=seed, **site)
         return launch_from(path, given)
@@ -226,6 +227,7 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
         launch = launch_for(path, unit)
         stack, staged = staged_cmd.fly_staged_design(design, inputs, motor_spec, launch, build_up, eject, delay,
                                                      method, cds)[1:]
+        staged = dataclasses.replace(staged, flight=_with_launch_rules(stack, launch, staged.flight))
         check_outputs(input_files(path, stack), plot=plot_path)
         if plot_path:
             from ..present.staged_plot import plot_staged
@@ -258,7 +260,7 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
         flight = fly(rocket, launch, drag=drag, eject=eject, delay=delay, method=method, dt=dt)
     except ValueError as exc:
         raise InputError(str(path), "flight", str(exc)) from None
-    flight = _with_motor_fit(rocket, flight)
+    flight = _with_launch_rules(rocket, launch, _with_motor_fit(rocket, flight))
     hand = hand_method(rocket, launch, None if eject == "apogee" else flight.delay)
     if plot_path:
         from ..present.flight_plots import plot_flight
@@ -292,6 +294,19 @@ def _with_motor_fit(rocket, flight):
         return flight
     return dataclasses.replace(flight, warnings=(f"{misfit[0]} (analyze: no-go); this is the flight of a rocket "
                                                  "that cannot be built so",) + tuple(flight.warnings))
+
+
+def _with_launch_rules(rocket, launch, flight):
+    """The flight, its first warnings the day's wind or launcher tilt beyond the safety code (launch_rules.py,
+    as analyze's launch_wind and rail_angle checks fail them)."""
+    import math
+
+    from ..checks import high_power
+    from ..launch_rules import day_rules
+    from ..mass import at_time
+    rules = day_rules(launch.wind.speed, math.degrees(launch.angle), high_power(rocket, at_time(rocket).mass))
+    broken = tuple(f"{r.sentence} (analyze: no-go)" for r in rules if not r.ok)
+    return dataclasses.replace(flight, warnings=broken + tuple(flight.warnings)) if broken else flight
 
 
 def _cal(rocket, margin: float) -> str:

@@ -60,8 +60,8 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
     varies = [vary.parse(spec, data, design) for spec in specs]
     still = next((v.path for v in varies if (v.steps[0][0], v.steps[-1][0]) in vary.FLIGHT_ONLY), None)
     if still and not fly:
-        raise InputError(design, f"--vary {still}", "changes only the flight (analyze's checks are in still air), "
-                                                    "so every row would be the same: add --fly")
+        raise InputError(design, f"--vary {still}", "changes only the flight (a sweep's checks fly in still air), "
+                                                    "so every row's would be the same: add --fly")
     twice = sorted({v.path for v in varies if [w.path for w in varies].count(v.path) > 1})
     if twice:
         raise InputError(design, "--vary", f"{twice[0]} is varied twice")

@@ -21,13 +21,18 @@ class Conditions:
     rail_length: float = 1.0
     rail_given: bool = False   # --rail given: it overrides a design's own [launch] rail_length
     atmosphere: Atmosphere = Atmosphere()   # the standard day at sea level unless the design's [launch] says
+    # The design's [launch] wind and launcher tilt (a flight.rail.Launch; None: still air, a vertical rail), checked
+    # against the safety code as analyze checks them; a study flies in still air (analyze also flies in the wind)
+    day: object = None
 
 
 def with_own_launch(conditions: Conditions, launch: dict) -> Conditions:
     """The conditions on a design's own ``[launch]`` rail (``launch``: its table in SI) unless --rail gave one,
-    and in its site's air (site_altitude, temperature), as analyze and fly take them."""
-    from ..flight.rail import site_air
+    in its site's air (site_altitude, temperature), as analyze and fly take them, and on its day (wind, tilt)."""
+    from ..flight.rail import Launch, site_air
     c = replace(conditions, atmosphere=site_air(launch))
+    if launch.get("wind") or launch.get("rail_angle"):
+        c = replace(c, day=Launch.from_conditions(launch))
     if c.rail_given or "rail_length" not in launch:
         return c
     return replace(c, rail_length=launch["rail_length"])
@@ -46,7 +51,7 @@ def assess(rocket, conditions: Conditions = Conditions(), vehicle=None, stack=No
         result = add_max_mach(result, c.rail_length, vehicle=vehicle)
     staged, unflown = staged_flight(stack, c, flown) if stack is not None and vehicle is not None else (None, None)
     # the rail exit, envelope, checks and ready
-    return go_no_go(result, rail_length=c.rail_length, vehicle=vehicle, staged=staged, unflown=unflown)
+    return go_no_go(result, rail_length=c.rail_length, vehicle=vehicle, staged=staged, unflown=unflown, day=c.day)
 
 
 def staged_flight(stack, conditions: Conditions, flown=None):

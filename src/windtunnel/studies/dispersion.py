@@ -163,13 +163,13 @@ def sample_row(lumped: Lumped, drag, launch, u: Uncertainties, i: int, options: 
     row = {"sample": i, **given}
     try:
         rocket = lumped.sample(given["mass_factor"], given["cg_shift"], given["impulse_factor"])
+        day = sample_launch(launch, given)
         try:
-            flight = fly(rocket, sample_launch(launch, given), drag=ScaledDrag(drag, given["cd_factor"]),
-                         method="rigid")
+            flight = fly(rocket, day, drag=ScaledDrag(drag, given["cd_factor"]), method="rigid")
         except ValueError as exc:   # it never leaves the rail: no flight, but analyze's checks say it is no-go
             row.update(grounded(rocket, options), error=str(exc))
             return row
-        result = _assess(rocket, flight, options)
+        result = _assess(rocket, flight, options, day)
     except Exception as exc:   # noqa: BLE001 — the dispersion goes on; rows.failure marks our own bugs as such
         row["error"] = failure(exc)
         return row
@@ -201,8 +201,9 @@ def grounded(rocket, options: DispersionOptions) -> dict:
                                   "launch_margin_cal", "burnout_margin_cal", "launch_mass", "launch_cg")}
 
 
-def _assess(rocket, flight, c: DispersionOptions):
-    """As ``studies.assess`` (analyze's checks) with the margin at the angle of attack the flight reaches."""
+def _assess(rocket, flight, c: DispersionOptions, day):
+    """As ``studies.assess`` (analyze's checks) with the margin at the angle of attack the flight reaches, and the
+    sample's wind and rail tilt against the safety code (``day``: its launch)."""
     from ..analysis import analyze
     from ..checks import assess
     from ..flight.max_mach import add_max_mach
@@ -212,7 +213,8 @@ def _assess(rocket, flight, c: DispersionOptions):
     result = analyze(rocket, mach=c.mach, thresholds=Thresholds(0.0, c.min_margin, c.max_margin))
     result = add_max_mach(result, c.rail_length, flight=flight)   # its max Mach and max q, in its wind
     # the rail exit in the site's air, as the flight flew (its drag the build-up's, as analyze's)
-    return assess(result, rail_length=c.rail_length, wind_flight=flight, vehicle=vehicle_of(rocket, c.atmosphere))
+    return assess(result, rail_length=c.rail_length, wind_flight=flight, vehicle=vehicle_of(rocket, c.atmosphere),
+                  day=day)
 
 
 def results(result, flight, wind_margin: float, alpha_max: float) -> dict:

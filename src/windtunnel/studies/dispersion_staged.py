@@ -47,11 +47,12 @@ def _sample_row(lumped, drags, n_phases: int, events, launch, u: Uncertainties, 
         dropped = [piece.sample(mass, 0.0, impulse[n - k]) for k, piece in enumerate(lumped[n:])]
         drag_of = {id(r): ScaledDrag(d, given["cd_factor"]) for r, d in zip(phases + dropped, drags)}   # by identity
         try:
-            staged = fly_staged(phases, dropped, events, sample_launch(launch, given), lambda r: drag_of[id(r)])
+            day = sample_launch(launch, given)
+            staged = fly_staged(phases, dropped, events, day, lambda r: drag_of[id(r)])
         except ValueError as exc:   # it never leaves the rail: no flight, but analyze's checks say it is no-go
             row.update(grounded(phases[0], options), error=str(exc))
             return row
-        result = _assess(phases, staged, options)
+        result = _assess(phases, staged, options, day)
     except Exception as exc:   # noqa: BLE001 — the dispersion goes on; rows.failure marks our own bugs as such
         row["error"] = failure(exc)
         return row
@@ -77,10 +78,11 @@ def spent_columns(n_stages: int) -> list[str]:
     return [f"spent_stage_{k}_landing_{c}" for k in range(2, n_stages + 1) for c in ("east", "north", "distance")]
 
 
-def _assess(phases, staged, c: DispersionOptions):
+def _assess(phases, staged, c: DispersionOptions, day):
     """As ``analyze --wind`` of a staged design: the stack's analysis with its max-Mach flight on its booster (in
     the site's still air, as analyze's), the checks with the staged flight in the wind (its recovery, its spent
-    stages, its margin in the wind), and each upper configuration's margin (``phases[n − k]``: stages 1…k)."""
+    stages, its margin in the wind, the sample's wind and rail tilt: ``day``), and each upper configuration's margin
+    (``phases[n − k]``: stages 1…k)."""
     from ..analysis import analyze
     from ..checks import assess
     from ..flight.max_mach import add_max_mach
@@ -92,5 +94,5 @@ def _assess(phases, staged, c: DispersionOptions):
     result = analyze(phases[0], mach=c.mach, thresholds=Thresholds(0.0, c.min_margin, c.max_margin))
     vehicle = vehicle_of(phases[0], c.atmosphere)
     result = add_max_mach(result, c.rail_length, vehicle=vehicle)
-    result = assess(result, rail_length=c.rail_length, staged=staged, vehicle=vehicle)
+    result = assess(result, rail_length=c.rail_length, staged=staged, vehicle=vehicle, day=day)
     return with_upper_stages(result, n, lambda k: phases[n - k], c)

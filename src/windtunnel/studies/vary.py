@@ -21,8 +21,8 @@ TABLE_KEYS = {"": design.TOP_KEYS, "component": design.COMPONENT_KEYS, "fins": d
               "launch": design.LAUNCH_KEYS}
 # Tables whose every key is optional: a --vary into one the file leaves out writes it, as adding it by hand would.
 OPTIONAL_TABLES = {"launch"}
-# [launch] fields only a flight reads (analyze's checks take the rail length and the site's air, in still air):
-# varied without --fly, every row would be the same.
+# [launch] fields only a flight reads (a sweep's checks take the rail length and the site's air, in still air):
+# varied without --fly, every row's flight would be the same.
 FLIGHT_ONLY = {("launch", key) for key in ("wind", "wind_from", "wind_profile", "wind_height", "turbulence", "seed",
                                            "rail_angle", "rail_bearing")}
 # A motor is named by either a file or a designation: varying one replaces the other.

@@ -1,0 +1,51 @@
+"""The day's launch against the safety codes: the wind it is flown in and the launcher's tilt from the vertical.
+
+- NAR Model Rocket Safety Code, "Launcher": "I will launch my rocket from a launch rod, tower, or rail that is
+  pointed to within 30 degrees of the vertical … I will not launch my rocket if wind speeds exceed 20 miles per
+  hour." NFPA 1122 says the same.
+- NAR High Power Rocket Safety Code, "Launcher": "pointing to within 20 degrees of the vertical", and the same 20 mph
+  (NFPA 1127; Tripoli's code likewise).
+A rule is stated only for what was given: a wind (``--wind``, a design's ``[launch] wind``, a dispersion's sample)
+and a tilt (``fly --angle``, ``[launch] rail_angle``); still air and a vertical rail break none.
+"""
+from __future__ import annotations
+
+from typing import NamedTuple
+
+from .limits import SAFETY_CODE_WIND
+
+MODEL_TILT = 30.0        # degrees from the vertical, a model rocket's launcher at most (NAR safety code)
+HIGH_POWER_TILT = 20.0   # degrees, a high-power rocket's (NAR high power safety code, NFPA 1127)
+MPH = 0.44704            # m/s
+
+
+class Rule(NamedTuple):
+    name: str        # launch_wind | rail_angle
+    ok: bool
+    value: float     # in ``unit``
+    bound: float
+    unit: str        # "m/s" | "deg"
+    sentence: str
+
+
+def day_rules(wind_speed: float, tilt_deg: float, high_power: bool = False,
+              wind_limit: float = SAFETY_CODE_WIND) -> list[Rule]:
+    """The rules the day's ``wind_speed`` (m/s) and launcher ``tilt_deg`` answer to; ``wind_limit``: the day's own
+    (--wind-limit), which tightens the code's 20 mph but never loosens it."""
+    out = []
+    if wind_speed > 0:
+        limit = min(wind_limit, SAFETY_CODE_WIND)
+        whose = ("the 20 mph (8.9 m/s) the safety code allows (NAR, NFPA 1122 and 1127)" if limit == SAFETY_CODE_WIND
+                 else f"the day's wind limit of {limit:.1f} m/s (--wind-limit)")
+        ok = wind_speed <= limit
+        out.append(Rule("launch_wind", ok, wind_speed, limit, "m/s",
+                        f"The {wind_speed:.1f} m/s ({wind_speed / MPH:.0f} mph) wind is {'within' if ok else 'above'} "
+                        f"{whose}" + ("" if ok else ": do not launch")))
+    if tilt_deg > 0:
+        limit = HIGH_POWER_TILT if high_power else MODEL_TILT
+        kind = "a high-power rocket's" if high_power else "a model rocket's"
+        ok = tilt_deg <= limit
+        out.append(Rule("rail_angle", ok, tilt_deg, limit, "deg",
+                        f"The launcher leans {tilt_deg:.0f}° from the vertical, {'within' if ok else 'beyond'} the "
+                        f"{limit:.0f}° the safety code allows {kind} launcher" + ("" if ok else ": do not launch")))
+    return out

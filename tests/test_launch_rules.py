@@ -1,0 +1,87 @@
+"""The day's wind and the launcher's tilt against the safety code (launch_rules.py): analyze, fly, batch, sweep and
+dispersion said GO in a 30 mph wind from a rail leaning 45°, which the NAR codes and NFPA 1122 forbid."""
+import csv
+import io
+import json
+
+import pytest
+
+from windtunnel.launch_rules import day_rules
+
+from conftest import EXAMPLES
+
+ALPHA = EXAMPLES / "alpha.toml"
+WINDY = ALPHA.read_text() + '\n[launch]\nrail_angle = 45\nwind = "30 mph"\n'
+
+
+def checks_of(run_cli, *args) -> tuple[dict, dict]:
+    code, out, err = run_cli("analyze", *args, "--json")
+    assert code == 0, err
+    data = json.loads(out)
+    return data, {c["name"]: c for c in data["checks"]}
+
+
+def test_a_wind_above_20_mph_is_no_go_and_one_within_it_passes(run_cli):
+    data, checks = checks_of(run_cli, ALPHA, "--wind", "30 mph")
+    c = checks["launch_wind"]
+    assert c["status"] == "fail" and data["ready"] == "no-go"
+    assert c["value"] == pytest.approx(30 * 0.44704) and c["limit"] == pytest.approx(20 * 0.44704)
+    assert "(30 mph) wind is above the 20 mph (8.9 m/s) the safety code allows" in c["message"]
+    data, checks = checks_of(run_cli, ALPHA, "--wind", "4 m/s")
+    assert checks["launch_wind"]["status"] == "pass" and data["ready"] == "go"
+    assert "in 4 m/s of wind" in checks["margin_in_wind"]["message"]
+    _, checks = checks_of(run_cli, ALPHA)   # still air: no wind to judge
+    assert "launch_wind" not in checks and "rail_angle" not in checks
+
+
+def test_the_days_own_limit_tightens_the_code_but_never_loosens_it(run_cli):
+    _, checks = checks_of(run_cli, ALPHA, "--wind", "6 m/s", "--wind-limit", "5 m/s")
+    assert checks["launch_wind"]["status"] == "fail" and "the day's wind limit of 5.0 m/s" in \
+        checks["launch_wind"]["message"]
+    _, checks = checks_of(run_cli, ALPHA, "--wind", "10 m/s", "--wind-limit", "12 m/s")
+    assert checks["launch_wind"]["status"] == "fail" and checks["launch_wind"]["limit"] == pytest.approx(8.9408)
+
+
+def test_a_designs_own_launch_wind_and_tilt_are_judged_and_flown(run_cli, write_design):
+    path = write_design(WINDY)
+    data, checks = checks_of(run_cli, path)
+    assert checks["launch_wind"]["status"] == "fail" and checks["rail_angle"]["status"] == "fail"
+    assert "leans 45° from the vertical, beyond the 30° the safety code allows a model rocket's launcher" in \
+        checks["rail_angle"]["message"]
+    assert "margin_in_wind" in checks and data["ready"] == "no-go"   # flown in its wind, as fly flies it
+    code, out, err = run_cli("fly", path)
+    assert code == 0, err
+    warnings = [line for line in out.splitlines() if line.startswith("  warning:")]
+    assert "above the 20 mph" in warnings[0] and "leans 45°" in warnings[1] and "(analyze: no-go)" in warnings[1]
+    out_csv = path.parent / "b.csv"
+    code, _, err = run_cli("batch", path, "--workers", "1", "-o", out_csv)
+    row = next(csv.DictReader(io.StringIO(out_csv.read_text())))
+    assert code == 0 and row["ready"] == "no-go", err
+    assert {"launch_wind", "rail_angle"} <= set(row["failed_checks"].split())
+
+
+def test_fly_at_an_angle_past_the_code_warns(run_cli):
+    code, out, err = run_cli("fly", ALPHA, "--angle", "35")
+    assert code == 0, err
+    assert "warning: The launcher leans 35° from the vertical, beyond the 30°" in out
+    code, out, _ = run_cli("fly", ALPHA, "--angle", "25")
+    assert "leans" not in out
+
+
+def test_a_high_power_launcher_is_held_to_20_degrees():
+    (rule,) = day_rules(0.0, 25.0, high_power=True)
+    assert not rule.ok and rule.bound == 20 and "a high-power rocket's launcher" in rule.sentence
+    (rule,) = day_rules(0.0, 25.0)
+    assert rule.ok and rule.bound == 30
+    assert day_rules(0.0, 0.0) == []
+
+
+def test_a_dispersion_sample_in_a_wind_past_the_code_is_no_go():
+    from windtunnel import load
+    from windtunnel.flight.trajectory import Launch
+    from windtunnel.studies.dispersion import DispersionOptions, Uncertainties, run_chunk
+    from windtunnel.studies.uncertain import Normal
+    rows = run_chunk(load(ALPHA), Launch(), Uncertainties(wind=Normal(9.5, 0.0)), [0], DispersionOptions())
+    assert "launch_wind" in rows[0]["failed_checks"].split() and rows[0]["ready"] == "no-go"
+    rows = run_chunk(load(ALPHA), Launch(), Uncertainties(wind=Normal(4.0, 0.0)), [0], DispersionOptions())
+    assert "launch_wind" not in rows[0]["failed_checks"].split()
