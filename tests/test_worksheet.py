@@ -129,6 +129,15 @@ def test_a_motor_the_model_cannot_fly_is_named_as_a_sentence(tmp_path):
         assert sheet.hand_method_missing.startswith(missing[0].upper() + missing[1:] + ", so there is no hand")
 
 
+def test_a_staged_rocket_has_no_one_motor_hand_trajectory(tmp_path):
+    """The two-stage design's answer key worked the booster's C6-0 alone with the whole stack's mass and its
+    parachute opening at burnout (ejection at 103 m, climbing at 111 m/s): the memo's method is for one motor."""
+    sheet = worksheet.write(windtunnel.load(EXAMPLES / "two_stage.toml"), tmp_path / "staged.pdf")
+    assert sheet.hand_method == () and sheet.hand_method_missing.startswith("The rocket flies staged")
+    text = " ".join(p.extract_text() for p in PdfReader(tmp_path / "staged.pdf").pages).replace("\n", " ")
+    assert "flies staged" in text and "windtunnel fly flies it staged" in text
+
+
 @pytest.mark.parametrize("args,field", [(["-o", "x.png"], "-o"), (["--paper", "a3"], "--paper")])
 def test_worksheet_bad_input(run_cli, tmp_path, args, field):
     code, out, err = run_cli("worksheet", EXAMPLES / "alpha.toml", *args)

@@ -343,9 +343,9 @@ def _air(launch, method: str) -> str:
 
 
 def _no_design_cg(path) -> None:
-    raise InputError(str(path), "--cg", "places a mesh's own mass so the rocket balances there; a design's CG "
-                                        "comes from its parts (analyze --cg compares a measured balance point "
-                                        "with it; a nose weight in [[mass]] moves it)")
+    raise InputError(str(path), "--cg", "places a mesh's own mass so the rocket balances there; fly flies a "
+                                        "design's CG where its parts put it (analyze and report --cg judge its "
+                                        "margins at a measured balance point; a nose weight in [[mass]] moves it)")
 
 
 def _balanced(path, rocket, cg_text: str):

@@ -164,6 +164,9 @@ def _hand_method(rocket) -> tuple[list[Answer], list[Answer], str]:
             words = rocket.no_motor_words
             return [], [], f"{words[:1].upper()}{words[1:]}, so there is no hand trajectory to work out."
         return [], [], "The design has no motor, so there is no hand trajectory to work out."
+    if rocket.upper_motors:   # the booster's burnout lights the next stage: not the memo's one-motor flight
+        return [], [], ("The rocket flies staged, its booster lighting the next stage: the memo's hand method is for "
+                        "one motor, so there is no hand trajectory to work out (windtunnel fly flies it staged).")
     from ..flight import drag as drag_mod
     from ..flight.memo import hand_method
     from ..flight.trajectory import Launch, fly
