@@ -71,6 +71,16 @@ def test_forum_figure_says_the_verdict_and_the_margins(example, word):
     assert title_collisions(fig) == []
 
 
+def test_forum_figure_says_the_warning_the_report_banner_says():
+    """A go with a warning (Alpha at a 190 mm CG: fly only below 6 m/s) read "STABLE · GO" and the margin alone
+    on the forum picture, where the report's banner gave the warning too."""
+    from windtunnel.present.report_png import forum_figure
+    a = analyze_command.run(windtunnel.load(EXAMPLES / "alpha.toml"), design=EXAMPLES / "alpha.toml", cg_text="190 mm")
+    assert a.ready == "go" and any(c.status == "warn" for c in a.checks)
+    text = " ".join(_texts(forum_figure(a)).split())
+    assert "1 warning, the first: Fly only in winds below" in text
+
+
 def test_forum_figure_of_an_incomplete_rocket_gives_no_margin():
     from dataclasses import replace
 

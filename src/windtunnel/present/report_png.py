@@ -9,7 +9,7 @@ from .. import stability
 from ..analysis import Analysis
 from . import drawing
 from .report_layout import READY_COLORS, STYLE, VERDICT_COLORS, VERDICT_TEXT, Pages
-from .report_summary import stations
+from .report_summary import banner_words, stations
 from .report_text import caliber_text, report_time, version
 
 SIZE = (8.0, 4.0)   # inches: at DPI, 1200 × 600 px
@@ -25,14 +25,11 @@ def forum_figure(a: Analysis, when=None):
     from matplotlib.figure import Figure
     from matplotlib.patches import Rectangle
 
-    from ..checks import headline
-
     r = a.rocket
     with mpl.rc_context(STYLE):
         fig = Figure(figsize=SIZE, facecolor="white")
         # The banner: the verdict and go / no-go, and why (as page 1 of the report says it).
-        word = a.verdict.upper() if a.ready in ("", a.verdict) else f"{a.verdict.upper()} · {a.ready.upper()}"
-        reason = headline(a) if a.ready in ("no-go", "incomplete") else a.reason
+        word, reason = banner_words(a)
         colour = READY_COLORS.get(a.ready) or VERDICT_COLORS.get(a.verdict, "#616161")
         ink = VERDICT_TEXT.get(a.verdict, "white") if not a.ready else "white"
         fig.add_artist(Rectangle((0.0, 0.8), 1.0, 0.2, transform=fig.transFigure, color=colour, zorder=0))

@@ -146,16 +146,22 @@ MAX_REMARKS = 4          # rows for remarks, as many as page 1 has room for
 SIGN_OFF_GAP = 4.0       # mm kept above it on page 1
 
 
-def _banner(pages: Pages, a: Analysis) -> None:
-    """One banner: the stability verdict and go / no-go together, with the reason for each."""
+def banner_words(a: Analysis) -> tuple[str, str]:
+    """The banner's bold word (the verdict, and go / no-go where it is another word) and its reason, as the report's
+    page 1 and the forum picture show them: no-go or incomplete, why not (the first failure, or what is missing);
+    go, the verdict's own reason and, as analyze's "ready" line gives them, how many checks warn and the first."""
     from ..checks import headline
 
     word = a.verdict.upper() if a.ready in ("", a.verdict) else f"{a.verdict.upper()} · {a.ready.upper()}"
-    # No-go or incomplete: why not (the first failure, or what is missing); go: the verdict's own reason and,
-    # as analyze's "ready" line gives them, how many checks warn and the first (a crosswind limit, say).
     reason = headline(a) if a.ready in ("no-go", "incomplete") else a.reason
     if a.ready == "go" and any(c.status == "warn" for c in a.checks):
         reason += " " + headline(a)
+    return word, reason
+
+
+def _banner(pages: Pages, a: Analysis) -> None:
+    """One banner: the stability verdict and go / no-go together, with the reason for each."""
+    word, reason = banner_words(a)
     size = 16 if len(word) > 12 else 19
     indent = 10.0 + len(word) * size * PT * 0.66     # the bold word's width (DejaVu Sans Bold capitals)
     lines = Pages.wrap(reason, pages.text_width - indent - 4, 9)
