@@ -77,7 +77,10 @@ def test_motors_command_json_and_no_match(run_cli):
     code, _, err = run_cli("motors", "no-such-motor")
     assert code == 2 and "no motor 'no-such-motor' in the bundled library" in err
     code, _, err = run_cli("motors", "D12", "--diameter", "13")
-    assert code == 2 and "no bundled motor matches 'D12' of 13 mm" in err
+    assert code == 2 and "no bundled motor matching 'D12' is 13 mm across: the one matching 'D12' is 24 mm" in err
+    # a maker's motors in inches typed bare: "matches no motor 'estes'" blamed the maker
+    code, _, err = run_cli("motors", "estes", "--diameter", "0.71")
+    assert code == 2 and "are 13, 18, 24, 29 mm; did you mean --diameter \"0.71 in\" (18 mm)?" in err
 
 
 def test_catalogue_cache_is_json_round_trip_and_survives_corruption(tmp_path, monkeypatch):

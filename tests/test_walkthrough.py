@@ -133,7 +133,7 @@ def test_a_value_toml_refuses_for_want_of_quotes_says_so(run_cli, write_design, 
     _one_line_refusal(run_cli("analyze", path), "TOML syntax error", hint)
 
 
-@pytest.mark.parametrize("diameter, says", [("99", "no bundled motor matches the diameter 99 mm"),
+@pytest.mark.parametrize("diameter, says", [("99", "no bundled motor is 99 mm across: the bundled motors are 6, 11"),
                                             ("0", "--diameter: must be > 0")])
 def test_motors_of_a_diameter_none_has_is_one_line(run_cli, diameter, says):
     """`motors --diameter 99` (no query, nothing of that size) was a KeyError traceback."""

@@ -41,6 +41,8 @@ def command(words, diameter_text, as_json):
             raise InputError(query, "--diameter", f"no motor in the file is {diameter * 1000:g} mm across")
     else:
         found = motors.search(query, diameter)
+    if not found and diameter is not None:
+        _none_of_that_diameter(query, diameter, diameter_text, motors.search(query, None))
     if not found:
         try:
             known = motors.find(query)[0] if query else None
@@ -73,3 +75,21 @@ def command(words, diameter_text, as_json):
     if not from_file:
         lines.append(f"file: in the bundled {ARCHIVE}, or beside it (the single .eng files, the database)")
     click.echo("\n".join(lines))
+
+
+def _none_of_that_diameter(query: str, diameter: float, text: str, others: list) -> None:
+    """The query's motors are there, none of ``diameter`` (m): say their diameters, and the reading in inches
+    where a bare number fits one (--diameter 0.71 for a 0.71 in, 18 mm motor)."""
+    from ..errors import InputError
+    if not others:
+        return
+    sizes = sorted({round(m.diameter * 1000) for m in others})
+    hint = ""
+    inches = diameter * 1000 * 25.4   # the bare number read in inches, in mm
+    if text.strip().replace(".", "", 1).isdigit() and any(abs(d - inches) <= 0.6 for d in sizes):
+        hint = f'; did you mean --diameter "{text.strip()} in" ({inches:.0f} mm)?'
+    listed = ", ".join(map(str, sizes[:12])) + (", …" if len(sizes) > 12 else "")
+    whose = ("the bundled motors are" if not query else f"the {len(others)} matching {query!r} are"
+             if len(others) > 1 else f"the one matching {query!r} is")
+    raise InputError("", "--diameter", f"no bundled motor{f' matching {query!r}' if query else ''} is "
+                                       f"{diameter * 1000:g} mm across: {whose} {listed} mm{hint}")
