@@ -107,3 +107,19 @@ def test_bundled_mesh_analyses_from_the_cli(example, run_cli):
     code, out, err = run_cli("analyze", ROOT / "meshes" / f"{example.stem}.stl")
     assert code == 0, err
     assert "assumed mm" in out and "verdict" in out
+
+
+def test_a_cluster_is_not_written_as_one_motor(run_cli, tmp_path):
+    """An .ork's 2 × C6 cluster was refused as "2×C6 cannot be named in a design file (not a bundled motor nor the
+    first motor of its .eng file)": it is the cluster that a design's one [motor] cannot hold."""
+    from test_ork_components import MOUNT, nose, ork_xml, tube
+    cluster = ("<innertube><name>MMT</name><axialoffset method='bottom'>0</axialoffset>"
+               "<material type='bulk' density='700'>P</material><length>0.07</length><outerradius>0.0095"
+               "</outerradius><thickness>0.0005</thickness><clusterconfiguration>double</clusterconfiguration>"
+               + MOUNT.format(overhang=0, designation="C6", delay="3") + "</innertube>")
+    path = tmp_path / "cluster.ork"
+    path.write_text(ork_xml(nose() + tube(children=cluster)), encoding="utf-8")
+    code, out, err = run_cli("export", path, "-o", tmp_path / "c.toml")
+    assert code == 2 and out == "" and not (tmp_path / "c.toml").exists()
+    assert err.strip().endswith("motor: a cluster of 2 × C6 cannot be written in a design file, whose [motor] is one "
+                                "motor: analyze and fly the .ork")

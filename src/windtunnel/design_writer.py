@@ -229,6 +229,9 @@ def _motor(mount: MotorMount, file: str, table: str = "[motor]") -> list[str]:
     """Name the motor so ``motors.find`` gives back this very motor (checked), else point at its file."""
     from .inputs import motors
     m = mount.motor
+    if mount.count > 1:   # a design file's [motor] is one motor: its thrust would be a quarter of the cluster's
+        raise InputError(file, "motor", f"a cluster of {mount.count} × {mount.each} cannot be written "
+                                        "in a design file, whose [motor] is one motor: analyze and fly the .ork")
     base, _ = motors.split_designation(m.designation)
     lines = [table]
     attempts = []
