@@ -123,3 +123,19 @@ def test_a_cluster_is_not_written_as_one_motor(run_cli, tmp_path):
     assert code == 2 and out == "" and not (tmp_path / "c.toml").exists()
     assert err.strip().endswith("motor: a cluster of 2 × C6 cannot be written in a design file, whose [motor] is one "
                                 "motor: analyze and fly the .ork")
+
+
+def test_an_ork_parachutes_deploy_delay_survives_the_export(run_cli, tmp_path):
+    """epr1's parachute opens 3 s after its charge (<deploydelay>3.0</deploydelay>): the exported design dropped the
+    delay and its checks read a deployment at 28.9 m/s, 2.7 s early, where the .ork's read 3.1 m/s."""
+    from test_realmesh import REAL
+    ork = REAL / "epr1_rocket.ork"
+    if not ork.exists():
+        pytest.skip("the shared reference files are not here")
+    out = tmp_path / "epr1.toml"
+    assert run_cli("export", ork, "-o", out)[0] == 0
+    assert windtunnel.load(out).recovery.deploy_delay == windtunnel.load(ork).recovery.deploy_delay == 3.0
+    from windtunnel.checks import assess
+    checks = [{c.name: (c.status, c.value) for c in assess(windtunnel.analyze(windtunnel.load(p))).checks
+               if c.name in ("deployment_speed", "ejection_delay")} for p in (ork, out)]
+    assert checks[0] == checks[1] and len(checks[0]) == 2

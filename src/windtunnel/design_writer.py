@@ -134,6 +134,7 @@ def _parts(rocket: Rocket, file: str, prefix: str = "", lower: bool = False) -> 
             [f"length = {_num(r.length * MM)}", f"width = {_num(r.width * MM)}"]
         out += [f"cd = {_num(r.cd)}"] + ([f"deploy = {_str(r.deploy)}"] if r.deploy != "ejection" else [])
         out += [f"deploy_altitude = \"{r.deploy_altitude:.15g} m\""] if r.deploy_altitude is not None else []
+        out += [f"deploy_delay = {_num(r.deploy_delay)}   # s from its event to its opening"] if r.deploy_delay else []
         out += [""]
     for i, lug in enumerate(rocket.lugs):
         if lug.kind == "button":

@@ -32,7 +32,7 @@ FIN_KEYS = {"kind", "name", "count", "root_chord", "tip_chord", "span", "sweep",
             "density", "position", "points", "mass", "cg", "roll", "cant", "finish", "fin_section"}
 MASS_KEYS = {"name", "mass", "position", "inertia"}
 MOTOR_KEYS = {"file", "designation", "manufacturer", "position", "delay", "digest", "mount_diameter"}
-RECOVERY_KEYS = {"kind", "diameter", "cd", "length", "width", "deploy", "deploy_altitude"}
+RECOVERY_KEYS = {"kind", "diameter", "cd", "length", "width", "deploy", "deploy_altitude", "deploy_delay"}
 LAUNCH_KEYS = {"rail_length", "rail_angle", "rail_bearing", "wind", "wind_from", "wind_profile", "wind_height",
                "turbulence", "seed", "site_altitude", "temperature"}
 TUBE_FIN_KEYS = {"name", "count", "length", "diameter", "thickness", "position", "roll", "material", "density",
@@ -759,7 +759,9 @@ def _recovery(t: _Table) -> Recovery:
                       "\"altitude\" needs deploy_altitude, e.g. \"150 m\" (above the launch site)")
     if altitude is not None:
         _deploy_altitude_plausible(t, altitude)
-    when = dict(deploy=deploy, deploy_altitude=altitude)
+    # seconds from its event (the charge, apogee, the altitude) to its opening: an .ork's deploydelay
+    when = dict(deploy=deploy, deploy_altitude=altitude,
+                deploy_delay=t.number("deploy_delay", 0.0, nonnegative=True, limit="deploy_delay"))
     if kind == "parachute":
         return Recovery(kind=kind, diameter=t.length("diameter", required=True, positive=True), **when,
                         # on the nominal diameter
