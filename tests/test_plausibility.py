@@ -244,3 +244,21 @@ def test_the_findings_kept_by_body_and_motor_are_each_rockets_own():
         alone = (*plausibility._size(rocket), *plausibility.motor_fit(rocket), *plausibility.motor_curve(rocket),
                  *plausibility._fins(rocket), *plausibility._body(rocket))
         assert plausibility.review(rocket) == alone, path.name
+
+
+def test_an_upper_stages_motor_that_does_not_fit_its_mount_is_no_go(run_cli, tmp_path):
+    """The sustainer's D12 (24 mm) in its 18 mm mount passed: motor_fit checked the burning booster's C6 alone. Every
+    motor carried fails it as the burning one does, named with the tube and span it sits in; the .ork's too."""
+    path = tmp_path / "d12.toml"
+    path.write_text((EXAMPLES / "two_stage.toml").read_text("utf-8").replace('"C6-7"', '"D12-7"'), "utf-8")
+    fit = checks_of(run_cli, path)["motor_fit"]
+    assert fit["status"] == "fail"
+    assert fit["message"] == ("The D12 carried unlit in 'body' (250–320 mm from the nose tip) is 24 mm wide, the motor "
+                              "mount's bore only 18 mm: it does not fit.")
+    from windtunnel.inputs.motors import find
+    from windtunnel.inputs.ork.load import load as ork_load
+    from windtunnel.plausibility import motor_fit
+    two_stage = ROOT / "tests" / "data" / "ork" / "two-stage-high-power-rocket.ork"
+    (found,) = motor_fit(ork_load(two_stage, motors={1: find("K1100T")}))
+    assert found.status == "fail" and found.message.startswith("the K1100T carried unlit in 'Sustainer Aft Airframe'")
+    assert [f.status for f in motor_fit(ork_load(two_stage))] == ["pass"]

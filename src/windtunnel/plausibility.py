@@ -56,18 +56,21 @@ def review(rocket: Rocket) -> tuple[Finding, ...]:
     """Every finding about the rocket as a whole (empty for a clean design)."""
     if rocket.mesh is not None:   # (its findings read the mesh's own description)
         return (*_size(rocket), *motor_fit(rocket), *motor_curve(rocket), *_fins(rocket), *_body(rocket))
-    ahead, after = _unfinned(_Unfinned(rocket.body, rocket.length, rocket.motor, rocket.length_unit, rocket.source))
+    ahead, after = _unfinned(_Unfinned(rocket.body, rocket.length, rocket.motor, rocket.length_unit, rocket.source,
+                                       rocket.unlit_motors, rocket.pod_motors))
     return (*ahead, *_density(rocket), *_fins(rocket), *after)
 
 
 class _Unfinned(NamedTuple):
     """What of a rocket (not a mesh's) the findings other than its fins' read, as the rocket's fields: its body
-    and length, motor, unit and source."""
+    and length, motors, unit and source."""
     body: tuple
     length: float
     motor: object
     length_unit: str
     source: str
+    unlit_motors: tuple = ()
+    pod_motors: tuple = ()
     mesh: None = None
 
 
@@ -211,21 +214,41 @@ def holding_tube(body: tuple[BodySegment, ...], x0: float, x1: float) -> BodySeg
 
 
 def motor_fit(rocket: Rocket) -> list[Finding]:
-    """The motor against its bore: the mount tube's (or its centering rings') inner diameter, else that of the body
-    tube it lies along: the rocket's, or for a pod's motor the pod's own (its axis is not the rocket's)."""
-    if rocket.motor is None:
-        return []
-    mount, motor = rocket.motor, rocket.motor.motor
+    """Every motor the rocket carries against its bore: the burning one, each unlit one (an upper stage's, a second
+    in its stage: ``Rocket.unlit_motors``) and the pods' (``pod_motors``). One check, one row: the burning motor's
+    finding, a carried one's that fails before it (a motor that does not fit is as unbuildable unlit)."""
+    out = [] if rocket.motor is None else _fit(rocket, rocket.motor)
+    carried = [f for mount in (*rocket.unlit_motors, *rocket.pod_motors)
+               for f in _fit(rocket, mount, carried=True) if f.status == "fail"]
+    found = sorted(out + carried, key=lambda f: f.status != "fail")   # (stable: the burning motor's first)
+    found = [f for f in found if f.status != "pass"] if carried else found   # a fail says nothing of one that fits
+    if len(found) > 1:   # one check, one row (the report, the JSON's names): the first's numbers, every sentence
+        found = [replace(found[0], message="; ".join(f.message for f in found))]
+    return found
+
+
+def _fit(rocket: Rocket, mount, carried: bool = False) -> list[Finding]:
+    """One motor against its bore: the mount tube's (or its centering rings') inner diameter, else that of the body
+    tube it lies along: the rocket's, or for a pod's motor the pod's own (its axis is not the rocket's). A carried
+    motor (``carried``, not burning in this configuration) is named by the tube and the span it sits in."""
+    motor = mount.motor
     body = rocket.body if mount.pod is None else mount.pod.body
     tube = holding_tube(body, mount.x_aft - motor.length, mount.x_aft)
     d = _text(rocket, motor.diameter)
+    name, holder = motor.designation, "the motor mount"
+    if carried:
+        u = rocket.length_unit
+        span = f"{units.to(mount.x_aft - motor.length, u):.4g}–{units.to(mount.x_aft, u):.4g} {u} from the nose tip"
+        pod = f" of pod '{mount.pod.name}'" if mount.pod is not None else ""
+        name += (f" carried unlit in '{tube.name}'{pod} ({span})" if tube is not None else f" carried unlit ({span})")
+        holder = f"the motor mount of the {name}"
     if mount.bore is not None:
         bore, where = mount.bore, "the motor mount's bore"
     elif tube is not None:
         t = tube.structure.thickness or 0.0
         bore, where = 2.0 * (tube.r_fore - t), f"the bore of '{tube.name}'"
     else:
-        return [Finding("motor_fit", "warn", d, "", f"the {motor.designation} sits in no body tube")]
+        return [Finding("motor_fit", "warn", d, "", f"the {name} sits in no body tube")]
     value, limit = f"{d} motor", f"{_text(rocket, bore)} bore"
     numbers = {"number": motor.diameter, "bound": bore, "unit": "m", "comparison": "at_most"}
     inner = 2.0 * (tube.r_fore - (tube.structure.thickness or 0.0)) if tube is not None else None
@@ -234,12 +257,12 @@ def motor_fit(rocket: Rocket) -> list[Finding]:
         fits = fitting_unit(units.to(bore, u), motor.diameter - 1e-5, inner, exclude=u, readings=("mm", "cm", "in"))
         hint = f"; did you mean {units.to(bore, u):g} {fits}?" if fits else ""
         return [Finding("motor_fit", "fail", value, f"{_text(rocket, inner)} tube",
-                        f"the motor mount's bore ({_text(rocket, bore)}) is wider than the inside of "
+                        f"{holder}'s bore ({_text(rocket, bore)}) is wider than the inside of "
                         f"'{tube.name}' ({_text(rocket, inner)}) it stands in: no rocket is built so, its size or "
                         f"unit is off{hint}", bore, inner, "m", "at_most")]
     if motor.diameter > bore + 1e-5:
         return [Finding("motor_fit", "fail", value, limit,
-                        f"the {motor.designation} is {d} wide, {where} only {_text(rocket, bore)}: it does not fit",
+                        f"the {name} is {d} wide, {where} only {_text(rocket, bore)}: it does not fit",
                         **numbers)]
     out = []
     if tube is not None and mount.x_aft - motor.length < tube.x0 - 1e-6:

@@ -276,7 +276,8 @@ class Mapper(Reader):
         if not fired:   # its motors too, not fired (below): as a fixed mass, as a stage's unlit motor is
             items += [unlit_motor(mount, where, "")[0] for _, mount, where in sub.out.motors]
             # and they count in the rocket's class (safety_code.carried): each mount's motors in every pod
-            self.out.pod_motors += [ork_motor.clustered_mount(mount, count) for _, mount, _ in sub.out.motors]
+            self.out.pod_motors += [replace(ork_motor.clustered_mount(mount, count), pod=pod)   # fits its pod's tube
+                                    for _, mount, _ in sub.out.motors]
         parts += [ork_overrides.mass_part(m) for m in items]
         props = mass_mod.combine(parts)
         inner = []

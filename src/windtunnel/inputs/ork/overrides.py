@@ -241,6 +241,7 @@ def _replace_pod(m, i: int, new) -> None:
     m.out.pods[i] = new
     m.out.motors[:] = [(index, replace(mount, pod=new) if mount.pod is old else mount, where)
                        for index, mount, where in m.out.motors]
+    m.out.pod_motors[:] = [replace(mount, pod=new) if mount.pod is old else mount for mount in m.out.pod_motors]
 
 
 def _instances(m, el, own: list, subtree: list) -> tuple[int, str]:
