@@ -366,6 +366,27 @@ def test_cluster_and_missing_motor(ork):
     assert analyze(rocket).verdict == "incomplete"
 
 
+
+@pytest.mark.parametrize("config,scale,fits", [("4-ring", 1.0, True), ("4-ring", 1.5, False), ("6-star", 1.0, False),
+                                               ("3-ring", 1.0, True), ("4-row", 1.0, False)])
+def test_a_cluster_reaching_outside_its_body_tube_is_refused(ork, config, scale, fits):
+    """Four 19 mm mount tubes as a 4-ring in a 25 mm body reach 23 mm from the axis (OpenRocket ClusterConfiguration:
+    the closest tubes one cluster scale × outer diameter apart): it was flown as a 4×C6 rocket and given GO."""
+    cluster = ("<innertube><name>MMT</name><axialoffset method='bottom'>0</axialoffset>"
+               "<material type='bulk' density='700'>P</material><length>0.07</length><outerradius>0.0095"
+               f"</outerradius><thickness>0.0005</thickness><clusterconfiguration>{config}</clusterconfiguration>"
+               f"<clusterscale>{scale}</clusterscale>" + MOUNT.format(overhang=0, designation="C6", delay="3")
+               + "</innertube>")
+    path = ork(nose() + tube(children=cluster, radius="0.025"))   # a 50 mm body: 24 mm inside
+    if fits:
+        assert load(path).motor.count == int(config[0])
+        return
+    with pytest.raises(InputError) as error:
+        load(path)
+    assert error.value.field == "innertube 'MMT'.clusterconfiguration"
+    assert f"mount tubes of 19 mm in a {config} (cluster scale {scale:g}) reach " in str(error.value)
+    assert "from the axis, outside the 24 mm inner radius of 'Body': no rocket is built so" in str(error.value)
+
 def test_mass_and_cg_overrides(ork):
     own = ("<overridemass>0.05</overridemass><overridecg>0.1</overridecg>")
     rocket = load(ork(nose() + tube().replace("</bodytube>", own + "</bodytube>")))

@@ -18,6 +18,12 @@ from .read import Frame, finish, is_auto, name_of
 CLUSTER = {"single": 1, "double": 2, "triple": 3, "3-row": 3, "triangle": 3, "quad": 4, "4-row": 4,
            "4-ring": 4, "5-ring": 5, "6-ring": 6, "7-ring": 7, "8-ring": 8, "9-ring": 9, "3-ring": 3,
            "5-dice": 5, "6-dice": 6}
+# How far the farthest tube centre of each OpenRocket cluster lies from the cluster's centre, in cluster separations
+# (OpenRocket ClusterConfiguration's points: the closest tubes 1 apart; InnerTube.getClusterSeparation: the tube's
+# outer diameter × its cluster scale). A "ring" of n tubes 1 apart has radius 1 / (2 sin(π/n)).
+CLUSTER_REACH = {"single": 0.0, "double": 0.5, "3-row": 1.0, "4-row": 1.5, "3-ring": 1 / math.sqrt(3),
+                 "4-ring": 1 / math.sqrt(2), "5-ring": 1 / (2 * math.sin(math.pi / 5)), "6-ring": 1.0,
+                 "3-star": 1.0, "4-star": 1.0, "5-star": 1.0, "6-star": 1.0}
 
 
 def tube(density: float, ro: float, ri: float, length: float, centre: float) -> tuple[float, float, float]:
@@ -49,6 +55,7 @@ def inner_tube(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, floa
     x0 = m.place(el, frame, length)
     config = (el.findtext("clusterconfiguration") or "single").strip().lower()
     count = CLUSTER.get(config) or next((int(c) for c in config if c.isdigit()), 1)
+    _cluster_inside(m, el, frame, config, count, ro)
     density, _ = m.material(el)
     mass, x, i = tube(density, ro, ri, length, x0 + length / 2)
     m.out.masses.append(MassItem(name if count == 1 else f"{name} ×{count}", mass * count, x, i * count,
@@ -57,8 +64,24 @@ def inner_tube(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, floa
     mm = el.find("motormount")
     if mm is not None:
         motor_mount(m, mm, name, x0 + length, count, stage_index, bore=2.0 * ri)
-    m.children(el, Frame(x0, length, ri), stage_index)
+    m.children(el, Frame(x0, length, ri, name=name), stage_index)
     return own, x0
+
+
+def _cluster_inside(m, el, frame: Frame, config: str, count: int, ro: float) -> None:
+    """Refuse a cluster of inner tubes that reaches outside the tube holding it (a cluster scale or a tube size
+    slipped): its motors' thrust and mass would be flown inside a body they cannot fit in."""
+    if config not in CLUSTER_REACH or count < 2 or not frame.inner_radius > 0:   # (no tube around it)
+        return
+    scale = m.number(el, "clusterscale", 1.0)
+    offset = abs(m.number(el, "radialposition", 0.0) or 0.0)
+    reach = offset + CLUSTER_REACH[config] * 2 * ro * scale + ro
+    if reach > frame.inner_radius + 1e-4:   # (0.1 mm: a file's rounding)
+        parent = f"'{frame.name}'" if frame.name else "the tube holding it"
+        raise m.error(el, "clusterconfiguration",
+                      f"the {count} mount tubes of {2000 * ro:g} mm in a {config} (cluster scale {scale:g}) reach "
+                      f"{1000 * reach:.3g} mm from the axis, outside the {1000 * frame.inner_radius:.3g} mm inner "
+                      f"radius of {parent}: no rocket is built so")
 
 
 def coupler(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, float]:

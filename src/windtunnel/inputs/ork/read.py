@@ -19,6 +19,7 @@ class Frame:
     length: float
     inner_radius: float          # the radius an "auto" ring or coupler inside it takes
     outer: object = None         # r(x) of the body surface, for fins on it (None: not a body of revolution)
+    name: str = ""               # the parent's, for a message about a part that does not fit in it
 
 
 def kids(el) -> list:
