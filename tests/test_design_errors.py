@@ -52,6 +52,14 @@ CASES = [
     ("root behind the end", variant("sweep = 20", "sweep = 20\nposition = 260"), "fins[0].position",
      "behind the rocket's aft end"),
     ("fin count", variant("count = 3", "count = 30"), "fins[0].count", "from 1 to 24"),
+    # a CG override outside its part was taken as given (the body's CG at 5 mm, in the nose cone), as a [[mass]]
+    # behind the tail is not
+    ("cg from the part's front", variant("thickness = 0.5", "thickness = 0.5\ncg = 5"), "component[1].cg",
+     "5 mm is outside the part (70–270 mm from the nose tip); cg is measured from the nose tip: did you mean 75 mm?"),
+    ("cg behind the nose", variant('material = "balsa"', 'material = "balsa"\ncg = 400'), "component[0].cg",
+     "400 mm is outside the part (0–70 mm from the nose tip)"),
+    ("cg of the fins", variant("thickness = 2", "thickness = 2\ncg = 100"), "fins[0].cg",
+     "100 mm is outside the part (220–270 mm from the nose tip)"),
     ("unknown finish", variant('name = "t"', 'name = "t"\nfinish = "glossy"'), "finish", "choose from rough"),
     ("motor file missing", GOOD + '[motor]\nfile = "nope.eng"\n', "motor.file", "not found"),
     ("unknown designation", GOOD + '[motor]\ndesignation = "Q9000"\n', "motor.designation", "no motor"),

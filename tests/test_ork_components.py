@@ -387,6 +387,20 @@ def test_a_cluster_reaching_outside_its_body_tube_is_refused(ork, config, scale,
     assert f"mount tubes of 19 mm in a {config} (cluster scale {scale:g}) reach " in str(error.value)
     assert "from the axis, outside the 24 mm inner radius of 'Body': no rocket is built so" in str(error.value)
 
+
+def test_a_cg_override_outside_its_component_warns(ork):
+    """OpenRocket measures a CG override from the component's fore end and accepts one past its aft end: a nose's at
+    900 mm moved the rocket's CG without a word. It is flown as given, with a warning naming the component."""
+    nose_cg = nose(extra="<overridecg>0.9</overridecg>")
+    rocket = load(ork(nose_cg + tube()))
+    assert ("Nose: its CG override (900 mm from its fore end, as OpenRocket measures it) lies outside the component "
+            "(100 mm long): OpenRocket accepts it, but no part weighs beyond its own ends") in rocket.warnings
+    body_cg = tube().replace("</bodytube>", "<overridecg>0.35</overridecg></bodytube>")   # 350 mm: 250 mm in
+    (said,) = [w for w in load(ork(nose() + body_cg, name="b.ork")).warnings if "CG override" in w]
+    assert said.endswith("; read from the nose tip it would lie inside (250 mm from its fore end)")
+    inside = tube().replace("</bodytube>", "<overridecg>0.1</overridecg></bodytube>")
+    assert not any("CG override" in w for w in load(ork(nose() + inside, name="i.ork")).warnings)
+
 def test_mass_and_cg_overrides(ork):
     own = ("<overridemass>0.05</overridemass><overridecg>0.1</overridecg>")
     rocket = load(ork(nose() + tube().replace("</bodytube>", own + "</bodytube>")))

@@ -183,8 +183,9 @@ class _Table:
             raise self.error(key, f"unknown value {raw!r} ({hint}choose from {', '.join(choices)})")
         return raw
 
-    def structure(self, solid_default: bool) -> Structure:
-        """Material or density, wall thickness, and measured mass/CG overrides."""
+    def structure(self, solid_default: bool, extent: tuple[float, float] | None = None) -> Structure:
+        """Material or density, wall thickness, and measured mass/CG overrides; a CG override must lie within the
+        part's ``extent`` (its fore and aft ends from the nose tip)."""
         material = self.text("material")
         density = self.number("density", positive=True)
         if density is not None:
@@ -203,9 +204,22 @@ class _Table:
         mass = self.mass("mass")
         if density is None and mass is None:
             raise self.error("material", "missing: give material, density or a measured mass")
+        cg = self.length("cg", nonnegative=True)
+        if cg is not None and extent is not None:
+            self._cg_within(cg, *extent)
         return Structure(density=density or 0.0, thickness=None if solid_default and thickness is None else thickness,
-                         material=material or ("" if density is None else f"{density:g} kg/m³"),
-                         mass=mass, cg=self.length("cg", nonnegative=True))
+                         material=material or ("" if density is None else f"{density:g} kg/m³"), mass=mass, cg=cg)
+
+    def _cg_within(self, cg: float, fore: float, aft: float) -> None:
+        """Refuse a CG override outside the part (as a [[mass]] behind the tail is): a CG measured from the part's
+        own front, or in another unit, would move the rocket's CG to where nothing of it is."""
+        if fore - 1e-9 <= cg <= aft + 1e-9:
+            return
+        u = self.length_unit
+        hint = (f"; cg is measured from the nose tip: did you mean {units.to(fore + cg, u):.4g} {u}?"
+                if fore + cg <= aft + 1e-9 else "")
+        raise self.error("cg", f"{units.to(cg, u):.4g} {u} is outside the part ({units.to(fore, u):.4g}–"
+                               f"{units.to(aft, u):.4g} {u} from the nose tip){hint}")
 
 
 def _array(data: dict, key: str, file: str, where: str | None = None) -> list:
@@ -460,7 +474,7 @@ def _body(tables, x: float = 0.0, pod: bool = False, lower: bool = False) -> tup
         why = shapes.impossible(shape, length, r_fore, r_aft, parameter)
         if why:
             raise t.error("shape", why)
-        structure = t.structure(solid_default=kind != "body")
+        structure = t.structure(solid_default=kind != "body", extent=(x, x + length))
         if kind == "body" and structure.thickness is None and structure.mass is None:
             raise t.error("thickness", "missing: a body tube needs its wall thickness")
         if structure.thickness is not None and structure.thickness > max(r_fore, r_aft):
@@ -538,7 +552,8 @@ def _fins(t: _Table, rocket: Rocket, pod_aft: float | None = None, rocket_length
     body_radius = body_radius_at(rocket.body, root_mid)
     if body_radius <= 0 and not phantom_ok:
         raise t.error("position", "the fin root is not on the body")
-    structure = t.structure(solid_default=True)
+    aft = root_te if kind == "elliptical" else max(x for x, _ in planform)   # (a swept tip may pass the root's end)
+    structure = t.structure(solid_default=True, extent=(x_le + fore, x_le + aft))
     return FinSet(name=t.text("name", f"{count} {kind} fins"), count=count, planform=planform,
                   x_root_le=x_le, thickness=thickness, body_radius=body_radius, kind=kind,
                   roll=t.angle("roll"), cant=t.angle("cant", "cant"), structure=structure,
@@ -565,7 +580,7 @@ def _tube_fins(t: _Table, rocket: Rocket) -> TubeFinSet:
     s = math.sin(math.pi / count)
     touching = 2 * body_radius * s / (1 - s) if count > 2 else 2 * body_radius
     outer = t.length("diameter", default=touching, positive=True) / 2
-    structure = t.structure(solid_default=False)
+    structure = t.structure(solid_default=False, extent=(x0, x0 + length))
     wall = structure.thickness
     if wall is None:
         raise t.error("thickness", "missing: tube fins need their wall thickness")
@@ -722,7 +737,7 @@ def _rail_button(t: _Table, rocket_length: float) -> LaunchLug:
     side = height * diameter if side is None else side * scale * scale
     if side > height * diameter * (1 + 1e-9):
         raise t.error("side_area", "is larger than the button's height × diameter")
-    st = t.structure(solid_default=True)
+    st = t.structure(solid_default=True, extent=(x, x + diameter))
     if st.mass is None:   # the model outlines a button as a short lug; its mass is the solid cylinder's
         st = replace(st, mass=st.density * math.pi / 4 * diameter**2 * height)
     if st.cg is None:
@@ -781,7 +796,7 @@ def _lug(t: _Table, rocket_length: float) -> LaunchLug:
     if x + length > rocket_length:
         raise t.error("position", "puts the lug behind the rocket's aft end")
     return LaunchLug(name=t.text("name", "launch lug"), x=x, length=length, outer_diameter=outer,
-                     inner_diameter=inner, structure=t.structure(solid_default=True),
+                     inner_diameter=inner, structure=t.structure(solid_default=True, extent=(x, x + length)),
                      finish=t.text("finish", choices=FINISHES))
 
 

@@ -140,6 +140,8 @@ def mass_and_cg(m, el, x0: float, own: list, subtree: list) -> None:
     mass, cg, sub_mass, sub_cg = read(m, el)
     if mass is None and cg is None:
         return
+    if cg is not None and el.tag not in ASSEMBLY_TAGS:
+        _cg_outside(m, el, x0, cg)
     x_cg = None if cg is None else x0 + cg      # OpenRocket's override CG is from the component's fore end
     whole_mass, whole_cg = sub_mass and mass is not None, sub_cg and x_cg is not None
     children = [r for r in subtree if r not in own]
@@ -183,6 +185,24 @@ def mass_and_cg(m, el, x0: float, own: list, subtree: list) -> None:
         return
     own_x = (target_m * target_x - rest.moment) / own_m if own_m > 1e-12 else target_x
     _retarget(m, own, own_m, own_x)
+
+
+# The tag of a component's length along the axis (OpenRocket's getLength()); a fin set's CG may lie past its root
+# chord (a swept tip), so it is not checked
+LENGTH_TAGS = ("length", "packedlength")
+
+
+def _cg_outside(m, el, x0: float, cg: float) -> None:
+    """Warn of a CG override outside the component's own length: OpenRocket accepts it, but no part weighs beyond
+    its ends (a CG measured from the nose tip, or in another unit, typed in)."""
+    length = next((m.number(el, tag) for tag in LENGTH_TAGS if el.find(tag) is not None), None)
+    if length is None or -1e-6 <= cg <= length + 1e-6:
+        return
+    hint = (f"; read from the nose tip it would lie inside ({1000 * (cg - x0):g} mm from its fore end)"
+            if x0 <= cg <= x0 + length else "")
+    m.say(f"{name_of(el)}: its CG override ({1000 * cg:g} mm from its fore end, as OpenRocket measures it) lies "
+          f"outside the component ({1000 * length:g} mm long): OpenRocket accepts it, but no part weighs beyond its "
+          f"own ends{hint}")
 
 
 def drag(m, el, own: list, subtree: list) -> None:
