@@ -264,7 +264,7 @@ def _fit(rocket: Rocket, mount, carried: bool = False) -> list[Finding]:
         return [Finding("motor_fit", "fail", value, limit,
                         f"the {name} is {d} wide, {where} only {_text(rocket, bore)}: it does not fit",
                         **numbers)]
-    out = []
+    out = [] if carried else _nozzle_inside(rocket, mount)
     if tube is not None and mount.x_aft - motor.length < tube.x0 - 1e-6:
         out.append(Finding("motor_fit", "warn", _text(rocket, motor.length), _text(rocket, tube.length),
                            f"the {motor.designation} ({_text(rocket, motor.length)} long) reaches forward of "
@@ -282,6 +282,20 @@ def _fit(rocket: Rocket, mount, carried: bool = False) -> list[Finding]:
     if len(out) > 1:   # one check, one row (the report, the JSON's names): the first's numbers, both sentences
         out = [replace(out[0], message="; ".join(f.message for f in out))]
     return out or [Finding("motor_fit", "pass", value, limit, f"the {motor.designation} fits {where}", **numbers)]
+
+
+def _nozzle_inside(rocket: Rocket, mount) -> list[Finding]:
+    """A burning motor whose nozzle lies more than its own diameter ahead of the airframe's aft end (not a pod's):
+    its exhaust would fill the tube behind it. Most often a position read as the motor's front."""
+    inside = rocket.length - mount.x_aft
+    if mount.pod is not None or not inside > mount.motor.diameter:
+        return []
+    said = (f"the {mount.motor.designation}'s nozzle is {_text(rocket, inside)} ahead of the tail: its exhaust would "
+            "fill the tube; ")
+    said += ("is `position` its front? [motor] position is its aft end from the nose tip" if
+             rocket.source.lower().endswith(".toml") else "is its mount's position or overhang off?")
+    return [Finding("motor_fit", "warn", _text(rocket, inside), f"≤ {_text(rocket, mount.motor.diameter)}", said,
+                    inside, mount.motor.diameter, "m", "at_most")]
 
 
 CLASS_SLIP = 2   # impulse classes between a curve and its designation's letter that no published file shows
