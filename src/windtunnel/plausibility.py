@@ -285,12 +285,15 @@ def _fit(rocket: Rocket, mount, carried: bool = False) -> list[Finding]:
 
 
 def _nozzle_inside(rocket: Rocket, mount) -> list[Finding]:
-    """A burning motor whose nozzle lies more than its own diameter ahead of the airframe's aft end (not a pod's):
-    its exhaust would fill the tube behind it. Most often a position read as the motor's front."""
-    inside = rocket.length - mount.x_aft
-    if mount.pod is not None or not inside > mount.motor.diameter:
+    """A burning motor whose nozzle lies more than its own diameter ahead of the aft end of the airframe's last tube
+    (not a pod's): its exhaust would fill the tube behind it. Most often a position read as the motor's front. A
+    tail cone behind the last tube is open to the exhaust (a motor recessed in a boat tail)."""
+    last = max((s for s in rocket.body if s.kind == "body"), key=lambda s: s.x1, default=None)
+    if last is None or mount.pod is not None or not last.x1 - mount.x_aft > mount.motor.diameter:
         return []
-    said = (f"the {mount.motor.designation}'s nozzle is {_text(rocket, inside)} ahead of the tail: its exhaust would "
+    inside = last.x1 - mount.x_aft
+    tail = "the tail" if last.x1 >= rocket.length - 1e-9 else f"the aft end of '{last.name}'"
+    said = (f"the {mount.motor.designation}'s nozzle is {_text(rocket, inside)} ahead of {tail}: its exhaust would "
             "fill the tube; ")
     said += ("is `position` its front? [motor] position is its aft end from the nose tip" if
              rocket.source.lower().endswith(".toml") else "is its mount's position or overhang off?")
