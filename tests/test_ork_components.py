@@ -401,6 +401,18 @@ def test_a_cg_override_outside_its_component_warns(ork):
     inside = tube().replace("</bodytube>", "<overridecg>0.1</overridecg></bodytube>")
     assert not any("CG override" in w for w in load(ork(nose() + inside, name="i.ork")).warnings)
 
+
+def test_an_airframe_radius_in_millimetres_is_refused(ork):
+    """<radius>12.5</radius> (millimetres written as metres) was read as a 25 m tube and a 1,351 kg rocket: refused in
+    one line, as a fin thickness in millimetres is (limits "airframe_diameter")."""
+    with pytest.raises(InputError) as error:
+        load(ork(nose() + tube(radius="12.5")))
+    assert error.value.field == "bodytube 'Body'.radius"
+    assert error.value.message == ("12.5 m makes the airframe 25 m wide, outside 0.006–0.31 m (a model rocket's body "
+                                   "diameter); millimetres written as metres?")
+    with pytest.raises(InputError, match="0.5 m makes the airframe 1 m wide, outside 0.006–0.31 m"):
+        load(ork(nose() + tube(radius="0.5"), name="w.ork"))
+
 def test_mass_and_cg_overrides(ork):
     own = ("<overridemass>0.05</overridemass><overridecg>0.1</overridecg>")
     rocket = load(ork(nose() + tube().replace("</bodytube>", own + "</bodytube>")))

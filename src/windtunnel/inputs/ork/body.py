@@ -5,7 +5,7 @@ transition shoulders become ``MassItem``s (OpenRocket's Transition shoulder: a t
 """
 from __future__ import annotations
 
-from ... import mass as mass_mod
+from ... import limits, mass as mass_mod
 from ... import shapes
 from ...model import BodySegment, MassItem, Structure
 from .parts import tube
@@ -37,6 +37,8 @@ def stack(m, stages) -> list[tuple[Frame, list]]:
             specs.append(spec)
             stage_of.append(index)
     resolve_auto_radii(m, specs)
+    for spec in specs:
+        _airframe_width(m, spec)
     frames: list[tuple[Frame, list]] = []
     for index in range(len(stages)):
         mine = [i for i, s in enumerate(stage_of) if s == index]
@@ -48,6 +50,21 @@ def stack(m, stages) -> list[tuple[Frame, list]]:
         m.out.segments.append(segment(m, spec))
         frames[index][1].append((spec, len(m.out.segments) - 1))
     return frames
+
+
+def _airframe_width(m, spec: dict) -> None:
+    """Refuse an airframe part no model or high-power rocket is as wide as (limits "airframe_diameter"), as a fin
+    thickness is refused (fins.fin_set): a radius in millimetres written as metres read a 25 mm tube as a 25 m one of
+    1,351 kg. A part of no radius (a phantom tube) is left to the other checks."""
+    r = max(spec["r_fore"], spec["r_aft"])
+    bounds = limits.RANGES["airframe_diameter"]
+    if r <= 0 or bounds.low <= 2 * r <= bounds.high:
+        return
+    tag = {"bodytube": "radius", "nosecone": "aftradius"}.get(spec["tag"]) or \
+        ("foreradius" if spec["r_fore"] >= spec["r_aft"] else "aftradius")
+    hint = ("; millimetres written as metres?" if bounds.low <= 2 * r / 1000 <= bounds.high else "")
+    raise m.error(spec["el"], tag, f"{r:g} m makes the airframe {2 * r:g} m wide, outside {bounds.low:g}–"
+                                   f"{bounds.high:g} m ({bounds.what}){hint}")
 
 
 def _radius(m, el, tag: str) -> float | None:
