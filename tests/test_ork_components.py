@@ -639,6 +639,26 @@ def _edited_pods(tmp_path, name: str, **overrides):
     return load(PODS), load(path)
 
 
+
+def test_pods_far_off_the_body_make_the_rocket_incomplete(tmp_path):
+    """The wing pods' radial offset ×100 (5 m out: millimetres written as metres) was flown with no word, as if the
+    rocket were one airframe: more than 5 body diameters out, no verdict is given (as for fins off the body)."""
+    import xml.etree.ElementTree as ET
+
+    from test_ork_stored_flights import PODS
+    from windtunnel.inputs.ork import container
+    root = container.parse(PODS)
+    pods = next(e for e in root.iter() if e.tag == "podset" and e.findtext("name") == "Wing pods")
+    pods.find("radiusoffset").text = "5.08"
+    path = tmp_path / "far.ork"
+    path.write_text(ET.tostring(root, encoding="unicode"), encoding="utf-8")
+    rocket = load(path)
+    assert ("Wing pods: its pods' axes stand 5104 mm from the rocket's axis, 152 body diameters out (33.7 mm), so far "
+            "from the body that the rocket is no longer one airframe") in rocket.incomplete
+    assert analyze(rocket).verdict == "incomplete"
+    assert not any("body diameters out" in r for r in load(PODS).incomplete)
+
+
 # The pods' nose and tail have solid shoulders (thickness = radius): density, radius, length from the file
 @pytest.mark.parametrize("name,cg,shoulder", [("Pod body", 0.01, (0, 0, 0)), ("Pod body", None, (0, 0, 0)),
                                               ("Pod nose", None, (1050, 0.0065405, 0.00635)),

@@ -64,6 +64,9 @@ class _Lists:
 
 # MassItem.origin from the least sure up: a sum of parts of several origins is said by the least sure of them
 ORIGIN_TRUST = ("assumed", "computed", "weighed", "given")
+# Body diameters from the rocket's axis beyond which no pod stands (OpenRocket's example wing pods: 2.2; side
+# boosters touch the core, about 1)
+POD_REACH = 5.0
 
 
 class Mapper(Reader):
@@ -263,6 +266,7 @@ class Mapper(Reader):
             ork_overrides.apply(sub, spec["el"], spec["x0"], parts, parts + ork_overrides.refs_since(sub, mark))
         self.drag_overrides += sub.drag_overrides   # each once per pod (ork_overrides.drag: pod_copies)
         offset = self._pod_offset(el, frame, sub.out.segments)
+        self._pod_reach(name, count, offset, frame)
         pod = Pod(name, count, offset, math.radians(self.number(el, "angleoffset", 0.0)), tuple(sub.out.segments),
                   tuple(sub.out.fins))
         self.out.pods.append(pod)
@@ -305,6 +309,25 @@ class Mapper(Reader):
             self.warnings.append(f"{name}: tube fins on a pod count as mass only (no lift or drag)")
             self.incomplete.append(f"{name}: the lift of tube fins on a pod is not modelled")
 
+    def _pod_reach(self, name: str, count: int, offset: float, frame: Frame) -> None:
+        """A pod whose axis stands more than ``POD_REACH`` body diameters from the rocket's (a radial offset in
+        millimetres written as metres: 5 m out) is no part of a rocket that flies as one: the margin would rest on
+        it, so no verdict is given (as for fins off the body, ork/fins.py)."""
+        width = 2 * self._parent_radius(frame)
+        if not width > 0 or offset <= POD_REACH * width:
+            return
+        axes = "its pods' axes stand" if count > 1 else "its pod's axis stands"
+        said = (f"{axes} {1000 * offset:.4g} mm from the rocket's axis, {offset / width:.0f} body "
+                f"diameters out ({1000 * width:.3g} mm)")
+        self.warnings.append(f"{name}: {said}: a radial offset in millimetres written as metres?")
+        self.incomplete.append(f"{name}: {said}, so far from the body that the rocket is no longer one airframe")
+
+    @staticmethod
+    def _parent_radius(frame: Frame) -> float:
+        """The outer radius of the component a pod set stands on (its frame's, at either end)."""
+        return frame.inner_radius if frame.outer is None else float(np.max(frame.outer(
+            np.array([frame.x0, frame.x0 + frame.length]))))
+
     def _pod_offset(self, el, frame: Frame, segments) -> float:
         """The pod axis's distance from the rocket axis (OpenRocket RadiusMethod): coaxial 0, free = the value,
         relative = value + parent's outer radius + the pod's own, surface = parent's + pod's."""
@@ -312,8 +335,7 @@ class Mapper(Reader):
         value = self.number(el, "radiusoffset", 0.0)
         method = (p.get("method", "relative") if p is not None else "relative").lower()   # PodSet: RELATIVE
         own = max((max(s.r_fore, s.r_aft) for s in segments), default=0.0)
-        parent = frame.inner_radius if frame.outer is None else float(np.max(frame.outer(
-            np.array([frame.x0, frame.x0 + frame.length]))))
+        parent = self._parent_radius(frame)
         if method == "coaxial":
             return 0.0
         if method == "relative":
