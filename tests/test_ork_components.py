@@ -381,6 +381,8 @@ def test_a_cluster_reaching_outside_its_body_tube_is_refused(ork, config, scale,
     if fits:
         assert load(path).motor.count == int(config[0])
         return
+    if config == "6-star":   # a centre tube and 6 round it (OpenRocket ClusterConfiguration): 7, not 6, in 80 mm
+        assert load(ork(nose() + tube(children=cluster, radius="0.04"), name="w.ork")).motor.count == 7
     with pytest.raises(InputError) as error:
         load(path)
     assert error.value.field == "innertube 'MMT'.clusterconfiguration"

@@ -17,7 +17,9 @@ from .read import Frame, finish, is_auto, name_of
 
 CLUSTER = {"single": 1, "double": 2, "triple": 3, "3-row": 3, "triangle": 3, "quad": 4, "4-row": 4,
            "4-ring": 4, "5-ring": 5, "6-ring": 6, "7-ring": 7, "8-ring": 8, "9-ring": 9, "3-ring": 3,
-           "5-dice": 5, "6-dice": 6}
+           "5-dice": 5, "6-dice": 6,
+           # an n-star is n tubes round a centre one (OpenRocket ClusterConfiguration): "3-star" flies 4 motors
+           "3-star": 4, "4-star": 5, "5-star": 6, "6-star": 7}
 # How far the farthest tube centre of each OpenRocket cluster lies from the cluster's centre, in cluster separations
 # (OpenRocket ClusterConfiguration's points: the closest tubes 1 apart; InnerTube.getClusterSeparation: the tube's
 # outer diameter × its cluster scale). A "ring" of n tubes 1 apart has radius 1 / (2 sin(π/n)).
