@@ -366,6 +366,55 @@ def test_cluster_and_missing_motor(ork):
     assert analyze(rocket).verdict == "incomplete"
 
 
+
+@pytest.mark.parametrize("config,scale,fits", [("4-ring", 1.0, True), ("4-ring", 1.5, False), ("6-star", 1.0, False),
+                                               ("3-ring", 1.0, True), ("4-row", 1.0, False)])
+def test_a_cluster_reaching_outside_its_body_tube_is_refused(ork, config, scale, fits):
+    """Four 19 mm mount tubes as a 4-ring in a 25 mm body reach 23 mm from the axis (OpenRocket ClusterConfiguration:
+    the closest tubes one cluster scale × outer diameter apart): it was flown as a 4×C6 rocket and given GO."""
+    cluster = ("<innertube><name>MMT</name><axialoffset method='bottom'>0</axialoffset>"
+               "<material type='bulk' density='700'>P</material><length>0.07</length><outerradius>0.0095"
+               f"</outerradius><thickness>0.0005</thickness><clusterconfiguration>{config}</clusterconfiguration>"
+               f"<clusterscale>{scale}</clusterscale>" + MOUNT.format(overhang=0, designation="C6", delay="3")
+               + "</innertube>")
+    path = ork(nose() + tube(children=cluster, radius="0.025"))   # a 50 mm body: 24 mm inside
+    if fits:
+        assert load(path).motor.count == int(config[0])
+        return
+    if config == "6-star":   # a centre tube and 6 round it (OpenRocket ClusterConfiguration): 7, not 6, in 80 mm
+        assert load(ork(nose() + tube(children=cluster, radius="0.04"), name="w.ork")).motor.count == 7
+    with pytest.raises(InputError) as error:
+        load(path)
+    assert error.value.field == "innertube 'MMT'.clusterconfiguration"
+    assert f"mount tubes of 19 mm in a {config} (cluster scale {scale:g}) reach " in str(error.value)
+    assert "from the axis, outside the 24 mm inner radius of 'Body': no rocket is built so" in str(error.value)
+
+
+def test_a_cg_override_outside_its_component_warns(ork):
+    """OpenRocket measures a CG override from the component's fore end and accepts one past its aft end: a nose's at
+    900 mm moved the rocket's CG without a word. It is flown as given, with a warning naming the component."""
+    nose_cg = nose(extra="<overridecg>0.9</overridecg>")
+    rocket = load(ork(nose_cg + tube()))
+    assert ("Nose: its CG override (900 mm from its fore end, as OpenRocket measures it) lies outside the component "
+            "(100 mm long): OpenRocket accepts it, but no part weighs beyond its own ends") in rocket.warnings
+    body_cg = tube().replace("</bodytube>", "<overridecg>0.35</overridecg></bodytube>")   # 350 mm: 250 mm in
+    (said,) = [w for w in load(ork(nose() + body_cg, name="b.ork")).warnings if "CG override" in w]
+    assert said.endswith("; read from the nose tip it would lie inside (250 mm from its fore end)")
+    inside = tube().replace("</bodytube>", "<overridecg>0.1</overridecg></bodytube>")
+    assert not any("CG override" in w for w in load(ork(nose() + inside, name="i.ork")).warnings)
+
+
+def test_an_airframe_radius_in_millimetres_is_refused(ork):
+    """<radius>12.5</radius> (millimetres written as metres) was read as a 25 m tube and a 1,351 kg rocket: refused in
+    one line, as a fin thickness in millimetres is (limits "airframe_diameter")."""
+    with pytest.raises(InputError) as error:
+        load(ork(nose() + tube(radius="12.5")))
+    assert error.value.field == "bodytube 'Body'.radius"
+    assert error.value.message == ("12.5 m makes the airframe 25 m wide, outside 0.006–0.31 m (a model rocket's body "
+                                   "diameter); millimetres written as metres?")
+    with pytest.raises(InputError, match="0.5 m makes the airframe 1 m wide, outside 0.006–0.31 m"):
+        load(ork(nose() + tube(radius="0.5"), name="w.ork"))
+
 def test_mass_and_cg_overrides(ork):
     own = ("<overridemass>0.05</overridemass><overridecg>0.1</overridecg>")
     rocket = load(ork(nose() + tube().replace("</bodytube>", own + "</bodytube>")))
@@ -590,6 +639,26 @@ def _edited_pods(tmp_path, name: str, **overrides):
     path = tmp_path / "edited.ork"
     path.write_text(ET.tostring(root, encoding="unicode"), encoding="utf-8")
     return load(PODS), load(path)
+
+
+
+def test_pods_far_off_the_body_make_the_rocket_incomplete(tmp_path):
+    """The wing pods' radial offset ×100 (5 m out: millimetres written as metres) was flown with no word, as if the
+    rocket were one airframe: more than 5 body diameters out, no verdict is given (as for fins off the body)."""
+    import xml.etree.ElementTree as ET
+
+    from test_ork_stored_flights import PODS
+    from windtunnel.inputs.ork import container
+    root = container.parse(PODS)
+    pods = next(e for e in root.iter() if e.tag == "podset" and e.findtext("name") == "Wing pods")
+    pods.find("radiusoffset").text = "5.08"
+    path = tmp_path / "far.ork"
+    path.write_text(ET.tostring(root, encoding="unicode"), encoding="utf-8")
+    rocket = load(path)
+    assert ("Wing pods: its pods' axes stand 5104 mm from the rocket's axis, 152 body diameters out (33.7 mm), so far "
+            "from the body that the rocket is no longer one airframe") in rocket.incomplete
+    assert analyze(rocket).verdict == "incomplete"
+    assert not any("body diameters out" in r for r in load(PODS).incomplete)
 
 
 # The pods' nose and tail have solid shoulders (thickness = radius): density, radius, length from the file
