@@ -410,10 +410,14 @@ def test_an_airframe_radius_in_millimetres_is_refused(ork):
     with pytest.raises(InputError) as error:
         load(ork(nose() + tube(radius="12.5")))
     assert error.value.field == "bodytube 'Body'.radius"
-    assert error.value.message == ("12.5 m makes the airframe 25 m wide, outside 0.006–0.31 m (a model rocket's body "
-                                   "diameter); millimetres written as metres?")
-    with pytest.raises(InputError, match="0.5 m makes the airframe 1 m wide, outside 0.006–0.31 m"):
-        load(ork(nose() + tube(radius="0.5"), name="w.ork"))
+    assert error.value.message == ("12.5 m makes the airframe 25 m wide, outside 0.006–2 m (a rocket's airframe, the "
+                                   "widest built about 1 m); millimetres written as metres?")
+    with pytest.raises(InputError, match="1.5 m makes the airframe 3 m wide, outside 0.006–2 m"):
+        load(ork(nose() + tube(radius="1.5"), name="w.ork"))
+    # a 1:10 Saturn V, 1 m across, and a 16 in high-power airframe are built: read as they are
+    assert load(ork(nose() + tube(radius="0.5"), name="s.ork")).reference_diameter == pytest.approx(1.0)
+    assert load(ork(nose() + tube(radius="0.2032"), name="h.ork")).reference_diameter == pytest.approx(0.4064)
+
 
 def test_mass_and_cg_overrides(ork):
     own = ("<overridemass>0.05</overridemass><overridecg>0.1</overridecg>")

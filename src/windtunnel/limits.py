@@ -74,6 +74,8 @@ RANGES: dict[str, Range] = {
     # 800× apart, so a mm and a cm reading (1000× in volume) never both fit a given mass ...
     "mesh_density": Range(10.0, 8000.0, "kg/m³", "a rocket's mass over the volume its mesh encloses"),
     "diameter": Range(1e-4, 20.0, "m", "a rocket part's diameter"),
+    # what an .ork's airframe may be read as at all: the widest built (a 1:10 Saturn V) are about 1 m across
+    "airframe_width": Range(0.006, 2.0, "m", "a rocket's airframe, the widest built about 1 m"),
     "dispersion_angle_sigma": Range(0.0, 15.0, "°", "a dispersion's 1σ of the rail angle"),
     "dispersion_bearing": Range(0.0, 360.0, "°", "a wind direction, clockwise from north"),
     "dispersion_bearing_sigma": Range(0.0, 180.0, "°", "a dispersion's 1σ of the wind direction"),

@@ -53,11 +53,11 @@ def stack(m, stages) -> list[tuple[Frame, list]]:
 
 
 def _airframe_width(m, spec: dict) -> None:
-    """Refuse an airframe part no model or high-power rocket is as wide as (limits "airframe_diameter"), as a fin
-    thickness is refused (fins.fin_set): a radius in millimetres written as metres read a 25 mm tube as a 25 m one of
-    1,351 kg. A part of no radius (a phantom tube) is left to the other checks."""
+    """Refuse an airframe part no rocket is as wide as (limits "airframe_width"), as a fin thickness is refused
+    (fins.fin_set): a radius in millimetres written as metres read a 25 mm tube as a 25 m one of 1,351 kg. A part
+    of no radius (a phantom tube) is left to the other checks."""
     r = max(spec["r_fore"], spec["r_aft"])
-    bounds = limits.RANGES["airframe_diameter"]
+    bounds = limits.RANGES["airframe_width"]
     if r <= 0 or bounds.low <= 2 * r <= bounds.high:
         return
     tag = {"bodytube": "radius", "nosecone": "aftradius"}.get(spec["tag"]) or \
