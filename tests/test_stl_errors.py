@@ -35,6 +35,26 @@ def test_empty_file(tmp_path, run_cli):
     fails_cleanly(run_cli, path, expect="empty")
 
 
+@pytest.mark.parametrize("header", [b"zero", b"solid zero"])
+def test_a_binary_stl_of_no_triangles_is_one_line(tmp_path, run_cli, header):
+    """84 bytes, a count of 0 (it crashed the duplicate check with a numpy traceback), and in a batch row."""
+    path = tmp_path / "zero.stl"
+    path.write_bytes(header.ljust(80, b" ") + b"\0\0\0\0")
+    line = fails_cleanly(run_cli, path, expect="binary STL without any facets (its triangle count is 0")
+    code, out, err = run_cli("batch", path)
+    assert "Traceback" not in err and "reshape" not in out and line.split("error: ", 1)[1] in out, (out, err)
+
+
+@pytest.mark.parametrize("name,content", [
+    ("vertices.obj", b"v 0 0 0\nv 1 0 0\nv 0 1 0\n"),
+    ("nothing.ply", b"ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\nproperty float y\n"
+                    b"property float z\nelement face 0\nproperty list uchar int vertex_indices\nend_header\n")])
+def test_an_obj_or_ply_of_no_faces_is_one_line(tmp_path, run_cli, name, content):
+    path = tmp_path / name
+    path.write_bytes(content)
+    fails_cleanly(run_cli, path, expect="no faces")
+
+
 def test_truncated_binary(tmp_path, run_cli, alpha_mm):
     data = meshing.stl_bytes(alpha_mm)
     path = tmp_path / "truncated.stl"

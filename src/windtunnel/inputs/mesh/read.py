@@ -49,6 +49,8 @@ def read(path: Path) -> tuple[np.ndarray, str, list[str]]:
         simple = _simple_3mf(data) if suffix == ".3mf" else None
         triangles, fmt, warnings = (simple, "3MF", []) if simple is not None else _other(data, suffix, file)
     _check_count(len(triangles), file)
+    if len(triangles) == 0:     # each reader refuses its own empty file; this is the last guard
+        raise InputError(file, "", "the file holds no triangles")
     return _without_duplicates(triangles, warnings), fmt, warnings
 
 
@@ -156,6 +158,9 @@ def _stl(data: bytes, file: str) -> tuple[np.ndarray, str, list[str]]:
         expected = HEADER + STL_RECORD.itemsize * count
         if len(data) == expected:
             _check_count(count, file)
+            if count == 0:      # 84 bytes: a header and nothing after it (whatever its first word says)
+                raise InputError(file, "header", "binary STL without any facets (its triangle count is 0: "
+                                                 "no triangles)")
             return _binary(data, count), "binary STL", warnings
     text = without_bom(data)    # an ASCII STL saved by a Windows editor
     head = text[:512].lstrip().lower()
