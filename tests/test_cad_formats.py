@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import io
 import json
+import re
 import struct
 import zipfile
 from pathlib import Path
@@ -260,6 +261,21 @@ def undefined(members):
                                                                       b'<component objectid="77"')
 
 
+def six_numbers(members):
+    members["3D/3dmodel.model"] = re.sub(rb'(<item [^>]*transform=")[^"]*', rb"\g<1>1 0 0 0 1 0",
+                                         members["3D/3dmodel.model"])
+
+
+def built_missing(members):
+    members["3D/3dmodel.model"] = re.sub(rb'<item objectid="\d+"', b'<item objectid="77"', members["3D/3dmodel.model"])
+
+
+def declared(unit: bytes):
+    def change(members):
+        members["3D/3dmodel.model"] = members["3D/3dmodel.model"].replace(b'unit="millimeter"', b'unit="' + unit + b'"')
+    return change
+
+
 def bomb(members):
     members["Metadata/thumbnail.png"] = b"\0" * (16 << 20)        # past the cap the test sets (8 MB)
 
@@ -281,9 +297,23 @@ def bomb(members):
     ("header.ply", lambda: b"ply\nformat ascii 1.0\nelement vertex 3\nproperty float32x x\nend_header\n",
      ("header line 4",)),
     ("broken.3mf", lambda: rezipped(cadformats.threemf(triangles("c18_mala_raketka1.stl")), broken_xml),
-     ("cannot read .3mf",)),
+     ("3D/3dmodel.model", "not well-formed XML")),
     ("undefined.3mf", lambda: rezipped(cadformats.threemf(triangles("c18_mala_raketka1.stl")), undefined),
      ("does not hold", "missing")),
+    # 3MF's own rules (core specification), each named: not a Python exception's text
+    ("six.3mf", lambda: rezipped(cadformats.threemf(triangles("c18_mala_raketka1.stl")), six_numbers),
+     ("build item 1's transform", "has 6 numbers, a 3MF transform has 12")),
+    ("no_model.3mf", lambda: rezipped(cadformats.threemf(triangles("c18_mala_raketka1.stl")),
+                                      lambda m: m.pop("3D/3dmodel.model")), ("holds no 3D model part",)),
+    ("rels.3mf", lambda: rezipped(cadformats.threemf(triangles("c18_mala_raketka1.stl")), lambda m: m.update(
+        {"_rels/.rels": m["_rels/.rels"].replace(b"/3D/3dmodel.model", b"/3D/Gone.model")})),
+     ("_rels/.rels", "names 3D/Gone.model as the 3D model, but the package holds no such part")),
+    ("built_missing.3mf", lambda: rezipped(cadformats.threemf(triangles("c18_mala_raketka1.stl")), built_missing),
+     ("build item 1", "names object '77', which the 3MF file does not define")),
+    ("no_items.3mf", lambda: rezipped(cadformats.threemf(triangles("c18_mala_raketka1.stl")), lambda m: m.update(
+        {"3D/3dmodel.model": re.sub(rb"<item [^>]*/>", b"", m["3D/3dmodel.model"])})), ("build", "has no items")),
+    ("furlong.3mf", lambda: rezipped(cadformats.threemf(triangles("c18_mala_raketka1.stl")), declared(b"furlong")),
+     ("unit", "'furlong' is not a 3MF unit", "micron, millimeter, centimeter, inch, foot, meter", "--units")),
     ("bomb.3mf", lambda: rezipped(cadformats.threemf(triangles("c18_mala_raketka1.stl")), bomb),
      ("Metadata/thumbnail.png", "decompresses to more than 8 MB")),
 ])
@@ -293,3 +323,24 @@ def test_malformed_file_is_one_line(run_cli, tmp_path, monkeypatch, name, make, 
     path = tmp_path / name
     path.write_bytes(make())
     refused(run_cli("analyze", path), name, *fragments)
+
+
+@pytest.mark.parametrize("kind,said", [("support", "a print support"), ("other", "not part of the printed model")])
+def test_a_print_support_is_left_out_and_said(run_cli, tmp_path, kind, said):
+    """An object of type "support" or "other" (core specification §4.1) is no part of the rocket: a 50 mm
+    support plate built with the fin can made it a 54 mm rocket."""
+    mesh = "c18_mala_raketka1.stl"
+    plate = ('<object id="90" name="plate" type="KIND"><mesh><vertices><vertex x="0" y="0" z="0"/>'
+             '<vertex x="50" y="0" z="0"/><vertex x="0" y="50" z="0"/><vertex x="0" y="0" z="5"/></vertices>'
+             '<triangles><triangle v1="0" v2="2" v3="1"/><triangle v1="0" v2="1" v3="3"/>'
+             '<triangle v1="0" v2="3" v3="2"/><triangle v1="1" v2="2" v3="3"/></triangles></mesh></object>')
+
+    def with_plate(members):
+        model = members["3D/3dmodel.model"].replace(b"</resources>", plate.replace("KIND", kind).encode()
+                                                     + b"</resources>")
+        members["3D/3dmodel.model"] = model.replace(b"</build>", b'<item objectid="90"/></build>')
+    path = tmp_path / "with_plate.3mf"
+    path.write_bytes(rezipped(cadformats.threemf(triangles(mesh)), with_plate))
+    got = analysed(run_cli, path, mesh)
+    assert f"left out object 'plate': {said} (type=\"{kind}\")" in got["warnings"]
+    agree(compared(got), compared(analysed(run_cli, REAL / mesh, mesh)), rel=1e-6)

@@ -1,7 +1,7 @@
 """Mesh files → a triangle soup: an (n, 3, 3) float32 array in the file's own units.
 
 Binary STL is read straight into numpy (no vertex merging); ASCII STL is parsed token by token with
-numpy, and so is a plain 3MF (one mesh object, no transforms); OBJ and PLY by their own readers (``obj``,
+numpy, and so is a plain 3MF (one mesh object, no transforms; every 3MF checked first by ``threemf``); OBJ and PLY by their own readers (``obj``,
 ``ply``: polygons, negative indices, binary PLY with mixed face sizes); a 3MF with components, transforms
 or several model parts, and the other formats (OFF, glTF), through trimesh. ``declared_unit`` gives the
 unit a file declares (3MF's ``unit``). Every malformed file is an ``InputError``.
@@ -16,7 +16,7 @@ import numpy as np
 from ...errors import InputError
 from .. import files
 from ..file_kind import without_bom
-from . import obj as mesh_obj, ply as mesh_ply
+from . import obj as mesh_obj, ply as mesh_ply, threemf
 
 STL_RECORD = np.dtype([("normal", "<f4", (3,)), ("vertices", "<f4", (3, 3)), ("attribute", "<u2")])
 HEADER = 84  # 80-byte header + uint32 triangle count
@@ -26,10 +26,8 @@ MAX_TRIANGLES = 2_000_000
 MAX_UNZIPPED = 128 * 1024 * 1024    # a zipped mesh (3MF) inflates to at most this, the cap of an .ork
 
 
+
 OWN_READERS = {".obj": ("OBJ", mesh_obj.read), ".ply": ("PLY", mesh_ply.read)}
-# 3MF's model@unit values (3MF core specification §3.4) → our unit names ("um": no display unit, the loader
-# reads it in mm); STL, OBJ and PLY declare none.
-THREEMF_UNITS = {"micron": "um", "millimeter": "mm", "centimeter": "cm", "inch": "in", "foot": "ft", "meter": "m"}
 
 
 def read(path: Path) -> tuple[np.ndarray, str, list[str]]:
@@ -46,8 +44,12 @@ def read(path: Path) -> tuple[np.ndarray, str, list[str]]:
         suffix = path.suffix.lower()
         if data.startswith(b"PK"):       # 3MF is a zip: inflate it under the cap before anyone else does
             data = _unzipped_checked(data, file)
-        simple = _simple_3mf(data) if suffix == ".3mf" else None
+        notes: list[str] = []
+        if suffix == ".3mf":
+            data, notes = threemf.checked(data, file, MAX_UNZIPPED)
+        simple = threemf.simple(data, MAX_UNZIPPED) if suffix == ".3mf" else None
         triangles, fmt, warnings = (simple, "3MF", []) if simple is not None else _other(data, suffix, file)
+        warnings[:0] = notes
     _check_count(len(triangles), file)
     if len(triangles) == 0:     # each reader refuses its own empty file; this is the last guard
         raise InputError(file, "", "the file holds no triangles")
@@ -82,73 +84,9 @@ def _check_count(count: int, file: str) -> None:
 
 def declared_unit(path: Path) -> str | None:
     """The length unit the file itself declares (3MF), as our unit name; None when it declares none."""
-    return _3mf_unit(files.read_bytes(path, "mesh file")) if path.suffix.lower() == ".3mf" else None
-
-
-_XML_NUMBER = rb'"\s*([-+0-9.eE]+)\s*"'
-_3MF_VERTEX = re.compile(rb"<vertex\s+x=" + _XML_NUMBER + rb"\s+y=" + _XML_NUMBER + rb"\s+z=" + _XML_NUMBER)
-_3MF_TRIANGLE = re.compile(rb"<triangle\s+v1=" + _XML_NUMBER + rb"\s+v2=" + _XML_NUMBER + rb"\s+v3=" + _XML_NUMBER)
-
-
-def _3mf_model(data: bytes) -> tuple[bytes | None, int]:
-    """(the XML of a 3MF package's root model part, how many model parts it has). The root is the part
-    ``_rels/.rels`` names as the 3D model, else the only ``.model`` part, else ``3D/3dmodel.model``; None if
-    there is none (inflated under the cap). Its ``unit`` is the package's (3MF production extension: the
-    other parts, where Bambu Studio and Orca put the meshes, are referenced from it)."""
-    import io
-    import zipfile
-
-    try:
-        with zipfile.ZipFile(io.BytesIO(data)) as z:
-            names = {n.lower().lstrip("/"): n for n in z.namelist()}
-            models = [n for n in names if n.endswith(".model")]
-            root = _3mf_root(z, names) or (models[0] if len(models) == 1 else "3d/3dmodel.model")
-            if root not in names:
-                return None, len(models)
-            with z.open(names[root]) as member:
-                return files.read_capped(member, MAX_UNZIPPED, "", names[root]), len(models)
-    except (OSError, zipfile.BadZipFile, KeyError):
-        return None, 0
-
-
-def _3mf_root(z, names: dict[str, str]) -> str | None:
-    """The model part ``_rels/.rels`` names as the package's 3D model (lower case), if it names one."""
-    if "_rels/.rels" not in names:
+    if path.suffix.lower() != ".3mf":
         return None
-    with z.open(names["_rels/.rels"]) as member:
-        rels = files.read_capped(member, MAX_UNZIPPED, "", "_rels/.rels")
-    for tag in re.findall(rb"<Relationship\b[^>]*>", rels):
-        target = re.search(rb'Target\s*=\s*["\']([^"\']+)', tag)
-        if b"/3dmanufacturing/" in tag and b"/3dmodel" in tag and target:
-            return target.group(1).decode("utf-8", "replace").lstrip("/").lower()
-    return None
-
-
-def _simple_3mf(data: bytes) -> np.ndarray | None:
-    """A 3MF file of one mesh object placed without a transform (what OpenSCAD writes), read with numpy;
-    None for anything else (components, transforms, several objects or model parts), which trimesh reads."""
-    text, parts = _3mf_model(data)
-    if text is None or parts != 1 or text.count(b"<object") != 1 or b"<components" in text or b"transform=" in text:
-        return None
-    try:
-        vertices = np.array(_3MF_VERTEX.findall(text), dtype=np.float64)
-        faces = np.array(_3MF_TRIANGLE.findall(text), dtype=np.int64)
-    except ValueError:
-        return None
-    if len(faces) == 0 or len(vertices) == 0 or faces.min() < 0 or faces.max() >= len(vertices) or \
-            len(faces) != len(re.findall(rb"<triangle[\s/>]", text)) or \
-            len(vertices) != len(re.findall(rb"<vertex[\s/>]", text)):      # every element read, or trimesh
-        return None
-    return vertices[faces].astype(np.float32)
-
-
-def _3mf_unit(data: bytes) -> str | None:
-    """The ``unit`` attribute of a 3MF file's root model (default millimetre, as the specification says)."""
-    text, _ = _3mf_model(data)
-    if text is None:
-        return None
-    m = re.search(rb"<model[^>]*\bunit\s*=\s*[\"']([a-z]+)[\"']", text[:4096], re.I)
-    return THREEMF_UNITS.get(m.group(1).decode().lower() if m else "millimeter")
+    return threemf.unit(files.read_bytes(path, "mesh file"), str(path), MAX_UNZIPPED)
 
 
 def _stl(data: bytes, file: str) -> tuple[np.ndarray, str, list[str]]:
