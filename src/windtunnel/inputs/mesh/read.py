@@ -1,9 +1,10 @@
 """Mesh files → a triangle soup: an (n, 3, 3) float32 array in the file's own units.
 
 Binary STL is read straight into numpy (no vertex merging); ASCII STL is parsed token by token with
-numpy, and so is a plain 3MF (one mesh object, no transforms; every 3MF checked first by ``threemf``); OBJ and PLY by their own readers (``obj``,
+numpy, and so is a plain 3MF (one mesh object, no transforms); OBJ and PLY by their own readers (``obj``,
 ``ply``: polygons, negative indices, binary PLY with mixed face sizes); a 3MF with components, transforms
-or several model parts, and the other formats (OFF, glTF), through trimesh. ``declared_unit`` gives the
+or several model parts, and the other formats (OFF, glTF), through trimesh. Every 3MF is checked first
+(``threemf``: its model part, build and transforms; print supports left out). ``declared_unit`` gives the
 unit a file declares (3MF's ``unit``). Every malformed file is an ``InputError``.
 """
 from __future__ import annotations
