@@ -257,3 +257,22 @@ def test_other_fin_layouts(tmp_path, case):
         assert any("canards" in w for w in rocket.warnings)
     if case == "fins past the tail":
         assert any("behind the aft end" in w for w in rocket.warnings)
+
+
+@pytest.mark.parametrize("written", ["1.24g/cm3", "1240 kg/m3", "1240 kg/m³", "1.24 g/cm³", "1.24 g/cc",
+                                     "77.41 lb/ft3", "0.044798 lb/in3", "1240"])
+def test_density_with_its_unit(tmp_path, alpha_tris, written):
+    """--density takes a unit, converted to kg/m³ at the edge ("1.24g/cm3" was "not a valid number")."""
+    path = stl(tmp_path / "a.stl", alpha_tris)
+    want = windtunnel.load(path, density=1240).masses[0].mass
+    assert windtunnel.load(path, density=written).masses[0].mass == pytest.approx(want, rel=1e-4)
+
+
+@pytest.mark.parametrize("written,said", [
+    ("1.24", "1.24 kg/m³ is lighter than any solid (foams are 15–40 kg/m³): densities are in kg/m³, and 1.24 g/cm³ "
+             "is --density 1240"),
+    ("0.001 g/cm3", "1 kg/m³ is outside 5–25000 kg/m³"),           # its unit given: no bare-g/cm³ advice
+    ("1.24 g/l", "unknown density unit 'g/l'")])
+def test_density_refused_in_one_line(tmp_path, run_cli, alpha_tris, written, said):
+    code, _, err = run_cli("analyze", stl(tmp_path / "a.stl", alpha_tris), "--density", written)
+    assert code == 2 and len(err.strip().splitlines()) == 1 and f"--density: {said}" in err, err

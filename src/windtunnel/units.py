@@ -10,7 +10,8 @@ import re
 
 LENGTH = {"m": 1.0, "cm": 0.01, "mm": 0.001, "in": 0.0254, "ft": 0.3048}
 MASS = {"kg": 1.0, "g": 0.001, "oz": 0.028349523125, "lb": 0.45359237}
-DENSITY = {"kg/m3": 1.0, "kg/m^3": 1.0, "g/cm3": 1000.0, "g/cm^3": 1000.0}
+DENSITY = {"kg/m3": 1.0, "kg/m^3": 1.0, "g/cm3": 1000.0, "g/cm^3": 1000.0,
+           "lb/ft3": 0.45359237 / 0.3048 ** 3, "lb/in3": 0.45359237 / 0.0254 ** 3}
 ANGLE = {"deg": 1.0, "°": 1.0}
 SPEED = {"m/s": 1.0, "km/h": 1.0 / 3.6, "mph": 0.44704, "kn": 1852.0 / 3600.0, "ft/s": 0.3048}
 KINDS = {"length": LENGTH, "mass": MASS, "density": DENSITY, "angle": ANGLE, "speed": SPEED}
@@ -21,7 +22,8 @@ ALIASES = {"inch": "in", "inches": "in", '"': "in", "'": "ft", "foot": "ft", "fe
            "gram": "g", "grams": "g", "kilo": "kg", "kilos": "kg", "kilogram": "kg", "kilograms": "kg",
            "ounce": "oz", "ounces": "oz", "lbs": "lb",
            "pound": "lb", "pounds": "lb", "knot": "kn", "knots": "kn", "kt": "kn", "kts": "kn", "kph": "km/h",
-           "kmh": "km/h", "mps": "m/s", "fps": "ft/s", "kg/m³": "kg/m3", "g/cm³": "g/cm3", "degrees": "deg"}
+           "kmh": "km/h", "mps": "m/s", "fps": "ft/s", "kg/m³": "kg/m3", "g/cm³": "g/cm3", "g/cc": "g/cm3", "g/ml": "g/cm3",
+           "lb/ft³": "lb/ft3", "lb/in³": "lb/in3", "degrees": "deg"}
 
 # The 16 points of the compass, clockwise from north: a wind "from W" blows from 270°.
 COMPASS = {point: 22.5 * i for i, point in enumerate(("N", "NNE", "NE", "ENE", "E", "ESE", "SE", "SSE", "S", "SSW",

@@ -125,7 +125,7 @@ def input_options(f):
         click.option("--axis", type=click.Choice(["x", "y", "z"]), help="Mesh: the rocket's long axis."),
         click.option("--nose", type=click.Choice(["+", "-"]), help="Mesh: the nose is at the + or − end of the axis."),
         click.option("--material", help="Mesh: one material for the whole solid (from the built-in table)."),
-        click.option("--density", type=Finite(min=0, min_open=True), help="Mesh: solid density, kg/m³."),
+        click.option("--density", help='Mesh: solid density, kg/m³, or with its unit ("1.24 g/cm3", "0.045 lb/in3").'),
         click.option("--wall", help='Mesh, 3D print: wall (perimeter) thickness, e.g. "1.2 mm" (a bare number '
                      'is in mm).'),
         click.option("--infill", type=Finite(0, 100), help="Mesh, 3D print: infill percentage."),

@@ -9,7 +9,7 @@ import numpy as np
 
 from ... import materials, units
 from ...errors import InputError
-from ...limits import check_density
+from ...limits import RANGES, check_density
 from ...model import MassItem
 from . import solid as mesh_solid
 from .frame import Frame
@@ -33,11 +33,13 @@ def parse_option(value, kind: str, unit: str, option: str, file: str) -> float |
 def density_of(material, density, file) -> tuple[float, str]:
     if material is not None and density is not None:
         raise InputError(file, "--density", "give either --material or --density, not both")
-    if density is not None:
-        if not math.isfinite(float(density)) or float(density) <= 0:
-            raise InputError(file, "--density", f"must be > 0 kg/m³ (got {density!r})")
-        check_density(float(density), file, "--density", "--density {}")
-        return float(density), f"{float(density):g} kg/m³"
+    if density is not None:     # kg/m³ bare, or with its unit ("1.24 g/cm3"), converted here at the edge
+        rho = parse_option(density, "density", "kg/m3", "--density", file)
+        if isinstance(density, str) and units.split(density, "")[1]:    # its unit given: no g/cm³ left bare
+            RANGES["bulk_density"].check(rho, file, "--density")
+        else:
+            check_density(rho, file, "--density", "--density {}")
+        return rho, f"{rho:g} kg/m³"
     if material is not None:
         try:
             return materials.density(material), material
