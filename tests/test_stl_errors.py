@@ -71,6 +71,21 @@ def test_header_claims_more_triangles_than_present(tmp_path, run_cli, alpha_mm):
     assert f"only {len(alpha_mm)}" in line
 
 
+def test_header_claims_fewer_triangles_than_present(tmp_path, run_cli, alpha_mm):
+    """The count not updated: named (it read as "the mesh is open", its last triangles dropped); zeros after
+    the declared triangles are an exporter's padding, ignored and said."""
+    data = bytearray(meshing.stl_bytes(alpha_mm))
+    data[80:84] = np.uint32(len(alpha_mm) - 100).tobytes()
+    path = tmp_path / "underclaim.stl"
+    path.write_bytes(bytes(data))
+    line = fails_cleanly(run_cli, path, expect=f"claims {len(alpha_mm) - 100} triangles but the file holds "
+                                               f"{len(alpha_mm)}")
+    assert "count was not updated" in line
+    path.write_bytes(meshing.stl_bytes(alpha_mm) + bytes(150))
+    rocket = windtunnel.load(path, density=1000)
+    assert f"150 bytes after the {len(alpha_mm)} triangles the header declares were ignored" in rocket.warnings
+
+
 @pytest.mark.parametrize("bad", [np.nan, np.inf, -np.inf])
 def test_non_finite_coordinates(tmp_path, run_cli, alpha_mm, bad):
     tris = alpha_mm.copy()

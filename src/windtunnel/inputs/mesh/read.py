@@ -120,7 +120,12 @@ def _stl(data: bytes, file: str) -> tuple[np.ndarray, str, list[str]]:
                                        f"far more than its {len(data)} bytes hold, and it is not ASCII STL")
         raise InputError(file, "header", f"claims {count} triangles but the file holds only {held} "
                                          f"({len(data)} bytes; truncated?)")
-    # Trailing bytes after the declared triangles: some exporters pad; use what the header declares.
+    # Trailing bytes after the declared triangles: some exporters pad (zeros, or less than a triangle); use
+    # what the header declares. Whole triangles of data after them are a count the exporter did not update.
+    tail = data[expected:HEADER + STL_RECORD.itemsize * held]
+    if tail.strip(b"\0"):
+        raise InputError(file, "header", f"claims {count} triangles but the file holds {held} "
+                                         f"({len(data)} bytes; a broken export: its triangle count was not updated)")
     warnings.append(f"{len(data) - expected} bytes after the {count} triangles the header declares were ignored")
     return _binary(data[:expected], count), "binary STL", warnings
 
