@@ -96,6 +96,16 @@ def test_non_finite_coordinates(tmp_path, run_cli, alpha_mm, bad):
     assert "triangle 17" in line
 
 
+def test_a_far_vertex_is_named_not_read_as_a_flat_mesh(tmp_path, run_cli, alpha_mm):
+    """One vertex at 1e30 (a broken export): every other point lies in one plane beside it."""
+    tris = alpha_mm.copy()
+    tris[17, 1, 2] = 1e30
+    path = tmp_path / "far.stl"
+    path.write_bytes(meshing.stl_bytes(tris))
+    line = fails_cleanly(run_cli, path, expect="triangle 17: a vertex lies 1e+30 from the others")
+    assert "broken export" in line and "flat" not in line
+
+
 def test_flat_mesh(tmp_path, run_cli):
     """A square, both faces: every edge is matched (closed) but it encloses nothing."""
     square = np.array([[[0, 0, 0], [300, 0, 0], [300, 30, 0]], [[0, 0, 0], [300, 30, 0], [0, 30, 0]]], np.float32)

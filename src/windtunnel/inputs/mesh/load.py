@@ -120,8 +120,9 @@ def _read(path: Path, unit_option: str | None, warnings: list[str]) -> _Read:
         bad = np.flatnonzero(~np.isfinite(tris32).all(axis=(1, 2)))
         raise InputError(file, f"triangle {bad[0]}", f"NaN or infinite coordinates ({len(bad)} of {n} triangles)")
 
-    # Flatness first: a plane has no thickness, whatever its edges.
     sample = corners[:: max(1, 3 * n // 200_000)].astype(np.float64) - 0.5 * (lo + hi)
+    _refuse_far_vertex(corners, sample, lo, hi, file)
+    # Flatness first: a plane has no thickness, whatever its edges.
     spread = np.linalg.eigvalsh(np.cov(sample.T))
     if spread[-1] <= 0 or math.sqrt(max(spread[0], 0.0)) < 1e-6 * math.sqrt(spread[-1]):
         raise InputError(file, "", "the mesh is flat (all its points lie in one plane): it encloses no volume")
@@ -139,6 +140,27 @@ def _read(path: Path, unit_option: str | None, warnings: list[str]) -> _Read:
         else:
             warnings.append(f"the mesh is open ({what}; repair could not close it): its volume is undefined")
     return _Read(path, tris32, fmt, declared, lo, hi, closure.closed, repaired)
+
+
+# A vertex this many times the size of the rest of the mesh away from it is no part of a rocket (fins reach a
+# few body diameters out; a stray shell in the same print bed is within a few times the rocket's length).
+FAR_VERTEX = 1000.0
+
+
+def _refuse_far_vertex(corners: np.ndarray, sample: np.ndarray, lo: np.ndarray, hi: np.ndarray, file: str) -> None:
+    """Refuse a mesh one of whose vertices lies far from all the others (a broken export writing 1e30), named
+    rather than read as a flat mesh (every other point squeezed into one plane beside it) or a huge rocket.
+    "The others" are the 0.1–99.9 percentiles of a sample of the corners, on each axis."""
+    bulk_lo, bulk_hi = np.percentile(sample, [0.1, 99.9], axis=0) + 0.5 * (lo + hi)
+    size = float((bulk_hi - bulk_lo).max())
+    if not size > 0 or float((hi - lo).max()) <= FAR_VERTEX * size:
+        return
+    outside = np.maximum(corners - bulk_hi, bulk_lo - corners).clip(min=0.0).astype(np.float64)
+    distance = np.sqrt((outside ** 2).sum(axis=1))
+    k = int(distance.argmax())
+    raise InputError(file, f"triangle {k // 3}", f"a vertex lies {distance[k]:.3g} from the others (in the "
+                                                 f"file's units; the rest of the mesh spans {size:.4g}): a broken "
+                                                 "export")
 
 
 def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], checked: bool) -> Rocket:
