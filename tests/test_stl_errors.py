@@ -106,6 +106,19 @@ def test_a_far_vertex_is_named_not_read_as_a_flat_mesh(tmp_path, run_cli, alpha_
     assert "broken export" in line and "flat" not in line
 
 
+def test_zero_area_slivers_are_dropped_when_the_mesh_is_closed_without_them(tmp_path, alpha_mm):
+    """500 slivers (two corners of a triangle and their midpoint) added to a closed mesh read as "the mesh is
+    open"; they enclose nothing, so the mesh without them is the rocket."""
+    slivers = np.stack([alpha_mm[:500, 0], alpha_mm[:500, 1], (alpha_mm[:500, 0] + alpha_mm[:500, 1]) / 2], axis=1)
+    path = tmp_path / "slivers.stl"
+    path.write_bytes(meshing.stl_bytes(np.concatenate([alpha_mm, slivers])))
+    rocket = windtunnel.load(path, density=1000)
+    assert "500 zero-area triangles (their corners in one line) were dropped: the mesh is closed without them" \
+        in rocket.warnings
+    path.write_bytes(meshing.stl_bytes(alpha_mm))
+    assert rocket.masses[0].mass == windtunnel.load(path, density=1000).masses[0].mass
+
+
 def test_flat_mesh(tmp_path, run_cli):
     """A square, both faces: every edge is matched (closed) but it encloses nothing."""
     square = np.array([[[0, 0, 0], [300, 0, 0], [300, 30, 0]], [[0, 0, 0], [300, 30, 0], [0, 30, 0]]], np.float32)

@@ -128,6 +128,12 @@ def _read(path: Path, unit_option: str | None, warnings: list[str]) -> _Read:
         raise InputError(file, "", "the mesh is flat (all its points lie in one plane): it encloses no volume")
 
     closure = mesh_solid.closure(tris32)
+    if not closure.closed:      # zero-area slivers (corners in a line) whose edges nothing matches: dropped
+        kept, slivers = mesh_solid.without_slivers(tris32)     # only when the mesh is closed without them
+        if slivers and (without := mesh_solid.closure(kept)).closed:
+            warnings.append(f"{slivers:,} zero-area triangles (their corners in one line) were dropped: the mesh "
+                            "is closed without them")
+            tris32, closure = kept, without
     repaired = False
     if not closure.closed:
         fixed, now_closed, notes = mesh_solid.repair(tris32)

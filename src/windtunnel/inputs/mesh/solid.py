@@ -139,6 +139,31 @@ def _weld(vertices: np.ndarray, faces: np.ndarray, tolerance: float):
     return merged, labels[faces]
 
 
+def without_slivers(tris32: np.ndarray) -> tuple[np.ndarray, int]:
+    """(the triangles without the zero-area ones that have an edge no other triangle matches, how many those
+    were). Zero area: the corners lie in one line within a few float32 steps of the mesh's largest
+    coordinate (a midpoint written in float32 is off the line by one); such a triangle adds nothing to a
+    volume integral. A zero-area one whose edges are all matched closes a T-junction and stays."""
+    t = np.asarray(tris32, dtype=np.float64)
+    edges = t[:, [1, 2, 0]] - t
+    twice_area = np.linalg.norm(np.cross(edges[:, 0], edges[:, 1]), axis=1)
+    longest = np.sqrt((edges ** 2).sum(axis=2).max(axis=1))
+    step = 8 * float(np.finfo(np.float32).eps) * float(np.abs(t).max(initial=0.0))
+    drop = (twice_area <= step * longest) & _unmatched(tris32)
+    return (tris32[~drop], int(drop.sum())) if drop.any() else (tris32, 0)
+
+
+def _unmatched(tris32: np.ndarray) -> np.ndarray:
+    """Per triangle: one of its directed edges has no reverse partner (as ``closure`` matches them)."""
+    h = _vertex_hash(tris32).astype(np.uint64)
+    p, q = h, h[:, [1, 2, 0]]
+    forward = ((p << np.uint64(32)) | q).ravel()
+    reverse = np.sort(((q << np.uint64(32)) | p).ravel())
+    pos = np.searchsorted(reverse, forward)
+    pos[pos == len(reverse)] = 0
+    return (reverse[pos] != forward).reshape(-1, 3).any(axis=1)
+
+
 def repair(tris32: np.ndarray) -> tuple[np.ndarray, bool, list[str]]:
     """Merge vertices, fix the winding and fill small holes (trimesh); (triangles, closed now, notes)."""
     import trimesh
