@@ -7,7 +7,9 @@ Independent numbers: the meshes' own volumes (trimesh) and the stated units of t
 from __future__ import annotations
 
 import dataclasses
+import io
 import json
+import zipfile
 from pathlib import Path
 
 import numpy as np
@@ -129,3 +131,32 @@ def test_a_3_5_m_rocket_drawn_in_metres_is_not_read_in_inches_unsaid(tmp_path, n
         assert windtunnel.load(path, units="m").mass_only == ()
     else:
         assert rocket.length_unit == "in" and "ruled out: m: 3.5 m long, 350 mm wide, fins 30 mm thick" in note, note
+
+
+@pytest.mark.parametrize("declared", ["micron", "meter"])
+def test_a_3mf_declaring_the_wrong_unit_names_the_declaration_and_the_reading_that_fits(tmp_path, run_cli,
+                                                                                       declared):
+    """Millimetre numbers declared micron were refused as "--units: … did you mean --units m", which read
+    the numbers as metres: a 127 m rocket ("did you mean --units cm"), and so on. The declaration is named,
+    the reading of the file's own numbers that fits is given, and following it reads the rocket."""
+    import cadformats
+    mm = (meshing.rocket_mesh(alpha()) * 1000).astype(np.float32)
+    path = tmp_path / f"alpha_{declared}.3mf"
+    with zipfile.ZipFile(io.BytesIO(cadformats.threemf(mm))) as z, zipfile.ZipFile(path, "w") as out:
+        for name in z.namelist():        # the millimetre numbers, declared another unit
+            out.writestr(name, z.read(name).replace(b'unit="millimeter"', f'unit="{declared}"'.encode()))
+    code, _, err = run_cli("analyze", path)
+    assert code == 2 and len(err.strip().splitlines()) == 1, err
+    assert f'unit="{declared}" declared in the 3MF: the rocket is' in err and "did you mean --units mm" in err, err
+    code, out, err = run_cli("analyze", path, "--units", "mm")
+    assert code == 0, err
+
+
+def test_a_mesh_1000_times_too_large_names_micron(tmp_path, run_cli):
+    """No reading --units takes fits a rocket exported in micron: said, not asked of --units (not given)."""
+    path = tmp_path / "alpha_um.stl"
+    path.write_bytes(meshing.stl_bytes(meshing.rocket_mesh(alpha()) * 1e6))
+    code, _, err = run_cli("analyze", path)
+    assert code == 2 and len(err.strip().splitlines()) == 1 and "--units:" not in err, err
+    assert "no unit --units takes (mm, cm, m, in, ft) gives a rocket's length; read as micron it is 0.2" in err, err
+    assert "the export is 1000× too large" in err, err

@@ -22,8 +22,8 @@ ALIASES = {"inch": "in", "inches": "in", '"': "in", "'": "ft", "foot": "ft", "fe
            "gram": "g", "grams": "g", "kilo": "kg", "kilos": "kg", "kilogram": "kg", "kilograms": "kg",
            "ounce": "oz", "ounces": "oz", "lbs": "lb",
            "pound": "lb", "pounds": "lb", "knot": "kn", "knots": "kn", "kt": "kn", "kts": "kn", "kph": "km/h",
-           "kmh": "km/h", "mps": "m/s", "fps": "ft/s", "kg/m³": "kg/m3", "g/cm³": "g/cm3", "g/cc": "g/cm3", "g/ml": "g/cm3",
-           "lb/ft³": "lb/ft3", "lb/in³": "lb/in3", "degrees": "deg"}
+           "kmh": "km/h", "mps": "m/s", "fps": "ft/s", "kg/m³": "kg/m3", "g/cm³": "g/cm3", "g/cc": "g/cm3",
+           "g/ml": "g/cm3", "lb/ft³": "lb/ft3", "lb/in³": "lb/in3", "degrees": "deg"}
 
 # The 16 points of the compass, clockwise from north: a wind "from W" blows from 270°.
 COMPASS = {point: 22.5 * i for i, point in enumerate(("N", "NNE", "NE", "ENE", "E", "ESE", "SE", "SSE", "S", "SSW",

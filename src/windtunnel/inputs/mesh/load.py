@@ -69,6 +69,7 @@ class _Read:
     hi: np.ndarray
     watertight: bool
     repaired: bool
+    file_unit: str | None = None   # the unit of the file's own numbers as it declares it (3MF's micron: "um")
 
     @property
     def centre(self) -> np.ndarray:
@@ -97,14 +98,55 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
     options = _Options(units, axis, nose, wall_m, infill, mass_kg, rho, material_label, extras)
     warnings: list[str] = []
     read = _read(path, units, warnings)
-    return _build(read, options, read.tris32, warnings, checked=False)
+    rocket = _build(read, options, read.tris32, warnings, checked=False)
+    if read.file_unit is not None:
+        _refuse_declared_size(rocket, read.file_unit, file)
+    elif units is None:
+        _refuse_unreadable_size(rocket, file)
+    return rocket
+
+
+def _refuse_unreadable_size(rocket: Rocket, file: str) -> None:
+    """A mesh declaring no unit whose size no reading --units takes makes a rocket's: refused saying so, and
+    naming micron when that reading fits (a model exported 1000× too large), which --units does not take."""
+    from ... import plausibility, units as units_mod
+    from ...limits import RANGES, READINGS, fitting_unit
+    problem = plausibility.size_problem(rocket)
+    r = RANGES["rocket_length"]
+    number = units_mod.to(rocket.length, rocket.length_unit)        # in the file's own numbers
+    if problem is None or fitting_unit(number, r.low, r.high, exclude=rocket.length_unit) is not None:
+        return      # a plausible size, or a reading --units takes fits: the size check names it
+    micron = number * 1e-6
+    hint = (f"; read as micron it is {micron:.3g} m long: the export is 1000× too large (scale it by 0.001 in "
+            "CAD)" if r.low <= micron <= r.high else "")
+    raise InputError(file, "", f"{problem}; no unit --units takes ({', '.join(READINGS)}) gives a rocket's "
+                               f"length{hint}")
+
+
+def _refuse_declared_size(rocket: Rocket, declared: str, file: str) -> None:
+    """A size no rocket has in the unit the file declares is that declaration's fault (a millimetre export
+    declared micron): refused naming it, with the --units reading of the file's own numbers that their sizes
+    fit, as for a file declaring none (``mesh_scale.infer_units``). The size check after loading named
+    --units, not given, and a reading of the numbers converted from micron: it led from one unit to the next."""
+    from ... import plausibility, units as units_mod
+    from .read import unit_declared
+    problem = plausibility.size_problem(rocket)
+    if problem is None:
+        return
+    raw = 1e-6 if declared == "um" else units_mod.LENGTH[declared]      # one of the file's units, in m
+    size = mesh_scale.Size(rocket.length / raw, rocket.reference_diameter / raw,
+                           rocket.fins[0].thickness / raw if rocket.fins else None)
+    unit, _, how = mesh_scale.infer_units(size)
+    hint = (f"; did you mean --units {unit} ({size.length * units_mod.LENGTH[unit]:.3g} m)?"
+            if how != "out of range" and unit != declared else "")
+    raise InputError(file, f"{unit_declared(declared)} declared in the 3MF", problem + hint)
 
 
 def _read(path: Path, unit_option: str | None, warnings: list[str]) -> _Read:
     """The triangles of the file, refused when empty, not finite or flat; repaired when not closed."""
     file = str(path)
     tris32, fmt, read_notes = mesh_read.read(path)
-    declared = mesh_read.declared_unit(path) if unit_option is None else None
+    declared = file_unit = mesh_read.declared_unit(path) if unit_option is None else None
     warnings += read_notes
     if declared == "um":      # 3MF's micron: read in mm, the smallest unit shown
         tris32, declared = tris32 * np.float32(1e-3), "mm"
@@ -145,7 +187,7 @@ def _read(path: Path, unit_option: str | None, warnings: list[str]) -> _Read:
             tris32, repaired = fixed, True
         else:
             warnings.append(f"the mesh is open ({what}; repair could not close it): its volume is undefined")
-    return _Read(path, tris32, fmt, declared, lo, hi, closure.closed, repaired)
+    return _Read(path, tris32, fmt, declared, lo, hi, closure.closed, repaired, file_unit)
 
 
 # A vertex this many times the size of the rest of the mesh away from it is no part of a rocket (fins reach a

@@ -83,6 +83,11 @@ def _check_count(count: int, file: str) -> None:
                                    "decimate the mesh in the CAD tool")
 
 
+def unit_declared(unit: str) -> str:
+    """How the file wrote the unit it declares (``declared_unit``'s answer): 3MF's ``unit="micron"``."""
+    return f'unit="{next(k for k, v in threemf.UNITS.items() if v == unit)}"'
+
+
 def declared_unit(path: Path) -> str | None:
     """The length unit the file itself declares (3MF), as our unit name; None when it declares none."""
     if path.suffix.lower() != ".3mf":
