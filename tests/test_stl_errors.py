@@ -35,6 +35,26 @@ def test_empty_file(tmp_path, run_cli):
     fails_cleanly(run_cli, path, expect="empty")
 
 
+@pytest.mark.parametrize("header", [b"zero", b"solid zero"])
+def test_a_binary_stl_of_no_triangles_is_one_line(tmp_path, run_cli, header):
+    """84 bytes, a count of 0 (it crashed the duplicate check with a numpy traceback), and in a batch row."""
+    path = tmp_path / "zero.stl"
+    path.write_bytes(header.ljust(80, b" ") + b"\0\0\0\0")
+    line = fails_cleanly(run_cli, path, expect="binary STL without any facets (its triangle count is 0")
+    code, out, err = run_cli("batch", path)
+    assert "Traceback" not in err and "reshape" not in out and line.split("error: ", 1)[1] in out, (out, err)
+
+
+@pytest.mark.parametrize("name,content", [
+    ("vertices.obj", b"v 0 0 0\nv 1 0 0\nv 0 1 0\n"),
+    ("nothing.ply", b"ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\nproperty float y\n"
+                    b"property float z\nelement face 0\nproperty list uchar int vertex_indices\nend_header\n")])
+def test_an_obj_or_ply_of_no_faces_is_one_line(tmp_path, run_cli, name, content):
+    path = tmp_path / name
+    path.write_bytes(content)
+    fails_cleanly(run_cli, path, expect="no faces")
+
+
 def test_truncated_binary(tmp_path, run_cli, alpha_mm):
     data = meshing.stl_bytes(alpha_mm)
     path = tmp_path / "truncated.stl"
@@ -51,6 +71,21 @@ def test_header_claims_more_triangles_than_present(tmp_path, run_cli, alpha_mm):
     assert f"only {len(alpha_mm)}" in line
 
 
+def test_header_claims_fewer_triangles_than_present(tmp_path, run_cli, alpha_mm):
+    """The count not updated: named (it read as "the mesh is open", its last triangles dropped); zeros after
+    the declared triangles are an exporter's padding, ignored and said."""
+    data = bytearray(meshing.stl_bytes(alpha_mm))
+    data[80:84] = np.uint32(len(alpha_mm) - 100).tobytes()
+    path = tmp_path / "underclaim.stl"
+    path.write_bytes(bytes(data))
+    line = fails_cleanly(run_cli, path, expect=f"claims {len(alpha_mm) - 100} triangles but the file holds "
+                                               f"{len(alpha_mm)}")
+    assert "count was not updated" in line
+    path.write_bytes(meshing.stl_bytes(alpha_mm) + bytes(150))
+    rocket = windtunnel.load(path, density=1000)
+    assert f"150 bytes after the {len(alpha_mm)} triangles the header declares were ignored" in rocket.warnings
+
+
 @pytest.mark.parametrize("bad", [np.nan, np.inf, -np.inf])
 def test_non_finite_coordinates(tmp_path, run_cli, alpha_mm, bad):
     tris = alpha_mm.copy()
@@ -59,6 +94,29 @@ def test_non_finite_coordinates(tmp_path, run_cli, alpha_mm, bad):
     path.write_bytes(meshing.stl_bytes(tris))
     line = fails_cleanly(run_cli, path, expect="NaN or infinite")
     assert "triangle 17" in line
+
+
+def test_a_far_vertex_is_named_not_read_as_a_flat_mesh(tmp_path, run_cli, alpha_mm):
+    """One vertex at 1e30 (a broken export): every other point lies in one plane beside it."""
+    tris = alpha_mm.copy()
+    tris[17, 1, 2] = 1e30
+    path = tmp_path / "far.stl"
+    path.write_bytes(meshing.stl_bytes(tris))
+    line = fails_cleanly(run_cli, path, expect="triangle 17: a vertex lies 1e+30 from the others")
+    assert "broken export" in line and "flat" not in line
+
+
+def test_zero_area_slivers_are_dropped_when_the_mesh_is_closed_without_them(tmp_path, alpha_mm):
+    """500 slivers (two corners of a triangle and their midpoint) added to a closed mesh read as "the mesh is
+    open"; they enclose nothing, so the mesh without them is the rocket."""
+    slivers = np.stack([alpha_mm[:500, 0], alpha_mm[:500, 1], (alpha_mm[:500, 0] + alpha_mm[:500, 1]) / 2], axis=1)
+    path = tmp_path / "slivers.stl"
+    path.write_bytes(meshing.stl_bytes(np.concatenate([alpha_mm, slivers])))
+    rocket = windtunnel.load(path, density=1000)
+    assert "500 zero-area triangles (their corners in one line) were dropped: the mesh is closed without them" \
+        in rocket.warnings
+    path.write_bytes(meshing.stl_bytes(alpha_mm))
+    assert rocket.masses[0].mass == windtunnel.load(path, density=1000).masses[0].mass
 
 
 def test_flat_mesh(tmp_path, run_cli):

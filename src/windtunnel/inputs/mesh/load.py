@@ -69,6 +69,7 @@ class _Read:
     hi: np.ndarray
     watertight: bool
     repaired: bool
+    file_unit: str | None = None   # the unit of the file's own numbers as it declares it (3MF's micron: "um")
 
     @property
     def centre(self) -> np.ndarray:
@@ -97,14 +98,55 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
     options = _Options(units, axis, nose, wall_m, infill, mass_kg, rho, material_label, extras)
     warnings: list[str] = []
     read = _read(path, units, warnings)
-    return _build(read, options, read.tris32, warnings, checked=False)
+    rocket = _build(read, options, read.tris32, warnings, checked=False)
+    if read.file_unit is not None:
+        _refuse_declared_size(rocket, read.file_unit, file)
+    elif units is None:
+        _refuse_unreadable_size(rocket, file)
+    return rocket
+
+
+def _refuse_unreadable_size(rocket: Rocket, file: str) -> None:
+    """A mesh declaring no unit whose size no reading --units takes makes a rocket's: refused saying so, and
+    naming micron when that reading fits (a model exported 1000× too large), which --units does not take."""
+    from ... import plausibility, units as units_mod
+    from ...limits import RANGES, READINGS, fitting_unit
+    problem = plausibility.size_problem(rocket)
+    r = RANGES["rocket_length"]
+    number = units_mod.to(rocket.length, rocket.length_unit)        # in the file's own numbers
+    if problem is None or fitting_unit(number, r.low, r.high, exclude=rocket.length_unit) is not None:
+        return      # a plausible size, or a reading --units takes fits: the size check names it
+    micron = number * 1e-6
+    hint = (f"; read as micron it is {micron:.3g} m long: the export is 1000× too large (scale it by 0.001 in "
+            "CAD)" if r.low <= micron <= r.high else "")
+    raise InputError(file, "", f"{problem}; no unit --units takes ({', '.join(READINGS)}) gives a rocket's "
+                               f"length{hint}")
+
+
+def _refuse_declared_size(rocket: Rocket, declared: str, file: str) -> None:
+    """A size no rocket has in the unit the file declares is that declaration's fault (a millimetre export
+    declared micron): refused naming it, with the --units reading of the file's own numbers that their sizes
+    fit, as for a file declaring none (``mesh_scale.infer_units``). The size check after loading named
+    --units, not given, and a reading of the numbers converted from micron: it led from one unit to the next."""
+    from ... import plausibility, units as units_mod
+    from .read import unit_declared
+    problem = plausibility.size_problem(rocket)
+    if problem is None:
+        return
+    raw = 1e-6 if declared == "um" else units_mod.LENGTH[declared]      # one of the file's units, in m
+    size = mesh_scale.Size(rocket.length / raw, rocket.reference_diameter / raw,
+                           rocket.fins[0].thickness / raw if rocket.fins else None)
+    unit, _, how = mesh_scale.infer_units(size)
+    hint = (f"; did you mean --units {unit} ({size.length * units_mod.LENGTH[unit]:.3g} m)?"
+            if how != "out of range" and unit != declared else "")
+    raise InputError(file, f"{unit_declared(declared)} declared in the 3MF", problem + hint)
 
 
 def _read(path: Path, unit_option: str | None, warnings: list[str]) -> _Read:
     """The triangles of the file, refused when empty, not finite or flat; repaired when not closed."""
     file = str(path)
     tris32, fmt, read_notes = mesh_read.read(path)
-    declared = mesh_read.declared_unit(path) if unit_option is None else None
+    declared = file_unit = mesh_read.declared_unit(path) if unit_option is None else None
     warnings += read_notes
     if declared == "um":      # 3MF's micron: read in mm, the smallest unit shown
         tris32, declared = tris32 * np.float32(1e-3), "mm"
@@ -120,13 +162,20 @@ def _read(path: Path, unit_option: str | None, warnings: list[str]) -> _Read:
         bad = np.flatnonzero(~np.isfinite(tris32).all(axis=(1, 2)))
         raise InputError(file, f"triangle {bad[0]}", f"NaN or infinite coordinates ({len(bad)} of {n} triangles)")
 
-    # Flatness first: a plane has no thickness, whatever its edges.
     sample = corners[:: max(1, 3 * n // 200_000)].astype(np.float64) - 0.5 * (lo + hi)
+    _refuse_far_vertex(corners, sample, lo, hi, file)
+    # Flatness first: a plane has no thickness, whatever its edges.
     spread = np.linalg.eigvalsh(np.cov(sample.T))
     if spread[-1] <= 0 or math.sqrt(max(spread[0], 0.0)) < 1e-6 * math.sqrt(spread[-1]):
         raise InputError(file, "", "the mesh is flat (all its points lie in one plane): it encloses no volume")
 
     closure = mesh_solid.closure(tris32)
+    if not closure.closed:      # zero-area slivers (corners in a line) whose edges nothing matches: dropped
+        kept, slivers = mesh_solid.without_slivers(tris32)     # only when the mesh is closed without them
+        if slivers and (without := mesh_solid.closure(kept)).closed:
+            warnings.append(f"{slivers:,} zero-area triangles (their corners in one line) were dropped: the mesh "
+                            "is closed without them")
+            tris32, closure = kept, without
     repaired = False
     if not closure.closed:
         fixed, now_closed, notes = mesh_solid.repair(tris32)
@@ -138,7 +187,28 @@ def _read(path: Path, unit_option: str | None, warnings: list[str]) -> _Read:
             tris32, repaired = fixed, True
         else:
             warnings.append(f"the mesh is open ({what}; repair could not close it): its volume is undefined")
-    return _Read(path, tris32, fmt, declared, lo, hi, closure.closed, repaired)
+    return _Read(path, tris32, fmt, declared, lo, hi, closure.closed, repaired, file_unit)
+
+
+# A vertex this many times the size of the rest of the mesh away from it is no part of a rocket (fins reach a
+# few body diameters out; a stray shell in the same print bed is within a few times the rocket's length).
+FAR_VERTEX = 1000.0
+
+
+def _refuse_far_vertex(corners: np.ndarray, sample: np.ndarray, lo: np.ndarray, hi: np.ndarray, file: str) -> None:
+    """Refuse a mesh one of whose vertices lies far from all the others (a broken export writing 1e30), named
+    rather than read as a flat mesh (every other point squeezed into one plane beside it) or a huge rocket.
+    "The others" are the 0.1–99.9 percentiles of a sample of the corners, on each axis."""
+    bulk_lo, bulk_hi = np.percentile(sample, [0.1, 99.9], axis=0) + 0.5 * (lo + hi)
+    size = float((bulk_hi - bulk_lo).max())
+    if not size > 0 or float((hi - lo).max()) <= FAR_VERTEX * size:
+        return
+    outside = np.maximum(corners - bulk_hi, bulk_lo - corners).clip(min=0.0).astype(np.float64)
+    distance = np.sqrt((outside ** 2).sum(axis=1))
+    k = int(distance.argmax())
+    raise InputError(file, f"triangle {k // 3}", f"a vertex lies {distance[k]:.3g} from the others (in the "
+                                                 f"file's units; the rest of the mesh spans {size:.4g}): a broken "
+                                                 "export")
 
 
 def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], checked: bool) -> Rocket:
