@@ -456,4 +456,4 @@ def test_fly_of_a_mesh_takes_the_measured_balance_point(run_cli):
     assert code == 2 and "outside the rocket" in err and len(err.strip().splitlines()) == 1
     for design in ("alpha.toml", "two_stage.toml"):   # a staged design too: not ignored on its way
         code, _, err = run_cli("fly", ROOT / "examples" / design, "--cg", "185 mm")
-        assert code == 2 and "a design's CG comes from its parts" in err
+        assert code == 2 and "fly flies a design's CG where its parts put it" in err
