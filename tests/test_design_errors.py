@@ -52,6 +52,14 @@ CASES = [
     ("root behind the end", variant("sweep = 20", "sweep = 20\nposition = 260"), "fins[0].position",
      "behind the rocket's aft end"),
     ("fin count", variant("count = 3", "count = 30"), "fins[0].count", "from 1 to 24"),
+    # a root longer than the rocket was "fins[0].sweep: the fin reaches ahead of the nose tip"
+    ("root longer than the rocket", variant("root_chord = 50", "root_chord = 300"), "fins[0].root_chord",
+     "the 300 mm root is longer than the 270 mm rocket (a fin sits flush with the aft end unless its position says)"),
+    # listed from the trailing edge: "the first point … must be at x = 0" with the 0 there, at the end
+    ("freeform points backwards", variant("count = 3", 'count = 3\nkind = "freeform"\npoints = [[50, 0], '
+                                          "[40, 40], [20, 40], [0, 0]]").replace(
+        "root_chord = 50\ntip_chord = 30\nspan = 50\nsweep = 20\n", ""), "fins[0].points",
+     "run backwards (the last point is at x = 0): list them from the root leading edge"),
     # a CG override outside its part was taken as given (the body's CG at 5 mm, in the nose cone), as a [[mass]]
     # behind the tail is not
     ("cg from the part's front", variant("thickness = 0.5", "thickness = 0.5\ncg = 5"), "component[1].cg",

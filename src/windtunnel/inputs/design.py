@@ -545,6 +545,12 @@ def _fins(t: _Table, rocket: Rocket, pod_aft: float | None = None, rocket_length
     if overhang > 1e-9:
         raise t.error("position", f"the fin root reaches {units.to(overhang, t.length_unit):.4g} "
                                   f"{t.length_unit} behind the rocket's aft end")
+    if x_le < -1e-9:   # flush with the aft end by default: a root longer than the rocket starts ahead of the tip
+        u, where = t.length_unit, "rocket" if pod_aft is None else "length to its pod's aft end"
+        raise t.error("root_chord" if t.has("root_chord") else "points",
+                      f"the {units.to(root_te, u):.4g} {u} root is longer than the {units.to(x_le + root_te, u):.4g} "
+                      f"{u} {where} (a fin sits flush with the aft end unless its position says): it reaches ahead "
+                      "of the nose tip")
     fore = 0.0 if kind == "elliptical" else min(x for x, _ in planform)   # (an ellipse's x are ≥ 0)
     if x_le + fore < -1e-9:   # a forward sweep past the nose tip: the CP would lie ahead of it
         raise t.error("sweep", "the fin reaches ahead of the nose tip")
@@ -639,7 +645,10 @@ def _freeform_points(t: _Table) -> tuple[tuple[float, float], ...]:
     if arr[:, 1].max() <= 0:
         raise t.error("points", "the fin has no span (all points at y = 0)")
     if not np.isclose(arr[0, 0], 0):
-        raise t.error("points", "the first point is the root leading edge and must be at x = 0")
+        backwards = np.isclose(arr[-1, 0], 0) and np.isclose(arr[-1, 1], 0)
+        raise t.error("points", "run backwards (the last point is at x = 0): list them from the root leading edge "
+                                "(x = 0) out to the tip and back to the root's trailing edge" if backwards else
+                                "the first point is the root leading edge and must be at x = 0")
     from shapely.geometry import Polygon  # only freeform fins need the validity check
     if not Polygon(points).is_valid:
         raise t.error("points", "the outline crosses itself")
