@@ -85,3 +85,15 @@ def test_a_dispersion_sample_in_a_wind_past_the_code_is_no_go():
     assert "launch_wind" in rows[0]["failed_checks"].split() and rows[0]["ready"] == "no-go"
     rows = run_chunk(load(ALPHA), Launch(), Uncertainties(wind=Normal(4.0, 0.0)), [0], DispersionOptions())
     assert "launch_wind" not in rows[0]["failed_checks"].split()
+
+
+def test_the_reports_flight_line_says_the_wind_it_flew_in():
+    """The report's page 1 read "Flight (no wind, …, rigid method)" of the flight in the --wind it was given."""
+    from windtunnel import load
+    from windtunnel.commands import analyze as analyze_command
+    from windtunnel.present.report_summary import _flight_facts
+    windy = analyze_command.run(load(ALPHA), design=ALPHA, flight_wind_text="5 m/s")
+    assert windy.extras["flight_facts"]["wind_speed"] == 5.0
+    assert any(line.startswith("Flight (in 5 m/s of wind, sea level") for line in _flight_facts(windy))
+    still = analyze_command.run(load(ALPHA), design=ALPHA)
+    assert any(line.startswith("Flight (no wind, sea level") for line in _flight_facts(still))

@@ -276,7 +276,13 @@ def _facts(flight, offset: float = 0.0, staged: bool = False) -> dict:
             "main_deployment_altitude": flight.main_deployment.altitude if flight.main_deployment else None,
             "drogue_descent_rate": flight.drogue_rate,
             "landing_time": flight.landing.time + offset, "method": "staged " + flight.method if staged else
-            flight.method}
+            flight.method, "wind_speed": _wind_of(flight)}
+
+
+def _wind_of(flight) -> float:
+    """The wind speed a flight flew in, m/s (0: still air; a rigid flight's dynamics say its wind)."""
+    wind = flight.dynamics.wind if flight.dynamics is not None else None
+    return float(wind["speed"]) if wind else 0.0
 
 
 def _deg(angle: float | None) -> float | None:

@@ -248,7 +248,8 @@ def _flight_facts(a: Analysis) -> list[str]:
     if f:
         top = f["apogee_altitude"]
         from .summary import site_words
-        text = (f"Flight (no wind, {site_words(a.extras.get('site'))}, {f['method']} method): "
+        wind = f"in {f['wind_speed']:.3g} m/s of wind" if f.get("wind_speed") else "no wind"
+        text = (f"Flight ({wind}, {site_words(a.extras.get('site'))}, {f['method']} method): "
                 f"apogee {top:.0f} m ({top / 0.3048:.0f} ft) "
                 f"at {f['apogee_time']:.1f} s, max {f['max_speed']:.0f} m/s (Mach {f['max_mach']:.2f})")
         if r.recovery is None and r.drogue is None:   # its charge opens nothing
@@ -284,7 +285,7 @@ CHECK_LABELS = {"margin_launch": "Margin at launch", "margin_rail_exit": "Margin
                 "safety_code": "Safety code",
                 "descent_rate": "Descent rate",
                 "deployment_speed": "Deployment speed", "main_opening": "Main opening",
-                "ejection_delay": "Ejection delay",
+                "ejection_delay": "Ejection delay", "launch_wind": "Wind at launch", "rail_angle": "Launcher tilt",
                 "deployment": "Deployment",
                 "coverage": "Model coverage", "fins": "Fins", "body": "Body", "size": "Size", "motor": "Motor"}
 
