@@ -31,3 +31,10 @@ def test_not_a_unit(bad):
 
 def test_round_trip_to_display_units():
     assert units.to(units.parse("3.5 in", "length", "m"), "in") == pytest.approx(3.5)
+
+
+@pytest.mark.parametrize("kind, example", [("speed", '"5 m/s"'), ("density", '"1240 kg/m3"'), ("length", '"24.8 mm"')])
+def test_a_quantity_not_read_is_shown_one_of_its_own_kind(kind, example):
+    """`--density nan` was told 'such as "24.8 mm"', a length."""
+    with pytest.raises(units.UnitError, match=f"is not a number with a unit \\(such as {example}\\)"):
+        units.parse("abc", kind, "m")

@@ -15,6 +15,7 @@ DENSITY = {"kg/m3": 1.0, "kg/m^3": 1.0, "g/cm3": 1000.0, "g/cm^3": 1000.0,
 ANGLE = {"deg": 1.0, "°": 1.0}
 SPEED = {"m/s": 1.0, "km/h": 1.0 / 3.6, "mph": 0.44704, "kn": 1852.0 / 3600.0, "ft/s": 0.3048}
 KINDS = {"length": LENGTH, "mass": MASS, "density": DENSITY, "angle": ANGLE, "speed": SPEED}
+EXAMPLES = {"length": "24.8 mm", "mass": "45 g", "density": "1240 kg/m3", "angle": "35 deg", "speed": "5 m/s"}
 # What people also type for those units ("36 inches", '36"', "8'" for a rail, "5 knots"), read as the unit itself.
 ALIASES = {"inch": "in", "inches": "in", '"': "in", "'": "ft", "foot": "ft", "feet": "ft", "meter": "m", "meters": "m",
            "metre": "m", "metres": "m", "millimeter": "mm", "millimeters": "mm", "millimetre": "mm",
@@ -133,7 +134,7 @@ def parse(value, kind: str, default_unit: str) -> float:
         refuse_decimal_comma(value)
     match = _QUANTITY.match(value)
     if not match:
-        raise UnitError(f"{value!r} is not a number with a unit (such as \"24.8 mm\")")
+        raise UnitError(f"{value!r} is not a number with a unit (such as \"{EXAMPLES[kind]}\")")
     number, unit = float(match.group(1)), _canonical(match.group(2) or default_unit)
     if unit not in table:
         raise UnitError(f"unknown {kind} unit {unit!r} in {value!r} (known: {', '.join(table)})")
