@@ -8,7 +8,7 @@ import pytest
 
 from windtunnel.launch_rules import day_rules
 
-from conftest import EXAMPLES
+from conftest import EXAMPLES, ROOT
 
 ALPHA = EXAMPLES / "alpha.toml"
 WINDY = ALPHA.read_text() + '\n[launch]\nrail_angle = 45\nwind = "30 mph"\n'
@@ -97,3 +97,11 @@ def test_the_reports_flight_line_says_the_wind_it_flew_in():
     assert any(line.startswith("Flight (in 5 m/s of wind, sea level") for line in _flight_facts(windy))
     still = analyze_command.run(load(ALPHA), design=ALPHA)
     assert any(line.startswith("Flight (no wind, sea level") for line in _flight_facts(still))
+
+
+def test_every_configuration_flown_at_once_is_warned_of_the_tilt(run_cli):
+    """fly --all-configs at 40° listed its flights with no word of the tilt."""
+    ork = ROOT / "tests" / "data" / "ork" / "a-simple-model-rocket.ork"
+    code, out, err = run_cli("fly", ork, "--all-configs", "--angle", "40")
+    assert code == 0, err
+    assert out.rstrip().splitlines()[-1].startswith("  warning: The launcher leans 40° from the vertical")

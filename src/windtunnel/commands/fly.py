@@ -213,6 +213,9 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
             return fly_staged_design(design, {**inputs, "config": str(number)}, None, launch, build_up, eject,
                                      delay, method)[2]
         click.echo(fly_all(design, inputs, fly_one, as_json, fly_stack))
+        if not as_json:   # the day's wind and tilt, as every configuration flies them
+            for said in _broken_rules(load_input(design, **inputs)[1], launch):
+                click.echo(f"  warning: {said}")
         return
     if any(not spec.strip() for spec in motor_spec):
         raise InputError("", "--motor", 'is empty (give a motor such as "D12-5" or a .eng file)')
@@ -299,14 +302,19 @@ def _with_motor_fit(rocket, flight):
 def _with_launch_rules(rocket, launch, flight):
     """The flight, its first warnings the day's wind or launcher tilt beyond the safety code (launch_rules.py,
     as analyze's launch_wind and rail_angle checks fail them)."""
+    broken = _broken_rules(rocket, launch)
+    return dataclasses.replace(flight, warnings=broken + tuple(flight.warnings)) if broken else flight
+
+
+def _broken_rules(rocket, launch) -> tuple[str, ...]:
+    """The safety code's rules the day's wind and launcher tilt break (launch_rules.py), each a sentence."""
     import math
 
     from ..checks import high_power
     from ..launch_rules import day_rules
     from ..mass import at_time
     rules = day_rules(launch.wind.speed, math.degrees(launch.angle), high_power(rocket, at_time(rocket).mass))
-    broken = tuple(f"{r.sentence} (analyze: no-go)" for r in rules if not r.ok)
-    return dataclasses.replace(flight, warnings=broken + tuple(flight.warnings)) if broken else flight
+    return tuple(f"{r.sentence} (analyze: no-go)" for r in rules if not r.ok)
 
 
 def _cal(rocket, margin: float) -> str:
