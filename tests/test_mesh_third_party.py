@@ -237,3 +237,28 @@ def test_units_given_to_a_real_nose_cone_name_the_nose_cone(run_cli):
     code, out, err = run_cli("analyze", nose, "--units", "cm")
     assert code == 0 and "the nose cone is 0.87 m long, but its size reads as mm (0.087 m)" in out, out
     assert "rocket is" not in out
+
+
+def _with_disc(design, x0: float, thickness: float, radius: float) -> np.ndarray:
+    """The design's mesh with a disc (a print brim, a base plate) across the axis from x0 on."""
+    disc = meshing.revolve([x0, x0, x0 + thickness, x0 + thickness], [0.0, radius, radius, 0.0], 64)
+    return np.concatenate([meshing.rocket_mesh(design), disc])
+
+
+@pytest.mark.parametrize("end", ["tail", "front"])
+def test_a_thin_plate_at_an_end_is_named_not_read_as_a_flare(tmp_path, end):
+    """A 1 mm disc 50 mm across touching the tail (a print brim, a stand) was read as a flare: its width the
+    reference diameter, its Barrowman term moving the CP 38 mm aft, and EP-R1's NO-GO at 0.90 cal became a GO
+    at 1.06 cal. A plate across the axis shorter than it stands out, at either end, makes the rocket
+    incomplete, named; a motor retainer's lip (3 mm long, 1.5 mm out) is no plate and stays a rocket."""
+    design = windtunnel.load(EXAMPLES / "alpha.toml")
+    x0 = design.length - 0.0005 if end == "tail" else -0.0005
+    mesh = windtunnel.load(write_stl(tmp_path / "brim.stl", _with_disc(design, x0, 0.001, 0.025)), units="mm",
+                           material="PLA")
+    assert mesh.mesh.info["part"] == "end plate"
+    assert mesh.incomplete and f"mm across, at the {end}: a print brim or a stand?" in mesh.incomplete[0]
+    assert "a plate at most 1.0 mm thick, 50.0 mm across" in mesh.incomplete[0]
+    assert windtunnel.analyze(mesh).verdict == "incomplete"
+    lip = _with_disc(design, design.length - 0.003, 0.003, 0.0135)
+    retainer = windtunnel.load(write_stl(tmp_path / "lip.stl", lip), units="mm", material="PLA")
+    assert retainer.mesh.info["part"] == "rocket" and not retainer.incomplete

@@ -23,6 +23,9 @@ NOT_ROUND = 0.2       # of the body radius: a wider spread of the outline around
                       # a hexagon 12 %, a square 33 %); the fins' rays are left out (four fins 2 mm thick on a
                       # 16 mm tube cover 8 % of them, and in a fin can they run its whole length), a lug
                       # covers too few to matter
+PLATE_LENGTH = 0.03   # of the rocket's length: an end plate is no longer than this …
+PLATE_STEP = 0.1      # … stands out more than this of the body radius inside it, and more than it is thick
+PLATE_INSIDE = 4      # stations just inside the plate it is measured against
 
 
 @dataclass(frozen=True)
@@ -81,6 +84,30 @@ def _out_of_round(rec: Recognition) -> float:
     return float(np.median((hi - lo) / rec.radius[inside]))
 
 
+def end_plate(rec: Recognition) -> str | None:
+    """A thin plate across the axis at the aft end or the front (a print brim, a base plate, a stand): the
+    profile steps out and the mesh ends within a length shorter than PLATE_LENGTH of the rocket and than the
+    step itself. Barrowman would read it as a flare whose width becomes the reference diameter (an aft one
+    moves the CP far aft), so it is described for ``Rocket.incomplete``; a real flare or a motor retainer's
+    lip is longer than it stands out."""
+    inside = np.flatnonzero(rec.radius > 0)
+    if len(inside) < 4 * PLATE_INSIDE:
+        return None
+    r = rec.radius[inside[0]: inside[-1] + 1]
+    dx = float(rec.stations.x[1] - rec.stations.x[0])
+    most = max(1, int(PLATE_LENGTH * len(r)))
+    for where, run in (("at the tail", r[::-1]), ("at the front", r)):
+        for k in range(1, most + 1):     # the plate: the first k stations from that end
+            step = float(run[:k].min() - run[k: k + PLATE_INSIDE].max())
+            # its inner face lies between its last station and the next: within (k ± ½) strips of the end
+            thickness = (k + 0.5) * dx
+            if step > max(PLATE_STEP * float(run[k: k + PLATE_INSIDE].max()), thickness):
+                return (f"a plate at most {thickness * 1000:.1f} mm thick, {2 * float(run[:k].max()) * 1000:.1f} mm "
+                        f"across, {where}: a print brim or a stand? It would be modelled as a flare (its width the "
+                        "reference diameter); remove it from the export")
+    return None
+
+
 def classify(rec: Recognition) -> Kind:
     spread = _out_of_round(rec)
     if spread > NOT_ROUND:
@@ -101,6 +128,9 @@ def classify(rec: Recognition) -> Kind:
                     (f"an exploded assembly: {'; '.join(said)}; export the assembled rocket (parts in place, "
                      "touching) as one file",))
     nose = not rec.front_face
+    plate = end_plate(rec)
+    if plate:
+        return Kind("whole" if nose else "part", "end plate", (plate,))
     body = rec.body
     r_max = max(max(s.r_fore, s.r_aft) for s in body)
     unmeasured = _unmeasured_fins(rec)
