@@ -262,3 +262,22 @@ def test_a_thin_plate_at_an_end_is_named_not_read_as_a_flare(tmp_path, end):
     lip = _with_disc(design, design.length - 0.003, 0.003, 0.0135)
     retainer = windtunnel.load(write_stl(tmp_path / "lip.stl", lip), units="mm", material="PLA")
     assert retainer.mesh.info["part"] == "rocket" and not retainer.incomplete
+
+
+@pytest.mark.parametrize("thickness", [0.010, 0.011])
+def test_identical_thick_fins_are_read_alike_and_named(tmp_path, thickness):
+    """Three identical fins 10 mm thick (30 mm span) on a 24 mm body stand out about 3 times their width, the
+    plate limit: the roll bins cut each a little differently, so one was read as a fin and two as lugs ("1
+    fins", CNα 0.00, UNSTABLE −4.59 cal); 11 mm ones were "a nose and body without fins". Rotational copies
+    are read alike, and fins too thick to be plates make the rocket incomplete, saying so."""
+    design = windtunnel.load(EXAMPLES / "alpha.toml")
+    thick = dataclasses.replace(design.fins[0], planform=((0.0, 0.0), (0.0, 0.03), (0.05, 0.03), (0.05, 0.0)),
+                                thickness=thickness)
+    design = dataclasses.replace(design, fins=(thick,))
+    mesh = windtunnel.load(write_stl(tmp_path / "thick.stl", meshing.rocket_mesh(design)), units="mm",
+                           material="PLA")
+    assert len({p.plate for p in mesh.mesh.recognition.protrusions}) == 1
+    assert mesh.mesh.info["part"] == "thick fins" and not mesh.fins
+    assert mesh.incomplete and mesh.incomplete[0].startswith(f"3 protrusions {thickness * 1000:.0f}.")
+    assert "of the body diameter" in mesh.incomplete[0] and "fins this thick are not modelled" in mesh.incomplete[0]
+    assert windtunnel.analyze(mesh).verdict == "incomplete"

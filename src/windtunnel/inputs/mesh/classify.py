@@ -11,8 +11,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ...model import UNROUND   # Kind.what of a mesh with no one axis: nothing recognised along it is a part
-from .fins import is_fin
-from .protrusions import reference_radius
+from .fins import FIN_MIN_CHORD, FIN_MIN_SPAN, is_fin
+from .protrusions import copies, reference_radius
 from .recognise import Recognition
 
 EXPORT_HINT = "export the whole assembled rocket as one file"
@@ -67,6 +67,24 @@ def _unmeasured_fins(rec: Recognition) -> int:
     members = {i for m in rec.fin_members for i in m}
     r_max = float(rec.radius.max())
     return sum(1 for i, p in enumerate(rec.protrusions) if i not in members and is_fin(p, r_max))
+
+
+def _thick_fins(rec: Recognition) -> str | None:
+    """Rotational copies standing out and running as far as fins, but too thick to be read as plates: a fin
+    set Barrowman's thin-plate fins do not model (left out, the margin would be that of a finless body)."""
+    r_max = float(rec.radius.max())
+    base = reference_radius(rec.radius)
+    dx = float(rec.stations.x[1] - rec.stations.x[0])
+    for group in copies(rec.protrusions, dx):
+        ps = [rec.protrusions[i] for i in group]
+        if any(p.plate or p.height < FIN_MIN_SPAN * r_max or p.x1 - p.x0 < FIN_MIN_CHORD * r_max for p in ps):
+            continue
+        width = float(np.median([p.width for p in ps]))
+        diameter = 2 * float(np.median(base[ps[0].stations]))
+        return (f"{len(ps)} protrusions {width * 1000:.1f} mm thick, as thick as {width / diameter:.0%} of the body "
+                f"diameter, standing out {ps[0].height * 1000:.1f} mm along {(ps[0].x1 - ps[0].x0) * 1000:.1f} mm: "
+                "fins this thick are not modelled (Barrowman's fins are thin plates)")
+    return None
 
 
 def _out_of_round(rec: Recognition) -> float:
@@ -139,6 +157,9 @@ def classify(rec: Recognition) -> Kind:
             f"{unmeasured} fin-sized plate(s) stand out from the body, but no fin outline could be cut from them "
             "(fins drawn as single surfaces, with no thickness?), so their lift and CP are unknown; give the "
             "fins their thickness in CAD and export again",))
+    thick = _thick_fins(rec)
+    if thick:
+        return Kind("whole" if nose else "part", "thick fins", (thick,))
     if nose and rec.fins:
         return Kind("whole", "rocket", ())
     if rec.fins:

@@ -14,6 +14,10 @@ import numpy as np
 from . import sections as mesh_sections
 
 PROTRUSION = 0.03       # of the maximum body radius: what stands out less is surface detail
+PLATE_RATIO = 3.0       # a plate (a fin) stands out more than this times its width
+COPY_HEIGHT = 0.05      # of the taller: rotational copies (fins of one set) stand out alike to this …
+COPY_WIDTH = 0.2        # … are as wide to this of the wider (the roll bins cut each copy differently) …
+COPY_STATIONS = 2       # … and start and end within this many stations of each other
 
 
 @dataclass
@@ -26,10 +30,41 @@ class Protrusion:
     stations: np.ndarray  # station indices it covers
     bins: np.ndarray      # roll bins it covers
     inner: float = 0.0    # the least distance from the axis of its own surface (≈ body radius if it touches)
+    plate_as: bool | None = None   # its rotational copies' common reading, where theirs differed (``copies``)
 
     @property
     def plate(self) -> bool:
-        return self.height > 3.0 * self.width
+        return self.plate_as if self.plate_as is not None else self.height > PLATE_RATIO * self.width
+
+
+def copies(protrusions: list[Protrusion], dx: float) -> list[list[int]]:
+    """Groups of two or more protrusions alike in height, width and axial extent: rotational copies (a fin
+    set, thick or thin), each group in the order found."""
+    groups: list[list[int]] = []
+    for i, p in enumerate(protrusions):
+        for g in groups:
+            q = protrusions[g[0]]
+            if abs(p.x0 - q.x0) <= COPY_STATIONS * dx and abs(p.x1 - q.x1) <= COPY_STATIONS * dx \
+                    and abs(p.height - q.height) <= COPY_HEIGHT * max(p.height, q.height) \
+                    and abs(p.width - q.width) <= COPY_WIDTH * max(p.width, q.width):
+                g.append(i)
+                break
+        else:
+            groups.append([i])
+    return [g for g in groups if len(g) > 1]
+
+
+def _read_copies_alike(protrusions: list[Protrusion], dx: float) -> None:
+    """Rotational copies on either side of the plate's height-to-width limit (one of three identical fins
+    10 mm thick read as a fin, two as lugs: the roll bins cut each a little differently) are all read as
+    the median copy is."""
+    for group in copies(protrusions, dx):
+        ratios = [protrusions[i].height / max(protrusions[i].width, 1e-300) for i in group]
+        readings = {protrusions[i].plate for i in group}
+        if len(readings) > 1:
+            plate = bool(np.median(ratios) > PLATE_RATIO)
+            for i in group:
+                protrusions[i].plate_as = plate
 
 
 def label_cylinder(mask: np.ndarray) -> np.ndarray:
@@ -149,6 +184,7 @@ def find_protrusions(st: mesh_sections.Stations, envelope: np.ndarray, radius: n
                 regions += [_describe(k2, j2, excess, base, st.x, dx, step, None) for k2, j2 in parts]
                 continue
         regions.append(_describe(ks, js, excess, base, st.x, dx, step, None))
+    _read_copies_alike(regions, dx)
     return regions
 
 
