@@ -281,3 +281,19 @@ def test_identical_thick_fins_are_read_alike_and_named(tmp_path, thickness):
     assert mesh.incomplete and mesh.incomplete[0].startswith(f"3 protrusions {thickness * 1000:.0f}.")
     assert "of the body diameter" in mesh.incomplete[0] and "fins this thick are not modelled" in mesh.incomplete[0]
     assert windtunnel.analyze(mesh).verdict == "incomplete"
+
+
+def test_single_surface_fins_with_a_material_are_refused_saying_why(tmp_path):
+    """Fins drawn as planes (read, as the README says) leave the mesh open: --material was refused as "the
+    mesh is open … close it in CAD", not naming the fins; it now says they have no thickness, and what to
+    give. With --mass the rocket is read as before."""
+    from windtunnel.errors import InputError
+
+    design = windtunnel.load(EXAMPLES / "alpha.toml")
+    path = write_stl(tmp_path / "planes.stl", single_surface_fins(design, np.asarray(design.fins[0].planform)))
+    with pytest.raises(InputError) as refused:
+        windtunnel.load(path, units="mm", material="PLA")
+    assert refused.value.field == "--material"
+    assert "the fins are single surfaces with no thickness" in str(refused.value)
+    assert "give --mass" in str(refused.value)
+    assert windtunnel.load(path, units="mm", mass="50 g").mesh.info["part"] == "rocket"

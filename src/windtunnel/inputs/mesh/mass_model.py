@@ -87,6 +87,12 @@ def mass_item(solid, surface, frame: Frame, scale: float, rho: float, material_l
     # All integrals stay in the file's units; only totals and the final moments are converted to SI.
     volume = solid.size * scale**3 if solid is not None else None
     if solid is None:
+        if wall_m is None and mass_kg is None and any(f.thickness == 0.0 for f in rec.fins):
+            # the fins were measured from their single surfaces (fins.fin_planform): the lift is known
+            raise InputError(file, "--material" if material_label else "", (
+                "the fins are single surfaces with no thickness (a Blender plane?), so the mesh is open and a "
+                "material cannot weigh it; give --mass (the rocket weighed), or give the fins their thickness in "
+                "CAD (Blender: a Solidify modifier, applied) and export again"))
         if wall_m is None and mass_kg is None:
             raise InputError(file, "", "the mesh is open (not watertight, even after repair): its volume and so "
                                        "its mass and CG are undefined; close it in CAD, or give --wall (thin-shell "
