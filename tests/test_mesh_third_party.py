@@ -237,3 +237,63 @@ def test_units_given_to_a_real_nose_cone_name_the_nose_cone(run_cli):
     code, out, err = run_cli("analyze", nose, "--units", "cm")
     assert code == 0 and "the nose cone is 0.87 m long, but its size reads as mm (0.087 m)" in out, out
     assert "rocket is" not in out
+
+
+def _with_disc(design, x0: float, thickness: float, radius: float) -> np.ndarray:
+    """The design's mesh with a disc (a print brim, a base plate) across the axis from x0 on."""
+    disc = meshing.revolve([x0, x0, x0 + thickness, x0 + thickness], [0.0, radius, radius, 0.0], 64)
+    return np.concatenate([meshing.rocket_mesh(design), disc])
+
+
+@pytest.mark.parametrize("end", ["tail", "front"])
+def test_a_thin_plate_at_an_end_is_named_not_read_as_a_flare(tmp_path, end):
+    """A 1 mm disc 50 mm across touching the tail (a print brim, a stand) was read as a flare: its width the
+    reference diameter, its Barrowman term moving the CP 38 mm aft, and EP-R1's NO-GO at 0.90 cal became a GO
+    at 1.06 cal. A plate across the axis shorter than it stands out, at either end, makes the rocket
+    incomplete, named; a motor retainer's lip (3 mm long, 1.5 mm out) is no plate and stays a rocket."""
+    design = windtunnel.load(EXAMPLES / "alpha.toml")
+    x0 = design.length - 0.0005 if end == "tail" else -0.0005
+    mesh = windtunnel.load(write_stl(tmp_path / "brim.stl", _with_disc(design, x0, 0.001, 0.025)), units="mm",
+                           material="PLA")
+    assert mesh.mesh.info["part"] == "end plate"
+    assert mesh.incomplete and f"mm across, at the {end}: a print brim or a stand?" in mesh.incomplete[0]
+    assert "a plate at most 1.0 mm thick, 50.0 mm across" in mesh.incomplete[0]
+    assert windtunnel.analyze(mesh).verdict == "incomplete"
+    lip = _with_disc(design, design.length - 0.003, 0.003, 0.0135)
+    retainer = windtunnel.load(write_stl(tmp_path / "lip.stl", lip), units="mm", material="PLA")
+    assert retainer.mesh.info["part"] == "rocket" and not retainer.incomplete
+
+
+@pytest.mark.parametrize("thickness", [0.010, 0.011])
+def test_identical_thick_fins_are_read_alike_and_named(tmp_path, thickness):
+    """Three identical fins 10 mm thick (30 mm span) on a 24 mm body stand out about 3 times their width, the
+    plate limit: the roll bins cut each a little differently, so one was read as a fin and two as lugs ("1
+    fins", CNα 0.00, UNSTABLE −4.59 cal); 11 mm ones were "a nose and body without fins". Rotational copies
+    are read alike, and fins too thick to be plates make the rocket incomplete, saying so."""
+    design = windtunnel.load(EXAMPLES / "alpha.toml")
+    thick = dataclasses.replace(design.fins[0], planform=((0.0, 0.0), (0.0, 0.03), (0.05, 0.03), (0.05, 0.0)),
+                                thickness=thickness)
+    design = dataclasses.replace(design, fins=(thick,))
+    mesh = windtunnel.load(write_stl(tmp_path / "thick.stl", meshing.rocket_mesh(design)), units="mm",
+                           material="PLA")
+    assert len({p.plate for p in mesh.mesh.recognition.protrusions}) == 1
+    assert mesh.mesh.info["part"] == "thick fins" and not mesh.fins
+    assert mesh.incomplete and mesh.incomplete[0].startswith(f"3 protrusions {thickness * 1000:.0f}.")
+    assert "of the body diameter" in mesh.incomplete[0] and "fins this thick are not modelled" in mesh.incomplete[0]
+    assert windtunnel.analyze(mesh).verdict == "incomplete"
+
+
+def test_single_surface_fins_with_a_material_are_refused_saying_why(tmp_path):
+    """Fins drawn as planes (read, as the README says) leave the mesh open: --material was refused as "the
+    mesh is open … close it in CAD", not naming the fins; it now says they have no thickness, and what to
+    give. With --mass the rocket is read as before."""
+    from windtunnel.errors import InputError
+
+    design = windtunnel.load(EXAMPLES / "alpha.toml")
+    path = write_stl(tmp_path / "planes.stl", single_surface_fins(design, np.asarray(design.fins[0].planform)))
+    with pytest.raises(InputError) as refused:
+        windtunnel.load(path, units="mm", material="PLA")
+    assert refused.value.field == "--material"
+    assert "the fins are single surfaces with no thickness" in str(refused.value)
+    assert "give --mass" in str(refused.value)
+    assert windtunnel.load(path, units="mm", mass="50 g").mesh.info["part"] == "rocket"

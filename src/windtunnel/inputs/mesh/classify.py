@@ -11,8 +11,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ...model import UNROUND   # Kind.what of a mesh with no one axis: nothing recognised along it is a part
-from .fins import is_fin
-from .protrusions import reference_radius
+from .fins import FIN_MIN_CHORD, FIN_MIN_SPAN, is_fin
+from .protrusions import copies, reference_radius
 from .recognise import Recognition
 
 EXPORT_HINT = "export the whole assembled rocket as one file"
@@ -23,6 +23,9 @@ NOT_ROUND = 0.2       # of the body radius: a wider spread of the outline around
                       # a hexagon 12 %, a square 33 %); the fins' rays are left out (four fins 2 mm thick on a
                       # 16 mm tube cover 8 % of them, and in a fin can they run its whole length), a lug
                       # covers too few to matter
+PLATE_LENGTH = 0.03   # of the rocket's length: an end plate is no longer than this …
+PLATE_STEP = 0.1      # … stands out more than this of the body radius inside it, and more than it is thick
+PLATE_INSIDE = 4      # stations just inside the plate it is measured against
 
 
 @dataclass(frozen=True)
@@ -66,6 +69,24 @@ def _unmeasured_fins(rec: Recognition) -> int:
     return sum(1 for i, p in enumerate(rec.protrusions) if i not in members and is_fin(p, r_max))
 
 
+def _thick_fins(rec: Recognition) -> str | None:
+    """Rotational copies standing out and running as far as fins, but too thick to be read as plates: a fin
+    set Barrowman's thin-plate fins do not model (left out, the margin would be that of a finless body)."""
+    r_max = float(rec.radius.max())
+    base = reference_radius(rec.radius)
+    dx = float(rec.stations.x[1] - rec.stations.x[0])
+    for group in copies(rec.protrusions, dx):
+        ps = [rec.protrusions[i] for i in group]
+        if any(p.plate or p.height < FIN_MIN_SPAN * r_max or p.x1 - p.x0 < FIN_MIN_CHORD * r_max for p in ps):
+            continue
+        width = float(np.median([p.width for p in ps]))
+        diameter = 2 * float(np.median(base[ps[0].stations]))
+        return (f"{len(ps)} protrusions {width * 1000:.1f} mm thick, as thick as {width / diameter:.0%} of the body "
+                f"diameter, standing out {ps[0].height * 1000:.1f} mm along {(ps[0].x1 - ps[0].x0) * 1000:.1f} mm: "
+                "fins this thick are not modelled (Barrowman's fins are thin plates)")
+    return None
+
+
 def _out_of_round(rec: Recognition) -> float:
     """The median over the body's stations of the outline's spread around the axis, in body radii, on the
     rays no fin stands on."""
@@ -79,6 +100,30 @@ def _out_of_round(rec: Recognition) -> float:
             envelope[np.ix_(p.stations, p.bins)] = np.nan
     lo, hi = np.nanpercentile(envelope[inside], [10, 90], axis=1)
     return float(np.median((hi - lo) / rec.radius[inside]))
+
+
+def end_plate(rec: Recognition) -> str | None:
+    """A thin plate across the axis at the aft end or the front (a print brim, a base plate, a stand): the
+    profile steps out and the mesh ends within a length shorter than PLATE_LENGTH of the rocket and than the
+    step itself. Barrowman would read it as a flare whose width becomes the reference diameter (an aft one
+    moves the CP far aft), so it is described for ``Rocket.incomplete``; a real flare or a motor retainer's
+    lip is longer than it stands out."""
+    inside = np.flatnonzero(rec.radius > 0)
+    if len(inside) < 4 * PLATE_INSIDE:
+        return None
+    r = rec.radius[inside[0]: inside[-1] + 1]
+    dx = float(rec.stations.x[1] - rec.stations.x[0])
+    most = max(1, int(PLATE_LENGTH * len(r)))
+    for where, run in (("at the tail", r[::-1]), ("at the front", r)):
+        for k in range(1, most + 1):     # the plate: the first k stations from that end
+            step = float(run[:k].min() - run[k: k + PLATE_INSIDE].max())
+            # its inner face lies between its last station and the next: within (k ± ½) strips of the end
+            thickness = (k + 0.5) * dx
+            if step > max(PLATE_STEP * float(run[k: k + PLATE_INSIDE].max()), thickness):
+                return (f"a plate at most {thickness * 1000:.1f} mm thick, {2 * float(run[:k].max()) * 1000:.1f} mm "
+                        f"across, {where}: a print brim or a stand? It would be modelled as a flare (its width the "
+                        "reference diameter); remove it from the export")
+    return None
 
 
 def classify(rec: Recognition) -> Kind:
@@ -101,6 +146,9 @@ def classify(rec: Recognition) -> Kind:
                     (f"an exploded assembly: {'; '.join(said)}; export the assembled rocket (parts in place, "
                      "touching) as one file",))
     nose = not rec.front_face
+    plate = end_plate(rec)
+    if plate:
+        return Kind("whole" if nose else "part", "end plate", (plate,))
     body = rec.body
     r_max = max(max(s.r_fore, s.r_aft) for s in body)
     unmeasured = _unmeasured_fins(rec)
@@ -109,6 +157,9 @@ def classify(rec: Recognition) -> Kind:
             f"{unmeasured} fin-sized plate(s) stand out from the body, but no fin outline could be cut from them "
             "(fins drawn as single surfaces, with no thickness?), so their lift and CP are unknown; give the "
             "fins their thickness in CAD and export again",))
+    thick = _thick_fins(rec)
+    if thick:
+        return Kind("whole" if nose else "part", "thick fins", (thick,))
     if nose and rec.fins:
         return Kind("whole", "rocket", ())
     if rec.fins:
