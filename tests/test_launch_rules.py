@@ -105,3 +105,13 @@ def test_every_configuration_flown_at_once_is_warned_of_the_tilt(run_cli):
     code, out, err = run_cli("fly", ork, "--all-configs", "--angle", "40")
     assert code == 0, err
     assert out.rstrip().splitlines()[-1].startswith("  warning: The launcher leans 40° from the vertical")
+
+
+def test_the_report_takes_the_wind_analyze_takes(run_cli, tmp_path):
+    """`report --wind` was "no such option": the margin in wind never reached the report an RSO signs."""
+    from pypdf import PdfReader
+    out = tmp_path / "r.pdf"
+    code, _, err = run_cli("report", ALPHA, "--wind", "30 mph", "-o", out)
+    assert code == 0 and "no-go" in err, err
+    text = " ".join(PdfReader(out).pages[0].extract_text().split())
+    assert "Wind at launch FAIL 13.4 m/s" in text and "Margin in wind" in text

@@ -13,8 +13,8 @@ from .common import check_outputs, input_files, load_input
 
 # The analysis and input options are analyze's own, so both commands always accept the same ones.
 SHARED = ("mach", "cg_text", "min_margin", "max_margin", "units", "axis", "nose", "material", "density", "wall",
-          "infill", "mass_text", "extras", "stage", "config", "rail_text", "wind_text", "motor_specs",
-          "site_text", "temperature")
+          "infill", "mass_text", "extras", "stage", "config", "rail_text", "wind_text", "flight_wind_text",
+          "motor_specs", "site_text", "temperature")
 INPUT_OPTIONS = ("units", "axis", "nose", "material", "density", "wall", "infill", "mass_text", "extras", "stage",
                  "config")   # load_input's, as analyze reads its input
 
@@ -41,6 +41,7 @@ def command(design, output, paper, png, **options):
     result = analyze_command.run(rocket, mach=options["mach"], cg_text=options["cg_text"],
                                  min_margin=options["min_margin"], max_margin=options["max_margin"],
                                  wind_text=options["wind_text"], rail_text=options["rail_text"], design=path,
+                                 flight_wind_text=options["flight_wind_text"],
                                  compare=path.suffix.lower() == ".ork", config=options.get("config"),
                                  staged_inputs=(inputs, motor_specs), site_text=options["site_text"],
                                  temperature=options["temperature"])
