@@ -71,3 +71,24 @@ def test_a_sweep_flies_a_staged_design_staged_as_fly_flies_it(run_cli):
     assert (own["max_speed"], own["max_mach"], own["descent_rate"]) == pytest.approx(
         (upper["max_speed"], upper["max_mach"], upper["descent_rate"]), rel=1e-12)
     assert smaller["apogee_altitude"] > own["apogee_altitude"]   # smaller fins, less drag
+
+
+def test_a_dispersions_mass_tolerance_leaves_the_unlit_upper_motor_as_it_is():
+    """--mass ±2 % scaled the stack's structure and, with it, the sustainer's unlit C6 (carried as a fixed mass): a
+    catalogue motor is no build tolerance. Only the airframe's mass moves; the --cg shift is still exact."""
+    from windtunnel import mass
+    from windtunnel.inputs import staged
+    from windtunnel.studies.dispersion import Lumped
+    stack = staged.stack(EXAMPLES / "two_stage.toml")[0][0]
+    parts = mass.structure_parts(stack)
+    upper = [p for p in parts if p.source is not None and getattr(p.source, "origin", "") == "motor"]
+    assert len(upper) == 1 and upper[0].mass == pytest.approx(stack.unlit_motors[0].motor.total_mass)
+    before = mass.at_time(stack)
+    lumped = Lumped(stack)
+    sampled = lumped.sample(1.1, 0.003, 1.0)
+    after = mass.at_time(sampled)
+    airframe = before.mass - upper[0].mass - stack.motor.motor.total_mass
+    assert after.mass == pytest.approx(before.mass + 0.1 * airframe, rel=1e-12)
+    assert any(m is upper[0].source for m in sampled.masses)
+    unshifted = mass.at_time(lumped.sample(1.1, 0.0, 1.0))
+    assert after.cg - unshifted.cg == pytest.approx(0.003, rel=1e-9)

@@ -215,7 +215,8 @@ class MassItem:
     inertia: float = 0.0     # pitch moment of inertia about its own CG, kg·m²
     # Where the mass came from, for the report: "given" (stated: a design's [[mass]], an OpenRocket mass
     # component or override), "weighed" (a mesh's --mass), "computed" (a volume and a density: an OpenRocket
-    # part's material, a mesh's --material, --density or --wall) or "assumed" (a bare mesh as solid PLA).
+    # part's material, a mesh's --material, --density or --wall), "assumed" (a bare mesh as solid PLA) or "motor"
+    # (a motor carried unlit, an upper stage's: its catalogue mass, ``stacking.unlit_motor``).
     origin: str = "given"
 
 

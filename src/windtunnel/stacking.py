@@ -35,7 +35,7 @@ def unlit_motor(mount: MotorMount, owner: str, burning: str, same_stage: bool = 
     pitch inertia of a solid cylinder (I = m (r²/4 + L²/12)), and the warning that says so."""
     mo = mount.motor
     item = MassItem(f"motor {mo.designation} ({owner})", mo.total_mass, mount.cg,
-                    mo.total_mass * ((mo.diameter / 2) ** 2 / 4 + mo.length**2 / 12))
+                    mo.total_mass * ((mo.diameter / 2) ** 2 / 4 + mo.length**2 / 12), origin="motor")
     when = "is a second motor in the same stage" if same_stage else "ignites after separation"
     return item, (f"motor {mo.designation} in '{owner}' {when}: counted as a fixed mass of "
                   f"{1000 * mo.total_mass:.0f} g; the burn analysed is {burning}'s")

@@ -47,7 +47,8 @@ def mass_source(rocket, part) -> str:
 
 # How each ``MassItem.origin`` reads in the "mass from" column and the method page's list of masses given.
 ORIGINS = {"given": "given mass", "weighed": "given with --mass (weighed)",
-           "computed": "computed from its material and size", "assumed": "assumed: not weighed, no material given"}
+           "computed": "computed from its material and size", "assumed": "assumed: not weighed, no material given",
+           "motor": "the motor's catalogue mass"}
 
 
 def origin_text(rocket, item) -> str:

@@ -19,6 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..model import MassItem
 from .assess import Conditions
 from .uncertain import Normal
 
@@ -103,22 +104,27 @@ class ScaledDrag:
 
 
 class Lumped:
-    """The rocket with its structure as one mass item (built once per chunk); ``sample`` perturbs it."""
+    """The rocket with its structure as one mass item (built once per chunk); ``sample`` perturbs it. The motors it
+    carries unlit (an upper stage's: catalogue masses, ``MassItem.origin`` "motor") are no build tolerance's: they
+    stay as they are, as the burning motor does."""
 
     def __init__(self, rocket):
         from .. import mass
-        self.structure = mass.combine(mass.structure_parts(rocket))
+        parts = mass.structure_parts(rocket)
+        carried = [p for p in parts if isinstance(p.source, MassItem) and p.source.origin == "motor"]
+        self.structure = mass.combine([p for p in parts if all(p is not c for c in carried)])
         motor = mass.motor_part(rocket, None)
-        self.motor_mass = motor.mass if motor else 0.0
+        self.carried = tuple(p.source for p in carried)
+        self.motor_mass = (motor.mass if motor else 0.0) + sum(p.mass for p in carried)   # what --mass leaves
         self.bare = _massless(rocket)
 
     def sample(self, mass_factor: float, cg_shift: float, impulse_factor: float):
-        from ..model import MassItem
         s = self.structure
         m = s.mass * mass_factor
-        # the launch CG moves by cg_shift when the structure's CG moves by cg_shift × (m + motor) / m
+        # the launch CG moves by cg_shift when the structure's CG moves by cg_shift × (m + motors) / m
         x = s.cg + (cg_shift * (m + self.motor_mass) / m if m > 0 else 0.0)
-        rocket = dataclasses.replace(self.bare, masses=(MassItem("structure", m, x, s.inertia * mass_factor),))
+        rocket = dataclasses.replace(self.bare, masses=(MassItem("structure", m, x, s.inertia * mass_factor),
+                                                        *self.carried))
         if rocket.motor is not None and impulse_factor != 1.0:
             rocket = dataclasses.replace(rocket, motor=dataclasses.replace(
                 rocket.motor, motor=_scaled_motor(rocket.motor.motor, impulse_factor)))

@@ -6,8 +6,8 @@ upper stages alone) and each spent stage falling on its own. Every piece is draw
 a rocket, with the sample's one draw of each: its structure's mass by the --mass factor, its launch CG moved by
 the --cg shift (a flying configuration's: a spent stage falls with its CG as built), its motor's thrust curve
 and propellant by its own motor's --impulse factor (each motor is drawn on its own: ``impulse_factor`` the
-booster's, ``impulse_factor_stage_K`` each upper stage's; an upper motor the stack carries unlit is part of the
-stack's structure, so the --mass factor), and its drag by the --cd factor. The row is
+booster's, ``impulse_factor_stage_K`` each upper stage's; an upper motor the stack carries unlit keeps its
+catalogue mass, as a burning one does), and its drag by the --cd factor. The row is
 the last upper stage's flight (its apogee, speeds, landing and descent, as ``fly`` shows a staged flight), where
 each spent stage lands, the margins of the stack and of each upper configuration, and the margin at the angles
 of attack the boost and the upper stage reach in the sample's wind (checks.py's ``margin_in_wind``).

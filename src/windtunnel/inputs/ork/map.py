@@ -63,7 +63,7 @@ class _Lists:
 
 
 # MassItem.origin from the least sure up: a sum of parts of several origins is said by the least sure of them
-ORIGIN_TRUST = ("assumed", "computed", "weighed", "given")
+ORIGIN_TRUST = ("assumed", "computed", "weighed", "given", "motor")
 # Body diameters from the rocket's axis beyond which no pod stands (OpenRocket's example wing pods: 2.2; side
 # boosters touch the core, about 1)
 POD_REACH = 5.0
