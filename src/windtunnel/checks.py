@@ -676,8 +676,7 @@ def _day(a, day, wind_limit: float) -> list[Check]:
     """The day's wind and the launcher's tilt against the safety code's limits (launch_rules.py): a high-power
     rocket's launcher is held to 20°, a model rocket's (or one of unknown class) to 30°."""
     from .launch_rules import day_rules
-    high_power = a.extras.get("safety_code", {}).get("rocket_class") == "high_power"
-    rules = day_rules(day.wind.speed, math.degrees(day.angle), high_power, wind_limit)
+    rules = day_rules(day.wind.speed, math.degrees(day.angle), high_power(a.rocket, _lift_off_mass(a)), wind_limit)
     return [Check(r.name, "pass" if r.ok else "fail", f"{r.value:.1f} m/s" if r.unit == "m/s" else f"{r.value:.0f}°",
                   f"≤ {r.bound:.1f} m/s" if r.unit == "m/s" else f"≤ {r.bound:.0f}°", r.value, r.bound, r.unit,
                   _sentence(r.sentence), "at_most") for r in rules]

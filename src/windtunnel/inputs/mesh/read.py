@@ -27,7 +27,6 @@ MAX_TRIANGLES = 2_000_000
 MAX_UNZIPPED = 128 * 1024 * 1024    # a zipped mesh (3MF) inflates to at most this, the cap of an .ork
 
 
-
 OWN_READERS = {".obj": ("OBJ", mesh_obj.read), ".ply": ("PLY", mesh_ply.read)}
 
 
@@ -46,9 +45,10 @@ def read(path: Path) -> tuple[np.ndarray, str, list[str]]:
         if data.startswith(b"PK"):       # 3MF is a zip: inflate it under the cap before anyone else does
             data = _unzipped_checked(data, file)
         notes: list[str] = []
+        simple = None
         if suffix == ".3mf":
-            data, notes = threemf.checked(data, file, MAX_UNZIPPED)
-        simple = threemf.simple(data, MAX_UNZIPPED) if suffix == ".3mf" else None
+            data, notes, text, parts = threemf.checked(data, file, MAX_UNZIPPED)
+            simple = threemf.simple(text, parts)
         triangles, fmt, warnings = (simple, "3MF", []) if simple is not None else _other(data, suffix, file)
         warnings[:0] = notes
     _check_count(len(triangles), file)

@@ -36,26 +36,33 @@ def closure(tris32: np.ndarray) -> Closure:
     """Edge matching: a closed oriented 2-manifold (or several) has each edge once in each direction."""
     h = _vertex_hash(tris32)
     p32, q32 = h.ravel(), h[:, [1, 2, 0]].ravel()
-
-    def keys(first, second):
-        # In place: a 64-bit key per directed edge, (first << 32) | second, sorted.
-        k = first.astype(np.uint64)
-        k <<= np.uint64(32)
-        k |= second
-        k.sort()
-        return k
-    forward, reverse = keys(p32, q32), keys(q32, p32)
+    forward, reverse = _edge_keys(p32, q32, sort=True), _edge_keys(q32, p32, sort=True)
     if np.array_equal(forward, reverse):
         return Closure(True, 0, True)
     p, q = p32.astype(np.uint64), q32.astype(np.uint64)
-    pos = np.searchsorted(reverse, forward)
-    pos[pos == len(reverse)] = 0
-    unmatched = int(np.count_nonzero(reverse[pos] != forward))
+    unmatched = int(np.count_nonzero(~_reversed_in(forward, reverse)))
     with np.errstate(over="ignore"):
         undirected = np.sort((p + q) ^ (p * q))
     boundary = np.r_[True, undirected[1:] != undirected[:-1]]
     runs = np.diff(np.r_[np.flatnonzero(boundary), len(undirected)])
     return Closure(False, unmatched, bool(np.all(runs % 2 == 0)))
+
+
+def _edge_keys(first: np.ndarray, second: np.ndarray, sort: bool = False) -> np.ndarray:
+    """A 64-bit key per directed edge, (first << 32) | second (built in place), sorted with ``sort``."""
+    k = first.astype(np.uint64)
+    k <<= np.uint64(32)
+    k |= second
+    if sort:
+        k.sort()
+    return k
+
+
+def _reversed_in(forward: np.ndarray, reverse: np.ndarray) -> np.ndarray:
+    """Per key of ``forward``: whether the sorted ``reverse`` keys hold it (its edge has a reverse partner)."""
+    pos = np.searchsorted(reverse, forward)
+    pos[pos == len(reverse)] = 0
+    return reverse[pos] == forward
 
 
 @dataclass(frozen=True)
@@ -155,13 +162,10 @@ def without_slivers(tris32: np.ndarray) -> tuple[np.ndarray, int]:
 
 def _unmatched(tris32: np.ndarray) -> np.ndarray:
     """Per triangle: one of its directed edges has no reverse partner (as ``closure`` matches them)."""
-    h = _vertex_hash(tris32).astype(np.uint64)
-    p, q = h, h[:, [1, 2, 0]]
-    forward = ((p << np.uint64(32)) | q).ravel()
-    reverse = np.sort(((q << np.uint64(32)) | p).ravel())
-    pos = np.searchsorted(reverse, forward)
-    pos[pos == len(reverse)] = 0
-    return (reverse[pos] != forward).reshape(-1, 3).any(axis=1)
+    h = _vertex_hash(tris32)
+    p, q = h.ravel(), h[:, [1, 2, 0]].ravel()
+    unmatched = ~_reversed_in(_edge_keys(p, q), _edge_keys(q, p, sort=True))
+    return unmatched.reshape(-1, 3).any(axis=1)
 
 
 def repair(tris32: np.ndarray) -> tuple[np.ndarray, bool, list[str]]:

@@ -68,9 +68,10 @@ def _attributes(tag: bytes) -> dict[str, str]:
             .decode("utf-8", "replace") for m in _ATTRIBUTE.finditer(tag)}
 
 
-def checked(data: bytes, file: str, limit: int) -> tuple[bytes, list[str]]:
-    """(the package, without the build items of what is not printed; warnings saying what was left out).
-    Every break of the specification that would leave the rocket wrong or unread is an ``InputError``."""
+def checked(data: bytes, file: str, limit: int) -> tuple[bytes, list[str], bytes, int]:
+    """(the package, without the build items of what is not printed; warnings saying what was left out; its root
+    model's XML and how many model parts it has, for ``simple``). Every break of the specification that would
+    leave the rocket wrong or unread is an ``InputError``."""
     text, parts, root = root_model(data, limit)
     if text is None:
         if parts == 0:
@@ -104,7 +105,9 @@ def checked(data: bytes, file: str, limit: int) -> tuple[bytes, list[str]]:
     if len(left_out) == len(items):
         raise InputError(file, "build", "places only objects that are not the printed model (print supports "
                                         "or type \"other\"): no rocket to read")
-    return (_without_items(data, root, text, left_out) if left_out else data), warnings
+    if left_out:
+        data, text = _without_items(data, root, text, left_out)
+    return data, warnings, text, parts
 
 
 def _check_xml(text: bytes, file: str, part: str) -> None:
@@ -133,8 +136,8 @@ def _check_transform(attributes: dict[str, str], file: str, what: str) -> None:
         raise InputError(file, f"{what}'s transform", "has a NaN or infinite number")
 
 
-def _without_items(data: bytes, root: str, text: bytes, numbers: list[int]) -> bytes:
-    """The package with the root model's build items ``numbers`` (1-based) taken out."""
+def _without_items(data: bytes, root: str, text: bytes, numbers: list[int]) -> tuple[bytes, bytes]:
+    """(the package, its root model's XML) with the root model's build items ``numbers`` (1-based) taken out."""
     found = list(re.finditer(rb"<item\b[^>]*?(?:/>|>.*?</item\s*>)", text, re.S))
     kept = bytearray()
     end = 0
@@ -148,7 +151,7 @@ def _without_items(data: bytes, root: str, text: bytes, numbers: list[int]) -> b
         for info in source.infolist():
             target.writestr(info.filename, bytes(kept) if info.filename.lower().lstrip("/") == root.lower()
                             .lstrip("/") else source.read(info))
-    return out.getvalue()
+    return out.getvalue(), bytes(kept)
 
 
 _XML_NUMBER = rb'"\s*([-+0-9.eE]+)\s*"'
@@ -156,11 +159,11 @@ _VERTEX = re.compile(rb"<vertex\s+x=" + _XML_NUMBER + rb"\s+y=" + _XML_NUMBER + 
 _TRIANGLE = re.compile(rb"<triangle\s+v1=" + _XML_NUMBER + rb"\s+v2=" + _XML_NUMBER + rb"\s+v3=" + _XML_NUMBER)
 
 
-def simple(data: bytes, limit: int) -> np.ndarray | None:
-    """A 3MF file of one mesh object placed without a transform (what OpenSCAD writes), read with numpy;
-    None for anything else (components, transforms, several objects or model parts), which trimesh reads."""
-    text, parts, _ = root_model(data, limit)
-    if text is None or parts != 1 or text.count(b"<object") != 1 or b"<components" in text or b"transform=" in text:
+def simple(text: bytes, parts: int) -> np.ndarray | None:
+    """A 3MF file of one mesh object placed without a transform (what OpenSCAD writes), read with numpy from its
+    root model's XML ``text`` (``checked``'s, of a package of ``parts`` model parts); None for anything else
+    (components, transforms, several objects or model parts), which trimesh reads."""
+    if parts != 1 or text.count(b"<object") != 1 or b"<components" in text or b"transform=" in text:
         return None
     try:
         vertices = np.array(_VERTEX.findall(text), dtype=np.float64)

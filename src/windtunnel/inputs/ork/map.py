@@ -212,7 +212,8 @@ class Mapper(Reader):
         ork_body.shoulders(self, spec, seg)
         own = [("seg", seg_index)] + [("mass", i) for i in range(m0, len(self.out.masses))]
         mark, rings = self.out.mark(), len(self.out.rings)
-        self.children(el, Frame(seg.x0, seg.length, r_max - t if t else 0.0, outer=seg.radius, name=seg.name), stage_index)
+        inside = Frame(seg.x0, seg.length, r_max - t if t else 0.0, outer=seg.radius, name=seg.name)
+        self.children(el, inside, stage_index)
         mm = el.find("motormount")
         if mm is not None and el.tag == "bodytube":   # its own centering rings hold the motor, when it has some
             ork_motor.motor_mount(self, mm, seg.name, seg.x1, 1, stage_index, rings=self.out.rings[rings:])
