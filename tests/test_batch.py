@@ -171,3 +171,29 @@ def test_a_file_of_no_known_type_names_every_type_read(run_cli, tmp_path):
     assert code == 0
     error = json.loads(out)["rows"][0]["error"]
     assert "unknown file type '.md'" in error and all(s in error for s in (".toml", ".ork", *MESH_SUFFIXES))
+
+
+def test_a_designs_own_launch_wind_is_flown_as_analyze_flies_it(run_cli, tmp_path, write_design):
+    """batch checked a [launch] wind against the safety code but flew in still air: no margin in the wind, where
+    analyze gives one. The row now holds analyze's checks and that margin."""
+    path = write_design((EXAMPLES / "alpha.toml").read_text() + '\n[launch]\nwind = "7 m/s"\n', "windy.toml")
+    code, out, err = run_cli("batch", path, "--workers", "1", "--json")
+    assert code == 0, err
+    row = json.loads(out)["rows"][0]
+    code, said, err = run_cli("analyze", path, "--json")
+    checks = json.loads(said)["checks"]
+    assert row["wind_margin_cal"] == next(c["value"] for c in checks if c["name"] == "margin_in_wind")
+    assert row["warned_checks"].split() == [c["name"] for c in checks if c["status"] == "warn"]
+
+
+def test_an_error_of_ours_in_a_row_is_marked_a_bug_and_the_batch_exits_1(run_cli, monkeypatch):
+    """A ValueError raised inside the analysis (a bug: analyze would show its traceback) read as an ordinary row,
+    as if the file were at fault, and the batch exited 0."""
+    import windtunnel.studies.assess as studies_assess
+
+    def broken(*args, **kwargs):
+        raise ValueError("operands could not be broadcast together")
+    monkeypatch.setattr(studies_assess, "assess", broken)
+    code, out, err = run_cli("batch", EXAMPLES / "alpha.toml", "--workers", "1", "--json")
+    assert code == 1 and "internal error" in err
+    assert json.loads(out)["rows"][0]["error"].startswith("internal error (a bug, please report it): ValueError")

@@ -415,12 +415,29 @@ def test_a_launch_field_is_varied_whether_or_not_the_file_writes_it(run_cli, wri
     assert [r["error"] for r in json.loads(out)["rows"]] == [None, None]
 
 
-def test_a_wind_varied_without_fly_is_refused(run_cli):
-    """A sweep's checks fly in still air: launch.wind without --fly gave rows all alike, read as "the wind does
+def test_a_wind_field_varied_in_still_air_without_fly_is_refused(run_cli):
+    """Without a wind, launch.turbulence (or wind_from) varied without --fly gave rows all alike, read as "it does
     not matter"."""
-    code, out, err = run_cli("sweep", ALPHA, "--vary", "launch.wind=2 m/s,8 m/s", "--workers", "1")
+    code, out, err = run_cli("sweep", ALPHA, "--vary", "launch.turbulence=0.1,0.3", "--workers", "1")
     assert code == 2 and out == "" and len(err.strip().splitlines()) == 1
-    assert "--vary launch.wind: changes only the flight" in err and "add --fly" in err
+    assert "--vary launch.turbulence: changes only a flight in a wind" in err and "add --fly" in err
+
+
+def test_without_fly_each_variant_is_checked_and_flown_in_its_wind_as_analyze_does(run_cli, write_design):
+    """A sweep's checks flew in still air: launch.wind varied without --fly was refused, and a design's own
+    [launch] wind gave no margin in the wind, where analyze gives one. Each row now has analyze's checks of the
+    file edited so, its margin in that wind among them."""
+    path = write_design(ALPHA.read_text() + '\n[launch]\nwind = "3 m/s"\n', "windy.toml")
+    code, out, err = run_cli("sweep", path, "--vary", "launch.wind=3 m/s,25 mph", "--workers", "1", "--json")
+    assert code == 0, err
+    rows = json.loads(out)["rows"]
+    for row, wind in zip(rows, ("3 m/s", "25 mph")):
+        code, said, err = run_cli("analyze", path, "--wind", wind, "--json")
+        assert code == 0, err
+        checks = json.loads(said)["checks"]
+        assert row["failed_checks"].split() == [c["name"] for c in checks if c["status"] == "fail"]
+        assert row["wind_margin_cal"] == next(c["value"] for c in checks if c["name"] == "margin_in_wind")
+    assert "launch_wind" in rows[1]["failed_checks"].split() and rows[0]["wind_margin_cal"] > rows[1]["wind_margin_cal"]
 
 
 def test_a_map_marks_the_cells_no_go_by_a_check_other_than_the_margin(run_cli):

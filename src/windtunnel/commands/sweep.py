@@ -58,10 +58,12 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
         raise InputError(design, "--fly", "the design has no [motor] table to fly: add one (then --vary "
                                           "motor.designation=… sweeps motors too), or leave out --fly")
     varies = [vary.parse(spec, data, design) for spec in specs]
-    still = next((v.path for v in varies if (v.steps[0][0], v.steps[-1][0]) in vary.FLIGHT_ONLY), None)
-    if still and not fly:
-        raise InputError(design, f"--vary {still}", "changes only the flight (a sweep's checks fly in still air), "
-                                                    "so every row's would be the same: add --fly")
+    still = next((v.path for v in varies if (v.steps[0][0], v.steps[-1][0]) in vary.WIND_ONLY), None)
+    windy = any(v.path == "launch.wind" for v in varies) or _design_wind(data, design) > 0
+    if still and not fly and not windy:
+        raise InputError(design, f"--vary {still}", "changes only a flight in a wind, and the design's checks fly "
+                                                    "in still air, so every row would be the same: add --fly, or "
+                                                    "a [launch] wind")
     twice = sorted({v.path for v in varies if [w.path for w in varies].count(v.path) > 1})
     if twice:
         raise InputError(design, "--vary", f"{twice[0]} is varied twice")
@@ -100,3 +102,9 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
 
 
 command.params += [p for p in analyze_command.command.params if p.name in SHARED]
+
+
+def _design_wind(data: dict, design: str) -> float:
+    """The design's own [launch] wind, m/s (0: still air)."""
+    from ..inputs.design import launch_table
+    return launch_table(data, design).get("wind", 0.0)

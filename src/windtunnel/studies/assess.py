@@ -22,7 +22,7 @@ class Conditions:
     rail_given: bool = False   # --rail given: it overrides a design's own [launch] rail_length
     atmosphere: Atmosphere = Atmosphere()   # the standard day at sea level unless the design's [launch] says
     # The design's [launch] wind and launcher tilt (a flight.rail.Launch; None: still air, a vertical rail), checked
-    # against the safety code as analyze checks them; a study flies in still air (analyze also flies in the wind)
+    # against the safety code, and flown in, as analyze checks and flies them
     day: object = None
 
 
@@ -50,12 +50,30 @@ def assess(rocket, conditions: Conditions = Conditions(), vehicle=None, stack=No
     if vehicle is not None:
         result = add_max_mach(result, c.rail_length, vehicle=vehicle)
     staged, unflown = staged_flight(stack, c, flown) if stack is not None and vehicle is not None else (None, None)
+    # in the day's wind, as analyze: the margin at the angle of attack it reaches (a staged design's is its staged
+    # flight's, flown in that wind)
+    in_wind = wind_flight(rocket, c) if stack is None and vehicle is not None and _windy(c) else None
     # the rail exit, envelope, checks and ready
-    return go_no_go(result, rail_length=c.rail_length, vehicle=vehicle, staged=staged, unflown=unflown, day=c.day)
+    return go_no_go(result, rail_length=c.rail_length, vehicle=vehicle, staged=staged, unflown=unflown, day=c.day,
+                    wind_flight=in_wind)
+
+
+def _windy(c: Conditions) -> bool:
+    return c.day is not None and not c.day.wind.calm
+
+
+def wind_flight(rocket, c: Conditions):
+    """The rigid-body flight on the design's day (its wind and launcher tilt, on the study's rail, in the site's
+    air) as analyze flies it; None when it never leaves the rail (the rail-exit check says so)."""
+    from ..flight.trajectory import fly
+    try:
+        return fly(rocket, replace(c.day, rail_length=c.rail_length, atmosphere=c.atmosphere), method="rigid")
+    except ValueError:
+        return None
 
 
 def staged_flight(stack, conditions: Conditions, flown=None):
-    """(the staged flight of ``stack``'s pieces in still air and the site's air, None) as analyze flies it; (None,
+    """(the staged flight of ``stack``'s pieces in the day's wind and the site's air, None) as analyze flies it; (None,
     why) when a stage flying or falling alone is not whole: its recovery is then not assessed. ``flown``: the
     value of ``staged_steps`` already flown, or the exception it raised (raised here)."""
     from ..flight.rigid import drive
@@ -76,6 +94,8 @@ def staged_steps(stack, conditions: Conditions):
     from ..flight.staging import fly_staged_steps
     from ..flight.trajectory import Launch
     launch = Launch(rail_length=conditions.rail_length, atmosphere=conditions.atmosphere)
+    if _windy(conditions):   # as analyze's staged flight: in the wind, on a vertical rail
+        launch = replace(launch, wind=conditions.day.wind)
     return fly_staged_steps(*stack, launch, drag.build)
 
 

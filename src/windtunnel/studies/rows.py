@@ -11,7 +11,8 @@ from ..analysis import without_unassessed
 
 # Every result column, in table order (a row holds those its study computed; the rest stay empty).
 ANALYSIS_COLUMNS = ("ready", "verdict", "failed_checks", "warned_checks", "min_margin_cal", "launch_margin_cal",
-                    "burnout_margin_cal", "at_max_mach_margin_cal", "at_max_q_margin_cal", "cp", "launch_cg", "burnout_cg", "launch_mass",
+                    "burnout_margin_cal", "at_max_mach_margin_cal", "at_max_q_margin_cal",
+                    "wind_margin_cal", "cp", "launch_cg", "burnout_cg", "launch_mass",
                     "lateral_area_centroid", "memo_rule_ok", "envelope_alpha_limit_deg",
                     "envelope_alpha_unstable_deg", "envelope_max_crosswind", "warning_count", "incomplete")
 RAIL_COLUMNS = ("rail_exit_speed", "rail_exit_margin_cal")
@@ -28,6 +29,7 @@ def analysis_row(result) -> dict:
     for key in ("max_mach", "max_q"):
         if result.extras.get(key):
             margins[f"at_{key}_margin_cal"] = result.extras[key]["margin_cal"]
+    in_wind = next((c for c in result.checks if c.name == "margin_in_wind"), None)   # (a warning, not the verdict)
     # a multi-stage rocket's upper configurations (checks.with_configurations) are weighed too
     stages = [c.number for c in result.checks if c.name.startswith("margin_stage") and c.number is not None]
     row = {"ready": result.ready, "verdict": result.verdict,
@@ -38,6 +40,8 @@ def analysis_row(result) -> dict:
            "launch_cg": result.launch.cg, "burnout_cg": result.burnout.cg, "launch_mass": result.launch.mass,
            "lateral_area_centroid": result.lateral.centroid, "memo_rule_ok": result.memo_rule_ok,
            "warning_count": len(result.warnings)}
+    if in_wind is not None:   # flown in the design's [launch] wind: the margin at the α it reaches (-inf: tumbles)
+        row["wind_margin_cal"] = -math.inf if in_wind.number is None else in_wind.number
     env = result.envelope
     if env is not None:   # how far off the wind it may fly (envelope.py), as analyze's envelope gives it
         limit = env.alpha_limit   # (its max_crosswind is the crosswind there)
@@ -71,11 +75,12 @@ def _plain(row: dict) -> dict:
 
 
 def failure(exc: BaseException) -> str:
-    """The one line a row shows for what went wrong: a user's mistake as the CLI says it, else marked a bug."""
+    """The one line a row shows for what went wrong: a user's mistake as the CLI says it, a file that cannot be
+    read or written as the system says it, else marked a bug (a ValueError too: the CLI shows ours as a traceback)."""
     from ..errors import InputError
     if isinstance(exc, InputError):
         return exc.line()
-    if isinstance(exc, (ValueError, OSError)):
+    if isinstance(exc, OSError):
         return str(exc)
     return f"internal error (a bug, please report it): {type(exc).__name__}: {exc}"
 

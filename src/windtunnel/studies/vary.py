@@ -21,10 +21,10 @@ TABLE_KEYS = {"": design.TOP_KEYS, "component": design.COMPONENT_KEYS, "fins": d
               "launch": design.LAUNCH_KEYS}
 # Tables whose every key is optional: a --vary into one the file leaves out writes it, as adding it by hand would.
 OPTIONAL_TABLES = {"launch"}
-# [launch] fields only a flight reads (a sweep's checks take the rail length and the site's air, in still air):
-# varied without --fly, every row's flight would be the same.
-FLIGHT_ONLY = {("launch", key) for key in ("wind", "wind_from", "wind_profile", "wind_height", "turbulence", "seed",
-                                           "rail_angle", "rail_bearing")}
+# [launch] fields only a flight in a wind reads (a sweep's checks check the wind and the launcher's tilt, and fly in
+# the wind, as analyze): varied without --fly and without a wind, every row would be the same.
+WIND_ONLY = {("launch", key) for key in ("wind_from", "wind_profile", "wind_height", "turbulence", "seed",
+                                         "rail_bearing")}
 # A motor is named by either a file or a designation: varying one replaces the other.
 EXCLUSIVE = {("motor", "designation"): "file", ("motor", "file"): "designation"}
 
