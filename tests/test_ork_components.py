@@ -441,6 +441,29 @@ def test_mass_and_cg_overrides(ork):
     assert after[1].mass == pytest.approx(0.03)   # the payload keeps its own mass
 
 
+def test_a_zero_mass_override_is_said(ork):
+    """<overridemass>0</overridemass> on a body tube (a box ticked, its value never typed) made the tube massless
+    in silence: the margin then is another rocket's."""
+    zero = "<overridemass>0</overridemass>"
+    rocket = load(ork(nose() + tube().replace("</bodytube>", zero + "</bodytube>")))
+    assert part(rocket, "Body").mass == 0.0
+    assert "Body: its mass is overridden to 0 g: counted as massless, as OpenRocket counts it; untick the override " \
+           "if that is not what it weighs" in rocket.warnings
+    assert not any("overridden to 0 g" in w for w in load(ork(nose() + tube(), name="p.ork")).warnings)
+
+
+def test_an_empty_stage_is_said(ork):
+    """A stage with no parts (added in OpenRocket, never filled) was taken in silence: it made a one-stage rocket a
+    "two-stage" one, with a configuration "stage 1 after separation" that is the same rocket."""
+    whole = f"<stage><name>Sustainer</name><subcomponents>{nose() + tube()}</subcomponents></stage>"
+    for empty in ("<stage><name>Booster</name><subcomponents></subcomponents></stage>",
+                  "<stage><name>Booster</name></stage>"):
+        rocket = load(ork("", stages=whole + empty))
+        assert "stage 2 ('Booster') has no parts: it adds nothing to the rocket, yet counts as a stage, as in " \
+               "OpenRocket (delete it there if it is not meant)" in rocket.warnings
+    assert not any("has no parts" in w for w in load(ork("", stages=whole, name="one.ork")).warnings)
+
+
 def test_two_stage_stack_and_upper_stage(ork):
     def stage(name, comps):
         return f"<stage><name>{name}</name><subcomponents>{comps}</subcomponents></stage>"

@@ -125,6 +125,11 @@ class Mapper(Reader):
                      f"{ork_container.KNOWN_VERSIONS[-1]}); read as {ork_container.KNOWN_VERSIONS[-1]}, as OpenRocket "
                      "reads an unknown version")
         name_unread(self, rocket_el)
+        for number, st in enumerate(stages, 1):   # (OpenRocket numbers its motors' stages with it: it stays one)
+            parts = st.find("subcomponents")
+            if parts is None or len(parts) == 0:
+                self.say(f"stage {number} ('{st.findtext('name', '?')}') has no parts: it adds nothing to the "
+                         "rocket, yet counts as a stage, as in OpenRocket (delete it there if it is not meant)")
         self.config = self._motor_configuration(rocket_el)
         frames = ork_body.stack(self, chosen)
         if not self.out.segments:

@@ -140,6 +140,9 @@ def mass_and_cg(m, el, x0: float, own: list, subtree: list) -> None:
     mass, cg, sub_mass, sub_cg = read(m, el)
     if mass is None and cg is None:
         return
+    if mass == 0.0 and (sub_mass or el.tag not in ASSEMBLY_TAGS):   # allowed, and seldom meant (a box ticked)
+        m.say(f"{name_of(el)}: its mass is overridden to 0 g{' with everything inside it' if sub_mass else ''}: "
+              "counted as massless, as OpenRocket counts it; untick the override if that is not what it weighs")
     if cg is not None and el.tag not in ASSEMBLY_TAGS:
         _cg_outside(m, el, x0, cg)
     x_cg = None if cg is None else x0 + cg      # OpenRocket's override CG is from the component's fore end
