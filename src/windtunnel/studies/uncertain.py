@@ -13,6 +13,7 @@ from .. import limits, units
 from ..errors import InputError
 
 _PM = re.compile(r"\s*(?:±|\+/-|\+-)\s*")
+_DEGREES = re.compile(r"\s*(?:°|deg|degrees?)\s*$", re.IGNORECASE)   # an angle's unit, which it is in anyway
 
 
 @dataclass(frozen=True)
@@ -44,18 +45,19 @@ def quantity(text: str, option: str, kind: str | None, default_unit: str, nomina
         if not head:
             nominal = default
         elif plain:
-            nominal = units.bearing(head) if kind else float(head)
+            nominal = units.bearing(_DEGREES.sub("", head)) if kind else float(_DEGREES.sub("", head))
         else:
             nominal = units.parse(head, kind, default_unit)
             unit = units._QUANTITY.match(head).group(2) or default_unit
         if plain:
-            sigma = 0.0 if spread is None else float(spread)
+            sigma = 0.0 if spread is None else float(_DEGREES.sub("", spread))
         else:
             sigma = 0.0 if spread is None else units.parse(spread, kind, unit)
     except units.UnitError as exc:
         raise InputError("", option, f"{text!r}: {exc}") from None
     except ValueError:
-        raise InputError("", option, f"{text!r} is not a number ± its spread (such as \"270±30\")") from None
+        example = "270±30" if kind else "5±1"
+        raise InputError("", option, f"{text!r} is not a number ± its spread (such as \"{example}\")") from None
     if head:
         if nominal_range == "wind_speed":   # "20±5": 20 m/s, or 20 mph without its unit?
             limits.check_bare_wind(head, nominal, "", option)
