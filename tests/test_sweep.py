@@ -486,3 +486,16 @@ def test_a_studys_assessment_flies_what_analyze_flies():
     for rocket, flown in ((whole, True), (part, False)):
         ours, analyze_s = assess(rocket), analyze_command.run(rocket, design=ALPHA)
         assert ("max_mach" in ours.extras) is ("max_mach" in analyze_s.extras) is flown
+
+
+def test_a_variant_analyze_refuses_is_an_error_row_not_a_verdict(run_cli, write_design):
+    """mass[0].mass=1000 (grams) in the Alpha made it heavier than its outline full of steel: analyze and batch
+    refuse such a file in one line, the sweep gave it margins and a verdict. Its row now holds analyze's line."""
+    code, out, err = run_cli("sweep", ALPHA, "--vary", "mass[0].mass=8,1000", "--workers", "1", "--json")
+    assert code == 0, err
+    rows = json.loads(out)["rows"]
+    assert rows[0]["error"] is None and rows[0]["ready"] == "go"
+    heavy = write_design(ALPHA.read_text().replace("mass = 8\n", "mass = 1000\n", 1), "heavy.toml")
+    code, _, said = run_cli("analyze", heavy)
+    assert code == 2 and "more than its outline full of steel" in said
+    assert rows[1].get("verdict") in (None, "") and "more than its outline full of steel" in rows[1]["error"]

@@ -11,6 +11,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..inputs import design, design_stages
+from ..plausibility import refuse_implausible
 from .assess import Conditions, assess, staged_steps, vehicle_for, with_own_launch, with_upper_stages
 from .rows import analysis_row, failure, flight_row
 from .collector import paused
@@ -114,6 +115,7 @@ def _build(data: dict, file: str, options: SweepOptions, with_vehicle: bool = Tr
             out.rocket, out.stack = _rocket_of(data, file)
         else:
             out.launch, out.options, (out.rocket, out.stack) = read(data)
+        refuse_implausible(out.rocket, file)   # what analyze refuses (no plausible size, heavier than steel)
     except Exception as exc:   # noqa: BLE001 — the sweep goes on; rows.failure marks our own bugs as such
         out.error = exc
         return out
