@@ -7,7 +7,7 @@ import pytest
 
 import windtunnel
 
-from conftest import EXAMPLES
+from conftest import EXAMPLES, ROOT
 from test_design_errors import GOOD
 
 # The error tests' good design (Alpha-like) with a hollow nose, a motor in its mount, a parachute and its
@@ -259,6 +259,31 @@ def test_margin_at_the_angle_of_attack_a_flight_in_wind_reaches(run_cli):
     code, out, _ = run_cli("analyze", EXAMPLES / "unstable.toml", "--wind", "3 m/s", "--json")
     check = {c["name"]: c for c in json.loads(out)["checks"]}["margin_in_wind"]
     assert check["status"] == "fail" and check["value"] is None and check["value_text"] == "tumbles"
+
+
+def test_at_a_measured_cg_the_flight_in_wind_pitches_about_it(run_cli):
+    """analyze --cg --wind judged the margin at the measured CG but flew the rocket balanced where its parts put
+    it: a CG measured 1 mm behind the CP (unstable) flew nose first, and a mesh balanced at --cg flew its uniform
+    solid's CG (a tumble that fly, placing the mesh's mass, did not fly). The flight now pitches about it."""
+    from windtunnel.lumped import balanced
+    from windtunnel.mass import at_time
+    alpha = windtunnel.load(EXAMPLES / "alpha.toml")
+    moved = balanced(alpha, 0.2)
+    assert at_time(moved).cg == pytest.approx(0.2, abs=1e-12)
+    assert at_time(moved).mass == pytest.approx(at_time(alpha).mass, rel=1e-12)
+    cp = windtunnel.analyze(alpha).aero.cp
+    code, out, _ = run_cli("analyze", EXAMPLES / "alpha.toml", "--cg", f"{1000 * cp + 1:.3f} mm", "--wind", "4 m/s",
+                           "--json")
+    check = {c["name"]: c for c in json.loads(out)["checks"]}["margin_in_wind"]
+    assert check["value_text"] == "tumbles", check
+    mesh = (ROOT / "meshes" / "alpha.stl", "--mass", "30 g", "--cg", "200 mm", "--with",
+            ROOT / "meshes" / "extras" / "alpha.toml", "--wind", "5 m/s", "--json")
+    code, out, err = run_cli("fly", *mesh)
+    assert code == 0, err
+    alpha_max = json.loads(out)["flight"]["alpha_max_deg"]
+    code, out, err = run_cli("analyze", *mesh)
+    check = {c["name"]: c for c in json.loads(out)["checks"]}["margin_in_wind"]
+    assert f"α {alpha_max:.1f}°" in check["message"], (alpha_max, check)
 
 
 def test_in_wind_the_recovery_checks_are_that_flights(run_cli):

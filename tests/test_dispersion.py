@@ -14,7 +14,8 @@ import pytest
 from windtunnel import load
 from windtunnel.errors import InputError
 from windtunnel.studies import dispersion_summary as ds
-from windtunnel.studies.dispersion import DispersionOptions, Lumped, Uncertainties, draw, run_chunk
+from windtunnel.lumped import Lumped
+from windtunnel.studies.dispersion import DispersionOptions, Uncertainties, draw, run_chunk
 from windtunnel.studies.uncertain import Normal, fraction, quantity
 
 from conftest import EXAMPLES
@@ -277,7 +278,8 @@ def test_each_motor_of_a_staged_dispersion_draws_its_own_impulse():
     from windtunnel.flight.trajectory import Launch
     from windtunnel.inputs.staged import stack
     from windtunnel.studies import dispersion_staged
-    from windtunnel.studies.dispersion import _scaled_motor, draw
+    from windtunnel.lumped import scaled_motor
+    from windtunnel.studies.dispersion import draw
 
     phases, dropped, events = stack(EXAMPLES / "two_stage.toml")
     u = Uncertainties(impulse=Normal(1.0, 0.05))
@@ -285,7 +287,7 @@ def test_each_motor_of_a_staged_dispersion_draws_its_own_impulse():
 
     def scaled(rocket, factor):
         return dataclasses.replace(rocket, motor=dataclasses.replace(
-            rocket.motor, motor=_scaled_motor(rocket.motor.motor, factor)))
+            rocket.motor, motor=scaled_motor(rocket.motor.motor, factor)))
     for i, row in enumerate(rows):
         assert not row.get("error"), row.get("error")
         booster, sustainer = row["impulse_factor"], row["impulse_factor_stage_1"]

@@ -78,7 +78,7 @@ def test_a_dispersions_mass_tolerance_leaves_the_unlit_upper_motor_as_it_is():
     catalogue motor is no build tolerance. Only the airframe's mass moves; the --cg shift is still exact."""
     from windtunnel import mass
     from windtunnel.inputs import staged
-    from windtunnel.studies.dispersion import Lumped
+    from windtunnel.lumped import Lumped
     stack = staged.stack(EXAMPLES / "two_stage.toml")[0][0]
     parts = mass.structure_parts(stack)
     upper = [p for p in parts if p.source is not None and getattr(p.source, "origin", "") == "motor"]

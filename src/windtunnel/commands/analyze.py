@@ -113,11 +113,13 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_tex
     the site's air (--site-altitude, --temperature over the design's [launch]; else sea level)."""
     from .. import analyze
     from ..checks import assess
+    from ..inputs.mesh.construction import balanced_at
     from .fly import wind_speed, design_rail, launch_from, site_given
 
     cg = balance_point(cg_text, "--cg", rocket)
     if cg is not None:    # measured: the flights and checks below see the rocket the analysis judges
-        rocket = rocket.with_measured_cg()
+        # a mesh's own mass placed so it balances there, as fly places it (its parts' table then adds up)
+        rocket = balanced_at(rocket, cg, str(design or "")) if rocket.mesh is not None else rocket.with_measured_cg()
     rail = design_rail(design, rail_text, rocket.length_unit)
     # The day, as fly takes it: --wind over the design's [launch] wind, its launcher's tilt, the site's air
     day = launch_from(design, dict(rail_length=rail, wind=wind_speed(flight_wind_text),
@@ -174,10 +176,11 @@ def wind_flight(rocket, day, cg):
     """The rigid-body flight on the ``day`` (flight.rail.Launch: its wind, launcher and air; flight/rigid.py), for
     the margin at the angle of attack it reaches; None without a motor (nothing flies)."""
     from ..flight.trajectory import fly
+    from ..lumped import balanced
     if rocket.motor is None:
         return None
-    try:
-        return fly(rocket, day, method="rigid", launch_cg=cg)
+    try:   # at a measured CG, its pitch moment is about that CG: the structure moved as one to balance there
+        return fly(rocket if cg is None else balanced(rocket, cg), day, method="rigid", launch_cg=cg)
     except ValueError:
         return None     # it never leaves the rail: the rail-exit check says so
 

@@ -2,7 +2,7 @@
 its wind and assessed as ``windtunnel analyze --wind`` assesses a staged design.
 
 The pieces are the staged flight's (``inputs.staged.stack``): each flying configuration (the stack, then the
-upper stages alone) and each spent stage falling on its own. Every piece is drawn as ``dispersion.Lumped`` draws
+upper stages alone) and each spent stage falling on its own. Every piece is drawn as ``lumped.Lumped`` draws
 a rocket, with the sample's one draw of each: its structure's mass by the --mass factor, its launch CG moved by
 the --cg shift (a flying configuration's: a spent stage falls with its CG as built), its motor's thrust curve
 and propellant by its own motor's --impulse factor (each motor is drawn on its own: ``impulse_factor`` the
@@ -16,7 +16,8 @@ from __future__ import annotations
 
 import math
 
-from .dispersion import (DispersionOptions, Lumped, ScaledDrag, Uncertainties, draw, grounded, results,
+from ..lumped import Lumped
+from .dispersion import (DispersionOptions, ScaledDrag, Uncertainties, draw, grounded, results,
                          sample_launch, upper_impulse_column)
 
 
