@@ -210,6 +210,20 @@ def test_an_ork_flown_from_another_rail_than_openrocket_s_says_so(run_cli):
     assert "launched from" not in run_cli("analyze", ork, "--stage", "1", "--config", "2")[1]   # 1.016 m: the same
 
 
+
+def test_the_report_says_on_its_first_page_that_openrocket_flew_from_another_rail(tmp_path):
+    """The report's page 1 said NO-GO on the crosswind at the default 1 m rail; that OpenRocket's simulation used a
+    10 ft rod (GO there) was on page 8, the method's. The summary's facts now say it beside the rail exit."""
+    from pathlib import Path
+    from windtunnel.commands.analyze import run
+    from windtunnel.inputs import load
+    from windtunnel.present.report_summary import _flight_facts
+    ork = Path(__file__).parent / "data" / "ork" / "two-stage-high-power-rocket.ork"
+    facts = _flight_facts(run(load(ork, stage=1), design=ork))
+    rail = next(i for i, line in enumerate(facts) if line.startswith("Rail exit (1 m rail)"))
+    assert facts[rail + 1].startswith("OpenRocket's saved simulation of this configuration launched from a 3.05 m rod")
+
+
 def test_the_hand_method_is_no_bound_for_a_slow_front_loaded_climb(write_design, run_cli):
     """The 5 kg L2 rocket on an H128W (thrust-to-weight 4.4, a curve peaking early) flies higher with drag
     than the memo's drag-free hand column (which flies the average thrust throughout, fig. 9-5): fly says the

@@ -137,8 +137,9 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_tex
         result, vehicle = add_flight_margins(result, rail, cg, design, air)
         notes = ork_launch_notes(design, config, rail if rail_text is None else None,
                                  air.site_altitude if site_text is None else None)
-        if notes:   # with the OpenRocket comparison's lines: the report's method page, not its crowded summary
+        if notes:   # with the OpenRocket comparison's lines (the report's method page), and on its summary page
             result.extras.setdefault("openrocket_lines", []).extend(notes)
+            result.extras["launch_notes"] = notes
     staged, unflown = None, None
     if staged_inputs is not None and flies:
         from .fly_staged import NotWhole

@@ -241,7 +241,9 @@ def _flight_facts(a: Analysis) -> list[str]:
     out.append(f"Motor: {m.manufacturer} {m.designation} ({m.impulse_class}, {m.total_impulse:.2f} N·s, burn "
                f"{m.burn_time:.2f} s{spent_stage.motor_delay(r, staged)})"
                + (f"; staged {staged.motors_fired}." if staged is not None else "."))
-    for line in a.extras.get("summary_lines", []):      # rail exit, OpenRocket comparison, …
+    # rail exit, OpenRocket comparison, …; an .ork's saved simulation flown from another rail or site (the verdict
+    # may hang on it: a crosswind's margin at rail exit)
+    for line in (*a.extras.get("summary_lines", []), *a.extras.get("launch_notes", [])):
         if str(line).strip():
             out.append(str(line)[0].upper() + str(line)[1:] + ".")
     f = a.extras.get("flight_facts")
