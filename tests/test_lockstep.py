@@ -162,13 +162,16 @@ def test_a_mixed_chunk_gives_each_variant_the_row_it_has_alone():
         button.pop(key)
     datas += [{**data, "lug": [button]},
               vary.apply(data, [vary.parse_path("fins[0].position")], ["2000 mm"]),
-              vary.apply(data, [vary.parse_path("mass[0].mass")], ["3000 g"]),
-              vary.apply(data, [vary.parse_path("motor.designation")], ["D12-5"])]
+              vary.apply(data, [vary.parse_path("mass[0].mass"), vary.parse_path("motor.designation")],
+                         ["800 g", "1/2A6-2"]),
+              vary.apply(data, [vary.parse_path("motor.designation")], ["D12-5"]),
+              vary.apply(data, [vary.parse_path("mass[0].mass")], ["3000 g"])]   # heavier than steel: refused
     options = sweep.SweepOptions()
     together, alone = sweep.chunk_rows(datas, str(path), options), [sweep.variant_row(d, str(path), options)
                                                                     for d in datas]
     assert [set(r) for r in together] == [set(r) for r in alone]
     assert "error" in together[N + 1] and "error" not in together[N] and together[N + 2]["ready"] == "no-go"
+    assert "rail_exit_speed" in together[N + 2]["failed_checks"] and "error" in together[N + 4]
     for a, b in zip(together, alone):
         for key in b:
             assert close(a[key], b[key]) if isinstance(b[key], float) else a[key] == b[key], key
