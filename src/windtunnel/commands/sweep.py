@@ -77,7 +77,8 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
     grid = vary.grid(varies)
     items = [(i, tuple(v.values[j] for v, j in zip(varies, combo))) for i, combo in enumerate(grid)]
     paths = tuple(v.path for v in varies)
-    size = FLOWN_CHUNK if fly else CHUNK   # variants per task while every worker has one (studies/sweep.py)
+    # variants per task while every worker has one (studies/sweep.py); in a wind each variant flies it alone
+    size = FLOWN_CHUNK if fly or windy else CHUNK
     rows = engine.run(run_chunk, lambda chunk: (text, design, paths, chunk, options), items, workers=workers,
                       scheduler=scheduler, progress=not as_json, timeout=timeout, label="sweep",
                       least=size, most=size)
