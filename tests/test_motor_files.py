@@ -157,13 +157,13 @@ def _published(name: str):
 @pytest.mark.parametrize("name, point, at", [("AeroTech_J1299.rse", 28, "0.605 s after 0.61 s"),
                                               ("AMW_I315.rse", 6, "0.08 s after 0.12 s")])
 def test_published_rse_files_with_two_transposed_samples_fly_sorted(name, point, at):
-    """Two of thrustcurve.org's .rse files list one sample before its predecessor. Sorted, their own mass
-    column (written by RockSim from the curve in its intended order) falls at every step, and the impulse is
-    that of the same motor's .eng, digitised separately with the samples in order, to 0.5 %."""
+    """Two of thrustcurve.org's .rse files list one sample before its predecessor. Sorted, the mass (burnt with
+    the impulse: the files say auto-calc-mass) falls at every step, and the impulse is that of the same motor's
+    .eng, digitised separately with the samples in order, to 0.5 %."""
     m = _published(name)
     (note,) = m.notes
     assert f"data point {point} ({at})" in note and name in note
-    assert np.all(np.diff(m.mass_curve) <= 0)
+    assert m.mass_curve is None and np.all(np.diff(m.mass_at(np.array(m.time))) <= 0)
     twin = _published(name[:-4] + ".eng")
     assert twin.notes == () and m.total_impulse == pytest.approx(twin.total_impulse, rel=0.005)
 
@@ -294,3 +294,55 @@ def test_a_curve_in_its_designations_class_is_flown_before_one_a_class_off():
     flown, _ = motors.find("H128W-10")
     assert flown.impulse_class == "H" and flown.total_impulse == pytest.approx(eng_curve.total_impulse)
     assert set(flown.delays) >= set(rse_curve.delays) | set(eng_curve.delays)
+
+
+def _rse(flags: str, m: str = "m", cg: str = "cg", scale_m: float = 1.0, scale_cg: float = 1.0) -> str:
+    """A one-engine RockSim file (a C6: 23.1 g loaded, 10.8 g of propellant, 70 mm) with ``flags`` in its header
+    and its m (propellant left, g) and cg (mm) columns scaled by ``scale_m`` and ``scale_cg``."""
+    rows = [(0.0, 0.0, 10.8, 35.0), (0.2, 14.0, 9.4, 36.0), (1.0, 4.4, 4.0, 37.0), (1.86, 0.0, 0.0, 38.0)]
+    points = "".join(f'<eng-data t="{t}" f="{f}" {m}="{mass * scale_m:g}" {cg}="{g * scale_cg:g}"/>'
+                     for t, f, mass, g in rows)
+    return (f'<engine-database><engine-list><engine code="C6" mfg="Estes" dia="18." len="70." initWt="23.1" '
+            f'propWt="10.8" delays="3" {flags}><data>{points}</data></engine></engine-list></engine-database>')
+
+
+def test_an_rse_that_says_auto_calc_is_read_as_openrocket_reads_it():
+    """Every thrustcurve.org .rse says auto-calc-mass="1" auto-calc-cg="1": OpenRocket's RockSimMotorLoader then
+    burns the mass with the impulse and puts the CG at mid-length, whatever the columns hold. windtunnel read the
+    columns, and 18 catalogue files hold placeholders (the H250G's zero CG: 2.70 cal where its .eng gives 2.03)."""
+    from windtunnel.inputs import rse
+    (auto,) = rse.parse_rse(_rse('auto-calc-mass="1" auto-calc-cg="1"'), "x.rse")
+    (given,) = rse.parse_rse(_rse('auto-calc-mass="0" auto-calc-cg="false"'), "x.rse")
+    assert auto.mass_curve is None and auto.cg_curve is None and float(auto.cg_at(0.0)) == pytest.approx(0.035)
+    assert given.mass_curve[1] == pytest.approx(0.0123 + 0.0094) and given.cg_curve[-1] == pytest.approx(0.038)
+    (unflagged,) = rse.parse_rse(_rse(""), "x.rse")    # no flag: OpenRocket computes them too
+    assert unflagged.mass_curve is None and unflagged.cg_curve is None
+    h250 = _published("AeroTech_H250.rse")
+    assert h250.cg_curve is None and float(h250.cg_at(0.5)) == pytest.approx(h250.length / 2)
+
+
+def test_the_catalogue_k270w_fails_the_margin_its_eng_fails(run_cli):
+    """`analyze supersonic.toml --motor K270W --min-margin 2.8` passed at 5.74 cal on the .rse's CG column;
+    read as OpenRocket reads the file (auto-calc-cg="1": mid-length) it is 2.53 cal, as with its .eng."""
+    import json
+    from conftest import EXAMPLES
+    code, out, err = run_cli("analyze", EXAMPLES / "supersonic.toml", "--motor", "K270W", "--min-margin", "2.8",
+                             "--json")
+    found = json.loads(out)
+    assert found["ready"] == "no-go" and found["launch"]["margin_cal"] == pytest.approx(2.53, abs=0.01)
+
+
+@pytest.mark.parametrize("flags, scale_m, scale_cg, message", [
+    ('auto-calc-mass="0"', 1e-3, 1.0, "engine C6 m: the mass column runs 0.0108 to 0 g, not the header's initWt "
+     "23.1 g to 12.3 g (or its propellant 10.8 g to 0): m in kg? RockSim's m is grams"),
+    ('auto-calc-cg="0"', 1.0, 1e-3, "engine C6 cg: the CG column runs 0.035 to 0.038 mm in the 70 mm motor: "
+     "cg in m? RockSim's cg is millimetres"),
+    ('auto-calc-cg="0"', 1.0, 2.0, "engine C6 cg: 72 mm is outside the 70 mm motor")])
+def test_an_rse_whose_own_mass_or_cg_column_is_in_another_unit_is_refused(flags, scale_m, scale_cg, message):
+    """A hand-edited .rse that asks for its own columns (auto-calc "0") with m in kg or cg in m flew 407 m for
+    379 m, and a margin of 2.41 cal for 1.63: the columns' ends are checked against the header's masses and
+    the motor's length."""
+    from windtunnel.inputs import rse
+    with pytest.raises(InputError) as caught:
+        rse.parse_rse(_rse(flags, scale_m=scale_m, scale_cg=scale_cg), "x.rse")
+    assert caught.value.line().startswith("x.rse: " + message)

@@ -57,11 +57,11 @@ def test_a_certification_curve_before_a_users_rse_of_the_same_motor_and_its_dela
 
 
 def test_a_motor_with_only_users_files_still_flies_its_rse():
-    # every Estes C6 file in the index is a user's: the .rse, with its mass through the burn, is flown
+    # every Estes C6 file in the index is a user's: the .rse, with every delay, is flown
     assert all(v == "user" for k, v in motor_catalogue.data_sources(_archive_text("00INDEX.txt")).items()
                if k.startswith("Estes_C6"))
     m, _ = motors.find("Estes C6-5")
-    assert m.source.endswith("/Estes_C6.rse") and m.data_source == "user" and m.mass_curve is not None
+    assert m.source.endswith("/Estes_C6.rse") and m.data_source == "user"
 
 
 def test_a_file_with_the_points_of_a_certification_file_counts_as_it():
@@ -70,8 +70,8 @@ def test_a_file_with_the_points_of_a_certification_file_counts_as_it():
     m, _ = motors.find("E9-0")
     assert m.source == "bundled:Estes_E9-0.eng" and m.data_source == "cert"
     assert m.total_impulse == pytest.approx(_eng_impulse("Estes_E9.eng"), rel=1e-9)
-    a8, _ = motors.find("A8-3")              # the user's A8 .rse holds the certification points, with the mass
-    assert a8.source.endswith("/Estes_A8.rse") and a8.data_source == "cert" and a8.mass_curve is not None
+    a8, _ = motors.find("A8-3")              # the user's A8 .rse holds the certification points
+    assert a8.source.endswith("/Estes_A8.rse") and a8.data_source == "cert"
 
 
 def _h123_archive(folder, eng: str):

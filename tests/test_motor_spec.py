@@ -94,7 +94,7 @@ def test_a_motor_path_that_is_no_motor_file(run_cli, tmp_path, spec, message):
 
 def test_a_bundled_file_by_its_name_and_an_rse_file_in_a_design(run_cli, tmp_path):
     """`--motor AeroTech_G80.eng` was "no such file" though a design file's `file =` finds it; an .rse (the
-    file with every delay and the mass through the burn) was refused in a design file."""
+    file with every delay) was refused in a design file."""
     g80 = motors.bundled_file("AeroTech_G80.eng")
     ready, checks = _checks(run_cli, "--motor", "AeroTech_G80.eng")
     assert "G80" in checks["motor_fit"]["message"]
@@ -106,7 +106,7 @@ def test_a_bundled_file_by_its_name_and_an_rse_file_in_a_design(run_cli, tmp_pat
     assert code == 0, err
     from windtunnel import load
     rocket = load(design)
-    assert rocket.motor.motor.mass_curve is not None and rocket.motor.motor.source.endswith("Estes_C6.rse")
+    assert rocket.motor.motor.source.endswith("Estes_C6.rse")
     from windtunnel.inputs.motor_file import load as load_motor_file
     assert checks["motor_fit"]["value"] == pytest.approx(load_motor_file(g80).diameter)
 

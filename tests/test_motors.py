@@ -30,12 +30,11 @@ def test_estes_c6_from_its_published_figures():
     assert m.burn_time == pytest.approx(1.86)
     assert max(m.thrust) == pytest.approx(14.1, abs=0.1)
     assert (m.diameter, m.length) == pytest.approx((0.018, 0.070))
-    # the RockSim file tabulates the mass through the burn, and that is what is used; it falls with impulse
-    # delivered: at each curve point, burned / propellant ≈ impulse so far / total (RockSim computed it so)
-    assert m.mass_curve is not None and m.source.endswith(".rse")
+    # the RockSim file says auto-calc-mass="1": as in OpenRocket its m column is not read, and the mass falls
+    # with impulse delivered: at each curve point, burned / propellant = impulse so far / total
+    assert m.mass_curve is None and m.cg_curve is None and m.source.endswith(".rse")
     cumulative = m._cumulative_impulse()
     for k in (3, len(m.time) // 2, len(m.time) - 3):
-        assert float(m.mass_at(m.time[k])) == pytest.approx(m.mass_curve[k])
         burned = m.total_mass - float(m.mass_at(m.time[k]))
         assert burned / m.propellant_mass == pytest.approx(cumulative[k] / m.total_impulse, abs=2e-3)
 

@@ -88,9 +88,9 @@ def test_catalogue_has_the_motors_people_fly():
     b6, delay = motors.find("B6-4")
     assert (b6.manufacturer, delay) == ("Estes", 4.0) and set(b6.delays) >= {"0", "2", "4", "6"}
     assert b6.data_source == "cert"        # its certification .eng, with the delays of the user's .rse
-    a8, _ = motors.find("A8-3")            # a .rse flown (the certification points): its mass through the burn
-    assert a8.mass_curve is not None and a8.mass_curve[0] == pytest.approx(a8.total_mass)
-    assert a8.mass_curve[-1] == pytest.approx(a8.burnout_mass)
+    a8, _ = motors.find("A8-3")            # a .rse flown (the certification points): its mass burnt with impulse
+    assert a8.mass_curve is None and float(a8.mass_at(0.0)) == pytest.approx(a8.total_mass)
+    assert float(a8.mass_at(a8.time[-1])) == pytest.approx(a8.burnout_mass)
     e12, _ = motors.find("E12", "Estes")
     assert 25 < e12.total_impulse < 32 and e12.impulse_class == "E"   # not Ellis Mountain's 41 N·s F
     assert [m.designation for m in motors.search("D12-5")] == ["D12"]
@@ -100,7 +100,8 @@ def test_catalogue_has_the_motors_people_fly():
 def test_rse_reader_keeps_every_delay_and_the_tabulated_mass():
     from windtunnel.inputs.rse import parse_rse
     text = b"""<engine-database><engine-list>
-    <engine code="X5" mfg="Estes" dia="18." len="70." initWt="20." propWt="10." delays="3,5,1000">
+    <engine code="X5" mfg="Estes" dia="18." len="70." initWt="20." propWt="10." delays="3,5,1000"
+     auto-calc-mass="0" auto-calc-cg="false">
     <data><eng-data t="0." f="0." m="10." cg="35."/><eng-data t="1." f="10." m="4." cg="38."/>
     <eng-data t="2." f="0." m="0." cg="40."/></data></engine></engine-list></engine-database>"""
     (m,) = parse_rse(text, "x.rse")

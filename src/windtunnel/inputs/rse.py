@@ -1,9 +1,11 @@
 """RockSim .rse motor files (XML ``<engine-database>``): every delay the maker offers, and the mass and CG
-through the burn.
+through the burn (when the file asks for its own columns).
 
 ``<engine code= mfg= dia= len= initWt= propWt= delays=…>`` with ``<data><eng-data t= f= m= cg=/>…</data>``:
 lengths in millimetres, masses in grams; ``m`` is the propellant left at time t and ``cg`` the motor's CG
 from its fore end (RockSim's format, as thrustcurve.org publishes it). A file may hold several engines.
+As in OpenRocket, the ``m`` and ``cg`` columns are read only when the engine's ``auto-calc-mass`` /
+``auto-calc-cg`` is "0": thrustcurve.org's files all say "1", and some hold placeholder columns.
 """
 from __future__ import annotations
 
@@ -79,14 +81,54 @@ def _engine(el, source: str, index: int) -> Motor:
         raise InputError(source, where, "negative thrust in the curve")
     if points[-1][1] != 0.0:
         points.append((times[-1] + 1e-3, 0.0, points[-1][2], points[-1][3]))
-    tabulated = all(p[2] >= 0 for p in points)
-    cg_given = all(p[3] >= 0 for p in points)
+    # OpenRocket's RockSimMotorLoader: the m and cg columns are used only when auto-calc-mass / auto-calc-cg say
+    # "0" or "false" (every thrustcurve.org file says "1") and every point gives one; else the mass burns with the
+    # impulse and the CG stays at mid-length, as for an .eng file (``Motor.mass_at``, ``Motor.cg_at``)
+    tabulated = not _auto_calc(el, "auto-calc-mass") and all(p[2] >= 0 for p in points)
+    cg_given = not _auto_calc(el, "auto-calc-cg") and all(p[3] >= 0 for p in points)
     # ``m`` is the propellant left; a file whose first ``m`` is the loaded motor's mass tabulates the whole motor
-    empty = 0.0 if tabulated and abs(points[0][2] / 1000 - total) < abs(points[0][2] / 1000 - prop) else total - prop
+    empty = _mass_column_empty([p[2] for p in points], total, prop, source, where) if tabulated else 0.0
+    if cg_given:
+        _check_cg_column([p[3] for p in points], length, source, where)
     return physical(Motor(designation=code, manufacturer=maker_name(el.get("mfg", "")), diameter=dia,
                           length=length, delays=normalise_delays((el.get("delays") or "").split(",")),
                           propellant_mass=prop, total_mass=total, time=tuple(p[0] for p in points),
                           thrust=tuple(p[1] for p in points), source=source,
                           mass_curve=tuple(min(empty + p[2] / 1000, total) for p in points) if tabulated else None,
-                          cg_curve=tuple(min(p[3] / 1000, length) for p in points) if cg_given else None,
+                          cg_curve=tuple(p[3] / 1000 for p in points) if cg_given else None,
                           notes=(reordered,) if reordered else ()), source, where)
+
+
+def _auto_calc(el, attr: str) -> bool:
+    """RockSim's auto-calc flag as OpenRocket reads it: anything but "0" or "false" (or no flag) computes it."""
+    return (el.get(attr) or "").strip().lower() not in ("0", "false")
+
+
+MASS_COLUMN_TOLERANCE = 0.05   # of initWt: the column's ends against the header's masses (rounding in the files)
+
+
+def _mass_column_empty(grams: list[float], total: float, prop: float, source: str, where: str) -> float:
+    """The mass (kg) to add to the ``m`` column to make the whole motor's: 0 when it tabulates the whole motor
+    (initWt to initWt − propWt), the empty case when it tabulates the propellant left (propWt to 0); any other
+    column is refused, with the unit slip it looks like."""
+    first, last, tol = grams[0] / 1000, grams[-1] / 1000, MASS_COLUMN_TOLERANCE * total
+    for empty in (0.0, total - prop):
+        if abs(empty + first - total) <= tol and abs(empty + last - (total - prop)) <= tol:
+            return empty
+    slips = {1000: "m in kg? RockSim's m is grams", 1e-3: "m in milligrams? RockSim's m is grams"}
+    hint = next((words for scale, words in slips.items()
+                 if any(abs(first * scale - want) <= tol for want in (total, prop))), "a column in another unit?")
+    raise InputError(source, f"{where} m", f"the mass column runs {grams[0]:.4g} to {grams[-1]:.4g} g, not the "
+                     f"header's initWt {total * 1000:.4g} g to {(total - prop) * 1000:.4g} g (or its propellant "
+                     f"{prop * 1000:.4g} g to 0): {hint}")
+
+
+def _check_cg_column(mm: list[float], length: float, source: str, where: str) -> None:
+    """A CG column inside the motor (0 to len from its fore end), else refused with the unit slip it looks like."""
+    if all(v <= length for v in mm):    # every CG within len/1000 of the fore end: written in metres
+        raise InputError(source, f"{where} cg", f"the CG column runs {mm[0]:.4g} to {mm[-1]:.4g} mm in the "
+                         f"{length * 1000:g} mm motor: cg in m? RockSim's cg is millimetres")
+    outside = next((v for v in mm if not 0 <= v <= length * 1000), None)
+    if outside is not None:
+        raise InputError(source, f"{where} cg", f"{outside:.4g} mm is outside the {length * 1000:g} mm motor "
+                         "(RockSim's cg is millimetres from its fore end)")
