@@ -346,3 +346,20 @@ def test_an_rse_whose_own_mass_or_cg_column_is_in_another_unit_is_refused(flags,
     with pytest.raises(InputError) as caught:
         rse.parse_rse(_rse(flags, scale_m=scale_m, scale_cg=scale_cg), "x.rse")
     assert caught.value.line().startswith("x.rse: " + message)
+
+
+def test_one_designation_twice_with_different_curves_is_refused_naming_the_entries(tmp_path, run_cli):
+    """`fly --motor same2_60.eng` (two C6 entries, the second at 60 % of the first's thrust) flew the first without
+    a word. None of the archive's 1,721 files holds two entries; the same curve listed again with another delay
+    is one motor with both delays."""
+    from conftest import EXAMPLES
+    weaker = C6.replace("10.0", "6.0")
+    twice = tmp_path / "same2.eng"
+    twice.write_text(C6 + weaker)
+    code, out, err = run_cli("fly", EXAMPLES / "alpha.toml", "--motor", twice)
+    assert code == 2 and "Traceback" not in err
+    assert f"{twice}: entries 1 and 2 are both C6 but differ in their thrust curve (10 and 6 N·s): keep the one " \
+           "to fly in a file of its own" in err
+    from windtunnel.inputs import motor_file
+    twice.write_text(C6 + C6.replace("0-3-5-7", "9"))
+    assert motor_file.load(twice).delays == ("0", "3", "5", "7", "9")

@@ -200,13 +200,29 @@ def maker_name(code: str) -> str:
 
 def only_motor(found: list[Motor], source: str) -> Motor:
     """The one motor a file given as a rocket's motor holds; a file of several different motors (a
-    concatenated database) is refused, naming them, rather than flying whichever comes first."""
+    concatenated database), or of two different curves under one designation, is refused, naming them, rather
+    than flying whichever comes first."""
     names = list(dict.fromkeys(m.designation for m in found))
     if len(names) > 1:
         shown = ", ".join(names[:5]) + (f", … ({len(names)} in all)" if len(names) > 5 else "")
         raise InputError(source, "", f"holds {len(names)} different motors ({shown}): keep the one to fly in a "
                                      "file of its own, or give its designation (windtunnel motors lists them)")
-    return found[0]
+    first = found[0]
+    for number, other in enumerate(found[1:], start=2):
+        differ = [what for what, key in _ENTRY_KEYS.items() if key(other) != key(first)]
+        if differ:
+            impulses = f" ({first.total_impulse:.3g} and {other.total_impulse:.3g} N·s)" \
+                if "thrust curve" in differ else ""
+            raise InputError(source, "", f"entries 1 and {number} are both {first.designation} but differ in their "
+                             f"{' and '.join(differ)}{impulses}: keep the one to fly in a file of its own")
+    # the same motor listed again (another delay's entry): one motor with every delay (no published file does it)
+    return replace(first, delays=normalise_delays(d for m in found for d in m.delays)) if len(found) > 1 else first
+
+
+# What makes two entries of one designation different motors (their delays do not).
+_ENTRY_KEYS = {"maker": lambda m: m.manufacturer, "thrust curve": lambda m: (m.time, m.thrust),
+               "size": lambda m: (m.diameter, m.length),
+               "mass": lambda m: (m.total_mass, m.propellant_mass, m.mass_curve, m.cg_curve)}
 
 
 @lru_cache(maxsize=1)
