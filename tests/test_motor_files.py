@@ -363,3 +363,24 @@ def test_one_designation_twice_with_different_curves_is_refused_naming_the_entri
     from windtunnel.inputs import motor_file
     twice.write_text(C6 + C6.replace("0-3-5-7", "9"))
     assert motor_file.load(twice).delays == ("0", "3", "5", "7", "9")
+
+
+@pytest.mark.parametrize("field, delays", [("5,7", ("5", "7")), ("5s", ("5",)), ("3-5-7", ("3", "5", "7")),
+                                           ("4-7-10,", ("4", "7", "10")), ("Plugged", ("P",)), ("5-P", ("5", "P")),
+                                           ("1000", ("P",)), ("0", ("0",))])
+def test_a_delays_field_is_read_as_the_list_it_is_in_either_format(field, delays):
+    """`5,7` and `5s` in an .eng header (five of the archive's .eng files write "4,7,10"), `3-5-7` in an .rse
+    were read as no delays, and fly called the motor plugged."""
+    from windtunnel.inputs import rse
+    (eng,) = motors.parse_eng(C6.replace("0-3-5-7", field), "x.eng")
+    (rockSim,) = rse.parse_rse(_rse("").replace('delays="3"', f'delays="{field}"'), "x.rse")
+    assert eng.delays == rockSim.delays == delays
+
+
+def test_a_delays_field_that_holds_no_delay_is_refused_naming_it():
+    from windtunnel.inputs import rse
+    with pytest.raises(InputError, match=r"^x.eng: motor C6 \(line 2\) delays: '-' is not a list of delays: write "
+                                         r"seconds as 4-7-10 \(RASP\) or 4,7,10 \(RockSim\), P for plugged"):
+        motors.parse_eng(C6.replace("0-3-5-7", "-"), "x.eng")
+    with pytest.raises(InputError, match=r"^x.rse: engine C6 delays: 'none' is not a list of delays"):
+        rse.parse_rse(_rse("").replace('delays="3"', 'delays="none"'), "x.rse")

@@ -1,10 +1,16 @@
 """Ejection delays as motor files write them, and as a person reads them.
 
-RASP writes ``4-7-10`` and RockSim ``4,7,10``; a plugged motor (no ejection charge) is ``P``, and RockSim
-files (and the thrustcurve.org database) write it as ``100`` or ``1000`` seconds. Inside windtunnel a delay
+RASP writes ``4-7-10`` and RockSim ``4,7,10`` (either is read in either format); a plugged motor (no
+ejection charge) is ``P``, and RockSim files (and the thrustcurve.org database) write it as ``100`` or
+``1000`` seconds. Inside windtunnel a delay
 is a number of seconds as a string, or ``"P"``.
 """
 from __future__ import annotations
+
+import math
+import re
+
+from ..errors import InputError
 
 PLUGGED = "P"
 PLUGGED_SECONDS = 100.0    # RockSim's "100"/"1000": no delay charge at all
@@ -26,6 +32,29 @@ def normalise_delays(raw) -> tuple[str, ...]:
             continue
         out.add(PLUGGED if value >= PLUGGED_SECONDS else f"{value:g}")
     return tuple(sorted(out, key=lambda d: (d == PLUGGED, float(d) if d != PLUGGED else 0.0)))
+
+
+def read_delays(text: str, source: str, field: str) -> tuple[str, ...]:
+    """A motor file's delays field, normalised: RASP's ``4-7-10`` or RockSim's ``4,7,10`` in either format (a
+    hand-written file mixes them), ``5s``, ``P`` or ``Plugged``. A field none of whose parts is a delay ("-")
+    is an InputError naming it: read as no delays, the motor would fly as plugged."""
+    parts = [p for p in re.split(r"[,;\-\s]+", text.strip()) if p]
+    read = [_one_delay(p) for p in parts]
+    if text.strip() and not any(read):
+        raise InputError(source, field, f"{text.strip()[:30]!r} is not a list of delays: write seconds as "
+                                        "4-7-10 (RASP) or 4,7,10 (RockSim), P for plugged, 0 for a booster")
+    return normalise_delays(d for d in read if d)
+
+
+def _one_delay(text: str) -> str | None:
+    """One delay as ``normalise_delays`` reads it ("5s" is 5, "Plugged" is P), or None if it is none."""
+    text = re.sub(r"(?i)(?<=\d)\s*(s|sec|seconds?)$", "", text)
+    if text.upper() in (PLUGGED, "PLUGGED"):
+        return PLUGGED
+    try:
+        return text if math.isfinite(float(text)) else None
+    except ValueError:
+        return None
 
 
 def delays_text(delays) -> str:

@@ -16,7 +16,7 @@ from .. import limits, units
 from ..errors import InputError
 from ..model import Motor
 from .curve import in_time_order, later_of_repeated_times
-from .delays import PLUGGED, normalise_delays
+from .delays import PLUGGED, normalise_delays, read_delays
 from .files import is_number
 
 G0 = 9.80665    # m/s²: the standard gravity that turns N·s per kg into seconds of specific impulse
@@ -147,7 +147,8 @@ def _make_motor(header: list[str], points: list[tuple[float, float]], lines: lis
         thrusts.append(0.0)
     return physical(Motor(designation=name, manufacturer=maker_name(maker),
                           diameter=float(dia) / 1000.0, length=float(length) / 1000.0,
-                          delays=normalise_delays(delays.split("-")), propellant_mass=prop_kg, total_mass=total_kg,
+                          delays=read_delays(delays, source, f"{where} delays"), propellant_mass=prop_kg,
+                          total_mass=total_kg,
                           time=tuple(times), thrust=tuple(thrusts), source=source,
                           notes=(reordered,) if reordered else ()), source, where)
 

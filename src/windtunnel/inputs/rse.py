@@ -13,7 +13,7 @@ import math
 
 from ..errors import InputError
 from ..model import Motor
-from .delays import normalise_delays
+from .delays import read_delays
 from .curve import in_time_order, later_of_repeated_times
 from .motors import maker_name, physical
 
@@ -91,7 +91,7 @@ def _engine(el, source: str, index: int) -> Motor:
     if cg_given:
         _check_cg_column([p[3] for p in points], length, source, where)
     return physical(Motor(designation=code, manufacturer=maker_name(el.get("mfg", "")), diameter=dia,
-                          length=length, delays=normalise_delays((el.get("delays") or "").split(",")),
+                          length=length, delays=read_delays(el.get("delays") or "", source, f"{where} delays"),
                           propellant_mass=prop, total_mass=total, time=tuple(p[0] for p in points),
                           thrust=tuple(p[1] for p in points), source=source,
                           mass_curve=tuple(min(empty + p[2] / 1000, total) for p in points) if tabulated else None,
