@@ -105,6 +105,21 @@ def test_a_rocket_denser_than_steel_is_a_mass_in_another_unit(run_cli, write_des
     assert "size" not in checks_of(run_cli, write_design(BASE))   # in grams: 45 g, 380 kg/m³ of its outline
 
 
+def test_a_motor_too_big_for_the_rocket_is_said_as_the_motor_s_problem_by_every_command(run_cli):
+    """`analyze alpha.toml --motor K1100T` said "the rocket weighs 1346 g, more than its outline full of steel; its
+    heaviest part, 'parachute', is 8 g: is a mass in another unit?" (the density counted the motor), where fly
+    said the motor reaches ahead of the nose tip. The density check weighs the design's own masses; a motor too
+    long for the rocket is refused as such by every command, one too wide fails motor_fit."""
+    for command in ("analyze", "report", "fly"):
+        line = error_line(run_cli, command, EXAMPLES / "alpha.toml", "--motor", "K1100T")
+        assert line == "windtunnel: error: --motor: the 398 mm motor reaches ahead of the nose tip", line
+    import dataclasses
+    from windtunnel.plausibility import density_problem
+    rocket = windtunnel.load(EXAMPLES / "alpha.toml")    # its motor 2 kg (no motor file is so dense: refused there)
+    heavy = dataclasses.replace(rocket.motor, motor=dataclasses.replace(rocket.motor.motor, total_mass=2.0))
+    assert density_problem(dataclasses.replace(rocket, motor=heavy)) is None
+
+
 @pytest.mark.parametrize("args, expected", [
     (("--rail", "36"), '--rail: 36 mm is not a launch rail or rod (300–10000 mm); did you mean "36 in"?'),
     (("--cg", "0.19"), '--cg: 0.19 mm is not a point inside this 270 mm rocket (27–270 mm); did you mean "0.19 m"?'),

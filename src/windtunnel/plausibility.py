@@ -163,19 +163,23 @@ def _density(rocket: Rocket) -> list[Finding]:
 
 
 def density_problem(rocket: Rocket) -> tuple[float, str] | None:
-    """(kg/m³, the sentence) of a rocket heavier than its outline full of steel: a mass in another unit (8 for 8 g
-    in a file of kilograms, a units table without its mass). None: a plausible mass. A mesh checks its own (its
-    --mass over its volume)."""
-    from .mass import launch_and_burnout
+    """(kg/m³, the sentence) of a rocket (its structure, without the motor) heavier than its outline full of steel:
+    a mass in another unit (8 for 8 g in a file of kilograms, a units table without its mass). None: a plausible
+    mass. A mesh checks its own (its --mass over its volume)."""
+    from .mass import structure_parts
     volume = _enclosed(rocket.body)
     if rocket.mass_only or not volume > 0:
         return None
-    launch, _, parts = launch_and_burnout(rocket)
-    density, unit = launch.mass / volume, rocket.mass_unit
+    # the design's own masses, without the motor: a motor too big for the rocket is said as such (motor_fit,
+    # "reaches ahead of the nose tip"), not as a mass in another unit (a motor file's masses are checked on reading)
+    parts = structure_parts(rocket)
+    structure = sum(p.mass for p in parts)
+    density, unit = structure / volume, rocket.mass_unit
     if not density > DENSEST:
         return None
     heaviest = max(parts, key=lambda p: p.mass, default=None)
-    said = f"the rocket weighs {units.to(launch.mass, unit, 'mass'):.4g} {unit}, more than its outline full of steel"
+    said = (f"the rocket weighs {units.to(structure, unit, 'mass'):.4g} {unit}"
+            f"{' without its motor' if rocket.motor is not None else ''}, more than its outline full of steel")
     if heaviest is not None:
         said += f"; its heaviest part, '{heaviest.name}', is {units.to(heaviest.mass, unit, 'mass'):.4g} {unit}"
     said += ": is a mass in another unit?"

@@ -231,7 +231,10 @@ def with_motor(rocket, motor, delay):
 
     from ..model import MotorMount
     old = rocket.motor
-    rocket = dataclasses.replace(rocket, motor=MotorMount(motor=motor, x_aft=old.x_aft if old else rocket.length,
+    x_aft = old.x_aft if old else rocket.length
+    if x_aft < motor.length:    # as a design file's [motor] is refused (inputs/design.py), before any mass check
+        raise InputError("", "--motor", f"the {motor.length * 1000:g} mm motor reaches ahead of the nose tip")
+    rocket = dataclasses.replace(rocket, motor=MotorMount(motor=motor, x_aft=x_aft,
                                                           delay=delay, bore=old.bore if old else None,
                                                           pod=old.pod if old else None))   # in a pod: its mount
     if rocket.assumed_cg is None:

@@ -104,9 +104,6 @@ def _with_motor(rocket, spec: str, delay: float | None):
     """The rocket with another motor: a bundled designation ("D12-5") or a RASP .eng file."""
     from .common import motor_from_spec, with_motor
     motor, spec_delay = motor_from_spec(spec)
-    x_aft = rocket.motor.x_aft if rocket.motor else rocket.length
-    if x_aft < motor.length:
-        raise InputError("", "--motor", f"the {motor.length * 1000:g} mm motor reaches ahead of the nose tip")
     return with_motor(rocket, motor, delay if delay is not None else spec_delay)
 
 
