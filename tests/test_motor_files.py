@@ -384,3 +384,19 @@ def test_a_delays_field_that_holds_no_delay_is_refused_naming_it():
         motors.parse_eng(C6.replace("0-3-5-7", "-"), "x.eng")
     with pytest.raises(InputError, match=r"^x.rse: engine C6 delays: 'none' is not a list of delays"):
         rse.parse_rse(_rse("").replace('delays="3"', 'delays="none"'), "x.rse")
+
+
+def test_fly_warns_of_the_motor_curve_findings_analyze_gives(tmp_path, run_cli):
+    """`fly --motor kgf.eng` (Estes' C6 in kgf: 0.90 N·s) flew to 7 m without a word, where analyze's motor_curve
+    fails it 3 classes off; a file whose times go back was silent in fly too. fly now warns in analyze's words."""
+    from conftest import EXAMPLES
+    kgf, swapped = tmp_path / "kgf.eng", tmp_path / "swapped.eng"
+    kgf.write_text(_scaled(motors.bundled_file("Estes_C6.eng").read_text(), 1 / 9.80665))
+    swapped.write_text(C6.replace("1.0 10.0", "0.4 10.0"))
+    code, out, err = run_cli("fly", EXAMPLES / "alpha.toml", "--motor", kgf)
+    assert code == 0, err
+    assert (f"  warning: the C6's thrust curve delivers 0.8991 N·s (class 1/2A), 3 classes below the C its "
+            f"designation names: check the curve is in newtons and seconds ({kgf}) (analyze: no-go)") in out
+    code, out, err = run_cli("fly", EXAMPLES / "alpha.toml", "--motor", swapped)
+    assert code == 0, err
+    assert f"  warning: {swapped}: the thrust curve's times go back at line 4 (0.4 s after 0.5 s)" in out

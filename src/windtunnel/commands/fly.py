@@ -260,7 +260,7 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
         flight = fly(rocket, launch, drag=drag, eject=eject, delay=delay, method=method, dt=dt)
     except ValueError as exc:
         raise InputError(str(path), "flight", str(exc)) from None
-    flight = _with_launch_rules(rocket, launch, _with_motor_fit(rocket, flight))
+    flight = _with_launch_rules(rocket, launch, _with_motor_findings(rocket, flight))
     hand = hand_method(rocket, launch, None if eject == "apogee" else flight.delay)
     if plot_path:
         from ..present.flight_plots import plot_flight
@@ -285,15 +285,17 @@ def _launch_notes(path, rail_text, site_text, inputs, launch) -> None:
         click.echo(f"  note: {note}")
 
 
-def _with_motor_fit(rocket, flight):
-    """The flight, its first warning a motor that does not fit its bore (as analyze's motor_fit fails it):
-    the flight is of a rocket that cannot be built so."""
-    from ..plausibility import motor_fit
-    misfit = [f.message for f in motor_fit(rocket) if f.status == "fail"]
-    if not misfit:
+def _with_motor_findings(rocket, flight):
+    """The flight, its first warnings a motor that does not fit its bore (as analyze's motor_fit fails it: the
+    flight is of a rocket that cannot be built so) and analyze's motor_curve findings (a curve classes off its
+    designation, times the file listed out of order, no propellant mass), in analyze's words."""
+    from ..plausibility import motor_curve, motor_fit
+    misfit = [f"{f.message} (analyze: no-go); this is the flight of a rocket that cannot be built so"
+              for f in motor_fit(rocket) if f.status == "fail"][:1]
+    curve = [f.message + (" (analyze: no-go)" if f.status == "fail" else "") for f in motor_curve(rocket)]
+    if not misfit + curve:
         return flight
-    return dataclasses.replace(flight, warnings=(f"{misfit[0]} (analyze: no-go); this is the flight of a rocket "
-                                                 "that cannot be built so",) + tuple(flight.warnings))
+    return dataclasses.replace(flight, warnings=tuple(misfit + curve) + tuple(flight.warnings))
 
 
 def _with_launch_rules(rocket, launch, flight):
