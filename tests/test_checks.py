@@ -340,3 +340,19 @@ def test_an_analysis_changed_is_the_one_replace_makes():
     assert (a.verdict, a.ready) != ("marginal", "go")
     with pytest.raises(TypeError):
         changed(a, no_such_field=1)
+
+
+def test_a_check_that_starts_with_a_file_path_keeps_the_path_as_written(run_cli, tmp_path, monkeypatch):
+    """A motor file whose times go back: analyze's motor_curve row said "M/nonincr.eng: the thrust curve's times
+    go back…", a path that does not exist on Linux. A first word that is a path or file name is left as it is."""
+    from windtunnel.sentences import capitalised
+    folder = tmp_path / "m"
+    folder.mkdir()
+    (folder / "nonincr.eng").write_text("C6 18 70 0-3-5-7 0.0108 0.0231 ES\n0.5 10.0\n0.4 10.0\n1.5 0.0\n")
+    monkeypatch.chdir(tmp_path)
+    code, out, err = run_cli("analyze", EXAMPLES / "alpha.toml", "--motor", "m/nonincr.eng", "--json")
+    assert code == 0, err
+    check = next(c for c in json.loads(out)["checks"] if c["name"] == "motor_curve")
+    assert check["message"].startswith("m/nonincr.eng: the thrust curve's times go back at line 3")
+    assert [capitalised(t) for t in ("alpha.toml: x", r"C:\r\x.ork y", "the rocket")] == \
+        ["alpha.toml: x", r"C:\r\x.ork y", "The rocket"]

@@ -41,6 +41,7 @@ from .flight.vehicle import rail_short
 from .limits import SAFETY_CODE_WIND
 from .plausibility import review
 from .safety_code import classify
+from .sentences import capitalised
 
 THRUST_TO_WEIGHT_WARN = 5.0     # NAR / Tripoli practice: at least 5:1 for a straight climb off the rail
 DESCENT_WARN = 6.0              # m/s: above it a model is likely damaged on landing
@@ -247,7 +248,8 @@ def headline(analysis) -> str:
 
 
 def _sentence(text: str) -> str:
-    return text[:1].upper() + text[1:] + ("" if text.endswith((".", "?")) else ".")
+    """``text`` as a sentence: capitalised (a first word naming a file kept as written) and ended."""
+    return capitalised(text) + ("" if text.endswith((".", "?")) else ".")
 
 
 FLIGHT_STEP = 0.02   # s: the memo's fixed step; deployment speed within 0.4 m/s, ejection timing 0.05 s of

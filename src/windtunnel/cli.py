@@ -14,6 +14,7 @@ import warnings
 import click
 
 from .errors import InputError, printable
+from .sentences import capitalised
 
 # name → one-line help (shown by --help without importing the command's module)
 COMMANDS = {
@@ -163,4 +164,4 @@ def _comma_hint(exc: click.UsageError) -> str:
     if dotted:
         return f" Write {dotted}: a decimal point, not a comma."
     advice = comma_advice(word) if word else None   # "1,000": a thousand, or one? asked, not guessed
-    return f" {advice[:1].upper()}{advice[1:]}." if advice else ""
+    return f" {capitalised(advice)}." if advice else ""

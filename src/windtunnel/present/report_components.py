@@ -5,6 +5,7 @@ import numpy as np
 
 from .. import stability, units
 from ..analysis import NOT_ASSESSED, Analysis, assessed
+from ..sentences import capitalised
 from . import drawing
 from .report_layout import GREY, Column, Pages
 from .report_text import assumed_text, length_text, mass_text
@@ -139,7 +140,7 @@ def components_page(pages: Pages, a: Analysis, side_view: bool = False) -> None:
                    "attack or Mach, or a pivot test, would be of no rocket. Each part's own CNα and CP are above.",
                    size=8.5)
     if r.motor is None or not r.flies_whole:   # a part or a mass missing: the burn would be another rocket's
-        words = f"{r.no_motor_words[:1].upper()}{r.no_motor_words[1:]}"
+        words = capitalised(r.no_motor_words)
         pages.heading("Through the burn")
         pages.text(f"{words}: no burn to follow." if r.motor is None else
                    f"{words}: its mass is missing, no burn to follow." if r.motors_missing else

@@ -5,6 +5,7 @@ import numpy as np
 
 from .. import stability
 from ..analysis import Analysis
+from ..sentences import capitalised
 from . import drawing
 from .report_layout import GREY, Column, Pages
 from .report_text import assumed_text, caliber_text, length_text, margin_text
@@ -78,7 +79,7 @@ def mach_page(pages: Pages, a: Analysis) -> None:
     pages.heading("In flight")
     if not flight:
         none = r.no_motor_words
-        why = (none[:1].upper() + none[1:] if r.motor is None else "The powered flight was not computed (or the "
+        why = (capitalised(none) if r.motor is None else "The powered flight was not computed (or the "
                "rocket never leaves the rail, or its CP there is not covered: see the summary)")
         pages.text(f"{why}: no margin at the flight's maximum Mach.", size=8.5)
         return

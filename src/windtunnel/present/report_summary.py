@@ -10,6 +10,7 @@ from typing import TYPE_CHECKING
 
 from .. import stability
 from ..analysis import NOT_ASSESSED, Analysis, assessed
+from ..sentences import capitalised
 from . import drawing, spent_stage
 from .envelope_plot import envelope_plot
 from .report_layout import (GREY, INK, MONO, PT, READY_COLORS, STATUS_COLORS, VERDICT_COLORS, VERDICT_TEXT, WARN,
@@ -243,7 +244,7 @@ def _flight_facts(a: Analysis) -> list[str]:
                + (f"; staged {staged.motors_fired}." if staged is not None else "."))
     for line in a.extras.get("summary_lines", []):      # rail exit, OpenRocket comparison, …
         if str(line).strip():
-            out.append(str(line)[0].upper() + str(line)[1:] + ".")
+            out.append(capitalised(str(line)) + ".")
     f = a.extras.get("flight_facts")
     if f:
         top = f["apogee_altitude"]

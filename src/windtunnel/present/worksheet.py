@@ -16,6 +16,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+from ..sentences import capitalised
 from .report_layout import GREY, STYLE, Column, Pages
 
 FAN_SPEED = 5.0                 # m/s: a desk fan at about a metre, or a slow classroom tunnel
@@ -162,7 +163,7 @@ def _hand_method(rocket) -> tuple[list[Answer], list[Answer], str]:
     if rocket.motor is None:
         if rocket.motors_missing:
             words = rocket.no_motor_words
-            return [], [], f"{words[:1].upper()}{words[1:]}, so there is no hand trajectory to work out."
+            return [], [], f"{capitalised(words)}, so there is no hand trajectory to work out."
         return [], [], "The design has no motor, so there is no hand trajectory to work out."
     if rocket.upper_motors:   # the booster's burnout lights the next stage: not the memo's one-motor flight
         return [], [], ("The rocket flies staged, its booster lighting the next stage: the memo's hand method is for "
