@@ -178,7 +178,11 @@ def test_a_mass_table_is_interpolated_as_numpy_interpolates():
     """Fleet's row-by-row np.interp (a motor file's mass table) against np.interp itself, bit for bit, at the
     curve's points, between them and beyond both ends."""
     rockets = variants(EXAMPLES / "freeform.toml", "mass[0].mass", np.linspace(0.005, 0.3, 7).tolist())
+    motor = rockets[0].motor.motor     # its .rse says auto-calc-mass: given a table, as a file of auto-calc 0 is
+    tabled = dataclasses.replace(motor, mass_curve=tuple(float(motor.mass_at(t)) for t in motor.time))
+    rockets = [dataclasses.replace(r, motor=dataclasses.replace(r.motor, motor=tabled)) for r in rockets]
     vehicles = [vehicle_of(r) for r in rockets]
+    assert all(v.mass_table is not None for v in vehicles)
     fleet = Fleet(vehicles)
     times = vehicles[0].times
     probes = sorted(set(times) | {-1.0, 1e3} | {0.5 * (a + b) for a, b in zip(times, times[1:])})
