@@ -400,3 +400,10 @@ def test_fly_warns_of_the_motor_curve_findings_analyze_gives(tmp_path, run_cli):
     code, out, err = run_cli("fly", EXAMPLES / "alpha.toml", "--motor", swapped)
     assert code == 0, err
     assert f"  warning: {swapped}: the thrust curve's times go back at line 4 (0.4 s after 0.5 s)" in out
+
+
+def test_an_auto_calc_rse_s_columns_are_not_read_at_all():
+    """OpenRocket reads no m or cg of an auto-calc file: a placeholder word there is no refusal."""
+    from windtunnel.inputs import rse
+    (m,) = rse.parse_rse(_rse('auto-calc-mass="1" auto-calc-cg="1"').replace('cg="35"', 'cg="n/a"'), "x.rse")
+    assert m.cg_curve is None

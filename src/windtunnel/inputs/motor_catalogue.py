@@ -3,7 +3,7 @@
 When several files describe the same motor (same maker, designation and size) one curve is flown: a file
 read as written before one whose times were put in order, a curve in its designation's impulse class before
 one a class off, then the most authoritative data source (``AUTHORITY``), then the format: thrustcurve.org's
-RockSim ``.rse`` files (every delay the maker offers, mass and CG through the burn), the single ``.eng``
+RockSim ``.rse`` files (every delay the maker offers), the single ``.eng``
 files shipped beside them, the thrustcurve.org ``.eng`` files of December 2015 (the ones OpenRocket 15.03
 shipped; in ``thrustcurve-org-2015.zip`` with thrustcurve.org's 00INDEX.txt), and the concatenated
 thrustcurve database. A motor's delays are the union of every file's for it.

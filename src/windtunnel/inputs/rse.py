@@ -65,8 +65,13 @@ def _engine(el, source: str, index: int) -> Motor:
     total, prop = _number(el, "initWt", source, where) / 1000, _number(el, "propWt", source, where) / 1000
     if not code or dia <= 0 or length <= 0 or not 0 <= prop <= total or total <= 0:
         raise InputError(source, where, "needs a code, a positive diameter and length, and 0 ≤ propWt ≤ initWt")
+    # OpenRocket's RockSimMotorLoader: the m and cg columns are used only when auto-calc-mass / auto-calc-cg say
+    # "0" or "false" (every thrustcurve.org file says "1") and every point gives one; else they are not read, the
+    # mass burns with the impulse and the CG stays at mid-length, as for an .eng file (``Motor.mass_at``, ``cg_at``)
+    own_mass, own_cg = not _auto_calc(el, "auto-calc-mass"), not _auto_calc(el, "auto-calc-cg")
     points = [(_number(d, "t", source, where), _number(d, "f", source, where),
-               _number(d, "m", source, where, -1.0), _number(d, "cg", source, where, -1.0))
+               _number(d, "m", source, where, -1.0) if own_mass else -1.0,
+               _number(d, "cg", source, where, -1.0) if own_cg else -1.0)
               for d in el.iter("eng-data")]
     points, reordered = in_time_order(points, [f"data point {i + 1}" for i in range(len(points))], source, where)
     points = later_of_repeated_times(points)
@@ -81,11 +86,7 @@ def _engine(el, source: str, index: int) -> Motor:
         raise InputError(source, where, "negative thrust in the curve")
     if points[-1][1] != 0.0:
         points.append((times[-1] + 1e-3, 0.0, points[-1][2], points[-1][3]))
-    # OpenRocket's RockSimMotorLoader: the m and cg columns are used only when auto-calc-mass / auto-calc-cg say
-    # "0" or "false" (every thrustcurve.org file says "1") and every point gives one; else the mass burns with the
-    # impulse and the CG stays at mid-length, as for an .eng file (``Motor.mass_at``, ``Motor.cg_at``)
-    tabulated = not _auto_calc(el, "auto-calc-mass") and all(p[2] >= 0 for p in points)
-    cg_given = not _auto_calc(el, "auto-calc-cg") and all(p[3] >= 0 for p in points)
+    tabulated, cg_given = own_mass and all(p[2] >= 0 for p in points), own_cg and all(p[3] >= 0 for p in points)
     # ``m`` is the propellant left; a file whose first ``m`` is the loaded motor's mass tabulates the whole motor
     empty = _mass_column_empty([p[2] for p in points], total, prop, source, where) if tabulated else 0.0
     if cg_given:
