@@ -16,7 +16,7 @@ from .. import limits, units
 from ..errors import InputError
 from ..model import Motor
 from .curve import in_time_order, later_of_repeated_times
-from .delays import PLUGGED, normalise_delays
+from .delays import PLUGGED, normalise_delays, read_delays
 from .files import is_number
 
 G0 = 9.80665    # m/s²: the standard gravity that turns N·s per kg into seconds of specific impulse
@@ -147,7 +147,8 @@ def _make_motor(header: list[str], points: list[tuple[float, float]], lines: lis
         thrusts.append(0.0)
     return physical(Motor(designation=name, manufacturer=maker_name(maker),
                           diameter=float(dia) / 1000.0, length=float(length) / 1000.0,
-                          delays=normalise_delays(delays.split("-")), propellant_mass=prop_kg, total_mass=total_kg,
+                          delays=read_delays(delays, source, f"{where} delays"), propellant_mass=prop_kg,
+                          total_mass=total_kg,
                           time=tuple(times), thrust=tuple(thrusts), source=source,
                           notes=(reordered,) if reordered else ()), source, where)
 
@@ -200,13 +201,29 @@ def maker_name(code: str) -> str:
 
 def only_motor(found: list[Motor], source: str) -> Motor:
     """The one motor a file given as a rocket's motor holds; a file of several different motors (a
-    concatenated database) is refused, naming them, rather than flying whichever comes first."""
+    concatenated database), or of two different curves under one designation, is refused, naming them, rather
+    than flying whichever comes first."""
     names = list(dict.fromkeys(m.designation for m in found))
     if len(names) > 1:
         shown = ", ".join(names[:5]) + (f", … ({len(names)} in all)" if len(names) > 5 else "")
         raise InputError(source, "", f"holds {len(names)} different motors ({shown}): keep the one to fly in a "
                                      "file of its own, or give its designation (windtunnel motors lists them)")
-    return found[0]
+    first = found[0]
+    for number, other in enumerate(found[1:], start=2):
+        differ = [what for what, key in _ENTRY_KEYS.items() if key(other) != key(first)]
+        if differ:
+            impulses = f" ({first.total_impulse:.3g} and {other.total_impulse:.3g} N·s)" \
+                if "thrust curve" in differ else ""
+            raise InputError(source, "", f"entries 1 and {number} are both {first.designation} but differ in their "
+                             f"{' and '.join(differ)}{impulses}: keep the one to fly in a file of its own")
+    # the same motor listed again (another delay's entry): one motor with every delay (no published file does it)
+    return replace(first, delays=normalise_delays(d for m in found for d in m.delays)) if len(found) > 1 else first
+
+
+# What makes two entries of one designation different motors (their delays do not).
+_ENTRY_KEYS = {"maker": lambda m: m.manufacturer, "thrust curve": lambda m: (m.time, m.thrust),
+               "size": lambda m: (m.diameter, m.length),
+               "mass": lambda m: (m.total_mass, m.propellant_mass, m.mass_curve, m.cg_curve)}
 
 
 @lru_cache(maxsize=1)
