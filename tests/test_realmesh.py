@@ -345,3 +345,55 @@ def test_plain_3mf_reads_as_trimesh_reads_it():
     assert fmt == "3MF" and ours.shape == theirs.shape
     assert np.array_equal(np.sort(ours.reshape(-1, 9), axis=0), np.sort(theirs.reshape(-1, 9), axis=0))
     assert read.declared_unit(path) == "mm"
+
+
+# --- a copy in the same file: shells occupying the same space ----------------------------------------------
+
+def _same_space(rocket):
+    return [r for r in rocket.incomplete if "occupy the same space" in r]
+
+
+@needs_real
+def test_the_real_rocket_twice_a_hundredth_of_a_mm_apart_is_incomplete(tmp_path):
+    """The EP-R1 mesh with a copy 0.01 mm off: its mass was twice the rocket's (2.00 cal, not 1.29), GO."""
+    one = windtunnel.load(REAL / "epr1_sestava.stl").mesh.triangles
+    rocket = windtunnel.load(_write(tmp_path / "dup.stl", np.concatenate([one, one + np.float32(1e-5)])),
+                             material="PLA")
+    (reason,) = _same_space(rocket)
+    assert reason.startswith("8 of the mesh's 8 shells") and "delete the copy in CAD" in reason
+    assert windtunnel.analyze(rocket).verdict == "incomplete"
+
+
+def test_a_copy_triangulated_otherwise_is_incomplete(tmp_path):
+    """A part exported twice, faceted differently (no triangle the same): only the shells' volume shows it."""
+    design = _alpha()
+    x, r = meshing.body_profile(design)
+    fins = [meshing.fin_plate(design.fins[0], a) for a in design.fins[0].fin_angles()]
+    body = [meshing.revolve(x, r, 96), meshing.revolve(x, r, 97, phase=0.01)]
+    rocket = windtunnel.load(_write(tmp_path / "copy.stl", np.concatenate(body + fins)), material="PLA")
+    (reason,) = _same_space(rocket)
+    assert reason.startswith("2 of the mesh's 5 shells")
+    alone = windtunnel.load(_write(tmp_path / "one.stl", np.concatenate(body[:1] + fins)), material="PLA")
+    assert _same_space(alone) == [] and alone.mesh.info["kind"] == "whole"
+
+
+def test_parts_fitted_into_a_tube_are_no_copy(tmp_path):
+    """A nose shoulder in the tube's bore, a centering ring inside it, fins with tabs through its wall and
+    a glue fillet overlapping fin and tube: they overlap little or not at all, and stay a rocket."""
+    design = _alpha()
+    nose = design.body[0]
+    xs = nose.stations(40)
+    R, wall, tail = float(nose.radius(nose.x1)), 0.001, design.length
+    nose_tris = meshing.revolve(np.r_[xs, nose.x1, nose.x1 + 0.02, nose.x1 + 0.02],
+                                np.r_[nose.radius(xs), R - wall, R - wall, 0.0], 96)
+    tube = meshing.revolve([nose.x1, tail, tail, nose.x1], [R, R, R - wall, R - wall], 96, closed=True)
+    ring = meshing.revolve([tail - 0.05, tail - 0.045, tail - 0.045, tail - 0.05],
+                           [R - wall, R - wall, 0.5 * R, 0.5 * R], 96, closed=True)
+    fins = dataclasses.replace(design.fins[0], body_radius=R - 0.5 * wall)          # a tab into the wall
+    plates = [meshing.fin_plate(fins, a) for a in fins.fin_angles()]
+    import trimesh
+    fillet = trimesh.creation.box(extents=(0.04, 0.002, 0.002))
+    fillet.apply_translation([tail - 0.03, R, 0.0015])
+    tris = np.concatenate([nose_tris, tube, ring, *plates, fillet.triangles])
+    rocket = windtunnel.load(_write(tmp_path / "fitted.stl", tris), material="PLA")
+    assert _same_space(rocket) == []

@@ -26,6 +26,8 @@ NOT_ROUND = 0.2       # of the body radius: a wider spread of the outline around
 PLATE_LENGTH = 0.03   # of the rocket's length: an end plate is no longer than this …
 PLATE_STEP = 0.1      # … stands out more than this of the body radius inside it, and more than it is thick
 PLATE_INSIDE = 4      # stations just inside the plate it is measured against
+DOUBLED = 0.75        # of a shell's volume inside other shells: a copy, not a part fitted into another (a fin tab
+                      # through the wall, a shoulder in a tube, a glue fillet overlap a few % of theirs)
 
 
 @dataclass(frozen=True)
@@ -124,6 +126,30 @@ def end_plate(rec: Recognition) -> str | None:
                         f"across, {where}: a print brim or a stand? It would be modelled as a flare (its width the "
                         "reference diameter); remove it from the export")
     return None
+
+
+def doubled_shells(tris32: np.ndarray, t: np.ndarray, scale: float, unit: str) -> tuple[str, ...]:
+    """For ``Rocket.incomplete``: closed shells most of whose volume another shell also encloses (a copy of
+    the rocket, or a part exported twice in the same place, whatever its triangulation): the mesh's volume
+    integral counts that volume twice, so its mass and CG are no rocket's. ``t``: the triangles in the rocket
+    frame (m), ``scale`` the metres of the length ``unit``."""
+    from . import shells
+
+    label = shells.labels(tris32)
+    volume, overlapped = shells.overlaps(shells.rays(t, label), int(label.max()) + 1)
+    copies = np.flatnonzero(overlapped > DOUBLED * np.maximum(volume, 1e-300))
+    if len(copies) == 0:
+        return ()
+    x = t[:, :, 0]
+    said = []
+    for s in copies[:3]:
+        mine = label == s
+        said.append(f"{float(x[mine].min()) / scale:.4g}–{float(x[mine].max()) / scale:.4g} {unit} from the nose, "
+                    f"{overlapped[s] / volume[s]:.0%} of it enclosed twice")
+    more = f", and {len(copies) - 3} more" if len(copies) > 3 else ""
+    return (f"{len(copies)} of the mesh's {len(volume)} shells occupy the same space as another ({'; '.join(said)}"
+            f"{more}): a copy of the rocket or a part exported twice (or a part inside a solid one), its mass "
+            "counted twice; delete the copy in CAD and export again",)
 
 
 def classify(rec: Recognition) -> Kind:

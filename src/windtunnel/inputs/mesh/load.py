@@ -307,6 +307,8 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
             unit, guessed = settled[0], ()
     scale = units_mod.LENGTH[unit]
     kind = mesh_classify.classify(rec)
+    if solid is not None and (doubled := mesh_classify.doubled_shells(tris32, t, scale, unit)):
+        kind = dataclasses.replace(kind, reasons=kind.reasons + doubled)
     if against and kind.what == "fin can":   # not a part: the option turned the rocket round
         kind = dataclasses.replace(kind, reasons=(f"{against} (so, it reads as a fin can with no nose cone ahead)",))
     elif against:

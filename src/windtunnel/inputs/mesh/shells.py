@@ -1,0 +1,145 @@
+"""The shells of a closed triangle soup, and where each lies in the others' solid (rays along the axis).
+
+``labels``: the shells, as the triangles joined across edges two triangles share (an edge more triangles
+share, where shells touch, joins none; the open pieces that leaves are joined again along the edges each
+uses an odd number of times). ``Rays``: a grid of rays along x through the mesh, each crossing signed by
+the triangle's winding, so that along a ray the winding number W (how many shells enclose a point: 1 in
+solid, 0 outside or in a cavity, 2 where two shells overlap) is a running sum; the lengths of the runs give
+each shell's volume, the part of it that another shell also encloses, and the part inside the others' solid.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+RAYS_ACROSS = 200          # rays along the widest transverse extent of the mesh
+MAX_PAIRS = 20_000_000     # (triangle, ray) candidates tested at most: memory; the grid is coarsened beyond it
+
+
+def _components(n: int, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    graph = coo_matrix((np.ones(len(a)), (a, b)), shape=(n, n))
+    return connected_components(graph, directed=False)[1]
+
+
+def labels(tris32: np.ndarray) -> np.ndarray:
+    """Per triangle, the index of the shell it belongs to (0 …), corners matched by their exact coordinates."""
+    from .solid import _vertex_hash
+
+    n = len(tris32)
+    _, vertex = np.unique(_vertex_hash(tris32).ravel(), return_inverse=True)
+    vertex = vertex.reshape(-1, 3).astype(np.int64)
+    ends = np.sort(np.stack([vertex, vertex[:, [1, 2, 0]]], axis=2).reshape(-1, 2), axis=1)
+    key = ends[:, 0] * (int(vertex.max()) + 1) + ends[:, 1]
+    order = np.argsort(key, kind="stable")
+    first = np.r_[True, key[order][1:] != key[order][:-1]]
+    edge = np.empty(len(key), np.int64)
+    edge[order] = np.cumsum(first) - 1                      # per corner's edge: the undirected edge's index
+    uses = np.bincount(edge)
+    tri = np.arange(3 * n) // 3
+    pair = order[np.flatnonzero(first)]                     # the first use of each edge …
+    two = uses[edge[pair]] == 2
+    piece = _components(n, tri[pair[two]], tri[order[np.flatnonzero(first)[two] + 1]])   # … and its partner
+    shared = uses[edge] > 2
+    used = np.unique(piece[tri[shared]] * len(uses) + edge[shared], return_counts=True)
+    odd = used[0][used[1] % 2 == 1]             # a piece leaving such an edge open: (piece, edge)
+    owner, at = odd // len(uses), odd % len(uses)
+    by = np.argsort(at, kind="stable")
+    owner, at = owner[by], at[by]
+    same = np.flatnonzero(at[1:] == at[:-1])
+    group = _components(int(piece.max()) + 1, owner[same], owner[same + 1])
+    _, shell = np.unique(group[piece], return_inverse=True)
+    return shell
+
+
+@dataclass(frozen=True)
+class Rays:
+    """The crossings of a grid of rays along x, sorted along each ray; rays whose crossings do not close
+    (a ray grazing an edge) are left out."""
+    ray: np.ndarray        # (E,) the ray of each crossing
+    x: np.ndarray          # (E,) where it crosses
+    step: np.ndarray       # (E,) +1 entering the triangle's shell, −1 leaving it
+    shell: np.ndarray      # (E,) the crossed triangle's shell
+    cell: float            # the area each ray stands for
+
+    def runs(self, weights: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(the running sum along each ray of ``weights`` after each crossing, the length from it to the next
+        crossing of the same ray, 0 at a ray's last)."""
+        running = np.cumsum(weights)
+        length = np.zeros(len(self.x))
+        same = self.ray[1:] == self.ray[:-1]
+        length[:-1][same] = (self.x[1:] - self.x[:-1])[same]
+        return running, length
+
+
+def rays(t: np.ndarray, shell: np.ndarray) -> Rays:
+    """Cast the grid of rays along x through the triangles ``t`` (rocket frame)."""
+    t = np.asarray(t, dtype=np.float64)
+    y, z = t[:, :, 1], t[:, :, 2]
+    lo = np.array([y.min(), z.min()])
+    span = float(max(y.max() - lo[0], z.max() - lo[1]))
+    h = span / RAYS_ACROSS
+    # corners' bounding boxes in grid indices; the grid offset by an irrational fraction of a step, so that
+    # no ray runs exactly along an edge of a mesh drawn on round numbers
+    origin = lo - h * np.array([0.6180339887, 0.4142135624])
+    while True:
+        i0 = np.ceil((y.min(axis=1) - origin[0]) / h).astype(np.int64)
+        i1 = np.floor((y.max(axis=1) - origin[0]) / h).astype(np.int64)
+        j0 = np.ceil((z.min(axis=1) - origin[1]) / h).astype(np.int64)
+        j1 = np.floor((z.max(axis=1) - origin[1]) / h).astype(np.int64)
+        ni, nj = (i1 - i0 + 1).clip(min=0), (j1 - j0 + 1).clip(min=0)
+        if int((ni * nj).sum()) <= MAX_PAIRS:
+            break
+        h *= 1.5
+    count = ni * nj
+    tri = np.repeat(np.arange(len(t)), count)
+    k = np.arange(len(tri)) - np.repeat(np.cumsum(count) - count, count)
+    gi = i0[tri] + k // nj[tri]
+    gj = j0[tri] + k % nj[tri]
+    py, pz = origin[0] + gi * h, origin[1] + gj * h
+    a, b, c = t[tri, 0], t[tri, 1], t[tri, 2]
+    d = (b[:, 1] - a[:, 1]) * (c[:, 2] - a[:, 2]) - (c[:, 1] - a[:, 1]) * (b[:, 2] - a[:, 2])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        u = ((py - a[:, 1]) * (c[:, 2] - a[:, 2]) - (c[:, 1] - a[:, 1]) * (pz - a[:, 2])) / d
+        v = ((b[:, 1] - a[:, 1]) * (pz - a[:, 2]) - (py - a[:, 1]) * (b[:, 2] - a[:, 2])) / d
+        hit = (d != 0) & (u >= 0) & (v >= 0) & (u + v <= 1)
+    tri, u, v, d = tri[hit], u[hit], v[hit], d[hit]
+    ray = gi[hit] * (int(gj.max(initial=0)) + 1) + gj[hit]
+    x = (1 - u - v) * a[hit, 0] + u * b[hit, 0] + v * c[hit, 0]
+    step = np.where(d < 0, 1, -1)          # the normal's x against the ray's direction: entering
+    order = np.lexsort((x, ray))
+    ray, x, step, tri = ray[order], x[order], step[order], tri[order]
+    sh = shell[tri]
+    # every shell's crossings along a ray sum to zero, or the ray grazed an edge (counted twice or not at all)
+    key = ray * (int(sh.max(initial=0)) + 1) + sh
+    keys, inverse = np.unique(key, return_inverse=True)
+    open_key = np.bincount(inverse, weights=step) != 0
+    bad = np.unique(keys[open_key] // (int(sh.max(initial=0)) + 1))
+    keep = ~np.isin(ray, bad)
+    return Rays(ray[keep], x[keep], step[keep], sh[keep], h * h)
+
+
+def overlaps(r: Rays, count: int) -> tuple[np.ndarray, np.ndarray]:
+    """Per outward shell (0 for the others): (its volume, the part of it where W ≥ 2: another shell, or a
+    second layer of its own (copies sharing corners), encloses it too)."""
+    total, length = r.runs(r.step)
+    volume, overlapped = np.zeros(count), np.zeros(count)
+    for s in np.unique(r.shell):
+        own, _ = r.runs(np.where(r.shell == s, r.step, 0))
+        inside = own >= 1
+        volume[s] = float(length[inside].sum()) * r.cell
+        overlapped[s] = float(length[inside & (total >= 2)].sum()) * r.cell
+    return volume, overlapped
+
+
+def inside_solid(r: Rays, shell: int, solid: np.ndarray) -> float:
+    """The fraction of the region ``shell`` encloses (whichever way it is wound) that lies where the shells
+    marked in ``solid`` (outward ones) enclose: W ≥ 1 counting only them. 0 when no ray crosses it."""
+    own, length = r.runs(np.where(r.shell == shell, r.step, 0))
+    others, _ = r.runs(np.where(solid[r.shell] & (r.shell != shell), r.step, 0))
+    region = own != 0
+    size = float(length[region].sum())
+    return float(length[region & (others >= 1)].sum()) / size if size > 0 else 0.0
