@@ -276,3 +276,44 @@ def test_density_with_its_unit(tmp_path, alpha_tris, written):
 def test_density_refused_in_one_line(tmp_path, run_cli, alpha_tris, written, said):
     code, _, err = run_cli("analyze", stl(tmp_path / "a.stl", alpha_tris), "--density", written)
     assert code == 2 and len(err.strip().splitlines()) == 1 and f"--density: {said}" in err, err
+
+
+def _seated(alpha, hollow: bool):
+    """(nose, tube, fins): a nose whose shoulder sits in a hollow tube's bore (its step on the tube's front
+    face), or butting onto a solid body (their faces where they meet the same triangles)."""
+    nose = alpha.body[0]
+    xs = nose.stations(40)
+    r, wall, tail = float(nose.radius(nose.x1)), 0.0015, alpha.length
+    fins = [meshing.fin_plate(alpha.fins[0], a) for a in alpha.fins[0].fin_angles()]
+    if hollow:
+        cone = meshing.revolve(np.r_[xs, nose.x1, nose.x1 + 0.02, nose.x1 + 0.02],
+                               np.r_[nose.radius(xs), r - wall, r - wall, 0.0], 96)
+        tube = meshing.revolve([nose.x1, tail, tail, nose.x1], [r, r, r - wall, r - wall], 96, closed=True)
+    else:
+        cone = meshing.revolve(np.r_[xs, nose.x1], np.r_[nose.radius(xs), 0.0], 96)
+        tube = meshing.revolve([nose.x1, nose.x1, tail, tail], [0.0, r, r, 0.0], 96)
+    return cone, tube, np.concatenate(fins)
+
+
+@pytest.mark.parametrize("hollow", [True, False], ids=["shoulder in a tube's bore", "butting on a solid body"])
+def test_a_nose_inside_out_seated_on_the_tube_is_turned(tmp_path, alpha, hollow):
+    """Its shoulder lies in the bore, not in the tube's solid: no cavity. Kept as one, the mass was 26 % high
+    and the CG 12 mm forward ("193 inward shell(s) … kept as cavities" of 5); butting, the faces where nose and
+    body meet were dropped as duplicates, and the mesh refused as open."""
+    cone, tube, fins = _seated(alpha, hollow)
+    ref = windtunnel.load(stl(tmp_path / "good.stl", np.concatenate([cone, tube, fins])), density=1000)
+    fixed = windtunnel.load(stl(tmp_path / "bad.stl", np.concatenate([cone[:, ::-1], tube, fins])), density=1000)
+    assert fixed.masses[0].mass == pytest.approx(ref.masses[0].mass, rel=1e-6)
+    assert fixed.masses[0].x == pytest.approx(ref.masses[0].x, abs=1e-6)
+    assert [w for w in fixed.warnings if "turned outward" in w] == [
+        "1 of 5 shells were inside out (their normals pointing inwards), not inside another's solid: turned outward"]
+
+
+def test_the_one_shell_inside_out_is_counted_when_it_turned_the_whole_mesh(tmp_path, alpha):
+    """The largest shell inside out makes the whole mesh's volume negative: all of it is turned first, then
+    the others back; one shell was wrong, not the others ("3 of 4 shells")."""
+    cone, tube, fins = _seated(alpha, hollow=True)
+    ref = windtunnel.load(stl(tmp_path / "good.stl", np.concatenate([cone, tube, fins])), density=1000)
+    fixed = windtunnel.load(stl(tmp_path / "bad.stl", np.concatenate([cone, tube[:, ::-1], fins])), density=1000)
+    assert fixed.masses[0].mass == pytest.approx(ref.masses[0].mass, rel=1e-6)
+    assert any(w.startswith("1 of 5 shells were inside out") for w in fixed.warnings), fixed.warnings

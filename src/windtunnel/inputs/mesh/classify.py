@@ -137,7 +137,8 @@ def doubled_shells(tris32: np.ndarray, t: np.ndarray, scale: float, unit: str) -
 
     label = shells.labels(tris32)
     volume, overlapped = shells.overlaps(shells.rays(t, label), int(label.max()) + 1)
-    copies = np.flatnonzero(overlapped > DOUBLED * np.maximum(volume, 1e-300))
+    # a shell of no volume (two coincident faces paired up where two shells touch) is none of them
+    copies = np.flatnonzero((overlapped > DOUBLED * volume) & (volume > 1e-3 * volume.sum()))
     if len(copies) == 0:
         return ()
     x = t[:, :, 0]

@@ -217,12 +217,13 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     file, centre = str(read.path), read.centre
     mark = len(warnings)
     solid = mesh_solid.volume_integrals(tris32, centre) if read.closed else None
+    flipped = False
     if solid is not None:
         if abs(solid.size) < 1e-9 * float(np.max(read.hi - read.lo)) ** 3:
             raise InputError(file, "", "the mesh encloses no volume (a flat or zero-thickness surface)")
         if solid.size < 0:
             warnings.append("the mesh's normals point inwards (inside out): flipped, so the volume is positive")
-            tris32 = np.ascontiguousarray(tris32[:, ::-1])
+            tris32, flipped = np.ascontiguousarray(tris32[:, ::-1]), True
             solid = mesh_solid.Integrals(-solid.size, -solid.first, -solid.second, solid.origin)
     # How it is built: a print (--wall) or one declared solid material; otherwise the CG is an assumption.
     built = o.wall is not None or (solid is not None and bool(o.material))
@@ -248,7 +249,8 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     if radius.max() <= 0:
         raise InputError(file, "", "no body of revolution found along the long axis (is it a rocket?)")
     if read.closed and not checked:
-        fixed = mesh_solid.turn_shells_outward(tris32, t[outer], cut[outer], warnings)
+        fixed = mesh_solid.turn_shells_outward(tris32, t[outer], cut[outer],
+                                               lambda: frame.apply(tris32, centre), warnings, flipped)
         if fixed is not None:
             turned = warnings.pop()
             del warnings[mark:]          # the second pass states its own assumptions

@@ -62,7 +62,8 @@ def _without_duplicates(triangles: np.ndarray, warnings: list[str]) -> np.ndarra
 
     A copied body doubles its volume integral and, with every copy spanning the same stations, multiplies
     the recognition's work (2M copies of a cylinder's 96 triangles took 15 GB). Distinct hashes prove
-    distinct triangles, so the exact comparison runs only for a mesh that has a collision."""
+    distinct triangles, so the exact comparison runs only for a mesh that has a collision. Copies whose dropping
+    would open a closed mesh stay: the faces where two shells meet, one of them wound inside out."""
     rows = np.ascontiguousarray(triangles).reshape(len(triangles), -1)
     words = rows.view(np.uint32)
     keys = np.zeros(len(rows), np.uint64)
@@ -73,8 +74,12 @@ def _without_duplicates(triangles: np.ndarray, warnings: list[str]) -> np.ndarra
     _, first = np.unique(rows.view(np.dtype((np.void, rows.itemsize * 9))).ravel(), return_index=True)
     if len(first) == len(triangles):
         return triangles
+    kept = triangles[np.sort(first)]
+    from .solid import closure
+    if closure(triangles).closed and not closure(kept).closed:
+        return triangles    # one shell's face written over another's (a nose inside out on the tube): both stay
     warnings.append(f"{len(triangles) - len(first):,} duplicate triangles (exact copies) were dropped")
-    return triangles[np.sort(first)]
+    return kept
 
 
 def _check_count(count: int, file: str) -> None:

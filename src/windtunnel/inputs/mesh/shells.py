@@ -32,27 +32,41 @@ def labels(tris32: np.ndarray) -> np.ndarray:
     n = len(tris32)
     _, vertex = np.unique(_vertex_hash(tris32).ravel(), return_inverse=True)
     vertex = vertex.reshape(-1, 3).astype(np.int64)
-    ends = np.sort(np.stack([vertex, vertex[:, [1, 2, 0]]], axis=2).reshape(-1, 2), axis=1)
+    directed = np.stack([vertex, vertex[:, [1, 2, 0]]], axis=2).reshape(-1, 2)
+    forward = directed[:, 0] < directed[:, 1]
+    ends = np.sort(directed, axis=1)
     key = ends[:, 0] * (int(vertex.max()) + 1) + ends[:, 1]
-    order = np.argsort(key, kind="stable")
-    first = np.r_[True, key[order][1:] != key[order][:-1]]
-    edge = np.empty(len(key), np.int64)
-    edge[order] = np.cumsum(first) - 1                      # per corner's edge: the undirected edge's index
-    uses = np.bincount(edge)
-    tri = np.arange(3 * n) // 3
-    pair = order[np.flatnonzero(first)]                     # the first use of each edge …
-    two = uses[edge[pair]] == 2
-    piece = _components(n, tri[pair[two]], tri[order[np.flatnonzero(first)[two] + 1]])   # … and its partner
-    shared = uses[edge] > 2
-    used = np.unique(piece[tri[shared]] * len(uses) + edge[shared], return_counts=True)
-    odd = used[0][used[1] % 2 == 1]             # a piece leaving such an edge open: (piece, edge)
-    owner, at = odd // len(uses), odd % len(uses)
+    order = np.argsort(key, kind="stable")          # corners by edge, each edge's uses in file order
+    starts = np.flatnonzero(np.r_[True, key[order][1:] != key[order][:-1]])
+    uses = np.diff(np.r_[starts, len(order)])
+    tri = order // 3
+    two = starts[uses == 2]
+    a, b = [tri[two]], [tri[two + 1]]
+    # An edge more triangles share (shells touching along it): each use joined to the nearest one after it in
+    # the file that runs the other way (an exporter writes a shell's triangles together), as brackets pair.
+    for start, count in zip(starts[uses > 2], uses[uses > 2]):
+        waiting: dict[bool, list[int]] = {True: [], False: []}
+        for k in order[start:start + count]:
+            if waiting[not forward[k]]:
+                a.append([waiting[not forward[k]].pop() // 3])
+                b.append([k // 3])
+            else:
+                waiting[bool(forward[k])].append(k)
+    shell = _components(n, np.concatenate(a), np.concatenate(b))
+    return _closed_up(shell, key, np.arange(3 * n) // 3)
+
+
+def _closed_up(shell: np.ndarray, key: np.ndarray, tri: np.ndarray) -> np.ndarray:
+    """The shells with those left open (an edge used an odd number of times in it) joined along such edges;
+    ``key`` and ``tri``: each corner's edge and triangle."""
+    per = np.unique(shell[tri].astype(np.int64) * (int(key.max()) + 1) + key, return_counts=True)
+    odd = per[0][per[1] % 2 == 1]
+    owner, at = odd // (int(key.max()) + 1), odd % (int(key.max()) + 1)
     by = np.argsort(at, kind="stable")
     owner, at = owner[by], at[by]
     same = np.flatnonzero(at[1:] == at[:-1])
-    group = _components(int(piece.max()) + 1, owner[same], owner[same + 1])
-    _, shell = np.unique(group[piece], return_inverse=True)
-    return shell
+    group = _components(int(shell.max()) + 1, owner[same], owner[same + 1])
+    return np.unique(group[shell], return_inverse=True)[1]
 
 
 @dataclass(frozen=True)

@@ -194,12 +194,17 @@ def repair(tris32: np.ndarray) -> tuple[np.ndarray, bool, list[str]]:
     return np.asarray(mesh.triangles, dtype=np.float32), bool(mesh.is_watertight), notes
 
 
-def turn_shells_outward(tris32: np.ndarray, tri: np.ndarray, outer: np.ndarray,
-                         warnings: list[str]) -> np.ndarray | None:
-    """Shells on the outer envelope whose normals point inwards (a separately exported fin written inside
-    out, say) are flipped; inward-facing shells not on the envelope are cavities and stay. None: all fine.
+CAVITY = 0.5    # of an inward shell's region inside the others' solid: a cavity (a hollow print's inner wall)
 
-    Only when the cheap test fails (envelope triangles facing inwards) are the shells found (trimesh).
+
+def turn_shells_outward(tris32: np.ndarray, tri: np.ndarray, outer: np.ndarray, in_frame,
+                        warnings: list[str], flipped: bool = False) -> np.ndarray | None:
+    """Shells whose normals point inwards (a separately exported nose written inside out, say) are turned
+    outward, unless they lie inside another shell's solid: a cavity, kept. None: all fine. ``in_frame``
+    gives all the triangles in a frame with x along the rocket's axis (the rays run along it); ``flipped``:
+    the whole mesh was turned first (its volume negative), so the shells now right were inside out in the file.
+
+    Only when the cheap test fails (envelope triangles facing inwards) are the shells found (``shells``).
     """
     tri = tri.astype(np.float64)     # the envelope's triangles in the rocket frame; ``outer``: their indices
     normal = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
@@ -212,25 +217,29 @@ def turn_shells_outward(tris32: np.ndarray, tri: np.ndarray, outer: np.ndarray,
     # even a few clear exceptions (a small fin's tip face) mean a shell inside out.
     if np.count_nonzero(inward) < 3:
         return None
-    import trimesh
+    from . import shells
 
-    vertices = tris32.reshape(-1, 3).astype(np.float64)
-    mesh = trimesh.Trimesh(vertices=vertices, faces=np.arange(len(vertices)).reshape(-1, 3), process=True)
-    labels = trimesh.graph.connected_component_labels(mesh.face_adjacency, node_count=len(mesh.faces))
-    if len(mesh.faces) != len(tris32):
-        return None  # trimesh dropped faces: labels would not line up; keep the mesh as it is
-    corners = mesh.triangles - vertices.mean(axis=0)
+    label = shells.labels(tris32)
+    count = int(label.max()) + 1
+    corners = np.asarray(tris32, dtype=np.float64) - tris32[0, 0]
     six_v = np.einsum("ij,ij->i", corners[:, 0], np.cross(corners[:, 1], corners[:, 2]))
-    volume = np.bincount(labels, weights=six_v)
-    on_envelope = np.bincount(labels[outer[inward]], minlength=len(volume)) > 0
-    turn = on_envelope & (volume < 0)
-    if not turn.any():
+    volume = np.bincount(label, weights=six_v, minlength=count)
+    noise = 1e-9 * float(np.abs(volume).sum())     # coincident faces paired up: a shell of no volume
+    inverted = np.flatnonzero(volume < -noise)
+    if len(inverted) == 0:
         return None
-    cavities = int(np.count_nonzero(~on_envelope & (volume < 0)))
-    warnings.append(f"{int(turn.sum())} of {len(volume)} shells had inward normals on the outside of the rocket: "
-                    "turned outward" + (f"; {cavities} inward shell(s) inside others kept as cavities"
-                                        if cavities else ""))
+    rays = shells.rays(in_frame(), label)
+    outward = volume > noise
+    cavity = np.array([shells.inside_solid(rays, s, outward) >= CAVITY for s in inverted])
+    turn = inverted[~cavity]
+    if len(turn) == 0:
+        return None
+    real = int(np.count_nonzero(np.abs(volume) > noise))
+    wrong = real - len(turn) - int(cavity.sum()) if flipped else len(turn)
+    warnings.append(f"{wrong} of {real} shells were inside out (their normals pointing inwards), not inside "
+                    "another's solid: turned outward" + (f"; {int(cavity.sum())} inward shell(s) inside others' "
+                                                        "solid kept as cavities" if cavity.any() else ""))
     out = tris32.copy()
-    flip = turn[labels]
+    flip = np.isin(label, turn)
     out[flip] = out[flip][:, ::-1]
     return out
