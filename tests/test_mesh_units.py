@@ -133,23 +133,42 @@ def test_a_3_5_m_rocket_drawn_in_metres_is_not_read_in_inches_unsaid(tmp_path, n
         assert rocket.length_unit == "in" and "ruled out: m: 3.5 m long, 350 mm wide, fins 30 mm thick" in note, note
 
 
-@pytest.mark.parametrize("declared", ["micron", "meter"])
-def test_a_3mf_declaring_the_wrong_unit_names_the_declaration_and_the_reading_that_fits(tmp_path, run_cli,
-                                                                                       declared):
-    """Millimetre numbers declared micron were refused as "--units: … did you mean --units m", which read
-    the numbers as metres: a 127 m rocket ("did you mean --units cm"), and so on. The declaration is named,
-    the reading of the file's own numbers that fits is given, and following it reads the rocket."""
+def _alpha_3mf_declared(tmp_path, declared):
     import cadformats
     mm = (meshing.rocket_mesh(alpha()) * 1000).astype(np.float32)
     path = tmp_path / f"alpha_{declared}.3mf"
     with zipfile.ZipFile(io.BytesIO(cadformats.threemf(mm))) as z, zipfile.ZipFile(path, "w") as out:
         for name in z.namelist():        # the millimetre numbers, declared another unit
             out.writestr(name, z.read(name).replace(b'unit="millimeter"', f'unit="{declared}"'.encode()))
+    return path
+
+
+@pytest.mark.parametrize("declared, said", [("micron", "the rocket is 0."), ("meter", "the rocket is 2"),
+                                            ("inch", "its sizes as declared (in: 6.86 m long, 610 mm wide, fins 51 mm "),
+                                            ("centimeter", "its sizes as declared (cm: 2.7 m, fins 20 mm thick)")])
+def test_a_3mf_declaring_the_wrong_unit_names_the_declaration_and_the_reading_that_fits(tmp_path, run_cli,
+                                                                                       declared, said):
+    """Millimetre numbers declared micron were refused as "--units: … did you mean --units m", which read
+    the numbers as metres: a 127 m rocket ("did you mean --units cm"), and so on. The declaration is named,
+    the reading of the file's own numbers that fits is given, and following it reads the rocket. Declared
+    inch or cm, its length is a rocket's but not its width or fins (as they rule out a reading of an STL):
+    they were read so, a 6.9 m rocket with fins 51 mm thick, GO."""
+    path = _alpha_3mf_declared(tmp_path, declared)
     code, _, err = run_cli("analyze", path)
     assert code == 2 and len(err.strip().splitlines()) == 1, err
-    assert f'unit="{declared}" declared in the 3MF: the rocket is' in err and "did you mean --units mm" in err, err
+    assert f'unit="{declared}" declared in the 3MF: {said}' in err and "did you mean --units mm" in err, err
     code, out, err = run_cli("analyze", path, "--units", "mm")
     assert code == 0, err
+
+
+def test_a_wrong_declared_unit_is_named_before_the_with_file_measured_against_it(tmp_path, run_cli):
+    """Millimetre numbers declared micron with --with: "the 70 mm motor reaches ahead of the nose tip" (of a
+    0.3 mm rocket) was the error; the declaration is."""
+    path = _alpha_3mf_declared(tmp_path, "micron")
+    extras = tmp_path / "extras.toml"
+    extras.write_text('units = { length = "mm", mass = "g" }\n[motor]\ndesignation = "C6-3"\n')
+    code, _, err = run_cli("analyze", path, "--with", extras)
+    assert code == 2 and 'unit="micron" declared in the 3MF' in err and "did you mean --units mm" in err, err
 
 
 def test_a_mesh_1000_times_too_large_names_micron(tmp_path, run_cli):

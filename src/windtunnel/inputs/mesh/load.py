@@ -98,12 +98,25 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
     options = _Options(units, axis, nose, wall_m, infill, mass_kg, rho, material_label, extras)
     warnings: list[str] = []
     read = _read(path, units, warnings)
-    rocket = _build(read, options, read.tris32, warnings, checked=False)
+    try:
+        rocket = _build(read, options, read.tris32, warnings, checked=False)
+    except InputError as exc:
+        # The --with file measured against a mesh read in the wrong unit (a motor longer than a 13 mm
+        # rocket): the unit is the fault to name, so the mesh's size is checked first.
+        if extras is None or exc.file != str(extras) or units is not None:
+            raise
+        _refuse_size(_build(read, dataclasses.replace(options, extras=None), read.tris32, [], checked=False),
+                     read, units, file)
+        raise
+    _refuse_size(rocket, read, units, file)
+    return rocket
+
+
+def _refuse_size(rocket: Rocket, read: _Read, units: str | None, file: str) -> None:
     if read.file_unit is not None:
         _refuse_declared_size(rocket, read.file_unit, file)
     elif units is None:
         _refuse_unreadable_size(rocket, file)
-    return rocket
 
 
 def _refuse_unreadable_size(rocket: Rocket, file: str) -> None:
@@ -130,13 +143,18 @@ def _refuse_declared_size(rocket: Rocket, declared: str, file: str) -> None:
     --units, not given, and a reading of the numbers converted from micron: it led from one unit to the next."""
     from ... import plausibility, units as units_mod
     from .read import unit_declared
-    problem = plausibility.size_problem(rocket)
-    if problem is None:
-        return
     raw = 1e-6 if declared == "um" else units_mod.LENGTH[declared]      # one of the file's units, in m
     size = mesh_scale.Size(rocket.length / raw, rocket.reference_diameter / raw,
                            rocket.fins[0].thickness / raw if rocket.fins else None)
-    unit, _, how = mesh_scale.infer_units(size)
+    unit, fitting, how = mesh_scale.infer_units(size)
+    problem = plausibility.size_problem(rocket)
+    if problem is None and declared != "um" and fitting and declared not in fitting:
+        # A length some rocket has, but a width or fins that rule the reading out as they do one of a file
+        # declaring none, where another reading fits all (millimetre numbers declared inch: 8.3 m long,
+        # 634 mm wide, fins 76 mm thick): the declaration is wrong.
+        problem = f"its sizes as declared ({mesh_scale.described(size, declared)}) are no model rocket's"
+    if problem is None:
+        return
     hint = (f"; did you mean --units {unit} ({size.length * units_mod.LENGTH[unit]:.3g} m)?"
             if how != "out of range" and unit != declared else "")
     raise InputError(file, f"{unit_declared(declared)} declared in the 3MF", problem + hint)
