@@ -397,3 +397,26 @@ def test_parts_fitted_into_a_tube_are_no_copy(tmp_path):
     tris = np.concatenate([nose_tris, tube, ring, *plates, fillet.triangles])
     rocket = windtunnel.load(_write(tmp_path / "fitted.stl", tris), material="PLA")
     assert _same_space(rocket) == []
+
+
+def test_a_spare_fin_lying_on_the_plate_beside_the_rocket_is_no_part_of_it(tmp_path):
+    """A spare fin lying flat beside the tail, touching nothing: it was weighed into the rocket (and read
+    as a fourth of its fins, "not evenly spaced"), GO. It is a part apart, as one standing upright is."""
+    design = _alpha()
+    x, r = meshing.body_profile(design)
+    fins = design.fins[0]
+    plates = [meshing.fin_plate(fins, a) for a in fins.fin_angles()]
+    f = meshing.fin_plate(fins, 0.0)
+    # flat across the axis at the tail (its thickness along x), 15 mm out from the fins' tips, between two fins
+    spare = np.stack([design.length - fins.thickness / 2 + f[..., 2], f[..., 0] - f[..., 0].mean(),
+                      f[..., 1] + fins.span + 0.015], axis=-1)
+    turn = math.radians(60.0)
+    y, z = spare[..., 1].copy(), spare[..., 2].copy()
+    spare[..., 1], spare[..., 2] = math.cos(turn) * y - math.sin(turn) * z, math.sin(turn) * y + math.cos(turn) * z
+    whole = [meshing.revolve(x, r, 96)] + plates
+    rocket = windtunnel.load(_write(tmp_path / "spare.stl", np.concatenate(whole + [spare])), material="PLA")
+    assert rocket.mesh.info["kind"] == "exploded"
+    assert any(reason.startswith("a separate part beside the rocket touches no other (") for reason in
+               rocket.incomplete), rocket.incomplete
+    alone = windtunnel.load(_write(tmp_path / "alone.stl", np.concatenate(whole)), material="PLA")
+    assert alone.mesh.info["kind"] == "whole"

@@ -26,6 +26,7 @@ NOT_ROUND = 0.2       # of the body radius: a wider spread of the outline around
 PLATE_LENGTH = 0.03   # of the rocket's length: an end plate is no longer than this …
 PLATE_STEP = 0.1      # … stands out more than this of the body radius inside it, and more than it is thick
 PLATE_INSIDE = 4      # stations just inside the plate it is measured against
+STRAY = 0.25          # of the body radius: a shell outside the body further than this from every other is apart
 DOUBLED = 0.75        # of a shell's volume inside other shells: a copy, not a part fitted into another (a fin tab
                       # through the wall, a shoulder in a tube, a glue fillet overlap a few % of theirs)
 
@@ -128,14 +129,13 @@ def end_plate(rec: Recognition) -> str | None:
     return None
 
 
-def doubled_shells(tris32: np.ndarray, t: np.ndarray, scale: float, unit: str) -> tuple[str, ...]:
+def doubled_shells(label: np.ndarray, t: np.ndarray, scale: float, unit: str) -> tuple[str, ...]:
     """For ``Rocket.incomplete``: closed shells most of whose volume another shell also encloses (a copy of
     the rocket, or a part exported twice in the same place, whatever its triangulation): the mesh's volume
-    integral counts that volume twice, so its mass and CG are no rocket's. ``t``: the triangles in the rocket
-    frame (m), ``scale`` the metres of the length ``unit``."""
+    integral counts that volume twice, so its mass and CG are no rocket's. ``label``: each triangle's shell
+    (``shells.labels``), ``t``: the triangles in the rocket frame (m), ``scale`` the metres of ``unit``."""
     from . import shells
 
-    label = shells.labels(tris32)
     volume, overlapped = shells.overlaps(shells.rays(t, label), int(label.max()) + 1)
     # a shell of no volume (two coincident faces paired up where two shells touch) is none of them
     copies = np.flatnonzero((overlapped > DOUBLED * volume) & (volume > 1e-3 * volume.sum()))
@@ -151,6 +151,36 @@ def doubled_shells(tris32: np.ndarray, t: np.ndarray, scale: float, unit: str) -
     return (f"{len(copies)} of the mesh's {len(volume)} shells occupy the same space as another ({'; '.join(said)}"
             f"{more}): a copy of the rocket or a part exported twice (or a part inside a solid one), its mass "
             "counted twice; delete the copy in CAD and export again",)
+
+
+def stray_shells(label: np.ndarray, t: np.ndarray, rec: Recognition, scale: float, unit: str) -> tuple[str, ...]:
+    """For ``Rocket.incomplete`` (an exploded view): shells wholly outside the body's widest radius that touch
+    no other shell, further than STRAY of the body radius from all of them (a spare fin lying on the print
+    plate beside the rocket): weighed into the rocket, and read as one of its fins, they are no part of it.
+    A lug or fin standing a little off the body is nearer (and a fin off it is an exploded view already)."""
+    from . import shells
+
+    rho = np.hypot(t[:, :, 1], t[:, :, 2]).min(axis=1)
+    r_body = float(rec.radius.max())
+    count = int(label.max()) + 1
+    nearest = np.full(count, np.inf)
+    np.minimum.at(nearest, label, rho)
+    outside = np.flatnonzero(nearest > r_body)
+    if len(outside) == 0 or count < 2:
+        return ()
+    gap, error = shells.gaps(t, label, outside)
+    apart = gap - error > STRAY * r_body
+    if not apart.any():
+        return ()
+    said = []
+    for s, g in zip(outside[apart][:3], gap[apart][:3]):
+        x = t[label == s][:, :, 0]
+        said.append(f"{float(x.min()) / scale:.4g}–{float(x.max()) / scale:.4g} {unit} from the nose, "
+                    f"{g / scale:.3g} {unit} from the nearest")
+    n = int(apart.sum())
+    who = "a separate part beside the rocket touches" if n == 1 else f"{n} separate parts beside the rocket touch"
+    return (f"{who} no other ({'; '.join(said)}): a spare part on the print plate? It would be weighed into the "
+            "rocket (and read as one of its fins); remove it from the export",)
 
 
 def classify(rec: Recognition) -> Kind:

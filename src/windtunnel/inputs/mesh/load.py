@@ -27,7 +27,7 @@ from ...errors import InputError
 from ...model import MassItem, Rocket, mesh_subject
 from . import classify as mesh_classify, construction, fins as mesh_fins, protrusions as mesh_protrusions
 from . import read as mesh_read, recognise as mesh_recognise, scale as mesh_scale, sections as mesh_sections
-from . import solid as mesh_solid
+from . import shells as mesh_shells, solid as mesh_solid
 from . import frame as mesh_frame
 from .mass_model import DEFAULT_MATERIAL, density_of, mass_item, parse_option
 
@@ -327,8 +327,11 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
             unit, guessed = settled[0], ()
     scale = units_mod.LENGTH[unit]
     kind = mesh_classify.classify(rec)
-    if solid is not None and (doubled := mesh_classify.doubled_shells(tris32, t, scale, unit)):
-        kind = dataclasses.replace(kind, reasons=kind.reasons + doubled)
+    if solid is not None:     # closed: its shells, a copy among them, a spare part beside the rocket
+        label = mesh_shells.labels(tris32)
+        if kind.kind != "exploded" and (stray := mesh_classify.stray_shells(label, t, rec, scale, unit)):
+            kind = mesh_classify.Kind("exploded", "exploded assembly", kind.reasons + stray)
+        kind = dataclasses.replace(kind, reasons=kind.reasons + mesh_classify.doubled_shells(label, t, scale, unit))
     if against and kind.what == "fin can":   # not a part: the option turned the rocket round
         kind = dataclasses.replace(kind, reasons=(f"{against} (so, it reads as a fin can with no nose cone ahead)",))
     elif against:

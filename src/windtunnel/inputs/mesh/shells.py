@@ -157,3 +157,31 @@ def inside_solid(r: Rays, shell: int, solid: np.ndarray) -> float:
     region = own != 0
     size = float(length[region].sum())
     return float(length[region & (others >= 1)].sum()) / size if size > 0 else 0.0
+
+
+SAMPLES = 60_000       # points spread over the whole surface to measure the gaps between shells
+
+
+def gaps(t: np.ndarray, shell: np.ndarray, which: np.ndarray) -> tuple[np.ndarray, float]:
+    """(for each shell in ``which``, the distance from it to the nearest other shell, to within the second
+    value: the spacing of the points the surfaces are sampled at, their corners and points spread by area)."""
+    from scipy.spatial import cKDTree
+
+    t = np.asarray(t, dtype=np.float64)
+    area = 0.5 * np.linalg.norm(np.cross(t[:, 1] - t[:, 0], t[:, 2] - t[:, 0]), axis=1)
+    spacing = float(np.sqrt(area.sum() / SAMPLES))
+    count = np.ceil(area / spacing ** 2).astype(np.int64)
+    tri = np.repeat(np.arange(len(t)), count)
+    u, v = np.random.default_rng(0).random((2, len(tri)))
+    fold = u + v > 1
+    u[fold], v[fold] = 1 - u[fold], 1 - v[fold]
+    points = np.concatenate([t.reshape(-1, 3), t[tri, 0] + u[:, None] * (t[tri, 1] - t[tri, 0])
+                             + v[:, None] * (t[tri, 2] - t[tri, 0])])
+    owner = np.concatenate([np.repeat(shell, 3), shell[tri]])
+    out = np.full(len(which), np.inf)
+    for k, s in enumerate(which):
+        rest = owner != s
+        if rest.any():
+            out[k] = float(cKDTree(points[rest]).query(points[~rest], k=1)[0].min())
+    # a triangle's points are at most about a spacing apart along it: a gap is seen to within that
+    return out, 2.0 * spacing
