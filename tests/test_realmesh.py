@@ -420,3 +420,19 @@ def test_a_spare_fin_lying_on_the_plate_beside_the_rocket_is_no_part_of_it(tmp_p
                rocket.incomplete), rocket.incomplete
     alone = windtunnel.load(_write(tmp_path / "alone.stl", np.concatenate(whole)), material="PLA")
     assert alone.mesh.info["kind"] == "whole"
+
+
+def test_a_small_gap_ahead_of_the_tube_is_measured_as_it_is(tmp_path):
+    """A nose 1 mm ahead of the tube was "1.4 mm of nothing at x = 69.4 mm", not 70 (the stations' strips,
+    from the first one's centre): the gap is where the parts on either side end, from the nose tip."""
+    design = _alpha()
+    nose = design.body[0]
+    xs = nose.stations(65)
+    tip = meshing.revolve(np.r_[xs, nose.x1], np.r_[nose.radius(xs), 0.0], 96) - np.array([0.001, 0.0, 0.0])
+    x, r = meshing.body_profile(design)
+    aft = x >= nose.x1
+    rest = meshing.revolve(np.r_[nose.x1, x[aft]], np.r_[0.0, r[aft]], 96)
+    fins = [meshing.fin_plate(design.fins[0], a) for a in design.fins[0].fin_angles()]
+    rocket = windtunnel.load(_write(tmp_path / "gap.stl", np.concatenate([tip, rest] + fins)), material="PLA")
+    (reason,) = rocket.incomplete
+    assert f"(1.0 mm of nothing at x = {nose.x1 * 1000:.1f} mm:" in reason, reason

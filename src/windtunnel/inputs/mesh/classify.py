@@ -38,8 +38,9 @@ class Kind:
     reasons: tuple[str, ...]     # for Rocket.incomplete; empty for a whole rocket
 
 
-def _gaps(rec: Recognition) -> list[tuple[float, float]]:
-    """Axial stretches with nothing on the axis between parts (x from the nose tip, m)."""
+def _gaps(rec: Recognition, t: np.ndarray | None = None) -> list[tuple[float, float]]:
+    """Axial stretches with nothing on the axis between parts (x from the nose tip, m): to within the stations'
+    spacing, or, given the triangles ``t`` (rocket frame), from where the parts on either side end."""
     r = rec.radius
     inside = np.flatnonzero(r > 0)
     if len(inside) == 0:
@@ -50,7 +51,18 @@ def _gaps(rec: Recognition) -> list[tuple[float, float]]:
         return []
     runs = np.split(empty, np.flatnonzero(np.diff(empty) > 1) + 1)
     dx = float(x[1] - x[0])
-    return [(float(x[g[0]] - dx / 2), float(x[g[-1]] + dx / 2)) for g in runs]
+    gaps = [(float(x[g[0]] - dx / 2), float(x[g[-1]] + dx / 2)) for g in runs]
+    if t is None:
+        return gaps
+    lo, hi = t[:, :, 0].min(axis=1).astype(float), t[:, :, 0].max(axis=1).astype(float)
+    tip = float(lo.min())
+    exact = []
+    for a, b in gaps:       # the stations' strips: the parts end and begin within a strip of them
+        mid = float(rec.stations.x[0]) + 0.5 * (a + b)
+        before, after = hi[hi < mid], lo[lo > mid]
+        exact.append((float(before.max()) - tip, float(after.min()) - tip) if len(before) and len(after)
+                     else (a, b))
+    return exact
 
 
 def _floating_fins(rec: Recognition) -> list[float]:
@@ -183,14 +195,15 @@ def stray_shells(label: np.ndarray, t: np.ndarray, rec: Recognition, scale: floa
             "rocket (and read as one of its fins); remove it from the export",)
 
 
-def classify(rec: Recognition) -> Kind:
+def classify(rec: Recognition, t: np.ndarray | None = None) -> Kind:
+    """What the mesh recognised as ``rec`` is; ``t``, its triangles in the rocket frame, measures a gap."""
     spread = _out_of_round(rec)
     if spread > NOT_ROUND:
         return Kind("part", UNROUND, (
             f"not a body of revolution: the outline around the axis varies by {spread * 100:.0f} % of the radius "
             "(a flat-sided shape, or two bodies side by side?); windtunnel analyses a round body with fins — "
             f"{EXPORT_HINT}",))
-    gaps, floating = _gaps(rec), _floating_fins(rec)
+    gaps, floating = _gaps(rec, t), _floating_fins(rec)
     if gaps or floating:
         said = []
         if gaps:

@@ -326,7 +326,7 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
                 frame, t, axis_vector, rec = recognised(settled[0])
             unit, guessed = settled[0], ()
     scale = units_mod.LENGTH[unit]
-    kind = mesh_classify.classify(rec)
+    kind = mesh_classify.classify(rec, t)
     if solid is not None:     # closed: its shells, a copy among them, a spare part beside the rocket
         label = mesh_shells.labels(tris32)
         if kind.kind != "exploded" and (stray := mesh_classify.stray_shells(label, t, rec, scale, unit)):
