@@ -244,17 +244,21 @@ def test_fins_standing_off_the_body_are_an_exploded_view(tmp_path):
     assert a.verdict == "incomplete" and "exploded" in a.reason
 
 
-def test_a_nose_floating_ahead_of_the_tube_is_an_exploded_view(tmp_path):
+def _nose_ahead(path, gap):
+    """The alpha design as a mesh whose nose stands ``gap`` (m) ahead of its tube, read as solid PLA."""
     design = _alpha()
     nose = design.body[0]
     xs = nose.stations(65)
-    tip = meshing.revolve(np.r_[xs, nose.x1], np.r_[nose.radius(xs), 0.0], 96) - np.array([0.025, 0.0, 0.0])
+    tip = meshing.revolve(np.r_[xs, nose.x1], np.r_[nose.radius(xs), 0.0], 96) - np.array([gap, 0.0, 0.0])
     x, r = meshing.body_profile(design)
     aft = x >= nose.x1
     rest = meshing.revolve(np.r_[nose.x1, x[aft]], np.r_[0.0, r[aft]], 96)
     fins = [meshing.fin_plate(design.fins[0], a) for a in design.fins[0].fin_angles()]
-    rocket = windtunnel.load(_write(tmp_path / "exploded_nose.stl", np.concatenate([tip, rest] + fins)),
-                             material="PLA")       # built as declared: incomplete as an exploded view
+    return windtunnel.load(_write(path, np.concatenate([tip, rest] + fins)), material="PLA")
+
+
+def test_a_nose_floating_ahead_of_the_tube_is_an_exploded_view(tmp_path):
+    rocket = _nose_ahead(tmp_path / "exploded_nose.stl", 0.025)   # built as declared: incomplete as exploded
     assert rocket.mesh.info["kind"] == "exploded"
     assert windtunnel.analyze(rocket).verdict == "incomplete"
 
@@ -425,14 +429,7 @@ def test_a_spare_fin_lying_on_the_plate_beside_the_rocket_is_no_part_of_it(tmp_p
 def test_a_small_gap_ahead_of_the_tube_is_measured_as_it_is(tmp_path):
     """A nose 1 mm ahead of the tube was "1.4 mm of nothing at x = 69.4 mm", not 70 (the stations' strips,
     from the first one's centre): the gap is where the parts on either side end, from the nose tip."""
-    design = _alpha()
-    nose = design.body[0]
-    xs = nose.stations(65)
-    tip = meshing.revolve(np.r_[xs, nose.x1], np.r_[nose.radius(xs), 0.0], 96) - np.array([0.001, 0.0, 0.0])
-    x, r = meshing.body_profile(design)
-    aft = x >= nose.x1
-    rest = meshing.revolve(np.r_[nose.x1, x[aft]], np.r_[0.0, r[aft]], 96)
-    fins = [meshing.fin_plate(design.fins[0], a) for a in design.fins[0].fin_angles()]
-    rocket = windtunnel.load(_write(tmp_path / "gap.stl", np.concatenate([tip, rest] + fins)), material="PLA")
+    rocket = _nose_ahead(tmp_path / "gap.stl", 0.001)
+    nose = _alpha().body[0]
     (reason,) = rocket.incomplete
     assert f"(1.0 mm of nothing at x = {nose.x1 * 1000:.1f} mm:" in reason, reason
