@@ -179,3 +179,16 @@ def test_a_mesh_1000_times_too_large_names_micron(tmp_path, run_cli):
     assert code == 2 and len(err.strip().splitlines()) == 1 and "--units:" not in err, err
     assert "no unit --units takes (mm, cm, m, in, ft) gives a rocket's length; read as micron it is 0.2" in err, err
     assert "the export is 1000× too large" in err, err
+
+
+def test_a_mass_given_1000_times_off_is_named_not_the_units(tmp_path, run_cli):
+    """--mass 0.056 meant in kg (read as grams): its density over the mesh's volume fits no reading, but the
+    shape fits millimetres alone. It said "the units are a guess … give --units"; the mass is the fault."""
+    path = tmp_path / "alpha.stl"
+    path.write_bytes(meshing.stl_bytes(meshing.rocket_mesh(alpha()) * 1000))
+    volume = windtunnel.load(path).mesh.info["volume"]
+    grams = float(f"{0.5 * 10.0 * volume * 1000:.3g}")    # about half the lightest density a rocket has
+    code, _, err = run_cli("analyze", path, "--mass", f"{grams:g}")
+    assert code == 2 and len(err.strip().splitlines()) == 1, err
+    assert f"--mass: {grams:g} g over the mesh's volume (" in err and "cm³ read in mm) is 5 kg/m³, lighter than" \
+        in err and f'did you mean --mass "{grams * 1000:g} g"?' in err and "--units" not in err, err

@@ -300,6 +300,8 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     units_from = len(warnings)
     size = mesh_scale.Size(extent, 2.0 * float(radius.max()), thick, o.mass,
                            solid.size if solid is not None else None)
+    if o.units is None and read.declared is None and (wrong := mesh_scale.mass_misfit(size)):
+        raise InputError(file, "--mass", wrong)
     unit, guessed, fitting = mesh_scale.choose_unit(size, o.units, read.declared, warnings)
     units_notes = warnings[units_from:]
     centred = frame

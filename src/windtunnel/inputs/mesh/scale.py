@@ -5,6 +5,7 @@ usual sizes in limits.py. One reading fitting is taken; two fitting are said, an
 depend on the unit (a cm reading weighs 1000× a mm one), are not assessed until ``--units`` gives it."""
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
@@ -95,6 +96,25 @@ def infer_units(size: Size) -> tuple[str, tuple[str, ...], str]:
         return fitting[0], fitting, "ambiguous"
     # No reading fits: the one nearest a model rocket's sizes (the sum of how far out each is, in log).
     return min(ORDER, key=lambda u: sum(far for _, far in outside(size, u))), fitting, "out of range"
+
+
+def mass_misfit(size: Size) -> str | None:
+    """Why --mass is the fault when the shape's sizes fit a reading but no reading fits the mass over the
+    volume (0.056 meant in kg, read as grams: 1.2 kg/m³), naming the mass the density fits 1000× off; None
+    when the mass is no such fault (it fits, or the shape fits no reading either)."""
+    if size.mass_kg is None or size.volume is None:
+        return None
+    unit, _, how = infer_units(dataclasses.replace(size, mass_kg=None))
+    if how == "out of range" or infer_units(size)[2] != "out of range":
+        return None
+    volume = size.volume * units.LENGTH[unit] ** 3
+    density, band = size.mass_kg / volume, limits.RANGES["mesh_density"]
+    grams = size.mass_kg * 1000
+    meant = grams * 1000 if density < band.low else grams / 1000
+    hint = (f'; did you mean --mass "{meant:.4g} g"?' if band.low <= density * meant / grams <= band.high else "")
+    return (f"{grams:,.6g} g over the mesh's volume ({volume * 1e6:.4g} cm³ read in {unit}) is {density:.3g} kg/m³, "
+            f"{'lighter' if density < band.low else 'heavier'} than any rocket ({band.low:g}–{band.high:,g} kg/m³: a "
+            f"foam airframe drawn solid to steel){hint}")
 
 
 def choose_unit(size: Size, given: str | None, declared: str | None,
