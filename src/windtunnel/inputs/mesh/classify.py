@@ -160,7 +160,8 @@ def doubled_shells(label: np.ndarray, t: np.ndarray, scale: float, unit: str) ->
         said.append(f"{float(x[mine].min()) / scale:.4g}–{float(x[mine].max()) / scale:.4g} {unit} from the nose, "
                     f"{overlapped[s] / volume[s]:.0%} of it enclosed twice")
     more = f", and {len(copies) - 3} more" if len(copies) > 3 else ""
-    return (f"{len(copies)} of the mesh's {len(volume)} shells occupy the same space as another ({'; '.join(said)}"
+    shells_with_volume = int(np.count_nonzero(volume > 1e-6 * volume.sum()))
+    return (f"{len(copies)} of the mesh's {shells_with_volume} shells occupy the same space as another ({'; '.join(said)}"
             f"{more}): a copy of the rocket or a part exported twice (or a part inside a solid one), its mass "
             "counted twice; delete the copy in CAD and export again",)
 
