@@ -144,15 +144,14 @@ def _alpha_3mf_declared(tmp_path, declared):
 
 
 @pytest.mark.parametrize("declared, said", [("micron", "the rocket is 0."), ("meter", "the rocket is 2"),
-                                            ("inch", "its sizes as declared (in: 6.86 m long, 610 mm wide, fins 51 mm "),
-                                            ("centimeter", "its sizes as declared (cm: 2.7 m, fins 20 mm thick)")])
+                                            ("inch", "its sizes as declared (in: 6.86 m long, fins 51 mm thick) are no ")])
 def test_a_3mf_declaring_the_wrong_unit_names_the_declaration_and_the_reading_that_fits(tmp_path, run_cli,
                                                                                        declared, said):
     """Millimetre numbers declared micron were refused as "--units: … did you mean --units m", which read
     the numbers as metres: a 127 m rocket ("did you mean --units cm"), and so on. The declaration is named,
     the reading of the file's own numbers that fits is given, and following it reads the rocket. Declared
-    inch or cm, its length is a rocket's but not its width or fins (as they rule out a reading of an STL):
-    they were read so, a 6.9 m rocket with fins 51 mm thick, GO."""
+    inch, its length is a rocket's but not its fins (no rocket has fins 2 in thick, and millimetres fit): it
+    was read so, a 6.9 m rocket, GO."""
     path = _alpha_3mf_declared(tmp_path, declared)
     code, _, err = run_cli("analyze", path)
     assert code == 2 and len(err.strip().splitlines()) == 1, err

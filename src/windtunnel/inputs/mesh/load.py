@@ -148,11 +148,13 @@ def _refuse_declared_size(rocket: Rocket, declared: str, file: str) -> None:
                            rocket.fins[0].thickness / raw if rocket.fins else None)
     unit, fitting, how = mesh_scale.infer_units(size)
     problem = plausibility.size_problem(rocket)
-    if problem is None and declared != "um" and fitting and declared not in fitting:
-        # A length some rocket has, but a width or fins that rule the reading out as they do one of a file
-        # declaring none, where another reading fits all (millimetre numbers declared inch: 8.3 m long,
-        # 634 mm wide, fins 76 mm thick): the declaration is wrong.
-        problem = f"its sizes as declared ({mesh_scale.described(size, declared)}) are no model rocket's"
+    if problem is None and declared != "um" and fitting and declared not in fitting \
+            and (beyond := mesh_scale.beyond_any(size, declared)):
+        # A length some rocket has, but a width or fins no rocket has, where another reading fits all a model
+        # rocket's sizes (millimetre numbers declared inch: 8.3 m long, fins 76 mm thick): the declaration
+        # is wrong.
+        problem = (f"its sizes as declared ({declared}: {size.length * units_mod.LENGTH[declared]:.3g} m long, "
+                   f"{', '.join(beyond)}) are no model or high-power rocket's")
     if problem is None:
         return
     hint = (f"; did you mean --units {unit} ({size.length * units_mod.LENGTH[unit]:.3g} m)?"

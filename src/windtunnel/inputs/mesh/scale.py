@@ -46,6 +46,19 @@ def outside(size: Size, unit: str) -> list[tuple[str, float]]:
     return out
 
 
+def beyond_any(size: Size, unit: str) -> list[str]:
+    """What in ``size`` read in ``unit`` no model or high-power rocket has at all, in words: an airframe wider
+    than the widest built, fins thicker than 1 in (limits.py "airframe_width", "fin_thickness"); not the usual
+    sizes ``misfits`` tests, which a big rocket outgrows (a 3.2 m one)."""
+    s = units.LENGTH[unit]
+    out = []
+    if size.diameter * s > limits.RANGES["airframe_width"].high:
+        out.append(f"{size.diameter * s * 1000:.3g} mm wide")
+    if size.fin_thickness and size.fin_thickness * s > limits.RANGES["fin_thickness"].high:
+        out.append(f"fins {size.fin_thickness * s * 1000:.2g} mm thick")
+    return out
+
+
 def misfits(size: Size, unit: str) -> list[str]:
     """What in ``size`` read in ``unit`` no model rocket measures, in words ([] when it all fits)."""
     return [words for words, _ in outside(size, unit)]
