@@ -26,6 +26,7 @@ NOT_ROUND = 0.2       # of the body radius: a wider spread of the outline around
 PLATE_LENGTH = 0.03   # of the rocket's length: an end plate is no longer than this …
 PLATE_STEP = 0.1      # … stands out more than this of the body radius inside it, and more than it is thick
 PLATE_INSIDE = 4      # stations just inside the plate it is measured against
+TWIN = 0.25           # a copy's volume within this of the shell it copies (the facets of a re-export differ)
 STRAY = 0.25          # of the body radius: a shell outside the body further than this from every other is apart
 DOUBLED = 0.75        # of a shell's volume inside other shells: a copy, not a part fitted into another (a fin tab
                       # through the wall, a shoulder in a tube, a glue fillet overlap a few % of theirs)
@@ -148,10 +149,16 @@ def doubled_shells(label: np.ndarray, t: np.ndarray, scale: float, unit: str) ->
     (``shells.labels``), ``t``: the triangles in the rocket frame (m), ``scale`` the metres of ``unit``."""
     from . import shells
 
-    volume, overlapped = shells.overlaps(shells.rays(t, label), int(label.max()) + 1)
+    rays = shells.rays(t, label)
+    volume, overlapped = shells.overlaps(rays, int(label.max()) + 1)
     # a shell of no volume (two coincident faces paired up where two shells touch) is none of them
-    copies = np.flatnonzero((overlapped > DOUBLED * volume) & (volume > 1e-3 * volume.sum()))
-    if len(copies) == 0:
+    enclosed = np.flatnonzero((overlapped > DOUBLED * volume) & (volume > 1e-3 * volume.sum()))
+    # A copy: what encloses it is a shell of its size (or a second layer of its own), not a bigger part it is
+    # set into (a retainer's lip into a body drawn solid, a motor drawn solid inside it).
+    copies = [s for s in enclosed
+              if any(shells.shared(rays, s, o) > DOUBLED * volume[s] for o in enclosed
+                     if o == s or abs(volume[o] / volume[s] - 1.0) <= TWIN)]
+    if not copies:
         return ()
     x = t[:, :, 0]
     said = []
@@ -162,8 +169,8 @@ def doubled_shells(label: np.ndarray, t: np.ndarray, scale: float, unit: str) ->
     more = f", and {len(copies) - 3} more" if len(copies) > 3 else ""
     shells_with_volume = int(np.count_nonzero(volume > 1e-6 * volume.sum()))
     return (f"{len(copies)} of the mesh's {shells_with_volume} shells occupy the same space as another ({'; '.join(said)}"
-            f"{more}): a copy of the rocket or a part exported twice (or a part inside a solid one), its mass "
-            "counted twice; delete the copy in CAD and export again",)
+            f"{more}): a copy of the rocket or a part exported twice, its mass counted twice; delete the copy in "
+            "CAD and export again",)
 
 
 def stray_shells(label: np.ndarray, t: np.ndarray, rec: Recognition, scale: float, unit: str) -> tuple[str, ...]:

@@ -149,6 +149,16 @@ def overlaps(r: Rays, count: int) -> tuple[np.ndarray, np.ndarray]:
     return volume, overlapped
 
 
+def shared(r: Rays, a: int, b: int) -> float:
+    """The volume that shell ``a`` encloses twice over (``a`` == ``b``: in two layers of its own) or that
+    both ``a`` and ``b`` enclose."""
+    own, length = r.runs(np.where(r.shell == a, r.step, 0))
+    if a == b:
+        return float(length[own >= 2].sum()) * r.cell
+    other, _ = r.runs(np.where(r.shell == b, r.step, 0))
+    return float(length[(own >= 1) & (other >= 1)].sum()) * r.cell
+
+
 def inside_solid(r: Rays, shell: int, solid: np.ndarray) -> float:
     """The fraction of the region ``shell`` encloses (whichever way it is wound) that lies where the shells
     marked in ``solid`` (outward ones) enclose: W ≥ 1 counting only them. 0 when no ray crosses it."""
