@@ -14,7 +14,8 @@ from dataclasses import dataclass
 import numpy as np
 
 RAYS_ACROSS = 200          # rays along the widest transverse extent of the mesh
-MAX_PAIRS = 20_000_000     # (triangle, ray) candidates tested at most: memory; the grid is coarsened beyond it
+MAX_PAIRS = 20_000_000     # (triangle, ray) candidates tested at most: time; the grid is coarsened beyond it
+CHUNK_PAIRS = 1_000_000    # … tested at once: memory (some 15 float64 temporaries each)
 
 
 def _components(n: int, a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -44,12 +45,24 @@ def labels(tris32: np.ndarray) -> np.ndarray:
     a, b = [tri[two]], [tri[two + 1]]
     # An edge more triangles share (shells touching along it): each use joined to the nearest one after it in
     # the file that runs the other way (an exporter writes a shell's triangles together), as brackets pair.
-    for start, count in zip(starts[uses > 2], uses[uses > 2]):
+    # Most such edges hold two shells' uses one after the other: paired by neighbours at once.
+    many = uses > 2
+    first_of = np.repeat(starts, uses)                      # per sorted corner, its edge's first position
+    pos = np.arange(len(order)) - first_of
+    even = np.flatnonzero(np.repeat(many & (uses % 2 == 0), uses) & (pos % 2 == 0))
+    opposite = forward[order[even]] != forward[order[even + 1]]
+    edge_ok = np.ones(len(starts), bool)
+    edge_ok[np.searchsorted(starts, first_of[even[~opposite]])] = False
+    ok = edge_ok[np.searchsorted(starts, first_of[even])]
+    a.append(tri[even[ok]])
+    b.append(tri[even[ok] + 1])
+    rest = many & ~(edge_ok & (uses % 2 == 0))
+    for start, count in zip(starts[rest], uses[rest]):
         waiting: dict[bool, list[int]] = {True: [], False: []}
         for k in order[start:start + count]:
             if waiting[not forward[k]]:
-                a.append([waiting[not forward[k]].pop() // 3])
-                b.append([k // 3])
+                a.append(np.array([waiting[not forward[k]].pop() // 3]))
+                b.append(np.array([k // 3]))
             else:
                 waiting[bool(forward[k])].append(k)
     shell = _components(n, np.concatenate(a), np.concatenate(b))
@@ -109,21 +122,14 @@ def rays(t: np.ndarray, shell: np.ndarray) -> Rays:
             break
         h *= 1.5
     count = ni * nj
-    tri = np.repeat(np.arange(len(t)), count)
-    k = np.arange(len(tri)) - np.repeat(np.cumsum(count) - count, count)
-    gi = i0[tri] + k // nj[tri]
-    gj = j0[tri] + k % nj[tri]
-    py, pz = origin[0] + gi * h, origin[1] + gj * h
-    a, b, c = t[tri, 0], t[tri, 1], t[tri, 2]
-    d = (b[:, 1] - a[:, 1]) * (c[:, 2] - a[:, 2]) - (c[:, 1] - a[:, 1]) * (b[:, 2] - a[:, 2])
-    with np.errstate(divide="ignore", invalid="ignore"):
-        u = ((py - a[:, 1]) * (c[:, 2] - a[:, 2]) - (c[:, 1] - a[:, 1]) * (pz - a[:, 2])) / d
-        v = ((b[:, 1] - a[:, 1]) * (pz - a[:, 2]) - (py - a[:, 1]) * (b[:, 2] - a[:, 2])) / d
-        hit = (d != 0) & (u >= 0) & (v >= 0) & (u + v <= 1)
-    tri, u, v, d = tri[hit], u[hit], v[hit], d[hit]
-    ray = gi[hit] * (int(gj.max(initial=0)) + 1) + gj[hit]
-    x = (1 - u - v) * a[hit, 0] + u * b[hit, 0] + v * c[hit, 0]
-    step = np.where(d < 0, 1, -1)          # the normal's x against the ray's direction: entering
+    width = int(j1.max(initial=0)) + 1
+    ends, parts, start = np.cumsum(count), [], 0
+    while start < len(t):       # memory: the triangles in chunks of about CHUNK_PAIRS candidates
+        stop = max(start + 1, int(np.searchsorted(ends, ends[start] - count[start] + CHUNK_PAIRS, side="right")))
+        sel = np.arange(start, stop)
+        parts.append(_hits(t, sel, count[sel], i0[sel], j0[sel], nj[sel], origin, h, width))
+        start = stop
+    ray, x, step, tri = (np.concatenate([p[k] for p in parts]) for k in range(4))
     order = np.lexsort((x, ray))
     ray, x, step, tri = ray[order], x[order], step[order], tri[order]
     sh = shell[tri]
@@ -134,6 +140,27 @@ def rays(t: np.ndarray, shell: np.ndarray) -> Rays:
     bad = np.unique(keys[open_key] // (int(sh.max(initial=0)) + 1))
     keep = ~np.isin(ray, bad)
     return Rays(ray[keep], x[keep], step[keep], sh[keep], h * h)
+
+
+def _hits(t: np.ndarray, sel: np.ndarray, count: np.ndarray, i0: np.ndarray, j0: np.ndarray, nj: np.ndarray,
+          origin: np.ndarray, h: float, width: int):
+    """(ray, x, step, triangle) of every ray the triangles ``sel`` are crossed by: the grid points in each one's
+    bounding box inside its projection on (y, z)."""
+    tri = np.repeat(sel, count)
+    k = np.arange(len(tri)) - np.repeat(np.cumsum(count) - count, count)
+    gi = np.repeat(i0, count) + k // np.repeat(nj, count)
+    gj = np.repeat(j0, count) + k % np.repeat(nj, count)
+    py, pz = origin[0] + gi * h, origin[1] + gj * h
+    a, b, c = t[tri, 0], t[tri, 1], t[tri, 2]
+    d = (b[:, 1] - a[:, 1]) * (c[:, 2] - a[:, 2]) - (c[:, 1] - a[:, 1]) * (b[:, 2] - a[:, 2])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        u = ((py - a[:, 1]) * (c[:, 2] - a[:, 2]) - (c[:, 1] - a[:, 1]) * (pz - a[:, 2])) / d
+        v = ((b[:, 1] - a[:, 1]) * (pz - a[:, 2]) - (py - a[:, 1]) * (b[:, 2] - a[:, 2])) / d
+        hit = (d != 0) & (u >= 0) & (v >= 0) & (u + v <= 1)
+    u, v, d = u[hit], v[hit], d[hit]
+    x = (1 - u - v) * a[hit, 0] + u * b[hit, 0] + v * c[hit, 0]
+    step = np.where(d < 0, 1, -1)          # the normal's x against the ray's direction: entering
+    return gi[hit] * width + gj[hit], x, step, tri[hit]
 
 
 def overlaps(r: Rays, count: int) -> tuple[np.ndarray, np.ndarray]:
