@@ -1,8 +1,9 @@
 """What a recognised mesh is: a whole rocket, a part of one, or an assembly whose parts do not touch.
 
 Only a whole rocket (a pointed nose, a body, fins standing on it) gets a margin verdict. A nose cone, a fin
-can or a tube alone, or an exploded view (fins off the body, a nose floating ahead of the tube) keeps the
-geometry it has, and ``Rocket.incomplete`` says why no verdict can be given.
+can or a tube alone, or an exploded view (fins off the body, a nose floating ahead of the tube, a spare part
+beside the rocket) keeps the geometry it has, and ``Rocket.incomplete`` says why no verdict can be given; so
+does a mesh holding a copy of itself or of a part (``doubled_shells``), whose mass is counted twice.
 """
 from __future__ import annotations
 

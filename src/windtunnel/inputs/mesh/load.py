@@ -9,6 +9,7 @@ the fins (``recognise``) for the Barrowman CP, what the mesh is (``classify``: a
 exploded view; ``Rocket.incomplete`` for the last two), and one ``MassItem`` for the mesh's mass.
 
     read.py, solid.py   the triangles; closure, repair, shells turned outward, the volume integrals
+    shells.py           the shells, and where each lies in the others (rays along the axis)
     frame.py            the rocket frame: axis, centre line, nose end
     scale.py            the unit the mesh is drawn in
     recognise.py        the body profile, fins and lugs; classify.py what the mesh is
