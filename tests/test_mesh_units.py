@@ -133,23 +133,41 @@ def test_a_3_5_m_rocket_drawn_in_metres_is_not_read_in_inches_unsaid(tmp_path, n
         assert rocket.length_unit == "in" and "ruled out: m: 3.5 m long, 350 mm wide, fins 30 mm thick" in note, note
 
 
-@pytest.mark.parametrize("declared", ["micron", "meter"])
-def test_a_3mf_declaring_the_wrong_unit_names_the_declaration_and_the_reading_that_fits(tmp_path, run_cli,
-                                                                                       declared):
-    """Millimetre numbers declared micron were refused as "--units: … did you mean --units m", which read
-    the numbers as metres: a 127 m rocket ("did you mean --units cm"), and so on. The declaration is named,
-    the reading of the file's own numbers that fits is given, and following it reads the rocket."""
+def _alpha_3mf_declared(tmp_path, declared):
     import cadformats
     mm = (meshing.rocket_mesh(alpha()) * 1000).astype(np.float32)
     path = tmp_path / f"alpha_{declared}.3mf"
     with zipfile.ZipFile(io.BytesIO(cadformats.threemf(mm))) as z, zipfile.ZipFile(path, "w") as out:
         for name in z.namelist():        # the millimetre numbers, declared another unit
             out.writestr(name, z.read(name).replace(b'unit="millimeter"', f'unit="{declared}"'.encode()))
+    return path
+
+
+@pytest.mark.parametrize("declared, said", [("micron", "the rocket is 0."), ("meter", "the rocket is 2"),
+                                            ("inch", "its sizes as declared (in: 6.86 m long, fins 51 mm thick) are no ")])
+def test_a_3mf_declaring_the_wrong_unit_names_the_declaration_and_the_reading_that_fits(tmp_path, run_cli,
+                                                                                       declared, said):
+    """Millimetre numbers declared micron were refused as "--units: … did you mean --units m", which read
+    the numbers as metres: a 127 m rocket ("did you mean --units cm"), and so on. The declaration is named,
+    the reading of the file's own numbers that fits is given, and following it reads the rocket. Declared
+    inch, its length is a rocket's but not its fins (no rocket has fins 2 in thick, and millimetres fit): it
+    was read so, a 6.9 m rocket, GO."""
+    path = _alpha_3mf_declared(tmp_path, declared)
     code, _, err = run_cli("analyze", path)
     assert code == 2 and len(err.strip().splitlines()) == 1, err
-    assert f'unit="{declared}" declared in the 3MF: the rocket is' in err and "did you mean --units mm" in err, err
+    assert f'unit="{declared}" declared in the 3MF: {said}' in err and "did you mean --units mm" in err, err
     code, out, err = run_cli("analyze", path, "--units", "mm")
     assert code == 0, err
+
+
+def test_a_wrong_declared_unit_is_named_before_the_with_file_measured_against_it(tmp_path, run_cli):
+    """Millimetre numbers declared micron with --with: "the 70 mm motor reaches ahead of the nose tip" (of a
+    0.3 mm rocket) was the error; the declaration is."""
+    path = _alpha_3mf_declared(tmp_path, "micron")
+    extras = tmp_path / "extras.toml"
+    extras.write_text('units = { length = "mm", mass = "g" }\n[motor]\ndesignation = "C6-3"\n')
+    code, _, err = run_cli("analyze", path, "--with", extras)
+    assert code == 2 and 'unit="micron" declared in the 3MF' in err and "did you mean --units mm" in err, err
 
 
 def test_a_mesh_1000_times_too_large_names_micron(tmp_path, run_cli):
@@ -160,3 +178,16 @@ def test_a_mesh_1000_times_too_large_names_micron(tmp_path, run_cli):
     assert code == 2 and len(err.strip().splitlines()) == 1 and "--units:" not in err, err
     assert "no unit --units takes (mm, cm, m, in, ft) gives a rocket's length; read as micron it is 0.2" in err, err
     assert "the export is 1000× too large" in err, err
+
+
+def test_a_mass_given_1000_times_off_is_named_not_the_units(tmp_path, run_cli):
+    """--mass 0.056 meant in kg (read as grams): its density over the mesh's volume fits no reading, but the
+    shape fits millimetres alone. It said "the units are a guess … give --units"; the mass is the fault."""
+    path = tmp_path / "alpha.stl"
+    path.write_bytes(meshing.stl_bytes(meshing.rocket_mesh(alpha()) * 1000))
+    volume = windtunnel.load(path).mesh.info["volume"]
+    grams = float(f"{0.5 * 10.0 * volume * 1000:.3g}")    # about half the lightest density a rocket has
+    code, _, err = run_cli("analyze", path, "--mass", f"{grams:g}")
+    assert code == 2 and len(err.strip().splitlines()) == 1, err
+    assert f"--mass: {grams:g} g over the mesh's volume (" in err and "cm³ read in mm) is 5 kg/m³, lighter than" \
+        in err and f'did you mean --mass "{grams * 1000:g} g"?' in err and "--units" not in err, err

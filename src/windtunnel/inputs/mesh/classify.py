@@ -1,8 +1,9 @@
 """What a recognised mesh is: a whole rocket, a part of one, or an assembly whose parts do not touch.
 
 Only a whole rocket (a pointed nose, a body, fins standing on it) gets a margin verdict. A nose cone, a fin
-can or a tube alone, or an exploded view (fins off the body, a nose floating ahead of the tube) keeps the
-geometry it has, and ``Rocket.incomplete`` says why no verdict can be given.
+can or a tube alone, or an exploded view (fins off the body, a nose floating ahead of the tube, a spare part
+beside the rocket) keeps the geometry it has, and ``Rocket.incomplete`` says why no verdict can be given; so
+does a mesh holding a copy of itself or of a part (``doubled_shells``), whose mass is counted twice.
 """
 from __future__ import annotations
 
@@ -26,6 +27,10 @@ NOT_ROUND = 0.2       # of the body radius: a wider spread of the outline around
 PLATE_LENGTH = 0.03   # of the rocket's length: an end plate is no longer than this …
 PLATE_STEP = 0.1      # … stands out more than this of the body radius inside it, and more than it is thick
 PLATE_INSIDE = 4      # stations just inside the plate it is measured against
+TWIN = 0.25           # a copy's volume within this of the shell it copies (the facets of a re-export differ)
+STRAY = 0.25          # of the body radius: a shell outside the body further than this from every other is apart
+DOUBLED = 0.75        # of a shell's volume inside other shells: a copy, not a part fitted into another (a fin tab
+                      # through the wall, a shoulder in a tube, a glue fillet overlap a few % of theirs)
 
 
 @dataclass(frozen=True)
@@ -35,8 +40,9 @@ class Kind:
     reasons: tuple[str, ...]     # for Rocket.incomplete; empty for a whole rocket
 
 
-def _gaps(rec: Recognition) -> list[tuple[float, float]]:
-    """Axial stretches with nothing on the axis between parts (x from the nose tip, m)."""
+def _gaps(rec: Recognition, t: np.ndarray | None = None) -> list[tuple[float, float]]:
+    """Axial stretches with nothing on the axis between parts (x from the nose tip, m): to within the stations'
+    spacing, or, given the triangles ``t`` (rocket frame), from where the parts on either side end."""
     r = rec.radius
     inside = np.flatnonzero(r > 0)
     if len(inside) == 0:
@@ -47,7 +53,18 @@ def _gaps(rec: Recognition) -> list[tuple[float, float]]:
         return []
     runs = np.split(empty, np.flatnonzero(np.diff(empty) > 1) + 1)
     dx = float(x[1] - x[0])
-    return [(float(x[g[0]] - dx / 2), float(x[g[-1]] + dx / 2)) for g in runs]
+    gaps = [(float(x[g[0]] - dx / 2), float(x[g[-1]] + dx / 2)) for g in runs]
+    if t is None:
+        return gaps
+    lo, hi = t[:, :, 0].min(axis=1).astype(float), t[:, :, 0].max(axis=1).astype(float)
+    tip = float(lo.min())
+    exact = []
+    for a, b in gaps:       # the stations' strips: the parts end and begin within a strip of them
+        mid = float(rec.stations.x[0]) + 0.5 * (a + b)
+        before, after = hi[hi < mid], lo[lo > mid]
+        exact.append((float(before.max()) - tip, float(after.min()) - tip) if len(before) and len(after)
+                     else (a, b))
+    return exact
 
 
 def _floating_fins(rec: Recognition) -> list[float]:
@@ -126,14 +143,76 @@ def end_plate(rec: Recognition) -> str | None:
     return None
 
 
-def classify(rec: Recognition) -> Kind:
+def doubled_shells(label: np.ndarray, t: np.ndarray, scale: float, unit: str) -> tuple[str, ...]:
+    """For ``Rocket.incomplete``: closed shells most of whose volume another shell also encloses (a copy of
+    the rocket, or a part exported twice in the same place, whatever its triangulation): the mesh's volume
+    integral counts that volume twice, so its mass and CG are no rocket's. ``label``: each triangle's shell
+    (``shells.labels``), ``t``: the triangles in the rocket frame (m), ``scale`` the metres of ``unit``."""
+    from . import shells
+
+    rays = shells.rays(t, label)
+    volume, overlapped = shells.overlaps(rays, int(label.max()) + 1)
+    # a shell of no volume (two coincident faces paired up where two shells touch) is none of them
+    enclosed = np.flatnonzero((overlapped > DOUBLED * volume) & (volume > 1e-3 * volume.sum()))
+    # A copy: what encloses it is a shell of its size (or a second layer of its own), not a bigger part it is
+    # set into (a retainer's lip into a body drawn solid, a motor drawn solid inside it).
+    copies = [s for s in enclosed
+              if any(shells.shared(rays, s, o) > DOUBLED * volume[s] for o in enclosed
+                     if o == s or abs(volume[o] / volume[s] - 1.0) <= TWIN)]
+    if not copies:
+        return ()
+    x = t[:, :, 0]
+    said = []
+    for s in copies[:3]:
+        mine = label == s
+        said.append(f"{float(x[mine].min()) / scale:.4g}–{float(x[mine].max()) / scale:.4g} {unit} from the nose, "
+                    f"{overlapped[s] / volume[s]:.0%} of it enclosed twice")
+    more = f", and {len(copies) - 3} more" if len(copies) > 3 else ""
+    shells_with_volume = int(np.count_nonzero(volume > 1e-6 * volume.sum()))
+    return (f"{len(copies)} of the mesh's {shells_with_volume} shells occupy the same space as another ({'; '.join(said)}"
+            f"{more}): a copy of the rocket or a part exported twice, its mass counted twice; delete the copy in "
+            "CAD and export again",)
+
+
+def stray_shells(label: np.ndarray, t: np.ndarray, rec: Recognition, scale: float, unit: str) -> tuple[str, ...]:
+    """For ``Rocket.incomplete`` (an exploded view): shells wholly outside the body's widest radius that touch
+    no other shell, further than STRAY of the body radius from all of them (a spare fin lying on the print
+    plate beside the rocket): weighed into the rocket, and read as one of its fins, they are no part of it.
+    A lug or fin standing a little off the body is nearer (and a fin off it is an exploded view already)."""
+    from . import shells
+
+    rho = np.hypot(t[:, :, 1], t[:, :, 2]).min(axis=1)
+    r_body = float(rec.radius.max())
+    count = int(label.max()) + 1
+    nearest = np.full(count, np.inf)
+    np.minimum.at(nearest, label, rho)
+    outside = np.flatnonzero(nearest > r_body)
+    if len(outside) == 0 or count < 2:
+        return ()
+    gap, error = shells.gaps(t, label, outside)
+    apart = gap - error > STRAY * r_body
+    if not apart.any():
+        return ()
+    said = []
+    for s, g in zip(outside[apart][:3], gap[apart][:3]):
+        x = t[label == s][:, :, 0]
+        said.append(f"{float(x.min()) / scale:.4g}–{float(x.max()) / scale:.4g} {unit} from the nose, "
+                    f"{g / scale:.3g} {unit} from the nearest")
+    n = int(apart.sum())
+    who = "a separate part beside the rocket touches" if n == 1 else f"{n} separate parts beside the rocket touch"
+    return (f"{who} no other ({'; '.join(said)}): a spare part on the print plate? It would be weighed into the "
+            "rocket (and read as one of its fins); remove it from the export",)
+
+
+def classify(rec: Recognition, t: np.ndarray | None = None) -> Kind:
+    """What the mesh recognised as ``rec`` is; ``t``, its triangles in the rocket frame, measures a gap."""
     spread = _out_of_round(rec)
     if spread > NOT_ROUND:
         return Kind("part", UNROUND, (
             f"not a body of revolution: the outline around the axis varies by {spread * 100:.0f} % of the radius "
             "(a flat-sided shape, or two bodies side by side?); windtunnel analyses a round body with fins — "
             f"{EXPORT_HINT}",))
-    gaps, floating = _gaps(rec), _floating_fins(rec)
+    gaps, floating = _gaps(rec, t), _floating_fins(rec)
     if gaps or floating:
         said = []
         if gaps:

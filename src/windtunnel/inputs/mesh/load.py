@@ -9,6 +9,7 @@ the fins (``recognise``) for the Barrowman CP, what the mesh is (``classify``: a
 exploded view; ``Rocket.incomplete`` for the last two), and one ``MassItem`` for the mesh's mass.
 
     read.py, solid.py   the triangles; closure, repair, shells turned outward, the volume integrals
+    shells.py           the shells, and where each lies in the others (rays along the axis)
     frame.py            the rocket frame: axis, centre line, nose end
     scale.py            the unit the mesh is drawn in
     recognise.py        the body profile, fins and lugs; classify.py what the mesh is
@@ -27,7 +28,7 @@ from ...errors import InputError
 from ...model import MassItem, Rocket, mesh_subject
 from . import classify as mesh_classify, construction, fins as mesh_fins, protrusions as mesh_protrusions
 from . import read as mesh_read, recognise as mesh_recognise, scale as mesh_scale, sections as mesh_sections
-from . import solid as mesh_solid
+from . import shells as mesh_shells, solid as mesh_solid
 from . import frame as mesh_frame
 from .mass_model import DEFAULT_MATERIAL, density_of, mass_item, parse_option
 
@@ -98,12 +99,25 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
     options = _Options(units, axis, nose, wall_m, infill, mass_kg, rho, material_label, extras)
     warnings: list[str] = []
     read = _read(path, units, warnings)
-    rocket = _build(read, options, read.tris32, warnings, checked=False)
+    try:
+        rocket = _build(read, options, read.tris32, warnings, checked=False)
+    except InputError as exc:
+        # The --with file measured against a mesh read in the wrong unit (a motor longer than a 13 mm
+        # rocket): the unit is the fault to name, so the mesh's size is checked first.
+        if extras is None or exc.file != str(extras) or units is not None:
+            raise
+        _refuse_size(_build(read, dataclasses.replace(options, extras=None), read.tris32, [], checked=False),
+                     read, units, file)
+        raise
+    _refuse_size(rocket, read, units, file)
+    return rocket
+
+
+def _refuse_size(rocket: Rocket, read: _Read, units: str | None, file: str) -> None:
     if read.file_unit is not None:
         _refuse_declared_size(rocket, read.file_unit, file)
     elif units is None:
         _refuse_unreadable_size(rocket, file)
-    return rocket
 
 
 def _refuse_unreadable_size(rocket: Rocket, file: str) -> None:
@@ -130,13 +144,20 @@ def _refuse_declared_size(rocket: Rocket, declared: str, file: str) -> None:
     --units, not given, and a reading of the numbers converted from micron: it led from one unit to the next."""
     from ... import plausibility, units as units_mod
     from .read import unit_declared
-    problem = plausibility.size_problem(rocket)
-    if problem is None:
-        return
     raw = 1e-6 if declared == "um" else units_mod.LENGTH[declared]      # one of the file's units, in m
     size = mesh_scale.Size(rocket.length / raw, rocket.reference_diameter / raw,
                            rocket.fins[0].thickness / raw if rocket.fins else None)
-    unit, _, how = mesh_scale.infer_units(size)
+    unit, fitting, how = mesh_scale.infer_units(size)
+    problem = plausibility.size_problem(rocket)
+    if problem is None and declared != "um" and fitting and declared not in fitting \
+            and (beyond := mesh_scale.beyond_any(size, declared)):
+        # A length some rocket has, but a width or fins no rocket has, where another reading fits all a model
+        # rocket's sizes (millimetre numbers declared inch: 8.3 m long, fins 76 mm thick): the declaration
+        # is wrong.
+        problem = (f"its sizes as declared ({declared}: {size.length * units_mod.LENGTH[declared]:.3g} m long, "
+                   f"{', '.join(beyond)}) are no model or high-power rocket's")
+    if problem is None:
+        return
     hint = (f"; did you mean --units {unit} ({size.length * units_mod.LENGTH[unit]:.3g} m)?"
             if how != "out of range" and unit != declared else "")
     raise InputError(file, f"{unit_declared(declared)} declared in the 3MF", problem + hint)
@@ -217,12 +238,13 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     file, centre = str(read.path), read.centre
     mark = len(warnings)
     solid = mesh_solid.volume_integrals(tris32, centre) if read.closed else None
+    flipped = False
     if solid is not None:
         if abs(solid.size) < 1e-9 * float(np.max(read.hi - read.lo)) ** 3:
             raise InputError(file, "", "the mesh encloses no volume (a flat or zero-thickness surface)")
         if solid.size < 0:
             warnings.append("the mesh's normals point inwards (inside out): flipped, so the volume is positive")
-            tris32 = np.ascontiguousarray(tris32[:, ::-1])
+            tris32, flipped = np.ascontiguousarray(tris32[:, ::-1]), True
             solid = mesh_solid.Integrals(-solid.size, -solid.first, -solid.second, solid.origin)
     # How it is built: a print (--wall) or one declared solid material; otherwise the CG is an assumption.
     built = o.wall is not None or (solid is not None and bool(o.material))
@@ -248,7 +270,8 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     if radius.max() <= 0:
         raise InputError(file, "", "no body of revolution found along the long axis (is it a rocket?)")
     if read.closed and not checked:
-        fixed = mesh_solid.turn_shells_outward(tris32, t[outer], cut[outer], warnings)
+        fixed = mesh_solid.turn_shells_outward(tris32, t[outer], cut[outer],
+                                               lambda: frame.apply(tris32, centre), warnings, flipped)
         if fixed is not None:
             turned = warnings.pop()
             del warnings[mark:]          # the second pass states its own assumptions
@@ -280,6 +303,8 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     units_from = len(warnings)
     size = mesh_scale.Size(extent, 2.0 * float(radius.max()), thick, o.mass,
                            solid.size if solid is not None else None)
+    if o.units is None and read.declared is None and (wrong := mesh_scale.mass_misfit(size)):
+        raise InputError(file, "--mass", wrong)
     unit, guessed, fitting = mesh_scale.choose_unit(size, o.units, read.declared, warnings)
     units_notes = warnings[units_from:]
     centred = frame
@@ -306,7 +331,12 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
                 frame, t, axis_vector, rec = recognised(settled[0])
             unit, guessed = settled[0], ()
     scale = units_mod.LENGTH[unit]
-    kind = mesh_classify.classify(rec)
+    kind = mesh_classify.classify(rec, t)
+    if solid is not None:     # closed: its shells, a copy among them, a spare part beside the rocket
+        label = mesh_shells.labels(tris32)
+        if kind.kind != "exploded" and (stray := mesh_classify.stray_shells(label, t, rec, scale, unit)):
+            kind = mesh_classify.Kind("exploded", "exploded assembly", kind.reasons + stray)
+        kind = dataclasses.replace(kind, reasons=kind.reasons + mesh_classify.doubled_shells(label, t, scale, unit))
     if against and kind.what == "fin can":   # not a part: the option turned the rocket round
         kind = dataclasses.replace(kind, reasons=(f"{against} (so, it reads as a fin can with no nose cone ahead)",))
     elif against:

@@ -1,0 +1,224 @@
+"""The shells of a closed triangle soup, and where each lies in the others' solid (rays along the axis).
+
+``labels``: the shells, as the triangles joined across edges two triangles share (an edge more triangles
+share, where shells touch, joins none; the open pieces that leaves are joined again along the edges each
+uses an odd number of times). ``Rays``: a grid of rays along x through the mesh, each crossing signed by
+the triangle's winding, so that along a ray the winding number W (how many shells enclose a point: 1 in
+solid, 0 outside or in a cavity, 2 where two shells overlap) is a running sum; the lengths of the runs give
+each shell's volume, the part of it that another shell also encloses, and the part inside the others' solid.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+RAYS_ACROSS = 200          # rays along the widest transverse extent of the mesh
+MAX_PAIRS = 20_000_000     # (triangle, ray) candidates tested at most: time; the grid is coarsened beyond it
+CHUNK_PAIRS = 1_000_000    # … tested at once: memory (some 15 float64 temporaries each)
+
+
+def _components(n: int, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    graph = coo_matrix((np.ones(len(a)), (a, b)), shape=(n, n))
+    return connected_components(graph, directed=False)[1]
+
+
+def labels(tris32: np.ndarray) -> np.ndarray:
+    """Per triangle, the index of the shell it belongs to (0 …), corners matched by their exact coordinates."""
+    from .solid import _vertex_hash
+
+    n = len(tris32)
+    _, vertex = np.unique(_vertex_hash(tris32).ravel(), return_inverse=True)
+    vertex = vertex.reshape(-1, 3).astype(np.int64)
+    directed = np.stack([vertex, vertex[:, [1, 2, 0]]], axis=2).reshape(-1, 2)
+    forward = directed[:, 0] < directed[:, 1]
+    ends = np.sort(directed, axis=1)
+    key = ends[:, 0] * (int(vertex.max()) + 1) + ends[:, 1]
+    order = np.argsort(key, kind="stable")          # corners by edge, each edge's uses in file order
+    starts = np.flatnonzero(np.r_[True, key[order][1:] != key[order][:-1]])
+    uses = np.diff(np.r_[starts, len(order)])
+    tri = order // 3
+    two = starts[uses == 2]
+    a, b = [tri[two]], [tri[two + 1]]
+    # An edge more triangles share (shells touching along it): each use joined to the nearest one after it in
+    # the file that runs the other way (an exporter writes a shell's triangles together), as brackets pair.
+    # Most such edges hold two shells' uses one after the other: paired by neighbours at once.
+    many = uses > 2
+    first_of = np.repeat(starts, uses)                      # per sorted corner, its edge's first position
+    pos = np.arange(len(order)) - first_of
+    even = np.flatnonzero(np.repeat(many & (uses % 2 == 0), uses) & (pos % 2 == 0))
+    opposite = forward[order[even]] != forward[order[even + 1]]
+    edge_ok = np.ones(len(starts), bool)
+    edge_ok[np.searchsorted(starts, first_of[even[~opposite]])] = False
+    ok = edge_ok[np.searchsorted(starts, first_of[even])]
+    a.append(tri[even[ok]])
+    b.append(tri[even[ok] + 1])
+    rest = many & ~(edge_ok & (uses % 2 == 0))
+    for start, count in zip(starts[rest], uses[rest]):
+        waiting: dict[bool, list[int]] = {True: [], False: []}
+        for k in order[start:start + count]:
+            if waiting[not forward[k]]:
+                a.append(np.array([waiting[not forward[k]].pop() // 3]))
+                b.append(np.array([k // 3]))
+            else:
+                waiting[bool(forward[k])].append(k)
+    shell = _components(n, np.concatenate(a), np.concatenate(b))
+    return _closed_up(shell, key, np.arange(3 * n) // 3)
+
+
+def _closed_up(shell: np.ndarray, key: np.ndarray, tri: np.ndarray) -> np.ndarray:
+    """The shells with those left open (an edge used an odd number of times in it) joined along such edges;
+    ``key`` and ``tri``: each corner's edge and triangle."""
+    per = np.unique(shell[tri].astype(np.int64) * (int(key.max()) + 1) + key, return_counts=True)
+    odd = per[0][per[1] % 2 == 1]
+    owner, at = odd // (int(key.max()) + 1), odd % (int(key.max()) + 1)
+    by = np.argsort(at, kind="stable")
+    owner, at = owner[by], at[by]
+    same = np.flatnonzero(at[1:] == at[:-1])
+    group = _components(int(shell.max()) + 1, owner[same], owner[same + 1])
+    return np.unique(group[shell], return_inverse=True)[1]
+
+
+@dataclass(frozen=True)
+class Rays:
+    """The crossings of a grid of rays along x, sorted along each ray; rays whose crossings do not close
+    (a ray grazing an edge) are left out."""
+    ray: np.ndarray        # (E,) the ray of each crossing
+    x: np.ndarray          # (E,) where it crosses
+    step: np.ndarray       # (E,) +1 entering the triangle's shell, −1 leaving it
+    shell: np.ndarray      # (E,) the crossed triangle's shell
+    cell: float            # the area each ray stands for
+
+    def runs(self, weights: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(the running sum along each ray of ``weights`` after each crossing, the length from it to the next
+        crossing of the same ray, 0 at a ray's last)."""
+        running = np.cumsum(weights)
+        length = np.zeros(len(self.x))
+        same = self.ray[1:] == self.ray[:-1]
+        length[:-1][same] = (self.x[1:] - self.x[:-1])[same]
+        return running, length
+
+
+def rays(t: np.ndarray, shell: np.ndarray) -> Rays:
+    """Cast the grid of rays along x through the triangles ``t`` (rocket frame)."""
+    t = np.asarray(t, dtype=np.float64)
+    y, z = t[:, :, 1], t[:, :, 2]
+    lo = np.array([y.min(), z.min()])
+    span = float(max(y.max() - lo[0], z.max() - lo[1]))
+    h = span / RAYS_ACROSS
+    # corners' bounding boxes in grid indices; the grid offset by an irrational fraction of a step, so that
+    # no ray runs exactly along an edge of a mesh drawn on round numbers
+    origin = lo - h * np.array([0.6180339887, 0.4142135624])
+    while True:
+        i0 = np.ceil((y.min(axis=1) - origin[0]) / h).astype(np.int64)
+        i1 = np.floor((y.max(axis=1) - origin[0]) / h).astype(np.int64)
+        j0 = np.ceil((z.min(axis=1) - origin[1]) / h).astype(np.int64)
+        j1 = np.floor((z.max(axis=1) - origin[1]) / h).astype(np.int64)
+        ni, nj = (i1 - i0 + 1).clip(min=0), (j1 - j0 + 1).clip(min=0)
+        if int((ni * nj).sum()) <= MAX_PAIRS:
+            break
+        h *= 1.5
+    count = ni * nj
+    width = int(j1.max(initial=0)) + 1
+    ends, parts, start = np.cumsum(count), [], 0
+    while start < len(t):       # memory: the triangles in chunks of about CHUNK_PAIRS candidates
+        stop = max(start + 1, int(np.searchsorted(ends, ends[start] - count[start] + CHUNK_PAIRS, side="right")))
+        sel = np.arange(start, stop)
+        parts.append(_hits(t, sel, count[sel], i0[sel], j0[sel], nj[sel], origin, h, width))
+        start = stop
+    ray, x, step, tri = (np.concatenate([p[k] for p in parts]) for k in range(4))
+    order = np.lexsort((x, ray))
+    ray, x, step, tri = ray[order], x[order], step[order], tri[order]
+    sh = shell[tri]
+    # every shell's crossings along a ray sum to zero, or the ray grazed an edge (counted twice or not at all)
+    key = ray * (int(sh.max(initial=0)) + 1) + sh
+    keys, inverse = np.unique(key, return_inverse=True)
+    open_key = np.bincount(inverse, weights=step) != 0
+    bad = np.unique(keys[open_key] // (int(sh.max(initial=0)) + 1))
+    keep = ~np.isin(ray, bad)
+    return Rays(ray[keep], x[keep], step[keep], sh[keep], h * h)
+
+
+def _hits(t: np.ndarray, sel: np.ndarray, count: np.ndarray, i0: np.ndarray, j0: np.ndarray, nj: np.ndarray,
+          origin: np.ndarray, h: float, width: int):
+    """(ray, x, step, triangle) of every ray the triangles ``sel`` are crossed by: the grid points in each one's
+    bounding box inside its projection on (y, z)."""
+    tri = np.repeat(sel, count)
+    k = np.arange(len(tri)) - np.repeat(np.cumsum(count) - count, count)
+    gi = np.repeat(i0, count) + k // np.repeat(nj, count)
+    gj = np.repeat(j0, count) + k % np.repeat(nj, count)
+    py, pz = origin[0] + gi * h, origin[1] + gj * h
+    a, b, c = t[tri, 0], t[tri, 1], t[tri, 2]
+    d = (b[:, 1] - a[:, 1]) * (c[:, 2] - a[:, 2]) - (c[:, 1] - a[:, 1]) * (b[:, 2] - a[:, 2])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        u = ((py - a[:, 1]) * (c[:, 2] - a[:, 2]) - (c[:, 1] - a[:, 1]) * (pz - a[:, 2])) / d
+        v = ((b[:, 1] - a[:, 1]) * (pz - a[:, 2]) - (py - a[:, 1]) * (b[:, 2] - a[:, 2])) / d
+        hit = (d != 0) & (u >= 0) & (v >= 0) & (u + v <= 1)
+    u, v, d = u[hit], v[hit], d[hit]
+    x = (1 - u - v) * a[hit, 0] + u * b[hit, 0] + v * c[hit, 0]
+    step = np.where(d < 0, 1, -1)          # the normal's x against the ray's direction: entering
+    return gi[hit] * width + gj[hit], x, step, tri[hit]
+
+
+def overlaps(r: Rays, count: int) -> tuple[np.ndarray, np.ndarray]:
+    """Per outward shell (0 for the others): (its volume, the part of it where W ≥ 2: another shell, or a
+    second layer of its own (copies sharing corners), encloses it too)."""
+    total, length = r.runs(r.step)
+    volume, overlapped = np.zeros(count), np.zeros(count)
+    for s in np.unique(r.shell):
+        own, _ = r.runs(np.where(r.shell == s, r.step, 0))
+        inside = own >= 1
+        volume[s] = float(length[inside].sum()) * r.cell
+        overlapped[s] = float(length[inside & (total >= 2)].sum()) * r.cell
+    return volume, overlapped
+
+
+def shared(r: Rays, a: int, b: int) -> float:
+    """The volume that shell ``a`` encloses twice over (``a`` == ``b``: in two layers of its own) or that
+    both ``a`` and ``b`` enclose."""
+    own, length = r.runs(np.where(r.shell == a, r.step, 0))
+    if a == b:
+        return float(length[own >= 2].sum()) * r.cell
+    other, _ = r.runs(np.where(r.shell == b, r.step, 0))
+    return float(length[(own >= 1) & (other >= 1)].sum()) * r.cell
+
+
+def inside_solid(r: Rays, shell: int, solid: np.ndarray) -> float:
+    """The fraction of the region ``shell`` encloses (whichever way it is wound) that lies where the shells
+    marked in ``solid`` (outward ones) enclose: W ≥ 1 counting only them. 0 when no ray crosses it."""
+    own, length = r.runs(np.where(r.shell == shell, r.step, 0))
+    others, _ = r.runs(np.where(solid[r.shell] & (r.shell != shell), r.step, 0))
+    region = own != 0
+    size = float(length[region].sum())
+    return float(length[region & (others >= 1)].sum()) / size if size > 0 else 0.0
+
+
+SAMPLES = 60_000       # points spread over the whole surface to measure the gaps between shells
+
+
+def gaps(t: np.ndarray, shell: np.ndarray, which: np.ndarray) -> tuple[np.ndarray, float]:
+    """(for each shell in ``which``, the distance from it to the nearest other shell, to within the second
+    value: the spacing of the points the surfaces are sampled at, their corners and points spread by area)."""
+    from scipy.spatial import cKDTree
+
+    t = np.asarray(t, dtype=np.float64)
+    area = 0.5 * np.linalg.norm(np.cross(t[:, 1] - t[:, 0], t[:, 2] - t[:, 0]), axis=1)
+    spacing = float(np.sqrt(area.sum() / SAMPLES))
+    count = np.ceil(area / spacing ** 2).astype(np.int64)
+    tri = np.repeat(np.arange(len(t)), count)
+    u, v = np.random.default_rng(0).random((2, len(tri)))
+    fold = u + v > 1
+    u[fold], v[fold] = 1 - u[fold], 1 - v[fold]
+    points = np.concatenate([t.reshape(-1, 3), t[tri, 0] + u[:, None] * (t[tri, 1] - t[tri, 0])
+                             + v[:, None] * (t[tri, 2] - t[tri, 0])])
+    owner = np.concatenate([np.repeat(shell, 3), shell[tri]])
+    out = np.full(len(which), np.inf)
+    for k, s in enumerate(which):
+        rest = owner != s
+        if rest.any():
+            out[k] = float(cKDTree(points[rest]).query(points[~rest], k=1)[0].min())
+    # a triangle's points are at most about a spacing apart along it: a gap is seen to within that
+    return out, 2.0 * spacing
