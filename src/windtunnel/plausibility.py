@@ -165,7 +165,11 @@ def _density(rocket: Rocket) -> list[Finding]:
 def density_problem(rocket: Rocket) -> tuple[float, str] | None:
     """(kg/m³, the sentence) of a rocket (its structure, without the motor) heavier than its outline full of steel:
     a mass in another unit (8 for 8 g in a file of kilograms, a units table without its mass). None: a plausible
-    mass. A mesh checks its own (its --mass over its volume)."""
+    mass. A mesh checks its own (its --mass over its volume). Kept on the rocket: its refusal and its check ask."""
+    return kept.on(rocket, "density_problem", lambda: _density_problem(rocket))
+
+
+def _density_problem(rocket: Rocket) -> tuple[float, str] | None:
     from .mass import structure_parts
     volume = _enclosed(rocket.body)
     if rocket.mass_only or not volume > 0:
