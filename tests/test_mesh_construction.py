@@ -158,6 +158,16 @@ def test_a_no_go_names_its_own_failure_not_the_incomplete_reason(run_cli, tmp_pa
     assert "NO-GO" in ready and "for the reason above" not in ready and "recovery" in ready
 
 
+def test_a_mesh_balanced_at_a_measured_cg_but_not_weighed_is_not_go(run_cli):
+    """--cg measured, no --mass: the margin is the measured CG's, but the motor is not flown (its weight only
+    assumed), so the rail exit, thrust-to-weight and recovery were never checked; the ready line said "GO"."""
+    mesh = (ROOT / "meshes" / "alpha.stl", "--cg", "180 mm", "--with", ROOT / "meshes" / "extras" / "alpha.toml")
+    said = json.loads(run_cli("analyze", *mesh, "--json")[1])
+    assert said["verdict"] == "stable" and said["ready"] == "incomplete"
+    assert {c["name"]: c for c in said["checks"]}["motor"]["value_text"] == "not flown"
+    assert json.loads(run_cli("analyze", *mesh, "--mass", "40 g", "--json")[1])["ready"] != "incomplete"
+
+
 @needs_real
 def test_a_part_alone_is_not_also_told_its_cg(run_cli):
     code, out, _ = run_cli("analyze", "/work/shared/reference/realmesh/olx_nose.stl")

@@ -151,8 +151,10 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
         checks.insert(0, Check("coverage", "fail", "incomplete", "every part modelled", None, None, "",
                                    analysis.reason))
     failed = [c for c in checks if c.status == "fail" and c.name != "coverage"]
-    # No motor: what flies cannot be checked, so no go either.
-    ready = "no-go" if failed else "incomplete" if unassessed or rocket.motor is None else "go"
+    # No motor, or one not flown (a mass only assumed: a mesh's CG measured, its weight not): what flies cannot be
+    # checked, so no go either.
+    not_flown = any(c.name == "motor" and c.value == "not flown" for c in checks)
+    ready = "no-go" if failed else "incomplete" if unassessed or rocket.motor is None or not_flown else "go"
     if flight is not None:
         a.extras["flight_facts"] = _facts(flight, offset, staged is not None)
     if staged is not None:
