@@ -344,3 +344,45 @@ def test_a_print_support_is_left_out_and_said(run_cli, tmp_path, kind, said):
     got = analysed(run_cli, path, mesh)
     assert f"left out object 'plate': {said} (type=\"{kind}\")" in got["warnings"]
     agree(compared(got), compared(analysed(run_cli, REAL / mesh, mesh)), rel=1e-6)
+
+
+def _prusa_3mf(tris: np.ndarray, extra: np.ndarray, volume_type: str) -> bytes:
+    """One object as PrusaSlicer writes it: the part's triangles, then a second volume's (a modifier), the
+    volumes' triangle ranges and types in Metadata/Slic3r_PE_model.config."""
+    vertices, faces = cadformats.indexed(np.concatenate([tris, extra]))
+    n = len(tris)
+    model = (f'<?xml version="1.0" encoding="UTF-8"?>\n<model unit="millimeter" {cadformats.NAMESPACES}>'
+             f'<resources><object id="1" type="model">{cadformats._mesh_xml(vertices, faces)}</object></resources>'
+             '<build><item objectid="1"/></build></model>')
+    config = ('<?xml version="1.0" encoding="UTF-8"?>\n<config><object id="1" instances_count="1">'
+              f'<volume firstid="0" lastid="{n - 1}"><metadata type="volume" key="volume_type" value="ModelPart"/>'
+              f'</volume><volume firstid="{n}" lastid="{n + len(extra) - 1}">'
+              '<metadata type="volume" key="name" value="Cylinder"/>'
+              f'<metadata type="volume" key="volume_type" value="{volume_type}"/></volume></object></config>')
+    buffer = io.BytesIO()
+    with zipfile.ZipFile(buffer, "w") as z:
+        z.writestr("[Content_Types].xml", cadformats.CONTENT_TYPES)
+        z.writestr("_rels/.rels", cadformats.RELS)
+        z.writestr("3D/3dmodel.model", model)
+        z.writestr("Metadata/Slic3r_PE_model.config", config)
+    return buffer.getvalue()
+
+
+def test_a_slicers_modifier_volume_is_left_out_and_said(run_cli, tmp_path):
+    """A PrusaSlicer project's modifier (an infill cylinder around the fin roots, a second volume of the object)
+    was read as part of the rocket: 0.33 cal and fins of CNα 3.57 for 4.39 and 9.83. Its triangles are left out,
+    and said; a negative volume (a cut the slicer makes) is refused in one line."""
+    import trimesh
+    mesh = "c18_mala_raketka1.stl"
+    tris = triangles(mesh)
+    box = trimesh.creation.box(extents=(60.0, 60.0, 40.0))
+    box.apply_translation(tris.reshape(-1, 3).mean(axis=0))
+    extra = box.triangles.astype(tris.dtype)
+    path = tmp_path / "project.3mf"
+    path.write_bytes(_prusa_3mf(tris, extra, "ParameterModifier"))
+    got = analysed(run_cli, path, mesh)
+    assert "left out a modifier volume 'Cylinder' of object 1 (PrusaSlicer's ParameterModifier: print settings, " \
+           "not a part)" in got["warnings"]
+    agree(compared(got), compared(analysed(run_cli, REAL / mesh, mesh)), rel=1e-6)
+    path.write_bytes(_prusa_3mf(tris, extra, "NegativeVolume"))
+    refused(run_cli("analyze", path), "project.3mf", "is a negative volume")

@@ -5,7 +5,9 @@ items and the objects they name, the transforms, the declared unit, and what is 
 ``3D/3dmodel.model``); ``checked`` refuses what the specification does not allow, each as one line naming
 the part or attribute (a missing or malformed model part, a build item naming no object, a transform not of 12 numbers,
 a build of no items), and leaves out the build items of print supports and of objects of type "other"
-(§4.1: they are not the printed part), saying so; ``simple`` reads a plain file with numpy; ``unit`` is the
+(§4.1: they are not the printed part), saying so, as it leaves out a slicer's modifier volumes (PrusaSlicer's
+Metadata/Slic3r_PE_model.config: triangle ranges of an object that are settings, not plastic); ``simple`` reads a
+plain file with numpy; ``unit`` is the
 root model's ``unit``. Objects in other model parts (production extension's ``p:path``) are left to trimesh.
 """
 from __future__ import annotations
@@ -107,7 +109,84 @@ def checked(data: bytes, file: str, limit: int) -> tuple[bytes, list[str], bytes
                                         "or type \"other\"): no rocket to read")
     if left_out:
         data, text = _without_items(data, root, text, left_out)
+    text, dropped = _without_slicer_volumes(data, text, file, limit)
+    if dropped:
+        warnings += dropped
+        data = _with_root(data, root, text)
     return data, warnings, text, parts
+
+
+# PrusaSlicer's volume types that print no plastic of their own (a modifier changes the settings inside it; a
+# support blocker or enforcer steers the supports); a negative volume cuts the part, which no mesh here models.
+SLICER_SETTINGS = {"ParameterModifier": "a modifier volume", "SupportBlocker": "a support blocker",
+                   "SupportEnforcer": "a support enforcer"}
+SLICER_CONFIG = "metadata/slic3r_pe_model.config"
+_VOLUME = re.compile(rb"<volume\b([^>]*)>(.*?)</volume\s*>", re.S)
+_META = re.compile(rb"<metadata\b[^>]*\bkey\s*=\s*[\"']([^\"']*)[\"'][^>]*\bvalue\s*=\s*[\"']([^\"']*)[\"']")
+
+
+def _without_slicer_volumes(data: bytes, text: bytes, file: str, limit: int) -> tuple[bytes, list[str]]:
+    """The root model's XML without the triangles of PrusaSlicer's modifier volumes (and what was left out): read
+    whole, a modifier cylinder around the fin roots was a part of the rocket (0.33 cal for 4.39)."""
+    with zipfile.ZipFile(io.BytesIO(data)) as z:
+        names = {n.lower().lstrip("/"): n for n in z.namelist()}
+        if SLICER_CONFIG not in names:
+            return text, []
+        with z.open(names[SLICER_CONFIG]) as member:
+            config = files.read_capped(member, limit, "", names[SLICER_CONFIG])
+    dropped: dict[str, list[tuple[int, int]]] = {}
+    said = []
+    for obj in re.finditer(rb"<object\b([^>]*)>(.*?)</object\s*>", config, re.S):
+        oid = _attributes(obj.group(1)).get("id", "")
+        for vol in _VOLUME.finditer(obj.group(2)):
+            meta = {k.decode("utf-8", "replace"): v.decode("utf-8", "replace") for k, v in _META.findall(vol.group(2))}
+            kind = meta.get("volume_type") or ("ParameterModifier" if meta.get("modifier") == "1" else "ModelPart")
+            name = meta.get("name") or "unnamed"
+            if kind == "NegativeVolume":
+                raise InputError(file, f"{SLICER_CONFIG}", f"object {oid}'s volume {name!r} is a negative volume, "
+                                                           "which the slicer cuts out of the part: no mesh here "
+                                                           "models it; export the part from CAD with it cut")
+            if kind in SLICER_SETTINGS:
+                bounds = _attributes(vol.group(1))
+                try:
+                    dropped.setdefault(oid, []).append((int(bounds["firstid"]), int(bounds["lastid"])))
+                except (KeyError, ValueError):
+                    raise InputError(file, SLICER_CONFIG, f"object {oid}'s volume {name!r} names no triangle "
+                                                          "range (firstid, lastid)") from None
+                said.append(f"left out {SLICER_SETTINGS[kind]} {name!r} of object {oid} (PrusaSlicer's "
+                            f"{kind}: print settings, not a part)")
+    for oid, ranges in dropped.items():
+        text = _object_without(text, oid, ranges, file)
+    return text, said
+
+
+def _object_without(text: bytes, oid: str, ranges: list[tuple[int, int]], file: str) -> bytes:
+    """The model XML with object ``oid``'s triangles in ``ranges`` (inclusive) taken out, its vertices renumbered
+    to those the kept triangles use (a modifier's vertices would widen the rocket)."""
+    found = next((m for m in re.finditer(rb"<object\b([^>]*)>(.*?)</object\s*>", text, re.S)
+                  if _attributes(m.group(1)).get("id") == oid), None)
+    if found is None:
+        raise InputError(file, SLICER_CONFIG, f"names object {oid}, which the 3D model does not define")
+    body = found.group(2)
+    vertices = np.array(_VERTEX.findall(body), dtype=np.float64).reshape(-1, 3)
+    faces = np.array(_TRIANGLE.findall(body), dtype=np.int64).reshape(-1, 3)
+    if len(faces) != len(re.findall(rb"<triangle[\s/>]", body)) or len(vertices) != len(re.findall(rb"<vertex[\s/>]",
+                                                                                                     body)):
+        raise InputError(file, SLICER_CONFIG, f"object {oid}'s mesh is not written as the 3MF core writes it "
+                                              "(vertex x, y, z; triangle v1, v2, v3): its modifier volumes cannot "
+                                              "be left out")
+    keep = np.ones(len(faces), dtype=bool)
+    for first, last in ranges:
+        keep[max(first, 0):last + 1] = False
+    faces = faces[keep]
+    used, faces = np.unique(faces, return_inverse=True)
+    faces = faces.reshape(-1, 3)
+    mesh = (b"<mesh><vertices>" + b"".join(b'<vertex x="%r" y="%r" z="%r"/>' % tuple(map(float, v))
+                                            for v in vertices[used])
+            + b"</vertices><triangles>" + b"".join(b'<triangle v1="%d" v2="%d" v3="%d"/>' % tuple(map(int, f))
+                                                    for f in faces) + b"</triangles></mesh>")
+    new = re.sub(rb"<mesh\b.*</mesh\s*>", lambda _: mesh, body, count=1, flags=re.S)
+    return text[:found.start(2)] + new + text[found.end(2):]
 
 
 def _check_xml(text: bytes, file: str, part: str) -> None:
@@ -146,12 +225,17 @@ def _without_items(data: bytes, root: str, text: bytes, numbers: list[int]) -> t
         kept += text[end:match.start()]
         end = match.end()
     kept += text[end:]
+    return _with_root(data, root, bytes(kept)), bytes(kept)
+
+
+def _with_root(data: bytes, root: str, text: bytes) -> bytes:
+    """The package with its root model part ``root`` replaced by ``text``."""
     out = io.BytesIO()
     with zipfile.ZipFile(io.BytesIO(data)) as source, zipfile.ZipFile(out, "w", zipfile.ZIP_STORED) as target:
         for info in source.infolist():
-            target.writestr(info.filename, bytes(kept) if info.filename.lower().lstrip("/") == root.lower()
+            target.writestr(info.filename, text if info.filename.lower().lstrip("/") == root.lower()
                             .lstrip("/") else source.read(info))
-    return out.getvalue(), bytes(kept)
+    return out.getvalue()
 
 
 _XML_NUMBER = rb'"\s*([-+0-9.eE]+)\s*"'
