@@ -360,6 +360,21 @@ def _wind_flight_check(a, flight, rail) -> Check:
     return _in_wind_check(a, m, f"The margin at {where}, is {_cal(m)}.")
 
 
+def wind_flight(rocket, day, cg: float | None = None):
+    """The rigid-body flight on the ``day`` (flight.rail.Launch: its wind, launcher and air; flight/rigid.py) whose
+    largest angle of attack ``margin_in_wind`` weighs, as analyze and a study's row fly it; at a measured launch CG
+    ``cg`` its pitch moment is about that CG (lumped.py: the structure moved as one to balance there). None without
+    a motor, or when it never leaves the rail (the rail-exit check says so)."""
+    from .flight.trajectory import fly
+    from .lumped import balanced
+    if rocket.motor is None:
+        return None
+    try:
+        return fly(rocket if cg is None else balanced(rocket, cg), day, method="rigid", launch_cg=cg)
+    except ValueError:
+        return None
+
+
 def margin_at(a, alpha: float, cg: float) -> tuple[float, float]:
     """(α, the margin there in calibers) of analysis ``a``: aero/alpha.py's CP at α against ``cg``; a nose-first
     flight's α, to 90° at most."""

@@ -112,7 +112,7 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_tex
     when it flies staged, its recovery checks and flight facts are the staged flight's. Every flight flies in
     the site's air (--site-altitude, --temperature over the design's [launch]; else sea level)."""
     from .. import analyze
-    from ..checks import assess
+    from ..checks import assess, wind_flight
     from ..inputs.mesh.construction import balanced_at
     from .fly import wind_speed, design_rail, launch_from, site_given
 
@@ -171,19 +171,6 @@ def staged_flight(design, staged_inputs, rail: float, wind=None, atmosphere=None
     launch = Launch(rail_length=rail, atmosphere=Atmosphere() if atmosphere is None else atmosphere,
                     wind=CALM if wind is None else wind)
     return fly_staged_design(design, inputs, motor_specs, launch, drag_mod.build, None, None, "rigid")[2]
-
-
-def wind_flight(rocket, day, cg):
-    """The rigid-body flight on the ``day`` (flight.rail.Launch: its wind, launcher and air; flight/rigid.py), for
-    the margin at the angle of attack it reaches; None without a motor (nothing flies)."""
-    from ..flight.trajectory import fly
-    from ..lumped import balanced
-    if rocket.motor is None:
-        return None
-    try:   # at a measured CG, its pitch moment is about that CG: the structure moved as one to balance there
-        return fly(rocket if cg is None else balanced(rocket, cg), day, method="rigid", launch_cg=cg)
-    except ValueError:
-        return None     # it never leaves the rail: the rail-exit check says so
 
 
 def wind_limit(text: str | None) -> float:

@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 
 from ..analysis import analyze
-from ..checks import assess as go_no_go
+from ..checks import assess as go_no_go, wind_flight
 from ..flight.atmosphere import Atmosphere
 from ..flight.max_mach import add_max_mach
 from ..flight.vehicle import vehicle_of
@@ -52,7 +52,8 @@ def assess(rocket, conditions: Conditions = Conditions(), vehicle=None, stack=No
     staged, unflown = staged_flight(stack, c, flown) if stack is not None and vehicle is not None else (None, None)
     # in the day's wind, as analyze: the margin at the angle of attack it reaches (a staged design's is its staged
     # flight's, flown in that wind)
-    in_wind = wind_flight(rocket, c) if stack is None and vehicle is not None and _windy(c) else None
+    in_wind = (wind_flight(rocket, replace(c.day, rail_length=c.rail_length, atmosphere=c.atmosphere))
+               if stack is None and vehicle is not None and _windy(c) else None)
     # the rail exit, envelope, checks and ready
     return go_no_go(result, rail_length=c.rail_length, vehicle=vehicle, staged=staged, unflown=unflown, day=c.day,
                     wind_flight=in_wind)
@@ -60,16 +61,6 @@ def assess(rocket, conditions: Conditions = Conditions(), vehicle=None, stack=No
 
 def _windy(c: Conditions) -> bool:
     return c.day is not None and not c.day.wind.calm
-
-
-def wind_flight(rocket, c: Conditions):
-    """The rigid-body flight on the design's day (its wind and launcher tilt, on the study's rail, in the site's
-    air) as analyze flies it; None when it never leaves the rail (the rail-exit check says so)."""
-    from ..flight.trajectory import fly
-    try:
-        return fly(rocket, replace(c.day, rail_length=c.rail_length, atmosphere=c.atmosphere), method="rigid")
-    except ValueError:
-        return None
 
 
 def staged_flight(stack, conditions: Conditions, flown=None):

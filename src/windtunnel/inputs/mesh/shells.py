@@ -219,6 +219,21 @@ def gaps(t: np.ndarray, shell: np.ndarray, which: np.ndarray) -> tuple[np.ndarra
     for k, s in enumerate(which):
         rest = owner != s
         if rest.any():
-            out[k] = float(cKDTree(points[rest]).query(points[~rest], k=1)[0].min())
+            out[k] = _nearest(points[~rest], points[rest], cKDTree)
     # a triangle's points are at most about a spacing apart along it: a gap is seen to within that
     return out, 2.0 * spacing
+
+
+def _nearest(own: np.ndarray, rest: np.ndarray, tree) -> float:
+    """The least distance from the points ``own`` to the points ``rest``. Only those of ``rest`` in ``own``'s box
+    widened by ``reach`` are searched (a tree of all the others for each of many small parts took seconds),
+    ``reach`` doubled until the nearest found lies within it: then it is the nearest of all."""
+    lo, hi = own.min(axis=0), own.max(axis=0)
+    reach = max(float((hi - lo).max()), 1e-12)
+    while True:
+        near = rest[np.all((rest >= lo - reach) & (rest <= hi + reach), axis=1)]
+        if len(near):
+            d = float(tree(near).query(own, k=1)[0].min())
+            if d <= reach:
+                return d
+        reach *= 2.0
