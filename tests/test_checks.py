@@ -261,6 +261,28 @@ def test_margin_at_the_angle_of_attack_a_flight_in_wind_reaches(run_cli):
     assert check["status"] == "fail" and check["value"] is None and check["value_text"] == "tumbles"
 
 
+def test_the_envelope_says_why_a_flight_in_a_stronger_wind_holds_its_margin(run_cli, tmp_path):
+    """alpha.toml on a 0.4 m rail: the envelope says "fly only in winds below 4.6 m/s", and the flight in 6 m/s
+    keeps 1.13 cal (GO). Side by side they read as a contradiction; the envelope now says it is a static estimate
+    and what the flight keeps. In a wind below its limit, or one whose flight loses the margin, it says nothing."""
+    def checks(*args, design=EXAMPLES / "alpha.toml"):
+        code, out, err = run_cli("analyze", design, "--rail", "0.4 m", "--json", *args)
+        assert code == 0, err
+        return {c["name"]: c for c in json.loads(out)["checks"]}
+    c = checks("--wind", "6 m/s")
+    envelope, flown = c["envelope"], c["margin_in_wind"]
+    assert envelope["status"] == "warn" and flown["status"] == "pass"
+    assert 6 > envelope["value"], envelope
+    assert "static estimate" in envelope["message"]
+    assert f"keeps {flown['value']:.2f} cal." in envelope["message"]
+    assert "weaker wind near the pad" in envelope["message"]
+    uniform = tmp_path / "uniform.toml"
+    uniform.write_text((EXAMPLES / "alpha.toml").read_text() + '\n[launch]\nwind_profile = "uniform"\n')
+    assert "weaker wind" not in checks("--wind", "6 m/s", design=uniform)["envelope"]["message"]
+    assert "static estimate" not in checks("--wind", "3 m/s")["envelope"]["message"]
+    assert "static estimate" not in checks()["envelope"]["message"]
+
+
 def test_at_a_measured_cg_the_flight_in_wind_pitches_about_it(run_cli):
     """analyze --cg --wind judged the margin at the measured CG but flew the rocket balanced where its parts put
     it: a CG measured 1 mm behind the CP (unstable) flew nose first, and a mesh balanced at --cg flew its uniform

@@ -141,8 +141,10 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
                             _sentence(f"Recovery not assessed: the staged flight is not flown: {unflown}")))
     if wind_flight is not None and not rocket.incomplete and env is not None:
         checks.append(_wind_flight_check(a, wind_flight, rail))
+        checks = _envelope_beside_flight(checks, env, wind_flight.dynamics.wind)
     elif staged is not None and _in_wind(staged.flight) and not rocket.incomplete and env is not None:
         checks.append(_staged_wind_check(a, staged, rail))
+        checks = _envelope_beside_flight(checks, env, staged.flight.dynamics.wind)
     if staged is not None:
         checks += _spent_stages(staged)
     # What the model cannot assess: parts it lacks, or a margin in flight (max Mach) outside its methods.
@@ -449,6 +451,21 @@ def _envelope_check(env, rail) -> Check:
     text = "any crosswind" if not math.isfinite(w) else f"crosswinds up to {w:.1f} m/s"
     return Check("envelope", "pass", "any" if not math.isfinite(w) else f"{w:.1f} m/s", limit, w, wind, "m/s",
                  f"The margin stays ≥ {env.required:g} cal in {text} at rail exit (α up to {angle}).")
+
+
+def _envelope_beside_flight(checks: list[Check], env, wind: dict) -> list[Check]:
+    """The envelope's "fly only below W" beside a flight in a stronger wind that holds its margin: the two read as a
+    contradiction unless said why. The envelope is a static estimate, the whole wind across the rocket at rail
+    exit at once (α = atan(W/V)); the flight meets the wind as its profile has it near the pad, and turns into it."""
+    flown = next(c for c in checks if c.name == "margin_in_wind")
+    shown = next((c for c in checks if c.name == "envelope"), None)
+    if shown is None or shown.status not in ("warn", "fail") or flown.status != "pass" or \
+            not wind["speed"] > env.max_crosswind:
+        return checks
+    near_pad = "" if wind["profile"] == "uniform" else "meets a weaker wind near the pad, "
+    why = (f" That is a static estimate, the whole wind across the rocket at rail exit; the flight in "
+           f"{wind['speed']:.3g} m/s {near_pad}turns into it and keeps {flown.value}.")
+    return [replace(c, message=c.message + why) if c is shown else c for c in checks]
 
 
 NOT_CHECKED = "the rail exit, thrust-to-weight and recovery cannot be checked"   # what no flight leaves
