@@ -175,6 +175,9 @@ def test_every_3mf_unit_is_read(run_cli, tmp_path, unit, name):
     path.write_bytes(cadformats.threemf(triangles(mesh), unit))
     got = analysed(run_cli, path, mesh)
     assert got["mesh"]["units_declared"] == name
+    said = [w for w in got["warnings"] if "as the file declares" in w]   # the file's own word, not the mm read
+    assert said == [f"units: {unit if unit == 'micron' else name}, as the file declares"
+                    + (" (read in mm, ÷ 1000)" if unit == "micron" else "")], got["warnings"]
     agree(compared(got), compared(analysed(run_cli, REAL / mesh, mesh)), rel=1e-6)
 
 

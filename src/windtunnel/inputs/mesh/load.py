@@ -171,7 +171,6 @@ def _read(path: Path, unit_option: str | None, warnings: list[str]) -> _Read:
     warnings += read_notes
     if declared == "um":      # 3MF's micron: read in mm, the smallest unit shown
         tris32, declared = tris32 * np.float32(1e-3), "mm"
-        warnings.append("the file's unit is micron: read in mm (÷ 1000)")
     n = len(tris32)
     if n == 0:
         raise InputError(file, "", "the mesh holds no triangles")
@@ -305,7 +304,7 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
                            solid.size if solid is not None else None)
     if o.units is None and read.declared is None and (wrong := mesh_scale.mass_misfit(size)):
         raise InputError(file, "--mass", wrong)
-    unit, guessed, fitting = mesh_scale.choose_unit(size, o.units, read.declared, warnings)
+    unit, guessed, fitting = mesh_scale.choose_unit(size, o.units, read.declared, warnings, read.file_unit)
     units_notes = warnings[units_from:]
     centred = frame
 

@@ -130,17 +130,19 @@ def mass_misfit(size: Size) -> str | None:
             f"foam airframe drawn solid to steel){hint}")
 
 
-def choose_unit(size: Size, given: str | None, declared: str | None,
-                warnings: list[str]) -> tuple[str, tuple[str, ...], tuple[str, ...]]:
+def choose_unit(size: Size, given: str | None, declared: str | None, warnings: list[str],
+                file_unit: str | None = None) -> tuple[str, tuple[str, ...], tuple[str, ...]]:
     """(the unit, the reason the mass and flight are not assessed or (), the readings that fit: more than one
     when the sizes leave it open, for ``on_sold_tube``) for a mesh of ``size`` (file units),
-    ``given`` by --units or ``declared`` by the file; what was decided is said in ``warnings``."""
+    ``given`` by --units or ``declared`` by the file (its numbers already converted from ``file_unit``, 3MF's
+    micron "um", to mm); what was decided is said in ``warnings``."""
     if given is not None:
         if note := given_note(size, given):
             warnings.append(note)
         return given, (), ()
     if declared is not None:
-        warnings.append(f"units: {declared}, as the file declares")
+        warnings.append("units: micron, as the file declares (read in mm, ÷ 1000)" if file_unit == "um" else
+                        f"units: {declared}, as the file declares")
         return declared, (), ()
     unit, fitting, how = infer_units(size)
     why = {"fits": "",
