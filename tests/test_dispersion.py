@@ -422,3 +422,17 @@ def test_what_each_probability_counts_is_said(run_cli, tmp_path):
     assert f"{100 * len(go) / len(rows):.1f} % of the flights are below 1 cal yet go" in text, text
     code, text, err = run_cli("dispersion", freeform, "-n", "12", "--wind", "6 m/s±2", "--workers", "1", "--json")
     assert json.loads(text)["summary"]["p_below_required_margin_go"] == pytest.approx(len(go) / len(rows))
+
+
+@pytest.mark.parametrize("typed, hint", [("±3 in", '; did you mean "±3 mm"?'), ("±3 cm", '; did you mean "±3 mm"?'),
+                                         ("-170 mm±1 mm", "")])
+def test_a_cg_spread_that_reaches_outside_the_rocket_is_refused(run_cli, typed, hint):
+    """`--cg "±3 in"` (meant as mm) on the 270 mm Alpha: 31 of 200 draws put the CG ahead of the nose tip or behind
+    the tail, and one 44 mm ahead of the tip was flown and rated go. A shift and spread whose 3σ leave the rocket
+    (analyze's --cg range: a tenth of its length to its tail) are refused in one line; a real tolerance passes."""
+    code, out, err = run_cli("dispersion", ALPHA, "-n", "3", "--cg", typed, "--workers", "1")
+    assert code == 2 and len(err.strip().splitlines()) == 1, err
+    assert "--cg" in err and "outside this 270.0 mm rocket (27.0–270.0 mm)" in err and err.strip().endswith(
+        hint or "such draws are no build of it"), err
+    code, out, err = run_cli("dispersion", ALPHA, "-n", "3", "--cg", "±20 mm", "--workers", "1")
+    assert code == 0, err

@@ -78,6 +78,8 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
     launch = launch_from(path, {"rail_length": rail, "turbulence": _turbulence(turbulence_text)})
     u = _uncertainties(launch, rocket.length_unit, wind_text, wind_from_text, mass_text, cg_text, cd_text, angle_text,
                        impulse_text)
+    if cg_text:
+        _cg_inside(u.cg, rocket, cg_text)
     from ..studies.uncertain import bare_fraction, bare_fraction_warning
     bare = {key: spread for key, text in (("mass", mass_text), ("cd", cd_text), ("impulse", impulse_text))
             if text and (spread := bare_fraction(text))}
@@ -126,6 +128,29 @@ def _stack(design):
     if why:
         raise InputError(design, "flight", why)
     return pieces
+
+
+def _cg_inside(cg, rocket, text: str) -> None:
+    """The --cg shift and spread refused when their 3σ reach puts the launch CG outside the rocket (ahead of a tenth
+    of its length, as analyze's --cg, or behind its tail): such draws are no build of it ("±3 in" meant as mm put
+    one CG in six outside the Alpha), and each would be flown and judged as if it were."""
+    from .. import units
+    from ..mass import at_time
+    from ..studies.uncertain import spread_text
+    u, length = rocket.length_unit, rocket.length
+    centre = at_time(rocket).cg + cg.nominal
+    lo, hi = centre - 3 * cg.sigma, centre + 3 * cg.sigma
+    if 0.1 * length <= lo and hi <= length:
+        return
+    def shown(x):
+        return f"{units.to(x, u):.1f}" if u == "mm" else f"{units.to(x, u):.4g}"
+    number, unit = units.split(spread_text(text) or "0", u)
+    mm = number * 1e-3   # the spread's number read in mm: a build tolerance's usual unit
+    hint = (f'; did you mean "±{number:g} mm"?' if unit != "mm" and
+            0.1 * length <= centre - 3 * mm and centre + 3 * mm <= length else "")
+    raise InputError("", "--cg", f"{text!r}: the launch CG, {shown(centre)} {u}, ± 3σ reaches from {shown(lo)} to "
+                                 f"{shown(hi)} {u}, outside this {shown(length)} {u} rocket ({shown(0.1 * length)}–"
+                                 f"{shown(length)} {u}): such draws are no build of it{hint}")
 
 
 def _uncertainties(launch, length_unit, wind_text, wind_from_text, mass_text, cg_text, cd_text, angle_text,

@@ -65,6 +65,12 @@ def quantity(text: str, option: str, kind: str | None, default_unit: str, nomina
     return Normal(nominal, limits.check(sigma_range, sigma, "", f"{option} (its ±)"))
 
 
+def spread_text(text: str) -> str | None:
+    """The spread of ``text`` as typed ("3 in" of "±3 in"), None without one."""
+    parts = _PM.split(text.strip())
+    return parts[1] if len(parts) == 2 else None
+
+
 def bare_fraction(text: str) -> str | None:
     """The spread of ``text`` when it is a bare number below 1 that ``fraction`` reads as a fraction ("0.1" of
     "±0.1": 10 %), else None: meant as 0.1 %, it would be 100× too wide, so the reading is said."""
