@@ -172,6 +172,23 @@ def test_descent_rate_names_the_parachute_for_4_5_m_s(run_cli, write_design):
     assert named == pytest.approx(d * 1000, rel=0.01)
 
 
+def test_a_parachute_cd_above_any_canopys_on_its_nominal_diameter_warns(run_cli, write_design):
+    """supersonic.toml had cd = 1.3 (the memo's, on the inflated plan area) on a nominal 900 mm canopy: 5.1 m/s,
+    a pass that at OpenRocket's 0.8 is 6.5 m/s. A cd above any canopy's on its nominal area warns, with the rate at
+    0.8 (v ∝ 1/√cd); 0.95 (an annular canopy's) does not."""
+    _, plain = run(run_cli, write_design, BASE)
+    _, high = run(run_cli, write_design, variant("diameter = 300", "diameter = 300\ncd = 1.3"))
+    c = high["descent_rate"]
+    assert plain["descent_rate"]["status"] == "pass" and c["status"] == "warn", c
+    assert c["value"] < plain["descent_rate"]["value"]
+    said = float(c["message"].split("lands at about ")[1].split(" m/s")[0])
+    assert said == pytest.approx(c["value"] * math.sqrt(1.3 / 0.8), abs=0.06)
+    assert said == pytest.approx(plain["descent_rate"]["value"], rel=0.03)   # the design at 0.8, flown
+    assert "cd of 1.3 on its nominal diameter" in c["message"]
+    _, annular = run(run_cli, write_design, variant("diameter = 300", "diameter = 300\ncd = 0.95"))
+    assert annular["descent_rate"]["status"] == "pass"
+
+
 def test_no_recovery_device_fails(run_cli, write_design):
     text = BASE.split("[recovery]")[0]
     data, checks = run(run_cli, write_design, text)

@@ -39,6 +39,7 @@ from .flight.rail import RAIL_SPEED_GUIDELINE, air_of, launch_in, rail_exit_into
 from .flight.results import DEPLOYMENT_SPEED_WARNING
 from .flight.vehicle import rail_short
 from .limits import SAFETY_CODE_WIND
+from .model import PARACHUTE_CD
 from .plausibility import review
 from .safety_code import classify
 from .sentences import capitalised
@@ -611,6 +612,8 @@ def _recovery(a, flight) -> list[Check]:
         slip = _size_slip(rocket, rate) if rate > DESCENT_WARN else None
         if slip is not None:   # a size written in another unit than the file's: an everyday slip, no-go
             out.append(_descent("fail", rate, slip))
+        elif (high_cd := _nominal_cd_above_any_canopy(rocket.recovery, rate)) is not None:
+            out.append(_descent("warn", rate, high_cd))
         elif rate > DESCENT_WARN:
             out.append(_descent("warn", rate, f"It lands at {rate:.1f} m/s: {_goal_parachute(a, rate)} gives "
                                               f"{DESCENT_GOAL:g} m/s."))
@@ -676,6 +679,21 @@ def _descent_without_main(rocket, rate: float) -> Check:
                                       "never opens.")
     return _descent("warn" if rate > DESCENT_WARN else "pass", rate,
                     f"It lands at {rate:.1f} m/s under the drogue alone, as its main never opens.")
+
+
+NOMINAL_CD_MAX = 1.0   # no canopy exceeds it on its nominal area: 0.56–0.95 (Knacke 1992, table 5-1)
+
+
+def _nominal_cd_above_any_canopy(recovery, rate: float) -> str | None:
+    """The descent's sentence when it rests on a parachute cd above any canopy's on the nominal diameter it is
+    referenced to (the memo's 1.3 is on the inflated canopy's smaller plan area, model.Recovery): with OpenRocket's
+    0.8 it falls faster, v ∝ 1/√cd at the same weight and area (memo eq. 25)."""
+    if recovery.kind != "parachute" or recovery.cd <= NOMINAL_CD_MAX:
+        return None
+    at_default = rate * math.sqrt(recovery.cd / PARACHUTE_CD)
+    return (f"It lands at {rate:.1f} m/s on a parachute cd of {recovery.cd:g} on its nominal diameter, above any "
+            f"canopy's there (0.56–0.95, Knacke 1992; the memo's 1.3 is on the inflated canopy's plan area): at "
+            f"{PARACHUTE_CD:g} it lands at about {at_default:.1f} m/s (give the maker's cd for this diameter).")
 
 
 def _descent(status: str, rate: float, message: str) -> Check:
@@ -782,7 +800,6 @@ def _goal_parachute(a, rate: float) -> str:
     if rec.kind == "parachute" and rec.diameter > 0:
         d = rec.diameter * rate / DESCENT_GOAL
     else:   # a streamer: the parachute (nominal diameter, model.PARACHUTE_CD) of that weight at the goal rate
-        from .model import PARACHUTE_CD
         rho = air_of(a.extras.get("site")).state(0.0).density   # at the ground of the site the flights flew at
         d = math.sqrt(8 * a.burnout.mass * G0 / (math.pi * rho * PARACHUTE_CD * DESCENT_GOAL**2))
     return f"a {to(d, u):.4g} {u} parachute"
