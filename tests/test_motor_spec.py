@@ -176,3 +176,17 @@ def test_a_stacks_booster_is_no_booster_failure(design):
     assert rocket.upper_motors == 1 and rocket.motor.delay == 0
     assert not [c for c in assess(rocket).checks if "booster" in c.message]
     assert load(design, stage=1).upper_motors == 0
+
+
+def test_a_delay_that_picks_another_makers_motor_is_said(run_cli):
+    """"C6-4" flew Apogee's 13 mm C6 saying nothing but its maker on the motor line: the Estes C6 that "C6" names
+    has no 4 s delay. Every check list (analyze, report, a sweep's row) and fly now say which motor flies, why,
+    and the Estes delays; a maker named ("Apogee C6-4") or a delay the Estes C6 offers says nothing."""
+    said = ("C6-4 flies the Apogee C6 (13 mm, 9.98 N·s, delays 4, 7, 10 s): the Estes C6 (18 mm), which C6 alone "
+            "names, offers no 4 s delay (delays 0, 3, 5, 7 s or P)")
+    ready, checks = _checks(run_cli, "--motor", "C6-4")
+    assert ready == "go" and said in checks["motor_curve"]["message"]
+    code, out, err = run_cli("fly", ALPHA, "--motor", "C6-4")
+    assert code == 0 and f"warning: {said}" in out, err
+    for quiet in ("Apogee C6-4", "C6-3", "C6"):
+        assert "motor_curve" not in _checks(run_cli, "--motor", quiet)[1]

@@ -268,6 +268,9 @@ class Motor:
     mass_curve: tuple[float, ...] | None = None   # kg at each ``time`` point (None: proportional to impulse)
     cg_curve: tuple[float, ...] | None = None     # m from the fore end at each ``time`` (None: mid-length)
     notes: tuple[str, ...] = ()   # what reading the file changed in its curve (points put in time order)
+    # why the library flew this motor for a name whose first motor is another (motors.find: "C6-4" is Apogee's
+    # C6, the Estes C6 that "C6" names having no 4 s delay); "" for a motor as its name alone names it
+    chosen: str = ""
     # who measured the curve, as thrustcurve.org's 00INDEX.txt states it for a bundled file of these points:
     # "cert" (a NAR, TRA or CAR certification test), "mfr" (the maker), "user" (a user digitised it); "": not
     # stated (a user's own file, one the index leaves out)

@@ -324,6 +324,8 @@ def motor_curve(rocket: Rocket) -> list[Finding]:
     motor = rocket.motor.motor
     # What reading its file changed (times put in order): the curve flown is not the file's as written.
     out = [Finding("motor_curve", "warn", "reordered", "times in order", note) for note in motor.notes]
+    if motor.chosen:   # the delay asked for picked another maker's motor than the name alone flies (motors.find)
+        out.append(Finding("motor_curve", "warn", motor.manufacturer, "the motor its name alone names", motor.chosen))
     if motor.propellant_mass <= 0 and motor.total_impulse > 0 and not motor.mass_curve:
         out.append(Finding("motor_curve", "warn", "no propellant", "propellant mass > 0",
                            f"the {motor.designation}'s file gives no propellant mass ({motor.source or 'its file'}): "

@@ -16,7 +16,7 @@ from .. import limits, units
 from ..errors import InputError
 from ..model import Motor
 from .curve import in_time_order, later_of_repeated_times
-from .delays import PLUGGED, normalise_delays, read_delays
+from .delays import PLUGGED, delays_text, normalise_delays, read_delays
 from .files import is_number
 
 G0 = 9.80665    # m/s²: the standard gravity that turns N·s per kg into seconds of specific impulse
@@ -326,14 +326,31 @@ def _find_reading(text: str, manufacturer: str | None) -> tuple[Motor, float | N
         plugged = [m for m in candidates if PLUGGED in m.delays or m.designation.upper() == text.upper()]
         if not plugged:
             raise KeyError(f"{text}: no bundled {maker}{base} is sold plugged (delays: {_offered(candidates)})")
-        return replace(plugged[0], delays=(PLUGGED,)), None
+        return _chosen(replace(plugged[0], delays=(PLUGGED,)), candidates[0], text, "is not sold plugged",
+                       manufacturer), None
     if delay is not None:
         with_delay = [m for m in candidates if _offers_delay(m, delay)]
         if not with_delay:
             raise KeyError(f"{text}: no bundled {maker}{base} offers a {delay:g} s delay (delays: "
                            f"{_offered(candidates)})")
-        candidates = with_delay
+        return _chosen(with_delay[0], candidates[0], text, f"offers no {delay:g} s delay", manufacturer), delay
     return candidates[0], delay
+
+
+def _chosen(motor: Motor, first: Motor, text: str, why: str, manufacturer: str | None) -> Motor:
+    """``motor`` with the sentence saying it is not ``first``, the motor its name alone flies ("C6": the Estes
+    C6), when the delay asked for ("C6-4", which the Estes C6 lacks) picked another maker's or another size's:
+    a flyer who typed C6-4 for an Estes C6 would otherwise fly Apogee's 13 mm C6 unawares. A name with its
+    maker ("Apogee C6-4") says which it is."""
+    if manufacturer or (motor.manufacturer, motor.diameter, motor.length) == \
+            (first.manufacturer, first.diameter, first.length):
+        return motor
+    base = split_designation(first.designation)[0]
+    return replace(motor, chosen=f"{text} flies the {motor.manufacturer} {motor.designation} "
+                   f"({motor.diameter * 1000:g} mm, {motor.total_impulse:.3g} N·s, delays {delays_text(motor.delays)}):"
+                   f" the {first.manufacturer} {first.designation} ({first.diameter * 1000:g} mm), which {base} "
+                   f"alone names, {why} (delays {delays_text(first.delays)}); give the maker "
+                   f"(\"{motor.manufacturer} {text}\") to fly it without this warning")
 
 
 def _with_product_delays(candidates: list[Motor]) -> list[Motor]:
