@@ -407,3 +407,29 @@ def test_an_auto_calc_rse_s_columns_are_not_read_at_all():
     from windtunnel.inputs import rse
     (m,) = rse.parse_rse(_rse('auto-calc-mass="1" auto-calc-cg="1"').replace('cg="35"', 'cg="n/a"'), "x.rse")
     assert m.cg_curve is None
+
+
+def test_a_bad_entry_of_a_file_of_several_motors_is_skipped_unless_asked_for(tmp_path, run_cli):
+    """thrustcurve.org's database gives its K975WW's mass in grams, and `windtunnel motors` of the file refused
+    all 884 motors for it, as --motor did: no motor of such a file could be listed or flown. The bad entry is
+    now said in one line and skipped, and FILE:DESIGNATION flies one motor of the file; the bad one asked for,
+    or the file as one motor, is refused as before."""
+    from conftest import EXAMPLES
+    folder = motors.bundled_file("Estes_C6.eng").parent
+    bad = "K975WW 54 728 P 1.316 2598.0 AT\n0.1 1000.0\n1.0 1000.0\n1.5 0.0\n"   # its total mass in grams
+    three = tmp_path / "three.eng"
+    three.write_text((folder / "Estes_C6.eng").read_text() + bad + (folder / "Estes_B4.eng").read_text())
+    said = f"warning: {three}: motor K975WW (line "
+    code, out, err = run_cli("motors", three)
+    assert code == 0 and said in err and "; left out" in err and "2 motors in" in out, err
+    code, out, err = run_cli("analyze", EXAMPLES / "alpha.toml", "--motor", f"{three}:C6-5")
+    assert code == 0 and said in err and "motor Estes C6 (C, 8.82 N·s, burn 1.86 s, delay 5 s)" in out, err
+    code, out, err = run_cli("analyze", EXAMPLES / "alpha.toml", "--motor", f"{three}:K975WW")
+    assert code == 2 and err.count("\n") == 1 and f"error: {said[9:]}" in err and "total mass: 2.598e+06 g" in err
+    code, out, err = run_cli("analyze", EXAMPLES / "alpha.toml", "--motor", three)
+    assert code == 2 and "holds 3 different motors (C6, B4, K975WW): give the one to fly as FILE:DESIGNATION" in err
+    code, out, err = run_cli("analyze", EXAMPLES / "alpha.toml", "--motor", f"{three}:C6-4")
+    assert code == 2 and "C6-4: the file's C6 offers no 4 s delay (delays: 0, 3, 5, 7 s)" in err
+    one = tmp_path / "one.eng"
+    one.write_text(bad)
+    assert "K975WW (line 1) total mass" in run_cli("motors", one)[2]

@@ -58,8 +58,9 @@ def add_flight_margins(result, rail: float, cg, design, atmosphere):
               'margin when the design names a motor [default: 1 m], e.g. "36 in" (a bare number is in the '
               "design's length unit).")
 @click.option("--motor", "motor_specs", multiple=True, metavar="[STAGE=]MOTOR",
-              help='Use this motor instead: "C6-5" or a .eng/.rse file; a staged design (.ork or [[stage]]) takes '
-                   'one per stage, numbered from the top: --motor 1=C6-7 --motor 2=C6-0.')
+              help='Use this motor instead: "C6-5", a .eng/.rse file, or FILE:DESIGNATION (one of its motors); a '
+                   'staged design (.ork or [[stage]]) takes one per stage, numbered from the top: --motor 1=C6-7 '
+                   '--motor 2=C6-0.')
 @site_options
 @click.option("--all-configs", is_flag=True, help="OpenRocket: tabulate every motor configuration of the file.")
 def command(design, mach, cg_text, alpha, min_margin, max_margin, wind_text, flight_wind_text, check_only, as_json,

@@ -288,12 +288,24 @@ def stage_drag_coefficients(specs) -> dict[int, float]:
 def motor_from_spec(spec: str):
     """(Motor, delay) for a bundled designation ("D12-5", "Estes C6-P") or a RASP .eng / RockSim .rse file."""
     from ..inputs import motor_file, motors
+    chosen = motor_file.file_and_designation(spec)
+    if chosen:     # one motor of a file of several ("database.eng:C6-5"), its bad other entries said and skipped
+        left_out: list = []
+        motor, delay = motor_file.choose(*chosen, left_out=left_out)
+        say_left_out(left_out)
+        return motor, delay
     if motor_file.looks_like_a_file(spec):
         return motor_file.load(spec), None
     try:
         return motors.find(spec)
     except KeyError as exc:
         raise InputError("", "--motor", motors.not_found(exc, spec)) from None
+
+
+def say_left_out(refusals) -> None:
+    """One line each for the entries of a motor file the reader refused and a command skipped."""
+    for exc in refusals:
+        click.echo(f"windtunnel: warning: {exc.line()}; left out", err=True)
 
 
 def mach_option(default: float, help: str):

@@ -110,8 +110,8 @@ def _with_motor(rocket, spec: str, delay: float | None):
 @click.command("fly")
 @click.argument("design", required=False, type=click.Path(dir_okay=False))
 @click.option("--motor", "motor_spec", multiple=True, metavar="[STAGE=]MOTOR",
-              help='Fly this motor instead: "C6-5" or a .eng/.rse file; a staged design takes one per stage, '
-                   'numbered from the top: --motor 1=C6-7 --motor 2=C6-0.')
+              help='Fly this motor instead: "C6-5", a .eng/.rse file, or FILE:DESIGNATION; a staged design takes one '
+                   'per stage, numbered from the top: --motor 1=C6-7 --motor 2=C6-0.')
 @click.option("--delay", type=Finite(*limits.RANGES["delay"].bounds), metavar="S",
               help="Ejection delay after burnout, s (default: the design's, else the motor's best).")
 @click.option("--eject", type=click.Choice(["delay", "apogee", "none"]),

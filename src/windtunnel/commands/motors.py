@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import click
 
-from .common import to_json
+from .common import say_left_out, to_json
 
 
 def motor_row(m) -> dict:
@@ -36,7 +36,10 @@ def command(words, diameter_text, as_json):
         raise InputError("", "--diameter", f"must be > 0 (got {diameter_text!r})")
     from_file = bool(query) and motor_file.looks_like_a_file(query)
     if from_file:
-        found = [m for m in motor_file.load_all(query) if diameter is None or abs(m.diameter - diameter) <= 0.0005]
+        left_out: list = []
+        found = [m for m in motor_file.load_all(query, left_out)
+                 if diameter is None or abs(m.diameter - diameter) <= 0.0005]
+        say_left_out(left_out)
         if not found:
             raise InputError(query, "--diameter", f"no motor in the file is {diameter * 1000:g} mm across")
     else:

@@ -2,12 +2,14 @@
 through ``files.py`` (a folder, a FIFO or a huge file is one clear error), or a bundled file by its name."""
 from __future__ import annotations
 
+import re
 from functools import lru_cache
 from pathlib import Path
 
 from ..errors import InputError
 from ..model import Motor
 from . import files
+from .delays import PLUGGED, delays_text
 from .motors import bundled_file, only_motor, parse_eng
 
 SUFFIXES = (".eng", ".rse")
@@ -15,12 +17,32 @@ SUFFIXES = (".eng", ".rse")
 
 def load(path: str | Path) -> Motor:
     """The one motor of the file at ``path``; a bare file name not found there is the bundled file of that
-    name ("AeroTech_G80.eng", as a design file's ``[motor] file`` has always found it)."""
-    return only_motor(load_all(path), str(path))
+    name ("AeroTech_G80.eng", as a design file's ``[motor] file`` has always found it). An entry the reader
+    refuses refuses the file, or, beside other motors, is named among them (choose one with ``choose``)."""
+    found, refused = _read(path)
+    if refused and len({n.upper() for n in [*(m.designation for m in found), *(n for n, _ in refused)]}) <= 1:
+        raise refused[0][1]      # the file's one motor, as the reader refuses it
+    return only_motor(found, str(path), [n for n, _ in refused])
 
 
-def load_all(path: str | Path) -> list[Motor]:
-    """Every motor of the file at ``path`` (a RASP file may hold several), found as ``load`` finds it."""
+def choose(path: str | Path, designation: str, left_out: list | None = None) -> tuple[Motor, float | None]:
+    """(the entries of ``designation`` ("C6" or "C6-5") in the file at ``path`` as one motor, the delay asked
+    for): one motor of several (a concatenated database). Another entry the reader refuses (thrustcurve.org's
+    database gives its K975WW's mass in grams) is skipped, its InputError added to ``left_out``; the one asked
+    for is refused as the reader refuses it."""
+    found, refused = _read(path, left_out)
+    return _named(found, refused, designation, str(path))
+
+
+def load_all(path: str | Path, left_out: list | None = None) -> list[Motor]:
+    """Every motor of the file at ``path`` (a RASP file may hold several), found as ``load`` finds it; an entry
+    the reader refuses is skipped, its InputError added to ``left_out`` (a file of none is refused)."""
+    return _read(path, left_out)[0]
+
+
+def _read(path: str | Path, left_out: list | None = None) -> tuple[list[Motor], tuple]:
+    """(the motors of the file at ``path``, (designation, InputError) of each entry refused, whose InputErrors
+    are added to ``left_out`` when given)."""
     path = Path(path)
     if not path.exists() and path.name == str(path) and path.suffix.lower() in SUFFIXES:
         path = bundled_file(path.name) or path
@@ -29,25 +51,80 @@ def load_all(path: str | Path) -> list[Motor]:
     if path.suffix.lower() not in SUFFIXES:
         raise InputError(str(path), "", "not a motor file: give a RASP .eng or a RockSim .rse file (thrustcurve.org "
                                         "publishes both)" + files.added_txt(path, SUFFIXES))
-    return list(_parsed(files.read_bytes(path, "motor file"), str(path), path.suffix.lower() == ".rse"))
+    found, refused = _parsed(files.read_bytes(path, "motor file"), str(path), path.suffix.lower() == ".rse")
+    if left_out is not None:
+        left_out.extend(exc for _, exc in refused)
+    return list(found), refused
+
+
+def _named(found: list[Motor], refused, designation: str, source: str) -> tuple[Motor, float | None]:
+    """The entries of ``designation`` in a file's motors (any case; "C6-5": the C6 offering 5 s), as one motor,
+    and the delay asked for; an entry of that name the reader refused is refused as it is."""
+    from .motors import split_designation
+
+    def key(name: str) -> str:
+        return name.upper().replace(" ", "")
+    maker = next((m.manufacturer for m in found if designation.lower().startswith(m.manufacturer.lower() + " ")),
+                 None)      # "Apogee C6": the file's C6 of that maker
+    if maker:
+        found = [m for m in found if m.manufacturer == maker]
+        designation = designation[len(maker):].strip()
+    base, delay = split_designation(designation)
+    for name, d in ((designation, None), (base, delay)):
+        bad = [exc for n, exc in refused if key(n) == key(name)]
+        if bad:
+            raise bad[0]
+        named = [m for m in found if key(m.designation) == key(name)]
+        makers = list(dict.fromkeys(m.manufacturer for m in named))
+        if len(makers) > 1:
+            raise InputError(source, designation, f"the file holds the {name} of {', '.join(makers)}: give the "
+                                                  f"maker too ({Path(source).name}:{makers[0]} {designation})")
+        if named:
+            motor = only_motor(named, source)
+            if d is not None and not any(x != PLUGGED and float(x) == d for x in motor.delays):
+                raise InputError(source, designation, f"the file's {motor.designation} offers no {d:g} s delay "
+                                                      f"(delays: {delays_text(motor.delays)})")
+            return motor, d
+    names = list(dict.fromkeys(m.designation for m in found))
+    shown = ", ".join(names[:8]) + (f", … ({len(names)} in all)" if len(names) > 8 else "")
+    raise InputError(source, designation, f"no motor of that designation in the file (it holds {shown})")
 
 
 @lru_cache(maxsize=8)
-def _parsed(data: bytes, source: str, rse: bool) -> tuple[Motor, ...]:
-    """The motors of a file's bytes. A sweep reads its design's motor file in every variant: the file is read
+def _parsed(data: bytes, source: str, rse: bool) -> tuple[tuple[Motor, ...], tuple]:
+    """(the motors of a file's bytes, (designation, InputError) of each entry refused; a file whose every entry
+    is refused is its first refusal). A sweep reads its design's motor file in every variant: the file is read
     each time (a changed file is seen), and bytes already parsed are not parsed again (Motors are frozen)."""
-    if rse:
-        from .rse import parse_rse
-        files.refuse_disguised(data, source, "motor file")   # XML read as bytes (a .eng's decode checks it)
-        return tuple(parse_rse(data, source))
-    return tuple(parse_eng(files.decode(data, source, "motor file", lenient=True), source))
+    refused: list = []
+    try:
+        if rse:
+            from .rse import parse_rse
+            files.refuse_disguised(data, source, "motor file")   # XML read as bytes (a .eng's decode checks it)
+            found = parse_rse(data, source, strict=False, refused=refused)
+        else:
+            found = parse_eng(files.decode(data, source, "motor file", lenient=True), source, strict=False,
+                              refused=refused)
+    except InputError:
+        if refused:
+            raise refused[0][1] from None
+        raise
+    return tuple(found), tuple(refused)
+
+
+_CHOSEN = re.compile(r"^(?P<file>.+\.(?:eng|rse)):(?P<designation>[^:/\\]+)$", re.IGNORECASE)
+
+
+def file_and_designation(spec: str) -> tuple[str, str] | None:
+    """(the file, the designation) of a ``--motor`` value choosing one motor of a file ("database.eng:C6-5"),
+    else None (a file of that very name is the file)."""
+    m = _CHOSEN.match(spec.strip())
+    return (m["file"], m["designation"].strip()) if m and not Path(spec.strip()).exists() else None
 
 
 def looks_like_a_file(spec: str) -> bool:
     """Whether a ``--motor`` value names a file rather than a designation: it exists, ends in a file suffix
     (".eng", ".txt"; a designation never does) or holds a path separator other than a fractional class's
     ("1/2A6-2" and "Estes 1/4A3-3T" are designations)."""
-    import re
     text = spec.strip()
     if Path(text).exists() or re.search(r"\.[A-Za-z][A-Za-z0-9]*$", text):
         return True

@@ -199,15 +199,16 @@ def maker_name(code: str) -> str:
     return MAKERS.get(code.upper()) or MAKERS.get(spaced.upper()) or MAKER_SPELLINGS.get(spaced.lower(), spaced)
 
 
-def only_motor(found: list[Motor], source: str) -> Motor:
+def only_motor(found: list[Motor], source: str, refused_names=()) -> Motor:
     """The one motor a file given as a rocket's motor holds; a file of several different motors (a
-    concatenated database), or of two different curves under one designation, is refused, naming them, rather
-    than flying whichever comes first."""
-    names = list(dict.fromkeys(m.designation for m in found))
+    concatenated database; ``refused_names``: its entries the reader refused), or of two different curves under
+    one designation, is refused, naming them, rather than flying whichever comes first."""
+    names = list(dict.fromkeys([*(m.designation for m in found), *refused_names]))
     if len(names) > 1:
         shown = ", ".join(names[:5]) + (f", … ({len(names)} in all)" if len(names) > 5 else "")
-        raise InputError(source, "", f"holds {len(names)} different motors ({shown}): keep the one to fly in a "
-                                     "file of its own, or give its designation (windtunnel motors lists them)")
+        raise InputError(source, "", f"holds {len(names)} different motors ({shown}): give the one to fly as "
+                                     "FILE:DESIGNATION (windtunnel motors FILE lists them), or keep it in a file "
+                                     "of its own")
     first = found[0]
     for number, other in enumerate(found[1:], start=2):
         differ = [what for what, key in _ENTRY_KEYS.items() if key(other) != key(first)]
@@ -346,9 +347,8 @@ def _chosen(motor: Motor, first: Motor, text: str, why: str, manufacturer: str |
             (first.manufacturer, first.diameter, first.length):
         return motor
     base = split_designation(first.designation)[0]
-    return replace(motor, chosen=f"{text} flies the {motor.manufacturer} {motor.designation} "
-                   f"({motor.diameter * 1000:g} mm, {motor.total_impulse:.3g} N·s, delays {delays_text(motor.delays)}):"
-                   f" the {first.manufacturer} {first.designation} ({first.diameter * 1000:g} mm), which {base} "
+    return replace(motor, chosen=f"{text} flies the {motor.manufacturer} {motor.designation} ({motor.diameter * 1000:g}"
+                   f" mm, {motor.total_impulse:.3g} N·s, delays {delays_text(motor.delays)}): the {first.manufacturer} {first.designation} ({first.diameter * 1000:g} mm), which {base} "
                    f"alone names, {why} (delays {delays_text(first.delays)}); give the maker "
                    f"(\"{motor.manufacturer} {text}\") to fly it without this warning")
 
