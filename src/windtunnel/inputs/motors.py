@@ -347,10 +347,12 @@ def _chosen(motor: Motor, first: Motor, text: str, why: str, manufacturer: str |
             (first.manufacturer, first.diameter, first.length):
         return motor
     base = split_designation(first.designation)[0]
-    return replace(motor, chosen=f"{text} flies the {motor.manufacturer} {motor.designation} ({motor.diameter * 1000:g}"
-                   f" mm, {motor.total_impulse:.3g} N·s, delays {delays_text(motor.delays)}): the {first.manufacturer} {first.designation} ({first.diameter * 1000:g} mm), which {base} "
-                   f"alone names, {why} (delays {delays_text(first.delays)}); give the maker "
-                   f"(\"{motor.manufacturer} {text}\") to fly it without this warning")
+    said = (f"{text} flies the {motor.manufacturer} {motor.designation} ({motor.diameter * 1000:g} mm, "
+            f"{motor.total_impulse:.3g} N·s, delays {delays_text(motor.delays)}): the {first.manufacturer} "
+            f"{first.designation} ({first.diameter * 1000:g} mm), which {base} alone names, {why} (delays "
+            f"{delays_text(first.delays)}); give the maker (\"{motor.manufacturer} {text}\") to fly it without "
+            "this warning")
+    return replace(motor, chosen=said)
 
 
 def _with_product_delays(candidates: list[Motor]) -> list[Motor]:
