@@ -190,3 +190,25 @@ def test_a_delay_that_picks_another_makers_motor_is_said(run_cli):
     assert code == 0 and f"warning: {said}" in out, err
     for quiet in ("Apogee C6-4", "C6-3", "C6"):
         assert "motor_curve" not in _checks(run_cli, "--motor", quiet)[1]
+
+
+def test_aerotech_s_m_l_delays_are_an_untimed_charge_not_a_refusal(run_cli, tmp_path):
+    """A file whose delays are AeroTech's "S-M-L" (short, medium, long; the seconds differ by motor) was refused
+    ("is not a list of delays"). It is read as an adjustable charge of unknown seconds: not plugged (nothing
+    deploys, a no-go), nor a guessed delay; the deployment it times is not assessed, go / no-go incomplete, and a
+    delay given times it."""
+    c6 = motors.bundled_file("Estes_C6.eng").read_text()
+    sml = tmp_path / "sml.eng"
+    sml.write_text(c6.replace("C6 18 70 0-3-5-7 0.0108 0.0231 ES", "C6 18 70 S-M-L 0.0108 0.0231 AT"))
+    from windtunnel.inputs.motor_file import load
+    assert load(sml).delays == ("S", "M", "L")
+    ready, checks = _checks(run_cli, "--motor", sml)
+    assert ready == "incomplete" and "deployment" not in checks
+    for name in ("deployment_speed", "ejection_delay"):
+        assert checks[name]["status"] == "warn" and checks[name]["value_text"] == "not assessed"
+        assert "delays are AeroTech's S-M-L (seconds not given): when its charge fires is unknown" in \
+            checks[name]["message"]
+    code, out, err = run_cli("fly", ALPHA, "--motor", sml)
+    assert code == 0 and "warning: the C6's delays are AeroTech's S-M-L" in out and "plugged" not in out, err
+    code, out, err = run_cli("fly", ALPHA, "--motor", sml, "--delay", "5")
+    assert code == 0 and "delay 5 s, 0.53 s before apogee" in out and "charge fires is unknown" not in out

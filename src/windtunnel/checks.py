@@ -34,7 +34,7 @@ from . import kept, stability
 from .analysis import assessed, changed
 from .envelope import WIND_LIMIT, with_rail_exit
 from .flight.atmosphere import G0
-from .flight.ejection import first_delay, main_never_opens, main_set_above
+from .flight.ejection import first_delay, main_never_opens, main_set_above, untimed_charge, untimed_sentence
 from .flight.rail import RAIL_SPEED_GUIDELINE, air_of, launch_in, rail_exit_into
 from .flight.results import DEPLOYMENT_SPEED_WARNING
 from .flight.vehicle import rail_short
@@ -153,7 +153,8 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     failed = [c for c in checks if c.status == "fail" and c.name != "coverage"]
     # No motor, or one not flown (a mass only assumed: a mesh's CG measured, its weight not): what flies cannot be
     # checked, so no go either.
-    not_flown = any(c.name == "motor" and c.value == "not flown" for c in checks)
+    not_flown = any(c.name == "motor" and c.value == "not flown" for c in checks) or \
+        any(c.name == "ejection_delay" and c.value == "not assessed" for c in checks)   # nor its recovery timed
     ready = "no-go" if failed else "incomplete" if unassessed or rocket.motor is None or not_flown else "go"
     if flight is not None:
         a.extras["flight_facts"] = _facts(flight, offset, staged is not None)
@@ -634,6 +635,11 @@ def _recovery(a, flight) -> list[Check]:
     elif never is not None:   # a no-go: it lands under the drogue, or falling free, not under its main
         out.append(Check("main_opening", "fail", "none", "before landing", None, None, "",
                          _sentence(f"{never}, at {flight.descent_rate:.1f} m/s")))
+    if untimed_charge(rocket):   # AeroTech's S-M-L, no seconds given: the deployment it times is not judged
+        said = _sentence(untimed_sentence(rocket.motor.motor))
+        return [c for c in out if c.name != "deployment_speed"] + \
+            [Check(name, "warn", "not assessed", "", None, None, "", said)
+             for name in ("deployment_speed", "ejection_delay")]
     err = flight.ejection_error
     if flight.delay == 0 and not rocket.upper_motors:   # a stack's booster lights the stage above instead
         out.append(_booster(rocket, flight))

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 from .. import kept
+from ..inputs.delays import delays_text, untimed
 from ..model import Rocket
 from .recovery import recovery_cds
 
@@ -20,6 +21,21 @@ def _numeric(delays) -> tuple[float, ...]:
         except ValueError:
             pass
     return tuple(out)
+
+
+def untimed_charge(rocket: Rocket) -> bool:
+    """Whether the recovery waits for a motor charge whose seconds no one gave: AeroTech's S-M-L delays (short,
+    medium, long: they differ from motor to motor) in its file, and no delay given. It is not plugged; when it
+    fires is unknown, so the deployment it times is not judged (never a guessed delay)."""
+    return rocket.motor is not None and rocket.motor.delay is None and first_event(rocket) == "ejection" and \
+        untimed(rocket.motor.motor.delays)
+
+
+def untimed_sentence(motor) -> str:
+    """What ``untimed_charge`` leaves unjudged, and what to give."""
+    return (f"the {motor.designation}'s delays are AeroTech's {delays_text(motor.delays)}: when its charge fires "
+            "is unknown, so the deployment speed and the ejection delay are not judged (flown deploying at apogee);"
+            " give the delay's seconds (fly --delay, the design's [motor] delay, or the motor file's delays)")
 
 
 def first_event(rocket: Rocket) -> str:
@@ -102,6 +118,9 @@ def plan_ejection(rocket: Rocket, eject: str | None, delay: float | None,
     if delay is None and rocket.motor.delay is not None:
         delay = rocket.motor.delay
     offered = numeric_delays(motor)
+    if delay is None and untimed(motor.delays):
+        warnings.append(untimed_sentence(motor))
+        return "apogee", None
     if delay is None:
         if not offered:
             warnings.append(f"{motor.designation} is plugged (no ejection charge): no recovery deployment; "

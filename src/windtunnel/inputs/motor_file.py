@@ -9,7 +9,7 @@ from pathlib import Path
 from ..errors import InputError
 from ..model import Motor
 from . import files
-from .delays import PLUGGED, delays_text
+from .delays import delays_text, seconds
 from .motors import bundled_file, only_motor, parse_eng
 
 SUFFIXES = (".eng", ".rse")
@@ -81,7 +81,7 @@ def _named(found: list[Motor], refused, designation: str, source: str) -> tuple[
                                                   f"maker too ({Path(source).name}:{makers[0]} {designation})")
         if named:
             motor = only_motor(named, source)
-            if d is not None and not any(x != PLUGGED and float(x) == d for x in motor.delays):
+            if d is not None and d not in seconds(motor.delays):
                 raise InputError(source, designation, f"the file's {motor.designation} offers no {d:g} s delay "
                                                       f"(delays: {delays_text(motor.delays)})")
             return motor, d
