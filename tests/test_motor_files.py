@@ -402,6 +402,24 @@ def test_fly_warns_of_the_motor_curve_findings_analyze_gives(tmp_path, run_cli):
     assert f"  warning: {swapped}: the thrust curve's times go back at line 4 (0.4 s after 0.5 s)" in out
 
 
+def test_each_stages_motor_curve_is_checked_naming_the_stage(tmp_path, run_cli):
+    """A staged fly and analyze checked only the burning (bottom) motor's curve: a sustainer's file in kgf flew
+    and passed without a word. Each stage's motor is now checked, the stage named: fly warns, analyze fails it."""
+    from conftest import EXAMPLES
+    kgf = tmp_path / "kgf.eng"
+    kgf.write_text(_scaled(motors.bundled_file("Estes_C6.eng").read_text(), 1 / 9.80665))
+    said = (f"the C6's thrust curve delivers 0.8991 N·s (class 1/2A), 3 classes below the C its designation names: "
+            f"check the curve is in newtons and seconds ({kgf})")
+    code, out, err = run_cli("fly", EXAMPLES / "two_stage.toml", "--motor", f"1={kgf}")
+    assert code == 0 and f"  note: sustainer: {said} (analyze: no-go)" in out, err
+    code, out, err = run_cli("analyze", EXAMPLES / "two_stage.toml", "--motor", f"1={kgf}", "--json")
+    import json
+    result = json.loads(out)
+    check = next(c for c in result["checks"] if c["name"] == "motor_curve")
+    assert result["ready"] == "no-go" and check["status"] == "fail" and check["message"].startswith("Stage 1")
+    assert said in check["message"]
+
+
 def test_an_auto_calc_rse_s_columns_are_not_read_at_all():
     """OpenRocket reads no m or cg of an auto-calc file: a placeholder word there is no refusal."""
     from windtunnel.inputs import rse

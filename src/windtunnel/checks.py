@@ -39,7 +39,7 @@ from .flight.rail import RAIL_SPEED_GUIDELINE, air_of, launch_in, rail_exit_into
 from .flight.results import DEPLOYMENT_SPEED_WARNING
 from .flight.vehicle import rail_short
 from .limits import SAFETY_CODE_WIND
-from .plausibility import review
+from .plausibility import motor_curve, review
 from .safety_code import classify
 from .sentences import capitalised
 
@@ -189,6 +189,10 @@ def with_configurations(analysis, configs):
     t = analysis.thresholds
     added, worst, unassessed = [], None, None
     for name, c in configs[1:]:
+        # its motor's curve, as the stack's own (review): a file in kgf or with times out of order, naming the stage
+        added += [Check(f.name, f.status, f.value, f.limit, f.number, f.bound, f.unit,
+                        _sentence(f"{name[:1].upper()}{name[1:]}: {f.message}"), f.comparison)
+                  for f in motor_curve(c.rocket)]
         check_name = "margin_" + name.replace(" after separation", "").replace("–", "_").replace(" ", "_")
         if c.verdict == "incomplete":   # its mass or a part not known alone: no margin of it is judged
             why = "; ".join(c.rocket.incomplete) or c.reason

@@ -285,14 +285,20 @@ def _launch_notes(path, rail_text, site_text, inputs, launch) -> None:
         click.echo(f"  note: {note}")
 
 
+def motor_curve_said(rocket) -> list[str]:
+    """Analyze's motor_curve findings of the rocket's burning motor, as fly warns of them."""
+    from ..plausibility import motor_curve
+    return [f.message + (" (analyze: no-go)" if f.status == "fail" else "") for f in motor_curve(rocket)]
+
+
 def _with_motor_findings(rocket, flight):
     """The flight, its first warnings a motor that does not fit its bore (as analyze's motor_fit fails it: the
     flight is of a rocket that cannot be built so) and analyze's motor_curve findings (a curve classes off its
     designation, times the file listed out of order, no propellant mass), in analyze's words."""
-    from ..plausibility import motor_curve, motor_fit
+    from ..plausibility import motor_fit
     misfit = [f"{f.message} (analyze: no-go); this is the flight of a rocket that cannot be built so"
               for f in motor_fit(rocket) if f.status == "fail"][:1]
-    curve = [f.message + (" (analyze: no-go)" if f.status == "fail" else "") for f in motor_curve(rocket)]
+    curve = motor_curve_said(rocket)
     if not misfit + curve:
         return flight
     return dataclasses.replace(flight, warnings=tuple(misfit + curve) + tuple(flight.warnings))

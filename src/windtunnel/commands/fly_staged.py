@@ -36,11 +36,27 @@ def fly_staged_design(design, inputs, motor_specs, launch, drag_for, eject, dela
     phases, parts, events = stack(path, inputs.get("config"), motors)
     drag = _per_stage_drag(path, phases, drag_for, cds or {})
     try:
-        return path, phases[0], staging.fly_staged(phases, parts, events, launch, drag, eject, delay)
+        return path, phases[0], _with_motor_findings(phases, staging.fly_staged(phases, parts, events, launch, drag,
+                                                                              eject, delay))
     except staging.NotWhole as exc:
         raise NotWhole(str(path), "flight", str(exc)) from None
     except ValueError as exc:
         raise InputError(str(path), "flight", str(exc)) from None
+
+
+def _with_motor_findings(phases, staged):
+    """The staged flight, its warnings first analyze's motor_curve findings of each stage's motor (a curve in kgf,
+    times out of order, no propellant mass), naming the stage: each phase burns its bottom stage's motor, the
+    last its upper stage's (as single-stage fly says them, commands/fly.py)."""
+    import dataclasses
+
+    from .fly import motor_curve_said
+    names = [p.stage or p.name for p in staged.phases] + [staged.flight_stage or staged.flight_name]
+    said = [f"{name}: {line}" for name, rocket in zip(names, phases) for line in motor_curve_said(rocket)]
+    if not said:
+        return staged
+    return dataclasses.replace(staged, flight=dataclasses.replace(staged.flight, warnings=(*said,
+                                                                                         *staged.flight.warnings)))
 
 
 def _per_stage_drag(path: Path, phases, drag_for, cds: dict):
