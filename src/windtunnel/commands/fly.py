@@ -110,8 +110,8 @@ def _with_motor(rocket, spec: str, delay: float | None):
 @click.command("fly")
 @click.argument("design", required=False, type=click.Path(dir_okay=False))
 @click.option("--motor", "motor_spec", multiple=True, metavar="[STAGE=]MOTOR",
-              help='Fly this motor instead: "C6-5" or a .eng/.rse file; a staged design takes one per stage, '
-                   'numbered from the top: --motor 1=C6-7 --motor 2=C6-0.')
+              help='Fly this motor instead: "C6-5", a .eng/.rse file, or FILE:DESIGNATION; a staged design takes one '
+                   'per stage, numbered from the top: --motor 1=C6-7 --motor 2=C6-0.')
 @click.option("--delay", type=Finite(*limits.RANGES["delay"].bounds), metavar="S",
               help="Ejection delay after burnout, s (default: the design's, else the motor's best).")
 @click.option("--eject", type=click.Choice(["delay", "apogee", "none"]),
@@ -285,14 +285,20 @@ def _launch_notes(path, rail_text, site_text, inputs, launch) -> None:
         click.echo(f"  note: {note}")
 
 
+def motor_curve_said(rocket) -> list[str]:
+    """Analyze's motor_curve findings of the rocket's burning motor, as fly warns of them."""
+    from ..plausibility import motor_curve
+    return [f.message + (" (analyze: no-go)" if f.status == "fail" else "") for f in motor_curve(rocket)]
+
+
 def _with_motor_findings(rocket, flight):
     """The flight, its first warnings a motor that does not fit its bore (as analyze's motor_fit fails it: the
     flight is of a rocket that cannot be built so) and analyze's motor_curve findings (a curve classes off its
     designation, times the file listed out of order, no propellant mass), in analyze's words."""
-    from ..plausibility import motor_curve, motor_fit
+    from ..plausibility import motor_fit
     misfit = [f"{f.message} (analyze: no-go); this is the flight of a rocket that cannot be built so"
               for f in motor_fit(rocket) if f.status == "fail"][:1]
-    curve = [f.message + (" (analyze: no-go)" if f.status == "fail" else "") for f in motor_curve(rocket)]
+    curve = motor_curve_said(rocket)
     if not misfit + curve:
         return flight
     return dataclasses.replace(flight, warnings=tuple(misfit + curve) + tuple(flight.warnings))
