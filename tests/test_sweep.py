@@ -124,9 +124,27 @@ def test_range_values_units_and_whole_numbers():
     assert v.values[:2] == ("1.0 in", "2.0 in")
     v = vary.parse("fins[0].count=3:5:3", data, "x.toml")
     assert v.values == (3, 4, 5) and all(isinstance(x, int) for x in v.values)
-    v = vary.parse("fins[0].span=0.1:0.3:3", data, "x.toml")
-    assert v.values[-1] == 0.3   # the ends exactly as given
+    v = vary.parse("fins[0].span=40.1:40.3:3", data, "x.toml")
+    assert v.values[-1] == 40.3   # the ends exactly as given
     assert vary.grid([v, vary.parse("fins[0].count=3,4", data, "x.toml")])[:3] == [(0, 0), (0, 1), (1, 0)]
+
+
+@pytest.mark.parametrize("spec, said", [
+    ("fins[0].span=20 kg:70 kg:5", "span is a length, and kg is not a unit of one"),
+    ("fins[0].roll=5 mm:10 mm:2", "roll is an angle, and mm is not a unit of one"),
+    ("fins[0].span=0.02:0.07:5", "over 30× from the design's 50 mm; give the unit (in m they are 20–70 mm)"),
+    ("mass[0].mass=0.005,0.02", "over 30× from the design's 8 g; give the unit (in kg they are 5–20 g)")])
+def test_a_unit_of_another_quantity_or_a_bare_slip_is_one_line(run_cli, spec, said):
+    """`span=20 kg:70 kg:5` gave five row errors and exit 0; `span=0.02:0.07:5` in a mm file (meant as metres) gave
+    five 'unstable' rows of 0.02 mm fins. Both are now one line, exit 2, before any variant is run."""
+    code, out, err = run_cli("sweep", ALPHA, "--vary", spec, "--workers", "1")
+    assert code == 2 and said in err and len(err.strip().splitlines()) == 1, err
+
+
+def test_bare_numbers_near_the_designs_value_or_with_no_other_reading_are_taken_as_written():
+    data = {"units": {"length": "mm"}, "component": [{"kind": "nose"}], "fins": [{"span": 50, "count": 3}]}
+    for spec in ("fins[0].span=2:7:5", "fins[0].span=0.5:1:3", "fins[0].span=20:200:3"):
+        assert vary.parse(spec, data, "x.toml").unit == "mm"
 
 
 def test_bare_numbers_are_in_the_files_unit_and_the_column_says_which(run_cli):

@@ -80,7 +80,51 @@ def parse(spec: str, data: dict, file: str) -> Vary:
         values, numbers, unit = _range(text, spec, bare)
     else:
         values, numbers, unit = _list(text, spec, bare)
+    kind = design.BARE_KIND.get(steps[-1][0])
+    if numbers is not None and unit and kind and _kind(unit) != kind:   # "20 kg:70 kg" for a span
+        raise _error(spec, f"{steps[-1][0]} is {'an' if kind == 'angle' else 'a'} {kind}, and {unit} is not a unit "
+                           f"of one (give it in {', '.join(units.KINDS[kind])})")
+    if numbers is not None and kind in ("length", "mass") and not any(_NUMBER.match(str(v)).group(2) or ""
+                                                                      for v in values):
+        _refuse_a_bare_slip(spec, numbers, bare, kind, _value_at(data, steps))
     return Vary(path=path, steps=steps, values=values, numbers=numbers, unit=unit)
+
+
+SLIP_FACTOR = 30.0   # bare numbers all this far from the design's own value, where another unit fits: a slip
+
+
+def _refuse_a_bare_slip(spec: str, numbers, bare: str, kind: str, current) -> None:
+    """Bare numbers are in the file's unit, as the design reader reads them; every one more than SLIP_FACTOR from
+    the field's value in the design where another unit puts them beside it ("0.02:0.07:5" for a 40 mm span in a
+    mm file: 0.02 mm fins, every variant unstable) is refused with that reading, as analyze's --rail 36 is."""
+    try:
+        now = units.parse(current, kind, bare) if current is not None else None
+    except (units.UnitError, ValueError, TypeError):
+        return
+    if not now or now <= 0:
+        return
+    si = [n * units.KINDS[kind][bare] for n in numbers]
+    if not (max(si) < now / SLIP_FACTOR or min(si) > now * SLIP_FACTOR):
+        return
+    fits = [u for u, f in units.KINDS[kind].items()
+            if u != bare and all(now / 3 <= n * f <= now * 3 for n in numbers)]
+    if not fits:
+        return
+    def shown(n, u):
+        return f"{units.to(n * units.KINDS[kind][u], bare, kind):.4g}"
+    raise _error(spec, f"bare numbers are in the file's {bare}: {numbers[0]:g}–{numbers[-1]:g} {bare}, over "
+                       f"{SLIP_FACTOR:g}× from the design's {shown(now / units.KINDS[kind][bare], bare)} {bare}; give "
+                       f"the unit (in {fits[0]} they are {shown(numbers[0], fits[0])}–{shown(numbers[-1], fits[0])} "
+                       f"{bare})")
+
+
+def _value_at(data: dict, steps):
+    """The design's own value of the field the steps lead to (None where a table or the field is not written)."""
+    table = data
+    for key, index in steps[:-1]:
+        table = table.get(key, {}) if index is None else table[key][index]
+    value = table.get(steps[-1][0])
+    return value if isinstance(value, (int, float, str)) and not isinstance(value, bool) else None
 
 
 def bare_unit(data: dict, key: str) -> str:
