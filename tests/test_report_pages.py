@@ -11,12 +11,14 @@ import numpy as np
 import pytest
 
 import windtunnel
+from windtunnel import stability
 from windtunnel.commands.analyze import run
 from windtunnel.present import drawing, report
 from windtunnel.present.report_layout import Pages
 from windtunnel.present.report_summary import stations, summary_page
 
 from conftest import EXAMPLES
+from test_design_errors import GOOD
 
 REALMESH = Path("/work/shared/reference/realmesh")
 ORK = Path(__file__).parent / "data" / "ork"
@@ -64,6 +66,18 @@ def test_a_balance_point_given_with_cg_is_not_called_a_prediction():
     assert _sign_off_hint(fig) == f"predicted {computed * 1000:.1f} mm"
     [fig] = page_one(run(rocket, cg_text="230 mm"))
     assert _sign_off_hint(fig) == "given 230.0 mm (--cg)"
+
+
+def test_a_cg_predicted_without_a_motor_says_so_beside_the_blank_for_it_ready_to_fly(write_design):
+    """A design with no motor: the sign-off read "Measured CG, ready to fly with motor … predicted 194.9 mm", the CG
+    without the motor the officer weighs it with. The prediction now says so; a CG given with --cg (measured ready
+    to fly) is at launch, a motor known or not."""
+    rocket = windtunnel.load(write_design(GOOD))
+    assert rocket.motor is None
+    [fig] = page_one(run(rocket))
+    assert _sign_off_hint(fig) == f"predicted {windtunnel.analyze(rocket).launch.cg * 1000:.1f} mm without a motor"
+    measured = run(rocket, cg_text="200 mm")
+    assert stability.launch_state(measured.rocket) == "at launch" and "at launch" in measured.reason
 
 
 @needs_realmesh

@@ -32,9 +32,9 @@ def memo_rule(cg: float, lateral_centroid: float, diameter: float) -> bool:
 def launch_state(rocket) -> str:
     """How the launch state is named: "at launch", or "without a motor" when the design has none ("without its
     motor" when the one it names was not found, Rocket.motors_missing). Then it is the one state (launch and
-    burnout are the same), and not the rocket as it flies (a motor moves the CG aft). A motor not found with the
-    CG measured (--cg, Rocket.cg_measured) is at launch: that CG is of the rocket with its motor in place."""
-    if rocket.motor is not None or rocket.motors_missing and rocket.cg_measured:
+    burnout are the same), and not the rocket as it flies (a motor moves the CG aft). With the CG measured (--cg,
+    Rocket.cg_measured) it is at launch, a motor known or not: that CG is of the rocket ready to fly, its motor in."""
+    if rocket.motor is not None or rocket.cg_measured:
         return "at launch"
     return "without its motor" if rocket.motors_missing else "without a motor"
 

@@ -330,8 +330,10 @@ def sign_off(pages: Pages, a: Analysis, which: str) -> None:
     cg = length_text(a.launch.cg, a.rocket.length_unit)
     # A mesh's assumed build predicts no CG worth checking against (inputs/mesh/construction.py); a CG the
     # user gave (--cg) is no prediction: the balance point measured now is checked against it
+    # (without a motor, the one predicted is of the rocket without it: said, beside a blank for it ready to fly)
+    state = stability.launch_state(a.rocket)
     predicted = (f"given {cg} (--cg)" if a.cg_given else "not predicted" if a.rocket.incomplete
-                 else f"predicted {cg}")
+                 else f"predicted {cg}" + ("" if state == "at launch" else f" {state}"))
     height = sign_off_height(pages, which)
     if pages.y + height + SIGN_OFF_GAP > pages.bottom:
         if pages.y + Pages.line_height(8) <= pages.bottom:    # the line left on this page says where it went
