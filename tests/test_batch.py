@@ -95,6 +95,9 @@ def test_a_mistyped_folder_or_files_none_there_is_one_line_and_exit_2(run_cli, t
     code, out, err = run_cli("batch", tmp_path / "studnets", "-o", tmp_path / "r.csv")
     assert code == 2 and out == "" and not (tmp_path / "r.csv").exists()
     assert err.strip() == f"windtunnel: error: {tmp_path / 'studnets'}: no such file or folder"
+    (tmp_path / "students").mkdir()   # beside it, the folder it is a slip of
+    code, out, err = run_cli("batch", tmp_path / "studnets", "-o", tmp_path / "r.csv")
+    assert code == 2 and err.strip().endswith(f"no such file or folder; did you mean {tmp_path / 'students'}/?")
     code, _, err = run_cli("batch", tmp_path / "rocket.stl", tmp_path / "b.toml", tmp_path / "c.ork")
     assert code == 2 and len(err.strip().splitlines()) == 1
     assert "did you mean" in err and "Rocket.STL" in err and "nor any of the 2 others named" in err

@@ -60,7 +60,10 @@ def expand(arguments: list[str]) -> tuple[list[Path], list[str], list[str]]:
         others = len(out) - 1
         tail = "" if not others else " (nor the other one named)" if others == 1 else \
             f" (nor any of the {others} others named)"
-        raise InputError(str(out[0]), "", missing(out[0]).replace("no such file", "no such file or folder", 1) + tail)
+        said = missing(out[0])
+        if said == "no such file":   # a folder mistyped ("clubb" for club/) is the likelier slip in a batch
+            said += _near_folder(out[0])
+        raise InputError(str(out[0]), "", said.replace("no such file", "no such file or folder", 1) + tail)
     files, times = [], {}
     for p in out:
         key = p.resolve()
@@ -71,6 +74,17 @@ def expand(arguments: list[str]) -> tuple[list[Path], list[str], list[str]]:
     notes += [f"{p} is named {times[p.resolve()]} times (by its name, a folder or a glob): one row"
               for p in files if times[p.resolve()] > 1]
     return files, left, notes
+
+
+def _near_folder(path: Path) -> str:
+    """"; did you mean club/?" for a path a letter or two from a folder beside it, else ""."""
+    import difflib
+    try:
+        folders = [p.name for p in path.parent.iterdir() if p.is_dir() and not p.name.startswith(".")]
+    except OSError:
+        return ""
+    near = difflib.get_close_matches(path.name, folders, n=1, cutoff=0.8)
+    return f"; did you mean {path.parent / near[0]}/?" if near else ""
 
 
 def _matching(pattern: str, known: set[str]) -> list[Path]:
