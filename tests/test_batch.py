@@ -133,6 +133,7 @@ def test_report_names_never_collide():
     names = report_names(files, Path("out"))
     assert len(set(names)) == len(files)
     assert names[0] == Path("out/alpha.pdf") and names[3] == Path("out/x.pdf")
+    assert names[1:3] == [Path("out/b-alpha.pdf"), Path("out/alpha-stl.pdf")]   # (b/alpha.toml was alpha-toml.pdf)
 
 
 def test_a_bare_rail_length_is_refused_since_each_file_has_its_own_unit(run_cli):

@@ -104,12 +104,16 @@ def _other_case(pattern: str, known: set[str]) -> str:
 
 
 def report_names(files: list[Path], folder: Path) -> list[Path]:
-    """One report path per file in ``folder``: ``<stem>.pdf``, with the suffix (and then a number) added
-    where stems repeat, so no report replaces another; stems that differ only in case repeat (``ROCKET.STL``
-    and ``rocket.stl`` would be one report on Windows' and macOS' file systems)."""
-    names, taken = [], set()
+    """One report path per file in ``folder``: ``<stem>.pdf``; where stems repeat, so no report replaces another,
+    the folder's name before it for a file of the same name in another folder (``b-alpha.pdf``), else the suffix
+    after it (``alpha-stl.pdf``), and then a number; stems that differ only in case repeat (``ROCKET.STL`` and
+    ``rocket.stl`` would be one report on Windows' and macOS' file systems)."""
+    names, taken, seen = [], set(), set()
     for f in files:
-        for candidate in (f.stem, f"{f.stem}-{f.suffix.lstrip('.')}"):
+        same_name = f.name.casefold() in seen
+        seen.add(f.name.casefold())
+        other = f"{f.parent.name}-{f.stem}" if same_name and f.parent.name else f"{f.stem}-{f.suffix.lstrip('.')}"
+        for candidate in (f.stem, other):
             if candidate.casefold() not in taken:
                 break
         else:
