@@ -88,3 +88,20 @@ def test_forum_figure_of_an_incomplete_rocket_gives_no_margin():
     rocket = replace(windtunnel.load(EXAMPLES / "alpha.toml"), incomplete=("a nose cone alone: no fins",))
     text = _texts(forum_figure(windtunnel.analyze(rocket)))
     assert "not assessed: a nose cone alone" in text and " cal at launch" not in text and "CP " not in text
+
+
+@pytest.mark.parametrize("paper", ["a4", "letter"])
+def test_every_table_of_a_staged_report_fits_between_the_margins(run_cli, tmp_path, monkeypatch, paper):
+    """The two-stage report's table of every flight configuration was 192 mm wide, 14 mm past A4's 178 mm between
+    the margins (12 mm from the paper's edge where every other page keeps 16 mm)."""
+    from windtunnel.present.report_layout import Pages
+    drawn, table = [], Pages.table
+
+    def measured(self, columns, rows, *args, **kwargs):
+        drawn.append((sum(c.width for c in columns), self.text_width, columns[0].header))
+        return table(self, columns, rows, *args, **kwargs)
+    monkeypatch.setattr(Pages, "table", measured)
+    code, _, err = run_cli("report", EXAMPLES / "two_stage.toml", "--paper", paper, "-o", tmp_path / "r.pdf")
+    assert code == 0, err
+    assert any(header == "configuration" for *_, header in drawn)
+    assert [d for d in drawn if d[0] > d[1] + 1e-9] == []

@@ -26,9 +26,10 @@ def configuration_pages(pages: Pages, configs) -> None:
 
 def _table(pages: Pages, configs) -> None:
     pages.heading("Every flight configuration")
-    cols = [Column("configuration", 46), Column("motor", 20), Column("mass", 20, "right"), Column("CG", 22, "right"),
-            Column("CP", 22, "right"), Column("launch", 18, "right"), Column("burnout", 20, "right"),
-            Column("   verdict", 24)]
+    # (within the margins of A4 and Letter: 176 mm)
+    cols = [Column("configuration", 46), Column("motor", 15), Column("mass", 19, "right"), Column("CG", 20, "right"),
+            Column("CP", 20, "right"), Column("launch", 17, "right"), Column("burnout", 19, "right"),
+            Column("verdict", 20, "right")]
     rows = []
     for n, (label, a) in enumerate(configs, start=1):
         r = a.rocket
