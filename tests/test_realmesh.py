@@ -381,16 +381,23 @@ def test_a_copy_triangulated_otherwise_is_incomplete(tmp_path):
     assert _same_space(alone) == [] and alone.mesh.info["kind"] == "whole"
 
 
+def _nose_in_tube(wall):
+    """The alpha design's nose, its 20 mm shoulder in the bore of a hollow tube of ``wall`` (m): (nose, tube)."""
+    design = _alpha()
+    nose = design.body[0]
+    xs = nose.stations(40)
+    R, tail = float(nose.radius(nose.x1)), design.length
+    nose_tris = meshing.revolve(np.r_[xs, nose.x1, nose.x1 + 0.02, nose.x1 + 0.02],
+                                np.r_[nose.radius(xs), R - wall, R - wall, 0.0], 96)
+    return nose_tris, meshing.revolve([nose.x1, tail, tail, nose.x1], [R, R, R - wall, R - wall], 96, closed=True)
+
+
 def test_parts_fitted_into_a_tube_are_no_copy(tmp_path):
     """A nose shoulder in the tube's bore, a centering ring inside it, fins with tabs through its wall and
     a glue fillet overlapping fin and tube: they overlap little or not at all, and stay a rocket."""
     design = _alpha()
-    nose = design.body[0]
-    xs = nose.stations(40)
-    R, wall, tail = float(nose.radius(nose.x1)), 0.001, design.length
-    nose_tris = meshing.revolve(np.r_[xs, nose.x1, nose.x1 + 0.02, nose.x1 + 0.02],
-                                np.r_[nose.radius(xs), R - wall, R - wall, 0.0], 96)
-    tube = meshing.revolve([nose.x1, tail, tail, nose.x1], [R, R, R - wall, R - wall], 96, closed=True)
+    R, wall, tail = float(design.body[0].r_aft), 0.001, design.length
+    nose_tris, tube = _nose_in_tube(wall)
     ring = meshing.revolve([tail - 0.05, tail - 0.045, tail - 0.045, tail - 0.05],
                            [R - wall, R - wall, 0.5 * R, 0.5 * R], 96, closed=True)
     fins = dataclasses.replace(design.fins[0], body_radius=R - 0.5 * wall)          # a tab into the wall
@@ -433,3 +440,50 @@ def test_a_small_gap_ahead_of_the_tube_is_measured_as_it_is(tmp_path):
     nose = _alpha().body[0]
     (reason,) = rocket.incomplete
     assert f"(1.0 mm of nothing at x = {nose.x1 * 1000:.1f} mm:" in reason, reason
+
+
+# --- a motor modelled in the mesh: weighed as plastic, and counted again with --motor -------------------------
+
+def _motor(tris):
+    return [w for w in windtunnel.load(tris, material="PLA").warnings if "the size of a motor" in w]
+
+
+def _alpha_with(path, inside):
+    """The alpha design as a CAD assembly: a nose with its shoulder in a hollow 0.5 mm tube, fins on it, and
+    ``inside`` (triangles, m) in the tube."""
+    design = _alpha()
+    nose_tris, tube = _nose_in_tube(0.0005)
+    plates = [meshing.fin_plate(design.fins[0], a) for a in design.fins[0].fin_angles()]
+    return _write(path, np.concatenate([nose_tris, tube, *plates, *inside]))
+
+
+def test_a_motor_modelled_in_the_motor_tube_is_said(tmp_path):
+    """A C6 (18 × 70 mm) drawn solid at the tail was weighed as 22 g of PLA, and --motor added the real one: no
+    one said so. A hollow motor tube, a hexagonal block, a tapered plug of that size and a small rocket's own
+    solid 18 mm body are no motor."""
+    tail = _alpha().length
+    motor = meshing.revolve([tail - 0.07, tail - 0.07, tail, tail], [0.0, 0.009, 0.009, 0.0], 64)
+    (said,) = _motor(_alpha_with(tmp_path / "motor.stl", [motor]))
+    assert said.startswith("shell 6 of 6, a solid cylinder 18 mm across and 70 mm long at 200–270 mm from the nose")
+    assert "counted twice" in said and "delete the motor from the export" in said and "--mass" in said
+    tube = meshing.revolve([tail - 0.07, tail, tail, tail - 0.07], [0.0095, 0.0095, 0.009, 0.009], 64, closed=True)
+    across = 0.009 / math.sqrt(2.0 * math.pi / (6 * math.sin(math.pi / 3)))    # its corners 18 mm apart
+    hexagon = meshing.revolve([tail - 0.07, tail - 0.07, tail, tail], [0.0, across, across, 0.0], 6)
+    plug = meshing.revolve([tail - 0.07, tail - 0.07, tail, tail], [0.0, 0.006, 0.009, 0.0], 64)
+    for name, part in (("tube", tube), ("hexagon", hexagon), ("plug", plug)):
+        assert _motor(_alpha_with(tmp_path / f"{name}.stl", [part])) == [], name
+    # a small rocket whose 18 mm body is a solid cylinder (its nose and fins apart): its outside, not a part in it
+    design = dataclasses.replace(_alpha(), masses=())
+    nose = design.body[0]
+    xs = nose.stations(40)
+    small = np.concatenate([meshing.revolve(np.r_[xs, nose.x1], np.r_[nose.radius(xs), 0.0], 64),
+                            meshing.revolve([nose.x1, nose.x1, tail, tail], [0.0, 0.009, 0.009, 0.0], 64)]
+                           + [meshing.fin_plate(dataclasses.replace(design.fins[0], body_radius=0.009), a)
+                              for a in design.fins[0].fin_angles()])
+    assert _motor(_write(tmp_path / "small.stl", small)) == []
+
+
+@needs_real
+def test_the_real_rt_demo_motor_is_said():
+    (said,) = [w for w in load("rt_demo.stl").warnings if "the size of a motor" in w]
+    assert said.startswith("shell 2 of 7, a solid cylinder 13 mm across and 47 mm long at 80.6–127.6 mm")

@@ -3,10 +3,12 @@
 Only a whole rocket (a pointed nose, a body, fins standing on it) gets a margin verdict. A nose cone, a fin
 can or a tube alone, or an exploded view (fins off the body, a nose floating ahead of the tube, a spare part
 beside the rocket) keeps the geometry it has, and ``Rocket.incomplete`` says why no verdict can be given; so
-does a mesh holding a copy of itself or of a part (``doubled_shells``), whose mass is counted twice.
+does a mesh holding a copy of itself or of a part (``doubled_shells``), whose mass is counted twice. A motor
+modelled as a solid in the motor tube (``modelled_motor``) is weighed as the mesh's material: it is said.
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -29,6 +31,12 @@ PLATE_STEP = 0.1      # … stands out more than this of the body radius inside 
 PLATE_INSIDE = 4      # stations just inside the plate it is measured against
 TWIN = 0.25           # a copy's volume within this of the shell it copies (the facets of a re-export differ)
 STRAY = 0.25          # of the body radius: a shell outside the body further than this from every other is apart
+# Motor diameters, m (NAR / Tripoli standard mounts: 10.5 micro, 13 mini, 18, 24, 29, 38, 54, 75, 98 mm)
+MOTOR_DIAMETERS = (0.0105, 0.013, 0.018, 0.024, 0.029, 0.038, 0.054, 0.075, 0.098)
+MOTOR_FIT = 0.025     # a shell this close (of the diameter) to one of them is motor-sized
+MOTOR_LENGTH = (2.0, 25.0)   # diameters: motors run 2.5 (an Estes 1/2A 13 × 45 mm: 3.5) to 22 (a 54 mm 6XL)
+MOTOR_FILL = 0.9      # of its bounding cylinder a solid motor fills (a cylinder cut by a nozzle); a hollow tube
+                      # fills a few %, a hexagonal block 83 %, a stepped or tapered plug less
 DOUBLED = 0.75        # of a shell's volume inside other shells: a copy, not a part fitted into another (a fin tab
                       # through the wall, a shoulder in a tube, a glue fillet overlap a few % of theirs)
 
@@ -172,6 +180,46 @@ def doubled_shells(label: np.ndarray, t: np.ndarray, scale: float, unit: str) ->
     return (f"{len(copies)} of the mesh's {shells_with_volume} shells occupy the same space as another ({'; '.join(said)}"
             f"{more}): a copy of the rocket or a part exported twice, its mass counted twice; delete the copy in "
             "CAD and export again",)
+
+
+def modelled_motor(label: np.ndarray, t: np.ndarray, rec: Recognition, scale: float, unit: str,
+                   material: str) -> str | None:
+    """For ``Rocket.warnings``: a closed shell that is a solid cylinder of a motor's size on the axis, inside the
+    body (a wider body around most of its length) and ending within a body diameter of the aft end: the motor
+    casing a CAD export includes. It is weighed as ``material`` (a loaded motor is about as dense as a plastic,
+    so the mass is near), but a motor given as well (--motor, a [motor] table) is then counted twice."""
+    t = np.asarray(t, dtype=np.float64)
+    count = int(label.max()) + 1
+    volume = np.bincount(label, weights=np.einsum("ij,ij->i", t[:, 0], np.cross(t[:, 1], t[:, 2])) / 6.0,
+                         minlength=count)
+    body_x = rec.stations.x - rec.stations.x[0]
+    r_body = float(rec.radius.max())
+    for s in np.flatnonzero(volume > 0):
+        p = t[label == s].reshape(-1, 3)
+        x0, x1 = float(p[:, 0].min()), float(p[:, 0].max())
+        r = float(np.hypot(p[:, 1], p[:, 2]).max())
+        d, length = 2.0 * r, x1 - x0
+        motor = min(MOTOR_DIAMETERS, key=lambda m: abs(m - d))
+        off_axis = float(np.abs(p[:, 1:].max(axis=0) + p[:, 1:].min(axis=0)).max()) / 2.0
+        if abs(d - motor) > MOTOR_FIT * motor or not MOTOR_LENGTH[0] * d <= length <= MOTOR_LENGTH[1] * d \
+                or x1 < rec.length - 2.0 * r_body or off_axis > 0.05 * r:
+            continue
+        # the cavities it holds (inward shells within it): a tube drawn as an outer and an inner surface
+        inner = [o for o in np.flatnonzero(volume < 0)
+                 if (q := t[label == o].reshape(-1, 3))[:, 0].min() >= x0 and q[:, 0].max() <= x1
+                 and float(np.hypot(q[:, 1], q[:, 2]).max()) <= r]
+        if (volume[s] + volume[inner].sum()) < MOTOR_FILL * math.pi * r * r * length:
+            continue
+        along = (body_x >= x0) & (body_x <= x1)
+        if np.count_nonzero(rec.radius[along] > 1.03 * r) < 0.5 * np.count_nonzero(along):
+            continue       # the body's own outside (a small rocket's solid body), not a part inside it
+        return (f"shell {s + 1} of {count}, a solid cylinder {d / scale:.3g} {unit} across and {length / scale:.3g} "
+                f"{unit} long at {x0 / scale:.4g}–{x1 / scale:.4g} {unit} from the nose, inside the aft body, has the size "
+                f"of a motor ({motor * 1000:g} mm): a motor modelled in the export? It is weighed in '{material}', "
+                "and a motor given as well (--motor, or [motor] in --with) is counted twice, its mass and CG "
+                "wrong; delete the motor from the export (and give it with --motor), or leave out --motor and "
+                "give the rocket's weighed mass with --mass")
+    return None
 
 
 def stray_shells(label: np.ndarray, t: np.ndarray, rec: Recognition, scale: float, unit: str) -> tuple[str, ...]:
