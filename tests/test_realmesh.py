@@ -464,7 +464,7 @@ def test_a_motor_modelled_in_the_motor_tube_is_said(tmp_path):
     tail = _alpha().length
     motor = meshing.revolve([tail - 0.07, tail - 0.07, tail, tail], [0.0, 0.009, 0.009, 0.0], 64)
     (said,) = _motor(_alpha_with(tmp_path / "motor.stl", [motor]))
-    assert said.startswith("shell 6 of 6, a solid cylinder 18 mm across and 70 mm long at 200–270 mm from the nose")
+    assert said.startswith("a closed shell, a solid cylinder 18 mm across and 70 mm long at 200–270 mm from the nose")
     assert "counted twice" in said and "delete the motor from the export" in said and "--mass" in said
     tube = meshing.revolve([tail - 0.07, tail, tail, tail - 0.07], [0.0095, 0.0095, 0.009, 0.009], 64, closed=True)
     across = 0.009 / math.sqrt(2.0 * math.pi / (6 * math.sin(math.pi / 3)))    # its corners 18 mm apart
@@ -486,4 +486,37 @@ def test_a_motor_modelled_in_the_motor_tube_is_said(tmp_path):
 @needs_real
 def test_the_real_rt_demo_motor_is_said():
     (said,) = [w for w in load("rt_demo.stl").warnings if "the size of a motor" in w]
-    assert said.startswith("shell 2 of 7, a solid cylinder 13 mm across and 47 mm long at 80.6–127.6 mm")
+    assert said.startswith("a closed shell, a solid cylinder 13 mm across and 47 mm long at 80.6–127.6 mm")
+
+
+# --- parts a few mm apart along the axis: the shoulder still in the bore, nothing missing on the axis -------------
+
+@needs_real
+@pytest.mark.parametrize("gap", [1.0, 2.0])
+def test_the_real_rocket_with_its_nose_pulled_off_by_a_mm_or_two_is_exploded(tmp_path, gap):
+    """EP-R1 with its nose 2 mm off the tube (the shoulder still in it) read as assembled, GO: only a gap longer
+    than the shoulder (nothing on the axis) was seen. Its own fit (0.25 mm between nose and tube) stays whole."""
+    from windtunnel.inputs.mesh import read, shells
+    tris = read.read(REAL / "epr1_sestava.stl")[0].copy()
+    label = shells.labels(tris)
+    nose = label == label[np.argmax(tris[:, :, 2].max(axis=1))]       # z up, the nose at +z
+    tris[nose, :, 2] += np.float32(gap)
+    rocket = windtunnel.load(_write(tmp_path / "pulled.stl", tris * np.float32(0.001)), material="PLA")
+    assert rocket.mesh.info["kind"] == "exploded"
+    (reason,) = rocket.incomplete
+    assert reason.startswith(f"an exploded assembly: the parts stand apart along the axis ({gap + 0.25:.3g} mm of "
+                             "air between two shells at x = 50.09 mm, all round it"), reason
+    assert load("epr1_sestava.stl", material="PLA").mesh.info["kind"] == "whole"
+
+
+def test_a_nose_fitted_with_a_tenth_of_a_mm_clearance_is_assembled(tmp_path):
+    """A shoulder 0.1 mm under the bore and the nose 0.1 mm ahead of the tube is a fit, not an exploded view."""
+    design = _alpha()
+    nose_tris, tube = _nose_in_tube(0.0005)
+    shoulder, nose = nose_tris.copy(), design.body[0]
+    inner = (shoulder[..., 0] >= nose.x1 - 1e-9) & (np.hypot(shoulder[..., 1], shoulder[..., 2]) < nose.r_aft - 4e-4)
+    shoulder[..., 1:] *= np.where(inner, 1.0 - 0.0001 / (nose.r_aft - 0.0005), 1.0)[..., None]
+    shoulder[..., 0] -= 0.0001
+    plates = [meshing.fin_plate(design.fins[0], a) for a in design.fins[0].fin_angles()]
+    rocket = windtunnel.load(_write(tmp_path / "fit.stl", np.concatenate([shoulder, tube, *plates])), material="PLA")
+    assert rocket.mesh.info["kind"] == "whole" and rocket.incomplete == ()

@@ -19,6 +19,10 @@ from .protrusions import copies, reference_radius
 from .recognise import Recognition
 
 EXPORT_HINT = "export the whole assembled rocket as one file"
+ASSEMBLED_HINT = "export the assembled rocket (parts in place, touching) as one file"
+# A gap between parts up to this is a fit modelled in CAD (a nose shoulder's, a glue line under a fin: FDM prints
+# fit at 0.1–0.4 mm), whatever the rocket's size; more, along the axis or under a fin, is an exploded view.
+CLEARANCE = 0.5e-3    # m
 TOUCH = 0.03          # of the body radius: a fin whose inner edge stands further off the body floats
 NOSE_ALONE = 1.5      # body diameters: less than this behind a nose, and no fins: a nose cone alone
 NOT_ROUND = 0.2       # of the body radius: a wider spread of the outline around the axis (10th to 90th
@@ -151,14 +155,14 @@ def end_plate(rec: Recognition) -> str | None:
     return None
 
 
-def doubled_shells(label: np.ndarray, t: np.ndarray, scale: float, unit: str) -> tuple[str, ...]:
+def doubled_shells(label: np.ndarray, t: np.ndarray, rays, scale: float, unit: str) -> tuple[str, ...]:
     """For ``Rocket.incomplete``: closed shells most of whose volume another shell also encloses (a copy of
     the rocket, or a part exported twice in the same place, whatever its triangulation): the mesh's volume
     integral counts that volume twice, so its mass and CG are no rocket's. ``label``: each triangle's shell
-    (``shells.labels``), ``t``: the triangles in the rocket frame (m), ``scale`` the metres of ``unit``."""
+    (``shells.labels``), ``t``: the triangles in the rocket frame (m), ``rays`` cast through them (``shells.rays``),
+    ``scale`` the metres of ``unit``."""
     from . import shells
 
-    rays = shells.rays(t, label)
     volume, overlapped = shells.overlaps(rays, int(label.max()) + 1)
     # a shell of no volume (two coincident faces paired up where two shells touch) is none of them
     enclosed = np.flatnonzero((overlapped > DOUBLED * volume) & (volume > 1e-3 * volume.sum()))
@@ -182,18 +186,19 @@ def doubled_shells(label: np.ndarray, t: np.ndarray, scale: float, unit: str) ->
             "CAD and export again",)
 
 
-def modelled_motor(label: np.ndarray, t: np.ndarray, rec: Recognition, scale: float, unit: str,
-                   material: str) -> str | None:
+def modelled_motor(label: np.ndarray, t: np.ndarray, rec: Recognition, material: str) -> str | None:
     """For ``Rocket.warnings``: a closed shell that is a solid cylinder of a motor's size on the axis, inside the
     body (a wider body around most of its length) and ending within a body diameter of the aft end: the motor
     casing a CAD export includes. It is weighed as ``material`` (a loaded motor is about as dense as a plastic,
-    so the mass is near), but a motor given as well (--motor, a [motor] table) is then counted twice."""
+    so the mass is near), but a motor given as well (--motor, a [motor] table) is then counted twice. In mm, as
+    the recognition's notes are (the motor sizes are)."""
     t = np.asarray(t, dtype=np.float64)
     count = int(label.max()) + 1
     volume = np.bincount(label, weights=np.einsum("ij,ij->i", t[:, 0], np.cross(t[:, 1], t[:, 2])) / 6.0,
                          minlength=count)
     body_x = rec.stations.x - rec.stations.x[0]
     r_body = float(rec.radius.max())
+    found = []
     for s in np.flatnonzero(volume > 0):
         p = t[label == s].reshape(-1, 3)
         x0, x1 = float(p[:, 0].min()), float(p[:, 0].max())
@@ -213,13 +218,43 @@ def modelled_motor(label: np.ndarray, t: np.ndarray, rec: Recognition, scale: fl
         along = (body_x >= x0) & (body_x <= x1)
         if np.count_nonzero(rec.radius[along] > 1.03 * r) < 0.5 * np.count_nonzero(along):
             continue       # the body's own outside (a small rocket's solid body), not a part inside it
-        return (f"shell {s + 1} of {count}, a solid cylinder {d / scale:.3g} {unit} across and {length / scale:.3g} "
-                f"{unit} long at {x0 / scale:.4g}–{x1 / scale:.4g} {unit} from the nose, inside the aft body, has the size "
-                f"of a motor ({motor * 1000:g} mm): a motor modelled in the export? It is weighed in '{material}', "
-                "and a motor given as well (--motor, or [motor] in --with) is counted twice, its mass and CG "
-                "wrong; delete the motor from the export (and give it with --motor), or leave out --motor and "
-                "give the rocket's weighed mass with --mass")
-    return None
+        found.append((x1, x0, d, motor))
+    if not found:
+        return None
+    x1, x0, d, motor = max(found)     # the aft-most (the file's order of shells says nothing)
+    return (f"a closed shell, a solid cylinder {d * 1000:.3g} mm across and {(x1 - x0) * 1000:.3g} mm long at "
+            f"{x0 * 1000:.4g}–{x1 * 1000:.4g} mm from the nose, inside the aft body, has the size of a motor "
+            f"({motor * 1000:g} mm): a motor modelled in the export? It is weighed in '{material}', and a motor given "
+            "as well (--motor, or [motor] in --with) is counted twice, its mass and CG wrong; delete the motor from "
+            "the export (and give it with --motor), or leave out --motor and give the rocket's weighed mass with "
+            "--mass")
+
+
+def apart_shells(t: np.ndarray, rays, scale: float, unit: str) -> tuple[str, ...]:
+    """For ``Rocket.incomplete`` (an exploded view): two shells whose faces stand more than CLEARANCE apart along
+    the axis all round it, with air open to the outside between them (a nose pulled a few mm off its tube, its
+    shoulder still in the bore, so that nothing is missing on the axis). ``rays``: ``shells.rays`` through the
+    triangles ``t`` (rocket frame, m); a fin (one roll angle) or a bulkhead inside a tube (not outside) is none."""
+    from . import sections, shells
+
+    found = []
+    for rows in shells.facing(rays).values():
+        gap = float(rows[:, 0].min())
+        near = rows[(rows[:, 0] <= gap + CLEARANCE) & (rows[:, 3] > 0)]
+        if gap <= CLEARANCE or not len(near):
+            continue
+        y, z = rays.across(near[:, 2].astype(np.int64)).T
+        sectors = np.unique(np.floor((np.arctan2(z, y) + math.pi) / (math.pi / 6)).astype(int) % 12)
+        x = float(np.median(near[:, 1] + 0.5 * near[:, 0]))
+        outline = float(np.median(sections.radial_envelope(sections.stations(t, np.array([x, x + gap])), 360)[0]))
+        if len(sectors) >= 9 and float(np.median(np.hypot(y, z))) > outline:
+            found.append((float(np.median(near[:, 1])), gap))
+    if not found:
+        return ()
+    x, gap = min(found)      # the foremost joint (the file's order of shells says nothing)
+    return (f"an exploded assembly: the parts stand apart along the axis ({gap / scale:.3g} {unit} of air between "
+            f"two shells at x = {x / scale:.4g} {unit}, all round it: a part pulled off the next, its shoulder "
+            f"showing; a fit's clearance is at most {CLEARANCE * 1000:g} mm); {ASSEMBLED_HINT}",)
 
 
 def stray_shells(label: np.ndarray, t: np.ndarray, rec: Recognition, scale: float, unit: str) -> tuple[str, ...]:
@@ -270,8 +305,7 @@ def classify(rec: Recognition, t: np.ndarray | None = None) -> Kind:
         if floating:
             said.append(f"{len(floating)} fin(s) stand up to {max(floating) * 1000:.1f} mm off the body")
         return Kind("exploded", "exploded assembly",
-                    (f"an exploded assembly: {'; '.join(said)}; export the assembled rocket (parts in place, "
-                     "touching) as one file",))
+                    (f"an exploded assembly: {'; '.join(said)}; {ASSEMBLED_HINT}",))
     nose = not rec.front_face
     plate = end_plate(rec)
     if plate:

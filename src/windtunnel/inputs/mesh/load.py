@@ -332,11 +332,15 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
             unit, guessed = settled[0], ()
     scale = units_mod.LENGTH[unit]
     kind = mesh_classify.classify(rec, t)
-    if solid is not None:     # closed: its shells, a copy among them, a spare part beside the rocket
+    if solid is not None:     # closed: its shells, parts apart, a copy among them, a spare part beside it
         label = mesh_shells.labels(tris32)
+        rays = mesh_shells.rays(t, label)
+        if kind.kind != "exploded" and (apart := mesh_classify.apart_shells(t, rays, scale, unit)):
+            kind = mesh_classify.Kind("exploded", "exploded assembly", kind.reasons + apart)
         if kind.kind != "exploded" and (stray := mesh_classify.stray_shells(label, t, rec, scale, unit)):
             kind = mesh_classify.Kind("exploded", "exploded assembly", kind.reasons + stray)
-        kind = dataclasses.replace(kind, reasons=kind.reasons + mesh_classify.doubled_shells(label, t, scale, unit))
+        kind = dataclasses.replace(kind, reasons=kind.reasons + mesh_classify.doubled_shells(label, t, rays, scale,
+                                                                                              unit))
     if against and kind.what == "fin can":   # not a part: the option turned the rocket round
         kind = dataclasses.replace(kind, reasons=(f"{against} (so, it reads as a fin can with no nose cone ahead)",))
     elif against:
@@ -371,7 +375,7 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     if guessed:   # its mass is as good as the unit: each view that shows it says which reading it is
         name = item.name[:-1] + f", in {unit}?)" if item.name.endswith(")") else f"{item.name} (in {unit}?)"
         item = dataclasses.replace(item, name=name)
-    if solid is not None and (motor_shell := mesh_classify.modelled_motor(label, t, rec, scale, unit, item.name)):
+    if solid is not None and (motor_shell := mesh_classify.modelled_motor(label, t, rec, item.name)):
         warnings.append(motor_shell)
     masses, motor, recovery, drogue = (item,), None, None, None
     if o.extras is not None:

@@ -91,6 +91,13 @@ class Rays:
     step: np.ndarray       # (E,) +1 entering the triangle's shell, −1 leaving it
     shell: np.ndarray      # (E,) the crossed triangle's shell
     cell: float            # the area each ray stands for
+    origin: tuple[float, float]   # (y, z) of ray 0 …
+    spacing: float         # … the rays' spacing, and how many rays one step in y is
+    width: int
+
+    def across(self, ray: np.ndarray) -> np.ndarray:
+        """(y, z) of the rays ``ray``."""
+        return np.asarray(self.origin) + self.spacing * np.column_stack([ray // self.width, ray % self.width])
 
     def runs(self, weights: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(the running sum along each ray of ``weights`` after each crossing, the length from it to the next
@@ -139,7 +146,7 @@ def rays(t: np.ndarray, shell: np.ndarray) -> Rays:
     open_key = np.bincount(inverse, weights=step) != 0
     bad = np.unique(keys[open_key] // (int(sh.max(initial=0)) + 1))
     keep = ~np.isin(ray, bad)
-    return Rays(ray[keep], x[keep], step[keep], sh[keep], h * h)
+    return Rays(ray[keep], x[keep], step[keep], sh[keep], h * h, tuple(origin), h, width)
 
 
 def _hits(t: np.ndarray, sel: np.ndarray, count: np.ndarray, i0: np.ndarray, j0: np.ndarray, nj: np.ndarray,
@@ -174,6 +181,26 @@ def overlaps(r: Rays, count: int) -> tuple[np.ndarray, np.ndarray]:
         volume[s] = float(length[inside].sum()) * r.cell
         overlapped[s] = float(length[inside & (total >= 2)].sum()) * r.cell
     return volume, overlapped
+
+
+def facing(r: Rays) -> dict[tuple[int, int], np.ndarray]:
+    """Per pair of shells (a < b) that one leaves and the other enters next along a ray, each such stretch as a
+    row (its length, where it starts, its ray; length 0 where the two touch or overlap there) and whether no
+    shell encloses it (air between them)."""
+    total, _ = r.runs(r.step)
+    i = np.flatnonzero((r.ray[1:] == r.ray[:-1]) & (r.shell[1:] != r.shell[:-1]) & (r.step[1:] != r.step[:-1]))
+    leave = np.where(r.step[i] < 0, i, i + 1)                  # the one left, and the one entered
+    enter = np.where(r.step[i] < 0, i + 1, i)
+    length = np.where(r.step[i] < 0, r.x[i + 1] - r.x[i], 0.0)  # entered first: they overlap along the ray
+    empty = (r.step[i] < 0) & (total[i] == 0)
+    a, b = np.minimum(r.shell[leave], r.shell[enter]), np.maximum(r.shell[leave], r.shell[enter])
+    rows = np.column_stack([length, r.x[i], r.ray[i], empty])
+    key = a * (int(r.shell.max(initial=0)) + 1) + b
+    out = {}
+    for k in np.unique(key):
+        n = int(r.shell.max(initial=0)) + 1
+        out[(int(k // n), int(k % n))] = rows[key == k]
+    return out
 
 
 def shared(r: Rays, a: int, b: int) -> float:
