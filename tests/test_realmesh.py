@@ -244,6 +244,27 @@ def test_fins_standing_off_the_body_are_an_exploded_view(tmp_path):
     assert a.verdict == "incomplete" and "exploded" in a.reason
 
 
+@pytest.mark.parametrize("gap", [0.1, 0.3, 0.5, 1.0])
+def test_fins_a_glue_clearance_off_the_body_stand_on_it(tmp_path, gap):
+    """Fins 3 mm thick 0.1–0.5 mm off the tube (a glue clearance modelled) were "no fin outline could be cut (fins
+    drawn as single surfaces?)", 0.5 mm on a 24 mm body an exploded view: they stand on it, said; 1 mm floats."""
+    design = _alpha()
+    x, r = meshing.body_profile(design)
+    fins = dataclasses.replace(design.fins[0], thickness=0.003, body_radius=design.fins[0].body_radius + gap * 1e-3)
+    tris = np.concatenate([meshing.revolve(x, r, 96)] + [meshing.fin_plate(fins, a) for a in fins.fin_angles()])
+    rocket = windtunnel.load(_write(tmp_path / "clear.stl", tris), material="PLA")
+    if gap > 0.5:
+        assert rocket.mesh.info["kind"] == "exploded"
+        assert "3 fin(s) stand up to 1.0 mm off the body (a glue clearance is at most 0.5 mm)" in rocket.incomplete[0]
+        return
+    assert rocket.mesh.info["kind"] == "whole" and rocket.incomplete == ()
+    assert f"fins stand {gap:.1f} mm off the body (a glue clearance, at most 0.5 mm): read as standing on it, its " \
+           "span from its own root" in rocket.warnings
+    (got,) = rocket.fins
+    close(got.span, fins.span, 0.005)
+    close(got.root_chord, fins.root_chord, 0.005)
+
+
 def _nose_ahead(path, gap):
     """The alpha design as a mesh whose nose stands ``gap`` (m) ahead of its tube, read as solid PLA."""
     design = _alpha()

@@ -14,16 +14,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from ...model import UNROUND   # Kind.what of a mesh with no one axis: nothing recognised along it is a part
-from .fins import FIN_MIN_CHORD, FIN_MIN_SPAN, is_fin
+from .fins import CLEARANCE, FIN_MIN_CHORD, FIN_MIN_SPAN, ROOT_CLIP, is_fin
 from .protrusions import copies, reference_radius
 from .recognise import Recognition
 
 EXPORT_HINT = "export the whole assembled rocket as one file"
 ASSEMBLED_HINT = "export the assembled rocket (parts in place, touching) as one file"
-# A gap between parts up to this is a fit modelled in CAD (a nose shoulder's, a glue line under a fin: FDM prints
-# fit at 0.1–0.4 mm), whatever the rocket's size; more, along the axis or under a fin, is an exploded view.
-CLEARANCE = 0.5e-3    # m
-TOUCH = 0.03          # of the body radius: a fin whose inner edge stands further off the body floats
 NOSE_ALONE = 1.5      # body diameters: less than this behind a nose, and no fins: a nose cone alone
 NOT_ROUND = 0.2       # of the body radius: a wider spread of the outline around the axis (10th to 90th
                       # percentile of the rays) is no body of revolution (a 12-sided facet export spreads 3 %,
@@ -86,7 +82,7 @@ def _floating_fins(rec: Recognition) -> list[float]:
     out = []
     for p in rec.protrusions:
         r_b = float(np.median(base[p.stations]))
-        if is_fin(p, r_max) and p.inner - r_b > TOUCH * r_b:
+        if is_fin(p, r_max) and p.inner - r_b > CLEARANCE + ROOT_CLIP * r_b:   # (fins.CLEARANCE)
             out.append(p.inner - r_b)
     return out
 
@@ -303,7 +299,8 @@ def classify(rec: Recognition, t: np.ndarray | None = None) -> Kind:
             said.append(f"the parts stand apart along the axis ({(b - a) * 1000:.1f} mm of nothing at "
                         f"x = {a * 1000:.1f} mm: a nose or tube floating ahead of the next part)")
         if floating:
-            said.append(f"{len(floating)} fin(s) stand up to {max(floating) * 1000:.1f} mm off the body")
+            said.append(f"{len(floating)} fin(s) stand up to {max(floating) * 1000:.1f} mm off the body (a glue "
+                        f"clearance is at most {CLEARANCE * 1000:g} mm)")
         return Kind("exploded", "exploded assembly",
                     (f"an exploded assembly: {'; '.join(said)}; {ASSEMBLED_HINT}",))
     nose = not rec.front_face

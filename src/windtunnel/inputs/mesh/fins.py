@@ -21,6 +21,11 @@ CUT_SPAN = 0.5          # of the height a plate stands out: a cut outline reachi
 SURFACE_PLANE = 1e-4    # rad: a single-surface fin's triangle has its corners at one roll angle, to this
 SURFACE_NEAR = 0.02     # rad: and lies this close to the roll angle its plate was seen at
 SURFACE_ROOT = 0.05     # of the body radius: a 12-sided body's corners stand 3.4 % above its median radius
+ROOT_CLIP = 5e-3        # of the body radius: the cut is clipped this far above it, beyond the body polygon's facets
+# A gap between parts up to this is a fit modelled in CAD (a glue line under a fin, a nose shoulder's: FDM prints
+# fit at 0.1–0.4 mm), whatever the rocket's size: a fin so far off stands on the body. More, under a fin or along
+# the axis between parts, is an exploded view (classify).
+CLEARANCE = 0.5e-3      # m
 
 
 @dataclass(frozen=True)
@@ -106,12 +111,13 @@ def fin_planform(tris: np.ndarray, p: Protrusion, root_radius: float, dx: float,
                  x_range: tuple[np.ndarray, np.ndarray] | None = None, notes: list[str] | None = None):
     """The fin's planform from the mesh cut by the plane through the axis and the fin: ((x, y) points, x_le).
 
-    The cut is clipped just above the body surface (ρ > r_b + δ, δ = 0.5 % r_b, beyond the facets of the
-    body's polygon) and the clipped edge is lowered onto the root (y = 0).
+    The cut is clipped just above the body surface (ρ > r_b + δ, δ = ROOT_CLIP · r_b, beyond the facets of the
+    body's polygon) and the clipped edge is lowered onto the root (y = 0); a fin whose own root edge stands
+    off the body by at most CLEARANCE (a glue clearance) has that edge lowered onto it, and ``notes`` say so.
     """
     import shapely
 
-    delta = 5e-3 * root_radius
+    delta = ROOT_CLIP * root_radius
 
     def above(root: float):
         return shapely.box(p.x0 - 2 * dx, root + delta, p.x1 + 2 * dx, root + 4 * p.height + 1.0)
@@ -146,6 +152,12 @@ def fin_planform(tris: np.ndarray, p: Protrusion, root_radius: float, dx: float,
         if notes is not None and lost > 0.02 * fin.area:
             notes.append(f"a fin's outline above the body is in {len(pieces)} pieces; the largest is used "
                          f"({lost / (lost + fin.area):.0%} of its area left out)")
+    off = float(fin.bounds[1]) - root_radius                # the fin's own root edge above the body, if clear of it
+    if delta * (1 + 1e-6) < off <= CLEARANCE + delta:
+        root_radius = float(fin.bounds[1])
+        if notes is not None:
+            notes.append(f"fins stand {off * 1000:.1f} mm off the body (a glue clearance, at most "
+                         f"{CLEARANCE * 1000:g} mm): read as standing on it, its span from its own root")
     # Douglas–Peucker keeps different corners from different starting points: start the ring at its
     # canonical corner (normalize), so the outline does not depend on the order of the file's triangles.
     fin = shapely.normalize(fin).simplify(1e-4 * p.height, preserve_topology=True)
