@@ -240,10 +240,11 @@ def apart_shells(t: np.ndarray, rays, scale: float, unit: str) -> tuple[str, ...
         if gap <= CLEARANCE or not len(near):
             continue
         y, z = rays.across(near[:, 2].astype(np.int64)).T
-        sectors = np.unique(np.floor((np.arctan2(z, y) + math.pi) / (math.pi / 6)).astype(int) % 12)
+        if len(np.unique(np.floor((np.arctan2(z, y) + math.pi) / (math.pi / 6)).astype(int) % 12)) < 9:
+            continue     # not all round the axis (a fin's edge facing another part)
         x = float(np.median(near[:, 1] + 0.5 * near[:, 0]))
         outline = float(np.median(sections.radial_envelope(sections.stations(t, np.array([x, x + gap])), 360)[0]))
-        if len(sectors) >= 9 and float(np.median(np.hypot(y, z))) > outline:
+        if float(np.median(np.hypot(y, z))) > outline:      # outside the body there, not a bore inside it
             found.append((float(np.median(near[:, 1])), gap))
     if not found:
         return ()

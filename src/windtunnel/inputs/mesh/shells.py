@@ -194,13 +194,12 @@ def facing(r: Rays) -> dict[tuple[int, int], np.ndarray]:
     length = np.where(r.step[i] < 0, r.x[i + 1] - r.x[i], 0.0)  # entered first: they overlap along the ray
     empty = (r.step[i] < 0) & (total[i] == 0)
     a, b = np.minimum(r.shell[leave], r.shell[enter]), np.maximum(r.shell[leave], r.shell[enter])
-    rows = np.column_stack([length, r.x[i], r.ray[i], empty])
-    key = a * (int(r.shell.max(initial=0)) + 1) + b
-    out = {}
-    for k in np.unique(key):
-        n = int(r.shell.max(initial=0)) + 1
-        out[(int(k // n), int(k % n))] = rows[key == k]
-    return out
+    n = int(r.shell.max(initial=0)) + 1
+    key = a * n + b
+    order = np.argsort(key, kind="stable")
+    rows = np.column_stack([length, r.x[i], r.ray[i], empty])[order]
+    keys, starts = np.unique(key[order], return_index=True)
+    return {(int(k // n), int(k % n)): part for k, part in zip(keys, np.split(rows, starts[1:]))}
 
 
 def shared(r: Rays, a: int, b: int) -> float:
