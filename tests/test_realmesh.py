@@ -317,6 +317,29 @@ def test_a_plume_aft_of_the_fins_is_named(tmp_path):
     assert rocket.mesh.info["kind"] == "whole"
 
 
+def test_a_motor_tube_sticking_out_a_few_mm_is_a_step_down_to_it(tmp_path):
+    """A 1.08 m rocket whose motor tube sticks out 5 mm (two of the 400 stations): its tail was a boat tail of
+    "no named shape" (the measured profile as a table). It is a step down to that tube, said; the step's CNα
+    (Barrowman's, negative) is kept, so the CP is the one of the same step read as a table."""
+    design, k = _alpha(), 4.0
+    x, r = meshing.body_profile(design)
+    tail = design.length * k
+    mmt = meshing.revolve([tail - 0.28, tail + 0.005, tail + 0.005, tail - 0.28], [0.0304, 0.0304, 0.0288, 0.0288],
+                          96, closed=True)
+    f = design.fins[0]
+    fins = dataclasses.replace(f, planform=tuple((a * k, b * k) for a, b in f.planform), body_radius=f.body_radius * k,
+                               x_root_le=f.x_root_le * k, thickness=f.thickness * k)
+    tris = np.concatenate([meshing.revolve(x * k, r * k, 96), mmt] + [meshing.fin_plate(fins, a) for a in
+                                                                       fins.fin_angles()])
+    rocket = windtunnel.load(_write(tmp_path / "mmt.stl", tris), material="PLA")
+    assert not [w for w in rocket.warnings if "no named shape" in w]
+    assert any(w.startswith("the tail steps down at x = 1079.6 mm to a tube 60.8 mm across reaching 5.4 mm further "
+                            "aft (a motor tube sticking out?)") for w in rocket.warnings), rocket.warnings
+    step, tube = rocket.body[-2:]
+    assert (step.kind, tube.kind) == ("transition", "body") and tube.r_fore == tube.r_aft == pytest.approx(0.0304, 1e-3)
+    close(windtunnel.analyze(rocket).aero.cp, 0.8853, 0.001)
+
+
 def test_bundled_meshes_are_whole_rockets():
     for path in sorted((ROOT / "meshes").glob("*.stl")):
         rocket = windtunnel.load(path)

@@ -134,6 +134,24 @@ def _join_tubes(pieces: list[tuple[str, int, int]], r: np.ndarray, tol: float) -
     return out
 
 
+def _tail_step(pieces: list[tuple[str, int, int]], x: np.ndarray, r: np.ndarray, tol: float,
+               warnings: list[str]) -> list[tuple[str, int, int]]:
+    """A tube at the aft end too short to be a run (fewer than four stations: a motor tube sticking out a few mm
+    of a long rocket) after a step down from the last tube: the step and that tube, said, not a boat tail of no
+    named shape. Barrowman's CNα of the step (negative) is kept."""
+    if len(pieces) < 2 or pieces[-2][0] != "tube" or pieces[-1][0] != "stretch":
+        return pieces
+    _, lo, hi = pieces[-1]
+    tail, before = r[lo + 1:hi + 1], float(np.median(r[pieces[-2][1]:lo + 1]))
+    if hi - lo < 2 or float(np.ptp(tail)) > tol or not float(tail.max()) < before - tol:
+        return pieces
+    step = 0.5 * float(x[lo] + x[lo + 1])
+    warnings.append(f"the tail steps down at x = {step * 1000:.1f} mm to a tube {2 * float(np.median(tail)) * 1000:.1f} "
+                    f"mm across reaching {(float(x[-1]) - step) * 1000:.1f} mm further aft (a motor tube sticking "
+                    "out?): modelled as a step down and that tube")
+    return pieces[:-1] + [("step", lo, lo + 1), ("tube", lo + 1, hi)]
+
+
 def _table(x: np.ndarray, r: np.ndarray, tolerance: float) -> tuple[tuple[float, float], ...]:
     """The measured profile as (x − x[0], r) corners: a Douglas–Peucker simplification within ``tolerance``."""
     if len(x) > 2:
@@ -177,6 +195,7 @@ def profile_segments(x: np.ndarray, r: np.ndarray, warnings: list[str]) -> tuple
             cut = i
         pieces.append(("stretch", cut, hi))
     pieces = _join_tubes(pieces, r, 2e-3 * r_max)
+    pieces = _tail_step(pieces, x, r, 2e-3 * r_max, warnings)
     tube_r = {k: float(np.median(r[a:b + 1])) for k, (kind, a, b) in enumerate(pieces) if kind == "tube"}
 
     def end_radius(k, station):
