@@ -244,6 +244,27 @@ def test_fins_standing_off_the_body_are_an_exploded_view(tmp_path):
     assert a.verdict == "incomplete" and "exploded" in a.reason
 
 
+@pytest.mark.parametrize("gap", [0.1, 0.3, 0.5, 1.0])
+def test_fins_a_glue_clearance_off_the_body_stand_on_it(tmp_path, gap):
+    """Fins 3 mm thick 0.1–0.5 mm off the tube (a glue clearance modelled) were "no fin outline could be cut (fins
+    drawn as single surfaces?)", 0.5 mm on a 24 mm body an exploded view: they stand on it, said; 1 mm floats."""
+    design = _alpha()
+    x, r = meshing.body_profile(design)
+    fins = dataclasses.replace(design.fins[0], thickness=0.003, body_radius=design.fins[0].body_radius + gap * 1e-3)
+    tris = np.concatenate([meshing.revolve(x, r, 96)] + [meshing.fin_plate(fins, a) for a in fins.fin_angles()])
+    rocket = windtunnel.load(_write(tmp_path / "clear.stl", tris), material="PLA")
+    if gap > 0.5:
+        assert rocket.mesh.info["kind"] == "exploded"
+        assert "3 fin(s) stand up to 1.0 mm off the body (a glue clearance is at most 0.5 mm)" in rocket.incomplete[0]
+        return
+    assert rocket.mesh.info["kind"] == "whole" and rocket.incomplete == ()
+    assert f"fins stand {gap:.1f} mm off the body (a glue clearance, at most 0.5 mm): read as standing on it, its " \
+           "span from its own root" in rocket.warnings
+    (got,) = rocket.fins
+    close(got.span, fins.span, 0.005)
+    close(got.root_chord, fins.root_chord, 0.005)
+
+
 def _nose_ahead(path, gap):
     """The alpha design as a mesh whose nose stands ``gap`` (m) ahead of its tube, read as solid PLA."""
     design = _alpha()
@@ -294,6 +315,29 @@ def test_a_plume_aft_of_the_fins_is_named(tmp_path):
     rocket = windtunnel.load(_write(tmp_path / "plume.stl", np.concatenate([meshing.revolve(x, r, 96)] + fins)))
     assert any("narrows to a point" in w and "plume" in w for w in rocket.warnings)
     assert rocket.mesh.info["kind"] == "whole"
+
+
+def test_a_motor_tube_sticking_out_a_few_mm_is_a_step_down_to_it(tmp_path):
+    """A 1.08 m rocket whose motor tube sticks out 5 mm (two of the 400 stations): its tail was a boat tail of
+    "no named shape" (the measured profile as a table). It is a step down to that tube, said; the step's CNα
+    (Barrowman's, negative) is kept, so the CP is the one of the same step read as a table."""
+    design, k = _alpha(), 4.0
+    x, r = meshing.body_profile(design)
+    tail = design.length * k
+    mmt = meshing.revolve([tail - 0.28, tail + 0.005, tail + 0.005, tail - 0.28], [0.0304, 0.0304, 0.0288, 0.0288],
+                          96, closed=True)
+    f = design.fins[0]
+    fins = dataclasses.replace(f, planform=tuple((a * k, b * k) for a, b in f.planform), body_radius=f.body_radius * k,
+                               x_root_le=f.x_root_le * k, thickness=f.thickness * k)
+    tris = np.concatenate([meshing.revolve(x * k, r * k, 96), mmt] + [meshing.fin_plate(fins, a) for a in
+                                                                       fins.fin_angles()])
+    rocket = windtunnel.load(_write(tmp_path / "mmt.stl", tris), material="PLA")
+    assert not [w for w in rocket.warnings if "no named shape" in w]
+    assert any(w.startswith("the tail steps down at x = 1079.6 mm to a tube 60.8 mm across reaching 5.4 mm further "
+                            "aft (a motor tube sticking out?)") for w in rocket.warnings), rocket.warnings
+    step, tube = rocket.body[-2:]
+    assert (step.kind, tube.kind) == ("transition", "body") and tube.r_fore == tube.r_aft == pytest.approx(0.0304, 1e-3)
+    close(windtunnel.analyze(rocket).aero.cp, 0.8853, 0.001)
 
 
 def test_bundled_meshes_are_whole_rockets():
@@ -381,16 +425,23 @@ def test_a_copy_triangulated_otherwise_is_incomplete(tmp_path):
     assert _same_space(alone) == [] and alone.mesh.info["kind"] == "whole"
 
 
+def _nose_in_tube(wall):
+    """The alpha design's nose, its 20 mm shoulder in the bore of a hollow tube of ``wall`` (m): (nose, tube)."""
+    design = _alpha()
+    nose = design.body[0]
+    xs = nose.stations(40)
+    R, tail = float(nose.radius(nose.x1)), design.length
+    nose_tris = meshing.revolve(np.r_[xs, nose.x1, nose.x1 + 0.02, nose.x1 + 0.02],
+                                np.r_[nose.radius(xs), R - wall, R - wall, 0.0], 96)
+    return nose_tris, meshing.revolve([nose.x1, tail, tail, nose.x1], [R, R, R - wall, R - wall], 96, closed=True)
+
+
 def test_parts_fitted_into_a_tube_are_no_copy(tmp_path):
     """A nose shoulder in the tube's bore, a centering ring inside it, fins with tabs through its wall and
     a glue fillet overlapping fin and tube: they overlap little or not at all, and stay a rocket."""
     design = _alpha()
-    nose = design.body[0]
-    xs = nose.stations(40)
-    R, wall, tail = float(nose.radius(nose.x1)), 0.001, design.length
-    nose_tris = meshing.revolve(np.r_[xs, nose.x1, nose.x1 + 0.02, nose.x1 + 0.02],
-                                np.r_[nose.radius(xs), R - wall, R - wall, 0.0], 96)
-    tube = meshing.revolve([nose.x1, tail, tail, nose.x1], [R, R, R - wall, R - wall], 96, closed=True)
+    R, wall, tail = float(design.body[0].r_aft), 0.001, design.length
+    nose_tris, tube = _nose_in_tube(wall)
     ring = meshing.revolve([tail - 0.05, tail - 0.045, tail - 0.045, tail - 0.05],
                            [R - wall, R - wall, 0.5 * R, 0.5 * R], 96, closed=True)
     fins = dataclasses.replace(design.fins[0], body_radius=R - 0.5 * wall)          # a tab into the wall
@@ -433,3 +484,83 @@ def test_a_small_gap_ahead_of_the_tube_is_measured_as_it_is(tmp_path):
     nose = _alpha().body[0]
     (reason,) = rocket.incomplete
     assert f"(1.0 mm of nothing at x = {nose.x1 * 1000:.1f} mm:" in reason, reason
+
+
+# --- a motor modelled in the mesh: weighed as plastic, and counted again with --motor -------------------------
+
+def _motor(tris):
+    return [w for w in windtunnel.load(tris, material="PLA").warnings if "the size of a motor" in w]
+
+
+def _alpha_with(path, inside):
+    """The alpha design as a CAD assembly: a nose with its shoulder in a hollow 0.5 mm tube, fins on it, and
+    ``inside`` (triangles, m) in the tube."""
+    design = _alpha()
+    nose_tris, tube = _nose_in_tube(0.0005)
+    plates = [meshing.fin_plate(design.fins[0], a) for a in design.fins[0].fin_angles()]
+    return _write(path, np.concatenate([nose_tris, tube, *plates, *inside]))
+
+
+def test_a_motor_modelled_in_the_motor_tube_is_said(tmp_path):
+    """A C6 (18 × 70 mm) drawn solid at the tail was weighed as 22 g of PLA, and --motor added the real one: no
+    one said so. A hollow motor tube, a hexagonal block, a tapered plug of that size and a small rocket's own
+    solid 18 mm body are no motor."""
+    tail = _alpha().length
+    motor = meshing.revolve([tail - 0.07, tail - 0.07, tail, tail], [0.0, 0.009, 0.009, 0.0], 64)
+    (said,) = _motor(_alpha_with(tmp_path / "motor.stl", [motor]))
+    assert said.startswith("a closed shell, a solid cylinder 18 mm across and 70 mm long at 200–270 mm from the nose")
+    assert "counted twice" in said and "delete the motor from the export" in said and "--mass" in said
+    tube = meshing.revolve([tail - 0.07, tail, tail, tail - 0.07], [0.0095, 0.0095, 0.009, 0.009], 64, closed=True)
+    across = 0.009 / math.sqrt(2.0 * math.pi / (6 * math.sin(math.pi / 3)))    # its corners 18 mm apart
+    hexagon = meshing.revolve([tail - 0.07, tail - 0.07, tail, tail], [0.0, across, across, 0.0], 6)
+    plug = meshing.revolve([tail - 0.07, tail - 0.07, tail, tail], [0.0, 0.006, 0.009, 0.0], 64)
+    for name, part in (("tube", tube), ("hexagon", hexagon), ("plug", plug)):
+        assert _motor(_alpha_with(tmp_path / f"{name}.stl", [part])) == [], name
+    # a small rocket whose 18 mm body is a solid cylinder (its nose and fins apart): its outside, not a part in it
+    design = dataclasses.replace(_alpha(), masses=())
+    nose = design.body[0]
+    xs = nose.stations(40)
+    small = np.concatenate([meshing.revolve(np.r_[xs, nose.x1], np.r_[nose.radius(xs), 0.0], 64),
+                            meshing.revolve([nose.x1, nose.x1, tail, tail], [0.0, 0.009, 0.009, 0.0], 64)]
+                           + [meshing.fin_plate(dataclasses.replace(design.fins[0], body_radius=0.009), a)
+                              for a in design.fins[0].fin_angles()])
+    assert _motor(_write(tmp_path / "small.stl", small)) == []
+
+
+@needs_real
+def test_the_real_rt_demo_motor_is_said():
+    (said,) = [w for w in load("rt_demo.stl").warnings if "the size of a motor" in w]
+    assert said.startswith("a closed shell, a solid cylinder 13 mm across and 47 mm long at 80.6–127.6 mm")
+
+
+# --- parts a few mm apart along the axis: the shoulder still in the bore, nothing missing on the axis -------------
+
+@needs_real
+@pytest.mark.parametrize("gap", [1.0, 2.0])
+def test_the_real_rocket_with_its_nose_pulled_off_by_a_mm_or_two_is_exploded(tmp_path, gap):
+    """EP-R1 with its nose 2 mm off the tube (the shoulder still in it) read as assembled, GO: only a gap longer
+    than the shoulder (nothing on the axis) was seen. Its own fit (0.25 mm between nose and tube) stays whole."""
+    from windtunnel.inputs.mesh import read, shells
+    tris = read.read(REAL / "epr1_sestava.stl")[0].copy()
+    label = shells.labels(tris)
+    nose = label == label[np.argmax(tris[:, :, 2].max(axis=1))]       # z up, the nose at +z
+    tris[nose, :, 2] += np.float32(gap)
+    rocket = windtunnel.load(_write(tmp_path / "pulled.stl", tris * np.float32(0.001)), material="PLA")
+    assert rocket.mesh.info["kind"] == "exploded"
+    (reason,) = rocket.incomplete
+    assert reason.startswith(f"an exploded assembly: the parts stand apart along the axis ({gap + 0.25:.3g} mm of "
+                             "air between two shells at x = 50.09 mm, all round it"), reason
+    assert load("epr1_sestava.stl", material="PLA").mesh.info["kind"] == "whole"
+
+
+def test_a_nose_fitted_with_a_tenth_of_a_mm_clearance_is_assembled(tmp_path):
+    """A shoulder 0.1 mm under the bore and the nose 0.1 mm ahead of the tube is a fit, not an exploded view."""
+    design = _alpha()
+    nose_tris, tube = _nose_in_tube(0.0005)
+    shoulder, nose = nose_tris.copy(), design.body[0]
+    inner = (shoulder[..., 0] >= nose.x1 - 1e-9) & (np.hypot(shoulder[..., 1], shoulder[..., 2]) < nose.r_aft - 4e-4)
+    shoulder[..., 1:] *= np.where(inner, 1.0 - 0.0001 / (nose.r_aft - 0.0005), 1.0)[..., None]
+    shoulder[..., 0] -= 0.0001
+    plates = [meshing.fin_plate(design.fins[0], a) for a in design.fins[0].fin_angles()]
+    rocket = windtunnel.load(_write(tmp_path / "fit.stl", np.concatenate([shoulder, tube, *plates])), material="PLA")
+    assert rocket.mesh.info["kind"] == "whole" and rocket.incomplete == ()

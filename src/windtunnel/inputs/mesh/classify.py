@@ -3,21 +3,23 @@
 Only a whole rocket (a pointed nose, a body, fins standing on it) gets a margin verdict. A nose cone, a fin
 can or a tube alone, or an exploded view (fins off the body, a nose floating ahead of the tube, a spare part
 beside the rocket) keeps the geometry it has, and ``Rocket.incomplete`` says why no verdict can be given; so
-does a mesh holding a copy of itself or of a part (``doubled_shells``), whose mass is counted twice.
+does a mesh holding a copy of itself or of a part (``doubled_shells``), whose mass is counted twice. A motor
+modelled as a solid in the motor tube (``modelled_motor``) is weighed as the mesh's material: it is said.
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from ...model import UNROUND   # Kind.what of a mesh with no one axis: nothing recognised along it is a part
-from .fins import FIN_MIN_CHORD, FIN_MIN_SPAN, is_fin
+from .fins import CLEARANCE, FIN_MIN_CHORD, FIN_MIN_SPAN, ROOT_CLIP, is_fin
 from .protrusions import copies, reference_radius
 from .recognise import Recognition
 
 EXPORT_HINT = "export the whole assembled rocket as one file"
-TOUCH = 0.03          # of the body radius: a fin whose inner edge stands further off the body floats
+ASSEMBLED_HINT = "export the assembled rocket (parts in place, touching) as one file"
 NOSE_ALONE = 1.5      # body diameters: less than this behind a nose, and no fins: a nose cone alone
 NOT_ROUND = 0.2       # of the body radius: a wider spread of the outline around the axis (10th to 90th
                       # percentile of the rays) is no body of revolution (a 12-sided facet export spreads 3 %,
@@ -29,6 +31,12 @@ PLATE_STEP = 0.1      # … stands out more than this of the body radius inside 
 PLATE_INSIDE = 4      # stations just inside the plate it is measured against
 TWIN = 0.25           # a copy's volume within this of the shell it copies (the facets of a re-export differ)
 STRAY = 0.25          # of the body radius: a shell outside the body further than this from every other is apart
+# Motor diameters, m (NAR / Tripoli standard mounts: 10.5 micro, 13 mini, 18, 24, 29, 38, 54, 75, 98 mm)
+MOTOR_DIAMETERS = (0.0105, 0.013, 0.018, 0.024, 0.029, 0.038, 0.054, 0.075, 0.098)
+MOTOR_FIT = 0.025     # a shell this close (of the diameter) to one of them is motor-sized
+MOTOR_LENGTH = (2.0, 25.0)   # diameters: motors run 2.5 (an Estes 1/2A 13 × 45 mm: 3.5) to 22 (a 54 mm 6XL)
+MOTOR_FILL = 0.9      # of its bounding cylinder a solid motor fills (a cylinder cut by a nozzle); a hollow tube
+                      # fills a few %, a hexagonal block 83 %, a stepped or tapered plug less
 DOUBLED = 0.75        # of a shell's volume inside other shells: a copy, not a part fitted into another (a fin tab
                       # through the wall, a shoulder in a tube, a glue fillet overlap a few % of theirs)
 
@@ -74,7 +82,7 @@ def _floating_fins(rec: Recognition) -> list[float]:
     out = []
     for p in rec.protrusions:
         r_b = float(np.median(base[p.stations]))
-        if is_fin(p, r_max) and p.inner - r_b > TOUCH * r_b:
+        if is_fin(p, r_max) and p.inner - r_b > CLEARANCE + ROOT_CLIP * r_b:   # (fins.CLEARANCE)
             out.append(p.inner - r_b)
     return out
 
@@ -143,14 +151,14 @@ def end_plate(rec: Recognition) -> str | None:
     return None
 
 
-def doubled_shells(label: np.ndarray, t: np.ndarray, scale: float, unit: str) -> tuple[str, ...]:
+def doubled_shells(label: np.ndarray, t: np.ndarray, rays, scale: float, unit: str) -> tuple[str, ...]:
     """For ``Rocket.incomplete``: closed shells most of whose volume another shell also encloses (a copy of
     the rocket, or a part exported twice in the same place, whatever its triangulation): the mesh's volume
     integral counts that volume twice, so its mass and CG are no rocket's. ``label``: each triangle's shell
-    (``shells.labels``), ``t``: the triangles in the rocket frame (m), ``scale`` the metres of ``unit``."""
+    (``shells.labels``), ``t``: the triangles in the rocket frame (m), ``rays`` cast through them (``shells.rays``),
+    ``scale`` the metres of ``unit``."""
     from . import shells
 
-    rays = shells.rays(t, label)
     volume, overlapped = shells.overlaps(rays, int(label.max()) + 1)
     # a shell of no volume (two coincident faces paired up where two shells touch) is none of them
     enclosed = np.flatnonzero((overlapped > DOUBLED * volume) & (volume > 1e-3 * volume.sum()))
@@ -172,6 +180,78 @@ def doubled_shells(label: np.ndarray, t: np.ndarray, scale: float, unit: str) ->
     return (f"{len(copies)} of the mesh's {shells_with_volume} shells occupy the same space as another ({'; '.join(said)}"
             f"{more}): a copy of the rocket or a part exported twice, its mass counted twice; delete the copy in "
             "CAD and export again",)
+
+
+def modelled_motor(label: np.ndarray, t: np.ndarray, rec: Recognition, material: str) -> str | None:
+    """For ``Rocket.warnings``: a closed shell that is a solid cylinder of a motor's size on the axis, inside the
+    body (a wider body around most of its length) and ending within a body diameter of the aft end: the motor
+    casing a CAD export includes. It is weighed as ``material`` (a loaded motor is about as dense as a plastic,
+    so the mass is near), but a motor given as well (--motor, a [motor] table) is then counted twice. In mm, as
+    the recognition's notes are (the motor sizes are)."""
+    t = np.asarray(t, dtype=np.float64)
+    count = int(label.max()) + 1
+    volume = np.bincount(label, weights=np.einsum("ij,ij->i", t[:, 0], np.cross(t[:, 1], t[:, 2])) / 6.0,
+                         minlength=count)
+    body_x = rec.stations.x - rec.stations.x[0]
+    r_body = float(rec.radius.max())
+    found = []
+    for s in np.flatnonzero(volume > 0):
+        p = t[label == s].reshape(-1, 3)
+        x0, x1 = float(p[:, 0].min()), float(p[:, 0].max())
+        r = float(np.hypot(p[:, 1], p[:, 2]).max())
+        d, length = 2.0 * r, x1 - x0
+        motor = min(MOTOR_DIAMETERS, key=lambda m: abs(m - d))
+        off_axis = float(np.abs(p[:, 1:].max(axis=0) + p[:, 1:].min(axis=0)).max()) / 2.0
+        if abs(d - motor) > MOTOR_FIT * motor or not MOTOR_LENGTH[0] * d <= length <= MOTOR_LENGTH[1] * d \
+                or x1 < rec.length - 2.0 * r_body or off_axis > 0.05 * r:
+            continue
+        # the cavities it holds (inward shells within it): a tube drawn as an outer and an inner surface
+        inner = [o for o in np.flatnonzero(volume < 0)
+                 if (q := t[label == o].reshape(-1, 3))[:, 0].min() >= x0 and q[:, 0].max() <= x1
+                 and float(np.hypot(q[:, 1], q[:, 2]).max()) <= r]
+        if (volume[s] + volume[inner].sum()) < MOTOR_FILL * math.pi * r * r * length:
+            continue
+        along = (body_x >= x0) & (body_x <= x1)
+        if np.count_nonzero(rec.radius[along] > 1.03 * r) < 0.5 * np.count_nonzero(along):
+            continue       # the body's own outside (a small rocket's solid body), not a part inside it
+        found.append((x1, x0, d, motor))
+    if not found:
+        return None
+    x1, x0, d, motor = max(found)     # the aft-most (the file's order of shells says nothing)
+    return (f"a closed shell, a solid cylinder {d * 1000:.3g} mm across and {(x1 - x0) * 1000:.3g} mm long at "
+            f"{x0 * 1000:.4g}–{x1 * 1000:.4g} mm from the nose, inside the aft body, has the size of a motor "
+            f"({motor * 1000:g} mm): a motor modelled in the export? It is weighed in '{material}', and a motor given "
+            "as well (--motor, or [motor] in --with) is counted twice, its mass and CG wrong; delete the motor from "
+            "the export (and give it with --motor), or leave out --motor and give the rocket's weighed mass with "
+            "--mass")
+
+
+def apart_shells(t: np.ndarray, rays, scale: float, unit: str) -> tuple[str, ...]:
+    """For ``Rocket.incomplete`` (an exploded view): two shells whose faces stand more than CLEARANCE apart along
+    the axis all round it, with air open to the outside between them (a nose pulled a few mm off its tube, its
+    shoulder still in the bore, so that nothing is missing on the axis). ``rays``: ``shells.rays`` through the
+    triangles ``t`` (rocket frame, m); a fin (one roll angle) or a bulkhead inside a tube (not outside) is none."""
+    from . import sections, shells
+
+    found = []
+    for rows in shells.facing(rays).values():
+        gap = float(rows[:, 0].min())
+        near = rows[(rows[:, 0] <= gap + CLEARANCE) & (rows[:, 3] > 0)]
+        if gap <= CLEARANCE or not len(near):
+            continue
+        y, z = rays.across(near[:, 2].astype(np.int64)).T
+        if len(np.unique(np.floor((np.arctan2(z, y) + math.pi) / (math.pi / 6)).astype(int) % 12)) < 9:
+            continue     # not all round the axis (a fin's edge facing another part)
+        x = float(np.median(near[:, 1] + 0.5 * near[:, 0]))
+        outline = float(np.median(sections.radial_envelope(sections.stations(t, np.array([x, x + gap])), 360)[0]))
+        if float(np.median(np.hypot(y, z))) > outline:      # outside the body there, not a bore inside it
+            found.append((float(np.median(near[:, 1])), gap))
+    if not found:
+        return ()
+    x, gap = min(found)      # the foremost joint (the file's order of shells says nothing)
+    return (f"an exploded assembly: the parts stand apart along the axis ({gap / scale:.3g} {unit} of air between "
+            f"two shells at x = {x / scale:.4g} {unit}, all round it: a part pulled off the next, its shoulder "
+            f"showing; a fit's clearance is at most {CLEARANCE * 1000:g} mm); {ASSEMBLED_HINT}",)
 
 
 def stray_shells(label: np.ndarray, t: np.ndarray, rec: Recognition, scale: float, unit: str) -> tuple[str, ...]:
@@ -220,10 +300,10 @@ def classify(rec: Recognition, t: np.ndarray | None = None) -> Kind:
             said.append(f"the parts stand apart along the axis ({(b - a) * 1000:.1f} mm of nothing at "
                         f"x = {a * 1000:.1f} mm: a nose or tube floating ahead of the next part)")
         if floating:
-            said.append(f"{len(floating)} fin(s) stand up to {max(floating) * 1000:.1f} mm off the body")
+            said.append(f"{len(floating)} fin(s) stand up to {max(floating) * 1000:.1f} mm off the body (a glue "
+                        f"clearance is at most {CLEARANCE * 1000:g} mm)")
         return Kind("exploded", "exploded assembly",
-                    (f"an exploded assembly: {'; '.join(said)}; export the assembled rocket (parts in place, "
-                     "touching) as one file",))
+                    (f"an exploded assembly: {'; '.join(said)}; {ASSEMBLED_HINT}",))
     nose = not rec.front_face
     plate = end_plate(rec)
     if plate:
