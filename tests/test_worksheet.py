@@ -142,3 +142,83 @@ def test_a_staged_rocket_has_no_one_motor_hand_trajectory(tmp_path):
 def test_worksheet_bad_input(run_cli, tmp_path, args, field):
     code, out, err = run_cli("worksheet", EXAMPLES / "alpha.toml", *args)
     assert code == 2 and field in err and "Traceback" not in err
+
+
+CONE_CYLINDER = """name = "Cone cylinder"
+units = { length = "mm", mass = "g" }
+
+[[component]]
+kind = "nose"
+shape = "conical"
+length = 80
+diameter = 24.8
+thickness = 1.2
+material = "cardboard"
+
+[[component]]
+kind = "body"
+length = 300
+diameter = 24.8
+thickness = 0.6
+material = "cardboard"
+"""
+
+
+def page_words(page) -> str:
+    return " ".join(page.extract_text().split())
+
+
+def test_the_answer_key_follows_the_swing_from_the_release_to_the_trim(tmp_path):
+    """A cone and tube with no fins trims at 34° on a pin at 185 mm: released at 90° it swings back towards
+    0° (the key said "turns away, stops at 34°"), released at 15° it turns away from 0° to get there."""
+    design = tmp_path / "cc.toml"
+    design.write_text(CONE_CYLINDER)
+    sheet = worksheet.write(windtunnel.load(design), tmp_path / "cc.pdf")
+    at = {(p["pivot"], p["release_deg"]): p for p in sheet.pivot_predictions}
+    assert at[(0.185, 15.0)]["final_angle_deg"] > 15 and at[(0.185, 90.0)]["final_angle_deg"] < 90
+    answers = page_words(PdfReader(tmp_path / "cc.pdf").pages[-1])
+    end = round(at[(0.185, 90.0)]["final_angle_deg"])
+    assert (f"185 turns away from 0° and trims at {end}° turns back towards 0° and trims at {end}°") in answers
+    assert "stops at" not in answers
+
+
+def test_the_drag_flight_is_printed_beside_the_hand_answer(alpha_pdf, run_cli):
+    """The hand method's 2622 m apogee (no drag, the exercise) has fly's own flight with drag beside it."""
+    code, out, err = run_cli("fly", EXAMPLES / "alpha.toml", "--json")
+    assert code == 0, err
+    flown, hand = json.loads(out)["flight"]["apogee"]["altitude"], json.loads(out)["hand_method"]["apogee_altitude"]
+    answers = page_words(PdfReader(alpha_pdf).pages[-1])
+    assert f"With drag, windtunnel fly gives an apogee of {flown:.0f} m, not {hand:.0f} m (eq. 18)" in answers
+    assert "leaves out drag" in answers
+    data = worksheet.build(windtunnel.load(EXAMPLES / "alpha.toml")).to_dict()["flight"]
+    assert data["apogee"]["altitude"] == pytest.approx(flown, rel=1e-9) and data["method"] == "rigid"
+
+
+def test_the_cutout_sheet_says_the_fin_roll_it_is_drawn_at(tmp_path):
+    """The 4-fin rocket's outline is drawn at a 45° roll (its 52.4 mm fin tips seen at 38 mm): each cutout
+    sheet says so, not only the answer page."""
+    worksheet.write(windtunnel.load(EXAMPLES / "four_fin_cone.toml"), tmp_path / "four.pdf")
+    reader = PdfReader(tmp_path / "four.pdf")
+    sheets = [page_words(p) for p in reader.pages if filled_paths(p, reader, OUTLINE_FILL)]
+    assert len(sheets) == 2
+    for text in sheets:
+        assert "Fins drawn at a 45° roll (tips 38 mm from the centre line, 52.4 mm on the rocket)" in text
+        assert "centre of lateral area furthest forward" in text
+
+
+@pytest.mark.parametrize("design,last", [("alpha.toml", 200 - 12), ("four_fin_cone.toml", 310 - 12.4)])
+def test_no_pin_goes_through_the_motor_or_the_tail(tmp_path, design, last):
+    """The pins stopped at the tail's very end (270 mm on the 270 mm Alpha) and went through the motor
+    (200–270 mm): now half a body diameter of wall ahead of the motor's fore end, and the sheet says why."""
+    sheet = worksheet.write(windtunnel.load(EXAMPLES / design), tmp_path / "w.pdf")
+    pins = {p["pivot"] * 1000 for p in sheet.pivot_predictions}
+    assert len(pins) >= 5 and max(pins) <= last
+    text = " ".join(page_words(p) for p in PdfReader(tmp_path / "w.pdf").pages)
+    assert "Keep the motor in, as in (b)" in text and "never through the motor" in text
+
+
+def test_without_a_motor_the_last_pin_is_ahead_of_the_tail(tmp_path):
+    design = tmp_path / "cc.toml"
+    design.write_text(CONE_CYLINDER)
+    sheet = worksheet.build(windtunnel.load(design))
+    assert max(p["pivot"] for p in sheet.pivot_predictions) == pytest.approx(0.365)   # 380 − 12.4, to 5 mm

@@ -25,8 +25,10 @@ def command(design, output, paper, **inputs):
     path, rocket = load_input(design, **inputs)
     needs_a_body(path, rocket, "worksheet")
     check_outputs(input_files(path, rocket, inputs.get("extras")), o=output)
+    from .fly import launch_from
+    launch = launch_from(path, {})       # the design's [launch], as fly flies it
     try:
-        sheet = worksheet.write(rocket, output, paper)
+        sheet = worksheet.write(rocket, output, paper, launch)
     except ValueError as exc:
         raise InputError(str(path), "worksheet", str(exc)) from None
     click.echo(f"wrote {output}: {sheet.pages} pages ({sheet.sheets} cutout sheet"

@@ -59,6 +59,15 @@ class Answer:
 
 
 @dataclass(frozen=True)
+class DragFlight:
+    """``fly``'s own flight (with drag) beside the memo's drag-free hand answer, as the answer page compares them."""
+    method: str           # fly's default, "rigid"
+    apogee: float         # m above the site
+    apogee_time: float    # s
+    hand_apogee: float    # m, the hand method's eq. 18
+
+
+@dataclass(frozen=True)
 class Worksheet:
     """What the worksheet prints as answers, as numbers (SI unless the unit says otherwise)."""
     name: str
@@ -71,6 +80,7 @@ class Worksheet:
     hand_method: tuple[Answer, ...] = ()          # the steps, as the answer page prints them
     hand_givens: tuple[Answer, ...] = ()          # the numbers the steps start from
     hand_method_missing: str = ""                 # why there is no hand trajectory (no motor …)
+    flight: DragFlight | None = None              # fly's flight with drag (None: no hand method, or fly flies none)
     pivot_predictions: tuple[dict, ...] = ()
     figures: list = field(default_factory=list, repr=False, compare=False)
 
@@ -81,6 +91,9 @@ class Worksheet:
                 "hand_method": {"steps": [_answer(a) for a in self.hand_method],    # as in fly's hand_method
                                 "givens": [_answer(a) for a in self.hand_givens],
                                 "missing": self.hand_method_missing or None},
+                "flight": None if self.flight is None else {    # as in fly's flight
+                    "method": self.flight.method,
+                    "apogee": {"time": float(self.flight.apogee_time), "altitude": float(self.flight.apogee)}},
                 "pivot_predictions": list(self.pivot_predictions)}
 
 
@@ -105,8 +118,9 @@ def mm(value_m: float) -> str:
     return f"{value_m * 1000:.0f} mm" if math.isfinite(value_m) else "—"
 
 
-def build(rocket, paper: str = "a4") -> Worksheet:
-    """The worksheet's pages (matplotlib figures) and its answers, for ``rocket``."""
+def build(rocket, paper: str = "a4", launch=None) -> Worksheet:
+    """The worksheet's pages (matplotlib figures) and its answers, for ``rocket`` flown from ``launch`` (default:
+    ``Launch()``; the command gives the design's, as ``fly`` takes it)."""
     import matplotlib as mpl
 
     from ..analysis import analyze, assessed
@@ -116,7 +130,7 @@ def build(rocket, paper: str = "a4") -> Worksheet:
     if paper not in PAPERS:
         raise ValueError(f"unknown paper {paper!r} (known: {', '.join(PAPERS)})")
     a = analyze(rocket)
-    givens, hand, missing = _hand_method(rocket)
+    givens, hand, missing, flown = _hand_method(rocket, launch)
     predictions, readings = _pivot_predictions(rocket, a)
     name = rocket.name or "unnamed design"
     with mpl.rc_context({**STYLE, "path.simplify": False}):
@@ -124,20 +138,20 @@ def build(rocket, paper: str = "a4") -> Worksheet:
         _intro_page(pages, a)
         sheets = Pages(paper, name, margin=12.0, document="Classroom worksheet", landscape=True)
         note = "" if rocket.length_unit == "mm" else f" (the design is in {rocket.length_unit})"
-        count = outline_pages(sheets, a.lateral.outline, rocket.length, note)
+        count = outline_pages(sheets, a.lateral.outline, rocket.length, note, _roll_words(rocket, a.lateral))
         pages.figures[1:1] = sheets.figures
         _balance_and_pivot(pages, a, predictions)
         _hand_page(pages, givens, hand, missing, blanks=True)
         _words_page(pages)
-        _answer_page(pages, a, givens, hand, missing, predictions, readings)
+        _answer_page(pages, a, givens, hand, missing, flown, predictions, readings)
         pages.finish("windtunnel worksheet · print at 100 % (actual size)")
     r = a.rocket   # the rocket's CG and CP only where analyze gives them (an incomplete model: not its)
     return Worksheet(name, paper, count, len(pages.figures), a.lateral.centroid,
                      a.launch.cg if assessed(r, "launch.cg") else None, a.aero.cp if r.cp_assessed else None,
-                     tuple(hand), tuple(givens), missing, tuple(predictions), pages.figures)
+                     tuple(hand), tuple(givens), missing, flown, tuple(predictions), pages.figures)
 
 
-def write(rocket, target, paper: str = "a4") -> Worksheet:
+def write(rocket, target, paper: str = "a4", launch=None) -> Worksheet:
     """Write the worksheet PDF atomically; returns what it printed."""
     import matplotlib as mpl
     from matplotlib.backends.backend_pdf import PdfPages
@@ -145,7 +159,7 @@ def write(rocket, target, paper: str = "a4") -> Worksheet:
     from ..outputs import atomic_path
     from .report_text import version
 
-    sheet = build(rocket, paper)
+    sheet = build(rocket, paper, launch)
     metadata = {"Title": f"{sheet.name}: classroom worksheet", "Author": "windtunnel",
                 "Subject": "the side-outline cutout at 1:1, the balance point, the pivot test and the hand "
                            "trajectory", "Creator": f"windtunnel {version()}"}
@@ -158,34 +172,48 @@ def write(rocket, target, paper: str = "a4") -> Worksheet:
 
 # --- the numbers ---------------------------------------------------------------------------------------
 
-def _hand_method(rocket) -> tuple[list[Answer], list[Answer], str]:
-    """The memo's hand method as ``fly`` prints it: fly's default launch and the delay fly flies."""
+def _hand_method(rocket, launch=None) -> tuple[list[Answer], list[Answer], str, DragFlight | None]:
+    """The memo's hand method as ``fly`` prints it (fly's launch, the delay fly flies), and fly's own flight with
+    drag beside it (None where fly flies none: a mass only assumed, …)."""
     if rocket.motor is None:
         if rocket.motors_missing:
             words = rocket.no_motor_words
-            return [], [], f"{capitalised(words)}, so there is no hand trajectory to work out."
-        return [], [], "The design has no motor, so there is no hand trajectory to work out."
+            return [], [], f"{capitalised(words)}, so there is no hand trajectory to work out.", None
+        return [], [], "The design has no motor, so there is no hand trajectory to work out.", None
     if rocket.upper_motors:   # the booster's burnout lights the next stage: not the memo's one-motor flight
         return [], [], ("The rocket flies staged, its booster lighting the next stage: the memo's hand method is for "
-                        "one motor, so there is no hand trajectory to work out (windtunnel fly flies it staged).")
+                        "one motor, so there is no hand trajectory to work out (windtunnel fly flies it staged)."), None
     from ..flight import drag as drag_mod
     from ..flight.memo import hand_method
     from ..flight.trajectory import Launch, fly
+    from ..refusals import no_flight
 
-    launch = Launch()
+    launch = launch or Launch()
+    method = "rigid"      # fly's default
     try:
-        flight = fly(rocket, launch, drag=drag_mod.build(rocket))
+        flight = fly(rocket, launch, drag=drag_mod.build(rocket), method=method)
         hand = hand_method(rocket, launch, flight.delay)
     except ValueError as exc:
-        return [], [], f"The flight could not be worked out: {exc}."
+        return [], [], f"The flight could not be worked out: {exc}.", None
     givens = [Answer(g.eq, g.label, g.value, g.unit, "") for g in hand.givens]
     steps = [Answer(s.eq, s.label, s.value, s.unit, number(s.value)) for s in hand.steps]
-    return givens, steps, ""
+    flown = None if no_flight(rocket) else DragFlight(method, flight.apogee.altitude, flight.apogee.time, hand.apogee)
+    return givens, steps, "", flown
+
+
+def last_pin(rocket) -> float:
+    """The most rearward place a pin can go through the airframe (m from the nose tip): half a body diameter
+    of wall ahead of the tail's end and of the motor's fore end (the test is with the motor in, as (b) says;
+    a pin never goes through a motor), on the 5 mm the pins are placed on."""
+    d = rocket.reference_diameter
+    aft = min([rocket.length] + [m.x_aft - m.motor.length for m in (rocket.motor, *rocket.unlit_motors) if m])
+    return math.floor((aft - d / 2) * 200) / 200
 
 
 def _pivot_predictions(rocket, a) -> tuple[list[dict], tuple]:
-    """Suggested pin positions (every 5 mm, from two calibers ahead of the CG to the tail) and what the
-    tool's pivot dynamics predict for each, released at 15° and at 90° in a fan's wind."""
+    """Suggested pin positions (every 5 mm, from two calibers ahead of the CG to the last place a pin can
+    go through the airframe) and what the tool's pivot dynamics predict for each, released at 15° and at 90°
+    in a fan's wind."""
     import numpy as np
 
     from .. import pivot
@@ -194,9 +222,9 @@ def _pivot_predictions(rocket, a) -> tuple[list[dict], tuple]:
     if exp.mass <= 0:
         return [], exp.readings
     d = rocket.reference_diameter
-    first = max(exp.cg - 2 * d, 0.1 * rocket.length)
-    picks = np.linspace(first, rocket.length, PIVOT_ROWS)
-    picks = np.unique(np.round(picks * 200) / 200)          # to 5 mm, as a pin is placed
+    last = last_pin(rocket)
+    first = min(math.ceil(max(exp.cg - 2 * d, 0.1 * rocket.length) * 200) / 200, last)
+    picks = np.unique(np.round(np.linspace(first, last, PIVOT_ROWS) * 200) / 200)   # to 5 mm, as a pin is placed
     out = []
     for release in RELEASES:
         motion = pivot.simulate(exp.model, picks, math.radians(release), FAN_SPEED, exp.inertia, exp.mass,
@@ -207,10 +235,35 @@ def _pivot_predictions(rocket, a) -> tuple[list[dict], tuple]:
     return out, exp.readings
 
 
-def _said(outcome: str, end_deg: float) -> str:
-    return {"returns": "returns (to 0°)", "holds": "holds where released",
-            "points downstream": "turns away (ends tail first, 180°)"}.get(outcome,
-                                                                          f"turns away, stops at {end_deg:.0f}°")
+def _roll_words(rocket, lateral) -> str:
+    """The cutout's fin roll, said on the cutout sheet itself (a 4-fin rocket's fins drawn at 45° look shorter
+    than the real ones): the roll whose side view puts the centre of lateral area furthest forward, which the
+    answers use (aero/lateral.py); "" without fins, where the roll changes nothing."""
+    if not (rocket.fins or rocket.tube_fins or rocket.mesh is not None):
+        return ""
+    deg = math.degrees(lateral.roll_angle)
+    tips = ""
+    if rocket.fins:
+        real = max(f.body_radius + f.span for f in rocket.fins)
+        _, z0, _, z1 = lateral.outline.bounds
+        drawn = max(abs(z0), abs(z1))
+        if real - drawn > 5e-4:
+            tips = f" (tips {mm(drawn)} from the centre line, {real * 1000:.1f} mm on the rocket)"
+    return (f"Fins drawn at a {deg:.0f}° roll" + (" (the first straight up)" if round(deg) == 0 else "") + tips
+            + ": the side view with the centre of lateral area furthest forward, as the answers use it.")
+
+
+def _said(outcome: str, end_deg: float, release_deg: float) -> str:
+    """What the model does from its release to where it comes to rest, in ``pivot``'s words (returns to 0°,
+    holds, turns away from 0°, trims at): a trim between 0° and the release is a swing back towards 0°."""
+    if outcome == "returns":
+        return "returns to 0°"
+    if outcome == "holds":
+        return "holds where released"
+    if outcome == "points downstream":
+        return "turns away from 0° to point downstream (tail first, 180°)"
+    way = "turns back towards 0°" if end_deg < release_deg else "turns away from 0°"
+    return f"{way} and trims at {end_deg:.0f}°"
 
 
 # --- the pages -----------------------------------------------------------------------------------------
@@ -258,7 +311,12 @@ def _balance_and_pivot(pages: Pages, a, predictions) -> None:
                "upright). Hold it in the wind of the tunnel or of a desk fan about a metre away "
                f"(about {FAN_SPEED:g} m/s), turned 15° from the wind, and let go. Does it return to point "
                "into the wind, hold where you let it go, or turn away? Then try again from 90° (side-on).",
-               size=9.5, after=2)
+               size=9.5, after=1.0 if a.rocket.motor is None else 2)
+    if a.rocket.motor is not None:
+        pages.text("Keep the motor in, as in (b) (or the used one with the same mass): the pin goes through the "
+                   "body ahead of it, never through the motor, and the positions below all do. The pin is upright, "
+                   "so the weight does not turn the rocket: the motor changes how fast it swings, not where it "
+                   "ends.", size=9.5, after=2)
     positions = sorted({p["pivot"] for p in predictions})
     rows = [[f"{x * 1000:.0f}", "", "", ""] for x in positions] + [["", "", "", ""]] * 3
     w = pages.text_width
@@ -300,7 +358,7 @@ def _words_page(pages: Pages) -> None:
         pages.text(f"{term}: {words}", size=10, after=2.2)
 
 
-def _answer_page(pages: Pages, a, givens, hand, missing: str, predictions, readings) -> None:
+def _answer_page(pages: Pages, a, givens, hand, missing: str, flown, predictions, readings) -> None:
     pages.new_page("Answers (for the teacher)")
     r = a.rocket
     d = r.reference_diameter
@@ -326,12 +384,24 @@ def _answer_page(pages: Pages, a, givens, hand, missing: str, predictions, readi
     w = pages.text_width
     by = {}
     for p in predictions:
-        by.setdefault(p["pivot"], {})[p["release_deg"]] = _said(p["outcome"], p["final_angle_deg"])
+        by.setdefault(p["pivot"], {})[p["release_deg"]] = _said(p["outcome"], p["final_angle_deg"], p["release_deg"])
     rows = [[f"{x * 1000:.0f}"] + [v.get(rel, "") for rel in RELEASES] for x, v in sorted(by.items())]
-    pages.table([Column("pin (mm from nose)", w * 0.3), Column("released at 15°", w * 0.35),
-                 Column("released at 90°", w * 0.35)], rows, size=9)
+    pages.table([Column("pin (mm from nose)", w * 0.24), Column("released at 15°", w * 0.38),
+                 Column("released at 90°", w * 0.38)], rows, size=9)
     low, high = readings[0].cp, readings[-1].cp
+    pin = max(by, default=math.inf)
+    behind = [name for name, x in (("low-α CP", low), ("high-α CP", high)) if x > pin]
     pages.text(f"The memo's readings from the tool's model: low-α CP (15°) {mm(low)}, high-α CP (90°) {mm(high)}.",
-               size=9.5, after=2)
+               size=9.5, after=0.5 if behind else 2)
+    if behind:   # the pins stop ahead of the motor (or the tail): what lies behind them no pin can find
+        motor = " ahead of the motor" if r.motor is not None else ""
+        pages.text(f"The {' and the '.join(behind)} {'is' if len(behind) == 1 else 'are'} behind the last pin{motor} "
+                   f"({mm(pin)}): no pin finds {'it' if len(behind) == 1 else 'them'}.", size=9.5, after=2)
     pages.text("(d) The hand trajectory, step by step:", size=9.5, weight="bold")
     _hand_page(pages, givens, hand, missing, blanks=False)
+    if flown is not None:
+        pages.text(f"With drag, windtunnel fly gives an apogee of {flown.apogee:.0f} m, not {flown.hand_apogee:.0f} "
+                   "m (eq. 18): " + ("the hand method leaves out drag, the air pushing back on the rocket, hardest "
+                                     "when it is fastest." if flown.hand_apogee >= flown.apogee else
+                                     "the hand method's is the lower here, its average thrust (fig. 9-5) missing "
+                                     "this motor's early peak."), size=9, after=1)

@@ -20,6 +20,8 @@ OVERLAP = 20.0              # mm that neighbouring sheets share
 CHECK_BAR = 100.0           # mm
 RULER = 14.0                # mm below the drawing for the scale from the nose tip
 FOOT = 22.0                 # mm at the foot of a sheet for the check bar and its words
+ROLL_SIZE = 9.0             # pt: the line saying the fin roll the outline is drawn at
+HEADER_WORDS = 20.5         # mm from the top margin to the end of the sheet's title and two lines of words
 
 
 @dataclass(frozen=True)
@@ -64,9 +66,10 @@ def _path(polygon):
     return Path(vertices, codes)
 
 
-def outline_pages(pages: Pages, outline_m, length_m: float, unit_note: str) -> int:
-    """Add the cutout sheets to ``pages`` (landscape); ``outline_m`` is the shapely side outline in metres.
-    Returns the number of sheets."""
+def outline_pages(pages: Pages, outline_m, length_m: float, unit_note: str, roll_words: str = "") -> int:
+    """Add the cutout sheets to ``pages`` (landscape); ``outline_m`` is the shapely side outline in metres,
+    ``roll_words`` the fin roll it is drawn at, said on every sheet before the tracing. Returns the number of
+    sheets."""
     from matplotlib.lines import Line2D
     from matplotlib.patches import PathPatch, Rectangle
     from shapely import affinity
@@ -76,6 +79,9 @@ def outline_pages(pages: Pages, outline_m, length_m: float, unit_note: str) -> i
     x0, z0, x1, z1 = shape.bounds
     x1 = max(x1, length_m * 1000.0)
     header = 27.0                                                     # header line and the sheet's words
+    if roll_words:   # below the sheet's words: more room only if the three lines do not fit in the usual
+        lines = len(pages.wrap(roll_words, pages.right - pages.left, ROLL_SIZE))
+        header = max(header, HEADER_WORDS + lines * pages.line_height(ROLL_SIZE) + 0.5)
     area_w = pages.right - pages.left
     area_h = pages.bottom - FOOT - RULER - (pages.margin + header)
     sheets = [t for t in tiles((min(x0, 0.0), z0, x1, z1), area_w, area_h)     # none with nothing to cut
@@ -94,6 +100,8 @@ def outline_pages(pages: Pages, outline_m, length_m: float, unit_note: str) -> i
                      "edge line, lay it over its neighbour so the ⊕ marks sit on each other, glue, then glue "
                      "the whole on thin cardboard and cut along the outline.")
         pages.text(words, size=9, after=0.5)
+        if roll_words:
+            pages.text(roll_words, size=ROLL_SIZE, weight="bold", after=0.5)
         # Page coordinates (mm from the lower-left corner) of the rocket's (x, z) on this sheet.
         top = pages.height - (pages.margin + header)
         ox = pages.left - t.x0
