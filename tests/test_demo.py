@@ -10,7 +10,7 @@ import windtunnel
 from windtunnel import pivot as pv
 from windtunnel.present import animate
 
-from conftest import EXAMPLES, cli_output
+from conftest import EXAMPLES, ROOT, cli_output
 
 
 @pytest.fixture(scope="module")
@@ -64,7 +64,9 @@ def test_demo_command_one_line(run_cli, tmp_path):
     code, out, err = run_cli("demo", EXAMPLES / "alpha.toml", "-o", out_file, "--duration", "0.3", "--fps", "10",
                              "--dpi", "30")
     assert code == 0, err
-    assert "returns to 0°" in out and "holds at 15°" in out and "turns to point downstream" in out
+    # 0.3 s shows the swings begin, not end: the captions say what the frames show
+    assert "swinging back to 0°" in out and "holds at 15°" in out and "turning to point downstream" in out
+    assert "still turning at the end of the 0.3 s shown: (a), (c)" in out
     with Image.open(out_file) as im:
         assert im.n_frames == 3
 
@@ -74,7 +76,7 @@ def test_demo_command_given_pivots(run_cli, tmp_path):
     code, out, err = run_cli("demo", EXAMPLES / "alpha.toml", "-o", out_file, "--pivot", "100 mm",
                              "--pivot", "265", "--duration", "0.2", "--fps", "10", "--dpi", "30", "--from", "20")
     assert code == 0, err
-    assert "pivot at 100 mm: returns to 0°" in out and "pivot at 265: turns to point downstream" in out
+    assert "pivot at 100 mm: swinging back to 0°" in out and "pivot at 265: turning to point downstream" in out
 
 
 @pytest.mark.parametrize("args,field", [(["-o", "x.avi"], "-o"), (["--pivot", "2 m"], "--pivot"),
@@ -161,3 +163,52 @@ def test_labels_follow_the_release_angle_and_free_flight(exp):
     assert "high-α CP (90°)" in high[1].label
     assert high[3].pivot == exp.cg and "free flight" in high[3].label
     assert high[1].pivot == pytest.approx(exp.high_alpha.model_cp, abs=1e-9)
+
+
+def test_the_captions_say_what_the_frames_show(tmp_path):
+    """The unstable rocket released at 60° in free flight: its caption said "trims at 150°" where the last of
+    6 s of frames showed +215° (the trim at ±150° reached through +180°, still swinging): now it is heading to
+    +210°, and a model that comes to rest within the frames is said to, at the angle its last frames show."""
+    exp = pv.run(windtunnel.load(EXAMPLES / "unstable.toml"), displacements=(60.0, 90.0), mach=0.03)
+    start = math.radians(60)
+    demo = animate.render(exp, animate.memo_tunnels(exp, start, free_flight=True), tmp_path / "u.gif",
+                          displacement=start, duration=6, dpi=30)
+    assert demo.captions[3] == "heading to trim at +210°" and not demo.settled[3]
+    assert demo.captions[:3] == ("swinging back to 0°", "holds at 60°", "turning to point downstream")
+    last = np.degrees(np.unwrap(demo.motion.theta, axis=0)[-1])
+    assert abs(last[3] - 210) < 10 and math.degrees(demo.motion.final_theta[3]) == pytest.approx(210, abs=0.5)
+    longer = animate.render(exp, [animate.Tunnel(exp.cg, "free flight")], tmp_path / "v.gif", displacement=start,
+                            duration=30, fps=5, dpi=30)
+    assert longer.captions == ("trims at +210°",) and longer.settled == (True,)
+    assert float(longer.angle_texts[-1][0].split("°")[0].split("+")[1]) == pytest.approx(210, abs=3)
+
+
+def test_a_four_tunnel_gif_keeps_within_the_readmes_3_mb(tmp_path):
+    """rt_demo.stl with --free-flight was 3.05 MB for the default 8 s: each frame now keeps only the pixels that
+    changed (transparent elsewhere), and decodes to the same pictures."""
+    exp = pv.run(windtunnel.load(ROOT.parent / "shared" / "reference" / "realmesh" / "rt_demo.stl"), mach=0.03)
+    path = tmp_path / "rt.gif"
+    frames = []
+    real = animate._write_gif
+
+    def kept(p, pictures, fps):
+        pictures = [np.array(rgb) for rgb in pictures]      # each a copy: render draws them in one buffer
+        frames.extend(pictures)
+        real(p, pictures, fps)
+
+    animate._write_gif = kept
+    try:
+        demo = animate.render(exp, animate.memo_tunnels(exp, math.radians(15), free_flight=True), path,
+                              duration=2.0)
+    finally:
+        animate._write_gif = real
+    assert len(demo.tunnels) == 4 and demo.frames == 30
+    assert path.stat().st_size / demo.frames * 8 * 15 < 3e6      # the default 8 s at 15 fps
+    with Image.open(path) as im:
+        im.seek(0)
+        first = np.asarray(im.convert("RGB")).astype(int)
+        im.seek(29)
+        last = np.asarray(im.convert("RGB")).astype(int)
+    for shown, drawn in ((first, frames[0]), (last, frames[29])):
+        assert np.abs(shown - drawn).max(axis=2).mean() < 3       # the palette's shades, not another picture
+    assert not np.array_equal(first, last)

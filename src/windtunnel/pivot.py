@@ -242,6 +242,9 @@ class Motion:
     pivots: np.ndarray
     outcome: tuple[str, ...]     # per pivot: returns | holds | trims | points downstream
     final_angle: np.ndarray      # rad, |θ| at the end
+    # rad, θ where it comes to rest, signed and unwrapped as the recorded frames turn (a trim at 150° reached
+    # through +180° is +210°: what the last frames show it heading to)
+    final_theta: np.ndarray | None = None
 
 
 def pivot_inertia(inertia_cg: float, mass: float, cg: float, pivot: np.ndarray) -> np.ndarray:
@@ -344,16 +347,21 @@ def simulate(model: AlphaModel, pivots, theta0: float, speed: float, inertia_cg:
         theta, omega = dyn.step(theta, omega, dt, substeps)
         out[k] = theta
     end, w = theta.copy(), omega.copy()
+    turned = np.zeros(len(dyn.pivots))       # since the last frame, unwrapped frame by frame
     elapsed = 0.0
     while elapsed < settle:
-        previous = end
-        end, w = dyn.step(end, w, dt, substeps * int(fps))       # one more second at a time
+        moved = np.zeros(len(dyn.pivots))
+        for _ in range(int(fps)):                                # one more second at a time
+            previous = end
+            end, w = dyn.step(end, w, dt, substeps)
+            moved += ((end - previous) + math.pi) % (2 * math.pi) - math.pi
+        turned += moved
         elapsed += 1.0
-        moved = np.abs(((end - previous) + math.pi) % (2 * math.pi) - math.pi)
-        if np.all(moved < math.radians(0.05)) and np.all(np.abs(w) < math.radians(0.5)):
+        if np.all(np.abs(moved) < math.radians(0.05)) and np.all(np.abs(w) < math.radians(0.5)):
             break
     t = np.arange(frames) / fps
-    return Motion(t, out, dyn.pivots, tuple(outcome_of(th, theta0) for th in end), np.abs(end))
+    return Motion(t, out, dyn.pivots, tuple(outcome_of(th, theta0) for th in end), np.abs(end),
+                  np.unwrap(out, axis=0)[-1] + turned)
 
 
 # --- the whole experiment, as the CLI, the plots and the report use it -------------------------------

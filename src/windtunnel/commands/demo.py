@@ -69,5 +69,10 @@ def command(design, output, pivots, start, speed, duration, fps, dpi, free_fligh
     if free_flight and rocket.mass_only:   # as pivot says it: no CG, so no tunnel pivoting there
         click.echo("no free-flight tunnel: the CG is not known (the model's mass is missing)")
     click.echo(f"wrote {output}: {demo.frames} frames at {fps:g} fps")
-    for tunnel, outcome, angle in zip(demo.tunnels, demo.outcomes, demo.final_angles_deg):
-        click.echo(f"  {tunnel.label}: {animate.outcome_text(outcome, start, angle)}")
+    for tunnel, caption in zip(demo.tunnels, demo.captions):   # as the frames' titles say it
+        click.echo(f"  {tunnel.label}: {caption}")
+    moving = [t.label.split(" ")[0] if t.label.startswith("(") else t.label
+              for t, settled in zip(demo.tunnels, demo.settled) if not settled]
+    if moving:
+        click.echo(f"  still turning at the end of the {duration:g} s shown: {', '.join(moving)} (a longer --duration "
+                   "shows where it comes to rest)")

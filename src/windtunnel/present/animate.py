@@ -28,12 +28,18 @@ PANEL_WIDTH = 12.8 / 3  # inches: three tunnels at 100 dpi are 1280 px wide, for
 TEXT_PT = 14            # 19.4 px at 100 dpi: readable from the back of a classroom
 PIVOT_COLOUR = "#ffb000"   # amber: no other drawn element has it, so the pivot can be found in a frame
 GIF_COLOURS = 64
+UNCHANGED = GIF_COLOURS - 1   # the palette index of a pixel a GIF frame leaves as the frame before drew it
 CG_COLOUR, CP_COLOUR = "#1f77b4", "#d62728"
 MARK_COLOURS = (PIVOT_COLOUR, CG_COLOUR, CP_COLOUR, FLOW_COLOUR, "#000000", "#ffffff")
 PIVOT_MS, PIVOT_MEW = 13, 3.2
 
+# What each model does, as its caption says it: settled within the frames shown, or still on its way at the last
+# (the end angle signed and unwrapped as the frames draw θ: a trim at 150° reached through +180° is "+210°").
 OUTCOME_TEXT = {"returns": "returns to 0°", "holds": "holds at {start:.0f}°",
-                "points downstream": "turns to point downstream", "trims": "trims at {end:.0f}°"}
+                "points downstream": "turns to point downstream", "trims": "trims at {end}"}
+HEADING_TEXT = {**OUTCOME_TEXT, "returns": "swinging back to 0°", "points downstream": "turning to point downstream",
+                "trims": "heading to trim at {end}"}
+SETTLED = math.radians(3)   # within this of where it comes to rest over the last second shown (as pivot.outcome_of)
 
 
 @dataclass(frozen=True)
@@ -50,6 +56,8 @@ class Demo:
     tunnels: tuple[Tunnel, ...]
     outcomes: tuple[str, ...]
     final_angles_deg: tuple[float, ...]
+    settled: tuple[bool, ...]                      # per tunnel: at rest where it ends within the frames shown
+    captions: tuple[str, ...]                      # per tunnel: what it does, as its title says it
     motion: object
     size: tuple[int, int]                          # pixels, width × height
     pivot_pixels: tuple[tuple[float, float], ...]  # per tunnel, the pivot's (column, row) in every frame
@@ -98,8 +106,17 @@ def _rotate(u: np.ndarray, v: np.ndarray, theta: float) -> tuple[np.ndarray, np.
     return u * c - v * s, u * s + v * c
 
 
-def outcome_text(outcome: str, start_deg: float, end_deg: float) -> str:
-    return OUTCOME_TEXT[outcome].format(start=start_deg, end=end_deg)
+def outcome_text(outcome: str, start_deg: float, end_theta: float, settled: bool = True) -> str:
+    """The caption: ``end_theta`` (rad) where the model comes to rest, signed as the frames draw θ."""
+    end = f"{math.degrees(end_theta):+.0f}°".replace("-", "−")
+    return (OUTCOME_TEXT if settled else HEADING_TEXT)[outcome].format(start=start_deg, end=end)
+
+
+def settled_in(theta: np.ndarray, final_theta: np.ndarray, fps: float) -> np.ndarray:
+    """Per model, whether the frames' last second (``theta`` unwrapped, frames × models) is already at rest
+    where it ends."""
+    tail = theta[-max(int(round(fps)), 2):]
+    return np.all(np.abs(tail - final_theta[None, :]) < SETTLED, axis=0)
 
 
 def angle_text(theta: float) -> str:
@@ -153,8 +170,9 @@ def render(exp, tunnels, path, displacement: float = math.radians(15), speed: fl
     motion = simulate(exp.model, pivots, displacement, speed, exp.inertia, exp.mass, exp.cg, duration, fps)
     theta = np.unwrap(motion.theta, axis=0)      # the turning angle, continuous through ±180°
     start_deg = math.degrees(displacement)
-    outcomes = tuple(outcome_text(o, start_deg, math.degrees(a))
-                     for o, a in zip(motion.outcome, motion.final_angle))
+    settled = tuple(bool(v) for v in settled_in(theta, motion.final_theta, fps))
+    outcomes = tuple(outcome_text(o, start_deg, float(a), done)
+                     for o, a, done in zip(motion.outcome, motion.final_theta, settled))
 
     k, unit = units.to(1.0, exp.rocket.length_unit), exp.rocket.length_unit
     xy = _outline_xy(exp)
@@ -162,6 +180,7 @@ def render(exp, tunnels, path, displacement: float = math.radians(15), speed: fl
     reach = max(max(p, length - p) for p in pivots) + float(np.abs(xy[:, 1]).max())
     half = 1.04 * reach * k
 
+    from .report_layout import measured_width
     from .report_text import assumed_text
 
     # A model whose mass is missing (Rocket.mass_only) has no CG to draw (the pivot command says "not known")
@@ -207,8 +226,12 @@ def render(exp, tunnels, path, displacement: float = math.radians(15), speed: fl
         (pin,) = ax.plot([0], [0], marker="o", ms=PIVOT_MS, mfc="none", mec=PIVOT_COLOUR, mew=PIVOT_MEW,
                          zorder=8, path_effects=outlined)
         note = _balance_note(exp, tunnel, displacement, motion.outcome[i])
-        ax.set_title(f"{tunnel.label}\npivot {tunnel.pivot * k:.4g} {unit} → {outcomes[i]}\n"
-                     f"{note}\n", fontsize=TEXT_PT, linespacing=1.25)
+        where = f"pivot {tunnel.pivot * k:.4g} {unit}"
+        lines = [f"{where} → {outcomes[i]}", note]
+        room = ax.get_position().width * fig.get_figwidth() * 25.4        # mm, the panel's width
+        if not note and measured_width(lines[0], TEXT_PT) > room:    # too wide for its panel: the outcome below
+            lines = [where, f"→ {outcomes[i]}"]
+        ax.set_title("\n".join([tunnel.label, *lines, ""]), fontsize=TEXT_PT, linespacing=1.25)
         title = ax.text(0.5, 1.012, "", transform=ax.transAxes, ha="center", va="bottom", fontsize=TEXT_PT,
                         fontweight="bold")
         for artist in (flow, body, cg, cp, pin, title):
@@ -259,27 +282,40 @@ def render(exp, tunnels, path, displacement: float = math.radians(15), speed: fl
     else:
         _write_mp4(path, (draw(f) for f in range(frames)), fps, width_px, height_px, ffmpeg)
     return Demo(str(path), frames, fps, tunnels, tuple(motion.outcome),
-                tuple(float(math.degrees(a)) for a in motion.final_angle), motion,
+                tuple(float(math.degrees(a)) for a in motion.final_angle), settled, outcomes, motion,
                 (width_px, height_px), pivot_pixels, tuple(tuple(t) for t in texts))
 
 
 def _write_gif(path, frames, fps: float) -> None:
     """Pillow GIF: one palette for all frames (fast and flicker-free): the first frame's shades plus the
-    exact colours of the marks, so small dots keep their colour and the pivot its amber."""
+    exact colours of the marks, so small dots keep their colour and the pivot its amber. After the first,
+    a frame keeps only the pixels that changed, the rest the transparent ``UNCHANGED`` index over the frame
+    before (disposal 1, "do not dispose"): the same pictures, packed tighter (the four tunnels of a mesh's
+    --free-flight demo: 3.07 MB → 2.25 MB, within the README's 3 MB)."""
     from PIL import Image
 
-    images, palette = [], None
+    shades_count = GIF_COLOURS - len(MARK_COLOURS) - 1
+    images, palette, previous = [], None, None
     for rgb in frames:
         im = Image.fromarray(np.ascontiguousarray(rgb))
         if palette is None:
-            shades = im.quantize(colors=GIF_COLOURS - len(MARK_COLOURS), method=Image.Quantize.MEDIANCUT)
+            shades = im.quantize(colors=shades_count, method=Image.Quantize.MEDIANCUT)
             exact = [int(h[i:i + 2], 16) for h in MARK_COLOURS for i in (1, 3, 5)]
             palette = Image.new("P", (1, 1))
-            palette.putpalette(shades.getpalette()[:3 * (GIF_COLOURS - len(MARK_COLOURS))] + exact)
-        images.append(im.quantize(palette=palette, dither=Image.Dither.NONE))
+            palette.putpalette(shades.getpalette()[:3 * shades_count] + exact + exact[-3:])   # UNCHANGED: white
+        index = np.asarray(im.quantize(palette=palette, dither=Image.Dither.NONE)).copy()
+        index[index == UNCHANGED] = UNCHANGED - 1        # white is drawn with the marks' white, never see-through
+        shown = index.copy()
+        if previous is not None:
+            shown[index == previous] = UNCHANGED
+        previous = index
+        frame = Image.fromarray(shown, mode="P")
+        frame.putpalette(palette.getpalette())
+        images.append(frame)
     with atomic_path(path) as tmp:
         images[0].save(tmp, format="GIF", save_all=True, append_images=images[1:],
-                       duration=max(int(round(1000 / fps / 10)) * 10, 20), loop=0, optimize=False)
+                       duration=max(int(round(1000 / fps / 10)) * 10, 20), loop=0, optimize=False,
+                       transparency=UNCHANGED, disposal=1)
 
 
 def _write_mp4(path, frames, fps: float, width: int, height: int, ffmpeg: str) -> None:
