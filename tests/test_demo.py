@@ -212,3 +212,33 @@ def test_a_four_tunnel_gif_keeps_within_the_readmes_3_mb(tmp_path):
     for shown, drawn in ((first, frames[0]), (last, frames[29])):
         assert np.abs(shown - drawn).max(axis=2).mean() < 3       # the palette's shades, not another picture
     assert not np.array_equal(first, last)
+
+
+def test_demo_takes_a_measured_cg_as_analyze_does(run_cli, tmp_path, monkeypatch):
+    """rt_demo.stl tumbled about its CG assumed as solid PLA, and demo took no --cg: now a measured one places the
+    mesh's own mass so the rocket balances there (its swing with it, as analyze --cg's), and a design's is the CG
+    drawn and the free-flight pivot; a point outside the rocket is refused as analyze refuses it."""
+    import json
+
+    seen = {}
+    real = animate.render
+
+    def spy(exp, tunnels, *args, **kwargs):
+        seen.update(exp=exp, tunnels=tunnels)
+        return real(exp, tunnels, *args, **kwargs)
+
+    monkeypatch.setattr(animate, "render", spy)
+    mesh = ROOT.parent / "shared" / "reference" / "realmesh" / "rt_demo.stl"
+    short = ("--duration", "0.2", "--fps", "5", "--dpi", "30", "-o", tmp_path / "m.gif")
+    code, out, err = run_cli("demo", mesh, "--free-flight", "--cg", "80 mm", *short)
+    assert code == 0, err
+    assert "incomplete" not in out and "assumed" not in out
+    assert seen["exp"].cg == pytest.approx(0.080) and seen["tunnels"][-1].pivot == pytest.approx(0.080)
+    code, analysed, err = run_cli("analyze", mesh, "--cg", "80 mm", "--json")
+    launch = json.loads(analysed)["launch"]
+    assert seen["exp"].inertia == pytest.approx(launch["inertia"], rel=1e-9) and launch["cg"] == pytest.approx(0.08)
+    code, out, err = run_cli("demo", EXAMPLES / "alpha.toml", "--free-flight", "--cg", "190 mm", *short)
+    assert code == 0, err
+    assert seen["exp"].cg == pytest.approx(0.190) and seen["tunnels"][-1].pivot == pytest.approx(0.190)
+    code, out, err = run_cli("demo", EXAMPLES / "alpha.toml", "--cg", "2 m", *short)
+    assert code == 2 and "--cg" in err and "Traceback" not in err

@@ -7,7 +7,8 @@ import click
 
 from ..errors import InputError
 from . import analyze as analyze_command
-from .common import check_table_target, engine_options, exit_on_bugs, study_table, to_json, write_table, wrote_line
+from .common import (check_table_target, engine_options, exit_on_bugs, paper_option, study_table, to_json, write_table,
+                     wrote_line)
 
 SHARED = ("mach", "min_margin", "max_margin", "rail_text", "units", "axis", "nose", "material", "density", "wall",
           "infill")   # analyze's own options; the mesh ones apply to the meshes alone
@@ -20,8 +21,7 @@ SHARED = ("mach", "min_margin", "max_margin", "rail_text", "units", "axis", "nos
 @click.option("--json", "as_json", is_flag=True, help="Print the table as one JSON object (SI units).")
 @click.option("--report-dir", type=click.Path(file_okay=False), metavar="DIR",
               help="Also write each file's report PDF into DIR (made if missing), named after the file.")
-@click.option("--paper", type=click.Choice(["a4", "letter"]), default="a4", show_default=True,
-              help="Paper size of the reports.")
+@paper_option("Paper size of the reports.")
 @engine_options
 def command(files, output, as_json, report_dir, paper, workers, scheduler, timeout, mach, min_margin, max_margin,
             rail_text, **mesh):

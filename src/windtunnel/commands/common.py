@@ -203,15 +203,6 @@ def as_it_is(rocket) -> str:
     return "as it is, at the CG assumed" if only_cg else "as it is, not of a whole rocket"
 
 
-def without_cg_option(rocket, command: str) -> str:
-    """What to give ``command``, which takes no measured balance point (its motion follows the mass model),
-    when the reason a model is incomplete says "give --cg": the build options it does take."""
-    if rocket.assumed_cg is None:
-        return ""
-    return (f" ({command} moves the mass as modelled, so it takes the build: --wall and --infill or --material; "
-            "a measured --cg is for analyze, report, pivot and fly)")
-
-
 def refused(path, refusal: tuple[str, str] | None) -> None:
     """A rule of ``refusals`` (which the Python API keeps too) as the command's one line about ``path``."""
     if refusal is not None:
@@ -294,6 +285,12 @@ def motor_from_spec(spec: str):
         return motors.find(spec)
     except KeyError as exc:
         raise InputError("", "--motor", motors.not_found(exc, spec)) from None
+
+
+def paper_option(help: str):
+    """``--paper``: A4 or US Letter, in any case ("A4" as "a4"), as the page layouts name them (report_layout)."""
+    return click.option("--paper", type=click.Choice(["a4", "letter"], case_sensitive=False), default="a4",
+                        show_default=True, help=help)
 
 
 def mach_option(default: float, help: str):

@@ -1,12 +1,13 @@
 """``windtunnel demo``: animate the pivot test for a classroom (memo fig. 9-16)."""
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import click
 
 from .common import (Finite, as_it_is, balance_point, check_outputs, input_files, input_options, load_input,
-                     mach_option, needs_a_body, refused, without_cg_option)
+                     mach_option, needs_a_body, refused)
 from .pivot import coefficient_options, coefficients_from
 
 
@@ -29,11 +30,14 @@ from .pivot import coefficient_options, coefficients_from
               help="Resolution (three tunnels at 100 dpi are 1280 × 580 pixels, text 19 px high).")
 @click.option("--free-flight", is_flag=True,
               help="Add a fourth tunnel with the pivot at the CG: how the rocket turns in free flight.")
+@click.option("--cg", "cg_text", metavar="X", help='Measured balance point from the nose tip, e.g. "221 mm" (a bare '
+              "number is in the design's length unit; a mesh's own mass is placed so the rocket balances there): "
+              "the CG drawn and the free-flight pivot.")
 @mach_option(0.03, "Mach number for the fin lift slope and CP (0–3; a classroom tunnel is slow).")
 @coefficient_options
 @input_options
-def command(design, output, pivots, start, speed, duration, fps, dpi, free_flight, mach, cdc, eta, fin_cn90, roll,
-            units, axis, nose, material, density, wall, infill, mass_text, extras, stage, config):
+def command(design, output, pivots, start, speed, duration, fps, dpi, free_flight, cg_text, mach, cdc, eta, fin_cn90,
+            roll, units, axis, nose, material, density, wall, infill, mass_text, extras, stage, config):
     """Animate DESIGN on its pivot in the airstream (.toml, .stl or .ork; default: the bundled Alpha-like example)."""
     from ..errors import InputError
     from ..pivot import run
@@ -43,11 +47,17 @@ def command(design, output, pivots, start, speed, duration, fps, dpi, free_fligh
                               config)
     needs_a_body(path, rocket, "demo")
     check_outputs(input_files(path, rocket, extras), o=output)
+    cg = balance_point(cg_text, "--cg", rocket)
+    if cg is not None:    # measured, as analyze takes it: a mesh's own mass placed so it balances there (its swing too)
+        from ..inputs.mesh.construction import balanced_at
+        rocket = balanced_at(rocket, cg, str(path)) if rocket.mesh is not None else rocket.with_measured_cg()
     try:
         exp = run(rocket, displacements=(start, 90.0), mach=mach,
                   coefficients=coefficients_from(cdc, eta, fin_cn90, roll))
     except ValueError as exc:
         raise InputError(str(path), "demo", str(exc)) from None
+    if cg is not None:    # a design's parts keep their places: the measured point is the CG drawn and swung about
+        exp = dataclasses.replace(exp, cg=cg)
     from ..refusals import no_swing
     refused(path, no_swing(exp.mass))
     displacement = math.radians(start)
@@ -65,7 +75,7 @@ def command(design, output, pivots, start, speed, duration, fps, dpi, free_fligh
     if rocket.incomplete:     # as pivot and fly say it: the model as it is (its free-flight CG assumed, say)
         from ..errors import printable
         click.echo(f"incomplete — the demo of this model {as_it_is(rocket)}: "
-                   f"{printable('; '.join(rocket.incomplete), 400)}{without_cg_option(rocket, 'demo')}")
+                   f"{printable('; '.join(rocket.incomplete), 400)}")
     if free_flight and rocket.mass_only:   # as pivot says it: no CG, so no tunnel pivoting there
         click.echo("no free-flight tunnel: the CG is not known (the model's mass is missing)")
     click.echo(f"wrote {output}: {demo.frames} frames at {fps:g} fps")

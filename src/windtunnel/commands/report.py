@@ -9,7 +9,7 @@ import click
 
 from ..errors import InputError
 from . import analyze as analyze_command
-from .common import check_outputs, input_files, load_input
+from .common import check_outputs, input_files, load_input, paper_option
 
 # The analysis and input options are analyze's own, so both commands always accept the same ones.
 SHARED = ("mach", "cg_text", "min_margin", "max_margin", "units", "axis", "nose", "material", "density", "wall",
@@ -23,8 +23,7 @@ INPUT_OPTIONS = ("units", "axis", "nose", "material", "density", "wall", "infill
 @click.argument("design", required=False, type=click.Path(dir_okay=False))
 @click.option("-o", "--output", type=click.Path(dir_okay=False), default="report.pdf", show_default=True,
               help="The PDF to write (replaced only when the new one is complete).")
-@click.option("--paper", type=click.Choice(["a4", "letter"]), default="a4", show_default=True,
-              help="Paper size; the side view is drawn to a true scale on it.")
+@paper_option("Paper size; the side view is drawn to a true scale on it.")
 @click.option("--png", type=click.Path(dir_okay=False),
               help="Also write a 1200×600 PNG for a forum post: the verdict with go / no-go, the side "
                    "view with CG and CP, the margins.")

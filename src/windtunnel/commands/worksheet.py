@@ -3,15 +3,14 @@ from __future__ import annotations
 
 import click
 
-from .common import check_outputs, input_files, input_options, load_input, needs_a_body
+from .common import check_outputs, input_files, input_options, load_input, needs_a_body, paper_option
 
 
 @click.command("worksheet")
 @click.argument("design", required=False, type=click.Path(dir_okay=False))
 @click.option("-o", "--output", default="worksheet.pdf", show_default=True, type=click.Path(dir_okay=False),
               help="The worksheet PDF.")
-@click.option("--paper", type=click.Choice(["a4", "letter"]), default="a4", show_default=True,
-              help="Paper size (the cutout is tiled over as many sheets as it needs, at 1:1 on either).")
+@paper_option("Paper size (the cutout is tiled over as many sheets as it needs, at 1:1 on either).")
 @input_options
 def command(design, output, paper, **inputs):
     """A printable worksheet for DESIGN (.toml, .stl or .ork; default: the bundled Alpha-like example):
