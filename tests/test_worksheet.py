@@ -206,15 +206,18 @@ def test_the_cutout_sheet_says_the_fin_roll_it_is_drawn_at(tmp_path):
         assert "centre of lateral area furthest forward" in text
 
 
-@pytest.mark.parametrize("design,last", [("alpha.toml", 200 - 12), ("four_fin_cone.toml", 310 - 12.4)])
-def test_no_pin_goes_through_the_motor_or_the_tail(tmp_path, design, last):
-    """The pins stopped at the tail's very end (270 mm on the 270 mm Alpha) and went through the motor
-    (200–270 mm): now half a body diameter of wall ahead of the motor's fore end, and the sheet says why."""
+@pytest.mark.parametrize("design,last", [("alpha.toml", 270 - 12), ("four_fin_cone.toml", 380 - 12.4)])
+def test_no_pin_goes_through_the_tail_and_the_motor_is_out(tmp_path, design, last):
+    """The pins stopped at the tail's very end (270 mm on the 270 mm Alpha), through the motor that (b) had put
+    in: now half a body diameter of wall ahead of the tail's end, with the motor out, as the sheet says, so the
+    pins still reach behind both CPs (memo fig. 9-16(c): it points downstream)."""
     sheet = worksheet.write(windtunnel.load(EXAMPLES / design), tmp_path / "w.pdf")
     pins = {p["pivot"] * 1000 for p in sheet.pivot_predictions}
     assert len(pins) >= 5 and max(pins) <= last
     text = " ".join(page_words(p) for p in PdfReader(tmp_path / "w.pdf").pages)
-    assert "Keep the motor in, as in (b)" in text and "never through the motor" in text
+    assert "Take the motor out for this test (it is in for (b))" in text and "empty motor tube" in text
+    # behind both CPs it turns tail first (fig. 9-16(c)), ahead of them it returns: the pins span the test
+    assert {p["final_angle_deg"] > 90 for p in sheet.pivot_predictions} == {True, False}
 
 
 def test_without_a_motor_the_last_pin_is_ahead_of_the_tail(tmp_path):

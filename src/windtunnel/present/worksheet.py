@@ -203,11 +203,10 @@ def _hand_method(rocket, launch=None) -> tuple[list[Answer], list[Answer], str, 
 
 def last_pin(rocket) -> float:
     """The most rearward place a pin can go through the airframe (m from the nose tip): half a body diameter
-    of wall ahead of the tail's end and of the motor's fore end (the test is with the motor in, as (b) says;
-    a pin never goes through a motor), on the 5 mm the pins are placed on."""
-    d = rocket.reference_diameter
-    aft = min([rocket.length] + [m.x_aft - m.motor.length for m in (rocket.motor, *rocket.unlit_motors) if m])
-    return math.floor((aft - d / 2) * 200) / 200
+    of wall ahead of the tail's end, on the 5 mm the pins are placed on. The motor is out for the pivot test
+    (memo fig. 9-16: where the rocket ends is the air's doing; an upright pin takes the weight), so a pin may go
+    through its empty tube, and reach a CP there and the pins behind both CPs (fig. 9-16(c))."""
+    return math.floor((rocket.length - rocket.reference_diameter / 2) * 200) / 200
 
 
 def _pivot_predictions(rocket, a) -> tuple[list[dict], tuple]:
@@ -313,10 +312,9 @@ def _balance_and_pivot(pages: Pages, a, predictions) -> None:
                "into the wind, hold where you let it go, or turn away? Then try again from 90° (side-on).",
                size=9.5, after=1.0 if a.rocket.motor is None else 2)
     if a.rocket.motor is not None:
-        pages.text("Keep the motor in, as in (b) (or the used one with the same mass): the pin goes through the "
-                   "body ahead of it, never through the motor, and the positions below all do. The pin is upright, "
-                   "so the weight does not turn the rocket: the motor changes how fast it swings, not where it "
-                   "ends.", size=9.5, after=2)
+        pages.text("Take the motor out for this test (it is in for (b)): the pin is upright, so the weight does "
+                   "not turn the rocket; without the motor it swings faster but ends the same, and the pin can go "
+                   "through the empty motor tube.", size=9.5, after=2)
     positions = sorted({p["pivot"] for p in predictions})
     rows = [[f"{x * 1000:.0f}", "", "", ""] for x in positions] + [["", "", "", ""]] * 3
     w = pages.text_width
@@ -393,9 +391,8 @@ def _answer_page(pages: Pages, a, givens, hand, missing: str, flown, predictions
     behind = [name for name, x in (("low-α CP", low), ("high-α CP", high)) if x > pin]
     pages.text(f"The memo's readings from the tool's model: low-α CP (15°) {mm(low)}, high-α CP (90°) {mm(high)}.",
                size=9.5, after=0.5 if behind else 2)
-    if behind:   # the pins stop ahead of the motor (or the tail): what lies behind them no pin can find
-        motor = " ahead of the motor" if r.motor is not None else ""
-        pages.text(f"The {' and the '.join(behind)} {'is' if len(behind) == 1 else 'are'} behind the last pin{motor} "
+    if behind:   # the pins stop ahead of the tail's end: what lies behind them no pin can find
+        pages.text(f"The {' and the '.join(behind)} {'is' if len(behind) == 1 else 'are'} behind the last pin "
                    f"({mm(pin)}): no pin finds {'it' if len(behind) == 1 else 'them'}.", size=9.5, after=2)
     pages.text("(d) The hand trajectory, step by step:", size=9.5, weight="bold")
     _hand_page(pages, givens, hand, missing, blanks=False)
