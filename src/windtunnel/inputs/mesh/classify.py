@@ -177,8 +177,8 @@ def doubled_shells(label: np.ndarray, t: np.ndarray, rays, scale: float, unit: s
                     f"{overlapped[s] / volume[s]:.0%} of it enclosed twice")
     more = f", and {len(copies) - 3} more" if len(copies) > 3 else ""
     shells_with_volume = int(np.count_nonzero(volume > 1e-6 * volume.sum()))
-    return (f"{len(copies)} of the mesh's {shells_with_volume} shells occupy the same space as another ({'; '.join(said)}"
-            f"{more}): a copy of the rocket or a part exported twice, its mass counted twice; delete the copy in "
+    return (f"{len(copies)} of the mesh's {shells_with_volume} shells occupy the same space as another "
+            f"({'; '.join(said)}{more}): a copy of the rocket or a part exported twice, its mass counted twice; delete the copy in "
             "CAD and export again",)
 
 

@@ -146,9 +146,10 @@ def _tail_step(pieces: list[tuple[str, int, int]], x: np.ndarray, r: np.ndarray,
     if hi - lo < 2 or float(np.ptp(tail)) > tol or not float(tail.max()) < before - tol:
         return pieces
     step = 0.5 * float(x[lo] + x[lo + 1])
-    warnings.append(f"the tail steps down at x = {step * 1000:.1f} mm to a tube {2 * float(np.median(tail)) * 1000:.1f} "
-                    f"mm across reaching {(float(x[-1]) - step) * 1000:.1f} mm further aft (a motor tube sticking "
-                    "out?): modelled as a step down and that tube")
+    across = 2 * float(np.median(tail)) * 1000
+    warnings.append(f"the tail steps down at x = {step * 1000:.1f} mm to a tube {across:.1f} mm across reaching "
+                    f"{(float(x[-1]) - step) * 1000:.1f} mm further aft (a motor tube sticking out?): modelled as a "
+                    "step down and that tube")
     return pieces[:-1] + [("step", lo, lo + 1), ("tube", lo + 1, hi)]
 
 
