@@ -178,8 +178,8 @@ def doubled_shells(label: np.ndarray, t: np.ndarray, rays, scale: float, unit: s
     more = f", and {len(copies) - 3} more" if len(copies) > 3 else ""
     shells_with_volume = int(np.count_nonzero(volume > 1e-6 * volume.sum()))
     return (f"{len(copies)} of the mesh's {shells_with_volume} shells occupy the same space as another "
-            f"({'; '.join(said)}{more}): a copy of the rocket or a part exported twice, its mass counted twice; delete the copy in "
-            "CAD and export again",)
+            f"({'; '.join(said)}{more}): a copy of the rocket or a part exported twice, its mass counted twice; "
+            "delete the copy in CAD and export again",)
 
 
 def modelled_motor(label: np.ndarray, t: np.ndarray, rec: Recognition, material: str) -> str | None:
