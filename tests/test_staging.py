@@ -173,3 +173,27 @@ def test_a_staged_design_s_recovery_is_checked_on_its_staged_flight_alone(monkey
     assert facts["apogee_altitude"] == staged.flight.apogee.altitude
     assert facts["landing_time"] == staged.flight.landing.time + staged.offset
     assert any(c.name == "descent_rate" for c in result.checks)
+
+
+def test_an_upper_stage_lit_slow_by_a_booster_motor_with_a_delay_is_no_go(run_cli):
+    """`--motor 2=C6-5` in the booster: its charge lights the sustainer 5 s after burnout, at 2.1 m/s near the
+    stack's apogee (in a wind, fired sideways), and analyze said GO. The lighting is checked (staging_2): below
+    the rail-exit guideline it fails and names the delay; a -3 motor lighting it coasting at 24 m/s warns; the
+    example's -0 booster lights it at 86 m/s, as the separation the staged flight reports."""
+    design = Path(__file__).parents[1] / "examples" / "two_stage.toml"
+
+    def staging(*args):
+        code, out, err = run_cli("analyze", design, "--json", *args)
+        assert code == 0, err
+        data = json.loads(out)
+        return data, {c["name"]: c for c in data["checks"]}["staging_2"]
+    data, check = staging()
+    assert check["status"] == "pass" and check["value"] > 15
+    code, out, _ = run_cli("fly", design, "--json")
+    phase = json.loads(out)["flight"]["phases"][0]
+    assert check["value"] == pytest.approx(phase["separation"]["speed"], rel=1e-9)
+    data, check = staging("--motor", "2=C6-5")
+    assert data["ready"] == "no-go" and check["status"] == "fail" and check["value"] < 15
+    assert "has a 5 s delay: a booster's motor has none" in check["message"]
+    data, check = staging("--motor", "2=C6-3")
+    assert check["status"] == "warn" and check["value"] > 15 and "3 s delay" in check["message"]

@@ -147,7 +147,7 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
         checks.append(_staged_wind_check(a, staged, rail))
         checks = _envelope_beside_flight(checks, env, staged.flight.dynamics.wind)
     if staged is not None:
-        checks += _spent_stages(staged)
+        checks += _upper_ignitions(staged) + _spent_stages(staged)
     # What the model cannot assess: parts it lacks, or a margin in flight (max Mach) outside its methods.
     unassessed = analysis.verdict == "incomplete"
     if unassessed:
@@ -556,6 +556,39 @@ def _stage_words(name: str, number: int) -> str:
     named "Stage 1" is stage 3 of the check "Stage 3 spent": the officer read two stages)."""
     named = re.fullmatch(r"stage\s*(\d+)", name.strip(), re.IGNORECASE)
     return f"stage {number} (named '{name}' in the design)" if named and int(named[1]) != number else name
+
+
+STAGING_TILT = 20.0   # deg from the vertical: beyond it an upper stage lit flies off low (NFPA 1127's limit for a
+                      # launcher's tilt; high-power staging electronics lock out the ignition there)
+
+
+def _upper_ignitions(staged) -> list[Check]:
+    """Each upper stage's motor lighting (``staging_2``, … by the number from the top of the stage it leaves): its
+    speed at the separation, below which its fins steer nothing (the rail-exit guideline: it lights wherever it
+    has tipped to), and its tilt from the vertical. A lower motor with a delay lights it that much later, slowing
+    towards the stack's apogee: a booster's motor has a 0 s delay (the makers' -0 motors)."""
+    out, n = [], len(staged.phases) + 1
+    for k, p in enumerate(staged.phases):
+        upper = staged.phases[k + 1].stage if k + 1 < len(staged.phases) else staged.flight_stage
+        sep, track = p.separation, p.track
+        tilt = math.degrees(math.acos(min(1.0, track.vz[-1] / max(1e-9, math.hypot(
+            track.vx[-1], track.vy[-1], track.vz[-1]))))) if track is not None and len(track.t) else 0.0
+        where = (f"The {upper or 'upper stage'} lights at {sep.speed:.1f} m/s, {sep.altitude:.0f} m up and "
+                 f"{tilt:.0f}° from the vertical")
+        delay = (f"; the {p.motor} below it has a {p.delay:g} s delay: a booster's motor has none (a -0 motor), and "
+                 "lights it at burnout" if p.delay else "")
+        name, limit = f"staging_{n - k}", f"≥ {RAIL_SPEED_GUIDELINE:g} m/s"
+        if sep.speed < RAIL_SPEED_GUIDELINE:
+            out.append(Check(name, "fail", f"{sep.speed:.1f} m/s", limit, sep.speed, RAIL_SPEED_GUIDELINE, "m/s",
+                             f"{where}: too slow for its fins to steer it, it fires wherever it has tipped{delay}."))
+        elif tilt > STAGING_TILT or p.delay:
+            out.append(Check(name, "warn", f"{sep.speed:.1f} m/s", limit, sep.speed, RAIL_SPEED_GUIDELINE, "m/s",
+                             f"{where}" + (f": more than {STAGING_TILT:g}°, it flies off low" if tilt > STAGING_TILT
+                                           else "") + f"{delay}."))
+        else:
+            out.append(Check(name, "pass", f"{sep.speed:.1f} m/s", limit, sep.speed, RAIL_SPEED_GUIDELINE, "m/s",
+                             f"{where}."))
+    return out
 
 
 def _spent_stages(staged) -> list[Check]:
