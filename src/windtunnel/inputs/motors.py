@@ -285,10 +285,18 @@ def find(designation: str, manufacturer: str | None = None) -> tuple[Motor, floa
         maker, text = _split_maker(designation.strip())
         if maker:
             try:
-                return _find_reading(text, maker)
+                return _as_product(*_find_reading(text, maker))
             except KeyError as exc:   # named as the user wrote it
                 raise KeyError(designation if exc.args[0] == text else exc.args[0]) from None
-    return _find_reading(designation.strip(), manufacturer)
+    return _as_product(*_find_reading(designation.strip(), manufacturer))
+
+
+def _as_product(motor: Motor, delay: float | None) -> tuple[Motor, float | None]:
+    """The motor named as the product its delays are (``_with_product_delays``): a file whose designation names one
+    delay ("B6-0", thrustcurve.org's Estes B6) flown with another ("B6-6") was shown as "B6-0 … delay 6 s", which a
+    range safety officer reads as a booster motor."""
+    base, named = split_designation(motor.designation)
+    return (motor if named is None or base == motor.designation else replace(motor, designation=base)), delay
 
 
 def _split_maker(text: str) -> tuple[str | None, str]:
