@@ -90,24 +90,26 @@ def parse(spec: str, data: dict, file: str) -> Vary:
     return Vary(path=path, steps=steps, values=values, numbers=numbers, unit=unit)
 
 
-SLIP_FACTOR = 30.0   # bare numbers all this far from the design's own value, where another unit fits: a slip
+SLIP_FACTOR = 20.0   # bare numbers all this far from the design's own value, where another unit fits: a slip
+                     # (inches for mm is 25.4×; cm and inches, 2.54×, cannot be told from a design change)
 
 
 def _refuse_a_bare_slip(spec: str, numbers, bare: str, kind: str, current) -> None:
-    """Bare numbers are in the file's unit, as the design reader reads them; every one more than SLIP_FACTOR from
-    the field's value in the design where another unit puts them beside it ("0.02:0.07:5" for a 40 mm span in a
-    mm file: 0.02 mm fins, every variant unstable) is refused with that reading, as analyze's --rail 36 is."""
+    """Bare numbers are in the file's unit, as the design reader reads them; every one but 0 more than SLIP_FACTOR
+    from the field's value in the design where another unit puts them beside it ("0.02:0.07:5" for a 40 mm span in
+    a mm file: 0.02 mm fins, every variant unstable) is refused with that reading, as analyze's --rail 36 is."""
     try:
         now = units.parse(current, kind, bare) if current is not None else None
     except (units.UnitError, ValueError, TypeError):
         return
     if not now or now <= 0:
         return
-    si = [n * units.KINDS[kind][bare] for n in numbers]
-    if not (max(si) < now / SLIP_FACTOR or min(si) > now * SLIP_FACTOR):
+    nonzero = [n for n in numbers if n != 0]   # 0 is 0 in any unit ("0:0.02:3" for 0–20 g)
+    si = [n * units.KINDS[kind][bare] for n in nonzero]
+    if not si or not (max(si) < now / SLIP_FACTOR or min(si) > now * SLIP_FACTOR):
         return
     fits = [u for u, f in units.KINDS[kind].items()
-            if u != bare and all(now / 3 <= n * f <= now * 3 for n in numbers)]
+            if u != bare and all(now / 3 <= n * f <= now * 3 for n in nonzero)]
     if not fits:
         return
     def shown(n, u):
