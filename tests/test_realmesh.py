@@ -516,6 +516,11 @@ def test_a_motor_modelled_in_the_motor_tube_is_said(tmp_path):
     plug = meshing.revolve([tail - 0.07, tail - 0.07, tail, tail], [0.0, 0.006, 0.009, 0.0], 64)
     for name, part in (("tube", tube), ("hexagon", hexagon), ("plug", plug)):
         assert _motor(_alpha_with(tmp_path / f"{name}.stl", [part])) == [], name
+    # a reloadable casing's 21 mm thrust ring, 3 mm of its 70 (its widest point was taken for its size: no motor)
+    ringed = meshing.revolve([tail - 0.07, tail - 0.07, tail - 0.003, tail - 0.003, tail, tail],
+                             [0.0, 0.009, 0.009, 0.0105, 0.0105, 0.0], 64)
+    (said,) = _motor(_alpha_with(tmp_path / "ringed.stl", [ringed]))
+    assert said.startswith("a closed shell, a solid cylinder 18 mm across and 70 mm long")
     # a small rocket whose 18 mm body is a solid cylinder (its nose and fins apart): its outside, not a part in it
     design = dataclasses.replace(_alpha(), masses=())
     nose = design.body[0]
@@ -525,6 +530,14 @@ def test_a_motor_modelled_in_the_motor_tube_is_said(tmp_path):
                            + [meshing.fin_plate(dataclasses.replace(design.fins[0], body_radius=0.009), a)
                               for a in design.fins[0].fin_angles()])
     assert _motor(_write(tmp_path / "small.stl", small)) == []
+    # a printed solid 24 mm body with a fin-can sleeve over its aft 140 mm: its fore end is the rocket's outside
+    solid = meshing.revolve([nose.x1, nose.x1, tail, tail], [0.0, 0.012, 0.012, 0.0], 64)
+    sleeve = meshing.revolve([tail - 0.14, tail, tail, tail - 0.14], [0.0135, 0.0135, 0.012, 0.012], 64, closed=True)
+    sleeved = np.concatenate([meshing.revolve(np.r_[xs, nose.x1], np.r_[nose.radius(xs) * 0.012 / nose.r_aft, 0.0], 64),
+                              solid, sleeve]
+                             + [meshing.fin_plate(dataclasses.replace(design.fins[0], body_radius=0.0135), a)
+                                for a in design.fins[0].fin_angles()])
+    assert _motor(_write(tmp_path / "sleeved.stl", sleeved)) == []
 
 
 @needs_real

@@ -198,7 +198,8 @@ def modelled_motor(label: np.ndarray, t: np.ndarray, rec: Recognition, material:
     for s in np.flatnonzero(volume > 0):
         p = t[label == s].reshape(-1, 3)
         x0, x1 = float(p[:, 0].min()), float(p[:, 0].max())
-        r = float(np.hypot(p[:, 1], p[:, 2]).max())
+        r_max = float(np.hypot(p[:, 1], p[:, 2]).max())
+        r = _casing_radius(t[label == s])   # a casing's thrust ring or flange, a few mm of it, is not its size
         d, length = 2.0 * r, x1 - x0
         motor = min(MOTOR_DIAMETERS, key=lambda m: abs(m - d))
         off_axis = float(np.abs(p[:, 1:].max(axis=0) + p[:, 1:].min(axis=0)).max()) / 2.0
@@ -208,12 +209,15 @@ def modelled_motor(label: np.ndarray, t: np.ndarray, rec: Recognition, material:
         # the cavities it holds (inward shells within it): a tube drawn as an outer and an inner surface
         inner = [o for o in np.flatnonzero(volume < 0)
                  if (q := t[label == o].reshape(-1, 3))[:, 0].min() >= x0 and q[:, 0].max() <= x1
-                 and float(np.hypot(q[:, 1], q[:, 2]).max()) <= r]
+                 and float(np.hypot(q[:, 1], q[:, 2]).max()) <= r_max]
         if (volume[s] + volume[inner].sum()) < MOTOR_FILL * math.pi * r * r * length:
             continue
         along = (body_x >= x0) & (body_x <= x1)
-        if np.count_nonzero(rec.radius[along] > 1.03 * r) < 0.5 * np.count_nonzero(along):
-            continue       # the body's own outside (a small rocket's solid body), not a part inside it
+        fore = along & (body_x <= x0 + 0.1 * length)
+        if np.count_nonzero(rec.radius[along] > 1.03 * r) < 0.5 * np.count_nonzero(along) or \
+                not np.all(rec.radius[fore] > 1.03 * r):
+            continue       # the body's own outside (a small rocket's solid body, a sleeve over its aft end), not a
+            #                part inside it: a motor's fore end is always inside the body
         found.append((x1, x0, d, motor))
     if not found:
         return None
@@ -224,6 +228,21 @@ def modelled_motor(label: np.ndarray, t: np.ndarray, rec: Recognition, material:
             "as well (--motor, or [motor] in --with) is counted twice, its mass and CG wrong; delete the motor from "
             "the export (and give it with --motor), or leave out --motor and give the rocket's weighed mass with "
             "--mass")
+
+
+def _casing_radius(tri: np.ndarray) -> float:
+    """The radius most of a shell's side stands at: the area-weighted median of its side faces' (normal within 25°
+    of radial) centroid radii. A solid cylinder's own; a flange or a nozzle recess moves it little."""
+    c = tri.mean(axis=1)
+    n = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+    area = np.linalg.norm(n, axis=1)
+    rc = np.hypot(c[:, 1], c[:, 2])
+    radial = np.abs(n[:, 1] * c[:, 1] + n[:, 2] * c[:, 2]) > 0.9 * area * np.maximum(rc, 1e-12)
+    if not radial.any():
+        return 0.0
+    order = np.argsort(rc[radial])
+    weight = np.cumsum(area[radial][order])
+    return float(rc[radial][order][np.searchsorted(weight, 0.5 * weight[-1])])
 
 
 def apart_shells(t: np.ndarray, rays, scale: float, unit: str) -> tuple[str, ...]:
