@@ -197,3 +197,13 @@ def test_an_upper_stage_lit_slow_by_a_booster_motor_with_a_delay_is_no_go(run_cl
     assert "has a 5 s delay: a booster's motor has none" in check["message"]
     data, check = staging("--motor", "2=C6-3")
     assert check["status"] == "warn" and check["value"] > 15 and "3 s delay" in check["message"]
+
+
+def test_a_sustainer_motor_loose_in_its_mount_is_warned_as_a_single_stages_is(run_cli):
+    """`--motor 1=C6-4` flies Apogee's 13 mm C6 in the sustainer's 18 mm mount: motor_fit said only that the
+    booster's C6 fits. A carried motor's warning is now the row's, as a single stage's loose motor is."""
+    design = Path(__file__).parents[1] / "examples" / "two_stage.toml"
+    code, out, err = run_cli("analyze", design, "--json", "--motor", "1=C6-4", "--motor", "2=C6-0")
+    assert code == 0, err
+    fit = {c["name"]: c for c in json.loads(out)["checks"]}["motor_fit"]
+    assert fit["status"] == "warn" and "13 mm C6 carried unlit in" in fit["message"] and "sits loose" in fit["message"]

@@ -224,10 +224,11 @@ def holding_tube(body: tuple[BodySegment, ...], x0: float, x1: float) -> BodySeg
 def motor_fit(rocket: Rocket) -> list[Finding]:
     """Every motor the rocket carries against its bore: the burning one, each unlit one (an upper stage's, a second
     in its stage: ``Rocket.unlit_motors``) and the pods' (``pod_motors``). One check, one row: the burning motor's
-    finding, a carried one's that fails before it (a motor that does not fit is as unbuildable unlit)."""
+    finding, a carried one's that fails before it (a motor that does not fit is as unbuildable unlit), or that
+    warns (a sustainer's 13 mm motor loose in its 18 mm mount needs the adapter a single stage is told of)."""
     out = [] if rocket.motor is None else _fit(rocket, rocket.motor)
     carried = [f for mount in (*rocket.unlit_motors, *rocket.pod_motors)
-               for f in _fit(rocket, mount, carried=True) if f.status == "fail"]
+               for f in _fit(rocket, mount, carried=True) if f.status != "pass"]
     found = sorted(out + carried, key=lambda f: f.status != "fail")   # (stable: the burning motor's first)
     found = [f for f in found if f.status != "pass"] if carried else found   # a fail says nothing of one that fits
     if len(found) > 1:   # one check, one row (the report, the JSON's names): the first's numbers, every sentence
@@ -280,11 +281,11 @@ def _fit(rocket: Rocket, mount, carried: bool = False) -> list[Finding]:
                            "at_most"))
     if mount.bore is None and bore > WIDE_BORE * motor.diameter:
         out.append(Finding("motor_fit", "warn", value, limit,
-                           f"the {d} {motor.designation} sits loose in {where} ({_text(rocket, bore)}) with no "
+                           f"the {d} {name} sits loose in {where} ({_text(rocket, bore)}) with no "
                            f"motor mount: {_mount_hint(rocket)}", **numbers))
     elif bore > WIDE_BORE * motor.diameter:   # a mount of another size: an adapter holds it, or a slip of units
         out.append(Finding("motor_fit", "warn", value, limit,
-                           f"the {d} {motor.designation} sits loose in {where} ({_text(rocket, bore)}): a motor "
+                           f"the {d} {name} sits loose in {where} ({_text(rocket, bore)}): a motor "
                            "adapter holds it (its mass belongs in the model), or the mount's size or unit is off",
                            **numbers))
     if len(out) > 1:   # one check, one row (the report, the JSON's names): the first's numbers, both sentences
