@@ -187,6 +187,8 @@ def test_a_parachute_cd_above_any_canopys_on_its_nominal_diameter_warns(run_cli,
     assert "cd of 1.3 on its nominal diameter" in c["message"]
     _, annular = run(run_cli, write_design, variant("diameter = 300", "diameter = 300\ncd = 0.95"))
     assert annular["descent_rate"]["status"] == "pass"
+    _, above = run(run_cli, write_design, variant("diameter = 300", "diameter = 300\ncd = 0.98"))
+    assert above["descent_rate"]["status"] == "warn"   # (the sentence's own 0.95: cd 0.96–1.0 passed)
 
 
 def test_no_recovery_device_fails(run_cli, write_design):

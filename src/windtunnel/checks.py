@@ -724,7 +724,7 @@ def _descent_without_main(rocket, rate: float) -> Check:
                     f"It lands at {rate:.1f} m/s under the drogue alone, as its main never opens.")
 
 
-NOMINAL_CD_MAX = 1.0   # no canopy exceeds it on its nominal area: 0.56–0.95 (Knacke 1992, table 5-1)
+NOMINAL_CD_MAX = 0.95   # no canopy exceeds it on its nominal area: 0.56–0.95 (Knacke 1992, table 5-1)
 
 
 def _nominal_cd_above_any_canopy(recovery, rate: float) -> str | None:
