@@ -526,3 +526,17 @@ def test_a_variant_analyze_refuses_is_an_error_row_not_a_verdict(run_cli, write_
     code, _, said = run_cli("analyze", heavy)
     assert code == 2 and "more than its outline full of steel" in said
     assert rows[1].get("verdict") in (None, "") and "more than its outline full of steel" in rows[1]["error"]
+
+
+def test_the_launch_temperature_is_swept_in_any_unit_the_design_takes(run_cli):
+    """`--vary launch.temperature="0 °C:30 °C:3"` (or F, K) was "unknown unit", where `--temperature "20 °C"` and a
+    design's `temperature = "86 F"` are read. Each row is the design with that temperature, as analyze reads it."""
+    def apogees(spec):
+        code, out, err = run_cli("sweep", ALPHA, "--vary", spec, "--workers", "1", "--fly", "--json")
+        assert code == 0, err
+        return [r["apogee_altitude"] for r in json.loads(out)["rows"]]
+    celsius = apogees("launch.temperature=0 °C:30 °C:3")
+    assert apogees("launch.temperature=273.15 K:303.15 K:3") == pytest.approx(celsius, rel=1e-9) and celsius[0] < celsius[-1]   # warm air is thinner: higher
+    assert apogees("launch.temperature=32 F,86 F") == pytest.approx([celsius[0], celsius[-1]], rel=1e-9)
+    code, _, err = run_cli("sweep", ALPHA, "--vary", "launch.temperature=0 C:80 F:3")
+    assert code == 2 and "give both in one unit" in err

@@ -144,7 +144,7 @@ MAX_TEXT = 200     # characters of a name or material (a 2 MB name would make a 
 
 
 HOTTEST_AIR = 50.0   # °C: a bare number above it is no launch day's (the hottest air recorded: 56.7 °C, Death Valley)
-_TEMPERATURE_UNITS = {"c": lambda t: t, "°c": lambda t: t, "f": lambda t: (t - 32.0) * 5.0 / 9.0,
+TEMPERATURE_UNITS = {"c": lambda t: t, "°c": lambda t: t, "f": lambda t: (t - 32.0) * 5.0 / 9.0,
                       "°f": lambda t: (t - 32.0) * 5.0 / 9.0, "k": lambda t: t - 273.15}
 
 
@@ -156,13 +156,13 @@ def temperature_c(raw, file: str = "", field: str = "") -> float:
         value, unit = units.split(raw, "")
     except units.UnitError:
         raise InputError(file, field, f"{raw!r} is not a temperature (such as \"30 C\" or \"86 F\")") from None
-    if unit and unit.lower() not in _TEMPERATURE_UNITS:
+    if unit and unit.lower() not in TEMPERATURE_UNITS:
         raise InputError(file, field, f"unknown temperature unit {unit!r} in {str(raw)!r} (C, F or K)")
     if not unit and value > HOTTEST_AIR:
         f_as_c = (value - 32.0) * 5.0 / 9.0
         raise InputError(file, field, f"{value:g} has no unit: {value:g} °C is hotter than any launch day; give its "
                                       f"unit (\"{value:g} F\" is {f_as_c:.0f} °C, \"{value:g} C\")")
-    return RANGES["site_temperature"].check(_TEMPERATURE_UNITS[unit.lower() or "c"](value), file, field)
+    return RANGES["site_temperature"].check(TEMPERATURE_UNITS[unit.lower() or "c"](value), file, field)
 
 
 def check_density(value: float, file: str = "", field: str = "", written: str = "density = {}") -> float:

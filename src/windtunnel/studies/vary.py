@@ -10,7 +10,7 @@ import itertools
 import re
 from dataclasses import dataclass
 
-from .. import units
+from .. import limits, units
 from ..errors import InputError
 from ..inputs import design
 
@@ -220,6 +220,8 @@ def _quantity(text: str, spec: str, what: str) -> tuple[float, str]:
 
 
 def _kind(unit: str) -> str | None:
+    if unit.lower() in limits.TEMPERATURE_UNITS:   # a launch day's: C, °C, F, K (limits.temperature_c reads it)
+        return "temperature"
     return next((kind for kind, table in units.KINDS.items() if unit in table), None)
 
 
@@ -251,6 +253,8 @@ def _range(text: str, spec: str, bare: str):
     if u0 and u1 and u0 != u1:
         if _kind(u0) != _kind(u1):
             raise _error(spec, f"the start is in {u0} and the stop in {u1}: not the same kind of quantity")
+        if _kind(u0) == "temperature":   # scales with offsets: an even grid in one is none in the other
+            raise _error(spec, f"the start is in {u0} and the stop in {u1}: give both in one unit")
         stop = units.to(units.parse(stop, _kind(u1), u1), u0, _kind(u0))   # the stop in the start's unit
     # Evenly spaced with both ends exact, as numpy.linspace.
     numbers = tuple(start + (stop - start) * i / (count - 1) for i in range(count - 1)) + (stop,)
@@ -302,6 +306,10 @@ def _list(text: str, spec: str, bare: str):
     unit = written[0]
     if unit and len({_kind(u) for u in written}) > 1:
         raise _error(spec, f"{text!r} mixes units of different quantities ({', '.join(dict.fromkeys(written))})")
+    if unit and _kind(unit) == "temperature" and len(set(written)) > 1:   # scales with offsets: one unit
+        raise _error(spec, f"{text!r} mixes temperature units ({', '.join(dict.fromkeys(written))}): give one")
+    if unit and _kind(unit) == "temperature":
+        return items, tuple(float(m.group(1)) for m in parsed), unit
     numbers = tuple(units.to(units.parse(float(m.group(1)), _kind(u), u), unit, _kind(u)) if unit
                     else float(m.group(1)) for m, u in zip(parsed, written))
     values = tuple(item if u else (int(item) if re.fullmatch(r"[-+]?\d+", item) else float(item))
