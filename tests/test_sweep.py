@@ -221,9 +221,9 @@ def test_bad_vary_is_one_line_and_exit_2(run_cli, spec, words):
     (["--workers", "0"], "--workers: 0 is outside"),
     (["--workers", "-2"], "--workers: -2 is outside"),
     (["--workers", "2", "--scheduler", "127.0.0.1:1"], "with --scheduler the cluster's own workers"),
-    (["--vary", "fins[0].tip_chord=1:2:1001", "--vary", "fins[0].root_chord=1:2:1001"], "variants in one sweep"),
-    (["--vary", "fins[0].span=1:2:3"], "fins[0].span is varied twice"),
-    (["--plot", "x.png", "--vary", "fins[0].root_chord=1:2:2", "--vary", "fins[0].tip_chord=1:2:2"],
+    (["--vary", "fins[0].tip_chord=10:20:1001", "--vary", "fins[0].root_chord=40:60:1001"], "variants in one sweep"),
+    (["--vary", "fins[0].span=40:50:3"], "fins[0].span is varied twice"),
+    (["--plot", "x.png", "--vary", "fins[0].root_chord=40:60:2", "--vary", "fins[0].tip_chord=10:20:2"],
      "draws against one varied field"),
 ])
 def test_bad_engine_and_grid_options_exit_2(run_cli, args, words):
@@ -536,7 +536,8 @@ def test_the_launch_temperature_is_swept_in_any_unit_the_design_takes(run_cli):
         assert code == 0, err
         return [r["apogee_altitude"] for r in json.loads(out)["rows"]]
     celsius = apogees("launch.temperature=0 °C:30 °C:3")
-    assert apogees("launch.temperature=273.15 K:303.15 K:3") == pytest.approx(celsius, rel=1e-9) and celsius[0] < celsius[-1]   # warm air is thinner: higher
+    assert apogees("launch.temperature=273.15 K:303.15 K:3") == pytest.approx(celsius, rel=1e-9)
+    assert celsius[0] < celsius[-1]   # warm air is thinner: higher
     assert apogees("launch.temperature=32 F,86 F") == pytest.approx([celsius[0], celsius[-1]], rel=1e-9)
     code, _, err = run_cli("sweep", ALPHA, "--vary", "launch.temperature=0 C:80 F:3")
     assert code == 2 and "give both in one unit" in err
