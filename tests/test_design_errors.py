@@ -116,7 +116,7 @@ def test_malformed_motor_file_names_the_line(write_design, run_cli, tmp_path):
     path = write_design(GOOD + '[motor]\nfile = "broken.eng"\n')
     code, _, err = run_cli("analyze", path)
     assert code == 2
-    assert err.strip() == (f"windtunnel: error: {tmp_path / 'broken.eng'}: line 4: expected 'time thrust', "
+    assert err.strip() == (f"windtunnel: error: {tmp_path / 'broken.eng'}: line 4: motor C6: expected 'time thrust', "
                            "got '0.092 four'")
 
 

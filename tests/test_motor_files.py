@@ -448,6 +448,12 @@ def test_a_bad_entry_of_a_file_of_several_motors_is_skipped_unless_asked_for(tmp
     assert code == 2 and "holds 3 different motors (C6, B4, K975WW): give the one to fly as FILE:DESIGNATION" in err
     code, out, err = run_cli("analyze", EXAMPLES / "alpha.toml", "--motor", f"{three}:C6-4")
     assert code == 2 and "C6-4: the file's C6 offers no 4 s delay (delays: 0, 3, 5, 7 s)" in err
+    # a curve line no 'time thrust' (a hand edit's slip) skips its motor alone too, named
+    broken = tmp_path / "broken.eng"
+    broken.write_text((folder / "Estes_C6.eng").read_text() + "D12 24 70 0-3-5-7 0.0211 0.0426 ES\n0.1 20\n0.5 abc\n"
+                      "1.7 0\n;\n" + (folder / "Estes_B4.eng").read_text())
+    code, out, err = run_cli("motors", broken)
+    assert code == 0 and "motor D12: expected 'time thrust', got '0.5 abc'; left out" in err and "2 motors in" in out
     one = tmp_path / "one.eng"
     one.write_text(bad)
     assert "K975WW (line 1) total mass" in run_cli("motors", one)[2]

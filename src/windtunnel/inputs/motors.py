@@ -40,18 +40,22 @@ def parse_eng(text: str, source: str = "", strict: bool = True, refused: list | 
     """All motors in a RASP file; raises InputError naming the line that is wrong.
 
     With ``strict=False`` (the bundled 884-motor database) a malformed motor is skipped instead, and
-    (designation, InputError) added to ``refused`` when given.
+    (designation, InputError) added to ``refused`` when given: one whose values are refused, or one of whose
+    curve lines is no 'time thrust' (its next header starts the next motor).
     """
     motors: list[Motor] = []
     header: list[str] | None = None
     points: list[tuple[float, float]] = []
     lines: list[int] = []      # the line of each point, for messages
     header_line = 0
+    broken: InputError | None = None   # the current motor's first malformed curve line (strict=False)
 
     def finish() -> None:
         if header is None:
             return
         try:
+            if broken is not None:
+                raise broken
             if not points:
                 raise InputError(source, f"line {header_line}", f"motor {header[0]} has no thrust points")
             motors.append(_make_motor(header, points, lines, source, header_line))
@@ -62,20 +66,27 @@ def parse_eng(text: str, source: str = "", strict: bool = True, refused: list | 
                 refused.append((header[0], exc))
 
     for number, raw in enumerate(text.splitlines(), start=1):
-        if header is not None and ("," in raw or ";" in raw):
-            _refuse_spreadsheet_row(raw.strip(), source, number)
         line = raw.split(";", 1)[0].strip()
-        if not line:
-            continue
         fields = line.split()
-        _refuse_decimal_commas(fields, header is not None, source, number)
-        if is_number(fields[0]) and header is not None:
-            if len(fields) != 2 or not is_number(fields[1]):
-                raise InputError(source, f"line {number}", f"expected 'time thrust', got {line!r}")
-            points.append((float(fields[0]), float(fields[1])))
-            lines.append(number)
+        try:
+            if header is not None and ("," in raw or ";" in raw):
+                _refuse_spreadsheet_row(raw.strip(), source, number)
+            if not line:
+                continue
+            _refuse_decimal_commas(fields, header is not None, source, number)
+            if is_number(fields[0]) and header is not None:
+                if len(fields) != 2 or not is_number(fields[1]):
+                    raise InputError(source, f"line {number}", f"expected 'time thrust', got {line!r}")
+                points.append((float(fields[0]), float(fields[1])))
+                lines.append(number)
+                continue
+        except InputError as exc:
+            if strict or header is None or (fields and not is_number(fields[0])):
+                raise       # (a header line's own: no motor to skip it with)
+            broken = broken or InputError(exc.file, exc.field, f"motor {header[0]}: {exc.message}")
             continue
         finish()
+        broken = None
         if len(fields) < 7 or not all(is_number(f) for f in fields[1:3] + fields[4:6]):
             raise InputError(source, f"line {number}",
                              "expected a RASP header 'name diameter_mm length_mm delays propellant_kg total_kg maker'")
