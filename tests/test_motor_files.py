@@ -457,3 +457,14 @@ def test_a_bad_entry_of_a_file_of_several_motors_is_skipped_unless_asked_for(tmp
     one = tmp_path / "one.eng"
     one.write_text(bad)
     assert "K975WW (line 1) total mass" in run_cli("motors", one)[2]
+
+
+def test_aerotechs_delay_letter_for_a_motor_of_a_file_is_explained(tmp_path, run_cli):
+    """`--motor database.eng:H128W-M` said "no motor of that designation in the file", which holds the H128W
+    (6-10-14): the bundled `--motor H128W-M` explains the letter. So does the file's."""
+    from conftest import EXAMPLES
+    path = tmp_path / "two.eng"
+    path.write_text("H128W 29 194 6-10-14 0.094 0.206 AT\n0.05 150\n1.2 120\n1.3 0\n;\n"
+                    "G80 29 124 4-7-10 0.0625 0.1248 AT\n0.05 90\n1.5 70\n1.6 0\n")
+    code, _, err = run_cli("analyze", EXAMPLES / "alpha.toml", "--motor", f"{path}:H128W-M")
+    assert code == 2 and "'M' is AeroTech's medium delay" in err and "the file's H128W offers 6, 10, 14 s" in err, err

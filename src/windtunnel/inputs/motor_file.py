@@ -85,6 +85,13 @@ def _named(found: list[Motor], refused, designation: str, source: str) -> tuple[
                 raise InputError(source, designation, f"the file's {motor.designation} offers no {d:g} s delay "
                                                       f"(delays: {delays_text(motor.delays)})")
             return motor, d
+    from .motor_names import delay_letter
+    letter = delay_letter(designation)
+    lettered = [m for m in found if letter and key(m.designation) == key(letter[0])]
+    if lettered:   # "H128W-M": AeroTech's medium delay, which the file's H128W gives in seconds
+        raise InputError(source, designation, f"'{designation[-1]}' is AeroTech's {letter[1]} delay, whose seconds "
+                                              f"differ from motor to motor: give them (the file's {letter[0]} offers "
+                                              f"{delays_text(lettered[0].delays)})")
     names = list(dict.fromkeys(m.designation for m in found))
     shown = ", ".join(names[:8]) + (f", … ({len(names)} in all)" if len(names) > 8 else "")
     raise InputError(source, designation, f"no motor of that designation in the file (it holds {shown})")
