@@ -541,3 +541,14 @@ def test_the_launch_temperature_is_swept_in_any_unit_the_design_takes(run_cli):
     assert apogees("launch.temperature=32 F,86 F") == pytest.approx([celsius[0], celsius[-1]], rel=1e-9)
     code, _, err = run_cli("sweep", ALPHA, "--vary", "launch.temperature=0 C:80 F:3")
     assert code == 2 and "give both in one unit" in err
+
+
+def test_a_file_every_variant_of_which_is_refused_alike_is_one_line_and_exit_2(run_cli, write_design):
+    """A design with a fin 2 mm thick written -2: `--vary launch.wind=2,4` gave two rows of the same error and exit
+    0. Every variant refused in the same words is the file's error: one line, exit 2. A variant refused for its own
+    value still gets its row."""
+    broken = write_design(ALPHA.read_text().replace("thickness = 2\n", "thickness = -2\n", 1), "broken.toml")
+    code, out, err = run_cli("sweep", broken, "--vary", "launch.wind=2,4", "--workers", "1")
+    assert code == 2 and out == "" and err.strip().endswith("fins[0].thickness: must be > 0 (got -2 mm)"), err
+    code, out, err = run_cli("sweep", ALPHA, "--vary", "fins[0].thickness=2 mm,-2 mm", "--workers", "1", "--json")
+    assert code == 0 and [r["error"] is None for r in json.loads(out)["rows"]] == [True, False], err

@@ -82,6 +82,11 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
     rows = engine.run(run_chunk, lambda chunk: (text, design, paths, chunk, options), items, workers=workers,
                       scheduler=scheduler, progress=not as_json, timeout=timeout, label="sweep",
                       least=size, most=size)
+    errors = {row.get("error") if row.get("verdict") is None else None for row in rows}
+    if len(rows) > 1 and len(errors) == 1 and None not in errors and "" not in errors and \
+            not str(next(iter(errors))).startswith("internal error"):   # (a bug: exit_on_bugs says it)
+        # every variant unread, in the same words: the file's own error, whatever the values (exit 2)
+        raise InputError("", "", errors.pop())
     for row, combo in zip(rows, grid):
         row.update({v.column: v.cell(j) for v, j in zip(varies, combo)})
     names = columns(rows, ("variant", *(v.column for v in varies)))
