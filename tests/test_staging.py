@@ -175,21 +175,22 @@ def test_a_staged_design_s_recovery_is_checked_on_its_staged_flight_alone(monkey
     assert any(c.name == "descent_rate" for c in result.checks)
 
 
-def test_an_upper_stage_lit_slow_by_a_booster_motor_with_a_delay_is_no_go(run_cli):
+TWO_STAGE_TOML = Path(__file__).parents[1] / "examples" / "two_stage.toml"
+
+
+def test_an_upper_stage_lit_slow_by_a_booster_motor_with_a_delay_is_no_go(run_cli, tmp_path):
     """`--motor 2=C6-5` in the booster: its charge lights the sustainer 5 s after burnout, at 2.1 m/s near the
     stack's apogee (in a wind, fired sideways), and analyze said GO. The lighting is checked (staging_2): below
     the rail-exit guideline it fails and names the delay; a -3 motor lighting it coasting at 24 m/s warns; the
     example's -0 booster lights it at 86 m/s, as the separation the staged flight reports."""
-    design = Path(__file__).parents[1] / "examples" / "two_stage.toml"
-
-    def staging(*args):
+    def staging(*args, design=TWO_STAGE_TOML):
         code, out, err = run_cli("analyze", design, "--json", *args)
         assert code == 0, err
         data = json.loads(out)
         return data, {c["name"]: c for c in data["checks"]}["staging_2"]
     data, check = staging()
     assert check["status"] == "pass" and check["value"] > 15
-    code, out, _ = run_cli("fly", design, "--json")
+    code, out, _ = run_cli("fly", TWO_STAGE_TOML, "--json")
     phase = json.loads(out)["flight"]["phases"][0]
     assert check["value"] == pytest.approx(phase["separation"]["speed"], rel=1e-9)
     data, check = staging("--motor", "2=C6-5")
@@ -197,13 +198,18 @@ def test_an_upper_stage_lit_slow_by_a_booster_motor_with_a_delay_is_no_go(run_cl
     assert "has a 5 s delay: a booster's motor has none" in check["message"]
     data, check = staging("--motor", "2=C6-3")
     assert check["status"] == "warn" and check["value"] > 15 and "3 s delay" in check["message"]
+    # lit by electronics at the booster's burnout, the booster's delay times only its own charge: no word of it
+    timed = tmp_path / "timed.toml"
+    timed.write_text(TWO_STAGE_TOML.read_text().replace('name = "sustainer"\n', 'name = "sustainer"\n'
+                                                        'ignition = "burnout"\n', 1))
+    data, check = staging("--motor", "2=C6-5", design=timed)
+    assert check["status"] == "pass" and check["value"] > 15 and "delay" not in check["message"], check
 
 
 def test_a_sustainer_motor_loose_in_its_mount_is_warned_as_a_single_stages_is(run_cli):
     """`--motor 1=C6-4` flies Apogee's 13 mm C6 in the sustainer's 18 mm mount: motor_fit said only that the
     booster's C6 fits. A carried motor's warning is now the row's, as a single stage's loose motor is."""
-    design = Path(__file__).parents[1] / "examples" / "two_stage.toml"
-    code, out, err = run_cli("analyze", design, "--json", "--motor", "1=C6-4", "--motor", "2=C6-0")
+    code, out, err = run_cli("analyze", TWO_STAGE_TOML, "--json", "--motor", "1=C6-4", "--motor", "2=C6-0")
     assert code == 0, err
     fit = {c["name"]: c for c in json.loads(out)["checks"]}["motor_fit"]
     assert fit["status"] == "warn" and "13 mm C6 carried unlit in" in fit["message"] and "sits loose" in fit["message"]

@@ -576,12 +576,12 @@ def _upper_ignitions(staged) -> list[Check]:
         where = (f"The {upper or 'upper stage'} lights at {sep.speed:.1f} m/s, {sep.altitude:.0f} m up and "
                  f"{tilt:.0f}° from the vertical")
         delay = (f"; the {p.motor} below it has a {p.delay:g} s delay: a booster's motor has none (a -0 motor), and "
-                 "lights it at burnout" if p.delay else "")
+                 "lights it at burnout" if p.delay and p.lit_by_charge else "")   # (a timer's light is its own)
         name, limit = f"staging_{n - k}", f"≥ {RAIL_SPEED_GUIDELINE:g} m/s"
         if sep.speed < RAIL_SPEED_GUIDELINE:
             out.append(Check(name, "fail", f"{sep.speed:.1f} m/s", limit, sep.speed, RAIL_SPEED_GUIDELINE, "m/s",
                              f"{where}: too slow for its fins to steer it, it fires wherever it has tipped{delay}."))
-        elif tilt > STAGING_TILT or p.delay:
+        elif tilt > STAGING_TILT or delay:
             out.append(Check(name, "warn", f"{sep.speed:.1f} m/s", limit, sep.speed, RAIL_SPEED_GUIDELINE, "m/s",
                              f"{where}" + (f": more than {STAGING_TILT:g}°, it flies off low" if tilt > STAGING_TILT
                                            else "") + f"{delay}."))

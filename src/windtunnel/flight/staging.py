@@ -56,6 +56,7 @@ class Phase:
     rail_exit_time: float | None = None
     track: Track | None = None        # the configuration's samples from its start to the separation
     delay: float | None = None        # its motor's delay charge (a booster's 0: it lights the stage above)
+    lit_by_charge: bool = True        # the stage above lights on that charge ("ejection", "automatic"), not a timer
     alpha_max: float = 0.0            # rad: the largest angle of attack from rail exit (or its start) to separation
 
 
@@ -181,6 +182,7 @@ def fly_staged_steps(phases, dropped, events, launch: Launch, drag_for, eject: s
                           _speed(evs["rail_exit"][1]) if "rail_exit" in evs else None, stage=lower["name"],
                           rail_exit_time=evs["rail_exit"][0] + offset if "rail_exit" in evs else None,
                           track=_track(flown, offset), delay=ejection_delay,
+                          lit_by_charge=upper["ignition"][0] in ("ejection", "automatic"),
                           alpha_max=_alpha_max(flown, (evs.get("rail_exit") or evs["start"])[0])))
         flight, descent = yield from fly_spent_steps(dropped[k], launch, drag_for(dropped[k]), (t, s))
         spent.append((dropped[k].name, flight, offset))
