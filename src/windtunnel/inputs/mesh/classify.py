@@ -194,22 +194,31 @@ def modelled_motor(label: np.ndarray, t: np.ndarray, rec: Recognition, material:
                          minlength=count)
     body_x = rec.stations.x - rec.stations.x[0]
     r_body = float(rec.radius.max())
+    order = np.argsort(label, kind="stable")     # each shell's triangles together, sorted once
+    starts = np.searchsorted(label[order], np.arange(count + 1))
+
+    def shell(k: int) -> np.ndarray:
+        return t[order[starts[k]:starts[k + 1]]]
+
+    def extent(k: int) -> tuple[float, float, float]:
+        p = shell(k).reshape(-1, 3)
+        return float(p[:, 0].min()), float(p[:, 0].max()), float(np.hypot(p[:, 1], p[:, 2]).max())
+    cavities = [(o, *extent(o)) for o in np.flatnonzero(volume < 0)]
     found = []
     for s in np.flatnonzero(volume > 0):
-        p = t[label == s].reshape(-1, 3)
-        x0, x1 = float(p[:, 0].min()), float(p[:, 0].max())
-        r_max = float(np.hypot(p[:, 1], p[:, 2]).max())
-        r = _casing_radius(t[label == s])   # a casing's thrust ring or flange, a few mm of it, is not its size
+        x0, x1, r_max = extent(s)
+        if x1 < rec.length - 2.0 * r_body:
+            continue
+        p = shell(s).reshape(-1, 3)
+        r = _casing_radius(shell(s))   # a casing's thrust ring or flange, a few mm of it, is not its size
         d, length = 2.0 * r, x1 - x0
         motor = min(MOTOR_DIAMETERS, key=lambda m: abs(m - d))
         off_axis = float(np.abs(p[:, 1:].max(axis=0) + p[:, 1:].min(axis=0)).max()) / 2.0
         if abs(d - motor) > MOTOR_FIT * motor or not MOTOR_LENGTH[0] * d <= length <= MOTOR_LENGTH[1] * d \
-                or x1 < rec.length - 2.0 * r_body or off_axis > 0.05 * r:
+                or off_axis > 0.05 * r:
             continue
         # the cavities it holds (inward shells within it): a tube drawn as an outer and an inner surface
-        inner = [o for o in np.flatnonzero(volume < 0)
-                 if (q := t[label == o].reshape(-1, 3))[:, 0].min() >= x0 and q[:, 0].max() <= x1
-                 and float(np.hypot(q[:, 1], q[:, 2]).max()) <= r_max]
+        inner = [o for o, c0, c1, cr in cavities if c0 >= x0 and c1 <= x1 and cr <= r_max]
         if (volume[s] + volume[inner].sum()) < MOTOR_FILL * math.pi * r * r * length:
             continue
         along = (body_x >= x0) & (body_x <= x1)
