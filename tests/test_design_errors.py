@@ -120,6 +120,21 @@ def test_malformed_motor_file_names_the_line(write_design, run_cli, tmp_path):
                            "got '0.092 four'")
 
 
+def test_a_motor_of_a_database_is_chosen_by_file_and_designation(write_design, run_cli):
+    """`[motor] file = "thrustcurve-database.eng"` with `designation = "C6-5"` was refused ("give either file or
+    designation"): a design could not fly one motor of a database, as --motor FILE:DESIGNATION does. Both now
+    choose it; a maker shared or a delay not offered is refused naming the design's field and the key to add."""
+    motor = '[motor]\nfile = "thrustcurve-database.eng"\ndesignation = "C6-5"\n'
+    code, out, err = run_cli("analyze", write_design(GOOD + motor + 'manufacturer = "Estes"\n'))
+    assert code == 0 and "motor Estes C6 (C, 8.82 N·s, burn 1.86 s, delay 5 s)" in out, err
+    path = write_design(GOOD + motor)
+    code, _, err = run_cli("analyze", path)
+    assert code == 2 and err.startswith(f"windtunnel: error: {path}: motor.designation: ") and \
+        'the file holds the C6 of Apogee, Estes, Quest: give the maker too (manufacturer = "Apogee")' in err, err
+    code, _, err = run_cli("analyze", write_design(GOOD + motor.replace("C6-5", "Estes C6-4")))
+    assert code == 2 and "motor.designation: " in err and "the file's C6 offers no 4 s delay" in err, err
+
+
 def test_not_a_motor_file(write_design, run_cli, tmp_path):
     (tmp_path / "text.eng").write_text("hello world\n")
     code, _, err = run_cli("analyze", write_design(GOOD + '[motor]\nfile = "text.eng"\n'))

@@ -459,6 +459,20 @@ def test_a_bad_entry_of_a_file_of_several_motors_is_skipped_unless_asked_for(tmp
     assert "K975WW (line 1) total mass" in run_cli("motors", one)[2]
 
 
+def test_a_databases_other_refused_entries_are_one_line_beside_the_motor_chosen(run_cli):
+    """`--motor thrustcurve-database.eng:"Estes C6-5"` printed three warnings, each a paragraph on another
+    motor's mass, on every run: the output the user wanted sat under them. They are now one line naming the
+    entries; `windtunnel motors FILE` still gives each reason."""
+    from conftest import EXAMPLES
+    database = motors.bundled_file("thrustcurve-database.eng")
+    code, out, err = run_cli("analyze", EXAMPLES / "alpha.toml", "--motor", f"{database}:Estes C6-5")
+    lines = [line for line in err.splitlines() if "warning" in line]
+    assert code == 0 and "motor Estes C6 (C, 8.82 N·s" in out, err
+    assert len(lines) == 1 and "3 other entries left out, refused by the reader: motor K975WW (line 9585) total " \
+        "mass; motor J125 (line 12840)" in lines[0] and "g/cm³" not in lines[0], err
+    assert run_cli("motors", database)[2].count("; left out") == 3
+
+
 def test_aerotechs_delay_letter_for_a_motor_of_a_file_is_explained(tmp_path, run_cli):
     """`--motor database.eng:H128W-M` said "no motor of that designation in the file", which holds the H128W
     (6-10-14): the bundled `--motor H128W-M` explains the letter. So does the file's."""

@@ -83,6 +83,27 @@ def test_cli_fly_stages_a_two_stage_design(run_cli):
     assert "staged flight" not in out   # (not "staged": a checkout's path may hold the word)
 
 
+def test_a_booster_motor_files_one_delay_lights_the_stage_above(run_cli):
+    """`--motor 2=Estes_B6-0.eng` was refused: "that motor is plugged". The file offers one delay, 0 s (a
+    booster's), which fires the charge at burnout as the catalogue's B6-0 does: the two now fly alike. A motor
+    offering several with none chosen, or plugged, is refused saying which."""
+    from conftest import EXAMPLES
+    from windtunnel.inputs import motors
+    design, b6 = EXAMPLES / "two_stage.toml", motors.bundled_file("Estes_B6-0.eng")
+    assert b6.read_text().splitlines()[2].split()[3] == "0"   # the header's delays: "0"
+    filed = run_cli("analyze", design, "--motor", f"2={b6}", "--json")
+    named = run_cli("analyze", design, "--motor", "2=B6-0", "--json")
+    assert filed[0] == named[0] == 0, filed[2]
+    speeds = [next(c for c in json.loads(out)["checks"] if c["name"] == "staging_2")["value"]
+              for _, out, _ in (filed, named)]
+    assert speeds[0] == pytest.approx(speeds[1], rel=1e-9) and speeds[0] > 15
+    code, _, err = run_cli("analyze", design, "--motor", "2=C6")
+    assert code == 2 and "no delay of the C6 is chosen (it offers 0, 3, 5, 7 s or P: give it, as C6-0 for a " \
+        "booster)" in err, err
+    code, _, err = run_cli("analyze", design, "--motor", "2=C6-P")
+    assert code == 2 and "but the C6 is plugged (no ejection charge)" in err, err
+
+
 def test_analyze_gives_each_flight_configuration(run_cli):
     """The stack, then the sustainer after separation: the same numbers as --stage 1 gives on its own."""
     code, out, err = run_cli("analyze", TWO_STAGE, "--json")

@@ -132,9 +132,9 @@ def test_range_values_units_and_whole_numbers():
 @pytest.mark.parametrize("spec, said", [
     ("fins[0].span=20 kg:70 kg:5", "span is a length, and kg is not a unit of one"),
     ("fins[0].roll=5 mm:10 mm:2", "roll is an angle, and mm is not a unit of one"),
-    ("fins[0].span=0.02:0.07:5", "over 20× from the design's 50 mm; give the unit (in m they are 20–70 mm)"),
-    ("mass[0].mass=0.005,0.02", "over 20× from the design's 8 g; give the unit (in kg they are 5–20 g)"),
-    ("mass[0].mass=0:0.02:3", "0–0.02 g, over 20× from the design's 8 g; give the unit (in kg they are 0–20 g)")])
+    ("fins[0].span=0.02:0.07:5", "over 20× from the design's 50 mm; give the unit (0.02–0.07 m is 20–70 mm)"),
+    ("mass[0].mass=0.005,0.02", "over 20× from the design's 8 g; give the unit (0.005–0.02 kg is 5–20 g)"),
+    ("mass[0].mass=0:0.02:3", "0–0.02 g, over 20× from the design's 8 g; give the unit (0–0.02 kg is 0–20 g)")])
 def test_a_unit_of_another_quantity_or_a_bare_slip_is_one_line(run_cli, spec, said):
     """`span=20 kg:70 kg:5` gave five row errors and exit 0; `span=0.02:0.07:5` in a mm file (meant as metres) gave
     five 'unstable' rows of 0.02 mm fins. Both are now one line, exit 2, before any variant is run."""
@@ -145,7 +145,7 @@ def test_a_unit_of_another_quantity_or_a_bare_slip_is_one_line(run_cli, spec, sa
 def test_bare_millimetres_in_an_inch_design_are_refused():
     """25.4×, under the first rule's 30×: `span=40:60:3` in an inch design flew 40–60 inch fins on a 1-inch rocket."""
     data = {"units": {"length": "in"}, "component": [{"kind": "nose"}], "fins": [{"span": 1.969}]}
-    with pytest.raises(InputError, match=r"over 20× from the design's 1.969 in; give the unit \(in mm they are "):
+    with pytest.raises(InputError, match=r"over 20× from the design's 1.969 in; give the unit \(\S+ mm is "):
         vary.parse("fins[0].span=40:60:3", data, "x.toml")
     assert vary.parse("fins[0].span=1:3:3", data, "x.toml").unit == "in"
 

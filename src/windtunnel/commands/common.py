@@ -8,7 +8,7 @@ from pathlib import Path
 import click
 
 from .. import units
-from ..errors import InputError
+from ..errors import InputError, printable
 
 
 class Finite(click.FloatRange):
@@ -283,7 +283,7 @@ def motor_from_spec(spec: str):
     if chosen:     # one motor of a file of several ("database.eng:C6-5"), its bad other entries said and skipped
         left_out: list = []
         motor, delay = motor_file.choose(*chosen, left_out=left_out)
-        say_left_out(left_out)
+        _say_others_left_out(chosen[0], left_out)
         return motor, delay
     if motor_file.looks_like_a_file(spec):
         return motor_file.load(spec), None
@@ -297,6 +297,17 @@ def say_left_out(refusals) -> None:
     """One line each for the entries of a motor file the reader refused and a command skipped."""
     for exc in refusals:
         click.echo(f"windtunnel: warning: {exc.line()}; left out", err=True)
+
+
+def _say_others_left_out(path, refusals) -> None:
+    """The entries of a database the reader refused, beside the one motor chosen from it: one line naming them
+    (three lines of another motor's reasons on every run buried the output); `motors FILE` gives each reason."""
+    if len(refusals) < 2:
+        say_left_out(refusals)
+    elif refusals:
+        names = "; ".join(printable(exc.field, 60) for exc in refusals)
+        click.echo(f"windtunnel: warning: {printable(str(path), 240)}: {len(refusals)} other entries left out, "
+                   f"refused by the reader: {names} (`windtunnel motors FILE` says why)", err=True)
 
 
 def paper_option(help: str):

@@ -690,11 +690,11 @@ def _read_motor(t: _Table, base: Path | str, rocket_length: float, _file_state=N
     file_name, designation = t.text("file"), t.text("designation")
     if designation is not None and not designation.strip():
         raise t.error("designation", "is empty (give a motor such as \"C6-5\")")
-    if (file_name is None) == (designation is None):
-        raise t.error("file", "give either file = \"….eng\" or designation = \"C6-5\"")
+    if file_name is None and designation is None:
+        raise t.error("file", "give file = \"….eng\" or designation = \"C6-5\" (or both: that motor of the file)")
     delay = None
     if file_name is not None:
-        from .motor_file import SUFFIXES, load as load_motor_file
+        from .motor_file import SUFFIXES, choose, load as load_motor_file
         if Path(file_name).suffix.lower() not in SUFFIXES:   # never read (nor echo) a file that is not a motor's
             raise t.error("file", "a motor file is a RASP .eng or a RockSim .rse file")
         if re.search(r"[\b\t\n\f\r]", file_name):    # "motors\new.eng": TOML read \n as a newline
@@ -707,7 +707,15 @@ def _read_motor(t: _Table, base: Path | str, rocket_length: float, _file_state=N
                 reason = files.missing(path).removeprefix("no such file").removeprefix("; ")
                 raise t.error("file", f"motor file not found: {path}" + (f"; {reason}" if reason else ""))
             path = bundled
-        motor = load_motor_file(path)
+        if designation is None:
+            motor = load_motor_file(path)
+        else:   # one motor of a file of several (a database), as --motor FILE:DESIGNATION chooses it
+            maker = t.text("manufacturer")
+            try:
+                motor, delay = choose(path, f"{maker} {designation}" if maker else designation,
+                                      maker_as=lambda maker, _: f'manufacturer = "{maker}"')
+            except InputError as exc:
+                raise t.error("designation", exc.line()) from None
     else:
         try:
             motor, delay = motors.find(designation, t.text("manufacturer"))

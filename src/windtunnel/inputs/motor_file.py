@@ -25,13 +25,16 @@ def load(path: str | Path) -> Motor:
     return only_motor(found, str(path), [n for n, _ in refused])
 
 
-def choose(path: str | Path, designation: str, left_out: list | None = None) -> tuple[Motor, float | None]:
+def choose(path: str | Path, designation: str, left_out: list | None = None,
+           maker_as=None) -> tuple[Motor, float | None]:
     """(the entries of ``designation`` ("C6" or "C6-5") in the file at ``path`` as one motor, the delay asked
     for): one motor of several (a concatenated database). Another entry the reader refuses (thrustcurve.org's
     database gives its K975WW's mass in grams) is skipped, its InputError added to ``left_out``; the one asked
-    for is refused as the reader refuses it."""
+    for is refused as the reader refuses it. ``maker_as(maker, designation)``: how the user names the maker where
+    makers share the designation (default ``FILE:Maker C6-5``, as --motor takes it)."""
     found, refused = _read(path, left_out)
-    return _named(found, refused, designation, str(path))
+    return _named(found, refused, designation, str(path),
+                  maker_as or (lambda maker, name: f"{Path(path).name}:{maker} {name}"))
 
 
 def load_all(path: str | Path, left_out: list | None = None) -> list[Motor]:
@@ -57,7 +60,7 @@ def _read(path: str | Path, left_out: list | None = None) -> tuple[list[Motor], 
     return list(found), refused
 
 
-def _named(found: list[Motor], refused, designation: str, source: str) -> tuple[Motor, float | None]:
+def _named(found: list[Motor], refused, designation: str, source: str, maker_as) -> tuple[Motor, float | None]:
     """The entries of ``designation`` in a file's motors (any case; "C6-5": the C6 offering 5 s), as one motor,
     and the delay asked for; an entry of that name the reader refused is refused as it is."""
     from .motors import split_designation
@@ -78,7 +81,7 @@ def _named(found: list[Motor], refused, designation: str, source: str) -> tuple[
         makers = list(dict.fromkeys(m.manufacturer for m in named))
         if len(makers) > 1:
             raise InputError(source, designation, f"the file holds the {name} of {', '.join(makers)}: give the "
-                                                  f"maker too ({Path(source).name}:{makers[0]} {designation})")
+                                                  f"maker too ({maker_as(makers[0], designation)})")
         if named:
             motor = only_motor(named, source)
             if d is not None and d not in seconds(motor.delays):

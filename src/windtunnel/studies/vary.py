@@ -116,8 +116,8 @@ def _refuse_a_bare_slip(spec: str, numbers, bare: str, kind: str, current) -> No
         return f"{units.to(n * units.KINDS[kind][u], bare, kind):.4g}"
     raise _error(spec, f"bare numbers are in the file's {bare}: {numbers[0]:g}–{numbers[-1]:g} {bare}, over "
                        f"{SLIP_FACTOR:g}× from the design's {shown(now / units.KINDS[kind][bare], bare)} {bare}; give "
-                       f"the unit (in {fits[0]} they are {shown(numbers[0], fits[0])}–{shown(numbers[-1], fits[0])} "
-                       f"{bare})")
+                       f"the unit ({numbers[0]:g}–{numbers[-1]:g} {fits[0]} is {shown(numbers[0], fits[0])}–"
+                       f"{shown(numbers[-1], fits[0])} {bare})")
 
 
 def _value_at(data: dict, steps):
