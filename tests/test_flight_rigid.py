@@ -245,7 +245,7 @@ def test_fins_too_stubby_for_the_transonic_fin_cp_still_fly_subsonic():
     stubby = dataclasses.replace(alpha, fins=(dataclasses.replace(
         alpha.fins[0], planform=tuple(map(tuple, alpha.fins[0].points * np.array([1.0, 0.08])))),))
     with pytest.raises(ValueError, match="supersonic fin-CP formula"):
-        barrowman(stubby, 0.9)
+        barrowman(stubby, 0.95)
     flight = fly(stubby, Launch(), method="rigid")
     assert flight.max_mach < 0.5 and flight.dynamics.tumbled and "UNSTABLE" in flight.dynamics.tumbled
 

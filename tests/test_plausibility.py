@@ -32,6 +32,15 @@ def test_missing_units_names_the_reading_that_fits(run_cli, write_design):
                     'units = { length = "mm" } (0.27 m)')
 
 
+def test_a_units_table_without_a_length_is_checked_as_metres_too(run_cli, write_design):
+    """`units = { mass = "g" }` reads every length in metres, as no units table does, but was not checked: an
+    inch file's Alpha flew as a 10.6 m, 757 kg rocket, OVERSTABLE, with no word of the units."""
+    path = write_design(BASE.replace('units = { length = "mm", mass = "g" }\n', 'units = { mass = "g" }\n'))
+    assert error_line(run_cli, "analyze", path) == (
+        f"windtunnel: error: {path}: units.length: missing; in metres this rocket is 270 m long — add "
+        'length = "mm" to units (0.27 m)')
+
+
 def test_missing_units_of_a_rocket_plausible_in_metres_is_fine(run_cli, write_design):
     text = BASE.replace('units = { length = "mm", mass = "g" }\n', 'units = { mass = "g" }\n')
     metres = text.replace("length = 70\n", "length = 0.07\n").replace("length = 200\n", "length = 0.2\n")
@@ -290,3 +299,13 @@ def test_a_motor_whose_nozzle_lies_well_inside_the_tube_warns(run_cli, write_des
                                            "nose tip.")
     near = checks_of(run_cli, write_design(variant("mount_diameter = 18", "mount_diameter = 18\nposition = 255")))
     assert near["motor_fit"]["status"] == "pass"
+
+
+def test_a_design_of_a_nose_cone_alone_is_incomplete(run_cli, write_design):
+    """A design file holding only its nose cone got margins, UNSTABLE and NO-GO, and a batch row of numbers, where
+    the same nose as a mesh is a part with no verdict. It is now incomplete, saying what is missing."""
+    nose = BASE[:BASE.index("[[component]]", BASE.index("[[component]]") + 1)]
+    data = checks_of(run_cli, write_design(nose + '[motor]\ndesignation = "C6-5"\n'))["_data"]
+    assert data["verdict"] == "incomplete" and "a nose cone alone: no body tube and no fins" in \
+        " ".join(data["incomplete"]), data["incomplete"]
+    assert checks_of(run_cli, write_design(BASE))["_data"]["verdict"] != "incomplete"

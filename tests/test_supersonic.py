@@ -5,6 +5,7 @@ documentation §3.2.2; Barrowman 1967 §3.1.4), for a trapezoidal fin set given 
 span and sweep, and the transonic interpolants are found by solving their linear conditions with numpy
 (the implementation uses closed forms): two independent paths to the same numbers.
 """
+import json
 import math
 
 import numpy as np
@@ -182,3 +183,28 @@ def test_fins_too_stubby_for_the_supersonic_cp_formula_are_refused_not_guessed()
     assert barrowman(stubby, 0.5).cp > 0                      # subsonic: the quarter chord, as always
     with pytest.raises(ValueError, match="aspect ratio"):
         barrowman(stubby, 1.2)
+
+
+def test_fins_too_stubby_for_the_supersonic_cp_keep_the_quarter_chord_while_the_flow_is_subsonic(
+        run_cli, write_design):
+    """Fins of aspect ratio under 0.48 gave a traceback for `analyze --mach 0.55`, a bug row in a sweep, and a
+    refused flight at Mach 0.52: the refusal meant for the supersonic CP formula began at Mach 0.5, where every
+    other fin's CP still sits at the quarter chord. They now keep it to Mach 0.9 (the subsonic lift slope's end);
+    past it they are refused in one line (exit 2), and a study row says "not assessed", not a bug."""
+    from conftest import EXAMPLES
+    text = (EXAMPLES / "alpha.toml").read_text().replace("span = 50", "span = 8")   # 2 s²/A = 0.40
+    assert "span = 8" in text
+    path = write_design(text)
+    rocket = windtunnel.load(path)
+    fin = next(c for c in barrowman(rocket, 0.3).components if c.kind == "fins")
+    for mach in (0.55, 0.7, 0.9):
+        assert next(c for c in barrowman(rocket, mach).components if c.kind == "fins").cp == fin.cp
+    code, out, err = run_cli("analyze", path, "--mach", "0.7")
+    assert code == 0 and "UNSTABLE" in out, err
+    code, out, err = run_cli("analyze", path, "--mach", "0.95")
+    assert code == 2 and err.count("\n") == 1 and "--mach: 0.95: fin aspect ratio 2s²/A = 0.400 is below the 0.48" \
+        in err and "no fin CP past Mach 0.9" in err, err
+    code, out, err = run_cli("sweep", path, "--vary", "fins[0].span=8 mm:9 mm:2", "--mach", "0.95", "--workers", "1",
+                             "--json")
+    rows = json.loads(out)["rows"]
+    assert code != 1 and all(r["error"].startswith("not assessed: fin aspect ratio") for r in rows), (code, err)

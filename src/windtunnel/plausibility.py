@@ -41,15 +41,18 @@ class Finding:
     comparison: str | None = None    # what the limit demands: "at_most", …
 
 
-def units_missing(length: float, file: str) -> None:
-    """A design file with no ``units`` table is read in metres: an implausible size there means the
-    numbers were written in another unit. The error names the reading that fits."""
+def units_missing(length: float, file: str, table: bool = False) -> None:
+    """A design file with no length unit (no ``units`` table, or ``table``: one without ``length``) is read in
+    metres: an implausible size there means the numbers were written in another unit. The error names the
+    reading that fits."""
     r = RANGES["rocket_length_in_metres"]
     if r.low <= length <= r.high:
         return
     unit = fitting_unit(length, r.low, r.high, exclude="m") or "mm"
-    raise InputError(file, "units", f"missing; in metres this rocket is {length:.4g} m long — add "
-                                    f'units = {{ length = "{unit}" }} ({length * units.LENGTH[unit]:.3g} m)')
+    add = f'length = "{unit}" to units' if table else f'units = {{ length = "{unit}" }}'
+    raise InputError(file, "units.length" if table else "units",
+                     f"missing; in metres this rocket is {length:.4g} m long — add {add} "
+                     f"({length * units.LENGTH[unit]:.3g} m)")
 
 
 def review(rocket: Rocket) -> tuple[Finding, ...]:

@@ -37,6 +37,15 @@ CP_SUBSONIC_END = 0.5       # the fin CP stays at the quarter chord to here
 CP_SUPERSONIC_START = 2.0   # the empirical supersonic CP formula from here
 MAX_MACH = RANGES["mach"].high   # the highest Mach the aerodynamics and drag here are taken to cover
 MIN_SUPERSONIC_AR_BETA = 0.84   # below it the empirical CP formula puts the CP ahead of the quarter chord
+# Fins too stubby for that formula keep Barrowman's quarter-chord CP to the end of subsonic flow (the lift slope's
+# SUBSONIC_END): the transonic blend toward it is all that moves any fin's CP there, and the blend would run to a
+# CP ahead of the quarter chord. Past it no fin CP is given for them (NotCovered).
+STUBBY_CP_END = SUBSONIC_END
+
+
+class NotCovered(ValueError):
+    """A case the aerodynamic methods here do not cover (fins too stubby for a fin CP at that Mach): said as the
+    reason a result is not given, never guessed."""
 
 
 def check_mach(mach, what: str = "the aerodynamics") -> np.ndarray:
@@ -112,15 +121,19 @@ def _supersonic_cp(mach, aspect_ratio: float):
 def cp_fraction(mach, aspect_ratio: float) -> np.ndarray:
     """The fin CP as a fraction of the mean aerodynamic chord aft of its leading edge (Niskanen eq. 3.51–3.52).
 
-    ``aspect_ratio`` is 2 s²/A_fin (the fin pair's). Raises ValueError above Mach 0.5 for fins so stubby
-    that the empirical supersonic formula would put the CP ahead of the quarter chord.
+    ``aspect_ratio`` is 2 s²/A_fin (the fin pair's). Fins so stubby that
+    the empirical supersonic formula would put the CP ahead of the quarter chord keep the quarter chord to Mach 0.9
+    (STUBBY_CP_END); past it they raise NotCovered.
     """
     if isinstance(mach, float) and 0 <= mach <= CP_SUBSONIC_END:   # one Mach (a flight's): the quarter chord
         return np.float64(0.25)
     m = check_mach(mach)
     if np.any(m > CP_SUBSONIC_END) and cp_too_stubby(aspect_ratio):
-        raise ValueError(f"fin aspect ratio 2s²/A = {aspect_ratio:.3f} is below the "
-                         f"{MIN_SUPERSONIC_AR_BETA / np.sqrt(3.0):.2f} the supersonic fin-CP formula covers")
+        if np.any(m > STUBBY_CP_END):
+            raise NotCovered(f"fin aspect ratio 2s²/A = {aspect_ratio:.3f} is below the "
+                             f"{MIN_SUPERSONIC_AR_BETA / np.sqrt(3.0):.2f} the supersonic fin-CP formula covers: no "
+                             f"fin CP past Mach {STUBBY_CP_END:g} for it")
+        return np.full(m.shape, 0.25)[()]
     if m.ndim == 0 and m <= CP_SUBSONIC_END:   # one Mach (a flight's) with the CP at the quarter chord
         return np.float64(0.25)
     f2, s2, big_a, big_b = cp_quintic(aspect_ratio)
@@ -131,8 +144,8 @@ def cp_fraction(mach, aspect_ratio: float) -> np.ndarray:
 
 
 def cp_too_stubby(aspect_ratio: float) -> bool:
-    """Whether ``cp_fraction`` refuses fins of ``aspect_ratio`` above Mach 0.5 (the supersonic formula would put the
-    CP ahead of the quarter chord)."""
+    """Whether ``cp_fraction`` holds fins of ``aspect_ratio`` at the quarter chord above Mach 0.5, and refuses them
+    past Mach 0.9 (the supersonic formula would put the CP ahead of the quarter chord)."""
     return aspect_ratio * np.sqrt(3.0) < MIN_SUPERSONIC_AR_BETA
 
 

@@ -113,6 +113,7 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_tex
     when it flies staged, its recovery checks and flight facts are the staged flight's. Every flight flies in
     the site's air (--site-altitude, --temperature over the design's [launch]; else sea level)."""
     from .. import analyze
+    from ..aero.supersonic import NotCovered
     from ..checks import assess, wind_flight
     from ..inputs.mesh.construction import balanced_at
     from .fly import wind_speed, design_rail, launch_from, site_given
@@ -128,7 +129,10 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_tex
     air = day.atmosphere
     wind = wind_limit(wind_text)
     options = {"alpha": alpha} if alpha is not None else {}
-    result = analyze(rocket, mach=mach, cg=cg, thresholds=thresholds(min_margin, max_margin), **options)
+    try:
+        result = analyze(rocket, mach=mach, cg=cg, thresholds=thresholds(min_margin, max_margin), **options)
+    except NotCovered as exc:   # (stubby fins past Mach 0.9: no fin CP there)
+        raise InputError(str(design or ""), "--mach", f"{mach:g}: {exc}") from None
     if compare:
         from ..inputs.ork import compare_with_openrocket
         result = compare_with_openrocket(result, config=config)

@@ -385,14 +385,25 @@ def from_dict(data: dict, file: str = "<design>", base: Path = Path("."), stage:
     return Rocket(name=name, body=tuple(body), **placed,
                   finish=top.text("finish", choices=FINISHES),
                   fin_section=top.text("fin_section", choices=FIN_SECTIONS),
-                  source=file, length_unit=length_unit, mass_unit=mass_unit, incomplete=_incomplete(data, file))
+                  source=file, length_unit=length_unit, mass_unit=mass_unit,
+                  incomplete=_incomplete(data, file) + _nose_alone(body, placed))
+
+
+def _nose_alone(body, placed: dict) -> tuple[str, ...]:
+    """A nose cone with no body tube and no fins is a part, not a rocket: no margin verdict (as for a mesh of one,
+    inputs/mesh/classify.py), where it got one, UNSTABLE, and a batch row of numbers."""
+    if all(seg.kind == "nose" for seg in body) and not placed["fins"] and not placed["tube_fins"] \
+            and not placed["pods"]:
+        return ("a nose cone alone: no body tube and no fins (the design's [[component]] tables hold only the nose; "
+                "add the body tube and the [[fins]])",)
+    return ()
 
 
 def body_of(data: dict, table, file: str, where: str = "", x: float = 0.0, lower: bool = False,
             metres: bool | None = None) -> list[BodySegment]:
     """The ``[[component]]`` stack from ``x`` (``lower``: a lower stage's, without a nose); a file read in
     ``metres`` for want of ``units`` (default: ``data`` has no ``units``) is checked for a missed unit."""
-    metres = "units" not in data if metres is None else metres
+    metres = in_metres_unsaid(data) if metres is None else metres
     raw_components = _array(data, "component", file, where + "component")
     if not raw_components:
         raise InputError(file, where + "component", "missing: each stage needs its own body ([[stage.component]] "
@@ -406,12 +417,19 @@ def body_of(data: dict, table, file: str, where: str = "", x: float = 0.0, lower
                    and not isinstance(c["length"], bool) and math.isfinite(c["length"])]
         if metres and lengths and min(lengths) > 0:   # a size out of range in a file read in
             from ..plausibility import units_missing   # metres: the missing unit is the slip
-            units_missing(sum(lengths), file)
+            units_missing(sum(lengths), file, "units" in data)
         raise
     if metres:   # every number was read in metres: a size no rocket has means another unit
         from ..plausibility import units_missing
-        units_missing(body[-1].x1, file)
+        units_missing(body[-1].x1, file, "units" in data)
     return body
+
+
+def in_metres_unsaid(data: dict) -> bool:
+    """Whether a design file's lengths are read in metres for want of a length unit: no ``units`` table, or one
+    naming only the mass (`units = { mass = "g" }` read an inch file's Alpha as 10.6 m long, in silence)."""
+    written = data.get("units")
+    return written is None or (isinstance(written, dict) and "length" not in written)
 
 
 def _incomplete(data: dict, file: str) -> tuple[str, ...]:

@@ -66,7 +66,7 @@ def read(data: dict, file: str, base: Path) -> list[Stage]:
         number, where = i + 1, f"stage {i + 1}."
         t = table(st, f"stage {number}", STAGE_KEYS)
         x0 = body[-1].x1 if body else 0.0
-        segments = design.body_of(st, table, file, where, x0, lower=number > 1, metres="units" not in data)
+        segments = design.body_of(st, table, file, where, x0, lower=number > 1, metres=design.in_metres_unsaid(data))
         body += segments
         partial = Rocket(name="", body=tuple(body))
         own = design.parts(st, table, base, partial, file, where)

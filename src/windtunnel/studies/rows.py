@@ -77,9 +77,12 @@ def _plain(row: dict) -> dict:
 def failure(exc: BaseException) -> str:
     """The one line a row shows for what went wrong: a user's mistake as the CLI says it, a file that cannot be
     read or written as the system says it, else marked a bug (a ValueError too: the CLI shows ours as a traceback)."""
+    from ..aero.supersonic import NotCovered
     from ..errors import InputError
     if isinstance(exc, InputError):
         return exc.line()
+    if isinstance(exc, NotCovered):   # a case the methods do not cover (stubby fins past Mach 0.9): not a bug
+        return f"not assessed: {exc}"
     if isinstance(exc, OSError):
         return str(exc)
     return f"internal error (a bug, please report it): {type(exc).__name__}: {exc}"
