@@ -222,7 +222,8 @@ def test_a_parachute_ten_times_its_size_warns_of_the_drift(run_cli, write_design
 
 def test_late_ejection_warns_on_delay_and_deployment_speed(run_cli, write_design):
     data, checks = run(run_cli, write_design, variant('designation = "C6-5"', 'designation = "C6-7"\ndelay = 12'))
-    assert checks["ejection_delay"]["status"] == "warn"
+    # (a 12 s delay no C6 is made with: a fail of its own since, test_a_delay_the_motor_is_not_made_with_is_said)
+    assert checks["ejection_delay"]["status"] == "fail" and "so long a delay" in checks["ejection_delay"]["message"]
     assert checks["ejection_delay"]["value"] > 1 and checks["ejection_delay"]["unit"] == "s"   # after apogee
     assert checks["deployment_speed"]["status"] == "warn"
     assert checks["deployment_speed"]["value"] > 25
@@ -422,3 +423,23 @@ def test_a_check_that_starts_with_a_file_path_keeps_the_path_as_written(run_cli,
     assert check["message"].startswith("m/nonincr.eng: the thrust curve's times go back at line 3")
     assert [capitalised(t) for t in ("alpha.toml: x", r"C:\r\x.ork y", "the rocket")] == \
         ["alpha.toml: x", r"C:\r\x.ork y", "The rocket"]
+
+
+def test_a_delay_the_motor_is_not_made_with_is_said(run_cli, tmp_path):
+    """`[motor] delay = 5.4` on a C6 (made with 0, 3, 5 and 7 s) was flown and passed, and supersonic.toml's
+    `delay = 18` on a J540R (0, 6, 10, 14 s or plugged) passed beside "best offered 14 s". A delay between the
+    offered ones warns (only a reload's can be drilled shorter); one longer than any fails; an offered one is
+    silent of it."""
+    text = (EXAMPLES / "alpha.toml").read_text()
+    assert 'file = "Estes_C6.eng"' in text
+
+    def check(delay):
+        path = tmp_path / f"d{delay}.toml"
+        path.write_text(text.replace('file = "Estes_C6.eng"', f'designation = "C6"\ndelay = {delay}'))
+        code, out, err = run_cli("analyze", path, "--json")
+        assert code == 0, err
+        return {c["name"]: c for c in json.loads(out)["checks"]}["ejection_delay"]
+    between, longer, offered = check(5.4), check(8), check(5)
+    assert between["status"] == "warn" and "made with 0, 3, 5, 7 s or P delays, not 5.4 s" in between["message"]
+    assert longer["status"] == "fail" and "no motor of it has so long a delay" in longer["message"]
+    assert offered["status"] == "pass" and "made with" not in offered["message"]

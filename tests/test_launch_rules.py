@@ -116,3 +116,16 @@ def test_the_report_takes_the_wind_analyze_takes(run_cli, tmp_path):
     assert code == 0 and "no-go" in err, err
     text = " ".join(PdfReader(out).pages[0].extract_text().split())
     assert "Wind at launch FAIL 13.4 m/s" in text and "Margin in wind" in text
+
+
+def test_gusts_over_the_limit_beside_a_mean_within_it_warn():
+    """`wind = "18 mph"`, `turbulence = "40%"` passed launch_wind with no word of its gusts (2 σ: 32 mph). The code's
+    20 mph is the wind at launch: gusts over it beside a mean under it warn (launch in a lull); a mean over it
+    fails as before; light turbulence leaves a pass."""
+    from windtunnel.launch_rules import MPH, day_rules
+    gusty, = day_rules(18 * MPH, 0.0, turbulence=0.4)
+    assert gusty.ok and gusty.warn and "gusts reach 14.5 m/s (32 mph" in gusty.sentence
+    calm, = day_rules(10 * MPH, 0.0, turbulence=0.2)
+    assert calm.ok and not calm.warn and "gust" not in calm.sentence
+    over, = day_rules(22 * MPH, 0.0, turbulence=0.4)
+    assert not over.ok and not over.warn

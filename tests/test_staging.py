@@ -153,6 +153,7 @@ def test_analyze_in_wind_checks_the_staged_flight_not_the_stack_coasting(run_cli
     exit's height (the rocket has not turned into the wind yet); the sustainer, already flying into the
     wind, meets less."""
     from windtunnel.commands.analyze import staged_flight
+    from windtunnel.flight.trajectory import Launch
     from windtunnel.flight.wind import Wind
 
     code, out, err = run_cli("analyze", TWO_STAGE, "--wind", "5 m/s", "--json")
@@ -160,7 +161,8 @@ def test_analyze_in_wind_checks_the_staged_flight_not_the_stack_coasting(run_cli
     doc = json.loads(out)
     check = next(c for c in doc["checks"] if c["name"] == "margin_in_wind")
     assert "separation" in check["message"] and "Sustainer" in check["message"]
-    staged = staged_flight(TWO_STAGE, ({}, ()), doc["rail_exit"]["rail_length"], Wind(speed=5.0))
+    staged = staged_flight(TWO_STAGE, ({}, ()), Launch(rail_length=doc["rail_exit"]["rail_length"],
+                                                       wind=Wind(speed=5.0)))
     boost = staged.phases[0]
     exit_height = 1.0 * doc["rail_exit"]["rail_length"]   # a vertical rail: the rail exit's height above it
     crosswind = Wind(speed=5.0).mean_speed(exit_height)
@@ -225,6 +227,36 @@ def test_an_upper_stage_lit_slow_by_a_booster_motor_with_a_delay_is_no_go(run_cl
                                                         'ignition = "burnout"\n', 1))
     data, check = staging("--motor", "2=C6-5", design=timed)
     assert check["status"] == "pass" and check["value"] > 15 and "delay" not in check["message"], check
+
+
+def test_the_lighting_is_judged_where_the_stage_lights_and_on_the_days_rail(run_cli, tmp_path):
+    """Three GOs its own flight contradicted. A sustainer separated at burnout and lit by a timer 4 s later was
+    judged at the separation (86.2 m/s) where it lights coasting at 13.5 m/s; a 29° rail was flown vertical by
+    analyze (568 m, deploying at 12.4 m/s) where fly flies it (400 m, 28.9 m/s); the tilt was the ground track's
+    (19° in a 7 m/s wind) where the axis, along the airspeed, leans 25°."""
+    def checks(design, *args):
+        code, out, err = run_cli("analyze", design, "--json", *args)
+        assert code == 0, err
+        return {c["name"]: c for c in json.loads(out)["checks"]}
+    text = TWO_STAGE_TOML.read_text()
+    late = tmp_path / "late.toml"
+    late.write_text(text.replace('name = "sustainer"\n', 'name = "sustainer"\nignition = "burnout"\n'
+                                 'ignition_delay = 4\n', 1).replace("# separation = \"upper_ignition\"",
+                                                                     'separation = "burnout"\n#', 1))
+    check = checks(late)["staging_2"]
+    code, out, _ = run_cli("fly", late, "--json")
+    staged = json.loads(out)["flight"]
+    lit = staged["phases"][0]["separation"]
+    assert check["status"] == "fail" and check["value"] < 15 < lit["speed"], (check, lit)
+    tilted = tmp_path / "tilted.toml"
+    tilted.write_text(text + '\n[launch]\nrail_angle = 29\n')
+    found = checks(tilted)
+    code, out, _ = run_cli("fly", tilted, "--json")
+    flown = json.loads(out)["flight"]["upper_stage"]
+    assert found["deployment_speed"]["value"] == pytest.approx(flown["ejection"]["speed"], rel=1e-9)
+    assert found["deployment_speed"]["status"] == "warn" and found["staging_2"]["status"] == "warn"
+    upright, windy = checks(TWO_STAGE_TOML)["staging_2"], checks(TWO_STAGE_TOML, "--wind", "7")["staging_2"]
+    assert "0° from the vertical" in upright["message"] and "25° from the vertical" in windy["message"], windy
 
 
 def test_a_sustainer_motor_loose_in_its_mount_is_warned_as_a_single_stages_is(run_cli):

@@ -147,7 +147,7 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
         checks.append(_staged_wind_check(a, staged, rail))
         checks = _envelope_beside_flight(checks, env, staged.flight.dynamics.wind)
     if staged is not None:
-        checks += _upper_ignitions(staged) + _spent_stages(staged)
+        checks += _upper_ignitions(staged, day.wind if day is not None else None) + _spent_stages(staged)
     # What the model cannot assess: parts it lacks, or a margin in flight (max Mach) outside its methods.
     unassessed = analysis.verdict == "incomplete"
     if unassessed:
@@ -562,33 +562,57 @@ STAGING_TILT = 20.0   # deg from the vertical: beyond it an upper stage lit flie
                       # launcher's tilt; high-power staging electronics lock out the ignition there)
 
 
-def _upper_ignitions(staged) -> list[Check]:
+def _upper_ignitions(staged, wind=None) -> list[Check]:
     """Each upper stage's motor lighting (``staging_2``, … by the number from the top of the stage it leaves): its
-    speed at the separation, below which its fins steer nothing (the rail-exit guideline: it lights wherever it
-    has tipped to), and its tilt from the vertical. A lower motor with a delay lights it that much later, slowing
-    towards the stack's apogee: a booster's motor has a 0 s delay (the makers' -0 motors)."""
+    airspeed as it lights, below which its fins steer nothing (the rail-exit guideline: it lights wherever it has
+    tipped to), and its axis's tilt from the vertical (along its airspeed: it flies at a small angle of attack),
+    in the day's ``wind``. A lower motor with a delay lights it that much later, slowing towards the stack's apogee:
+    a booster's motor has a 0 s delay (the makers' -0 motors). A stage lit by a timer after the separation coasts
+    to its ignition first: its state there, not at the separation (86 m/s there passed a sustainer lit at 13.5)."""
     out, n = [], len(staged.phases) + 1
     for k, p in enumerate(staged.phases):
         upper = staged.phases[k + 1].stage if k + 1 < len(staged.phases) else staged.flight_stage
-        sep, track = p.separation, p.track
-        tilt = math.degrees(math.acos(min(1.0, track.vz[-1] / max(1e-9, math.hypot(
-            track.vx[-1], track.vy[-1], track.vz[-1]))))) if track is not None and len(track.t) else 0.0
-        where = (f"The {upper or 'upper stage'} lights at {sep.speed:.1f} m/s, {sep.altitude:.0f} m up and "
+        speed, altitude, tilt = _lighting(staged, k, wind)
+        where = (f"The {upper or 'upper stage'} lights at {speed:.1f} m/s, {altitude:.0f} m up and "
                  f"{tilt:.0f}° from the vertical")
         delay = (f"; the {p.motor} below it has a {p.delay:g} s delay: a booster's motor has none (a -0 motor), and "
                  "lights it at burnout" if p.delay and p.lit_by_charge else "")   # (a timer's light is its own)
         name, limit = f"staging_{n - k}", f"≥ {RAIL_SPEED_GUIDELINE:g} m/s"
-        if sep.speed < RAIL_SPEED_GUIDELINE:
-            out.append(Check(name, "fail", f"{sep.speed:.1f} m/s", limit, sep.speed, RAIL_SPEED_GUIDELINE, "m/s",
+        if speed < RAIL_SPEED_GUIDELINE:
+            out.append(Check(name, "fail", f"{speed:.1f} m/s", limit, speed, RAIL_SPEED_GUIDELINE, "m/s",
                              f"{where}: too slow for its fins to steer it, it fires wherever it has tipped{delay}."))
         elif tilt > STAGING_TILT or delay:
-            out.append(Check(name, "warn", f"{sep.speed:.1f} m/s", limit, sep.speed, RAIL_SPEED_GUIDELINE, "m/s",
+            out.append(Check(name, "warn", f"{speed:.1f} m/s", limit, speed, RAIL_SPEED_GUIDELINE, "m/s",
                              f"{where}" + (f": more than {STAGING_TILT:g}°, it flies off low" if tilt > STAGING_TILT
                                            else "") + f"{delay}."))
         else:
-            out.append(Check(name, "pass", f"{sep.speed:.1f} m/s", limit, sep.speed, RAIL_SPEED_GUIDELINE, "m/s",
+            out.append(Check(name, "pass", f"{speed:.1f} m/s", limit, speed, RAIL_SPEED_GUIDELINE, "m/s",
                              f"{where}."))
     return out
+
+
+def _lighting(staged, k: int, wind) -> tuple[float, float, float]:
+    """(airspeed m/s, altitude m, tilt of the airspeed from the vertical in degrees) of the stage above phase ``k``
+    as its motor lights: at the separation, or where it has coasted to by a later ignition (the next phase's
+    samples, or the last upper stage's flight on its motor's clock, at that time since launch)."""
+    phases = staged.phases
+    if k + 1 < len(phases):
+        at, t_light = phases[k + 1].track, phases[k + 1].ignition
+        t, rows = at.t, (at.z, at.vx, at.vy, at.vz)
+    else:
+        f, t_light = staged.flight, staged.offset
+        t = f.t + staged.offset
+        rows = (f.z, f.vx, np.zeros_like(f.t) if f.vy is None else f.vy, f.vz)
+    if t_light <= phases[k].separation.time + 1e-9 or len(t) == 0:   # lit at the separation: its state there
+        track, sep = phases[k].track, phases[k].separation
+        if track is None or not len(track.t):
+            return sep.speed, sep.altitude, 0.0
+        t, rows, t_light = track.t, (track.z, track.vx, track.vy, track.vz), track.t[-1]
+    z, vx, vy, vz = (float(np.interp(t_light, t, r)) for r in rows)
+    wx, wy, wz = wind.mean(z) if wind is not None else (0.0, 0.0, 0.0)
+    ax, ay, az = vx - wx, vy - wy, vz - wz
+    speed = math.sqrt(ax * ax + ay * ay + az * az)
+    return speed, z, math.degrees(math.acos(min(1.0, az / max(1e-9, speed))))
 
 
 def _spent_stages(staged) -> list[Check]:
@@ -707,10 +731,27 @@ def _recovery(a, flight) -> list[Check]:
     flown = f"The {flight.delay:g} s delay" if flight.delay is not None else "The ejection at apogee" + \
         (" plus the device's deployment delay" if first_delay(rocket) > 0 else "")   # (an .ork's deploydelay)
     shown = round(err, 1) + 0.0         # "+0.0 s", never "-0.0 s" for an ejection a few hundredths early
-    out.append(Check("ejection_delay", "warn" if abs(err) > EJECTION_SLACK else "pass", f"{shown:+.1f} s",
-                     f"±{EJECTION_SLACK:g} s", err, EJECTION_SLACK, "s",
-                     f"{flown} fires {abs(err):.1f} s {when} apogee ({ideal})."))
+    made = _delay_not_made(rocket.motor.motor, flight.delay)
+    status = "fail" if made and made[0] else "warn" if made or abs(err) > EJECTION_SLACK else "pass"
+    out.append(Check("ejection_delay", status, f"{shown:+.1f} s", f"±{EJECTION_SLACK:g} s", err, EJECTION_SLACK, "s",
+                     f"{flown} fires {abs(err):.1f} s {when} apogee ({ideal})." + (f" {made[1]}" if made else "")))
     return out
+
+
+def _delay_not_made(motor, delay: float | None) -> tuple[bool, str] | None:
+    """(whether it cannot be made at all, the sentence) for a delay flown that the motor is not offered with (a
+    design's `delay = 5.4` on a C6, offered with 0, 3, 5 and 7 s, was flown and passed); None for an offered one.
+    A reload's delay grain can be drilled shorter (AeroTech's delay drilling tool), never longer."""
+    from .flight.ejection import numeric_delays
+    from .inputs.delays import delays_text
+    offered = numeric_delays(motor)
+    if delay is None or not offered or any(abs(delay - d) < 0.05 for d in offered):
+        return None
+    made = f"The {motor.designation} is made with {delays_text(motor.delays)} delays, not {delay:g} s"
+    if delay > max(offered):
+        return True, (f"{made}: no motor of it has so long a delay (for a timer or an altimeter, fly it plugged "
+                      "with the recovery's deploy = \"apogee\").")
+    return False, f"{made}: only a reload's delay can be drilled shorter to it; a single-use motor's cannot."
 
 
 def _descent_without_main(rocket, rate: float) -> Check:
@@ -773,8 +814,9 @@ def _day(a, day, wind_limit: float) -> list[Check]:
     """The day's wind and the launcher's tilt against the safety code's limits (launch_rules.py): a high-power
     rocket's launcher is held to 20°, a model rocket's (or one of unknown class) to 30°."""
     from .launch_rules import day_rules
-    rules = day_rules(day.wind.speed, math.degrees(day.angle), high_power(a.rocket, _lift_off_mass(a)), wind_limit)
-    return [Check(r.name, "pass" if r.ok else "fail", f"{r.value:.1f} m/s" if r.unit == "m/s" else f"{r.value:.0f}°",
+    rules = day_rules(day.wind.speed, math.degrees(day.angle), high_power(a.rocket, _lift_off_mass(a)), wind_limit,
+                      day.wind.turbulence)
+    return [Check(r.name, "fail" if not r.ok else "warn" if r.warn else "pass", f"{r.value:.1f} m/s" if r.unit == "m/s" else f"{r.value:.0f}°",
                   f"≤ {r.bound:.1f} m/s" if r.unit == "m/s" else f"≤ {r.bound:.0f}°", r.value, r.bound, r.unit,
                   _sentence(r.sentence), "at_most") for r in rules]
 

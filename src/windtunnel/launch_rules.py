@@ -17,6 +17,10 @@ from .limits import SAFETY_CODE_WIND
 MODEL_TILT = 30.0        # degrees from the vertical, a model rocket's launcher at most (NAR safety code)
 HIGH_POWER_TILT = 20.0   # degrees, a high-power rocket's (NAR high power safety code, NFPA 1127)
 MPH = 0.44704            # m/s
+# A gust as the mean wind plus this many standard deviations of its turbulence (I = σ_u / U): a normal wind
+# passes it about 2 % of the time, a few times in the minutes on the pad. The code's 20 mph is the wind at
+# launch, gusts included: a mean under it with gusts over it is flown only in a lull.
+GUST_SIGMAS = 2.0
 
 
 class Rule(NamedTuple):
@@ -26,21 +30,28 @@ class Rule(NamedTuple):
     bound: float
     unit: str        # "m/s" | "deg"
     sentence: str
+    warn: bool = False   # ok, but only with care (a mean wind within the limit, its gusts over it)
 
 
 def day_rules(wind_speed: float, tilt_deg: float, high_power: bool = False,
-              wind_limit: float = SAFETY_CODE_WIND) -> list[Rule]:
-    """The rules the day's ``wind_speed`` (m/s) and launcher ``tilt_deg`` answer to; ``wind_limit``: the day's own
-    (--wind-limit), which tightens the code's 20 mph but never loosens it."""
+              wind_limit: float = SAFETY_CODE_WIND, turbulence: float = 0.0) -> list[Rule]:
+    """The rules the day's ``wind_speed`` (m/s, its mean) with its ``turbulence`` intensity and launcher
+    ``tilt_deg`` answer to; ``wind_limit``: the day's own (--wind-limit), which tightens the code's 20 mph but
+    never loosens it."""
     out = []
     if wind_speed > 0:
         limit = min(wind_limit, SAFETY_CODE_WIND)
         whose = ("the 20 mph (8.9 m/s) the safety code allows (NAR, NFPA 1122 and 1127)" if limit == SAFETY_CODE_WIND
                  else f"the day's wind limit of {limit:.1f} m/s (--wind-limit)")
         ok = wind_speed <= limit
+        gust = wind_speed * (1.0 + GUST_SIGMAS * turbulence)
+        gusty = ok and gust > limit
         out.append(Rule("launch_wind", ok, wind_speed, limit, "m/s",
                         f"The {wind_speed:.1f} m/s ({wind_speed / MPH:.0f} mph) wind is {'within' if ok else 'above'} "
-                        f"{whose}" + ("" if ok else ": do not launch")))
+                        f"{whose}" + ("" if ok else ": do not launch")
+                        + (f", but its gusts reach {gust:.1f} m/s ({gust / MPH:.0f} mph: the mean plus "
+                           f"{GUST_SIGMAS:g} σ at {100 * turbulence:g} % turbulence): launch only in a lull"
+                           if gusty else ""), warn=gusty))
     if tilt_deg > 0:
         limit = HIGH_POWER_TILT if high_power else MODEL_TILT
         kind = "a high-power rocket's" if high_power else "a model rocket's"

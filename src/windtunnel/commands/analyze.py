@@ -149,7 +149,7 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_tex
     if staged_inputs is not None and flies:
         from .fly_staged import NotWhole
         try:
-            staged = staged_flight(design, staged_inputs, rail, None if day.wind.calm else day.wind, air)
+            staged = staged_flight(design, staged_inputs, day)
         except NotWhole as exc:   # a stage of unknown mass alone: its margin and its recovery are not assessed
             unflown = exc.message
     # One rocket in the wind; a staged design's flight in it is the staged one (its boost and upper stage).
@@ -161,20 +161,16 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_tex
         raise InputError(str(design or ""), "motor", str(exc)) from None
 
 
-def staged_flight(design, staged_inputs, rail: float, wind=None, atmosphere=None):
-    """The staged flight of a multi-stage DESIGN in ``atmosphere`` (None: sea level), in still air or ``wind``
-    (None for one that does not fly staged): its last upper stage's recovery is what the recovery checks are
-    about, not the stack's booster charge; in a wind, its boost and upper stage give the margin in the wind."""
+def staged_flight(design, staged_inputs, launch):
+    """The staged flight of a multi-stage DESIGN on the day's ``launch`` (a flight.rail.Launch: its rail, tilt,
+    wind and air, as fly takes them; None for one that does not fly staged): its last upper stage's recovery is
+    what the recovery checks are about, not the stack's booster charge; in a wind, its boost and upper stage give
+    the margin in the wind. (A tilted rail was flown vertical here: a GO where fly deployed at 28.9 m/s.)"""
     from .fly_staged import fly_staged_design, is_staged
     inputs, motor_specs = staged_inputs
     if design is None or not is_staged(design, inputs):
         return None
     from ..flight import drag as drag_mod
-    from ..flight.atmosphere import Atmosphere
-    from ..flight.trajectory import Launch
-    from ..flight.wind import CALM
-    launch = Launch(rail_length=rail, atmosphere=Atmosphere() if atmosphere is None else atmosphere,
-                    wind=CALM if wind is None else wind)
     return fly_staged_design(design, inputs, motor_specs, launch, drag_mod.build, None, None, "rigid")[2]
 
 

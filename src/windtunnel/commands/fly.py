@@ -318,8 +318,9 @@ def _broken_rules(rocket, launch) -> tuple[str, ...]:
     from ..checks import high_power
     from ..launch_rules import day_rules
     from ..mass import at_time
-    rules = day_rules(launch.wind.speed, math.degrees(launch.angle), high_power(rocket, at_time(rocket).mass))
-    return tuple(f"{r.sentence} (analyze: no-go)" for r in rules if not r.ok)
+    rules = day_rules(launch.wind.speed, math.degrees(launch.angle), high_power(rocket, at_time(rocket).mass),
+                      turbulence=launch.wind.turbulence)
+    return tuple(f"{r.sentence} (analyze: no-go)" if not r.ok else r.sentence for r in rules if not r.ok or r.warn)
 
 
 def _cal(rocket, margin: float) -> str:

@@ -85,8 +85,8 @@ def staged_steps(stack, conditions: Conditions):
     from ..flight.staging import fly_staged_steps
     from ..flight.trajectory import Launch
     launch = Launch(rail_length=conditions.rail_length, atmosphere=conditions.atmosphere)
-    if _windy(conditions):   # as analyze's staged flight: in the wind, on a vertical rail
-        launch = replace(launch, wind=conditions.day.wind)
+    if conditions.day is not None:   # as analyze's staged flight: the day's wind and launcher tilt
+        launch = replace(conditions.day, rail_length=conditions.rail_length, atmosphere=conditions.atmosphere)
     return fly_staged_steps(*stack, launch, drag.build)
 
 
