@@ -7,7 +7,7 @@ import numpy as np
 
 from ... import limits
 from ...model import FinSet, MassItem, Structure
-from . import overrides as ork_overrides
+from . import fin_root, overrides as ork_overrides
 from .read import Frame, fin_section, finish, name_of
 
 FIN_TAGS = ("trapezoidfinset", "ellipticalfinset", "freeformfinset")
@@ -58,19 +58,84 @@ def fin_set(m, el, frame: Frame, in_pod: bool = False) -> None:
         m.warnings.append(f"{name}: the fin root is not on the body; fins not modelled")
         m.incomplete.append(f"the fins '{name}' are not on the body, so they are not modelled")
         return
-    if m.length(el, "radiusoffset", 0.0):
-        m.warnings.append(f"{name}: radial offset of the fins ignored (fins on the body surface)")
+    points, shift, inside = _exposed(m, el, name, points, r_body, frame, in_pod)
+    if shift or inside is not None:
+        kind = "freeform" if kind == "elliptical" else kind   # a cut ellipse is no ellipse of its root chord
+        root = float(points[-1, 0] - points[0, 0])
     roll = math.radians(m.number(el, "angleoffset", m.number(el, "rotation", 0.0)))
     cant = math.radians(m.number(el, "cant", 0.0))
-    fins = FinSet(name=name, count=count, planform=tuple(map(tuple, points.tolist())), x_root_le=x_le,
+    fins = FinSet(name=name, count=count, planform=tuple(map(tuple, points.tolist())), x_root_le=x_le + shift,
                   thickness=thickness, body_radius=r_body, kind=kind, roll=roll, cant=cant,
                   structure=Structure(density=density, thickness=thickness, material=material),
                   finish=finish(m, el), section=cross)
     mark = m.out.mark()
     m.out.fins.append(fins)
     _fin_extras(m, el, fins, density, root)
+    if inside is not None:   # the fin inside the body: a through-the-wall fin's, mass only (as a tab is)
+        area, x_mid = inside
+        mass = density * thickness * area * count
+        m.out.masses.append(MassItem(f"{name} inside the body", mass, x_le + x_mid, mass * root**2 / 12,
+                                     origin="computed"))
     own = ork_overrides.refs_since(m, mark)
     ork_overrides.apply(m, el, x_le, own, own)
+
+
+def _exposed(m, el, name: str, points: np.ndarray, r_body: float, frame: Frame, in_pod: bool):
+    """(the exposed outline, how far aft its root's leading edge moved, (area, x) of one fin's part inside the body
+    or None) for fins whose root stands where ``fin_root.root_radius`` puts it. A root off the body by more than a
+    glue gap: fins off the body (incomplete), flown on the surface as OpenRocket flies them."""
+    parent = frame.tube_radius if frame.tube_radius is not None else r_body
+    at, value, method = fin_root.root_radius(m, el, parent)
+    if frame.tube_radius is None and at == r_body:
+        return points, 0.0, None
+    if in_pod and r_body <= 0:   # a phantom pod's fins: no body to stand on or in
+        m.warnings.append(f"{name}: radial offset of the fins on a pod's phantom body ignored")
+        return points, 0.0, None
+    from ..mesh.fins import CLEARANCE   # the mesh reader's glue gap: fins this near the body are on it
+    gap = at - r_body
+    where = (f"on the inner tube '{frame.name}' ({1000 * frame.tube_radius:.4g} mm radius)"
+             if frame.tube_radius is not None else "on the body")
+    if value or method not in fin_root.SURFACE_METHODS:
+        where += f", at a radial offset of {1000 * value:g} mm, method {method}"
+    if abs(gap) <= CLEARANCE:
+        if value:
+            m.warnings.append(f"{name}: its root stands {1000 * gap:+.2g} mm from the body's surface ({where}): "
+                              "within a glue gap, fins on the surface")
+        return points, 0.0, None
+    if gap > 0:
+        said = (f"its root stands {1000 * gap:.4g} mm off the {1000 * r_body:.4g} mm radius body's surface ({where})")
+        m.warnings.append(f"{name}: {said}; flown on the surface, as OpenRocket flies a fin set (it ignores a fin "
+                          "set's radial offset)")
+        m.incomplete.append(f"the fins '{name}' stand {1000 * gap:.4g} mm off the body ({where}), so they are not "
+                            "modelled as they are")
+        return points, 0.0, None
+    depth = -gap
+    span = float(points[:, 1].max())
+    exposed = fin_root.cut(points, depth)
+    total_area, total_x = fin_root.area_and_x(points)
+    if span <= depth + CLEARANCE or len(exposed) < 3 or exposed[-1, 0] <= 0:
+        raise m.error(el, "height", f"the {1000 * span:.4g} mm fins stand {where} with their root "
+                                    f"{1000 * depth:.4g} mm inside the body's surface: no fin is outside the body")
+    shift = _first_cut_x(points, depth)
+    out_area, out_x = fin_root.area_and_x(exposed)
+    in_area = max(total_area - out_area, 0.0)
+    in_x = (total_area * total_x - out_area * (out_x + shift)) / in_area if in_area > 0 else shift
+    m.warnings.append(f"{name}: its root stands {1000 * depth:.4g} mm inside the {1000 * r_body:.4g} mm radius body's "
+                      f"surface ({where}): only the fin outside the body meets the flow, so it is cut at the surface "
+                      f"(span {1000 * span:.4g} → {1000 * (span - depth):.4g} mm, root chord "
+                      f"{1000 * (points[-1, 0] - points[0, 0]):.4g} → {1000 * exposed[-1, 0]:.4g} mm); the part "
+                      "inside counts as mass only")
+    return exposed, shift, (in_area, in_x)
+
+
+def _first_cut_x(points: np.ndarray, height: float) -> float:
+    """x where the outline first reaches ``height`` (its leading edge there)."""
+    for (x0, y0), (x1, y1) in zip(points[:-1], points[1:]):
+        if y0 >= height:
+            return float(x0)
+        if y1 > height:
+            return float(x0 + (height - y0) / (y1 - y0) * (x1 - x0))
+    return float(points[-1, 0])
 
 
 def _cross_section(el) -> str:

@@ -108,7 +108,7 @@ def motor_mount(m, mm, mount_name: str, mount_aft: float, count: int, stage_inde
     plugged = delay_text == "none" or (delay is not None and delay >= PLUGGED_SECONDS)
     delay = None if plugged else delay
     digest = (chosen.findtext("digest") or "").strip().lower() or None
-    motor = _by_digest(m, digest, delay, mount_name) or \
+    motor = _by_digest(m, digest, delay, mount_name, designation) or \
         _find_motor(m, designation, maker, delay, mount_name, m.number(chosen, "length"), digest,
                     m.number(chosen, "diameter"))
     # OpenRocket: "No motor specified, ignoring"; a digest no bundled curve has names no motor either
@@ -153,16 +153,35 @@ def _overhang(m, mm, motor: Motor, mount: str) -> float:
     return overhang
 
 
-def _by_digest(m, digest: str | None, delay: float | None, mount: str) -> Motor | None:
-    """The bundled curve whose OpenRocket digest is the .ork's: the very curve OpenRocket flew."""
+def _by_digest(m, digest: str | None, delay: float | None, mount: str, designation: str = "") -> Motor | None:
+    """The bundled curve whose OpenRocket digest is the .ork's: the very curve OpenRocket flew (OpenRocket looks
+    the digest up first, the designation only when no motor has it), said when the designation written is
+    another motor's."""
     if not digest:
         return None
     from ..motor_catalogue import by_digest
     motor = by_digest().get(digest)
+    if motor is not None and designation and not _names(designation, motor.designation):
+        m.warnings.append(f"{mount}: the file's motor designation {designation!r} is not the motor its digest "
+                          f"{digest[:8]}… names; flown with the digest's {motor.manufacturer} {motor.designation}, "
+                          "as OpenRocket flies it (it looks the digest up first)")
     if motor is not None and delay is not None and not _offers(motor, delay):
         m.warnings.append(f"{mount}: {motor.manufacturer} {motor.designation} offers no {delay:g} s delay; its curve "
                           f"is used with the {delay:g} s delay from the .ork")
     return motor
+
+
+def _names(written: str, designation: str) -> bool:
+    """Whether a written designation names this motor: the same, its delay aside, a propellant letter or
+    spacing apart ("C6-5", "F32T" and "F32" name one motor)."""
+    def bare(text: str) -> str:
+        try:
+            text = motors.split_designation(text)[0]
+        except KeyError:
+            pass
+        return "".join(c for c in text.upper() if c.isalnum())
+    a, b = bare(written), bare(designation)
+    return a.startswith(b) or b.startswith(a)
 
 
 def _find_motor(m, designation: str, maker: str | None, delay: float | None, mount: str,

@@ -66,7 +66,7 @@ def inner_tube(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, floa
     mm = el.find("motormount")
     if mm is not None:
         motor_mount(m, mm, name, x0 + length, count, stage_index, bore=2.0 * ri)
-    m.children(el, Frame(x0, length, ri, name=name), stage_index)
+    m.children(el, Frame(x0, length, ri, name=name, tube_radius=ro), stage_index)
     return own, x0
 
 

@@ -20,6 +20,7 @@ class Frame:
     inner_radius: float          # the radius an "auto" ring or coupler inside it takes
     outer: object = None         # r(x) of the body surface, for fins on it (None: not a body of revolution)
     name: str = ""               # the parent's, for a message about a part that does not fit in it
+    tube_radius: float | None = None   # an inner tube's outer radius: fins on it have their root there (fin_root)
 
 
 def kids(el) -> list:
