@@ -443,3 +443,30 @@ def test_a_delay_the_motor_is_not_made_with_is_said(run_cli, tmp_path):
     assert between["status"] == "warn" and "made with 0, 3, 5, 7 s or P delays, not 5.4 s" in between["message"]
     assert longer["status"] == "fail" and "no motor of it has so long a delay" in longer["message"]
     assert offered["status"] == "pass" and "made with" not in offered["message"]
+
+
+def test_a_flight_weathercocked_far_over_by_burnout_is_warned_or_no_go(run_cli, tmp_path):
+    """An overstable Alpha (big fins, a nose weight) in 8 m/s from a 25° rail turned 61° from the vertical by
+    burnout (apogee 71 m, ejecting 43 m up at 31 m/s), and analyze said GO. flight_path reads the flight in the
+    wind at burnout: past 30° it warns, past 45° it fails; the plain Alpha in 8 m/s passes."""
+    text = (EXAMPLES / "alpha.toml").read_text()
+    big = text.replace("span = 50", "span = 90").replace("root_chord = 50", "root_chord = 90").replace(
+        "tip_chord = 30", "tip_chord = 60").replace("mass = 8\n", "mass = 40\n") + \
+        '\n[[mass]]\nname = "nose weight"\nmass = 30\nposition = 40\n'
+    assert big.count("= 90") == 2
+    path = tmp_path / "over.toml"
+    path.write_text(big)
+
+    def path_check(*args, design=path):
+        code, out, err = run_cli("analyze", design, "--json", *args)
+        assert code == 0, err
+        return {c["name"]: c for c in json.loads(out)["checks"]}.get("flight_path")
+    plain = path_check("--wind", "8 m/s", design=EXAMPLES / "alpha.toml")
+    assert plain["status"] == "pass" and plain["value"] < 30
+    leaning = path_check("--wind", "8 m/s")
+    assert leaning["status"] in ("warn", "fail") and leaning["value"] > 30, leaning
+    tilted = tmp_path / "tilted.toml"
+    tilted.write_text(big + '\n[launch]\nrail_angle = 25\nwind = "8 m/s"\n')
+    over = path_check(design=tilted)
+    assert over["status"] == "fail" and over["value"] > 45 and "farther than it climbs" in over["message"], over
+    assert path_check(design=EXAMPLES / "alpha.toml") is None   # still air: no flight in the wind to read

@@ -89,6 +89,11 @@ CASES = [
      "recovery.diameter", "does not apply to a streamer"),
     ("a lug's height", GOOD + "[[lug]]\nlength = 30\ndiameter = 5\nposition = 150\nheight = 3\n",
      "lug[0].height", "only to button"),
+    # the range named is the field's own, not a part length's ("outside 1e-05–150 m"), in the percent written
+    ("a wind height out of range", GOOD + '[launch]\nwind = "5 m/s"\nwind_height = "5000 m"\n',
+     "launch.wind_height", "5000 m is outside 1–100 m (the height a wind speed is measured at)"),
+    ("a turbulence in percent out of range", GOOD + '[launch]\nwind = "5 m/s"\nturbulence = "100%"\n',
+     "launch.turbulence", "100 % is outside 0–50 % (a turbulence intensity σ/U)"),
 ]
 
 

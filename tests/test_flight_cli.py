@@ -138,6 +138,9 @@ def test_fly_wind_mistakes_are_one_line(run_cli, tmp_path):
                         (("--wind-from", "WEST-ISH"), "is not a direction"), (("--wind-from", "400"), "outside")):
         code, _, err = run_cli("fly", ALPHA, *args)
         assert code == 2 and words in err and "Traceback" not in err and len(err.strip().splitlines()) == 1, err
+    for option, value in (("--wind-from", "E"), ("--turbulence", "20%")):   # of no wind: was flown in still air
+        code, _, err = run_cli("fly", ALPHA, option, value)
+        assert code == 2 and f"{option}: of no wind: give its speed too" in err, err
     design = tmp_path / "bad.toml"
     design.write_text(ALPHA.read_text().replace("[motor]", "[launch]\nwnd = 3\n\n[motor]")
                       .replace('file = "Estes_C6.eng"', 'designation = "C6-5"'))

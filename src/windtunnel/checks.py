@@ -49,6 +49,9 @@ DESCENT_WARN = 6.0              # m/s: above it a model is likely damaged on lan
 DESCENT_GOAL = 4.5              # m/s: the usual target descent rate under a parachute
 DESCENT_FLOAT = 1.5             # m/s: below it a parachute is three times the goal's size (a slip of its size)
 EJECTION_SLACK = 1.0            # s: ejection this far from apogee is worth changing the delay
+# The flight path at burnout in the wind: past 30° (the most the NAR code lets a model rocket's launcher lean) it
+# has weathercocked more than any launcher may tilt it; past 45° its horizontal speed passes its vertical one.
+PATH_WARN, PATH_FAIL = 30.0, 45.0   # deg from the vertical
 # A canopy opening faster than about 100 ft/s (30 m/s, the top of the 50–100 ft/s drogue descent rates high-power
 # fliers use) on a high-power rocket is a no-go: the opening load goes as V² (Knacke, Parachute Recovery Systems
 # Design Manual, 1992, ch. 5), a torn canopy or zippered tube brings a heavy rocket in ballistic, and the NAR
@@ -142,6 +145,7 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
                             _sentence(f"Recovery not assessed: the staged flight is not flown: {unflown}")))
     if wind_flight is not None and not rocket.incomplete and env is not None:
         checks.append(_wind_flight_check(a, wind_flight, rail))
+        checks += _path_at_burnout(wind_flight)
         checks = _envelope_beside_flight(checks, env, wind_flight.dynamics.wind)
     elif staged is not None and _in_wind(staged.flight) and not rocket.incomplete and env is not None:
         checks.append(_staged_wind_check(a, staged, rail))
@@ -368,6 +372,29 @@ def _wind_flight_check(a, flight, rail) -> Check:
     return _in_wind_check(a, m, f"The margin at {where}, is {_cal(m)}.")
 
 
+def _path_at_burnout(flight) -> list[Check]:
+    """How far the flight in the wind has turned into it by burnout (``flight_path``): its path's angle from the
+    vertical there. An overstable rocket in 8 m/s weathercocked to 61° (apogee 71 m, ejecting 43 m up at 31 m/s)
+    with every other check passing. Past the 30° the safety code lets a model rocket's launcher lean it warns;
+    past 45° it flies farther than it climbs, and fails. None for a flight that tumbles (margin_in_wind says)."""
+    if flight.dynamics.tumbled or flight.burnout is None:
+        return []
+    t = flight.burnout.time
+    vx, vz = float(np.interp(t, flight.t, flight.vx)), float(np.interp(t, flight.t, flight.vz))
+    vy = float(np.interp(t, flight.t, flight.vy)) if flight.vy is not None else 0.0
+    angle = math.degrees(math.atan2(math.hypot(vx, vy), vz))
+    said = f"At burnout ({t:.2f} s) the flight path in the wind is {angle:.0f}° from the vertical"
+    limit = f"≤ {PATH_WARN:g}°"
+    if angle > PATH_FAIL:
+        return [Check("flight_path", "fail", f"{angle:.0f}°", limit, angle, PATH_WARN, "deg",
+                      f"{said}: past {PATH_FAIL:g}° it flies farther than it climbs, low over the field at ejection "
+                      "(weathercocking: less wind, a longer rail, or a rocket less overstable).", "at_most")]
+    if angle > PATH_WARN:
+        return [Check("flight_path", "warn", f"{angle:.0f}°", limit, angle, PATH_WARN, "deg",
+                      f"{said}: more than the {PATH_WARN:g}° the safety code lets a launcher lean.", "at_most")]
+    return [Check("flight_path", "pass", f"{angle:.0f}°", limit, angle, PATH_WARN, "deg", f"{said}.", "at_most")]
+
+
 def wind_flight(rocket, day, cg: float | None = None):
     """The rigid-body flight on the ``day`` (flight.rail.Launch: its wind, launcher and air; flight/rigid.py) whose
     largest angle of attack ``margin_in_wind`` weighs, as analyze and a study's row fly it; at a measured launch CG
@@ -455,8 +482,9 @@ def _envelope_check(env, rail) -> Check:
                      f"Fly only in winds below {w:.1f} m/s: above it the margin at rail exit falls below "
                      f"{env.required:g} cal (α {angle}).")
     text = "any crosswind" if not math.isfinite(w) else f"crosswinds up to {w:.1f} m/s"
+    reach = "at every α to 90°" if lim is None else f"α up to {angle}"   # ("α up to none up to 90°", it read)
     return Check("envelope", "pass", "any" if not math.isfinite(w) else f"{w:.1f} m/s", limit, w, wind, "m/s",
-                 f"The margin stays ≥ {env.required:g} cal in {text} at rail exit (α up to {angle}).")
+                 f"The margin stays ≥ {env.required:g} cal in {text} at rail exit ({reach}).")
 
 
 def _envelope_beside_flight(checks: list[Check], env, wind: dict) -> list[Check]:

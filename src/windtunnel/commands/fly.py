@@ -177,7 +177,13 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
                      rail_angle=angle, wind=wind_speed(wind_text), wind_from=_bearing(wind_from_text),
                      wind_profile=wind_profile, wind_height=wind_height, turbulence=_turbulence(turbulence_text),
                      seed=seed, **site)
-        return launch_from(path, given)
+        launch = launch_from(path, given)
+        if launch.wind.calm:   # a direction or gusts of no wind were dropped in silence, flown in still air
+            for key, option in (("wind_from", "--wind-from"), ("turbulence", "--turbulence")):
+                if given[key] is not None:
+                    raise InputError("", option, "of no wind: give its speed too (--wind, or wind in the design's "
+                                                 "[launch])")
+        return launch
 
     cds = stage_drag_coefficients(cd_specs)
 

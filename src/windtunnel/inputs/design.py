@@ -877,7 +877,7 @@ def launch_table(data: dict, file: str) -> dict:
     if t.has("wind_profile"):
         out["wind_profile"] = t.text("wind_profile", choices=WIND_PROFILES)
     if t.has("wind_height"):
-        out["wind_height"] = limits.check("wind_height", t.length("wind_height"), file, t.name("wind_height"))
+        out["wind_height"] = t.length("wind_height", positive=True, limit="wind_height")   # (its own range named)
     if t.has("turbulence"):
         out["turbulence"] = turbulence_fraction(t.data["turbulence"], file, t.name("turbulence"))
     if t.has("seed"):
@@ -916,13 +916,18 @@ def _sweep(t: _Table, span: float) -> float:
 def turbulence_fraction(raw, file: str, field: str) -> float:
     """A turbulence intensity: "10%" or 0.1 (a bare number above 1 is taken as a percentage)."""
     try:
-        if isinstance(raw, str) and raw.strip().endswith("%"):
+        percent = isinstance(raw, str) and raw.strip().endswith("%")
+        if percent:
             value = float(raw.strip()[:-1]) / 100.0
         elif isinstance(raw, bool):
             raise ValueError
         else:
             value = float(raw)
-            value = value / 100.0 if value > 1 else value
+            percent = value > 1
+            value = value / 100.0 if percent else value
     except ValueError:
         raise InputError(file, field, f"expected a turbulence intensity such as \"10%\" or 0.1, got {raw!r}") from None
-    return limits.check("turbulence", value, file, field)
+    r = limits.RANGES["turbulence"]
+    if percent and math.isfinite(value) and not r.low <= value <= r.high:   # in the percent it was written in
+        raise InputError(file, field, f"{100 * value:g} % is outside {100 * r.low:g}–{100 * r.high:g} % ({r.what})")
+    return r.check(value, file, field)
