@@ -116,3 +116,13 @@ def test_a_report_from_python_takes_a_launch_as_the_command_takes_rail_and_site(
     assert windtunnel.report(rocket, tmp_path / "site.pdf", launch=launch) >= 3
     with pytest.raises(ValueError, match="still air"):
         windtunnel.report(rocket, tmp_path / "wind.pdf", launch=Launch(angle=0.05))
+
+
+def test_the_api_fly_of_a_staged_design_is_refused_not_flown_on_its_booster():
+    """`windtunnel.fly("two_stage.toml")` flew the stack as one rocket on its booster alone (101 m, deploying at
+    86 m/s), where `windtunnel fly` flies it staged (568 m): its docstring promises the command's flight. A
+    staged design is now refused, naming the way; one stage of it flies."""
+    from conftest import EXAMPLES
+    with pytest.raises(ValueError, match="a staged design flies in stages: `windtunnel fly` flies it so"):
+        windtunnel.fly(EXAMPLES / "two_stage.toml")
+    assert windtunnel.fly(windtunnel.load(EXAMPLES / "two_stage.toml", stage=1)).apogee.altitude > 100

@@ -33,6 +33,9 @@ def fly(design, launch=None, method: str = "rigid", **options):
     from .refusals import no_flight, refuse
     rocket = _rocket(design)
     refuse(no_flight(rocket), rocket.source)   # as windtunnel fly: no motor, its mass or a part missing: no flight
+    if rocket.upper_motors:   # a stack flown as one rocket on its booster alone (101 m, where staged it is 568 m)
+        refuse(("stages", "a staged design flies in stages: `windtunnel fly` flies it so (here one rocket flies: "
+                          "load one stage with windtunnel.load(path, stage=N))"), rocket.source)
     return fly_trajectory(rocket, Launch() if launch is None else launch, method=method, **options)
 
 

@@ -474,7 +474,10 @@ def render(rocket, launch, drag, flight, hand) -> str:
             lines.append(f"  {st.name.replace('_', ' '):<12}{st.airspeed:>8.1f} m/s{st.corrective:>10.3f}"
                          f"{st.damping:>14.5f}{fn}{zeta}  {st.guidance}")
         lines.append("  ζ about 0.05–0.3 is well behaved; far below, the rocket oscillates long after a gust; "
-                     "far above, it is sluggish and weathercocks")
+                     "far above, it returns slowly (a weak corrective moment C1 gives a high ζ too)")
+        if dyn.tumbled:   # the linear figures at each instant assume the nose-first flight it did not keep
+            lines.append(f"  the flight tumbled ({dyn.tumbled}): these linear figures describe the nose-first flight "
+                         "it did not keep")
     lines += ["", "  drag coefficient against Mach (at the Reynolds numbers of the ground air at the site):"]
     for i in range(0, len(f.cd_table), 8):
         lines.append("  " + "  ".join(f"M {mach:.1f}: {c:.3f}" for mach, c in f.cd_table[i:i + 8]))

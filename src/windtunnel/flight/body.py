@@ -249,7 +249,7 @@ class Stability:
     def guidance(self) -> str:
         return {"unstable": "unstable: no corrective moment",
                 "underdamped": "underdamped: oscillates long after a gust", "well_behaved": "well behaved",
-                "overdamped": "overdamped: sluggish, weathercocks"}[self.regime]
+                "overdamped": "overdamped: returns slowly, without oscillating"}[self.regime]
 
     def to_dict(self) -> dict:
         return {"time": self.time, "airspeed": self.airspeed, "corrective_moment_coefficient": self.corrective,
