@@ -309,3 +309,13 @@ def test_a_design_of_a_nose_cone_alone_is_incomplete(run_cli, write_design):
     assert data["verdict"] == "incomplete" and "a nose cone alone: no body tube and no fins" in \
         " ".join(data["incomplete"]), data["incomplete"]
     assert checks_of(run_cli, write_design(BASE))["_data"]["verdict"] != "incomplete"
+
+
+def test_a_mass_item_lighter_than_any_part_warns_as_kilograms_in_a_file_of_grams(run_cli, write_design):
+    """`mass = 0.008` for the Alpha's 8 g parachute, in a file of grams (a kilogram number), moved its margin from
+    1.63 to 1.03 cal with no word. A mass item under 0.1 g warns, giving the kilogram reading."""
+    text = BASE.replace("mass = 8\n", "mass = 0.008\n")
+    assert text != BASE
+    checks = checks_of(run_cli, write_design(text))
+    assert checks["size"]["status"] == "warn" and "'parachute' is 0.008 g (in kg, 8 g)" in checks["size"]["message"]
+    assert "size" not in checks_of(run_cli, write_design(BASE))

@@ -24,6 +24,7 @@ TAPER_SHARE, TAPER_STEP = 0.05, 0.02   # fins on a taper: over 5 % of the root c
 FIN_SPAN = 6.0    # body diameters: no model rocket's fins reach further (built: under 3; an Estes Big Bertha's 1.2)
 NOSE_FINENESS = 12.0   # a nose longer than this many base diameters (built noses: 1–8; a blunt one 0.5)
 DENSEST = 8000.0   # kg/m³, steel: no rocket weighs more than its outline full of it (built ones: 100–1,000)
+FEATHER = 1e-4    # kg: 0.1 g, a mass item under it is none a rocket carries (a strip of tape weighs 0.2 g)
 FIN_BLOCK = 0.3   # a fin thicker than this share of its root chord is a block: built fins are 2–12 % (1/8 in balsa
 #                   on a 2 in root, 1/2 in plywood on a high-power one's 6 in)
 
@@ -61,7 +62,7 @@ def review(rocket: Rocket) -> tuple[Finding, ...]:
         return (*_size(rocket), *motor_fit(rocket), *motor_curve(rocket), *_fins(rocket), *_body(rocket))
     ahead, after = _unfinned(_Unfinned(rocket.body, rocket.length, rocket.motor, rocket.length_unit, rocket.source,
                                        rocket.unlit_motors, rocket.pod_motors))
-    return (*ahead, *_density(rocket), *_fins(rocket), *after)
+    return (*ahead, *_density(rocket), *_fins(rocket), *after, *_featherweights(rocket))
 
 
 class _Unfinned(NamedTuple):
@@ -163,6 +164,22 @@ def _density(rocket: Rocket) -> list[Finding]:
     density, said = problem
     return [Finding("size", "fail", f"{density:,.0f} kg/m³", f"≤ {DENSEST:,.0f} kg/m³", said, density, DENSEST,
                     "kg/m³", "at_most")]
+
+
+def _featherweights(rocket: Rocket) -> list[Finding]:
+    """A mass item lighter than any part a rocket carries (FEATHER): a kilogram number in a file of grams
+    (`mass = 0.008` for an 8 g parachute moved the Alpha's margin from 1.63 to 1.03 cal in silence)."""
+    light = [m for m in rocket.masses if 0 < m.mass < FEATHER and m.origin == "given"]
+    if not light or rocket.mass_unit == "kg" or not rocket.source.lower().endswith(".toml"):   # (a design's slip)
+        return []
+    unit = rocket.mass_unit
+    def written(m):
+        return units.to(m.mass, unit, "mass")   # the number in the file; read as kg it is that many kg
+    words = "; ".join(f"'{m.name}' is {written(m):.3g} {unit} (in kg, {units.to(written(m), unit, 'mass'):.4g} {unit})"
+                      for m in light)
+    return [Finding("size", "warn", f"{written(light[0]):.3g} {unit}", f"≥ {FEATHER * 1000:g} g",
+                    f"{words}: lighter than any part a rocket carries; is a mass in kg in this file of {unit}?",
+                    light[0].mass, FEATHER, "kg", "at_least")]
 
 
 def density_problem(rocket: Rocket) -> tuple[float, str] | None:
