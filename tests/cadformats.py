@@ -199,6 +199,18 @@ def _offset(points: np.ndarray) -> np.ndarray:
     return np.where(exact, offset, 0.0)
 
 
+def package(model: str, members: dict[str, str] | None = None) -> bytes:
+    """A 3MF package of the root model part ``model`` and any other ``members`` (name: text)."""
+    buffer = io.BytesIO()
+    with zipfile.ZipFile(buffer, "w") as z:
+        z.writestr("[Content_Types].xml", CONTENT_TYPES)
+        z.writestr("_rels/.rels", RELS)
+        z.writestr("3D/3dmodel.model", model)
+        for name, text in (members or {}).items():
+            z.writestr(name, text)
+    return buffer.getvalue()
+
+
 QUARTER = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])   # a quarter turn about z
 
 

@@ -362,13 +362,7 @@ def _prusa_3mf(tris: np.ndarray, extra: np.ndarray, volume_type: str) -> bytes:
               f'</volume><volume firstid="{n}" lastid="{n + len(extra) - 1}">'
               '<metadata type="volume" key="name" value="Cylinder"/>'
               f'<metadata type="volume" key="volume_type" value="{volume_type}"/></volume></object></config>')
-    buffer = io.BytesIO()
-    with zipfile.ZipFile(buffer, "w") as z:
-        z.writestr("[Content_Types].xml", cadformats.CONTENT_TYPES)
-        z.writestr("_rels/.rels", cadformats.RELS)
-        z.writestr("3D/3dmodel.model", model)
-        z.writestr("Metadata/Slic3r_PE_model.config", config)
-    return buffer.getvalue()
+    return cadformats.package(model, {"Metadata/Slic3r_PE_model.config": config})
 
 
 def test_a_slicers_modifier_volume_is_left_out_and_said(run_cli, tmp_path):

@@ -6,15 +6,17 @@ items and the objects they name, the transforms, the declared unit, and what is 
 the part or attribute (a missing or malformed model part, a build item naming no object, a transform not of 12 numbers,
 a build of no items), and leaves out the build items of print supports and of objects of type "other"
 (§4.1: they are not the printed part), saying so, as it leaves out a slicer's modifier volumes (PrusaSlicer's
-Metadata/Slic3r_PE_model.config: triangle ranges of an object that are settings, not plastic); ``simple`` reads a
-plain file with numpy; ``unit`` is the
-root model's ``unit``. Objects in other model parts (production extension's ``p:path``) are left to trimesh.
+Metadata/Slic3r_PE_model.config: triangle ranges of an object that are settings, not plastic), and takes out the
+partnumbers build items share (trimesh would read the items as one); ``simple`` reads a plain file with numpy;
+``unit`` is the root model's ``unit``. Objects in other model parts (production extension's ``p:path``) are left
+to trimesh.
 """
 from __future__ import annotations
 
 import io
 import re
 import zipfile
+from collections import Counter
 
 import numpy as np
 
@@ -109,11 +111,32 @@ def checked(data: bytes, file: str, limit: int) -> tuple[bytes, list[str], bytes
                                         "or type \"other\"): no rocket to read")
     if left_out:
         data, text = _without_items(data, root, text, left_out)
+    text, renamed = _without_shared_partnumbers(text)
+    if renamed:
+        data = _with_root(data, root, text)
     text, dropped = _without_slicer_volumes(data, text, file, limit)
     if dropped:
         warnings += dropped
         data = _with_root(data, root, text)
     return data, warnings, text, parts
+
+
+_PARTNUMBER = re.compile(rb"""\spartnumber\s*=\s*(?:"([^"]*)"|'([^']*)')""")     # not p:partnumber
+
+
+def _without_shared_partnumbers(text: bytes) -> tuple[bytes, bool]:
+    """(the model XML with the ``partnumber`` of build items that share one taken out, whether any was). A
+    partnumber only names an item (core specification, element <item>), but trimesh keys the build's edges
+    by it: three items placing one fin, each ``partnumber="fin"``, read as one fin, and two rockets on the
+    plate as one rocket. Without it each item is its own edge, named after its object."""
+    def number(m: re.Match) -> bytes:
+        return m.group(1) if m.group(1) is not None else m.group(2)
+    numbers = Counter(number(m) for tag in _TAG[b"item"].findall(text) for m in _PARTNUMBER.finditer(tag))
+    shared = {n for n, count in numbers.items() if count > 1}
+    if not shared:
+        return text, False
+    return _TAG[b"item"].sub(lambda tag: _PARTNUMBER.sub(lambda m: b"" if number(m) in shared else m.group(),
+                                                         tag.group()), text), True
 
 
 # PrusaSlicer's volume types that print no plastic of their own (a modifier changes the settings inside it; a
@@ -247,7 +270,8 @@ def simple(text: bytes, parts: int) -> np.ndarray | None:
     """A 3MF file of one mesh object placed without a transform (what OpenSCAD writes), read with numpy from its
     root model's XML ``text`` (``checked``'s, of a package of ``parts`` model parts); None for anything else
     (components, transforms, several objects or model parts), which trimesh reads."""
-    if parts != 1 or text.count(b"<object") != 1 or b"<components" in text or b"transform=" in text:
+    if parts != 1 or text.count(b"<object") != 1 or len(_TAG[b"item"].findall(text)) != 1 or \
+            b"<components" in text or b"transform=" in text:
         return None
     try:
         vertices = np.array(_VERTEX.findall(text), dtype=np.float64)
