@@ -191,3 +191,30 @@ def test_a_mass_given_1000_times_off_is_named_not_the_units(tmp_path, run_cli):
     assert code == 2 and len(err.strip().splitlines()) == 1, err
     assert f"--mass: {grams:g} g over the mesh's volume (" in err and "cm³ read in mm) is 5 kg/m³, lighter than" \
         in err and f'did you mean --mass "{grams * 1000:g} g"?' in err and "--units" not in err, err
+
+
+def test_fins_one_printed_wall_thick_leave_mm_and_cm_open(tmp_path, run_cli):
+    """The alpha with 0.4 mm fins (one perimeter from a 0.4 mm nozzle) read as a 2.7 m rocket in cm: fins under
+    0.5 mm ruled millimetres out. Both readings now fit: a guess, said, the mass not assessed; --units mm is
+    not questioned, and a weighed --mass, plausible in mm alone, settles it."""
+    path, _ = write(tmp_path / "thin_fins.stl", alpha(fin_thickness=0.0004), 0.001)
+    bare = windtunnel.load(path, material="PLA")
+    note = units_note(bare)
+    assert "assumed mm" in note and "a guess" in note and "mm: 0.27 m and cm: 2.7 m" in note, note
+    assert bare.mass_only and "the units are a guess" in bare.mass_only[0]
+    told = windtunnel.load(path, material="PLA", units="mm")
+    assert not told.incomplete and not any("check the units" in w for w in told.warnings), told.warnings
+    weighed = windtunnel.load(path, mass="150 g")
+    assert weighed.mesh.info["units_assumed"] == "mm" and not weighed.mass_only
+    assert weighed.length == pytest.approx(0.27, rel=2e-3)
+
+
+def test_a_mass_that_fits_a_reading_the_sizes_ruled_out_names_the_units_first(tmp_path, run_cli):
+    """Fins 0.28 mm thick (under any printed wall) rule millimetres out, so the sizes read as cm, where a
+    weighed 150 g is 1.4 kg/m³. It said 'did you mean --mass "1.5e+05 g"?' alone; the unit was only assumed
+    and the mass fits millimetres, so --units mm is named first."""
+    path, _ = write(tmp_path / "thinner_fins.stl", alpha(fin_thickness=0.00028), 0.001)
+    code, _, err = run_cli("analyze", path, "--mass", "150g", "--cg", "180mm")
+    assert code == 2 and len(err.strip().splitlines()) == 1, err
+    assert "cm³ read in cm) is 1.3" in err and "did you mean --units mm (0.27 m long, 1,3" in err, err
+    assert err.index("--units mm") < err.index('--mass "1.5e+05 g"'), err

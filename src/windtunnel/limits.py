@@ -119,9 +119,13 @@ RANGES: dict[str, Range] = {
     "thrust": Range(0.0, 1e7, "N", "a motor's thrust"),
     "tube_fin_count": Range(1, 32, "", "tubes in one tube-fin set"),
     "turbulence": Range(0.0, 0.5, "", "a turbulence intensity σ/U"),
-    # ... the sheet its fins are cut from: 1/50 in G10 or one printed wall to 1/2 in plywood (the thickest
-    # stock sold for fins; fin_thickness above allows a rare 1 in) ...
-    "usual_fin_thickness": Range(0.0005, 0.0127, "m", "a model rocket fin's usual thickness"),
+    # ... the sheet its fins are cut from: one printed wall to 1/2 in plywood (the thickest stock sold for fins;
+    # fin_thickness above allows a rare 1 in). One wall line from a 0.4 mm nozzle (a fin drawn one perimeter
+    # thick, or vase mode's, the commonest thin printed fin) is 0.35 mm wide as Cura prints it (Ultimaker's
+    # "Wall settings" page: "three walls of 0,35mm"), 0.42-0.48 mm as most slicers do (M. Harrison, "Demystifying
+    # thin walls", 2018): the floor is 0.35 mm. At 0.5 mm (1/50 in G10) a 0.4 mm fin ruled millimetres out and
+    # a 270 mm rocket was read as 2.7 m in cm; a 3 mm fin read as 0.3 mm stays ruled out ...
+    "usual_fin_thickness": Range(0.00035, 0.0127, "m", "a model rocket fin's usual thickness"),
     # ... and its length: a 5 cm micro rocket to a 3 m high-power one.
     "usual_rocket_length": Range(0.05, 3.0, "m", "a model rocket's usual length"),
     "wind_height": Range(1.0, 100.0, "m", "the height a wind speed is measured at"),

@@ -124,10 +124,26 @@ def mass_misfit(size: Size) -> str | None:
     density, band = size.mass_kg / volume, limits.RANGES["mesh_density"]
     grams = size.mass_kg * 1000
     meant = grams * 1000 if density < band.low else grams / 1000
-    hint = (f'; did you mean --mass "{meant:.4g} g"?' if band.low <= density * meant / grams <= band.high else "")
+    remedies = [f'--mass "{meant:.4g} g"'] if band.low <= density * meant / grams <= band.high else []
+    if other := _unit_the_mass_fits(size, unit):
+        # The unit was only assumed from the sizes, and the mass as given fits another reading: the sizes
+        # misread (0.4 mm fins ruling out millimetres) is likelier than a mass typed 1000× off.
+        remedies.insert(0, f"--units {other} ({size.length * units.LENGTH[other]:.3g} m long, "
+                           f"{size.mass_kg / (size.volume * units.LENGTH[other] ** 3):,.4g} kg/m³)")
+    hint = f"; did you mean {', or '.join(remedies)}?" if remedies else ""
     return (f"{grams:,.6g} g over the mesh's volume ({volume * 1e6:.4g} cm³ read in {unit}) is {density:.3g} kg/m³, "
             f"{'lighter' if density < band.low else 'heavier'} than any rocket ({band.low:g}–{band.high:,g} kg/m³: a "
             f"foam airframe drawn solid to steel){hint}")
+
+
+def _unit_the_mass_fits(size: Size, unit: str) -> str | None:
+    """The reading other than ``unit`` in which the mass over the volume fits a rocket and the length a model
+    rocket's (the one whose other sizes are the least far out), or None."""
+    band, length = limits.RANGES["mesh_density"], limits.RANGES["usual_rocket_length"]
+    fits = [u for u in ORDER if u != unit and length.low <= size.length * units.LENGTH[u] <= length.high
+            and band.low <= size.mass_kg / (size.volume * units.LENGTH[u] ** 3) <= band.high]
+    return min(fits, key=lambda u: sum(far for _, far in outside(dataclasses.replace(size, mass_kg=None), u)),
+               default=None)
 
 
 def choose_unit(size: Size, given: str | None, declared: str | None, warnings: list[str],
