@@ -218,3 +218,17 @@ def test_a_mass_that_fits_a_reading_the_sizes_ruled_out_names_the_units_first(tm
     assert code == 2 and len(err.strip().splitlines()) == 1, err
     assert "cm³ read in cm) is 1.3" in err and "did you mean --units mm (0.27 m long, 1,3" in err, err
     assert err.index("--units mm") < err.index('--mass "1.5e+05 g"'), err
+
+
+@pytest.mark.parametrize("unit_m, said", [(1.0, "0.27 mm long"), (0.01, "27 mm long")])
+def test_a_wrong_units_option_is_named_before_the_with_file_measured_against_it(tmp_path, run_cli, unit_m, said):
+    """A metre (or cm) export with --units mm and --with: "extras.toml: mass[0].position: 120 mm is behind the
+    rocket's aft end (at 0.27 mm …)" blamed the extras file; without --with it is --units, as now with it."""
+    path, _ = write(tmp_path / "alpha.stl", alpha(), unit_m)
+    extras = tmp_path / "extras.toml"
+    extras.write_text('units = { length = "mm", mass = "g" }\n[[mass]]\nname = "clay"\nmass = 5\nposition = 120\n')
+    alone = run_cli("analyze", path, "--material", "PLA", "--units", "mm")
+    code, _, err = run_cli("analyze", path, "--material", "PLA", "--units", "mm", "--with", extras)
+    assert code == 2 and len(err.strip().splitlines()) == 1 and "extras.toml" not in err, err
+    assert f"alpha.stl: --units: the rocket is {said}" in err and "did you mean --units" in err, err
+    assert err == alone[2]

@@ -103,14 +103,23 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
         rocket = _build(read, options, read.tris32, warnings, checked=False)
     except InputError as exc:
         # The --with file measured against a mesh read in the wrong unit (a motor longer than a 13 mm
-        # rocket): the unit is the fault to name, so the mesh's size is checked first.
-        if extras is None or exc.file != str(extras) or units is not None:
+        # rocket, a mass behind the aft end of a 0.27 mm one): the unit, declared, inferred or given with
+        # --units, is the fault to name, so the mesh's size is checked first.
+        if extras is None or exc.file != str(extras):
             raise
-        _refuse_size(_build(read, dataclasses.replace(options, extras=None), read.tris32, [], checked=False),
-                     read, units, file)
+        bare = _build(read, dataclasses.replace(options, extras=None), read.tris32, [], checked=False)
+        if units is not None and (error := _given_size_error(bare, file)) is not None:
+            raise error from None
+        _refuse_size(bare, read, units, file)
         raise
     _refuse_size(rocket, read, units, file)
     return rocket
+
+
+def _given_size_error(rocket: Rocket, file: str) -> InputError | None:
+    """The refusal of --units that makes the mesh no rocket's length, as without a --with file."""
+    from ... import plausibility
+    return plausibility.size_error(rocket, "--units", file)
 
 
 def _refuse_size(rocket: Rocket, read: _Read, units: str | None, file: str) -> None:
