@@ -191,3 +191,44 @@ def test_a_mass_given_1000_times_off_is_named_not_the_units(tmp_path, run_cli):
     assert code == 2 and len(err.strip().splitlines()) == 1, err
     assert f"--mass: {grams:g} g over the mesh's volume (" in err and "cm³ read in mm) is 5 kg/m³, lighter than" \
         in err and f'did you mean --mass "{grams * 1000:g} g"?' in err and "--units" not in err, err
+
+
+def test_fins_one_printed_wall_thick_leave_mm_and_cm_open(tmp_path, run_cli):
+    """The alpha with 0.4 mm fins (one perimeter from a 0.4 mm nozzle) read as a 2.7 m rocket in cm: fins under
+    0.5 mm ruled millimetres out. Both readings now fit: a guess, said, the mass not assessed; --units mm is
+    not questioned, and a weighed --mass, plausible in mm alone, settles it."""
+    path, _ = write(tmp_path / "thin_fins.stl", alpha(fin_thickness=0.0004), 0.001)
+    bare = windtunnel.load(path, material="PLA")
+    note = units_note(bare)
+    assert "assumed mm" in note and "a guess" in note and "mm: 0.27 m and cm: 2.7 m" in note, note
+    assert bare.mass_only and "the units are a guess" in bare.mass_only[0]
+    told = windtunnel.load(path, material="PLA", units="mm")
+    assert not told.incomplete and not any("check the units" in w for w in told.warnings), told.warnings
+    weighed = windtunnel.load(path, mass="150 g")
+    assert weighed.mesh.info["units_assumed"] == "mm" and not weighed.mass_only
+    assert weighed.length == pytest.approx(0.27, rel=2e-3)
+
+
+def test_a_mass_that_fits_a_reading_the_sizes_ruled_out_names_the_units_first(tmp_path, run_cli):
+    """Fins 0.28 mm thick (under any printed wall) rule millimetres out, so the sizes read as cm, where a
+    weighed 150 g is 1.4 kg/m³. It said 'did you mean --mass "1.5e+05 g"?' alone; the unit was only assumed
+    and the mass fits millimetres, so --units mm is named first."""
+    path, _ = write(tmp_path / "thinner_fins.stl", alpha(fin_thickness=0.00028), 0.001)
+    code, _, err = run_cli("analyze", path, "--mass", "150g", "--cg", "180mm")
+    assert code == 2 and len(err.strip().splitlines()) == 1, err
+    assert "cm³ read in cm) is 1.3" in err and "did you mean --units mm (0.27 m long, 1,3" in err, err
+    assert err.index("--units mm") < err.index('--mass "1.5e+05 g"'), err
+
+
+@pytest.mark.parametrize("unit_m, said", [(1.0, "0.27 mm long"), (0.01, "27 mm long")])
+def test_a_wrong_units_option_is_named_before_the_with_file_measured_against_it(tmp_path, run_cli, unit_m, said):
+    """A metre (or cm) export with --units mm and --with: "extras.toml: mass[0].position: 120 mm is behind the
+    rocket's aft end (at 0.27 mm …)" blamed the extras file; without --with it is --units, as now with it."""
+    path, _ = write(tmp_path / "alpha.stl", alpha(), unit_m)
+    extras = tmp_path / "extras.toml"
+    extras.write_text('units = { length = "mm", mass = "g" }\n[[mass]]\nname = "clay"\nmass = 5\nposition = 120\n')
+    alone = run_cli("analyze", path, "--material", "PLA", "--units", "mm")
+    code, _, err = run_cli("analyze", path, "--material", "PLA", "--units", "mm", "--with", extras)
+    assert code == 2 and len(err.strip().splitlines()) == 1 and "extras.toml" not in err, err
+    assert f"alpha.stl: --units: the rocket is {said}" in err and "did you mean --units" in err, err
+    assert err == alone[2]
