@@ -248,6 +248,8 @@ def test_the_lighting_is_judged_where_the_stage_lights_and_on_the_days_rail(run_
     staged = json.loads(out)["flight"]
     lit = staged["phases"][0]["separation"]
     assert check["status"] == "fail" and check["value"] < 15 < lit["speed"], (check, lit)
+    said = run_cli("fly", late)[1]   # fly says it too, beside the separation
+    assert f"the stage above lights at 5.86 s, 263 m, {check['value']:.1f} m/s through the air" in said, said
     tilted = tmp_path / "tilted.toml"
     tilted.write_text(text + '\n[launch]\nrail_angle = 29\n')
     found = checks(tilted)

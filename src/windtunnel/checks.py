@@ -35,6 +35,7 @@ from .analysis import assessed, changed
 from .envelope import WIND_LIMIT, with_rail_exit
 from .flight.atmosphere import G0
 from .flight.ejection import first_delay, main_never_opens, main_set_above, untimed_charge, untimed_sentence
+from .flight.lighting import lighting
 from .flight.rail import RAIL_SPEED_GUIDELINE, air_of, launch_in, rail_exit_into
 from .flight.results import DEPLOYMENT_SPEED_WARNING
 from .flight.vehicle import rail_short
@@ -600,7 +601,7 @@ def _upper_ignitions(staged, wind=None) -> list[Check]:
     out, n = [], len(staged.phases) + 1
     for k, p in enumerate(staged.phases):
         upper = staged.phases[k + 1].stage if k + 1 < len(staged.phases) else staged.flight_stage
-        speed, altitude, tilt = _lighting(staged, k, wind)
+        speed, altitude, tilt = lighting(staged, k, wind)   # (flight/lighting.py)
         where = (f"The {upper or 'upper stage'} lights at {speed:.1f} m/s, {altitude:.0f} m up and "
                  f"{tilt:.0f}° from the vertical")
         delay = (f"; the {p.motor} below it has a {p.delay:g} s delay: a booster's motor has none (a -0 motor), and "
@@ -617,30 +618,6 @@ def _upper_ignitions(staged, wind=None) -> list[Check]:
             out.append(Check(name, "pass", f"{speed:.1f} m/s", limit, speed, RAIL_SPEED_GUIDELINE, "m/s",
                              f"{where}."))
     return out
-
-
-def _lighting(staged, k: int, wind) -> tuple[float, float, float]:
-    """(airspeed m/s, altitude m, tilt of the airspeed from the vertical in degrees) of the stage above phase ``k``
-    as its motor lights: at the separation, or where it has coasted to by a later ignition (the next phase's
-    samples, or the last upper stage's flight on its motor's clock, at that time since launch)."""
-    phases = staged.phases
-    if k + 1 < len(phases):
-        at, t_light = phases[k + 1].track, phases[k + 1].ignition
-        t, rows = at.t, (at.z, at.vx, at.vy, at.vz)
-    else:
-        f, t_light = staged.flight, staged.offset
-        t = f.t + staged.offset
-        rows = (f.z, f.vx, np.zeros_like(f.t) if f.vy is None else f.vy, f.vz)
-    if t_light <= phases[k].separation.time + 1e-9 or len(t) == 0:   # lit at the separation: its state there
-        track, sep = phases[k].track, phases[k].separation
-        if track is None or not len(track.t):
-            return sep.speed, sep.altitude, 0.0
-        t, rows, t_light = track.t, (track.z, track.vx, track.vy, track.vz), track.t[-1]
-    z, vx, vy, vz = (float(np.interp(t_light, t, r)) for r in rows)
-    wx, wy, wz = wind.mean(z) if wind is not None else (0.0, 0.0, 0.0)
-    ax, ay, az = vx - wx, vy - wy, vz - wz
-    speed = math.sqrt(ax * ax + ay * ay + az * az)
-    return speed, z, math.degrees(math.acos(min(1.0, az / max(1e-9, speed))))
 
 
 def _spent_stages(staged) -> list[Check]:

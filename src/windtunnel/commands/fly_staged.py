@@ -99,8 +99,9 @@ def render(path: Path, stack, launch, staged, plot_path=None, cds=None) -> str:
     lines = [f"{stack.name}  ({path})  staged flight, {len(staged.phases) + 1} stages",
              f"  rail {launch.rail_length:.2f} m at {math.degrees(launch.angle):g}° from vertical; "
              f"{launch.wind.describe()}; {drag_text(cds)}; method rigid", ""]
+    from ..flight.lighting import lighting
     low = []
-    for p in staged.phases:
+    for k, p in enumerate(staged.phases):
         lines.append(f"  {p.name}: motor {p.motor} ignites at {p.ignition:.2f} s")
         if p.rail_exit_speed is not None:
             ok = p.rail_exit_speed >= RAIL_SPEED_GUIDELINE
@@ -112,6 +113,10 @@ def render(path: Path, stack, launch, staged, plot_path=None, cds=None) -> str:
             lines.append(f"    burnout {p.burnout.time:.2f} s, {p.burnout.altitude:.0f} m, {p.burnout.speed:.1f} m/s")
         s = p.separation
         lines.append(f"    separation {s.time:.2f} s, {s.altitude:.0f} m, {s.speed:.1f} m/s")
+        speed, altitude, tilt = lighting(staged, k, launch.wind)   # where the stage above lights (staging_N's)
+        lit = (staged.phases[k + 1].ignition if k + 1 < len(staged.phases) else t0)
+        lines.append(f"    the stage above lights at {lit:.2f} s, {altitude:.0f} m, {speed:.1f} m/s through the air, "
+                     f"{tilt:.0f}° from the vertical")
     lines.append(f"  {staged.flight_name}: motor {staged.flight_motor}, ignites at {t0:.2f} s")
     if f.burnout is not None:
         lines.append(f"    burnout {f.burnout.time + t0:.2f} s, {f.burnout.altitude:.0f} m, {f.burnout.speed:.1f} m/s")
