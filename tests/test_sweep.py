@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import csv
 import dataclasses
+import gc
 import io
 import json
 import re
@@ -552,3 +553,27 @@ def test_a_file_every_variant_of_which_is_refused_alike_is_one_line_and_exit_2(r
     assert code == 2 and out == "" and err.strip().endswith("fins[0].thickness: must be > 0 (got -2 mm)"), err
     code, out, err = run_cli("sweep", ALPHA, "--vary", "fins[0].thickness=2 mm,-2 mm", "--workers", "1", "--json")
     assert code == 0 and [r["error"] is None for r in json.loads(out)["rows"]] == [True, False], err
+
+
+def test_a_chunk_lets_go_of_what_it_kept_with_its_rows():
+    """What a chunk keeps on its variants' rockets and vehicles (much of it pointing back at them: reference
+    cycles) and the outlines it works out ahead are let go with its rows: nothing is left for the cyclic
+    collector alone to free (it would trace every object the chunk made), nor held until the next chunk."""
+    from windtunnel import geometry
+    from windtunnel.studies.sweep import SweepOptions, run_chunk
+
+    text = ALPHA.read_text()
+    v = vary.parse("fins[0].span=30 mm:60 mm:30", tomllib.loads(text), str(ALPHA))   # lock-step: 24 or more
+    run_chunk(text, str(ALPHA), (v.path,), list(enumerate((x,) for x in v.values)), SweepOptions())   # warm
+    spans = [f"{30 + i * 0.999} mm" for i in range(30)]   # others, not seen
+    gc.collect()
+    gc.disable()
+    try:
+        rows = run_chunk(text, str(ALPHA), (v.path,), list(enumerate((x,) for x in spans)), SweepOptions())
+        assert gc.collect() == 0
+    finally:
+        gc.enable()
+    assert len(rows) == 30 and not any("error" in row for row in rows)
+    outline = design.from_dict(vary.apply(tomllib.loads(text), [v.steps], [spans[0]]), str(ALPHA),
+                               ALPHA.parent).fins[0].planform
+    assert geometry.PLANFORMS_AHEAD.get(outline) is None

@@ -81,7 +81,22 @@ def chunk_rows(datas: list[dict], file: str, options: SweepOptions) -> list[dict
         group = staged[k:k + STAGED_TOGETHER]
         for b, flown in zip(group, fly_together([staged_steps(b.stack, b.options) for b in group])):
             b.flown = flown
-    return [_row(b, file) for b in built]
+    rows = [_row(b, file) for b in built]
+    _let_go([owner for b in built for owner in (b.rocket, b.vehicle)])
+    drag_chunk.let_go()
+    return rows
+
+
+def _let_go(owners) -> None:
+    """Empty the ``kept`` results of a chunk's variants' rockets and vehicles (made for the chunk alone) once its
+    rows are made. Many point back at their owner (a rocket's lateral area at the rocket, a vehicle's climb at
+    the vehicle): cycles, which only Python's cyclic collector frees, after tracing every object the chunk left
+    (measured: 60 ms a chunk of 1,000, once the collector runs again); emptied, each goes as its last reference
+    does."""
+    for owner in owners:
+        store = getattr(owner, "kept", None)
+        if type(store) is dict:
+            store.clear()
 
 
 def variant_row(data: dict, file: str, options: SweepOptions) -> dict:
