@@ -1,4 +1,8 @@
 """kept.by_value: results kept by value, unhashable arguments worked out each time, a function's own errors once."""
+import copy
+import pickle
+from dataclasses import astuple, dataclass
+
 import pytest
 
 from windtunnel import kept
@@ -35,3 +39,20 @@ def test_a_long_message_keeps_its_remedy_while_a_huge_file_name_is_cut():
     line = InputError("x" * 5000, "motor", "m" * 400 + remedy).line()
     assert line.endswith(remedy) and line.startswith("x" * (MAX_PART - 1) + "…")
     assert len(InputError("", "f", "y" * 5000).line()) == len("f: ") + MAX_MESSAGE
+
+
+@kept.hash_kept
+@dataclass(frozen=True)
+class _Part:   # (at the module's top level: pickled by name)
+    name: str
+    size: float
+
+
+def test_a_kept_hash_is_the_values_own_and_goes_with_no_copy_or_pickle():
+    """``kept.hash_kept``: the dataclass's own hash, worked out once; a copy or a pickled value (another process's
+    strings hash otherwise) works its own out."""
+    p = _Part("nose", 0.1)
+    assert hash(p) == hash(astuple(p)) == hash(p) and p.__dict__["_hash"] == hash(astuple(p))
+    for other in (copy.copy(p), copy.deepcopy(p), pickle.loads(pickle.dumps(p))):
+        assert other == p and "_hash" not in other.__dict__ and hash(other) == hash(p)
+    assert {p: 1}[_Part("nose", 0.1)] == 1

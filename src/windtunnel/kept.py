@@ -61,3 +61,26 @@ class Ahead:
             return self._found.get(value)
         except TypeError:
             return None
+
+
+def hash_kept(cls):
+    """A frozen dataclass (with a ``__dict__``) whose hash, its own generated one, is worked out once and kept on
+    the value: a sweep's variants share such values (a body's segments, a motor mount), and what is kept by value
+    hashes them many times a variant, every field each time. The hash is left out of what is pickled or copied
+    (``__getstate__``): it is this process's (a string's hash differs in another)."""
+    generated = cls.__hash__
+
+    def __hash__(self) -> int:
+        try:
+            return self.__dict__["_hash"]
+        except KeyError:
+            found = self.__dict__["_hash"] = generated(self)
+            return found
+
+    def __getstate__(self) -> dict:
+        state = dict(self.__dict__)
+        state.pop("_hash", None)
+        return state
+
+    cls.__hash__, cls.__getstate__ = __hash__, __getstate__
+    return cls

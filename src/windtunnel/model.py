@@ -13,7 +13,7 @@ from functools import cached_property
 
 import numpy as np
 
-from . import shapes
+from . import kept, shapes
 
 
 @dataclass(frozen=True)
@@ -26,6 +26,7 @@ class Structure:
     cg: float | None = None         # measured CG from the nose tip (overrides the computed one)
 
 
+@kept.hash_kept
 @dataclass(frozen=True)
 class BodySegment:
     """A nose cone, body tube or transition: a body of revolution from ``x0`` to ``x0 + length``."""
@@ -247,6 +248,7 @@ def named_class(designation: str) -> tuple[int, str] | None:
             (ord(letter[2]) - ord("A"), letter[2]))
 
 
+@kept.hash_kept
 @dataclass(frozen=True)
 class Motor:
     """A motor from a RASP .eng or RockSim .rse curve.
@@ -329,6 +331,7 @@ class Motor:
         return self.total_mass - self.propellant_mass * burned
 
 
+@kept.hash_kept
 @dataclass(frozen=True)
 class MotorMount:
     motor: Motor

@@ -22,6 +22,7 @@ from .wind import CALM, Wind
 RAIL_SPEED_GUIDELINE = 15.0   # m/s; RockSim warns below 13.4 m/s (44 ft/s), about 15 m/s is the common rule
 
 
+@kept.hash_kept
 @dataclass(frozen=True)
 class Launch:
     """Where and how the rocket leaves: rail length (m), angle from the vertical (rad), the air, the wind.
