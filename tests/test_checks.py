@@ -138,6 +138,22 @@ def average_thrust_until(eng_time, eng_thrust, t_end):
     return float(np.sum(0.5 * (f[1:] + f[:-1]) * np.diff(t)) / t_end)
 
 
+def test_the_mean_thrust_to_any_instant_is_every_trapezoid_to_it_summed_in_order():
+    """``_average_thrust`` sums the trapezoids before the curve's last point before t_end once a motor (a sweep's
+    variants each ask it to their own rail exit): to the bit the sum of all of them to t_end, in order."""
+    from windtunnel.checks import _average_thrust
+    from windtunnel.inputs import motors
+    for name in ("C6-5", "G80-7T", "1/2A3-2T"):
+        motor, _ = motors.find(name)
+        ends = [*motor.time, *np.linspace(1e-9, 1.2 * motor.time[-1], 997).tolist()]
+        for t_end in (t for t in ends if t > 0):
+            t = sorted({0.0, t_end, *(k for k in motor.time if k < t_end)})
+            f = motor.thrust_at(t).tolist()
+            whole = sum(0.5 * (f[i + 1] + f[i]) * (t[i + 1] - t[i]) for i in range(len(t) - 1)) / t_end
+            assert _average_thrust(motor, t_end) == whole, (name, t_end)
+        assert _average_thrust(motor, 0.0) == float(motor.thrust_at(0.0))
+
+
 @pytest.mark.parametrize("extra, status", [(0, "pass"), (180, "warn")])
 def test_thrust_to_weight(run_cli, write_design, extra, status):
     from windtunnel.inputs import motors

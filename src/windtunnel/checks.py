@@ -26,7 +26,9 @@ from __future__ import annotations
 
 import math
 import re
+from bisect import bisect_left
 from dataclasses import dataclass, replace
+from itertools import accumulate
 
 import numpy as np
 
@@ -545,10 +547,26 @@ def _average_thrust(motor, t_end: float) -> float:
     """The mean thrust over [0, t_end] (trapezoids through every curve point)."""
     if t_end <= 0:
         return float(motor.thrust_at(0.0))
-    t = sorted({0.0, t_end, *(k for k in motor.time if k < t_end)})   # np.unique of them, without its cost
+    if not math.isfinite(t_end):
+        t = sorted({0.0, t_end, *(k for k in motor.time if k < t_end)})   # np.unique of them, without its cost
+        f = motor.thrust_at(t).tolist()
+        # a few trapezoids: summed on plain floats (numpy's sum of them agrees to rounding), without its overhead
+        return sum(0.5 * (f[i + 1] + f[i]) * (t[i + 1] - t[i]) for i in range(len(t) - 1)) / t_end
+    # the trapezoids through the curve's points before t_end, summed in order as above (kept with the motor: each
+    # variant of a sweep asks it to its own rail exit), and the last one to t_end
+    t, f, sums = _curve_sums(motor)
+    j = bisect_left(t, t_end)   # (0.0 among them: one at least)
+    return (sums[j - 1] + 0.5 * (float(motor.thrust_at(t_end)) + f[j - 1]) * (t_end - t[j - 1])) / t_end
+
+
+@kept.by_value(16)
+def _curve_sums(motor) -> tuple[list, list, list]:
+    """(the thrust curve's times and 0.0, in order, each once; the thrust at each; the sums of the trapezoids
+    between them from the first, as ``sum`` adds them from 0: the k-th, of the first k) of ``_average_thrust``."""
+    t = sorted({0.0, *motor.time})
     f = motor.thrust_at(t).tolist()
-    # a few trapezoids: summed on plain floats (numpy's sum of them agrees to rounding), without its overhead
-    return sum(0.5 * (f[i + 1] + f[i]) * (t[i + 1] - t[i]) for i in range(len(t) - 1)) / t_end
+    return t, f, list(accumulate((0.5 * (f[i + 1] + f[i]) * (t[i + 1] - t[i]) for i in range(len(t) - 1)),
+                                 initial=0))
 
 
 def _stage_words(name: str, number: int) -> str:

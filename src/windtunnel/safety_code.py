@@ -152,27 +152,7 @@ class Classification:
     def _over(self) -> list[str]:
         """Each limit passed, said with its number: a motor's together ("the J540R gives 1146 N·s (over 160 N·s) and
         averages 499 N (over 80 N)"), then the totals of more than one motor, then the lift-off mass."""
-        each = {}   # a motor's phrases, by the motor's place in ``motors``
-        for key, value, said in (
-                ("motor_impulse", lambda c: c.impulse, "gives {:.0f} N·s{} (over 160 N·s)"),
-                ("motor_average_thrust", lambda c: c.average_thrust, "averages {:.0f} N{} (over 80 N)"),
-                ("motor_propellant", lambda c: 1000 * (c.propellant or 0.0),
-                 "carries {:.0f} g of propellant{} (over 125 g)")):
-            if key in self.exceeds:
-                i = max(range(len(self.motors)), key=lambda k: value(self.motors[k]))
-                each.setdefault(i, []).append(said.format(value(self.motors[i]), " each" * (self.motors[i].count > 1)))
-        out = [f"the {self.motors[i].words} " + (", ".join(p[:-1]) + " and " if len(p) > 1 else "") + p[-1]
-               for i, p in each.items()]
-        several = sum(m.count for m in self.motors) > 1
-        totals = []   # (the total, its limit) of more than one motor
-        if "installed_impulse" in self.exceeds and several:
-            totals.append((f"{sum(m.impulse * m.count for m in self.motors):.0f} N·s", "320 N·s"))
-        if "propellant" in self.exceeds and several:
-            known = sum(m.propellant * m.count for m in self.motors if m.propellant is not None)
-            totals.append((f"{1000 * known:.0f} g of propellant", "125 g"))
-        if totals:
-            out.append(f"{' and '.join(t for t, _ in totals)} in all ({' + '.join(m.words for m in self.motors)}; "
-                       f"over {' and '.join(limit for _, limit in totals)})")
+        out = list(_motors_over(self.motors, self.exceeds))
         if "launch_mass" in self.exceeds:
             out.append(f"{_mass(self.launch_mass)} at lift-off (over 1,500 g)")
         return out
@@ -185,6 +165,33 @@ class Classification:
                 "installed_impulse": self.installed_impulse, "installed_propellant_mass": self.propellant,
                 "launch_mass": self.launch_mass, "exceeds": list(self.exceeds),
                 "carried_motors": [m.to_dict() for m in self.motors]}
+
+
+@kept.by_value(64)   # a sweep's variants carry the same motors: only their lift-off masses differ
+def _motors_over(motors: tuple[Carried, ...], exceeds: tuple[str, ...]) -> tuple[str, ...]:
+    """``Classification._over``'s phrases of the motors' limits passed (a motor's, then the totals of several)."""
+    each = {}   # a motor's phrases, by the motor's place in ``motors``
+    for key, value, said in (
+            ("motor_impulse", lambda c: c.impulse, "gives {:.0f} N·s{} (over 160 N·s)"),
+            ("motor_average_thrust", lambda c: c.average_thrust, "averages {:.0f} N{} (over 80 N)"),
+            ("motor_propellant", lambda c: 1000 * (c.propellant or 0.0),
+             "carries {:.0f} g of propellant{} (over 125 g)")):
+        if key in exceeds:
+            i = max(range(len(motors)), key=lambda k: value(motors[k]))
+            each.setdefault(i, []).append(said.format(value(motors[i]), " each" * (motors[i].count > 1)))
+    out = [f"the {motors[i].words} " + (", ".join(p[:-1]) + " and " if len(p) > 1 else "") + p[-1]
+           for i, p in each.items()]
+    several = sum(m.count for m in motors) > 1
+    totals = []   # (the total, its limit) of more than one motor
+    if "installed_impulse" in exceeds and several:
+        totals.append((f"{sum(m.impulse * m.count for m in motors):.0f} N·s", "320 N·s"))
+    if "propellant" in exceeds and several:
+        known = sum(m.propellant * m.count for m in motors if m.propellant is not None)
+        totals.append((f"{1000 * known:.0f} g of propellant", "125 g"))
+    if totals:
+        out.append(f"{' and '.join(t for t, _ in totals)} in all ({' + '.join(m.words for m in motors)}; "
+                   f"over {' and '.join(limit for _, limit in totals)})")
+    return tuple(out)
 
 
 def _mass(kg: float) -> str:
