@@ -42,3 +42,29 @@ def test_a_set_with_its_numbers_already_is_left_as_it_is():
     points = fins.points
     keep_planform_numbers([fins])
     assert fins.points is points
+
+
+def test_a_sweep_chunks_fin_sets_have_their_numbers_worked_out_together_first(monkeypatch):
+    """Nothing asks a chunk's fin sets their extents one by one before the chunk works them out together (the
+    refusal of what analyze refuses, which asks them, comes after), and a refused variant is still refused."""
+    import tomllib
+
+    from windtunnel import model
+    from windtunnel.studies import sweep, vary
+
+    from conftest import EXAMPLES
+
+    asked = []
+    kept = model.keep_planform_numbers
+
+    def together(fin_sets):
+        asked.extend("points" in f.__dict__ for f in fin_sets)
+        kept(fin_sets)
+    monkeypatch.setattr(model, "keep_planform_numbers", together)
+    path = EXAMPLES / "alpha.toml"
+    data = tomllib.loads(path.read_text())
+    step = vary.parse_path("fins[0].span")
+    spans = [f"{30 + i} mm" for i in range(10)] + ["50 m"]   # the last: fins the size of a house, refused
+    rows = sweep.chunk_rows([vary.apply(data, [step], [s]) for s in spans], str(path), sweep.SweepOptions())
+    assert len(asked) == 11 and not any(asked)
+    assert all("error" not in row for row in rows[:-1]) and "error" in rows[-1]

@@ -63,13 +63,13 @@ def chunk_rows(datas: list[dict], file: str, options: SweepOptions) -> list[dict
     from ..model import keep_planform_numbers
 
     read = _ChunkReader(file, options)
-    built = [_build(data, file, options, with_vehicle=False, read=read) for data in datas]
+    built = [_build(data, file, options, with_vehicle=False, read=read, refuse=False) for data in datas]
     # the rockets, and a staged design's upper configurations and spent stages, which its assessment asks too
     rockets = [b.rocket for b in built] + [r for b in built if isinstance(b.stack, tuple) for r in _others(b.stack)]
     keep_planform_numbers([f for r in rockets if r is not None for f in r.fins])   # their extents
     drag_chunk.fill(rockets)      # the fins' planforms and LE sweeps the drag build-up asks
-    for b in built:
-        _add_vehicle(b)
+    for b in built:   # (what refuse_implausible asks of the fins, their extents and planforms, worked out above)
+        _add_vehicle(_refused(b, file))
     lateral_chunk.fill(rockets)   # every variant's lateral area, worked out together
     for multi in (False, True):   # a staged design's recovery flight is its staged flight (flown below)
         fly_ahead([(b.rocket, b.vehicle, launch_in(b.options.rail_length, b.vehicle)) for b in built
@@ -119,9 +119,10 @@ class _Variant:
 
 
 def _build(data: dict, file: str, options: SweepOptions, with_vehicle: bool = True,
-           read: "_ChunkReader | None" = None) -> _Variant:
+           read: "_ChunkReader | None" = None, refuse: bool = True) -> _Variant:
     """A variant's rocket and (``with_vehicle``) its flights' vehicle, or the error that stops it; ``read``: the
-    chunk's reader of ``file``'s variants in ``options``, which reads them one after another."""
+    chunk's reader of ``file``'s variants in ``options``, which reads them one after another. ``refuse``: what
+    analyze refuses is refused here (else by ``_refused``, after)."""
     out = _Variant(data)
     try:
         if read is None:
@@ -130,11 +131,22 @@ def _build(data: dict, file: str, options: SweepOptions, with_vehicle: bool = Tr
             out.rocket, out.stack = _rocket_of(data, file)
         else:
             out.launch, out.options, (out.rocket, out.stack) = read(data)
-        refuse_implausible(out.rocket, file)   # what analyze refuses (no plausible size, heavier than steel)
     except Exception as exc:   # noqa: BLE001 — the sweep goes on; rows.failure marks our own bugs as such
         out.error = exc
         return out
+    if refuse:
+        _refused(out, file)
     return _add_vehicle(out) if with_vehicle else out
+
+
+def _refused(variant: _Variant, file: str) -> _Variant:
+    """The variant built, with the error of what analyze refuses (no plausible size, heavier than steel)."""
+    if variant.error is None:
+        try:
+            refuse_implausible(variant.rocket, file)
+        except Exception as exc:   # noqa: BLE001 — as _build's
+            variant.error = exc
+    return variant
 
 
 class _ChunkReader:
