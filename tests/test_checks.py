@@ -1,6 +1,7 @@
 """One go / no-go: each check with a design that passes it and one that does not (issue 11)."""
 import json
 import math
+import re
 
 import numpy as np
 import pytest
@@ -462,27 +463,34 @@ def test_a_delay_the_motor_is_not_made_with_is_said(run_cli, tmp_path):
 
 
 def test_a_flight_weathercocked_far_over_by_burnout_is_warned_or_no_go(run_cli, tmp_path):
-    """An overstable Alpha (big fins, a nose weight) in 8 m/s from a 25° rail turned 61° from the vertical by
-    burnout (apogee 71 m, ejecting 43 m up at 31 m/s), and analyze said GO. flight_path reads the flight in the
-    wind at burnout: past 30° it warns, past 45° it fails; the plain Alpha in 8 m/s passes."""
+    """An overstable Alpha (big fins, a nose weight) in 8 m/s turned 36° into the wind by burnout (61° from the
+    vertical off a 25° rail: apogee 71 m, ejecting 43 m up at 31 m/s), and analyze said GO. flight_path reads the
+    turn from the rail in the flight in the wind: past 30° it warns, past 45° it fails. The rail's own lean is not
+    counted (the plain Alpha at 15 mph off a legal 30° rail, 45° from the vertical, passes)."""
     text = (EXAMPLES / "alpha.toml").read_text()
     big = text.replace("span = 50", "span = 90").replace("root_chord = 50", "root_chord = 90").replace(
         "tip_chord = 30", "tip_chord = 60").replace("mass = 8\n", "mass = 40\n") + \
         '\n[[mass]]\nname = "nose weight"\nmass = 30\nposition = 40\n'
     assert big.count("= 90") == 2
-    path = tmp_path / "over.toml"
-    path.write_text(big)
 
-    def path_check(*args, design=path):
+    def path_check(design, *args):
         code, out, err = run_cli("analyze", design, "--json", *args)
         assert code == 0, err
         return {c["name"]: c for c in json.loads(out)["checks"]}.get("flight_path")
-    plain = path_check("--wind", "8 m/s", design=EXAMPLES / "alpha.toml")
-    assert plain["status"] == "pass" and plain["value"] < 30
-    leaning = path_check("--wind", "8 m/s")
-    assert leaning["status"] in ("warn", "fail") and leaning["value"] > 30, leaning
+    path = tmp_path / "over.toml"
+    path.write_text(big)
+    upright = path_check(path, "--wind", "8 m/s")
+    assert upright["status"] == "warn" and 30 < upright["value"] < 45, upright
     tilted = tmp_path / "tilted.toml"
     tilted.write_text(big + '\n[launch]\nrail_angle = 25\nwind = "8 m/s"\n')
-    over = path_check(design=tilted)
-    assert over["status"] == "fail" and over["value"] > 45 and "farther than it climbs" in over["message"], over
-    assert path_check(design=EXAMPLES / "alpha.toml") is None   # still air: no flight in the wind to read
+    leaning = path_check(tilted)
+    assert leaning["status"] == "warn" and abs(leaning["value"] - upright["value"]) < 3, leaning
+    assert re.search(r"\((5\d|6\d)° from the vertical\)", leaning["message"]), leaning   # the rail's 25° beside it
+    heavier = tmp_path / "heavier.toml"
+    heavier.write_text(big.replace("mass = 30\n", "mass = 60\n"))
+    over = path_check(heavier, "--wind", "8.9 m/s")
+    assert over["status"] == "fail" and over["value"] > 45 and "more sideways than up" in over["message"], over
+    legal = tmp_path / "legal.toml"
+    legal.write_text(text + '\n[launch]\nrail_angle = 30\nwind = "15 mph"\n')
+    assert path_check(legal)["status"] == "pass"
+    assert path_check(EXAMPLES / "alpha.toml") is None   # still air: no flight in the wind to read

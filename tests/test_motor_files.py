@@ -1,9 +1,11 @@
 """RASP .eng parsing and the bundled motor library."""
+import json
+
 import numpy as np
 import pytest
 
 from windtunnel.errors import InputError
-from windtunnel.inputs import motors
+from windtunnel.inputs import motor_file, motors
 from windtunnel.inputs.files import is_number
 from windtunnel.model import Motor
 
@@ -482,3 +484,22 @@ def test_aerotechs_delay_letter_for_a_motor_of_a_file_is_explained(tmp_path, run
                     "G80 29 124 4-7-10 0.0625 0.1248 AT\n0.05 90\n1.5 70\n1.6 0\n")
     code, _, err = run_cli("analyze", EXAMPLES / "alpha.toml", "--motor", f"{path}:H128W-M")
     assert code == 2 and "'M' is AeroTech's medium delay" in err and "the file's H128W offers 6, 10, 14 s" in err, err
+
+
+def test_a_certification_files_lone_zero_delay_is_the_products_delays(run_cli, tmp_path):
+    """thrustcurve.org's AeroTech_H165.eng lists only "0", RASP's placeholder in certification files: given as the
+    motor it flew as a booster (NO-GO, "the H165R-0 is a booster motor") and `delay = 10` failed as a delay it is
+    not made with, where the catalogue's H165R offers 10 and 14 s. A lone "0" is read as the catalogue reads it,
+    the product's delays; a designation naming its 0 (B6-0) stays a booster."""
+    from conftest import EXAMPLES
+    h165, _ = motors.find("H165R")
+    lines = [f"H165R 29 194 0 {h165.propellant_mass:.4f} {h165.total_mass:.4f} AT"]
+    lines += [f"{t:.4f} {f:.3f}" for t, f in zip(h165.time, h165.thrust) if t > 0] + [";"]
+    cert = tmp_path / "AeroTech_H165.eng"
+    cert.write_text("\n".join(lines) + "\n")
+    assert motor_file.load(cert).delays == h165.delays and "10" in h165.delays
+    code, out, err = run_cli("analyze", EXAMPLES / "big_vonkarman.toml", "--motor", f"{cert}", "--json")
+    checks = {c["name"]: c for c in json.loads(out)["checks"]}
+    assert code == 0 and checks["ejection_delay"]["status"] != "fail" and "booster" not in \
+        checks["ejection_delay"]["message"], checks["ejection_delay"]
+    assert motor_file.load(motors.bundled_file("Estes_B6-0.eng")).delays == ("0",)

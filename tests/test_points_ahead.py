@@ -53,9 +53,12 @@ def test_a_mixed_chunk_as_each_alone():
             stubby = r.fins[0].span < 0.005
             assert covered == (r.fins[0].count >= 3 and not r.pods and type(m) is float and m <= 3.0
                                and not (stubby and m > 0.5))
-            if m > 3.0 or (stubby and m > 0.5):
+            if m > 3.0 or (stubby and m > 0.9):   # (stubby fins keep the quarter chord to Mach 0.9)
                 with pytest.raises(ValueError):
                     barrowman(twin, m)
+                continue
+            if stubby and m > 0.5:   # not kept ahead (the chunk's rows take the supersonic CP), worked out alone
+                assert barrowman(twin, m).cp == barrowman(r, m).cp
                 continue
             cp, own = barrowman_cp(r, m), barrowman(twin, m).cp
             assert cp == pytest.approx(own, rel=1e-12, abs=0) and type(cp) is type(own)

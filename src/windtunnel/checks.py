@@ -52,9 +52,9 @@ DESCENT_WARN = 6.0              # m/s: above it a model is likely damaged on lan
 DESCENT_GOAL = 4.5              # m/s: the usual target descent rate under a parachute
 DESCENT_FLOAT = 1.5             # m/s: below it a parachute is three times the goal's size (a slip of its size)
 EJECTION_SLACK = 1.0            # s: ejection this far from apogee is worth changing the delay
-# The flight path at burnout in the wind: past 30° (the most the NAR code lets a model rocket's launcher lean) it
-# has weathercocked more than any launcher may tilt it; past 45° its horizontal speed passes its vertical one.
-PATH_WARN, PATH_FAIL = 30.0, 45.0   # deg from the vertical
+# The flight's turn into the wind from its rail by burnout: past 30° (as far as the NAR code lets a model rocket's
+# launcher lean) it has weathercocked more than any launcher may tilt it; past 45° it climbs more sideways than up.
+PATH_WARN, PATH_FAIL = 30.0, 45.0   # deg of turn
 # A canopy opening faster than about 100 ft/s (30 m/s, the top of the 50–100 ft/s drogue descent rates high-power
 # fliers use) on a high-power rocket is a no-go: the opening load goes as V² (Knacke, Parachute Recovery Systems
 # Design Manual, 1992, ch. 5), a torn canopy or zippered tube brings a heavy rocket in ballistic, and the NAR
@@ -376,26 +376,27 @@ def _wind_flight_check(a, flight, rail) -> Check:
 
 
 def _path_at_burnout(flight) -> list[Check]:
-    """How far the flight in the wind has turned into it by burnout (``flight_path``): its path's angle from the
-    vertical there. An overstable rocket in 8 m/s weathercocked to 61° (apogee 71 m, ejecting 43 m up at 31 m/s)
-    with every other check passing. Past the 30° the safety code lets a model rocket's launcher lean it warns;
-    past 45° it flies farther than it climbs, and fails. None for a flight that tumbles (margin_in_wind says)."""
-    if flight.dynamics.tumbled or flight.burnout is None:
+    """How far the flight in the wind has turned into it from its rail by burnout (``flight_path``: the
+    weathercocking, flight/rigid.py's). An overstable rocket in 8 m/s turned 36° off a vertical rail (61° from the
+    vertical off a 25° one: apogee 71 m, ejecting 43 m up at 31 m/s) with every other check passing. Past 30° (as
+    far as the safety code lets a model rocket's launcher lean) it warns; past 45° its climb has become more
+    sideways than up, and it fails. The rail's own lean is the rail_angle check's, not counted here. None for a
+    flight that tumbles (margin_in_wind says) or burns out on the ground."""
+    dyn = flight.dynamics
+    if dyn.tumbled or flight.burnout is None:
         return []
-    t = flight.burnout.time
-    vx, vz = float(np.interp(t, flight.t, flight.vx)), float(np.interp(t, flight.t, flight.vz))
-    vy = float(np.interp(t, flight.t, flight.vy)) if flight.vy is not None else 0.0
-    angle = math.degrees(math.atan2(math.hypot(vx, vy), vz))
-    said = f"At burnout ({t:.2f} s) the flight path in the wind is {angle:.0f}° from the vertical"
-    limit = f"≤ {PATH_WARN:g}°"
-    if angle > PATH_FAIL:
-        return [Check("flight_path", "fail", f"{angle:.0f}°", limit, angle, PATH_WARN, "deg",
-                      f"{said}: past {PATH_FAIL:g}° it flies farther than it climbs, low over the field at ejection "
-                      "(weathercocking: less wind, a longer rail, or a rocket less overstable).", "at_most")]
-    if angle > PATH_WARN:
-        return [Check("flight_path", "warn", f"{angle:.0f}°", limit, angle, PATH_WARN, "deg",
-                      f"{said}: more than the {PATH_WARN:g}° the safety code lets a launcher lean.", "at_most")]
-    return [Check("flight_path", "pass", f"{angle:.0f}°", limit, angle, PATH_WARN, "deg", f"{said}.", "at_most")]
+    turn, tilt = math.degrees(abs(dyn.weathercock)), math.degrees(dyn.burnout_tilt)
+    said = (f"By burnout ({flight.burnout.time:.2f} s) the flight has turned {turn:.0f}° "
+            f"{'into' if dyn.weathercock >= 0 else 'away from'} the wind from its rail ({tilt:.0f}° from the vertical)")
+    limit = f"≤ {PATH_WARN:g}° turn"
+    if turn > PATH_FAIL:
+        return [Check("flight_path", "fail", f"{turn:.0f}°", limit, turn, PATH_WARN, "deg",
+                      f"{said}: past {PATH_FAIL:g}° it weathercocks more sideways than up (less wind, a longer rail "
+                      "or faster off it, or a margin less overstable).", "at_most")]
+    if turn > PATH_WARN:
+        return [Check("flight_path", "warn", f"{turn:.0f}°", limit, turn, PATH_WARN, "deg",
+                      f"{said}: more than {PATH_WARN:g}°, it weathercocks strongly.", "at_most")]
+    return [Check("flight_path", "pass", f"{turn:.0f}°", limit, turn, PATH_WARN, "deg", f"{said}.", "at_most")]
 
 
 def wind_flight(rocket, day, cg: float | None = None):
@@ -721,8 +722,10 @@ def _recovery(a, flight) -> list[Check]:
                          f"No drogue: nothing opens at the first event ({v:.1f} m/s); it falls free to the main's "
                          f"{(main.altitude if main else rocket.recovery.deploy_altitude):.0f} m."))
     else:   # the first opening: a rocket with a drogue has one, so only an ejection nearer apogee slows it
-        out.append(_opening(a, "deployment_speed", v, f"The recovery deploys at {v:.1f} m/s",
-                            "a deployment nearer apogee" if rocket.drogue else "a drogue, a deployment nearer apogee"))
+        at_apogee = flight.ejection_error is not None and abs(flight.ejection_error) <= 0.5   # (its speed: the top's)
+        advice = ("a larger drogue" if at_apogee else "a deployment nearer apogee") if rocket.drogue else \
+            "a drogue" if at_apogee else "a drogue, a deployment nearer apogee"
+        out.append(_opening(a, "deployment_speed", v, f"The recovery deploys at {v:.1f} m/s", advice))
     if main is not None:   # dual deploy: the main opens on the way down, at its altitude
         # Set above the first event it opens there, at that speed: the sentence after says to set it lower (with
         # a drogue, which then slows it); else a free fall, slowed by a drogue, or a fall under a drogue too small.

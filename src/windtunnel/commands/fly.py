@@ -178,9 +178,9 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
                      wind_profile=wind_profile, wind_height=wind_height, turbulence=_turbulence(turbulence_text),
                      seed=seed, **site)
         launch = launch_from(path, given)
-        if launch.wind.calm:   # a direction or gusts of no wind were dropped in silence, flown in still air
-            for key, option in (("wind_from", "--wind-from"), ("turbulence", "--turbulence")):
-                if given[key] is not None:
+        if launch.wind.calm and wind_text is None:   # a direction or gusts of no wind given were dropped in
+            for key, option in (("wind_from", "--wind-from"), ("turbulence", "--turbulence")):   # silence
+                if given[key] is not None and (key != "turbulence" or given[key] > 0):   # (--turbulence 0: still)
                     raise InputError("", option, "of no wind: give its speed too (--wind, or wind in the design's "
                                                  "[launch])")
         return launch

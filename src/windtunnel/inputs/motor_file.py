@@ -57,7 +57,20 @@ def _read(path: str | Path, left_out: list | None = None) -> tuple[list[Motor], 
     found, refused = _parsed(files.read_bytes(path, "motor file"), str(path), path.suffix.lower() == ".rse")
     if left_out is not None:
         left_out.extend(exc for _, exc in refused)
-    return list(found), refused
+    return [_product_delays(m) for m in found], refused
+
+
+def _product_delays(motor: Motor) -> Motor:
+    """A certification .eng's lone "0" (RASP's placeholder in many high-power ones: AeroTech_H165.eng's H165R) as
+    the catalogue reads it, the product's delays (0, 10, 14 s): read as the file says, the motor flew as a booster
+    and `delay = 10` failed as a delay it is not made with. A designation that names its 0 (B6-0) is a booster."""
+    if motor.delays != ("0",) or motor.designation.strip().endswith("-0"):
+        return motor
+    from dataclasses import replace
+    from .motor_catalogue import identity
+    from .motors import of_base, split_designation
+    same = [m for m in of_base(split_designation(motor.designation)[0]) if identity(m) == identity(motor)]
+    return replace(motor, delays=same[0].delays) if same and same[0].delays != motor.delays else motor
 
 
 def _named(found: list[Motor], refused, designation: str, source: str, maker_as) -> tuple[Motor, float | None]:

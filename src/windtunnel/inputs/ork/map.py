@@ -273,7 +273,7 @@ class Mapper(Reader):
         self.drag_overrides += sub.drag_overrides   # each once per pod (ork_overrides.drag: pod_copies)
         offset = self._pod_offset(el, frame, sub.out.segments)
         self._pod_reach(name, count, offset, frame)
-        self._ring_tail(name, offset, sub.out.segments)
+        self._ring_tail(name, offset, sub.out.segments, self._parent_radius(frame))
         pod = Pod(name, count, offset, math.radians(self.number(el, "angleoffset", 0.0)), tuple(sub.out.segments),
                   tuple(sub.out.fins))
         self.out.pods.append(pod)
@@ -329,13 +329,14 @@ class Mapper(Reader):
         self.warnings.append(f"{name}: {said}: a radial offset in millimetres written as metres?")
         self.incomplete.append(f"{name}: {said}, so far from the body that the rocket is no longer one airframe")
 
-    def _ring_tail(self, name: str, offset: float, segments) -> None:
+    def _ring_tail(self, name: str, offset: float, segments, body_radius: float) -> None:
         """A pod whose tube surrounds the rocket's axis (a ring tail, a tube around the fins): OpenRocket gives a
         tube lift only by a change of its radius (SymmetricComponentCalc), none for a ring's annular-wing lift, and
         neither does windtunnel; said, as that lift aft of the CG would move the CP aft (the margin left out of it
-        is the smaller, the safe side for a rocket that is not overstable)."""
+        is the smaller, the safe side for a rocket that is not overstable). A tube narrower than the body it stands on
+        (``body_radius``) is inside it, not around it: no ring tail."""
         tubes = [s for s in segments if s.kind == "body"]
-        around = [s for s in tubes if offset < min(s.r_fore, s.r_aft)]
+        around = [s for s in tubes if offset < min(s.r_fore, s.r_aft) and min(s.r_fore, s.r_aft) > body_radius]
         if around:
             self.warnings.append(f"{name}: its pod's tube '{around[0].name}' stands around the rocket's axis "
                                  f"({1000 * offset:.4g} mm off it, {1000 * around[0].r_fore:.4g} mm radius): a ring "
