@@ -380,6 +380,8 @@ def test_a_parachute_written_in_another_unit_is_no_go(run_cli, tmp_path, diamete
 @pytest.mark.parametrize("diameter, status, words", [
     (60, "warn", "parachute gives 4.5 m/s"),     # 6.6 m/s: small; as 60 in, 2.6 m/s would be further off
     (30, "fail", 'is its diameter in in, not the file\'s cm? As "30 in"'),   # 13 m/s, as inches 5.2 m/s
+    # 9.7 m/s: in inches 3.8 m/s, nearer the goal, but a canopy a little small reads so too (2.54×): a warning
+    (40, "warn", 'is its diameter in in, not the file\'s cm? As "40 in"'),
 ])
 def test_a_canopy_a_little_small_is_not_called_a_unit_slip(run_cli, tmp_path, diameter, status, words):
     """The bundled big_vonkarman.toml (a cm file) lands at 6.6 m/s under its 60 cm canopy: a warning naming

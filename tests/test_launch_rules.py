@@ -124,7 +124,7 @@ def test_gusts_over_the_limit_beside_a_mean_within_it_warn():
     fails as before; light turbulence leaves a pass."""
     from windtunnel.launch_rules import MPH, day_rules
     gusty, = day_rules(18 * MPH, 0.0, turbulence=0.4)
-    assert gusty.ok and gusty.warn and "gusts reach 14.5 m/s (32 mph" in gusty.sentence
+    assert gusty.ok and gusty.warn and "gusts reach 14.5 m/s (32.4 mph" in gusty.sentence
     calm, = day_rules(10 * MPH, 0.0, turbulence=0.2)
     assert calm.ok and not calm.warn and "gust" not in calm.sentence
     over, = day_rules(22 * MPH, 0.0, turbulence=0.4)

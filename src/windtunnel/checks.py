@@ -696,8 +696,11 @@ def _recovery(a, flight) -> list[Check]:
                                           "parachute or streamer)."))
     else:
         slip = _size_slip(rocket, rate) if rate > DESCENT_WARN else None
-        if slip is not None:   # a size written in another unit than the file's: an everyday slip, no-go
-            out.append(_descent("fail", rate, slip))
+        if slip is not None:   # a size written in another unit than the file's: an everyday slip, no-go; where
+            # the units are near (inches in a cm file, 2.54×) a chute merely small reads so too: warned, unless it
+            # lands twice as fast as the warning's 6 m/s
+            near = slip[1] < 5.0 and rate <= 2.0 * DESCENT_WARN
+            out.append(_descent("warn" if near else "fail", rate, slip[0]))
         elif (high_cd := _nominal_cd_above_any_canopy(rocket.recovery, rate)) is not None:
             out.append(_descent("warn", rate, high_cd))
         elif rate > DESCENT_WARN:
@@ -880,8 +883,9 @@ def _booster(rocket, flight) -> Check:
                  f"so {instead}.")
 
 
-def _size_slip(rocket, rate: float) -> str | None:
-    """The sentence for a design file's recovery size that reads as another unit: a parachute of "30" in a
+def _size_slip(rocket, rate: float) -> tuple[str, float] | None:
+    """(the sentence, the units' ratio) for a design file's recovery size that reads as another unit: a parachute
+    of "30" in a
     millimetre file (meant 30 cm) lands the rocket at 30 m/s. The descent rate goes as 1/size (memo eq. 26:
     V ∝ 1/D, and a streamer's length and width scale together), so the reading that brings it into the
     usual range (DESCENT_GOAL/2 … DESCENT_WARN), and nearer the goal than the file's own reading, is named; None
@@ -901,7 +905,8 @@ def _size_slip(rocket, rate: float) -> str | None:
     _, other, slower = min(fits)
     what = "diameter" if rec.kind == "parachute" else "length and width"
     return (f"It lands at {rate:.1f} m/s under a {to(size, u):.4g} {u} {rec.kind}: is its {what} in {other}, "
-            f"not the file's {u}? As \"{to(size, u):.4g} {other}\" it would land at {slower:.1f} m/s.")
+            f"not the file's {u}? As \"{to(size, u):.4g} {other}\" it would land at {slower:.1f} m/s."), \
+        LENGTH[other] / LENGTH[u]
 
 
 def _goal_parachute(a, rate: float) -> str:

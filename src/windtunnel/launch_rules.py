@@ -49,7 +49,7 @@ def day_rules(wind_speed: float, tilt_deg: float, high_power: bool = False,
         out.append(Rule("launch_wind", ok, wind_speed, limit, "m/s",
                         f"The {wind_speed:.1f} m/s ({wind_speed / MPH:.0f} mph) wind is {'within' if ok else 'above'} "
                         f"{whose}" + ("" if ok else ": do not launch")
-                        + (f", but its gusts reach {gust:.1f} m/s ({gust / MPH:.0f} mph: the mean plus "
+                        + (f", but its gusts reach {gust:.1f} m/s ({gust / MPH:.1f} mph: the mean plus "
                            f"{GUST_SIGMAS:g} σ at {100 * turbulence:g} % turbulence): launch only in a lull"
                            if gusty else ""), warn=gusty))
     if tilt_deg > 0:

@@ -392,10 +392,10 @@ def from_dict(data: dict, file: str = "<design>", base: Path = Path("."), stage:
 def _nose_alone(body, placed: dict) -> tuple[str, ...]:
     """A nose cone with no body tube and no fins is a part, not a rocket: no margin verdict (as for a mesh of one,
     inputs/mesh/classify.py), where it got one, UNSTABLE, and a batch row of numbers."""
-    if all(seg.kind == "nose" for seg in body) and not placed["fins"] and not placed["tube_fins"] \
-            and not placed["pods"]:
-        return ("a nose cone alone: no body tube and no fins (the design's [[component]] tables hold only the nose; "
-                "add the body tube and the [[fins]])",)
+    if all(seg.kind in ("nose", "transition") for seg in body) and not placed["fins"] and not placed["tube_fins"] \
+            and not placed["pods"]:   # (a nose on a transition alone too)
+        what = "a nose cone alone" if len(body) == 1 else "a nose cone and transitions alone"
+        return (f"{what}: no body tube and no fins (add the body tube's [[component]] and the [[fins]])",)
     return ()
 
 
