@@ -148,7 +148,7 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
                             _sentence(f"Recovery not assessed: the staged flight is not flown: {unflown}")))
     if wind_flight is not None and not rocket.incomplete and env is not None:
         checks.append(_wind_flight_check(a, wind_flight, rail))
-        checks += _path_at_burnout(wind_flight)
+        checks += path_at_burnout(wind_flight)
         checks = _envelope_beside_flight(checks, env, wind_flight.dynamics.wind)
     elif staged is not None and _in_wind(staged.flight) and not rocket.incomplete and env is not None:
         checks.append(_staged_wind_check(a, staged, rail))
@@ -375,7 +375,7 @@ def _wind_flight_check(a, flight, rail) -> Check:
     return _in_wind_check(a, m, f"The margin at {where}, is {_cal(m)}.")
 
 
-def _path_at_burnout(flight) -> list[Check]:
+def path_at_burnout(flight) -> list[Check]:
     """How far the flight in the wind has turned into it from its rail by burnout (``flight_path``: the
     weathercocking, flight/rigid.py's). An overstable rocket in 8 m/s turned 36° off a vertical rail (61° from the
     vertical off a 25° one: apogee 71 m, ejecting 43 m up at 31 m/s) with every other check passing. Past 30° (as
@@ -760,14 +760,14 @@ def _recovery(a, flight) -> list[Check]:
     flown = f"The {flight.delay:g} s delay" if flight.delay is not None else "The ejection at apogee" + \
         (" plus the device's deployment delay" if first_delay(rocket) > 0 else "")   # (an .ork's deploydelay)
     shown = round(err, 1) + 0.0         # "+0.0 s", never "-0.0 s" for an ejection a few hundredths early
-    made = _delay_not_made(rocket.motor.motor, flight.delay)
+    made = delay_not_made(rocket.motor.motor, flight.delay)
     status = "fail" if made and made[0] else "warn" if made or abs(err) > EJECTION_SLACK else "pass"
     out.append(Check("ejection_delay", status, f"{shown:+.1f} s", f"±{EJECTION_SLACK:g} s", err, EJECTION_SLACK, "s",
                      f"{flown} fires {abs(err):.1f} s {when} apogee ({ideal})." + (f" {made[1]}" if made else "")))
     return out
 
 
-def _delay_not_made(motor, delay: float | None) -> tuple[bool, str] | None:
+def delay_not_made(motor, delay: float | None) -> tuple[bool, str] | None:
     """(whether it cannot be made at all, the sentence) for a delay flown that the motor is not offered with (a
     design's `delay = 5.4` on a C6, offered with 0, 3, 5 and 7 s, was flown and passed); None for an offered one.
     A reload's delay grain can be drilled shorter (AeroTech's delay drilling tool), never longer."""

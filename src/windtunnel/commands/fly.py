@@ -266,7 +266,7 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
         flight = fly(rocket, launch, drag=drag, eject=eject, delay=delay, method=method, dt=dt)
     except ValueError as exc:
         raise InputError(str(path), "flight", str(exc)) from None
-    flight = _with_launch_rules(rocket, launch, _with_motor_findings(rocket, flight))
+    flight = _with_launch_rules(rocket, launch, _with_motor_findings(rocket, _with_flight_checks(rocket, flight)))
     hand = hand_method(rocket, launch, None if eject == "apogee" else flight.delay)
     if plot_path:
         from ..present.flight_plots import plot_flight
@@ -308,6 +308,19 @@ def _with_motor_findings(rocket, flight):
     if not misfit + curve:
         return flight
     return dataclasses.replace(flight, warnings=tuple(misfit + curve) + tuple(flight.warnings))
+
+
+def _with_flight_checks(rocket, flight):
+    """The flight, with analyze's words where its own checks of this flight warn or fail: the turn into the wind by
+    burnout (flight_path; a flight in a wind) and a delay the motor is not made with (ejection_delay)."""
+    from ..checks import delay_not_made, path_at_burnout
+    said = [c.message + (" (analyze: no-go)" if c.status == "fail" else "")
+            for c in (path_at_burnout(flight) if flight.dynamics and flight.dynamics.wind else [])
+            if c.status != "pass"]
+    made = delay_not_made(rocket.motor.motor, flight.delay)
+    if made:
+        said.append(made[1] + (" (analyze: no-go)" if made[0] else ""))
+    return dataclasses.replace(flight, warnings=tuple(said) + tuple(flight.warnings)) if said else flight
 
 
 def _with_launch_rules(rocket, launch, flight):
