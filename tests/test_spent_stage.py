@@ -115,3 +115,27 @@ def test_the_spent_booster_is_checked_for_how_it_lands(write_design, run_cli):
         "ballast.toml")
     check, ready = _spent_check(run_cli, ballast)
     assert check["status"] == "fail" and ready == "no-go"
+
+
+def test_a_spent_stage_flown_for_the_checks_alone_lands_as_its_whole_flight(monkeypatch):
+    """A sweep's staged flight (``checks_only``) flies each spent stage for its landing alone: the events and the
+    landing figures of its whole flight, without its dynamics and C_D table; one faster than ``QUIET_MACH``
+    (where they can raise) keeps them."""
+    from windtunnel.flight import drag, staging, trajectory
+    from windtunnel.flight.rail import Launch
+    from windtunnel.flight.rigid import drive
+
+    def flown(checks_only: bool):
+        return drive(staging.fly_staged_steps(*design_stages.stack(EXAMPLE), Launch(), drag.build,
+                                              checks_only=checks_only))
+    whole, lean = flown(False), flown(True)
+    (_, full, _), (_, part, _) = whole.dropped[0], lean.dropped[0]
+    assert full.dynamics is not None and full.cd_table and part.dynamics is None and part.cd_table == ()
+    for name in ("burnout", "apogee", "ejection", "landing"):
+        assert getattr(part, name) == getattr(full, name)
+    assert (part.descent_rate, part.deployment_speed, part.max_mach) == (full.descent_rate, full.deployment_speed,
+                                                                         full.max_mach)
+    assert lean.descents == whole.descents and lean.flight.summary()["apogee"] == whole.flight.summary()["apogee"]
+    monkeypatch.setattr(trajectory, "QUIET_MACH", 0.0)
+    (_, fast, _) = flown(True).dropped[0]
+    assert fast.dynamics == full.dynamics and fast.cd_table == full.cd_table

@@ -36,9 +36,11 @@ class SpentDescent:
         return {"descent": self.kind, "tumble_cd_area": self.tumble_cds}
 
 
-def fly_spent_steps(part, launch, drag, start):
+def fly_spent_steps(part, launch, drag, start, landing_only: bool = False):
     """(its Flight, its SpentDescent), as steps (``rigid.drive``): ``part`` flown by itself (rigid) from ``start`` =
-    (t, 12-state) at separation on its own motor's clock, with the drag model ``drag``."""
+    (t, 12-state) at separation on its own motor's clock, with the drag model ``drag``. ``landing_only``: a Flight
+    only its events and landing figures are read of (``fly_steps``' ``recovery_only``: analyze's checks in a
+    sweep's row)."""
     from .rigid import RigidBody
     from .trajectory import fly_steps
     from .vehicle import vehicle_of
@@ -49,14 +51,15 @@ def fly_spent_steps(part, launch, drag, start):
     if part.recovery is None and not stable:
         cds = tumble_cds(part)
         flight = yield from fly_steps(part, launch, vehicle=v, eject="apogee", method="rigid", start=start,
-                                      descent_cds=cds)
+                                      descent_cds=cds, recovery_only=landing_only)
         return flight, SpentDescent(TUMBLES, False, flight.descent_rate, cds)
     # Its recovery's own event (apogee), else its motor's charge, else at apogee.
     by_motor = part.motor is not None and part.motor.delay is not None
     deploys_at_apogee = part.recovery is not None and first_event(part) == "apogee"
     mode = "delay" if by_motor and not deploys_at_apogee else "apogee"
     flight = yield from fly_steps(part, launch, vehicle=v, eject=mode,
-                                  delay=part.motor.delay if mode == "delay" else None, method="rigid", start=start)
+                                  delay=part.motor.delay if mode == "delay" else None, method="rigid", start=start,
+                                  recovery_only=landing_only)
     if part.recovery is None:
         return flight, SpentDescent(NOSE_FIRST, True, flight.landing.speed)
     if flight.ejection is None:

@@ -134,9 +134,10 @@ def fly_staged(phases, dropped, events, launch: Launch, drag_for, eject: str | N
 
 
 def fly_staged_steps(phases, dropped, events, launch: Launch, drag_for, eject: str | None = None,
-                     delay: float | None = None):
+                     delay: float | None = None, checks_only: bool = False):
     """``fly_staged`` as steps (``rigid.drive``): a sweep chunk's staged flights step together
-    (rigid_lockstep.py)."""
+    (rigid_lockstep.py). ``checks_only``: a staged flight only analyze's checks read (a sweep's rows): its spent
+    stages' flights their events and landings only (``spent.fly_spent_steps``' ``landing_only``)."""
     from .trajectory import fly_steps
     why = unflown(phases, dropped)
     if why:
@@ -184,7 +185,7 @@ def fly_staged_steps(phases, dropped, events, launch: Launch, drag_for, eject: s
                           track=_track(flown, offset), delay=ejection_delay,
                           lit_by_charge=upper["ignition"][0] in ("ejection", "automatic"),
                           alpha_max=_alpha_max(flown, (evs.get("rail_exit") or evs["start"])[0])))
-        flight, descent = yield from fly_spent_steps(dropped[k], launch, drag_for(dropped[k]), (t, s))
+        flight, descent = yield from fly_spent_steps(dropped[k], launch, drag_for(dropped[k]), (t, s), checks_only)
         spent.append((dropped[k].name, flight, offset))
         descents.append(descent)
         start, offset = (t - t_ign, s), offset + t_ign

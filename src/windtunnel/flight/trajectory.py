@@ -62,6 +62,10 @@ __all__ = ["ATOL", "DEPLOYMENT_SPEED_WARNING", "Event", "Flight", "Launch", "MAX
 
 
 METHODS = ("rigid", "point", "memo")
+# Below this Mach nothing a rigid flight's dynamics and C_D table work out can raise (the fin CP's refusal of
+# stubby fins starts at aero/supersonic.CP_SUBSONIC_END, 0.5; the transonic drag's at drag.MACH_LIMIT): a
+# ``recovery_only`` rigid flight slower than it leaves them out
+QUIET_MACH = 0.45
 
 
 def fly(rocket: Rocket, launch: Launch = Launch(), drag=None, eject: str | None = None, delay: float | None = None,
@@ -83,8 +87,9 @@ def fly(rocket: Rocket, launch: Launch = Launch(), drag=None, eject: str | None 
     with the other flights of one assessment (``checks.assess``), it keeps what they have in common.
     ``descent_cds``: the C_D·S it comes down on from the ejection instead of its recovery's: a tumbling spent
     stage's (flight/spent.py).
-    ``recovery_only``: a point-mass or memo flight only its events and recovery figures are read of
-    (``results.assemble``: the checks' recovery flight).
+    ``recovery_only``: a flight only its events and recovery figures are read of (``results.assemble``: the
+    checks' recovery flight; a rigid one's spent stage, flight/spent.py, also without its dynamics where they
+    cannot raise: ``QUIET_MACH``).
     """
     return drive(fly_steps(rocket, launch, drag, eject, delay, method, dt, rtol, launch_cg, start, vehicle,
                            descent_cds, recovery_only))
@@ -118,6 +123,11 @@ def fly_steps(rocket: Rocket, launch: Launch = Launch(), drag=None, eject: str |
                                                           rtol, body, warnings)
     if body is not None:
         run = yield from run_rigid_steps(rocket, v, launch, mode, chosen, first, body, main, after)
+        if recovery_only:
+            flight = assemble(rocket, v, launch, run, mode, chosen, cds, method, list(warnings), launch_cg, first,
+                              after, True)
+            if float(flight.mach.max()) < QUIET_MACH:
+                return flight   # (faster: the whole flight below, to raise where its dynamics or C_D table raise)
         flight = assemble(rocket, v, launch, run, mode, chosen, cds, method, warnings, launch_cg, first, after)
         extra = rigid_dynamics(flight, body, run)
         notes = ((extra.tumbled,) if extra.tumbled else ()) + flight.warnings

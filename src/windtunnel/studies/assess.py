@@ -79,15 +79,16 @@ def staged_flight(stack, conditions: Conditions, flown=None):
         return None, str(exc)
 
 
-def staged_steps(stack, conditions: Conditions):
-    """``staged_flight``'s flight as steps (``flight.rigid.drive``)."""
+def staged_steps(stack, conditions: Conditions, checks_only: bool = False):
+    """``staged_flight``'s flight as steps (``flight.rigid.drive``); ``checks_only``: one only the checks read
+    (``staging.fly_staged_steps``': a sweep's rows, which write no report of it)."""
     from ..flight import drag
     from ..flight.staging import fly_staged_steps
     from ..flight.trajectory import Launch
     launch = Launch(rail_length=conditions.rail_length, atmosphere=conditions.atmosphere)
     if _windy(conditions):   # as analyze's staged flight: in the wind, on a vertical rail
         launch = replace(launch, wind=conditions.day.wind)
-    return fly_staged_steps(*stack, launch, drag.build)
+    return fly_staged_steps(*stack, launch, drag.build, checks_only=checks_only)
 
 
 def vehicle_for(rocket, conditions: Conditions):

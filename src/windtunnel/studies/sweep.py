@@ -79,7 +79,8 @@ def chunk_rows(datas: list[dict], file: str, options: SweepOptions) -> list[dict
     staged = [b for b in built if isinstance(b.stack, tuple) and b.vehicle is not None]   # as _row flies them
     for k in range(0, len(staged), STAGED_TOGETHER):
         group = staged[k:k + STAGED_TOGETHER]
-        for b, flown in zip(group, fly_together([staged_steps(b.stack, b.options) for b in group])):
+        # (what only the rows' checks read: no report is written of them)
+        for b, flown in zip(group, fly_together([staged_steps(b.stack, b.options, True) for b in group])):
             b.flown = flown
     return [_row(b, file) for b in built]
 
