@@ -162,7 +162,7 @@ def test_free_rows_are_each_bodys_free_to_the_bit():
         columns = rows(t, states).T.tolist()
         for n, body in enumerate(bodies):
             assert columns[n] == body.free(float(t[n]), states[:, n].tolist())
-            assert rows.last[n] == body.last
+            assert tuple(x[n].item() for x in rows.last) == body.last
 
 
 @dataclass(frozen=True)

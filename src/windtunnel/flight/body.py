@@ -638,11 +638,12 @@ class FreeRows:
         first = bodies[0].air.first   # air tables that all start with the same rows: looked up in them at once
         self.air_rows = _first_rows_array(bodies[0].air.atmosphere) if first is not None and all(
             b.air.first is first for b in bodies) else None
-        self.last = None   # each body's (α, airspeed, speed of sound) of the latest call
+        self.last = None   # (α, airspeed, speed of sound) of the latest call, each an array of every body's
 
     def __call__(self, t: np.ndarray, s: np.ndarray, last: bool = True) -> np.ndarray:
-        """ds/dt (12, bodies) of states ``s`` (12, bodies) at times ``t`` (bodies); ``last``: keep each body's
-        (α, airspeed, speed of sound) in ``self.last`` (as ``free`` keeps them in ``RigidBody.last``)."""
+        """ds/dt (12, bodies) of states ``s`` (12, bodies) at times ``t`` (bodies); ``last``: keep every body's
+        (α, airspeed, speed of sound) in ``self.last``, as three arrays (column n: what ``free`` keeps in
+        ``RigidBody.last``)."""
         z, vel, u, w = s[2], s[3:6], s[6:9], s[9:12]
         m, cg, inertia = self.m_burnt.copy(), self.cg_burnt.copy(), self.i_burnt.copy()
         burning = t < self.burn
@@ -683,9 +684,9 @@ class FreeRows:
         if burning.any():
             c2 = np.where(burning, c2 + jet, c2)
             force = np.where(burning, force + thrust * u, force)
-        if last:
-            self.last = [(al, sp, an) if go else (0.0, 0.0, an)
-                         for al, sp, an, go in zip(alphas, speed.tolist(), a.tolist(), moving.tolist())]
+        if last:   # (at rest: α and airspeed 0.0, as ``free`` keeps them)
+            self.last = (alpha, speed, a) if moving.all() else (np.where(moving, alpha, 0.0),
+                                                                 np.where(moving, speed, 0.0), a)
         out = np.empty_like(s)
         out[0:3] = vel
         out[3:6] = force / m

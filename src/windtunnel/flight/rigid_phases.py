@@ -287,7 +287,8 @@ def _ride(rails: list) -> tuple:
     ux, uy, uz = rows.u
     travel = np.array([max(rail_travel(f.rocket, f.launch.rail_length), MIN_TRAVEL) for f in flights])
     burn = np.array([f.v.burn_time for f in flights])
-    h_max = [min(RAIL_STEP, max(f.v.burn_time / 100.0, 1e-4)) for f in flights]
+    h_max = np.array([min(RAIL_STEP, max(f.v.burn_time / 100.0, 1e-4)) for f in flights])
+    knots = _Knots(flights)
     t = np.zeros(len(rails))
     s = np.zeros((12, len(rails)))
     s[6:9] = rows.u
@@ -302,7 +303,7 @@ def _ride(rails: list) -> tuple:
         states.append(s)
         extras.append((np.sqrt(_squares(k1[3]) + _squares(k1[4]) + _squares(k1[5])), airspeed / a, alpha,
                        k1[3] * s[6] + k1[4] * s[7] + k1[5] * s[8]))
-        h = np.array([min(cap, f._next_knot(tn) - tn) for cap, f, tn in zip(h_max, flights, t.tolist())])
+        h = np.minimum(h_max, knots.after(t) - t)
         s1 = _rk4_columns(rows, t, s, h, k1)
         alpha, airspeed, a = rows.seen   # (k4's: a rail phase that never ends leaves its body's ``last`` so)
         for n in np.flatnonzero(live & (s1[0] * ux + s1[1] * uy + s1[2] * uz - travel >= 0)).tolist():
@@ -316,6 +317,31 @@ def _ride(rails: list) -> tuple:
             ends[n] = ("none", step, (float(alpha[n]), float(airspeed[n]), float(a[n])))
         t, s = np.where(live, t1, t), np.where(live, s1, s)
     return np.array(times), np.array(states), np.array(extras), ends
+
+
+class _Knots:
+    """``RigidFlight._next_knot`` of many flights at once: those on one thrust curve's points (a chunk's flights are on
+    a few) looked up together, ``bisect_right`` as ``np.searchsorted(side="right")`` (the same comparisons)."""
+
+    def __init__(self, flights: list):
+        groups: dict = {}
+        for n, f in enumerate(flights):
+            groups.setdefault(tuple(f.knots), []).append(n)
+        self.groups = [(np.array(knots), np.array(members)) for knots, members in groups.items()]
+        self.size = len(flights)
+
+    def after(self, t: np.ndarray, which: np.ndarray | None = None) -> np.ndarray:
+        """Each flight's first thrust-curve point after its ``t`` (inf: none after it); of the flights ``which``
+        (a mask) only, the others' inf."""
+        out = np.full(self.size, math.inf)
+        x = t + 1e-12
+        for knots, members in self.groups:
+            at = members if which is None else members[which[members]]
+            if len(at):
+                i = np.searchsorted(knots, x[at], side="right")
+                inside = i < len(knots)
+                out[at[inside]] = knots[i[inside]]
+        return out
 
 
 def _exit(flight, travel: float, t: float, s: list, k1: list, h: float, s1: list):
@@ -373,7 +399,7 @@ def _fly_free(frees: list) -> tuple:
     stop = np.array([f.stop for f in frees], dtype=float)
     until = np.array([f.until for f in frees], dtype=float)
     burn = np.array([fl.v.burn_time for fl in flights])
-    last_knot = np.array([fl.knots[-1] for fl in flights])
+    knots = _Knots(flights)
     want_apogee = np.array([f.want_apogee for f in frees], dtype=bool)
     h = np.array([fl.h0 for fl in flights], dtype=float)
     h0 = h.copy()
@@ -400,9 +426,7 @@ def _fly_free(frees: list) -> tuple:
                 ends[n] = ("stop" if stops[n] else "until", float(t[n]), s[:, n].tolist(),
                            (float(alpha[n]), float(airspeed[n]), float(a[n])))
             fresh = fresh & ~done   # (a new array: the one recorded stays)
-            knot = np.full(n_all, math.inf)   # the next thrust-curve point (none past the last: _next_knot's)
-            for n in np.flatnonzero(fresh & (t + 1e-12 < last_knot)).tolist():
-                knot[n] = flights[n]._next_knot(float(t[n]))
+            knot = knots.after(t, fresh)   # the next thrust-curve point (none past the last: _next_knot's)
             cap = np.minimum(np.minimum(np.where(t >= burn, COAST_STEP, BURN_STEP), knot - t), stop - t)
             h_cap = np.where(fresh, cap, h_cap)
             if not live.any():
@@ -451,7 +475,7 @@ def _first(rows: FreeRows, bodies: list, t: np.ndarray, s: np.ndarray, ends: lis
     try:
         with np.errstate(over="raise", divide="raise", invalid="raise", under="ignore"):
             k1 = rows(t, s)
-        return k1, tuple(np.array(column) for column in zip(*rows.last))
+        return k1, rows.last
     except Exception:   # noqa: BLE001 — each alone
         pass
     k1, seen = np.zeros_like(s), np.zeros((3, len(bodies)))
@@ -477,7 +501,7 @@ def _attempt(rows: FreeRows, cols: np.ndarray, bodies: list, t, s, step, k1, liv
         with np.errstate(over="raise", divide="raise", invalid="raise", under="ignore"):
             new_c, k7_c, err_c = _dp45_columns(rows, t[cols], s[:, cols], step[cols], k1[:, cols])
         new[:, cols], k7[:, cols], err[cols] = new_c, k7_c, err_c
-        seen[:, cols] = np.array(rows.last).T
+        seen[:, cols] = rows.last
         return new, k7, err, tuple(seen)
     except Exception:   # noqa: BLE001 — each alone
         pass
