@@ -82,13 +82,12 @@ def staged_flight(stack, conditions: Conditions, flown=None):
 def staged_steps(stack, conditions: Conditions, checks_only: bool = False):
     """``staged_flight``'s flight as steps (``flight.rigid.drive``); ``checks_only``: one only the checks read
     (``staging.fly_staged_steps``': a sweep's rows, which write no report of it)."""
-    from ..flight import drag
     from ..flight.staging import fly_staged_steps
     from ..flight.trajectory import Launch
     launch = Launch(rail_length=conditions.rail_length, atmosphere=conditions.atmosphere)
     if _windy(conditions):   # as analyze's staged flight: in the wind, on a vertical rail
         launch = replace(launch, wind=conditions.day.wind)
-    return fly_staged_steps(*stack, launch, drag.build, checks_only=checks_only)
+    return fly_staged_steps(*stack, launch, drag_of, checks_only=checks_only)
 
 
 def vehicle_for(rocket, conditions: Conditions):
@@ -97,7 +96,15 @@ def vehicle_for(rocket, conditions: Conditions):
     another rocket)."""
     if rocket.motor is None or not rocket.flies_whole:
         return None
-    return vehicle_of(rocket, conditions.atmosphere)
+    return vehicle_of(rocket, conditions.atmosphere, drag_of(rocket))
+
+
+def drag_of(rocket):
+    """``flight.drag.build(rocket)`` (a pure function of it), kept with the rocket: its assessment's vehicle and a
+    staged design's flight of the stack share it."""
+    from .. import kept
+    from ..flight import drag
+    return kept.on(rocket, "drag build-up", lambda: drag.build(rocket))
 
 
 def with_upper_stages(result, n: int, load_stage, conditions: Conditions = Conditions()):
