@@ -419,3 +419,21 @@ def test_free_flights_flown_together_are_each_one_flown_alone_to_the_bit():
     assert [numbers(f, result) for f, result in zip(together, results)] == alone
     assert [end if isinstance(end, str) else end[2] for _, _, end, _, _ in alone] == [
         "stop", "apogee", "landing", "until", "stop", "ValueError('too fast for this drag model')", "apogee"]
+
+
+def test_a_chunks_variants_share_the_stages_they_leave_as_they_were():
+    """``design_stages.Known``: a variant that changes the sustainer's fins reads the booster as the variant before
+    read it (the same Stage, its spent stage the same Rocket); one that changes the booster reads it afresh; each
+    stack is the one ``stack_of`` reads alone."""
+    file, base = str(TWO_STAGE), TWO_STAGE.parent
+    data = tomllib.loads(TWO_STAGE.read_text())
+    span = [vary.parse_path("stage[0].fins[0].span")]
+    booster = [vary.parse_path("stage[1].fins[0].span")]
+    variants = [vary.apply(data, span, ["30 mm"]), vary.apply(data, span, ["40 mm"]),
+                vary.apply(data, booster, ["45 mm"])]
+    known = design_stages.Known()
+    stacks = [design_stages.rocket_and_stack(v, file, base, known)[1] for v in variants]
+    for variant, stack in zip(variants, stacks):
+        assert tuple(stack) == tuple(design_stages.stack_of(variant, file, base))
+    (_, first, _), (_, second, _), (_, third, _) = stacks
+    assert second[0] is first[0] and third[0] is not first[0] and third[0] != first[0]

@@ -51,8 +51,31 @@ def count(path: str | Path) -> int:
     return len(stages) if isinstance(stages, list) else 0
 
 
-def read(data: dict, file: str, base: Path) -> list[Stage]:
-    """Every ``[[stage]]`` of a design file, from the top; each problem an ``InputError`` naming its field."""
+class Known:
+    """What a sweep chunk's variants read before (``rocket_and_stack``, one variant after another): per stage, its
+    inputs and the Stage read, and each stage alone (a spent stage's Rocket). A stage whose table is the very one
+    the variant before read (``studies.vary.apply`` copies only the tables it changes), in the same units and
+    below the same body, reads the same value: it is taken as read, and its stage alone is the same Rocket, so what
+    is kept on it (its drag build-up, its mass parts) is found by every variant of the chunk."""
+
+    def __init__(self):
+        self.stages: dict = {}   # stage index → (its inputs, its Stage)
+        self.alone: dict = {}    # stage number → (its Stage, the stage count, name, common, its Rocket alone)
+
+
+def _inputs(data: dict, file: str, base: Path, st, n: int, body: list) -> tuple:
+    """What ``read`` reads a stage's table ``st`` from: the table itself and the units table (by identity: the
+    variants' unchanged tables are one object), the file, how many stages, and the body above it (by value)."""
+    return st, data.get("units"), "units" not in data, file, base, n, tuple(body)
+
+
+def _same_inputs(a: tuple, b: tuple) -> bool:
+    return a[0] is b[0] and a[1] is b[1] and a[2:] == b[2:]
+
+
+def read(data: dict, file: str, base: Path, known: Known | None = None) -> list[Stage]:
+    """Every ``[[stage]]`` of a design file, from the top; each problem an ``InputError`` naming its field.
+    ``known``: the stages a variant before read (``Known``), taken as read where their inputs are the same."""
     stray = [key for key in PER_STAGE if key in data]
     if stray:
         raise InputError(file, stray[0], "a staged design keeps its parts inside its [[stage]] groups "
@@ -64,6 +87,13 @@ def read(data: dict, file: str, base: Path) -> list[Stage]:
     stages, body = [], []
     for i, st in enumerate(raw):
         number, where = i + 1, f"stage {i + 1}."
+        inputs = _inputs(data, file, base, st, len(raw), body) if known is not None else None
+        found = known.stages.get(i) if inputs is not None else None
+        if found is not None and _same_inputs(found[0], inputs):
+            stage = found[1]   # read before from the same inputs: the same value, and no error
+            body += stage.parts.body
+            stages.append(stage)
+            continue
         t = table(st, f"stage {number}", STAGE_KEYS)
         x0 = body[-1].x1 if body else 0.0
         segments = design.body_of(st, table, file, where, x0, lower=number > 1, metres="units" not in data)
@@ -80,6 +110,8 @@ def read(data: dict, file: str, base: Path) -> list[Stage]:
         stages.append(Stage(t.text("name", f"stage {number}"), x0,
                             Rocket(name="", body=tuple(segments), **own),
                             _separation(t, number), _ignition(t, number, len(raw))))
+        if inputs is not None:
+            known.stages[i] = (inputs, stages[-1])
     return stages
 
 
@@ -157,8 +189,15 @@ def _together(stages: list[Stage], name: str, common: dict) -> Rocket:
                   unlit_motors=tuple(s.parts.motor for s in stages if s.parts.motor is not None and s is not lit))
 
 
-def _alone(stage: Stage, number: int, n: int, name: str, common: dict) -> Rocket:
-    """One stage by itself (a spent booster), its fore end at 0."""
+def _alone(stage: Stage, number: int, n: int, name: str, common: dict, known: Known | None = None) -> Rocket:
+    """One stage by itself (a spent booster), its fore end at 0; ``known``: the one made before of the same Stage."""
+    if known is not None:
+        found = known.alone.get(number)
+        if found is not None and found[0] is stage and found[1:4] == (n, name, common):
+            return found[4]
+        rocket = _alone(stage, number, n, name, common)
+        known.alone[number] = (stage, n, name, common, rocket)
+        return rocket
     return shifted(replace(stage.parts, name=f"{name} ({stage.name}, stage {number} of {n}, alone)", **common),
                    -stage.x0)
 
@@ -207,31 +246,33 @@ def stack_of(data: dict, file: str, base: Path, motors: dict | None = None):
     return _pieces(stages, _together(stages, name, common), name, common)
 
 
-def _read_all(data: dict, file: str, base: Path, motors: dict | None) -> tuple[list[Stage], str, dict]:
+def _read_all(data: dict, file: str, base: Path, motors: dict | None,
+              known: Known | None = None) -> tuple[list[Stage], str, dict]:
     """(every stage read, with ``motors`` replacing theirs; the design's name; its common tables)."""
-    stages = read(data, file, base)
+    stages = read(data, file, base, known)
     return _with_motors(stages, motors, file, len(stages)), _name(data, file), _common(data, file)
 
 
-def _pieces(stages: list[Stage], whole: Rocket, name: str, common: dict):
+def _pieces(stages: list[Stage], whole: Rocket, name: str, common: dict, known: Known | None = None):
     """``stack_of``'s (phases, parts, events) of ``stages`` read, ``whole`` their stack (``phases[0]``)."""
     n = len(stages)
     phases = [whole] + [_together(stages[:k], _label(name, stages, k), common) for k in range(n - 1, 0, -1)]
-    parts = [_alone(stages[k - 1], k, n, name, common) for k in range(n, 1, -1)]
+    parts = [_alone(stages[k - 1], k, n, name, common, known) for k in range(n, 1, -1)]
     events = [{"name": s.name, "separation": s.separation, "ignition": s.ignition} for s in stages]
     return phases, parts, events
 
 
-def rocket_and_stack(data: dict, file: str, base: Path):
+def rocket_and_stack(data: dict, file: str, base: Path, known: Known | None = None):
     """(``design.from_dict(data, file, base=base)`` of a staged design's data, its error first as that one raises
     it; ``stack_of(data, file, base)`` with that very Rocket as ``phases[0]``, or the exception that stops it),
     read once: the configurations of stages 1…k are the ones ``from_dict(..., stage=k)`` reads (the same value),
     and the stack, its upper configurations and its spent stages share the parts read, so what is kept on one
-    of them (a rocket's ``kept``, a fin set's numbers) is found by every view of it."""
+    of them (a rocket's ``kept``, a fin set's numbers) is found by every view of it. ``known``: a sweep chunk's
+    readings so far (``Known``: the stages a variant leaves as they were, and their spent stages, shared)."""
     design._Table(data, "", file, design.TOP_KEYS, "m", "kg")   # from_dict's first reading, its errors first
-    stages, name, common = _read_all(data, file, base, None)
+    stages, name, common = _read_all(data, file, base, None, known)
     whole = _together(stages, name, common)   # ``build``'s, in its order
     try:
-        return whole, _pieces(stages, whole, name, common)
+        return whole, _pieces(stages, whole, name, common, known)
     except Exception as exc:   # noqa: BLE001 — the staged flight's reading meets it again in its own place
         return whole, exc

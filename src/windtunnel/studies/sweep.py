@@ -133,6 +133,7 @@ class _ChunkReader:
 
         self.file, self.conditions = file, options
         self.reader = Reader(file, Path(file).parent)
+        self.stages = design_stages.Known()   # a staged design's stages and spent stages read so far
         self._options: dict[str, SweepOptions] = {}
 
     def __call__(self, data: dict) -> tuple[dict, SweepOptions, tuple]:
@@ -143,7 +144,8 @@ class _ChunkReader:
         if key not in self._options:
             self._options[key] = with_own_launch(self.conditions, launch)
         staged = _stages(data) > 1
-        return launch, self._options[key], (_rocket_of(data, self.file) if staged else (self.reader.rocket(data), None))
+        return launch, self._options[key], (_rocket_of(data, self.file, self.stages) if staged else
+                                            (self.reader.rocket(data), None))
 
 
 def _stages(data: dict) -> int:
@@ -152,11 +154,11 @@ def _stages(data: dict) -> int:
     return len(stages) if isinstance(stages, list) else 1
 
 
-def _rocket_of(data: dict, file: str) -> tuple:
+def _rocket_of(data: dict, file: str, known: "design_stages.Known | None" = None) -> tuple:
     """(the variant's rocket as ``design.from_dict`` reads it, its staged flight's pieces or what stops them; None
-    for a single-stage design)."""
+    for a single-stage design); ``known``: a staged design's chunk's readings so far."""
     if _stages(data) > 1:
-        return design_stages.rocket_and_stack(data, file, Path(file).parent)
+        return design_stages.rocket_and_stack(data, file, Path(file).parent, known)
     return design.from_dict(data, file, base=Path(file).parent), None
 
 
