@@ -272,13 +272,14 @@ def test_descents_flown_together_are_each_one_flown_alone_to_the_bit():
     assert "apogee" in together[3].events
 
 
-def test_rail_phases_flown_together_are_each_one_flown_alone_to_the_bit():
+def test_rail_phases_flown_together_are_each_one_flown_alone_to_the_bit(monkeypatch):
     """``rigid_phases.rails_together`` (through ``phases_together``): rockets of other motors (one held on the pad
     a while: its thrust below its weight at first), on rails of other lengths and leans, one that never leaves
-    (too heavy: it sits until the thrust is gone), and one in a wind (alone): each one's samples, exit and its
-    body's ``last``, as ``RigidFlight.rail`` flies it by itself."""
+    (too heavy: it sits until the thrust is gone), and one in a wind (alone): each one's samples, exit (found with
+    the others', on columns) and its body's ``last``, as ``RigidFlight.rail`` flies it by itself."""
     import numpy as np
 
+    from windtunnel.flight import rigid_phases
     from windtunnel.flight.rail import Launch
     from windtunnel.flight.rigid import Rail, Recorder, RigidFlight
     from windtunnel.flight.rigid_phases import phases_together
@@ -308,8 +309,11 @@ def test_rail_phases_flown_together_are_each_one_flown_alone_to_the_bit():
     alone = [numbers(r, r.alone()) for r in rails()]
     together = rails()
     assert [r.together for r in together] == [True] * 5 + [False]
+    exits, columns = [], rigid_phases._exits_together
+    monkeypatch.setattr(rigid_phases, "_exits_together", lambda *a: exits.append(columns(*a)) or exits[-1])
     results = phases_together(together)
     assert [numbers(r, result) for r, result in zip(together, results)] == alone
+    assert [len(found) for found in exits] == [4]   # the four that leave their rails, found on columns
     resting = [sum(v == 0.0 for v in numbers[0][0][1][5]) for numbers in alone]   # samples at rest on the pad
     assert alone[3][2] is None and alone[4][2] is not None and resting[4] > resting[0] > 0   # stays; waits longer
 

@@ -295,6 +295,7 @@ def _ride(rails: list) -> tuple:
     live = t < burn + 5.0
     ends: list = [None if go else ("none", -1, flights[n].body.last) for n, go in enumerate(live.tolist())]
     times, states, extras = [], [], []
+    exits = []   # (n, step, travel, t, s, k1, h, s1) of each step past its rail's top
     while live.any():
         step = len(times)
         k1 = rows(t, s)
@@ -307,15 +308,17 @@ def _ride(rails: list) -> tuple:
         s1 = _rk4_columns(rows, t, s, h, k1)
         alpha, airspeed, a = rows.seen   # (k4's: a rail phase that never ends leaves its body's ``last`` so)
         for n in np.flatnonzero(live & (s1[0] * ux + s1[1] * uy + s1[2] * uz - travel >= 0)).tolist():
-            live[n] = False
-            ends[n] = ("exit", step, _exit(flights[n], float(travel[n]), float(t[n]), s[:, n].tolist(),
-                                           k1[:, n].tolist(), float(h[n]), s1[:, n].tolist()))
+            live[n] = False   # (its exit found with the others', at the end)
+            exits.append((n, step, float(travel[n]), float(t[n]), s[:, n].tolist(), k1[:, n].tolist(), float(h[n]),
+                          s1[:, n].tolist()))
         t1 = t + h
         stop = live & (((t1 > burn) & (s1[3] * ux + s1[4] * uy + s1[5] * uz <= 0)) | ~(t1 < burn + 5.0))
         for n in np.flatnonzero(stop).tolist():
             live[n] = False
             ends[n] = ("none", step, (float(alpha[n]), float(airspeed[n]), float(a[n])))
         t, s = np.where(live, t1, t), np.where(live, s1, s)
+    for (n, step, *_), found in zip(exits, _exits(flights, exits)):
+        ends[n] = ("exit", step, found)
     return np.array(times), np.array(states), np.array(extras), ends
 
 
@@ -342,6 +345,35 @@ class _Knots:
                 inside = i < len(knots)
                 out[at[inside]] = knots[i[inside]]
         return out
+
+
+def _exits(flights: list, exits: list) -> list:
+    """``_exit`` of each of ``exits`` (n, step, travel, t, s, k1, h, s1: flight n's step past its rail's top): the
+    secants' RK4 steps on columns (``_secant_columns`` on the rails' ``RailRows``), each body's ``last`` left as its
+    own secant's last ``rail`` call leaves it; or (where that raises) each flight's own."""
+    if len(exits) > 1:
+        try:
+            with np.errstate(over="raise", divide="raise", invalid="raise", under="ignore"):
+                return _exits_together([flights[e[0]] for e in exits], exits)
+        except Exception:   # noqa: BLE001 — each alone
+            pass
+    return [_exit(flights[n], travel, t, s, k1, h, s1) for n, _, travel, t, s, k1, h, s1 in exits]
+
+
+def _exits_together(flights: list, exits: list) -> list:
+    """``_exits`` on columns, one per exit: (time, state) of each."""
+    rows = RailRows([f.body for f in flights], [f.rail_dir for f in flights])
+    ux, uy, uz = rows.u
+    travel = np.array([e[2] for e in exits])
+
+    def along(y):   # (RigidFlight.rail's, elementwise in its order)
+        return y[0] * ux + y[1] * uy + y[2] * uz - travel
+    t, s, k1, h, s1 = (np.array(column, dtype=float) for column in list(zip(*exits))[3:8])
+    s, k1, s1 = s.T, k1.T, s1.T
+    tau, state = _secant_columns(rows, t, s, k1, h, along(s), along(s1), along)
+    for f, last in zip(flights, zip(*(x.tolist() for x in rows.seen))):   # the last RK4 step's k4
+        f.body.last = last
+    return [(tn + dt, se) for tn, dt, se in zip(t.tolist(), tau.tolist(), state.T.tolist())]
 
 
 def _exit(flight, travel: float, t: float, s: list, k1: list, h: float, s1: list):
@@ -547,21 +579,29 @@ def _crosses(flights: list, crossed: list) -> list:
 
 
 def _secants(rows: FreeRows, crossed: list) -> list:
-    """``rigid._crossing`` of each of ``crossed`` on ``rows``' columns, one per crossing: each column its own secant
-    on τ (its own iterations; one that has stopped keeps its τ and state), the RK4 steps ``_rk4_columns``: (τ, state)
-    of each."""
+    """``rigid._crossing`` of each of ``crossed`` on ``rows``' columns, one per crossing (``_secant_columns``):
+    (τ, state) of each."""
     t, s, k1, h = (np.array(column, dtype=float) for column in list(zip(*crossed))[2:6])
     s, k1 = s.T, k1.T
     at = np.arange(len(crossed))
     row = np.array([5 if what == "apogee" else 2 for _, what, *_ in crossed])   # g(y): y[5] or y[2]
-    lo, hi, g_lo, g_hi = np.zeros(len(crossed)), h, s[row, at], np.array([c[6][i] for c, i in zip(crossed, row)])
-    tau, going = h, np.ones(len(crossed), dtype=bool)
+    tau, state = _secant_columns(rows, t, s, k1, h, s[row, at], np.array([c[6][i] for c, i in zip(crossed, row)]),
+                                 lambda y: y[row, at])
+    return list(zip(tau.tolist(), state.T.tolist()))
+
+
+def _secant_columns(rows, t, s, k1, h, g_lo, g_hi, g) -> tuple:
+    """``rigid._crossing`` on ``rows``' columns, one per crossing (of the steps from (``t``, ``s``) of length ``h``,
+    g going from ``g_lo`` to ``g_hi``; ``g``: of states on columns): each column its own secant on τ (its own
+    iterations; one that has stopped keeps its τ and state), the RK4 steps ``_rk4_columns``: (τ, states)."""
+    lo, hi = np.zeros(len(t)), h
+    tau, going = h, np.ones(len(t), dtype=bool)
     for _ in range(40):
         same = g_hi == g_lo
         tau = np.where(going, np.where(same, 0.5 * (lo + hi), lo + (hi - lo) * g_lo / np.where(same, 1.0, g_lo - g_hi)),
                        tau)
         state = _rk4_columns(rows, t, s, tau, k1)
-        value = state[row, at]
+        value = g(state)
         going = going & ~((np.abs(value) < 1e-10) | (hi - lo < 1e-9))
         if not going.any():
             break
@@ -569,7 +609,7 @@ def _secants(rows: FreeRows, crossed: list) -> list:
         high = going & ~low
         lo, g_lo = np.where(low, tau, lo), np.where(low, value, g_lo)
         hi, g_hi = np.where(high, tau, hi), np.where(high, value, g_hi)
-    return list(zip(tau.tolist(), state.T.tolist()))
+    return tau, state
 
 
 def _cross(flight, what: str, t: float, s: list, k1: list, step: float, s1: list, found=None) -> tuple:
