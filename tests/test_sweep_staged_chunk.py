@@ -162,7 +162,7 @@ def test_free_rows_are_each_bodys_free_to_the_bit():
         columns = rows(t, states).T.tolist()
         for n, body in enumerate(bodies):
             assert columns[n] == body.free(float(t[n]), states[:, n].tolist())
-            assert rows.last[n] == body.last
+            assert tuple(x[n].item() for x in rows.last) == body.last
 
 
 @dataclass(frozen=True)
@@ -272,13 +272,14 @@ def test_descents_flown_together_are_each_one_flown_alone_to_the_bit():
     assert "apogee" in together[3].events
 
 
-def test_rail_phases_flown_together_are_each_one_flown_alone_to_the_bit():
+def test_rail_phases_flown_together_are_each_one_flown_alone_to_the_bit(monkeypatch):
     """``rigid_phases.rails_together`` (through ``phases_together``): rockets of other motors (one held on the pad
     a while: its thrust below its weight at first), on rails of other lengths and leans, one that never leaves
-    (too heavy: it sits until the thrust is gone), and one in a wind (alone): each one's samples, exit and its
-    body's ``last``, as ``RigidFlight.rail`` flies it by itself."""
+    (too heavy: it sits until the thrust is gone), and one in a wind (alone): each one's samples, exit (found with
+    the others', on columns) and its body's ``last``, as ``RigidFlight.rail`` flies it by itself."""
     import numpy as np
 
+    from windtunnel.flight import rigid_phases
     from windtunnel.flight.rail import Launch
     from windtunnel.flight.rigid import Rail, Recorder, RigidFlight
     from windtunnel.flight.rigid_phases import phases_together
@@ -308,8 +309,11 @@ def test_rail_phases_flown_together_are_each_one_flown_alone_to_the_bit():
     alone = [numbers(r, r.alone()) for r in rails()]
     together = rails()
     assert [r.together for r in together] == [True] * 5 + [False]
+    exits, columns = [], rigid_phases._exits_together
+    monkeypatch.setattr(rigid_phases, "_exits_together", lambda *a: exits.append(columns(*a)) or exits[-1])
     results = phases_together(together)
     assert [numbers(r, result) for r, result in zip(together, results)] == alone
+    assert [len(found) for found in exits] == [4]   # the four that leave their rails, found on columns
     resting = [sum(v == 0.0 for v in numbers[0][0][1][5]) for numbers in alone]   # samples at rest on the pad
     assert alone[3][2] is None and alone[4][2] is not None and resting[4] > resting[0] > 0   # stays; waits longer
 
@@ -419,3 +423,21 @@ def test_free_flights_flown_together_are_each_one_flown_alone_to_the_bit():
     assert [numbers(f, result) for f, result in zip(together, results)] == alone
     assert [end if isinstance(end, str) else end[2] for _, _, end, _, _ in alone] == [
         "stop", "apogee", "landing", "until", "stop", "ValueError('too fast for this drag model')", "apogee"]
+
+
+def test_a_chunks_variants_share_the_stages_they_leave_as_they_were():
+    """``design_stages.Known``: a variant that changes the sustainer's fins reads the booster as the variant before
+    read it (the same Stage, its spent stage the same Rocket); one that changes the booster reads it afresh; each
+    stack is the one ``stack_of`` reads alone."""
+    file, base = str(TWO_STAGE), TWO_STAGE.parent
+    data = tomllib.loads(TWO_STAGE.read_text())
+    span = [vary.parse_path("stage[0].fins[0].span")]
+    booster = [vary.parse_path("stage[1].fins[0].span")]
+    variants = [vary.apply(data, span, ["30 mm"]), vary.apply(data, span, ["40 mm"]),
+                vary.apply(data, booster, ["45 mm"])]
+    known = design_stages.Known()
+    stacks = [design_stages.rocket_and_stack(v, file, base, known)[1] for v in variants]
+    for variant, stack in zip(variants, stacks):
+        assert tuple(stack) == tuple(design_stages.stack_of(variant, file, base))
+    (_, first, _), (_, second, _), (_, third, _) = stacks
+    assert second[0] is first[0] and third[0] is not first[0] and third[0] != first[0]

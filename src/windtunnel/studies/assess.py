@@ -79,15 +79,15 @@ def staged_flight(stack, conditions: Conditions, flown=None):
         return None, str(exc)
 
 
-def staged_steps(stack, conditions: Conditions):
-    """``staged_flight``'s flight as steps (``flight.rigid.drive``)."""
-    from ..flight import drag
+def staged_steps(stack, conditions: Conditions, checks_only: bool = False):
+    """``staged_flight``'s flight as steps (``flight.rigid.drive``); ``checks_only``: one only the checks read
+    (``staging.fly_staged_steps``': a sweep's rows, which write no report of it)."""
     from ..flight.staging import fly_staged_steps
     from ..flight.trajectory import Launch
     launch = Launch(rail_length=conditions.rail_length, atmosphere=conditions.atmosphere)
     if conditions.day is not None:   # as analyze's staged flight: the day's wind and launcher tilt
         launch = replace(conditions.day, rail_length=conditions.rail_length, atmosphere=conditions.atmosphere)
-    return fly_staged_steps(*stack, launch, drag.build)
+    return fly_staged_steps(*stack, launch, drag_of, checks_only=checks_only)
 
 
 def vehicle_for(rocket, conditions: Conditions):
@@ -96,7 +96,15 @@ def vehicle_for(rocket, conditions: Conditions):
     another rocket)."""
     if rocket.motor is None or not rocket.flies_whole:
         return None
-    return vehicle_of(rocket, conditions.atmosphere)
+    return vehicle_of(rocket, conditions.atmosphere, drag_of(rocket))
+
+
+def drag_of(rocket):
+    """``flight.drag.build(rocket)`` (a pure function of it), kept with the rocket: its assessment's vehicle and a
+    staged design's flight of the stack share it."""
+    from .. import kept
+    from ..flight import drag
+    return kept.on(rocket, "drag build-up", lambda: drag.build(rocket))
 
 
 def with_upper_stages(result, n: int, load_stage, conditions: Conditions = Conditions()):

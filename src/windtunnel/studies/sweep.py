@@ -79,7 +79,8 @@ def chunk_rows(datas: list[dict], file: str, options: SweepOptions) -> list[dict
     staged = [b for b in built if isinstance(b.stack, tuple) and b.vehicle is not None]   # as _row flies them
     for k in range(0, len(staged), STAGED_TOGETHER):
         group = staged[k:k + STAGED_TOGETHER]
-        for b, flown in zip(group, fly_together([staged_steps(b.stack, b.options) for b in group])):
+        # (what only the rows' checks read: no report is written of them)
+        for b, flown in zip(group, fly_together([staged_steps(b.stack, b.options, True) for b in group])):
             b.flown = flown
     rows = [_row(b, file) for b in built]
     _let_go([owner for b in built for owner in (b.rocket, b.vehicle)])
@@ -159,6 +160,7 @@ class _ChunkReader:
 
         self.file, self.conditions = file, options
         self.reader = Reader(file, Path(file).parent)
+        self.stages = design_stages.Known()   # a staged design's stages and spent stages read so far
         self._options: dict[str, SweepOptions] = {}
 
     def __call__(self, data: dict) -> tuple[dict, SweepOptions, tuple]:
@@ -169,7 +171,8 @@ class _ChunkReader:
         if key not in self._options:
             self._options[key] = with_own_launch(self.conditions, launch)
         staged = _stages(data) > 1
-        return launch, self._options[key], (_rocket_of(data, self.file) if staged else (self.reader.rocket(data), None))
+        return launch, self._options[key], (_rocket_of(data, self.file, self.stages) if staged else
+                                            (self.reader.rocket(data), None))
 
 
 def _stages(data: dict) -> int:
@@ -178,11 +181,11 @@ def _stages(data: dict) -> int:
     return len(stages) if isinstance(stages, list) else 1
 
 
-def _rocket_of(data: dict, file: str) -> tuple:
+def _rocket_of(data: dict, file: str, known: "design_stages.Known | None" = None) -> tuple:
     """(the variant's rocket as ``design.from_dict`` reads it, its staged flight's pieces or what stops them; None
-    for a single-stage design)."""
+    for a single-stage design); ``known``: a staged design's chunk's readings so far."""
     if _stages(data) > 1:
-        return design_stages.rocket_and_stack(data, file, Path(file).parent)
+        return design_stages.rocket_and_stack(data, file, Path(file).parent, known)
     return design.from_dict(data, file, base=Path(file).parent), None
 
 
