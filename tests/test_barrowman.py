@@ -143,7 +143,7 @@ def test_no_restoring_force_when_nose_lift_is_cancelled():
     tube between them: a nose and transitions alone are no rocket, incomplete)."""
     rocket = from_dict({"component": [
         {"kind": "nose", "shape": "conical", "length": 0.1, "diameter": 0.04, "density": 100},
-        {"kind": "body", "length": 0.1, "diameter": 0.04, "density": 100},
+        {"kind": "body", "length": 0.1, "diameter": 0.04, "thickness": 0.001, "density": 100},
         {"kind": "transition", "length": 0.1, "fore_diameter": 0.04, "aft_diameter": 0.0, "density": 100}]})
     result = analyze(rocket, mach=0.0)
     assert abs(result.aero.cn_alpha) < 1e-9
