@@ -845,7 +845,8 @@ def _day(a, day, wind_limit: float) -> list[Check]:
     from .launch_rules import day_rules
     rules = day_rules(day.wind.speed, math.degrees(day.angle), high_power(a.rocket, _lift_off_mass(a)), wind_limit,
                       day.wind.turbulence)
-    return [Check(r.name, "fail" if not r.ok else "warn" if r.warn else "pass", f"{r.value:.1f} m/s" if r.unit == "m/s" else f"{r.value:.0f}°",
+    return [Check(r.name, "fail" if not r.ok else "warn" if r.warn else "pass",
+                  f"{r.value:.1f} m/s" if r.unit == "m/s" else f"{r.value:.0f}°",
                   f"≤ {r.bound:.1f} m/s" if r.unit == "m/s" else f"≤ {r.bound:.0f}°", r.value, r.bound, r.unit,
                   _sentence(r.sentence), "at_most") for r in rules]
 

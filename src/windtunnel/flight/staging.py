@@ -195,7 +195,8 @@ def fly_staged_steps(phases, dropped, events, launch: Launch, drag_for, eject: s
                           _event("burnout", burnout, offset), _event("separation", (t, s), offset),
                           _speed(evs["rail_exit"][1]) if "rail_exit" in evs else None, stage=lower["name"],
                           rail_exit_time=evs["rail_exit"][0] + offset if "rail_exit" in evs else None,
-                          track=_track(flown, offset), delay=None if isinstance(ejection_delay, str) else ejection_delay,
+                          track=_track(flown, offset),
+                          delay=None if isinstance(ejection_delay, str) else ejection_delay,
                           lit_by_charge=upper["ignition"][0] in ("ejection", "automatic"),
                           alpha_max=_alpha_max(flown, (evs.get("rail_exit") or evs["start"])[0])))
         flight, descent = yield from fly_spent_steps(dropped[k], launch, drag_for(dropped[k]), (t, s), checks_only)
