@@ -380,7 +380,7 @@ def path_at_burnout(flight) -> list[Check]:
     weathercocking, flight/rigid.py's). An overstable rocket in 8 m/s turned 36° off a vertical rail (61° from the
     vertical off a 25° one: apogee 71 m, ejecting 43 m up at 31 m/s) with every other check passing. Past 30° (as
     far as the safety code lets a model rocket's launcher lean) it warns; past 45° its climb has become more
-    sideways than up, and it fails. The rail's own lean is the rail_angle check's, not counted here. None for a
+    sideways than up, and it fails. The rail's own lean is the rail_angle check's, not counted here. No check of a
     flight that tumbles (margin_in_wind says) or burns out on the ground."""
     dyn = flight.dynamics
     if dyn.tumbled or flight.burnout is None:
@@ -886,8 +886,7 @@ def _booster(rocket, flight) -> Check:
 
 def _size_slip(rocket, rate: float) -> tuple[str, float] | None:
     """(the sentence, the units' ratio) for a design file's recovery size that reads as another unit: a parachute
-    of "30" in a
-    millimetre file (meant 30 cm) lands the rocket at 30 m/s. The descent rate goes as 1/size (memo eq. 26:
+    of "30" in a millimetre file (meant 30 cm) lands the rocket at 30 m/s. The descent rate goes as 1/size (memo eq. 26:
     V ∝ 1/D, and a streamer's length and width scale together), so the reading that brings it into the
     usual range (DESCENT_GOAL/2 … DESCENT_WARN), and nearer the goal than the file's own reading, is named; None
     if no larger unit does (a 60 cm canopy landing at 6.6 m/s is small, not in inches: 60 in would give 2.6 m/s,
