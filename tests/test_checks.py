@@ -496,3 +496,26 @@ def test_a_flight_weathercocked_far_over_by_burnout_is_warned_or_no_go(run_cli, 
     legal.write_text(text + '\n[launch]\nrail_angle = 30\nwind = "15 mph"\n')
     assert path_check(legal)["status"] == "pass"
     assert path_check(EXAMPLES / "alpha.toml") is None   # still air: no flight in the wind to read
+
+
+def test_words_that_misled(run_cli, tmp_path):
+    """The envelope of a rocket stable to 90° read "α up to none up to 90°"; supersonic.toml deploying at apogee
+    on a 20° rail was told to deploy "nearer apogee"; a high ζ from a weak corrective moment read "sluggish,
+    weathercocks"."""
+    from windtunnel.flight.body import Stability
+    big = (EXAMPLES / "alpha.toml").read_text().replace("span = 50", "span = 90").replace(
+        "root_chord = 50", "root_chord = 90").replace("tip_chord = 30", "tip_chord = 60").replace(
+        "mass = 8\n", "mass = 40\n") + '\n[[mass]]\nname = "nose weight"\nmass = 30\nposition = 40\n'
+    over = tmp_path / "over.toml"
+    over.write_text(big)
+    code, out, _ = run_cli("analyze", over, "--json")
+    envelope = next(c for c in json.loads(out)["checks"] if c["name"] == "envelope")
+    assert envelope["message"].endswith("in any crosswind at rail exit (at every α to 90°)."), envelope
+    tilted = tmp_path / "ss20.toml"
+    tilted.write_text((EXAMPLES / "supersonic.toml").read_text() + '\n[launch]\nrail_angle = 20\nwind = "0.5 m/s"\n')
+    code, out, err = run_cli("analyze", tilted, "--json")
+    opening = next(c for c in json.loads(out)["checks"] if c["name"] == "deployment_speed")
+    assert opening["status"] == "fail" and "nearer apogee" not in opening["message"] and "a drogue" in \
+        opening["message"], opening
+    weak = Stability("rail_exit", 0.1, 15.0, 1e-4, 0.01, 0.01, 0.0, 1e-3, 0.1, 0.11)
+    assert weak.regime == "overdamped" and "weathercocks" not in weak.guidance

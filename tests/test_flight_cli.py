@@ -196,3 +196,12 @@ def test_fly_warns_of_a_delay_not_made_and_a_strong_weathercock_as_analyze_judge
     assert code == 0 and "into the wind from its rail" in out and "it weathercocks strongly" in out, out
     code, out, err = run_cli("fly", ALPHA, "--wind", "3 m/s")
     assert "weathercocks strongly" not in out and "made with" not in out
+
+
+def test_a_tumbled_flights_dynamic_stability_rows_are_said_to_describe_no_flight(run_cli):
+    """A flight that TUMBLED listed its rows at max speed and burnout as "well behaved"; they are the linear figures
+    of a nose-first flight it did not keep, and now said so under them."""
+    from conftest import EXAMPLES
+    code, out, err = run_cli("fly", EXAMPLES / "unstable.toml")
+    assert code == 0 and "these linear figures describe the nose-first flight it did not keep" in out, out
+    assert "did not keep" not in run_cli("fly", ALPHA)[1]
