@@ -13,6 +13,16 @@ ROOT = Path(__file__).resolve().parents[1]
 EXAMPLES = ROOT / "examples"
 
 
+def overstable_alpha() -> str:
+    """The Alpha-like example overstable: 90 mm fins, a 40 g parachute and a 30 g nose weight (3.9 cal), a rocket
+    that weathercocks hard in a wind."""
+    text = (EXAMPLES / "alpha.toml").read_text()
+    big = text.replace("span = 50", "span = 90").replace("root_chord = 50", "root_chord = 90").replace(
+        "tip_chord = 30", "tip_chord = 60").replace("mass = 8\n", "mass = 40\n")
+    assert big.count("= 90") == 2 and "mass = 40\n" in big
+    return big + '\n[[mass]]\nname = "nose weight"\nmass = 30\nposition = 40\n'
+
+
 @pytest.fixture
 def write_design(tmp_path):
     """Write a TOML design from a string and return its path."""

@@ -469,11 +469,8 @@ def test_a_flight_weathercocked_far_over_by_burnout_is_warned_or_no_go(run_cli, 
     vertical off a 25° rail: apogee 71 m, ejecting 43 m up at 31 m/s), and analyze said GO. flight_path reads the
     turn from the rail in the flight in the wind: past 30° it warns, past 45° it fails. The rail's own lean is not
     counted (the plain Alpha at 15 mph off a legal 30° rail, 45° from the vertical, passes)."""
-    text = (EXAMPLES / "alpha.toml").read_text()
-    big = text.replace("span = 50", "span = 90").replace("root_chord = 50", "root_chord = 90").replace(
-        "tip_chord = 30", "tip_chord = 60").replace("mass = 8\n", "mass = 40\n") + \
-        '\n[[mass]]\nname = "nose weight"\nmass = 30\nposition = 40\n'
-    assert big.count("= 90") == 2
+    from conftest import overstable_alpha
+    text, big = (EXAMPLES / "alpha.toml").read_text(), overstable_alpha()
 
     def path_check(design, *args):
         code, out, err = run_cli("analyze", design, "--json", *args)
@@ -503,11 +500,9 @@ def test_words_that_misled(run_cli, tmp_path):
     on a 20° rail was told to deploy "nearer apogee"; a high ζ from a weak corrective moment read "sluggish,
     weathercocks"."""
     from windtunnel.flight.body import Stability
-    big = (EXAMPLES / "alpha.toml").read_text().replace("span = 50", "span = 90").replace(
-        "root_chord = 50", "root_chord = 90").replace("tip_chord = 30", "tip_chord = 60").replace(
-        "mass = 8\n", "mass = 40\n") + '\n[[mass]]\nname = "nose weight"\nmass = 30\nposition = 40\n'
+    from conftest import overstable_alpha
     over = tmp_path / "over.toml"
-    over.write_text(big)
+    over.write_text(overstable_alpha())
     code, out, _ = run_cli("analyze", over, "--json")
     envelope = next(c for c in json.loads(out)["checks"] if c["name"] == "envelope")
     assert envelope["message"].endswith("in any crosswind at rail exit (at every α to 90°)."), envelope

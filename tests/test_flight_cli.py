@@ -186,12 +186,9 @@ def test_fly_warns_of_a_delay_not_made_and_a_strong_weathercock_as_analyze_judge
     analyze's words; the plain Alpha in a light wind says neither."""
     code, out, err = run_cli("fly", ALPHA, "--delay", "9")
     assert code == 0 and "is made with 0, 3, 5, 7 s delays, not 9 s" in out and "(analyze: no-go)" in out, out
-    text = ALPHA.read_text()
-    big = text.replace("span = 50", "span = 90").replace("root_chord = 50", "root_chord = 90").replace(
-        "tip_chord = 30", "tip_chord = 60").replace("mass = 8\n", "mass = 40\n") + \
-        '\n[[mass]]\nname = "nose weight"\nmass = 30\nposition = 40\n'
+    from conftest import overstable_alpha
     over = tmp_path / "over.toml"
-    over.write_text(big)
+    over.write_text(overstable_alpha())
     code, out, err = run_cli("fly", over, "--wind", "8 m/s")
     assert code == 0 and "into the wind from its rail" in out and "it weathercocks strongly" in out, out
     code, out, err = run_cli("fly", ALPHA, "--wind", "3 m/s")

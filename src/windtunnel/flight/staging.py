@@ -111,26 +111,27 @@ class StagedFlight:
                             for p, (name, f, off), d in zip(self.phases, self.dropped, self.descents)]}
 
 
-def _charge_delay(mount) -> float | str:
-    """The lower motor's charge delay (s): the one chosen, else the one its file offers (a B6-0 .eng's "0", a
-    booster's, was flown as plugged); else why there is none (a sentence)."""
+def _charge_delay(mount) -> tuple[float | None, str]:
+    """(the lower motor's charge delay in s, or None, and then why there is none): the one chosen, else the one its
+    file offers (a B6-0 .eng's "0", a booster's, was flown as plugged)."""
     from ..inputs.delays import delays_text
     from .ejection import numeric_delays
     offered = numeric_delays(mount.motor)
     if mount.delay is not None or len(offered) == 1:
-        return mount.delay if mount.delay is not None else offered[0]
+        return (mount.delay if mount.delay is not None else offered[0]), ""
     name = mount.motor.designation
-    return (f"no delay of the {name} is chosen (it offers {delays_text(mount.motor.delays)}: give it, as "
-            f"{name}-0 for a booster)" if offered else f"the {name} is plugged (no ejection charge)")
+    return None, (f"no delay of the {name} is chosen (it offers {delays_text(mount.motor.delays)}: give it, as "
+                  f"{name}-0 for a booster)" if offered else f"the {name} is plugged (no ejection charge)")
 
 
-def _time_of(event: str, delay: float, t_burn: float, ejection_delay, t_ignition, what: str) -> float:
+def _time_of(event: str, delay: float, t_burn: float, charge, t_ignition, what: str) -> float:
     """When ``event`` (+ ``delay``) happens on the lower phase's motor clock."""
     if event == "burnout":
         return t_burn + delay
     if event in ("ejection", "automatic"):
-        if isinstance(ejection_delay, str):
-            raise ValueError(f"{what} waits for the lower motor's ejection charge, but {ejection_delay}")
+        ejection_delay, none_because = charge
+        if ejection_delay is None:
+            raise ValueError(f"{what} waits for the lower motor's ejection charge, but {none_because}")
         return t_burn + ejection_delay + delay
     if event == "upperignition" and t_ignition is not None:
         return t_ignition + delay
@@ -164,11 +165,12 @@ def fly_staged_steps(phases, dropped, events, launch: Launch, drag_for, eject: s
                              "configuration: a staged flight needs one in every stage")
         v = Vehicle(rocket, drag_for(rocket), launch.atmosphere, structure_mass(rocket))
         body = RigidFlight(rocket, v, launch, start)
-        ejection_delay = _charge_delay(rocket.motor)
+        charge = _charge_delay(rocket.motor)
+        ejection_delay = charge[0]
         try:
-            t_ign = _time_of(*upper["ignition"], v.burn_time, ejection_delay, None,
+            t_ign = _time_of(*upper["ignition"], v.burn_time, charge, None,
                              f"the {upper['name']} motor's ignition")
-            t_sep = _time_of(*lower["separation"], v.burn_time, ejection_delay, t_ign,
+            t_sep = _time_of(*lower["separation"], v.burn_time, charge, t_ign,
                              f"the {lower['name']} separation")
         except ValueError:
             body.ascent()   # the ascent's own refusal (it never leaves the rail) is said first
@@ -195,8 +197,7 @@ def fly_staged_steps(phases, dropped, events, launch: Launch, drag_for, eject: s
                           _event("burnout", burnout, offset), _event("separation", (t, s), offset),
                           _speed(evs["rail_exit"][1]) if "rail_exit" in evs else None, stage=lower["name"],
                           rail_exit_time=evs["rail_exit"][0] + offset if "rail_exit" in evs else None,
-                          track=_track(flown, offset),
-                          delay=None if isinstance(ejection_delay, str) else ejection_delay,
+                          track=_track(flown, offset), delay=ejection_delay,
                           lit_by_charge=upper["ignition"][0] in ("ejection", "automatic"),
                           alpha_max=_alpha_max(flown, (evs.get("rail_exit") or evs["start"])[0])))
         flight, descent = yield from fly_spent_steps(dropped[k], launch, drag_for(dropped[k]), (t, s), checks_only)

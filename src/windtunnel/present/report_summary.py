@@ -289,18 +289,22 @@ CHECK_LABELS = {"margin_launch": "Margin at launch", "margin_rail_exit": "Margin
                 "descent_rate": "Descent rate",
                 "deployment_speed": "Deployment speed", "main_opening": "Main opening",
                 "ejection_delay": "Ejection delay", "launch_wind": "Wind at launch", "rail_angle": "Launcher tilt",
+                "flight_path": "Flight path",
                 "deployment": "Deployment",
                 "coverage": "Model coverage", "fins": "Fins", "body": "Body", "size": "Size", "motor": "Motor"}
 
 
 def _label(name: str, rocket) -> str:
     """A check's name as the table shows it; an upper stage's ``margin_stage_1`` / ``margin_stages_1_2`` as
-    "Stage 1 alone" / "Stages 1–2 alone", a spent one's ``spent_stage_2`` as "Stage 2 spent"."""
+    "Stage 1 alone" / "Stages 1–2 alone", a spent one's ``spent_stage_2`` as "Stage 2 spent", ``staging_2`` as
+    "Staging 2"."""
     if name.startswith("margin_stage"):
         stages = name.split("_", 2)[2].replace("_", "–")
         return f"{'Stages' if '–' in stages else 'Stage'} {stages} alone"
     if name.startswith("spent_stage_"):   # how a spent booster comes down
         return f"Stage {name.rsplit('_', 1)[1]} spent"
+    if name.startswith("staging_"):   # the lighting of the stage above the one it leaves
+        return f"Staging {name.rsplit('_', 1)[1]}"
     if name == "margin_launch" and rocket.motor is None:   # the one state there is (the column's width)
         return "Margin, no motor"
     return CHECK_LABELS.get(name, name)
