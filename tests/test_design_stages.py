@@ -174,6 +174,8 @@ material = "balsa"
      "inside its [[stage]]"),
     (dict(booster=BOOSTER + "position = 10"), "stage 2.fins[0].position", "ahead of stage 2"),
     (dict(one="colour = 1"), "stage 1.colour", "unknown key"),
+    (dict(booster=BOOSTER.replace("length = 80", "length = 60")), "stage 2.motor",
+     "the C6 reaches 10 mm forward into stage 1's C6: two motors cannot share a tube"),
 ])
 def test_a_mistake_is_one_line_naming_the_field(write_design, run_cli, change, field, words):
     values = {**dict(top="", one="", two="", first="nose", booster=BOOSTER), **change}
@@ -181,6 +183,13 @@ def test_a_mistake_is_one_line_naming_the_field(write_design, run_cli, change, f
     code, out, err = run_cli("analyze", path)
     assert code == 2, out
     assert err.count("\n") == 1 and f"{path}: {field}:" in err and words in err, err
+
+
+def test_a_motor_given_that_reaches_into_the_one_above_is_refused_as_given(write_design, run_cli):
+    """The overlap --motor makes is said of --motor (the design's own motors fit)."""
+    path = write_design(STAGES.format(top="", one="", two="", first="nose", booster=BOOSTER))
+    code, _, err = run_cli("analyze", path, "--motor", "2=F15-0")
+    assert code == 2 and "--motor: the F15 reaches 34 mm forward into stage 1's C6" in err, err
 
 
 def test_stage_numbers_outside_the_design_are_refused(write_design, run_cli):

@@ -170,6 +170,31 @@ def test_a_parachute_that_never_deploys_does_not_end_the_climb(tmp_path):
     assert flight.ejection.time > flight.burnout.time + 2
 
 
+@pytest.mark.parametrize("event", ["lowerstageseparation", "LOWER_STAGE_SEPARATION"])
+def test_a_device_waiting_for_a_stage_below_that_is_not_there_never_opens(tmp_path, event):
+    """OpenRocket's DeployEvent.LOWER_STAGE_SEPARATION opens a device when the stage below its own separates: a
+    single-stage rocket's never does (before, any event not known here was read as the motor's ejection)."""
+    path = tmp_path / "lss.ork"
+    path.write_text(NEVER.replace("<deployevent>apogee</deployevent>", f"<deployevent>{event}</deployevent>"),
+                    encoding="utf-8")
+    rocket = load(path)
+    assert rocket.drogue is None and rocket.recovery.diameter == 1.5   # the main alone, at its altitude
+    assert any(w.startswith("Drogue: deploys when the stage below separates, but no stage is below it: it never "
+                            "opens") for w in rocket.warnings)
+
+
+@pytest.mark.parametrize("event, words", [
+    ("launch", "'launch' opens it on the pad: not flown here"),
+    ("apog\u00e9e", "'apog\u00e9e' is not an OpenRocket deployment event (ejection, apogee, altitude, "),
+])
+def test_a_deployment_event_not_flown_is_one_line(tmp_path, run_cli, event, words):
+    path = tmp_path / "event.ork"
+    path.write_text(NEVER.replace("<deployevent>apogee</deployevent>", f"<deployevent>{event}</deployevent>"),
+                    encoding="utf-8")
+    code, _, err = run_cli("analyze", path)
+    assert code == 2 and f"{path}: Drogue.deployevent: {words}" in err, err
+
+
 def test_a_saved_flight_in_other_air_is_said(tmp_path, run_cli):
     """An OpenRocket 15.03 file (tpowell11/openrocket-to-scad) flew its stored simulation in an extended ISA of
     1330 hPa at sea level: 31 % denser air than the standard day, and ours, which flies the standard day, came out

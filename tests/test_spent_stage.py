@@ -117,6 +117,74 @@ def test_the_spent_booster_is_checked_for_how_it_lands(write_design, run_cli):
     assert check["status"] == "fail" and ready == "no-go"
 
 
+HIGH_POWER = """
+name = "Two-stage H"
+units = { length = "mm", mass = "g" }
+[[stage]]
+name = "sustainer"
+[[stage.component]]
+kind = "nose"
+shape = "ogive"
+length = 150
+diameter = 30
+thickness = 1.5
+material = "fibreglass"
+[[stage.component]]
+kind = "body"
+length = 450
+diameter = 30
+thickness = 0.5
+material = "fibreglass"
+[[stage.fins]]
+count = 3
+root_chord = 90
+tip_chord = 40
+span = 45
+sweep = 55
+thickness = 2.5
+material = "fibreglass"
+[stage.motor]
+designation = "H268R-14"
+[stage.recovery]
+kind = "parachute"
+diameter = 600
+[[stage]]
+name = "booster"
+[[stage.component]]
+kind = "body"
+length = 400
+diameter = 30
+thickness = 0.5
+material = "fibreglass"
+[[stage.fins]]
+count = 3
+root_chord = 110
+tip_chord = 50
+span = 60
+sweep = 60
+thickness = 2.5
+material = "fibreglass"
+[stage.motor]
+designation = "H268R-0"
+[stage.recovery]
+kind = "streamer"
+length = 1000
+"""
+
+
+@pytest.mark.parametrize("recovery, value, limit, words", [
+    # its streamer opens at separation, near Mach 0.9: a high-power rocket's opening no-go, as its own
+    ("width = 100", 300, 30, "a high-power rocket's canopy opening above 30 m/s"),
+    # a narrow one at its apogee: it lands past the landing no-go, as the rocket's own descent_rate
+    ('width = 20\ndeploy = "apogee"', 20, 6, "more than twice the 6 m/s that damages a model"),
+])
+def test_a_spent_high_power_booster_is_held_to_the_rocket_s_own_no_go(write_design, run_cli, recovery, value, limit,
+                                                                       words):
+    check, ready = _spent_check(run_cli, write_design(HIGH_POWER + recovery + "\n"))
+    assert check["status"] == "fail" and ready == "no-go", check
+    assert check["value"] > value and check["limit"] == limit and words in check["message"]
+
+
 def test_a_spent_stage_flown_for_the_checks_alone_lands_as_its_whole_flight(monkeypatch):
     """A sweep's staged flight (``checks_only``) flies each spent stage for its landing alone: the events and the
     landing figures of its whole flight, without its dynamics and C_D table; one faster than ``QUIET_MACH``

@@ -88,7 +88,7 @@ def test_a_recovery_that_never_opens_is_a_fail(example):
     flight, how = relaunched.dropped[0][1], relaunched.descents[0]
     assert flight.ejection is None and how.kind == spent.UNOPENED
     assert how.landing_speed == flight.landing.speed
-    check = _spent_stages(relaunched)[0]
+    check = _spent_stages(None, relaunched)[0]
     assert check.status == "fail" and f"{flight.landing.speed:.0f} m/s" in check.message
 
 

@@ -161,7 +161,7 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
         checks += path_at_burnout(staged.flight, staged.offset, staged.flight_stage or staged.flight_name)
         checks = _envelope_beside_flight(checks, env, staged.flight.dynamics.wind)
     if staged is not None:
-        checks += _upper_ignitions(staged, day.wind if day is not None else None) + _spent_stages(staged)
+        checks += _upper_ignitions(staged, day.wind if day is not None else None) + _spent_stages(a, staged)
     # What the model cannot assess: parts it lacks, or a margin in flight (max Mach) outside its methods.
     unassessed = analysis.verdict == "incomplete"
     if unassessed:
@@ -667,7 +667,7 @@ def _upper_ignitions(staged, wind=None) -> list[Check]:
     return out
 
 
-def _spent_stages(staged) -> list[Check]:
+def _spent_stages(a, staged) -> list[Check]:
     """How each spent stage comes down (``spent_stage_2``, … by its number from the top), as ``flight/spent.py``
     classifies it. No stability verdict: a spent booster tumbles, or falls under its own recovery; what is
     checked is that it lands safely."""
@@ -695,15 +695,14 @@ def _spent_stages(staged) -> list[Check]:
             low = opening_height(part, f, f"{who.lower()}'s") if part is not None else None
             if low is not None and low.status != "pass":   # deployed too low to open and slow it (opening_height)
                 out.append(replace(low, name=name))
-            elif fast > DEPLOYMENT_SPEED_WARNING:
-                out.append(Check(name, "warn", f"{fast:.1f} m/s", f"≤ {DEPLOYMENT_SPEED_WARNING:g} m/s", fast,
-                                 DEPLOYMENT_SPEED_WARNING, "m/s", f"{who}'s recovery opens at {fast:.0f} m/s: "
-                                 "risk of a torn canopy or a zippered tube."))
-            else:
-                out.append(Check(name, "warn" if land > DESCENT_WARN else "pass", f"{land:.1f} m/s",
-                                 f"≤ {DESCENT_WARN:g} m/s", land, DESCENT_WARN, "m/s",
-                                 f"{who} lands at {land:.1f} m/s under its own recovery"
-                                 + (": fast enough to damage it on landing." if land > DESCENT_WARN else ".")))
+            elif fast > DEPLOYMENT_SPEED_WARNING:   # as the rocket's own opening: a high-power one's no-go
+                out.append(_opening(a, name, fast, f"{who}'s recovery opens at {fast:.0f} m/s", None))
+            else:   # as the rocket's own descent_rate: no-go past DESCENT_FAIL
+                status = "fail" if land > DESCENT_FAIL else "warn" if land > DESCENT_WARN else "pass"
+                out.append(Check(name, status, f"{land:.1f} m/s", f"≤ {DESCENT_WARN:g} m/s", land, DESCENT_WARN,
+                                 "m/s", f"{who} lands at {land:.1f} m/s under its own recovery"
+                                 + {"fail": f", more than twice the {DESCENT_WARN:g} m/s that damages a model.",
+                                    "warn": ": fast enough to damage it on landing.", "pass": "."}[status]))
     return out
 
 

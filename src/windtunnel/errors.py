@@ -32,3 +32,8 @@ class InputError(Exception):
         parts = [(p, limit) for p, limit in ((self.file, MAX_PART), (self.field, MAX_PART),
                                              (self.message, MAX_MESSAGE)) if p]
         return ": ".join(printable(p, limit) for p, limit in parts)
+
+
+class NotCovered(ValueError):
+    """A case the methods here do not cover (fins too stubby for a fin CP at that Mach, a staging event not
+    flown): said as the reason a result is not given, never guessed."""

@@ -28,6 +28,7 @@ import math
 
 import numpy as np
 
+from ..errors import NotCovered
 from ..limits import RANGES
 
 GAMMA = 1.4                 # ratio of specific heats of air
@@ -42,10 +43,6 @@ MIN_SUPERSONIC_AR_BETA = 0.84   # below it the empirical CP formula puts the CP 
 # CP ahead of the quarter chord. Past it no fin CP is given for them (NotCovered).
 STUBBY_CP_END = SUBSONIC_END
 
-
-class NotCovered(ValueError):
-    """A case the aerodynamic methods here do not cover (fins too stubby for a fin CP at that Mach): said as the
-    reason a result is not given, never guessed."""
 
 
 def check_mach(mach, what: str = "the aerodynamics") -> np.ndarray:

@@ -25,6 +25,7 @@ from .results import Event, Flight
 from .rigid import RigidFlight, _cut, drive
 from .spent import fly_spent_steps
 from .vehicle import Vehicle, structure_mass
+from ..errors import NotCovered
 
 
 @dataclass(frozen=True)
@@ -136,7 +137,7 @@ def _time_of(event: str, delay: float, t_burn: float, charge, t_ignition, what: 
         return t_burn + ejection_delay + delay
     if event == "upperignition" and t_ignition is not None:
         return t_ignition + delay
-    raise ValueError(f"{what} at OpenRocket event '{event}' is not flown (burnout, ejection and upper-stage "
+    raise NotCovered(f"{what} at OpenRocket event '{event}' is not flown (burnout, ejection and upper-stage "
                      "ignition are)")
 
 

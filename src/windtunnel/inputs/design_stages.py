@@ -25,6 +25,7 @@ from pathlib import Path
 from ..errors import InputError
 from ..model import MotorMount, Rocket
 from ..stacking import shifted, unlit_motor
+from .. import units
 from . import design
 
 STAGE_KEYS = {"name", "component", "fins", "mass", "motor", "recovery", "lug", "tube_fins", "pod", "separation",
@@ -136,9 +137,9 @@ def _ignition(t, number: int, n: int) -> tuple:
     return IGNITIONS[event or ("launch" if number == n else "ejection")], delay or 0.0
 
 
-def _with_motors(stages: list[Stage], motors: dict | None, file: str, chosen: int) -> list[Stage]:
+def _with_motors(stages: list[Stage], motors: dict | None, file: str, chosen: int, unit: str) -> list[Stage]:
     """``motors`` {stage number: (Motor, delay)} in place of theirs; 0 (no stage given) only when the ``chosen``
-    configuration is one stage."""
+    configuration is one stage (``unit``: the file's length unit, for what is said)."""
     motors = dict(motors or {})
     if 0 in motors:
         if chosen > 1:
@@ -156,7 +157,21 @@ def _with_motors(stages: list[Stage], motors: dict | None, file: str, chosen: in
         mount = MotorMount(motor=motor, x_aft=old.x_aft if old else st.parts.length, delay=delay,
                            bore=old.bore if old else None)
         out[k - 1] = replace(st, parts=replace(st.parts, motor=mount))
+    _no_shared_tube(out, file, motors, unit)
     return out
+
+
+def _no_shared_tube(stages: list[Stage], file: str, given: dict, unit: str) -> None:
+    """Refuse a stage's motor reaching forward into the motor of a stage above it: two motors on one axis cannot
+    share a length of tube (``given``: the stages whose motor --motor gave)."""
+    mounted = [(k, s.parts.motor) for k, s in enumerate(stages, 1) if s.parts.motor is not None]
+    for (upper, above), (k, mount) in zip(mounted, mounted[1:]):
+        overlap = above.x_aft - (mount.x_aft - mount.motor.length)
+        if overlap > 1e-4:   # (0.1 mm: a motor flush against the one above it is no overlap)
+            raise InputError(file, "--motor" if k in given else f"stage {k}.motor",
+                             f"the {mount.motor.designation} reaches {units.to(overlap, unit):.4g} {unit} forward into stage {upper}'s "
+                             f"{above.motor.designation}: two motors cannot share a tube (a shorter motor, or a "
+                             f"longer stage {k})")
 
 
 def _common(data: dict, file: str) -> dict:
@@ -215,9 +230,10 @@ def build(data: dict, file: str, base: Path, stage: int | None = None, motors: d
         raise InputError(file, "--stage", f"the design has {n} stage(s) "
                                           f"({', '.join(s.name for s in stages)}); give 1–{n}")
     k = n if stage is None else stage
-    stages = _with_motors(stages, motors, file, k)
+    common = _common(data, file)
+    stages = _with_motors(stages, motors, file, k, common["length_unit"])
     name = _name(data, file)
-    return _together(stages[:k], name if k == n else _label(name, stages, k), _common(data, file))
+    return _together(stages[:k], name if k == n else _label(name, stages, k), common)
 
 
 def stages(path: str | Path):
@@ -249,8 +265,8 @@ def stack_of(data: dict, file: str, base: Path, motors: dict | None = None):
 def _read_all(data: dict, file: str, base: Path, motors: dict | None,
               known: Known | None = None) -> tuple[list[Stage], str, dict]:
     """(every stage read, with ``motors`` replacing theirs; the design's name; its common tables)."""
-    stages = read(data, file, base, known)
-    return _with_motors(stages, motors, file, len(stages)), _name(data, file), _common(data, file)
+    stages, common = read(data, file, base, known), _common(data, file)
+    return _with_motors(stages, motors, file, len(stages), common["length_unit"]), _name(data, file), common
 
 
 def _pieces(stages: list[Stage], whole: Rocket, name: str, common: dict, known: Known | None = None):

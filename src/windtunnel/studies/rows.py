@@ -77,7 +77,7 @@ def _plain(row: dict) -> dict:
 def failure(exc: BaseException) -> str:
     """The one line a row shows for what went wrong: a user's mistake as the CLI says it, a file that cannot be
     read or written as the system says it, else marked a bug (a ValueError too: the CLI shows ours as a traceback)."""
-    from ..aero.supersonic import NotCovered
+    from ..errors import NotCovered
     from ..errors import InputError
     if isinstance(exc, InputError):
         return exc.line()

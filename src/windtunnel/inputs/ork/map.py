@@ -83,6 +83,7 @@ class Mapper(Reader):
         self.partial: Rocket | None = None  # the body alone, for radii at a station
         self.drag_overrides: list = []      # (element, name, C_D) per typed-in drag coefficient (ork_overrides.drag)
         self.pod_copies = 1                 # a pod set's sub-mapper: its pods, each with the parts mapped once (_pod)
+        self.below: tuple[bool, ...] = ()   # per stage mapped (its index): whether the design has a stage below it
 
     def mass_missing(self, reason: str, motor: str | None = None) -> None:
         """``reason`` in ``incomplete`` and ``mass_only`` (the aerodynamics is whole, the CP stands); ``motor``:
@@ -105,8 +106,10 @@ class Mapper(Reader):
                                                    f"({', '.join(s.findtext('name', '?') for s in stages)}); "
                                                    f"give 1–{len(stages)}")
         chosen = stages if stage is None else stages[:stage]
+        self.below = tuple(n < len(stages) for n in range(1, len(chosen) + 1))
         if alone is not None:
             chosen = [stages[alone - 1]]
+            self.below = (alone < len(stages),)
             self.motor_overrides = {1: self.motor_overrides[alone]} if alone in self.motor_overrides else {}
         if 0 in self.motor_overrides:      # a motor given without its stage: only for a single stage
             if len(chosen) > 1:

@@ -6,9 +6,14 @@ import math
 from dataclasses import replace
 
 from ... import limits
+from ...errors import InputError
 from ...model import PARACHUTE_CD, MassItem, Recovery
 from .read import Frame, name_of
 
+# OpenRocket's DeploymentConfiguration.DeployEvent names, as its files write them
+DEPLOY_EVENTS = ("ejection", "apogee", "altitude", "lowerstageseparation", "launch", "never")
+NEVER = {"never": "deploys never in this configuration (OpenRocket's deployevent)",
+         "lowerstageseparation": "deploys when the stage below separates, but no stage is below it: it never opens"}
 STREAMER_CD = 0.3        # the design-file default for streamers (OpenRocket estimates one from the aspect ratio)
 
 
@@ -54,7 +59,7 @@ def recovery_device(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list,
     # DeploymentConfiguration: ejection, apogee, altitude, lowerstageseparation, never).
     own = next((c for c in el.findall("deploymentconfiguration") if c.get("configid") == m.config), None)
     source = own if own is not None else el
-    event = (source.findtext("deployevent") or "ejection").strip().lower()
+    event = _deploy_event(m, source, name, stage_index)
     if event == "apogee":
         rec = replace(rec, deploy="apogee")
     elif event == "altitude":   # a main opening on the way down (dual deploy), metres above the site
@@ -65,11 +70,28 @@ def recovery_device(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list,
     rec = replace(rec, deploy_delay=limits.check("deploy_delay", m.number(source, "deploydelay", 0.0), m.file,
                                                  f"{name}.deploydelay"))
     own = _packed(m, el, frame, name, mass)
-    if event == "never":   # packed and carried, never opened: its mass only, no descent under it
-        m.warnings.append(f"{name}: deploys never in this configuration (OpenRocket's deployevent); counted as mass")
+    if event in NEVER:   # packed and carried, never opened: its mass only, no descent under it
+        m.warnings.append(f"{name}: {NEVER[event]}; counted as mass")
     else:
         m.out.recovery.append((stage_index, rec, name))
     return own
+
+
+def _deploy_event(m, source, name: str, stage_index: int) -> str:
+    """The device's OpenRocket deployment event: ejection, apogee, altitude, never, or lowerstageseparation with
+    no stage below (which never comes); an InputError for one not flown here, or not OpenRocket's."""
+    event = (source.findtext("deployevent") or "ejection").strip().lower().replace("_", "")
+    if event not in DEPLOY_EVENTS:
+        raise InputError(m.file, f"{name}.deployevent", f"{event!r} is not an OpenRocket deployment event "
+                                                        f"({', '.join(DEPLOY_EVENTS)})")
+    below = stage_index < len(m.below) and m.below[stage_index]
+    if event == "lowerstageseparation" and not below:   # (DeployEvent.LOWER_STAGE_SEPARATION: only the stage
+        return event                                    # below its own separating opens it: it never opens)
+    if event in ("launch", "lowerstageseparation"):
+        opens = "on the pad" if event == "launch" else "when the stage below separates, under power"
+        raise InputError(m.file, f"{name}.deployevent", f"'{event}' opens it {opens}: not flown here (ejection, "
+                                                        "apogee, altitude and never are)")
+    return event
 
 
 def choose_recovery(m) -> tuple[Recovery | None, Recovery | None]:
