@@ -515,3 +515,27 @@ def test_words_that_misled(run_cli, tmp_path):
         opening["message"], opening
     weak = Stability("rail_exit", 0.1, 15.0, 1e-4, 0.01, 0.01, 0.0, 1e-3, 0.1, 0.11)
     assert weak.regime == "overdamped" and "weathercocks" not in weak.guidance
+
+
+def test_a_flight_past_mach_0_8_says_its_fins_flutter_is_not_assessed(run_cli):
+    """A balsa fin at Mach 2 got GO with no word of flutter: past FLUTTER_MACH it is said, with the max Mach."""
+    from windtunnel.checks import FLUTTER_MACH
+    fast = json.loads(run_cli("analyze", EXAMPLES / "supersonic.toml", "--json")[1])
+    check = next(c for c in fast["checks"] if c["name"] == "fin_flutter")
+    mach = next(c for c in fast["checks"] if c["name"] == "margin_max_mach")["message"]
+    assert check["status"] == "warn" and check["value"] > FLUTTER_MACH
+    assert f"Mach {check['value']:.2f}" in mach and "NACA TN 4197" in check["message"]
+    slow = json.loads(run_cli("analyze", EXAMPLES / "alpha.toml", "--json")[1])
+    assert not any(c["name"] == "fin_flutter" for c in slow["checks"])
+
+
+def test_the_delay_flown_when_none_is_given_is_said_so(run_cli, write_design):
+    """analyze flies the offered delay closest to apogee when none is given, as fly does, and says so."""
+
+    def delay_check(path):
+        data = json.loads(run_cli("analyze", path, "--json")[1])
+        return next(c for c in data["checks"] if c["name"] == "ejection_delay")["message"]
+    assert "(none given: the C6's closest to apogee, flown)" in delay_check(EXAMPLES / "alpha.toml")
+    given = write_design((EXAMPLES / "alpha.toml").read_text().replace('file = "Estes_C6.eng"',
+                                                                       'designation = "C6-5"'))
+    assert "none given" not in delay_check(given)

@@ -33,7 +33,7 @@ from itertools import accumulate
 
 import numpy as np
 
-from . import kept, stability
+from . import kept, stability, units
 from .analysis import NOT_ASSESSED, assessed, changed
 from .envelope import WIND_LIMIT, with_rail_exit
 from .flight.atmosphere import G0
@@ -66,6 +66,8 @@ PATH_WARN, PATH_FAIL = 30.0, 45.0   # deg of turn
 # High Power and Tripoli safety codes ask for a recovery that returns it "safely and undamaged". Low and mid power:
 # a warning (DEPLOYMENT_SPEED_WARNING), a light rocket's worst case is its own damage.
 OPENING_NO_GO = 30.0            # m/s
+# From here to past Mach 1 the flutter boundary of a thin fin is at its lowest (NACA TN 4197, Martin 1958)
+FLUTTER_MACH = 0.8
 
 
 @dataclass(frozen=True, init=False)
@@ -145,7 +147,7 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     # Whether it can be built as described first (a motor that does not fit is the plainest no-go).
     checks = [Check(f.name, f.status, f.value, f.limit, f.number, f.bound, f.unit, _sentence(f.message),
                     f.comparison) for f in review(rocket)]
-    checks += [*_stability(a, rail), *_motor(a, rail, rail_length), *_safety_code(a),
+    checks += [*_stability(a, rail), *_fins_at_speed(a), *_motor(a, rail, rail_length), *_safety_code(a),
                *_recovery(a, flight, staged.last if staged is not None else a.rocket)]
     if day is not None:
         checks += _day(a, day, wind_limit)
@@ -375,6 +377,20 @@ def burnout_unknown(a) -> Check:
     return Check("margin_burnout", "warn", NOT_ASSESSED, f"≥ {a.thresholds.stable:g} cal", None, None, "cal",
                  f"{said}; the propellant burns ahead of the measured CG, so the margin shrinks by burnout, by as much "
                  "as the mass decides.")
+
+
+def _fins_at_speed(a) -> list[Check]:
+    """``fin_flutter``: past FLUTTER_MACH the fins' flutter and strength decide whether they stay on, and neither
+    is modelled here: said, never passed over (a balsa fin at Mach 2 got GO with no word)."""
+    fastest = a.extras.get("max_mach")
+    if not a.rocket.fins or not fastest or fastest["mach"] < FLUTTER_MACH:
+        return []
+    thin, u = min(a.rocket.fins, key=lambda f: f.thickness), a.rocket.length_unit
+    return [Check("fin_flutter", "warn", f"Mach {fastest['mach']:.2f}", "not assessed", fastest["mach"], FLUTTER_MACH,
+                  "", f"At Mach {fastest['mach']:.2f} ({fastest['speed']:.0f} m/s) fin flutter and the fins' strength "
+                      "decide whether they stay on, and neither is assessed here: check the flutter speed of its "
+                      f"{units.to(thin.thickness, u):.3g} {u} '{thin.name}' (NACA TN 4197) against that speed, or fly "
+                      "fins of a material and thickness known to hold it.")]
 
 
 def _flight_states(a) -> list[tuple[str, str, float]]:
@@ -804,6 +820,8 @@ def _recovery(a, flight, rocket) -> list[Check]:
     when = "before" if err < 0 else "after"
     flown = f"The {flight.delay:g} s delay" if flight.delay is not None else "The ejection at apogee" + \
         (" plus the device's deployment delay" if first_delay(rocket) > 0 else "")   # (an .ork's deploydelay)
+    if flight.delay is not None and rocket.motor.delay is None:   # none given: flown as fly flies it
+        flown += f" (none given: the {rocket.motor.motor.designation}'s closest to apogee, flown)"
     shown = round(err, 1) + 0.0         # "+0.0 s", never "-0.0 s" for an ejection a few hundredths early
     made = delay_not_made(rocket.motor.motor, flight.delay)
     status = "fail" if made and made[0] else "warn" if made or abs(err) > EJECTION_SLACK else "pass"

@@ -283,7 +283,7 @@ CHECK_SIZE = 7.0
 CHECK_LABELS = {"margin_launch": "Margin at launch", "margin_rail_exit": "Margin at rail exit",
                 "margin_burnout": "Margin at burnout", "margin_max_mach": "Margin at max Mach",
                 "margin_max_q": "Margin at max q", "margin_in_wind": "Margin in wind",
-                "overstable": "Overstability", "envelope": "Crosswind",
+                "overstable": "Overstability", "fin_flutter": "Fin flutter", "envelope": "Crosswind",
                 "memo_rule": "Memo's design rule", "rail_exit_speed": "Rail-exit speed",
                 "thrust_to_weight": "Thrust-to-weight", "motor_fit": "Motor fit", "motor_curve": "Motor curve",
                 "safety_code": "Safety code",
