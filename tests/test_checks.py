@@ -539,3 +539,16 @@ def test_the_delay_flown_when_none_is_given_is_said_so(run_cli, write_design):
     given = write_design((EXAMPLES / "alpha.toml").read_text().replace('file = "Estes_C6.eng"',
                                                                        'designation = "C6-5"'))
     assert "none given" not in delay_check(given)
+
+
+@pytest.mark.parametrize("cg, status, words", [
+    ("205 mm", "warn", "from a 11.8 m/s crosswind at rail exit, above the 8.9 m/s wind limit, the CP passes ahead"),
+    ("215 mm", "fail", "from a 5.3 m/s crosswind at rail exit the CP passes ahead of the CG"),
+])
+def test_a_margin_short_at_zero_alpha_fails_the_envelope_only_where_a_crosswind_within_the_limit_turns_it(
+        run_cli, cg, status, words):
+    """As every envelope: a fail where a crosswind within the wind limit makes it unstable, else a warning (it
+    failed whatever the crosswind, and said "from a inf m/s crosswind" of one stable to 90°)."""
+    data = json.loads(run_cli("analyze", EXAMPLES / "alpha.toml", "--cg", cg, "--json")[1])
+    check = next(c for c in data["checks"] if c["name"] == "envelope")
+    assert check["status"] == status and "already at α = 0" in check["message"] and words in check["message"]

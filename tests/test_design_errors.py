@@ -91,7 +91,11 @@ CASES = [
      "lug[0].height", "only to button"),
     # the range named is the field's own, not a part length's ("outside 1e-05–150 m"), in the percent written
     ("a wind height out of range", GOOD + '[launch]\nwind = "5 m/s"\nwind_height = "5000 m"\n',
-     "launch.wind_height", "5000 m is outside 1–100 m (the height a wind speed is measured at)"),
+     "launch.wind_height", "5000 m is not the height a wind speed is measured at (1–100 m)"),
+    # a length below the part floor said in the file's unit, with the unit that fits (it said "3e-06 m is outside
+    # 1e-05–150 m")
+    ("a fin thickness in metres in a mm file", variant("thickness = 2", "thickness = 0.003"), "fins[0].thickness",
+     '0.003 mm is not a rocket part\'s length or position (0.01–1.5e+05 mm); did you mean "0.003 m"?'),
     ("a turbulence in percent out of range", GOOD + '[launch]\nwind = "5 m/s"\nturbulence = "100%"\n',
      "launch.turbulence", "100 % is outside 0–50 % (a turbulence intensity σ/U)"),
 ]

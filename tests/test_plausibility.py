@@ -319,3 +319,32 @@ def test_a_mass_item_lighter_than_any_part_warns_as_kilograms_in_a_file_of_grams
     checks = checks_of(run_cli, write_design(text))
     assert checks["size"]["status"] == "warn" and "'parachute' is 0.008 g (in kg, 8 g)" in checks["size"]["message"]
     assert "size" not in checks_of(run_cli, write_design(BASE))
+
+
+def test_fins_thinner_than_paper_are_a_warning_with_the_unit_that_fits(run_cli, write_design):
+    """0.002 in an inch file (meant as metres: 2 mm) made 0.05 mm fins weighing nothing, and passed in silence."""
+    inches = """
+units = { length = "in", mass = "oz" }
+[[component]]
+kind = "nose"
+length = 3
+diameter = 1
+material = "balsa"
+[[component]]
+kind = "body"
+length = 10
+diameter = 1
+thickness = 0.02
+material = "cardboard"
+[[fins]]
+count = 3
+root_chord = 2
+tip_chord = 1
+span = 2
+thickness = 0.002
+material = "balsa"
+"""
+    fins = checks_of(run_cli, write_design(inches))["fins"]
+    assert fins["status"] == "warn" and "0.002 in thick, thinner than paper" in fins["message"]
+    assert fins["message"].endswith("did you mean 0.002 m?")
+    assert "fins" not in checks_of(run_cli, write_design(inches.replace("0.002", "0.08")))

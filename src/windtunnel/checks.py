@@ -517,10 +517,12 @@ def _envelope_check(env, rail) -> Check:
     if unst == 0:
         return Check("envelope", "fail", "0 m/s", limit, 0.0, wind, "m/s",
                      "Unstable already at α = 0: no crosswind is safe.")
-    if lim == 0:
-        return Check("envelope", "fail", "0 m/s", limit, 0.0, wind, "m/s",
-                     f"Below the {env.required:g} cal required already at α = 0; from a {w0:.1f} m/s crosswind "
-                     "at rail exit the CP passes ahead of the CG.")
+    if lim == 0:   # as below: a fail where a crosswind within the limit makes it unstable, else a warning
+        unstable = w0 < wind   # (inf: the CP stays behind the CG to 90°)
+        passes = ("the CP stays behind the CG to 90°" if not math.isfinite(w0) else f"from a {w0:.1f} m/s crosswind at rail exit"
+                  + ("" if unstable else f", above the {wind:.1f} m/s wind limit,") + " the CP passes ahead of the CG")
+        return Check("envelope", "fail" if unstable else "warn", "0 m/s", limit, 0.0, wind, "m/s",
+                     f"Below the {env.required:g} cal required already at α = 0; {passes}.")
     if w0 is not None and w0 < wind:
         return Check("envelope", "fail", f"{w:.1f} m/s", limit, w, wind, "m/s",
                      f"A crosswind of {w0:.1f} m/s at rail exit puts it at α = {math.degrees(unst):.0f}°, where the "

@@ -27,6 +27,8 @@ DENSEST = 8000.0   # kg/m³, steel: no rocket weighs more than its outline full 
 FEATHER = 1e-4    # kg: 0.1 g, a mass item under it is none a rocket carries (a strip of tape weighs 0.2 g)
 FIN_BLOCK = 0.3   # a fin thicker than this share of its root chord is a block: built fins are 2–12 % (1/8 in balsa
 #                   on a 2 in root, 1/2 in plywood on a high-power one's 6 in)
+FIN_FILM = 1e-4   # m: a fin thinner than paper (0.1 mm) is a slip of the unit; built fins: card 0.3 mm and up
+FIN_BUILT = (3e-4, 0.015)   # m: fin thicknesses built, card to high-power plywood (a thin one's unit hint)
 
 
 @dataclass(frozen=True)
@@ -390,6 +392,14 @@ def _fins(rocket: Rocket) -> list[Finding]:
                                f"root chord ({f.thickness / f.root_chord:.0%}): a block, not a fin; check the "
                                "thickness, which sets their mass and drag", f.thickness / f.root_chord, FIN_BLOCK, "",
                                "at_most"))
+        if f.thickness < FIN_FILM:   # a slip of the unit (0.002 in an inch file meant 2 mm): its mass and drag off
+            u = rocket.length_unit
+            fits = fitting_unit(units.to(f.thickness, u), *FIN_BUILT, exclude=u, readings=("mm", "cm", "m", "in"))
+            hint = f"; did you mean {units.to(f.thickness, u):g} {fits}?" if fits else ""
+            out.append(Finding("fins", "warn", _text(rocket, f.thickness), f"≥ {units.to(FIN_FILM, 'mm'):g} mm",
+                               f"'{f.name}' are {_text(rocket, f.thickness)} thick, thinner than paper: no fin is "
+                               f"built so; check the thickness, which sets their mass and drag{hint}", f.thickness,
+                               FIN_FILM, "m", "at_least"))
         reach = f.span / (2.0 * f.body_radius) if f.body_radius > 0 else 0.0
         if reach > FIN_SPAN:   # 500 for 50 mm: their lift dwarfs the body's, a margin no one could fly
             out.append(Finding("fins", "warn", _text(rocket, f.span), f"≤ {FIN_SPAN:g} body diameters",

@@ -77,6 +77,11 @@ ELLIPSE_POINTS = 181  # planform vertices for an elliptical fin (area error < 0.
 _ELLIPSE = np.array([(1.0 - math.cos(p), math.sin(p)) for p in np.linspace(0.0, math.pi, ELLIPSE_POINTS)[1:-1]]).T
 
 
+def _within(magnitude: float, bounds) -> bool:
+    """Whether ``magnitude`` is inside ``bounds`` (a ``limits.Range``), or zero (allowed where the caller allows it)."""
+    return magnitude == 0 or bounds.low <= magnitude <= bounds.high
+
+
 class _Table:
     """One TOML table being read: converts fields to SI and reports errors with the field's full name."""
 
@@ -128,15 +133,16 @@ class _Table:
             raise self.error(key, f"must be > 0 (got {raw!r}{'' if isinstance(raw, str) else ' ' + unit})")
         if nonnegative and value < 0:
             raise self.error(key, f"must be ≥ 0 (got {raw!r}{'' if isinstance(raw, str) else ' ' + unit})")
+        if kind == "length" and limit is not None and not _within(abs(value), limits.RANGES[limit]):
+            number, written = units.split(raw, unit)   # said as written, with the unit that fits ("did you mean")
+            raise self.error(key, limits.implausible_length(abs(number), written, limits.RANGES[limit]))
         self._limit(key, value, limit)
         return value
 
     def _limit(self, key: str, value: float, limit: str | None) -> None:
         """The magnitude of ``value`` within ``limits.RANGES[limit]`` (zero allowed where the caller allows it)."""
-        if limit is not None:
-            bounds, magnitude = limits.RANGES[limit], abs(value)
-            if magnitude > bounds.high or (magnitude and magnitude < bounds.low):
-                bounds.check(magnitude, self.file, self.name(key))
+        if limit is not None and not _within(abs(value), limits.RANGES[limit]):
+            limits.RANGES[limit].check(abs(value), self.file, self.name(key))
 
     def length(self, key, required=False, default=None, positive=False, nonnegative=False, limit="length"):
         return self._quantity(key, "length", self.length_unit, required, default, positive, nonnegative, limit)
