@@ -886,6 +886,10 @@ def launch_table(data: dict, file: str) -> dict:
         out["wind_height"] = t.length("wind_height", positive=True, limit="wind_height")   # (its own range named)
     if t.has("turbulence"):
         out["turbulence"] = turbulence_fraction(t.data["turbulence"], file, t.name("turbulence"))
+    if not out.get("wind"):   # a direction or gusts of no wind were dropped in silence: the flight was in still air
+        for key in ("wind_from", "turbulence"):
+            if key in out and (key == "wind_from" or out[key] > 0):
+                raise t.error(key, "of no wind: give its speed too (wind = \"5 m/s\"), or leave it out")
     if t.has("seed"):
         seed = t.data["seed"]
         if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
