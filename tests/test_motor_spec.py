@@ -70,7 +70,11 @@ def test_designations_as_makers_print_them(typed, base, delay):
     ("1/2A3", "no motor '1/2A3' in the bundled library; did you mean 1/2A3T?"),
     ("C12", "no motor 'C12' in the bundled library: give its thrust-curve file instead (.eng or .rse"),
     ("D8", "'D8': its bundled file is left out (give a corrected .eng or .rse instead): Quest_D8.eng"),
-    ("C6-9", "C6-9: no bundled C6 offers a 9 s delay")])
+    ("C6-9", "C6-9: no bundled C6 offers a 9 s delay"),
+    # a hyphen after the class letter, a space for the delay's hyphen: was "no motor …", nothing to try
+    ("D-12", "no motor 'D-12' in the bundled library; did you mean D12?"),
+    ("D12 5", "no motor 'D12 5' in the bundled library; did you mean D12-5?"),
+    ("Estes D-12-5", "no motor 'Estes D-12-5' in the bundled library; did you mean Estes D12-5?")])
 def test_a_motor_not_flown_is_one_line_saying_what_to_do(run_cli, typed, message):
     code, out, err = run_cli("analyze", ALPHA, "--motor", typed)
     assert code == 2 and message in err and err.count("\n") == 1 and "Traceback" not in err
@@ -139,6 +143,17 @@ def test_a_motor_mass_no_motor_can_have_is_refused():
     tiny = "C6 18 7 0 0.0005 0.001 E\n0.5 10\n1.0 10\n1.5 0\n"
     with pytest.raises(InputError, match=f"1 g cannot deliver the curve's 10 N·s \\({10 / 0.001 / 9.80665:.0f} s"):
         motors.parse_eng(tiny, "tiny.eng")
+    # A header in inches (the D12's 24 × 70 mm as 0.94 2.75) was "0.00094 m is outside 0.001–1 m", no hint; one
+    # whose diameter passes (a 1.5 in, 38 mm motor) was "a mass or size in another unit?". Each says inches now.
+    d12 = motors.bundled_file("Estes_D12.eng").read_text()
+    with pytest.raises(InputError, match=r"diameter: 0.00094 m is outside 0.001–1 m \(a motor's diameter\); did you "
+                                         r"mean inches\? 0.94 × 2.75 in is a 23.9 × 69.8 mm motor: its file gives "
+                                         r"them in mm \(write 23.9 69.8\)"):
+        motors.parse_eng(d12.replace("D12 24 70", "D12 0.94 2.75"), "d12.eng")
+    with pytest.raises(InputError, match=r"g/cm³ \(published motors: 0.4–5\); did you mean inches\? 1.5 × 2.75 in"):
+        motors.parse_eng(d12.replace("D12 24 70", "D12 1.5 2.75"), "d12.eng")
+    with pytest.raises(InputError, match=r"a mass or size in another unit\?$"):     # grams: no inches to read
+        motors.parse_eng(d12.replace("0.0211 0.0426", "21.1 42.6"), "d12.eng")
     # The same bounds pass every other curve of the archive and the database (the whole catalogue reads them).
     assert all(motors.physical(m, "", "") is m for m in motors.library())
 
@@ -190,6 +205,59 @@ def test_a_delay_that_picks_another_makers_motor_is_said(run_cli):
     assert code == 0 and f"warning: {said}" in out, err
     for quiet in ("Apogee C6-4", "C6-3", "C6"):
         assert "motor_curve" not in _checks(run_cli, "--motor", quiet)[1]
+
+
+BIG = EXAMPLES / "big_vonkarman.toml"     # a 29 mm mount: an H55W fits it
+
+
+def test_a_name_the_catalogue_holds_as_several_motors_says_which_flies_and_how_to_choose(run_cli, tmp_path):
+    """`--motor H55W` flew the certification .eng's 161 N·s, 188 g where a user's .rse says 200 N·s, 140 g, and
+    L1500T 5,056 N·s / 4,659 g where the .rse says 3,616 / 2,300, with no word: the motor line names only the maker,
+    the same for both. The check list (analyze, its JSON, the report), and fly, now name the one flown (impulse,
+    mass, who measured it, its file), the others, and how to fly another; from --motor and from a design file's
+    designation alike, and never after --motor has put another motor in its place."""
+    said = motors.find("L1500T")[0].namesakes
+    for words in ("L1500T names 2 different bundled motors: flown, the AeroTech L1500T of 5056 N·s, 4659 g, 443 mm "
+                  "(cert: a NAR, TRA or CAR certification test, AeroTech_L1500.eng); not the AeroTech L1500T of "
+                  "3616 N·s, 2300 g, 665 mm (user: a user's digitisation, AeroTech_L1500.rse)",
+                  "give its thrust-curve file (.eng or .rse"):
+        assert words in said
+    h55 = "H55W names 2 different bundled motors: flown, the AeroTech H55W of 161.2 N·s"
+    code, out, err = run_cli("analyze", BIG, "--motor", "H55W", "--json")
+    check = {c["name"]: c for c in json.loads(out)["checks"]}["motor_curve"]
+    assert code == 0 and check["status"] == "warn" and h55 in check["message"] and "200.1 N·s, 140 g" in \
+        check["message"], err
+    code, out, err = run_cli("fly", BIG, "--motor", "H55W")
+    assert code == 0 and f"warning: {h55}" in out, err
+    design = tmp_path / "h55.toml"
+    design.write_text(BIG.read_text().replace('designation = "G80-7"', 'designation = "H55W-10"'))
+    code, out, err = run_cli("analyze", design)
+    assert code == 0 and "ready: GO — 4 warnings, the first: H55W-10 names 2 different bundled motors" in out, err
+    code, out, err = run_cli("report", design, "-o", tmp_path / "h55.pdf")
+    import pypdf
+    text = " ".join(" ".join(p.extract_text().split()) for p in pypdf.PdfReader(tmp_path / "h55.pdf").pages)
+    assert code == 0 and "H55W-10 names 2 different bundled motors" in text, err
+    assert "names 2" not in run_cli("analyze", design, "--motor", "G80-7")[1]     # the motor flown is the G80
+    # Another maker's motor of the name is named with how to fly it; a maker given narrows the list to its own.
+    f32 = motors.find("F32-5")[0].namesakes
+    assert "nor the Rocketvision F32 of 81.34 N·s" in f32 and 'put its name first ("Rocketvision F32-5")' in f32
+    assert "Rocketvision" not in motors.find("AeroTech F32")[0].namesakes
+    assert motors.find("Rocketvision F32")[0].namesakes == ""
+
+
+@pytest.mark.parametrize("name", ["C6-5", "D12-5", "A8-3", "G80-7", "C6-7", "C6-0", "J540R-P", "J800T", "K550W"])
+def test_a_name_of_one_motor_of_its_maker_says_nothing_new(name):
+    """C6-5 and A8-3 are made by several makers, and the catalogue flies the Estes (its rule: the makers of the
+    single bundled files first), named on the motor line: no maker of them files two different C6s. The J800T's two
+    files are one motor, their masses 4.2 % apart (rounding), within NAMESAKE_DIFFERENCE."""
+    assert motors.find(name)[0].namesakes == ""
+
+
+def test_the_bundled_examples_carry_no_namesakes():
+    from windtunnel import load
+    for design in sorted(EXAMPLES.glob("*.toml")):
+        rocket = load(design)
+        assert rocket.motor is None or rocket.motor.motor.namesakes == "", design
 
 
 def test_aerotech_s_m_l_delays_are_an_untimed_charge_not_a_refusal(run_cli, tmp_path):

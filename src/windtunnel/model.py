@@ -273,6 +273,10 @@ class Motor:
     # why the library flew this motor for a name whose first motor is another (motors.find: "C6-4" is Apogee's
     # C6, the Estes C6 that "C6" names having no 4 s delay); "" for a motor as its name alone names it
     chosen: str = ""
+    # the bundled motors of this name and maker whose impulse or mass differ from this one's, in a sentence that
+    # names them and how to fly another (motors.namesakes_said: "L1500T" flies the certification .eng's 5,056 N·s,
+    # not a user's .rse of 3,616 N·s); "" when the name names one motor. Words, not data: no part of equality
+    namesakes: str = field(default="", compare=False)
     # who measured the curve, as thrustcurve.org's 00INDEX.txt states it for a bundled file of these points:
     # "cert" (a NAR, TRA or CAR certification test), "mfr" (the maker), "user" (a user digitised it); "": not
     # stated (a user's own file, one the index leaves out)

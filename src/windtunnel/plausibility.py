@@ -347,6 +347,9 @@ def motor_curve(rocket: Rocket) -> list[Finding]:
     out = [Finding("motor_curve", "warn", "reordered", "times in order", note) for note in motor.notes]
     if motor.chosen:   # the delay asked for picked another maker's motor than the name alone flies (motors.find)
         out.append(Finding("motor_curve", "warn", motor.manufacturer, "the motor its name alone names", motor.chosen))
+    if motor.namesakes:   # its name and maker name other bundled motors too, of another impulse or mass
+        out.append(Finding("motor_curve", "warn", f"{motor.total_impulse:.4g} N·s", "one motor of its name",
+                           motor.namesakes))
     if motor.propellant_mass <= 0 and motor.total_impulse > 0 and not motor.mass_curve:
         out.append(Finding("motor_curve", "warn", "no propellant", "propellant mass > 0",
                            f"the {motor.designation}'s file gives no propellant mass ({motor.source or 'its file'}): "

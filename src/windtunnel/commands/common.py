@@ -26,6 +26,25 @@ class Finite(click.FloatRange):
         return "" if self.min is None and self.max is None else super()._describe_range()
 
 
+class Seconds(Finite):
+    """A time in seconds, bare or with its unit ("5", "5 s", "5 sec"), as the other options take their units; any
+    other unit ("5 ms", "5 min") refused in one line rather than read as seconds."""
+    name = "seconds"
+    SPELLINGS = ("s", "sec", "secs", "second", "seconds")
+
+    def convert(self, value, param, ctx):
+        if isinstance(value, str):
+            try:
+                number, unit = units.split(value, "s")
+            except units.UnitError:
+                self.fail(f"{value!r} is not a time in seconds (such as \"5 s\" or 5)", param, ctx)
+            if unit.lower() not in self.SPELLINGS:
+                self.fail(f"{value!r}: give it in seconds (\"{number:g} s\" or {number:g}), not in {unit!r}",
+                          param, ctx)
+            value = number
+        return super().convert(value, param, ctx)
+
+
 class MeshUnit(click.Choice):
     """A mesh's length unit, short or spelled out as a design file's ``units`` takes it ("inches" → "in")."""
 

@@ -9,9 +9,9 @@ import click
 
 from .. import limits, units
 from ..errors import InputError, printable
-from .common import (Finite, as_it_is, check_outputs, check_plot_format, input_files, input_options, load_input,
-                     needs_a_body, parse_length, parse_speed, refused, resolve_design, stage_drag_coefficients,
-                     to_json, balance_point)
+from .common import (Finite, Seconds, as_it_is, check_outputs, check_plot_format, input_files, input_options,
+                     load_input, needs_a_body, parse_length, parse_speed, refused, resolve_design,
+                     stage_drag_coefficients, to_json, balance_point)
 
 
 def rail_length(text: str | None, default_unit: str = "m") -> float:
@@ -112,8 +112,9 @@ def _with_motor(rocket, spec: str, delay: float | None):
 @click.option("--motor", "motor_spec", multiple=True, metavar="[STAGE=]MOTOR",
               help='Fly this motor instead: "C6-5", a .eng/.rse file, or FILE:DESIGNATION; a staged design takes one '
                    'per stage, numbered from the top: --motor 1=C6-7 --motor 2=C6-0.')
-@click.option("--delay", type=Finite(*limits.RANGES["delay"].bounds), metavar="S",
-              help="Ejection delay after burnout, s (default: the design's, else the motor's best).")
+@click.option("--delay", type=Seconds(*limits.RANGES["delay"].bounds), metavar="S",
+              help='Ejection delay after burnout, e.g. "5 s" (a bare number is in seconds) [default: the '
+                   "design's, else the motor's best].")
 @click.option("--eject", type=click.Choice(["delay", "apogee", "none"]),
               help="When the recovery deploys: the motor's delay charge, at apogee (plugged motor with "
                    "electronic deployment), or never [default: the recovery's own deployment event "

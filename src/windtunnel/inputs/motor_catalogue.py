@@ -249,7 +249,7 @@ def build_all(folder: Path | None = None) -> tuple[tuple[Motor, ...], dict[str, 
                 digests.setdefault(d, replace(m, delays=normalise_delays(delays)))
     # Files of one maker's designation too far apart in length to be one motor stay two entries, the more
     # authoritative curve first: what a bare "L1500T" flies (the certification .eng of 443 mm, not a user's
-    # .rse that says 665 mm).
+    # .rse that says 665 mm), and says it flies (motors.namesakes_said).
     group: dict[tuple, tuple[bool, int]] = {}    # (maker, designation) → (no single file, first seen)
     for i, e in enumerate(entries):
         single, first = group.get(identity(e[1])[:2], (True, i))

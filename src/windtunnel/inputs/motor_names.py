@@ -38,6 +38,20 @@ def readings(text: str, split) -> list[Reading]:
     return out
 
 
+# Two slips that leave a designation the library lacks: a hyphen or space between the class letter and the thrust
+# ("D-12", "D 12"), a space for the hyphen before the delay ("D12 5").
+_LETTER_GAP = re.compile(r"^((?:1/\d+)?[A-O])[- ]+(?=\d)", re.IGNORECASE)
+_DELAY_GAP = re.compile(r"(?<=[A-Z0-9])\s+(\d+(?:\.\d+)?[A-Z]{0,3}|P)$", re.IGNORECASE)
+
+
+def respelt(text: str) -> str | None:
+    """``text`` with those slips mended ("D-12" → "D12", "D12 5" → "D12-5", "D-12-5" → "D12-5"), for a "did you
+    mean" of a name that names no motor; None when there is none to mend."""
+    text = text.strip()
+    mended = _DELAY_GAP.sub(r"-\1", _LETTER_GAP.sub(r"\1", text))
+    return mended if mended != text else None
+
+
 def delay_letter(text: str) -> tuple[str, str] | None:
     """(the designation, the word) for a delay given as AeroTech's letter ("H128W-M": H128W, "medium")."""
     m = _LETTER.match(text.strip())

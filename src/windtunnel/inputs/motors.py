@@ -148,8 +148,12 @@ def _make_motor(header: list[str], points: list[tuple[float, float]], lines: lis
                                         "(zero total impulse)")
     prop_kg, total_kg = float(prop), float(total)
     limits.check("motor_mass", total_kg, source, f"{where} total mass")
-    limits.check("motor_diameter", float(dia) / 1000.0, source, f"{where} diameter")
-    limits.check("motor_length", float(length) / 1000.0, source, f"{where} length")
+    for size, value in (("diameter", dia), ("length", length)):
+        try:
+            limits.check(f"motor_{size}", float(value) / 1000.0, source, f"{where} {size}")
+        except InputError as exc:   # a header in inches ("0.94 2.75" for a 24 × 70 mm D12): said so
+            raise InputError(exc.file, exc.field, exc.message + in_inches(float(dia) / 1000.0,
+                                                                           float(length) / 1000.0, total_kg)) from None
     if not 0 <= prop_kg <= total_kg:
         raise InputError(source, where,
                          f"propellant mass {prop_kg} kg must be between 0 and the total mass {total_kg} kg")
@@ -176,16 +180,37 @@ def physical(motor: Motor, source: str, where: str) -> Motor:
     1,233 N·s)."""
     volume = math.pi * motor.diameter ** 2 / 4.0 * motor.length
     density = motor.total_mass / volume
-    if not limits.RANGES["motor_density"].low <= density <= limits.RANGES["motor_density"].high:
+    if not _plausible_density(density):
+        inches = in_inches(motor.diameter, motor.length, motor.total_mass)
         raise InputError(source, f"{where} total mass", f"{motor.total_mass * 1000:.4g} g in a "
                          f"{motor.diameter * 1000:g} × {motor.length * 1000:g} mm motor is "
-                         f"{density / 1000:.3g} g/cm³ (published motors: 0.4–5): a mass or size in another unit?")
+                         f"{density / 1000:.3g} g/cm³ (published motors: 0.4–5)"
+                         + (inches or ": a mass or size in another unit?"))
     isp = motor.total_impulse / (motor.total_mass * G0)
     if isp > limits.RANGES["motor_specific_impulse"].high:
         raise InputError(source, f"{where} total mass", f"{motor.total_mass * 1000:.4g} g cannot deliver the "
                          f"curve's {motor.total_impulse:.4g} N·s ({isp:.0f} s of specific impulse for the whole "
                          "motor; published motors: at most 160): a mass in another unit?")
     return motor
+
+
+def _plausible_density(density: float) -> bool:
+    return limits.RANGES["motor_density"].low <= density <= limits.RANGES["motor_density"].high
+
+
+def in_inches(diameter: float, length: float, total_mass: float) -> str:
+    """The hint for a motor file's size written in inches where its format takes millimetres (RASP headers and
+    RockSim files both do), when the numbers read as inches make a motor: each within its range and its mass over
+    that cylinder a motor's density ("0.94 2.75" is the Estes D12's 24 × 70 mm); else ""."""
+    mm = 25.4    # one inch in mm: the header's numbers, read as inches, in metres
+    d, l = diameter * mm, length * mm
+    ranges = limits.RANGES
+    if not (ranges["motor_diameter"].low <= d <= ranges["motor_diameter"].high
+            and ranges["motor_length"].low <= l <= ranges["motor_length"].high
+            and _plausible_density(total_mass / (math.pi * d ** 2 / 4.0 * l))):
+        return ""
+    return (f"; did you mean inches? {diameter * 1000:g} × {length * 1000:g} in is a {d * 1000:.1f} × "
+            f"{l * 1000:.1f} mm motor: its file gives them in mm (write {d * 1000:.1f} {l * 1000:.1f})")
 
 
 # Longer spellings in the published files (underscores and hyphens read as spaces, case ignored).
@@ -346,15 +371,66 @@ def _find_reading(text: str, manufacturer: str | None) -> tuple[Motor, float | N
         plugged = [m for m in candidates if PLUGGED in m.delays or m.designation.upper() == text.upper()]
         if not plugged:
             raise KeyError(f"{text}: no bundled {maker}{base} is sold plugged (delays: {_offered(candidates)})")
-        return _chosen(replace(plugged[0], delays=(PLUGGED,)), candidates[0], text, "is not sold plugged",
-                       manufacturer), None
+        flown = _chosen(replace(plugged[0], delays=(PLUGGED,)), candidates[0], text, "is not sold plugged",
+                        manufacturer)
+        return _with_namesakes(flown, plugged, text), None
     if delay is not None:
         with_delay = [m for m in candidates if _offers_delay(m, delay)]
         if not with_delay:
             raise KeyError(f"{text}: no bundled {maker}{base} offers a {delay:g} s delay (delays: "
                            f"{_offered(candidates)})")
-        return _chosen(with_delay[0], candidates[0], text, f"offers no {delay:g} s delay", manufacturer), delay
-    return candidates[0], delay
+        flown = _chosen(with_delay[0], candidates[0], text, f"offers no {delay:g} s delay", manufacturer)
+        return _with_namesakes(flown, with_delay, text), delay
+    return _with_namesakes(candidates[0], candidates, text), delay
+
+
+# A relative difference in total impulse or total mass above which two bundled motors of one name and maker are
+# different motors to fly: the apogee follows the impulse about in proportion, and the margins the mass. Files of
+# one motor differ by less where only their rounding does (AeroTech J800T's two files: masses 4.2 % apart, the same
+# curve; Loki M3000-LW likewise), and by far more where they are other motors under one name (L1500T: 28 % in
+# impulse, 51 % in mass; H55W 19 %; F32 28 %).
+NAMESAKE_DIFFERENCE = 0.05
+
+
+def _with_namesakes(flown: Motor, offered: list[Motor], text: str) -> Motor:
+    """``flown`` carrying ``namesakes_said`` of the motors ``offered`` under its name (those that give the delay
+    asked for), when that says anything."""
+    said = namesakes_said(flown, offered, text)
+    return replace(flown, namesakes=said) if said else flown
+
+
+def namesakes_said(flown: Motor, offered: list[Motor], text: str) -> str:
+    """The sentence naming the bundled motors ``offered`` under the name ``text`` that are not ``flown``, when one
+    of its own maker's differs from it by more than NAMESAKE_DIFFERENCE in total impulse or mass ("L1500T": the
+    certification .eng of 5,056 N·s and 4,659 g flies, a user's .rse of 3,616 N·s and 2,300 g does not): nothing
+    but the file told the two apart, and the motor line names only the maker. The other makers' motors of that
+    name are listed too, with how to fly one (its maker's name first); another maker's alone says nothing, as
+    the motor line names the maker flown and a bare "C6-5" means the Estes C6 by the catalogue's rule
+    (motor_catalogue.build_all). ""  when no motor of the maker differs."""
+    def differs(m: Motor) -> bool:
+        return any(abs(a / b - 1) > NAMESAKE_DIFFERENCE for a, b in
+                   ((m.total_impulse, flown.total_impulse), (m.total_mass, flown.total_mass)))
+    same = [m for m in offered if m.manufacturer == flown.manufacturer and differs(m)]
+    if not same:
+        return ""
+    others = [m for m in offered if m.manufacturer != flown.manufacturer]
+    shown = [*same, *others]
+    listed = ", nor ".join(_namesake(m) for m in shown[:4]) + (f", nor {len(shown) - 4} more" if len(shown) > 4 else "")
+    base = split_designation(flown.designation)[0]
+    how = f"to fly another {flown.manufacturer} {base}, give its thrust-curve file (.eng or .rse, thrustcurve.org)"
+    if others:
+        how += f"; another maker's, put its name first (\"{others[0].manufacturer} {text}\")"
+    return (f"{text} names {len(shown) + 1} different bundled motors: flown, {_namesake(flown)}; not {listed}; "
+            f"{how}; windtunnel motors {base} lists them")
+
+
+def _namesake(m: Motor) -> str:
+    """One bundled motor of a shared name, told apart: maker, impulse, mass, length, who measured it, its file."""
+    from .motor_catalogue import ARCHIVE, CURVE_FROM
+    source = CURVE_FROM.get(m.data_source, "its source not stated")
+    file = m.source.removeprefix("bundled:").removeprefix(f"{ARCHIVE}/")
+    return (f"the {m.manufacturer} {m.designation} of {m.total_impulse:.4g} N·s, {m.total_mass * 1000:.4g} g, "
+            f"{m.length * 1000:.0f} mm ({m.data_source or '-'}: {source}, {file})")
 
 
 def _chosen(motor: Motor, first: Motor, text: str, why: str, manufacturer: str | None) -> Motor:
@@ -405,19 +481,32 @@ def not_found(exc: KeyError, designation: str, listing: str = "windtunnel motors
     after = f" ({listing})" if listing else ""
     if exc.args and exc.args[0] != designation:
         return f"{exc.args[0]}{after}"
+    maker, text = _split_maker(designation.strip())
     try:
-        base = split_designation(_split_maker(designation.strip())[1])[0]
+        base = split_designation(text)[0]
     except KeyError:
         base = ""
     from .motor_catalogue import refused
     why = refused().get(base.upper().replace(" ", ""))
     if why:
         return f"{designation!r}: its bundled file is left out (give a corrected .eng or .rse instead): {why}"
+    mended = motor_names.respelt(text)
+    if mended and _names_a_motor(mended, maker):
+        return (f"no motor {designation!r} in the bundled library; did you mean {maker + ' ' if maker else ''}"
+                f"{mended}?{after}")
     near = motor_names.similar(base, _by_base()) if base else []
     if near:
         return f"no motor {designation!r} in the bundled library; did you mean {' or '.join(near[:3])}?{after}"
     return (f"no motor {designation!r} in the bundled library: give its thrust-curve file instead (.eng or .rse, "
             f"from thrustcurve.org){after}")
+
+
+def _names_a_motor(text: str, maker: str | None) -> bool:
+    try:
+        _find_reading(text, maker)
+    except KeyError:
+        return False
+    return True
 
 
 def _delay_order(delay: str) -> tuple:
