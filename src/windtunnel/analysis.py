@@ -85,7 +85,8 @@ class Analysis:
             "memo_rule_ok": self.memo_rule_ok, "verdict": self.verdict, "reason": self.reason,
             "incomplete": list(r.incomplete),
             "margin_bands": margin_bands(self.thresholds),
-            "motor": _motor_dict(r), "components": components, "warnings": list(self.warnings),
+            "motor": _motor_dict(r), "motor_configuration": configuration_dict(r), "components": components,
+            "warnings": list(self.warnings),
         }
         if getattr(r.mesh, "info", None):
             out["mesh"] = dict(r.mesh.info)   # triangles, watertight, units_assumed, axis, volume, …
@@ -240,6 +241,12 @@ def _fin_geometry(f) -> dict:
     return {"count": f.count, "root_chord": f.root_chord, "tip_chord": float(tip[:, 0].max() - tip[:, 0].min()),
             "span": f.span, "sweep_length": float(tip[:, 0].min()), "thickness": f.thickness,
             "cant_deg": math.degrees(f.cant)}
+
+
+def configuration_dict(r: Rocket) -> dict | None:
+    """The .ork motor configuration flown, for --json (MotorConfiguration.to_dict): given for a file of one too,
+    so a program reads every file alike; None for other inputs."""
+    return None if r.motor_configuration is None else r.motor_configuration.to_dict()
 
 
 def _motor_dict(r: Rocket) -> dict | None:

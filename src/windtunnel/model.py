@@ -486,6 +486,48 @@ class DragOverride:
 
 
 @dataclass(frozen=True)
+class MotorConfiguration:
+    """Which of an OpenRocket file's motor (flight) configurations the rocket is, and why that one: a file may
+    hold several (a C6-5 and a B4-4, or a two-stage stack on two motor sets), each a different flight, and a view
+    that gives only the motor cannot tell a reader which of them it covers."""
+    number: int          # from 1, in the file's order (as --config N and --all-configs count them)
+    count: int           # how many the file has
+    name: str            # OpenRocket's name for it, else its motors as OpenRocket shows them ("[C6-5]")
+    # Why it was chosen: "default" (the file marks it so), "config_option" (--config), "first" (the file marks
+    # none: see ork/motor.choose_configuration for OpenRocket's own reading then)
+    chosen_by: str
+    configid: str = ""                     # its id in the file (<motorconfiguration configid>)
+    default: tuple[int, str] | None = None  # the number and name of the one the file marks default, if any
+    replaced: tuple[int, ...] = ()          # stages (from 1) whose motor --motor replaces
+
+    @property
+    def said(self) -> bool:
+        """Whether the views name it: a file of one configuration has no other to confuse it with, and its motor
+        line already says what flies (the JSON gives it anyway, for a program that reads every file alike)."""
+        return self.count > 1
+
+    def short(self) -> str:
+        """Which it is, in a few words: "configuration 4 of 5, [C6-5]"."""
+        return f"configuration {self.number} of {self.count}, {self.name}"
+
+    def words(self) -> str:
+        """The one sentence every view names it by (analyze's and fly's headers, the report's page 1)."""
+        other = self.default is not None and self.default[0] != self.number
+        asked = "chosen with --config" + (f"; the file's default is {self.default[0]}, {self.default[1]}" if other
+                                          else "")
+        why = {"default": "the file's default", "config_option": asked,
+               "first": "the first, as the file marks none its default"}[self.chosen_by]
+        stages = ", ".join(map(str, self.replaced))
+        swapped = f"; --motor replaces stage {stages}'s motor" if self.replaced else ""
+        return f"{self.short()}: {why}{swapped} (others: --config N, --all-configs)"
+
+    def to_dict(self) -> dict:
+        return {"config": self.number, "count": self.count, "name": self.name, "chosen_by": self.chosen_by,
+                "default_config": None if self.default is None else self.default[0], "configid": self.configid,
+                "motor_replaced_stages": list(self.replaced)}
+
+
+@dataclass(frozen=True)
 class Rocket:
     name: str
     body: tuple[BodySegment, ...]
@@ -537,6 +579,8 @@ class Rocket:
     # Drag coefficients typed in for components (an .ork's <overridecd>): flight/drag.py adds them, and leaves out
     # the parts marked ``drag_given``.
     drag_overrides: tuple[DragOverride, ...] = ()
+    # The OpenRocket motor configuration this rocket is (an .ork's; None for other inputs or a file of none)
+    motor_configuration: MotorConfiguration | None = None
     # Results of pure functions of this rocket that one assessment asks more than once (its structure's mass parts,
     # for analyze and its flights; Barrowman at the rail exit's Mach), kept with it (``kept.on``); a rocket made
     # from it by ``replace`` starts with none.
@@ -581,6 +625,13 @@ class Rocket:
     def no_motor_words(self) -> str:
         """How the views say there is no motor: none in the design, or one it names that was not found."""
         return " and ".join(self.motors_missing) or "no motor in the design"
+
+    @property
+    def configuration_words(self) -> str:
+        """The motor configuration flown as every view names it (MotorConfiguration.words); "" when it is not said
+        (no configuration, or the file's only one)."""
+        c = self.motor_configuration
+        return c.words() if c is not None and c.said else ""
 
     @property
     def unrecognised(self) -> bool:

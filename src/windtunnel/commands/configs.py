@@ -45,7 +45,7 @@ def analyze_all(design, inputs, motor_specs, mach, thresholds, as_json) -> str:
         lines.append(f"  {r['config']:>2}{mark} {r['name'][:27]:<28}{r['launch_mass'] * 1000:>9.1f}"
                      f"{r['launch_cg'] * 1000:>9.1f}{r['launch_margin_cal']:>9.2f}"
                      f"{r['burnout_margin_cal']:>9.2f}  {r['verdict']}")
-    lines.append("  * the file's default configuration; analyse one with --config N")
+    lines.append(_footer(rows, "analyse"))
     return "\n".join(lines)
 
 
@@ -91,5 +91,13 @@ def fly_all(design, inputs, fly_one, as_json, fly_stack) -> str:
         lines.append(f"  {r['config']:>2}{mark} {r['name'][:27]:<28}{r['apogee_altitude']:>8.0f}"
                      f"{r['apogee_time']:>7.2f}"
                      f"{r['max_speed']:>8.1f}{rail:>7}{delay:>7}{r['ideal_delay']:>7.2f}")
-    lines.append("  * the file's default configuration; fly one with --config N")
+    lines.append(_footer(rows, "fly"))
     return "\n".join(lines)
+
+
+def _footer(rows, verb: str) -> str:
+    """What the ``*`` marks, or that nothing is marked: then the first is the one flown without --config
+    (ork/motor.choose_configuration)."""
+    if any(r["default"] for r in rows):
+        return f"  * the file's default configuration; {verb} one with --config N"
+    return f"  the file marks none its default: without --config, the first; {verb} one with --config N"

@@ -351,6 +351,7 @@ def _cal(rocket, margin: float) -> str:
 
 
 def _json(rocket, launch, drag, flight, hand, plot_path) -> dict:
+    from ..analysis import configuration_dict
     from ..flight.rail import site_dict
     m = rocket.motor.motor
     summary = flight.summary()
@@ -359,6 +360,7 @@ def _json(rocket, launch, drag, flight, hand, plot_path) -> dict:
         no_margins(summary)
     return {
         "name": rocket.name, "source": rocket.source, "incomplete": list(rocket.incomplete),
+        "motor_configuration": configuration_dict(rocket),
         "motor": {"designation": m.designation, "manufacturer": m.manufacturer, "class": m.impulse_class,
                   "total_impulse": m.total_impulse, "burn_time": m.burn_time, "average_thrust": m.average_thrust,
                   "delays": list(m.delays)},
@@ -408,6 +410,7 @@ def render(rocket, launch, drag, flight, hand) -> str:
              *([f"  *** {f.dynamics.tumbled} ***"] if f.dynamics and f.dynamics.tumbled else []),
              f"  motor {m.manufacturer} {m.designation} ({m.impulse_class}, {m.total_impulse:.2f} N·s, "
              f"burn {m.burn_time:.2f} s, average {m.average_thrust:.1f} N, delays {delays_text(m.delays)})",
+             *([f"  {printable(rocket.configuration_words, 400)}"] if rocket.configuration_words else []),
              f"  rail {launch.rail_length:.2f} m at {math.degrees(launch.angle):g}° from vertical; site "
              f"{atm.site_altitude:.0f} m, {atm.state(0.0).temperature - 273.15:.1f} °C; "
              + _drag_text(drag, rocket) + f"; method {f.method}",

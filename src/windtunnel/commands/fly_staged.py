@@ -4,7 +4,7 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-from ..errors import InputError
+from ..errors import InputError, printable
 from ..present import spent_stage
 from .common import resolve_design, stage_motors, to_json
 
@@ -116,6 +116,7 @@ def render(path: Path, stack, launch, staged, plot_path=None, cds=None) -> str:
     from ..flight.rail import RAIL_SPEED_GUIDELINE
     f, t0 = staged.flight, staged.offset
     lines = [f"{stack.name}  ({path})  staged flight, {len(staged.phases) + 1} stages",
+             *([f"  {printable(stack.configuration_words, 400)}"] if stack.configuration_words else []),
              f"  rail {launch.rail_length:.2f} m at {math.degrees(launch.angle):g}° from vertical; "
              f"{launch.wind.describe()}; {drag_text(cds)}; method rigid", ""]
     from ..flight.lighting import lighting
@@ -162,7 +163,9 @@ def render(path: Path, stack, launch, staged, plot_path=None, cds=None) -> str:
 
 
 def as_json(path: Path, stack, launch, staged, plot_path=None, cds=None) -> str:
+    from ..analysis import configuration_dict
     return to_json({"name": stack.name, "source": str(path), "staged": True, "plot": plot_path,
+                    "motor_configuration": configuration_dict(stack),
                     "conditions": {"rail_length": launch.rail_length, "rail_angle_deg": math.degrees(launch.angle),
                                    "wind": launch.wind.to_dict(),
                                    # measured C_D by stage number (the stages 1…K flying on stage K's motor)

@@ -10,6 +10,7 @@ from typing import TYPE_CHECKING
 
 from .. import stability
 from ..analysis import NOT_ASSESSED, Analysis, assessed
+from ..errors import printable
 from ..sentences import capitalised
 from . import drawing, spent_stage
 from .envelope_plot import envelope_plot
@@ -58,8 +59,11 @@ def summary_page(pages: Pages, a: Analysis, context: Context, when: datetime) ->
                    size=7, family=MONO, color=GREY, after=0.8)
     if not sources:
         pages.text("Source: built in code (no input file)", size=8)
+    if r.configuration_words:   # which of the .ork's motor configurations the report covers, above all it says
+        pages.text(f"Motor {printable(r.configuration_words, 400)}", size=8, after=0.8)
     _banner(pages, a)
-    which = (f"{r.name or 'unnamed design'}, report of {when:%Y-%m-%d %H:%M} UTC"
+    flown = f", {r.motor_configuration.short()}" if r.configuration_words else ""
+    which = (f"{r.name or 'unnamed design'}{printable(flown, 200)}, report of {when:%Y-%m-%d %H:%M} UTC"
              + "".join(f", {_file_text(path)}" for path in sources))
     # The side view to scale when the page has room for it beside the rest, the sign-off included (its legend
     # and caption counted), else it opens the Components page.

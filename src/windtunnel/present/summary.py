@@ -70,6 +70,8 @@ def render(a: Analysis) -> str:
                      f"burn {m.burn_time:.2f} s{spent_stage.motor_delay(r, staged)})"
                      + (f"; staged {staged.motors_fired}" if staged is not None else ""))
         lines += [f"  {line}" for line in (spent_stage.lines(staged) if staged is not None else [])]
+    if r.configuration_words:
+        lines.append(f"  {printable(r.configuration_words, 400)}")
     # The conclusion first, where the reader starts: the tables and the warnings below say how it was reached.
     lines += ["", f"  verdict: {a.verdict.upper()} — {a.reason}"]
     if a.ready:

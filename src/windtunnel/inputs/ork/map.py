@@ -79,7 +79,8 @@ class Mapper(Reader):
         self.motors_missing: list[str] = []   # Rocket.motors_missing
         self.mass_only: list[str] = []      # the reasons of ``incomplete`` about the mass alone (Rocket.mass_only)
         self.out = _Lists()
-        self.config: str | None = None      # the flight configuration whose motors are used
+        self.config: str | None = None      # the flight configuration whose motors are used (its id)
+        self.chosen = None                  # and which it is of the file's, and why (Rocket.motor_configuration)
         self.partial: Rocket | None = None  # the body alone, for radii at a station
         self.drag_overrides: list = []      # (element, name, C_D) per typed-in drag coefficient (ork_overrides.drag)
         self.pod_copies = 1                 # a pod set's sub-mapper: its pods, each with the parts mapped once (_pod)
@@ -130,7 +131,10 @@ class Mapper(Reader):
             if parts is None or len(parts) == 0:
                 self.say(f"stage {number} ('{st.findtext('name', '?')}') has no parts: it adds nothing to the "
                          "rocket, yet counts as a stage, as in OpenRocket (delete it there if it is not meant)")
-        self.config = self._motor_configuration(rocket_el)
+        self.chosen = ork_motor.choose_configuration(self, rocket_el, self.wanted_config)
+        self.config = None if self.chosen is None else self.chosen.configid or None
+        if self.chosen is not None and self.motor_overrides:
+            self.chosen = replace(self.chosen, replaced=tuple(sorted(self.motor_overrides)))
         frames = ork_body.stack(self, chosen)
         if not self.out.segments:
             raise InputError(self.file, "rocket", "has no nose cone, body tube or transition")
@@ -171,7 +175,8 @@ class Mapper(Reader):
                         source=self.file, length_unit="mm", mass_unit="g", drogue=drogue,
                         warnings=tuple(self.warnings), upper_motors=self.out.upper_motors,
                         unlit_motors=self.out.unlit_motors, pod_motors=tuple(self.out.pod_motors),
-                        drag_overrides=tuple(DragOverride(name, cd) for _, name, cd in self.drag_overrides))
+                        drag_overrides=tuple(DragOverride(name, cd) for _, name, cd in self.drag_overrides),
+                        motor_configuration=self.chosen)
         if mass_mod.combine(mass_mod.structure_parts(rocket)).mass <= 0:   # a CG at the nose tip, or the motor's
             self.mass_missing("no part of the airframe has mass in the file (each material's density or "
                               f"mass override is 0), {AIRFRAME_CG_MISSING}: give the parts their materials")

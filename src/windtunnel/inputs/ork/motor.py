@@ -1,4 +1,4 @@
-"""OpenRocket motor mounts → ``MotorMount``s from the bundled library, in the default flight configuration;
+"""OpenRocket motor mounts → ``MotorMount``s from the bundled library, in the chosen flight configuration;
 the first motor to burn is the model's motor, the others fixed masses."""
 from __future__ import annotations
 
@@ -9,7 +9,7 @@ import numpy as np
 
 from ... import limits
 from ...errors import InputError
-from ...model import MOTOR_MASS_MISSING, Motor, MotorMount
+from ...model import MOTOR_MASS_MISSING, Motor, MotorConfiguration, MotorMount
 from ...stacking import unlit_motor
 from .. import motors
 from ..delays import PLUGGED, PLUGGED_SECONDS
@@ -44,16 +44,20 @@ def configurations(rocket_el) -> list[dict]:
     return out
 
 
-def motor_configuration(m, rocket_el, wanted: str | None = None) -> str | None:
-    """The id of the configuration asked for (its number from 1, or its name), else the default (else the
-    first); its motors are the ones analysed."""
+def choose_configuration(m, rocket_el, wanted: str | None = None) -> MotorConfiguration | None:
+    """The configuration asked for (its number from 1, or its name), else the file's default, else the first;
+    its motors are the ones analysed. With none marked default OpenRocket keeps its own empty configuration
+    selected (Rocket's constructor selects it, and only a <motorconfiguration default="true"> changes that:
+    MotorConfigurationHandler.endHandler), which flies no motor at all; windtunnel flies the first, and says so
+    (MotorConfiguration.chosen_by "first")."""
     configs = configurations(rocket_el)
     if not configs:
         if wanted is not None:
             raise InputError(m.file, "--config", "the design has no motor configurations")
         return None
+    marked = next((c for c in configs if c["default"]), None)
     if wanted is None:
-        chosen = next((c for c in configs if c["default"]), configs[0])
+        chosen, reason = (marked, "default") if marked is not None else (configs[0], "first")
     else:
         w = wanted.strip()
         chosen = next((c for c in configs if w.isdigit() and int(w) == c["number"]), None) or \
@@ -61,12 +65,20 @@ def motor_configuration(m, rocket_el, wanted: str | None = None) -> str | None:
         if chosen is None:
             listed = ", ".join(f"{c['number']} {c['name']}" for c in configs)
             raise InputError(m.file, "--config", f"no configuration {wanted!r}; the file has: {listed}")
+        reason = "config_option"
     el = next(c for c in rocket_el.findall("motorconfiguration") if c.get("configid", "") == chosen["id"])
     off = [int(s.get("number", "0")) + 1 for s in el.findall("stage") if s.get("active", "true") == "false"]
     if off:
         m.warnings.append(f"OpenRocket's configuration {chosen['name']} leaves out stage(s) {off}; windtunnel "
                           "analyses the stages chosen with --stage (default: all)")
-    return chosen["id"] or None
+    return MotorConfiguration(number=chosen["number"], count=len(configs), name=chosen["name"], chosen_by=reason,
+                              configid=chosen["id"], default=None if marked is None else (marked["number"], marked["name"]))
+
+
+def motor_configuration(m, rocket_el, wanted: str | None = None) -> str | None:
+    """The id of the configuration ``choose_configuration`` chooses (None: the file has none)."""
+    chosen = choose_configuration(m, rocket_el, wanted)
+    return None if chosen is None else chosen.configid or None
 
 
 def motor_mount(m, mm, mount_name: str, mount_aft: float, count: int, stage_index: int,

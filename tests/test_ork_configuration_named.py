@@ -1,0 +1,123 @@
+"""Every view of an .ork names the motor configuration it covers: which of how many, its name as --all-configs
+shows it, why it was chosen (the file's default, --config, the first when the file marks none) and that others
+exist. A tester found analyze, fly, the report and their JSON gave the motor only: "Estes C6" is three of the
+simple rocket's five configurations, and the two-stage file's second (I357T/I59WN, 1380 m) is another flight
+from its default (H148R×2, 671 m)."""
+from __future__ import annotations
+
+import json
+import zipfile
+from pathlib import Path
+
+import pytest
+
+from windtunnel import load
+
+DATA = Path(__file__).parent / "data" / "ork"
+SIMPLE = DATA / "a-simple-model-rocket.ork"      # five configurations, the fourth ([C6-5]) the default
+TWO_STAGE = DATA / "two-stage-high-power-rocket.ork"   # two, the first the default
+SINGLE = DATA / "tube-fin-rocket.ork"            # one
+
+
+def no_default(tmp_path: Path, source: Path = SIMPLE) -> Path:
+    """``source`` with default="true" taken off every configuration."""
+    with zipfile.ZipFile(source) as z:
+        members = {n: z.read(n) for n in z.namelist()}
+    text = members["rocket.ork"].decode("utf-8")
+    assert 'default="true"' in text
+    members["rocket.ork"] = text.replace(' default="true"', "").encode("utf-8")
+    path = tmp_path / source.name
+    with zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED) as z:
+        for name, data in members.items():
+            z.writestr(name, data)
+    return path
+
+
+def test_the_rocket_carries_which_configuration_it_is_and_why():
+    c = load(SIMPLE).motor_configuration
+    assert (c.number, c.count, c.name, c.chosen_by, c.default) == (4, 5, "[C6-5]", "default", (4, "[C6-5]"))
+    asked = load(SIMPLE, config="[B4-4]").motor_configuration
+    assert (asked.number, asked.name, asked.chosen_by) == (2, "[B4-4]", "config_option")
+    assert asked.words() == ("configuration 2 of 5, [B4-4]: chosen with --config; the file's default is 4, [C6-5] "
+                             "(others: --config N, --all-configs)")
+    assert load(DATA.parent.parent.parent / "examples" / "alpha.toml").motor_configuration is None
+
+
+def test_analyze_names_the_default_configuration_in_its_header_and_json(run_cli):
+    code, out, err = run_cli("analyze", SIMPLE)
+    assert code == 0, err
+    header = out.split("verdict:")[0]
+    assert "configuration 4 of 5, [C6-5]: the file's default (others: --config N, --all-configs)" in header
+    code, out, err = run_cli("analyze", SIMPLE, "--json")
+    assert json.loads(out)["motor_configuration"] == {
+        "config": 4, "count": 5, "name": "[C6-5]", "chosen_by": "default", "default_config": 4,
+        "configid": load(SIMPLE).motor_configuration.configid, "motor_replaced_stages": []}
+
+
+def test_a_configuration_asked_for_is_said_so_with_the_files_default(run_cli):
+    code, out, err = run_cli("analyze", SIMPLE, "--config", "2")
+    assert code == 0, err
+    assert "configuration 2 of 5, [B4-4]: chosen with --config; the file's default is 4, [C6-5]" in out
+    code, out, err = run_cli("analyze", SIMPLE, "--config", "3", "--motor", "B4-4")
+    assert "configuration 3 of 5, [C6-3]: chosen with --config; the file's default is 4, [C6-5]; --motor replaces " \
+           "stage 1's motor" in out
+    assert json.loads(run_cli("analyze", SIMPLE, "--config", "3", "--motor", "B4-4", "--json")[1])[
+        "motor_configuration"]["motor_replaced_stages"] == [1]
+
+
+def test_a_file_marking_no_default_flies_the_first_and_says_so(run_cli, tmp_path):
+    """OpenRocket keeps its own empty configuration (no motors) selected when none is marked default; windtunnel
+    flies the first, which analyze did before too, but silently."""
+    path = no_default(tmp_path)
+    code, out, err = run_cli("analyze", path)
+    assert code == 0, err
+    assert "motor Estes A8" in out
+    assert "configuration 1 of 5, [A8-3]: the first, as the file marks none its default" in out
+    doc = json.loads(run_cli("analyze", path, "--json")[1])["motor_configuration"]
+    assert (doc["config"], doc["chosen_by"], doc["default_config"]) == (1, "first", None)
+    code, out, err = run_cli("analyze", path, "--all-configs")
+    assert "*" not in out and "the file marks none its default: without --config, the first" in out
+
+
+def test_fly_names_the_configuration_single_and_staged(run_cli):
+    code, out, err = run_cli("fly", SIMPLE)
+    assert code == 0, err
+    assert out.splitlines()[2].strip().startswith("configuration 4 of 5, [C6-5]: the file's default")
+    assert json.loads(run_cli("fly", SIMPLE, "--json")[1])["motor_configuration"]["config"] == 4
+    code, out, err = run_cli("fly", TWO_STAGE, "--config", "2")
+    assert code == 0, err
+    assert ("configuration 2 of 2, [I59WN-P; I357T-14]: chosen with --config; the file's default is 1, "
+            "[H148R-0; H148R-0]") in out.splitlines()[1]
+    doc = json.loads(run_cli("fly", TWO_STAGE, "--config", "2", "--json")[1])
+    assert doc["staged"] and doc["motor_configuration"]["config"] == 2
+    assert doc["motor_configuration"]["default_config"] == 1
+
+
+def test_a_file_of_one_configuration_is_quiet_on_the_terminal_but_not_in_json(run_cli):
+    """Nothing else could be flown, and the motor line says what flies; a program still reads the same key."""
+    code, out, err = run_cli("analyze", SINGLE)
+    assert code == 0, err
+    assert "configuration 1 of 1" not in out and "--all-configs" not in out
+    doc = json.loads(run_cli("analyze", SINGLE, "--json")[1])["motor_configuration"]
+    assert (doc["config"], doc["count"], doc["chosen_by"]) == (1, 1, "default")
+
+
+def test_a_design_file_has_no_motor_configuration(run_cli):
+    root = DATA.parent.parent.parent
+    code, out, err = run_cli("analyze", root / "examples" / "alpha.toml", "--json")
+    assert code == 0, err
+    assert json.loads(out)["motor_configuration"] is None
+
+
+def test_the_reports_first_page_names_the_configuration(run_cli, tmp_path):
+    pdfium = pytest.importorskip("pypdfium2")
+    pdf_path = tmp_path / "r.pdf"
+    code, out, err = run_cli("report", TWO_STAGE, "--config", "2", "-o", pdf_path)
+    assert code == 0, err
+    pdf = pdfium.PdfDocument(str(pdf_path))
+    first = " ".join(pdf[0].get_textpage().get_text_range().split())
+    assert ("Motor configuration 2 of 2, [I59WN-P; I357T-14]: chosen with --config; the file's default is 1, "
+            "[H148R-0; H148R-0] (others: --config N, --all-configs)") in first
+    # the sign-off names it too: the signature is for this configuration's flight
+    signed = " ".join(" ".join(pdf[i].get_textpage().get_text_range().split()) for i in range(len(pdf)))
+    assert "For Two stage high power rocket, configuration 2 of 2, [I59WN-P; I357T-14], report of" in signed
