@@ -100,10 +100,12 @@ def test_design_file_round_trip_gives_the_same_analysis(tmp_path, path, stage):
     design_writer.write(rocket, out)
     again = load(out)
     a, b = flat(analyze(rocket).to_dict()), flat(analyze(again).to_dict())
-    # Name, source and notes differ by construction; the lateral-area roll angle is a tie between
+    # Name, source and notes differ by construction, and so does which of the .ork's motor configurations it
+    # was (a design file has one motor, none to choose among); the lateral-area roll angle is a tie between
     # equivalent rolls of a 3-fin set (its centroid, compared, is the same).
     skip = (".name", ".source", ".lateral_area.roll_angle_deg")
-    keys = [k for k in a if k not in skip and not k.startswith(".warnings")]
+    keys = [k for k in a if k not in skip and not k.startswith((".warnings", ".motor_configuration"))]
+    assert rocket.motor_configuration is not None and again.motor_configuration is None
     assert set(keys) <= set(b)
     for k in keys:
         if isinstance(a[k], float):
