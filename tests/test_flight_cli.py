@@ -215,3 +215,21 @@ def test_a_tumbled_flights_dynamic_stability_rows_are_said_to_describe_no_flight
     code, out, err = run_cli("fly", EXAMPLES / "unstable.toml")
     assert code == 0 and "these linear figures describe the nose-first flight it did not keep" in out, out
     assert "did not keep" not in run_cli("fly", ALPHA)[1]
+
+
+def test_a_design_s_direction_or_gusts_need_a_wind_from_it_or_the_command_line(write_design, run_cli):
+    """[launch] wind_from or turbulence with no wind is refused where nothing completes it; a calm day said so
+    (wind = 0) and a --wind (fly's, analyze's, dispersion's) complete it, as the file completes --wind-from."""
+    alpha = (EXAMPLES / "alpha.toml").read_text().replace('file = "Estes_C6.eng"', 'designation = "C6-5"')
+    direction = write_design(alpha + '\n[launch]\nwind_from = 300\nturbulence = "10%"\n', "direction.toml")
+    for args in (("fly", direction), ("analyze", direction), ("dispersion", direction, "-n", "2", "--workers", "1")):
+        code, _, err = run_cli(*args)
+        assert code == 2 and "launch.wind_from: of no wind: give its speed too" in err, (args, err)
+    code, out, err = run_cli("fly", direction, "--wind", "5 m/s", "--json")
+    assert code == 0, err
+    wind = json.loads(out)["conditions"]["wind"]
+    assert (wind["speed"], wind["from_deg"], wind["turbulence"]) == (5.0, 300.0, 0.1)
+    calm = write_design(alpha + '\n[launch]\nwind = 0\nwind_from = 300\nturbulence = "10%"\n', "calm.toml")
+    code, out, err = run_cli("fly", calm, "--json")
+    assert code == 0, err
+    assert json.loads(out)["conditions"]["wind"]["speed"] == 0

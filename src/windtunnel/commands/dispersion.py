@@ -75,7 +75,8 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
     upper = stack and (stack[2][0]["name"] or "stage 1")   # its last upper stage, whose flight the rows give
     rail = rail_length(rail_text, rocket.length_unit) if rail_text else None
     # in the design's [launch] conditions, its site's air too
-    launch = launch_from(path, {"rail_length": rail, "turbulence": _turbulence(turbulence_text)})
+    launch = launch_from(path, {"rail_length": rail, "turbulence": _turbulence(turbulence_text)},
+                         wind_elsewhere=wind_text is not None)   # (--wind completes the design's direction)
     u = _uncertainties(launch, rocket.length_unit, wind_text, wind_from_text, mass_text, cg_text, cd_text, angle_text,
                        impulse_text)
     if cg_text:

@@ -73,12 +73,18 @@ def site_given(site_text: str | None, temperature: str | None) -> dict:
             "temperature": None if temperature is None else limits.temperature_c(temperature, "", "--temperature")}
 
 
-def _conditions(path, given: dict) -> dict:
-    """The command-line options over the design file's [launch] table (SI)."""
+def _conditions(path, given: dict, wind_elsewhere: bool = True) -> dict:
+    """The command-line options over the design file's [launch] table (SI); unless ``wind_elsewhere`` (a study's
+    own --wind), a direction or gusts of the table's that no wind completes, the table's or --wind, are refused."""
     table = {}
     if path is not None and Path(path).suffix.lower() == ".toml" and Path(path).is_file():
-        from ..inputs.design import launch_conditions
-        table = launch_conditions(path)
+        from ..inputs.design import launch_conditions, wind_dropped
+        table = launch_conditions(path, wind_elsewhere=True)
+        merged = {**table, **{k: v for k, v in given.items() if v is not None}}
+        dropped = None if wind_elsewhere else wind_dropped(merged)
+        if dropped is not None and given.get(dropped) is None:   # (an option's own: its command says so)
+            raise InputError(str(path), f"launch.{dropped}", "of no wind: give its speed too (wind = \"5 m/s\" "
+                                                             "there, or --wind), or leave it out")
     return {**table, **{k: v for k, v in given.items() if v is not None}}
 
 
@@ -89,12 +95,12 @@ def design_site(path, site_text: str | None, temperature: str | None):
     return site_air(_conditions(path, site_given(site_text, temperature)))
 
 
-def launch_from(path: Path, given: dict):
+def launch_from(path: Path, given: dict, wind_elsewhere: bool = False):
     """The Launch: the command-line options over the design file's [launch] table over the defaults (its air
-    from them too: the site's)."""
+    from them too: the site's); ``wind_elsewhere``: the caller gives the wind (dispersion's --wind)."""
     from .. import limits
     from ..flight.trajectory import Launch
-    c = _conditions(path, given)
+    c = _conditions(path, given, wind_elsewhere)
     if "wind_height" in c:
         limits.check("wind_height", c["wind_height"], "", "--wind-height")
     return Launch.from_conditions(c)

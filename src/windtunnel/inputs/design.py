@@ -843,7 +843,7 @@ def _lug(t: _Table, rocket_length: float) -> LaunchLug:
                      finish=t.text("finish", choices=FINISHES))
 
 
-def launch_conditions(path: str | Path) -> dict:
+def launch_conditions(path: str | Path, wind_elsewhere: bool = False) -> dict:
     """The design file's ``[launch]`` table in SI (only the fields it gives; {} without one).
 
     rail_length (a length), rail_angle from the vertical and rail_bearing (degrees), wind (a speed: "5 m/s",
@@ -852,11 +852,21 @@ def launch_conditions(path: str | Path) -> dict:
     site_altitude (a length above sea level) and temperature (°C at the ground; absent: the standard day).
     """
     path = Path(path)
-    return launch_table(_read_toml(path, "design file"), str(path))
+    return launch_table(_read_toml(path, "design file"), str(path), wind_elsewhere)
 
 
-def launch_table(data: dict, file: str) -> dict:
-    """``launch_conditions`` of a design file's parsed ``data`` (a sweep's variant)."""
+def wind_dropped(conditions: dict) -> str | None:
+    """The key of launch ``conditions`` (SI) that needs a wind, a direction or gusts (``wind_from``, ``turbulence``
+    above 0), when they give none: None if they give a wind (0 too: a calm day said so) or need none."""
+    if "wind" in conditions:
+        return None
+    return next((k for k in ("wind_from", "turbulence") if k in conditions and (k == "wind_from" or conditions[k] > 0)),
+                None)
+
+
+def launch_table(data: dict, file: str, wind_elsewhere: bool = False) -> dict:
+    """``launch_conditions`` of a design file's parsed ``data`` (a sweep's variant). A ``wind_from`` or
+    ``turbulence`` of no wind is refused unless ``wind_elsewhere``: the caller completes it (fly's --wind)."""
     if "launch" not in data:
         return {}
     table, _, _ = _tables(data, file)
@@ -886,10 +896,9 @@ def launch_table(data: dict, file: str) -> dict:
         out["wind_height"] = t.length("wind_height", positive=True, limit="wind_height")   # (its own range named)
     if t.has("turbulence"):
         out["turbulence"] = turbulence_fraction(t.data["turbulence"], file, t.name("turbulence"))
-    if not out.get("wind"):   # a direction or gusts of no wind were dropped in silence: the flight was in still air
-        for key in ("wind_from", "turbulence"):
-            if key in out and (key == "wind_from" or out[key] > 0):
-                raise t.error(key, "of no wind: give its speed too (wind = \"5 m/s\"), or leave it out")
+    dropped = None if wind_elsewhere or "wind" in out else wind_dropped(out)
+    if dropped:   # a direction or gusts of no wind were dropped in silence: the flight was in still air
+        raise t.error(dropped, "of no wind: give its speed too (wind = \"5 m/s\"), or leave it out")
     if t.has("seed"):
         seed = t.data["seed"]
         if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
