@@ -529,6 +529,15 @@ def test_a_flight_past_mach_0_8_says_its_fins_flutter_is_not_assessed(run_cli):
     assert not any(c["name"] == "fin_flutter" for c in slow["checks"])
 
 
+def test_tube_fins_past_mach_0_8_are_said_not_assessed_too(run_cli, write_design):
+    text = (EXAMPLES / "supersonic.toml").read_text()
+    start, end = text.index("[[fins]]"), text.index('material = "fibreglass"   # G10')
+    tubes = text[:start] + '[[tube_fins]]\ncount = 6\nlength = 160\nthickness = 1.0\n' + text[end:]
+    data = json.loads(run_cli("analyze", write_design(tubes), "--json")[1])
+    check = next(c for c in data["checks"] if c["name"] == "fin_flutter")
+    assert check["value"] > 1 and "the 1 mm tube fins' walls" in check["message"]
+
+
 def test_the_delay_flown_when_none_is_given_is_said_so(run_cli, write_design):
     """analyze flies the offered delay closest to apogee when none is given, as fly does, and says so."""
 
@@ -552,3 +561,10 @@ def test_a_margin_short_at_zero_alpha_fails_the_envelope_only_where_a_crosswind_
     data = json.loads(run_cli("analyze", EXAMPLES / "alpha.toml", "--cg", cg, "--json")[1])
     check = next(c for c in data["checks"] if c["name"] == "envelope")
     assert check["status"] == status and "already at α = 0" in check["message"] and words in check["message"]
+
+
+def test_the_envelope_line_of_a_margin_short_at_zero_alpha_says_so(run_cli):
+    """It said "the margin stays ≥ 2 cal up to α = 0.0°" of a rocket at 1.63 cal."""
+    code, out, _ = run_cli("analyze", EXAMPLES / "alpha.toml", "--min-margin", "2")
+    assert code == 0 and "envelope: the margin is below 2 cal already at α = 0 (at launch)" in out
+    assert "up to α = 0.0°" not in out

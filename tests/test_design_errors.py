@@ -72,6 +72,9 @@ CASES = [
     ("motor file missing", GOOD + '[motor]\nfile = "nope.eng"\n', "motor.file", "not found"),
     ("unknown designation", GOOD + '[motor]\ndesignation = "Q9000"\n', "motor.designation", "no motor"),
     ("delay not offered", GOOD + '[motor]\ndesignation = "C6-9"\n', "motor.designation", "9 s delay"),
+    # it said "no motor 'H128W-14' in the bundled library: give its thrust-curve file instead"
+    ("another maker's motor", GOOD + '[motor]\ndesignation = "H128W-14"\nmanufacturer = "Estes"\n', "motor.designation",
+     'no Estes H128W-14 in the bundled library; the AeroTech H128W-14 is: give manufacturer = "AeroTech"'),
     ("freeform crossing", variant('count = 3', 'kind = "freeform"\npoints = [[0,0],[50,40],[0,40],[50,0]]\ncount = 3')
      .replace("root_chord = 50\ntip_chord = 30\nspan = 50\nsweep = 20\n", ""), "fins[0].points", "crosses itself"),
     # a key of another kind would be ignored silently (a freeform fin's span): refused, naming its kinds

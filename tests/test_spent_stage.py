@@ -185,6 +185,14 @@ def test_a_spent_high_power_booster_is_held_to_the_rocket_s_own_no_go(write_desi
     assert check["value"] > value and check["limit"] == limit and words in check["message"]
 
 
+def test_fin_flutter_is_judged_where_the_staged_flight_is_fastest(write_design, run_cli):
+    """The sustainer's burn (about Mach 2), not the stack's boost (Mach 0.9): the stack's max Mach was judged."""
+    data = json.loads(run_cli("analyze", write_design(HIGH_POWER + "width = 100\n"), "--json")[1])
+    flutter = [c for c in data["checks"] if c["name"] == "fin_flutter"]
+    sustainer = next(c for c in data["checks"] if c["name"] == "margin_stage_1")["message"]
+    assert len(flutter) == 1 and flutter[0]["value"] > 1.5 and f"(Mach {flutter[0]['value']:.2f})" in sustainer
+
+
 def test_a_spent_stage_flown_for_the_checks_alone_lands_as_its_whole_flight(monkeypatch):
     """A sweep's staged flight (``checks_only``) flies each spent stage for its landing alone: the events and the
     landing figures of its whole flight, without its dynamics and C_D table; one faster than ``QUIET_MACH``

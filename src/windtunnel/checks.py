@@ -227,7 +227,10 @@ def with_configurations(analysis, configs):
                            _sentence(f"{name[:1].upper()}{name[1:]}: {what}")))
         if worst is None or _ordered(m) < _ordered(worst[0]):
             worst = (m, f"{name} {where}")
-    checks = (*analysis.checks, *added)
+    # fin flutter where the flight is fastest: a sustainer's burn, not the stack's boost
+    flutter = _fins_at_speed(max([analysis, *(c for _, c in configs[1:])],
+                                 key=lambda c: (c.extras.get("max_mach") or {}).get("mach", 0.0)))
+    checks = (*(c for c in analysis.checks if c.name != "fin_flutter"), *added, *flutter)
     failed = any(c.status == "fail" and c.name != "coverage" for c in checks)
     word, reason, ready = analysis.verdict, analysis.reason, analysis.ready
     if analysis.verdict != "incomplete" and worst is not None and not worst[0] >= t.stable:
@@ -382,15 +385,18 @@ def burnout_unknown(a) -> Check:
 def _fins_at_speed(a) -> list[Check]:
     """``fin_flutter``: past FLUTTER_MACH the fins' flutter and strength decide whether they stay on, and neither
     is modelled here: said, never passed over (a balsa fin at Mach 2 got GO with no word)."""
-    fastest = a.extras.get("max_mach")
-    if not a.rocket.fins or not fastest or fastest["mach"] < FLUTTER_MACH:
+    fastest, rocket = a.extras.get("max_mach"), a.rocket
+    if not (rocket.fins or rocket.tube_fins) or not fastest or fastest["mach"] < FLUTTER_MACH:
         return []
-    thin, u = min(a.rocket.fins, key=lambda f: f.thickness), a.rocket.length_unit
+    u = rocket.length_unit
+    walls = [(f.thickness, f"fins '{f.name}'") for f in rocket.fins] + \
+        [(t.outer_radius - t.inner_radius, f"tube fins' walls '{t.name}'") for t in rocket.tube_fins]
+    thinnest = min(walls, key=lambda w: w[0])   # (the first to flutter, all else alike)
     return [Check("fin_flutter", "warn", f"Mach {fastest['mach']:.2f}", "not assessed", fastest["mach"], FLUTTER_MACH,
                   "", f"At Mach {fastest['mach']:.2f} ({fastest['speed']:.0f} m/s) fin flutter and the fins' strength "
                       "decide whether they stay on, and neither is assessed here: check the flutter speed of its "
-                      f"{units.to(thin.thickness, u):.3g} {u} '{thin.name}' (NACA TN 4197) against that speed, or fly "
-                      "fins of a material and thickness known to hold it.")]
+                      f"thinnest, the {units.to(thinnest[0], u):.3g} {u} {thinnest[1]} (NACA TN 4197), against that "
+                      "speed, or fly fins of a material and thickness known to hold it.")]
 
 
 def _flight_states(a) -> list[tuple[str, str, float]]:

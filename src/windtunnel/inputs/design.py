@@ -741,10 +741,12 @@ def _read_motor(t: _Table, base: Path | str, rocket_length: float, _file_state=N
             except InputError as exc:
                 raise t.error("designation", exc.line()) from None
     else:
+        maker = t.text("manufacturer")
         try:
-            motor, delay = motors.find(designation, t.text("manufacturer"))
+            motor, delay = motors.find(designation, maker)
         except KeyError as exc:
-            raise t.error("designation", motors.not_found(exc, designation)) from None
+            raise t.error("designation", _of_another_maker(designation, maker)
+                          or motors.not_found(exc, designation)) from None
         if t.has("digest"):   # one bundled curve among several of this designation (as an .ork names it)
             from .motor_catalogue import by_digest
             exact = by_digest().get(t.text("digest").strip().lower())
@@ -915,6 +917,17 @@ def launch_table(data: dict, file: str, wind_elsewhere: bool = False) -> dict:
     if t.has("temperature"):
         out["temperature"] = limits.temperature_c(t.data["temperature"], file, t.name("temperature"))
     return out
+
+
+def _of_another_maker(designation: str, maker: str | None) -> str:
+    """A [motor] ``manufacturer`` none of whose motors has the name: the library's of another maker, said ("" if
+    none has it either, or none was given)."""
+    try:
+        other = motors.find(designation)[0].manufacturer if maker else None
+    except KeyError:
+        other = None
+    return (f"no {maker} {designation} in the bundled library; the {other} {designation} is: give manufacturer = "
+            f"\"{other}\", or leave it out") if other else ""
 
 
 def _sweep(t: _Table, span: float) -> float:

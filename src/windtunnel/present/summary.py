@@ -44,10 +44,13 @@ def _fmt(value_si: float | None, unit: str, kind: str = "length", digits: int = 
 def envelope_line(env) -> str:
     """The stability envelope in one sentence: the limit angle, where it turns unstable, the crosswind."""
     lim, unst = env.alpha_limit, env.alpha_unstable
-    text = (f"envelope: the margin stays ≥ {env.required:g} cal " + ("to 90°" if lim is None else
-            f"up to α = {math.degrees(lim):.1f}° (at {env.governing})")
-            + ("; the CP stays behind the CG to 90°" if unst is None else
-               f"; the CP passes ahead of the CG from α = {math.degrees(unst):.1f}°"))
+    if lim == 0:
+        text = f"envelope: the margin is below {env.required:g} cal already at α = 0 (at {env.governing})"
+    else:
+        text = f"envelope: the margin stays ≥ {env.required:g} cal " + (
+            "to 90°" if lim is None else f"up to α = {math.degrees(lim):.1f}° (at {env.governing})")
+    text += ("; the CP stays behind the CG to 90°" if unst is None else
+             f"; the CP passes ahead of the CG from α = {math.degrees(unst):.1f}°")
     if env.rail_speed is not None:
         w = env.max_crosswind
         text += (f"; max crosswind at rail exit {'any' if not math.isfinite(w) else f'{w:.1f} m/s'} "

@@ -90,7 +90,7 @@ def _deploy_event(m, source, name: str, stage_index: int) -> str:
     if event in ("launch", "lowerstageseparation"):
         opens = "on the pad" if event == "launch" else "when the stage below separates, under power"
         raise InputError(m.file, f"{name}.deployevent", f"'{event}' opens it {opens}: not flown here (ejection, "
-                                                        "apogee, altitude and never are)")
+                                                        "apogee, altitude and never are: set one in OpenRocket)")
     return event
 
 
