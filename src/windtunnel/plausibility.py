@@ -298,9 +298,9 @@ def _fit(rocket: Rocket, mount, carried: bool = False) -> list[Finding]:
     out = [] if carried else _nozzle_inside(rocket, mount)
     if tube is not None and mount.x_aft - motor.length < tube.x0 - 1e-6:
         out.append(Finding("motor_fit", "warn", _text(rocket, motor.length), _text(rocket, tube.length),
-                           f"the {motor.designation} ({_text(rocket, motor.length)} long) reaches forward of "
-                           f"'{tube.name}' ({_text(rocket, tube.length)})", motor.length, tube.length, "m",
-                           "at_most"))
+                           f"the {motor.designation} ({_text(rocket, motor.length)} long) reaches "
+                           f"{_text(rocket, tube.x0 - (mount.x_aft - motor.length))} forward of '{tube.name}', the "
+                           f"{_text(rocket, tube.length)} tube it sits in", motor.length, tube.length, "m", "at_most"))
     if mount.bore is None and bore > WIDE_BORE * motor.diameter:
         out.append(Finding("motor_fit", "warn", value, limit,
                            f"the {d} {name} sits loose in {where} ({_text(rocket, bore)}) with no "
