@@ -3,8 +3,9 @@
 Only a whole rocket (a pointed nose, a body, fins standing on it) gets a margin verdict. A nose cone, a fin
 can or a tube alone, or an exploded view (fins off the body, a nose floating ahead of the tube, a spare part
 beside the rocket) keeps the geometry it has, and ``Rocket.incomplete`` says why no verdict can be given; so
-does a mesh holding a copy of itself or of a part (``doubled_shells``), whose mass is counted twice. A motor
-modelled as a solid in the motor tube (``modelled_motor``) is weighed as the mesh's material: it is said.
+does a mesh holding a copy of itself or of a part (``doubled_shells``), whose mass is counted twice, and one
+whose fins of a set stand at different stations (``fins.staggered``). A motor modelled as a solid in the
+motor tube (``modelled_motor``) is weighed as the mesh's material: it is said.
 """
 from __future__ import annotations
 
@@ -347,10 +348,12 @@ def classify(rec: Recognition, t: np.ndarray | None = None) -> Kind:
     thick = _thick_fins(rec)
     if thick:
         return Kind("whole" if nose else "part", "thick fins", (thick,))
+    if nose and rec.staggered:    # a fin set's fins at different stations: no one set stands for them
+        return Kind("whole", "staggered fins", rec.staggered)
     if nose and rec.fins:
         return Kind("whole", "rocket", ())
     if rec.fins:
-        return Kind("part", "fin can", (f"a fin can alone: no nose cone; {EXPORT_HINT}",))
+        return Kind("part", "fin can", (f"a fin can alone: no nose cone; {EXPORT_HINT}",) + rec.staggered)
     if nose:
         nose_end = body[0].x1
         if rec.length - nose_end < NOSE_ALONE * 2 * r_max:

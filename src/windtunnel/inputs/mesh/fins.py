@@ -1,6 +1,6 @@
 """A mesh's fins: each fin plate's thickness, cant and roll measured from its sections, its planform cut from
-the mesh in its own plane, and the plates that overlap along the axis grouped into fin sets; what stands out
-and is not a fin becomes a lug."""
+the mesh in its own plane, and the plates that overlap along the axis grouped into fin sets (a set whose fins
+stand at different stations said to be misassembled); what stands out and is not a fin becomes a lug."""
 from __future__ import annotations
 
 import dataclasses
@@ -26,6 +26,10 @@ ROOT_CLIP = 5e-3        # of the body radius: the cut is clipped this far above 
 # fit at 0.1–0.4 mm), whatever the rocket's size: a fin so far off stands on the body. More, under a fin or along
 # the axis between parts, is an exploded view (classify).
 CLEARANCE = 0.5e-3      # m
+# Fins of one set share a station: root edges further apart than this (of the root chord) are a misassembly.
+# The real meshes' cut edges agree to 0.003 % of it; a coarse body polygon's facets move a swept root's end by
+# about 1 % (its corners stand 3.4 % of the radius above the median).
+STAGGER = 0.05
 
 
 @dataclass(frozen=True)
@@ -226,7 +230,8 @@ def is_fin(p: Protrusion, body_radius: float) -> bool:
 def fin_sets(tris, st, radius, protrusions, piece, warnings):
     """Group the fins (plates big enough) that overlap axially into fin sets; the aft-most set first.
 
-    Returns (fin sets, the protrusion indices of each set's fins)."""
+    Returns (fin sets, the protrusion indices of each set's fins, for ``Rocket.incomplete`` each set whose fins
+    stand at different stations (``staggered``))."""
     from shapely.errors import GEOSException
 
     r_max = float(radius.max())
@@ -242,7 +247,7 @@ def fin_sets(tris, st, radius, protrusions, piece, warnings):
     tx = tris[:, :, 0]
     x_range = (np.minimum(np.minimum(tx[:, 0], tx[:, 1]), tx[:, 2]),
                np.maximum(np.maximum(tx[:, 0], tx[:, 1]), tx[:, 2]))
-    out, member_sets = [], []
+    out, member_sets, misassembled = [], [], []
     for g_index, group in enumerate(reversed(groups)):
         members = sorted(group, key=lambda i: protrusions[i].angle)
         lead = protrusions[members[0]]
@@ -281,6 +286,11 @@ def fin_sets(tris, st, radius, protrusions, piece, warnings):
             if res is not None:
                 planforms.append((i, res))
         warnings += sorted(set(notes))
+        # each cut fin's root edges along the axis (its planform's chord turned by the cant)
+        roots = [(x_le, x_le + float(pts[pts[:, 1] == 0.0, 0].max()) * math.cos(cant))
+                 for _, (pts, x_le) in planforms]
+        if why := staggered(roots):
+            misassembled.append(why)
         if not planforms:
             warnings.append(f"could not cut a planform from the fins at x = {lead.x0 * 1000:.1f} mm: "
                             "left out of the CP")
@@ -314,7 +324,35 @@ def fin_sets(tris, st, radius, protrusions, piece, warnings):
                           thickness=thickness, body_radius=r_b, kind="freeform", roll=float(angles[0]),
                           cant=cant, structure=NO_MASS))
         member_sets.append(tuple(members))
-    return tuple(out), tuple(member_sets)    # the main (aft-most) set first, as a design lists it
+    return tuple(out), tuple(member_sets), tuple(misassembled)   # the main (aft-most) set first, as a design lists it
+
+
+def staggered(roots: list[tuple[float, float]]) -> str | None:
+    """For ``Rocket.incomplete``: the fins of one set, their roots' (leading, trailing) edges ``roots`` (x, m),
+    standing at different stations (a fin or a pair moved along the body in CAD), which one fin set's planform
+    and station cannot stand for; None when they share one (to STAGGER of the root chord)."""
+    if len(roots) < 2:
+        return None
+    edges = np.asarray(roots)
+    tolerance = STAGGER * float(np.median(edges[:, 1] - edges[:, 0]))
+    for values, verb in ((edges[:, 0], "start"), (edges[:, 1], "end")):
+        if np.ptp(values) <= tolerance:
+            continue
+        order = np.sort(values)
+        stations = np.split(order, np.flatnonzero(np.diff(order) > tolerance) + 1)
+        n = len(values)
+        if len(stations) == 2:
+            fore, aft = stations
+            # the fewer fins are the ones moved (of as many at each, the forward ones)
+            moved, others, where = (aft, fore, "behind") if len(aft) < len(fore) else (fore, aft, "ahead of")
+            gap = abs(float(np.median(moved)) - float(np.median(others)))
+            k = len(moved)
+            what = f"{k} of the {n} fins {verb}{'s' if k == 1 else ''} {gap * 1000:.3g} mm {where} the others"
+        else:
+            what = f"the {n} fins {verb} at {len(stations)} stations over {np.ptp(values) * 1000:.3g} mm"
+        return (f"{what}: fins of one set share a station (misassembled in CAD?); move them to one station and "
+                "export again")
+    return None
 
 
 def other_parts(protrusions: list[Protrusion], fins: set[int], body_radius: float,
