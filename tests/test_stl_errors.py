@@ -217,3 +217,61 @@ def test_corners_that_almost_coincide_are_welded(tmp_path, alpha_mm):
     assert rocket.mesh.info["repaired"] is True
     assert any("welded" in w for w in rocket.warnings)
     assert rocket.masses[0].mass == pytest.approx(ref.masses[0].mass, rel=1e-5)
+
+
+def _wound_wrong(tris: np.ndarray, share: float = 1 / 3, seed: int = 3) -> np.ndarray:
+    """``tris`` with a random ``share`` of its triangles wound the other way (a careless exporter)."""
+    flip = np.random.default_rng(seed).random(len(tris)) < share
+    out = tris.copy()
+    out[flip] = out[flip][:, ::-1]
+    return out
+
+
+def test_triangles_wound_the_other_way_are_rewound_a_cavity_kept(tmp_path, alpha_mm):
+    """A third of the triangles reversed, of a rocket holding a cavity (a shell drawn inward inside the body's
+    solid, as a hollow print's inner wall): rewound, each shell as most of it was drawn, so the cavity stays
+    one (the winding repair turned a shell whichever way its first triangle faced), and said so. The mass is
+    the file's wound right."""
+    cavity = meshing.revolve(np.array([100.0, 100.0, 200.0, 200.0]), np.array([0.0, 5.0, 5.0, 0.0]), 48)
+    right = np.concatenate([alpha_mm, cavity[:, ::-1].astype(np.float32)])
+    path_right, path_wrong = tmp_path / "right.stl", tmp_path / "wrong.stl"
+    path_right.write_bytes(meshing.stl_bytes(right))
+    path_wrong.write_bytes(meshing.stl_bytes(_wound_wrong(right, seed=0)))   # the old repair: 14 % heavier
+    want, got = windtunnel.load(path_right, material="PLA"), windtunnel.load(path_wrong, material="PLA")
+    assert got.mesh.info["repaired"] is True and not want.mesh.info["repaired"]
+    assert any("not consistently wound" in w and "fixing the winding" in w for w in got.warnings), got.warnings
+    assert got.masses[0].mass == pytest.approx(want.masses[0].mass, rel=1e-9)
+    solid = windtunnel.load(ALPHA.parents[1] / "meshes" / "alpha.stl", material="PLA")
+    assert got.masses[0].mass < solid.masses[0].mass
+
+
+REAL = next((p for p in (ALPHA.parents[2] / "shared" / "reference" / "realmesh",
+                         ALPHA.parents[3] / "shared" / "reference" / "realmesh") if p.is_dir()), None)
+
+
+@pytest.mark.skipif(REAL is None, reason="the real meshes are not here")
+@pytest.mark.parametrize("name", ["epr1_sestava.stl", "rt_demo.stl"])
+def test_a_real_mesh_wound_wrong_is_rewound(tmp_path, name):
+    """EP-R1 (a zero-area triangle closing a T-junction: trimesh's validation dropped it, opening the mesh)
+    and rt_demo (fins meeting the body along edges four faces share: trimesh calls that not watertight) with a
+    third of their triangles reversed were refused as open; rewound, they read as the files wound right."""
+    from windtunnel.inputs.mesh import read as mesh_read
+
+    tris, _, _ = mesh_read.read(REAL / name)
+    path = tmp_path / f"wound_{name}"
+    path.write_bytes(meshing.stl_bytes(_wound_wrong(tris)))
+    want, got = windtunnel.load(REAL / name, material="PLA"), windtunnel.load(path, material="PLA")
+    assert got.mesh.info["repaired"] is True
+    assert got.mesh.info["volume"] == pytest.approx(want.mesh.info["volume"], rel=1e-9)
+    assert got.masses[0].mass == pytest.approx(want.masses[0].mass, rel=1e-9)
+    assert [f.count for f in got.fins] == [f.count for f in want.fins]
+
+
+def test_an_open_mesh_refused_says_why_it_is_open(tmp_path, run_cli, alpha_mm):
+    """With --material (no shell model) the refusal says what repair could not close, as the --mass path's
+    warning does."""
+    aft = alpha_mm[:, :, 0].min(axis=1) > 269.999
+    path = tmp_path / "open.stl"
+    path.write_bytes(meshing.stl_bytes(alpha_mm[~aft]))
+    line = fails_cleanly(run_cli, path, "--material", "PLA", expect="not watertight, even after repair: ")
+    assert "edges had no partner" in line

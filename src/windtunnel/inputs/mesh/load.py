@@ -71,6 +71,7 @@ class _Read:
     watertight: bool
     repaired: bool
     file_unit: str | None = None   # the unit of the file's own numbers as it declares it (3MF's micron: "um")
+    open_because: str = ""         # why the surface was not closed as read, when repair could not close it
 
     @property
     def centre(self) -> np.ndarray:
@@ -205,7 +206,7 @@ def _read(path: Path, unit_option: str | None, warnings: list[str]) -> _Read:
             warnings.append(f"{slivers:,} zero-area triangles (their corners in one line) were dropped: the mesh "
                             "is closed without them")
             tris32, closure = kept, without
-    repaired = False
+    repaired, open_because = False, ""
     if not closure.closed:
         fixed, now_closed, notes = mesh_solid.repair(tris32)
         what = "its triangles were not consistently wound" if closure.paired else \
@@ -216,7 +217,8 @@ def _read(path: Path, unit_option: str | None, warnings: list[str]) -> _Read:
             tris32, repaired = fixed, True
         else:
             warnings.append(f"the mesh is open ({what}; repair could not close it): its volume is undefined")
-    return _Read(path, tris32, fmt, declared, lo, hi, closure.closed, repaired, file_unit)
+            open_because = what
+    return _Read(path, tris32, fmt, declared, lo, hi, closure.closed, repaired, file_unit, open_because)
 
 
 # A vertex this many times the size of the rest of the mesh away from it is no part of a rocket (fins reach a
@@ -378,7 +380,8 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
 
     # --- mass ------------------------------------------------------------------------------------------------
     def mass_of(wall, infill, notes):
-        return mass_item(solid, surface, frame, scale, o.density, o.material, wall, infill, o.mass, rec, file, notes)
+        return mass_item(solid, surface, frame, scale, o.density, o.material, wall, infill, o.mass, rec, file, notes,
+                         read.open_because)
     item, volume = mass_of(o.wall, o.infill, warnings)
     if guessed:   # its mass is as good as the unit: each view that shows it says which reading it is
         name = item.name[:-1] + f", in {unit}?)" if item.name.endswith(")") else f"{item.name} (in {unit}?)"

@@ -80,8 +80,9 @@ def _print_fin_correction(fins, rho: float, wall: float, fill: float, total: flo
 
 
 def mass_item(solid, surface, frame: Frame, scale: float, rho: float, material_label: str, wall_m, infill,
-               mass_kg, rec, file: str, warnings: list[str]) -> tuple[MassItem, float | None]:
-    """The mesh's mass, CG and pitch inertia from its volume (and surface) integrals, in the rocket frame."""
+               mass_kg, rec, file: str, warnings: list[str], open_because: str = "") -> tuple[MassItem, float | None]:
+    """The mesh's mass, CG and pitch inertia from its volume (and surface) integrals, in the rocket frame;
+    ``open_because``: why an open mesh was not closed as read (its triangles not consistently wound, …)."""
     label = material_label or DEFAULT_MATERIAL.upper()
     print_fill = None
     # All integrals stay in the file's units; only totals and the final moments are converted to SI.
@@ -94,8 +95,9 @@ def mass_item(solid, surface, frame: Frame, scale: float, rho: float, material_l
                 "material cannot weigh it; give --mass (the rocket weighed), or give the fins their thickness in "
                 "CAD (Blender: a Solidify modifier, applied) and export again"))
         if wall_m is None and mass_kg is None:
-            raise InputError(file, "", "the mesh is open (not watertight, even after repair): its volume and so "
-                                       "its mass and CG are undefined; close it in CAD, or give --wall (thin-shell "
+            why = f": {open_because}" if open_because else ""
+            raise InputError(file, "", f"the mesh is open (not watertight, even after repair{why}): its volume and "
+                                       "so its mass and CG are undefined; close it in CAD, or give --wall (thin-shell "
                                        "model) or --mass")
         dist = surface                                       # a shell: mass spread over the surface
         name = f"mesh shell ({label}, {wall_m * 1000:g} mm wall)" if wall_m else "mesh shell"

@@ -169,12 +169,18 @@ def _unmatched(tris32: np.ndarray) -> np.ndarray:
 
 
 def repair(tris32: np.ndarray) -> tuple[np.ndarray, bool, list[str]]:
-    """Merge vertices, fix the winding and fill small holes (trimesh); (triangles, closed now, notes)."""
+    """Merge vertices, fix the winding and fill small holes (trimesh); (triangles, closed now, notes).
+
+    Closed as ``closure`` decides it, as for a file read closed: trimesh's ``is_watertight`` also wants no edge
+    shared by four faces (two shells meeting along it, as rt_demo.stl's fins and body do); only a mesh whose
+    holes were filled must pass both. A zero-area or
+    duplicate triangle is dropped (trimesh's validation) only where the mesh is not closed with it: one may
+    close a T-junction (EP-R1's), and dropping it opened a mesh whose winding alone was wrong."""
     import trimesh
 
     vertices = np.asarray(tris32, dtype=np.float64).reshape(-1, 3)
     mesh = trimesh.Trimesh(vertices=vertices, faces=np.arange(len(vertices)).reshape(-1, 3), process=True,
-                           validate=True)
+                           validate=False)
     notes = []
     if not mesh.is_watertight:
         # Corners that should coincide but differ in the last digits (a careless exporter): weld those
@@ -185,13 +191,51 @@ def repair(tris32: np.ndarray) -> tuple[np.ndarray, bool, list[str]]:
             if candidate.is_watertight or len(candidate.outline().entities) < len(mesh.outline().entities):
                 mesh = candidate
                 notes.append("welded corners closer than a millionth of the mesh's size")
-    before = len(mesh.faces)
+    drawn = np.array(mesh.faces)         # the file's own winding of each face
     trimesh.repair.fix_winding(mesh)
-    if not mesh.is_watertight:
-        mesh.fill_holes()
-        if len(mesh.faces) > before:
-            notes.append(f"filled holes with {len(mesh.faces) - before} triangles")
-    return np.asarray(mesh.triangles, dtype=np.float32), bool(mesh.is_watertight), notes
+    if not _closed(mesh):
+        kept = mesh.unique_faces() & mesh.nondegenerate_faces()
+        if not kept.all():
+            mesh.update_faces(kept)
+            drawn = drawn[kept]
+            notes.append(f"dropped {int(np.count_nonzero(~kept))} zero-area or duplicate triangles")
+            trimesh.repair.fix_winding(mesh)
+    _wound_as_drawn(mesh, drawn)
+    if _closed(mesh):
+        return np.asarray(mesh.triangles, dtype=np.float32), True, notes
+    before = len(mesh.faces)
+    mesh.fill_holes()
+    if len(mesh.faces) > before:
+        notes.append(f"filled holes with {len(mesh.faces) - before} triangles")
+    # Filled, trimesh's watertight as well: a fin drawn as a single surface, its outline filled, is a flat
+    # pancake of no volume whose edges all match.
+    return np.asarray(mesh.triangles, dtype=np.float32), _closed(mesh) and bool(mesh.is_watertight), notes
+
+
+def _wound_as_drawn(mesh, drawn: np.ndarray) -> None:
+    """Each shell turned the way most of its area was wound in the file (``drawn``: the faces before
+    ``fix_winding``, which makes a shell's faces agree with any one of them): a shell drawn outward stays so,
+    and one drawn inside out (a hollow print's inner wall, a cavity) stays inward, with a third of its
+    triangles wound the other way."""
+    from . import shells
+
+    faces = np.asarray(mesh.faces)
+    kept = np.zeros(len(faces), bool)
+    for turn in range(3):
+        kept |= (np.roll(drawn, turn, axis=1) == faces).all(axis=1)
+    label = shells.labels(np.asarray(mesh.triangles, dtype=np.float32))
+    area = np.asarray(mesh.area_faces)
+    turned = np.bincount(label, weights=np.where(kept, area, -area)) < 0
+    if turned.any():
+        flip = turned[label]
+        faces = faces.copy()
+        faces[flip] = faces[flip][:, ::-1]
+        mesh.faces = faces
+
+
+def _closed(mesh) -> bool:
+    """A trimesh mesh's triangles closed and consistently wound, as ``closure`` decides for a file's."""
+    return closure(np.asarray(mesh.triangles, dtype=np.float32)).closed
 
 
 CAVITY = 0.5    # of an inward shell's region inside the others' solid: a cavity (a hollow print's inner wall)
