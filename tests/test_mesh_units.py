@@ -133,9 +133,9 @@ def test_a_3_5_m_rocket_drawn_in_metres_is_not_read_in_inches_unsaid(tmp_path, n
         assert rocket.length_unit == "in" and "ruled out: m: 3.5 m long, 350 mm wide, fins 30 mm thick" in note, note
 
 
-def _alpha_3mf_declared(tmp_path, declared):
+def _alpha_3mf_declared(tmp_path, declared, design=None):
     import cadformats
-    mm = (meshing.rocket_mesh(alpha()) * 1000).astype(np.float32)
+    mm = (meshing.rocket_mesh(design or alpha()) * 1000).astype(np.float32)
     path = tmp_path / f"alpha_{declared}.3mf"
     with zipfile.ZipFile(io.BytesIO(cadformats.threemf(mm))) as z, zipfile.ZipFile(path, "w") as out:
         for name in z.namelist():        # the millimetre numbers, declared another unit
@@ -232,3 +232,46 @@ def test_a_wrong_units_option_is_named_before_the_with_file_measured_against_it(
     assert code == 2 and len(err.strip().splitlines()) == 1 and "extras.toml" not in err, err
     assert f"alpha.stl: --units: the rocket is {said}" in err and "did you mean --units" in err, err
     assert err == alone[2]
+
+
+def _thin_finned_alpha_declared_cm(tmp_path):
+    """The Alpha's millimetre numbers with 1.5 mm fins, declared centimetre: 2.7 m long with 15 mm fins, sizes
+    some rocket has (not refused), but only millimetres fit a model rocket's (as rt_demo.stl's numbers do)."""
+    return _alpha_3mf_declared(tmp_path, "centimeter", alpha(fin_thickness=0.0015))
+
+
+def test_a_declared_unit_the_size_reads_otherwise_is_questioned(tmp_path):
+    """A declared unit was trusted unsaid ("units: cm, as the file declares": a 2.7 m rocket), where --units cm
+    on the same numbers is questioned. It is questioned as --units is; following the hint reads the rocket."""
+    rocket = windtunnel.load(_thin_finned_alpha_declared_cm(tmp_path), material="PLA")
+    assert rocket.length_unit == "cm"
+    assert units_note(rocket).startswith('units: cm, as the file declares (unit="centimeter"); read so, the rocket '
+                                         "is 2.7 m long, but its size reads as mm (0.27 m): check the units"), \
+        rocket.warnings
+    told = windtunnel.load(_thin_finned_alpha_declared_cm(tmp_path), material="PLA", units="mm")
+    assert told.length == pytest.approx(0.27, rel=2e-3) and not any("check the units" in w for w in told.warnings)
+
+
+@pytest.mark.parametrize("given", [None, "cm"])
+def test_a_mass_too_light_for_a_declared_or_given_unit_is_refused(tmp_path, run_cli, given):
+    """The density floor (10 kg/m³ over the volume) held only for an inferred unit: 100 g over the 2.7 m
+    reading's volume (a declaration, or --units cm) is 1000× too light for any rocket, and was taken. Refused,
+    the unit named first (the size questions it too), then the mass."""
+    path = _thin_finned_alpha_declared_cm(tmp_path)
+    options = ["--units", given] if given else []
+    code, _, err = run_cli("analyze", path, "--mass", "100 g", *options)
+    how = "as --units gives" if given else "as the file declares"
+    assert code == 2 and len(err.strip().splitlines()) == 1, err
+    assert "--mass: 100 g over the mesh's volume (" in err and f"cm³ read in cm, {how}) is " in err, err
+    assert "lighter than any rocket" in err and "did you mean --units mm (0.27 m long, " in err, err
+    assert err.index("--units mm") < err.index('--mass "1e+05 g"'), err
+    assert run_cli("analyze", path, "--mass", "100 g", "--units", "mm")[0] == 0
+
+
+def test_a_cg_against_a_questioned_unit_names_the_unit_not_another_cg(tmp_path, run_cli):
+    """--cg "180 mm" on the rocket read as 2.7 m (the declared cm) was answered 'did you mean "180 cm"?', which
+    leads further from the unit's fault: the unit is named."""
+    code, _, err = run_cli("analyze", _thin_finned_alpha_declared_cm(tmp_path), "--material", "PLA",
+                           "--cg", "180 mm")
+    assert code == 2 and "--cg: 180 mm is not a point inside this 27" in err, err
+    assert "size reads as mm (0.27 m), not cm: check the units (--units mm)" in err and '"180 cm"' not in err, err

@@ -80,9 +80,19 @@ def parse_length(value: str | None, option: str, default_unit: str, plausible=No
 def balance_point(value: str | None, option: str, rocket, fore: float = 0.1):
     """A measured CG (or a pivot, ``fore`` = 0) from the nose tip: plausible only inside the rocket, aft of
     ``fore`` of its length (no rocket balances on its nose tip); the hint prefers a reading near 60 %."""
-    from ..limits import Range
+    from ..limits import Range, implausible_length
     length = f"{units.to(rocket.length, rocket.length_unit):.4g} {rocket.length_unit}"
     inside = Range(fore * rocket.length, rocket.length, "m", f"a point inside this {length} rocket")
+    read_as = rocket.mesh.units_read_as if rocket.mesh is not None else None
+    point = parse_length(value, option, rocket.length_unit)
+    if read_as and point is not None and not inside.low <= point <= inside.high:
+        # The mesh's unit (given or declared) is questioned: a point that fits another reading of the rocket
+        # ("62 cm" for "62 mm" on a millimetre rocket read in cm) would lead further from the unit's fault.
+        number, unit = units.split(value, rocket.length_unit)
+        shown = rocket.length / units.LENGTH[rocket.length_unit] * units.LENGTH[read_as]
+        raise InputError("", option, f"{implausible_length(number, unit, inside, readings=())}; but the rocket's "
+                                     f"size reads as {read_as} ({shown:.3g} m), not {rocket.length_unit}: check the "
+                                     f"units (--units {read_as}) first")
     return parse_length(value, option, rocket.length_unit, inside, prefer=0.6 * rocket.length)
 
 

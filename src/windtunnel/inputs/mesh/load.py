@@ -43,6 +43,7 @@ class MeshData:
     recognition: mesh_recognise.Recognition
     info: dict = field(default_factory=dict)  # the ``mesh`` key of --json
     item: MassItem | None = None              # the mesh's own mass among ``Rocket.masses`` (by identity)
+    units_read_as: str | None = None          # the unit its size reads as, when the one given or declared is questioned
 
 
 @dataclass(frozen=True)
@@ -313,7 +314,9 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     units_from = len(warnings)
     size = mesh_scale.Size(extent, 2.0 * float(radius.max()), thick, o.mass,
                            solid.size if solid is not None else None)
-    if o.units is None and read.declared is None and (wrong := mesh_scale.mass_misfit(size)):
+    # --mass over the volume in the unit taken, whoever says it: inferred, given, or declared
+    how = "as --units gives" if o.units else "as the file declares" if read.declared else ""
+    if wrong := mesh_scale.mass_misfit(size, o.units or read.declared, how):
         raise InputError(file, "--mass", wrong)
     unit, guessed, fitting = mesh_scale.choose_unit(size, o.units, read.declared, warnings, read.file_unit)
     units_notes = warnings[units_from:]
@@ -368,6 +371,12 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     elif kind.kind == "part" and o.units is not None:   # --units questioned by the part's sizes, not a rocket's
         note = mesh_scale.given_note(size, o.units, mesh_subject(kind.kind, kind.what))
         warnings[units_from:units_from + len(units_notes)] = units_notes = [note] if note else []
+    elif kind.kind == "part" and read.declared is not None:   # a declared unit likewise
+        note = mesh_scale.declared_note(size, read.declared, read.file_unit, mesh_subject(kind.kind, kind.what))
+        warnings[units_from:units_from + len(units_notes)] = units_notes = [note]
+    # the unit given or declared, when the size reads as another (for a --cg hint not to lead further wrong)
+    held = o.units or (read.declared if read.file_unit != "um" else None)
+    read_as = held and mesh_scale.reads_as(size, held, mesh_subject(kind.kind, kind.what))
     if kind.what == mesh_classify.UNROUND:
         # No one axis: the nose end, profile, fins and protrusions found along it are noise, not parts; only
         # the mesh's own volume, mass and CG (and the units they are in) stay.
@@ -412,7 +421,8 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
                     mass_unit=mass_unit, warnings=tuple(warnings),
                     incomplete=kind.reasons + guessed, mass_only=guessed,
                     mass_assumed=item.origin == "assumed",   # neither weighed nor of a material given (mass_item)
-                    mesh=MeshData(triangles=t.astype(np.float32), recognition=rec, info=info, item=item))
+                    mesh=MeshData(triangles=t.astype(np.float32), recognition=rec, info=info, item=item,
+                                  units_read_as=read_as or None))
     if built or kind.reasons:   # a part or an exploded view has no margin to question the CG of
         return rocket
     if solid is None:    # open: only the shell it is already spread as

@@ -1,8 +1,9 @@
-"""Which unit a mesh is drawn in: as the file declares it, as ``--units`` gives it (questioned when the mesh's
-size reads otherwise), or from what a model rocket measures: each unit's reading of the body's length and
-diameter, the fins' thickness and (with ``--mass``) the density the mass gives the mesh's volume, against the
-usual sizes in limits.py. One reading fitting is taken; two fitting are said, and the mass and flight, which
-depend on the unit (a cm reading weighs 1000× a mm one), are not assessed until ``--units`` gives it."""
+"""Which unit a mesh is drawn in: as the file declares it or as ``--units`` gives it (either questioned when the
+mesh's size reads otherwise, and held to the density --mass gives its volume), or from what a model rocket
+measures: each unit's reading of the body's length and diameter, the fins' thickness and (with ``--mass``) the
+density the mass gives the mesh's volume, against the usual sizes in limits.py. One reading fitting is taken;
+two fitting are said, and the mass and flight, which depend on the unit (a cm reading weighs 1000× a mm one),
+are not assessed until ``--units`` gives it."""
 from __future__ import annotations
 
 import dataclasses
@@ -111,29 +112,44 @@ def infer_units(size: Size) -> tuple[str, tuple[str, ...], str]:
     return min(ORDER, key=lambda u: sum(far for _, far in outside(size, u))), fitting, "out of range"
 
 
-def mass_misfit(size: Size) -> str | None:
-    """Why --mass is the fault when the shape's sizes fit a reading but no reading fits the mass over the
-    volume (0.056 meant in kg, read as grams: 1.2 kg/m³), naming the mass the density fits 1000× off; None
-    when the mass is no such fault (it fits, or the shape fits no reading either)."""
+def mass_misfit(size: Size, given: str | None = None, how: str = "") -> str | None:
+    """Why --mass is the fault when no reading fits the mass over the volume (0.056 meant in kg, read as grams:
+    1.2 kg/m³), naming the mass the density fits 1000× off; None when the mass is no such fault.
+
+    With no ``given`` unit: only when the shape's sizes fit a reading (else the shape fits none either).
+    ``given``: the unit --units gives or the file declares (``how`` says which: "as the file declares"), held
+    to the same density whatever the shape says (a cm declaration on a mm rocket's numbers is 1000× the
+    volume), unless it makes no rocket's length or width at all (then that refusal names the unit)."""
     if size.mass_kg is None or size.volume is None:
         return None
-    unit, _, how = infer_units(dataclasses.replace(size, mass_kg=None))
-    if how == "out of range" or infer_units(size)[2] != "out of range":
-        return None
+    shape = dataclasses.replace(size, mass_kg=None)
+    if given is None:
+        unit, _, fit = infer_units(shape)
+        if fit == "out of range" or infer_units(size)[2] != "out of range":
+            return None
+        units_first = True     # only assumed from the sizes: a misread (0.4 mm fins) likelier than the mass
+    else:
+        unit, length = given, limits.RANGES["rocket_length"]
+        if not length.low <= size.length * units.LENGTH[unit] <= length.high or beyond_any(size, unit):
+            return None
+        units_first = unit not in infer_units(shape)[1]     # the shape questions the unit as well
     volume = size.volume * units.LENGTH[unit] ** 3
     density, band = size.mass_kg / volume, limits.RANGES["mesh_density"]
+    if band.low <= density <= band.high:
+        return None
     grams = size.mass_kg * 1000
     meant = grams * 1000 if density < band.low else grams / 1000
     remedies = [f'--mass "{meant:.4g} g"'] if band.low <= density * meant / grams <= band.high else []
     if other := _unit_the_mass_fits(size, unit):
-        # The unit was only assumed from the sizes, and the mass as given fits another reading: the sizes
-        # misread (0.4 mm fins ruling out millimetres) is likelier than a mass typed 1000× off.
-        remedies.insert(0, f"--units {other} ({size.length * units.LENGTH[other]:.3g} m long, "
-                           f"{size.mass_kg / (size.volume * units.LENGTH[other] ** 3):,.4g} kg/m³)")
+        # the mass as given fits another reading, whose length is a model rocket's
+        remedies.insert(0 if units_first else len(remedies),
+                        f"--units {other} ({size.length * units.LENGTH[other]:.3g} m long, "
+                        f"{size.mass_kg / (size.volume * units.LENGTH[other] ** 3):,.4g} kg/m³)")
     hint = f"; did you mean {', or '.join(remedies)}?" if remedies else ""
-    return (f"{grams:,.6g} g over the mesh's volume ({volume * 1e6:.4g} cm³ read in {unit}) is {density:.3g} kg/m³, "
-            f"{'lighter' if density < band.low else 'heavier'} than any rocket ({band.low:g}–{band.high:,g} kg/m³: a "
-            f"foam airframe drawn solid to steel){hint}")
+    read = f"{unit}, {how}" if how else unit
+    than = "lighter" if density < band.low else "heavier"
+    return (f"{grams:,.6g} g over the mesh's volume ({volume * 1e6:.4g} cm³ read in {read}) is {density:.3g} kg/m³, "
+            f"{than} than any rocket ({band.low:g}–{band.high:,g} kg/m³: a foam airframe drawn solid to steel){hint}")
 
 
 def _unit_the_mass_fits(size: Size, unit: str) -> str | None:
@@ -157,8 +173,7 @@ def choose_unit(size: Size, given: str | None, declared: str | None, warnings: l
             warnings.append(note)
         return given, (), ()
     if declared is not None:
-        warnings.append("units: micron, as the file declares (read in mm, ÷ 1000)" if file_unit == "um" else
-                        f"units: {declared}, as the file declares")
+        warnings.append(declared_note(size, declared, file_unit))
         return declared, (), ()
     unit, fitting, how = infer_units(size)
     why = {"fits": "",
@@ -173,14 +188,42 @@ def choose_unit(size: Size, given: str | None, declared: str | None, warnings: l
 def given_note(size: Size, given: str, what: str = "rocket") -> str | None:
     """The warning on a unit given with --units that ``size`` questions, None if it does not; ``what`` the mesh is
     ("rocket", or a part alone: "nose cone"), whose sizes are read as a part's (``part_fitting``)."""
-    implied = size.length * units.LENGTH[given]
+    doubt = _questioned(size, given, what)
+    return f"with --units {given} {doubt[0]}: check the units" if doubt else None
+
+
+def declared_note(size: Size, declared: str, file_unit: str | None, what: str = "rocket") -> str:
+    """The units note on a unit the file declares (``file_unit``: as written, 3MF's micron "um", the numbers
+    read in ``declared``), questioned as --units is (a cm declaration on a millimetre rocket's numbers reads a
+    1.28 m rocket whose size reads as mm). A micron file's numbers are not its own once read in mm: not
+    questioned here (a size no rocket has is refused naming the declaration)."""
+    if file_unit == "um":
+        return "units: micron, as the file declares (read in mm, ÷ 1000)"
+    note = f"units: {declared}, as the file declares"
+    if (doubt := _questioned(size, declared, what)) is None:
+        return note
+    from .read import unit_declared
+    return f"{note} ({unit_declared(declared)}); read so, {doubt[0]}: check the units (--units overrides it)"
+
+
+def reads_as(size: Size, unit: str, what: str = "rocket") -> str | None:
+    """The unit ``size`` reads as when the one given or declared, ``unit``, is questioned (``given_note``),
+    else None."""
+    doubt = _questioned(size, unit, what)
+    return doubt[1] if doubt else None
+
+
+def _questioned(size: Size, unit: str, what: str) -> tuple[str, str | None] | None:
+    """What ``size`` read in ``unit`` (given or declared) says against it, in words ("the rocket is 1.22 m long,
+    but its size reads as mm (0.122 m)"), and the reading it fits (None: no one fits), or None."""
+    implied = size.length * units.LENGTH[unit]
     low = 0.05 if what == "rocket" else 0.0   # a part alone may be shorter than any rocket
-    if not low <= implied <= 5.0:
-        return f"with --units {given} the {what} is {implied:.3g} m long: check the units"
     fitting = infer_units(size)[1] if what == "rocket" else part_fitting(size)
-    if fitting and given not in fitting:   # its size reads as another unit
+    if not low <= implied <= 5.0:
+        return f"the {what} is {implied:.3g} m long", None
+    if fitting and not _fits(size, unit, what):   # its size reads as another unit (ft is none of ORDER's)
         read = " or ".join(f"{u} ({size.length * units.LENGTH[u]:.3g} m)" for u in fitting)
-        return f"with --units {given} the {what} is {implied:.3g} m long, but its size reads as {read}: check the units"
+        return f"the {what} is {implied:.3g} m long, but its size reads as {read}", fitting[0]
     return None
 
 
@@ -202,9 +245,15 @@ def units_note(size: Size, unit: str, fitting: tuple[str, ...], why: str) -> str
 def part_fitting(size: Size) -> tuple[str, ...]:
     """The readings of ``size`` that fit a part alone: none of a rocket's sizes is out but a length shorter
     than any rocket's."""
+    return tuple(u for u in ORDER if _fits(size, u, "part"))
+
+
+def _fits(size: Size, unit: str, what: str) -> bool:
+    """Whether ``size`` read in ``unit`` fits a model rocket's sizes, or a part's alone (``what`` not
+    "rocket"): a part may be shorter than any rocket."""
     low = limits.RANGES["usual_rocket_length"].low
-    return tuple(u for u in ORDER if all(words.endswith(" long") and size.length * units.LENGTH[u] < low
-                                         for words, _ in outside(size, u)))
+    return all(what != "rocket" and words.endswith(" long") and size.length * units.LENGTH[unit] < low
+               for words, _ in outside(size, unit))
 
 
 def part_guess(size: Size, unit: str, what: str) -> tuple[str, str] | None:
