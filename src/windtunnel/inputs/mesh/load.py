@@ -43,6 +43,7 @@ class MeshData:
     recognition: mesh_recognise.Recognition
     info: dict = field(default_factory=dict)  # the ``mesh`` key of --json
     item: MassItem | None = None              # the mesh's own mass among ``Rocket.masses`` (by identity)
+    units_read_as: str | None = None          # the unit its size reads as, when the one given or declared is questioned
 
 
 @dataclass(frozen=True)
@@ -71,6 +72,7 @@ class _Read:
     watertight: bool
     repaired: bool
     file_unit: str | None = None   # the unit of the file's own numbers as it declares it (3MF's micron: "um")
+    open_because: str = ""         # why the surface was not closed as read, when repair could not close it
 
     @property
     def centre(self) -> np.ndarray:
@@ -205,7 +207,7 @@ def _read(path: Path, unit_option: str | None, warnings: list[str]) -> _Read:
             warnings.append(f"{slivers:,} zero-area triangles (their corners in one line) were dropped: the mesh "
                             "is closed without them")
             tris32, closure = kept, without
-    repaired = False
+    repaired, open_because = False, ""
     if not closure.closed:
         fixed, now_closed, notes = mesh_solid.repair(tris32)
         what = "its triangles were not consistently wound" if closure.paired else \
@@ -216,7 +218,8 @@ def _read(path: Path, unit_option: str | None, warnings: list[str]) -> _Read:
             tris32, repaired = fixed, True
         else:
             warnings.append(f"the mesh is open ({what}; repair could not close it): its volume is undefined")
-    return _Read(path, tris32, fmt, declared, lo, hi, closure.closed, repaired, file_unit)
+            open_because = what
+    return _Read(path, tris32, fmt, declared, lo, hi, closure.closed, repaired, file_unit, open_because)
 
 
 # A vertex this many times the size of the rest of the mesh away from it is no part of a rocket (fins reach a
@@ -311,7 +314,9 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     units_from = len(warnings)
     size = mesh_scale.Size(extent, 2.0 * float(radius.max()), thick, o.mass,
                            solid.size if solid is not None else None)
-    if o.units is None and read.declared is None and (wrong := mesh_scale.mass_misfit(size)):
+    # --mass over the volume in the unit taken, whoever says it: inferred, given, or declared
+    how = "as --units gives" if o.units else "as the file declares" if read.declared else ""
+    if wrong := mesh_scale.mass_misfit(size, o.units or read.declared, how):
         raise InputError(file, "--mass", wrong)
     unit, guessed, fitting = mesh_scale.choose_unit(size, o.units, read.declared, warnings, read.file_unit)
     units_notes = warnings[units_from:]
@@ -366,6 +371,12 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     elif kind.kind == "part" and o.units is not None:   # --units questioned by the part's sizes, not a rocket's
         note = mesh_scale.given_note(size, o.units, mesh_subject(kind.kind, kind.what))
         warnings[units_from:units_from + len(units_notes)] = units_notes = [note] if note else []
+    elif kind.kind == "part" and read.declared is not None:   # a declared unit likewise
+        note = mesh_scale.declared_note(size, read.declared, read.file_unit, mesh_subject(kind.kind, kind.what))
+        warnings[units_from:units_from + len(units_notes)] = units_notes = [note]
+    # the unit given or declared, when the size reads as another (for a --cg hint not to lead further wrong)
+    held = o.units or (read.declared if read.file_unit != "um" else None)
+    read_as = held and mesh_scale.reads_as(size, held, mesh_subject(kind.kind, kind.what))
     if kind.what == mesh_classify.UNROUND:
         # No one axis: the nose end, profile, fins and protrusions found along it are noise, not parts; only
         # the mesh's own volume, mass and CG (and the units they are in) stay.
@@ -378,7 +389,8 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
 
     # --- mass ------------------------------------------------------------------------------------------------
     def mass_of(wall, infill, notes):
-        return mass_item(solid, surface, frame, scale, o.density, o.material, wall, infill, o.mass, rec, file, notes)
+        return mass_item(solid, surface, frame, scale, o.density, o.material, wall, infill, o.mass, rec, file, notes,
+                         read.open_because)
     item, volume = mass_of(o.wall, o.infill, warnings)
     if guessed:   # its mass is as good as the unit: each view that shows it says which reading it is
         name = item.name[:-1] + f", in {unit}?)" if item.name.endswith(")") else f"{item.name} (in {unit}?)"
@@ -409,7 +421,8 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
                     mass_unit=mass_unit, warnings=tuple(warnings),
                     incomplete=kind.reasons + guessed, mass_only=guessed,
                     mass_assumed=item.origin == "assumed",   # neither weighed nor of a material given (mass_item)
-                    mesh=MeshData(triangles=t.astype(np.float32), recognition=rec, info=info, item=item))
+                    mesh=MeshData(triangles=t.astype(np.float32), recognition=rec, info=info, item=item,
+                                  units_read_as=read_as or None))
     if built or kind.reasons:   # a part or an exploded view has no margin to question the CG of
         return rocket
     if solid is None:    # open: only the shell it is already spread as
