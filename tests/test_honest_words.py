@@ -170,7 +170,7 @@ def test_two_motor_fit_findings_make_one_row(run_cli, write_design):
         """)
     fits = [c for c in analysis_json(run_cli, path)["checks"] if c["name"] == "motor_fit"]
     assert len(fits) == 1
-    assert "reaches forward" in fits[0]["message"] and "sits loose" in fits[0]["message"]
+    assert "reaches 20 mm forward of" in fits[0]["message"] and "sits loose" in fits[0]["message"]
 
 
 # --- 5. a number typed with a comma -------------------------------------------------------------------------

@@ -185,7 +185,8 @@ def test_loose_motor_and_long_motor_warn(run_cli, write_design):
         '[[fins]]', '[[component]]\nkind = "body"\nlength = 50\ndiameter = 24\nthickness = 0.5\n'
                     'material = "cardboard"\n[[fins]]', 1)
     checks = checks_of(run_cli, write_design(short))
-    assert any(c == "motor_fit" for c in checks) and "reaches forward" in checks["motor_fit"]["message"]
+    assert any(c == "motor_fit" for c in checks)
+    assert "forward of 'body 2', the 50 mm tube it sits in" in checks["motor_fit"]["message"]
 
 
 def test_fins_on_the_nose_cone_warn(run_cli, write_design):
