@@ -525,8 +525,10 @@ def _envelope_check(env, rail) -> Check:
                      "Unstable already at α = 0: no crosswind is safe.")
     if lim == 0:   # as below: a fail where a crosswind within the limit makes it unstable, else a warning
         unstable = w0 < wind   # (inf: the CP stays behind the CG to 90°)
-        passes = ("the CP stays behind the CG to 90°" if not math.isfinite(w0) else f"from a {w0:.1f} m/s crosswind at rail exit"
-                  + ("" if unstable else f", above the {wind:.1f} m/s wind limit,") + " the CP passes ahead of the CG")
+        passes = ("the CP stays behind the CG to 90°" if not math.isfinite(w0) else
+                  f"from a {w0:.1f} m/s crosswind at rail exit" + ("" if unstable else
+                                                                    f", above the {wind:.1f} m/s wind limit,")
+                  + " the CP passes ahead of the CG")
         return Check("envelope", "fail" if unstable else "warn", "0 m/s", limit, 0.0, wind, "m/s",
                      f"Below the {env.required:g} cal required already at α = 0; {passes}.")
     if w0 is not None and w0 < wind:

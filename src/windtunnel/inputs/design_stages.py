@@ -169,9 +169,9 @@ def _no_shared_tube(stages: list[Stage], file: str, given: dict, unit: str) -> N
         overlap = above.x_aft - (mount.x_aft - mount.motor.length)
         if overlap > 1e-4:   # (0.1 mm: a motor flush against the one above it is no overlap)
             raise InputError(file, "--motor" if k in given else f"stage {k}.motor",
-                             f"the {mount.motor.designation} reaches {units.to(overlap, unit):.4g} {unit} forward into stage {upper}'s "
-                             f"{above.motor.designation}: two motors cannot share a tube (a shorter motor, or a "
-                             f"longer stage {k})")
+                             f"the {mount.motor.designation} reaches {units.to(overlap, unit):.4g} {unit} forward "
+                             f"into stage {upper}'s {above.motor.designation}: two motors cannot share a tube (a "
+                             f"shorter motor, or a longer stage {k})")
 
 
 def _common(data: dict, file: str) -> dict:

@@ -72,7 +72,8 @@ def choose_configuration(m, rocket_el, wanted: str | None = None) -> MotorConfig
         m.warnings.append(f"OpenRocket's configuration {chosen['name']} leaves out stage(s) {off}; windtunnel "
                           "analyses the stages chosen with --stage (default: all)")
     return MotorConfiguration(number=chosen["number"], count=len(configs), name=chosen["name"], chosen_by=reason,
-                              configid=chosen["id"], default=None if marked is None else (marked["number"], marked["name"]))
+                              configid=chosen["id"],
+                              default=None if marked is None else (marked["number"], marked["name"]))
 
 
 def motor_configuration(m, rocket_el, wanted: str | None = None) -> str | None:
