@@ -153,7 +153,9 @@ def test_a_relative_spread_out_of_range_is_told_in_percent_as_typed(typed, said)
 @pytest.mark.parametrize("args, field", [
     (("-n", "0"), "-n"), (("-n", "-5"), "-n"), (("--wind", "4 m/s±"), "--wind"), (("--mass", "2%"), "--mass"),
     (("--cg", "±3 parsecs"), "--cg"), (("--angle", "±x"), "--angle"),
-    (("--scheduler", "127.0.0.1:1", "--timeout", "0.5"), "--scheduler")])
+    (("--scheduler", "127.0.0.1:1", "--timeout", "0.5"), "--scheduler"),
+    # a spread of no wind: every sample flew the same still air (fly refuses them so)
+    (("--wind-from", "270±30"), "--wind-from: of no wind"), (("--turbulence", "10%"), "--turbulence: of no wind")])
 def test_bad_inputs_are_one_line_and_exit_2(run_cli, args, field):
     code, out, err = run_cli("dispersion", ALPHA, "-n", "3", *args)
     assert code == 2

@@ -220,7 +220,7 @@ def test_a_name_the_catalogue_holds_as_several_motors_says_which_flies_and_how_t
     for words in ("L1500T names 2 different bundled motors: flown, the AeroTech L1500T of 5056 N·s, 4659 g, 443 mm "
                   "(cert: a NAR, TRA or CAR certification test, AeroTech_L1500.eng); not the AeroTech L1500T of "
                   "3616 N·s, 2300 g, 665 mm (user: a user's digitisation, AeroTech_L1500.rse)",
-                  "give its thrust-curve file (.eng or .rse"):
+                  "give its file by the name shown (--motor NAME, or [motor] file = NAME)"):
         assert words in said
     h55 = "H55W names 2 different bundled motors: flown, the AeroTech H55W of 161.2 N·s"
     code, out, err = run_cli("analyze", BIG, "--motor", "H55W", "--json")
@@ -289,3 +289,14 @@ def test_a_motor_whose_file_names_one_delay_is_named_as_the_product(run_cli):
     assert (motor.designation, delay) == ("B6", 6.0) and motors.find("B6-0")[0].designation == "B6"
     code, out, err = run_cli("analyze", EXAMPLES / "alpha.toml", "--motor", "B6-6")
     assert code == 0 and "motor Estes B6 (B, 4.33 N·s, burn 0.86 s, delay 6 s)" in out and "B6-0" not in out, out
+
+
+def test_a_catalogue_file_is_flown_by_the_name_its_warning_and_motors_show(run_cli, write_design):
+    """The shared name's warning and `windtunnel motors` name a file inside the bundled catalogue
+    (AeroTech_F32_1.rse, the user's 79.2 N·s F32): --motor and a design's [motor] file said "no such file"."""
+    code, out, err = run_cli("analyze", BIG, "--motor", "AeroTech_F32_1.rse", "--json")
+    assert code == 0, err
+    assert json.loads(out)["motor"]["total_impulse"] == pytest.approx(79.2, abs=0.05)
+    design = write_design(BIG.read_text().replace('designation = "G80-7"', 'file = "AeroTech_F32_1.rse"\ndelay = 5'))
+    code, out, err = run_cli("analyze", design, "--json")
+    assert code == 0 and json.loads(out)["motor"]["total_impulse"] == pytest.approx(79.2, abs=0.05), err

@@ -77,6 +77,11 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
     # in the design's [launch] conditions, its site's air too
     launch = launch_from(path, {"rail_length": rail, "turbulence": _turbulence(turbulence_text)},
                          wind_elsewhere=wind_text is not None)   # (--wind completes the design's direction)
+    if wind_text is None and launch.wind.calm:   # every sample flown in still air, its spread of no wind: as fly
+        for option, text in (("--wind-from", wind_from_text), ("--turbulence", turbulence_text)):
+            if text is not None and (option == "--wind-from" or launch.wind.turbulence > 0):
+                raise InputError("", option, "of no wind: give its speed too (--wind, or wind in the design's "
+                                             "[launch])")
     u = _uncertainties(launch, rocket.length_unit, wind_text, wind_from_text, mass_text, cg_text, cd_text, angle_text,
                        impulse_text)
     if cg_text:

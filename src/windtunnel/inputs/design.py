@@ -726,7 +726,9 @@ def _read_motor(t: _Table, base: Path | str, rocket_length: float, _file_state=N
                                   "backslash starts an escape; write the path with / or in single quotes ('…')")
         path = files.named_in(base, file_name)
         if not path.is_file():
-            bundled = motors.bundled_file(Path(file_name).name)
+            from .motor_catalogue import member
+            name = Path(file_name).name   # a bundled file, or the catalogue's by the name it shows (read by name)
+            bundled = motors.bundled_file(name) or (Path(name) if member(name) is not None else None)
             if bundled is None:
                 reason = files.missing(path).removeprefix("no such file").removeprefix("; ")
                 raise t.error("file", f"motor file not found: {path}" + (f"; {reason}" if reason else ""))

@@ -60,6 +60,18 @@ def _folder() -> Path:
     return Path(str(resources.files("windtunnel") / "data" / "motors"))
 
 
+def member(name: str) -> tuple[str, bytes] | None:
+    """(its label, its bytes) of the catalogue archive's file ``name`` ("AeroTech_F32_1.rse", as ``windtunnel
+    motors`` and a shared name's warning show it), read as a bundled loose file is; None if the archive has none."""
+    archive = _folder() / ARCHIVE
+    if not archive.is_file():
+        return None
+    with zipfile.ZipFile(archive) as z:
+        if name not in z.namelist():
+            return None
+        return f"bundled:{ARCHIVE}/{name}", z.read(name)
+
+
 def cache_dir() -> Path:
     if os.environ.get("WINDTUNNEL_CACHE"):
         return Path(os.environ["WINDTUNNEL_CACHE"])

@@ -10,6 +10,7 @@ from ..errors import InputError
 from ..model import Motor
 from . import files
 from .delays import delays_text, seconds
+from .motor_catalogue import member as catalogue_member
 from .motors import bundled_file, only_motor, parse_eng
 
 SUFFIXES = (".eng", ".rse")
@@ -17,7 +18,8 @@ SUFFIXES = (".eng", ".rse")
 
 def load(path: str | Path) -> Motor:
     """The one motor of the file at ``path``; a bare file name not found there is the bundled file of that
-    name ("AeroTech_G80.eng", as a design file's ``[motor] file`` has always found it). An entry the reader
+    name ("AeroTech_G80.eng", as a design file's ``[motor] file`` has always found it), or the bundled catalogue's
+    ("AeroTech_F32_1.rse", as ``windtunnel motors`` lists it). An entry the reader
     refuses refuses the file, or, beside other motors, is named among them (choose one with ``choose``)."""
     found, refused = _read(path)
     if refused and len({n.upper() for n in [*(m.designation for m in found), *(n for n, _ in refused)]}) <= 1:
@@ -49,6 +51,12 @@ def _read(path: str | Path, left_out: list | None = None) -> tuple[list[Motor], 
     path = Path(path)
     if not path.exists() and path.name == str(path) and path.suffix.lower() in SUFFIXES:
         path = bundled_file(path.name) or path
+        archived = None if path.exists() else catalogue_member(path.name)
+        if archived is not None:   # a file of the bundled catalogue, by the name it shows
+            found, refused = _parsed(archived[1], archived[0], path.suffix.lower() == ".rse")
+            if left_out is not None:
+                left_out.extend(exc for _, exc in refused)
+            return [_product_delays(m) for m in found], refused
     if path.exists():
         files.regular(path, "motor file")     # a folder or a FIFO said as such, before its name is judged
     if path.suffix.lower() not in SUFFIXES:

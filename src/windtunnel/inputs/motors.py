@@ -417,7 +417,8 @@ def namesakes_said(flown: Motor, offered: list[Motor], text: str) -> str:
     shown = [*same, *others]
     listed = ", nor ".join(_namesake(m) for m in shown[:4]) + (f", nor {len(shown) - 4} more" if len(shown) > 4 else "")
     base = split_designation(flown.designation)[0]
-    how = f"to fly another {flown.manufacturer} {base}, give its thrust-curve file (.eng or .rse, thrustcurve.org)"
+    how = (f"to fly another {flown.manufacturer} {base}, give its file by the name shown (--motor NAME, or [motor] "
+           "file = NAME)")
     if others:
         how += f"; another maker's, put its name first (\"{others[0].manufacturer} {text}\")"
     return (f"{text} names {len(shown) + 1} different bundled motors: flown, {_namesake(flown)}; not {listed}; "
