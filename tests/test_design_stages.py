@@ -175,7 +175,7 @@ material = "balsa"
     (dict(booster=BOOSTER + "position = 10"), "stage 2.fins[0].position", "ahead of stage 2"),
     (dict(one="colour = 1"), "stage 1.colour", "unknown key"),
     (dict(booster=BOOSTER.replace("length = 80", "length = 60")), "stage 2.motor",
-     "the C6 reaches 10 mm forward into stage 1's C6: two motors cannot share a tube"),
+     "the C6 (260–330 mm) reaches 10 mm forward into stage 1's C6 (200–270 mm): two motors cannot share a tube"),
 ])
 def test_a_mistake_is_one_line_naming_the_field(write_design, run_cli, change, field, words):
     values = {**dict(top="", one="", two="", first="nose", booster=BOOSTER), **change}
@@ -189,7 +189,7 @@ def test_a_motor_given_that_reaches_into_the_one_above_is_refused_as_given(write
     """The overlap --motor makes is said of --motor (the design's own motors fit)."""
     path = write_design(STAGES.format(top="", one="", two="", first="nose", booster=BOOSTER))
     code, _, err = run_cli("analyze", path, "--motor", "2=F15-0")
-    assert code == 2 and "--motor: the F15 reaches 34 mm forward into stage 1's C6" in err, err
+    assert code == 2 and "--motor: the F15 (236–350 mm) reaches 34 mm forward into stage 1's C6" in err, err
 
 
 def test_stage_numbers_outside_the_design_are_refused(write_design, run_cli):

@@ -41,7 +41,7 @@ def test_fins_of_one_set_at_different_stations_are_a_misassembly(tmp_path, moved
     rocket = windtunnel.load(alpha_with_fins_moved(tmp_path / "staggered.stl", moved), material="PLA")
     assert rocket.mesh.info["kind"] == "whole" and rocket.mesh.info["part"] == "staggered fins"
     assert rocket.incomplete and rocket.incomplete[0].startswith(said), rocket.incomplete
-    assert "fins of one set share a station (misassembled in CAD?)" in rocket.incomplete[0]
+    assert "fins of one set share a station, so either they were misassembled in CAD" in rocket.incomplete[0]
     result = windtunnel.analyze(rocket)
     assert result.verdict == "incomplete"
 

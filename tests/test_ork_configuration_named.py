@@ -59,8 +59,8 @@ def test_a_configuration_asked_for_is_said_so_with_the_files_default(run_cli):
     assert code == 0, err
     assert "configuration 2 of 5, [B4-4]: chosen with --config; the file's default is 4, [C6-5]" in out
     code, out, err = run_cli("analyze", SIMPLE, "--config", "3", "--motor", "B4-4")
-    assert "configuration 3 of 5, [C6-3]: chosen with --config; the file's default is 4, [C6-5]; --motor replaces " \
-           "stage 1's motor" in out
+    assert "configuration 3 of 5, [C6-3], stage 1's motor replaced by --motor: chosen with --config; the file's " \
+           "default is 4, [C6-5]" in out
     assert json.loads(run_cli("analyze", SIMPLE, "--config", "3", "--motor", "B4-4", "--json")[1])[
         "motor_configuration"]["motor_replaced_stages"] == [1]
 
@@ -121,3 +121,15 @@ def test_the_reports_first_page_names_the_configuration(run_cli, tmp_path):
     # the sign-off names it too: the signature is for this configuration's flight
     signed = " ".join(" ".join(pdf[i].get_textpage().get_text_range().split()) for i in range(len(pdf)))
     assert "For Two stage high power rocket, configuration 2 of 2, [I59WN-P; I357T-14], report of" in signed
+
+
+def test_the_sign_off_names_a_motor_replaced_by_the_option(run_cli, tmp_path):
+    """The line a range safety officer signs said "configuration 2 of 5, [B4-4]" of a report flown on --motor C6-3."""
+    pdfium = pytest.importorskip("pypdfium2")
+    pdf_path = tmp_path / "r.pdf"
+    code, _, err = run_cli("report", SIMPLE, "--config", "2", "--motor", "C6-3", "-o", pdf_path)
+    assert code == 0, err
+    pdf = pdfium.PdfDocument(str(pdf_path))
+    signed = " ".join(" ".join(pdf[i].get_textpage().get_text_range().split()) for i in range(len(pdf)))
+    assert "For A simple model rocket, configuration 2 of 5, [B4-4], stage 1's motor replaced by --motor, report" \
+        in signed

@@ -170,7 +170,7 @@ def test_a_parachute_that_never_deploys_does_not_end_the_climb(tmp_path):
     assert flight.ejection.time > flight.burnout.time + 2
 
 
-@pytest.mark.parametrize("event", ["lowerstageseparation", "LOWER_STAGE_SEPARATION"])
+@pytest.mark.parametrize("event", ["lowerstageseparation", " lowerstageseparation\n"])
 def test_a_device_waiting_for_a_stage_below_that_is_not_there_never_opens(tmp_path, event):
     """OpenRocket's DeployEvent.LOWER_STAGE_SEPARATION opens a device when the stage below its own separates: a
     single-stage rocket's never does (before, any event not known here was read as the motor's ejection)."""
@@ -186,6 +186,8 @@ def test_a_device_waiting_for_a_stage_below_that_is_not_there_never_opens(tmp_pa
 @pytest.mark.parametrize("event, words", [
     ("launch", "'launch' opens it on the pad: not flown here"),
     ("apog\u00e9e", "'apog\u00e9e' is not an OpenRocket deployment event (ejection, apogee, altitude, "),
+    # OpenRocket reads only the exact name (DocumentConfig.findEnum), and would open it at its ejection default
+    ("APOGEE", "'APOGEE' is not an OpenRocket deployment event"),
 ])
 def test_a_deployment_event_not_flown_is_one_line(tmp_path, run_cli, event, words):
     path = tmp_path / "event.ork"

@@ -511,8 +511,10 @@ class MotorConfiguration:
         return self.count > 1
 
     def short(self) -> str:
-        """Which it is, in a few words: "configuration 4 of 5, [C6-5]"."""
-        return f"configuration {self.number} of {self.count}, {self.name}"
+        """Which it is, in a few words: "configuration 4 of 5, [C6-5]" (", stage 1's motor replaced by --motor")."""
+        stages = ", ".join(map(str, self.replaced))
+        swapped = f", stage {stages}'s motor replaced by --motor" if self.replaced else ""
+        return f"configuration {self.number} of {self.count}, {self.name}{swapped}"
 
     def words(self) -> str:
         """The one sentence every view names it by (analyze's and fly's headers, the report's page 1)."""
@@ -521,9 +523,7 @@ class MotorConfiguration:
                                           else "")
         why = {"default": "the file's default", "config_option": asked,
                "first": "the first, as the file marks none its default"}[self.chosen_by]
-        stages = ", ".join(map(str, self.replaced))
-        swapped = f"; --motor replaces stage {stages}'s motor" if self.replaced else ""
-        return f"{self.short()}: {why}{swapped} (others: --config N, --all-configs)"
+        return f"{self.short()}: {why} (others: --config N, --all-configs)"
 
     def to_dict(self) -> dict:
         return {"config": self.number, "count": self.count, "name": self.name, "chosen_by": self.chosen_by,

@@ -168,10 +168,12 @@ def _no_shared_tube(stages: list[Stage], file: str, given: dict, unit: str) -> N
     for (upper, above), (k, mount) in zip(mounted, mounted[1:]):
         overlap = above.x_aft - (mount.x_aft - mount.motor.length)
         if overlap > 1e-4:   # (0.1 mm: a motor flush against the one above it is no overlap)
+            def span(m) -> str:
+                return f"{units.to(m.x_aft - m.motor.length, unit):.4g}–{units.to(m.x_aft, unit):.4g} {unit}"
             raise InputError(file, "--motor" if k in given else f"stage {k}.motor",
-                             f"the {mount.motor.designation} reaches {units.to(overlap, unit):.4g} {unit} forward "
-                             f"into stage {upper}'s {above.motor.designation}: two motors cannot share a tube (a "
-                             f"shorter motor, or a longer stage {k})")
+                             f"the {mount.motor.designation} ({span(mount)}) reaches {units.to(overlap, unit):.4g} "
+                             f"{unit} forward into stage {upper}'s {above.motor.designation} ({span(above)}): two "
+                             "motors cannot share a tube (move one, or give a shorter motor)")
 
 
 def _common(data: dict, file: str) -> dict:

@@ -350,8 +350,9 @@ def staggered(roots: list[tuple[float, float]]) -> str | None:
             what = f"{k} of the {n} fins {verb}{'s' if k == 1 else ''} {gap * 1000:.3g} mm {where} the others"
         else:
             what = f"the {n} fins {verb} at {len(stations)} stations over {np.ptp(values) * 1000:.3g} mm"
-        return (f"{what}: fins of one set share a station (misassembled in CAD?); move them to one station and "
-                "export again")
+        return (f"{what}: fins of one set share a station, so either they were misassembled in CAD (move them to "
+                "one station and export again) or these are two fin sets overlapping along the body, which a mesh "
+                "is not read as (give them as two [[fins]] in a design file)")
     return None
 
 

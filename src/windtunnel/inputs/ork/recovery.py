@@ -80,7 +80,9 @@ def recovery_device(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list,
 def _deploy_event(m, source, name: str, stage_index: int) -> str:
     """The device's OpenRocket deployment event: ejection, apogee, altitude, never, or lowerstageseparation with
     no stage below (which never comes); an InputError for one not flown here, or not OpenRocket's."""
-    event = (source.findtext("deployevent") or "ejection").strip().lower().replace("_", "")
+    # as OpenRocket's DocumentConfig.findEnum matches it: the name exactly, lower case, no underscores ("APOGEE" is
+    # none there, and its device would open at the ejection default)
+    event = (source.findtext("deployevent") or "ejection").strip()
     if event not in DEPLOY_EVENTS:
         raise InputError(m.file, f"{name}.deployevent", f"{event!r} is not an OpenRocket deployment event "
                                                         f"({', '.join(DEPLOY_EVENTS)})")
