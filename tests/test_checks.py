@@ -527,6 +527,9 @@ def test_a_flight_past_mach_0_8_says_its_fins_flutter_is_not_assessed(run_cli):
     assert f"Mach {check['value']:.2f}" in mach and "NACA TN 4197" in check["message"]
     slow = json.loads(run_cli("analyze", EXAMPLES / "alpha.toml", "--json")[1])
     assert not any(c["name"] == "fin_flutter" for c in slow["checks"])
+    code, out, err = run_cli("fly", EXAMPLES / "supersonic.toml")   # fly says it in the same words
+    assert code == 0 and f"warning: {check['message']}" in out, err
+    assert "fin flutter" not in run_cli("fly", EXAMPLES / "alpha.toml")[1]
 
 
 def test_tube_fins_past_mach_0_8_are_said_not_assessed_too(run_cli, write_design):
@@ -535,7 +538,7 @@ def test_tube_fins_past_mach_0_8_are_said_not_assessed_too(run_cli, write_design
     tubes = text[:start] + '[[tube_fins]]\ncount = 6\nlength = 160\nthickness = 1.0\n' + text[end:]
     data = json.loads(run_cli("analyze", write_design(tubes), "--json")[1])
     check = next(c for c in data["checks"] if c["name"] == "fin_flutter")
-    assert check["value"] > 1 and "the 1 mm tube fins' walls" in check["message"]
+    assert check["value"] > 1 and "its 1 mm tube fins' walls '6 tube fins'" in check["message"]
 
 
 def test_the_delay_flown_when_none_is_given_is_said_so(run_cli, write_design):

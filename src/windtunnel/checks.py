@@ -383,20 +383,26 @@ def burnout_unknown(a) -> Check:
 
 
 def _fins_at_speed(a) -> list[Check]:
-    """``fin_flutter``: past FLUTTER_MACH the fins' flutter and strength decide whether they stay on, and neither
-    is modelled here: said, never passed over (a balsa fin at Mach 2 got GO with no word)."""
-    fastest, rocket = a.extras.get("max_mach"), a.rocket
-    if not (rocket.fins or rocket.tube_fins) or not fastest or fastest["mach"] < FLUTTER_MACH:
-        return []
-    u = rocket.length_unit
+    """``fin_flutter`` of analyze's flight at its max Mach (``fin_flutter``)."""
+    fastest = a.extras.get("max_mach")
+    found = fin_flutter(a.rocket, fastest["mach"], fastest["speed"]) if fastest else None
+    return [found] if found is not None else []
+
+
+def fin_flutter(rocket, mach: float, speed: float) -> Check | None:
+    """``fin_flutter`` (warn): past FLUTTER_MACH the fins' flutter and strength decide whether they stay on, and
+    neither is modelled here: said, never passed over (a balsa fin at Mach 2 got GO with no word). None: slower,
+    or no fins."""
     walls = [(f.thickness, f"fins '{f.name}'") for f in rocket.fins] + \
         [(t.outer_radius - t.inner_radius, f"tube fins' walls '{t.name}'") for t in rocket.tube_fins]
-    thinnest = min(walls, key=lambda w: w[0])   # (the first to flutter, all else alike)
-    return [Check("fin_flutter", "warn", f"Mach {fastest['mach']:.2f}", "not assessed", fastest["mach"], FLUTTER_MACH,
-                  "", f"At Mach {fastest['mach']:.2f} ({fastest['speed']:.0f} m/s) fin flutter and the fins' strength "
-                      "decide whether they stay on, and neither is assessed here: check the flutter speed of its "
-                      f"thinnest, the {units.to(thinnest[0], u):.3g} {u} {thinnest[1]} (NACA TN 4197), against that "
-                      "speed, or fly fins of a material and thickness known to hold it.")]
+    if not walls or not mach >= FLUTTER_MACH:
+        return None
+    thinnest, u = min(walls, key=lambda w: w[0]), rocket.length_unit   # (the first to flutter, all else alike)
+    which = ("the thinnest, " if len(walls) > 1 else "") + f"its {units.to(thinnest[0], u):.3g} {u} {thinnest[1]}"
+    return Check("fin_flutter", "warn", f"Mach {mach:.2f}", "not assessed", mach, FLUTTER_MACH, "",
+                 f"At Mach {mach:.2f} ({speed:.0f} m/s) fin flutter and the fins' strength decide whether they stay "
+                 f"on, and neither is assessed here: check the flutter speed of {which} by NACA TN 4197 against that "
+                 "speed, or fly fins of a material and thickness known to hold it.")
 
 
 def _flight_states(a) -> list[tuple[str, str, float]]:

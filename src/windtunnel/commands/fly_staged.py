@@ -60,18 +60,20 @@ def _with_motor_findings(phases, staged):
 
 
 def _with_recovery_findings(stack, staged):
-    """The staged flight, its warnings first analyze's where a recovery deploys too low to open and slow its stage
-    before the ground (opening_height: the last upper stage's, and each spent stage's, naming it), the last stage
-    lands too fast under it (descent_rate), or its motor's charge fires before its apogee deployment (motor_charge;
-    ``stack``: the whole rocket, whose class says whether that opening is a no-go)."""
+    """The staged flight, its warnings first analyze's where its fins pass Mach 0.8 (fin_flutter), a recovery
+    deploys too low to open and slow its stage before the ground (opening_height: the last upper stage's, and
+    each spent stage's, naming it), the last stage lands too fast under it (descent_rate), or its motor's charge
+    fires before its apogee deployment (motor_charge; ``stack``: the whole rocket, whose class says whether that
+    opening is a no-go)."""
     import dataclasses
 
-    from ..checks import as_fly_says, high_power, opening_height, recovery_sayings
+    from ..checks import as_fly_says, fin_flutter, high_power, opening_height, recovery_sayings
     from ..mass import at_time
     spent = [opening_height(part, f, f"the spent {p.stage or p.name}'s")
              for p, part, (_, f, _) in zip(staged.phases, staged.spent_parts, staged.dropped)]
+    fast = fin_flutter(staged.last, staged.flight.max_mach, staged.flight.max_speed)   # (the last stage's path)
     said = recovery_sayings(staged.last, staged.flight, high_power(stack, at_time(stack).mass)) + \
-        [as_fly_says(c) for c in spent if c is not None and c.status != "pass"]
+        [as_fly_says(c) for c in (*spent, fast) if c is not None and c.status != "pass"]
     if not said:
         return staged
     return dataclasses.replace(staged, flight=dataclasses.replace(staged.flight, warnings=(*said,
