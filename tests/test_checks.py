@@ -571,3 +571,11 @@ def test_the_envelope_line_of_a_margin_short_at_zero_alpha_says_so(run_cli):
     code, out, _ = run_cli("analyze", EXAMPLES / "alpha.toml", "--min-margin", "2")
     assert code == 0 and "envelope: the margin is below 2 cal already at α = 0 (at launch)" in out
     assert "up to α = 0.0°" not in out
+
+
+@pytest.mark.parametrize("number, article", [("87.14", "an"), ("800", "an"), ("11", "an"), ("18.5", "an"),
+                                             ("11000", "an"), ("110", "a"), ("1232", "a"), ("300", "a"), ("1.8", "a")])
+def test_a_size_gets_the_article_it_is_read_aloud_with(number, article):
+    """The goal parachute was "a 87.14 cm parachute"."""
+    from windtunnel.checks import _article
+    assert _article(number) == article

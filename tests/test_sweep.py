@@ -443,6 +443,15 @@ def test_a_launch_field_is_varied_whether_or_not_the_file_writes_it(run_cli, wri
     assert [r["error"] for r in json.loads(out)["rows"]] == [None, None]
 
 
+def test_a_turbulence_varied_in_percent_is_read_as_the_field_reads_it(run_cli, write_design):
+    """'5%,10%' was refused ("unknown unit '%'") though turbulence = "10%" is the documented form."""
+    windy = write_design(ALPHA.read_text() + '\n[launch]\nwind = "4 m/s"\n', "windy.toml")
+    code, out, err = run_cli("sweep", windy, "--vary", "launch.turbulence=5%,10%", "--fly", "--workers", "1", "--json")
+    assert code == 0, err
+    rows = json.loads(out)["rows"]
+    assert [r["error"] for r in rows] == [None, None] and rows[0]["apogee_altitude"] != rows[1]["apogee_altitude"]
+
+
 def test_a_wind_field_varied_in_still_air_without_fly_is_refused(run_cli):
     """Without a wind, launch.turbulence (or wind_from) varied without --fly gave rows all alike, read as "it does
     not matter"."""

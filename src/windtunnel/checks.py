@@ -1129,6 +1129,13 @@ def _size_slip(rocket, rate: float, thin: float = 1.0) -> tuple[str, float] | No
         LENGTH[other] / LENGTH[u]
 
 
+def _article(number: str) -> str:
+    """"a" or "an" before ``number`` as it is read aloud: an 8…, an 11 or 18 (eleven, eighteen, and their
+    thousands)."""
+    whole = number.split(".")[0]
+    return "an" if whole.startswith("8") or (whole[:2] in ("11", "18") and len(whole) in (2, 5)) else "a"
+
+
 def _goal_parachute(a, rate: float) -> str:
     """The parachute diameter for the goal descent rate: memo eq. 26 solved for D (V ∝ 1/D at a fixed C_D)."""
     from .units import to
@@ -1138,4 +1145,5 @@ def _goal_parachute(a, rate: float) -> str:
     else:   # a streamer: the parachute (nominal diameter, model.PARACHUTE_CD) of that weight at the goal rate
         rho = air_of(a.extras.get("site")).state(0.0).density   # at the ground of the site the flights flew at
         d = math.sqrt(8 * a.burnout.mass * G0 / (math.pi * rho * PARACHUTE_CD * DESCENT_GOAL**2))
-    return f"a {to(d, u):.4g} {u} parachute"
+    size = f"{to(d, u):.4g}"
+    return f"{_article(size)} {size} {u} parachute"

@@ -962,6 +962,10 @@ def turbulence_fraction(raw, file: str, field: str) -> float:
     except ValueError:
         raise InputError(file, field, f"expected a turbulence intensity such as \"10%\" or 0.1, got {raw!r}") from None
     r = limits.RANGES["turbulence"]
+    if not percent and r.high < value <= 1:   # a bare 0.9 or 1: a fraction past the range, or one percent meant?
+        raise InputError(file, field, f"a bare {value:g} reads as a fraction, {100 * value:g} %, outside "
+                                      f"{100 * r.low:g}–{100 * r.high:g} % ({r.what}): write \"{value:g}%\" for "
+                                      f"{value:g} percent")
     if percent and math.isfinite(value) and not r.low <= value <= r.high:   # in the percent it was written in
         raise InputError(file, field, f"{100 * value:g} % is outside {100 * r.low:g}–{100 * r.high:g} % ({r.what})")
     return r.check(value, file, field)

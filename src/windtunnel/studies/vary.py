@@ -293,11 +293,12 @@ def _list(text: str, spec: str, bare: str):
     whose numbers are all given in the first one's unit) or words such as motor designations."""
     items = _words(text, spec)
     parsed = [_NUMBER.match(item) for item in items]
-    for item, m in zip(items, parsed):
-        if m and m.group(2) and _kind(m.group(2).strip()) is None:
+    percent = [bool(m) and (m.group(2) or "").strip() == "%" for m in parsed]   # "10%": as the field reads it
+    for item, m, p in zip(items, parsed, percent):
+        if m and m.group(2) and not p and _kind(m.group(2).strip()) is None:
             raise _error(spec, f"{item!r} has an unknown unit {m.group(2).strip()!r} (a range is START:STOP:COUNT, "
                          "a list A,B,…)")
-    if not all(parsed):
+    if not all(parsed) or any(percent):   # words (a turbulence's "10%" among them), each read as its field reads it
         return items, None, ""
     typed = [(m.group(2) or "").strip() for m in parsed]
     if any(typed) and not all(typed) and not bare:
