@@ -319,9 +319,9 @@ def _with_motor_findings(rocket, flight):
 
 def _with_flight_checks(rocket, flight):
     """The flight, with analyze's words where its own checks of this flight warn or fail: the turn into the wind by
-    burnout (flight_path; a flight in a wind), its fins past Mach 0.8 (fin_flutter), a recovery deployed too low to open in time (opening_height) or
-    landing too fast under it (descent_rate), a delay the motor is not made with or its charge firing before an
-    apogee deployment (ejection_delay)."""
+    burnout (flight_path; a flight in a wind), its fins past Mach 0.8 (fin_flutter), a recovery deployed too low
+    to open in time (opening_height) or landing too fast under it (descent_rate), a delay the motor is not made
+    with or its charge firing before an apogee deployment (ejection_delay)."""
     from ..checks import as_fly_says, delay_not_made, fin_flutter, high_power, path_at_burnout, recovery_sayings
     from ..mass import at_time
     checks = path_at_burnout(flight) if flight.dynamics and flight.dynamics.wind else []
