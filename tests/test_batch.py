@@ -201,3 +201,14 @@ def test_an_error_of_ours_in_a_row_is_marked_a_bug_and_the_batch_exits_1(run_cli
     code, out, err = run_cli("batch", EXAMPLES / "alpha.toml", "--workers", "1", "--json")
     assert code == 1 and "internal error" in err
     assert json.loads(out)["rows"][0]["error"].startswith("internal error (a bug, please report it): ValueError")
+
+
+def test_an_ork_of_several_configurations_names_the_one_its_row_judged(run_cli, tmp_path):
+    """A teacher batching a class's .ork files could not tell which of each file's motor configurations was judged
+    (analyze names it; the rows did not)."""
+    out = tmp_path / "b.csv"
+    code, shown, err = run_cli("batch", ORK, EXAMPLES / "alpha.toml", "-o", out, "--workers", "1")
+    assert code == 0, err
+    rows = list(csv.DictReader(io.StringIO(out.read_text())))
+    assert [r["motor_configuration"] for r in rows] == ["configuration 4 of 5, [C6-5]", ""]
+    assert "configuration 4 of 5, [C6-5]" in shown

@@ -422,8 +422,8 @@ def write_table(path: str, rows: list[dict], names: list[str], document: dict) -
         raise InputError(path, "-o", f"cannot write the table: {exc.strerror or exc}") from None
 
 
-TABLE_SHOWN = ("ready", "verdict", "failed_checks", "min_margin_cal", "launch_margin_cal", "burnout_margin_cal",
-               "apogee_altitude")
+TABLE_SHOWN = ("motor_configuration", "ready", "verdict", "failed_checks", "min_margin_cal", "launch_margin_cal",
+               "burnout_margin_cal", "apogee_altitude")
 
 
 # With the whole table written to a file, the terminal shows at most this many of a longer one's rows

@@ -10,7 +10,7 @@ import math
 from ..analysis import without_unassessed
 
 # Every result column, in table order (a row holds those its study computed; the rest stay empty).
-ANALYSIS_COLUMNS = ("ready", "verdict", "failed_checks", "warned_checks", "min_margin_cal", "launch_margin_cal",
+ANALYSIS_COLUMNS = ("motor_configuration", "ready", "verdict", "failed_checks", "warned_checks", "min_margin_cal", "launch_margin_cal",
                     "burnout_margin_cal", "at_max_mach_margin_cal", "at_max_q_margin_cal",
                     "wind_margin_cal", "cp", "launch_cg", "burnout_cg", "launch_mass",
                     "lateral_area_centroid", "memo_rule_ok", "envelope_alpha_limit_deg",
@@ -24,7 +24,8 @@ def analysis_row(result) -> dict:
     ``failed_checks`` names the checks that fail, space-separated, ``warned_checks`` those that warn (a deployment
     too fast, a margin in wind below the required: go, warned); ``min_margin_cal`` is the smallest margin
     the verdict weighs (launch, burnout, max Mach and max q with a motor, and each upper stage's flight
-    configuration); ``warning_count`` counts the warnings; ``incomplete`` says why the go / no-go is incomplete."""
+    configuration); ``warning_count`` counts the warnings; ``incomplete`` says why the go / no-go is incomplete;
+    ``motor_configuration``: an .ork of several, the one judged ("configuration 4 of 5, [C6-5]")."""
     margins = {"launch_margin_cal": result.launch_margin.calibers, "burnout_margin_cal": result.burnout_margin.calibers}
     for key in ("max_mach", "max_q"):
         if result.extras.get(key):
@@ -40,6 +41,8 @@ def analysis_row(result) -> dict:
            "launch_cg": result.launch.cg, "burnout_cg": result.burnout.cg, "launch_mass": result.launch.mass,
            "lateral_area_centroid": result.lateral.centroid, "memo_rule_ok": result.memo_rule_ok,
            "warning_count": len(result.warnings)}
+    if result.rocket.configuration_words:   # which of an .ork's configurations the row judged, as analyze names it
+        row["motor_configuration"] = result.rocket.motor_configuration.short()
     if in_wind is not None:   # flown in the design's [launch] wind: the margin at the α it reaches (-inf: tumbles)
         row["wind_margin_cal"] = -math.inf if in_wind.number is None else in_wind.number
     env = result.envelope
