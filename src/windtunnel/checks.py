@@ -383,7 +383,7 @@ def burnout_unknown(a) -> Check:
 
 
 def _fins_at_speed(a) -> list[Check]:
-    """``fin_flutter`` of analyze's flight at its max Mach (``fin_flutter``)."""
+    """``fin_flutter`` at the max Mach of analyze's flight (none without one)."""
     fastest = a.extras.get("max_mach")
     found = fin_flutter(a.rocket, fastest["mach"], fastest["speed"]) if fastest else None
     return [found] if found is not None else []

@@ -52,7 +52,7 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
     from ..studies import engine
     from ..studies.dispersion import COLUMNS, DispersionOptions
     from ..studies.dispersion_summary import flights, summary, summary_text
-    from .fly import _turbulence, launch_from, rail_length
+    from .fly import _turbulence, launch_from, rail_length, refuse_without_wind
 
     analyze_command.thresholds(min_margin, max_margin)   # 0 ≤ min < max, as analyze asks
     limits.check("dispersion_samples", count, "", "-n")
@@ -75,13 +75,11 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
     upper = stack and (stack[2][0]["name"] or "stage 1")   # its last upper stage, whose flight the rows give
     rail = rail_length(rail_text, rocket.length_unit) if rail_text else None
     # in the design's [launch] conditions, its site's air too
-    launch = launch_from(path, {"rail_length": rail, "turbulence": _turbulence(turbulence_text)},
+    turbulence = _turbulence(turbulence_text)
+    launch = launch_from(path, {"rail_length": rail, "turbulence": turbulence},
                          wind_elsewhere=wind_text is not None)   # (--wind completes the design's direction)
-    if wind_text is None and launch.wind.calm:   # every sample flown in still air, its spread of no wind: as fly
-        for option, text in (("--wind-from", wind_from_text), ("--turbulence", turbulence_text)):
-            if text is not None and (option == "--wind-from" or launch.wind.turbulence > 0):
-                raise InputError("", option, "of no wind: give its speed too (--wind, or wind in the design's "
-                                             "[launch])")
+    if wind_text is None:   # every sample flown in the same still air, its spread of no wind: refused, as fly does
+        refuse_without_wind(launch, wind_from_text is not None, turbulence)
     u = _uncertainties(launch, rocket.length_unit, wind_text, wind_from_text, mass_text, cg_text, cd_text, angle_text,
                        impulse_text)
     if cg_text:

@@ -95,6 +95,16 @@ def design_site(path, site_text: str | None, temperature: str | None):
     return site_air(_conditions(path, site_given(site_text, temperature)))
 
 
+def refuse_without_wind(launch, direction: bool, turbulence: float | None) -> None:
+    """--wind-from (``direction`` given) or a --turbulence above 0 when the launch, no --wind given, is in still
+    air: dropped in silence, they were flown so (fly's and dispersion's)."""
+    if not launch.wind.calm:
+        return
+    for option, given in (("--wind-from", direction), ("--turbulence", bool(turbulence))):   # (--turbulence 0: still)
+        if given:
+            raise InputError("", option, "of no wind: give its speed too (--wind, or wind in the design's [launch])")
+
+
 def launch_from(path: Path, given: dict, wind_elsewhere: bool = False):
     """The Launch: the command-line options over the design file's [launch] table over the defaults (its air
     from them too: the site's); ``wind_elsewhere``: the caller gives the wind (dispersion's --wind)."""
@@ -185,11 +195,8 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
                      wind_profile=wind_profile, wind_height=wind_height, turbulence=_turbulence(turbulence_text),
                      seed=seed, **site)
         launch = launch_from(path, given)
-        if launch.wind.calm and wind_text is None:   # a direction or gusts of no wind given were dropped in
-            for key, option in (("wind_from", "--wind-from"), ("turbulence", "--turbulence")):   # silence
-                if given[key] is not None and (key != "turbulence" or given[key] > 0):   # (--turbulence 0: still)
-                    raise InputError("", option, "of no wind: give its speed too (--wind, or wind in the design's "
-                                                 "[launch])")
+        if wind_text is None:
+            refuse_without_wind(launch, given["wind_from"] is not None, given["turbulence"])
         return launch
 
     cds = stage_drag_coefficients(cd_specs)

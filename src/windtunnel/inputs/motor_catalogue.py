@@ -60,6 +60,7 @@ def _folder() -> Path:
     return Path(str(resources.files("windtunnel") / "data" / "motors"))
 
 
+@lru_cache(maxsize=32)   # (a sweep's variants name the same file, each read whole from the archive)
 def member(name: str) -> tuple[str, bytes] | None:
     """(its label, its bytes) of the catalogue archive's file ``name`` ("AeroTech_F32_1.rse", as ``windtunnel
     motors`` and a shared name's warning show it), read as a bundled loose file is; None if the archive has none."""
