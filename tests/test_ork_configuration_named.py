@@ -133,3 +133,29 @@ def test_the_sign_off_names_a_motor_replaced_by_the_option(run_cli, tmp_path):
     signed = " ".join(" ".join(pdf[i].get_textpage().get_text_range().split()) for i in range(len(pdf)))
     assert "For A simple model rocket, configuration 2 of 5, [B4-4], stage 1's motor replaced by --motor, report" \
         in signed
+
+
+def test_dispersion_names_the_configuration_it_flies_and_takes_config(run_cli):
+    """A dispersion of the simple rocket flew its default C6-5 with no word of it, and no other could be asked."""
+    spread = ("-n", "3", "--workers", "1", "--wind", "3 m/s±1")
+    code, out, err = run_cli("dispersion", SIMPLE, *spread)
+    assert code == 0, err
+    assert out.splitlines()[1].strip().startswith("configuration 4 of 5, [C6-5]: the file's default")
+    code, out, err = run_cli("dispersion", SIMPLE, *spread, "--config", "2", "--json")
+    assert code == 0, err
+    doc = json.loads(out)
+    assert (doc["motor_configuration"]["config"], doc["motor_configuration"]["name"]) == (2, "[B4-4]")
+    # the B4-4 flies lower than the default C6-5: the configuration asked for is the one flown
+    default = json.loads(run_cli("dispersion", SIMPLE, *spread, "--json")[1])
+    assert doc["summary"]["percentiles"]["apogee_altitude"]["p50"] < \
+        default["summary"]["percentiles"]["apogee_altitude"]["p50"]
+    code, out, err = run_cli("dispersion", TWO_STAGE, *spread, "--config", "2", "--json")
+    assert code == 0, err
+    doc = json.loads(out)
+    assert doc["staged"] and doc["motor_configuration"]["config"] == 2
+
+
+def test_all_configs_refuses_a_motor_that_would_mislabel_every_row(run_cli):
+    """Each row is named by its configuration's motors ("[A8-3]"); with --motor D12-5 all five flew the D12."""
+    code, out, err = run_cli("analyze", SIMPLE, "--all-configs", "--motor", "D12-5")
+    assert code == 2 and "--motor" in err and "Traceback" not in err

@@ -77,7 +77,10 @@ def command(design, mach, cg_text, alpha, min_margin, max_margin, wind_text, fli
         if given:   # silently dropped, they would look applied to the table
             raise InputError(str(design or ""), given[0], "has no effect on --all-configs, a table of each "
                              "configuration's static margins; analyse one configuration with --config N")
-        click.echo(analyze_all(design, inputs, motor_specs, mach, thresholds(min_margin, max_margin), as_json))
+        if motor_specs:   # each row is named by its configuration's own motors: one replaced would mislabel it
+            raise InputError(str(design or ""), "--motor", "--all-configs tabulates each configuration's own "
+                             "motors; leave out --motor, or analyse one configuration with --config N --motor")
+        click.echo(analyze_all(design, inputs, mach, thresholds(min_margin, max_margin), as_json))
         return
     path, rocket = load_input(design, **inputs, motor_specs=motor_specs)
     result = run(rocket, mach=mach, cg_text=cg_text, min_margin=min_margin, max_margin=max_margin,

@@ -22,12 +22,12 @@ def _configs(design, inputs) -> tuple:
     return path, configs
 
 
-def analyze_all(design, inputs, motor_specs, mach, thresholds, as_json) -> str:
+def analyze_all(design, inputs, mach, thresholds, as_json) -> str:
     from .. import analyze
     path, configs = _configs(design, inputs)
     rows = []
     for c in configs:
-        _, rocket = load_input(str(path), **{**inputs, "config": str(c["number"])}, motor_specs=motor_specs)
+        _, rocket = load_input(str(path), **{**inputs, "config": str(c["number"])})
         a = analyze(rocket, mach=mach, thresholds=thresholds)
         rows.append({"config": c["number"], "name": c["name"], "default": c["default"],
                      "motor": a.rocket.motor.motor.designation if a.rocket.motor else None,

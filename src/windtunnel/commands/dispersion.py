@@ -40,13 +40,16 @@ NORMAL = "normal, the ± as 1σ"
 @click.option("--json", "as_json", is_flag=True, help="Print the summary and the samples as one JSON object.")
 @click.option("--plot", "plot_path", type=click.Path(dir_okay=False), metavar="FILE.png",
               help="Draw the landing scatter with its 1σ/2σ/3σ ellipses and the apogee and margin histograms.")
+@click.option("--config", "config", metavar="NAME|N", help="OpenRocket: the motor configuration flown, by its "
+              "number from 1 or its name [default: the file's default].")
 @engine_options
 def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text, cg_text, cd_text, angle_text,
-            impulse_text, seed, output, as_json, plot_path, workers, scheduler, timeout, mach, min_margin,
+            impulse_text, seed, output, as_json, plot_path, config, workers, scheduler, timeout, mach, min_margin,
             max_margin, rail_text):
     """Fly N samples of DESIGN as rigid bodies in their wind (a staged design staged): landing scatter, apogee,
     margins, P(check fails)."""
     from .. import limits
+    from ..analysis import configuration_dict
     from ..flight.rail import site_dict
     from ..inputs import MESH_SUFFIXES
     from ..studies import engine
@@ -60,7 +63,7 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
         raise InputError(plot_path, "--plot", "draws a PNG: name the file .png")
     check_table_target(output, (design,))
     check_target("--plot", plot_path, (design,))
-    path, rocket = load_input(design, None, None, None, None, None, None, None, None, None, None, None)
+    path, rocket = load_input(design, None, None, None, None, None, None, None, None, None, None, config)
     if rocket.motor is None and path.suffix.lower() in MESH_SUFFIXES:   # its motor would come from --with
         raise InputError(str(path), "motor", "missing: a mesh has no motor, and dispersion takes no --with (nor "
                                              "the mesh options): fly it with `windtunnel fly --with`; dispersion "
@@ -71,7 +74,7 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
                                              "the file a motor `windtunnel motors` lists" if rocket.motors_missing else
                          f"none, and a dispersion needs one: add {rocket.where_a_motor_goes}")   # as fly says it
     refused(path, no_flight(rocket))   # its mass or a part missing: each sample would fly another rocket
-    stack = _stack(design)   # flown as one rocket a staged design would climb on its booster alone
+    stack = _stack(design, config)   # flown as one rocket a staged design would climb on its booster alone
     upper = stack and (stack[2][0]["name"] or "stage 1")   # its last upper stage, whose flight the rows give
     rail = rail_length(rail_text, rocket.length_unit) if rail_text else None
     # in the design's [launch] conditions, its site's air too
@@ -100,7 +103,8 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
         at = names.index("impulse_factor") + 1
         names[at:at] = dispersion_staged.impulse_columns(len(stack[0]))
         names[-1:-1] = dispersion_staged.spent_columns(len(stack[0]))
-    document = {"design": design, "n": count, "seed": seed, "staged": stack is not None,
+    document = {"design": design, "motor_configuration": configuration_dict(rocket), "n": count, "seed": seed,
+                "staged": stack is not None,
                 "rail_length": launch.rail_length,
                 "wind_profile": launch.wind.profile, "turbulence": launch.wind.turbulence,
                 "site": site_dict(launch.atmosphere),
@@ -119,15 +123,15 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
     exit_on_bugs(rows)
 
 
-def _stack(design):
+def _stack(design, config):
     """The staged flight's pieces of a design that flies staged (None for one that does not); one whose stages
     cannot fly alone (a mass or a part missing) is refused, as fly refuses it."""
     from ..flight.staging import unflown
     from ..inputs.staged import stack
     from .fly_staged import is_staged
-    if not is_staged(design, {}):
+    if not is_staged(design, {"config": config}):
         return None
-    pieces = stack(Path(design))
+    pieces = stack(Path(design), config)
     why = unflown(*pieces[:2])
     if why:
         raise InputError(design, "flight", why)

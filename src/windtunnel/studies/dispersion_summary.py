@@ -73,10 +73,13 @@ def summary_text(facts: dict, u, launch, rocket, bare: dict | None = None, warni
     its reading), ``warnings`` said last; ``staged``: the last upper stage of a design flown staged."""
     from ..flight.rail import site_dict
     from ..present.summary import site_words
+    from ..errors import printable
     bare = bare or {}
     lines = [f"{rocket.name}: {flights(facts['samples'])} (rigid body, {launch.wind.profile} wind profile"
              + (f", turbulence {100 * launch.wind.turbulence:g} %" if launch.wind.turbulence else "")
              + f"; {site_words(site_dict(launch.atmosphere))})"]
+    if rocket.configuration_words:   # which of an .ork's motor configurations every sample flies
+        lines.append(f"  {printable(rocket.configuration_words, 400)}")
     if staged:
         lines.append(f"  flown staged: the apogee, speeds, landing and descent are the last upper stage's "
                      f"('{staged}'); each spent stage's fall is checked (spent_stage_K), and where it lands given")
