@@ -236,3 +236,26 @@ def test_a_design_s_direction_or_gusts_need_a_wind_from_it_or_the_command_line(w
     code, out, err = run_cli("fly", calm, "--json")
     assert code == 0, err
     assert json.loads(out)["conditions"]["wind"]["speed"] == 0
+
+
+def test_fly_in_wind_shows_the_margin_at_the_angle_of_attack_as_analyze_checks_it(run_cli):
+    """`fly --wind 7` of the 3D-printable .ork showed "margin there 1.07 cal" (at α 0) beside "angle of attack
+    17.8°" with no warning, where analyze's margin_in_wind finds 0.30 cal there. fly now shows and warns of it,
+    the same number as analyze's check; in still air there is none."""
+    from conftest import ROOT
+    ork = ROOT / "tests" / "data" / "ork" / "3d-printable-nose-cone-and-fins.ork"
+    code, out, err = run_cli("fly", ork, "--wind", "7 m/s", "--json")
+    assert code == 0, err
+    shown = json.loads(out)["margin_in_wind"]
+    code, out, err = run_cli("analyze", ork, "--wind", "7 m/s", "--json")
+    checked = next(c for c in json.loads(out)["checks"] if c["name"] == "margin_in_wind")
+    # (to 0.001 cal: fly's CG at its own rail exit, analyze's at its still-air rail phase's, 1e-5 cal apart)
+    assert shown["status"] == checked["status"] == "warn"
+    assert shown["value"] == pytest.approx(checked["value"], abs=1e-3)
+    assert shown["value"] < 1.0 < json.loads(run_cli("fly", ork, "--wind", "7 m/s", "--json")[1])[
+        "flight"]["rail_exit"]["margin_cal"]   # the static margin passes: only the one at α says it
+    code, out, err = run_cli("fly", ork, "--wind", "7 m/s")
+    assert f"margin at that α  {shown['value']:.2f} cal (LOW: ≥ 1 cal required)" in out
+    assert f"warning: {shown['message']}" in out
+    code, out, err = run_cli("fly", ALPHA, "--json")
+    assert json.loads(out)["margin_in_wind"] is None

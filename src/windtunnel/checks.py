@@ -155,10 +155,10 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
         checks.append(Check("recovery", "info", "not assessed", "", None, None, "",
                             _sentence(f"Recovery not assessed: the staged flight is not flown: {unflown}")))
     if wind_flight is not None and not rocket.incomplete and env is not None:
-        checks.append(_wind_flight_check(a, wind_flight, rail))
+        checks.append(wind_flight_check(a, wind_flight, rail))
         checks += path_at_burnout(wind_flight)
         checks = _envelope_beside_flight(checks, env, wind_flight.dynamics.wind)
-    elif staged is not None and _in_wind(staged.flight) and not rocket.incomplete and env is not None:
+    elif staged is not None and in_wind(staged.flight) and not rocket.incomplete and env is not None:
         checks.append(_staged_wind_check(a, staged, rail))
         checks += path_at_burnout(staged.flight, staged.offset, staged.flight_stage or staged.flight_name)
         checks = _envelope_beside_flight(checks, env, staged.flight.dynamics.wind)
@@ -417,7 +417,7 @@ def _flight_states(a) -> list[tuple[str, str, float]]:
             ("margin_max_q", f"max q (Mach {hardest['mach']:.2f})", hardest["margin_cal"])]
 
 
-def _wind_flight_check(a, flight, rail) -> Check:
+def wind_flight_check(a, flight, rail) -> Check:
     """The margin at the largest angle of attack the rigid flight in the wind reaches after rail exit, with
     the CG at rail exit (the slowest, most wind-sensitive moment; aero/alpha.py's CP at that α)."""
     dyn = flight.dynamics
@@ -488,7 +488,7 @@ def _tumbles(a, text: str) -> Check:
     return Check("margin_in_wind", "fail", "tumbles", f"≥ {t.stable:g} cal", None, t.stable, "cal", text)
 
 
-def _in_wind(flight) -> bool:
+def in_wind(flight) -> bool:
     w = flight.dynamics.wind if flight.dynamics is not None else None
     return bool(w) and (w["speed"] > 0 or w["turbulence"] > 0)
 

@@ -280,7 +280,9 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
         flight = fly(rocket, launch, drag=drag, eject=eject, delay=delay, method=method, dt=dt)
     except ValueError as exc:
         raise InputError(str(path), "flight", str(exc)) from None
-    flight = _with_launch_rules(rocket, launch, _with_motor_findings(rocket, _with_flight_checks(rocket, flight)))
+    in_wind = _margin_in_wind(rocket, flight)
+    flight = _with_launch_rules(rocket, launch, _with_motor_findings(rocket, _with_flight_checks(rocket, flight,
+                                                                                                in_wind)))
     hand = hand_method(rocket, launch, None if eject == "apogee" else flight.delay)
     if plot_path:
         from ..present.flight_plots import plot_flight
@@ -289,9 +291,9 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
                                              f"{rocket.motor.motor.designation}"
                                              + (f" — {verdict}: not a flight to expect" if verdict else ""))
     if as_json:
-        click.echo(to_json(_json(rocket, launch, drag, flight, hand, plot_path)))
+        click.echo(to_json(_json(rocket, launch, drag, flight, hand, plot_path, in_wind)))
     else:
-        click.echo(render(rocket, launch, drag, flight, hand))
+        click.echo(render(rocket, launch, drag, flight, hand, in_wind))
         _launch_notes(path, rail_text, site_text, inputs, launch)
         if plot_path:
             click.echo(f"  plot written to {plot_path}")
@@ -324,14 +326,26 @@ def _with_motor_findings(rocket, flight):
     return dataclasses.replace(flight, warnings=tuple(misfit + curve) + tuple(flight.warnings))
 
 
-def _with_flight_checks(rocket, flight):
-    """The flight, with analyze's words where its own checks of this flight warn or fail: the turn into the wind by
-    burnout (flight_path; a flight in a wind), its fins past Mach 0.8 (fin_flutter), a recovery deployed too low
-    to open in time (opening_height) or landing too fast under it (descent_rate), a delay the motor is not made
-    with or its charge firing before an apogee deployment (ejection_delay)."""
+def _margin_in_wind(rocket, flight):
+    """Analyze's margin_in_wind check of a rigid flight in a wind: the margin at the largest angle of attack it
+    reaches after rail exit, the CP there aero/alpha.py's at analyze's Mach, the CG at rail exit (checks.
+    wind_flight_check); None for a flight in still air, of a model not assessed, or that tumbles (said on its own)."""
+    from ..checks import in_wind, wind_flight_check
+    if flight.dynamics is None or not in_wind(flight) or flight.dynamics.tumbled or rocket.incomplete:
+        return None
+    from ..analysis import analyze
+    return wind_flight_check(analyze(rocket), flight, flight.rail_exit)
+
+
+def _with_flight_checks(rocket, flight, in_wind=None):
+    """The flight, with analyze's words where its own checks of this flight warn or fail: the margin at the angle
+    of attack its wind gave (``in_wind``, _margin_in_wind's) and its turn into the wind by burnout (flight_path; a
+    flight in a wind), its fins past Mach 0.8 (fin_flutter), a recovery deployed too low to open in time
+    (opening_height) or landing too fast under it (descent_rate), a delay the motor is not made with or its charge
+    firing before an apogee deployment (ejection_delay)."""
     from ..checks import as_fly_says, delay_not_made, fin_flutter, high_power, path_at_burnout, recovery_sayings
     from ..mass import at_time
-    checks = path_at_burnout(flight) if flight.dynamics and flight.dynamics.wind else []
+    checks = [in_wind] + (path_at_burnout(flight) if flight.dynamics and flight.dynamics.wind else [])
     checks.append(fin_flutter(rocket, flight.max_mach, flight.max_speed))
     said = [as_fly_says(c) for c in checks if c is not None and c.status != "pass"]
     said += recovery_sayings(rocket, flight, high_power(rocket, at_time(rocket).mass))
@@ -365,7 +379,7 @@ def _cal(rocket, margin: float) -> str:
     return "not assessed, incomplete" if rocket.incomplete else f"{margin:.2f} cal"
 
 
-def _json(rocket, launch, drag, flight, hand, plot_path) -> dict:
+def _json(rocket, launch, drag, flight, hand, plot_path, in_wind=None) -> dict:
     from ..analysis import configuration_dict
     from ..flight.rail import site_dict
     m = rocket.motor.motor
@@ -385,6 +399,7 @@ def _json(rocket, launch, drag, flight, hand, plot_path) -> dict:
                        "drag": "measured" if drag.finish == "measured" else "build-up",
                        "finish": drag.finish, "fin_section": drag.fin_section},
         "flight": summary, "hand_method": hand.to_dict(), "plot": plot_path,
+        "margin_in_wind": None if in_wind is None else in_wind.to_dict(),
     }
 
 
@@ -410,7 +425,7 @@ def _balanced(path, rocket, cg_text: str):
     return balanced_at(rocket, balance_point(cg_text, "--cg", rocket), str(path))
 
 
-def render(rocket, launch, drag, flight, hand) -> str:
+def render(rocket, launch, drag, flight, hand, in_wind=None) -> str:
     from ..flight.ejection import first_delay, main_set_above
     from ..flight.vehicle import rail_short
     from ..inputs.delays import delays_text
@@ -450,6 +465,10 @@ def render(rocket, launch, drag, flight, hand) -> str:
     if dyn:
         row("  angle of attack", f"{math.degrees(dyn.alpha_rail_exit):.1f}° at rail exit, "
                                  f"{math.degrees(dyn.alpha_max):.1f}° at most after it")
+        if in_wind is not None:   # the margin above is at α 0: at this α the CP has moved forward
+            low = "" if in_wind.status == "pass" else f" ({'FAIL' if in_wind.status == 'fail' else 'LOW'}: " \
+                f"{in_wind.limit} required)"
+            row("  margin at that α", f"{in_wind.value}{low}")
         if not launch.wind.calm and f.burnout:
             into = "into" if dyn.weathercock >= 0 else "away from"
             row("weathercocking", f"{abs(math.degrees(dyn.weathercock)):.1f}° {into} the wind by burnout "
