@@ -259,3 +259,12 @@ def test_fly_in_wind_shows_the_margin_at_the_angle_of_attack_as_analyze_checks_i
     assert f"warning: {shown['message']}" in out
     code, out, err = run_cli("fly", ALPHA, "--json")
     assert json.loads(out)["margin_in_wind"] is None
+
+
+def test_a_bearing_just_west_of_north_reads_0_degrees_not_360(run_cli):
+    """A wind from the south carried the Alpha to 359.6°, shown "towards 360°"."""
+    from windtunnel.units import compass_text
+    assert (compass_text(359.6), compass_text(0.4), compass_text(179.6, 180.0), compass_text(90.4)) == \
+        ("0°", "0°", "0°", "90°")
+    code, out, err = run_cli("fly", ALPHA, "--wind", "3 m/s", "--wind-from", "180")
+    assert code == 0 and "towards 0°" in out and "360°" not in out, out

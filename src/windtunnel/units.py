@@ -117,6 +117,11 @@ def bearing(value) -> float:
                         "compass point (W, NNE, …)") from None
 
 
+def compass_text(degrees: float, turn: float = 360.0) -> str:
+    """A bearing in whole degrees as shown: 359.6° reads 0°, not 360° (``turn`` 180 for an axis's direction)."""
+    return f"{round(degrees) % turn:.0f}°"
+
+
 def parse(value, kind: str, default_unit: str) -> float:
     """A number in ``default_unit`` or a string ``"<number> <unit>"``, converted to SI.
 

@@ -483,7 +483,7 @@ def render(rocket, launch, drag, flight, hand, in_wind=None) -> str:
             row(label, f"{where}{_cal(rocket, p.margin_calibers)} (CG {units.to(p.cg, lu):.4g} {lu}, "
                        f"CP {units.to(p.cp, lu):.4g} {lu})")
     row("max acceleration", f"{f.max_acceleration:.0f} m/s² ({f.max_acceleration / 9.80665:.1f} g)")
-    where = f", {f.apogee.distance:.0f} m towards {f.apogee.bearing:.0f}°" if f.apogee.distance >= 1 else ""
+    where = f", {f.apogee.distance:.0f} m towards {units.compass_text(f.apogee.bearing)}" if f.apogee.distance >= 1 else ""
     row("apogee", f"{f.apogee.altitude:.0f} m ({f.apogee.altitude / 0.3048:.0f} ft){where}",
         f"{h.apogee:.0f} m (eq. 18)")
     row("time to apogee", f"{f.apogee.time:.2f} s", f"{h.apogee_time:.2f} s")
@@ -515,7 +515,7 @@ def render(rocket, launch, drag, flight, hand, in_wind=None) -> str:
         row("descent rate", f"{f.descent_rate:.2f} m/s{terminal}", memo_rate)
     else:   # (the memo's method always lands under its parachute: no hand figure of a fall with nothing open)
         row("impact speed", f"{f.landing.speed:.1f} m/s (nothing deployed)")
-    towards = f" towards {f.landing.bearing:.0f}°" if f.landing.distance >= 1 else ""
+    towards = f" towards {units.compass_text(f.landing.bearing)}" if f.landing.distance >= 1 else ""
     row("landing", f"{f.landing.time:.1f} s, {f.landing.distance:.0f} m away{towards}",
         f"{h.landing_time:.1f} s, {h.landing_distance:.0f} m away" if f.ejection is not None else "")
     if dyn:

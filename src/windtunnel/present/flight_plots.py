@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from ..outputs import atomic_path
+from ..units import compass_text
 
 PHASE_COLOURS = {"rail": "#7f7f7f", "powered": "#d62728", "coast": "#1f77b4", "descent": "#2ca02c"}
 DENSE_STEP = 0.01     # s between resampled points (at most MAX_POINTS per phase)
@@ -239,7 +240,7 @@ def _ground_track(ax, flight, phases) -> None:
     ax.plot([flight.apogee.x], [flight.apogee.y], "k^", label="apogee")
     ax.plot([flight.landing.x], [flight.landing.y], "kv", label="landing")
     land = flight.landing
-    ax.annotate(f"{land.distance:.0f} m towards {land.bearing:.0f}°", (land.x, land.y), fontsize=8,
+    ax.annotate(f"{land.distance:.0f} m towards {compass_text(land.bearing)}", (land.x, land.y), fontsize=8,
                 textcoords="offset points", xytext=(4, 6))
     wind = flight.dynamics.wind if flight.dynamics else None
     if wind and wind.get("speed"):

@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from ..flight import spent
+from ..units import compass_text
 from .flight_plots import (BREAK_AFTER, DENSE_STEP, LABEL_ROOM, MAX_POINTS, _mark_events, _time_axes, dense_phases,
                            write_figure)
 
@@ -194,7 +195,7 @@ def staged_figure(staged, title: str = ""):
                          gid=f"apogee {c['label']}")
             ax_g.plot([f.landing.x], [f.landing.y], "v", color=c["colour"])
             east_side = f.landing.x > middle    # its label towards the track, not off the panel's edge
-            ax_g.annotate(f"{c['stage']}: {f.landing.distance:.0f} m towards {f.landing.bearing:.0f}°"
+            ax_g.annotate(f"{c['stage']}: {f.landing.distance:.0f} m towards {compass_text(f.landing.bearing)}"
                           if f.landing.distance >= 1 else f"{c['stage']}: at the pad", (f.landing.x, f.landing.y),
                           fontsize=8, textcoords="offset points", xytext=(-4 if east_side else 4, 6 + 11 * landed),
                           ha="right" if east_side else "left")

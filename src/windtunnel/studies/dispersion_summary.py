@@ -5,6 +5,8 @@ import math
 
 import numpy as np
 
+from ..units import compass_text
+
 PERCENTILES = (5, 50, 95)
 SPREAD = ("apogee_altitude", "landing_distance", "min_margin_cal", "alpha_max_deg", "max_speed", "descent_rate")
 # For a 2-D normal the k-σ ellipse holds 1 − exp(−k²/2) of the points: 39 %, 86 %, 99 % for k = 1, 2, 3.
@@ -108,7 +110,7 @@ def summary_text(facts: dict, u, launch, rocket, bare: dict | None = None, warni
             lines.append(f"  landing ellipses: too few flights ({facts['flown']}; at least {MIN_ELLIPSE_FLIGHTS})")
         for e in facts["landing_ellipses"]:
             lines.append(f"  landing {e['sigma']}σ ellipse: {e['semi_major']:.0f} m × {e['semi_minor']:.0f} m"
-                         f" (semi-axes), major axis {e['bearing_deg']:.0f}°, centre {e['east']:.0f} m east, "
+                         f" (semi-axes), major axis {compass_text(e['bearing_deg'], 180.0)}, centre {e['east']:.0f} m east, "
                          f"{e['north']:.0f} m north")
     if facts["assessed"]:
         lines += _probabilities(facts, bool(staged))
