@@ -268,3 +268,22 @@ def test_a_bearing_just_west_of_north_reads_0_degrees_not_360(run_cli):
         ("0°", "0°", "0°", "90°")
     code, out, err = run_cli("fly", ALPHA, "--wind", "3 m/s", "--wind-from", "180")
     assert code == 0 and "towards 0°" in out and "360°" not in out, out
+
+
+def test_staged_fly_says_an_upper_stage_lit_too_slow_as_analyze_fails_it(run_cli, tmp_path):
+    """The two-stage example's sustainer lit 5 s after the booster's burnout lights at 2.6 m/s near its apogee:
+    analyze fails staging_2, where fly printed its odd flight (an apogee 0.2 s after lighting, no burnout) with no
+    word of it."""
+    text = (EXAMPLES / "two_stage.toml").read_text()
+    assert "[[stage]]" in text and 'name = "sustainer"' in text
+    late = text.replace('name = "sustainer"', 'name = "sustainer"\nignition = "burnout"\nignition_delay = 5', 1)
+    path = tmp_path / "late.toml"
+    path.write_text(late)
+    code, out, err = run_cli("analyze", path, "--json")
+    staging = next(c for c in json.loads(out)["checks"] if c["name"] == "staging_2")
+    assert staging["status"] == "fail", staging
+    code, out, err = run_cli("fly", path)
+    assert code == 0, err
+    assert f"note: {staging['message']} (analyze: no-go)" in out
+    code, out, err = run_cli("fly", EXAMPLES / "two_stage.toml")   # lit at 86 m/s: staging_2 passes, unsaid
+    assert code == 0 and "lights at" not in "".join(line for line in out.splitlines() if "note:" in line)

@@ -163,7 +163,7 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
         checks += path_at_burnout(staged.flight, staged.offset, staged.flight_stage or staged.flight_name)
         checks = _envelope_beside_flight(checks, env, staged.flight.dynamics.wind)
     if staged is not None:
-        checks += _upper_ignitions(staged, day.wind if day is not None else None) + _spent_stages(a, staged)
+        checks += upper_ignitions(staged, day.wind if day is not None else None) + _spent_stages(a, staged)
     # What the model cannot assess: parts it lacks, or a margin in flight (max Mach) outside its methods.
     unassessed = analysis.verdict == "incomplete"
     if unassessed:
@@ -670,7 +670,7 @@ STAGING_TILT = 20.0   # deg from the vertical: beyond it an upper stage lit flie
                       # launcher's tilt; high-power staging electronics lock out the ignition there)
 
 
-def _upper_ignitions(staged, wind=None) -> list[Check]:
+def upper_ignitions(staged, wind=None) -> list[Check]:
     """Each upper stage's motor lighting (``staging_2``, … by the number from the top of the stage it leaves): its
     airspeed as it lights, below which its fins steer nothing (the rail-exit guideline: it lights wherever it has
     tipped to), and its axis's tilt from the vertical (along its airspeed: it flies at a small angle of attack),

@@ -37,7 +37,8 @@ def fly_staged_design(design, inputs, motor_specs, launch, drag_for, eject, dela
     drag = _per_stage_drag(path, phases, drag_for, cds or {})
     try:
         staged = staging.fly_staged(phases, parts, events, launch, drag, eject, delay)
-        return path, phases[0], _with_recovery_findings(phases[0], _with_motor_findings(phases, staged))
+        staged = _with_motor_findings(phases, staged)
+        return path, phases[0], _with_recovery_findings(phases[0], staged, launch.wind)
     except staging.NotWhole as exc:
         raise NotWhole(str(path), "flight", str(exc)) from None
     except ValueError as exc:
@@ -59,20 +60,21 @@ def _with_motor_findings(phases, staged):
                                                                                          *staged.flight.warnings)))
 
 
-def _with_recovery_findings(stack, staged):
-    """The staged flight, its warnings first analyze's where its fins pass Mach 0.8 (fin_flutter), a recovery
-    deploys too low to open and slow its stage before the ground (opening_height: the last upper stage's, and
-    each spent stage's, naming it), the last stage lands too fast under it (descent_rate), or its motor's charge
-    fires before its apogee deployment (motor_charge; ``stack``: the whole rocket, whose class says whether that
-    opening is a no-go)."""
+def _with_recovery_findings(stack, staged, wind):
+    """The staged flight, its warnings first analyze's where an upper stage lights too slow or tipped too far
+    (staging_K, in the day's ``wind``), its fins pass Mach 0.8 (fin_flutter), a recovery deploys too low to open
+    and slow its stage before the ground (opening_height: the last upper stage's, and each spent stage's, naming
+    it), the last stage lands too fast under it (descent_rate), or its motor's charge fires before its apogee
+    deployment (motor_charge; ``stack``: the whole rocket, whose class says whether that opening is a no-go)."""
     import dataclasses
 
-    from ..checks import as_fly_says, fin_flutter, high_power, opening_height, recovery_sayings
+    from ..checks import as_fly_says, fin_flutter, high_power, opening_height, recovery_sayings, upper_ignitions
     from ..mass import at_time
     spent = [opening_height(part, f, f"the spent {p.stage or p.name}'s")
              for p, part, (_, f, _) in zip(staged.phases, staged.spent_parts, staged.dropped)]
     fast = fin_flutter(staged.last, staged.flight.max_mach, staged.flight.max_speed)   # (the last stage's path)
-    said = recovery_sayings(staged.last, staged.flight, high_power(stack, at_time(stack).mass)) + \
+    said = [as_fly_says(c) for c in upper_ignitions(staged, wind) if c.status != "pass"]
+    said += recovery_sayings(staged.last, staged.flight, high_power(stack, at_time(stack).mass)) + \
         [as_fly_says(c) for c in (*spent, fast) if c is not None and c.status != "pass"]
     if not said:
         return staged
