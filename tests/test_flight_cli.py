@@ -287,3 +287,13 @@ def test_staged_fly_says_an_upper_stage_lit_too_slow_as_analyze_fails_it(run_cli
     assert f"note: {staging['message']} (analyze: no-go)" in out
     code, out, err = run_cli("fly", EXAMPLES / "two_stage.toml")   # lit at 86 m/s: staging_2 passes, unsaid
     assert code == 0 and "lights at" not in "".join(line for line in out.splitlines() if "note:" in line)
+
+
+def test_staged_fly_gives_the_last_stages_landing_bearing_and_says_its_speed_is_the_descent_rate(run_cli):
+    """The sustainer's landing line gave a distance with no bearing (the booster's had one), and a speed, its
+    descent rate, that differed from the JSON's landing.speed (which adds the drift) with no word which."""
+    code, out, err = run_cli("fly", EXAMPLES / "two_stage.toml", "--wind", "4 m/s")
+    assert code == 0, err
+    doc = json.loads(run_cli("fly", EXAMPLES / "two_stage.toml", "--wind", "4 m/s", "--json")[1])["flight"]["upper_stage"]
+    line = next(x for x in out.splitlines() if x.strip().startswith("landing ") and "descending at" in x)
+    assert f"descending at {doc['descent_rate']:.1f} m/s" in line and line.endswith("from the pad towards 90°")

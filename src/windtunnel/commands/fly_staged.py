@@ -4,6 +4,7 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
+from .. import units
 from ..errors import InputError, printable
 from ..present import spent_stage
 from .common import resolve_design, stage_motors, to_json
@@ -153,8 +154,10 @@ def render(path: Path, stack, launch, staged, plot_path=None, cds=None) -> str:
     if f.main_deployment is not None:
         m = f.main_deployment
         lines.append(f"    main opens {m.time + t0:.2f} s, {m.altitude:.0f} m, falling at {f.drogue_rate:.1f} m/s")
-    lines.append(f"    landing {f.landing.time + t0:.2f} s at {f.descent_rate:.1f} m/s, "
-                 f"{f.landing.distance:.0f} m from the pad")
+    towards = f" towards {units.compass_text(f.landing.bearing)}" if f.landing.distance >= 1 else ""
+    # (its descent rate, as fly's single-stage "descent rate": the JSON's landing.speed adds the drift's)
+    lines.append(f"    landing {f.landing.time + t0:.2f} s, descending at {f.descent_rate:.1f} m/s, "
+                 f"{f.landing.distance:.0f} m from the pad{towards}")
     notes = low + list(f.warnings)
     parts = staged.spent_parts or (None,) * len(staged.phases)
     for p, (_, d, off), how, part in zip(staged.phases, staged.dropped, staged.descents, parts):   # how it lands
