@@ -294,6 +294,7 @@ def test_staged_fly_gives_the_last_stages_landing_bearing_and_says_its_speed_is_
     descent rate, that differed from the JSON's landing.speed (which adds the drift) with no word which."""
     code, out, err = run_cli("fly", EXAMPLES / "two_stage.toml", "--wind", "4 m/s")
     assert code == 0, err
-    doc = json.loads(run_cli("fly", EXAMPLES / "two_stage.toml", "--wind", "4 m/s", "--json")[1])["flight"]["upper_stage"]
+    doc = json.loads(run_cli("fly", EXAMPLES / "two_stage.toml", "--wind", "4 m/s", "--json")[1])
+    doc = doc["flight"]["upper_stage"]
     line = next(x for x in out.splitlines() if x.strip().startswith("landing ") and "descending at" in x)
     assert f"descending at {doc['descent_rate']:.1f} m/s" in line and line.endswith("from the pad towards 90°")
