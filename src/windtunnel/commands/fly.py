@@ -483,7 +483,8 @@ def render(rocket, launch, drag, flight, hand, in_wind=None) -> str:
             row(label, f"{where}{_cal(rocket, p.margin_calibers)} (CG {units.to(p.cg, lu):.4g} {lu}, "
                        f"CP {units.to(p.cp, lu):.4g} {lu})")
     row("max acceleration", f"{f.max_acceleration:.0f} m/s² ({f.max_acceleration / 9.80665:.1f} g)")
-    where = f", {f.apogee.distance:.0f} m towards {units.compass_text(f.apogee.bearing)}" if f.apogee.distance >= 1 else ""
+    where = f", {f.apogee.distance:.0f} m towards {units.compass_text(f.apogee.bearing)}" \
+        if f.apogee.distance >= 1 else ""
     row("apogee", f"{f.apogee.altitude:.0f} m ({f.apogee.altitude / 0.3048:.0f} ft){where}",
         f"{h.apogee:.0f} m (eq. 18)")
     row("time to apogee", f"{f.apogee.time:.2f} s", f"{h.apogee_time:.2f} s")

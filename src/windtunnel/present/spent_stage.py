@@ -22,7 +22,8 @@ def descent(flight, how, offset: float, part=None) -> str:
     from ..checks import lowest_opening
     from ..flight import spent
     land = flight.landing
-    where = f"{land.distance:.0f} m from the pad" + (f" towards {compass_text(land.bearing)}" if land.distance >= 1 else "")
+    where = f"{land.distance:.0f} m from the pad" + \
+        (f" towards {compass_text(land.bearing)}" if land.distance >= 1 else "")
     low = lowest_opening(part, flight) if part is not None and how.kind == spent.RECOVERY else None
     if low is not None and low[0].height < low[0].needed:   # (opening_height's estimate, not the flight's sink rate)
         at = f"landing {land.time + offset:.2f} s at about {low[0].landing:.1f} m/s"

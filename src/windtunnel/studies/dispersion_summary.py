@@ -110,7 +110,8 @@ def summary_text(facts: dict, u, launch, rocket, bare: dict | None = None, warni
             lines.append(f"  landing ellipses: too few flights ({facts['flown']}; at least {MIN_ELLIPSE_FLIGHTS})")
         for e in facts["landing_ellipses"]:
             lines.append(f"  landing {e['sigma']}σ ellipse: {e['semi_major']:.0f} m × {e['semi_minor']:.0f} m"
-                         f" (semi-axes), major axis {compass_text(e['bearing_deg'], 180.0)}, centre {e['east']:.0f} m east, "
+                         f" (semi-axes), major axis {compass_text(e['bearing_deg'], 180.0)}, "
+                         f"centre {e['east']:.0f} m east, "
                          f"{e['north']:.0f} m north")
     if facts["assessed"]:
         lines += _probabilities(facts, bool(staged))
