@@ -298,3 +298,21 @@ def test_staged_fly_gives_the_last_stages_landing_bearing_and_says_its_speed_is_
     doc = doc["flight"]["upper_stage"]
     line = next(x for x in out.splitlines() if x.strip().startswith("landing ") and "descending at" in x)
     assert f"descending at {doc['descent_rate']:.1f} m/s" in line and line.endswith("from the pad towards 90°")
+
+
+def test_staged_fly_in_wind_shows_analyzes_margin_in_wind(run_cli):
+    """A staged flight in a wind showed no angle of attack or margin for any stage; analyze checks the stack's boost
+    and the last stage after it (margin_in_wind). fly now gives that check: 0.78 cal, low, for the OpenRocket
+    two-stage file in 6 m/s, which its static margins (above 1 cal) do not show."""
+    from conftest import ROOT
+    ork = ROOT / "tests" / "data" / "ork" / "two-stage-high-power-rocket.ork"
+    code, out, err = run_cli("analyze", ork, "--wind", "6 m/s", "--json")
+    checked = next(c for c in json.loads(out)["checks"] if c["name"] == "margin_in_wind")
+    code, out, err = run_cli("fly", ork, "--wind", "6 m/s", "--json")
+    assert code == 0, err
+    shown = json.loads(out)["margin_in_wind"]
+    assert shown["status"] == checked["status"] == "warn" and shown["value"] < 1.0
+    assert shown["value"] == pytest.approx(checked["value"], abs=1e-3)
+    code, out, err = run_cli("fly", ork, "--wind", "6 m/s")
+    assert f"margin in the wind: {shown['value']:.2f} cal (LOW: ≥ 1 cal required)" in out
+    assert json.loads(run_cli("fly", ork, "--json")[1])["margin_in_wind"] is None   # still air: none

@@ -159,7 +159,7 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
         checks += path_at_burnout(wind_flight)
         checks = _envelope_beside_flight(checks, env, wind_flight.dynamics.wind)
     elif staged is not None and in_wind(staged.flight) and not rocket.incomplete and env is not None:
-        checks.append(_staged_wind_check(a, staged, rail))
+        checks.append(staged_wind_check(a, staged, rail))
         checks += path_at_burnout(staged.flight, staged.offset, staged.flight_stage or staged.flight_name)
         checks = _envelope_beside_flight(checks, env, staged.flight.dynamics.wind)
     if staged is not None:
@@ -493,7 +493,7 @@ def in_wind(flight) -> bool:
     return bool(w) and (w["speed"] > 0 or w["turbulence"] > 0)
 
 
-def _staged_wind_check(a, staged, rail) -> Check:
+def staged_wind_check(a, staged, rail) -> Check:
     """A staged flight in the wind: the margin at the largest angle of attack of the stack's boost (rail exit
     to separation, the stack's CP(α) and its CG at rail exit) and of the last upper stage's flight after its
     separation (its own CP(α) and launch CG, aero/alpha.py); the smaller governs. A middle configuration of a

@@ -252,8 +252,9 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
         if plot_path:
             from ..present.staged_plot import plot_staged
             plot_staged(staged, plot_path, title=f"{stack.name}: staged flight, {staged.motors_fired}")
+        in_wind = staged_cmd.margin_in_wind(stack, launch, staged)
         click.echo((staged_cmd.as_json if as_json else staged_cmd.render)(path, stack, launch, staged, plot_path,
-                                                                          cds))
+                                                                          cds, in_wind))
         if not as_json:
             _launch_notes(path, rail_text, site_text, inputs, launch)
         if plot_path and not as_json:

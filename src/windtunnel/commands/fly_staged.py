@@ -117,7 +117,25 @@ def drag_text(cds: dict | None) -> str:
             else "drag build-up")
 
 
-def render(path: Path, stack, launch, staged, plot_path=None, cds=None) -> str:
+def margin_in_wind(stack, launch, staged):
+    """Analyze's margin_in_wind check of a staged flight in a wind (checks.staged_wind_check: the stack's boost
+    and the last upper stage after it, each at the largest angle of attack it reaches, with its own CP(α) and CG);
+    None in still air, for a model not assessed, or with no CP against α."""
+    from ..checks import in_wind, staged_wind_check
+    if not in_wind(staged.flight) or stack.incomplete:
+        return None
+    from ..analysis import analyze
+    from ..flight.rail import launch_in, rail_exit
+    from ..studies.assess import Conditions, vehicle_for
+    a = analyze(stack)
+    if a.envelope is None:
+        return None
+    vehicle = vehicle_for(stack, Conditions(rail_length=launch.rail_length, atmosphere=launch.atmosphere))
+    return staged_wind_check(a, staged, rail_exit(stack, launch_in(launch.rail_length, vehicle), vehicle=vehicle))
+
+
+def render(path: Path, stack, launch, staged, plot_path=None, cds=None, in_wind=None) -> str:
+    from ..checks import as_fly_says
     from ..flight.rail import RAIL_SPEED_GUIDELINE
     f, t0 = staged.flight, staged.offset
     lines = [f"{stack.name}  ({path})  staged flight, {len(staged.phases) + 1} stages",
@@ -158,6 +176,11 @@ def render(path: Path, stack, launch, staged, plot_path=None, cds=None) -> str:
     # (its descent rate, as fly's single-stage "descent rate": the JSON's landing.speed adds the drift's)
     lines.append(f"    landing {f.landing.time + t0:.2f} s, descending at {f.descent_rate:.1f} m/s, "
                  f"{f.landing.distance:.0f} m from the pad{towards}")
+    if in_wind is not None:   # the margins of the stages' analyses are at α 0: in the wind the CP moves forward
+        short = "" if in_wind.status == "pass" else f" ({'FAIL' if in_wind.status == 'fail' else 'LOW'}: " \
+            f"{in_wind.limit} required)"
+        lines.append(f"  margin in the wind: {in_wind.value}{short}. {in_wind.message}")
+        low += [as_fly_says(in_wind)] if in_wind.status != "pass" else []
     notes = low + list(f.warnings)
     parts = staged.spent_parts or (None,) * len(staged.phases)
     for p, (_, d, off), how, part in zip(staged.phases, staged.dropped, staged.descents, parts):   # how it lands
@@ -169,7 +192,7 @@ def render(path: Path, stack, launch, staged, plot_path=None, cds=None) -> str:
     return "\n".join(lines)
 
 
-def as_json(path: Path, stack, launch, staged, plot_path=None, cds=None) -> str:
+def as_json(path: Path, stack, launch, staged, plot_path=None, cds=None, in_wind=None) -> str:
     from ..analysis import configuration_dict
     return to_json({"name": stack.name, "source": str(path), "staged": True, "plot": plot_path,
                     "motor_configuration": configuration_dict(stack),
@@ -177,4 +200,5 @@ def as_json(path: Path, stack, launch, staged, plot_path=None, cds=None) -> str:
                                    "wind": launch.wind.to_dict(),
                                    # measured C_D by stage number (the stages 1…K flying on stage K's motor)
                                    "cd_by_stage": {str(k): v for k, v in sorted((cds or {}).items())}},
-                    "flight": {"apogee_altitude": staged.apogee, **staged.summary()}})
+                    "flight": {"apogee_altitude": staged.apogee, **staged.summary()},
+                    "margin_in_wind": None if in_wind is None else in_wind.to_dict()})
