@@ -586,3 +586,20 @@ def test_a_chunk_lets_go_of_what_it_kept_with_its_rows():
     outline = design.from_dict(vary.apply(tomllib.loads(text), [v.steps], [spans[0]]), str(ALPHA),
                                ALPHA.parent).fins[0].planform
     assert geometry.PLANFORMS_AHEAD.get(outline) is None
+
+
+def test_a_tumble_in_the_designs_wind_is_minus_inf_in_the_csv_not_an_empty_cell(run_cli, tmp_path):
+    """The unstable example in a [launch] wind tumbles (analyze: margin_in_wind fails, "tumbles"); its CSV's
+    wind_margin_cal was empty, as a row with no wind is, so a spreadsheet's minimum skipped the worst rows."""
+    design = tmp_path / "uw.toml"
+    design.write_text((EXAMPLES / "unstable.toml").read_text() + '\n[launch]\nwind = "2 m/s"\n')
+    out_csv = tmp_path / "uw.csv"
+    code, out, err = run_cli("sweep", design, "--vary", "launch.wind=2 m/s,4 m/s", "--workers", "1", "-o", out_csv)
+    assert code == 0, err
+    rows = list(csv.DictReader(out_csv.open()))
+    assert [r["wind_margin_cal"] for r in rows] == ["-inf", "-inf"]
+    assert all("margin_in_wind" in r["failed_checks"].split() for r in rows)
+    calm = tmp_path / "calm.csv"   # no wind: no such margin, an empty cell
+    code, out, err = run_cli("sweep", EXAMPLES / "unstable.toml", "--vary", "fins[0].span=50 mm,60 mm", "--workers", "1",
+                             "-o", calm)
+    assert code == 0 and {r.get("wind_margin_cal", "") for r in csv.DictReader(calm.open())} == {""}

@@ -109,8 +109,12 @@ def to_csv(rows: list[dict], names: list[str]) -> str:
 
 
 def _cell(value):
-    if value is None or (isinstance(value, float) and not math.isfinite(value)):
+    """A CSV cell: empty for no value or one not assessed (NaN); a tumble's margin, -inf, as "-inf" (a spreadsheet's
+    or pandas's minimum then finds it, where an empty cell would read as no wind, no flight)."""
+    if value is None or (isinstance(value, float) and math.isnan(value)):
         return ""
+    if isinstance(value, float) and math.isinf(value):
+        return "-inf" if value < 0 else "inf"
     if isinstance(value, float):
         return repr(value)   # every digit: a CSV read back gives the same numbers
     return value
