@@ -135,7 +135,12 @@ def test_range_values_units_and_whole_numbers():
     ("fins[0].roll=5 mm:10 mm:2", "roll is an angle, and mm is not a unit of one"),
     ("fins[0].span=0.02:0.07:5", "over 20× from the design's 50 mm; give the unit (0.02–0.07 m is 20–70 mm)"),
     ("mass[0].mass=0.005,0.02", "over 20× from the design's 8 g; give the unit (0.005–0.02 kg is 5–20 g)"),
-    ("mass[0].mass=0:0.02:3", "0–0.02 g, over 20× from the design's 8 g; give the unit (0–0.02 kg is 0–20 g)")])
+    ("mass[0].mass=0:0.02:3", "0–0.02 g, over 20× from the design's 8 g; give the unit (0–0.02 kg is 0–20 g)"),
+    # a bare number among typed ones is in the file's unit too, and slips as easily (it flew 0.02 g, go)
+    ("mass[0].mass=8 g,0.02", "bare numbers are in the file's g: 0.02 g, over 20× from the design's 8 g; give the unit "
+                              "(0.02 kg is 20 g)"),
+    ("mass[0].mass=8 g:0.02:2", "0.02 g, over 20× from the design's 8 g"),
+    ("fins[0].span=50 mm,2 in,0.06", "0.06 mm, over 20× from the design's 50 mm; give the unit (0.06 m is 60 mm)")])
 def test_a_unit_of_another_quantity_or_a_bare_slip_is_one_line(run_cli, spec, said):
     """`span=20 kg:70 kg:5` gave five row errors and exit 0; `span=0.02:0.07:5` in a mm file (meant as metres) gave
     five 'unstable' rows of 0.02 mm fins. Both are now one line, exit 2, before any variant is run."""

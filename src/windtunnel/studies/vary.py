@@ -84,10 +84,18 @@ def parse(spec: str, data: dict, file: str) -> Vary:
     if numbers is not None and unit and kind and _kind(unit) != kind:   # "20 kg:70 kg" for a span
         raise _error(spec, f"{steps[-1][0]} is {'an' if kind == 'angle' else 'a'} {kind}, and {unit} is not a unit "
                            f"of one (give it in {', '.join(units.KINDS[kind])})")
-    if numbers is not None and kind in ("length", "mass") and not any(_NUMBER.match(str(v)).group(2) or ""
-                                                                      for v in values):
-        _refuse_a_bare_slip(spec, numbers, bare, kind, _value_at(data, steps))
+    if numbers is not None and kind in ("length", "mass"):   # the bare numbers, among typed ones too ("8 g,0.05")
+        plain = _bare_numbers(text)
+        if plain:
+            _refuse_a_bare_slip(spec, plain, bare, kind, _value_at(data, steps))
     return Vary(path=path, steps=steps, values=values, numbers=numbers, unit=unit)
+
+
+def _bare_numbers(text: str) -> tuple[float, ...]:
+    """The numbers written without a unit in a list or a range's two ends (read in the file's unit)."""
+    items = [_unquoted(part) for part in text.split(":")[:2]] if ":" in text else [_unquoted(i) for i in text.split(",")]
+    found = [_NUMBER.match(item) for item in items]
+    return tuple(sorted(float(m.group(1)) for m in found if m and not (m.group(2) or "").strip()))
 
 
 SLIP_FACTOR = 20.0   # bare numbers all this far from the design's own value, where another unit fits: a slip
@@ -114,10 +122,13 @@ def _refuse_a_bare_slip(spec: str, numbers, bare: str, kind: str, current) -> No
         return
     def shown(n, u):
         return f"{units.to(n * units.KINDS[kind][u], bare, kind):.4g}"
-    raise _error(spec, f"bare numbers are in the file's {bare}: {numbers[0]:g}–{numbers[-1]:g} {bare}, over "
+    def span(text_of):   # "0.02–0.07", or one number alone
+        ends = dict.fromkeys((numbers[0], numbers[-1]))
+        return "–".join(text_of(n) for n in ends)
+    raise _error(spec, f"bare numbers are in the file's {bare}: {span(lambda n: f'{n:g}')} {bare}, over "
                        f"{SLIP_FACTOR:g}× from the design's {shown(now / units.KINDS[kind][bare], bare)} {bare}; give "
-                       f"the unit ({numbers[0]:g}–{numbers[-1]:g} {fits[0]} is {shown(numbers[0], fits[0])}–"
-                       f"{shown(numbers[-1], fits[0])} {bare})")
+                       f"the unit ({span(lambda n: f'{n:g}')} {fits[0]} is {span(lambda n: shown(n, fits[0]))} "
+                       f"{bare})")
 
 
 def _value_at(data: dict, steps):
