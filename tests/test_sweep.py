@@ -608,3 +608,21 @@ def test_a_tumble_in_the_designs_wind_is_minus_inf_in_the_csv_not_an_empty_cell(
     code, out, err = run_cli("sweep", EXAMPLES / "unstable.toml", "--vary", "fins[0].span=50 mm,60 mm", "--workers", "1",
                              "-o", calm)
     assert code == 0 and {r.get("wind_margin_cal", "") for r in csv.DictReader(calm.open())} == {""}
+
+
+def test_a_count_takes_whole_numbers_and_a_stage_its_optional_fields(run_cli):
+    """`count=3:4:3` refused 3 and 4 in their rows as "got 3.0" (and 3.5 too); `count=3,4.0` refused 4.0. A range
+    of whole steps or a list of whole values now flies them, one that gives 3.5 is one line. `stage[1].separation`
+    was refused as no field of the stage when the file leaves it out, though the reader takes it."""
+    code, out, err = run_cli("sweep", ALPHA, "--vary", "fins[0].count=3,4.0", "--workers", "1", "--json")
+    assert code == 0, err
+    rows = json.loads(out)["rows"]
+    assert [r.get("error") for r in rows] == [None, None] and rows[0]["cp"] != rows[1]["cp"]
+    code, out, err = run_cli("sweep", ALPHA, "--vary", "fins[0].count=3:4:3", "--workers", "1")
+    assert code == 2 and "takes whole numbers: '3:4:3' gives 3.5" in err and len(err.strip().splitlines()) == 1
+    two = EXAMPLES / "two_stage.toml"
+    assert "\nseparation" not in two.read_text()
+    code, out, err = run_cli("sweep", two, "--vary", "stage[1].separation=burnout,ejection", "--workers", "1",
+                             "--json")
+    assert code == 0, err
+    assert [r.get("error") for r in json.loads(out)["rows"]] == [None, None]

@@ -12,13 +12,13 @@ from dataclasses import dataclass
 
 from .. import limits, units
 from ..errors import InputError
-from ..inputs import design
+from ..inputs import design, design_stages
 
 # The keys each kind of table accepts (the design reader's own sets), for fields a file leaves at their default.
 TABLE_KEYS = {"": design.TOP_KEYS, "component": design.COMPONENT_KEYS, "fins": design.FIN_KEYS,
               "mass": design.MASS_KEYS, "motor": design.MOTOR_KEYS, "recovery": design.RECOVERY_KEYS,
               "lug": design.LUG_KEYS, "tube_fins": design.TUBE_FIN_KEYS, "pod": design.POD_KEYS,
-              "launch": design.LAUNCH_KEYS}
+              "launch": design.LAUNCH_KEYS, "stage": design_stages.STAGE_KEYS}
 # Tables whose every key is optional: a --vary into one the file leaves out writes it, as adding it by hand would.
 OPTIONAL_TABLES = {"launch"}
 # [launch] fields only a flight in a wind reads (a sweep's checks check the wind and the launcher's tilt, and fly in
@@ -64,6 +64,8 @@ def _error(spec: str, message: str) -> InputError:
 TEXT_KEYS = frozenset({"name", "finish", "fin_section", "wind_profile", "shape", "separation", "ignition", "material",
                        "manufacturer", "kind", "file", "digest", "designation", "deploy"})
 
+WHOLE_KEYS = frozenset({"count", "seed"})   # the design reader takes whole numbers only (fins, pods, lugs; gusts)
+
 
 def parse(spec: str, data: dict, file: str) -> Vary:
     """``FIELD=START:STOP:COUNT`` or ``FIELD=A,B,…`` against the parsed design ``data`` (from ``file``)."""
@@ -80,6 +82,8 @@ def parse(spec: str, data: dict, file: str) -> Vary:
         values, numbers, unit = _range(text, spec, bare)
     else:
         values, numbers, unit = _list(text, spec, bare)
+    if numbers is not None and steps[-1][0] in WHOLE_KEYS:
+        values = _whole(spec, text, values, numbers, unit)
     kind = design.BARE_KIND.get(steps[-1][0])
     if numbers is not None and unit and kind and _kind(unit) != kind:   # "20 kg:70 kg" for a span
         raise _error(spec, f"{steps[-1][0]} is {'an' if kind == 'angle' else 'a'} {kind}, and {unit} is not a unit "
@@ -89,6 +93,17 @@ def parse(spec: str, data: dict, file: str) -> Vary:
         if plain:
             _refuse_a_bare_slip(spec, plain, bare, kind, _value_at(data, steps))
     return Vary(path=path, steps=steps, values=values, numbers=numbers, unit=unit)
+
+
+def _whole(spec: str, text: str, values, numbers, unit: str) -> tuple:
+    """A count's values as whole numbers: 4.0 is 4 (the reader refused "4.0 fins"); 3.5 is refused here, once,
+    before any variant (a range whose step is not whole gives it)."""
+    broken = [n for n in numbers if not float(n).is_integer()]
+    if unit or broken:
+        said = f"{unit!r} is a unit" if unit else f"{text!r} gives {broken[0]:g}"
+        raise _error(spec, f"takes whole numbers: {said} (a range's count sets its step: \"3:6:4\" is 3, 4, 5, 6; or "
+                           "list them: 3,4)")
+    return tuple(int(n) for n in numbers)
 
 
 def _bare_numbers(text: str) -> tuple[float, ...]:
