@@ -230,7 +230,9 @@ def test_bad_vary_is_one_line_and_exit_2(run_cli, spec, words):
     (["--vary", "fins[0].tip_chord=10:20:1001", "--vary", "fins[0].root_chord=40:60:1001"], "variants in one sweep"),
     (["--vary", "fins[0].span=40:50:3"], "fins[0].span is varied twice"),
     (["--plot", "x.png", "--vary", "fins[0].root_chord=40:60:2", "--vary", "fins[0].tip_chord=10:20:2"],
-     "draws against one varied field"),
+     "here fins[0].span, fins[0].root_chord, fins[0].tip_chord vary: give the others one value each"),
+    (["--plot", "x.png", "--vary", "fins[0].root_chord=40:60:2", "--vary", "motor.designation=C6-5,B6-4"],
+     "fins[0].span, fins[0].root_chord (numbers) and motor.designation vary"),
 ])
 def test_bad_engine_and_grid_options_exit_2(run_cli, args, words):
     code, _, err = run_cli("sweep", ALPHA, "--vary", "fins[0].span=30:60:2", *args)

@@ -28,8 +28,11 @@ def _layout(varies) -> tuple[str, list[int]]:
         return "line", [x] + [k for k in multi if k != x]
     if not multi:
         raise InputError("", "--plot", "nothing varies: give a --vary with more than one value")
-    raise InputError("", "--plot", "draws against one varied field (a curve per value of the others) or a map "
-                     "over two numeric ones; vary the rest one value at a time")
+    words = [varies[k].path for k in multi if k not in numeric]
+    said = ", ".join(varies[k].path for k in numeric) + (f" (numbers) and {', '.join(words)}" if words else "")
+    raise InputError("", "--plot", f"draws the margin against one numeric field, a curve per value of the words "
+                     f"varied with it (motors, shapes), or a map over two numeric fields alone; here {said} vary: "
+                     "give the others one value each")
 
 
 def check_plottable(varies) -> None:
