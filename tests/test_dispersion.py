@@ -438,3 +438,13 @@ def test_a_cg_spread_that_reaches_outside_the_rocket_is_refused(run_cli, typed, 
         hint or "such draws are no build of it"), err
     code, out, err = run_cli("dispersion", ALPHA, "-n", "3", "--cg", "±20 mm", "--workers", "1")
     assert code == 0, err
+
+
+def test_a_bare_cg_spread_finer_than_a_balance_point_is_a_slip_refused_with_its_reading(run_cli):
+    """`--cg "±0.003"` (metres, as the JSON gives lengths) ran as ±0.003 mm in the Alpha's mm: a thousandth of the
+    scatter meant, so P(margin below 1 cal) read far too low, with no word."""
+    code, out, err = run_cli("dispersion", EXAMPLES / "alpha.toml", "-n", "3", "--workers", "1", "--cg", "±0.003")
+    assert code == 2 and "'±0.003' is in the design's mm: 0.003 mm" in err and "as metres it would be 3 mm" in err
+    for fine in ("±0.003 m", "±0.5"):   # with its unit, or a plausible bare one: flown
+        code, out, err = run_cli("dispersion", EXAMPLES / "alpha.toml", "-n", "3", "--workers", "1", "--cg", fine)
+        assert code == 0, err

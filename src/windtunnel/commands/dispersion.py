@@ -86,6 +86,7 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
     u = _uncertainties(launch, rocket.length_unit, wind_text, wind_from_text, mass_text, cg_text, cd_text, angle_text,
                        impulse_text)
     if cg_text:
+        _cg_not_too_fine(u.cg, cg_text, rocket.length_unit)
         _cg_inside(u.cg, rocket, cg_text)
     from ..studies.uncertain import bare_fraction, bare_fraction_warning
     bare = {key: spread for key, text in (("mass", mass_text), ("cd", cd_text), ("impulse", impulse_text))
@@ -136,6 +137,22 @@ def _stack(design, config):
     if why:
         raise InputError(design, "flight", why)
     return pieces
+
+
+CG_FINEST = 1e-4   # m: 0.1 mm, finer than any balance point is found
+
+
+def _cg_not_too_fine(cg, text: str, unit: str) -> None:
+    """A bare --cg (in the design's length unit) whose shift or spread is under CG_FINEST is refused with its
+    reading: "±0.003" meant in metres, as the JSON gives lengths, read ±0.003 mm in a mm design, a thousandth of
+    the scatter meant, P(margin below 1 cal) then far too low, in silence."""
+    from .. import units
+    tiny = [x for x in (cg.sigma, cg.nominal) if x and abs(x) < CG_FINEST]
+    if not tiny or any(ch.isalpha() for ch in text):
+        return
+    typed = abs(units.to(tiny[0], unit))   # the number as typed, in the design's unit
+    raise InputError("", "--cg", f"{text!r} is in the design's {unit}: {typed:.3g} {unit}, finer than a balance point "
+                     f"is found; give the unit (\"±3 mm\"; read as metres it would be {typed * 1000:.3g} mm)")
 
 
 def _cg_inside(cg, rocket, text: str) -> None:
