@@ -628,3 +628,18 @@ def test_a_count_takes_whole_numbers_and_a_stage_its_optional_fields(run_cli):
                              "--json")
     assert code == 0, err
     assert [r.get("error") for r in json.loads(out)["rows"]] == [None, None]
+
+
+def test_a_fin_count_is_drawn_as_a_curve_per_count_and_a_sweep_of_no_margin_draws_nothing(run_cli, tmp_path):
+    """A span × fin-count sweep was drawn as a map, coloured between 3 and 4 fins (ticks at 2.75 fins); a sweep whose
+    every variant failed wrote an empty plot of a −0.04…0.04 axis."""
+    from windtunnel.present.study_plots import _layout
+    data = tomllib.loads(ALPHA.read_text())
+    span, count = (vary.parse(s, data, str(ALPHA)) for s in ("fins[0].span=30 mm:60 mm:4", "fins[0].count=3,4,5"))
+    assert _layout([span, count]) == ("line", [0, 1]) and _layout([count, span]) == ("line", [1, 0])
+    root = vary.parse("fins[0].root_chord=40 mm:60 mm:3", data, str(ALPHA))
+    assert _layout([span, root])[0] == "map"
+    plot = tmp_path / "none.png"
+    code, out, err = run_cli("sweep", ALPHA, "--vary", "fins[0].position=500 mm,600 mm", "--plot", plot,
+                             "--workers", "1")
+    assert code == 0 and not plot.exists() and "no plot written" in err

@@ -95,6 +95,10 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
                 "columns": names, "rows": [{n: row.get(n) for n in names} for row in rows]}
     if output:
         write_table(output, rows, names, document)
+    if plot_path and not any(row.get("verdict") not in (None, "incomplete") for row in rows):
+        click.echo(f"no plot written to {plot_path}: no variant has a margin to draw (each failed or is incomplete: "
+                   "see the table)", err=True)
+        plot_path = None
     if plot_path:
         from ..present.study_plots import sweep_plot
         sweep_plot(varies, grid, rows, plot_path, min_margin, title=data.get("name") or path.stem)

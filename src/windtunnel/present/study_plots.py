@@ -19,8 +19,14 @@ MAP_RANGE = (-1.0, 3.0)    # calibers: the colour scale, red (unstable) through 
 
 def _layout(varies) -> tuple[str, list[int]]:
     """("line", [x, others…]) or ("map", [x, y]): the indices of the fields the plot is drawn over."""
+    from ..studies.vary import WHOLE_KEYS
     multi = [k for k, v in enumerate(varies) if len(v.values) > 1]
     numeric = [k for k in multi if varies[k].numbers is not None]
+    # a count (of fins) has no values between its own: a curve per count, not a map's colours between 3 and 4 fins
+    counts = [k for k in numeric if varies[k].steps[-1][0] in WHOLE_KEYS and len(varies[k].values) <= MAX_CURVES]
+    if len(multi) == 2 and len(numeric) == 2 and len(counts) == 1:
+        x = next(k for k in multi if k != counts[0])
+        return "line", [x, counts[0]]
     if len(multi) == 2 and len(numeric) == 2:
         return "map", multi
     if len(multi) == 1 or len(numeric) == 1:
