@@ -111,8 +111,7 @@ def summary_text(facts: dict, u, launch, rocket, bare: dict | None = None, warni
         for e in facts["landing_ellipses"]:
             lines.append(f"  landing {e['sigma']}σ ellipse: {e['semi_major']:.0f} m × {e['semi_minor']:.0f} m"
                          f" (semi-axes), major axis {compass_text(e['bearing_deg'], 180.0)}, "
-                         f"centre {e['east']:.0f} m east, "
-                         f"{e['north']:.0f} m north")
+                         f"centre {round(e['east'])} m east, {round(e['north'])} m north")   # (no "-0 m")
     if facts["assessed"]:
         lines += _probabilities(facts, bool(staged))
     return "\n".join(lines + [f"  warning: {w}" for w in warnings])
