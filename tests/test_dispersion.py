@@ -448,3 +448,14 @@ def test_a_bare_cg_spread_finer_than_a_balance_point_is_a_slip_refused_with_its_
     for fine in ("±0.003 m", "±0.5"):   # with its unit, or a plausible bare one: flown
         code, out, err = run_cli("dispersion", EXAMPLES / "alpha.toml", "-n", "3", "--workers", "1", "--cg", fine)
         assert code == 0, err
+
+
+def test_dispersion_draws_in_the_formats_sweep_and_fly_draw(run_cli, tmp_path):
+    """sweep --plot writes .svg and .pdf; dispersion --plot took only .png."""
+    svg = tmp_path / "d.svg"
+    code, out, err = run_cli("dispersion", EXAMPLES / "alpha.toml", "-n", "3", "--workers", "1", "--wind", "3 m/s±1",
+                             "--plot", svg)
+    assert code == 0, err
+    assert svg.read_text().lstrip().startswith("<?xml")
+    code, out, err = run_cli("dispersion", EXAMPLES / "alpha.toml", "-n", "3", "--plot", tmp_path / "d.txt")
+    assert code == 2 and "unknown image format" in err

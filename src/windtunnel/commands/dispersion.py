@@ -8,7 +8,7 @@ import click
 
 from ..errors import InputError
 from . import analyze as analyze_command
-from .common import (check_table_target, check_target, engine_options, exit_on_bugs, load_input, refused, to_json,
+from .common import (check_plot_format, check_table_target, check_target, engine_options, exit_on_bugs, load_input, refused, to_json,
                      write_table)
 
 SHARED = ("mach", "min_margin", "max_margin", "rail_text")   # analyze's own options, so both read alike
@@ -59,8 +59,7 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
 
     analyze_command.thresholds(min_margin, max_margin)   # 0 ≤ min < max, as analyze asks
     limits.check("dispersion_samples", count, "", "-n")
-    if plot_path and Path(plot_path).suffix.lower() != ".png":
-        raise InputError(plot_path, "--plot", "draws a PNG: name the file .png")
+    check_plot_format(plot_path)
     check_table_target(output, (design,))
     check_target("--plot", plot_path, (design,))
     path, rocket = load_input(design, None, None, None, None, None, None, None, None, None, None, config)

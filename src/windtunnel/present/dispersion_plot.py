@@ -82,7 +82,7 @@ def _save(fig, path: str) -> None:
     fig.tight_layout()
     target = Path(path)
     with atomic_path(target) as tmp:
-        fig.savefig(tmp, dpi=90, format="png")
+        fig.savefig(tmp, dpi=90, format=target.suffix.lstrip(".").lower() or "png")
     plt.close(fig)
 
 
