@@ -643,3 +643,8 @@ def test_a_fin_count_is_drawn_as_a_curve_per_count_and_a_sweep_of_no_margin_draw
     code, out, err = run_cli("sweep", ALPHA, "--vary", "fins[0].position=500 mm,600 mm", "--plot", plot,
                              "--workers", "1")
     assert code == 0 and not plot.exists() and "no plot written" in err
+
+
+def test_a_freeform_fins_points_are_said_to_be_a_list_not_a_table(run_cli):
+    code, out, err = run_cli("sweep", EXAMPLES / "freeform.toml", "--vary", "fins[0].points=1,2", "--workers", "1")
+    assert code == 2 and "is a list of numbers, which --vary cannot set" in err and "table" not in err

@@ -234,7 +234,11 @@ def check_path(data: dict, steps, path: str, file: str) -> None:
         hint = f"did you mean {near[0]!r}? " if near else ""
         raise InputError(file, f"--vary {path}", f"{where or 'the design'} has no field {key!r} "
                          f"({hint}known: {', '.join(sorted(allowed))})")
-    if isinstance(table.get(key), (dict, list)):
+    value = table.get(key)
+    if isinstance(value, list) and not any(isinstance(item, dict) for item in value):   # a freeform fin's points
+        raise InputError(file, f"--vary {path}", "is a list of numbers, which --vary cannot set: vary a numeric "
+                                                 "field, or write each variant as its own design file and `batch` them")
+    if isinstance(value, (dict, list)):
         raise InputError(file, f"--vary {path}", "is a table, not a field")
 
 
