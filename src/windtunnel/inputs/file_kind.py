@@ -24,7 +24,8 @@ def other_kind(data: bytes) -> tuple[str, str] | None:
     document (TextEdit's and WordPad's default) under another file's name; else None."""
     for magic, kind in PACKED:
         if magic.match(data):
-            return f"a {kind}", "unpack it and give the file inside"
+            own = zipped_input(data) if kind == "zip archive" else None
+            return (own[0], f"name it {own[1]}") if own else (f"a {kind}", "unpack it and give the file inside")
     head = without_bom(data[:512]).lstrip().lower()
     if head.startswith((b"<!doctype html", b"<html")):
         return ("a web page (HTML)", "the browser saved the page instead of the file it links to; download the "
@@ -33,3 +34,41 @@ def other_kind(data: bytes) -> tuple[str, str] | None:
         return ("a rich-text (RTF) document", "save it as plain text (TextEdit: Format > Make Plain Text; WordPad: "
                                               "Save as > Plain text document)")
     return None
+
+
+def zipped_input(data: bytes) -> tuple[str, str] | None:
+    """(what, its suffix) of an input windtunnel reads that is a zip: an OpenRocket .ork (rocket.ork inside) or a
+    .3mf mesh (3D/3dmodel.model inside); None for any other zip, or one that cannot be listed."""
+    import io
+    import zipfile
+    try:
+        names = {n.lower() for n in zipfile.ZipFile(io.BytesIO(data)).namelist()}
+    except (zipfile.BadZipFile, OSError, ValueError):
+        return None
+    if "rocket.ork" in names:
+        return "an OpenRocket file (a zip holding rocket.ork)", ".ork"
+    if "3d/3dmodel.model" in names:
+        return "a 3MF mesh (a zip holding 3D/3dmodel.model)", ".3mf"
+    return None
+
+
+# Text inputs by their first 4 kB, lower-cased: (the pattern, what it is, its suffix)
+_TEXT_KINDS = ((re.compile(rb"^solid\b.*?\bfacet\b", re.S), "an ASCII STL mesh", ".stl"),
+               (re.compile(rb"^ply\s"), "a PLY mesh", ".ply"),
+               (re.compile(rb"(^|\n)v\s+[-+.\d].*\n(.*\n)*?f\s+\d", re.S), "an OBJ mesh", ".obj"),
+               (re.compile(rb"^<\?xml[^>]*>\s*<openrocket\b"), "an OpenRocket file (plain XML)", ".ork"),
+               (re.compile(rb"(^|\n)\s*\[\[(component|stage)\]\]"), "a design file", ".toml"))
+
+
+def misnamed(data: bytes, name: str) -> str:
+    """ "; it looks like an OBJ mesh: name it .obj" when ``data``, the file ``name``, is another input windtunnel
+    reads than its name's suffix says (a renamed or mis-saved file); "" otherwise."""
+    head = without_bom(data[:4096]).lstrip().lower()
+    found = next(((what, suffix) for pattern, what, suffix in _TEXT_KINDS if pattern.search(head)), None)
+    if found is None and PACKED[1][0].match(data):
+        found = zipped_input(data)
+    if found is None and len(data) > 84 and len(data) == 84 + 50 * int.from_bytes(data[80:84], "little"):
+        found = "a binary STL mesh (its size is its header's triangle count's)", ".stl"
+    if found is None or name.lower().endswith(found[1]):   # its own kind: what is wrong is inside it
+        return ""
+    return f"; it looks like {found[0]}: name it {found[1]}"

@@ -17,7 +17,7 @@ from pathlib import Path
 
 from .. import kept
 from ..errors import InputError
-from .file_kind import other_kind, without_bom
+from .file_kind import misnamed, other_kind, without_bom
 
 MB = 1024 * 1024
 # The largest file of each kind read. Real design and motor files are a few kB (the bundled 884-motor
@@ -206,7 +206,7 @@ def _decoded(data: bytes, file: str, what: str, lenient: bool) -> str:
     if len(data) > 1 and (data[0] == 0) != (data[1] == 0):
         raise InputError(file, "", f"is UTF-16 or UTF-32 text without a byte-order mark; save the {what} as UTF-8")
     if b"\x00" in data:
-        raise InputError(file, "", f"holds NUL bytes: a binary file, not {_a(what)}")
+        raise InputError(file, "", f"holds NUL bytes: a binary file, not {_a(what)}{misnamed(data, file)}")
     if lenient:
         return data.decode("utf-8", errors="replace")
     try:
