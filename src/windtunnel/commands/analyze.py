@@ -62,7 +62,8 @@ def add_flight_margins(result, rail: float, cg, design, atmosphere):
                    'staged design (.ork or [[stage]]) takes one per stage, numbered from the top: --motor 1=C6-7 '
                    '--motor 2=C6-0.')
 @site_options
-@click.option("--all-configs", is_flag=True, help="OpenRocket: tabulate every motor configuration of the file.")
+@click.option("--all-configs", is_flag=True, help="OpenRocket: tabulate every motor configuration of the file, each "
+              "with its verdict, go / no-go and failed checks.")
 def command(design, mach, cg_text, alpha, min_margin, max_margin, wind_text, flight_wind_text, check_only, as_json,
             sweep, compare, rail_text, motor_specs, site_text, temperature, all_configs, **inputs):
     """Analyse DESIGN (.toml, .stl or .ork; default: the bundled Alpha-like example)."""
@@ -76,24 +77,19 @@ def command(design, mach, cg_text, alpha, min_margin, max_margin, wind_text, fli
         given = [name for name, value in unused.items() if value is not None]
         if given:   # silently dropped, they would look applied to the table
             raise InputError(str(design or ""), given[0], "has no effect on --all-configs, a table of each "
-                             "configuration's static margins; analyse one configuration with --config N")
+                             "configuration judged with analyze's defaults; analyse one configuration with --config N")
         if motor_specs:   # each row is named by its configuration's own motors: one replaced would mislabel it
             raise InputError(str(design or ""), "--motor", "--all-configs tabulates each configuration's own "
                              "motors; leave out --motor, or analyse one configuration with --config N --motor")
-        click.echo(analyze_all(design, inputs, mach, thresholds(min_margin, max_margin), as_json))
+        thresholds(min_margin, max_margin)   # (refused before any configuration is judged)
+        click.echo(analyze_all(design, inputs, mach, min_margin, max_margin, as_json))
         return
     path, rocket = load_input(design, **inputs, motor_specs=motor_specs)
-    result = run(rocket, mach=mach, cg_text=cg_text, min_margin=min_margin, max_margin=max_margin,
-                 wind_text=wind_text, rail_text=rail_text, alpha=alpha, compare=compare, design=path,
-                 config=inputs.get("config"), flight_wind_text=flight_wind_text, staged_inputs=(inputs, motor_specs),
-                 site_text=site_text, temperature=temperature)
-    from .. import configurations
-    from ..checks import with_configurations
+    result, configs = judged(path, rocket, inputs, motor_specs, mach=mach, cg_text=cg_text, min_margin=min_margin,
+                             max_margin=max_margin, wind_text=wind_text, rail_text=rail_text, alpha=alpha,
+                             compare=compare, flight_wind_text=flight_wind_text, site_text=site_text,
+                             temperature=temperature)
     from . import stage_configs
-    configs = stage_configs.flight_configurations(path, inputs, motor_specs,
-                                                  configurations.static(mach, min_margin, max_margin), full=result)
-    if configs:   # the worst configuration governs: a stack stable on the pad, its sustainer unstable, is no-go
-        result, configs = with_configurations(result, configs)   # the table keeps each configuration's own verdict
     document = result.to_dict()
     out = summary.render(result)
     if configs:
@@ -106,6 +102,23 @@ def command(design, mach, cg_text, alpha, min_margin, max_margin, wind_text, fli
     click.echo(to_json(document) if as_json else out)
     if check_only and result.ready != "go":
         raise click.exceptions.Exit(1)
+
+
+def judged(path, rocket, inputs, motor_specs=(), mach=0.3, min_margin=1.0, max_margin=3.0, **options):
+    """(the Analysis of ``rocket``, read from ``path`` with the input options ``inputs`` and ``motor_specs``, as
+    analyze judges it, its flight configurations): ``run``'s, and of a multi-stage design each upper flight
+    configuration's margin too, the worst governing (a stack stable on the pad, its sustainer unstable, is no-go).
+    ``options``: ``run``'s others, as typed. (analyze, and each row of analyze --all-configs)"""
+    from .. import configurations
+    from ..checks import with_configurations
+    from . import stage_configs
+    result = run(rocket, mach=mach, min_margin=min_margin, max_margin=max_margin, design=path,
+                 config=inputs.get("config"), staged_inputs=(inputs, motor_specs), **options)
+    configs = stage_configs.flight_configurations(path, inputs, motor_specs,
+                                                  configurations.static(mach, min_margin, max_margin), full=result)
+    if configs:   # the table keeps each configuration's own verdict
+        result, configs = with_configurations(result, configs)
+    return result, configs
 
 
 def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_text=None, rail_text=None,

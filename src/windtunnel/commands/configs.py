@@ -22,30 +22,37 @@ def _configs(design, inputs) -> tuple:
     return path, configs
 
 
-def analyze_all(design, inputs, mach, thresholds, as_json) -> str:
-    from .. import analyze
+def analyze_all(design, inputs, mach, min_margin, max_margin, as_json) -> str:
+    """Each configuration's margins, verdict and go / no-go, judged as ``analyze --config N`` judges it
+    (analyze.judged: its flights, rail exit, envelope, a staged one's staged flight and upper stages)."""
+    from ..studies.rows import check_names
+    from .analyze import judged
     path, configs = _configs(design, inputs)
     rows = []
     for c in configs:
-        _, rocket = load_input(str(path), **{**inputs, "config": str(c["number"])})
-        a = analyze(rocket, mach=mach, thresholds=thresholds)
+        one = {**inputs, "config": str(c["number"])}
+        _, rocket = load_input(str(path), **one)
+        a = judged(path, rocket, one, mach=mach, min_margin=min_margin, max_margin=max_margin)[0]
         rows.append({"config": c["number"], "name": c["name"], "default": c["default"],
                      "motor": a.rocket.motor.motor.designation if a.rocket.motor else None,
                      "launch_margin_cal": a.launch_margin.calibers,
                      "burnout_margin_cal": a.burnout_margin.calibers, "cp": a.aero.cp,
-                     "launch_cg": a.launch.cg, "launch_mass": a.launch.mass, "verdict": a.verdict})
+                     "launch_cg": a.launch.cg, "launch_mass": a.launch.mass, "verdict": a.verdict,
+                     "ready": a.ready, "failed_checks": check_names(a, "fail")})
     if as_json:
         return to_json({"source": str(path), "motor_configurations": rows})
-    lines = [f"{path}: {len(rows)} motor configuration{'s' if len(rows) != 1 else ''} (stack stability at launch "
-             "and burnout)",
-             f"  {'#':>2}  {'configuration':<28}{'mass':>9}{'CG':>9}{'launch':>9}{'burnout':>9}  verdict",
+    lines = [f"{path}: {len(rows)} motor configuration{'s' if len(rows) != 1 else ''} (the stack's margins at "
+             "launch and burnout; verdict and ready as analyze --config N judges each)",
+             f"  {'#':>2}  {'configuration':<28}{'mass':>9}{'CG':>9}{'launch':>9}{'burnout':>9}  {'verdict':<12}"
+             f"{'ready':<12}failed checks",
              f"  {'':>2}  {'':<28}{'g':>9}{'mm':>9}{'cal':>9}{'cal':>9}"]
     for r in rows:
         mark = "*" if r["default"] else " "
         lines.append(f"  {r['config']:>2}{mark} {r['name'][:27]:<28}{r['launch_mass'] * 1000:>9.1f}"
                      f"{r['launch_cg'] * 1000:>9.1f}{r['launch_margin_cal']:>9.2f}"
-                     f"{r['burnout_margin_cal']:>9.2f}  {r['verdict']}")
-    lines.append(_footer(rows, "analyse"))
+                     f"{r['burnout_margin_cal']:>9.2f}  {r['verdict']:<12}{r['ready'].upper():<12}"
+                     f"{r['failed_checks'] or '—'}".rstrip())
+    lines.append(_footer(rows, "analyse", " (it says why a check fails)"))
     return "\n".join(lines)
 
 
@@ -95,9 +102,9 @@ def fly_all(design, inputs, fly_one, as_json, fly_stack) -> str:
     return "\n".join(lines)
 
 
-def _footer(rows, verb: str) -> str:
+def _footer(rows, verb: str, why: str = "") -> str:
     """What the ``*`` marks, or that nothing is marked: then the first is the one flown without --config
-    (ork/motor.choose_configuration)."""
+    (ork/motor.choose_configuration); ``why``: what --config N adds."""
     if any(r["default"] for r in rows):
-        return f"  * the file's default configuration; {verb} one with --config N"
-    return f"  the file marks none its default: without --config, the first; {verb} one with --config N"
+        return f"  * the file's default configuration; {verb} one with --config N{why}"
+    return f"  the file marks none its default: without --config, the first; {verb} one with --config N{why}"

@@ -37,22 +37,13 @@ def command(design, output, paper, png, **options):
     check_outputs(input_files(path, rocket, options.get("extras")), o=output, png=png)
     report.check_names(output, png)
     # OpenRocket's own stored CG/CP beside ours for an .ork (analyze --compare).
-    result = analyze_command.run(rocket, mach=options["mach"], cg_text=options["cg_text"],
-                                 min_margin=options["min_margin"], max_margin=options["max_margin"],
-                                 wind_text=options["wind_text"], rail_text=options["rail_text"], design=path,
-                                 flight_wind_text=options["flight_wind_text"],
-                                 compare=path.suffix.lower() == ".ork", config=options.get("config"),
-                                 staged_inputs=(inputs, motor_specs), site_text=options["site_text"],
-                                 temperature=options["temperature"])
+    # (the worst flight configuration of a multi-stage design governs the verdict and the go / no-go)
+    result, configs = analyze_command.judged(
+        path, rocket, inputs, motor_specs, mach=options["mach"], cg_text=options["cg_text"],
+        min_margin=options["min_margin"], max_margin=options["max_margin"], wind_text=options["wind_text"],
+        rail_text=options["rail_text"], flight_wind_text=options["flight_wind_text"],
+        compare=path.suffix.lower() == ".ork", site_text=options["site_text"], temperature=options["temperature"])
     sources = tuple(p for p in (path, options.get("extras")) if p)
-    from .. import configurations
-    from ..checks import with_configurations
-    from . import stage_configs
-    configs = stage_configs.flight_configurations(
-        str(path), inputs, motor_specs,
-        configurations.static(options["mach"], options["min_margin"], options["max_margin"]), full=result)
-    if configs:   # the worst configuration governs the verdict and the go / no-go
-        result, configs = with_configurations(result, configs)   # the table keeps each configuration's own verdict
     context = report.Context(sources=tuple(map(Path, sources)), command=_command_line(),
                              configurations=tuple(configs))
     try:

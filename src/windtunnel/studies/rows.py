@@ -34,8 +34,7 @@ def analysis_row(result) -> dict:
     # a multi-stage rocket's upper configurations (checks.with_configurations) are weighed too
     stages = [c.number for c in result.checks if c.name.startswith("margin_stage") and c.number is not None]
     row = {"ready": result.ready, "verdict": result.verdict,
-           "failed_checks": " ".join(c.name for c in result.checks if c.status == "fail"),
-           "warned_checks": " ".join(c.name for c in result.checks if c.status == "warn"),
+           "failed_checks": check_names(result, "fail"), "warned_checks": check_names(result, "warn"),
            "min_margin_cal": min([*margins.values(), *stages]), **margins,
            "cp": result.aero.cp,
            "launch_cg": result.launch.cg, "burnout_cg": result.burnout.cg, "launch_mass": result.launch.mass,
@@ -59,6 +58,12 @@ def analysis_row(result) -> dict:
         from ..checks import headline
         row["incomplete"] = headline(result)
     return _plain(row)
+
+
+def check_names(result, status: str) -> str:
+    """The names of the checks of ``result`` (an Analysis from ``assess``) whose status is ``status`` ("fail",
+    "warn"), space-separated: a row's ``failed_checks`` and ``warned_checks``."""
+    return " ".join(c.name for c in result.checks if c.status == status)
 
 
 def flight_row(flight) -> dict:

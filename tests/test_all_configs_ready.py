@@ -1,0 +1,52 @@
+"""analyze --all-configs gives each configuration's go / no-go and failed checks as analyze --config N judges it.
+
+A tester's table read `stable` for two configurations of the 3D-printable rocket that --config N calls NO-GO (its
+crosswind envelope fails): a safety officer scanning the table never saw the NO-GO.
+"""
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from conftest import ROOT
+
+ORK = ROOT / "tests" / "data" / "ork"
+PRINTABLE = ORK / "3d-printable-nose-cone-and-fins.ork"
+TWO_STAGE = ORK / "two-stage-high-power-rocket.ork"
+
+
+def _judged_alone(run_cli, path, number) -> tuple[str, str, str]:
+    """(verdict, ready, failed checks) of analyze --config N --json, as a batch row names them."""
+    code, out, err = run_cli("analyze", path, "--config", str(number), "--json")
+    assert code == 0, err
+    doc = json.loads(out)
+    return doc["verdict"], doc["ready"], " ".join(c["name"] for c in doc["checks"] if c["status"] == "fail")
+
+
+@pytest.mark.parametrize("path", [PRINTABLE, TWO_STAGE], ids=["five configurations", "staged"])
+def test_each_json_row_is_judged_as_config_n_judges_it(run_cli, path):
+    code, out, err = run_cli("analyze", path, "--all-configs", "--json")
+    assert code == 0, err
+    rows = json.loads(out)["motor_configurations"]
+    assert [(r["verdict"], r["ready"], r["failed_checks"]) for r in rows] == [
+        _judged_alone(run_cli, path, r["config"]) for r in rows]
+
+
+def test_the_table_shows_the_no_go_of_a_stable_configuration(run_cli):
+    code, out, err = run_cli("analyze", PRINTABLE, "--all-configs")
+    assert code == 0, err
+    rows = {line.split()[0].rstrip("*"): line.split() for line in out.splitlines()[3:8]}
+    # configurations 1 and 2 (the default) are stable on the pad, but no-go: the crosswind envelope fails
+    assert rows["1"][-3:] == ["stable", "NO-GO", "envelope"] and rows["2"][-3:] == ["stable", "NO-GO", "envelope"]
+    assert rows["3"][-5:] == ["marginal", "NO-GO", "margin_launch", "margin_rail_exit", "envelope"]
+    assert "failed checks" in out.splitlines()[1]
+    assert out.splitlines()[-1].endswith("with --config N (it says why a check fails)")
+
+
+def test_a_staged_configuration_that_passes_reads_go(run_cli):
+    """The two-stage file: its default (H148R×2) is no-go in the crosswind, its second configuration go."""
+    code, out, err = run_cli("analyze", TWO_STAGE, "--all-configs")
+    assert code == 0, err
+    first, second = out.splitlines()[3:5]
+    assert first.split()[-3:] == ["stable", "NO-GO", "envelope"] and second.split()[-3:] == ["stable", "GO", "—"]
