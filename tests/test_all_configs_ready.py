@@ -50,3 +50,17 @@ def test_a_staged_configuration_that_passes_reads_go(run_cli):
     assert code == 0, err
     first, second = out.splitlines()[3:5]
     assert first.split()[-3:] == ["stable", "NO-GO", "envelope"] and second.split()[-3:] == ["stable", "GO", "—"]
+
+
+def test_fly_all_configs_gives_each_configurations_warnings_as_fly_config_n(run_cli):
+    """fly --all-configs listed apogees and delays only: the C6-3's ejection 2.6 s before apogee at 27 m/s and the
+    A8-3's 13.8 m/s rail exit, which fly --config N warns of, were in no row."""
+    code, out, err = run_cli("fly", PRINTABLE, "--all-configs", "--json")
+    assert code == 0, err
+    rows = json.loads(out)["motor_configurations"]
+    for row in rows:
+        one = json.loads(run_cli("fly", PRINTABLE, "--config", str(row["config"]), "--json")[1])
+        assert row["warnings"] == one["flight"]["warnings"], row["config"]
+    assert any("recovery deploys at 27 m/s" in w for w in rows[2]["warnings"])
+    code, out, err = run_cli("fly", PRINTABLE, "--all-configs")
+    assert "warnings" in out.splitlines()[1] and "(it gives its warnings)" in out

@@ -59,6 +59,7 @@ def analyze_all(design, inputs, mach, min_margin, max_margin, as_json) -> str:
 def fly_all(design, inputs, fly_one, as_json, fly_stack) -> str:
     """``fly_one(rocket)`` → Flight for each single-stage configuration; ``fly_stack(number)`` →
     StagedFlight for a multi-stage one."""
+    from .fly_staged import stack_notes
     path, configs = _configs(design, inputs)
     rows = []
     for c in configs:
@@ -70,7 +71,8 @@ def fly_all(design, inputs, fly_one, as_json, fly_stack) -> str:
                        staged=True, apogee_altitude=f.apogee.altitude, apogee_time=f.apogee.time + t0,
                        max_speed=max([f.max_speed] + [p.separation.speed for p in staged.phases]),
                        rail_exit_speed=staged.phases[0].rail_exit_speed, delay=f.delay,
-                       ideal_delay=f.ideal_delay, landing_time=f.landing.time + t0)
+                       ideal_delay=f.ideal_delay, landing_time=f.landing.time + t0,
+                       warnings=stack_notes(staged) + list(f.warnings))
             rows.append(row)
             continue
         _, rocket = load_input(str(path), **{**inputs, "config": str(c["number"])})
@@ -81,13 +83,13 @@ def fly_all(design, inputs, fly_one, as_json, fly_stack) -> str:
         f = fly_one(rocket)
         row.update(motor=rocket.motor.motor.designation, apogee_altitude=f.apogee.altitude, apogee_time=f.apogee.time,
                    max_speed=f.max_speed, rail_exit_speed=f.rail_exit.speed if f.rail_exit else None,
-                   delay=f.delay, ideal_delay=f.ideal_delay, landing_time=f.landing.time)
+                   delay=f.delay, ideal_delay=f.ideal_delay, landing_time=f.landing.time, warnings=list(f.warnings))
         rows.append(row)
     if as_json:
         return to_json({"source": str(path), "motor_configurations": rows})
     lines = [f"{path}: {len(rows)} motor configuration{'s' if len(rows) != 1 else ''}",
              f"  {'#':>2}  {'configuration':<28}{'apogee':>8}{'at':>7}{'max v':>8}{'rail':>7}{'delay':>7}"
-             f"{'ideal':>7}", f"  {'':>2}  {'':<28}{'m':>8}{'s':>7}{'m/s':>8}{'m/s':>7}{'s':>7}{'s':>7}"]
+             f"{'ideal':>7}  warnings", f"  {'':>2}  {'':<28}{'m':>8}{'s':>7}{'m/s':>8}{'m/s':>7}{'s':>7}{'s':>7}"]
     for r in rows:
         mark = "*" if r["default"] else " "
         if "not_flown" in r:
@@ -97,8 +99,8 @@ def fly_all(design, inputs, fly_one, as_json, fly_stack) -> str:
         rail = f"{r['rail_exit_speed']:.1f}" if r["rail_exit_speed"] is not None else "—"
         lines.append(f"  {r['config']:>2}{mark} {r['name'][:27]:<28}{r['apogee_altitude']:>8.0f}"
                      f"{r['apogee_time']:>7.2f}"
-                     f"{r['max_speed']:>8.1f}{rail:>7}{delay:>7}{r['ideal_delay']:>7.2f}")
-    lines.append(_footer(rows, "fly"))
+                     f"{r['max_speed']:>8.1f}{rail:>7}{delay:>7}{r['ideal_delay']:>7.2f}  {len(r['warnings']) or '—'}")
+    lines.append(_footer(rows, "fly", " (it gives its warnings)"))
     return "\n".join(lines)
 
 

@@ -217,8 +217,10 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
                                          "--cd CD, for its configurations flown as one rocket")
         from .configs import fly_all
 
-        def fly_one(r):
-            return fly(r, launch, drag=drag_for(r), eject=eject, delay=delay, method=method, dt=dt)
+        def fly_one(r):   # with the warnings fly --config N gives of it
+            flight = fly(r, launch, drag=drag_for(r), eject=eject, delay=delay, method=method, dt=dt)
+            said = _with_flight_checks(r, flight, _margin_in_wind(r, flight))
+            return _with_launch_rules(r, launch, _with_motor_findings(r, said))
 
         def fly_stack(number):
             from .fly_staged import fly_staged_design

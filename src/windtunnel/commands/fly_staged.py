@@ -134,6 +134,17 @@ def margin_in_wind(stack, launch, staged):
     return staged_wind_check(a, staged, rail_exit(stack, launch_in(launch.rail_length, vehicle), vehicle=vehicle))
 
 
+def stack_notes(staged) -> list[str]:
+    """The stack's own warnings (its flight to separation has no Flight, nor warnings, of its own): a rail exit
+    below the guideline."""
+    from ..flight.rail import RAIL_SPEED_GUIDELINE
+    speed = staged.phases[0].rail_exit_speed if staged.phases else None
+    if speed is None or speed >= RAIL_SPEED_GUIDELINE:
+        return []
+    return [f"rail-exit speed {speed:.1f} m/s is below the {RAIL_SPEED_GUIDELINE:g} m/s guideline: use a longer "
+            "rail or a motor with more initial thrust"]
+
+
 def render(path: Path, stack, launch, staged, plot_path=None, cds=None, in_wind=None) -> str:
     from ..checks import as_fly_says
     from ..flight.rail import RAIL_SPEED_GUIDELINE
@@ -143,15 +154,12 @@ def render(path: Path, stack, launch, staged, plot_path=None, cds=None, in_wind=
              f"  rail {launch.rail_length:.2f} m at {math.degrees(launch.angle):g}° from vertical; "
              f"{launch.wind.describe()}; {drag_text(cds)}; method rigid", ""]
     from ..flight.lighting import lighting
-    low = []
+    low = stack_notes(staged)
     for k, p in enumerate(staged.phases):
         lines.append(f"  {p.name}: motor {p.motor} ignites at {p.ignition:.2f} s")
         if p.rail_exit_speed is not None:
             ok = p.rail_exit_speed >= RAIL_SPEED_GUIDELINE
             lines.append(f"    rail exit {p.rail_exit_speed:.1f} m/s (15 m/s guideline: {'ok' if ok else 'LOW'})")
-            if not ok:   # the stack's own: its flight to separation has no Flight (and no warnings) of its own
-                low.append(f"rail-exit speed {p.rail_exit_speed:.1f} m/s is below the {RAIL_SPEED_GUIDELINE:g} m/s "
-                           "guideline: use a longer rail or a motor with more initial thrust")
         if p.burnout is not None:
             lines.append(f"    burnout {p.burnout.time:.2f} s, {p.burnout.altitude:.0f} m, {p.burnout.speed:.1f} m/s")
         s = p.separation
