@@ -38,4 +38,4 @@ def unlit_motor(mount: MotorMount, owner: str, burning: str, same_stage: bool = 
                     mo.total_mass * ((mo.diameter / 2) ** 2 / 4 + mo.length**2 / 12), origin="motor")
     when = "is a second motor in the same stage" if same_stage else "ignites after separation"
     return item, (f"motor {mo.designation} in '{owner}' {when}: counted as a fixed mass of "
-                  f"{1000 * mo.total_mass:.0f} g; the burn analysed is {burning}'s")
+                  f"{1000 * mo.total_mass:.0f} g; the burn analysed is that of {burning}")

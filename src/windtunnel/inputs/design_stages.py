@@ -197,7 +197,8 @@ def _together(stages: list[Stage], name: str, common: dict) -> Rocket:
     masses, warnings = list(field.pop("masses")), []
     for s in stages:
         if s.parts.motor is not None and s is not lit:
-            item, warning = unlit_motor(s.parts.motor, s.name, lit.parts.motor.motor.designation)
+            item, warning = unlit_motor(s.parts.motor, s.name, f"the {lit.parts.motor.motor.designation} in "
+                                                               f"'{lit.name}'")
             masses.append(item)
             warnings.append(warning)
     return Rocket(name=name, **field, masses=tuple(masses), motor=lit.parts.motor if lit else None,

@@ -384,9 +384,10 @@ def choose_motor(m) -> MotorMount | None:
     found = sorted(m.out.motors, key=lambda item: -item[0])
     if not found:
         return None
-    (_, mount, _), rest = found[0], found[1:]
+    (_, mount, mount_name), rest = found[0], found[1:]
     for index, other, other_name in rest:
-        item, warning = unlit_motor(other, other_name, mount.motor.designation, same_stage=index == found[0][0])
+        item, warning = unlit_motor(other, other_name, f"the {mount.motor.designation} in '{mount_name}'",
+                                    same_stage=index == found[0][0])
         m.out.masses.append(item)
         m.warnings.append(warning)
         if index == found[0][0]:   # lit beside it (a core and pods, two mounts): its thrust and burn are missing
