@@ -716,7 +716,8 @@ def _spent_stages(a, staged) -> list[Check]:
             fast = land > DESCENT_WARN
             out.append(Check(name, "warn" if fast else "info", f"{land:.1f} m/s", f"≤ {DESCENT_WARN:g} m/s", land,
                              DESCENT_WARN, "m/s",
-                             f"{who} has no recovery device and tumbles down (unstable on its own), landing at "
+                             f"{who} has no recovery device and tumbles down (unstable on its own) from its "
+                             f"apogee, {f.apogee.altitude:.0f} m at most (flown nose first), landing at "
                              f"{land:.1f} m/s ({spent.TUMBLE_BASIS})"
                              + (": fast enough to damage it on landing; a streamer slows it." if fast else ".")))
         elif how.kind == spent.UNOPENED:

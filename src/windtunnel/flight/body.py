@@ -390,6 +390,8 @@ def drag_table(v: Vehicle) -> DragTable:
 class RigidBody:
     """Plain-float forces and moments of a rocket in the air: the rigid integrator's inner loop."""
 
+    nose_held = False   # its axis held along its airspeed (nose_first.NoseFirstBody): not flown on columns
+
     def __init__(self, rocket: Rocket, v: Vehicle, wind, mach: float = 0.3):
         self.rocket, self.v, self.wind = rocket, v, wind
         self.wind_at, self.wind_mean = wind.at_function(), wind.mean_function()   # wind.at and wind.mean

@@ -24,6 +24,7 @@ import numpy as np
 from .atmosphere import G0, Atmosphere
 from .body import RigidBody
 from .ejection import ejection_time
+from .nose_first import NoseFirstBody
 from .recovery import MAX_DESCENT, terminal_speed
 from .vehicle import MIN_TRAVEL, rail_travel
 
@@ -278,11 +279,12 @@ def own_atmosphere(v) -> Atmosphere | None:
 class RigidFlight:
     """One rigid flight of a rocket from the pad; the ascent (to the ballistic apogee) is flown once."""
 
-    def __init__(self, rocket, v, launch, start=None):
+    def __init__(self, rocket, v, launch, start=None, nose_first: bool = False):
         """``start``: (t, 12-state) to fly on from instead of the rail (an upper stage at separation; t is
-        on its own motor's clock, negative while it waits for ignition)."""
+        on its own motor's clock, negative while it waits for ignition). ``nose_first``: its axis held along its
+        airspeed (``nose_first.NoseFirstBody``: a spent stage with no corrective moment of its own)."""
         self.rocket, self.v, self.launch, self.start = rocket, v, launch, start
-        self.body = RigidBody(rocket, v, launch.wind)
+        self.body = (NoseFirstBody if nose_first else RigidBody)(rocket, v, launch.wind)
         self.rail_dir = launch.rail_direction()
         self.knots = sorted(tk for tk in v.times if tk >= 0) or [0.0]   # 0: an upper stage lit in flight
         self._ascent = None
@@ -523,8 +525,8 @@ class Free:
 
     @property
     def together(self) -> bool:
-        """Whether ``rigid_phases.frees_together`` covers it: in calm air."""
-        return self.flight.body.wind.speed == 0.0
+        """Whether ``rigid_phases.frees_together`` covers it: in calm air, its body's own rigid forces."""
+        return self.flight.body.wind.speed == 0.0 and not self.flight.body.nose_held
 
 
 class Rail:

@@ -7,10 +7,15 @@ A stage that drops off is flown by itself from its separation state (``staging.f
   (``tumble.py``, OpenRocket technical documentation §3.5), settling at √(2mg / ρ C_D·A). From apogee, as
   OpenRocket 13.05 tumbles it: the climb flown nose first is the highest it can go (a tumbling one turns
   over sooner and peaks lower), so the drift in a wind is the longest; the landing speed is the tumbling
-  terminal speed either way once it has fallen a few seconds.
+  terminal speed either way once it has fallen a few seconds. Nose first in any wind, with its axis held
+  along its airspeed (``nose_first.py``): left to its own moments it would pitch away from its airspeed at the
+  first breath of wind and climb nose first in still air, a jump of a quarter of its apogee between the two.
 - ``nose_first``: no device, stable on its own: it falls on its nose-first drag, a rocket with no recovery.
 - ``recovery``: under its own device, opened at its recovery's event, else its motor's charge.
 - ``unopened``: a device that never opens before it lands.
+
+One with a device and no corrective moment of its own climbs nose first too, as ``tumbles`` does, until its
+device opens: the bound its words give (``present/spent_stage.climb``).
 """
 from __future__ import annotations
 
@@ -32,8 +37,14 @@ class SpentDescent:
     landing_speed: float              # m/s: its sink rate tumbling or under its device; else the impact speed
     tumble_cds: float | None = None   # m², its C_D·A tumbling (``tumbles`` only)
 
+    @property
+    def climb(self) -> str:
+        """How it was flown up to its apogee (or its device): "rigid" on its own moments, or "nose_first" with its
+        axis held along its airspeed (no corrective moment of its own: ``nose_first.py``), an upper bound."""
+        return "rigid" if self.stable else "nose_first"
+
     def to_dict(self) -> dict:
-        return {"descent": self.kind, "tumble_cd_area": self.tumble_cds}
+        return {"descent": self.kind, "climb": self.climb, "tumble_cd_area": self.tumble_cds}
 
 
 def fly_spent_steps(part, launch, drag, start, landing_only: bool = False):
@@ -51,7 +62,7 @@ def fly_spent_steps(part, launch, drag, start, landing_only: bool = False):
     if part.recovery is None and not stable:
         cds = tumble_cds(part)
         flight = yield from fly_steps(part, launch, vehicle=v, eject="apogee", method="rigid", start=start,
-                                      descent_cds=cds, recovery_only=landing_only)
+                                      descent_cds=cds, recovery_only=landing_only, nose_first=True)
         return flight, SpentDescent(TUMBLES, False, flight.descent_rate, cds)
     # Its recovery's own event (apogee), else its motor's charge, else at apogee.
     by_motor = part.motor is not None and part.motor.delay is not None
@@ -59,7 +70,7 @@ def fly_spent_steps(part, launch, drag, start, landing_only: bool = False):
     mode = "delay" if by_motor and not deploys_at_apogee else "apogee"
     flight = yield from fly_steps(part, launch, vehicle=v, eject=mode,
                                   delay=part.motor.delay if mode == "delay" else None, method="rigid", start=start,
-                                  recovery_only=landing_only)
+                                  recovery_only=landing_only, nose_first=not stable)
     if part.recovery is None:
         return flight, SpentDescent(NOSE_FIRST, True, flight.landing.speed)
     if flight.ejection is None:

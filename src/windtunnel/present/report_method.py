@@ -170,6 +170,7 @@ def _tumbling_text(staged, unit: str) -> str:
     if not found:
         return ""
     return ("No recovery device and no corrective moment of its own at separation: flown nose first to its apogee, "
+            "its axis held along its airspeed (the highest it can climb: tumbling at once, it peaks lower), "
             f"then as a point mass on C_D·A = {tumble.BODY_CD:g}·A_body + {tumble.FIN_CD:g}·k_N·A_fin (the body's "
             f"side area; one fin's area, k_N {tumble.fin_efficiency(3):.2f} for three fins, "
             f"{tumble.fin_efficiency(4):.2f} for four: OpenRocket technical documentation §3.5, fitted to drop "

@@ -7,10 +7,12 @@ from __future__ import annotations
 
 
 def climb(flight, how, offset: float) -> str:
-    """Where it peaks: flown nose first, so for one that tumbles (or would, before its device opens) this is as
-    high as it can go."""
-    bound = "" if how.stable else " at most"
-    return f"coasts up to {flight.apogee.altitude:.0f} m{bound} ({flight.apogee.time + offset:.2f} s)"
+    """Where it peaks. One with no corrective moment of its own (it tumbles, or would before its device opens) is
+    flown nose first, its axis held along its airspeed in any wind (flight/nose_first.py): as high as it can go."""
+    at = f"{flight.apogee.time + offset:.2f} s"
+    if how.stable:
+        return f"coasts up to {flight.apogee.altitude:.0f} m ({at})"
+    return f"coasts up to {flight.apogee.altitude:.0f} m at most ({at}; flown nose first: tumbling, it peaks lower)"
 
 
 def descent(flight, how, offset: float, part=None) -> str:
