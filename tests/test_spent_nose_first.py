@@ -15,7 +15,7 @@ from windtunnel.inputs import design_stages
 EXAMPLE = Path(__file__).resolve().parents[1] / "examples" / "two_stage.toml"
 
 
-def _booster(speed: float, capture: dict | None = None, monkeypatch=None):
+def _booster(speed: float, capture: dict | None = None, monkeypatch=None, path: Path = EXAMPLE):
     """The example's spent booster flown staged in a wind of ``speed`` m/s (10 m, from the west): its Flight and
     SpentDescent; ``capture`` is given its part, launch, drag and separation state."""
     if capture is not None:
@@ -24,7 +24,7 @@ def _booster(speed: float, capture: dict | None = None, monkeypatch=None):
             return (yield from spent.fly_spent_steps(part, launch, drag, start, landing_only))
         monkeypatch.setattr(staging, "fly_spent_steps", kept)
     from windtunnel.flight import drag as drag_mod
-    phases, dropped, events = design_stages.stack(EXAMPLE)
+    phases, dropped, events = design_stages.stack(path)
     staged = staging.fly_staged(phases, dropped, events, Launch(wind=Wind(speed=speed)), drag_mod.build)
     return staged.dropped[0][1], staged.descents[0]
 
@@ -67,3 +67,13 @@ def test_in_a_wind_its_apogee_is_the_nose_first_bound_its_words_give(monkeypatch
     code, out, err = run_cli("analyze", EXAMPLE, "--wind", "6 m/s", "--json")
     check = next(c for c in json.loads(out)["checks"] if c["name"] == "spent_stage_2")
     assert f"{booster.apogee.altitude:.0f} m at most (flown nose first)" in check["message"]
+
+
+def test_an_unstable_booster_under_its_own_chute_climbs_nose_first_too(write_design):
+    """With a parachute opened at its apogee it climbs nose first until then, as its "at most" says: its apogee
+    continuous at 0.01 m/s (it fell 39 m there, as the tumbling one's did)."""
+    path = write_design(EXAMPLE.read_text() + '\n[stage.recovery]\nkind = "parachute"\ndiameter = 300\n'
+                        'deploy = "apogee"\n', "chute.toml")
+    (still, how), (breath, _) = _booster(0.0, path=path), _booster(0.01, path=path)
+    assert how.kind == spent.RECOVERY and how.climb == "nose_first"
+    assert abs(breath.apogee.altitude - still.apogee.altitude) < 0.01 and breath.landing.distance < 2.0
