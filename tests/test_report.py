@@ -540,3 +540,20 @@ def test_an_ork_parts_computed_mass_is_not_called_given():
     assert given == ["Wadding"], said
     for name in ("Centering ring", "Inner Tube", "Nose cone shoulder", "Shock cord", "Parachute"):
         assert said[name] == "computed from its material and size", (name, said)
+
+
+def test_a_staged_report_says_whose_burn_it_follows_and_what_of_the_wind_it_covers(run_cli, tmp_path):
+    """A tester read the two-stage report's "Through the burn" (the stack's first motor's alone) as the whole
+    flight's, and its "does not cover … the flight beyond the launch rail" beside page 1's apogee and recovery."""
+    pdf = tmp_path / "ts.pdf"
+    code, out, err = run_cli("report", EXAMPLES / "two_stage.toml", "-o", pdf)
+    assert code == 0, err
+    text = " ".join(" ".join(page_texts(pdf)).split())
+    assert "Through the first burn (the whole stack, to its separation)" in text
+    assert "the flight beyond the launch rail" not in text
+    assert "Wind and weathercocking: the flights here are in still air; report --wind" in text
+    code, out, err = run_cli("report", EXAMPLES / "alpha.toml", "--wind", "4 m/s", "-o", pdf)
+    assert code == 0, err
+    text = " ".join(" ".join(page_texts(pdf)).split())
+    assert "Through the burn " in text and "first burn" not in text
+    assert "Gusts and winds other than the one flown here" in text

@@ -156,7 +156,9 @@ def components_page(pages: Pages, a: Analysis, side_view: bool = False) -> None:
     pages.ensure(3 * panel + fixed)
     if pages.y + 3 * 27.0 + fixed <= pages.bottom:
         panel = 27.0
-    pages.heading("Through the burn")
+    # a stack's is its first motor's burn alone (the upper stages' motors ride as masses: unlit_motor)
+    pages.heading("Through the first burn (the whole stack, to its separation)" if r.upper_motors else
+                  "Through the burn")
     axes = []
     for _ in range(3):
         pages.y += TITLE_ROOM                           # each panel's title clear of the ticks above it

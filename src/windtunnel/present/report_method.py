@@ -154,7 +154,12 @@ def method_page(pages: Pages, a: Analysis, context: Context, exp=None, size: flo
         warned = sum(c.status == "warn" for c in a.checks)
         pages.text("None on the model and its inputs" + (f" ({warned} check{'s warn' if warned > 1 else ' warns'}: "
                    "see Checks on page 1)." if warned else "."), size=size)
-    flight = ("Wind, weathercocking and the flight beyond the launch rail (see windtunnel fly)."
+    # the flights the checks read are in still air, unless a wind was given (then flown in that one wind)
+    windy = any(c.name == "margin_in_wind" for c in a.checks)
+    flight = ("Gusts and winds other than the one flown here (--wind or the design's [launch] wind): windtunnel "
+              "dispersion flies a spread of them." if windy else
+              "Wind and weathercocking: the flights here are in still air; report --wind (or the design's [launch] "
+              "wind) adds the margin at the angle of attack a wind gives, windtunnel fly --wind the flight in it."
               if a.extras.get("rail_exit") else
               "Wind, weathercocking and the speed at the end of the launch rail (see windtunnel fly).")
     limits = NOT_COVERED[:3] + [flight] + NOT_COVERED[3:]
