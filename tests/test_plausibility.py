@@ -278,8 +278,8 @@ def test_an_upper_stages_motor_that_does_not_fit_its_mount_is_no_go(run_cli, tmp
     path.write_text((EXAMPLES / "two_stage.toml").read_text("utf-8").replace('"C6-7"', '"D12-7"'), "utf-8")
     fit = checks_of(run_cli, path)["motor_fit"]
     assert fit["status"] == "fail"
-    assert fit["message"] == ("The D12 carried unlit in 'body' (250–320 mm from the nose tip) is 24 mm wide, the motor "
-                              "mount's bore only 18 mm: it does not fit.")
+    assert fit["message"] == ("The D12 carried unlit in 'body (sustainer)' (250–320 mm from the nose tip) is 24 mm "
+                              "wide, the motor mount's bore only 18 mm: it does not fit.")
     from windtunnel.inputs.motors import find
     from windtunnel.inputs.ork.load import load as ork_load
     from windtunnel.plausibility import motor_fit

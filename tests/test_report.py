@@ -557,3 +557,17 @@ def test_a_staged_report_says_whose_burn_it_follows_and_what_of_the_wind_it_cove
     text = " ".join(" ".join(page_texts(pdf)).split())
     assert "Through the burn " in text and "first burn" not in text
     assert "Gusts and winds other than the one flown here" in text
+
+
+def test_a_stacks_parts_are_named_with_their_stage(run_cli):
+    """The two-stage example's components read "body", "body", "3 trapezoidal fins" twice: which stage's was not said
+    (in analyze's table, its JSON and the report's)."""
+    code, out, err = run_cli("analyze", EXAMPLES / "two_stage.toml", "--json")
+    assert code == 0, err
+    names = [c["name"] for c in json.loads(out)["components"]]
+    assert {"body (sustainer)", "body (booster)", "3 trapezoidal fins (sustainer)",
+            "3 trapezoidal fins (booster)"} <= set(names), names
+    code, out, err = run_cli("analyze", EXAMPLES / "two_stage.toml")
+    assert "  3 trapezoidal fins (sustainer) " in out   # whole, not cut to the column
+    code, out, err = run_cli("analyze", EXAMPLES / "alpha.toml", "--json")
+    assert "body" in [c["name"] for c in json.loads(out)["components"]]   # one stage: as its file names it

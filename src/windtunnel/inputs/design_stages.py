@@ -191,7 +191,9 @@ def _name(data: dict, file: str) -> str:
 def _together(stages: list[Stage], name: str, common: dict) -> Rocket:
     """Stages flying as one: the lowest stage's motor burns, the ones above it are fixed masses (as the ``.ork``
     mapper counts them), and stage 1's recovery devices bring the nose section down."""
-    field = {key: tuple(x for s in stages for x in getattr(s.parts, key))
+    many = len(stages) > 1   # each part then named with its stage's: two "body" rows told apart in every table
+    field = {key: tuple(replace(x, name=f"{x.name} ({s.name})") if many else x for s in stages
+                        for x in getattr(s.parts, key))
              for key in ("body", "fins", "lugs", "tube_fins", "pods", "masses")}
     lit = next((s for s in reversed(stages) if s.parts.motor is not None), None)
     masses, warnings = list(field.pop("masses")), []

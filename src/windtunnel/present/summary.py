@@ -108,12 +108,13 @@ def _tables(a: Analysis) -> list[str]:
     lu, mu = r.length_unit, r.mass_unit
     ld = 1 if lu in ("mm",) else 3 if lu in ("m", "ft") else 2
     md = 1 if mu == "g" else 3
-    lines = ["", f"  {'component':<28}{'mass':>10}{'CG':>12}{'CNα':>8}{'CP':>12}"]
-    for p, c in a.component_pairs():
-        if p is None:
-            continue
+    pairs = [(p, c) for p, c in a.component_pairs() if p is not None]
+    # the names' column as wide as they need (a stack's "3 trapezoidal fins (sustainer)"), 28 to 44 characters
+    width = min(max([27] + [len(p.name) for p, _ in pairs]), 43) + 1
+    lines = ["", f"  {'component':<{width}}{'mass':>10}{'CG':>12}{'CNα':>8}{'CP':>12}"]
+    for p, c in pairs:
         massive = p.mass > 0   # not a geometry-only part (a mesh's recognised profile)
-        lines.append(f"  {printable(p.name, 27):<28}{_fmt(p.mass, mu, 'mass', md) if massive else '—':>10}"
+        lines.append(f"  {printable(p.name, width - 1):<{width}}{_fmt(p.mass, mu, 'mass', md) if massive else '—':>10}"
                      f"{_fmt(p.cg, lu, digits=ld) if massive else '—':>12}"
                      f"{(f'{c.cn_alpha:.2f}' if c else ''):>8}{(_fmt(c.cp, lu, digits=ld) if c else ''):>12}")
     lines.append("")
