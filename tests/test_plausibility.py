@@ -349,3 +349,50 @@ material = "balsa"
     assert fins["status"] == "warn" and "0.002 in thick, thinner than paper" in fins["message"]
     assert fins["message"].endswith("did you mean 0.002 m?")
     assert "fins" not in checks_of(run_cli, write_design(inches.replace("0.002", "0.08")))
+
+
+def _tail_cone(aft: str, wall: str = "thickness = 1\n") -> str:
+    """The Alpha with a 30 mm tail cone from its 24 mm body down to ``aft`` mm, the C6 flush with its aft end."""
+    return variant("[[fins]]", '[[component]]\nkind = "transition"\nlength = 30\nfore_diameter = 24\n'
+                               f'aft_diameter = {aft}\n{wall}material = "polystyrene"\n[[fins]]')
+
+
+def test_a_motor_wider_than_the_tail_cone_it_sits_in_is_no_go(run_cli, write_design):
+    """The tester's Alpha with a tail cone down to 10 mm: the 18 mm C6 flush with its aft end passed motor_fit
+    (its 18 mm mount's bore) and was GO, though the cone is 8 mm inside there. The motor is held to the inside of
+    every part along its length (the wall normal to the cone's surface, as its mass is), the narrowest governing."""
+    checks = checks_of(run_cli, write_design(_tail_cone("10")))
+    fit = checks["motor_fit"]
+    said = ("The C6 (18 mm) reaches 30 mm into the tail cone 'transition', which is 7.946 mm inside at its aft end: "
+            "move the motor forward or widen the tail.")
+    assert fit["status"] == "fail" and fit["message"] == said and checks["_data"]["ready"] == "no-go"
+    assert fit["value"] == pytest.approx(0.018) and fit["limit"] == pytest.approx(0.007946, abs=1e-6)
+    code, out, _ = run_cli("analyze", write_design(_tail_cone("10")))
+    assert f"ready: NO-GO — {said}" in out
+
+
+def test_a_motor_in_a_tail_cone_wide_enough_fits(run_cli, write_design):
+    """A cone to 22 mm is 19.99 mm inside at its aft end: the 18 mm C6 fits, as before."""
+    assert checks_of(run_cli, write_design(_tail_cone("22")))["motor_fit"]["status"] == "pass"
+
+
+def test_a_motor_in_a_solid_tail_cone_has_no_room(run_cli, write_design):
+    """A transition given no wall is solid (its mass is): no motor goes through it."""
+    fit = checks_of(run_cli, write_design(_tail_cone("22", wall="")))["motor_fit"]
+    assert fit["status"] == "fail" and fit["message"] == (
+        "The C6 (18 mm) reaches 30 mm into the tail cone 'transition', which is solid (no wall thickness), with no "
+        "room for it: move the motor forward, or give 'transition' its wall `thickness` if it is hollow.")
+
+
+def test_a_motor_ahead_of_a_narrow_tail_cone_fits(run_cli, write_design):
+    """The same 10 mm cone with the C6 moved forward out of it (aft end at the cone's front): it fits its mount,
+    and its nozzle a cone's length ahead of the tail is open to it (no warning)."""
+    text = _tail_cone("10").replace("mount_diameter = 18", "mount_diameter = 18\nposition = 270")
+    assert checks_of(run_cli, write_design(text))["motor_fit"]["status"] == "pass"
+
+
+def test_a_mesh_motor_is_held_to_its_tube_not_to_the_solid_outline_of_its_tail(run_cli):
+    """A mesh's parts are its outline (no wall): the C6 in the Big Von Karman mesh's body is judged by the body's
+    bore (loose), not as through a solid boattail."""
+    fit = checks_of(run_cli, ROOT / "meshes" / "big_vonkarman.stl", "--material", "PLA", "--motor", "C6-5")
+    assert fit["motor_fit"]["status"] == "warn" and "sits loose in the bore of 'body'" in fit["motor_fit"]["message"]

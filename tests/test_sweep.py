@@ -586,3 +586,16 @@ def test_a_chunk_lets_go_of_what_it_kept_with_its_rows():
     outline = design.from_dict(vary.apply(tomllib.loads(text), [v.steps], [spans[0]]), str(ALPHA),
                                ALPHA.parent).fins[0].planform
     assert geometry.PLANFORMS_AHEAD.get(outline) is None
+
+
+def test_a_boattail_narrower_than_its_motor_is_no_go_in_every_row_it_is(run_cli):
+    """The Big Von Karman's boattail swept down to 1 cm: every row was `go stable`, though its 29 mm G80 sits
+    5 cm into it, 1 cm wide at its aft end. A row whose boattail is narrower inside than the motor is no-go by
+    motor_fit; the bundled 3.4 cm one (2.99 cm inside) fits."""
+    code, out, err = run_cli("sweep", EXAMPLES / "big_vonkarman.toml", "--vary", "component[2].aft_diameter=1:3.4:4",
+                             "--json", "--workers", "1")
+    assert code == 0, err
+    rows = json.loads(out)["rows"]
+    ready = {round(r["component[2].aft_diameter_cm"], 1): (r["ready"], r["failed_checks"].split()) for r in rows}
+    assert ready == {1.0: ("no-go", ["motor_fit"]), 1.8: ("no-go", ["motor_fit"]), 2.6: ("no-go", ["motor_fit"]),
+                     3.4: ("go", [])}

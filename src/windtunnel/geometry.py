@@ -424,6 +424,17 @@ def nodes(seg: BodySegment) -> tuple[np.ndarray, np.ndarray]:
     return x, weights
 
 
+def inner_radius(seg: BodySegment, x: np.ndarray) -> np.ndarray:
+    """The radius of the cavity inside the segment's wall at absolute stations ``x`` (0 where the wall fills it).
+    The wall thickness is normal to the surface: r − t·sqrt(1 + r'²) (as OpenRocket). A hollow part only."""
+    r = seg.radius(x)
+    t = seg.structure.thickness
+    h = 1e-7 * seg.length
+    slope = (seg.radius(np.minimum(x + h, seg.x1)) - seg.radius(np.maximum(x - h, seg.x0))) / (
+        np.minimum(x + h, seg.x1) - np.maximum(x - h, seg.x0))
+    return np.maximum(r - t * np.sqrt(1.0 + slope**2), 0.0)
+
+
 @kept.by_value(256)
 def revolution(seg: BodySegment, inner: bool = False) -> Revolution:
     """Integrals of the segment's outer solid, or (``inner``) of the cavity left by its wall thickness.
@@ -432,14 +443,7 @@ def revolution(seg: BodySegment, inner: bool = False) -> Revolution:
     sweep of other fields, over all its variants); a segment is a frozen value, so the last ones asked are
     kept, by value."""
     x, w = nodes(seg)
-    r = seg.radius(x)
-    if inner:
-        t = seg.structure.thickness
-        # Wall thickness normal to the surface: inner radius r − t·sqrt(1 + r'²) (as OpenRocket).
-        h = 1e-7 * seg.length
-        slope = (seg.radius(np.minimum(x + h, seg.x1)) - seg.radius(np.maximum(x - h, seg.x0))) / (
-            np.minimum(x + h, seg.x1) - np.maximum(x - h, seg.x0))
-        r = np.maximum(r - t * np.sqrt(1.0 + slope**2), 0.0)
+    r = inner_radius(seg, x) if inner else seg.radius(x)
     a = np.pi * r * r
     return Revolution(volume=float((a * w).sum()), first=float((a * x * w).sum()),
                       second=float((a * x * x * w).sum()), quartic=float((a * r * r / 4.0 * w).sum()))

@@ -13,7 +13,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from . import kept, units
+from . import geometry, kept, units
 from .errors import InputError
 from .limits import RANGES, fitting_unit
 from .model import BodySegment, Rocket, impulse_class_number, mesh_subject, named_class
@@ -295,6 +295,9 @@ def _fit(rocket: Rocket, mount, carried: bool = False) -> list[Finding]:
         return [Finding("motor_fit", "fail", value, limit,
                         f"the {name} is {d} wide, {where} only {_text(rocket, bore)}: it does not fit",
                         **numbers)]
+    narrow = _narrowest_part(rocket, mount, body, name)
+    if narrow is not None:
+        return [narrow]
     out = [] if carried else _nozzle_inside(rocket, mount)
     if tube is not None and mount.x_aft - motor.length < tube.x0 - 1e-6:
         out.append(Finding("motor_fit", "warn", _text(rocket, motor.length), _text(rocket, tube.length),
@@ -313,6 +316,68 @@ def _fit(rocket: Rocket, mount, carried: bool = False) -> list[Finding]:
     if len(out) > 1:   # one check, one row (the report, the JSON's names): the first's numbers, both sentences
         out = [replace(out[0], message="; ".join(f.message for f in out))]
     return out or [Finding("motor_fit", "pass", value, limit, f"the {motor.designation} fits {where}", **numbers)]
+
+
+def _narrowest_part(rocket: Rocket, mount, body: tuple[BodySegment, ...], name: str) -> Finding | None:
+    """The fail of a motor wider than the inside of a part it runs through: a body tube's bore, a nose's or a
+    transition's (a tail cone's, a boattail's) cavity at each station of the motor's span (its outer radius less
+    its wall, ``geometry.inner_radius``; a solid part has none). The narrowest governs; None: it fits every part.
+    A mount tube's own wall is not known, so the motor is held to the part's inside (never a false fail). The part
+    of a motor that overhangs the tail is in no part (``_nozzle_inside`` and the overhang say that). A mesh's parts
+    are its outline only (no wall, no cavity): its motor is held to the tube it lies in alone. OpenRocket checks a
+    motor against its mount tube only (its motor chooser's diameter filter), not the parts around it."""
+    if rocket.mesh is not None:
+        return None
+    x0, x1 = mount.x_aft - mount.motor.length, mount.x_aft
+    rooms = [room for s in body if min(s.x1, x1) - max(s.x0, x0) > 1e-6
+             for room in [_room(s, max(s.x0, x0), min(s.x1, x1))]]
+    if not rooms:
+        return None
+    width, x, seg = min(rooms, key=lambda room: room[0])
+    d = mount.motor.diameter
+    if not d > width + 1e-5:
+        return None
+    into = min(seg.x1, x1) - max(seg.x0, x0)
+    aft_end = max(s.x1 for s in body)
+    what = _part_word(seg, aft_end)
+    at = ("" if seg.kind == "body" else " at its aft end" if x >= seg.x1 - 1e-6 else " at its fore end"
+          if x <= seg.x0 + 1e-6 else f" {_text(rocket, x - seg.x0)} aft of its fore end")
+    solid = seg.structure.thickness is None and seg.kind != "body"
+    inside = ("which is solid (no wall thickness), with no room for it" if solid
+              else f"which is {_text(rocket, width)} inside{at}")
+    way = "forward" if x > 0.5 * (x0 + x1) else "aft"
+    remedy = f"move the motor {way} or widen " + ("the tail" if what == "tail cone" else f"'{seg.name}'")
+    if solid:
+        remedy = f"move the motor {way}, or " + (f"give '{seg.name}' its wall `thickness` if it is hollow"
+                                                  if rocket.source.lower().endswith(".toml") else
+                                                  f"make '{seg.name}' hollow if it is")
+    called = what if seg.name == what else f"{what} '{seg.name}'"
+    said = (f"the {name} ({_text(rocket, d)}) reaches {_text(rocket, into)} into the {called}, {inside}: {remedy}")
+    return Finding("motor_fit", "fail", f"{_text(rocket, d)} motor", f"{_text(rocket, width)} inside", said,
+                   d, width, "m", "at_most")
+
+
+def _room(seg: BodySegment, x0: float, x1: float) -> tuple[float, float, BodySegment]:
+    """(the narrowest inside diameter of ``seg`` over ``x0``…``x1``, the station of it, the part). A body tube: its
+    bore (a tube given no wall, only a measured mass, as thin, as ``_fit`` takes it); a nose or transition: its
+    cavity at the span's ends and the segment's own stations between (its narrowest point on a curved profile)."""
+    t = seg.structure.thickness
+    if seg.kind == "body":
+        return 2.0 * (seg.r_fore - (t or 0.0)), x0, seg
+    if t is None:   # a solid part: no room at all (anywhere along the span)
+        return 0.0, 0.5 * (x0 + x1), seg
+    x = seg.stations()
+    x = np.concatenate(([x0, x1], x[(x > x0) & (x < x1)]))
+    inside = 2.0 * geometry.inner_radius(seg, x)
+    i = int(np.argmin(inside))
+    return float(inside[i]), float(x[i]), seg
+
+
+def _part_word(seg: BodySegment, aft_end: float) -> str:
+    """What a reader calls the part: a transition narrowing to the tail is its tail cone."""
+    if seg.kind == "transition":
+        return "tail cone" if seg.r_aft < seg.r_fore and seg.x1 >= aft_end - 1e-9 else "transition"
+    return {"nose": "nose cone", "body": "body tube"}.get(seg.kind, seg.kind)
 
 
 def _nozzle_inside(rocket: Rocket, mount) -> list[Finding]:
