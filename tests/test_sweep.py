@@ -648,3 +648,15 @@ def test_a_fin_count_is_drawn_as_a_curve_per_count_and_a_sweep_of_no_margin_draw
 def test_a_freeform_fins_points_are_said_to_be_a_list_not_a_table(run_cli):
     code, out, err = run_cli("sweep", EXAMPLES / "freeform.toml", "--vary", "fins[0].points=1,2", "--workers", "1")
     assert code == 2 and "is a list of numbers, which --vary cannot set" in err and "table" not in err
+
+def test_a_boattail_narrower_than_its_motor_is_no_go_in_every_row_it_is(run_cli):
+    """The Big Von Karman's boattail swept down to 1 cm: every row was `go stable`, though its 29 mm G80 sits
+    5 cm into it, 1 cm wide at its aft end. A row whose boattail is narrower inside than the motor is no-go by
+    motor_fit; the bundled 3.4 cm one (2.99 cm inside) fits."""
+    code, out, err = run_cli("sweep", EXAMPLES / "big_vonkarman.toml", "--vary", "component[2].aft_diameter=1:3.4:4",
+                             "--json", "--workers", "1")
+    assert code == 0, err
+    rows = json.loads(out)["rows"]
+    ready = {round(r["component[2].aft_diameter_cm"], 1): (r["ready"], r["failed_checks"].split()) for r in rows}
+    assert ready == {1.0: ("no-go", ["motor_fit"]), 1.8: ("no-go", ["motor_fit"]), 2.6: ("no-go", ["motor_fit"]),
+                     3.4: ("go", [])}
