@@ -357,6 +357,7 @@ def _narrowest_part(rocket: Rocket, mount, body: tuple[BodySegment, ...], name: 
                    d, width, "m", "at_most")
 
 
+@kept.by_value(64)   # a sweep of other fields asks it of the same segment and span in every variant
 def _room(seg: BodySegment, x0: float, x1: float) -> tuple[float, float, BodySegment]:
     """(the narrowest inside diameter of ``seg`` over ``x0``…``x1``, the station of it, the part). A body tube: its
     bore (a tube given no wall, only a measured mass, as thin, as ``_fit`` takes it); a nose or transition: its
