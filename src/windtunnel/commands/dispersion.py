@@ -8,8 +8,8 @@ import click
 
 from ..errors import InputError
 from . import analyze as analyze_command
-from .common import (check_plot_format, check_table_target, check_target, engine_options, exit_on_bugs, load_input, refused, to_json,
-                     write_table)
+from .common import (check_plot_format, check_table_target, check_target, engine_options, exit_on_bugs, load_input,
+                     refused, to_json, write_table)
 
 SHARED = ("mach", "min_margin", "max_margin", "rail_text")   # analyze's own options, so both read alike
 NORMAL = "normal, the ± as 1σ"

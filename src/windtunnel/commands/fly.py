@@ -218,9 +218,8 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
         from .configs import fly_all
 
         def fly_one(r):   # with the warnings fly --config N gives of it
-            flight = fly(r, launch, drag=drag_for(r), eject=eject, delay=delay, method=method, dt=dt)
-            said = _with_flight_checks(r, flight, _margin_in_wind(r, flight))
-            return _with_launch_rules(r, launch, _with_motor_findings(r, said))
+            return _with_findings(r, launch, fly(r, launch, drag=drag_for(r), eject=eject, delay=delay,
+                                                 method=method, dt=dt))[0]
 
         def fly_stack(number):
             from .fly_staged import fly_staged_design
@@ -283,9 +282,7 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
         flight = fly(rocket, launch, drag=drag, eject=eject, delay=delay, method=method, dt=dt)
     except ValueError as exc:
         raise InputError(str(path), "flight", str(exc)) from None
-    in_wind = _margin_in_wind(rocket, flight)
-    flight = _with_launch_rules(rocket, launch, _with_motor_findings(rocket, _with_flight_checks(rocket, flight,
-                                                                                                in_wind)))
+    flight, in_wind = _with_findings(rocket, launch, flight)
     hand = hand_method(rocket, launch, None if eject == "apogee" else flight.delay)
     if plot_path:
         from ..present.flight_plots import plot_flight
@@ -327,6 +324,14 @@ def _with_motor_findings(rocket, flight):
     if not misfit + curve:
         return flight
     return dataclasses.replace(flight, warnings=tuple(misfit + curve) + tuple(flight.warnings))
+
+
+def _with_findings(rocket, launch, flight):
+    """(the flight with the warnings fly gives of it, analyze's words: the day's rules, the motor's fit and curve,
+    its own checks; analyze's margin_in_wind check of it, or None)."""
+    in_wind = _margin_in_wind(rocket, flight)
+    said = _with_motor_findings(rocket, _with_flight_checks(rocket, flight, in_wind))
+    return _with_launch_rules(rocket, launch, said), in_wind
 
 
 def _margin_in_wind(rocket, flight):
@@ -428,6 +433,13 @@ def _balanced(path, rocket, cg_text: str):
     return balanced_at(rocket, balance_point(cg_text, "--cg", rocket), str(path))
 
 
+def checked_value(check) -> str:
+    """A check's value as fly shows it, with its verdict where it does not pass: "0.30 cal (LOW: ≥ 1 cal required)"."""
+    if check.status == "pass":
+        return check.value
+    return f"{check.value} ({'FAIL' if check.status == 'fail' else 'LOW'}: {check.limit} required)"
+
+
 def render(rocket, launch, drag, flight, hand, in_wind=None) -> str:
     from ..flight.ejection import first_delay, main_set_above
     from ..flight.vehicle import rail_short
@@ -469,9 +481,7 @@ def render(rocket, launch, drag, flight, hand, in_wind=None) -> str:
         row("  angle of attack", f"{math.degrees(dyn.alpha_rail_exit):.1f}° at rail exit, "
                                  f"{math.degrees(dyn.alpha_max):.1f}° at most after it")
         if in_wind is not None:   # the margin above is at α 0: at this α the CP has moved forward
-            low = "" if in_wind.status == "pass" else f" ({'FAIL' if in_wind.status == 'fail' else 'LOW'}: " \
-                f"{in_wind.limit} required)"
-            row("  margin at that α", f"{in_wind.value}{low}")
+            row("  margin at that α", checked_value(in_wind))
         if not launch.wind.calm and f.burnout:
             into = "into" if dyn.weathercock >= 0 else "away from"
             row("weathercocking", f"{abs(math.degrees(dyn.weathercock)):.1f}° {into} the wind by burnout "

@@ -185,9 +185,8 @@ def render(path: Path, stack, launch, staged, plot_path=None, cds=None, in_wind=
     lines.append(f"    landing {f.landing.time + t0:.2f} s, descending at {f.descent_rate:.1f} m/s, "
                  f"{f.landing.distance:.0f} m from the pad{towards}")
     if in_wind is not None:   # the margins of the stages' analyses are at α 0: in the wind the CP moves forward
-        short = "" if in_wind.status == "pass" else f" ({'FAIL' if in_wind.status == 'fail' else 'LOW'}: " \
-            f"{in_wind.limit} required)"
-        lines.append(f"  margin in the wind: {in_wind.value}{short}. {in_wind.message}")
+        from .fly import checked_value
+        lines.append(f"  margin in the wind: {checked_value(in_wind)}. {in_wind.message}")
         low += [as_fly_says(in_wind)] if in_wind.status != "pass" else []
     notes = low + list(f.warnings)
     parts = staged.spent_parts or (None,) * len(staged.phases)
