@@ -3,11 +3,12 @@
 Such a stage (its CP ahead of its CG at separation) pitches away from its airspeed as soon as anything disturbs it:
 in the rigid flight any wind at all sets it off within a few tenths of a second (the two-stage example's booster to
 some 20°, on more drag), while in still air off a vertical rail nothing disturbs it and it climbs nose first. Its
-apogee would then jump by a quarter between no wind and 0.01 m/s. What is flown instead is the bound both lie
-under (``spent.py``): the rigid body's own forces with its axis held along its airspeed at every instant (α = 0:
-axial drag, no normal force, no moment, no rotation), a point mass on its nose-first drag drifting with the wind. Tumbling, it has more drag and peaks lower, so this is the longest climb,
-and from there the longest drift in a wind. In still air off a vertical rail it is the rigid flight itself: there
-the axis already lies along the airspeed, and the forces are the same numbers.
+apogee would then jump by a quarter between no wind and 0.01 m/s. What is flown instead is the bound both lie under
+(``spent.py``): the rigid body's own forces with its axis held along its airspeed at every instant (α = 0: axial
+drag, no normal force, no moment, no rotation), a point mass on its nose-first drag drifting with the wind.
+Tumbling, it has more drag and peaks lower, so this is the longest climb, and from there the longest drift in a
+wind. In still air off a vertical rail it is the rigid flight itself: there the axis already lies along the
+airspeed, and the forces are the same numbers.
 """
 from __future__ import annotations
 
