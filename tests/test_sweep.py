@@ -607,8 +607,8 @@ def test_a_tumble_in_the_designs_wind_is_minus_inf_in_the_csv_not_an_empty_cell(
     assert [r["wind_margin_cal"] for r in rows] == ["-inf", "-inf"]
     assert all("margin_in_wind" in r["failed_checks"].split() for r in rows)
     calm = tmp_path / "calm.csv"   # no wind: no such margin, an empty cell
-    code, out, err = run_cli("sweep", EXAMPLES / "unstable.toml", "--vary", "fins[0].span=50 mm,60 mm", "--workers", "1",
-                             "-o", calm)
+    code, out, err = run_cli("sweep", EXAMPLES / "unstable.toml", "--vary", "fins[0].span=50 mm,60 mm",
+                             "--workers", "1", "-o", calm)
     assert code == 0 and {r.get("wind_margin_cal", "") for r in csv.DictReader(calm.open())} == {""}
 
 

@@ -108,7 +108,7 @@ def _whole(spec: str, text: str, values, numbers, unit: str) -> tuple:
 
 def _bare_numbers(text: str) -> tuple[float, ...]:
     """The numbers written without a unit in a list or a range's two ends (read in the file's unit)."""
-    items = [_unquoted(part) for part in text.split(":")[:2]] if ":" in text else [_unquoted(i) for i in text.split(",")]
+    items = [_unquoted(part) for part in (text.split(":")[:2] if ":" in text else text.split(","))]
     found = [_NUMBER.match(item) for item in items]
     return tuple(sorted(float(m.group(1)) for m in found if m and not (m.group(2) or "").strip()))
 
