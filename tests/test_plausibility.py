@@ -29,7 +29,20 @@ def test_missing_units_names_the_reading_that_fits(run_cli, write_design):
     line = error_line(run_cli, "analyze", path)
     # In metres the 270 mm rocket is 270 m long; read in mm it is 0.27 m.
     assert line == (f"windtunnel: error: {path}: units: missing; in metres this rocket is 270 m long — add "
-                    'units = { length = "mm" } (0.27 m)')
+                    'units = { length = "mm" } (0.27 m), or "cm" (2.7 m): the unit you measured in')
+
+
+def test_missing_units_name_both_readings_where_two_make_a_model_rocket(run_cli, write_design):
+    """A student's 31 cm rocket with no units line was steered to inches alone (0.787 m): a rocket of another size
+    around the same 70 mm motor, had the student obeyed. Both readings are named; the builder knows which."""
+    scaled = BASE.replace('units = { length = "mm", mass = "g" }\n', "")
+    path = write_design(scaled)
+    import tomllib
+    length = sum(c["length"] for c in tomllib.loads(scaled)["component"])   # 270 (mm): read here as 27 (cm)
+    path.write_text(scaled.replace("length = 70", "length = 7").replace("length = 200", "length = 20"))
+    assert length == 270
+    line = error_line(run_cli, "analyze", path)
+    assert 'this rocket is 27 m long — add units = { length = "in" } (0.686 m), or "cm" (0.27 m)' in line, line
 
 
 def test_a_units_table_without_a_length_is_checked_as_metres_too(run_cli, write_design):
@@ -38,7 +51,7 @@ def test_a_units_table_without_a_length_is_checked_as_metres_too(run_cli, write_
     path = write_design(BASE.replace('units = { length = "mm", mass = "g" }\n', 'units = { mass = "g" }\n'))
     assert error_line(run_cli, "analyze", path) == (
         f"windtunnel: error: {path}: units.length: missing; in metres this rocket is 270 m long — add "
-        'length = "mm" to units (0.27 m)')
+        'length = "mm" to units (0.27 m), or "cm" (2.7 m): the unit you measured in')
 
 
 def test_missing_units_of_a_rocket_plausible_in_metres_is_fine(run_cli, write_design):

@@ -8,6 +8,7 @@ whether neighbouring body parts meet. Each finding is a ``Finding`` that ``check
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, replace
 from typing import NamedTuple
 
@@ -15,7 +16,7 @@ import numpy as np
 
 from . import geometry, kept, units
 from .errors import InputError
-from .limits import RANGES, fitting_unit
+from .limits import RANGES, READINGS, fitting_unit
 from .model import BodySegment, Rocket, impulse_class_number, mesh_subject, named_class
 
 WIDE_BORE = 1.15       # a bore this much wider than the motor, with no mount tube, leaves it loose
@@ -52,10 +53,15 @@ def units_missing(length: float, file: str, table: bool = False) -> None:
     if r.low <= length <= r.high:
         return
     unit = fitting_unit(length, r.low, r.high, exclude="m") or "mm"
+    # the next unit that makes it a model rocket too: 31 is 31 in or 31 cm, which only its builder knows
+    middle = math.sqrt(r.low * r.high)
+    others = sorted((u for u in READINGS if u not in ("m", unit) and r.low <= length * units.LENGTH[u] <= r.high),
+                    key=lambda u: abs(math.log(length * units.LENGTH[u] / middle)))[:1]
     add = f'length = "{unit}" to units' if table else f'units = {{ length = "{unit}" }}'
+    also = "".join(f', or "{u}" ({length * units.LENGTH[u]:.3g} m)' for u in others)
     raise InputError(file, "units.length" if table else "units",
                      f"missing; in metres this rocket is {length:.4g} m long — add {add} "
-                     f"({length * units.LENGTH[unit]:.3g} m)")
+                     f"({length * units.LENGTH[unit]:.3g} m){also}" + (": the unit you measured in" if also else ""))
 
 
 def review(rocket: Rocket) -> tuple[Finding, ...]:
