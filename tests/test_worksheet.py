@@ -175,10 +175,14 @@ def test_the_answer_key_follows_the_swing_from_the_release_to_the_trim(tmp_path)
     design.write_text(CONE_CYLINDER)
     sheet = worksheet.write(windtunnel.load(design), tmp_path / "cc.pdf")
     at = {(p["pivot"], p["release_deg"]): p for p in sheet.pivot_predictions}
-    assert at[(0.185, 15.0)]["final_angle_deg"] > 15 and at[(0.185, 90.0)]["final_angle_deg"] < 90
+    # a pin it trims on between the two releases (185 mm when the pins started two calibers ahead of the CG; they
+    # start further forward now, ahead of its CPs, and the 5 mm grid moved)
+    pin = next(x for x, release in at if release == 15.0 and 15 < at[(x, 15.0)]["final_angle_deg"] < 90
+               and 15 < at[(x, 90.0)]["final_angle_deg"] < 90)
     answers = page_words(PdfReader(tmp_path / "cc.pdf").pages[-1])
-    end = round(at[(0.185, 90.0)]["final_angle_deg"])
-    assert (f"185 turns away from 0° and trims at {end}° turns back towards 0° and trims at {end}°") in answers
+    end = round(at[(pin, 90.0)]["final_angle_deg"])
+    assert (f"{round(pin * 1000)} turns away from 0° and trims at {end}° turns back towards 0° and trims at "
+            f"{end}°") in answers
     assert "stops at" not in answers
 
 
@@ -245,3 +249,21 @@ def test_an_unstable_rocket_s_hand_trajectory_says_it_is_no_flight_to_expect(tmp
     nose.write_text(text[:text.index("[[component]]", text.index("[[component]]") + 5)])
     code, out, _ = run_cli("worksheet", nose, "-o", tmp_path / "nose.pdf")
     assert code == 0 and out.startswith("incomplete — the worksheet of this model")
+
+
+def test_the_pins_of_an_unstable_rocket_bracket_its_cps(tmp_path, write_design):
+    """A student's rocket with tiny fins has its CPs ahead of its CG (163 and 172 mm, CG 244 mm); its pins ran from
+    two calibers ahead of the CG, 195 to 295 mm, every one 'turns away', so no pin found the CP the answers gave."""
+    text = (EXAMPLES / "alpha.toml").read_text()
+    tiny = text.replace("span = 50", "span = 6").replace("root_chord = 50", "root_chord = 15") \
+        .replace("tip_chord = 30", "tip_chord = 8")
+    assert tiny != text
+    path = write_design(tiny)
+    a = windtunnel.analyze(windtunnel.load(path))
+    assert a.verdict == "unstable"
+    w = windtunnel.worksheet(path, tmp_path / "w.pdf").to_dict()
+    low, high = (r["cp"] for r in windtunnel.pivot(windtunnel.load(path)).to_dict()["readings"][:2])
+    pins = sorted({p["pivot"] for p in w["pivot_predictions"]})
+    assert pins[0] < min(low, high) < pins[-1], (pins, low, high)
+    at_15 = {p["pivot"]: p["outcome"] for p in w["pivot_predictions"] if p["release_deg"] == 15.0}
+    assert at_15[pins[0]] == "returns" and at_15[pins[-1]] != "returns"   # the pins bracket its low-α CP

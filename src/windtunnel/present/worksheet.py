@@ -213,9 +213,10 @@ def last_pin(rocket) -> float:
 
 
 def _pivot_predictions(rocket, a) -> tuple[list[dict], tuple]:
-    """Suggested pin positions (every 5 mm, from two calibers ahead of the CG to the last place a pin can
-    go through the airframe) and what the tool's pivot dynamics predict for each, released at 15° and at 90°
-    in a fan's wind."""
+    """Suggested pin positions (every 5 mm, from two calibers ahead of the CG, or a caliber ahead of the CPs and
+    of the last pin it returns from where those lie further forward, to the last place a pin can go through the
+    airframe) and what the tool's
+    pivot dynamics predict for each, released at 15° and at 90° in a fan's wind."""
     import numpy as np
 
     from .. import pivot
@@ -225,7 +226,11 @@ def _pivot_predictions(rocket, a) -> tuple[list[dict], tuple]:
         return [], exp.readings
     d = rocket.reference_diameter
     last = last_pin(rocket)
-    first = min(math.ceil(max(exp.cg - 2 * d, 0.1 * rocket.length) * 200) / 200, last)
+    # an unstable rocket's CPs lie ahead of its CG: the pins start a caliber ahead of them and of the pins it still
+    # returns from, so a class brackets what the answers give
+    ahead = min([exp.cg - 2 * d] + [x - d for r in exp.readings for x in (r.model_cp, r.returns_limit)
+                                    if math.isfinite(x)])
+    first = min(math.ceil(max(ahead, 0.1 * rocket.length) * 200) / 200, last)
     picks = np.unique(np.round(np.linspace(first, last, PIVOT_ROWS) * 200) / 200)   # to 5 mm, as a pin is placed
     out = []
     for release in RELEASES:
