@@ -267,3 +267,22 @@ def test_the_pins_of_an_unstable_rocket_bracket_its_cps(tmp_path, write_design):
     assert pins[0] < min(low, high) < pins[-1], (pins, low, high)
     at_15 = {p["pivot"]: p["outcome"] for p in w["pivot_predictions"] if p["release_deg"] == 15.0}
     assert at_15[pins[0]] == "returns" and at_15[pins[-1]] != "returns"   # the pins bracket its low-α CP
+
+
+def test_a_meshs_worksheet_takes_the_balance_point_its_message_asks_for(run_cli, tmp_path):
+    """A mesh's worksheet said "give --cg (measured)", and `worksheet --cg` was no option: a class that weighed and
+    balanced its printed rocket could not put its CG on the sheet. It is placed as fly places it; a design's is
+    its parts', refused as fly refuses it."""
+    from conftest import ROOT
+    mesh = ROOT.parent / "shared" / "reference" / "realmesh" / "epr1_sestava.stl"
+    if not mesh.exists():
+        pytest.skip("the third-party mesh is not here")
+    out_pdf = tmp_path / "w.pdf"
+    code, out, err = run_cli("worksheet", mesh, "-o", out_pdf)
+    assert code == 0 and "give --cg (measured)" in out, (out, err)
+    code, out, err = run_cli("worksheet", mesh, "-o", out_pdf, "--cg", "255 mm", "--mass", "120 g")
+    assert code == 0, err
+    answers = page_words(PdfReader(out_pdf).pages[-1])
+    assert "The CG ready to fly is 255 mm from the nose tip" in answers
+    code, out, err = run_cli("worksheet", EXAMPLES / "alpha.toml", "-o", out_pdf, "--cg", "200 mm")
+    assert code == 2 and "--cg" in err and "Traceback" not in err

@@ -275,7 +275,7 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
     from ..refusals import no_flight
     refused(path, no_flight(rocket))   # no motor, its mass or a part missing: no flight of the rocket
     if cg_text is not None:
-        rocket = _balanced(path, rocket, cg_text)
+        rocket = balanced(path, rocket, cg_text)
     launch = launch_for(path, rocket.length_unit)
     drag = drag_for(rocket)
     try:
@@ -424,7 +424,7 @@ def _no_design_cg(path) -> None:
                                         "margins at a measured balance point; a nose weight in [[mass]] moves it)")
 
 
-def _balanced(path, rocket, cg_text: str):
+def balanced(path, rocket, cg_text: str):
     """The mesh's rocket balanced at the measured --cg (its own mass placed so, inputs/mesh/construction.py).
     A design's CG comes from its parts, each where the file puts it: there is no one mass to move."""
     if rocket.mesh is None:

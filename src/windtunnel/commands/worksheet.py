@@ -11,8 +11,10 @@ from .common import check_outputs, input_files, input_options, load_input, needs
 @click.option("-o", "--output", default="worksheet.pdf", show_default=True, type=click.Path(dir_okay=False),
               help="The worksheet PDF.")
 @paper_option("Paper size (the cutout is tiled over as many sheets as it needs, at 1:1 on either).")
+@click.option("--cg", "cg_text", metavar="X", help='Mesh: its measured balance point from the nose tip, e.g. "255 mm" '
+              "(a bare number is in the mesh's unit): its own mass placed so, as fly places it.")
 @input_options
-def command(design, output, paper, **inputs):
+def command(design, output, paper, cg_text, **inputs):
     """A printable worksheet for DESIGN (.toml, .stl or .ork; default: the bundled Alpha-like example):
     the side outline at 1:1 to cut from cardboard, the balance point, the pivot-test table, the memo's hand
     trajectory with blanks, plain-words explanations, and an answer page."""
@@ -23,6 +25,9 @@ def command(design, output, paper, **inputs):
         raise InputError(output, "-o", "the worksheet is written as .pdf")
     path, rocket = load_input(design, **inputs)
     needs_a_body(path, rocket, "worksheet")
+    if cg_text is not None:   # a mesh weighed and balanced by the class (a design's CG is its parts')
+        from .fly import balanced
+        rocket = balanced(path, rocket, cg_text)
     check_outputs(input_files(path, rocket, inputs.get("extras")), o=output)
     from .fly import launch_from
     launch = launch_from(path, {})       # the design's [launch], as fly flies it
