@@ -150,8 +150,10 @@ def test_angles_are_signed_continuous_and_name_the_side(exp, tmp_path):
     assert shown[:, 2].max() > 180                             # the tail pivot swings past pointing downstream
     for row, angles in zip(demo.angle_texts, shown):
         for text, deg in zip(row, angles):
-            side = math.sin(math.radians(deg))
-            if side > 0.01:
+            side, ahead = math.sin(math.radians(deg)), math.cos(math.radians(deg))
+            if ahead < -0.01:   # turned past square to the wind ("+177°, nose down" was read literally)
+                assert text.endswith("tail into the wind")
+            elif side > 0.01:
                 assert text.endswith("nose down")
             elif side < -0.01:
                 assert text.endswith("nose up")

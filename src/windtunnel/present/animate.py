@@ -121,10 +121,13 @@ def settled_in(theta: np.ndarray, final_theta: np.ndarray, fps: float) -> np.nda
 
 def angle_text(theta: float) -> str:
     """The signed angle as drawn: θ > 0 swings the tail up, so the nose points below the wind."""
-    deg = math.degrees(theta)
+    deg = math.degrees(theta)   # (as integrated: a rocket that swung round past 180° shows it)
     if abs(deg) < 0.05:
         return "θ = 0.0°, nose into the wind"
-    side = "nose down" if math.sin(theta) > 0 else "nose up" if math.sin(theta) < 0 else "tail into the wind"
+    if math.cos(theta) < 0:   # turned past square to the wind: "nose down" would be read literally, of a reversed rocket
+        side = "tail into the wind"
+    else:
+        side = "nose down" if math.sin(theta) > 0 else "nose up"
     return f"θ = {deg:+.1f}°, {side}".replace("-", "−")
 
 
