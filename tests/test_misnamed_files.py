@@ -22,7 +22,13 @@ ASCII_STL = "solid x\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   ver
     ("mesh.stl", OBJ, "not an STL file: 32 bytes is shorter than a binary STL header and it is not ASCII STL; it "
                       "looks like an OBJ mesh: name it .obj"),
     ("design.stl", None, "it looks like a design file: name it .toml"),
-    ("rocket.stl", ORK, "is an OpenRocket file (a zip holding rocket.ork), not a mesh file: name it .ork"),
+    ("rocket.stl", ORK, "is an OpenRocket file (a zip holding rocket.ork) under another kind's name: name it .ork"),
+    ("rocket.obj", ORK, "is an OpenRocket file (a zip holding rocket.ork) under another kind's name: name it .ork"),
+    ("stl.ork", ASCII_STL, "not an OpenRocket design?; it looks like an ASCII STL mesh: name it .stl"),
+    ("obj.ply", OBJ, "not a PLY file (it must start with 'ply' and have an 'end_header' line in its first 64 kB); "
+                     "it looks like an OBJ mesh: name it .obj"),
+    ("bin.obj", REALMESH / "olx_nose.stl", "; it looks like a binary STL mesh (its size is its header's triangle "
+                                           "count's): name it .stl"),
     ("nose.toml", REALMESH / "olx_nose.stl", "holds NUL bytes: a binary file, not a design file; it looks like "
                                              "a binary STL mesh (its size is its header's triangle count's): name "
                                              "it .stl"),
@@ -47,3 +53,21 @@ def test_a_file_under_its_own_name_gets_no_hint(run_cli, tmp_path):
     path.write_text((EXAMPLES / "alpha.toml").read_text().replace("length = 200", "length = = 200", 1))
     code, out, err = run_cli("analyze", path)
     assert code == 2 and "TOML syntax error" in err and "looks like" not in err, err
+
+
+def test_a_real_obj_exports_vertices_first_and_is_named_at_once(run_cli, tmp_path):
+    """An OBJ writes every vertex before any face: its first 4 kB held only `v` lines, over which the OBJ pattern
+    backtracked exponentially (a renamed OBJ hung analyze, and a batch with it). It is named in milliseconds."""
+    import time
+    from windtunnel.inputs.file_kind import misnamed
+    vertices = b"".join(b"v %d.125 -1.5 2.75\n" % i for i in range(400))
+    start = time.process_time()
+    assert misnamed(vertices, "rocket.stl") == "; it looks like an OBJ mesh: name it .obj"
+    assert misnamed(b"\n" * 4096 + b"x", "a.stl") == ""
+    assert time.process_time() - start < 0.5
+    code, out, err = run_cli("export", EXAMPLES / "alpha.toml", "-o", tmp_path / "a.obj")
+    assert code == 0, err
+    renamed = tmp_path / "a.stl"
+    renamed.write_bytes((tmp_path / "a.obj").read_bytes())
+    code, out, err = run_cli("analyze", renamed)
+    assert code == 2 and "it looks like an OBJ mesh: name it .obj" in err, err

@@ -32,19 +32,44 @@ def load(path: str | Path, **options) -> Rocket:
     if suffix not in MESH_SUFFIXES and mesh_only:
         key = sorted(mesh_only)[0]
         raise InputError(str(path), OPTION.get(key, f"--{key}"), "applies to mesh input only (.stl, .3mf, .obj, .ply)")
+    if suffix in MESH_SUFFIXES | {".toml", ".ork"}:
+        try:
+            return _read(path, suffix, options)
+        except InputError as exc:   # refused: a file of another kind under this name is said to be one
+            raise _with_kind_named(exc, path) from None
+    from .files import added_txt
+    raise InputError(str(path), "", f"unknown file type {suffix!r} (expected a design .toml, a mesh "
+                                    f"{', '.join(sorted(MESH_SUFFIXES))} or an OpenRocket .ork)"
+                                    + added_txt(path, MESH_SUFFIXES | {".toml", ".ork"}))
+
+
+def _read(path: Path, suffix: str, options: dict) -> Rocket:
     if suffix == ".toml":
         from . import design
         return design.load(path, **options)
     if suffix in MESH_SUFFIXES:
         from .mesh import load as mesh_load
         return mesh_load(path, **options)
-    if suffix == ".ork":
-        from .ork import load as ork_load
-        return ork_load(path, **options)
-    from .files import added_txt
-    raise InputError(str(path), "", f"unknown file type {suffix!r} (expected a design .toml, a mesh "
-                                    f"{', '.join(sorted(MESH_SUFFIXES))} or an OpenRocket .ork)"
-                                    + added_txt(path, MESH_SUFFIXES | {".toml", ".ork"}))
+    from .ork import load as ork_load
+    return ork_load(path, **options)
+
+
+def _with_kind_named(exc: InputError, path: Path) -> InputError:
+    """``exc`` of reading ``path``, with what the file looks like where that is another input than its name says
+    (an OBJ named .stl: "…; it looks like an OBJ mesh: name it .obj", file_kind.misnamed); else ``exc`` itself."""
+    if type(exc) is not InputError or exc.file != str(path) or "name it ." in exc.message:
+        return exc
+    from .file_kind import misnamed
+    try:
+        size = path.stat().st_size
+        with path.open("rb") as fh:
+            head = fh.read(4096)
+            if head.startswith(b"PK") and size <= 64 * 2**20:   # a zip lists what it holds at its end
+                head += fh.read()
+        hint = misnamed(head, str(path), size)
+    except OSError:
+        return exc
+    return InputError(exc.file, exc.field, exc.message + hint) if hint else exc
 
 
 def stage_count(path: str | Path) -> int:

@@ -19,7 +19,6 @@ from ..errors import InputError, printable
 from ..model import (PARACHUTE_CD, BodySegment, FinSet, LaunchLug, MassItem, MotorMount, Pod, Recovery,
                      Rocket, Structure, TubeFinSet, body_radius_at)
 from . import files, kept_parts, motors
-from .file_kind import misnamed
 
 TOP_KEYS = {"name", "units", "component", "fins", "mass", "motor", "recovery", "lug", "finish", "fin_section",
             "tube_fins", "pod", "incomplete", "launch", "stage"}
@@ -249,9 +248,7 @@ def read_toml_text(path: Path, what: str) -> tuple[str, dict]:
     try:
         return text, tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
-        # a mesh named .toml, or a slip in a design file
-        hint = misnamed(text.encode("utf-8"), str(path)) or _unquoted_hint(text, str(exc))
-        raise InputError(str(path), "", f"TOML syntax error: {exc}{hint}") from None
+        raise InputError(str(path), "", f"TOML syntax error: {exc}{_unquoted_hint(text, str(exc))}") from None
     except RecursionError:   # tomllib parses nested arrays and inline tables recursively
         raise InputError(str(path), "", "arrays or tables nested too deeply (hundreds of levels): "
                                         "not a design file") from None

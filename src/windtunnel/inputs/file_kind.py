@@ -55,19 +55,23 @@ def zipped_input(data: bytes) -> tuple[str, str] | None:
 # Text inputs by their first 4 kB, lower-cased: (the pattern, what it is, its suffix)
 _TEXT_KINDS = ((re.compile(rb"^solid\b.*?\bfacet\b", re.S), "an ASCII STL mesh", ".stl"),
                (re.compile(rb"^ply\s"), "a PLY mesh", ".ply"),
-               (re.compile(rb"(^|\n)v\s+[-+.\d].*\n(.*\n)*?f\s+\d", re.S), "an OBJ mesh", ".obj"),
+               (re.compile(rb"(?m)^v[ \t]+[-+.\d][^\n]*\n(?:v[ \t]+[-+.\d][^\n]*\n){2}"), "an OBJ mesh", ".obj"),
                (re.compile(rb"^<\?xml[^>]*>\s*<openrocket\b"), "an OpenRocket file (plain XML)", ".ork"),
-               (re.compile(rb"(^|\n)\s*\[\[(component|stage)\]\]"), "a design file", ".toml"))
+               (re.compile(rb"(?m)^[ \t]*\[\[(component|stage)\]\]"), "a design file", ".toml"))
+# (each pattern linear in the text: a line at a time, no nested repetition to backtrack over, as an OBJ's first
+# 4 kB of vertex lines with no face among them once made it, exponentially)
 
 
-def misnamed(data: bytes, name: str) -> str:
-    """ "; it looks like an OBJ mesh: name it .obj" when ``data``, the file ``name``, is another input windtunnel
-    reads than its name's suffix says (a renamed or mis-saved file); "" otherwise."""
+def misnamed(data: bytes, name: str, size: int | None = None) -> str:
+    """ "; it looks like an OBJ mesh: name it .obj" when ``data`` (the file ``name``'s first bytes at least; ``size``:
+    the whole file's, default ``len(data)``) is another input windtunnel reads than its name's suffix says (a renamed
+    or mis-saved file); "" otherwise."""
+    size = len(data) if size is None else size
     head = without_bom(data[:4096]).lstrip().lower()
     found = next(((what, suffix) for pattern, what, suffix in _TEXT_KINDS if pattern.search(head)), None)
     if found is None and PACKED[1][0].match(data):
         found = zipped_input(data)
-    if found is None and len(data) > 84 and len(data) == 84 + 50 * int.from_bytes(data[80:84], "little"):
+    if found is None and size > 84 and len(data) >= 84 and size == 84 + 50 * int.from_bytes(data[80:84], "little"):
         found = "a binary STL mesh (its size is its header's triangle count's)", ".stl"
     if found is None or name.lower().endswith(found[1]):   # its own kind: what is wrong is inside it
         return ""

@@ -223,6 +223,8 @@ def refuse_disguised(data: bytes, file: str, what: str) -> None:
     found = other_kind(data)
     if found:
         kind, remedy = found
+        if remedy.startswith("name it "):   # an input of another kind ("a 3MF mesh" for a mesh file named .stl)
+            raise InputError(file, "", f"is {kind} under another kind's name: {remedy}")
         raise InputError(file, "", f"is {kind}, not {_a(what)}: {remedy}")
 
 

@@ -16,7 +16,7 @@ import numpy as np
 
 from ...errors import InputError
 from .. import files
-from ..file_kind import misnamed, without_bom
+from ..file_kind import without_bom
 from . import obj as mesh_obj, ply as mesh_ply, threemf
 
 STL_RECORD = np.dtype([("normal", "<f4", (3,)), ("vertices", "<f4", (3, 3)), ("attribute", "<u2")])
@@ -119,16 +119,15 @@ def _stl(data: bytes, file: str) -> tuple[np.ndarray, str, list[str]]:
         files.refuse_disguised(data, file, "mesh file")
     if len(data) < HEADER:
         raise InputError(file, "", f"not an STL file: {len(data)} bytes is shorter than a binary STL header "
-                                   "and it is not ASCII STL" + misnamed(data, file))
+                                   "and it is not ASCII STL")
     if _looks_like_text(data):
         raise InputError(file, "", "not an STL file: it is text but does not start with 'solid' "
-                                   "followed by 'facet' records" + misnamed(data, file))
+                                   "followed by 'facet' records")
     held = (len(data) - HEADER) // STL_RECORD.itemsize
     if len(data) < expected:
         if expected > 2 * len(data) + 1000:
             raise InputError(file, "", f"not an STL file: as binary STL its header would claim {count} triangles, "
-                                       f"far more than its {len(data)} bytes hold, and it is not ASCII STL"
-                                       + misnamed(data, file))
+                                       f"far more than its {len(data)} bytes hold, and it is not ASCII STL")
         raise InputError(file, "header", f"claims {count} triangles but the file holds only {held} "
                                          f"({len(data)} bytes; truncated?)")
     # Trailing bytes after the declared triangles: some exporters pad (zeros, or less than a triangle); use
