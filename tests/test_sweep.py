@@ -136,11 +136,12 @@ def test_range_values_units_and_whole_numbers():
     ("fins[0].span=0.02:0.07:5", "over 20× from the design's 50 mm; give the unit (0.02–0.07 m is 20–70 mm)"),
     ("mass[0].mass=0.005,0.02", "over 20× from the design's 8 g; give the unit (0.005–0.02 kg is 5–20 g)"),
     ("mass[0].mass=0:0.02:3", "0–0.02 g, over 20× from the design's 8 g; give the unit (0–0.02 kg is 0–20 g)"),
-    # a bare number among typed ones is in the file's unit too, and slips as easily (it flew 0.02 g, go)
-    ("mass[0].mass=8 g,0.02", "bare numbers are in the file's g: 0.02 g, over 20× from the design's 8 g; give the unit "
-                              "(0.02 kg is 20 g)"),
-    ("mass[0].mass=8 g:0.02:2", "0.02 g, over 20× from the design's 8 g"),
-    ("fins[0].span=50 mm,2 in,0.06", "0.06 mm, over 20× from the design's 50 mm; give the unit (0.06 m is 60 mm)")])
+    # a bare number among typed ones: the file's unit or the others'? (it flew 0.02 g, go; "4 cm,6" flew 6 mm)
+    ("mass[0].mass=8 g,0.02", "'8 g,0.02' mixes numbers with and without a unit: give each its unit (a bare one is "
+                              "read in the file's g, not the others')"),
+    ("mass[0].mass=8 g:0.02:2", "'8 g:0.02:2' gives a unit on one end only: give it on both"),
+    ("fins[0].span=4 cm,6", "mixes numbers with and without a unit"),
+    ("fins[0].span=50 mm,2 in,0.06", "mixes numbers with and without a unit")])
 def test_a_unit_of_another_quantity_or_a_bare_slip_is_one_line(run_cli, spec, said):
     """`span=20 kg:70 kg:5` gave five row errors and exit 0; `span=0.02:0.07:5` in a mm file (meant as metres) gave
     five 'unstable' rows of 0.02 mm fins. Both are now one line, exit 2, before any variant is run."""
@@ -164,14 +165,17 @@ def test_bare_numbers_near_the_designs_value_or_with_no_other_reading_are_taken_
 
 def test_bare_numbers_are_in_the_files_unit_and_the_column_says_which(run_cli):
     """alpha.toml is in mm and g: `span=30:50:3` is 30–50 mm, and its column says mm as `30 mm:50 mm:3`'s does
-    (it was `fins[0].span`, whose numbers a reader could take for cm or inches); an end without a unit is in
-    the file's unit even when the other names one (`30:5 cm:3` was 30 cm down to 5 cm)."""
+    (it was `fins[0].span`, whose numbers a reader could take for cm or inches). An end without a unit beside one
+    with it is refused: `30:5 cm:3` was 30 cm down to 5 cm, then 30 mm; `4 cm,6` read 6 mm where 6 cm was meant."""
     def sweep(spec):
         code, out, err = run_cli("sweep", ALPHA, "--vary", spec, "--workers", "1", "--json")
         assert code == 0, err
         return json.loads(out)
     typed = sweep("fins[0].span=30 mm:50 mm:3")
-    for spec in ("fins[0].span=30:50:3", "fins[0].span=30:5 cm:3", "fins[0].span=30,4 cm,50 mm"):
+    for spec in ("fins[0].span=30:5 cm:3", "fins[0].span=30,4 cm,50 mm"):
+        code, out, err = run_cli("sweep", ALPHA, "--vary", spec, "--workers", "1")
+        assert code == 2 and ("one end only" in err or "mixes numbers with and without a unit" in err), err
+    for spec in ("fins[0].span=30:50:3", "fins[0].span=30 mm,4 cm,50 mm"):
         data = sweep(spec)
         assert data["fields"][0]["unit"] == "mm" and "fins[0].span" not in data["columns"], spec
         assert [r["fins[0].span_mm"] for r in data["rows"]] == pytest.approx([30.0, 40.0, 50.0]), spec

@@ -228,8 +228,10 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
                                                       f"upper stage do not share a C_D: fly it alone with one --cd "
                                                       f"per stage (--config {number} --cd 2=… --cd 1=…), or leave "
                                                       "out --cd")
-            return fly_staged_design(design, {**inputs, "config": str(number)}, None, launch, build_up, eject,
-                                     delay, method)[2]
+            from .fly_staged import with_stack_findings
+            stack, staged = fly_staged_design(design, {**inputs, "config": str(number)}, None, launch, build_up,
+                                              eject, delay, method)[1:]
+            return with_stack_findings(stack, launch, staged)[0]
         click.echo(fly_all(design, inputs, fly_one, as_json, fly_stack))
         if not as_json:   # the day's wind and tilt, as every configuration flies them
             for said in _broken_rules(load_input(design, **inputs)[1], launch):
@@ -248,12 +250,12 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
         launch = launch_for(path, unit)
         stack, staged = staged_cmd.fly_staged_design(design, inputs, motor_spec, launch, build_up, eject, delay,
                                                      method, cds)[1:]
+        staged, in_wind = staged_cmd.with_stack_findings(stack, launch, staged)
         staged = dataclasses.replace(staged, flight=_with_launch_rules(stack, launch, staged.flight))
         check_outputs(input_files(path, stack), plot=plot_path)
         if plot_path:
             from ..present.staged_plot import plot_staged
             plot_staged(staged, plot_path, title=f"{stack.name}: staged flight, {staged.motors_fired}")
-        in_wind = staged_cmd.margin_in_wind(stack, launch, staged)
         click.echo((staged_cmd.as_json if as_json else staged_cmd.render)(path, stack, launch, staged, plot_path,
                                                                           cds, in_wind))
         if not as_json:

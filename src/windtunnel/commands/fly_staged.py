@@ -117,21 +117,37 @@ def drag_text(cds: dict | None) -> str:
             else "drag build-up")
 
 
-def margin_in_wind(stack, launch, staged):
-    """Analyze's margin_in_wind check of a staged flight in a wind (checks.staged_wind_check: the stack's boost
-    and the last upper stage after it, each at the largest angle of attack it reaches, with its own CP(α) and CG);
-    None in still air, for a model not assessed, or with no CP against α."""
-    from ..checks import in_wind, staged_wind_check
-    if not in_wind(staged.flight) or stack.incomplete:
-        return None
+def with_stack_findings(stack, launch, staged):
+    """(the staged flight, its warnings first analyze's of the stack's own flight: a margin at rail exit below 0 or
+    the rule's caliber, and in a wind its turn into it by the last stage's burnout (flight_path) and the margin at
+    the angle of attack it reaches (margin_in_wind); that check, None in still air or for a model not assessed).
+    The stack's flight to separation has no Flight, nor warnings, of its own: as a single-stage fly says them."""
+    import dataclasses
+
     from ..analysis import analyze
+    from ..checks import as_fly_says, in_wind, path_at_burnout, staged_wind_check
     from ..flight.rail import launch_in, rail_exit
     from ..studies.assess import Conditions, vehicle_for
-    a = analyze(stack)
-    if a.envelope is None:
-        return None
+    if stack.incomplete:
+        return staged, None
     vehicle = vehicle_for(stack, Conditions(rail_length=launch.rail_length, atmosphere=launch.atmosphere))
-    return staged_wind_check(a, staged, rail_exit(stack, launch_in(launch.rail_length, vehicle), vehicle=vehicle))
+    rail = rail_exit(stack, launch_in(launch.rail_length, vehicle), vehicle=vehicle)
+    said = []
+    if rail is not None and rail.margin_calibers < 0:
+        said.append(f"UNSTABLE: the CP is {-rail.margin_calibers:.2f} calibers ahead of the CG at rail exit; this "
+                    "staged flight assumes nose-first flight, which an unstable rocket will not fly (analyze: no-go)")
+    elif rail is not None and rail.margin_calibers < 1:
+        said.append(f"the margin at rail exit is only {rail.margin_calibers:.2f} calibers (rule: 1)")
+    check = None
+    if in_wind(staged.flight):
+        a = analyze(stack)
+        check = staged_wind_check(a, staged, rail) if a.envelope is not None else None
+        turned = path_at_burnout(staged.flight, staged.offset, staged.flight_stage or staged.flight_name)
+        said += [as_fly_says(c) for c in (check, *turned) if c is not None and c.status != "pass"]
+    if not said:
+        return staged, check
+    return dataclasses.replace(staged, flight=dataclasses.replace(staged.flight, warnings=(*said,
+                                                                                         *staged.flight.warnings))), check
 
 
 def stack_notes(staged) -> list[str]:
@@ -146,7 +162,6 @@ def stack_notes(staged) -> list[str]:
 
 
 def render(path: Path, stack, launch, staged, plot_path=None, cds=None, in_wind=None) -> str:
-    from ..checks import as_fly_says
     from ..flight.rail import RAIL_SPEED_GUIDELINE
     f, t0 = staged.flight, staged.offset
     lines = [f"{stack.name}  ({path})  staged flight, {len(staged.phases) + 1} stages",
@@ -186,8 +201,7 @@ def render(path: Path, stack, launch, staged, plot_path=None, cds=None, in_wind=
                  f"{f.landing.distance:.0f} m from the pad{towards}")
     if in_wind is not None:   # the margins of the stages' analyses are at α 0: in the wind the CP moves forward
         from .fly import checked_value
-        lines.append(f"  margin in the wind: {checked_value(in_wind)}. {in_wind.message}")
-        low += [as_fly_says(in_wind)] if in_wind.status != "pass" else []
+        lines.append(f"  margin in the wind: {checked_value(in_wind)}")
     notes = low + list(f.warnings)
     parts = staged.spent_parts or (None,) * len(staged.phases)
     for p, (_, d, off), how, part in zip(staged.phases, staged.dropped, staged.descents, parts):   # how it lands

@@ -52,7 +52,11 @@ def safety_notes(flight, how) -> list[str]:
                 f"{how.landing_speed:.0f} m/s; give it a streamer or a parachute, or let it tumble"]
     if how.kind == spent.UNOPENED:
         return [f"its recovery never deploys: it hits the ground at {how.landing_speed:.0f} m/s"]
+    from ..checks import DESCENT_WARN
     notes = []
+    if how.kind == spent.TUMBLES and how.landing_speed > DESCENT_WARN:   # as analyze's spent_stage_K warns
+        notes.append(f"it tumbles down at {how.landing_speed:.1f} m/s, above the {DESCENT_WARN:g} m/s of the landing "
+                     "check: fast enough to damage it on landing; a streamer slows it")
     if how.kind == spent.RECOVERY:
         if flight.deployment_speed is not None and flight.deployment_speed > DEPLOYMENT_SPEED_WARNING:
             notes.append(f"its recovery deploys at {flight.deployment_speed:.0f} m/s: risk of a torn canopy or "

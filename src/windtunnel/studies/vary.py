@@ -88,10 +88,9 @@ def parse(spec: str, data: dict, file: str) -> Vary:
     if numbers is not None and unit and kind and _kind(unit) != kind:   # "20 kg:70 kg" for a span
         raise _error(spec, f"{steps[-1][0]} is {'an' if kind == 'angle' else 'a'} {kind}, and {unit} is not a unit "
                            f"of one (give it in {', '.join(units.KINDS[kind])})")
-    if numbers is not None and kind in ("length", "mass"):   # the bare numbers, among typed ones too ("8 g,0.05")
-        plain = _bare_numbers(text)
-        if plain:
-            _refuse_a_bare_slip(spec, plain, bare, kind, _value_at(data, steps))
+    if numbers is not None and kind in ("length", "mass") and not any(_NUMBER.match(str(v)).group(2) or ""
+                                                                      for v in values):   # (all bare: a mix is refused)
+        _refuse_a_bare_slip(spec, numbers, bare, kind, _value_at(data, steps))
     return Vary(path=path, steps=steps, values=values, numbers=numbers, unit=unit)
 
 
@@ -104,13 +103,6 @@ def _whole(spec: str, text: str, values, numbers, unit: str) -> tuple:
         raise _error(spec, f"takes whole numbers: {said} (a range's count sets its step: \"3:6:4\" is 3, 4, 5, 6; or "
                            "list them: 3,4)")
     return tuple(int(n) for n in numbers)
-
-
-def _bare_numbers(text: str) -> tuple[float, ...]:
-    """The numbers written without a unit in a list or a range's two ends (read in the file's unit)."""
-    items = [_unquoted(part) for part in (text.split(":")[:2] if ":" in text else text.split(","))]
-    found = [_NUMBER.match(item) for item in items]
-    return tuple(sorted(float(m.group(1)) for m in found if m and not (m.group(2) or "").strip()))
 
 
 SLIP_FACTOR = 20.0   # bare numbers all this far from the design's own value, where another unit fits: a slip
@@ -266,10 +258,11 @@ def _range(text: str, spec: str, bare: str):
     if len(parts) != 3:
         raise _error(spec, f"{text!r} is not a range START:STOP:COUNT (e.g. \"30 mm:60 mm:16\")")
     (start, typed0), (stop, typed1) = _quantity(parts[0], spec, "start"), _quantity(parts[1], spec, "stop")
-    # an end without a unit is in the file's; both bare, they are written as typed (the reader reads them so)
-    u0, u1 = (typed0 or bare, typed1 or bare) if typed0 or typed1 else ("", "")
-    if not (u0 and u1) and (typed0 or typed1):
+    # both bare, they are in the file's unit, written as typed (the reader reads them so); one typed, the other is
+    # no more surely the file's than the typed one's ("4 cm:6:3"): refused
+    if bool(typed0) != bool(typed1):
         raise _error(spec, f"{text!r} gives a unit on one end only: give it on both (\"30 mm:60 mm:16\")")
+    u0, u1 = typed0, typed1
     count_text = parts[2].strip()
     if not re.fullmatch(r"[-+]?\d+", count_text) or int(count_text) < 1:
         raise _error(spec, f"the count {count_text!r} must be a whole number ≥ 1")
@@ -331,8 +324,9 @@ def _list(text: str, spec: str, bare: str):
     if not all(parsed) or any(percent):   # words (a turbulence's "10%" among them), each read as its field reads it
         return items, None, ""
     typed = [(m.group(2) or "").strip() for m in parsed]
-    if any(typed) and not all(typed) and not bare:
-        raise _error(spec, f"{text!r} mixes numbers with and without a unit: give each its unit")
+    if any(typed) and not all(typed):   # "4 cm,6": 6 cm or the file's 6 mm? Only the user knows
+        raise _error(spec, f"{text!r} mixes numbers with and without a unit: give each its unit"
+                     + (f" (a bare one is read in the file's {bare}, not the others')" if bare else ""))
     written = [u or bare for u in typed]
     unit = written[0]
     if unit and len({_kind(u) for u in written}) > 1:
