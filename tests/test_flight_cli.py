@@ -316,3 +316,28 @@ def test_staged_fly_in_wind_shows_analyzes_margin_in_wind(run_cli):
     code, out, err = run_cli("fly", ork, "--wind", "6 m/s")
     assert f"margin in the wind: {shown['value']:.2f} cal (LOW: ≥ 1 cal required)" in out
     assert json.loads(run_cli("fly", ork, "--json")[1])["margin_in_wind"] is None   # still air: none
+
+
+def test_staged_fly_says_what_analyze_finds_of_the_stacks_own_flight(run_cli, tmp_path):
+    """Staged fly of a stack unstable at rail exit gave a clean flight with no word of it (analyze: UNSTABLE,
+    no-go); one turned 55° into a 4 m/s wind by its sustainer's late burnout had no word of the turn (analyze:
+    flight_path fails); a spent booster tumbling down at 6.8 m/s, above the landing check's 6, none either."""
+    text = (EXAMPLES / "two_stage.toml").read_text()
+    booster = text.index('name = "booster"')
+    unstable = tmp_path / "unstable.toml"
+    unstable.write_text(text[:booster] + text[booster:].replace("span = 50", "span = 8", 1))
+    doc = json.loads(run_cli("analyze", unstable, "--json")[1])
+    assert doc["verdict"] == "unstable", doc["verdict"]
+    code, out, err = run_cli("fly", unstable)
+    assert code == 0, err
+    assert "note: UNSTABLE: the CP is" in out and "at rail exit" in out
+    late = tmp_path / "late.toml"
+    late.write_text(text.replace('name = "sustainer"', 'name = "sustainer"\nignition = "burnout"\nignition_delay = 4',
+                                 1))
+    turned = next(c for c in json.loads(run_cli("analyze", late, "--wind", "4 m/s", "--json")[1])["checks"]
+                  if c["name"] == "flight_path")
+    assert turned["status"] == "fail"
+    code, out, err = run_cli("fly", late, "--wind", "4 m/s")
+    assert f"note: {turned['message']} (analyze: no-go)" in out
+    code, out, err = run_cli("fly", EXAMPLES / "two_stage.toml")
+    assert "the spent booster: it tumbles down at 6.8 m/s, above the 6 m/s of the landing check" in out
