@@ -459,3 +459,13 @@ def test_dispersion_draws_in_the_formats_sweep_and_fly_draw(run_cli, tmp_path):
     assert svg.read_text().lstrip().startswith("<?xml")
     code, out, err = run_cli("dispersion", EXAMPLES / "alpha.toml", "-n", "3", "--plot", tmp_path / "d.txt")
     assert code == 2 and "unknown image format" in err
+
+
+def test_a_bearing_just_west_of_north_reads_0_not_360(run_cli):
+    """`--wind-from 359.8` printed "from 360°" and "359.8±30" "wind_from 360 ± 30°"."""
+    code, out, err = run_cli("dispersion", EXAMPLES / "alpha.toml", "-n", "2", "--workers", "1", "--wind", "4 m/s",
+                             "--wind-from", "359.8", "--mass", "±2%")
+    assert code == 0 and "from 0°" in out and "360" not in out, out
+    code, out, err = run_cli("dispersion", EXAMPLES / "alpha.toml", "-n", "2", "--workers", "1", "--wind", "4 m/s",
+                             "--wind-from", "359.8±30")
+    assert code == 0 and "wind_from 0 ± 30°" in out, out

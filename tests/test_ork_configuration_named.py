@@ -140,7 +140,8 @@ def test_dispersion_names_the_configuration_it_flies_and_takes_config(run_cli):
     spread = ("-n", "3", "--workers", "1", "--wind", "3 m/s±1")
     code, out, err = run_cli("dispersion", SIMPLE, *spread)
     assert code == 0, err
-    assert out.splitlines()[1].strip().startswith("configuration 4 of 5, [C6-5]: the file's default")
+    # (dispersion has no --all-configs: the line names only what it takes)
+    assert out.splitlines()[1].strip() == "configuration 4 of 5, [C6-5]: the file's default (others: --config N)"
     code, out, err = run_cli("dispersion", SIMPLE, *spread, "--config", "2", "--json")
     assert code == 0, err
     doc = json.loads(out)

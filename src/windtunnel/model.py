@@ -516,14 +516,15 @@ class MotorConfiguration:
         swapped = f", stage {stages}'s motor replaced by --motor" if self.replaced else ""
         return f"configuration {self.number} of {self.count}, {self.name}{swapped}"
 
-    def words(self) -> str:
-        """The one sentence every view names it by (analyze's and fly's headers, the report's page 1)."""
+    def words(self, others: str = "--config N, --all-configs") -> str:
+        """The one sentence every view names it by (analyze's and fly's headers, the report's page 1); ``others``:
+        the options of the command that shows it that reach another."""
         other = self.default is not None and self.default[0] != self.number
         asked = "chosen with --config" + (f"; the file's default is {self.default[0]}, {self.default[1]}" if other
                                           else "")
         why = {"default": "the file's default", "config_option": asked,
                "first": "the first, as the file marks none its default"}[self.chosen_by]
-        return f"{self.short()}: {why} (others: --config N, --all-configs)"
+        return f"{self.short()}: {why} (others: {others})"
 
     def to_dict(self) -> dict:
         return {"config": self.number, "count": self.count, "name": self.name, "chosen_by": self.chosen_by,

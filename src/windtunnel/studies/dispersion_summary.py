@@ -80,8 +80,8 @@ def summary_text(facts: dict, u, launch, rocket, bare: dict | None = None, warni
     lines = [f"{rocket.name}: {flights(facts['samples'])} (rigid body, {launch.wind.profile} wind profile"
              + (f", turbulence {100 * launch.wind.turbulence:g} %" if launch.wind.turbulence else "")
              + f"; {site_words(site_dict(launch.atmosphere))})"]
-    if rocket.configuration_words:   # which of an .ork's motor configurations every sample flies
-        lines.append(f"  {printable(rocket.configuration_words, 400)}")
+    if rocket.configuration_words:   # which of an .ork's motor configurations every sample flies (no --all-configs here)
+        lines.append(f"  {printable(rocket.motor_configuration.words('--config N'), 400)}")
     if staged:
         lines.append(f"  flown staged: the apogee, speeds, landing and descent are the last upper stage's "
                      f"('{staged}'); each spent stage's fall is checked (spent_stage_K), and where it lands given")
@@ -152,7 +152,7 @@ def counts_words(facts: dict, staged: bool = False) -> str:
 def _fixed(u) -> list[str]:
     """The launch inputs given without a spread (or left at the design's or the default), as flown."""
     out = []
-    blows_from = (f" from {u.wind_from.nominal:.3g}°" if not u.wind_from.sigma and (u.wind.nominal or u.wind.sigma)
+    blows_from = (f" from {compass_text(u.wind_from.nominal)}" if not u.wind_from.sigma and (u.wind.nominal or u.wind.sigma)
                   else "")
     if not u.wind.sigma:
         out.append(f"wind {u.wind.nominal:.3g} m/s{blows_from}" if u.wind.nominal else "calm")
@@ -182,4 +182,6 @@ def _normal(n, key: str) -> str:
         return f"{1e3 * n.nominal:+.3g} ± {1e3 * n.sigma:.3g} mm"
     if key == "wind":
         return f"{n.nominal:.3g} ± {n.sigma:.3g} m/s"
+    if key == "wind_from":   # a bearing: 359.8 reads 0, not 360
+        return f"{compass_text(n.nominal)[:-1]} ± {n.sigma:.3g}°"
     return f"{n.nominal:.3g} ± {n.sigma:.3g}°"
