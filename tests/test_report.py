@@ -549,7 +549,7 @@ def test_a_staged_report_says_whose_burn_it_follows_and_what_of_the_wind_it_cove
     code, out, err = run_cli("report", EXAMPLES / "two_stage.toml", "-o", pdf)
     assert code == 0, err
     text = " ".join(" ".join(page_texts(pdf)).split())
-    assert "Through the first burn (the whole stack, to its separation)" in text
+    assert "Through the first burn (the whole stack)" in text
     assert "the flight beyond the launch rail" not in text
     assert "Wind and weathercocking: the flights here are in still air; report --wind" in text
     code, out, err = run_cli("report", EXAMPLES / "alpha.toml", "--wind", "4 m/s", "-o", pdf)

@@ -133,7 +133,7 @@ def components_page(pages: Pages, a: Analysis, side_view: bool = False) -> None:
         pages.heading(heading, keep=height)   # the chart with its heading
         _mass_bars(pages.axes(height, left=pages.left + 48, width=pages.text_width - 68), parts,
                    total if known else None, mu)
-        pages.y += 4.0
+        pages.y += 7.0   # (its axis label clear of the heading below)
     if not r.cp_assessed:
         pages.heading("Angle of attack and Mach number")
         pages.text("Not assessed: the model is not of a whole rocket (see the summary), so a CP against angle of "
@@ -157,7 +157,7 @@ def components_page(pages: Pages, a: Analysis, side_view: bool = False) -> None:
     if pages.y + 3 * 27.0 + fixed <= pages.bottom:
         panel = 27.0
     # a stack's is its first motor's burn alone (the upper stages' motors ride as masses: unlit_motor)
-    pages.heading("Through the first burn (the whole stack, to its separation)" if r.upper_motors else
+    pages.heading("Through the first burn (the whole stack)" if r.upper_motors else
                   "Through the burn")
     axes = []
     for _ in range(3):
