@@ -643,6 +643,10 @@ def test_a_fin_count_is_drawn_as_a_curve_per_count_and_a_sweep_of_no_margin_draw
     assert _layout([span, count]) == ("line", [0, 1]) and _layout([count, span]) == ("line", [1, 0])
     root = vary.parse("fins[0].root_chord=40 mm:60 mm:3", data, str(ALPHA))
     assert _layout([span, root])[0] == "map"
+    from windtunnel.present.study_plots import sweep_figure   # a count along the axis: whole ticks only
+    rows = [{"verdict": "stable", "ready": "go", "min_margin_cal": 1.5 + 0.1 * k} for k in range(3)]
+    ax = sweep_figure([count], [(k,) for k in range(3)], rows).axes[0]
+    assert all(float(t).is_integer() for t in ax.get_xticks() if 3 <= t <= 5)
     plot = tmp_path / "none.png"
     code, out, err = run_cli("sweep", ALPHA, "--vary", "fins[0].position=500 mm,600 mm", "--plot", plot,
                              "--workers", "1")

@@ -94,6 +94,7 @@ def _axis_label(v) -> str:
 
 
 def _lines(ax, varies, fields, combos, margin, no_go, min_margin):
+    from ..studies.vary import WHOLE_KEYS
     x_field, others = varies[fields[0]], fields[1:]
     numeric = x_field.numbers is not None
     xs = np.array(x_field.numbers if numeric else range(len(x_field.values)), dtype=float)
@@ -112,6 +113,9 @@ def _lines(ax, varies, fields, combos, margin, no_go, min_margin):
         ax.plot([], [], "o", ms=5, color="k", mfc="white", label="no-go (a check fails: see failed_checks)")
     if not numeric:
         ax.set_xticks(xs, [str(v) for v in x_field.values])
+    elif x_field.steps[-1][0] in WHOLE_KEYS:   # a count: no 3.5 fins on its axis
+        from matplotlib.ticker import MaxNLocator
+        ax.xaxis.set_major_locator(MaxNLocator(integer=True))
     for level, style, text in _levels(min_margin):
         ax.axhline(level, color="k", ls=style, lw=0.9)
         # inside the axes, clear of the right spine (flush with it, "1 cal" read as "1 ca|")
