@@ -115,7 +115,8 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
     if plot_path:
         from ..present.dispersion_plot import dispersion_plot
         staged = f", flown staged (the landing and apogee of '{upper}')" if upper else ""
-        dispersion_plot(rows, facts, plot_path, min_margin, title=f"{rocket.name}: {flights(count)}{staged}",
+        which = f", {rocket.motor_configuration.short()}" if rocket.configuration_words else ""   # an .ork's
+        dispersion_plot(rows, facts, plot_path, min_margin, title=f"{rocket.name}{which}: {flights(count)}{staged}",
                         staged=bool(upper))
     click.echo(to_json(document) if as_json else summary_text(facts, u, launch, rocket, bare, warnings, upper))
     if output or plot_path:
