@@ -59,9 +59,14 @@ def _with_kind_named(exc: InputError, path: Path) -> InputError:
     (an OBJ named .stl: "…; it looks like an OBJ mesh: name it .obj", file_kind.misnamed); else ``exc`` itself."""
     if type(exc) is not InputError or exc.file != str(path) or "name it ." in exc.message:
         return exc
+    import stat
+
     from .file_kind import misnamed
     try:
-        size = path.stat().st_size
+        info = path.stat()
+        if not stat.S_ISREG(info.st_mode):   # a FIFO or a device is never opened for a hint (it would block)
+            return exc
+        size = info.st_size
         with path.open("rb") as fh:
             head = fh.read(4096)
             if head.startswith(b"PK") and size <= 64 * 2**20:   # a zip lists what it holds at its end
