@@ -62,9 +62,13 @@ def _with_kind_named(exc: InputError, path: Path) -> InputError:
     import stat
 
     from .file_kind import misnamed
+    from .files import MAX_BYTES
+    what = "design file" if path.suffix.lower() == ".toml" else "OpenRocket file" if path.suffix.lower() == ".ork" \
+        else "mesh file"
     try:
         info = path.stat()
-        if not stat.S_ISREG(info.st_mode):   # a FIFO or a device is never opened for a hint (it would block)
+        # a FIFO or a device is never opened for a hint (it would block), nor a file over its reader's limit
+        if not stat.S_ISREG(info.st_mode) or info.st_size > MAX_BYTES[what]:
             return exc
         size = info.st_size
         with path.open("rb") as fh:
