@@ -77,3 +77,24 @@ def test_an_unstable_booster_under_its_own_chute_climbs_nose_first_too(write_des
     (still, how), (breath, _) = _booster(0.0, path=path), _booster(0.01, path=path)
     assert how.kind == spent.RECOVERY and how.climb == "nose_first"
     assert abs(breath.apogee.altitude - still.apogee.altitude) < 0.01 and breath.landing.distance < 2.0
+
+
+def test_a_nose_first_booster_flown_with_a_sweep_chunks_is_the_one_flown_alone():
+    """Flown nose first, the booster had left the chunk's lock-step (a sweep of the two-stage example 30 % slower):
+    ``FreeRows`` holds a body's axis along its airspeed as ``NoseFirstBody.free`` does, so the booster's flight
+    flown with 30 others is its flight alone, to the bit (a tilted rail: its axis and velocity part)."""
+    from windtunnel.flight import drag as drag_mod
+    from windtunnel.flight.rigid import drive
+    from windtunnel.flight.rigid_lockstep import fly_together
+    phases, dropped, events = design_stages.stack(EXAMPLE)
+    launches = [Launch(angle=np.radians(a)) for a in np.linspace(0.0, 6.0, 30)]
+
+    def steps(launch):
+        return staging.fly_staged_steps(phases, dropped, events, launch, drag_mod.build)
+    together = fly_together([steps(launch) for launch in launches])
+    assert all(f.descents[0].climb == "nose_first" for f in together)
+    for launch, flown in zip(launches[::7], together[::7]):
+        alone = drive(steps(launch)).dropped[0][1]
+        booster = flown.dropped[0][1]
+        assert (booster.apogee.altitude, booster.apogee.time, booster.landing.time, booster.landing.x) == \
+            (alone.apogee.altitude, alone.apogee.time, alone.landing.time, alone.landing.x)

@@ -390,7 +390,7 @@ def drag_table(v: Vehicle) -> DragTable:
 class RigidBody:
     """Plain-float forces and moments of a rocket in the air: the rigid integrator's inner loop."""
 
-    nose_held = False   # its axis held along its airspeed (nose_first.NoseFirstBody): not flown on columns
+    nose_held = False   # its axis held along its airspeed (nose_first.NoseFirstBody; FreeRows holds it too)
 
     def __init__(self, rocket: Rocket, v: Vehicle, wind, mach: float = 0.3):
         self.rocket, self.v, self.wind = rocket, v, wind
@@ -654,11 +654,18 @@ class FreeRows:
         self.air_rows = _first_rows_array(bodies[0].air.atmosphere) if first is not None and all(
             b.air.first is first for b in bodies) else None
         self.last = None   # (α, airspeed, speed of sound) of the latest call, each an array of every body's
+        # the bodies whose axis is held along their airspeed (nose_first.NoseFirstBody): None if none is
+        held = np.array([b.nose_held for b in bodies])
+        self.held = held if held.any() else None
 
     def __call__(self, t: np.ndarray, s: np.ndarray, last: bool = True) -> np.ndarray:
         """ds/dt (12, bodies) of states ``s`` (12, bodies) at times ``t`` (bodies); ``last``: keep every body's
         (α, airspeed, speed of sound) in ``self.last``, as three arrays (column n: what ``free`` keeps in
-        ``RigidBody.last``)."""
+        ``RigidBody.last``). A body whose axis is held along its airspeed (in calm air, its velocity) is flown as
+        ``NoseFirstBody.free`` flies it: its axis set to its velocity's direction and its rotation to none before
+        the forces, the two not flown after."""
+        if self.held is not None:
+            s = self._nose_held(s)
         z, vel, u, w = s[2], s[3:6], s[6:9], s[9:12]
         m, cg, inertia = self.m_burnt.copy(), self.cg_burnt.copy(), self.i_burnt.copy()
         burning = t < self.burn
@@ -707,7 +714,21 @@ class FreeRows:
         out[5] -= G0
         out[6:9] = w[_NEXT] * u[_AFTER] - w[_AFTER] * u[_NEXT]
         out[9:12] = (moment - c2 * w) / inertia
+        if self.held is not None:
+            out[6:12, self.held] = 0.0   # (held: neither is flown, as NoseFirstBody.free's _STILL)
         return out
+
+    def _nose_held(self, s: np.ndarray) -> np.ndarray:
+        """The states with each held body's axis its velocity's direction (calm air: its airspeed's; at rest, the
+        axis it has) and its rotation none, as ``NoseFirstBody.free`` hands them to the rigid ``free``."""
+        vel = s[3:6]
+        square = vel * vel
+        speed = np.sqrt(square[0] + square[1] + square[2])
+        turn = self.held & (speed > 1e-9)
+        s = s.copy()
+        s[6:9] = np.where(turn, vel / np.where(turn, speed, 1.0), s[6:9])
+        s[9:12, self.held] = 0.0
+        return s
 
     def _burning(self, t: np.ndarray, burning: np.ndarray, m, cg, inertia) -> tuple:
         """(thrust, jet damping) of each body, the mass, CG and inertia (in place) of those still burning:

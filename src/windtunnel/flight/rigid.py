@@ -525,8 +525,8 @@ class Free:
 
     @property
     def together(self) -> bool:
-        """Whether ``rigid_phases.frees_together`` covers it: in calm air, its body's own rigid forces."""
-        return self.flight.body.wind.speed == 0.0 and not self.flight.body.nose_held
+        """Whether ``rigid_phases.frees_together`` covers it: in calm air (``FreeRows``, a nose-held body too)."""
+        return self.flight.body.wind.speed == 0.0
 
 
 class Rail:
