@@ -127,17 +127,14 @@ def with_stack_findings(stack, launch, staged):
     from ..analysis import analyze
     from ..checks import as_fly_says, in_wind, path_at_burnout, staged_wind_check
     from ..flight.rail import launch_in, rail_exit
+    from ..flight.results import rail_exit_warnings
     from ..studies.assess import Conditions, vehicle_for
     if stack.incomplete:
         return staged, None
     vehicle = vehicle_for(stack, Conditions(rail_length=launch.rail_length, atmosphere=launch.atmosphere))
     rail = rail_exit(stack, launch_in(launch.rail_length, vehicle), vehicle=vehicle)
-    said = []
-    if rail is not None and rail.margin_calibers < 0:
-        said.append(f"UNSTABLE: the CP is {-rail.margin_calibers:.2f} calibers ahead of the CG at rail exit; this "
-                    "staged flight assumes nose-first flight, which an unstable rocket will not fly (analyze: no-go)")
-    elif rail is not None and rail.margin_calibers < 1:
-        said.append(f"the margin at rail exit is only {rail.margin_calibers:.2f} calibers (rule: 1)")
+    said = [w + " (analyze: no-go)" if w.startswith("UNSTABLE") else w
+            for w in rail_exit_warnings(rail.margin_calibers, None, "staged flight")] if rail is not None else []
     check = None
     if in_wind(staged.flight):
         a = analyze(stack)
@@ -153,12 +150,8 @@ def with_stack_findings(stack, launch, staged):
 def stack_notes(staged) -> list[str]:
     """The stack's own warnings (its flight to separation has no Flight, nor warnings, of its own): a rail exit
     below the guideline."""
-    from ..flight.rail import RAIL_SPEED_GUIDELINE
-    speed = staged.phases[0].rail_exit_speed if staged.phases else None
-    if speed is None or speed >= RAIL_SPEED_GUIDELINE:
-        return []
-    return [f"rail-exit speed {speed:.1f} m/s is below the {RAIL_SPEED_GUIDELINE:g} m/s guideline: use a longer "
-            "rail or a motor with more initial thrust"]
+    from ..flight.results import rail_exit_warnings
+    return rail_exit_warnings(None, staged.phases[0].rail_exit_speed if staged.phases else None)
 
 
 def render(path: Path, stack, launch, staged, plot_path=None, cds=None, in_wind=None) -> str:

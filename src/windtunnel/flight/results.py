@@ -230,6 +230,24 @@ def on_ground(y, east, north) -> np.ndarray:
     return out
 
 
+def rail_exit_warnings(margin: float | None, speed: float | None, assuming: str | None = None) -> list[str]:
+    """What a flight says of its rail exit (None: not said): a margin below 0 or the rule's caliber, a speed below
+    the guideline. ``assuming``: what assumes nose-first flight ("trajectory"; None: a body that turns as it will)."""
+    said = []
+    if margin is None:
+        pass
+    elif margin < 0:
+        said.append(f"UNSTABLE: the CP is {-margin:.2f} calibers ahead of the CG at rail exit"
+                    + (f"; this {assuming} assumes nose-first flight, which an unstable rocket will not fly"
+                       if assuming else ""))
+    elif margin < 1:
+        said.append(f"the margin at rail exit is only {margin:.2f} calibers (rule: 1)")
+    if speed is not None and speed < RAIL_SPEED_GUIDELINE:
+        said.append(f"rail-exit speed {speed:.1f} m/s is below the {RAIL_SPEED_GUIDELINE:g} m/s guideline: use a "
+                    "longer rail or a motor with more initial thrust")
+    return said
+
+
 def flight_of(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, method, warnings, launch_cg,
               first_cds, after: float, recovery_only: bool, samples: Samples, with_cd_table: bool = True) -> Flight:
     """``assemble``'s Flight from the run's ``samples``: its events, peaks, delays and warnings."""
@@ -276,15 +294,7 @@ def flight_of(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, m
         if len(ye) == 6:   # along the rail: (distance across, height, speed across, vertical speed)
             ye = (math.hypot(ye[0], ye[1]), ye[2], math.hypot(ye[3], ye[4]), ye[5])
         rail = rail_exit_state(rocket, v, te, ye, uz, launch_cg)
-        if rail.margin_calibers < 0:
-            warnings.append(f"UNSTABLE: the CP is {-rail.margin_calibers:.2f} calibers ahead of the CG at rail exit"
-                            + ("" if alpha is not None else "; this trajectory assumes nose-first flight, which an "
-                               "unstable rocket will not fly"))
-        elif rail.margin_calibers < 1:
-            warnings.append(f"the margin at rail exit is only {rail.margin_calibers:.2f} calibers (rule: 1)")
-        if not rail.guideline_ok:
-            warnings.append(f"rail-exit speed {rail.speed:.1f} m/s is below the {RAIL_SPEED_GUIDELINE:g} m/s "
-                            "guideline: use a longer rail or a motor with more initial thrust")
+        warnings += rail_exit_warnings(rail.margin_calibers, rail.speed, None if alpha is not None else "trajectory")
     if ejection is not None:
         error = ejection.time - coast_apogee.time
         if abs(error) > 1.0:
