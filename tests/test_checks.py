@@ -108,6 +108,30 @@ def test_overstable_warns(run_cli, write_design):
     assert data["burnout"]["margin_cal"] > 1.5 and checks["overstable"]["status"] == "warn"
 
 
+def test_overstable_says_what_its_own_flights_show(run_cli, tmp_path):
+    """It read "the rocket will weathercock strongly into any wind": the turn is the flight's (fin area and the
+    speed off the rail set it; flight_path judges it), and a 4.7 cal and a 1.3 cal rocket turned alike in 3 m/s.
+    It now says what the margin does, and where the turn is found."""
+    from conftest import overstable_alpha
+    over = tmp_path / "over.toml"
+    over.write_text(overstable_alpha())
+    data = json.loads(run_cli("analyze", over, "--json")[1])
+    warned = next(c for c in data["checks"] if c["name"] == "overstable")
+    assert data["verdict"] == "overstable" and "more than it needs" in data["reason"], data["reason"]
+    assert "weathercock" not in data["reason"] + warned["message"] and "fly --wind" in warned["message"]
+
+
+def test_the_headline_names_the_wind_it_may_fly_in_first(run_cli):
+    """The pods .ork reads GO with two warnings; the headline named a note on how its cockpit fin is modelled,
+    not the 1.1 m/s crosswind it may fly in, the one an RSO signs for."""
+    pods = ROOT.parent / "shared/reference/openrocket/pods-airframes-and-winglets.ork"
+    data = json.loads(run_cli("analyze", pods, "--json")[1])
+    warned = [c["name"] for c in data["checks"] if c["status"] == "warn"]
+    assert data["ready"] == "go" and warned.index("fins") < warned.index("envelope"), warned
+    out = run_cli("analyze", pods)[1]
+    assert f"GO — {len(warned)} warnings, the first: Fly only in winds below" in out, out
+
+
 def test_crosswind_against_the_wind_limit(run_cli, write_design):
     freeform = EXAMPLES / "freeform.toml"
     code, out, _ = run_cli("analyze", freeform, "--json", "--wind-limit", "10 m/s")

@@ -7,7 +7,7 @@ fixed-step method in still air (``flight.trajectory.fly``, scipy-free). Then eve
 
 - the static margin at launch, at rail exit, at burnout and where the flight is fastest (max Mach, max q:
   the CP at that Mach) against the required margin (``--min-margin``);
-  overstable above ``--max-margin`` (it weathercocks into the wind);
+  overstable above ``--max-margin`` (more margin than it needs);
 - the envelope: the crosswind at rail exit the rocket takes with the required margin, against the usual
   launch limit of 20 mph (NFPA 1122; NAR safety code); fail when a wind within that limit makes it unstable;
 - rail-exit speed (15 m/s guideline), thrust-to-weight (average thrust until rail exit over the lift-off
@@ -263,9 +263,12 @@ def _ordered(margin: float) -> float:
     return margin if math.isfinite(margin) else -math.inf
 
 
+WIND_LIMITS = ("envelope", "margin_in_wind")   # warnings that say in what wind it may fly
+
+
 def headline(analysis) -> str:
-    """The one sentence beside go / no-go: the first failure, else how many warnings and the first, else
-    all clear."""
+    """The one sentence beside go / no-go: the first failure, else how many warnings and the first (the wind it
+    may fly in first), else all clear."""
     # A failure that makes it no-go before the model's coverage (which only makes it incomplete)
     fails = sorted((c for c in analysis.checks if c.status == "fail"), key=lambda c: c.name == "coverage")
     if fails:
@@ -275,7 +278,8 @@ def headline(analysis) -> str:
         return missing[0].message
     if analysis.ready == "incomplete" and analysis.verdict == "incomplete":   # an upper stage not assessed
         return analysis.reason
-    warns = [c for c in analysis.checks if c.status == "warn"]
+    # The wind it may fly in first: the condition an RSO signs for (a stable sort keeps the others' order)
+    warns = sorted((c for c in analysis.checks if c.status == "warn"), key=lambda c: c.name not in WIND_LIMITS)
     if warns:
         return f"{len(warns)} warning{'s' if len(warns) > 1 else ''}, the first: {warns[0].message}"
     return "Every check passes."
@@ -384,8 +388,8 @@ def _stability(a, rail) -> list[Check]:
     if finite and max(finite)[0] > t.overstable:
         m, where = max(finite)
         out.append(Check("overstable", "warn", _cal(m), f"≤ {t.overstable:g} cal", m, t.overstable, "cal",
-                         f"Overstable {where} ({_cal(m)}): it weathercocks into any wind; launch only in light "
-                         "wind."))
+                         f"Overstable {where} ({_cal(m)}): more margin than it needs, and it swings into each gust "
+                         "at once (fly --wind shows how far it turns)."))
     out.append(_envelope_check(a.envelope, rail))
     memo = min((a.lateral.centroid - p.cg) / a.rocket.reference_diameter
                for p in ((a.launch,) if unknown else (a.launch, a.burnout)))

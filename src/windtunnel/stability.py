@@ -7,7 +7,7 @@ from dataclasses import dataclass
 @dataclass(frozen=True)
 class Thresholds:
     """Verdict bands in calibers: below ``unstable`` → unstable; below ``stable`` → marginal; above
-    ``overstable`` → overstable (weathercocks into the wind)."""
+    ``overstable`` → overstable (more margin than it needs)."""
     unstable: float = 0.0
     stable: float = 1.0
     overstable: float = 3.0
@@ -53,5 +53,7 @@ def verdict(calibers: float, thresholds: Thresholds = Thresholds(), when: str = 
     if calibers <= t.overstable:
         return "stable", (f"The CP is {calibers:.2f} calibers behind the CG {when}, within "
                           f"{t.stable:g}–{t.overstable:g} calibers.")
-    return "overstable", (f"The margin is {calibers:.2f} calibers {when}, above {t.overstable:g}: "
-                          "the rocket will weathercock strongly into any wind.")
+    # Not "it weathercocks strongly": fin area and the speed off the rail set the turn in wind (a 4.7 cal and a
+    # 1.3 cal rocket turned alike; flight_path judges the flight's); the margin sets how fast it swings round.
+    return "overstable", (f"The margin is {calibers:.2f} calibers {when}, above {t.overstable:g}: more than it "
+                          "needs (nose weight or fin area it could lose), and it swings into each gust at once.")
