@@ -112,8 +112,13 @@ CASES = [
      "-80° is not a fin's sweep angle (between −80° and 80°, not either)"),
     # the body's diameter in inches (0.945) in a mm file: "thickness: is larger than the radius" blamed the wall
     ("a body diameter in another unit", variant("length = 200\ndiameter = 24", "length = 200\ndiameter = 0.945"),
-     "component[1].thickness", "0.5 mm is larger than the radius of its 0.945 mm diameter; is the diameter in "
-                               "another unit (the part before it is 24 mm across)?"),
+     "component[1].thickness", "0.5 mm is larger than the radius of its 0.945 mm diameter; did you mean 0.945 in "
+                               "(the part before it is 24 mm across)?"),
+    # the nose's (0.945 in, 24 mm) with no part before it: the part after it names the size
+    ("a nose diameter in another unit", variant("length = 70\ndiameter = 24", "length = 70\ndiameter = 0.945\n"
+                                                                                "thickness = 1.5"),
+     "component[0].thickness", "1.5 mm is larger than the radius of its 0.945 mm diameter; did you mean 0.945 in "
+                               "(the part after it is 24 mm across)?"),
 ]
 
 

@@ -441,3 +441,38 @@ def test_a_mesh_motor_is_held_to_its_tube_not_to_the_solid_outline_of_its_tail(r
     bore (loose), not as through a solid boattail."""
     fit = checks_of(run_cli, ROOT / "meshes" / "big_vonkarman.stl", "--material", "PLA", "--motor", "C6-5")
     assert fit["motor_fit"]["status"] == "warn" and "sits loose in the bore of 'body'" in fit["motor_fit"]["message"]
+
+
+def test_a_mass_item_where_the_rocket_has_no_room_for_it_names_the_unit(run_cli, tmp_path):
+    """A parachute's position measured in inches (4.7, 119 mm) in a mm file put it 4.7 mm from the ogive's tip,
+    where the nose is 1.6 mm across: STABLE 1.61 cal, GO, for a rocket of 0.70 cal. Where the outline cannot hold
+    its mass even as lead it is a no-go naming the readings that place it; at 120 mm nothing is said."""
+    slipped = tmp_path / "slip.toml"
+    slipped.write_text(BASE.replace("position = 120", "position = 4.7"))
+    checks = checks_of(run_cli, slipped)
+    assert checks["_data"]["ready"] == "no-go" and checks["size"]["status"] == "fail", checks["size"]
+    assert "'parachute' (8 g) is placed 4.7 mm from the nose tip" in checks["size"]["message"]
+    assert "did you mean 4.7 cm or 4.7 in?" in checks["size"]["message"]
+    assert "size" not in checks_of(run_cli, EXAMPLES / "alpha.toml")
+    weight = tmp_path / "weight.toml"   # 30 g of nose weight 40 mm down a 70 mm nose: room as lead (2.6 cm³)
+    weight.write_text(BASE + '\n[[mass]]\nname = "nose weight"\nmass = 30\nposition = 40\n')
+    assert "size" not in checks_of(run_cli, weight)
+
+
+def test_a_nose_typed_in_inches_is_asked_about_its_diameter_not_only_its_length(run_cli, tmp_path):
+    """A solid nose of 0.945 (inches) in a mm file read "74.1 times its 0.945 mm base: check its length"; the
+    diameter is the slip, and 0.945 in is the 24 mm body after it."""
+    needle = tmp_path / "needle.toml"
+    needle.write_text(BASE.replace("diameter = 24\nthickness = 1.5", "diameter = 0.945", 1))
+    body = next(c for c in checks_of(run_cli, needle)["_data"]["checks"] if c["name"] == "body" and
+                c["status"] == "fail")
+    assert body["message"].endswith(
+        "check its length, or its diameter: did you mean 0.945 in ('body' after it is 24 mm across)?"), body
+
+
+def test_an_envelope_of_no_crosswind_is_not_fly_only_below_0_m_s(run_cli):
+    """The 3D-printable .ork's margin at launch (1.02 cal) falls below 1 cal at α 0.1°: "fly only below 0.0 m/s"."""
+    path = ROOT.parent / "shared/reference/openrocket/3d-printable-nose-cone-and-fins.ork"
+    envelope = checks_of(run_cli, path)["envelope"]
+    assert envelope["status"] == "fail" and "0.0 m/s" not in envelope["message"], envelope
+    assert envelope["message"].endswith("in the lightest crosswind its margin falls below 1 cal."), envelope

@@ -582,11 +582,13 @@ def _envelope_check(env, rail) -> Check:
     if w0 is not None and w0 < wind:
         return Check("envelope", "fail", f"{w:.1f} m/s", limit, w, wind, "m/s",
                      f"A crosswind of {w0:.1f} m/s at rail exit puts it at α = {math.degrees(unst):.0f}°, where the "
-                     f"CP passes ahead of the CG (wind limit {wind:.1f} m/s); fly only below {w:.1f} m/s.")
+                     f"CP passes ahead of the CG (wind limit {wind:.1f} m/s); " + (
+                         f"fly only below {w:.1f} m/s." if w >= 0.05 else
+                         f"in the lightest crosswind its margin falls below {env.required:g} cal."))
     if w < wind:
         return Check("envelope", "warn", f"{w:.1f} m/s", limit, w, wind, "m/s",
-                     f"Fly only in winds below {w:.1f} m/s: above it the margin at rail exit falls below "
-                     f"{env.required:g} cal (α {angle}).")
+                     (f"Fly only in winds below {w:.1f} m/s: above it" if w >= 0.05 else "In the lightest crosswind")
+                     + f" the margin at rail exit falls below {env.required:g} cal (α {angle}).")
     text = "any crosswind" if not math.isfinite(w) else f"crosswinds up to {w:.1f} m/s"
     reach = "at every α to 90°" if lim is None else f"α up to {angle}"   # ("α up to none up to 90°", it read)
     return Check("envelope", "pass", "any" if not math.isfinite(w) else f"{w:.1f} m/s", limit, w, wind, "m/s",

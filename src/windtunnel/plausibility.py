@@ -28,6 +28,8 @@ FIN_TIP = 2.0     # a tip chord over this many root chords (built: 0–1, a reve
 NOSE_FINENESS = 12.0   # a nose longer than this many base diameters (built noses: 1–8; a blunt one 0.5)
 DENSEST = 8000.0   # kg/m³, steel: no rocket weighs more than its outline full of it (built ones: 100–1,000)
 FEATHER = 1e-4    # kg: 0.1 g, a mass item under it is none a rocket carries (a strip of tape weighs 0.2 g)
+LEAD = 11_340.0   # kg/m³: the densest thing carried (a nose weight); any item takes at least its mass of it in room
+CRAMMED = 3.0     # an item needing this many times the room its place can give is a slip of its position's unit
 FIN_BLOCK = 0.3   # a fin thicker than this share of its root chord is a block: built fins are 2–12 % (1/8 in balsa
 #                   on a 2 in root, 1/2 in plywood on a high-power one's 6 in)
 FIN_FILM = 1e-4   # m: a fin thinner than paper (0.1 mm) is a slip of the unit; built fins: card 0.3 mm and up
@@ -72,7 +74,8 @@ def review(rocket: Rocket) -> tuple[Finding, ...]:
         return (*_size(rocket), *motor_fit(rocket), *motor_curve(rocket), *_fins(rocket), *_body(rocket))
     ahead, after = _unfinned(_Unfinned(rocket.body, rocket.length, rocket.motor, rocket.length_unit, rocket.source,
                                        rocket.unlit_motors, rocket.pod_motors))
-    return (*ahead, *_density(rocket), *_fins(rocket), *after, *_featherweights(rocket))
+    return (*ahead, *_density(rocket), *_fins(rocket), *after, *_featherweights(rocket),
+            *_crammed(rocket.body, rocket.masses, rocket.length_unit, rocket.source))
 
 
 class _Unfinned(NamedTuple):
@@ -95,8 +98,11 @@ def _unfinned(rocket: _Unfinned) -> tuple[tuple[Finding, ...], tuple[Finding, ..
 
 
 def _text(rocket: Rocket, x: float) -> str:
-    u = rocket.length_unit
-    return f"{units.to(x, u):.4g} {u}"
+    return _text_in(rocket.length_unit, x)
+
+
+def _text_in(unit: str, x: float) -> str:
+    return f"{units.to(x, unit):.4g} {unit}"
 
 
 def size_problem(rocket: Rocket) -> str | None:
@@ -190,6 +196,42 @@ def _featherweights(rocket: Rocket) -> list[Finding]:
     return [Finding("size", "warn", f"{written(light[0]):.3g} {unit}", f"≥ {FEATHER * 1000:g} g",
                     f"{words}: lighter than any part a rocket carries; is a mass in kg in this file of {unit}?",
                     light[0].mass, FEATHER, "kg", "at_least")]
+
+
+@kept.by_value(64)   # a sweep of the fins has the same body and items in every variant
+def _crammed(body: tuple[BodySegment, ...], masses: tuple, unit: str, source: str) -> tuple[Finding, ...]:
+    """A design's mass item placed where the rocket has no room for it: its CG at ``x`` with the item not ahead
+    of the tip nor behind the tail, it lies within [2x - L, 2x] at most (as a uniform item centred there), and
+    that outline must hold its mass even as lead. A parachute's "4.7" (inches) in a mm file sat 4.7 mm from an
+    ogive's tip, where the nose is 1.6 mm across: STABLE 1.61 cal and GO for a rocket of 0.70 cal, NO-GO."""
+    if not source.lower().endswith(".toml") or not body:
+        return ()
+    length = body[-1].x1
+    for m in (m for m in masses if m.mass > 0 and m.origin == "given"):
+        need = m.mass / LEAD
+        if need <= CRAMMED * _room_around(body, m.x, length):
+            continue
+        written = units.to(m.x, unit)
+        fits = [u for u in ("mm", "cm", "in", "m") if u != unit and (x := written * units.LENGTH[u]) <= length
+                and need <= _room_around(body, x, length)]
+        hint = f"; did you mean {' or '.join(f'{written:g} {u}' for u in fits)}?" if fits else ""
+        return (Finding("size", "fail", _text_in(unit, m.x), "room for its mass",
+                        f"'{m.name}' ({m.mass * 1000:.3g} g) is placed {_text_in(unit, m.x)} from the nose tip, where "
+                        f"the rocket has no room for it (not even as lead); check its position{hint}"),)
+    return ()
+
+
+def _room_around(body: tuple[BodySegment, ...], x: float, length: float) -> float:
+    """The volume, m³, of the body's outline within [2x - L, 2x]: the most an item centred at ``x`` can fill."""
+    lo, hi = max(0.0, 2.0 * x - length), min(length, 2.0 * x)
+    total = 0.0
+    for s in body:
+        a, b = max(s.x0, lo), min(s.x1, hi)
+        if b > a:
+            xs = np.linspace(a, b, 33)
+            area = np.pi * s.radius(xs) ** 2
+            total += float(np.sum(0.5 * (area[1:] + area[:-1]) * np.diff(xs)))   # the trapezoid rule
+    return total
 
 
 def density_problem(rocket: Rocket) -> tuple[float, str] | None:
@@ -513,6 +555,18 @@ def _fins(rocket: Rocket) -> list[Finding]:
     return out
 
 
+def _base_slip(rocket: Rocket, nose: BodySegment, after: tuple[BodySegment, ...]) -> str:
+    """", or its diameter: did you mean 0.945 in?" where a nose's base is under half the part after it and another
+    unit gives that part's size (a nose typed in inches in a mm file reads as a needle); "" otherwise."""
+    d, u = 2.0 * nose.r_aft, rocket.length_unit
+    wide = 2.0 * after[0].r_fore if after else 0.0
+    if not d < 0.5 * wide:
+        return ""
+    fits = fitting_unit(units.to(d, u), 0.8 * wide, 1.25 * wide, exclude=u, readings=("mm", "cm", "m", "in"))
+    return (f", or its diameter: did you mean {units.to(d, u):.4g} {fits} ('{after[0].name}' after it is "
+            f"{_text(rocket, wide)} across)?") if fits else ""
+
+
 def _tapers_under(segment: BodySegment, fins, x0: float, x1: float) -> bool:
     """Whether the tapering ``segment`` changes the surface under the fins' root (x0–x1) enough to matter: over
     at least TAPER_SHARE of the root, by at least TAPER_STEP of the body radius. A mesh's tail step a fraction
@@ -526,13 +580,14 @@ def _body(rocket: Rocket) -> list[Finding]:
     """Neighbouring body parts that do not meet: a step in diameter with no transition between them; a nose
     longer than any built (a slip of its length: the rocket, its CG and CP move with it)."""
     out = []
-    for nose in (s for s in rocket.body if s.kind == "nose" and s.r_aft > 0):
+    for i, nose in ((i, s) for i, s in enumerate(rocket.body) if s.kind == "nose" and s.r_aft > 0):
         fineness = (nose.x1 - nose.x0) / (2.0 * nose.r_aft)
         if fineness > NOSE_FINENESS:
             out.append(Finding("body", "fail", _text(rocket, nose.x1 - nose.x0), f"≤ {NOSE_FINENESS:g} diameters",
                                f"'{nose.name}' is {_text(rocket, nose.x1 - nose.x0)} long, {fineness:.3g} times its "
-                               f"{_text(rocket, 2.0 * nose.r_aft)} base: no nose cone is built so; check its length",
-                               fineness, NOSE_FINENESS, "", "at_most"))
+                               f"{_text(rocket, 2.0 * nose.r_aft)} base: no nose cone is built so; check its length"
+                               + _base_slip(rocket, nose, rocket.body[i + 1:i + 2]), fineness, NOSE_FINENESS, "",
+                               "at_most"))
     for fore, aft in zip(rocket.body, rocket.body[1:]):
         a, b = 2 * fore.r_aft, 2 * aft.r_fore
         if abs(a - b) > DIAMETER_STEP * max(a, b):

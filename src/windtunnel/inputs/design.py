@@ -510,6 +510,7 @@ def _body(tables, x: float = 0.0, pod: bool = False, lower: bool = False) -> tup
     and a ``lower`` stage's has none (the nose is stage 1's, the top)."""
     segments: list[BodySegment] = []
     counts: dict[str, int] = {}
+    too_thick = None   # (table, index, wall, diameter) of the first part whose wall is wider than its radius
     for i, t in enumerate(tables):
         kind = t.kind("component", ["nose", "body", "transition"])
         if kind is None:
@@ -542,20 +543,31 @@ def _body(tables, x: float = 0.0, pod: bool = False, lower: bool = False) -> tup
         structure = t.structure(solid_default=kind != "body", extent=(x, x + length))
         if kind == "body" and structure.thickness is None and structure.mass is None:
             raise t.error("thickness", "missing: a body tube needs its wall thickness")
-        if structure.thickness is not None and structure.thickness > max(r_fore, r_aft):
-            wide = max(r_fore, r_aft) * 2.0
-            said = (f"{units.to(structure.thickness, t.length_unit):g} {t.length_unit} is larger than the radius of "
-                    f"its {units.to(wide, t.length_unit):.4g} {t.length_unit} diameter")
-            others = [s.r_aft * 2.0 for s in segments if s.r_aft > 0]
-            if others and wide < 0.5 * min(others):   # 0.945 (inches) among 24 mm parts: the diameter is the slip
-                before = f"{units.to(others[-1], t.length_unit):.4g} {t.length_unit}"
-                said += f"; is the diameter in another unit (the part before it is {before} across)?"
-            raise t.error("thickness", said)
+        if structure.thickness is not None and structure.thickness > max(r_fore, r_aft) and too_thick is None:
+            too_thick = (t, len(segments), structure.thickness, max(r_fore, r_aft) * 2.0)   # said once all are read
         segments.append(BodySegment(kind=kind, name=name, x0=x, length=length, r_fore=r_fore, r_aft=r_aft,
                                     shape=shape, parameter=parameter, structure=structure,
                                     finish=t.text("finish", choices=FINISHES)))
         x += length
+    if too_thick is not None:
+        raise _wall_past_axis(segments, *too_thick)
     return tuple(segments)
+
+
+def _wall_past_axis(segments: list[BodySegment], t: "_Table", i: int, wall: float, wide: float) -> InputError:
+    """A wall wider than its part's radius, and where the diameter is the slip (0.945, inches, beside 24 mm
+    parts), the reading that gives its neighbour's size: the part before it, else the one after (a nose's)."""
+    u = t.length_unit
+    said = f"{units.to(wall, u):g} {u} is larger than the radius of its {units.to(wide, u):.4g} {u} diameter"
+    near = [(s, "before") for s in reversed(segments[:i])] + [(s, "after") for s in segments[i + 1:]]
+    near = [(2.0 * max(s.r_fore, s.r_aft), where) for s, where in near if max(s.r_fore, s.r_aft) > 0]
+    if near and wide < 0.5 * min(d for d, _ in near):
+        d, where = near[0]
+        across = f"{units.to(d, u):.4g} {u}"
+        fits = limits.fitting_unit(units.to(wide, u), 0.8 * d, 1.25 * d, exclude=u, readings=("mm", "cm", "m", "in"))
+        said += (f"; did you mean {units.to(wide, u):.4g} {fits} (the part {where} it is {across} across)?" if fits
+                 else f"; is the diameter in another unit (the part {where} it is {across} across)?")
+    return t.error("thickness", said)
 
 
 def _shape_parameter(t: _Table, shape: str) -> float | None:
