@@ -476,3 +476,16 @@ def test_an_envelope_of_no_crosswind_is_not_fly_only_below_0_m_s(run_cli):
     envelope = checks_of(run_cli, path)["envelope"]
     assert envelope["status"] == "fail" and "0.0 m/s" not in envelope["message"], envelope
     assert envelope["message"].endswith("in the lightest crosswind its margin falls below 1 cal."), envelope
+
+
+def test_a_cm_design_declared_mm_names_both_readings_that_fit(run_cli, tmp_path):
+    """The Alpha in cm under a units table of mm (a 27 mm rocket): the hint named only inches, the reading nearest
+    half a metre, and following it gave GO for a rocket 2.54 times its size. Both readings are named."""
+    text = (EXAMPLES / "alpha.toml").read_text()
+    scaled = re.sub(r"^(length|diameter|root_chord|tip_chord|span|sweep|thickness|position|mount_diameter|"
+                    r"inner_diameter) = ([\d.]+)", lambda m: f"{m[1]} = {float(m[2]) / 10:.4g}", text, flags=re.M)
+    path = tmp_path / "cm.toml"
+    path.write_text(scaled.replace('file = "Estes_C6.eng"', 'designation = "C6-5"'))
+    assert error_line(run_cli, "analyze", path).endswith(
+        'did you mean units = { length = "in" } (0.686 m) or units = { length = "cm" } (0.27 m)? (measure the '
+        'rocket to tell which)')

@@ -121,6 +121,7 @@ def size_problem(rocket: Rocket) -> str | None:
 
 
 TYPICAL_LENGTH = 0.5   # m: the reading nearest it is named first (most model rockets are 0.3–1 m long)
+SECOND_READING = 0.15  # m: another reading is named too from this length (a rocket under 15 cm is rare)
 
 
 def refuse_implausible(rocket: Rocket, file: str, units_given: bool = False) -> None:
@@ -145,15 +146,21 @@ def size_error(rocket: Rocket, field: str, file: str) -> InputError | None:
     unit = rocket.length_unit
     number = units.to(rocket.length, unit)
     if subject(rocket) == "rocket":
-        r = RANGES["rocket_length"]
-        fits = fitting_unit(number, r.low, r.high, exclude=unit, prefer=TYPICAL_LENGTH)
+        r, usual = RANGES["rocket_length"], RANGES["usual_rocket_length"]
+        fits = [fitting_unit(number, r.low, r.high, exclude=unit, prefer=TYPICAL_LENGTH)]
+        # every usual reading, the nearest first: cm numbers declared mm fit cm (0.27 m) and inches (0.686 m)
+        # alike, and naming one sent a cm file to inches, a GO for a rocket 2.54 times its size
+        fits += [u for u in READINGS if u not in (unit, fits[0]) and
+                 SECOND_READING <= number * units.LENGTH[u] <= usual.high]
     else:   # a part alone may be shorter than any rocket: the reading its width fits an airframe in says more
         d = RANGES["airframe_diameter"]
-        fits = fitting_unit(units.to(rocket.reference_diameter, unit), d.low, d.high, exclude=unit)
-    how = (None if not fits or field == "length" else f"--units {fits}" if field == "--units"
-           else f'units = {{ length = "{fits}" }}')
-    hint = f"; did you mean {how} ({number * units.LENGTH[fits]:.3g} m)?" if how else ""
-    return InputError(file, field, problem + hint)
+        fits = [fitting_unit(units.to(rocket.reference_diameter, unit), d.low, d.high, exclude=unit)]
+    if fits[0] is None or field == "length":
+        return InputError(file, field, problem)
+    how = [f"--units {u}" if field == "--units" else f'units = {{ length = "{u}" }}' for u in fits]
+    said = " or ".join(f"{h} ({number * units.LENGTH[u]:.3g} m)" for h, u in zip(how, fits))
+    return InputError(file, field, f"{problem}; did you mean {said}?" + (
+        " (measure the rocket to tell which)" if len(fits) > 1 else ""))
 
 
 def subject(rocket: Rocket) -> str:

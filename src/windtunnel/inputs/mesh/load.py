@@ -171,8 +171,9 @@ def _refuse_declared_size(rocket: Rocket, declared: str, file: str) -> None:
             problem += f"; no unit --units takes gives a model rocket's sizes{_twice_converted(size)}"
     if problem is None:
         return
-    hint = (f"; did you mean --units {unit} ({size.length * units_mod.LENGTH[unit]:.3g} m)?"
-            if how != "out of range" and unit != declared else "")
+    readings = [u for u in (fitting if how != "out of range" else ()) if u != declared]   # each named: cm numbers
+    hint = ("; did you mean " + " or ".join(f"--units {u} ({size.length * units_mod.LENGTH[u]:.3g} m)"  # fit cm and
+                                            for u in readings) + "?" if readings else "")               # in alike
     raise InputError(file, f"{unit_declared(declared)} declared in the 3MF", problem + hint)
 
 
