@@ -643,3 +643,20 @@ def test_a_size_gets_the_article_it_is_read_aloud_with(number, article):
     """The goal parachute was "a 87.14 cm parachute"."""
     from windtunnel.checks import _article
     assert _article(number) == article
+
+
+def test_mach_shows_the_cp_there_but_does_not_move_the_go_no_go(run_cli, write_design):
+    """The Alpha with 30 mm fins is no-go at 0.99 cal; `--mach 0.9` moved its fins' lift aft and read 1.20 cal, GO,
+    for a rocket flying at Mach 0.4 (and --mach 2.5 failed a two-stage flying at Mach 0.46). The verdict shows the
+    margin at --mach; the go / no-go takes the launch and burnout states at Mach 0.3."""
+    path = write_design(BASE.replace("span = 50", "span = 30"))
+    base = json.loads(run_cli("analyze", path, "--json")[1])
+    base_checks = {c["name"]: c for c in base["checks"]}
+    assert base["ready"] == "no-go" and base_checks["margin_launch"]["status"] == "fail", base_checks
+    for mach in ("0.9", "1.5"):
+        data = json.loads(run_cli("analyze", path, "--json", "--mach", mach)[1])
+        checks = {c["name"]: c for c in data["checks"]}
+        assert data["launch"]["margin_cal"] > 1.0 and data["ready"] == "no-go", (mach, data["launch"])
+        assert checks["margin_launch"]["value"] == base_checks["margin_launch"]["value"], mach
+        assert "CP at Mach 0.3" in checks["margin_launch"]["message"]
+        assert checks["margin_burnout"]["value"] == base_checks["margin_burnout"]["value"], mach

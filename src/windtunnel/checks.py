@@ -248,9 +248,25 @@ def with_configurations(analysis, configs):
             configs)
 
 
+# The Mach the go / no-go takes the static launch and burnout states at, whatever --mach shows: --mach 0.9 on a
+# rocket flying at Mach 0.4 moved its fins' lift aft and a 0.99 cal NO-GO read 1.20 cal, GO (and --mach 2.5 failed a
+# two-stage flying at Mach 0.46). The states in flight (rail exit, max Mach, max q) are taken at their own Mach.
+GO_MACH = 0.3
+
+
+def static_margins(a) -> tuple[float, float]:
+    """(launch, burnout) margins of Analysis ``a``, calibers, with the CP at GO_MACH (its own at --mach 0.3)."""
+    if a.mach == GO_MACH:
+        return a.launch_margin.calibers, a.burnout_margin.calibers
+    from .aero.barrowman import barrowman
+    cp, d = barrowman(a.rocket, GO_MACH).cp, a.rocket.reference_diameter
+    return (cp - a.launch.cg) / d, (cp - a.burnout.cg) / d
+
+
 def _smallest_margin(a) -> tuple[float, str]:
-    """(the smallest margin an Analysis has, where): at launch, at burnout, at max Mach or max q."""
-    found = [(a.launch_margin.calibers, "at ignition"), (a.burnout_margin.calibers, "at burnout")]
+    """(the smallest margin an Analysis has, where): at launch, at burnout (at GO_MACH), at max Mach or max q."""
+    launch, burnout = static_margins(a)
+    found = [(launch, "at ignition"), (burnout, "at burnout")]
     for key, what in (("max_mach", "at max Mach"), ("max_q", "at max q")):
         point = a.extras.get(key)
         if point:
@@ -363,12 +379,14 @@ def _stability(a, rail) -> list[Check]:
         return []
     t = a.thresholds
     # Without a motor the rocket is not one that flies (a motor in the tail moves the CG aft): said so.
-    states = [("margin_launch", stability.launch_state(a.rocket), a.launch_margin.calibers)]
+    launch, burnout = static_margins(a)
+    at = "" if a.mach == GO_MACH else f" (CP at Mach {GO_MACH:g}, as the go / no-go takes it whatever --mach)"
+    states = [("margin_launch", stability.launch_state(a.rocket) + at, launch)]
     if rail is not None:
         states.append(("margin_rail_exit", "at rail exit", rail.margin_calibers))
     unknown = a.rocket.motor is not None and not assessed(a.rocket, "burnout.cg")
     if a.rocket.motor is not None and not unknown:
-        states.append(("margin_burnout", "at burnout", a.burnout_margin.calibers))
+        states.append(("margin_burnout", "at burnout" + at, burnout))
     states += [(name, f"at {state}", m) for name, state, m in _flight_states(a)]
     out, need = [], f"≥ {t.stable:g} cal"   # (the limit's words, as each state's check shows them)
     for name, where, m in states:
