@@ -618,15 +618,21 @@ def test_a_fin_with_no_root_chord_fails_its_check_rather_than_crashing():
 @needs_real
 def test_a_fin_cut_with_no_root_edge_is_left_out_and_said(tmp_path, monkeypatch):
     """The far rocket read without centring (as before) cut a fin's outline with one corner on the root, and that
-    fin stood for the set: such an outline is left out, said, and the set read from the other fins."""
+    fin stood for the set: such an outline is left out, said, and the set read from the other fins. (The corner
+    off the root by the rounding is now taken as on its root, a root tilted by 1/64 mm: ``fins._tilted_root``;
+    as the clip alone cut it, it is left out.)"""
     import importlib
 
-    from windtunnel.inputs.mesh import read
+    from windtunnel.inputs.mesh import fins as mesh_fins, read
     mesh_load = importlib.import_module("windtunnel.inputs.mesh.load")   # the module, not the function it exports
     monkeypatch.setattr(mesh_load, "_centred_if_far", lambda tris, lo, hi: (tris, lo, hi))
     tris = read.read(REAL / "rt_demo.stl")[0]
     path = tmp_path / "far.stl"
     path.write_bytes(meshing.stl_bytes(tris + np.array([250000.0, 100000.0, 0.0], np.float32)))
+    tilted = windtunnel.load(path, material="PLA")
+    assert not any("has no root edge along the body" in w for w in tilted.warnings), tilted.warnings
+    close(tilted.fins[0].root_chord, load("rt_demo.stl").fins[0].root_chord, 5e-3)   # float32 250 m out: 1/64 mm
+    monkeypatch.setattr(mesh_fins, "_tilted_root", lambda x, y, clipped, delta: clipped)
     rocket = windtunnel.load(path, material="PLA")
     assert any("has no root edge along the body" in w for w in rocket.warnings), rocket.warnings
     (fins,) = rocket.fins

@@ -407,6 +407,8 @@ def classify(rec: Recognition, t: np.ndarray | None = None) -> Kind:
     thick = _thick_fins(rec)
     if thick:
         return Kind("whole" if nose else "part", "thick fins", (thick,))
+    if rec.unread:     # a planform the mesh's own sections contradict: its lift and CP are not known
+        return Kind("whole" if nose else "part", "unreadable fins", rec.unread)
     if nose and rec.staggered:    # a fin set's fins at different stations: no one set stands for them
         return Kind("whole", "staggered fins", rec.staggered)
     if nose and rec.fins:

@@ -26,6 +26,14 @@ ROOT_CLIP = 5e-3        # of the body radius: the cut is clipped this far above 
 # fit at 0.1–0.4 mm), whatever the rocket's size: a fin so far off stands on the body. More, under a fin or along
 # the axis between parts, is an exploded view (classify).
 CLEARANCE = 0.5e-3      # m
+# A fin's own root edge rising from the body no steeper than this (rise over run) is still its root: a mesh
+# decimated on a grid tilts it (rt_demo on a 1 mm grid: 0.8 %); a leading edge, even a fillet's, rises steeper.
+ROOT_TILT = 0.05
+# A fin's planform against its own sections seen from the side (``disagreement``): a root edge shorter than the
+# stretch it stands on the body along by more than this of it (and 3 stations), or an area differing by more
+# than this of the larger, is no reading of that fin.
+SIDE_ROOT = 0.25
+SIDE_AREA = 0.15
 # Fins of one set share a station: root edges further apart than this (of the root chord) are a misassembly.
 # The real meshes' cut edges agree to 0.003 % of it; a coarse body polygon's facets move a swept root's end by
 # about 1 % (its corners stand 3.4 % of the radius above the median).
@@ -170,13 +178,15 @@ def fin_planform(tris: np.ndarray, p: Protrusion, root_radius: float, dx: float,
     fin = shapely.normalize(fin).simplify(1e-4 * p.height, preserve_topology=True)
     ring = np.asarray(fin.exterior.coords)[:-1]
     y = ring[:, 1] - root_radius
-    on_root = y <= delta * (1 + 1e-9) + 1e-12
-    if not np.any(on_root):
+    clipped = y <= delta * (1 + 1e-9) + 1e-12
+    if not np.any(clipped):
         return None
-    # Lower each clipped vertex onto the root along the fin edge it belongs to (not straight down).
+    on_root = _tilted_root(ring[:, 0], y, clipped, delta)
+    # Lower each clipped vertex onto the root along the fin edge it belongs to (not straight down); a fin's own
+    # root corner (a tilted root) keeps its station.
     xr = ring[:, 0].copy()
     n = len(ring)
-    for i in np.flatnonzero(on_root):
+    for i in np.flatnonzero(clipped):
         for j in ((i - 1) % n, (i + 1) % n):
             if not on_root[j] and y[j] > y[i]:
                 xr[i] = ring[i, 0] + (ring[j, 0] - ring[i, 0]) * (0.0 - y[i]) / (y[j] - y[i])
@@ -196,7 +206,7 @@ def fin_planform(tris: np.ndarray, p: Protrusion, root_radius: float, dx: float,
     if last + 1 < len(pts):
         tail = np.arange(last + 1, len(pts))
         keep.append(int(tail[np.argmax(pts[tail, 0])]))
-    pts = pts[keep]
+    pts = _without_ledges(pts[keep], delta + CLEARANCE, 2 * dx)
     # One tip edge, not corners microns apart: the axis fitted to a faceted body is off by ~1e-5 rad, which
     # tilts a straight tip over its chord; the mid-chord sweep is taken between the root's and the tip's
     # mid-chord, and a tip read as one corner would be the wrong end of it.
@@ -205,6 +215,90 @@ def fin_planform(tris: np.ndarray, p: Protrusion, root_radius: float, dx: float,
     x_le = float(pts[0, 0])
     pts[:, 0] -= x_le
     return pts, x_le
+
+
+@dataclass(frozen=True)
+class SideView:
+    """A fin's own section segments seen along its roll angle: per station it crosses, how near the axis and how
+    far out they reach (radius, m)."""
+    x: np.ndarray
+    inner: np.ndarray
+    outer: np.ndarray
+
+
+def side_view(st: mesh_sections.Stations, piece: np.ndarray, index: int) -> SideView:
+    """The side view of the protrusion ``index`` from the segments ``piece`` gives it."""
+    sel = np.flatnonzero(piece == index)
+    rho = np.hypot(np.concatenate([st.a[sel, 0], st.b[sel, 0]]), np.concatenate([st.a[sel, 1], st.b[sel, 1]]))
+    k = np.concatenate([st.station[sel], st.station[sel]])
+    ks = np.unique(k)
+    inner, outer = np.full(len(st.x), np.inf), np.zeros(len(st.x))
+    np.minimum.at(inner, k, rho)
+    np.maximum.at(outer, k, rho)
+    return SideView(st.x[ks], inner[ks], outer[ks])
+
+
+def disagreement(pts: np.ndarray, cant: float, side: SideView, r_b: float, dx: float) -> str | None:
+    """Why the planform ``pts`` (as ``fin_planform`` gives it) cannot be the fin the side view ``side`` shows
+    (its own segments at each station): a root edge shorter than the stretch the fin stands on the body along
+    (standing out of it further than a glue clearance), or an area other than the side view's. None when they
+    agree."""
+    from shapely.geometry import Polygon
+
+    if len(side.x) == 0:
+        return None
+    band = r_b * (1 + ROOT_CLIP) + CLEARANCE        # on the body, to a glue clearance; a ledge no higher is none
+    standing = side.x[(side.inner <= band) & (side.outer > band)]
+    root = _root_chord(pts) * math.cos(cant)
+    if len(standing):
+        along = float(standing.max() - standing.min()) + dx
+        if root < along - max(3 * dx, SIDE_ROOT * along):
+            return (f"its root edge cut from the mesh is {root * 1000:.3g} mm long, but the fin stands on the body "
+                    f"along {along * 1000:.3g} mm")
+    seen = float(np.sum((side.outer - np.maximum(side.inner, r_b)).clip(min=0.0))) * dx
+    area = Polygon(pts).area * math.cos(cant)
+    if abs(area - seen) > SIDE_AREA * max(area, seen):
+        return (f"its outline cut from the mesh is {area * 1e6:.4g} mm², but its sections seen from the side cover "
+                f"{seen * 1e6:.4g} mm²")
+    return None
+
+
+def _tilted_root(x: np.ndarray, y: np.ndarray, clipped: np.ndarray, delta: float) -> np.ndarray:
+    """The outline's vertices (x, y: height above the root radius, a ring) on the fin's root: those the clip cut
+    (``clipped``), and the fin's own root edge where it rises from the clip no steeper than ROOT_TILT and no
+    higher than CLEARANCE above it. A root not quite along the axis (a decimated mesh's corners moved by its
+    grid: rt_demo clustered on a 1 mm grid stands its fin's root 0.13 mm above the body at one end and below
+    the clip at the other) was cut by the clip part way along: the root read as 3.6 mm, not 20."""
+    on = clipped.copy()
+    n = len(x)
+    grown = True
+    while grown:
+        grown = False
+        for i in np.flatnonzero(on):
+            for j in ((i - 1) % n, (i + 1) % n):
+                rise, run = y[j] - y[i], abs(x[j] - x[i])
+                if not on[j] and y[j] <= delta + CLEARANCE and 0.0 <= rise <= ROOT_TILT * run:
+                    on[j] = grown = True
+    return clipped if on.all() else on     # a sliver all within it is no fin's root: left as the clip cut it
+
+
+def _without_ledges(pts: np.ndarray, band: float, run: float) -> np.ndarray:
+    """The outline ``pts`` (from its root's leading corner up the leading edge, round to its trailing corner) with
+    a ledge at either end of the root cut off: a strip no higher than ``band`` above the root, flat (rising no
+    more than ROOT_TILT), running further than ``run`` ahead of (behind) where the fin's own edge meets the root.
+    A coarse body polygon's corner at the fin's roll angle stands above the median radius the root is taken at
+    (rt_demo clustered on a 2 mm grid: 0.15 mm, 9.5 mm ahead of the fin), and its cut read as the fin's root."""
+    for _ in range(2):        # the leading end, then (turned round) the trailing one
+        high = np.flatnonzero(pts[:, 1] > band)
+        if len(high) and high[0] >= 2:
+            a = int(high[0])
+            (qx, qy), (px, py) = pts[a - 1], pts[a]
+            meets = qx - qy * (px - qx) / (py - qy)           # the edge from the strip on, down to the root
+            ahead = (meets - pts[0, 0]) * np.sign(qx - pts[0, 0])
+            if qy <= ROOT_TILT * abs(qx - pts[0, 0]) and ahead > run:
+                pts = np.concatenate([[[meets, 0.0]], pts[a:]])
+        pts = pts[::-1]
+    return pts
 
 
 def _root_chord(pts: np.ndarray) -> float:
@@ -240,7 +334,8 @@ def fin_sets(tris, st, radius, protrusions, piece, warnings):
     """Group the fins (plates big enough) that overlap axially into fin sets; the aft-most set first.
 
     Returns (fin sets, the protrusion indices of each set's fins, for ``Rocket.incomplete`` each set whose fins
-    stand at different stations (``staggered``))."""
+    stand at different stations (``staggered``) and each whose planform disagrees with the mesh's sections
+    (``disagreement``))."""
     from shapely.errors import GEOSException
 
     r_max = float(radius.max())
@@ -256,7 +351,7 @@ def fin_sets(tris, st, radius, protrusions, piece, warnings):
     tx = tris[:, :, 0]
     x_range = (np.minimum(np.minimum(tx[:, 0], tx[:, 1]), tx[:, 2]),
                np.maximum(np.maximum(tx[:, 0], tx[:, 1]), tx[:, 2]))
-    out, member_sets, misassembled = [], [], []
+    out, member_sets, misassembled, unread = [], [], [], []
     for g_index, group in enumerate(reversed(groups)):
         members = sorted(group, key=lambda i: protrusions[i].angle)
         lead = protrusions[members[0]]
@@ -301,9 +396,12 @@ def fin_sets(tris, st, radius, protrusions, piece, warnings):
             if res is not None:
                 planforms.append((i, res))
         warnings += sorted(set(notes))
+        # Outlines their own sections contradict (a coarse mesh's cut gone wrong) stand for no fin, nor at a station.
+        wrong = [disagreement(pts, cant, side_view(st, piece, i), r_b, dx) for i, (pts, _) in planforms]
+        fair = [k for k in range(len(planforms)) if wrong[k] is None] or list(range(len(planforms)))
         # each cut fin's root edges along the axis (its planform's chord turned by the cant)
         roots = [(x_le, x_le + float(pts[pts[:, 1] == 0.0, 0].max()) * math.cos(cant))
-                 for _, (pts, x_le) in planforms]
+                 for _, (pts, x_le) in (planforms[k] for k in fair)]
         if why := staggered(roots):
             misassembled.append(why)
         if not planforms:
@@ -315,11 +413,21 @@ def fin_sets(tris, st, radius, protrusions, piece, warnings):
         for _, (pts, _) in planforms:
             areas.append(Polygon(pts).area)
         areas = np.asarray(areas)
-        ref = int(np.argsort(areas)[len(areas) // 2])       # the median fin stands for the set
+        # the median fin stands for the set; of those whose outline agrees with their side view, if any do
+        ref = fair[int(np.argsort(areas[fair])[len(fair) // 2])]
+        if wrong[ref] is not None:
+            unread.append(f"the {len(members)} fins' planform cannot be read from the mesh ({wrong[ref]}; a "
+                          "coarse or decimated mesh?), so their lift and CP are unknown; export the fins at a finer "
+                          "resolution")
+        elif len(fair) < len(planforms):
+            warnings.append(f"{len(planforms) - len(fair)} of the {len(members)} fins' outlines cut from the mesh "
+                            f"do not match their sections ({next(w for w in wrong if w)}): the planform is one of "
+                            "the others'")
         i_ref, (pts, x_le) = planforms[ref]
         count = len(members)
-        if areas.max() - areas.min() > 0.03 * areas.max():
-            warnings.append(f"the {count} fins differ in area by {(areas.max() - areas.min()) / areas.max():.0%}: "
+        alike = areas[fair]
+        if alike.max() - alike.min() > 0.03 * alike.max():
+            warnings.append(f"the {count} fins differ in area by {(alike.max() - alike.min()) / alike.max():.0%}: "
                             "the median one is used for all")
         angles = np.array([protrusions[i].angle for i in members])
         spacing = np.diff(np.r_[angles, angles[0] + 2 * math.pi])
@@ -341,7 +449,7 @@ def fin_sets(tris, st, radius, protrusions, piece, warnings):
                           thickness=thickness, body_radius=r_b, kind="freeform", roll=float(angles[0]),
                           cant=cant, structure=NO_MASS, offsets=offsets))
         member_sets.append(tuple(members))
-    return tuple(out), tuple(member_sets), tuple(misassembled)   # the main (aft-most) set first, as a design lists it
+    return tuple(out), tuple(member_sets), tuple(misassembled), tuple(unread)   # the main (aft-most) set first, as a design lists it
 
 
 def staggered(roots: list[tuple[float, float]]) -> str | None:
