@@ -661,12 +661,12 @@ def _cube(size, centre):
 @needs_real
 @pytest.mark.parametrize("name, extra, where, taken", [
     ("cube", _cube(2.0, (5.0, 0.0, 163.6)), "2 mm across, 39–41 mm ahead of the nose tip, 5 mm off the axis",
-     "it is taken for the nose tip (the rocket read as 168.6 mm long, not 127.6 mm: every station, and a --cg "
-     "measured from the tip, is off by 41 mm)"),
+     "it is left out of the rocket's outline (the rocket is read from its own nose tip, 127.6 mm long; with it the "
+     "mesh is 168.6 mm), but weighed into it"),
     ("triangle", [[(5.0, 0.0, 163.6), (6.0, 0.0, 163.6), (5.0, 1.0, 163.6)]],
-     "1 mm across, 40 mm ahead of the nose tip, 5.52 mm off the axis", "the rocket read as 167.6 mm long, not 127.6"),
+     "1 mm across, 40 mm ahead of the nose tip, 5.52 mm off the axis", "127.6 mm long; with it the mesh is 167.6 mm"),
     ("aft triangle", [[(5.0, 0.0, -44.0), (6.0, 0.0, -44.0), (5.0, 1.0, -44.0)]],
-     "1 mm across, 40 mm behind the aft end, 5.52 mm off the axis", "it lengthens the outline")],
+     "1 mm across, 40 mm behind the aft end, 5.52 mm off the axis", "127.6 mm long; with it the mesh is 167.6 mm")],
     ids=["cube", "triangle", "aft triangle"])
 def test_a_loose_part_off_the_axis_ahead_of_the_nose_or_behind_the_tail_is_no_part_of_the_rocket(tmp_path, run_cli,
                                                                                                name, extra, where,
@@ -675,10 +675,12 @@ def test_a_loose_part_off_the_axis_ahead_of_the_nose_or_behind_the_tail_is_no_pa
     nose tip: 168.6 mm long, not 127.6, and a --cg measured from the real tip read from the cube's station, so
     "--mass 12 g --cg 95 mm" was STABLE / GO where rt_demo is UNSTABLE / NO-GO. On the axis the same cube is an
     exploded view, and outside the body's radius a spare part; off the axis within it, it is the same: a part
-    apart (one behind the tail lengthens the outline)."""
+    apart (one behind the tail lengthened the outline). The rocket is read without it, from its own nose tip."""
     path = _rt_demo_with(tmp_path, f"{name}.stl".replace(" ", "_"), extra)
     rocket = windtunnel.load(path, mass="12 g")
     assert rocket.mesh.info["kind"] == "exploded"
+    close(rocket.length, load("rt_demo.stl").length, 1e-4)
+    close(rocket.fins[0].x_root_le, load("rt_demo.stl").fins[0].x_root_le, 1e-4)
     (reason,) = rocket.incomplete
     assert reason.startswith(f"a separate part touching no other lies outside the rocket along its axis ({where}): "), \
         reason
@@ -690,3 +692,59 @@ def test_a_loose_part_off_the_axis_ahead_of_the_nose_or_behind_the_tail_is_no_pa
     alone = json.loads(run_cli("analyze", REAL / "rt_demo.stl", "--mass", "12 g", "--cg", "95 mm", "--with", extras,
                                "--json")[1])
     assert alone["ready"] == "no-go" and alone["verdict"] == "unstable"
+
+
+# --- a loose part beside the body, within its length, closed or open ------------------------------------------
+
+def _opened(tris):
+    """``tris`` with one triangle of its largest shell left out: an open mesh (no volume), the rest as it was."""
+    from windtunnel.inputs.mesh import shells
+    label = shells.labels(tris)
+    return np.delete(tris, np.flatnonzero(label == np.bincount(label).argmax())[0], axis=0)
+
+
+def _lug(centre):
+    import trimesh
+    lug = trimesh.creation.annulus(1.5, 2.0, 15.0)
+    lug.apply_translation(centre)
+    return lug.triangles
+
+
+@needs_real
+@pytest.mark.parametrize("closed", [True, False], ids=["closed", "open"])
+@pytest.mark.parametrize("extra, where, gap", [
+    (_cube(2.0, (10.9, 0.0, 60.0)), "2 mm across at 62.6–64.6 mm from the nose tip, ", 3.0),
+    (_cube(2.0, (7.7, 7.7, 10.0)), "2 mm across at 112.6–114.6 mm from the nose tip, ", 2.59),   # between two fins
+    (_lug((0.0, -10.9, 60.0)), "15 mm across at 56.1–71.1 mm from the nose tip, ", 2.0)],
+    ids=["cube 3 mm off", "cube between fins", "lug 2 mm off"])
+def test_a_loose_part_beside_the_body_is_no_part_of_the_rocket(tmp_path, closed, extra, where, gap):
+    """A 2 mm cube or a loose launch lug a few mm off rt_demo's tube, within its length, touching nothing: in a
+    closed mesh a cube 3 mm off was a spare part (a lug 2 mm off was not: 1/4 of the body radius was asked), and
+    in an open one nothing was looked for: a rocket, the piece weighed into it and read as a lug. It is an
+    exploded view, its size and place named, the rocket's outline read without it."""
+    from windtunnel.inputs.mesh import read
+    tris = read.read(REAL / "rt_demo.stl")[0]
+    tris = tris if closed else _opened(tris)
+    path = tmp_path / "beside.stl"
+    path.write_bytes(meshing.stl_bytes(np.concatenate([tris, np.asarray(extra, np.float32)])))
+    rocket = windtunnel.load(path, mass="12 g")
+    assert rocket.mesh.info["kind"] == "exploded", rocket.incomplete
+    (reason,) = [r for r in rocket.incomplete if r.startswith("a separate part beside the rocket touches no other (")]
+    assert where in reason, reason
+    said = float(reason.split(where)[1].split(" mm from the nearest")[0])
+    assert abs(said - gap) <= 0.02, reason
+    assert "left out of the rocket's outline, but weighed into it" in reason, reason
+    assert rocket.lugs == () and [f.count for f in rocket.fins] == [4]
+    close(rocket.length, load("rt_demo.stl").length, 1e-4)
+
+
+@needs_real
+def test_an_open_rocket_with_its_parts_in_place_is_a_rocket(tmp_path):
+    """rt_demo opened (one triangle left out): its fins are shells of their own standing on the tube, its motor
+    one inside it; nothing is apart, and it reads as the rocket it is."""
+    from windtunnel.inputs.mesh import read
+    path = tmp_path / "open.stl"
+    path.write_bytes(meshing.stl_bytes(_opened(read.read(REAL / "rt_demo.stl")[0])))
+    rocket = windtunnel.load(path, mass="12 g")
+    assert not rocket.mesh.info["watertight"]
+    assert rocket.mesh.info["kind"] == "whole" and rocket.mesh.info["part"] == "rocket", rocket.incomplete

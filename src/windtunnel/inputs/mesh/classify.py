@@ -31,7 +31,6 @@ PLATE_LENGTH = 0.03   # of the rocket's length: an end plate is no longer than t
 PLATE_STEP = 0.1      # … stands out more than this of the body radius inside it, and more than it is thick
 PLATE_INSIDE = 4      # stations just inside the plate it is measured against
 TWIN = 0.25           # a copy's volume within this of the shell it copies (the facets of a re-export differ)
-STRAY = 0.25          # of the body radius: a shell outside the body further than this from every other is apart
 # Motor diameters, m (NAR / Tripoli standard mounts: 10.5 micro, 13 mini, 18, 24, 29, 38, 54, 75, 98 mm)
 MOTOR_DIAMETERS = (0.0105, 0.013, 0.018, 0.024, 0.029, 0.038, 0.054, 0.075, 0.098)
 MOTOR_FIT = 0.025     # a shell this close (of the diameter) to one of them is motor-sized
@@ -290,11 +289,15 @@ def apart_shells(t: np.ndarray, rays, scale: float, unit: str) -> tuple[str, ...
             f"showing; a fit's clearance is at most {CLEARANCE * 1000:g} mm); {ASSEMBLED_HINT}",)
 
 
-def stray_shells(label: np.ndarray, t: np.ndarray, rec: Recognition, scale: float, unit: str) -> tuple[str, ...]:
-    """For ``Rocket.incomplete`` (an exploded view): shells wholly outside the body's widest radius that touch
-    no other shell, further than STRAY of the body radius from all of them (a spare fin lying on the print
-    plate beside the rocket): weighed into the rocket, and read as one of its fins, they are no part of it.
-    A lug or fin standing a little off the body is nearer (and a fin off it is an exploded view already)."""
+def stray_shells(label: np.ndarray, t: np.ndarray, rec: Recognition, scale: float, unit: str,
+                 along: np.ndarray) -> tuple[tuple[str, ...], np.ndarray]:
+    """For ``Rocket.incomplete`` (an exploded view), and the shells it names: shells (``label``, closed or not)
+    wholly outside the body's widest radius further than CLEARANCE (a glue line) from every other shell, to
+    within the gap's measurement (a spare fin lying on the print plate beside the rocket, a loose lug or cube a
+    few mm off its side): no part of it, though weighed into it. A fin pushed into a slot, or standing on the
+    body, touches it (and a fin standing off it is an exploded view already). 1/4 of the body radius was asked
+    before: a 2 mm lug 2 mm off rt_demo's tube was read as part of it.
+    ``along``: the shells ``detached_ends`` names (wholly ahead of the nose tip or behind the aft end)."""
     from . import shells
 
     rho = np.hypot(t[:, :, 1], t[:, :, 2]).min(axis=1)
@@ -302,22 +305,27 @@ def stray_shells(label: np.ndarray, t: np.ndarray, rec: Recognition, scale: floa
     count = int(label.max()) + 1
     nearest = np.full(count, np.inf)
     np.minimum.at(nearest, label, rho)
+    nearest[along] = 0.0
     outside = np.flatnonzero(nearest > r_body)
     if len(outside) == 0 or count < 2:
-        return ()
+        return (), outside[:0]
     gap, error = shells.gaps(t, label, outside)
-    apart = gap - error > STRAY * r_body
+    apart = gap - error > CLEARANCE
     if not apart.any():
-        return ()
+        return (), outside[:0]
+    tip = float(t[~np.isin(label, np.r_[outside[apart], along])][:, :, 0].min())   # the rocket's own nose tip
     said = []
     for s, g in zip(outside[apart][:3], gap[apart][:3]):
-        x = t[label == s][:, :, 0]
-        said.append(f"{float(x.min()) / scale:.4g}–{float(x.max()) / scale:.4g} {unit} from the nose, "
-                    f"{g / scale:.3g} {unit} from the nearest")
+        p = t[label == s].reshape(-1, 3).astype(np.float64)
+        lo, hi = p.min(axis=0), p.max(axis=0)
+        said.append(f"{float((hi - lo).max()) / scale:.3g} {unit} across at {(lo[0] - tip) / scale:.4g}–"
+                    f"{(hi[0] - tip) / scale:.4g} {unit} from the nose tip, {g / scale:.3g} {unit} from the nearest")
     n = int(apart.sum())
     who = "a separate part beside the rocket touches" if n == 1 else f"{n} separate parts beside the rocket touch"
-    return (f"{who} no other ({'; '.join(said)}): a spare part on the print plate? It would be weighed into the "
-            "rocket (and read as one of its fins); remove it from the export",)
+    return (f"{who} no other ({'; '.join(said)}): a spare part on the print plate, or a part come loose? "
+            f"{'It is' if n == 1 else 'They are'} left out of the rocket's outline, but weighed into it; remove "
+            f"{'it' if n == 1 else 'them'} from the export, or put {'it' if n == 1 else 'them'} in place",), \
+        outside[apart]
 
 
 def outside_along_axis(t: np.ndarray, rec: Recognition) -> np.ndarray:
@@ -328,12 +336,14 @@ def outside_along_axis(t: np.ndarray, rec: Recognition) -> np.ndarray:
     return (x.max(axis=1) < rec.body[0].x0 - 0.5 * dx) | (x.min(axis=1) > rec.length + 0.5 * dx)
 
 
-def detached_ends(label: np.ndarray, t: np.ndarray, rec: Recognition, scale: float, unit: str) -> tuple[str, ...]:
-    """For ``Rocket.incomplete`` (an exploded view): shells (``label``, closed or not) wholly ahead of the body's
-    nose tip or behind its aft end, further than CLEARANCE from every other shell, off the axis (on it they are
-    a gap along the body: ``classify``). One ahead is taken for the nose tip: every station, the length, a
-    measured --cg are read from it (a 2 mm cube 40 mm ahead of rt_demo: 168.6 mm long, not 127.6, and GO where
-    the rocket is NO-GO); one behind lengthens the outline; both are weighed into the rocket."""
+def detached_ends(label: np.ndarray, t: np.ndarray, rec: Recognition, scale: float,
+                  unit: str) -> tuple[tuple[str, ...], np.ndarray]:
+    """For ``Rocket.incomplete`` (an exploded view), and the shells it names: shells (``label``, closed or not)
+    wholly ahead of the body's nose tip or behind its aft end, further than CLEARANCE from every other shell, off
+    the axis (on it they are a gap along the body: ``classify``). One ahead was taken for the nose tip: every
+    station, the length, a measured --cg were read from it (a 2 mm cube 40 mm ahead of rt_demo: 168.6 mm long,
+    not 127.6, and GO where the rocket is NO-GO); one behind lengthened the outline. The rocket is read without
+    them (``load``), and they are weighed into it: said."""
     from . import shells
 
     outside = outside_along_axis(t, rec)
@@ -341,13 +351,16 @@ def detached_ends(label: np.ndarray, t: np.ndarray, rec: Recognition, scale: flo
     inside = np.bincount(label[~outside], minlength=count)
     candidates = np.flatnonzero((np.bincount(label[outside], minlength=count) > 0) & (inside == 0))
     if len(candidates) == 0 or count < 2:
-        return ()
+        return (), candidates[:0]
     gap, error = shells.gaps(t, label, candidates)
     apart = candidates[gap - error > CLEARANCE]
+    for _ in range(2):   # the rocket's own ends, the parts apart left out; those apart reaching within them are not
+        rest = t[~np.isin(label, apart)][:, :, 0]
+        tip, aft = float(rest.min()), float(rest.max())
+        apart = np.array([s for s in apart if t[label == s][:, :, 0].max() < tip or t[label == s][:, :, 0].min() > aft],
+                         np.int64)
     if len(apart) == 0:
-        return ()
-    rest = t[~np.isin(label, apart)][:, :, 0]
-    tip, aft = float(rest.min()), float(rest.max())     # the rocket's own ends, the parts apart left out
+        return (), apart
     said = []
     for s in apart[:3]:
         p = t[label == s].reshape(-1, 3).astype(np.float64)
@@ -361,15 +374,12 @@ def detached_ends(label: np.ndarray, t: np.ndarray, rec: Recognition, scale: flo
         said.append(f"{float((hi - lo).max()) / scale:.3g} {unit} across, {where}, {off:.3g} {unit} off the axis")
     n = len(apart)
     who = "a separate part touching no other lies" if n == 1 else f"{n} separate parts touching no other lie"
-    ahead = any(t[label == s][:, :, 0].max() < tip for s in apart)
-    it = "it is" if n == 1 else "the foremost is"
-    taken = (f"{it} taken for the nose tip (the rocket read as {rec.length / scale:.4g} {unit} long, not "
-             f"{(rec.length - tip) / scale:.4g} {unit}: every station, and a --cg measured from the tip, is off by "
-             f"{tip / scale:.3g} {unit}), and weighed into the rocket" if ahead else
-             f"{'it lengthens' if n == 1 else 'they lengthen'} the outline and {'is' if n == 1 else 'are'} weighed "
-             "into the rocket")
+    own, whole = (aft - tip) / scale, float(t[:, :, 0].max() - t[:, :, 0].min()) / scale
+    taken = (f"{'it is' if n == 1 else 'they are'} left out of the rocket's outline (the rocket is read from its "
+             f"own nose tip, {own:.4g} {unit} long; with {'it' if n == 1 else 'them'} the mesh is {whole:.4g} "
+             f"{unit}), but weighed into it")
     return (f"{who} outside the rocket along its axis ({'; '.join(said)}): {taken}; remove "
-            f"{'it' if n == 1 else 'them'} from the export",)
+            f"{'it' if n == 1 else 'them'} from the export",), apart
 
 
 def classify(rec: Recognition, t: np.ndarray | None = None) -> Kind:

@@ -271,6 +271,17 @@ def _refuse_far_vertex(corners: np.ndarray, sample: np.ndarray, lo: np.ndarray, 
                                                  "export")
 
 
+def _without(loose: np.ndarray, label: np.ndarray, frame, t: np.ndarray, warnings: list[str], surfaces: bool):
+    """(frame, triangles, their shells, recognition) of the mesh without the shells ``loose``, its x from the
+    nose tip of what is left."""
+    keep = ~np.isin(label, loose)
+    t = t[keep]
+    tip = float(t[:, :, 0].min())
+    t[:, :, 0] -= np.float32(tip)
+    frame = frame.then(np.eye(3), np.array([-tip, 0.0, 0.0]))
+    return frame, t, label[keep], mesh_recognise.recognise(t, warnings, surfaces=surfaces)
+
+
 def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], checked: bool) -> Rocket:
     """Everything from the volume integrals on; run again once if shells had to be turned outward."""
     from ... import units as units_mod
@@ -352,9 +363,12 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     centred = frame
 
     # --- recognition -----------------------------------------------------------------------------------------
+    recognition_notes = [0]     # where the notes of the last recognition start
+
     def recognised(unit):
         frame, t, axis_vector = mesh_frame.in_rocket_frame(centred, units_mod.LENGTH[unit], flip, tris32, centre,
                                                            warnings)
+        recognition_notes[0] = len(warnings)
         try:
             return frame, t, axis_vector, mesh_recognise.recognise(t, warnings, surfaces=not read.watertight)
         except ValueError as exc:
@@ -374,20 +388,24 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
             unit, guessed = settled[0], ()
     scale = units_mod.LENGTH[unit]
     kind = mesh_classify.classify(rec, t)
-    if solid is not None:     # closed: its shells, parts apart, a copy among them, a spare part beside it
-        label = mesh_shells.labels(tris32)
-        rays = mesh_shells.rays(t, label)
-        if kind.kind != "exploded" and (apart := mesh_classify.apart_shells(t, rays, scale, unit)):
-            kind = mesh_classify.Kind("exploded", "exploded assembly", kind.reasons + apart)
-        if kind.kind != "exploded" and (stray := mesh_classify.stray_shells(label, t, rec, scale, unit)):
-            kind = mesh_classify.Kind("exploded", "exploded assembly", kind.reasons + stray)
+    label = mesh_shells.labels(tris32)     # its shells, closed or not
+    loose = np.empty(0, np.int64)          # those apart from the rocket, beside it or along its axis
+    rays = mesh_shells.rays(t, label) if solid is not None else None
+    if rays is not None and kind.kind != "exploded" and (apart := mesh_classify.apart_shells(t, rays, scale, unit)):
+        kind = mesh_classify.Kind("exploded", "exploded assembly", kind.reasons + apart)
+    if kind.kind != "exploded":    # parts apart from it: beside it, ahead of its nose or behind its tail
+        ends, along = mesh_classify.detached_ends(label, t, rec, scale, unit) \
+            if mesh_classify.outside_along_axis(t, rec).any() else ((), loose)
+        stray, beside = mesh_classify.stray_shells(label, t, rec, scale, unit, along)
+        if stray or ends:
+            kind = mesh_classify.Kind("exploded", "exploded assembly", kind.reasons + ends + stray)
+            loose = np.concatenate([along, beside])
+    if rays is not None:           # closed: a copy among its shells
         kind = dataclasses.replace(kind, reasons=kind.reasons + mesh_classify.doubled_shells(label, t, rays, scale,
                                                                                               unit))
-    if kind.kind != "exploded" and mesh_classify.outside_along_axis(t, rec).any():   # open or closed: its pieces
-        ends = mesh_classify.detached_ends(label if solid is not None else mesh_shells.labels(tris32), t, rec,
-                                           scale, unit)
-        if ends:
-            kind = mesh_classify.Kind("exploded", "exploded assembly", kind.reasons + ends)
+    if len(loose):   # the rocket's own outline, length and stations, from its nose tip; the loose parts still weighed
+        del warnings[recognition_notes[0]:]
+        frame, t, label, rec = _without(loose, label, frame, t, warnings, not read.watertight)
     if against and kind.what == "fin can":   # not a part: the option turned the rocket round
         kind = dataclasses.replace(kind, reasons=(f"{against} (so, it reads as a fin can with no nose cone ahead)",))
     elif against:
@@ -440,7 +458,7 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
 
     label = mesh_frame.axis_name(axis_vector)
     tilted = mesh_frame.off_axis(axis_vector) > 0.5
-    info = {"triangles": int(len(t)), "watertight": bool(read.watertight), "repaired": read.repaired,
+    info = {"triangles": int(len(tris32)), "watertight": bool(read.watertight), "repaired": read.repaired,
             "format": read.format,
             # The long axis as a file coordinate ("x", or "x~" when tilted), the end the nose is at, and
             # the exact direction from nose to tail in file coordinates.
