@@ -30,6 +30,8 @@ from .. import kept
 from ..aero.alpha import Angles, alpha_model, kept_model
 from ..aero.barrowman import barrowman, lifting_cn_alpha
 from ..aero.lateral import lateral_area, plates_only
+from ..aero.mach_sweep import lifting_sums
+from ..aero.supersonic import CP_SUBSONIC_END, MAX_MACH as AERO_MAX_MACH, STUBBY_CP_END
 from .drag import MACH_LIMIT, MAX_MACH, DragModel, axial_factor, axial_factors, mach_terms, reynolds_cf
 from .drag_rows import DragRows, signature, subsonic_terms
 from ..model import Rocket
@@ -263,14 +265,21 @@ class Stability:
 LIFTING = ("fin", "tube")            # alpha.py's terms whose lift slope changes with Mach (Diederich, ring wing)
 LIFTING_KINDS = ("fins", "tube fins")  # the same parts among barrowman.py's components
 MACH_GRID_M2 = (0.0, 0.27, 0.54, 0.81)  # M² where the lift of fins and tube fins is taken (to M 0.9)
-TABLE_MACH = math.sqrt(MACH_GRID_M2[-1])  # above it the integrator holds the lift at its Mach 0.9 value
+TABLE_MACH = math.sqrt(MACH_GRID_M2[-1])  # above it the lift is ``NormalForce.fast``'s, tabulated in Mach
+FAST_FROM = CP_SUBSONIC_END   # from here the fins' CP moves aft (aero/supersonic.py): ``NormalForce.fast``
+FAST_STEP = 0.01              # Mach between its rows (linear between them: within 2e-4 of 4/β past Mach 1.5)
+FAST_POINTS = round((AERO_MAX_MACH - FAST_FROM) / FAST_STEP) + 1
+FAST_TOP = AERO_MAX_MACH      # above it the lift and CP are held at their values there
 
 
 @dataclass(frozen=True)
 class NormalForce:
     """The CN(α) model of ``aero/alpha.py`` tabulated for the inner loop, split into the body (Mach-free in
-    Barrowman's and Jorgensen's terms) and the lifting surfaces, whose lift slope Barrowman scales with Mach
-    (Diederich's β): CN(α, M) = CN_body(α) + r(M) CN_fins(α), r(M) = CNα_fins(M) / CNα_fins(M_model)."""
+    Barrowman's and Jorgensen's terms) and the lifting surfaces, whose lift slope and CP move with Mach
+    (aero/supersonic.py: Diederich's β, the transonic blend, 4/β with the tip Mach cone; the fin CP aft of the
+    quarter chord past Mach 0.5): CN(α, M) = CN_body(α) + r(M) CN_fins(α), r(M) = CNα_fins(M) / CNα_fins(M_model),
+    and the fins' moment r(M) (Σ CN_i x_i)_fins(α) + q(M) CN_fins(α), q(M) = r(M) Δx̄(M) their CP's shift since the
+    model's Mach: at α → 0 the flight's CNα and CP are then the static analysis's at its Mach (``fast``)."""
     step: float                          # α between table rows, rad
     ratio: tuple[float, ...]             # r at MACH_GRID_M2
     sums_body: tuple[float, float, float]    # Σ CNα_i, Σ CNα_i x_i, Σ CNα_i x_i² (Barrowman components)
@@ -279,6 +288,19 @@ class NormalForce:
     # with its step to row i + 1 (the inner loop's), as [cn_b, d_cn_b, cn_f, d_cn_f, mom_b, d_mom_b, mom_f, d_mom_f]
     # (read-only; the NormalForce is never hashed or compared)
     columns: np.ndarray = None
+    rocket: Rocket = None   # whose lifting sums past Mach 0.5 ``fast`` tabulates, when a flight first goes that fast
+
+    @functools.cached_property
+    def fast(self) -> np.ndarray:
+        """Rows n = 0 … FAST_POINTS − 2 at Mach FAST_FROM + n FAST_STEP: [r, Δr, q, Δq, e, Δe], each with its step
+        to row n + 1, e(M) = (Σ CNα x²)_fins(M) − r(M) (Σ CNα x²)_fins(M_model) (the pitch damping's); from
+        ``mach_sweep.lifting_sums``, the static analysis's sums."""
+        return _fast_table(self.rocket, self.sums_lifting)
+
+    @functools.cached_property
+    def fast_rows(self) -> list:
+        """``fast`` as lists of plain floats (``free``'s look-ups)."""
+        return self.fast.tolist()
 
     @functools.cached_property
     def rows(self) -> list:
@@ -362,7 +384,32 @@ def _tables(rocket: Rocket, mach: float) -> NormalForce:
     columns.setflags(write=False)
     return NormalForce(step=math.pi / (ALPHA_POINTS - 1), ratio=tuple(ratio),
                        sums_body=_sums(c for c in comps if c.kind not in LIFTING_KINDS), sums_lifting=_sums(lift_comps),
-                       columns=columns)
+                       columns=columns, rocket=rocket)
+
+
+def _fast_table(rocket: Rocket, model_sums: tuple) -> np.ndarray:
+    """``NormalForce.fast`` of ``rocket``, whose lifting surfaces' (Σ CNα, Σ CNα x, Σ CNα x²) at the model's Mach
+    are ``model_sums``."""
+    machs = FAST_FROM + FAST_STEP * np.arange(FAST_POINTS)
+    try:
+        sums = lifting_sums(rocket, machs)
+    except ValueError:
+        # Fins too stubby for the fin-CP method past Mach 0.9 (aero/supersonic.py): the lift and CP are held at the
+        # last Mach that has them; a flight that fast has its margin there refused as not assessed.
+        covered = int(np.count_nonzero(machs <= STUBBY_CP_END))
+        sums = [np.concatenate([a, np.full(FAST_POINTS - covered, a[-1])])
+                for a in lifting_sums(rocket, machs[:covered])]
+    f0, f1, f2 = model_sums
+    s0, s1, s2 = sums
+    if f0 > 0:
+        r = s0 / f0
+        table = np.stack([r, (s1 - r * f1) / f0, s2 - r * f2], axis=1)
+    else:   # no lifting surface
+        table = np.stack([np.ones(FAST_POINTS), np.zeros(FAST_POINTS), np.zeros(FAST_POINTS)], axis=1)
+    rows = np.empty((FAST_POINTS - 1, 6))
+    rows[:, 0::2], rows[:, 1::2] = table[:-1], table[1:] - table[:-1]
+    rows.setflags(write=False)
+    return rows
 
 
 # A Rocket is immutable: flying it again (other winds, seeds, delays) reuses its tables (4–15 ms to build).
@@ -452,6 +499,8 @@ class RigidBody:
         rows_cn, columns_cn, step, last_index = nf.rows, nf.columns, nf.step, ALPHA_POINTS - 2
         (b0, b1, b2), (f0, f1, f2), ratio = nf.sums_body, nf.sums_lifting, nf.ratio
         m2_step, x_top, i_top = MACH_GRID_M2[1], (len(MACH_GRID_M2) - 1) * 1.0, len(MACH_GRID_M2) - 2
+        fast_from, fast_step, fast_top, n_top, table_mach = FAST_FROM, FAST_STEP, FAST_POINTS - 1.0, FAST_POINTS - 2, \
+            TABLE_MACH
         x_nozzle, mdot_per_newton = self.x_nozzle, self.mdot_per_newton
         m_s, x_s, i_s, x_m, k2_m, burnt = self.m_s, self.x_s, self.i_s, self.x_m, self.k2_m, self._burnt
         calm, wind_at = wind.speed == 0.0, self.wind_at
@@ -497,19 +546,34 @@ class RigidBody:
                     i = last_index
                 w = k - i
                 mach = speed / a
-                xm = mach * mach / m2_step        # r(M), linear in M² between the grid points
-                if xm > x_top:
-                    xm = x_top
-                j = int(xm)
-                if j > i_top:
-                    j = i_top
-                r = ratio[j] + (xm - j) * (ratio[j + 1] - ratio[j])
+                q = e = 0.0
+                if mach > fast_from:   # the fins' CP shift q and damping e (and past Mach 0.9 r) of ``nf.fast``
+                    xf = (mach - fast_from) / fast_step
+                    if xf > fast_top:
+                        xf = fast_top
+                    n = int(xf)
+                    if n > n_top:
+                        n = n_top
+                    uf = xf - n
+                    fr, d_fr, fq, d_fq, fe, d_fe = nf.fast_rows[n]
+                    q, e = fq + uf * d_fq, fe + uf * d_fe
+                if mach > table_mach:
+                    r = fr + uf * d_fr
+                else:
+                    xm = mach * mach / m2_step        # r(M), linear in M² between the grid points
+                    if xm > x_top:
+                        xm = x_top
+                    j = int(xm)
+                    if j > i_top:
+                        j = i_top
+                    r = ratio[j] + (xm - j) * (ratio[j + 1] - ratio[j])
                 row = rows_cn[i]
                 if row is None:
                     row = rows_cn[i] = columns_cn[i].tolist()
                 cn_b, d_cn_b, cn_f, d_cn_f, mom_b, d_mom_b, mom_f, d_mom_f = row
-                cn_s = cn_b + w * d_cn_b + r * (cn_f + w * d_cn_f)
-                mom_s = mom_b + w * d_mom_b + r * (mom_f + w * d_mom_f)
+                cn_fins = cn_f + w * d_cn_f
+                cn_s = cn_b + w * d_cn_b + r * cn_fins
+                mom_s = mom_b + w * d_mom_b + r * (mom_f + w * d_mom_f) + q * cn_fins
                 reynolds = speed * length / nu                      # cd(mach, reynolds) of the drag table
                 xd = mach / mach_step
                 yd = log10(reynolds if reynolds > 1.0 else 1.0) / re_step
@@ -530,7 +594,7 @@ class RigidBody:
                 my = km * (uz * rx - ux * rz)
                 mz = km * (ux * ry - uy * rx)
                 # aerodynamic pitch damping ½ρVA Σ CNα_i (x_i − x_cg)² (Mandell et al.)
-                c2 = half_rho_v * area * (b2 + r * f2 - 2 * cg * (b1 + r * f1) + cg * cg * (b0 + r * f0))
+                c2 = half_rho_v * area * (b2 + r * f2 + e - 2 * cg * (b1 + r * f1 + q * f0) + cg * cg * (b0 + r * f0))
                 body.last = (alpha, speed, a)
             else:
                 body.last = (0.0, 0.0, a)
@@ -688,9 +752,19 @@ class FreeRows:
         j = np.minimum(xm.astype(np.int64), len(MACH_GRID_M2) - 2)
         r0 = self.ratio[self.at, j]
         r = r0 + (xm - j) * (self.ratio[self.at, j + 1] - r0)
+        q = e = 0.0
+        fast = mach > FAST_FROM
+        if fast.any():   # free's ``nf.fast`` look-up, on the columns
+            xf = np.minimum((mach - FAST_FROM) / FAST_STEP, FAST_POINTS - 1.0)
+            n = np.minimum(np.maximum(xf.astype(np.int64), 0), FAST_POINTS - 2)
+            uf = xf - n
+            fr, d_fr, fq, d_fq, fe, d_fe = self._fast_tables()[self.at, n].T
+            q, e = np.where(fast, fq + uf * d_fq, 0.0), np.where(fast, fe + uf * d_fe, 0.0)
+            r = np.where(mach > TABLE_MACH, fr + uf * d_fr, r)
         cn_b, d_cn_b, cn_f, d_cn_f, mom_b, d_mom_b, mom_f, d_mom_f = self._cn_rows_at(i)
-        cn_s = cn_b + w_alpha * d_cn_b + r * (cn_f + w_alpha * d_cn_f)
-        mom_s = mom_b + w_alpha * d_mom_b + r * (mom_f + w_alpha * d_mom_f)
+        cn_fins = cn_f + w_alpha * d_cn_f
+        cn_s = cn_b + w_alpha * d_cn_b + r * cn_fins
+        mom_s = mom_b + w_alpha * d_mom_b + r * (mom_f + w_alpha * d_mom_f) + q * cn_fins
         cd = self._cd(mach, v * self.length / nu, moving)
         axial = -qa * cd * axial_factors(alpha)
         along = v * cos_a
@@ -699,7 +773,7 @@ class FreeRows:
         km = qa * (mom_s - cn_s * cg) / v
         moment = km * (u[_NEXT] * vel[_AFTER] - u[_AFTER] * vel[_NEXT])
         b0, b1, b2, f0, f1, f2 = self.sums
-        c2 = half_rho_v * self.area * (b2 + r * f2 - 2 * cg * (b1 + r * f1) + cg * cg * (b0 + r * f0))
+        c2 = half_rho_v * self.area * (b2 + r * f2 + e - 2 * cg * (b1 + r * f1 + q * f0) + cg * cg * (b0 + r * f0))
         if not moving.all():
             force, moment, c2 = (np.where(moving, q, 0.0) for q in (force, moment, c2))
         if burning.any():
@@ -717,6 +791,14 @@ class FreeRows:
         if self.held is not None:
             out[6:12, self.held] = 0.0   # (held: neither is flown, as NoseFirstBody.free's _STILL)
         return out
+
+    _fast = None
+
+    def _fast_tables(self) -> np.ndarray:
+        """Every body's ``NormalForce.fast`` (bodies, rows, 6), stacked when the first of them goes that fast."""
+        if self._fast is None:
+            self._fast = np.array([b.normal.fast for b in self.bodies])
+        return self._fast
 
     def _nose_held(self, s: np.ndarray) -> np.ndarray:
         """The states with each held body's axis its velocity's direction (calm air: its airspeed's; at rest, the

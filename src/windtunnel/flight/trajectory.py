@@ -50,7 +50,7 @@ from .memo_steps import climb, run_memo
 from .rail import RAIL_SPEED_GUIDELINE, Launch, RailExit, add_rail_exit, rail_exit
 from .recovery import MAX_DESCENT, device_cds, recovery_cds, terminal_speed
 from .results import DEPLOYMENT_SPEED_WARNING, Event, Flight, assemble, drag_table
-from .body import TABLE_MACH
+from .body import FAST_TOP
 from .rigid import RigidFlight, drive, run_rigid_steps
 from .rigid import dynamics as rigid_dynamics
 from .solve import ATOL, ascent_events, run_solve
@@ -140,9 +140,9 @@ def fly_steps(rocket: Rocket, launch: Launch = Launch(), drag=None, eject: str |
                                                           warnings, launch_cg, first, after)
         extra = rigid_dynamics(flight, body, run, every_figure=quiet is None)
         notes = ((extra.tumbled,) if extra.tumbled else ()) + flight.warnings
-        if flight.max_mach > TABLE_MACH:
-            notes += (f"above Mach {TABLE_MACH:.1f} the rigid flight holds the fins' lift at its Mach "
-                      f"{TABLE_MACH:.1f} value (the margins and the dynamic-stability figures use the exact Mach)",)
+        if flight.max_mach > FAST_TOP:
+            notes += (f"above Mach {FAST_TOP:g} the rigid flight holds the fins' lift and CP at their Mach "
+                      f"{FAST_TOP:g} values (the margins and the dynamic-stability figures use the exact Mach)",)
         return dataclasses.replace(flight, warnings=notes, dynamics=extra)
     runner = run_memo if method == "memo" else run_solve
     run = runner(rocket, v, launch, mode, chosen, first, dt, rtol, main, after)
