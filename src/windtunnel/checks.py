@@ -448,14 +448,15 @@ def _flight_states(a) -> list[tuple[str, str, float]]:
 
 
 def wind_flight_check(a, flight, rail) -> Check:
-    """The margin at the largest angle of attack the rigid flight in the wind reaches after rail exit, with
-    the CG at rail exit (the slowest, most wind-sensitive moment; aero/alpha.py's CP at that α and the flight's
-    Mach there)."""
+    """The margin at the largest angle of attack the rigid flight in the wind reaches after rail exit: aero/alpha.py's
+    CP at that α and the flight's Mach there, the CG at that moment (the rail exit's, moved on by the burn since)."""
     dyn = flight.dynamics
     wind = f"{dyn.wind['speed']:.3g} m/s of wind" if dyn.wind else "still air"
     if dyn.tumbled:
         return _tumbles(a, f"Unstable in flight in {wind}: {dyn.tumbled}")
-    alpha, m = margin_at(a, dyn.alpha_max, rail.cg if rail is not None else a.launch.cg, dyn.alpha_max_mach)
+    cg, since = (rail.cg, (flight.rail_exit or rail).time) if rail is not None else (a.launch.cg, 0.0)
+    cg = cg_moved(a.rocket, cg, since, dyn.alpha_max_time)
+    alpha, m = margin_at(a, dyn.alpha_max, cg, dyn.alpha_max_mach)
     where = (f"α {math.degrees(alpha):.1f}° (Mach {dyn.alpha_max_mach:.2f}), the most the flight in {wind} reaches "
              "after rail exit")
     return _in_wind_check(a, m, f"The margin at {where}, is {_cal(m)}.")
@@ -502,6 +503,16 @@ def wind_flight(rocket, day, cg: float | None = None):
         return None
 
 
+def cg_moved(rocket, cg: float, since: float, t: float | None) -> float:
+    """``cg``, the CG at ``since`` (s on the motor's clock), moved on as the burn moves it by ``t`` (max_mach.cg_at:
+    the motor's mass falling at its fixed CG, as the max-Mach margin's CG); ``cg`` itself at ``since`` (or no t)."""
+    if t is None or t == since or rocket.motor is None:
+        return cg
+    from .flight.max_mach import cg_at
+    then, now = cg_at(rocket, [since, t]).tolist()
+    return cg + (now - then)
+
+
 def margin_at(a, alpha: float, cg: float, mach: float) -> tuple[float, float]:
     """(α, the margin there in calibers) of analysis ``a``: aero/alpha.py's CP at α and ``mach`` (the flight's
     there, not the analysis's: a flight at Mach 0.06 read 1.53 cal at --mach 0.9, 1.30 at its own) against ``cg``;
@@ -529,8 +540,9 @@ def in_wind(flight) -> bool:
 
 def staged_wind_check(a, staged, rail) -> Check:
     """A staged flight in the wind: the margin at the largest angle of attack of the stack's boost (rail exit
-    to separation, the stack's CP(α) and its CG at rail exit) and of the last upper stage's flight after its
-    separation (its own CP(α) and launch CG, aero/alpha.py), each CP at the flight's Mach there; the smaller
+    to separation, the stack's CP(α)) and of the last upper stage's flight after its separation (its own CP(α),
+    aero/alpha.py), each CP at the flight's Mach there and the CG at that moment (the stack's from rail exit, the
+    upper stage's from its launch CG, each moved on by its motor's burn: ``cg_moved``); the smaller
     governs. A middle configuration of a
     three-stage stack is checked statically only (``with_configurations``)."""
     from .analysis import analyze
@@ -540,9 +552,11 @@ def staged_wind_check(a, staged, rail) -> Check:
         return _tumbles(a, f"Unstable in flight in {wind}: {staged.flight_name}: {dyn.tumbled}")
     upper = analyze(staged.last, mach=a.mach)
     boost_phase = staged.phases[0]
-    boost = margin_at(a, boost_phase.alpha_max, rail.cg if rail is not None else a.launch.cg,
-                      boost_phase.alpha_max_mach)
-    coast = margin_at(upper, dyn.alpha_max, upper.launch.cg, dyn.alpha_max_mach)
+    since = boost_phase.rail_exit_time if rail is not None and boost_phase.rail_exit_time is not None else 0.0
+    boost_cg = cg_moved(a.rocket, rail.cg if rail is not None else a.launch.cg, since, boost_phase.alpha_max_time)
+    boost = margin_at(a, boost_phase.alpha_max, boost_cg, boost_phase.alpha_max_mach)
+    coast = margin_at(upper, dyn.alpha_max, cg_moved(staged.last, upper.launch.cg, 0.0, dyn.alpha_max_time),
+                      dyn.alpha_max_mach)
     text = (f"In {wind} the margin is {_cal(boost[1])} at α {math.degrees(boost[0]):.1f}° (Mach "
             f"{boost_phase.alpha_max_mach:.2f}), the most the stack reaches from rail exit to separation, and "
             f"{_cal(coast[1])} at α {math.degrees(coast[0]):.1f}° (Mach {dyn.alpha_max_mach:.2f}), the most "

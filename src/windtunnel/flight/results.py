@@ -138,6 +138,7 @@ class Dynamics:
     tumbled: str | None = None        # why the flight is not a stable one (None: it flew nose first)
     wind: dict | None = None
     alpha_max_mach: float | None = None   # the Mach (of the airspeed) where it reaches ``alpha_max``
+    alpha_max_time: float | None = None   # s, when (on the flight's clock): the CG there (checks.margin_in_wind)
 
     def to_dict(self) -> dict:
         return {"alpha_rail_exit_deg": math.degrees(self.alpha_rail_exit),

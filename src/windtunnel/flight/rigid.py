@@ -640,11 +640,11 @@ def dynamics(flight, rf: RigidFlight, run: dict, every_figure: bool = True):
     gripping = after & (airspeed >= v_exit)
     # the largest α and the Mach there (the CP there is at that Mach, checks.margin_at): at rail exit (or the start)
     # unless the flight meets a larger one after
-    alpha_max, mach_there = alpha_exit, float(np.interp(t_exit, t, flight.mach))
+    alpha_max, mach_there, t_there = alpha_exit, float(np.interp(t_exit, t, flight.mach)), float(t_exit)
     if gripping.any():
         k = int(np.flatnonzero(gripping)[np.argmax(alpha[gripping])])
         if alpha[k] >= alpha_exit:
-            alpha_max, mach_there = float(alpha[k]), float(flight.mach[k])
+            alpha_max, mach_there, t_there = float(alpha[k]), float(flight.mach[k]), float(t[k])
 
     figures = [body.stability("rail_exit" if "rail_exit" in run else "start", t_exit, v_exit, float(s_exit[2]))]
     if after.any() and every_figure:
@@ -680,4 +680,4 @@ def dynamics(flight, rf: RigidFlight, run: dict, every_figure: bool = True):
                    + ", and the trajectory shown is not one it would fly")
     return Dynamics(alpha_rail_exit=alpha_exit, alpha_max=alpha_max, weathercock=weathercock,
                     burnout_tilt=tilt, stability=tuple(figures), tumbled=tumbled, wind=launch.wind.to_dict(),
-                    alpha_max_mach=mach_there)
+                    alpha_max_mach=mach_there, alpha_max_time=t_there)

@@ -60,6 +60,7 @@ class Phase:
     lit_by_charge: bool = True        # the stage above lights on that charge ("ejection", "automatic"), not a timer
     alpha_max: float = 0.0            # rad: the largest angle of attack from rail exit (or its start) to separation
     alpha_max_mach: float = 0.0       # the Mach there
+    alpha_max_time: float | None = None   # s on its motor's clock, when (None: no sample)
 
 
 @dataclass(frozen=True)
@@ -233,11 +234,13 @@ def unflown(phases, dropped) -> str | None:
 
 def _alpha_max(segments, t_from: float) -> dict:
     """``Phase``'s ``alpha_max``, the largest angle of attack of a phase's samples (Recorder rows: accel, Mach, α,
-    axial) from ``t_from``, and ``alpha_max_mach``, the Mach there (0 with none)."""
-    rows = [seg[3][1:3, seg[0] >= t_from] for seg in segments]
-    peaks = [(float(r[1].max()), float(r[0][np.argmax(r[1])])) for r in rows if r.shape[1]]
-    alpha, mach = max(peaks, key=lambda peak: peak[0], default=(0.0, 0.0))
-    return {"alpha_max": alpha, "alpha_max_mach": mach}
+    axial) from ``t_from``, ``alpha_max_mach``, the Mach there (0 with none), and ``alpha_max_time``, when (on the
+    segments' clock; None with none)."""
+    rows = [(seg[3][1:3, seg[0] >= t_from], seg[0][seg[0] >= t_from]) for seg in segments]
+    peaks = [(float(r[1].max()), float(r[0][np.argmax(r[1])]), float(ts[np.argmax(r[1])])) for r, ts in rows
+             if r.shape[1]]
+    alpha, mach, time = max(peaks, key=lambda peak: peak[0], default=(0.0, 0.0, None))
+    return {"alpha_max": alpha, "alpha_max_mach": mach, "alpha_max_time": time}
 
 
 def _track(segments, offset: float) -> Track:
