@@ -39,10 +39,10 @@ def test_freeform_envelope_agrees_with_alpha_at_the_limit_angles(run_cli):
     # Below the limit angle the margin holds, at any angle analyze --alpha is asked about.
     for a in np.linspace(0, env["alpha_limit_deg"] - 0.5, 4):
         assert margin_at(run_cli, design, a, state["cg"], *at_rail) >= 1.0 - 1e-9
-    # Every state's limit is where its own margin meets the required one.
+    # Every state's limit is where its own margin meets the required one (burnout's at the analysis's Mach).
     for name, s in env["states"].items():
-        assert margin_at(run_cli, design, s["alpha_limit_deg"], s["cg"], *at_rail) == pytest.approx(1.0, abs=0.02), \
-            name
+        at = () if name == "burnout" else at_rail
+        assert margin_at(run_cli, design, s["alpha_limit_deg"], s["cg"], *at) == pytest.approx(1.0, abs=0.02), name
     assert env["states"]["launch"]["cg"] == pytest.approx(data["launch"]["cg"])
     assert env["states"]["burnout"]["cg"] == pytest.approx(data["burnout"]["cg"])
     assert env["states"]["rail_exit"]["cg"] == pytest.approx(data["rail_exit"]["cg"])
@@ -159,6 +159,11 @@ def test_rail_exit_added_with_a_wind_limit_is_the_envelope_of_that_limit():
         (added._smallest("alpha_limit")[0], added._smallest("alpha_limit")[1], added._smallest("alpha_unstable")[0])
 
 
+def _met_at_rail_exit(envelope: dict) -> dict:
+    """An envelope's JSON without its burnout state (at the analysis's Mach: not one the crosswind meets)."""
+    return {**envelope, "states": {k: v for k, v in envelope["states"].items() if k != "burnout"}}
+
+
 @pytest.mark.parametrize("mach", ["0.05", "0.9"])
 def test_the_crosswind_envelope_is_at_the_rail_exits_mach_whatever_the_analysis_mach(run_cli, mach):
     """freeform leaves the rail at Mach 0.046. With --mach 0.9 its envelope was taken at Mach 0.9: GO, "fly only in
@@ -167,7 +172,7 @@ def test_the_crosswind_envelope_is_at_the_rail_exits_mach_whatever_the_analysis_
     args = (EXAMPLES / "freeform.toml", "--wind-limit", "10 m/s")
     base, other = analyze_json(run_cli, *args), analyze_json(run_cli, *args, "--mach", mach)
     assert base["ready"] == other["ready"] == "no-go"
-    assert other["envelope"] == base["envelope"] and other["mach"] == float(mach)
+    assert _met_at_rail_exit(other["envelope"]) == _met_at_rail_exit(base["envelope"]) and other["mach"] == float(mach)
     assert base["envelope"]["mach"] == base["rail_exit"]["mach"] < 0.05
     check = next(c for c in other["checks"] if c["name"] == "envelope")
     assert check["status"] == "fail" and check["value"] == pytest.approx(base["envelope"]["max_crosswind"])
@@ -204,3 +209,28 @@ def test_the_rail_exit_crossing_is_the_one_worked_out_by_hand_at_the_rail_exits_
     # the analysis's own Mach gives another CP there, further aft (what was taken before)
     at_analysis = alpha_model(rocket, 0.9)
     assert at_analysis.cp(np.array([state.alpha_unstable]))[0] > model.cp(np.array([state.alpha_unstable]))[0] + 1e-4
+
+
+def test_the_burnout_state_stands_at_the_analysis_mach_and_takes_no_part_in_the_crosswind():
+    """At burnout the rocket flies at its fastest: a crosswind at the rail exit's speed and Mach never meets it there.
+    A burnout CG 20 mm aft of the launch's (a motor ahead of the CG) fell below the required margin first, and its
+    angle was turned into a crosswind at the rail exit's 15 m/s: it governed the envelope. Now its state is the
+    analysis's, at its Mach (as the burnout margin), and the crosswind is that of the launch and rail exit."""
+    import windtunnel
+    from windtunnel.aero.alpha import at_mach
+    from windtunnel.envelope import envelope, with_rail_exit
+    rocket = windtunnel.load(EXAMPLES / "alpha.toml")
+    result = windtunnel.analyze(rocket)
+    launch = result.launch.cg
+    env = envelope(result.envelope.model, {"launch": launch, "burnout": launch + 0.02}, 1.0)
+    assert env.governing == "burnout"   # no rail exit: every state's angles
+    added = with_rail_exit(env, launch - 0.001, 15.0, model=at_mach(env.model, rocket, 0.05))
+    assert [s.state for s in added.states] == ["launch", "rail exit", "burnout"]
+    assert added.states[2] is env.states[1]   # at the analysis's Mach, as it was
+    launch_state, rail_state = added.states[:2]
+    assert added.governing == "launch" and added.alpha_limit == launch_state.alpha_limit
+    assert env.states[1].alpha_limit < added.alpha_limit <= rail_state.alpha_limit
+    assert added.max_crosswind == pytest.approx(15.0 * math.tan(launch_state.alpha_limit))
+    assert added.alpha_unstable == min((s.alpha_unstable for s in (launch_state, rail_state)
+                                        if s.alpha_unstable is not None), default=None)
+    assert added.to_dict()["states"]["burnout"] == env.states[1].to_dict()

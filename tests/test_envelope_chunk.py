@@ -74,10 +74,13 @@ def test_a_sweep_of_fin_spans_as_each_alone():
     rockets = built("alpha", spans)
     kept = assert_as_alone(rockets, built("alpha", spans))
     assert all(kept) and any(k >= 3 for k in kept)   # the coarse grid, and the fine grids of the crossings
-    # the assessment's envelope at each rail exit's Mach worked out ahead too: its model's states kept, all three
+    # the assessment's envelope at each rail exit's Mach worked out ahead too: its model's states kept, those a
+    # crosswind meets there (the burnout state stands at the analysis's Mach, kept on its model)
     for rocket in rockets:
         rail = rocket.kept[("alpha model", rocket_rail_mach(rocket))]
-        assert sorted(key[1] for key in rail.kept if key[0] == "state") == ["burnout", "launch", "rail exit"]
+        assert sorted(key[1] for key in rail.kept if key[0] == "state") == ["launch", "rail exit"]
+        analysis = rocket.kept[("alpha model", OPTIONS.mach)]
+        assert sorted(key[1] for key in analysis.kept if key[0] == "state") == ["burnout", "launch"]
 
 
 def rocket_rail_mach(rocket) -> float:

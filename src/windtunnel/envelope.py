@@ -7,8 +7,12 @@ where m first falls below the required margin, and ``alpha_unstable``, where it 
 
 A crosswind W meeting the rocket at rail exit, where it is slowest (speed V), gives it α = atan(W/V) as
 it turns into the relative wind, so the largest crosswind that keeps the required margin is
-``max_crosswind = V · tan(alpha_limit)``, every state's CP against α taken at the rail exit's Mach, where
-that wind meets it (the analysis's own Mach, ``--mach``, only without a rail exit). The usual limit for
+``max_crosswind = V · tan(alpha_limit)``, the CP against α of the states that wind meets there (launch and rail
+exit: ``AT_RAIL_EXIT``) taken at the rail exit's Mach (the analysis's own Mach, ``--mach``, only without a rail
+exit). The burnout state is not met there: at burnout the rocket flies at its fastest, so a crosswind gives it a
+fraction of the α it gives at rail exit (atan(W/V_burnout)), and its CG is the burnt motor's. Its margin against α
+stands as the analysis's, at ``--mach`` (as its margin at α = 0, the burnout margin, is), and takes no part in the
+crosswind, nor in ``alpha_limit``, once there is a rail exit. The usual limit for
 launching is 20 mph, 8.9 m/s (NFPA 1122; the NAR model rocket safety code, its launcher rule).
 
 All states are evaluated on one α grid in one pass (the CP does not depend on the CG), then each crossing
@@ -25,6 +29,7 @@ import numpy as np
 from .limits import SAFETY_CODE_WIND
 
 WIND_LIMIT = SAFETY_CODE_WIND        # m/s: 20 mph, 8.94 m/s (NFPA 1122; NAR safety code)
+AT_RAIL_EXIT = ("launch", "rail exit")   # the states a crosswind meets at the rail exit's speed and Mach
 COARSE = np.radians(np.arange(0.0, 90.5, 1.0))   # the α grid, rad
 FINE = 41                            # points of the refinement inside one coarse step (0.025°)
 
@@ -54,7 +59,10 @@ class Envelope:
     model: object = field(default=None, compare=False, repr=False)
 
     def _smallest(self, attr: str) -> tuple[float | None, str | None]:
-        found = [(getattr(s, attr), i, s.state) for i, s in enumerate(self.states) if getattr(s, attr) is not None]
+        """The smallest ``attr`` over the states and its state's name: with a rail exit, over those a crosswind
+        meets there (``AT_RAIL_EXIT``): its crosswind is the one at rail exit."""
+        found = [(getattr(s, attr), i, s.state) for i, s in enumerate(self.states) if getattr(s, attr) is not None
+                 and (self.rail_speed is None or s.state in AT_RAIL_EXIT)]
         return min(found)[::2] if found else (None, None)   # ties: the earlier state
 
     # (worked out once: the checks, the row and the JSON each ask them; a frozen envelope's states do not change)
@@ -116,10 +124,10 @@ def with_rail_exit(env: Envelope, cg: float, speed: float | None, wind_limit: fl
                    model=None) -> Envelope:
     """``env`` with the rail-exit state (its CG) added after the launch and the crosswind taken at its speed
     (against ``wind_limit``, None: ``env``'s). ``model``: the CP against α at the rail exit's Mach
-    (``aero.alpha.at_mach``), every state's then: each angle is turned into a crosswind met at rail exit, at that
-    Mach, not the analysis's (at --mach 0.9 freeform, leaving the rail at Mach 0.05, read unstable only from a
-    10.5 m/s crosswind, 9.0 at its own). None: ``env``'s own, whose other states stand as they are (the CP
-    against α does not depend on the CG)."""
+    (``aero.alpha.at_mach``), the launch state's then too: each of their angles is turned into a crosswind met at
+    rail exit, at that Mach, not the analysis's (at --mach 0.9 freeform, leaving the rail at Mach 0.05, read
+    unstable only from a 10.5 m/s crosswind, 9.0 at its own). None: ``env``'s own. The other states (burnout)
+    stand as they are (the CP against α does not depend on the CG)."""
     model = env.model if model is None else model
     others = [s for s in env.states if s.state != "rail exit"]
     order = [*(s.state for s in others if s.state == "launch"), "rail exit",
@@ -129,9 +137,12 @@ def with_rail_exit(env: Envelope, cg: float, speed: float | None, wind_limit: fl
         found["rail exit"], = _states(model, {"rail exit": cg}, env.required)
         states = tuple(found[name] for name in order)
     else:
-        cgs = {s.state: s.cg for s in others}
+        found = {s.state: s for s in others}
+        cgs = {s.state: s.cg for s in others if s.state in AT_RAIL_EXIT}
         cgs["rail exit"] = cg
-        states = _states(model, {name: cgs[name] for name in order}, env.required)
+        met = [name for name in order if name in cgs]
+        found.update(zip(met, _states(model, {name: cgs[name] for name in met}, env.required)))
+        states = tuple(found[name] for name in order)
     # (made afresh, as ``replace`` makes it, without its overhead: no cached property of the old one comes along)
     return type(env)(alpha=env.alpha, required=env.required, states=states, rail_speed=speed,
                      wind_limit=env.wind_limit if wind_limit is None else wind_limit, model=model)

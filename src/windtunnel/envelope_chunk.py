@@ -2,8 +2,8 @@
 envelope's grids (``aero.alpha.cp_rows``), then each state's margin and critical angles as rows of arrays, kept
 on each model where ``envelope._states`` finds them (``envelope.state_key``, ``_cp_on``).
 
-Each variant's envelopes (analyze's, at launch and burnout, and ``checks.assess``'s with the rail exit added, all
-three on the α model at the rail exit's Mach) are then the states kept. They are worked out here by
+Each variant's envelopes (analyze's, at launch and burnout, and ``checks.assess``'s with the rail exit added, it and
+the launch on the α model at the rail exit's Mach) are then the states kept. They are worked out here by
 ``envelope._states``'s operations, elementwise on rows (so to the last bit): the margin on the coarse grid, the
 coarse index where it first falls below the required margin and 0, the fine grid there, and the crossing
 interpolated between its two fine points. The α models, the launch and burnout mass properties and the rail exit
@@ -73,7 +73,8 @@ def _states_of(rocket, vehicle, c, motors: dict) -> list:
         if vehicle is not None and rocket.flies_whole:   # checks.assess's rail exit, after the launch
             rail = rail_exit(rocket, launch_in(c.rail_length, vehicle), vehicle=vehicle)
             if rail is not None:
-                found.append((at_mach(model, rocket, rail.mach), [*cgs, ("rail exit", rail.cg)]))
+                met = [(name, cg) for name, cg in cgs if name in env_mod.AT_RAIL_EXIT]   # (burnout's stands)
+                found.append((at_mach(model, rocket, rail.mach), [*met, ("rail exit", rail.cg)]))
     except Exception:   # noqa: BLE001
         return []
     return found

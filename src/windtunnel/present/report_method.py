@@ -96,7 +96,8 @@ def method_page(pages: Pages, a: Analysis, context: Context, exp=None, size: flo
     conditions = [f"Mach {a.mach:g} (β = √|1 − M²| = {beta:.3f}); the CP is the low-angle-of-attack (α → 0) "
                   "Barrowman CP" + ("." if at_rail is None else
                                     f"; the crosswind envelope is at the rail exit's Mach, {at_rail:.2f}, where that "
-                                    "wind meets the rocket, and each margin in flight at its own."),
+                                    "wind meets the rocket (its burnout curve at this Mach, as the burnout margin), "
+                                    "and each margin in flight at its own."),
                   f"Reference diameter d = {length_text(r.reference_diameter, u)} (the largest body diameter), "
                   f"reference area {area_text(r.reference_area, u)}; length L = {length_text(r.length, u)}.",
                   f"Centre of lateral area at a roll of {math.degrees(a.lateral.roll_angle):.1f}° (of the first fin "
