@@ -267,7 +267,7 @@ LIFTING_KINDS = ("fins", "tube fins")  # the same parts among barrowman.py's com
 MACH_GRID_M2 = (0.0, 0.27, 0.54, 0.81)  # M² where the lift of fins and tube fins is taken (to M 0.9)
 TABLE_MACH = math.sqrt(MACH_GRID_M2[-1])  # above it the lift is ``NormalForce.fast``'s, tabulated in Mach
 FAST_FROM = CP_SUBSONIC_END   # from here the fins' CP moves aft (aero/supersonic.py): ``NormalForce.fast``
-FAST_STEP = 0.01              # Mach between its rows (linear between them: within 2e-4 of 4/β past Mach 1.5)
+FAST_STEP = 0.01              # Mach between its rows (linear between them: the slope within 3e-4, at Mach 1.5)
 FAST_POINTS = round((AERO_MAX_MACH - FAST_FROM) / FAST_STEP) + 1
 FAST_TOP = AERO_MAX_MACH      # above it the lift and CP are held at their values there
 
