@@ -73,11 +73,16 @@ def test_a_sweep_of_fin_spans_as_each_alone():
     spans = datas("alpha", ("fins[0].span", [f"{v} mm" for v in np.linspace(10, 70, 12)]))
     rockets = built("alpha", spans)
     kept = assert_as_alone(rockets, built("alpha", spans))
-    assert all(kept) and any(k >= 3 for k in kept)   # the coarse grid, and the fine grids of the crossings
-    # the assessment's envelope at each rail exit's Mach worked out ahead too: its model's states kept, all three
-    for rocket in rockets:
+    # at the analysis's Mach the coarse grid alone (analyze shows its CP at 90°): the envelope there, which the
+    # assessment's at the rail exit's Mach replaces, has no state worked out
+    assert kept == [1] * len(rockets)
+    fine = []
+    for rocket in rockets:   # the assessment's envelope worked out ahead: its model's states kept, all three
         rail = rocket.kept[("alpha model", rocket_rail_mach(rocket))]
         assert sorted(key[1] for key in rail.kept if key[0] == "state") == ["burnout", "launch", "rail exit"]
+        assert not [key for key in rocket.kept[("alpha model", OPTIONS.mach)].kept if key[0] == "state"]
+        fine.append(len([key for key in rail.kept if key[0] == "envelope"]))
+    assert any(k >= 3 for k in fine)   # the coarse grid, and the fine grids of the crossings
 
 
 def rocket_rail_mach(rocket) -> float:

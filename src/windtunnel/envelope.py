@@ -47,11 +47,16 @@ class StateEnvelope:
 class Envelope:
     alpha: np.ndarray                # rad, the grid of the margin curves
     required: float                  # calibers
-    states: tuple[StateEnvelope, ...]
+    cgs: tuple[tuple[str, float], ...]   # (state, its CG, m from the nose tip), in order: ``states``'
     rail_speed: float | None = None  # m/s at rail exit (None: no motor, or it never leaves the rail)
     wind_limit: float = WIND_LIMIT
     # the AlphaModel its states are on (at the rail exit's Mach once it has one: with_rail_exit), to add states later
     model: object = field(default=None, compare=False, repr=False)
+
+    # (worked out when first asked: checks.assess replaces analyze's with one at the rail exit's Mach, never asked)
+    @cached_property
+    def states(self) -> tuple[StateEnvelope, ...]:
+        return _states(self.model, dict(self.cgs), self.required)
 
     def _smallest(self, attr: str) -> tuple[float | None, str | None]:
         found = [(getattr(s, attr), i, s.state) for i, s in enumerate(self.states) if getattr(s, attr) is not None]
@@ -108,7 +113,7 @@ def _deg(angle: float | None) -> float | None:
 def envelope(model, cgs: dict[str, float], required: float = 1.0, rail_speed: float | None = None,
              wind_limit: float = WIND_LIMIT) -> Envelope:
     """The envelope of ``model`` (an ``aero.alpha.AlphaModel``) for the CG of each state in ``cgs``."""
-    return Envelope(alpha=COARSE, required=required, states=_states(model, cgs, required), rail_speed=rail_speed,
+    return Envelope(alpha=COARSE, required=required, cgs=tuple(cgs.items()), rail_speed=rail_speed,
                     wind_limit=wind_limit, model=model)
 
 
@@ -118,23 +123,14 @@ def with_rail_exit(env: Envelope, cg: float, speed: float | None, wind_limit: fl
     (against ``wind_limit``, None: ``env``'s). ``model``: the CP against α at the rail exit's Mach
     (``aero.alpha.at_mach``), every state's then: each angle is turned into a crosswind met at rail exit, at that
     Mach, not the analysis's (at --mach 0.9 freeform, leaving the rail at Mach 0.05, read unstable only from a
-    10.5 m/s crosswind, 9.0 at its own). None: ``env``'s own, whose other states stand as they are (the CP
-    against α does not depend on the CG)."""
-    model = env.model if model is None else model
-    others = [s for s in env.states if s.state != "rail exit"]
-    order = [*(s.state for s in others if s.state == "launch"), "rail exit",
-             *(s.state for s in others if s.state != "launch")]
-    if model is env.model:
-        found = {s.state: s for s in others}
-        found["rail exit"], = _states(model, {"rail exit": cg}, env.required)
-        states = tuple(found[name] for name in order)
-    else:
-        cgs = {s.state: s.cg for s in others}
-        cgs["rail exit"] = cg
-        states = _states(model, {name: cgs[name] for name in order}, env.required)
+    10.5 m/s crosswind, 9.0 at its own). None: ``env``'s own. Its states are worked out when asked, as
+    ``env``'s are (checks.assess never asks those of analyze's ``env`` it replaces)."""
+    others = [pair for pair in env.cgs if pair[0] != "rail exit"]
+    cgs = (*(p for p in others if p[0] == "launch"), ("rail exit", cg), *(p for p in others if p[0] != "launch"))
     # (made afresh, as ``replace`` makes it, without its overhead: no cached property of the old one comes along)
-    return type(env)(alpha=env.alpha, required=env.required, states=states, rail_speed=speed,
-                     wind_limit=env.wind_limit if wind_limit is None else wind_limit, model=model)
+    return type(env)(alpha=env.alpha, required=env.required, cgs=cgs, rail_speed=speed,
+                     wind_limit=env.wind_limit if wind_limit is None else wind_limit,
+                     model=env.model if model is None else model)
 
 
 def state_key(name: str, cg: float, required: float) -> tuple:

@@ -2,12 +2,13 @@
 envelope's grids (``aero.alpha.cp_rows``), then each state's margin and critical angles as rows of arrays, kept
 on each model where ``envelope._states`` finds them (``envelope.state_key``, ``_cp_on``).
 
-Each variant's envelopes (analyze's, at launch and burnout, and ``checks.assess``'s with the rail exit added, all
-three on the α model at the rail exit's Mach) are then the states kept. They are worked out here by
-``envelope._states``'s operations, elementwise on rows (so to the last bit): the margin on the coarse grid, the
-coarse index where it first falls below the required margin and 0, the fine grid there, and the crossing
-interpolated between its two fine points. The α models, the launch and burnout mass properties and the rail exit
-are made here as the assessment makes them, kept with the rocket (``alpha.kept_model``, ``alpha.at_mach``,
+Each variant's envelope (``checks.assess``'s, at launch, rail exit and burnout, on the α model at the rail exit's
+Mach; without a rail exit analyze's, at launch and burnout at its Mach) is then the states kept (analyze's that
+checks.assess replaces has only its coarse CP, whose 90° point analyze shows: its states are never asked). They are
+worked out here by ``envelope._states``'s operations, elementwise on rows (so to the last bit): the margin on the
+coarse grid, the coarse index where it first falls below the required margin and 0, the fine grid there, and the
+crossing interpolated between its two fine points. The α models, the launch and burnout mass properties and the rail
+exit are made here as the assessment makes them, kept with the rocket (``alpha.kept_model``, ``alpha.at_mach``,
 ``mass.launch_and_burnout``) and its vehicle (``rail.rail_exit``), so it finds those too. What is not kept here (a
 variant that fails, another CG) the per-variant code works out as ever.
 """
@@ -60,8 +61,9 @@ def fill(variants) -> None:
 
 def _states_of(rocket, vehicle, c, motors: dict) -> list:
     """[(an α model, [(state, CG)])] of a variant's envelopes as its assessment makes them: analyze's at its Mach,
-    and with a rail exit checks.assess's at the rail exit's Mach, the rail exit's state added (none: it has no
-    envelope, or fails on the way: it meets that again in its own place). ``motors``: the burnout motor parts of
+    and with a rail exit checks.assess's at the rail exit's Mach, the rail exit's state added, which replaces it
+    (analyze's then has no states asked) (none: it has no envelope, or fails on the way: it meets that again in
+    its own place). ``motors``: the burnout motor parts of
     the chunk so far (``_burnout_motor``)."""
     if rocket.incomplete:   # no envelope (analyze's rule)
         return []
@@ -69,14 +71,13 @@ def _states_of(rocket, vehicle, c, motors: dict) -> list:
         model = kept_model(rocket, c.mach, barrowman(rocket, c.mach), lateral_area(rocket))
         launch, burnout, _ = mass.launch_and_burnout(rocket, _burnout_motor(rocket, motors))
         cgs = [("launch", launch.cg)] if rocket.motor is None else [("launch", launch.cg), ("burnout", burnout.cg)]
-        found = [(model, cgs)]
         if vehicle is not None and rocket.flies_whole:   # checks.assess's rail exit, after the launch
             rail = rail_exit(rocket, launch_in(c.rail_length, vehicle), vehicle=vehicle)
-            if rail is not None:
-                found.append((at_mach(model, rocket, rail.mach), [*cgs, ("rail exit", rail.cg)]))
+            if rail is not None:   # analyze's envelope replaced: its states are never asked, its CP at 90° is
+                return [(model, []), (at_mach(model, rocket, rail.mach), [*cgs, ("rail exit", rail.cg)])]
     except Exception:   # noqa: BLE001
         return []
-    return found
+    return [(model, cgs)]
 
 
 def _burnout_motor(rocket, motors: dict):
