@@ -130,3 +130,23 @@ def test_a_motor_file_changed_since_is_read_again(write_design, tmp_path, monkey
     new = written(curve.replace("0.5 10.0", "0.5 12.5"), 50.0)
     assert new.motor.thrust != old.motor.thrust            # another modified time: read again
     assert new == fresh(lambda: design.load(path)).motor
+
+
+
+def test_a_chunk_of_varied_fins_leaves_the_body_and_motor_read_before_kept():
+    """A sweep chunk reads its design whole once and then only the varied fin tables (inputs/variant_reader.py):
+    more fin sets than any one store holds do not push out the body and motor read before, so the next chunk's
+    design read whole has the same objects, which every store by value then finds by identity."""
+    from windtunnel.inputs.variant_reader import Reader
+    base = alpha()
+    fins = base["fins"][0]
+    chunk = [base] + [{**base, "fins": [{**fins, "span": 30 + k / 10}]} for k in range(200)]
+
+    def two_chunks():
+        read = Reader(FILE, ALPHA.parent)
+        rockets = [read.rocket(d) for d in chunk]
+        return rockets, Reader(FILE, ALPHA.parent).rocket(base)   # the next chunk's first variant, read whole
+    rockets, again = fresh(two_chunks)
+    assert all(a is b for a, b in zip(again.body, rockets[0].body, strict=True)) and again.motor is rockets[0].motor
+    assert again.fins[0] is not rockets[0].fins[0]   # the fin set read 200 sets ago: pushed out of its own store
+    assert again == rockets[0]

@@ -18,9 +18,27 @@ def part(reader, table, *context):
 
 # A design's tables that stay the same are asked for again in every variant, so they stay among the last asked; a
 # varied one is new in each (a few more than a design's tables, never a whole sweep, which would be seen once).
-@kept.by_value(64)
+# Each reader's parts are kept apart: a sweep chunk reads its design whole once (its body, its motor) and only the
+# varied tables again (inputs/variant_reader.py), which would push the others out of one shared store; each chunk's
+# body would then be read anew, objects equal to (not the same as) those every store by value holds, compared
+# field by field at each look-up there (about 15 a variant).
+_BY_READER: dict = {}   # reader → its parts kept (kept.by_value of it)
+
+
 def _kept(reader, read: "_Read", *context):
-    return reader(read.table, *context)
+    found = _BY_READER.get(reader)
+    if found is None:
+        found = _BY_READER[reader] = kept.by_value(64)(lambda read, *context: reader(read.table, *context))
+    return found(read, *context)
+
+
+def _clear() -> None:
+    """Nothing kept (a test's fresh read to compare the kept one with)."""
+    for found in _BY_READER.values():
+        found.cache_clear()
+
+
+_kept.cache_clear = _clear
 
 
 class _Read:
