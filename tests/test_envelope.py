@@ -226,7 +226,8 @@ def test_the_burnout_state_stands_at_the_analysis_mach_and_takes_no_part_in_the_
     assert env.governing == "burnout"   # no rail exit: every state's angles
     added = with_rail_exit(env, launch - 0.001, 15.0, model=at_mach(env.model, rocket, 0.05))
     assert [s.state for s in added.states] == ["launch", "rail exit", "burnout"]
-    assert added.states[2] is env.states[1]   # at the analysis's Mach, as it was
+    burnout = added.states[2]   # at the analysis's Mach, as it was (worked out again, on the same model)
+    assert burnout.to_dict() == env.states[1].to_dict() and np.array_equal(burnout.margin, env.states[1].margin)
     launch_state, rail_state = added.states[:2]
     assert added.governing == "launch" and added.alpha_limit == launch_state.alpha_limit
     assert env.states[1].alpha_limit < added.alpha_limit <= rail_state.alpha_limit

@@ -73,14 +73,16 @@ def test_a_sweep_of_fin_spans_as_each_alone():
     spans = datas("alpha", ("fins[0].span", [f"{v} mm" for v in np.linspace(10, 70, 12)]))
     rockets = built("alpha", spans)
     kept = assert_as_alone(rockets, built("alpha", spans))
-    assert all(kept) and any(k >= 3 for k in kept)   # the coarse grid, and the fine grids of the crossings
-    # the assessment's envelope at each rail exit's Mach worked out ahead too: its model's states kept, those a
-    # crosswind meets there (the burnout state stands at the analysis's Mach, kept on its model)
-    for rocket in rockets:
+    # at the analysis's Mach the coarse grid (analyze shows its CP at 90°) and the burnout state alone: the launch
+    # state there is replaced by the assessment's at the rail exit's Mach (a crosswind meets it there), never asked
+    fine = []
+    for rocket in rockets:   # the assessment's envelope worked out ahead: its model's states kept, those at rail exit
         rail = rocket.kept[("alpha model", rocket_rail_mach(rocket))]
         assert sorted(key[1] for key in rail.kept if key[0] == "state") == ["launch", "rail exit"]
         analysis = rocket.kept[("alpha model", OPTIONS.mach)]
-        assert sorted(key[1] for key in analysis.kept if key[0] == "state") == ["burnout", "launch"]
+        assert sorted(key[1] for key in analysis.kept if key[0] == "state") == ["burnout"]
+        fine.append(len([key for key in rail.kept if key[0] == "envelope"]))
+    assert all(kept) and any(k >= 3 for k in fine)   # the coarse grid, and the fine grids of the crossings
 
 
 def rocket_rail_mach(rocket) -> float:
