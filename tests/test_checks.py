@@ -433,6 +433,109 @@ def test_a_canopy_slip_in_a_wind_flight_names_the_unit_that_fits(run_cli, tmp_pa
     assert 'is its diameter in m, not the file\'s mm? As "0.3 m" it would land at 3.0 m/s' in check["message"]
 
 
+# The Alpha's lengths (mm) as a design file of another unit writes them; its parachute's diameter left to each test
+ALPHA_LENGTHS = ("length", "diameter", "thickness", "root_chord", "tip_chord", "span", "sweep", "position",
+                 "mount_diameter", "inner_diameter")
+
+
+def alpha_in(unit: str, chute: str, recovery: str | None = None) -> str:
+    """alpha.toml written in ``unit`` with its canopy's diameter ``chute`` (as typed, in that unit), or its whole
+    [recovery] table replaced by ``recovery``."""
+    from windtunnel.units import LENGTH
+    text = (EXAMPLES / "alpha.toml").read_text()
+    assert 'length = "mm"' in text and "\ndiameter = 300 " in text
+    text = text.replace("\ndiameter = 300 ", "\ndiameter = CHUTE ", 1).replace('length = "mm"', f'length = "{unit}"')
+    keys = "|".join(ALPHA_LENGTHS)
+    text = re.sub(rf"^({keys}) = ([0-9.]+)", lambda m: f"{m[1]} = {float(m[2]) * 0.001 / LENGTH[unit]:.6g}", text,
+                  flags=re.M).replace("CHUTE", chute)
+    if recovery is not None:
+        head = text.index("[recovery]")
+        text = text[:head] + recovery + text[text.index("[[lug]]"):]
+    return text
+
+
+def descent_of(run_cli, tmp_path, text: str, *args) -> tuple[dict, dict]:
+    """(analyze's JSON, its checks by name) for the design ``text``."""
+    path = tmp_path / "chute.toml"
+    path.write_text(text)
+    code, out, err = run_cli("analyze", path, "--json", *args)
+    assert code in (0, 1), err
+    data = json.loads(out)
+    return data, {c["name"]: c for c in data["checks"]}
+
+
+def dual(drogue: str, main: str) -> str:
+    """A dual deploy's two [[recovery]] tables: ``drogue`` at apogee, ``main`` at 100 m (diameters as typed)."""
+    return (f'[[recovery]]\nkind = "parachute"\ndiameter = {drogue}\ncd = 0.8\n\n[[recovery]]\nkind = "parachute"\n'
+            f'diameter = {main}\ncd = 0.8\ndeploy = "altitude"\ndeploy_altitude = "100 m"\n\n')
+
+
+@pytest.mark.parametrize("drogue, main, name, status, words", [
+    # a 0.45 mm main (meant 0.45 m) beside a 100 mm drogue: it lands on the drogue, at 9.1 m/s; it read GO with
+    # "a 0.913 mm parachute gives 4.5 m/s"
+    ("100", "0.45", "descent_rate", "fail",
+     'under a 100 mm drogue and a 0.45 mm main: is the main\'s diameter in m, not the file\'s mm? As "0.45 m" it '
+     'would land at 2.0 m/s'),
+    ("100", "45", "descent_rate", "fail", 'is the main\'s diameter in cm, not the file\'s mm? As "45 cm"'),
+    ("100", "450", "descent_rate", "pass", "It lands at 2.0 m/s"),
+    # a 10 mm drogue (meant 10 cm): the main opens at 92 m/s
+    ("10", "450", "main_opening", "fail", 'is its diameter in cm, not the file\'s mm? As "10 cm" it would sink at '
+                                          '9.1 m/s to the main'),
+    # a 0.1 mm drogue (meant 0.1 m): past Mach 3 under it, the flight cannot be flown
+    ("0.1", "450", "main_opening", "fail", 'is its diameter in m, not the file\'s mm? As "0.1 m"'),
+])
+def test_a_dual_deploys_main_or_drogue_in_another_unit_is_named(run_cli, tmp_path, drogue, main, name, status,
+                                                               words):
+    data, checks = descent_of(run_cli, tmp_path, alpha_in("mm", "300", dual(drogue, main)))
+    assert checks[name]["status"] == status and words in checks[name]["message"], checks[name]
+    assert (data["ready"] == "no-go") == (status == "fail")
+
+
+def test_a_dual_deploys_main_for_the_goal_is_sized_beside_its_drogue(run_cli, tmp_path):
+    """A 120 mm main beside a 100 mm drogue was told "a 138 mm parachute gives 4.5 m/s", scaled as if it landed
+    alone: the drogue stays open beside it (C_D·S ∝ 1/V², memo eq. 26), so the main named is the one that does."""
+    _, checks = descent_of(run_cli, tmp_path, alpha_in("mm", "300", dual("100", "110")))
+    said = checks["descent_rate"]
+    assert said["status"] == "warn" and said["value"] > 6, said
+    goal = re.search(r"an? ([0-9.]+) mm parachute gives 4.5 m/s", said["message"])[1]
+    _, checks = descent_of(run_cli, tmp_path, alpha_in("mm", "300", dual("100", goal)))
+    assert checks["descent_rate"]["value"] == pytest.approx(4.5, abs=0.1)
+
+
+@pytest.mark.parametrize("unit, chute, status, words", [
+    # 300 typed in an inch file (meant mm): a 7.6 m canopy on a 44 g rocket, 0.1 m/s and 28 km of drift; it warned
+    ("in", "300", "fail", 'is its diameter in mm, not the file\'s in? As "300 mm" it would land at 3.0 m/s'),
+    ("cm", "300", "fail", 'is its diameter in mm, not the file\'s cm? As "300 mm" it would land at 3.0 m/s'),
+    ("mm", "3000", "warn", "(check its size)"),   # merely big: no smaller unit reads it right
+    # an inch file's canopy far too small asks as a mm or cm file's does
+    ("in", "0.3", "fail", 'is its diameter in m, not the file\'s in? As "0.3 m" it would land at 3.0 m/s'),
+    ("in", "1", "fail", 'is its diameter in ft, not the file\'s in? As "1 ft" it would land at 3.0 m/s'),
+    ("in", "3", "warn", "parachute gives 4.5 m/s"),   # 12 m/s: small, and no unit reads it right
+    # 0.3 ft (meant 0.3 m) lands at 10 m/s: feet and metres are near (3.3×), a canopy merely small reads so too
+    ("ft", "0.3", "warn", 'is its diameter in m, not the file\'s ft? As "0.3 m" it would land at 3.0 m/s'),
+])
+def test_a_parachute_in_another_unit_either_way_and_any_file_is_named(run_cli, tmp_path, unit, chute, status, words):
+    data, checks = descent_of(run_cli, tmp_path, alpha_in(unit, chute))
+    check = checks["descent_rate"]
+    assert check["status"] == status and words in check["message"], check
+    assert (data["ready"] == "no-go") == (status == "fail")
+
+
+def test_a_tiny_canopys_sinking_speed_is_not_said_as_its_landing(run_cli, tmp_path):
+    """A 0.3 cm canopy: analyze said "It lands at 304.3 m/s", the memo's eq. 26 under the canopy alone, and fly "it
+    lands at 3043.3 m/s" for 0.3 mm beside its own flown 86 m/s. The canopy's sinking speed is said as that, the
+    landing as the flight has it."""
+    _, checks = descent_of(run_cli, tmp_path, alpha_in("cm", "0.3"))
+    said = checks["descent_rate"]["message"]
+    assert said.startswith("It would sink at 304.3 m/s under a 0.3 cm parachute") and "lands at 304" not in said
+    path = tmp_path / "chute.toml"
+    path.write_text(alpha_in("mm", "0.3"))
+    code, out, _ = run_cli("fly", path)
+    landing = float(re.search(r"descent rate +([0-9.]+) m/s", out)[1])
+    assert landing < 200 and f"it lands at {landing:.1f} m/s, its parachute alone sinking it at 3043.3 m/s" in out
+    assert "lands at 3043" not in out
+
+
 def test_a_flight_to_landing_that_cannot_be_flown_is_a_no_go_said():
     """Whatever stops the recovery flight (here a motor curve too strong for the Mach range) is a failed check
     naming it, not recovery checks left out of a GO."""

@@ -286,3 +286,13 @@ def test_a_meshs_worksheet_takes_the_balance_point_its_message_asks_for(run_cli,
     assert "The CG ready to fly is 255 mm from the nose tip" in answers
     code, out, err = run_cli("worksheet", EXAMPLES / "alpha.toml", "-o", out_pdf, "--cg", "200 mm")
     assert code == 2 and "--cg" in err and "Traceback" not in err
+
+
+def test_a_designs_worksheet_cg_is_refused_in_the_worksheets_own_words(run_cli, tmp_path):
+    """`worksheet alpha.toml --cg 0.18` was refused saying what "fly flies": the worksheet's own option is refused
+    in its words; fly's refusal stays fly's."""
+    code, _, err = run_cli("worksheet", EXAMPLES / "alpha.toml", "-o", tmp_path / "w.pdf", "--cg", "0.18")
+    assert code == 2 and "the worksheet draws a design's CG where its parts put it" in err, err
+    assert "fly flies" not in err
+    code, _, err = run_cli("fly", EXAMPLES / "alpha.toml", "--cg", "0.18")
+    assert code == 2 and "fly flies a design's CG" in err, err

@@ -321,10 +321,13 @@ def _unflown_recovery(a, why: str) -> Check:
     if rocket.recovery is not None:
         rate = _sinking_speed(a)
         if rate > DESCENT_FAIL:
-            slip = _size_slip(rocket, rate, sinking=rate)
-            return _descent("fail", rate, slip[0].replace("It lands at", "It would sink at", 1) if slip else
+            slip = _size_slip(rocket, rate, sinking=rate, memo=True)
+            return _descent("fail", rate, slip[0] if slip else
                             f"Under its {rocket.recovery.kind} it would sink at {rate:.0f} m/s (memo eq. 26), so fast "
                             f"its flight to landing cannot be flown ({why}): check the {rocket.recovery.kind}'s size.")
+        if (slip := _drogue_slip(rocket, rate)) is not None:   # a main that opens in time, below a drogue too small
+            return Check("main_opening", "fail", "not assessed", "a flight to landing", None, None, "",
+                         f"Its flight to landing cannot be flown ({why}). {slip[0]}")
     return Check("recovery", "fail", "not assessed", "a flight to landing", None, None, "",
                  _sentence(f"Recovery not assessed: its flight to landing cannot be flown ({why})"))
 
@@ -816,10 +819,11 @@ def _recovery(a, flight, rocket) -> list[Check]:
                             f"Once open it sinks at {sink:.1f} m/s, but it deploys too low to open and slow before "
                             "the ground (opening_height)."))
     else:
-        slip = _size_slip(rocket, rate, _thin_air(a), _sinking_speed(a)) if rate > DESCENT_WARN else None
+        slip = _size_slip(rocket, rate, _thin_air(a), _sinking_speed(a), flight.method == "memo") \
+            if rate > DESCENT_WARN or (rate < DESCENT_FLOAT and rocket.recovery.kind == "parachute") else None
         if slip is not None:   # a size written in another unit than the file's: an everyday slip, no-go; where
-            # the units are near (inches in a cm file, 2.54×) a chute merely small reads so too: warned, unless it
-            # lands twice as fast as the warning's 6 m/s
+            # the units are near (inches in a cm file, 2.54×) a chute merely small (or large) reads so too: warned,
+            # unless it lands twice as fast as the warning's 6 m/s
             near = slip[1] < 5.0 and rate <= 2.0 * DESCENT_WARN
             out.append(_descent("warn" if near else "fail", rate, slip[0]))
         elif rate > DESCENT_FAIL:
@@ -863,6 +867,11 @@ def _recovery(a, flight, rocket) -> list[Check]:
             advice = "a drogue" if free_fall else "a larger drogue"
         check = _opening(a, "main_opening", main.speed, f"The main opens at {main.altitude:.0f} m, falling at "
                          f"{main.speed:.1f} m/s" + (" after a free fall" if free_fall else ""), advice)
+        if check.status != "pass" and not free_fall and not high and \
+                (slip := _drogue_slip(rocket, _sinking_speed(a), _thin_air(a))) is not None:
+            # a drogue written in another unit than the file's: no-go, as a main's; units near (2.54×): warned
+            check = replace(check, status="warn" if slip[1] < 5.0 and check.status == "warn" else "fail",
+                            message=f"{check.message} {slip[0]}")
         if high:   # its own advice stands beside any other: set the altitude below the apogee
             check = replace(check, status="warn", message=_sentence(high)) if check.status == "pass" else \
                 replace(check, message=f"{check.message} {_sentence(high)}")
@@ -1137,13 +1146,18 @@ def as_fly_says(check: Check) -> str:
 
 
 def hard_landing(rocket, flight) -> str | None:
-    """``fly``'s words for a landing under its recovery faster than DESCENT_FAIL (descent_rate's no-go), at the
-    device's own sink rate (eq. 26); None: none so fast, or nothing open to land under (said on its own)."""
+    """``fly``'s words for a landing under its recovery faster than DESCENT_FAIL (descent_rate's no-go), judged at the
+    device's own sink rate (eq. 26); the landing said is the flight's, which the body's drag sets beside a canopy
+    far too small (86 m/s under 0.3 mm, which alone sinks it at 3,043). None: none so fast, or nothing open to land
+    under (said on its own)."""
     rate = flight.terminal_speed
     if rocket.recovery is None or flight.ejection is None or not rate or rate <= DESCENT_FAIL:
         return None
-    return (f"it lands at {rate:.1f} m/s under its {rocket.recovery.kind}, more than twice the {DESCENT_WARN:g} m/s "
-            "that damages a model: its recovery hardly slows it (analyze: no-go)")
+    kind, landing = rocket.recovery.kind, flight.descent_rate
+    said = f"it lands at {landing:.1f} m/s, its {kind} alone sinking it at {rate:.1f} m/s (eq. 26)" \
+        if abs(landing - rate) > 0.05 * rate else f"it lands at {rate:.1f} m/s under its {kind}"
+    return (f"{said}, more than twice the {DESCENT_WARN:g} m/s that damages a model: its recovery hardly slows it "
+            "(analyze: no-go)")
 
 
 def _thin_air(a) -> float:
@@ -1158,33 +1172,107 @@ def _thinner(altitude: float, temperature: float | None) -> float:
     return math.sqrt(air_of(None).state(0.0).density / air_of(site).state(0.0).density)
 
 
-def _size_slip(rocket, rate: float, thin: float = 1.0, sinking: float | None = None) -> tuple[str, float] | None:
+# The units a recovery size may have been meant in: a metric file's in metric or inches (canopies are sold in
+# both); an imperial file's in feet too (a "1" for a 1 ft canopy in an inch file), where a metric file's decimal
+# feet are no one's habit (0.45 meant 0.45 m read as 0.45 ft, 137 mm)
+SLIP_UNITS = {u: ("mm", "cm", "in", "m") + (("ft",) if u in ("in", "ft") else ()) for u in units.LENGTH}
+
+
+def _size_slip(rocket, rate: float, thin: float = 1.0, sinking: float | None = None,
+               memo: bool = False) -> tuple[str, float] | None:
     """(the sentence, the units' ratio) for a design file's recovery size that reads as another unit: a parachute
-    of "30" in a millimetre file (meant 30 cm) lands the rocket at 30 m/s. The descent rate goes as 1/size (memo eq. 26:
-    V ∝ 1/D, and a streamer's length and width scale together), so the reading that brings it into the
-    usual range (DESCENT_GOAL/2 … DESCENT_WARN), and nearer the goal than the file's own reading, is named; None
-    if no larger unit does (a 60 cm canopy landing at 6.6 m/s is small, not in inches: 60 in would give 2.6 m/s,
-    further from the 4.5 m/s goal). ``thin``: ``_thin_air``'s factor, which the size is judged without (at 2,000 m
-    the same 60 cm canopy lands at 7.3 m/s: the air, not the unit)."""
-    from .units import LENGTH, to
-    rec, u = rocket.recovery, rocket.length_unit
-    if not rocket.source.lower().endswith(".toml") or u not in ("mm", "cm"):
+    of "30" in a millimetre file (meant 30 cm) lands the rocket at 30 m/s, "300" in an inch file (meant mm) at
+    0.1 m/s. The descent goes as 1/size (memo eq. 26: V ∝ 1/D, and a streamer's length and width scale together),
+    so the reading (larger units for a landing too fast, smaller for one too slow) that brings it into the usual
+    range (DESCENT_GOAL/2 … DESCENT_WARN), and nearer the goal than the file's own reading, is named; None if none
+    does (a 60 cm canopy landing at 6.6 m/s is small, not in inches: 60 in would give 2.6 m/s, further from the
+    4.5 m/s goal). A dual deploy's main and drogue are each read so, both open at landing; a main no larger than
+    its drogue is itself the slip, so a reading that makes it the larger and lands in what passes (DESCENT_FLOAT …
+    DESCENT_WARN) is named. ``thin``: ``_thin_air``'s factor, which the size is judged without (at 2,000 m the
+    same 60 cm canopy lands at 7.3 m/s: the air, not the unit). ``memo``: the flight's descent is eq. 26's."""
+    u = rocket.length_unit
+    if not rocket.source.lower().endswith(".toml") or u not in units.LENGTH:
         return None
-    size = rec.diameter if rec.kind == "parachute" else rec.length
-    # (``sinking``: eq. 26 under the device alone at sea level; a landing's own rate does not go as 1/size where
+    # (``sinking``: eq. 26 under the devices alone at sea level; a landing's own rate does not go as 1/size where
     # the body's drag beside a canopy far too small sets it: 85 m/s in a wind flight under 0.3 mm, not 3,043)
     at_sea = sinking if sinking is not None else rate / thin
-    fits = [(abs(math.log(at_sea / k / DESCENT_GOAL)), other, at_sea * thin / k)
-            for other in ("cm", "in", "m") if (k := LENGTH[other] / LENGTH[u]) > 1
-            and DESCENT_GOAL / 2 <= at_sea / k <= DESCENT_WARN]
-    fits = [f for f in fits if f[0] < abs(math.log(at_sea / DESCENT_GOAL))]   # nearer the goal than as written
+    main, drogue = rocket.recovery, rocket.drogue
+    areas = {"main": device_cds(main), "drogue": device_cds(drogue)} if drogue is not None else \
+        {"": device_cds(main)}
+    total = sum(areas.values())
+    misordered = drogue is not None and areas["main"] <= areas["drogue"]
+    low = DESCENT_FLOAT if misordered else DESCENT_GOAL / 2
+    fits = []
+    for role in areas:
+        for other in SLIP_UNITS[u]:
+            k = units.LENGTH[other] / units.LENGTH[u]
+            if (k > 1) != (at_sea > DESCENT_GOAL) or k == 1:   # too fast: a larger unit; too slow: a smaller
+                continue
+            read = {**areas, role: areas[role] * k * k}   # (a streamer's length and width alike)
+            if drogue is not None and read["main"] <= read["drogue"]:   # a drogue as large as its main is none
+                continue
+            sink = at_sea * math.sqrt(total / sum(read.values()))
+            off = abs(math.log(sink / DESCENT_GOAL))
+            if low <= sink <= DESCENT_WARN and (misordered or off < abs(math.log(at_sea / DESCENT_GOAL))):
+                fits.append((off, role, other, sink * thin, max(k, 1 / k)))
     if not fits:
         return None
-    _, other, slower = min(fits)
-    what = "diameter" if rec.kind == "parachute" else "length and width"
-    return (f"It lands at {rate:.1f} m/s under a {to(size, u):.4g} {u} {rec.kind}: is its {what} in {other}, "
-            f"not the file's {u}? As \"{to(size, u):.4g} {other}\" it would land at {slower:.1f} m/s."), \
-        LENGTH[other] / LENGTH[u]
+    _, role, other, landing, ratio = min(fits)
+    device = drogue if role == "drogue" else main
+    what = "diameter" if device.kind == "parachute" else "length and width"
+    under = f"{_sized(drogue, u)} drogue and {_sized(main, u)} main" if drogue is not None else \
+        f"{_sized(main, u)} {main.kind}"
+    whose = f"the {role}'s" if role else "its"
+    return (f"{_landing_words(rate, at_sea * thin, under, memo)}: is {whose} {what} in {other}, not the file's {u}? "
+            f"As \"{_size_in(device, u)} {other}\" it would land at {landing:.1f} m/s."), ratio
+
+
+def _drogue_slip(rocket, sinking: float, thin: float = 1.0) -> tuple[str, float] | None:
+    """(the sentence, the units' ratio) for a dual deploy's drogue whose size reads as a larger unit than the
+    file's: one so small it leaves the main to open faster than DEPLOYMENT_SPEED_WARNING, where a reading brings
+    its own sinking speed (memo eq. 26 under it alone) into a drogue's (faster than DESCENT_GOAL, slow enough for
+    the main to open: OPENING_NO_GO) and leaves it smaller than the main. ``sinking``: eq. 26 at sea level under
+    what it lands under (main and drogue); ``thin``: as ``_size_slip``'s. None: no such reading."""
+    drogue, u = rocket.drogue, rocket.length_unit
+    if drogue is None or not rocket.source.lower().endswith(".toml") or u not in units.LENGTH:
+        return None
+    own = sinking * math.sqrt(recovery_cds(rocket) / device_cds(drogue))   # under the drogue alone, sea level
+    if own * thin <= DEPLOYMENT_SPEED_WARNING:
+        return None
+    middle = math.sqrt(DESCENT_GOAL * OPENING_NO_GO)
+    fits = [(abs(math.log(own / k / middle)), other, own * thin / k, k) for other in SLIP_UNITS[u]
+            if (k := units.LENGTH[other] / units.LENGTH[u]) > 1 and DESCENT_GOAL <= own / k <= OPENING_NO_GO
+            and device_cds(drogue) * k * k < device_cds(rocket.recovery)]
+    if not fits:
+        return None
+    _, other, sink, k = min(fits)
+    what = "diameter" if drogue.kind == "parachute" else "length and width"
+    return (f"Under {_sized(drogue, u)} drogue it sinks at {own * thin:.1f} m/s (memo eq. 26): is its {what} in "
+            f"{other}, not the file's {u}? As \"{_size_in(drogue, u)} {other}\" it would sink at {sink:.1f} m/s "
+            f"to the main."), k
+
+
+def _size_in(device, u: str) -> str:
+    """A recovery device's size (a parachute's diameter, a streamer's length) as the file writes it, in ``u``."""
+    return f"{units.to(device.diameter if device.kind == 'parachute' else device.length, u):.4g}"
+
+
+def _sized(device, u: str) -> str:
+    """"a 0.45 mm", "an 8 mm": the article and the device's size as the file writes it."""
+    size = _size_in(device, u)
+    return f"{_article(size)} {size} {u}"
+
+
+def _landing_words(rate: float, sink: float, under: str, memo: bool) -> str:
+    """The words a slip's sentence opens with: the landing as the flight has it and, where they part, the sinking
+    speed under the canopy alone (memo eq. 26, ``sink``): a canopy far too small leaves the body's drag to set
+    the landing (85 m/s under 0.3 mm, not 3,043). The memo's flight descends at eq. 26 itself: past DESCENT_FAIL
+    that is the canopy's sinking speed, not one the rocket is known to land at."""
+    if memo and rate > DESCENT_FAIL:
+        return f"It would sink at {rate:.1f} m/s under {under}"
+    if abs(sink - rate) > 0.05 * rate:
+        return f"It lands at {rate:.1f} m/s under {under}, which alone would sink it at {sink:.1f} m/s (memo eq. 26)"
+    return f"It lands at {rate:.1f} m/s under {under}"
 
 
 def _article(number: str) -> str:
@@ -1198,7 +1286,11 @@ def _goal_parachute(a, rate: float) -> str:
     """The parachute diameter for the goal descent rate: memo eq. 26 solved for D (V ∝ 1/D at a fixed C_D)."""
     from .units import to
     rec, u = a.rocket.recovery, a.rocket.length_unit
-    if rec.kind == "parachute" and rec.diameter > 0:
+    if rec.kind == "parachute" and rec.diameter > 0 and a.rocket.drogue is not None:
+        # a dual deploy's main: the drogue stays open beside it (recovery_cds), and C_D·S goes as 1/V² (eq. 26)
+        need = recovery_cds(a.rocket) * (rate / DESCENT_GOAL) ** 2 - device_cds(a.rocket.drogue)
+        d = rec.diameter * math.sqrt(max(need, 0.0) / device_cds(rec))
+    elif rec.kind == "parachute" and rec.diameter > 0:
         d = rec.diameter * rate / DESCENT_GOAL
     else:   # a streamer: the parachute (nominal diameter, model.PARACHUTE_CD) of that weight at the goal rate
         rho = air_of(a.extras.get("site")).state(0.0).density   # at the ground of the site the flights flew at

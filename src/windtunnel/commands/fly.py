@@ -414,17 +414,19 @@ def _air(launch, method: str) -> str:
     return f"still air: the {method} method flies no wind (the {launch.wind.describe()} needs --method rigid)"
 
 
-def _no_design_cg(path) -> None:
-    raise InputError(str(path), "--cg", "places a mesh's own mass so the rocket balances there; fly flies a "
+def _no_design_cg(path, user: str = "fly flies") -> None:
+    """``--cg`` refused for a design, as ``user`` (the command's own words: "fly flies", "the worksheet draws")."""
+    raise InputError(str(path), "--cg", f"places a mesh's own mass so the rocket balances there; {user} a "
                                         "design's CG where its parts put it (analyze and report --cg judge its "
                                         "margins at a measured balance point; a nose weight in [[mass]] moves it)")
 
 
-def balanced(path, rocket, cg_text: str):
+def balanced(path, rocket, cg_text: str, user: str = "fly flies"):
     """The mesh's rocket balanced at the measured --cg (its own mass placed so, inputs/mesh/construction.py).
-    A design's CG comes from its parts, each where the file puts it: there is no one mass to move."""
+    A design's CG comes from its parts, each where the file puts it: there is no one mass to move (``user``: the
+    command refusing it, as ``_no_design_cg`` says it)."""
     if rocket.mesh is None:
-        _no_design_cg(path)
+        _no_design_cg(path, user)
     from ..inputs.mesh.construction import balanced_at
     return balanced_at(rocket, balance_point(cg_text, "--cg", rocket), str(path))
 

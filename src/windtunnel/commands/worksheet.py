@@ -27,7 +27,7 @@ def command(design, output, paper, cg_text, **inputs):
     needs_a_body(path, rocket, "worksheet")
     if cg_text is not None:   # a mesh weighed and balanced by the class (a design's CG is its parts')
         from .fly import balanced
-        rocket = balanced(path, rocket, cg_text)
+        rocket = balanced(path, rocket, cg_text, "the worksheet draws")
     check_outputs(input_files(path, rocket, inputs.get("extras")), o=output)
     from .fly import launch_from
     launch = launch_from(path, {})       # the design's [launch], as fly flies it
