@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import fin_overlap
+from . import fin_overlap, tube_pod_overlap
 from .errors import InputError, printable
 from .model import FinSet, MotorMount, Rocket, Structure
 from .outputs import atomic_path
@@ -112,6 +112,12 @@ def _parts(rocket: Rocket, file: str, prefix: str = "", lower: bool = False) -> 
             twice = rocket.fins[o.second]
             raise InputError(file, f"fins[{o.second}] '{twice.name}'", f"in the place of the fins '"
                              f"{rocket.fins[o.first].name}' (the same count and roll): a design file gives them once")
+    for sets, overlaps, part in ((rocket.tube_fins, tube_pod_overlap.tube_overlaps, "tube fins"),
+                                 (rocket.pods, tube_pod_overlap.pod_overlaps, "pods")):   # refused there too
+        twice = next((o for o in overlaps(sets) if o.whole), None)
+        if twice is not None:
+            raise InputError(file, f"{part} '{sets[twice.second].name}'", f"in the place of the {part} '"
+                             f"{sets[twice.first].name}' (the same count and roll): a design file gives them once")
     for i, fins in enumerate(rocket.fins):
         out += _fins(fins, f"fins[{i}] '{fins.name}'", file, prefix + "fins") + [""]
     for i, t in enumerate(rocket.tube_fins):

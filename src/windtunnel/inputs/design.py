@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import fin_overlap, geometry, limits, materials, shapes, units
+from .. import fin_overlap, geometry, limits, materials, shapes, tube_pod_overlap, units
 from ..errors import InputError, printable
 from ..model import (PARACHUTE_CD, BodySegment, FinSet, LaunchLug, MassItem, MotorMount, Pod, Recovery,
                      Rocket, Structure, TubeFinSet, body_radius_at)
@@ -369,25 +369,53 @@ def parts(data: dict, table, base: Path, partial: Rocket, file: str, where: str 
     pods = tuple(_pod(table(g, f"{where}pod[{i}]", POD_KEYS), table, partial)
                  for i, g in enumerate(_array(data, "pod", file, where + "pod")))
     overlapping = _fins_apart(fins, file, f"{where}fins") + \
-        sum((_fins_apart(pod.fins, file, f"{where}pod[{k}].fins") for k, pod in enumerate(pods)), ())
+        sum((_fins_apart(pod.fins, file, f"{where}pod[{k}].fins") for k, pod in enumerate(pods)), ()) + \
+        _tubes_pods_apart(tube_fins, pods, file, where)
     return dict(fins=fins, masses=masses, motor=motor, recovery=recovery, drogue=drogue, lugs=lugs,
                 tube_fins=tube_fins, pods=pods, incomplete=overlapping)
+
+
+# How a design file's sets standing in one another's place are named (``_apart``): what is in the same place, the
+# words for the set and for how they cross, and how to part them
+_APART_WORDS = {
+    "fins": ("position, count and roll", "fin set", "their roots overlap along the body, at the same count and roll",
+             "roll one set apart"),
+    "tubes": (tube_pod_overlap.PLACE["tubes"], "set", "each crosses one of them where they overlap along the body",
+              "move or roll one set apart"),
+    "pods": (tube_pod_overlap.PLACE["pods"], "set", "each crosses one of them where they overlap along the body",
+             "move or roll one set apart"),
+}
 
 
 def _fins_apart(fins, file: str, where: str) -> tuple[str, ...]:
     """Refuse a fin set in the very place of another (the same count and roll, the roots overlapping along the
     body: a table pasted twice, whose fins Barrowman's sum would count twice); for ``Rocket.incomplete``, why fin
     sets of which only some fins stand in one another's place cannot be summed (fin_overlap.py)."""
-    found = fin_overlap.overlaps(fins)
+    return _apart(fins, fin_overlap.overlaps(fins), "fins", file, where, fin_overlap.sentence)
+
+
+def _tubes_pods_apart(tube_fins, pods, file: str, where: str) -> tuple[str, ...]:
+    """As ``_fins_apart`` for tube fin sets and pod sets (tube_pod_overlap.py: a tube crossing another's, a pod's
+    body another's)."""
+    def sentence(part):
+        return lambda sets, o, label: tube_pod_overlap.sentence(sets, o, label, part)
+    return _apart(tube_fins, tube_pod_overlap.tube_overlaps(tube_fins), "tubes", file, f"{where}tube_fins",
+                  sentence("tubes")) + \
+        _apart(pods, tube_pod_overlap.pod_overlaps(pods), "pods", file, f"{where}pod", sentence("pods"))
+
+
+def _apart(sets, found, part: str, file: str, where: str, sentence) -> tuple[str, ...]:
+    """Refuse the first of ``found`` (the ``sets``' overlaps) that is a set in the very place of another; the
+    others' reasons (``sentence``) for ``Rocket.incomplete``. ``part`` names the members in ``_APART_WORDS``."""
+    place, unit, crossing, parting = _APART_WORDS[part]
     for o in found:
         if o.whole:
             first = f"{where}[{o.first}]"
             raise InputError(file, f"{where}[{o.second}]", (
-                f"the same fins as {first} (same position, count and roll): a table pasted twice? Give each fin "
-                "set once" if o.same else
-                f"in the place of {first}'s fins (their roots overlap along the body, at the same count and roll): "
-                "a table pasted twice, then edited? Give each fin set once, or roll one set apart"))
-    return tuple(fin_overlap.sentence(fins, o, lambda k: f"{where}[{k}]") for o in found)
+                f"the same {part} as {first} (same {place}): a table pasted twice? Give each {unit} once" if o.same
+                else f"in the place of {first}'s {part} ({crossing}): a table pasted twice, then edited? Give each "
+                     f"{unit} once, or {parting}"))
+    return tuple(sentence(sets, o, lambda k: f"{where}[{k}]") for o in found)
 
 
 def from_dict(data: dict, file: str = "<design>", base: Path = Path("."), stage: int | None = None,

@@ -20,7 +20,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from ... import fin_overlap, limits, mass as mass_mod
+from ... import fin_overlap, limits, mass as mass_mod, tube_pod_overlap
 from ...errors import InputError
 from ...model import AIRFRAME_CG_MISSING, DragOverride, MassItem, Pod, Rocket, open_front
 from ...stacking import unlit_motor
@@ -180,6 +180,10 @@ class Mapper(Reader):
         for sets in [self.out.fins] + [pod.fins for pod in self.out.pods]:   # OpenRocket sums them; we cannot
             self.incomplete += [fin_overlap.sentence(sets, o, lambda k, sets=sets: f"the fins '{sets[k].name}'")
                                 for o in fin_overlap.overlaps(sets)]
+        for sets, overlaps, part, named in ((self.out.tube_fins, tube_pod_overlap.tube_overlaps, "tubes", "tube fins"),
+                                            (self.out.pods, tube_pod_overlap.pod_overlaps, "pods", "pods")):
+            self.incomplete += [tube_pod_overlap.sentence(sets, o, lambda k, s=sets, n=named: f"the {n} '{s[k].name}'",
+                                                          part) for o in overlaps(sets)]
         rocket = Rocket(name=name, body=tuple(self.out.segments), fins=tuple(self.out.fins),
                         masses=tuple(m for m in self.out.masses if m.mass > 0), motor=motor, recovery=recovery,
                         lugs=tuple(self.out.lugs), tube_fins=tuple(self.out.tube_fins), pods=tuple(self.out.pods),
