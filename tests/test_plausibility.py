@@ -476,3 +476,57 @@ def test_an_envelope_of_no_crosswind_is_not_fly_only_below_0_m_s(run_cli):
     envelope = checks_of(run_cli, path)["envelope"]
     assert envelope["status"] == "fail" and "0.0 m/s" not in envelope["message"], envelope
     assert envelope["message"].endswith("in the lightest crosswind its margin falls below 1 cal."), envelope
+
+
+@pytest.mark.parametrize("old, slip, words", [
+    ("sweep = 20", "sweep = 200", "reach 180 mm behind the aft end, more than their 50 mm root chord and the body's "
+                                  "24 mm diameter: no model rocket's fins trail so far; check the sweep and the tip "
+                                  "chord"),
+    ("tip_chord = 30", "tip_chord = 300", "reach 270 mm behind the aft end, more than their 50 mm root chord")])
+def test_fins_trailing_far_behind_the_aft_end_are_no_go(run_cli, write_design, old, slip, words):
+    """Sweep 200 typed for 20 (an 81° leading edge, the tips 180 mm behind a 270 mm rocket) read STABLE 1.81, GO,
+    with an info line; tip chord 300 for 30, GO with a warning. Tips trailing by a root chord (sweep 70) are odd
+    and drawn so: an info line, as the OpenRocket examples' half a root chord."""
+    checks = checks_of(run_cli, write_design(variant(old, slip)))["_data"]
+    trailing = [c for c in checks["checks"] if c["name"] == "fins" and "behind the aft end" in c["message"]]
+    assert [c["status"] for c in trailing] == ["fail"] and words in trailing[0]["message"]
+    assert checks["ready"] == "no-go"
+    fine = checks_of(run_cli, write_design(variant("sweep = 20", "sweep = 70")))
+    assert fine["fins"]["status"] == "info" and "50 mm behind the aft end" in fine["fins"]["message"]
+
+
+POD_FINS = """
+[[pod]]
+name = "side pods"
+count = 2
+offset = 20
+roll = 90
+position = 150
+component = [{ kind = "nose", length = 20, diameter = 12, material = "polystyrene" },
+             { kind = "body", length = 60, diameter = 12, thickness = 0.5, material = "cardboard" }]
+fins = [{ count = 3, root_chord = 20, tip_chord = 10, span = 12, sweep = 5, thickness = 1.5, material = "balsa" }]
+"""
+
+
+@pytest.mark.parametrize("old, slip, words", [
+    ("span = 12", "span = 200", "'3 trapezoidal fins' of the pod 'side pods' span 200 mm, 17 diameters of the body "
+                                "they stand on"),
+    ("sweep = 5", "sweep = 40", "swept tips of '3 trapezoidal fins' of the pod 'side pods' reach 30 mm behind "
+                                "the aft end of the pod 'side pods', more than their 20 mm root chord")])
+def test_a_pods_fins_are_held_to_the_pods_own_body(run_cli, write_design, old, slip, words):
+    """Pod fins of span 200 on a 12 mm pod read GO: the fin findings looked at the rocket's fins alone."""
+    assert "fins" not in checks_of(run_cli, write_design(BASE + POD_FINS))
+    checks = checks_of(run_cli, write_design(BASE + POD_FINS.replace(old, slip)))
+    assert checks["fins"]["status"] == "fail" and words in checks["fins"]["message"]
+    assert checks["_data"]["ready"] == "no-go"
+
+
+def test_no_built_rockets_fins_are_found_implausible():
+    """The bundled examples and meshes, and the OpenRocket files (OpenRocket's own examples, a third party's), as
+    built: none of their fins is a fail (their swept tips trail the aft end by half a root chord at most)."""
+    from windtunnel.plausibility import review
+    files = sorted((ROOT / "examples").glob("*.toml")) + sorted((ROOT / "tests" / "data" / "ork").rglob("*.ork")) + \
+        sorted((ROOT / "meshes").glob("*.stl"))
+    for path in files:
+        fails = [f.message for f in review(windtunnel.load(path)) if f.name == "fins" and f.status == "fail"]
+        assert fails == [], path

@@ -24,6 +24,10 @@ DIAMETER_STEP = 0.01   # relative step between neighbouring body parts that coun
 TAPER_SHARE, TAPER_STEP = 0.05, 0.02   # fins on a taper: over 5 % of the root chord, 2 % of the body radius
 FIN_SPAN = 6.0    # body diameters: no model rocket's fins reach further (built: under 3; an Estes Big Bertha's 1.2)
 SLENDEREST = 40.0   # length over diameter: built rockets 8–30 (a long skinny one's 35)
+# Fins' tips trailing the aft end by more than this many root chords, and as many body diameters: a slip of the sweep
+# or the tip chord (sweep 200 for 20). Built swept fins trail it by half a root chord at most (OpenRocket's
+# examples: 25 mm on a 51 mm root, over a 25 mm tube), their tips unsupported, and the first to break on landing.
+FIN_BEHIND = 1.0
 FIN_TIP = 2.0     # a tip chord over this many root chords (built: 0–1, a reverse taper a little over 1): 150 for 15?
 NOSE_FINENESS = 12.0   # a nose longer than this many base diameters (built noses: 1–8; a blunt one 0.5)
 DENSEST = 8000.0   # kg/m³, steel: no rocket weighs more than its outline full of it (built ones: 100–1,000)
@@ -504,54 +508,78 @@ def _mount_hint(rocket: Rocket) -> str:
 
 
 def _fins(rocket: Rocket) -> list[Finding]:
+    """The fin findings of the rocket's fins, and of each pod's against the pod's own body (its aft end, its
+    tapers, its diameter: a pod's fins stand on it; a pod of fins alone, OpenRocket's phantom body, on nothing)."""
     out = []
     for f in rocket.fins:
-        x0, x1 = f.x_root_le, f.x_root_le + f.root_chord
-        under = [s for s in rocket.body if s.x0 < x1 - 1e-9 and s.x1 > x0 + 1e-9]
-        tapered = [s for s in under if s.kind in ("nose", "transition") and _tapers_under(s, f, x0, x1)]
-        if tapered:
-            kinds = " and ".join(sorted({"the nose cone" if s.kind == "nose" else "a transition" for s in tapered}))
-            out.append(Finding("fins", "warn", f.name, "on a body tube",
-                               f"'{f.name}' stand on {kinds}: their root follows a tapering surface the "
-                               "model takes at one radius"))
-        if f.root_chord <= 0.0:   # an outline touching the body at one point at most: nothing to divide by
-            out.append(Finding("fins", "fail", f.name, "a root chord > 0",
-                               f"'{f.name}' have no root chord (their outline meets the body at one point at most): "
-                               "they do not stand on the body; check the fins' outline"))
-        elif f.thickness > FIN_BLOCK * f.root_chord:   # a slip of the decimal point or the unit: its mass and drag off
-            out.append(Finding("fins", "warn", _text(rocket, f.thickness), f"≤ {FIN_BLOCK:.0%} of the root chord",
-                               f"'{f.name}' are {_text(rocket, f.thickness)} thick on a {_text(rocket, f.root_chord)} "
-                               f"root chord ({f.thickness / f.root_chord:.0%}): a block, not a fin; check the "
-                               "thickness, which sets their mass and drag", f.thickness / f.root_chord, FIN_BLOCK, "",
-                               "at_most"))
-        if f.thickness < FIN_FILM:   # a slip of the unit (0.002 in an inch file meant 2 mm): its mass and drag off
-            u = rocket.length_unit
-            fits = fitting_unit(units.to(f.thickness, u), *FIN_BUILT, exclude=u, readings=("mm", "cm", "m", "in"))
-            hint = f"; did you mean {units.to(f.thickness, u):g} {fits}?" if fits else ""
-            out.append(Finding("fins", "warn", _text(rocket, f.thickness), f"≥ {units.to(FIN_FILM, 'mm'):g} mm",
-                               f"'{f.name}' are {_text(rocket, f.thickness)} thick, thinner than paper: no fin is "
-                               f"built so; check the thickness, which sets their mass and drag{hint}", f.thickness,
-                               FIN_FILM, "m", "at_least"))
-        reach = f.span / (2.0 * f.body_radius) if f.body_radius > 0 else 0.0
-        if reach > FIN_SPAN:   # 500 for 50 mm: their lift dwarfs the body's, a margin no one could fly; a no-go,
-            # as the size of a rocket none is built as is: a GO for it would judge a rocket that does not exist
-            out.append(Finding("fins", "fail", _text(rocket, f.span), f"≤ {FIN_SPAN:g} body diameters",
-                               f"'{f.name}' span {_text(rocket, f.span)}, {reach:.0f} diameters of the body they stand "
-                               f"on: no model rocket's fins reach so far; check the span", reach, FIN_SPAN, "",
-                               "at_most"))
-        p = f.points
-        tip = p[p[:, 1] >= f.span - 1e-9, 0]
-        tip_chord = float(tip.max() - tip.min()) if len(tip) >= 2 else 0.0
-        if f.root_chord > 0 and tip_chord > FIN_TIP * f.root_chord:   # a slip of its digits or its unit
-            out.append(Finding("fins", "warn", _text(rocket, tip_chord), f"≤ {FIN_TIP:g} root chords",
-                               f"'{f.name}' are {_text(rocket, tip_chord)} long at the tip on a "
-                               f"{_text(rocket, f.root_chord)} root ({tip_chord / f.root_chord:.1f} times): fins are "
-                               "rarely built so; check the tip chord", tip_chord / f.root_chord, FIN_TIP, "",
-                               "at_most"))
-        overhang = f.x_aft - rocket.length
-        if overhang > 1e-6:
-            out.append(Finding("fins", "info", f.name, "", f"the swept tips of '{f.name}' reach "
-                               f"{_text(rocket, overhang)} behind the aft end (counted in the CP and the outline)"))
+        out += _fin_set(rocket, f, rocket.body, rocket.length, f"'{f.name}'", "")
+    for pod in rocket.pods:
+        aft = max((s.x1 for s in pod.body), default=rocket.length)
+        for f in pod.fins:
+            out += _fin_set(rocket, f, pod.body, aft, f"'{f.name}' of the pod '{pod.name}'",
+                            f" of the pod '{pod.name}'" if pod.body else "")
+    return out
+
+
+def _fin_set(rocket: Rocket, f, body: tuple[BodySegment, ...], aft: float, label: str, of: str) -> list[Finding]:
+    """The findings of one fin set ``f`` (named ``label`` in them) on ``body``, whose aft end is ``aft`` (``of``
+    says whose: "" for the rocket's)."""
+    out = []
+    x0, x1 = f.x_root_le, f.x_root_le + f.root_chord
+    under = [s for s in body if s.x0 < x1 - 1e-9 and s.x1 > x0 + 1e-9]
+    tapered = [s for s in under if s.kind in ("nose", "transition") and _tapers_under(s, f, x0, x1)]
+    if tapered:
+        kinds = " and ".join(sorted({"the nose cone" if s.kind == "nose" else "a transition" for s in tapered}))
+        out.append(Finding("fins", "warn", f.name, "on a body tube",
+                           f"{label} stand on {kinds}: their root follows a tapering surface the "
+                           "model takes at one radius"))
+    if f.root_chord <= 0.0:   # an outline touching the body at one point at most: nothing to divide by
+        out.append(Finding("fins", "fail", f.name, "a root chord > 0",
+                           f"{label} have no root chord (their outline meets the body at one point at most): "
+                           "they do not stand on the body; check the fins' outline"))
+    elif f.thickness > FIN_BLOCK * f.root_chord:   # a slip of the decimal point or the unit: its mass and drag off
+        out.append(Finding("fins", "warn", _text(rocket, f.thickness), f"≤ {FIN_BLOCK:.0%} of the root chord",
+                           f"{label} are {_text(rocket, f.thickness)} thick on a {_text(rocket, f.root_chord)} "
+                           f"root chord ({f.thickness / f.root_chord:.0%}): a block, not a fin; check the "
+                           "thickness, which sets their mass and drag", f.thickness / f.root_chord, FIN_BLOCK, "",
+                           "at_most"))
+    if f.thickness < FIN_FILM:   # a slip of the unit (0.002 in an inch file meant 2 mm): its mass and drag off
+        u = rocket.length_unit
+        fits = fitting_unit(units.to(f.thickness, u), *FIN_BUILT, exclude=u, readings=("mm", "cm", "m", "in"))
+        hint = f"; did you mean {units.to(f.thickness, u):g} {fits}?" if fits else ""
+        out.append(Finding("fins", "warn", _text(rocket, f.thickness), f"≥ {units.to(FIN_FILM, 'mm'):g} mm",
+                           f"{label} are {_text(rocket, f.thickness)} thick, thinner than paper: no fin is "
+                           f"built so; check the thickness, which sets their mass and drag{hint}", f.thickness,
+                           FIN_FILM, "m", "at_least"))
+    reach = f.span / (2.0 * f.body_radius) if f.body_radius > 0 else 0.0
+    if reach > FIN_SPAN:   # 500 for 50 mm: their lift dwarfs the body's, a margin no one could fly; a no-go,
+        # as the size of a rocket none is built as is: a GO for it would judge a rocket that does not exist
+        out.append(Finding("fins", "fail", _text(rocket, f.span), f"≤ {FIN_SPAN:g} body diameters",
+                           f"{label} span {_text(rocket, f.span)}, {reach:.0f} diameters of the body they stand "
+                           f"on: no model rocket's fins reach so far; check the span", reach, FIN_SPAN, "",
+                           "at_most"))
+    p = f.points
+    tip = p[p[:, 1] >= f.span - 1e-9, 0]
+    tip_chord = float(tip.max() - tip.min()) if len(tip) >= 2 else 0.0
+    if f.root_chord > 0 and tip_chord > FIN_TIP * f.root_chord:   # a slip of its digits or its unit
+        out.append(Finding("fins", "warn", _text(rocket, tip_chord), f"≤ {FIN_TIP:g} root chords",
+                           f"{label} are {_text(rocket, tip_chord)} long at the tip on a "
+                           f"{_text(rocket, f.root_chord)} root ({tip_chord / f.root_chord:.1f} times): fins are "
+                           "rarely built so; check the tip chord", tip_chord / f.root_chord, FIN_TIP, "",
+                           "at_most"))
+    overhang, diameter = f.x_aft - aft, 2.0 * f.body_radius
+    behind = FIN_BEHIND * max(f.root_chord, diameter)
+    if overhang > behind + 1e-9:   # a slip of the sweep or the tip chord: the fins' lift and the CP far aft, a false GO
+        out.append(Finding("fins", "fail", _text(rocket, overhang), f"≤ {_text(rocket, behind)}",
+                           f"the swept tips of {label} reach {_text(rocket, overhang)} behind the aft end{of}, "
+                           f"more than their {_text(rocket, f.root_chord)} root chord and the body's "
+                           f"{_text(rocket, diameter)} diameter: no model rocket's fins trail so far; "
+                           + ("check the sweep and the tip chord" if f.kind == "trapezoidal" else
+                              "check the outline's points"), overhang, behind, "m",
+                           "at_most"))
+    elif overhang > 1e-6:
+        out.append(Finding("fins", "info", f.name, "", f"the swept tips of {label} reach "
+                           f"{_text(rocket, overhang)} behind the aft end{of} (counted in the CP and the outline)"))
     return out
 
 
