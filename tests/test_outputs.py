@@ -4,6 +4,8 @@ import stat
 
 import pytest
 
+import windtunnel
+from windtunnel.errors import InputError
 from windtunnel.outputs import atomic_path, write_text
 
 
@@ -59,4 +61,37 @@ def test_a_read_only_output_is_refused_and_kept(tmp_path, run_cli):
     target.chmod(0o444)
     code, _, err = run_cli("report", EXAMPLES / "alpha.toml", "-o", target)
     assert code == 2 and f"{target}: -o: is read-only" in err, err
+    assert target.read_text() == "signed report" and stat.S_IMODE(target.stat().st_mode) == 0o444
+
+
+def test_a_read_only_report_in_a_batchs_report_dir_is_its_rows_error(tmp_path, run_cli):
+    """`batch --report-dir` replaced a chmod 444 report in silence, where `report -o` refuses it: that file's row
+    says so in one line, its report untouched, and the batch goes on (the next file's report written)."""
+    import csv
+    from conftest import EXAMPLES
+    reports = tmp_path / "reports"
+    reports.mkdir()
+    kept = reports / "alpha.pdf"
+    kept.write_text("signed report")
+    kept.chmod(0o444)
+    out = tmp_path / "rows.csv"
+    code, _, err = run_cli("batch", EXAMPLES / "alpha.toml", EXAMPLES / "unstable.toml", "--workers", "1",
+                           "--report-dir", reports, "-o", out)
+    assert code == 0 and "1 with an error" in err, err
+    alpha, unstable = csv.DictReader(out.open())
+    assert alpha["error"] == (f"report: {kept}: --report-dir: is read-only: make it writable, or choose another name "
+                              "for the output")
+    assert alpha["verdict"] == "stable"   # the analysis stands; only its report is refused
+    assert kept.read_text() == "signed report" and stat.S_IMODE(kept.stat().st_mode) == 0o444
+    assert not unstable["error"] and (reports / "unstable.pdf").stat().st_size > 1000
+
+
+def test_a_read_only_file_is_never_replaced_by_a_write(tmp_path):
+    """The API's report (and every writer through outputs.atomic_path) refuses a read-only file too, checked or not."""
+    from conftest import EXAMPLES
+    target = tmp_path / "ro.pdf"
+    target.write_text("signed report")
+    target.chmod(0o444)
+    with pytest.raises(InputError, match="is read-only"):
+        windtunnel.report(EXAMPLES / "alpha.toml", target)
     assert target.read_text() == "signed report" and stat.S_IMODE(target.stat().st_mode) == 0o444

@@ -49,14 +49,18 @@ def check_target(target: str | Path, option: str, inputs=()) -> Path:
         raise InputError(str(shown), option, f"cannot write here ({exc.strerror or exc})") from None
     if not stat.S_ISREG(mode):
         raise InputError(str(shown), option, f"is {_kind(mode)}; give the name of a file to write")
-    if not mode & (stat.S_IWUSR | stat.S_IWGRP | stat.S_IWOTH):   # (by its mode bits: root may write any file,
-        # and the rename into place would replace it, protection and all)
-        raise InputError(str(shown), option, "is read-only: make it writable, or choose another name for the output")
+    _refuse_read_only(mode, shown, option)
     for source in inputs:
         if source is not None and _same_file(target, Path(source)):
             raise InputError(str(shown), option, f"is an input file of this command ({Path(source).name}); "
                                                  "choose another name for the output")
     return shown
+
+
+def _refuse_read_only(mode: int, shown: Path, option: str) -> None:
+    if not mode & (stat.S_IWUSR | stat.S_IWGRP | stat.S_IWOTH):   # (by its mode bits: root may write any file,
+        # and the rename into place would replace it, protection and all)
+        raise InputError(str(shown), option, "is read-only: make it writable, or choose another name for the output")
 
 
 def _same_file(a: Path, b: Path) -> bool:
@@ -69,7 +73,7 @@ def _same_file(a: Path, b: Path) -> bool:
 @contextmanager
 def atomic_path(target: str | Path):
     """Yield a temporary path beside ``target`` (the file it links to, if a symlink); on success it replaces
-    that file, on failure it is removed."""
+    that file, on failure it is removed. A read-only ``target`` is refused, as ``check_target`` refuses it."""
     target = _through_links(Path(target))
     try:
         mode = os.stat(target).st_mode
@@ -77,6 +81,8 @@ def atomic_path(target: str | Path):
         mode = None
     if mode is not None and not stat.S_ISREG(mode):   # the rename would replace /dev/null with a file
         raise InputError(str(target), "", f"is {_kind(mode)}; give the name of a file to write")
+    if mode is not None:   # a file made read-only after check_target, or written by a caller that never checked
+        _refuse_read_only(mode, target, "")
     folder = _folder(target)
     try:
         fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=target.suffix, dir=folder)

@@ -150,8 +150,10 @@ def file_row(path: Path, report: Path | None, options: BatchOptions) -> dict:
         return {"name": "", "error": failure(exc)}
     row = {"name": rocket.name, **analysis_row(result)}
     if report is not None:
+        from ..outputs import check_target
         from ..present import report as report_mod
-        try:
+        try:   # as report -o refuses a read-only report, a folder of that name, …: this row's error
+            check_target(report, "--report-dir", (path,))
             report_mod.write(result, report, paper=options.paper, context=report_mod.Context(sources=(path,)))
             row["report"] = str(report)
         except Exception as exc:   # noqa: BLE001
