@@ -449,7 +449,8 @@ def fin_sets(tris, st, radius, protrusions, piece, warnings):
                           thickness=thickness, body_radius=r_b, kind="freeform", roll=float(angles[0]),
                           cant=cant, structure=NO_MASS, offsets=offsets))
         member_sets.append(tuple(members))
-    return tuple(out), tuple(member_sets), tuple(misassembled), tuple(unread)   # the main (aft-most) set first, as a design lists it
+    # the main (aft-most) set first, as a design lists it
+    return tuple(out), tuple(member_sets), tuple(misassembled), tuple(unread)
 
 
 def staggered(roots: list[tuple[float, float]]) -> str | None:
