@@ -133,3 +133,16 @@ def test_an_ork_with_a_tube_fin_set_or_a_pod_set_twice_is_incomplete(tmp_path, p
         windtunnel.export(twice, tmp_path / "twice.toml")   # read back, the design would be refused
     path.write_text(ork_xml(nose() + tube(children=part.format(name="A"))), encoding="utf-8")
     assert not windtunnel.load(path).incomplete
+
+
+def test_one_set_of_more_tubes_than_fit_round_the_body_is_no_go():
+    """Twelve 18 mm tubes in one [[tube_fins]] table round a 24 mm body, where seven fit (neighbours' axes 2R sin(π/n)
+    apart, R = 21 mm): their lift summed tube by tube counts the places they share twice. Seven touch, and pass."""
+    from windtunnel.checks import assess
+    for count, fails in ((12, True), (7, False), (6, False)):
+        rocket = from_dict(tube_finned({**TUBES, "count": count}), str(ALPHA), ALPHA.parent)
+        found = [c for c in assess(windtunnel.analyze(rocket)).checks if c.name == "fins" and "tubes of" in c.message]
+        assert bool(found) == fails, (count, found)
+        if fails:
+            assert found[0].status == "fail" and "The 12 tubes of" in found[0].message and "where 7 fit" in \
+                found[0].message, found

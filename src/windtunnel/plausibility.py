@@ -78,7 +78,7 @@ def review(rocket: Rocket) -> tuple[Finding, ...]:
         return (*_size(rocket), *motor_fit(rocket), *motor_curve(rocket), *_fins(rocket), *_body(rocket))
     ahead, after = _unfinned(_Unfinned(rocket.body, rocket.length, rocket.motor, rocket.length_unit, rocket.source,
                                        rocket.unlit_motors, rocket.pod_motors))
-    return (*ahead, *_density(rocket), *_fins(rocket), *after, *_featherweights(rocket),
+    return (*ahead, *_density(rocket), *_fins(rocket), *_tube_fins(rocket), *after, *_featherweights(rocket),
             *_crammed(rocket.body, rocket.masses, rocket.length_unit, rocket.source))
 
 
@@ -600,6 +600,24 @@ def _base_slip(rocket: Rocket, nose: BodySegment, after: tuple[BodySegment, ...]
     fits = fitting_unit(units.to(d, u), 0.8 * wide, 1.25 * wide, exclude=u, readings=("mm", "cm", "m", "in"))
     return (f", or its diameter: did you mean {units.to(d, u):.4g} {fits} ('{after[0].name}' after it is "
             f"{_text(rocket, wide)} across)?") if fits else ""
+
+
+def _tube_fins(rocket: Rocket) -> list[Finding]:
+    """A tube fin set whose neighbours cross (twelve 18 mm tubes round a 24 mm body, where seven fit): no rocket is
+    built so, and the sum over its tubes (Barrowman eq. 3-106) counts their shared place twice; a no-go, as fins no
+    rocket has. Neighbours touching is how tube fins are built (OpenRocket's automatic diameter makes them touch)."""
+    from .tube_pod_overlap import APART
+    out = []
+    for t in rocket.tube_fins:
+        between = 2.0 * t.axis_distance * math.sin(math.pi / t.count) if t.count > 1 else math.inf
+        if between < 2.0 * t.outer_radius - APART:   # neighbours' axes 2R sin(π/n) apart, nearer than a diameter
+            fit = math.floor(math.pi / math.asin(min(1.0, t.outer_radius / t.axis_distance)))
+            wide = _text(rocket, 2.0 * t.outer_radius)
+            out.append(Finding("fins", "fail", f"{t.count} × {wide}", f"≤ {fit} tubes",
+                               f"the {t.count} tubes of '{t.name}', {wide} across, cross one another round the "
+                               f"{_text(rocket, 2.0 * t.body_radius)} body, where {fit} fit: no rocket is built so; "
+                               "check the count and the diameter", t.count, fit, "", "at_most"))
+    return out
 
 
 def _tapers_under(segment: BodySegment, fins, x0: float, x1: float) -> bool:
