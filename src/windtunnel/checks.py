@@ -35,6 +35,7 @@ import numpy as np
 
 from . import kept, stability, units
 from .aero.alpha import at_mach
+from .aero.barrowman import barrowman
 from .analysis import NOT_ASSESSED, assessed, changed
 from .envelope import WIND_LIMIT, with_rail_exit
 from .flight.atmosphere import G0
@@ -258,7 +259,6 @@ def static_margins(a) -> tuple[float, float]:
     """(launch, burnout) margins of Analysis ``a``, calibers, with the CP at GO_MACH (its own at --mach 0.3)."""
     if a.mach == GO_MACH:
         return a.launch_margin.calibers, a.burnout_margin.calibers
-    from .aero.barrowman import barrowman
     cp, d = barrowman(a.rocket, GO_MACH).cp, a.rocket.reference_diameter
     return (cp - a.launch.cg) / d, (cp - a.burnout.cg) / d
 
@@ -1251,11 +1251,11 @@ def _size_slip(rocket, rate: float, thin: float = 1.0, sinking: float | None = N
         return None
     _, role, other, landing, ratio = min(fits)
     device = drogue if role == "drogue" else main
-    what = "diameter" if device.kind == "parachute" else "length and width"
     under = f"{_sized(drogue, u)} drogue and {_sized(main, u)} main" if drogue is not None else \
         f"{_sized(main, u)} {main.kind}"
     whose = f"the {role}'s" if role else "its"
-    return (f"{_landing_words(rate, at_sea * thin, under, memo)}: is {whose} {what} in {other}, not the file's {u}? "
+    return (f"{_landing_words(rate, at_sea * thin, under, memo)}: is {whose} {_measure(device)} in {other}, not the "
+            f"file's {u}? "
             f"As \"{_size_in(device, u)} {other}\" it would land at {landing:.1f} m/s."), ratio
 
 
@@ -1278,10 +1278,15 @@ def _drogue_slip(rocket, sinking: float, thin: float = 1.0) -> tuple[str, float]
     if not fits:
         return None
     _, other, sink, k = min(fits)
-    what = "diameter" if drogue.kind == "parachute" else "length and width"
-    return (f"Under {_sized(drogue, u)} drogue it sinks at {own * thin:.1f} m/s (memo eq. 26): is its {what} in "
+    return (f"Under {_sized(drogue, u)} drogue it sinks at {own * thin:.1f} m/s (memo eq. 26): is its "
+            f"{_measure(drogue)} in "
             f"{other}, not the file's {u}? As \"{_size_in(drogue, u)} {other}\" it would sink at {sink:.1f} m/s "
             f"to the main."), k
+
+
+def _measure(device) -> str:
+    """What sizes a recovery device: a parachute's diameter, a streamer's length and width."""
+    return "diameter" if device.kind == "parachute" else "length and width"
 
 
 def _size_in(device, u: str) -> str:

@@ -215,6 +215,13 @@ def fitting_unit(number: float, low: float, high: float, exclude: str = "", read
     return min(fits, key=lambda u: abs(number * units.LENGTH[u] - prefer))
 
 
+def reading_near(number: float, target: float, exclude: str) -> str | None:
+    """The length unit (mm, cm, m or in) other than ``exclude`` in which ``number`` is within 20–25 % of
+    ``target`` m (a part's size typed in another unit than its neighbour's: 0.945 beside 24 mm reads 0.945 in);
+    None if none is."""
+    return fitting_unit(number, 0.8 * target, 1.25 * target, exclude=exclude, readings=("mm", "cm", "m", "in"))
+
+
 def implausible_length(number: float, unit: str, plausible: Range, readings=READINGS,
                        prefer: float | None = None) -> str:
     """What is wrong with ``number`` ``unit`` outside ``plausible`` (a length range, m), naming the reading among

@@ -16,8 +16,9 @@ import numpy as np
 
 from . import geometry, kept, units
 from .errors import InputError
-from .limits import RANGES, READINGS, fitting_unit
+from .limits import RANGES, READINGS, fitting_unit, reading_near
 from .model import BodySegment, Rocket, impulse_class_number, mesh_subject, named_class
+from .tube_pod_overlap import APART
 
 WIDE_BORE = 1.15       # a bore this much wider than the motor, with no mount tube, leaves it loose
 DIAMETER_STEP = 0.01   # relative step between neighbouring body parts that counts as a mismatch
@@ -234,15 +235,7 @@ def _crammed(body: tuple[BodySegment, ...], masses: tuple, unit: str, source: st
 
 def _room_around(body: tuple[BodySegment, ...], x: float, length: float) -> float:
     """The volume, m³, of the body's outline within [2x - L, 2x]: the most an item centred at ``x`` can fill."""
-    lo, hi = max(0.0, 2.0 * x - length), min(length, 2.0 * x)
-    total = 0.0
-    for s in body:
-        a, b = max(s.x0, lo), min(s.x1, hi)
-        if b > a:
-            xs = np.linspace(a, b, 33)
-            area = np.pi * s.radius(xs) ** 2
-            total += float(np.sum(0.5 * (area[1:] + area[:-1]) * np.diff(xs)))   # the trapezoid rule
-    return total
+    return _enclosed(body, max(0.0, 2.0 * x - length), min(length, 2.0 * x))
 
 
 def density_problem(rocket: Rocket) -> tuple[float, str] | None:
@@ -292,11 +285,17 @@ def density_error(rocket: Rocket, file: str) -> InputError | None:
 
 
 @kept.by_value(64)
-def _enclosed(body: tuple[BodySegment, ...]) -> float:
-    """The volume, m³, inside the body's outline (the solid of revolution of its profile)."""
+def _enclosed(body: tuple[BodySegment, ...], lo: float = -math.inf, hi: float = math.inf) -> float:
+    """The volume, m³, inside the body's outline (the solid of revolution of its profile), between ``lo`` and
+    ``hi`` from the nose tip (default: all of it)."""
     total = 0.0
     for s in body:
+        a, b = max(s.x0, lo), min(s.x1, hi)
+        if not b > a:
+            continue
         x = s.stations()
+        if a > s.x0 or b < s.x1:   # a part cut by the bounds: its own stations between them, and its ends
+            x = np.concatenate(([a], x[(x > a) & (x < b)], [b]))
         area = np.pi * s.radius(x) ** 2
         total += float(np.sum(0.5 * (area[1:] + area[:-1]) * np.diff(x)))   # the trapezoid rule
     return total
@@ -597,7 +596,7 @@ def _base_slip(rocket: Rocket, nose: BodySegment, after: tuple[BodySegment, ...]
     wide = 2.0 * after[0].r_fore if after else 0.0
     if not d < 0.5 * wide:
         return ""
-    fits = fitting_unit(units.to(d, u), 0.8 * wide, 1.25 * wide, exclude=u, readings=("mm", "cm", "m", "in"))
+    fits = reading_near(units.to(d, u), wide, u)
     return (f", or its diameter: did you mean {units.to(d, u):.4g} {fits} ('{after[0].name}' after it is "
             f"{_text(rocket, wide)} across)?") if fits else ""
 
@@ -606,7 +605,6 @@ def _tube_fins(rocket: Rocket) -> list[Finding]:
     """A tube fin set whose neighbours cross (twelve 18 mm tubes round a 24 mm body, where seven fit): no rocket is
     built so, and the sum over its tubes (Barrowman eq. 3-106) counts their shared place twice; a no-go, as fins no
     rocket has. Neighbours touching is how tube fins are built (OpenRocket's automatic diameter makes them touch)."""
-    from .tube_pod_overlap import APART
     out = []
     for t in rocket.tube_fins:
         between = 2.0 * t.axis_distance * math.sin(math.pi / t.count) if t.count > 1 else math.inf

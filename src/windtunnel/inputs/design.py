@@ -592,7 +592,7 @@ def _wall_past_axis(segments: list[BodySegment], t: "_Table", i: int, wall: floa
     if near and wide < 0.5 * min(d for d, _ in near):
         d, where = near[0]
         across = f"{units.to(d, u):.4g} {u}"
-        fits = limits.fitting_unit(units.to(wide, u), 0.8 * d, 1.25 * d, exclude=u, readings=("mm", "cm", "m", "in"))
+        fits = limits.reading_near(units.to(wide, u), d, u)
         said += (f"; did you mean {units.to(wide, u):.4g} {fits} (the part {where} it is {across} across)?" if fits
                  else f"; is the diameter in another unit (the part {where} it is {across} across)?")
     return t.error("thickness", said)
