@@ -11,7 +11,8 @@ fixed-step method in still air (``flight.trajectory.fly``, scipy-free). Then eve
 - the envelope: the crosswind at rail exit the rocket takes with the required margin, against the usual
   launch limit of 20 mph (NFPA 1122; NAR safety code); fail when a wind within that limit makes it unstable;
 - rail-exit speed (15 m/s guideline), thrust-to-weight (average thrust until rail exit over the lift-off
-  weight: warn below 5, fail at or below 1, NAR/Tripoli practice);
+  weight: warn below 5, fail at or below 1, NAR/Tripoli practice); below either, with no wind given, the
+  departure flown in a crosswind at the wind limit (departure.py); a motor still burning at landing;
 - motor fit and geometry (``plausibility.py``);
 - the safety code it flies under (``safety_code.py``): a model rocket (NFPA 1122) or high power (NFPA 1127) and
   the certification level, from every motor it carries, their propellant and its lift-off mass;
@@ -37,6 +38,7 @@ from . import kept, stability, units
 from .aero.alpha import at_mach
 from .aero.barrowman import barrowman
 from .analysis import NOT_ASSESSED, assessed, changed
+from .departure import PATH_FAIL, PATH_WARN, burning_at_landing, in_wind_limit, slow_departure
 from .envelope import WIND_LIMIT, with_rail_exit
 from .flight.atmosphere import G0
 from .flight.ejection import first_delay, main_never_opens, main_set_above, untimed_charge, untimed_sentence
@@ -59,9 +61,6 @@ DESCENT_FAIL = 2 * DESCENT_WARN   # m/s: four times the landing energy that dama
 #                                   slows it (a 45 mm canopy on the Alpha lands it at 20 m/s; with none, 43 m/s)
 DESCENT_FLOAT = 1.5             # m/s: below it a parachute is three times the goal's size (a slip of its size)
 EJECTION_SLACK = 1.0            # s: ejection this far from apogee is worth changing the delay
-# The flight's turn into the wind from its rail by burnout: past 30° (as far as the NAR code lets a model rocket's
-# launcher lean) it has weathercocked more than any launcher may tilt it; past 45° it climbs more sideways than up.
-PATH_WARN, PATH_FAIL = 30.0, 45.0   # deg of turn
 # A canopy opening faster than about 100 ft/s (30 m/s, the top of the 50–100 ft/s drogue descent rates high-power
 # fliers use) on a high-power rocket is a no-go: the opening load goes as V² (Knacke, Parachute Recovery Systems
 # Design Manual, 1992, ch. 5), a torn canopy or zippered tube brings a heavy rocket in ballistic, and the NAR
@@ -155,6 +154,10 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
                *_recovery(a, flight, staged.last if staged is not None else a.rocket)]
     if unflyable and rocket.motor is not None:
         checks.append(_unflown_recovery(a, unflyable))
+    if (burning := burning_at_landing(flight, rocket.motor and rocket.motor.motor)) is not None:
+        checks.append(Check("burnout", "fail", burning[0], "before landing", None, None, "", burning[1]))
+    elif wind_flight is None and staged is None and not rocket.incomplete and (day is None or day.wind.calm):
+        checks += _departure(a, checks, day or launch_in(rail_length, vehicle), wind_limit, launch_cg)
     if day is not None:
         checks += _day(a, day, wind_limit)
     if unflown:   # the stack alone with its booster's charge would be another flight than the staged one
@@ -485,6 +488,18 @@ def wind_flight_check(a, flight, rail) -> Check:
     where = (f"α {math.degrees(alpha):.1f}° (Mach {dyn.alpha_max_mach:.2f}), the most the flight in {wind} reaches "
              "after rail exit")
     return _in_wind_check(a, m, f"The margin at {where}, is {_cal(m)}.")
+
+
+def _departure(a, checks, launch, wind_limit: float, launch_cg) -> list[Check]:
+    """A slow departure (departure.py) flown in a crosswind at the wind limit: its turn by burnout."""
+    slow = slow_departure(checks)
+    judged = slow and in_wind_limit(a.rocket, launch, wind_limit, *slow,
+                                    lambda day: wind_flight(a.rocket, day, launch_cg))
+    if not judged:
+        return []
+    status, value, number, message = judged
+    return [Check("departure", status, value, f"≤ {PATH_WARN:g}° turn", number, PATH_WARN, "deg", message,
+                  "at_most")]
 
 
 def path_at_burnout(flight, offset: float = 0.0, stage: str = "") -> list[Check]:

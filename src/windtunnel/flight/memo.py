@@ -94,6 +94,9 @@ def hand_method(rocket: Rocket, launch: Launch = Launch(), delay: float | None =
     a2 = step("6", "A2 = (T/W2 − sin θ2) g, at burnout", (thrust / w2 - sin_t) * g, "m/s²")
     a_av = step("7", "A_av = (A1 + A2)/2", (a1 + a2) / 2, "m/s²")
     v2 = step("8", "V2 = A_av t_b", a_av * tb, "m/s")
+    if v2 <= 0:   # its average thrust does not lift it: the memo's straight climb never starts (eqs. 5–8)
+        step("8", "V2 ≤ 0: on its average thrust T it does not climb", 0.0, "m/s")
+        return HandMethod(tuple(steps), tb, 0.0, 0.0, 0.0, 0.0, None, None, None, 0.0, 0.0, tuple(givens))
     step("12a", "V2 = I_t / ((W1 + W2)/2g) − g t_b sin θ (check)",
          motor.total_impulse / ((m1 + m2) / 2) - g * tb * sin_t, "m/s")
     v_av = step("9", "V_av = V2/2", v2 / 2, "m/s")

@@ -1,0 +1,82 @@
+"""A slow departure flown in the wind limit, and a motor still burning at landing: what a still-air analysis
+cannot see by itself.
+
+A rocket that leaves its rail slowly has little airspeed for its fins to point it with: in a crosswind the
+relative wind comes from far off its axis, and it turns into the wind (weathercocks) the more the slower it is.
+A 344 g Alpha on a C6 left a 1 m rail at 4 m/s (thrust-to-weight 1.8) with every still-air check passing, and
+turned 90° into a 3 m/s wind. So where the rail-exit speed or the thrust-to-weight is below its guideline
+(checks.py's warnings), the rocket is flown in a crosswind at the wind limit, as ``analyze --wind`` flies it
+(flight/rigid.py), and its turn by burnout judged as ``flight_path`` judges a given wind's: past 30° a warning,
+past 45° (more sideways than up) or tumbling a no-go, with the wind below which it would not. A departure that
+meets both guidelines turns about 30° at most at the usual 8.9 m/s limit (the bundled examples: 8–30°), and
+is not flown again.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+
+# The flight's turn into the wind from its rail by burnout: past 30° (as far as the NAR code lets a model rocket's
+# launcher lean) it has weathercocked more than any launcher may tilt it; past 45° it climbs more sideways than up.
+PATH_WARN, PATH_FAIL = 30.0, 45.0   # deg of turn
+BISECTIONS = 5                      # the wind it may fly in, to 1/32 of the limit (0.28 m/s of 8.9)
+
+
+def burning_at_landing(flight, motor) -> tuple | None:
+    """A flight that comes back to the ground before its motor burns out: (value, message), else None. Its motor
+    pushes it along the ground or into the crowd: no recovery, no flight to judge (a C6 under a 480 g Alpha left the
+    rail at 0.7 m/s, peaked 1.1 m up and landed at 1.7 s of its 1.9 s burn, every other check passing)."""
+    if flight is None or flight.burnout is not None or flight.landing is None or motor is None:
+        return None
+    return ("still burning",
+            f"It comes back to the ground at {flight.landing.time:.2f} s with its {motor.designation} still burning "
+            f"({motor.burn_time:.2f} s burn), {flight.apogee.altitude:.1f} m at most: too heavy for its motor (a "
+            "lighter rocket or a motor with more thrust).")
+
+
+def slow_departure(checks) -> tuple[float, float] | None:
+    """(rail-exit speed m/s, thrust-to-weight) when either is below its guideline (its check warns), else None."""
+    found = {c.name: c for c in checks if c.name in ("rail_exit_speed", "thrust_to_weight")}
+    if len(found) < 2 or all(c.status != "warn" for c in found.values()) or \
+            any(c.status == "fail" for c in found.values()):
+        return None
+    return found["rail_exit_speed"].number, found["thrust_to_weight"].number
+
+
+def in_wind_limit(rocket, launch, wind_limit: float, speed: float, ratio: float, fly_in) -> tuple | None:
+    """The ``departure`` check's (status, value, number, message) for a slow departure (``speed`` m/s off the rail,
+    thrust-to-weight ``ratio``): flown by ``fly_in(launch)`` (checks.wind_flight) in a crosswind at ``wind_limit``
+    from the ``launch``'s own direction, in its air. None when that flight cannot be flown."""
+    def judged(w: float):
+        flight = fly_in(replace(launch, wind=replace(launch.wind, speed=w)))
+        if flight is None:
+            return None, None
+        if flight.dynamics.tumbled:
+            return math.inf, ("tumbles", "it tumbles, no longer flying nose first")
+        if burning_at_landing(flight, rocket.motor.motor) is not None:
+            return math.inf, ("still burning", "it comes back to the ground with its motor still burning")
+        if flight.burnout is None:
+            return None, None
+        return math.degrees(abs(flight.dynamics.weathercock)), None
+
+    turn, why = judged(wind_limit)
+    if turn is None:
+        return None
+    off = (f"Leaving the rail at {speed:.1f} m/s (thrust-to-weight {ratio:.1f}), in a crosswind at the "
+           f"{wind_limit:.1f} m/s wind limit (as analyze --wind \"{wind_limit:.1f} m/s\" flies it)")
+    if turn <= PATH_WARN:
+        return "pass", f"{turn:.0f}°", turn, f"{off} it turns {turn:.0f}° into the wind by burnout."
+    worst = PATH_FAIL if turn > PATH_FAIL else PATH_WARN
+    lo, hi = 0.0, wind_limit   # the wind below which it turns at most ``worst``: the turn grows with the wind
+    for _ in range(BISECTIONS):
+        mid = 0.5 * (lo + hi)
+        t, _ = judged(mid)
+        lo, hi = (mid, hi) if t is not None and t <= worst else (lo, mid)
+    value, said = why or (f"{turn:.0f}°", f"it turns {turn:.0f}° into the wind by burnout")
+    if turn > PATH_FAIL:
+        return ("fail", value, turn,
+                f"{off} {said}" + ("" if why else f": past {PATH_FAIL:g}° it climbs more sideways than up") +
+                ". Fly it only in winds below "
+                f"{lo:.1f} m/s (--wind-limit), or give it a longer rail or a motor with more thrust.")
+    return ("warn", value, turn, f"{off} {said}: more than {PATH_WARN:g}°, it weathercocks strongly "
+            f"(below {lo:.1f} m/s of wind, less than {PATH_WARN:g}°).")
