@@ -154,10 +154,12 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
                *_recovery(a, flight, staged.last if staged is not None else a.rocket)]
     if unflyable and rocket.motor is not None:
         checks.append(_unflown_recovery(a, unflyable))
+    # how it leaves, beside the rail-exit and thrust-to-weight checks
+    after = next((k + 1 for k, c in enumerate(checks) if c.name == "thrust_to_weight"), len(checks))
     if (burning := burning_at_landing(flight, rocket.motor and rocket.motor.motor)) is not None:
-        checks.append(Check("burnout", "fail", burning[0], "before landing", None, None, "", burning[1]))
+        checks.insert(after, Check("burnout", "fail", burning[0], "before landing", None, None, "", burning[1]))
     elif wind_flight is None and staged is None and not rocket.incomplete and (day is None or day.wind.calm):
-        checks += _departure(a, checks, day or launch_in(rail_length, vehicle), wind_limit, launch_cg)
+        checks[after:after] = _departure(a, checks, day or launch_in(rail_length, vehicle), wind_limit, launch_cg)
     if day is not None:
         checks += _day(a, day, wind_limit)
     if unflown:   # the stack alone with its booster's charge would be another flight than the staged one

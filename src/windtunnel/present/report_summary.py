@@ -298,7 +298,7 @@ CHECK_LABELS = {"margin_launch": "Margin at launch", "margin_rail_exit": "Margin
                 "opening_height": "Opening height",
                 "ejection_delay": "Ejection delay", "motor_charge": "Motor's charge",
                 "launch_wind": "Wind at launch", "rail_angle": "Launcher tilt",
-                "flight_path": "Flight path",
+                "flight_path": "Flight path", "departure": "Departure in wind", "burnout": "Burnout aloft",
                 "deployment": "Deployment",
                 "coverage": "Model coverage", "fins": "Fins", "body": "Body", "size": "Size", "motor": "Motor"}
 
