@@ -1,10 +1,13 @@
-"""A slow departure flown in the wind limit, and a motor still burning at landing (departure.py): a still-air
+"""A slow departure flown in the wind limit, and a motor still burning at apogee (departure.py): a still-air
 analysis that passed every check gave a GO to an Alpha that left its rail at 4 m/s and turned 90° into a 3 m/s
-wind, and to one that came back to the pad with its C6 still burning."""
+wind, to one on an 8 s D2 that turned 62°, and to one that came back to the pad with its C6 still burning."""
+import zipfile
+
 import pytest
 
 from windtunnel import load
 from windtunnel.flight.memo import hand_method
+from windtunnel.inputs import motors
 
 from test_checks import BASE, run
 
@@ -34,15 +37,31 @@ def test_a_slow_departure_that_tumbles_in_the_wind_limit_is_no_go(run_cli, write
     assert 0.0 < below < 3.0
     _, calm_day = run(run_cli, write_design, nose_weight(300), "--wind-limit", f"{below * 0.9:.2f} m/s")
     assert calm_day["departure"]["status"] != "fail"
-    # the day's own wind flies it instead (flight_path), and no second flight in the limit is made
+    # the day's own wind is judged beside it (flight_path), and the limit still is: the wind may rise to it
     _, windy = run(run_cli, write_design, nose_weight(300), "--wind", "3 m/s")
-    assert "departure" not in windy and windy["flight_path"]["status"] == "fail"
+    assert windy["flight_path"]["status"] == "fail" and windy["departure"] == departure
+
+
+def test_a_long_burn_that_leaves_the_rail_fast_is_flown_in_the_wind_limit(run_cli, write_design, tmp_path):
+    # An 8 s D2 (thrustcurve.org's file, plugged): 16 m/s off a 1.2 m rail and 11:1 to there, both guidelines met,
+    # but 2.7:1 over its burn; it turned 62° into an 8.9 m/s wind and was GO.
+    with zipfile.ZipFile(motors.bundled_file("thrustcurve-org-2015.zip")) as z:
+        curve = z.read("AeroTech_D2.eng").decode()
+    (tmp_path / "D2P.eng").write_text(curve.replace("D2.3 18 72 0,", "D2.3 18 72 P,"))
+    text = nose_weight(30, plugged=True).replace('designation = "C6-P"', f'file = "{tmp_path / "D2P.eng"}"')
+    data, checks = run(run_cli, write_design, text, "--rail", "1.2 m")
+    assert checks["rail_exit_speed"]["status"] == "pass" and checks["thrust_to_weight"]["status"] == "pass"
+    assert checks["departure"]["status"] == "fail" and checks["departure"]["value"] > 45.0
+    assert "over the 8.1 s burn" in checks["departure"]["message"] and data["ready"] == "no-go"
 
 
 def test_a_rocket_that_lands_still_burning_is_no_go(run_cli, write_design):
     data, checks = run(run_cli, write_design, nose_weight(470, plugged=True))
     assert checks["burnout"]["status"] == "fail" and data["ready"] == "no-go"
     assert "still burning" in checks["burnout"]["message"]
+    # one that peaks before burnout and lands after it is not said to land burning
+    _, windy = run(run_cli, write_design, nose_weight(300, plugged=True), "--wind", "5 m/s")
+    assert windy["burnout"]["value_text"] == "after apogee" and "still burning" not in windy["burnout"]["message"]
 
 
 def test_the_memo_hand_method_of_a_rocket_its_average_thrust_cannot_lift(write_design):

@@ -12,7 +12,7 @@ fixed-step method in still air (``flight.trajectory.fly``, scipy-free). Then eve
   launch limit of 20 mph (NFPA 1122; NAR safety code); fail when a wind within that limit makes it unstable;
 - rail-exit speed (15 m/s guideline), thrust-to-weight (average thrust until rail exit over the lift-off
   weight: warn below 5, fail at or below 1, NAR/Tripoli practice); below either, with no wind given, the
-  departure flown in a crosswind at the wind limit (departure.py); a motor still burning at landing;
+  departure flown in a crosswind at the wind limit (departure.py); a motor still burning at apogee;
 - motor fit and geometry (``plausibility.py``);
 - the safety code it flies under (``safety_code.py``): a model rocket (NFPA 1122) or high power (NFPA 1127) and
   the certification level, from every motor it carries, their propellant and its lift-off mass;
@@ -38,7 +38,7 @@ from . import kept, stability, units
 from .aero.alpha import at_mach
 from .aero.barrowman import barrowman
 from .analysis import NOT_ASSESSED, assessed, changed
-from .departure import PATH_FAIL, PATH_WARN, burning_at_landing, in_wind_limit, slow_departure
+from .departure import PATH_FAIL, PATH_WARN, burning_past_apogee, in_wind_limit, slow_departure
 from .envelope import WIND_LIMIT, with_rail_exit
 from .flight.atmosphere import G0
 from .flight.ejection import first_delay, main_never_opens, main_set_above, untimed_charge, untimed_sentence
@@ -156,10 +156,13 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
         checks.append(_unflown_recovery(a, unflyable))
     # how it leaves, beside the rail-exit and thrust-to-weight checks
     after = next((k + 1 for k, c in enumerate(checks) if c.name == "thrust_to_weight"), len(checks))
-    if (burning := burning_at_landing(flight, rocket.motor and rocket.motor.motor)) is not None:
-        checks.insert(after, Check("burnout", "fail", burning[0], "before landing", None, None, "", burning[1]))
-    elif wind_flight is None and staged is None and not rocket.incomplete and (day is None or day.wind.calm):
-        checks[after:after] = _departure(a, checks, day or launch_in(rail_length, vehicle), wind_limit, launch_cg)
+    burning = burning_past_apogee(flight, rocket.motor.motor) if rocket.motor and staged is None else None
+    if burning is not None:
+        checks.insert(after, Check("burnout", "fail", burning[0], "before apogee", None, None, "", burning[1]))
+    elif not rocket.incomplete:   # whatever the day's wind, as the envelope: the wind may rise to the limit (a
+        # staged design's stack flown on its booster to its burnout)
+        checks[after:after] = _departure(a, checks, replace(day or launch_in(rail_length, vehicle),
+                                                            rail_length=rail_length), wind_limit, launch_cg)
     if day is not None:
         checks += _day(a, day, wind_limit)
     if unflown:   # the stack alone with its booster's charge would be another flight than the staged one
@@ -494,8 +497,10 @@ def wind_flight_check(a, flight, rail) -> Check:
 
 def _departure(a, checks, launch, wind_limit: float, launch_cg) -> list[Check]:
     """A slow departure (departure.py) flown in a crosswind at the wind limit: its turn by burnout."""
-    slow = slow_departure(checks)
-    judged = slow and in_wind_limit(a.rocket, launch, wind_limit, *slow,
+    motor = a.rocket.motor
+    burn_ratio = motor.motor.average_thrust / (a.launch.mass * G0) if motor is not None else math.inf
+    slow = slow_departure(checks, burn_ratio)
+    judged = slow and in_wind_limit(a.rocket, launch, wind_limit, *slow, burn_ratio,
                                     lambda day: wind_flight(a.rocket, day, launch_cg))
     if not judged:
         return []

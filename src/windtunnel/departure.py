@@ -1,15 +1,17 @@
-"""A slow departure flown in the wind limit, and a motor still burning at landing: what a still-air analysis
+"""A slow departure flown in the wind limit, and a motor still burning at apogee: what a still-air analysis
 cannot see by itself.
 
-A rocket that leaves its rail slowly has little airspeed for its fins to point it with: in a crosswind the
-relative wind comes from far off its axis, and it turns into the wind (weathercocks) the more the slower it is.
-A 344 g Alpha on a C6 left a 1 m rail at 4 m/s (thrust-to-weight 1.8) with every still-air check passing, and
-turned 90° into a 3 m/s wind. So where the rail-exit speed or the thrust-to-weight is below its guideline
-(checks.py's warnings), the rocket is flown in a crosswind at the wind limit, as ``analyze --wind`` flies it
-(flight/rigid.py), and its turn by burnout judged as ``flight_path`` judges a given wind's: past 30° a warning,
-past 45° (more sideways than up) or tumbling a no-go, with the wind below which it would not. A departure that
-meets both guidelines turns about 30° at most at the usual 8.9 m/s limit (the bundled examples: 8–30°), and
-is not flown again.
+A rocket that leaves its rail slowly, or climbs slowly on a long burn, has little airspeed for its fins to point
+it with: in a crosswind the relative wind comes from far off its axis, and it turns into the wind (weathercocks)
+the more the slower it is. A 344 g Alpha on a C6 left a 1 m rail at 4 m/s (thrust-to-weight 1.8) with every
+still-air check passing, and turned 90° into a 3 m/s wind; an Alpha on an 8 s D2 left a 1.2 m rail at 16 m/s and
+turned 62° in 8.9 m/s. So where the rail-exit speed, the thrust-to-weight to there or the thrust-to-weight over
+the whole burn is below its guideline (15 m/s, 5), the rocket is flown in a steady crosswind at the wind limit, as
+``analyze --wind`` flies it (flight/rigid.py), whatever the day's wind (as the envelope: it may rise to the limit),
+and its turn by burnout judged as ``flight_path`` judges a given wind's: past 30° a warning, past 45° (more
+sideways than up), a tumble or a motor still burning at apogee a no-go, with the wind below which it would not. A
+departure within all three guidelines turns about 30° at most at the usual 8.9 m/s limit (the bundled examples:
+8–30°), and is not flown again.
 """
 from __future__ import annotations
 
@@ -19,42 +21,53 @@ from dataclasses import replace
 # The flight's turn into the wind from its rail by burnout: past 30° (as far as the NAR code lets a model rocket's
 # launcher lean) it has weathercocked more than any launcher may tilt it; past 45° it climbs more sideways than up.
 PATH_WARN, PATH_FAIL = 30.0, 45.0   # deg of turn
+SLOW_BURN = 5.0                     # thrust-to-weight over the burn below which it climbs slowly all along
 BISECTIONS = 5                      # the wind it may fly in, to 1/32 of the limit (0.28 m/s of 8.9)
 
 
-def burning_at_landing(flight, motor) -> tuple | None:
-    """A flight that comes back to the ground before its motor burns out: (value, message), else None. Its motor
-    pushes it along the ground or into the crowd: no recovery, no flight to judge (a C6 under a 480 g Alpha left the
-    rail at 0.7 m/s, peaked 1.1 m up and landed at 1.7 s of its 1.9 s burn, every other check passing)."""
-    if flight is None or flight.burnout is not None or flight.landing is None or motor is None:
+def burning_past_apogee(flight, motor) -> tuple | None:
+    """A flight whose motor still burns at its apogee (a flight records no burnout then): (value, message), else
+    None. It lands under power, or turns over and is driven down, or deploys with its motor burning: no flight to
+    judge (a C6 under a 480 g Alpha left the rail at 0.7 m/s, peaked 1.1 m up and landed at 1.7 s of its 1.9 s
+    burn, every other check passing)."""
+    if flight is None or flight.burnout is not None or flight.landing is None or motor is None or \
+            (flight.dynamics is not None and flight.dynamics.tumbled):   # (margin_in_wind says it tumbles)
         return None
-    return ("still burning",
-            f"It comes back to the ground at {flight.landing.time:.2f} s with its {motor.designation} still burning "
-            f"({motor.burn_time:.2f} s burn), {flight.apogee.altitude:.1f} m at most: too heavy for its motor (a "
-            "lighter rocket or a motor with more thrust).")
+    if flight.landing.time < motor.burn_time:
+        return ("still burning",
+                f"It comes back to the ground at {flight.landing.time:.2f} s with its {motor.designation} still "
+                f"burning ({motor.burn_time:.2f} s burn), {flight.apogee.altitude:.1f} m at most: too heavy for its "
+                "motor (a lighter rocket or a motor with more thrust).")
+    return ("after apogee",
+            f"It peaks at {flight.apogee.time:.2f} s, {flight.apogee.altitude:.0f} m up, before its {motor.designation} "
+            f"burns out ({motor.burn_time:.2f} s burn): it turns over and is driven down under power, or deploys "
+            "with its motor burning (a lighter rocket or a motor with more thrust).")
 
 
-def slow_departure(checks) -> tuple[float, float] | None:
-    """(rail-exit speed m/s, thrust-to-weight) when either is below its guideline (its check warns), else None."""
+def slow_departure(checks, burn_ratio: float) -> tuple[float, float] | None:
+    """(rail-exit speed m/s, thrust-to-weight to rail exit) when either is below its guideline (its check warns) or
+    the thrust-to-weight over the whole burn (``burn_ratio``: a long-burn motor's sustain) is below 5, else None."""
     found = {c.name: c for c in checks if c.name in ("rail_exit_speed", "thrust_to_weight")}
-    if len(found) < 2 or all(c.status != "warn" for c in found.values()) or \
-            any(c.status == "fail" for c in found.values()):
+    if len(found) < 2 or any(c.status == "fail" for c in found.values()) or \
+            (all(c.status != "warn" for c in found.values()) and burn_ratio >= SLOW_BURN):
         return None
     return found["rail_exit_speed"].number, found["thrust_to_weight"].number
 
 
-def in_wind_limit(rocket, launch, wind_limit: float, speed: float, ratio: float, fly_in) -> tuple | None:
+def in_wind_limit(rocket, launch, wind_limit: float, speed: float, ratio: float, burn_ratio: float,
+                  fly_in) -> tuple | None:
     """The ``departure`` check's (status, value, number, message) for a slow departure (``speed`` m/s off the rail,
-    thrust-to-weight ``ratio``): flown by ``fly_in(launch)`` (checks.wind_flight) in a crosswind at ``wind_limit``
+    thrust-to-weight ``ratio`` to there, ``burn_ratio`` over the burn): flown by ``fly_in(launch)`` (checks.wind_flight) in a crosswind at ``wind_limit``
     from the ``launch``'s own direction, in its air. None when that flight cannot be flown."""
     def judged(w: float):
-        flight = fly_in(replace(launch, wind=replace(launch.wind, speed=w)))
+        flight = fly_in(replace(launch, wind=replace(launch.wind, speed=w, turbulence=0.0)))   # steady
         if flight is None:
             return None, None
         if flight.dynamics.tumbled:
-            return math.inf, ("tumbles", "it tumbles, no longer flying nose first")
-        if burning_at_landing(flight, rocket.motor.motor) is not None:
-            return math.inf, ("still burning", "it comes back to the ground with its motor still burning")
+            return math.inf, ("tumbles", "its angle of attack passes 45°: it no longer flies nose first")
+        if (burning := burning_past_apogee(flight, rocket.motor.motor)) is not None:
+            return math.inf, (burning[0], "it comes back to the ground with its motor still burning"
+                              if burning[0] == "still burning" else "its motor still burns at its apogee")
         if flight.burnout is None:
             return None, None
         return math.degrees(abs(flight.dynamics.weathercock)), None
@@ -62,7 +75,8 @@ def in_wind_limit(rocket, launch, wind_limit: float, speed: float, ratio: float,
     turn, why = judged(wind_limit)
     if turn is None:
         return None
-    off = (f"Leaving the rail at {speed:.1f} m/s (thrust-to-weight {ratio:.1f}), in a crosswind at the "
+    off = (f"Leaving the rail at {speed:.1f} m/s (thrust-to-weight {ratio:.1f} to there, {burn_ratio:.1f} over the "
+           f"{rocket.motor.motor.burn_time:.1f} s burn), in a crosswind at the "
            f"{wind_limit:.1f} m/s wind limit (as analyze --wind \"{wind_limit:.1f} m/s\" flies it)")
     if turn <= PATH_WARN:
         return "pass", f"{turn:.0f}°", turn, f"{off} it turns {turn:.0f}° into the wind by burnout."
@@ -76,7 +90,8 @@ def in_wind_limit(rocket, launch, wind_limit: float, speed: float, ratio: float,
     if turn > PATH_FAIL:
         return ("fail", value, turn,
                 f"{off} {said}" + ("" if why else f": past {PATH_FAIL:g}° it climbs more sideways than up") +
-                ". Fly it only in winds below "
-                f"{lo:.1f} m/s (--wind-limit), or give it a longer rail or a motor with more thrust.")
+                (f". Fly it only in winds below {lo:.1f} m/s (--wind-limit), or" if lo >= 0.05 else
+                 f", even in {wind_limit / 2 ** BISECTIONS:.1f} m/s of wind: do not fly it as it is;") +
+                " give it a longer rail or a motor with more thrust.")
     return ("warn", value, turn, f"{off} {said}: more than {PATH_WARN:g}°, it weathercocks strongly "
             f"(below {lo:.1f} m/s of wind, less than {PATH_WARN:g}°).")
