@@ -76,11 +76,25 @@ def test_a_bare_pivot_on_the_nose_tip_is_asked_for_its_unit(run_cli, tmp_path):
     --cg 0.19 is asked "did you mean 0.19 m"; "0 mm", with its unit, is a pivot at the tip as asked."""
     out_file = tmp_path / "tip.gif"
     code, _, err = run_cli("demo", EXAMPLES / "alpha.toml", "-o", out_file, "--pivot", "0.18")
-    assert code == 2 and '--pivot: 0.18 mm is not a point inside this 270 mm rocket' in err and '"0.18 m"?' in err
+    assert code == 2 and err.strip().endswith(
+        '--pivot: a bare 0.18 is 0.18 mm, on the nose tip (within 1% of the length): did you mean "0.18 m"? Or give '
+        'its unit to pivot there ("0.18 mm")'), err
     assert not out_file.exists()
     code, out, err = run_cli("demo", EXAMPLES / "alpha.toml", "-o", out_file, "--pivot", "0 mm", "--duration", "0.2",
                              "--fps", "10", "--dpi", "30")
     assert code == 0 and "pivot at 0.0 mm" in out, err
+
+
+def test_a_pivot_outside_the_rocket_and_one_on_its_tip_are_said_with_one_range(run_cli, tmp_path):
+    """--pivot 300 was refused as outside (0–270 mm), then --pivot 0 as outside (2.7–270 mm): two ranges for one
+    option. The rocket's range is said alone, and a bare 0 is asked for its unit, as "0 mm" pivots there."""
+    out_file = tmp_path / "tip.gif"
+    code, _, err = run_cli("demo", EXAMPLES / "alpha.toml", "-o", out_file, "--pivot", "300")
+    assert code == 2 and err.strip().endswith("--pivot: 300 mm is not a point inside this 270 mm rocket (0–270 mm)")
+    code, _, err = run_cli("demo", EXAMPLES / "alpha.toml", "-o", out_file, "--pivot", "0")
+    assert code == 2 and "2.7" not in err and "is not a point inside" not in err, err
+    assert err.strip().endswith('a bare 0 is 0 mm, on the nose tip (within 1% of the length): give its unit to pivot '
+                                'there ("0 mm")'), err
 
 
 def test_demo_command_given_pivots(run_cli, tmp_path):

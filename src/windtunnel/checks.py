@@ -862,7 +862,7 @@ def _recovery(a, flight, rocket) -> list[Check]:
             out.append(_descent("fail", rate, f"It lands at {rate:.1f} m/s, more than twice the {DESCENT_WARN:g} m/s "
                                               f"that damages a model: its {rocket.recovery.kind} hardly slows it "
                                               f"({_goal_parachute(a, rate)} gives {DESCENT_GOAL:g} m/s)."))
-        elif (high_cd := _nominal_cd_above_any_canopy(rocket.recovery, rate)) is not None:
+        elif (high_cd := nominal_cd_above_any_canopy(rocket.recovery, rate)) is not None:
             out.append(_descent("warn", rate, high_cd))
         elif rate > DESCENT_WARN:
             out.append(_descent("warn", rate, f"It lands at {rate:.1f} m/s: {_goal_parachute(a, rate)} gives "
@@ -1041,7 +1041,7 @@ def _descent_without_main(rocket, rate: float) -> Check:
 NOMINAL_CD_MAX = 0.95   # no canopy exceeds it on its nominal area: 0.56–0.95 (Knacke 1992, table 5-1)
 
 
-def _nominal_cd_above_any_canopy(recovery, rate: float) -> str | None:
+def nominal_cd_above_any_canopy(recovery, rate: float) -> str | None:
     """The descent's sentence when it rests on a parachute cd above any canopy's on the nominal diameter it is
     referenced to (the memo's 1.3 is on the inflated canopy's smaller plan area, model.Recovery): with OpenRocket's
     0.8 it falls faster, v ∝ 1/√cd at the same weight and area (memo eq. 25)."""

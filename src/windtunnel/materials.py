@@ -38,6 +38,42 @@ DENSITY = {
 }
 
 
+def _forms(name: str, loose: bool = False) -> list[str]:
+    """The ways a material's name is written, the table's first: in any case, spacing or hyphens ("blue-tube"),
+    "bass wood" for basswood, and "balsa wood" or "balsawood" for balsa (with "wood" dropped: 'basswood', the
+    spelling nearest "balsa wood", is 500 kg/m³ to balsa's 170, and tripled a pupil's fins); ``loose``: a last word
+    like "wood" ("balsa wod") dropped too, for the nearest name."""
+    words = " ".join(name.lower().replace("-", " ").replace("_", " ").split())
+    forms = [words, words.replace(" ", "")]
+    if words.endswith("wood") and words[:-4].strip():
+        forms.append(words[:-4].strip())
+    *first, last = words.split(" ")
+    if loose and first:
+        import difflib
+        if difflib.SequenceMatcher(None, last, "wood").ratio() >= 0.75:
+            forms.append(" ".join(first))
+    return forms
+
+
+def known(name: str) -> str | None:
+    """The table's name of the material ``name`` (``_forms``), else None."""
+    return next((form for form in _forms(name) if form in DENSITY), None)
+
+
 def density(name: str) -> float:
-    """Density of a named material; KeyError if unknown."""
-    return DENSITY[name.strip().lower()]
+    """Density of a named material (written any way ``_forms`` reads); KeyError if unknown."""
+    found = known(name)
+    if found is None:
+        raise KeyError(name)
+    return DENSITY[found]
+
+
+def nearest(name: str) -> str | None:
+    """The table's name nearest an unknown ``name`` in any of its forms (difflib's ratio, its 0.6 cutoff), else
+    None: "balsa wod" is balsa."""
+    import difflib
+
+    def likeness(key: str) -> float:
+        return max(difflib.SequenceMatcher(None, form, key).ratio() for form in _forms(name, loose=True))
+    best = max(sorted(DENSITY), key=likeness)
+    return best if likeness(best) >= 0.6 else None

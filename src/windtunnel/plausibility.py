@@ -54,23 +54,64 @@ class Finding:
     comparison: str | None = None    # what the limit demands: "at_most", …
 
 
-def units_missing(length: float, file: str, table: bool = False) -> None:
+LOOSEST_BORE = 3.0   # motor diameters: the widest bore built round one (an 18 mm motor loose in a BT-60's 41 mm)
+RULER_READINGS = ("mm", "cm", "in")   # a motor's other readings: feet is too near metres (3.3×) to tell a loose bore
+
+
+class Ruler(NamedTuple):
+    """A motor as a ruler of a file's length unit: its diameter is a real length (from its file or the catalogue),
+    the bore it sits in a number of the file."""
+    motor: str       # its designation
+    diameter: float  # m
+    bore: float      # the bore's number in the file (m when read in metres)
+
+    def holds(self, unit: str) -> bool:
+        """Whether the bore read in ``unit`` takes the motor: no narrower than it, no more than LOOSEST_BORE wider."""
+        bore = self.bore * units.LENGTH[unit]
+        return self.diameter - 1e-5 <= bore <= LOOSEST_BORE * self.diameter
+
+
+def motor_ruler(body: tuple[BodySegment, ...], mount) -> Ruler | None:
+    """The ruler of a design's motor (``mount``) in ``body``: its mount's bore, else that of the body tube holding
+    it (``_fit``'s); None with no motor or no bore."""
+    if mount is None:
+        return None
+    motor = mount.motor
+    tube = holding_tube(body, mount.x_aft - motor.length, mount.x_aft) if mount.bore is None else None
+    bore = mount.bore if tube is None else 2.0 * (tube.r_fore - (tube.structure.thickness or 0.0))
+    return None if bore is None or not bore > 0 else Ruler(motor.designation, motor.diameter, bore)
+
+
+def units_missing(length: float, file: str, table: bool = False, ruler: Ruler | None = None) -> None:
     """A design file with no length unit (no ``units`` table, or ``table``: one without ``length``) is read in
-    metres: an implausible size there means the numbers were written in another unit. The error names the
-    reading that fits."""
+    metres: a size no rocket has there, or a motor (``ruler``) far from its bore there where another reading fits
+    it (a 5-inch mini read as 5 m around a 13 mm motor in a 0.52 m tube), means the numbers were written in another
+    unit. The error names the readings that fit the rocket's length and, where any does, its motor too."""
     r = RANGES["rocket_length_in_metres"]
-    if r.low <= length <= r.high:
+    def long_enough(u: str) -> bool:   # (and short enough)
+        return r.low <= length * units.LENGTH[u] <= r.high
+    holds = ruler is not None and ruler.holds("m")
+    if long_enough("m") and (ruler is None or holds):
         return
-    unit = fitting_unit(length, r.low, r.high, exclude="m") or "mm"
+    middle = math.sqrt(r.low * r.high)   # the nearest reading to the middle of the range first
+    lengths = sorted((u for u in READINGS if u != "m" and long_enough(u)),
+                     key=lambda u: abs(math.log(length * units.LENGTH[u] / middle)))
+    # the snuggest first: a 13 mm motor in a 13.1 mm bore (cm) before one loose in a 33 mm one (in)
+    ruled = sorted((u for u in lengths if u in RULER_READINGS and ruler.holds(u)),
+                   key=lambda u: ruler.bore * units.LENGTH[u]) if ruler is not None and not holds else []
+    if long_enough("m") and not ruled:   # the motor fits no reading: motor_fit says so, in the file's numbers
+        return
     # the next unit that makes it a model rocket too: 31 is 31 in or 31 cm, which only its builder knows
-    middle = math.sqrt(r.low * r.high)
-    others = sorted((u for u in READINGS if u not in ("m", unit) and r.low <= length * units.LENGTH[u] <= r.high),
-                    key=lambda u: abs(math.log(length * units.LENGTH[u] / middle)))[:1]
-    add = f'length = "{unit}" to units' if table else f'units = {{ length = "{unit}" }}'
-    also = "".join(f', or "{u}" ({length * units.LENGTH[u]:.3g} m)' for u in others)
+    fits = (ruled or lengths or ["mm"])[:2]
+    def said(u: str) -> str:
+        return f"{length * units.LENGTH[u]:.3g} m" + (f", a {ruler.bore * units.LENGTH[u] * 1000:.3g} mm bore"
+                                                     if ruled else "")
+    add = f'length = "{fits[0]}" to units' if table else f'units = {{ length = "{fits[0]}" }}'
+    also = "".join(f', or "{u}" ({said(u)})' for u in fits[1:])
+    bore = (f", its {ruler.diameter * 1000:.3g} mm {ruler.motor} in a {ruler.bore:.3g} m bore" if ruled else "")
     raise InputError(file, "units.length" if table else "units",
-                     f"missing; in metres this rocket is {length:.4g} m long — add {add} "
-                     f"({length * units.LENGTH[unit]:.3g} m){also}" + (": the unit you measured in" if also else ""))
+                     f"missing; in metres this rocket is {length:.4g} m long{bore} — add {add} ({said(fits[0])})"
+                     f"{also}" + (": the unit you measured in" if also else ""))
 
 
 def review(rocket: Rocket) -> tuple[Finding, ...]:
@@ -108,6 +149,17 @@ def _text(rocket: Rocket, x: float) -> str:
 
 def _text_in(unit: str, x: float) -> str:
     return f"{units.to(x, unit):.4g} {unit}"
+
+
+IMPERIAL = ("in", "ft")   # length units no motor is sized in
+
+
+def motor_size(unit: str, diameter: float) -> str:
+    """A motor's diameter in a file of ``unit``: a metric file's unit ("1.8 cm"), but in an inch or foot file the
+    millimetres it is sold by first, "18 mm (0.71 in)" (not "0.7087 in", a size no motor is called by)."""
+    if unit not in IMPERIAL:
+        return _text_in(unit, diameter)
+    return f"{diameter * 1000:.3g} mm ({units.to(diameter, unit):.2g} {unit})"
 
 
 def size_problem(rocket: Rocket) -> str | None:
@@ -215,27 +267,36 @@ def _crammed(body: tuple[BodySegment, ...], masses: tuple, unit: str, source: st
     """A design's mass item placed where the rocket has no room for it: its CG at ``x`` with the item not ahead
     of the tip nor behind the tail, it lies within [2x - L, 2x] at most (as a uniform item centred there), and
     that outline must hold its mass even as lead. A parachute's "4.7" (inches) in a mm file sat 4.7 mm from an
-    ogive's tip, where the nose is 1.6 mm across: STABLE 1.61 cal and GO for a rocket of 0.70 cal, NO-GO."""
+    ogive's tip, where the nose is 1.6 mm across: STABLE 1.61 cal and GO for a rocket of 0.70 cal, NO-GO. A part's
+    measured ``cg`` is held to the same test within the part itself (a nose's 5.1 g at "4.4" meant in cm, 4.4 mm
+    from its tip, where its outline holds 0.9 g of lead: GO at 1.19 cal for a rocket of 0.99, NO-GO)."""
     if not source.lower().endswith(".toml") or not body:
         return ()
     length = body[-1].x1
-    for m in (m for m in masses if m.mass > 0 and m.origin == "given"):
-        need = m.mass / LEAD
-        if need <= CRAMMED * _room_around(body, m.x, length):
+    placed = [(f"'{m.name}' ({m.mass * 1000:.3g} g) is placed", m.mass, m.x, 0.0, length, "the rocket",
+               "its position") for m in masses if m.mass > 0 and m.origin == "given"]
+    from .mass import body_part
+    placed += [(f"'{s.name}' ({part.mass * 1000:.3g} g) has its cg", part.mass, s.structure.cg, s.x0, s.x1,
+                f"the {_part_word(s, length)}", "its cg") for s in body if s.structure.cg is not None
+               for part in [body_part(s)] if part.mass > 0]
+    for what, mass, x, lo, hi, where, check in placed:
+        need = mass / LEAD
+        if need <= CRAMMED * _room_around(body, x, lo, hi):
             continue
-        written = units.to(m.x, unit)
-        fits = [u for u in ("mm", "cm", "in", "m") if u != unit and (x := written * units.LENGTH[u]) <= length
-                and need <= _room_around(body, x, length)]
+        written = units.to(x, unit)
+        fits = [u for u in ("mm", "cm", "in", "m") if u != unit and lo <= (there := written * units.LENGTH[u]) <= hi
+                and need <= _room_around(body, there, lo, hi)]
         hint = f"; did you mean {' or '.join(f'{written:g} {u}' for u in fits)}?" if fits else ""
-        return (Finding("size", "fail", _text_in(unit, m.x), "room for its mass",
-                        f"'{m.name}' ({m.mass * 1000:.3g} g) is placed {_text_in(unit, m.x)} from the nose tip, where "
-                        f"the rocket has no room for it (not even as lead); check its position{hint}"),)
+        return (Finding("size", "fail", _text_in(unit, x), "room for its mass",
+                        f"{what} {_text_in(unit, x)} from the nose tip, where {where} has no room for it (not "
+                        f"even as lead); check {check}{hint}"),)
     return ()
 
 
-def _room_around(body: tuple[BodySegment, ...], x: float, length: float) -> float:
-    """The volume, m³, of the body's outline within [2x - L, 2x]: the most an item centred at ``x`` can fill."""
-    return _enclosed(body, max(0.0, 2.0 * x - length), min(length, 2.0 * x))
+def _room_around(body: tuple[BodySegment, ...], x: float, lo: float, hi: float) -> float:
+    """The volume, m³, of the body's outline within [2x - hi, 2x - lo] and ``lo``…``hi``: the most an item
+    centred at ``x`` and lying within ``lo``…``hi`` (the rocket, or its own part) can fill."""
+    return _enclosed(body, max(lo, 2.0 * x - hi), min(hi, 2.0 * x - lo))
 
 
 def density_problem(rocket: Rocket) -> tuple[float, str] | None:
@@ -334,7 +395,7 @@ def _fit(rocket: Rocket, mount, carried: bool = False) -> list[Finding]:
     motor = mount.motor
     body = rocket.body if mount.pod is None else mount.pod.body
     tube = holding_tube(body, mount.x_aft - motor.length, mount.x_aft)
-    d = _text(rocket, motor.diameter)
+    d = motor_size(rocket.length_unit, motor.diameter)
     name, holder = motor.designation, "the motor mount"
     if carried:
         u = rocket.length_unit
@@ -347,8 +408,9 @@ def _fit(rocket: Rocket, mount, carried: bool = False) -> list[Finding]:
     elif tube is not None:
         t = tube.structure.thickness or 0.0
         bore, where = 2.0 * (tube.r_fore - t), f"the bore of '{tube.name}'"
-    else:
-        return [Finding("motor_fit", "warn", d, "", f"the {name} sits in no body tube")]
+    else:   # held to the inside of the parts it runs through, as in a tube: a solid nose gives it no room
+        return [_narrowest_part(rocket, mount, body, name) or
+                Finding("motor_fit", "warn", d, "", f"the {name} sits in no body tube")]
     value, limit = f"{d} motor", f"{_text(rocket, bore)} bore"
     numbers = {"number": motor.diameter, "bound": bore, "unit": "m", "comparison": "at_most"}
     inner = 2.0 * (tube.r_fore - (tube.structure.thickness or 0.0)) if tube is not None else None
@@ -416,13 +478,16 @@ def _narrowest_part(rocket: Rocket, mount, body: tuple[BodySegment, ...], name: 
               else f"which is {_text(rocket, width)} inside{at}")
     way = "forward" if x > 0.5 * (x0 + x1) else "aft"
     remedy = f"move the motor {way} or widen " + ("the tail" if what == "tail cone" else f"'{seg.name}'")
+    hollow = (f"give '{seg.name}' its wall `thickness` if it is hollow" if rocket.source.lower().endswith(".toml")
+              else f"make '{seg.name}' hollow if it is")
     if solid:
-        remedy = f"move the motor {way}, or " + (f"give '{seg.name}' its wall `thickness` if it is hollow"
-                                                  if rocket.source.lower().endswith(".toml") else
-                                                  f"make '{seg.name}' hollow if it is")
+        remedy = f"move the motor {way}, or {hollow}"
+    if holding_tube(body, x0, x1) is None:   # no tube to move it into: a nose cone and fins alone
+        remedy = "add a body tube to hold it (it sits in none)" + (f", or {hollow}" if solid else "")
     called = what if seg.name == what else f"{what} '{seg.name}'"
-    said = (f"the {name} ({_text(rocket, d)}) reaches {_text(rocket, into)} into the {called}, {inside}: {remedy}")
-    return Finding("motor_fit", "fail", f"{_text(rocket, d)} motor", f"{_text(rocket, width)} inside", said,
+    size = motor_size(rocket.length_unit, d)
+    said = f"the {name} ({size}) reaches {_text(rocket, into)} into the {called}, {inside}: {remedy}"
+    return Finding("motor_fit", "fail", f"{size} motor", f"{_text(rocket, width)} inside", said,
                    d, width, "m", "at_most")
 
 

@@ -64,12 +64,8 @@ def command(design, output, pivots, start, speed, duration, fps, dpi, free_fligh
     if pivots:
         from ..present.report_text import length_text
         tunnels = []
-        from .. import units
         for text in pivots:
-            x = balance_point(text, "--pivot", rocket, fore=0.0)
-            if x < 0.01 * rocket.length and not units.split(text, "")[1]:   # a bare 0.18 (metres meant) is 0.18 mm,
-                x = balance_point(text, "--pivot", rocket, fore=0.01)      # on the nose tip: asked, with the reading
-                #                                                            that fits
+            x = _pivot_at(text, rocket)
             tunnels.append(animate.Tunnel(x, f"pivot at {length_text(x, rocket.length_unit)}"))   # (its unit said)
         if free_flight and not rocket.mass_only:
             tunnels.append(animate.Tunnel(exp.cg, "pivot at the CG: free flight"))
@@ -91,3 +87,26 @@ def command(design, output, pivots, start, speed, duration, fps, dpi, free_fligh
     if moving:
         click.echo(f"  still turning at the end of the {duration:g} s shown: {', '.join(moving)} (a longer --duration "
                    "shows where it comes to rest)")
+
+
+
+BARE_PIVOT = 0.01   # of the length: a bare number nearer the nose tip (0.18, metres meant, is 0.18 mm) is asked
+
+
+def _pivot_at(text: str, rocket) -> float:
+    """A --pivot position from the nose tip, inside the rocket (one range said for every pivot: it said 0–270 mm for
+    300, then refused 0 as outside 2.7–270 mm). A bare number nearer the tip than BARE_PIVOT of the length is asked
+    for its unit, naming the reading that fits: a bare 0.18 (metres meant) is 0.18 mm, on the tip."""
+    from .. import units
+    from ..errors import InputError
+    from ..limits import fitting_unit
+    x = balance_point(text, "--pivot", rocket, fore=0.0)
+    length = rocket.length
+    if units.split(text, "")[1] or x >= BARE_PIVOT * length:
+        return x
+    number, unit = units.split(text, rocket.length_unit)
+    alt = fitting_unit(number, BARE_PIVOT * length, length, exclude=unit, prefer=0.6 * length)
+    give = f'give its unit to pivot there ("{number:g} {unit}")'
+    said = f'did you mean "{number:g} {alt}"? Or {give}' if alt else give
+    raise InputError("", "--pivot", f"a bare {number:g} is {number:g} {unit}, on the nose tip (within "
+                                    f"{BARE_PIVOT:.0%} of the length): {said}")

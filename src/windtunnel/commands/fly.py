@@ -353,10 +353,24 @@ def _with_flight_checks(rocket, flight, in_wind=None):
     checks.append(fin_flutter(rocket, flight.max_mach, flight.max_speed))
     said = [as_fly_says(c) for c in checks if c is not None and c.status != "pass"]
     said += recovery_sayings(rocket, flight, high_power(rocket, at_time(rocket).mass))
+    said += _nominal_cd_said(rocket, flight)
     made = delay_not_made(rocket.motor.motor, flight.delay)
     if made:
         said.append(made[1] + (" (analyze: no-go)" if made[0] else ""))
     return dataclasses.replace(flight, warnings=tuple(said) + tuple(flight.warnings)) if said else flight
+
+
+def _nominal_cd_said(rocket, flight) -> list[str]:
+    """Analyze's descent_rate warning of a parachute ``cd`` above any canopy's on its nominal diameter (the memo's
+    1.3, on the inflated plan area), where it lands under it and not hard (said on its own)."""
+    from ..checks import DESCENT_FAIL, nominal_cd_above_any_canopy
+    from ..flight.ejection import main_never_opens
+    rate = flight.descent_rate
+    if rocket.recovery is None or flight.ejection is None or not rate or rate > DESCENT_FAIL or \
+            main_never_opens(rocket, flight.ejection, flight.main_deployment) is not None:   # (under the drogue)
+        return []
+    said = nominal_cd_above_any_canopy(rocket.recovery, rate)
+    return [] if said is None else [said]
 
 
 def _with_launch_rules(rocket, launch, flight):

@@ -188,8 +188,8 @@ class _Table:
             raise self.error(key, f"must be a string (got {raw!r})")
         limits.check_text(raw, self.file, self.name(key))
         if choices is not None and raw not in choices:
-            near = difflib.get_close_matches(raw, choices, n=1)
-            hint = f"did you mean '{near[0]}'? " if near else ""
+            near = nearest_choice(raw, choices)
+            hint = f"did you mean '{near}'? " if near else ""
             raise self.error(key, f"unknown value {raw!r} ({hint}choose from {', '.join(choices)})")
         return raw
 
@@ -206,8 +206,8 @@ class _Table:
             try:
                 density = materials.density(material)
             except KeyError:
-                near = difflib.get_close_matches(material.lower(), sorted(materials.DENSITY), n=1)
-                hint = f" (did you mean '{near[0]}'?)" if near else ""
+                near = materials.nearest(material)
+                hint = f" (did you mean '{near}'?)" if near else ""
                 raise self.error("material",
                                  f"unknown material {material!r}{hint}; or give density = … kg/m³") from None
         thickness = self.length("thickness", positive=True)
@@ -230,6 +230,14 @@ class _Table:
                 if fore + cg <= aft + 1e-9 else "")
         raise self.error("cg", f"{units.to(cg, u):.4g} {u} is outside the part ({units.to(fore, u):.4g}–"
                                f"{units.to(aft, u):.4g} {u} from the nose tip){hint}")
+
+
+def nearest_choice(raw: str, choices) -> str | None:
+    """The choice nearest ``raw`` in any case (difflib's), else the one choice of its stem (its first three
+    letters: "cone" for conical, which difflib's ratio, 0.55, does not name); None if none is."""
+    near = difflib.get_close_matches(raw.lower(), list(choices), n=1)
+    stem = [c for c in choices if len(raw) >= 3 and c[:3] == raw[:3].lower()]
+    return near[0] if near else stem[0] if len(stem) == 1 else None
 
 
 def _array(data: dict, key: str, file: str, where: str | None = None) -> list:
@@ -433,7 +441,7 @@ def from_dict(data: dict, file: str = "<design>", base: Path = Path("."), stage:
     partial = Rocket(name="", body=tuple(body))
     name = top.text("name") if "name" in data else Path(file).stem
     try:
-        placed = parts(data, table, base, partial, file)
+        placed = parts_sized(data, table, base, partial, file)
         overlapping = placed.pop("incomplete")
     except InputError:   # a part refused in a rocket of no model's size (an inch file declared mm: "the motor
         from ..plausibility import size_error   # reaches ahead of the nose tip"): the units are what is off
@@ -460,8 +468,9 @@ def _nose_alone(body, placed: dict) -> tuple[str, ...]:
 
 def body_of(data: dict, table, file: str, where: str = "", x: float = 0.0, lower: bool = False,
             metres: bool | None = None) -> list[BodySegment]:
-    """The ``[[component]]`` stack from ``x`` (``lower``: a lower stage's, without a nose); a file read in
-    ``metres`` for want of ``units`` (default: ``data`` has no ``units``) is checked for a missed unit."""
+    """The ``[[component]]`` stack from ``x`` (``lower``: a lower stage's, without a nose); in a file read in
+    ``metres`` for want of ``units`` (default: ``data`` has no ``units``) a component refused is first checked for a
+    missed unit (``parts_sized`` checks the whole body, with its motor)."""
     metres = in_metres_unsaid(data) if metres is None else metres
     raw_components = _array(data, "component", file, where + "component")
     if not raw_components:
@@ -479,11 +488,33 @@ def body_of(data: dict, table, file: str, where: str = "", x: float = 0.0, lower
             _units_misplaced(data, file)
             units_missing(sum(lengths), file, "units" in data)
         raise
-    if metres:   # every number was read in metres: a size no rocket has means another unit
-        from ..plausibility import units_missing
-        _units_misplaced(data, file)
-        units_missing(body[-1].x1, file, "units" in data)
     return body
+
+
+def parts_sized(data: dict, table, base: Path, partial: Rocket, file: str, where: str = "",
+                top: dict | None = None) -> dict:
+    """``parts`` on ``partial``'s body; a file read in metres for want of a length unit (``top``: the file's top
+    level, where ``data`` is a stage's table) is checked first against the body's length and its motor's bore
+    (``plausibility.units_missing``): a size no rocket has, or a motor far from its bore where another unit fits
+    both, means every number was written in another unit."""
+    top = data if top is None else top
+    metres = in_metres_unsaid(top)
+    try:
+        placed = parts(data, table, base, partial, file, where)
+    except InputError:   # a part refused in a rocket read in the wrong unit: the unit is the slip
+        if metres:
+            _units_unsaid(top, file, partial.body)
+        raise
+    if metres:
+        _units_unsaid(top, file, partial.body, placed["motor"])
+    return placed
+
+
+def _units_unsaid(data: dict, file: str, body, motor=None) -> None:
+    """``units_missing`` of a file read in metres (``data``: its top level), with its ``motor`` as a ruler."""
+    from ..plausibility import motor_ruler, units_missing
+    _units_misplaced(data, file)
+    units_missing(body[-1].x1, file, "units" in data, motor_ruler(tuple(body), motor))
 
 
 def _units_misplaced(data: dict, file: str) -> None:
@@ -618,11 +649,11 @@ def _fins(t: _Table, rocket: Rocket, pod_aft: float | None = None, rocket_length
     default position's reference) inside a rocket of ``rocket_length``; a pod with no body of its own
     (``phantom_ok``) carries fins with no body around their root."""
     kind = t.kind("fins", ["trapezoidal", "elliptical", "freeform"])
-    count = t.data.get("count")
-    fin_count = limits.RANGES["fin_count"]
-    if isinstance(count, bool) or not isinstance(count, int) or not fin_count.low <= count <= fin_count.high:
+    raw_count, fin_count = t.data.get("count"), limits.RANGES["fin_count"]
+    count = _whole(raw_count)
+    if count is None or not fin_count.low <= count <= fin_count.high:
         raise t.error("count", f"must be a whole number of fins from {fin_count.low:g} to {fin_count.high:g} "
-                               f"(got {count!r})")
+                               f"(got {raw_count!r})")
     if kind == "freeform":   # the points kept by their value: a sweep of another field reads the same ones
         planform = kept_parts.part(_freeform_points, _Table({"points": t.data["points"]} if "points" in t.data
                                                             else {}, t.where, t.file, {"points"}, t.length_unit,
@@ -678,9 +709,18 @@ def _fins(t: _Table, rocket: Rocket, pod_aft: float | None = None, rocket_length
                   finish=t.text("finish", choices=FINISHES), section=t.text("fin_section", choices=FIN_SECTIONS))
 
 
-def _count(t: _Table, limit: str, count) -> int:
-    if isinstance(count, bool) or not isinstance(count, int):
-        raise t.error("count", f"must be a whole number (got {count!r})")
+def _whole(raw) -> int | None:
+    """A count as written: 3, or 3.0 (a whole number however typed; a spreadsheet's export writes it so); None
+    for anything else (3.5, "3", true)."""
+    if isinstance(raw, bool) or not isinstance(raw, (int, float)):
+        return None
+    return int(raw) if isinstance(raw, int) or raw.is_integer() else None
+
+
+def _count(t: _Table, limit: str, raw) -> int:
+    count = _whole(raw)
+    if count is None:
+        raise t.error("count", f"must be a whole number (got {raw!r})")
     return int(limits.check(limit, count, t.file, t.name("count")))
 
 

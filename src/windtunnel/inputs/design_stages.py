@@ -100,7 +100,7 @@ def read(data: dict, file: str, base: Path, known: Known | None = None) -> list[
         segments = design.body_of(st, table, file, where, x0, lower=number > 1, metres=design.in_metres_unsaid(data))
         body += segments
         partial = Rocket(name="", body=tuple(body))
-        own = design.parts(st, table, base, partial, file, where)
+        own = design.parts_sized(st, table, base, partial, file, where, top=data)
         for k, fins in enumerate(own["fins"]):
             if fins.x_root_le < x0 - 1e-9:
                 raise InputError(file, f"{where}fins[{k}].position", f"puts the fins ahead of stage {number}, "

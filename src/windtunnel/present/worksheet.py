@@ -278,7 +278,7 @@ def _said(outcome: str, end_deg: float, release_deg: float) -> str:
 def _intro_page(pages: Pages, a) -> None:
     r = a.rocket
     pages.new_page("What you will do")
-    pages.text(f"Is the {r.name} stable? In this worksheet you test it the way the rocketry memo does "
+    pages.text(f"Is your rocket, {r.name}, stable? In this worksheet you test it the way the rocketry memo does "
                "it by hand: cut out its side shape from cardboard and balance it, find the real rocket's "
                "balance point, put it on a pin in the wind, and work out its flight with a pencil.",
                size=10, after=3)

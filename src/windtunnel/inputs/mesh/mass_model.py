@@ -44,9 +44,8 @@ def density_of(material, density, file) -> tuple[float, str]:
         try:
             return materials.density(material), material
         except KeyError:
-            import difflib
-            near = difflib.get_close_matches(material.lower(), sorted(materials.DENSITY), n=1)
-            hint = f" (did you mean '{near[0]}'?)" if near else ""
+            near = materials.nearest(material)
+            hint = f" (did you mean '{near}'?)" if near else ""
             raise InputError(file, "--material", f"unknown material {material!r}{hint}; or give --density") from None
     return materials.density(DEFAULT_MATERIAL), ""
 
