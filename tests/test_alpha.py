@@ -314,3 +314,22 @@ def test_the_projected_planform_kept_by_count_and_roll_is_the_fins_own():
         for roll in (0.0, 0.25, math.pi / 4):
             expected = fin_planform(fins).area * float(np.sum(np.abs(np.cos(fins.fin_angles(roll)))))
             assert _projected_planform(fins, [roll]) == [expected]
+
+
+@pytest.mark.parametrize("path", EXAMPLE_FILES, ids=lambda p: p.stem)
+def test_the_kept_model_at_another_mach_is_the_model_built_there(path):
+    """``at_mach`` of a kept model takes its Mach-free terms over (the body's, the crossflow's, the fins' shadows
+    and plates) and Barrowman's fin slopes and CPs at the new Mach: every term, and its Barrowman, is the model
+    built afresh at that Mach, to the last bit; a rocket with tube fins or pods is built afresh as before."""
+    from windtunnel.aero.alpha import at_mach, kept_model
+    from windtunnel.aero.barrowman import barrowman
+    rocket, twin = windtunnel.load(path), windtunnel.load(path)
+    tubes = dataclasses.replace(rocket, tube_fins=(), pods=side_pods())   # pods: built afresh
+    for r, other in ((rocket, twin), (tubes, dataclasses.replace(twin, tube_fins=(), pods=tubes.pods))):
+        model = kept_model(r, 0.3, barrowman(r, 0.3), lateral_area(r))
+        for mach in (0.05, 0.6, 0.95, 1.3, 2.2):
+            moved, fresh = at_mach(model, r, mach), alpha_model(other, mach, lateral=lateral_area(other))
+            assert moved.terms == fresh.terms and moved.barrowman == fresh.barrowman
+            assert (moved.mach, moved.eta, moved.roll, moved.reference_area) == \
+                (fresh.mach, fresh.eta, fresh.roll, fresh.reference_area)
+            assert moved is r.kept[("alpha model", mach)]   # kept where kept_model finds it

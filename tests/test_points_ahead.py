@@ -65,6 +65,24 @@ def test_a_mixed_chunk_as_each_alone():
             assert cp == own   # (the same operations: to the last bit)
 
 
+
+def test_barrowman_at_a_mach_kept_ahead_is_each_alone():
+    """Where keep_cps kept a rocket's fin sets at a Mach, ``barrowman`` there is summed of them: every component,
+    the total slope and the CP are the rocket's own worked out alone, to the last bit."""
+    counts = [3, 4, 5, 6, 4]
+    fields = (("fins[0].count", counts), ("fins[0].span", [f"{v} mm" for v in np.linspace(20, 60, len(counts))]))
+    chunk, alone = rockets("four_fin_cone", *fields), rockets("four_fin_cone", *fields)
+    machs = [0.0, 0.12, 0.3, 0.5, 0.61, 0.9, 0.95, 1.2, 1.5, 1.56, 1.99, 2.0, 2.7, 3.0]
+    keep_cps([(r, m) for r in chunk for m in machs])
+    for r, twin in zip(chunk, alone):
+        for m in machs:
+            assert ("barrowman fins", m) in r.kept
+            got, own = barrowman(r, m), barrowman(twin, m)
+            assert got == own and (got.cn_alpha, got.cp, got.roll) == (own.cn_alpha, own.cp, own.roll)
+            assert [(c.name, c.kind, c.cn_alpha, c.cp, type(c.cn_alpha)) for c in got.components] == \
+                [(c.name, c.kind, c.cn_alpha, c.cp, type(c.cn_alpha)) for c in own.components]
+            assert [c.part for c in got.components] == [c.part for c in barrowman(r, m, 0.0).components]
+
 def test_a_sweep_chunk_s_rows_with_the_cps_kept_ahead():
     """A chunk of the sweep, its variants' CPs at rail exit, max Mach and max q kept ahead (sweep.chunk_rows): each
     row is the row of the variant assessed alone."""

@@ -53,7 +53,11 @@ def test_an_array_of_betas_and_stacked_cones_give_each_its_own():
     for b, a, s in zip(betas, areas, slopes):
         assert (a, s) == pytest.approx(tip_cone.area(cone, float(b)))
     other = ((0.0, 0.0), (0.02, 0.05), (0.07, 0.05), (0.1, 0.0))   # as many points as SWEPT
-    both = tip_cone.stacked([tip_cone.of(SWEPT), tip_cone.of(other)])
+    both = tip_cone.stacked([SWEPT, other])
+    for row, outline in enumerate((SWEPT, other)):   # each row the outline's own cone, to the last bit
+        own = tip_cone.of(outline)
+        assert all(np.array_equal(getattr(both, k)[row], getattr(own, k)) for k in ('x0', 'y0', 'x1', 'y1', 'cross'))
+        assert both.sign[row] == own.sign
     got = tip_cone.area(both, np.array([1.3, 2.2]))[0]
     assert got[0] == tip_cone.area(tip_cone.of(SWEPT), np.float64(1.3))[0]   # (to the last bit)
     assert got[1] == tip_cone.area(tip_cone.of(other), np.float64(2.2))[0]

@@ -507,8 +507,25 @@ def at_mach(model: AlphaModel, rocket: Rocket, mach: float) -> AlphaModel:
         return model
     from .lateral import lateral_area
     if model.coefficients == DEFAULT_COEFFICIENTS:
+        if not rocket.tube_fins and not rocket.pods and getattr(rocket, "kept", {}).get(("alpha model", model.mach)) \
+                is model:   # kept_model's own: its terms but the fins' lift are the same at every Mach
+            return kept.on(rocket, ("alpha model", mach), lambda: _at_other_mach(model, rocket, mach))
         return kept_model(rocket, mach, barrowman(rocket, mach), lateral_area(rocket))
     return alpha_model(rocket, mach, model.coefficients, lateral=lateral_area(rocket))
+
+
+def _at_other_mach(model: AlphaModel, rocket: Rocket, mach: float) -> AlphaModel:
+    """``alpha_model(rocket, mach)`` as ``kept_model`` makes it, from ``model`` (kept_model's at another Mach, of a
+    rocket of body and plate fins): Barrowman's body components, the crossflow, the fins' shadows and plates do
+    not change with Mach (its roll is the lateral area's), so each term is ``model``'s but the fin sets', whose
+    slope and CP are Barrowman's at ``mach`` (and their saturation with them), by ``alpha_model``'s operations."""
+    aero = barrowman(rocket, mach)
+    fins = iter(rocket.fins)
+    terms = tuple(_lifting_term(t.name, t.kind, t.term, (c := of_part(aero, next(fins))).cn_alpha, t.cn90, t.plate,
+                                c.cp, t.x90) if t.term == "fin" else t for t in model.terms)
+    return AlphaModel(terms=terms, reference_area=model.reference_area, reference_diameter=model.reference_diameter,
+                      length=model.length, mach=mach, coefficients=model.coefficients, eta=model.eta, roll=model.roll,
+                      barrowman=aero)
 
 
 def cp_rows(models, angles: Angles) -> list[np.ndarray]:

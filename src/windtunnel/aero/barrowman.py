@@ -260,6 +260,12 @@ def _barrowman(rocket: Rocket, mach: float, roll: float | None) -> Barrowman:
     supersonic.check_mach(mach)
     fixed = _at_every_mach(rocket)
     a_ref, bodies = fixed.reference_area, list(fixed.bodies)
+    ahead = rocket.kept.get((FINS_KEPT, mach)) if roll is None and isinstance(getattr(rocket, "kept", None), dict) \
+        else None
+    if ahead is not None:   # its fin sets' components worked out with a sweep chunk's (keep_cps: no roll searched)
+        comps = bodies + [ComponentCP(f.name, "fins", cn_alpha, cp, f) for f, (cn_alpha, cp) in zip(rocket.fins, ahead)]
+        total, cp = _total(comps)
+        return Barrowman(cn_alpha=total, cp=cp, components=tuple(comps), mach=mach, roll=0.0)
 
     # The roll changes only each fin set's Σ sin²φ: the rest is worked out once for the roll search.
     own = [(f, fin_terms(f, a_ref, mach, n)) for f, n in zip(rocket.fins, fixed.stations)]
@@ -317,13 +323,17 @@ def barrowman_cp(rocket: Rocket, mach: float) -> float:
     return found if found is not None else barrowman(rocket, mach).cp
 
 
+FINS_KEPT = "barrowman fins"   # a rocket's fin sets' (CNα, CP) at a Mach, kept by ``keep_cps``
+
+
 def keep_cps(pairs) -> None:
     """``barrowman(rocket, mach).cp`` of each (rocket, mach) of ``pairs`` (a sweep chunk's rail-exit, max-Mach and
     max-q Machs), worked out together and kept with the rocket for ``barrowman_cp``: the rockets of one number of
     body components and fin sets as rows, each by ``_barrowman``'s operations in its order (elementwise: to the
     last bit; aero/supersonic.py's ``*_rows``). Only where no roll is searched, of rockets without pods, at Machs in
     the range covered (fins too stubby for the supersonic CP past Mach 0.5 raise there); the others are left to
-    ``barrowman``."""
+    ``barrowman``. Each fin set's component there (its CNα and CP) is kept too (``FINS_KEPT``): ``barrowman`` at
+    that Mach (the rail exit's α model asks it whole) is then only summed."""
     groups: dict = {}
     for rocket, mach in pairs:
         fixed = _chunk_terms(rocket, mach)
@@ -337,6 +347,7 @@ def keep_cps(pairs) -> None:
         for k in range(len(group[0][2][0])):   # the body's components, as summed from 0 by ``_total``
             total = total + np.array([bodies[k][0] for _, _, (bodies, _) in group])
             moment = moment + np.array([bodies[k][1] for _, _, (bodies, _) in group])
+        fin_sets = []   # each fin set's (CNα, CP) of every row: its component's
         for k in range(len(group[0][2][1])):   # each fin set: one fin's CNα × Σ sin²φ × K at its CP
             sets = [fins[k] for _, _, (_, fins) in group]
             prefix, k2, area, a_ref, rf, kfb, base, mac, ar = _columns(t[:9] for t in sets)
@@ -346,10 +357,13 @@ def keep_cps(pairs) -> None:
             cp = base + supersonic.cp_fraction_rows(machs, ar, quintic) * mac
             cn_alpha = one * rf * kfb
             total, moment = total + cn_alpha, moment + cn_alpha * cp
+            fin_sets.append((cn_alpha, cp))
         with np.errstate(divide="ignore", invalid="ignore"):
             cps = np.where(total > MIN_CN_ALPHA, moment / total, np.nan)
-        for (rocket, mach, _), cp in zip(group, cps):
+        fins = list(zip(*(zip(cn_alpha, cp) for cn_alpha, cp in fin_sets)))   # per row: each set's (CNα, CP)
+        for (rocket, mach, _), cp, own in zip(group, cps, fins):
             rocket.kept[("barrowman cp", mach)] = cp
+            rocket.kept[(FINS_KEPT, mach)] = own
 
 
 def _columns(rows) -> tuple:

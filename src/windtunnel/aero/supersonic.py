@@ -197,7 +197,7 @@ def fin_cn_alpha_rows(m: np.ndarray, prefix, k2, area, reference_area, quartic, 
         for i in fast:
             alike.setdefault(len(outlines[i]), []).append(i)
         for rows in alike.values():
-            cone = tip_cone.stacked([tip_cone.of(outlines[i]) for i in rows])
+            cone = tip_cone.stacked([outlines[i] for i in rows])
             out[rows] = _supersonic(m[rows], area[rows], reference_area[rows], None, cone)[0]
     return out
 

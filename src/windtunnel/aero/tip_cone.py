@@ -34,22 +34,28 @@ class TipCone:
 @kept.by_value(256)
 def of(outline: tuple) -> TipCone:
     """The ``TipCone`` of a fin outline ((x, y) points, y outward from the root; ``FinSet.planform``)."""
-    p = np.asarray(outline, dtype=float)
-    span = p[:, 1].max()
-    tip = p[np.abs(p[:, 1] - span) <= 1e-8 + 1e-5 * abs(span)]   # the tip's points, as geometry.planform finds them
-    x, y = p[:, 0] - tip[:, 0].min(), p[:, 1] - span
-    xn, yn = np.roll(x, -1), np.roll(y, -1)    # the next vertex, round the loop
-    cross = x * yn - xn * y
-    for a in (x, y, xn, yn, cross):
+    cone = _about_tips(np.asarray(outline, dtype=float)[None])
+    for a in (cone.x0, cone.y0, cone.x1, cone.y1, cone.cross):
         a.setflags(write=False)
-    return TipCone(x, y, xn, yn, cross, 1.0 if cross.sum() > 0 else -1.0)
+    return TipCone(cone.x0[0], cone.y0[0], cone.x1[0], cone.y1[0], cone.cross[0], float(cone.sign[0]))
 
 
-def stacked(cones) -> TipCone:
-    """``cones`` of outlines of one number of points as one, each array a row per cone (``area`` of it at a β per
-    row is each cone's at its own β, every row's sums over its own contiguous row: to the last bit)."""
-    rows = [np.stack([getattr(c, name) for c in cones]) for name in ("x0", "y0", "x1", "y1", "cross")]
-    return TipCone(*rows, np.array([c.sign for c in cones]))
+def stacked(outlines) -> TipCone:
+    """The ``TipCone``s of ``outlines`` of one number of points as one, each array a row per outline, each row
+    ``of``'s to the last bit (the same operations elementwise): ``area`` of it at a β per row is each cone's at its
+    own β, every row's sums over its own contiguous row. A sweep chunk's fins, worked out together."""
+    return _about_tips(np.array(outlines, dtype=float))
+
+
+def _about_tips(p: np.ndarray) -> TipCone:
+    """The cones of outlines ``p`` (outlines, points, (x, y)), a row each: ``of``'s operations on rows."""
+    span = p[:, :, 1].max(axis=1)
+    # the tip's points, as geometry.planform finds them: the foremost of them is the origin
+    tip = np.abs(p[:, :, 1] - span[:, None]) <= (1e-8 + 1e-5 * np.abs(span))[:, None]
+    x, y = p[:, :, 0] - np.where(tip, p[:, :, 0], np.inf).min(axis=1)[:, None], p[:, :, 1] - span[:, None]
+    xn, yn = np.roll(x, -1, axis=1), np.roll(y, -1, axis=1)    # the next vertex, round the loop
+    cross = x * yn - xn * y
+    return TipCone(x, y, xn, yn, cross, np.where(cross.sum(axis=1) > 0, 1.0, -1.0))
 
 
 def area(cone: TipCone, beta) -> tuple:
