@@ -235,3 +235,25 @@ def test_the_burnout_state_stands_at_the_analysis_mach_and_takes_no_part_in_the_
     assert added.alpha_unstable == min((s.alpha_unstable for s in (launch_state, rail_state)
                                         if s.alpha_unstable is not None), default=None)
     assert added.to_dict()["states"]["burnout"] == env.states[1].to_dict()
+
+
+def test_the_crosswind_s_angles_work_out_only_the_states_it_meets():
+    """With a rail exit the crosswind weighs the launch and rail-exit states alone: asked first, its angles work out
+    those alone (a sweep's row asks nothing else: the burnout state's CP against α at the analysis's Mach is never
+    worked out), and they are the angles of the envelope whose every state was worked out first."""
+    import windtunnel
+    from windtunnel.aero.alpha import at_mach
+    from windtunnel.envelope import with_rail_exit
+    for name in ("alpha", "freeform", "supersonic"):
+        rocket = windtunnel.load(EXAMPLES / f"{name}.toml")
+        result = windtunnel.analyze(rocket)
+        static = result.envelope.model
+        rail = at_mach(static, rocket, 0.05)
+        met, whole = (with_rail_exit(result.envelope, result.launch.cg - 0.001, 15.0, model=rail) for _ in range(2))
+        before = set(static.kept)
+        angles = (met.alpha_limit, met.alpha_unstable, met.governing, met.max_crosswind)
+        assert "states" not in vars(met) and set(static.kept) == before   # nothing of the burnout state worked out
+        whole.states   # every state first
+        assert set(static.kept) > before
+        assert angles == (whole.alpha_limit, whole.alpha_unstable, whole.governing, whole.max_crosswind)
+        assert met.to_dict() == whole.to_dict()

@@ -14,7 +14,7 @@ from .aero.alpha import kept_model
 from .aero.barrowman import Barrowman, barrowman, roll_factor
 from .aero.lateral import LateralArea, lateral_area
 from .aero.supersonic import MAX_MACH, SUBSONIC_END, SUPERSONIC_START
-from .envelope import Envelope, coarse_cp, envelope
+from .envelope import Envelope, cp_at_90, envelope
 from .model import Rocket
 from .plain import plain
 
@@ -380,7 +380,7 @@ def _alpha_extras(rocket: Rocket, mach: float, aero: Barrowman, lateral: Lateral
     if alpha is not None and not 0 <= alpha <= 90:
         raise ValueError(f"angle of attack {alpha}° is outside 0–90°")
     model = kept_model(rocket, mach, aero, lateral)
-    out = {"cp_high_alpha": float(coarse_cp(model)[-1])}   # at 90°: the envelope's grid ends there, kept for it
+    out = {"cp_high_alpha": cp_at_90(model)}   # at 90°: the envelope's grid ends there, kept for it
     if alpha is not None:
         cn, cp = model.cn_and_cp(np.array([math.radians(alpha)]))
         out["cp_at_alpha"] = {"alpha_deg": float(alpha), "cp": float(cp[0]), "cn": float(cn[0])}

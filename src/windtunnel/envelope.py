@@ -72,11 +72,22 @@ class Envelope:
             found.update(zip(cgs, _states(model, cgs, self.required)) if cgs else ())
         return tuple(found[name] for name, _ in self.cgs)
 
+    @cached_property
+    def _met(self) -> tuple[StateEnvelope, ...]:
+        """The states the crosswind weighs: with a rail exit those it meets there (``AT_RAIL_EXIT``, on ``model``),
+        worked out alone when the others are not yet (a sweep's row asks no other: the burnout state, on analyze's
+        model, is then never worked out), else every state."""
+        if self.rail_speed is None:
+            return self.states
+        if "states" in self.__dict__:
+            return tuple(s for s in self.states if s.state in AT_RAIL_EXIT)
+        cgs = {name: cg for name, cg in self.cgs if name in AT_RAIL_EXIT}
+        return _states(self.model, cgs, self.required) if cgs else ()
+
     def _smallest(self, attr: str) -> tuple[float | None, str | None]:
         """The smallest ``attr`` over the states and its state's name: with a rail exit, over those a crosswind
         meets there (``AT_RAIL_EXIT``): its crosswind is the one at rail exit."""
-        found = [(getattr(s, attr), i, s.state) for i, s in enumerate(self.states) if getattr(s, attr) is not None
-                 and (self.rail_speed is None or s.state in AT_RAIL_EXIT)]
+        found = [(getattr(s, attr), i, s.state) for i, s in enumerate(self._met) if getattr(s, attr) is not None]
         return min(found)[::2] if found else (None, None)   # ties: the earlier state
 
     # (worked out once: the checks, the row and the JSON each ask them; a frozen envelope's states do not change)
@@ -178,6 +189,18 @@ def _states(model, cgs: dict[str, float], required: float) -> tuple[StateEnvelop
 def coarse_cp(model) -> np.ndarray:
     """The model's CP on COARSE, 0° to 90° (its last point π/2 exactly), kept on the model (``_cp_on``)."""
     return _cp_on(model, 0)
+
+
+AT_90 = ("cp at 90°",)   # a model's CP at COARSE's last point alone, kept (envelope_chunk.py) where no state asks
+
+
+def cp_at_90(model) -> float:
+    """The model's CP at 90°, COARSE's last point: of its coarse CP, or that point alone where it was kept alone (a
+    sweep chunk's analyze's model, whose states none of its rows asks)."""
+    kept = getattr(model, "kept", {})
+    if ("envelope", 0) not in kept and AT_90 in kept:
+        return kept[AT_90]
+    return float(coarse_cp(model)[-1])
 
 
 def _cp_on(model, i: int) -> np.ndarray:

@@ -4,14 +4,14 @@ on each model where ``envelope._states`` finds them (``envelope.state_key``, ``_
 
 Each variant's envelope (``checks.assess``'s: at launch and rail exit on the α model at the rail exit's Mach, at
 burnout on analyze's at its Mach; without a rail exit analyze's, at launch and burnout at its Mach) is then the
-states kept (of analyze's that checks.assess replaces, only the burnout state stands; its coarse CP, whose 90°
-point analyze shows, is kept too). They are worked out here by ``envelope._states``'s operations, elementwise on rows
-(so to the last bit): the margin on the coarse grid, the coarse index where it first falls below the required
-margin and 0, the fine grid there, and the crossing interpolated between its two fine points. The α models, the
-launch and burnout mass properties and the rail exit are made here as the assessment makes them, kept with the
-rocket (``alpha.kept_model``, ``alpha.at_mach``,
-``mass.launch_and_burnout``) and its vehicle (``rail.rail_exit``), so it finds those too. What is not kept here (a
-variant that fails, another CG) the per-variant code works out as ever.
+states kept (of analyze's that checks.assess replaces only the burnout state stands, which no row weighs: it is
+left to be worked out if asked, and of that model only the CP at 90°, which analyze shows, is kept). They are
+worked out here by ``envelope._states``'s operations, elementwise on rows (so to the last bit): the margin on the
+coarse grid, the coarse index where it first falls below the required margin and 0, the fine grid there, and the
+crossing interpolated between its two fine points. The α models, the launch and burnout mass properties and the
+rail exit are made here as the assessment makes them, kept with the rocket (``alpha.kept_model``,
+``alpha.at_mach``, ``mass.launch_and_burnout``) and its vehicle (``rail.rail_exit``), so it finds those too. What
+is not kept here (a variant that fails, another CG) the per-variant code works out as ever.
 """
 from __future__ import annotations
 
@@ -19,7 +19,7 @@ import numpy as np
 
 from . import envelope as env_mod
 from . import mass
-from .aero.alpha import at_mach, cp_rows, keep_shadows_ahead, kept_model
+from .aero.alpha import Angles, at_mach, cp_rows, keep_shadows_ahead, kept_model
 from .aero.barrowman import barrowman
 from .aero.lateral import lateral_area
 from .flight.rail import launch_in, rail_exit
@@ -36,14 +36,18 @@ def fill(variants) -> None:
         for model, cgs in _states_of(rocket, vehicle, c, motors):
             states += [(len(models), name, cg, required) for name, cg in cgs]
             models.append(model)
+    stated = {id(models[k]) for k, _, _, _ in states}
+    alone = {id(m): m for m in models if id(m) not in stated and env_mod.AT_90 not in m.kept}.values()
+    for model, cp in zip(alone, cp_rows(list(alone), _AT_90)):   # analyze's CP at 90°, of a model no state is on
+        model.kept[env_mod.AT_90] = float(cp[0])
     if not states:
         return
-    todo = [m for m in models if ("envelope", 0) not in m.kept]
+    todo = [m for m in models if ("envelope", 0) not in m.kept and id(m) in stated]
     _keep(todo, 0, cp_rows(todo, env_mod._angles((0,))))
     which = np.array([k for k, _, _, _ in states])
     cg, required = np.array([s[2] for s in states]), np.array([s[3] for s in states])
     d = np.array([m.reference_diameter for m in models])[which]
-    margin = (np.stack([m.kept[("envelope", 0)] for m in models])[which] - cg[:, None]) / d[:, None]
+    margin = (np.stack([models[k].kept[("envelope", 0)] for k in which.tolist()]) - cg[:, None]) / d[:, None]
     margin.setflags(write=False)   # each state's row, shared as kept
     brackets = [_bracket(margin, level) for level in (required, np.zeros(len(states)))]
     fine: dict[int, dict] = {}   # COARSE index → the models whose states cross there (by identity)
@@ -74,14 +78,17 @@ def _states_of(rocket, vehicle, c, motors: dict) -> list:
         cgs = [("launch", launch.cg)] if rocket.motor is None else [("launch", launch.cg), ("burnout", burnout.cg)]
         if vehicle is not None and rocket.flies_whole:   # checks.assess's rail exit, after the launch
             rail = rail_exit(rocket, launch_in(c.rail_length, vehicle), vehicle=vehicle)
-            if rail is not None:   # analyze's envelope replaced: of its states only burnout's is asked (a crosswind
-                # meets the others at rail exit, on the model at its Mach); its CP at 90° is shown
+            if rail is not None:   # analyze's envelope replaced: none of its states is asked (a crosswind meets
+                # the launch and the rail exit at rail exit, on the model at its Mach; a row weighs no other); its CP
+                # at 90° is shown
                 met = [(name, cg) for name, cg in cgs if name in env_mod.AT_RAIL_EXIT]
-                rest = [(name, cg) for name, cg in cgs if name not in env_mod.AT_RAIL_EXIT]
-                return [(model, rest), (at_mach(model, rocket, rail.mach), [*met, ("rail exit", rail.cg)])]
+                return [(model, []), (at_mach(model, rocket, rail.mach), [*met, ("rail exit", rail.cg)])]
     except Exception:   # noqa: BLE001
         return []
     return [(model, cgs)]
+
+
+_AT_90 = Angles(env_mod.COARSE[-1:], shared=True)   # COARSE's last point alone
 
 
 def _burnout_motor(rocket, motors: dict):
