@@ -84,6 +84,7 @@ def test_a_sweep_of_fin_spans_as_each_alone():
         assert sorted(key[1] for key in rail.kept if key[0] == "state") == ["launch", "rail exit"]
         analysis = rocket.kept[("alpha model", OPTIONS.mach)]
         assert [key for key in analysis.kept if key[0] == "state"] == [] and envelope.AT_90 in analysis.kept
+        assert ("barrowman fins", OPTIONS.mach) in rocket.kept   # analyze's Barrowman, its fins worked out together
         fine.append(len([key for key in rail.kept if key[0] == "envelope"]))
     assert all(kept) and any(k >= 3 for k in fine)   # the coarse grid, and the fine grids of the crossings
 

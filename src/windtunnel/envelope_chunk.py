@@ -9,9 +9,10 @@ left to be worked out if asked, and of that model only the CP at 90°, which ana
 worked out here by ``envelope._states``'s operations, elementwise on rows (so to the last bit): the margin on the
 coarse grid, the coarse index where it first falls below the required margin and 0, the fine grid there, and the
 crossing interpolated between its two fine points. The α models, the launch and burnout mass properties and the
-rail exit are made here as the assessment makes them, kept with the rocket (``alpha.kept_model``,
-``alpha.at_mach``, ``mass.launch_and_burnout``) and its vehicle (``rail.rail_exit``), so it finds those too. What
-is not kept here (a variant that fails, another CG) the per-variant code works out as ever.
+rail exit are made here as the assessment makes them (Barrowman at the analysis's Mach: ``barrowman.keep_cps``
+for them all), kept with the rocket (``alpha.kept_model``, ``alpha.at_mach``, ``mass.launch_and_burnout``) and its
+vehicle (``rail.rail_exit``), so it finds those too. What is not kept here (a variant that fails, another CG) the
+per-variant code works out as ever.
 """
 from __future__ import annotations
 
@@ -20,7 +21,7 @@ import numpy as np
 from . import envelope as env_mod
 from . import mass
 from .aero.alpha import Angles, at_mach, cp_rows, keep_shadows_ahead, kept_model
-from .aero.barrowman import barrowman
+from .aero.barrowman import barrowman, keep_cps
 from .aero.lateral import lateral_area
 from .flight.rail import launch_in, rail_exit
 from .stability import Thresholds
@@ -29,6 +30,7 @@ from .stability import Thresholds
 def fill(variants) -> None:
     """Keep the envelope states of ``variants`` [(rocket, vehicle or None, studies.assess.Conditions)]."""
     keep_shadows_ahead([rocket for rocket, _, _ in variants])   # the α models' fin shadows (several sets)
+    keep_cps([(rocket, c.mach) for rocket, _, c in variants])   # Barrowman at the analysis's Mach, together
     models, states = [], []   # states: (model's index, state, CG, the required margin)
     motors: dict = {}   # id(motor mount) → (the mount, its part at burnout), shared by the variants that share it
     for rocket, vehicle, c in variants:
