@@ -39,8 +39,8 @@ def fill(variants) -> None:
             states += [(len(models), name, cg, required) for name, cg in cgs]
             models.append(model)
     stated = {id(models[k]) for k, _, _, _ in states}
-    alone = {id(m): m for m in models if id(m) not in stated and env_mod.AT_90 not in m.kept}.values()
-    for model, cp in zip(alone, cp_rows(list(alone), _AT_90)):   # analyze's CP at 90°, of a model no state is on
+    alone = list({id(m): m for m in models if id(m) not in stated and env_mod.AT_90 not in m.kept}.values())
+    for model, cp in zip(alone, cp_rows(alone, _AT_90)):   # analyze's CP at 90°, of a model no state is on
         model.kept[env_mod.AT_90] = float(cp[0])
     if not states:
         return

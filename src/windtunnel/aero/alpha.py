@@ -520,10 +520,14 @@ def _at_other_mach(model: AlphaModel, rocket: Rocket, mach: float) -> AlphaModel
     not change with Mach (its roll is the lateral area's), so each term is ``model``'s but the fin sets', whose
     slope and CP are Barrowman's at ``mach`` (and their saturation with them), by ``alpha_model``'s operations."""
     aero = barrowman(rocket, mach)
-    fins = iter(rocket.fins)
-    terms = tuple(_lifting_term(t.name, t.kind, t.term, (c := of_part(aero, next(fins))).cn_alpha, t.cn90, t.plate,
-                                c.cp, t.x90) if t.term == "fin" else t for t in model.terms)
-    return AlphaModel(terms=terms, reference_area=model.reference_area, reference_diameter=model.reference_diameter,
+    lift = iter([of_part(aero, f) for f in rocket.fins])   # the fin sets' components, in their terms' order
+    terms = []
+    for t in model.terms:
+        if t.term == "fin":
+            c = next(lift)
+            t = _lifting_term(t.name, t.kind, t.term, c.cn_alpha, t.cn90, t.plate, c.cp, t.x90)
+        terms.append(t)
+    return AlphaModel(terms=tuple(terms), reference_area=model.reference_area, reference_diameter=model.reference_diameter,
                       length=model.length, mach=mach, coefficients=model.coefficients, eta=model.eta, roll=model.roll,
                       barrowman=aero)
 
