@@ -104,9 +104,11 @@ CASES = [
     ("a direction of no wind", GOOD + '[launch]\nwind_from = 0\n', "launch.wind_from", "of no wind: give its speed"),
     ("a turbulence in percent out of range", GOOD + '[launch]\nwind = "5 m/s"\nturbulence = "100%"\n',
      "launch.turbulence", "100 % is outside 0–50 % (a turbulence intensity σ/U)"),
-    # a delay with its unit ("5 s") was "must be a number"; one in another unit is named
+    # a delay with its unit ("5 s") was "must be a number"; one in another unit is converted, an unknown one named
     ("a delay in minutes", GOOD + '[motor]\ndesignation = "C6"\ndelay = "5 min"\n', "motor.delay",
-     "unknown time unit 'min' in '5 min' (known: s)"),
+     "300 s is outside 0–60 s (an ejection delay)"),
+    ("a delay in hours", GOOD + '[motor]\ndesignation = "C6"\ndelay = "5 h"\n', "motor.delay",
+     "unknown time unit 'h' in '5 h' (known: s, ms, min)"),
     # "-80° is not a fin's sweep angle (from −80° to 80°)": the bounds themselves are not taken, and now said so
     ("a sweep angle on its bound", variant("sweep = 20", 'sweep = "-80 deg"'), "fins[0].sweep",
      "-80° is not a fin's sweep angle (between −80° and 80°, not either)"),

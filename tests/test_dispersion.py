@@ -121,15 +121,15 @@ def test_the_uncertainties_read_as_typed():
                     "dispersion_wind_sigma") == pytest.approx(Normal(4.4704, 2.2352))
     assert quantity("±3 mm", "--cg", "length", "mm", "dispersion_cg_shift", "dispersion_cg_sigma") == \
         pytest.approx(Normal(0.0, 0.003))
-    assert quantity("±30", "--wind-from", None, "deg", "dispersion_bearing", "dispersion_bearing_sigma",
+    assert quantity("±30", "--wind-from", None, "deg", "wind_from", "dispersion_bearing_sigma",
                     270.0) == Normal(270.0, 30.0)
     for typed, want in (("W±30", Normal(270.0, 30.0)), ("nw ± 10", Normal(315.0, 10.0)), ("90±5", Normal(90.0, 5.0))):
-        assert quantity(typed, "--wind-from", "bearing", "deg", "dispersion_bearing",
+        assert quantity(typed, "--wind-from", "bearing", "deg", "wind_from",
                         "dispersion_bearing_sigma") == want
     # an angle with its degrees written ("±1°", "5 deg ± 1 deg") was "not a number ± its spread"
     for typed, want in (("±1°", Normal(0.0, 1.0)), ("5 deg ± 1 deg", Normal(5.0, 1.0)), ("5°±1", Normal(5.0, 1.0))):
         assert quantity(typed, "--angle", None, "deg", "rail_angle", "dispersion_angle_sigma") == want
-    assert quantity("270°±30°", "--wind-from", "bearing", "deg", "dispersion_bearing",
+    assert quantity("270°±30°", "--wind-from", "bearing", "deg", "wind_from",
                     "dispersion_bearing_sigma") == Normal(270.0, 30.0)
     with pytest.raises(InputError, match='such as "5±1"'):
         quantity("±one", "--angle", None, "deg", "rail_angle", "dispersion_angle_sigma")

@@ -189,11 +189,15 @@ def test_fly_says_the_models_own_warnings(run_cli):
 
 def test_fly_takes_its_delay_in_seconds_with_or_without_the_unit(run_cli):
     """`--delay "5 s"` was click's "'5 s' is not a valid number" where every other option takes its unit: a delay
-    in seconds is taken either way, and another unit refused in one line rather than read as seconds."""
+    in seconds is taken either way, in milliseconds converted (`--delay 5000ms` was told to give "5000 s"), and an
+    unknown unit refused in one line rather than read as seconds."""
     bare = run_cli("fly", ALPHA, "--delay", "5", "--json")
-    assert bare[0] == 0 and all(run_cli("fly", ALPHA, "--delay", d, "--json")[1] == bare[1] for d in ("5 s", "5sec"))
-    code, out, err = run_cli("fly", ALPHA, "--delay", "5 ms")
-    assert code == 2 and """'5 ms': give it in seconds ("5 s" or 5), not in 'ms'""" in err and err.count("\n") == 1
+    assert bare[0] == 0 and all(run_cli("fly", ALPHA, "--delay", d, "--json")[1] == bare[1]
+                                for d in ("5 s", "5sec", "5000ms", "5000 MS"))
+    code, out, err = run_cli("fly", ALPHA, "--delay", "5 h")
+    assert code == 2 and "unknown time unit 'h' in '5 h' (known: s, ms, min)" in err and err.count("\n") == 1
+    code, out, err = run_cli("fly", ALPHA, "--delay", "5 min")   # 300 s: converted, then out of range
+    assert code == 2 and "300.0 is not in the range" in err and err.count("\n") == 1
 
 
 def test_fly_warns_of_a_delay_not_made_and_a_strong_weathercock_as_analyze_judges_them(run_cli, tmp_path):

@@ -77,7 +77,6 @@ RANGES: dict[str, Range] = {
     # what an .ork's airframe may be read as at all: the widest built (a 1:10 Saturn V) are about 1 m across
     "airframe_width": Range(0.006, 2.0, "m", "a rocket's airframe, the widest built about 1 m"),
     "dispersion_angle_sigma": Range(0.0, 15.0, "°", "a dispersion's 1σ of the rail angle"),
-    "dispersion_bearing": Range(0.0, 360.0, "°", "a wind direction, clockwise from north"),
     "dispersion_bearing_sigma": Range(0.0, 180.0, "°", "a dispersion's 1σ of the wind direction"),
     "dispersion_cg_shift": Range(-0.5, 0.5, "m", "a shift of the CG"),
     "dispersion_cg_sigma": Range(0.0, 0.1, "m", "a dispersion's 1σ of the CG"),
@@ -103,6 +102,7 @@ RANGES: dict[str, Range] = {
     "motor_specific_impulse": Range(0.0, 300.0, "s", "a motor's total impulse over its weight"),
     "pod_count": Range(1, 16, "", "pods in one pod set"),
     "rail_angle": Range(0.0, 60.0, "°", "a launch rail's tilt from the vertical"),
+    "rail_bearing": Range(0.0, 360.0, "°", "a bearing, the way a launch rail leans, clockwise from north"),
     "rail_length": Range(0.3, 10.0, "m", "a launch rail or rod"),
     "roll": Range(-360.0, 360.0, "°", "a fin roll angle"),
     "rocket_length": Range(0.05, 20.0, "m", "a model rocket's length"),
@@ -128,6 +128,7 @@ RANGES: dict[str, Range] = {
     "usual_fin_thickness": Range(0.00035, 0.0127, "m", "a model rocket fin's usual thickness"),
     # ... and its length: a 5 cm micro rocket to a 3 m high-power one.
     "usual_rocket_length": Range(0.05, 3.0, "m", "a model rocket's usual length"),
+    "wind_from": Range(0.0, 360.0, "°", "a wind's bearing, where it blows from, clockwise from north"),
     "wind_height": Range(1.0, 100.0, "m", "the height a wind speed is measured at"),
     "wind_limit": Range(0.0, 30.0, "m/s", "a launch wind limit"),
     "wind_speed": Range(0.0, 30.0, "m/s", "a wind to launch in (model rockets fly below about 9 m/s)"),
@@ -232,9 +233,44 @@ def implausible_length(number: float, unit: str, plausible: Range, readings=READ
     return f"{number:g} {unit} is not {plausible.what} ({span}){hint}"
 
 
+IMPERIAL = ("in", "ft")
+
+
+def rail_under_rocket(number: float, unit: str, rocket_length: float) -> str | None:
+    """What is wrong with a bare rail length, ``number`` in the design's ``unit``, shorter than the rocket
+    (``rocket_length``, m) where the other measuring system reads it as a longer launch rail or rod (None: no such
+    slip). A bare 36 in a cm design is a 0.36 m rail under a 1 m rocket, and 36 in a rod (0.91 m): asked, as a bare
+    36 in a mm design is (36 mm is no rail at all), rather than flown from a rail a third the rocket's length. The
+    slip is a rod's inches (or a rail's metres) typed bare: a 900 in a mm file is 900 mm, never 900 cm."""
+    rail, plausible = number * units.LENGTH[unit], RANGES["rail_length"]
+    if rail >= rocket_length:
+        return None
+    other = ("mm", "cm", "m") if unit in IMPERIAL else IMPERIAL
+    longer = fitting_unit(number, max(rail, plausible.low), plausible.high, unit, other,
+                          prefer=math.sqrt(plausible.low * plausible.high))
+    if longer is None:
+        return None
+    return (f"{number:g} {unit} is shorter than this {units.to(rocket_length, unit):.4g} {unit} rocket; did you mean "
+            f"\"{number:g} {longer}\"? (a bare number is in the design's {unit}: \"{number:g} {unit}\" for a rail that "
+            "short)")
+
+
 def check(name: str, value: float, file: str = "", field: str = "") -> float:
     """Check ``value`` against ``RANGES[name]``; see ``Range.check``."""
     return RANGES[name].check(value, file, field)
+
+
+def check_bearing(name: str, degrees: float, file: str = "", field: str = "") -> float:
+    """A bearing within ``RANGES[name]`` (0–360° clockwise from north), as ``check``; a negative one, counted
+    anticlockwise, is refused naming the bearing it would be (-45: 315), wherever it is typed: turned round in
+    silence in a design file and refused on the command line, one slip read two ways."""
+    try:
+        return check(name, degrees, file, field)
+    except InputError as exc:
+        if -360.0 < degrees < 0.0:
+            raise InputError(file, field, f"{exc.message}: for {-degrees:g}° anticlockwise from north give "
+                                          f"{degrees % 360.0:g}") from None
+        raise
 
 
 def check_count(name: str, count: int, file: str = "", field: str = "") -> int:

@@ -14,7 +14,7 @@ DENSITY = {"kg/m3": 1.0, "kg/m^3": 1.0, "g/cm3": 1000.0, "g/cm^3": 1000.0,
            "lb/ft3": 0.45359237 / 0.3048 ** 3, "lb/in3": 0.45359237 / 0.0254 ** 3}
 ANGLE = {"deg": 1.0, "°": 1.0}
 SPEED = {"m/s": 1.0, "km/h": 1.0 / 3.6, "mph": 0.44704, "kn": 1852.0 / 3600.0, "ft/s": 0.3048}
-TIME = {"s": 1.0}   # a motor's delay, a device's deployment delay: "5 s" as natural as 5
+TIME = {"s": 1.0, "ms": 0.001, "min": 60.0}   # a motor's delay, a device's deployment delay: "5 s" as natural as 5
 KINDS = {"length": LENGTH, "mass": MASS, "density": DENSITY, "angle": ANGLE, "speed": SPEED, "time": TIME}
 EXAMPLES = {"length": "24.8 mm", "mass": "45 g", "density": "1240 kg/m3", "angle": "35 deg", "speed": "5 m/s",
             "time": "5 s"}
@@ -27,7 +27,13 @@ ALIASES = {"inch": "in", "inches": "in", '"': "in", "'": "ft", "foot": "ft", "fe
            "pound": "lb", "pounds": "lb", "knot": "kn", "knots": "kn", "kt": "kn", "kts": "kn", "kph": "km/h",
            "kmh": "km/h", "mps": "m/s", "fps": "ft/s", "kg/m³": "kg/m3", "g/cm³": "g/cm3", "g/cc": "g/cm3",
            "g/ml": "g/cm3", "lb/ft³": "lb/ft3", "lb/in³": "lb/in3", "degrees": "deg", "sec": "s", "seconds": "s",
-           "second": "s"}
+           "second": "s", "msec": "ms", "millisecond": "ms", "milliseconds": "ms", "mins": "min", "minute": "min",
+           "minutes": "min"}
+# Units are read in any case ("10 MPH", "5 M/S", "24.8 MM": each unit's symbols are unlike in lower case), but for a
+# capital letter alone that is another symbol: M is mega (and the nautical mile), G giga (and g, an acceleration):
+# "3 M" and "45 G" are refused, not read as metres and grams.
+CASE_KEPT = {"M": "mega, or the nautical mile", "G": "giga, or g the acceleration"}
+_FOLDED = {unit.lower(): unit for table in KINDS.values() for unit in table}
 
 # The 16 points of the compass, clockwise from north: a wind "from W" blows from 270°.
 COMPASS = {point: 22.5 * i for i, point in enumerate(("N", "NNE", "NE", "ENE", "E", "ESE", "SE", "SSE", "S", "SSW",
@@ -145,8 +151,13 @@ def parse(value, kind: str, default_unit: str) -> float:
         raise UnitError(f"{value!r} is not a number with a unit (such as \"{EXAMPLES[kind]}\")")
     number, unit = float(match.group(1)), _canonical(match.group(2) or default_unit)
     if unit not in table:
-        raise UnitError(f"unknown {kind} unit {unit!r} in {value!r} (known: {', '.join(table)})")
+        raise UnitError(f"unknown {kind} unit {unit!r} in {value!r} (known: {', '.join(table)}){_case_kept(unit)}")
     return _finite(number * table[unit], value)
+
+
+def _case_kept(unit: str) -> str:
+    """Why a capital read as no unit (``CASE_KEPT``) is not the lower-case one ("" for any other unit)."""
+    return f"; {unit} is {CASE_KEPT[unit]}: write {unit.lower()!r}" if unit in CASE_KEPT else ""
 
 
 def _finite(si: float, value) -> float:
@@ -187,9 +198,13 @@ def _spellings(kind: str) -> str:
 
 
 def _canonical(unit: str) -> str:
-    """A unit as typed → its name in the tables ("inches" → "in"); an unknown one as it is."""
+    """A unit as typed, in any case but ``CASE_KEPT``'s → its name in the tables ("inches" → "in", "MPH" → "mph");
+    an unknown one as it is."""
     unit = unit.strip()
-    return ALIASES.get(unit.lower(), unit)
+    if unit in CASE_KEPT:
+        return unit
+    folded = unit.lower()
+    return ALIASES.get(folded) or _FOLDED.get(folded, unit)
 
 
 def to(value_si: float, unit: str, kind: str = "length") -> float:

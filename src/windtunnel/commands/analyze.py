@@ -138,7 +138,7 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_tex
     if cg is not None:    # measured: the flights and checks below see the rocket the analysis judges
         # a mesh's own mass placed so it balances there, as fly places it (its parts' table then adds up)
         rocket = balanced_at(rocket, cg, str(design or "")) if rocket.mesh is not None else rocket.with_measured_cg()
-    rail = design_rail(design, rail_text, rocket.length_unit)
+    rail = design_rail(design, rail_text, rocket.length_unit, rocket.length)
     # The day, as fly takes it: --wind over the design's [launch] wind, its launcher's tilt, the site's air
     day = launch_from(design, dict(rail_length=rail, wind=wind_speed(flight_wind_text),
                                    **site_given(site_text, temperature)))

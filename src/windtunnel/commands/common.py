@@ -27,21 +27,16 @@ class Finite(click.FloatRange):
 
 
 class Seconds(Finite):
-    """A time in seconds, bare or with its unit ("5", "5 s", "5 sec"), as the other options take their units; any
-    other unit ("5 ms", "5 min") refused in one line rather than read as seconds."""
+    """A time, bare in seconds or with its unit ("5", "5 s", "5 sec", "5000 ms"), in seconds, as the other options
+    take their units; an unknown unit ("5 h") refused in one line rather than read as seconds."""
     name = "seconds"
-    SPELLINGS = ("s", "sec", "secs", "second", "seconds")
 
     def convert(self, value, param, ctx):
         if isinstance(value, str):
             try:
-                number, unit = units.split(value, "s")
-            except units.UnitError:
-                self.fail(f"{value!r} is not a time in seconds (such as \"5 s\" or 5)", param, ctx)
-            if unit.lower() not in self.SPELLINGS:
-                self.fail(f"{value!r}: give it in seconds (\"{number:g} s\" or {number:g}), not in {unit!r}",
-                          param, ctx)
-            value = number
+                value = units.parse(value, "time", "s")
+            except units.UnitError as exc:
+                self.fail(str(exc), param, ctx)
         return super().convert(value, param, ctx)
 
 
@@ -376,7 +371,7 @@ def engine_options(f):
                      "per core when the study is long enough to pay for starting them]; 1 runs in this process."),
         click.option("--scheduler", metavar="ADDRESS", help="Run on an existing Dask cluster instead, e.g. "
                      "tcp://10.0.0.5:8786 (its workers need windtunnel installed)."),
-        click.option("--timeout", type=float, default=10.0, show_default=True, metavar="S",
+        click.option("--timeout", type=Seconds(), default=10.0, show_default=True, metavar="S",
                      help="How long to wait for the --scheduler and its first worker, s."),
     ]
     for opt in reversed(opts):

@@ -75,7 +75,7 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
     refused(path, no_flight(rocket))   # its mass or a part missing: each sample would fly another rocket
     stack = _stack(design, config)   # flown as one rocket a staged design would climb on its booster alone
     upper = stack and (stack[2][0]["name"] or "stage 1")   # its last upper stage, whose flight the rows give
-    rail = rail_length(rail_text, rocket.length_unit) if rail_text else None
+    rail = rail_length(rail_text, rocket.length_unit, rocket.length) if rail_text else None
     # in the design's [launch] conditions, its site's air too
     turbulence = _turbulence(turbulence_text)
     launch = launch_from(path, {"rail_length": rail, "turbulence": turbulence},
@@ -191,7 +191,7 @@ def _uncertainties(launch, length_unit, wind_text, wind_from_text, mass_text, cg
     given = {
         "wind": wind_text and quantity(wind_text, "--wind", "speed", "m/s", "wind_speed", "dispersion_wind_sigma",
                                          launch.wind.speed),
-        "wind_from": wind_from_text and quantity(wind_from_text, "--wind-from", "bearing", "deg", "dispersion_bearing",
+        "wind_from": wind_from_text and quantity(wind_from_text, "--wind-from", "bearing", "deg", "wind_from",
                                                  "dispersion_bearing_sigma", launch.wind.from_bearing),
         "angle": angle_text and quantity(angle_text, "--angle", None, "deg", "rail_angle",
                                          "dispersion_angle_sigma", math.degrees(launch.angle)),

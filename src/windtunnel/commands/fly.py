@@ -14,19 +14,29 @@ from .common import (Finite, Seconds, as_it_is, check_outputs, check_plot_format
                      stage_drag_coefficients, to_json, balance_point)
 
 
-def rail_length(text: str | None, default_unit: str = "m") -> float:
+def rail_length(text: str | None, default_unit: str = "m", rocket_length: float | None = None) -> float:
     """The --rail option in metres (default 1 m, the usual launch rod); a bare number is in the design's unit
-    (in metres where there is no one design, as for batch and sweep)."""
-    from ..limits import RANGES
-    return 1.0 if text is None else parse_length(text, "--rail", default_unit, RANGES["rail_length"])
+    (in metres where there is no one design, as for batch and sweep), and one that reads there as a rail shorter
+    than the rocket (``rocket_length``, m) where the other measuring system makes it a longer one is asked for its
+    unit (``limits.rail_under_rocket``), as one that is no rail at all is."""
+    from ..limits import RANGES, rail_under_rocket
+    if text is None:
+        return 1.0
+    rail = parse_length(text, "--rail", default_unit, RANGES["rail_length"])
+    number, typed = units.split(text, "")   # (parse_length took it: a quantity)
+    short = not typed and rocket_length is not None and rail_under_rocket(number, default_unit, rocket_length)
+    if short:
+        raise InputError("", "--rail", short)
+    return rail
 
 
-def design_rail(path, text: str | None, default_unit: str = "m") -> float:
-    """The rail a design is launched from: --rail, else its file's ``[launch] rail_length`` (as fly takes it),
-    else 1 m. analyze's rail-exit speed, crosswind envelope and checks are those of the rail fly flies from."""
+def design_rail(path, text: str | None, default_unit: str = "m", rocket_length: float | None = None) -> float:
+    """The rail a design is launched from: --rail (``rail_length``), else its file's ``[launch] rail_length`` (as fly
+    takes it), else 1 m. analyze's rail-exit speed, crosswind envelope and checks are those of the rail fly flies
+    from."""
     if text is None:
         return _conditions(path, {}).get("rail_length", 1.0)
-    return rail_length(text, default_unit)
+    return rail_length(text, default_unit, rocket_length)
 
 
 def site_altitude(text: str) -> float:
@@ -49,7 +59,7 @@ def _bearing(text: str | None) -> float | None:
         degrees = units.bearing(text)
     except units.UnitError as exc:
         raise InputError("", "--wind-from", str(exc)) from None
-    return limits.check("dispersion_bearing", degrees, "", "--wind-from")
+    return limits.check_bearing("wind_from", degrees, "", "--wind-from")
 
 
 def _turbulence(text: str | None) -> float | None:
@@ -168,7 +178,7 @@ def _with_motor(rocket, spec: str, delay: float | None):
 @click.option("--method", type=click.Choice(["rigid", "point", "memo"]), default="rigid", show_default=True,
               help="rigid: pitch and yaw in the wind; point: a point mass whose nose follows its path, in "
                    "still air; memo: the memo's fixed-step recipe (eqs. 29–35).")
-@click.option("--dt", type=Finite(1e-4, 0.1), default=0.005, show_default=True,
+@click.option("--dt", type=Seconds(1e-4, 0.1), default=0.005, show_default=True,
               help="Time step of --method memo, s.")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object (SI units).")
 @click.option("--plot", "plot_path", type=click.Path(dir_okay=False), metavar="FILE.png",
@@ -187,10 +197,12 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
 
     check_plot_format(plot_path)
     site = site_given(site_text, temperature)
-    wind_height = parse_length(wind_height_text, "--wind-height", "m") if wind_height_text else None
+    wind_height = parse_length(wind_height_text, "--wind-height", "m", limits.RANGES["wind_height"],
+                               readings=("m", "ft")) if wind_height_text else None   # (bare: metres, as the JSON's)
 
-    def launch_for(path: Path, length_unit: str):   # a bare --rail number is in the design's length unit
-        given = dict(rail_length=rail_length(rail_text, length_unit) if rail_text is not None else None,
+    def launch_for(path: Path, rocket):   # a bare --rail number is in the design's length unit, under its length
+        rail = rail_length(rail_text, rocket.length_unit, rocket.length) if rail_text is not None else None
+        given = dict(rail_length=rail,
                      rail_angle=angle, wind=wind_speed(wind_text), wind_from=_bearing(wind_from_text),
                      wind_profile=wind_profile, wind_height=wind_height, turbulence=_turbulence(turbulence_text),
                      seed=seed, **site)
@@ -209,7 +221,8 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
     if all_configs:
         if cg_text is not None:   # an OpenRocket design's configurations: their CG is their parts'
             _no_design_cg(design)
-        launch = launch_for(Path(design or ""), "mm")   # configurations are an OpenRocket design's, read in mm
+        whole = load_input(design, **inputs)[1]   # (an OpenRocket design's, in mm)
+        launch = launch_for(Path(design or ""), whole)
         if motor_spec or plot_path:
             raise InputError("", "--all-configs", "flies each configuration's own motor; leave out --motor and --plot")
         if set(cds) - {0}:
@@ -228,7 +241,7 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
             return with_stack_findings(stack, launch, staged)[0]
         click.echo(fly_all(design, inputs, fly_one, as_json, fly_stack, cd_given=bool(cds)))
         if not as_json:   # the day's wind and tilt, as every configuration flies them
-            for said in _broken_rules(load_input(design, **inputs)[1], launch):
+            for said in _broken_rules(whole, launch):
                 click.echo(f"  warning: {said}")
         return
     if any(not spec.strip() for spec in motor_spec):
@@ -240,8 +253,7 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
             _no_design_cg(design)
         from . import fly_staged as staged_cmd
         path = Path(design)
-        unit = "mm" if path.suffix.lower() == ".ork" else load_input(design, **inputs)[1].length_unit
-        launch = launch_for(path, unit)
+        launch = launch_for(path, load_input(design, **inputs)[1])   # (the whole stack on the rail)
         stack, staged = staged_cmd.fly_staged_design(design, inputs, motor_spec, launch, build_up, eject, delay,
                                                      method, cds)[1:]
         staged, in_wind = staged_cmd.with_stack_findings(stack, launch, staged)
@@ -272,7 +284,7 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
     refused(path, no_flight(rocket))   # no motor, its mass or a part missing: no flight of the rocket
     if cg_text is not None:
         rocket = balanced(path, rocket, cg_text)
-    launch = launch_for(path, rocket.length_unit)
+    launch = launch_for(path, rocket)
     drag = drag_for(rocket)
     try:
         flight = fly(rocket, launch, drag=drag, eject=eject, delay=delay, method=method, dt=dt)

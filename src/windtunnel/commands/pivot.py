@@ -66,7 +66,7 @@ def stability_envelope(exp, rocket, min_margin: float, rail_text, wind_text, lau
     if rocket.motor is None or rocket.incomplete:
         return env if not rocket.incomplete else None
     from ..flight.rail import Launch, rail_exit
-    launch = Launch(rail_length=design_rail(path, rail_text, rocket.length_unit),
+    launch = Launch(rail_length=design_rail(path, rail_text, rocket.length_unit, rocket.length),
                     atmosphere=design_site(path, None, None))
     state = rail_exit(rocket, launch, launch_cg=launch_cg)   # from the design's rail, in its site's air
     return with_rail_exit(env, state.cg, state.speed, model=at_mach(exp.model, rocket, state.mach)) \

@@ -73,7 +73,8 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
         check_plottable(varies)
     options = SweepOptions(mach=mach, min_margin=min_margin, max_margin=max_margin, fly=fly,
                            rail_given=rail_text is not None,
-                           rail_length=rail_length(rail_text, vary.bare_unit(data, "rail_length")))
+                           rail_length=rail_length(rail_text, vary.bare_unit(data, "rail_length"),
+                                                   _design_length(path) if rail_text is not None else None))
     grid = vary.grid(varies)
     items = [(i, tuple(v.values[j] for v, j in zip(varies, combo))) for i, combo in enumerate(grid)]
     paths = tuple(v.path for v in varies)
@@ -118,3 +119,13 @@ def _design_wind(data: dict, design: str) -> float:
     """The design's own [launch] wind, m/s (0: still air)."""
     from ..inputs.design import launch_table
     return launch_table(data, design).get("wind", 0.0)
+
+
+def _design_length(path: Path) -> float | None:
+    """The length (m) of the rocket the design file describes, which a bare --rail is held to as analyze holds it;
+    None where the file as it stands is not read (each variant's row then says why)."""
+    from .. import load
+    try:
+        return load(path).length
+    except InputError:
+        return None

@@ -171,14 +171,15 @@ class _Table:
 
     def angle(self, key, limit: str = "roll", default=0.0, compass: bool = False):
         """Degrees in the file (within ``limits.RANGES[limit]``), radians inside; ``compass``: a direction, which
-        may be a compass point ("W")."""
+        may be a compass point ("W"), a bearing as ``limits.check_bearing`` takes one."""
         if key not in self.data:
             return default
         try:
             degrees = units.bearing(self.data[key]) if compass else units.parse(self.data[key], "angle", "deg")
         except units.UnitError as exc:
             raise self.error(key, str(exc)) from None
-        return math.radians(limits.check(limit, degrees, self.file, self.name(key)))
+        check = limits.check_bearing if compass else limits.check
+        return math.radians(check(limit, degrees, self.file, self.name(key)))
 
     def text(self, key, default=None, choices=None):
         if key not in self.data:
@@ -986,11 +987,9 @@ def launch_table(data: dict, file: str, wind_elsewhere: bool = False) -> dict:
             raise t.error("rail_length", limits.implausible_length(*units.split(t.data["rail_length"], t.length_unit),
                                                                    plausible))
         out["rail_length"] = rail
-    for key in ("rail_angle", "rail_bearing", "wind_from"):
+    for key in ("rail_angle", "rail_bearing", "wind_from"):   # each in its own range (a bearing 0–360°, as --wind-from)
         if t.has(key):
-            out[key] = math.degrees(t.angle(key, compass=key != "rail_angle"))
-    if "rail_angle" in out:
-        limits.check("rail_angle", out["rail_angle"], file, t.name("rail_angle"))
+            out[key] = math.degrees(t.angle(key, limit=key, compass=key != "rail_angle"))
     if t.has("wind"):
         try:
             speed = units.parse(t.data["wind"], "speed", "m/s")

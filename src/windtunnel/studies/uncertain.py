@@ -35,34 +35,39 @@ def _split(text: str, option: str) -> tuple[str, str | None]:
 
 def quantity(text: str, option: str, kind: str | None, default_unit: str, nominal_range: str,
              sigma_range: str, default: float = 0.0) -> Normal:
-    """``"4 m/s±2"`` (the spread in the nominal's unit unless it names its own), ``"4 m/s"`` (no spread),
-    ``"±3 mm"`` (the nominal ``default``: 0 for a shift); ``kind`` None: plain numbers (degrees), as typed;
-    ``"bearing"``: a direction, its nominal a number or a compass point ("W±30")."""
+    """``"4 m/s±2"`` (the spread in the nominal's unit unless it names its own), ``"4±2 mph"`` (a unit written once, at
+    the end, is both numbers'), ``"4 m/s"`` (no spread), ``"±3 mm"`` (the nominal ``default``: 0 for a shift); ``kind``
+    None: plain numbers (degrees), as typed; ``"bearing"``: a direction, its nominal a number or a compass point
+    ("W±30")."""
     head, spread = _split(text, option)
-    unit = default_unit
+    unit = None
     try:
-        plain = kind in (None, "bearing")   # degrees as typed, the spread too
-        if not head:
-            nominal = default
-        elif plain:
-            nominal = units.bearing(_DEGREES.sub("", head)) if kind else float(_DEGREES.sub("", head))
-        else:
-            nominal = units.parse(head, kind, default_unit)
-            unit = units._QUANTITY.match(head).group(2) or default_unit
-        if plain:
+        if kind in (None, "bearing"):   # degrees as typed, the spread too
+            degrees = _DEGREES.sub("", head)
+            nominal = default if not head else units.bearing(degrees) if kind else float(degrees)
             sigma = 0.0 if spread is None else float(_DEGREES.sub("", spread))
         else:
-            sigma = 0.0 if spread is None else units.parse(spread, kind, unit)
+            sigma = 0.0 if spread is None else units.parse(spread, kind, _unit_of(head) or default_unit)
+            # "4±2 mph" is 4 mph ± 2 mph: a bare nominal takes the spread's unit (read in the default, it was 4 m/s)
+            unit = _unit_of(head) or (_unit_of(spread) if spread else None)
+            nominal = default if not head else units.parse(head, kind, unit or default_unit)
     except units.UnitError as exc:
         raise InputError("", option, f"{text!r}: {exc}") from None
     except ValueError:
         example = "270±30" if kind else "5±1"
         raise InputError("", option, f"{text!r} is not a number ± its spread (such as \"{example}\")") from None
     if head:
-        if nominal_range == "wind_speed":   # "20±5": 20 m/s, or 20 mph without its unit?
+        if nominal_range == "wind_speed" and unit is None:   # "20±5": 20 m/s, or 20 mph without its unit?
             limits.check_bare_wind(head, nominal, "", option)
-        limits.check(nominal_range, nominal, "", option)
+        (limits.check_bearing if kind == "bearing" else limits.check)(nominal_range, nominal, "", option)
     return Normal(nominal, limits.check(sigma_range, sigma, "", f"{option} (its ±)"))
+
+
+def _unit_of(text: str) -> str | None:
+    """The unit written in a quantity ("mph" of "4 mph"), None for a bare number (or no quantity: ``parse`` says
+    what is wrong with it)."""
+    match = units._QUANTITY.match(text)
+    return match.group(2) if match else None
 
 
 def spread_text(text: str) -> str | None:
