@@ -268,7 +268,8 @@ def test_a_parachute_ten_times_its_size_warns_of_the_drift(run_cli, write_design
 
 
 def test_late_ejection_warns_on_delay_and_deployment_speed(run_cli, write_design):
-    data, checks = run(run_cli, write_design, variant('designation = "C6-5"', 'designation = "C6-7"\ndelay = 12'))
+    # (a designation naming another delay beside it is refused since: test_motor_slips)
+    data, checks = run(run_cli, write_design, variant('designation = "C6-5"', 'designation = "C6"\ndelay = 12'))
     # (a 12 s delay no C6 is made with: a fail of its own since, test_a_delay_the_motor_is_not_made_with_is_said)
     assert checks["ejection_delay"]["status"] == "fail" and "so long a delay" in checks["ejection_delay"]["message"]
     assert checks["ejection_delay"]["value"] > 1 and checks["ejection_delay"]["unit"] == "s"   # after apogee

@@ -203,11 +203,13 @@ def _scaled(text: str, factor: float) -> str:
     return "\n".join(out)
 
 
-@pytest.mark.parametrize("factor, finding", [(1.0, None), (1 / 9.80665, "below"), (4.4482216, "above"),
-                                             (1.6, None)])
-def test_a_curve_at_odds_with_its_designation_fails_motor_curve(factor, finding):
+@pytest.mark.parametrize("factor, status, finding", [(1.0, None, None), (1 / 9.80665, "fail", "below"),
+                                                     (4.4482216, "fail", "above"), (1.1, None, None),
+                                                     (1.6, "warn", "over the 5–10 N·s of the C its letter names")])
+def test_a_curve_at_odds_with_its_designation_fails_motor_curve(factor, status, finding):
     """Estes' own C6 file, and the same curve in kgf (÷ 9.81) or with its newtons taken for lbf (× 4.45): the
-    designation says class C (5–10 N·s). A curve ±60 % off stays within a class of it: no finding."""
+    designation says class C (5–10 N·s). A curve 60 % over (14.1 N·s, a D) stays within a class of it: no more a
+    no-go, but no longer silent either (test_motor_slips); 10 % over stays in the class."""
     import dataclasses
 
     from windtunnel import load
@@ -222,7 +224,7 @@ def test_a_curve_at_odds_with_its_designation_fails_motor_curve(factor, finding)
         assert found == []
     else:
         (f,) = found
-        assert f.status == "fail" and finding in f.message and f.number == pytest.approx(motor.total_impulse)
+        assert f.status == status and finding in f.message and f.number == pytest.approx(motor.total_impulse)
 
 
 def test_a_motor_file_without_propellant_mass_is_said():
@@ -244,18 +246,21 @@ def test_a_motor_file_without_propellant_mass_is_said():
     assert f.status == "warn" and "no propellant mass" in f.message and "c6-no-propellant.eng" in f.message
 
 
-def test_every_catalogue_motor_but_one_broken_file_is_in_its_designations_class():
+def test_every_catalogue_motor_but_three_broken_files_is_in_its_designations_class():
     """The catalogue's own motors pass motor_curve: the one two classes off is the concatenated database's
-    Cesaroni J425BS, whose curve delivers 176 N·s (class H) for a J."""
+    Cesaroni J425BS, whose curve delivers 176 N·s (class H) for a J; the two whose names disagree with their curves
+    otherwise warn (the database's K520F, Kosdon's J520F of 646 N·s; the J335 .rse's code J3354-15A for a curve
+    averaging 321 N: test_motor_slips)."""
     import dataclasses
 
     from windtunnel import load
     from windtunnel.plausibility import motor_curve
     from conftest import EXAMPLES
     rocket = load(EXAMPLES / "alpha.toml")
-    failing = [m.designation for m in motors.library()
-               if motor_curve(dataclasses.replace(rocket, motor=dataclasses.replace(rocket.motor, motor=m)))]
-    assert failing == ["J425BS"]
+    found = {m.designation: [f.status for f in motor_curve(dataclasses.replace(
+        rocket, motor=dataclasses.replace(rocket.motor, motor=m)))] for m in motors.library()}
+    assert {name: statuses for name, statuses in found.items() if statuses} == {
+        "J425BS": ["fail"], "K520F": ["warn"], "J3354-15A": ["warn"]}
 
 
 def test_a_file_of_several_motors_is_refused_naming_them(tmp_path, run_cli):

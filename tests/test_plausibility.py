@@ -335,12 +335,12 @@ def test_an_upper_stages_motor_that_does_not_fit_its_mount_is_no_go(run_cli, tmp
 
 
 def test_a_motor_whose_nozzle_lies_well_inside_the_tube_warns(run_cli, write_design):
-    """[motor] position = 200 in the 270 mm Alpha (its front's place, meant): the C6's nozzle 70 mm up inside the
-    tube was GO with no word. More than a motor diameter ahead of the tail warns; at the tail (the default) it is
-    silent."""
-    fit = checks_of(run_cli, write_design(variant("mount_diameter = 18", "mount_diameter = 18\nposition = 200")))
+    """[motor] position = 180 in the 270 mm Alpha: the C6's nozzle 90 mm up inside the tube was GO with no word. More
+    than a motor diameter ahead of the tail warns; at the tail (the default) it is silent. (200, its front's place
+    flush with the tail, is a no-go of its own: test_motor_slips.)"""
+    fit = checks_of(run_cli, write_design(variant("mount_diameter = 18", "mount_diameter = 18\nposition = 180")))
     assert fit["motor_fit"]["status"] == "warn"
-    assert fit["motor_fit"]["message"] == ("The C6's nozzle is 70 mm ahead of the tail: its exhaust would fill the "
+    assert fit["motor_fit"]["message"] == ("The C6's nozzle is 90 mm ahead of the tail: its exhaust would fill the "
                                            "tube; is `position` its front? [motor] position is its aft end from the "
                                            "nose tip.")
     near = checks_of(run_cli, write_design(variant("mount_diameter = 18", "mount_diameter = 18\nposition = 255")))

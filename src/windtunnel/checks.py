@@ -39,7 +39,8 @@ from .aero.barrowman import barrowman
 from .analysis import NOT_ASSESSED, assessed, changed
 from .envelope import WIND_LIMIT, with_rail_exit
 from .flight.atmosphere import G0
-from .flight.ejection import first_delay, main_never_opens, main_set_above, untimed_charge, untimed_sentence
+from .flight.ejection import (booster_passed_over, first_delay, main_never_opens, main_set_above, untimed_charge,
+                              untimed_sentence)
 from .flight.lighting import lighting
 from .flight.opening import FILL_DIAMETERS, opening
 from .flight.recovery import device_cds, recovery_cds
@@ -928,7 +929,8 @@ def _recovery(a, flight, rocket) -> list[Check]:
     after = first_delay(rocket)   # an .ork's deploydelay: the device opens that long after the charge
     flown = f"The {flight.delay:g} s delay" if flight.delay is not None else "The ejection at apogee"
     if flight.delay is not None and rocket.motor.delay is None:   # none given: flown as fly flies it
-        flown += f" (none given: the {rocket.motor.motor.designation}'s closest to apogee, flown)"
+        flown += (f" (none given: the {rocket.motor.motor.designation}'s closest to apogee"
+                  f"{booster_passed_over(rocket, flight.delay, flight.ideal_delay)}, flown)")
     if after > 0:   # the charge fires `after` earlier than the opening judged: say what is timed
         flown += f" plus the device's {after:g} s deployment delay opens it"
     else:
@@ -1129,18 +1131,19 @@ def _booster(rocket, flight) -> Check:
                  f"so {instead}.")
 
 
-def live_charge(rocket, flight, high: bool) -> Check | None:
+def live_charge(rocket, flight, high: bool, event: str | None = None) -> Check | None:
     """A recovery deployed at apogee by electronics (``deploy = "apogee"``) on a motor whose own charge has a
     delay (C6-3, or a booster's C6-0), firing more than EJECTION_SLACK before apogee: electronics do not stop a
     motor's charge, which deploys the recovery there, fast (flown as set, the C6-0 read 'deploys at 0.0 m/s', a
     go). None: a plugged motor, no delay given (which is in it is not known), or a charge at apogee or after it
     (a backup). As ``ejection_delay`` judges a charge: a booster's a no-go (``_booster``), an early one a warning, a
-    no-go at a speed ``_opening`` fails; a delay the motor is not made with, a warning to check."""
+    no-go at a speed ``_opening`` fails; a delay the motor is not made with, a warning to check. ``event``: the
+    first event flown instead of the design's (``fly --eject apogee``)."""
     from .flight.ejection import first_event
     from .inputs.delays import PLUGGED
     from .inputs.motors import split_designation
     delay = rocket.motor.delay
-    if first_event(rocket) != "apogee" or delay is None or rocket.upper_motors or flight.burnout is None:
+    if (event or first_event(rocket)) != "apogee" or delay is None or rocket.upper_motors or flight.burnout is None:
         return None
     fires = flight.burnout.time + delay
     early = (flight.coast_apogee or flight.apogee).time - fires
@@ -1163,11 +1166,11 @@ def live_charge(rocket, flight, high: bool) -> Check | None:
                  f"{said}.")
 
 
-def recovery_sayings(rocket, flight, high: bool) -> list[str]:
+def recovery_sayings(rocket, flight, high: bool, event: str | None = None) -> list[str]:
     """``fly``'s words for analyze's recovery findings of ``flight`` that warn or fail: a recovery deployed too low
     (opening_height), a motor's charge before an apogee deployment (motor_charge, where no charge is flown;
-    ``high``: a high-power rocket) and a landing too fast (descent_rate)."""
-    live = live_charge(rocket, flight, high) if flight.delay is None else None
+    ``high``: a high-power rocket; ``event``: as ``live_charge``'s) and a landing too fast (descent_rate)."""
+    live = live_charge(rocket, flight, high, event) if flight.delay is None else None
     said = [as_fly_says(c) for c in (opening_height(rocket, flight), live) if c is not None and c.status != "pass"]
     return said + ([hard] if (hard := hard_landing(rocket, flight)) else [])
 

@@ -246,9 +246,10 @@ def impulse_class_name(impulse: float) -> str:
     return f"1/{2 ** -n}A" if n < 0 else chr(ord("A") + n)
 
 
-# "C6-5", "1/2A3T", "G101T", Cesaroni's "2245-K1075-SK-P" (its impulse first); not "Micro Maxx", nor a
-# fraction that is no class ("1/3A", "1/0A": each fractional class halves the one above)
-_CLASS_LETTER = re.compile(r"(?:\d+[- ]?)?(?:1/(2|4|8|16|32|64)A|([A-Z]))\d")
+# "C6-5", "1/2A3T", "G101T", Cesaroni's "2245-K1075-SK-P" (its impulse first) and "O25,000-VM-P"; not "Micro
+# Maxx", nor a fraction that is no class ("1/3A", "1/0A": each fractional class halves the one above). The number
+# after the letter is the average thrust in newtons (NFPA 1125's motor code), loosely.
+_CLASS_LETTER = re.compile(r"(?:\d+[- ]?)?(?:1/(2|4|8|16|32|64)A|([A-Z]))(\d+(?:,\d{3})*(?:\.\d+)?)")
 
 
 def named_class(designation: str) -> tuple[int, str] | None:
@@ -259,6 +260,13 @@ def named_class(designation: str) -> tuple[int, str] | None:
         return None
     return ((-int(math.log2(int(letter[1]))), f"1/{letter[1]}A") if letter[1] else
             (ord(letter[2]) - ord("A"), letter[2]))
+
+
+def named_thrust(designation: str) -> float | None:
+    """The average thrust, N, the number after its designation's letter names: "C6-5" → 6, "O25,000-VM-P" → 25000;
+    None for a designation that names no class."""
+    letter = _CLASS_LETTER.match(designation.strip().upper())
+    return None if letter is None else float(letter[3].replace(",", ""))
 
 
 @kept.hash_kept

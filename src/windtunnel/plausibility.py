@@ -16,8 +16,9 @@ import numpy as np
 
 from . import geometry, kept, units
 from .errors import InputError
+from .inputs.curve import UNCLOSED
 from .limits import RANGES, READINGS, fitting_unit, reading_near
-from .model import BodySegment, Rocket, impulse_class_number, mesh_subject, named_class
+from .model import BodySegment, Rocket, impulse_class_number, mesh_subject, named_class, named_thrust
 from .tube_pod_overlap import APART
 
 WIDE_BORE = 1.15       # a bore this much wider than the motor, with no mount tube, leaves it loose
@@ -452,8 +453,10 @@ def _part_word(seg: BodySegment, aft_end: float) -> str:
 
 def _nozzle_inside(rocket: Rocket, mount) -> list[Finding]:
     """A burning motor whose nozzle lies more than its own diameter ahead of the aft end of the airframe's last tube
-    (not a pod's): its exhaust would fill the tube behind it. Most often a position read as the motor's front. A
-    tail cone behind the last tube is open to the exhaust (a motor recessed in a boat tail)."""
+    (not a pod's): its exhaust would fill the tube behind it. Most often a position read as the motor's front: a
+    design's position that, read so, puts the motor flush with the aft end (``_front_read``) is no-go, the rocket
+    judged being another than the one meant. A tail cone behind the last tube is open to the exhaust (a motor
+    recessed in a boat tail)."""
     last = max((s for s in rocket.body if s.kind == "body"), key=lambda s: s.x1, default=None)
     if last is None or mount.pod is not None or not last.x1 - mount.x_aft > mount.motor.diameter:
         return []
@@ -461,27 +464,69 @@ def _nozzle_inside(rocket: Rocket, mount) -> list[Finding]:
     tail = "the tail" if last.x1 >= rocket.length - 1e-9 else f"the aft end of '{last.name}'"
     said = (f"the {mount.motor.designation}'s nozzle is {_text(rocket, inside)} ahead of {tail}: its exhaust would "
             "fill the tube; ")
-    said += ("is `position` its front? [motor] position is its aft end from the nose tip" if
-             rocket.source.lower().endswith(".toml") else "is its mount's position or overhang off?")
+    design = rocket.source.lower().endswith(".toml")
+    flush = _front_read(rocket, mount, last) if design else None
+    if flush is not None:
+        return [Finding("motor_fit", "fail", _text(rocket, inside), f"≤ {_text(rocket, mount.motor.diameter)}",
+                        f"the {mount.motor.designation}'s nozzle is {_text(rocket, inside)} ahead of {tail}, and "
+                        + flush, inside, mount.motor.diameter, "m", "at_most")]
+    said += ("is `position` its front? [motor] position is its aft end from the nose tip" if design
+             else "is its mount's position or overhang off?")
     return [Finding("motor_fit", "warn", _text(rocket, inside), f"≤ {_text(rocket, mount.motor.diameter)}", said,
                     inside, mount.motor.diameter, "m", "at_most")]
 
 
+FRONT_FLUSH = 0.02   # of the motor's length: a position this near "the aft end less the motor" was its front
+FRONT_READ = "`position` reads as its front"   # in the finding's words (fly says what its flight is of then)
+
+
+def _front_read(rocket: Rocket, mount, last: BodySegment) -> str | None:
+    """The words of a design's [motor] position meant as the motor's front: read so, the motor would end flush with
+    the aft end (the rocket's, or its last tube's), within FRONT_FLUSH of its length. As [motor] position is its aft
+    end, the motor is judged a motor length forward of where it was meant, its CG with it: the Alpha's
+    ``position = 200`` (270 - 70) read STABLE 3.18 cal, GO, for a rocket of 1.63 (a fin span of 20 mm: 1.63 cal,
+    GO, for one of 0.03). None: a recess that is no such coincidence."""
+    motor = mount.motor
+    front = mount.x_aft + motor.length   # where its aft end would be, read as its front
+    end = next((x for x in (rocket.length, last.x1) if abs(front - x) <= FRONT_FLUSH * motor.length), None)
+    if end is None:
+        return None
+    where = "the rocket's aft end" if end == rocket.length else f"the aft end of '{last.name}'"
+    return (f"position {_text(rocket, mount.x_aft)} plus its {_text(rocket, motor.length)} length is "
+            f"{_text(rocket, end)}, {where}: {FRONT_READ}, flush there, but [motor] position is its "
+            f"aft end from the nose tip; so every margin here is of the motor {_text(rocket, motor.length)} forward "
+            f"(the CG forward, the margin overstated): write position = {units.to(end, rocket.length_unit):.4g}, or "
+            "leave it out (flush with the aft end)")
+
+
 CLASS_SLIP = 2   # impulse classes between a curve and its designation's letter that no published file shows
+# A curve a class off its letter by more than this share of the class's bound is no motor at a class boundary: of
+# thrustcurve.org's 2,600 curves, those a class off lie within 8.1 % of it (the Cesaroni K1720ST's 1,184 N·s, the
+# K's 1,280 over 1.081), but for one that really disagrees (the database's K520F is Kosdon's J520F, 646 N·s); a C6's
+# curve named D12 is 13 % under the D's 10 N·s
+CLASS_EDGE = 0.10
+# The number after the letter is the average thrust in N, loosely: the published curves' own averages (impulse over
+# burn time) lie within 0.24–1.5 times it, the widest a black-powder A's long low tail (the Estes A10T's curve
+# averages 2.4 N, its A8's 3.2 N; 2 times would flag both): beyond this factor the number is another motor's
+# (thrustcurve.org's J3354-15A, Cesaroni's J335 of 321 N), or the curve another's
+NAMED_THRUST = 5.0
 
 
 def motor_curve(rocket: Rocket) -> list[Finding]:
-    """The thrust curve's total impulse against the class its designation names. Of the 3,300 motors of
-    thrustcurve.org's files, 98 % are in their letter's class and the rest one class off (a motor at a
-    class boundary); two or more classes off is a file in other units (thrust in kgf or lbf, a time in
-    ms) or another motor's curve, and every flight number would rest on it. A curve whose file listed
-    its times out of order (inputs/curve.py) is flown sorted, with a warning naming the file and the point;
-    its impulse is checked the same."""
+    """The thrust curve against its designation. Of the 3,300 motors of thrustcurve.org's files, 98 % are in their
+    letter's class and the rest one class off (a motor at a class boundary); two or more classes off is a file in
+    other units (thrust in kgf or lbf, a time in ms) or another motor's curve, and every flight number would rest on
+    it: a no-go. A curve a class off by more than CLASS_EDGE, or averaging a thrust NAMED_THRUST times from its
+    number's, warns (a C6's curve named D12 flew GO, "every check passes"): the curve is what flies. A curve whose
+    file listed its times out of order (inputs/curve.py) is flown sorted, with a warning naming the file and the
+    point; its impulse is checked the same."""
     if rocket.motor is None:
         return []
     motor = rocket.motor.motor
-    # What reading its file changed (times put in order): the curve flown is not the file's as written.
-    out = [Finding("motor_curve", "warn", "reordered", "times in order", note) for note in motor.notes]
+    # What reading its file changed (times put in order, a last point not at zero): the curve flown may not be the
+    # file's as written
+    out = [Finding("motor_curve", "warn", *(("not closed", "last point at 0 N") if UNCLOSED in note else
+                                            ("reordered", "times in order")), note) for note in motor.notes]
     if motor.chosen:   # the delay asked for picked another maker's motor than the name alone flies (motors.find)
         out.append(Finding("motor_curve", "warn", motor.manufacturer, "the motor its name alone names", motor.chosen))
     if motor.namesakes:   # its name and maker name other bundled motors too, of another impulse or mass
@@ -496,14 +541,37 @@ def motor_curve(rocket: Rocket) -> list[Finding]:
     if named is None:
         return out
     off = impulse_class_number(motor.total_impulse) - named[0]
-    if abs(off) < CLASS_SLIP:
-        return out
-    which = "below" if off < 0 else "above"
-    return out + [Finding("motor_curve", "fail", f"{motor.total_impulse:.4g} N·s", f"class {named[1]}",
-                          f"the {motor.designation}'s thrust curve delivers {motor.total_impulse:.4g} N·s (class "
-                          f"{motor.impulse_class}), {abs(off)} classes {which} the {named[1]} its designation "
-                          f"names: check the curve is in newtons and seconds ({motor.source or 'its file'})",
-                          motor.total_impulse, None, "N·s")]
+    if abs(off) >= CLASS_SLIP:
+        which = "below" if off < 0 else "above"
+        return out + [Finding("motor_curve", "fail", f"{motor.total_impulse:.4g} N·s", f"class {named[1]}",
+                              f"the {motor.designation}'s thrust curve delivers {motor.total_impulse:.4g} N·s (class "
+                              f"{motor.impulse_class}), {abs(off)} classes {which} the {named[1]} its designation "
+                              f"names: check the curve is in newtons and seconds ({motor.source or 'its file'})",
+                              motor.total_impulse, None, "N·s")]
+    return out + _named_mismatch(motor, named)
+
+
+def _named_mismatch(motor, named: tuple[int, str]) -> list[Finding]:
+    """The warning of a curve whose impulse lies more than CLASS_EDGE outside the class its designation's letter
+    names, or whose average thrust is more than NAMED_THRUST times from its number's ([] when both agree)."""
+    impulse, average, number = motor.total_impulse, motor.average_thrust, named_thrust(motor.designation)
+    low = 1.25 * 2.0 ** named[0]   # the class's bounds (NFPA 1122: A is 1.25–2.5 N·s, each letter doubles)
+    outside = max(low / impulse, impulse / (2.0 * low)) - 1.0
+    ratio = average / number if number else 1.0
+    wrong = []
+    if outside > CLASS_EDGE:
+        side = "under" if impulse <= low else "over"
+        wrong.append(f"{side} the {low:,g}–{2.0 * low:,g} N·s of the {named[1]} its letter names")
+    if not 1.0 / NAMED_THRUST <= ratio <= NAMED_THRUST:
+        wrong.append(f"{max(ratio, 1.0 / ratio):.3g} times {'under' if ratio < 1 else 'over'} the {number:g} N its "
+                     "number names")
+    if not wrong:
+        return []
+    return [Finding("motor_curve", "warn", f"{impulse:.4g} N·s", f"class {named[1]}",
+                    f"the {motor.designation}'s thrust curve ({motor.source or 'its file'}) delivers {impulse:.3g} "
+                    f"N·s (class {motor.impulse_class}) at an average {average:.3g} N: {'; '.join(wrong)}; is it "
+                    "another motor's curve, or its designation mistyped? The curve is what flies, not its name",
+                    impulse, None, "N·s")]
 
 
 def _mount_hint(rocket: Rocket) -> str:

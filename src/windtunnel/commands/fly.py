@@ -117,9 +117,12 @@ def launch_from(path: Path, given: dict, wind_elsewhere: bool = False):
 
 
 def _with_motor(rocket, spec: str, delay: float | None):
-    """The rocket with another motor: a bundled designation ("D12-5") or a RASP .eng file."""
+    """The rocket with another motor: a bundled designation ("D12-5") or a RASP .eng file. A --delay beside a
+    --motor naming another delay is two values for one thing, refused as a design's [motor] table refuses them."""
     from .common import motor_from_spec, with_motor
     motor, spec_delay = motor_from_spec(spec)
+    if delay is not None and spec_delay is not None and delay != spec_delay:
+        raise InputError("", "--delay", f"{delay:g} s, but --motor {spec} names a {spec_delay:g} s delay: give one")
     return with_motor(rocket, motor, delay if delay is not None else spec_delay)
 
 
@@ -219,7 +222,7 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
 
         def fly_one(r):   # with the warnings fly --config N gives of it
             return _with_findings(r, launch, fly(r, launch, drag=drag_for(r), eject=eject, delay=delay,
-                                                 method=method, dt=dt))[0]
+                                                 method=method, dt=dt), eject)[0]
 
         def fly_stack(number):
             from .fly_staged import fly_staged_design, with_stack_findings
@@ -278,7 +281,7 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
         flight = fly(rocket, launch, drag=drag, eject=eject, delay=delay, method=method, dt=dt)
     except ValueError as exc:
         raise InputError(str(path), "flight", str(exc)) from None
-    flight, in_wind = _with_findings(rocket, launch, flight)
+    flight, in_wind = _with_findings(rocket, launch, flight, eject)
     hand = hand_method(rocket, launch, None if eject == "apogee" else flight.delay)
     if plot_path:
         from ..present.flight_plots import plot_flight
@@ -310,11 +313,14 @@ def motor_curve_said(rocket) -> list[str]:
 
 
 def _with_motor_findings(rocket, flight):
-    """The flight, its first warnings a motor that does not fit its bore (as analyze's motor_fit fails it: the
-    flight is of a rocket that cannot be built so) and analyze's motor_curve findings (a curve classes off its
-    designation, times the file listed out of order, no propellant mass), in analyze's words."""
-    from ..plausibility import motor_fit
-    misfit = [f"{f.message} (analyze: no-go); this is the flight of a rocket that cannot be built so"
+    """The flight, its first warnings a motor that does not fit its bore or whose position reads as its front (as
+    analyze's motor_fit fails them: the flight is of a rocket that cannot be built so, or not the one meant) and
+    analyze's motor_curve findings (a curve classes off its designation, times the file listed out of order, no
+    propellant mass), in analyze's words."""
+    from ..plausibility import FRONT_READ, motor_fit
+    misfit = [f"{f.message} (analyze: no-go); " + ("this is the flight of the motor where the file places it, not "
+                                                   "where it was meant" if FRONT_READ in f.message else
+                                                   "this is the flight of a rocket that cannot be built so")
               for f in motor_fit(rocket) if f.status == "fail"][:1]
     curve = motor_curve_said(rocket)
     if not misfit + curve:
@@ -322,11 +328,11 @@ def _with_motor_findings(rocket, flight):
     return dataclasses.replace(flight, warnings=tuple(misfit + curve) + tuple(flight.warnings))
 
 
-def _with_findings(rocket, launch, flight):
+def _with_findings(rocket, launch, flight, eject: str | None = None):
     """(the flight with the warnings fly gives of it, analyze's words: the day's rules, the motor's fit and curve,
     its own checks; analyze's margin_in_wind check of it, or None)."""
     in_wind = _margin_in_wind(rocket, flight)
-    said = _with_motor_findings(rocket, _with_flight_checks(rocket, flight, in_wind))
+    said = _with_motor_findings(rocket, _with_flight_checks(rocket, flight, in_wind, eject))
     return _with_launch_rules(rocket, launch, said), in_wind
 
 
@@ -341,7 +347,7 @@ def _margin_in_wind(rocket, flight):
     return wind_flight_check(analyze(rocket), flight, flight.rail_exit)
 
 
-def _with_flight_checks(rocket, flight, in_wind=None):
+def _with_flight_checks(rocket, flight, in_wind=None, eject: str | None = None):
     """The flight, with analyze's words where its own checks of this flight warn or fail: the margin at the angle
     of attack its wind gave (``in_wind``, _margin_in_wind's) and its turn into the wind by burnout (flight_path; a
     flight in a wind), its fins past Mach 0.8 (fin_flutter), a recovery deployed too low to open in time
@@ -352,7 +358,9 @@ def _with_flight_checks(rocket, flight, in_wind=None):
     checks = [in_wind] + (path_at_burnout(flight) if flight.dynamics and flight.dynamics.wind else [])
     checks.append(fin_flutter(rocket, flight.max_mach, flight.max_speed))
     said = [as_fly_says(c) for c in checks if c is not None and c.status != "pass"]
-    said += recovery_sayings(rocket, flight, high_power(rocket, at_time(rocket).mass))
+    # --eject apogee deploys at apogee whatever the design says: the motor's own charge still fires (unless plugged)
+    said += recovery_sayings(rocket, flight, high_power(rocket, at_time(rocket).mass),
+                             "apogee" if eject == "apogee" else None)
     made = delay_not_made(rocket.motor.motor, flight.delay)
     if made:
         said.append(made[1] + (" (analyze: no-go)" if made[0] else ""))

@@ -35,11 +35,14 @@ def command(design, output, paper, cg_text, **inputs):
         sheet = worksheet.write(rocket, output, paper, launch)
     except ValueError as exc:
         raise InputError(str(path), "worksheet", str(exc)) from None
+    from ..errors import printable
     if rocket.incomplete:     # as pivot, demo and fly say it: the model as it is (a part is not a whole rocket)
-        from ..errors import printable
         from .common import as_it_is
         click.echo(f"incomplete — the worksheet of this model {as_it_is(rocket)}: "
                    f"{printable('; '.join(rocket.incomplete), 400)}")
+    for said in sheet.slips:   # the answers are of another rocket than meant: as analyze's no-go says it
+        click.echo(f"no-go — {printable(said, 600)} The worksheet's answers are of the rocket as the file describes "
+                   "it.")
     from ..present.report_text import length_text
     click.echo(f"wrote {output}: {sheet.pages} pages ({sheet.sheets} cutout sheet"   # (its length: a size slip shows)
                f"{'s' if sheet.sheets != 1 else ''} at 1:1 of its {length_text(rocket.length, rocket.length_unit)}; "

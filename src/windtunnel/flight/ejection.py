@@ -23,6 +23,26 @@ def _numeric(delays) -> tuple[float, ...]:
     return tuple(out)
 
 
+def flyable_delay(rocket: Rocket, ideal: float) -> float | None:
+    """The offered delay closest to the ``ideal`` one that a flyer would fly, for the tool to pick when none was
+    given (the flight's, ``best_delay``'s): never a booster's 0 s for a single stage with a recovery device, its
+    charge firing at burnout, still climbing fast (ejection_delay fails it, a delay the user never chose), unless the
+    motor offers no other. A stack's booster lights the stage above, and a rocket with nothing to deploy takes any.
+    None: no delay offered."""
+    offered = numeric_delays(rocket.motor.motor)
+    if not rocket.upper_motors and (rocket.recovery is not None or rocket.drogue is not None):
+        offered = [d for d in offered if d > 0] or offered
+    return min(offered, key=lambda d: abs(d - ideal)) if offered else None
+
+
+def booster_passed_over(rocket: Rocket, chosen: float | None, ideal: float) -> str:
+    """" other than its 0 s, …" where ``flyable_delay`` passed over a 0 s nearer the ``ideal`` than the ``chosen``
+    one (said where the pick is: a delay the tool chose); "" otherwise."""
+    near = chosen is not None and chosen > 0 and 0.0 in numeric_delays(rocket.motor.motor) and abs(ideal) < abs(
+        chosen - ideal)
+    return " other than its 0 s, a booster's (nearer, but fired at burnout)" if near else ""
+
+
 def untimed_charge(rocket: Rocket) -> bool:
     """Whether the recovery waits for a motor charge whose seconds no one gave: AeroTech's S-M-L delays (short,
     medium, long: they differ from motor to motor) in its file, and no delay given. It is not plugged; when it

@@ -12,7 +12,7 @@ import numpy as np
 
 from . import drag as drag_mod
 from .atmosphere import G0, kinematic_viscosity
-from .ejection import main_never_opens, main_set_above, numeric_delays
+from .ejection import flyable_delay, main_never_opens, main_set_above
 from .max_mach import FlightPoint, margin_check, peaks, too_fast
 from .rail import RAIL_SPEED_GUIDELINE, Launch, RailExit, rail_exit_state
 from .recovery import terminal_speed
@@ -283,8 +283,7 @@ def flight_of(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, m
     coast_apogee = event("coast_apogee") or apogee   # the ballistic peak, had nothing deployed
     # the charge's delay that opens the device at apogee (it opens ``after`` s after the charge)
     ideal = coast_apogee.time - v.burn_time - (after if mode == "delay" else 0.0)
-    offered = numeric_delays(rocket.motor.motor)
-    best = min(offered, key=lambda d: abs(d - ideal)) if offered else None
+    best = flyable_delay(rocket, ideal)
     rho_ground = launch.atmosphere.fast(0.0)[0]
     m_end = v.mass(landing.time)
     terminal = terminal_speed(m_end * G0, landing_cds, rho_ground) if landing_cds > 0 and mode != "none" else None

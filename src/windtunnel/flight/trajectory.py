@@ -45,7 +45,7 @@ import math
 
 from ..model import Rocket
 from .atmosphere import G0
-from .ejection import first_delay, main_deployment, numeric_delays, plan_ejection
+from .ejection import booster_passed_over, first_delay, flyable_delay, main_deployment, plan_ejection
 from .memo_steps import climb, run_memo
 from .rail import RAIL_SPEED_GUIDELINE, Launch, RailExit, add_rail_exit, rail_exit
 from .recovery import MAX_DESCENT, device_cds, recovery_cds, terminal_speed
@@ -171,11 +171,10 @@ def ejection_plan(rocket: Rocket, v: Vehicle, launch: Launch, method: str, eject
     if mode == "best":
         # Fly to the ballistic apogee first (no ejection), then fly the offered delay closest to it.
         ideal = _ballistic_apogee_time(method, rocket, v, launch, dt, rtol, body) - v.burn_time - after
-        offered = numeric_delays(rocket.motor.motor)
-        chosen = min(offered, key=lambda d: abs(d - ideal))
+        chosen = flyable_delay(rocket, ideal)   # (never a booster's 0 s for a single stage with a recovery)
         mode = "delay"
         warnings.append(f"no delay given: flying {chosen:g} s, the {rocket.motor.motor.designation} delay "
-                        "closest to apogee")
+                        f"closest to apogee{booster_passed_over(rocket, chosen, ideal)}")
     return mode, chosen, cds, main, first, after
 
 

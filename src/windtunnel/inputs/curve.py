@@ -41,3 +41,15 @@ def in_time_order(points: list[tuple], labels: list[str], source: str, where: st
     more = f" and {len(back) - 3} more" if len(back) > 3 else ""
     return [points[i] for i in order], (f"{source}: the thrust curve's times go back at {shown}{more}; read in "
                                         "time order, as OpenRocket reads it")
+
+
+UNCLOSED = "does not end at zero thrust"   # in ``unclosed``'s sentence (motor_curve's warning names it so)
+
+
+def unclosed(time: float, thrust: float, source: str, where: str) -> str:
+    """The sentence of a curve whose last point (``time``, ``thrust``) is not at zero thrust, as RASP files end and
+    OpenRocket's readers expect them to: flown as written, the thrust falling to zero a millisecond after it. A file
+    cut short (a truncated download, a copied curve missing its last line) loses its tail unseen otherwise."""
+    return (f"{source}: {where}'s thrust curve {UNCLOSED} (its last point is {thrust:g} N at {time:g} s; RASP "
+            "curves end at zero): flown as written, the thrust falling to zero in the millisecond after it; if the "
+            "file was cut short, its missing tail is not flown")

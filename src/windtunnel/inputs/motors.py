@@ -15,7 +15,7 @@ from pathlib import Path
 from .. import limits, units
 from ..errors import InputError
 from ..model import Motor
-from .curve import in_time_order, later_of_repeated_times
+from .curve import in_time_order, later_of_repeated_times, unclosed
 from .delays import PLUGGED, delays_text, normalise_delays, read_delays
 from .files import is_number
 
@@ -157,15 +157,16 @@ def _make_motor(header: list[str], points: list[tuple[float, float]], lines: lis
     if not 0 <= prop_kg <= total_kg:
         raise InputError(source, where,
                          f"propellant mass {prop_kg} kg must be between 0 and the total mass {total_kg} kg")
-    if thrusts[-1] != 0.0:  # RASP curves end at zero thrust; close one that does not
+    notes = (reordered,) if reordered else ()
+    if thrusts[-1] != 0.0:  # RASP curves end at zero thrust; close one that does not, and say so
+        notes += (unclosed(times[-1], thrusts[-1], source, f"motor {name}"),)
         times.append(times[-1] + 1e-3)
         thrusts.append(0.0)
     return physical(Motor(designation=name, manufacturer=maker_name(maker),
                           diameter=float(dia) / 1000.0, length=float(length) / 1000.0,
                           delays=read_delays(delays, source, f"{where} delays"), propellant_mass=prop_kg,
                           total_mass=total_kg,
-                          time=tuple(times), thrust=tuple(thrusts), source=source,
-                          notes=(reordered,) if reordered else ()), source, where)
+                          time=tuple(times), thrust=tuple(thrusts), source=source, notes=notes), source, where)
 
 
 def physical(motor: Motor, source: str, where: str) -> Motor:

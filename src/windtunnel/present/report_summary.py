@@ -51,7 +51,7 @@ def summary_page(pages: Pages, a: Analysis, context: Context, when: datetime) ->
     pages.text(r.name or "unnamed design", size=18, weight="bold", after=0.5)
     pages.text(f"Static stability report · {when:%Y-%m-%d %H:%M} UTC · windtunnel {version()}", size=8.5,
                color=GREY, after=1.5)
-    sources = context.sources or ((Path(r.source),) if r.source else ())
+    sources = signed_files(context.sources or ((Path(r.source),) if r.source else ()), r)
     for path in sources:
         digest = sha256(path)
         pages.text(f"Source: {path}", size=8, after=0.2)
@@ -92,6 +92,15 @@ def summary_page(pages: Pages, a: Analysis, context: Context, when: datetime) ->
                    size=7.5, color=WARN)
     sign_off(pages, a, which)
     return drawn
+
+
+def signed_files(sources, rocket) -> tuple[Path, ...]:
+    """The input files the sign-off names: ``sources`` (the design or mesh, a --with file), then the file of every
+    motor the rocket flies or carries (a --motor or a [motor] ``file``; the burning one, a stage's, a pod's), as it
+    was read. A motor of the bundled catalogue read from its archive is no file of the user's: its name shows it."""
+    mounts = (*((rocket.motor,) if rocket.motor is not None else ()), *rocket.unlit_motors, *rocket.pod_motors)
+    motors = [Path(m.motor.source) for m in mounts if m.motor.source and not m.motor.source.startswith("bundled:")]
+    return tuple(dict.fromkeys((*map(Path, sources), *motors)))
 
 
 def _file_text(path) -> str:

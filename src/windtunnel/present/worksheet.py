@@ -84,6 +84,9 @@ class Worksheet:
     flight: DragFlight | None = None              # fly's flight with drag (None: no hand method, or fly flies none)
     pivot_predictions: tuple[dict, ...] = ()
     figures: list = field(default_factory=list, repr=False, compare=False)
+    # analyze's no-go findings that the file describes another rocket than meant, or one that cannot be built (a
+    # [motor] position read as its front, a mass with no room where it is placed): the answers are of the file's
+    slips: tuple[str, ...] = ()
 
     def to_dict(self) -> dict:
         return {"name": self.name, "paper": self.paper, "cutout_sheets": self.sheets, "pages": self.pages,
@@ -131,6 +134,7 @@ def build(rocket, paper: str = "a4", launch=None) -> Worksheet:
     if paper not in PAPERS:
         raise ValueError(f"unknown paper {paper!r} (known: {', '.join(PAPERS)})")
     a = analyze(rocket)
+    slips = no_go_slips(rocket)
     givens, hand, missing, flown = _hand_method(rocket, launch)
     predictions, readings = _pivot_predictions(rocket, a)
     name = rocket.name or "unnamed design"
@@ -144,12 +148,21 @@ def build(rocket, paper: str = "a4", launch=None) -> Worksheet:
         _balance_and_pivot(pages, a, predictions)
         _hand_page(pages, givens, hand, missing, blanks=True, flown=flown)
         _words_page(pages)
-        _answer_page(pages, a, givens, hand, missing, flown, predictions, readings)
+        _answer_page(pages, a, givens, hand, missing, flown, predictions, readings, slips)
         pages.finish("windtunnel worksheet · print at 100 % (actual size)")
     r = a.rocket   # the rocket's CG and CP only where analyze gives them (an incomplete model: not its)
     return Worksheet(name, paper, count, len(pages.figures), a.lateral.centroid,
                      a.launch.cg if assessed(r, "launch.cg") else None, a.aero.cp if r.cp_assessed else None,
-                     tuple(hand), tuple(givens), missing, flown, tuple(predictions), pages.figures)
+                     tuple(hand), tuple(givens), missing, flown, tuple(predictions), pages.figures, slips)
+
+
+def no_go_slips(rocket) -> tuple[str, ...]:
+    """The sentences of analyze's no-go findings about the rocket itself (``plausibility.review``'s fails): the file
+    describes another rocket than meant, or one that cannot be built, so the worksheet's answers are not a flight's
+    to trust."""
+    from ..plausibility import review
+    from ..sentences import capitalised
+    return tuple(capitalised(f.message.rstrip(".")) + "." for f in review(rocket) if f.status == "fail")
 
 
 def write(rocket, target, paper: str = "a4", launch=None) -> Worksheet:
@@ -368,8 +381,11 @@ def _words_page(pages: Pages) -> None:
         pages.text(f"{term}: {words}", size=10, after=2.2)
 
 
-def _answer_page(pages: Pages, a, givens, hand, missing: str, flown, predictions, readings) -> None:
+def _answer_page(pages: Pages, a, givens, hand, missing: str, flown, predictions, readings, slips=()) -> None:
     pages.new_page("Answers (for the teacher)")
+    for said in slips:   # first: every answer below is of the rocket as the file describes it
+        pages.text(f"Check the design first — analyze finds it no-go: {said} The answers below are of the rocket "
+                   "as the file describes it.", size=9.5, weight="bold", after=2)
     r = a.rocket
     d = r.reference_diameter
     cla, cg, cp = a.lateral.centroid, a.launch.cg, a.aero.cp
