@@ -43,13 +43,14 @@ def all_text(fig) -> str:
 
 def test_the_sign_off_names_the_rocket_every_input_file_and_its_hash():
     """On page 1 too (not only on a page of its own): the rocket, the report's time and each input file
-    with the start of its SHA-256 (hashed here independently)."""
-    design, extra = EXAMPLES / "alpha.toml", EXAMPLES / "freeform.toml"
+    with the start of its SHA-256 (hashed here independently): the design and the motor file it names."""
+    design = EXAMPLES / "alpha.toml"
     a = run(windtunnel.load(design))
-    [fig] = page_one(a, (design, extra))
+    motor = Path(a.rocket.motor.motor.source)   # its [motor] file = "Estes_C6.eng"
+    [fig] = page_one(a, (design,))
     text = all_text(fig)
-    digests = [hashlib.sha256(p.read_bytes()).hexdigest()[:12] for p in (design, extra)]
-    assert (f"alpha.toml (SHA-256 {digests[0]}…), freeform.toml (SHA-256 {digests[1]}…)." in text
+    digests = [hashlib.sha256(p.read_bytes()).hexdigest()[:12] for p in (design, motor)]
+    assert (f"alpha.toml (SHA-256 {digests[0]}…), Estes_C6.eng (SHA-256 {digests[1]}…)." in text
             and "For Alpha-like, report of " in text)
 
 
