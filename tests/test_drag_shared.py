@@ -47,7 +47,7 @@ def test_shared_corners_and_cells_are_each_tables_own():
         for i, j in corners:
             assert table._at(i, j) == fresh._at(i, j) == model.cd(i * fresh.MACH_STEP, 10.0 ** (j * fresh.LOG_RE_STEP))
             if table.shared is not None:
-                cell = table.shared.cells(i, j, np.array([table.row]))[:, 0].tolist()
+                cell = table.shared.cells(i, j)[:, table.row].tolist()
                 assert cell == list(fresh.cell(i, j)) == list(table.cell(i, j))
 
 

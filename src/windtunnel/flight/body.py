@@ -131,14 +131,14 @@ class SharedCorners:
             values = self.corners[(i, j)] = self.rows.cd_with(m, reynolds, terms, cf)
         return values
 
-    def cells(self, i: int, j: int, rows: np.ndarray) -> np.ndarray:
-        """The bilinear coefficients (4, len(rows)) of cell (i, j) of the tables ``rows`` (their rows here), as
-        ``DragTable.cell`` makes them (kept for every table: the chunk's flights come back to the same cells)."""
+    def cells(self, i: int, j: int) -> np.ndarray:
+        """The bilinear coefficients (4, tables) of cell (i, j) of every table, as ``DragTable.cell`` makes them
+        (kept: the chunk's flights come back to the same cells)."""
         coefficients = self.coefficients.get((i, j))
         if coefficients is None:
             c00, c10, c01, c11 = (self.at(a, b) for a, b in ((i, j), (i + 1, j), (i, j + 1), (i + 1, j + 1)))
             coefficients = self.coefficients[(i, j)] = np.array((c00, c10 - c00, c01 - c00, c11 - c01 - c10 + c00))
-        return coefficients[:, rows]
+        return coefficients
 
     @classmethod
     def share(cls, tables: list) -> None:
@@ -722,6 +722,33 @@ class FreeRows:
         held = np.array([b.nose_held for b in bodies])
         self.held = held if held.any() else None
 
+    def take(self, cols: np.ndarray) -> FreeRows:
+        """``FreeRows`` of the bodies ``cols`` (indices here, ascending) alone, taken from these columns (a lock-step
+        whose flights end gathers those still flying anew: the same numbers as built from the bodies, without
+        building them again; their tables' corners shared as here, the latest rows and cells they looked up kept)."""
+        out = object.__new__(FreeRows)
+        out.bodies = [self.bodies[n] for n in cols.tolist()]
+        (out.burn, out.m_s, out.x_s, out.m_burnt, out.cg_burnt, out.i_burnt, out.area, out.length) = (
+            x[cols] for x in (self.burn, self.m_s, self.x_s, self.m_burnt, self.cg_burnt, self.i_burnt, self.area,
+                              self.length))
+        out.sums = tuple(x[cols] for x in self.sums)
+        out.ratio, out.at = self.ratio[cols], np.arange(len(cols))
+        out.cn_rows, out.motors = [self.cn_rows[n] for n in cols.tolist()], [self.motors[n] for n in cols.tolist()]
+        out.curves = _taken_curves(self.curves, cols, len(self.bodies))
+        out.motor_columns = self.motor_columns[:, cols]
+        out.drag = [self.drag[n] for n in cols.tolist()]
+        out.corner_sharing, out.corner_groups, out.corner_rows = (self.corner_sharing, self.corner_groups[cols],
+                                                                  self.corner_rows[cols])
+        out.air_rows, out.last = self.air_rows, None
+        out.held = None if self.held is None or not self.held[cols].any() else self.held[cols]
+        if self._fast is not None:
+            out._fast = self._fast[cols]
+        if self._rows_at is not None:
+            out._rows_at = tuple(x[..., cols] for x in self._rows_at)
+        if self._cells_at is not None:
+            out._cells_at = tuple(x[..., cols] for x in self._cells_at)
+        return out
+
     def __call__(self, t: np.ndarray, s: np.ndarray, last: bool = True) -> np.ndarray:
         """ds/dt (12, bodies) of states ``s`` (12, bodies) at times ``t`` (bodies); ``last``: keep every body's
         (α, airspeed, speed of sound) in ``self.last``, as three arrays (column n: what ``free`` keeps in
@@ -899,13 +926,16 @@ class FreeRows:
             out[:, alone] = np.array([drag[n].cells.get(key) or drag[n].cell(*key) for n, key in
                                       zip(moved[alone].tolist(), zip(i[alone].tolist(), j[alone].tolist()))]).T
         if shared.any():
-            rows = self.corner_rows[moved]
-            code = np.where(shared, (group * _CELL_CODE + i) * _CELL_CODE + j, -1)   # (group, i, j) as one number
-            for c in np.unique(code).tolist():
-                if c >= 0:
-                    at = np.flatnonzero(code == c)
-                    g, ij = divmod(c, _CELL_CODE * _CELL_CODE)
-                    out[:, at] = self.corner_sharing[g].cells(*divmod(ij, _CELL_CODE), rows[at])
+            at = np.flatnonzero(shared)
+            rows, groups = self.corner_rows[moved[at]], group[at]
+            code = (groups * _CELL_CODE + i[at]) * _CELL_CODE + j[at]   # (group, i, j) as one number
+            cells, which = np.unique(code, return_inverse=True)   # the cells looked up, and which each body's is
+            span = _CELL_CODE * _CELL_CODE   # (a group's cells: its codes from g · span on)
+            for g in np.unique(groups).tolist():   # (mostly one group: a chunk's variants of one design)
+                sharing, mine = self.corner_sharing[g], np.flatnonzero(groups == g)
+                lo, hi = np.searchsorted(cells, (g * span, (g + 1) * span)).tolist()
+                own = np.array([sharing.cells(*divmod(c - g * span, _CELL_CODE)) for c in cells[lo:hi].tolist()])
+                out[:, at[mine]] = own[which[mine] - lo, :, rows[mine]].T   # (each body's row of its cell's)
         return out
 
     def _air(self, z: np.ndarray) -> tuple:
@@ -940,6 +970,20 @@ def _curves(bodies: list) -> list:
             tables = np.array([bodies[n].v.mass_table for n in members]) if key[3] else None
             curve = (np.array(key[0]), np.array(key[1]), np.array(key[2]), tables)
         out.append((curve, np.array(members)))
+    return out
+
+
+def _taken_curves(curves: list, cols: np.ndarray, n: int) -> list:
+    """``_curves`` of the bodies ``cols`` (indices, ascending, of ``n`` bodies) alone, from those of all ``n``."""
+    index = np.full(n, -1)
+    index[cols] = np.arange(len(cols))
+    out = []
+    for curve, members in curves:
+        keep = index[members] >= 0
+        if keep.any():
+            if curve is not None and curve[3] is not None:
+                curve = (*curve[:3], curve[3][keep])
+            out.append((curve, index[members[keep]]))
     return out
 
 

@@ -461,8 +461,8 @@ def _fly_free(frees: list) -> tuple:
         step = np.minimum(h, h_cap)
         failed = any(ends[n] is not None and ends[n][0] == "error" for n in cols.tolist())   # (its step raises)
         if failed or live[cols].sum() < REBUILD * len(cols):
-            cols = np.flatnonzero(live)
-            rows = FreeRows([bodies[n] for n in cols.tolist()])
+            kept = np.flatnonzero(live)
+            rows, cols = rows.take(np.searchsorted(cols, kept)), kept   # (those still flying: among the columns)
         new, k7, err, seen7 = _attempt(rows, cols, bodies, t, s, step, k1, live, ends)
         accepted = live & (err <= 1.0)
         for n in np.flatnonzero(live & ~accepted).tolist():
