@@ -107,7 +107,39 @@ class DragTable:
         return c00 + wx * c_x + wy * (c_y + wx * c_xy)
 
 
-class SharedCorners:
+class _CellBlocks:
+    """Drag cells' bilinear coefficients of one or more tables, (4, tables) a cell, kept in blocks of ``BLOCK`` cells
+    (one array each) in the order they are first asked: ``FreeRows._cells`` takes every body's coefficients of the
+    cells it is in with one index of a block."""
+
+    BLOCK = 64
+
+    def __init__(self, size: int):
+        self.size = size             # tables
+        self.slots: dict = {}        # (i, j) → the cell's place: block k // BLOCK, row k % BLOCK
+        self.blocks: list = []       # arrays (BLOCK, 4, tables)
+
+    def slot(self, i: int, j: int) -> int:
+        """Cell (i, j)'s place in the blocks, its coefficients worked out (``_coefficients``) when first asked."""
+        k = self.slots.get((i, j))
+        if k is None:
+            k = len(self.slots)
+            if k % self.BLOCK == 0:
+                self.blocks.append(np.empty((self.BLOCK, 4, self.size)))
+            self.blocks[k // self.BLOCK][k % self.BLOCK] = self._coefficients(i, j)
+            self.slots[(i, j)] = k
+        return k
+
+    def cells(self, i: int, j: int) -> np.ndarray:
+        """The bilinear coefficients (4, tables) of cell (i, j) of every table, as ``DragTable.cell`` makes them."""
+        k = self.slot(i, j)
+        return self.blocks[k // self.BLOCK][k % self.BLOCK]
+
+    def _coefficients(self, i: int, j: int):
+        raise NotImplementedError
+
+
+class SharedCorners(_CellBlocks):
     """The grid corners of many drag tables worked out together: a sweep chunk's flights, flown in lock-step, reach
     much the same corners of their tables at much the same time, each corner's C_D of every table at once
     (``DragRows.cd_with``: ``DragModel.cd_with``'s operations elementwise, so each table's corner is its model's
@@ -116,9 +148,9 @@ class SharedCorners:
     SMALLEST = 8   # fewer tables alike are left to fill their corners each alone
 
     def __init__(self, tables: list):
+        super().__init__(len(tables))   # every table's cell coefficients, (4, tables) a cell
         self.rows = DragRows([t.model for t in tables])
         self.corners: dict = {}   # (i, j) → every table's C_D there, in the order of ``tables``
-        self.coefficients: dict = {}   # (i, j) → every table's cell coefficients there, (4, tables)
         for n, t in enumerate(tables):
             t.shared, t.row = self, n
 
@@ -131,14 +163,11 @@ class SharedCorners:
             values = self.corners[(i, j)] = self.rows.cd_with(m, reynolds, terms, cf)
         return values
 
-    def cells(self, i: int, j: int) -> np.ndarray:
-        """The bilinear coefficients (4, tables) of cell (i, j) of every table, as ``DragTable.cell`` makes them
-        (kept: the chunk's flights come back to the same cells)."""
-        coefficients = self.coefficients.get((i, j))
-        if coefficients is None:
-            c00, c10, c01, c11 = (self.at(a, b) for a, b in ((i, j), (i + 1, j), (i, j + 1), (i + 1, j + 1)))
-            coefficients = self.coefficients[(i, j)] = np.array((c00, c10 - c00, c01 - c00, c11 - c01 - c10 + c00))
-        return coefficients
+    def _coefficients(self, i: int, j: int) -> tuple:
+        """Cell (i, j)'s coefficients of every table, ``DragTable.cell``'s operations elementwise (kept: the chunk's
+        flights come back to the same cells)."""
+        c00, c10, c01, c11 = (self.at(a, b) for a, b in ((i, j), (i + 1, j), (i, j + 1), (i + 1, j + 1)))
+        return c00, c10 - c00, c01 - c00, c11 - c01 - c10 + c00
 
     @classmethod
     def share(cls, tables: list) -> None:
@@ -159,6 +188,19 @@ def _stacking(models: list) -> list[list[int]]:
         if key is not None:
             groups.setdefault(key, []).append(n)
     return [members for members in groups.values() if len(members) >= SharedCorners.SMALLEST]
+
+
+class _OwnCells(_CellBlocks):
+    """A drag table that shares its corners with none, as ``SharedCorners`` of it alone (``FreeRows._cells``): the
+    coefficients of a cell, (4, 1), its own ``DragTable.cell``'s."""
+
+    def __init__(self, table: DragTable):
+        super().__init__(1)
+        self.table = table
+
+    def _coefficients(self, i: int, j: int) -> np.ndarray:
+        table = self.table
+        return np.array(table.cells.get((i, j)) or table.cell(i, j))[:, None]
 
 
 _CELL_CODE = 1 << 20   # a drag cell's (i, j), 0 ≤ i, j < this, and its SharedCorners' index as one number
@@ -710,10 +752,12 @@ class FreeRows:
         self.drag = [b.drag for b in bodies]
         SharedCorners.share(self.drag)
         # the tables' SharedCorners, and each body's table's (its index among them; -1: none) and row there
-        self.corner_sharing = list({id(t.shared): t.shared for t in self.drag if t.shared is not None}.values())
-        index = {id(shared): n for n, shared in enumerate(self.corner_sharing)}
-        self.corner_groups = np.array([index.get(id(t.shared), -1) for t in self.drag])
-        self.corner_rows = np.array([t.row for t in self.drag])
+        # (a table that shares none, its own cells: one ``_OwnCells`` of it however many bodies fly it)
+        owners = {id(t.shared if t.shared is not None else t): t for t in self.drag}
+        self.corner_sharing = [t.shared if t.shared is not None else _OwnCells(t) for t in owners.values()]
+        index = {key: n for n, key in enumerate(owners)}
+        self.corner_groups = np.array([index[id(t.shared if t.shared is not None else t)] for t in self.drag])
+        self.corner_rows = np.array([t.row if t.shared is not None else 0 for t in self.drag])
         first = bodies[0].air.first   # air tables that all start with the same rows: looked up in them at once
         self.air_rows = _first_rows_array(bodies[0].air.atmosphere) if first is not None and all(
             b.air.first is first for b in bodies) else None
@@ -915,27 +959,31 @@ class FreeRows:
 
     def _cells(self, moved: np.ndarray, go: np.ndarray, i: np.ndarray, j: np.ndarray) -> np.ndarray:
         """The coefficients (4, len(moved)) of the bodies ``moved`` in their drag cells (i, j) (0.0 where not ``go``):
-        the bodies of tables sharing their corners (``SharedCorners``) cell by cell, all of them in one cell at once
-        (a chunk's flights in lock-step are mostly in a few), the others each its own table's ``cell``."""
+        cell by cell of each table's corners (``SharedCorners``, or a table's own, ``_OwnCells``), all the bodies in
+        one cell at once (a chunk's flights in lock-step are mostly in a few); a cell out of the grid, each body's
+        own table's ``cell``."""
         out = np.zeros((4, len(moved)))
-        group = self.corner_groups[moved]
-        shared = go & (group >= 0) & (i >= 0) & (i < _CELL_CODE) & (j >= 0) & (j < _CELL_CODE)
-        alone = np.flatnonzero(go & ~shared)
+        inside = go & (i >= 0) & (i < _CELL_CODE) & (j >= 0) & (j < _CELL_CODE)
+        alone = np.flatnonzero(go & ~inside)
         if len(alone):
             drag = self.drag
             out[:, alone] = np.array([drag[n].cells.get(key) or drag[n].cell(*key) for n, key in
                                       zip(moved[alone].tolist(), zip(i[alone].tolist(), j[alone].tolist()))]).T
-        if shared.any():
-            at = np.flatnonzero(shared)
-            rows, groups = self.corner_rows[moved[at]], group[at]
-            code = (groups * _CELL_CODE + i[at]) * _CELL_CODE + j[at]   # (group, i, j) as one number
+        at = np.flatnonzero(inside)
+        if len(at):
+            rows = self.corner_rows[moved[at]]
+            code = (self.corner_groups[moved[at]] * _CELL_CODE + i[at]) * _CELL_CODE + j[at]   # (group, i, j) as one
             cells, which = np.unique(code, return_inverse=True)   # the cells looked up, and which each body's is
-            span = _CELL_CODE * _CELL_CODE   # (a group's cells: its codes from g · span on)
-            for g in np.unique(groups).tolist():   # (mostly one group: a chunk's variants of one design)
-                sharing, mine = self.corner_sharing[g], np.flatnonzero(groups == g)
-                lo, hi = np.searchsorted(cells, (g * span, (g + 1) * span)).tolist()
-                own = np.array([sharing.cells(*divmod(c - g * span, _CELL_CODE)) for c in cells[lo:hi].tolist()])
-                out[:, at[mine]] = own[which[mine] - lo, :, rows[mine]].T   # (each body's row of its cell's)
+            blocks, places = [], []   # each cell's block (its group's, as g · _CELL_CODE + block) and row there
+            for c in cells.tolist():
+                g, ij = divmod(c, _CELL_CODE * _CELL_CODE)
+                block, place = divmod(self.corner_sharing[g].slot(*divmod(ij, _CELL_CODE)), _CellBlocks.BLOCK)
+                blocks.append(g * _CELL_CODE + block)
+                places.append(place)
+            place = np.array(places)[which]
+            for key, these in _members(np.array(blocks)[which]):   # the bodies of each block at once
+                g, block = divmod(key, _CELL_CODE)
+                out[:, at[these]] = self.corner_sharing[g].blocks[block][place[these], :, rows[these]].T
         return out
 
     def _air(self, z: np.ndarray) -> tuple:
@@ -950,6 +998,18 @@ class FreeRows:
                 r0, r1 = rows[ia].T, rows[ia + 1].T
                 return r0 + wa * (r1 - r0)
         return np.array([b.air(zn) for b, zn in zip(self.bodies, z.tolist())]).T
+
+
+def _members(keys: np.ndarray) -> list:
+    """[(key, the indices of ``keys`` equal to it)] of each value among ``keys`` (the indices in one slice or
+    array: no pass over them all per value)."""
+    first = int(keys[0])
+    if (keys == first).all():
+        return [(first, slice(None))]
+    values, which = np.unique(keys, return_inverse=True)
+    order = np.argsort(which, kind="stable")
+    ends = np.cumsum(np.bincount(which)).tolist()
+    return [(key, order[start:end]) for key, start, end in zip(values.tolist(), [0] + ends[:-1], ends)]
 
 
 def _curves(bodies: list) -> list:
