@@ -716,8 +716,21 @@ def each_float(fn, x: np.ndarray) -> np.ndarray:
 
 def squares(x: np.ndarray) -> np.ndarray:
     """``v ** 2`` of each element v of the 1-d ``x`` as Python takes it (libm's pow(v, 2.0), which float's ``**``
-    calls for the int 2 too: not always v · v to the last bit)."""
+    calls for the int 2 too: not always v · v to the last bit); +0 of ±0 without the call (pow(±0, y) is +0 for y > 0
+    not an odd integer: C99 Annex F.9.4.4) where all are, the sideways components of a flight along its rail."""
+    if not x.any():
+        return np.zeros(len(x))
     return np.fromiter(map(pow, x.tolist(), repeat(2.0)), float, len(x))
+
+
+def angles_of(cos_a: np.ndarray) -> np.ndarray:
+    """``math.acos`` of each element of the 1-d ``cos_a`` (libm's), +0 of 1.0 without the call (C99 Annex F.9.1.1):
+    the angle of attack of a flight along its axis, most of a calm flight's."""
+    out = np.zeros(len(cos_a))
+    off = np.flatnonzero(cos_a != 1.0)
+    if len(off):
+        out[off] = each_float(math.acos, cos_a[off])
+    return out
 
 
 # a × b = a[_NEXT] b[_AFTER] − a[_AFTER] b[_NEXT], component by component (index arrays: a list costs its conversion)
@@ -814,7 +827,7 @@ class FreeRows:
         qa = half_rho_v * v * self.area
         dot = vel * u
         cos_a = np.minimum(np.maximum((dot[0] + dot[1] + dot[2]) / v, -1.0), 1.0)
-        alpha = each_float(math.acos, cos_a)
+        alpha = angles_of(cos_a)
         k = alpha / (math.pi / (ALPHA_POINTS - 1))
         i = np.minimum(k.astype(np.int64), ALPHA_POINTS - 2)
         w_alpha = k - i
@@ -1180,7 +1193,7 @@ class RailRows:
             on = speed[moving]
             cos_a = np.maximum(-1.0, np.minimum(1.0, (rx[moving] * ux[moving] + ry[moving] * uy[moving]
                                                      + rz[moving] * uz[moving]) / on))
-            angles = each_float(math.acos, cos_a)
+            angles = angles_of(cos_a)
             reynolds = np.maximum(on * self.length[moving] / nu[moving], 1.0)
             cd = self._cd(moving, on / a[moving], reynolds)
             alpha[moving] = angles

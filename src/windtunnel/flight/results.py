@@ -184,7 +184,7 @@ def assemble(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, me
     t = np.concatenate([s[0] for s in run["segments"]])
     y = np.concatenate([s[1] for s in run["segments"]], axis=1)
     descending = np.concatenate([np.full(len(s[0]), s[2]) for s in run["segments"]])
-    t, keep = np.unique(t, return_index=True)
+    t, keep = unique_times(t)
     y, descending = y[:, keep], descending[keep]
     if y.shape[0] == 6:      # rigid: acceleration, Mach and α recorded with each sample
         extra = np.concatenate([s[3] for s in run["segments"]], axis=1)[:, keep]
@@ -212,6 +212,16 @@ def assemble(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, me
         samples = Samples(t, on_ground(y, east, north), np.hypot(y[2], y[3]), accel, mach, axial, None, rho, sound)
     return flight_of(rocket, v, launch, run, mode, delay, cds, method, warnings, launch_cg, first_cds, after,
                      recovery_only, samples, with_cd_table)
+
+
+def unique_times(t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``np.unique(t, return_index=True)`` of a run's sample times: each time once, in order, and the index of its
+    first sample. Times already in order (a run's segments, each from where the one before it ended) are taken in
+    one pass, without np.unique's sort."""
+    if len(t) > 1 and (t[1:] >= t[:-1]).all():
+        keep = np.flatnonzero(np.concatenate(([True], t[1:] != t[:-1])))
+        return t[keep], keep
+    return np.unique(t, return_index=True)
 
 
 def _landing_cds(run: dict, cds, first_cds):

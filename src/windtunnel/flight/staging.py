@@ -21,7 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .rail import Launch
-from .results import Event, Flight
+from .results import Event, Flight, unique_times
 from .rigid import RigidFlight, _cut, drive
 from .spent import fly_spent_steps
 from .vehicle import Vehicle, structure_mass
@@ -247,7 +247,7 @@ def _track(segments, offset: float) -> Track:
     """The samples of a phase's ascent segments (cut at its separation), on the time since launch."""
     t = np.concatenate([seg[0] for seg in segments])
     y = np.concatenate([seg[1] for seg in segments], axis=1)
-    t, keep = np.unique(t, return_index=True)
+    t, keep = unique_times(t)
     y = y[:, keep]
     return Track(t + offset, *y)
 

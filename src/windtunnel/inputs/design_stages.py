@@ -62,6 +62,23 @@ class Known:
     def __init__(self):
         self.stages: dict = {}   # stage index → (its inputs, its Stage)
         self.alone: dict = {}    # stage number → (its Stage, the stage count, name, common, its Rocket alone)
+        # (stage index, what) → (what it was made of, what was made): a stage's parts named in a stack, each part
+        # the same object (by identity) as before named the same, and the mass of its motor unlit there
+        self.stacked: dict = {}
+
+    def of(self, key: tuple, inputs: tuple, make):
+        """``make()``, or the value (the very object) made before under ``key`` of the same ``inputs`` (each the same
+        object, or an equal string)."""
+        found = self.stacked.get(key)
+        if found is not None and _same(found[0], inputs):
+            return found[1]
+        value = make()
+        self.stacked[key] = (inputs, value)
+        return value
+
+
+def _same(a: tuple, b: tuple) -> bool:
+    return len(a) == len(b) and all(x is y or type(x) is str and x == y for x, y in zip(a, b))
 
 
 def _inputs(data: dict, file: str, base: Path, st, n: int, body: list) -> tuple:
@@ -188,22 +205,31 @@ def _name(data: dict, file: str) -> str:
     return design._Table(data, "", file, design.TOP_KEYS, "m", "kg").text("name", Path(file).stem)
 
 
-def _together(stages: list[Stage], name: str, common: dict) -> Rocket:
+def _together(stages: list[Stage], name: str, common: dict, known: Known | None = None) -> Rocket:
     """Stages flying as one: the lowest stage's motor burns, the ones above it are fixed masses (as the ``.ork``
-    mapper counts them), and stage 1's recovery devices bring the nose section down."""
+    mapper counts them), and stage 1's recovery devices bring the nose section down. ``known``: a sweep chunk's
+    readings so far, whose stages taken as read bring the parts named for the stack before."""
     many = len(stages) > 1   # each part then named with its stage's: two "body" rows told apart in every table
-    field = {key: tuple(replace(x, name=f"{x.name} ({s.name})") if many else x for s in stages
-                        for x in getattr(s.parts, key))
+
+    def kept(key: tuple, inputs: tuple, make):
+        return make() if known is None else known.of(key, inputs, make)
+
+    def named(k: int, s: Stage, key: str) -> tuple:   # (each part as named before, if it is the same part)
+        return tuple(kept((k, key, i), (x, s.name), lambda: replace(x, name=f"{x.name} ({s.name})"))
+                     for i, x in enumerate(getattr(s.parts, key)))
+    field = {key: tuple(x for k, s in enumerate(stages) for x in (named(k, s, key) if many else getattr(s.parts, key)))
              for key in ("body", "fins", "lugs", "tube_fins", "pods", "masses")}
     lit = next((s for s in reversed(stages) if s.parts.motor is not None), None)
     masses, warnings = list(field.pop("masses")), []
-    for s in stages:
+    for k, s in enumerate(stages):
         if s.parts.motor is not None and s is not lit:
-            item, warning = unlit_motor(s.parts.motor, s.name, f"the {lit.parts.motor.motor.designation} in "
-                                                               f"'{lit.name}'")
+            burning = f"the {lit.parts.motor.motor.designation} in '{lit.name}'"
+            item, warning = kept((k, "unlit motor"), (s.parts.motor, s.name, burning),
+                                 lambda: unlit_motor(s.parts.motor, s.name, burning))
             masses.append(item)
             warnings.append(warning)
-    motor = None if lit is None else replace(lit.parts.motor, owner=lit.name) if many else lit.parts.motor
+    motor = None if lit is None else kept(("motor",), (lit.parts.motor, lit.name),
+                                          lambda: replace(lit.parts.motor, owner=lit.name)) if many else lit.parts.motor
     return Rocket(name=name, **field, masses=tuple(masses), motor=motor,
                   recovery=stages[0].parts.recovery, drogue=stages[0].parts.drogue, warnings=tuple(warnings),
                   upper_motors=len(warnings),   # a warning per unlit motor
@@ -286,7 +312,7 @@ def _read_all(data: dict, file: str, base: Path, motors: dict | None,
 def _pieces(stages: list[Stage], whole: Rocket, name: str, common: dict, known: Known | None = None):
     """``stack_of``'s (phases, parts, events) of ``stages`` read, ``whole`` their stack (``phases[0]``)."""
     n = len(stages)
-    phases = [whole] + [_together(stages[:k], _label(name, stages, k), common) for k in range(n - 1, 0, -1)]
+    phases = [whole] + [_together(stages[:k], _label(name, stages, k), common, known) for k in range(n - 1, 0, -1)]
     parts = [_alone(stages[k - 1], k, n, name, common, known) for k in range(n, 1, -1)]
     events = [{"name": s.name, "separation": s.separation, "ignition": s.ignition} for s in stages]
     return phases, parts, events
@@ -301,7 +327,7 @@ def rocket_and_stack(data: dict, file: str, base: Path, known: Known | None = No
     readings so far (``Known``: the stages a variant leaves as they were, and their spent stages, shared)."""
     design._Table(data, "", file, design.TOP_KEYS, "m", "kg")   # from_dict's first reading, its errors first
     stages, name, common = _read_all(data, file, base, None, known)
-    whole = _together(stages, name, common)   # ``build``'s, in its order
+    whole = _together(stages, name, common, known)   # ``build``'s, in its order
     try:
         return whole, _pieces(stages, whole, name, common, known)
     except Exception as exc:   # noqa: BLE001 — the staged flight's reading meets it again in its own place
