@@ -113,3 +113,51 @@ def test_a_drag_tables_corners_from_the_shared_terms_are_its_models_cd():
             assert table._at(i, j) == model.cd(mach, reynolds)
     constant = drag_mod.constant(rocket, 0.5)
     assert body.DragTable(constant.cd).model is None and body.DragTable(constant.cd)._at(3, 4) == 0.5
+
+
+def test_the_column_helpers_are_each_elements_plain_float_call():
+    """``body.squares`` and ``body.angles_of`` (which skip libm for zeros and for cos α = 1) and
+    ``results.unique_times`` (which skips np.unique's sort for times in order) give what each element's own call,
+    and np.unique, give: ±0, ones, NaN, times in order with repeats and out of order."""
+    from windtunnel.flight.results import unique_times
+
+    rng = np.random.default_rng(7)
+    values = np.concatenate([rng.normal(0.0, 50.0, 200), [0.0, -0.0, 1.0, -1.0, 1.0 - 1e-16, math.nan, 3e-160]])
+    for x in (values, np.zeros(5), -np.zeros(5), np.array([0.0, 2.5, -0.0])):
+        assert body.squares(x).tolist() == [v ** 2 for v in x.tolist()] or math.isnan(x.sum())
+        assert [math.copysign(1.0, v) for v in body.squares(x).tolist()] == [1.0] * len(x)
+    cosines = np.concatenate([np.clip(rng.normal(0.9, 0.2, 200), -1.0, 1.0), np.ones(20), [-1.0, 0.0, -0.0]])
+    assert body.angles_of(cosines).tolist() == [math.acos(c) for c in cosines.tolist()]
+    assert np.isnan(body.angles_of(np.array([math.nan]))).all()
+    for t in (np.array([0.0, 0.1, 0.1, 0.2, 0.5, 0.5, 0.5, 0.7]), np.array([0.3, 0.1, 0.2, 0.1]), np.array([1.0]),
+              np.sort(rng.integers(0, 30, 100).astype(float))):
+        found, expected = unique_times(t), np.unique(t, return_index=True)
+        assert found[0].tolist() == expected[0].tolist() and found[1].tolist() == expected[1].tolist()
+
+
+def test_drag_cells_in_blocks_are_each_tables_own():
+    """``FreeRows._cells``: bodies of tables sharing their corners (more cells than a block holds) and of a lone
+    table flown by several, in many cells and out of the grid, each its own table's ``cell``."""
+    import tomllib
+
+    from windtunnel.inputs import design
+    from windtunnel.studies import vary
+    data = tomllib.loads((EXAMPLES / "alpha.toml").read_text())
+    span = [vary.parse_path("fins[0].span")]
+    rockets = [design.from_dict(vary.apply(data, span, [f"{s} mm"]), str(EXAMPLES / "alpha.toml"), EXAMPLES)
+               for s in range(30, 70, 4)]
+    rockets += [load(EXAMPLES / "freeform.toml")] * 3   # (one table of its own, alike in none of the others)
+    bodies = [body.RigidBody(r, vehicle_of(r), Wind()) for r in rockets]
+    rows = body.FreeRows(bodies)
+    assert bodies[-1].drag is bodies[-2].drag and bodies[-1].drag.shared is None and bodies[0].drag.shared is not None
+    n = len(bodies)
+    for k in range(8):   # (rounds of new cells: more than a block's 64)
+        i = np.array([(5 * m + 37 * k) % 90 for m in range(n)])
+        j = np.array([(300 + 3 * m + 11 * k) % 400 for m in range(n)])
+        i[1] = -1   # out of the grid: each its own
+        go = np.ones(n, dtype=bool)
+        go[3] = False
+        found = rows._cells(np.arange(n), go, i, j).T.tolist()
+        for m in range(n):
+            own = list(bodies[m].drag.cell(int(i[m]), int(j[m]))) if go[m] else [0.0] * 4
+            assert found[m] == own

@@ -163,6 +163,14 @@ def test_free_rows_are_each_bodys_free_to_the_bit():
         for n, body in enumerate(bodies):
             assert columns[n] == body.free(float(t[n]), states[:, n].tolist())
             assert tuple(x[n].item() for x in rows.last) == body.last
+    # some of the columns taken alone (as a lock-step gathers those still flying), the cells they looked up with them
+    cols = np.array([1, 3, 4])
+    taken = rows.take(cols)
+    for states in (later[:, cols], s[:, cols]):
+        columns = taken(t[cols], states).T.tolist()
+        assert columns == FreeRows([bodies[n] for n in cols.tolist()])(t[cols], states).T.tolist()
+        for k, n in enumerate(cols.tolist()):
+            assert columns[k] == bodies[n].free(float(t[n]), states[:, k].tolist())
 
 
 @dataclass(frozen=True)
@@ -441,3 +449,10 @@ def test_a_chunks_variants_share_the_stages_they_leave_as_they_were():
         assert tuple(stack) == tuple(design_stages.stack_of(variant, file, base))
     (_, first, _), (_, second, _), (_, third, _) = stacks
     assert second[0] is first[0] and third[0] is not first[0] and third[0] != first[0]
+    # the stacks hold the booster's parts, named for the stack, as the very objects the variant before held (its
+    # motor too, and the sustainer's unlit motor's mass); the fins changed, new
+    (one, *_), (two, *_), (three, *_) = (phases for phases, _, _ in stacks)
+    for key in ("body", "lugs", "masses"):
+        assert all(a is b for a, b in zip(getattr(one, key), getattr(two, key)))
+    assert one.motor is two.motor and one.fins[1] is two.fins[1] and one.fins[0] != two.fins[0]
+    assert three.fins[1] != two.fins[1] and three.body[0] is two.body[0]   # (the booster's fins changed)
