@@ -219,16 +219,17 @@ def _together(stages: list[Stage], name: str, common: dict, known: Known | None 
                      for i, x in enumerate(getattr(s.parts, key)))
     field = {key: tuple(x for k, s in enumerate(stages) for x in (named(k, s, key) if many else getattr(s.parts, key)))
              for key in ("body", "fins", "lugs", "tube_fins", "pods", "masses")}
-    lit = next((s for s in reversed(stages) if s.parts.motor is not None), None)
+    k_lit, lit = next(((k, s) for k, s in reversed(list(enumerate(stages))) if s.parts.motor is not None),
+                      (None, None))
     masses, warnings = list(field.pop("masses")), []
     for k, s in enumerate(stages):
         if s.parts.motor is not None and s is not lit:
             burning = f"the {lit.parts.motor.motor.designation} in '{lit.name}'"
-            item, warning = kept((k, "unlit motor"), (s.parts.motor, s.name, burning),
+            item, warning = kept((k, "unlit motor", k_lit), (s.parts.motor, s.name, burning),
                                  lambda: unlit_motor(s.parts.motor, s.name, burning))
             masses.append(item)
             warnings.append(warning)
-    motor = None if lit is None else kept(("motor",), (lit.parts.motor, lit.name),
+    motor = None if lit is None else kept((k_lit, "motor"), (lit.parts.motor, lit.name),
                                           lambda: replace(lit.parts.motor, owner=lit.name)) if many else lit.parts.motor
     return Rocket(name=name, **field, masses=tuple(masses), motor=motor,
                   recovery=stages[0].parts.recovery, drogue=stages[0].parts.drogue, warnings=tuple(warnings),
