@@ -107,7 +107,39 @@ class DragTable:
         return c00 + wx * c_x + wy * (c_y + wx * c_xy)
 
 
-class SharedCorners:
+class _CellBlocks:
+    """Drag cells' bilinear coefficients of one or more tables, (4, tables) a cell, kept in blocks of ``BLOCK`` cells
+    (one array each) in the order they are first asked: ``FreeRows._cells`` takes every body's coefficients of the
+    cells it is in with one index of a block."""
+
+    BLOCK = 64
+
+    def __init__(self, size: int):
+        self.size = size             # tables
+        self.slots: dict = {}        # (i, j) → the cell's place: block k // BLOCK, row k % BLOCK
+        self.blocks: list = []       # arrays (BLOCK, 4, tables)
+
+    def slot(self, i: int, j: int) -> int:
+        """Cell (i, j)'s place in the blocks, its coefficients worked out (``_coefficients``) when first asked."""
+        k = self.slots.get((i, j))
+        if k is None:
+            k = len(self.slots)
+            if k % self.BLOCK == 0:
+                self.blocks.append(np.empty((self.BLOCK, 4, self.size)))
+            self.blocks[k // self.BLOCK][k % self.BLOCK] = self._coefficients(i, j)
+            self.slots[(i, j)] = k
+        return k
+
+    def cells(self, i: int, j: int) -> np.ndarray:
+        """The bilinear coefficients (4, tables) of cell (i, j) of every table, as ``DragTable.cell`` makes them."""
+        k = self.slot(i, j)
+        return self.blocks[k // self.BLOCK][k % self.BLOCK]
+
+    def _coefficients(self, i: int, j: int):
+        raise NotImplementedError
+
+
+class SharedCorners(_CellBlocks):
     """The grid corners of many drag tables worked out together: a sweep chunk's flights, flown in lock-step, reach
     much the same corners of their tables at much the same time, each corner's C_D of every table at once
     (``DragRows.cd_with``: ``DragModel.cd_with``'s operations elementwise, so each table's corner is its model's
@@ -116,9 +148,9 @@ class SharedCorners:
     SMALLEST = 8   # fewer tables alike are left to fill their corners each alone
 
     def __init__(self, tables: list):
+        super().__init__(len(tables))   # every table's cell coefficients, (4, tables) a cell
         self.rows = DragRows([t.model for t in tables])
         self.corners: dict = {}   # (i, j) → every table's C_D there, in the order of ``tables``
-        self.coefficients: dict = {}   # (i, j) → every table's cell coefficients there, (4, tables)
         for n, t in enumerate(tables):
             t.shared, t.row = self, n
 
@@ -131,14 +163,11 @@ class SharedCorners:
             values = self.corners[(i, j)] = self.rows.cd_with(m, reynolds, terms, cf)
         return values
 
-    def cells(self, i: int, j: int, rows: np.ndarray) -> np.ndarray:
-        """The bilinear coefficients (4, len(rows)) of cell (i, j) of the tables ``rows`` (their rows here), as
-        ``DragTable.cell`` makes them (kept for every table: the chunk's flights come back to the same cells)."""
-        coefficients = self.coefficients.get((i, j))
-        if coefficients is None:
-            c00, c10, c01, c11 = (self.at(a, b) for a, b in ((i, j), (i + 1, j), (i, j + 1), (i + 1, j + 1)))
-            coefficients = self.coefficients[(i, j)] = np.array((c00, c10 - c00, c01 - c00, c11 - c01 - c10 + c00))
-        return coefficients[:, rows]
+    def _coefficients(self, i: int, j: int) -> tuple:
+        """Cell (i, j)'s coefficients of every table, ``DragTable.cell``'s operations elementwise (kept: the chunk's
+        flights come back to the same cells)."""
+        c00, c10, c01, c11 = (self.at(a, b) for a, b in ((i, j), (i + 1, j), (i, j + 1), (i + 1, j + 1)))
+        return c00, c10 - c00, c01 - c00, c11 - c01 - c10 + c00
 
     @classmethod
     def share(cls, tables: list) -> None:
@@ -159,6 +188,19 @@ def _stacking(models: list) -> list[list[int]]:
         if key is not None:
             groups.setdefault(key, []).append(n)
     return [members for members in groups.values() if len(members) >= SharedCorners.SMALLEST]
+
+
+class _OwnCells(_CellBlocks):
+    """A drag table that shares its corners with none, as ``SharedCorners`` of it alone (``FreeRows._cells``): the
+    coefficients of a cell, (4, 1), its own ``DragTable.cell``'s."""
+
+    def __init__(self, table: DragTable):
+        super().__init__(1)
+        self.table = table
+
+    def _coefficients(self, i: int, j: int) -> np.ndarray:
+        table = self.table
+        return np.array(table.cells.get((i, j)) or table.cell(i, j))[:, None]
 
 
 _CELL_CODE = 1 << 20   # a drag cell's (i, j), 0 ≤ i, j < this, and its SharedCorners' index as one number
@@ -674,8 +716,21 @@ def each_float(fn, x: np.ndarray) -> np.ndarray:
 
 def squares(x: np.ndarray) -> np.ndarray:
     """``v ** 2`` of each element v of the 1-d ``x`` as Python takes it (libm's pow(v, 2.0), which float's ``**``
-    calls for the int 2 too: not always v · v to the last bit)."""
+    calls for the int 2 too: not always v · v to the last bit); +0 of ±0 without the call (pow(±0, y) is +0 for y > 0
+    not an odd integer: C99 Annex F.9.4.4) where all are, the sideways components of a flight along its rail."""
+    if not x.any():
+        return np.zeros(len(x))
     return np.fromiter(map(pow, x.tolist(), repeat(2.0)), float, len(x))
+
+
+def angles_of(cos_a: np.ndarray) -> np.ndarray:
+    """``math.acos`` of each element of the 1-d ``cos_a`` (libm's), +0 of 1.0 without the call (C99 Annex F.9.1.1):
+    the angle of attack of a flight along its axis, most of a calm flight's."""
+    out = np.zeros(len(cos_a))
+    off = np.flatnonzero(cos_a != 1.0)
+    if len(off):
+        out[off] = each_float(math.acos, cos_a[off])
+    return out
 
 
 # a × b = a[_NEXT] b[_AFTER] − a[_AFTER] b[_NEXT], component by component (index arrays: a list costs its conversion)
@@ -710,10 +765,12 @@ class FreeRows:
         self.drag = [b.drag for b in bodies]
         SharedCorners.share(self.drag)
         # the tables' SharedCorners, and each body's table's (its index among them; -1: none) and row there
-        self.corner_sharing = list({id(t.shared): t.shared for t in self.drag if t.shared is not None}.values())
-        index = {id(shared): n for n, shared in enumerate(self.corner_sharing)}
-        self.corner_groups = np.array([index.get(id(t.shared), -1) for t in self.drag])
-        self.corner_rows = np.array([t.row for t in self.drag])
+        # (a table that shares none, its own cells: one ``_OwnCells`` of it however many bodies fly it)
+        owners = {id(t.shared if t.shared is not None else t): t for t in self.drag}
+        self.corner_sharing = [t.shared if t.shared is not None else _OwnCells(t) for t in owners.values()]
+        index = {key: n for n, key in enumerate(owners)}
+        self.corner_groups = np.array([index[id(t.shared if t.shared is not None else t)] for t in self.drag])
+        self.corner_rows = np.array([t.row if t.shared is not None else 0 for t in self.drag])
         first = bodies[0].air.first   # air tables that all start with the same rows: looked up in them at once
         self.air_rows = _first_rows_array(bodies[0].air.atmosphere) if first is not None and all(
             b.air.first is first for b in bodies) else None
@@ -721,6 +778,33 @@ class FreeRows:
         # the bodies whose axis is held along their airspeed (nose_first.NoseFirstBody): None if none is
         held = np.array([b.nose_held for b in bodies])
         self.held = held if held.any() else None
+
+    def take(self, cols: np.ndarray) -> FreeRows:
+        """``FreeRows`` of the bodies ``cols`` (indices here, ascending) alone, taken from these columns (a lock-step
+        whose flights end gathers those still flying anew: the same numbers as built from the bodies, without
+        building them again; their tables' corners shared as here, the latest rows and cells they looked up kept)."""
+        out = object.__new__(FreeRows)
+        out.bodies = [self.bodies[n] for n in cols.tolist()]
+        (out.burn, out.m_s, out.x_s, out.m_burnt, out.cg_burnt, out.i_burnt, out.area, out.length) = (
+            x[cols] for x in (self.burn, self.m_s, self.x_s, self.m_burnt, self.cg_burnt, self.i_burnt, self.area,
+                              self.length))
+        out.sums = tuple(x[cols] for x in self.sums)
+        out.ratio, out.at = self.ratio[cols], np.arange(len(cols))
+        out.cn_rows, out.motors = [self.cn_rows[n] for n in cols.tolist()], [self.motors[n] for n in cols.tolist()]
+        out.curves = _taken_curves(self.curves, cols, len(self.bodies))
+        out.motor_columns = self.motor_columns[:, cols]
+        out.drag = [self.drag[n] for n in cols.tolist()]
+        out.corner_sharing, out.corner_groups, out.corner_rows = (self.corner_sharing, self.corner_groups[cols],
+                                                                  self.corner_rows[cols])
+        out.air_rows, out.last = self.air_rows, None
+        out.held = None if self.held is None or not self.held[cols].any() else self.held[cols]
+        if self._fast is not None:
+            out._fast = self._fast[cols]
+        if self._rows_at is not None:
+            out._rows_at = tuple(x[..., cols] for x in self._rows_at)
+        if self._cells_at is not None:
+            out._cells_at = tuple(x[..., cols] for x in self._cells_at)
+        return out
 
     def __call__(self, t: np.ndarray, s: np.ndarray, last: bool = True) -> np.ndarray:
         """ds/dt (12, bodies) of states ``s`` (12, bodies) at times ``t`` (bodies); ``last``: keep every body's
@@ -743,7 +827,7 @@ class FreeRows:
         qa = half_rho_v * v * self.area
         dot = vel * u
         cos_a = np.minimum(np.maximum((dot[0] + dot[1] + dot[2]) / v, -1.0), 1.0)
-        alpha = each_float(math.acos, cos_a)
+        alpha = angles_of(cos_a)
         k = alpha / (math.pi / (ALPHA_POINTS - 1))
         i = np.minimum(k.astype(np.int64), ALPHA_POINTS - 2)
         w_alpha = k - i
@@ -888,24 +972,31 @@ class FreeRows:
 
     def _cells(self, moved: np.ndarray, go: np.ndarray, i: np.ndarray, j: np.ndarray) -> np.ndarray:
         """The coefficients (4, len(moved)) of the bodies ``moved`` in their drag cells (i, j) (0.0 where not ``go``):
-        the bodies of tables sharing their corners (``SharedCorners``) cell by cell, all of them in one cell at once
-        (a chunk's flights in lock-step are mostly in a few), the others each its own table's ``cell``."""
+        cell by cell of each table's corners (``SharedCorners``, or a table's own, ``_OwnCells``), all the bodies in
+        one cell at once (a chunk's flights in lock-step are mostly in a few); a cell out of the grid, each body's
+        own table's ``cell``."""
         out = np.zeros((4, len(moved)))
-        group = self.corner_groups[moved]
-        shared = go & (group >= 0) & (i >= 0) & (i < _CELL_CODE) & (j >= 0) & (j < _CELL_CODE)
-        alone = np.flatnonzero(go & ~shared)
+        inside = go & (i >= 0) & (i < _CELL_CODE) & (j >= 0) & (j < _CELL_CODE)
+        alone = np.flatnonzero(go & ~inside)
         if len(alone):
             drag = self.drag
             out[:, alone] = np.array([drag[n].cells.get(key) or drag[n].cell(*key) for n, key in
                                       zip(moved[alone].tolist(), zip(i[alone].tolist(), j[alone].tolist()))]).T
-        if shared.any():
-            rows = self.corner_rows[moved]
-            code = np.where(shared, (group * _CELL_CODE + i) * _CELL_CODE + j, -1)   # (group, i, j) as one number
-            for c in np.unique(code).tolist():
-                if c >= 0:
-                    at = np.flatnonzero(code == c)
-                    g, ij = divmod(c, _CELL_CODE * _CELL_CODE)
-                    out[:, at] = self.corner_sharing[g].cells(*divmod(ij, _CELL_CODE), rows[at])
+        at = np.flatnonzero(inside)
+        if len(at):
+            rows = self.corner_rows[moved[at]]
+            code = (self.corner_groups[moved[at]] * _CELL_CODE + i[at]) * _CELL_CODE + j[at]   # (group, i, j) as one
+            cells, which = np.unique(code, return_inverse=True)   # the cells looked up, and which each body's is
+            blocks, places = [], []   # each cell's block (its group's, as g · _CELL_CODE + block) and row there
+            for c in cells.tolist():
+                g, ij = divmod(c, _CELL_CODE * _CELL_CODE)
+                block, place = divmod(self.corner_sharing[g].slot(*divmod(ij, _CELL_CODE)), _CellBlocks.BLOCK)
+                blocks.append(g * _CELL_CODE + block)
+                places.append(place)
+            place = np.array(places)[which]
+            for key, these in _members(np.array(blocks)[which]):   # the bodies of each block at once
+                g, block = divmod(key, _CELL_CODE)
+                out[:, at[these]] = self.corner_sharing[g].blocks[block][place[these], :, rows[these]].T
         return out
 
     def _air(self, z: np.ndarray) -> tuple:
@@ -920,6 +1011,18 @@ class FreeRows:
                 r0, r1 = rows[ia].T, rows[ia + 1].T
                 return r0 + wa * (r1 - r0)
         return np.array([b.air(zn) for b, zn in zip(self.bodies, z.tolist())]).T
+
+
+def _members(keys: np.ndarray) -> list:
+    """[(key, the indices of ``keys`` equal to it)] of each value among ``keys`` (the indices in one slice or
+    array: no pass over them all per value)."""
+    first = int(keys[0])
+    if (keys == first).all():
+        return [(first, slice(None))]
+    values, which = np.unique(keys, return_inverse=True)
+    order = np.argsort(which, kind="stable")
+    ends = np.cumsum(np.bincount(which)).tolist()
+    return [(key, order[start:end]) for key, start, end in zip(values.tolist(), [0] + ends[:-1], ends)]
 
 
 def _curves(bodies: list) -> list:
@@ -940,6 +1043,20 @@ def _curves(bodies: list) -> list:
             tables = np.array([bodies[n].v.mass_table for n in members]) if key[3] else None
             curve = (np.array(key[0]), np.array(key[1]), np.array(key[2]), tables)
         out.append((curve, np.array(members)))
+    return out
+
+
+def _taken_curves(curves: list, cols: np.ndarray, n: int) -> list:
+    """``_curves`` of the bodies ``cols`` (indices, ascending, of ``n`` bodies) alone, from those of all ``n``."""
+    index = np.full(n, -1)
+    index[cols] = np.arange(len(cols))
+    out = []
+    for curve, members in curves:
+        keep = index[members] >= 0
+        if keep.any():
+            if curve is not None and curve[3] is not None:
+                curve = (*curve[:3], curve[3][keep])
+            out.append((curve, index[members[keep]]))
     return out
 
 
@@ -1076,7 +1193,7 @@ class RailRows:
             on = speed[moving]
             cos_a = np.maximum(-1.0, np.minimum(1.0, (rx[moving] * ux[moving] + ry[moving] * uy[moving]
                                                      + rz[moving] * uz[moving]) / on))
-            angles = each_float(math.acos, cos_a)
+            angles = angles_of(cos_a)
             reynolds = np.maximum(on * self.length[moving] / nu[moving], 1.0)
             cd = self._cd(moving, on / a[moving], reynolds)
             alpha[moving] = angles
