@@ -764,3 +764,15 @@ def test_mach_shows_the_cp_there_but_does_not_move_the_go_no_go(run_cli, write_d
         assert checks["margin_launch"]["value"] == base_checks["margin_launch"]["value"], mach
         assert "CP at Mach 0.3" in checks["margin_launch"]["message"]
         assert checks["margin_burnout"]["value"] == base_checks["margin_burnout"]["value"], mach
+
+
+def test_a_small_parachute_on_a_cd_no_canopy_has_is_judged_at_the_highest_real_one(run_cli, write_design):
+    """A 65 mm canopy at the memo's cd 1.3 landed at 11.0 m/s, a warning (GO), where at 0.95, the most any canopy
+    has on its nominal diameter, it lands at 12.9 m/s: more than twice the 6 m/s, a no-go."""
+    data, high = run(run_cli, write_design, variant("diameter = 300", "diameter = 65\ncd = 1.3"))
+    c = high["descent_rate"]
+    assert c["status"] == "fail" and data["ready"] == "no-go" and c["value"] < 12.0
+    at_most = float(c["message"].split("Even at 0.95, the highest any canopy has, it lands at ")[1].split(" m/s")[0])
+    _, real = run(run_cli, write_design, variant("diameter = 300", "diameter = 65\ncd = 0.95"))
+    assert at_most == pytest.approx(real["descent_rate"]["value"], rel=0.02)
+    assert real["descent_rate"]["status"] == "fail"

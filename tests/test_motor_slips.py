@@ -189,11 +189,13 @@ def test_the_sign_off_hashes_the_motor_file_given_by_motor_or_by_the_design(run_
 
     def signed(pdf: Path) -> str:
         return " ".join(page.extract_text() for page in pypdf.PdfReader(pdf).pages).replace("\n", " ")
-    code, out, err = run_cli("report", EXAMPLES / "alpha.toml", "--motor", MOTORS / "C6_x2.eng", "-o", tmp_path / "a.pdf")
+    code, out, err = run_cli("report", EXAMPLES / "alpha.toml", "--motor", MOTORS / "C6_x2.eng",
+                             "-o", tmp_path / "a.pdf")
     assert code == 0, err
     text = signed(tmp_path / "a.pdf")
     assert f"C6_x2.eng (SHA-256 {sha256(MOTORS / 'C6_x2.eng')[:12]}…)" in text
-    assert sha256(MOTORS / "C6_x2.eng") in text and f"alpha.toml (SHA-256 {sha256(EXAMPLES / 'alpha.toml')[:12]}" in text
+    assert sha256(MOTORS / "C6_x2.eng") in text
+    assert f"alpha.toml (SHA-256 {sha256(EXAMPLES / 'alpha.toml')[:12]}" in text
     (tmp_path / "mine.eng").write_bytes((MOTORS / "C6_x2.eng").read_bytes())   # a design's own `file =`
     design = alpha(tmp_path, ('file = "Estes_C6.eng"', 'file = "mine.eng"'))
     assert run_cli("report", design, "-o", tmp_path / "b.pdf")[0] == 0

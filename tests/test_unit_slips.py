@@ -81,6 +81,7 @@ def test_the_rail_rule_is_one_for_every_unit():
     assert limits.rail_under_rocket(1, "m", 1.2) is None       # 1 ft is shorter still: 1 m it is
     assert limits.rail_under_rocket(36, "in", 1.02) is None    # 36 ft is no rail
     assert limits.rail_under_rocket(150, "cm", 1.0) is None    # as long as the rocket
+    assert limits.rail_under_rocket(90, "cm", 1.0) is None     # a 3 ft rod under a 1 m rocket: usual
     assert limits.rail_under_rocket(900, "mm", 1.2) is None    # 900 mm it is: no one types a rail's cm in a mm file
     assert '"1.5 m"' in limits.rail_under_rocket(1.5, "ft", 1.2)   # a rail's metres bare in a feet file
 

@@ -225,7 +225,8 @@ def margin_bands(t: stability.Thresholds) -> dict:
 
 # Extras that are human text (the terminal's lines) stay out of the data; the flight points are named as in
 # ``fly`` (``at_max_mach``: the margin there; ``max_mach`` is the peak Mach number itself).
-_NOT_IN_JSON = ("summary_lines", "openrocket_lines", "launch_notes", "staged_flight")   # the terminal's lines; a flight object
+# the terminal's lines; a flight object
+_NOT_IN_JSON = ("summary_lines", "openrocket_lines", "launch_notes", "staged_flight")
 _EXTRA_KEYS = {"max_mach": "at_max_mach", "max_q": "at_max_q"}
 
 

@@ -886,7 +886,12 @@ def _recovery(a, flight, rocket) -> list[Check]:
                                               f"that damages a model: its {rocket.recovery.kind} hardly slows it "
                                               f"({_goal_parachute(a, rate)} gives {DESCENT_GOAL:g} m/s)."))
         elif (high_cd := nominal_cd_above_any_canopy(rocket.recovery, rate)) is not None:
-            out.append(_descent("warn", rate, high_cd))
+            # judged at the highest cd a canopy has there: a cd no canopy has must not pass a landing none would
+            at_most = rate * math.sqrt(rocket.recovery.cd / NOMINAL_CD_MAX)   # v ∝ 1/√cd (memo eq. 25)
+            hard = at_most > DESCENT_FAIL
+            out.append(_descent("fail" if hard else "warn", rate, high_cd + (
+                f" Even at {NOMINAL_CD_MAX:g}, the highest any canopy has, it lands at {at_most:.1f} m/s, more than "
+                f"twice the {DESCENT_WARN:g} m/s that damages a model." if hard else "")))
         elif rate > DESCENT_WARN:
             out.append(_descent("warn", rate, f"It lands at {rate:.1f} m/s: {_goal_parachute(a, rate)} gives "
                                               f"{DESCENT_GOAL:g} m/s."))

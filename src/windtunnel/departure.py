@@ -39,8 +39,8 @@ def burning_past_apogee(flight, motor) -> tuple | None:
                 f"burning ({motor.burn_time:.2f} s burn), {flight.apogee.altitude:.1f} m at most: too heavy for its "
                 "motor (a lighter rocket or a motor with more thrust).")
     return ("after apogee",
-            f"It peaks at {flight.apogee.time:.2f} s, {flight.apogee.altitude:.0f} m up, before its {motor.designation} "
-            f"burns out ({motor.burn_time:.2f} s burn): it turns over and is driven down under power, or deploys "
+            f"It peaks at {flight.apogee.time:.2f} s, {flight.apogee.altitude:.0f} m up, before its "
+            f"{motor.designation} burns out ({motor.burn_time:.2f} s burn): it turns over and is driven down under power, or deploys "
             "with its motor burning (a lighter rocket or a motor with more thrust).")
 
 
@@ -57,8 +57,8 @@ def slow_departure(checks, burn_ratio: float) -> tuple[float, float] | None:
 def in_wind_limit(rocket, launch, wind_limit: float, speed: float, ratio: float, burn_ratio: float,
                   fly_in) -> tuple | None:
     """The ``departure`` check's (status, value, number, message) for a slow departure (``speed`` m/s off the rail,
-    thrust-to-weight ``ratio`` to there, ``burn_ratio`` over the burn): flown by ``fly_in(launch)`` (checks.wind_flight) in a crosswind at ``wind_limit``
-    from the ``launch``'s own direction, in its air. None when that flight cannot be flown."""
+    thrust-to-weight ``ratio`` to there, ``burn_ratio`` over the burn): flown by ``fly_in(launch)``
+    (checks.wind_flight) in a crosswind at ``wind_limit`` from the ``launch``'s own direction, in its air. None when that flight cannot be flown."""
     def judged(w: float):
         flight = fly_in(replace(launch, wind=replace(launch.wind, speed=w, turbulence=0.0)))   # steady
         if flight is None:

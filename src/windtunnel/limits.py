@@ -241,9 +241,11 @@ def rail_under_rocket(number: float, unit: str, rocket_length: float) -> str | N
     (``rocket_length``, m) where the other measuring system reads it as a longer launch rail or rod (None: no such
     slip). A bare 36 in a cm design is a 0.36 m rail under a 1 m rocket, and 36 in a rod (0.91 m): asked, as a bare
     36 in a mm design is (36 mm is no rail at all), rather than flown from a rail a third the rocket's length. The
-    slip is a rod's inches (or a rail's metres) typed bare: a 900 in a mm file is 900 mm, never 900 cm."""
+    slip is a rod's inches (or a rail's metres) typed bare: a 900 in a mm file is 900 mm, never 900 cm. A rail a
+    little shorter than the rocket is usual (a 3 ft rod under a 1 m rocket: a bare 90 in a cm file was asked); one
+    under half its length, hardly any guide, is asked."""
     rail, plausible = number * units.LENGTH[unit], RANGES["rail_length"]
-    if rail >= rocket_length:
+    if rail >= 0.5 * rocket_length:
         return None
     other = ("mm", "cm", "m") if unit in IMPERIAL else IMPERIAL
     longer = fitting_unit(number, max(rail, plausible.low), plausible.high, unit, other,

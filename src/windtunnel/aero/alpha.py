@@ -527,9 +527,9 @@ def _at_other_mach(model: AlphaModel, rocket: Rocket, mach: float) -> AlphaModel
             c = next(lift)
             t = _lifting_term(t.name, t.kind, t.term, c.cn_alpha, t.cn90, t.plate, c.cp, t.x90)
         terms.append(t)
-    return AlphaModel(terms=tuple(terms), reference_area=model.reference_area, reference_diameter=model.reference_diameter,
-                      length=model.length, mach=mach, coefficients=model.coefficients, eta=model.eta, roll=model.roll,
-                      barrowman=aero)
+    return AlphaModel(terms=tuple(terms), reference_area=model.reference_area,
+                      reference_diameter=model.reference_diameter, length=model.length, mach=mach,
+                      coefficients=model.coefficients, eta=model.eta, roll=model.roll, barrowman=aero)
 
 
 def cp_rows(models, angles: Angles) -> list[np.ndarray]:

@@ -227,8 +227,8 @@ def barrowman(rocket: Rocket, mach: float = 0.3, roll: float | None = None) -> B
     """Whole rocket: CNα = Σ CNα_i, X_cp = Σ CNα_i X_i / Σ CNα_i (Barrowman 1967 eqs. 3-106, 3-107).
 
     With 1- or 2-fin sets, or fins unevenly spaced, the result depends on the roll angle; the roll that puts
-    the CP furthest forward (the least stable) governs, taken for all fin sets together. Kept with the rocket: one assessment
-    asks it at the rail exit's Mach twice (its check, and the memo flight's).
+    the CP furthest forward (the least stable) governs, taken for all fin sets together. Kept with the rocket: one
+    assessment asks it at the rail exit's Mach twice (its check, and the memo flight's).
     """
     return kept.on(rocket, ("barrowman", mach, roll), lambda: _barrowman(rocket, mach, roll))
 
