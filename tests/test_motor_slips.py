@@ -246,3 +246,20 @@ def test_a_curve_ending_above_zero_thrust_warns_saying_what_is_flown(run_cli):
     assert "does not end at zero thrust" in run_cli("fly", EXAMPLES / "alpha.toml", "--motor",
                                                     MOTORS / "C6_nozero.eng")[1]
     assert "motor_curve" not in checks(analyze_json(run_cli, EXAMPLES / "alpha.toml"))
+
+
+def test_a_mesh_motor_placed_by_its_front_in_the_with_file_is_no_go(run_cli, tmp_path):
+    """A mesh's motor is placed off flush only by its --with file's [motor] position, the design format's aft end:
+    `position = 200` for the Alpha mesh's 70 mm C6 (270 - 70) read GO at 1.43 cal, flush it is 0.92, NO-GO."""
+    def extras(position: int) -> Path:
+        path = tmp_path / f"with{position}.toml"
+        path.write_text('units = { length = "mm", mass = "g" }\n[[mass]]\nname = "camera"\nmass = 35\nposition = 250\n'
+                        f'[motor]\ndesignation = "C6-5"\nmount_diameter = 18\nposition = {position}\n'
+                        '[recovery]\nkind = "parachute"\ndiameter = 300\n', "utf-8")
+        return path
+    mesh = ("analyze", ROOT / "meshes" / "alpha.stl", "--units", "mm", "--material", "PLA", "--wall", "1.2 mm",
+            "--infill", "20", "--json", "--with")
+    front = checks(json.loads(run_cli(*mesh, extras(200))[1]))["motor_fit"]
+    assert front["status"] == "fail" and "reads as its front" in front["message"]
+    recessed = checks(json.loads(run_cli(*mesh, extras(230))[1]))["motor_fit"]   # a recess, no coincidence: warned
+    assert recessed["status"] == "warn"

@@ -529,7 +529,8 @@ def _nozzle_inside(rocket: Rocket, mount) -> list[Finding]:
     tail = "the tail" if last.x1 >= rocket.length - 1e-9 else f"the aft end of '{last.name}'"
     said = (f"the {mount.motor.designation}'s nozzle is {_text(rocket, inside)} ahead of {tail}: its exhaust would "
             "fill the tube; ")
-    design = rocket.source.lower().endswith(".toml")
+    # a design's [motor] position, or a mesh's --with file's (the one way a mesh's motor is placed off flush)
+    design = rocket.source.lower().endswith(".toml") or rocket.mesh is not None
     flush = _front_read(rocket, mount, last) if design else None
     if flush is not None:
         return [Finding("motor_fit", "fail", _text(rocket, inside), f"≤ {_text(rocket, mount.motor.diameter)}",
