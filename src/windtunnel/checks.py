@@ -11,8 +11,9 @@ fixed-step method in still air (``flight.trajectory.fly``, scipy-free). Then eve
 - the envelope: the crosswind at rail exit the rocket takes with the required margin, against the usual
   launch limit of 20 mph (NFPA 1122; NAR safety code); fail when a wind within that limit makes it unstable;
 - rail-exit speed (15 m/s guideline), thrust-to-weight (average thrust until rail exit over the lift-off
-  weight: warn below 5, fail at or below 1, NAR/Tripoli practice); below either, with no wind given, the
-  departure flown in a crosswind at the wind limit (departure.py); a motor still burning at apogee;
+  weight: warn below 5, fail at or below 1, NAR/Tripoli practice); below either, or below 5 over the whole
+  burn, the departure flown in a steady crosswind at the wind limit (departure.py); a motor still burning at
+  apogee;
 - motor fit and geometry (``plausibility.py``);
 - the safety code it flies under (``safety_code.py``): a model rocket (NFPA 1122) or high power (NFPA 1127) and
   the certification level, from every motor it carries, their propellant and its lift-off mass;

@@ -22,6 +22,8 @@ from dataclasses import replace
 # launcher lean) it has weathercocked more than any launcher may tilt it; past 45° it climbs more sideways than up.
 PATH_WARN, PATH_FAIL = 30.0, 45.0   # deg of turn
 SLOW_BURN = 5.0                     # thrust-to-weight over the burn below which it climbs slowly all along
+BURNING_SAID = {"still burning": "it comes back to the ground with its motor still burning",
+                "after apogee": "its motor still burns at its apogee"}   # burning_past_apogee's, in a clause
 BISECTIONS = 5                      # the wind it may fly in, to 1/32 of the limit (0.28 m/s of 8.9)
 
 
@@ -40,8 +42,8 @@ def burning_past_apogee(flight, motor) -> tuple | None:
                 "motor (a lighter rocket or a motor with more thrust).")
     return ("after apogee",
             f"It peaks at {flight.apogee.time:.2f} s, {flight.apogee.altitude:.0f} m up, before its "
-            f"{motor.designation} burns out ({motor.burn_time:.2f} s burn): it turns over and is driven down under power, or deploys "
-            "with its motor burning (a lighter rocket or a motor with more thrust).")
+            f"{motor.designation} burns out ({motor.burn_time:.2f} s burn): it turns over and is driven down under "
+            "power, or deploys with its motor burning (a lighter rocket or a motor with more thrust).")
 
 
 def slow_departure(checks, burn_ratio: float) -> tuple[float, float] | None:
@@ -58,7 +60,8 @@ def in_wind_limit(rocket, launch, wind_limit: float, speed: float, ratio: float,
                   fly_in) -> tuple | None:
     """The ``departure`` check's (status, value, number, message) for a slow departure (``speed`` m/s off the rail,
     thrust-to-weight ``ratio`` to there, ``burn_ratio`` over the burn): flown by ``fly_in(launch)``
-    (checks.wind_flight) in a crosswind at ``wind_limit`` from the ``launch``'s own direction, in its air. None when that flight cannot be flown."""
+    (checks.wind_flight) in a crosswind at ``wind_limit`` from the ``launch``'s own direction, in its air. None when
+    that flight cannot be flown."""
     def judged(w: float):
         flight = fly_in(replace(launch, wind=replace(launch.wind, speed=w, turbulence=0.0)))   # steady
         if flight is None:
@@ -66,8 +69,7 @@ def in_wind_limit(rocket, launch, wind_limit: float, speed: float, ratio: float,
         if flight.dynamics.tumbled:
             return math.inf, ("tumbles", "its angle of attack passes 45°: it no longer flies nose first")
         if (burning := burning_past_apogee(flight, rocket.motor.motor)) is not None:
-            return math.inf, (burning[0], "it comes back to the ground with its motor still burning"
-                              if burning[0] == "still burning" else "its motor still burns at its apogee")
+            return math.inf, (burning[0], BURNING_SAID[burning[0]])
         if flight.burnout is None:
             return None, None
         return math.degrees(abs(flight.dynamics.weathercock)), None

@@ -237,7 +237,7 @@ IMPERIAL = ("in", "ft")
 
 
 def rail_under_rocket(number: float, unit: str, rocket_length: float) -> str | None:
-    """What is wrong with a bare rail length, ``number`` in the design's ``unit``, shorter than the rocket
+    """What is wrong with a bare rail length, ``number`` in the design's ``unit``, under half the rocket's length
     (``rocket_length``, m) where the other measuring system reads it as a longer launch rail or rod (None: no such
     slip). A bare 36 in a cm design is a 0.36 m rail under a 1 m rocket, and 36 in a rod (0.91 m): asked, as a bare
     36 in a mm design is (36 mm is no rail at all), rather than flown from a rail a third the rocket's length. The

@@ -16,8 +16,8 @@ from .common import (Finite, Seconds, as_it_is, check_outputs, check_plot_format
 
 def rail_length(text: str | None, default_unit: str = "m", rocket_length: float | None = None) -> float:
     """The --rail option in metres (default 1 m, the usual launch rod); a bare number is in the design's unit
-    (in metres where there is no one design, as for batch and sweep), and one that reads there as a rail shorter
-    than the rocket (``rocket_length``, m) where the other measuring system makes it a longer one is asked for its
+    (in metres where there is no one design, as for batch and sweep), and one that reads there as a rail under half
+    the rocket's length (``rocket_length``, m) where the other measuring system makes it a longer one is asked for its
     unit (``limits.rail_under_rocket``), as one that is no rail at all is."""
     from ..limits import RANGES, rail_under_rocket
     if text is None:
