@@ -125,6 +125,7 @@ def main(argv=None) -> None:
         sys.stdout, sys.stderr = out, err
 
 
+INTERNAL_ERROR = 3   # 0: done (go with --check), 1: not go with --check, 2: a mistake in the input
 NO_ARGS = getattr(click.exceptions, "NoArgsIsHelpError", ())   # click 8.2's; 8.1 shows the help itself
 
 
@@ -152,6 +153,12 @@ def _run(argv) -> None:
         sys.exit(exc.exit_code)
     except click.exceptions.Exit as exc:
         sys.exit(exc.exit_code)
+    except Exception:   # noqa: BLE001 — our own bug: its traceback to report, and a code no verdict or mistake has
+        import traceback
+        traceback.print_exc()
+        click.echo(f"windtunnel: internal error (a bug in windtunnel, not a verdict on the rocket): please report it "
+                   f"with the traceback above; exit code {INTERNAL_ERROR}", err=True)
+        sys.exit(INTERNAL_ERROR)
 
 
 def _comma_hint(exc: click.UsageError) -> str:
