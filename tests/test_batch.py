@@ -199,7 +199,7 @@ def test_an_error_of_ours_in_a_row_is_marked_a_bug_and_the_batch_exits_1(run_cli
         raise ValueError("operands could not be broadcast together")
     monkeypatch.setattr(studies_assess, "assess", broken)
     code, out, err = run_cli("batch", EXAMPLES / "alpha.toml", "--workers", "1", "--json")
-    assert code == 1 and "internal error" in err
+    assert code == 3 and "internal error" in err
     assert json.loads(out)["rows"][0]["error"].startswith("internal error (a bug, please report it): ValueError")
 
 

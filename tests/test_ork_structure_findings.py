@@ -227,7 +227,7 @@ def test_a_utf16_file_whose_declaration_says_utf8_is_read_by_its_byte_order_mark
 
 def test_a_staging_refusal_is_said_in_batch_as_a_case_not_covered(tmp_path, run_cli):
     """The booster separating 3 s after the sustainer lights: analyze refuses it in one line, and batch said it was a
-    bug (an internal error, exit 1)."""
+    bug (an internal error)."""
     path = edited(tmp_path, TWO_STAGE, ("<separationdelay>0.0</separationdelay>",
                                         "<separationdelay>3.0</separationdelay>"), count=0)
     from windtunnel.studies.rows import failure

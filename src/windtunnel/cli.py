@@ -13,7 +13,7 @@ import warnings
 
 import click
 
-from .errors import InputError, printable
+from .errors import INTERNAL_ERROR, InputError, printable
 from .sentences import capitalised
 
 # name → one-line help (shown by --help without importing the command's module)
@@ -125,7 +125,6 @@ def main(argv=None) -> None:
         sys.stdout, sys.stderr = out, err
 
 
-INTERNAL_ERROR = 3   # 0: done (go with --check), 1: not go with --check, 2: a mistake in the input
 NO_ARGS = getattr(click.exceptions, "NoArgsIsHelpError", ())   # click 8.2's; 8.1 shows the help itself
 
 

@@ -5,6 +5,9 @@ import re
 
 MAX_PART = 240      # characters of a file name or field shown (a 2 MB name must not flood the terminal)
 MAX_MESSAGE = 600   # of the message: ours, with its remedy at the end, may quote the user's words
+# The command line's exit code for a bug in windtunnel (0: done, go with --check; 1: not go with --check; 2: a
+# mistake in the input)
+INTERNAL_ERROR = 3
 # C0 controls (newline, escape, BEL, NUL, …), DEL and C1 controls: never written raw to a terminal.
 _CONTROL = re.compile(r"[\x00-\x1f\x7f-\x9f]")
 

@@ -508,10 +508,13 @@ def wrote_line(wrote: str, rows: list[dict], noun: str) -> str:
 
 
 def exit_on_bugs(rows: list[dict]) -> None:
-    """Exit 1 when a study's row holds one of our own errors (``studies.rows.failure`` marks them)."""
+    """Exit 3 (``errors.INTERNAL_ERROR``, as for a bug anywhere) when a study's row holds one of our own errors
+    (``studies.rows.failure`` marks them)."""
     import sys
+
+    from ..errors import INTERNAL_ERROR
     bugs = sum(1 for row in rows if str(row.get("error") or "").startswith("internal error"))
     if bugs:
         click.echo(f"windtunnel: {bugs} row(s) hit an internal error (a bug in windtunnel: please report it)",
                    err=True)
-        sys.exit(1)
+        sys.exit(INTERNAL_ERROR)
