@@ -47,9 +47,10 @@ def mach_page(pages: Pages, a: Analysis) -> None:
     if a.rocket.motor is not None and not r.mass_only:
         ax.axhline(units.to(a.burnout.cg, u), color="black", lw=0.8, ls=":", label="CG at burnout")
     flight = [a.extras.get(k) for k in ("max_mach", "max_q") if a.extras.get(k)]
-    for point, marker in zip(flight, ("o", "s")):
-        ax.plot([point["mach"]], [units.to(point["cp"], u)], marker, color=drawing.CP_COLOR, ms=4)
-        ax.plot([point["mach"]], [units.to(point["cg"], u)], marker, color="black", ms=4)
+    # max q hollow and larger: where it is the instant of max Mach (a short burn's coast), both still show
+    for point, style in zip(flight, ({"marker": "o", "ms": 4}, {"marker": "s", "ms": 7, "mfc": "none", "mew": 0.9})):
+        ax.plot([point["mach"]], [units.to(point["cp"], u)], ls="none", color=drawing.CP_COLOR, **style)
+        ax.plot([point["mach"]], [units.to(point["cg"], u)], ls="none", color="black", **style)
     ax.set_ylabel(f"from the nose tip, {u}")
     ax.set_xlabel("Mach number")
     ax.set_title("CP (red), CG (black) and CNα (dash-dot) against Mach; grey: transonic", loc="left",
@@ -65,7 +66,7 @@ def mach_page(pages: Pages, a: Analysis) -> None:
     ax.legend(fontsize=7, loc="best")
     pages.y += 10.0
     if flight:
-        pages.text("Markers: the CP and the CG at the flight's max Mach (●) and max q (■).", size=7, color=GREY)
+        pages.text("Markers: the CP and the CG at the flight's max Mach (●) and max q (□).", size=7, color=GREY)
 
     pages.heading("CNα, CP and the margins against Mach")
     cp = sweep.cp_at(TABLE_MACHS)
