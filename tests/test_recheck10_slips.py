@@ -33,3 +33,11 @@ def test_a_bearing_of_minus_zero_is_zero(run_cli):
     code, out, err = run_cli("fly", EXAMPLES / "alpha.toml", "--wind", "3 m/s", "--wind-from", "-0", "--json")
     assert code == 0, err
     assert "-0.0" not in out
+
+
+@pytest.mark.parametrize("written, density", [("Delrin", 1420.0), ("acetal", 1420.0), ("POM", 1420.0),
+                                              ("Lexan", 1200.0), ("cork", 240.0)])
+def test_rail_button_and_other_everyday_materials_are_known(written, density):
+    """A rail button of Delrin was refused ("did you mean 'depron'?", a 40 kg/m³ foam): OpenRocket's own rail
+    button material, 1420 kg/m³ in its database."""
+    assert materials.density(written) == density

@@ -12,6 +12,8 @@ DENSITY = {
     "birch plywood": 630.0,
     "plywood": 630.0,
     "spruce": 450.0,
+    "maple": 755.0,
+    "cork": 240.0,
     "pine": 530.0,
     "cardboard": 680.0,
     "kraft phenolic": 950.0,
@@ -29,6 +31,7 @@ DENSITY = {
     "polycarbonate": 1200.0,
     "acrylic": 1190.0,
     "pvc": 1390.0,
+    "delrin": 1420.0,   # acetal (POM): OpenRocket's rail-button material
     "styrofoam": 30.0,
     "depron": 40.0,
     "aluminium": 2700.0,
@@ -38,9 +41,11 @@ DENSITY = {
     "titanium": 4500.0,
 }
 
-# Trade names of a material in the table: G10 and FR4 are glass-fibre epoxy laminates (NEMA LI 1 grades), the
-# fibreglass fin stock is sold as.
-ALIASES = {"g10": "fibreglass", "fr4": "fibreglass"}
+# Trade and chemical names of a material in the table: G10 and FR4 are glass-fibre epoxy laminates (NEMA LI 1
+# grades), the fibreglass fin stock is sold as; Delrin is DuPont's acetal (polyoxymethylene, POM); Lexan SABIC's
+# polycarbonate.
+ALIASES = {"g10": "fibreglass", "fr4": "fibreglass", "acetal": "delrin", "pom": "delrin", "polyoxymethylene": "delrin",
+           "lexan": "polycarbonate"}
 
 
 def _forms(name: str, loose: bool = False) -> list[str]:
