@@ -538,10 +538,10 @@ def _measured_cg(a) -> list[Check]:
     off = abs(measured - predicted) / d
     if off <= MEASURED_FAR:
         return []
-    way = "ahead of" if measured < predicted else "behind"
-    return [Check("measured_cg", "warn", f"{off:.1f} cal", f"≤ {MEASURED_FAR:g} cal", off, MEASURED_FAR, "cal",
+    way, shown = "ahead of" if measured < predicted else "behind", stability.above(off, MEASURED_FAR)
+    return [Check("measured_cg", "warn", f"{shown} cal", f"≤ {MEASURED_FAR:g} cal", off, MEASURED_FAR, "cal",
                   f"The measured CG ({units.to(measured, unit):.4g} {unit}, --cg) is "
-                  f"{units.to(abs(measured - predicted), unit):.4g} {unit} ({off:.1f} cal) {way} the "
+                  f"{units.to(abs(measured - predicted), unit):.4g} {unit} ({shown} cal) {way} the "
                   f"{units.to(predicted, unit):.4g} {unit} the design's parts put it at: measure it again ready to "
                   "fly (motor and recovery in), or correct the design's masses; the margins here are the measured "
                   "CG's.", "at_most")]

@@ -48,6 +48,14 @@ def below(calibers: float, bound: float) -> str:
     return f"{calibers:.{digits}f}"
 
 
+def above(value: float, bound: float, digits: int = 1) -> str:
+    """A number over ``bound`` with the digits that show it over: 1.013 reads "1.01", not "1.0" beside a
+    "≤ 1" it passes."""
+    while digits < 6 and round(value, digits) <= bound:
+        digits += 1
+    return f"{value:.{digits}f}"
+
+
 def verdict(calibers: float, thresholds: Thresholds = Thresholds(), when: str = "at launch") -> tuple[str, str]:
     """(verdict word, one-sentence reason) for the governing (smallest) margin."""
     t = thresholds
