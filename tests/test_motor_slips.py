@@ -269,7 +269,8 @@ def test_an_rse_curve_ending_above_zero_thrust_warns_as_an_eng_does(tmp_path):
     (closed,), (open_,) = parse_rse(text, "rse_d12.rse"), parse_rse(cut, "cut.rse")
     assert not any("end at zero" in n for n in closed.notes)
     assert open_.thrust[-1] == 0.0 and open_.thrust[-2] > 0.0
-    assert any(n.startswith("cut.rse: engine D12's thrust curve does not end at zero thrust") for n in open_.notes)
+    assert any(n.startswith("cut.rse: engine D12's thrust curve does not end at zero thrust") and
+               "RockSim curves end at zero" in n for n in open_.notes)
     # a tail written short of zero, under 2 % of the peak (SCR's A3 .rse ends at 0.017 N), is closed but not said
     last = cut[cut.rindex('<eng-data'):cut.index('</data>')]
     tail = cut.replace(last, '<eng-data cg="35." f="0.1" m="0." t="1.9"/>\n')

@@ -55,10 +55,11 @@ def cut_short(thrusts) -> bool:
     return thrusts[-1] > UNCLOSED_SHARE * max(thrusts)
 
 
-def unclosed(time: float, thrust: float, source: str, where: str) -> str:
-    """The sentence of a curve whose last point (``time``, ``thrust``) is not at zero thrust, as RASP files end and
-    OpenRocket's readers expect them to: flown as written, the thrust falling to zero a millisecond after it. A file
-    cut short (a truncated download, a copied curve missing its last line) loses its tail unseen otherwise."""
-    return (f"{source}: {where}'s thrust curve {UNCLOSED} (its last point is {thrust:g} N at {time:g} s; RASP "
+def unclosed(time: float, thrust: float, source: str, where: str, kind: str = "RASP") -> str:
+    """The sentence of a curve whose last point (``time``, ``thrust``) is not at zero thrust, as RASP (.eng) and
+    RockSim (.rse, ``kind``) files end and OpenRocket's readers expect them to: flown as written, the thrust falling to
+    zero a millisecond after it. A file cut short (a truncated download, a copied curve missing its last line) loses
+    its tail unseen otherwise."""
+    return (f"{source}: {where}'s thrust curve {UNCLOSED} (its last point is {thrust:g} N at {time:g} s; {kind} "
             "curves end at zero): flown as written, the thrust falling to zero in the millisecond after it; if the "
             "file was cut short, its missing tail is not flown")
