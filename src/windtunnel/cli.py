@@ -161,9 +161,15 @@ def _run(argv) -> None:
 
 
 def _comma_hint(exc: click.UsageError) -> str:
-    """For click's "'0,3' is not a valid float.": what to write instead (a German or French decimal comma)."""
+    """For click's "'0,3' is not a valid float.": what to write instead (a German or French decimal comma); for
+    its "File 'a\\b.toml' does not exist.", a Windows path's (inputs.files.backslashes)."""
     from .units import comma_advice, typed_decimal
 
+    path = re.search(r"'([^']*)' does not exist", exc.format_message())
+    if path:
+        from .inputs.files import backslashes
+        windows = backslashes(path.group(1).replace("\\\\", "\\"))   # (click shows each backslash doubled)
+        return f" {capitalised(windows)}" if windows else ""
     typed = re.search(r"'([^']*)' is not a valid (?:float|number)", exc.format_message())
     word = typed.group(1).strip() if typed else ""
     dotted = typed_decimal(word)

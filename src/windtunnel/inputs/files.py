@@ -11,6 +11,7 @@ what it is (``file_kind`` reads that from the first bytes).
 from __future__ import annotations
 
 import os
+import re
 import stat
 import time
 from pathlib import Path
@@ -85,11 +86,24 @@ def state(path: Path) -> tuple | None:
     return str(path), st.st_dev, st.st_ino, st.st_size, st.st_mtime_ns, st.st_ctime_ns
 
 
+def backslashes(typed: str) -> str | None:
+    """For a path typed with Windows' backslashes on a system whose folders are separated by "/" (where a
+    backslash is a character of the name), what to write instead; None where that is not the slip."""
+    if os.sep != "/" or "\\" not in typed:
+        return None
+    if re.match(r"[A-Za-z]:\\", typed):   # C:\Users\…: a Windows machine's file, no path here
+        return "a Windows path (C:\\…): give the file's path on this machine, folders separated by /"
+    forward = typed.replace("\\", "/")
+    return f"did you mean {forward}? (folders are separated by / here, not \\)"
+
+
 def missing(path: str | Path) -> str:
     """What is wrong with a path that names no file: a symbolic link to nothing, or "no such file" with the
     name in the other case when there is one (``Rocket.STL`` beside ``rocket.stl``: a name typed on Windows or
     macOS, whose file systems ignore case)."""
     path = Path(path)
+    if (windows := backslashes(str(path))) is not None:
+        return f"no such file; {windows}"
     if path.is_symlink():
         try:
             os.stat(path)

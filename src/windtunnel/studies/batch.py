@@ -49,7 +49,10 @@ def expand(arguments: list[str]) -> tuple[list[Path], list[str], list[str]]:
         elif glob.has_magic(arg) and not path.exists():
             found = _matching(arg, known)
             if not found:
-                empty.append(InputError(arg, "", "matches no design, mesh or .ork file" + _other_case(arg, known)))
+                from ..inputs.files import backslashes
+                windows = backslashes(arg)
+                empty.append(InputError(arg, "", "matches no design, mesh or .ork file" + (
+                    f"; {windows}" if windows else _other_case(arg, known))))
             out += found
         else:
             out.append(path)
