@@ -66,7 +66,8 @@ def default_pivots(length: float, count: int = 200) -> np.ndarray:
 def alpha_grid(start_deg: float = 0.0, stop_deg: float = 90.0, step_deg: float = 1.0) -> np.ndarray:
     """An α grid in rad from ``start:stop:step`` in degrees (start must be 0, the released state)."""
     if start_deg != 0 or step_deg <= 0 or not 0 < stop_deg <= 90:
-        raise ValueError("the α grid is 0:STOP:STEP with 0 < STOP ≤ 90 and STEP > 0")
+        raise ValueError("the α grid is 0:STOP:STEP (from 0, the released state each pivot starts from) with "
+                         "0 < STOP ≤ 90 and STEP > 0")
     n = int(math.floor(stop_deg / step_deg + 1e-9))
     deg = np.arange(n + 1) * step_deg
     if deg[-1] < stop_deg - 1e-9:

@@ -133,8 +133,8 @@ def document(exp, env) -> dict:
 
 @click.command("pivot")
 @click.argument("design", required=False, type=click.Path(dir_okay=False))
-@click.option("--alpha", "alpha_text", default="0:90:1", show_default=True, metavar="START:STOP:STEP",
-              help="Angles of attack to sweep, degrees.")
+@click.option("--alpha", "alpha_text", default="0:90:1", show_default=True, metavar="0:STOP:STEP",
+              help="Angles of attack to sweep, degrees, from 0 (the released state each pivot starts from).")
 @click.option("--pivots", type=click.IntRange(min=2, max=100000), default=200, show_default=True,
               help="Number of pivot positions from the nose tip to the tail.")
 @click.option("--low", "low", type=Finite(0.0, 90.0, min_open=True), default=15.0, show_default=True,
