@@ -40,7 +40,9 @@ def test_estes_c6_from_its_published_figures():
 
 
 def test_search_by_class_maker_and_designation():
-    assert {m.impulse_class for m in motors.search("G")} == {"G"}
+    # by the class each is certified in: its designation's letter, its curve within 5 % of it (the I600R's 640.14)
+    assert {m.certified_class for m in motors.search("G")} == {"G"}
+    assert any(m.designation == "I600R" for m in motors.search("I"))
     assert all(m.manufacturer == "Estes" for m in motors.search("estes"))
     assert any(m.designation == "D12" for m in motors.search("d12"))
     # every catalogue motor once: the files that describe one motor are merged when the catalogue is built

@@ -34,12 +34,24 @@ def _eng_block(path: Path, designation: str) -> str:
 
 
 def _eng_numbers(block: str) -> tuple[float, float, float]:
-    """(total impulse, average thrust, propellant kg) read from a RASP block here: the trapezoid under its points
-    from (0, 0), over its last time; the header's propellant."""
+    """(total impulse, certified average thrust, propellant kg) read from a RASP block here: the trapezoid under its
+    points from (0, 0), over NFPA 1125's burn time (from 5 % of the peak thrust on the rise to 5 % on the tail); the
+    header's propellant."""
     lines = [line.split() for line in block.splitlines() if line.strip() and not line.startswith(";")]
     points = np.array([[0.0, 0.0]] + [list(map(float, p)) for p in lines[1:]])
     impulse = float(np.sum(0.5 * (points[1:, 1] + points[:-1, 1]) * np.diff(points[:, 0])))
-    return impulse, impulse / points[-1, 0], float(lines[0][4])
+    return impulse, impulse / certified_burn_time(points[:, 0], points[:, 1]), float(lines[0][4])
+
+
+def certified_burn_time(t, f) -> float:
+    """NFPA 1125's burn time of a curve: from its thrust first reaching 5 % of the peak to its last falling to 5 %,
+    linear between its points (worked here apart from Motor.certified_average_thrust)."""
+    level = 0.05 * max(f)
+    i = next(k for k in range(len(f)) if f[k] >= level)
+    j = max(k for k in range(len(f)) if f[k] >= level)
+    start = t[i] - (f[i] - level) / (f[i] - f[i - 1]) * (t[i] - t[i - 1]) if i > 0 else t[i]
+    end = t[j] + (f[j] - level) / (f[j] - f[j + 1]) * (t[j + 1] - t[j]) if j + 1 < len(f) else t[j]
+    return end - start
 
 
 def _design(tmp_path: Path, motor_file: Path, extra_mass: float = 60.0) -> Path:
@@ -63,8 +75,9 @@ def _safety(run_cli, path) -> tuple[dict, dict]:
 @pytest.mark.parametrize("source, designation, expected, exceeds", [
     # 116 N·s, 77 N, 57 g: a model rocket motor by every limit
     ("AeroTech_G80.eng", "G80", "model", []),
-    # its curve gives 156 N·s (no more than a G's 160) but averages 104 N: high power by its thrust alone
-    ("thrustcurve-database.eng", "H128W", "high_power", ["motor_average_thrust"]),
+    # its curve gives 156 N·s, 2.6 % under an H's 160 N·s: certified an H, as its designation names, within the 5 % a
+    # measured curve strays; and it averages 111 N
+    ("thrustcurve-database.eng", "H128W", "high_power", ["motor_impulse", "motor_average_thrust"]),
 ])
 def test_a_real_motor_classes_its_rocket_by_its_file(run_cli, tmp_path, source, designation, expected, exceeds):
     block = _eng_block(MOTORS / source, designation)
@@ -76,8 +89,12 @@ def test_a_real_motor_classes_its_rocket_by_its_file(run_cli, tmp_path, source, 
     assert carried["total_impulse"] == pytest.approx(impulse, rel=1e-6)
     assert carried["average_thrust"] == pytest.approx(thrust, rel=1e-6)
     assert carried["propellant_mass"] == pytest.approx(propellant)
-    # the rule applied here to the file's own numbers (NFPA 1122: 160 N·s, 80 N, 125 g a motor) gives the class
-    assert bool(impulse > 160 or thrust > 80 or propellant > 0.125) is (expected == "high_power")
+    # the rule applied here to the file's own numbers (NFPA 1122: 160 N·s, 80 N, 125 g a motor) gives the class; a
+    # curve averaging within 5 % over 80 N is the model rocket motor its designation names (the G80's 80.2 N)
+    named_thrust = float(re.match(r"[A-Z](\d+)", designation)[1])
+    over_80 = thrust > 80 and not (thrust <= 84 and named_thrust <= 80)
+    over_160 = impulse > 160 or (designation[0] > "G" and impulse >= 0.95 * 160)   # (an H's curve within 5 %)
+    assert bool(over_160 or over_80 or propellant > 0.125) is (expected == "high_power")
     assert found["rocket_class"] == expected and found["exceeds"] == exceeds
     assert found["code"] == {"model": "NFPA 1122", "high_power": "NFPA 1127"}[expected]
     assert found["certification_level"] == (0 if expected == "model" else 1)   # a G-size high-power motor: Level 1
@@ -298,10 +315,11 @@ def test_a_bare_mesh_on_a_j_motor_is_high_power_whatever_it_weighs(run_cli):
 
 def test_a_high_power_rocket_heavier_than_a_third_of_its_thrust_is_no_go(run_cli, write_design):
     """The NAR High Power Rocket Safety Code ("Size"): no heavier at lift-off than a third of the average thrust of
-    the motors lit on the pad. The big von Kármán with 1.4 kg of avionics on an H55W (the thrustcurve catalogue's:
-    161 N·s over 2.75 s, 59 N) weighs 2.09 kg, 20.5 N: 2.9:1, and read GO."""
+    the motors lit on the pad, their certified average thrust (NFPA 1125's burn time: the H55W's 161 N·s over 2.58 s,
+    62.5 N; over the curve's 2.75 s to its last point, 58.6 N). The big von Kármán with 1.5 kg of avionics on it
+    weighs 2.19 kg, 21.5 N: 2.9:1, and read GO."""
     text = (EXAMPLES / "big_vonkarman.toml").read_text("utf-8")
-    heavy = text.replace("mass = 60\n", "mass = 1400\n", 1).replace('"G80-7"', '"H55W-6"')
+    heavy = text.replace("mass = 60\n", "mass = 1500\n", 1).replace('"G80-7"', '"H55W-6"')
 
     def judged(design: str) -> tuple[dict, dict]:
         code, out, err = run_cli("analyze", write_design(design), "--json")
@@ -311,11 +329,11 @@ def test_a_high_power_rocket_heavier_than_a_third_of_its_thrust_is_no_go(run_cli
     data, checks = judged(heavy)
     rocket = windtunnel.load(write_design(heavy))
     motor = rocket.motor.motor
-    by_hand = motor.total_impulse / motor.burn_time / (data["launch"]["mass"] * 9.80665)
+    by_hand = motor.total_impulse / certified_burn_time(motor.time, motor.thrust) / (data["launch"]["mass"] * 9.80665)
     assert 2.8 < by_hand < 3.0 and checks["liftoff_weight"]["value"] == pytest.approx(by_hand, rel=1e-9)
     assert checks["liftoff_weight"]["status"] == "fail" and data["ready"] == "no-go"
     assert "allows a lift-off weight of a third of it at most" in checks["liftoff_weight"]["message"]
-    # 1.2 kg of avionics: 1.89 kg, 3.2:1, within the code; a model rocket has no such check (its maker's maximum
+    # 1.2 kg of avionics: 1.89 kg, 3.4:1, within the code; a model rocket has no such check (its maker's maximum
     # lift-off weight is not in its file)
-    assert judged(heavy.replace("mass = 1400\n", "mass = 1200\n"))[1]["liftoff_weight"]["status"] == "pass"
+    assert judged(heavy.replace("mass = 1500\n", "mass = 1200\n"))[1]["liftoff_weight"]["status"] == "pass"
     assert "liftoff_weight" not in judged(text)[1]

@@ -256,7 +256,7 @@ def _motor_dict(r: Rocket) -> dict | None:
         return None
     m = r.motor.motor
     return {"designation": m.designation, "manufacturer": m.manufacturer, "total_impulse": m.total_impulse,
-            "burn_time": m.burn_time, "class": m.impulse_class, "delay": r.motor.delay, "position": r.motor.x_aft}
+            "burn_time": m.burn_time, "class": m.certified_class, "delay": r.motor.delay, "position": r.motor.x_aft}
 
 
 def _parts_cg(rocket: Rocket, computed: float) -> float | None:

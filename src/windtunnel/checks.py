@@ -1239,9 +1239,17 @@ def _safety_code(a) -> list[Check]:
         return []
     code = Check("safety_code", "warn" if found.rocket_class is None or found.beyond else "info", *found.words,
                  None, None, "", found.sentence)
-    if found.rocket_class != "high_power" or found.launch_mass is None or a.rocket.motor is None:
-        return [code]
-    return [code, _liftoff_weight(found)]
+    weight = liftoff_weight(a.rocket, _lift_off_mass(a))
+    return [code] + ([weight] if weight is not None else [])
+
+
+def liftoff_weight(rocket, launch_mass: float | None) -> Check | None:
+    """The ``liftoff_weight`` check of a high-power rocket weighing ``launch_mass`` (kg; None: not known): analyze's
+    and fly's. None: no motor, not high power, or its mass not known."""
+    found = _class_of(rocket, launch_mass)
+    if found.rocket_class != "high_power" or found.launch_mass is None or rocket.motor is None:
+        return None
+    return _liftoff_weight(found)
 
 
 def _liftoff_weight(found) -> Check:

@@ -262,6 +262,28 @@ def named_class(designation: str) -> tuple[int, str] | None:
             (ord(letter[2]) - ord("A"), letter[2]))
 
 
+# The share of the peak thrust that starts and ends a certified burn time (NFPA 1125, as the NAR's and Tripoli's motor
+# testing defines it).
+CERTIFIED_BURN_SHARE = 0.05
+# How far a curve's impulse may lie outside the class its designation's letter names and still be that motor's
+# certified class: a measured curve strays from the certification's own figure. Of the ~1,300 bundled curves, the 17
+# above their letter's class all lie within 4.2 % of its bound (AeroTech's G138T 166.7 N·s, its I600R 640.14) but
+# the black-powder WECO A8 and B4 (7 %, 5.6 %); 5 % is the spread ork/motor.py allows an .ork's stored burn too.
+CERTIFIED_SPREAD = 0.05
+
+
+def certified_class_number(designation: str, impulse: float) -> int:
+    """The impulse class (``impulse_class_number``) a motor of ``designation`` whose curve gives ``impulse`` N·s is
+    certified in: the class its letter names where ``impulse`` is within CERTIFIED_SPREAD of that class's bounds,
+    else the curve's own (a curve two classes off is another motor's, or in other units: motor_curve fails it)."""
+    named = named_class(designation)
+    own = impulse_class_number(impulse)
+    if named is None or named[0] == own:
+        return own
+    top = 2.5 * 2.0 ** named[0]
+    return named[0] if top / 2 * (1 - CERTIFIED_SPREAD) <= impulse <= top * (1 + CERTIFIED_SPREAD) else own
+
+
 def named_thrust(designation: str) -> float | None:
     """The average thrust, N, the number after its designation's letter names: "C6-5" → 6, "O25,000-VM-P" → 25000;
     None for a designation that names no class."""
@@ -332,10 +354,34 @@ class Motor:
     def average_thrust(self) -> float:
         return self.total_impulse / self.burn_time if self.burn_time > 0 else 0.0
 
+    @cached_property
+    def certified_average_thrust(self) -> float:
+        """The average thrust as a motor is certified, N: the total impulse over NFPA 1125's burn time, from the thrust
+        first reaching 5 % of its peak to its last falling to 5 % (the curve linear between its points). The NAR
+        codes' "certified average thrust" (the high-power lift-off weight) is this, not ``average_thrust``, whose
+        time runs to the curve's last point through its low tail: 3.5 % lower at the median of the bundled H–M
+        curves, 11 % at the 5th percentile (the H128W 137.5 N against 153 N)."""
+        t, f = np.asarray(self.time), np.asarray(self.thrust)
+        level = CERTIFIED_BURN_SHARE * f.max() if len(f) else 0.0
+        above = np.flatnonzero(f >= level)
+        if level <= 0 or not len(above):
+            return 0.0
+        first, last = above[0], above[-1]
+        start = t[first] if first == 0 else np.interp(level, f[first - 1:first + 1], t[first - 1:first + 1])
+        end = t[last] if last == len(f) - 1 else np.interp(level, f[last:last + 2][::-1], t[last:last + 2][::-1])
+        return self.total_impulse / float(end - start) if end > start else self.average_thrust
+
     @property
     def impulse_class(self) -> str:
-        """NAR/Tripoli class: A is 1.25–2.5 N·s, each letter doubles (NFPA 1122)."""
+        """NAR/Tripoli class of the curve's impulse: A is 1.25–2.5 N·s, each letter doubles (NFPA 1122)."""
         return impulse_class_name(self.total_impulse)
+
+    @property
+    def certified_class(self) -> str:
+        """The class the motor is certified in (``certified_class_number``): its designation's letter where its
+        curve's impulse is within CERTIFIED_SPREAD of that class, else the curve's."""
+        n = certified_class_number(self.designation, self.total_impulse)
+        return f"1/{2 ** -n}A" if n < 0 else chr(ord("A") + n)
 
     def cg_at(self, t):
         """The motor's CG from its fore end at time t (mid-length unless tabulated)."""

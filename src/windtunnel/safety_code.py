@@ -32,7 +32,8 @@ from dataclasses import dataclass
 from functools import cached_property
 
 from . import kept
-from .model import MotorMount, Rocket, impulse_class_name, impulse_class_number
+from .model import (CERTIFIED_SPREAD, MotorMount, Rocket, certified_class_number, impulse_class_name,
+                    impulse_class_number, named_thrust)
 
 MOTOR_IMPULSE = 160.0       # N·s, one model rocket motor at most (a G)
 MOTOR_THRUST = 80.0         # N, one model rocket motor's average at most
@@ -69,8 +70,46 @@ class Carried:
         return self.mount.motor.total_impulse / self.count
 
     @cached_property
+    def certified_class(self) -> int:
+        """The impulse class one motor is certified in (``model.certified_class_number``): its designation's letter
+        where its curve is within a measured curve's spread of it (an I600R's curve gives 640.14 N·s, 0.02 % over
+        the I's 640), else its curve's."""
+        return certified_class_number(self.mount.each, self.impulse)
+
+    @cached_property
+    def certified_impulse(self) -> float:
+        """One motor's impulse as certified, N·s: its curve's, held inside its certified class's bounds (the
+        class's top for an I600R's 640.14 N·s): what the limits on impulse (a model rocket's 320 N·s, Tripoli's
+        installed totals) are measured in."""
+        top = 2.5 * 2.0 ** self.certified_class
+        return min(max(self.impulse, top / 2), top)
+
+    @property
+    def class_note(self) -> str:
+        """"the I600R is certified an I: its curve's 640.14 N·s is 0.02 % over the I's 640 N·s, …" where its
+        certified class is not its curve's; "" otherwise."""
+        own = impulse_class_number(self.impulse)
+        if own == self.certified_class:
+            return ""
+        named, bound = _class_letter(self.certified_class), self.certified_impulse
+        side = "over" if own > self.certified_class else "under"
+        return (f"the {self.mount.each} is certified in class {named}, as its designation names: its curve's "
+                f"{self.impulse:.2f} N·s is {abs(self.impulse / bound - 1) * 100:.2g} % {side} the {named}'s "
+                f"{bound:.0f} N·s, within the {CERTIFIED_SPREAD * 100:g} % a measured curve strays")
+
+    @cached_property
     def average_thrust(self) -> float:
-        return self.mount.motor.average_thrust / self.count
+        """One motor's certified average thrust, N (``Motor.certified_average_thrust``: NFPA 1125's burn time)."""
+        return self.mount.motor.certified_average_thrust / self.count
+
+    @property
+    def model_thrust(self) -> bool:
+        """Whether its average is a model rocket motor's (at most MOTOR_THRUST): as certified, or where the curve's
+        lies within CERTIFIED_SPREAD over it, by the average its designation names (NFPA 1125's motor code: the
+        AeroTech G80's curve averages 80.2 N)."""
+        named = named_thrust(self.mount.each)
+        return self.average_thrust <= MOTOR_THRUST or (named is not None and named <= MOTOR_THRUST and
+                                                       self.average_thrust <= MOTOR_THRUST * (1 + CERTIFIED_SPREAD))
 
     @cached_property
     def propellant(self) -> float | None:
@@ -90,7 +129,7 @@ class Carried:
     def to_dict(self) -> dict:
         """The JSON of one ``carried_motors`` row (docs/json.md): one motor's numbers, and how many."""
         return {"designation": self.mount.each, "count": self.count, "role": self.role,
-                "class": impulse_class_name(self.impulse), "total_impulse": self.impulse,
+                "class": _class_letter(self.certified_class), "total_impulse": self.impulse,
                 "average_thrust": self.average_thrust, "propellant_mass": self.propellant}
 
 
@@ -131,6 +170,10 @@ class Classification:
     @property
     def sentence(self) -> str:
         """What the class is, why, and what it asks of the flyer, for the range safety officer."""
+        return self._classed() + "".join(f" {note[0].upper()}{note[1:]}." for note in
+                                         dict.fromkeys(m.class_note for m in self.motors if m.class_note))
+
+    def _classed(self) -> str:
         faa = f"FAA Class {self.faa_class}" + (" by its propellant and mass" if self.faa_class == 1 else "") \
             if self.faa_class else "FAA class unknown"
         if self.rocket_class == "model":
@@ -172,8 +215,11 @@ class Classification:
 
 def pad_thrust(c: Classification) -> float:
     """The average thrust of the motors lit on the pad (the burning stage's, a cluster's every one; not the side
-    boosters' or an off-axis pod's, which are carried), N: impulse over burn time, as a certified average is."""
-    return sum(m.mount.motor.average_thrust for m in c.motors if m.role == "burning")
+    boosters' or an off-axis pod's, which are carried), N: each its certified average thrust, the total impulse over
+    NFPA 1125's burn time (5 % of the peak on the rise to 5 % on the tail: ``Motor.certified_average_thrust``), as
+    the NAR High Power Rocket Safety Code's "certified average thrust" means; the curve's low tail read 3.5 % lower
+    at the median of the bundled H–M motors, and failed a 3.2:1 rocket as 2.9:1."""
+    return sum(m.mount.motor.certified_average_thrust for m in c.motors if m.role == "burning")
 
 
 @kept.by_value(64)   # a sweep's variants carry the same motors: only their lift-off masses differ
@@ -181,13 +227,14 @@ def _motors_over(motors: tuple[Carried, ...], exceeds: tuple[str, ...]) -> tuple
     """``Classification._over``'s phrases of the motors' limits passed (a motor's, then the totals of several)."""
     each = {}   # a motor's phrases, by the motor's place in ``motors``
     for key, value, said in (
-            ("motor_impulse", lambda c: c.impulse, "gives {:.0f} N·s{} (over 160 N·s)"),
+            ("motor_impulse", lambda c: c.certified_impulse, _impulse_over),
             ("motor_average_thrust", lambda c: c.average_thrust, "averages {:.0f} N{} (over 80 N)"),
             ("motor_propellant", lambda c: 1000 * (c.propellant or 0.0),
              "carries {:.0f} g of propellant{} (over 125 g)")):
         if key in exceeds:
             i = max(range(len(motors)), key=lambda k: value(motors[k]))
-            each.setdefault(i, []).append(said.format(value(motors[i]), " each" * (motors[i].count > 1)))
+            each.setdefault(i, []).append(said(motors[i]) if callable(said) else
+                                          said.format(value(motors[i]), " each" * (motors[i].count > 1)))
     out = [f"the {motors[i].words} " + (", ".join(p[:-1]) + " and " if len(p) > 1 else "") + p[-1]
            for i, p in each.items()]
     several = sum(m.count for m in motors) > 1
@@ -203,6 +250,19 @@ def _motors_over(motors: tuple[Carried, ...], exceeds: tuple[str, ...]) -> tuple
     return tuple(out)
 
 
+def _class_letter(number: int) -> str:
+    """An impulse class number as written ("H"; ``model.impulse_class_name`` of an impulse in it)."""
+    return impulse_class_name(2.5 * 2.0 ** number)
+
+
+def _impulse_over(c: Carried) -> str:
+    """How one motor passes a model rocket motor's 160 N·s: its curve's impulse, or (a curve within the spread under
+    it) the class it is certified in."""
+    if c.impulse > MOTOR_IMPULSE:
+        return f"gives {c.impulse:.0f} N·s{' each' * (c.count > 1)} (over 160 N·s)"
+    return f"is certified in class {_class_letter(c.certified_class)} (over 160 N·s; its curve {c.impulse:.0f} N·s)"
+
+
 def _mass(kg: float) -> str:
     return f"{1000 * kg:.0f} g" if kg < 1 else f"{kg:.2f} kg"
 
@@ -210,8 +270,8 @@ def _mass(kg: float) -> str:
 def classify(rocket: Rocket, launch_mass: float | None) -> Classification:
     """The rocket's class by NFPA 1122 / 1127, its certification level and FAA class (the rules above), from every
     motor it carries (``carried``) and ``launch_mass`` (kg, with every motor; None: not known)."""
-    motors, missing, unknown_propellant, impulse, known, propellant, known_propellant, by_motors = _motor_terms(
-        rocket.motor, rocket.unlit_motors, rocket.pod_motors, rocket.motors_missing)
+    motors, missing, unknown_propellant, impulse, certified, known, propellant, known_propellant, by_motors = \
+        _motor_terms(rocket.motor, rocket.unlit_motors, rocket.pod_motors, rocket.motors_missing)
     unknown = list(missing)
     if rocket.mass_assumed:   # a bare mesh's solid-PLA weight is no rocket's: the motors alone decide, or nothing
         launch_mass = None
@@ -222,8 +282,9 @@ def classify(rocket: Rocket, launch_mass: float | None) -> Classification:
     unknown += unknown_propellant
     exceeds = by_motors + (("launch_mass",) if launch_mass is not None and launch_mass > LAUNCH_MASS else ())
     rocket_class = "high_power" if exceeds else None if unknown or not motors else "model"
-    level, beyond = _level(motors, impulse) if rocket_class == "high_power" else (0 if rocket_class else None, False)
-    faa = _faa_class(propellant, known_propellant, launch_mass, impulse, known) if motors else None
+    level, beyond = _level(motors, certified) if rocket_class == "high_power" else \
+        (0 if rocket_class else None, False)
+    faa = _faa_class(propellant, known_propellant, launch_mass, certified, known) if motors else None
     return Classification(motors, impulse, propellant, launch_mass, exceeds, tuple(unknown), rocket_class, level,
                           beyond, faa)
 
@@ -240,23 +301,26 @@ def _motor_terms(motor: MotorMount | None, unlit: tuple, pods: tuple, missing: t
     unknown_propellant = tuple(f"the {m.mount.each}'s propellant mass (its file gives none)" for m in motors
                                if m.propellant is None)
     impulse = None if missing else sum(m.impulse * m.count for m in motors)
-    known = sum(m.impulse * m.count for m in motors)      # what is known of it: a lower bound
+    # the limits on impulse are in the motors' certified impulses (Carried.certified_impulse); the totals shown are
+    # their curves'
+    certified = None if missing else sum(m.certified_impulse * m.count for m in motors)
+    known = sum(m.certified_impulse * m.count for m in motors)      # what is known of it: a lower bound
     propellant = None if missing or any(m.propellant is None for m in motors) else \
         sum(m.propellant * m.count for m in motors)
     known_propellant = sum(m.propellant * m.count for m in motors if m.propellant is not None)
-    tests = (("motor_impulse", any(m.impulse > MOTOR_IMPULSE for m in motors)),
-             ("motor_average_thrust", any(m.average_thrust > MOTOR_THRUST for m in motors)),
+    tests = (("motor_impulse", any(m.certified_class > impulse_class_number(MOTOR_IMPULSE) for m in motors)),
+             ("motor_average_thrust", any(not m.model_thrust for m in motors)),
              ("installed_impulse", known > INSTALLED_IMPULSE),
              ("motor_propellant", any((m.propellant or 0.0) > PROPELLANT for m in motors)),
              ("propellant", known_propellant > PROPELLANT))
-    return (motors, not_found, unknown_propellant, impulse, known, propellant, known_propellant,
+    return (motors, not_found, unknown_propellant, impulse, certified, known, propellant, known_propellant,
             tuple(name for name, passed in tests if passed))
 
 
 def _level(motors: tuple[Carried, ...], installed: float | None) -> tuple[int | None, bool]:
     """(the certification level a high-power rocket needs, whether it is past Level 3): the higher of its largest
     motor's class (NAR, Tripoli) and its total installed impulse (Tripoli); Level 1 at least."""
-    largest = max((impulse_class_number(m.impulse) for m in motors), default=0)
+    largest = max((m.certified_class for m in motors), default=0)
     if installed is None or not motors:   # a motor not found, or none: its class is not known
         return None, False
     if largest > LEVEL_BY_CLASS[-1][0] or installed > FAA_CLASS_2_IMPULSE:

@@ -129,30 +129,42 @@ def launch_from(path: Path, given: dict, wind_elsewhere: bool = False):
 def _with_motor(rocket, spec: str, delay: float | None):
     """The rocket with another motor: a bundled designation ("D12-5") or a RASP .eng file. A --delay beside a
     --motor naming another delay is two values for one thing, refused as a design's [motor] table refuses them."""
-    from ..inputs import motor_file, motors
-    from ..inputs.delay_beside import OPTION, beside
     from .common import motor_from_spec, with_motor
     motor, spec_delay = motor_from_spec(spec)
-    drilled_from = None
-    if delay is not None:   # the advice checked against the library, for a bundled designation
-        bundled = not (motor_file.file_and_designation(spec) or motor_file.looks_like_a_file(spec))
-        try:
-            delay, drilled_from = beside(spec, spec_delay, delay, motor, OPTION, motors.find if bundled else None)
-        except ValueError as exc:
-            raise InputError("", "--delay", str(exc)) from None
-    rocket = with_motor(rocket, motor, delay if delay is not None else spec_delay)
+    delay, drilled_from = delay_beside_motor(spec, motor, spec_delay, delay)
+    rocket = with_motor(rocket, motor, delay)
     return dataclasses.replace(rocket, motor=dataclasses.replace(rocket.motor, drilled_from=drilled_from)) \
         if drilled_from is not None else rocket
 
 
-def _charge_for(path: Path, rocket, delay: float) -> None:
+def delay_beside_motor(spec: str, motor, spec_delay: float | None, delay: float | None, stage: int | None = None) \
+        -> tuple[float | None, float | None]:
+    """(the delay flown, the adjustable delay it is drilled down from or None) of --delay beside ``--motor [STAGE=]
+    SPEC`` (``motor``, naming ``spec_delay``), read as a design's [motor] delay beside its designation is
+    (inputs/delay_beside.py): refused naming a plugged motor or another delay, with the alternatives the tool takes
+    (looked up in the library for a bundled designation). No --delay: the one ``spec`` names."""
+    from ..inputs import motor_file, motors
+    from ..inputs.delay_beside import OPTION, beside
+    if delay is None:
+        return spec_delay, None
+    bundled = not (motor_file.file_and_designation(spec) or motor_file.looks_like_a_file(spec))
+    wording = OPTION if stage is None else dataclasses.replace(OPTION, stage=stage)
+    try:
+        return beside(spec, spec_delay, delay, motor, wording, motors.find if bundled else None)
+    except ValueError as exc:
+        raise InputError("", "--delay", str(exc)) from None
+
+
+def charge_for(path: Path, rocket, delay: float, motor_option: str = "--motor") -> None:
     """A --delay over a design whose motor is plugged (no ejection charge) flew a charge it lacks: refused, as
-    --delay beside a --motor naming a plugged one is (inputs/delay_beside.py)."""
+    --delay beside a --motor naming a plugged one is (inputs/delay_beside.py); ``motor_option``: how to give another
+    motor ("--motor 1=…" for a staged design's last stage)."""
     from ..inputs.delay_beside import plugged_only
     if rocket.motor is not None and plugged_only(rocket.motor.motor):
         raise InputError(str(path), "--delay", f"{delay:g} s, but its motor, the {rocket.motor.motor.designation}, "
                                                "is plugged (no ejection charge): give one of them (the design's "
-                                               "motor without --delay, or --motor with a motor that has a charge)")
+                                               f"motor without --delay, or {motor_option} with a motor that has a "
+                                               "charge)")
 
 
 @click.command("fly")
@@ -302,7 +314,7 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
     if motor_spec:
         rocket = _with_motor(rocket, motor_spec[0], delay)
     elif delay is not None:
-        _charge_for(path, rocket, delay)
+        charge_for(path, rocket, delay)
     check_outputs(input_files(path, rocket, inputs.get("extras")), plot=plot_path)
     from ..refusals import no_flight
     refused(path, no_flight(rocket))   # no motor, its mass or a part missing: no flight of the rocket
@@ -387,17 +399,19 @@ def _margin_in_wind(rocket, flight):
 
 
 def _with_flight_checks(rocket, launch, flight, in_wind=None, eject: str | None = None):
-    """The flight, with analyze's words where its own checks of this flight warn or fail: the margin at the angle
-    of attack its wind gave (``in_wind``, _margin_in_wind's) and its turn into the wind by burnout (flight_path; a
+    """The flight, with analyze's words where its own checks of this flight warn or fail: a high-power rocket heavier
+    than a third of its motor's certified average thrust (liftoff_weight); the margin at the angle of attack its wind
+    gave (``in_wind``, _margin_in_wind's) and its turn into the wind by burnout (flight_path; a
     flight in a wind), its turn in a crosswind at the wind limit after a slow departure from the ``launch``'s rail
     (departure), its fins past Mach 0.8 (fin_flutter), a recovery deployed too low to open in time
     (opening_height) or landing too fast under it (descent_rate), a delay the motor is not made with or its charge
     firing before an apogee deployment (ejection_delay)."""
-    from ..checks import (as_fly_says, delay_not_made, departure_from, fin_flutter, high_power, path_at_burnout,
-                          recovery_sayings)
+    from ..checks import (as_fly_says, delay_not_made, departure_from, fin_flutter, high_power, liftoff_weight,
+                          path_at_burnout, recovery_sayings)
     from ..departure import burning_past_apogee
     from ..mass import at_time
-    checks = [in_wind] + (path_at_burnout(flight) if flight.dynamics and flight.dynamics.wind else [])
+    checks = [liftoff_weight(rocket, at_time(rocket).mass), in_wind] + \
+        (path_at_burnout(flight) if flight.dynamics and flight.dynamics.wind else [])
     # a slow departure flown at the wind limit, whatever the day's wind (analyze's): also of a flight peaking in
     # its motor's tail, which records no burnout but is no flight under power (departure.burning_past_apogee)
     if flight.burnout is not None or burning_past_apogee(flight, rocket.motor.motor) is None:
@@ -462,7 +476,7 @@ def _json(rocket, launch, drag, flight, hand, plot_path, in_wind=None) -> dict:
     return {
         "name": rocket.name, "source": rocket.source, "incomplete": list(rocket.incomplete),
         "motor_configuration": configuration_dict(rocket),
-        "motor": {"designation": m.designation, "manufacturer": m.manufacturer, "class": m.impulse_class,
+        "motor": {"designation": m.designation, "manufacturer": m.manufacturer, "class": m.certified_class,
                   "total_impulse": m.total_impulse, "burn_time": m.burn_time, "average_thrust": m.average_thrust,
                   "delays": list(m.delays)},
         "conditions": {"rail_length": launch.rail_length, "rail_angle_deg": math.degrees(launch.angle),
@@ -526,7 +540,7 @@ def render(rocket, launch, drag, flight, hand, in_wind=None) -> str:
              *([f"  incomplete — the flight of this model {as_it_is(rocket)}: "
                 f"{printable('; '.join(rocket.incomplete), 400)}"] if rocket.incomplete else []),
              *([f"  *** {f.dynamics.tumbled} ***"] if f.dynamics and f.dynamics.tumbled else []),
-             f"  motor {m.manufacturer} {m.designation} ({m.impulse_class}, {m.total_impulse:.2f} N·s, "
+             f"  motor {m.manufacturer} {m.designation} ({m.certified_class}, {m.total_impulse:.2f} N·s, "
              f"burn {m.burn_time:.2f} s, average {m.average_thrust:.1f} N, delays {delays_text(m.delays)})",
              *([f"  {printable(rocket.configuration_words, 400)}"] if rocket.configuration_words else []),
              f"  rail {launch.rail_length:.2f} m at {math.degrees(launch.angle):g}° from vertical; site "

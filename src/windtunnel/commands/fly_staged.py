@@ -7,7 +7,7 @@ from pathlib import Path
 from .. import units
 from ..errors import InputError, printable
 from ..present import spent_stage
-from .common import resolve_design, stage_motors, stage_of, to_json
+from .common import resolve_design, stage_motors, to_json
 
 
 def is_staged(design, inputs) -> bool:
@@ -33,9 +33,10 @@ def fly_staged_design(design, inputs, motor_specs, launch, drag_for, eject, dela
     if method != "rigid":
         raise InputError(str(path), "--method", f"a staged flight is flown by the rigid method, not {method}")
     motors = stage_motors(motor_specs or ()) or None
-    _one_delay(motor_specs or (), motors or {}, delay)
+    motors, drilled_from = _stage_one_delay(motor_specs or (), motors, delay)
     from ..inputs.staged import stack
     phases, parts, events = stack(path, inputs.get("config"), motors)
+    phases = _last_stage_delay(path, phases, motors, delay, drilled_from)
     drag = _per_stage_drag(path, phases, drag_for, cds or {})
     try:
         staged = staging.fly_staged(phases, parts, events, launch, drag, eject, delay)
@@ -47,14 +48,36 @@ def fly_staged_design(design, inputs, motor_specs, launch, drag_for, eject, dela
         raise InputError(str(path), "flight", str(exc)) from None
 
 
-def _one_delay(motor_specs, motors: dict, delay: float | None) -> None:
-    """Refuse a --delay beside a --motor 1=… naming another delay: two values for one thing, as single-stage fly
-    refuses them (``fly._with_motor``); --delay is the delay of stage 1's motor, the last to burn."""
-    given = motors.get(1, (None, None))[1]
-    if delay is not None and given is not None and given != delay:
-        spec = next(s for s in motor_specs if stage_of(s) == 1)
-        raise InputError("", "--delay", f"{delay:g} s, but --motor {spec} names a {given:g} s delay for stage 1: "
-                                        "give one")
+def _stage_one_delay(motor_specs, motors: dict | None, delay: float | None) -> tuple[dict | None, float | None]:
+    """(the --motor motors, stage 1's with the --delay flown; the adjustable delay it is drilled down from, or
+    None): --delay is the delay of stage 1's motor, the last to burn, read beside a ``--motor 1=…`` as single-stage
+    fly reads it beside its --motor (``fly.delay_beside_motor``): a plugged motor or another delay refused, with the
+    alternatives the tool takes, an adjustable one ("H128W-14A") drilled down. (It compared the numbers only: a
+    plugged sustainer flew a 5 s ejection.)"""
+    from .common import by_stage
+    from .fly import delay_beside_motor
+    if delay is None or not motors or 1 not in motors:
+        return motors, None
+    spec = by_stage(motor_specs, "--motor", "MOTOR", "2=C6-0")[1]
+    motor, named = motors[1]
+    flown, drilled_from = delay_beside_motor(spec, motor, named, delay, stage=1)
+    return {**motors, 1: (motor, flown)}, drilled_from
+
+
+def _last_stage_delay(path: Path, phases: list, motors: dict | None, delay: float | None,
+                      drilled_from: float | None) -> list:
+    """``phases``, the last (stage 1 alone) carrying the adjustable delay its motor is drilled down from; a --delay
+    over the design's own stage-1 motor refused where that motor is plugged, as single-stage fly refuses it."""
+    import dataclasses
+
+    from .fly import charge_for
+    last = phases[-1]
+    if delay is not None and not (motors and 1 in motors):
+        charge_for(path, last, delay, "--motor 1=…")
+    if drilled_from is None or last.motor is None:
+        return phases
+    mount = dataclasses.replace(last.motor, delay=delay, drilled_from=drilled_from)
+    return [*phases[:-1], dataclasses.replace(last, motor=mount)]
 
 
 def _with_motor_findings(phases, staged):
@@ -78,7 +101,8 @@ def _with_motor_findings(phases, staged):
 
 
 def _with_recovery_findings(stack, staged, wind, eject: str | None = None):
-    """The staged flight, its warnings first analyze's where an upper stage lights too slow or tipped too far
+    """The staged flight, its warnings first analyze's where the stack on the pad is too heavy for its lit motor
+    (liftoff_weight, a high-power rocket's), an upper stage lights too slow or tipped too far
     (staging_K, in the day's ``wind``), its fins pass Mach 0.8 (fin_flutter), a recovery deploys too low to open
     and slow its stage before the ground (opening_height: the last upper stage's, and each spent stage's, naming
     it), the last stage lands too fast under it (descent_rate), still burns at its apogee (burnout), flies a delay
@@ -88,15 +112,16 @@ def _with_recovery_findings(stack, staged, wind, eject: str | None = None):
     says it)."""
     import dataclasses
 
-    from ..checks import (as_fly_says, burning_at_apogee, delay_not_made, fin_flutter, high_power, opening_height,
-                          recovery_sayings, upper_ignitions)
+    from ..checks import (as_fly_says, burning_at_apogee, delay_not_made, fin_flutter, high_power, liftoff_weight,
+                          opening_height, recovery_sayings, upper_ignitions)
     from ..mass import at_time
+    weight = liftoff_weight(stack, at_time(stack).mass)   # (the whole stack on the pad, its bottom motor lit)
     burning = burning_at_apogee(stack, staged.flight, staged)   # (analyze's burnout check: the last stage's)
     made = delay_not_made(staged.last.motor.motor, staged.flight.delay)   # (--delay 4 on a C6: single-stage fly's)
     spent = [opening_height(part, f, f"the spent {p.stage or p.name}'s")
              for p, part, (_, f, _) in zip(staged.phases, staged.spent_parts, staged.dropped)]
     fast = fin_flutter(staged.last, staged.flight.max_mach, staged.flight.max_speed)   # (the last stage's path)
-    said = [as_fly_says(c) for c in upper_ignitions(staged, wind) if c.status != "pass"]
+    said = [as_fly_says(c) for c in (weight, *upper_ignitions(staged, wind)) if c is not None and c.status != "pass"]
     said += [f"{burning[1]} (analyze: no-go)"] if burning is not None else []
     said += [made[1] + (" (analyze: no-go)" if made[0] else "")] if made else []
     said += recovery_sayings(staged.last, staged.flight, high_power(stack, at_time(stack).mass),
@@ -201,7 +226,10 @@ def render(path: Path, stack, launch, staged, plot_path=None, cds=None, in_wind=
         lit = (staged.phases[k + 1].ignition if k + 1 < len(staged.phases) else t0)
         lines.append(f"    the stage above lights at {lit:.2f} s, {altitude:.0f} m, {speed:.1f} m/s through the air, "
                      f"{tilt:.0f}° from the vertical")
-    lines.append(f"  {staged.flight_name}: motor {staged.flight_motor}, ignites at {t0:.2f} s")
+    drilled = staged.last.motor.drilled_from if staged.last is not None and staged.last.motor is not None else None
+    lines.append(f"  {staged.flight_name}: motor {staged.flight_motor}, "
+                 + (f"delay {f.delay:g} s (drilled from {drilled:g} s), " if drilled and f.delay is not None else "")
+                 + f"ignites at {t0:.2f} s")
     if f.burnout is not None:
         lines.append(f"    burnout {f.burnout.time + t0:.2f} s, {f.burnout.altitude:.0f} m, {f.burnout.speed:.1f} m/s")
     else:   # (analyze's burnout check fails it: said under the warnings)

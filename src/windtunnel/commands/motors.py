@@ -7,7 +7,7 @@ from .common import say_left_out, to_json
 
 
 def motor_row(m) -> dict:
-    return {"designation": m.designation, "manufacturer": m.manufacturer, "class": m.impulse_class,
+    return {"designation": m.designation, "manufacturer": m.manufacturer, "class": m.certified_class,
             "total_impulse": m.total_impulse, "burn_time": m.burn_time, "average_thrust": m.average_thrust,
             "peak_thrust": max(m.thrust), "delays": list(m.delays), "diameter": m.diameter, "length": m.length,
             "propellant_mass": m.propellant_mass, "total_mass": m.total_mass, "source": m.source,
@@ -66,7 +66,7 @@ def command(words, diameter_text, as_json):
               f"{'dia':>6}{'mass':>8}  data  {'file':<{width}}  delays")
     lines = [header, f"{'':<{name + 27}}{'N·s':>11}{'s':>8}{'N':>8}{'N':>8}{'mm':>6}{'g':>8}"]
     for m, file in zip(found, files):
-        lines.append(f"{m.designation:<{name}}{m.manufacturer[:21]:<22}{m.impulse_class:>5}"
+        lines.append(f"{m.designation:<{name}}{m.manufacturer[:21]:<22}{m.certified_class:>5}"
                      f"{m.total_impulse:>11.2f}{m.burn_time:>8.2f}{m.average_thrust:>8.1f}{max(m.thrust):>8.1f}"
                      f"{m.diameter * 1000:>6.0f}{m.total_mass * 1000:>8.1f}  {m.data_source or '-':<4}  "
                      f"{file:<{width}}  {delays_text(m.delays)}")

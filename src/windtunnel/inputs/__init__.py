@@ -7,6 +7,7 @@ from ..errors import InputError
 from ..model import Rocket
 
 MESH_SUFFIXES = {".stl", ".obj", ".ply", ".3mf", ".off", ".glb", ".gltf"}
+MOTOR_SUFFIXES = {".eng": "a RASP thrust curve", ".rse": "a RockSim thrust curve"}
 OPTION = {"extras": "--with"}     # a loader option by the command-line option that gives it, where they differ
 
 
@@ -44,6 +45,10 @@ def load(path: str | Path, **options) -> Rocket:
         kind = "a folder" if stat.S_ISDIR(mode) else "a device" if stat.S_ISCHR(mode) or stat.S_ISBLK(mode) \
             else "not a regular file"
         raise InputError(str(path), "", f"is {kind}: give a design .toml, a mesh or an OpenRocket .ork file")
+    if suffix in MOTOR_SUFFIXES:   # a motor's thrust curve given where the rocket goes
+        raise InputError(str(path), "", f"is a motor file ({MOTOR_SUFFIXES[suffix]}), not a rocket: give it to a "
+                                        f"design with --motor (windtunnel analyze DESIGN --motor {path.name}), or "
+                                        f"list its motors (windtunnel motors {path.name})")
     raise InputError(str(path), "", f"unknown file type {suffix!r} (expected a design .toml, a mesh "
                                     f"{', '.join(sorted(MESH_SUFFIXES))} or an OpenRocket .ork)"
                                     + added_txt(path, MESH_SUFFIXES | {".toml", ".ork"}))

@@ -23,9 +23,12 @@ ADJUSTABLE_NAMED = re.compile(r"-(?P<seconds>\d+(?:\.\d+)?)A$", re.IGNORECASE)  
 class Wording:
     """How the input names a motor and its delay: a design's fields, or fly's options."""
     option: bool   # --motor/--delay (True) or designation/delay (False)
+    stage: int | None = None   # a staged fly's --motor STAGE=MOTOR (its --delay is stage 1's)
 
     def motor(self, designation: str) -> str:
-        return f"--motor {designation}" if self.option else f'designation = "{designation}"'
+        if not self.option:
+            return f'designation = "{designation}"'
+        return f"--motor {designation}" if self.stage is None else f"--motor {self.stage}={designation}"
 
     def alone(self, designation: str) -> str:
         return f"{self.motor(designation)} alone"
@@ -56,7 +59,8 @@ def beside(designation: str, named: float | None, given: float, motor, wording: 
     (which names the delay ``named``, or None) of ``motor``; ValueError with the words of a refusal. ``find``:
     ``motors.find`` for the designation's maker, to check the advice offered (None: a motor file's, none but the
     designation alone offered)."""
-    text = designation.strip()
+    from .motor_names import hyphens
+    text = hyphens(designation.strip())   # (a dash pasted for its hyphen: "C6–5", as motors.find reads it)
     if PLUGGED_NAMED.search(text) or plugged_only(motor):
         offer = [wording.alone(text)] + _with_delay(motor.designation, given, wording, find)
         raise ValueError(f"{given:g} s, but {wording.motor(text)} names a plugged motor (no ejection charge): give "

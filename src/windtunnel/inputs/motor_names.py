@@ -10,6 +10,16 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+# Dashes a name pasted from a web page or a word processor carries for its hyphens ("C6–5": an en dash): the hyphen,
+# non-breaking hyphen, figure dash, en and em dashes, horizontal bar, minus sign, small and full-width hyphen-minus.
+_DASHES = str.maketrans(dict.fromkeys("\u2010\u2011\u2012\u2013\u2014\u2015\u2212\ufe58\ufe63\uff0d", "-"))
+
+
+def hyphens(text: str) -> str:
+    """``text`` with every dash written as the hyphen-minus the library's designations use ("C6–5" → "C6-5")."""
+    return text.translate(_DASHES)
+
+
 _SUFFIXED = re.compile(r"^(?P<base>.+?)-(?P<delay>\d+(?:\.\d+)?)(?P<suffix>[A-Z]{1,3})$", re.IGNORECASE)
 _LETTER = re.compile(r"^(?P<base>.+?)-(?P<letter>[SML])$", re.IGNORECASE)
 LETTERS = {"S": "short", "M": "medium", "L": "long"}

@@ -322,7 +322,10 @@ def split_designation(designation: str) -> tuple[str, float | None]:
 
 
 def find(designation: str, manufacturer: str | None = None) -> tuple[Motor, float | None]:
-    """Look a motor up in the bundled library by designation (and maker); returns it with the delay asked for."""
+    """Look a motor up in the bundled library by designation (and maker); returns it with the delay asked for. Any
+    dash reads as a hyphen ("C6–5" pasted from a web page is the C6-5)."""
+    from .motor_names import hyphens
+    designation = hyphens(designation)
     if manufacturer is None:              # "Estes C6-5", the maker's name as it is printed on the motor
         maker, text = _split_maker(designation.strip())
         if maker:
@@ -543,7 +546,8 @@ def search(query: str = "", diameter: float | None = None) -> list[Motor]:
     is not Hypertek's I205-300CC125J, nor "A8" the 1/2A8). Each with its motor's delays and named as ``find``
     names it: the product ("B6", offered with 0, 2, 4 and 6 s), not its file's one delay ("B6-0").
     """
-    return [_as_product(m, None)[0] for m in _with_product_delays(_matching(query, diameter))]
+    from .motor_names import hyphens
+    return [_as_product(m, None)[0] for m in _with_product_delays(_matching(hyphens(query), diameter))]
 
 
 def _matching(query: str, diameter: float | None) -> list[Motor]:
@@ -552,7 +556,7 @@ def _matching(query: str, diameter: float | None) -> list[Motor]:
     if not q:
         return pool
     if re.fullmatch(r"(1/\d+)?[a-z]", q):
-        return [m for m in pool if m.impulse_class.lower() == q]
+        return [m for m in pool if m.certified_class.lower() == q]
     maker, text = _split_maker(query.strip())
     if maker:
         pool = [m for m in pool if m.manufacturer == maker]
