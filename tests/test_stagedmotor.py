@@ -101,3 +101,70 @@ def test_a_curve_a_hair_over_its_letters_class_is_certified_by_its_letter(run_cl
     # a J's curve well past the I (the J350W) is a J still
     code, out, err = run_cli("analyze", DATA / "hpr_i600.toml", "--motor", "J350W-10", "--json")
     assert json.loads(out)["safety_code"]["certification_level"] == 2
+
+
+def test_an_adjustable_delay_drilled_between_its_kits_is_one_it_is_made_with(run_cli):
+    """bv_d11.toml, an H128W-14A drilled to 11 s: the motor line said "drilled from 14 s" while ejection_delay called
+    11 s a delay only a reload's grain can be drilled to, and offered 10 s as best for an ideal 10.8 s."""
+    code, out, err = run_cli("analyze", DATA / "bv_d11.toml", "--json")
+    data = json.loads(out)
+    check = next(c for c in data["checks"] if c["name"] == "ejection_delay")
+    assert check["status"] == "pass" and "not 11 s" not in check["message"], check
+    assert "best offered 11 s, drilled from 14 s" in check["message"], check
+    assert data["flight_facts"]["best_delay"] == 11
+    code, out, err = run_cli("fly", DATA / "bv_d11.toml")
+    assert "best delay          11 s, drilled from 14 s (ideal 10.80 s)" in out, out
+    # the same motor named by its fixed 10 s delay is made with 6, 10 and 14 s: 10 is the best of them
+    code, out, err = run_cli("fly", DATA / "bv_d11.toml", "--motor", "H128W-10")
+    assert "best delay          10 s (ideal" in out, out
+
+
+def _i600_with(tmp_path, motor_lines: str):
+    path = tmp_path / "rocket.toml"
+    path.write_text((DATA / "hpr_i600.toml").read_text("utf-8").replace('designation = "I600R-10"', motor_lines),
+                    "utf-8")
+    return path
+
+
+@pytest.mark.parametrize("lines", ['designation = "J350W-P"', 'designation = "J350W"\ndelay = "P"',
+                                   'designation = "J350W"\ndelay = "plugged"'])
+def test_a_reload_is_flown_plugged(run_cli, tmp_path, lines):
+    """A reload (thrustcurve.org's .rse Type "reloadable") is flown with a plugged forward closure for dual deploy:
+    "J350W-P" was "no bundled J350W is sold plugged", delay = "P" "'P' is not a number with a unit"."""
+    code, out, err = run_cli("analyze", _i600_with(tmp_path, lines))
+    assert code == 0, err
+    assert "motor AeroTech J350W (J, 689.75 N·s, burn 1.98 s, plugged)" in out, out
+    assert "does not say whether it is a reload" not in out
+
+
+def test_a_plugged_motor_given_on_fly_s_command_line(run_cli):
+    code, out, err = run_cli("fly", DATA / "hpr_i600.toml", "--delay", "P")
+    assert code == 0 and "delays P (plugged)" in out, err
+    code, out, err = run_cli("fly", DATA / "hpr_i600.toml", "--motor", "J350W", "--delay", "plugged")
+    assert code == 0 and "motor AeroTech J350W (J" in out and "delays P (plugged)" in out, err
+    code, out, err = run_cli("fly", DATA / "hpr_i600.toml", "--motor", "J350W-10", "--delay", "P")
+    assert code == 2 and "names a 10 s delay: give one (--motor J350W-10 alone, or --motor J350W --delay P)" in err
+    code, out, err = run_cli("fly", TWO_STAGE, "--motor", "1=H128W", "--delay", "P")
+    assert code == 0 and "C6 is plugged" not in out and "H128W is plugged (no ejection charge)" in out, out
+
+
+def test_a_motor_of_a_case_no_file_gives_is_flown_plugged_with_the_assumption_said(run_cli, tmp_path):
+    """Cesaroni's K711-WH: no bundled file gives its case; flown plugged, saying it was taken as a reload."""
+    code, out, err = run_cli("fly", DATA / "hpr_i600.toml", "--motor", "K711-WH-P")
+    assert code == 0 and "delays P (plugged)" in out, err
+    assert "K711-WH-P: the 2377-K711-WH-18A's file does not say whether it is a reload: flown plugged (no ejection " \
+           "charge) as a reload with a plugged forward closure" in out, out
+
+
+@pytest.mark.parametrize("how", ["designation", "delay", "option"])
+def test_a_single_use_motor_made_only_with_delays_keeps_its_refusal(run_cli, tmp_path, how):
+    """The Estes D12 (single-use, 0, 3, 5, 7 s) has no plugged form: -P, delay = "P" and --delay P are refused, and a
+    designation naming a delay beside "P" offers only what is taken."""
+    if how == "option":
+        code, out, err = run_cli("fly", EXAMPLES / "alpha.toml", "--motor", "D12", "--delay", "P")
+    else:
+        lines = 'designation = "D12-P"' if how == "designation" else 'designation = "D12"\ndelay = "P"'
+        code, out, err = run_cli("analyze", _i600_with(tmp_path, lines))
+    assert code == 2 and "single-use motor" in err, err
+    code, out, err = run_cli("analyze", _i600_with(tmp_path, 'designation = "D12-5"\ndelay = "P"'))
+    assert code == 2 and 'give one (designation = "D12-5" alone); the D12 is a single-use motor' in err, err

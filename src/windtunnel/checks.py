@@ -42,8 +42,8 @@ from .analysis import NOT_ASSESSED, assessed, changed
 from .departure import PATH_FAIL, PATH_WARN, burning_past_apogee, in_wind_limit, slow_departure, turn_text
 from .envelope import WIND_LIMIT, with_rail_exit
 from .flight.atmosphere import G0
-from .flight.ejection import (booster_passed_over, first_delay, main_never_opens, main_set_above, untimed_charge,
-                              untimed_sentence)
+from .flight.ejection import (best_said, booster_passed_over, first_delay, main_never_opens, main_set_above,
+                              untimed_charge, untimed_sentence)
 from .flight.lighting import lighting
 from .flight.opening import FILL_DIAMETERS, opening
 from .flight.recovery import device_cds, recovery_cds
@@ -1025,8 +1025,8 @@ def _recovery(a, flight, rocket) -> list[Check]:
     if flight.delay == 0 and not rocket.upper_motors:   # a stack's booster lights the stage above instead
         out.append(_booster(rocket, flight))
         return out
-    ideal = f"ideal delay {flight.ideal_delay:.1f} s" + (f", best offered {flight.best_delay:g} s"
-                                                         if flight.best_delay is not None else "")
+    ideal = f"ideal delay {flight.ideal_delay:.1f} s" + (
+        f", best offered {best_said(rocket.motor.motor, flight.best_delay)}" if flight.best_delay is not None else "")
     if flight.burnout is None:   # its apogee before its burnout: no delay after it is ideal (the burnout check)
         ideal = "no delay is ideal: its motor still burns at apogee"
     when = "before" if err < 0 else "after"
@@ -1125,11 +1125,13 @@ def _metres(x: float) -> str:
 def delay_not_made(motor, delay: float | None) -> tuple[bool, str] | None:
     """(whether it cannot be made at all, the sentence) for a delay flown that the motor is not offered with (a
     design's `delay = 5.4` on a C6, offered with 0, 3, 5 and 7 s, was flown and passed); None for an offered one.
-    A reload's delay grain can be drilled shorter (AeroTech's delay drilling tool), never longer."""
+    A reload's delay grain can be drilled shorter (AeroTech's delay drilling tool), never longer: an adjustable one
+    ("H128W-14A", ``Motor.adjustable``) is made with every delay up to its longest."""
     from .flight.ejection import numeric_delays
     from .inputs.delays import delays_text
     offered = numeric_delays(motor)
-    if delay is None or not offered or any(abs(delay - d) < 0.05 for d in offered):
+    if delay is None or not offered or any(abs(delay - d) < 0.05 for d in offered) or \
+            (motor.adjustable is not None and delay <= motor.adjustable):
         return None
     made = f"The {motor.designation} is made with {delays_text(motor.delays)} delays, not {delay:g} s"
     if delay > max(offered):

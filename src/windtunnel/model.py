@@ -324,6 +324,16 @@ class Motor:
     # "cert" (a NAR, TRA or CAR certification test), "mfr" (the maker), "user" (a user digitised it); "": not
     # stated (a user's own file, one the index leaves out)
     data_source: str = ""
+    # s: the longest delay of an adjustable one its name gives (AeroTech's "H128W-14A", Cesaroni's "K711-WH-18A": the
+    # flyer drills it shorter with the maker's tool, never longer), which offers every delay up to it; None: its
+    # delays are the ones it is made with
+    adjustable: float | None = None
+    # the motor's case as its file says it (a RockSim .rse's Type): "reloadable" (a reload: its forward closure may be
+    # plugged, no ejection charge, for electronic deployment), "single-use", "hybrid"; "" when not said (RASP .eng)
+    case: str = field(default="", compare=False)
+    # what reading the motor assumed of it, in a sentence said as a warning ("J350W-P" of a motor whose case no file
+    # gives: flown as a plugged reload); ""
+    assumed: str = field(default="", compare=False)
 
     @property
     def burnout_mass(self) -> float:

@@ -167,14 +167,44 @@ def charge_for(path: Path, rocket, delay: float, motor_option: str = "--motor") 
                                                "charge)")
 
 
+class DelayOrPlugged(Seconds):
+    """--delay: a time (``Seconds``), or "P" / "plugged": flown with no ejection charge (inputs/delay_beside.py)."""
+
+    def convert(self, value, param, ctx):
+        from ..inputs.delay_beside import PLUGGED, plugged_word
+        return PLUGGED if plugged_word(value) else super().convert(value, param, ctx)
+
+
+def plugged_motor(path: Path, rocket, spec: str | None = None, stage: int | None = None):
+    """The rocket, its motor flown plugged for --delay P: ``--motor [STAGE=]SPEC``'s (refused where that names a
+    delay, or is a single-use motor made only with delays), else the design's own (its delay given over)."""
+    from ..inputs import motor_file
+    from ..inputs.delay_beside import OPTION, as_plugged, plugged_beside
+    if rocket.motor is None:
+        return rocket
+    try:
+        if spec is None:
+            motor = as_plugged(rocket.motor.motor)
+        else:
+            named = None if motor_file.file_and_designation(spec) or motor_file.looks_like_a_file(spec) else spec
+            wording = OPTION if stage is None else dataclasses.replace(OPTION, stage=stage)
+            from ..inputs.motors import split_designation
+            motor = plugged_beside(named, split_designation(named)[1] if named else None, rocket.motor.motor, wording)
+    except ValueError as exc:
+        raise InputError(str(path) if spec is None else "", "--delay", str(exc).removeprefix("P, but ")
+                         if spec is None else str(exc)) from None
+    return dataclasses.replace(rocket, motor=dataclasses.replace(rocket.motor, motor=motor, delay=None,
+                                                                drilled_from=None))
+
+
 @click.command("fly")
 @click.argument("design", required=False, type=click.Path(dir_okay=False))
 @click.option("--motor", "motor_spec", multiple=True, metavar="[STAGE=]MOTOR",
               help='Fly this motor instead: "C6-5", a .eng/.rse file, or FILE:DESIGNATION; a staged design takes one '
                    'per stage, numbered from the top: --motor 1=C6-7 --motor 2=C6-0.')
-@click.option("--delay", type=Seconds(*limits.RANGES["delay"].bounds), metavar="S",
-              help='Ejection delay after burnout, e.g. "5 s" (a bare number is in seconds) [default: the '
-                   "design's, else the motor's best].")
+@click.option("--delay", type=DelayOrPlugged(*limits.RANGES["delay"].bounds), metavar="S",
+              help='Ejection delay after burnout, e.g. "5 s" (a bare number is in seconds), or P: plugged, no charge '
+                   "(a reload's plugged forward closure) [default: the design's, else the motor's best].")
 @click.option("--eject", type=click.Choice(["delay", "apogee", "none"]),
               help="When the recovery deploys: the motor's delay charge, at apogee (plugged motor with "
                    "electronic deployment), or never [default: the recovery's own deployment event "
@@ -230,6 +260,9 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
     from ..flight.trajectory import fly
 
     check_plot_format(plot_path)
+    plugged, delay = delay == "P", (None if delay == "P" else delay)   # --delay P: no charge (plugged_motor)
+    if plugged and all_configs:
+        raise InputError("", "--delay", "P flies one motor plugged: give its configuration (--config N)")
     site = site_given(site_text, temperature)
     wind_height = parse_length(wind_height_text, "--wind-height", "m", limits.RANGES["wind_height"],
                                readings=("m", "ft")) if wind_height_text else None   # (bare: metres, as the JSON's)
@@ -289,7 +322,7 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
         path = Path(design)
         launch = launch_for(path, load_input(design, **inputs)[1])   # (the whole stack on the rail)
         stack, staged = staged_cmd.fly_staged_design(design, inputs, motor_spec, launch, build_up, eject, delay,
-                                                     method, cds)[1:]
+                                                     method, cds, plugged)[1:]
         staged, in_wind = staged_cmd.with_stack_findings(stack, launch, staged)
         staged = dataclasses.replace(staged, flight=_with_launch_rules(stack, launch, staged.flight))
         check_outputs(input_files(path, stack), plot=plot_path)
@@ -315,6 +348,8 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
         rocket = _with_motor(rocket, motor_spec[0], delay)
     elif delay is not None:
         charge_for(path, rocket, delay)
+    if plugged:
+        rocket = plugged_motor(path, rocket, motor_spec[0] if motor_spec else None)
     check_outputs(input_files(path, rocket, inputs.get("extras")), plot=plot_path)
     from ..refusals import no_flight
     refused(path, no_flight(rocket))   # no motor, its mass or a part missing: no flight of the rocket
@@ -528,7 +563,7 @@ def _delay_flown(rocket, delay: float) -> str:
 
 def render(rocket, launch, drag, flight, hand, in_wind=None) -> str:
     from ..departure import no_burnout_said
-    from ..flight.ejection import first_delay, main_set_above
+    from ..flight.ejection import best_said, first_delay, main_set_above
     from ..flight.vehicle import rail_short
     from ..inputs.delays import delays_text
     m = rocket.motor.motor
@@ -607,7 +642,7 @@ def render(rocket, launch, drag, flight, hand, in_wind=None) -> str:
             f"after {f.drogue_rate:.2f} m/s under the drogue" if rocket.drogue is not None else
             f"after falling free at {f.drogue_rate:.2f} m/s",
             f"after {h.drogue_rate:.2f} m/s under the drogue (eq. 26)" if h.drogue_rate is not None else "")
-    best = f"{f.best_delay:g} s" if f.best_delay is not None else "none offered"
+    best = best_said(rocket.motor.motor, f.best_delay) if f.best_delay is not None else "none offered"
     row("best delay", f"{best} (ideal {f.ideal_delay:.2f} s)")
     memo_rate = f"{h.descent_rate:.2f} m/s (eq. 26)" if h.descent_rate else ""
     if f.ejection is not None:

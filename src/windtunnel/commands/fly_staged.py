@@ -25,9 +25,11 @@ class NotWhole(InputError):
         return NotWhole, (self.file, self.field, self.message)
 
 
-def fly_staged_design(design, inputs, motor_specs, launch, drag_for, eject, delay, method, cds=None):
+def fly_staged_design(design, inputs, motor_specs, launch, drag_for, eject, delay, method, cds=None,
+                      plugged: bool = False):
     """The StagedFlight of DESIGN in its chosen configuration (each ``--motor STAGE=MOTOR`` replaces one);
-    ``cds``: measured drag coefficients by stage (``stage_drag_coefficients``), ``drag_for`` the rest's."""
+    ``cds``: measured drag coefficients by stage (``stage_drag_coefficients``), ``drag_for`` the rest's;
+    ``plugged``: --delay P, stage 1's motor flown with no charge (``fly.plugged_motor``)."""
     from ..flight import staging
     path = resolve_design(design)
     if method != "rigid":
@@ -37,6 +39,11 @@ def fly_staged_design(design, inputs, motor_specs, launch, drag_for, eject, dela
     from ..inputs.staged import stack
     phases, parts, events = stack(path, inputs.get("config"), motors)
     phases = _last_stage_delay(path, phases, motors, delay, drilled_from)
+    if plugged:
+        from .common import by_stage
+        from .fly import plugged_motor
+        spec = by_stage(motor_specs, "--motor", "MOTOR", "2=C6-0").get(1) if motor_specs else None
+        phases = [*phases[:-1], plugged_motor(path, phases[-1], spec, stage=1)]
     drag = _per_stage_drag(path, phases, drag_for, cds or {})
     try:
         staged = staging.fly_staged(phases, parts, events, launch, drag, eject, delay)

@@ -28,11 +28,22 @@ def flyable_delay(rocket: Rocket, ideal: float) -> float | None:
     given (the flight's, ``best_delay``'s): never a booster's 0 s for a single stage with a recovery device, its
     charge firing at burnout, still climbing fast (ejection_delay fails it, a delay the user never chose), unless the
     motor offers no other. A stack's booster lights the stage above, and a rocket with nothing to deploy takes any.
-    None: no delay offered."""
-    offered = numeric_delays(rocket.motor.motor)
+    None: no delay offered. An adjustable delay ("H128W-14A", ``Motor.adjustable``) offers every one up to its
+    longest: the ideal in whole seconds (its maker's tool drills the grain to a marked setting; the steps of each
+    maker's tool are not known here), at least 1 s."""
+    motor = rocket.motor.motor
+    if motor.adjustable is not None:
+        return float(min(motor.adjustable, max(1, round(ideal))))
+    offered = numeric_delays(motor)
     if not rocket.upper_motors and (rocket.recovery is not None or rocket.drogue is not None):
         offered = [d for d in offered if d > 0] or offered
     return min(offered, key=lambda d: abs(d - ideal)) if offered else None
+
+
+def best_said(motor, best: float) -> str:
+    """"10 s", or of an adjustable delay drilled down to it "11 s, drilled from 14 s"."""
+    drilled = motor.adjustable is not None and best < motor.adjustable
+    return f"{best:g} s" + (f", drilled from {motor.adjustable:g} s" if drilled else "")
 
 
 def booster_passed_over(rocket: Rocket, chosen: float | None, ideal: float) -> str:

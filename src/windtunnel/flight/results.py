@@ -12,7 +12,7 @@ import numpy as np
 
 from . import drag as drag_mod
 from .atmosphere import G0, kinematic_viscosity
-from .ejection import flyable_delay, main_never_opens, main_set_above
+from .ejection import best_said, flyable_delay, main_never_opens, main_set_above
 from .max_mach import FlightPoint, margin_check, peaks, too_fast
 from .rail import RAIL_SPEED_GUIDELINE, Launch, RailExit, rail_exit_state
 from .recovery import terminal_speed
@@ -311,7 +311,7 @@ def flight_of(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, m
         if abs(error) > 1.0:
             when = "before" if error < 0 else "after"
             warnings.append(f"ejection {abs(error):.1f} s {when} apogee (ideal delay {ideal:.1f} s"
-                            + (f", best offered {best:g} s)" if best is not None else ")"))
+                            + (f", best offered {best_said(rocket.motor.motor, best)})" if best is not None else ")"))
         first = cds if first_cds is None else first_cds
         if deployment is not None and deployment > DEPLOYMENT_SPEED_WARNING and first > 0:
             warnings.append(f"recovery deploys at {deployment:.0f} m/s: risk of a torn canopy or zippered tube")

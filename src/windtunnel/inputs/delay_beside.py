@@ -33,6 +33,9 @@ class Wording:
     def alone(self, designation: str) -> str:
         return f"{self.motor(designation)} alone"
 
+    def plugged(self, designation: str) -> str:
+        return f"{self.motor(designation)} --delay P" if self.option else f'{self.motor(designation)} with delay = "P"'
+
     def with_delay(self, designation: str, delay: float) -> str:
         return f"{self.motor(designation)} --delay {delay:g}" if self.option else \
             f'{self.motor(designation)} with delay = {delay:g}'
@@ -51,6 +54,55 @@ def adjustable_seconds(designation: str) -> float | None:
 def plugged_only(motor) -> bool:
     """Whether ``motor`` is sold plugged only ("C6-P" as found, the AeroTech D2.3): no charge to fire a delay."""
     return bool(motor.delays) and all(d == PLUGGED for d in motor.delays)
+
+
+PLUGGED_WORDS = ("P", "PLUGGED")   # a delay given as plugged: a design's delay = "P", fly's --delay P
+FLOWN_PLUGGED = ("reloadable", "hybrid")   # the cases (Motor.case) flown with no charge by choice: a reload's
+# forward closure plugged for electronic deployment (AeroTech RMS, Cesaroni Pro), a hybrid's
+
+
+def plugged_word(value) -> bool:
+    """Whether ``value`` gives a delay as plugged ("P", "plugged", any case)."""
+    return isinstance(value, str) and value.strip().upper() in PLUGGED_WORDS
+
+
+def as_plugged(motor, name: str = ""):
+    """``motor`` flown plugged, with no ejection charge (its delays "P"): one sold plugged ("C6-P"), a reload or a
+    hybrid (flown so for electronic deployment), or one whose case its file does not give, then with the assumption
+    said (``Motor.assumed``); ValueError naming a single-use motor made only with delays, which cannot be.
+    ``name``: the motor as written ("J350W-P")."""
+    from dataclasses import replace
+    name = name or motor.designation
+    if PLUGGED in motor.delays or motor.case in FLOWN_PLUGGED:
+        return replace(motor, delays=(PLUGGED,))
+    if motor.case:
+        raise ValueError(f"the {motor.designation} is a {motor.case} motor made with {delays_text(motor.delays)} "
+                         "delays, not plugged: only a reload's forward closure (or a motor sold plugged) has no charge")
+    said = (f"{name}: the {motor.designation}'s file does not say whether it is a reload: flown plugged (no ejection "
+            "charge) as a reload with a plugged forward closure; a single-use motor made only with delays "
+            f"({delays_text(motor.delays)}) cannot be")
+    return replace(motor, delays=(PLUGGED,), assumed=said)
+
+
+def plugged_beside(designation: str | None, named: float | None, motor, wording: Wording):
+    """``motor`` flown plugged for a delay given as "P" beside ``designation`` (naming the delay ``named``, or None;
+    None: a motor file's, no designation given): one naming a delay ("C6-5", "H128W-14A") is two values for one
+    thing, refused; else ``as_plugged``'s, its refusal in the words of the input."""
+    text = (designation or "").strip()
+    longest = adjustable_seconds(text) if text else None
+    if named is not None or longest is not None:
+        base = ADJUSTABLE_NAMED.sub("", text) if longest is not None else re.sub(r"-[^-]*$", "", text)
+        try:   # the same motor plugged is offered only where it can be
+            as_plugged(motor)
+            offer, why = f", or {wording.plugged(base)}", ""
+        except ValueError as exc:
+            offer, why = "", f"; {exc}"
+        raise ValueError(f"P, but {wording.motor(text)} names a {named if named is not None else longest:g} s delay: "
+                         f"give one ({wording.alone(text)}{offer}){why}")
+    try:
+        return as_plugged(motor, text)
+    except ValueError as exc:
+        raise ValueError(f"P, but {exc}") from None
 
 
 def beside(designation: str, named: float | None, given: float, motor, wording: Wording,

@@ -20,6 +20,7 @@ from ..flight.recovery import streamer_cd
 from ..model import (PARACHUTE_CD, BodySegment, FinSet, LaunchLug, MassItem, MotorMount, Pod, Recovery,
                      Rocket, Structure, TubeFinSet, body_radius_at)
 from . import files, kept_parts, motors
+from .delay_beside import DESIGN, plugged_beside, plugged_word
 
 TOP_KEYS = {"name", "units", "component", "fins", "mass", "motor", "recovery", "lug", "finish", "fin_section",
             "tube_fins", "pod", "incomplete", "launch", "stage"}
@@ -891,7 +892,12 @@ def _read_motor(t: _Table, base: Path | str, rocket_length: float, _file_state=N
                 raise t.error("digest", f"no bundled {designation} curve has this OpenRocket digest")
             motor = exact
     drilled_from = None
-    if t.has("delay"):
+    if t.has("delay") and plugged_word(t.data["delay"]):   # delay = "P": flown with no charge (a plugged reload)
+        try:
+            motor, delay = plugged_beside(designation, delay, motor, DESIGN), None
+        except ValueError as exc:
+            raise t.error("delay", str(exc)) from None
+    elif t.has("delay"):
         delay, drilled_from = _one_delay(t, designation, delay, t.seconds("delay", limit="delay"), motor,
                                          None if file_name is not None else
                                          lambda name: motors.find(name, t.text("manufacturer")))

@@ -33,7 +33,7 @@ from .delays import normalise_delays
 ARCHIVE = "thrustcurve-org-2015.zip"
 DATABASE = "thrustcurve-database.eng"
 INDEX = "00INDEX.txt"   # in the archive: each file's maker, designation, format and data source
-FORMAT = 5          # bump when the cached structure, or how a file is read, changes
+FORMAT = 6          # bump when the cached structure, or how a file is read, changes
 
 # The order of the files' present ranks within one data source.
 RSE, SINGLE, ARCHIVE_ENG, IN_DATABASE = 0, 1, 2, 3
@@ -233,7 +233,7 @@ def build_all(folder: Path | None = None) -> tuple[tuple[Motor, ...], dict[str, 
     from .motor_digest import digests as digests_of
     from .motors import split_designation
     folder = folder or _folder()
-    entries: list[list] = []     # [preference, motor, delays, from a single file, curves] per distinct motor
+    entries: list[list] = []     # [preference, motor, delays, from a single file, curves, cases] per motor
     by_key: dict[tuple, list[list]] = {}
     refusals: list = []
     for rank, _, motors in _sources(folder, refusals):
@@ -242,12 +242,13 @@ def build_all(folder: Path | None = None) -> tuple[tuple[Motor, ...], dict[str, 
                         None)
             preference = (bool(m.notes), not in_its_class(m), authority(m, rank), rank)
             if same is None:
-                same = [preference, m, set(), False, []]
+                same = [preference, m, set(), False, [], set()]
                 entries.append(same)
                 by_key.setdefault(identity(m), []).append(same)
             elif preference < same[0]:
                 same[0], same[1] = preference, m
             same[2].update(m.delays)
+            same[5].update({m.case} - {""})   # the case its files say (an .rse's Type; an .eng says none)
             same[3] = same[3] or rank == SINGLE
             same[4].append(m)
     # The motors of the single files (the common Estes and AeroTech ones) first: a designation several
@@ -256,10 +257,10 @@ def build_all(folder: Path | None = None) -> tuple[tuple[Motor, ...], dict[str, 
     # An .ork flies the very curve its digest names, whatever its file's source (a digest two entries
     # share: the first in this order).
     digests: dict[str, Motor] = {}
-    for _, _, delays, _, curves in entries:
+    for _, _, delays, _, curves, cases in entries:
         for m in curves:
             for d in digests_of(m):
-                digests.setdefault(d, replace(m, delays=normalise_delays(delays)))
+                digests.setdefault(d, replace(m, delays=normalise_delays(delays), case=_one_case(cases)))
     # Files of one maker's designation too far apart in length to be one motor stay two entries, the more
     # authoritative curve first: what a bare "L1500T" flies (the certification .eng of 443 mm, not a user's
     # .rse that says 665 mm), and says it flies (motors.namesakes_said).
@@ -274,5 +275,10 @@ def build_all(folder: Path | None = None) -> tuple[tuple[Motor, ...], dict[str, 
         base = split_designation(designation)[0].upper().replace(" ", "") if designation.strip() else ""
         if base and base not in flown:
             left_out.setdefault(base, f"{Path(exc.file.removeprefix('bundled:')).name} ({exc.field}): {exc.message}")
-    return (tuple(replace(m, delays=normalise_delays(delays)) for _, m, delays, _, _ in entries), digests,
-            left_out)
+    return (tuple(replace(m, delays=normalise_delays(delays), case=_one_case(cases))
+                  for _, m, delays, _, _, cases in entries), digests, left_out)
+
+
+def _one_case(cases: set) -> str:
+    """The case a motor's files agree on (``Motor.case``); "" where none says, or they differ."""
+    return next(iter(cases)) if len(cases) == 1 else ""

@@ -376,12 +376,15 @@ def _find_reading(text: str, manufacturer: str | None) -> tuple[Motor, float | N
         raise KeyError(text)
     base, delay = reading.base, reading.delay
     candidates = _with_product_delays(candidates)
-    if reading.plugged:
-        plugged = [m for m in candidates if PLUGGED in m.delays or m.designation.upper() == text.upper()]
+    if reading.plugged:   # sold plugged, else a reload (or a hybrid) flown plugged, else one of a case not known
+        from .delay_beside import FLOWN_PLUGGED, as_plugged
+        sold = [m for m in candidates if PLUGGED in m.delays or m.designation.upper() == text.upper()]
+        plugged = sold or [m for m in candidates if m.case in FLOWN_PLUGGED] or [m for m in candidates if not m.case]
         if not plugged:
-            raise KeyError(f"{text}: no bundled {maker}{base} is sold plugged (delays: {_offered(candidates)})")
-        flown = _chosen(replace(plugged[0], delays=(PLUGGED,)), candidates[0], text, "is not sold plugged",
-                        manufacturer)
+            raise KeyError(f"{text}: no bundled {maker}{base} is sold plugged, and it is a single-use motor (delays: "
+                           f"{_offered(candidates)}): only a reload's forward closure is plugged")
+        first = replace(plugged[0], delays=(PLUGGED,)) if sold else as_plugged(plugged[0], text)
+        flown = _chosen(first, candidates[0], text, "is not sold plugged", manufacturer)
         return _with_namesakes(flown, plugged, text), None
     if delay is not None:
         with_delay = [m for m in candidates if _offers_delay(m, delay)]
@@ -389,8 +392,15 @@ def _find_reading(text: str, manufacturer: str | None) -> tuple[Motor, float | N
             raise KeyError(f"{text}: no bundled {maker}{base} offers a {delay:g} s delay (delays: "
                            f"{_offered(candidates)})")
         flown = _chosen(with_delay[0], candidates[0], text, f"offers no {delay:g} s delay", manufacturer)
+        flown = replace(flown, adjustable=delay) if _adjustable_named(text) else flown
         return _with_namesakes(flown, with_delay, text), delay
     return _with_namesakes(candidates[0], candidates, text), delay
+
+
+def _adjustable_named(text: str) -> bool:
+    """Whether ``text`` names an adjustable delay ("H128W-14A": 14 s, drilled shorter; inputs/delay_beside.py)."""
+    from .delay_beside import adjustable_seconds
+    return adjustable_seconds(text) is not None
 
 
 # A relative difference in total impulse or total mass above which two bundled motors of one name and maker are
@@ -476,7 +486,9 @@ def _with_product_delays(candidates: list[Motor]) -> list[Motor]:
         listed = [f.delays for f in groups[product(m)]]
         real = [d for d in listed if d != ("0",)]
         delays = normalise_delays(d for ds in (real or listed) for d in ds)
-        out.append(m if delays == m.delays else replace(m, delays=delays))
+        cases = {f.case for f in groups[product(m)]} - {""}   # (the case too: an .rse says it, an .eng not)
+        case = next(iter(cases)) if len(cases) == 1 else m.case
+        out.append(m if (delays, case) == (m.delays, m.case) else replace(m, delays=delays, case=case))
     return out
 
 

@@ -99,7 +99,16 @@ def _engine(el, source: str, index: int) -> Motor:
                           thrust=tuple(p[1] for p in points), source=source,
                           mass_curve=tuple(min(empty + p[2] / 1000, total) for p in points) if tabulated else None,
                           cg_curve=tuple(p[3] / 1000 for p in points) if cg_given else None,
-                          notes=notes), source, where)
+                          notes=notes, case=case_of(el.get("Type") or "")), source, where)
+
+
+CASES = ("reloadable", "single-use", "hybrid")   # RockSim's Type, as thrustcurve.org's files give it
+
+
+def case_of(text: str) -> str:
+    """RockSim's engine ``Type`` as ``Motor.case`` keeps it: one of CASES, else "" ("unspecified", or none)."""
+    text = text.strip().lower()
+    return text if text in CASES else ""
 
 
 def _auto_calc(el, attr: str) -> bool:
