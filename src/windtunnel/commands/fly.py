@@ -180,6 +180,7 @@ def plugged_motor(path: Path, rocket, spec: str | None = None, stage: int | None
     delay, or is a single-use motor made only with delays), else the design's own (its delay given over)."""
     from ..inputs import motor_file
     from ..inputs.delay_beside import OPTION, as_plugged, plugged_beside
+    from ..inputs.motors import split_designation
     if rocket.motor is None:
         return rocket
     try:
@@ -188,7 +189,6 @@ def plugged_motor(path: Path, rocket, spec: str | None = None, stage: int | None
         else:
             named = None if motor_file.file_and_designation(spec) or motor_file.looks_like_a_file(spec) else spec
             wording = OPTION if stage is None else dataclasses.replace(OPTION, stage=stage)
-            from ..inputs.motors import split_designation
             motor = plugged_beside(named, split_designation(named)[1] if named else None, rocket.motor.motor, wording)
     except ValueError as exc:
         raise InputError(str(path) if spec is None else "", "--delay", str(exc).removeprefix("P, but ")

@@ -5,7 +5,10 @@ A designation naming a plugged motor ("C6-P": no ejection charge) or another fix
 it is two values for one thing, refused. AeroTech's "A" ("H128W-14A") and Cesaroni's ("K711-WH-18A") is an
 adjustable delay: the longest, which the flyer drills shorter (AeroTech's delay drilling tool, Cesaroni's delay
 adjustment tool), never longer; a shorter delay beside it is that motor drilled down and is flown so.
-Each refusal's advice names only inputs the tool takes: the alternatives are looked up before they are offered.
+A delay given as "P" (``delay = "P"``, ``--delay P``) flies the motor with no charge: a reload's forward closure
+plugged for electronic deployment (the case its .rse file gives), or a motor sold plugged; a single-use motor made
+only with delays cannot be. Each refusal's advice names only inputs the tool takes: the alternatives are looked up
+before they are offered.
 """
 from __future__ import annotations
 
