@@ -168,3 +168,12 @@ def test_a_single_use_motor_made_only_with_delays_keeps_its_refusal(run_cli, tmp
     assert code == 2 and "single-use motor" in err, err
     code, out, err = run_cli("analyze", _i600_with(tmp_path, 'designation = "D12-5"\ndelay = "P"'))
     assert code == 2 and 'give one (designation = "D12-5" alone); the D12 is a single-use motor' in err, err
+
+
+def test_a_single_use_motor_named_without_its_propellant_letter_keeps_its_refusal(run_cli, tmp_path):
+    """AeroTech's "G80" .eng gives no case; its .rse, "G80T" (the T its propellant), says single-use: G80-P and
+    delay = "P" are refused, not flown plugged as a motor of a case not known."""
+    code, out, err = run_cli("fly", EXAMPLES / "big_vonkarman.toml", "--motor", "G80-P")
+    assert code == 2 and "no bundled G80 is sold plugged" in err and "single-use" in err, err
+    code, out, err = run_cli("fly", EXAMPLES / "big_vonkarman.toml", "--delay", "P")
+    assert code == 2 and "single-use" in err, err

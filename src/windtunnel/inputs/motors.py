@@ -375,14 +375,16 @@ def _find_reading(text: str, manufacturer: str | None) -> tuple[Motor, float | N
                            f"{', '.join(seconds)} s)")
         raise KeyError(text)
     base, delay = reading.base, reading.delay
-    candidates = _with_product_delays(candidates)
+    candidates = [_with_lettered_case(m) for m in _with_product_delays(candidates)]
     if reading.plugged:   # sold plugged, else a reload (or a hybrid) flown plugged, else one of a case not known
         from .delay_beside import FLOWN_PLUGGED, as_plugged
         sold = [m for m in candidates if PLUGGED in m.delays or m.designation.upper() == text.upper()]
-        plugged = sold or [m for m in candidates if m.case in FLOWN_PLUGGED] or [m for m in candidates if not m.case]
+        # (one of a case not known only where the motor the name alone names is one: never another maker's for it)
+        plugged = sold or [m for m in candidates if m.case in FLOWN_PLUGGED] or \
+            [m for m in candidates if not m.case and not candidates[0].case]
         if not plugged:
-            raise KeyError(f"{text}: no bundled {maker}{base} is sold plugged, and it is a single-use motor (delays: "
-                           f"{_offered(candidates)}): only a reload's forward closure is plugged")
+            raise KeyError(f"{text}: no bundled {maker}{base} is sold plugged (delays: {_offered(candidates)}): a "
+                           "single-use motor; only a reload's forward closure is plugged")
         first = replace(plugged[0], delays=(PLUGGED,)) if sold else as_plugged(plugged[0], text)
         flown = _chosen(first, candidates[0], text, "is not sold plugged", manufacturer)
         return _with_namesakes(flown, plugged, text), None
@@ -395,6 +397,24 @@ def _find_reading(text: str, manufacturer: str | None) -> tuple[Motor, float | N
         flown = replace(flown, adjustable=delay) if _adjustable_named(text) else flown
         return _with_namesakes(flown, with_delay, text), delay
     return _with_namesakes(candidates[0], candidates, text), delay
+
+
+def _with_lettered_case(motor: Motor) -> Motor:
+    """``motor``, its case (``Motor.case``) where no file of it gives one taken from the bundled motors of its maker
+    and diameter named as it is with letters after it (``motor_names.similar``), where those that give one agree:
+    AeroTech's "G80" .eng is the single-use G80T its .rse files, the T its propellant."""
+    if motor.case:
+        return motor
+    case = _lettered_case(motor.manufacturer, round(motor.diameter * 1000), split_designation(motor.designation)[0])
+    return replace(motor, case=case) if case else motor
+
+
+@lru_cache(maxsize=256)   # (a sweep's variants look their motor up again)
+def _lettered_case(maker: str, diameter_mm: int, base: str) -> str:
+    from .motor_names import similar
+    cases = {m.case for name in similar(base, _by_base()) for m in _by_base()[name]
+             if m.manufacturer == maker and round(m.diameter * 1000) == diameter_mm} - {""}
+    return cases.pop() if len(cases) == 1 else ""
 
 
 def _adjustable_named(text: str) -> bool:
