@@ -129,30 +129,72 @@ def launch_from(path: Path, given: dict, wind_elsewhere: bool = False):
 def _with_motor(rocket, spec: str, delay: float | None):
     """The rocket with another motor: a bundled designation ("D12-5") or a RASP .eng file. A --delay beside a
     --motor naming another delay is two values for one thing, refused as a design's [motor] table refuses them."""
-    from ..inputs import motor_file, motors
-    from ..inputs.delay_beside import OPTION, beside
     from .common import motor_from_spec, with_motor
     motor, spec_delay = motor_from_spec(spec)
-    drilled_from = None
-    if delay is not None:   # the advice checked against the library, for a bundled designation
-        bundled = not (motor_file.file_and_designation(spec) or motor_file.looks_like_a_file(spec))
-        try:
-            delay, drilled_from = beside(spec, spec_delay, delay, motor, OPTION, motors.find if bundled else None)
-        except ValueError as exc:
-            raise InputError("", "--delay", str(exc)) from None
-    rocket = with_motor(rocket, motor, delay if delay is not None else spec_delay)
+    delay, drilled_from = delay_beside_motor(spec, motor, spec_delay, delay)
+    rocket = with_motor(rocket, motor, delay)
     return dataclasses.replace(rocket, motor=dataclasses.replace(rocket.motor, drilled_from=drilled_from)) \
         if drilled_from is not None else rocket
 
 
-def _charge_for(path: Path, rocket, delay: float) -> None:
+def delay_beside_motor(spec: str, motor, spec_delay: float | None, delay: float | None, stage: int | None = None) \
+        -> tuple[float | None, float | None]:
+    """(the delay flown, the adjustable delay it is drilled down from or None) of --delay beside ``--motor [STAGE=]
+    SPEC`` (``motor``, naming ``spec_delay``), read as a design's [motor] delay beside its designation is
+    (inputs/delay_beside.py): refused naming a plugged motor or another delay, with the alternatives the tool takes
+    (looked up in the library for a bundled designation). No --delay: the one ``spec`` names."""
+    from ..inputs import motor_file, motors
+    from ..inputs.delay_beside import OPTION, beside
+    if delay is None:
+        return spec_delay, None
+    bundled = not (motor_file.file_and_designation(spec) or motor_file.looks_like_a_file(spec))
+    wording = OPTION if stage is None else dataclasses.replace(OPTION, stage=stage)
+    try:
+        return beside(spec, spec_delay, delay, motor, wording, motors.find if bundled else None)
+    except ValueError as exc:
+        raise InputError("", "--delay", str(exc)) from None
+
+
+def charge_for(path: Path, rocket, delay: float, motor_option: str = "--motor") -> None:
     """A --delay over a design whose motor is plugged (no ejection charge) flew a charge it lacks: refused, as
-    --delay beside a --motor naming a plugged one is (inputs/delay_beside.py)."""
+    --delay beside a --motor naming a plugged one is (inputs/delay_beside.py); ``motor_option``: how to give another
+    motor ("--motor 1=…" for a staged design's last stage)."""
     from ..inputs.delay_beside import plugged_only
     if rocket.motor is not None and plugged_only(rocket.motor.motor):
         raise InputError(str(path), "--delay", f"{delay:g} s, but its motor, the {rocket.motor.motor.designation}, "
                                                "is plugged (no ejection charge): give one of them (the design's "
-                                               "motor without --delay, or --motor with a motor that has a charge)")
+                                               f"motor without --delay, or {motor_option} with a motor that has a "
+                                               "charge)")
+
+
+class DelayOrPlugged(Seconds):
+    """--delay: a time (``Seconds``), or "P" / "plugged": flown with no ejection charge (inputs/delay_beside.py)."""
+
+    def convert(self, value, param, ctx):
+        from ..inputs.delay_beside import PLUGGED, plugged_word
+        return PLUGGED if plugged_word(value) else super().convert(value, param, ctx)
+
+
+def plugged_motor(path: Path, rocket, spec: str | None = None, stage: int | None = None):
+    """The rocket, its motor flown plugged for --delay P: ``--motor [STAGE=]SPEC``'s (refused where that names a
+    delay, or is a single-use motor made only with delays), else the design's own (its delay given over)."""
+    from ..inputs import motor_file
+    from ..inputs.delay_beside import OPTION, as_plugged, plugged_beside
+    from ..inputs.motors import split_designation
+    if rocket.motor is None:
+        return rocket
+    try:
+        if spec is None:
+            motor = as_plugged(rocket.motor.motor)
+        else:
+            named = None if motor_file.file_and_designation(spec) or motor_file.looks_like_a_file(spec) else spec
+            wording = OPTION if stage is None else dataclasses.replace(OPTION, stage=stage)
+            motor = plugged_beside(named, split_designation(named)[1] if named else None, rocket.motor.motor, wording)
+    except ValueError as exc:
+        raise InputError(str(path) if spec is None else "", "--delay", str(exc).removeprefix("P, but ")
+                         if spec is None else str(exc)) from None
+    return dataclasses.replace(rocket, motor=dataclasses.replace(rocket.motor, motor=motor, delay=None,
+                                                                drilled_from=None))
 
 
 @click.command("fly")
@@ -160,9 +202,9 @@ def _charge_for(path: Path, rocket, delay: float) -> None:
 @click.option("--motor", "motor_spec", multiple=True, metavar="[STAGE=]MOTOR",
               help='Fly this motor instead: "C6-5", a .eng/.rse file, or FILE:DESIGNATION; a staged design takes one '
                    'per stage, numbered from the top: --motor 1=C6-7 --motor 2=C6-0.')
-@click.option("--delay", type=Seconds(*limits.RANGES["delay"].bounds), metavar="S",
-              help='Ejection delay after burnout, e.g. "5 s" (a bare number is in seconds) [default: the '
-                   "design's, else the motor's best].")
+@click.option("--delay", type=DelayOrPlugged(*limits.RANGES["delay"].bounds), metavar="S",
+              help='Ejection delay after burnout, e.g. "5 s" (a bare number is in seconds), or P: plugged, no charge '
+                   "(a reload's plugged forward closure) [default: the design's, else the motor's best].")
 @click.option("--eject", type=click.Choice(["delay", "apogee", "none"]),
               help="When the recovery deploys: the motor's delay charge, at apogee (plugged motor with "
                    "electronic deployment), or never [default: the recovery's own deployment event "
@@ -218,6 +260,9 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
     from ..flight.trajectory import fly
 
     check_plot_format(plot_path)
+    plugged, delay = delay == "P", (None if delay == "P" else delay)   # --delay P: no charge (plugged_motor)
+    if plugged and all_configs:
+        raise InputError("", "--delay", "P flies one motor plugged: give its configuration (--config N)")
     site = site_given(site_text, temperature)
     wind_height = parse_length(wind_height_text, "--wind-height", "m", limits.RANGES["wind_height"],
                                readings=("m", "ft")) if wind_height_text else None   # (bare: metres, as the JSON's)
@@ -277,7 +322,7 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
         path = Path(design)
         launch = launch_for(path, load_input(design, **inputs)[1])   # (the whole stack on the rail)
         stack, staged = staged_cmd.fly_staged_design(design, inputs, motor_spec, launch, build_up, eject, delay,
-                                                     method, cds)[1:]
+                                                     method, cds, plugged)[1:]
         staged, in_wind = staged_cmd.with_stack_findings(stack, launch, staged)
         staged = dataclasses.replace(staged, flight=_with_launch_rules(stack, launch, staged.flight))
         check_outputs(input_files(path, stack), plot=plot_path)
@@ -302,7 +347,9 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
     if motor_spec:
         rocket = _with_motor(rocket, motor_spec[0], delay)
     elif delay is not None:
-        _charge_for(path, rocket, delay)
+        charge_for(path, rocket, delay)
+    if plugged:
+        rocket = plugged_motor(path, rocket, motor_spec[0] if motor_spec else None)
     check_outputs(input_files(path, rocket, inputs.get("extras")), plot=plot_path)
     from ..refusals import no_flight
     refused(path, no_flight(rocket))   # no motor, its mass or a part missing: no flight of the rocket
@@ -387,17 +434,19 @@ def _margin_in_wind(rocket, flight):
 
 
 def _with_flight_checks(rocket, launch, flight, in_wind=None, eject: str | None = None):
-    """The flight, with analyze's words where its own checks of this flight warn or fail: the margin at the angle
-    of attack its wind gave (``in_wind``, _margin_in_wind's) and its turn into the wind by burnout (flight_path; a
+    """The flight, with analyze's words where its own checks of this flight warn or fail: a high-power rocket heavier
+    than a third of its motor's certified average thrust (liftoff_weight); the margin at the angle of attack its wind
+    gave (``in_wind``, _margin_in_wind's) and its turn into the wind by burnout (flight_path; a
     flight in a wind), its turn in a crosswind at the wind limit after a slow departure from the ``launch``'s rail
     (departure), its fins past Mach 0.8 (fin_flutter), a recovery deployed too low to open in time
     (opening_height) or landing too fast under it (descent_rate), a delay the motor is not made with or its charge
     firing before an apogee deployment (ejection_delay)."""
-    from ..checks import (as_fly_says, delay_not_made, departure_from, fin_flutter, high_power, path_at_burnout,
-                          recovery_sayings)
+    from ..checks import (as_fly_says, delay_not_made, departure_from, fin_flutter, high_power, liftoff_weight,
+                          path_at_burnout, recovery_sayings)
     from ..departure import burning_past_apogee
     from ..mass import at_time
-    checks = [in_wind] + (path_at_burnout(flight) if flight.dynamics and flight.dynamics.wind else [])
+    checks = [liftoff_weight(rocket, at_time(rocket).mass), in_wind] + \
+        (path_at_burnout(flight) if flight.dynamics and flight.dynamics.wind else [])
     # a slow departure flown at the wind limit, whatever the day's wind (analyze's): also of a flight peaking in
     # its motor's tail, which records no burnout but is no flight under power (departure.burning_past_apogee)
     if flight.burnout is not None or burning_past_apogee(flight, rocket.motor.motor) is None:
@@ -462,7 +511,7 @@ def _json(rocket, launch, drag, flight, hand, plot_path, in_wind=None) -> dict:
     return {
         "name": rocket.name, "source": rocket.source, "incomplete": list(rocket.incomplete),
         "motor_configuration": configuration_dict(rocket),
-        "motor": {"designation": m.designation, "manufacturer": m.manufacturer, "class": m.impulse_class,
+        "motor": {"designation": m.designation, "manufacturer": m.manufacturer, "class": m.certified_class,
                   "total_impulse": m.total_impulse, "burn_time": m.burn_time, "average_thrust": m.average_thrust,
                   "delays": list(m.delays)},
         "conditions": {"rail_length": launch.rail_length, "rail_angle_deg": math.degrees(launch.angle),
@@ -514,7 +563,7 @@ def _delay_flown(rocket, delay: float) -> str:
 
 def render(rocket, launch, drag, flight, hand, in_wind=None) -> str:
     from ..departure import no_burnout_said
-    from ..flight.ejection import first_delay, main_set_above
+    from ..flight.ejection import best_said, first_delay, main_set_above
     from ..flight.vehicle import rail_short
     from ..inputs.delays import delays_text
     m = rocket.motor.motor
@@ -526,7 +575,7 @@ def render(rocket, launch, drag, flight, hand, in_wind=None) -> str:
              *([f"  incomplete — the flight of this model {as_it_is(rocket)}: "
                 f"{printable('; '.join(rocket.incomplete), 400)}"] if rocket.incomplete else []),
              *([f"  *** {f.dynamics.tumbled} ***"] if f.dynamics and f.dynamics.tumbled else []),
-             f"  motor {m.manufacturer} {m.designation} ({m.impulse_class}, {m.total_impulse:.2f} N·s, "
+             f"  motor {m.manufacturer} {m.designation} ({m.certified_class}, {m.total_impulse:.2f} N·s, "
              f"burn {m.burn_time:.2f} s, average {m.average_thrust:.1f} N, delays {delays_text(m.delays)})",
              *([f"  {printable(rocket.configuration_words, 400)}"] if rocket.configuration_words else []),
              f"  rail {launch.rail_length:.2f} m at {math.degrees(launch.angle):g}° from vertical; site "
@@ -593,7 +642,7 @@ def render(rocket, launch, drag, flight, hand, in_wind=None) -> str:
             f"after {f.drogue_rate:.2f} m/s under the drogue" if rocket.drogue is not None else
             f"after falling free at {f.drogue_rate:.2f} m/s",
             f"after {h.drogue_rate:.2f} m/s under the drogue (eq. 26)" if h.drogue_rate is not None else "")
-    best = f"{f.best_delay:g} s" if f.best_delay is not None else "none offered"
+    best = best_said(rocket.motor.motor, f.best_delay) if f.best_delay is not None else "none offered"
     row("best delay", f"{best} (ideal {f.ideal_delay:.2f} s)")
     memo_rate = f"{h.descent_rate:.2f} m/s (eq. 26)" if h.descent_rate else ""
     if f.ejection is not None:

@@ -5,7 +5,10 @@ A designation naming a plugged motor ("C6-P": no ejection charge) or another fix
 it is two values for one thing, refused. AeroTech's "A" ("H128W-14A") and Cesaroni's ("K711-WH-18A") is an
 adjustable delay: the longest, which the flyer drills shorter (AeroTech's delay drilling tool, Cesaroni's delay
 adjustment tool), never longer; a shorter delay beside it is that motor drilled down and is flown so.
-Each refusal's advice names only inputs the tool takes: the alternatives are looked up before they are offered.
+A delay given as "P" (``delay = "P"``, ``--delay P``) flies the motor with no charge: a reload's forward closure
+plugged for electronic deployment (the case its .rse file gives), or a motor sold plugged; a single-use motor made
+only with delays cannot be. Each refusal's advice names only inputs the tool takes: the alternatives are looked up
+before they are offered.
 """
 from __future__ import annotations
 
@@ -23,12 +26,18 @@ ADJUSTABLE_NAMED = re.compile(r"-(?P<seconds>\d+(?:\.\d+)?)A$", re.IGNORECASE)  
 class Wording:
     """How the input names a motor and its delay: a design's fields, or fly's options."""
     option: bool   # --motor/--delay (True) or designation/delay (False)
+    stage: int | None = None   # a staged fly's --motor STAGE=MOTOR (its --delay is stage 1's)
 
     def motor(self, designation: str) -> str:
-        return f"--motor {designation}" if self.option else f'designation = "{designation}"'
+        if not self.option:
+            return f'designation = "{designation}"'
+        return f"--motor {designation}" if self.stage is None else f"--motor {self.stage}={designation}"
 
     def alone(self, designation: str) -> str:
         return f"{self.motor(designation)} alone"
+
+    def plugged(self, designation: str) -> str:
+        return f"{self.motor(designation)} --delay P" if self.option else f'{self.motor(designation)} with delay = "P"'
 
     def with_delay(self, designation: str, delay: float) -> str:
         return f"{self.motor(designation)} --delay {delay:g}" if self.option else \
@@ -50,13 +59,63 @@ def plugged_only(motor) -> bool:
     return bool(motor.delays) and all(d == PLUGGED for d in motor.delays)
 
 
+PLUGGED_WORDS = ("P", "PLUGGED")   # a delay given as plugged: a design's delay = "P", fly's --delay P
+FLOWN_PLUGGED = ("reloadable", "hybrid")   # the cases (Motor.case) flown with no charge by choice: a reload's
+# forward closure plugged for electronic deployment (AeroTech RMS, Cesaroni Pro), a hybrid's
+
+
+def plugged_word(value) -> bool:
+    """Whether ``value`` gives a delay as plugged ("P", "plugged", any case)."""
+    return isinstance(value, str) and value.strip().upper() in PLUGGED_WORDS
+
+
+def as_plugged(motor, name: str = ""):
+    """``motor`` flown plugged, with no ejection charge (its delays "P"): one sold plugged ("C6-P"), a reload or a
+    hybrid (flown so for electronic deployment), or one whose case its file does not give, then with the assumption
+    said (``Motor.assumed``); ValueError naming a single-use motor made only with delays, which cannot be.
+    ``name``: the motor as written ("J350W-P")."""
+    from dataclasses import replace
+    name = name or motor.designation
+    if PLUGGED in motor.delays or motor.case in FLOWN_PLUGGED:
+        return replace(motor, delays=(PLUGGED,))
+    if motor.case:
+        raise ValueError(f"the {motor.designation} is a {motor.case} motor made with {delays_text(motor.delays)} "
+                         "delays, not plugged: only a reload's forward closure (or a motor sold plugged) has no charge")
+    said = (f"{name}: the {motor.designation}'s file does not say whether it is a reload: flown plugged (no ejection "
+            "charge) as a reload with a plugged forward closure; a single-use motor made only with delays "
+            f"({delays_text(motor.delays)}) cannot be")
+    return replace(motor, delays=(PLUGGED,), assumed=said)
+
+
+def plugged_beside(designation: str | None, named: float | None, motor, wording: Wording):
+    """``motor`` flown plugged for a delay given as "P" beside ``designation`` (naming the delay ``named``, or None;
+    None: a motor file's, no designation given): one naming a delay ("C6-5", "H128W-14A") is two values for one
+    thing, refused; else ``as_plugged``'s, its refusal in the words of the input."""
+    text = (designation or "").strip()
+    longest = adjustable_seconds(text) if text else None
+    if named is not None or longest is not None:
+        base = ADJUSTABLE_NAMED.sub("", text) if longest is not None else re.sub(r"-[^-]*$", "", text)
+        try:   # the same motor plugged is offered only where it can be
+            as_plugged(motor)
+            offer, why = f", or {wording.plugged(base)}", ""
+        except ValueError as exc:
+            offer, why = "", f"; {exc}"
+        raise ValueError(f"P, but {wording.motor(text)} names a {named if named is not None else longest:g} s delay: "
+                         f"give one ({wording.alone(text)}{offer}){why}")
+    try:
+        return as_plugged(motor, text)
+    except ValueError as exc:
+        raise ValueError(f"P, but {exc}") from None
+
+
 def beside(designation: str, named: float | None, given: float, motor, wording: Wording,
            find: Callable | None = None) -> tuple[float, float | None]:
     """(the delay flown, the seconds it is drilled down from, or None) of a delay ``given`` beside ``designation``
     (which names the delay ``named``, or None) of ``motor``; ValueError with the words of a refusal. ``find``:
     ``motors.find`` for the designation's maker, to check the advice offered (None: a motor file's, none but the
     designation alone offered)."""
-    text = designation.strip()
+    from .motor_names import hyphens
+    text = hyphens(designation.strip())   # (a dash pasted for its hyphen: "C6–5", as motors.find reads it)
     if PLUGGED_NAMED.search(text) or plugged_only(motor):
         offer = [wording.alone(text)] + _with_delay(motor.designation, given, wording, find)
         raise ValueError(f"{given:g} s, but {wording.motor(text)} names a plugged motor (no ejection charge): give "

@@ -322,7 +322,10 @@ def split_designation(designation: str) -> tuple[str, float | None]:
 
 
 def find(designation: str, manufacturer: str | None = None) -> tuple[Motor, float | None]:
-    """Look a motor up in the bundled library by designation (and maker); returns it with the delay asked for."""
+    """Look a motor up in the bundled library by designation (and maker); returns it with the delay asked for. Any
+    dash reads as a hyphen ("C6–5" pasted from a web page is the C6-5)."""
+    from .motor_names import hyphens
+    designation = hyphens(designation)
     if manufacturer is None:              # "Estes C6-5", the maker's name as it is printed on the motor
         maker, text = _split_maker(designation.strip())
         if maker:
@@ -372,13 +375,18 @@ def _find_reading(text: str, manufacturer: str | None) -> tuple[Motor, float | N
                            f"{', '.join(seconds)} s)")
         raise KeyError(text)
     base, delay = reading.base, reading.delay
-    candidates = _with_product_delays(candidates)
-    if reading.plugged:
-        plugged = [m for m in candidates if PLUGGED in m.delays or m.designation.upper() == text.upper()]
+    candidates = [_with_lettered_case(m) for m in _with_product_delays(candidates)]
+    if reading.plugged:   # sold plugged, else a reload (or a hybrid) flown plugged, else one of a case not known
+        from .delay_beside import FLOWN_PLUGGED, as_plugged
+        sold = [m for m in candidates if PLUGGED in m.delays or m.designation.upper() == text.upper()]
+        # (one of a case not known only where the motor the name alone names is one: never another maker's for it)
+        plugged = sold or [m for m in candidates if m.case in FLOWN_PLUGGED] or \
+            [m for m in candidates if not m.case and not candidates[0].case]
         if not plugged:
-            raise KeyError(f"{text}: no bundled {maker}{base} is sold plugged (delays: {_offered(candidates)})")
-        flown = _chosen(replace(plugged[0], delays=(PLUGGED,)), candidates[0], text, "is not sold plugged",
-                        manufacturer)
+            raise KeyError(f"{text}: no bundled {maker}{base} is sold plugged (delays: {_offered(candidates)}): a "
+                           "single-use motor; only a reload's forward closure is plugged")
+        first = replace(plugged[0], delays=(PLUGGED,)) if sold else as_plugged(plugged[0], text)
+        flown = _chosen(first, candidates[0], text, "is not sold plugged", manufacturer)
         return _with_namesakes(flown, plugged, text), None
     if delay is not None:
         with_delay = [m for m in candidates if _offers_delay(m, delay)]
@@ -386,8 +394,33 @@ def _find_reading(text: str, manufacturer: str | None) -> tuple[Motor, float | N
             raise KeyError(f"{text}: no bundled {maker}{base} offers a {delay:g} s delay (delays: "
                            f"{_offered(candidates)})")
         flown = _chosen(with_delay[0], candidates[0], text, f"offers no {delay:g} s delay", manufacturer)
+        flown = replace(flown, adjustable=delay) if _adjustable_named(text) else flown
         return _with_namesakes(flown, with_delay, text), delay
     return _with_namesakes(candidates[0], candidates, text), delay
+
+
+def _with_lettered_case(motor: Motor) -> Motor:
+    """``motor``, its case (``Motor.case``) where no file of it gives one taken from the bundled motors of its maker
+    and diameter named as it is with letters after it (``motor_names.similar``), where those that give one agree:
+    AeroTech's "G80" .eng is the single-use G80T its .rse files, the T its propellant."""
+    if motor.case:
+        return motor
+    case = _lettered_case(motor.manufacturer, round(motor.diameter * 1000), split_designation(motor.designation)[0])
+    return replace(motor, case=case) if case else motor
+
+
+@lru_cache(maxsize=256)   # (a sweep's variants look their motor up again)
+def _lettered_case(maker: str, diameter_mm: int, base: str) -> str:
+    from .motor_names import similar
+    cases = {m.case for name in similar(base, _by_base()) for m in _by_base()[name]
+             if m.manufacturer == maker and round(m.diameter * 1000) == diameter_mm} - {""}
+    return cases.pop() if len(cases) == 1 else ""
+
+
+def _adjustable_named(text: str) -> bool:
+    """Whether ``text`` names an adjustable delay ("H128W-14A": 14 s, drilled shorter; inputs/delay_beside.py)."""
+    from .delay_beside import adjustable_seconds
+    return adjustable_seconds(text) is not None
 
 
 # A relative difference in total impulse or total mass above which two bundled motors of one name and maker are
@@ -473,7 +506,9 @@ def _with_product_delays(candidates: list[Motor]) -> list[Motor]:
         listed = [f.delays for f in groups[product(m)]]
         real = [d for d in listed if d != ("0",)]
         delays = normalise_delays(d for ds in (real or listed) for d in ds)
-        out.append(m if delays == m.delays else replace(m, delays=delays))
+        cases = {f.case for f in groups[product(m)]} - {""}   # (the case too: an .rse says it, an .eng not)
+        case = next(iter(cases)) if len(cases) == 1 else m.case
+        out.append(m if (delays, case) == (m.delays, m.case) else replace(m, delays=delays, case=case))
     return out
 
 
@@ -543,7 +578,8 @@ def search(query: str = "", diameter: float | None = None) -> list[Motor]:
     is not Hypertek's I205-300CC125J, nor "A8" the 1/2A8). Each with its motor's delays and named as ``find``
     names it: the product ("B6", offered with 0, 2, 4 and 6 s), not its file's one delay ("B6-0").
     """
-    return [_as_product(m, None)[0] for m in _with_product_delays(_matching(query, diameter))]
+    from .motor_names import hyphens
+    return [_as_product(m, None)[0] for m in _with_product_delays(_matching(hyphens(query), diameter))]
 
 
 def _matching(query: str, diameter: float | None) -> list[Motor]:
@@ -552,7 +588,7 @@ def _matching(query: str, diameter: float | None) -> list[Motor]:
     if not q:
         return pool
     if re.fullmatch(r"(1/\d+)?[a-z]", q):
-        return [m for m in pool if m.impulse_class.lower() == q]
+        return [m for m in pool if m.certified_class.lower() == q]
     maker, text = _split_maker(query.strip())
     if maker:
         pool = [m for m in pool if m.manufacturer == maker]
