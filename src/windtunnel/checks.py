@@ -39,7 +39,8 @@ from . import kept, stability, units
 from .aero.alpha import at_mach
 from .aero.barrowman import barrowman
 from .analysis import NOT_ASSESSED, assessed, changed
-from .departure import PATH_FAIL, PATH_WARN, burning_past_apogee, in_wind_limit, slow_departure, turn_text
+from .departure import (PATH_FAIL, PATH_WARN, burning_past_apogee, in_wind_limit, slow_departure, turn_rolls,
+                        turn_text, turning_most)
 from .envelope import WIND_LIMIT, with_rail_exit
 from .flight.atmosphere import G0
 from .flight.ejection import (booster_passed_over, first_delay, main_never_opens, main_set_above, untimed_charge,
@@ -172,7 +173,8 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
                             _sentence(f"Recovery not assessed: the staged flight is not flown: {unflown}")))
     if wind_flight is not None and not rocket.incomplete and env is not None:
         checks.append(wind_flight_check(a, wind_flight, rail))
-        checks += path_at_burnout(wind_flight)
+        flown = day and replace(day, rail_length=rail_length, atmosphere=(vehicle or day).atmosphere)   # (its own)
+        checks += path_turning_most(rocket, wind_flight, flown, launch_cg)
         checks = _envelope_beside_flight(checks, env, wind_flight.dynamics.wind)
     elif staged is not None and in_wind(staged.flight) and not rocket.incomplete and env is not None:
         checks.append(staged_wind_check(a, staged, rail))
@@ -553,7 +555,8 @@ def _departure(a, checks, launch, wind_limit: float, launch_cg) -> list[Check]:
     burn_ratio = motor.motor.average_thrust / (a.launch.mass * G0) if motor is not None else math.inf
     slow = slow_departure(checks, burn_ratio)
     judged = slow and in_wind_limit(a.rocket, launch, wind_limit, *slow, burn_ratio,
-                                    lambda day: wind_flight(a.rocket, day, launch_cg))
+                                    lambda day, roll: wind_flight(a.rocket, day, launch_cg, roll),
+                                    turn_rolls(a.rocket, launch_cg))
     if not judged:
         return []
     status, value, number, message = judged
@@ -577,14 +580,24 @@ def departure_from(rocket, launch, wind_limit: float = WIND_LIMIT) -> Check | No
     found = _departure(a, _motor(a, rail, launch.rail_length), launch, wind_limit, None)
     return found[0] if found else None
 
-def path_at_burnout(flight, offset: float = 0.0, stage: str = "") -> list[Check]:
+def path_turning_most(rocket, flight, day, cg: float | None = None) -> list[Check]:
+    """``path_at_burnout`` of ``rocket``'s ``flight`` on the ``day`` (``wind_flight``'s), or of the same flight at the
+    roll turning it further into the wind (departure.turning_most: a rocket whose normal force changes with roll)."""
+    if day is None:
+        return path_at_burnout(flight)
+    turned, at_roll = turning_most(rocket, flight, lambda roll: wind_flight(rocket, day, cg, roll), cg)
+    return path_at_burnout(turned, at_roll=at_roll)
+
+
+def path_at_burnout(flight, offset: float = 0.0, stage: str = "", at_roll: str = "") -> list[Check]:
     """How far the flight in the wind has turned into it from its rail by burnout (``flight_path``: the
     weathercocking, flight/rigid.py's). An overstable rocket in 8 m/s turned 36° off a vertical rail (61° from the
     vertical off a 25° one: apogee 71 m, ejecting 43 m up at 31 m/s) with every other check passing. Past 30° (as
     far as the safety code lets a model rocket's launcher lean) it warns; past 45° its climb has become more
     sideways than up, and it fails. The rail's own lean is the rail_angle check's, not counted here. No check of a
     flight that tumbles (margin_in_wind says) or burns out on the ground. A staged flight's is its last upper
-    ``stage``'s flight, whose turn is from the launch rail (``offset``: its clock's start, s after launch)."""
+    ``stage``'s flight, whose turn is from the launch rail (``offset``: its clock's start, s after launch). ``at_roll``:
+    the roll it was flown at, where its normal force changes with roll (``turning_most``)."""
     dyn = flight.dynamics
     if dyn.tumbled or flight.landing is None:
         return []
@@ -596,8 +609,9 @@ def path_at_burnout(flight, offset: float = 0.0, stage: str = "") -> list[Check]
                       "at_most")]
     turn, tilt = math.degrees(abs(dyn.weathercock)), math.degrees(dyn.burnout_tilt)
     when = f"the {stage} motor's burnout" if stage else "burnout"
-    said = (f"By {when} ({flight.burnout.time + offset:.2f} s) the flight has turned {turn_text(turn)} "
-            f"{'into' if dyn.weathercock >= 0 else 'away from'} the wind from its rail ({tilt:.0f}° from the vertical)")
+    said = (f"By {when} ({flight.burnout.time + offset:.2f} s) the flight{', ' + at_roll + ',' if at_roll else ''} has "
+            f"turned {turn_text(turn)} {'into' if dyn.weathercock >= 0 else 'away from'} the wind from its rail "
+            f"({tilt:.0f}° from the vertical)")
     limit = f"≤ {PATH_WARN:g}° turn"
     if turn > PATH_FAIL:
         return [Check("flight_path", "fail", turn_text(turn), limit, turn, PATH_WARN, "deg",
@@ -609,17 +623,18 @@ def path_at_burnout(flight, offset: float = 0.0, stage: str = "") -> list[Check]
     return [Check("flight_path", "pass", turn_text(turn), limit, turn, PATH_WARN, "deg", f"{said}.", "at_most")]
 
 
-def wind_flight(rocket, day, cg: float | None = None):
+def wind_flight(rocket, day, cg: float | None = None, roll: float | None = None):
     """The rigid-body flight on the ``day`` (flight.rail.Launch: its wind, launcher and air; flight/rigid.py) whose
     largest angle of attack ``margin_in_wind`` weighs, as analyze and a study's row fly it; at a measured launch CG
-    ``cg`` its pitch moment is about that CG (lumped.py: the structure moved as one to balance there). None without
-    a motor, or when it never leaves the rail (the rail-exit check says so)."""
+    ``cg`` its pitch moment is about that CG (lumped.py: the structure moved as one to balance there); at the
+    analysis's roll, or Barrowman's extra ``roll`` (departure.turn_rolls'). None without a motor, or when it never
+    leaves the rail (the rail-exit check says so)."""
     from .flight.trajectory import fly
     from .lumped import balanced
     if rocket.motor is None:
         return None
     try:
-        return fly(rocket if cg is None else balanced(rocket, cg), day, method="rigid", launch_cg=cg)
+        return fly(rocket if cg is None else balanced(rocket, cg), day, method="rigid", launch_cg=cg, roll=roll)
     except ValueError:
         return None
 

@@ -88,14 +88,68 @@ def slow_departure(checks, burn_ratio: float) -> tuple[float, float] | None:
     return found["rail_exit_speed"].number, found["thrust_to_weight"].number
 
 
+def turn_rolls(rocket, cg: float | None = None) -> tuple:
+    """The rolls a flight in a crosswind is flown at to judge its turn into the wind: the analysis's (None: the
+    least stable, the static margin's) and, where the normal force changes with roll, the one of the greatest
+    restoring moment about the launch ``cg`` (the design's without one), which turns it hardest into the wind
+    (flight/body.py ``most_restoring_roll``): an Alpha with a pair of 60 mm fins crossed with a pair of 25 mm ones
+    turned 17° at the first, 19° at the second (as four 60 mm fins)."""
+    from .flight.body import most_restoring_roll, roll_changes_lift
+    if not roll_changes_lift(rocket):
+        return (None,)
+    from .mass import at_time
+    most = most_restoring_roll(rocket, at_time(rocket).cg if cg is None else cg)
+    return (None,) if most is None else (None, most)
+
+
+def roll_said(rocket, roll: float | None, rolls: tuple) -> str:
+    """"at the roll turning it most into the wind, N°" of a turn judged at the worse of several ``rolls`` (``roll``
+    the one that turned it more; None the analysis's, Barrowman's least stable at Mach 0.3 as the flight's tables
+    take it), else ""."""
+    if len(rolls) < 2:
+        return ""
+    if roll is None:
+        from .aero.barrowman import barrowman
+        roll = barrowman(rocket).roll
+    return f"at the roll turning it most into the wind, {math.degrees(roll):.0f}°"
+
+
+def turning_most(rocket, flight, fly_at, cg: float | None = None) -> tuple:
+    """(the flight, ``roll_said``'s words) whose turn into the wind is shown and judged (``fly``'s weathercocking,
+    ``flight_path``): of ``rocket``'s rigid ``flight`` in a wind, at the analysis's roll, and ``fly_at(roll)``, the
+    same flight at the other of ``turn_rolls(rocket, cg)``, the one turned further (``turned_most``)."""
+    rolls = turn_rolls(rocket, cg)
+    if len(rolls) < 2:
+        return flight, ""
+    flown, roll = turned_most(flight, fly_at, rolls)
+    return flown, roll_said(rocket, roll, rolls)
+
+
+def turned_most(flight, fly_at, rolls: tuple) -> tuple:
+    """(the flight, its roll) of ``flight`` (flown at the analysis's roll, None) and ``fly_at(roll)`` at the other
+    ``rolls`` that turned furthest into the wind by burnout; one whose turn is not judged (a tumble, no burnout,
+    no landing: ``checks.path_at_burnout``) is not taken over ``flight``."""
+    best, best_roll = flight, None
+    for roll in rolls[1:]:
+        other = fly_at(roll)
+        if _judged(best) and _judged(other) and abs(other.dynamics.weathercock) > abs(best.dynamics.weathercock):
+            best, best_roll = other, roll
+    return best, best_roll
+
+
+def _judged(flight) -> bool:
+    return flight is not None and flight.dynamics is not None and not flight.dynamics.tumbled and \
+        flight.landing is not None and flight.burnout is not None
+
+
 def in_wind_limit(rocket, launch, wind_limit: float, speed: float, ratio: float, burn_ratio: float,
-                  fly_in) -> tuple | None:
+                  fly_in, rolls: tuple = (None,)) -> tuple | None:
     """The ``departure`` check's (status, value, number, message) for a slow departure (``speed`` m/s off the rail,
-    thrust-to-weight ``ratio`` to there, ``burn_ratio`` over the burn): flown by ``fly_in(launch)``
-    (checks.wind_flight) in a crosswind at ``wind_limit`` from the ``launch``'s own direction, in its air. None when
-    that flight cannot be flown."""
-    def judged(w: float):
-        flight = fly_in(replace(launch, wind=replace(launch.wind, speed=w, turbulence=0.0)))   # steady
+    thrust-to-weight ``ratio`` to there, ``burn_ratio`` over the burn): flown by ``fly_in(launch, roll)``
+    (checks.wind_flight) in a crosswind at ``wind_limit`` from the ``launch``'s own direction, in its air, at each
+    of ``rolls`` (``turn_rolls``'), the worse judged. None when that flight cannot be flown."""
+    def judged_at(w: float, roll):
+        flight = fly_in(replace(launch, wind=replace(launch.wind, speed=w, turbulence=0.0)), roll)   # steady
         if flight is None:
             return None, None
         if flight.dynamics.tumbled:
@@ -106,19 +160,28 @@ def in_wind_limit(rocket, launch, wind_limit: float, speed: float, ratio: float,
             return None, None
         return math.degrees(abs(flight.dynamics.weathercock)), None
 
-    turn, why = judged(wind_limit)
+    def judged(w: float):   # the worse roll's (turn, why, roll); the analysis's when another's cannot be judged
+        first = (*judged_at(w, rolls[0]), rolls[0])
+        if first[0] is None:
+            return first
+        return max([first] + [(t, why, roll) for roll in rolls[1:] for t, why in [judged_at(w, roll)]
+                              if t is not None], key=lambda found: found[0])
+
+    turn, why, roll = judged(wind_limit)
     if turn is None:
         return None
     off = (f"Leaving the rail at {speed:.1f} m/s (thrust-to-weight {ratio:.1f} to there, {burn_ratio:.1f} over the "
            f"{rocket.motor.motor.burn_time:.1f} s burn), in a crosswind at the "
            f"{wind_limit:.1f} m/s wind limit (as analyze --wind \"{wind_limit:.1f} m/s\" flies it)")
+    if at_roll := roll_said(rocket, roll, rolls):
+        off += f", {at_roll},"
     if turn <= PATH_WARN:
         return "pass", turn_text(turn), turn, f"{off} it turns {turn_text(turn)} into the wind by burnout."
     worst = PATH_FAIL if turn > PATH_FAIL else PATH_WARN
     lo, hi = 0.0, wind_limit   # the wind below which it turns at most ``worst``: the turn grows with the wind
     for _ in range(BISECTIONS):
         mid = 0.5 * (lo + hi)
-        t, _ = judged(mid)
+        t = judged(mid)[0]
         lo, hi = (mid, hi) if t is not None and t <= worst else (lo, mid)
     value, said = why or (turn_text(turn), f"it turns {turn_text(turn)} into the wind by burnout")
     if turn > PATH_FAIL:

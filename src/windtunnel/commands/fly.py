@@ -253,8 +253,10 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
         from .configs import fly_all
 
         def fly_one(r):   # with the warnings fly --config N gives of it
-            return _with_findings(r, launch, fly(r, launch, drag=drag_for(r), eject=eject, delay=delay,
-                                                 method=method, dt=dt), eject)[0]
+            def fly_at(roll=None):
+                return fly(r, launch, drag=drag_for(r), eject=eject, delay=delay, method=method, dt=dt, roll=roll)
+            flight = fly_at()
+            return _with_findings(r, launch, flight, eject, _turning_most(r, launch, flight, fly_at))[0]
 
         def fly_stack(number):
             from .fly_staged import fly_staged_design, with_stack_findings
@@ -310,11 +312,14 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
         rocket = balanced(path, rocket, cg_text)
     launch = launch_for(path, rocket)
     drag = drag_for(rocket)
+    def fly_at(roll=None):
+        return fly(rocket, launch, drag=drag, eject=eject, delay=delay, method=method, dt=dt, roll=roll)
     try:
-        flight = fly(rocket, launch, drag=drag, eject=eject, delay=delay, method=method, dt=dt)
+        flight = fly_at()
+        turned = _turning_most(rocket, launch, flight, fly_at)
     except ValueError as exc:
         raise InputError(str(path), "flight", str(exc)) from None
-    flight, in_wind = _with_findings(rocket, launch, flight, eject)
+    flight, in_wind = _with_findings(rocket, launch, flight, eject, turned)
     hand = hand_method(rocket, launch, None if eject == "apogee" else flight.delay)
     if plot_path:
         from ..present.flight_plots import plot_flight
@@ -325,7 +330,7 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
     if as_json:
         click.echo(to_json(_json(rocket, launch, drag, flight, hand, plot_path, in_wind)))
     else:
-        click.echo(render(rocket, launch, drag, flight, hand, in_wind))
+        click.echo(render(rocket, launch, drag, flight, hand, in_wind, turned))
         _launch_notes(path, rail_text, site_text, inputs, launch)
         if plot_path:
             click.echo(f"  plot written to {plot_path}")
@@ -367,11 +372,21 @@ def _with_motor_findings(rocket, flight):
     return dataclasses.replace(flight, warnings=tuple(misfit + curve) + tuple(flight.warnings))
 
 
-def _with_findings(rocket, launch, flight, eject: str | None = None):
+def _turning_most(rocket, launch, flight, fly_at) -> tuple:
+    """(the flight, the roll said) whose turn into the wind fly shows and judges (flight_path): of a rigid
+    ``flight`` in a wind and, where the normal force changes with roll, ``fly_at(roll)`` at the roll of the greatest
+    restoring moment, the one turned further (checks.turning_most's, as analyze judges it)."""
+    if flight.dynamics is None or launch.wind.calm or rocket.incomplete:
+        return flight, ""
+    from ..departure import turning_most
+    return turning_most(rocket, flight, fly_at)
+
+
+def _with_findings(rocket, launch, flight, eject: str | None = None, turned: tuple | None = None):
     """(the flight with the warnings fly gives of it, analyze's words: the day's rules, the motor's fit and curve,
-    its own checks; analyze's margin_in_wind check of it, or None)."""
+    its own checks; analyze's margin_in_wind check of it, or None). ``turned``: ``_turning_most``'s."""
     in_wind = _margin_in_wind(rocket, flight)
-    said = _with_motor_findings(rocket, _with_flight_checks(rocket, launch, flight, in_wind, eject))
+    said = _with_motor_findings(rocket, _with_flight_checks(rocket, launch, flight, in_wind, eject, turned))
     return _with_launch_rules(rocket, launch, said), in_wind
 
 
@@ -386,18 +401,20 @@ def _margin_in_wind(rocket, flight):
     return wind_flight_check(analyze(rocket), flight, flight.rail_exit)
 
 
-def _with_flight_checks(rocket, launch, flight, in_wind=None, eject: str | None = None):
+def _with_flight_checks(rocket, launch, flight, in_wind=None, eject: str | None = None, turned: tuple | None = None):
     """The flight, with analyze's words where its own checks of this flight warn or fail: the margin at the angle
     of attack its wind gave (``in_wind``, _margin_in_wind's) and its turn into the wind by burnout (flight_path; a
     flight in a wind), its turn in a crosswind at the wind limit after a slow departure from the ``launch``'s rail
     (departure), its fins past Mach 0.8 (fin_flutter), a recovery deployed too low to open in time
     (opening_height) or landing too fast under it (descent_rate), a delay the motor is not made with or its charge
-    firing before an apogee deployment (ejection_delay)."""
+    firing before an apogee deployment (ejection_delay). ``turned``: the flight whose turn is judged and its roll
+    said (``_turning_most``'s; ``flight`` itself without)."""
     from ..checks import (as_fly_says, delay_not_made, departure_from, fin_flutter, high_power, path_at_burnout,
                           recovery_sayings)
     from ..departure import burning_past_apogee
     from ..mass import at_time
-    checks = [in_wind] + (path_at_burnout(flight) if flight.dynamics and flight.dynamics.wind else [])
+    turned, at_roll = turned or (flight, "")
+    checks = [in_wind] + (path_at_burnout(turned, at_roll=at_roll) if flight.dynamics and flight.dynamics.wind else [])
     # a slow departure flown at the wind limit, whatever the day's wind (analyze's): also of a flight peaking in
     # its motor's tail, which records no burnout but is no flight under power (departure.burning_past_apogee)
     if flight.burnout is not None or burning_past_apogee(flight, rocket.motor.motor) is None:
@@ -512,7 +529,7 @@ def _delay_flown(rocket, delay: float) -> str:
     return f"delay {delay:g} s" + (f" (drilled from {drilled:g} s)" if drilled is not None else "") + ", "
 
 
-def render(rocket, launch, drag, flight, hand, in_wind=None) -> str:
+def render(rocket, launch, drag, flight, hand, in_wind=None, turned: tuple | None = None) -> str:
     from ..departure import no_burnout_said
     from ..flight.ejection import first_delay, main_set_above
     from ..flight.vehicle import rail_short
@@ -555,10 +572,13 @@ def render(rocket, launch, drag, flight, hand, in_wind=None) -> str:
                                  f"{math.degrees(dyn.alpha_max):.1f}° at most after it")
         if in_wind is not None:   # the margin above is at α 0: at this α the CP has moved forward
             row("  margin at that α", checked_value(in_wind))
+        turned, at_roll = turned or (f, "")   # the turn judged: at the roll turning it most (_turning_most)
         if not launch.wind.calm and f.burnout:
-            into = "into" if dyn.weathercock >= 0 else "away from"
-            row("weathercocking", f"{abs(math.degrees(dyn.weathercock)):.1f}° {into} the wind by burnout "
-                                  f"(path {math.degrees(dyn.burnout_tilt):.1f}° from vertical)")
+            turn = turned.dynamics
+            into = "into" if turn.weathercock >= 0 else "away from"
+            row("weathercocking", f"{abs(math.degrees(turn.weathercock)):.1f}° {into} the wind by burnout "
+                                  f"{at_roll + ' ' if at_roll else ''}(path {math.degrees(turn.burnout_tilt):.1f}° "
+                                  "from vertical)")
     row("burnout", f"{f.burnout.speed:.1f} m/s, {f.burnout.altitude:.0f} m" if f.burnout else
         no_burnout_said(f, rocket.motor.motor), f"{h.burnout_speed:.1f} m/s, {h.burnout_altitude:.0f} m")
     row("max speed", f"{f.max_speed:.1f} m/s, Mach {f.max_mach:.2f}")

@@ -27,7 +27,7 @@ from itertools import repeat
 import numpy as np
 
 from .. import kept
-from ..aero.alpha import Angles, alpha_model, kept_model
+from ..aero.alpha import Angles, Coefficients, alpha_model, kept_model, shadow_roll
 from ..aero.barrowman import barrowman, lifting_cn_alpha
 from ..aero.lateral import lateral_area, plates_only
 from ..aero.mach_sweep import lifting_sums
@@ -331,13 +331,14 @@ class NormalForce:
     # (read-only; the NormalForce is never hashed or compared)
     columns: np.ndarray = None
     rocket: Rocket = None   # whose lifting sums past Mach 0.5 ``fast`` tabulates, when a flight first goes that fast
+    roll: float | None = None   # Barrowman's extra roll flown (``most_restoring_roll``); None: the least stable
 
     @functools.cached_property
     def fast(self) -> np.ndarray:
         """Rows n = 0 … FAST_POINTS − 2 at Mach FAST_FROM + n FAST_STEP: [r, Δr, q, Δq, e, Δe], each with its step
         to row n + 1, e(M) = (Σ CNα x²)_fins(M) − r(M) (Σ CNα x²)_fins(M_model) (the pitch damping's); from
-        ``mach_sweep.lifting_sums``, the static analysis's sums."""
-        return _fast_table(self.rocket, self.sums_lifting)
+        ``mach_sweep.lifting_sums``, the static analysis's sums (at ``roll`` when one is fixed)."""
+        return _fast_table(self.rocket, self.sums_lifting, self.roll)
 
     @functools.cached_property
     def fast_rows(self) -> list:
@@ -394,12 +395,15 @@ def _table(terms: tuple) -> tuple[np.ndarray, np.ndarray]:
 _body_table = kept.by_value(64)(_table)   # the same body's terms in every variant of a sweep of other parts
 
 
-def _tables(rocket: Rocket, mach: float) -> NormalForce:
+def _tables(rocket: Rocket, mach: float, roll: float | None = None) -> NormalForce:
     # a plate-finned rocket's lateral area has ``alpha_model``'s own roll search (and its outline is the one fin
     # set's shadow): the one kept on the rocket (an assessment's, a sweep chunk's) is found, not searched again;
     # so is the α model itself, the one its assessment made at this Mach (the same call: its Barrowman and lateral
-    # area are those kept on the rocket too)
-    if plates_only(rocket):
+    # area are those kept on the rocket too). At a ``roll`` given (``most_restoring_roll``) the fins' shadow is the
+    # one seen along that roll's crossflow (as ``inputs/ork/compare.py`` takes OpenRocket's unrolled flight).
+    if roll is not None:
+        model = alpha_model(rocket, mach, Coefficients(roll=shadow_roll(roll)), aero=barrowman(rocket, mach, roll))
+    elif plates_only(rocket):
         lateral = lateral_area(rocket)   # (before Barrowman's, as alpha_model's argument was)
         model = kept_model(rocket, mach, barrowman(rocket, mach), lateral)
     else:
@@ -410,7 +414,8 @@ def _tables(rocket: Rocket, mach: float) -> NormalForce:
     ratio = []
     for m2 in MACH_GRID_M2:
         try:
-            lift = lifting_cn_alpha(rocket, math.sqrt(m2))
+            lift = lifting_cn_alpha(rocket, math.sqrt(m2)) if roll is None else \
+                _lifting_sums_at(rocket, [math.sqrt(m2)], roll)[0][0]
         except ValueError:
             # Fins too stubby for the fin-CP method past Mach 0.5 (aero/supersonic.py): the lift is held at
             # the last Mach that has one; a flight that fast has its margin there refused as not assessed.
@@ -426,21 +431,30 @@ def _tables(rocket: Rocket, mach: float) -> NormalForce:
     columns.setflags(write=False)
     return NormalForce(step=math.pi / (ALPHA_POINTS - 1), ratio=tuple(ratio),
                        sums_body=_sums(c for c in comps if c.kind not in LIFTING_KINDS), sums_lifting=_sums(lift_comps),
-                       columns=columns, rocket=rocket)
+                       columns=columns, rocket=rocket, roll=roll)
 
 
-def _fast_table(rocket: Rocket, model_sums: tuple) -> np.ndarray:
+def _lifting_sums_at(rocket: Rocket, machs, roll: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``mach_sweep.lifting_sums`` at Barrowman's extra ``roll`` instead of the least stable one at each Mach."""
+    rows = [_sums(c for c in barrowman(rocket, float(m), roll).components if c.kind in LIFTING_KINDS)
+            for m in machs]
+    return tuple(np.array(column, dtype=float) for column in zip(*rows))
+
+
+def _fast_table(rocket: Rocket, model_sums: tuple, roll: float | None = None) -> np.ndarray:
     """``NormalForce.fast`` of ``rocket``, whose lifting surfaces' (Σ CNα, Σ CNα x, Σ CNα x²) at the model's Mach
-    are ``model_sums``."""
+    are ``model_sums``, at Barrowman's extra ``roll`` (None: the least stable at each Mach)."""
     machs = FAST_FROM + FAST_STEP * np.arange(FAST_POINTS)
+
+    def sums_at(m):
+        return lifting_sums(rocket, m) if roll is None else _lifting_sums_at(rocket, m, roll)
     try:
-        sums = lifting_sums(rocket, machs)
+        sums = sums_at(machs)
     except ValueError:
         # Fins too stubby for the fin-CP method past Mach 0.9 (aero/supersonic.py): the lift and CP are held at the
         # last Mach that has them; a flight that fast has its margin there refused as not assessed.
         covered = int(np.count_nonzero(machs <= STUBBY_CP_END))
-        sums = [np.concatenate([a, np.full(FAST_POINTS - covered, a[-1])])
-                for a in lifting_sums(rocket, machs[:covered])]
+        sums = [np.concatenate([a, np.full(FAST_POINTS - covered, a[-1])]) for a in sums_at(machs[:covered])]
     f0, f1, f2 = model_sums
     s0, s1, s2 = sums
     if f0 > 0:
@@ -452,6 +466,29 @@ def _fast_table(rocket: Rocket, model_sums: tuple) -> np.ndarray:
     rows[:, 0::2], rows[:, 1::2] = table[:-1], table[1:] - table[:-1]
     rows.setflags(write=False)
     return rows
+
+
+def roll_changes_lift(rocket: Rocket) -> bool:
+    """Whether Barrowman's normal force changes with the roll (barrowman's roll search: a set of 1 or 2 fins, or
+    fins unevenly spaced, on the body or a pod)."""
+    return any(f.lift_depends_on_roll for f in rocket.fins) or \
+        any(f.lift_depends_on_roll for p in rocket.pods for f in p.fins)
+
+
+def most_restoring_roll(rocket: Rocket, cg: float, mach: float = 0.3) -> float | None:
+    """Barrowman's extra roll in [0, π) of the greatest restoring moment Σ CNα_i (x_i − x_cg) about ``cg`` (the roll
+    that turns it hardest into a crosswind, where the static margin's is the least stable one); None where no roll
+    changes it (3 or more fins evenly spaced in each set, or two crossed equal pairs). Each fin lifts as
+    sin²(ψ + θ) (barrowman.roll_factor), so the moment is A + B cos 2θ + C sin 2θ: its values at 0, π/4 and π/2
+    give B and C, and it is greatest at 2θ = atan2(C, B)."""
+    if not roll_changes_lift(rocket):
+        return None
+    m0, m45, m90 = (sum(c.cn_alpha * (c.cp - cg) for c in barrowman(rocket, mach, roll).components)
+                    for roll in (0.0, math.pi / 4, math.pi / 2))
+    b, c = (m0 - m90) / 2, m45 - (m0 + m90) / 2
+    if math.hypot(b, c) <= 1e-9 * (abs(m0) + abs(m90) + abs(m45)):
+        return None
+    return (0.5 * math.atan2(c, b)) % math.pi
 
 
 # A Rocket is immutable: flying it again (other winds, seeds, delays) reuses its tables (4–15 ms to build).
@@ -481,12 +518,14 @@ class RigidBody:
 
     nose_held = False   # its axis held along its airspeed (nose_first.NoseFirstBody; FreeRows holds it too)
 
-    def __init__(self, rocket: Rocket, v: Vehicle, wind, mach: float = 0.3):
-        self.rocket, self.v, self.wind = rocket, v, wind
+    def __init__(self, rocket: Rocket, v: Vehicle, wind, mach: float = 0.3, roll: float | None = None):
+        """``roll``: Barrowman's extra roll it flies at (``most_restoring_roll``); None: the least stable one."""
+        self.rocket, self.v, self.wind, self.roll = rocket, v, wind, roll
         self.wind_at, self.wind_mean = wind.at_function(), wind.mean_function()   # wind.at and wind.mean
         self.air = AirTable(v.atmosphere)
         self.last = (0.0, 0.0, 1.0)      # (α, airspeed, speed of sound) of the latest ``free`` call
-        self.normal = _normal_force_tables(rocket, mach) if rocket.mesh is None else _tables(rocket, mach)
+        self.normal = _normal_force_tables(rocket, mach, roll) if rocket.mesh is None else \
+            _tables(rocket, mach, roll)
         structure = structure_sum(rocket)   # (kept with the rocket: its vehicle's mass asked it)
         self.m_s, self.i_s = structure.mass, structure.inertia
         self.x_s = structure.cg if structure.mass > 0 else rocket.motor.cg   # no mass, no CG: its terms vanish
@@ -521,7 +560,7 @@ class RigidBody:
         rho, a, _ = self.air(z)
         q = 0.5 * rho * airspeed * airspeed
         area = self.v.area
-        s0, s1, s2 = _sums(barrowman(self.rocket, min(airspeed / a, MAX_MACH)).components)   # at this Mach
+        s0, s1, s2 = _sums(barrowman(self.rocket, min(airspeed / a, MAX_MACH), self.roll).components)   # this Mach
         cp = s1 / s0
         c1 = q * area * s0 * (cp - cg)
         c2a = 0.5 * rho * airspeed * area * (s2 - 2 * cg * s1 + cg * cg * s0)

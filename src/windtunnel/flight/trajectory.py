@@ -71,7 +71,7 @@ QUIET_MACH = 0.45
 def fly(rocket: Rocket, launch: Launch = Launch(), drag=None, eject: str | None = None, delay: float | None = None,
         method: str = "point", dt: float = 0.005, rtol: float = 1e-7, launch_cg: float | None = None,
         start=None, vehicle: Vehicle | None = None, descent_cds: float | None = None,
-        recovery_only: bool = False) -> Flight:
+        recovery_only: bool = False, roll: float | None = None) -> Flight:
     """Fly ``rocket`` from the launch rail to landing; a pure function of the rocket and the conditions.
 
     ``method``: "rigid" (pitch and yaw in the wind of ``launch.wind``, rigid.py), "point" (a point mass
@@ -90,16 +90,18 @@ def fly(rocket: Rocket, launch: Launch = Launch(), drag=None, eject: str | None 
     ``recovery_only``: a flight only its events and recovery figures are read of (``results.assemble``: the
     checks' recovery flight; a rigid one's spent stage, flight/spent.py, also without its dynamics where they
     cannot raise: ``QUIET_MACH``).
+    ``roll``: the rigid flight's Barrowman extra roll (flight/body.py ``most_restoring_roll``: the roll turning it
+    most into a crosswind); None: the analysis's, the least stable.
     """
     return drive(fly_steps(rocket, launch, drag, eject, delay, method, dt, rtol, launch_cg, start, vehicle,
-                           descent_cds, recovery_only))
+                           descent_cds, recovery_only, roll=roll))
 
 
 def fly_steps(rocket: Rocket, launch: Launch = Launch(), drag=None, eject: str | None = None,
               delay: float | None = None, method: str = "point", dt: float = 0.005, rtol: float = 1e-7,
               launch_cg: float | None = None, start=None, vehicle: Vehicle | None = None,
               descent_cds: float | None = None, recovery_only: bool = False, checks_only: bool = False,
-              nose_first: bool = False):
+              nose_first: bool = False, roll: float | None = None):
     """``fly`` as steps (``rigid.drive``): a rigid flight's phases (rail, free flights, descent) asked of it.
     ``checks_only``: a rigid flight only analyze's checks read (a staged design's last upper stage in a sweep's
     row): where nothing left out can raise (``QUIET_MACH``), without its C_D table and with the first of its
@@ -123,7 +125,7 @@ def fly_steps(rocket: Rocket, launch: Launch = Launch(), drag=None, eject: str |
     if start is None and v.thrusts and max(v.thrusts) <= v.launch_mass * G0 * math.cos(launch.angle):
         raise ValueError(f"the motor's peak thrust {max(v.thrusts):.1f} N never exceeds the rocket's weight "
                          f"{v.launch_mass * G0:.1f} N: it cannot lift off")
-    body = RigidFlight(rocket, v, launch, start, nose_first) if method == "rigid" else None
+    body = RigidFlight(rocket, v, launch, start, nose_first, roll) if method == "rigid" else None
     mode, chosen, cds, main, first, after = ejection_plan(rocket, v, launch, method, eject, delay, descent_cds, dt,
                                                           rtol, body, warnings)
     if body is not None:
