@@ -4,6 +4,7 @@ left alone on a page (positions read back from the drawn figures, as a PDF viewe
 from __future__ import annotations
 
 import hashlib
+import math
 from pathlib import Path
 
 import matplotlib as mpl
@@ -97,6 +98,29 @@ def test_a_mesh_whose_cg_is_only_assumed_shows_no_cg_as_known():
                for t in ax.get_legend().get_texts() if "CG" in t.get_text()]
     assert legends and all("(assumed: as solid PLA)" in t for t in legends), legends
     assert "whole rocket (assumed: as solid PLA)" in " ".join(all_text(f) for f in figures[1:3])
+
+
+def test_an_assumed_builds_burnout_is_never_shown_as_known():
+    """A mesh of no mass given, its launch CG measured (--cg): page 1 and analyze said burnout CG "not known", margin
+    "not assessed", but the side view drew "burnout CG 180.7 mm", the pivot and Mach tables had its margins and the
+    forum picture read "1.50 cal at launch · 1.58 cal at burnout": numbers resting on the assumed mass."""
+    from windtunnel.present import report_png
+    from windtunnel.present.summary import render_mach_sweep
+    from windtunnel.aero.mach_sweep import default_machs, mach_sweep
+    a = run(windtunnel.load(Path(__file__).parents[1] / "meshes" / "alpha.stl",
+                            extras=Path(__file__).parents[1] / "meshes" / "extras" / "alpha.toml"), cg_text="184 mm")
+    assert a.rocket.mass_assumed and a.rocket.motor is not None and math.isfinite(a.burnout.cg)
+    burnout = f"{a.burnout.cg * 1000:.1f} mm"
+    assert [s.label for s in stations(a) if s.kind == "cg"] == ["CG 184.0 mm"]
+    figures = report.build(a)
+    text = " ".join(all_text(f) for f in figures)
+    assert burnout not in text and "CG at burnout" not in text   # neither drawn nor in a legend
+    assert text.count("not assessed") >= 5 + 9   # the pivot readings' and the Mach table's burnout columns
+    assert f"{(a.aero.cp - a.burnout.cg) / a.rocket.reference_diameter:.2f} cal" not in text
+    picture = all_text(report_png.forum_figure(a))
+    assert "at launch · not assessed at burnout" in picture
+    table = render_mach_sweep(a, mach_sweep(a.rocket, default_machs()))
+    assert all(line.count(" cal") == 1 for line in table.splitlines()[2:]), table
 
 
 ENVELOPES = [EXAMPLES / n for n in ("alpha.toml", "freeform.toml", "supersonic.toml", "unstable.toml")] + [

@@ -129,6 +129,8 @@ def test_a_sign_off_on_its_own_page_names_what_it_signs():
     page1, page2 = ([t.get_text() for t in fig.texts] for fig in pages.figures)
     assert "Range safety check (sign-off) on page 2." in page1 and SIGN_OFF not in page1
     assert "For Alpha-like, report of 2026-01-01 10:00 UTC, alpha.toml." in page2 and SIGN_OFF in page2
+    # and what it signs: the verdict and go / no-go, with its reason, as page 1's banner (it had the hashes only)
+    assert "STABLE · GO" in page2 and a.reason.split(",")[0] in " ".join(page2)
 
 
 def test_the_sign_off_names_what_the_verdict_was_judged_by(tmp_path):
@@ -146,3 +148,19 @@ def test_the_sign_off_names_what_the_verdict_was_judged_by(tmp_path):
     strict, lenient = signed(), signed("--min-margin", "0", "--wind-limit", "2 m/s", "--motor", "B6-4")
     assert "(bundled)" not in strict and "required" not in strict   # (its motor file is named with its digest)
     assert "; B6-4 (bundled), ≥ 0 cal required, 2 m/s wind limit" in lenient, lenient
+
+
+def test_the_sign_off_names_every_setting_the_verdict_was_judged_by():
+    """--max-margin (OVERSTABLE or STABLE), --mach, the site's air and the day's wind (its margin_in_wind and flight
+    path checks) were named nowhere; a design's `rail_length = "8 ft"` in an inch file was signed as "2.44 m rail":
+    the rail is in the file's unit."""
+    import windtunnel
+    from windtunnel.commands.analyze import run
+    from windtunnel.present.report_summary import _judged_by
+
+    rocket = windtunnel.load(EXAMPLES / "alpha.toml")
+    assert _judged_by(run(rocket, design=EXAMPLES / "alpha.toml")) == ""   # analyze's defaults: nothing to say
+    judged = _judged_by(run(rocket, design=EXAMPLES / "alpha.toml", max_margin=4.0, mach=0.5, flight_wind_text="4 m/s",
+                            site_text="1190 m", temperature=30, rail_text="8 ft"))
+    assert judged.endswith("overstable above 4 cal, CP at Mach 0.5, 2438.4 mm rail, site 1190 m, 30 °C, "
+                           "flown in 4.0 m/s of wind"), judged

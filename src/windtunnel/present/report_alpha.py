@@ -88,11 +88,11 @@ def _alpha_page(pages: Pages, a: Analysis, legend_below: bool, exp=None):
     pages.heading("The memo's pivot readings, emulated")
     readings = [pivot.emulate(exp.sweep, math.radians(EXTRA_READING))] + list(exp.readings)
 
-    cgs = [a.launch.cg] + ([a.burnout.cg] if a.rocket.motor is not None else [])   # no motor: one state
+    cgs = [("launch", a.launch.cg)] + ([("burnout", a.burnout.cg)] if a.rocket.motor is not None else [])
 
     def row(label: str, cp: float) -> list[str]:
-        """A position and the margins it gives at launch and at burnout."""
-        return [label, length_text(cp, u)] + [margin_text(a.rocket, cp, cg) for cg in cgs]
+        """A position and the margins it gives at launch and at burnout (no motor: one state)."""
+        return [label, length_text(cp, u)] + [margin_text(a.rocket, cp, cg, state) for state, cg in cgs]
 
     rows = [row("Barrowman CP (α → 0)", a.aero.cp)]
     for reading in readings:

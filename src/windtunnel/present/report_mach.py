@@ -8,7 +8,7 @@ from ..analysis import Analysis
 from ..sentences import capitalised
 from . import drawing
 from .report_layout import GREY, Column, Pages
-from .report_text import assumed_text, caliber_text, length_text, margin_text
+from .report_text import assumed_text, caliber_text, cg_drawn, length_text, margin_text
 
 TABLE_MACHS = (0.0, 0.3, 0.8, 0.9, 1.2, 1.5, 2.0, 2.5, 3.0)
 
@@ -41,11 +41,13 @@ def mach_page(pages: Pages, a: Analysis) -> None:
     ax = pages.axes(70.0, left=left, width=width)
     ax.axvspan(SUBSONIC_END, SUPERSONIC_START, color="#eceff1", lw=0)
     ax.plot(sweep.mach, units.to(sweep.cp, u), color=drawing.CP_COLOR, lw=1.4, label="CP")
-    if not r.mass_only:   # an airframe of no mass, a motor not found: no CG to draw
+    # (an airframe of no mass, a motor not found: no CG to draw; an assumed build's, said so)
+    if cg_drawn(r, "launch"):
         ax.axhline(units.to(a.launch.cg, u), color="black", lw=0.8, ls="--",
                    label="CG " + stability.launch_state(a.rocket) + assumed_text(a.rocket))
-    if a.rocket.motor is not None and not r.mass_only:
-        ax.axhline(units.to(a.burnout.cg, u), color="black", lw=0.8, ls=":", label="CG at burnout")
+    if a.rocket.motor is not None and cg_drawn(r, "burnout"):
+        ax.axhline(units.to(a.burnout.cg, u), color="black", lw=0.8, ls=":",
+                   label="CG at burnout" + assumed_text(a.rocket))
     flight = [a.extras.get(k) for k in ("max_mach", "max_q") if a.extras.get(k)]
     for point, marker in zip(flight, ("o", "s")):
         ax.plot([point["mach"]], [units.to(point["cp"], u)], marker, color=drawing.CP_COLOR, ms=4)
@@ -71,15 +73,15 @@ def mach_page(pages: Pages, a: Analysis) -> None:
     cp = sweep.cp_at(TABLE_MACHS)
     cna = np.interp(TABLE_MACHS, sweep.mach, sweep.cn_alpha)
     # Without a motor there is one state, and so one margin column (named for what it is).
-    states = ([("margin, launch CG", a.launch.cg), ("burnout CG", a.burnout.cg)] if r.motor is not None
-              else [("margin " + stability.launch_state(r), a.launch.cg)])
+    states = ([("margin, launch CG", "launch", a.launch.cg), ("burnout CG", "burnout", a.burnout.cg)]
+              if r.motor is not None else [("margin " + stability.launch_state(r), "launch", a.launch.cg)])
     rows = [[f"{m:g}" + ("  (transonic)" if SUBSONIC_END < m < SUPERSONIC_START else ""), f"{c:.2f}",
-             length_text(x, u)] + [margin_text(r, x, cg) for _, cg in states]
+             length_text(x, u)] + [margin_text(r, x, cg, state) for _, state, cg in states]
             for m, c, x in zip(TABLE_MACHS, cna, cp)]
     w = pages.text_width
     pages.table([Column("Mach", w * 0.24), Column("CNα /rad", w * 0.16, "right"),
                  Column("CP from the nose tip", w * 0.22, "right")]
-                + [Column(name, w * 0.38 / len(states), "right") for name, _ in states], rows, size=8)
+                + [Column(name, w * 0.38 / len(states), "right") for name, _, _ in states], rows, size=8)
 
     pages.heading("In flight")
     if not flight:

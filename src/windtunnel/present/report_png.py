@@ -6,7 +6,7 @@ from __future__ import annotations
 import math
 
 from .. import stability
-from ..analysis import Analysis
+from ..analysis import NOT_ASSESSED, Analysis, assessed
 from . import drawing
 from .report_layout import READY_COLORS, STYLE, VERDICT_COLORS, VERDICT_TEXT, Pages
 from .report_summary import banner_words, stations
@@ -110,7 +110,9 @@ def _margins_line(a: Analysis) -> str:
     if rail:
         m = stability.margin(rail["cp"], rail["cg"], r.reference_diameter, r.length)
         parts.append(f"{caliber_text(m.calibers)} at rail exit")
-    if r.motor is not None and math.isfinite(a.burnout_margin.calibers):
+    if r.motor is not None and not assessed(r, "burnout.margin_cal"):   # an assumed build measured at launch
+        parts.append(f"{NOT_ASSESSED} at burnout")
+    elif r.motor is not None and math.isfinite(a.burnout_margin.calibers):
         parts.append(f"{caliber_text(a.burnout_margin.calibers)} at burnout")
     return "Static margin " + " · ".join(parts)
 

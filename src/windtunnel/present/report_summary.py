@@ -28,7 +28,8 @@ def stations(a: Analysis) -> list[drawing.Station]:
     out = [drawing.Station("cg", a.launch.cg, f"CG {length_text(a.launch.cg, u)}")]
     if not assessed(a.rocket, "launch.cg"):   # an assumed build, a mass missing (and no --cg): no CG to draw
         out = []
-    elif a.rocket.motor is not None and not math.isclose(a.burnout.cg, a.launch.cg):
+    elif (a.rocket.motor is not None and assessed(a.rocket, "burnout.cg")   # (not one resting on an assumed mass)
+          and not math.isclose(a.burnout.cg, a.launch.cg)):
         out.append(drawing.Station("cg", a.burnout.cg, f"burnout CG {length_text(a.burnout.cg, u)}", faded=True))
     if not a.rocket.cp_assessed:   # of no whole rocket: neither its CP nor its centre of lateral area is drawn
         return out
@@ -105,24 +106,55 @@ def signed_files(sources, rocket) -> tuple[Path, ...]:
 
 def _judged_by(a: Analysis) -> str:
     """What the verdict signed was judged by, beside the files: the bundled motors flown (a --motor designation is
-    no file), and a required margin, wind limit or rail other than analyze's defaults. Two reports of one file with
-    --min-margin 0 --wind-limit "2 m/s" and without (GO and NO-GO) named the same files only."""
-    from ..envelope import WIND_LIMIT
-    from ..flight.rail import Launch
-    from ..inputs.delays import PLUGGED, PLUGGED_SECONDS
+    no file), and each of analyze's settings where it is not the default: the required margin, the overstable
+    margin (OVERSTABLE or STABLE), the Mach of the CP, the wind limit, the rail (in the file's unit), the site's air
+    and the day's wind and launcher tilt (which add their checks). Two reports of one file with --min-margin 0
+    --wind-limit "2 m/s" and without (GO and NO-GO) named the same files only."""
     r = a.rocket
     mounts = (*((r.motor,) if r.motor is not None else ()), *r.unlit_motors, *r.pod_motors)
-    said = [m.motor.designation + ("" if m.delay is None else f"-{PLUGGED}" if m.delay >= PLUGGED_SECONDS
-                                   else f"-{m.delay:g}") + " (bundled)"
-            for m in mounts if m.motor.source.startswith("bundled:")]
-    if a.thresholds.stable != stability.Thresholds().stable:
-        said.append(f"≥ {a.thresholds.stable:g} cal required")
+    said = [_bundled_words(m) for m in mounts if m.motor.source.startswith("bundled:")] + _settings_words(a)
+    return "; " + ", ".join(said) if said else ""
+
+
+def _bundled_words(mount) -> str:
+    """A motor of the bundled catalogue as the sign-off names it: "C6-3 (bundled)" (a plugged one "-P")."""
+    from ..inputs.delays import PLUGGED, PLUGGED_SECONDS
+    delay = mount.delay
+    return (mount.motor.designation + ("" if delay is None else f"-{PLUGGED}" if delay >= PLUGGED_SECONDS
+                                       else f"-{delay:g}") + " (bundled)")
+
+
+def _settings_words(a: Analysis) -> list[str]:
+    """analyze's settings the verdict was judged by, each where it is not analyze's default (Thresholds,
+    analysis.analyze's Mach, envelope.WIND_LIMIT, flight.rail.Launch: no wind, no tilt, sea level)."""
+    import inspect
+
+    from ..analysis import analyze
+    from ..envelope import WIND_LIMIT
+    from ..flight.rail import Launch
+    from .summary import standard_day, site_words
+    th, default, u = a.thresholds, stability.Thresholds(), a.rocket.length_unit
+    said = []
+    if th.stable != default.stable:
+        said.append(f"≥ {th.stable:g} cal required")
+    if th.overstable != default.overstable:
+        said.append(f"overstable above {th.overstable:g} cal")
+    if a.mach != inspect.signature(analyze).parameters["mach"].default:
+        said.append(f"CP at Mach {a.mach:g}")
     if a.envelope is not None and a.envelope.wind_limit != WIND_LIMIT:
         said.append(f"{a.envelope.wind_limit:.2g} m/s wind limit")
     rail = a.extras.get("rail_exit")
     if isinstance(rail, dict) and rail.get("rail_length") not in (None, Launch().rail_length):
-        said.append(f"{rail['rail_length']:.3g} m rail")
-    return "; " + ", ".join(said) if said else ""
+        said.append(f"{length_text(rail['rail_length'], u)} rail")
+    site = a.extras.get("site")
+    if not standard_day(site):
+        said.append(site_words(site))
+    day = {c.name: c.number for c in a.checks if c.name in ("launch_wind", "rail_angle") and c.number is not None}
+    if day.get("launch_wind"):
+        said.append(f"flown in {day['launch_wind']:.1f} m/s of wind")
+    if day.get("rail_angle"):
+        said.append(f"launcher at {day['rail_angle']:.0f}°")
+    return said
 
 
 def _file_text(path) -> str:
@@ -386,6 +418,7 @@ def sign_off(pages: Pages, a: Analysis, which: str) -> None:
             pages.text(f"Range safety check (sign-off) on page {len(pages.figures) + 1}.", size=8, weight="bold",
                        after=0.0)
         pages.new_page(None)
+        _banner(pages, a)   # the page signed says what is signed: the verdict and go / no-go, as page 1
         remarks = MAX_REMARKS
     else:
         remarks = min(MAX_REMARKS, int((pages.bottom - height - SIGN_OFF_GAP - pages.y) // SIGN_OFF_ROW))

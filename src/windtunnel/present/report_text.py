@@ -28,12 +28,22 @@ def caliber_text(value: float | None) -> str:
     return f"{value:.2f} cal" if value is not None and math.isfinite(value) else "—"
 
 
-def margin_text(rocket, cp: float, cg: float) -> str:
-    """The margin (CP − CG) / d as the report prints it; "not assessed" for a model that cannot be assessed
-    (``Rocket.incomplete``: a fin can alone has a CP and a CG, but no margin of a rocket)."""
-    if rocket.incomplete:
-        return "not assessed"
+def margin_text(rocket, cp: float, cg: float, state: str = "launch") -> str:
+    """The margin (CP − CG) / d at ``state`` ("launch", "burnout") as the report prints it; "not assessed" where
+    analyze has none there (``analysis.assessed``: a fin can alone has a CP and a CG, but no margin of a rocket; an
+    assumed build measured with --cg has its launch margin, not its burnout one, which rests on the assumed mass)."""
+    from ..analysis import NOT_ASSESSED, assessed
+    if not assessed(rocket, f"{state}.margin_cal"):
+        return NOT_ASSESSED
     return caliber_text((cp - cg) / rocket.reference_diameter)
+
+
+def cg_drawn(rocket, state: str) -> bool:
+    """Whether a plot draws the rocket's CG at ``state``: where analyze has one (``analysis.assessed``), or where
+    only an assumed build gives it, then labelled so (``assumed_text``); never one that rests on an unknown mass
+    (an assumed build's burnout CG beside a launch CG measured with --cg)."""
+    from ..analysis import assessed
+    return assessed(rocket, f"{state}.cg") or rocket.assumed_cg is not None
 
 
 def assumed_text(rocket) -> str:

@@ -17,7 +17,7 @@ SEA_LEVEL_NOTE = ("flights at sea level, 15 °C: a high or hot site lands faster
                   "(set it in the design's [launch] site_altitude, temperature, or --site-altitude, --temperature)")
 
 
-def _standard_day(site: dict | None) -> bool:
+def standard_day(site: dict | None) -> bool:
     """Whether extras["site"] (flight.rail.site_dict) is the standard day at sea level (None: it is)."""
     return not site or (site["site_altitude"] == 0.0 and abs(site["ground_temperature_c"] - 15.0) < 1e-9)
 
@@ -25,14 +25,14 @@ def _standard_day(site: dict | None) -> bool:
 def site_words(site: dict | None) -> str:
     """The air the checks' flights flew in (extras["site"], flight.rail.site_dict): "sea level, 15 °C" or
     "site 1190 m, 40 °C"."""
-    if _standard_day(site):
+    if standard_day(site):
         return "sea level, 15 °C"
     return f"site {site['site_altitude']:.0f} m, {round(site['ground_temperature_c'], 1):g} °C"
 
 
 def site_note(site: dict | None) -> str:
     """The terminal's line on the flights' air: the sea-level note, or where they flew."""
-    return SEA_LEVEL_NOTE if _standard_day(site) else f"flights at {site_words(site)} (the launch site's air)"
+    return SEA_LEVEL_NOTE if standard_day(site) else f"flights at {site_words(site)} (the launch site's air)"
 
 
 def _fmt(value_si: float | None, unit: str, kind: str = "length", digits: int = 1) -> str:
@@ -181,7 +181,8 @@ def render_mach_sweep(a: Analysis, sweep, step: float = 0.1) -> str:
     cp = sweep.cp_at(rows)
     for m, c, x in zip(rows, cna, cp):
         regime = "  transonic" if 0.9 < m < 1.5 else ""
-        margins = (f"{NOT_ASSESSED:>20}" if r.incomplete else
-                   f"{(x - a.launch.cg) / d:>6.2f} cal{(x - a.burnout.cg) / d:>6.2f} cal")
+        margins = (f"{NOT_ASSESSED:>20}" if r.incomplete else "".join(   # an assumed build's burnout: none
+            f"{(x - cg) / d:>6.2f} cal" if assessed(r, f"{state}.margin_cal") else f"{NOT_ASSESSED:>14}"
+            for state, cg in (("launch", a.launch.cg), ("burnout", a.burnout.cg))))
         lines.append(f"  {m:>6.1f}{c:>10.2f}{_fmt(float(x), lu, digits=ld):>12}{margins}{regime}")
     return "\n".join(lines)

@@ -396,7 +396,10 @@ def _answer_page(pages: Pages, a, givens, hand, missing: str, flown, predictions
                    f"Measure it as (b) says. The CP by Barrowman's method is {mm(cp)} (verdict: {a.verdict}).",
                    size=9.5, after=2)
     else:
-        burnt = f" ({mm(a.burnout.cg)} once the motor has burnt out)" if r.motor is not None else ""
+        from ..analysis import assessed   # (an assumed build measured with --cg: its burnout CG is not known)
+        burnt = (f" ({mm(a.burnout.cg)} once the motor has burnt out)" if assessed(r, "burnout.cg")
+                 else " (not known once the motor has burnt out: the mass is only assumed)")
+        burnt = burnt if r.motor is not None else ""
         pages.text(f"(b) The CG ready to fly is {mm(cg)} from the nose tip{burnt}. "
                    f"It is {abs(cla - cg) * 1000:.0f} mm {'ahead of' if cg < cla else 'behind'} the "
                    "centre of lateral area" + ("; the memo's rule of thumb (at least one body diameter ahead) "
