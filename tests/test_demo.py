@@ -177,12 +177,16 @@ def test_angles_are_signed_continuous_and_name_the_side(exp, tmp_path):
     for row, angles in zip(demo.angle_texts, shown):
         for text, deg in zip(row, angles):
             side, ahead = math.sin(math.radians(deg)), math.cos(math.radians(deg))
-            if ahead < -0.01:   # turned past square to the wind ("+177°, nose down" was read literally)
+            nose = "nose down" if side > 0 else "nose up"
+            if ahead < -0.51:   # turned well past square to the wind ("+177°, nose down" was read literally)
                 assert text.endswith("tail into the wind")
-            elif side > 0.01:
-                assert text.endswith("nose down")
-            elif side < -0.01:
-                assert text.endswith("nose up")
+            elif abs(ahead) < 0.49 and abs(side) > 0.01:   # near square ("+263.8°, tail into the wind" was drawn
+                assert text.endswith(f"side-on, {nose}")     # side-on, nose up)
+            elif ahead > 0.51 and abs(side) > 0.01:
+                assert text.endswith(nose) and "side-on" not in text
+    assert animate.angle_text(math.radians(263.8)) == "θ = +263.8°, side-on, nose up"
+    assert animate.angle_text(math.radians(277.6)) == "θ = +277.6°, side-on, nose up"
+    assert animate.angle_text(math.radians(177)) == "θ = +177.0°, tail into the wind"
 
 
 def test_labels_follow_the_release_angle_and_free_flight(exp):

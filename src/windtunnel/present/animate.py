@@ -39,6 +39,7 @@ OUTCOME_TEXT = {"returns": "returns to 0°", "holds": "holds at {start:.0f}°",
                 "points downstream": "turns to point downstream", "trims": "trims at {end}"}
 HEADING_TEXT = {**OUTCOME_TEXT, "returns": "swinging back to 0°", "points downstream": "turning to point downstream",
                 "trims": "heading to trim at {end}"}
+SIDE_ON = 0.5   # cos θ within ±this (θ within 30° of square to the wind): the caption says the rocket is side-on
 SETTLED = math.radians(3)   # within this of where it comes to rest over the last second shown (as pivot.outcome_of)
 
 
@@ -124,12 +125,12 @@ def angle_text(theta: float) -> str:
     deg = math.degrees(theta)   # (as integrated: a rocket that swung round past 180° shows it)
     if abs(deg) < 0.05:
         return "θ = 0.0°, nose into the wind"
-    if math.cos(theta) < 0:   # turned past square to the wind: "nose down" would be read literally, of a reversed
-        # rocket
-        side = "tail into the wind"
-    else:
-        side = "nose down" if math.sin(theta) > 0 else "nose up"
-    return f"θ = {deg:+.1f}°, {side}".replace("-", "−")
+    # In the words of the rocket as drawn: turned well past square to the wind, "nose down" would be read literally of
+    # a reversed rocket; near square (+263.8° drawn side-on, nose up) "tail into the wind" was read of the side view
+    ahead = math.cos(theta)
+    nose = "nose down" if math.sin(theta) > 0 else "nose up"
+    side = ("tail into the wind" if ahead < -SIDE_ON else f"side-on, {nose}" if ahead <= SIDE_ON else nose)
+    return f"θ = {deg:+.1f}°".replace("-", "−") + f", {side}"   # (a minus sign, not "side−on")
 
 
 def _balance_note(exp, tunnel: Tunnel, displacement: float, outcome: str) -> str:
