@@ -323,3 +323,10 @@ def test_the_mach_page_says_tube_fins_keep_one_lift_slope(tmp_path, run_cli):
     pages = [p.extract_text() for p in pypdf.PdfReader(tmp_path / "t.pdf").pages]
     mach = next(t for t in pages if "CNα, CP and the margins against Mach" in t)
     assert "Its tube fins keep their subsonic ring-wing lift slope at every Mach" in " ".join(mach.split())
+
+
+def test_the_flight_line_names_its_method_apart_from_the_memos_hand_method():
+    """The report's "memo method" flight (apogee 377 m) read as fly's "memo hand method, no drag" (2622 m)."""
+    from windtunnel.present.report_summary import _flight_facts
+    [line] = [t for t in _flight_facts(run(windtunnel.load(EXAMPLES / "alpha.toml"))) if t.startswith("Flight (")]
+    assert "the memo's fixed steps with drag, as fly --method memo): apogee" in line and "memo method" not in line

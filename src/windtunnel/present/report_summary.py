@@ -320,7 +320,8 @@ def _flight_facts(a: Analysis) -> list[str]:
         top = f["apogee_altitude"]
         from .summary import site_words
         wind = f"in {f['wind_speed']:.3g} m/s of wind" if f.get("wind_speed") else "no wind"
-        text = (f"Flight ({wind}, {site_words(a.extras.get('site'))}, {f['method']} method): "
+        how = FLIGHT_METHODS.get(f["method"], f["method"])
+        text = (f"Flight ({wind}, {site_words(a.extras.get('site'))}; {how}): "
                 f"apogee {top:.0f} m ({top / 0.3048:.0f} ft) "
                 f"at {f['apogee_time']:.1f} s, max {f['max_speed']:.0f} m/s (Mach {f['max_mach']:.2f})")
         if r.recovery is None and r.drogue is None:   # its charge opens nothing
@@ -337,6 +338,13 @@ def _flight_facts(a: Analysis) -> list[str]:
                          f"{f['drogue_descent_rate']:.1f} m/s above it")
         out.append(text + ".")
     return out
+
+
+# The flight's method as fly names it, said so that it cannot be taken for the memo's hand method (no drag, far
+# higher: fly's "memo hand method, no drag" 2622 m beside the report's 377 m).
+FLIGHT_METHODS = {"memo": "the memo's fixed steps with drag, as fly --method memo",
+                  "point": "a point mass with drag, as fly --method point",
+                  "rigid": "the rigid body with drag, as fly flies it"}
 
 
 def _checks_height(pages: Pages, a: Analysis) -> float:
