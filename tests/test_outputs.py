@@ -60,7 +60,7 @@ def test_a_read_only_output_is_refused_and_kept(tmp_path, run_cli):
     target.write_text("signed report")
     target.chmod(0o444)
     code, _, err = run_cli("report", EXAMPLES / "alpha.toml", "-o", target)
-    assert code == 2 and f"{target}: -o: is read-only" in err, err
+    assert code == 2 and f"{target}: -o: the file is read-only" in err, err
     assert target.read_text() == "signed report" and stat.S_IMODE(target.stat().st_mode) == 0o444
 
 
@@ -79,8 +79,8 @@ def test_a_read_only_report_in_a_batchs_report_dir_is_its_rows_error(tmp_path, r
                            "--report-dir", reports, "-o", out)
     assert code == 0 and "1 with an error" in err, err
     alpha, unstable = csv.DictReader(out.open())
-    assert alpha["error"] == (f"report: {kept}: --report-dir: is read-only: make it writable, or choose another name "
-                              "for the output")
+    assert alpha["error"] == (f"report: {kept}: --report-dir: the file is read-only: make it writable, or write them "
+                              "to another folder")   # (a batch names its reports: no "choose another name")
     assert alpha["verdict"] == "stable"   # the analysis stands; only its report is refused
     assert kept.read_text() == "signed report" and stat.S_IMODE(kept.stat().st_mode) == 0o444
     assert not unstable["error"] and (reports / "unstable.pdf").stat().st_size > 1000

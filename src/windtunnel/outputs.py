@@ -60,7 +60,9 @@ def check_target(target: str | Path, option: str, inputs=()) -> Path:
 def _refuse_read_only(mode: int, shown: Path, option: str) -> None:
     if not mode & (stat.S_IWUSR | stat.S_IWGRP | stat.S_IWOTH):   # (by its mode bits: root may write any file,
         # and the rename into place would replace it, protection and all)
-        raise InputError(str(shown), option, "is read-only: make it writable, or choose another name for the output")
+        # (a batch names its reports itself: the folder is what its user can change)
+        other = "write them to another folder" if option == "--report-dir" else "choose another name for the output"
+        raise InputError(str(shown), option, f"the file is read-only: make it writable, or {other}")
 
 
 def _same_file(a: Path, b: Path) -> bool:
