@@ -51,8 +51,10 @@ def test_the_sign_off_names_the_rocket_every_input_file_and_its_hash():
     [fig] = page_one(a, (design,))
     text = all_text(fig)
     digests = [hashlib.sha256(p.read_bytes()).hexdigest()[:12] for p in (design, motor)]
-    assert (f"alpha.toml (SHA-256 {digests[0]}…), Estes_C6.eng (SHA-256 {digests[1]}…)." in text
+    assert (f"alpha.toml (SHA-256 {digests[0]}…), Estes_C6.eng (bundled, SHA-256 {digests[1]}…)." in text
             and "For Alpha-like, report of " in text)
+    # a bundled motor file by its name, not its install path (…/src/windtunnel/data/motors/Estes_C6.eng)
+    assert "Source: Estes_C6.eng (bundled with windtunnel " in text and str(motor) not in text
 
 
 def _sign_off_hint(fig) -> str:
@@ -328,5 +330,6 @@ def test_the_mach_page_says_tube_fins_keep_one_lift_slope(tmp_path, run_cli):
 def test_the_flight_line_names_its_method_apart_from_the_memos_hand_method():
     """The report's "memo method" flight (apogee 377 m) read as fly's "memo hand method, no drag" (2622 m)."""
     from windtunnel.present.report_summary import _flight_facts
-    [line] = [t for t in _flight_facts(run(windtunnel.load(EXAMPLES / "alpha.toml"))) if t.startswith("Flight (")]
-    assert "the memo's fixed steps with drag, as fly --method memo): apogee" in line and "memo method" not in line
+    [line] = [t for t in _flight_facts(run(windtunnel.load(EXAMPLES / "alpha.toml"))) if t.startswith("Flight")]
+    assert line.startswith("Flight with drag (memo; no wind, sea level, 15 °C): apogee 377 m"), line   # as fly's
+    # column "with drag (memo)"

@@ -55,7 +55,7 @@ def summary_page(pages: Pages, a: Analysis, context: Context, when: datetime) ->
     sources = signed_files(context.sources or ((Path(r.source),) if r.source else ()), r)
     for path in sources:
         digest = sha256(path)
-        pages.text(f"Source: {path}", size=8, after=0.2)
+        pages.text(f"Source: {shown_path(path)}", size=8, after=0.2)
         pages.text(f"SHA-256 {digest}" if digest else "SHA-256: file not readable when the report was made",
                    size=7, family=MONO, color=GREY, after=0.8)
     if not sources:
@@ -160,7 +160,23 @@ def _settings_words(a: Analysis) -> list[str]:
 def _file_text(path) -> str:
     """An input file as the sign-off names it: its name and the start of its SHA-256 (page 1 has it whole)."""
     digest = sha256(path)
-    return f"{Path(path).name} (SHA-256 {digest[:12]}…)" if digest else Path(path).name
+    bundled = "bundled, " if _bundled(path) else ""
+    return f"{Path(path).name} ({bundled}SHA-256 {digest[:12]}…)" if digest else Path(path).name
+
+
+def shown_path(path) -> str:
+    """An input file as page 1 names it: its path, but a motor file of the bundled library by its name, "(bundled)":
+    its install path (…/site-packages/windtunnel/data/motors/Estes_C6.eng) is no file of the user's."""
+    return f"{Path(path).name} (bundled with windtunnel {version()})" if _bundled(path) else str(path)
+
+
+def _bundled(path) -> bool:
+    """Whether ``path`` is one of the bundled motor files (a design's [motor] file = "Estes_C6.eng" is read there)."""
+    from ..inputs.motors import bundled_folder
+    try:
+        return Path(path).resolve().parent == bundled_folder().resolve()
+    except OSError:
+        return False
 
 
 def side_view_block(pages: Pages, a: Analysis, height: float = 80.0) -> None:
@@ -320,8 +336,9 @@ def _flight_facts(a: Analysis) -> list[str]:
         top = f["apogee_altitude"]
         from .summary import site_words
         wind = f"in {f['wind_speed']:.3g} m/s of wind" if f.get("wind_speed") else "no wind"
-        how = FLIGHT_METHODS.get(f["method"], f["method"])
-        text = (f"Flight ({wind}, {site_words(a.extras.get('site'))}; {how}): "
+        # its method as fly's column names it, "with drag (memo)": never to be read as its "memo hand method, no
+        # drag" (the report's "memo method", 377 m, beside fly's hand method's 2622 m)
+        text = (f"Flight with drag ({f['method']}; {wind}, {site_words(a.extras.get('site'))}): "
                 f"apogee {top:.0f} m ({top / 0.3048:.0f} ft) "
                 f"at {f['apogee_time']:.1f} s, max {f['max_speed']:.0f} m/s (Mach {f['max_mach']:.2f})")
         if r.recovery is None and r.drogue is None:   # its charge opens nothing
@@ -338,13 +355,6 @@ def _flight_facts(a: Analysis) -> list[str]:
                          f"{f['drogue_descent_rate']:.1f} m/s above it")
         out.append(text + ".")
     return out
-
-
-# The flight's method as fly names it, said so that it cannot be taken for the memo's hand method (no drag, far
-# higher: fly's "memo hand method, no drag" 2622 m beside the report's 377 m).
-FLIGHT_METHODS = {"memo": "the memo's fixed steps with drag, as fly --method memo",
-                  "point": "a point mass with drag, as fly --method point",
-                  "rigid": "the rigid body with drag, as fly flies it"}
 
 
 def _checks_height(pages: Pages, a: Analysis) -> float:
