@@ -84,3 +84,17 @@ def test_curves_are_dense_and_follow_the_velocity(alpha_flight):
 def test_plot_file_is_written(alpha_flight, tmp_path):
     out = plot_flight(alpha_flight, tmp_path / "f.png")
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+@pytest.mark.parametrize("wind_from", [270.0, 90.0])
+def test_the_ground_tracks_landing_label_stays_inside_its_axes(wind_from):
+    """A landing at the east end of the track had "75 m towards 90°" run past the plot's frame."""
+    f = fly(load(EXAMPLES / "alpha.toml"), Launch(wind=Wind(speed=5.0, from_bearing=wind_from)), method="rigid")
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    fig = flight_figure(f)
+    canvas = FigureCanvasAgg(fig)
+    canvas.draw()
+    [ax] = [ax for ax in fig.axes if ax.get_ylabel().startswith("north of")]
+    [label] = [t for t in ax.texts if " m towards " in t.get_text()]
+    box, frame = label.get_window_extent(canvas.get_renderer()), ax.get_window_extent()
+    assert frame.x0 <= box.x0 and box.x1 <= frame.x1, (box, frame)

@@ -240,8 +240,12 @@ def _ground_track(ax, flight, phases) -> None:
     ax.plot([flight.apogee.x], [flight.apogee.y], "k^", label="apogee")
     ax.plot([flight.landing.x], [flight.landing.y], "kv", label="landing")
     land = flight.landing
+    # the label towards the middle of the track, so that it never runs past the axes (a landing at the east end
+    # of the track had "75 m towards 90°" cut by the frame)
+    xs = [0.0, flight.apogee.x, land.x] + [float(v) for p in phases for v in (min(p.x), max(p.x)) if len(p.x)]
+    east = land.x > (min(xs) + max(xs)) / 2
     ax.annotate(f"{land.distance:.0f} m towards {compass_text(land.bearing)}", (land.x, land.y), fontsize=8,
-                textcoords="offset points", xytext=(4, 6))
+                textcoords="offset points", xytext=(-4 if east else 4, 6), ha="right" if east else "left")
     wind = flight.dynamics.wind if flight.dynamics else None
     if wind and wind.get("speed"):
         b = math.radians(wind["from_deg"])
