@@ -119,6 +119,9 @@ def test_an_assumed_builds_burnout_is_never_shown_as_known():
     assert burnout not in text and "CG at burnout" not in text   # neither drawn nor in a legend
     assert text.count("not assessed") >= 5 + 9   # the pivot readings' and the Mach table's burnout columns
     assert f"{(a.aero.cp - a.burnout.cg) / a.rocket.reference_diameter:.2f} cal" not in text
+    ticks = [t.get_text() for f in figures for ax in f.axes for t in ax.get_yticklabels()]
+    # the mass bars' label whole, on two lines ("mesh (solid PLA), placed to b…" said nothing of what it is)
+    assert "mesh (solid PLA), placed to\nbalance at the measured CG" in ticks, ticks
     picture = all_text(report_png.forum_figure(a))
     assert "at launch · not assessed at burnout" in picture
     table = render_mach_sweep(a, mach_sweep(a.rocket, default_machs()))

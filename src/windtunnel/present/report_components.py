@@ -125,7 +125,7 @@ def components_page(pages: Pages, a: Analysis, side_view: bool = False) -> None:
 
     parts = breakdown(a.parts)
     if parts:
-        height = 8.0 + 4.6 * len(parts)
+        height = 8.0 + (BAR_TWO_LINES if any("\n" in _bar_label(p.name) for p in parts) else BAR) * len(parts)
         heading = ("Mass breakdown of the airframe without its motor (named but not found)"
                    if r.motors_missing and r.motor is None else
                    "Mass breakdown of the parts modelled (not of a whole rocket)" if not r.cp_assessed else
@@ -259,6 +259,17 @@ def breakdown(parts, largest: int = MAX_BARS):
     return parts[:largest - 1] + [other]
 
 
+BAR, BAR_TWO_LINES = 4.6, 6.6   # mm of chart per bar; with a label on two lines
+LABEL_CHARS = 30               # of a bar's label line in the chart's left margin
+
+
+def _bar_label(name: str) -> str:
+    """A bar's label in the chart's margin: on two lines where it is long ("mesh (solid PLA), placed to b…" read as
+    nothing), shortened only past them (the table above gives every name in full)."""
+    import textwrap
+    return "\n".join(textwrap.wrap(name, LABEL_CHARS, max_lines=2, placeholder="…")) or name
+
+
 def _mass_bars(ax, parts, total: float | None, mu: str) -> None:
     """Each part's mass, with its share of ``total`` (None: the rocket's mass is missing, no share is its)."""
     colors = {"nose": "#90a4ae", "body": "#b0bec5", "transition": "#90a4ae", "fins": "#81c784",
@@ -266,8 +277,7 @@ def _mass_bars(ax, parts, total: float | None, mu: str) -> None:
     y = np.arange(len(parts))
     values = [units.to(p.mass, mu, "mass") for p in parts]
     ax.barh(y, values, color=[colors.get(p.kind, "#b0bec5") for p in parts], height=0.7)
-    # Tick labels shortened to fit the margin; the table above gives every name in full.
-    ax.set_yticks(y, [p.name if len(p.name) <= 30 else p.name[:29] + "…" for p in parts], fontsize=7)
+    ax.set_yticks(y, [_bar_label(p.name) for p in parts], fontsize=7)
     ax.invert_yaxis()
     top = max(values)
     for yi, v, p in zip(y, values, parts):
