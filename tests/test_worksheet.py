@@ -296,3 +296,19 @@ def test_a_designs_worksheet_cg_is_refused_in_the_worksheets_own_words(run_cli, 
     assert "fly flies" not in err
     code, _, err = run_cli("fly", EXAMPLES / "alpha.toml", "--cg", "0.18")
     assert code == 2 and "fly flies a design's CG" in err, err
+
+
+def test_an_inch_designs_worksheet_is_in_inches(tmp_path):
+    """An inch design's worksheet was all in mm where analyze shows inches; a given read "launch mass m1 (W1 = m1 g)
+    = 0.04351 kg", as if the weight W1 were in kg."""
+    rocket = dataclasses.replace(windtunnel.load(EXAMPLES / "alpha.toml"), length_unit="in")
+    sheet = worksheet.write(rocket, tmp_path / "in.pdf")
+    pages = [page_words(p) for p in PdfReader(tmp_path / "in.pdf").pages]
+    text = " ".join(pages)
+    assert f"The CG ready to fly is {sheet.cg / 0.0254:.2f} in from the nose tip" in pages[-1]
+    assert "pin (in from nose)" in text and "CG from the nose tip: __________ in." in text
+    assert "in from the nose tip" in " ".join(pages[1:1 + sheet.sheets])          # the cutout's scale
+    assert " mm" not in text.replace("10 cm check bar", "")                        # no millimetre left
+    pins = {p["pivot"] for p in sheet.pivot_predictions}
+    assert all(abs(x / 0.00635 - round(x / 0.00635)) < 1e-6 for x in pins), pins   # on quarter inches
+    assert "launch mass m1 = " in text and "kg (W1 = m1 g)" in text and "m1 (W1 = m1 g) =" not in text

@@ -4,8 +4,8 @@
 point (CG); (c) the pivot test's recording table, for a wind tunnel or a fan; (d) the memo's hand
 trajectory (eqs. 5–27) step by step with the rocket's own numbers and blanks; (e) what each number
 means, in plain words for 12- to 16-year-olds; then an answer page for the teacher (the centre of
-lateral area, the CG, what the pivot test should show, the hand method's results). Everything is
-measured in millimetres, whatever the design's unit (a classroom ruler is metric).
+lateral area, the CG, what the pivot test should show, the hand method's results). Every length is in the
+design's unit, as analyze shows it (an inch design's in inches; a metre design's in millimetres, which a ruler reads).
 
 The numbers come from the tool's own analyses, as the other commands give them: ``analyze`` (CG, CP,
 centre of lateral area), ``pivot.simulate`` (the predicted pivot-test outcomes) and, as ``fly`` does,
@@ -118,8 +118,27 @@ def number(value: float) -> str:
     return f"{value:.4g}".replace("-", "−")
 
 
-def mm(value_m: float) -> str:
-    return f"{value_m * 1000:.0f} mm" if math.isfinite(value_m) else "—"
+# The unit the worksheet measures in, by the design's (``sheet_unit``), with the digits a ruler reads in it and the
+# step the pins are placed on (5 mm; a quarter inch).
+SHEET_UNITS = {"mm": ("mm", 0), "m": ("mm", 0), "cm": ("cm", 1), "in": ("in", 2), "ft": ("ft", 3)}
+PIN_STEPS = {"in": 0.00635, "ft": 0.00635}   # m; else 5 mm
+
+
+def sheet_unit(rocket) -> str:
+    """The worksheet's length unit: the design's, as analyze shows it, but a metre design's in mm (a ruler's)."""
+    return SHEET_UNITS.get(rocket.length_unit, ("mm", 0))[0]
+
+
+def length(value_m: float, unit: str = "mm", finer: int = 0) -> str:
+    """A length in ``unit`` with a ruler's digits ("184 mm", "7.25 in"), ``finer`` more."""
+    from .. import units
+    digits = dict(SHEET_UNITS.values()).get(unit, 0) + finer
+    return f"{units.to(value_m, unit):.{digits}f} {unit}" if math.isfinite(value_m) else "—"
+
+
+def _pin_step(rocket) -> float:
+    """The step, m, the pins are placed on: 5 mm, or a quarter inch in an inch or foot design."""
+    return PIN_STEPS.get(rocket.length_unit, 0.005)
 
 
 def build(rocket, paper: str = "a4", launch=None) -> Worksheet:
@@ -142,8 +161,9 @@ def build(rocket, paper: str = "a4", launch=None) -> Worksheet:
         pages = Pages(paper, name, document="Classroom worksheet")
         _intro_page(pages, a)
         sheets = Pages(paper, name, margin=12.0, document="Classroom worksheet", landscape=True)
-        note = "" if rocket.length_unit == "mm" else f" (the design is in {rocket.length_unit})"
-        count = outline_pages(sheets, a.lateral.outline, rocket.length, note, _roll_words(rocket, a.lateral))
+        unit = sheet_unit(rocket)
+        note = "" if rocket.length_unit == unit else f" (the design is in {rocket.length_unit})"
+        count = outline_pages(sheets, a.lateral.outline, rocket.length, note, _roll_words(rocket, a.lateral), unit)
         pages.figures[1:1] = sheets.figures
         _balance_and_pivot(pages, a, predictions)
         _hand_page(pages, givens, hand, missing, blanks=True, flown=flown)
@@ -219,10 +239,11 @@ def _hand_method(rocket, launch=None) -> tuple[list[Answer], list[Answer], str, 
 
 def last_pin(rocket) -> float:
     """The most rearward place a pin can go through the airframe (m from the nose tip): half a body diameter
-    of wall ahead of the tail's end, on the 5 mm the pins are placed on. The motor is out for the pivot test
+    of wall ahead of the tail's end, on the step the pins are placed on (5 mm; a quarter inch in an inch design). The motor is out for the pivot test
     (memo fig. 9-16: where the rocket ends is the air's doing; an upright pin takes the weight), so a pin may go
     through its empty tube, and reach a CP there and the pins behind both CPs (fig. 9-16(c))."""
-    return math.floor((rocket.length - rocket.reference_diameter / 2) * 200) / 200
+    step = _pin_step(rocket)
+    return math.floor((rocket.length - rocket.reference_diameter / 2) / step + 1e-9) * step
 
 
 def _pivot_predictions(rocket, a) -> tuple[list[dict], tuple]:
@@ -243,8 +264,9 @@ def _pivot_predictions(rocket, a) -> tuple[list[dict], tuple]:
     # returns from, so a class brackets what the answers give
     ahead = min([exp.cg - 2 * d] + [x - d for r in exp.readings for x in (r.model_cp, r.returns_limit)
                                     if math.isfinite(x)])
-    first = min(math.ceil(max(ahead, 0.1 * rocket.length) * 200) / 200, last)
-    picks = np.unique(np.round(np.linspace(first, last, PIVOT_ROWS) * 200) / 200)   # to 5 mm, as a pin is placed
+    step = _pin_step(rocket)
+    first = min(math.ceil(max(ahead, 0.1 * rocket.length) / step - 1e-9) * step, last)
+    picks = np.unique(np.round(np.linspace(first, last, PIVOT_ROWS) / step) * step)   # to a step, as a pin is placed
     out = []
     for release in RELEASES:
         motion = pivot.simulate(exp.model, picks, math.radians(release), FAN_SPEED, exp.inertia, exp.mass,
@@ -268,7 +290,8 @@ def _roll_words(rocket, lateral) -> str:
         _, z0, _, z1 = lateral.outline.bounds
         drawn = max(abs(z0), abs(z1))
         if real - drawn > 5e-4:
-            tips = f" (tips {mm(drawn)} from the centre line, {real * 1000:.1f} mm on the rocket)"
+            u = sheet_unit(rocket)
+            tips = f" (tips {length(drawn, u)} from the centre line, {length(real, u, finer=1)} on the rocket)"
     return (f"Fins drawn at a {deg:.0f}° roll" + (" (the first straight up)" if round(deg) == 0 else "") + tips
             + ": the side view with the centre of lateral area furthest forward, as the answers use it.")
 
@@ -295,7 +318,8 @@ def _intro_page(pages: Pages, a) -> None:
                "it by hand: cut out its side shape from cardboard and balance it, find the real rocket's "
                "balance point, put it on a pin in the wind, and work out its flight with a pencil.",
                size=10, after=3)
-    pages.text("You need: the printed cutout sheet(s), thin cardboard, glue, scissors, a ruler (mm), a "
+    u = sheet_unit(r)
+    pages.text(f"You need: the printed cutout sheet(s), thin cardboard, glue, scissors, a ruler ({u}), a "
                "pencil, a pin or straight wire, a desk fan (or a wind tunnel), a calculator.", size=10, after=3)
     pages.heading("Printing: scale 1:1")
     pages.text("Print this file at 100 % (\"actual size\"; switch off \"fit to page\"). Every cutout sheet "
@@ -305,15 +329,15 @@ def _intro_page(pages: Pages, a) -> None:
     pages.bullets([
         "(a) The cutout: glue the outline on cardboard and cut it out. Balance it across a ruler's edge: the "
         "balance line is the centre of lateral area. Mark it and write its distance from the nose tip here: "
-        "__________ mm",
+        f"__________ {u}",
         "(b) The balance point: the CG of the real rocket, ready to fly.",
         "(c) The pivot test: the rocket on a pin in the wind of a fan or a tunnel.",
         "(d) The hand trajectory: how high it goes, step by step (the memo's eqs. 5–27).",
         "(e) What the numbers mean, in plain words.",
         "The answers are on the last page: for the teacher, or to check yourself after you have tried.",
     ], size=9.5)
-    pages.text(f"Rocket: {r.name}, {r.length * 1000:.0f} mm long, body {r.reference_diameter * 1000:.1f} mm "
-               "across.", size=9.5, color=GREY)
+    pages.text(f"Rocket: {r.name}, {length(r.length, u)} long, body {length(r.reference_diameter, u)} across.",
+               size=9.5, color=GREY)
 
 
 def _balance_and_pivot(pages: Pages, a, predictions) -> None:
@@ -321,10 +345,11 @@ def _balance_and_pivot(pages: Pages, a, predictions) -> None:
     pages.text("Put the motor in (or a used one with the same mass) and the parachute, as it will fly. "
                "Balance the rocket across a ruler's edge or a pencil, or hang it from a loop of string, and "
                "slide it until it stays level. That point is the CG.", size=9.5)
-    pages.text("CG from the nose tip: __________ mm.", size=9.5, after=1.0)    # each blank with its unit
-    pages.text("The cutout's centre of lateral area (a): __________ mm.", size=9.5, after=1.5)
+    u = sheet_unit(a.rocket)
+    pages.text(f"CG from the nose tip: __________ {u}.", size=9.5, after=1.0)    # each blank with its unit
+    pages.text(f"The cutout's centre of lateral area (a): __________ {u}.", size=9.5, after=1.5)
     pages.text("Is the CG nearer the nose than the centre of lateral area? ______  By how much? "
-               "__________ mm", size=9.5, after=3)
+               f"__________ {u}", size=9.5, after=3)
     pages.heading("(c) The pivot test, with a tunnel or a fan")
     pages.text("Push a pin (or a straight wire) through the rocket's body at one of the positions below, "
                "measured from the nose tip, so that the rocket can turn freely on it, level (the pin "
@@ -337,13 +362,13 @@ def _balance_and_pivot(pages: Pages, a, predictions) -> None:
                    "not turn the rocket; without the motor it swings faster but ends the same, and the pin can go "
                    "through the empty motor tube.", size=9.5, after=2)
     positions = sorted({p["pivot"] for p in predictions})
-    rows = [[f"{x * 1000:.0f}", "", "", ""] for x in positions] + [["", "", "", ""]] * 3
+    rows = [[length(x, u).split()[0], "", "", ""] for x in positions] + [["", "", "", ""]] * 3
     w = pages.text_width
-    pages.table([Column("pin (mm from nose)", w * 0.22), Column("released at 15°: it …", w * 0.3),
+    pages.table([Column(f"pin ({u} from nose)", w * 0.22), Column("released at 15°: it …", w * 0.3),
                  Column("released at 90°: it …", w * 0.3), Column("notes", w * 0.18)], rows, size=9)
     pages.text("The memo's readings: the pin position at which the rocket, released at 15°, stops returning "
-               "is its low-α CP; released at 90°, its high-α CP. Mine: low-α CP __________ mm, high-α CP "
-               "__________ mm.", size=9.5)
+               f"is its low-α CP; released at 90°, its high-α CP. Mine: low-α CP __________ {u}, high-α CP "
+               f"__________ {u}.", size=9.5)
 
 
 def _hand_page(pages: Pages, givens, steps, missing: str, blanks: bool, flown=None) -> None:
@@ -360,8 +385,7 @@ def _hand_page(pages: Pages, givens, steps, missing: str, blanks: bool, flown=No
         pages.text("The memo works out a flight with a pencil: the motor's average push, no air drag, then the "
                    "parachute. Start from these numbers of your rocket (W = m g is a weight in newtons), and "
                    "work down the steps; each uses the ones above it.", size=9.5, after=2)
-    pages.text("Given:  " + ";  ".join(f"{g.label} = {number(g.value)} {g.unit}" for g in givens), size=9,
-               after=2)
+    pages.text("Given:  " + ";  ".join(given_text(g) for g in givens), size=9, after=2)
     w = pages.text_width
     rows = []
     for i, s in enumerate(steps, 1):
@@ -373,6 +397,16 @@ def _hand_page(pages: Pages, givens, steps, missing: str, blanks: bool, flown=No
         pages.text("θ is the path's angle from the horizontal (90°: straight up, so sin θ = 1 and cos θ = 0). "
                    "\"eq.\" is the equation's number in the memo; steps without one put two of its results "
                    "together.", size=8, color=GREY)
+
+
+def given_text(g: Answer) -> str:
+    """A given as the sheet prints it, a note in its label after the value: "launch mass m1 = 0.04351 kg (W1 = m1 g)"
+    ("m1 (W1 = m1 g) = 0.04351 kg" read as if the weight W1 were in kg)."""
+    label, note = g.label, ""
+    if label.endswith(")") and " (" in label:
+        label, note = label[:-1].split(" (", 1)
+        note = f" ({note})"
+    return f"{label} = {number(g.value)} {g.unit}{note}"
 
 
 def _words_page(pages: Pages) -> None:
@@ -389,24 +423,28 @@ def _answer_page(pages: Pages, a, givens, hand, missing: str, flown, predictions
     r = a.rocket
     d = r.reference_diameter
     cla, cg, cp = a.lateral.centroid, a.launch.cg, a.aero.cp
-    pages.text(f"(a) The cutout balances {mm(cla)} from the nose tip (the centre of lateral area, outline at a "
+    u = sheet_unit(r)
+
+    def at(value_m: float) -> str:   # a length in the sheet's unit
+        return length(value_m, u)
+    pages.text(f"(a) The cutout balances {at(cla)} from the nose tip (the centre of lateral area, outline at a "
                f"fin roll of {math.degrees(a.lateral.roll_angle):.0f}°).", size=9.5)
     if r.incomplete:   # no CG ready to fly to compare, so no margin (a part; a mesh's build only assumed)
         pages.text(f"(b) The model gives no CG of the rocket ready to fly, so no margin: {'; '.join(r.incomplete)}. "
-                   f"Measure it as (b) says. The CP by Barrowman's method is {mm(cp)} (verdict: {a.verdict}).",
+                   f"Measure it as (b) says. The CP by Barrowman's method is {at(cp)} (verdict: {a.verdict}).",
                    size=9.5, after=2)
     else:
         from ..analysis import assessed   # (an assumed build measured with --cg: its burnout CG is not known)
-        burnt = (f" ({mm(a.burnout.cg)} once the motor has burnt out)" if assessed(r, "burnout.cg")
-                 else " (not known once the motor has burnt out: the mass is only assumed)")
+        burnt = (f" ({at(a.burnout.cg)} once the motor has burnt out)" if assessed(r, "burnout.cg")
+                 else " (not known once the motor has burnt out: the build is only assumed)")
         burnt = burnt if r.motor is not None else ""
-        pages.text(f"(b) The CG ready to fly is {mm(cg)} from the nose tip{burnt}. "
-                   f"It is {abs(cla - cg) * 1000:.0f} mm {'ahead of' if cg < cla else 'behind'} the "
+        pages.text(f"(b) The CG ready to fly is {at(cg)} from the nose tip{burnt}. "
+                   f"It is {at(abs(cla - cg))} {'ahead of' if cg < cla else 'behind'} the "
                    "centre of lateral area" + ("; the memo's rule of thumb (at least one body diameter ahead) "
                                                "says stable." if a.memo_rule_ok else
                                                "; the memo's rule of thumb (at least one body diameter ahead) is "
                                                "not met (the rule is cautious; the CP is the better guide).") +
-                   f" The CP by Barrowman's method is {mm(cp)}: a margin of {(cp - cg) / d:.2f} calibers "
+                   f" The CP by Barrowman's method is {at(cp)}: a margin of {(cp - cg) / d:.2f} calibers "
                    f"(verdict: {a.verdict}).", size=9.5, after=2)
     pages.text(f"(c) What the tool's pivot dynamics predict in a {FAN_SPEED:g} m/s wind (a real pin has "
                "friction, so a model near its balance may stay put):", size=9.5)
@@ -414,17 +452,17 @@ def _answer_page(pages: Pages, a, givens, hand, missing: str, flown, predictions
     by = {}
     for p in predictions:
         by.setdefault(p["pivot"], {})[p["release_deg"]] = _said(p["outcome"], p["final_angle_deg"], p["release_deg"])
-    rows = [[f"{x * 1000:.0f}"] + [v.get(rel, "") for rel in RELEASES] for x, v in sorted(by.items())]
-    pages.table([Column("pin (mm from nose)", w * 0.24), Column("released at 15°", w * 0.38),
+    rows = [[at(x).split()[0]] + [v.get(rel, "") for rel in RELEASES] for x, v in sorted(by.items())]
+    pages.table([Column(f"pin ({u} from nose)", w * 0.24), Column("released at 15°", w * 0.38),
                  Column("released at 90°", w * 0.38)], rows, size=9)
     low, high = readings[0].cp, readings[-1].cp
     pin = max(by, default=math.inf)
     behind = [name for name, x in (("low-α CP", low), ("high-α CP", high)) if x > pin]
-    pages.text(f"The memo's readings from the tool's model: low-α CP (15°) {mm(low)}, high-α CP (90°) {mm(high)}.",
+    pages.text(f"The memo's readings from the tool's model: low-α CP (15°) {at(low)}, high-α CP (90°) {at(high)}.",
                size=9.5, after=0.5 if behind else 2)
     if behind:   # the pins stop ahead of the tail's end: what lies behind them no pin can find
         pages.text(f"The {' and the '.join(behind)} {'is' if len(behind) == 1 else 'are'} behind the last pin "
-                   f"({mm(pin)}): no pin finds {'it' if len(behind) == 1 else 'them'}.", size=9.5, after=2)
+                   f"({at(pin)}): no pin finds {'it' if len(behind) == 1 else 'them'}.", size=9.5, after=2)
     pages.text("(d) The hand trajectory, step by step:", size=9.5, weight="bold")
     _hand_page(pages, givens, hand, missing, blanks=False, flown=flown)
     if flown is not None:

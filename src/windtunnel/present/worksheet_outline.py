@@ -66,10 +66,11 @@ def _path(polygon):
     return Path(vertices, codes)
 
 
-def outline_pages(pages: Pages, outline_m, length_m: float, unit_note: str, roll_words: str = "") -> int:
+def outline_pages(pages: Pages, outline_m, length_m: float, unit_note: str, roll_words: str = "",
+                  unit: str = "mm") -> int:
     """Add the cutout sheets to ``pages`` (landscape); ``outline_m`` is the shapely side outline in metres,
-    ``roll_words`` the fin roll it is drawn at, said on every sheet before the tracing. Returns the number of
-    sheets."""
+    ``roll_words`` the fin roll it is drawn at, said on every sheet before the tracing, and its scale from the nose
+    tip in ``unit`` (the worksheet's: mm, cm, in or ft). Returns the number of sheets."""
     from matplotlib.lines import Line2D
     from matplotlib.patches import PathPatch, Rectangle
     from shapely import affinity
@@ -139,7 +140,7 @@ def outline_pages(pages: Pages, outline_m, length_m: float, unit_note: str, roll
             fig.add_artist(Line2D(px + 2.5 * np.cos(theta), pz + 2.5 * np.sin(theta), transform=mm, color=INK,
                                   lw=0.5, snap=False))
         if t.row == nrow - 1:
-            _ruler(fig, mm, t, ox, oz + t.z0 - 4.0, unit_note)
+            _ruler(fig, mm, t, ox, oz + t.z0 - 4.0, unit_note, unit)
         # the check bar
         bx, by = pages.left, pages.margin + 12.0
         fig.add_artist(Rectangle((bx, by), CHECK_BAR, 3.0, transform=mm, fc=CHECK_FILL, ec="none", snap=False))
@@ -166,16 +167,22 @@ def _marks(t: Tile, sheets: list[Tile]) -> list[tuple[float, float]]:
     return out
 
 
-def _ruler(fig, mm, t: Tile, ox: float, y: float, unit_note: str) -> None:
-    """A scale of millimetres from the nose tip under the drawing: ticks every 10 mm, numbers every 50."""
+# The scale under the cutout, by its unit: (mm between ticks, ticks to a numbered one, mm in one unit).
+RULERS = {"mm": (10.0, 5, 1.0), "cm": (10.0, 5, 10.0), "in": (2.54, 10, 25.4), "ft": (25.4, 6, 304.8)}
+
+
+def _ruler(fig, mm, t: Tile, ox: float, y: float, unit_note: str, unit: str = "mm") -> None:
+    """A scale from the nose tip under the drawing in ``unit``: ticks every 10 mm, numbers every 50 (an inch
+    scale: ticks every 0.1 in, numbers every inch; a foot scale: every inch, numbers every half foot)."""
     from matplotlib.lines import Line2D
 
+    tick, every, per_unit = RULERS.get(unit, RULERS["mm"])
     start, stop = max(t.x0, 0.0), t.x1
     fig.add_artist(Line2D([start + ox, stop + ox], [y, y], transform=mm, color=INK, lw=0.5, snap=False))
-    for x in np.arange(math.ceil(start / 10) * 10, stop + 1e-9, 10.0):
-        long = abs(x % 50) < 1e-6
+    for n in range(math.ceil(start / tick - 1e-9), math.floor(stop / tick + 1e-9) + 1):
+        x, long = n * tick, n % every == 0
         fig.add_artist(Line2D([x + ox] * 2, [y, y - (3.0 if long else 1.5)], transform=mm, color=INK, lw=0.5,
                               snap=False))
         if long:
-            fig.text(x + ox, y - 6.5, f"{x:.0f}", transform=mm, fontsize=6.5, ha="center", color=INK)
-    fig.text(start + ox, y - 10.5, f"mm from the nose tip{unit_note}", transform=mm, fontsize=7, color=GREY)
+            fig.text(x + ox, y - 6.5, f"{x / per_unit:g}", transform=mm, fontsize=6.5, ha="center", color=INK)
+    fig.text(start + ox, y - 10.5, f"{unit} from the nose tip{unit_note}", transform=mm, fontsize=7, color=GREY)
