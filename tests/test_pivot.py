@@ -336,6 +336,10 @@ def test_pivot_plot_draws_the_rocket_true_to_shape_and_names_the_regions():
     assert box.width == pytest.approx(ax_map.get_window_extent().width, abs=1.0)
     bounds = exp.outline.bounds
     assert z0 <= bounds[1] * 1000 and z1 >= bounds[3] * 1000                              # the whole outline
+    # the side view it is (not a mirrored planform): the Alpha's three fins at a roll of 0°, one straight up (12 +
+    # 50 mm from the axis), two at ±120° foreshortened to half that below it (and their thickness)
+    drawn = np.concatenate([patch.get_xy() for patch in ax_out.patches])
+    assert drawn[:, 1].max() == pytest.approx(62.0, abs=0.5) and drawn[:, 1].min() == pytest.approx(-31.0, abs=1.0)
     names = [t.get_text() for t in ax_map.texts]
     assert "returns" in names and "turns\naway" in names
     legend = [t.get_text() for t in ax_map.get_legend().get_texts()]
