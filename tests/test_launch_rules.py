@@ -95,9 +95,9 @@ def test_the_reports_flight_line_says_the_wind_it_flew_in():
     from windtunnel.present.report_summary import _flight_facts
     windy = analyze_command.run(load(ALPHA), design=ALPHA, flight_wind_text="5 m/s")
     assert windy.extras["flight_facts"]["wind_speed"] == 5.0
-    assert any(line.startswith("Flight (in 5 m/s of wind, sea level") for line in _flight_facts(windy))
+    assert any(line.startswith("Flight with drag (rigid; in 5 m/s of wind, sea level") for line in _flight_facts(windy))
     still = analyze_command.run(load(ALPHA), design=ALPHA)
-    assert any(line.startswith("Flight (no wind, sea level") for line in _flight_facts(still))
+    assert any(line.startswith("Flight with drag (memo; no wind, sea level") for line in _flight_facts(still))
 
 
 def test_every_configuration_flown_at_once_is_warned_of_the_tilt(run_cli):
