@@ -239,9 +239,10 @@ def _hand_method(rocket, launch=None) -> tuple[list[Answer], list[Answer], str, 
 
 def last_pin(rocket) -> float:
     """The most rearward place a pin can go through the airframe (m from the nose tip): half a body diameter
-    of wall ahead of the tail's end, on the step the pins are placed on (5 mm; a quarter inch in an inch design). The motor is out for the pivot test
-    (memo fig. 9-16: where the rocket ends is the air's doing; an upright pin takes the weight), so a pin may go
-    through its empty tube, and reach a CP there and the pins behind both CPs (fig. 9-16(c))."""
+    of wall ahead of the tail's end, on the step the pins are placed on (5 mm; a quarter inch in an inch design).
+    The motor is out for the pivot test (memo fig. 9-16: where the rocket ends is the air's doing; an upright pin
+    takes the weight), so a pin may go through its empty tube, and reach a CP there and the pins behind both CPs
+    (fig. 9-16(c))."""
     step = _pin_step(rocket)
     return math.floor((rocket.length - rocket.reference_diameter / 2) / step + 1e-9) * step
 
