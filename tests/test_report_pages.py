@@ -312,7 +312,7 @@ def test_an_early_ejection_is_timed_against_the_apogee_it_would_coast_to():
     charge cut the climb, and the 2.8 s are to the apogee it would have coasted to (fly's "had it coasted")."""
     from windtunnel.present.report_summary import _flight_facts
     alpha = run(windtunnel.load(EXAMPLES / "alpha.toml"))   # its C6-5 fires 0.5 s early
-    line = next(t for t in _flight_facts(alpha) if t.startswith("Flight ("))
+    line = next(t for t in _flight_facts(alpha) if t.startswith("Flight with drag ("))
     assert "; ejection 0.5 s before the apogee it would coast to (ideal delay" in line, line
 
 
