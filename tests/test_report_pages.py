@@ -4,6 +4,7 @@ left alone on a page (positions read back from the drawn figures, as a PDF viewe
 from __future__ import annotations
 
 import hashlib
+import math
 from pathlib import Path
 
 import matplotlib as mpl
@@ -50,8 +51,10 @@ def test_the_sign_off_names_the_rocket_every_input_file_and_its_hash():
     [fig] = page_one(a, (design,))
     text = all_text(fig)
     digests = [hashlib.sha256(p.read_bytes()).hexdigest()[:12] for p in (design, motor)]
-    assert (f"alpha.toml (SHA-256 {digests[0]}…), Estes_C6.eng (SHA-256 {digests[1]}…)." in text
+    assert (f"alpha.toml (SHA-256 {digests[0]}…), Estes_C6.eng (bundled, SHA-256 {digests[1]}…)." in text
             and "For Alpha-like, report of " in text)
+    # a bundled motor file by its name, not its install path (…/src/windtunnel/data/motors/Estes_C6.eng)
+    assert "Source: Estes_C6.eng (bundled with windtunnel " in text and str(motor) not in text
 
 
 def _sign_off_hint(fig) -> str:
@@ -97,6 +100,32 @@ def test_a_mesh_whose_cg_is_only_assumed_shows_no_cg_as_known():
                for t in ax.get_legend().get_texts() if "CG" in t.get_text()]
     assert legends and all("(assumed: as solid PLA)" in t for t in legends), legends
     assert "whole rocket (assumed: as solid PLA)" in " ".join(all_text(f) for f in figures[1:3])
+
+
+def test_an_assumed_builds_burnout_is_never_shown_as_known():
+    """A mesh of no mass given, its launch CG measured (--cg): page 1 and analyze said burnout CG "not known", margin
+    "not assessed", but the side view drew "burnout CG 180.7 mm", the pivot and Mach tables had its margins and the
+    forum picture read "1.50 cal at launch · 1.58 cal at burnout": numbers resting on the assumed mass."""
+    from windtunnel.present import report_png
+    from windtunnel.present.summary import render_mach_sweep
+    from windtunnel.aero.mach_sweep import default_machs, mach_sweep
+    a = run(windtunnel.load(Path(__file__).parents[1] / "meshes" / "alpha.stl",
+                            extras=Path(__file__).parents[1] / "meshes" / "extras" / "alpha.toml"), cg_text="184 mm")
+    assert a.rocket.mass_assumed and a.rocket.motor is not None and math.isfinite(a.burnout.cg)
+    burnout = f"{a.burnout.cg * 1000:.1f} mm"
+    assert [s.label for s in stations(a) if s.kind == "cg"] == ["CG 184.0 mm"]
+    figures = report.build(a)
+    text = " ".join(all_text(f) for f in figures)
+    assert burnout not in text and "CG at burnout" not in text   # neither drawn nor in a legend
+    assert text.count("not assessed") >= 5 + 9   # the pivot readings' and the Mach table's burnout columns
+    assert f"{(a.aero.cp - a.burnout.cg) / a.rocket.reference_diameter:.2f} cal" not in text
+    ticks = [t.get_text() for f in figures for ax in f.axes for t in ax.get_yticklabels()]
+    # the mass bars' label whole, on two lines ("mesh (solid PLA), placed to b…" said nothing of what it is)
+    assert "mesh (solid PLA), placed to\nbalance at the measured CG" in ticks, ticks
+    picture = all_text(report_png.forum_figure(a))
+    assert "at launch · not assessed at burnout" in picture
+    table = render_mach_sweep(a, mach_sweep(a.rocket, default_machs()))
+    assert all(line.count(" cal") == 1 for line in table.splitlines()[2:]), table
 
 
 ENVELOPES = [EXAMPLES / n for n in ("alpha.toml", "freeform.toml", "supersonic.toml", "unstable.toml")] + [
@@ -283,7 +312,7 @@ def test_an_early_ejection_is_timed_against_the_apogee_it_would_coast_to():
     charge cut the climb, and the 2.8 s are to the apogee it would have coasted to (fly's "had it coasted")."""
     from windtunnel.present.report_summary import _flight_facts
     alpha = run(windtunnel.load(EXAMPLES / "alpha.toml"))   # its C6-5 fires 0.5 s early
-    line = next(t for t in _flight_facts(alpha) if t.startswith("Flight ("))
+    line = next(t for t in _flight_facts(alpha) if t.startswith("Flight with drag ("))
     assert "; ejection 0.5 s before the apogee it would coast to (ideal delay" in line, line
 
 
@@ -299,3 +328,11 @@ def test_the_mach_page_says_tube_fins_keep_one_lift_slope(tmp_path, run_cli):
     pages = [p.extract_text() for p in pypdf.PdfReader(tmp_path / "t.pdf").pages]
     mach = next(t for t in pages if "CNα, CP and the margins against Mach" in t)
     assert "Its tube fins keep their subsonic ring-wing lift slope at every Mach" in " ".join(mach.split())
+
+
+def test_the_flight_line_names_its_method_apart_from_the_memos_hand_method():
+    """The report's "memo method" flight (apogee 377 m) read as fly's "memo hand method, no drag" (2622 m)."""
+    from windtunnel.present.report_summary import _flight_facts
+    [line] = [t for t in _flight_facts(run(windtunnel.load(EXAMPLES / "alpha.toml"))) if t.startswith("Flight")]
+    assert line.startswith("Flight with drag (memo; no wind, sea level, 15 °C): apogee 377 m"), line   # as fly's
+    # column "with drag (memo)"
