@@ -74,6 +74,7 @@ def inner_tube(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, floa
     config = cluster_layout(m, el)
     count = CLUSTER[config]
     _cluster_inside(m, el, frame, config, count, ro)
+    axis = radial_place(m, el, frame)
     density, _ = m.material(el)
     mass, x, i = tube(density, ro, ri, length, x0 + length / 2)
     m.out.masses.append(MassItem(name if count == 1 else f"{name} ×{count}", mass * count, x, i * count,
@@ -83,24 +84,36 @@ def inner_tube(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, floa
     if mm is not None:
         before = len(m.out.motors)
         motor_mount(m, mm, name, x0 + length, count, stage_index, bore=2.0 * ri)
-        _off_axis(m, el, name, m.out.motors[before:])
-    m.children(el, Frame(x0, length, ri, name=name, tube_radius=ro), stage_index)
+        _off_axis(m, el, name, m.out.motors[before:], axis)
+    m.children(el, Frame(x0, length, ri, name=name, tube_radius=ro, axis=axis), stage_index)
     return own, x0
 
 
-def _off_axis(m, el, name: str, mounted) -> None:
-    """A motor mount tube off the rocket's axis (its <radialposition>) fires its motors off it: their thrust turns
+def radial_place(m, el, frame: Frame) -> tuple[float, float]:
+    """Where a ring component's axis stands (y, z) off the rocket's: its parent's axis plus its own
+    <radialposition> (metres) in its <radialdirection> (degrees; OpenRocket RingComponentSaver writes the radians
+    × 180/π), as OpenRocket's RingComponent.getInstanceOffsets adds them to its parent's location."""
+    r = m.number(el, "radialposition", 0.0) or 0.0
+    angle = math.radians(m.number(el, "radialdirection", 0.0) or 0.0)
+    return frame.axis[0] + r * math.cos(angle), frame.axis[1] + r * math.sin(angle)
+
+
+def _off_axis(m, el, name: str, mounted, axis: tuple[float, float]) -> None:
+    """A motor mount tube off the rocket's axis (its <radialposition>, and those of the tubes it stands in, added
+    as vectors: ``radial_place``) fires its motors off it: their thrust turns
     the rocket (357 N 25 mm off the axis, 8.9 N·m, against some 2.4 N·m/rad of restoring moment at rail exit), which
     no flight here models; as one pod off the axis, no verdict is given. A cluster's tubes are set round the tube's
     own axis (OpenRocket ClusterConfiguration: every layout is centred), so only that axis's offset counts; the
     pods of a set of two or more balance (map._pod), a single pod's own offset is said there."""
-    offset = abs(m.number(el, "radialposition", 0.0) or 0.0)
+    offset = math.hypot(*axis)
     if not mounted or offset <= 1e-4 or m.pod_copies > 1:   # (0.1 mm: a file's rounding)
         return
     mount = mounted[0][1]
     peak = max(mount.motor.thrust, default=0.0)
+    own = "<radialposition>" if math.isclose(offset, abs(m.number(el, "radialposition", 0.0) or 0.0)) \
+        else "the <radialposition>s of the tubes it stands in added to its own"
     said = (f"its motor {mount.motor.designation} fires {1000 * offset:.3g} mm off the rocket's axis "
-            f"(<radialposition>): {peak:.0f} N at its peak turns the rocket with {peak * offset:.2g} N·m")
+            f"({own}): {peak:.0f} N at its peak turns the rocket with {peak * offset:.2g} N·m")
     m.warnings.append(f"{name}: {said}; the flight and the margin are of thrust along the axis")
     m.incomplete.append(f"{name}: {said}, which windtunnel does not model (it pushes the rocket sideways)")
 
@@ -143,7 +156,7 @@ def coupler(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, float]:
     density, _ = m.material(el)
     m.out.masses.append(MassItem(name, *tube(density, ro, ri, length, x0 + length / 2), origin="computed"))
     own = _last_mass(m)
-    m.children(el, Frame(x0, length, ri), stage_index)
+    m.children(el, Frame(x0, length, ri, axis=frame.axis), stage_index)   # (a coupler stands on its parent's axis)
     return own, x0
 
 

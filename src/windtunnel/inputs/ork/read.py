@@ -21,6 +21,10 @@ class Frame:
     outer: object = None         # r(x) of the body surface, for fins on it (None: not a body of revolution)
     name: str = ""               # the parent's, for a message about a part that does not fit in it
     tube_radius: float | None = None   # an inner tube's outer radius: fins on it have their root there (fin_root)
+    # the parent's axis (y, z) off the rocket's, in metres: OpenRocket places a child relative to its parent
+    # (RocketComponent.getComponentLocations: the parent's locations plus the child's own offsets), so an inner
+    # tube's radial position adds to the tubes around it
+    axis: tuple[float, float] = (0.0, 0.0)
 
 
 def kids(el) -> list:
