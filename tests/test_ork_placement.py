@@ -1,10 +1,12 @@
 """A tester's OpenRocket files (recheck 11): a motor mount on the axis inside an off-axis tube read as on the axis
-(GO)."""
+(GO), and a lug overhanging the tail by 0.4 mm refused."""
 from __future__ import annotations
 
+import pytest
 from test_ork_structure_findings import SIMPLE, edited
 
 from windtunnel import load
+from windtunnel.errors import InputError
 
 MOUNT_START = "              <innertube>\n                <name>Inner Tube</name>"
 ADAPTER = ("<innertube><name>Adapter</name><axialoffset method=\"bottom\">0.005</axialoffset><position "
@@ -52,3 +54,47 @@ def test_the_offsets_of_nested_tubes_add_as_vectors(tmp_path):
     assert not _off_axis(load(_nested(tmp_path, 0.0015, 0.0015, 180.0, name="back.ork")))
     reason, = _off_axis(load(_nested(tmp_path, 0.0015, 0.002, 90.0, name="square.ork")))
     assert "fires 2.5 mm off the rocket's axis" in reason
+
+
+def _lug_at(tmp_path, offset: float):
+    """The simple rocket's 35 mm lug at ``bottom`` + ``offset`` of its body tube, the aft end."""
+    return edited(tmp_path, SIMPLE, ('<axialoffset method="middle">0.0</axialoffset>\n'
+                                     '                <position type="middle">0.0</position>',
+                                     f'<axialoffset method="bottom">{offset}</axialoffset>\n'
+                                     f'                <position type="bottom">{offset}</position>'),
+                  name=f"lug_{offset}.ork")
+
+
+@pytest.mark.parametrize("offset,on_body", [(0.0004, "34.6"), (0.001, "34"), (0.015, "20")])
+def test_a_lug_overhanging_the_tail_a_little_is_read_as_it_is(tmp_path, offset, on_body):
+    """lug_aft05.ork: a lug 0.4 mm past the tail (34.6 of its 35 mm on the body) was refused as "off the body";
+    OpenRocket flies it, and so does windtunnel, its overhang said, its aft end the rail's guide."""
+    rocket = load(_lug_at(tmp_path, offset))
+    lug, = rocket.lugs
+    assert lug.x + lug.length == pytest.approx(rocket.length + offset, abs=1e-9)
+    said = next(w for w in rocket.warnings if "'Launch lug' reaches" in w)
+    assert f"{1000 * offset:.4g} mm behind the aft end ({on_body} of its 35 mm on the body)" in said
+
+
+def test_a_lug_overhanging_the_tail_exports_a_design_that_loads(tmp_path, run_cli):
+    """The export of lug_aft05.ork was a design file refused ("puts the lug behind the rocket's aft end"): a design
+    file holds a lug to its middle too, and one mostly past the tail stays refused."""
+    design = tmp_path / "lug.toml"
+    code, _, err = run_cli("export", _lug_at(tmp_path, 0.0004), "-o", design)
+    assert code == 0, err
+    assert load(design).lugs[0].length == pytest.approx(0.035)
+    text = design.read_text(encoding="utf-8")
+    head, lug = text[:text.index("[[lug]]")], text[text.index("[[lug]]"):]
+    old = next(line for line in lug.splitlines() if line.startswith("position = "))   # (in mm)
+    past = tmp_path / "past.toml"
+    past.write_text(head + lug.replace(old, f"position = {float(old.split()[-1]) + 20}", 1), encoding="utf-8")
+    with pytest.raises(InputError, match="puts the lug's middle behind the rocket's aft end"):
+        load(past)
+
+
+def test_a_lug_mostly_past_the_tail_is_refused(tmp_path):
+    """Its middle off the body (20 mm of 35 past the tail), as a mass is held to its CG: it guides nothing."""
+    with pytest.raises(InputError) as error:
+        load(_lug_at(tmp_path, 0.02))
+    assert "'Launch lug' reaches 20 mm behind the aft end" in error.value.message
+    assert "a lug off the body guides nothing on the rail" in error.value.message

@@ -933,8 +933,8 @@ def _rail_button(t: _Table, rocket_length: float) -> LaunchLug:
     diameter = t.length("diameter", required=True, positive=True)
     height = t.length("height", required=True, positive=True)
     x = t.length("position", required=True, nonnegative=True)
-    if x + diameter > rocket_length:
-        raise t.error("position", "puts the button behind the rocket's aft end")
+    if x + diameter / 2 > rocket_length:   # (held to its middle, as an .ork's: inputs/ork/map._within_rocket)
+        raise t.error("position", "puts the button's middle behind the rocket's aft end: it guides nothing")
     scale = units.parse(1.0, "length", t.length_unit)
     side = t.number("side_area", positive=True)
     side = height * diameter if side is None else side * scale * scale
@@ -1021,8 +1021,8 @@ def _lug(t: _Table, rocket_length: float) -> LaunchLug:
     if inner >= outer:
         raise t.error("inner_diameter", "must be smaller than the diameter")
     x = t.length("position", required=True, nonnegative=True)
-    if x + length > rocket_length:
-        raise t.error("position", "puts the lug behind the rocket's aft end")
+    if x + length / 2 > rocket_length:   # (one overhanging the tail a little guides: inputs/ork/map._within_rocket)
+        raise t.error("position", "puts the lug's middle behind the rocket's aft end: it guides nothing")
     return LaunchLug(name=t.text("name", "launch lug"), x=x, length=length, outer_diameter=outer,
                      inner_diameter=inner, structure=t.structure(solid_default=True, extent=(x, x + length)),
                      finish=t.text("finish", choices=FINISHES))

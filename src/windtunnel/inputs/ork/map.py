@@ -273,30 +273,45 @@ class Mapper(Reader):
             self.incomplete.append(f"{name_of(el)}: {what} is not modelled (its mass and aerodynamics are missing)")
 
     def _within_rocket(self, el, mark) -> None:
-        """Refuse an inner part, mass or recovery device whose CG, or a lug or rail button that, lies outside the
-        rocket, ahead of its nose tip or behind its tail (``ends``: not at a stage's end another stage shares, nor
-        in a pod): OpenRocket accepts a nose weight 145 mm ahead of the
-        tip (OVERSTABLE and GO where inside the nose it was NO-GO), or a lug 100 mm behind the tail (taken as the
-        rail's guide, 17.4 m/s at rail exit for 16.0); a design file refuses either (inputs/design.py)."""
+        """Refuse an inner part, mass or recovery device whose CG, or a lug or rail button whose middle, lies
+        outside the rocket, ahead of its nose tip or behind its tail (``ends``: not at a stage's end another stage
+        shares, nor in a pod): OpenRocket accepts a nose weight 145 mm ahead of the tip (OVERSTABLE and GO where
+        inside the nose it was NO-GO), or a lug 100 mm behind the tail (taken as the rail's guide, 17.4 m/s at rail
+        exit for 16.0); a design file refuses either (inputs/design.py). A guide is held to its middle as a mass is
+        to its CG: one mostly on the body is glued along most of its length and guides (a lug 0.4 mm past the tail,
+        34.6 of its 35 mm on the body, is a rocket OpenRocket flies); read as it is, its overhang said."""
         if self.partial is None or not self.partial.body:
             return
         tol = 1e-4   # (0.1 mm: a file's rounding)
         x0 = self.partial.body[0].x0 - tol if self.ends[0] else -math.inf
         x1 = self.partial.body[-1].x1 + tol if self.ends[1] else math.inf
-        outside = [(g.name, g.x, g.x + g.length, "reaches") for g in self.out.lugs[mark[2]:]
-                   if g.x < x0 or g.x + g.length > x1]
-        outside += [(item.name, item.x, item.x, "has its CG") for item in self.out.masses[mark[3]:]
-                    if item.mass > 0 and not x0 <= item.x <= x1]
-        if not outside:
-            return
-        name, fore, aft, what = outside[0]
-        x0, x1 = self.partial.body[0].x0, self.partial.body[-1].x1
-        where = (f"{1000 * (x0 - fore):.4g} mm ahead of the nose tip" if fore < x0 - tol
-                 else f"{1000 * (aft - x1):.4g} mm behind the aft end")
-        guide = ": a lug off the body guides nothing on the rail" if what == "reaches" else ""
-        raise self.error(el, "axialoffset", f"'{name}' {what} {where}, outside the rocket ({1000 * x0:.4g}–"
-                                            f"{1000 * x1:.4g} mm from the nose tip){guide}; is it in the wrong "
-                                            "component, or its offset's sign or size slipped?")
+        guides = self.out.lugs[mark[2]:]
+        body = (self.partial.body[0].x0, self.partial.body[-1].x1)
+        off = [g for g in guides if not x0 <= g.x + g.length / 2 <= x1]
+        if off:
+            g = off[0]
+            self._outside(el, f"'{g.name}' reaches {self._beyond(g.x, g.x + g.length, body)}", body,
+                          ": a lug off the body guides nothing on the rail")
+        cg = [item for item in self.out.masses[mark[3]:] if item.mass > 0 and not x0 <= item.x <= x1]
+        if cg:
+            self._outside(el, f"'{cg[0].name}' has its CG {self._beyond(cg[0].x, cg[0].x, body)}", body, "")
+        for g in (g for g in guides if g.x < x0 or g.x + g.length > x1):
+            self.say(f"'{g.name}' reaches {self._beyond(g.x, g.x + g.length, body)} "
+                     f"({1000 * (min(g.x + g.length, body[1]) - max(g.x, body[0])):.4g} of its {1000 * g.length:.4g}"
+                     " mm on the body): read as it is, a guide on the rail")
+
+    def _outside(self, el, said: str, body: tuple[float, float], why: str) -> None:
+        """Refuse the part ``said`` to lie outside the rocket's ``body`` (its ends, from the nose tip)."""
+        raise self.error(el, "axialoffset", f"{said}, outside the rocket ({1000 * body[0]:.4g}–{1000 * body[1]:.4g} "
+                                            f"mm from the nose tip){why}; is it in the wrong component, or its "
+                                            "offset's sign or size slipped?")
+
+    @staticmethod
+    def _beyond(fore: float, aft: float, body: tuple[float, float]) -> str:
+        """How far ``fore``–``aft`` reaches past the body's ends ``body``."""
+        if fore < body[0]:
+            return f"{1000 * (body[0] - fore):.4g} mm ahead of the nose tip"
+        return f"{1000 * (aft - body[1]):.4g} mm behind the aft end"
 
     def _body_children(self, spec: dict, seg_index: int, stage_index: int) -> None:
         """A body component's shoulders, its parts, its motor mount, then its overrides."""
