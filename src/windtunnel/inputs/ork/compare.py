@@ -153,6 +153,7 @@ def compare_with_openrocket(result: Analysis, config: str | None = None) -> Anal
     if not rocket.source.lower().endswith(".ork"):
         line = "OpenRocket comparison: only for .ork input"
         return replace(result, extras={**result.extras, "openrocket": None, "openrocket_lines": [line]})
+    wanted = config   # (the configuration as asked: a number or name, for the staged flight)
     root, config, total, stage = _configuration(rocket, config)
     point = stored_point(root, config, total, stage)
     lines = []
@@ -216,10 +217,16 @@ def compare_with_openrocket(result: Analysis, config: str | None = None) -> Anal
         lines.append(f"  the masses differ by {100 * diff['mass'] / theirs['mass']:+.0f} %, more than the two models "
                      "do: is the stored simulation of an earlier version of the design? (OpenRocket keeps a "
                      "simulation's results, marked up to date, until it is run again)")
+    from .stored_flight import flight_comparison, mass_at_odds, simulation_named
+    odds, said = mass_at_odds(simulation_named(root, point["simulation"], config), rocket)
+    data["stored_mass_at_odds"] = odds
+    lines += said
     if result.cg_given:   # a model-to-model comparison: the parts' CG, as OpenRocket computes its own
         lines.append(f"  our CG and margins here are from the parts, as OpenRocket computes them: the verdict's are "
                      f"from the CG given with --cg ({result.launch.cg * mm:.1f} mm at launch)")
     if not math.isclose(aero0.roll, 0.0):
         lines.append(f"  1- or 2-fin sets: our α = 0 CP is at the least stable roll ({math.degrees(aero0.roll):.0f}°); "
                      "the 'at α' and body-lift lines are at OpenRocket's unrolled flight (roll 0°)")
+    data["flight"], flown = flight_comparison(rocket, root, point, config, wanted, stage)
+    lines += flown
     return replace(result, extras={**result.extras, "openrocket": data, "openrocket_lines": lines})
