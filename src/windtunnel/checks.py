@@ -52,7 +52,7 @@ from .flight.results import DEPLOYMENT_SPEED_WARNING
 from .flight.vehicle import rail_short
 from .limits import SAFETY_CODE_WIND
 from .model import PARACHUTE_CD
-from .plausibility import motor_curve, review, stage_motor_position
+from .plausibility import motor_curve, review, stage_motor_position, written_unit
 from .safety_code import classify
 from .sentences import capitalised
 
@@ -943,7 +943,13 @@ def _recovery(a, flight, rocket) -> list[Check]:
     elif low is not None and low.status != "pass" and flight.terminal_speed:
         # it lands before its device has slowed it (opening_height): the descent judged is the one under it (eq. 26)
         sink = flight.terminal_speed
-        out.append(_descent("fail" if sink > DESCENT_FAIL else "warn" if sink > DESCENT_WARN else "pass", sink,
+        # a canopy too large to open in time may be one written in another unit (12 meant in inches, read as m)
+        slip = _size_slip(rocket, sink, _thin_air(a), _sinking_speed(a), flight.method == "memo") \
+            if sink > DESCENT_WARN or (sink < DESCENT_FLOAT and rocket.recovery.kind == "parachute") else None
+        slipped = slip[0].replace("It lands at", "Once open it would sink at", 1) if slip else ""
+        out.append(_descent("fail", sink, f"{slipped} It deploys too low to open before the ground (opening_height).")
+                   if slip else
+                   _descent("fail" if sink > DESCENT_FAIL else "warn" if sink > DESCENT_WARN else "pass", sink,
                             f"Once open it sinks at {sink:.1f} m/s, but it deploys too low to open and slow before "
                             "the ground (opening_height)."))
     else:
@@ -1380,8 +1386,8 @@ def _size_slip(rocket, rate: float, thin: float = 1.0, sinking: float | None = N
     its drogue is itself the slip, so a reading that makes it the larger and lands in what passes (DESCENT_FLOAT …
     DESCENT_WARN) is named. ``thin``: ``_thin_air``'s factor, which the size is judged without (at 2,000 m the
     same 60 cm canopy lands at 7.3 m/s: the air, not the unit). ``memo``: the flight's descent is eq. 26's."""
-    u = rocket.length_unit
-    if not rocket.source.lower().endswith(".toml") or u not in units.LENGTH:
+    u = written_unit(rocket)   # (a mesh's --with file's: its bare 12 is 12 m, meant 12 in)
+    if u not in units.LENGTH:
         return None
     # (``sinking``: eq. 26 under the devices alone at sea level; a landing's own rate does not go as 1/size where
     # the body's drag beside a canopy far too small sets it: 85 m/s in a wind flight under 0.3 mm, not 3,043)
@@ -1423,8 +1429,8 @@ def _drogue_slip(rocket, sinking: float, thin: float = 1.0) -> tuple[str, float]
     its own sinking speed (memo eq. 26 under it alone) into a drogue's (faster than DESCENT_GOAL, slow enough for
     the main to open: OPENING_NO_GO) and leaves it smaller than the main. ``sinking``: eq. 26 at sea level under
     what it lands under (main and drogue); ``thin``: as ``_size_slip``'s. None: no such reading."""
-    drogue, u = rocket.drogue, rocket.length_unit
-    if drogue is None or not rocket.source.lower().endswith(".toml") or u not in units.LENGTH:
+    drogue, u = rocket.drogue, written_unit(rocket)
+    if drogue is None or u not in units.LENGTH:
         return None
     own = sinking * math.sqrt(recovery_cds(rocket) / device_cds(drogue))   # under the drogue alone, sea level
     if own * thin <= DEPLOYMENT_SPEED_WARNING:

@@ -118,11 +118,12 @@ def units_missing(length: float, file: str, table: bool = False, ruler: Ruler | 
 def review(rocket: Rocket) -> tuple[Finding, ...]:
     """Every finding about the rocket as a whole (empty for a clean design)."""
     if rocket.mesh is not None:   # (its findings read the mesh's own description)
-        return (*_size(rocket), *motor_fit(rocket), *motor_curve(rocket), *_fins(rocket), *_body(rocket))
+        return (*_size(rocket), *motor_fit(rocket), *motor_curve(rocket), *_fins(rocket), *_body(rocket),
+                *_crammed(rocket.body, rocket.masses, written_unit(rocket)))   # (its --with file's masses)
     ahead, after = _unfinned(_Unfinned(rocket.body, rocket.length, rocket.motor, rocket.length_unit, rocket.source,
                                        rocket.unlit_motors, rocket.pod_motors))
     return (*ahead, *_density(rocket), *_fins(rocket), *_tube_fins(rocket), *after, *_featherweights(rocket),
-            *_crammed(rocket.body, rocket.masses, rocket.length_unit, rocket.source))
+            *_crammed(rocket.body, rocket.masses, written_unit(rocket)))
 
 
 class _Unfinned(NamedTuple):
@@ -150,6 +151,22 @@ def _text(rocket: Rocket, x: float) -> str:
 
 def _text_in(unit: str, x: float) -> str:
     return f"{units.to(x, unit):.4g} {unit}"
+
+
+def written_unit(rocket) -> str | None:
+    """The length unit the rocket's loose parts (masses, motor, recovery) were written in: a design file's, a
+    mesh's --with file's own (its bare numbers metres, as a design file's: ``load_extras``); None where no file
+    of the user's wrote them (an .ork's, a mesh's without --with), so no slip of a unit is theirs."""
+    if rocket.mesh is not None:
+        return rocket.mesh.extras_unit or None
+    return rocket.length_unit if rocket.source.lower().endswith(".toml") else None
+
+
+def extras_metres(rocket) -> str:
+    """The words, after a size, saying a mesh's --with file gave it in metres ("" for any other): an extras file
+    with no units line reads its bare numbers as metres, which a mesh in mm does not say."""
+    return (" as the --with file gives it: its bare numbers are metres unless a `units` line says otherwise"
+            if rocket.mesh is not None and rocket.mesh.extras_unit == "m" else "")
 
 
 IMPERIAL = ("in", "ft")   # length units no motor is sized in
@@ -264,14 +281,15 @@ def _featherweights(rocket: Rocket) -> list[Finding]:
 
 
 @kept.by_value(64)   # a sweep of the fins has the same body and items in every variant
-def _crammed(body: tuple[BodySegment, ...], masses: tuple, unit: str, source: str) -> tuple[Finding, ...]:
+def _crammed(body: tuple[BodySegment, ...], masses: tuple, unit: str | None) -> tuple[Finding, ...]:
     """A design's mass item placed where the rocket has no room for it: its CG at ``x`` with the item not ahead
     of the tip nor behind the tail, it lies within [2x - L, 2x] at most (as a uniform item centred there), and
     that outline must hold its mass even as lead. A parachute's "4.7" (inches) in a mm file sat 4.7 mm from an
     ogive's tip, where the nose is 1.6 mm across: STABLE 1.61 cal and GO for a rocket of 0.70 cal, NO-GO. A part's
     measured ``cg`` is held to the same test within the part itself (a nose's 5.1 g at "4.4" meant in cm, 4.4 mm
-    from its tip, where its outline holds 0.9 g of lead: GO at 1.19 cal for a rocket of 0.99, NO-GO)."""
-    if not source.lower().endswith(".toml") or not body:
+    from its tip, where its outline holds 0.9 g of lead: GO at 1.19 cal for a rocket of 0.99, NO-GO). ``unit``: the
+    one the masses were written in (``written_unit``; None: no file of the user's wrote them, no slip to name)."""
+    if unit is None or not body:
         return ()
     length = body[-1].x1
     placed = [(f"'{m.name}' ({m.mass * 1000:.3g} g) is placed", m.mass, m.x, 0.0, length, "the rocket",
@@ -416,11 +434,11 @@ def _fit(rocket: Rocket, mount, carried: bool = False) -> list[Finding]:
     numbers = {"number": motor.diameter, "bound": bore, "unit": "m", "comparison": "at_most"}
     inner = 2.0 * (tube.r_fore - (tube.structure.thickness or 0.0)) if tube is not None else None
     if mount.bore is not None and inner is not None and bore > inner + 1e-5:   # "54" in an inch file: 54 in
-        u = rocket.length_unit
+        u = written_unit(rocket) or rocket.length_unit   # (a mesh's --with file's bare 18: 18 m, not "1.8e+04 mm")
         fits = fitting_unit(units.to(bore, u), motor.diameter - 1e-5, inner, exclude=u, readings=("mm", "cm", "in"))
         hint = f"; did you mean {units.to(bore, u):g} {fits}?" if fits else ""
         return [Finding("motor_fit", "fail", value, f"{_text(rocket, inner)} tube",
-                        f"{holder}'s bore ({_text(rocket, bore)}) is wider than the inside of "
+                        f"{holder}'s bore ({_text_in(u, bore)}{extras_metres(rocket)}) is wider than the inside of "
                         f"'{tube.name}' ({_text(rocket, inner)}) it stands in: no rocket is built so, its size or "
                         f"unit is off{hint}", bore, inner, "m", "at_most")]
     if motor.diameter > bore + 1e-5:
@@ -576,7 +594,7 @@ def _front_read(rocket: Rocket, mount, last: BodySegment, aft_end: str = "") -> 
         return None
     where = (aft_end or "the rocket's aft end") if end == rocket.length else f"the aft end of '{last.name}'"
     # in the unit of the file that holds the position: a mesh's --with file has its own (an inch file's 7.874)
-    unit = rocket.mesh.extras_unit if rocket.mesh is not None and rocket.mesh.extras_unit else rocket.length_unit
+    unit = written_unit(rocket) or rocket.length_unit
     plus = f"its {_text_in(unit, motor.length)} length" if share == 1.0 else \
         f"half its {_text_in(unit, motor.length)}"
     return (f"position {_text_in(unit, mount.x_aft)} plus {plus} is {_text_in(unit, end)}, {where}: {POSITION_READ}"

@@ -1,6 +1,7 @@
 """Options and helpers shared by the commands."""
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 from pathlib import Path
@@ -188,6 +189,10 @@ def load_input(design, units, axis, nose, material, density, wall, infill, mass_
         motor, delay = motors.get(1) or motors[0]
         rocket = with_motor(rocket, motor, delay)
     refuse_implausible(rocket, str(path), units is not None)
+    if mass_text is not None:
+        from ..inputs.mesh.construction import weighed_with_parts
+        if (said := weighed_with_parts(rocket, mass_text)) is not None:
+            rocket = dataclasses.replace(rocket, warnings=rocket.warnings + (said,))
     return path, rocket
 
 
@@ -243,8 +248,6 @@ def needs_a_body(path, rocket, what: str) -> None:
 def with_motor(rocket, motor, delay):
     """The rocket with ``motor`` in place of its own: at its motor's aft end (else flush with the tail) and in
     its motor mount tube, whose bore the new motor must fit as the old one did."""
-    import dataclasses
-
     from ..model import MotorMount
     old = rocket.motor
     x_aft = old.x_aft if old else rocket.length

@@ -446,6 +446,11 @@ def _broken_rules(rocket, launch) -> tuple[str, ...]:
     return tuple(f"{r.sentence} (analyze: no-go)" if not r.ok else r.sentence for r in rules if not r.ok or r.warn)
 
 
+def _cg_word(rocket) -> str:
+    """The CG's label beside a margin: "CG assumed" where the build is only assumed (the CG not known)."""
+    return "CG assumed" if rocket.assumed_cg is not None else "CG"
+
+
 def _cal(rocket, margin: float) -> str:
     """A margin as fly shows it: none for a model the analysis cannot assess (Rocket.incomplete), as analyze."""
     return "not assessed, incomplete" if rocket.incomplete else f"{margin:.2f} cal"
@@ -457,8 +462,10 @@ def _json(rocket, launch, drag, flight, hand, plot_path, in_wind=None) -> dict:
     m = rocket.motor.motor
     summary = flight.summary()
     if rocket.incomplete:   # no margin of what the model cannot assess (docs/json.md), as analyze --json
-        from ..analysis import no_margins
+        from ..analysis import no_margins, null_keys
         no_margins(summary)
+        if rocket.assumed_cg is not None:   # no dynamics judged at a CG not known (a mesh's assumed build)
+            null_keys(summary, ("regime",))
     return {
         "name": rocket.name, "source": rocket.source, "incomplete": list(rocket.incomplete),
         "motor_configuration": configuration_dict(rocket),
@@ -548,8 +555,8 @@ def render(rocket, launch, drag, flight, hand, in_wind=None) -> str:
         short = rail_short(rocket, launch.rail_length)
         if short:
             row("  rail too short", short)
-        row("  margin there", f"{_cal(rocket, re.margin_calibers)} (CG {units.to(re.cg, lu):.4g} {lu}, "
-                              f"CP {units.to(re.cp, lu):.4g} {lu})")
+        row("  margin there", f"{_cal(rocket, re.margin_calibers)} ({_cg_word(rocket)} {units.to(re.cg, lu):.4g} "
+                              f"{lu}, CP {units.to(re.cp, lu):.4g} {lu})")
     if dyn:
         row("  angle of attack", f"{math.degrees(dyn.alpha_rail_exit):.1f}° at rail exit, "
                                  f"{math.degrees(dyn.alpha_max):.1f}° at most after it")
@@ -558,7 +565,8 @@ def render(rocket, launch, drag, flight, hand, in_wind=None) -> str:
         if not launch.wind.calm and f.burnout:
             into = "into" if dyn.weathercock >= 0 else "away from"
             row("weathercocking", f"{abs(math.degrees(dyn.weathercock)):.1f}° {into} the wind by burnout "
-                                  f"(path {math.degrees(dyn.burnout_tilt):.1f}° from vertical)")
+                                  f"(path {math.degrees(dyn.burnout_tilt):.1f}° from vertical)"
+                                  + (", at the CG assumed" if rocket.assumed_cg is not None else ""))
     row("burnout", f"{f.burnout.speed:.1f} m/s, {f.burnout.altitude:.0f} m" if f.burnout else
         no_burnout_said(f, rocket.motor.motor), f"{h.burnout_speed:.1f} m/s, {h.burnout_altitude:.0f} m")
     row("max speed", f"{f.max_speed:.1f} m/s, Mach {f.max_mach:.2f}")
@@ -566,8 +574,8 @@ def render(rocket, launch, drag, flight, hand, in_wind=None) -> str:
         if p is not None:
             where = (f"{p.dynamic_pressure / 1e3:.1f} kPa at {p.time:.2f} s, Mach {p.mach:.2f}: "
                      if p.what == "max q" else "")
-            row(label, f"{where}{_cal(rocket, p.margin_calibers)} (CG {units.to(p.cg, lu):.4g} {lu}, "
-                       f"CP {units.to(p.cp, lu):.4g} {lu})")
+            row(label, f"{where}{_cal(rocket, p.margin_calibers)} ({_cg_word(rocket)} {units.to(p.cg, lu):.4g} "
+                       f"{lu}, CP {units.to(p.cp, lu):.4g} {lu})")
     row("max acceleration", f"{f.max_acceleration:.0f} m/s² ({f.max_acceleration / 9.80665:.1f} g)")
     where = f", {f.apogee.distance:.0f} m towards {units.compass_text(f.apogee.bearing)}" \
         if f.apogee.distance >= 1 else ""
@@ -611,10 +619,14 @@ def render(rocket, launch, drag, flight, hand, in_wind=None) -> str:
         for st in dyn.stability:
             fn = f"{st.natural_frequency:8.2f}" if st.corrective > 0 else f"{'—':>8}"
             zeta = f"{st.damping_ratio:7.3f}" if st.corrective > 0 else f"{'—':>7}"
+            guidance = "" if rocket.assumed_cg is not None else st.guidance   # (none judged at a CG not known)
             lines.append(f"  {st.name.replace('_', ' '):<12}{st.airspeed:>8.1f} m/s{st.corrective:>10.3f}"
-                         f"{st.damping:>14.5f}{fn}{zeta}  {st.guidance}")
+                         f"{st.damping:>14.5f}{fn}{zeta}  {guidance}".rstrip())
         lines.append("  ζ about 0.05–0.3 is well behaved; far below, the rocket oscillates long after a gust; "
                      "far above, it returns slowly (a weak corrective moment C1 gives a high ζ too)")
+        if rocket.assumed_cg is not None:   # C1 and ζ rest on the CG's distance from the CP
+            lines.append("  the CG is not known (see the first line): these figures are of the CG assumed, and "
+                         "none is judged")
         if dyn.tumbled:   # the linear figures at each instant assume the nose-first flight it did not keep
             lines.append(f"  the flight tumbled ({dyn.tumbled}): these linear figures describe the nose-first flight "
                          "it did not keep")

@@ -266,7 +266,9 @@ def read_toml_text(path: Path, what: str) -> tuple[str, dict]:
     try:
         return text, tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
-        raise InputError(str(path), "", f"TOML syntax error: {exc}{_unquoted_hint(text, str(exc))}") from None
+        # (an ASCII STL given to --with is a mesh, not a TOML file with a slip at its line 1)
+        raise files.another_input(text[:4096].encode(), str(path), what) or \
+            InputError(str(path), "", f"TOML syntax error: {exc}{_unquoted_hint(text, str(exc))}") from None
     except RecursionError:   # tomllib parses nested arrays and inline tables recursively
         raise InputError(str(path), "", "arrays or tables nested too deeply (hundreds of levels): "
                                         "not a design file") from None
@@ -817,8 +819,11 @@ def _mass_item(t: _Table, rocket_length: float) -> MassItem:
     position = t.length("position", required=True, nonnegative=True)
     if position > rocket_length:
         u = t.length_unit
+        # the unit it lies inside the rocket in (a --with file's bare 300, read in metres, meant mm)
+        fits = limits.fitting_unit(units.to(position, u), 0.0, rocket_length, exclude=u, readings=("mm", "cm", "in"))
+        hint = f"; did you mean {units.to(position, u):.4g} {fits}?" if fits else ""
         raise t.error("position", f"{units.to(position, u):.4g} {u} is behind the rocket's aft end (at "
-                                  f"{units.to(rocket_length, u):.4g} {u}; positions are from the nose tip)")
+                                  f"{units.to(rocket_length, u):.4g} {u}; positions are from the nose tip){hint}")
     # inertia: pitch moment of inertia about the item's own CG, in (mass unit)·(length unit)²
     inertia = t.number("inertia", 0.0, nonnegative=True) * units.MASS[t.mass_unit] * units.LENGTH[t.length_unit] ** 2
     t._limit("inertia", inertia, "inertia")

@@ -66,6 +66,15 @@ def misnamed(data: bytes, name: str, size: int | None = None) -> str:
     """ "; it looks like an OBJ mesh: name it .obj" when ``data`` (the file ``name``'s first bytes at least; ``size``:
     the whole file's, default ``len(data)``) is another input windtunnel reads than its name's suffix says (a renamed
     or mis-saved file); "" otherwise."""
+    found = looks_like(data, size)
+    if found is None or name.lower().endswith(found[1]):   # its own kind: what is wrong is inside it
+        return ""
+    return f"; it looks like {found[0]}: name it {found[1]}"
+
+
+def looks_like(data: bytes, size: int | None = None) -> tuple[str, str] | None:
+    """(what, its suffix) of the input windtunnel reads that ``data`` (as ``misnamed`` takes it) looks like,
+    whatever its name; None: none."""
     size = len(data) if size is None else size
     head = without_bom(data[:4096]).lstrip().lower()
     found = next(((what, suffix) for pattern, what, suffix in _TEXT_KINDS if pattern.search(head)), None)
@@ -73,6 +82,4 @@ def misnamed(data: bytes, name: str, size: int | None = None) -> str:
         found = zipped_input(data)
     if found is None and size > 84 and len(data) >= 84 and size == 84 + 50 * int.from_bytes(data[80:84], "little"):
         found = "a binary STL mesh (its size is its header's triangle count's)", ".stl"
-    if found is None or name.lower().endswith(found[1]):   # its own kind: what is wrong is inside it
-        return ""
-    return f"; it looks like {found[0]}: name it {found[1]}"
+    return found

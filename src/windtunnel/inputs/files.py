@@ -17,7 +17,7 @@ from pathlib import Path
 
 from .. import kept
 from ..errors import InputError
-from .file_kind import misnamed, other_kind, without_bom
+from .file_kind import looks_like, misnamed, other_kind, without_bom
 
 MB = 1024 * 1024
 # The largest file of each kind read. Real design and motor files are a few kB (the bundled 884-motor
@@ -206,7 +206,8 @@ def _decoded(data: bytes, file: str, what: str, lenient: bool) -> str:
     if len(data) > 1 and (data[0] == 0) != (data[1] == 0):
         raise InputError(file, "", f"is UTF-16 or UTF-32 text without a byte-order mark; save the {what} as UTF-8")
     if b"\x00" in data:
-        raise InputError(file, "", f"holds NUL bytes: a binary file, not {_a(what)}{misnamed(data, file)}")
+        raise another_input(data, file, what) or \
+            InputError(file, "", f"holds NUL bytes: a binary file, not {_a(what)}{misnamed(data, file)}")
     if lenient:
         return data.decode("utf-8", errors="replace")
     try:
@@ -217,12 +218,30 @@ def _decoded(data: bytes, file: str, what: str, lenient: bool) -> str:
                                                "as UTF-8") from None
 
 
+# What an input's option takes, said when it is given another input windtunnel reads under that one's own name
+TAKES = {"extras file": "--with takes a TOML extras file, of the [[mass]], [motor] and [recovery] tables a mesh "
+                        "lacks"}
+
+
+def another_input(data: bytes, file: str, what: str) -> InputError | None:
+    """The refusal of ``data``, another input windtunnel reads under its own name (an ASCII STL or an .ork given to
+    --with), as that input, not ``what``: no renaming helps, so none is suggested (a design file's TOML, whatever
+    its name, is left to the TOML reader). None: it is no such input, or ``what`` is none of TAKES's (a mesh
+    reader's own text is a mesh)."""
+    found = looks_like(data) if what in TAKES else None
+    if found is None or found[1] == ".toml" or not file.lower().endswith(found[1]):
+        return None
+    return InputError(file, "", f"is {found[0]}, not {_a(what)}: {TAKES[what]}")
+
+
 def refuse_disguised(data: bytes, file: str, what: str) -> None:
     """An ``InputError`` if ``data`` is a file of another kind under this name (``file_kind.other_kind``: a
     ``.stl`` that is really a gzip, a web page saved in place of the file it links to)."""
     found = other_kind(data)
     if found:
         kind, remedy = found
+        if remedy.startswith("name it ") and file.lower().endswith(remedy[len("name it "):]):   # (no name helps)
+            raise another_input(data, file, what) or InputError(file, "", f"is {kind}, not {_a(what)}")
         if remedy.startswith("name it "):   # an input of another kind ("a 3MF mesh" for a mesh file named .stl)
             raise InputError(file, "", f"is {kind} under another kind's name: {remedy}")
         raise InputError(file, "", f"is {kind}, not {_a(what)}: {remedy}")

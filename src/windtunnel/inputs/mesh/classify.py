@@ -48,6 +48,9 @@ PULLED_OFF = 0.5      # body diameters: at most this much air along the axis bet
                       # shoulder still bridging the joint (a shoulder is about a diameter long); more is a waist:
                       # jorvik's 110 mm tail tube runs 128 mm (0.9 diameters) from the body's step to a ring
 RELIEF = 0.002        # m: at most this much air outside a joint seated inside the outline (a recessed rim) is a relief
+GROOVE = 2.0          # the air outside a joint this many times longer at its outer edge than at its inner, the faces
+                      # touching inside: a groove between a part seated on the next and a surface tapering away (a
+                      # retainer ring on a boattail's aft face), not the even air of a part pulled off
 DOUBLED = 0.75        # of a shell's volume inside other shells: a copy, not a part fitted into another (a fin tab
                       # through the wall, a shoulder in a tube, a glue fillet overlap a few % of theirs)
 
@@ -324,6 +327,8 @@ def apart_shells(t: np.ndarray, rays, rec: Recognition, scale: float, unit: str)
         if opening <= RELIEF and len(np.unique(np.floor((np.arctan2(z[seated], y[seated]) + math.pi)
                                                          / (math.pi / 6)).astype(int) % 12)) >= 9:
             continue
+        if _seated_groove(rows, y, z, joint, gap, closest, widest):
+            continue
         found.append((float(np.median(rows[near, 1])), gap))
     if not found:
         return ()
@@ -331,6 +336,19 @@ def apart_shells(t: np.ndarray, rays, rec: Recognition, scale: float, unit: str)
     return (f"an exploded assembly: the parts stand apart along the axis ({gap / scale:.3g} {unit} of air between "
             f"two shells at x = {x / scale:.4g} {unit}, all round it: a part pulled off the next, its shoulder "
             f"showing; a fit's clearance is at most {CLEARANCE * 1000:g} mm); {ASSEMBLED_HINT}",)
+
+
+def _seated_groove(rows: np.ndarray, y: np.ndarray, z: np.ndarray, joint: np.ndarray, gap: float,
+                   closest: np.ndarray, widest: np.ndarray) -> bool:
+    """Whether the air between two shells (``apart_shells``'s rows of one pair, their rays at ``y``, ``z``) is a
+    groove: their faces touch along the axis all round (9 of 12 sectors) within ``gap`` of where the air ends
+    (``joint``), and in 9 sectors the air outside widens outward GROOVE-fold (``closest`` … ``widest``). A 3.2 mm
+    ring r 14.5–20 mm on a boattail's 17 mm aft face touches it over a 2.5 mm annulus; beyond 17 mm the boattail
+    tapers away from it, 3.1 mm of air at the first ray outside the outline, 15 mm at 20 mm: no part pulled off,
+    whose faces stand apart evenly (a nose 2 mm off: 2 mm at every radius) and touch nowhere along the axis."""
+    touch = (rows[:, 0] <= 0.0) & (rows[:, 1] >= joint.min() - gap) & (rows[:, 1] <= joint.max() + gap)
+    touched = np.unique(np.floor((np.arctan2(z[touch], y[touch]) + math.pi) / (math.pi / 6)).astype(int) % 12)
+    return len(touched) >= 9 and np.count_nonzero((closest > 0) & (widest >= GROOVE * closest)) >= 9
 
 
 def stray_shells(label: np.ndarray, t: np.ndarray, rec: Recognition, scale: float, unit: str,

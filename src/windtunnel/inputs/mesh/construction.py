@@ -65,3 +65,25 @@ def balanced_at(rocket: Rocket, x: float, file: str = "", option: str = "--cg") 
     return dataclasses.replace(rocket, masses=masses, mesh=dataclasses.replace(rocket.mesh, item=moved)
                                ).with_measured_cg()
 
+
+
+def weighed_with_parts(rocket: Rocket, given: str) -> str | None:
+    """The warning that ``--mass`` (``given``, as typed) is the mesh's own mass, the parts it lacks (its --with
+    masses and its motor) added to it: a rocket weighed ready to fly (143 g, and a measured --cg beside it) flew
+    as 166.1 g, its C6 counted twice, and failed its rail exit. The --mass that weighs ``given`` ready to fly is
+    named. None: not a weighed mesh, or nothing added."""
+    item = rocket.mesh.item if rocket.mesh is not None else None
+    if item is None or item.origin != "weighed":
+        return None
+    parts = [(m.name, m.mass) for m in rocket.masses if m.origin == "given" and m.mass > 0]
+    if rocket.motor is not None:
+        parts.append((f"motor {rocket.motor.motor.designation}", rocket.motor.motor.total_mass))
+    if not parts:
+        return None
+    added = sum(m for _, m in parts)
+    listed = ", ".join(f"{name} {m * 1000:.1f} g" for name, m in parts)
+    said = (f"--mass {given} is the mesh's own mass, what it shows: with the parts it lacks ({listed}) the rocket "
+            f"weighs {(item.mass + added) * 1000:.1f} g at launch")
+    if item.mass > added:   # (else no rocket ready to fly weighs so little with these parts in it)
+        said += f"; if {given} is the rocket ready to fly, give --mass \"{(item.mass - added) * 1000:.1f} g\""
+    return said

@@ -59,6 +59,7 @@ class _Options:
     density: float             # kg/m³
     material: str              # its name as given, "" when only the default is assumed
     extras: object = None      # the --with file: masses, motor, recovery
+    mass_text: str | None = None   # --mass as typed ("143 oz"), for the readings a refused one may have meant
 
 
 @dataclass(frozen=True)
@@ -99,7 +100,8 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
     if infill is not None and 0 < infill < 1:   # a slicer's fraction: 0.2 for 20 %, else a hollow print
         raise InputError(file, "--infill", f"is a percentage (0–100): {infill:g} % is next to none; for "
                                            f"{infill * 100:g} % give --infill {infill * 100:g} (no infill: 0)")
-    options = _Options(units, axis, nose, wall_m, infill, mass_kg, rho, material_label, extras)
+    options = _Options(units, axis, nose, wall_m, infill, mass_kg, rho, material_label, extras,
+                       mass if isinstance(mass, str) else None)
     warnings: list[str] = []
     read = _read(path, units, warnings)
     try:
@@ -379,7 +381,7 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     # --mass over the volume in the unit taken, whoever says it: inferred, given, or declared
     how = "as --units gives" if o.units else "as the file declares" if read.declared else ""
     declared = read.declared is not None and read.file_unit != "um"    # (then refused by its size, if no rocket's)
-    if wrong := mesh_scale.mass_misfit(size, o.units or read.declared, how, declared):
+    if wrong := mesh_scale.mass_misfit(size, o.units or read.declared, how, declared, o.mass_text):
         raise InputError(file, "--mass", wrong)
     unit, guessed, fitting = mesh_scale.choose_unit(size, o.units, read.declared, warnings, read.file_unit)
     units_notes = warnings[units_from:]
@@ -459,6 +461,11 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     # the unit given or declared, when the size reads as another (for a --cg hint not to lead further wrong)
     held = o.units or (read.declared if read.file_unit != "um" else None)
     read_as = held and mesh_scale.reads_as(size, held, mesh_subject(kind.kind, kind.what))
+    if read_as and o.units and kind.reasons:   # the unit first: --units cm on a mm export opens a fin's 0.2 mm glue
+        # line to 2 mm, "an exploded assembly", which the unit explains
+        doubt = mesh_scale.given_note(size, o.units, mesh_subject(kind.kind, kind.what))
+        kind = dataclasses.replace(kind, reasons=(f"{doubt} (--units {read_as}?); read so, {kind.reasons[0]}",
+                                                  *kind.reasons[1:]))
     if kind.what == mesh_classify.UNROUND:
         # No one axis: the nose end, profile, fins and protrusions found along it are noise, not parts; only
         # the mesh's own volume, mass and CG (and the units they are in) stay.

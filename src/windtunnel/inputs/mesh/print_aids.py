@@ -5,8 +5,9 @@ does not see it, but the fins' planforms are cut from the mesh itself and took i
 across on fins of 20 mm span: span 40, tip 0.2, sweep 49.6; a NO-GO at 0.34 cal read GO at 1.62).
 
 Here the outline is read along each ray round the axis on planes a tenth of a strip apart near each end: a
-plate is where the outline stands out from the one just inside it by more than the plate is thick (and by more
-than ``classify.PLATE_STEP`` of the body radius), on any ray — a brim all round, mouse ears at the fins' tips.
+plate is where the outline stands out from the one just inside it by more than ASPECT times the plate's thickness
+(and by more than ``classify.PLATE_STEP`` of the body radius), on any ray — a brim all round, mouse ears at the
+fins' tips.
 """
 from __future__ import annotations
 
@@ -19,11 +20,15 @@ DEPTH = 3            # strips from the end searched: a pad up to this thick (3 m
 INSIDE = 4           # planes just inside the plate it is measured against
 BINS = 360
 MIN_RAYS = 2         # rays it must stand out on (one alone could be a facet's corner)
+# A print aid stands out this many times its thickness at least: a brim's 0.2 mm layers run 3 mm and more (a
+# slicer's default brim 5–8 mm), mouse ears 10–20 mm across; a part standing out about its own thickness is real (a
+# 1.5 mm retainer ring standing 3 mm beyond a boattail's aft face, touching it)
+ASPECT = 4.0
 
 
 def thin_end_plate(t: np.ndarray, strip: float, body_radius: float, plate_step: float) -> str | None:
-    """For ``Rocket.incomplete``: a plate at either end of the triangles ``t`` (rocket frame, m) thinner than it
-    stands out beyond the outline just inside it, on at least MIN_RAYS rays; ``strip`` the profile's station
+    """For ``Rocket.incomplete``: a plate at either end of the triangles ``t`` (rocket frame, m) ASPECT times thinner
+    than it stands out beyond the outline just inside it, on at least MIN_RAYS rays; ``strip`` the profile's station
     spacing, ``body_radius`` the body's widest, ``plate_step`` of it the least a plate stands out."""
     x = t[:, :, 0]
     lo, hi = x.min(axis=1), x.max(axis=1)
@@ -54,7 +59,7 @@ def _plate(env: np.ndarray, step: float, least: float) -> tuple[int, int, float,
     for k in range(1, len(env) - INSIDE):
         inner = env[k: k + INSIDE].max(axis=0)
         stands = env[:k].min(axis=0) - inner
-        out = stands > max(least, (k + 0.5) * step)
+        out = stands > max(least, ASPECT * (k + 0.5) * step)
         if np.count_nonzero(out) >= MIN_RAYS:
             return k, int(np.count_nonzero(out)), float(env[:k].min(axis=0)[out].max()), float(stands[out].max())
     return None

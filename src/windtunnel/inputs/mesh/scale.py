@@ -123,7 +123,8 @@ def infer_units(size: Size) -> tuple[str, tuple[str, ...], str]:
     return min(body_fits or ORDER, key=lambda u: sum(far for _, far in outside(size, u))), fitting, "out of range"
 
 
-def mass_misfit(size: Size, given: str | None = None, how: str = "", declared: bool = False) -> str | None:
+def mass_misfit(size: Size, given: str | None = None, how: str = "", declared: bool = False,
+                typed: str | None = None) -> str | None:
     """Why --mass is the fault when no reading fits the mass over the volume (0.056 meant in kg, read as grams:
     1.2 kg/m³), naming the mass the density fits 1000× off; None when the mass is no such fault.
 
@@ -132,7 +133,8 @@ def mass_misfit(size: Size, given: str | None = None, how: str = "", declared: b
     to the same density whatever the shape says (a cm declaration on a mm rocket's numbers is 1000× the
     volume), unless it makes no rocket's length at all, or (``declared``: the file declares it, not in micron) no
     rocket's width or fins: then the size's refusal names the unit. --units making fins 51 mm thick is refused by
-    no size: the density holds it (15 g over a 3.24 m reading is 0.1 kg/m³)."""
+    no size: the density holds it (15 g over a 3.24 m reading is 0.1 kg/m³). ``typed``: --mass as typed, whose
+    number read in another mass unit is a reading too (``_masses_meant``)."""
     if size.mass_kg is None or size.volume is None:
         return None
     shape = dataclasses.replace(size, mass_kg=None)
@@ -151,9 +153,12 @@ def mass_misfit(size: Size, given: str | None = None, how: str = "", declared: b
     if band.low <= density <= band.high:
         return None
     grams = size.mass_kg * 1000
-    meant = grams * 1000 if density < band.low else grams / 1000
-    remedies = [f'--mass "{meant:.4g} g"'] if band.low <= density * meant / grams <= band.high else []
-    if other := _unit_the_mass_fits(size, unit):
+    meant, built = _masses_meant(size.mass_kg, volume, typed)
+    remedies = [f'--mass "{m}"' for m in meant]
+    other = _unit_the_mass_fits(size, unit)
+    if other and built and not _built(size.mass_kg / (size.volume * units.LENGTH[other] ** 3)):
+        other = None   # (50 oz on the Alpha: 50 g, not --units cm at 11.8 kg/m³, lighter than any rocket built)
+    if other:
         # the mass as given fits another reading, whose length is a model rocket's
         remedies.insert(0 if units_first else len(remedies),
                         f"--units {other} ({size.length * units.LENGTH[other]:.3g} m long, "
@@ -161,8 +166,39 @@ def mass_misfit(size: Size, given: str | None = None, how: str = "", declared: b
     hint = f"; did you mean {', or '.join(remedies)}?" if remedies else ""
     read = f"{unit}, {how}" if how else unit
     than = "lighter" if density < band.low else "heavier"
-    return (f"{grams:,.6g} g over the mesh's volume ({volume * 1e6:.4g} cm³ read in {read}) is {density:.3g} kg/m³, "
+    weighed = f"{grams:.6g} g" if typed is None or units.split(typed, "g")[1] == "g" else \
+        f"{typed.strip()} ({grams:.4g} g)"   # (no "4,053.98 g": a separator --mass refuses)
+    return (f"{weighed} over the mesh's volume ({volume * 1e6:.4g} cm³ read in {read}) is {density:.3g} kg/m³, "
             f"{than} than any rocket ({band.low:g}–{band.high:,g} kg/m³: a foam airframe drawn solid to steel){hint}")
+
+
+# kg/m³ over a mesh's volume: a rocket as built (a printed shell at low infill to solid plastic, a tube with a solid
+# nose); the reading of a mass slip nearest its middle is named, another only inside it
+USUAL_DENSITY = (50.0, 2000.0)
+
+
+def _built(density: float) -> bool:
+    return USUAL_DENSITY[0] <= density <= USUAL_DENSITY[1]
+
+
+def _masses_meant(mass_kg: float, volume: float, typed: str | None) -> tuple[list[str], bool]:
+    """The --mass values (as --mass reads them: "143 g") that a refused mass may have meant: 1000× off (kg for g),
+    or its number in another mass unit (143 oz meant 143 g): those giving a built rocket's density over ``volume``
+    (m³, USUAL_DENSITY), the nearest its middle first (143 oz: 143 g at 466 kg/m³, not 4.054 g at 13), else the
+    nearest of those any rocket may have (RANGES "mesh_density"); none where none does. With whether a built
+    rocket's density was found."""
+    band = limits.RANGES["mesh_density"]
+    readings = [(mass_kg * 1000, "g"), (mass_kg / 1000, "g")]
+    number, unit = units.split(typed, "") if typed is not None else (0.0, "")
+    if unit:   # a unit typed may be the slip; a bare number is grams, or kg meant (above)
+        readings += [(number * units.MASS[u], u) for u in units.MASS if u != unit]
+    fits = sorted(((abs(math.log(m / volume / math.sqrt(USUAL_DENSITY[0] * USUAL_DENSITY[1]))), m, u)
+                   for m, u in readings if band.low <= m / volume <= band.high), key=lambda r: r[0])
+    built = [r for r in fits if _built(r[1] / volume)]
+    said: dict[str, str] = {}   # by the mass in grams: 0.143 kg is 143 g, named once
+    for _, m, u in built or fits[:1]:
+        said.setdefault(f"{m * 1000:.4g}", f"{units.to(m, u, 'mass'):.4g} {u}")
+    return list(said.values()), bool(built)
 
 
 def _unit_the_mass_fits(size: Size, unit: str) -> str | None:
