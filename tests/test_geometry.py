@@ -65,6 +65,19 @@ def test_slice_intervals_are_the_crossings_level_by_level():
                 assert np.isnan(starts[row, pairs:]).all() and np.isnan(ends[row, pairs:]).all()
 
 
+def sorted_sum(lo: list, hi: list) -> float:
+    """A row's union length as the sort's path works it, written out in Python: in order of start (ties in their
+    order), each interval's reach past the ones before it, added left to right (NaN: an absent interval)."""
+    a = [np.inf if np.isnan(v) else v for v in lo]
+    b = [-np.inf if np.isnan(v) else v for v in hi]
+    total, reach = 0.0, -np.inf
+    for j in sorted(range(len(a)), key=lambda j: a[j]):
+        covered = max(b[j] - max(a[j], reach), 0.0)
+        total += covered if np.isfinite(covered) else 0.0
+        reach = max(reach, b[j])
+    return total
+
+
 @pytest.mark.parametrize("count", [2, 4, 7])
 def test_union_length_of_few_intervals_is_the_sorted_sum_to_the_bit(count):
     """Rows of fewer intervals than geometry.FEW, worked out column by column, against the sum written out in
@@ -77,14 +90,48 @@ def test_union_length_of_few_intervals_is_the_sorted_sum_to_the_bit(count):
     lo[absent], hi[absent] = np.nan, np.nan
     got = union_length(lo, hi)
     for row, (a, b) in enumerate(zip(lo.tolist(), hi.tolist())):
-        a = [np.inf if np.isnan(v) else v for v in a]
-        b = [-np.inf if np.isnan(v) else v for v in b]
-        total, reach = 0.0, -np.inf
-        for j in sorted(range(count), key=lambda j: a[j]):
-            covered = max(b[j] - max(a[j], reach), 0.0)
-            total += covered if np.isfinite(covered) else 0.0
-            reach = max(reach, b[j])
-        assert got[row] == total
+        assert got[row] == sorted_sum(a, b)
+
+
+def test_the_sorting_networks_sort_every_column_of_zeros_and_ones():
+    """geometry._NETWORKS: by the 0–1 principle (Knuth, TAOCP vol. 3, 5.3.4) a comparator network that sorts
+    every sequence of 0s and 1s sorts every sequence."""
+    from itertools import product
+
+    from windtunnel.geometry import FEW, _NETWORKS
+
+    assert sorted(_NETWORKS) == list(range(2, FEW))
+    for n, network in _NETWORKS.items():
+        for bits in product((0, 1), repeat=n):
+            v = list(bits)
+            for i, j in network:
+                if v[j] < v[i]:
+                    v[i], v[j] = v[j], v[i]
+            assert v == sorted(v), (n, bits)
+
+
+@pytest.mark.parametrize("count", [2, 3, 5, 6])
+def test_union_of_columns_is_the_sorted_sum_to_the_bit_with_ties_zeros_and_infinities(count):
+    """geometry.union_of_columns (columns put in order by a sorting network, rows with equal starts by the stable
+    order) against the sum written out in Python in order of start, ties in their order: starts equal, repeated
+    intervals, +0 and −0, infinite ends and absent (NaN) intervals among them."""
+    from windtunnel.geometry import union_of_columns
+
+    rng = np.random.default_rng(10 + count)
+    lo = np.round(rng.normal(size=(3000, count)), 1)
+    hi = lo + np.round(rng.exponential(size=lo.shape), 1) * rng.choice([1.0, -0.1], size=lo.shape)
+    lo[rng.random(lo.shape) < 0.05] = -0.0
+    lo[rng.random(lo.shape) < 0.02] = -np.inf
+    hi[rng.random(lo.shape) < 0.02] = np.inf
+    lo[:50, 1], hi[:50, 1] = lo[:50, 0], hi[:50, 0]   # repeated intervals
+    absent = rng.random(lo.shape) < 0.15
+    lo[absent], hi[absent] = np.nan, np.nan
+    exact = np.abs(lo) > 0.6   # most rows' starts apart (the network's order), the others tied somewhere
+    lo[exact] += rng.random(exact.sum()) * 1e-3
+    with np.errstate(invalid="ignore"):   # (inf − inf: an infinite interval's reach past an infinite one)
+        got = union_of_columns(list(lo.T), list(hi.T))
+    for row, (a, b) in enumerate(zip(lo.tolist(), hi.tolist())):
+        assert got[row] == sorted_sum(a, b), row
 
 
 def test_same_crossings_counts_the_levels_under_each_vertex():

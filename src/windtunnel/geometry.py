@@ -488,18 +488,49 @@ def union_of_columns(lo: list, hi: list) -> np.ndarray:
     """``union_length`` of rows whose intervals are [lo[j], hi[j]] (arrays of one shape, one a row's slot
     each), the same numbers: each row's intervals in order of start (equal starts in their order, a stable
     sort's), each adding what reaches past every interval before it, their sum left to right (as numpy sums a
-    row of fewer than ``FEW``)."""
+    row of fewer than ``FEW``).
+
+    The columns are put in order by a sorting network (compare-and-swap of whole columns: no scatter), which is
+    the stable sort's order wherever no two finite starts are equal; rows with such a tie (mirrored fins' repeated
+    intervals, a start on the body's edge) are ordered again by ``_in_order``. Starts of +inf (absent intervals)
+    may tie in any order: each adds nothing and reaches nowhere (−inf), after every other."""
     if not 1 < len(lo) < FEW:
         return union_length(np.stack(lo, axis=-1), np.stack(hi, axis=-1))
     shape = np.shape(lo[0])
-    lo, hi = _in_order([np.fmin(a, np.inf).reshape(-1) for a in lo], [np.fmax(b, -np.inf).reshape(-1) for b in hi])
-    total, reach = np.zeros(lo.shape[1]), hi[0]
+    lo, hi = [np.fmin(a, np.inf).reshape(-1) for a in lo], [np.fmax(b, -np.inf).reshape(-1) for b in hi]
+    starts, ends = list(lo), list(hi)
+    for i, j in _NETWORKS[len(lo)]:
+        swap = starts[j] < starts[i]
+        starts[i], starts[j] = np.minimum(starts[i], starts[j]), np.maximum(starts[i], starts[j])
+        ends[i], ends[j] = np.where(swap, ends[j], ends[i]), np.where(swap, ends[i], ends[j])
+    tie = np.zeros(starts[0].shape, dtype=bool)
+    for a, b in zip(starts[:-1], starts[1:]):
+        tie |= (a == b) & (a != np.inf)
+    total = _covered(starts, ends)
+    if tie.any():
+        at = np.flatnonzero(tie)
+        total[at] = _covered(*_in_order([a[at] for a in lo], [b[at] for b in hi]))
+    return total.reshape(shape)
+
+
+def _covered(lo, hi) -> np.ndarray:
+    """``union_of_columns``' sum of rows whose intervals [lo[j], hi[j]] are in order of start (columns)."""
+    total, reach = np.zeros(lo[0].shape), hi[0]
     for j, (a, b) in enumerate(zip(lo, hi)):   # (the first past no reach: reach −inf, max(a, −inf) = a)
         covered = np.maximum(b - (np.maximum(a, reach) if j else a), 0.0)   # clip's (but for a zero's sign)
         total += np.where(np.isfinite(covered), covered, 0.0)
         if j:
             reach = np.maximum(reach, b)
-    return total.reshape(shape)
+    return total
+
+
+# Sorting networks (Knuth, TAOCP vol. 3, 5.3.4: the fewest comparators known for 2–7 inputs): compare-and-swap
+# the pairs in turn and any column of starts is in order (tests/test_geometry.py checks each by the 0–1 principle)
+_NETWORKS = {2: [(0, 1)], 3: [(0, 1), (1, 2), (0, 1)], 4: [(0, 1), (2, 3), (0, 2), (1, 3), (1, 2)],
+             5: [(0, 3), (1, 4), (0, 2), (1, 3), (0, 1), (2, 4), (1, 2), (3, 4), (2, 3)],
+             6: [(0, 5), (1, 3), (2, 4), (1, 2), (3, 4), (0, 3), (2, 5), (0, 1), (2, 3), (4, 5), (1, 2), (3, 4)],
+             7: [(0, 6), (2, 3), (4, 5), (0, 2), (1, 4), (3, 6), (0, 1), (2, 5), (3, 4), (1, 2), (4, 6), (2, 3),
+                 (4, 5), (1, 2), (3, 4), (5, 6)]}
 
 
 def _in_order(lo: list, hi: list) -> tuple[np.ndarray, np.ndarray]:
