@@ -174,33 +174,41 @@ class _Shadows:
         top, under, spare, end = np.empty(shape), np.empty(shape), np.empty(shape), np.empty(shape)
         widened = [False, False]   # whether top, under hold a greatest yet (else the body's edge is theirs)
 
-        def widen(which: int, out: np.ndarray, by: np.ndarray) -> None:   # out = fmax(out, by), out the edge at first
-            np.fmax(out if widened[which] else side, by, out=out)
+        def widen(which: int, out: np.ndarray, by: np.ndarray, span=slice(None)) -> None:   # out = fmax(out, by)
+            if span != every and not widened[which]:   # (at some stations: the edge's elsewhere)
+                out[...] = side
+                widened[which] = True
+            np.fmax(out[..., span] if widened[which] else side, by, out=out[..., span])
             widened[which] = True
 
-        def widen_at(which: int, out: np.ndarray, at: np.ndarray, by) -> None:   # widen at (rocket, roll)s ``at``
+        def widen_at(which: int, out: np.ndarray, at: np.ndarray, by, span) -> None:   # at (rocket, roll)s ``at``
             if not widened[which]:
                 out[...] = side
                 widened[which] = True
-            out[at] = np.fmax(out[at], by)
+            out[at[0], at[1], span] = np.fmax(out[at[0], at[1], span], by)
+        every = slice(None)
         for c, h, root_top, root_under, slots in terms:
             for fins, root_needed, cut in slots:
-                for reach, ups, downs, i, (up_all, up_any, down_all, down_any) in fins:
+                for reach, ups, downs, i, (up_all, up_any, down_all, down_any), span in fins:
                     whole = up_all or down_all
-                    if whole:
-                        np.einsum("mr,mx->mrx", c[:, :, i], reach, out=end)   # (r_b + y)·c, an outer product
+                    if whole:   # (r_b + y)·c, an outer product
+                        if span == every:
+                            np.einsum("mr,mx->mrx", c[:, :, i], reach, out=end)
+                        else:
+                            np.multiply(c[:, :, i, None], reach[:, None, :], out=end[..., span])
+                    ends, extra_h = end[..., span], spare[..., span]
                     if up_all:
-                        widen(0, top, np.add(end, h[:, :, i, None], out=spare))
+                        widen(0, top, np.add(ends, h[:, :, i, None], out=extra_h), span)
                     elif up_any:   # at the rolls where it may be the greatest: the same products, fewer
                         at = np.nonzero(ups[:, :, i])
-                        ends_at = end[at] if whole else c[:, :, i][at][:, None] * reach[at[0]]
-                        widen_at(0, top, at, ends_at + h[:, :, i][at][:, None])
+                        ends_at = ends[at] if whole else c[:, :, i][at][:, None] * reach[at[0]]
+                        widen_at(0, top, at, ends_at + h[:, :, i][at][:, None], span)
                     if down_all:
-                        widen(1, under, np.subtract(h[:, :, i, None], end, out=spare))
+                        widen(1, under, np.subtract(h[:, :, i, None], ends, out=extra_h), span)
                     elif down_any:
                         at = np.nonzero(downs[:, :, i])
-                        ends_at = end[at] if whole else c[:, :, i][at][:, None] * reach[at[0]]
-                        widen_at(1, under, at, h[:, :, i][at][:, None] - ends_at)
+                        ends_at = ends[at] if whole else c[:, :, i][at][:, None] * reach[at[0]]
+                        widen_at(1, under, at, h[:, :, i][at][:, None] - ends_at, span)
                 if not root_needed:
                     continue   # every roll's root term is a fin's taken in, whose outer end is past it
                 if cut is None:   # a slice at every station
@@ -269,10 +277,10 @@ class _SetTerms:
     """One fin set's terms of ``_Shadows._centroids`` for rockets ``rows`` at their ``rolls``, worked out for them
     all at once (a block takes its rows'): ``roll_terms``' c and h (m, R, N), the greatest of the roots' tops and
     depths (m, R), and for each of the set's slots (``starts``, ``ends`` (n, stations, k), the slices' ends) its
-    reaches r_b + y (m, stations): its outer ends', and its inner ends' where a slice starts off the root
-    (else the root's terms stand for them), each with the fins' ends needed there (up, down: (m, R, N) each;
-    which fins may be the greatest top or depth at a roll, ``_not_below``); whether the root's terms can be
-    left out, and where a slice is."""
+    reaches r_b + y (m, stations): its outer ends', and where a slice starts off the root its inner ends', over
+    the stations from the first such to the last (elsewhere the root's terms stand for them), each with the fins'
+    ends needed there (up, down: (m, R, N) each; which fins may be the greatest top or depth at a roll,
+    ``_not_below``); whether the root's terms can be left out, and where they are needed."""
 
     def __init__(self, group: _Group, s: int, rows: np.ndarray, rolls: np.ndarray, starts: np.ndarray,
                  ends: np.ndarray):
@@ -283,21 +291,27 @@ class _SetTerms:
         self.c, self.h = c, h
         self.root_top, self.root_under = np.fmax.reduce(root_ups, axis=-1), -np.fmin.reduce(root_downs, axis=-1)
         self.slots = []
+        every = slice(None)
         for k in range(ends.shape[-1]):
             reach = radius[:, None] + ends[rows, :, k]
             inner = starts[rows, :, k]
             cut = ~np.isnan(reach)
-            if (inner[cut] != 0).any():   # a slice off the root: its inner ends' terms, the root's left out
-                self.slots.append(([_reach_terms(reach, c, h), _reach_terms(radius[:, None] + inner, c, h)],
-                                   [True] * len(rows), cut, cut.all(axis=1).tolist()))
-                continue
-            ends_terms = _reach_terms(reach, c, h)
+            ends_terms = _reach_terms(reach, c, h, every)
+            reaches, root_cut = [ends_terms], cut
+            off = np.flatnonzero((cut & (inner != 0)).any(axis=0))
+            if len(off):   # slices off the root: their inner ends' terms over the stations from the first to the last
+                # (elsewhere the inner end is the root's, r_b + 0 = r_b: the root's terms stand for it)
+                span = slice(off[0], off[-1] + 1)
+                reaches.append(_reach_terms(radius[:, None] + inner[:, span], c, h, span))
+                root_cut = cut.copy()
+                root_cut[:, span] = False
             ups, downs = ends_terms[1], ends_terms[2]
             # A root's terms widen nothing where the greatest is a fin's taken in whose end lies past it: c ≥ 0
             # (up; c ≤ 0 down) and a reach no less than the root's radius
             past = ~(reach < radius[:, None]).any(axis=1) & _past_root(root_ups, self.root_top, (c >= 0) & ups) \
                 & _past_root(-root_downs, self.root_under, (c <= 0) & downs)
-            self.slots.append(([ends_terms], past.tolist(), cut, cut.all(axis=1).tolist()))
+            past |= ~root_cut.any(axis=1)   # (no station of the root's)
+            self.slots.append((reaches, past.tolist(), root_cut, root_cut.all(axis=1).tolist()))
 
     def rows(self, a: int, b: int) -> tuple:
         """(c, h, root top, root depth, slots) of rows ``a``…``b``: each slot ([(reach, up, down, fin, (up at every
@@ -306,15 +320,16 @@ class _SetTerms:
         slots = []
         for reaches, past, cut, cut_all in self.slots:
             slots.append(([(reach[a:b], ups[a:b], downs[a:b], i,
-                            (all(up_all[a:b]), any(up_any[a:b]), all(down_all[a:b]), any(down_any[a:b])))
-                           for reach, ups, downs, fins in reaches for i, up_all, up_any, down_all, down_any in fins],
+                            (all(up_all[a:b]), any(up_any[a:b]), all(down_all[a:b]), any(down_any[a:b])), span)
+                           for reach, ups, downs, fins, span in reaches
+                           for i, up_all, up_any, down_all, down_any in fins],
                           not all(past[a:b]), None if all(cut_all[a:b]) else cut[a:b, None, :]))
         return self.c[a:b], self.h[a:b], self.root_top[a:b], self.root_under[a:b], slots
 
 
-def _reach_terms(reach: np.ndarray, c: np.ndarray, h: np.ndarray) -> tuple:
-    """``_SetTerms``' of one reach (m, stations): (it, up, down, the fins taken in, each with whether it is up at
-    every roll and at some, down at every roll and at some, per row as lists)."""
+def _reach_terms(reach: np.ndarray, c: np.ndarray, h: np.ndarray, span: slice) -> tuple:
+    """``_SetTerms``' of one reach (m, stations: those of ``span``): (it, up, down, the fins taken in, each with
+    whether it is up at every roll and at some, down at every roll and at some, per row as lists; ``span``)."""
     # Over the rocket's reaches [ρ_lo, ρ_hi] each fin's end is a line in ρ (up: ρ·c + h; down: h − ρ·c)
     lo, hi = np.fmin.reduce(reach, axis=1)[:, None, None], np.fmax.reduce(reach, axis=1)[:, None, None]
     ups, downs = (_not_below(slope * lo + h, slope * hi + h, 1e-9 * hi, (slope > 0).any(axis=(0, 1)))
@@ -322,7 +337,7 @@ def _reach_terms(reach: np.ndarray, c: np.ndarray, h: np.ndarray) -> tuple:
     fins = [(i, ups[:, :, i].all(axis=1).tolist(), ups[:, :, i].any(axis=1).tolist(),
              downs[:, :, i].all(axis=1).tolist(), downs[:, :, i].any(axis=1).tolist())
             for i in np.flatnonzero(ups.any(axis=(0, 1)) | downs.any(axis=(0, 1)))]
-    return reach, ups, downs, fins
+    return reach, ups, downs, fins, span
 
 
 def _own_slots(slices: list) -> np.ndarray:
