@@ -208,3 +208,42 @@ def test_roll_search_sees_a_forward_swept_tip_ahead_of_its_root():
     for roll in (0.0, 0.4, 1.0):
         area, _ = shadow_centroids(rocket, np.array([roll]))
         assert area[0] == pytest.approx(plate_moments(rocket, roll)[0], rel=2e-3)
+
+
+def test_crossings_of_columns_finds_every_pair_crossing_tested_one_by_one():
+    """lateral.crossings_of_columns (pairs whose ends lie apart everywhere, their difference of one sign and nowhere
+    under 0.3 of its most, left untested) against every pair tested in Python as its docstring states: t = d1 /
+    (d1 − d2) inside (−0.4, 1.4), or an interval within 1e-9 of its stations; the crossing inside the interval.
+    Differences of one sign at every station, their least from 0.15 to 0.5 of their most (under 0.27 a line
+    through two stations may cross inside the interval), lines crossing, and absent (NaN) ends among them."""
+    from windtunnel.aero.lateral import crossings_of_columns, gauss2
+
+    rng = np.random.default_rng(3)
+    for trial in range(30):
+        edges = np.sort(rng.uniform(0.0, 1.0, (2, 10)), axis=1)
+        if trial % 5 == 0:
+            edges[:, 5] = edges[:, 4] * (1 + 1e-12)   # an interval shorter than 1e-9 of its stations
+        xg, _ = gauss2(edges)
+        ends = [np.full(xg.shape, rng.uniform(-1, 1))]   # a level end (a body's edge, a root's)
+        for least in (0.15, 0.25, 0.29, 0.31, 0.5):   # ends apart from it by d in [least, 1]·scale
+            ends.append(ends[0] - rng.choice([-1.0, 1.0]) * rng.uniform(least, 1.0, xg.shape) * rng.uniform(0.1, 3))
+        ends.append(rng.uniform(-1, 1) + rng.normal() * xg)   # another line, crossing some
+        ends[-1][0, 3:7] = np.nan
+        split, at, cross = crossings_of_columns(edges, xg, ends)
+        want = []
+        for i in range(len(ends)):
+            for j in range(i + 1, len(ends)):
+                for row, q in np.ndindex(*split.shape):
+                    a, b = edges[row, q], edges[row, q + 1]
+                    x1, x2 = xg[row, 2 * q], xg[row, 2 * q + 1]
+                    d1 = ends[i][row, 2 * q] - ends[j][row, 2 * q]
+                    d2 = ends[i][row, 2 * q + 1] - ends[j][row, 2 * q + 1]
+                    with np.errstate(divide="ignore", invalid="ignore"):
+                        t = np.float64(d1) / (d1 - d2)
+                    if -0.4 < t < 1.4 or b - a <= 1e-9 * (abs(a) + abs(b)):
+                        x = x1 + t * (x2 - x1)
+                        if np.isfinite(x) and a < x < b:
+                            want.append((row, q, x))
+        got = sorted(zip(at[0].tolist(), at[1].tolist(), cross.tolist()))
+        assert got == sorted(want)
+        assert split.sum() == len({(r, q) for r, q, _ in want})

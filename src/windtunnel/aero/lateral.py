@@ -400,14 +400,19 @@ def crossings_of_columns(edges: np.ndarray, xg: np.ndarray, ends: list):
     zero at x1 + t·(x2 − x1), t = d1 / (d1 − d2): inside the interval for t in (−0.366, 1.366). Only where t is
     in (−0.4, 1.4) is the crossing worked out and tested (outside it, it lies at least 0.019 (b − a) beyond
     the interval, far more than its rounding unless the interval is within 1e-9 of its stations: there every
-    crossing is)."""
+    crossing is). A pair whose ends lie apart everywhere, their difference d within [d_lo, d_hi] of one sign with
+    |d_lo| ≥ 0.3 |d_hi|, has every t at most −0.43 or at least 1.43 (and rounding keeps d in those bounds): unless
+    an interval is that short it crosses nowhere, and is not tested."""
     first, second = [e[..., 0::2] for e in ends], [e[..., 1::2] for e in ends]
     x1, lower, upper = xg[..., 0::2], edges[..., :-1], edges[..., 1:]
     step = xg[..., 1::2] - x1
     tiny = upper - lower <= 1e-9 * (np.abs(lower) + np.abs(upper))
+    apart = _apart(ends) if tiny.size and not tiny.any() else lambda i, j: False
     at, t_at = [], []
     with np.errstate(divide="ignore", invalid="ignore"):
         for i, j in zip(*_pairs(len(ends))):
+            if apart(i, j):
+                continue
             d1 = first[i] - first[j]
             t = d1 / (d1 - (second[i] - second[j]))
             near = (t > -0.4) & (t < 1.4) | tiny
@@ -423,6 +428,18 @@ def crossings_of_columns(edges: np.ndarray, xg: np.ndarray, ends: list):
     at = tuple(axis[inside] for axis in at)
     split[at] = True
     return split, at, cross[inside]
+
+
+def _apart(ends: list):
+    """``crossings_of_columns``' test of a pair (i, j) of ``ends``: whether their difference, bounded by each end's
+    least and greatest (NaN, no end, left out), is of one sign and nowhere under 0.3 of its most."""
+    least = [float(np.fmin.reduce(e, axis=None)) for e in ends]
+    most = [float(np.fmax.reduce(e, axis=None)) for e in ends]
+
+    def apart(i: int, j: int) -> bool:
+        d_lo, d_hi = least[i] - most[j], most[i] - least[j]
+        return (d_lo > 0 and d_lo >= 0.3 * d_hi) or (d_hi < 0 and d_hi <= 0.3 * d_lo)
+    return apart
 
 
 @functools.cache
