@@ -460,19 +460,55 @@ def _moments(group: _Group, rolls: list) -> list:
                 group.members[i], profiles[i][0])
             by_count.setdefault(len(edges[i]), []).append(i)
     ends_per_station = 2 * (1 + sum(len(a) for a in group.angles))   # with one slot a fin: most outlines'
+    resampled: dict[tuple, list] = {}   # the rockets whose intervals are split alike, from every block
     for same in by_count.values():
         pairs = (len(edges[same[0]]) - 1) * ends_per_station * (ends_per_station - 1) // 2   # a rocket's crossings
         step = max(8 * BLOCK // pairs, 1)
         for start in range(0, len(same), step):
             _moments_of(group, profiles, one_body, one_outline, out, np.array(same[start:start + step]),
                         np.stack([edges[i] for i in same[start:start + step]]),
-                        np.array([rolls[i] for i in same[start:start + step]])[:, None])
+                        np.array([rolls[i] for i in same[start:start + step]])[:, None], resampled)
+    _resampled(group, profiles, one_body, out, list(resampled.values()))
     return out
 
 
+def _resampled(group: _Group, profiles: list, one_body: bool, out: list, alike: list) -> None:
+    """``_moments_of``' rockets whose intervals with a crossing are split there: their moments, into ``out``.
+    ``alike``: lists of the parts (rows, roll, the new stations and weights, the unsplit intervals' stations,
+    weights and widths) of rockets split alike (the same intervals, as many new stations), whose new stations
+    cross their outlines' edges alike (``geometry.same_crossings``): their slices are worked out together, then
+    every rocket's widths at once (each station's its own: each row padded with its last station)."""
+    if not alike:
+        return
+    sets = []
+    for parts in alike:
+        rows, x = np.concatenate([p[0] for p in parts]), np.concatenate([p[2] for p in parts])
+        sets.append((rows, x, [group.slices(s, rows, x) for s in range(len(group.points))]))
+    most = max(x.shape[1] for _, x, _ in sets)
+    slots = [max(found[s][0].shape[-1] for _, _, found in sets) for s in range(len(group.points))]
+
+    def padded(a: np.ndarray, k: int | None = None) -> np.ndarray:   # (rows, most[, k]): the last station again
+        a = np.pad(a, ((0, 0), (0, most - a.shape[1])) + ((0, 0),) * (a.ndim - 2), mode="edge")
+        return a if k is None else np.pad(a, ((0, 0), (0, 0), (0, k - a.shape[2])), constant_values=np.nan)
+    rows = np.concatenate([r for r, _, _ in sets])
+    x = np.concatenate([padded(x) for _, x, _ in sets])
+    found = [tuple(np.concatenate([padded(f[s][end], slots[s]) for _, _, f in sets]) for end in (0, 1))
+             for s in range(len(group.points))]
+    roll = np.concatenate([p[1] for parts in alike for p in parts])
+    _, widths = _added(group, profiles, one_body, rows, x, roll, found)
+    start = 0
+    for parts in alike:
+        for sub, _, x_new, w_new, x_whole, w_whole, width_whole in parts:
+            width_new = widths[start:start + len(sub), :x_new.shape[1]]
+            start += len(sub)
+            _put(out, profiles, sub, np.concatenate([width_whole, width_new], axis=1),
+                 np.concatenate([x_whole, x_new], axis=1), np.concatenate([w_whole, w_new], axis=1))
+
+
 def _moments_of(group: _Group, profiles: list, one_body: bool, one_outline: bool, out: list, rows: np.ndarray,
-                e: np.ndarray, roll: np.ndarray) -> None:
-    """``_moments``' of rockets ``rows`` of as many ``edges`` at their ``roll`` (m, 1), into ``out``."""
+                e: np.ndarray, roll: np.ndarray, resampled: dict) -> None:
+    """``_moments``' of rockets ``rows`` of as many ``edges`` at their ``roll`` (m, 1), into ``out``; those with
+    intervals to split, into ``resampled`` (by how they are split: ``_resampled``'s parts)."""
     xg, wg = lateral.gauss2(e)
     ends, width = _added(group, profiles, one_body, rows, xg, roll)
     split, (at, _), cross = lateral.crossings_of_columns(e, xg, ends)   # split: (rockets, intervals)
@@ -491,7 +527,8 @@ def _moments_of(group: _Group, profiles: list, one_body: bool, one_outline: bool
     alike: dict[tuple, list] = {}
     for j in np.flatnonzero(split.any(axis=1)):
         alike.setdefault((split[j].tobytes(), int(first[j].sum())), []).append(j)
-    for sub in map(np.array, alike.values()):
+    for key, sub in alike.items():
+        sub = np.array(sub)
         fine = ends[sub][first[sub]].reshape(len(sub), -1)
         if one_outline:   # one set of edges
             within = np.searchsorted(e[0], fine[:, :-1], side="right") - 1
@@ -500,10 +537,9 @@ def _moments_of(group: _Group, profiles: list, one_body: bool, one_outline: bool
         inner = np.repeat(np.take_along_axis(split[sub], within, axis=1), 2, axis=1)   # in a split interval
         xf, wf = lateral.gauss2(fine)
         whole = ~np.repeat(split[sub[0]], 2)   # the stations of the intervals not split, alike in all
-        x_new, w_new = xf[inner].reshape(len(sub), -1), wf[inner].reshape(len(sub), -1)
-        _, width_new = _added(group, profiles, one_body, rows[sub], x_new, roll[sub])
-        _put(out, profiles, rows[sub], np.concatenate([width[sub][:, whole], width_new], axis=1),
-             np.concatenate([xg[sub][:, whole], x_new], axis=1), np.concatenate([wg[sub][:, whole], w_new], axis=1))
+        resampled.setdefault((e.shape[1],) + key, []).append(
+            (rows[sub], roll[sub], xf[inner].reshape(len(sub), -1), wf[inner].reshape(len(sub), -1),
+             xg[sub][:, whole], wg[sub][:, whole], width[sub][:, whole]))
 
 
 def _put(out: list, profiles: list, rows: np.ndarray, width: np.ndarray, x: np.ndarray, w: np.ndarray) -> None:
@@ -517,11 +553,13 @@ def _put(out: list, profiles: list, rows: np.ndarray, width: np.ndarray, x: np.n
         out[i] = (a, c)
 
 
-def _added(group: _Group, profiles: list, one_body: bool, rows: np.ndarray, x: np.ndarray, roll: np.ndarray):
+def _added(group: _Group, profiles: list, one_body: bool, rows: np.ndarray, x: np.ndarray, roll: np.ndarray,
+           slices: list | None = None):
     """``plate_moments``' ``extra`` of rockets ``rows`` at their stations ``x`` (m, L) and ``roll`` (m, 1): the
     ends as columns (m, L) each (the profile's lower, every fin's slots' lower, the profile's upper, the fins'
     upper, as ``extra``'s lo and hi), and the fins' width beyond the profile (m, L) (``added_width``'s: where an
-    interval starts off the body, the union's). ``one_body``: every rocket's profile is the first's."""
+    interval starts off the body, the union's). ``one_body``: every rocket's profile is the first's; ``slices``:
+    each fin set's ``_Group.slices`` there, when worked out already."""
     if one_body:
         r = np.interp(x.ravel(), profiles[0][0], profiles[0][1], left=0.0, right=0.0).reshape(x.shape)
     else:
@@ -529,7 +567,7 @@ def _added(group: _Group, profiles: list, one_body: bool, rows: np.ndarray, x: n
                       for j, i in enumerate(rows)])
     los, his, sets = [], [], []   # each fin's slots in turn, set by set (``_fin_intervals``' order)
     for s in range(len(group.points)):
-        starts, ends = group.slices(s, rows, x)
+        starts, ends = group.slices(s, rows, x) if slices is None else slices[s]
         c, h = group.roll_terms(s, rows, roll)   # (m, 1, N)
         radius = group.body_radius[s][rows, None]
         sets.append((c.shape[-1], starts.shape[-1], len(los), ends))
