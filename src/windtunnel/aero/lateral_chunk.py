@@ -155,12 +155,14 @@ class _Shadows:
         terms = [_SetTerms(self.group, s, rows, rolls, *slices) for s, slices in enumerate(self.slices)]
         united = self._unions(rows, terms)
         return np.concatenate([self._centroids(rows[i:i + step], rolls.shape, [t.rows(i, i + step) for t in terms],
-                                               united.rows(i, i + step)) for i in range(0, len(rows), step)])
+                                               None if united is None else (united[0], united[1][i:i + step],
+                                                                            united[2][i:i + step]))
+                               for i in range(0, len(rows), step)])
 
     def _centroids(self, rows: np.ndarray, shape: tuple, terms: list, united: tuple) -> np.ndarray:
         """``shadow_centroids``' centroids of rockets ``rows`` at their rolls (``shape``: (m, R)): (m, R), of each
-        fin set's ``terms`` (``_SetTerms.rows``' of these rows) and the unions' widths ``united`` (``_Points.rows``'
-        of these rows).
+        fin set's ``terms`` (``_SetTerms.rows``' of these rows) and the unions' widths ``united`` (``_unions``' of
+        these rows, or None).
 
         A fin's slice [y0, y1] seen from the side spans ((r_b + y0)·c, (r_b + y1)·c) ± h: its top is the greater
         of (r_b + y1)·c + h and (r_b + y0)·c + h, which are what the scalar's ``max(z0, z1) + h`` rounds to
@@ -221,56 +223,53 @@ class _Shadows:
             if not widened[which]:
                 out[...] = side
         extra = np.add(np.subtract(top, side, out=top), np.subtract(under, side, out=under), out=top)
-        rocket, roll, station, width = united
-        extra[rocket, roll, station] = width
+        if united is not None:
+            at, found, width = united
+            extra[:, :, at] = np.where(found, width, extra[:, :, at])
         dx = self.dx[rows, None]
         area = self.body_area[rows, None] + extra.sum(axis=-1) * dx
         return (self.body_moment[rows, None] + np.multiply(extra, self.x[rows][:, None, :], out=under).sum(
             axis=-1) * dx) / area
 
-    def _unions(self, rows: np.ndarray, terms: list) -> "_Points":
+    def _unions(self, rows: np.ndarray, terms: list) -> tuple | None:
         """``shadow_centroids``' union of rockets ``rows`` at the rolls of their ``terms`` (``_SetTerms``): where
         an interval beyond the body starts off it (at the stations ``tested``), the fins' added width is their
         union's with the body, less it (``lateral.union_width`` of every fin's interval, set by set, fin by fin,
-        slot by slot). Worked out for many rockets at a time (few, larger array operations): each point's."""
+        slot by slot). Worked out for many rockets at a time (few, larger array operations): each point's.
+        (the stations tested, where the union stands (m, R, those stations), its width there), or None."""
         at = np.flatnonzero(self.tested[rows].any(axis=0))
-        points = [np.zeros(0, dtype=np.intp)] * 3 + [np.zeros(0)]
         if not len(at):
-            return _Points(*points)
+            return None
         rolls = terms[0].c.shape[1]
         each = sum(t.c.shape[-1] * starts.shape[-1] for t, (starts, _) in zip(terms, self.slices))   # intervals
         step = max(BLOCK // (rolls * len(at) * each), 1)   # in cache
-        parts = []
+        found, width = np.zeros((len(rows), rolls, len(at)), dtype=bool), np.empty((len(rows), rolls, len(at)))
         for a in range(0, len(rows), step):
             sub = rows[a:a + step]
             r = self.r[sub][:, at]
             side = r[:, None, :]   # (m, 1, S) against the intervals (N, k, m, R, S)
-            detached, intervals = np.zeros((len(sub), rolls, len(at)), dtype=bool), []
+            detached, intervals = found[a:a + step], []
             for s, (starts, ends) in enumerate(self.slices):
                 c, h = (t[a:a + step].transpose(2, 0, 1)[:, None, :, :, None] for t in (terms[s].c, terms[s].h))
                 y0, y1 = (y[sub][:, at].transpose(2, 0, 1)[None, :, :, None, :] for y in (starts, ends))
                 lo, hi = lateral.projected(self.group.body_radius[s][sub, None, None], y0, y1, c, h)
                 detached |= ((lo > side) | (hi < -side)).any(axis=(0, 1))
                 intervals.append((lo, hi))
+            if detached.mean() > 0.5:   # most points: the union at every one (no gathering), kept where it stands
+                m = np.repeat(np.arange(len(sub)), rolls * len(at))
+                width[a:a + step] = _united(np.broadcast_to(side, detached.shape).reshape(-1), [tuple(
+                    end.reshape(end.shape[:2] + (-1,)) for end in ends) for ends in intervals], self.slots[sub],
+                    m).reshape(detached.shape)
+                continue
             flat = np.flatnonzero(detached)
             m, roll = np.divmod(flat, rolls * len(at))   # (np.unravel_index's, cheaper)
             roll, j = np.divmod(roll, len(at))
-            parts.append((m + a, roll, at[j], _united(r[m, j], [tuple(np.take(end.reshape(end.shape[:2] + (-1,)),
-                                                                              flat, axis=2) for end in ends)
-                                                                for ends in intervals], self.slots[sub], m)))
-        return _Points(*(np.concatenate(p) for p in zip(*parts)))
-
-
-class _Points:
-    """Values at points (rocket, roll, station) of a round's (m, R, stations) arrays, the rockets' in turn."""
-
-    def __init__(self, rocket: np.ndarray, roll: np.ndarray, station: np.ndarray, value: np.ndarray):
-        self.rocket, self.roll, self.station, self.value = rocket, roll, station, value
-
-    def rows(self, a: int, b: int) -> tuple:
-        """(rocket less ``a``, roll, station, value) of the points of rockets ``a``…``b``."""
-        i, j = np.searchsorted(self.rocket, (a, b))
-        return self.rocket[i:j] - a, self.roll[i:j], self.station[i:j], self.value[i:j]
+            width[a:a + step][m, roll, j] = _united(r[m, j], [tuple(np.take(end.reshape(end.shape[:2] + (-1,)),
+                                                                            flat, axis=2) for end in ends)
+                                                              for ends in intervals], self.slots[sub], m)
+        if at[-1] - at[0] == len(at) - 1:   # a run of stations: a view of the arrays' (no copy)
+            at = slice(at[0], at[-1] + 1)
+        return at, found, width
 
 
 class _SetTerms:
