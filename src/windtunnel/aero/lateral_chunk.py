@@ -486,9 +486,11 @@ def _resampled(group: _Group, profiles: list, one_body: bool, out: list, alike: 
     most = max(x.shape[1] for _, x, _ in sets)
     slots = [max(found[s][0].shape[-1] for _, _, found in sets) for s in range(len(group.points))]
 
-    def padded(a: np.ndarray, k: int | None = None) -> np.ndarray:   # (rows, most[, k]): the last station again
-        a = np.pad(a, ((0, 0), (0, most - a.shape[1])) + ((0, 0),) * (a.ndim - 2), mode="edge")
-        return a if k is None else np.pad(a, ((0, 0), (0, 0), (0, k - a.shape[2])), constant_values=np.nan)
+    def padded(a: np.ndarray, slots: int = 0) -> np.ndarray:   # (rows, most[, slots]): the last station again
+        out = np.full((len(a), most) + ((slots,) if slots else ()), np.nan)   # (slots past a's: NaN, none)
+        fill = out[..., :a.shape[2]] if slots else out
+        fill[:, :a.shape[1]], fill[:, a.shape[1]:] = a, a[:, -1:]
+        return out
     rows = np.concatenate([r for r, _, _ in sets])
     x = np.concatenate([padded(x) for _, x, _ in sets])
     found = [tuple(np.concatenate([padded(f[s][end], slots[s]) for _, _, f in sets]) for end in (0, 1))
