@@ -155,12 +155,14 @@ class _Shadows:
         terms = [_SetTerms(self.group, s, rows, rolls, *slices) for s, slices in enumerate(self.slices)]
         united = self._unions(rows, terms)
         return np.concatenate([self._centroids(rows[i:i + step], rolls.shape, [t.rows(i, i + step) for t in terms],
-                                               united.rows(i, i + step)) for i in range(0, len(rows), step)])
+                                               None if united is None else (united[0], united[1][i:i + step],
+                                                                            united[2][i:i + step]))
+                               for i in range(0, len(rows), step)])
 
     def _centroids(self, rows: np.ndarray, shape: tuple, terms: list, united: tuple) -> np.ndarray:
         """``shadow_centroids``' centroids of rockets ``rows`` at their rolls (``shape``: (m, R)): (m, R), of each
-        fin set's ``terms`` (``_SetTerms.rows``' of these rows) and the unions' widths ``united`` (``_Points.rows``'
-        of these rows).
+        fin set's ``terms`` (``_SetTerms.rows``' of these rows) and the unions' widths ``united`` (``_unions``' of
+        these rows, or None).
 
         A fin's slice [y0, y1] seen from the side spans ((r_b + y0)·c, (r_b + y1)·c) ± h: its top is the greater
         of (r_b + y1)·c + h and (r_b + y0)·c + h, which are what the scalar's ``max(z0, z1) + h`` rounds to
@@ -174,33 +176,41 @@ class _Shadows:
         top, under, spare, end = np.empty(shape), np.empty(shape), np.empty(shape), np.empty(shape)
         widened = [False, False]   # whether top, under hold a greatest yet (else the body's edge is theirs)
 
-        def widen(which: int, out: np.ndarray, by: np.ndarray) -> None:   # out = fmax(out, by), out the edge at first
-            np.fmax(out if widened[which] else side, by, out=out)
+        def widen(which: int, out: np.ndarray, by: np.ndarray, span=slice(None)) -> None:   # out = fmax(out, by)
+            if span != every and not widened[which]:   # (at some stations: the edge's elsewhere)
+                out[...] = side
+                widened[which] = True
+            np.fmax(out[..., span] if widened[which] else side, by, out=out[..., span])
             widened[which] = True
 
-        def widen_at(which: int, out: np.ndarray, at: np.ndarray, by) -> None:   # widen at (rocket, roll)s ``at``
+        def widen_at(which: int, out: np.ndarray, at: np.ndarray, by, span) -> None:   # at (rocket, roll)s ``at``
             if not widened[which]:
                 out[...] = side
                 widened[which] = True
-            out[at] = np.fmax(out[at], by)
+            out[at[0], at[1], span] = np.fmax(out[at[0], at[1], span], by)
+        every = slice(None)
         for c, h, root_top, root_under, slots in terms:
             for fins, root_needed, cut in slots:
-                for reach, ups, downs, i, (up_all, up_any, down_all, down_any) in fins:
+                for reach, ups, downs, i, (up_all, up_any, down_all, down_any), span in fins:
                     whole = up_all or down_all
-                    if whole:
-                        np.einsum("mr,mx->mrx", c[:, :, i], reach, out=end)   # (r_b + y)·c, an outer product
+                    if whole:   # (r_b + y)·c, an outer product
+                        if span == every:
+                            np.einsum("mr,mx->mrx", c[:, :, i], reach, out=end)
+                        else:
+                            np.multiply(c[:, :, i, None], reach[:, None, :], out=end[..., span])
+                    ends, extra_h = end[..., span], spare[..., span]
                     if up_all:
-                        widen(0, top, np.add(end, h[:, :, i, None], out=spare))
+                        widen(0, top, np.add(ends, h[:, :, i, None], out=extra_h), span)
                     elif up_any:   # at the rolls where it may be the greatest: the same products, fewer
                         at = np.nonzero(ups[:, :, i])
-                        ends_at = end[at] if whole else c[:, :, i][at][:, None] * reach[at[0]]
-                        widen_at(0, top, at, ends_at + h[:, :, i][at][:, None])
+                        ends_at = ends[at] if whole else c[:, :, i][at][:, None] * reach[at[0]]
+                        widen_at(0, top, at, ends_at + h[:, :, i][at][:, None], span)
                     if down_all:
-                        widen(1, under, np.subtract(h[:, :, i, None], end, out=spare))
+                        widen(1, under, np.subtract(h[:, :, i, None], ends, out=extra_h), span)
                     elif down_any:
                         at = np.nonzero(downs[:, :, i])
-                        ends_at = end[at] if whole else c[:, :, i][at][:, None] * reach[at[0]]
-                        widen_at(1, under, at, h[:, :, i][at][:, None] - ends_at)
+                        ends_at = ends[at] if whole else c[:, :, i][at][:, None] * reach[at[0]]
+                        widen_at(1, under, at, h[:, :, i][at][:, None] - ends_at, span)
                 if not root_needed:
                     continue   # every roll's root term is a fin's taken in, whose outer end is past it
                 if cut is None:   # a slice at every station
@@ -213,66 +223,63 @@ class _Shadows:
             if not widened[which]:
                 out[...] = side
         extra = np.add(np.subtract(top, side, out=top), np.subtract(under, side, out=under), out=top)
-        rocket, roll, station, width = united
-        extra[rocket, roll, station] = width
+        if united is not None:
+            at, found, width = united
+            extra[:, :, at] = np.where(found, width, extra[:, :, at])
         dx = self.dx[rows, None]
         area = self.body_area[rows, None] + extra.sum(axis=-1) * dx
         return (self.body_moment[rows, None] + np.multiply(extra, self.x[rows][:, None, :], out=under).sum(
             axis=-1) * dx) / area
 
-    def _unions(self, rows: np.ndarray, terms: list) -> "_Points":
+    def _unions(self, rows: np.ndarray, terms: list) -> tuple | None:
         """``shadow_centroids``' union of rockets ``rows`` at the rolls of their ``terms`` (``_SetTerms``): where
         an interval beyond the body starts off it (at the stations ``tested``), the fins' added width is their
         union's with the body, less it (``lateral.union_width`` of every fin's interval, set by set, fin by fin,
-        slot by slot). Worked out for many rockets at a time (few, larger array operations): each point's."""
+        slot by slot). Worked out for many rockets at a time (few, larger array operations): each point's.
+        (the stations tested, where the union stands (m, R, those stations), its width there), or None."""
         at = np.flatnonzero(self.tested[rows].any(axis=0))
-        points = [np.zeros(0, dtype=np.intp)] * 3 + [np.zeros(0)]
         if not len(at):
-            return _Points(*points)
+            return None
         rolls = terms[0].c.shape[1]
         each = sum(t.c.shape[-1] * starts.shape[-1] for t, (starts, _) in zip(terms, self.slices))   # intervals
         step = max(BLOCK // (rolls * len(at) * each), 1)   # in cache
-        parts = []
+        found, width = np.zeros((len(rows), rolls, len(at)), dtype=bool), np.empty((len(rows), rolls, len(at)))
         for a in range(0, len(rows), step):
             sub = rows[a:a + step]
             r = self.r[sub][:, at]
             side = r[:, None, :]   # (m, 1, S) against the intervals (N, k, m, R, S)
-            detached, intervals = np.zeros((len(sub), rolls, len(at)), dtype=bool), []
+            detached, intervals = found[a:a + step], []
             for s, (starts, ends) in enumerate(self.slices):
                 c, h = (t[a:a + step].transpose(2, 0, 1)[:, None, :, :, None] for t in (terms[s].c, terms[s].h))
                 y0, y1 = (y[sub][:, at].transpose(2, 0, 1)[None, :, :, None, :] for y in (starts, ends))
                 lo, hi = lateral.projected(self.group.body_radius[s][sub, None, None], y0, y1, c, h)
                 detached |= ((lo > side) | (hi < -side)).any(axis=(0, 1))
                 intervals.append((lo, hi))
+            if detached.mean() > 0.5:   # most points: the union at every one (no gathering), kept where it stands
+                m = np.repeat(np.arange(len(sub)), rolls * len(at))
+                width[a:a + step] = _united(np.broadcast_to(side, detached.shape).reshape(-1), [tuple(
+                    end.reshape(end.shape[:2] + (-1,)) for end in ends) for ends in intervals], self.slots[sub],
+                    m).reshape(detached.shape)
+                continue
             flat = np.flatnonzero(detached)
             m, roll = np.divmod(flat, rolls * len(at))   # (np.unravel_index's, cheaper)
             roll, j = np.divmod(roll, len(at))
-            parts.append((m + a, roll, at[j], _united(r[m, j], [tuple(np.take(end.reshape(end.shape[:2] + (-1,)),
-                                                                              flat, axis=2) for end in ends)
-                                                                for ends in intervals], self.slots[sub], m)))
-        return _Points(*(np.concatenate(p) for p in zip(*parts)))
-
-
-class _Points:
-    """Values at points (rocket, roll, station) of a round's (m, R, stations) arrays, the rockets' in turn."""
-
-    def __init__(self, rocket: np.ndarray, roll: np.ndarray, station: np.ndarray, value: np.ndarray):
-        self.rocket, self.roll, self.station, self.value = rocket, roll, station, value
-
-    def rows(self, a: int, b: int) -> tuple:
-        """(rocket less ``a``, roll, station, value) of the points of rockets ``a``…``b``."""
-        i, j = np.searchsorted(self.rocket, (a, b))
-        return self.rocket[i:j] - a, self.roll[i:j], self.station[i:j], self.value[i:j]
+            width[a:a + step][m, roll, j] = _united(r[m, j], [tuple(np.take(end.reshape(end.shape[:2] + (-1,)),
+                                                                            flat, axis=2) for end in ends)
+                                                              for ends in intervals], self.slots[sub], m)
+        if at[-1] - at[0] == len(at) - 1:   # a run of stations: a view of the arrays' (no copy)
+            at = slice(at[0], at[-1] + 1)
+        return at, found, width
 
 
 class _SetTerms:
     """One fin set's terms of ``_Shadows._centroids`` for rockets ``rows`` at their ``rolls``, worked out for them
     all at once (a block takes its rows'): ``roll_terms``' c and h (m, R, N), the greatest of the roots' tops and
     depths (m, R), and for each of the set's slots (``starts``, ``ends`` (n, stations, k), the slices' ends) its
-    reaches r_b + y (m, stations): its outer ends', and its inner ends' where a slice starts off the root
-    (else the root's terms stand for them), each with the fins' ends needed there (up, down: (m, R, N) each;
-    which fins may be the greatest top or depth at a roll, ``_not_below``); whether the root's terms can be
-    left out, and where a slice is."""
+    reaches r_b + y (m, stations): its outer ends', and where a slice starts off the root its inner ends', over
+    the stations from the first such to the last (elsewhere the root's terms stand for them), each with the fins'
+    ends needed there (up, down: (m, R, N) each; which fins may be the greatest top or depth at a roll,
+    ``_not_below``); whether the root's terms can be left out, and where they are needed."""
 
     def __init__(self, group: _Group, s: int, rows: np.ndarray, rolls: np.ndarray, starts: np.ndarray,
                  ends: np.ndarray):
@@ -283,21 +290,27 @@ class _SetTerms:
         self.c, self.h = c, h
         self.root_top, self.root_under = np.fmax.reduce(root_ups, axis=-1), -np.fmin.reduce(root_downs, axis=-1)
         self.slots = []
+        every = slice(None)
         for k in range(ends.shape[-1]):
             reach = radius[:, None] + ends[rows, :, k]
             inner = starts[rows, :, k]
             cut = ~np.isnan(reach)
-            if (inner[cut] != 0).any():   # a slice off the root: its inner ends' terms, the root's left out
-                self.slots.append(([_reach_terms(reach, c, h), _reach_terms(radius[:, None] + inner, c, h)],
-                                   [True] * len(rows), cut, cut.all(axis=1).tolist()))
-                continue
-            ends_terms = _reach_terms(reach, c, h)
+            ends_terms = _reach_terms(reach, c, h, every)
+            reaches, root_cut = [ends_terms], cut
+            off = np.flatnonzero((cut & (inner != 0)).any(axis=0))
+            if len(off):   # slices off the root: their inner ends' terms over the stations from the first to the last
+                # (elsewhere the inner end is the root's, r_b + 0 = r_b: the root's terms stand for it)
+                span = slice(off[0], off[-1] + 1)
+                reaches.append(_reach_terms(radius[:, None] + inner[:, span], c, h, span))
+                root_cut = cut.copy()
+                root_cut[:, span] = False
             ups, downs = ends_terms[1], ends_terms[2]
             # A root's terms widen nothing where the greatest is a fin's taken in whose end lies past it: c ≥ 0
             # (up; c ≤ 0 down) and a reach no less than the root's radius
             past = ~(reach < radius[:, None]).any(axis=1) & _past_root(root_ups, self.root_top, (c >= 0) & ups) \
                 & _past_root(-root_downs, self.root_under, (c <= 0) & downs)
-            self.slots.append(([ends_terms], past.tolist(), cut, cut.all(axis=1).tolist()))
+            past |= ~root_cut.any(axis=1)   # (no station of the root's)
+            self.slots.append((reaches, past.tolist(), root_cut, root_cut.all(axis=1).tolist()))
 
     def rows(self, a: int, b: int) -> tuple:
         """(c, h, root top, root depth, slots) of rows ``a``…``b``: each slot ([(reach, up, down, fin, (up at every
@@ -306,15 +319,16 @@ class _SetTerms:
         slots = []
         for reaches, past, cut, cut_all in self.slots:
             slots.append(([(reach[a:b], ups[a:b], downs[a:b], i,
-                            (all(up_all[a:b]), any(up_any[a:b]), all(down_all[a:b]), any(down_any[a:b])))
-                           for reach, ups, downs, fins in reaches for i, up_all, up_any, down_all, down_any in fins],
+                            (all(up_all[a:b]), any(up_any[a:b]), all(down_all[a:b]), any(down_any[a:b])), span)
+                           for reach, ups, downs, fins, span in reaches
+                           for i, up_all, up_any, down_all, down_any in fins],
                           not all(past[a:b]), None if all(cut_all[a:b]) else cut[a:b, None, :]))
         return self.c[a:b], self.h[a:b], self.root_top[a:b], self.root_under[a:b], slots
 
 
-def _reach_terms(reach: np.ndarray, c: np.ndarray, h: np.ndarray) -> tuple:
-    """``_SetTerms``' of one reach (m, stations): (it, up, down, the fins taken in, each with whether it is up at
-    every roll and at some, down at every roll and at some, per row as lists)."""
+def _reach_terms(reach: np.ndarray, c: np.ndarray, h: np.ndarray, span: slice) -> tuple:
+    """``_SetTerms``' of one reach (m, stations: those of ``span``): (it, up, down, the fins taken in, each with
+    whether it is up at every roll and at some, down at every roll and at some, per row as lists; ``span``)."""
     # Over the rocket's reaches [ρ_lo, ρ_hi] each fin's end is a line in ρ (up: ρ·c + h; down: h − ρ·c)
     lo, hi = np.fmin.reduce(reach, axis=1)[:, None, None], np.fmax.reduce(reach, axis=1)[:, None, None]
     ups, downs = (_not_below(slope * lo + h, slope * hi + h, 1e-9 * hi, (slope > 0).any(axis=(0, 1)))
@@ -322,7 +336,7 @@ def _reach_terms(reach: np.ndarray, c: np.ndarray, h: np.ndarray) -> tuple:
     fins = [(i, ups[:, :, i].all(axis=1).tolist(), ups[:, :, i].any(axis=1).tolist(),
              downs[:, :, i].all(axis=1).tolist(), downs[:, :, i].any(axis=1).tolist())
             for i in np.flatnonzero(ups.any(axis=(0, 1)) | downs.any(axis=(0, 1)))]
-    return reach, ups, downs, fins
+    return reach, ups, downs, fins, span
 
 
 def _own_slots(slices: list) -> np.ndarray:
@@ -445,19 +459,57 @@ def _moments(group: _Group, rolls: list) -> list:
                 group.members[i], profiles[i][0])
             by_count.setdefault(len(edges[i]), []).append(i)
     ends_per_station = 2 * (1 + sum(len(a) for a in group.angles))   # with one slot a fin: most outlines'
+    resampled: dict[tuple, list] = {}   # the rockets whose intervals are split alike, from every block
     for same in by_count.values():
         pairs = (len(edges[same[0]]) - 1) * ends_per_station * (ends_per_station - 1) // 2   # a rocket's crossings
         step = max(8 * BLOCK // pairs, 1)
         for start in range(0, len(same), step):
             _moments_of(group, profiles, one_body, one_outline, out, np.array(same[start:start + step]),
                         np.stack([edges[i] for i in same[start:start + step]]),
-                        np.array([rolls[i] for i in same[start:start + step]])[:, None])
+                        np.array([rolls[i] for i in same[start:start + step]])[:, None], resampled)
+    _resampled(group, profiles, one_body, out, list(resampled.values()))
     return out
 
 
+def _resampled(group: _Group, profiles: list, one_body: bool, out: list, alike: list) -> None:
+    """``_moments_of``' rockets whose intervals with a crossing are split there: their moments, into ``out``.
+    ``alike``: lists of the parts (rows, roll, the new stations and weights, the unsplit intervals' stations,
+    weights and widths) of rockets split alike (the same intervals, as many new stations), whose new stations
+    cross their outlines' edges alike (``geometry.same_crossings``): their slices are worked out together, then
+    every rocket's widths at once (each station's its own: each row padded with its last station)."""
+    if not alike:
+        return
+    sets = []
+    for parts in alike:
+        rows, x = np.concatenate([p[0] for p in parts]), np.concatenate([p[2] for p in parts])
+        sets.append((rows, x, [group.slices(s, rows, x) for s in range(len(group.points))]))
+    most = max(x.shape[1] for _, x, _ in sets)
+    slots = [max(found[s][0].shape[-1] for _, _, found in sets) for s in range(len(group.points))]
+
+    def padded(a: np.ndarray, slots: int = 0) -> np.ndarray:   # (rows, most[, slots]): the last station again
+        out = np.full((len(a), most) + ((slots,) if slots else ()), np.nan)   # (slots past a's: NaN, none)
+        fill = out[..., :a.shape[2]] if slots else out
+        fill[:, :a.shape[1]], fill[:, a.shape[1]:] = a, a[:, -1:]
+        return out
+    rows = np.concatenate([r for r, _, _ in sets])
+    x = np.concatenate([padded(x) for _, x, _ in sets])
+    found = [tuple(np.concatenate([padded(f[s][end], slots[s]) for _, _, f in sets]) for end in (0, 1))
+             for s in range(len(group.points))]
+    roll = np.concatenate([p[1] for parts in alike for p in parts])
+    _, widths = _added(group, profiles, one_body, rows, x, roll, found)
+    start = 0
+    for parts in alike:
+        for sub, _, x_new, w_new, x_whole, w_whole, width_whole in parts:
+            width_new = widths[start:start + len(sub), :x_new.shape[1]]
+            start += len(sub)
+            _put(out, profiles, sub, np.concatenate([width_whole, width_new], axis=1),
+                 np.concatenate([x_whole, x_new], axis=1), np.concatenate([w_whole, w_new], axis=1))
+
+
 def _moments_of(group: _Group, profiles: list, one_body: bool, one_outline: bool, out: list, rows: np.ndarray,
-                e: np.ndarray, roll: np.ndarray) -> None:
-    """``_moments``' of rockets ``rows`` of as many ``edges`` at their ``roll`` (m, 1), into ``out``."""
+                e: np.ndarray, roll: np.ndarray, resampled: dict) -> None:
+    """``_moments``' of rockets ``rows`` of as many ``edges`` at their ``roll`` (m, 1), into ``out``; those with
+    intervals to split, into ``resampled`` (by how they are split: ``_resampled``'s parts)."""
     xg, wg = lateral.gauss2(e)
     ends, width = _added(group, profiles, one_body, rows, xg, roll)
     split, (at, _), cross = lateral.crossings_of_columns(e, xg, ends)   # split: (rockets, intervals)
@@ -476,7 +528,8 @@ def _moments_of(group: _Group, profiles: list, one_body: bool, one_outline: bool
     alike: dict[tuple, list] = {}
     for j in np.flatnonzero(split.any(axis=1)):
         alike.setdefault((split[j].tobytes(), int(first[j].sum())), []).append(j)
-    for sub in map(np.array, alike.values()):
+    for key, sub in alike.items():
+        sub = np.array(sub)
         fine = ends[sub][first[sub]].reshape(len(sub), -1)
         if one_outline:   # one set of edges
             within = np.searchsorted(e[0], fine[:, :-1], side="right") - 1
@@ -485,10 +538,9 @@ def _moments_of(group: _Group, profiles: list, one_body: bool, one_outline: bool
         inner = np.repeat(np.take_along_axis(split[sub], within, axis=1), 2, axis=1)   # in a split interval
         xf, wf = lateral.gauss2(fine)
         whole = ~np.repeat(split[sub[0]], 2)   # the stations of the intervals not split, alike in all
-        x_new, w_new = xf[inner].reshape(len(sub), -1), wf[inner].reshape(len(sub), -1)
-        _, width_new = _added(group, profiles, one_body, rows[sub], x_new, roll[sub])
-        _put(out, profiles, rows[sub], np.concatenate([width[sub][:, whole], width_new], axis=1),
-             np.concatenate([xg[sub][:, whole], x_new], axis=1), np.concatenate([wg[sub][:, whole], w_new], axis=1))
+        resampled.setdefault((e.shape[1],) + key, []).append(
+            (rows[sub], roll[sub], xf[inner].reshape(len(sub), -1), wf[inner].reshape(len(sub), -1),
+             xg[sub][:, whole], wg[sub][:, whole], width[sub][:, whole]))
 
 
 def _put(out: list, profiles: list, rows: np.ndarray, width: np.ndarray, x: np.ndarray, w: np.ndarray) -> None:
@@ -502,11 +554,13 @@ def _put(out: list, profiles: list, rows: np.ndarray, width: np.ndarray, x: np.n
         out[i] = (a, c)
 
 
-def _added(group: _Group, profiles: list, one_body: bool, rows: np.ndarray, x: np.ndarray, roll: np.ndarray):
+def _added(group: _Group, profiles: list, one_body: bool, rows: np.ndarray, x: np.ndarray, roll: np.ndarray,
+           slices: list | None = None):
     """``plate_moments``' ``extra`` of rockets ``rows`` at their stations ``x`` (m, L) and ``roll`` (m, 1): the
     ends as columns (m, L) each (the profile's lower, every fin's slots' lower, the profile's upper, the fins'
     upper, as ``extra``'s lo and hi), and the fins' width beyond the profile (m, L) (``added_width``'s: where an
-    interval starts off the body, the union's). ``one_body``: every rocket's profile is the first's."""
+    interval starts off the body, the union's). ``one_body``: every rocket's profile is the first's; ``slices``:
+    each fin set's ``_Group.slices`` there, when worked out already."""
     if one_body:
         r = np.interp(x.ravel(), profiles[0][0], profiles[0][1], left=0.0, right=0.0).reshape(x.shape)
     else:
@@ -514,7 +568,7 @@ def _added(group: _Group, profiles: list, one_body: bool, rows: np.ndarray, x: n
                       for j, i in enumerate(rows)])
     los, his, sets = [], [], []   # each fin's slots in turn, set by set (``_fin_intervals``' order)
     for s in range(len(group.points)):
-        starts, ends = group.slices(s, rows, x)
+        starts, ends = group.slices(s, rows, x) if slices is None else slices[s]
         c, h = group.roll_terms(s, rows, roll)   # (m, 1, N)
         radius = group.body_radius[s][rows, None]
         sets.append((c.shape[-1], starts.shape[-1], len(los), ends))
