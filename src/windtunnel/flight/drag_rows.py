@@ -60,6 +60,12 @@ class DragRows:
                                for m in models], 3)
         self.wave = _rows([m.nose_wave[1] for m in models]).T if self.grid is not None else None  # (Mach, models)
         self.unknown_wave = np.array([bool(m.unknown_wave) for m in models])
+        self.any_unknown_wave = bool(self.unknown_wave.any())   # none: no row's ``cd`` raises
+        # the stagnation C_D is asked only by blunt faces, square fin edges, lugs and buttons (stag × 0.0 added to
+        # the friction is the friction: left out)
+        self.any_stagnation = bool(self.stagnation_area.any()) or "square" in self.sections or bool(
+            self.bores) or bool(len(self.buttons))
+        self.nose_steps = _nose_steps(self)
         self.parts = _parts(self)
 
     def take(self, rows) -> "DragRows":
@@ -76,15 +82,12 @@ class DragRows:
         top = m.max()
         m2 = m * m
         least = m.min() if top > 0.9 else 0.0   # (past 0.9 the branches all rows take alone, NaN: none, are left out)
-        if top <= 1.0:   # drag_mach.stagnation_scalar, base_cd subsonic
-            stag = 0.85 * (1.0 + m2 / 4.0 + m2 * m2 / 40.0)
+        stag = _stagnation(m2, top, least) if self.any_stagnation else None
+        if top <= 1.0:   # drag_mach.base_cd
             base = 0.12 + 0.13 * m * m
-        elif least > 1.0:   # every row supersonic (m > 1 is m² > 1)
-            stag = 0.85 * (1.84 - 0.76 / m2 + 0.166 / (m2 * m2) + 0.035 / (m2 * m2 * m2))
+        elif least > 1.0:
             base = 0.25 / m
         else:
-            stag = np.where(m2 <= 1.0, 0.85 * (1.0 + m2 / 4.0 + m2 * m2 / 40.0),
-                            0.85 * (1.84 - 0.76 / m2 + 0.166 / (m2 * m2) + 0.035 / (m2 * m2 * m2)))
             base = np.where(m <= 1.0, 0.12 + 0.13 * m * m, 0.25 / m)
         # friction: _turbulent_cf per group, the Reynolds-number part shared (Niskanen eq. 3.81–3.82)
         if top <= 0.9:   # drag_mach.friction_compressibility
@@ -100,7 +103,8 @@ class DragRows:
         friction_parts, _, lug_parts = self.parts
         terms = [np.maximum(rough * rough_factor, cf) * area for rough, area in friction_parts]
         friction = sum(terms[1:], terms[0]) if terms else 0.0
-        out = friction + stag * self.stagnation_area + base * self.base_area
+        out = friction + stag * self.stagnation_area + base * self.base_area if stag is not None else (
+            friction + base * self.base_area)
         if self.sections:
             rounded_le = _rounded_le(m, m2, top, least) if self.rounded else 0.0
             out = self._with_edges(out, stag, base, rounded_le)
@@ -126,16 +130,22 @@ class DragRows:
             out = out + buttons
         nose, bad = self.nose_pressure, None
         if not top <= MACH_LIMIT:   # DragModel.nose_cd (a NaN row among them too: not one of those past it)
-            fast = m > MACH_LIMIT
-            bad = fast & self.unknown_wave
+            mixed = not least > MACH_LIMIT   # (every row past it: each its own)
+            fast = m > MACH_LIMIT if mixed or self.any_unknown_wave else None
+            if self.any_unknown_wave:
+                bad = fast & self.unknown_wave
             if self.grid is not None:
-                grid, values = self.grid, self.wave
+                grid = self.grid
                 i = np.minimum(np.searchsorted(grid, m, side="right"), len(grid) - 1)
-                cols = np.arange(len(m))
-                lo, hi = values[i - 1, cols], values[i, cols]
-                w = (m - grid[i - 1]) / (grid[i] - grid[i - 1])
-                nose = self.nose_pressure + lo + w * (hi - lo)
-                if not least > MACH_LIMIT:   # (every row past it: each its own)
+                if self.nose_steps is not None:   # one nose in every row: its intervals' numbers looked up
+                    start, mach_at, width, rise = self.nose_steps
+                    nose = start[i] + (m - mach_at[i]) / width[i] * rise[i]
+                else:
+                    values, cols = self.wave, np.arange(len(m))
+                    lo, hi = values[i - 1, cols], values[i, cols]
+                    w = (m - grid[i - 1]) / (grid[i] - grid[i - 1])
+                    nose = self.nose_pressure + lo + w * (hi - lo)
+                if mixed:
                     nose = np.where(fast, nose, self.nose_pressure)
         cd = out / self.reference_area + nose
         return (cd + self.given if self.any_given else cd), bad
@@ -217,6 +227,33 @@ def _parts(rows: DragRows) -> tuple:
     """The friction groups', fin edges' and lugs' numbers of ``rows`` as tuples of per-row arrays, made once (a
     step's ``cd`` would make each array's views anew, looping over it)."""
     return tuple(tuple(map(tuple, parts)) for parts in (rows.friction, rows.edges, rows.lugs))
+
+
+def _stagnation(m2, top, least):
+    """``drag_mach.stagnation_scalar`` on an array (Niskanen eq. 3.90); ``m2``: m * m, ``top`` and ``least``: the
+    greatest and least m."""
+    if top <= 1.0:
+        return 0.85 * (1.0 + m2 / 4.0 + m2 * m2 / 40.0)
+    if least > 1.0:   # every row supersonic (m > 1 is m² > 1)
+        return 0.85 * (1.84 - 0.76 / m2 + 0.166 / (m2 * m2) + 0.035 / (m2 * m2 * m2))
+    return np.where(m2 <= 1.0, 0.85 * (1.0 + m2 / 4.0 + m2 * m2 / 40.0),
+                    0.85 * (1.84 - 0.76 / m2 + 0.166 / (m2 * m2) + 0.035 / (m2 * m2 * m2)))
+
+
+def _nose_steps(rows: DragRows) -> tuple | None:
+    """Where every row has the same nose wave and Hoerner nose C_D (a sweep of anything but the nose), the numbers
+    of ``DragModel.nose_cd``'s interpolation on each grid interval, indexed by its upper point i: (the nose C_D +
+    the wave rise at its start, its start's Mach, its width, the rise across it), each as ``cd`` works it out
+    per row (the same floats by the same operations); None otherwise."""
+    if rows.grid is None or not len(rows.nose_pressure):
+        return None
+    wave, hoerner = rows.wave, rows.nose_pressure
+    if not ((wave == wave[:, :1]).all() and (hoerner == hoerner[0]).all()):
+        return None
+    column, grid = wave[:, 0], rows.grid
+    first = np.array([np.nan])   # (i is at least 1: no interval ends at the grid's first point)
+    return tuple(np.concatenate([first, part]) for part in (hoerner[0] + column[:-1], grid[:-1],
+                                                           grid[1:] - grid[:-1], column[1:] - column[:-1]))
 
 
 def _compressibility(m, m2, least):
