@@ -93,7 +93,7 @@ class DragRows:
         if top <= 0.9:   # drag_mach.friction_compressibility
             turbulent = rough_factor = 1.0 - 0.1 * m2   # m ** 2: numpy squares it, m * m
         else:
-            turbulent, rough_factor = _compressibility(m, m2, least)
+            turbulent, rough_factor = _compressibility(m, m2, top, least)
         cf = 1.0 / (1.50 * np.log(reynolds) - 5.6) ** 2
         low = reynolds < 1e4
         if np.count_nonzero(low):   # the where only where it picks something (a launch's first steps)
@@ -256,27 +256,38 @@ def _nose_steps(rows: DragRows) -> tuple | None:
                                                            grid[1:] - grid[:-1], column[1:] - column[:-1]))
 
 
-def _compressibility(m, m2, least):
+def _compressibility(m, m2, top, least):
     """(``drag_mach.turbulent_compressibility``, ``roughness_compressibility``) on arrays (Niskanen eq. 3.83–3.84);
-    ``m2``: m * m, ``least``: the least m."""
+    ``m2``: m * m, ``top`` and ``least``: the greatest and least m. A branch no row takes is not worked out (a NaN
+    least or top: each row's own)."""
     if least >= 1.1:   # every row's the supersonic one (max(m, 1.1) is m, squared m * m)
         return (1.0 + 0.15 * m2) ** -0.58, 1.0 / (1.0 + 0.18 * m2)
     subsonic = 1.0 - 0.1 * np.minimum(m, 0.9) ** 2
     high = np.maximum(m, 1.1) ** 2
     w = (m - 0.9) / 0.2
+    lower = (1.0 - w) * subsonic   # (both blends')
+    below = None if least > 0.9 else m <= 0.9
+    above = None if top < 1.1 else m >= 1.1
 
     def blend(supersonic):   # drag_mach._blend
-        return np.where(m <= 0.9, subsonic, np.where(m >= 1.1, supersonic, (1.0 - w) * subsonic + w * supersonic))
+        out = lower + w * supersonic
+        if above is not None:
+            out = np.where(above, supersonic, out)
+        return out if below is None else np.where(below, subsonic, out)
     return blend((1.0 + 0.15 * high) ** -0.58), blend(1.0 / (1.0 + 0.18 * high))
 
 
 def _rounded_le(m, m2, top, least):
     """``drag_mach.rounded_le_cd`` on an array (Niskanen eq. 3.92); ``m2``: m * m, ``top`` and ``least``: the
-    greatest and least m."""
+    greatest and least m (``least`` 0 where ``top`` is at most 0.9). A branch no row takes is not worked out (a
+    NaN least or top: each row's own)."""
     if least >= 1.0:   # every row's the supersonic one
         return 1.214 - 0.502 / m2 + 0.1095 / (m2 * m2)
-    low = (1.0 - m2) ** -0.417 - 1.0
+    low = None if least >= 0.9 else (1.0 - m2) ** -0.417 - 1.0
     if top < 0.9:
         return low
-    return np.where(m < 0.9, low, np.where(m < 1.0, 1.0 - 1.785 * (m - 0.9), 1.214 - 0.502 / m2 + 0.1095 / (m2 * m2)))
+    out = 1.0 - 1.785 * (m - 0.9)
+    if not top < 1.0:
+        out = np.where(m < 1.0, out, 1.214 - 0.502 / m2 + 0.1095 / (m2 * m2))
+    return out if low is None else np.where(m < 0.9, low, out)
 
