@@ -10,6 +10,7 @@ measured C_D are left to the scalar flights.
 from __future__ import annotations
 
 import math
+from bisect import bisect_right
 
 import numpy as np
 
@@ -136,11 +137,10 @@ class DragRows:
                 bad = fast & self.unknown_wave
             if self.grid is not None:
                 grid = self.grid
-                i = np.minimum(np.searchsorted(grid, m, side="right"), len(grid) - 1)
                 if self.nose_steps is not None:   # one nose in every row: its intervals' numbers looked up
-                    start, mach_at, width, rise = self.nose_steps
-                    nose = start[i] + (m - mach_at[i]) / width[i] * rise[i]
+                    nose = _nose_looked_up(self.nose_steps, grid, m, top, least)
                 else:
+                    i = np.minimum(np.searchsorted(grid, m, side="right"), len(grid) - 1)
                     values, cols = self.wave, np.arange(len(m))
                     lo, hi = values[i - 1, cols], values[i, cols]
                     w = (m - grid[i - 1]) / (grid[i] - grid[i - 1])
@@ -242,9 +242,9 @@ def _stagnation(m2, top, least):
 
 def _nose_steps(rows: DragRows) -> tuple | None:
     """Where every row has the same nose wave and Hoerner nose C_D (a sweep of anything but the nose), the numbers
-    of ``DragModel.nose_cd``'s interpolation on each grid interval, indexed by its upper point i: (the nose C_D +
-    the wave rise at its start, its start's Mach, its width, the rise across it), each as ``cd`` works it out
-    per row (the same floats by the same operations); None otherwise."""
+    of ``DragModel.nose_cd``'s interpolation on each grid interval, indexed by its upper point i: (the grid as
+    floats, then per interval the nose C_D + the wave rise at its start, its start's Mach, its width, the rise
+    across it), each as ``cd`` works it out per row (the same floats by the same operations); None otherwise."""
     if rows.grid is None or not len(rows.nose_pressure):
         return None
     wave, hoerner = rows.wave, rows.nose_pressure
@@ -252,8 +252,23 @@ def _nose_steps(rows: DragRows) -> tuple | None:
         return None
     column, grid = wave[:, 0], rows.grid
     first = np.array([np.nan])   # (i is at least 1: no interval ends at the grid's first point)
-    return tuple(np.concatenate([first, part]) for part in (hoerner[0] + column[:-1], grid[:-1],
-                                                           grid[1:] - grid[:-1], column[1:] - column[:-1]))
+    return (tuple(grid.tolist()),) + tuple(np.concatenate([first, part]) for part in (
+        hoerner[0] + column[:-1], grid[:-1], grid[1:] - grid[:-1], column[1:] - column[:-1]))
+
+
+def _nose_looked_up(steps: tuple, grid: np.ndarray, m, top, least):
+    """``DragModel.nose_cd`` of each row by ``_nose_steps``' numbers: its interval i (``bisect_right``'s, at most
+    the grid's last) searched for among those from the least Mach's to the greatest's alone (a few: the rows of a
+    sweep fly close together) when every Mach is below the grid's last."""
+    points, numbers = steps[0], steps[1:]
+    if least >= 0.0 and top < points[-1]:   # (not NaN)
+        first, last = bisect_right(points, least), bisect_right(points, top)
+        i = np.searchsorted(grid[first:last], m, side="right")   # (grid[first - 1] <= least, grid[last] > top)
+        numbers = tuple(part[first:] for part in numbers)
+    else:
+        i = np.minimum(np.searchsorted(grid, m, side="right"), len(grid) - 1)
+    start, mach_at, width, rise = numbers
+    return start[i] + (m - mach_at[i]) / width[i] * rise[i]
 
 
 def _compressibility(m, m2, top, least):
