@@ -377,6 +377,31 @@ def test_the_stacked_drag_past_mach_1_is_each_row_s_scalar_drag(machs):
         assert np.isnan(cd[np.isnan(given)]).all()
 
 
+@pytest.mark.parametrize("machs", [(0.5, 0.95), (1.21, 1.23), (0.81, 2.9), (2.5, 3.5)],
+                         ids=["onset", "one-interval", "wide", "to-the-grid-s-end"])
+def test_one_nose_s_wave_drag_looked_up_is_the_per_row_interpolation_to_the_bit(machs):
+    """Where every row has the same nose (a sweep of the fins), DragRows looks its wave drag up per grid interval
+    among those the rows' Mach range spans: the very floats of the per-row interpolation (a NaN row among them,
+    Mach held at the grid's last); a sweep of the nose interpolates per row."""
+    from windtunnel.flight.drag_rows import DragRows
+    path = EXAMPLES / "supersonic.toml"
+    models = [vehicle_of(r, Launch().atmosphere).drag
+              for r in variants(path, "fins[0].span", [f"{40 + k} mm" for k in range(N)])]
+    rows = DragRows(models)
+    assert rows.nose_steps is not None
+    assert DragRows([vehicle_of(r, Launch().atmosphere).drag for r in variants(
+        path, "component[0].length", [f"{250 + k} mm" for k in range(N)])]).nose_steps is None
+    per_row = rows.take(np.arange(N))
+    per_row.nose_steps = None
+    rng = np.random.default_rng(7)
+    mach, re = rng.uniform(*machs, N), np.exp(rng.uniform(np.log(1e5), np.log(1e8), N))
+    mach[::5] = np.round(mach[::5], 2)   # on the grid's points
+    for given in (mach, np.where(np.arange(N) == 3, np.nan, mach)):
+        with np.errstate(all="ignore"):
+            looked_up, per_row_cd = rows.cd(given, re)[0], per_row.cd(given, re)[0]
+        assert looked_up.tobytes() == per_row_cd.tobytes()
+
+
 def test_the_peaks_of_many_flights_at_once_are_each_flight_s_own():
     """``landings._peaks`` (every flight's samples one after another, its climb's then its descent's) gives what
     ``flight_of`` finds of each flight alone: the first highest sample, the max speed and Mach up to the ejection
