@@ -10,6 +10,7 @@ measured C_D are left to the scalar flights.
 from __future__ import annotations
 
 import math
+from bisect import bisect_right
 
 import numpy as np
 
@@ -60,6 +61,12 @@ class DragRows:
                                for m in models], 3)
         self.wave = _rows([m.nose_wave[1] for m in models]).T if self.grid is not None else None  # (Mach, models)
         self.unknown_wave = np.array([bool(m.unknown_wave) for m in models])
+        self.any_unknown_wave = bool(self.unknown_wave.any())   # none: no row's ``cd`` raises
+        # the stagnation C_D is asked only by blunt faces, square fin edges, lugs and buttons (stag × 0.0 added to
+        # the friction is the friction: left out)
+        self.any_stagnation = bool(self.stagnation_area.any()) or "square" in self.sections or bool(
+            self.bores) or bool(len(self.buttons))
+        self.nose_steps = _nose_steps(self)
         self.parts = _parts(self)
 
     def take(self, rows) -> "DragRows":
@@ -76,21 +83,18 @@ class DragRows:
         top = m.max()
         m2 = m * m
         least = m.min() if top > 0.9 else 0.0   # (past 0.9 the branches all rows take alone, NaN: none, are left out)
-        if top <= 1.0:   # drag_mach.stagnation_scalar, base_cd subsonic
-            stag = 0.85 * (1.0 + m2 / 4.0 + m2 * m2 / 40.0)
+        stag = _stagnation(m2, top, least) if self.any_stagnation else None
+        if top <= 1.0:   # drag_mach.base_cd
             base = 0.12 + 0.13 * m * m
-        elif least > 1.0:   # every row supersonic (m > 1 is m² > 1)
-            stag = 0.85 * (1.84 - 0.76 / m2 + 0.166 / (m2 * m2) + 0.035 / (m2 * m2 * m2))
+        elif least > 1.0:
             base = 0.25 / m
         else:
-            stag = np.where(m2 <= 1.0, 0.85 * (1.0 + m2 / 4.0 + m2 * m2 / 40.0),
-                            0.85 * (1.84 - 0.76 / m2 + 0.166 / (m2 * m2) + 0.035 / (m2 * m2 * m2)))
             base = np.where(m <= 1.0, 0.12 + 0.13 * m * m, 0.25 / m)
         # friction: _turbulent_cf per group, the Reynolds-number part shared (Niskanen eq. 3.81–3.82)
         if top <= 0.9:   # drag_mach.friction_compressibility
             turbulent = rough_factor = 1.0 - 0.1 * m2   # m ** 2: numpy squares it, m * m
         else:
-            turbulent, rough_factor = _compressibility(m, m2, least)
+            turbulent, rough_factor = _compressibility(m, m2, top, least)
         cf = 1.0 / (1.50 * np.log(reynolds) - 5.6) ** 2
         low = reynolds < 1e4
         if np.count_nonzero(low):   # the where only where it picks something (a launch's first steps)
@@ -100,7 +104,8 @@ class DragRows:
         friction_parts, _, lug_parts = self.parts
         terms = [np.maximum(rough * rough_factor, cf) * area for rough, area in friction_parts]
         friction = sum(terms[1:], terms[0]) if terms else 0.0
-        out = friction + stag * self.stagnation_area + base * self.base_area
+        out = friction + stag * self.stagnation_area + base * self.base_area if stag is not None else (
+            friction + base * self.base_area)
         if self.sections:
             rounded_le = _rounded_le(m, m2, top, least) if self.rounded else 0.0
             out = self._with_edges(out, stag, base, rounded_le)
@@ -126,16 +131,21 @@ class DragRows:
             out = out + buttons
         nose, bad = self.nose_pressure, None
         if not top <= MACH_LIMIT:   # DragModel.nose_cd (a NaN row among them too: not one of those past it)
-            fast = m > MACH_LIMIT
-            bad = fast & self.unknown_wave
+            mixed = not least > MACH_LIMIT   # (every row past it: each its own)
+            fast = m > MACH_LIMIT if mixed or self.any_unknown_wave else None
+            if self.any_unknown_wave:
+                bad = fast & self.unknown_wave
             if self.grid is not None:
-                grid, values = self.grid, self.wave
-                i = np.minimum(np.searchsorted(grid, m, side="right"), len(grid) - 1)
-                cols = np.arange(len(m))
-                lo, hi = values[i - 1, cols], values[i, cols]
-                w = (m - grid[i - 1]) / (grid[i] - grid[i - 1])
-                nose = self.nose_pressure + lo + w * (hi - lo)
-                if not least > MACH_LIMIT:   # (every row past it: each its own)
+                grid = self.grid
+                if self.nose_steps is not None:   # one nose in every row: its intervals' numbers looked up
+                    nose = _nose_looked_up(self.nose_steps, grid, m, top, least)
+                else:
+                    i = np.minimum(np.searchsorted(grid, m, side="right"), len(grid) - 1)
+                    values, cols = self.wave, np.arange(len(m))
+                    lo, hi = values[i - 1, cols], values[i, cols]
+                    w = (m - grid[i - 1]) / (grid[i] - grid[i - 1])
+                    nose = self.nose_pressure + lo + w * (hi - lo)
+                if mixed:
                     nose = np.where(fast, nose, self.nose_pressure)
         cd = out / self.reference_area + nose
         return (cd + self.given if self.any_given else cd), bad
@@ -219,27 +229,80 @@ def _parts(rows: DragRows) -> tuple:
     return tuple(tuple(map(tuple, parts)) for parts in (rows.friction, rows.edges, rows.lugs))
 
 
-def _compressibility(m, m2, least):
+def _stagnation(m2, top, least):
+    """``drag_mach.stagnation_scalar`` on an array (Niskanen eq. 3.90); ``m2``: m * m, ``top`` and ``least``: the
+    greatest and least m."""
+    if top <= 1.0:
+        return 0.85 * (1.0 + m2 / 4.0 + m2 * m2 / 40.0)
+    if least > 1.0:   # every row supersonic (m > 1 is m² > 1)
+        return 0.85 * (1.84 - 0.76 / m2 + 0.166 / (m2 * m2) + 0.035 / (m2 * m2 * m2))
+    return np.where(m2 <= 1.0, 0.85 * (1.0 + m2 / 4.0 + m2 * m2 / 40.0),
+                    0.85 * (1.84 - 0.76 / m2 + 0.166 / (m2 * m2) + 0.035 / (m2 * m2 * m2)))
+
+
+def _nose_steps(rows: DragRows) -> tuple | None:
+    """Where every row has the same nose wave and Hoerner nose C_D (a sweep of anything but the nose), the numbers
+    of ``DragModel.nose_cd``'s interpolation on each grid interval, indexed by its upper point i: (the grid as
+    floats, then per interval the nose C_D + the wave rise at its start, its start's Mach, its width, the rise
+    across it), each as ``cd`` works it out per row (the same floats by the same operations); None otherwise."""
+    if rows.grid is None or not len(rows.nose_pressure):
+        return None
+    wave, hoerner = rows.wave, rows.nose_pressure
+    if not ((wave == wave[:, :1]).all() and (hoerner == hoerner[0]).all()):
+        return None
+    column, grid = wave[:, 0], rows.grid
+    first = np.array([np.nan])   # (i is at least 1: no interval ends at the grid's first point)
+    return (tuple(grid.tolist()),) + tuple(np.concatenate([first, part]) for part in (
+        hoerner[0] + column[:-1], grid[:-1], grid[1:] - grid[:-1], column[1:] - column[:-1]))
+
+
+def _nose_looked_up(steps: tuple, grid: np.ndarray, m, top, least):
+    """``DragModel.nose_cd`` of each row by ``_nose_steps``' numbers: its interval i (``bisect_right``'s, at most
+    the grid's last) searched for among those from the least Mach's to the greatest's alone (a few: the rows of a
+    sweep fly close together) when every Mach is below the grid's last."""
+    points, numbers = steps[0], steps[1:]
+    if least >= 0.0 and top < points[-1]:   # (not NaN)
+        first, last = bisect_right(points, least), bisect_right(points, top)
+        i = np.searchsorted(grid[first:last], m, side="right")   # (grid[first - 1] <= least, grid[last] > top)
+        numbers = tuple(part[first:] for part in numbers)
+    else:
+        i = np.minimum(np.searchsorted(grid, m, side="right"), len(grid) - 1)
+    start, mach_at, width, rise = numbers
+    return start[i] + (m - mach_at[i]) / width[i] * rise[i]
+
+
+def _compressibility(m, m2, top, least):
     """(``drag_mach.turbulent_compressibility``, ``roughness_compressibility``) on arrays (Niskanen eq. 3.83–3.84);
-    ``m2``: m * m, ``least``: the least m."""
+    ``m2``: m * m, ``top`` and ``least``: the greatest and least m. A branch no row takes is not worked out (a NaN
+    least or top: each row's own)."""
     if least >= 1.1:   # every row's the supersonic one (max(m, 1.1) is m, squared m * m)
         return (1.0 + 0.15 * m2) ** -0.58, 1.0 / (1.0 + 0.18 * m2)
     subsonic = 1.0 - 0.1 * np.minimum(m, 0.9) ** 2
     high = np.maximum(m, 1.1) ** 2
     w = (m - 0.9) / 0.2
+    lower = (1.0 - w) * subsonic   # (both blends')
+    below = None if least > 0.9 else m <= 0.9
+    above = None if top < 1.1 else m >= 1.1
 
     def blend(supersonic):   # drag_mach._blend
-        return np.where(m <= 0.9, subsonic, np.where(m >= 1.1, supersonic, (1.0 - w) * subsonic + w * supersonic))
+        out = lower + w * supersonic
+        if above is not None:
+            out = np.where(above, supersonic, out)
+        return out if below is None else np.where(below, subsonic, out)
     return blend((1.0 + 0.15 * high) ** -0.58), blend(1.0 / (1.0 + 0.18 * high))
 
 
 def _rounded_le(m, m2, top, least):
     """``drag_mach.rounded_le_cd`` on an array (Niskanen eq. 3.92); ``m2``: m * m, ``top`` and ``least``: the
-    greatest and least m."""
+    greatest and least m (``least`` 0 where ``top`` is at most 0.9). A branch no row takes is not worked out (a
+    NaN least or top: each row's own)."""
     if least >= 1.0:   # every row's the supersonic one
         return 1.214 - 0.502 / m2 + 0.1095 / (m2 * m2)
-    low = (1.0 - m2) ** -0.417 - 1.0
+    low = None if least >= 0.9 else (1.0 - m2) ** -0.417 - 1.0
     if top < 0.9:
         return low
-    return np.where(m < 0.9, low, np.where(m < 1.0, 1.0 - 1.785 * (m - 0.9), 1.214 - 0.502 / m2 + 0.1095 / (m2 * m2)))
+    out = 1.0 - 1.785 * (m - 0.9)
+    if not top < 1.0:
+        out = np.where(m < 1.0, out, 1.214 - 0.502 / m2 + 0.1095 / (m2 * m2))
+    return out if low is None else np.where(m < 0.9, low, out)
 
