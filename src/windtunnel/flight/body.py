@@ -476,8 +476,8 @@ def roll_changes_lift(rocket: Rocket) -> bool:
 
 
 def most_restoring_roll(rocket: Rocket, cg: float, mach: float = 0.3) -> float | None:
-    """Barrowman's extra roll in [0, π) of the greatest restoring moment Σ CNα_i (x_i − x_cg) about ``cg`` (the roll
-    that turns it hardest into a crosswind, where the static margin's is the least stable one); None where no roll
+    """Barrowman's extra roll in [0, π) of the greatest restoring moment Σ CNα_i (x_i − x_cg) about ``cg`` (the
+    roll that turns it hardest into a crosswind, where the static margin's is the least stable one); None where no roll
     changes it (3 or more fins evenly spaced in each set, or two crossed equal pairs). Each fin lifts as
     sin²(ψ + θ) (barrowman.roll_factor), so the moment is A + B cos 2θ + C sin 2θ: its values at 0, π/4 and π/2
     give B and C, and it is greatest at 2θ = atan2(C, B)."""

@@ -86,7 +86,8 @@ def _engine(el, source: str, index: int) -> Motor:
         raise InputError(source, where, "negative thrust in the curve")
     notes = (reordered,) if reordered else ()
     if points[-1][1] != 0.0:   # closed, and said so if cut short, as an .eng file's (11 of thrustcurve.org's 799)
-        notes += (unclosed(times[-1], points[-1][1], source, where, "RockSim"),) if cut_short([p[1] for p in points]) else ()
+        if cut_short([p[1] for p in points]):
+            notes += (unclosed(times[-1], points[-1][1], source, where, "RockSim"),)
         points.append((times[-1] + 1e-3, 0.0, points[-1][2], points[-1][3]))
     tabulated, cg_given = own_mass and all(p[2] >= 0 for p in points), own_cg and all(p[3] >= 0 for p in points)
     # ``m`` is the propellant left; a file whose first ``m`` is the loaded motor's mass tabulates the whole motor
