@@ -138,8 +138,8 @@ MIN_TRAVEL = 0.01   # m, the least rail travel (a rail no longer than the aft gu
 
 
 def rail_travel(rocket: Rocket, rail_length: float) -> float:
-    """How far the rocket moves along a rail of ``rail_length`` before it leaves it, in every integrator:
-    the rail less the aft launch lug's or rail button's height above where the rocket stands (``lowest_point``: the
+    """How far the rocket moves along a rail of ``rail_length`` before it leaves it, in every integrator: the rail
+    less the aft launch lug's or rail button's height above where the rocket stands (``Rocket.lowest_point``: the
     "effective launch-rod length" OpenRocket's SimulationStatus computes; its engine, though, ends the guidance at
     the full rod length, so its stored rod-exit speeds are higher); no guide: the whole rail; at least the first
     centimetre; 0: no rail."""
@@ -153,20 +153,12 @@ def rail_travel(rocket: Rocket, rail_length: float) -> float:
 
 def guide_reach(rocket: Rocket):
     """(the aft guide, its height above the rocket's lowest point): the launch lug or rail button nearest the tail,
-    and how far above where the rocket stands on the pad (``lowest_point``) its aft end is (0 for one there); None:
-    no guide."""
+    and how far above where the rocket stands on the pad (``Rocket.lowest_point``) its aft end is (0 for one there);
+    None: no guide."""
     if not rocket.lugs:
         return None
     aft = max(rocket.lugs, key=lambda lug: lug.x + lug.length)
-    return aft, max(0.0, lowest_point(rocket) - (aft.x + aft.length))
-
-
-def lowest_point(rocket: Rocket) -> float:
-    """Where the rocket stands on the pad, from the nose tip: the body's aft end, or fin tips, tube fins or a pod
-    reaching behind it (swept fins standing on their tips ride the rail that much less: OpenRocket's
-    SimulationStatus takes its effective rod length to the configuration's bounds so)."""
-    return max(rocket.length, *(f.x_aft for f in rocket.fins), *(t.x1 for t in rocket.tube_fins),
-               *(s.x1 for p in rocket.pods for s in p.body), *(f.x_aft for p in rocket.pods for f in p.fins))
+    return aft, max(0.0, rocket.lowest_point - (aft.x + aft.length))
 
 
 def rail_short(rocket: Rocket, rail_length: float) -> str | None:
@@ -177,7 +169,7 @@ def rail_short(rocket: Rocket, rail_length: float) -> str | None:
         return None
     guide, reach = found
     what = "rail button" if guide.kind == "button" else "launch lug"
-    foot = "the tail" if lowest_point(rocket) == rocket.length else "the tips of the parts behind the tail"
+    foot = "the tail" if rocket.lowest_point == rocket.length else "the tips of the parts behind the tail"
     return (f"its aft {what} ('{guide.name}') is {reach:.3g} m above {foot}, higher than the {rail_length:.3g} m "
             f"rail is long, so the rail never guides it (rail exit taken after {100 * MIN_TRAVEL:g} cm): use a "
             f"rail longer than {reach:.3g} m or a guide nearer the tail")
