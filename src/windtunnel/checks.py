@@ -151,8 +151,7 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     unflyable = flight if isinstance(flight, str) else None
     flight = None if unflyable else flight
     # Whether it can be built as described first (a motor that does not fit is the plainest no-go).
-    checks = [Check(f.name, f.status, f.value, f.limit, f.number, f.bound, f.unit, _sentence(f.message),
-                    f.comparison) for f in review(rocket)]
+    checks = [_of_finding(f) for f in review(rocket)]
     checks += [*_stability(a, rail), *_measured_cg(a), *_fins_at_speed(a), *_motor(a, rail, rail_length),
                *_safety_code(a), *_recovery(a, flight, staged.last if staged is not None else a.rocket)]
     if unflyable and rocket.motor is not None:
@@ -236,9 +235,7 @@ def with_configurations(analysis, configs):
     added, worst, unassessed = [], None, None
     for name, c in configs[1:]:
         # its motor's curve, as the stack's own (review): a file in kgf or with times out of order, naming the stage
-        added += [Check(f.name, f.status, f.value, f.limit, f.number, f.bound, f.unit,
-                        _sentence(f"{name[:1].upper()}{name[1:]}: {f.message}"), f.comparison)
-                  for f in motor_curve(c.rocket)]
+        added += [_of_finding(f, f"{name[:1].upper()}{name[1:]}: {f.message}") for f in motor_curve(c.rocket)]
         check_name = "margin_" + name.replace(" after separation", "").replace("–", "_").replace(" ", "_")
         if c.verdict == "incomplete":   # its mass or a part not known alone: no margin of it is judged
             why = "; ".join(c.rocket.incomplete) or c.reason
@@ -275,8 +272,7 @@ def _with_upper_fits(checks: tuple, configs) -> tuple:
     """``checks`` with each upper configuration's motor against its own aft end (plausibility.stage_motor_position:
     a nozzle recessed, a position meant as the motor's front or middle) in the stack's motor_fit row: one check, one
     row, the worst first with its numbers, every sentence (as plausibility.motor_fit joins a carried motor's)."""
-    found = [Check(f.name, f.status, f.value, f.limit, f.number, f.bound, f.unit, _sentence(f.message), f.comparison)
-             for k, (_, c) in zip(range(len(configs) - 1, 0, -1), configs[1:])
+    found = [_of_finding(f) for k, (_, c) in zip(range(len(configs) - 1, 0, -1), configs[1:])
              for f in stage_motor_position(c.rocket, f"stage {k}'s aft end")]
     if not found:
         return checks
@@ -337,6 +333,13 @@ def headline(analysis) -> str:
     if warns:
         return f"{len(warns)} warning{'s' if len(warns) > 1 else ''}, the first: {warns[0].message}"
     return "Every check passes."
+
+
+def _of_finding(f, message: str | None = None) -> Check:
+    """A plausibility finding (plausibility.review's, motor_curve's) as a check, its ``message`` (default the
+    finding's) a sentence."""
+    return Check(f.name, f.status, f.value, f.limit, f.number, f.bound, f.unit, _sentence(message or f.message),
+                 f.comparison)
 
 
 def _sentence(text: str) -> str:

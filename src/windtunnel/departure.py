@@ -164,8 +164,8 @@ def in_wind_limit(rocket, launch, wind_limit: float, speed: float, ratio: float,
         first = (*judged_at(w, rolls[0]), rolls[0])
         if first[0] is None:
             return first
-        return max([first] + [(t, why, roll) for roll in rolls[1:] for t, why in [judged_at(w, roll)]
-                              if t is not None], key=lambda found: found[0])
+        others = [(*judged_at(w, roll), roll) for roll in rolls[1:]]
+        return max([first, *(found for found in others if found[0] is not None)], key=lambda found: found[0])
 
     turn, why, roll = judged(wind_limit)
     if turn is None:

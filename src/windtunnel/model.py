@@ -242,8 +242,17 @@ def impulse_class_number(impulse: float) -> int:
 
 def impulse_class_name(impulse: float) -> str:
     """The impulse class as written: "1/2A", "A", …, "G", "H" (``impulse_class_number``)."""
-    n = impulse_class_number(impulse)
-    return f"1/{2 ** -n}A" if n < 0 else chr(ord("A") + n)
+    return class_letter(impulse_class_number(impulse))
+
+
+def class_letter(number: int) -> str:
+    """An impulse class number as written: −1 "1/2A", 0 "A", 7 "H"."""
+    return f"1/{2 ** -number}A" if number < 0 else chr(ord("A") + number)
+
+
+def class_top(number: int) -> float:
+    """The highest total impulse of impulse class ``number``, N·s (A's 2.5; each class doubles the one below)."""
+    return 2.5 * 2.0 ** number
 
 
 # "C6-5", "1/2A3T", "G101T", Cesaroni's "2245-K1075-SK-P" (its impulse first) and "O25,000-VM-P"; not "Micro
@@ -280,7 +289,7 @@ def certified_class_number(designation: str, impulse: float) -> int:
     own = impulse_class_number(impulse)
     if named is None or named[0] == own:
         return own
-    top = 2.5 * 2.0 ** named[0]
+    top = class_top(named[0])
     return named[0] if top / 2 * (1 - CERTIFIED_SPREAD) <= impulse <= top * (1 + CERTIFIED_SPREAD) else own
 
 
@@ -390,8 +399,7 @@ class Motor:
     def certified_class(self) -> str:
         """The class the motor is certified in (``certified_class_number``): its designation's letter where its
         curve's impulse is within CERTIFIED_SPREAD of that class, else the curve's."""
-        n = certified_class_number(self.designation, self.total_impulse)
-        return f"1/{2 ** -n}A" if n < 0 else chr(ord("A") + n)
+        return class_letter(certified_class_number(self.designation, self.total_impulse))
 
     def cg_at(self, t):
         """The motor's CG from its fore end at time t (mid-length unless tabulated)."""

@@ -32,7 +32,7 @@ from dataclasses import dataclass
 from functools import cached_property
 
 from . import kept
-from .model import (CERTIFIED_SPREAD, MotorMount, Rocket, certified_class_number, impulse_class_name,
+from .model import (CERTIFIED_SPREAD, MotorMount, Rocket, certified_class_number, class_letter, class_top,
                     impulse_class_number, named_thrust)
 
 MOTOR_IMPULSE = 160.0       # N·s, one model rocket motor at most (a G)
@@ -81,7 +81,7 @@ class Carried:
         """One motor's impulse as certified, N·s: its curve's, held inside its certified class's bounds (the
         class's top for an I600R's 640.14 N·s): what the limits on impulse (a model rocket's 320 N·s, Tripoli's
         installed totals) are measured in."""
-        top = 2.5 * 2.0 ** self.certified_class
+        top = class_top(self.certified_class)
         return min(max(self.impulse, top / 2), top)
 
     @property
@@ -91,7 +91,7 @@ class Carried:
         own = impulse_class_number(self.impulse)
         if own == self.certified_class:
             return ""
-        named, bound = _class_letter(self.certified_class), self.certified_impulse
+        named, bound = class_letter(self.certified_class), self.certified_impulse
         side = "over" if own > self.certified_class else "under"
         return (f"the {self.mount.each} is certified in class {named}, as its designation names: its curve's "
                 f"{self.impulse:.2f} N·s is {abs(self.impulse / bound - 1) * 100:.2g} % {side} the {named}'s "
@@ -129,7 +129,7 @@ class Carried:
     def to_dict(self) -> dict:
         """The JSON of one ``carried_motors`` row (docs/json.md): one motor's numbers, and how many."""
         return {"designation": self.mount.each, "count": self.count, "role": self.role,
-                "class": _class_letter(self.certified_class), "total_impulse": self.impulse,
+                "class": class_letter(self.certified_class), "total_impulse": self.impulse,
                 "average_thrust": self.average_thrust, "propellant_mass": self.propellant}
 
 
@@ -250,17 +250,12 @@ def _motors_over(motors: tuple[Carried, ...], exceeds: tuple[str, ...]) -> tuple
     return tuple(out)
 
 
-def _class_letter(number: int) -> str:
-    """An impulse class number as written ("H"; ``model.impulse_class_name`` of an impulse in it)."""
-    return impulse_class_name(2.5 * 2.0 ** number)
-
-
 def _impulse_over(c: Carried) -> str:
     """How one motor passes a model rocket motor's 160 N·s: its curve's impulse, or (a curve within the spread under
     it) the class it is certified in."""
     if c.impulse > MOTOR_IMPULSE:
         return f"gives {c.impulse:.0f} N·s{' each' * (c.count > 1)} (over 160 N·s)"
-    return f"is certified in class {_class_letter(c.certified_class)} (over 160 N·s; its curve {c.impulse:.0f} N·s)"
+    return f"is certified in class {class_letter(c.certified_class)} (over 160 N·s; its curve {c.impulse:.0f} N·s)"
 
 
 def _mass(kg: float) -> str:

@@ -143,14 +143,12 @@ def delay_beside_motor(spec: str, motor, spec_delay: float | None, delay: float 
     SPEC`` (``motor``, naming ``spec_delay``), read as a design's [motor] delay beside its designation is
     (inputs/delay_beside.py): refused naming a plugged motor or another delay, with the alternatives the tool takes
     (looked up in the library for a bundled designation). No --delay: the one ``spec`` names."""
-    from ..inputs import motor_file, motors
-    from ..inputs.delay_beside import OPTION, beside
+    from ..inputs import motors
+    from ..inputs.delay_beside import beside
     if delay is None:
         return spec_delay, None
-    bundled = not (motor_file.file_and_designation(spec) or motor_file.looks_like_a_file(spec))
-    wording = OPTION if stage is None else dataclasses.replace(OPTION, stage=stage)
     try:
-        return beside(spec, spec_delay, delay, motor, wording, motors.find if bundled else None)
+        return beside(spec, spec_delay, delay, motor, _wording(stage), None if _names_a_file(spec) else motors.find)
     except ValueError as exc:
         raise InputError("", "--delay", str(exc)) from None
 
@@ -167,6 +165,18 @@ def charge_for(path: Path, rocket, delay: float, motor_option: str = "--motor") 
                                                "charge)")
 
 
+def _names_a_file(spec: str) -> bool:
+    """Whether ``--motor SPEC`` names a motor file (or FILE:DESIGNATION), not a bundled designation."""
+    from ..inputs import motor_file
+    return bool(motor_file.file_and_designation(spec) or motor_file.looks_like_a_file(spec))
+
+
+def _wording(stage: int | None):
+    """How --motor/--delay name a motor in advice (inputs/delay_beside.py): ``--motor STAGE=…`` for a stage."""
+    from ..inputs.delay_beside import OPTION
+    return OPTION if stage is None else dataclasses.replace(OPTION, stage=stage)
+
+
 class DelayOrPlugged(Seconds):
     """--delay: a time (``Seconds``), or "P" / "plugged": flown with no ejection charge (inputs/delay_beside.py)."""
 
@@ -178,8 +188,7 @@ class DelayOrPlugged(Seconds):
 def plugged_motor(path: Path, rocket, spec: str | None = None, stage: int | None = None):
     """The rocket, its motor flown plugged for --delay P: ``--motor [STAGE=]SPEC``'s (refused where that names a
     delay, or is a single-use motor made only with delays), else the design's own (its delay given over)."""
-    from ..inputs import motor_file
-    from ..inputs.delay_beside import OPTION, as_plugged, plugged_beside
+    from ..inputs.delay_beside import as_plugged, plugged_beside
     from ..inputs.motors import split_designation
     if rocket.motor is None:
         return rocket
@@ -187,9 +196,9 @@ def plugged_motor(path: Path, rocket, spec: str | None = None, stage: int | None
         if spec is None:
             motor = as_plugged(rocket.motor.motor)
         else:
-            named = None if motor_file.file_and_designation(spec) or motor_file.looks_like_a_file(spec) else spec
-            wording = OPTION if stage is None else dataclasses.replace(OPTION, stage=stage)
-            motor = plugged_beside(named, split_designation(named)[1] if named else None, rocket.motor.motor, wording)
+            named = None if _names_a_file(spec) else spec
+            motor = plugged_beside(named, split_designation(named)[1] if named else None, rocket.motor.motor,
+                                   _wording(stage))
     except ValueError as exc:
         raise InputError(str(path) if spec is None else "", "--delay", str(exc).removeprefix("P, but ")
                          if spec is None else str(exc)) from None
