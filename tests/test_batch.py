@@ -54,12 +54,27 @@ def test_a_file_analyze_refuses_is_an_error_row_not_a_verdict(run_cli, tmp_path,
     the batch row was "no-go, overstable" with a margin. Now each row holds analyze's line, and no verdict."""
     slip = write_design((EXAMPLES / "alpha.toml").read_text().replace(', mass = "g"', ""), "slip.toml")
     out = tmp_path / "r.csv"
-    for files, options in (([slip, EXAMPLES / "alpha.toml"], ()), ([ROOT / "meshes" / "alpha.stl"], ("--units", "m"))):
+    for files, options, exit_code in (([slip, EXAMPLES / "alpha.toml"], (), 0),
+                                      ([ROOT / "meshes" / "alpha.stl"], ("--units", "m"), 2)):   # (none read: 2)
         code, _, err = run_cli("batch", *files, "--workers", "1", *options, "-o", out)
-        assert code == 0 and "1 with an error" in err, err
+        assert code == exit_code and "1 with an error" in err, err
         row = next(csv.DictReader(io.StringIO(out.read_text())))
         said = run_cli("analyze", files[0], *options)
         assert said[0] == 2 and row.get("verdict", "") == row.get("ready", "") == "" and row["error"] in said[2], said
+
+
+def test_a_batch_no_file_of_which_is_read_writes_its_table_and_exits_2(run_cli, tmp_path, write_design):
+    """Every file refused (a class's designs all with the same slip): the table of their errors is written, and
+    the exit status says the batch failed (it was 0, as if all went well); one file read is exit 0."""
+    bad = [write_design("name = 'x'\n[[component]]\nkind = 'nose'\nlength = -5\n", f"bad{k}.toml") for k in (1, 2)]
+    out = tmp_path / "r.csv"
+    code, _, err = run_cli("batch", *bad, "--workers", "1", "-o", out)
+    assert code == 2 and "2 with an error" in err, err
+    assert err.strip().splitlines()[-1] == "windtunnel: error: none of the 2 files could be analysed: see the error " \
+                                           "in the table"
+    assert [r["error"] != "" for r in csv.DictReader(io.StringIO(out.read_text()))] == [True, True]
+    code, _, err = run_cli("batch", *bad, EXAMPLES / "alpha.toml", "--workers", "1", "-o", out)
+    assert code == 0 and "2 with an error" in err, err
 
 
 def test_a_folder_and_a_quoted_glob(run_cli, tmp_path):

@@ -80,9 +80,20 @@ def command(files, output, as_json, report_dir, paper, workers, scheduler, timeo
         wrote = " and ".join(p for p in (output, report_dir and f"the reports in {report_dir}") if p)
         click.echo(wrote_line(wrote, rows, "files"), err=True)
     exit_on_bugs(rows)
+    _exit_if_none_read(rows)
 
 
 command.params += [p for p in analyze_command.command.params if p.name in SHARED]
+
+
+def _exit_if_none_read(rows: list[dict]) -> None:
+    """Exit 2 once the table is out when no file gave a result (each row its error): exit 0 told a script that
+    ran a class's files all read in the wrong unit, or with a misspelt option value, that the batch went well."""
+    import sys
+    if rows and all(row.get("error") and not row.get("verdict") for row in rows):
+        what = "the one file" if len(rows) == 1 else f"none of the {len(rows)} files"
+        click.echo(f"windtunnel: error: {what} could be analysed: see the error in the table", err=True)
+        sys.exit(2)
 
 
 def _check_mesh_options(paths: list[Path], given: dict) -> None:
