@@ -149,6 +149,18 @@ def test_a_motor_file_with_its_case_mass_as_the_total_is_no_go(run_cli, tmp_path
         "22.7–23.1 g" in found[0]["message"], found
 
 
+def test_fly_warns_of_the_motor_files_masses_it_flies(run_cli, tmp_path):
+    """fly flew the case-mass file's 12.3 g C6 with no word of it, where analyze says no-go: it warns as analyze
+    finds it, in analyze's words."""
+    import json
+    code, out, err = run_cli("fly", _c6(tmp_path, "C6 18 70 0-3-5-7 0.0108 0.0123 ES"))
+    assert code == 0, err
+    said = [line for line in out.splitlines() if "the bundled files of the Estes C6 give 22.7–23.1 g" in line]
+    assert len(said) == 1 and said[0].strip().startswith("warning:") and said[0].endswith("(analyze: no-go)"), out
+    code, out, err = run_cli("fly", _c6(tmp_path))   # the real file's masses: nothing said
+    assert code == 0 and "the bundled files of" not in out, out
+
+
 def test_a_motor_file_of_99_percent_propellant_is_no_go(run_cli, tmp_path):
     ready, found = _mass_check(run_cli, _c6(tmp_path, "C6 18 70 0-3-5-7 0.0108 0.0109 ES"))
     assert ready == "no-go" and found[0]["status"] == "fail"

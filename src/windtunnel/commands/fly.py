@@ -433,9 +433,11 @@ def _launch_notes(path, rail_text, site_text, inputs, launch) -> None:
 
 
 def motor_curve_said(rocket) -> list[str]:
-    """Analyze's motor_curve findings of the rocket's burning motor, as fly warns of them."""
-    from ..plausibility import motor_curve
-    return [f.message + (" (analyze: no-go)" if f.status == "fail" else "") for f in motor_curve(rocket)]
+    """Analyze's motor_curve findings of the rocket's burning motor (its curve, and its file's masses against the
+    catalogue's: the masses it flies), as fly warns of them."""
+    from ..plausibility import motor_curve, motor_mass
+    return [f.message + (" (analyze: no-go)" if f.status == "fail" else "")
+            for f in (*motor_curve(rocket), *motor_mass(rocket))]
 
 
 def motor_fit_said(findings) -> list[str]:
