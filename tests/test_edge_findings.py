@@ -152,7 +152,6 @@ def test_a_motor_file_with_its_case_mass_as_the_total_is_no_go(run_cli, tmp_path
 def test_fly_warns_of_the_motor_files_masses_it_flies(run_cli, tmp_path):
     """fly flew the case-mass file's 12.3 g C6 with no word of it, where analyze says no-go: it warns as analyze
     finds it, in analyze's words."""
-    import json
     code, out, err = run_cli("fly", _c6(tmp_path, "C6 18 70 0-3-5-7 0.0108 0.0123 ES"))
     assert code == 0, err
     said = [line for line in out.splitlines() if "the bundled files of the Estes C6 give 22.7–23.1 g" in line]
