@@ -189,6 +189,18 @@ def test_an_axis_given_across_the_rocket_says_so():
 
 
 @needs_real
+def test_an_axis_given_across_a_rocket_read_as_faceted_says_the_axis_first():
+    """--axis y on the z-long fin can was "faceted as a polygon of about 6 sides: export with more segments": a
+    user would export again what only the option turned across. The axis is said first, then what it read."""
+    reason = windtunnel.analyze(load("c18_mala_raketka1.stl", axis="y")).reason
+    assert reason.startswith("Cannot assess the stability: --axis y lies 90° off the mesh's long axis (does the "
+                             "rocket lie along another? leave --axis out"), reason
+    assert "read so, the body is faceted as a polygon" in reason
+    along = windtunnel.analyze(load("c18_mala_raketka1.stl", axis="z")).reason   # its own axis: the part it is
+    assert "a fin can alone" in along and "--axis" not in along
+
+
+@needs_real
 def test_sv_3mf_fin_can_with_guide_tube():
     r = load("sv_engine-mount.3mf", material="PLA")   # built as declared: incomplete as a part
     info = r.mesh.info

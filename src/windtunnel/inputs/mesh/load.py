@@ -454,6 +454,10 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
         kind = dataclasses.replace(kind, reasons=(
             f"--axis {o.axis} lies {tilt:.0f}° off the mesh's long axis, and the mesh is not round about it: leave "
             "--axis out (the axis it is round about is found), or give the file axis it lies along",))
+    elif tilt > AXIS_ACROSS and kind.reasons:   # the axis first: read across, a rocket is faceted or a part
+        kind = dataclasses.replace(kind, reasons=(
+            f"--axis {o.axis} lies {tilt:.0f}° off the mesh's long axis (does the rocket lie along another? leave "
+            f"--axis out, and its long axis is found); read so, {kind.reasons[0]}", *kind.reasons[1:]))
     # One unit fitted a whole rocket's sizes (not two, one settled by the tube sold; none given or declared:
     # choose_unit's fitting is then empty), but a part alone is shorter.
     if kind.kind == "part" and kind.what != mesh_classify.UNROUND and len(fitting) == 1 \
