@@ -76,6 +76,9 @@ def test_a_bare_wind_height_is_in_the_design_unit_as_its_launch_table_reads_it(r
     in_file = write_design(ALPHA.read_text().replace('file = "Estes_C6.eng"', 'designation = "C6"')
                            + '\n[launch]\nwind = 3\nwind_height = 10\n')
     assert refused(run_cli, "fly", in_file).endswith('did you mean "10 m"?')
+    # a height is read in metres or feet: a bare 200 in the mm file was "did you mean "200 in"?", 5 m
+    in_file = write_design(in_file.read_text().replace("wind_height = 10", "wind_height = 200"))
+    assert refused(run_cli, "fly", in_file).endswith('did you mean "200 ft"?')
     assert wind_height("10", "m") == 10.0 and wind_height("33", "ft") == pytest.approx(33 * 0.3048)
     assert wind_height("10 m", "mm") == 10.0 and wind_height(None, "mm") is None
 

@@ -198,8 +198,11 @@ def check_bare_wind(raw, speed: float, file: str = "", field: str = "") -> float
     return speed
 
 
-# The readings a bare or mistyped length could have been meant in, for "did you mean" hints.
+# The readings a bare or mistyped length could have been meant in, for "did you mean" hints; a height above the
+# ground is measured in metres or feet (200 in a mm file is no "200 in" wind height: it is 200 ft, if anything)
 READINGS = ("mm", "cm", "m", "in", "ft")
+HEIGHTS = ("m", "ft")
+READINGS_OF = {"wind_height": HEIGHTS}
 
 
 def fitting_unit(number: float, low: float, high: float, exclude: str = "", readings=READINGS,

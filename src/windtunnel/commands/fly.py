@@ -44,9 +44,8 @@ def site_altitude(text: str, length_unit: str = "m") -> float:
     """The --site-altitude option in metres; a bare number is in the design's length unit where that is metres or
     feet (as its [launch] site_altitude is: 4600 in a foot design is 4600 ft in both), else in metres, since a site's
     altitude is never meant in the rocket's millimetres, centimetres or inches."""
-    from ..limits import RANGES
-    bare = length_unit if length_unit in ("m", "ft") else "m"
-    return parse_length(text, "--site-altitude", bare, RANGES["site_altitude"], readings=("m", "ft"))
+    bare = length_unit if length_unit in limits.HEIGHTS else "m"
+    return parse_length(text, "--site-altitude", bare, limits.RANGES["site_altitude"], readings=limits.HEIGHTS)
 
 
 def wind_speed(text: str | None) -> float | None:
@@ -83,7 +82,7 @@ def bare_turbulence_said(text: str | None, value: float | None) -> None:
 def wind_height(text: str | None, length_unit: str) -> float | None:
     """--wind-height in metres (None: not given); a bare number is in the design's length unit, as --rail's and
     [launch] wind_height's are (a bare 10 in a mm file is refused, naming "10 m", in both)."""
-    return parse_length(text, "--wind-height", length_unit, limits.RANGES["wind_height"], readings=("m", "ft")) \
+    return parse_length(text, "--wind-height", length_unit, limits.RANGES["wind_height"], readings=limits.HEIGHTS) \
         if text else None   # (anemometers' heights are said in metres or feet: a hint in those)
 
 

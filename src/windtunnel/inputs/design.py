@@ -137,7 +137,8 @@ class _Table:
             raise self.error(key, f"must be ≥ 0 (got {raw!r}{'' if isinstance(raw, str) else ' ' + unit})")
         if kind == "length" and limit is not None and not _within(abs(value), limits.RANGES[limit]):
             number, written = units.split(raw, unit)   # said as written, with the unit that fits ("did you mean")
-            raise self.error(key, limits.implausible_length(abs(number), written, limits.RANGES[limit]))
+            raise self.error(key, limits.implausible_length(abs(number), written, limits.RANGES[limit],
+                                                            limits.READINGS_OF.get(limit, limits.READINGS)))
         self._limit(key, value, limit)
         return value
 
@@ -1003,7 +1004,7 @@ def _deploy_altitude_plausible(t: _Table, altitude: float) -> None:
     if bounds.low <= altitude <= bounds.high or raw is None:
         limits.check("deploy_altitude", altitude, t.file, t.name("deploy_altitude"))
         return
-    alt = limits.fitting_unit(float(raw), bounds.low, bounds.high, t.length_unit, ("m", "ft"),
+    alt = limits.fitting_unit(float(raw), bounds.low, bounds.high, t.length_unit, limits.HEIGHTS,
                               prefer=MAIN_ALTITUDE_TYPICAL)
     hint = f'; did you mean "{raw:g} {alt}"?' if alt else ""
     raise t.error("deploy_altitude", f"{raw:g} {t.length_unit} is outside {bounds.low:g}–{bounds.high:g} m "
@@ -1121,7 +1122,7 @@ def launch_table(data: dict, file: str, wind_elsewhere: bool = False) -> dict:
     if t.has("site_altitude"):
         raw = _bare(t.data["site_altitude"])
         # 1190 in a mm file is 1.19 m, a plausible site: a bare number only in a file of metres or feet
-        if raw is not None and t.length_unit not in ("m", "ft"):
+        if raw is not None and t.length_unit not in limits.HEIGHTS:
             raise t.error("site_altitude", f"a bare {raw:g} is {raw:g} {t.length_unit} in this file: give the "
                                            f"unit, \"{raw:g} m\" or \"{raw:g} ft\"")
         out["site_altitude"] = limits.check("site_altitude", t.length("site_altitude", limit=None), file,
