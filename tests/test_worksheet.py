@@ -249,6 +249,10 @@ def test_an_unstable_rocket_s_hand_trajectory_says_it_is_no_flight_to_expect(tmp
     nose.write_text(text[:text.index("[[component]]", text.index("[[component]]") + 5)])
     code, out, _ = run_cli("worksheet", nose, "-o", tmp_path / "nose.pdf")
     assert code == 0 and out.startswith("incomplete — the worksheet of this model")
+    # a part alone is balanced as the model it is: no "real rocket's balance point", no "as it will fly"
+    said = " ".join(p.extract_text() for p in PdfReader(tmp_path / "nose.pdf").pages[:3]).replace("\n", " ")
+    assert "find the balance point of the model you hold" in said and "Balance the model as it is" in said
+    assert "real rocket" not in said and "as it will fly" not in said
 
 
 def test_the_pins_of_an_unstable_rocket_bracket_its_cps(tmp_path, write_design):

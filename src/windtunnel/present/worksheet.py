@@ -317,7 +317,9 @@ def _intro_page(pages: Pages, a) -> None:
     r = a.rocket
     pages.new_page("What you will do")
     method = ("cut out its side shape from cardboard and balance it, find the real rocket's balance point, put it "
-              "on a pin in the wind, and work out its flight with a pencil.")
+              "on a pin in the wind, and work out its flight with a pencil." if r.cp_assessed else
+              "cut out its side shape from cardboard and balance it, find the balance point of the model you hold, "
+              "and put it on a pin in the wind.")
     if r.cp_assessed:
         pages.text(f"Is your rocket, {r.name}, stable? In this worksheet you test it the way the rocketry memo does "
                    f"it by hand: {method}", size=10, after=3)
@@ -337,21 +339,24 @@ def _intro_page(pages: Pages, a) -> None:
         "(a) The cutout: glue the outline on cardboard and cut it out. Balance it across a ruler's edge: the "
         "balance line is the centre of lateral area. Mark it and write its distance from the nose tip here: "
         f"__________ {u}",
-        "(b) The balance point: the CG of the real rocket, ready to fly.",
+        "(b) The balance point: the CG of the real rocket, ready to fly." if r.cp_assessed else
+        "(b) The balance point: the CG of the model as you hold it.",
         "(c) The pivot test: the rocket on a pin in the wind of a fan or a tunnel.",
         "(d) The hand trajectory: how high it goes, step by step (the memo's eqs. 5–27).",
         "(e) What the numbers mean, in plain words.",
         "The answers are on the last page: for the teacher, or to check yourself after you have tried.",
     ], size=9.5)
-    pages.text(f"Rocket: {r.name}, {length(r.length, u)} long, body {length(r.reference_diameter, u)} across.",
+    pages.text(f"{'Rocket' if r.cp_assessed else 'Model'}: {r.name}, {length(r.length, u)} long, body "
+               f"{length(r.reference_diameter, u)} across.",
                size=9.5, color=GREY)
 
 
 def _balance_and_pivot(pages: Pages, a, predictions) -> None:
     pages.new_page("(b) The balance point, and (c) the pivot test")
-    pages.text("Put the motor in (or a used one with the same mass) and the parachute, as it will fly. "
-               "Balance the rocket across a ruler's edge or a pencil, or hang it from a loop of string, and "
-               "slide it until it stays level. That point is the CG.", size=9.5)
+    pages.text(("Put the motor in (or a used one with the same mass) and the parachute, as it will fly. Balance "
+                "the rocket" if a.rocket.cp_assessed else "Balance the model as it is") +
+               " across a ruler's edge or a pencil, or hang it from a loop of string, and slide it until it stays "
+               "level. That point is the CG.", size=9.5)
     u = sheet_unit(a.rocket)
     pages.text(f"CG from the nose tip: __________ {u}.", size=9.5, after=1.0)    # each blank with its unit
     pages.text(f"The cutout's centre of lateral area (a): __________ {u}.", size=9.5, after=1.5)
