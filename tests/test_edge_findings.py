@@ -29,6 +29,22 @@ def test_a_rocket_with_no_fins_is_unstable_not_a_crash(run_cli, tmp_path):
     assert code == 0 and "UNSTABLE at rail exit" in out, err
 
 
+def test_a_rocket_with_no_fins_names_no_fin_roll(run_cli, tmp_path):
+    """The finless rocket's centre of lateral area was "at roll 0°", its report's "taken at the roll angle that puts
+    it furthest forward (0°)" and "fin C_N90 … at a roll of 0°": a body of revolution has no roll to name."""
+    from pypdf import PdfReader
+    design = _finless(tmp_path)
+    code, out, err = run_cli("analyze", design)
+    assert code == 0 and "centre of lateral area" in out and "roll" not in out, out
+    code, _, err = run_cli("report", design, "-o", tmp_path / "r.pdf")
+    assert code == 0, err
+    text = " ".join(p.extract_text() for p in PdfReader(tmp_path / "r.pdf").pages).replace("\n", " ")
+    for said in ("at a roll of", "roll angle that puts it furthest forward", "fin C_N90"):
+        assert said not in text, said
+    code, out, err = run_cli("analyze", EXAMPLES / "alpha.toml")   # with fins, the roll it is taken at
+    assert "at roll 0°" in out
+
+
 @pytest.mark.parametrize("command", ["sweep", "dispersion"])
 def test_a_study_of_a_rocket_with_no_fins_gives_its_rows(run_cli, tmp_path, command):
     design = _finless(tmp_path)

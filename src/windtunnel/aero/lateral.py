@@ -488,6 +488,12 @@ def plates_only(rocket: Rocket) -> bool:
     return rocket.mesh is None and not rocket.tube_fins and not rocket.pods
 
 
+def turns_with_roll(rocket: Rocket) -> bool:
+    """Whether the side view, and so the centre of lateral area, changes with roll (fins, tube fins, pods, a mesh's
+    own outline): a body of revolution alone has no roll to name."""
+    return bool(rocket.fins or rocket.tube_fins or rocket.pods or rocket.mesh is not None)
+
+
 KEPT = "lateral area"   # the key of a rocket's ``lateral_area`` in its ``kept`` (aero/lateral_chunk.py fills it)
 
 

@@ -6,6 +6,7 @@ import math
 import numpy as np
 
 from .. import stability
+from ..aero.lateral import turns_with_roll
 from ..analysis import Analysis
 from .report_layout import GREY, Column, Pages
 from .report_text import length_text, margin_text
@@ -115,8 +116,9 @@ def _alpha_page(pages: Pages, a: Analysis, legend_below: bool, exp=None):
                 rows, size=8)
     m = exp.model
     c = m.coefficients
-    pages.text(f"Model coefficients: body crossflow C_dc = {c.cdc:g} with η = {m.eta:.2f}; fin C_N90 = "
-               f"{c.fin_cn90:g} on the fins' side shadow at a roll of {math.degrees(m.roll):.0f}°. "
+    fins = (f"; fin C_N90 = {c.fin_cn90:g} on the fins' side shadow at a roll of {math.degrees(m.roll):.0f}°"
+            if turns_with_roll(a.rocket) else "")
+    pages.text(f"Model coefficients: body crossflow C_dc = {c.cdc:g} with η = {m.eta:.2f}{fins}. "
                f"{alpha_grid_text(exp)}; {len(exp.sweep.pivots)} pivots.", size=7, color=GREY)
     return exp
 

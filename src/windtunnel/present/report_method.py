@@ -6,6 +6,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from .. import units
+from ..aero.lateral import turns_with_roll
 from ..analysis import Analysis
 from .report_alpha import alpha_grid_text
 from .report_components import mass_sources, material_densities
@@ -100,8 +101,9 @@ def method_page(pages: Pages, a: Analysis, context: Context, exp=None, size: flo
                                     "and each margin in flight at its own."),
                   f"Reference diameter d = {length_text(r.reference_diameter, u)} (the largest body diameter), "
                   f"reference area {area_text(r.reference_area, u)}; length L = {length_text(r.length, u)}.",
-                  f"Centre of lateral area at a roll of {math.degrees(a.lateral.roll_angle):.1f}° (of the first fin "
-                  f"from the view's vertical), area {area_text(a.lateral.area, u)}.",
+                  (f"Centre of lateral area at a roll of {math.degrees(a.lateral.roll_angle):.1f}° (of the first fin "
+                   "from the view's vertical), " if turns_with_roll(r) else "Centre of lateral area: ")
+                  + f"area {area_text(a.lateral.area, u)}.",
                   f"Verdict bands: unstable below {t.unstable:g} cal, marginal below {t.stable:g} cal, overstable "
                   f"above {t.overstable:g} cal."]
     if exp is not None:
@@ -109,7 +111,8 @@ def method_page(pages: Pages, a: Analysis, context: Context, exp=None, size: flo
         conditions.append(f"Angle of attack: {alpha_grid_text(exp)}, {len(exp.sweep.pivots)} pivots from nose to "
                           "tail, readings at "
                           + ", ".join(f"{math.degrees(x.displacement):g}°" for x in exp.readings)
-                          + f"; C_dc = {c.cdc:g}, η = {exp.model.eta:.2f}, fin C_N90 = {c.fin_cn90:g}.")
+                          + f"; C_dc = {c.cdc:g}, η = {exp.model.eta:.2f}"
+                          + (f", fin C_N90 = {c.fin_cn90:g}." if turns_with_roll(r) else "."))
     elif not a.rocket.cp_assessed:
         conditions.append("Angle of attack and Mach number: not assessed (the model is not of a whole rocket).")
     else:

@@ -9,6 +9,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from .. import stability
+from ..aero.lateral import turns_with_roll
 from ..analysis import NOT_ASSESSED, Analysis, assessed
 from ..errors import printable
 from ..sentences import capitalised
@@ -197,9 +198,10 @@ def _caption(pages: Pages, a: Analysis, scale: float) -> str:
     finned = r.fins or r.tube_fins or any(p.fins for p in r.pods)
     roll_note = ("the mesh's own outline" if r.mesh is not None else
                  "side view with the first fin upright" if finned else "side view")
+    roll = (f", taken at the roll angle that puts it furthest forward ({math.degrees(a.lateral.roll_angle):.0f}°)"
+            if turns_with_roll(r) else "")
     return (f"Drawn at 1:{scale:g} on {paper_name(pages)} printed at 100 % ({roll_note}). "
-            f"CLA: centre of lateral area (the memo's cardboard cutout), taken at the roll angle that puts it "
-            f"furthest forward ({math.degrees(a.lateral.roll_angle):.0f}°).")
+            f"CLA: centre of lateral area (the memo's cardboard cutout){roll}.")
 
 
 def _side_view_extra(pages: Pages, a: Analysis) -> float:

@@ -4,6 +4,7 @@ from __future__ import annotations
 import math
 
 from .. import units
+from ..aero.lateral import turns_with_roll
 from ..analysis import NOT_ASSESSED, Analysis, assessed
 from ..errors import printable
 from . import spent_stage
@@ -122,9 +123,9 @@ def _tables(a: Analysis) -> list[str]:
     lines.append("")
     if r.cp_assessed:   # the aerodynamics is whole (complete, or incomplete in its mass alone)
         lines += [f"  CP (Barrowman)          {_fmt(a.aero.cp, lu, digits=ld):>12}   CNα {a.aero.cn_alpha:.2f} /rad",
-                  f"  centre of lateral area  {_fmt(a.lateral.centroid, lu, digits=ld):>12}   at roll "
-                  f"{math.degrees(a.lateral.roll_angle):.0f}°, "
-                  f"area {units.to(a.lateral.area, lu) * units.to(1, lu):.4g} {lu}²"]
+                  f"  centre of lateral area  {_fmt(a.lateral.centroid, lu, digits=ld):>12}   "
+                  + (f"at roll {math.degrees(a.lateral.roll_angle):.0f}°, " if turns_with_roll(r) else "")
+                  + f"area {units.to(a.lateral.area, lu) * units.to(1, lu):.4g} {lu}²"]
         if "cp_high_alpha" in a.extras:
             lines.append(f"  {'CP at 90° (high α)':<24}{_fmt(a.extras['cp_high_alpha'], lu, digits=ld):>12}")
         if "cp_at_alpha" in a.extras:

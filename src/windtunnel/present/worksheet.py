@@ -16,6 +16,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+from ..aero.lateral import turns_with_roll
 from ..errors import printable
 from ..sentences import capitalised
 from .report_layout import GREY, STYLE, Column, Pages
@@ -283,7 +284,7 @@ def _roll_words(rocket, lateral) -> str:
     """The cutout's fin roll, said on the cutout sheet itself (a 4-fin rocket's fins drawn at 45° look shorter
     than the real ones): the roll whose side view puts the centre of lateral area furthest forward, which the
     answers use (aero/lateral.py); "" without fins, where the roll changes nothing."""
-    if not (rocket.fins or rocket.tube_fins or rocket.mesh is not None):
+    if not turns_with_roll(rocket):
         return ""
     deg = math.degrees(lateral.roll_angle)
     tips = ""
@@ -439,8 +440,8 @@ def _answer_page(pages: Pages, a, givens, hand, missing: str, flown, predictions
 
     def at(value_m: float) -> str:   # a length in the sheet's unit
         return length(value_m, u)
-    pages.text(f"(a) The cutout balances {at(cla)} from the nose tip (the centre of lateral area, outline at a "
-               f"fin roll of {math.degrees(a.lateral.roll_angle):.0f}°).", size=9.5)
+    roll = f", outline at a fin roll of {math.degrees(a.lateral.roll_angle):.0f}°" if turns_with_roll(r) else ""
+    pages.text(f"(a) The cutout balances {at(cla)} from the nose tip (the centre of lateral area{roll}).", size=9.5)
     if r.incomplete:   # no CG ready to fly to compare, so no margin (a part; a mesh's build only assumed)
         pages.text(f"(b) The model gives no CG of the rocket ready to fly, so no margin: {'; '.join(r.incomplete)}. "
                    f"Measure it as (b) says. The CP by Barrowman's method is {at(cp)} (verdict: {a.verdict}).",
