@@ -295,6 +295,19 @@ def test_a_bad_curve_line_is_named_with_what_is_wrong(run_cli, tmp_path, point, 
     assert code == 2 and said in err and err.count("\n") == 1, err
 
 
+@pytest.mark.parametrize("curve, said", [
+    ("0.05 3\nten 10\n0.5 4\n1.8 0", "line 3: expected a RASP header"),   # was "(line 1): … at least two points"
+    ("ten 10\n0.5 4\n1.8 0", "line 2: expected a RASP header"),           # was "line 1: … has no thrust points"
+    ("0.05 3\n0.1 -10\n0.5 4\n1.8 0", "line 3: motor C6 thrust: -10 N is outside")])   # was "(line 1)"
+def test_a_bad_early_curve_line_is_named_at_its_own_line(run_cli, tmp_path, curve, said):
+    """Words as the curve's first or second point, and a negative thrust, were blamed on the header's line 1
+    (tester recheck13)."""
+    eng = tmp_path / "C6.eng"
+    eng.write_text(f"C6 18 70 0-3-5-7 0.0108 0.0231 ES\n{curve}\n", "utf-8")
+    code, out, err = run_cli("analyze", EXAMPLES / "alpha.toml", "--motor", eng)
+    assert code == 2 and said in err and err.count("\n") == 1, err
+
+
 @pytest.mark.parametrize("typed, meant", [("C6 - 5", "C6-5"), ("D12- 5", "D12-5"), ("c6p", "c6-p")])
 def test_a_near_spelling_of_a_designation_is_answered_with_the_motor_meant(run_cli, typed, meant):
     """"C6 - 5" and "c6p" got no "did you mean", though "D12 5" did (tester edge)."""

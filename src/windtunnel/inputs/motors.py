@@ -90,12 +90,14 @@ def parse_eng(text: str, source: str = "", strict: bool = True, refused: list | 
                 raise       # (a header line's own: no motor to skip it with)
             broken = broken or InputError(exc.file, exc.field, f"motor {header[0]}: {exc.message}")
             continue
-        finish()
-        broken = None
         if len(fields) < 7 or not all(is_number(f) for f in fields[1:3] + fields[4:6]):
+            # (before the motor above is finished: "ten 10" as its second point is this line's fault, not
+            # "the curve needs at least two points" at its header)
             inside = " or a curve point 'time thrust'" if header is not None else ""   # ("hello world" in a curve)
             raise InputError(source, f"line {number}", "expected a RASP header 'name diameter_mm length_mm delays "
                                                        f"propellant_kg total_kg maker'{inside}, got {line[:60]!r}")
+        finish()
+        broken = None
         header, points, lines, header_line, said, above = fields, [], [], number, above, []
     finish()
     if not motors:
@@ -139,12 +141,15 @@ def _make_motor(header: list[str], points: list[tuple[float, float]], lines: lis
     name, dia, length, delays, prop, total, maker = header[:7]
     where = f"motor {name} (line {line})"
     limits.check_count("thrust_points", len(points), source, where)
+    thrust = limits.RANGES["thrust"]
     for (t, f), n in zip(points, lines):   # said at its line, before the order is judged (a time of -0.1 or inf)
         if not (math.isfinite(t) and math.isfinite(f)):
             raise InputError(source, f"line {n}", f"motor {name}: {t:g} s, {f:g} N is not a finite number (nan or inf)")
         if t < 0:
             raise InputError(source, f"line {n}", f"motor {name}: the time {t:g} s is before ignition: a curve's "
                                                   "times start at 0")
+        if not thrust.low <= f <= thrust.high:   # (a thrust of -10 N, named at its line)
+            thrust.check(f, source, f"line {n}: motor {name} thrust")
     points, reordered = in_time_order(points, [f"line {n}" for n in lines], source, f"motor {name}")
     points = later_of_repeated_times(points)
     times = [0.0] + [t for t, _ in points]
