@@ -130,9 +130,11 @@ def test_a_rocket_denser_than_steel_is_a_mass_in_another_unit(run_cli, write_des
     path = write_design(BASE.replace('units = { length = "mm", mass = "g" }', 'units = { length = "mm" }'))
     for command in ("analyze", "report", "fly"):
         line = error_line(run_cli, command, path)
-        assert line.startswith(f"windtunnel: error: {path}: mass: the rocket weighs 8."), line
-        assert "its heaviest part, 'parachute', is 8 kg: is a mass in another unit?" in line
-        assert 'unless it says mass = "g"' in line
+        # the units table's missing mass first, as the slip it is, and the table to write
+        assert line.startswith(f"windtunnel: error: {path}: mass: no mass unit is given (units has no mass), so "
+                               "bare masses are read in kg: the rocket weighs 8."), line
+        assert line.endswith("(its heaviest part, 'parachute', 8 kg); did you mean units = { length = \"mm\", "
+                             "mass = \"g\" } (or mass = \"oz\")?"), line
     from windtunnel.checks import assess
     size = next(c for c in assess(windtunnel.analyze(windtunnel.load(path))).checks if c.name == "size")
     assert size.status == "fail" and "more than its outline full of steel" in size.message

@@ -54,7 +54,7 @@ from .flight.vehicle import rail_short
 from .inputs.delays import PLUGGED, delays_text
 from .limits import SAFETY_CODE_WIND
 from .model import PARACHUTE_CD
-from .plausibility import motor_curve, review, stage_motor_position, written_unit
+from .plausibility import MASS_UNSAID, mass_unit_slip, motor_curve, review, stage_motor_position, written_unit
 from .safety_code import classify
 from .sentences import capitalised
 
@@ -809,9 +809,13 @@ def _motor(a, rail, rail_length: float) -> list[Check]:
     ratio = _average_thrust(motor, t_end) / weight if weight > 0 else math.inf
     out = []
     if rail is None:
+        # bare masses read in kg for want of a units mass (the Big Bertha's ounces, 820 g on a C6): that unit first
+        hint = mass_unit_slip(rocket, lambda shed: _average_thrust(motor, t_end) > (a.launch.mass - shed) * G0)
+        said = (f"{MASS_UNSAID}: the {motor.designation} never lifts its {units.mass_words(a.launch.mass)} off a "
+                f"{rail_length:g} m rail; {hint}" if hint else
+                f"The {motor.designation} never lifts it off a {rail_length:g} m rail.")
         out.append(Check("rail_exit_speed", "fail", "0 m/s", f"≥ {RAIL_SPEED_GUIDELINE:g} m/s", 0.0,
-                         RAIL_SPEED_GUIDELINE, "m/s",
-                         f"The {motor.designation} never lifts it off a {rail_length:g} m rail."))
+                         RAIL_SPEED_GUIDELINE, "m/s", _sentence(said)))
     elif short := rail_short(rocket, rail_length):
         # No guidance at all, whatever the speed after a centimetre: the NAR Model Rocket Safety Code (6, Launcher)
         # asks for "rigid guidance until the rocket has attained a speed that ensures a stable flight".

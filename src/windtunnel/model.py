@@ -24,6 +24,7 @@ class Structure:
     material: str = ""
     mass: float | None = None       # measured mass (overrides the computed one)
     cg: float | None = None         # measured CG from the nose tip (overrides the computed one)
+    bare_kg: bool = False           # ``mass`` a bare number read in kg for want of a units mass (a slip's hint)
 
 
 @kept.hash_kept
@@ -232,6 +233,8 @@ class MassItem:
     # part's material, a mesh's --material, --density or --wall), "assumed" (a bare mesh as solid PLA) or "motor"
     # (a motor carried unlit, an upper stage's: its catalogue mass, ``stacking.unlit_motor``).
     origin: str = "given"
+    # Its mass a bare number read in kg for want of a mass in its file's units (``plausibility.mass_unit_slip``).
+    bare_kg: bool = False
 
 
 def impulse_class_number(impulse: float) -> int:

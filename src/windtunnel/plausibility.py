@@ -291,28 +291,73 @@ def _crammed(body: tuple[BodySegment, ...], masses: tuple, unit: str | None) -> 
     ogive's tip, where the nose is 1.6 mm across: STABLE 1.61 cal and GO for a rocket of 0.70 cal, NO-GO. A part's
     measured ``cg`` is held to the same test within the part itself (a nose's 5.1 g at "4.4" meant in cm, 4.4 mm
     from its tip, where its outline holds 0.9 g of lead: GO at 1.19 cal for a rocket of 0.99, NO-GO). ``unit``: the
-    one the masses were written in (``written_unit``; None: no file of the user's wrote them, no slip to name)."""
+    one the masses were written in (``written_unit``; None: no file of the user's wrote them, no slip to name).
+    A bare mass read in kg for want of a units mass that fits there in g or oz is that slip, not its position's
+    (the Alpha's clay, `mass = 1` meant as 1 g, was "did you mean 20 cm?")."""
     if unit is None or not body:
         return ()
     length = body[-1].x1
-    placed = [(f"'{m.name}' ({m.mass * 1000:.3g} g) is placed", m.mass, m.x, 0.0, length, "the rocket",
-               "its position") for m in masses if m.mass > 0 and m.origin == "given"]
+    placed = [(f"'{m.name}'", "is placed", m.mass, m.x, 0.0, length, "the rocket", "its position", m.bare_kg)
+              for m in masses if m.mass > 0 and m.origin == "given"]
     from .mass import body_part
-    placed += [(f"'{s.name}' ({part.mass * 1000:.3g} g) has its cg", part.mass, s.structure.cg, s.x0, s.x1,
-                f"the {_part_word(s, length)}", "its cg") for s in body if s.structure.cg is not None
+    placed += [(f"'{s.name}'", "has its cg", part.mass, s.structure.cg, s.x0, s.x1, f"the {_part_word(s, length)}",
+                "its cg", s.structure.bare_kg) for s in body if s.structure.cg is not None
                for part in [body_part(s)] if part.mass > 0]
-    for what, mass, x, lo, hi, where, check in placed:
-        need = mass / LEAD
-        if need <= CRAMMED * _room_around(body, x, lo, hi):
+    for name, verb, mass, x, lo, hi, where, check, bare in placed:
+        room = _room_around(body, x, lo, hi)
+        if mass / LEAD <= CRAMMED * room:
             continue
+        read = mass_readings(unit, lambda kg_per: mass * kg_per / LEAD <= room) if bare else []
+        if read:
+            return (Finding("size", "fail", _text_in(unit, x), "room for its mass",
+                            f"{MASS_UNSAID}: {name} is {units.plain(mass)} kg, and {where} has no room for it "
+                            f"{_text_in(unit, x)} from the nose tip (not even as lead); {mass_unit_hint(unit, read)}"),)
         written = units.to(x, unit)
         fits = [u for u in ("mm", "cm", "in", "m") if u != unit and lo <= (there := written * units.LENGTH[u]) <= hi
-                and need <= _room_around(body, there, lo, hi)]
+                and mass / LEAD <= _room_around(body, there, lo, hi)]
         hint = f"; did you mean {' or '.join(f'{written:g} {u}' for u in fits)}?" if fits else ""
         return (Finding("size", "fail", _text_in(unit, x), "room for its mass",
-                        f"{what} {_text_in(unit, x)} from the nose tip, where {where} has no room for it (not "
-                        f"even as lead); check {check}{hint}"),)
+                        f"{name} ({units.mass_words(mass)}) {verb} {_text_in(unit, x)} from the nose tip, where "
+                        f"{where} has no room for it (not even as lead); check {check}{hint}"),)
     return ()
+
+
+# A bare mass in a file whose units give none is read in kg; written in grams or ounces, it reads 1,000 or 35 times
+# too heavy (lb, 2.2 times, is too near kg to tell). Ounces first in a file of inches or feet, as its builder weighs.
+MASS_READINGS = ("g", "oz")
+MASS_UNSAID = "no mass unit is given (units has no mass), so bare masses are read in kg"
+
+
+def mass_readings(length_unit: str, fits) -> list[str]:
+    """The units of ``MASS_READINGS`` a bare kg mass was likely written in: those for which ``fits(kg per unit)``
+    (the rocket, its bare masses read in that unit, is plausible), in the order its builder would weigh in."""
+    order = MASS_READINGS[::-1] if length_unit in IMPERIAL else MASS_READINGS
+    return [u for u in order if fits(units.MASS[u])]
+
+
+def mass_unit_hint(length_unit: str, readings: list[str]) -> str:
+    """'did you mean units = { length = "in", mass = "oz" } (or mass = "g")?': the units table to write."""
+    length = f'length = "{length_unit}", ' if length_unit != "m" else ""
+    return (f'did you mean units = {{ {length}mass = "{readings[0]}" }}'
+            + "".join(f' (or mass = "{u}")' for u in readings[1:]) + "?")
+
+
+def bare_kg(rocket: Rocket) -> float:
+    """The kg of the rocket's masses written as bare numbers in a file whose units give no mass (read as kg)."""
+    from .mass import structure_parts
+    return sum(p.mass for p in structure_parts(rocket) if getattr(p.source, "bare_kg", False)
+               or getattr(getattr(p.source, "structure", None), "bare_kg", False))
+
+
+def mass_unit_slip(rocket: Rocket, fits) -> str | None:
+    """The hint to write a mass unit (``mass_unit_hint``) where the rocket's bare kg masses make it implausible and
+    another reading of them does not: ``fits(kg)`` says whether it is plausible with that many kg taken off it.
+    None: no bare masses, or no reading that fits."""
+    bare, unit = bare_kg(rocket), written_unit(rocket)
+    if not bare > 0 or unit is None:
+        return None
+    read = mass_readings(unit, lambda kg_per: fits(bare * (1.0 - kg_per)))
+    return mass_unit_hint(unit, read) if read else None
 
 
 def _room_around(body: tuple[BodySegment, ...], x: float, lo: float, hi: float) -> float:
@@ -343,6 +388,10 @@ def _density_problem(rocket: Rocket) -> tuple[float, str] | None:
     heaviest = max(parts, key=lambda p: p.mass, default=None)
     said = (f"the rocket weighs {units.to(structure, unit, 'mass'):.4g} {unit}"
             f"{' without its motor' if rocket.motor is not None else ''}, more than its outline full of steel")
+    hint = mass_unit_slip(rocket, lambda shed: (structure - shed) / volume <= DENSEST)
+    if hint is not None:   # (an 8 g parachute's `mass = 8` in a file whose units give none)
+        heavy = f" (its heaviest part, '{heaviest.name}', {units.plain(heaviest.mass)} kg)" if heaviest else ""
+        return density, f"{MASS_UNSAID}: {said}{heavy}; {hint}"
     if heaviest is not None:
         said += f"; its heaviest part, '{heaviest.name}', is {units.to(heaviest.mass, unit, 'mass'):.4g} {unit}"
     structure_of = getattr(heaviest.source, "structure", None) if heaviest is not None else None

@@ -207,6 +207,21 @@ def _canonical(unit: str) -> str:
     return ALIASES.get(folded) or _FOLDED.get(folded, unit)
 
 
+def plain(x: float, digits: int = 3) -> str:
+    """``x`` to ``digits`` significant digits, no exponent, no trailing zeros: 1000 → "1,000", 0.4 → "0.4"."""
+    if x == 0 or not math.isfinite(x):
+        return f"{x:g}"
+    places = max(0, digits - 1 - math.floor(math.log10(abs(x))))
+    text = f"{round(x, places):,.{places}f}"
+    return text.rstrip("0").rstrip(".") if "." in text else text
+
+
+def mass_words(kg: float) -> str:
+    """A mass as a sentence says it: grams under a kilogram, kilograms from one ("500 g", "11.3 g", "1 kg",
+    "8.04 kg"; never "1e+03 g")."""
+    return f"{plain(kg)} kg" if kg >= 1 else f"{plain(kg * 1000)} g"
+
+
 def to(value_si: float, unit: str, kind: str = "length") -> float:
     """An SI value expressed in ``unit``."""
     return value_si / KINDS[kind][unit]

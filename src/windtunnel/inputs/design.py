@@ -87,11 +87,12 @@ def _within(magnitude: float, bounds) -> bool:
 class _Table:
     """One TOML table being read: converts fields to SI and reports errors with the field's full name."""
 
-    def __init__(self, data: dict, where: str, file: str, allowed: set[str], length_unit: str, mass_unit: str):
+    def __init__(self, data: dict, where: str, file: str, allowed: set[str], length_unit: str, mass_unit: str,
+                 mass_said: bool = True):
         if not isinstance(data, dict):
             raise InputError(file, where, f"expected a table, got {data!r}")
         self.data, self.where, self.file = data, where, file
-        self.length_unit, self.mass_unit = length_unit, mass_unit
+        self.length_unit, self.mass_unit, self.mass_said = length_unit, mass_unit, mass_said
         if data.keys() <= allowed:   # (the usual case, checked at once; else the first unknown key is named)
             return
         for key in data:
@@ -156,6 +157,12 @@ class _Table:
 
     def mass(self, key, required=False, default=None, zero_ok=False):
         return self._quantity(key, "mass", self.mass_unit, required, default, not zero_ok, zero_ok, "mass")
+
+    def bare_kg(self, key: str) -> bool:
+        """Whether ``key`` is a bare number read in kg for want of a mass in the file's units: where the rocket
+        it makes is implausible, that unit is the slip to name (``plausibility.mass_unit_slip``)."""
+        raw = self.data.get(key)
+        return not self.mass_said and isinstance(raw, (int, float)) and not isinstance(raw, bool) and raw != 0
 
     def number(self, key, default=None, positive=False, nonnegative=False, limit: str | None = None):
         if key not in self.data:
@@ -226,7 +233,8 @@ class _Table:
         if cg is not None and extent is not None:
             self._cg_within(cg, *extent)
         return Structure(density=density or 0.0, thickness=None if solid_default and thickness is None else thickness,
-                         material=material or ("" if density is None else f"{density:g} kg/m³"), mass=mass, cg=cg)
+                         material=material or ("" if density is None else f"{density:g} kg/m³"), mass=mass, cg=cg,
+                         bare_kg=self.bare_kg("mass"))
 
     def _cg_within(self, cg: float, fore: float, aft: float) -> None:
         """Refuse a CG override outside the part (as a [[mass]] behind the tail is): a CG measured from the part's
@@ -325,9 +333,10 @@ def _tables(data: dict, file: str):
     """A factory of ``_Table`` readers in the file's ``units`` (validated here)."""
     unit_table = _Table(data.get("units", {}), "units", file, {"length", "mass"}, "m", "kg")
     length_unit, mass_unit = (_unit(unit_table, kind, default) for kind, default in (("length", "m"), ("mass", "kg")))
+    said = unit_table.has("mass")   # else a bare mass is read in kg: kept, to name that unit where it is the slip
 
     def table(raw, where, allowed):
-        return _Table(raw, where, file, allowed, length_unit, mass_unit)
+        return _Table(raw, where, file, allowed, length_unit, mass_unit, said)
     return table, length_unit, mass_unit
 
 
@@ -846,7 +855,7 @@ def _mass_item(t: _Table, rocket_length: float) -> MassItem:
     t._limit("inertia", inertia, "inertia")
     # zero allowed: "no nose weight" is where a sweep of it starts
     return MassItem(name=t.text("name", "mass"), mass=t.mass("mass", required=True, zero_ok=True), x=position,
-                    inertia=inertia)
+                    inertia=inertia, bare_kg=t.bare_kg("mass"))
 
 
 def _motor(t: _Table, base: Path, rocket_length: float) -> MotorMount:

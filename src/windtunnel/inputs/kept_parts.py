@@ -50,7 +50,7 @@ class _Read:
     def __init__(self, table):
         self.table = table
         tables = table if isinstance(table, tuple) else (table,)
-        self.key = tuple((t.where, t.file, t.length_unit, t.mass_unit, repr(t.data)) for t in tables)
+        self.key = tuple((t.where, t.file, t.length_unit, t.mass_unit, t.mass_said, repr(t.data)) for t in tables)
         self.hash = hash(self.key)
 
     def __eq__(self, other) -> bool:

@@ -1,0 +1,97 @@
+"""The parse fixer's findings: slips of a unit or a word in a design file, said as the slip they are."""
+import pytest
+
+import windtunnel
+from windtunnel import units
+from windtunnel.checks import assess, headline
+
+from test_checks import BASE
+
+# test_checks' Alpha-like design in mm with no mass unit and 0.5 g of clay 20 mm from the tip, written bare
+ALPHA = BASE.replace('units = { length = "mm", mass = "g" }', 'units = { length = "mm" }').replace(
+    'name = "parachute"\nmass = 8\nposition = 120', 'name = "clay"\nmass = 0.5\nposition = 20')
+
+BERTHA = """
+name = "Estes Big Bertha"
+units = { length = "inches" }
+
+[[component]]
+kind = "nose"
+shape = "ogive"
+length = 4.5
+diameter = 1.637
+thickness = 0.06
+material = "polystyrene"
+
+[[component]]
+kind = "body"
+length = 19.7
+diameter = 1.637
+thickness = 0.021
+material = "cardboard"
+
+[[fins]]
+count = 4
+root_chord = 3.75
+tip_chord = 2.0
+span = 2.5
+sweep = 1.75
+thickness = 0.094
+material = "balsa"
+
+[[mass]]
+name = "motor mount + rings + clay"
+mass = 0.4
+position = 20.5
+
+[[mass]]
+name = "parachute"
+mass = 0.35
+position = 8
+
+[motor]
+designation = "C6-5"
+mount_diameter = 0.736
+"""
+
+UNSAID = "No mass unit is given (units has no mass), so bare masses are read in kg"
+
+
+def _checks(path):
+    a = assess(windtunnel.analyze(windtunnel.load(path)))
+    return a, {c.name: c for c in a.checks}
+
+
+def test_a_bare_mass_read_in_kg_names_the_mass_unit_not_the_position(write_design):
+    """`mass = 1` (1 g of clay) in a file whose units give only a length was read as 1 kg, and the no-go blamed its
+    place: "'clay' (1e+03 g) is placed 20 mm from the nose tip …; did you mean 20 cm?". The mass unit is named (0.5
+    here: this outline's 1 kg is denser than steel, refused on reading, test_plausibility's test)."""
+    a, checks = _checks(write_design(ALPHA))
+    assert headline(a) == (f"{UNSAID}: 'clay' is 0.5 kg, and the rocket has no room for it 20 mm from the nose tip "
+                           '(not even as lead); did you mean units = { length = "mm", mass = "g" } (or mass = "oz")?')
+    assert "20 cm" not in checks["size"].message and "1e+03" not in checks["size"].message
+    assert checks["rail_exit_speed"].message.startswith(f"{UNSAID}: the C6 never lifts its 535 g off a 1 m rail")
+
+
+def test_a_mass_written_in_kg_keeps_the_position_hint(write_design):
+    """The same mass written with its unit is no slip of the mass unit: its position is checked."""
+    a, checks = _checks(write_design(ALPHA.replace("mass = 0.5\n", 'mass = "0.5 kg"\n')))
+    assert checks["size"].message == ("'clay' (500 g) is placed 20 mm from the nose tip, where the rocket has no room "
+                                      "for it (not even as lead); check its position; did you mean 20 cm?")
+    assert checks["rail_exit_speed"].message == "The C6 never lifts it off a 1 m rail."
+
+
+def test_a_rocket_too_heavy_to_lift_for_its_bare_kg_masses_names_ounces_in_an_inch_file(write_design):
+    """The Big Bertha's 0.4 and 0.35 (ounces) read as kg: 820 g on a C6, "The C6 never lifts it off a 1 m rail",
+    no word of the mass unit. In a file of inches ounces are named first."""
+    a, checks = _checks(write_design(BERTHA))
+    assert headline(a) == (f"{UNSAID}: the C6 never lifts its 819 g off a 1 m rail; did you mean units = "
+                           '{ length = "in", mass = "oz" } (or mass = "g")?')
+    a, checks = _checks(write_design(BERTHA.replace('{ length = "inches" }', '{ length = "inches", mass = "kg" }')))
+    assert headline(a) == "The C6 never lifts it off a 1 m rail."   # kg said: the user's own
+
+
+@pytest.mark.parametrize("kg, said", [(1.0, "1 kg"), (0.5, "500 g"), (0.0004, "0.4 g"), (0.01134, "11.3 g"),
+                                      (8.041, "8.04 kg"), (1234.0, "1,234 kg")])
+def test_mass_words_have_sensible_digits(kg, said):
+    assert units.mass_words(kg) == said
