@@ -95,3 +95,31 @@ def test_a_rocket_too_heavy_to_lift_for_its_bare_kg_masses_names_ounces_in_an_in
                                       (8.041, "8.04 kg"), (1234.0, "1,234 kg")])
 def test_mass_words_have_sensible_digits(kg, said):
     assert units.mass_words(kg) == said
+
+
+@pytest.mark.parametrize("typed, inches", [("1/8 in", 0.125), ('3/16"', 0.1875), ("1 1/2 in", 1.5),
+                                           ("1-1/2 in", 1.5), ("1/8in", 0.125), ("11/2 in", 5.5)])
+def test_fractional_inches_are_read_as_kit_instructions_write_them(typed, inches):
+    """'"1/8 in"' was "unknown length unit '/8 in'", "1 1/2 in" not a number with a unit."""
+    assert units.parse(typed, "length", "mm") == pytest.approx(inches * 0.0254)
+    assert units.split(typed, "mm") == (pytest.approx(inches), "in")
+
+
+@pytest.mark.parametrize("typed, said", [
+    ("1.5/2 in", "'1.5/2 in' is not a fraction windtunnel reads: write it with whole numbers (\"1/8 in\", "
+                 "\"1 1/2 in\" or \"1-1/2 in\") or as a decimal (\"0.125 in\")"),
+    ("1 - 1/2 in", "'1 - 1/2 in' is not a fraction windtunnel reads"),
+    ("1/2/3 in", "'1/2/3 in' is not a fraction windtunnel reads"),
+    ("1/0 in", "'1/0 in' divides by zero"),
+    ("1/8", "'1/8' is a fraction with no unit, where a bare number is mm: give its unit (\"1/8 in\")")])
+def test_a_fraction_not_read_is_refused_saying_what_to_write(typed, said):
+    with pytest.raises(units.UnitError) as caught:
+        units.parse(typed, "length", "mm")
+    assert str(caught.value).startswith(said)
+
+
+def test_a_fraction_in_a_design_file_is_read_and_a_bare_one_in_an_inch_file_is_inches(write_design):
+    rocket = windtunnel.load(write_design(BASE.replace("thickness = 0.5", 'thickness = "1/64 in"')))
+    assert rocket.body[1].structure.thickness == pytest.approx(0.0254 / 64)
+    assert units.parse("1/8", "length", "in") == pytest.approx(0.003175)
+    assert units.parse("5 m/s", "speed", "m/s") == 5.0   # a slash in the unit is no fraction

@@ -45,6 +45,15 @@ _SPELLED = {"NORTH": "N", "EAST": "E", "SOUTH": "S", "WEST": "W", "NORTHEAST": "
 _QUANTITY = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*([^\s\d].*?)?\s*$")
 
 
+# A fraction as kit instructions and hobby shops write one: "1/8 in", '3/16"', a whole number before it after a space
+# or a hyphen ("1 1/2 in", "1-1/2 in"); whole numbers only. "1 - 1/2" (a sum?) and "1.5/2" are refused, not guessed.
+_FRACTION = re.compile(r"^\s*([-+]?)(?:(\d+)(?:\s+|-))?(\d+)\s*/\s*(\d+)\s*([^\s\d/].*?)?\s*$")
+_SLASHED = re.compile(r"^\s*[-+]?[\d.\s-]*/")   # a slash in the number ("5 m/s" has its slash in the unit)
+# Default units a bare fraction is not meant in: "1/8" in a file of mm is 1/8 in, not 0.125 mm (fractions are of
+# inches and ounces), so its unit is asked for.
+_NO_FRACTIONS = {"m", "cm", "mm", "kg", "g"}
+FRACTION_UNIT = {"length": "in", "mass": "oz"}
+
 _DECIMAL_COMMA = re.compile(r"[-+]?\d*,\d+(?:[eE][-+]?\d+)?")
 # A comma that may group thousands: "1,000", "12,500" (a decimal comma too?), "1,000,000", "1,000.5" (surely).
 _MAYBE_THOUSANDS = re.compile(r"[-+]?[1-9]\d{0,2},\d{3}")
@@ -144,12 +153,11 @@ def parse(value, kind: str, default_unit: str) -> float:
         return _finite(float(value) * table[default_unit], value)
     if not isinstance(value, str):
         raise UnitError(f"expected a {kind} (a number or a string such as \"24 mm\"), got {value!r}")
-    if "," in value:   # (a number written with a comma has one; most have none)
-        refuse_decimal_comma(value)
-    match = _QUANTITY.match(value)
-    if not match:
-        raise UnitError(f"{value!r} is not a number with a unit (such as \"{EXAMPLES[kind]}\")")
-    number, unit = float(match.group(1)), _canonical(match.group(2) or default_unit)
+    number, written = _quantity(value, EXAMPLES[kind])
+    if written is None and "/" in value and default_unit in _NO_FRACTIONS:
+        raise UnitError(f"{value!r} is a fraction with no unit, where a bare number is {default_unit}: give its "
+                        f"unit (\"{value.strip()} {FRACTION_UNIT.get(kind, default_unit)}\")")
+    unit = _canonical(written or default_unit)
     if unit not in table:
         raise UnitError(f"unknown {kind} unit {unit!r} in {value!r} (known: {', '.join(table)}){_case_kept(unit)}")
     return _finite(number * table[unit], value)
@@ -170,11 +178,34 @@ def split(value, default_unit: str) -> tuple[float, str]:
     """(number, unit) of a quantity as written: ``"36"`` → (36.0, default_unit), ``"2 in"`` → (2.0, "in")."""
     if isinstance(value, (int, float)) and not isinstance(value, bool):
         return float(value), default_unit
-    refuse_decimal_comma(str(value))
-    match = _QUANTITY.match(str(value))
+    number, unit = _quantity(str(value), EXAMPLES["length"])
+    return number, _canonical(unit or default_unit)
+
+
+def _quantity(value: str, example: str) -> tuple[float, str | None]:
+    """(number, the unit as written or None) of a quantity typed: a decimal ("0.125 in") or a fraction ("1/8 in",
+    "1 1/2 in", "1-1/2 in"); anything else is a ``UnitError`` (``example``: a quantity of the kind to show)."""
+    if "," in value:   # (a number written with a comma has one; most have none)
+        refuse_decimal_comma(value)
+    if _SLASHED.match(value):
+        return _fraction(value)
+    match = _QUANTITY.match(value)
     if not match:
-        raise UnitError(f"{value!r} is not a number with a unit (such as \"24.8 mm\")")
-    return float(match.group(1)), _canonical(match.group(2) or default_unit)
+        raise UnitError(f"{value!r} is not a number with a unit (such as \"{example}\")")
+    return float(match.group(1)), match.group(2)
+
+
+def _fraction(value: str) -> tuple[float, str | None]:
+    """``_quantity`` of a fraction: whole numbers over a whole number, after a whole number and a space or hyphen."""
+    match = _FRACTION.match(value)
+    if not match:
+        raise UnitError(f"{value!r} is not a fraction windtunnel reads: write it with whole numbers (\"1/8 in\", "
+                        "\"1 1/2 in\" or \"1-1/2 in\") or as a decimal (\"0.125 in\")")
+    sign, whole, top, bottom, unit = match.groups()
+    if int(bottom) == 0:
+        raise UnitError(f"{value!r} divides by zero")
+    number = int(whole or 0) + int(top) / int(bottom)
+    return (-number if sign == "-" else number), unit
 
 
 def unit_name(text: str, kind: str) -> str:
