@@ -123,3 +123,18 @@ def test_a_fraction_in_a_design_file_is_read_and_a_bare_one_in_an_inch_file_is_i
     assert rocket.body[1].structure.thickness == pytest.approx(0.0254 / 64)
     assert units.parse("1/8", "length", "in") == pytest.approx(0.003175)
     assert units.parse("5 m/s", "speed", "m/s") == 5.0   # a slash in the unit is no fraction
+
+
+@pytest.mark.parametrize("typed, kind", [("plastic", "plastic"), ("Plastics", "plastic"), ("wood", "wood"),
+                                         ("3D printed", "filament"), ("metal", "metal")])
+def test_a_kind_of_material_names_the_tables_materials_of_that_kind(run_cli, write_design, typed, kind):
+    """`material = "plastic"` was "did you mean 'pla'?" (the nearest string): PLA is 1,240 kg/m³, a kit's
+    polystyrene 1,050. The kind's materials are named to choose from."""
+    from windtunnel import materials
+    path = write_design(BASE.replace('material = "polystyrene"', f'material = "{typed}"', 1))
+    code, out, err = run_cli("analyze", path)
+    listed = ", ".join(materials.KINDS[kind])
+    assert code == 2 and err.strip().endswith(f"component[0].material: unknown material {typed!r} (which {kind}? the "
+                                              f"table has {listed}); or give density = … kg/m³"), err
+    assert "pla" in materials.KINDS["plastic"] and "polystyrene" in materials.KINDS["plastic"]
+    assert materials.unknown_hint("balsa wod") == " (did you mean 'balsa'?)"   # a misspelling: the nearest still

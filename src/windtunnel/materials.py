@@ -47,6 +47,18 @@ DENSITY = {
 ALIASES = {"g10": "fibreglass", "fr4": "fibreglass", "acetal": "delrin", "pom": "delrin", "polyoxymethylene": "delrin",
            "lexan": "polycarbonate"}
 
+# Words for a kind of material, not a material: each has its own density (PLA 1,240 kg/m³ and polystyrene 1,050 are
+# both "plastic"; balsa 170 and birch 670 both "wood"), so the table's of that kind are named to choose from, never
+# the nearest string ("plastic" read as "pla").
+KINDS = {"plastic": ("polystyrene", "abs", "pla", "petg", "nylon", "polycarbonate", "acrylic", "pvc", "delrin"),
+         "filament": ("pla", "abs", "petg", "nylon"),
+         "wood": ("balsa", "basswood", "birch", "plywood", "spruce", "maple", "pine"),
+         "metal": ("aluminium", "brass", "steel", "titanium"),
+         "foam": ("styrofoam", "depron"),
+         "composite": ("fibreglass", "carbon fibre", "kraft phenolic", "blue tube")}
+KIND_WORDS = {"plastics": "plastic", "3d print": "filament", "3d printed": "filament",
+              "wooden": "wood", "hardwood": "wood", "metals": "metal", "foam board": "foam"}
+
 
 def _forms(name: str, loose: bool = False) -> list[str]:
     """The ways a material's name is written, the table's first: in any case, spacing or hyphens ("blue-tube"),
@@ -87,3 +99,14 @@ def nearest(name: str) -> str | None:
         return max(difflib.SequenceMatcher(None, form, key).ratio() for form in _forms(name, loose=True))
     best = max(sorted(DENSITY), key=likeness)
     return best if likeness(best) >= 0.6 else None
+
+
+def unknown_hint(name: str) -> str:
+    """What to say of an unknown material ``name``: the table's materials of its kind (" (which plastic? the table
+    has polystyrene, abs, …)"), else the nearest name (" (did you mean 'balsa'?)"), else ""."""
+    words = " ".join(name.lower().replace("-", " ").replace("_", " ").split())
+    kind = KIND_WORDS.get(words, words)
+    if kind in KINDS:
+        return f" (which {kind}? the table has {', '.join(KINDS[kind])})"
+    near = nearest(name)
+    return f" (did you mean '{near}'?)" if near else ""

@@ -221,10 +221,8 @@ class _Table:
             try:
                 density = materials.density(material)
             except KeyError:
-                near = materials.nearest(material)
-                hint = f" (did you mean '{near}'?)" if near else ""
-                raise self.error("material",
-                                 f"unknown material {material!r}{hint}; or give density = … kg/m³") from None
+                raise self.error("material", f"unknown material {material!r}{materials.unknown_hint(material)}; "
+                                             "or give density = … kg/m³") from None
         thickness = self.length("thickness", positive=True)
         mass = self.mass("mass")
         if density is None and mass is None:

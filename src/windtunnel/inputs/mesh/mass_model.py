@@ -44,9 +44,8 @@ def density_of(material, density, file) -> tuple[float, str]:
         try:
             return materials.density(material), material
         except KeyError:
-            near = materials.nearest(material)
-            hint = f" (did you mean '{near}'?)" if near else ""
-            raise InputError(file, "--material", f"unknown material {material!r}{hint}; or give --density") from None
+            raise InputError(file, "--material", f"unknown material {material!r}{materials.unknown_hint(material)}; "
+                                                 "or give --density") from None
     return materials.density(DEFAULT_MATERIAL), ""
 
 
