@@ -138,3 +138,28 @@ def test_a_kind_of_material_names_the_tables_materials_of_that_kind(run_cli, wri
                                               f"table has {listed}); or give density = … kg/m³"), err
     assert "pla" in materials.KINDS["plastic"] and "polystyrene" in materials.KINDS["plastic"]
     assert materials.unknown_hint("balsa wod") == " (did you mean 'balsa'?)"   # a misspelling: the nearest still
+
+
+@pytest.mark.parametrize("typed, shape", [("tangent ogive", "ogive"), ("Tangent-Ogive", "ogive"),
+                                          ("von Kármán", "vonkarman"), ("LV-Haack", "lvhaack"), ("power series", "power")])
+def test_a_shape_s_other_name_is_read_as_the_shape(write_design, typed, shape):
+    """`shape = "tangent ogive"` was "unknown value 'tangent ogive'" with no word of ogive."""
+    rocket = windtunnel.load(write_design(BASE.replace('shape = "ogive"', f'shape = "{typed}"', 1)))
+    assert rocket.body[0].shape == shape
+
+
+@pytest.mark.parametrize("text, said", [
+    ('shape = "secant ogive"', 'component[0].shape: a secant ogive is shape = "ogive" with its parameter below 1'),
+    ('shape = "tangent ogive"\nparameter = 0.5', "component[0].shape: a tangent ogive's parameter is 1 (below 1 is "
+                                                 'a secant ogive): write shape = "ogive" with parameter = 0.5'),
+    ('shape = "tangent ogiv"', "component[0].shape: unknown value 'tangent ogiv' (did you mean 'ogive'? choose from "
+                               "conical, ogive,")])
+def test_an_ogive_named_against_its_parameter_or_misspelt_is_refused_saying_which(run_cli, write_design, text, said):
+    code, out, err = run_cli("analyze", write_design(BASE.replace('shape = "ogive"', text, 1)))
+    assert code == 2 and said in err, err
+
+
+def test_a_secant_ogive_with_its_parameter_is_that_ogive(write_design):
+    text = BASE.replace('shape = "ogive"', 'shape = "secant ogive"\nparameter = 0.5', 1)
+    nose = windtunnel.load(write_design(text)).body[0]
+    assert (nose.shape, nose.parameter) == ("ogive", 0.5)

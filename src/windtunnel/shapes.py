@@ -19,6 +19,31 @@ PARAMETERS = {
 }
 
 
+# The full names a shape is written by (catalogues, OpenRocket's menu), in any case, spacing or hyphens: read as the
+# shape. A tangent ogive is the ogive at its parameter 1, a secant ogive one below 1 (``ogive_named`` holds them to it).
+# A short word ("cone") is asked about instead, with the nearest choice.
+SPELLINGS = {"tangent ogive": "ogive", "secant ogive": "ogive", "von karman": "vonkarman", "karman": "vonkarman",
+             "ld haack": "vonkarman", "lv haack": "lvhaack", "power series": "power", "haack series": "haack"}
+
+
+def spelled(raw: str) -> str | None:
+    """The shape a name of ``SPELLINGS`` is written for ("Tangent-Ogive" → "tangent ogive"), else None."""
+    words = " ".join(raw.lower().replace("-", " ").replace("_", " ").replace("á", "a").split())
+    return next((name for name in SPELLINGS if words in (name, name.replace(" ", ""))), None)
+
+
+def ogive_named(name: str, parameter: float | None, given: bool) -> str | None:
+    """Why a "tangent ogive" or "secant ogive" (``name``, a ``SPELLINGS`` name) is not one with its ``parameter``
+    (``given``: written in the file), else None: the tangent's is 1, a secant's below 1 (which, its builder knows)."""
+    if name == "tangent ogive" and given and parameter != 1.0:
+        return (f"a tangent ogive's parameter is 1 (below 1 is a secant ogive): write shape = \"ogive\" with "
+                f"parameter = {parameter:g}, or leave the parameter out")
+    if name == "secant ogive" and not (given and parameter < 1.0):
+        return ("a secant ogive is shape = \"ogive\" with its parameter below 1 (1 is the tangent ogive, 0 a cone, "
+                "OpenRocket's shape parameter): give its parameter")
+    return None
+
+
 def default_parameter(shape: str) -> float | None:
     return PARAMETERS[shape][0] if shape in PARAMETERS else None
 

@@ -191,7 +191,9 @@ class _Table:
         check = limits.check_bearing if compass else limits.check
         return math.radians(check(limit, degrees, self.file, self.name(key)))
 
-    def text(self, key, default=None, choices=None):
+    def text(self, key, default=None, choices=None, spellings: dict | None = None):
+        """A string field; with ``choices``, one of them (in any case), an unknown one answered with the nearest
+        choice, or the choice of the nearest of ``spellings`` (other names of the choices: "tangent ogiv")."""
         if key not in self.data:
             return default
         raw = self.data[key]
@@ -203,8 +205,8 @@ class _Table:
             same = next((c for c in choices if c.casefold() == raw.strip().casefold()), None)
             if same is not None:
                 return same
-            near = nearest_choice(raw, choices)
-            hint = f"did you mean '{near}'? " if near else ""
+            near = nearest_choice(raw, [*choices, *(spellings or ())])
+            hint = f"did you mean '{(spellings or {}).get(near, near)}'? " if near else ""
             raise self.error(key, f"unknown value {raw!r} ({hint}choose from {', '.join(choices)})")
         return raw
 
@@ -626,8 +628,7 @@ def _body(tables, x: float = 0.0, pod: bool = False, lower: bool = False) -> tup
             r_aft = t.length("diameter", required=True, positive=True, limit="diameter") / 2.0
             r_fore = 0.0 if kind == "nose" else r_aft
             default_shape = "ogive" if kind == "nose" else "conical"
-        shape = t.text("shape", default_shape, choices=list(shapes.SHAPES)) if kind != "body" else "conical"
-        parameter = _shape_parameter(t, shape)
+        shape, parameter = _shape(t, default_shape) if kind != "body" else ("conical", None)
         why = shapes.impossible(shape, length, r_fore, r_aft, parameter)
         if why:
             raise t.error("shape", why)
@@ -659,6 +660,19 @@ def _wall_past_axis(segments: list[BodySegment], t: "_Table", i: int, wall: floa
         said += (f"; did you mean {units.to(wide, u):.4g} {fits} (the part {where} it is {across} across)?" if fits
                  else f"; is the diameter in another unit (the part {where} it is {across} across)?")
     return t.error("thickness", said)
+
+
+def _shape(t: _Table, default: str) -> tuple[str, float | None]:
+    """A nose's or transition's shape and its parameter; a shape's other name ("tangent ogive", "von karman") is
+    read as the shape (``shapes.SPELLINGS``), a tangent or secant ogive held to its parameter."""
+    raw = t.data.get("shape")
+    name = shapes.spelled(raw) if isinstance(raw, str) else None
+    shape = shapes.SPELLINGS[name] if name else t.text("shape", default, list(shapes.SHAPES), shapes.SPELLINGS)
+    parameter = _shape_parameter(t, shape)
+    why = shapes.ogive_named(name, parameter, t.has("parameter")) if name else None
+    if why:
+        raise t.error("shape", why)
+    return shape, parameter
 
 
 def _shape_parameter(t: _Table, shape: str) -> float | None:
