@@ -163,3 +163,15 @@ def test_a_secant_ogive_with_its_parameter_is_that_ogive(write_design):
     text = BASE.replace('shape = "ogive"', 'shape = "secant ogive"\nparameter = 0.5', 1)
     nose = windtunnel.load(write_design(text)).body[0]
     assert (nose.shape, nose.parameter) == ("ogive", 0.5)
+
+
+@pytest.mark.parametrize("written, table", [
+    ('"mm"', 'units = { length = "mm", mass = "g" } (mass: the unit its masses are in; left out, they are kg)'),
+    ('"inches"', 'units = { length = "inches", mass = "oz" }'),
+    ('"g"', 'units = { length = "mm", mass = "g" } (length: the unit its sizes are in; left out, they are metres)'),
+    ("5", 'units = { length = "mm", mass = "g" } (the units its numbers are written in)')])
+def test_units_written_as_a_word_shows_the_table_it_needs(run_cli, write_design, written, table):
+    """`units = "mm"` was "units: expected a table, got 'mm'", with no word of `{ length = "mm" }`."""
+    path = write_design(BASE.replace('units = { length = "mm", mass = "g" }', f"units = {written}"))
+    code, out, err = run_cli("analyze", path)
+    assert code == 2 and f"{path}: units: expected a table, got " in err and f": write {table}" in err, err

@@ -331,13 +331,39 @@ def load(path: str | Path, stage: int | None = None, motors: dict | None = None)
 
 def _tables(data: dict, file: str):
     """A factory of ``_Table`` readers in the file's ``units`` (validated here)."""
-    unit_table = _Table(data.get("units", {}), "units", file, {"length", "mass"}, "m", "kg")
+    written = data.get("units", {})
+    if not isinstance(written, dict):
+        raise InputError(file, "units", _units_form(written))
+    unit_table = _Table(written, "units", file, {"length", "mass"}, "m", "kg")
     length_unit, mass_unit = (_unit(unit_table, kind, default) for kind, default in (("length", "m"), ("mass", "kg")))
     said = unit_table.has("mass")   # else a bare mass is read in kg: kept, to name that unit where it is the slip
 
     def table(raw, where, allowed):
         return _Table(raw, where, file, allowed, length_unit, mass_unit, said)
     return table, length_unit, mass_unit
+
+
+def _units_form(written) -> str:
+    """What to write for a ``units`` that is no table (``units = "mm"``): the table, with the unit given in it and
+    the other kind's (a table without ``mass`` reads bare masses in kg, ``plausibility.mass_unit_slip``)."""
+    said = f"expected a table, got {written!r}"[:120]
+    text = written.strip() if isinstance(written, str) else ""
+    if _named(text, "length"):
+        weight = "oz" if units.unit_name(text, "length") in ("in", "ft") else "g"
+        return (f'{said}: write units = {{ length = "{text}", mass = "{weight}" }} (mass: the unit its masses are '
+                "in; left out, they are kg)")
+    if _named(text, "mass"):
+        return (f'{said}: write units = {{ length = "mm", mass = "{text}" }} (length: the unit its sizes are in; '
+                "left out, they are metres)")
+    return f'{said}: write units = {{ length = "mm", mass = "g" }} (the units its numbers are written in)'
+
+
+def _named(text: str, kind: str) -> bool:
+    try:
+        units.unit_name(text, kind)
+    except units.UnitError:
+        return False
+    return True
 
 
 def _unit(unit_table: _Table, kind: str, default: str) -> str:
