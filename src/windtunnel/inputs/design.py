@@ -87,11 +87,12 @@ def _within(magnitude: float, bounds) -> bool:
 class _Table:
     """One TOML table being read: converts fields to SI and reports errors with the field's full name."""
 
-    def __init__(self, data: dict, where: str, file: str, allowed: set[str], length_unit: str, mass_unit: str):
+    def __init__(self, data: dict, where: str, file: str, allowed: set[str], length_unit: str, mass_unit: str,
+                 mass_said: bool = True):
         if not isinstance(data, dict):
             raise InputError(file, where, f"expected a table, got {data!r}")
         self.data, self.where, self.file = data, where, file
-        self.length_unit, self.mass_unit = length_unit, mass_unit
+        self.length_unit, self.mass_unit, self.mass_said = length_unit, mass_unit, mass_said
         if data.keys() <= allowed:   # (the usual case, checked at once; else the first unknown key is named)
             return
         for key in data:
@@ -157,6 +158,12 @@ class _Table:
     def mass(self, key, required=False, default=None, zero_ok=False):
         return self._quantity(key, "mass", self.mass_unit, required, default, not zero_ok, zero_ok, "mass")
 
+    def bare_kg(self, key: str) -> bool:
+        """Whether ``key`` is a bare number read in kg for want of a mass in the file's units: where the rocket
+        it makes is implausible, that unit is the slip to name (``plausibility.mass_unit_slip``)."""
+        raw = self.data.get(key)
+        return not self.mass_said and isinstance(raw, (int, float)) and not isinstance(raw, bool) and raw != 0
+
     def number(self, key, default=None, positive=False, nonnegative=False, limit: str | None = None):
         if key not in self.data:
             return default
@@ -184,7 +191,9 @@ class _Table:
         check = limits.check_bearing if compass else limits.check
         return math.radians(check(limit, degrees, self.file, self.name(key)))
 
-    def text(self, key, default=None, choices=None):
+    def text(self, key, default=None, choices=None, spellings: dict | None = None):
+        """A string field; with ``choices``, one of them (in any case), an unknown one answered with the nearest
+        choice, or the choice of the nearest of ``spellings`` (other names of the choices: "tangent ogiv")."""
         if key not in self.data:
             return default
         raw = self.data[key]
@@ -196,8 +205,8 @@ class _Table:
             same = next((c for c in choices if c.casefold() == raw.strip().casefold()), None)
             if same is not None:
                 return same
-            near = nearest_choice(raw, choices)
-            hint = f"did you mean '{near}'? " if near else ""
+            near = nearest_choice(raw, [*choices, *(spellings or ())])
+            hint = f"did you mean '{(spellings or {}).get(near, near)}'? " if near else ""
             raise self.error(key, f"unknown value {raw!r} ({hint}choose from {', '.join(choices)})")
         return raw
 
@@ -214,10 +223,8 @@ class _Table:
             try:
                 density = materials.density(material)
             except KeyError:
-                near = materials.nearest(material)
-                hint = f" (did you mean '{near}'?)" if near else ""
-                raise self.error("material",
-                                 f"unknown material {material!r}{hint}; or give density = … kg/m³") from None
+                raise self.error("material", f"unknown material {material!r}{materials.unknown_hint(material)}; "
+                                             "or give density = … kg/m³") from None
         thickness = self.length("thickness", positive=True)
         mass = self.mass("mass")
         if density is None and mass is None:
@@ -226,7 +233,8 @@ class _Table:
         if cg is not None and extent is not None:
             self._cg_within(cg, *extent)
         return Structure(density=density or 0.0, thickness=None if solid_default and thickness is None else thickness,
-                         material=material or ("" if density is None else f"{density:g} kg/m³"), mass=mass, cg=cg)
+                         material=material or ("" if density is None else f"{density:g} kg/m³"), mass=mass, cg=cg,
+                         bare_kg=self.bare_kg("mass"))
 
     def _cg_within(self, cg: float, fore: float, aft: float) -> None:
         """Refuse a CG override outside the part (as a [[mass]] behind the tail is): a CG measured from the part's
@@ -323,12 +331,39 @@ def load(path: str | Path, stage: int | None = None, motors: dict | None = None)
 
 def _tables(data: dict, file: str):
     """A factory of ``_Table`` readers in the file's ``units`` (validated here)."""
-    unit_table = _Table(data.get("units", {}), "units", file, {"length", "mass"}, "m", "kg")
+    written = data.get("units", {})
+    if not isinstance(written, dict):
+        raise InputError(file, "units", _units_form(written))
+    unit_table = _Table(written, "units", file, {"length", "mass"}, "m", "kg")
     length_unit, mass_unit = (_unit(unit_table, kind, default) for kind, default in (("length", "m"), ("mass", "kg")))
+    said = unit_table.has("mass")   # else a bare mass is read in kg: kept, to name that unit where it is the slip
 
     def table(raw, where, allowed):
-        return _Table(raw, where, file, allowed, length_unit, mass_unit)
+        return _Table(raw, where, file, allowed, length_unit, mass_unit, said)
     return table, length_unit, mass_unit
+
+
+def _units_form(written) -> str:
+    """What to write for a ``units`` that is no table (``units = "mm"``): the table, with the unit given in it and
+    the other kind's (a table without ``mass`` reads bare masses in kg, ``plausibility.mass_unit_slip``)."""
+    said = f"expected a table, got {written!r}"[:120]
+    text = written.strip() if isinstance(written, str) else ""
+    if _named(text, "length"):
+        weight = "oz" if units.unit_name(text, "length") in ("in", "ft") else "g"
+        return (f'{said}: write units = {{ length = "{text}", mass = "{weight}" }} (mass: the unit its masses are '
+                "in; left out, they are kg)")
+    if _named(text, "mass"):
+        return (f'{said}: write units = {{ length = "mm", mass = "{text}" }} (length: the unit its sizes are in; '
+                "left out, they are metres)")
+    return f'{said}: write units = {{ length = "mm", mass = "g" }} (the units its numbers are written in)'
+
+
+def _named(text: str, kind: str) -> bool:
+    try:
+        units.unit_name(text, kind)
+    except units.UnitError:
+        return False
+    return True
 
 
 def _unit(unit_table: _Table, kind: str, default: str) -> str:
@@ -619,8 +654,7 @@ def _body(tables, x: float = 0.0, pod: bool = False, lower: bool = False) -> tup
             r_aft = t.length("diameter", required=True, positive=True, limit="diameter") / 2.0
             r_fore = 0.0 if kind == "nose" else r_aft
             default_shape = "ogive" if kind == "nose" else "conical"
-        shape = t.text("shape", default_shape, choices=list(shapes.SHAPES)) if kind != "body" else "conical"
-        parameter = _shape_parameter(t, shape)
+        shape, parameter = _shape(t, default_shape) if kind != "body" else ("conical", None)
         why = shapes.impossible(shape, length, r_fore, r_aft, parameter)
         if why:
             raise t.error("shape", why)
@@ -652,6 +686,19 @@ def _wall_past_axis(segments: list[BodySegment], t: "_Table", i: int, wall: floa
         said += (f"; did you mean {units.to(wide, u):.4g} {fits} (the part {where} it is {across} across)?" if fits
                  else f"; is the diameter in another unit (the part {where} it is {across} across)?")
     return t.error("thickness", said)
+
+
+def _shape(t: _Table, default: str) -> tuple[str, float | None]:
+    """A nose's or transition's shape and its parameter; a shape's other name ("tangent ogive", "von karman") is
+    read as the shape (``shapes.SPELLINGS``), a tangent or secant ogive held to its parameter."""
+    raw = t.data.get("shape")
+    name = shapes.spelled(raw) if isinstance(raw, str) else None
+    shape = shapes.SPELLINGS[name] if name else t.text("shape", default, list(shapes.SHAPES), shapes.SPELLINGS)
+    parameter = _shape_parameter(t, shape)
+    why = shapes.ogive_named(name, parameter, t.has("parameter")) if name else None
+    if why:
+        raise t.error("shape", why)
+    return shape, parameter
 
 
 def _shape_parameter(t: _Table, shape: str) -> float | None:
@@ -846,7 +893,7 @@ def _mass_item(t: _Table, rocket_length: float) -> MassItem:
     t._limit("inertia", inertia, "inertia")
     # zero allowed: "no nose weight" is where a sweep of it starts
     return MassItem(name=t.text("name", "mass"), mass=t.mass("mass", required=True, zero_ok=True), x=position,
-                    inertia=inertia)
+                    inertia=inertia, bare_kg=t.bare_kg("mass"))
 
 
 def _motor(t: _Table, base: Path, rocket_length: float) -> MotorMount:
