@@ -48,6 +48,14 @@ ALIASES = {"g10": "fibreglass", "fr4": "fibreglass", "acetal": "delrin", "pom": 
            "lexan": "polycarbonate"}
 
 
+# The materials a nose cone or tail cone is moulded, printed, rolled or laid up from as a shell, never solid: kit
+# noses are moulded polystyrene, printed ones a few perimeters of filament, high-power ones laid-up glass or carbon,
+# a classroom one rolled card. Wood, foam and cork noses are turned or carved solid; metal ones are spun or machined
+# (either), Delrin ones machined solid.
+SHELLS = frozenset({"polystyrene", "abs", "pla", "petg", "nylon", "polycarbonate", "acrylic", "pvc", "fibreglass",
+                    "fiberglass", "carbon fibre", "carbon fiber", "paper", "cardboard"})
+
+
 def _forms(name: str, loose: bool = False) -> list[str]:
     """The ways a material's name is written, the table's first: in any case, spacing or hyphens ("blue-tube"),
     "bass wood" for basswood, and "balsa wood" or "balsawood" for balsa (with "wood" dropped: 'basswood', the

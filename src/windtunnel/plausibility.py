@@ -125,7 +125,7 @@ def review(rocket: Rocket) -> tuple[Finding, ...]:
     ahead, after = _unfinned(_Unfinned(rocket.body, rocket.length, rocket.motor, rocket.length_unit, rocket.source,
                                        rocket.unlit_motors, rocket.pod_motors))
     return (*ahead, *motor_mass(rocket), *_density(rocket), *_fins(rocket), *_tube_fins(rocket), *after,
-            *_steps(rocket), *_guides(rocket), *_pods(rocket), *_featherweights(rocket),
+            *_steps(rocket), *_solid_shells(rocket), *_guides(rocket), *_pods(rocket), *_featherweights(rocket),
             *_crammed(rocket.body, rocket.masses, written_unit(rocket)))
 
 
@@ -942,6 +942,60 @@ def _body(rocket: Rocket) -> list[Finding]:
                                + _base_slip(rocket, nose, rocket.body[i + 1:i + 2]), fineness, NOSE_FINENESS, "",
                                "at_most"))
     return out
+
+
+# m: the wall a shell material's nose or tail cone is read with to show what its solid reading moves: 1/16 in, the
+# wall of the Estes plastic nose cone in OpenRocket's parts database (Estes.orc: the Dart's polystyrene nose 1.59 mm;
+# its Bull Pup tail cone 2.2 mm). Thinner walls (a blow-moulded nose's, a print's two 0.4 mm perimeters) weigh less
+# and move the CG further, so the shift said is the least likely one.
+SHELL_WALL = 0.0015875
+
+
+def _solid_shells(rocket: Rocket) -> list[Finding]:
+    """A design's nose cone or transition of a shell material (materials.SHELLS: moulded, printed, rolled or laid
+    up) with neither a wall ``thickness`` nor a weighed ``mass``: the design format reads it solid, which no such part
+    is (the Alpha III's polystyrene nose weighed 19.1 g, STABLE 2.08 cal, GO, where its 1 mm wall gives 3.7 g and
+    0.12 cal, NO-GO). How far the CG moves with it read hollow (SHELL_WALL) says whether the verdict rests on it
+    (MASS_MARGIN, as motor_mass: a fail) or not (a warning). An .ork's part is solid only when marked "filled"."""
+    if rocket.mesh is not None or not rocket.source.lower().endswith(".toml"):
+        return []
+    from . import materials
+    from . import mass as mass_mod
+    segments = [(s, 1) for s in rocket.body] + [(s, pod.count) for pod in rocket.pods for s in pod.body]
+    solid = [(s, n) for s, n in segments if s.kind in ("nose", "transition") and s.structure.thickness is None
+             and s.structure.mass is None and materials.known(s.structure.material) in materials.SHELLS
+             and SHELL_WALL < max(s.r_fore, s.r_aft)]
+    if not solid:
+        return []
+    parts = [(mass_mod.body_part(s), mass_mod.body_part(replace(s, structure=replace(s.structure,
+                                                                                     thickness=SHELL_WALL))), n)
+             for s, n in solid]
+    d = rocket.reference_diameter
+    launch, burnout, _ = mass_mod.launch_and_burnout(rocket)
+    def hollow_cg(state) -> float:
+        mass = state.mass + sum(n * (h.mass - p.mass) for p, h, n in parts)
+        return (state.mass * state.cg + sum(n * (h.mass * h.cg - p.mass * p.cg) for p, h, n in parts)) / mass
+    moved = [hollow_cg(state) - state.cg for state in (launch, burnout) if state.mass > 0]
+    if not moved:
+        return []
+    shift = max(abs(m) for m in moved) / d
+    wall = f"{units.to(SHELL_WALL, rocket.length_unit):.3g} {rocket.length_unit}"
+    named = " and ".join(f"'{s.name}' ({s.structure.material}, {p.mass * 1000:.3g} g solid, {h.mass * 1000:.3g} g "
+                         "hollow)" for (s, _), (p, h, _) in zip(solid, parts))
+    one, its = len(solid) == 1, "its" if len(solid) == 1 else "their"
+    from .aero.barrowman import barrowman
+    aero = barrowman(rocket)
+    judged = math.isfinite(aero.cp) and aero.cn_alpha > 0 and launch.mass > 0
+    margin = (f", the launch margin {(aero.cp - launch.cg - moved[0]) / d:.2f} cal, not "
+              f"{(aero.cp - launch.cg) / d:.2f}" if judged else "")
+    later = f" ({abs(moved[1]) / d:.2g} at burnout)" if len(moved) > 1 else ""
+    return [Finding("body", "fail" if shift > MASS_MARGIN else "warn", f"{parts[0][0].mass * 1000:.3g} g solid",
+                    "a shell's wall",
+                    f"{named} {'has' if one else 'have'} no wall `thickness` and no weighed `mass`, so "
+                    f"{'it is' if one else 'they are'} read solid; moulded, printed and laid-up parts are hollow: "
+                    f"with a {wall} wall (the 1/16 in of Estes' plastic nose cones) the CG lies "
+                    f"{abs(moved[0]) / d:.2g} cal further aft at launch{later}{margin}: give {its} `thickness`, or "
+                    f"{its} weighed `mass` (a solid one's too)", shift, MASS_MARGIN, "cal", "at_most")]
 
 
 def _steps(rocket: Rocket) -> list[Finding]:
