@@ -91,3 +91,83 @@ def test_an_ork_filled_nose_is_not_questioned():
     plastic = dataclasses.replace(rocket, body=(solid,) + rocket.body[1:])
     assert [f.name for f in review(plastic) if "read solid" in f.message] == ["body"]
     assert not [f for f in review(dataclasses.replace(plastic, source="x.ork")) if "read solid" in f.message]
+
+
+# A 29 mm minimum-diameter rocket in centimetres, its G10 fins' thickness written as the millimetres it is sold by
+MINDIA_CM = """
+name = "29 mm min-diameter H"
+units = { length = "cm", mass = "g" }
+[[component]]
+kind = "nose"
+shape = "parabolic"
+length = 15
+diameter = 3.1
+thickness = 0.15
+material = "fibreglass"
+[[component]]
+kind = "body"
+length = 60
+diameter = 3.1
+thickness = 0.1
+material = "fibreglass"
+[[fins]]
+count = 3
+root_chord = 9
+tip_chord = 3
+span = 4.5
+sweep = 5
+thickness = 1.6
+material = "G10"
+[motor]
+designation = "AeroTech H128W-14A"
+"""
+
+
+def test_a_fin_thickness_in_millimetres_in_a_cm_file_is_refused_naming_them(run_cli, write_design):
+    """1.6 cm read 16 mm G10 fins on a 90 mm root: 240 g for 24, NO-GO only through the envelope, with no fins
+    check at all."""
+    code, out, err = run_cli("analyze", write_design(MINDIA_CM))
+    assert code == 2 and not out
+    assert err.strip().endswith('fins[0].thickness: 1.6 cm is thicker than fins are built: 18 % of the 9 cm root '
+                                'chord (built fins are 2–12 %), over the 1.27 cm of the thickest fin stock (1/2 in '
+                                'plywood); did you mean "1.6 mm"?')
+    # as meant, or said in cm: read as written
+    for meant in ("thickness = 0.16\n", 'thickness = "1.6 mm"\n', 'thickness = "1.6 cm"\n'):
+        assert run_cli("analyze", write_design(MINDIA_CM.replace("thickness = 1.6\n", meant)))[0] == 0, meant
+    # a mm file has no smaller reading: its 16 mm fins are read as written (under the 30 % of a block's warning)
+    mm = MINDIA_CM.replace('"cm"', '"mm"').replace("thickness = 1.6\n", "thickness = 16\n")
+    for key, value in (("length = 15\n", "length = 150\n"), ("length = 60\n", "length = 600\n"),
+                       ("diameter = 3.1\n", "diameter = 31\n"), ("thickness = 0.15\n", "thickness = 1.5\n"),
+                       ("thickness = 0.1\n", "thickness = 1\n"), ("root_chord = 9\n", "root_chord = 90\n"),
+                       ("tip_chord = 3\n", "tip_chord = 30\n"), ("span = 4.5\n", "span = 45\n"),
+                       ("sweep = 5\n", "sweep = 50\n")):
+        mm = mm.replace(key, value)
+    assert run_cli("analyze", write_design(mm))[0] == 0
+
+
+def test_an_inch_files_fin_thickness_in_millimetres_is_refused(run_cli, write_design):
+    inches = """
+units = { length = "in", mass = "oz" }
+[[component]]
+kind = "nose"
+length = 6
+diameter = 2.6
+thickness = 0.06
+material = "polystyrene"
+[[component]]
+kind = "body"
+length = 30
+diameter = 2.6
+thickness = 0.03
+material = "cardboard"
+[[fins]]
+count = 3
+root_chord = 4
+tip_chord = 2
+span = 3
+thickness = 1
+material = "plywood"
+"""
+    code, _, err = run_cli("analyze", write_design(inches))
+    assert code == 2 and err.strip().endswith('did you mean "1 mm"?') and "25 % of the 4 in root chord" in err
+    assert run_cli("analyze", write_design(inches.replace("thickness = 1\n", "thickness = 0.125\n")))[0] == 0

@@ -41,6 +41,7 @@ FIN_BLOCK = 0.3   # a fin thicker than this share of its root chord is a block: 
 #                   on a 2 in root, 1/2 in plywood on a high-power one's 6 in)
 FIN_FILM = 1e-4   # m: a fin thinner than paper (0.1 mm) is a slip of the unit; built fins: card 0.3 mm and up
 FIN_BUILT = (3e-4, 0.015)   # m: fin thicknesses built, card to high-power plywood (a thin one's unit hint)
+FIN_SHARE = 0.15   # of the root chord: a fin over it and over the thickest fin stock (1/2 in) is no fin built
 
 
 @dataclass(frozen=True)
@@ -869,6 +870,25 @@ def _fin_set(rocket: Rocket, f, body: tuple[BodySegment, ...], aft: float, label
         out.append(Finding("fins", "info", f.name, "", f"the swept tips of {label} reach "
                            f"{_text(rocket, overhang)} behind the aft end{of} (counted in the CP and the outline)"))
     return out
+
+
+def fin_thickness_slip(number: float, unit: str, root_chord: float) -> str | None:
+    """Why a design's bare fin thickness, ``number`` in its file's ``unit``, was written in another unit: so thick no
+    fin is built (over the thickest fin stock, "usual_fin_thickness"'s 12.7 mm, and over FIN_SHARE of its
+    ``root_chord``, m: built fins are 2–12 %), where another reading of it is a fin built (within that range and
+    share). 1.6 in a cm file, meant in mm, read as 16 mm G10 fins on a 90 mm root: 240 g for 24, and no word. A mm
+    file has no smaller reading, so its thick fins stay the FIN_BLOCK warning's. None: no such slip."""
+    usual, thickness = RANGES["usual_fin_thickness"], number * units.LENGTH[unit]
+    if not (thickness > usual.high and thickness > FIN_SHARE * root_chord):
+        return None
+    fits = fitting_unit(number, usual.low, min(usual.high, FIN_SHARE * root_chord), exclude=unit,
+                        readings=("mm", "cm", "in"))
+    if fits is None:
+        return None
+    return (f"{number:g} {unit} is thicker than fins are built: {100 * thickness / root_chord:.0f} % of the "
+            f"{units.to(root_chord, unit):.4g} {unit} root chord (built fins are 2–12 %), over the "
+            f"{units.to(usual.high, unit):.3g} {unit} of the thickest fin stock (1/2 in plywood); did you mean "
+            f'"{number:g} {fits}"?')
 
 
 def _base_slip(rocket: Rocket, nose: BodySegment, after: tuple[BodySegment, ...]) -> str:

@@ -705,6 +705,11 @@ def _fins(t: _Table, rocket: Rocket, pod_aft: float | None = None, rocket_length
     if thickness > root_te:     # a plate thicker than its own chord is not a fin (a slip of unit or digit)
         raise t.error("thickness", f"is thicker than the fin's root chord ({units.to(root_te, t.length_unit):.4g} "
                                    f"{t.length_unit})")
+    if isinstance(t.data["thickness"], (int, float)):   # a bare number: its unit may be the slip
+        from ..plausibility import fin_thickness_slip
+        slip = fin_thickness_slip(units.to(thickness, t.length_unit), t.length_unit, float(root_te))
+        if slip is not None:
+            raise t.error("thickness", slip)
     length = rocket.length if rocket_length is None else rocket_length
     x_le = t.length("position", default=(length if pod_aft is None else pod_aft) - root_te, nonnegative=True)
     # The root must lie on the body; a swept tip may reach behind the tail (the Aerobee 350, many sport
