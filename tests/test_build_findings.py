@@ -1,6 +1,8 @@
 """Build findings: a plastic nose read solid, a fin thickness in another unit, tables pasted twice, fins trailing."""
 import json
 
+import pytest
+
 # The Estes Alpha III as a tester wrote it: its polystyrene nose given no wall thickness
 ALPHA3 = """
 name = "Estes Alpha III"
@@ -171,3 +173,36 @@ material = "plywood"
     code, _, err = run_cli("analyze", write_design(inches))
     assert code == 2 and err.strip().endswith('did you mean "1 mm"?') and "25 % of the 4 in root chord" in err
     assert run_cli("analyze", write_design(inches.replace("thickness = 1\n", "thickness = 0.125\n")))[0] == 0
+
+
+CLAY = '[[mass]]\nname = "clay"\nmass = 3\nposition = 20\n'
+THICK_NOSE = nose('thickness = 1.0\nmaterial = "polystyrene"')
+
+
+def test_a_mass_table_given_twice_warns_naming_the_double_count(run_cli, write_design):
+    """Two identical 'clay, 3 g at 20 mm' read 2.71 cal, the one 2.41, in silence. Two equal weights at one place
+    can be real, so both are counted and it warns."""
+    twice = analysed(run_cli, write_design(THICK_NOSE + CLAY + CLAY))
+    size, = checks(twice, "size")
+    assert size["status"] == "warn" and size["message"] == (
+        "'clay' (3 g at 20 mm) is given 2 times, 6 g in all: a [[mass]] table pasted twice? Each is counted; give it "
+        "once, or as one item of its total mass.")
+    once = analysed(run_cli, write_design(THICK_NOSE + CLAY))
+    assert not checks(once, "size") and once["launch"]["mass"] < twice["launch"]["mass"]
+    moved = analysed(run_cli, write_design(THICK_NOSE + CLAY + CLAY.replace("20", "25")))
+    assert not checks(moved, "size")
+
+
+LUG = '[[lug]]\nlength = 38\ndiameter = 4.5\nposition = 180\nmaterial = "paper"\n'
+
+
+@pytest.mark.parametrize("again, word", [(LUG, "lug"), (LUG.replace("[[lug]]\n", '[[lug]]\nname = "lug 2"\n'), "lug"),
+                                         ('[[lug]]\nkind = "button"\ndiameter = 10\nheight = 8\nposition = 150\n'
+                                          'material = "delrin"\n', "rail button")])
+def test_a_lug_table_given_twice_is_refused(run_cli, write_design, again, word):
+    """Two lugs in one place (a pasted table) were read as two guides there, their mass and drag twice."""
+    first, (i, j) = ("", (0, 1)) if word == "lug" else (again, (1, 2))   # (ALPHA3 has its lug, lug[0])
+    code, out, err = run_cli("analyze", write_design(THICK_NOSE + first + again))
+    assert code == 2 and err.strip().endswith(f"lug[{j}]: the same {word} as lug[{i}] (same position, size and "
+                                              f"material): a table pasted twice? Give each {word} once")
+    assert run_cli("analyze", write_design(THICK_NOSE + first + again.replace("position = 1", "position = 2")))[0] == 0

@@ -122,12 +122,13 @@ def review(rocket: Rocket) -> tuple[Finding, ...]:
     if rocket.mesh is not None:   # (its findings read the mesh's own description)
         return (*_size(rocket), *motor_fit(rocket), *motor_curve(rocket), *motor_mass(rocket), *_fins(rocket),
                 *_body(rocket), *_steps(rocket),
-                *_crammed(rocket.body, rocket.masses, written_unit(rocket)))   # (its --with file's masses)
+                *_crammed(rocket.body, rocket.masses, written_unit(rocket)),   # (its --with file's masses)
+                *_twin_masses(rocket))
     ahead, after = _unfinned(_Unfinned(rocket.body, rocket.length, rocket.motor, rocket.length_unit, rocket.source,
                                        rocket.unlit_motors, rocket.pod_motors))
     return (*ahead, *motor_mass(rocket), *_density(rocket), *_fins(rocket), *_tube_fins(rocket), *after,
             *_steps(rocket), *_solid_shells(rocket), *_guides(rocket), *_pods(rocket), *_featherweights(rocket),
-            *_crammed(rocket.body, rocket.masses, written_unit(rocket)))
+            *_crammed(rocket.body, rocket.masses, written_unit(rocket)), *_twin_masses(rocket))
 
 
 class _Unfinned(NamedTuple):
@@ -282,6 +283,31 @@ def _featherweights(rocket: Rocket) -> list[Finding]:
     return [Finding("size", "warn", f"{written(light[0]):.3g} {unit}", f"≥ {FEATHER * 1000:g} g",
                     f"{words}: lighter than any part a rocket carries; is a mass in kg in this file of {unit}?",
                     light[0].mass, FEATHER, "kg", "at_least")]
+
+
+def _twin_masses(rocket: Rocket) -> list[Finding]:
+    """A ``[[mass]]`` of a file of the user's (a design's, a mesh's --with file's) given again, its name, mass,
+    place and inertia the same: both are counted, as two 3 g lumps of clay at one place may be, so it warns rather
+    than refuses; but a table pasted twice reads as twice its mass in silence (two 'clay, 3 g at 20 mm': 2.71 cal
+    where the one gives 2.41). An .ork's mass components are each a part in OpenRocket's tree."""
+    if written_unit(rocket) is None:
+        return []
+    counted: dict = {}
+    for m in rocket.masses:
+        if m.origin == "given" and m.mass > 0:
+            counted[m] = counted.get(m, 0) + 1
+    twins = [(m, n) for m, n in counted.items() if n > 1]
+    if not twins:
+        return []
+    unit, grams = written_unit(rocket), rocket.mass_unit
+    def weight(mass: float) -> str:
+        return f"{units.to(mass, grams, 'mass'):.3g} {grams}"
+    said = "; ".join(f"'{m.name}' ({weight(m.mass)} at {_text_in(unit, m.x)}) is given {n} times, "
+                     f"{weight(n * m.mass)} in all" for m, n in twins)
+    m, n = twins[0]
+    return [Finding("size", "warn", f"{n} × {weight(m.mass)}", "each mass once",
+                    f"{said}: a [[mass]] table pasted twice? Each is counted; give it once, or as one item of its "
+                    "total mass")]
 
 
 @kept.by_value(64)   # a sweep of the fins has the same body and items in every variant

@@ -382,6 +382,7 @@ def parts(data: dict, table, base: Path, partial: Rocket, file: str, where: str 
     masses, motor, recovery, drogue = _loose_parts(data, table, base, partial.length, file, where)
     lugs = tuple(kept_parts.part(_lug, table(g, f"{where}lug[{i}]", LUG_KEYS), partial.length)
                  for i, g in enumerate(_array(data, "lug", file, where + "lug")))
+    _lugs_apart(lugs, file, f"{where}lug")
     tube_fins = tuple(kept_parts.part(_tube_fins, table(g, f"{where}tube_fins[{i}]", TUBE_FIN_KEYS), partial)
                       for i, g in enumerate(_array(data, "tube_fins", file, where + "tube_fins")))
     pods = tuple(_pod(table(g, f"{where}pod[{i}]", POD_KEYS), table, partial)
@@ -412,6 +413,19 @@ _APART_WORDS = {
     "pods": (tube_pod_overlap.PLACE["pods"], "set", "each crosses one of them where they overlap along the body",
              "move or roll one set apart"),
 }
+
+
+def _lugs_apart(lugs: tuple, file: str, where: str) -> None:
+    """Refuse a ``[[lug]]`` in the very place of another of its kind and size (whatever its name): a table pasted
+    twice, whose mass and drag would be counted twice. Two guides cannot stand there: the model has every guide on
+    the one line the rail runs along."""
+    seen: dict = {}
+    for j, lug in enumerate(lugs):
+        i = seen.setdefault(replace(lug, name=""), j)
+        if i != j:
+            word = "rail button" if lug.kind == "button" else "lug"
+            raise InputError(file, f"{where}[{j}]", f"the same {word} as {where}[{i}] (same position, size and "
+                                                    f"material): a table pasted twice? Give each {word} once")
 
 
 def _fins_apart(fins, file: str, where: str) -> tuple[str, ...]:
