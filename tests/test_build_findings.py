@@ -206,3 +206,15 @@ def test_a_lug_table_given_twice_is_refused(run_cli, write_design, again, word):
     assert code == 2 and err.strip().endswith(f"lug[{j}]: the same {word} as lug[{i}] (same position, size and "
                                               f"material): a table pasted twice? Give each {word} once")
     assert run_cli("analyze", write_design(THICK_NOSE + first + again.replace("position = 1", "position = 2")))[0] == 0
+
+
+@pytest.mark.parametrize("sweep, status", [("40", "info"), ("71", "info"), ("90", "warn")])
+def test_fin_tips_trailing_more_than_half_a_root_chord_warn(run_cli, write_design, sweep, status):
+    """Sweep 90 on a 64 mm root put the tips 51 mm (0.8 root) behind the aft end: GO with an info line, where built
+    fins trail by half a root chord at most (OpenRocket's default fins by exactly half: sweep 71 here, 32 mm)."""
+    fins, = checks(analysed(run_cli, write_design(THICK_NOSE.replace("sweep = 40", f"sweep = {sweep}"))), "fins")
+    assert fins["status"] == status
+    if status == "warn":
+        assert fins["message"].startswith("The swept tips of '3 trapezoidal fins' reach 51 mm behind the aft end, "
+                                          "more than half their 64 mm root chord and the body's 24.8 mm diameter")
+        assert fins["value"] == pytest.approx(0.051) and fins["limit"] == pytest.approx(0.032)

@@ -499,13 +499,13 @@ def test_a_cm_design_declared_mm_names_both_readings_that_fit(run_cli, tmp_path)
 def test_fins_trailing_far_behind_the_aft_end_are_no_go(run_cli, write_design, old, slip, words):
     """Sweep 200 typed for 20 (an 81° leading edge, the tips 180 mm behind a 270 mm rocket) read STABLE 1.81, GO,
     with an info line; tip chord 300 for 30, GO with a warning. Tips trailing by a root chord (sweep 70) are odd
-    and drawn so: an info line, as the OpenRocket examples' half a root chord."""
+    and may be drawn so: a warning (more than the half a root chord of OpenRocket's examples, an info line)."""
     checks = checks_of(run_cli, write_design(variant(old, slip)))["_data"]
     trailing = [c for c in checks["checks"] if c["name"] == "fins" and "behind the aft end" in c["message"]]
     assert [c["status"] for c in trailing] == ["fail"] and words in trailing[0]["message"]
     assert checks["ready"] == "no-go"
     fine = checks_of(run_cli, write_design(variant("sweep = 20", "sweep = 70")))
-    assert fine["fins"]["status"] == "info" and "50 mm behind the aft end" in fine["fins"]["message"]
+    assert fine["fins"]["status"] == "warn" and "50 mm behind the aft end, more than half" in fine["fins"]["message"]
 
 
 POD_FINS = """

@@ -31,6 +31,7 @@ SLENDEREST = 40.0   # length over diameter: built rockets 8–30 (a long skinny 
 # or the tip chord (sweep 200 for 20). Built swept fins trail it by half a root chord at most (OpenRocket's
 # examples: 25 mm on a 51 mm root, over a 25 mm tube), their tips unsupported, and the first to break on landing.
 FIN_BEHIND = 1.0
+FIN_TRAIL = 0.5   # ... more than half of them, as no built one does (OpenRocket's default fins trail by half): warned
 FIN_TIP = 2.0     # a tip chord over this many root chords (built: 0–1, a reverse taper a little over 1): 150 for 15?
 NOSE_FINENESS = 12.0   # a nose longer than this many base diameters (built noses: 1–8; a blunt one 0.5)
 DENSEST = 8000.0   # kg/m³, steel: no rocket weighs more than its outline full of it (built ones: 100–1,000)
@@ -892,6 +893,14 @@ def _fin_set(rocket: Rocket, f, body: tuple[BodySegment, ...], aft: float, label
                            + ("check the sweep and the tip chord" if f.kind == "trapezoidal" else
                               "check the outline's points"), overhang, behind, "m",
                            "at_most"))
+    elif overhang > FIN_TRAIL * max(f.root_chord, diameter) * (1 + 1e-9) + 1e-9:   # (OpenRocket's half: a built one)
+        out.append(Finding("fins", "warn", _text(rocket, overhang), f"≤ {_text(rocket, FIN_TRAIL * behind)}",
+                           f"the swept tips of {label} reach {_text(rocket, overhang)} behind the aft end{of}, "
+                           f"more than half their {_text(rocket, f.root_chord)} root chord and the body's "
+                           f"{_text(rocket, diameter)} diameter: built fins trail by half a root chord at most (their "
+                           "tips unsupported, the first to break on landing); counted in the CP and the outline, but "
+                           + ("check the sweep and the tip chord" if f.kind == "trapezoidal" else
+                              "check the outline's points"), overhang, FIN_TRAIL * behind, "m", "at_most"))
     elif overhang > 1e-6:
         out.append(Finding("fins", "info", f.name, "", f"the swept tips of {label} reach "
                            f"{_text(rocket, overhang)} behind the aft end{of} (counted in the CP and the outline)"))
@@ -1034,13 +1043,13 @@ def _solid_shells(rocket: Rocket) -> list[Finding]:
     judged = math.isfinite(aero.cp) and aero.cn_alpha > 0 and launch.mass > 0
     margin = (f", the launch margin {(aero.cp - launch.cg - moved[0]) / d:.2f} cal, not "
               f"{(aero.cp - launch.cg) / d:.2f}" if judged else "")
-    later = f" ({abs(moved[1]) / d:.2g} at burnout)" if len(moved) > 1 else ""
+    later = f" ({abs(moved[1]) / d:.2f} at burnout)" if len(moved) > 1 else ""
     return [Finding("body", "fail" if shift > MASS_MARGIN else "warn", f"{parts[0][0].mass * 1000:.3g} g solid",
                     "a shell's wall",
                     f"{named} {'has' if one else 'have'} no wall `thickness` and no weighed `mass`, so "
                     f"{'it is' if one else 'they are'} read solid; moulded, printed and laid-up parts are hollow: "
                     f"with a {wall} wall (the 1/16 in of Estes' plastic nose cones) the CG lies "
-                    f"{abs(moved[0]) / d:.2g} cal further aft at launch{later}{margin}: give {its} `thickness`, or "
+                    f"{abs(moved[0]) / d:.2f} cal further aft at launch{later}{margin}: give {its} `thickness`, or "
                     f"{its} weighed `mass` (a solid one's too)", shift, MASS_MARGIN, "cal", "at_most")]
 
 
