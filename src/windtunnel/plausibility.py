@@ -31,6 +31,7 @@ SLENDEREST = 40.0   # length over diameter: built rockets 8–30 (a long skinny 
 # or the tip chord (sweep 200 for 20). Built swept fins trail it by half a root chord at most (OpenRocket's
 # examples: 25 mm on a 51 mm root, over a 25 mm tube), their tips unsupported, and the first to break on landing.
 FIN_BEHIND = 1.0
+FIN_TRAIL = 0.5   # ... more than half of them, as no built one does (OpenRocket's default fins trail by half): warned
 FIN_TIP = 2.0     # a tip chord over this many root chords (built: 0–1, a reverse taper a little over 1): 150 for 15?
 NOSE_FINENESS = 12.0   # a nose longer than this many base diameters (built noses: 1–8; a blunt one 0.5)
 DENSEST = 8000.0   # kg/m³, steel: no rocket weighs more than its outline full of it (built ones: 100–1,000)
@@ -41,6 +42,7 @@ FIN_BLOCK = 0.3   # a fin thicker than this share of its root chord is a block: 
 #                   on a 2 in root, 1/2 in plywood on a high-power one's 6 in)
 FIN_FILM = 1e-4   # m: a fin thinner than paper (0.1 mm) is a slip of the unit; built fins: card 0.3 mm and up
 FIN_BUILT = (3e-4, 0.015)   # m: fin thicknesses built, card to high-power plywood (a thin one's unit hint)
+FIN_SHARE = 0.15   # of the root chord: a fin over it and over the thickest fin stock (1/2 in) is no fin built
 
 
 @dataclass(frozen=True)
@@ -121,12 +123,13 @@ def review(rocket: Rocket) -> tuple[Finding, ...]:
     if rocket.mesh is not None:   # (its findings read the mesh's own description)
         return (*_size(rocket), *motor_fit(rocket), *motor_curve(rocket), *motor_mass(rocket), *_fins(rocket),
                 *_body(rocket), *_steps(rocket),
-                *_crammed(rocket.body, rocket.masses, written_unit(rocket)))   # (its --with file's masses)
+                *_crammed(rocket.body, rocket.masses, written_unit(rocket)),   # (its --with file's masses)
+                *_twin_masses(rocket))
     ahead, after = _unfinned(_Unfinned(rocket.body, rocket.length, rocket.motor, rocket.length_unit, rocket.source,
                                        rocket.unlit_motors, rocket.pod_motors))
     return (*ahead, *motor_mass(rocket), *_density(rocket), *_fins(rocket), *_tube_fins(rocket), *after,
-            *_steps(rocket), *_guides(rocket), *_pods(rocket), *_featherweights(rocket),
-            *_crammed(rocket.body, rocket.masses, written_unit(rocket)))
+            *_steps(rocket), *_solid_shells(rocket), *_guides(rocket), *_pods(rocket), *_featherweights(rocket),
+            *_crammed(rocket.body, rocket.masses, written_unit(rocket)), *_twin_masses(rocket))
 
 
 class _Unfinned(NamedTuple):
@@ -281,6 +284,31 @@ def _featherweights(rocket: Rocket) -> list[Finding]:
     return [Finding("size", "warn", f"{written(light[0]):.3g} {unit}", f"≥ {FEATHER * 1000:g} g",
                     f"{words}: lighter than any part a rocket carries; is a mass in kg in this file of {unit}?",
                     light[0].mass, FEATHER, "kg", "at_least")]
+
+
+def _twin_masses(rocket: Rocket) -> list[Finding]:
+    """A ``[[mass]]`` of a file of the user's (a design's, a mesh's --with file's) given again, its name, mass,
+    place and inertia the same: both are counted, as two 3 g lumps of clay at one place may be, so it warns rather
+    than refuses; but a table pasted twice reads as twice its mass in silence (two 'clay, 3 g at 20 mm': 2.71 cal
+    where the one gives 2.41). An .ork's mass components are each a part in OpenRocket's tree."""
+    if written_unit(rocket) is None:
+        return []
+    counted: dict = {}
+    for m in rocket.masses:
+        if m.origin == "given" and m.mass > 0:
+            counted[m] = counted.get(m, 0) + 1
+    twins = [(m, n) for m, n in counted.items() if n > 1]
+    if not twins:
+        return []
+    unit, grams = written_unit(rocket), rocket.mass_unit
+    def weight(mass: float) -> str:
+        return f"{units.to(mass, grams, 'mass'):.3g} {grams}"
+    said = "; ".join(f"'{m.name}' ({weight(m.mass)} at {_text_in(unit, m.x)}) is given {n} times, "
+                     f"{weight(n * m.mass)} in all" for m, n in twins)
+    m, n = twins[0]
+    return [Finding("size", "warn", f"{n} × {weight(m.mass)}", "each mass once",
+                    f"{said}: a [[mass]] table pasted twice? Each is counted; give it once, or as one item of its "
+                    "total mass")]
 
 
 @kept.by_value(64)   # a sweep of the fins has the same body and items in every variant
@@ -914,10 +942,37 @@ def _fin_set(rocket: Rocket, f, body: tuple[BodySegment, ...], aft: float, label
                            + ("check the sweep and the tip chord" if f.kind == "trapezoidal" else
                               "check the outline's points"), overhang, behind, "m",
                            "at_most"))
+    elif overhang > FIN_TRAIL * max(f.root_chord, diameter) * (1 + 1e-9) + 1e-9:   # (OpenRocket's half: a built one)
+        out.append(Finding("fins", "warn", _text(rocket, overhang), f"≤ {_text(rocket, FIN_TRAIL * behind)}",
+                           f"the swept tips of {label} reach {_text(rocket, overhang)} behind the aft end{of}, "
+                           f"more than half their {_text(rocket, f.root_chord)} root chord and the body's "
+                           f"{_text(rocket, diameter)} diameter: built fins trail by half a root chord at most (their "
+                           "tips unsupported, the first to break on landing); counted in the CP and the outline, but "
+                           + ("check the sweep and the tip chord" if f.kind == "trapezoidal" else
+                              "check the outline's points"), overhang, FIN_TRAIL * behind, "m", "at_most"))
     elif overhang > 1e-6:
         out.append(Finding("fins", "info", f.name, "", f"the swept tips of {label} reach "
                            f"{_text(rocket, overhang)} behind the aft end{of} (counted in the CP and the outline)"))
     return out
+
+
+def fin_thickness_slip(number: float, unit: str, root_chord: float) -> str | None:
+    """Why a design's bare fin thickness, ``number`` in its file's ``unit``, was written in another unit: so thick no
+    fin is built (over the thickest fin stock, "usual_fin_thickness"'s 12.7 mm, and over FIN_SHARE of its
+    ``root_chord``, m: built fins are 2–12 %), where another reading of it is a fin built (within that range and
+    share). 1.6 in a cm file, meant in mm, read as 16 mm G10 fins on a 90 mm root: 240 g for 24, and no word. A mm
+    file has no smaller reading, so its thick fins stay the FIN_BLOCK warning's. None: no such slip."""
+    usual, thickness = RANGES["usual_fin_thickness"], number * units.LENGTH[unit]
+    if not (thickness > usual.high and thickness > FIN_SHARE * root_chord):
+        return None
+    fits = fitting_unit(number, usual.low, min(usual.high, FIN_SHARE * root_chord), exclude=unit,
+                        readings=("mm", "cm", "in"))
+    if fits is None:
+        return None
+    return (f"{number:g} {unit} is thicker than fins are built: {100 * thickness / root_chord:.0f} % of the "
+            f"{units.to(root_chord, unit):.4g} {unit} root chord (built fins are 2–12 %), over the "
+            f"{units.to(usual.high, unit):.3g} {unit} of the thickest fin stock (1/2 in plywood); did you mean "
+            f'"{number:g} {fits}"?')
 
 
 def _base_slip(rocket: Rocket, nose: BodySegment, after: tuple[BodySegment, ...]) -> str:
@@ -991,6 +1046,60 @@ def _body(rocket: Rocket) -> list[Finding]:
                                + _base_slip(rocket, nose, rocket.body[i + 1:i + 2]), fineness, NOSE_FINENESS, "",
                                "at_most"))
     return out
+
+
+# m: the wall a shell material's nose or tail cone is read with to show what its solid reading moves: 1/16 in, the
+# wall of the Estes plastic nose cone in OpenRocket's parts database (Estes.orc: the Dart's polystyrene nose 1.59 mm;
+# its Bull Pup tail cone 2.2 mm). Thinner walls (a blow-moulded nose's, a print's two 0.4 mm perimeters) weigh less
+# and move the CG further, so the shift said is the least likely one.
+SHELL_WALL = 0.0015875
+
+
+def _solid_shells(rocket: Rocket) -> list[Finding]:
+    """A design's nose cone or transition of a shell material (materials.SHELLS: moulded, printed, rolled or laid
+    up) with neither a wall ``thickness`` nor a weighed ``mass``: the design format reads it solid, which no such part
+    is (the Alpha III's polystyrene nose weighed 19.1 g, STABLE 2.08 cal, GO, where its 1 mm wall gives 3.7 g and
+    0.12 cal, NO-GO). How far the CG moves with it read hollow (SHELL_WALL) says whether the verdict rests on it
+    (MASS_MARGIN, as motor_mass: a fail) or not (a warning). An .ork's part is solid only when marked "filled"."""
+    if rocket.mesh is not None or not rocket.source.lower().endswith(".toml"):
+        return []
+    from . import materials
+    from . import mass as mass_mod
+    segments = [(s, 1) for s in rocket.body] + [(s, pod.count) for pod in rocket.pods for s in pod.body]
+    solid = [(s, n) for s, n in segments if s.kind in ("nose", "transition") and s.structure.thickness is None
+             and s.structure.mass is None and materials.known(s.structure.material) in materials.SHELLS
+             and SHELL_WALL < max(s.r_fore, s.r_aft)]
+    if not solid:
+        return []
+    parts = [(mass_mod.body_part(s), mass_mod.body_part(replace(s, structure=replace(s.structure,
+                                                                                     thickness=SHELL_WALL))), n)
+             for s, n in solid]
+    d = rocket.reference_diameter
+    launch, burnout, _ = mass_mod.launch_and_burnout(rocket)
+    def hollow_cg(state) -> float:
+        mass = state.mass + sum(n * (h.mass - p.mass) for p, h, n in parts)
+        return (state.mass * state.cg + sum(n * (h.mass * h.cg - p.mass * p.cg) for p, h, n in parts)) / mass
+    moved = [hollow_cg(state) - state.cg for state in (launch, burnout) if state.mass > 0]
+    if not moved:
+        return []
+    shift = max(abs(m) for m in moved) / d
+    wall = f"{units.to(SHELL_WALL, rocket.length_unit):.3g} {rocket.length_unit}"
+    named = " and ".join(f"'{s.name}' ({s.structure.material}, {p.mass * 1000:.3g} g solid, {h.mass * 1000:.3g} g "
+                         "hollow)" for (s, _), (p, h, _) in zip(solid, parts))
+    one, its = len(solid) == 1, "its" if len(solid) == 1 else "their"
+    from .aero.barrowman import barrowman
+    aero = barrowman(rocket)
+    judged = math.isfinite(aero.cp) and aero.cn_alpha > 0 and launch.mass > 0
+    margin = (f", the launch margin {(aero.cp - launch.cg - moved[0]) / d:.2f} cal, not "
+              f"{(aero.cp - launch.cg) / d:.2f}" if judged else "")
+    later = f" ({abs(moved[1]) / d:.2f} at burnout)" if len(moved) > 1 else ""
+    return [Finding("body", "fail" if shift > MASS_MARGIN else "warn", f"{parts[0][0].mass * 1000:.3g} g solid",
+                    "a shell's wall",
+                    f"{named} {'has' if one else 'have'} no wall `thickness` and no weighed `mass`, so "
+                    f"{'it is' if one else 'they are'} read solid; moulded, printed and laid-up parts are hollow: "
+                    f"with a {wall} wall (the 1/16 in of Estes' plastic nose cones) the CG lies "
+                    f"{abs(moved[0]) / d:.2f} cal further aft at launch{later}{margin}: give {its} `thickness`, or "
+                    f"{its} weighed `mass` (a solid one's too)", shift, MASS_MARGIN, "cal", "at_most")]
 
 
 def _steps(rocket: Rocket) -> list[Finding]:

@@ -417,6 +417,7 @@ def parts(data: dict, table, base: Path, partial: Rocket, file: str, where: str 
     masses, motor, recovery, drogue = _loose_parts(data, table, base, partial.length, file, where)
     lugs = tuple(kept_parts.part(_lug, table(g, f"{where}lug[{i}]", LUG_KEYS), partial.length)
                  for i, g in enumerate(_array(data, "lug", file, where + "lug")))
+    _lugs_apart(lugs, file, f"{where}lug")
     tube_fins = tuple(kept_parts.part(_tube_fins, table(g, f"{where}tube_fins[{i}]", TUBE_FIN_KEYS), partial)
                       for i, g in enumerate(_array(data, "tube_fins", file, where + "tube_fins")))
     pods = tuple(_pod(table(g, f"{where}pod[{i}]", POD_KEYS), table, partial)
@@ -447,6 +448,19 @@ _APART_WORDS = {
     "pods": (tube_pod_overlap.PLACE["pods"], "set", "each crosses one of them where they overlap along the body",
              "move or roll one set apart"),
 }
+
+
+def _lugs_apart(lugs: tuple, file: str, where: str) -> None:
+    """Refuse a ``[[lug]]`` in the very place of another of its kind and size (whatever its name): a table pasted
+    twice, whose mass and drag would be counted twice. Two guides cannot stand there: the model has every guide on
+    the one line the rail runs along."""
+    seen: dict = {}
+    for j, lug in enumerate(lugs):
+        i = seen.setdefault(replace(lug, name=""), j)
+        if i != j:
+            word = "rail button" if lug.kind == "button" else "lug"
+            raise InputError(file, f"{where}[{j}]", f"the same {word} as {where}[{i}] (same position, size and "
+                                                    f"material): a table pasted twice? Give each {word} once")
 
 
 def _fins_apart(fins, file: str, where: str) -> tuple[str, ...]:
@@ -752,6 +766,11 @@ def _fins(t: _Table, rocket: Rocket, pod_aft: float | None = None, rocket_length
     if thickness > root_te:     # a plate thicker than its own chord is not a fin (a slip of unit or digit)
         raise t.error("thickness", f"is thicker than the fin's root chord ({units.to(root_te, t.length_unit):.4g} "
                                    f"{t.length_unit})")
+    if isinstance(t.data["thickness"], (int, float)):   # a bare number: its unit may be the slip
+        from ..plausibility import fin_thickness_slip
+        slip = fin_thickness_slip(units.to(thickness, t.length_unit), t.length_unit, float(root_te))
+        if slip is not None:
+            raise t.error("thickness", slip)
     length = rocket.length if rocket_length is None else rocket_length
     x_le = t.length("position", default=(length if pod_aft is None else pod_aft) - root_te, nonnegative=True)
     # The root must lie on the body; a swept tip may reach behind the tail (the Aerobee 350, many sport

@@ -1,0 +1,220 @@
+"""Build findings: a plastic nose read solid, a fin thickness in another unit, tables pasted twice, fins trailing."""
+import json
+
+import pytest
+
+# The Estes Alpha III as a tester wrote it: its polystyrene nose given no wall thickness
+ALPHA3 = """
+name = "Estes Alpha III"
+units = { length = "mm", mass = "g" }
+[[component]]
+kind = "nose"
+shape = "ogive"
+length = 70
+diameter = 24.8
+material = "polystyrene"
+[[component]]
+kind = "body"
+length = 242
+diameter = 24.8
+thickness = 0.5
+material = "cardboard"
+[[fins]]
+count = 3
+root_chord = 64
+tip_chord = 25
+span = 45
+sweep = 40
+thickness = 2.4
+material = "polystyrene"
+[[lug]]
+length = 38
+diameter = 4.5
+position = 180
+material = "paper"
+[motor]
+designation = "Estes C6-5"
+mount_diameter = 18
+[recovery]
+kind = "parachute"
+diameter = 305
+"""
+
+
+def analysed(run_cli, path, *args) -> dict:
+    code, out, err = run_cli("analyze", path, "--json", *args)
+    assert code == 0, err
+    return json.loads(out)
+
+
+def checks(data: dict, name: str) -> list[dict]:
+    return [c for c in data["checks"] if c["name"] == name]
+
+
+def nose(text: str, old: str = 'material = "polystyrene"\n[[component]]') -> str:
+    """ALPHA3 with its nose's material line replaced by ``text``."""
+    assert ALPHA3.count(old) == 1
+    return ALPHA3.replace(old, text + "\n[[component]]", 1)
+
+
+def test_a_plastic_nose_without_a_wall_is_said_solid_and_no_go_where_the_verdict_rests_on_it(run_cli, write_design):
+    """The Alpha III's 19.1 g solid polystyrene nose read STABLE 2.08 cal, GO, in silence; its 1 mm wall gives
+    3.7 g and 0.12 cal, NO-GO."""
+    data = analysed(run_cli, write_design(ALPHA3))
+    body, = checks(data, "body")
+    assert body["status"] == "fail" and data["ready"] == "no-go"
+    assert body["message"].startswith("'nose' (polystyrene, 19.1 g solid, 5.58 g hollow) has no wall `thickness` "
+                                      "and no weighed `mass`, so it is read solid")
+    assert "the launch margin 0.44 cal, not 2.08: give its `thickness`, or its weighed `mass`" in body["message"]
+    assert body["value"] > 0.2 and body["limit"] == 0.2 and body["unit"] == "cal"
+    # given a wall, or weighed, or of wood: nothing to say
+    for given in ('thickness = 1.0\nmaterial = "polystyrene"', 'mass = 3.7\nmaterial = "polystyrene"',
+                  'material = "balsa"'):
+        assert not checks(analysed(run_cli, write_design(nose(given))), "body"), given
+
+
+def test_a_plastic_nose_read_solid_that_moves_the_cg_little_warns(run_cli, write_design):
+    """Ballast at the CG: the nose read hollow moves the CG under 0.2 cal, so the verdict does not rest on it."""
+    heavy = ALPHA3 + '[[mass]]\nname = "payload"\nmass = 400\nposition = 200\n'
+    body, = checks(analysed(run_cli, write_design(heavy)), "body")
+    assert body["status"] == "warn" and body["value"] < 0.2 and "read solid" in body["message"]
+
+
+def test_an_ork_filled_nose_is_not_questioned():
+    """OpenRocket marks a solid part "filled": only a design's missing wall is a guess."""
+    import dataclasses
+
+    import windtunnel
+    from windtunnel.plausibility import review
+    from conftest import EXAMPLES
+    rocket = windtunnel.load(EXAMPLES / "alpha.toml")
+    nose_seg = rocket.body[0]
+    solid = dataclasses.replace(nose_seg, structure=dataclasses.replace(nose_seg.structure, thickness=None))
+    plastic = dataclasses.replace(rocket, body=(solid,) + rocket.body[1:])
+    assert [f.name for f in review(plastic) if "read solid" in f.message] == ["body"]
+    assert not [f for f in review(dataclasses.replace(plastic, source="x.ork")) if "read solid" in f.message]
+
+
+# A 29 mm minimum-diameter rocket in centimetres, its G10 fins' thickness written as the millimetres it is sold by
+MINDIA_CM = """
+name = "29 mm min-diameter H"
+units = { length = "cm", mass = "g" }
+[[component]]
+kind = "nose"
+shape = "parabolic"
+length = 15
+diameter = 3.1
+thickness = 0.15
+material = "fibreglass"
+[[component]]
+kind = "body"
+length = 60
+diameter = 3.1
+thickness = 0.1
+material = "fibreglass"
+[[fins]]
+count = 3
+root_chord = 9
+tip_chord = 3
+span = 4.5
+sweep = 5
+thickness = 1.6
+material = "G10"
+[motor]
+designation = "AeroTech H128W-14A"
+"""
+
+
+def test_a_fin_thickness_in_millimetres_in_a_cm_file_is_refused_naming_them(run_cli, write_design):
+    """1.6 cm read 16 mm G10 fins on a 90 mm root: 240 g for 24, NO-GO only through the envelope, with no fins
+    check at all."""
+    code, out, err = run_cli("analyze", write_design(MINDIA_CM))
+    assert code == 2 and not out
+    assert err.strip().endswith('fins[0].thickness: 1.6 cm is thicker than fins are built: 18 % of the 9 cm root '
+                                'chord (built fins are 2–12 %), over the 1.27 cm of the thickest fin stock (1/2 in '
+                                'plywood); did you mean "1.6 mm"?')
+    # as meant, or said in cm: read as written
+    for meant in ("thickness = 0.16\n", 'thickness = "1.6 mm"\n', 'thickness = "1.6 cm"\n'):
+        assert run_cli("analyze", write_design(MINDIA_CM.replace("thickness = 1.6\n", meant)))[0] == 0, meant
+    # a mm file has no smaller reading: its 16 mm fins are read as written (under the 30 % of a block's warning)
+    mm = MINDIA_CM.replace('"cm"', '"mm"').replace("thickness = 1.6\n", "thickness = 16\n")
+    for key, value in (("length = 15\n", "length = 150\n"), ("length = 60\n", "length = 600\n"),
+                       ("diameter = 3.1\n", "diameter = 31\n"), ("thickness = 0.15\n", "thickness = 1.5\n"),
+                       ("thickness = 0.1\n", "thickness = 1\n"), ("root_chord = 9\n", "root_chord = 90\n"),
+                       ("tip_chord = 3\n", "tip_chord = 30\n"), ("span = 4.5\n", "span = 45\n"),
+                       ("sweep = 5\n", "sweep = 50\n")):
+        mm = mm.replace(key, value)
+    assert run_cli("analyze", write_design(mm))[0] == 0
+
+
+def test_an_inch_files_fin_thickness_in_millimetres_is_refused(run_cli, write_design):
+    inches = """
+units = { length = "in", mass = "oz" }
+[[component]]
+kind = "nose"
+length = 6
+diameter = 2.6
+thickness = 0.06
+material = "polystyrene"
+[[component]]
+kind = "body"
+length = 30
+diameter = 2.6
+thickness = 0.03
+material = "cardboard"
+[[fins]]
+count = 3
+root_chord = 4
+tip_chord = 2
+span = 3
+thickness = 1
+material = "plywood"
+"""
+    code, _, err = run_cli("analyze", write_design(inches))
+    assert code == 2 and err.strip().endswith('did you mean "1 mm"?') and "25 % of the 4 in root chord" in err
+    assert run_cli("analyze", write_design(inches.replace("thickness = 1\n", "thickness = 0.125\n")))[0] == 0
+
+
+CLAY = '[[mass]]\nname = "clay"\nmass = 3\nposition = 20\n'
+THICK_NOSE = nose('thickness = 1.0\nmaterial = "polystyrene"')
+
+
+def test_a_mass_table_given_twice_warns_naming_the_double_count(run_cli, write_design):
+    """Two identical 'clay, 3 g at 20 mm' read 2.71 cal, the one 2.41, in silence. Two equal weights at one place
+    can be real, so both are counted and it warns."""
+    twice = analysed(run_cli, write_design(THICK_NOSE + CLAY + CLAY))
+    size, = checks(twice, "size")
+    assert size["status"] == "warn" and size["message"] == (
+        "'clay' (3 g at 20 mm) is given 2 times, 6 g in all: a [[mass]] table pasted twice? Each is counted; give it "
+        "once, or as one item of its total mass.")
+    once = analysed(run_cli, write_design(THICK_NOSE + CLAY))
+    assert not checks(once, "size") and once["launch"]["mass"] < twice["launch"]["mass"]
+    moved = analysed(run_cli, write_design(THICK_NOSE + CLAY + CLAY.replace("20", "25")))
+    assert not checks(moved, "size")
+
+
+LUG = '[[lug]]\nlength = 38\ndiameter = 4.5\nposition = 180\nmaterial = "paper"\n'
+
+
+@pytest.mark.parametrize("again, word", [(LUG, "lug"), (LUG.replace("[[lug]]\n", '[[lug]]\nname = "lug 2"\n'), "lug"),
+                                         ('[[lug]]\nkind = "button"\ndiameter = 10\nheight = 8\nposition = 150\n'
+                                          'material = "delrin"\n', "rail button")])
+def test_a_lug_table_given_twice_is_refused(run_cli, write_design, again, word):
+    """Two lugs in one place (a pasted table) were read as two guides there, their mass and drag twice."""
+    first, (i, j) = ("", (0, 1)) if word == "lug" else (again, (1, 2))   # (ALPHA3 has its lug, lug[0])
+    code, out, err = run_cli("analyze", write_design(THICK_NOSE + first + again))
+    assert code == 2 and err.strip().endswith(f"lug[{j}]: the same {word} as lug[{i}] (same position, size and "
+                                              f"material): a table pasted twice? Give each {word} once")
+    assert run_cli("analyze", write_design(THICK_NOSE + first + again.replace("position = 1", "position = 2")))[0] == 0
+
+
+@pytest.mark.parametrize("sweep, status", [("40", "info"), ("71", "info"), ("90", "warn")])
+def test_fin_tips_trailing_more_than_half_a_root_chord_warn(run_cli, write_design, sweep, status):
+    """Sweep 90 on a 64 mm root put the tips 51 mm (0.8 root) behind the aft end: GO with an info line, where built
+    fins trail by half a root chord at most (OpenRocket's default fins by exactly half: sweep 71 here, 32 mm)."""
+    fins, = checks(analysed(run_cli, write_design(THICK_NOSE.replace("sweep = 40", f"sweep = {sweep}"))), "fins")
+    assert fins["status"] == status
+    if status == "warn":
+        assert fins["message"].startswith("The swept tips of '3 trapezoidal fins' reach 51 mm behind the aft end, "
+                                          "more than half their 64 mm root chord and the body's 24.8 mm diameter")
+        assert fins["value"] == pytest.approx(0.051) and fins["limit"] == pytest.approx(0.032)
