@@ -80,6 +80,15 @@ def test_a_plastic_nose_read_solid_that_moves_the_cg_little_warns(run_cli, write
     assert body["status"] == "warn" and body["value"] < 0.2 and "read solid" in body["message"]
 
 
+def test_a_plastic_nose_read_solid_with_a_measured_cg_warns_only(run_cli, write_design):
+    """--cg: the launch margin is the balance point's, not the nose's assumed mass: a warning (the mass and the flights
+    still rest on it), not the no-go that an unmeasured CG gets."""
+    data = analysed(run_cli, write_design(ALPHA3), "--cg", "200 mm")
+    body, = checks(data, "body")
+    assert body["status"] == "warn" and "the launch CG is measured, so the margin does not rest on it" in \
+        body["message"], body
+
+
 def test_an_ork_filled_nose_is_not_questioned():
     """OpenRocket marks a solid part "filled": only a design's missing wall is a guess."""
     import dataclasses

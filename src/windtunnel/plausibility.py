@@ -1093,7 +1093,10 @@ def _solid_shells(rocket: Rocket) -> list[Finding]:
     margin = (f", the launch margin {(aero.cp - launch.cg - moved[0]) / d:.2f} cal, not "
               f"{(aero.cp - launch.cg) / d:.2f}" if judged else "")
     later = f" ({abs(moved[1]) / d:.2f} at burnout)" if len(moved) > 1 else ""
-    return [Finding("body", "fail" if shift > MASS_MARGIN else "warn", f"{parts[0][0].mass * 1000:.3g} g solid",
+    if rocket.cg_measured:   # (--cg: the launch margin is the balance point's; the mass and the flights still not)
+        margin = "; the launch CG is measured, so the margin does not rest on it, the mass and the flights do"
+    return [Finding("body", "fail" if shift > MASS_MARGIN and not rocket.cg_measured else "warn",
+                    f"{parts[0][0].mass * 1000:.3g} g solid",
                     "a shell's wall",
                     f"{named} {'has' if one else 'have'} no wall `thickness` and no weighed `mass`, so "
                     f"{'it is' if one else 'they are'} read solid; moulded, printed and laid-up parts are hollow: "
