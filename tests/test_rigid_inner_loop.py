@@ -161,3 +161,28 @@ def test_drag_cells_in_blocks_are_each_tables_own():
         for m in range(n):
             own = list(bodies[m].drag.cell(int(i[m]), int(j[m]))) if go[m] else [0.0] * 4
             assert found[m] == own
+
+
+def test_a_flown_body_is_freed_without_the_cyclic_collector():
+    """A body's ds/dt closures (``free``, a descent's, a nose-held body's) keep their latest figures in a box, not
+    the body: a body flown is freed as its last reference goes (a sweep chunk's bodies, the collector paused)."""
+    import gc
+    import weakref
+
+    from windtunnel.flight.nose_first import NoseFirstBody
+    rocket = load(EXAMPLES / "alpha.toml")
+    v = vehicle_of(rocket)
+    state = [0.0, 0.0, 10.0, 0.0, 1.0, 30.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0]
+    gc.disable()
+    try:
+        rigid_body = body.RigidBody(rocket, v, Wind())
+        held = NoseFirstBody.holding(rigid_body)
+        rigid_body.free(0.1, state), held.free(0.1, state)
+        assert rigid_body.last[0] > 0.0 and held.last[0] < 1e-6   # (each its own: the held one flies at α 0)
+        rigid_body.descent_of(0.1)(0.1, state)
+        assert rigid_body.last[0] == 0.0 and rigid_body.last[1] == held.last[1]
+        gone = weakref.ref(rigid_body), weakref.ref(held)
+        del rigid_body, held
+        assert [ref() for ref in gone] == [None, None]
+    finally:
+        gc.enable()

@@ -524,7 +524,9 @@ class RigidBody:
         self.rocket, self.v, self.wind, self.roll = rocket, v, wind, roll
         self.wind_at, self.wind_mean = wind.at_function(), wind.mean_function()   # wind.at and wind.mean
         self.air = AirTable(v.atmosphere)
-        self.last = (0.0, 0.0, 1.0)      # (α, airspeed, speed of sound) of the latest ``free`` call
+        # (α, airspeed, speed of sound) of the latest ``free`` call (``last``): in a box its closures share, so
+        # that they hold the box, not the body (a body holding its closure holding it: a cycle for the collector)
+        self._seen = [(0.0, 0.0, 1.0)]
         self.normal = _normal_force_tables(rocket, mach, roll) if rocket.mesh is None else \
             _tables(rocket, mach, roll)
         structure = structure_sum(rocket)   # (kept with the rocket: its vehicle's mass asked it)
@@ -539,6 +541,15 @@ class RigidBody:
         self._burnt = None
         self._burnt = self.mass_properties(v.burn_time)
         self.drag = drag_table(v)   # the C_D cells ``free`` fills (and ``FreeRows`` with it)
+
+    @property
+    def last(self) -> tuple:
+        """(α, airspeed, speed of sound) of the latest ``free`` (or ``rail``, or descent) call."""
+        return self._seen[0]
+
+    @last.setter
+    def last(self, value: tuple) -> None:
+        self._seen[0] = value
 
     @functools.cached_property
     def free(self):
@@ -572,7 +583,7 @@ class RigidBody:
         """ds/dt in free flight, as a closure over the rocket's constants (the integrator's inner loop: local
         names instead of attribute look-ups make it a third faster; the air and drag tables' look-ups written out,
         the same operations as ``AirTable.__call__`` and ``DragTable.__call__``)."""
-        v, wind, air, body = self.v, self.wind, self.air, self
+        v, wind, air, seen = self.v, self.wind, self.air, self._seen
         thrust_mass, area, length, burn = self.thrust_and_mass, v.area, v.length, v.burn_time
         drag = self.drag
         cells, drag_cell, mach_step, re_step = drag.cells, drag.cell, drag.MACH_STEP, drag.LOG_RE_STEP
@@ -677,9 +688,9 @@ class RigidBody:
                 mz = km * (ux * ry - uy * rx)
                 # aerodynamic pitch damping ½ρVA Σ CNα_i (x_i − x_cg)² (Mandell et al.)
                 c2 = half_rho_v * area * (b2 + r * f2 + e - 2 * cg * (b1 + r * f1 + q * f0) + cg * cg * (b0 + r * f0))
-                body.last = (alpha, speed, a)
+                seen[0] = (alpha, speed, a)
             else:
-                body.last = (0.0, 0.0, a)
+                seen[0] = (0.0, 0.0, a)
             if t < burn:
                 c2 += mdot_per_newton * f * (x_nozzle - cg) ** 2      # jet damping ṁ (x_nozzle − x_cg)²
                 fx += f * ux
@@ -729,7 +740,7 @@ class RigidBody:
     def descent_of(self, cds: float):
         """ds/dt of a point mass under its recovery device (C_D·S = ``cds``; 0: the rocket's own drag), as a
         closure over the rocket's constants (the descent's inner loop)."""
-        v, body, mean, air, thrust_mass = self.v, self, self.wind_mean, self.air, self.thrust_and_mass
+        v, seen, mean, air, thrust_mass = self.v, self._seen, self.wind_mean, self.air, self.thrust_and_mass
         area, cd, length, burn, burnt = v.area, v.cd, v.length, v.burn_time, self._burnt[0]
         sqrt = math.sqrt
 
@@ -740,7 +751,7 @@ class RigidBody:
             speed = sqrt(rx * rx + ry * ry + rz * rz)
             k = 0.0
             rho, a, nu = air(s[2])
-            body.last = (0.0, speed, a)     # under canopy the rocket hangs below it: no angle of attack to speak of
+            seen[0] = (0.0, speed, a)       # under canopy the rocket hangs below it: no angle of attack to speak of
             if speed > 1e-9:
                 drag_area = cds if cds > 0 else area * cd(speed / a, max(speed * length / nu, 1.0))
                 k = -0.5 * rho * speed * drag_area / m          # memo eq. 25 against the airspeed

@@ -32,6 +32,7 @@ class NoseFirstBody(RigidBody):
         held = object.__new__(cls)
         held.__dict__.update(body.__dict__)
         held.__dict__.pop("free", None)   # (its own ds/dt, made when first asked)
+        held._seen = [body.last]          # (and its own latest call's figures)
         return held
 
     def _make_free(self):
