@@ -4,9 +4,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 
+from .. import kept
 from ..analysis import analyze
 from ..checks import assess as go_no_go, wind_flight
 from ..envelope import WIND_LIMIT
+from ..flight import drag
 from ..flight.atmosphere import Atmosphere
 from ..flight.max_mach import add_max_mach
 from ..flight.vehicle import vehicle_of
@@ -103,9 +105,8 @@ def vehicle_for(rocket, conditions: Conditions):
 
 def drag_of(rocket):
     """``flight.drag.build(rocket)`` (a pure function of it), kept with the rocket: its assessment's vehicle and a
-    staged design's flight of the stack share it."""
-    from .. import kept
-    from ..flight import drag
+    staged design's flight of the stack share it (both modules imported with this one's own imports: an import
+    in here cost more than the look-up, asked several times per flight of a staged sweep's variant)."""
     return kept.on(rocket, "drag build-up", lambda: drag.build(rocket))
 
 
