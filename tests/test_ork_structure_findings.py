@@ -236,4 +236,4 @@ def test_a_staging_refusal_is_said_in_batch_as_a_case_not_covered(tmp_path, run_
     import json
     row = json.loads(out)["rows"][0]
     assert row["error"].startswith("not assessed: the Booster separates 3.00 s after the Sustainer motor ignites")
-    assert code == 0
+    assert code == 2   # its one file not analysed, as analyze exits on it (the row holds why)
