@@ -125,6 +125,51 @@ def test_a_pod_with_a_nose_inside_the_body_is_incomplete(tmp_path):
     assert any("its pod's 'nose' stands inside the body" in r for r in rocket.incomplete), rocket.incomplete
 
 
+def _pods_rolled(tmp_path, offset=25.0, roll=180, count=2, span=15, pod_roll=90):
+    """recheck13's podr.toml: two 10 mm pods 25 mm off the Alpha's axis, their 3 fins of 15 mm rolled 180°, one
+    fin of each pointing at the rocket's axis (its root 20 mm from it, its tip 5 mm: 7 mm inside the 12 mm tube)."""
+    pod = POD.format(offset=offset).replace("count = 2", f"count = {count}\nroll = {pod_roll}", 1).replace(
+        "span = 15", f"span = {span}\nroll = {roll}")
+    return load(_alpha(tmp_path, pod))
+
+
+def test_pod_fins_running_into_the_body_are_incomplete(tmp_path):
+    """recheck13: roll = 180 read "STABLE 1.65 cal, GO", as roll 0 did: the rule caught fins whose roots lie in the
+    body, not fins whose span runs into it. Now any part of the span inside, past 5% of it, leaves no margin."""
+    from windtunnel import analyze
+    rocket = _pods_rolled(tmp_path)
+    assert rocket.incomplete == (
+        "pod: the fins '3 trapezoidal fins' of its pods run into the body (2 of their 6, up to 7 mm of their 15 mm "
+        "span inside its 12 mm radius), where no air meets them, yet their lift would be counted whole (shorten "
+        "their span, or turn the fins or the pods clear of it)",)
+    assert analyze(rocket).verdict == "incomplete"
+    assert not _pods_rolled(tmp_path, roll=0).incomplete   # the fins rolled clear of the body: a margin
+
+
+def test_a_pod_fin_tip_touching_the_body_is_a_warning(tmp_path):
+    """A tip 0.5 mm into the body (a pylon fin joining the pod to the body is built so), under 5% of the span: the
+    margin is judged, and a body warning says the fin's lift is counted whole."""
+    from windtunnel.plausibility import review
+    rocket = _pods_rolled(tmp_path, offset=31.5)
+    assert not rocket.incomplete
+    said = [f for f in review(rocket) if f.name == "body" and "touch the body" in f.message]
+    assert said and said[0].status == "warn" and "up to 0.53 mm of their 15 mm span" in said[0].message
+    assert not [f for f in review(_pods_rolled(tmp_path, offset=32.5)) if "touch the body" in f.message]
+
+
+def test_pod_fins_running_into_a_neighbouring_pod_are_incomplete(tmp_path):
+    """Four pods touching the body, one fin of each rolled (135°) at its neighbour, 24 mm away: a 20 mm span runs
+    6 mm into it; a 14.5 mm one touches it (a warning); a 14 mm one stands clear."""
+    from windtunnel.plausibility import review
+    rocket = _pods_rolled(tmp_path, offset=17, roll=135, count=4, span=20, pod_roll=0)
+    assert len(rocket.incomplete) == 1 and "run into another of its pods (4 of their 12, up to 6 mm of their 20 mm " \
+        "span inside its 5 mm radius)" in rocket.incomplete[0]
+    touching = _pods_rolled(tmp_path, offset=17, roll=135, count=4, span=14.5, pod_roll=0)
+    assert not touching.incomplete and any("touch another of its pods" in f.message for f in review(touching))
+    clear = _pods_rolled(tmp_path, offset=17, roll=135, count=4, span=14, pod_roll=0)
+    assert not clear.incomplete and not any("touch" in f.message for f in review(clear))
+
+
 def test_a_design_pod_around_the_body_is_said_to_lift_nothing(tmp_path):
     """A ring around the body (a pod tube wider than the body, on its axis): its lift is no CP's here or in
     OpenRocket's; an .ork's was said, a design file's was not. Now every input's is, as a body check."""

@@ -98,8 +98,9 @@ def test_a_pod_table_pasted_twice_is_refused_and_pods_apart_are_summed():
 
 def test_pods_of_fins_alone_on_one_axis_are_one_set():
     """OpenRocket's phantom body: a pod of fins only. Two on one axis with their fins in one place are refused;
-    with their fins rolled apart they are two sets of fins there."""
-    fins_only = {"name": "stabiliser", "count": 1, "offset": 20, "position": 230,
+    with their fins rolled apart they are two sets of fins there. (30 mm out: at 20 the fin rolled 180° ran 4 mm
+    into the 12 mm radius body, pod_place.py.)"""
+    fins_only = {"name": "stabiliser", "count": 1, "offset": 30, "position": 230,
                  "fins": [{"count": 2, "root_chord": 20, "tip_chord": 10, "span": 12, "thickness": 1.5,
                            "material": "balsa", "position": 230}]}
     with pytest.raises(InputError, match=r"pod\[1\]: the same pods as pod\[0\]"):

@@ -9,7 +9,9 @@ fins whole wherever the pod stands. Three placements make that sum no rocket's:
 * a pod's nose or tail standing inside the body (its axis within the body tube) or fins of a pod with their roots
   inside it (an offset of 0 or 3 mm for a pod meant beside a 24 mm body) meet no air there, yet their lift is
   counted whole:
-  the tester's two 10 mm pods with 15 mm fins at offset 3 mm inside the Alpha's tube read STABLE 1.69 cal, GO. (A
+  the tester's two 10 mm pods with 15 mm fins at offset 3 mm inside the Alpha's tube read STABLE 1.69 cal, GO; so
+  are fins whose span runs into the body, or into another pod, by more than ``BURIED_SHARE`` of it (roll = 180 on
+  pods 25 mm out: one fin of each points at the axis, 7 of its 15 mm inside; less is a warning). (A
   straight tube lifts nothing anywhere: an .ork's motor mount modelled as a pod on the axis is read as it is.)
   Neither is refused (OpenRocket accepts a pod sunk in its parent, and a pod may be faired into a body); the
   exposed share of a buried fin's lift and its interference with two bodies is no model here, and counting none of
@@ -34,6 +36,14 @@ from .tube_pod_overlap import APART
 # boosters touch the core, about 1)
 POD_REACH = 5.0
 STATIONS = 33   # stations along a part at which the body's radius is read
+SPAN_STATIONS = 200   # stations along a pod fin's span at which it is found in a body or not (0.5% of the span)
+CHORD_STATIONS = 9    # stations along a fin's chord there at which that body's radius is read
+# A pod fin reaching into the body (or another pod) by more than this share of its span leaves no margin to judge;
+# less is a tip touching it (a pylon fin joining the pod to the body is built so), a warning. A fin's CNα (Diederich's
+# form, Barrowman 1967 eq. 3-5: aero/barrowman.py single_fin_cn_alpha) grows as its span squared for a short fin and
+# as its span for a long one, so 5% of the span inside carries 5–10% of that one fin's lift, of the order of what a
+# pod's sum leaves out anyway (no interference between two bodies); 8 of 15 mm inside carries most of it.
+BURIED_SHARE = 0.05
 
 
 class Place(NamedTuple):
@@ -47,9 +57,14 @@ class Place(NamedTuple):
 def places(body: tuple[BodySegment, ...], pods, unit: str = "mm") -> list[Place]:
     """Every finding about ``pods`` beside ``body`` (the rocket's, or its stages'), lengths said in ``unit``."""
     out = []
-    for pod in pods:
-        found = _reach(body, pod, unit) or _inside(body, pod, unit)
-        out += found or _ring_tail(body, pod, unit) + _sunk(body, pod, unit)
+    for j, pod in enumerate(pods):
+        far = _reach(body, pod, unit)
+        if far:
+            out += far
+            continue
+        found = _inside(body, pod, unit) + _fins_into(body, pods, j, unit)
+        out += found if any(p.incomplete for p in found) else found + _ring_tail(body, pod, unit) + \
+            _sunk(body, pod, unit)
     return out
 
 
@@ -75,6 +90,31 @@ def _extent(pod: Pod) -> tuple[float, float]:
     return min(a for a, _ in ends), max(b for _, b in ends)
 
 
+def _roots_inside(body, pod: Pod, f, unit: str) -> Place | None:
+    """Fins of a pod whose roots lie inside the body (an offset of 0 or 3 mm for a pod meant beside it)."""
+    d = pod.radial_offset
+    chord = max(f.root_chord, 0.0)
+    big = float(_radius_along(body, f.x_root_le, f.x_root_le + chord if chord > 0 else f.x_aft).max())
+    if not big > 0:
+        return None
+    roots, tips = [], []
+    for a in pod.pod_angles():
+        spans = f.fin_angles(float(a))
+        where = d * np.array([np.cos(a), np.sin(a)])
+        for radius, kept in ((f.body_radius, roots), (f.body_radius + f.span, tips)):
+            kept += np.hypot(where[0] + radius * np.cos(spans), where[1] + radius * np.sin(spans)).tolist()
+    buried = sum(r < big - APART for r in roots)
+    if not buried:
+        return None
+    whole = sum(r < big - APART and t <= big for r, t in zip(roots, tips))
+    how = f"{whole} of them wholly" if whole else "their tips outside it"
+    return Place(pod.name, True, (
+        f"{pod.name}: the fins '{f.name}' of its pod{'s' if pod.count > 1 else ''} stand with {buried} of "
+        f"their {len(roots)} roots inside the body ({_said(big, unit)} radius; {how}), where no air meets "
+        f"them, yet their lift would be counted whole (pods beside the body stand "
+        f"{_said(big + f.body_radius, unit)} off its axis)"))
+
+
 def _reach(body, pod: Pod, unit: str) -> list[Place]:
     """A pod more than ``POD_REACH`` body diameters (the body's along the pod, else its widest) from the axis."""
     along = float(_radius_along(body, *_extent(pod)).max())
@@ -89,8 +129,8 @@ def _reach(body, pod: Pod, unit: str) -> list[Place]:
 
 
 def _inside(body, pod: Pod, unit: str) -> list[Place]:
-    """A pod whose axis lies inside the body along a part of it (not a tube around the body: a ring), or fins of a
-    pod whose roots lie inside the body: their lift would be counted whole where no air meets them."""
+    """A pod whose axis lies inside the body along a part of it (not a tube around the body: a ring): its lift would
+    be counted whole where no air meets it (its fins: ``_fins_into``)."""
     d = pod.radial_offset
     out = []
     for s in pod.body:
@@ -106,27 +146,80 @@ def _inside(body, pod: Pod, unit: str) -> list[Place]:
                 f"rocket's, within the body's {_said(r, unit)} radius, where no air meets it, yet its lift would be "
                 f"counted (beside the body, its offset is {_said(r + float(rp[inside].max()), unit)})")))
             break
-    for f in pod.fins:
-        chord = max(f.root_chord, 0.0)
-        big = float(_radius_along(body, f.x_root_le, f.x_root_le + chord if chord > 0 else f.x_aft).max())
-        if not big > 0:
-            continue
-        roots, tips = [], []
-        for a in pod.pod_angles():
-            spans = f.fin_angles(float(a))
-            where = d * np.array([np.cos(a), np.sin(a)])
-            for radius, kept in ((f.body_radius, roots), (f.body_radius + f.span, tips)):
-                kept += np.hypot(where[0] + radius * np.cos(spans), where[1] + radius * np.sin(spans)).tolist()
-        buried = sum(r < big - APART for r in roots)
-        if buried:
-            whole = sum(r < big - APART and t <= big for r, t in zip(roots, tips))
-            how = f"{whole} of them wholly" if whole else "their tips outside it"
-            out.append(Place(pod.name, True, (
-                f"{pod.name}: the fins '{f.name}' of its pod{'s' if pod.count > 1 else ''} stand with {buried} of "
-                f"their {len(roots)} roots inside the body ({_said(big, unit)} radius; {how}), where no air meets "
-                f"them, yet their lift would be counted whole (pods beside the body stand "
-                f"{_said(big + f.body_radius, unit)} off its axis)")))
     return out
+
+
+def _fins_into(body, pods, j: int, unit: str) -> list[Place]:
+    """Fins of pod set ``j`` whose roots lie inside the body, or whose span (along its direction, at each fin's roll,
+    against each body's radius over the fin's chord there) runs into the body or into another pod: Barrowman's sum
+    counts a fin's lift whole, as if it stood in free air, where none meets the part inside."""
+    pod, out = pods[j], []
+    for f in pod.fins:
+        roots = _roots_inside(body, pod, f, unit)
+        if roots is not None:
+            out.append(roots)
+            continue
+        y, xs = _fin_stations(f)
+        targets = [("the body", np.zeros((1, 2)), body, None)] + [
+            ("another of its pods" if i == j else f"the pod '{other.name}'", _centres(other), other.body,
+             i == j) for i, other in enumerate(pods) if other.body]
+        for said, centres, parts, same in targets:
+            big = body_radius(parts, xs).max(axis=1)   # the radius there, over the fin's chord at each station
+            if not big.max() > 0:
+                continue
+            points = _fin_points(pod, f, y)   # (pod, fin, station, 2)
+            apart = np.hypot(*(points[:, :, None] - centres[None, None, :, None]).transpose(4, 0, 1, 2, 3))
+            inside = apart < big   # (pod, fin, target, station)
+            if same:   # a pod's fins stand on its own body: only its neighbours' are another
+                inside &= ~np.eye(pod.count, dtype=bool)[:, None, :, None]
+            buried = inside.mean(axis=3).max(axis=2) * f.span   # (pod, fin): the length of span inside
+            if (inside & (apart < big - APART)).any():   # (a tip on the surface only touches it)
+                out.append(_buried(pod, f, said, buried, float(big[inside.any(axis=(0, 1, 2))].max()), unit))
+    return out
+
+
+def _fin_stations(f) -> tuple[np.ndarray, np.ndarray]:
+    """Stations along a fin's span (the middles of ``SPAN_STATIONS`` equal parts of it, from its root) and the
+    axial stations across its outline at each ((station, ``CHORD_STATIONS``), from the nose tip)."""
+    y = (np.arange(SPAN_STATIONS) + 0.5) / SPAN_STATIONS * f.span
+    p, q = f.points, np.roll(f.points, -1, axis=0)   # the outline's edges, closed along the root
+    lo, hi = np.minimum(p[:, 1], q[:, 1]), np.maximum(p[:, 1], q[:, 1])
+    across = (lo[None, :] <= y[:, None]) & (y[:, None] <= hi[None, :]) & (hi > lo)[None, :]
+    t = (y[:, None] - p[None, :, 1]) / np.where(hi > lo, q[:, 1] - p[:, 1], 1.0)[None, :]
+    x = p[None, :, 0] + t * (q[:, 0] - p[:, 0])[None, :]
+    fore, aft = np.where(across, x, np.inf).min(axis=1), np.where(across, x, -np.inf).max(axis=1)
+    fore, aft = np.where(np.isfinite(fore), fore, 0.0), np.where(np.isfinite(aft), aft, 0.0)
+    inset = np.where(aft - fore > 2 * APART, APART, 0.5 * (aft - fore))   # (a chord ending on the tail touches)
+    u = np.linspace(0.0, 1.0, CHORD_STATIONS)[None, :]
+    return y, f.x_root_le + (fore + inset)[:, None] + u * (aft - fore - 2 * inset)[:, None]
+
+
+def _centres(pod: Pod) -> np.ndarray:
+    """Each pod's axis in the rocket's cross-section, (pod, 2)."""
+    a = pod.pod_angles()
+    return pod.radial_offset * np.stack([np.cos(a), np.sin(a)], axis=1)
+
+
+def _fin_points(pod: Pod, f, y: np.ndarray) -> np.ndarray:
+    """Each of ``pod``'s fins ``f`` at the span stations ``y``, in the rocket's cross-section: (pod, fin, station, 2)
+    (a pod's fins roll with it: ``FinSet.fin_angles`` turned by the pod's angle, as Barrowman's sum turns them)."""
+    spans = np.array([f.fin_angles(float(a)) for a in pod.pod_angles()])   # (pod, fin)
+    way = np.stack([np.cos(spans), np.sin(spans)], axis=-1)[:, :, None, :]
+    return _centres(pod)[:, None, None, :] + (f.body_radius + y)[None, None, :, None] * way
+
+
+def _buried(pod: Pod, f, said: str, buried: np.ndarray, radius: float, unit: str) -> Place:
+    """The finding of fins ``f`` of ``pod`` reaching ``buried`` (pod, fin) of their span into ``said``."""
+    deepest, n, total = float(buried.max()), int((buried > 0).sum()), buried.size
+    which = f"the fins '{f.name}' of its pod{'s' if pod.count > 1 else ''}"
+    if deepest > BURIED_SHARE * f.span:
+        return Place(pod.name, True, (
+            f"{pod.name}: {which} run into {said} ({n} of their {total}, up to {_said(deepest, unit, 2)} of their "
+            f"{_said(f.span, unit)} span inside its {_said(radius, unit)} radius), where no air meets them, yet "
+            "their lift would be counted whole (shorten their span, or turn the fins or the pods clear of it)"))
+    return Place(pod.name, False, (
+        f"{pod.name}: {which} touch {said} ({n} of their {total} reaching up to {_said(deepest, unit, 2)} of their "
+        f"{_said(f.span, unit)} span into it): their lift is counted whole, as fins standing in free air"))
 
 
 def _lifts_nothing(s: BodySegment) -> bool:
