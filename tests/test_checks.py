@@ -795,6 +795,6 @@ def test_a_measured_cg_far_from_the_designs_parts_warns(run_cli):
 
 def test_a_margin_just_under_the_rule_is_not_shown_as_meeting_it():
     """0.9996 cal read "FAIL 1.00 cal ≥ 1 cal" and "only 1.00 calibers, below the 1-caliber rule" (the rso tester)."""
-    from windtunnel.stability import below, verdict
-    assert below(0.9996, 1.0) == "0.9996" and below(0.98, 1.0) == "0.98" and below(0.9949, 1.0) == "0.99"
+    from windtunnel.stability import margin_text, verdict
+    assert margin_text(0.9996) == "0.9996" and margin_text(0.98) == "0.98" and margin_text(0.9949) == "0.99"
     assert "only 0.9996 calibers" in verdict(0.9996)[1]

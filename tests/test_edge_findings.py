@@ -116,6 +116,12 @@ def test_a_pod_3_metres_out_in_a_design_file_is_incomplete(tmp_path):
                                  "offset in another unit?)",)
 
 
+def test_a_pod_just_past_5_body_diameters_is_not_said_at_5(tmp_path):
+    """recheck13: "5 body diameters out" was said of 5.04 and 5.15 diameters, the limit it is past (sided.py)."""
+    assert "5.04 body diameters out (24 mm)" in load(_alpha(tmp_path, POD.format(offset=121))).incomplete[0]
+    assert "5.2 body diameters out" in load(_alpha(tmp_path, POD.format(offset=123.6))).incomplete[0]
+
+
 def test_a_pod_with_a_nose_inside_the_body_is_incomplete(tmp_path):
     """v_pod_offset0: a pod of a nose and a tube at offset 0 inside the body still got its nose's lift."""
     pod = POD.format(offset=0).replace('kind = "body"\nlength = 70', 'kind = "nose"\nlength = 20\ndiameter = 10\n'

@@ -12,7 +12,7 @@ from windtunnel.errors import InputError
 from windtunnel.inputs import motor_file, motors
 from windtunnel.inputs.motors import parse_eng
 from windtunnel.inputs.rse import parse_rse
-from windtunnel.safety_code import over
+from windtunnel.sided import sided as over   # (safety_code.over, made every check's)
 
 DATA = ROOT / "tests" / "data" / "motordata"
 ALPHA = EXAMPLES / "alpha.toml"

@@ -36,6 +36,7 @@ from itertools import accumulate
 import numpy as np
 
 from . import kept, stability, units
+from .sided import sided, nearest, pair
 from .aero.alpha import at_mach
 from .aero.barrowman import barrowman
 from .analysis import NOT_ASSESSED, assessed, changed
@@ -444,13 +445,12 @@ def _stability(a, rail) -> list[Check]:
     states += [(name, f"at {state}", m) for name, state, m in _flight_states(a)]
     out, need = [], f"≥ {t.stable:g} cal"   # (the limit's words, as each state's check shows them)
     for name, where, m in states:
-        shown = _cal(m)
+        shown = f"{stability.margin_text(m, t)} cal" if math.isfinite(m) else _cal(m)
         if not m >= t.unstable:
             out.append(Check(name, "fail", shown, need, m, t.stable, "cal",
                              f"Unstable {where}: the CP is {_cal(-m)} ahead of the CG." if math.isfinite(m)
                              else f"Unstable {where}: nothing gives a restoring normal force."))
         elif m < t.stable:
-            shown = f"{stability.below(m, t.stable)} cal"
             out.append(Check(name, "fail", shown, need, m, t.stable, "cal",
                              f"The margin {where} is {shown}, below the {t.stable:g} cal required."))
         else:
@@ -460,14 +460,15 @@ def _stability(a, rail) -> list[Check]:
     finite = [(m, where) for _, where, m in states if math.isfinite(m)]
     if finite and max(finite)[0] > t.overstable:
         m, where = max(finite)
-        out.append(Check("overstable", "warn", _cal(m), f"≤ {t.overstable:g} cal", m, t.overstable, "cal",
-                         f"Overstable {where} ({_cal(m)}): more margin than it needs, and it swings into each gust "
+        shown = f"{stability.margin_text(m, t)} cal"
+        out.append(Check("overstable", "warn", shown, f"≤ {t.overstable:g} cal", m, t.overstable, "cal",
+                         f"Overstable {where} ({shown}): more margin than it needs, and it swings into each gust "
                          "at once (fly --wind shows how far it turns)."))
     out.append(_envelope_check(a.envelope, rail))
     memo = min((a.lateral.centroid - p.cg) / a.rocket.reference_diameter
                for p in ((a.launch,) if unknown else (a.launch, a.burnout)))
     met = memo >= 1.0
-    out.append(Check("memo_rule", "info", _cal(memo), "≥ 1 cal", memo, 1.0, "cal",
+    out.append(Check("memo_rule", "info", f"{sided(memo, 1.0, 2, 'at_least')} cal", "≥ 1 cal", memo, 1.0, "cal",
                      f"Conservative design rule {'met' if met else 'not met'}: CG ≥ 1 cal ahead of the centre of "
                      "lateral area, for every α to 90° (memo fig. 9-17); the crosswind check is the measure."))
     return out
@@ -553,7 +554,7 @@ def _measured_cg(a) -> list[Check]:
     off = abs(measured - predicted) / d
     if off <= MEASURED_FAR:
         return []
-    way, shown = "ahead of" if measured < predicted else "behind", stability.above(off, MEASURED_FAR)
+    way, shown = "ahead of" if measured < predicted else "behind", sided(off, MEASURED_FAR, 1, "at_most")
     return [Check("measured_cg", "warn", f"{shown} cal", f"≤ {MEASURED_FAR:g} cal", off, MEASURED_FAR, "cal",
                   f"The measured CG ({units.to(measured, unit):.4g} {unit}, --cg) is "
                   f"{units.to(abs(measured - predicted), unit):.4g} {unit} ({shown} cal) {way} the "
@@ -675,7 +676,8 @@ def margin_at(a, alpha: float, cg: float, mach: float) -> tuple[float, float]:
 def _in_wind_check(a, m: float, text: str) -> Check:
     t = a.thresholds
     status = "fail" if not m >= t.unstable else "pass" if m >= t.stable else "warn"
-    return Check("margin_in_wind", status, _cal(m), f"≥ {t.stable:g} cal", m, t.stable, "cal", text)
+    shown = _cal(m) if not math.isfinite(m) else f"{stability.margin_text(m, t)} cal"
+    return Check("margin_in_wind", status, shown, f"≥ {t.stable:g} cal", m, t.stable, "cal", text)
 
 
 def _tumbles(a, text: str) -> Check:
@@ -727,7 +729,9 @@ def _envelope_check(env, rail) -> Check:
                      f"The margin stays ≥ {env.required:g} cal up to α = {angle}" if lim is not None else
                      f"The margin stays ≥ {env.required:g} cal up to 90°; no rail exit to turn it into a crosswind.")
     w, w0 = env.max_crosswind, env.crosswind(unst)
-    limit = f"≥ {wind:.1f} m/s wind"
+    # (the crosswind and the wind limit to the digits that keep them apart: 8.86 against 8.94 is no "8.9 ≥ 8.9")
+    ws, winds = pair(w, wind, 1, "at_least") if math.isfinite(w) else (f"{w:.1f}", f"{wind:.1f}")
+    limit = f"≥ {winds} m/s wind"
     if unst == 0:
         return Check("envelope", "fail", "0 m/s", limit, 0.0, wind, "m/s",
                      "Unstable already at α = 0: no crosswind is safe.")
@@ -740,18 +744,18 @@ def _envelope_check(env, rail) -> Check:
         return Check("envelope", "fail" if unstable else "warn", "0 m/s", limit, 0.0, wind, "m/s",
                      f"Below the {env.required:g} cal required already at α = 0; {passes}.")
     if w0 is not None and w0 < wind:
-        return Check("envelope", "fail", f"{w:.1f} m/s", limit, w, wind, "m/s",
+        return Check("envelope", "fail", f"{ws} m/s", limit, w, wind, "m/s",
                      f"A crosswind of {w0:.1f} m/s at rail exit puts it at α = {math.degrees(unst):.0f}°, where the "
                      f"CP passes ahead of the CG (wind limit {wind:.1f} m/s); " + (
-                         f"fly only below {w:.1f} m/s." if w >= 0.05 else
+                         f"fly only below {ws} m/s." if w >= 0.05 else
                          f"in the lightest crosswind its margin falls below {env.required:g} cal."))
     if w < wind:
-        return Check("envelope", "warn", f"{w:.1f} m/s", limit, w, wind, "m/s",
-                     (f"Fly only in winds below {w:.1f} m/s: above it" if w >= 0.05 else "In the lightest crosswind")
+        return Check("envelope", "warn", f"{ws} m/s", limit, w, wind, "m/s",
+                     (f"Fly only in winds below {ws} m/s: above it" if w >= 0.05 else "In the lightest crosswind")
                      + f" the margin falls below {env.required:g} cal (α {angle}, {env.governing or 'rail exit'} CG).")
-    text = "any crosswind" if not math.isfinite(w) else f"crosswinds up to {w:.1f} m/s"
+    text = "any crosswind" if not math.isfinite(w) else f"crosswinds up to {ws} m/s"
     reach = "at every α to 90°" if lim is None else f"α up to {angle}"   # ("α up to none up to 90°", it read)
-    return Check("envelope", "pass", "any" if not math.isfinite(w) else f"{w:.1f} m/s", limit, w, wind, "m/s",
+    return Check("envelope", "pass", "any" if not math.isfinite(w) else f"{ws} m/s", limit, w, wind, "m/s",
                  f"The margin stays ≥ {env.required:g} cal in {text} at rail exit ({reach}).")
 
 
@@ -807,7 +811,7 @@ def _motor(a, rail, rail_length: float) -> list[Check]:
     weight = a.launch.mass * G0
     t_end = rail.time if rail is not None else motor.burn_time
     ratio = _average_thrust(motor, t_end) / weight if weight > 0 else math.inf
-    out = []
+    out, speed = [], "" if rail is None else sided(rail.speed, RAIL_SPEED_GUIDELINE, 1, "at_least")
     if rail is None:
         out.append(Check("rail_exit_speed", "fail", "0 m/s", f"≥ {RAIL_SPEED_GUIDELINE:g} m/s", 0.0,
                          RAIL_SPEED_GUIDELINE, "m/s",
@@ -815,24 +819,26 @@ def _motor(a, rail, rail_length: float) -> list[Check]:
     elif short := rail_short(rocket, rail_length):
         # No guidance at all, whatever the speed after a centimetre: the NAR Model Rocket Safety Code (6, Launcher)
         # asks for "rigid guidance until the rocket has attained a speed that ensures a stable flight".
-        out.append(Check("rail_exit_speed", "fail", f"{rail.speed:.1f} m/s", f"≥ {RAIL_SPEED_GUIDELINE:g} m/s",
+        out.append(Check("rail_exit_speed", "fail", f"{speed} m/s", f"≥ {RAIL_SPEED_GUIDELINE:g} m/s",
                          rail.speed, RAIL_SPEED_GUIDELINE, "m/s",
-                         f"It leaves the {rail_length:.3g} m rail at {rail.speed:.1f} m/s unguided: {short}."))
+                         f"It leaves the {rail_length:.3g} m rail at {speed} m/s unguided: {short}."))
     elif rail.speed < RAIL_SPEED_GUIDELINE:
-        out.append(Check("rail_exit_speed", "warn", f"{rail.speed:.1f} m/s", f"≥ {RAIL_SPEED_GUIDELINE:g} m/s",
+        out.append(Check("rail_exit_speed", "warn", f"{speed} m/s", f"≥ {RAIL_SPEED_GUIDELINE:g} m/s",
                          rail.speed, RAIL_SPEED_GUIDELINE, "m/s",
-                         f"It leaves the {rail_length:.3g} m rail at {rail.speed:.1f} m/s, below the "
+                         f"It leaves the {rail_length:.3g} m rail at {speed} m/s, below the "
                          f"{RAIL_SPEED_GUIDELINE:g} m/s guideline: use a longer rail or a motor with more thrust."))
     else:
-        out.append(Check("rail_exit_speed", "pass", f"{rail.speed:.1f} m/s", f"≥ {RAIL_SPEED_GUIDELINE:g} m/s",
+        out.append(Check("rail_exit_speed", "pass", f"{speed} m/s", f"≥ {RAIL_SPEED_GUIDELINE:g} m/s",
                          rail.speed, RAIL_SPEED_GUIDELINE, "m/s",
-                         f"It leaves the {rail_length:.3g} m rail at {rail.speed:.1f} m/s."))
+                         f"It leaves the {rail_length:.3g} m rail at {speed} m/s."))
     status = "fail" if ratio <= 1 else "warn" if ratio < THRUST_TO_WEIGHT_WARN else "pass"
     words = {"fail": "it cannot climb off the rail", "warn": f"below {THRUST_TO_WEIGHT_WARN:g}: a slow, "
              "wind-prone departure", "pass": f"at least {THRUST_TO_WEIGHT_WARN:g}"}
-    out.append(Check("thrust_to_weight", status, f"{ratio:.1f}", f"≥ {THRUST_TO_WEIGHT_WARN:g}", ratio,
+    # (beside the nearer of its two limits: 1.0004 is no "1.0", which "cannot climb"; 4.9987 no "5.0")
+    shown = nearest(ratio, ((1.0, "at_most"), (THRUST_TO_WEIGHT_WARN, "at_least")), 1)
+    out.append(Check("thrust_to_weight", status, shown, f"≥ {THRUST_TO_WEIGHT_WARN:g}", ratio,
                      THRUST_TO_WEIGHT_WARN, "",
-                     f"Thrust-to-weight {ratio:.1f} (the {motor.designation}'s average thrust until rail exit over "
+                     f"Thrust-to-weight {shown} (the {motor.designation}'s average thrust until rail exit over "
                      f"the lift-off weight): {words[status]}."))
     return out
 
@@ -885,20 +891,21 @@ def upper_ignitions(staged, wind=None) -> list[Check]:
     for k, p in enumerate(staged.phases):
         upper = staged.phases[k + 1].stage if k + 1 < len(staged.phases) else staged.flight_stage
         speed, altitude, tilt = lighting(staged, k, wind)   # (flight/lighting.py)
-        where = (f"The {upper or 'upper stage'} lights at {speed:.1f} m/s, {altitude:.0f} m up and "
+        fast = sided(speed, RAIL_SPEED_GUIDELINE, 1, "at_least")
+        where = (f"The {upper or 'upper stage'} lights at {fast} m/s, {altitude:.0f} m up and "
                  f"{tilt:.0f}° from the vertical")
         delay = (f"; the {p.motor} below it has a {p.delay:g} s delay: a booster's motor has none (a -0 motor), and "
                  "lights it at burnout" if p.delay and p.lit_by_charge else "")   # (a timer's light is its own)
         name, limit = f"staging_{n - k}", f"≥ {RAIL_SPEED_GUIDELINE:g} m/s"
         if speed < RAIL_SPEED_GUIDELINE:
-            out.append(Check(name, "fail", f"{speed:.1f} m/s", limit, speed, RAIL_SPEED_GUIDELINE, "m/s",
+            out.append(Check(name, "fail", f"{fast} m/s", limit, speed, RAIL_SPEED_GUIDELINE, "m/s",
                              f"{where}: too slow for its fins to steer it, it fires wherever it has tipped{delay}."))
         elif tilt > STAGING_TILT or delay:
-            out.append(Check(name, "warn", f"{speed:.1f} m/s", limit, speed, RAIL_SPEED_GUIDELINE, "m/s",
+            out.append(Check(name, "warn", f"{fast} m/s", limit, speed, RAIL_SPEED_GUIDELINE, "m/s",
                              f"{where}" + (f": more than {STAGING_TILT:g}°, it flies off low" if tilt > STAGING_TILT
                                            else "") + f"{delay}."))
         else:
-            out.append(Check(name, "pass", f"{speed:.1f} m/s", limit, speed, RAIL_SPEED_GUIDELINE, "m/s",
+            out.append(Check(name, "pass", f"{fast} m/s", limit, speed, RAIL_SPEED_GUIDELINE, "m/s",
                              f"{where}."))
     return out
 
@@ -933,7 +940,7 @@ def _spent_stages(a, staged) -> list[Check]:
             if low is not None and low.status != "pass":   # deployed too low to open and slow it (opening_height)
                 out.append(replace(low, name=name))
             elif fast > DEPLOYMENT_SPEED_WARNING:   # as the rocket's own opening: a high-power one's no-go
-                out.append(_opening(a, name, fast, f"{who}'s recovery opens at {fast:.0f} m/s", None))
+                out.append(_opening(a, name, fast, f"{who}'s recovery opens at {_opens(fast)} m/s", None))
             else:   # as the rocket's own descent_rate: no-go past DESCENT_FAIL
                 status = "fail" if land > DESCENT_FAIL else "warn" if land > DESCENT_WARN else "pass"
                 out.append(Check(name, status, f"{land:.1f} m/s", f"≤ {DESCENT_WARN:g} m/s", land, DESCENT_WARN,
@@ -979,8 +986,8 @@ def _recovery(a, flight, rocket) -> list[Check]:
         out.append(_descent("fail", sink, f"{slipped} It deploys too low to open before the ground (opening_height).")
                    if slip else
                    _descent("fail" if sink > DESCENT_FAIL else "warn" if sink > DESCENT_WARN else "pass", sink,
-                            f"Once open it sinks at {sink:.1f} m/s, but it deploys too low to open and slow before "
-                            "the ground (opening_height)."))
+                            f"Once open it sinks at {_landing(sink)} m/s, but it deploys too low to open and slow "
+                            "before the ground (opening_height)."))
     else:
         slip = _size_slip(rocket, rate, _thin_air(a), _sinking_speed(a), flight.method == "memo") \
             if rate > DESCENT_WARN or (rate < DESCENT_FLOAT and rocket.recovery.kind == "parachute") else None
@@ -990,29 +997,30 @@ def _recovery(a, flight, rocket) -> list[Check]:
             near = slip[1] < 5.0 and rate <= 2.0 * DESCENT_WARN
             out.append(_descent("warn" if near else "fail", rate, slip[0]))
         elif rate > DESCENT_FAIL:
-            out.append(_descent("fail", rate, f"It lands at {rate:.1f} m/s, more than twice the {DESCENT_WARN:g} m/s "
-                                              f"that damages a model: its {rocket.recovery.kind} hardly slows it "
-                                              f"({_goal_parachute(a, rate)} gives {DESCENT_GOAL:g} m/s)."))
+            out.append(_descent("fail", rate, f"It lands at {_landing(rate)} m/s, more than twice the "
+                                              f"{DESCENT_WARN:g} m/s that damages a model: its "
+                                              f"{rocket.recovery.kind} hardly slows it ({_goal_parachute(a, rate)} "
+                                              f"gives {DESCENT_GOAL:g} m/s)."))
         elif (high_cd := nominal_cd_above_any_canopy(rocket.recovery, rate)) is not None:
             # judged at the highest cd a canopy has there: a cd no canopy has must not pass a landing none would
             at_most = rate * math.sqrt(rocket.recovery.cd / NOMINAL_CD_MAX)   # v ∝ 1/√cd (memo eq. 25)
             hard = at_most > DESCENT_FAIL
             out.append(_descent("fail" if hard else "warn", rate, high_cd + (
-                f" Even at {NOMINAL_CD_MAX:g}, the highest any canopy has, it lands at {at_most:.1f} m/s, more than "
-                f"twice the {DESCENT_WARN:g} m/s that damages a model." if hard else "")))
+                f" Even at {NOMINAL_CD_MAX:g}, the highest any canopy has, it lands at {_landing(at_most)} m/s, "
+                f"more than twice the {DESCENT_WARN:g} m/s that damages a model." if hard else "")))
         elif rate > DESCENT_WARN:
-            out.append(_descent("warn", rate, f"It lands at {rate:.1f} m/s: {_goal_parachute(a, rate)} gives "
+            out.append(_descent("warn", rate, f"It lands at {_landing(rate)} m/s: {_goal_parachute(a, rate)} gives "
                                               f"{DESCENT_GOAL:g} m/s."))
         elif rate < DESCENT_FLOAT and rocket.recovery.kind == "parachute":   # a size slip (3000 for 300), or
             drift = flight.apogee.altitude / rate * SAFETY_CODE_WIND         # a duration contest's: the drift is
             #                                                                  what the field must hold
-            out.append(Check("descent_rate", "warn", f"{rate:.1f} m/s", f"≥ {DESCENT_FLOAT:g} m/s", rate,
-                             DESCENT_FLOAT, "m/s", f"It lands at {rate:.1f} m/s under the parachute: from its "
+            out.append(Check("descent_rate", "warn", f"{_landing(rate)} m/s", f"≥ {DESCENT_FLOAT:g} m/s", rate,
+                             DESCENT_FLOAT, "m/s", f"It lands at {_landing(rate)} m/s under the parachute: from its "
                              f"{flight.apogee.altitude:.0f} m apogee it drifts about {drift / 1000:.1f} km in a "
                              f"20 mph wind; {_goal_parachute(a, rate)} gives {DESCENT_GOAL:g} m/s (check its size).",
                              "at_least"))
         else:
-            out.append(_descent("pass", rate, f"It lands at {rate:.1f} m/s under {_devices(rocket.recovery)}."))
+            out.append(_descent("pass", rate, f"It lands at {_landing(rate)} m/s under {_devices(rocket.recovery)}."))
     if (said := cd_said(rocket.recovery)) and out[-1].name == "descent_rate":
         out[-1] = replace(out[-1], message=f"{out[-1].message} {said}")
     if rocket.recovery is None and rocket.drogue is None:   # its charge opens nothing: no opening, no delay to judge
@@ -1027,7 +1035,7 @@ def _recovery(a, flight, rocket) -> list[Check]:
         at_apogee = flight.ejection_error is not None and abs(flight.ejection_error) <= 0.5   # (its speed: the top's)
         advice = ("a larger drogue" if at_apogee else "a deployment nearer apogee") if rocket.drogue else \
             "a drogue" if at_apogee else "a drogue, a deployment nearer apogee"
-        out.append(_opening(a, "deployment_speed", v, f"The recovery deploys at {v:.1f} m/s", advice))
+        out.append(_opening(a, "deployment_speed", v, f"The recovery deploys at {_opens(v)} m/s", advice))
     if main is not None:   # dual deploy: the main opens on the way down, at its altitude
         # Set above the first event it opens there, at that speed: the sentence after says to set it lower (with
         # a drogue, which then slows it); else a free fall, slowed by a drogue, or a fall under a drogue too small.
@@ -1036,7 +1044,7 @@ def _recovery(a, flight, rocket) -> list[Check]:
         else:
             advice = "a drogue" if free_fall else "a larger drogue"
         check = _opening(a, "main_opening", main.speed, f"The main opens at {main.altitude:.0f} m, falling at "
-                         f"{main.speed:.1f} m/s" + (" after a free fall" if free_fall else ""), advice)
+                         f"{_opens(main.speed)} m/s" + (" after a free fall" if free_fall else ""), advice)
         if check.status != "pass" and not free_fall and not high and \
                 (slip := _drogue_slip(rocket, _sinking_speed(a), _thin_air(a))) is not None:
             # a drogue written in another unit than the file's: no-go, as a main's; units near (2.54×): warned
@@ -1078,13 +1086,13 @@ def _recovery(a, flight, rocket) -> list[Check]:
     made = delay_not_made(rocket.motor.motor, flight.delay)
     status = "fail" if made and made[0] else "warn" if made or abs(err) > EJECTION_SLACK else "pass"
     if free_fall and flight.delay is None:   # the altimeter's apogee opens nothing: no ejection to time
-        out.append(Check("ejection_delay", "info", f"{shown:+.1f} s", "", err, None, "s",
+        out.append(Check("ejection_delay", "info", f"{_off(err)} s", "", err, None, "s",
                          f"Nothing deploys at apogee: the main waits for its {rocket.recovery.deploy_altitude:.0f} m "
                          f"on the way down (electronics), so no ejection is timed ({ideal})."))
     else:
-        out.append(Check("ejection_delay", status, f"{shown:+.1f} s", f"±{EJECTION_SLACK:g} s", err, EJECTION_SLACK,
+        out.append(Check("ejection_delay", status, f"{_off(err)} s", f"±{EJECTION_SLACK:g} s", err, EJECTION_SLACK,
                          "s", (f"{flown} within 0.05 s of apogee ({ideal})." if shown == 0.0 else   # "+0.0 s"
-                               f"{flown} {abs(err):.1f} s {when} apogee ({ideal}).")               # "0.0 s before"
+                               f"{flown} {_off(err)[1:]} s {when} apogee ({ideal}).")            # "0.0 s before"
                          + (f" {made[1]}" if made else "")))
     # electronics at apogee, and the motor's own charge before it
     if (live := live_charge(rocket, flight, high_power(rocket, _lift_off_mass(a)))) is not None:
@@ -1104,10 +1112,10 @@ def opening_height(rocket, flight, owner: str = "") -> Check | None:
     dual = rocket.recovery.deploy == "altitude"
     what = capitalised(f"{owner} " if owner else "the ") + \
         (("main" if device is rocket.recovery else "drogue") if dual else device.kind)
+    height, needed = _heights(o.height, o.needed)
     if o.height >= o.needed:   # (said briefly: the figures behind it are the warning's)
-        message = f"{what} deploys {_metres(o.height)} up; it opens and slows in {_metres(o.needed)}."
-        return Check("opening_height", "pass", _metres(o.height), f"≥ {_metres(o.needed)}", o.height, o.needed, "m",
-                     message, "at_least")
+        message = f"{what} deploys {height} up; it opens and slows in {needed}."
+        return Check("opening_height", "pass", height, f"≥ {needed}", o.height, o.needed, "m", message, "at_least")
     sink = -event.climb
     how = f"falling at {sink:.1f} m/s" if sink >= 0.5 else f"still climbing at {-sink:.1f} m/s" if sink <= -0.5 \
         else "at the top of its flight"
@@ -1116,11 +1124,11 @@ def opening_height(rocket, flight, owner: str = "") -> Check | None:
     remedy = "the main set higher" if event is not flight.ejection else \
         "a shorter deploy_delay" if late and device.deploy_delay > 0 else \
         "a shorter delay" if late and flight.delay else "a deployment nearer apogee"
-    message = (f"{what} deploys {_metres(o.height)} up, {how}: it needs about {_metres(o.needed)} to open "
+    message = (f"{what} deploys {height} up, {how}: it needs about {needed} to open "
                f"({o.fill:.1f} m: {fill}) and slow to {o.target:.1f} m/s, so it lands at about {o.landing:.1f} m/s, "
                f"{'before it is open' if not o.opened else 'before it has slowed'} ({remedy}).")
     status = "fail" if o.landing > DESCENT_FAIL else "warn"   # (unopened under an open drogue: its speed)
-    return Check("opening_height", status, _metres(o.height), f"≥ {_metres(o.needed)}", o.height, o.needed, "m",
+    return Check("opening_height", status, height, f"≥ {needed}", o.height, o.needed, "m",
                  message, "at_least")
 
 
@@ -1152,9 +1160,15 @@ def lowest_opening(rocket, flight) -> tuple | None:
     return min(judged, key=lambda j: j[0].height - j[0].needed, default=None)
 
 
-def _metres(x: float) -> str:
-    """A height as shown: a tenth of a metre below 10 m, where 5.6 against 5.8 must not read "6 m ≥ 6 m"."""
-    return f"{x:.1f} m" if x < 10 else f"{x:.0f} m"
+def _heights(height: float, needed: float) -> tuple[str, str]:
+    """A height and the height needed: a tenth of a metre below 10 m (5.6 against 5.8 must not read "6 m ≥ 6 m"),
+    with more digits where those do not keep them apart (5.91 m against 5.93 m is no "5.9 m ≥ 5.9 m")."""
+    alone = [f"{x:.1f}" if x < 10 else f"{x:.0f}" for x in (height, needed)]
+    a, b = float(alone[0]), float(alone[1])
+    if (a < b) if height < needed else (a >= b):   # each on its side as it is
+        return f"{alone[0]} m", f"{alone[1]} m"
+    shown = pair(height, needed, 1 if min(height, needed) < 10 else 0, "at_least")
+    return f"{shown[0]} m", f"{shown[1]} m"
 
 
 def delay_not_made(motor, delay: float | None) -> tuple[bool, str] | None:
@@ -1188,7 +1202,7 @@ def _descent_without_main(rocket, rate: float) -> Check:
         return _descent("fail", rate, f"It lands falling free at {rate:.0f} m/s: it has no drogue, and its main "
                                       "never opens.")
     return _descent("warn" if rate > DESCENT_WARN else "pass", rate,
-                    f"It lands at {rate:.1f} m/s under the drogue alone, as its main never opens.")
+                    f"It lands at {_landing(rate)} m/s under the drogue alone, as its main never opens.")
 
 
 NOMINAL_CD_MAX = 0.95   # no canopy exceeds it on its nominal area: 0.56–0.95 (Knacke 1992, table 5-1)
@@ -1201,7 +1215,7 @@ def nominal_cd_above_any_canopy(recovery, rate: float) -> str | None:
     if recovery.kind != "parachute" or recovery.cd <= NOMINAL_CD_MAX:
         return None
     at_default = rate * math.sqrt(recovery.cd / PARACHUTE_CD)
-    return (f"It lands at {rate:.1f} m/s on a parachute cd of {recovery.cd:g} on its nominal diameter, above any "
+    return (f"It lands at {_landing(rate)} m/s on a parachute cd of {recovery.cd:g} on its nominal diameter, above any "
             f"canopy's there (0.56–0.95, Knacke 1992; the memo's 1.3 is on the inflated canopy's plan area): at "
             f"{PARACHUTE_CD:g} it lands at about {at_default:.1f} m/s (give the maker's cd for this diameter).")
 
@@ -1223,22 +1237,32 @@ def cd_said(rec) -> str:
     return " ".join(f"Its {d.kind}'s C_D {d.cd:.3g} is {d.cd_said}." for d in (rec, *rec.together) if d.cd_said)
 
 
+def _landing(rate: float) -> str:
+    """A descent rate beside the nearest of the limits it is judged by (6.0008 m/s is no "6.0 m/s" beside "≤ 6")."""
+    return nearest(rate, ((DESCENT_FLOAT, "at_least"), (DESCENT_WARN, "at_most"), (DESCENT_FAIL, "at_most")), 1)
+
+
 def _descent(status: str, rate: float, message: str) -> Check:
     """The descent_rate check of a landing at ``rate`` m/s against DESCENT_WARN."""
-    return Check("descent_rate", status, f"{rate:.1f} m/s", f"≤ {DESCENT_WARN:g} m/s", rate, DESCENT_WARN, "m/s",
-                 message)
+    return Check("descent_rate", status, f"{_landing(rate)} m/s", f"≤ {DESCENT_WARN:g} m/s", rate, DESCENT_WARN,
+                 "m/s", message)
 
 
 def _opening(a, name: str, v: float, said: str, advice: str | None) -> Check:
     """A canopy opening at ``v`` m/s: pass up to DEPLOYMENT_SPEED_WARNING, then warn; no-go above OPENING_NO_GO
     for a high-power rocket (above), with ``advice``: how to slow it first (None: a sentence after says)."""
     if high_power(a.rocket, _lift_off_mass(a)) and v > OPENING_NO_GO:
-        return Check(name, "fail", f"{v:.1f} m/s", f"≤ {OPENING_NO_GO:g} m/s", v, OPENING_NO_GO, "m/s",
+        return Check(name, "fail", f"{_opens(v)} m/s", f"≤ {OPENING_NO_GO:g} m/s", v, OPENING_NO_GO, "m/s",
                      f"{said}: a high-power rocket's canopy opening above {OPENING_NO_GO:g} m/s (100 ft/s) tears or "
                      "zippers and brings it in ballistic" + (f"; slow it first ({advice})." if advice else "."))
     status = "warn" if v > DEPLOYMENT_SPEED_WARNING else "pass"
-    return Check(name, status, f"{v:.1f} m/s", f"≤ {DEPLOYMENT_SPEED_WARNING:g} m/s", v, DEPLOYMENT_SPEED_WARNING,
+    return Check(name, status, f"{_opens(v)} m/s", f"≤ {DEPLOYMENT_SPEED_WARNING:g} m/s", v, DEPLOYMENT_SPEED_WARNING,
                  "m/s", said + (": risk of a torn canopy or a zippered tube." if status == "warn" else "."))
+
+
+def _opens(v: float) -> str:
+    """An opening speed beside the nearer of its limits (25.03 m/s is no "25.0 m/s" beside "≤ 25")."""
+    return nearest(v, ((DEPLOYMENT_SPEED_WARNING, "at_most"), (OPENING_NO_GO, "at_most")), 1)
 
 
 def _lift_off_mass(a) -> float | None:
@@ -1298,19 +1322,26 @@ def _liftoff_weight(found) -> Check:
     """A high-power rocket's lift-off weight against the average thrust of the motors lit on the pad: the NAR High
     Power Rocket Safety Code allows a third of it at most (safety_code.HIGH_POWER_THRUST_TO_WEIGHT); a 2.09 kg
     rocket on an H55W (58.6 N) read GO."""
-    from .safety_code import HIGH_POWER_THRUST_TO_WEIGHT as LEAST, over, pad_thrust
+    from .safety_code import HIGH_POWER_THRUST_TO_WEIGHT as LEAST, pad_thrust
     thrust, weight = pad_thrust(found), found.launch_mass * G0
     ratio = thrust / weight
     lit = [m for m in found.motors if m.role == "burning"]
     said = (f"The {' + '.join(m.words for m in lit)} average{'s' * (sum(m.count for m in lit) == 1)} "
-            f"{thrust:.0f} N, {over(ratio, LEAST, 1)} times the {found.launch_mass:.2f} kg lift-off weight "
-            f"({weight:.1f} N)")   # (2.96 is not "3.0" beside "≥ 3")
+            f"{thrust:.0f} N, {sided(ratio, LEAST, 1, 'at_least')} times the {found.launch_mass:.2f} kg lift-off "
+            f"weight ({weight:.1f} N)")   # (2.96 is not "3.0" beside "≥ 3")
     if ratio >= LEAST:
-        return Check("liftoff_weight", "pass", f"{ratio:.1f}", f"≥ {LEAST:g}", ratio, LEAST, "",
+        return Check("liftoff_weight", "pass", sided(ratio, LEAST, 1, "at_least"), f"≥ {LEAST:g}", ratio, LEAST, "",
                      f"{said}: at least {LEAST:g}, as the NAR High Power Rocket Safety Code asks.", "at_least")
-    return Check("liftoff_weight", "fail", over(ratio, LEAST, 1), f"≥ {LEAST:g}", ratio, LEAST, "",
+    return Check("liftoff_weight", "fail", sided(ratio, LEAST, 1, "at_least"), f"≥ {LEAST:g}", ratio, LEAST, "",
                  f"{said}: the NAR High Power Rocket Safety Code allows a lift-off weight of a third of it at most "
                  f"({thrust / LEAST / G0:.2f} kg): a lighter rocket or a motor with more thrust.", "at_least")
+
+
+def _off(err: float) -> str:
+    """A time off apogee, signed, beside ``EJECTION_SLACK`` ("+1.04", not "+1.0" for one outside "±1 s"; "+0.0",
+    never "-0.0", for one a few hundredths early)."""
+    off = sided(abs(err), EJECTION_SLACK, 1, "at_most")
+    return f"{'-' if err < 0 and float(off) != 0 else '+'}{off}"
 
 
 def _booster(rocket, flight) -> Check:
@@ -1357,12 +1388,12 @@ def live_charge(rocket, flight, high: bool, event: str | None = None) -> Check |
     # a main alone at its altitude: the electronics deploy nothing at apogee, but the charge still pushes it out
     meant = f"the main is to deploy at {rec.deploy_altitude:.0f} m on the way down" if rocket.drogue is None and \
         rec is not None and rec.deploy == "altitude" else "the recovery is to deploy at apogee"
-    said = (f"{charge} fires {early:.1f} s before apogee, at {speed:.0f} m/s, where {meant} (electronics): they do "
-            f"not stop a motor's charge, which deploys it there (fly {plugged}, or a delay near "
+    said = (f"{charge} fires {_off(early)[1:]} s before apogee, at {speed:.0f} m/s, where {meant} (electronics): "
+            f"they do not stop a motor's charge, which deploys it there (fly {plugged}, or a delay near "
             f"{flight.ideal_delay:.1f} s)")
     torn = high and speed > OPENING_NO_GO   # (``high``: a high-power rocket, as _opening's no-go)
     status = "fail" if (delay == 0 or torn) and not doubtful else "warn"
-    return Check("motor_charge", status, f"{-early:+.1f} s", f"±{EJECTION_SLACK:g} s", -early, EJECTION_SLACK, "s",
+    return Check("motor_charge", status, f"{_off(-early)} s", f"±{EJECTION_SLACK:g} s", -early, EJECTION_SLACK, "s",
                  f"{said}.")
 
 
@@ -1393,8 +1424,8 @@ def hard_landing(rocket, flight) -> str | None:
     if rocket.recovery is None or flight.ejection is None or not rate or rate <= DESCENT_FAIL:
         return None
     kind, landing = rocket.recovery.kind, flight.descent_rate
-    said = f"it lands at {landing:.1f} m/s, its {kind} alone sinking it at {rate:.1f} m/s (eq. 26)" \
-        if abs(landing - rate) > 0.05 * rate else f"it lands at {rate:.1f} m/s under its {kind}"
+    said = f"it lands at {_landing(landing)} m/s, its {kind} alone sinking it at {_landing(rate)} m/s (eq. 26)" \
+        if abs(landing - rate) > 0.05 * rate else f"it lands at {_landing(rate)} m/s under its {kind}"
     return (f"{said}, more than twice the {DESCENT_WARN:g} m/s that damages a model: its recovery hardly slows it "
             "(analyze: no-go)")
 
@@ -1513,10 +1544,11 @@ def _landing_words(rate: float, sink: float, under: str, memo: bool) -> str:
     the landing (85 m/s under 0.3 mm, not 3,043). The memo's flight descends at eq. 26 itself: past DESCENT_FAIL
     that is the canopy's sinking speed, not one the rocket is known to land at."""
     if memo and rate > DESCENT_FAIL:
-        return f"It would sink at {rate:.1f} m/s under {under}"
+        return f"It would sink at {_landing(rate)} m/s under {under}"
     if abs(sink - rate) > 0.05 * rate:
-        return f"It lands at {rate:.1f} m/s under {under}, which alone would sink it at {sink:.1f} m/s (memo eq. 26)"
-    return f"It lands at {rate:.1f} m/s under {under}"
+        return (f"It lands at {_landing(rate)} m/s under {under}, which alone would sink it at {_landing(sink)} m/s "
+                "(memo eq. 26)")
+    return f"It lands at {_landing(rate)} m/s under {under}"
 
 
 def _article(number: str) -> str:

@@ -30,6 +30,7 @@ import numpy as np
 
 from . import units
 from .model import BodySegment, Pod, body_radius
+from .sided import sided
 from .tube_pod_overlap import APART
 
 # Body diameters from the rocket's axis beyond which no pod stands (OpenRocket's example wing pods: 2.2; side
@@ -123,7 +124,7 @@ def _reach(body, pod: Pod, unit: str) -> list[Place]:
         return []
     axes = "its pods' axes stand" if pod.count > 1 else "its pod's axis stands"
     return [Place(pod.name, True, f"{pod.name}: {axes} {_said(pod.radial_offset, unit)} from the rocket's axis, "
-                                  f"{pod.radial_offset / width:.0f} body diameters out ({_said(width, unit, 3)}), so "
+                                  f"{sided(pod.radial_offset / width, POD_REACH, 0, 'at_most')} body diameters out ({_said(width, unit, 3)}), so "
                                   "far from the body that the rocket is no longer one airframe (is the offset in "
                                   "another unit?)")]
 

@@ -32,6 +32,7 @@ from dataclasses import dataclass
 from functools import cached_property
 
 from . import kept
+from .sided import sided
 from .model import (CERTIFIED_SPREAD, MotorMount, Rocket, certified_class_number, class_letter, class_top,
                     impulse_class_number, named_thrust)
 
@@ -210,7 +211,8 @@ class Classification:
         averages 499 N (over 80 N)"), then the totals of more than one motor, then the lift-off mass."""
         out = list(_motors_over(self.motors, self.exceeds))
         if "launch_mass" in self.exceeds:
-            shown = f"{over(self.launch_mass, LAUNCH_MASS, 2)} kg" if self.launch_mass >= 1 else _mass(self.launch_mass)
+            shown = f"{sided(self.launch_mass, LAUNCH_MASS, 2)} kg" if self.launch_mass >= 1 else \
+                _mass(self.launch_mass)
             out.append(f"{shown} at lift-off (over 1,500 g)")
         return out
 
@@ -241,7 +243,7 @@ def _motors_over(motors: tuple[Carried, ...], exceeds: tuple[str, ...]) -> tuple
             ("motor_impulse", lambda c: c.certified_impulse, _impulse_over),
             ("motor_average_thrust", lambda c: c.average_thrust, _thrust_over),
             ("motor_propellant", lambda c: 1000 * (c.propellant or 0.0),
-             lambda c: f"carries {over(1000 * c.propellant, 1000 * PROPELLANT)} g of propellant"
+             lambda c: f"carries {sided(1000 * c.propellant, 1000 * PROPELLANT)} g of propellant"
                        f"{' each' * (c.count > 1)} (over 125 g)")):
         if key in exceeds:
             i = max(range(len(motors)), key=lambda k: value(motors[k]))
@@ -251,10 +253,10 @@ def _motors_over(motors: tuple[Carried, ...], exceeds: tuple[str, ...]) -> tuple
     several = sum(m.count for m in motors) > 1
     totals = []   # (the total, its limit) of more than one motor
     if "installed_impulse" in exceeds and several:
-        totals.append((f"{over(sum(m.impulse * m.count for m in motors), INSTALLED_IMPULSE)} N·s", "320 N·s"))
+        totals.append((f"{sided(sum(m.impulse * m.count for m in motors), INSTALLED_IMPULSE)} N·s", "320 N·s"))
     if "propellant" in exceeds and several:
         known = sum(m.propellant * m.count for m in motors if m.propellant is not None)
-        totals.append((f"{over(1000 * known, 1000 * PROPELLANT)} g of propellant", "125 g"))
+        totals.append((f"{sided(1000 * known, 1000 * PROPELLANT)} g of propellant", "125 g"))
     if totals:
         out.append(f"{' and '.join(t for t, _ in totals)} in all ({' + '.join(m.words for m in motors)}; "
                    f"over {' and '.join(limit for _, limit in totals)})")
@@ -266,24 +268,14 @@ def _thrust_over(c: Carried) -> str:
     that, over the CERTIFIED_SPREAD its measured curve may stray (``Carried.thrust_limit``)."""
     allowed = c.thrust_limit
     beyond = f", more than the {CERTIFIED_SPREAD * 100:g} % a measured curve strays" if allowed > MOTOR_THRUST else ""
-    return f"averages {over(c.average_thrust, allowed)} N{' each' * (c.count > 1)} (over 80 N{beyond})"
-
-
-def over(value: float, limit: float, least: int = 0) -> str:
-    """``value`` to the fewest decimals (``least`` and up to 3 more) that still show it on its side of ``limit``:
-    "84.1" beside 84, not "84", which reads as within it; "499" beside 80; "2.96" under 3, not "3.0". (A value at the
-    limit: to ``least``.)"""
-    def shown_so(text: str) -> bool:
-        return (float(text) > limit) == (value > limit) and (float(text) < limit) == (value < limit)
-    return next((f"{value:.{d}f}" for d in range(least, least + 4) if shown_so(f"{value:.{d}f}")),
-                f"{value:.{least}f}")
+    return f"averages {sided(c.average_thrust, allowed)} N{' each' * (c.count > 1)} (over 80 N{beyond})"
 
 
 def _impulse_over(c: Carried) -> str:
     """How one motor passes a model rocket motor's 160 N·s: its curve's impulse, or (a curve within the spread under
     it) the class it is certified in."""
     if c.impulse > MOTOR_IMPULSE:
-        return f"gives {over(c.impulse, MOTOR_IMPULSE)} N·s{' each' * (c.count > 1)} (over 160 N·s)"
+        return f"gives {sided(c.impulse, MOTOR_IMPULSE)} N·s{' each' * (c.count > 1)} (over 160 N·s)"
     return f"is certified in class {class_letter(c.certified_class)} (over 160 N·s; its curve {c.impulse:.0f} N·s)"
 
 

@@ -3,6 +3,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from .sided import nearest
+
 
 @dataclass(frozen=True)
 class Thresholds:
@@ -39,21 +41,11 @@ def launch_state(rocket) -> str:
     return "without its motor" if rocket.motors_missing else "without a motor"
 
 
-def below(calibers: float, bound: float) -> str:
-    """A margin under ``bound`` with the digits that show it under: 0.9996 reads "0.9996", not "1.00" beside a
-    1-caliber rule it fails."""
-    digits = 2
-    while digits < 6 and round(calibers, digits) >= bound:
-        digits += 1
-    return f"{calibers:.{digits}f}"
-
-
-def above(value: float, bound: float, digits: int = 1) -> str:
-    """A number over ``bound`` with the digits that show it over: 1.013 reads "1.01", not "1.0" beside a
-    "≤ 1" it passes."""
-    while digits < 6 and round(value, digits) <= bound:
-        digits += 1
-    return f"{value:.{digits}f}"
+def margin_text(calibers: float, thresholds: Thresholds = Thresholds()) -> str:
+    """A margin in calibers, to 2 decimals or the more that keep it on its side of the nearest verdict band's
+    edge (sided.py): 0.9996 reads "0.9996", not "1.00" beside the 1-caliber rule it fails; 3.004 not "3.00"."""
+    t = thresholds
+    return nearest(calibers, ((t.unstable, "at_least"), (t.stable, "at_least"), (t.overstable, "at_most")), 2)
 
 
 def verdict(calibers: float, thresholds: Thresholds = Thresholds(), when: str = "at launch") -> tuple[str, str]:
@@ -65,14 +57,14 @@ def verdict(calibers: float, thresholds: Thresholds = Thresholds(), when: str = 
         return "unstable", (f"The CP is {abs(calibers):.2f} calibers ahead of the CG {when}: "
                             "any disturbance grows and the flight is unpredictable.")
     if calibers < t.stable:
-        return "marginal", (f"The margin is only {below(calibers, t.stable)} calibers {when}, below the "
+        return "marginal", (f"The margin is only {margin_text(calibers, t)} calibers {when}, below the "
                             f"{t.stable:g}-caliber rule: add fin area or nose weight.")
     if calibers <= t.overstable:
-        return "stable", (f"The CP is {calibers:.2f} calibers behind the CG {when}, within "
+        return "stable", (f"The CP is {margin_text(calibers, t)} calibers behind the CG {when}, within "
                           f"{t.stable:g}–{t.overstable:g} calibers.")
     # Not "it weathercocks strongly": fin area and the speed off the rail set the turn in wind (a 4.7 cal and a
     # 1.3 cal rocket turned alike; flight_path judges the flight's); the margin sets how fast it swings round.
     # No advice to lose fin area or nose weight: a long rocket 6.5 cal overstable at α 0 had its CP pass ahead of
     # its CG at 29° (the envelope's no-go), where either would make that worse.
-    return "overstable", (f"The margin is {calibers:.2f} calibers {when}, above {t.overstable:g}: more than it "
+    return "overstable", (f"The margin is {margin_text(calibers, t)} calibers {when}, above {t.overstable:g}: more than it "
                           "needs, and it swings into each gust at once.")

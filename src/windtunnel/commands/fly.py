@@ -661,7 +661,10 @@ def render(rocket, launch, drag, flight, hand, in_wind=None, turned: tuple | Non
     lu = rocket.length_unit
     if re:
         ok = "ok" if re.guideline_ok else "LOW"
-        row("rail exit", f"{re.speed:.1f} m/s at {re.time:.2f} s (15 m/s guideline: {ok})")
+        from ..flight.rail import RAIL_SPEED_GUIDELINE
+        from ..sided import sided   # (14.998 m/s is no "15.0 m/s … LOW")
+        row("rail exit", f"{sided(re.speed, RAIL_SPEED_GUIDELINE, 1, 'at_least')} m/s at {re.time:.2f} s "
+                         f"({RAIL_SPEED_GUIDELINE:g} m/s guideline: {ok})")
         short = rail_short(rocket, launch.rail_length)
         if short:
             row("  rail too short", short)

@@ -213,6 +213,7 @@ def stack_notes(staged) -> list[str]:
 
 def render(path: Path, stack, launch, staged, plot_path=None, cds=None, in_wind=None) -> str:
     from ..flight.rail import RAIL_SPEED_GUIDELINE
+    from ..sided import sided
     f, t0 = staged.flight, staged.offset
     lines = [f"{stack.name}  ({path})  staged flight, {len(staged.phases) + 1} stages",
              *([f"  {printable(stack.configuration_words, 400)}"] if stack.configuration_words else []),
@@ -224,7 +225,8 @@ def render(path: Path, stack, launch, staged, plot_path=None, cds=None, in_wind=
         lines.append(f"  {p.name}: motor {p.motor} ignites at {p.ignition:.2f} s")
         if p.rail_exit_speed is not None:
             ok = p.rail_exit_speed >= RAIL_SPEED_GUIDELINE
-            lines.append(f"    rail exit {p.rail_exit_speed:.1f} m/s (15 m/s guideline: {'ok' if ok else 'LOW'})")
+            shown = sided(p.rail_exit_speed, RAIL_SPEED_GUIDELINE, 1, "at_least")
+            lines.append(f"    rail exit {shown} m/s ({RAIL_SPEED_GUIDELINE:g} m/s guideline: {'ok' if ok else 'LOW'})")
         if p.burnout is not None:
             lines.append(f"    burnout {p.burnout.time:.2f} s, {p.burnout.altitude:.0f} m, {p.burnout.speed:.1f} m/s")
         s = p.separation

@@ -285,8 +285,11 @@ def rail_exit_into(extras: dict, rocket: Rocket, rail_length: float = 1.0, launc
         lines.append(f"rail exit ({rail_length:.3g} m rail): the rocket never leaves it (thrust below weight)")
         return None
     extras["rail_exit"] = {"rail_length": rail_length, **state.to_dict()}
-    margin = "" if rocket.incomplete else f", margin {state.margin_calibers:.2f} cal"   # no margin unassessed
+    from ..sided import sided
+    from ..stability import margin_text
+    margin = "" if rocket.incomplete else f", margin {margin_text(state.margin_calibers)} cal"   # none unassessed
     short = rail_short(rocket, rail_length)
-    lines.append(f"rail exit ({rail_length:.3g} m rail): {state.speed:.1f} m/s at {state.time:.2f} s{margin}"
+    speed = sided(state.speed, RAIL_SPEED_GUIDELINE, 1, "at_least")   # (14.998 is no "15.0" beside "≥ 15")
+    lines.append(f"rail exit ({rail_length:.3g} m rail): {speed} m/s at {state.time:.2f} s{margin}"
                  + (f"; {short}" if short else ""))
     return state

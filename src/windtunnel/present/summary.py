@@ -7,6 +7,7 @@ from .. import units
 from ..aero.lateral import turns_with_roll
 from ..analysis import NOT_ASSESSED, Analysis, assessed
 from ..errors import printable
+from ..stability import margin_text
 from . import spent_stage
 
 
@@ -143,7 +144,8 @@ def _tables(a: Analysis) -> list[str]:
         mass = _fmt(props.mass, mu, 'mass', md) if assessed(r, f"{label}.mass") else NOT_ASSESSED
         cg = _fmt(props.cg, lu, digits=ld) if assessed(r, f"{label}.cg") else "not known"
         lines.append(f"  {label:<10}{mass:>13}{cg:>12}"
-                     + (f"{m.calibers:>9.2f} cal{m.percent:>9.1f}%" if assessed(r, f"{label}.margin_cal")
+                     + (f"{margin_text(m.calibers, a.thresholds):>9} cal{m.percent:>9.1f}%"
+                        if assessed(r, f"{label}.margin_cal")
                         else f"{NOT_ASSESSED:>14}"))
     if assessed(r, "launch.inertia"):
         lines.append(f"  pitch inertia about the CG: {a.launch.inertia:.4g} kg·m² at launch, "
