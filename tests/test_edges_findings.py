@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 import re
+from pathlib import Path
 
 import pytest
 
@@ -75,3 +76,56 @@ def test_the_margin_table_and_rail_exit_lines_show_the_value_past_the_limit(run_
     assert "rail exit (1 m rail): 14.998 m/s" in out and "It leaves the 1 m rail at 14.998 m/s, below" in out
     code, out, err = run_cli("fly", _alpha(tmp_path, *DESIGNS["bis"]))
     assert code == 0 and re.search(r"rail exit +14\.998 m/s at [\d.]+ s \(15 m/s guideline: LOW\)", out), err
+
+
+# --- recheck13: a lug reaching ahead of the nose tip ---------------------------------------------------------------
+
+def _lug_ahead(tmp_path):
+    """The simple rocket's lug moved to ``top`` −0.11 m of its tube: from −10 to 25 mm, its middle on the body."""
+    import zipfile
+    from conftest import ROOT
+    text = zipfile.ZipFile(ROOT / "tests" / "data" / "ork" / "a-simple-model-rocket.ork").read("rocket.ork").decode()
+    lug = text.index("<launchlug>")
+    old = '<axialoffset method="middle">0.0</axialoffset>\n                <position type="middle">0.0</position>'
+    assert text.index(old, lug) < text.index("</launchlug>", lug)
+    text = text[:lug] + text[lug:].replace(old, '<axialoffset method="top">-0.11</axialoffset>\n'
+                                                '                <position type="top">-0.11</position>', 1)
+    path = tmp_path / "lug_ahead.ork"
+    path.write_text(text, encoding="utf-8")
+    return path
+
+
+def test_a_lug_ahead_of_the_nose_tip_is_said_and_its_export_reads_back(run_cli, tmp_path):
+    """recheck13: no word of a lug from −10 mm, and its export (position = -9.99999999999999) was refused by the
+    design reader, "lug[0].position: must be ≥ 0" (exit 2). Said as a lug past the tail is; the export reads back
+    to the same words."""
+    said = "'Launch lug' reaches 10 mm ahead of the nose tip (25 mm of its 35 mm on the body): read as it is"
+    code, out, err = run_cli("analyze", _lug_ahead(tmp_path))
+    assert code == 0 and said in out, err
+    code, _, err = run_cli("export", _lug_ahead(tmp_path), "-o", tmp_path / "x.toml")
+    assert code == 0, err
+    code, out, err = run_cli("analyze", tmp_path / "x.toml")
+    assert code == 0 and said in out, err
+
+
+def test_a_design_lug_with_its_middle_ahead_of_the_nose_tip_is_refused(run_cli, tmp_path):
+    path = _alpha(tmp_path, ("position = 150\nmaterial = \"cardboard\"", "position = -30\nmaterial = \"cardboard\""))
+    code, _, err = run_cli("analyze", path)
+    assert code == 2 and "lug[0].position: puts the lug's middle ahead of the nose tip: it guides nothing" in err, err
+
+
+REFERENCE = sorted(Path("/work/shared/reference/openrocket").glob("*.ork"))
+
+
+@pytest.mark.parametrize("path", REFERENCE + sorted((Path(__file__).parent / "data").rglob("*.ork")),
+                         ids=lambda p: p.stem)
+def test_an_exported_design_file_is_one_its_reader_reads(tmp_path, path):
+    """Export never writes a design file that its own reader refuses (an .ork it cannot write is refused)."""
+    from windtunnel import design_writer
+    from windtunnel.errors import InputError
+    try:
+        rocket = windtunnel.load(path)
+        design_writer.write(rocket, tmp_path / "x.toml")
+    except InputError:
+        return
+    assert windtunnel.load(tmp_path / "x.toml").length == pytest.approx(rocket.length)

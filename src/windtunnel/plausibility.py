@@ -910,15 +910,18 @@ def _tapers_under(segment: BodySegment, fins, x0: float, x1: float) -> bool:
 
 
 def _guides(rocket: Rocket) -> list[Finding]:
-    """A launch lug or rail button reaching behind the aft end: read as it is (every reader refuses one whose middle
-    is off the body), its overhang said, as OpenRocket flies it: a guide's aft end is the rail's last touch."""
+    """A launch lug or rail button reaching behind the aft end or ahead of the nose tip: read as it is (every reader
+    refuses one whose middle is off the body), its overhang said, as OpenRocket flies it: a guide's aft end is the
+    rail's last touch (one ahead of the tip, its front end the first)."""
     out = []
     for g in rocket.lugs:
-        over = g.x + g.length - rocket.length
-        if over > 1e-6:
-            out.append(Finding("body", "info", g.name, "", f"'{g.name}' reaches {_text(rocket, over)} behind the aft "
-                               f"end ({_text(rocket, rocket.length - g.x)} of its {_text(rocket, g.length)} on the "
-                               "body): read as it is, a guide on the rail"))
+        over, ahead = g.x + g.length - rocket.length, -g.x
+        for beyond, where, on in ((over, "behind the aft end", rocket.length - g.x), (ahead, "ahead of the nose tip",
+                                                                                     g.x + g.length)):
+            if beyond > 1e-6:
+                out.append(Finding("body", "info", g.name, "", f"'{g.name}' reaches {_text(rocket, beyond)} {where} "
+                                   f"({_text(rocket, min(on, g.length))} of its {_text(rocket, g.length)} on the "
+                                   "body): read as it is, a guide on the rail"))
     return out
 
 

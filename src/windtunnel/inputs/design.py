@@ -964,9 +964,8 @@ def _rail_button(t: _Table, rocket_length: float) -> LaunchLug:
     takes off the notch beside the post). Its mass: ``mass``, else a solid cylinder of the material."""
     diameter = t.length("diameter", required=True, positive=True)
     height = t.length("height", required=True, positive=True)
-    x = t.length("position", required=True, nonnegative=True)
-    if x + diameter / 2 > rocket_length:   # (held to its middle, as an .ork's: inputs/ork/map._within_rocket)
-        raise t.error("position", "puts the button's middle behind the rocket's aft end: it guides nothing")
+    x = t.length("position", required=True)
+    _guide_on_body(t, "button", x, diameter, rocket_length)
     scale = units.parse(1.0, "length", t.length_unit)
     side = t.number("side_area", positive=True)
     side = height * diameter if side is None else side * scale * scale
@@ -1044,6 +1043,16 @@ def _recovery(t: _Table) -> Recovery:
     return Recovery(kind=kind, length=length, width=width, **when, cd=estimate if cd is None else cd, cd_said=said)
 
 
+def _guide_on_body(t: _Table, what: str, x: float, length: float, rocket_length: float) -> None:
+    """Refuse a lug or button whose middle is off the body, ahead of the nose tip or behind the aft end: it guides
+    nothing. One overhanging either end a little guides (its position below 0: ahead of the tip), read as it is and
+    its overhang said (plausibility._guides), as an .ork's (inputs/ork/map._within_rocket) and as export writes it."""
+    if x + length / 2 > rocket_length:
+        raise t.error("position", f"puts the {what}'s middle behind the rocket's aft end: it guides nothing")
+    if x + length / 2 < 0:
+        raise t.error("position", f"puts the {what}'s middle ahead of the nose tip: it guides nothing")
+
+
 def _lug(t: _Table, rocket_length: float) -> LaunchLug:
     if t.kind("lug", ["lug", "button"]) == "button":
         return _rail_button(t, rocket_length)
@@ -1052,9 +1061,8 @@ def _lug(t: _Table, rocket_length: float) -> LaunchLug:
     inner = t.length("inner_diameter", default=0.0, nonnegative=True)
     if inner >= outer:
         raise t.error("inner_diameter", "must be smaller than the diameter")
-    x = t.length("position", required=True, nonnegative=True)
-    if x + length / 2 > rocket_length:   # (one overhanging the tail a little guides: inputs/ork/map._within_rocket)
-        raise t.error("position", "puts the lug's middle behind the rocket's aft end: it guides nothing")
+    x = t.length("position", required=True)
+    _guide_on_body(t, "lug", x, length, rocket_length)
     return LaunchLug(name=t.text("name", "launch lug"), x=x, length=length, outer_diameter=outer,
                      inner_diameter=inner, structure=t.structure(solid_default=True, extent=(x, x + length)),
                      finish=t.text("finish", choices=FINISHES))
