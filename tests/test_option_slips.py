@@ -87,7 +87,7 @@ def test_a_bare_site_altitude_is_in_feet_in_a_foot_design(run_cli):
     """`--site-altitude 4600` in a foot design flew 4600 m where its `site_altitude = 4600` is 4600 ft."""
     from windtunnel.commands.fly import site_altitude
     assert site_altitude("4600", "ft") == pytest.approx(4600 * 0.3048)
-    assert site_altitude("1190", "mm") == site_altitude("1190", "m") == site_altitude("1190 m", "ft") == 1190.0
+    assert site_altitude("1190", "m") == site_altitude("1190 m", "ft") == site_altitude("1190 m", "mm") == 1190.0
 
 
 def test_a_wind_limit_of_no_wind_is_refused(run_cli):

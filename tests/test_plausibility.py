@@ -182,7 +182,7 @@ def test_a_design_s_bare_rail_names_the_reading_that_fits_as_the_option_does(run
 def test_site_altitude_and_pivot_ranges(run_cli, tmp_path):
     line = error_line(run_cli, "fly", EXAMPLES / "alpha.toml", "--site-altitude", "7000 m")
     assert "--site-altitude: 7000 m is not a launch site's altitude (-500–6000 m)" in line
-    line = error_line(run_cli, "fly", EXAMPLES / "alpha.toml", "--site-altitude", "15000")
+    line = error_line(run_cli, "fly", EXAMPLES / "alpha.toml", "--site-altitude", "15000 m")
     assert 'did you mean "15000 ft"' in line                         # 4572 m: a mountain site, in feet
     line = error_line(run_cli, "demo", EXAMPLES / "alpha.toml", "--pivot", "300 mm", "-o", tmp_path / "x.gif")
     assert "--pivot: 300 mm is not a point inside this 270 mm rocket (0–270 mm)" in line

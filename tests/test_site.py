@@ -202,9 +202,9 @@ def test_a_high_site_s_faster_descent_is_not_read_as_a_unit_slip(run_cli):
     asked "is its diameter in in, not the file's cm?". The size is judged on the sea-level rate."""
     rates = {}
     big = Path(__file__).resolve().parents[1] / "examples" / "big_vonkarman.toml"
-    for site in ("0", "2000"):
+    for site in ("0", "2000 m"):
         doc = json.loads(run_cli("analyze", big, "--site-altitude", site, "--json")[1])
         rates[site] = {c["name"]: c for c in doc["checks"]}["descent_rate"]
-    assert rates["2000"]["value"] > rates["0"]["value"] > 6
+    assert rates["2000 m"]["value"] > rates["0"]["value"] > 6
     assert all("not the file's cm" not in r["message"] and "parachute gives 4.5 m/s" in r["message"]
                for r in rates.values())

@@ -205,6 +205,16 @@ HEIGHTS = ("m", "ft")
 READINGS_OF = {"wind_height": HEIGHTS}
 
 
+def bare_site_refused(number: float, length_unit: str) -> str | None:
+    """Why a bare site altitude (``--site-altitude`` or ``[launch] site_altitude``) is refused in a design of
+    ``length_unit``, else None: it is read only in a file of metres or feet (1190 in a mm file would be 1.19 m, a
+    plausible site; in a metre default 5280 meant in feet is a 5 km site), and a bare 0 is sea level in any unit."""
+    if length_unit in HEIGHTS or number == 0 or not math.isfinite(number):   # (nan: refused as no length)
+        return None
+    return f'a bare {number:g} reads as {number:g} {length_unit}, the design\'s length unit: give the unit, ' \
+           f'"{number:g} m" or "{number:g} ft"'
+
+
 def fitting_unit(number: float, low: float, high: float, exclude: str = "", readings=READINGS,
                  prefer: float | None = None) -> str | None:
     """The length unit among ``readings`` in which ``number`` falls inside [low, high] m, nearest ``prefer``

@@ -41,11 +41,17 @@ def design_rail(path, text: str | None, default_unit: str = "m", rocket_length: 
 
 
 def site_altitude(text: str, length_unit: str = "m") -> float:
-    """The --site-altitude option in metres; a bare number is in the design's length unit where that is metres or
-    feet (as its [launch] site_altitude is: 4600 in a foot design is 4600 ft in both), else in metres, since a site's
-    altitude is never meant in the rocket's millimetres, centimetres or inches."""
-    bare = length_unit if length_unit in limits.HEIGHTS else "m"
-    return parse_length(text, "--site-altitude", bare, limits.RANGES["site_altitude"], readings=limits.HEIGHTS)
+    """The --site-altitude option in metres; a bare number is in the design's length unit, as its [launch]
+    site_altitude is, and only where that is metres or feet (4600 in a foot design is 4600 ft in both; a bare 5280 in
+    an inch design is refused in both, naming "5280 m" and "5280 ft", not flown as a 5 km site)."""
+    try:
+        refused = limits.bare_site_refused(float(text.strip()), length_unit)
+    except ValueError:
+        refused = None                                          # it has a unit (or is no number: parse_length says)
+    if refused:
+        raise InputError("", "--site-altitude", refused)
+    return parse_length(text, "--site-altitude", length_unit, limits.RANGES["site_altitude"],
+                        readings=limits.HEIGHTS)
 
 
 def wind_speed(text: str | None) -> float | None:
@@ -92,8 +98,8 @@ def site_options(command):
                            help='Ground temperature at the site, e.g. "30" (°C), "86 F" [default: the design\'s '
                                 "[launch] temperature, else the standard day].")(command)
     return click.option("--site-altitude", "site_text", metavar="LENGTH",
-                        help='Launch site above sea level, e.g. "1400 m" or "4600 ft" (a bare number is in metres; '
-                             "in feet in a foot design) [default: the design's [launch] site_altitude, else sea "
+                        help='Launch site above sea level, e.g. "1400 m" or "4600 ft" (a bare number only in a metre '
+                             "or foot design, in its unit) [default: the design's [launch] site_altitude, else sea "
                              "level].")(command)
 
 

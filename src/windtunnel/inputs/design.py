@@ -1121,10 +1121,9 @@ def launch_table(data: dict, file: str, wind_elsewhere: bool = False) -> dict:
         out["seed"] = seed
     if t.has("site_altitude"):
         raw = _bare(t.data["site_altitude"])
-        # 1190 in a mm file is 1.19 m, a plausible site: a bare number only in a file of metres or feet
-        if raw is not None and t.length_unit not in limits.HEIGHTS:
-            raise t.error("site_altitude", f"a bare {raw:g} is {raw:g} {t.length_unit} in this file: give the "
-                                           f"unit, \"{raw:g} m\" or \"{raw:g} ft\"")
+        refused = None if raw is None else limits.bare_site_refused(raw, t.length_unit)
+        if refused:
+            raise t.error("site_altitude", refused)
         out["site_altitude"] = limits.check("site_altitude", t.length("site_altitude", limit=None), file,
                                             t.name("site_altitude"))
     if t.has("temperature"):

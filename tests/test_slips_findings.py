@@ -1,0 +1,46 @@
+"""Slips recheck13 found: a bare --site-altitude in an inch design flown as metres (a 5 km site), a motor-file hint
+that dropped the folder, turbulence read by two rules, backslash output paths written in silence, ASCII STL and PLY
+errors with no line, and three values of an option "given twice"."""
+import json
+
+import pytest
+
+from conftest import EXAMPLES
+
+ALPHA = EXAMPLES / "alpha.toml"
+
+
+def refused(run_cli, *args) -> str:
+    """The one error line of a command that must refuse its input (exit 2, nothing on stdout)."""
+    code, out, err = run_cli(*args)
+    assert code == 2 and out == "" and "Traceback" not in err, (code, out, err)
+    assert len(err.strip().splitlines()) == 1, err
+    return err.strip()
+
+
+def _in_inches(write_design):
+    """The Alpha-like example written in inches (as recheck13's a_in.toml)."""
+    return write_design(ALPHA.read_text().replace('length = "mm"', 'length = "in"'), "alpha_in.toml")
+
+
+@pytest.mark.parametrize("command", [("fly",), ("analyze",), ("report", "-o", "r.pdf")])
+def test_a_bare_site_altitude_in_an_inch_design_is_refused_as_its_launch_table_is(run_cli, write_design, tmp_path,
+                                                                                   command, monkeypatch):
+    """`fly a_in.toml --site-altitude 5280` flew "site 5280 m, -19.3 °C" (meant in feet: 1609 m) where the file's
+    own `site_altitude = 5280` is refused."""
+    monkeypatch.chdir(tmp_path)
+    path = _in_inches(write_design)
+    line = refused(run_cli, command[0], path, *command[1:], "--site-altitude", "5280")
+    assert line == ('windtunnel: error: --site-altitude: a bare 5280 reads as 5280 in, the design\'s length unit: '
+                    'give the unit, "5280 m" or "5280 ft"')
+    table = write_design(path.read_text().replace("[motor]", "[launch]\nsite_altitude = 5280\n\n[motor]"), "t.toml")
+    assert "launch.site_altitude: a bare 5280 reads as 5280 in" in refused(run_cli, command[0], table, *command[1:])
+
+
+def test_a_site_altitude_with_its_unit_or_a_bare_zero_flies_in_any_design(run_cli):
+    path = ALPHA   # (millimetres)
+    code, out, err = run_cli("fly", path, "--site-altitude", "5280 ft", "--json")
+    assert code == 0, err
+    assert json.loads(out)["conditions"]["site_altitude"] == pytest.approx(5280 * 0.3048)
+    code, out, err = run_cli("fly", path, "--site-altitude", "0", "--json")   # sea level in any unit
+    assert code == 0 and json.loads(out)["conditions"]["site_altitude"] == 0.0, err
