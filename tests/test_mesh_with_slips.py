@@ -164,5 +164,6 @@ def test_a_retainer_ring_on_the_aft_face_is_part_of_the_rocket(tmp_path, thickne
 
 def test_a_motor_file_given_to_with_is_named_as_one(run_cli):
     """`--with Estes_C6.eng` said "TOML syntax error: Invalid statement (at line 1, column 1)" (tester recheck12)."""
-    code, out, err = run_cli("analyze", MESH, "--with", ROOT / "src" / "windtunnel" / "data" / "motors" / "Estes_C6.eng")
-    assert code == 2 and "is a motor file, not a file of parts: give it with --motor Estes_C6.eng" in err, err
+    motor = ROOT / "src" / "windtunnel" / "data" / "motors" / "Estes_C6.eng"
+    code, out, err = run_cli("analyze", MESH, "--with", motor)
+    assert code == 2 and f"is a motor file, not a file of parts: give it with --motor {motor}," in err, err

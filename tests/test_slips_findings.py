@@ -2,8 +2,11 @@
 that dropped the folder, turbulence read by two rules, backslash output paths written in silence, ASCII STL and PLY
 errors with no line, and three values of an option "given twice"."""
 import json
+from pathlib import Path
 
 import pytest
+
+import windtunnel
 
 from conftest import EXAMPLES
 
@@ -44,3 +47,19 @@ def test_a_site_altitude_with_its_unit_or_a_bare_zero_flies_in_any_design(run_cl
     assert json.loads(out)["conditions"]["site_altitude"] == pytest.approx(5280 * 0.3048)
     code, out, err = run_cli("fly", path, "--site-altitude", "0", "--json")   # sea level in any unit
     assert code == 0 and json.loads(out)["conditions"]["site_altitude"] == 0.0, err
+
+
+def test_a_motor_file_given_where_parts_or_a_rocket_go_is_pointed_to_by_its_path_as_typed(run_cli, tmp_path,
+                                                                                          monkeypatch):
+    """`--with scratch/my_c6.eng` said "give it with --motor my_c6.eng", which is "no such file" from there."""
+    motors = Path(windtunnel.__file__).parent / "data" / "motors"
+    (tmp_path / "my motors").mkdir()
+    (tmp_path / "my motors" / "my_c6.eng").write_bytes((motors / "Estes_C11.eng").read_bytes())
+    monkeypatch.chdir(tmp_path)
+    mesh = EXAMPLES.parent / "meshes" / "alpha.stl"
+    line = refused(run_cli, "analyze", mesh, "--units", "mm", "--material", "PLA", "--with", "my motors/my_c6.eng")
+    assert "give it with --motor 'my motors/my_c6.eng', or name it in a --with file beside it" in line, line
+    line = refused(run_cli, "analyze", "my motors/my_c6.eng")
+    assert "--motor 'my motors/my_c6.eng'), or list its motors (windtunnel motors 'my motors/my_c6.eng')" in line
+    code, _, err = run_cli("analyze", mesh, "--units", "mm", "--material", "PLA", "--motor", "my motors/my_c6.eng")
+    assert code == 0, err

@@ -64,7 +64,7 @@ def test_a_motor_file_given_as_the_design_is_said_to_be_one(run_cli, tmp_path, n
     path = tmp_path / name
     path.write_bytes(source.read_bytes())
     code, out, err = run_cli("analyze", path)
-    assert code == 2 and "is a motor file" in err and f"--motor {name}" in err, err
+    assert code == 2 and "is a motor file" in err and f"--motor {path}" in err, err   # (as typed)
     if name.endswith(".eng"):
         assert run_cli("analyze", EXAMPLES / "alpha.toml", "--motor", path)[0] == 0
 

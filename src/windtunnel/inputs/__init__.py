@@ -1,6 +1,7 @@
 """Inputs: every file format becomes the same ``Rocket``."""
 from __future__ import annotations
 
+import shlex
 from pathlib import Path
 
 from ..errors import InputError
@@ -46,9 +47,10 @@ def load(path: str | Path, **options) -> Rocket:
             else "not a regular file"
         raise InputError(str(path), "", f"is {kind}: give a design .toml, a mesh or an OpenRocket .ork file")
     if suffix in MOTOR_SUFFIXES:   # a motor's thrust curve given where the rocket goes
+        typed = shlex.quote(str(path))   # (as typed, from where the user is: the name alone reads a bundled motor)
         raise InputError(str(path), "", f"is a motor file ({MOTOR_SUFFIXES[suffix]}), not a rocket: give it to a "
-                                        f"design with --motor (windtunnel analyze DESIGN --motor {path.name}), or "
-                                        f"list its motors (windtunnel motors {path.name})")
+                                        f"design with --motor (windtunnel analyze DESIGN --motor {typed}), or list "
+                                        f"its motors (windtunnel motors {typed})")
     raise InputError(str(path), "", f"unknown file type {suffix!r} (expected a design .toml, a mesh "
                                     f"{', '.join(sorted(MESH_SUFFIXES))} or an OpenRocket .ork)"
                                     + added_txt(path, MESH_SUFFIXES | {".toml", ".ork"}))

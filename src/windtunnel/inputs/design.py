@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import difflib
 import math
+import shlex
 import re
 import tomllib
 from dataclasses import replace
@@ -577,9 +578,10 @@ def load_extras(path: str | Path, rocket_length: float):
     path = Path(path)
     from .motor_file import SUFFIXES
     if path.suffix.lower() in SUFFIXES:   # a thrust curve, not a file of parts: TOML's "Invalid statement" named none
+        # (its path as typed, from where the user is: --motor reads it from there, not from the bundled motors)
         raise InputError(str(path), "--with", f"is a motor file, not a file of parts: give it with --motor "
-                                              f"{path.name}, or name it in the --with file ([motor] file = "
-                                              f"\"{path.name}\")")
+                                              f"{shlex.quote(str(path))}, or name it in a --with file beside it "
+                                              f"([motor] file = \"{path.name}\")")
     data = _read_toml(path, "extras file")
     if "component" in data:
         raise InputError(str(path), "--with", "is a whole design file; --with takes a file of [[mass]], [motor] "
