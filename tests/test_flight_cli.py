@@ -140,9 +140,9 @@ def test_fly_wind_mistakes_are_one_line(run_cli, tmp_path):
     for args, words in ((("--wind", "5 parsecs"), "--wind"), (("--wind", "45 m/s"), "outside"),
                         (("--turbulence", "300%"), "--turbulence"), (("--turbulence", "gusty"), "turbulence"),
                         (("--wind-from", "WEST-ISH"), "is not a direction"), (("--wind-from", "400"), "outside"),
-                        # a bare 1 said "1 is outside 0–0.5" where a bare 1.5 reads as 1.5 %: both readings said
-                        (("--wind", "5", "--turbulence", "1"), 'a bare 1 reads as a fraction, 100 %, outside 0–50 % '
-                                                               '(a turbulence intensity σ/U): write "1%"')):
+                        # a bare 0.9 said "0.9 is outside 0–0.5" where a bare 1.5 reads as 1.5 %: both readings said
+                        (("--wind", "5", "--turbulence", "0.9"), 'a bare 0.9 reads as a fraction, 90 %, outside 0–50 % '
+                                                                 '(a turbulence intensity σ/U): write "0.9%"')):
         code, _, err = run_cli("fly", ALPHA, *args)
         assert code == 2 and words in err and "Traceback" not in err and len(err.strip().splitlines()) == 1, err
     for option, value in (("--wind-from", "E"), ("--turbulence", "20%")):   # of no wind: was flown in still air

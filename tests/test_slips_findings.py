@@ -63,3 +63,32 @@ def test_a_motor_file_given_where_parts_or_a_rocket_go_is_pointed_to_by_its_path
     assert "--motor 'my motors/my_c6.eng'), or list its motors (windtunnel motors 'my motors/my_c6.eng')" in line
     code, _, err = run_cli("analyze", mesh, "--units", "mm", "--material", "PLA", "--motor", "my motors/my_c6.eng")
     assert code == 0, err
+
+
+def _windy(write_design, turbulence: str):
+    return write_design(ALPHA.read_text().replace("[motor]", f'[launch]\nwind = "4 m/s"\nturbulence = {turbulence}'
+                                                             "\n\n[motor]"), "windy.toml")
+
+
+@pytest.mark.parametrize("command", [("fly",), ("analyze",), ("dispersion", "-n", "2", "--workers", "1")])
+def test_a_design_s_bare_turbulence_fraction_is_said_as_the_option_s_is(run_cli, write_design, command):
+    """A design's `turbulence = 0.1` flew 10 % in silence where `--turbulence 0.1` warns."""
+    code, _, err = run_cli(command[0], _windy(write_design, "0.1"), *command[1:])
+    assert code == 0, err
+    assert "launch.turbulence = 0.1 is read as the fraction 10 %; write 10% or 0.1% to say which" in err, err
+    code, _, err = run_cli(command[0], _windy(write_design, '"10%"'), *command[1:])
+    assert code == 0 and "turbulence" not in err, err
+
+
+def test_a_bare_turbulence_of_1_is_1_percent_in_the_option_and_the_design_alike(run_cli, write_design):
+    """--turbulence 1 was refused ("a bare 1 reads as a fraction, 100 %") where the README says a bare number of 1
+    or more is a percentage."""
+    def flown(path, *args):
+        code, out, err = run_cli("fly", path, "--json", *args)
+        assert code == 0 and "warning: " not in err, err
+        return json.loads(out)["conditions"]["wind"]["turbulence"]
+    assert flown(_windy(write_design, "1")) == flown(ALPHA, "--wind", "4", "--turbulence", "1") == \
+        flown(ALPHA, "--wind", "4", "--turbulence", "1%") == pytest.approx(0.01)
+    line = refused(run_cli, "fly", _windy(write_design, "0.9"))
+    assert line.endswith('launch.turbulence: a bare 0.9 reads as a fraction, 90 %, outside 0–50 % (a turbulence '
+                         'intensity σ/U): write "0.9%" for 0.9 percent'), line

@@ -135,7 +135,7 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_lim
     from ..checks import assess, wind_flight
     from ..errors import NotCovered
     from ..inputs.mesh.construction import balanced_at
-    from .fly import wind_speed, design_rail, launch_from, site_given
+    from .fly import bare_turbulence_said, wind_speed, design_rail, launch_from, site_given
 
     cg = balance_point(cg_text, "--cg", rocket)
     if cg is not None:    # measured: the flights and checks below see the rocket the analysis judges
@@ -145,6 +145,7 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_lim
     # The day, as fly takes it: --wind over the design's [launch] wind, its launcher's tilt, the site's air
     day = launch_from(design, dict(rail_length=rail, wind=wind_speed(flight_wind_text),
                                    **site_given(site_text, temperature, rocket.length_unit)))
+    bare_turbulence_said(None, None, design)   # (its gusts the wind check's: a bare 0.3 read as 30 %, said as fly)
     air = day.atmosphere
     wind = wind_limit(wind_limit_text)
     options = {"alpha": alpha} if alpha is not None else {}

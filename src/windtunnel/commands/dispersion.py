@@ -82,7 +82,7 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
                          wind_elsewhere=wind_text is not None)   # (--wind completes the design's direction)
     if wind_text is None:   # every sample flown in the same still air, its spread of no wind: refused, as fly does
         refuse_without_wind(launch, wind_from_text is not None, turbulence)
-    bare_turbulence_said(turbulence_text, turbulence)   # (a bare 0.3 read as 30 %: said, as a bare spread below is)
+    bare_turbulence_said(turbulence_text, turbulence, path)   # (a bare 0.3 read as 30 %: said, as a bare spread is)
     u = _uncertainties(launch, rocket.length_unit, wind_text, wind_from_text, mass_text, cg_text, cd_text, angle_text,
                        impulse_text)
     if cg_text:

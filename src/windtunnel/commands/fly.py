@@ -75,14 +75,15 @@ def _turbulence(text: str | None) -> float | None:
     return None if text is None else turbulence_fraction(text, "", "--turbulence")
 
 
-def bare_turbulence_said(text: str | None, value: float | None) -> None:
+def bare_turbulence_said(text: str | None, value: float | None, path=None) -> None:
     """A bare --turbulence below 1, read as the fraction ``value``, said on stderr as dispersion says a bare spread
-    it reads so (0.3 meant as 0.3 % flies gusts 100× too strong); after refuse_without_wind, which refuses gusts of
-    no wind in one line of its own."""
-    typed = (text or "").strip()
-    if typed and not typed.endswith("%") and value and 0 < value < 1 and float(typed) == value:
-        click.echo(f"windtunnel: warning: --turbulence {typed} is read as the fraction {100 * value:g} %; write "
-                   f"{100 * value:g}% or {typed}% to say which", err=True)
+    it reads so (0.3 meant as 0.3 % flies gusts 100× too strong); with no --turbulence, the design file's (``path``)
+    own [launch] turbulence so read, said alike. After refuse_without_wind, which refuses gusts of no wind in one
+    line of its own."""
+    from ..inputs.design import launch_turbulence_note, turbulence_note
+    note = turbulence_note(text, value, "--turbulence") if text is not None else launch_turbulence_note(path)
+    if note:
+        click.echo(f"windtunnel: warning: {note}", err=True)
 
 
 def wind_height(text: str | None, length_unit: str) -> float | None:
@@ -321,7 +322,7 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
         launch = launch_from(path, given)
         if wind_text is None:
             refuse_without_wind(launch, given["wind_from"] is not None, given["turbulence"])
-        bare_turbulence_said(turbulence_text, given["turbulence"])
+        bare_turbulence_said(turbulence_text, given["turbulence"], path)
         return launch
 
     cds = stage_drag_coefficients(cd_specs)

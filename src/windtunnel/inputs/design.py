@@ -1133,6 +1133,30 @@ def launch_table(data: dict, file: str, wind_elsewhere: bool = False) -> dict:
     return out
 
 
+def turbulence_note(raw, value: float | None, where: str) -> str | None:
+    """The warning on a bare turbulence below 1 (``raw`` as typed, ``value`` as read) at ``where`` (the option, or
+    the file and field): read as a fraction, where 0.3 meant as 0.3 % flies gusts 100× too strong; said alike for
+    --turbulence and [launch] turbulence, as dispersion says a bare spread it reads so. None: not a bare fraction."""
+    bare = _bare(raw)
+    if bare is None or not value or not 0 < value < 1 or bare != value:
+        return None
+    shown, percent = (raw.strip() if isinstance(raw, str) else f"{raw:g}"), f"{100 * value:g}"
+    return f"{where} {shown} is read as the fraction {percent} %; write {percent}% or {shown}% to say which"
+
+
+def launch_turbulence_note(path) -> str | None:
+    """``turbulence_note`` of a design file's own ``[launch] turbulence`` (None: none, or not a design file)."""
+    path = Path(path) if path is not None else None
+    if path is None or path.suffix.lower() != ".toml" or not path.is_file():
+        return None
+    launch = _read_toml(path, "design file").get("launch")
+    if not isinstance(launch, dict) or "turbulence" not in launch:
+        return None
+    raw = launch["turbulence"]
+    return turbulence_note(raw, turbulence_fraction(raw, str(path), "launch.turbulence"),
+                           f"{path}: launch.turbulence =")
+
+
 def _of_another_maker(designation: str, maker: str | None) -> str:
     """A [motor] ``manufacturer`` none of whose motors has the name: the library's of another maker, said ("" if
     none has it either, or none was given)."""
@@ -1161,7 +1185,9 @@ def _sweep(t: _Table, span: float) -> float:
 
 
 def turbulence_fraction(raw, file: str, field: str) -> float:
-    """A turbulence intensity: "10%" or 0.1 (a bare number above 1 is taken as a percentage)."""
+    """A turbulence intensity, --turbulence's and [launch] turbulence's alike: "10%", or a bare number, a
+    percentage from 1 up (10: 10 %; 1: 1 %, its fraction 100 % no turbulence) and a fraction below 1 (0.1: 10 %,
+    said by ``turbulence_note``); a bare fraction past the range (0.9: 90 %, or 0.9 %?) is refused."""
     try:
         percent = isinstance(raw, str) and raw.strip().endswith("%")
         if percent:
@@ -1170,12 +1196,12 @@ def turbulence_fraction(raw, file: str, field: str) -> float:
             raise ValueError
         else:
             value = float(raw)
-            percent = value > 1
+            percent = value >= 1
             value = value / 100.0 if percent else value
     except ValueError:
         raise InputError(file, field, f"expected a turbulence intensity such as \"10%\" or 0.1, got {raw!r}") from None
     r = limits.RANGES["turbulence"]
-    if not percent and r.high < value <= 1:   # a bare 0.9 or 1: a fraction past the range, or one percent meant?
+    if not percent and r.high < value < 1:   # a bare 0.9: a fraction past the range, or 0.9 percent meant?
         raise InputError(file, field, f"a bare {value:g} reads as a fraction, {100 * value:g} %, outside "
                                       f"{100 * r.low:g}–{100 * r.high:g} % ({r.what}): write \"{value:g}%\" for "
                                       f"{value:g} percent")
