@@ -185,7 +185,8 @@ def _run(argv) -> None:
         sys.exit(0)
     except click.UsageError as exc:     # one line, as for every other mistake (click prints four)
         where = exc.ctx.command_path if exc.ctx is not None else "windtunnel"
-        click.echo(f"windtunnel: error: {printable(exc.format_message(), 500)}{_comma_hint(exc)} "
+        typed, message = _click_path(exc.format_message())
+        click.echo(f"windtunnel: error: {printable(message, 500)}{_comma_hint(message, typed)} "
                    f"(see '{where} --help')", err=True)
         sys.exit(exc.exit_code)
     except click.ClickException as exc:
@@ -201,17 +202,28 @@ def _run(argv) -> None:
         sys.exit(INTERNAL_ERROR)
 
 
-def _comma_hint(exc: click.UsageError) -> str:
+def _click_path(message: str) -> tuple[str | None, str]:
+    """(the path as typed, the message showing it so) of click's "File 'a\\\\b.toml' does not exist." and its
+    like, which show a name as Python's repr does, each backslash doubled; (None, the message) for any other."""
+    found = re.search(r"""(?:File|Directory|Path) ('(?:[^'\\]|\\.)*'|"(?:[^"\\]|\\.)*") (?:does not|is )""", message)
+    if not found:
+        return None, message
+    import ast
+    typed = ast.literal_eval(found.group(1))
+    return typed, f"{message[:found.start(1)]}'{typed}'{message[found.end(1):]}"
+
+
+def _comma_hint(message: str, path: str | None = None) -> str:
     """For click's "'0,3' is not a valid float.": what to write instead (a German or French decimal comma); for
-    its "File 'a\\b.toml' does not exist.", a Windows path's (inputs.files.backslashes)."""
+    its "File 'a\\b.toml' does not exist." (``path`` the name as typed), a Windows path's
+    (inputs.files.backslashes)."""
     from .units import comma_advice, typed_decimal
 
-    path = re.search(r"'([^']*)' does not exist", exc.format_message())
-    if path:
+    if path is not None:
         from .inputs.files import backslashes
-        windows = backslashes(path.group(1).replace("\\\\", "\\"))   # (click shows each backslash doubled)
+        windows = backslashes(path) if "does not exist" in message else None
         return f" {capitalised(windows)}" if windows else ""
-    typed = re.search(r"'([^']*)' is not a valid (?:float|number)", exc.format_message())
+    typed = re.search(r"'([^']*)' is not a valid (?:float|number)", message)
     word = typed.group(1).strip() if typed else ""
     dotted = typed_decimal(word)
     if dotted:

@@ -35,6 +35,11 @@ def check_target(target: str | Path, option: str, inputs=()) -> Path:
     """``target`` as a Path if it may be written: its folder exists and is writable, it is a regular file or
     a new name, and it is none of ``inputs`` (the design, its motor file, the mesh, the ``--with`` file)."""
     target = Path(target)
+    if not os.path.lexists(target):   # (a file named so already: written as typed, as an input so named is read)
+        from .inputs.files import backslashes
+        windows = backslashes(str(target), output=True)
+        if windows:   # "scratch\\r.pdf" typed on Windows' habit: not a file of that name here, beside scratch/
+            raise InputError(str(target), option, windows)
     shown, target = target, _through_links(target)
     folder = _folder(target)
     if not folder.is_dir():

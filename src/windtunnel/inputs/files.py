@@ -87,18 +87,24 @@ def state(path: Path) -> tuple | None:
     return str(path), st.st_dev, st.st_ino, st.st_size, st.st_mtime_ns, st.st_ctime_ns
 
 
-def backslashes(typed: str) -> str | None:
+def backslashes(typed: str, output: bool = False) -> str | None:
     """For a path typed with Windows' backslashes on a system whose folders are separated by "/" (where a
-    backslash is a character of the name), what to write instead; None where that is not the slip."""
+    backslash is a character of the name), what to write instead; None where that is not the slip. ``output``:
+    a file to write, the slip where its "/" reading lies in a folder that exists (``-o 'scratch\\r.pdf'`` beside
+    scratch/: a file named so here, else); a name with a backslash elsewhere is written as typed."""
     if os.sep != "/" or "\\" not in typed:
         return None
     if re.match(r"[A-Za-z]:\\", typed):   # C:\Users\…: a Windows machine's file, no path here
         return "a Windows path (C:\\…): give the file's path on this machine, folders separated by /"
     forward = typed.replace("\\", "/")
+    meant = f"did you mean {forward}? (folders are separated by / here, not \\)"
+    if output:
+        folder = Path(forward).parent
+        return meant if folder != Path(typed).parent and folder.is_dir() else None
     # (offered only where it names something: the slip may not be the only one)
     if not (glob.glob(forward) if glob.has_magic(forward) else Path(forward).exists()):
         return f"folders are separated by / here, not \\, and {forward} does not exist either"
-    return f"did you mean {forward}? (folders are separated by / here, not \\)"
+    return meant
 
 
 def missing(path: str | Path) -> str:
