@@ -92,3 +92,31 @@ def test_a_bare_turbulence_of_1_is_1_percent_in_the_option_and_the_design_alike(
     line = refused(run_cli, "fly", _windy(write_design, "0.9"))
     assert line.endswith('launch.turbulence: a bare 0.9 reads as a fraction, 90 %, outside 0–50 % (a turbulence '
                          'intensity σ/U): write "0.9%" for 0.9 percent'), line
+
+
+STL_HEAD = "solid x\nfacet normal 0 0 1\nouter loop\n"
+PLY_HEAD = ("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+            "element face 1\nproperty list uchar int vertex_indices\nend_header\n")
+
+
+@pytest.mark.parametrize("name, text, said", [
+    ("a.stl", STL_HEAD + "vertex 0 0 0\nvertex 1 0 abc\nvertex 0 1 0\nendloop\nendfacet\nendsolid x\n",
+     "line 5: malformed ASCII STL: a vertex needs x, y and z as numbers (got 'vertex 1 0 abc')"),
+    ("a.stl", STL_HEAD.replace("\n", "\r\n") + "vertex 0 0 0\r\nvertex 1 0 0\r\nendloop\r\nendfacet\r\n"
+     "facet normal 0 0 1\r\n", "line 2: malformed ASCII STL: this facet has 2 'vertex x y z' lines; a facet needs 3"),
+    ("a.stl", STL_HEAD + "vertex 0 0 0\nvertex 1,5 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid x\n",
+     "line 5: malformed ASCII STL: its coordinates are written with decimal commas"),
+    ("a.ply", PLY_HEAD + "0 0 0\n1 0 x\n0 1 0\n3 0 1 2\n",
+     "line 11: malformed ASCII PLY vertex: 'x' is not a number, where the header says one is"),
+    ("a.ply", PLY_HEAD + "0 0 0\n1 0 0\n0 1 0\n3 0 1.5 2\n",
+     "line 13: malformed ASCII PLY face: '1.5' is not a whole number (in its vertex_indices list)"),
+    ("a.ply", PLY_HEAD + "0 0 0 1 0 0\n0 1 0\n3.0 0 1 2\n",
+     "line 12: malformed ASCII PLY face: '3.0' is not a whole number (the count of a list)"),
+])
+def test_an_ascii_stl_or_ply_error_names_its_line(run_cli, tmp_path, name, text, said):
+    """ASCII STL said "1 facets but 2 readable vertex lines", PLY "a value is not a number … where the header says
+    one is", neither naming the line, where OBJ's errors name theirs."""
+    path = tmp_path / name
+    path.write_bytes(text.encode())
+    line = refused(run_cli, "analyze", path, "--units", "mm")
+    assert line.startswith(f"windtunnel: error: {path}: {said}"), line

@@ -76,21 +76,21 @@ def _line_by_line(text: bytes, file: str, max_triangles: int) -> tuple[list[byte
         key = words[0]
         if key == b"v":
             if len(words) < 4:
-                raise InputError(file, f"line {number}", f"a vertex needs x, y and z (got {_shown(line)})")
+                raise InputError(file, f"line {number}", f"a vertex needs x, y and z (got {shown_line(line)})")
             if len(coords) >= 3 * max_triangles:     # more than a triangle soup of the most triangles has
                 raise InputError(file, f"line {number}", f"more than {3 * max_triangles:,} vertices (memory); "
                                                          "decimate the mesh in the CAD tool")
             coords.append(b" ".join(words[1:4]))
         elif key == b"f":
             if len(words) < 4:
-                raise InputError(file, f"line {number}", f"a face needs at least 3 corners (got {_shown(line)})")
+                raise InputError(file, f"line {number}", f"a face needs at least 3 corners (got {shown_line(line)})")
             corners += len(words) - 3
             if corners > max_triangles:
                 raise InputError(file, "", f"more than the {max_triangles:,} triangles read (memory); "
                                            "decimate the mesh in the CAD tool")
             faces.append((number, len(coords), words[1:]))
         elif key not in IGNORED and not WORD.fullmatch(key):        # another tool's own statement: skipped
-            raise InputError(file, f"line {number}", f"not an OBJ line: {_shown(line)}")
+            raise InputError(file, f"line {number}", f"not an OBJ line: {shown_line(line)}")
     if not faces:
         raise InputError(file, "", "the OBJ file has no faces ('f' lines): it holds no surface")
     return (coords, *_corners(faces, file))
@@ -119,7 +119,7 @@ def _face(words: list[bytes], seen: int, number: int, file: str) -> None:
     try:
         given = [int(word.split(b"/", 1)[0]) for word in words]
     except ValueError:
-        raise InputError(file, f"line {number}", f"a face corner is not a vertex index: {_shown(line)}") from None
+        raise InputError(file, f"line {number}", f"a face corner is not a vertex index: {shown_line(line)}") from None
     if 0 in given or min(given) < -seen:
         bad = next(i for i in given if i == 0 or i < -seen)
         raise InputError(file, f"line {number}", f"face refers to vertex {bad}, which does not exist "
@@ -140,7 +140,7 @@ def _numbers(coords: list[bytes], text: bytes, file: str) -> np.ndarray:
     if values is None:
         number, bad = next((n, w) for n, words in _statements(text, b"v") for w in words[1:4] if _floats(w) is None)
         comma = units.with_decimal_point(bad.decode("latin-1"))
-        raise InputError(file, f"line {number}", f"a vertex coordinate is not a number: {_shown(bad)}"
+        raise InputError(file, f"line {number}", f"a vertex coordinate is not a number: {shown_line(bad)}"
                                                  + (f" (a decimal comma: OBJ takes {comma}; export with '.' as the "
                                                     "decimal separator)" if comma else ""))
     if not np.isfinite(values).all():
@@ -171,6 +171,6 @@ def _floats(text: bytes, dtype=np.float64) -> np.ndarray | None:
             return None
 
 
-def _shown(text: bytes) -> str:
+def shown_line(text: bytes) -> str:
     shown = text.decode("utf-8", "replace").strip()
     return repr(shown if len(shown) <= 60 else shown[:57] + "...")

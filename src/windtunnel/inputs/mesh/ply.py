@@ -13,6 +13,7 @@ import struct
 import numpy as np
 
 from ...errors import InputError
+from ..files import is_number
 from . import polygons as mesh_polygons
 
 TYPES = {"char": "i1", "int8": "i1", "uchar": "u1", "uint8": "u1", "short": "i2", "int16": "i2",
@@ -151,7 +152,7 @@ def _binary_rows(data: bytes, at: int, element: _Element, order: str, file: str)
 def _ascii(data: bytes, at: int, elements: list[_Element], order, file: str) -> dict[str, dict]:
     words = data[at:].split()
     out: dict[str, dict] = {}
-    k = 0
+    k, what = 0, "a number"   # the word read, and what the header says it is (named with its line if it is not)
     try:
         for element in elements:
             if not element.properties:
@@ -162,7 +163,11 @@ def _ascii(data: bytes, at: int, elements: list[_Element], order, file: str) -> 
                 block = words[k:k + width * element.count]
                 if len(block) < width * element.count:
                     _truncated(file, element)
-                rows = np.array(block, dtype=np.float64).reshape(element.count, width)
+                try:
+                    rows = np.array(block, dtype=np.float64).reshape(element.count, width)
+                except ValueError:
+                    k += next(j for j, w in enumerate(block) if not is_number(w))
+                    raise
                 out[element.name] = {n: rows[:, j] for j, (n, _, _) in enumerate(element.properties)}
                 k += width * element.count
                 continue
@@ -172,19 +177,46 @@ def _ascii(data: bytes, at: int, elements: list[_Element], order, file: str) -> 
                     if k >= len(words):
                         _truncated(file, element)
                     if count is None:
+                        what = "a number"
                         values[name].append(float(words[k]))
                         k += 1
                         continue
+                    what = "a whole number (the count of a list)"
                     n = int(words[k])
                     if n < 0 or k + 1 + n > len(words):
                         _truncated(file, element)
-                    values[name].append([int(w) for w in words[k + 1:k + 1 + n]])
-                    k += 1 + n
+                    k, what = k + 1, f"a whole number (in its {name} list)"
+                    try:
+                        values[name].append([int(w) for w in words[k:k + n]])
+                    except ValueError:
+                        k += next(j for j, w in enumerate(words[k:k + n]) if not _whole(w))
+                        raise
+                    k += n
             out[element.name] = values
     except ValueError:
-        raise InputError(file, element.name, "malformed ASCII PLY: a value is not a number (or a list count "
-                                             "not a whole number) where the header says one is") from None
+        raise InputError(file, f"line {_line_of(data, at, k)}", f"malformed ASCII PLY {element.name}: "
+                                                               f"{words[k].decode('utf-8', 'replace')[:40]!r} is not "
+                                                               f"{what}, where the header says one is") from None
     return out
+
+
+def _whole(word: bytes) -> bool:
+    try:
+        int(word)
+    except ValueError:
+        return False
+    return True
+
+
+def _line_of(data: bytes, at: int, index: int) -> int:
+    """The line of the file (from 1) that holds word ``index`` of its body (from byte ``at``, a line's start)."""
+    line, seen = data.count(b"\n", 0, at) + 1, 0
+    for text in data[at:].split(b"\n"):
+        seen += len(text.split())
+        if seen > index:
+            return line
+        line += 1
+    return line
 
 
 def _truncated(file: str, element: _Element):

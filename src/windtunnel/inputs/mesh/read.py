@@ -18,6 +18,7 @@ from ...errors import InputError
 from .. import files
 from ..file_kind import without_bom
 from . import obj as mesh_obj, ply as mesh_ply, threemf
+from .obj import shown_line
 
 STL_RECORD = np.dtype([("normal", "<f4", (3,)), ("vertices", "<f4", (3, 3)), ("attribute", "<u2")])
 HEADER = 84  # 80-byte header + uint32 triangle count
@@ -163,16 +164,41 @@ def _ascii(data: bytes, file: str) -> np.ndarray:
     if not found and facets == 0:
         raise InputError(file, "", "ASCII STL without any facets (no triangles)")
     if len(found) != 3 * facets or lower.count(b"vertex") != len(found):
-        comma = re.search(rb"vertex\s+[-+]?\d*,\d", data, re.I)
-        raise InputError(file, "", f"malformed ASCII STL: {facets} facets but {len(found)} readable vertex lines "
-                                   + ("(its coordinates are written with decimal commas: STL takes decimal points; "
-                                      "export with '.' as the decimal separator)" if comma else
-                                      "(each facet needs 3 'vertex x y z' lines)"))
+        raise _malformed_line(data, file) or InputError(
+            file, "", f"malformed ASCII STL: {facets} facets but {len(found)} readable vertex lines (each facet needs "
+                      "3 'vertex x y z' lines)")
     try:
         values = np.array(found, dtype=np.float64)
     except ValueError:
         raise InputError(file, "", "malformed ASCII STL: a vertex coordinate is not a number") from None
     return values.reshape(-1, 3, 3).astype(np.float32)
+
+
+_VERTEX_LINE = re.compile(rb"\s*vertex\s+(?:" + _NUMBER + rb")\s+(?:" + _NUMBER + rb")\s+(?:" + _NUMBER + rb")\s*",
+                          re.I)
+
+
+def _malformed_line(data: bytes, file: str) -> InputError | None:
+    """The error naming the first line of an ASCII STL that the whole-file reading could not count: a vertex line
+    with no x, y and z numbers, or a facet without 3 vertex lines (as OBJ's errors name theirs); None if none is."""
+    facet, corners = None, 0   # (the line the open facet starts at, its vertex lines so far)
+    for number, line in enumerate(data.splitlines(), 1):   # (\n, \r\n or \r: one line end each, as OBJ's)
+        word = line.split()[0].lower() if line.split() else b""
+        if word == b"vertex":
+            if re.match(rb"\s*vertex\s+[-+]?\d*,\d", line, re.I):
+                return InputError(file, f"line {number}", "malformed ASCII STL: its coordinates are written with "
+                                                          "decimal commas: STL takes decimal points; export with '.' "
+                                                          "as the decimal separator")
+            if not _VERTEX_LINE.fullmatch(line):
+                return InputError(file, f"line {number}", f"malformed ASCII STL: a vertex needs x, y and z as "
+                                                          f"numbers (got {shown_line(line)})")
+            corners += 1
+        elif word in (b"facet", b"endfacet", b"endsolid") and facet is not None and corners != 3:
+            return InputError(file, f"line {facet}", f"malformed ASCII STL: this facet has {corners} 'vertex x y z' "
+                                                     "lines; a facet needs 3")
+        if word in (b"facet", b"endfacet", b"endsolid"):
+            facet, corners = (number, 0) if word == b"facet" else (None, 0)
+    return None
 
 
 def _other(data: bytes, suffix: str, file: str) -> tuple[np.ndarray, str, list[str]]:
