@@ -120,3 +120,12 @@ def test_an_ascii_stl_or_ply_error_names_its_line(run_cli, tmp_path, name, text,
     path.write_bytes(text.encode())
     line = refused(run_cli, "analyze", path, "--units", "mm")
     assert line.startswith(f"windtunnel: error: {path}: {said}"), line
+
+
+def test_an_option_given_three_times_says_so_naming_each(run_cli):
+    """Three --rail values were "given twice"."""
+    line = refused(run_cli, "fly", ALPHA, "--rail", "1 m", "--rail", "2 m", "--rail", "3 m")
+    assert line == ("windtunnel: error: --rail: given 3 times, '1 m', '2 m' and '3 m': give it once (all but one "
+                    "would be dropped in silence)")
+    line = refused(run_cli, "batch", ALPHA, "-o", "a\\b.csv", "--output", "b.csv")
+    assert "--output: given twice, 'a\\b.csv' and 'b.csv'" in line   # as typed: no backslash doubled

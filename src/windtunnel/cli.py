@@ -97,9 +97,11 @@ def _one_value_each(command: click.Command, ctx: click.Context, args: list[str])
     for p in params:
         values = given.get(p.name) or () if p.name in single else ()
         other = next((v for v in values[1:] if _as_read(p, ctx, v) != _as_read(p, ctx, values[0])), None)
-        if other is not None:   # (the first value that reads otherwise: "--cg 180 --cg 180 --cg 200" names 200)
-            raise InputError("", max(p.opts, key=len), f"given twice, {values[0]!r} and {other!r}: give it once "
-                                                       "(one of them would be dropped in silence)")
+        if other is not None:   # each as typed (a repr would double a path's backslashes), however many
+            shown = [f"'{v}'" for v in values]
+            times, dropped = ("twice", "one of them") if len(values) == 2 else (f"{len(values)} times", "all but one")
+            raise InputError("", max(p.opts, key=len), f"given {times}, {', '.join(shown[:-1])} and {shown[-1]}: "
+                                                       f"give it once ({dropped} would be dropped in silence)")
 
 
 def _as_read(param: click.Option, ctx: click.Context, text: str):
