@@ -41,11 +41,17 @@ def design_rail(path, text: str | None, default_unit: str = "m", rocket_length: 
 
 
 def site_altitude(text: str, length_unit: str = "m") -> float:
-    """The --site-altitude option in metres; a bare number is in the design's length unit where that is metres or
-    feet (as its [launch] site_altitude is: 4600 in a foot design is 4600 ft in both), else in metres, since a site's
-    altitude is never meant in the rocket's millimetres, centimetres or inches."""
-    bare = length_unit if length_unit in limits.HEIGHTS else "m"
-    return parse_length(text, "--site-altitude", bare, limits.RANGES["site_altitude"], readings=limits.HEIGHTS)
+    """The --site-altitude option in metres; a bare number is in the design's length unit, as its [launch]
+    site_altitude is, and only where that is metres or feet (4600 in a foot design is 4600 ft in both; a bare 5280 in
+    an inch design is refused in both, naming "5280 m" and "5280 ft", not flown as a 5 km site)."""
+    try:
+        refused = limits.bare_site_refused(float(text.strip()), length_unit)
+    except ValueError:
+        refused = None                                          # it has a unit (or is no number: parse_length says)
+    if refused:
+        raise InputError("", "--site-altitude", refused)
+    return parse_length(text, "--site-altitude", length_unit, limits.RANGES["site_altitude"],
+                        readings=limits.HEIGHTS)
 
 
 def wind_speed(text: str | None) -> float | None:
@@ -69,14 +75,15 @@ def _turbulence(text: str | None) -> float | None:
     return None if text is None else turbulence_fraction(text, "", "--turbulence")
 
 
-def bare_turbulence_said(text: str | None, value: float | None) -> None:
+def bare_turbulence_said(text: str | None, value: float | None, path=None) -> None:
     """A bare --turbulence below 1, read as the fraction ``value``, said on stderr as dispersion says a bare spread
-    it reads so (0.3 meant as 0.3 % flies gusts 100× too strong); after refuse_without_wind, which refuses gusts of
-    no wind in one line of its own."""
-    typed = (text or "").strip()
-    if typed and not typed.endswith("%") and value and 0 < value < 1 and float(typed) == value:
-        click.echo(f"windtunnel: warning: --turbulence {typed} is read as the fraction {100 * value:g} %; write "
-                   f"{100 * value:g}% or {typed}% to say which", err=True)
+    it reads so (0.3 meant as 0.3 % flies gusts 100× too strong); with no --turbulence, the design file's (``path``)
+    own [launch] turbulence so read, said alike. After refuse_without_wind, which refuses gusts of no wind in one
+    line of its own."""
+    from ..inputs.design import launch_turbulence_note, turbulence_note
+    note = turbulence_note(text, value, "--turbulence") if text is not None else launch_turbulence_note(path)
+    if note:
+        click.echo(f"windtunnel: warning: {note}", err=True)
 
 
 def wind_height(text: str | None, length_unit: str) -> float | None:
@@ -92,8 +99,8 @@ def site_options(command):
                            help='Ground temperature at the site, e.g. "30" (°C), "86 F" [default: the design\'s '
                                 "[launch] temperature, else the standard day].")(command)
     return click.option("--site-altitude", "site_text", metavar="LENGTH",
-                        help='Launch site above sea level, e.g. "1400 m" or "4600 ft" (a bare number is in metres; '
-                             "in feet in a foot design) [default: the design's [launch] site_altitude, else sea "
+                        help='Launch site above sea level, e.g. "1400 m" or "4600 ft" (a bare number only in a metre '
+                             "or foot design, in its unit) [default: the design's [launch] site_altitude, else sea "
                              "level].")(command)
 
 
@@ -315,7 +322,7 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
         launch = launch_from(path, given)
         if wind_text is None:
             refuse_without_wind(launch, given["wind_from"] is not None, given["turbulence"])
-        bare_turbulence_said(turbulence_text, given["turbulence"])
+        bare_turbulence_said(turbulence_text, given["turbulence"], path)
         return launch
 
     cds = stage_drag_coefficients(cd_specs)
