@@ -141,7 +141,8 @@ def test_a_kind_of_material_names_the_tables_materials_of_that_kind(run_cli, wri
 
 
 @pytest.mark.parametrize("typed, shape", [("tangent ogive", "ogive"), ("Tangent-Ogive", "ogive"),
-                                          ("von Kármán", "vonkarman"), ("LV-Haack", "lvhaack"), ("power series", "power")])
+                                          ("von Kármán", "vonkarman"), ("LV-Haack", "lvhaack"),
+                                          ("power series", "power")])
 def test_a_shape_s_other_name_is_read_as_the_shape(write_design, typed, shape):
     """`shape = "tangent ogive"` was "unknown value 'tangent ogive'" with no word of ogive."""
     rocket = windtunnel.load(write_design(BASE.replace('shape = "ogive"', f'shape = "{typed}"', 1)))

@@ -66,5 +66,5 @@ def verdict(calibers: float, thresholds: Thresholds = Thresholds(), when: str = 
     # 1.3 cal rocket turned alike; flight_path judges the flight's); the margin sets how fast it swings round.
     # No advice to lose fin area or nose weight: a long rocket 6.5 cal overstable at α 0 had its CP pass ahead of
     # its CG at 29° (the envelope's no-go), where either would make that worse.
-    return "overstable", (f"The margin is {margin_text(calibers, t)} calibers {when}, above {t.overstable:g}: more than it "
-                          "needs, and it swings into each gust at once.")
+    return "overstable", (f"The margin is {margin_text(calibers, t)} calibers {when}, above {t.overstable:g}: more "
+                          "than it needs, and it swings into each gust at once.")
