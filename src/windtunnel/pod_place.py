@@ -125,8 +125,8 @@ def _reach(body, pod: Pod, unit: str) -> list[Place]:
     axes = "its pods' axes stand" if pod.count > 1 else "its pod's axis stands"
     return [Place(pod.name, True, f"{pod.name}: {axes} {_said(pod.radial_offset, unit)} from the rocket's axis, "
                                   f"{sided(pod.radial_offset / width, POD_REACH, 0, 'at_most')} body diameters out "
-                                  f"({_said(width, unit, 3)}), so far from the body that the rocket is no longer one airframe (is the offset in "
-                                  "another unit?)")]
+                                  f"({_said(width, unit, 3)}), so far from the body that the rocket is no longer "
+                                  "one airframe (is the offset in another unit?)")]
 
 
 def _inside(body, pod: Pod, unit: str) -> list[Place]:
