@@ -388,3 +388,22 @@ def test_a_coefficient_out_of_its_physical_range_is_refused(run_cli, option, sli
     code, out, err = run_cli("pivot", option, slip)
     assert code == 2 and out == "" and option in err and "is not in the range 0.0<=x<=" in err
     assert run_cli("pivot", option, "0")[0] == 0
+
+
+def test_a_design_without_a_motor_names_its_cg_so(run_cli, tmp_path):
+    """No motor: the CG is the rocket's without one, and the table, the envelope line, the JSON and the plot's
+    legend say so as analyze does (the table read "CG (launch)" and "the margin stays ≥ 1 cal to 90°")."""
+    from test_report import _without_motor
+    from windtunnel.present import pivot_plots
+    path = _without_motor(tmp_path)
+    code, out, err = run_cli("pivot", path, "--pivots", "40")
+    assert code == 0, err
+    assert "CG without a motor" in out and "CG (launch)" not in out
+    assert "to 90° without a motor" in next(line for line in out.splitlines() if "envelope:" in line)
+    code, out, err = run_cli("pivot", path, "--pivots", "40", "--json")
+    assert json.loads(out)["launch"]["state"] == "without a motor"
+    code, out, err = run_cli("pivot", EXAMPLES / "alpha.toml", "--pivots", "40")
+    assert "CG (launch)" in out and "without a motor" not in out
+    fig = pivot_plots.pivot_figure(experiment(windtunnel.load(path), pivots=40))
+    labels = [t.get_text() for ax in fig.axes if ax.get_legend() for t in ax.get_legend().get_texts()]
+    assert any(t.startswith("CG without a motor") for t in labels)

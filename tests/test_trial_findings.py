@@ -106,7 +106,7 @@ def test_the_pivot_table_says_a_bare_mesh_s_cg_is_assumed_as_its_plot_does(run_c
     CG plain ("CG (launch)", a length), as if measured. A design's CG stays plain."""
     code, out, err = run_cli("pivot", MESH)
     assert code == 0, err
-    row = next(line for line in out.splitlines() if "CG (launch)" in line)
+    row = next(line for line in out.splitlines() if "CG without a motor" in line)   # (a mesh has no motor)
     assert row.endswith("(assumed: as solid PLA)"), row
     code, out, err = run_cli("pivot", ROOT / "examples" / "alpha.toml")
     row = next(line for line in out.splitlines() if "CG (launch)" in line)
@@ -140,7 +140,7 @@ def test_the_demo_legend_says_a_bare_mesh_s_cg_is_assumed(run_cli, tmp_path, mon
     for design in (MESH, ROOT / "examples" / "alpha.toml"):
         code, _, err = run_cli("demo", design, "-o", tmp_path / "d.gif", "--duration", "0.2", "--fps", "5")
         assert code == 0, err
-    assert "CG (assumed: as solid PLA)" in labels and "CG" in labels, labels
+    assert "CG without a motor (assumed: as solid PLA)" in labels and "CG" in labels, labels
 
 
 def test_a_bare_mesh_s_mass_is_not_assessed_unless_weighed(run_cli):

@@ -316,3 +316,22 @@ def test_an_inch_designs_worksheet_is_in_inches(tmp_path):
     pins = {p["pivot"] for p in sheet.pivot_predictions}
     assert all(abs(x / 0.00635 - round(x / 0.00635)) < 1e-6 for x in pins), pins   # on quarter inches
     assert "launch mass m1 = " in text and "kg (W1 = m1 g)" in text and "m1 (W1 = m1 g) =" not in text
+
+
+def test_without_a_motor_the_class_balances_it_without_one(tmp_path):
+    """A design with no motor: its CG is the rocket's without one, so the sheet asks for it so and the answer key
+    names it so, as analyze does (the sheet said "Put the motor in … That point is the CG" and answered "The CG
+    ready to fly is …" with the CG of no motor: every student's measurement ~2.7 in off a Big Bertha's key)."""
+    rocket = dataclasses.replace(windtunnel.load(EXAMPLES / "alpha.toml"), motor=None)
+    worksheet.write(rocket, tmp_path / "nomotor.pdf")
+    pages = [p.extract_text().replace("\n", " ") for p in PdfReader(tmp_path / "nomotor.pdf").pages]
+    text = " ".join(pages)
+    assert "Put the motor in" not in text and "no motor (leave the motor tube empty)" in text
+    assert "CG of the real rocket without a motor" in pages[0]
+    a = windtunnel.analyze(rocket)
+    assert f"The CG without a motor is {a.launch.cg * 1000:.0f} mm" in pages[-1]
+    assert f"a margin of {a.launch_margin.calibers:.2f} calibers without a motor" in pages[-1]
+    assert "ready to fly is" not in pages[-1]
+    worksheet.write(windtunnel.load(EXAMPLES / "alpha.toml"), tmp_path / "motor.pdf")   # with its motor: as before
+    motor = " ".join(p.extract_text().replace("\n", " ") for p in PdfReader(tmp_path / "motor.pdf").pages)
+    assert "Put the motor in" in motor and "without a motor" not in motor

@@ -404,6 +404,7 @@ class Experiment:
 
     def to_dict(self) -> dict:
         from .plain import plain
+        from .stability import launch_state
 
         s = self.sweep
         return plain({
@@ -412,7 +413,8 @@ class Experiment:
             "reference_diameter": s.reference_diameter,
             "cp": self.barrowman_cp, "cn_alpha": self.model.cn_alpha,
             "lateral_area": {"centroid": self.lateral_centroid, "roll_angle_deg": math.degrees(self.lateral_roll)},
-            "launch": {"mass": self.mass, "cg": self.cg, "inertia": self.inertia},
+            "launch": {"mass": self.mass, "cg": self.cg, "inertia": self.inertia,    # its state named as the text
+                       "state": launch_state(self.rocket)},                        # names it: "without a motor"
             "model": {"cdc": self.model.coefficients.cdc, "eta": self.model.eta,
                       "fin_cn90": self.model.coefficients.fin_cn90, "roll_angle_deg": math.degrees(self.model.roll),
                       "terms": [{"name": t.name, "kind": t.kind, "term": t.term, "cn_alpha": t.cn_alpha,

@@ -39,6 +39,14 @@ def launch_state(rocket) -> str:
     return "without its motor" if rocket.motors_missing else "without a motor"
 
 
+def cg_name(rocket) -> str:
+    """The launch CG as a label or a table row names it: "CG (launch)", or "CG without a motor" where that CG is
+    the rocket's without one (launch_state), as the pivot command, its plot and the demo say it (no brackets: an
+    assumed build's "(assumed: …)" may follow)."""
+    state = launch_state(rocket)
+    return "CG (launch)" if state == "at launch" else f"CG {state}"
+
+
 def below(calibers: float, bound: float) -> str:
     """A margin under ``bound`` with the digits that show it under: 0.9996 reads "0.9996", not "1.00" beside a
     1-caliber rule it fails."""

@@ -78,6 +78,7 @@ def table(exp, env=None) -> str:
     from .. import units
     from ..errors import printable
     from ..present.report_text import assumed_text
+    from ..stability import cg_name, launch_state
 
     r, lu = exp.rocket, exp.rocket.length_unit
     digits = 1 if lu == "mm" else 3 if lu in ("m", "ft") else 2
@@ -110,11 +111,11 @@ def table(exp, env=None) -> str:
               f"  Barrowman CP             {f(exp.barrowman_cp):>12}",
               f"  centre of lateral area   {f(exp.lateral_centroid):>12}   at roll "
               f"{math.degrees(exp.lateral_roll):.0f}°",
-              f"  CG (launch)              {'not known' if r.mass_only and not r.cg_measured else f(exp.cg):>12}"
+              f"  {cg_name(r):<25}{'not known' if r.mass_only and not r.cg_measured else f(exp.cg):>12}"
               + assumed_text(r)]   # as the plot's legend says it (an assumed build's CG is not passed off as known)
     if env is not None:
         from ..present.summary import envelope_line
-        lines += ["", "  " + envelope_line(env)]
+        lines += ["", "  " + envelope_line(env, launch_state(r))]
     return "\n".join(lines)
 
 

@@ -190,6 +190,8 @@ def render(exp, tunnels, path, displacement: float = math.radians(15), speed: fl
 
     # A model whose mass is missing (Rocket.mass_only) has no CG to draw (the pivot command says "not known")
     known_cg = None if exp.rocket.mass_only else exp.cg
+    from ..stability import cg_name, launch_state   # "CG without a motor", as pivot says it; else just "CG"
+    cg_word = "CG" if launch_state(exp.rocket) == "at launch" else cg_name(exp.rocket)
     n = len(tunnels)
     width = PANEL_WIDTH * max(n, 3)
     fig = Figure(figsize=(width, PANEL_WIDTH * 1.36), dpi=dpi)
@@ -201,7 +203,7 @@ def render(exp, tunnels, path, displacement: float = math.radians(15), speed: fl
             Line2D([], [], ls="none", marker="o", ms=PIVOT_MS, mfc="none", mec=PIVOT_COLOUR, mew=PIVOT_MEW,
                    label="pivot"),
             Line2D([], [], ls="none", marker="o", ms=10,   # an assumed build's CG says so, as pivot's plot does
-                   label="CG" + assumed_text(exp.rocket) if known_cg is not None else "CG: not known",
+                   label=cg_word + assumed_text(exp.rocket) if known_cg is not None else "CG: not known",
                    **(dict(mfc=CG_COLOUR, mec="white") if known_cg is not None else dict(mfc="none", mec="0.6"))),
             Line2D([], [], ls="none", marker="o", ms=9, mfc=CP_COLOUR, mec="white", label="CP at this angle")]
     fig.legend(handles=keys, loc="lower center", ncol=4, fontsize=TEXT_PT, frameon=False, borderaxespad=0.2)

@@ -26,12 +26,13 @@ def _scale(exp) -> tuple[float, str]:
 
 
 def _mark(exp, key: str) -> tuple[str, str, str]:
-    """A mark's (label, colour, line style); the CG of a design with no motor is named so, not "launch", and
-    one that only a mesh's assumed build gives says so."""
+    """A mark's (label, colour, line style); the CG of a design with no motor is named so ("CG without a
+    motor", analyze's words), not "launch", and one that only a mesh's assumed build gives says so."""
     label, color, style = MARKS[key]
     if key == "cg":
+        from ..stability import cg_name
         from .report_text import assumed_text
-        label = ("CG (no motor)" if exp.rocket.motor is None else label) + assumed_text(exp.rocket)
+        label = cg_name(exp.rocket) + assumed_text(exp.rocket)
     return label, color, style
 
 

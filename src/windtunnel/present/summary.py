@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import math
 
-from .. import units
+from .. import stability, units
 from ..aero.lateral import turns_with_roll
 from ..analysis import NOT_ASSESSED, Analysis, assessed
 from ..errors import printable
@@ -42,14 +42,18 @@ def _fmt(value_si: float | None, unit: str, kind: str = "length", digits: int = 
     return f"{units.to(value_si, unit, kind):.{digits}f} {unit}"
 
 
-def envelope_line(env) -> str:
-    """The stability envelope in one sentence: the limit angle, where it turns unstable, the crosswind."""
+def envelope_line(env, launch: str = "at launch") -> str:
+    """The stability envelope in one sentence: the limit angle, where it turns unstable, the crosswind.
+    ``launch``: the launch state's name (stability.launch_state: "without a motor" where it is the one state, said
+    so as analyze's checks say it)."""
     lim, unst = env.alpha_limit, env.alpha_unstable
+    named = launch if env.governing == "launch" else f"at {env.governing}"
+    alone = "" if launch == "at launch" else f" {launch}"
     if lim == 0:
-        text = f"envelope: the margin is below {env.required:g} cal already at α = 0 (at {env.governing})"
+        text = f"envelope: the margin is below {env.required:g} cal already at α = 0 ({named})"
     else:
         text = f"envelope: the margin stays ≥ {env.required:g} cal " + (
-            "to 90°" if lim is None else f"up to α = {math.degrees(lim):.1f}° (at {env.governing})")
+            f"to 90°{alone}" if lim is None else f"up to α = {math.degrees(lim):.1f}° ({named})")
     text += ("; the CP stays behind the CG to 90°" if unst is None else
              f"; the CP passes ahead of the CG from α = {math.degrees(unst):.1f}°")
     if env.rail_speed is not None:
@@ -155,7 +159,7 @@ def _tables(a: Analysis) -> list[str]:
     if a.extras.get("openrocket_lines"):     # analyze --compare
         lines += [""] + [f"  {line}" for line in a.extras["openrocket_lines"]]
     if a.envelope is not None:
-        lines += ["", "  " + envelope_line(a.envelope)]
+        lines += ["", "  " + envelope_line(a.envelope, stability.launch_state(r))]
     if a.checks:
         width = max(len(c.limit) for c in a.checks) + 2   # a long limit never runs into its sentence
         lines += ["", f"  {'check':<18}{'status':<8}{'value':>11}  {'limit':<{width}}"]

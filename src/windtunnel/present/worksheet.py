@@ -312,6 +312,13 @@ def _said(outcome: str, end_deg: float, release_deg: float) -> str:
     return f"{way} and trims at {end_deg:.0f}°"
 
 
+def without_motor(rocket) -> bool:
+    """A design with no motor at all (none named, no CG measured with one in): its CG, the answers' (b), is the
+    rocket's without a motor (stability.launch_state), so the class balances it so. A motor named but not found
+    leaves the answers no CG (the rocket is incomplete): the class balances it with its motor, as it will fly."""
+    return rocket.motor is None and not rocket.motors_missing and not rocket.cg_measured
+
+
 # --- the pages -----------------------------------------------------------------------------------------
 
 def _intro_page(pages: Pages, a) -> None:
@@ -340,8 +347,9 @@ def _intro_page(pages: Pages, a) -> None:
         "(a) The cutout: glue the outline on cardboard and cut it out. Balance it across a ruler's edge: the "
         "balance line is the centre of lateral area. Mark it and write its distance from the nose tip here: "
         f"__________ {u}",
-        "(b) The balance point: the CG of the real rocket, ready to fly." if r.cp_assessed else
-        "(b) The balance point: the CG of the model as you hold it.",
+        ("(b) The balance point: the CG of the real rocket, ready to fly." if not without_motor(r) else
+         "(b) The balance point: the CG of the real rocket without a motor (the design has none).")
+        if r.cp_assessed else "(b) The balance point: the CG of the model as you hold it.",
         "(c) The pivot test: the rocket on a pin in the wind of a fan or a tunnel.",
         "(d) The hand trajectory: how high it goes, step by step (the memo's eqs. 5–27).",
         "(e) What the numbers mean, in plain words.",
@@ -354,8 +362,11 @@ def _intro_page(pages: Pages, a) -> None:
 
 def _balance_and_pivot(pages: Pages, a, predictions) -> None:
     pages.new_page("(b) The balance point, and (c) the pivot test")
-    pages.text(("Put the motor in (or a used one with the same mass) and the parachute, as it will fly. Balance "
-                "the rocket" if a.rocket.cp_assessed else "Balance the model as it is") +
+    ready = ("Put the motor in (or a used one with the same mass) and the parachute, as it will fly. Balance "
+             "the rocket" if not without_motor(a.rocket) else
+             "The design has no motor, so the answers are of the rocket without one: put the parachute in, as it "
+             "will fly, but no motor (leave the motor tube empty). Balance the rocket")
+    pages.text((ready if a.rocket.cp_assessed else "Balance the model as it is") +
                " across a ruler's edge or a pencil, or hang it from a loop of string, and slide it until it stays "
                "level. That point is the CG.", size=9.5)
     u = sheet_unit(a.rocket)
@@ -448,17 +459,19 @@ def _answer_page(pages: Pages, a, givens, hand, missing: str, flown, predictions
                    size=9.5, after=2)
     else:
         from ..analysis import assessed   # (an assumed build measured with --cg: its burnout CG is not known)
+        from ..stability import launch_state
         burnt = (f" ({at(a.burnout.cg)} once the motor has burnt out)" if assessed(r, "burnout.cg")
                  else " (not known once the motor has burnt out: the build is only assumed)")
         burnt = burnt if r.motor is not None else ""
-        pages.text(f"(b) The CG ready to fly is {at(cg)} from the nose tip{burnt}. "
+        state = "ready to fly" if not without_motor(r) else launch_state(r)   # analyze's words: "without a motor"
+        pages.text(f"(b) The CG {state} is {at(cg)} from the nose tip{burnt}. "
                    f"It is {at(abs(cla - cg))} {'ahead of' if cg < cla else 'behind'} the "
                    "centre of lateral area" + ("; the memo's rule of thumb (at least one body diameter ahead) "
                                                "says stable." if a.memo_rule_ok else
                                                "; the memo's rule of thumb (at least one body diameter ahead) is "
                                                "not met (the rule is cautious; the CP is the better guide).") +
-                   f" The CP by Barrowman's method is {at(cp)}: a margin of {(cp - cg) / d:.2f} calibers "
-                   f"(verdict: {a.verdict}).", size=9.5, after=2)
+                   f" The CP by Barrowman's method is {at(cp)}: a margin of {(cp - cg) / d:.2f} calibers"
+                   f"{'' if state == 'ready to fly' else ' ' + state} (verdict: {a.verdict}).", size=9.5, after=2)
     pages.text(f"(c) What the tool's pivot dynamics predict in a {FAN_SPEED:g} m/s wind (a real pin has "
                "friction, so a model near its balance may stay put):", size=9.5)
     w = pages.text_width
