@@ -82,6 +82,22 @@ def test_axis_and_nose_found_and_overridable(tmp_path, alpha_tris):
     assert wrong.aero.cp < ref.aero.cp - 0.05
 
 
+def test_analyze_and_the_report_say_the_axis_and_nose_end_read(tmp_path, alpha_tris, run_cli):
+    """--cg and every position are from the nose tip: analyze's text named the units it assumed but not the
+    axis or the nose end found (only --json had them); now one line says both, and whether given or found, as the
+    report's inputs page does."""
+    from windtunnel.present.report_method import mesh_text
+    path = stl(tmp_path / "down.stl", rotate_to_z(alpha_tris) * np.array([1.0, -1.0, -1.0]))   # nose at +z
+    code, out, err = run_cli("analyze", path, "--material", "PLA")
+    assert code == 0, err
+    assert "  mesh: long axis z, nose at the +z end (found; --axis, --nose set them)" in out.splitlines()
+    code, out, err = run_cli("analyze", path, "--material", "PLA", "--axis", "z")
+    assert "  mesh: long axis z, nose at the +z end (axis given, nose end found)" in out.splitlines()
+    rocket = windtunnel.load(path, density=1000, axis="z", nose="+")
+    assert rocket.mesh.info["axis_inferred"] is False and rocket.mesh.info["nose_inferred"] is False
+    assert "long axis z, nose at the +z end (given)" in mesh_text(rocket.mesh.info, "mm")
+
+
 def test_no_fins_nose_is_the_narrow_end(tmp_path):
     design = windtunnel.load(EXAMPLES / "alpha.toml")
     import dataclasses

@@ -207,10 +207,11 @@ def mesh_text(info: dict, unit: str) -> str:
         parts.append(f"units {info['units_assumed']}"
                      + (" (inferred from its size)" if info.get("units_inferred") else " (given)"))
     if "axis" in info:
-        parts.append(f"long axis {info['axis']}" + (f", nose at the {info['nose']} end" if "nose" in info else ""))
+        from .summary import mesh_axis_text
+        parts.append(mesh_axis_text(info))
     if isinstance(info.get("volume"), (int, float)):
         parts.append(f"solid volume {info['volume'] / units.LENGTH[unit] ** 3:,.0f} {unit}³")
     known = {"format", "triangles", "watertight", "repaired", "units_assumed", "units_inferred", "axis", "nose",
-             "volume", "axis_vector"}
+             "axis_inferred", "nose_inferred", "volume", "axis_vector"}
     parts += [f"{k} {v}" for k, v in info.items() if k not in known and isinstance(v, (str, int, float, bool))]
     return ", ".join(parts)

@@ -42,6 +42,22 @@ def _fmt(value_si: float | None, unit: str, kind: str = "length", digits: int = 
     return f"{units.to(value_si, unit, kind):.{digits}f} {unit}"
 
 
+def mesh_axis_text(info: dict) -> str:
+    """A mesh's reading along its file: "long axis z, nose at the −z end (found)", "(given)" or "(axis given,
+    nose end found)": --cg and every position are from the nose tip, so the end taken matters."""
+    axis = info["axis"].rstrip("~")
+    text = f"long axis {axis}{' (tilted)' if info['axis'].endswith('~') else ''}"
+    if "nose" in info:
+        text += f", nose at the {info['nose'].replace('-', '−')}{axis} end"
+    found = [info.get("axis_inferred", False), "nose" in info and info.get("nose_inferred", False)]
+    given = [not found[0], "nose" in info and not found[1]]
+    if not any(given):
+        return text + " (found; --axis, --nose set them)"
+    if not any(found):
+        return text + " (given)"
+    return text + (" (axis given, nose end found)" if given[0] else " (axis found, nose end given)")
+
+
 def envelope_line(env, launch: str = "at launch") -> str:
     """The stability envelope in one sentence: the limit angle, where it turns unstable, the crosswind.
     ``launch``: the launch state's name (stability.launch_state: "without a motor" where it is the one state, said
@@ -73,6 +89,8 @@ def render(a: Analysis) -> str:
     if not r.unrecognised:
         lines.append(f"  length {_fmt(r.length, lu, digits=ld)}, diameter {_fmt(r.reference_diameter, lu, digits=ld)}, "
                      f"Mach {a.mach:g}")
+        if r.mesh is not None and "axis" in r.mesh.info:   # which way it was read: the nose tip is the origin
+            lines.append(f"  mesh: {mesh_axis_text(r.mesh.info)}")
     if r.motor:
         m = r.motor.motor
         staged = a.extras.get("staged_flight")

@@ -513,6 +513,7 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
             # the exact direction from nose to tail in file coordinates.
             "units_assumed": unit, "units_inferred": o.units is None and read.declared is None,
             "axis": label[1] + ("~" if tilted else ""), "nose": "-" if label[0] == "+" else "+",
+            "axis_inferred": o.axis is None, "nose_inferred": o.nose is None,   # (not --axis, --nose)
             "axis_vector": [float(v) for v in axis_vector],
             "volume": volume, "kind": kind.kind, "part": kind.what}
     if read.declared is not None:
