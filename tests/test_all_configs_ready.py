@@ -66,6 +66,21 @@ def test_fly_all_configs_gives_each_configurations_warnings_as_fly_config_n(run_
     assert "warnings" in out.splitlines()[1] and "(it gives its warnings)" in out
 
 
+def test_fly_all_configs_names_the_rail_and_openrockets_rod(run_cli):
+    """fly --all-configs gave configuration 1's rail exit (10.7 m/s) with no word of the 1 m rail it is on, where
+    OpenRocket's run used a 3.048 m rod (fly --config 1 notes it): the header names the rail, each rod note is said
+    of its configurations, and --rail gives OpenRocket's."""
+    code, out, err = run_cli("fly", TWO_STAGE, "--all-configs")
+    assert code == 0, err
+    assert out.splitlines()[0].endswith(": 2 motor configurations, from a 1 m rail")
+    one = run_cli("fly", TWO_STAGE, "--config", "1")[1]
+    rod = next(line for line in one.splitlines() if "3.05 m rod" in line)
+    assert rod.replace("this configuration", "configuration 1") in out.splitlines()
+    assert json.loads(run_cli("fly", TWO_STAGE, "--all-configs", "--json")[1])["rail_length"] == 1.0
+    code, out, err = run_cli("fly", TWO_STAGE, "--all-configs", "--rail", "3.048 m")
+    assert "from a 3.05 m rail" in out.splitlines()[0] and "rod" not in out
+
+
 @pytest.mark.parametrize("command", ["analyze", "fly"])
 def test_a_configuration_refused_is_its_rows_error_and_the_table_goes_on(run_cli, monkeypatch, command):
     """One configuration whose input is refused (a motor that cannot be flown, say) stopped the whole table at its

@@ -196,6 +196,9 @@ def load_input(design, units, axis, nose, material, density, wall, infill, mass_
     return path, rocket
 
 
+THIS_CONFIGURATION = "this configuration"   # the notes' subject, which fly --all-configs names for each
+
+
 def ork_launch_notes(design, config, rail: float | None, site_altitude: float | None) -> list[str]:
     """For an .ork flown from another rail or site, or in other air, than its saved OpenRocket simulations (an
     .ork's simulation settings are not the design's: the rail is --rail's, else 1 m; the site --site-altitude's,
@@ -212,16 +215,16 @@ def ork_launch_notes(design, config, rail: float | None, site_altitude: float | 
     usual = standard(at)[1]
     if pressure is not None and abs(pressure / usual - 1) > 0.01:   # 1 %: the air's density, the drag
         where = "sea level" if at == 0 else f"its {at:.0f} m site"
-        out.append(f"OpenRocket's saved simulation of this configuration flew in air of {pressure / 100:.0f} hPa at "
+        out.append(f"OpenRocket's saved simulation of {THIS_CONFIGURATION} flew in air of {pressure / 100:.0f} hPa at "
                    f"{where} (its extended ISA); windtunnel flies the standard {usual / 100:.0f} hPa there, so "
                    f"the drag, and the apogee, are not that flight's")
     rod = stored["rod"] if rail is not None else None
     if rod is not None and abs(rod - rail) > 0.05 * rail:   # a 40 in rod for the 1 m default is the same launch
-        out.append(f"OpenRocket's saved simulation of this configuration launched from a {rod:.3g} m rod; here the "
+        out.append(f"OpenRocket's saved simulation of {THIS_CONFIGURATION} launched from a {rod:.3g} m rod; here the "
                    f"rail is {rail:.3g} m (--rail \"{rod:.4g} m\" for OpenRocket's)")
     site = stored["site_altitude"] if site_altitude is not None else None
     if site is not None and abs(site - site_altitude) > 50.0:   # 50 m: under 0.5 % of the air's density
-        out.append(f"OpenRocket's saved simulation of this configuration launched from a site {site:.0f} m above sea "
+        out.append(f"OpenRocket's saved simulation of {THIS_CONFIGURATION} launched from a site {site:.0f} m above sea "
                    f"level; here it is {site_altitude:.0f} m (--site-altitude \"{site:.0f} m\" for OpenRocket's)")
     return out
 

@@ -67,9 +67,12 @@ def analyze_all(design, inputs, mach, min_margin, max_margin, as_json) -> str:
     return "\n".join(lines)
 
 
-def fly_all(design, inputs, fly_one, as_json, fly_stack, cd_given: bool = False) -> str:
+def fly_all(design, inputs, fly_one, as_json, fly_stack, cd_given: bool = False, rail: float | None = None,
+            notes=None) -> str:
     """``fly_one(rocket)`` → Flight for each single-stage configuration; ``fly_stack(number)`` →
-    StagedFlight for a multi-stage one. ``cd_given``: a --cd, which no staged configuration takes."""
+    StagedFlight for a multi-stage one. ``cd_given``: a --cd, which no staged configuration takes. ``rail``: the
+    rail they all leave (m), named in the header; ``notes(path, number)``: the sentences fly --config N notes of
+    its launch against OpenRocket's run (common.ork_launch_notes), said once for the configurations they share."""
     from .fly_staged import stack_notes
     path, configs = _configs(design, inputs)
     staged = next((c["number"] for c in configs if len(c["motor_stages"]) > 1), None)
@@ -84,8 +87,10 @@ def fly_all(design, inputs, fly_one, as_json, fly_stack, cd_given: bool = False)
         except ROW_ERRORS as exc:
             rows.append(_error_row(c, exc))
     if as_json:
-        return to_json({"source": str(path), "motor_configurations": rows})
-    lines = [f"{path}: {len(rows)} motor configuration{'s' if len(rows) != 1 else ''}",
+        return to_json({"source": str(path), **({} if rail is None else {"rail_length": rail}),
+                        "motor_configurations": rows})
+    lines = [f"{path}: {len(rows)} motor configuration{'s' if len(rows) != 1 else ''}"
+             + ("" if rail is None else f", from a {rail:.3g} m rail"),
              f"  {'#':>2}  {'configuration':<28}{'apogee':>8}{'at':>7}{'max v':>8}{'rail':>7}{'delay':>7}"
              f"{'ideal':>7}  warnings", f"  {'':>2}  {'':<28}{'m':>8}{'s':>7}{'m/s':>8}{'m/s':>7}{'s':>7}{'s':>7}"]
     for r in rows:
@@ -100,7 +105,25 @@ def fly_all(design, inputs, fly_one, as_json, fly_stack, cd_given: bool = False)
                      f"{r['apogee_time']:>7.2f}"
                      f"{r['max_speed']:>8.1f}{rail:>7}{delay:>7}{r['ideal_delay']:>7.2f}  {len(r['warnings']) or '—'}")
     lines.append(_footer(rows, "fly", " (it gives its warnings)"))
+    if notes is not None:
+        lines += _shared_notes(path, [r for r in rows if "apogee_altitude" in r], notes)
     return "\n".join(lines)
+
+
+def _shared_notes(path, rows, notes) -> list[str]:
+    """Each note once, with the configurations it is of ("of this configuration" → "of configurations 1 and 2")."""
+    from .common import THIS_CONFIGURATION
+    said: dict[str, list[int]] = {}
+    for r in rows:
+        for note in notes(path, r["config"]):
+            said.setdefault(note, []).append(r["config"])
+    out = []
+    for note, numbers in said.items():
+        which = (f"configuration {numbers[0]}" if len(numbers) == 1 else
+                 "every configuration" if len(numbers) == len(rows) > 2 else
+                 f"configurations {', '.join(map(str, numbers[:-1]))} and {numbers[-1]}")
+        out.append(f"  note: {note.replace(THIS_CONFIGURATION, which)}")
+    return out
 
 
 def _error_row(c: dict, exc: BaseException) -> dict:

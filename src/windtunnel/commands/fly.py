@@ -348,7 +348,10 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
             stack, staged = fly_staged_design(design, {**inputs, "config": str(number)}, None, launch, build_up,
                                               eject, delay, method)[1:]
             return with_stack_findings(stack, launch, staged)[0]
-        click.echo(fly_all(design, inputs, fly_one, as_json, fly_stack, cd_given=bool(cds)))
+        def notes(path, number):   # as fly --config N notes them: its OpenRocket run's rod, site or air
+            return _launch_said(path, rail_text, site_text, str(number), launch)
+        click.echo(fly_all(design, inputs, fly_one, as_json, fly_stack, cd_given=bool(cds),
+                           rail=launch.rail_length, notes=notes))
         if not as_json:   # the day's wind and tilt, as every configuration flies them
             for said in _broken_rules(whole, launch):
                 click.echo(f"  warning: {said}")
@@ -425,10 +428,15 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
 
 def _launch_notes(path, rail_text, site_text, inputs, launch) -> None:
     """An .ork flown from the default rail or site where its OpenRocket simulation had another: said."""
-    from .common import ork_launch_notes
-    for note in ork_launch_notes(path, inputs.get("config"), launch.rail_length if rail_text is None else None,
-                                 launch.atmosphere.site_altitude if site_text is None else None):
+    for note in _launch_said(path, rail_text, site_text, inputs.get("config"), launch):
         click.echo(f"  note: {note}")
+
+
+def _launch_said(path, rail_text, site_text, config, launch) -> list[str]:
+    """Those sentences (common.ork_launch_notes) of configuration ``config`` (None: the one flown)."""
+    from .common import ork_launch_notes
+    return ork_launch_notes(path, config, launch.rail_length if rail_text is None else None,
+                            launch.atmosphere.site_altitude if site_text is None else None)
 
 
 def motor_curve_said(rocket) -> list[str]:
