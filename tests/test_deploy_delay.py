@@ -3,6 +3,7 @@ opening): read from an .ork's <deploydelay> and flown wherever the event is. No 
 delayed deployment's events (the corpus's three files with one store only their summaries), so against the closed
 form: the opening moves by the delay, and the flight before the event is the same."""
 import dataclasses
+import json
 
 import pytest
 
@@ -223,3 +224,30 @@ def test_a_delay_written_with_its_unit_is_read(run_cli, write_design):
         "cd = 0.8 ", 'deploy_delay = "1 s"\ncd = 0.8 ', 1), name="said.toml")
     assert load(bare).motor.delay == load(said).motor.delay == 5.0
     assert load(bare).recovery.deploy_delay == load(said).recovery.deploy_delay == 1.0
+
+
+def test_fly_gives_the_charge_and_the_deployment_after_it_as_rows_of_their_own(tmp_path, run_cli):
+    """A parachute opening 3 s after the motor's charge (an .ork's deploydelay): fly's one "ejection" row gave the
+    opening (7.70 s) while the memo column beside it gave the charge (4.70 s), and "ideal 2.70 s" without saying it
+    is the motor's delay that with the device's 3 s deploys at apogee. Now a row for each event, in both columns,
+    and the charge in --json."""
+    from conftest import EXAMPLES
+    text = (EXAMPLES / "alpha.toml").read_text().replace('[recovery]\n', '[recovery]\ndeploy_delay = 3\n')
+    design = tmp_path / "alpha.toml"
+    design.write_text(text)
+    code, out, err = run_cli("fly", design, "--delay", "3")
+    assert code == 0, err
+    data = json.loads(run_cli("fly", design, "--delay", "3", "--json")[1])
+    f, hand = data["flight"], data["hand_method"]
+    assert f["charge"]["time"] == pytest.approx(f["ejection"]["time"] - 3.0, abs=1e-9)
+    assert f["charge"]["time"] == pytest.approx(f["burnout"]["time"] + 3.0, abs=0.01)
+    rows = {line[2:22].strip(): line for line in out.splitlines() if line.startswith("  ") and line[2:3] != " "}
+    charge, opening = rows["ejection (charge)"], rows["deployment"]
+    assert f"{f['charge']['time']:.2f} s, {f['charge']['altitude']:.0f} m" in charge
+    assert charge.rstrip().endswith(f"{hand['ejection_time']:.2f} s, {hand['ejection_altitude']:.0f} m")
+    assert f"{f['ejection']['time']:.2f} s" in opening and "at the charge (no deployment delay)" in opening
+    assert "the device's 3 s deployment delay after it: " in out
+    assert f"(ideal {f['ideal_delay']:.2f} s: with the device's 3 s deployment delay, it deploys at apogee)" in out
+    plain = json.loads(run_cli("fly", EXAMPLES / "alpha.toml", "--delay", "3", "--json")[1])   # no device delay
+    assert plain["flight"]["charge"] is None
+    assert "ejection (charge)" not in run_cli("fly", EXAMPLES / "alpha.toml", "--delay", "3")[1]

@@ -577,8 +577,11 @@ def _cal(rocket, margin: float) -> str:
 def _json(rocket, launch, drag, flight, hand, plot_path, in_wind=None) -> dict:
     from ..analysis import configuration_dict
     from ..flight.rail import site_dict
+    from ..flight.ejection import charge_event
     m = rocket.motor.motor
     summary = flight.summary()
+    charge = charge_event(rocket, flight)   # the motor's charge where the device opens after it (``ejection``)
+    summary["charge"] = None if charge is None else charge.to_dict()
     if rocket.incomplete:   # no margin of what the model cannot assess (docs/json.md), as analyze --json
         from ..analysis import no_margins, null_keys
         no_margins(summary)
@@ -639,7 +642,7 @@ def _delay_flown(rocket, delay: float) -> str:
 
 def render(rocket, launch, drag, flight, hand, in_wind=None, turned: tuple | None = None) -> str:
     from ..departure import no_burnout_said
-    from ..flight.ejection import best_said, first_delay, main_set_above
+    from ..flight.ejection import best_said, charge_event, first_delay, main_set_above
     from ..flight.vehicle import rail_short
     from ..inputs.delays import delays_text
     m = rocket.motor.motor
@@ -705,13 +708,22 @@ def render(rocket, launch, drag, flight, hand, in_wind=None, turned: tuple | Non
     peak = f.coast_apogee
     if peak is not None and abs(peak.time - f.apogee.time) > 0.05:
         row("  had it coasted", f"{peak.altitude:.0f} m at {peak.time:.2f} s (the early ejection cut the climb)")
+    after = first_delay(rocket)   # an .ork's deploydelay: the device opens that long after its event
     if f.ejection:
         err = f.ejection_error
         when = "after" if err >= 0 else "before"
         delay = _delay_flown(rocket, f.delay) if f.delay is not None else \
-            "the device's deployment delay: " if first_delay(rocket) > 0 else "at apogee, "   # (an .ork's deploydelay)
-        row("ejection", f"{f.ejection.time:.2f} s, {f.ejection.altitude:.0f} m, {f.deployment_speed:.1f} m/s",
-            f"{h.ejection_time:.2f} s, {h.ejection_altitude:.0f} m" if h.ejection_time else "")
+            "the device's deployment delay: " if after > 0 else "at apogee, "
+        memo = f"{h.ejection_time:.2f} s, {h.ejection_altitude:.0f} m" if h.ejection_time else ""
+        charge = charge_event(rocket, f)
+        if charge is not None:   # the motor's charge, then the opening: two events, each row one (as analyze says)
+            early = charge.time - (f.coast_apogee or f.apogee).time
+            row("ejection (charge)", f"{charge.time:.2f} s, {charge.altitude:.0f} m, {charge.speed:.1f} m/s", memo)
+            row("", f"{delay}{abs(early):.2f} s {'after' if early >= 0 else 'before'} apogee")
+            memo = "at the charge (no deployment delay)" if memo else ""   # the memo's parachute opens at once
+            delay = f"the device's {after:g} s deployment delay after it: "
+        row("deployment" if after > 0 else "ejection",
+            f"{f.ejection.time:.2f} s, {f.ejection.altitude:.0f} m, {f.deployment_speed:.1f} m/s", memo)
         row("", f"{delay}{abs(err):.2f} s {when} apogee")
     if f.main_deployment:
         m_ev = f.main_deployment
@@ -722,7 +734,9 @@ def render(rocket, launch, drag, flight, hand, in_wind=None, turned: tuple | Non
             f"after falling free at {f.drogue_rate:.2f} m/s",
             f"after {h.drogue_rate:.2f} m/s under the drogue (eq. 26)" if h.drogue_rate is not None else "")
     best = best_said(rocket.motor.motor, f.best_delay) if f.best_delay is not None else "none offered"
-    row("best delay", f"{best} (ideal {f.ideal_delay:.2f} s)")
+    row("best delay", f"{best} (ideal {f.ideal_delay:.2f} s" + (   # the motor's delay, its device's after it
+        f": with the device's {after:g} s deployment delay, it deploys at apogee)" if after > 0 and f.delay is not None
+        else ")"))
     memo_rate = f"{h.descent_rate:.2f} m/s (eq. 26)" if h.descent_rate else ""
     if f.ejection is not None:
         terminal = f" (eq. 26: {f.terminal_speed:.2f})" if f.terminal_speed else \

@@ -244,9 +244,17 @@ def render(path: Path, stack, launch, staged, plot_path=None, cds=None, in_wind=
     lines.append(f"    max speed {f.max_speed:.1f} m/s, Mach {f.max_mach:.2f}")
     lines.append(f"    apogee {f.apogee.altitude:.0f} m ({f.apogee.altitude / 0.3048:.0f} ft) "
                  f"at {f.apogee.time + t0:.2f} s")
-    if f.ejection is not None:
-        lines.append(f"    ejection {f.ejection.time + t0:.2f} s, {f.ejection.altitude:.0f} m, "
-                     f"{f.deployment_speed:.1f} m/s")
+    if f.ejection is not None:   # the charge, and the opening its device's deployment delay later (fly's rows)
+        from ..flight.ejection import charge_event, first_delay
+        after = first_delay(staged.last) if staged.last is not None else 0.0
+        charge = charge_event(staged.last, f) if after > 0 else None
+        if charge is not None:
+            lines.append(f"    ejection (charge) {charge.time + t0:.2f} s, {charge.altitude:.0f} m, "
+                         f"{charge.speed:.1f} m/s")
+        lines.append(f"    {'deployment' if after > 0 else 'ejection'} {f.ejection.time + t0:.2f} s, "
+                     f"{f.ejection.altitude:.0f} m, {f.deployment_speed:.1f} m/s"
+                     + (f" (the device's {after:g} s deployment delay after {'it' if charge else 'apogee'})"
+                        if after > 0 else ""))
     if f.main_deployment is not None:
         m = f.main_deployment
         lines.append(f"    main opens {m.time + t0:.2f} s, {m.altitude:.0f} m, falling at {f.drogue_rate:.1f} m/s")

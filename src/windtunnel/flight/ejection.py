@@ -90,6 +90,23 @@ def first_delay(rocket: Rocket) -> float:
     return rec.deploy_delay if rec is not None else 0.0
 
 
+def charge_event(rocket: Rocket, flight):
+    """Where the motor's charge fires when the device it frees opens ``first_delay`` later (an .ork's deploydelay
+    after the motor's delay): ``flight.ejection`` is that opening, this the charge ``after`` s before it (an Event
+    read off the flown samples); None when the charge opens it at once, or the first event is apogee."""
+    import numpy as np
+
+    from .results import Event
+    after = first_delay(rocket)
+    if after <= 0 or flight.delay is None or flight.ejection is None:
+        return None
+    t = flight.ejection.time - after
+
+    def at(values):
+        return float(np.interp(t, flight.t, values)) if values is not None else 0.0
+    return Event("charge", t, at(flight.x), at(flight.z), at(flight.speed), y=at(flight.y), climb=at(flight.vz))
+
+
 def ejection_time(mode: str, delay: float | None, burn_time: float, t_apogee: float, after: float) -> float | None:
     """When the first device opens: ``after`` s (``first_delay``) from its event, apogee or the motor's charge at
     burnout + ``delay``; None for no deployment (mode "none")."""
