@@ -20,7 +20,7 @@ def test_compare_flies_the_stored_run_beside_its_summary(run_cli):
     velocity and rail exit beside OpenRocket's stored 1375.0 m, 175.6 m/s and 15.9 m/s, and why the rail exits
     differ; no word on its masses, which hold together."""
     out = _compare(run_cli, TWO_STAGE, "--config", "2")
-    assert "flown in the stored run's conditions: 1.016 m rod, 0° from vertical, site 0 m, 2 m/s uniform wind" in out
+    assert "our flight beside it, flown in the stored run's conditions: 1.016 m rod, 0° from vertical, site 0 m, 2 m/s uniform wind" in out
     rows = {line.split()[0]: line.split() for line in out.splitlines() if line.strip().startswith(("apogee", "max v",
                                                                                                   "rail-exit"))}
     assert rows["apogee"][3] == "1375.0" and rows["max"][4] == "175.6" and rows["rail-exit"][4] == "15.9"
@@ -57,3 +57,26 @@ def test_compare_says_the_two_stage_stored_run_burns_both_motors(run_cli):
 def test_no_flight_beside_the_stored_one_with_another_motor(run_cli):
     out = _compare(run_cli, SIMPLE, "--motor", "C6-3")
     assert "flight: not flown beside OpenRocket's (--motor replaced the stored run's motor)" in out
+
+
+def test_a_run_that_keeps_its_summary_only_is_flown_beside_it_too(run_cli):
+    """simplerocket-v1.2.ork's outdated run keeps its summary alone (apogee 47.272 m): --compare said only that there
+    was "no flight data to compare at lift-off", though its conditions are enough to fly beside its summary."""
+    from test_ork_structure_findings import REFERENCE
+    out = _compare(run_cli, REFERENCE / "simplerocket-v1.2.ork")
+    assert "keeps its summary only, no flight data to compare the CG, CP and margin at lift-off" in out
+    assert "our flight beside it, flown in the stored run's conditions: 1 m rod" in out
+    apogee = next(line.split() for line in out.splitlines() if line.strip().startswith("apogee"))
+    assert apogee[3] == "47.3"
+    data = json.loads(run_cli("analyze", REFERENCE / "simplerocket-v1.2.ork", "--compare", "--json")[1])["openrocket"]
+    assert data["summary_only"] is True and data["flight"]["openrocket"]["apogee_altitude"] == 47.272
+    assert data["flight"]["ours"]["apogee_altitude"] == pytest.approx(float(apogee[1]), abs=0.05)
+    assert "rod's full length" not in out   # it stores no rail-exit velocity to set ours beside
+
+
+def test_the_mass_at_odds_sentence_ends_before_the_flight(run_cli):
+    """"… so its flight is not this file's" ran on into "flown in the stored run's conditions": two sentences now."""
+    lines = _compare(run_cli, TWO_STAGE).splitlines()
+    i = next(k for k, line in enumerate(lines) if "lighter stack than this design" in line)
+    assert lines[i].endswith("so its flight is not this file's: the flights below differ by that mass too.")
+    assert lines[i + 1].strip().startswith("our flight beside it, flown in the stored run's conditions")

@@ -72,9 +72,9 @@ def test_file_without_simulation_data_says_so(tmp_path):
     import gzip
     import re
     result = compare_with_openrocket(analyze(load(DATA / "simplerocket-v1.2.ork")))
-    assert result.extras["openrocket"] is None
-    line, = result.extras["openrocket_lines"]
-    assert "'Simulation 1' for this motor configuration (outdated) keeps its summary only (apogee 47.27 m" in line
+    line = result.extras["openrocket_lines"][0]   # (its summary then set beside our flight: test_ork_compare_flight)
+    assert "'Simulation 1' for this motor configuration (outdated) keeps its summary only, no flight data" in line
+    assert result.extras["openrocket"]["summary_only"] is True
     text = gzip.open(DATA / "simplerocket-v1.2.ork").read().decode("utf-8")
     bare = tmp_path / "bare.ork"
     bare.write_text(re.sub(r"<simulations>.*</simulations>", "", text, flags=re.S), encoding="utf-8")

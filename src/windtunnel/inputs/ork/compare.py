@@ -67,26 +67,42 @@ def stored_point(root, config_id: str | None, stages_total: int, stage: int | No
     return None
 
 
-def _no_point(root, config_id: str | None) -> str:
-    """Why there is nothing to compare: no stored data, or data whose columns are in a language not read."""
+def summary_only(root, config_id: str | None):
+    """The configuration's stored <simulation> that keeps its summary (<flightdata maxaltitude=…>) but no time series
+    with a CP to compare (OpenRocket keeps an outdated run's so), or None; not one whose columns are in a language
+    not read (said so instead)."""
+    sims = root.find("simulations")
+    return next((s for s in (sims if sims is not None else [])
+                 if (not config_id or (s.findtext("conditions/configid") or "") == config_id)
+                 and s.find("flightdata") is not None and s.find("flightdata").get("maxaltitude")
+                 and not _unread(s.find("flightdata/databranch"))), None)
+
+
+def _unread(branch) -> bool:
+    """A stored databranch whose columns are named in a language windtunnel does not read."""
+    return branch is not None and unread_language((branch.get("types") or "").split(","))
+
+
+def _no_point(root, config_id: str | None, flown: bool = False) -> str:
+    """Why there is nothing to compare at lift-off: no stored data, or data whose columns are in a language not
+    read. ``flown``: a summary kept alone is set beside our flight in the lines after (its figures there)."""
     sims = root.find("simulations")
     branches = [s.find("flightdata/databranch") for s in (sims if sims is not None else [])
                 if not config_id or (s.findtext("conditions/configid") or "") == config_id]
-    unread = [b for b in branches if b is not None and unread_language((b.get("types") or "").split(","))]
+    unread = [b for b in branches if _unread(b)]
     if unread:
         first = (unread[0].get("types") or "").split(",")[0].strip()
         return ("OpenRocket comparison: the file's stored flight data for this motor configuration name their "
                 f"columns in a language windtunnel does not read (the first is '{first[:40]}'): resave the "
                 "simulation from an OpenRocket in English")
-    summary = next((s for s in (sims if sims is not None else [])
-                    if (not config_id or (s.findtext("conditions/configid") or "") == config_id)
-                    and s.find("flightdata") is not None and s.find("flightdata").get("maxaltitude")), None)
+    summary = summary_only(root, config_id)
     if summary is not None:   # OpenRocket keeps an outdated run's summary, without its time series
         data = summary.find("flightdata")
+        figures = "" if flown else (f" (apogee {_number(data.get('maxaltitude'))} m, max "
+                                    f"{_number(data.get('maxvelocity'))} m/s)")
         return (f"OpenRocket comparison: the file's '{(summary.findtext('name') or '').strip()[:60]}' for this motor "
-                f"configuration ({summary.get('status', 'no status')}) keeps its summary only (apogee "
-                f"{_number(data.get('maxaltitude'))} m, max {_number(data.get('maxvelocity'))} m/s), no flight data "
-                "to compare at lift-off (run and save it again in OpenRocket)")
+                f"configuration ({summary.get('status', 'no status')}) keeps its summary only{figures}, no flight "
+                "data to compare the CG, CP and margin at lift-off (run and save it again in OpenRocket)")
     return ("OpenRocket comparison: the file stores no simulation data for this motor configuration "
             "(run and save a simulation in OpenRocket)")
 
@@ -158,8 +174,18 @@ def compare_with_openrocket(result: Analysis, config: str | None = None) -> Anal
     point = stored_point(root, config, total, stage)
     lines = []
     if point is None:
-        lines.append(_no_point(root, config))
-        return replace(result, extras={**result.extras, "openrocket": None, "openrocket_lines": lines})
+        from .stored_flight import flight_comparison
+        kept = summary_only(root, config)
+        if kept is None:
+            lines.append(_no_point(root, config))
+            return replace(result, extras={**result.extras, "openrocket": None, "openrocket_lines": lines})
+        # a summary alone: no point to compare at lift-off, but its apogee and speeds beside our flight in its
+        # conditions, as for a run with its time series
+        name = (kept.findtext("name") or "").strip()
+        flight, flown = flight_comparison(rocket, root, name, config, wanted, stage)
+        data = {"simulation": name, "status": kept.get("status", ""), "summary_only": True, "flight": flight}
+        lines += [_no_point(root, config, flown=bool(flown)), *flown]
+        return replace(result, extras={**result.extras, "openrocket": data, "openrocket_lines": lines})
     d, length = rocket.reference_diameter, rocket.length
     props = mass_mod.at_time(rocket, point["since_ignition"])
     mach = point.get("mach", result.mach)
@@ -227,6 +253,6 @@ def compare_with_openrocket(result: Analysis, config: str | None = None) -> Anal
     if not math.isclose(aero0.roll, 0.0):
         lines.append(f"  1- or 2-fin sets: our α = 0 CP is at the least stable roll ({math.degrees(aero0.roll):.0f}°); "
                      "the 'at α' and body-lift lines are at OpenRocket's unrolled flight (roll 0°)")
-    data["flight"], flown = flight_comparison(rocket, root, point, config, wanted, stage)
+    data["flight"], flown = flight_comparison(rocket, root, point["simulation"], config, wanted, stage)
     lines += flown
     return replace(result, extras={**result.extras, "openrocket": data, "openrocket_lines": lines})

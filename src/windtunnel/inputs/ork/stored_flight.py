@@ -113,11 +113,11 @@ def why_not_flown(rocket, stage: int | None) -> str | None:
     return None
 
 
-def flight_comparison(rocket, root, point: dict, config_id: str | None, config: str | None,
+def flight_comparison(rocket, root, simulation: str, config_id: str | None, config: str | None,
                       stage: int | None) -> tuple[dict | None, list[str]]:
     """(the JSON's ``flight``: ours, OpenRocket's stored summary and the conditions not flown; its lines) for the
-    stored simulation ``point`` was read from."""
-    sim = simulation_named(root, point["simulation"], config_id)
+    stored simulation of that name (the one the compared point was read from, or one that keeps its summary only)."""
+    sim = simulation_named(root, simulation, config_id)
     data = sim.find("flightdata") if sim is not None else None
     theirs = {}
     for _, key, attr, _ in STORED:
@@ -142,7 +142,7 @@ def flight_comparison(rocket, root, point: dict, config_id: str | None, config: 
     wind = launch.wind
     said = (f"{wind.speed:.3g} m/s uniform wind, turbulence {100 * wind.turbulence:.0f} %" if wind.speed > 0
             else "calm")
-    lines = [f"  flown in the stored run's conditions: {launch.rail_length:.4g} m rod, "
+    lines = [f"  our flight beside it, flown in the stored run's conditions: {launch.rail_length:.4g} m rod, "
              f"{math.degrees(launch.angle):.3g}° from vertical, site {launch.atmosphere.site_altitude:.0f} m, {said} "
              "(rigid method)",
              f"  {'':<30}{'ours':>10}{'OpenRocket':>12}{'difference':>12}"]
@@ -156,7 +156,7 @@ def flight_comparison(rocket, root, point: dict, config_id: str | None, config: 
         share = f"{100 * (mine - other) / other:>+7.1f} %" if other else ""
         lines.append(f"  {label:<30}{mine:>8.1f} {unit:<3}{other:>8.1f} {unit:<3}{mine - other:>+8.1f} {unit:<3}"
                      + share)
-    lines += list(RAIL_NOTE)
+    lines += list(RAIL_NOTE) if theirs["rail_exit_speed"] is not None else []   # (a summary without one)
     lines += [f"  not flown as stored: {d}" for d in differs]
     return {"openrocket": theirs, "ours": ours, "conditions_not_flown": differs,
             "rail_length": launch.rail_length, "wind_speed": wind.speed}, lines
@@ -227,5 +227,5 @@ def mass_at_odds(sim, rocket) -> tuple[dict | None, list[str]]:
                       f"the {motor.designation} burning then holds")
     lines[-1] += ":"
     lines.append("  that run flew a lighter stack than this design (the mass row above), so its flight is not this "
-                 "file's")
+                 "file's: the flights below differ by that mass too.")
     return facts, lines
