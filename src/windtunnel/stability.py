@@ -48,6 +48,14 @@ def margin_text(calibers: float, thresholds: Thresholds = Thresholds()) -> str:
     return nearest(calibers, ((t.unstable, "at_least"), (t.stable, "at_least"), (t.overstable, "at_most")), 2)
 
 
+def cg_name(rocket) -> str:
+    """The launch CG as a label or a table row names it: "CG (launch)", or "CG without a motor" where that CG is
+    the rocket's without one (launch_state), as the pivot command, its plot and the demo say it (no brackets: an
+    assumed build's "(assumed: …)" may follow)."""
+    state = launch_state(rocket)
+    return "CG (launch)" if state == "at launch" else f"CG {state}"
+
+
 def verdict(calibers: float, thresholds: Thresholds = Thresholds(), when: str = "at launch") -> tuple[str, str]:
     """(verdict word, one-sentence reason) for the governing (smallest) margin."""
     t = thresholds
