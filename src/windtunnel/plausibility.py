@@ -56,6 +56,11 @@ class Finding:
     comparison: str | None = None    # what the limit demands: "at_most", …
 
 
+# m: how far a bore may be under a motor's diameter and still take it. A motor's diameter is its nominal class,
+# in whole millimetres in RASP files and the thrustcurve.org catalogue; the tubes sold for a class are written to
+# the inch: 29 mm motors fly in mount tubes of 1.14 in bore (28.956 mm, 0.044 mm under), 18 mm ones in BT-20
+# (0.710 in, 18.03 mm). 0.1 mm takes those and no bore that is really a size smaller (0.5 mm and more).
+MOTOR_FIT = 1e-4
 LOOSEST_BORE = 3.0   # motor diameters: the widest bore built round one (an 18 mm motor loose in a BT-60's 41 mm)
 RULER_READINGS = ("mm", "cm", "in")   # a motor's other readings: feet is too near metres (3.3×) to tell a loose bore
 
@@ -70,7 +75,7 @@ class Ruler(NamedTuple):
     def holds(self, unit: str) -> bool:
         """Whether the bore read in ``unit`` takes the motor: no narrower than it, no more than LOOSEST_BORE wider."""
         bore = self.bore * units.LENGTH[unit]
-        return self.diameter - 1e-5 <= bore <= LOOSEST_BORE * self.diameter
+        return self.diameter - MOTOR_FIT <= bore <= LOOSEST_BORE * self.diameter
 
 
 def motor_ruler(body: tuple[BodySegment, ...], mount) -> Ruler | None:
@@ -152,8 +157,8 @@ def _text(rocket: Rocket, x: float) -> str:
     return _text_in(rocket.length_unit, x)
 
 
-def _text_in(unit: str, x: float) -> str:
-    return f"{units.to(x, unit):.4g} {unit}"
+def _text_in(unit: str, x: float, digits: int = 4) -> str:
+    return f"{units.to(x, unit):.{digits}g} {unit}"
 
 
 def written_unit(rocket) -> str | None:
@@ -175,12 +180,23 @@ def extras_metres(rocket) -> str:
 IMPERIAL = ("in", "ft")   # length units no motor is sized in
 
 
-def motor_size(unit: str, diameter: float) -> str:
+def motor_size(unit: str, diameter: float, beside: float | None = None) -> str:
     """A motor's diameter in a file of ``unit``: a metric file's unit ("1.8 cm"), but in an inch or foot file the
-    millimetres it is sold by first, "18 mm (0.71 in)" (not "0.7087 in", a size no motor is called by)."""
-    if unit not in IMPERIAL:
-        return _text_in(unit, diameter)
-    return f"{diameter * 1000:.3g} mm ({units.to(diameter, unit):.2g} {unit})"
+    millimetres it is sold by first, "18 mm (0.71 in)" (not "0.7087 in", a size no motor is called by). Set
+    ``beside`` a bore (m) to compare it with: the file's unit then gets the digits that tell the two apart."""
+    digits = 4 if unit not in IMPERIAL else 2
+    if beside is not None:
+        digits = apart_digits(unit, diameter, beside, digits)
+    said = _text_in(unit, diameter, digits)
+    return said if unit not in IMPERIAL else f"{diameter * 1000:.3g} mm ({said})"
+
+
+def apart_digits(unit: str, a: float, b: float, least: int = 4) -> int:
+    """The significant digits (from ``least``, at most 6) that write lengths ``a`` and ``b`` (m) in ``unit`` as
+    different numbers: a sentence comparing them must not print "1.1 in" beside "1.14 in" for 29 mm and 28.9 mm."""
+    def said(x: float, n: int) -> str:
+        return f"{units.to(x, unit):.{n}g}"
+    return next((n for n in range(least, 7) if said(a, n) != said(b, n)), 6)
 
 
 def size_problem(rocket: Rocket) -> str | None:
@@ -417,7 +433,6 @@ def _fit(rocket: Rocket, mount, carried: bool = False) -> list[Finding]:
     motor = mount.motor
     body = rocket.body if mount.pod is None else mount.pod.body
     tube = holding_tube(body, mount.x_aft - motor.length, mount.x_aft)
-    d = motor_size(rocket.length_unit, motor.diameter)
     name, holder = motor.designation, "the motor mount"
     if carried:
         u = rocket.length_unit
@@ -432,21 +447,25 @@ def _fit(rocket: Rocket, mount, carried: bool = False) -> list[Finding]:
         bore, where = 2.0 * (tube.r_fore - t), f"the bore of '{tube.name}'"
     else:   # held to the inside of the parts it runs through, as in a tube: a solid nose gives it no room
         return [_narrowest_part(rocket, mount, body, name) or
-                Finding("motor_fit", "warn", d, "", f"the {name} sits in no body tube")]
-    value, limit = f"{d} motor", f"{_text(rocket, bore)} bore"
-    numbers = {"number": motor.diameter, "bound": bore, "unit": "m", "comparison": "at_most"}
+                Finding("motor_fit", "warn", motor_size(rocket.length_unit, motor.diameter), "",
+                        f"the {name} sits in no body tube")]
+    d = motor_size(rocket.length_unit, motor.diameter, beside=bore)
+    bore_said = _text_in(rocket.length_unit, bore, apart_digits(rocket.length_unit, motor.diameter, bore))
+    value, limit = f"{d} motor", f"{bore_said} bore"
+    numbers = {"number": motor.diameter, "bound": bore, "unit": "m", "comparison": "at_most"}   # (fit: MOTOR_FIT)
     inner = 2.0 * (tube.r_fore - (tube.structure.thickness or 0.0)) if tube is not None else None
     if mount.bore is not None and inner is not None and bore > inner + 1e-5:   # "54" in an inch file: 54 in
         u = written_unit(rocket) or rocket.length_unit   # (a mesh's --with file's bare 18: 18 m, not "1.8e+04 mm")
-        fits = fitting_unit(units.to(bore, u), motor.diameter - 1e-5, inner, exclude=u, readings=("mm", "cm", "in"))
+        fits = fitting_unit(units.to(bore, u), motor.diameter - MOTOR_FIT, inner, exclude=u,
+                            readings=("mm", "cm", "in"))
         hint = f"; did you mean {units.to(bore, u):g} {fits}?" if fits else ""
         return [Finding("motor_fit", "fail", value, f"{_text(rocket, inner)} tube",
                         f"{holder}'s bore ({_text_in(u, bore)}{extras_metres(rocket)}) is wider than the inside of "
                         f"'{tube.name}' ({_text(rocket, inner)}) it stands in: no rocket is built so, its size or "
                         f"unit is off{hint}", bore, inner, "m", "at_most")]
-    if motor.diameter > bore + 1e-5:
+    if motor.diameter > bore + MOTOR_FIT:
         return [Finding("motor_fit", "fail", value, limit,
-                        f"the {name} is {d} wide, {where} only {_text(rocket, bore)}: it does not fit",
+                        f"the {name} is {d} wide, {where} only {bore_said}: it does not fit",
                         **numbers)]
     narrow = _narrowest_part(rocket, mount, body, name)
     if narrow is not None:
@@ -488,7 +507,7 @@ def _narrowest_part(rocket: Rocket, mount, body: tuple[BodySegment, ...], name: 
         return None
     width, x, seg = min(rooms, key=lambda room: room[0])
     d = mount.motor.diameter
-    if not d > width + 1e-5:
+    if not d > width + MOTOR_FIT:
         return None
     into = min(seg.x1, x1) - max(seg.x0, x0)
     aft_end = max(s.x1 for s in body)
@@ -496,8 +515,8 @@ def _narrowest_part(rocket: Rocket, mount, body: tuple[BodySegment, ...], name: 
     at = ("" if seg.kind == "body" else " at its aft end" if x >= seg.x1 - 1e-6 else " at its fore end"
           if x <= seg.x0 + 1e-6 else f" {_text(rocket, x - seg.x0)} aft of its fore end")
     solid = seg.structure.thickness is None and seg.kind != "body"
-    inside = ("which is solid (no wall thickness), with no room for it" if solid
-              else f"which is {_text(rocket, width)} inside{at}")
+    inner = _text_in(rocket.length_unit, width, apart_digits(rocket.length_unit, d, width))
+    inside = ("which is solid (no wall thickness), with no room for it" if solid else f"which is {inner} inside{at}")
     way = "forward" if x > 0.5 * (x0 + x1) else "aft"
     remedy = f"move the motor {way} or widen " + ("the tail" if what == "tail cone" else f"'{seg.name}'")
     hollow = (f"give '{seg.name}' its wall `thickness` if it is hollow" if rocket.source.lower().endswith(".toml")
@@ -507,9 +526,9 @@ def _narrowest_part(rocket: Rocket, mount, body: tuple[BodySegment, ...], name: 
     if holding_tube(body, x0, x1) is None:   # no tube to move it into: a nose cone and fins alone
         remedy = "add a body tube to hold it (it sits in none)" + (f", or {hollow}" if solid else "")
     called = what if seg.name == what else f"{what} '{seg.name}'"
-    size = motor_size(rocket.length_unit, d)
+    size = motor_size(rocket.length_unit, d, beside=width)
     said = f"the {name} ({size}) reaches {_text(rocket, into)} into the {called}, {inside}: {remedy}"
-    return Finding("motor_fit", "fail", f"{size} motor", f"{_text(rocket, width)} inside", said,
+    return Finding("motor_fit", "fail", f"{size} motor", f"{inner} inside", said,
                    d, width, "m", "at_most")
 
 
