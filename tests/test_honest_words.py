@@ -262,7 +262,7 @@ def test_a_high_power_main_opening_fast_after_a_free_fall_is_no_go(run_cli, writ
     path = write_design(DUAL.format(recovery=main).replace("F15-0", "H123W-10"), "h.toml")
     speed = fly(windtunnel.load(path), Launch(rail_length=1.0), method="memo", dt=0.02).main_deployment.speed
     assert speed > 30 and high["value"] == pytest.approx(speed, rel=0.02)
-    assert high["status"] == "fail" and high["limit"] == 30       # it was a warning
+    assert high["status"] == "fail" and high["limit"] == 25 and "above 30 m/s" in high["message"]   # it was a warning
     assert _main_opening(run_cli, write_design, "H123W-10", DROGUE + main)["status"] == "pass"
     mid = _main_opening(run_cli, write_design, "G80-7", main)    # mid power (77.5 N average): a warning still
     assert mid["value"] > 30 and mid["status"] == "warn"

@@ -69,3 +69,40 @@ def test_a_comparison_of_two_lengths_gives_the_digits_that_part_them():
     assert motor_size("in", 0.029, beside=0.0289) == "29 mm (1.142 in)"   # 1.138 in beside it
     assert motor_size("in", 0.018) == "18 mm (0.71 in)"
     assert motor_size("mm", 0.029, beside=0.02896) == "29 mm"
+
+
+def _delays_column(out: str) -> list[str]:
+    return [line.split("  ")[-1].strip() for line in out.splitlines()[2:] if line.startswith("H")]
+
+
+def test_a_motor_file_s_placeholder_0_takes_the_catalogue_s_delays_by_one_rule(run_cli):
+    """thrustcurve.org's .eng files write a lone 0 where no delay is listed. AeroTech_H55.eng's H55W was listed
+    "0 s" (its catalogue entry: 6, 10, 14 s) and AeroTech_H210.eng's H210R "0, 10 s or P" (the 10 and P taken
+    silently, the 0 kept): both files now read as the catalogue reads them, and the listing says whose they are."""
+    code, out, _ = run_cli("motors", "AeroTech_H55.eng")
+    assert code == 0 and _delays_column(out) == ["6, 10, 14 s"]
+    assert ("delays of the H55W: the bundled AeroTech H55W's (29 mm; windtunnel motors H55W lists them): its file "
+            "lists 0, RASP's placeholder where none is listed") in out
+    assert _delays_column(run_cli("motors", "H55W")[1]) == ["6, 10, 14 s", "6, 10, 14 s"]
+    assert _delays_column(run_cli("motors", "AeroTech_H210.eng")[1]) == ["10 s or P"]
+    assert _delays_column(run_cli("motors", "H210R")[1]) == ["10 s or P"]
+    code, out, _ = run_cli("motors", "B6")   # a booster named so: its 0 is a delay
+    assert "0, 2, 4, 6 s" in out
+    from windtunnel.inputs.delays import placeholder
+    assert placeholder(("0",), "H55W") and not placeholder(("0",), "B6-0") and not placeholder(("0", "4"), "D12")
+
+
+def test_the_same_motor_as_a_file_or_a_name_flies_the_same_delay_and_limits(run_cli):
+    """big_vonkarman with --motor AeroTech_H55.eng was no-go (its charge at burnout, 147 m/s, "≤ 30 m/s"), with
+    --motor H55W go (the 10 s delay, "≤ 25 m/s"): one motor, one delay, and the deployment limit the rocket's."""
+    from conftest import EXAMPLES
+    by_file = checks_of(run_cli, EXAMPLES / "big_vonkarman.toml", "--motor", "AeroTech_H55.eng")
+    by_name = checks_of(run_cli, EXAMPLES / "big_vonkarman.toml", "--motor", "H55W")
+    for checks in (by_file, by_name):
+        assert checks["deployment_speed"]["status"] == "pass" and checks["deployment_speed"]["limit"] == 25
+        assert checks["ejection_delay"]["message"].startswith("The 10 s delay (none given")
+    assert "Its delays (6, 10, 14 s) are the bundled AeroTech H55W's" in by_file["ejection_delay"]["message"]
+    assert "Its delays" not in by_name["ejection_delay"]["message"]
+    row = next(line for line in run_cli("analyze", EXAMPLES / "big_vonkarman.toml", "--motor", "H55W")[1].splitlines()
+               if line.strip().startswith("deployment_speed"))
+    assert "≤ 25 m/s (no-go > 30)" in row   # a high-power rocket: its no-go beside the warning's limit

@@ -77,7 +77,8 @@ def test_all_configs_refuses_an_option_it_would_ignore(run_cli, option):
 
 def test_motor_per_stage(run_cli):
     path = DATA / "two-stage-high-power-rocket.ork"
-    rocket = load(path, motors={1: motors.find("I357T-14"), 2: motors.find("H148R-0")})
+    # (the file's booster H148R flies 0 s: its delay as OpenRocket stores it; the motor is made with 6, 11, 14 s)
+    rocket = load(path, motors={1: motors.find("I357T-14"), 2: motors.find("H148R")})
     assert rocket.motor.motor.designation == "H148R"          # the booster (stage 2) burns first
     assert any("I357T" in m.name for m in rocket.masses)
     code, out, err = run_cli("analyze", path, "--motor", "C6-5")

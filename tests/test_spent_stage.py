@@ -165,7 +165,7 @@ sweep = 60
 thickness = 2.5
 material = "fibreglass"
 [stage.motor]
-designation = "H268R-0"
+designation = "H250G-0"   # (AeroTech makes it with 0 s: its .rse; the H268R only 10, 14 or P)
 [stage.recovery]
 kind = "streamer"
 length = 1000
@@ -173,8 +173,8 @@ length = 1000
 
 
 @pytest.mark.parametrize("recovery, value, limit, words", [
-    # its streamer opens at separation, near Mach 0.9: a high-power rocket's opening no-go, as its own
-    ("width = 100", 300, 30, "a high-power rocket's canopy opening above 30 m/s"),
+    # its streamer opens at separation, near Mach 0.8: a high-power rocket's opening no-go, as its own
+    ("width = 100", 250, 25, "a high-power rocket's canopy opening above 30 m/s"),
     # a narrow one at its apogee: it lands past the landing no-go, as the rocket's own descent_rate
     ('width = 20\ndeploy = "apogee"', 20, 6, "more than twice the 6 m/s that damages a model"),
 ])

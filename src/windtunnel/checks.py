@@ -51,7 +51,7 @@ from .flight.recovery import device_cds, recovery_cds
 from .flight.rail import RAIL_SPEED_GUIDELINE, air_of, launch_in, rail_exit_into
 from .flight.results import DEPLOYMENT_SPEED_WARNING
 from .flight.vehicle import rail_short
-from .inputs.delays import PLUGGED, delays_text
+from .inputs.delays import PLUGGED, delays_origin, delays_text
 from .limits import SAFETY_CODE_WIND
 from .model import PARACHUTE_CD
 from .plausibility import motor_curve, review, stage_motor_position, written_unit
@@ -1085,7 +1085,7 @@ def _recovery(a, flight, rocket) -> list[Check]:
         out.append(Check("ejection_delay", status, f"{shown:+.1f} s", f"±{EJECTION_SLACK:g} s", err, EJECTION_SLACK,
                          "s", (f"{flown} within 0.05 s of apogee ({ideal})." if shown == 0.0 else   # "+0.0 s"
                                f"{flown} {abs(err):.1f} s {when} apogee ({ideal}).")               # "0.0 s before"
-                         + (f" {made[1]}" if made else "")))
+                         + (f" {made[1]}" if made else "") + delays_origin(rocket.motor.motor)))
     # electronics at apogee, and the motor's own charge before it
     if (live := live_charge(rocket, flight, high_power(rocket, _lift_off_mass(a)))) is not None:
         out.append(live)
@@ -1231,13 +1231,18 @@ def _descent(status: str, rate: float, message: str) -> Check:
 
 def _opening(a, name: str, v: float, said: str, advice: str | None) -> Check:
     """A canopy opening at ``v`` m/s: pass up to DEPLOYMENT_SPEED_WARNING, then warn; no-go above OPENING_NO_GO
-    for a high-power rocket (above), with ``advice``: how to slow it first (None: a sentence after says)."""
-    if high_power(a.rocket, _lift_off_mass(a)) and v > OPENING_NO_GO:
-        return Check(name, "fail", f"{v:.1f} m/s", f"≤ {OPENING_NO_GO:g} m/s", v, OPENING_NO_GO, "m/s",
+    for a high-power rocket (above), with ``advice``: how to slow it first (None: a sentence after says). Its
+    limit is the rocket's, whatever the speed found (as descent_rate's): DEPLOYMENT_SPEED_WARNING, and for a
+    high-power rocket the no-go beside it (it read "≤ 30 m/s" for one opening at 147 m/s, "≤ 25 m/s" for the
+    same rocket at 4.5)."""
+    high = high_power(a.rocket, _lift_off_mass(a))
+    limit = f"≤ {DEPLOYMENT_SPEED_WARNING:g} m/s" + (f" (no-go > {OPENING_NO_GO:g})" if high else "")
+    if high and v > OPENING_NO_GO:
+        return Check(name, "fail", f"{v:.1f} m/s", limit, v, DEPLOYMENT_SPEED_WARNING, "m/s",
                      f"{said}: a high-power rocket's canopy opening above {OPENING_NO_GO:g} m/s (100 ft/s) tears or "
                      "zippers and brings it in ballistic" + (f"; slow it first ({advice})." if advice else "."))
     status = "warn" if v > DEPLOYMENT_SPEED_WARNING else "pass"
-    return Check(name, status, f"{v:.1f} m/s", f"≤ {DEPLOYMENT_SPEED_WARNING:g} m/s", v, DEPLOYMENT_SPEED_WARNING,
+    return Check(name, status, f"{v:.1f} m/s", limit, v, DEPLOYMENT_SPEED_WARNING,
                  "m/s", said + (": risk of a torn canopy or a zippered tube." if status == "warn" else "."))
 
 

@@ -343,6 +343,10 @@ class Motor:
     # what reading the motor assumed of it, in a sentence said as a warning ("J350W-P" of a motor whose case no file
     # gives: flown as a plugged reload); ""
     assumed: str = field(default="", compare=False)
+    # whose its delays are when not its own file's ("the bundled AeroTech H55W's (…): its file lists 0, RASP's
+    # placeholder …"): a motor file's lone placeholder "0" (inputs/delays.placeholder) given the catalogue's delays
+    # of that motor; "" for a file's own delays
+    delays_from: str = field(default="", compare=False)
     # s: the certified burn time its file states, where it says its curve is drawn to its certification's numbers
     # (inputs/stated_burn.py): that curve ends at it, its tails already cut; None: not stated (NFPA 1125's on the curve)
     stated_burn: float | None = None

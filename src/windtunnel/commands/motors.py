@@ -11,7 +11,8 @@ def motor_row(m) -> dict:
             "total_impulse": m.total_impulse, "burn_time": m.burn_time, "average_thrust": m.average_thrust,
             "peak_thrust": max(m.thrust), "delays": list(m.delays), "diameter": m.diameter, "length": m.length,
             "propellant_mass": m.propellant_mass, "total_mass": m.total_mass, "source": m.source,
-            "data_source": m.data_source or None, "mass_tabulated": m.mass_curve is not None}
+            "data_source": m.data_source or None, "mass_tabulated": m.mass_curve is not None,
+            "delays_source": m.delays_from or None}
 
 
 @click.command("motors")
@@ -75,8 +76,11 @@ def command(words, diameter_text, as_json):
                  + (f" of {diameter * 1000:g} mm" if diameter else "") + "; P = plugged (no ejection charge)")
     lines.append("data: where the curve flown comes from (thrustcurve.org's index): "
                  + ", ".join(f"{k} = {v}" for k, v in CURVE_FROM.items()) + ", - = not stated")
+    lines += [f"delays of the {m.designation}: {m.delays_from}" for m in found if m.delays_from]   # (not its file's)
     if not from_file:
         lines.append(f"file: in the bundled {ARCHIVE}, or beside it (the single .eng files, the database)")
+        lines.append("delays: every bundled file's of the motor (maker, designation, diameter), a file's lone 0 "
+                     "(RASP's placeholder for none listed) left out beside them")
     click.echo("\n".join(lines))
 
 

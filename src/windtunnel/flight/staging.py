@@ -124,8 +124,9 @@ def _charge_delay(mount) -> tuple[float | None, str]:
     if mount.delay is not None or len(offered) == 1:
         return (mount.delay if mount.delay is not None else offered[0]), ""
     name = mount.motor.designation
-    return None, (f"no delay of the {name} is chosen (it offers {delays_text(mount.motor.delays)}: give it, as "
-                  f"{name}-0 for a booster)" if offered else f"the {name} is plugged (no ejection charge)")
+    booster = f", as {name}-0 for a booster" if 0.0 in offered else ""   # (a reload is made with none: H148R)
+    return None, (f"no delay of the {name} is chosen (it offers {delays_text(mount.motor.delays)}: give it{booster})"
+                  if offered else f"the {name} is plugged (no ejection charge)")
 
 
 def _time_of(event: str, delay: float, t_burn: float, charge, t_ignition, what: str) -> float:

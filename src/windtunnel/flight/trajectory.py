@@ -177,7 +177,9 @@ def ejection_plan(rocket: Rocket, v: Vehicle, launch: Launch, method: str, eject
         chosen = flyable_delay(rocket, ideal)   # (never a booster's 0 s for a single stage with a recovery)
         mode = "delay"
         warnings.append(f"no delay given: flying {chosen:g} s, the {rocket.motor.motor.designation} delay "
-                        f"closest to apogee{booster_passed_over(rocket, chosen, ideal)}")
+                        f"closest to apogee{booster_passed_over(rocket, chosen, ideal)}"
+                        + (f"; its delays are {rocket.motor.motor.delays_from}" if rocket.motor.motor.delays_from
+                           else ""))
     return mode, chosen, cds, main, first, after
 
 

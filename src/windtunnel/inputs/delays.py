@@ -43,6 +43,23 @@ def _order(delay: str) -> tuple:
     return (1, UNTIMED.index(delay)) if delay in UNTIMED else (0, float(delay))
 
 
+def placeholder(delays, designation: str) -> bool:
+    """Whether a file's ``delays`` are RASP's lone "0" standing for none listed: a RASP header must give a delay,
+    and thrustcurve.org's .eng files write "0" for every motor whose record lists none (298 of the 909 of
+    December 2015: their reloads, hybrids and high-power single-use motors, AeroTech_H55.eng's H55W and
+    AeroTech_H210.eng's H210R among them, whose .rse give 6-10-14 and 10-P). A motor made as a booster is
+    named so ("B6-0", "C6-0"), and its 0 is its delay."""
+    return tuple(delays) == ("0",) and not re.search(r"-\s*0$", designation.strip())
+
+
+def merged(files) -> tuple[str, ...]:
+    """The delays of one motor over its files' ``(delays, designation)``: the union of theirs, a lone "0" that
+    is a placeholder (``placeholder``) left out beside any file that lists delays."""
+    files = list(files)
+    listed = [d for d, name in files if not placeholder(d, name)]
+    return normalise_delays(d for ds in (listed or [d for d, _ in files]) for d in ds)
+
+
 def seconds(delays) -> list[float]:
     """The delays that are seconds (not "P", not AeroTech's letters)."""
     return [float(d) for d in delays if d != PLUGGED and d not in UNTIMED]
@@ -88,3 +105,9 @@ def delays_text(delays) -> str:
     if PLUGGED in delays:
         text = f"{text} or P" if text else "P (plugged)"
     return text or "—"
+
+
+def delays_origin(motor) -> str:
+    """" Its delays (6, 10, 14 s) are the bundled AeroTech H55W's (…)." where they are not its file's
+    (``Motor.delays_from``), else "": a delay judged against them says whose they are."""
+    return f" Its delays ({delays_text(motor.delays)}) are {motor.delays_from}." if motor.delays_from else ""

@@ -6,7 +6,8 @@ one a class off, then the most authoritative data source (``AUTHORITY``), then t
 RockSim ``.rse`` files (every delay the maker offers), the single ``.eng``
 files shipped beside them, the thrustcurve.org ``.eng`` files of December 2015 (the ones OpenRocket 15.03
 shipped; in ``thrustcurve-org-2015.zip`` with thrustcurve.org's 00INDEX.txt), and the concatenated
-thrustcurve database. A motor's delays are the union of every file's for it.
+thrustcurve database. A motor's delays are the union of every file's for it, a lone "0" (RASP's placeholder for
+none listed: ``delays.placeholder``) left out beside a file that lists some.
 
 Parsing the ~2,600 curves takes about a second, so the merged catalogue (and every curve by its OpenRocket
 digest, for .ork files) is cached as JSON (data, never code: no pickle) under the user cache directory
@@ -28,12 +29,12 @@ from pathlib import Path
 from types import MappingProxyType
 
 from ..model import Motor
-from .delays import normalise_delays
+from .delays import merged
 
 ARCHIVE = "thrustcurve-org-2015.zip"
 DATABASE = "thrustcurve-database.eng"
 INDEX = "00INDEX.txt"   # in the archive: each file's maker, designation, format and data source
-FORMAT = 7          # bump when the cached structure, or how a file is read, changes
+FORMAT = 8          # bump when the cached structure, or how a file is read, changes
 
 # The order of the files' present ranks within one data source.
 RSE, SINGLE, ARCHIVE_ENG, IN_DATABASE = 0, 1, 2, 3
@@ -237,7 +238,8 @@ def build_all(folder: Path | None = None) -> tuple[tuple[Motor, ...], dict[str, 
     from .motor_digest import digests as digests_of
     from .motors import split_designation
     folder = folder or _folder()
-    entries: list[list] = []     # [preference, motor, delays, from a single file, curves, cases] per motor
+    # [preference, motor, each file's (delays, designation), from a single file, curves, cases] per motor
+    entries: list[list] = []
     by_key: dict[tuple, list[list]] = {}
     refusals: list = []
     for rank, _, motors in _sources(folder, refusals):
@@ -246,12 +248,12 @@ def build_all(folder: Path | None = None) -> tuple[tuple[Motor, ...], dict[str, 
                         None)
             preference = (bool(m.notes), not in_its_class(m), authority(m, rank), rank)
             if same is None:
-                same = [preference, m, set(), False, [], set()]
+                same = [preference, m, [], False, [], set()]
                 entries.append(same)
                 by_key.setdefault(identity(m), []).append(same)
             elif preference < same[0]:
                 same[0], same[1] = preference, m
-            same[2].update(m.delays)
+            same[2].append((m.delays, m.designation))
             same[5].update({m.case} - {""})   # the case its files say (an .rse's Type; an .eng says none)
             same[3] = same[3] or rank == SINGLE
             same[4].append(m)
@@ -264,7 +266,7 @@ def build_all(folder: Path | None = None) -> tuple[tuple[Motor, ...], dict[str, 
     for _, _, delays, _, curves, cases in entries:
         for m in curves:
             for d in digests_of(m):
-                digests.setdefault(d, replace(m, delays=normalise_delays(delays), case=_one_case(cases)))
+                digests.setdefault(d, replace(m, delays=merged(delays), case=_one_case(cases)))
     # Files of one maker's designation too far apart in length to be one motor stay two entries, the more
     # authoritative curve first: what a bare "L1500T" flies (the certification .eng of 443 mm, not a user's
     # .rse that says 665 mm), and says it flies (motors.namesakes_said).
@@ -279,7 +281,7 @@ def build_all(folder: Path | None = None) -> tuple[tuple[Motor, ...], dict[str, 
         base = split_designation(designation)[0].upper().replace(" ", "") if designation.strip() else ""
         if base and base not in flown:
             left_out.setdefault(base, f"{Path(exc.file.removeprefix('bundled:')).name} ({exc.field}): {exc.message}")
-    return (tuple(replace(m, delays=normalise_delays(delays), case=_one_case(cases))
+    return (tuple(replace(m, delays=merged(delays), case=_one_case(cases))
                   for _, m, delays, _, _, cases in entries), digests, left_out)
 
 

@@ -11,7 +11,7 @@ from ..model import Motor
 from . import files
 from .delays import delays_text, seconds
 from .motor_catalogue import member as catalogue_member
-from .motors import bundled_file, bundled_folder, only_motor, parse_eng
+from .motors import bundled_file, bundled_folder, only_motor, parse_eng, with_product_delays
 
 SUFFIXES = (".eng", ".rse")
 
@@ -56,7 +56,7 @@ def _read(path: str | Path, left_out: list | None = None) -> tuple[list[Motor], 
             found, refused = _parsed(archived[1], archived[0], path.suffix.lower() == ".rse")
             if left_out is not None:
                 left_out.extend(exc for _, exc in refused)
-            return [_product_delays(m) for m in found], refused
+            return [with_product_delays(m) for m in found], refused
     if not path.exists() and path.name == str(path):   # "estes_c6.eng" for the bundled Estes_C6.eng
         same = [p.name for p in bundled_folder().iterdir() if p.name.lower() == path.name.lower()]
         if same:
@@ -70,20 +70,7 @@ def _read(path: str | Path, left_out: list | None = None) -> tuple[list[Motor], 
     found, refused = _parsed(files.read_bytes(path, "motor file"), str(path), path.suffix.lower() == ".rse")
     if left_out is not None:
         left_out.extend(exc for _, exc in refused)
-    return [_product_delays(m) for m in found], refused
-
-
-def _product_delays(motor: Motor) -> Motor:
-    """A certification .eng's lone "0" (RASP's placeholder in many high-power ones: AeroTech_H165.eng's H165R) as
-    the catalogue reads it, the product's delays (0, 10, 14 s): read as the file says, the motor flew as a booster
-    and `delay = 10` failed as a delay it is not made with. A designation that names its 0 (B6-0) is a booster."""
-    if motor.delays != ("0",) or motor.designation.strip().endswith("-0"):
-        return motor
-    from dataclasses import replace
-    from .motor_catalogue import identity
-    from .motors import of_base, split_designation
-    same = [m for m in of_base(split_designation(motor.designation)[0]) if identity(m) == identity(motor)]
-    return replace(motor, delays=same[0].delays) if same and same[0].delays != motor.delays else motor
+    return [with_product_delays(m) for m in found], refused
 
 
 def _named(found: list[Motor], refused, designation: str, source: str, maker_as) -> tuple[Motor, float | None]:

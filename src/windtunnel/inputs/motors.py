@@ -16,7 +16,7 @@ from .. import limits, units
 from ..errors import InputError
 from ..model import Motor
 from .curve import cut_short, in_time_order, later_of_repeated_times, unclosed
-from .delays import PLUGGED, delays_text, normalise_delays, read_delays
+from .delays import PLUGGED, delays_text, merged, normalise_delays, placeholder, read_delays
 from .files import is_number
 from .stated_burn import drawn_to_certified
 
@@ -453,7 +453,25 @@ def catalogued_case(motor: Motor) -> str:
 def _same_product(motor: Motor) -> list[Motor]:
     """The bundled motors of ``motor``'s maker, designation (without its delay) and diameter."""
     return [m for m in of_base(split_designation(motor.designation)[0])
-            if m.manufacturer == motor.manufacturer and round(m.diameter * 1000) == round(motor.diameter * 1000)]
+            if m.manufacturer.lower() == motor.manufacturer.lower()
+            and round(m.diameter * 1000) == round(motor.diameter * 1000)]
+
+
+def with_product_delays(motor: Motor) -> Motor:
+    """A motor file's ``motor``, its delays its own, but for RASP's placeholder "0" (``delays.placeholder``): then
+    those of the bundled motors of its maker, designation and diameter (``delays.merged``, as the catalogue merges
+    its own files), said in ``Motor.delays_from``. Read as the file says, AeroTech_H55.eng's H55W flew its charge
+    at burnout (no-go at 147 m/s) where ``H55W`` flew the 10 s delay it is made with (go)."""
+    if not placeholder(motor.delays, motor.designation):
+        return motor
+    same = _same_product(motor)
+    delays = merged([(motor.delays, motor.designation), *((m.delays, m.designation) for m in same)])
+    if delays == motor.delays:
+        return motor
+    base = split_designation(motor.designation)[0]
+    said = (f"the bundled {same[0].manufacturer} {base}'s ({motor.diameter * 1000:.0f} mm; windtunnel motors {base} "
+            "lists them): its file lists 0, RASP's placeholder where none is listed")
+    return replace(motor, delays=delays, delays_from=said)
 
 
 def _with_lettered_case(motor: Motor) -> Motor:
@@ -552,7 +570,8 @@ def _with_product_delays(candidates: list[Motor]) -> list[Motor]:
     designation and diameter: the delays are the product's, not the curve's (nor its length's, by which the
     catalogue keeps some files of one motor apart). Many high-power certification ``.eng`` files
     list only "0", RASP's placeholder there, where the same motor's other file gives ``6-10-14`` or ``P``: a
-    lone "0" beside another file's delays is dropped, else a bare ``K1100T`` would fly as a booster."""
+    lone "0" beside another file's delays is dropped (``delays.merged``, as for a motor file's own:
+    ``with_product_delays``), else a bare ``K1100T`` would fly as a booster."""
     def product(m: Motor) -> tuple:
         return m.manufacturer, m.designation, round(m.diameter * 1000)
     groups: dict[tuple, list[Motor]] = {}
@@ -560,9 +579,7 @@ def _with_product_delays(candidates: list[Motor]) -> list[Motor]:
         groups.setdefault(product(m), []).append(m)
     out = []
     for m in candidates:
-        listed = [f.delays for f in groups[product(m)]]
-        real = [d for d in listed if d != ("0",)]
-        delays = normalise_delays(d for ds in (real or listed) for d in ds)
+        delays = merged((f.delays, f.designation) for f in groups[product(m)])
         cases = {f.case for f in groups[product(m)]} - {""}   # (the case too: an .rse says it, an .eng not)
         case = next(iter(cases)) if len(cases) == 1 else m.case
         out.append(m if (delays, case) == (m.delays, m.case) else replace(m, delays=delays, case=case))
