@@ -106,3 +106,29 @@ def test_the_same_motor_as_a_file_or_a_name_flies_the_same_delay_and_limits(run_
     row = next(line for line in run_cli("analyze", EXAMPLES / "big_vonkarman.toml", "--motor", "H55W")[1].splitlines()
                if line.strip().startswith("deployment_speed"))
     assert "≤ 25 m/s (no-go > 30)" in row   # a high-power rocket: its no-go beside the warning's limit
+
+
+def test_a_stored_simulation_s_masses_are_judged_within_their_rounding_and_not_as_a_header(run_cli):
+    """pods-airframes-and-winglets.ork's configuration 1: its A8's digest names no bundled curve, so it flies the
+    thrust and motor mass OpenRocket stored (14 → 10 g, written to the gram). That was NO-GO: "gives a total mass
+    of 14 g where the bundled files give 16.4 g … 0.22 cal … is a number of its header another motor's?". Read
+    anywhere in its rounding (13.5–14.5 g; the propellant 3–5 g, the catalogue's 3.3 among them) the least move is
+    0.13 cal: a warning, in words for a stored simulation."""
+    from conftest import ROOT
+    path = ROOT / "tests" / "data" / "ork" / "pods-airframes-and-winglets.ork"
+    code, out, err = run_cli("analyze", path, "--config", "1", "--json")
+    data = json.loads(out)
+    assert code == 0 and data["ready"] == "go", err
+    mass = next(c for c in data["checks"] if c["name"] == "motor_curve" and "the bundled files of" in c["message"])
+    assert mass["status"] == "warn" and mass["value"] == pytest.approx(0.13, abs=0.01)
+    assert mass["message"].startswith("The A8 as OpenRocket's stored simulation 'Simulation 1' flew it gives a total "
+                                      "mass of 14 g (stored to 1 g: 13.5–14.5 g) where the bundled files of the "
+                                      "Estes A8 give 16.4 g;")
+    assert "propellant" not in mass["message"] and "header" not in mass["message"]
+    assert "OpenRocket flew them from its own file of the A8, not a bundled one" in mass["message"]
+
+
+def test_a_stored_number_s_step_is_the_last_digit_it_is_written_to():
+    from windtunnel.inputs.ork.motor import _written_step
+    assert _written_step("0.014") == pytest.approx(0.001) and _written_step("1.4E-2") == pytest.approx(0.001)
+    assert _written_step("0.0143") == pytest.approx(0.0001) and _written_step("x") == float("inf")

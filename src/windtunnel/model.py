@@ -347,6 +347,9 @@ class Motor:
     # placeholder …"): a motor file's lone placeholder "0" (inputs/delays.placeholder) given the catalogue's delays
     # of that motor; "" for a file's own delays
     delays_from: str = field(default="", compare=False)
+    # kg: the step its masses were rounded to where they are inferred from rounded numbers (an .ork's stored
+    # simulation's motor mass, to the gram: 0.001); 0: as its file writes them
+    mass_step: float = 0.0
     # s: the certified burn time its file states, where it says its curve is drawn to its certification's numbers
     # (inputs/stated_burn.py): that curve ends at it, its tails already cut; None: not stated (NFPA 1125's on the curve)
     stated_burn: float | None = None
@@ -513,6 +516,7 @@ class AssumedCG:
 # with these), and what it still leaves unknown when the launch CG is measured (``Rocket.with_measured_cg``): the
 # burnout CG, as the tables say ("not known" at burnout only).
 MOTOR_MASS_MISSING = "the motor's mass is missing from the CG"
+STORED_SIMULATION = "OpenRocket's stored simulation"   # a Motor's source when flown from an .ork's stored thrust
 AIRFRAME_CG_MISSING = "so it has no CG"
 _MEASURED_CG = {MOTOR_MASS_MISSING: "the motor's mass and burn are missing from the rocket's mass and burnout CG (the "
                                     "launch CG is the one measured)",

@@ -19,7 +19,8 @@ from . import geometry, kept, units
 from .errors import InputError
 from .inputs.curve import UNCLOSED
 from .limits import RANGES, READINGS, fitting_unit, reading_near
-from .model import BodySegment, Rocket, impulse_class_number, mesh_subject, named_class, named_thrust
+from .model import (STORED_SIMULATION, BodySegment, Rocket, impulse_class_number, mesh_subject, named_class,
+                    named_thrust)
 from .tube_pod_overlap import APART
 
 WIDE_BORE = 1.15       # a bore this much wider than the motor, with no mount tube, leaves it loose
@@ -704,28 +705,47 @@ def motor_mass(rocket: Rocket) -> list[Finding]:
     if not total > 0:
         return []
     spans = _catalogue_masses(motor)
-    off = []   # (what, the file's, the catalogue's nearest, span words)
+    # masses inferred from rounded numbers (an .ork's stored motor mass, to the gram) may lie half a step either
+    # side; the propellant, a difference of two of them, a whole step
+    rounding = {"total": motor.mass_step / 2, "propellant": motor.mass_step}
+    off = []   # (what, the file's, the catalogue's nearest, span words, its rounding's nearest to the catalogue)
     for what, value, (lo, hi) in zip(("total", "propellant"), (total, propellant), spans or ((None, None),) * 2):
-        if lo is not None and value > 0 and not lo * (1 - MOTOR_MASS_SLACK) <= value <= hi * (1 + MOTOR_MASS_SLACK):
+        r = rounding[what]
+        if lo is not None and value > 0 and not (lo * (1 - MOTOR_MASS_SLACK) <= value + r
+                                                 and value - r <= hi * (1 + MOTOR_MASS_SLACK)):
             said = f"{lo * 1000:.3g}–{hi * 1000:.3g} g" if hi > lo else f"{lo * 1000:.3g} g"
-            off.append((what, value, min(max(value, lo), hi), said))
+            near = min(max(value, lo), hi)
+            off.append((what, value, near, said, value + r if near > value else value - r))
     share = propellant / total
     if not off and not share > PROPELLANT_SHARE:
         return []
-    launch_shift, burnout_shift = _mass_shifts(rocket, dict((w, near) for w, _, near, _ in off))
-    words = [f"a {w} mass of {v * 1000:.3g} g where the bundled files of the {motor.manufacturer} "
-             f"{motor.designation} give {said}" for w, v, _, said in off]
+    launch_shift, burnout_shift = _mass_shifts(rocket, {w: near for w, _, near, _, _ in off},
+                                               {w: start for w, _, _, _, start in off})
+    step = (f" (stored to {motor.mass_step * 1000:g} g: {{}})" if motor.mass_step else "")
+    words = [f"a {w} mass of {v * 1000:.3g} g{step.format(_band(v, rounding[w]))} where the bundled files of the "
+             f"{motor.manufacturer} {motor.designation} give {said}" for w, v, _, said, _ in off]
     if share > PROPELLANT_SHARE:
         words.append(f"{share:.0%} of its mass as propellant, more than any motor's ({PROPELLANT_SHARE:.0%} at most): "
                      f"a case of {(total - propellant) * 1000:.3g} g")
     shift = max(launch_shift, burnout_shift)
     moved = (f"; with the catalogue's masses the CG moves {shift:.2g} cal (launch {launch_shift:.2g}, burnout "
-             f"{burnout_shift:.2g}), and the margin with it" if off else "")
+             f"{burnout_shift:.2g}){' at the least' if motor.mass_step else ''}, and the margin with it" if off else "")
     status = "fail" if shift > MASS_MARGIN else "warn"
+    if motor.source.startswith(STORED_SIMULATION):   # no header: the masses OpenRocket flew, its own motor file's
+        who = f"the {motor.designation} as {motor.source} flew it"
+        hint = (f"OpenRocket flew them from its own file of the {motor.designation}, not a bundled one: weigh the "
+                "motor, or fly a file of it (--motor FILE). The stored masses are what fly")
+    else:
+        who = f"the {motor.designation}'s file ({motor.source or 'its file'})"
+        hint = "is a number of its header another motor's, or mistyped (a case's mass as the total)? The file's " \
+               "masses are what fly"
     return [Finding("motor_curve", status, f"{total * 1000:.3g} g", "the motor's own masses",
-                    f"the {motor.designation}'s file ({motor.source or 'its file'}) gives {'; and '.join(words)}"
-                    f"{moved}: is a number of its header another motor's, or mistyped (a case's mass as the "
-                    "total)? The file's masses are what fly", shift, MASS_MARGIN, "cal", "at_most")]
+                    f"{who} gives {'; and '.join(words)}{moved}: {hint}", shift, MASS_MARGIN, "cal", "at_most")]
+
+
+def _band(value: float, r: float) -> str:
+    """"13.5–14.5 g": a mass of ``value`` kg rounded ±``r``."""
+    return f"{(value - r) * 1000:.3g}–{(value + r) * 1000:.3g} g"
 
 
 def _catalogue_masses(motor) -> tuple[tuple[float, float], tuple[float, float]] | None:
@@ -751,27 +771,35 @@ def _catalogue_by_identity() -> dict:
     return out
 
 
-def _mass_shifts(rocket: Rocket, near: dict) -> tuple[float, float]:
+def _mass_shifts(rocket: Rocket, near: dict, start: dict | None = None) -> tuple[float, float]:
     """How far, in calibers, the launch and burnout CGs move when the motor weighs the catalogue's ``near`` masses
-    ({"total": kg, "propellant": kg}) in place of its file's: the structure's mass and moment kept, the motor's
-    part (at ignition, at burnout) scaled to them."""
+    ({"total": kg, "propellant": kg}) in place of its file's (or of ``start``'s: the file's read at the edge of
+    their rounding nearest the catalogue): the structure's mass and moment kept, the motor's part (at ignition,
+    at burnout) scaled to them."""
     from . import mass as mass_mod
     if not near:
         return 0.0, 0.0
     motor = rocket.motor.motor
-    total = near.get("total", motor.total_mass)
-    propellant = near.get("propellant", motor.propellant_mass)
+    start = start or {}
+
+    def masses(given: dict) -> tuple[float, float]:   # (at ignition, at burnout)
+        total = given.get("total", motor.total_mass)
+        return total, total - given.get("propellant", motor.propellant_mass)
     launch, burnout, _ = mass_mod.launch_and_burnout(rocket)
     out = []
-    for state, part, now, then in ((launch, mass_mod.motor_part(rocket, None), motor.total_mass, total),
-                                   (burnout, mass_mod.motor_part(rocket, motor.burn_time), motor.burnout_mass,
-                                    total - propellant)):
+    for state, part, now, then, first in ((launch, mass_mod.motor_part(rocket, None), motor.total_mass,
+                                           masses(near)[0], masses(start)[0]),
+                                          (burnout, mass_mod.motor_part(rocket, motor.burn_time), motor.burnout_mass,
+                                           masses(near)[1], masses(start)[1])):
         if not now > 0 or part is None or not state.mass > 0:
             out.append(0.0)
             continue
         mass, moment = state.mass - part.mass, state.mass * state.cg - part.mass * part.cg
-        other = part.mass * then / now
-        out.append(abs((moment + other * part.cg) / (mass + other) - state.cg) / rocket.reference_diameter)
+
+        def cg(weighs: float) -> float:
+            other = part.mass * weighs / now
+            return (moment + other * part.cg) / (mass + other)
+        out.append(abs(cg(then) - cg(first)) / rocket.reference_diameter)
     return out[0], out[1]
 
 

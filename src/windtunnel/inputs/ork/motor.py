@@ -9,7 +9,7 @@ import numpy as np
 
 from ... import limits
 from ...errors import InputError
-from ...model import MOTOR_MASS_MISSING, Motor, MotorConfiguration, MotorMount
+from ...model import MOTOR_MASS_MISSING, STORED_SIMULATION, Motor, MotorConfiguration, MotorMount
 from ...stacking import unlit_motor
 from .. import motors
 from ..delays import PLUGGED, PLUGGED_SECONDS
@@ -311,13 +311,15 @@ def stored_thrust(root, config_id: str | None, file: str = "") -> dict | None:
         if "Time" not in types or "Thrust" not in types:
             continue
         columns = [types.index(n) for n in ("Time", "Thrust", "Motor mass") if n in types]
-        rows = []
+        rows, step = [], 0.0   # step: the finest decimal the motor mass is written to (0.014 kg: 0.001, the gram)
         for dp in branch.findall("datapoint"):
             values = (dp.text or "").split(",")
             try:
                 rows.append([float(values[i]) for i in columns])
             except (ValueError, IndexError):
                 continue
+            if len(columns) == 3:
+                step = min(step or math.inf, _written_step(values[columns[2]]))
         ignition = min((float(e.get("time", "nan")) for e in branch.findall("event")
                         if e.get("type") == "ignition"), default=0.0)
         data = np.array([r for r in rows if r[0] >= ignition and all(map(math.isfinite, r))])
@@ -337,8 +339,19 @@ def stored_thrust(root, config_id: str | None, file: str = "") -> dict | None:
         for value in data[:, 2:].ravel():
             limits.check("motor_mass", value, file, f"{where} Motor mass")
         return {"simulation": (sim.findtext("name") or "").strip(), "time": data[:, 0] - ignition,
-                "thrust": data[:, 1], "motor_mass": data[:, 2] if len(columns) == 3 else None}
+                "thrust": data[:, 1], "motor_mass": data[:, 2] if len(columns) == 3 else None,
+                "mass_step": step if math.isfinite(step) else 0.0}
     return None
+
+
+def _written_step(text: str) -> float:
+    """The step of the last digit a number is written to ("0.014": 0.001, "1.4E-2": 0.001); inf for none."""
+    from decimal import Decimal, InvalidOperation
+    try:
+        exponent = Decimal(text.strip()).as_tuple().exponent
+    except InvalidOperation:
+        return math.inf
+    return 10.0 ** exponent if isinstance(exponent, int) else math.inf
 
 
 def _from_ignition(data, ignition: float):
@@ -381,12 +394,13 @@ def _thrust_mismatch(motor: Motor, stored: dict) -> float:
 def _stored_motor(stored: dict, like: Motor) -> Motor:
     """The motor OpenRocket flew, from its stored thrust and motor mass (proportional burn between them); the
     bundled curve ``like`` gives the size, the delays and, when no mass was stored, the masses."""
-    total, burnout = like.total_mass, like.burnout_mass
+    total, burnout, step = like.total_mass, like.burnout_mass, like.mass_step
     if stored["motor_mass"] is not None and stored["motor_mass"][0] > stored["motor_mass"][-1] > 0:
         total, burnout = float(stored["motor_mass"][0]), float(stored["motor_mass"][-1])
+        step = stored.get("mass_step", 0.0)   # (OpenRocket writes them to the gram: 14 → 10 g)
     return replace(like, propellant_mass=total - burnout, total_mass=total, mass_curve=None, cg_curve=None,
                    time=tuple(map(float, stored["time"])), thrust=tuple(map(float, stored["thrust"])),
-                   source=f"OpenRocket's stored simulation '{stored['simulation']}'")
+                   source=f"{STORED_SIMULATION} '{stored['simulation']}'", mass_step=step)
 
 
 def _offers(motor: Motor, delay: float) -> bool:
