@@ -132,3 +132,28 @@ def test_a_stored_number_s_step_is_the_last_digit_it_is_written_to():
     from windtunnel.inputs.ork.motor import _written_step
     assert _written_step("0.014") == pytest.approx(0.001) and _written_step("1.4E-2") == pytest.approx(0.001)
     assert _written_step("0.0143") == pytest.approx(0.0001) and _written_step("x") == float("inf")
+
+
+@pytest.mark.parametrize("typed, meant", [("H128-14A", "H128W-14A"), ("H128-14", "H128W-14"), ("H128", "H128W")])
+def test_a_designation_missing_its_propellant_letter_is_offered_with_its_delay(run_cli, typed, meant):
+    """"H128-14A" had no suggestion (its delay read as part of the name); "H128" had "did you mean H128W?"."""
+    from conftest import EXAMPLES
+    code, _, err = run_cli("analyze", EXAMPLES / "alpha.toml", "--motor", typed)
+    assert code == 2 and f"no motor '{typed}' in the bundled library; did you mean {meant}?" in err
+
+
+def test_a_motor_the_catalogue_names_adjustable_is_drilled_whatever_it_is_called():
+    """thrustcurve.org's AeroTech G125T-14A lists only its 14 s, AeroTech's adjustable delay: "G125T-10" was refused
+    ("no bundled G125T offers a 10 s delay") and "G125T-14A" flown as if no shorter delay could be had. The
+    H128W's files list 6, 10 and 14 s and name none adjustable: "H128W-14" is the 14 s of those, "H128W-14A" the
+    adjustable reload (the flyer's A)."""
+    from windtunnel.inputs import motors
+    motor, delay = motors.find("G125T-10")
+    assert (motor.adjustable, delay) == (14.0, 10.0)
+    assert motors.find("G125T-14A")[0].adjustable == 14.0 and motors.find("G125T-14A")[1] == 14.0
+    assert motors.find("G125T")[0].adjustable == 14.0
+    with pytest.raises(KeyError):
+        motors.find("G125T-16")
+    assert motors.find("H128W-14")[0].adjustable is None and motors.find("H128W-14A")[0].adjustable == 14.0
+    cesaroni = motors.find("24-E22-SS-13A")[0]   # its file lists the adjustment tool's settings: offered as listed
+    assert cesaroni.adjustable is None and cesaroni.delays == ("4", "6", "8", "10", "13")

@@ -33,14 +33,15 @@ def test_the_bundled_example_is_announced_once(run_cli, command):
 
 
 def test_an_orks_motors_given_per_stage_fly_and_analyse(run_cli):
-    """README: `analyze two-stage.ork --motor 1=I357T-14 --motor 2=H148R-0` was refused ("stage 2 is not in the
-    design (stages 1–1)"): the upper configuration (stage 1 alone) was read with the booster's motor too."""
-    specs = ("--motor", "1=I357T-14", "--motor", "2=H148R-0")
+    """README: `analyze two-stage.ork --motor 1=I357T-14 --motor 2=H148R` was refused ("stage 2 is not in the
+    design (stages 1–1)"): the upper configuration (stage 1 alone) was read with the booster's motor too. (The
+    H148R is made with 6, 11 and 14 s, no 0: its .eng's lone 0 is RASP's placeholder.)"""
+    specs = ("--motor", "1=I357T-14", "--motor", "2=H148R")
     code, out, err = run_cli("analyze", TWO_STAGE, *specs)
     assert code == 0, err
     stage_1 = next(line for line in out.splitlines() if line.strip().startswith("stage 1 after separation"))
     assert "I357T" in stage_1
-    assert "staged H148R-0 → I357T" in out
+    assert "staged H148R → I357T" in out
     code, out, err = run_cli("fly", TWO_STAGE, *specs)
     assert code == 0, err
     assert re.search(r"motor H148R ignites at 0\.00 s", out) and re.search(r"motor I357T, ignites at", out), out

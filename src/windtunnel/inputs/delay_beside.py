@@ -54,6 +54,20 @@ def adjustable_seconds(designation: str) -> float | None:
     return float(m["seconds"]) if m else None
 
 
+def with_named_adjustable(motor):
+    """``motor`` adjustable (``Motor.adjustable``: made with every delay up to its longest) where its own file's
+    designation names an adjustable delay and the file lists no other: thrustcurve.org's AeroTech G125T-14A,
+    G25W-10A, H115DM-14A, I500T-14A and K456DM-14A list only their 14 (10) s, the delay AeroTech ships for its
+    drilling tool. A file that lists the settings ("24-E22-SS-13A": 13-10-8-6-4, Cesaroni's adjustment tool's) is
+    offered them as listed. As its file reads it, "G125T-10" was refused (no 10 s delay) and "G125T-14A" judged
+    as if no shorter delay could be had."""
+    from dataclasses import replace
+    longest = adjustable_seconds(motor.designation)
+    if longest is None or motor.adjustable is not None or any(s != longest for s in seconds(motor.delays)):
+        return motor
+    return replace(motor, adjustable=longest)
+
+
 def plugged_only(motor) -> bool:
     """Whether ``motor`` is sold plugged only ("C6-P" as found, the AeroTech D2.3): no charge to fire a delay."""
     return bool(motor.delays) and all(d == PLUGGED for d in motor.delays)

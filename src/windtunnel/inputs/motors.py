@@ -16,6 +16,7 @@ from .. import limits, units
 from ..errors import InputError
 from ..model import Motor
 from .curve import cut_short, in_time_order, later_of_repeated_times, unclosed
+from .delay_beside import adjustable_seconds, with_named_adjustable
 from .delays import PLUGGED, delays_text, merged, normalise_delays, placeholder, read_delays
 from .files import is_number
 from .stated_burn import drawn_to_certified
@@ -177,12 +178,11 @@ def _make_motor(header: list[str], points: list[tuple[float, float]], lines: lis
         notes += (unclosed(times[-1], thrusts[-1], source, f"motor {name}"),) if cut_short(thrusts) else ()
         times.append(times[-1] + 1e-3)
         thrusts.append(0.0)
-    return physical(Motor(designation=name, manufacturer=maker_name(maker),
-                          diameter=float(dia) / 1000.0, length=float(length) / 1000.0,
-                          delays=_header_delays(name, delays, source, where), propellant_mass=prop_kg,
-                          total_mass=total_kg,
-                          time=tuple(times), thrust=tuple(thrusts), source=source, notes=notes,
-                          stated_burn=times[-1] if drawn_to_certified(comments) else None), source, where)
+    return physical(with_named_adjustable(Motor(
+        designation=name, manufacturer=maker_name(maker), diameter=float(dia) / 1000.0, length=float(length) / 1000.0,
+        delays=_header_delays(name, delays, source, where), propellant_mass=prop_kg, total_mass=total_kg,
+        time=tuple(times), thrust=tuple(thrusts), source=source, notes=notes,
+        stated_burn=times[-1] if drawn_to_certified(comments) else None)), source, where)
 
 
 _NAMED_SECONDS = re.compile(r"-(?P<seconds>\d+(?:\.\d+)?)$")   # a designation naming its own delay: "C6-0", "B4-4"
@@ -405,6 +405,10 @@ def _find_reading(text: str, manufacturer: str | None) -> tuple[Motor, float | N
                            f"{', '.join(seconds)} s)")
         raise KeyError(text)
     base, delay = reading.base, reading.delay
+    # a library designation naming its adjustable delay ("G125T-14A") names the delay it is shipped with, as the
+    # same delay read off the name ("H128W-14A": H128W, 14 s) does
+    shipped = delay is None and base.upper() == text.upper() and adjustable_seconds(text) is not None
+    delay = adjustable_seconds(text) if shipped else delay
     candidates = [_with_lettered_case(m) for m in _with_product_delays(candidates)]
     if reading.plugged:   # sold plugged, else a reload (or a hybrid) flown plugged, else one of a case not known
         from .delay_beside import FLOWN_PLUGGED, as_plugged
@@ -424,7 +428,7 @@ def _find_reading(text: str, manufacturer: str | None) -> tuple[Motor, float | N
             raise KeyError(f"{text}: no bundled {maker}{base} offers a {delay:g} s delay (delays: "
                            f"{_offered(candidates)})")
         flown = _chosen(with_delay[0], candidates[0], text, f"offers no {delay:g} s delay", manufacturer)
-        flown = replace(flown, adjustable=delay) if _adjustable_named(text) else flown
+        flown = replace(flown, adjustable=delay) if _adjustable_named(text) and not shipped else flown
         return _with_namesakes(flown, with_delay, text), delay
     return _with_namesakes(candidates[0], candidates, text), delay
 
@@ -494,7 +498,6 @@ def _lettered_case(maker: str, diameter_mm: int, base: str) -> str:
 
 def _adjustable_named(text: str) -> bool:
     """Whether ``text`` names an adjustable delay ("H128W-14A": 14 s, drilled shorter; inputs/delay_beside.py)."""
-    from .delay_beside import adjustable_seconds
     return adjustable_seconds(text) is not None
 
 
@@ -616,11 +619,27 @@ def not_found(exc: KeyError, designation: str, listing: str = "windtunnel motors
                                                                                    maker):
             return (f"no motor {designation!r} in the bundled library; did you mean {maker + ' ' if maker else ''}"
                     f"{glued[:-cut]}-{glued[-cut:]}?{after}")
-    near = motor_names.similar(base, _by_base()) if base else []
+    near = _similar_named(text, maker)
     if near:
         return f"no motor {designation!r} in the bundled library; did you mean {' or '.join(near[:3])}?{after}"
     return (f"no motor {designation!r} in the bundled library: give its thrust-curve file instead (.eng or .rse, "
             f"from thrustcurve.org){after}")
+
+
+def _similar_named(text: str, maker: str | None) -> list[str]:
+    """The library's designations ``text`` is short of letters of (``motor_names.similar``: "H128" → H128W), each
+    with the delay it was written with where one is ("H128-14A" → H128W-14A, as ``motor_names.readings`` reads the
+    delay), and only where that names a motor; the designation alone for a name without a delay."""
+    from . import motor_names
+    for reading in motor_names.readings(text.strip(), split_designation):
+        if not text.strip().upper().startswith(reading.base.upper()):
+            continue   # (a reading that moves a maker's letters: "1/2A3-4T" read as 1/2A3T)
+        rest = text.strip()[len(reading.base):]
+        near = [f"{b}{rest}" for b in motor_names.similar(reading.base, _by_base())]
+        near = [n for n in near if not rest or _names_a_motor(n, maker)]
+        if near:
+            return near
+    return []
 
 
 def _names_a_motor(text: str, maker: str | None) -> bool:
@@ -640,7 +659,9 @@ def _delay_order(delay: str) -> tuple:
 
 
 def _offers_delay(motor: Motor, delay: float) -> bool:
-    return any(d.replace(".", "", 1).isdigit() and float(d) == delay for d in motor.delays)
+    """Whether ``motor`` is made with ``delay``: one it lists, or one an adjustable delay drills down to."""
+    return any(d.replace(".", "", 1).isdigit() and float(d) == delay for d in motor.delays) or \
+        (motor.adjustable is not None and 0 < delay <= motor.adjustable)
 
 
 def search(query: str = "", diameter: float | None = None) -> list[Motor]:

@@ -14,6 +14,7 @@ from dataclasses import replace
 
 from ..errors import InputError
 from ..model import Motor
+from .delay_beside import with_named_adjustable
 from .delays import read_delays
 from .curve import cut_short, in_time_order, later_of_repeated_times, unclosed
 from .motors import maker_name, physical
@@ -96,13 +97,13 @@ def _engine(el, source: str, index: int) -> Motor:
     empty = _mass_column_empty([p[2] for p in points], total, prop, source, where) if tabulated else 0.0
     if cg_given:
         _check_cg_column([p[3] for p in points], length, source, where)
-    motor = physical(Motor(designation=code, manufacturer=maker_name(el.get("mfg", "")), diameter=dia,
+    motor = physical(with_named_adjustable(Motor(designation=code, manufacturer=maker_name(el.get("mfg", "")), diameter=dia,
                            length=length, delays=read_delays(el.get("delays") or "", source, f"{where} delays"),
                            propellant_mass=prop, total_mass=total, time=tuple(p[0] for p in points),
                            thrust=tuple(p[1] for p in points), source=source,
                            mass_curve=tuple(min(empty + p[2] / 1000, total) for p in points) if tabulated else None,
                            cg_curve=tuple(p[3] / 1000 for p in points) if cg_given else None,
-                           notes=notes, case=case_of(el.get("Type") or "")), source, where)
+                           notes=notes, case=case_of(el.get("Type") or ""))), source, where)
     return _with_stated_burn(motor, el, source, where)
 
 
