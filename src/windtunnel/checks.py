@@ -55,8 +55,9 @@ from .flight.vehicle import rail_short
 from .inputs.delays import PLUGGED, delays_text
 from .limits import SAFETY_CODE_WIND
 from .model import PARACHUTE_CD
-from .plausibility import MASS_UNSAID, mass_unit_slip, motor_curve, review, stage_motor_position, written_unit
-from .safety_code import classify
+from .plausibility import (MASS_UNSAID, mass_unit_slip, motor_curve, outweighing_slip, review, stage_motor_position,
+                           written_unit)
+from .safety_code import LAUNCH_MASS, classify
 from .sentences import capitalised
 
 THRUST_TO_WEIGHT_WARN = 5.0     # NAR / Tripoli practice: at least 5:1 for a straight climb off the rail
@@ -575,6 +576,11 @@ def _departure(a, checks, launch_of, wind_limit: float, launch_cg) -> list[Check
     if not judged:
         return []
     status, value, number, message = judged
+    if status != "pass" and motor is not None:   # bare masses read in kg for want of a units mass: that unit first
+        lighter = _lighter(a, motor.motor, launch_of().rail_length)
+        hint = outweighing_slip(a.rocket, lambda shed: lighter(shed)[0] >= RAIL_SPEED_GUIDELINE and
+                                 lighter(shed)[1] >= THRUST_TO_WEIGHT_WARN)
+        message = _unit_first(message, hint)
     return [Check("departure", status, value, f"≤ {PATH_WARN:g}° turn", number, PATH_WARN, "deg", message,
                   "at_most")]
 
@@ -812,6 +818,7 @@ def _motor(a, rail, rail_length: float) -> list[Check]:
     t_end = rail.time if rail is not None else motor.burn_time
     ratio = _average_thrust(motor, t_end) / weight if weight > 0 else math.inf
     out, speed = [], "" if rail is None else sided(rail.speed, RAIL_SPEED_GUIDELINE, 1, "at_least")
+    lighter = _lighter(a, motor, rail_length)
     if rail is None:
         # bare masses read in kg for want of a units mass (the Big Bertha's ounces, 820 g on a C6): that unit first
         hint = mass_unit_slip(rocket, lambda shed: _average_thrust(motor, t_end) > (a.launch.mass - shed) * G0)
@@ -827,10 +834,12 @@ def _motor(a, rail, rail_length: float) -> list[Check]:
                          rail.speed, RAIL_SPEED_GUIDELINE, "m/s",
                          f"It leaves the {rail_length:.3g} m rail at {speed} m/s unguided: {short}."))
     elif rail.speed < RAIL_SPEED_GUIDELINE:
+        hint = outweighing_slip(rocket, lambda shed: lighter(shed)[0] >= RAIL_SPEED_GUIDELINE)
         out.append(Check("rail_exit_speed", "warn", f"{speed} m/s", f"≥ {RAIL_SPEED_GUIDELINE:g} m/s",
                          rail.speed, RAIL_SPEED_GUIDELINE, "m/s",
-                         f"It leaves the {rail_length:.3g} m rail at {speed} m/s, below the "
-                         f"{RAIL_SPEED_GUIDELINE:g} m/s guideline: use a longer rail or a motor with more thrust."))
+                         _unit_first(f"It leaves the {rail_length:.3g} m rail at {speed} m/s, below the "
+                                     f"{RAIL_SPEED_GUIDELINE:g} m/s guideline: use a longer rail or a motor with more "
+                                     "thrust.", hint)))
     else:
         out.append(Check("rail_exit_speed", "pass", f"{speed} m/s", f"≥ {RAIL_SPEED_GUIDELINE:g} m/s",
                          rail.speed, RAIL_SPEED_GUIDELINE, "m/s",
@@ -840,11 +849,36 @@ def _motor(a, rail, rail_length: float) -> list[Check]:
              "wind-prone departure", "pass": f"at least {THRUST_TO_WEIGHT_WARN:g}"}
     # (beside the nearer of its two limits: 1.0004 is no "1.0", which "cannot climb"; 4.9987 no "5.0")
     shown = nearest(ratio, ((1.0, "at_most"), (THRUST_TO_WEIGHT_WARN, "at_least")), 1)
+    hint = outweighing_slip(rocket, lambda shed: lighter(shed)[1] >= THRUST_TO_WEIGHT_WARN) \
+        if status != "pass" and rail is not None else None
     out.append(Check("thrust_to_weight", status, shown, f"≥ {THRUST_TO_WEIGHT_WARN:g}", ratio,
                      THRUST_TO_WEIGHT_WARN, "",
-                     f"Thrust-to-weight {shown} (the {motor.designation}'s average thrust until rail exit over "
-                     f"the lift-off weight): {words[status]}."))
+                     _unit_first(f"Thrust-to-weight {shown} (the {motor.designation}'s average thrust until rail exit "
+                                 f"over the lift-off weight): {words[status]}.", hint)))
     return out
+
+
+def _unit_first(message: str, hint: str | None) -> str:
+    """``message`` after the mass unit's ``hint`` (``mass_unit_slip``'s; None: ``message`` as it is): where bare masses
+    read in kg make it so, the unit is the likelier slip than its remedy's."""
+    if hint is None:
+        return message
+    return f"{capitalised(MASS_UNSAID)}; {hint} As read, {message[:1].lower()}{message[1:]}"
+
+
+def _lighter(a, motor, rail_length: float):
+    """shed kg → (rail-exit speed m/s, thrust-to-weight to there) of ``a``'s rocket that much lighter (its bare
+    masses read in another unit, ``mass_unit_slip``'s), each shed flown once, from the rail in the site's air."""
+    found = {}
+    def of(shed: float) -> tuple[float, float]:   # (made only when asked: a sweep's every variant has its motor checks)
+        if shed not in found:
+            from .flight.rail import Launch, lighter_rail_exit
+            exit_ = lighter_rail_exit(a.rocket, Launch(rail_length, atmosphere=air_of(a.extras.get("site"))), shed)
+            weight = (a.launch.mass - shed) * G0
+            found[shed] = (0.0, 0.0) if exit_ is None or not weight > 0 else \
+                (exit_[1], _average_thrust(motor, exit_[0]) / weight)
+        return found[shed]
+    return of
 
 
 def _average_thrust(motor, t_end: float) -> float:
@@ -1307,8 +1341,11 @@ def _safety_code(a) -> list[Check]:
     a.extras["safety_code"] = found.to_dict()
     if a.rocket.motor is None and found.rocket_class is None:
         return []
-    code = Check("safety_code", "warn" if found.rocket_class is None or found.beyond else "info", *found.words,
-                 None, None, "", found.sentence)
+    # high power by its lift-off mass alone, where bare masses read in g or oz are within a model rocket's
+    hint = outweighing_slip(a.rocket, lambda shed: found.launch_mass - shed <= LAUNCH_MASS) \
+        if found.exceeds == ("launch_mass",) else None
+    code = Check("safety_code", "warn" if found.rocket_class is None or found.beyond or hint else "info", *found.words,
+                 None, None, "", _unit_first(found.sentence, hint))
     weight = liftoff_weight(a.rocket, _lift_off_mass(a))
     return [code] + ([weight] if weight is not None else [])
 
@@ -1319,10 +1356,10 @@ def liftoff_weight(rocket, launch_mass: float | None) -> Check | None:
     found = _class_of(rocket, launch_mass)
     if found.rocket_class != "high_power" or found.launch_mass is None or rocket.motor is None:
         return None
-    return _liftoff_weight(found)
+    return _liftoff_weight(found, rocket)
 
 
-def _liftoff_weight(found) -> Check:
+def _liftoff_weight(found, rocket) -> Check:
     """A high-power rocket's lift-off weight against the average thrust of the motors lit on the pad: the NAR High
     Power Rocket Safety Code allows a third of it at most (safety_code.HIGH_POWER_THRUST_TO_WEIGHT); a 2.09 kg
     rocket on an H55W (58.6 N) read GO."""
@@ -1336,9 +1373,11 @@ def _liftoff_weight(found) -> Check:
     if ratio >= LEAST:
         return Check("liftoff_weight", "pass", sided(ratio, LEAST, 1, "at_least"), f"≥ {LEAST:g}", ratio, LEAST, "",
                      f"{said}: at least {LEAST:g}, as the NAR High Power Rocket Safety Code asks.", "at_least")
+    hint = outweighing_slip(rocket, lambda shed: thrust >= LEAST * (found.launch_mass - shed) * G0)
     return Check("liftoff_weight", "fail", sided(ratio, LEAST, 1, "at_least"), f"≥ {LEAST:g}", ratio, LEAST, "",
-                 f"{said}: the NAR High Power Rocket Safety Code allows a lift-off weight of a third of it at most "
-                 f"({thrust / LEAST / G0:.2f} kg): a lighter rocket or a motor with more thrust.", "at_least")
+                 _unit_first(f"{said}: the NAR High Power Rocket Safety Code allows a lift-off weight of a third of it "
+                             f"at most ({thrust / LEAST / G0:.2f} kg): a lighter rocket or a motor with more thrust.",
+                             hint), "at_least")
 
 
 def _off(err: float) -> str:

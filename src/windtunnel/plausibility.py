@@ -124,12 +124,12 @@ def review(rocket: Rocket) -> tuple[Finding, ...]:
         return (*_size(rocket), *motor_fit(rocket), *motor_curve(rocket), *motor_mass(rocket), *_fins(rocket),
                 *_body(rocket), *_steps(rocket),
                 *_crammed(rocket.body, rocket.masses, written_unit(rocket)),   # (its --with file's masses)
-                *_twin_masses(rocket))
+                *_twin_masses(rocket), *heavy_part(rocket))
     ahead, after = _unfinned(_Unfinned(rocket.body, rocket.length, rocket.motor, rocket.length_unit, rocket.source,
                                        rocket.unlit_motors, rocket.pod_motors))
     return (*ahead, *motor_mass(rocket), *_density(rocket), *_fins(rocket), *_tube_fins(rocket), *after,
             *_steps(rocket), *_solid_shells(rocket), *_guides(rocket), *_pods(rocket), *_featherweights(rocket),
-            *_crammed(rocket.body, rocket.masses, written_unit(rocket)), *_twin_masses(rocket))
+            *_crammed(rocket.body, rocket.masses, written_unit(rocket)), *_twin_masses(rocket), *heavy_part(rocket))
 
 
 class _Unfinned(NamedTuple):
@@ -370,22 +370,78 @@ def mass_unit_hint(length_unit: str, readings: list[str]) -> str:
             + "".join(f' (or mass = "{u}")' for u in readings[1:]) + "?")
 
 
+def bare_parts(rocket: Rocket) -> list:
+    """The rocket's parts (``mass.Part``) whose masses were written as bare numbers in a file whose units give no
+    mass (read as kg)."""
+    from .mass import structure_parts
+    return [p for p in structure_parts(rocket) if getattr(p.source, "bare_kg", False)
+            or getattr(getattr(p.source, "structure", None), "bare_kg", False)]
+
+
 def bare_kg(rocket: Rocket) -> float:
     """The kg of the rocket's masses written as bare numbers in a file whose units give no mass (read as kg)."""
-    from .mass import structure_parts
-    return sum(p.mass for p in structure_parts(rocket) if getattr(p.source, "bare_kg", False)
-               or getattr(getattr(p.source, "structure", None), "bare_kg", False))
+    return sum(p.mass for p in bare_parts(rocket))
 
 
 def mass_unit_slip(rocket: Rocket, fits) -> str | None:
     """The hint to write a mass unit (``mass_unit_hint``) where the rocket's bare kg masses make it implausible and
     another reading of them does not: ``fits(kg)`` says whether it is plausible with that many kg taken off it.
-    None: no bare masses, or no reading that fits."""
-    bare, unit = bare_kg(rocket), written_unit(rocket)
+    None: no bare masses, or no reading that fits. A reading that makes a bare mass lighter than anything a rocket
+    carries (FEATHER: 0.012 for a 12 g chute, meant in kg, read as 12 mg) is no reading of them."""
+    parts, unit = bare_parts(rocket), written_unit(rocket)
+    bare = sum(p.mass for p in parts)
     if not bare > 0 or unit is None:
         return None
-    read = mass_readings(unit, lambda kg_per: fits(bare * (1.0 - kg_per)))
+    lightest = min(p.mass for p in parts if p.mass > 0)
+    read = mass_readings(unit, lambda kg_per: lightest * kg_per >= FEATHER and fits(bare * (1.0 - kg_per)))
     return mass_unit_hint(unit, read) if read else None
+
+
+HEAVIEST = 3.0   # times the rest of the rocket, its motor too: no part a rocket carries outweighs it so (an
+                 # Egglofter's egg, a heavy payload, is about half of the rest; a nose weight a fraction)
+
+
+def _launch_kg(rocket: Rocket) -> float:
+    """The rocket's mass at lift-off, kg: its structure and its motor."""
+    from .mass import motor_part, structure_parts
+    motor = motor_part(rocket, None)
+    return sum(p.mass for p in structure_parts(rocket)) + (motor.mass if motor is not None else 0.0)
+
+
+def outweighing_slip(rocket: Rocket, fits) -> str | None:
+    """``mass_unit_slip`` where the bare masses also outweigh the rest of the rocket (its motor too) HEAVIEST times:
+    a check merely near its limit (a rail exit at 13.9 m/s with a 60 g payload written 0.06) is no sign of a slip
+    of the unit by itself; 0.3 oz of parachute read as 300 g on a 42 g kit is."""
+    bare = bare_kg(rocket)
+    if not bare > HEAVIEST * (_launch_kg(rocket) - bare):
+        return None
+    return mass_unit_slip(rocket, fits)
+
+
+def heavy_part(rocket: Rocket) -> list[Finding]:
+    """A part whose mass, a bare number read in kg for want of a units mass, is over HEAVIEST times the rest of the
+    rocket where its unit's other readings are not: that unit is the slip to name (a 0.3 oz parachute's
+    `mass = 0.3` in an inch file read 300 g, 7 times the rest of a BT-50 kit: a margin of 7.53 cal for 3.04, and
+    "use a longer rail or a motor with more thrust")."""
+    parts = bare_parts(rocket)
+    if not parts:
+        return []
+    total, motor = _launch_kg(rocket), rocket.motor is not None
+    heaviest, bare = max(parts, key=lambda p: p.mass), sum(p.mass for p in parts)
+    rest = total - heaviest.mass
+    if not heaviest.mass > HEAVIEST * rest:
+        return []
+    def fits(shed: float) -> bool:   # each bare mass read in another unit: ``shed`` of them taken off, in proportion
+        part = heaviest.mass * (1.0 - shed / bare)
+        return part <= HEAVIEST * (total - shed - part)
+    hint = mass_unit_slip(rocket, fits)
+    if hint is None:
+        return []
+    times = heaviest.mass / rest if rest > 0 else math.inf
+    return [Finding("size", "warn", f"{times:.3g} ×", f"≤ {HEAVIEST:g} × the rest",
+                    f"{MASS_UNSAID}: '{heaviest.name}' is {units.plain(heaviest.mass)} kg, {times:.3g} times the rest "
+                    f"of the rocket ({units.mass_words(rest)}{' with its motor' if motor else ''}); {hint}", times,
+                    HEAVIEST, "", "at_most")]
 
 
 def _room_around(body: tuple[BodySegment, ...], x: float, lo: float, hi: float) -> float:

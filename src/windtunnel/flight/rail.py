@@ -293,3 +293,17 @@ def rail_exit_into(extras: dict, rocket: Rocket, rail_length: float = 1.0, launc
     lines.append(f"rail exit ({rail_length:.3g} m rail): {speed} m/s at {state.time:.2f} s{margin}"
                  + (f"; {short}" if short else ""))
     return state
+
+
+def lighter_rail_exit(rocket: Rocket, launch: Launch, shed: float) -> tuple[float, float] | None:
+    """(time s, speed m/s) at rail exit of ``rocket`` flown ``shed`` kg lighter, in ``launch``'s air: its bare
+    masses read in another unit (plausibility.mass_unit_slip's reading, whether it departs as the guideline asks).
+    None: it never leaves the rail even so."""
+    from .vehicle import Vehicle, structure_mass
+    base = vehicle_of(rocket, launch.atmosphere)
+    v = Vehicle(rocket, base.drag, launch.atmosphere, structure_mass(rocket) - shed)
+    try:
+        state = _rail_rk4(v, v.rail_travel(launch.rail_length), *direction(launch.angle))
+    except ValueError:
+        return None
+    return None if state is None else (state[0], math.hypot(state[1][2], state[1][3]))

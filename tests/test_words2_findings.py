@@ -1,0 +1,107 @@
+"""The words2 fixer's findings: a bare mass read in kg named wherever it is the slip; no fin roll for a finless
+mesh; the names people write for materials, shapes and fractions; fly's warnings said alike."""
+import windtunnel
+from windtunnel.checks import assess, headline
+
+UNSAID = "No mass unit is given (units has no mass), so bare masses are read in kg"
+OUNCES = 'did you mean units = { length = "in", mass = "oz" } (or mass = "g")?'
+
+# recheck14's BT-50 kit in inches: a parachute's `mass = 0.3` meant as ounces, read as 300 g
+KIT = """
+name = "BT-50 kit, inches"
+units = { length = "in" }
+[[component]]
+kind = "nose"
+shape = "ogive"
+length = 3.5
+diameter = 0.976
+material = "polystyrene"
+thickness = "1/16 in"
+[[component]]
+kind = "body"
+length = 12
+diameter = 0.976
+thickness = 0.021
+material = "cardboard"
+[[fins]]
+count = 3
+root_chord = 2.5
+tip_chord = 1.25
+span = 2
+sweep = 1.25
+thickness = "3/32 in"
+material = "balsa"
+[motor]
+designation = "C6-5"
+mount_diameter = 0.736
+[recovery]
+kind = "parachute"
+diameter = 12
+[[mass]]
+name = "chute"
+mass = 0.3
+position = 5
+"""
+
+# a 29 mm rocket on a G80 (a model rocket's motor) whose 1.6 oz payload read as 1.6 kg makes it high power by mass
+G80 = KIT.replace("0.976", "1.6").replace("C6-5", "G80").replace("0.736", "1.2").replace(
+    'name = "chute"\nmass = 0.3', 'name = "payload"\nmass = 1.6').replace("length = 12", "length = 30")
+
+
+def _checks(path):
+    a = assess(windtunnel.analyze(windtunnel.load(path)))
+    return a, {c.name: c for c in a.checks}
+
+
+def test_a_bare_mass_far_heavier_than_the_rest_names_the_mass_unit_first(write_design):
+    """The kit's 0.3 (oz) read as 300 g was NO-GO with "use a longer rail or a motor with more thrust", the units
+    never named. Each check whose advice the slip makes wrong names the unit first, the ready line too."""
+    a, checks = _checks(write_design(KIT))
+    assert checks["size"].status == "warn"
+    assert checks["size"].message == (f"{UNSAID}: 'chute' is 0.3 kg, 7.23 times the rest of the rocket (41.5 g with "
+                                      f"its motor); {OUNCES}")
+    assert checks["rail_exit_speed"].message == (f"{UNSAID}; {OUNCES} As read, it leaves the 1 m rail at 4.1 m/s, "
+                                                 "below the 15 m/s guideline: use a longer rail or a motor with more "
+                                                 "thrust.")
+    assert checks["thrust_to_weight"].message.startswith(f"{UNSAID}; {OUNCES} As read, thrust-to-weight 1.8 ")
+    assert checks["departure"].status == "fail"
+    assert headline(a).startswith(f"{UNSAID}; {OUNCES} As read, leaving the rail at 4.1 m/s")
+
+
+def test_the_mass_written_with_its_unit_is_no_slip(write_design):
+    """The same parachute written "0.3 oz": no heavy part, and it leaves the rail at 19.9 m/s."""
+    a, checks = _checks(write_design(KIT.replace("mass = 0.3\n", 'mass = "0.3 oz"\n')))
+    assert "size" not in checks
+    assert checks["rail_exit_speed"].status == "pass" and checks["rail_exit_speed"].value == "19.9 m/s"
+    assert not any("mass unit" in c.message for c in a.checks)
+
+
+def test_a_mass_meant_in_kg_gets_no_hint_where_grams_make_it_lighter_than_anything_carried(write_design):
+    """A payload of 0.06 (kg, as the file reads it) on a slow C6: read in g it would be 0.06 g, lighter than a strip
+    of tape, so no unit is named; the remedy stays the rail's or the motor's."""
+    a, checks = _checks(write_design(KIT.replace("mass = 0.3\n", "mass = 0.06\n")))
+    assert checks["rail_exit_speed"].status == "warn"
+    assert checks["rail_exit_speed"].message.startswith("It leaves the 1 m rail at")
+    assert not any("mass unit" in c.message for c in a.checks)
+
+
+def test_a_model_rocket_high_power_by_its_bare_kg_mass_alone_names_the_unit(write_design):
+    """1.6 (oz) read as 1.6 kg on a G80: "A high-power rocket (NFPA 1127): … kg at lift-off (over 1,500 g); its
+    flyer needs Level 1 certification", info, no word of the mass unit."""
+    a, checks = _checks(write_design(G80))
+    code = checks["safety_code"]
+    assert code.status == "warn"
+    assert code.message.startswith(f"{UNSAID}; {OUNCES} As read, a high-power rocket (NFPA 1127): 1.75 kg at "
+                                  "lift-off (over 1,500 g)")
+    _, said = _checks(write_design(G80.replace("mass = 1.6\n", 'mass = "1.6 kg"\n')))
+    assert said["safety_code"].status == "info" and said["safety_code"].message.startswith("A high-power rocket")
+
+
+def test_a_high_power_lift_off_weight_over_a_third_of_the_thrust_names_the_unit(write_design):
+    """An I195 rocket whose 7 (oz) payload reads 7 kg: 2.6 times its weight, "a lighter rocket or a motor with more
+    thrust" alone."""
+    design = G80.replace("G80", "I195WT").replace("1.2", "1.5").replace('"1.6"', '"2.1"').replace(
+        "diameter = 1.6", "diameter = 2.1").replace("mass = 1.6\n", "mass = 7\n")
+    _, checks = _checks(write_design(design))
+    assert checks["liftoff_weight"].status == "fail"
+    assert checks["liftoff_weight"].message.startswith(f"{UNSAID}; {OUNCES} As read, the I195WT averages ")
