@@ -1,5 +1,9 @@
 """The words2 fixer's findings: a bare mass read in kg named wherever it is the slip; no fin roll for a finless
 mesh; the names people write for materials, shapes and fractions; fly's warnings said alike."""
+from pathlib import Path
+
+import pytest
+
 import windtunnel
 from windtunnel.checks import assess, headline
 
@@ -105,3 +109,53 @@ def test_a_high_power_lift_off_weight_over_a_third_of_the_thrust_names_the_unit(
     _, checks = _checks(write_design(design))
     assert checks["liftoff_weight"].status == "fail"
     assert checks["liftoff_weight"].message.startswith(f"{UNSAID}; {OUNCES} As read, the I195WT averages ")
+
+
+# --- a mesh with nothing standing out of its body of revolution names no fin roll ---------------------------------
+
+ROOT = Path(__file__).resolve().parents[1]
+REAL = next((p for p in (ROOT.parent / "shared" / "reference" / "realmesh",
+                         ROOT.parent.parent / "shared" / "reference" / "realmesh") if p.is_dir()), None)
+ROLLS = ("at a roll of", "furthest forward (", "fin roll", "drawn at a", "at roll")
+
+
+def _pdf_text(path) -> str:
+    from pypdf import PdfReader
+    return " ".join(p.extract_text() for p in PdfReader(path).pages).replace("\n", " ")
+
+
+@pytest.mark.skipif(REAL is None, reason="the reference meshes are not here")
+def test_a_mesh_nose_cone_alone_names_no_fin_roll(run_cli, tmp_path):
+    """olx_nose.stl, a nose cone alone: the report's "taken at the roll angle that puts it furthest forward (0°)" and
+    "Centre of lateral area at a roll of 0.0° (of the first fin …)", the worksheet's "Fins drawn at a 0° roll (the
+    first straight up)" and "outline at a fin roll of 0°" (any mesh was taken to turn with roll)."""
+    nose = REAL / "olx_nose.stl"
+    code, out, err = run_cli("analyze", nose, "--material", "PLA")
+    assert code == 0 and "centre of lateral area" in out, err
+    assert not [w for w in ROLLS if w in out], out
+    for command in ("report", "worksheet"):
+        code, _, err = run_cli(command, nose, "--material", "PLA", "-o", tmp_path / f"{command}.pdf")
+        assert code == 0, err
+        text = _pdf_text(tmp_path / f"{command}.pdf")
+        assert not [w for w in ROLLS if w in text], command
+
+
+def test_a_finless_mesh_with_a_lug_still_turns_with_roll(tmp_path):
+    """What the mesh reader finds standing out of the body (here a launch lug, read as "protrusion 1 (lug?)") turns
+    its side view with roll, so its roll is named; the same body without it has none to name."""
+    from windtunnel import meshing
+    from windtunnel.aero.lateral import turns_with_roll
+    text = (ROOT / "examples" / "alpha.toml").read_text()
+    finless = windtunnel.load(_write(tmp_path / "finless.toml", text[:text.index("[[fins]]")]
+                                     + text[text.index("[[mass]]"):]))
+    for lugs in (True, False):
+        path = tmp_path / f"body_{lugs}.stl"
+        path.write_bytes(meshing.stl_bytes(meshing.rocket_mesh(finless, lugs=lugs) * 1000))
+        mesh = windtunnel.load(path, units="mm", material="PLA")
+        assert not mesh.fins and bool(mesh.mesh.recognition.protrusions) == lugs
+        assert turns_with_roll(mesh) == lugs
+
+
+def _write(path, text: str):
+    path.write_text(text, encoding="utf-8")
+    return path

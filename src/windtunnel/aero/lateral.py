@@ -489,9 +489,13 @@ def plates_only(rocket: Rocket) -> bool:
 
 
 def turns_with_roll(rocket: Rocket) -> bool:
-    """Whether the side view, and so the centre of lateral area, changes with roll (fins, tube fins, pods, a mesh's
-    own outline): a body of revolution alone has no roll to name."""
-    return bool(rocket.fins or rocket.tube_fins or rocket.pods or rocket.mesh is not None)
+    """Whether the side view, and so the centre of lateral area, changes with roll (fins, tube fins, pods; a mesh's
+    fins, or whatever its reader found standing out of its body of revolution: a fin-sized plate whose outline
+    could not be cut, a pod, a lug): a body of revolution alone (a mesh's nose cone) has no roll to name."""
+    if rocket.fins or rocket.tube_fins or rocket.pods:
+        return True
+    recognition = getattr(rocket.mesh, "recognition", None)
+    return recognition is not None and bool(recognition.protrusions)
 
 
 KEPT = "lateral area"   # the key of a rocket's ``lateral_area`` in its ``kept`` (aero/lateral_chunk.py fills it)

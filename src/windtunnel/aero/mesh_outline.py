@@ -117,5 +117,7 @@ def lateral_area(rocket, mesh):
             roll = min(roll, period - roll)
         else:   # fins unevenly spaced repeat only after half a turn, and need not mirror
             roll = (fins.roll - view) % math.pi
+    elif rec.protrusions:   # no fin set: from the first part standing out (a plate not cut, a pod), as of a fin
+        roll = (rec.protrusions[0].angle - view) % math.pi
     return LateralArea(centroid=float(centroid[i]), area=float(area[i]), roll_angle=float(roll),
                        drawn=_outline(rec, boxes, view))
