@@ -159,3 +159,39 @@ def test_a_finless_mesh_with_a_lug_still_turns_with_roll(tmp_path):
 def _write(path, text: str):
     path.write_text(text, encoding="utf-8")
     return path
+
+
+# --- the names people write: materials, shapes, one-character fractions -------------------------------------------
+
+@pytest.mark.parametrize("name, table", [("glass fibre", "fibreglass"), ("Glass-Fiber", "fibreglass"),
+                                         ("GFRP", "fibreglass"), ("ABS plastic", "abs"), ("PLA plastic", "pla"),
+                                         ("PLA filament", "pla"), ("birch ply", "birch plywood"), ("ply", "plywood"),
+                                         ("Perspex", "acrylic"), ("balsa wood", "balsa")])
+def test_the_names_builders_write_are_the_tables_materials(name, table):
+    """"glass fibre" was "did you mean carbon fibre?" (it is fibreglass); "ABS plastic" unknown with no word."""
+    from windtunnel import materials
+    assert materials.known(name) == table
+
+
+@pytest.mark.parametrize("typed, inches", [("⅛ in", 0.125), ("7½ in", 7.5), ("7 ½ in", 7.5), ("7-½ in", 7.5),
+                                           ('¾"', 0.75), ("1⁄8 in", 0.125), ("-½ in", -0.5)])
+def test_one_character_fractions_are_read_as_the_ascii_ones(typed, inches):
+    """"⅛ in" was "not a number with a unit", "7½ in" "unknown length unit '½ in'"."""
+    from windtunnel import units
+    assert units.parse(typed, "length", "mm") == pytest.approx(inches * 0.0254)
+
+
+def test_a_bare_one_character_fraction_in_a_metric_file_asks_its_unit():
+    """A bare "⅛" in a mm file is no 0.125 mm: its unit is asked for, as "1/8"'s."""
+    from windtunnel import units
+    with pytest.raises(units.UnitError, match=r"'⅛' is a fraction with no unit, where a bare number is mm"):
+        units.parse("⅛", "length", "mm")
+
+
+@pytest.mark.parametrize("written, shape", [("elliptical", "ellipsoid"), ("parabola", "parabolic"),
+                                            ("von Karman ogive", "vonkarman"), ("Von Kármán Ogive", "vonkarman")])
+def test_the_shape_names_kits_write_are_the_shapes(write_design, written, shape):
+    """"elliptical", "parabola" and "von Karman ogive" were refused as unknown values (with a did-you-mean)."""
+    design = KIT.replace('mass = 0.3\n', 'mass = "0.3 oz"\n')
+    rocket = windtunnel.load(write_design(design.replace('shape = "ogive"', f'shape = "{written}"')))
+    assert rocket.body[0].shape == shape

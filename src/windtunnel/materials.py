@@ -43,9 +43,20 @@ DENSITY = {
 
 # Trade and chemical names of a material in the table: G10 and FR4 are glass-fibre epoxy laminates (NEMA LI 1
 # grades), the fibreglass fin stock is sold as; Delrin is DuPont's acetal (polyoxymethylene, POM); Lexan SABIC's
-# polycarbonate.
+# polycarbonate. Then the other names builders write: glass fibre and GFRP/GRP (glass-fibre-reinforced plastic) for
+# fibreglass, CFRP for carbon fibre, ply for plywood (aircraft ply is birch), HIPS (high-impact polystyrene, a kit
+# nose's) and styrene, Perspex/Plexiglas/PMMA for acrylic, polylactic acid for PLA, card for cardboard.
 ALIASES = {"g10": "fibreglass", "fr4": "fibreglass", "acetal": "delrin", "pom": "delrin", "polyoxymethylene": "delrin",
-           "lexan": "polycarbonate"}
+           "lexan": "polycarbonate",
+           "glass fibre": "fibreglass", "glass fiber": "fibreglass", "gfrp": "fibreglass", "grp": "fibreglass",
+           "glass reinforced plastic": "fibreglass", "fibreglass epoxy": "fibreglass", "cfrp": "carbon fibre",
+           "ply": "plywood", "birch ply": "birch plywood", "aircraft ply": "birch plywood",
+           "aircraft plywood": "birch plywood", "phenolic": "kraft phenolic", "styrene": "polystyrene",
+           "hips": "polystyrene", "perspex": "acrylic", "plexiglas": "acrylic", "plexiglass": "acrylic",
+           "pmma": "acrylic", "polylactic acid": "pla", "card": "cardboard", "stainless steel": "steel"}
+# The words after a material's name that say only what kind it is ("ABS plastic", "PLA filament"), dropped as "wood"
+# is after balsa's.
+KIND_AFTER = ("plastic", "filament")
 
 # Words for a kind of material, not a material: each has its own density (PLA 1,240 kg/m³ and polystyrene 1,050 are
 # both "plastic"; balsa 170 and birch 670 both "wood"), so the table's of that kind are named to choose from, never
@@ -77,6 +88,9 @@ def _forms(name: str, loose: bool = False) -> list[str]:
     forms = [words, words.replace(" ", "")]
     if words.endswith("wood") and words[:-4].strip():
         forms.append(words[:-4].strip())
+    *named, after = words.split(" ")
+    if named and after in KIND_AFTER:
+        forms.append(" ".join(named))
     *first, last = words.split(" ")
     if loose and first:
         import difflib

@@ -20,10 +20,15 @@ PARAMETERS = {
 
 
 # The full names a shape is written by (catalogues, OpenRocket's menu), in any case, spacing or hyphens: read as the
-# shape. A tangent ogive is the ogive at its parameter 1, a secant ogive one below 1 (``ogive_named`` holds them to it).
-# A short word ("cone") is asked about instead, with the nearest choice.
+# shape. A tangent ogive is the ogive at its parameter 1, a secant ogive one below 1 (``ogive_named`` holds them to it);
+# "elliptical" is the ellipsoid's profile (an ellipse's half, as fins' "elliptical" is its planform), "parabola" the
+# parabolic series at its K = 1 (its default), a "von Kármán ogive" (as kits sell it) the Haack series at C = 0.
+# "cone" is asked about instead, with the nearest choice: every nose is a "nose cone", so the word names no shape
+# (a conical nose's CP is at 2/3 of its length, an ogive's near 0.47: read as conical, an ogive would be misplaced).
 SPELLINGS = {"tangent ogive": "ogive", "secant ogive": "ogive", "von karman": "vonkarman", "karman": "vonkarman",
-             "ld haack": "vonkarman", "lv haack": "lvhaack", "power series": "power", "haack series": "haack"}
+             "von karman ogive": "vonkarman", "karman ogive": "vonkarman", "ld haack": "vonkarman",
+             "lv haack": "lvhaack", "power series": "power", "haack series": "haack", "elliptical": "ellipsoid",
+             "elliptic": "ellipsoid", "ellipse": "ellipsoid", "parabola": "parabolic", "parabolic series": "parabolic"}
 
 
 def spelled(raw: str) -> str | None:

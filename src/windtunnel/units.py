@@ -53,6 +53,17 @@ _SLASHED = re.compile(r"^\s*[-+]?[\d.\s-]*/")   # a slash in the number ("5 m/s"
 # inches and ounces), so its unit is asked for.
 _NO_FRACTIONS = {"m", "cm", "mm", "kg", "g"}
 FRACTION_UNIT = {"length": "in", "mass": "oz"}
+# The fractions of one character a word processor or a phone writes ("⅛ in", "7½ in"; U+2044, the fraction slash,
+# in "1⁄8"): read as the ASCII fractions they are ("1/8 in", "7 1/2 in").
+_VULGAR = {"½": "1/2", "⅓": "1/3", "⅔": "2/3", "¼": "1/4", "¾": "3/4", "⅕": "1/5", "⅖": "2/5", "⅗": "3/5", "⅘": "4/5",
+           "⅙": "1/6", "⅚": "5/6", "⅛": "1/8", "⅜": "3/8", "⅝": "5/8", "⅞": "7/8"}
+_ONE_CHARACTER = re.compile(r"(?:(?<=\d)[ -])?([" + "".join(_VULGAR) + "])")   # "7½", "7 ½" and "7-½" alike
+
+
+def _ascii_fractions(value: str) -> str:
+    """``value`` with its one-character fractions written as ASCII ones (``_VULGAR``): "7½ in" → "7 1/2 in"."""
+    typed = value.replace("\u2044", "/")
+    return _ONE_CHARACTER.sub(lambda m: (" " if typed[:m.start()][-1:].isdigit() else "") + _VULGAR[m[1]], typed)
 
 _DECIMAL_COMMA = re.compile(r"[-+]?\d*,\d+(?:[eE][-+]?\d+)?")
 # A comma that may group thousands: "1,000", "12,500" (a decimal comma too?), "1,000,000", "1,000.5" (surely).
@@ -154,7 +165,7 @@ def parse(value, kind: str, default_unit: str) -> float:
     if not isinstance(value, str):
         raise UnitError(f"expected a {kind} (a number or a string such as \"24 mm\"), got {value!r}")
     number, written = _quantity(value, EXAMPLES[kind])
-    if written is None and "/" in value and default_unit in _NO_FRACTIONS:
+    if written is None and "/" in _ascii_fractions(value) and default_unit in _NO_FRACTIONS:
         raise UnitError(f"{value!r} is a fraction with no unit, where a bare number is {default_unit}: give its "
                         f"unit (\"{value.strip()} {FRACTION_UNIT.get(kind, default_unit)}\")")
     unit = _canonical(written or default_unit)
@@ -187,17 +198,18 @@ def _quantity(value: str, example: str) -> tuple[float, str | None]:
     "1 1/2 in", "1-1/2 in"); anything else is a ``UnitError`` (``example``: a quantity of the kind to show)."""
     if "," in value:   # (a number written with a comma has one; most have none)
         refuse_decimal_comma(value)
-    if _SLASHED.match(value):
-        return _fraction(value)
+    if _SLASHED.match(typed := _ascii_fractions(value)):
+        return _fraction(typed, value)
     match = _QUANTITY.match(value)
     if not match:
         raise UnitError(f"{value!r} is not a number with a unit (such as \"{example}\")")
     return float(match.group(1)), match.group(2)
 
 
-def _fraction(value: str) -> tuple[float, str | None]:
-    """``_quantity`` of a fraction: whole numbers over a whole number, after a whole number and a space or hyphen."""
-    match = _FRACTION.match(value)
+def _fraction(typed: str, value: str) -> tuple[float, str | None]:
+    """``_quantity`` of a fraction: whole numbers over a whole number, after a whole number and a space or hyphen
+    (``typed``: ``value`` with its one-character fractions in ASCII)."""
+    match = _FRACTION.match(typed)
     if not match:
         raise UnitError(f"{value!r} is not a fraction windtunnel reads: write it with whole numbers (\"1/8 in\", "
                         "\"1 1/2 in\" or \"1-1/2 in\") or as a decimal (\"0.125 in\")")
