@@ -72,10 +72,10 @@ def test_a_bare_wind_height_is_in_the_design_unit_as_its_launch_table_reads_it(r
     from windtunnel.commands.fly import wind_height
     line = refused(run_cli, "fly", ALPHA, "--wind", "3", "--wind-height", "10")
     assert 'error: --wind-height: 10 mm is not the height a wind speed is measured at' in line
-    assert line.endswith('did you mean "10 m"?')
+    assert line.endswith('did you mean "10 m" or "10 ft"?')   # (both fit: the metric file's first)
     in_file = write_design(ALPHA.read_text().replace('file = "Estes_C6.eng"', 'designation = "C6"')
                            + '\n[launch]\nwind = 3\nwind_height = 10\n')
-    assert refused(run_cli, "fly", in_file).endswith('did you mean "10 m"?')
+    assert refused(run_cli, "fly", in_file).endswith('did you mean "10 m" or "10 ft"?')
     # a height is read in metres or feet: a bare 200 in the mm file was "did you mean "200 in"?", 5 m
     in_file = write_design(in_file.read_text().replace("wind_height = 10", "wind_height = 200"))
     assert refused(run_cli, "fly", in_file).endswith('did you mean "200 ft"?')

@@ -202,6 +202,7 @@ def check_bare_wind(raw, speed: float, file: str = "", field: str = "") -> float
 # ground is measured in metres or feet (200 in a mm file is no "200 in" wind height: it is 200 ft, if anything)
 READINGS = ("mm", "cm", "m", "in", "ft")
 HEIGHTS = ("m", "ft")
+IMPERIAL = ("in", "ft")   # a design's family of units: a height in one of inches is in feet first
 READINGS_OF = {"wind_height": HEIGHTS}
 
 
@@ -244,7 +245,11 @@ def implausible_length(number: float, unit: str, plausible: Range, readings=READ
     ``readings`` that fits (\"36 mm is not a launch rail or rod (300–10000 mm); did you mean "36 in"?\")."""
     alt = fitting_unit(number, plausible.low, plausible.high, unit, readings, prefer)
     span = f"{units.to(plausible.low, unit):.5g}–{units.to(plausible.high, unit):.5g} {unit}"
-    hint = f'; did you mean "{number:g} {alt}"?' if alt else ""
+    said = [alt] if alt else []
+    if readings == HEIGHTS:   # a height is measured in metres or feet alike: each that fits, the design's own first
+        said = sorted((u for u in HEIGHTS if u != unit and plausible.low <= number * units.LENGTH[u] <= plausible.high),
+                      key=lambda u: (u == "ft") != (unit in IMPERIAL))
+    hint = "; did you mean " + " or ".join(f'"{number:g} {u}"' for u in said) + "?" if said else ""
     return f"{number:g} {unit} is not {plausible.what} ({span}){hint}"
 
 
