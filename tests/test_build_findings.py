@@ -140,8 +140,9 @@ def test_a_fin_thickness_in_millimetres_in_a_cm_file_is_refused_naming_them(run_
     code, out, err = run_cli("analyze", write_design(MINDIA_CM))
     assert code == 2 and not out
     assert err.strip().endswith('fins[0].thickness: 1.6 cm is thicker than fins are built: 18 % of the 9 cm root '
-                                'chord (built fins are 2–12 %), over the 1.27 cm of the thickest fin stock (1/2 in '
-                                'plywood); did you mean "1.6 mm"?')
+                                "chord, where built fins are under 15 % (OpenRocket's examples' 1–9 %), and over the "
+                                '1.27 cm of the thickest fin stock (1/2 in plywood); did you mean "1.6 mm"? (if 1.6 cm '
+                                'is meant, write it with its unit: thickness = "1.6 cm")')
     # as meant, or said in cm: read as written
     for meant in ("thickness = 0.16\n", 'thickness = "1.6 mm"\n', 'thickness = "1.6 cm"\n'):
         assert run_cli("analyze", write_design(MINDIA_CM.replace("thickness = 1.6\n", meant)))[0] == 0, meant
@@ -180,7 +181,8 @@ thickness = 1
 material = "plywood"
 """
     code, _, err = run_cli("analyze", write_design(inches))
-    assert code == 2 and err.strip().endswith('did you mean "1 mm"?') and "25 % of the 4 in root chord" in err
+    assert code == 2 and "25 % of the 4 in root chord" in err
+    assert err.strip().endswith('did you mean "1 mm"? (if 1 in is meant, write it with its unit: thickness = "1 in")')
     assert run_cli("analyze", write_design(inches.replace("thickness = 1\n", "thickness = 0.125\n")))[0] == 0
 
 
@@ -227,3 +229,68 @@ def test_fin_tips_trailing_more_than_half_a_root_chord_warn(run_cli, write_desig
         assert fins["message"].startswith("The swept tips of '3 trapezoidal fins' reach 51 mm behind the aft end, "
                                           "more than half their 64 mm root chord and the body's 24.8 mm diameter")
         assert fins["value"] == pytest.approx(0.051) and fins["limit"] == pytest.approx(0.032)
+
+
+def _big_vonkarman(old: str, new: str, after: str = "") -> str:
+    """examples/big_vonkarman.toml with the first ``old`` line after ``after`` replaced by ``new``."""
+    from conftest import EXAMPLES
+    text = (EXAMPLES / "big_vonkarman.toml").read_text(encoding="utf-8")
+    at = text.index(after)
+    assert old in text[at:]
+    return text[:at] + text[at:].replace(old, new, 1)
+
+
+@pytest.mark.parametrize("unit, fins, meant", [
+    ("cm", "thickness = 0.3", "1.3 mm"),   # 13 mm birch on a 14 cm root (9 %): over the thickest stock
+    ("in", 'thickness = "3/32 in"', "0.4 cm")])   # 10 mm balsa on a 2.5 in root (16 %): over the share
+def test_a_bare_fin_thickness_over_the_thickest_stock_or_the_share_is_refused(run_cli, write_design, unit, fins,
+                                                                             meant):
+    """1.3 in big_vonkarman.toml's cm read 270 g of fins for 27: 1.72 cal, GO with no fins word (refused only over
+    12.7 mm AND 15 % of the root); 0.4 in a 2.5 in root, neither. Each is refused naming the reading that fits and how
+    to keep it; with its unit written it is read as written."""
+    if unit == "cm":
+        text, bare = _big_vonkarman(fins, "thickness = 1.3", "[[fins]]"), "1.3"
+    else:
+        text, bare = IN_KIT.replace(fins, "thickness = 0.4"), "0.4"
+    code, out, err = run_cli("analyze", write_design(text))
+    assert code == 2 and not out
+    assert err.strip().endswith(f'did you mean "{meant}"? (if {bare} {unit} is meant, write it with its unit: '
+                                f'thickness = "{bare} {unit}")'), err
+    assert ("over the 1.27 cm of the thickest fin stock" in err) == (unit == "cm")
+    assert ("16 % of the 2.5 in root chord, where built fins are under 15 %" in err) == (unit == "in")
+    kept = text.replace(f"thickness = {bare}\n", f'thickness = "{bare} {unit}"\n')
+    assert run_cli("analyze", write_design(kept))[0] == 0
+
+
+# A BT-50 kit in inches and ounces, as a tester wrote it: its polystyrene nose given no wall
+IN_KIT = """
+name = "BT-50 kit, inches"
+units = { length = "in", mass = "oz" }
+[[component]]
+kind = "nose"
+shape = "ogive"
+length = 3.5
+diameter = 0.976
+thickness = 0.06
+material = "polystyrene"
+[[component]]
+kind = "body"
+length = 12
+diameter = 0.976
+thickness = 0.021
+material = "cardboard"
+[[fins]]
+count = 3
+root_chord = 2.5
+tip_chord = 1.25
+span = 2
+sweep = 1.25
+thickness = "3/32 in"
+material = "balsa"
+[motor]
+designation = "C6-5"
+mount_diameter = 0.736
+[recovery]
+kind = "parachute"
+diameter = 12
+"""

@@ -43,7 +43,11 @@ FIN_BLOCK = 0.3   # a fin thicker than this share of its root chord is a block: 
 #                   on a 2 in root, 1/2 in plywood on a high-power one's 6 in)
 FIN_FILM = 1e-4   # m: a fin thinner than paper (0.1 mm) is a slip of the unit; built fins: card 0.3 mm and up
 FIN_BUILT = (3e-4, 0.015)   # m: fin thicknesses built, card to high-power plywood (a thin one's unit hint)
-FIN_SHARE = 0.15   # of the root chord: a fin over it and over the thickest fin stock (1/2 in) is no fin built
+# Of the root chord: a fin thicker than this share is no fin built. OpenRocket's example files' fin sets are
+# 1.3–8.5 % (the Wings 2.36 mm on 178 mm, the Horizontal stabilizer 2.36 mm on 27.9 mm; a Cockpit stood in by a
+# fin 14 %); the Estes Alpha III's 2.4 mm on 64 mm 3.8 %.
+FIN_SHARE = 0.15
+FIN_THIN = 0.005   # ... and thinner than this share none is either (1/32 in plywood on a 4 in root: 0.8 %)
 
 
 @dataclass(frozen=True)
@@ -1060,22 +1064,31 @@ def _fin_set(rocket: Rocket, f, body: tuple[BodySegment, ...], aft: float, label
 
 
 def fin_thickness_slip(number: float, unit: str, root_chord: float) -> str | None:
-    """Why a design's bare fin thickness, ``number`` in its file's ``unit``, was written in another unit: so thick no
-    fin is built (over the thickest fin stock, "usual_fin_thickness"'s 12.7 mm, and over FIN_SHARE of its
-    ``root_chord``, m: built fins are 2–12 %), where another reading of it is a fin built (within that range and
-    share). 1.6 in a cm file, meant in mm, read as 16 mm G10 fins on a 90 mm root: 240 g for 24, and no word. A mm
-    file has no smaller reading, so its thick fins stay the FIN_BLOCK warning's. None: no such slip."""
+    """Why a design's bare fin thickness, ``number`` in its file's ``unit``, was likely written in another unit: so
+    thick no fin is built — over the thickest fin stock ("usual_fin_thickness"'s 12.7 mm, 1/2 in plywood), or over
+    FIN_SHARE of its ``root_chord`` (m) — where another reading of it is a fin built (within both, and over FIN_THIN
+    of the root). 1.6 in a cm file, meant in mm, read as 16 mm G10 fins on a 90 mm root: 240 g for 24; 1.3 as 13 mm
+    birch on a 14 cm root, 270 g for 27, GO in silence; 0.4 in on a 2.5 in root, 10 mm balsa. The words say how to
+    keep it if meant (its unit written). A mm file has no smaller reading, so its thick fins stay the FIN_BLOCK
+    warning's; a whole file in another unit (the Alpha's 2 mm fins on its 50 mm root read in inches) has no reading
+    a fin of its root, so it is left to the rocket's size (size_error, units_missing). None: no such slip."""
     usual, thickness = RANGES["usual_fin_thickness"], number * units.LENGTH[unit]
-    if not (thickness > usual.high and thickness > FIN_SHARE * root_chord):
+    thick, share = thickness > usual.high, thickness > FIN_SHARE * root_chord
+    if not (thick or share):
         return None
-    fits = fitting_unit(number, usual.low, min(usual.high, FIN_SHARE * root_chord), exclude=unit,
-                        readings=("mm", "cm", "in"))
+    fits = fitting_unit(number, max(usual.low, FIN_THIN * root_chord), min(usual.high, FIN_SHARE * root_chord),
+                        exclude=unit, readings=("mm", "cm", "in"))
     if fits is None:
         return None
-    return (f"{number:g} {unit} is thicker than fins are built: {100 * thickness / root_chord:.0f} % of the "
-            f"{units.to(root_chord, unit):.4g} {unit} root chord (built fins are 2–12 %), over the "
-            f"{units.to(usual.high, unit):.3g} {unit} of the thickest fin stock (1/2 in plywood); did you mean "
-            f'"{number:g} {fits}"?')
+    why = []
+    if share:
+        why.append(f"{100 * thickness / root_chord:.0f} % of the {units.to(root_chord, unit):.4g} {unit} root chord, "
+                   f"where built fins are under {100 * FIN_SHARE:.0f} % (OpenRocket's examples' 1–9 %)")
+    if thick:
+        why.append(f"over the {units.to(usual.high, unit):.3g} {unit} of the thickest fin stock (1/2 in plywood)")
+    return (f"{number:g} {unit} is thicker than fins are built: {', and '.join(why)}; did you mean "
+            f'"{number:g} {fits}"? (if {number:g} {unit} is meant, write it with its unit: thickness = '
+            f'"{number:g} {unit}")')
 
 
 def _base_slip(rocket: Rocket, nose: BodySegment, after: tuple[BodySegment, ...]) -> str:
