@@ -294,3 +294,79 @@ mount_diameter = 0.736
 kind = "parachute"
 diameter = 12
 """
+
+
+def test_a_nose_of_a_plastics_density_alone_is_read_as_a_shell_in_the_files_mass_unit(run_cli, write_design):
+    """density = 1050 (polystyrene's, as alpha.toml's comment suggests; an .ork's export writes plastics so) with no
+    material read solid, GO at 4.57 cal in silence, where the same part named polystyrene was NO-GO; and the value
+    said 24.2 g in a file of ounces."""
+    solid = IN_KIT.replace("thickness = 0.06\nmaterial", "material", 1)
+    for given, said in (('material = "polystyrene"', "polystyrene"),
+                        ("density = 1050", "1050 kg/m³, a plastic's or a laid-up composite's density")):
+        data = analysed(run_cli, write_design(solid.replace('material = "polystyrene"', given)))
+        body, = checks(data, "body")
+        assert body["status"] == "fail" and data["ready"] == "no-go", given
+        assert body["message"].startswith(f"'nose' ({said}, 0.852 oz solid, 0.248 oz hollow) has no wall"), given
+    code, out, _ = run_cli("analyze", write_design(solid))
+    assert code == 0 and "0.852 oz solid" in out and " g solid" not in out
+    # a wood's density (basswood's 500), or a metal's (aluminium's): solid as written, no word
+    for wood in ("density = 500", "density = 2700"):
+        assert not checks(analysed(run_cli, write_design(solid.replace('material = "polystyrene"', wood))), "body")
+
+
+def test_the_shell_density_band_holds_the_shell_plastics_and_composites_and_no_wood_metal_or_foam():
+    from windtunnel import materials
+    low, high = materials.SHELL_DENSITY
+    for name in materials.SHELLS - {"paper", "cardboard"}:
+        assert low <= materials.DENSITY[name] <= high, name
+        assert materials.shell(f"{materials.DENSITY[name]:g} kg/m³", materials.DENSITY[name])
+    for kind in ("wood", "metal", "foam"):
+        for name in materials.KINDS[kind]:
+            assert not low <= materials.DENSITY[name] <= high, name
+            assert not materials.shell(name, materials.DENSITY[name])
+
+
+def test_a_pods_solid_nose_is_named_as_the_table_names_it_with_both_pods_mass(run_cli, write_design):
+    """A 2-pod [[pod]]'s polystyrene nose was named 'nose' with one pod's 1.89 g, the table showing 'side pods: nose'
+    at 3.8 g."""
+    pods = THICK_NOSE + ('[[pod]]\nname = "side pods"\ncount = 2\noffset = 20\nroll = 90\nposition = 120\n'
+                         '[[pod.component]]\nkind = "nose"\nlength = 25\ndiameter = 13\nmaterial = "polystyrene"\n'
+                         '[[pod.component]]\nkind = "body"\nlength = 80\ndiameter = 13\nthickness = 0.4\n'
+                         'material = "cardboard"\n')
+    data = analysed(run_cli, write_design(pods))
+    body, = checks(data, "body")
+    grams = next(c["mass"] for c in data["components"] if c["name"] == "side pods: nose") * 1000
+    assert body["message"].startswith(f"'side pods: nose' (polystyrene, {grams:.3g} g solid, ")
+    assert ", its 2 pods together) has no wall `thickness`" in body["message"] and grams > 3
+
+
+def test_a_boattail_read_solid_moves_the_cg_forward_and_says_the_verdict_is_conservative(run_cli, write_design):
+    """big_vonkarman.toml's PLA boattail without its wall: 'the CG lies 0.73 cal further aft … the launch margin
+    2.86 cal, not 2.13', a fail: read hollow the CG moves forward and the margin rises, so the one shown is the lower:
+    a warning."""
+    data = analysed(run_cli, write_design(_big_vonkarman("thickness = 0.2\n", "", 'kind = "transition"'), "bt.toml"))
+    body, = [c for c in checks(data, "body") if "read solid" in c["message"]]
+    assert body["status"] == "warn" and body["value"] < 0
+    assert ("the CG lies 0.73 cal further forward at launch (0.86 at burnout), the launch margin 2.86 cal, not 2.13; "
+            "read hollow the margin only rises, so the one shown is the lower (conservative)") in body["message"]
+
+
+def test_a_sustainers_solid_nose_fails_with_the_stacks_cg_measured(run_cli, write_design):
+    """two_stage.toml with the sustainer's fins at span 22 and its nose's wall deleted: --cg 270.5 (the stack's real
+    CG) gave GO, margin_stage_1 1.89 cal, the body warning saying the margin does not rest on the nose, where with its
+    1.5 mm wall stage 1 is 0.33 cal at ignition: --cg measures the stack, each upper stage's CG is its parts'."""
+    from conftest import EXAMPLES
+    text = (EXAMPLES / "two_stage.toml").read_text(encoding="utf-8").replace("span = 42", "span = 22", 1)
+    solid = text.replace("thickness = 1.5\n", "", 1)
+    assert solid != text
+    hollow = analysed(run_cli, write_design(text, "hollow.toml"), "--cg", "270.5")
+    stage, = checks(hollow, "margin_stage_1")
+    assert stage["status"] == "fail" and stage["value"] < 0.5
+    for args in (("--cg", "270.5"), ()):
+        data = analysed(run_cli, write_design(solid, "solid.toml"), *args)
+        body, = checks(data, "body")
+        assert body["status"] == "fail" and data["ready"] == "no-go", args
+        assert checks(data, "margin_stage_1")[0]["status"] == "pass"   # (as read solid)
+        assert ("; in stage 1 after separation" + (" (its CG the parts': --cg measures the stack's)" if args else "")
+                + " it lies 1.52 cal further aft at ignition (1.61 at burnout), its margin 0.37 cal, not 1.89") \
+            in body["message"], args

@@ -55,8 +55,8 @@ from .flight.vehicle import rail_short
 from .inputs.delays import PLUGGED, delays_origin, delays_text
 from .limits import SAFETY_CODE_WIND
 from .model import PARACHUTE_CD
-from .plausibility import (MASS_UNSAID, mass_unit_slip, motor_curve, outweighing_slip, review, stage_motor_position,
-                           written_unit)
+from .plausibility import (MASS_UNSAID, SHELL_LIMIT, mass_unit_slip, motor_curve, outweighing_slip, review,
+                           solid_shells, stage_motor_position, written_unit)
 from .safety_code import LAUNCH_MASS, classify
 from .sentences import capitalised
 
@@ -259,8 +259,8 @@ def with_configurations(analysis, configs):
     # fin flutter where the flight is fastest: a sustainer's burn, not the stack's boost
     flutter = _fins_at_speed(max([analysis, *(c for _, c in configs[1:])],
                                  key=lambda c: (c.extras.get("max_mach") or {}).get("mach", 0.0)))
-    checks = (*_with_upper_fits(tuple(c for c in analysis.checks if c.name != "fin_flutter"), configs),
-              *added, *flutter)
+    checks = (*_with_upper_fits(_with_upper_shells(tuple(c for c in analysis.checks if c.name != "fin_flutter"),
+                                                   analysis.rocket, configs), configs), *added, *flutter)
     failed = any(c.status == "fail" and c.name != "coverage" for c in checks)
     word, reason, ready = analysis.verdict, analysis.reason, analysis.ready
     if analysis.verdict != "incomplete" and worst is not None and not worst[0] >= t.stable:
@@ -271,6 +271,17 @@ def with_configurations(analysis, configs):
         ready = "incomplete"
     return (replace(analysis, checks=checks, ready="no-go" if failed else ready, verdict=word, reason=reason),
             configs)
+
+
+def _with_upper_shells(checks: tuple, rocket, configs) -> tuple:
+    """``checks`` with the stack's row of a plastic part read solid (plausibility.solid_shells) judged in every upper
+    configuration too: --cg measures the stack's launch CG alone, each upper stage's is its parts' (a sustainer's
+    solid nose, GO on the stack's measured CG, left it 0.33 cal at ignition read hollow)."""
+    at = next((i for i, c in enumerate(checks) if c.limit == SHELL_LIMIT), None)
+    if at is None:
+        return checks
+    found = solid_shells(rocket, [(name, c.rocket) for name, c in configs[1:] if c.verdict != "incomplete"])
+    return (*checks[:at], *map(_of_finding, found), *checks[at + 1:])
 
 
 def _with_upper_fits(checks: tuple, configs) -> tuple:

@@ -78,6 +78,20 @@ KIND_WORDS = {"plastics": "plastic", "3d print": "filament", "3d printed": "fila
 SHELLS = frozenset({"polystyrene", "abs", "pla", "petg", "nylon", "polycarbonate", "acrylic", "pvc", "fibreglass",
                     "fiberglass", "carbon fibre", "carbon fiber", "paper", "cardboard"})
 
+# kg/m³: a density given with no material that only the shell plastics and laid-up composites have: every one of the
+# table's lies in it (ABS 1,040 to fibreglass 1,850), no wood of it (maple 755; kraft phenolic 950, a tube's) nor
+# metal (aluminium 2,700). Delrin (1,420) lies in it too, though machined solid: its nose answers with its mass.
+# Paper (820) and cardboard (680) lie among the woods: a rolled card cone given by its density alone is not told
+# from a turned wooden one, so it is not questioned.
+SHELL_DENSITY = (1000.0, 2000.0)
+
+
+def shell(material: str, density: float) -> bool:
+    """Whether a part of ``material`` (the table's, any way written), or of ``density`` alone (kg/m³, where the
+    material is none of the table's: a design's `density = 1050`), is made as a shell (SHELLS, SHELL_DENSITY)."""
+    found = known(material)
+    return found in SHELLS if found is not None else SHELL_DENSITY[0] <= density <= SHELL_DENSITY[1]
+
 
 def _forms(name: str, loose: bool = False) -> list[str]:
     """The ways a material's name is written, the table's first: in any case, spacing or hyphens ("blue-tube"),

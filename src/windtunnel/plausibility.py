@@ -138,7 +138,7 @@ def review(rocket: Rocket) -> tuple[Finding, ...]:
     ahead, after = _unfinned(_Unfinned(rocket.body, rocket.length, rocket.motor, rocket.length_unit, rocket.source,
                                        rocket.unlit_motors, rocket.pod_motors))
     return (*ahead, *motor_mass(rocket), *_density(rocket), *_fins(rocket), *_tube_fins(rocket), *after,
-            *_steps(rocket), *_solid_shells(rocket), *_guides(rocket), *_pods(rocket), *_featherweights(rocket),
+            *_steps(rocket), *solid_shells(rocket), *_guides(rocket), *_pods(rocket), *_featherweights(rocket),
             *_crammed(rocket.body, rocket.masses, written_unit(rocket)), *_twin_masses(rocket), *heavy_part(rocket))
 
 
@@ -1172,56 +1172,115 @@ def _body(rocket: Rocket) -> list[Finding]:
 # its Bull Pup tail cone 2.2 mm). Thinner walls (a blow-moulded nose's, a print's two 0.4 mm perimeters) weigh less
 # and move the CG further, so the shift said is the least likely one.
 SHELL_WALL = 0.0015875
+SHELL_LIMIT = "a shell's wall"   # the solid-shell check's limit: how checks.with_configurations finds its row
 
 
-def _solid_shells(rocket: Rocket) -> list[Finding]:
-    """A design's nose cone or transition of a shell material (materials.SHELLS: moulded, printed, rolled or laid
-    up) with neither a wall ``thickness`` nor a weighed ``mass``: the design format reads it solid, which no such part
-    is (the Alpha III's polystyrene nose weighed 19.1 g, STABLE 2.08 cal, GO, where its 1 mm wall gives 3.7 g and
-    0.12 cal, NO-GO). How far the CG moves with it read hollow (SHELL_WALL) says whether the verdict rests on it
-    (MASS_MARGIN, as motor_mass: a fail) or not (a warning). An .ork's part is solid only when marked "filled"."""
+def _solid(rocket: Rocket) -> list[tuple[BodySegment, int, str]]:
+    """A design's nose cones and transitions of a shell material (materials.shell) with neither a wall ``thickness``
+    nor a weighed ``mass``, read solid: (the segment, how many (a pod's: its pods), its name as the component table
+    gives it). An .ork's part is solid only when marked "filled"; a mesh's is its own shape."""
     if rocket.mesh is not None or not rocket.source.lower().endswith(".toml"):
         return []
     from . import materials
+    from .aero.barrowman import pod_part_name
+    segments = [(s, 1, s.name) for s in rocket.body] + [(s, pod.count, pod_part_name(pod, s)) for pod in rocket.pods
+                                                         for s in pod.body]
+    return [(s, n, name) for s, n, name in segments if s.kind in ("nose", "transition")
+            and s.structure.thickness is None and s.structure.mass is None
+            and materials.shell(s.structure.material, s.structure.density) and SHELL_WALL < max(s.r_fore, s.r_aft)]
+
+
+class _Hollowed(NamedTuple):
+    moved: list[float]          # cal: how far the CG moves (+ aft) at launch and at burnout, the parts read hollow
+    margin: float | None        # cal: the launch margin as read solid; None: no margin to judge
+    parts: list                 # [(solid Part, hollow Part, count)]
+
+
+def _hollowed(rocket: Rocket, solid) -> _Hollowed:
+    """What ``solid``'s parts read with a SHELL_WALL wall change of ``rocket``'s CG (each state's, from its parts)."""
     from . import mass as mass_mod
-    segments = [(s, 1) for s in rocket.body] + [(s, pod.count) for pod in rocket.pods for s in pod.body]
-    solid = [(s, n) for s, n in segments if s.kind in ("nose", "transition") and s.structure.thickness is None
-             and s.structure.mass is None and materials.known(s.structure.material) in materials.SHELLS
-             and SHELL_WALL < max(s.r_fore, s.r_aft)]
-    if not solid:
-        return []
+    from .aero.barrowman import barrowman
     parts = [(mass_mod.body_part(s), mass_mod.body_part(replace(s, structure=replace(s.structure,
                                                                                      thickness=SHELL_WALL))), n)
-             for s, n in solid]
+             for s, n, _ in solid]
     d = rocket.reference_diameter
     launch, burnout, _ = mass_mod.launch_and_burnout(rocket)
+
     def hollow_cg(state) -> float:
         mass = state.mass + sum(n * (h.mass - p.mass) for p, h, n in parts)
         return (state.mass * state.cg + sum(n * (h.mass * h.cg - p.mass * p.cg) for p, h, n in parts)) / mass
-    moved = [hollow_cg(state) - state.cg for state in (launch, burnout) if state.mass > 0]
-    if not moved:
-        return []
-    shift = max(abs(m) for m in moved) / d
-    wall = f"{units.to(SHELL_WALL, rocket.length_unit):.3g} {rocket.length_unit}"
-    named = " and ".join(f"'{s.name}' ({s.structure.material}, {p.mass * 1000:.3g} g solid, {h.mass * 1000:.3g} g "
-                         "hollow)" for (s, _), (p, h, _) in zip(solid, parts))
-    one, its = len(solid) == 1, "its" if len(solid) == 1 else "their"
-    from .aero.barrowman import barrowman
+    moved = [(hollow_cg(state) - state.cg) / d for state in (launch, burnout) if state.mass > 0]
     aero = barrowman(rocket)
     judged = math.isfinite(aero.cp) and aero.cn_alpha > 0 and launch.mass > 0
-    margin = (f", the launch margin {(aero.cp - launch.cg - moved[0]) / d:.2f} cal, not "
-              f"{(aero.cp - launch.cg) / d:.2f}" if judged else "")
-    later = f" ({abs(moved[1]) / d:.2f} at burnout)" if len(moved) > 1 else ""
+    return _Hollowed(moved, (aero.cp - launch.cg) / d if judged else None, parts)
+
+
+def _moved_words(moved: list[float], at: str) -> str:
+    """"0.73 cal further forward at launch (0.86 at burnout)": the way from the sign (+ aft)."""
+    def way(m: float) -> str:
+        return "aft" if m > 0 else "forward"
+    later = ""
+    if len(moved) > 1:
+        later = f" ({abs(moved[1]):.2f}{'' if way(moved[1]) == way(moved[0]) else ' ' + way(moved[1])} at burnout)"
+    return f"{abs(moved[0]):.2f} cal further {way(moved[0])} {at}{later}"
+
+
+def solid_shells(rocket: Rocket, uppers=()) -> list[Finding]:
+    """A design's nose cone or transition of a shell material (moulded, printed, rolled or laid up: ``_solid``) read
+    solid, which no such part is (the Alpha III's polystyrene nose weighed 19.1 g, STABLE 2.08 cal, GO, where its
+    1 mm wall gives 3.7 g and 0.12 cal, NO-GO). How far the CG moves with it read hollow (SHELL_WALL) says whether a
+    verdict rests on it: moved aft by over MASS_MARGIN (as motor_mass) in a configuration whose CG is its parts', a
+    fail; else a warning. Moved forward (a tail cone, behind the CG), the margin shown is the lower one: the verdict
+    is conservative. ``uppers``: [(label, Rocket)] of a staged design's upper configurations, judged alike: --cg
+    measures the stack's launch CG (``rocket.cg_measured``), never an upper stage's, which is its parts'."""
+    solid = _solid(rocket)
+    if not solid:
+        return []
+    stack = _hollowed(rocket, solid)
+    if not stack.moved:
+        return []
+    grams = rocket.mass_unit
+
+    def weight(part, n: int) -> str:
+        return f"{units.to(n * part.mass, grams, 'mass'):.3g} {grams}"
+    from . import materials
+
+    def material(s: BodySegment) -> str:   # (a density alone: materials.SHELL_DENSITY's)
+        given = s.structure.material
+        return given if materials.known(given) else f"{given}, a plastic's or a laid-up composite's density"
+    named = " and ".join(f"'{name}' ({material(s)}, {weight(p, n)} solid, {weight(h, n)} hollow"
+                         + (f", its {n} pods together)" if n > 1 else ")")
+                         for (s, n, name), (p, h, _) in zip(solid, stack.parts))
+    said = _moved_words(stack.moved, "at launch")
     if rocket.cg_measured:   # (--cg: the launch margin is the balance point's; the mass and the flights still not)
-        margin = "; the launch CG is measured, so the margin does not rest on it, the mass and the flights do"
-    return [Finding("body", "fail" if shift > MASS_MARGIN and not rocket.cg_measured else "warn",
-                    f"{parts[0][0].mass * 1000:.3g} g solid",
-                    "a shell's wall",
+        said += "; the launch CG is measured, so the margin does not rest on it, the mass and the flights do"
+    elif stack.margin is not None:
+        said += f", the launch margin {stack.margin - stack.moved[0]:.2f} cal, not {stack.margin:.2f}"
+    resting = [] if rocket.cg_measured else [stack.moved]   # the configurations whose margins rest on the parts
+    for label, upper in uppers:
+        parts = _solid(upper)
+        if not parts:
+            continue
+        up = _hollowed(upper, parts)
+        if not up.moved:
+            continue
+        resting.append(up.moved)
+        whose = " (its CG the parts': --cg measures the stack's)" if rocket.cg_measured else ""
+        said += f"; in {label}{whose} it lies {_moved_words(up.moved, 'at ignition')}" + (
+            f", its margin {up.margin - up.moved[0]:.2f} cal, not {up.margin:.2f}" if up.margin is not None else "")
+    aft = max((max(m) for m in resting), default=None)   # cal: the largest fall of a margin that rests on them
+    fails = aft is not None and aft > MASS_MARGIN
+    if resting and not fails and min(min(m) for m in resting) < -MASS_MARGIN:
+        said += "; read hollow the margin only rises, so the one shown is the lower (conservative)"
+    one, its = len(solid) == 1, "its" if len(solid) == 1 else "their"
+    return [Finding("body", "fail" if fails else "warn", f"{weight(stack.parts[0][0], solid[0][1])} solid",
+                    SHELL_LIMIT,
                     f"{named} {'has' if one else 'have'} no wall `thickness` and no weighed `mass`, so "
                     f"{'it is' if one else 'they are'} read solid; moulded, printed and laid-up parts are hollow: "
-                    f"with a {wall} wall (the 1/16 in of Estes' plastic nose cones) the CG lies "
-                    f"{abs(moved[0]) / d:.2f} cal further aft at launch{later}{margin}: give {its} `thickness`, or "
-                    f"{its} weighed `mass` (a solid one's too)", shift, MASS_MARGIN, "cal", "at_most")]
+                    f"with a {units.to(SHELL_WALL, rocket.length_unit):.3g} {rocket.length_unit} wall (the 1/16 in of "
+                    f"Estes' plastic nose cones) the CG lies {said}: give {its} `thickness`, or {its} weighed `mass` "
+                    "(a solid one's too)", aft if aft is not None else max(abs(m) for m in stack.moved),
+                    MASS_MARGIN, "cal", "at_most")]
 
 
 def _steps(rocket: Rocket) -> list[Finding]:
