@@ -16,13 +16,14 @@ def sided(value: float, limit: float, least: int = 0, comparison: str | None = N
     value = float(value)
     if value == limit or value != value or value in (float("inf"), float("-inf")):
         return f"{value:.{least}f}"
-    may_meet = comparison == ("at_least" if value > limit else "at_most")   # its side includes the limit
-
-    def on_its_side(text: str) -> bool:
+    over = value > limit
+    may_meet = comparison == ("at_least" if over else "at_most")   # its side includes the limit
+    for d in range(least, least + MORE + 1):   # (a loop, not a generator: every check's value comes through here)
+        text = f"{value:.{d}f}"
         shown = float(text)
-        return (shown > limit if value > limit else shown < limit) or (may_meet and shown == limit)
-    return next((f"{value:.{d}f}" for d in range(least, least + MORE + 1) if on_its_side(f"{value:.{d}f}")),
-                repr(value))
+        if (shown > limit if over else shown < limit) or (may_meet and shown == limit):
+            return text
+    return repr(value)
 
 
 def nearest(value: float, limits: tuple[tuple[float, str | None], ...], least: int = 0) -> str:
