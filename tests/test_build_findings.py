@@ -80,6 +80,21 @@ def test_a_plastic_nose_read_solid_that_moves_the_cg_little_warns(run_cli, write
     assert body["status"] == "warn" and body["value"] < 0.2 and "read solid" in body["message"]
 
 
+def test_a_plastic_nose_read_solid_that_moves_the_cg_under_005_cal_is_said_not_warned(run_cli, write_design):
+    """A pod nose's 0.01 cal was a GO's headline ("GO — 1 warning, the first: …") and read "the launch margin 1.65
+    cal, not 1.65": under SHELL_NOTED it is info, and a margin that prints the same is not given twice."""
+    from windtunnel.plausibility import SHELL_NOTED
+    walled = nose('thickness = 1.0\nmaterial = "polystyrene"')   # the nose walled; a short plastic tail cone not
+    tail = ('[[component]]\nkind = "transition"\nlength = 1\nfore_diameter = 24.8\naft_diameter = 24.4\n'
+            'material = "polystyrene"\n[[fins]]')
+    data = analysed(run_cli, write_design(walled.replace("[[fins]]", tail, 1)))
+    body, = checks(data, "body")
+    assert body["status"] == "info" and abs(body["value"]) < SHELL_NOTED, body
+    import re
+    assert all(a != b for a, b in re.findall(r"margin (\S+) cal, not (\S+?)[:;]", body["message"])), body["message"]
+    assert "read solid" in body["message"]
+
+
 def test_a_plastic_nose_read_solid_with_a_measured_cg_warns_only(run_cli, write_design):
     """--cg: the launch margin is the balance point's, not the nose's assumed mass: a warning (the mass and the flights
     still rest on it), not the no-go that an unmeasured CG gets."""

@@ -1173,6 +1173,8 @@ def _body(rocket: Rocket) -> list[Finding]:
 # and move the CG further, so the shift said is the least likely one.
 SHELL_WALL = 0.0015875
 SHELL_LIMIT = "a shell's wall"   # the solid-shell check's limit: how checks.with_configurations finds its row
+SHELL_NOTED = 0.05   # cal: a CG moved less than this by the parts read hollow is said (info), not a warning: the
+#                      margins print to 0.01 cal, and a GO's headline must not be a pod nose's 0.01 cal
 
 
 def _solid(rocket: Rocket) -> list[tuple[BodySegment, int, str]]:
@@ -1254,7 +1256,7 @@ def solid_shells(rocket: Rocket, uppers=()) -> list[Finding]:
     said = _moved_words(stack.moved, "at launch")
     if rocket.cg_measured:   # (--cg: the launch margin is the balance point's; the mass and the flights still not)
         said += "; the launch CG is measured, so the margin does not rest on it, the mass and the flights do"
-    elif stack.margin is not None:
+    elif stack.margin is not None and f"{stack.margin - stack.moved[0]:.2f}" != f"{stack.margin:.2f}":
         said += f", the launch margin {stack.margin - stack.moved[0]:.2f} cal, not {stack.margin:.2f}"
     resting = [] if rocket.cg_measured else [stack.moved]   # the configurations whose margins rest on the parts
     for label, upper in uppers:
@@ -1273,7 +1275,9 @@ def solid_shells(rocket: Rocket, uppers=()) -> list[Finding]:
     if resting and not fails and min(min(m) for m in resting) < -MASS_MARGIN:
         said += "; read hollow the margin only rises, so the one shown is the lower (conservative)"
     one, its = len(solid) == 1, "its" if len(solid) == 1 else "their"
-    return [Finding("body", "fail" if fails else "warn", f"{weight(stack.parts[0][0], solid[0][1])} solid",
+    least = max(abs(x) for m in [stack.moved, *resting] for x in m) < SHELL_NOTED
+    return [Finding("body", "fail" if fails else "info" if least else "warn",
+                    f"{weight(stack.parts[0][0], solid[0][1])} solid",
                     SHELL_LIMIT,
                     f"{named} {'has' if one else 'have'} no wall `thickness` and no weighed `mass`, so "
                     f"{'it is' if one else 'they are'} read solid; moulded, printed and laid-up parts are hollow: "
