@@ -98,3 +98,22 @@ def test_the_ground_tracks_landing_label_stays_inside_its_axes(wind_from):
     [label] = [t for t in ax.texts if " m towards " in t.get_text()]
     box, frame = label.get_window_extent(canvas.get_renderer()), ax.get_window_extent()
     assert frame.x0 <= box.x0 and box.x1 <= frame.x1, (box, frame)
+
+
+def test_a_device_opening_after_the_charge_is_plotted_as_two_events(run_cli, write_design, tmp_path, monkeypatch):
+    """With a device's deploy_delay fly's plot named the opening "ejection", where fly's rows call it "deployment"
+    after the motor's "ejection (charge)": both are marked now, each at its own time."""
+    import windtunnel.present.flight_plots as plots
+    drawn = {}
+
+    def figure_of(flight, title="", opening="ejection", charge=None):
+        drawn["fig"], drawn["flight"] = flight_figure(flight, title, opening, charge), flight
+        return drawn["fig"]
+    monkeypatch.setattr(plots, "flight_figure", figure_of)
+    text = (EXAMPLES / "alpha.toml").read_text().replace("cd = 0.8 ", "deploy_delay = 1\ncd = 0.8 ", 1)
+    code, out, err = run_cli("fly", write_design(text), "--plot", str(tmp_path / "f.png"))
+    assert code == 0, err
+    f = drawn["flight"]
+    texts = " ".join(t.get_text() for ax in drawn["fig"].axes for t in ax.texts)
+    assert f"ejection charge {f.ejection.time - 1:.1f} s" in texts and f"deployment {f.ejection.time:.1f} s" in texts
+    assert "ejection " + f"{f.ejection.time:.1f}" not in texts

@@ -421,9 +421,13 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
     if plot_path:
         from ..present.flight_plots import plot_flight
         verdict = flight.dynamics.tumbled.split(":")[0] if flight.dynamics and flight.dynamics.tumbled else ""
+        from ..flight.ejection import charge_event, first_delay
+        # the device's opening and the motor's charge before it, named as fly's rows name them
         plot_flight(flight, plot_path, title=f"{rocket.name}: {rocket.motor.motor.manufacturer} "
                                              f"{rocket.motor.motor.designation}"
-                                             + (f" — {verdict}: not a flight to expect" if verdict else ""))
+                                             + (f" — {verdict}: not a flight to expect" if verdict else ""),
+                    opening="deployment" if first_delay(rocket) > 0 else "ejection",
+                    charge=charge_event(rocket, flight))
     if as_json:
         click.echo(to_json(_json(rocket, launch, drag, flight, hand, plot_path, in_wind)))
     else:

@@ -66,11 +66,14 @@ def dense_phases(flight) -> list[Phase]:
     return out
 
 
-def events(flight) -> list[tuple[str, float]]:
-    """(label, time) of the flight's events that happened, in time order."""
+def events(flight, opening: str = "ejection", charge=None) -> list[tuple[str, float]]:
+    """(label, time) of the flight's events that happened, in time order. ``opening``: the name of
+    ``flight.ejection`` ("deployment" where the device opens a deployment delay after its event, as fly's rows
+    say); ``charge``: the motor's charge before it (``ejection.charge_event``), marked as its own event."""
     marks = [("rail exit", flight.rail_exit.time if flight.rail_exit else None),
              ("burnout", flight.burnout.time if flight.burnout else None), ("apogee", flight.apogee.time),
-             ("ejection", flight.ejection.time if flight.ejection else None),
+             ("ejection charge", charge.time if charge is not None else None),
+             (opening, flight.ejection.time if flight.ejection else None),
              ("main opens", _main_time(flight)), ("landing", flight.landing.time)]
     return sorted(((label, when) for label, when in marks if when is not None), key=lambda m: m[1])
 
@@ -84,9 +87,10 @@ def _main_time(flight) -> float | None:
     return main.time
 
 
-def _event_altitudes(flight) -> dict[str, float]:
+def _event_altitudes(flight, opening: str, charge) -> dict[str, float]:
     return {"rail exit": 0.0, "burnout": flight.burnout.altitude if flight.burnout else 0.0,
-            "apogee": flight.apogee.altitude, "ejection": flight.ejection.altitude if flight.ejection else 0.0,
+            "apogee": flight.apogee.altitude, opening: flight.ejection.altitude if flight.ejection else 0.0,
+            "ejection charge": charge.altitude if charge is not None else 0.0,
             "main opens": flight.main_deployment.altitude if flight.main_deployment else 0.0, "landing": 0.0}
 
 
@@ -96,9 +100,9 @@ def time_split(flight) -> float | None:
     return ascent if flight.landing.time > BREAK_AFTER * ascent else None
 
 
-def plot_flight(flight, path: str | Path, title: str = "") -> Path:
+def plot_flight(flight, path: str | Path, title: str = "", opening: str = "ejection", charge=None) -> Path:
     """Write ``flight_figure`` as a PNG (or any format matplotlib writes by the file's suffix)."""
-    return write_figure(flight_figure(flight, title), path)
+    return write_figure(flight_figure(flight, title, opening, charge), path)
 
 
 def write_figure(fig, path: str | Path) -> Path:
@@ -109,9 +113,10 @@ def write_figure(fig, path: str | Path) -> Path:
     return target
 
 
-def flight_figure(flight, title: str = ""):
+def flight_figure(flight, title: str = "", opening: str = "ejection", charge=None):
     """Four panels (six for a rigid flight): altitude, speed, acceleration against time, the flight path; α
-    against time and the ground track. Each time panel is a list of one or two axes (broken time axis)."""
+    against time and the ground track. Each time panel is a list of one or two axes (broken time axis).
+    ``opening``, ``charge``: as ``events`` names them."""
     import matplotlib
     matplotlib.use("Agg")
     from matplotlib.figure import Figure
@@ -121,7 +126,7 @@ def flight_figure(flight, title: str = ""):
     grid = fig.add_gridspec(3 if rigid else 2, 2)
     phases = dense_phases(flight)
     split = time_split(flight)
-    marks = events(flight)
+    marks = events(flight, opening, charge)
 
     ax_h = _time_axes(fig, grid[0, 0], split, flight.landing.time)
     ax_v = _time_axes(fig, grid[0, 1], split, flight.landing.time)
@@ -138,7 +143,7 @@ def flight_figure(flight, title: str = ""):
     for ax in ax_a:
         ax.axhline(0.0, color="k", lw=0.6)
     top = max(float(flight.z.max()), 1e-9)
-    heights = {name: altitude / top for name, altitude in _event_altitudes(flight).items()}
+    heights = {name: altitude / top for name, altitude in _event_altitudes(flight, opening, charge).items()}
     for axes in (ax_h, ax_v, ax_a):
         _mark_events(axes, marks, label=axes is ax_h, heights=heights)
 
