@@ -44,6 +44,7 @@ def command(files, output, as_json, report_dir, paper, workers, scheduler, timeo
                          f'units: give one ({rail_readings(float(rail_text))})')
     check_table_target(output, paths)
     _check_mesh_options(paths, {k: v for k, v in mesh.items() if v is not None})
+    _say_bare_turbulence(paths)
     reports = [None] * len(paths)
     if report_dir:
         folder = Path(report_dir)
@@ -94,6 +95,19 @@ def _exit_if_none_read(rows: list[dict]) -> None:
         what = "the one file" if len(rows) == 1 else f"none of the {len(rows)} files"
         click.echo(f"windtunnel: error: {what} could be analysed: see the error in the table", err=True)
         sys.exit(2)
+
+
+def _say_bare_turbulence(paths: list[Path]) -> None:
+    """Each design file's bare [launch] turbulence fraction, said as analyze says it (its gusts are in the
+    launch_wind check); a file that cannot be read says so in its own row."""
+    from ..inputs.design import launch_turbulence_note
+    for path in paths:
+        try:
+            note = launch_turbulence_note(path)
+        except InputError:
+            continue
+        if note:
+            click.echo(f"batch: warning: {note}", err=True)
 
 
 def _check_mesh_options(paths: list[Path], given: dict) -> None:

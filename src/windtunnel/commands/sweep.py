@@ -77,6 +77,7 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
                            rail_length=rail_length(rail_text, vary.bare_unit(data, "rail_length"),
                                                    _design_length(path) if rail_text is not None else None))
     grid = vary.grid(varies)
+    _say_bare_turbulence(varies, path)   # (once the sweep is not refused)
     items = [(i, tuple(v.values[j] for v, j in zip(varies, combo))) for i, combo in enumerate(grid)]
     paths = tuple(v.path for v in varies)
     # variants per task while every worker has one (studies/sweep.py); in a wind each variant flies it alone
@@ -110,6 +111,27 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
 
 
 command.params += [p for p in analyze_command.command.params if p.name in SHARED]
+
+
+def _say_bare_turbulence(varies, path: Path) -> None:
+    """A bare turbulence below 1 read as a fraction, said as analyze says it: the varied values' (``--vary
+    launch.turbulence=0.1,0.3``) where they replace the design's own, else the design's own [launch] one."""
+    from ..inputs.design import turbulence_fraction, turbulence_note
+    from .fly import bare_turbulence_said
+    varied = next((v for v in varies if v.path == "launch.turbulence"), None)
+    if varied is None:
+        return bare_turbulence_said(None, None, path)
+    bare = []   # (as written, as read)
+    for value in varied.values:
+        try:
+            fraction = turbulence_fraction(value, str(path), "--vary launch.turbulence")
+        except InputError:   # its variant's row says what is wrong with it
+            continue
+        if turbulence_note(value, fraction, ""):
+            bare.append((str(value).strip(), f"{100 * fraction:g} %"))
+    if bare:
+        click.echo(f"windtunnel: warning: --vary launch.turbulence {', '.join(w for w, _ in bare)}: read as "
+                   f"fractions ({', '.join(r for _, r in bare)}); write each with % to say which", err=True)
 
 
 def _refuse_if_none_read(rows: list[dict]) -> None:
