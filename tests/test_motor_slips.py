@@ -237,7 +237,8 @@ def test_a_stack_or_a_booster_only_motor_still_flies_its_0_s():
     """The pick keeps a 0 s where a flyer flies one: a booster-only motor (nothing else offered), a stack's booster."""
     from windtunnel.flight.ejection import flyable_delay
     rocket = windtunnel.load(EXAMPLES / "alpha.toml")
-    booster = dataclasses.replace(rocket.motor.motor, delays=("0",))
+    # (named -0 as boosters are: a lone "0" of a motor named without it is RASP's placeholder, none listed)
+    booster = dataclasses.replace(rocket.motor.motor, designation="C6-0", delays=("0",))
     assert flyable_delay(dataclasses.replace(rocket, motor=dataclasses.replace(rocket.motor, motor=booster)), 1) == 0
     assert flyable_delay(rocket, 1.4) == 3 and flyable_delay(rocket, 5.4) == 5
     bare = dataclasses.replace(rocket, recovery=None)

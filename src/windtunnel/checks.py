@@ -52,7 +52,7 @@ from .flight.recovery import device_cds, recovery_cds
 from .flight.rail import RAIL_SPEED_GUIDELINE, air_of, launch_in, rail_exit_into
 from .flight.results import DEPLOYMENT_SPEED_WARNING
 from .flight.vehicle import rail_short
-from .inputs.delays import PLUGGED, delays_origin, delays_text
+from .inputs.delays import PLUGGED, delays_origin, delays_text, unlisted
 from .limits import SAFETY_CODE_WIND
 from .model import PARACHUTE_CD
 from .plausibility import (MASS_UNSAID, SHELL_LIMIT, mass_unit_slip, motor_curve, outweighing_slip, review,
@@ -1225,7 +1225,7 @@ def delay_not_made(motor, delay: float | None) -> tuple[bool, str] | None:
     design's `delay = 5.4` on a C6, offered with 0, 3, 5 and 7 s, was flown and passed); None for an offered one.
     A reload's delay grain can be drilled shorter (AeroTech's delay drilling tool), never longer: an adjustable one
     ("H128W-14A", ``Motor.adjustable``) is made with every delay up to its longest."""
-    offered = numeric_delays(motor)
+    offered = [] if unlisted(motor) else numeric_delays(motor)   # (none listed: nothing to hold it to)
     if delay is None or not offered or any(abs(delay - d) < 0.05 for d in offered) or \
             (motor.adjustable is not None and delay <= motor.adjustable):
         return None

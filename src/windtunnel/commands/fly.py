@@ -655,7 +655,7 @@ def render(rocket, launch, drag, flight, hand, in_wind=None, turned: tuple | Non
     from ..departure import no_burnout_said
     from ..flight.ejection import best_said, charge_event, first_delay, main_set_above
     from ..flight.vehicle import rail_short
-    from ..inputs.delays import delays_text
+    from ..inputs.delays import motor_delays_text
     m = rocket.motor.motor
     atm = launch.atmosphere
     f, h = flight, hand
@@ -666,7 +666,7 @@ def render(rocket, launch, drag, flight, hand, in_wind=None, turned: tuple | Non
                 f"{printable('; '.join(rocket.incomplete), 400)}"] if rocket.incomplete else []),
              *([f"  *** {f.dynamics.tumbled} ***"] if f.dynamics and f.dynamics.tumbled else []),
              f"  motor {m.manufacturer} {m.designation} ({m.certified_class}, {m.total_impulse:.2f} N·s, "
-             f"burn {m.burn_time:.2f} s, average {m.average_thrust:.1f} N, delays {delays_text(m.delays)})",
+             f"burn {m.burn_time:.2f} s, average {m.average_thrust:.1f} N, delays {motor_delays_text(m)})",
              *([f"  {printable(rocket.configuration_words, 400)}"] if rocket.configuration_words else []),
              f"  rail {launch.rail_length:.2f} m at {math.degrees(launch.angle):g}° from vertical; site "
              f"{atm.site_altitude:.0f} m, {atm.state(0.0).temperature - 273.15:.1f} °C; "

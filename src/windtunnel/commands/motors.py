@@ -27,7 +27,7 @@ def command(words, diameter_text, as_json):
     curve flown comes from (thrustcurve.org's data source: cert, mfr or user) and its file."""
     from ..errors import InputError
     from ..inputs import motor_file, motors
-    from ..inputs.delays import delays_text
+    from ..inputs.delays import delays_text, unlisted
     from ..inputs.motor_catalogue import ARCHIVE, CURVE_FROM
     from .common import parse_length
 
@@ -70,7 +70,7 @@ def command(words, diameter_text, as_json):
         lines.append(f"{m.designation:<{name}}{m.manufacturer[:21]:<22}{m.certified_class:>5}"
                      f"{m.total_impulse:>11.2f}{m.burn_time:>8.2f}{m.average_thrust:>8.1f}{max(m.thrust):>8.1f}"
                      f"{m.diameter * 1000:>6.0f}{m.total_mass * 1000:>8.1f}  {m.data_source or '-':<4}  "
-                     f"{file:<{width}}  {delays_text(m.delays)}")
+                     f"{file:<{width}}  {'none listed' if unlisted(m) else delays_text(m.delays)}")
     lines.append(f"{len(found)} motor{'s' if len(found) != 1 else ''}"
                  + (f" in {query}" if from_file else f" matching {query!r}" if query else " in the bundled catalogue")
                  + (f" of {diameter * 1000:g} mm" if diameter else "") + "; P = plugged (no ejection charge)")

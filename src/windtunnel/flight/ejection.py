@@ -2,7 +2,7 @@
 from __future__ import annotations
 
 from .. import kept
-from ..inputs.delays import delays_text, untimed
+from ..inputs.delays import delays_text, unlisted, untimed
 from ..model import Rocket
 from .recovery import recovery_cds
 
@@ -34,6 +34,8 @@ def flyable_delay(rocket: Rocket, ideal: float) -> float | None:
     motor = rocket.motor.motor
     if motor.adjustable is not None:
         return float(min(motor.adjustable, max(1, round(ideal))))
+    if unlisted(motor):   # (its "0" is no delay it is made with)
+        return None
     offered = numeric_delays(motor)
     if not rocket.upper_motors and (rocket.recovery is not None or rocket.drogue is not None):
         offered = [d for d in offered if d > 0] or offered
@@ -56,15 +58,22 @@ def booster_passed_over(rocket: Rocket, chosen: float | None, ideal: float) -> s
 
 def untimed_charge(rocket: Rocket) -> bool:
     """Whether the recovery waits for a motor charge whose seconds no one gave: AeroTech's S-M-L delays (short,
-    medium, long: they differ from motor to motor) in its file, and no delay given. It is not plugged; when it
-    fires is unknown, so the deployment it times is not judged (never a guessed delay)."""
+    medium, long: they differ from motor to motor) in its file, or none listed (``delays.unlisted``), and no delay
+    given. It is not plugged; when it fires is unknown, so the deployment it times is not judged (never a guessed
+    delay)."""
     return rocket.motor is not None and rocket.motor.delay is None and first_event(rocket) == "ejection" and \
-        untimed(rocket.motor.motor.delays)
+        _unknown_seconds(rocket.motor.motor)
+
+
+def _unknown_seconds(motor) -> bool:
+    return untimed(motor.delays) or unlisted(motor)
 
 
 def untimed_sentence(motor) -> str:
     """What ``untimed_charge`` leaves unjudged, and what to give."""
-    return (f"the {motor.designation}'s delays are AeroTech's {delays_text(motor.delays)}: when its charge fires "
+    which = f"delays are AeroTech's {delays_text(motor.delays)}" if untimed(motor.delays) else \
+        "file lists its delays as 0, RASP's placeholder where none is listed (no bundled file of it lists one)"
+    return (f"the {motor.designation}'s {which}: when its charge fires "
             "is unknown, so the deployment speed and the ejection delay are not judged (flown deploying at apogee);"
             " give the delay's seconds (fly --delay, the design's [motor] delay, or the motor file's delays)")
 
@@ -166,7 +175,7 @@ def plan_ejection(rocket: Rocket, eject: str | None, delay: float | None,
     if delay is None and rocket.motor.delay is not None:
         delay = rocket.motor.delay
     offered = numeric_delays(motor)
-    if delay is None and untimed(motor.delays):
+    if delay is None and _unknown_seconds(motor):
         warnings.append(untimed_sentence(motor))
         return "apogee", None
     if delay is None:

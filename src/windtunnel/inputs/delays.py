@@ -52,6 +52,18 @@ def placeholder(delays, designation: str) -> bool:
     return tuple(delays) == ("0",) and not re.search(r"-\s*0$", designation.strip())
 
 
+def unlisted(motor) -> bool:
+    """Whether a motor's delays are still RASP's placeholder "0" once merged with its namesakes' (``merged``): no
+    file of it lists one (AMW ProX's J440-BB, 162 of the bundled motors, nearly all reloads from H up). When its
+    charge fires is not known: it is no booster, any delay given for it is taken, and none is chosen for it."""
+    return placeholder(motor.delays, motor.designation)
+
+
+def motor_delays_text(motor) -> str:
+    """``delays_text`` of a motor's delays, or "none listed" where they are ``unlisted``."""
+    return "none listed (its file's 0 is RASP's placeholder)" if unlisted(motor) else delays_text(motor.delays)
+
+
 def merged(files) -> tuple[str, ...]:
     """The delays of one motor over its files' ``(delays, designation)``: the union of theirs, a lone "0" that
     is a placeholder (``placeholder``) left out beside any file that lists delays."""

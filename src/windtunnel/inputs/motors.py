@@ -17,7 +17,7 @@ from ..errors import InputError
 from ..model import Motor
 from .curve import cut_short, in_time_order, later_of_repeated_times, unclosed
 from .delay_beside import adjustable_seconds, with_named_adjustable
-from .delays import PLUGGED, delays_text, merged, normalise_delays, placeholder, read_delays
+from .delays import PLUGGED, delays_text, merged, normalise_delays, placeholder, read_delays, unlisted
 from .files import is_number
 from .stated_burn import drawn_to_certified
 
@@ -664,9 +664,10 @@ def _delay_order(delay: str) -> tuple:
 
 
 def _offers_delay(motor: Motor, delay: float) -> bool:
-    """Whether ``motor`` is made with ``delay``: one it lists, or one an adjustable delay drills down to."""
+    """Whether ``motor`` is made with ``delay``: one it lists, or one an adjustable delay drills down to; any, for
+    a motor no file lists delays of (``delays.unlisted``: the flyer's word is all there is)."""
     return any(d.replace(".", "", 1).isdigit() and float(d) == delay for d in motor.delays) or \
-        (motor.adjustable is not None and 0 < delay <= motor.adjustable)
+        (motor.adjustable is not None and 0 < delay <= motor.adjustable) or unlisted(motor)
 
 
 def search(query: str = "", diameter: float | None = None) -> list[Motor]:
