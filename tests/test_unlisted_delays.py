@@ -51,3 +51,12 @@ def test_a_booster_named_so_is_still_one(run_cli, write_design):
     text = (EXAMPLES / "alpha.toml").read_text().replace('file = "Estes_C6.eng"', 'designation = "C6-0"')
     checks = _checks(run_cli, write_design(text))
     assert checks["ejection_delay"]["status"] == "fail" and "booster motor" in checks["ejection_delay"]["message"]
+
+
+def test_cesaroni_s_csr_files_are_merged_with_its_others():
+    """TMT's 2002 Cesaroni files write the maker "CSR" (thrustcurve.org's index: Cesaroni Technology): five motors
+    were listed twice, the CSR one with the placeholder "0" alone (a G60 beside Cesaroni's G60, 12 and 14 s)."""
+    from windtunnel.inputs import motors
+    assert not [m for m in motors.library() if m.manufacturer == "CSR"]
+    g60 = [m for m in motors.search("G60") if m.diameter == pytest.approx(0.038)]
+    assert [(m.manufacturer, m.delays) for m in g60] == [("Cesaroni", ("12", "14"))]

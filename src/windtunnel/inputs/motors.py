@@ -29,6 +29,7 @@ MAKERS = {
     "E": "Estes", "ES": "Estes", "ESTES": "Estes", "EM": "Ellis Mountain", "ELLIS": "Ellis Mountain",
     "AT": "AeroTech", "A": "AeroTech", "AEROTECH": "AeroTech", "AP": "Apogee", "APOGEE": "Apogee",
     "Q": "Quest", "QU": "Quest", "QUEST": "Quest", "CT": "Cesaroni", "CTI": "Cesaroni", "PR": "Cesaroni",
+    "CSR": "Cesaroni",   # (TMT's 2002 test-stand files: thrustcurve.org's index names them Cesaroni Technology)
     "CESARONI": "Cesaroni", "LOKI": "Loki Research", "LR": "Loki Research", "KS": "Klima", "KLIMA": "Klima",
     "RATT": "RATT Works", "HY": "Hypertek", "HT": "Hypertek", "HYPERTEK": "Hypertek", "RR": "Roadrunner",
     "ROADRUNNER": "Roadrunner", "PML": "Public Missiles", "AMW": "Animal Motor Works",
