@@ -335,3 +335,31 @@ def test_without_a_motor_the_class_balances_it_without_one(tmp_path):
     worksheet.write(windtunnel.load(EXAMPLES / "alpha.toml"), tmp_path / "motor.pdf")   # with its motor: as before
     motor = " ".join(p.extract_text().replace("\n", " ") for p in PdfReader(tmp_path / "motor.pdf").pages)
     assert "Put the motor in" in motor and "without a motor" not in motor
+
+
+def _scaled_stl(source, target, factor: float):
+    """A binary STL's vertices × ``factor`` (the mesh exported in another unit)."""
+    import numpy as np
+    data = bytearray(source.read_bytes())
+    count = int.from_bytes(data[80:84], "little")
+    records = np.frombuffer(bytes(data[84:84 + 50 * count]), dtype=np.dtype(
+        [("normal", "<f4", 3), ("v", "<f4", (3, 3)), ("attr", "<u2")]))
+    records = records.copy()
+    records["v"] *= factor
+    target.write_bytes(b"scaled".ljust(80) + bytes(data[80:84]) + records.tobytes())
+    return target
+
+
+def test_a_cutout_of_a_guessed_size_says_so_on_every_sheet_and_page_one(tmp_path, run_cli):
+    """The Alpha exported in cm is read in inches, a guess: its cutout printed "Scale 1:1" at 2.54 times the true
+    size, page 1 asking "Is your rocket stable?" with no word of it (only the terminal and the answers said)."""
+    from conftest import ROOT
+    mesh = _scaled_stl(ROOT / "meshes" / "alpha.stl", tmp_path / "a_cm.stl", 0.1)
+    code, out, err = run_cli("worksheet", mesh, "--material", "PLA", "-o", tmp_path / "w.pdf")
+    assert code == 0, err
+    assert "at 1:1 of its 27.00 in as guessed" in out, out
+    pages = [" ".join(p.extract_text().split()) for p in PdfReader(tmp_path / "w.pdf").pages]
+    assert "Not known from the file: the units are a guess" in pages[0]
+    cutouts = [p for p in pages if "The cutout at 1:1, sheet" in p]
+    assert cutouts and all("Not the true size unless the file's numbers are inches: the units are a guess" in p
+                           for p in cutouts)

@@ -44,6 +44,7 @@ def command(design, output, paper, cg_text, **inputs):
         click.echo(f"no-go — {printable(said, 600)} The worksheet's answers are of the rocket as the file describes "
                    "it.")
     from ..present.report_text import length_text
+    from ..present.worksheet import size_doubt
     click.echo(f"wrote {output}: {sheet.pages} pages ({sheet.sheets} cutout sheet"   # (its length: a size slip shows)
-               f"{'s' if sheet.sheets != 1 else ''} at 1:1 of its {length_text(rocket.length, rocket.length_unit)}; "
-               "print at 100 %, \"actual size\")")
+               f"{'s' if sheet.sheets != 1 else ''} at 1:1 of its {length_text(rocket.length, rocket.length_unit)}"
+               f"{' as guessed' if size_doubt(rocket) else ''}; print at 100 %, \"actual size\")")

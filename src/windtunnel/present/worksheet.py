@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 from ..aero.lateral import turns_with_roll
 from ..errors import printable
 from ..sentences import capitalised
-from .report_layout import GREY, STYLE, Column, Pages
+from .report_layout import GREY, STATUS_COLORS, STYLE, Column, Pages
 
 FAN_SPEED = 5.0                 # m/s: a desk fan at about a metre, or a slow classroom tunnel
 RELEASES = (15.0, 90.0)         # degrees: the memo's low-α and high-α displacements
@@ -33,8 +33,9 @@ WORDS = {   # the plain-words page: what each number means, for 12- to 16-year-o
                               "thumb: if the CG is at least one body diameter ahead of it, the rocket is stable.",
     "stable": "a rocket that, when a gust turns it, turns back into the wind and flies straight. It needs the "
               "CG ahead of (nearer the nose than) the CP.",
-    "margin, in calibers": "how far the CP is behind the CG, counted in body diameters. 1 to 2 calibers is "
-                           "the usual aim; below 1 the rocket may wobble; below 0 it tumbles.",
+    "margin, in calibers": "how far the CP is behind the CG, counted in body diameters. At least 1 caliber is "
+                           "the rule and 1 to 2 the usual aim; up to 3 still counts as stable here, far above "
+                           "it the rocket turns into every crosswind; below 1 it may wobble; below 0 it tumbles.",
     "angle of attack α": "the angle between the rocket's nose and the wind it meets. 0° is nose straight "
                          "into the wind; 90° is side-on.",
     "pivot test": "the rocket on a pin in a wind. If the pin is ahead of the CP, the wind turns the nose "
@@ -165,7 +166,8 @@ def build(rocket, paper: str = "a4", launch=None) -> Worksheet:
         sheets = Pages(paper, name, margin=12.0, document="Classroom worksheet", landscape=True)
         unit = sheet_unit(rocket)
         note = "" if rocket.length_unit == unit else f" (the design is in {rocket.length_unit})"
-        count = outline_pages(sheets, a.lateral.outline, rocket.length, note, _roll_words(rocket, a.lateral), unit)
+        count = outline_pages(sheets, a.lateral.outline, rocket.length, note,
+                              " ".join(w for w in (size_doubt(rocket), _roll_words(rocket, a.lateral)) if w), unit)
         pages.figures[1:1] = sheets.figures
         _balance_and_pivot(pages, a, predictions)
         _hand_page(pages, givens, hand, missing, blanks=True, flown=flown)
@@ -176,6 +178,17 @@ def build(rocket, paper: str = "a4", launch=None) -> Worksheet:
     return Worksheet(name, paper, count, len(pages.figures), a.lateral.centroid,
                      a.launch.cg if assessed(r, "launch.cg") else None, a.aero.cp if r.cp_assessed else None,
                      tuple(hand), tuple(givens), missing, flown, tuple(predictions), pages.figures, slips)
+
+
+def size_doubt(rocket) -> str:
+    """What every cutout sheet says where the mesh's units are only guessed (inputs/mesh/scale.py): its 1:1 is of
+    the size read in the guessed unit, 2.54× off for a cm mesh read in inches; "" otherwise."""
+    from ..inputs.mesh.scale import UNITS_GUESSED
+    guess = next((r for r in rocket.incomplete if r.startswith(UNITS_GUESSED)), None)
+    named = {"mm": "millimetres", "cm": "centimetres", "m": "metres", "in": "inches", "ft": "feet"}
+    return "" if guess is None else (f"Not the true size unless the file's numbers are "
+                                     f"{named.get(rocket.length_unit, rocket.length_unit)}: "
+                                     f"{guess.split(', and the mass')[0]}.")
 
 
 def no_go_slips(rocket) -> tuple[str, ...]:
@@ -331,6 +344,9 @@ def _intro_page(pages: Pages, a) -> None:
     if r.cp_assessed:
         pages.text(f"Is your rocket, {r.name}, stable? In this worksheet you test it the way the rocketry memo does "
                    f"it by hand: {method}", size=10, after=3)
+        if r.incomplete:   # (a mesh's build or its units only assumed: said first, not only in the answers)
+            pages.text(f"Not known from the file: {'; '.join(r.incomplete)}. The answers give no margin.", size=10,
+                       weight="bold", color=STATUS_COLORS["warn"], after=3)
     else:   # a part alone (a nose cone), or parts missing: said before the pages ask anything, not only in answers
         pages.text(f"Your model, {r.name}, is not a whole rocket: {'; '.join(r.incomplete)}. In this worksheet you "
                    f"try the rocketry memo's hands-on method on it as it is: {method} A part has no margin to find, "

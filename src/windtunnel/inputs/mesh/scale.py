@@ -16,6 +16,9 @@ from ... import limits, units
 # it): mm, the CAD default, first; m before in (a 3 m rocket, not a 76 mm one, in 3 units).
 ORDER = ("mm", "m", "in", "cm")
 
+# How each reason a mesh's units were only guessed begins (Rocket.incomplete): a worksheet's 1:1 cutout says it
+UNITS_GUESSED = "the units are a guess"
+
 
 @dataclass(frozen=True)
 class Size:
@@ -105,7 +108,7 @@ def tube_guess(size: Size, unit: str, tube: str, fitting: tuple[str, ...]) -> st
     """The reason the mass and flight are not assessed when only a tube sold favours ``unit``: a tube's size is
     a coincidence a drawing in another unit makes as well (26 mm drawn in cm is 2.6 units, a BT-80 in inches)."""
     others = " or ".join(described(size, u) for u in fitting if u != unit)
-    return (f"the units are a guess ({described(size, unit)} on a {tube}, or {others}: only the tube's size, which "
+    return (f"{UNITS_GUESSED} ({described(size, unit)} on a {tube}, or {others}: only the tube's size, which "
             "may be a coincidence, favours the first), and the mass and a flight depend on them: give --units")
 
 
@@ -229,7 +232,7 @@ def choose_unit(size: Size, given: str | None, declared: str | None, warnings: l
            "ambiguous": f"{' and '.join(described(size, u) for u in fitting)} fit a model rocket alike",
            "out of range": f"no unit gives a model rocket's sizes, read as {described(size, unit)}"}[how]
     # A reading the sizes cannot single out decides the mass (1000× from mm to cm) and so a flight: not assessed.
-    guessed = (f"the units are a guess ({why}), and the mass and a flight depend on them: give --units",) if why else ()
+    guessed = (f"{UNITS_GUESSED} ({why}), and the mass and a flight depend on them: give --units",) if why else ()
     warnings.append(units_note(size, unit, fitting, why))
     return unit, guessed, fitting
 
@@ -316,5 +319,5 @@ def part_guess(size: Size, unit: str, what: str) -> tuple[str, str] | None:
         return None
     why = (f"{' and '.join(described(size, u) for u in fitting)} fit a {what} alone alike, a part being shorter "
            "than a rocket")
-    return f"the units are a guess ({why}), and the mass depends on them: give --units", \
+    return f"{UNITS_GUESSED} ({why}), and the mass depends on them: give --units", \
         units_note(size, unit, fitting, why)
