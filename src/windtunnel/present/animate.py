@@ -197,7 +197,9 @@ def render(exp, tunnels, path, displacement: float = math.radians(15), speed: fl
     fig = Figure(figsize=(width, PANEL_WIDTH * 1.36), dpi=dpi)
     canvas = FigureCanvasAgg(fig)
     fig.subplots_adjust(left=0.012, right=0.988, bottom=0.085, top=0.745, wspace=0.05)
-    fig.suptitle(f"{exp.rocket.name} on a pivot in a {speed:g} m/s airstream, released at {start_deg:g}°",
+    part = "" if exp.rocket.cp_assessed else \
+        f" ({exp.rocket.incomplete[0].split(':')[0]}: not a whole rocket)"   # as the terminal says it
+    fig.suptitle(f"{exp.rocket.name}{part} on a pivot in a {speed:g} m/s airstream, released at {start_deg:g}°",
                  fontsize=TEXT_PT + 2)
     keys = [Line2D([], [], ls="none", marker=">", color=FLOW_COLOUR, ms=10, label="airflow"),
             Line2D([], [], ls="none", marker="o", ms=PIVOT_MS, mfc="none", mec=PIVOT_COLOUR, mew=PIVOT_MEW,

@@ -50,7 +50,12 @@ def assumed_text(rocket) -> str:
     """ " (assumed: as solid PLA)" after a CG that only a mesh's assumed build gives (Rocket.assumed_cg),
     else "": a page that plots or tabulates such a CG must not pass it off as known."""
     assumed = rocket.assumed_cg
-    return f" (assumed: {assumed.readings[0][0]})" if assumed is not None and assumed.readings else ""
+    if assumed is not None and assumed.readings:
+        return f" (assumed: {assumed.readings[0][0]})"
+    # a part alone or a mesh with no --cg: its build assumed (Rocket.mass_assumed: neither weighed nor of a
+    # material given), its CG that build's
+    from ..inputs.mesh.mass_model import DEFAULT_MATERIAL
+    return f" (assumed: as solid {DEFAULT_MATERIAL.upper()})" if rocket.mass_assumed else ""
 
 
 def percent_text(value: float) -> str:
