@@ -344,3 +344,16 @@ def test_a_coarsely_decimated_mesh_is_read_in_the_unit_its_body_fits(tmp_path):
     rocket = windtunnel.load(path, mass="60 g")
     assert rocket.length_unit == "mm" and rocket.length == pytest.approx(0.4076, rel=0.01)
     assert any("the units are a guess" in r for r in rocket.mass_only), rocket.incomplete
+
+
+def test_a_cg_against_a_unit_given_that_makes_no_rocket_names_the_unit_that_does(run_cli):
+    """--units in on the millimetre Alpha reads a 6.86 m rocket, which no rocket is: the warning said only that,
+    and --cg "184.3 mm" was answered 'did you mean "184.3 in"?' (a 6.9 m rocket's point) where its size reads as
+    mm: the unit that fits is named, in both."""
+    from conftest import ROOT
+    code, _, err = run_cli("analyze", ROOT / "meshes" / "alpha.stl", "--units", "in", "--cg", "184.3 mm")
+    assert code == 2 and "size reads as mm (0.27 m), not in: check the units (--units mm) first" in err, err
+    assert '"184.3 in"' not in err
+    code, out, err = run_cli("analyze", ROOT / "meshes" / "alpha.stl", "--units", "in")
+    assert "with --units in the rocket is 6.86 m long, but its size reads as mm (0.27 m): check the units" in \
+        out + err

@@ -271,11 +271,13 @@ def _questioned(size: Size, unit: str, what: str) -> tuple[str, str | None] | No
     implied = size.length * units.LENGTH[unit]
     low = 0.05 if what == "rocket" else 0.0   # a part alone may be shorter than any rocket
     fitting = infer_units(size)[1] if what == "rocket" else part_fitting(size)
+    others = [u for u in fitting if u != unit]
+    # too long or short for any rocket, or of sizes that read as another unit (ft is none of ORDER's): that one
+    if others and (not low <= implied <= 5.0 or not _fits(size, unit, what)):
+        read = " or ".join(f"{u} ({size.length * units.LENGTH[u]:.3g} m)" for u in others)
+        return f"the {what} is {implied:.3g} m long, but its size reads as {read}", others[0]
     if not low <= implied <= 5.0:
         return f"the {what} is {implied:.3g} m long", None
-    if fitting and not _fits(size, unit, what):   # its size reads as another unit (ft is none of ORDER's)
-        read = " or ".join(f"{u} ({size.length * units.LENGTH[u]:.3g} m)" for u in fitting)
-        return f"the {what} is {implied:.3g} m long, but its size reads as {read}", fitting[0]
     if beyond := beyond_any(size, unit):     # no reading fits, and this one gives what no rocket has
         return f"the {what} is {implied:.3g} m long, {', '.join(beyond)}: no model or high-power rocket's", None
     return None
