@@ -798,3 +798,47 @@ def test_a_margin_just_under_the_rule_is_not_shown_as_meeting_it():
     from windtunnel.stability import margin_text, verdict
     assert margin_text(0.9996) == "0.9996" and margin_text(0.98) == "0.98" and margin_text(0.9949) == "0.99"
     assert "only 0.9996 calibers" in verdict(0.9996)[1]
+
+
+def test_words_made_when_read_are_the_checks_own():
+    """A check made by ``Check.said`` works out its value, limit and message only when one is read, once; it is
+    then the check made with those words (equal, pickled and copied with them)."""
+    import copy
+    import pickle
+    from dataclasses import replace
+    from windtunnel.checks import Check
+
+    made = []
+
+    def texts():
+        made.append(1)
+        return "1.63 cal", "≥ 1 cal", "The margin at launch is 1.63 cal."
+    eager = Check("margin_launch", "pass", "1.63 cal", "≥ 1 cal", 1.634, 1.0, "cal", "The margin at launch is 1.63 cal.")
+    lazy = Check.said("margin_launch", "pass", 1.634, 1.0, "cal", texts)
+    assert (lazy.name, lazy.status, lazy.number) == ("margin_launch", "pass", 1.634) and not made
+    assert lazy.message == eager.message and lazy.value == eager.value and lazy.limit == eager.limit
+    assert made == [1] and lazy == eager
+    again = Check.said("margin_launch", "pass", 1.634, 1.0, "cal", texts)
+    assert pickle.loads(pickle.dumps(again)) == eager and copy.copy(Check.said(
+        "margin_launch", "pass", 1.634, 1.0, "cal", texts)) == eager
+    assert replace(Check.said("margin_launch", "pass", 1.634, 1.0, "cal", texts), status="fail") == \
+        replace(eager, status="fail")
+    with pytest.raises(AttributeError):
+        lazy.not_a_field
+
+
+def test_a_sweeps_row_makes_no_checks_words():
+    """A study's row reads its checks' names, statuses and numbers: the margins', the envelope's, the motor's and the
+    recovery's words (their digits beside each limit) are never made for it, and are what analyze shows when read."""
+    from windtunnel.studies.assess import assess
+    from windtunnel.studies.rows import analysis_row
+
+    result = assess(windtunnel.load(EXAMPLES / "alpha.toml"))
+    row = analysis_row(result)
+    pending = {c.name for c in result.checks if "_texts" in vars(c)}
+    assert {"margin_launch", "margin_rail_exit", "envelope", "rail_exit_speed", "thrust_to_weight", "descent_rate",
+            "deployment_speed", "ejection_delay"} <= pending, pending
+    assert row["failed_checks"] == "" and row["ready"] == "go"
+    shown = {c.name: c.message for c in result.checks}
+    assert shown["margin_launch"] == f"The margin at launch is {result.launch_margin.calibers:.2f} cal."
+    assert shown["rail_exit_speed"].startswith("It leaves the 1 m rail at ")

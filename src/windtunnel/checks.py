@@ -96,6 +96,39 @@ class Check:
         self.__dict__.update(name=name, status=status, value=value, limit=limit, number=number, bound=bound,
                              unit=unit, message=message, comparison=comparison)
 
+    @classmethod
+    def said(cls, name: str, status: str, number: float | None, bound: float | None, unit: str, texts,
+             comparison: str | None = None) -> "Check":
+        """A check whose words, ``texts()``: (value, limit, message) as shown, are worked out when first read: a
+        sweep's row reads only its checks' names, statuses and numbers (every variant's dozen sentences and the
+        digits that keep each number on its side of its limit, ``sided``, are a third of a row's checks). Not for
+        a check that says it was not flown or not assessed (``NOT_FLOWN``, read without its words made)."""
+        check = object.__new__(cls)
+        check.__dict__.update(name=name, status=status, number=number, bound=bound, unit=unit, comparison=comparison,
+                              _texts=texts)
+        return check
+
+    def __getattr__(self, attr: str):
+        """(Only asked for a field not set: the words of a check made by ``said``, worked out now.)"""
+        found = self.__dict__
+        if attr not in _WORDS:
+            raise AttributeError(attr)
+        texts = found.get("_texts")
+        if texts is not None:
+            value, limit, message = texts()
+            found.update(value=value, limit=limit, message=message)
+            found.pop("_texts", None)
+        try:
+            return found[attr]
+        except KeyError:
+            raise AttributeError(attr) from None
+
+    def __getstate__(self) -> dict:
+        """Its fields, the words worked out (pickled or copied: what works them out is neither)."""
+        if "_texts" in self.__dict__:
+            self.__getattr__("value")
+        return dict(self.__dict__)
+
     def to_dict(self) -> dict:
         """The JSON row (docs/json.md): ``value`` and ``limit`` as numbers with their ``unit`` and the
         ``comparison`` the limit makes; the shown words as ``value_text`` / ``limit_text`` only where a
@@ -109,6 +142,9 @@ class Check:
             out["limit_text"] = self.limit
         out["message"] = self.message
         return out
+
+
+_WORDS = ("value", "limit", "message")   # a Check's fields that ``Check.said`` works out when first read
 
 
 def _comparison(limit: str) -> str | None:
@@ -192,7 +228,8 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     failed = any(c.status == "fail" and c.name != "coverage" for c in checks)
     # No motor, or one not flown (a mass only assumed: a mesh's CG measured, its weight not), nor its recovery timed:
     # what flies cannot be checked, so no go either.
-    not_flown = any((c.name, c.value) in NOT_FLOWN for c in checks)
+    # (a check whose words are made when read, Check.said's, never says either: its words are not made for this)
+    not_flown = any((c.name, vars(c).get("value")) in NOT_FLOWN for c in checks)
     ready = "no-go" if failed else "incomplete" if unassessed or rocket.motor is None or not_flown else "go"
     if flight is not None:
         a.extras["flight_facts"] = _facts(flight, offset, staged is not None)
@@ -354,8 +391,8 @@ def headline(analysis) -> str:
 def _of_finding(f, message: str | None = None) -> Check:
     """A plausibility finding (plausibility.review's, motor_curve's) as a check, its ``message`` (default the
     finding's) a sentence."""
-    return Check(f.name, f.status, f.value, f.limit, f.number, f.bound, f.unit, _sentence(message or f.message),
-                 f.comparison)
+    return Check.said(f.name, f.status, f.number, f.bound, f.unit,
+                      lambda: (f.value, f.limit, _sentence(message or f.message)), f.comparison)
 
 
 def _sentence(text: str) -> str:
@@ -455,35 +492,48 @@ def _stability(a, rail) -> list[Check]:
     if a.rocket.motor is not None and not unknown:
         states.append(("margin_burnout", "at burnout" + at, burnout))
     states += [(name, f"at {state}", m) for name, state, m in _flight_states(a)]
-    out, need = [], f"≥ {t.stable:g} cal"   # (the limit's words, as each state's check shows them)
-    for name, where, m in states:
-        shown = f"{stability.margin_text(m, t)} cal" if math.isfinite(m) else _cal(m)
-        if not m >= t.unstable:
-            out.append(Check(name, "fail", shown, need, m, t.stable, "cal",
-                             f"Unstable {where}: the CP is {_cal(-m)} ahead of the CG." if math.isfinite(m)
-                             else f"Unstable {where}: nothing gives a restoring normal force."))
-        elif m < t.stable:
-            out.append(Check(name, "fail", shown, need, m, t.stable, "cal",
-                             f"The margin {where} is {shown}, below the {t.stable:g} cal required."))
-        else:
-            out.append(Check(name, "pass", shown, need, m, t.stable, "cal", f"The margin {where} is {shown}."))
+    out = [_state_margin(name, where, m, t) for name, where, m in states]
     if unknown:
         out.append(burnout_unknown(a))
     finite = [(m, where) for _, where, m in states if math.isfinite(m)]
     if finite and max(finite)[0] > t.overstable:
-        m, where = max(finite)
-        shown = f"{stability.margin_text(m, t)} cal"
-        out.append(Check("overstable", "warn", shown, f"≤ {t.overstable:g} cal", m, t.overstable, "cal",
-                         f"Overstable {where} ({shown}): more margin than it needs, and it swings into each gust "
-                         "at once (fly --wind shows how far it turns)."))
+        out.append(_overstable(*max(finite), t))
     out.append(_envelope_check(a.envelope, rail))
     memo = min((a.lateral.centroid - p.cg) / a.rocket.reference_diameter
                for p in ((a.launch,) if unknown else (a.launch, a.burnout)))
-    met = memo >= 1.0
-    out.append(Check("memo_rule", "info", f"{sided(memo, 1.0, 2, 'at_least')} cal", "≥ 1 cal", memo, 1.0, "cal",
-                     f"Conservative design rule {'met' if met else 'not met'}: CG ≥ 1 cal ahead of the centre of "
-                     "lateral area, for every α to 90° (memo fig. 9-17); the crosswind check is the measure."))
+    out.append(_memo_rule(memo))
     return out
+
+
+def _state_margin(name: str, where: str, m: float, t) -> Check:
+    """A flight state's margin ``m`` (calibers) against the required one: below it (or unstable) a fail."""
+    def texts() -> tuple[str, str, str]:
+        shown, need = f"{stability.margin_text(m, t)} cal" if math.isfinite(m) else _cal(m), f"≥ {t.stable:g} cal"
+        if not m >= t.unstable:
+            return shown, need, (f"Unstable {where}: the CP is {_cal(-m)} ahead of the CG." if math.isfinite(m)
+                                 else f"Unstable {where}: nothing gives a restoring normal force.")
+        if m < t.stable:
+            return shown, need, f"The margin {where} is {shown}, below the {t.stable:g} cal required."
+        return shown, need, f"The margin {where} is {shown}."
+    return Check.said(name, "fail" if not m >= t.unstable or m < t.stable else "pass", m, t.stable, "cal", texts)
+
+
+def _overstable(m: float, where: str, t) -> Check:
+    """The largest finite margin ``m``, at ``where``, past the overstable band's edge (a warning)."""
+    def texts() -> tuple[str, str, str]:
+        shown = f"{stability.margin_text(m, t)} cal"
+        return shown, f"≤ {t.overstable:g} cal", (f"Overstable {where} ({shown}): more margin than it needs, and it "
+                                                  "swings into each gust at once (fly --wind shows how far it turns).")
+    return Check.said("overstable", "warn", m, t.overstable, "cal", texts)
+
+
+def _memo_rule(memo: float) -> Check:
+    """The memo's conservative design rule (information): the smallest CG ahead of the centre of lateral area."""
+    def texts() -> tuple[str, str, str]:
+        return (f"{sided(memo, 1.0, 2, 'at_least')} cal", "≥ 1 cal",
+                f"Conservative design rule {'met' if memo >= 1.0 else 'not met'}: CG ≥ 1 cal ahead of the centre of "
+                "lateral area, for every α to 90° (memo fig. 9-17); the crosswind check is the measure.")
+    return Check.said("memo_rule", "info", memo, 1.0, "cal", texts)
 
 
 def burnout_unknown(a) -> Check:
@@ -746,9 +796,15 @@ def _envelope_check(env, rail) -> Check:
                      f"The margin stays ≥ {env.required:g} cal up to α = {angle}" if lim is not None else
                      f"The margin stays ≥ {env.required:g} cal up to 90°; no rail exit to turn it into a crosswind.")
     w, w0 = env.max_crosswind, env.crosswind(unst)
-    # (the crosswind and the wind limit to the digits that keep them apart: 8.86 against 8.94 is no "8.9 ≥ 8.9")
-    ws, winds = pair(w, wind, 1, "at_least") if math.isfinite(w) else (f"{w:.1f}", f"{wind:.1f}")
-    limit = f"≥ {winds} m/s wind"
+
+    def shown() -> tuple[str, str]:   # (the crosswind, the limit's words)
+        # (the crosswind and the wind limit to the digits that keep them apart: 8.86 against 8.94 is no "8.9 ≥ 8.9")
+        ws, winds = pair(w, wind, 1, "at_least") if math.isfinite(w) else (f"{w:.1f}", f"{wind:.1f}")
+        return ws, f"≥ {winds} m/s wind"
+    if not (unst == 0 or lim == 0 or (w0 is not None and w0 < wind)):   # a warning or a pass: its words when read
+        return Check.said("envelope", "warn" if w < wind else "pass", w, wind, "m/s",
+                          lambda: _envelope_words(env, angle, w, wind, *shown()))
+    ws, limit = shown()
     if unst == 0:
         return Check("envelope", "fail", "0 m/s", limit, 0.0, wind, "m/s",
                      "Unstable already at α = 0: no crosswind is safe.")
@@ -766,14 +822,20 @@ def _envelope_check(env, rail) -> Check:
                      f"CP passes ahead of the CG (wind limit {wind:.1f} m/s); " + (
                          f"fly only below {ws} m/s." if w >= 0.05 else
                          f"in the lightest crosswind its margin falls below {env.required:g} cal."))
+
+
+def _envelope_words(env, angle: str, w: float, wind: float, ws: str, limit: str) -> tuple[str, str, str]:
+    """(value, limit, message) of an envelope check that warns (a crosswind ``w`` below the ``wind`` limit keeps the
+    required margin) or passes: ``ws`` and ``limit`` the crosswind's words and the limit's, ``angle`` its α limit's."""
     if w < wind:
-        return Check("envelope", "warn", f"{ws} m/s", limit, w, wind, "m/s",
-                     (f"Fly only in winds below {ws} m/s: above it" if w >= 0.05 else "In the lightest crosswind")
-                     + f" the margin falls below {env.required:g} cal (α {angle}, {env.governing or 'rail exit'} CG).")
+        return f"{ws} m/s", limit, ((f"Fly only in winds below {ws} m/s: above it" if w >= 0.05 else
+                                     "In the lightest crosswind") + f" the margin falls below {env.required:g} cal "
+                                    f"(α {angle}, {env.governing or 'rail exit'} CG).")
     text = "any crosswind" if not math.isfinite(w) else f"crosswinds up to {ws} m/s"
-    reach = "at every α to 90°" if lim is None else f"α up to {angle}"   # ("α up to none up to 90°", it read)
-    return Check("envelope", "pass", "any" if not math.isfinite(w) else f"{ws} m/s", limit, w, wind, "m/s",
-                 f"The margin stays ≥ {env.required:g} cal in {text} at rail exit ({reach}).")
+    # ("α up to none up to 90°", it read)
+    reach = "at every α to 90°" if env.alpha_limit is None else f"α up to {angle}"
+    return ("any" if not math.isfinite(w) else f"{ws} m/s", limit,
+            f"The margin stays ≥ {env.required:g} cal in {text} at rail exit ({reach}).")
 
 
 def _envelope_beside_flight(checks: list[Check], env, wind: dict) -> list[Check]:
@@ -828,8 +890,10 @@ def _motor(a, rail, rail_length: float) -> list[Check]:
     weight = a.launch.mass * G0
     t_end = rail.time if rail is not None else motor.burn_time
     ratio = _average_thrust(motor, t_end) / weight if weight > 0 else math.inf
-    out, speed = [], "" if rail is None else sided(rail.speed, RAIL_SPEED_GUIDELINE, 1, "at_least")
-    lighter = _lighter(a, motor, rail_length)
+    out, lighter = [], _lighter(a, motor, rail_length)
+
+    def speed() -> str:   # the rail-exit speed as shown, on its side of the guideline
+        return sided(rail.speed, RAIL_SPEED_GUIDELINE, 1, "at_least")
     if rail is None:
         # bare masses read in kg for want of a units mass (the Big Bertha's ounces, 820 g on a C6): that unit first
         hint = mass_unit_slip(rocket, lambda shed: _average_thrust(motor, t_end) > (a.launch.mass - shed) * G0)
@@ -841,32 +905,37 @@ def _motor(a, rail, rail_length: float) -> list[Check]:
     elif short := rail_short(rocket, rail_length):
         # No guidance at all, whatever the speed after a centimetre: the NAR Model Rocket Safety Code (6, Launcher)
         # asks for "rigid guidance until the rocket has attained a speed that ensures a stable flight".
-        out.append(Check("rail_exit_speed", "fail", f"{speed} m/s", f"≥ {RAIL_SPEED_GUIDELINE:g} m/s",
+        out.append(Check("rail_exit_speed", "fail", f"{speed()} m/s", f"≥ {RAIL_SPEED_GUIDELINE:g} m/s",
                          rail.speed, RAIL_SPEED_GUIDELINE, "m/s",
-                         f"It leaves the {rail_length:.3g} m rail at {speed} m/s unguided: {short}."))
+                         f"It leaves the {rail_length:.3g} m rail at {speed()} m/s unguided: {short}."))
     elif rail.speed < RAIL_SPEED_GUIDELINE:
         hint = outweighing_slip(rocket, lambda shed: lighter(shed)[0] >= RAIL_SPEED_GUIDELINE)
-        out.append(Check("rail_exit_speed", "warn", f"{speed} m/s", f"≥ {RAIL_SPEED_GUIDELINE:g} m/s",
+        out.append(Check("rail_exit_speed", "warn", f"{speed()} m/s", f"≥ {RAIL_SPEED_GUIDELINE:g} m/s",
                          rail.speed, RAIL_SPEED_GUIDELINE, "m/s",
-                         _unit_first(f"It leaves the {rail_length:.3g} m rail at {speed} m/s, below the "
+                         _unit_first(f"It leaves the {rail_length:.3g} m rail at {speed()} m/s, below the "
                                      f"{RAIL_SPEED_GUIDELINE:g} m/s guideline: use a longer rail or a motor with more "
                                      "thrust.", hint)))
     else:
-        out.append(Check("rail_exit_speed", "pass", f"{speed} m/s", f"≥ {RAIL_SPEED_GUIDELINE:g} m/s",
-                         rail.speed, RAIL_SPEED_GUIDELINE, "m/s",
-                         f"It leaves the {rail_length:.3g} m rail at {speed} m/s."))
+        out.append(Check.said("rail_exit_speed", "pass", rail.speed, RAIL_SPEED_GUIDELINE, "m/s", lambda: (
+            f"{speed()} m/s", f"≥ {RAIL_SPEED_GUIDELINE:g} m/s",
+            f"It leaves the {rail_length:.3g} m rail at {speed()} m/s.")))
     status = "fail" if ratio <= 1 else "warn" if ratio < THRUST_TO_WEIGHT_WARN else "pass"
+    hint = outweighing_slip(rocket, lambda shed: lighter(shed)[1] >= THRUST_TO_WEIGHT_WARN) \
+        if status != "pass" and rail is not None else None
+    out.append(Check.said("thrust_to_weight", status, ratio, THRUST_TO_WEIGHT_WARN, "",
+                          lambda: _thrust_to_weight_words(ratio, status, motor, hint)))
+    return out
+
+
+def _thrust_to_weight_words(ratio: float, status: str, motor, hint: str | None) -> tuple[str, str, str]:
+    """(value, limit, message) of the thrust_to_weight check of ``motor``'s ``ratio`` (``hint``: ``_unit_first``'s)."""
     words = {"fail": "it cannot climb off the rail", "warn": f"below {THRUST_TO_WEIGHT_WARN:g}: a slow, "
              "wind-prone departure", "pass": f"at least {THRUST_TO_WEIGHT_WARN:g}"}
     # (beside the nearer of its two limits: 1.0004 is no "1.0", which "cannot climb"; 4.9987 no "5.0")
     shown = nearest(ratio, ((1.0, "at_most"), (THRUST_TO_WEIGHT_WARN, "at_least")), 1)
-    hint = outweighing_slip(rocket, lambda shed: lighter(shed)[1] >= THRUST_TO_WEIGHT_WARN) \
-        if status != "pass" and rail is not None else None
-    out.append(Check("thrust_to_weight", status, shown, f"≥ {THRUST_TO_WEIGHT_WARN:g}", ratio,
-                     THRUST_TO_WEIGHT_WARN, "",
-                     _unit_first(f"Thrust-to-weight {shown} (the {motor.designation}'s average thrust until rail exit "
-                                 f"over the lift-off weight): {words[status]}.", hint)))
-    return out
+    return shown, f"≥ {THRUST_TO_WEIGHT_WARN:g}", _unit_first(
+        f"Thrust-to-weight {shown} (the {motor.designation}'s average thrust until rail exit over the lift-off "
+        f"weight): {words[status]}.", hint)
 
 
 def _unit_first(message: str, hint: str | None) -> str:
@@ -1058,8 +1127,8 @@ def _recovery(a, flight, rocket) -> list[Check]:
                 f" Even at {NOMINAL_CD_MAX:g}, the highest any canopy has, it lands at {_landing(at_most)} m/s, "
                 f"more than twice the {DESCENT_WARN:g} m/s that damages a model." if hard else "")))
         elif rate > DESCENT_WARN:
-            out.append(_descent("warn", rate, f"It lands at {_landing(rate)} m/s: {_goal_parachute(a, rate)} gives "
-                                              f"{DESCENT_GOAL:g} m/s."))
+            out.append(_descent("warn", rate, lambda: f"It lands at {_landing(rate)} m/s: {_goal_parachute(a, rate)} "
+                                                      f"gives {DESCENT_GOAL:g} m/s."))
         elif rate < DESCENT_FLOAT and rocket.recovery.kind == "parachute":   # a size slip (3000 for 300), or
             drift = flight.apogee.altitude / rate * SAFETY_CODE_WIND         # a duration contest's: the drift is
             #                                                                  what the field must hold
@@ -1069,7 +1138,8 @@ def _recovery(a, flight, rocket) -> list[Check]:
                              f"20 mph wind; {_goal_parachute(a, rate)} gives {DESCENT_GOAL:g} m/s (check its size).",
                              "at_least"))
         else:
-            out.append(_descent("pass", rate, f"It lands at {_landing(rate)} m/s under {_devices(rocket.recovery)}."))
+            out.append(_descent("pass", rate,
+                                lambda: f"It lands at {_landing(rate)} m/s under {_devices(rocket.recovery)}."))
     if (said := cd_said(rocket.recovery)) and out[-1].name == "descent_rate":
         out[-1] = replace(out[-1], message=f"{out[-1].message} {said}")
     if rocket.recovery is None and rocket.drogue is None:   # its charge opens nothing: no opening, no delay to judge
@@ -1084,7 +1154,7 @@ def _recovery(a, flight, rocket) -> list[Check]:
         at_apogee = flight.ejection_error is not None and abs(flight.ejection_error) <= 0.5   # (its speed: the top's)
         advice = ("a larger drogue" if at_apogee else "a deployment nearer apogee") if rocket.drogue else \
             "a drogue" if at_apogee else "a drogue, a deployment nearer apogee"
-        out.append(_opening(a, "deployment_speed", v, f"The recovery deploys at {_opens(v)} m/s", advice))
+        out.append(_opening(a, "deployment_speed", v, lambda: f"The recovery deploys at {_opens(v)} m/s", advice))
     if main is not None:   # dual deploy: the main opens on the way down, at its altitude
         # Set above the first event it opens there, at that speed: the sentence after says to set it lower (with
         # a drogue, which then slows it); else a free fall, slowed by a drogue, or a fall under a drogue too small.
@@ -1117,10 +1187,33 @@ def _recovery(a, flight, rocket) -> list[Check]:
     if flight.delay == 0 and not rocket.upper_motors:   # a stack's booster lights the stage above instead
         out.append(_booster(rocket, flight))
         return out
-    ideal = f"ideal delay {flight.ideal_delay:.1f} s" + (
-        f", best offered {best_said(rocket.motor.motor, flight.best_delay)}" if flight.best_delay is not None else "")
+    made = delay_not_made(rocket.motor.motor, flight.delay)
+    status = "fail" if made and made[0] else "warn" if made or abs(err) > EJECTION_SLACK else "pass"
+    if free_fall and flight.delay is None:   # the altimeter's apogee opens nothing: no ejection to time
+        out.append(Check.said("ejection_delay", "info", err, None, "s", lambda: (
+            f"{_off(err)} s", "", f"Nothing deploys at apogee: the main waits for its "
+            f"{rocket.recovery.deploy_altitude:.0f} m on the way down (electronics), so no ejection is timed "
+            f"({_ideal(rocket, flight)}).")))
+    else:
+        out.append(Check.said("ejection_delay", status, err, EJECTION_SLACK, "s",
+                              lambda: _ejection_words(rocket, flight, made)))
+    # electronics at apogee, and the motor's own charge before it
+    if (live := live_charge(rocket, flight, high_power(rocket, _lift_off_mass(a)))) is not None:
+        out.append(live)
+    return out
+
+
+def _ideal(rocket, flight) -> str:
+    """The delay that ejects at apogee, and the nearest the motor is offered with, as the ejection_delay check says."""
     if flight.burnout is None:   # its apogee before its burnout: no delay after it is ideal (the burnout check)
-        ideal = "no delay is ideal: its motor still burns at apogee"
+        return "no delay is ideal: its motor still burns at apogee"
+    return f"ideal delay {flight.ideal_delay:.1f} s" + (
+        f", best offered {best_said(rocket.motor.motor, flight.best_delay)}" if flight.best_delay is not None else "")
+
+
+def _ejection_words(rocket, flight, made) -> tuple[str, str, str]:
+    """(value, limit, message) of the ejection_delay check of a timed ejection (``made``: ``delay_not_made``'s)."""
+    err = flight.ejection_error
     when = "before" if err < 0 else "after"
     after = first_delay(rocket)   # an .ork's deploydelay: the device opens that long after the charge
     flown = f"The {flight.delay:g} s delay" if flight.delay is not None else "The ejection at apogee"
@@ -1131,22 +1224,11 @@ def _recovery(a, flight, rocket) -> list[Check]:
         flown += f" plus the device's {after:g} s deployment delay opens it"
     else:
         flown += " fires"
-    shown = round(err, 1) + 0.0         # "+0.0 s", never "-0.0 s" for an ejection a few hundredths early
-    made = delay_not_made(rocket.motor.motor, flight.delay)
-    status = "fail" if made and made[0] else "warn" if made or abs(err) > EJECTION_SLACK else "pass"
-    if free_fall and flight.delay is None:   # the altimeter's apogee opens nothing: no ejection to time
-        out.append(Check("ejection_delay", "info", f"{_off(err)} s", "", err, None, "s",
-                         f"Nothing deploys at apogee: the main waits for its {rocket.recovery.deploy_altitude:.0f} m "
-                         f"on the way down (electronics), so no ejection is timed ({ideal})."))
-    else:
-        out.append(Check("ejection_delay", status, f"{_off(err)} s", f"±{EJECTION_SLACK:g} s", err, EJECTION_SLACK,
-                         "s", (f"{flown} within 0.05 s of apogee ({ideal})." if shown == 0.0 else   # "+0.0 s"
-                               f"{flown} {_off(err)[1:]} s {when} apogee ({ideal}).")            # "0.0 s before"
-                         + (f" {made[1]}" if made else "") + delays_origin(rocket.motor.motor)))
-    # electronics at apogee, and the motor's own charge before it
-    if (live := live_charge(rocket, flight, high_power(rocket, _lift_off_mass(a)))) is not None:
-        out.append(live)
-    return out
+    shown, ideal = round(err, 1) + 0.0, _ideal(rocket, flight)   # "+0.0 s", never "-0.0 s" a few hundredths early
+    return f"{_off(err)} s", f"±{EJECTION_SLACK:g} s", (
+        (f"{flown} within 0.05 s of apogee ({ideal})." if shown == 0.0 else   # "+0.0 s"
+         f"{flown} {_off(err)[1:]} s {when} apogee ({ideal}).")            # "0.0 s before"
+        + (f" {made[1]}" if made else "") + delays_origin(rocket.motor.motor))
 
 
 def opening_height(rocket, flight, owner: str = "") -> Check | None:
@@ -1159,12 +1241,16 @@ def opening_height(rocket, flight, owner: str = "") -> Check | None:
         return None
     o, device, event = lowest
     dual = rocket.recovery.deploy == "altitude"
-    what = capitalised(f"{owner} " if owner else "the ") + \
-        (("main" if device is rocket.recovery else "drogue") if dual else device.kind)
-    height, needed = _heights(o.height, o.needed)
+
+    def what() -> str:   # the device, as the sentence names it
+        return capitalised(f"{owner} " if owner else "the ") + \
+            (("main" if device is rocket.recovery else "drogue") if dual else device.kind)
     if o.height >= o.needed:   # (said briefly: the figures behind it are the warning's)
-        message = f"{what} deploys {height} up; it opens and slows in {needed}."
-        return Check("opening_height", "pass", height, f"≥ {needed}", o.height, o.needed, "m", message, "at_least")
+        def texts() -> tuple[str, str, str]:
+            height, needed = _heights(o.height, o.needed)
+            return height, f"≥ {needed}", f"{what()} deploys {height} up; it opens and slows in {needed}."
+        return Check.said("opening_height", "pass", o.height, o.needed, "m", texts, "at_least")
+    height, needed = _heights(o.height, o.needed)
     sink = -event.climb
     how = f"falling at {sink:.1f} m/s" if sink >= 0.5 else f"still climbing at {-sink:.1f} m/s" if sink <= -0.5 \
         else "at the top of its flight"
@@ -1173,7 +1259,7 @@ def opening_height(rocket, flight, owner: str = "") -> Check | None:
     remedy = "the main set higher" if event is not flight.ejection else \
         "a shorter deploy_delay" if late and device.deploy_delay > 0 else \
         "a shorter delay" if late and flight.delay else "a deployment nearer apogee"
-    message = (f"{what} deploys {height} up, {how}: it needs about {needed} to open "
+    message = (f"{what()} deploys {height} up, {how}: it needs about {needed} to open "
                f"({o.fill:.1f} m: {fill}) and slow to {o.target:.1f} m/s, so it lands at about {o.landing:.1f} m/s, "
                f"{'before it is open' if not o.opened else 'before it has slowed'} ({remedy}).")
     status = "fail" if o.landing > DESCENT_FAIL else "warn"   # (unopened under an open drogue: its speed)
@@ -1291,27 +1377,36 @@ def _landing(rate: float) -> str:
     return nearest(rate, ((DESCENT_FLOAT, "at_least"), (DESCENT_WARN, "at_most"), (DESCENT_FAIL, "at_most")), 1)
 
 
-def _descent(status: str, rate: float, message: str) -> Check:
-    """The descent_rate check of a landing at ``rate`` m/s against DESCENT_WARN."""
-    return Check("descent_rate", status, f"{_landing(rate)} m/s", f"≤ {DESCENT_WARN:g} m/s", rate, DESCENT_WARN,
-                 "m/s", message)
+def _descent(status: str, rate: float, message) -> Check:
+    """The descent_rate check of a landing at ``rate`` m/s against DESCENT_WARN (``message``: its sentence, or what
+    makes it when read)."""
+    return Check.said("descent_rate", status, rate, DESCENT_WARN, "m/s", lambda: (
+        f"{_landing(rate)} m/s", f"≤ {DESCENT_WARN:g} m/s", _read(message)))
 
 
-def _opening(a, name: str, v: float, said: str, advice: str | None) -> Check:
+def _opening(a, name: str, v: float, said, advice: str | None) -> Check:
     """A canopy opening at ``v`` m/s: pass up to DEPLOYMENT_SPEED_WARNING, then warn; no-go above OPENING_NO_GO
     for a high-power rocket (above), with ``advice``: how to slow it first (None: a sentence after says). Its
     limit is the rocket's, whatever the speed found (as descent_rate's): DEPLOYMENT_SPEED_WARNING, and for a
     high-power rocket the no-go beside it (it read "≤ 30 m/s" for one opening at 147 m/s, "≤ 25 m/s" for the
-    same rocket at 4.5)."""
+    same rocket at 4.5). ``said``: how it opens, the sentence's start (or what makes it when read)."""
     high = high_power(a.rocket, _lift_off_mass(a))
-    limit = f"≤ {DEPLOYMENT_SPEED_WARNING:g} m/s" + (f" (no-go > {OPENING_NO_GO:g})" if high else "")
-    if high and v > OPENING_NO_GO:
-        return Check(name, "fail", f"{_opens(v)} m/s", limit, v, DEPLOYMENT_SPEED_WARNING, "m/s",
-                     f"{said}: a high-power rocket's canopy opening above {OPENING_NO_GO:g} m/s (100 ft/s) tears or "
-                     "zippers and brings it in ballistic" + (f"; slow it first ({advice})." if advice else "."))
-    status = "warn" if v > DEPLOYMENT_SPEED_WARNING else "pass"
-    return Check(name, status, f"{_opens(v)} m/s", limit, v, DEPLOYMENT_SPEED_WARNING,
-                 "m/s", said + (": risk of a torn canopy or a zippered tube." if status == "warn" else "."))
+    status = "fail" if high and v > OPENING_NO_GO else "warn" if v > DEPLOYMENT_SPEED_WARNING else "pass"
+
+    def texts() -> tuple[str, str, str]:
+        limit = f"≤ {DEPLOYMENT_SPEED_WARNING:g} m/s" + (f" (no-go > {OPENING_NO_GO:g})" if high else "")
+        if status == "fail":
+            return f"{_opens(v)} m/s", limit, (
+                f"{_read(said)}: a high-power rocket's canopy opening above {OPENING_NO_GO:g} m/s (100 ft/s) tears "
+                "or zippers and brings it in ballistic" + (f"; slow it first ({advice})." if advice else "."))
+        return f"{_opens(v)} m/s", limit, _read(said) + (": risk of a torn canopy or a zippered tube."
+                                                         if status == "warn" else ".")
+    return Check.said(name, status, v, DEPLOYMENT_SPEED_WARNING, "m/s", texts)
+
+
+def _read(words) -> str:
+    """Words as given, or made now by what was given to make them when read (``Check.said``)."""
+    return words() if callable(words) else words
 
 
 def _opens(v: float) -> str:
@@ -1360,8 +1455,8 @@ def _safety_code(a) -> list[Check]:
     # high power by its lift-off mass alone, where bare masses read in g or oz are within a model rocket's
     hint = outweighing_slip(a.rocket, lambda shed: found.launch_mass - shed <= LAUNCH_MASS) \
         if found.exceeds == ("launch_mass",) else None
-    code = Check("safety_code", "warn" if found.rocket_class is None or found.beyond or hint else "info", *found.words,
-                 None, None, "", _unit_first(found.sentence, hint))
+    code = Check.said("safety_code", "warn" if found.rocket_class is None or found.beyond or hint else "info", None,
+                      None, "", lambda: (*found.words, _unit_first(found.sentence, hint)))
     weight = liftoff_weight(a.rocket, _lift_off_mass(a))
     return [code] + ([weight] if weight is not None else [])
 
@@ -1382,18 +1477,21 @@ def _liftoff_weight(found, rocket) -> Check:
     from .safety_code import HIGH_POWER_THRUST_TO_WEIGHT as LEAST, pad_thrust
     thrust, weight = pad_thrust(found), found.launch_mass * G0
     ratio = thrust / weight
-    lit = [m for m in found.motors if m.role == "burning"]
-    said = (f"The {' + '.join(m.words for m in lit)} average{'s' * (sum(m.count for m in lit) == 1)} "
-            f"{thrust:.0f} N, {sided(ratio, LEAST, 1, 'at_least')} times the {found.launch_mass:.2f} kg lift-off "
-            f"weight ({weight:.1f} N)")   # (2.96 is not "3.0" beside "≥ 3")
-    if ratio >= LEAST:
-        return Check("liftoff_weight", "pass", sided(ratio, LEAST, 1, "at_least"), f"≥ {LEAST:g}", ratio, LEAST, "",
-                     f"{said}: at least {LEAST:g}, as the NAR High Power Rocket Safety Code asks.", "at_least")
-    hint = outweighing_slip(rocket, lambda shed: thrust >= LEAST * (found.launch_mass - shed) * G0)
-    return Check("liftoff_weight", "fail", sided(ratio, LEAST, 1, "at_least"), f"≥ {LEAST:g}", ratio, LEAST, "",
-                 _unit_first(f"{said}: the NAR High Power Rocket Safety Code allows a lift-off weight of a third of it "
-                             f"at most ({thrust / LEAST / G0:.2f} kg): a lighter rocket or a motor with more thrust.",
-                             hint), "at_least")
+    hint = None if ratio >= LEAST else \
+        outweighing_slip(rocket, lambda shed: thrust >= LEAST * (found.launch_mass - shed) * G0)
+
+    def texts() -> tuple[str, str, str]:
+        shown = sided(ratio, LEAST, 1, "at_least")   # (2.96 is not "3.0" beside "≥ 3")
+        lit = [m for m in found.motors if m.role == "burning"]
+        said = (f"The {' + '.join(m.words for m in lit)} average{'s' * (sum(m.count for m in lit) == 1)} "
+                f"{thrust:.0f} N, {shown} times the {found.launch_mass:.2f} kg lift-off weight ({weight:.1f} N)")
+        if ratio >= LEAST:
+            return shown, f"≥ {LEAST:g}", f"{said}: at least {LEAST:g}, as the NAR High Power Rocket Safety Code " \
+                "asks."
+        return shown, f"≥ {LEAST:g}", _unit_first(
+            f"{said}: the NAR High Power Rocket Safety Code allows a lift-off weight of a third of it at most "
+            f"({thrust / LEAST / G0:.2f} kg): a lighter rocket or a motor with more thrust.", hint)
+    return Check.said("liftoff_weight", "pass" if ratio >= LEAST else "fail", ratio, LEAST, "", texts, "at_least")
 
 
 def _off(err: float) -> str:
