@@ -558,3 +558,23 @@ def test_a_fin_outline_s_tip_chord_is_numpy_s_whether_its_points_are_few_or_many
     points[: (n + 1) // 2, 1] = span - 5e-10   # about half at the tip (within its 1e-9 m)
     tip = points[points[:, 1] >= span - 1e-9, 0]
     assert _tip_chord(points, span) == (float(tip.max() - tip.min()) if len(tip) >= 2 else 0.0)
+
+
+def test_a_motor_files_masses_are_read_against_the_catalogue_once(monkeypatch):
+    """``motor_mass`` of a sweep's variants, which fly the same motor file, looks its masses up in the bundled
+    catalogue once (kept by the motor's value), and finds what it found alone."""
+    from dataclasses import replace
+
+    import windtunnel
+    from windtunnel import plausibility
+    from conftest import EXAMPLES
+
+    rocket = windtunnel.load(EXAMPLES / "alpha.toml")   # its motor a file of its own: not the catalogue's
+    assert not rocket.motor.motor.source.startswith("bundled:")
+    plausibility._masses_off.cache_clear()
+    asked = []
+    looked_up = plausibility._catalogue_masses
+    monkeypatch.setattr(plausibility, "_catalogue_masses", lambda motor: asked.append(motor) or looked_up(motor))
+    found = [plausibility.motor_mass(replace(windtunnel.load(EXAMPLES / "alpha.toml"), name=name))
+             for name in ("a", "b", "c")]
+    assert len(asked) == 1 and found == [[], [], []]

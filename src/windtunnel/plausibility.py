@@ -841,21 +841,10 @@ def motor_mass(rocket: Rocket) -> list[Finding]:
     total, propellant = motor.total_mass, motor.propellant_mass
     if not total > 0:
         return []
-    spans = _catalogue_masses(motor)
-    # masses inferred from rounded numbers (an .ork's stored motor mass, to the gram) may lie half a step either
-    # side; the propellant, a difference of two of them, a whole step
-    rounding = {"total": motor.mass_step / 2, "propellant": motor.mass_step}
-    off = []   # (what, the file's, the catalogue's nearest, span words, its rounding's nearest to the catalogue)
-    for what, value, (lo, hi) in zip(("total", "propellant"), (total, propellant), spans or ((None, None),) * 2):
-        r = rounding[what]
-        if lo is not None and value > 0 and not (lo * (1 - MOTOR_MASS_SLACK) <= value + r
-                                                 and value - r <= hi * (1 + MOTOR_MASS_SLACK)):
-            said = f"{lo * 1000:.3g}–{hi * 1000:.3g} g" if hi > lo else f"{lo * 1000:.3g} g"
-            near = min(max(value, lo), hi)
-            off.append((what, value, near, said, value + r if near > value else value - r))
-    share = propellant / total
+    off, share = _masses_off(motor)
     if not off and not share > PROPELLANT_SHARE:
         return []
+    rounding = _mass_rounding(motor)
     launch_shift, burnout_shift = _mass_shifts(rocket, {w: near for w, _, near, _, _ in off},
                                                {w: start for w, _, _, _, start in off})
     step = (f" (stored to {motor.mass_step * 1000:g} g: {{}})" if motor.mass_step else "")
@@ -878,6 +867,30 @@ def motor_mass(rocket: Rocket) -> list[Finding]:
                "masses are what fly"
     return [Finding("motor_curve", status, f"{total * 1000:.3g} g", "the motor's own masses",
                     f"{who} gives {'; and '.join(words)}{moved}: {hint}", shift, MASS_MARGIN, "cal", "at_most")]
+
+
+@kept.by_value(16)   # a sweep's variants fly the same motor: its masses against the catalogue's read once
+def _masses_off(motor) -> tuple[tuple, float]:
+    """(each of ``motor``'s file's masses off the bundled catalogue's files of it, its propellant's share of its
+    total mass) of ``motor_mass``: each off (what, the file's, the catalogue's nearest, span words, its rounding's
+    nearest to the catalogue)."""
+    total, propellant = motor.total_mass, motor.propellant_mass
+    spans, rounding = _catalogue_masses(motor), _mass_rounding(motor)
+    off = []
+    for what, value, (lo, hi) in zip(("total", "propellant"), (total, propellant), spans or ((None, None),) * 2):
+        r = rounding[what]
+        if lo is not None and value > 0 and not (lo * (1 - MOTOR_MASS_SLACK) <= value + r
+                                                 and value - r <= hi * (1 + MOTOR_MASS_SLACK)):
+            said = f"{lo * 1000:.3g}–{hi * 1000:.3g} g" if hi > lo else f"{lo * 1000:.3g} g"
+            near = min(max(value, lo), hi)
+            off.append((what, value, near, said, value + r if near > value else value - r))
+    return tuple(off), propellant / total
+
+
+def _mass_rounding(motor) -> dict:
+    """How far a motor's masses inferred from rounded numbers (an .ork's stored motor mass, to the gram) may lie:
+    half a step either side; the propellant, a difference of two of them, a whole step."""
+    return {"total": motor.mass_step / 2, "propellant": motor.mass_step}
 
 
 def _band(value: float, r: float) -> str:
