@@ -54,6 +54,7 @@ from .flight.results import DEPLOYMENT_SPEED_WARNING
 from .flight.vehicle import rail_short
 from .inputs.delays import PLUGGED, delays_origin, delays_text, unlisted
 from .limits import SAFETY_CODE_WIND
+from .lumped import design_of
 from .model import PARACHUTE_CD
 from .plausibility import (MASS_UNSAID, SHELL_LIMIT, mass_unit_slip, motor_curve, outweighing_slip, review,
                            solid_shells, stage_motor_position, written_unit)
@@ -154,7 +155,7 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     unflyable = flight if isinstance(flight, str) else None
     flight = None if unflyable else flight
     # Whether it can be built as described first (a motor that does not fit is the plainest no-go).
-    checks = [_of_finding(f) for f in review(rocket)]
+    checks = [_of_finding(f) for f in review(design_of(rocket))]   # (a dispersion sample's: its design's build)
     checks += [*_stability(a, rail), *_measured_cg(a), *_fins_at_speed(a), *_motor(a, rail, rail_length),
                *_safety_code(a), *_recovery(a, flight, staged.last if staged is not None else a.rocket)]
     if unflyable and rocket.motor is not None:
@@ -280,7 +281,8 @@ def _with_upper_shells(checks: tuple, rocket, configs) -> tuple:
     at = next((i for i, c in enumerate(checks) if c.limit == SHELL_LIMIT), None)
     if at is None:
         return checks
-    found = solid_shells(rocket, [(name, c.rocket) for name, c in configs[1:] if c.verdict != "incomplete"])
+    found = solid_shells(design_of(rocket), [(name, design_of(c.rocket)) for name, c in configs[1:]
+                                             if c.verdict != "incomplete"])
     return (*checks[:at], *map(_of_finding, found), *checks[at + 1:])
 
 

@@ -22,6 +22,7 @@ class Lumped:
         self.carried = tuple(p.source for p in carried)
         self.motor_mass = (motor.mass if motor else 0.0) + sum(p.mass for p in carried)   # what --mass leaves
         self.bare = _massless(rocket)
+        self.design = rocket
 
     def sample(self, mass_factor: float, cg_shift: float, impulse_factor: float):
         s = self.structure
@@ -33,7 +34,20 @@ class Lumped:
         if rocket.motor is not None and impulse_factor != 1.0:
             rocket = dataclasses.replace(rocket, motor=dataclasses.replace(
                 rocket.motor, motor=scaled_motor(rocket.motor.motor, impulse_factor)))
+        rocket.kept[DRAWN_FROM] = self.design
         return rocket
+
+
+DRAWN_FROM = "drawn from"   # the key, in a sample's ``kept``, of the design it was drawn from
+
+
+def design_of(rocket):
+    """The design a sample (``Lumped.sample``'s) was drawn from, else ``rocket`` itself: the checks of its build
+    (plausibility.review: a nose read solid, a mass given twice) read its parts' own masses, which a sample has
+    lumped into one (a dispersion of a solid-read nose gave P(no-go) 0 % where analyze fails it), and its motor
+    file as written, not as a sample's --impulse scaled it."""
+    store = getattr(rocket, "kept", None)
+    return store.get(DRAWN_FROM, rocket) if isinstance(store, dict) else rocket
 
 
 def _massless(rocket):
