@@ -467,13 +467,23 @@ def motor_fit_said(findings) -> list[str]:
             for f in findings if f.status == "fail"][:1]
 
 
+def solid_shells_said(rocket, uppers=(), of: str = "flight") -> list[str]:
+    """Analyze's body check of a plastic nose or tail cone read solid (plausibility.solid_shells; ``uppers`` as
+    its), as fly and pivot (``of``: "test") warn of it: the CG flown is that solid part's, and its margins and
+    apogee with it (the Alpha III's solid nose flew 2.88 cal at rail exit and 343 m, in silence, where its wall
+    gives 1.52 cal)."""
+    from ..plausibility import solid_shells
+    return [f.message + (" (analyze: no-go)" if f.status == "fail" else "") + f"; this {of} is of it read solid"
+            for f in solid_shells(rocket, uppers) if f.status != "info"]
+
+
 def _with_motor_findings(rocket, flight):
     """The flight, its first warnings a motor that does not fit its bore or whose position reads as its front (as
-    analyze's motor_fit fails them: the flight is of a rocket that cannot be built so, or not the one meant) and
-    analyze's motor_curve findings (a curve classes off its designation, times the file listed out of order, no
-    propellant mass), in analyze's words."""
+    analyze's motor_fit fails them: the flight is of a rocket that cannot be built so, or not the one meant), a
+    plastic part read solid (its body check) and analyze's motor_curve findings (a curve classes off its
+    designation, times the file listed out of order, no propellant mass), in analyze's words."""
     from ..plausibility import motor_fit
-    misfit = motor_fit_said(motor_fit(rocket))
+    misfit = motor_fit_said(motor_fit(rocket)) + solid_shells_said(rocket)
     curve = motor_curve_said(rocket)
     if not misfit + curve:
         return flight

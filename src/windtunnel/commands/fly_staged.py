@@ -89,18 +89,22 @@ def _last_stage_delay(path: Path, phases: list, motors: dict | None, delay: floa
 
 def _with_motor_findings(phases, staged):
     """The staged flight, its warnings first analyze's motor_fit fails (the stack's, and each upper stage's motor
-    against its own aft end: plausibility.stage_motor_position) and motor_curve findings of each stage's motor (a
+    against its own aft end: plausibility.stage_motor_position), its body check of a plastic part read solid (the
+    stack's, with each upper configuration's as analyze names it) and motor_curve findings of each stage's motor (a
     curve in kgf, times out of order, no propellant mass), naming the stage: each phase burns its bottom stage's
     motor, the last its upper stage's (as single-stage fly says them, commands/fly.py)."""
     import dataclasses
 
+    from ..configurations import label
     from ..plausibility import motor_fit, stage_motor_position
-    from .fly import motor_curve_said, motor_fit_said
+    from .fly import motor_curve_said, motor_fit_said, solid_shells_said
     names = [p.stage or p.name for p in staged.phases] + [staged.flight_stage or staged.flight_name]
     fits = [*motor_fit(phases[0]), *(f for name, rocket in zip(names[1:], phases[1:])
                                      for f in stage_motor_position(rocket, f"the {name}'s aft end"))]
-    said = motor_fit_said(fits) + [f"{name}: {line}" for name, rocket in zip(names, phases)
-                                   for line in motor_curve_said(rocket)]
+    n = len(phases)   # phases[j]: stages 1…n − j
+    solid = solid_shells_said(phases[0], [(label(n - j, n), phases[j]) for j in range(1, n)])
+    said = motor_fit_said(fits) + solid + [f"{name}: {line}" for name, rocket in zip(names, phases)
+                                           for line in motor_curve_said(rocket)]
     if not said:
         return staged
     return dataclasses.replace(staged, flight=dataclasses.replace(staged.flight, warnings=(*said,

@@ -116,14 +116,22 @@ def table(exp, env=None) -> str:
     if env is not None:
         from ..present.summary import envelope_line
         lines += ["", "  " + envelope_line(env, launch_state(r))]
+    lines += [f"  warning: {w}" for w in warnings(r)]
     return "\n".join(lines)
+
+
+def warnings(rocket) -> list[str]:
+    """What analyze's checks of the build say of the CG the test and its envelope are at: a plastic part read
+    solid (as fly says it: the Alpha III's solid nose gave 26.3 m/s of crosswind, in silence)."""
+    from .fly import solid_shells_said
+    return solid_shells_said(rocket, of="test")
 
 
 def document(exp, env) -> dict:
     """The --json object; a model whose mass is missing (Rocket.mass_only) has no launch mass, CG (but one measured
     with --cg) or inertia: null, and named in ``not_assessed``, present for every incomplete model as in analyze
     --json (docs/json.md; empty when nothing is nulled)."""
-    out = {**exp.to_dict(), "envelope": env.to_dict() if env else None}
+    out = {**exp.to_dict(), "envelope": env.to_dict() if env else None, "warnings": warnings(exp.rocket)}
     if exp.rocket.incomplete:
         from ..analysis import MASS_KEYS, measured_keys, null_keys
         keep = tuple(path.removeprefix("launch.") for path in measured_keys(exp.rocket))
