@@ -7,6 +7,7 @@ import json
 import pytest
 
 from conftest import EXAMPLES
+from test_ork_structure_findings import SIMPLE, edited
 
 ALPHA = EXAMPLES / "alpha.toml"
 TWO_STAGE = EXAMPLES / "two_stage.toml"
@@ -80,3 +81,43 @@ def test_pivot_warns_of_a_plastic_nose_read_solid(run_cli, write_design):
     assert json.loads(run_cli("pivot", path, "--json")[1])["warnings"] == [
         f"{said} (analyze: no-go); this test is of it read solid"]
     assert json.loads(run_cli("pivot", ALPHA, "--json")[1])["warnings"] == []   # (its nose has its wall)
+
+
+def _ready_and_margin(run_cli, path) -> tuple:
+    code, out, err = run_cli("analyze", path, "--json")
+    assert code == 0, err
+    a = json.loads(out)
+    return a["ready"], round(a["launch"]["margin_cal"], 2), [c["name"] for c in a["checks"] if c["status"] == "fail"]
+
+
+def test_an_orks_filled_nose_and_its_export_give_one_verdict(run_cli, tmp_path):
+    """OpenRocket's filled polystyrene nose (meant solid) read GO, 3.91 cal; its export wrote a density and no wall,
+    which the design reader takes for a wall left out: NO-GO (body, 27.6 g solid). The export now says
+    ``solid = true`` (meant so), which the design reader reads as solid with no shell check: one verdict."""
+    ork = edited(tmp_path, SIMPLE, ("<thickness>0.002</thickness>\n            <shape>ogive",
+                                    "<thickness>0.002</thickness>\n            <filled>true</filled>\n"
+                                    "            <shape>ogive"))
+    back = tmp_path / "back.toml"
+    assert run_cli("export", ork, "-o", back)[0] == 0
+    nose = back.read_text().split("[[component]]")[1]
+    assert "solid = true" in nose and "thickness" not in nose
+    assert _ready_and_margin(run_cli, back) == _ready_and_margin(run_cli, ork) == ("go", 3.91, [])
+    # as typed in a design: solid and meant so, as a wall left out is not
+    solid = (EXAMPLES / "alpha.toml").read_text().replace(SOLID, "", 1)
+    (tmp_path / "left_out.toml").write_text(solid)
+    (tmp_path / "meant.toml").write_text(solid.replace('kind = "nose"', 'kind = "nose"\nsolid = true', 1))
+    left_out, meant = (_ready_and_margin(run_cli, tmp_path / n) for n in ("left_out.toml", "meant.toml"))
+    assert left_out[0] == "no-go" and "body" in left_out[2] and meant[1] == left_out[1] and "body" not in meant[2]
+
+
+@pytest.mark.parametrize("extra, field, said", [
+    ("solid = true\nthickness = 1.5", "solid", "not both"),
+    ("solid = 1", "solid", "expected true or false"),
+    ("solid = false", "thickness", "solid = false says the part is hollow"),
+])
+def test_a_solid_marker_at_odds_with_the_part_is_refused(run_cli, tmp_path, extra, field, said):
+    text = (EXAMPLES / "alpha.toml").read_text().replace(SOLID, "", 1).replace('kind = "nose"',
+                                                                                f'kind = "nose"\n{extra}', 1)
+    (tmp_path / "d.toml").write_text(text)
+    code, out, err = run_cli("analyze", tmp_path / "d.toml")
+    assert code == 2 and f"component[0].{field}" in err and said in err, err

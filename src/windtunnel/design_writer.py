@@ -210,6 +210,8 @@ def _components(segments, x: float, table: str, file: str, pod: bool = False) ->
             out.append(f"diameter = {_num(2 * seg.r_aft * MM)}")
         if seg.structure.thickness:   # a wall of 0 (an .ork's) is no wall to write
             out.append(f"thickness = {_num(seg.structure.thickness * MM)}")
+        elif seg.structure.solid and seg.kind != "body":   # (an .ork's filled part: solid, meant so)
+            out.append("solid = true")
         elif seg.kind == "body" and seg.structure.mass is None:
             what = "has a wall of 0 mm (massless)" if seg.structure.thickness == 0 else "is a filled body tube"
             raise InputError(file, where, f"{what}: the design format needs a wall thickness or a mass")

@@ -25,6 +25,8 @@ class Structure:
     mass: float | None = None       # measured mass (overrides the computed one)
     cg: float | None = None         # measured CG from the nose tip (overrides the computed one)
     bare_kg: bool = False           # ``mass`` a bare number read in kg for want of a units mass (a slip's hint)
+    # said solid (an .ork's filled part, a design's ``solid = true``: its export), not a wall left out: meant so
+    solid: bool = False
 
 
 @kept.hash_kept

@@ -1180,7 +1180,8 @@ SHELL_NOTED = 0.05   # cal: a CG moved less than this by the parts read hollow i
 def _solid(rocket: Rocket) -> list[tuple[BodySegment, int, str]]:
     """A design's nose cones and transitions of a shell material (materials.shell) with neither a wall ``thickness``
     nor a weighed ``mass``, read solid: (the segment, how many (a pod's: its pods), its name as the component table
-    gives it). An .ork's part is solid only when marked "filled"; a mesh's is its own shape."""
+    gives it). An .ork's part is solid only when marked "filled" (its export says ``solid = true``: meant so, as
+    ``Structure.solid``); a mesh's is its own shape."""
     if rocket.mesh is not None or not rocket.source.lower().endswith(".toml"):
         return []
     from . import materials
@@ -1188,7 +1189,7 @@ def _solid(rocket: Rocket) -> list[tuple[BodySegment, int, str]]:
     segments = [(s, 1, s.name) for s in rocket.body] + [(s, pod.count, pod_part_name(pod, s)) for pod in rocket.pods
                                                          for s in pod.body]
     return [(s, n, name) for s, n, name in segments if s.kind in ("nose", "transition")
-            and s.structure.thickness is None and s.structure.mass is None
+            and s.structure.thickness is None and s.structure.mass is None and not s.structure.solid
             and materials.shell(s.structure.material, s.structure.density) and SHELL_WALL < max(s.r_fore, s.r_aft)]
 
 

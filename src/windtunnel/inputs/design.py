@@ -30,7 +30,7 @@ FIN_SECTIONS = ["square", "rounded", "airfoil"]
 WIND_PROFILES = ["power", "log", "uniform"]                          # flight/wind.py PROFILES
 SWEEP_ANGLE = 80.0   # degrees: a trapezoidal fin's sweep angle below it (tan 80° puts the tip 5.7 spans aft)
 COMPONENT_KEYS = {"kind", "name", "shape", "length", "diameter", "fore_diameter", "aft_diameter", "parameter",
-                  "thickness", "material", "density", "mass", "cg", "finish"}
+                  "thickness", "solid", "material", "density", "mass", "cg", "finish"}
 FIN_KEYS = {"kind", "name", "count", "root_chord", "tip_chord", "span", "sweep", "thickness", "material",
             "density", "position", "points", "mass", "cg", "roll", "cant", "finish", "fin_section"}
 MASS_KEYS = {"name", "mass", "position", "inertia"}
@@ -674,7 +674,7 @@ def _body(tables, x: float = 0.0, pod: bool = False, lower: bool = False) -> tup
         why = shapes.impossible(shape, length, r_fore, r_aft, parameter)
         if why:
             raise t.error("shape", why)
-        structure = t.structure(solid_default=kind != "body", extent=(x, x + length))
+        structure = _said_solid(t, kind, t.structure(solid_default=kind != "body", extent=(x, x + length)))
         if kind == "body" and structure.thickness is None and structure.mass is None:
             raise t.error("thickness", "missing: a body tube needs its wall thickness")
         if structure.thickness is not None and structure.thickness > max(r_fore, r_aft) and too_thick is None:
@@ -686,6 +686,23 @@ def _body(tables, x: float = 0.0, pod: bool = False, lower: bool = False) -> tup
     if too_thick is not None:
         raise _wall_past_axis(segments, *too_thick)
     return tuple(segments)
+
+
+def _said_solid(t: _Table, kind: str, structure: Structure) -> Structure:
+    """``structure`` with a nose's or transition's ``solid = true``: solid and meant so (as an .ork's filled part,
+    whose export writes it), so no shell check asks for its wall; ``solid = false`` only with its wall."""
+    said = t.data.get("solid")
+    if said is None:
+        return structure
+    if not isinstance(said, bool):
+        raise t.error("solid", f"expected true or false, got {said!r}")
+    if said and kind == "body":
+        raise t.error("solid", "a body tube is a tube: give its wall thickness")
+    if said and structure.thickness is not None:
+        raise t.error("solid", "give either thickness (a hollow part's wall) or solid = true, not both")
+    if not said and structure.thickness is None:
+        raise t.error("thickness", "missing: solid = false says the part is hollow; give its wall thickness")
+    return replace(structure, solid=said)
 
 
 def _wall_past_axis(segments: list[BodySegment], t: "_Table", i: int, wall: float, wide: float) -> InputError:

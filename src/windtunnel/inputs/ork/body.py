@@ -156,7 +156,7 @@ def segment(m, spec: dict) -> BodySegment:
     if density == 0:
         m.warnings.append(f"{name}: material density 0 in the file; counted as massless")
     return _segment(m, spec, kind, name, shape, parameter,
-                    Structure(density=density, thickness=thickness, material=material))
+                    Structure(density=density, thickness=thickness, material=material, solid=thickness is None))
 
 
 def _segment(m, spec, kind, name, shape, parameter, structure: Structure) -> BodySegment:
