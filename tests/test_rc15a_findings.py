@@ -121,3 +121,37 @@ def test_a_solid_marker_at_odds_with_the_part_is_refused(run_cli, tmp_path, extr
     (tmp_path / "d.toml").write_text(text)
     code, out, err = run_cli("analyze", tmp_path / "d.toml")
     assert code == 2 and f"component[0].{field}" in err and said in err, err
+
+
+@pytest.mark.parametrize("written, density", [("polystyrene foam", 20.0), ("expanded polystyrene", 20.0),
+                                              ("EPS", 20.0), ("XPS", 32.0), ("blue foam", 32.0)])
+def test_a_foam_nose_is_foam_never_the_solid_plastic(run_cli, write_design, written, density):
+    """"polystyrene foam" and "expanded polystyrene" were refused with "did you mean 'polystyrene'?" (1,050 kg/m³),
+    and taking the advice made a foam nose the solid-plastic NO-GO: each is now OpenRocket's EPS or XPS foam."""
+    path = _solid(write_design, new="")
+    path.write_text(path.read_text().replace('material = "polystyrene" #', f'material = "{written}" #', 1))
+    code, out, err = run_cli("analyze", path, "--json")
+    assert code == 0, err
+    a = json.loads(out)
+    nose = next(c for c in a["components"] if c["name"] == "nose")
+    volume = nose["mass"] / density
+    assert volume == pytest.approx(next(c for c in json.loads(run_cli("analyze", _solid(write_design), "--json")[1])
+                                        ["components"] if c["name"] == "nose")["mass"] / 1050.0)
+    assert "body" not in [c["name"] for c in a["checks"] if c["status"] != "pass"]
+
+
+@pytest.mark.parametrize("written, hint", [
+    ("pvc foam", "(which foam? the table has styrofoam, depron, expanded polystyrene, extruded polystyrene)"),
+    ("pla foam", "(which foam? the table has styrofoam, depron, expanded polystyrene, extruded polystyrene)"),
+    ("carbon steel", "(did you mean 'steel'?)"),                  # was 'carbon fiber': a metal read as a composite
+    ("aluminium honeycomb", "(the table has no honeycomb)"),      # was 'aluminium': solid metal for a honeycomb
+    ("wood filament", "(which filament? the table has pla, abs, petg, nylon)"),   # was 'plywood'
+    ("balsa wod", "(did you mean 'balsa'?)"),                     # (a misspelling's nearest name, as before)
+])
+def test_no_suggestion_drops_a_word_that_changes_the_material(run_cli, write_design, written, hint):
+    """The nearest name is the nearest of the kind a word of the name says: a foam of a plastic is a foam, never the
+    solid plastic ("pvc foam" was "did you mean 'pvc'?", 1,390 kg/m³)."""
+    path = _solid(write_design, new="")
+    path.write_text(path.read_text().replace('material = "polystyrene" #', f'material = "{written}" #', 1))
+    code, out, err = run_cli("analyze", path)
+    assert code == 2 and f"component[0].material: unknown material '{written}' {hint}; or give density" in err, err

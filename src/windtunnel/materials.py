@@ -34,6 +34,8 @@ DENSITY = {
     "delrin": 1420.0,   # acetal (POM): OpenRocket's rail-button material
     "styrofoam": 30.0,
     "depron": 40.0,
+    "expanded polystyrene": 20.0,    # EPS: OpenRocket's "Styrofoam (generic EPS)"
+    "extruded polystyrene": 32.0,    # XPS: OpenRocket's "Styrofoam "Blue foam" (XPS)"
     "aluminium": 2700.0,
     "aluminum": 2700.0,
     "brass": 8600.0,
@@ -53,7 +55,13 @@ ALIASES = {"g10": "fibreglass", "fr4": "fibreglass", "acetal": "delrin", "pom": 
            "ply": "plywood", "birch ply": "birch plywood", "aircraft ply": "birch plywood",
            "aircraft plywood": "birch plywood", "phenolic": "kraft phenolic", "styrene": "polystyrene",
            "hips": "polystyrene", "perspex": "acrylic", "plexiglas": "acrylic", "plexiglass": "acrylic",
-           "pmma": "acrylic", "polylactic acid": "pla", "card": "cardboard", "stainless steel": "steel"}
+           "pmma": "acrylic", "polylactic acid": "pla", "card": "cardboard", "stainless steel": "steel",
+           # foam, never the solid plastic it is blown from (1,050 kg/m³ to its 20–40): a polystyrene foam is
+           # OpenRocket's generic EPS, blue foam its XPS
+           "eps": "expanded polystyrene", "polystyrene foam": "expanded polystyrene",
+           "foam polystyrene": "expanded polystyrene", "styrene foam": "expanded polystyrene",
+           "eps foam": "expanded polystyrene", "xps": "extruded polystyrene", "xps foam": "extruded polystyrene",
+           "blue foam": "extruded polystyrene"}
 # The words after a material's name that say only what kind it is ("ABS plastic", "PLA filament"), dropped as "wood"
 # is after balsa's.
 KIND_AFTER = ("plastic", "filament")
@@ -65,10 +73,14 @@ KINDS = {"plastic": ("polystyrene", "abs", "pla", "petg", "nylon", "polycarbonat
          "filament": ("pla", "abs", "petg", "nylon"),
          "wood": ("balsa", "basswood", "birch", "plywood", "spruce", "maple", "pine"),
          "metal": ("aluminium", "brass", "steel", "titanium"),
-         "foam": ("styrofoam", "depron"),
+         "foam": ("styrofoam", "depron", "expanded polystyrene", "extruded polystyrene"),
          "composite": ("fibreglass", "carbon fibre", "kraft phenolic", "blue tube")}
 KIND_WORDS = {"plastics": "plastic", "3d print": "filament", "3d printed": "filament",
-              "wooden": "wood", "hardwood": "wood", "metals": "metal", "foam board": "foam"}
+              "wooden": "wood", "hardwood": "wood", "metals": "metal", "foam board": "foam", "foamed": "foam",
+              "foams": "foam", "woods": "wood", "honeycomb": "honeycomb"}
+# The kind a word of a name makes it, ahead of any other word's: a foam of a plastic ("PVC foam", "PLA foam") is a
+# foam, and a honeycomb (of aluminium, of paper) none of the table's solids
+FORM_KINDS = ("foam", "honeycomb")
 
 
 # The materials a nose cone or tail cone is moulded, printed, rolled or laid up from as a shell, never solid: kit
@@ -126,23 +138,45 @@ def density(name: str) -> float:
     return DENSITY[found]
 
 
-def nearest(name: str) -> str | None:
-    """The table's name nearest an unknown ``name`` in any of its forms (difflib's ratio, its 0.6 cutoff), else
-    None: "balsa wod" is balsa."""
+def nearest(name: str, among=None) -> str | None:
+    """The table's name (of ``among``: default all) nearest an unknown ``name`` in any of its forms (difflib's
+    ratio, its 0.6 cutoff), else None: "balsa wod" is balsa."""
     import difflib
 
     def likeness(key: str) -> float:
         return max(difflib.SequenceMatcher(None, form, key).ratio() for form in _forms(name, loose=True))
-    best = max(sorted(DENSITY), key=likeness)
-    return best if likeness(best) >= 0.6 else None
+    best = max(sorted(DENSITY if among is None else among), key=likeness, default=None)
+    return best if best is not None and likeness(best) >= 0.6 else None
+
+
+def _kind_said(words: str) -> tuple[str, tuple[str, ...]] | None:
+    """(the kind, the table's materials of it) a word of ``words`` confines a suggestion to, so that no word the
+    nearest name drops changes the material's class: a kind's word (FORM_KINDS' first: "polystyrene foam" was "did
+    you mean 'polystyrene'?", 1,050 kg/m³ for a 20 kg/m³ foam), else a material's own ("carbon steel" a metal, not
+    'carbon fiber'); None: no word says."""
+    split = [KIND_WORDS.get(w, w) for w in words.split()]
+    for kind in (*FORM_KINDS, *reversed(split)):   # (the last word names the thing: "wood filament" is a filament)
+        if kind in split and (kind in KINDS or kind in FORM_KINDS):
+            return kind, KINDS.get(kind, ())
+    for word in words.split():
+        found = known(word)
+        if found is not None:
+            return found, next((group for group in KINDS.values() if found in group), (found,))
+    return None
 
 
 def unknown_hint(name: str) -> str:
     """What to say of an unknown material ``name``: the table's materials of its kind (" (which plastic? the table
-    has polystyrene, abs, …)"), else the nearest name (" (did you mean 'balsa'?)"), else ""."""
+    has polystyrene, abs, …)"), else the nearest name of the kind a word of it says (``_kind_said``; " (did you
+    mean 'balsa'?)"), else the kind's to choose from, else ""."""
     words = " ".join(name.lower().replace("-", " ").replace("_", " ").split())
     kind = KIND_WORDS.get(words, words)
     if kind in KINDS:
         return f" (which {kind}? the table has {', '.join(KINDS[kind])})"
-    near = nearest(name)
-    return f" (did you mean '{near}'?)" if near else ""
+    said = _kind_said(words)
+    near = nearest(name, said[1] if said else None)
+    if near:
+        return f" (did you mean '{near}'?)"
+    if said and said[1]:
+        return f" (which {said[0]}? the table has {', '.join(said[1])})"
+    return f" (the table has no {said[0]})" if said else ""
