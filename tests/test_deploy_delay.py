@@ -180,12 +180,78 @@ def test_a_motor_s_own_charge_before_an_apogee_deployment_is_judged(write_design
         doc = json.loads(run_cli("analyze", design, "--motor", motor, "--json")[1])
         return {c["name"]: c for c in doc["checks"]}.get("motor_charge"), doc["ready"]
     (booster, no), (early, _), (backup, _), (plugged, go) = (charge_check(m) for m in ("C6-0", "C6-3", "C6-5", "C6-P"))
-    assert booster["status"] == "fail" and no == "no-go" and "C6-0's own charge fires 5.5 s before apogee" in \
+    assert booster["status"] == "fail" and no == "no-go" and "C6-0's own charge fires 5.52 s before apogee" in \
         booster["message"]
     assert early["status"] == "warn" and early["value"] == pytest.approx(-2.5, abs=0.1)
-    assert backup is None and plugged is None and go == "go"
+    assert backup["status"] == "pass" and "within 1 s of apogee" in backup["message"]   # (flown at the charge)
+    assert plugged is None and go == "go"
     out = run_cli("fly", design, "--motor", "C6-0")[1]
     assert "own charge fires" in out and "(analyze: no-go)" in out
+
+
+# The Estes Alpha III (kit 1256) in inches and ounces, its parachute deployed by electronics at apogee, on a C6-5
+ALPHA_III_APOGEE = """
+name = "Alpha III"
+units = { length = "in", mass = "oz" }
+[[component]]
+kind = "nose"
+shape = "ogive"
+length = 2.75
+diameter = 0.976
+thickness = "1/16 in"
+material = "polystyrene"
+[[component]]
+kind = "body"
+length = 9.0
+diameter = 0.976
+thickness = 0.021
+material = "cardboard"
+[[fins]]
+kind = "trapezoidal"
+count = 3
+root_chord = 2.0
+tip_chord = 1.0
+span = 1.75
+sweep = 1.2
+thickness = 0.08
+material = "polystyrene"
+[[mass]]
+name = "parachute"
+mass = 0.3
+position = 4
+[motor]
+designation = "C6-5"
+mount_diameter = 0.72
+[recovery]
+kind = "parachute"
+diameter = 12
+deploy = "apogee"
+"""
+
+
+def test_an_early_motor_charge_under_electronics_is_flown_where_it_deploys(write_design, run_cli):
+    """deploy = "apogee" on a C6-5 whose charge fires 1.04 s before apogee: fly showed "ejection 7.91 s, 379 m,
+    0.0 m/s … at apogee" beside a warning that the charge deploys it 1.1 s early, and analyze passed
+    deployment_speed at 0.2 m/s beside motor_charge's 10 m/s. The charge deploys it: flown there, fly's rows,
+    its warning and analyze's checks say one speed and one time off apogee, to 0.01 s."""
+    import json
+    import re
+
+    design = write_design(ALPHA_III_APOGEE)
+    doc = json.loads(run_cli("analyze", design, "--json")[1])
+    found = {c["name"]: c for c in doc["checks"]}
+    speed, charge = found["deployment_speed"], found["motor_charge"]
+    assert speed["value"] > 5 and f"at {speed['value']:.1f} m/s" in charge["message"], (speed, charge)
+    assert charge["status"] == "warn" and found["ejection_delay"]["status"] == "info"
+    early = -charge["value"]
+    assert f"fires {early:.2f} s before apogee" in charge["message"]
+    out = run_cli("fly", design)[1]
+    row = re.search(r"\n  ejection +([\d.]+) s, \d+ m, ([\d.]+) m/s.*\n +delay 5 s \(the motor's own charge, ahead of "
+                    r"the electronics\), ([\d.]+) s before apogee", out)
+    assert row is not None, out
+    said = re.search(r"warning: The C6-5's own charge fires ([\d.]+) s before apogee, at ([\d.]+) m/s", out)
+    assert said is not None and said.groups() == (row.group(3), row.group(2)), out
+    assert "ejection 1." not in out   # (no second warning of the same early ejection, rounded otherwise)
 
 
 def test_a_sustainer_s_own_motor_is_the_one_its_recovery_is_judged_by(write_design, run_cli):

@@ -86,7 +86,7 @@ name = "altimeter bay"
 mass = 60
 position = 250
 [motor]
-designation = "F15-0"
+designation = "F15"
 {recovery}
 """
 DROGUE = """[[recovery]]

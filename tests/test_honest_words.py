@@ -251,7 +251,7 @@ def test_an_ork_of_no_model_rockets_size_is_refused_without_a_units_table(run_cl
 # --- 7. a main opening after a free fall -----------------------------------------------------------------
 
 def _main_opening(run_cli, write_design, motor: str, recovery: str) -> dict:
-    path = write_design(DUAL.format(recovery=recovery).replace("F15-0", motor), f"{motor}.toml")
+    path = write_design(DUAL.format(recovery=recovery).replace("F15", motor), f"{motor}.toml")
     return next(c for c in analysis_json(run_cli, path)["checks"] if c["name"] == "main_opening")
 
 
@@ -259,7 +259,7 @@ def test_a_high_power_main_opening_fast_after_a_free_fall_is_no_go(run_cli, writ
     from windtunnel.flight.trajectory import Launch, fly
     main = MAIN.format(altitude="100 m")
     high = _main_opening(run_cli, write_design, "H123W-10", main)          # an H: high power (NFPA 1127)
-    path = write_design(DUAL.format(recovery=main).replace("F15-0", "H123W-10"), "h.toml")
+    path = write_design(DUAL.format(recovery=main).replace("F15", "H123W-10"), "h.toml")
     speed = fly(windtunnel.load(path), Launch(rail_length=1.0), method="memo", dt=0.02).main_deployment.speed
     assert speed > 30 and high["value"] == pytest.approx(speed, rel=0.02)
     assert high["status"] == "fail" and high["limit"] == 25 and "above 30 m/s" in high["message"]   # it was a warning
@@ -274,7 +274,7 @@ def test_a_high_power_main_opening_fast_after_a_free_fall_is_no_go(run_cli, writ
 def test_a_drogueless_main_set_above_the_apogee_is_not_said_to_fall_free(run_cli, write_design):
     """No drogue, the main set for 3,000 m on a flight to about 1,300 m: the altimeter fires it at once at apogee
     (main_opening says so), so the first event's check may not say that nothing opens there (it did)."""
-    path = write_design(DUAL.format(recovery=MAIN.format(altitude="3000 m")).replace("F15-0", "H123W-10"))
+    path = write_design(DUAL.format(recovery=MAIN.format(altitude="3000 m")).replace("F15", "H123W-10"))
     checks = {c["name"]: c for c in analysis_json(run_cli, path)["checks"]}
     first, main = checks["deployment_speed"], checks["main_opening"]
     assert "opens there at once" in main["message"]
@@ -363,7 +363,7 @@ def test_a_main_set_above_the_apogee_keeps_its_advice_when_it_opens_too_fast(run
     once there. The main's no-go lost "set its altitude below the apogee", and both advised "a drogue" to a
     rocket that has one."""
     early = DROGUE.replace('"apogee"', '"ejection"')
-    path = write_design(DUAL.format(recovery=early + MAIN.format(altitude="3000 m")).replace("F15-0", "H123W-6"))
+    path = write_design(DUAL.format(recovery=early + MAIN.format(altitude="3000 m")).replace("F15", "H123W-6"))
     checks = {c["name"]: c for c in analysis_json(run_cli, path)["checks"]}
     first, main = checks["deployment_speed"], checks["main_opening"]
     assert first["status"] == main["status"] == "fail" and first["value"] > 30
@@ -371,7 +371,7 @@ def test_a_main_set_above_the_apogee_keeps_its_advice_when_it_opens_too_fast(run
     for c in (first, main):
         assert "a drogue" not in c["message"] and "larger drogue" not in c["message"], c["message"]
     assert "a deployment nearer apogee" in first["message"]
-    path = write_design(DUAL.format(recovery=MAIN.format(altitude="100 m")).replace("F15-0", "H123W-10"), "n.toml")
+    path = write_design(DUAL.format(recovery=MAIN.format(altitude="100 m")).replace("F15", "H123W-10"), "n.toml")
     free = next(c for c in analysis_json(run_cli, path)["checks"] if c["name"] == "main_opening")
     assert free["status"] == "fail" and "(a drogue)" in free["message"]   # at apogee already: the drogue alone
 

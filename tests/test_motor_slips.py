@@ -128,7 +128,7 @@ def test_a_designation_and_a_delay_that_disagree_are_refused_naming_both(run_cli
 def test_eject_apogee_warns_of_the_motors_own_charge_as_an_apogee_design_does(run_cli, tmp_path):
     """`fly --motor C6-3 --eject apogee` hid the C6-3's charge, 2.5 s before apogee at 28 m/s, which the same motor
     in a design with deploy = "apogee" is warned of."""
-    said = "The C6-3's own charge fires 2.5 s before apogee, at 28 m/s"
+    said = "The C6-3's own charge fires 2.53 s before apogee, at 27.8 m/s"
     code, out, err = run_cli("fly", EXAMPLES / "alpha.toml", "--motor", "C6-3", "--eject", "apogee")
     assert code == 0 and said in out, out
     apogee = alpha(tmp_path, ("diameter = 300 ", 'deploy = "apogee"\ndiameter = 300 '))

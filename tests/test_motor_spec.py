@@ -55,7 +55,10 @@ def test_a_booster_with_electronic_deployment_is_not_failed_for_its_charge(run_c
     code, out, err = run_cli("analyze", design, "--json", "--motor", "C6-0")
     checks = {c["name"]: c for c in json.loads(out)["checks"]}
     assert code == 0 and not [c for c in checks.values() if "booster" in c["message"]]
-    assert checks["deployment_speed"]["status"] == "pass"
+    # (its charge still fires at burnout: the recovery deploys there, as flown, and motor_charge judges it)
+    speed = checks["deployment_speed"]
+    assert speed["value"] > 100 and "at the C6-0's own charge" in speed["message"], speed
+    assert checks["motor_charge"]["status"] == "fail"
 
 
 @pytest.mark.parametrize("typed, base, delay", [("1/2A3-4T", "1/2A3T", 4.0), ("Estes 1/2A3-4T", "1/2A3T", 4.0),

@@ -193,7 +193,7 @@ def test_a_main_alone_at_its_altitude_says_nothing_deploys_at_apogee(tmp_path, r
     assert delay["status"] == "info" and delay["message"].startswith(
         "Nothing deploys at apogee: the main waits for its 200 m on the way down")
     charge = _checks(run_cli, path, "--config", "3")["motor_charge"]
-    assert "the C6-3's fires 3.0 s before apogee" in charge["message"]
+    assert "the C6-3's fires 2.96 s before apogee" in charge["message"]
     assert "where the main is to deploy at 200 m on the way down (electronics)" in charge["message"]
     assert "deploy at apogee" not in charge["message"]
 

@@ -125,7 +125,7 @@ def test_staged_fly_warns_of_a_delay_its_motor_is_not_made_with(run_cli):
 def test_staged_fly_eject_apogee_warns_of_the_motors_own_charge(run_cli):
     code, out, err = run_cli("fly", EXAMPLES / "two_stage.toml", "--eject", "apogee", "--motor", "1=C6-3")
     assert code == 0, err
-    assert "warning: The C6-3's own charge fires 2.7 s before apogee" in out, out
+    assert "warning: The C6-3's own charge fires 2.70 s before apogee" in out, out
     code, out, err = run_cli("fly", EXAMPLES / "two_stage.toml", "--eject", "apogee", "--motor", "1=C6-P")
     assert "own charge" not in out
 

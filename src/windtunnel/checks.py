@@ -44,15 +44,15 @@ from .departure import (PATH_FAIL, PATH_WARN, burning_past_apogee, in_wind_limit
                         turn_text, turning_most)
 from .envelope import WIND_LIMIT, with_rail_exit
 from .flight.atmosphere import G0
-from .flight.ejection import (best_said, booster_passed_over, first_delay, first_event, main_never_opens,
-                              main_set_above, numeric_delays, untimed_charge, untimed_sentence)
+from .flight.ejection import (best_said, booster_passed_over, delay_offered, first_delay, first_event,
+                              main_never_opens, main_set_above, numeric_delays, untimed_charge, untimed_sentence)
 from .flight.lighting import lighting
 from .flight.opening import FILL_DIAMETERS, opening
 from .flight.recovery import device_cds, recovery_cds
 from .flight.rail import RAIL_SPEED_GUIDELINE, air_of, launch_in, rail_exit_into
 from .flight.results import DEPLOYMENT_SPEED_WARNING
 from .flight.vehicle import rail_short
-from .inputs.delays import PLUGGED, delays_origin, delays_text, unlisted
+from .inputs.delays import PLUGGED, delays_origin, delays_text
 from .limits import SAFETY_CODE_WIND
 from .model import PARACHUTE_CD
 from .plausibility import (MASS_UNSAID, SHELL_LIMIT, mass_unit_slip, motor_curve, outweighing_slip, review,
@@ -1084,7 +1084,8 @@ def _recovery(a, flight, rocket) -> list[Check]:
         at_apogee = flight.ejection_error is not None and abs(flight.ejection_error) <= 0.5   # (its speed: the top's)
         advice = ("a larger drogue" if at_apogee else "a deployment nearer apogee") if rocket.drogue else \
             "a drogue" if at_apogee else "a drogue, a deployment nearer apogee"
-        out.append(_opening(a, "deployment_speed", v, f"The recovery deploys at {_opens(v)} m/s", advice))
+        by = f" at the {_charged(rocket)[1]}'s own charge" if flight.charge_first else ""
+        out.append(_opening(a, "deployment_speed", v, f"The recovery deploys{by} at {_opens(v)} m/s", advice))
     if main is not None:   # dual deploy: the main opens on the way down, at its altitude
         # Set above the first event it opens there, at that speed: the sentence after says to set it lower (with
         # a drogue, which then slows it); else a free fall, slowed by a drogue, or a fall under a drogue too small.
@@ -1114,6 +1115,11 @@ def _recovery(a, flight, rocket) -> list[Check]:
             [Check(name, "warn", "not assessed", "", None, None, "", said)
              for name in ("deployment_speed", "ejection_delay")]
     err = flight.ejection_error
+    live = live_charge(rocket, flight, high_power(rocket, _lift_off_mass(a)))
+    if flight.charge_first and live is not None:   # the motor's own charge deployed it: motor_charge judges it
+        return out + [Check("ejection_delay", "info", live.value, "", live.number, None, "s",
+                            f"The electronics' apogee event comes after the {_charged(rocket)[1]}'s own "
+                            "charge has deployed the recovery (motor_charge)."), live]
     if flight.delay == 0 and not rocket.upper_motors:   # a stack's booster lights the stage above instead
         out.append(_booster(rocket, flight))
         return out
@@ -1143,8 +1149,7 @@ def _recovery(a, flight, rocket) -> list[Check]:
                          "s", (f"{flown} within 0.05 s of apogee ({ideal})." if shown == 0.0 else   # "+0.0 s"
                                f"{flown} {_off(err)[1:]} s {when} apogee ({ideal}).")            # "0.0 s before"
                          + (f" {made[1]}" if made else "") + delays_origin(rocket.motor.motor)))
-    # electronics at apogee, and the motor's own charge before it
-    if (live := live_charge(rocket, flight, high_power(rocket, _lift_off_mass(a)))) is not None:
+    if live is not None:   # electronics at apogee, and the motor's own charge before it
         out.append(live)
     return out
 
@@ -1225,10 +1230,9 @@ def delay_not_made(motor, delay: float | None) -> tuple[bool, str] | None:
     design's `delay = 5.4` on a C6, offered with 0, 3, 5 and 7 s, was flown and passed); None for an offered one.
     A reload's delay grain can be drilled shorter (AeroTech's delay drilling tool), never longer: an adjustable one
     ("H128W-14A", ``Motor.adjustable``) is made with every delay up to its longest."""
-    offered = [] if unlisted(motor) else numeric_delays(motor)   # (none listed: nothing to hold it to)
-    if delay is None or not offered or any(abs(delay - d) < 0.05 for d in offered) or \
-            (motor.adjustable is not None and delay <= motor.adjustable):
+    if delay is None or delay_offered(motor, delay):
         return None
+    offered = numeric_delays(motor)
     made = f"The {motor.designation} is made with {delays_text(motor.delays)} delays, not {delay:g} s"
     if delay > max(offered):
         return True, (f"{made}: no motor of it has so long a delay (for a timer or an altimeter, fly it plugged "
@@ -1422,21 +1426,23 @@ def _booster(rocket, flight) -> Check:
 def live_charge(rocket, flight, high: bool, event: str | None = None) -> Check | None:
     """A recovery deployed at apogee by electronics (``deploy = "apogee"``) on a motor whose own charge has a
     delay (C6-3, or a booster's C6-0), firing more than EJECTION_SLACK before apogee: electronics do not stop a
-    motor's charge, which deploys the recovery there, fast (flown as set, the C6-0 read 'deploys at 0.0 m/s', a
-    go). None: a plugged motor, no delay given (which is in it is not known), or a charge at apogee or after it
+    motor's charge, which deploys the recovery there, fast (flown at apogee, the C6-0 read 'deploys at 0.0 m/s', a
+    go; the flight now deploys at such a charge where it is known to be in the motor: ejection.live_delay). None: a plugged motor, no delay given (which is in it is not known), or a charge at apogee or after it
     (a backup). As ``ejection_delay`` judges a charge: a booster's a no-go (``_booster``), an early one a warning, a
     no-go at a speed ``_opening`` fails; a delay the motor is not made with, a warning to check. ``event``: the
-    first event flown instead of the design's (``fly --eject apogee``)."""
+    first event flown instead of the design's (``fly --eject apogee``). A flight deployed at that charge
+    (``Flight.charge_first``: flown as it happens) passes one within EJECTION_SLACK of apogee."""
     delay = rocket.motor.delay
     if (event or first_event(rocket)) != "apogee" or delay is None or rocket.upper_motors or flight.burnout is None:
         return None
     fires = flight.burnout.time + delay
     early = (flight.coast_apogee or flight.apogee).time - fires
-    if early <= EJECTION_SLACK:
+    if early <= EJECTION_SLACK and not flight.charge_first:
         return None
-    speed = float(np.interp(fires, flight.t, flight.speed))
-    from .inputs.motors import split_designation
-    base = split_designation(rocket.motor.motor.designation)[0]
+    # (flown at it, opening at once: the speed deployment_speed says, at the flight's own step)
+    speed = flight.deployment_speed if flight.charge_first and first_delay(rocket) == 0 else \
+        float(np.interp(fires, flight.t, flight.speed))
+    base = _charged(rocket)[0]
     plugged = f"a plugged {base}-P" if PLUGGED in rocket.motor.motor.delays else "a motor sold plugged"
     # a delay the motor is not made with, or an .ork's (OpenRocket fires no charge at a device deployed at apogee,
     # so its file's delay says nothing of one: its two-stage example's sustainer H148R has 0 s): to be checked that
@@ -1447,13 +1453,23 @@ def live_charge(rocket, flight, high: bool, event: str | None = None) -> Check |
     # a main alone at its altitude: the electronics deploy nothing at apogee, but the charge still pushes it out
     meant = f"the main is to deploy at {rec.deploy_altitude:.0f} m on the way down" if rocket.drogue is None and \
         rec is not None and rec.deploy == "altitude" else "the recovery is to deploy at apogee"
-    said = (f"{charge} fires {_off(early)[1:]} s before apogee, at {speed:.0f} m/s, where {meant} (electronics): "
-            f"they do not stop a motor's charge, which deploys it there (fly {plugged}, or a delay near "
-            f"{flight.ideal_delay:.1f} s)")
+    # (its times to 0.01 s, as fly's rows give them: "1.1 s" in fly beside "1.04 s" in analyze read as two)
+    said = (f"{charge} fires {early:.2f} s before apogee, at {_opens(speed)} m/s, where {meant} (electronics): "
+            f"they do not stop a motor's charge, which deploys it there"
+            + (", as flown" if flight.charge_first else "")
+            + (f" (fly {plugged}, or a delay near {flight.ideal_delay:.2f} s)" if early > EJECTION_SLACK else
+               f", within {EJECTION_SLACK:g} s of apogee"))
     torn = high and speed > OPENING_NO_GO   # (``high``: a high-power rocket, as _opening's no-go)
-    status = "fail" if (delay == 0 or torn) and not doubtful else "warn"
-    return Check("motor_charge", status, f"{_off(-early)} s", f"±{EJECTION_SLACK:g} s", -early, EJECTION_SLACK, "s",
+    status = "fail" if (delay == 0 or torn) and not doubtful else "warn" if early > EJECTION_SLACK else "pass"
+    return Check("motor_charge", status, f"{-early:.2f} s", f"±{EJECTION_SLACK:g} s", -early, EJECTION_SLACK, "s",
                  f"{said}.")
+
+
+def _charged(rocket) -> tuple[str, str]:
+    """(the motor's name without its delay, with the design's: "C6", "C6-5")."""
+    from .inputs.motors import split_designation
+    base = split_designation(rocket.motor.motor.designation)[0]
+    return base, f"{base}-{rocket.motor.delay:g}"
 
 
 def recovery_sayings(rocket, flight, high: bool, event: str | None = None) -> list[str]:
@@ -1461,7 +1477,7 @@ def recovery_sayings(rocket, flight, high: bool, event: str | None = None) -> li
     (opening_height), a motor's charge before an apogee deployment (motor_charge, where no charge is flown;
     ``high``: a high-power rocket; ``event``: as ``live_charge``'s), a landing too fast (descent_rate) and a
     recovery C_D assumed (``cd_said``)."""
-    live = live_charge(rocket, flight, high, event) if flight.delay is None else None
+    live = live_charge(rocket, flight, high, event) if flight.delay is None or flight.charge_first else None
     said = [as_fly_says(c) for c in (opening_height(rocket, flight), live) if c is not None and c.status != "pass"]
     # a C_D the file did not give, as descent_rate says it (an .ork's estimate is said on loading, a warning)
     assumed = cd_said(rocket.recovery) if flight.ejection is not None and not rocket.source.lower().endswith(

@@ -645,10 +645,12 @@ def checked_value(check) -> str:
     return f"{check.value} ({'FAIL' if check.status == 'fail' else 'LOW'}: {check.limit} required)"
 
 
-def _delay_flown(rocket, delay: float) -> str:
-    """"delay 10 s, ", and of an adjustable delay drilled down ("H128W-14A" with delay = 10) what it was."""
+def _delay_flown(rocket, delay: float, first: bool = False) -> str:
+    """"delay 10 s, ", and of an adjustable delay drilled down ("H128W-14A" with delay = 10) what it was; ``first``:
+    the motor's own charge, ahead of the electronics' apogee event (``Flight.charge_first``)."""
     drilled = rocket.motor.drilled_from if rocket.motor is not None and rocket.motor.delay == delay else None
-    return f"delay {delay:g} s" + (f" (drilled from {drilled:g} s)" if drilled is not None else "") + ", "
+    return f"delay {delay:g} s" + (f" (drilled from {drilled:g} s)" if drilled is not None else "") + \
+        (" (the motor's own charge, ahead of the electronics)" if first else "") + ", "
 
 
 def render(rocket, launch, drag, flight, hand, in_wind=None, turned: tuple | None = None) -> str:
@@ -726,7 +728,7 @@ def render(rocket, launch, drag, flight, hand, in_wind=None, turned: tuple | Non
     if f.ejection:
         err = f.ejection_error
         when = "after" if err >= 0 else "before"
-        delay = _delay_flown(rocket, f.delay) if f.delay is not None else \
+        delay = _delay_flown(rocket, f.delay, f.charge_first) if f.delay is not None else \
             "the device's deployment delay: " if after > 0 else "at apogee, "
         memo = f"{h.ejection_time:.2f} s, {h.ejection_altitude:.0f} m" if h.ejection_time else ""
         charge = charge_event(rocket, f)

@@ -89,6 +89,27 @@ def first_event(rocket: Rocket) -> str:
     return rec.deploy
 
 
+def delay_offered(motor, delay: float) -> bool:
+    """Whether ``delay`` is one the motor is made with: offered (within 0.05 s), within an adjustable one's longest
+    (``Motor.adjustable``), or any where its file lists none (``delays.unlisted``: nothing to hold it to)."""
+    offered = [] if unlisted(motor) else numeric_delays(motor)
+    return not offered or any(abs(delay - d) < 0.05 for d in offered) or \
+        (motor.adjustable is not None and delay <= motor.adjustable)
+
+
+def live_delay(rocket: Rocket) -> float | None:
+    """The design's motor delay whose charge fires beside electronics deploying at apogee (``first_event``
+    "apogee"): electronics do not stop a motor's charge, so whichever comes first deploys the recovery. None: the
+    motor's charge is the event anyway, no delay given (plugged, or which is in it is not known), a stack (the
+    booster's charge lights the stage above), or a delay not known to be in it: one the motor is not made with, or
+    an .ork's (OpenRocket fires no charge at a device deployed at apogee, so its file's delay says nothing of one)."""
+    motor = rocket.motor
+    if motor is None or motor.delay is None or rocket.upper_motors or first_event(rocket) != "apogee" or \
+            rocket.source.lower().endswith(".ork") or not delay_offered(motor.motor, motor.delay):
+        return None
+    return motor.delay
+
+
 def first_delay(rocket: Rocket) -> float:
     """The seconds from the first event (apogee, the motor's charge) to the opening of the device it fires
     (OpenRocket's deployDelay): the drogue's in a dual deploy; 0 for a main that waits for its altitude with no
@@ -118,7 +139,8 @@ def charge_event(rocket: Rocket, flight):
 
 def ejection_time(mode: str, delay: float | None, burn_time: float, t_apogee: float, after: float) -> float | None:
     """When the first device opens: ``after`` s (``first_delay``) from its event, apogee or the motor's charge at
-    burnout + ``delay``; None for no deployment (mode "none")."""
+    burnout + ``delay`` (mode "delay", or "charge": a live charge ahead of the electronics' apogee, ``live_delay``);
+    None for no deployment (mode "none")."""
     if mode == "none":
         return None
     return (t_apogee if mode == "apogee" else burn_time + (delay or 0.0)) + after

@@ -75,7 +75,7 @@ def climb_events(c: "Climb", v: Vehicle, mode: str, delay, after: float) -> tupl
     climb ``c`` stepped as far as the flight needs (``run_memo``'s arguments)."""
     # The climb stops at the first step that has both the apogee and the ejection (at or after burnout).
     # (``after``: the first device opens that many seconds after its event, ``ejection.first_delay``)
-    if mode == "delay":
+    if mode in ("delay", "charge"):   # ("charge": the motor's, ahead of the electronics' apogee)
         t_stop = v.burn_time + delay + after
     elif mode == "apogee" and after > 0 and not c.until(-math.inf)[1]:
         t_stop = c.event("apogee")[0] + after

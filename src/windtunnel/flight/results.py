@@ -84,6 +84,8 @@ class Flight:
     dynamics: "Dynamics | None" = None   # the rigid flight's angle of attack and stability figures
     main_deployment: Event | None = None   # dual deploy: where the main opened on the way down
     drogue_rate: float | None = None       # and the sink rate just before, under the drogue (or falling free)
+    # the motor's own charge (``delay``) deployed it, ahead of the electronics' apogee event (ejection.live_delay)
+    charge_first: bool = False
 
     @property
     def speed(self) -> np.ndarray:
@@ -292,7 +294,7 @@ def flight_of(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, m
         warnings.append(never)
     coast_apogee = event("coast_apogee") or apogee   # the ballistic peak, had nothing deployed
     # the charge's delay that opens the device at apogee (it opens ``after`` s after the charge)
-    ideal = coast_apogee.time - v.burn_time - (after if mode == "delay" else 0.0)
+    ideal = coast_apogee.time - v.burn_time - (after if mode in ("delay", "charge") else 0.0)
     best = flyable_delay(rocket, ideal)
     rho_ground = launch.atmosphere.fast(0.0)[0]
     m_end = v.mass(landing.time)
@@ -308,7 +310,7 @@ def flight_of(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, m
         warnings += rail_exit_warnings(rail.margin_calibers, rail.speed, None if alpha is not None else "trajectory")
     if ejection is not None:
         error = ejection.time - coast_apogee.time
-        if abs(error) > 1.0:
+        if abs(error) > 1.0 and mode != "charge":   # (a live charge's: checks.live_charge says it)
             when = "before" if error < 0 else "after"
             warnings.append(f"ejection {abs(error):.1f} s {when} apogee (ideal delay {ideal:.1f} s"
                             + (f", best offered {best_said(rocket.motor.motor, best)})" if best is not None else ")"))
@@ -357,7 +359,7 @@ def flight_of(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, m
                   rail_exit=rail, burnout=burnout, apogee=apogee, ejection=ejection, landing=landing,
                   max_speed=max_speed, max_mach=max_mach,
                   max_acceleration=math.nan if accel is None else float(accel[ascent].max()),
-                  delay=delay if mode == "delay" else None,
+                  delay=delay if mode in ("delay", "charge") else None, charge_first=mode == "charge",
                   ideal_delay=ideal, best_delay=best, deployment_speed=deployment,
                   descent_rate=abs(landing.speed if method == "memo" else float(y[5, -1])),
                   terminal_speed=terminal, cd_table=cd_table,

@@ -45,7 +45,8 @@ import math
 
 from ..model import Rocket
 from .atmosphere import G0
-from .ejection import booster_passed_over, first_delay, flyable_delay, main_deployment, plan_ejection
+from .ejection import (booster_passed_over, first_delay, flyable_delay, live_delay, main_deployment,
+                       plan_ejection)
 from .memo_steps import climb, run_memo
 from .rail import RAIL_SPEED_GUIDELINE, Launch, RailExit, add_rail_exit, rail_exit
 from .recovery import MAX_DESCENT, device_cds, recovery_cds, terminal_speed
@@ -171,6 +172,13 @@ def ejection_plan(rocket: Rocket, v: Vehicle, launch: Launch, method: str, eject
     after = first_delay(rocket) if descent_cds is None else 0.0   # the first device's deployDelay (OpenRocket)
     if rocket.recovery is None and descent_cds is None:
         warnings.append("no [recovery] in the design: the rocket falls ballistically after ejection")
+    if mode == "apogee" and eject is None and (live := live_delay(rocket)) is not None and \
+            (main is None or rocket.drogue is not None) and \
+            v.burn_time + live < _ballistic_apogee_time(method, rocket, v, launch, dt, rtol, body):
+        # the motor's own charge fires before the electronics' apogee event and deploys the recovery (a dual
+        # deploy's drogue) there: electronics do not stop it. (A main alone at its altitude, falling free to it,
+        # is flown as set: checks.live_charge says the charge pushes it out.)
+        mode, chosen = "charge", live
     if mode == "best":
         # Fly to the ballistic apogee first (no ejection), then fly the offered delay closest to it.
         ideal = _ballistic_apogee_time(method, rocket, v, launch, dt, rtol, body) - v.burn_time - after
