@@ -146,8 +146,8 @@ def test_pod_fins_running_into_the_body_are_incomplete(tmp_path):
     rocket = _pods_rolled(tmp_path)
     assert rocket.incomplete == (
         "pod: the fins '3 trapezoidal fins' of its pods run into the body (2 of their 6, up to 7 mm of their 15 mm "
-        "span inside its 12 mm radius), where no air meets them, yet their lift would be counted whole (shorten "
-        "their span, or turn the fins or the pods clear of it)",)
+        "span inside its 12 mm radius, deeper than a tip glued into it, 2 mm), where no air meets them, yet their "
+        "lift would be counted whole (shorten their span, or turn the fins or the pods clear of it)",)
     assert analyze(rocket).verdict == "incomplete"
     assert not _pods_rolled(tmp_path, roll=0).incomplete   # the fins rolled clear of the body: a margin
 
@@ -163,13 +163,29 @@ def test_a_pod_fin_tip_touching_the_body_is_a_warning(tmp_path):
     assert not [f for f in review(_pods_rolled(tmp_path, offset=32.5)) if "touch the body" in f.message]
 
 
+def test_a_pylon_fin_glued_into_the_body_is_a_warning(tmp_path):
+    """recheck15's pod.toml: a 9 mm pylon fin across the 8 mm gap from each pod to the body, 1 mm (11 % of its span)
+    into the body, was INCOMPLETE by the 5 % rule meant for fins passing through it. Within the body's 0.5 mm wall
+    and a glue joint of the fin's 1.5 mm thickness it is a pylon glued in: a warning, the margin judged; 2.5 mm in,
+    past that, it runs into the body."""
+    from windtunnel import analyze
+    from windtunnel.plausibility import review
+    rocket = _pods_rolled(tmp_path, span=9)
+    assert not rocket.incomplete and analyze(rocket).verdict == "stable"
+    said = [f for f in review(rocket) if f.name == "body" and "touch the body" in f.message]
+    assert said and said[0].status == "warn" and "up to 0.99 mm of their 9 mm span into it, within its wall and a " \
+        "glue joint, 2 mm: a pylon set into it" in said[0].message, said
+    deeper = _pods_rolled(tmp_path, span=10.5)
+    assert len(deeper.incomplete) == 1 and "up to 2.5 mm of their 10.5 mm span inside" in deeper.incomplete[0]
+
+
 def test_pod_fins_running_into_a_neighbouring_pod_are_incomplete(tmp_path):
     """Four pods touching the body, one fin of each rolled (135°) at its neighbour, 24 mm away: a 20 mm span runs
     6 mm into it; a 14.5 mm one touches it (a warning); a 14 mm one stands clear."""
     from windtunnel.plausibility import review
     rocket = _pods_rolled(tmp_path, offset=17, roll=135, count=4, span=20, pod_roll=0)
     assert len(rocket.incomplete) == 1 and "run into another of its pods (4 of their 12, up to 6 mm of their 20 mm " \
-        "span inside its 5 mm radius)" in rocket.incomplete[0]
+        "span inside its 5 mm radius, deeper than a tip glued into it" in rocket.incomplete[0]
     touching = _pods_rolled(tmp_path, offset=17, roll=135, count=4, span=14.5, pod_roll=0)
     assert not touching.incomplete and any("touch another of its pods" in f.message for f in review(touching))
     clear = _pods_rolled(tmp_path, offset=17, roll=135, count=4, span=14, pod_roll=0)

@@ -10,8 +10,9 @@ fins whole wherever the pod stands. Three placements make that sum no rocket's:
   inside it (an offset of 0 or 3 mm for a pod meant beside a 24 mm body) meet no air there, yet their lift is
   counted whole:
   the tester's two 10 mm pods with 15 mm fins at offset 3 mm inside the Alpha's tube read STABLE 1.69 cal, GO; so
-  are fins whose span runs into the body, or into another pod, by more than ``BURIED_SHARE`` of it (roll = 180 on
-  pods 25 mm out: one fin of each points at the axis, 7 of its 15 mm inside; less is a warning). (A
+  are fins whose span runs into the body, or into another pod, by more than ``BURIED_SHARE`` of it and deeper than
+  a pylon's tip glued into it (roll = 180 on pods 25 mm out: one fin of each points at the axis, 7 of its 15 mm
+  inside; less is a warning). (A
   straight tube lifts nothing anywhere: an .ork's motor mount modelled as a pod on the axis is read as it is.)
   Neither is refused (OpenRocket accepts a pod sunk in its parent, and a pod may be faired into a body); the
   exposed share of a buried fin's lift and its interference with two bodies is no model here, and counting none of
@@ -45,6 +46,11 @@ CHORD_STATIONS = 9    # stations along a fin's chord there at which that body's 
 # as its span for a long one, so 5% of the span inside carries 5–10% of that one fin's lift, of the order of what a
 # pod's sum leaves out anyway (no interference between two bodies); 8 of 15 mm inside carries most of it.
 BURIED_SHARE = 0.05
+# A tip set no deeper into the body than its wall and a glue joint of about the fin's own thickness (a slot's depth,
+# a fillet's radius: the usual fillet runs about the fin's thickness) is a pylon glued to it, a built rocket (OpenRocket
+# accepts it), a warning too: a pylon spanning pod to body meets a wall at both ends, which lifts at least as a free
+# fin of its whole span (the wall's image doubles its aspect ratio), so its lift counted whole is no more than it
+# gives. Deeper, it passes through the body (7 of 15 mm inside, past a 0.5 mm wall and a 1.5 mm fin).
 
 
 class Place(NamedTuple):
@@ -175,7 +181,8 @@ def _fins_into(body, pods, j: int, unit: str) -> list[Place]:
                 inside &= ~np.eye(pod.count, dtype=bool)[:, None, :, None]
             buried = inside.mean(axis=3).max(axis=2) * f.span   # (pod, fin): the length of span inside
             if (inside & (apart < big - APART)).any():   # (a tip on the surface only touches it)
-                out.append(_buried(pod, f, said, buried, float(big[inside.any(axis=(0, 1, 2))].max()), unit))
+                out.append(_buried(pod, f, said, buried, float(big[inside.any(axis=(0, 1, 2))].max()), unit,
+                                   _wall(parts, f)))
     return out
 
 
@@ -209,18 +216,28 @@ def _fin_points(pod: Pod, f, y: np.ndarray) -> np.ndarray:
     return _centres(pod)[:, None, None, :] + (f.body_radius + y)[None, None, :, None] * way
 
 
-def _buried(pod: Pod, f, said: str, buried: np.ndarray, radius: float, unit: str) -> Place:
-    """The finding of fins ``f`` of ``pod`` reaching ``buried`` (pod, fin) of their span into ``said``."""
+def _wall(parts, f) -> float:
+    """The thickest wall of ``parts`` along the fin's chord (0 where they are solid)."""
+    return max([s.structure.thickness or 0.0 for s in parts if s.x0 < f.x_aft and f.x_fore < s.x1], default=0.0)
+
+
+def _buried(pod: Pod, f, said: str, buried: np.ndarray, radius: float, unit: str, wall: float = 0.0) -> Place:
+    """The finding of fins ``f`` of ``pod`` reaching ``buried`` (pod, fin) of their span into ``said``, whose wall
+    there is ``wall`` thick: incomplete past both ``BURIED_SHARE`` of the span and a pylon's glued tip."""
     deepest, n, total = float(buried.max()), int((buried > 0).sum()), buried.size
     which = f"the fins '{f.name}' of its pod{'s' if pod.count > 1 else ''}"
-    if deepest > BURIED_SHARE * f.span:
+    glued = wall + f.thickness
+    if deepest > max(BURIED_SHARE * f.span, glued):
         return Place(pod.name, True, (
             f"{pod.name}: {which} run into {said} ({n} of their {total}, up to {_said(deepest, unit, 2)} of their "
-            f"{_said(f.span, unit)} span inside its {_said(radius, unit)} radius), where no air meets them, yet "
-            "their lift would be counted whole (shorten their span, or turn the fins or the pods clear of it)"))
+            f"{_said(f.span, unit)} span inside its {_said(radius, unit)} radius, deeper than a tip glued into it, "
+            f"{_said(glued, unit, 2)}), where no air meets them, yet their lift would be counted whole (shorten "
+            "their span, or turn the fins or the pods clear of it)"))
+    pylon = f", within its wall and a glue joint, {_said(glued, unit, 2)}: a pylon set into it" \
+        if deepest > BURIED_SHARE * f.span else ""
     return Place(pod.name, False, (
         f"{pod.name}: {which} touch {said} ({n} of their {total} reaching up to {_said(deepest, unit, 2)} of their "
-        f"{_said(f.span, unit)} span into it): their lift is counted whole, as fins standing in free air"))
+        f"{_said(f.span, unit)} span into it{pylon}): their lift is counted whole, as fins standing in free air"))
 
 
 def _lifts_nothing(s: BodySegment) -> bool:
