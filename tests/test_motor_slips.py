@@ -293,3 +293,27 @@ def test_a_mesh_motor_placed_by_its_front_in_the_with_file_is_no_go(run_cli, tmp
     assert front["status"] == "fail" and "reads as its front" in front["message"]
     recessed = checks(json.loads(run_cli(*mesh, extras(230))[1]))["motor_fit"]   # a recess, no coincidence: warned
     assert recessed["status"] == "warn"
+
+
+# --- a motor file whose own designation names its delay ----------------------------------------------------------
+
+def test_a_motor_file_named_with_its_delay_flies_it(run_cli, tmp_path):
+    """recheck15: a file "C6-5 … 0" (its delay in its name, RASP's placeholder 0 in the delays field) flew "no delay
+    given: flying 3 s, the C6-5 delay closest to apogee", where designation = "C6-5" in a design flies 5 s. Its
+    name's delay is flown (its design's or fly's own --delay over it); a file listing its delays keeps them."""
+    bundled = ROOT / "src" / "windtunnel" / "data" / "motors" / "Estes_C6.eng"
+    text = bundled.read_text("utf-8")
+    assert "\nC6 18 70 0-3-5-7 " in text
+    (tmp_path / "C6-5.eng").write_text(text.replace("\nC6 18 70 0-3-5-7 ", "\nC6-5 18 70 0 ", 1), "utf-8")
+    design = alpha(tmp_path, ('file = "Estes_C6.eng"', 'file = "C6-5.eng"'))
+    out = run_cli("fly", design)[1]
+    assert "delay 5 s, " in out and "no delay given" not in out, out
+    assert checks(analyze_json(run_cli, design))["ejection_delay"]["message"].startswith("The 5 s delay")
+    assert "delay 3 s, " in run_cli("fly", design, "--delay", "3")[1]
+    given = alpha(tmp_path, ('file = "Estes_C6.eng"', 'file = "C6-5.eng"\ndelay = 3'), name="given.toml")
+    assert "delay 3 s, " in run_cli("fly", given)[1]
+    other = EXAMPLES / "alpha.toml"
+    assert "delay 5 s, " in run_cli("fly", other, "--motor", tmp_path / "C6-5.eng")[1]
+    code, out, err = run_cli("fly", other, "--motor", tmp_path / "C6-5.eng", "--delay", "7")
+    assert code == 0 and "delay 7 s, " in out, err
+    assert "no delay given" in run_cli("fly", other)[1]   # (Estes_C6.eng lists 0-3-5-7: its best flown)

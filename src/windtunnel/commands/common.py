@@ -319,7 +319,8 @@ def motor_from_spec(spec: str):
         _say_others_left_out(chosen[0], left_out)
         return motor, delay
     if motor_file.looks_like_a_file(spec):
-        return motor_file.load(spec), None
+        motor = motor_file.load(spec)
+        return motor, motor_file.own_delay(motor)   # (a "B6-4" file's 4 s)
     try:
         return motors.find(spec)
     except KeyError as exc:

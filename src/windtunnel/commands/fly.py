@@ -170,11 +170,15 @@ def delay_beside_motor(spec: str, motor, spec_delay: float | None, delay: float 
     """(the delay flown, the adjustable delay it is drilled down from or None) of --delay beside ``--motor [STAGE=]
     SPEC`` (``motor``, naming ``spec_delay``), read as a design's [motor] delay beside its designation is
     (inputs/delay_beside.py): refused naming a plugged motor or another delay, with the alternatives the tool takes
-    (looked up in the library for a bundled designation). No --delay: the one ``spec`` names."""
-    from ..inputs import motors
+    (looked up in the library for a bundled designation). No --delay: the one ``spec`` names. A bare motor file's
+    (the delay its own designation names, motor_file.own_delay: "B6-4") is no delay the user wrote: --delay over it.
+    """
+    from ..inputs import motor_file, motors
     from ..inputs.delay_beside import beside
     if delay is None:
         return spec_delay, None
+    if motor_file.looks_like_a_file(spec) and not motor_file.file_and_designation(spec):
+        spec_delay = None
     try:
         return beside(spec, spec_delay, delay, motor, _wording(stage), None if _names_a_file(spec) else motors.find)
     except ValueError as exc:

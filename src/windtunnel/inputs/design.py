@@ -942,7 +942,7 @@ def _read_motor(t: _Table, base: Path | str, rocket_length: float, _file_state=N
         raise t.error("file", "give file = \"….eng\" or designation = \"C6-5\" (or both: that motor of the file)")
     delay = None
     if file_name is not None:
-        from .motor_file import SUFFIXES, choose, load as load_motor_file
+        from .motor_file import SUFFIXES, choose, load as load_motor_file, own_delay
         if Path(file_name).suffix.lower() not in SUFFIXES:   # never read (nor echo) a file that is not a motor's
             raise t.error("file", "a motor file is a RASP .eng or a RockSim .rse file")
         if re.search(r"[\b\t\n\f\r]", file_name):    # "motors\new.eng": TOML read \n as a newline
@@ -959,6 +959,7 @@ def _read_motor(t: _Table, base: Path | str, rocket_length: float, _file_state=N
             path = bundled
         if designation is None:
             motor = load_motor_file(path)
+            delay = own_delay(motor)   # (its own name's: "B6-4"; a delay given below is flown over it)
         else:   # one motor of a file of several (a database), as --motor FILE:DESIGNATION chooses it
             maker = t.text("manufacturer")
             try:

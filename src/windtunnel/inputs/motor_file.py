@@ -27,6 +27,18 @@ def load(path: str | Path) -> Motor:
     return only_motor(found, str(path), [n for n, _ in refused])
 
 
+def own_delay(motor: Motor) -> float | None:
+    """The delay a file's motor's own designation names where its file lists none ("B6-4" over RASP's placeholder
+    "0": ``delays.placeholder``, its delays its namesakes' or none): flown as the same designation in a design
+    is (``motors.find``: "B6-4" flies 4 s); None where the file lists its delays (thrustcurve.org's "C6-0" file
+    of "P", Cesaroni's "I125-WH-LB-10" of 10-7-5-3: its name one of them, or none) or the name names none."""
+    from .delays import unlisted
+    from .motors import split_designation
+    if not (motor.delays_from or unlisted(motor)) or motor.adjustable is not None:
+        return None
+    return split_designation(motor.designation)[1]
+
+
 def choose(path: str | Path, designation: str, left_out: list | None = None,
            maker_as=None) -> tuple[Motor, float | None]:
     """(the entries of ``designation`` ("C6" or "C6-5") in the file at ``path`` as one motor, the delay asked
@@ -106,7 +118,7 @@ def _named(found: list[Motor], refused, designation: str, source: str, maker_as)
                     return flown_plugged(motor, designation), None
                 except ValueError as exc:
                     raise InputError(source, designation, f"{exc}") from None
-            return motor, d
+            return motor, (own_delay(motor) if d is None and name == designation else d)   # ("B6-4" is its name)
     from .motor_names import delay_letter
     letter = delay_letter(designation)
     lettered = [m for m in found if letter and key(m.designation) == key(letter[0])]
