@@ -170,11 +170,15 @@ def delay_beside_motor(spec: str, motor, spec_delay: float | None, delay: float 
     """(the delay flown, the adjustable delay it is drilled down from or None) of --delay beside ``--motor [STAGE=]
     SPEC`` (``motor``, naming ``spec_delay``), read as a design's [motor] delay beside its designation is
     (inputs/delay_beside.py): refused naming a plugged motor or another delay, with the alternatives the tool takes
-    (looked up in the library for a bundled designation). No --delay: the one ``spec`` names."""
-    from ..inputs import motors
+    (looked up in the library for a bundled designation). No --delay: the one ``spec`` names. A bare motor file's
+    (the delay its own designation names, motor_file.own_delay: "B6-4") is no delay the user wrote: --delay over it.
+    """
+    from ..inputs import motor_file, motors
     from ..inputs.delay_beside import beside
     if delay is None:
         return spec_delay, None
+    if motor_file.looks_like_a_file(spec) and not motor_file.file_and_designation(spec):
+        spec_delay = None
     try:
         return beside(spec, spec_delay, delay, motor, _wording(stage), None if _names_a_file(spec) else motors.find)
     except ValueError as exc:
@@ -655,10 +659,12 @@ def checked_value(check) -> str:
     return f"{check.value} ({'FAIL' if check.status == 'fail' else 'LOW'}: {check.limit} required)"
 
 
-def _delay_flown(rocket, delay: float) -> str:
-    """"delay 10 s, ", and of an adjustable delay drilled down ("H128W-14A" with delay = 10) what it was."""
+def _delay_flown(rocket, delay: float, first: bool = False) -> str:
+    """"delay 10 s, ", and of an adjustable delay drilled down ("H128W-14A" with delay = 10) what it was; ``first``:
+    the motor's own charge, ahead of the electronics' apogee event (``Flight.charge_first``)."""
     drilled = rocket.motor.drilled_from if rocket.motor is not None and rocket.motor.delay == delay else None
-    return f"delay {delay:g} s" + (f" (drilled from {drilled:g} s)" if drilled is not None else "") + ", "
+    return f"delay {delay:g} s" + (f" (drilled from {drilled:g} s)" if drilled is not None else "") + \
+        (" (the motor's own charge, ahead of the electronics)" if first else "") + ", "
 
 
 def render(rocket, launch, drag, flight, hand, in_wind=None, turned: tuple | None = None) -> str:
@@ -736,7 +742,7 @@ def render(rocket, launch, drag, flight, hand, in_wind=None, turned: tuple | Non
     if f.ejection:
         err = f.ejection_error
         when = "after" if err >= 0 else "before"
-        delay = _delay_flown(rocket, f.delay) if f.delay is not None else \
+        delay = _delay_flown(rocket, f.delay, f.charge_first) if f.delay is not None else \
             "the device's deployment delay: " if after > 0 else "at apogee, "
         memo = f"{h.ejection_time:.2f} s, {h.ejection_altitude:.0f} m" if h.ejection_time else ""
         charge = charge_event(rocket, f)
