@@ -951,8 +951,10 @@ def _read_motor(t: _Table, base: Path | str, rocket_length: float, _file_state=N
         path = files.named_in(base, file_name)
         if not path.is_file():
             from .motor_catalogue import member
-            name = Path(file_name).name   # a bundled file, or the catalogue's by the name it shows (read by name)
-            bundled = motors.bundled_file(name) or (Path(name) if member(name) is not None else None)
+            # a bare name may be a bundled file, or the catalogue's by the name it shows (read by name), as
+            # motor_file._read finds one; a name with a folder is that folder's file ("mymotor/…" for mymotors/)
+            name = Path(file_name).name if Path(file_name).name == str(Path(file_name)) else None
+            bundled = name and (motors.bundled_file(name) or (Path(name) if member(name) is not None else None))
             if bundled is None:
                 reason = files.missing(path).removeprefix("no such file").removeprefix("; ")
                 raise t.error("file", f"motor file not found: {path}" + (f"; {reason}" if reason else ""))

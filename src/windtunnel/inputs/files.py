@@ -134,7 +134,25 @@ def missing(path: str | Path) -> str:
     bundled = _bundled_example(path)
     if bundled is not None:   # the README's "examples/alpha.toml" typed outside a checkout
         return f"no such file here; the bundled example of that name is {bundled}"
-    return "no such file"
+    return "no such file" + _missing_folder(path)
+
+
+def _missing_folder(path: Path) -> str:
+    """For a path whose folder does not exist ("mymotor/C6.eng" beside mymotors/): the first folder of it that
+    is missing, and the one folder beside it that name is a slip of; else ""."""
+    folder = path.parent
+    while not folder.exists() and folder.parent != folder and not folder.parent.exists():
+        folder = folder.parent
+    if folder.exists() or folder == folder.parent:
+        return ""
+    import difflib
+    try:
+        names = [p.name for p in folder.parent.iterdir() if p.is_dir()]
+    except OSError:
+        names = []
+    close = difflib.get_close_matches(folder.name, names, n=2, cutoff=0.8)
+    hint = f"; did you mean {folder.parent / close[0] / path.relative_to(folder)}?" if len(close) == 1 else ""
+    return f"; there is no folder {folder}{hint}"
 
 
 def _near_name(name: str, names: list[str]) -> str | None:
