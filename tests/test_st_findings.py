@@ -38,3 +38,42 @@ def test_a_motor_file_in_a_folder_that_lacks_it_is_refused(run_cli, tmp_path):
 def test_a_bare_motor_file_name_still_finds_the_bundled_file(run_cli, tmp_path):
     code, out, _ = run_cli("analyze", _alpha_with_motor_file(tmp_path, "Estes_C6.eng"))
     assert code == 0 and "motor Estes C6" in out
+
+
+def _short_finned_alpha(tmp_path: Path) -> Path:
+    """The Alpha-like with 35 mm fins: 1.24 cal at launch, 0.81 cal at the α an 8 m/s wind gives it."""
+    path = tmp_path / "short.toml"
+    path.write_text(ALPHA.read_text(encoding="utf-8").replace("span = 50 ", "span = 35 "), encoding="utf-8")
+    return path
+
+
+def test_a_sweeps_smallest_margin_counts_the_margin_in_its_wind_as_analyze_says_it(run_cli, tmp_path):
+    import json
+    design = _short_finned_alpha(tmp_path)
+    code, out, err = run_cli("sweep", design, "--vary", "launch.wind=0:8:2", "--workers", "1", "--json")
+    assert code == 0, err
+    calm, windy = json.loads(out)["rows"]
+    code, out, _ = run_cli("analyze", design, "--wind", "8", "--json")
+    in_wind = next(c for c in json.loads(out)["checks"] if c["name"] == "margin_in_wind")
+    assert in_wind["status"] == "warn" and in_wind["value"] < 1.0
+    # the windy row's smallest margin is analyze's margin in that wind (it was the launch margin, 1.24)
+    assert windy["min_margin_cal"] == windy["wind_margin_cal"] == in_wind["value"] < windy["launch_margin_cal"]
+    assert calm["min_margin_cal"] == min(calm["launch_margin_cal"], calm["burnout_margin_cal"],
+                                         calm["rail_exit_margin_cal"])
+    code, out, _ = run_cli("sweep", design, "--vary", "launch.wind=0:8:2", "--workers", "1")
+    header, _, row = out.splitlines()[:3]
+    assert "wind_margin_cal" in header and f"{in_wind['value']:.4g}" in row.split()
+
+
+def test_the_sweep_plot_marks_a_go_under_the_margin_and_a_tumble():
+    from windtunnel.present.study_plots import WARNED, WIND_LABEL, sweep_figure
+    import tomllib
+    from windtunnel.studies.vary import parse
+    varies = [parse("launch.wind=0:8:3", tomllib.loads(ALPHA.read_text(encoding="utf-8")), str(ALPHA))]
+    rows = [{"ready": "go", "verdict": "stable", "min_margin_cal": 1.2, "wind_margin_cal": 1.2},
+            {"ready": "go", "verdict": "stable", "min_margin_cal": 0.8, "wind_margin_cal": 0.8},
+            {"ready": "no-go", "verdict": "stable", "min_margin_cal": -float("inf"), "wind_margin_cal": None}]
+    ax = sweep_figure(varies, [(0,), (1,), (2,)], rows).axes[0]
+    assert ax.get_ylabel() == WIND_LABEL
+    labels = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert WARNED in labels and "tumbles in its wind (no margin)" in labels

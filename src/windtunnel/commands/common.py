@@ -428,7 +428,7 @@ def write_table(path: str, rows: list[dict], names: list[str], document: dict) -
 
 # (warned_checks: a GO whose checks warn, a kg-for-g parachute or a wind limit of 0.5 m/s, is not read as clean)
 TABLE_SHOWN = ("motor_configuration", "ready", "verdict", "failed_checks", "warned_checks", "min_margin_cal",
-               "launch_margin_cal", "burnout_margin_cal", "apogee_altitude")
+               "launch_margin_cal", "burnout_margin_cal", "wind_margin_cal", "apogee_altitude")
 
 
 # With the whole table written to a file, the terminal shows at most this many of a longer one's rows
@@ -438,7 +438,8 @@ SHOWN_ROWS = 40
 def study_table(rows: list[dict], names: list[str], inputs: list[str], written: str | None = None,
                 files: bool = False) -> str:
     """A study's table on the terminal: the ``inputs`` columns, go / no-go, the verdict, the checks that fail
-    (why a stable variant is no-go) and warn, the governing, launch and burnout margins (and apogee), and any error.
+    (why a stable variant is no-go) and warn, the smallest, launch, burnout and in-wind margins (and apogee), and
+    any error.
     ``written``: the file the whole table went to (``-o``): of a table longer than SHOWN_ROWS the terminal shows
     its first and last rows and those where go / no-go or the verdict changes, or (``files``: a batch's) every file
     not go (``_shown``), and names a few of the rows each reason of incompleteness holds for."""

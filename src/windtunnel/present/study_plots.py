@@ -1,6 +1,7 @@
-"""Sweep plots: the governing margin (the smallest the verdict weighs: launch, burnout, max Mach, max q)
-against one varied field, a curve per value of the others, or a map over two numeric fields with the
-1-caliber and ``--min-margin`` contours — the fin size a margin needs."""
+"""Sweep plots: the smallest margin of each variant's flight (launch, rail exit, burnout, max Mach, max q, and
+in a wind the one at the α it reaches, as a dispersion's) against one varied field, a curve per value of the
+others, or a map over two numeric fields with the 1-caliber and ``--min-margin`` contours — the fin size a margin
+needs."""
 from __future__ import annotations
 
 import itertools
@@ -12,7 +13,9 @@ from ..errors import InputError
 from ..outputs import atomic_path
 
 MAX_CURVES = 12
-MARGIN_LABEL = "stability margin, the smallest the verdict weighs (calibers)"
+MARGIN_LABEL = "smallest stability margin of the flight (calibers)"
+WIND_LABEL = "smallest stability margin of the flight, in its wind too (calibers)"
+WARNED = "go under the required margin: its check only warns (see warned_checks)"
 DPI = 110
 MAP_RANGE = (-1.0, 3.0)    # calibers: the colour scale, red (unstable) through yellow at the 1-caliber rule to green
 
@@ -51,8 +54,8 @@ def check_plottable(varies) -> None:
 
 
 def _governing(rows) -> np.ndarray:
-    """The smallest margin the verdict weighs, per row; NaN for a failed variant and for one whose verdict is
-    "incomplete" (its margin is not one to colour as an answer)."""
+    """The smallest margin of the flight (the row's ``min_margin_cal``), per row; NaN for a failed variant and for
+    one whose verdict is "incomplete" (its margin is not one to colour as an answer); -inf where it tumbles."""
     return np.array([np.nan if row.get("verdict") in (None, "incomplete") else row["min_margin_cal"]
                      for row in rows], dtype=float)
 
@@ -69,10 +72,12 @@ def sweep_figure(varies, grid, rows, min_margin: float = 1.0, title: str = ""):
     fig = Figure(figsize=(8, 5.5), layout="constrained")
     ax = fig.subplots()
     no_go = np.array([row.get("ready") == "no-go" for row in rows], dtype=bool)
+    # a variant flown in a wind counts the margin at the α it reaches (the axis says so)
+    label = WIND_LABEL if any(row.get("wind_margin_cal") is not None for row in rows) else MARGIN_LABEL
     if kind == "map":
-        _map(fig, ax, varies, fields, combos, margin, no_go, min_margin)
+        _map(fig, ax, varies, fields, combos, margin, no_go, min_margin, label)
     else:
-        _lines(ax, varies, fields, combos, margin, no_go, min_margin)
+        _lines(ax, varies, fields, combos, margin, no_go, min_margin, label)
     fixed = [f"{v.path} = {v.cell(0):g} {v.unit}".rstrip() if v.numbers is not None else f"{v.path} = {v.values[0]}"
              for v in varies if len(v.values) == 1]
     failed = int(np.isnan(margin).sum())
@@ -93,7 +98,7 @@ def _axis_label(v) -> str:
     return f"{v.path} ({v.unit})" if v.unit else v.path
 
 
-def _lines(ax, varies, fields, combos, margin, no_go, min_margin):
+def _lines(ax, varies, fields, combos, margin, no_go, min_margin, label):
     from ..studies.vary import WHOLE_KEYS
     x_field, others = varies[fields[0]], fields[1:]
     numeric = x_field.numbers is not None
@@ -101,16 +106,27 @@ def _lines(ax, varies, fields, combos, margin, no_go, min_margin):
     for values in itertools.product(*(range(len(varies[k].values)) for k in others)):
         sel = np.all(combos[:, others] == values, axis=1) if others else np.ones(len(combos), bool)
         order = combos[sel, fields[0]]
-        label = ", ".join(f"{varies[k].path} = {varies[k].values[j]}" for k, j in zip(others, values))
+        curve = ", ".join(f"{varies[k].path} = {varies[k].values[j]}" for k, j in zip(others, values))
         # values with no order between them (motors, finishes): points, not a line through the gaps
         (line,) = ax.plot(xs[order], margin[sel], "o-" if numeric else "o", ms=3.5 if numeric else 5,
-                          label=label or None)
+                          label=curve or None)
         # a no-go variant (any check failing: the margin, or a motor that does not fit) is hollow, so a curve
         # is not read as a design that flies where a check other than the margin fails
         hollow = no_go[sel]
         ax.plot(xs[order][hollow], margin[sel][hollow], "o", ms=5, color=line.get_color(), mfc="white")
+        # a go under the required margin (its margin in the wind: 0 to the required only warns) is a diamond
+        warned = ~no_go[sel] & (margin[sel] < min_margin)
+        ax.plot(xs[order][warned], margin[sel][warned], "D", ms=5, color=line.get_color(), mec="k")
+        # a tumble has no margin to draw: a mark at the foot of the axes
+        tumbles = margin[sel] == -np.inf
+        ax.plot(xs[order][tumbles], np.full(tumbles.sum(), 0.02), "v", ms=6, color=line.get_color(), mfc="white",
+                transform=ax.get_xaxis_transform())
     if no_go.any():
         ax.plot([], [], "o", ms=5, color="k", mfc="white", label="no-go (a check fails: see failed_checks)")
+    if (~no_go & (margin < min_margin)).any():
+        ax.plot([], [], "D", ms=5, color="k", label=WARNED)
+    if (margin == -np.inf).any():
+        ax.plot([], [], "v", ms=6, color="k", mfc="white", label="tumbles in its wind (no margin)")
     if not numeric:
         ax.set_xticks(xs, [str(v) for v in x_field.values])
     elif x_field.steps[-1][0] in WHOLE_KEYS:   # a count: no 3.5 fins on its axis
@@ -122,20 +138,21 @@ def _lines(ax, varies, fields, combos, margin, no_go, min_margin):
         ax.annotate(text, (1.0, level), xycoords=("axes fraction", "data"), xytext=(-4, 2),
                     textcoords="offset points", ha="right", va="bottom", fontsize=8)
     ax.set_xlabel(_axis_label(x_field))
-    ax.set_ylabel(MARGIN_LABEL)
+    ax.set_ylabel(label)
     ax.grid(alpha=0.3)
-    if others or no_go.any():
+    if others or no_go.any() or (margin < min_margin).any():
         ax.legend(fontsize=8)
 
 
-def _map(fig, ax, varies, fields, combos, margin, no_go, min_margin):
+def _map(fig, ax, varies, fields, combos, margin, no_go, min_margin, label):
     vx, vy = varies[fields[0]], varies[fields[1]]
     nx, ny = len(vx.values), len(vy.values)
     z = np.full((ny, nx), np.nan)
-    z[combos[:, fields[1]], combos[:, fields[0]]] = margin
+    # a tumble (no margin) in the colour below the scale, so the contours are drawn through it
+    z[combos[:, fields[1]], combos[:, fields[0]]] = np.where(margin == -np.inf, MAP_RANGE[0] - 1.0, margin)
     x, y = np.array(vx.numbers), np.array(vy.numbers)
     mesh = ax.pcolormesh(x, y, z, shading="nearest", cmap="RdYlGn", vmin=MAP_RANGE[0], vmax=MAP_RANGE[1])
-    fig.colorbar(mesh, ax=ax, label=MARGIN_LABEL,
+    fig.colorbar(mesh, ax=ax, label=label,
                  extend="both")
     for level, style, text in _levels(min_margin):
         if np.nanmin(z) < level < np.nanmax(z):
@@ -150,6 +167,11 @@ def _map(fig, ax, varies, fields, combos, margin, no_go, min_margin):
     if other.any():
         ax.plot(x[combos[other, fields[0]]], y[combos[other, fields[1]]], "x", color="k", ms=5, mew=1.2,
                 label="no-go by another check (see failed_checks)")
+    warned = ~no_go & (margin < min_margin)   # (its margin in the wind: 0 to the required only warns)
+    if warned.any():
+        ax.plot(x[combos[warned, fields[0]]], y[combos[warned, fields[1]]], "D", color="k", ms=4, mfc="none",
+                label=WARNED)
+    if other.any() or warned.any():
         ax.legend(fontsize=8, loc="upper left")
     ax.set_xlabel(_axis_label(vx))
     ax.set_ylabel(_axis_label(vy))

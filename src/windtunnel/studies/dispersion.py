@@ -177,13 +177,11 @@ def results(result, flight, wind_margin: float, alpha_max: float) -> dict:
     """A flown sample's result columns: its assessment's, and its flight's (``alpha_max``: rad, the largest angle
     of attack it reached; ``wind_margin``: the margin there)."""
     from .rows import _plain, analysis_row
-    a = analysis_row(result)
-    margins = [m for m in (a["min_margin_cal"], a.get("rail_exit_margin_cal"), wind_margin)
-               if m is not None and not math.isnan(m)]
+    a = analysis_row(result)   # (its min_margin_cal counts the rail exit's and the one in its wind too)
     land = flight.landing
     return _plain({
         **{k: a[k] for k in ("ready", "verdict", "failed_checks", "warned_checks")},
-        "min_margin_cal": min(margins, default=math.nan), "wind_margin_cal": wind_margin,
+        "min_margin_cal": a["min_margin_cal"], "wind_margin_cal": wind_margin,
         **{k: a.get(k) for k in ("launch_margin_cal", "rail_exit_margin_cal", "burnout_margin_cal",
                                  "at_max_mach_margin_cal", "launch_mass", "launch_cg")},
         "alpha_max_deg": math.degrees(alpha_max), "apogee_altitude": flight.apogee.altitude,

@@ -22,9 +22,10 @@ FLIGHT_COLUMNS = ("apogee_altitude", "max_speed", "max_mach", "deployment_speed"
 def analysis_row(result) -> dict:
     """The go / no-go, margins, CP, CG, envelope and verdict of an ``analysis.Analysis`` (from ``assess``);
     ``failed_checks`` names the checks that fail, space-separated, ``warned_checks`` those that warn (a deployment
-    too fast, a margin in wind below the required: go, warned); ``min_margin_cal`` is the smallest margin
-    the verdict weighs (launch, burnout, max Mach and max q with a motor, and each upper stage's flight
-    configuration); ``warning_count`` counts the warnings; ``incomplete`` says why the go / no-go is incomplete;
+    too fast, a margin in wind below the required: go, warned); ``min_margin_cal`` is the smallest margin of
+    the flight, as a dispersion's (launch, rail exit, burnout, max Mach and max q with a motor, each upper stage's
+    flight configuration, and in a [launch] wind the one at the α it reaches); ``warning_count`` counts the
+    warnings; ``incomplete`` says why the go / no-go is incomplete;
     ``motor_configuration``: an .ork of several, the one judged ("configuration 4 of 5, [C6-5]")."""
     margins = {"launch_margin_cal": result.launch_margin.calibers, "burnout_margin_cal": result.burnout_margin.calibers}
     for key in ("max_mach", "max_q"):
@@ -52,6 +53,10 @@ def analysis_row(result) -> dict:
     rail = result.extras.get("rail_exit")
     if rail:
         row.update(rail_exit_speed=rail["speed"], rail_exit_margin_cal=rail["margin_cal"])
+    # the margins in the wind and at rail exit are the flight's too (a tumble's -inf is the smallest)
+    flown = [m for m in (row["min_margin_cal"], row.get("rail_exit_margin_cal"), row.get("wind_margin_cal"))
+             if m is not None and not math.isnan(m)]
+    row["min_margin_cal"] = min(flown, default=math.nan)
     # no margin (nor CG, CP…) of what the model cannot assess, not even in a spreadsheet: analyze --json's nulls
     row = without_unassessed(row, result.rocket, missing=math.nan)
     if result.ready == "incomplete":   # and why, as analyze's ready line says it (a bare mesh's build, no motor)
