@@ -77,3 +77,12 @@ def test_the_sweep_plot_marks_a_go_under_the_margin_and_a_tumble():
     assert ax.get_ylabel() == WIND_LABEL
     labels = [t.get_text() for t in ax.get_legend().get_texts()]
     assert WARNED in labels and "tumbles in its wind (no margin)" in labels
+
+
+def test_batch_of_one_unreadable_file_says_it_could_not_be_analysed(run_cli, tmp_path):
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[[component]\n", encoding="utf-8")
+    code, _, err = run_cli("batch", bad)
+    assert code == 2
+    assert err.strip().splitlines()[-1] == ("windtunnel: error: the one file could not be analysed: see the error "
+                                            "in the table")

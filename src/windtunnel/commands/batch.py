@@ -92,8 +92,8 @@ def _exit_if_none_read(rows: list[dict]) -> None:
     ran a class's files all read in the wrong unit, or with a misspelt option value, that the batch went well."""
     import sys
     if rows and all(row.get("error") and not row.get("verdict") for row in rows):
-        what = "the one file" if len(rows) == 1 else f"none of the {len(rows)} files"
-        click.echo(f"windtunnel: error: {what} could be analysed: see the error in the table", err=True)
+        what = "the one file could not" if len(rows) == 1 else f"none of the {len(rows)} files could"
+        click.echo(f"windtunnel: error: {what} be analysed: see the error in the table", err=True)
         sys.exit(2)
 
 
