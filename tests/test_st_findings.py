@@ -86,3 +86,13 @@ def test_batch_of_one_unreadable_file_says_it_could_not_be_analysed(run_cli, tmp
     assert code == 2
     assert err.strip().splitlines()[-1] == ("windtunnel: error: the one file could not be analysed: see the error "
                                             "in the table")
+
+
+def test_a_vary_of_bare_numbers_says_the_unit_it_read_them_in(run_cli):
+    code, _, err = run_cli("sweep", ALPHA, "--vary", "fins[0].span=40:60:3", "--workers", "1", "--json")
+    assert code == 0 and "note: --vary fins[0].span 40–60: bare, read in the file's mm" in err
+    code, _, err = run_cli("sweep", ALPHA, "--vary", "fins[0].span=40 mm:60 mm:3", "--workers", "1", "--json")
+    assert code == 0 and "bare, read in" not in err   # its unit given: nothing to say
+    code, _, err = run_cli("sweep", ALPHA, "--vary", "launch.wind=0,8", "--workers", "1", "--json")
+    assert code == 0 and "note: --vary launch.wind 0, 8: bare, read in m/s" in err
+

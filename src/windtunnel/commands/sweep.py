@@ -86,6 +86,9 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
                       scheduler=scheduler, progress=not as_json, timeout=timeout, label="sweep",
                       least=size, most=size)
     _refuse_if_none_read(rows)
+    # (above the table; a sweep refused whole says its values' unit in its error)
+    for note in filter(None, (vary.bare_note(v, data) for v in varies)):
+        click.echo(f"windtunnel: note: {note}", err=True)
     for row, combo in zip(rows, grid):
         row.update({v.column: v.cell(j) for v, j in zip(varies, combo)})
     names = columns(rows, ("variant", *(v.column for v in varies)))

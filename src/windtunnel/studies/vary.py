@@ -163,6 +163,21 @@ def bare_unit(data: dict, key: str) -> str:
     return fixed.get(kind, "")
 
 
+def bare_note(v: Vary, data: dict) -> str | None:
+    """The line that says in what unit a --vary's bare numbers were read ("fins[0].span 30–60: bare, read in the
+    file's in"), once before the sweep: a span meant in cm typed bare in a mm file is a sweep of other fins, and
+    the table's column suffix alone is easily missed; None where a number carries its unit or has none."""
+    if v.numbers is None or not v.unit or any(isinstance(x, str) for x in v.values):
+        return None
+    kind, table = design.BARE_KIND.get(v.steps[-1][0]), data.get("units")
+    whose = "the file's " if kind in ("length", "mass") and isinstance(table, dict) and \
+        isinstance(table.get(kind), str) else ""   # (no [units]: metres and kilograms, not the file's own)
+    shown = [f"{n:g}" for n in v.numbers]
+    steady = len(shown) > 2 and (list(v.numbers) in (sorted(v.numbers), sorted(v.numbers, reverse=True)))
+    read = f"{shown[0]}–{shown[-1]}" if steady else ", ".join(shown)
+    return f"--vary {v.path} {read}: bare, read in {whose}{v.unit}"
+
+
 def _unquoted(text: str) -> str:
     """A value as TOML would quote it (``span="30 mm:60 mm:16"`` inside the shell's own quotes), unquoted."""
     text = text.strip()
