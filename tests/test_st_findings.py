@@ -96,3 +96,25 @@ def test_a_vary_of_bare_numbers_says_the_unit_it_read_them_in(run_cli):
     code, _, err = run_cli("sweep", ALPHA, "--vary", "launch.wind=0,8", "--workers", "1", "--json")
     assert code == 0 and "note: --vary launch.wind 0, 8: bare, read in m/s" in err
 
+
+def test_a_calm_dispersions_ground_plot_is_metres_wide_with_its_landings_over_the_pad(monkeypatch, tmp_path):
+    from windtunnel.present import dispersion_plot as plot
+    figures = []
+    monkeypatch.setattr(plot, "_save", lambda fig, path: figures.append(fig))
+    rows = [{"ready": "go", "landing_east": 0.01 * k, "landing_north": -0.01 * k, "apogee_altitude": 414.0,
+             "min_margin_cal": 1.2} for k in range(3)]
+    plot.dispersion_plot(rows, {}, str(tmp_path / "d.png"), 1.0, "calm")
+    ground = figures[0].axes[0]
+    figures[0].canvas.draw()
+    low, high = ground.get_xlim()
+    assert high - low >= 2 * plot.GROUND_HALF_WIDTH - 1e-9   # it was ±0.03 m
+    pad = next(line for line in ground.get_lines() if line.get_label() == "pad")
+    landings = [c for c in ground.collections if c.get_label() == "landing (go)"]
+    assert landings and landings[0].get_zorder() > pad.get_zorder() and pad.get_markerfacecolor() == "none"
+
+
+def test_a_vary_of_a_misspelt_table_names_the_one_the_design_has(run_cli):
+    code, _, err = run_cli("sweep", ALPHA, "--vary", "fin[0].span=30:40:2")
+    assert code == 2 and "the design has no fin table; did you mean fins[0].span?" in err
+    code, _, err = run_cli("sweep", ALPHA, "--vary", "lanch.wind=0:4:2")   # [launch], which alpha.toml leaves out
+    assert code == 2 and "did you mean launch.wind?" in err

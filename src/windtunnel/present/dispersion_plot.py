@@ -36,20 +36,23 @@ def dispersion_plot(rows: list[dict], facts: dict, path: str, required: float, t
     north = np.array([r["landing_north"] for r in flown])
     nogo = np.array([r["ready"] == "no-go" for r in flown], dtype=bool)
     if not nogo.all():
-        ground.scatter(east[~nogo], north[~nogo], s=6, alpha=0.5, color="tab:blue", label="landing (go)")
+        ground.scatter(east[~nogo], north[~nogo], s=6, alpha=0.5, color="tab:blue", label="landing (go)", zorder=3)
     if nogo.any():
-        ground.scatter(east[nogo], north[nogo], s=8, alpha=0.7, color="tab:red", label="landing (no-go)")
+        ground.scatter(east[nogo], north[nogo], s=8, alpha=0.7, color="tab:red", label="landing (no-go)", zorder=3)
     for k, key in enumerate(d[:-len("_distance")] for d in spent_distances(flown)):
         ground.scatter([r[f"{key}_east"] for r in flown], [r[f"{key}_north"] for r in flown], s=10, marker="x",
                        linewidths=0.8, alpha=0.6, color=("tab:gray", "tab:brown", "tab:olive")[k % 3],
                        label=f"spent stage {key.split('_')[2]} lands")   # a staged design's
-    ground.plot([0], [0], marker="^", color="black", markersize=9, linestyle="none", label="pad")
+    # hollow and under the landings: a calm day's all land on it
+    ground.plot([0], [0], marker="^", color="black", mfc="none", markersize=9, linestyle="none", label="pad",
+                zorder=2)
     for e, share in zip(facts.get("landing_ellipses", []), ("39 %", "86 %", "99 %")):
         # the patch's angle is counter-clockwise from east; the ellipse's bearing is clockwise from north
         ground.add_patch(Ellipse((e["east"], e["north"]), 2 * e["semi_major"], 2 * e["semi_minor"],
                                  angle=90.0 - e["bearing_deg"], fill=False, color="tab:orange",
                                  linewidth=1.6 - 0.3 * e["sigma"], label=f"{e['sigma']}σ ellipse (~{share})"))
     ground.set_aspect("equal", adjustable="datalim")
+    _at_least(ground, GROUND_HALF_WIDTH)
     ground.set_xlabel("east of the pad (m)")
     ground.set_ylabel("north of the pad (m)")
     ground.set_title("where it lands" if facts.get("landing_ellipses") else
@@ -75,6 +78,20 @@ def dispersion_plot(rows: list[dict], facts: dict, path: str, required: float, t
     margin.axvline(required, color="tab:red", linewidth=1.5, label=f"required {required:g} cal")
     margin.legend(fontsize=7)
     _save(fig, path)
+
+
+# m: the least half-width of the ground plot, so landings within a few cm of the pad (a calm day) read as at the
+# pad rather than spread over a plot ±0.03 m wide (about twice the NAR model code's 15 ft from the pad)
+GROUND_HALF_WIDTH = 10.0
+
+
+def _at_least(ax, half: float) -> None:
+    """Each axis of ``ax`` at least ``half`` either side of its middle (the data's own limits where wider)."""
+    for get, put in ((ax.get_xlim, ax.set_xlim), (ax.get_ylim, ax.set_ylim)):
+        low, high = get()
+        if high - low < 2 * half:
+            middle = (low + high) / 2
+            put(middle - half, middle + half)
 
 
 def _save(fig, path: str) -> None:

@@ -198,10 +198,28 @@ def parse_path(path: str, spec: str | None = None) -> tuple[tuple[str, int | Non
     return tuple(steps)
 
 
+def _near_table(table: dict, data: dict, steps, depth: int) -> str:
+    """"; did you mean fins[0].span?" for a table name a slip from one the design has (``fin[0]``, ``lanch``);
+    else ""."""
+    import difflib
+    names = {k: isinstance(v, list) for k, v in table.items() if isinstance(v, (dict, list))}
+    if table is data:   # [launch] and such, where the design leaves them out
+        names = {**dict.fromkeys(OPTIONAL_TABLES, False), **names}
+    near = difflib.get_close_matches(steps[depth][0], list(names), n=1, cutoff=0.6)
+    if not near:
+        return ""
+    fixed = []
+    for at, (k, index) in enumerate(steps):
+        if at == depth:   # a list of tables takes an index, a table none
+            k, index = near[0], (index or 0) if names[near[0]] else None
+        fixed.append(k if index is None else f"{k}[{index}]")
+    return f"; did you mean {'.'.join(fixed)}?"
+
+
 def check_path(data: dict, steps, path: str, file: str) -> None:
     """The path's tables must exist in the design, and its last key be one that table accepts."""
     table, kind, where = data, "", ""
-    for key, index in steps[:-1]:
+    for depth, (key, index) in enumerate(steps[:-1]):
         here = f"{where}.{key}" if where else key
         if key not in table and table is data and key in OPTIONAL_TABLES and index is None:
             table, kind, where = {}, key, here
@@ -209,7 +227,7 @@ def check_path(data: dict, steps, path: str, file: str) -> None:
         if key not in table:
             stages = data.get("stage") if table is data else None
             hint = (f": a staged design's parts are in its stages (stage[0].{path}: the first [[stage]], the top)"
-                    if isinstance(stages, list) and stages else "")
+                    if isinstance(stages, list) and stages else _near_table(table, data, steps, depth))
             raise InputError(file, f"--vary {path}", f"the design has no {here} table{hint}")
         value = table[key]
         if index is None:
