@@ -813,7 +813,8 @@ def test_words_made_when_read_are_the_checks_own():
     def texts():
         made.append(1)
         return "1.63 cal", "≥ 1 cal", "The margin at launch is 1.63 cal."
-    eager = Check("margin_launch", "pass", "1.63 cal", "≥ 1 cal", 1.634, 1.0, "cal", "The margin at launch is 1.63 cal.")
+    eager = Check("margin_launch", "pass", "1.63 cal", "≥ 1 cal", 1.634, 1.0, "cal",
+                  "The margin at launch is 1.63 cal.")
     lazy = Check.said("margin_launch", "pass", 1.634, 1.0, "cal", texts)
     assert (lazy.name, lazy.status, lazy.number) == ("margin_launch", "pass", 1.634) and not made
     assert lazy.message == eager.message and lazy.value == eager.value and lazy.limit == eager.limit

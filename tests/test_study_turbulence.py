@@ -3,7 +3,8 @@ batch read the same field for their rows (the launch_wind check's gusts, a --fly
 nothing."""
 from conftest import EXAMPLES
 
-TURBULENT = (EXAMPLES / "alpha.toml").read_text().split("\n[launch]")[0] + '\n[launch]\nwind = "4 m/s"\nturbulence = 0.2\n'
+TURBULENT = (EXAMPLES / "alpha.toml").read_text().split("\n[launch]")[0] + \
+    '\n[launch]\nwind = "4 m/s"\nturbulence = 0.2\n'
 
 
 def test_sweep_says_the_design_s_bare_turbulence(run_cli, write_design):

@@ -1528,8 +1528,9 @@ def live_charge(rocket, flight, high: bool, event: str | None = None) -> Check |
     delay (C6-3, or a booster's C6-0), firing more than EJECTION_SLACK before apogee: electronics do not stop a
     motor's charge, which deploys the recovery there, fast (flown at apogee, the C6-0 read 'deploys at 0.0 m/s', a
     go; the flight now deploys at such a charge where it is known to be in the motor: ejection.live_delay). None: a
-    plugged motor, no delay given (which is in it is not known), or a charge at apogee or after it (a backup). As ``ejection_delay`` judges a charge: a booster's a no-go (``_booster``), an early one a warning, a
-    no-go at a speed ``_opening`` fails; a delay the motor is not made with, a warning to check. ``event``: the
+    plugged motor, no delay given (which is in it is not known), or a charge at apogee or after it (a backup). As
+    ``ejection_delay`` judges a charge: a booster's a no-go (``_booster``), an early one a warning, a no-go at a
+    speed ``_opening`` fails; a delay the motor is not made with, a warning to check. ``event``: the
     first event flown instead of the design's (``fly --eject apogee``). A flight deployed at that charge
     (``Flight.charge_first``: flown as it happens) passes one within EJECTION_SLACK of apogee."""
     delay = rocket.motor.delay
