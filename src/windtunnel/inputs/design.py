@@ -972,7 +972,7 @@ def _read_motor(t: _Table, base: Path | str, rocket_length: float, _file_state=N
             motor, delay = motors.find(designation, maker)
         except KeyError as exc:
             raise t.error("designation", _of_another_maker(designation, maker)
-                          or motors.not_found(exc, designation)) from None
+                          or motors.not_found(exc, designation, manufacturer=maker)) from None
         if t.has("digest"):   # one bundled curve among several of this designation (as an .ork names it)
             from .motor_catalogue import by_digest
             exact = by_digest().get(t.text("digest").strip().lower())

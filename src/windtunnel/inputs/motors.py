@@ -368,7 +368,9 @@ def find(designation: str, manufacturer: str | None = None) -> tuple[Motor, floa
             try:
                 return _as_product(*_find_reading(text, maker))
             except KeyError as exc:   # named as the user wrote it
-                raise KeyError(designation if exc.args[0] == text else exc.args[0]) from None
+                if exc.args[0] != text:
+                    raise
+                raise KeyError(designation) from None
     return _as_product(*_find_reading(designation.strip(), manufacturer))
 
 
@@ -423,20 +425,31 @@ def _find_reading(text: str, manufacturer: str | None) -> tuple[Motor, float | N
         plugged = sold or [m for m in candidates if m.case in FLOWN_PLUGGED] or \
             [m for m in candidates if not m.case and not candidates[0].case]
         if not plugged:
-            raise KeyError(f"{text}: no bundled {maker}{base} is sold plugged (delays: {_offered(candidates)}): a "
-                           "single-use motor; only a reload's forward closure is plugged")
+            raise NotOffered(f"{text}: no bundled {maker}{base} is sold plugged (delays: {_offered(candidates)}): a "
+                             "single-use motor; only a reload's forward closure is plugged", text, manufacturer)
         first = replace(plugged[0], delays=(PLUGGED,)) if sold else as_plugged(plugged[0], text)
         flown = _chosen(first, candidates[0], text, "is not sold plugged", manufacturer)
         return _with_namesakes(flown, plugged, text), None
     if delay is not None:
         with_delay = [m for m in candidates if _offers_delay(m, delay)]
         if not with_delay:
-            raise KeyError(f"{text}: no bundled {maker}{base} offers a {delay:g} s delay (delays: "
-                           f"{_offered(candidates)})")
+            raise NotOffered(f"{text}: no bundled {maker}{base} offers a {delay:g} s delay (delays: "
+                             f"{_offered(candidates)})", text, manufacturer)
         flown = _chosen(with_delay[0], candidates[0], text, f"offers no {delay:g} s delay", manufacturer)
         flown = replace(flown, adjustable=delay) if _adjustable_named(text) and not shipped else flown
         return _with_namesakes(flown, with_delay, text), delay
     return _with_namesakes(candidates[0], candidates, text), delay
+
+
+class NotOffered(KeyError):
+    """``find``'s refusal of a motor the library has, without the delay (or the plug) asked for: ``text`` as
+    looked up, with its ``manufacturer`` (None: any), for ``not_found`` to name the motors named as it is with
+    letters after it that do offer it (a bare "G125" is Sky Ripper's 38 mm G125: "G125-14A" means AeroTech's
+    G125T-14A or Cesaroni's G125-RL)."""
+
+    def __init__(self, message: str, text: str, manufacturer: str | None):
+        super().__init__(message)
+        self.text, self.manufacturer = text, manufacturer
 
 
 def flown_plugged(motor: Motor, name: str) -> Motor:
@@ -599,14 +612,21 @@ def _offered(candidates) -> str:
     return ", ".join(sorted({d for m in candidates for d in m.delays}, key=_delay_order))
 
 
-def not_found(exc: KeyError, designation: str, listing: str = "windtunnel motors lists them") -> str:
-    """What ``find``'s KeyError for ``designation`` tells a user: why, the bundled designations it is the start
-    of ("1/2A3": 1/2A3T) or how to fly a motor the library lacks, and (``listing``) where to look."""
+def not_found(exc: KeyError, designation: str, listing: str = "windtunnel motors lists them",
+              manufacturer: str | None = None) -> str:
+    """What ``find``'s KeyError for ``designation`` (of ``manufacturer``, when the [motor] table gives one) tells a
+    user: why, the bundled designations it is the start of ("1/2A3": 1/2A3T) or how to fly a motor the library
+    lacks, and (``listing``) where to look."""
     from . import motor_names
     after = f" ({listing})" if listing else ""
+    if isinstance(exc, NotOffered):   # the motor of that exact name lacks the delay: those with letters after it
+        near = _similar_named(exc.text, exc.manufacturer)
+        named = " or ".join(f"{n} ({m.manufacturer}, {m.diameter * 1000:g} mm)" for n, m in near[:3])
+        return f"{exc.args[0]}" + (f"; did you mean {named}?" if near else "") + after
     if exc.args and exc.args[0] != designation:
         return f"{exc.args[0]}{after}"
     maker, text = _split_maker(designation.strip())
+    maker = maker or manufacturer
     try:
         base = split_designation(text)[0]
     except KeyError:
@@ -615,36 +635,43 @@ def not_found(exc: KeyError, designation: str, listing: str = "windtunnel motors
     why = refused().get(base.upper().replace(" ", ""))
     if why:
         return f"{designation!r}: its bundled file is left out (give a corrected .eng or .rse instead): {why}"
+    shown = maker + " " if maker and not manufacturer else ""   # (a [motor] manufacturer is not the name's)
     mended = motor_names.respelt(text)
     if mended and _names_a_motor(mended, maker):
-        return (f"no motor {designation!r} in the bundled library; did you mean {maker + ' ' if maker else ''}"
-                f"{mended}?{after}")
+        return f"no motor {designation!r} in the bundled library; did you mean {shown}{mended}?{after}"
     for cut in (1, 2):   # its delay's hyphen left out: "C65" for C6-5, "G8010" for G80-10
         glued = text.strip()
         if len(glued) > cut + 1 and glued[-cut - 1:].isdigit() and _names_a_motor(f"{glued[:-cut]}-{glued[-cut:]}",
                                                                                    maker):
-            return (f"no motor {designation!r} in the bundled library; did you mean {maker + ' ' if maker else ''}"
+            return (f"no motor {designation!r} in the bundled library; did you mean {shown}"
                     f"{glued[:-cut]}-{glued[-cut:]}?{after}")
     near = _similar_named(text, maker)
     if near:
-        return f"no motor {designation!r} in the bundled library; did you mean {' or '.join(near[:3])}?{after}"
+        return (f"no motor {designation!r} in the bundled library; did you mean "
+                f"{' or '.join(n for n, _ in near[:3])}?{after}")
     return (f"no motor {designation!r} in the bundled library: give its thrust-curve file instead (.eng or .rse, "
             f"from thrustcurve.org){after}")
 
 
-def _similar_named(text: str, maker: str | None) -> list[str]:
+def _similar_named(text: str, maker: str | None) -> list[tuple[str, Motor]]:
     """The library's designations ``text`` is short of letters of (``motor_names.similar``: "H128" → H128W), each
     with the delay it was written with where one is ("H128-14A" → H128W-14A, as ``motor_names.readings`` reads the
-    delay), and only where that names a motor; the designation alone for a name without a delay."""
+    delay), that name a motor of ``maker`` (None: any): one name each, with the motor it names (AeroTech's
+    G125T-14A is filed as G125T too: "G125-14A" → G125T-14A, never G125T-14A-14A)."""
     from . import motor_names
     for reading in motor_names.readings(text.strip(), split_designation):
         if not text.strip().upper().startswith(reading.base.upper()):
             continue   # (a reading that moves a maker's letters: "1/2A3-4T" read as 1/2A3T)
         rest = text.strip()[len(reading.base):]
-        near = [f"{b}{rest}" for b in motor_names.similar(reading.base, _by_base())]
-        near = [n for n in near if not rest or _names_a_motor(n, maker)]
+        near: dict[tuple, tuple[str, Motor]] = {}
+        for name in motor_names.similar(reading.base, _by_base()):
+            try:
+                motor = _find_reading(f"{name}{rest}", maker)[0]
+            except KeyError:
+                continue
+            near.setdefault((motor.manufacturer, motor.designation, motor.diameter), (f"{name}{rest}", motor))
         if near:
-            return near
+            return list(near.values())
     return []
 
 
