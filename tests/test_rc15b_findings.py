@@ -20,3 +20,48 @@ def test_a_base_one_maker_files_exactly_names_the_others_with_letters(run_cli, w
     assert code == 2 and err.rstrip().endswith("did you mean G125T-14A? (windtunnel motors lists them)"), err
     code, _, err = run_cli("analyze", ALPHA, "--motor", "H128-14A")
     assert code == 2 and "did you mean H128W-14A? (windtunnel motors lists them)" in err
+
+
+# An Estes Alpha III in inches (BT-50), its fins' root and thickness filled in by each case
+INCH_FINS = """
+units = { length = "in", mass = "oz" }
+[[component]]
+kind = "nose"
+length = 2.75
+diameter = 0.976
+thickness = "1/16 in"
+material = "polystyrene"
+[[component]]
+kind = "body"
+length = 9.0
+diameter = 0.976
+thickness = 0.021
+material = "cardboard"
+[[fins]]
+count = 3
+root_chord = ROOT
+tip_chord = 1.0
+span = 1.75
+sweep = 1.2
+thickness = THICK
+material = "balsa"
+[motor]
+designation = "C6-5"
+mount_diameter = 0.72
+"""
+
+
+def test_small_fins_of_sheet_stock_in_an_inch_file_are_not_a_unit_slip(run_cli, write_design):
+    """1/8 in balsa on a 3/4 in root (17 %) was refused, "did you mean "0.125 cm"?", and 3/16 in on a 1 in root
+    (19 %), where "1/8" on the same fin was accepted: a sheet's thickness up to a block's 30 % of the root is a fin
+    built, however the number is written; 0.4 in (no sheet) on a 2.5 in root, 10 mm, is still a slip."""
+    def analysed(root: str, thick: str):
+        return run_cli("analyze", write_design(INCH_FINS.replace("ROOT", root).replace("THICK", thick)))
+    for root, thick in (("0.75", "0.125"), ("1.0", "0.1875"), ("1.0", "0.188"), ("0.75", '"1/8"'), ("2.0", "0.375")):
+        code, _, err = analysed(root, thick)
+        assert code in (0, 1) and "thicker than fins are built" not in err, (root, thick, err)
+    for thick in ("0.4", '"0.4"', '"2/5"'):   # one rule, a bare number or a string without its unit
+        code, _, err = analysed("2.5", thick)
+        assert code == 2 and "0.4 in is thicker than fins are built: 16 % of the 2.5 in root chord" in err, thick
+    code, _, err = analysed("0.75", "0.25")   # 1/4 in on a 3/4 in root: 33 %, a block, though of a sheet
+    assert code == 2 and 'did you mean "0.25 cm"?' in err

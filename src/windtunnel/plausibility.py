@@ -48,6 +48,10 @@ FIN_BUILT = (3e-4, 0.015)   # m: fin thicknesses built, card to high-power plywo
 # fin 14 %); the Estes Alpha III's 2.4 mm on 64 mm 3.8 %.
 FIN_SHARE = 0.15
 FIN_THIN = 0.005   # ... and thinner than this share none is either (1/32 in plywood on a 4 in root: 0.8 %)
+# m: the sheets fins are cut from, balsa, plywood and G10 in inch sizes (1/32–1/2 in) and metric ones (0.5–12 mm):
+# a small fin of one is built over FIN_SHARE (1/8 in balsa canards on a 1/2 in root: 25 %), never a unit's slip
+FIN_STOCK = (*(n / 32 * 0.0254 for n in (1, 2, 3, 4, 5, 6, 8, 10, 12, 16)),
+             *(mm / 1000 for mm in (0.5, 0.8, 1, 1.5, 1.6, 2, 2.5, 3, 4, 5, 6, 8, 10, 12)))
 
 
 @dataclass(frozen=True)
@@ -1069,12 +1073,14 @@ def fin_thickness_slip(number: float, unit: str, root_chord: float) -> str | Non
     FIN_SHARE of its ``root_chord`` (m) — where another reading of it is a fin built (within both, and over FIN_THIN
     of the root). 1.6 in a cm file, meant in mm, read as 16 mm G10 fins on a 90 mm root: 240 g for 24; 1.3 as 13 mm
     birch on a 14 cm root, 270 g for 27, GO in silence; 0.4 in on a 2.5 in root, 10 mm balsa. The words say how to
-    keep it if meant (its unit written). A mm file has no smaller reading, so its thick fins stay the FIN_BLOCK
+    keep it if meant (its unit written). A sheet's thickness (FIN_STOCK, within 1.5 %: 0.188 for 3/16) up to FIN_BLOCK
+    of the root is a fin built, in any unit. A mm file has no smaller reading, so its thick fins stay the FIN_BLOCK
     warning's; a whole file in another unit (the Alpha's 2 mm fins on its 50 mm root read in inches) has no reading
     a fin of its root, so it is left to the rocket's size (size_error, units_missing). None: no such slip."""
     usual, thickness = RANGES["usual_fin_thickness"], number * units.LENGTH[unit]
     thick, share = thickness > usual.high, thickness > FIN_SHARE * root_chord
-    if not (thick or share):
+    stock = any(abs(thickness / s - 1) <= 0.015 for s in FIN_STOCK) and thickness <= FIN_BLOCK * root_chord
+    if not (thick or share) or stock:
         return None
     fits = fitting_unit(number, max(usual.low, FIN_THIN * root_chord), min(usual.high, FIN_SHARE * root_chord),
                         exclude=unit, readings=("mm", "cm", "in"))

@@ -768,7 +768,7 @@ def _fins(t: _Table, rocket: Rocket, pod_aft: float | None = None, rocket_length
     if thickness > root_te:     # a plate thicker than its own chord is not a fin (a slip of unit or digit)
         raise t.error("thickness", f"is thicker than the fin's root chord ({units.to(root_te, t.length_unit):.4g} "
                                    f"{t.length_unit})")
-    if isinstance(t.data["thickness"], (int, float)):   # a bare number: its unit may be the slip
+    if units.split(t.data["thickness"], "")[1] == "":   # a number without its unit (0.125, "1/8"): it may be the slip
         from ..plausibility import fin_thickness_slip
         slip = fin_thickness_slip(units.to(thickness, t.length_unit), t.length_unit, float(root_te))
         if slip is not None:
