@@ -65,3 +65,31 @@ def test_small_fins_of_sheet_stock_in_an_inch_file_are_not_a_unit_slip(run_cli, 
         assert code == 2 and "0.4 in is thicker than fins are built: 16 % of the 2.5 in root chord" in err, thick
     code, _, err = analysed("0.75", "0.25")   # 1/4 in on a 3/4 in root: 33 %, a block, though of a sheet
     assert code == 2 and 'did you mean "0.25 cm"?' in err
+
+
+def test_the_api_writers_refuse_the_output_paths_their_commands_refuse(tmp_path, monkeypatch):
+    """windtunnel.report(rocket, "scratch\\\\r.pdf") wrote a file named "scratch\\r.pdf" where `report -o` refuses it:
+    every writer checks its path as its command's -o does, before anything is computed."""
+    import re
+
+    import pytest
+
+    import windtunnel
+    from windtunnel.errors import InputError
+    (tmp_path / "scratch").mkdir()
+    monkeypatch.chdir(tmp_path)
+    rocket = windtunnel.load(ALPHA)
+    slip = "did you mean scratch/r.{}? (folders are separated by / here, not \\)"
+    for write, suffix in ((lambda p: windtunnel.report(rocket, p), "pdf"),
+                          (lambda p: windtunnel.worksheet(rocket, p), "pdf"),
+                          (lambda p: windtunnel.demo(rocket, p, duration=0.2, dpi=30), "gif"),
+                          (lambda p: windtunnel.export(rocket, p), "stl"), (lambda p: windtunnel.export(rocket, p), "toml")):
+        with pytest.raises(InputError, match=re.escape(f"path: {slip.format(suffix)}")):
+            write(f"scratch\\r.{suffix}")
+        with pytest.raises(InputError, match="path: the folder nowhere does not exist"):
+            write(f"nowhere/r.{suffix}")
+    with pytest.raises(InputError, match=r"png: did you mean scratch/r.png\?"):
+        windtunnel.report(rocket, "r.pdf", png="scratch\\r.png")
+    with pytest.raises(InputError, match="path: the worksheet is written as .pdf"):
+        windtunnel.worksheet(rocket, "sheet.png")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["scratch"]   # nothing written

@@ -20,6 +20,15 @@ def _rocket(design):
     return load(design)
 
 
+def _writable(path, design, rocket=None, field: str = "path") -> None:
+    """Refuse ``path`` as the command refuses its ``-o`` (``outputs.check_target``, an ``InputError`` naming
+    ``field``): a Windows path's backslashes ("scratch\\r.pdf" beside scratch/, a file of that name here), a
+    missing or read-only folder, a folder or a device, a read-only file, the design's own file."""
+    from .outputs import check_target
+    inputs = [rocket.source if rocket is not None else "", design if isinstance(design, (str, Path)) else ""]
+    check_target(path, field, [p for p in inputs if p])
+
+
 def fly(design, launch=None, method: str = "rigid", **options):
     """The flight from the launch rail to landing, flown as ``windtunnel fly`` flies it: by default the rigid
     body, pitching and yawing in ``launch.wind`` (``method="point"``: a point mass in still air; "memo": the
@@ -54,6 +63,10 @@ def report(design, path, paper: str = "a4", png=None, launch=None) -> int:
     from .present import report as report_mod
 
     report_mod.check_names(path, png, fields=("path", "png"))
+    rocket = design.rocket if isinstance(design, Analysis) else None
+    for target, field in ((path, "path"), (png, "png")):
+        if target is not None:
+            _writable(target, design, rocket, field)
     if isinstance(design, Analysis) and launch is not None:
         raise ValueError("an Analysis is reported in its own conditions: give the design to report with a launch")
     analysis = design if isinstance(design, Analysis) else assess(design, launch)
@@ -103,6 +116,10 @@ def demo(design, path="pivot.gif", start_deg: float = 15.0, free_flight: bool = 
 
     rocket = _rocket(design)
     refuse(no_body(rocket, "demo"), rocket.source)
+    if not str(path).lower().endswith((".gif", ".mp4")):   # (as demo's -o, before the tunnels are run)
+        from .errors import InputError
+        raise InputError(str(path), "path", "the animation is written as .gif or .mp4")
+    _writable(path, design, rocket)
     exp = run(rocket, displacements=(start_deg, 90.0), mach=mach)
     refuse(no_swing(exp.mass), rocket.source)
     start = math.radians(start_deg)
@@ -120,8 +137,12 @@ def worksheet(design, path="worksheet.pdf", paper: str = "a4"):
     from .present import worksheet as worksheet_mod
     from .refusals import no_body, refuse
 
+    if not str(path).lower().endswith(".pdf"):   # as worksheet's -o: a PDF named "sheet.png" opens as nothing
+        from .errors import InputError
+        raise InputError(str(path), "path", "the worksheet is written as .pdf")
     rocket = _rocket(design)
     refuse(no_body(rocket, "worksheet"), rocket.source)
+    _writable(path, design, rocket)
     return worksheet_mod.write(rocket, path, paper)
 
 
@@ -135,6 +156,8 @@ def export(design, path, unit: str = "mm") -> Path:
     from .model import Rocket
     rocket = _rocket(design)
     out = Path(path)
+    if out.suffix.lower() in (".toml", ".stl", ".obj", ".ply"):
+        _writable(out, design, rocket)
     if out.suffix.lower() == ".toml":
         from .design_writer import file_stages, write
         from .refusals import no_design_file, refuse
