@@ -83,7 +83,8 @@ def test_the_api_writers_refuse_the_output_paths_their_commands_refuse(tmp_path,
     for write, suffix in ((lambda p: windtunnel.report(rocket, p), "pdf"),
                           (lambda p: windtunnel.worksheet(rocket, p), "pdf"),
                           (lambda p: windtunnel.demo(rocket, p, duration=0.2, dpi=30), "gif"),
-                          (lambda p: windtunnel.export(rocket, p), "stl"), (lambda p: windtunnel.export(rocket, p), "toml")):
+                          (lambda p: windtunnel.export(rocket, p), "stl"),
+                          (lambda p: windtunnel.export(rocket, p), "toml")):
         with pytest.raises(InputError, match=re.escape(f"path: {slip.format(suffix)}")):
             write(f"scratch\\r.{suffix}")
         with pytest.raises(InputError, match="path: the folder nowhere does not exist"):
@@ -93,3 +94,16 @@ def test_the_api_writers_refuse_the_output_paths_their_commands_refuse(tmp_path,
     with pytest.raises(InputError, match="path: the worksheet is written as .pdf"):
         windtunnel.worksheet(rocket, "sheet.png")
     assert sorted(p.name for p in tmp_path.iterdir()) == ["scratch"]   # nothing written
+
+
+def test_a_with_files_missing_mass_unit_is_said_to_go_in_that_file(run_cli, tmp_path):
+    """A mesh's --with file of bare masses (an 8 g parachute read as 8 kg) was told "meshes/alpha.stl: mass: …; did you
+    mean units = { mass = "g" }", as if the mesh had a units table: the hint names the --with file it goes in."""
+    from conftest import ROOT
+    extras = tmp_path / "extras.toml"
+    extras.write_text('[motor]\ndesignation = "C6-5"\nmount_diameter = 0.018\n[recovery]\nkind = "parachute"\n'
+                      'diameter = 0.3\n[[mass]]\nname = "parachute"\nmass = 8\nposition = 0.12\n')
+    code, _, err = run_cli("analyze", ROOT / "meshes" / "alpha.stl", "--units", "mm", "--material", "PETG", "--wall",
+                           "1.2 mm", "--infill", "20", "--with", extras)
+    assert code == 2 and err.rstrip().endswith(f'did you mean units = {{ mass = "g" }} (or mass = "oz") in the --with '
+                                               f"file {extras}?"), err

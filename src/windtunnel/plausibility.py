@@ -137,7 +137,7 @@ def review(rocket: Rocket) -> tuple[Finding, ...]:
     if rocket.mesh is not None:   # (its findings read the mesh's own description)
         return (*_size(rocket), *motor_fit(rocket), *motor_curve(rocket), *motor_mass(rocket), *_fins(rocket),
                 *_body(rocket), *_steps(rocket),
-                *_crammed(rocket.body, rocket.masses, written_unit(rocket)),   # (its --with file's masses)
+                *_crammed(rocket.body, rocket.masses, written_unit(rocket), units_table_of(rocket)),   # (--with's)
                 *_twin_masses(rocket), *heavy_part(rocket))
     ahead, after = _unfinned(_Unfinned(rocket.body, rocket.length, rocket.motor, rocket.length_unit, rocket.source,
                                        rocket.unlit_motors, rocket.pod_motors))
@@ -180,6 +180,13 @@ def written_unit(rocket) -> str | None:
     if rocket.mesh is not None:
         return rocket.mesh.extras_unit or None
     return rocket.length_unit if rocket.source.lower().endswith(".toml") else None
+
+
+def units_table_of(rocket) -> str:
+    """" in the --with file extras.toml" where the rocket's loose parts came from a mesh's --with file: the units
+    table a mass unit's hint asks for is that file's, not the mesh's (which has none); "" for a design file."""
+    mesh = rocket.mesh
+    return f" in the --with file {mesh.extras_file}" if mesh is not None and mesh.extras_file else ""
 
 
 def extras_metres(rocket) -> str:
@@ -337,7 +344,8 @@ def _twin_masses(rocket: Rocket) -> list[Finding]:
 
 
 @kept.by_value(64)   # a sweep of the fins has the same body and items in every variant
-def _crammed(body: tuple[BodySegment, ...], masses: tuple, unit: str | None) -> tuple[Finding, ...]:
+def _crammed(body: tuple[BodySegment, ...], masses: tuple, unit: str | None,
+             table: str = "") -> tuple[Finding, ...]:
     """A design's mass item placed where the rocket has no room for it: its CG at ``x`` with the item not ahead
     of the tip nor behind the tail, it lies within [2x - L, 2x] at most (as a uniform item centred there), and
     that outline must hold its mass even as lead. A parachute's "4.7" (inches) in a mm file sat 4.7 mm from an
@@ -346,7 +354,7 @@ def _crammed(body: tuple[BodySegment, ...], masses: tuple, unit: str | None) -> 
     from its tip, where its outline holds 0.9 g of lead: GO at 1.19 cal for a rocket of 0.99, NO-GO). ``unit``: the
     one the masses were written in (``written_unit``; None: no file of the user's wrote them, no slip to name).
     A bare mass read in kg for want of a units mass that fits there in g or oz is that slip, not its position's
-    (the Alpha's clay, `mass = 1` meant as 1 g, was "did you mean 20 cm?")."""
+    (the Alpha's clay, `mass = 1` meant as 1 g, was "did you mean 20 cm?"); ``table``: ``units_table_of``'s."""
     if unit is None or not body:
         return ()
     length = body[-1].x1
@@ -364,7 +372,8 @@ def _crammed(body: tuple[BodySegment, ...], masses: tuple, unit: str | None) -> 
         if read:
             return (Finding("size", "fail", _text_in(unit, x), "room for its mass",
                             f"{MASS_UNSAID}: {name} is {units.plain(mass)} kg, and {where} has no room for it "
-                            f"{_text_in(unit, x)} from the nose tip (not even as lead); {mass_unit_hint(unit, read)}"),)
+                            f"{_text_in(unit, x)} from the nose tip (not even as lead); "
+                            f"{mass_unit_hint(unit, read, table)}"),)
         written = units.to(x, unit)
         fits = [u for u in ("mm", "cm", "in", "m") if u != unit and lo <= (there := written * units.LENGTH[u]) <= hi
                 and mass / LEAD <= _room_around(body, there, lo, hi)]
@@ -388,11 +397,12 @@ def mass_readings(length_unit: str, fits) -> list[str]:
     return [u for u in order if fits(units.MASS[u])]
 
 
-def mass_unit_hint(length_unit: str, readings: list[str]) -> str:
-    """'did you mean units = { length = "in", mass = "oz" } (or mass = "g")?': the units table to write."""
+def mass_unit_hint(length_unit: str, readings: list[str], where: str = "") -> str:
+    """'did you mean units = { length = "in", mass = "oz" } (or mass = "g")?': the units table to write (``where``:
+    the file it goes in, when it is not the one the message names: ``units_table_of``)."""
     length = f'length = "{length_unit}", ' if length_unit != "m" else ""
     return (f'did you mean units = {{ {length}mass = "{readings[0]}" }}'
-            + "".join(f' (or mass = "{u}")' for u in readings[1:]) + "?")
+            + "".join(f' (or mass = "{u}")' for u in readings[1:]) + f"{where}?")
 
 
 def bare_parts(rocket: Rocket) -> list:
@@ -419,7 +429,7 @@ def mass_unit_slip(rocket: Rocket, fits) -> str | None:
         return None
     lightest = min(p.mass for p in parts if p.mass > 0)
     read = mass_readings(unit, lambda kg_per: lightest * kg_per >= FEATHER and fits(bare * (1.0 - kg_per)))
-    return mass_unit_hint(unit, read) if read else None
+    return mass_unit_hint(unit, read, units_table_of(rocket)) if read else None
 
 
 HEAVIEST = 3.0   # times the rest of the rocket, its motor too: no part a rocket carries outweighs it so (an

@@ -45,6 +45,7 @@ class MeshData:
     item: MassItem | None = None              # the mesh's own mass among ``Rocket.masses`` (by identity)
     units_read_as: str | None = None          # the unit its size reads as, when the one given or declared is questioned
     extras_unit: str | None = None            # the --with file's length unit, which its [motor] position is in
+    extras_file: str | None = None            # the --with file as given: its units table is the one a hint names
 
 
 @dataclass(frozen=True)
@@ -525,7 +526,8 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
                     incomplete=kind.reasons + guessed, mass_only=guessed,
                     mass_assumed=item.origin == "assumed",   # neither weighed nor of a material given (mass_item)
                     mesh=MeshData(triangles=t.astype(np.float32), recognition=rec, info=info, item=item,
-                                  units_read_as=read_as or None, extras_unit=extras_unit))
+                                  units_read_as=read_as or None, extras_unit=extras_unit,
+                                  extras_file=None if o.extras is None else str(o.extras)))
     if built or kind.reasons:   # a part or an exploded view has no margin to question the CG of
         return rocket
     if solid is None:    # open: only the shell it is already spread as
