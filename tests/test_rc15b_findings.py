@@ -107,3 +107,24 @@ def test_a_with_files_missing_mass_unit_is_said_to_go_in_that_file(run_cli, tmp_
                            "1.2 mm", "--infill", "20", "--with", extras)
     assert code == 2 and err.rstrip().endswith(f'did you mean units = {{ mass = "g" }} (or mass = "oz") in the --with '
                                                f"file {extras}?"), err
+
+
+PLY_HEAD = ("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+            "element face FACES\nproperty list uchar int vertex_indices\nend_header\n")
+
+
+def test_an_ascii_ply_rows_error_names_its_line(run_cli, tmp_path):
+    """A short vertex line (line 12: "0 1") was "face 0: has 0 corners" (its z taken from the face line), a face of
+    a vertex that is not there "face 0: refers to vertex 7 …": both now name the line, the first as the vertex's."""
+    cases = (("0 0 0\n1 0 0\n0 1\n3 0 1 2\n", 1, "line 12: malformed ASCII PLY vertex: the line is short: 2 numbers, "
+              "where each vertex has 3 (x, y, z)"),
+             ("0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n", 1, "line 13: face 0 refers to vertex 7, which does not exist (the "
+              "file has 3 vertices)"),
+             ("0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n\n3 0 1\n3 1 2 0\n", 3, "line 15: malformed ASCII PLY face: face 1 runs "
+              "onto the next line (a number missing, or one too many)"),
+             ("0 0 0\n1 0 0 0 1 0\n3 0 1 2\n2 0 1\n", 2, "line 13: face 1 has 2 corners; a face needs at least 3"))
+    for body, faces, said in cases:
+        path = tmp_path / "a.ply"
+        path.write_text(PLY_HEAD.replace("FACES", str(faces)) + body)
+        code, _, err = run_cli("analyze", path, "--units", "mm")
+        assert code == 2 and err.strip() == f"windtunnel: error: {path}: {said}", err

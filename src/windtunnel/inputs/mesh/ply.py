@@ -49,26 +49,32 @@ def read(data: bytes, file: str, max_triangles: int) -> np.ndarray:
     if face.count > max_triangles:
         raise InputError(file, "", f"{face.count:,} faces is more than the {max_triangles:,} triangles read "
                                    "(memory); decimate the mesh in the CAD tool")
-    read_elements = _ascii if order is None else _binary
-    columns = read_elements(data, body, [elements[n] for n in elements], order, file)
+    if order is None:
+        columns, lines = _ascii(data, body, [elements[n] for n in elements], file)
+    else:
+        columns, lines = _binary(data, body, [elements[n] for n in elements], order, file), {}
+
+    def row(name: str, k: int) -> tuple[str, str]:   # (the field, the words before the message) of a row
+        return (f"line {lines[name][k]}", f"{name} {k} ") if name in lines else (f"{name} {k}", "")
     points = np.stack([np.asarray(columns["vertex"][a], dtype=np.float64) for a in "xyz"], axis=1)
     if not np.isfinite(points).all():
-        k = int(np.flatnonzero(~np.isfinite(points).all(axis=1))[0])
-        raise InputError(file, f"vertex {k}", "has a NaN or infinite coordinate")
+        field, which = row("vertex", int(np.flatnonzero(~np.isfinite(points).all(axis=1))[0]))
+        raise InputError(file, field, f"{which}has a NaN or infinite coordinate")
     faces = columns["face"][index_name]
     sizes = np.fromiter(map(len, faces), np.int64, len(faces))
     if len(faces) == 0:
         raise InputError(file, "face", "the file has no faces: it holds no surface")
     if sizes.min() < 3:
         k = int(np.argmin(sizes))
-        raise InputError(file, f"face {k}", f"has {sizes[k]} corners; a face needs at least 3")
+        field, which = row("face", k)
+        raise InputError(file, field, f"{which}has {sizes[k]} corners; a face needs at least 3")
     flat = np.fromiter(itertools.chain.from_iterable(faces), np.int64, int(sizes.sum()))
     bad = (flat < 0) | (flat >= len(points))
     if bad.any():
         first = int(np.flatnonzero(bad)[0])
-        k = int(np.searchsorted(np.cumsum(sizes), first, side="right"))
-        raise InputError(file, f"face {k}", f"refers to vertex {flat[first]}, which does not exist "
-                                            f"(the file has {len(points)} vertices)")
+        field, which = row("face", int(np.searchsorted(np.cumsum(sizes), first, side="right")))
+        raise InputError(file, field, f"{which}refers to vertex {flat[first]}, which does not exist "
+                                      f"(the file has {len(points)} vertices)")
     return points[mesh_polygons.triangulate(points, flat, sizes)].astype(np.float32)
 
 
@@ -149,9 +155,14 @@ def _binary_rows(data: bytes, at: int, element: _Element, order: str, file: str)
     return values, at
 
 
-def _ascii(data: bytes, at: int, elements: list[_Element], order, file: str) -> dict[str, dict]:
-    words = data[at:].split()
+def _ascii(data: bytes, at: int, elements: list[_Element], file: str) -> tuple[dict[str, dict], dict]:
+    """(the elements' values, the file line of each row of its vertex and face elements) of an ASCII body from
+    byte ``at``. Read word by word (as trimesh and rply read it), so two vertices on one line are two; but each line
+    must hold whole rows: a short vertex line ("0 1") would lend the next line's first word to its z, and the faces
+    after it read one word off."""
+    words, line = data[at:].split(), _word_lines(data, at)
     out: dict[str, dict] = {}
+    lines: dict[str, np.ndarray] = {}
     k, what = 0, "a number"   # the word read, and what the header says it is (named with its line if it is not)
     try:
         for element in elements:
@@ -163,16 +174,20 @@ def _ascii(data: bytes, at: int, elements: list[_Element], order, file: str) -> 
                 block = words[k:k + width * element.count]
                 if len(block) < width * element.count:
                     _truncated(file, element)
+                _whole_rows(line, k, width, element, file)
                 try:
                     rows = np.array(block, dtype=np.float64).reshape(element.count, width)
                 except ValueError:
                     k += next(j for j, w in enumerate(block) if not is_number(w))
                     raise
                 out[element.name] = {n: rows[:, j] for j, (n, _, _) in enumerate(element.properties)}
+                lines[element.name] = line[k:k + width * element.count:width] if width else line[:0]
                 k += width * element.count
                 continue
             values: dict[str, list] = {n: [] for n, _, _ in element.properties}
+            starts = []
             for _ in range(element.count):
+                starts.append(k)
                 for name, kind, count in element.properties:
                     if k >= len(words):
                         _truncated(file, element)
@@ -193,11 +208,12 @@ def _ascii(data: bytes, at: int, elements: list[_Element], order, file: str) -> 
                         raise
                     k += n
             out[element.name] = values
+            lines[element.name] = _rows_on_their_lines(line, np.array(starts, np.int64), k, element, file)
     except ValueError:
-        raise InputError(file, f"line {_line_of(data, at, k)}", f"malformed ASCII PLY {element.name}: "
-                                                               f"{words[k].decode('utf-8', 'replace')[:40]!r} is not "
-                                                               f"{what}, where the header says one is") from None
-    return out
+        raise InputError(file, f"line {line[k]}", f"malformed ASCII PLY {element.name}: "
+                                                 f"{words[k].decode('utf-8', 'replace')[:40]!r} is not "
+                                                 f"{what}, where the header says one is") from None
+    return out, lines
 
 
 def _whole(word: bytes) -> bool:
@@ -208,15 +224,48 @@ def _whole(word: bytes) -> bool:
     return True
 
 
-def _line_of(data: bytes, at: int, index: int) -> int:
-    """The line of the file (from 1) that holds word ``index`` of its body (from byte ``at``, a line's start)."""
-    line, seen = data.count(b"\n", 0, at) + 1, 0
-    for text in data[at:].split(b"\n"):
-        seen += len(text.split())
-        if seen > index:
-            return line
-        line += 1
-    return line
+_SPACE = np.zeros(256, bool)
+_SPACE[list(b" \t\n\r\x0b\x0c")] = True   # the bytes bytes.split() splits at
+
+
+def _word_lines(data: bytes, at: int) -> np.ndarray:
+    """The file line (from 1) of each word of the body from byte ``at`` (a line's start), in the words of
+    ``bytes.split()``: a word starts where a byte that is no ASCII whitespace follows one that is (or the start)."""
+    body = np.frombuffer(data, np.uint8, offset=at)
+    space = _SPACE[body]
+    starts = np.flatnonzero(~space & np.concatenate(([True], space[:-1])))
+    newlines = np.flatnonzero(body == 10)
+    return np.searchsorted(newlines, starts) + data.count(b"\n", 0, at) + 1
+
+
+def _whole_rows(line: np.ndarray, k: int, width: int, element: _Element, file: str) -> None:
+    """Refuse a line of a fixed element's rows (words ``k`` on, ``width`` a row) that holds no whole number of them:
+    "0 1" for a vertex of x, y, z is short, and word by word its z would be the next line's first number."""
+    if not width or not element.count:
+        return
+    first, last = line[k], line[k + width * element.count - 1]   # (the words' lines ascend)
+    words = np.bincount(line[np.searchsorted(line, first):np.searchsorted(line, last, "right")] - first)
+    bad = np.flatnonzero(words % width)   # (a blank line holds none)
+    if bad.size:
+        n, names = int(words[bad[0]]), [name for name, _, _ in element.properties]
+        shown = ", ".join(names[:6]) + (", …" if len(names) > 6 else "")
+        said = f"the line is short: {n} numbers" if n < width else f"the line has {n} numbers"
+        raise InputError(file, f"line {first + bad[0]}", f"malformed ASCII PLY {element.name}: {said}, where each "
+                                                      f"{element.name} has {width} ({shown})")
+
+
+def _rows_on_their_lines(line: np.ndarray, starts: np.ndarray, end: int, element: _Element, file: str) -> np.ndarray:
+    """The line of each row of a list element (its words from ``starts`` to the next's, the last's to ``end``);
+    a row running onto the next line is refused there ("3 0 1" with a corner missing takes the next face's count)."""
+    if not starts.size:
+        return starts
+    last = np.append(starts[1:], end) - 1
+    spill = np.flatnonzero(line[last] != line[starts])
+    if spill.size:
+        i = int(spill[0])
+        raise InputError(file, f"line {line[starts[i]]}", f"malformed ASCII PLY {element.name}: {element.name} {i} "
+                                                          "runs onto the next line (a number missing, or one too many)")
+    return line[starts]
 
 
 def _truncated(file: str, element: _Element):
