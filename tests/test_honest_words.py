@@ -603,9 +603,9 @@ def test_a_motor_not_found_reports_the_airframe_without_it_and_no_share_of_the_r
     assert "%" not in parts.split("Components", 1)[1].split("Through the burn")[0]   # no share, table or bars
     assert "not assessed" in parts and "—  " not in parts
     _, text, _ = run_cli("analyze", path)
-    for state in ("launch ", "burnout "):
-        row = next(line for line in text.splitlines() if line.strip().startswith(state))
-        assert "—" not in row and row.count("not assessed") == 2, row     # its mass and its margin
+    rows = [line for line in text.splitlines() if line.strip().startswith(("launch ", "burnout ", "without"))]
+    assert len(rows) == 1 and rows[0].strip().startswith("without its motor "), rows   # the one state, as the report
+    assert "—" not in rows[0] and rows[0].count("not assessed") == 2, rows     # its mass and its margin
     whole = windtunnel.load(ork("C6"))                          # a found motor keeps its shares
     assert "%" in _report_text(report.build(analyze_command.run(whole, design=path)))[1]
 

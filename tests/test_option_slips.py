@@ -26,7 +26,7 @@ def refused(run_cli, *args) -> str:
     (("fly", ALPHA, "--rail", "1 m", "--rail", "2 m"), "--rail", ("'1 m'", "'2 m'")),
     (("fly", ALPHA, "--wind", "3", "--wind", "4"), "--wind", ("'3'", "'4'")),
     (("analyze", ALPHA, "--min-margin", "1", "--min-margin", "2"), "--min-margin", ("'1'", "'2'")),
-    (("batch", ALPHA, "-o", "a.csv", "--output", "b.csv"), "--output", ("'a.csv'", "'b.csv'")),
+    (("batch", ALPHA, "-o", "a.csv", "--output", "b.csv"), "-o/--output", ("'a.csv'", "'b.csv'")),   # as typed
     (("analyze", ALPHA, "--motor", "C6-5", "--motor", "C6-7"), "--motor", ("'C6-5'", "'C6-7'")),
 ])
 def test_an_option_of_one_value_given_twice_is_refused_naming_both(run_cli, args, option, values):

@@ -128,3 +128,29 @@ def test_an_ascii_ply_rows_error_names_its_line(run_cli, tmp_path):
         path.write_text(PLY_HEAD.replace("FACES", str(faces)) + body)
         code, _, err = run_cli("analyze", path, "--units", "mm")
         assert code == 2 and err.strip() == f"windtunnel: error: {path}: {said}", err
+
+
+def test_cosmetic_words_of_options_exports_and_a_rocket_without_a_motor(run_cli, write_design, tmp_path):
+    """`report -o a.pdf -o b.pdf` named "--output"; an .ork's lug at -0.01 m was exported as -9.99999999999999; a
+    no-motor analyze labelled its rows launch and burnout beside "without a motor"; a bare --site-altitude of an .ork
+    was in "the design's length unit"."""
+    from conftest import ROOT
+    from windtunnel.design_writer import _num
+    code, _, err = run_cli("report", ALPHA, "-o", tmp_path / "a.pdf", "-o", tmp_path / "b.pdf")
+    assert code == 2 and err.startswith("windtunnel: error: -o: given twice"), err
+    code, _, err = run_cli("report", ALPHA, "-o", tmp_path / "a.pdf", "--output", tmp_path / "b.pdf")
+    assert code == 2 and err.startswith("windtunnel: error: -o/--output: given twice"), err
+    assert (_num(-0.00999999999999999 * 1000), _num(0.1 + 0.2), _num(123.456789012), _num(2.5e-7)) == \
+        ("-10.0", "0.3", "123.456789012", "2.5e-07")   # a double's last bits dropped, never a real digit
+    text = ALPHA.read_text()
+    bare = text[:text.index("[motor]")] + text[text.index("[recovery]"):]
+    code, out, _ = run_cli("analyze", write_design(bare, "nomotor.toml"))
+    states = ("  launch  ", "  burnout  ", "  without")
+    rows = [line.split()[:3] for line in out.splitlines() if line.startswith(states)]
+    assert rows == [["without", "a", "motor"]], rows
+    assert "pitch inertia about the CG: " in out and out.split("pitch inertia about the CG: ")[1].split("\n")[0] \
+        .endswith("kg·m² without a motor")
+    ork = ROOT / "tests" / "data" / "ork" / "a-simple-model-rocket.ork"
+    code, _, err = run_cli("fly", ork, "--site-altitude", "1500")
+    assert code == 2 and ("a bare 1500 reads as 1500 mm, the unit an .ork's bare lengths are read in here: give the "
+                          'unit, "1500 m" or "1500 ft"') in err, err

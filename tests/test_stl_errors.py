@@ -160,7 +160,7 @@ def test_an_open_mesh_shows_the_mass_it_was_weighed_at(tmp_path, run_cli, alpha_
     assert said["launch"]["mass"] == pytest.approx(0.040) and said["burnout"]["mass"] == pytest.approx(0.040)
     assert said["launch"]["cg"] is None
     launch = next(line for line in run_cli("analyze", path, "--mass", "40 g")[1].splitlines()
-                  if line.strip().startswith("launch "))
+                  if line.strip().startswith("without a motor "))   # (its one state, named so)
     assert "40.0 g" in launch and "not known" in launch, launch
 
 

@@ -150,8 +150,10 @@ def test_a_bare_mesh_s_mass_is_not_assessed_unless_weighed(run_cli):
     code, out, err = run_cli("analyze", MESH, "--json")
     doc = json.loads(out)
     assert doc["launch"]["mass"] is None and "launch.mass" in doc["not_assessed"]
-    launch = next(line for line in run_cli("analyze", MESH)[1].splitlines() if line.strip().startswith("launch "))
-    assert launch.split()[1:3] == ["not", "assessed"], launch
+    # (no motor: its one state is named so, not launch and burnout)
+    launch = next(line for line in run_cli("analyze", MESH)[1].splitlines()
+                  if line.strip().startswith("without a motor "))
+    assert launch.split()[3:5] == ["not", "assessed"], launch
     code, out, err = run_cli("analyze", MESH, "--mass", "40 g", "--json")
     assert json.loads(out)["launch"]["mass"] == 0.04 and json.loads(out)["launch"]["cg"] is None
     code, out, err = run_cli("analyze", MESH, "--material", "PLA", "--json")

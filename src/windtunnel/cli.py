@@ -100,8 +100,17 @@ def _one_value_each(command: click.Command, ctx: click.Context, args: list[str])
         if other is not None:   # each as typed (a repr would double a path's backslashes), however many
             shown = [f"'{v}'" for v in values]
             times, dropped = ("twice", "one of them") if len(values) == 2 else (f"{len(values)} times", "all but one")
-            raise InputError("", max(p.opts, key=len), f"given {times}, {', '.join(shown[:-1])} and {shown[-1]}: "
-                                                       f"give it once ({dropped} would be dropped in silence)")
+            raise InputError("", _typed_as(p, args), f"given {times}, {', '.join(shown[:-1])} and {shown[-1]}: "
+                                                     f"give it once ({dropped} would be dropped in silence)")
+
+
+def _typed_as(param: click.Option, args: list[str]) -> str:
+    """The option's names as the user typed them ("-o", "-o/--output" for both), its long name where none is
+    seen: "report -o a.pdf -o b.pdf" was told of "--output"."""
+    def names(arg: str) -> list[str]:   # "--output=b.pdf" and "-ob.pdf" too
+        return [o for o in param.opts if arg == o or arg.startswith(o + "=" if o.startswith("--") else o)]
+    typed = [n for arg in args for n in names(arg)[:1]]
+    return "/".join(dict.fromkeys(typed)) or max(param.opts, key=len)
 
 
 def _as_read(param: click.Option, ctx: click.Context, text: str):

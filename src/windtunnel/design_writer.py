@@ -21,8 +21,10 @@ MM, G = 1000.0, 1000.0
 
 
 def _num(value: float) -> str:
-    """A TOML number with full precision (15 significant digits survive the mm → m conversion)."""
-    text = f"{float(value):.15g}"
+    """A TOML number to 12 significant digits, a relative 5e-13: far finer than any part is made or measured (a
+    picometre of a metre), and coarse enough that a double's last bits are not printed (an .ork lug's
+    -9.99999999999999 mm, its -0.01 m converted, is -10.0)."""
+    text = f"{float(value):.12g}"
     return text if any(c in text for c in ".en") else text + ".0"
 
 

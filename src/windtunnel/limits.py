@@ -206,13 +206,14 @@ IMPERIAL = ("in", "ft")   # a design's family of units: a height in one of inche
 READINGS_OF = {"wind_height": HEIGHTS}
 
 
-def bare_site_refused(number: float, length_unit: str) -> str | None:
+def bare_site_refused(number: float, length_unit: str, whose: str = "the design's length unit") -> str | None:
     """Why a bare site altitude (``--site-altitude`` or ``[launch] site_altitude``) is refused in a design of
     ``length_unit``, else None: it is read only in a file of metres or feet (1190 in a mm file would be 1.19 m, a
-    plausible site; in a metre default 5280 meant in feet is a 5 km site), and a bare 0 is sea level in any unit."""
+    plausible site; in a metre default 5280 meant in feet is a 5 km site), and a bare 0 is sea level in any unit.
+    ``whose``: what that unit is (an .ork's is the mm its bare lengths are read in here, not its file's)."""
     if length_unit in HEIGHTS or number == 0 or not math.isfinite(number):   # (nan: refused as no length)
         return None
-    return f'a bare {number:g} reads as {number:g} {length_unit}, the design\'s length unit: give the unit, ' \
+    return f'a bare {number:g} reads as {number:g} {length_unit}, {whose}: give the unit, ' \
            f'"{number:g} m" or "{number:g} ft"'
 
 

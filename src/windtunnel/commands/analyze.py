@@ -144,7 +144,7 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_lim
     rail = design_rail(design, rail_text, rocket.length_unit, rocket.length)
     # The day, as fly takes it: --wind over the design's [launch] wind, its launcher's tilt, the site's air
     day = launch_from(design, dict(rail_length=rail, wind=wind_speed(flight_wind_text),
-                                   **site_given(site_text, temperature, rocket.length_unit)))
+                                   **site_given(site_text, temperature, rocket.length_unit, rocket.source)))
     bare_turbulence_said(None, None, design)   # (its gusts the wind check's: a bare 0.3 read as 30 %, said as fly)
     air = day.atmosphere
     wind = wind_limit(wind_limit_text)

@@ -40,18 +40,28 @@ def design_rail(path, text: str | None, default_unit: str = "m", rocket_length: 
     return rail_length(text, default_unit, rocket_length)
 
 
-def site_altitude(text: str, length_unit: str = "m") -> float:
+def site_altitude(text: str, length_unit: str = "m", source: str = "") -> float:
     """The --site-altitude option in metres; a bare number is in the design's length unit, as its [launch]
     site_altitude is, and only where that is metres or feet (4600 in a foot design is 4600 ft in both; a bare 5280 in
-    an inch design is refused in both, naming "5280 m" and "5280 ft", not flown as a 5 km site)."""
+    an inch design is refused in both, naming "5280 m" and "5280 ft", not flown as a 5 km site). ``source``: the
+    file the rocket is read from, whose kind says what its unit is."""
     try:
-        refused = limits.bare_site_refused(float(text.strip()), length_unit)
+        refused = limits.bare_site_refused(float(text.strip()), length_unit, _unit_said(source))
     except ValueError:
         refused = None                                          # it has a unit (or is no number: parse_length says)
     if refused:
         raise InputError("", "--site-altitude", refused)
     return parse_length(text, "--site-altitude", length_unit, limits.RANGES["site_altitude"],
                         readings=limits.HEIGHTS)
+
+
+def _unit_said(source: str) -> str:
+    """What a rocket's length unit is, by the kind of file it is read from: an .ork's (OpenRocket stores metres)
+    is the one its bare lengths are read in here, a mesh's is the mesh's, else the design's."""
+    from ..inputs import MESH_SUFFIXES
+    suffix = Path(source).suffix.lower()
+    return ("the unit an .ork's bare lengths are read in here" if suffix == ".ork" else
+            "the mesh's length unit" if suffix in MESH_SUFFIXES else "the design's length unit")
 
 
 def wind_speed(text: str | None) -> float | None:
@@ -104,10 +114,10 @@ def site_options(command):
                              "level].")(command)
 
 
-def site_given(site_text: str | None, temperature: str | None, length_unit: str = "m") -> dict:
+def site_given(site_text: str | None, temperature: str | None, length_unit: str = "m", source: str = "") -> dict:
     """The launch conditions --site-altitude and --temperature give (None: not given, the design's then);
-    ``length_unit``: the design's (``site_altitude``)."""
-    return {"site_altitude": None if site_text is None else site_altitude(site_text, length_unit),
+    ``length_unit``: the design's, ``source`` its file (``site_altitude``)."""
+    return {"site_altitude": None if site_text is None else site_altitude(site_text, length_unit, source),
             "temperature": None if temperature is None else limits.temperature_c(temperature, "", "--temperature")}
 
 
@@ -318,7 +328,7 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
                      rail_angle=angle, wind=wind_speed(wind_text), wind_from=_bearing(wind_from_text),
                      wind_profile=wind_profile, wind_height=wind_height(wind_height_text, rocket.length_unit),
                      turbulence=_turbulence(turbulence_text),
-                     seed=seed, **site_given(site_text, temperature, rocket.length_unit))
+                     seed=seed, **site_given(site_text, temperature, rocket.length_unit, rocket.source))
         launch = launch_from(path, given)
         if wind_text is None:
             refuse_without_wind(launch, given["wind_from"] is not None, given["turbulence"])

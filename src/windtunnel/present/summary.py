@@ -158,20 +158,24 @@ def _tables(a: Analysis) -> list[str]:
     else:   # the parts' own CPs above are theirs; a whole of what is not all there would read as the rocket's
         lines.append(f"  CP, centre of lateral area: {NOT_ASSESSED} (the model is not of a whole rocket: see the "
                      "verdict)")
+    # without a motor launch and burnout are one state, named so (stability.launch_state), as the report shows it
+    alone = stability.launch_state(r) if stability.launch_state(r) != "at launch" else ""
+    states = [("launch", a.launch, a.launch_margin)] + ([] if alone else [("burnout", a.burnout, a.burnout_margin)])
+    width = max(10, len(alone) + 2)
     lines += ["",
-              f"  {'':<10}{'mass':>13}{'CG':>12}{'margin':>14}{'% length':>10}"]
-    for label, props, m in (("launch", a.launch, a.launch_margin), ("burnout", a.burnout, a.burnout_margin)):
+              f"  {'':<{width}}{'mass':>13}{'CG':>12}{'margin':>14}{'% length':>10}"]
+    for label, props, m in states:
         # Its mass missing (a motor not found, an airframe of no mass): no mass, nor a CG but one measured (--cg);
         # an assumed build's CG: the reason gives its readings. In the report's words (report_summary._states).
         mass = _fmt(props.mass, mu, 'mass', md) if assessed(r, f"{label}.mass") else NOT_ASSESSED
         cg = _fmt(props.cg, lu, digits=ld) if assessed(r, f"{label}.cg") else "not known"
-        lines.append(f"  {label:<10}{mass:>13}{cg:>12}"
+        lines.append(f"  {alone or label:<{width}}{mass:>13}{cg:>12}"
                      + (f"{margin_text(m.calibers, a.thresholds):>9} cal{m.percent:>9.1f}%"
                         if assessed(r, f"{label}.margin_cal")
                         else f"{NOT_ASSESSED:>14}"))
     if assessed(r, "launch.inertia"):
-        lines.append(f"  pitch inertia about the CG: {a.launch.inertia:.4g} kg·m² at launch, "
-                     f"{a.burnout.inertia:.4g} kg·m² at burnout")
+        lines.append(f"  pitch inertia about the CG: {a.launch.inertia:.4g} kg·m² " + (alone or (
+                     f"at launch, {a.burnout.inertia:.4g} kg·m² at burnout")))
     for line in a.extras.get("summary_lines", []):
         lines.append(f"  {line}")
     if a.extras.get("rail_exit") is not None:
