@@ -48,6 +48,10 @@ FIN_BUILT = (3e-4, 0.015)   # m: fin thicknesses built, card to high-power plywo
 # fin 14 %); the Estes Alpha III's 2.4 mm on 64 mm 3.8 %.
 FIN_SHARE = 0.15
 FIN_THIN = 0.005   # ... and thinner than this share none is either (1/32 in plywood on a 4 in root: 0.8 %)
+# m: the sheets fins are cut from, balsa, plywood and G10 in inch sizes (1/32–1/2 in) and metric ones (0.5–12 mm):
+# a small fin of one is built over FIN_SHARE (1/8 in balsa canards on a 1/2 in root: 25 %), never a unit's slip
+FIN_STOCK = (*(n / 32 * 0.0254 for n in (1, 2, 3, 4, 5, 6, 8, 10, 12, 16)),
+             *(mm / 1000 for mm in (0.5, 0.8, 1, 1.5, 1.6, 2, 2.5, 3, 4, 5, 6, 8, 10, 12)))
 
 
 @dataclass(frozen=True)
@@ -133,7 +137,7 @@ def review(rocket: Rocket) -> tuple[Finding, ...]:
     if rocket.mesh is not None:   # (its findings read the mesh's own description)
         return (*_size(rocket), *motor_fit(rocket), *motor_curve(rocket), *motor_mass(rocket), *_fins(rocket),
                 *_body(rocket), *_steps(rocket),
-                *_crammed(rocket.body, rocket.masses, written_unit(rocket)),   # (its --with file's masses)
+                *_crammed(rocket.body, rocket.masses, written_unit(rocket), units_table_of(rocket)),   # (--with's)
                 *_twin_masses(rocket), *heavy_part(rocket))
     ahead, after = _unfinned(_Unfinned(rocket.body, rocket.length, rocket.motor, rocket.length_unit, rocket.source,
                                        rocket.unlit_motors, rocket.pod_motors))
@@ -176,6 +180,13 @@ def written_unit(rocket) -> str | None:
     if rocket.mesh is not None:
         return rocket.mesh.extras_unit or None
     return rocket.length_unit if rocket.source.lower().endswith(".toml") else None
+
+
+def units_table_of(rocket) -> str:
+    """" in the --with file extras.toml" where the rocket's loose parts came from a mesh's --with file: the units
+    table a mass unit's hint asks for is that file's, not the mesh's (which has none); "" for a design file."""
+    mesh = rocket.mesh
+    return f" in the --with file {mesh.extras_file}" if mesh is not None and mesh.extras_file else ""
 
 
 def extras_metres(rocket) -> str:
@@ -333,7 +344,8 @@ def _twin_masses(rocket: Rocket) -> list[Finding]:
 
 
 @kept.by_value(64)   # a sweep of the fins has the same body and items in every variant
-def _crammed(body: tuple[BodySegment, ...], masses: tuple, unit: str | None) -> tuple[Finding, ...]:
+def _crammed(body: tuple[BodySegment, ...], masses: tuple, unit: str | None,
+             table: str = "") -> tuple[Finding, ...]:
     """A design's mass item placed where the rocket has no room for it: its CG at ``x`` with the item not ahead
     of the tip nor behind the tail, it lies within [2x - L, 2x] at most (as a uniform item centred there), and
     that outline must hold its mass even as lead. A parachute's "4.7" (inches) in a mm file sat 4.7 mm from an
@@ -342,7 +354,7 @@ def _crammed(body: tuple[BodySegment, ...], masses: tuple, unit: str | None) -> 
     from its tip, where its outline holds 0.9 g of lead: GO at 1.19 cal for a rocket of 0.99, NO-GO). ``unit``: the
     one the masses were written in (``written_unit``; None: no file of the user's wrote them, no slip to name).
     A bare mass read in kg for want of a units mass that fits there in g or oz is that slip, not its position's
-    (the Alpha's clay, `mass = 1` meant as 1 g, was "did you mean 20 cm?")."""
+    (the Alpha's clay, `mass = 1` meant as 1 g, was "did you mean 20 cm?"); ``table``: ``units_table_of``'s."""
     if unit is None or not body:
         return ()
     length = body[-1].x1
@@ -360,7 +372,8 @@ def _crammed(body: tuple[BodySegment, ...], masses: tuple, unit: str | None) -> 
         if read:
             return (Finding("size", "fail", _text_in(unit, x), "room for its mass",
                             f"{MASS_UNSAID}: {name} is {units.plain(mass)} kg, and {where} has no room for it "
-                            f"{_text_in(unit, x)} from the nose tip (not even as lead); {mass_unit_hint(unit, read)}"),)
+                            f"{_text_in(unit, x)} from the nose tip (not even as lead); "
+                            f"{mass_unit_hint(unit, read, table)}"),)
         written = units.to(x, unit)
         fits = [u for u in ("mm", "cm", "in", "m") if u != unit and lo <= (there := written * units.LENGTH[u]) <= hi
                 and mass / LEAD <= _room_around(body, there, lo, hi)]
@@ -384,11 +397,12 @@ def mass_readings(length_unit: str, fits) -> list[str]:
     return [u for u in order if fits(units.MASS[u])]
 
 
-def mass_unit_hint(length_unit: str, readings: list[str]) -> str:
-    """'did you mean units = { length = "in", mass = "oz" } (or mass = "g")?': the units table to write."""
+def mass_unit_hint(length_unit: str, readings: list[str], where: str = "") -> str:
+    """'did you mean units = { length = "in", mass = "oz" } (or mass = "g")?': the units table to write (``where``:
+    the file it goes in, when it is not the one the message names: ``units_table_of``)."""
     length = f'length = "{length_unit}", ' if length_unit != "m" else ""
     return (f'did you mean units = {{ {length}mass = "{readings[0]}" }}'
-            + "".join(f' (or mass = "{u}")' for u in readings[1:]) + "?")
+            + "".join(f' (or mass = "{u}")' for u in readings[1:]) + f"{where}?")
 
 
 def bare_parts(rocket: Rocket) -> list:
@@ -415,7 +429,7 @@ def mass_unit_slip(rocket: Rocket, fits) -> str | None:
         return None
     lightest = min(p.mass for p in parts if p.mass > 0)
     read = mass_readings(unit, lambda kg_per: lightest * kg_per >= FEATHER and fits(bare * (1.0 - kg_per)))
-    return mass_unit_hint(unit, read) if read else None
+    return mass_unit_hint(unit, read, units_table_of(rocket)) if read else None
 
 
 HEAVIEST = 3.0   # times the rest of the rocket, its motor too: no part a rocket carries outweighs it so (an
@@ -1082,12 +1096,14 @@ def fin_thickness_slip(number: float, unit: str, root_chord: float) -> str | Non
     FIN_SHARE of its ``root_chord`` (m) — where another reading of it is a fin built (within both, and over FIN_THIN
     of the root). 1.6 in a cm file, meant in mm, read as 16 mm G10 fins on a 90 mm root: 240 g for 24; 1.3 as 13 mm
     birch on a 14 cm root, 270 g for 27, GO in silence; 0.4 in on a 2.5 in root, 10 mm balsa. The words say how to
-    keep it if meant (its unit written). A mm file has no smaller reading, so its thick fins stay the FIN_BLOCK
+    keep it if meant (its unit written). A sheet's thickness (FIN_STOCK, within 1.5 %: 0.188 for 3/16) up to FIN_BLOCK
+    of the root is a fin built, in any unit. A mm file has no smaller reading, so its thick fins stay the FIN_BLOCK
     warning's; a whole file in another unit (the Alpha's 2 mm fins on its 50 mm root read in inches) has no reading
     a fin of its root, so it is left to the rocket's size (size_error, units_missing). None: no such slip."""
     usual, thickness = RANGES["usual_fin_thickness"], number * units.LENGTH[unit]
     thick, share = thickness > usual.high, thickness > FIN_SHARE * root_chord
-    if not (thick or share):
+    stock = any(abs(thickness / s - 1) <= 0.015 for s in FIN_STOCK) and thickness <= FIN_BLOCK * root_chord
+    if not (thick or share) or stock:
         return None
     fits = fitting_unit(number, max(usual.low, FIN_THIN * root_chord), min(usual.high, FIN_SHARE * root_chord),
                         exclude=unit, readings=("mm", "cm", "in"))
