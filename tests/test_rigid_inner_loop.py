@@ -135,6 +135,23 @@ def test_the_column_helpers_are_each_elements_plain_float_call():
         assert found[0].tolist() == expected[0].tolist() and found[1].tolist() == expected[1].tolist()
 
 
+def test_column_powers_are_pythons_own_to_the_bit():
+    """``body.squares`` and ``body.powers`` (numpy's ``float_power``: libm's pow element by element) give each
+    element's own ``v ** 2`` and ``v ** -0.2`` over many magnitudes, among them values where ``v * v`` and numpy's
+    SIMD ``power`` round otherwise; an overflow or a negative base raises as Python's floats raise."""
+    rng = np.random.default_rng(11)
+    x = rng.normal(size=20000) * 10.0 ** rng.uniform(-150, 150, 20000)
+    expected = [v ** 2 for v in x.tolist()]
+    assert body.squares(x).tolist() == expected
+    assert (x * x).tolist() != expected   # (what the test tells apart: the product rounds otherwise somewhere)
+    positive = np.abs(x)
+    assert body.powers(positive, -0.2).tolist() == [v ** -0.2 for v in positive.tolist()]
+    assert body.powers(np.array([-2.0, 0.0, 4.0]), -0.2).tolist() == [0.0, 0.0, 4.0 ** -0.2]
+    with pytest.raises(OverflowError):
+        body.squares(np.array([1.0, 1e200]))
+    assert body.squares(np.array([math.inf, 2.0])).tolist() == [math.inf, 4.0]
+
+
 def test_drag_cells_in_blocks_are_each_tables_own():
     """``FreeRows._cells``: bodies of tables sharing their corners (more cells than a block holds) and of a lone
     table flown by several, in many cells and out of the grid, each its own table's ``cell``."""

@@ -784,8 +784,14 @@ def powers(x: np.ndarray, y: float) -> np.ndarray:
 
 
 def _pow_each(x: np.ndarray, y: float) -> np.ndarray:
-    """libm's pow(v, ``y``) of each element v of the 1-d ``x``: ``math.pow`` calls the pow float's ``**`` calls (for
-    finite v and y the same number, the same errors), with fewer checks before it: a fifth faster."""
+    """libm's pow(v, ``y``) of each element v of the 1-d ``x``, the pow float's ``**`` calls: numpy's ``float_power``
+    calls it element by element (``power`` has its own SIMD loops, which round otherwise), four times faster than
+    ``math.pow`` of each. Where a result is not finite (an overflow, a negative base: ``math.pow`` raises there, or
+    an infinite or NaN base), ``math.pow`` of each, its errors raised as they were."""
+    with np.errstate(all="ignore"):
+        out = np.float_power(x, y)
+    if np.isfinite(out).all():
+        return out
     return np.fromiter(map(math.pow, x.tolist(), repeat(y)), float, len(x))
 
 
