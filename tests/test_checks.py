@@ -124,7 +124,7 @@ def test_overstable_says_what_its_own_flights_show(run_cli, tmp_path):
 def test_the_headline_names_the_wind_it_may_fly_in_first(run_cli):
     """The pods .ork reads GO with two warnings; the headline named a note on how its cockpit fin is modelled,
     not the 1.1 m/s crosswind it may fly in, the one an RSO signs for."""
-    pods = ROOT.parent / "shared/reference/openrocket/pods-airframes-and-winglets.ork"
+    pods = ROOT / "tests" / "data" / "ork" / "pods-airframes-and-winglets.ork"   # (a copy of ../shared's)
     data = json.loads(run_cli("analyze", pods, "--json")[1])
     warned = [c["name"] for c in data["checks"] if c["status"] == "warn"]
     assert data["ready"] == "go" and warned.index("fins") < warned.index("envelope"), warned

@@ -287,6 +287,7 @@ def test_demo_takes_a_measured_cg_as_analyze_does(run_cli, tmp_path, monkeypatch
     assert code == 2 and "--cg" in err and "Traceback" not in err
 
 
+@pytest.mark.skipif(not (RT_DEMO.parent / "c18_mala_raketka1.stl").is_file(), reason="the real meshes are not here")
 def test_a_part_alone_is_named_so_and_its_assumed_cg_said(monkeypatch, tmp_path):
     """A fin can's mesh alone (c18_mala_raketka1.stl) was animated under its name alone, its CG labelled
     "CG without a motor" where it is the solid-PLA guess (a whole mesh's said "(assumed: as solid PLA)")."""
@@ -304,7 +305,6 @@ def test_a_part_alone_is_named_so_and_its_assumed_cg_said(monkeypatch, tmp_path)
     monkeypatch.setattr(Figure, "suptitle", title)
     monkeypatch.setattr(Figure, "legend", legend)
     monkeypatch.setattr(animate, "_write_gif", lambda path, frames, fps: None)
-    windtunnel.demo(ROOT.parent / "shared" / "reference" / "realmesh" / "c18_mala_raketka1.stl", tmp_path / "d.gif",
-                    duration=0.2)
+    windtunnel.demo(RT_DEMO.parent / "c18_mala_raketka1.stl", tmp_path / "d.gif", duration=0.2)
     assert said[0].startswith("c18_mala_raketka1 (a fin can alone: not a whole rocket) on a pivot"), said[0]
     assert "CG without a motor (assumed: as solid PLA)" in said, said

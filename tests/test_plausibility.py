@@ -474,7 +474,7 @@ def test_a_nose_typed_in_inches_is_asked_about_its_diameter_not_only_its_length(
 
 def test_an_envelope_of_no_crosswind_is_not_fly_only_below_0_m_s(run_cli):
     """The 3D-printable .ork's margin at launch (1.02 cal) falls below 1 cal at α 0.1°: "fly only below 0.0 m/s"."""
-    path = ROOT.parent / "shared/reference/openrocket/3d-printable-nose-cone-and-fins.ork"
+    path = ROOT / "tests" / "data" / "ork" / "3d-printable-nose-cone-and-fins.ork"   # (a copy of ../shared's)
     envelope = checks_of(run_cli, path)["envelope"]
     assert envelope["status"] == "fail" and "0.0 m/s" not in envelope["message"], envelope
     assert envelope["message"].endswith("in the lightest crosswind its margin falls below 1 cal."), envelope
