@@ -439,10 +439,10 @@ def test_a_motor_ahead_of_a_narrow_tail_cone_fits(run_cli, write_design):
 
 
 def test_a_mesh_motor_is_held_to_its_tube_not_to_the_solid_outline_of_its_tail(run_cli):
-    """A mesh's parts are its outline (no wall): the C6 in the Big Von Karman mesh's body is judged by the body's
-    bore (loose), not as through a solid boattail."""
+    """A mesh's parts are its outline (no wall): the C6 in the Big Von Karman mesh's body is not failed as through a
+    solid boattail; the mesh is drawn solid, so it shows no bore (its outside is none: it was "loose" in it)."""
     fit = checks_of(run_cli, ROOT / "meshes" / "big_vonkarman.stl", "--material", "PLA", "--motor", "C6-5")
-    assert fit["motor_fit"]["status"] == "warn" and "sits loose in the bore of 'body'" in fit["motor_fit"]["message"]
+    assert fit["motor_fit"]["status"] == "info" and "not known from the mesh" in fit["motor_fit"]["message"]
 
 
 def test_a_mass_item_where_the_rocket_has_no_room_for_it_names_the_unit(run_cli, tmp_path):

@@ -578,8 +578,15 @@ def _fit(rocket: Rocket, mount, carried: bool = False) -> list[Finding]:
         pod = f" of pod '{mount.pod.name}'" if mount.pod is not None else ""
         name += (f" carried unlit in '{tube.name}'{pod} ({span})" if tube is not None else f" carried unlit ({span})")
         holder = f"the motor mount of the {name}"
+    seen = None   # a mesh's own bore at the motor: its outline is the hull's outside, no bore
+    if mount.bore is None and tube is not None and rocket.mesh is not None and mount.pod is None:
+        seen = rocket.mesh.motor_bore(mount.x_aft - motor.length, mount.x_aft, tube)
+        if seen.diameter is None:
+            return [_unseen_bore(rocket, motor, name, seen)]
     if mount.bore is not None:
         bore, where = mount.bore, "the motor mount's bore"
+    elif seen is not None:
+        bore, where = seen.diameter, seen.where
     elif tube is not None:
         t = tube.structure.thickness or 0.0
         bore, where = 2.0 * (tube.r_fore - t), f"the bore of '{tube.name}'"
@@ -614,7 +621,7 @@ def _fit(rocket: Rocket, mount, carried: bool = False) -> list[Finding]:
                            f"the {motor.designation} ({_text(rocket, motor.length)} long) reaches "
                            f"{_text(rocket, tube.x0 - (mount.x_aft - motor.length))} forward of '{tube.name}', the "
                            f"{_text(rocket, tube.length)} tube it sits in", motor.length, tube.length, "m", "at_most"))
-    if mount.bore is None and bore > WIDE_BORE * motor.diameter:
+    if mount.bore is None and bore > WIDE_BORE * motor.diameter and not (seen and seen.mount):
         out.append(Finding("motor_fit", "warn", value, limit,
                            f"the {d} {name} sits loose in {where} ({_text(rocket, bore)}) with no "
                            f"motor mount: {_mount_hint(rocket)}", **numbers))
@@ -626,6 +633,17 @@ def _fit(rocket: Rocket, mount, carried: bool = False) -> list[Finding]:
     if len(out) > 1:   # one check, one row (the report, the JSON's names): the first's numbers, both sentences
         out = [replace(out[0], message="; ".join(f.message for f in out))]
     return out or [Finding("motor_fit", "pass", value, limit, f"the {motor.designation} fits {where}", **numbers)]
+
+
+def _unseen_bore(rocket: Rocket, motor, name: str, seen) -> Finding:
+    """The motor of a mesh that shows no bore around it (drawn solid there, or open): not a pass, not a fail."""
+    why = {"solid": f"the mesh is solid on its axis {_text(rocket, seen.solid_at)} from the nose tip, with no "
+                    "inner wall there (drawn solid, or plugged)",
+           "open": "the mesh is open, so its inside is not told from its outside"}.get(
+        seen.why, "the mesh has nothing around the motor")
+    return Finding("motor_fit", "info", f"{motor_size(rocket.length_unit, motor.diameter)} motor", "bore unknown",
+                   f"the bore for the {name} is not known from the mesh: {why}; check that it fits the motor mount "
+                   "(or give [motor] mount_diameter in a --with file)")
 
 
 def _narrowest_part(rocket: Rocket, mount, body: tuple[BodySegment, ...], name: str) -> Finding | None:

@@ -26,7 +26,8 @@ import numpy as np
 
 from ...errors import InputError
 from ...model import MassItem, Rocket, mesh_subject
-from . import classify as mesh_classify, construction, fins as mesh_fins, protrusions as mesh_protrusions
+from . import bore as mesh_bore, classify as mesh_classify, construction, fins as mesh_fins
+from . import protrusions as mesh_protrusions
 from . import read as mesh_read, recognise as mesh_recognise, scale as mesh_scale, sections as mesh_sections
 from . import shells as mesh_shells, solid as mesh_solid
 from . import frame as mesh_frame, union as mesh_union
@@ -45,6 +46,17 @@ class MeshData:
     item: MassItem | None = None              # the mesh's own mass among ``Rocket.masses`` (by identity)
     units_read_as: str | None = None          # the unit its size reads as, when the one given or declared is questioned
     extras_unit: str | None = None            # the --with file's length unit, which its [motor] position is in
+    bores: dict = field(default_factory=dict, repr=False)   # (x0, x1, tube) → mesh_bore.Bore, each worked out once
+
+    def motor_bore(self, x0: float, x1: float, tube) -> mesh_bore.Bore:
+        """The bore the mesh gives a motor spanning ``x0``…``x1`` (m) in the body tube ``tube`` (``bore.py``); an
+        open mesh's normals cannot tell its inside from its outside: none. Kept: a sweep asks it of every variant."""
+        key = (x0, x1, tube.name)
+        if key not in self.bores:
+            closed = self.info.get("watertight") or self.info.get("repaired")
+            self.bores[key] = mesh_bore.motor_bore(self.triangles, x0, x1, tube.name) if closed \
+                else mesh_bore.Bore(None, why="open")
+        return self.bores[key]
 
 
 @dataclass(frozen=True)

@@ -78,6 +78,28 @@ def radial_envelope(st: Stations, bins: int, hits: bool = False, surfaces: bool 
     far out as it reaches; a closed file's envelope stays the exact crossings, whatever its triangulation.
     """
     a, b = st.a, st.b
+    ta, tb, d, n, rep, j, rho = _crossings(st, bins)
+    step = 2 * np.pi / bins
+    if surfaces:
+        ra, rb = np.hypot(a[:, 0], a[:, 1]), np.hypot(b[:, 0], b[:, 1])
+        lone = np.flatnonzero((n == 0) & (np.abs(rb - ra) > np.maximum(ra, rb) * np.abs(d)))
+        rep = np.concatenate([rep, lone])
+        j = np.concatenate([j, np.floor((ta[lone] + 0.5 * d[lone]) / step).astype(np.int64)])
+        rho = np.concatenate([rho, np.maximum(ra[lone], rb[lone])])
+    out = np.zeros(len(st.x) * bins)
+    cell = st.station[rep] * bins + (j % bins)
+    np.maximum.at(out, cell, rho)
+    if hits:
+        outer = st.triangle[rep[(rho == out[cell]) & (rho > 0)]]
+        return out.reshape(len(st.x), bins), np.unique(outer)
+    return out.reshape(len(st.x), bins)
+
+
+def _crossings(st: Stations, bins: int):
+    """Every crossing of a section segment with a ray at θ_j = (j + ½)·2π/bins (each segment tested only against
+    the rays inside its own angular span): (each segment's angles ta, tb, signed span d and ray count n; per
+    crossing its segment ``rep``, ray ``j`` and distance ρ from the axis)."""
+    a, b = st.a, st.b
     ta, tb = np.arctan2(a[:, 1], a[:, 0]), np.arctan2(b[:, 1], b[:, 0])
     step = 2 * np.pi / bins
     d = np.angle(np.exp(1j * (tb - ta)))                           # signed angular span in (−π, π]
@@ -95,19 +117,14 @@ def radial_envelope(st: Stations, bins: int, hits: bool = False, surfaces: bool 
     with np.errstate(invalid="ignore", divide="ignore"):
         rho = (pa[:, 0] * dd[:, 1] - pa[:, 1] * dd[:, 0]) / denom
     rho = np.where(np.isfinite(rho), rho, np.hypot(pa[:, 0], pa[:, 1]))
-    if surfaces:
-        ra, rb = np.hypot(a[:, 0], a[:, 1]), np.hypot(b[:, 0], b[:, 1])
-        lone = np.flatnonzero((n == 0) & (np.abs(rb - ra) > np.maximum(ra, rb) * np.abs(d)))
-        rep = np.concatenate([rep, lone])
-        j = np.concatenate([j, np.floor((ta[lone] + 0.5 * d[lone]) / step).astype(np.int64)])
-        rho = np.concatenate([rho, np.maximum(ra[lone], rb[lone])])
-    out = np.zeros(len(st.x) * bins)
-    cell = st.station[rep] * bins + (j % bins)
-    np.maximum.at(out, cell, rho)
-    if hits:
-        outer = st.triangle[rep[(rho == out[cell]) & (rho > 0)]]
-        return out.reshape(len(st.x), bins), np.unique(outer)
-    return out.reshape(len(st.x), bins)
+    return ta, tb, d, n, rep, j, rho
+
+
+def ray_hits(st: Stations, bins: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Every crossing of the sections with the rays of ``radial_envelope``: (its cell, station × bins + ray; its
+    distance ρ from the axis; the segment crossed), for the nearest crossing along a ray, not only the farthest."""
+    _, _, _, _, rep, j, rho = _crossings(st, bins)
+    return st.station[rep] * bins + (j % bins), rho, rep
 
 
 def axial_section(tris: np.ndarray, theta: float, subset: np.ndarray | None = None):

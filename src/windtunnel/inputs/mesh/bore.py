@@ -1,0 +1,94 @@
+"""The bore a mesh gives its motor: the innermost open radius at the motor's stations, from the mesh's own
+cross-sections (its outline is the body's outside: the hull's outer diameter is no bore).
+
+Along rays out from the axis at each station of the motor's span, a surface facing the axis (its outward normal
+towards it) is an inner wall with air inside it: a motor tube, a centering ring's hole, the hull's own inner wall
+(beyond a motor drawn in the mesh, whose own surface faces out). The nearest such wall along each ray is what the
+motor must pass; a station where most rays meet none is solid on its axis (a mesh drawn solid, a plug): the mesh
+shows no bore there. A closed mesh's normals point out of its solid (``solid.turn_shells_outward``).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import sections as mesh_sections
+
+STATIONS = 32    # along the motor's span (a ring between two is read from its own triangles)
+RAYS = 72        # around the axis at each
+END = 0.05       # of the span, left out at each end: an engine block or a retainer lip the motor stops against
+OPEN = 0.9       # of a station's rays meeting an inner wall: the axis there is in air (a fin or a lug is fewer)
+AHEAD = 3.0      # motor lengths ahead of it: where the tube's own inside is read (past a mount tube longer than it)
+NARROWER = 0.03  # a bore this much (of itself) narrower than the tube's inside ahead of the motor: its own tube
+
+
+@dataclass(frozen=True)
+class Bore:
+    diameter: float | None      # m; None: the mesh shows none there
+    where: str = ""             # what holds the motor: "the mesh's motor mount" (a tube, rings), or the tube's inside
+    mount: bool = False         # its own mount, narrower than the tube's inside (not loose in the tube)
+    solid_at: float | None = None   # m from the nose tip: where the mesh is solid on its axis (no bore known)
+    why: str = ""               # no bore known: "solid" on its axis, "open" (no inside told), "empty" around it
+
+
+def motor_bore(tris: np.ndarray, x0: float, x1: float, tube: str) -> Bore:
+    """The bore the mesh ``tris`` (rocket frame, m) gives a motor spanning ``x0``…``x1`` in the body tube named
+    ``tube``: the narrowest inner wall over the span, named its own motor mount (a tube, or rings) when narrower than
+    the widest inside ahead of the motor, else the tube's inside."""
+    margin = END * (x1 - x0)
+    span, solid_at = _open_radius(tris, x0 + margin, x1 - margin)
+    if span is None:
+        return Bore(None, solid_at=solid_at, why="empty" if solid_at is None else "solid")
+    own = False   # the motor at the nose: nothing ahead to tell a mount from the tube's inside
+    if x0 > 4 * margin:   # a mount: narrower than the tube's inside ahead of it, or the tube solid there
+        ahead = _open_radius(tris, max(x0 - AHEAD * (x1 - x0), margin), x0 - margin, widest=True)[0]
+        own = ahead is None or span < (1.0 - NARROWER) * ahead
+    return Bore(2.0 * span, "the mesh's motor mount" if own else f"the inside of '{tube}' in the mesh", own)
+
+
+def _open_radius(tris: np.ndarray, x0: float, x1: float, widest: bool = False) -> tuple[float | None, float | None]:
+    """(the least radius of an inner wall at the stations x0…x1 (m), None where the mesh is solid on its axis at
+    one ahead of the last with a wall (behind it: a motor drawn sticking out of the tail), or has nothing at any;
+    the first station where it is solid, else None). ``widest``: the widest station's least radius instead (the
+    tube's own inside, not its motor mount's)."""
+    lo, hi = tris[:, :, 0].min(axis=1), tris[:, :, 0].max(axis=1)
+    near = tris[(hi >= x0) & (lo <= x1)].astype(np.float64)
+    x = np.linspace(x0, x1, STATIONS)
+    st = mesh_sections.stations(near, x)
+    cell, rho, segment = mesh_sections.ray_hits(st, RAYS)
+    if len(cell) == 0:
+        return None, None
+    phi = ((cell % RAYS) + 0.5) * (2 * np.pi / RAYS)
+    facing = _facing(near[st.triangle[segment]], np.cos(phi), np.sin(phi))
+    met = np.bincount(np.unique(cell) // RAYS, minlength=STATIONS)
+    walled = np.bincount(np.unique(cell[facing]) // RAYS, minlength=STATIONS)
+    air = np.flatnonzero((met > 0) & (walled >= OPEN * met))
+    solid = np.flatnonzero((met > 0) & (walled < OPEN * met))
+    if not len(air) or (len(solid) and solid[0] < air[-1]):
+        return None, float(x[solid[0]]) if len(solid) else None
+    if widest:
+        least = np.full(STATIONS, np.inf)
+        np.minimum.at(least, cell[facing] // RAYS, rho[facing])
+        return float(least[air].max()), None
+    # a wall between two stations (a ring thinner than their spacing) is cut by neither: its own nearest point
+    between = near[np.isin(np.arange(len(near)), st.triangle, invert=True)
+                   & (near[:, :, 0].min(axis=1) >= x0) & (near[:, :, 0].max(axis=1) <= x1)]
+    c = between[:, :, 1:].mean(axis=1)
+    inward = between[_facing(between, c[:, 0], c[:, 1])]
+    return float(min([rho[facing].min(), *_nearest(inward[:, :, 1:])])), None
+
+
+def _facing(tri: np.ndarray, uy: np.ndarray, uz: np.ndarray) -> np.ndarray:
+    """Whether each triangle faces the axis along the direction (uy, uz): its outward normal against it."""
+    normal = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+    return normal[:, 1] * uy + normal[:, 2] * uz < 0
+
+
+def _nearest(yz: np.ndarray) -> np.ndarray:
+    """Each triangle's (corners ``yz``, (n, 3, 2)) least distance from the axis: that of its nearest edge (the
+    projection of a wall parallel to the axis is a segment; a triangle around the axis is no wall)."""
+    a, b = yz, np.roll(yz, -1, axis=1)
+    d = b - a
+    t = np.clip(-(a * d).sum(axis=2) / np.maximum((d * d).sum(axis=2), 1e-30), 0.0, 1.0)
+    return np.hypot(*np.moveaxis(a + t[:, :, None] * d, 2, 0)).min(axis=1)

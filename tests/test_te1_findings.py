@@ -1,0 +1,67 @@
+"""Findings of a teacher's trial of meshes (te1): a mesh's motor bore is its own inner wall, not its outline."""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import windtunnel
+from windtunnel import meshing
+from windtunnel.commands.common import with_motor
+from windtunnel.inputs.motors import find
+from windtunnel.plausibility import motor_fit
+
+ROOT = Path(__file__).resolve().parents[1]
+CANDIDATES = [ROOT.parent / "shared" / "reference" / "realmesh",
+              ROOT.parent.parent / "shared" / "reference" / "realmesh"]
+REAL = next((p for p in CANDIDATES if p.is_dir()), CANDIDATES[0])
+needs_real = pytest.mark.skipif(not REAL.is_dir(), reason=f"the real meshes are not here ({REAL})")
+
+
+def _scaled_epr1(tmp_path, factor: float) -> Path:
+    """EP-R1 (README: an 18.6 mm motor module along its aft 70 mm in a 22.6 mm hull) scaled by ``factor``."""
+    rocket = windtunnel.load(REAL / "epr1_sestava.stl")
+    path = tmp_path / f"epr1_x{factor:g}.stl"
+    path.write_bytes(meshing.stl_bytes(rocket.mesh.triangles * np.float32(1000.0 * factor)))
+    return path
+
+
+def _fit(run_cli, path, motor: str, *options: str) -> dict:
+    code, out, _ = run_cli("analyze", path, "--motor", motor, "--json", *options)
+    assert code == 0
+    return next(c for c in json.loads(out)["checks"] if c["name"] == "motor_fit")
+
+
+@needs_real
+def test_a_mesh_motor_is_fitted_to_its_motor_module_not_the_hull_outside(run_cli, tmp_path):
+    """EP-R1 at 110 %: the D12 (24 mm) "fits the bore of 'body 2'" (24.85 mm, the hull's outside); its motor module
+    is 20.5 mm inside. Unscaled, its C6 "sits loose in the bore of 'body 2' (22.59 mm)"; it fits its 18.6 mm module."""
+    big = _fit(run_cli, _scaled_epr1(tmp_path, 1.1), "D12-3", "--units", "mm", "--cg", "290 mm", "--mass", "60 g")
+    assert big["status"] == "fail" and big["limit"] == pytest.approx(1.1 * 0.01859, abs=1e-4)
+    assert big["message"] == "The D12 is 24 mm wide, the mesh's motor mount only 20.45 mm: it does not fit."
+    real = _fit(run_cli, REAL / "epr1_sestava.stl", "C6-3", "--cg", "255.7 mm", "--mass", "51.6 g")
+    assert real["status"] == "pass" and real["message"] == "The C6 fits the mesh's motor mount."
+    assert real["limit"] == pytest.approx(0.01859, abs=1e-4)
+
+
+@needs_real
+def test_a_mesh_motor_held_by_rings_is_fitted_to_their_hole(tmp_path):
+    """dom_rocket_seated holds its C6 in printed rings (an 18 mm hole, a 14 mm engine block ahead of it) in a 44 mm
+    tube: the ring's hole is the bore, found between the sections (it is thinner than their spacing)."""
+    rocket = windtunnel.load(REAL / "dom_rocket_seated.stl", material="PLA")
+    (fit,) = motor_fit(with_motor(rocket, find("C6-3")[0], 3.0))
+    assert fit.status == "pass" and fit.bound == pytest.approx(0.0179, abs=2e-4), fit
+
+
+def test_a_mesh_drawn_solid_gives_no_bore(tmp_path):
+    """The Alpha drawn solid (meshing.rocket_mesh: an outline) "fit" its C6 in its 24 mm outside: the mesh shows no
+    bore, so the fit is not judged (info, not a pass)."""
+    path = tmp_path / "alpha.stl"
+    path.write_bytes(meshing.stl_bytes(meshing.rocket_mesh(windtunnel.load(ROOT / "examples" / "alpha.toml"))
+                                       / 0.001))
+    (fit,) = motor_fit(with_motor(windtunnel.load(path, units="mm", material="PLA"), find("C6-5")[0], 5.0))
+    assert fit.status == "info" and fit.limit == "bore unknown"
+    assert fit.message.startswith("the bore for the C6 is not known from the mesh: the mesh is solid on its axis")
+
