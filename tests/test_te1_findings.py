@@ -65,3 +65,52 @@ def test_a_mesh_drawn_solid_gives_no_bore(tmp_path):
     assert fit.status == "info" and fit.limit == "bore unknown"
     assert fit.message.startswith("the bore for the C6 is not known from the mesh: the mesh is solid on its axis")
 
+
+# --- a joint's allowance grows with the rocket --------------------------------------------------------------------
+
+@needs_real
+@pytest.mark.parametrize("factor", [1.2, 1.5])
+def test_a_scaled_rocket_is_not_called_exploded(tmp_path, factor):
+    """EP-R1 at 120 % and 150 % was "an exploded assembly … (1.4 mm of air … a fit's clearance is at most 0.5 mm)";
+    unscaled its seated nose joint (1.17 mm of air, 1.69 mm outside) reads whole: the allowance, fixed in mm, now
+    grows with the body's diameter, so the same joint drawn larger reads whole too."""
+    rocket = windtunnel.load(_scaled_epr1(tmp_path, factor), material="PLA")
+    assert rocket.mesh.info["kind"] == "whole" and not rocket.incomplete, rocket.incomplete
+
+
+def _pulled(tmp_path, name: str, up: int, mm: float, suffix: str = ".stl", **write) -> Path:
+    """A real mesh with its foremost shell (the nose) moved ``mm`` forward along the file axis ``up``."""
+    import trimesh
+
+    parts = trimesh.load(REAL / name).split(only_watertight=False)
+    nose = max(range(len(parts)), key=lambda i: parts[i].bounds[0][up])
+    parts[nose].apply_translation([mm if axis == up else 0.0 for axis in range(3)])
+    tris = np.asarray(trimesh.util.concatenate(list(parts)).triangles, dtype=np.float32)
+    path = tmp_path / f"pulled{suffix}"
+    if suffix == ".3mf":
+        from cadformats import threemf
+        path.write_bytes(threemf(tris, **write))
+    else:
+        path.write_bytes(meshing.stl_bytes(tris))
+    return path
+
+
+@needs_real
+def test_a_nose_pulled_off_says_the_allowance_it_exceeds(tmp_path):
+    """dom_rocket_seated's nose pulled 5 mm off is still exploded, and the message states the rule it broke, on
+    this body (49.6 mm across: a relief 2 mm × 49.6 / 25), not a fixed "fit's clearance is at most 0.5 mm"."""
+    rocket = windtunnel.load(_pulled(tmp_path, "dom_rocket_seated.stl", 1, 5.0), material="PLA")
+    (reason,) = rocket.incomplete
+    assert "of air between two shells" in reason and "a fit's clearance is at most 0.5 mm" not in reason
+    assert "a relief's is at most 4 mm on a body 49.6 mm across" in reason, reason
+
+
+@needs_real
+def test_an_implausible_declared_unit_leads_the_reasons(tmp_path):
+    """Millimetre numbers declared inch in a 3MF (EP-R1, its nose pulled 5 mm off: 10.7 m long) said only "an
+    exploded assembly", the unit a warning below: the unit comes first."""
+    path = _pulled(tmp_path, "epr1_sestava.stl", 2, 5.0, ".3mf", unit="inch", drawn_in="inch")
+    (reason,) = windtunnel.load(path, material="PLA").incomplete
+    assert reason.startswith('read in the unit the file declares (unit="inch"), the rocket is 10.5 m long: check the '
+                             "units (--units mm?); read so, an exploded assembly"), reason
+

@@ -48,6 +48,10 @@ PULLED_OFF = 0.5      # body diameters: at most this much air along the axis bet
                       # shoulder still bridging the joint (a shoulder is about a diameter long); more is a waist:
                       # jorvik's 110 mm tail tube runs 128 mm (0.9 diameters) from the body's step to a ring
 RELIEF = 0.002        # m: at most this much air outside a joint seated inside the outline (a recessed rim) is a relief
+JOINT_SIZE = 0.025    # m across: a seated joint's allowances (its faces touching within CLEARANCE, a RELIEF outside)
+                      # hold up to a body this wide and grow in proportion beyond it, as a rocket drawn or printed
+                      # larger (scaled in CAD) does: EP-R1's seated nose base has 1.69 mm of air outside on its 25 mm
+                      # (6.8 %), dom_rocket_seated's nose pulled 5 mm off 5.25 mm on 49.6 mm (10.6 %; relief 3.97 mm)
 GROOVE = 2.0          # the air outside a joint this many times longer at its outer edge than at its inner, the faces
                       # touching inside: a groove between a part seated on the next and a surface tapering away (a
                       # retainer ring on a boattail's aft face), not the even air of a part pulled off
@@ -287,11 +291,14 @@ def apart_shells(t: np.ndarray, rays, rec: Recognition, scale: float, unit: str)
     and a ledge of the payload tube) hid a nose pulled 5 to 14.5 mm off a real assembly; so did the air in a
     tube's chamfered mouth, outside the outline where it is read between two stations across the step. Air longer than
     PULLED_OFF body diameters is a waist (dom_rocket_seated's 44 mm tube, 187 mm long between wider parts), not a
-    part pulled off: its shoulder would have left the bore, and the parts stand apart on the axis (``_gaps``)."""
+    part pulled off: its shoulder would have left the bore, and the parts stand apart on the axis (``_gaps``). A seated
+    joint's allowances grow with a body wider than JOINT_SIZE (EP-R1 scaled to 120 % was "exploded" by a fixed 2 mm)."""
     from . import shells
 
     x_body = rec.stations.x
     waist = PULLED_OFF * 2.0 * float(rec.radius.max())   # longer: a narrower tube between two wider parts
+    grown = max(1.0, 2.0 * float(rec.radius.max()) / JOINT_SIZE)   # a seated joint drawn larger: its fit and relief
+    touching, relief = CLEARANCE * grown, RELIEF * grown
     found = []
     last = len(x_body) - 1
     for rows in shells.facing(rays).values():
@@ -322,20 +329,25 @@ def apart_shells(t: np.ndarray, rays, rec: Recognition, scale: float, unit: str)
         # relief: a seated joint (EP-R1's nose base, recessed 0.35 mm deep and about a mm along outside its fit of
         # 0.25 mm), not a part pulled off (dom_rocket_seated 5 mm off: 5.25 mm, a shoulder's ridge in the mouth)
         joint = rows[near, 1] + rows[near, 0]
-        seated = (rows[:, 0] <= CLEARANCE) & (np.hypot(y, z) < inner) \
-            & (rows[:, 1] >= joint.min() - CLEARANCE) & (rows[:, 1] <= joint.max() + CLEARANCE)
-        if opening <= RELIEF and len(np.unique(np.floor((np.arctan2(z[seated], y[seated]) + math.pi)
-                                                         / (math.pi / 6)).astype(int) % 12)) >= 9:
+        seated = (rows[:, 0] <= touching) & (np.hypot(y, z) < inner) \
+            & (rows[:, 1] >= joint.min() - touching) & (rows[:, 1] <= joint.max() + touching)
+        seated = len(np.unique(np.floor((np.arctan2(z[seated], y[seated]) + math.pi) / (math.pi / 6)).astype(int)
+                               % 12)) >= 9
+        if seated and opening <= relief:
             continue
         if _seated_groove(rows, y, z, joint, gap, closest, widest):
             continue
-        found.append((float(np.median(rows[near, 1])), gap))
+        found.append((float(np.median(rows[near, 1])), gap, opening if seated else None))
     if not found:
         return ()
-    x, gap = min(found)      # the foremost joint (the file's order of shells says nothing)
+    x, gap, opening = min(found)      # the foremost joint (the file's order of shells says nothing)
+    across = f"on a body {2.0 * float(rec.radius.max()) / scale:.3g} {unit} across"
+    allowed = (f"a fit's clearance is at most {CLEARANCE / scale:.2g} {unit}" if opening is None else
+               f"seated, its air outside reaches {opening / scale:.3g} {unit}: a relief's is at most "
+               f"{relief / scale:.2g} {unit} {across}")
     return (f"an exploded assembly: the parts stand apart along the axis ({gap / scale:.3g} {unit} of air between "
             f"two shells at x = {x / scale:.4g} {unit}, all round it: a part pulled off the next, its shoulder "
-            f"showing; a fit's clearance is at most {CLEARANCE * 1000:g} mm); {ASSEMBLED_HINT}",)
+            f"showing; {allowed}); {ASSEMBLED_HINT}",)
 
 
 def _seated_groove(rows: np.ndarray, y: np.ndarray, z: np.ndarray, joint: np.ndarray, gap: float,

@@ -490,6 +490,10 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
         doubt = mesh_scale.given_note(size, o.units, mesh_subject(kind.kind, kind.what))
         kind = dataclasses.replace(kind, reasons=(f"{doubt} (--units {read_as}?); read so, {kind.reasons[0]}",
                                                   *kind.reasons[1:]))
+    elif held and not o.units and kind.reasons:   # a unit declared likewise (mm numbers declared inch: 10.4 m long)
+        doubt = mesh_scale.declared_doubt(size, held, mesh_subject(kind.kind, kind.what))
+        if doubt:
+            kind = dataclasses.replace(kind, reasons=(f"{doubt}; read so, {kind.reasons[0]}", *kind.reasons[1:]))
     if kind.what == mesh_classify.UNROUND:
         # No one axis: the nose end, profile, fins and protrusions found along it are noise, not parts; only
         # the mesh's own volume, mass and CG (and the units they are in) stay.

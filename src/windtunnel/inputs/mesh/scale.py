@@ -255,6 +255,18 @@ def declared_note(size: Size, declared: str, file_unit: str | None, what: str = 
     return f"{note} ({unit_declared(declared)}); read so, {doubt[0]}: check the units (--units overrides it)"
 
 
+def declared_doubt(size: Size, declared: str, what: str = "rocket") -> str | None:
+    """What ``size`` read in the unit the file declares says against it, with the reading its sizes fit, to lead an
+    incomplete model's reasons (a size no rocket has explains them), else None."""
+    doubt = _questioned(size, declared, what)
+    if doubt is None:
+        return None
+    from .read import unit_declared
+    fits = doubt[1] or next(iter(infer_units(size)[1] if what == "rocket" else part_fitting(size)), None)
+    hint = f" (--units {fits}?)" if fits and fits != declared else ""
+    return f"read in the unit the file declares ({unit_declared(declared)}), {doubt[0]}: check the units{hint}"
+
+
 def reads_as(size: Size, unit: str, what: str = "rocket") -> str | None:
     """The unit ``size`` reads as when the one given or declared, ``unit``, is questioned (``given_note``),
     else None."""
