@@ -114,3 +114,34 @@ def test_an_implausible_declared_unit_leads_the_reasons(tmp_path):
     assert reason.startswith('read in the unit the file declares (unit="inch"), the rocket is 10.5 m long: check the '
                              "units (--units mm?); read so, an exploded assembly"), reason
 
+
+# --- launch lugs at several rolls ---------------------------------------------------------------------------------
+
+def _with_lugs(tmp_path, width: float, rolls) -> Path:
+    """The Alpha drawn solid with round rods ``width`` across, 50 mm long, standing on its body at ``rolls``."""
+    import math
+
+    import trimesh
+
+    design = windtunnel.load(ROOT / "examples" / "alpha.toml")
+    rods = []
+    for angle in rolls:
+        rod = trimesh.creation.cylinder(radius=width / 2, height=0.05, sections=32)
+        rod.apply_transform(trimesh.transformations.rotation_matrix(math.pi / 2, [0, 1, 0]))
+        r = design.fins[0].body_radius + width / 2 - 0.0005
+        rod.apply_translation([0.15, r * math.cos(math.radians(angle)), r * math.sin(math.radians(angle))])
+        rods.append(np.asarray(rod.triangles))
+    path = tmp_path / "lugs.stl"
+    path.write_bytes(meshing.stl_bytes(np.concatenate([meshing.rocket_mesh(design, lugs=False), *rods]) / 0.001))
+    return path
+
+
+def test_two_launch_lugs_at_two_rolls_are_lugs(tmp_path):
+    """Two 5 mm lugs at rolls 60° and 180° over the same stretch were "2 protrusions … side pods or blisters, or
+    fins this thick"; one lug read as a lug. Lug-sized (at most 40 % of the body diameter and 16 mm), they are lugs."""
+    rocket = windtunnel.load(_with_lugs(tmp_path, 0.005, (60, 180)), units="mm", material="PLA")
+    assert rocket.mesh.info["kind"] == "whole" and not rocket.incomplete, rocket.incomplete
+    assert len(rocket.lugs) == 2
+    pods = windtunnel.load(_with_lugs(tmp_path, 0.012, (60, 180)), units="mm", material="PLA")
+    assert "side pods or blisters" in pods.incomplete[0], pods.incomplete
+

@@ -29,6 +29,9 @@ NOT_ROUND = 0.2       # of the body radius: a wider spread of the outline around
                       # 16 mm tube cover 8 % of them, and in a fin can they run its whole length), a lug
                       # covers too few to matter
 POD_HEIGHT = 1.5      # of its width: a protrusion standing out less than this is as round as a pod, not a fin
+LUG_WIDTH = (0.4, 0.016)   # a round protrusion no wider than this share of the body diameter and m is a launch guide:
+                      # a 1/8 in rod's lug is 4.8 mm across (35 % of a 13.8 mm BT-5), a 1515 rail button 16 mm;
+                      # the side pods of test_side_pods_too_thick_for_fins… stand out as wide as 50 %
 COARSE = 0.033        # of the body radius: an outline round the axis spreading more (_out_of_round) is a polygon of
                       # under 12 sides (an octagon spreads 5.3 %, a decagon 3.9 %, a 12-gon 2.8 %, a 16-gon 1.5 %):
                       # its fins' roots lie on facets, their edges cut by its corners (an octagon's fins read with a
@@ -124,7 +127,10 @@ def _thick_fins(rec: Recognition) -> str | None:
             continue
         width = float(np.median([p.width for p in ps]))
         diameter = 2 * float(np.median(base[ps[0].stations]))
-        pods = "side pods or blisters (as wide as they stand out), or " if ps[0].height < POD_HEIGHT * width else ""
+        round_ = ps[0].height < POD_HEIGHT * width
+        if round_ and width <= min(LUG_WIDTH[0] * diameter, LUG_WIDTH[1]):   # lugs at several rolls, not a fin set
+            continue
+        pods = "side pods or blisters (as wide as they stand out), or " if round_ else ""
         return (f"{len(ps)} protrusions {width * 1000:.1f} mm thick, as thick as {width / diameter:.0%} of the body "
                 f"diameter, standing out {ps[0].height * 1000:.1f} mm along {(ps[0].x1 - ps[0].x0) * 1000:.1f} mm: "
                 f"{pods}fins this thick are not modelled (Barrowman's fins are thin plates)")
