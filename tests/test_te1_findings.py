@@ -145,3 +145,29 @@ def test_two_launch_lugs_at_two_rolls_are_lugs(tmp_path):
     pods = windtunnel.load(_with_lugs(tmp_path, 0.012, (60, 180)), units="mm", material="PLA")
     assert "side pods or blisters" in pods.incomplete[0], pods.incomplete
 
+
+# --- words -------------------------------------------------------------------------------------------------------
+
+@needs_real
+def test_nose_given_at_a_nose_cones_base_is_named_first():
+    """olx_nose.stl with --nose - (its flat base) read as "a transition or body part alone", not saying why."""
+    (reason,) = windtunnel.load(REAL / "olx_nose.stl", nose="-").incomplete
+    assert reason.startswith("--nose - puts the nose at its flat end: leave --nose out (the pointed end is taken), "
+                             "or give --nose + (so, a transition or body part alone"), reason
+    assert windtunnel.load(REAL / "olx_nose.stl", nose="+").incomplete[0].startswith("a nose cone alone")
+
+
+def test_a_single_fin_is_named_once(tmp_path):
+    """A mesh's one fin was "1 fins", warned of as "1 fins: 1 fin(s) give no restoring force in their own plane"."""
+    import dataclasses
+
+    from windtunnel.analysis import analyze
+
+    design = windtunnel.load(ROOT / "examples" / "alpha.toml")
+    one = dataclasses.replace(design, fins=(dataclasses.replace(design.fins[0], count=1),))
+    path = tmp_path / "one_fin.stl"
+    path.write_bytes(meshing.stl_bytes(meshing.rocket_mesh(one, lugs=False) / 0.001))
+    rocket = windtunnel.load(path, units="mm", material="PLA")
+    assert rocket.fins[0].name == "1 fin"
+    (few,) = [w for w in analyze(rocket).warnings if "restoring force" in w]
+    assert few.startswith("1 fin gives no restoring force in its own plane"), few

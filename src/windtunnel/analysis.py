@@ -372,7 +372,10 @@ def _few_fins(sets, roll: float) -> list[str]:
         return []
     governs = f"the roll angle that puts the CP furthest forward governs ({math.degrees(roll):.0f}°)"
     if len(sets) == 1:
-        return [f"{sets[0].name}: {sets[0].count} fin(s) give no restoring force in their own plane; {governs}"]
+        f = sets[0]
+        fins = "1 fin gives" if f.count == 1 else f"{f.count} fins give"
+        who = fins if f.name.startswith(f"{f.count} fin") else f"{f.name}: {fins}"   # a mesh's "1 fin" names its count
+        return [f"{who} no restoring force in {'its' if f.count == 1 else 'their'} own plane; {governs}"]
     names = Counter(f.name for f in sets)
     listed = ", ".join(f"{name} ×{n}" if n > 1 else name for name, n in names.items())
     return [f"{len(sets)} fin sets of fewer than three fins ({listed}): none gives a restoring force in its own "

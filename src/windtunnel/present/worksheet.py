@@ -165,7 +165,9 @@ def build(rocket, paper: str = "a4", launch=None) -> Worksheet:
         sheets = Pages(paper, name, margin=12.0, document="Classroom worksheet", landscape=True)
         unit = sheet_unit(rocket)
         note = "" if rocket.length_unit == unit else f" (the design is in {rocket.length_unit})"
-        count = outline_pages(sheets, a.lateral.outline, rocket.length, note, _roll_words(rocket, a.lateral), unit)
+        tip = "nose tip" if rocket.body and rocket.body[0].kind == "nose" else "fore end"   # a fin can alone has none
+        count = outline_pages(sheets, a.lateral.outline, rocket.length, note, _roll_words(rocket, a.lateral), unit,
+                              tip)
         pages.figures[1:1] = sheets.figures
         _balance_and_pivot(pages, a, predictions)
         _hand_page(pages, givens, hand, missing, blanks=True, flown=flown)

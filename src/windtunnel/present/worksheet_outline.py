@@ -67,10 +67,11 @@ def _path(polygon):
 
 
 def outline_pages(pages: Pages, outline_m, length_m: float, unit_note: str, roll_words: str = "",
-                  unit: str = "mm") -> int:
+                  unit: str = "mm", tip: str = "nose tip") -> int:
     """Add the cutout sheets to ``pages`` (landscape); ``outline_m`` is the shapely side outline in metres,
     ``roll_words`` the fin roll it is drawn at, said on every sheet before the tracing, and its scale from the nose
-    tip in ``unit`` (the worksheet's: mm, cm, in or ft). Returns the number of sheets."""
+    tip in ``unit`` (the worksheet's: mm, cm, in or ft); ``tip`` labels x = 0 (a part alone's "fore end"). Returns
+    the number of sheets."""
     from matplotlib.lines import Line2D
     from matplotlib.patches import PathPatch, Rectangle
     from shapely import affinity
@@ -124,7 +125,7 @@ def outline_pages(pages: Pages, outline_m, length_m: float, unit_note: str, roll
             fig.add_artist(Line2D([cx0 + ox, cx1 + ox], [oz, oz], transform=mm, color=GREY, lw=0.5,
                                   ls=(0, (4, 3)), snap=False))
         if t.x0 <= 0.0 < t.x1 and t.z0 <= 0.0 <= t.z1:
-            fig.text(*at(1.0, 3.0), "nose tip", transform=mm, fontsize=7, color=GREY)
+            fig.text(*at(1.0, 3.0), tip, transform=mm, fontsize=7, color=GREY)
         # trim lines on the edges this sheet is glued under its neighbours with, and the alignment marks
         for edge in ([t.x0] if t.column > 0 else []):
             fig.add_artist(Line2D([edge + ox] * 2, [t.z0 + oz, t.z1 + oz], transform=mm, color=INK, lw=0.6,

@@ -441,7 +441,8 @@ def fin_sets(tris, st, radius, protrusions, piece, warnings):
         if cant:
             warnings.append(f"the {count} fins are canted by {math.degrees(cant):.1f}°: their planform is measured "
                             "in their own plane")
-        name = f"{count} fins" if g_index == 0 else f"{count} forward fins (canards?)"
+        fins = "fin" if count == 1 else "fins"
+        name = f"{count} {fins}" if g_index == 0 else f"{count} forward {fins} (canard{'s' * (count > 1)}?)"
         if g_index > 0:
             warnings.append(f"a second set of {count} fins ahead of the main fins at x = {x_le * 1000:.1f} mm "
                             "(canards?) is treated as another fin set; no fin–fin interference between sets")

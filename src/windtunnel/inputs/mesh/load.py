@@ -377,12 +377,15 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     shape_notes = len(warnings)     # from here on, notes about the rocket's shape (nose end, profile, fins)
     flip = mesh_frame.nose_at_plus(st, radius, plates, o.nose, warnings)
     # --nose given at the end the fins stand at, the other end pointed: said with the verdict it leads to ("a fin
-    # can alone"; a fin can alone has no pointed end)
+    # can alone"; a fin can alone has no pointed end); with no fins, at the flat end of a pointed part (a nose cone
+    # read as "a transition")
     against = None
-    if o.nose is not None and plates and flip != mesh_frame.nose_at_plus(st, radius, plates, None, []) \
-            and mesh_recognise.pointed_end(radius, at_plus=not flip):
-        against = (f"--nose {o.nose} puts the nose at the fins' end: leave --nose out (the end away from the fins "
-                   f"is taken), or give --nose {'-' if o.nose == '+' else '+'}")
+    if o.nose is not None and flip != mesh_frame.nose_at_plus(st, radius, plates, None, []) \
+            and mesh_recognise.pointed_end(radius, at_plus=not flip) \
+            and (plates or not mesh_recognise.pointed_end(radius, at_plus=flip)):   # (no fins: the one pointed end)
+        end, taken = ("the fins' end", "the end away from the fins") if plates else ("its flat end", "the pointed end")
+        against = (f"--nose {o.nose} puts the nose at {end}: leave --nose out ({taken} is taken), or give "
+                   f"--nose {'-' if o.nose == '+' else '+'}")
     frame = mesh_frame.on_centre_line(frame, st, env, radius, o.axis, warnings)
 
     # --- units: declared by the file, given, or from what the body, the fins (and --mass) measure ------------
@@ -460,6 +463,8 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
         frame, t, label, rec = _without(loose, label, frame, t, warnings, not read.watertight)
     if against and kind.what == "fin can":   # not a part: the option turned the rocket round
         kind = dataclasses.replace(kind, reasons=(f"{against} (so, it reads as a fin can with no nose cone ahead)",))
+    elif against and kind.kind == "part":    # a nose alone turned round reads as a transition: the option first
+        kind = dataclasses.replace(kind, reasons=(f"{against} (so, {kind.reasons[0]})", *kind.reasons[1:]))
     elif against:
         warnings.append(against)
     if kind.what == mesh_classify.UNROUND and tilt > AXIS_ACROSS:   # --axis across a body that is round along its own
