@@ -26,7 +26,8 @@ import numpy as np
 
 from ...errors import InputError
 from ...model import MassItem, Rocket, mesh_subject
-from . import classify as mesh_classify, construction, fins as mesh_fins, protrusions as mesh_protrusions
+from . import bore as mesh_bore, classify as mesh_classify, construction, fins as mesh_fins
+from . import protrusions as mesh_protrusions
 from . import read as mesh_read, recognise as mesh_recognise, scale as mesh_scale, sections as mesh_sections
 from . import shells as mesh_shells, solid as mesh_solid
 from . import frame as mesh_frame, union as mesh_union
@@ -46,6 +47,17 @@ class MeshData:
     units_read_as: str | None = None          # the unit its size reads as, when the one given or declared is questioned
     extras_unit: str | None = None            # the --with file's length unit, which its [motor] position is in
     extras_file: str | None = None            # the --with file as given: its units table is the one a hint names
+    bores: dict = field(default_factory=dict, repr=False)   # (x0, x1, tube) → mesh_bore.Bore, each worked out once
+
+    def motor_bore(self, x0: float, x1: float, tube) -> mesh_bore.Bore:
+        """The bore the mesh gives a motor spanning ``x0``…``x1`` (m) in the body tube ``tube`` (``bore.py``); an
+        open mesh's normals cannot tell its inside from its outside: none. Kept: a sweep asks it of every variant."""
+        key = (x0, x1, tube.name)
+        if key not in self.bores:
+            closed = self.info.get("watertight") or self.info.get("repaired")
+            self.bores[key] = mesh_bore.motor_bore(self.triangles, x0, x1, tube.name) if closed \
+                else mesh_bore.Bore(None, why="open")
+        return self.bores[key]
 
 
 @dataclass(frozen=True)
@@ -366,12 +378,15 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     shape_notes = len(warnings)     # from here on, notes about the rocket's shape (nose end, profile, fins)
     flip = mesh_frame.nose_at_plus(st, radius, plates, o.nose, warnings)
     # --nose given at the end the fins stand at, the other end pointed: said with the verdict it leads to ("a fin
-    # can alone"; a fin can alone has no pointed end)
+    # can alone"; a fin can alone has no pointed end); with no fins, at the flat end of a pointed part (a nose cone
+    # read as "a transition")
     against = None
-    if o.nose is not None and plates and flip != mesh_frame.nose_at_plus(st, radius, plates, None, []) \
-            and mesh_recognise.pointed_end(radius, at_plus=not flip):
-        against = (f"--nose {o.nose} puts the nose at the fins' end: leave --nose out (the end away from the fins "
-                   f"is taken), or give --nose {'-' if o.nose == '+' else '+'}")
+    if o.nose is not None and flip != mesh_frame.nose_at_plus(st, radius, plates, None, []) \
+            and mesh_recognise.pointed_end(radius, at_plus=not flip) \
+            and (plates or not mesh_recognise.pointed_end(radius, at_plus=flip)):   # (no fins: the one pointed end)
+        end, taken = ("the fins' end", "the end away from the fins") if plates else ("its flat end", "the pointed end")
+        against = (f"--nose {o.nose} puts the nose at {end}: leave --nose out ({taken} is taken), or give "
+                   f"--nose {'-' if o.nose == '+' else '+'}")
     frame = mesh_frame.on_centre_line(frame, st, env, radius, o.axis, warnings)
 
     # --- units: declared by the file, given, or from what the body, the fins (and --mass) measure ------------
@@ -449,6 +464,8 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
         frame, t, label, rec = _without(loose, label, frame, t, warnings, not read.watertight)
     if against and kind.what == "fin can":   # not a part: the option turned the rocket round
         kind = dataclasses.replace(kind, reasons=(f"{against} (so, it reads as a fin can with no nose cone ahead)",))
+    elif against and kind.kind == "part":    # a nose alone turned round reads as a transition: the option first
+        kind = dataclasses.replace(kind, reasons=(f"{against} (so, {kind.reasons[0]})", *kind.reasons[1:]))
     elif against:
         warnings.append(against)
     if kind.what == mesh_classify.UNROUND and tilt > AXIS_ACROSS:   # --axis across a body that is round along its own
@@ -479,6 +496,10 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
         doubt = mesh_scale.given_note(size, o.units, mesh_subject(kind.kind, kind.what))
         kind = dataclasses.replace(kind, reasons=(f"{doubt} (--units {read_as}?); read so, {kind.reasons[0]}",
                                                   *kind.reasons[1:]))
+    elif held and not o.units and kind.reasons:   # a unit declared likewise (mm numbers declared inch: 10.4 m long)
+        doubt = mesh_scale.declared_doubt(size, held, mesh_subject(kind.kind, kind.what))
+        if doubt:
+            kind = dataclasses.replace(kind, reasons=(f"{doubt}; read so, {kind.reasons[0]}", *kind.reasons[1:]))
     if kind.what == mesh_classify.UNROUND:
         # No one axis: the nose end, profile, fins and protrusions found along it are noise, not parts; only
         # the mesh's own volume, mass and CG (and the units they are in) stay.
