@@ -111,8 +111,9 @@ def test_an_implausible_declared_unit_leads_the_reasons(tmp_path):
     exploded assembly", the unit a warning below: the unit comes first."""
     path = _pulled(tmp_path, "epr1_sestava.stl", 2, 5.0, ".3mf", unit="inch", drawn_in="inch")
     (reason,) = windtunnel.load(path, material="PLA").incomplete
-    assert reason.startswith('read in the unit the file declares (unit="inch"), the rocket is 10.5 m long: check the '
-                             "units (--units mm?); read so, an exploded assembly"), reason
+    assert reason.startswith('read in the unit the file declares (unit="inch"), the rocket is 10.5 m long, but its '
+                             "size reads as mm (0.413 m): check the units (--units mm?); read so, an exploded "
+                             "assembly"), reason
 
 
 # --- launch lugs at several rolls ---------------------------------------------------------------------------------
