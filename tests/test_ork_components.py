@@ -142,6 +142,19 @@ def test_body_tube_mass_stacking_and_auto_radius(ork):
     assert body.cg == pytest.approx(0.1 + 0.125)
 
 
+@pytest.mark.parametrize("written", ["auto 0.0125", "AUTO 0.0125", "auto"])
+def test_an_auto_radius_with_its_last_value_stays_automatic(ork, written):
+    """OpenRocket 23.09+ writes an automatic radius as "auto 0.0125" (the value when saved); its loader turns
+    automatic back on (DoubleSetter's "auto", " " separator), so the tube takes the nose's 20 mm, not 12.5 mm.
+    The same for a transition's ends."""
+    tail = ("<transition><name>Tail</name><material type='bulk' density='100'>W</material><length>0.04</length>"
+            f"<thickness>0.001</thickness><shape>conical</shape><foreradius>{written}</foreradius>"
+            "<aftradius>0.01</aftradius></transition>")
+    rocket = load(ork(nose() + tube(radius=written, length=0.25) + tail))
+    assert [r for s in rocket.body for r in (s.r_fore, s.r_aft)] == pytest.approx([0, 0.02, 0.02, 0.02, 0.02, 0.01])
+    assert part(rocket, "Body").mass == pytest.approx(500 * math.pi * (0.02**2 - 0.019**2) * 0.25, rel=1e-9)
+
+
 def test_nose_shoulder_with_cap(ork):
     extra = ("<aftshoulderradius>0.019</aftshoulderradius><aftshoulderlength>0.03</aftshoulderlength>"
              "<aftshoulderthickness>0.002</aftshoulderthickness><aftshouldercapped>true</aftshouldercapped>")

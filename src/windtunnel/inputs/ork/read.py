@@ -86,7 +86,13 @@ def fin_section(m, el) -> str:
 
 
 def is_auto(el, tag: str) -> bool:
-    return (el.findtext(tag) or "").strip() == "auto"
+    """``<tag>`` is automatic: "auto", or "auto 0.0125" as OpenRocket 23.09+ writes an automatic body radius
+    (DoubleSetter with the "auto", " " separator: it sets the number, then turns automatic back on, so the
+    radius is worked out again from the neighbour). Case aside, as its equalsIgnoreCase. A field whose setter
+    has no separator (a ring's, a coupler's, tube fins') fails to parse "auto 0.01" and keeps its constructor's
+    default, automatic too."""
+    words = (el.findtext(tag) or "").split()
+    return bool(words) and words[0].lower() == "auto"
 
 
 def flag(el, tag: str, default: bool = False) -> bool:
