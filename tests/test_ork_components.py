@@ -502,6 +502,26 @@ def test_two_stage_stack_and_upper_stage(ork):
         load(path, stage=3)
 
 
+def test_a_booster_auto_radius_is_resolved_on_the_whole_rocket(ork):
+    """OpenRocket resolves an auto radius across stages, whatever is flown: the spent booster's auto tube takes
+    the sustainer tube's 20 mm ahead of it (was refused alone: "no component fore or aft of it gives a radius"),
+    not its own tail's 15 mm fore end behind it (what it found when it looked aft alone)."""
+    from windtunnel.inputs.ork.load import stack
+
+    def stage(name, comps):
+        return f"<stage><name>{name}</name><subcomponents>{comps}</subcomponents></stage>"
+    tail = ("<transition><name>Tail</name><material type='bulk' density='100'>W</material><length>0.03</length>"
+            "<thickness>0.001</thickness><shape>conical</shape><foreradius>0.015</foreradius>"
+            "<aftradius>0.01</aftradius></transition>")
+    for booster in ("", tail):
+        path = ork("", stages=stage("Sustainer", nose() + tube())
+                   + stage("Booster", tube(name="Booster tube", length=0.15, radius="auto") + booster))
+        phases, parts, _ = stack(path)
+        alone = next(s for s in parts[0].body if s.name == "Booster tube")
+        stacked = next(s for s in phases[0].body if s.name == "Booster tube")
+        assert (alone.r_fore, stacked.r_fore) == (0.02, 0.02)
+
+
 def test_unmapped_components_are_listed_with_their_treatment(ork):
     kids = ("<tubefinset><name>Tubes</name><fincount>6</fincount><axialoffset method='bottom'>0</axialoffset>"
             "<material type='bulk' density='900'>P</material><radius>auto</radius><length>0.07</length>"

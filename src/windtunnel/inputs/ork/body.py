@@ -18,16 +18,23 @@ SHAPES = {"conical": "conical", "ogive": "ogive", "ellipsoid": "ellipsoid", "pow
 CLIPPABLE = {"ogive", "ellipsoid", "power", "parabolic", "haack"}
 
 
-def stack(m, stages) -> list[tuple[Frame, list]]:
-    """Stack the nose cones, tubes and transitions of each stage into ``m.out.segments``; returns each stage's
-    frame and its (spec, segment index) pairs."""
+def stack(m, stages, every=None) -> list[tuple[Frame, list]]:
+    """Stack the nose cones, tubes and transitions of each of ``stages`` into ``m.out.segments``; returns each
+    stage's frame and its (spec, segment index) pairs. ``every``: all the design's stages, ``stages`` among
+    them: "auto" radii are resolved once on the whole rocket, as OpenRocket searches fore and aft across every
+    stage whatever is flown (SymmetricComponent.getPrevious/NextSymmetricComponent), so a spent booster's auto
+    tube takes the sustainer's radius ahead of it, and each piece has the radii the stack has."""
+    every = stages if every is None else every
+    whole = [body_spec(m, comp) for st in every for comp in kids(st) if comp.tag in BODY_TAGS]
+    resolve_auto_radii(m, whole)
+    resolved = {id(spec["el"]): spec for spec in whole}
     specs, stage_of = [], []
     x = 0.0
     for index, st in enumerate(stages):
         for comp in kids(st):
             if comp.tag not in BODY_TAGS:
                 continue
-            spec = body_spec(m, comp)
+            spec = resolved[id(comp)]
             method, value = m.placement(comp)
             if method not in ("", "after") or abs(value) > 1e-9:   # RocketComponent.setAfter: offset 0, always
                 m.say(f"{name_of(comp)}: a body component placed '{method} {value:g} m'; stacked right after the "
@@ -36,7 +43,6 @@ def stack(m, stages) -> list[tuple[Frame, list]]:
             x += spec["length"]
             specs.append(spec)
             stage_of.append(index)
-    resolve_auto_radii(m, specs)
     for spec in specs:
         _airframe_width(m, spec)
     frames: list[tuple[Frame, list]] = []

@@ -142,7 +142,7 @@ class Mapper(Reader):
                          "rocket, yet counts as a stage, as in OpenRocket (delete it there if it is not meant)")
         if self.chosen is not None and self.motor_overrides:
             self.chosen = replace(self.chosen, replaced=tuple(sorted(self.motor_overrides)))
-        frames = ork_body.stack(self, chosen)
+        frames = ork_body.stack(self, chosen, stages)
         if not self.out.segments:
             raise InputError(self.file, "rocket", "has no nose cone, body tube or transition")
         # A bare tube forward: no margin of the rocket (open_front), the rule of every input. A spent
