@@ -327,7 +327,8 @@ def analyze(rocket: Rocket, mach: float = 0.3, cg: float | None = None,
             "the burnout CG is not known (the mass is missing)" if rocket.mass_only
             else "the burnout CG is not known (the mass is only assumed)" if rocket.mass_assumed
             else "the burnout CG is shifted by the computed motor burn"))
-    if rocket.motor is None and not rocket.motors_missing:   # a motor not flown: its reason in incomplete says so
+    if rocket.motor is None and not rocket.motors_missing and not rocket.unlit:   # (a motor not flown: its reason
+        # in incomplete says so; none lit on the pad: the motor check says so)
         warnings.append(f"no motor in the design (add one: {rocket.motor_advice}): the launch and burnout "
                         "states are the same")
     every_fin = list(rocket.fins) + [f for pod in rocket.pods for f in pod.fins]

@@ -885,6 +885,8 @@ def _motor(a, rail, rail_length: float) -> list[Check]:
         return _not_flown("not flown", "a rocket's mass",
                           f"The {rocket.motor.motor.designation} is not flown: its mass is only assumed "
                           f"({MASS_ASSUMED}), so {NOT_CHECKED}; {MASS_REMEDY}.")
+    if rocket.motor is None and rocket.unlit:   # OpenRocket flies nothing: no go, not a flight of another rocket
+        return [Check("motor", "fail", "none lit", "one lit at launch", None, None, "", _sentence(rocket.unlit))]
     if rocket.motor is None:
         return _not_flown("none", "a motor", f"No motor in the design: {NOT_CHECKED} (add one: "
                                              f"{rocket.motor_advice}).")

@@ -18,8 +18,10 @@ def each(n: int, load_stage, analyse, full=None) -> list:
     Rocket of stages 1…k (k = n: the whole stack); ``full``: the full stack's Analysis when already made."""
     if n < 2:
         return []
-    return [(label(k, n), full if k == n and full is not None else analyse(load_stage(k)))
-            for k in range(n, 0, -1)]
+    top = full if full is not None else analyse(load_stage(n))
+    if top.rocket.unlit:   # no motor lights on the pad (Rocket.unlit): nothing separates, no upper stage flies
+        return []
+    return [(label(n, n), top)] + [(label(k, n), analyse(load_stage(k))) for k in range(n - 1, 0, -1)]
 
 
 def static(mach: float, min_margin: float, max_margin: float, margins_only: bool = False):

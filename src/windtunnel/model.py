@@ -715,6 +715,10 @@ class Rocket:
     drag_overrides: tuple[DragOverride, ...] = ()
     # The OpenRocket motor configuration this rocket is (an .ork's; None for other inputs or a file of none)
     motor_configuration: MotorConfiguration | None = None
+    # Why no motor lights on the pad in that configuration (an .ork's upper-stage motor waiting for a booster with
+    # none: ork/staging.unlit_on_pad); "" when one does. Its motors are then carried (``unlit_motors``), none burns,
+    # and it is no go: OpenRocket flies nothing.
+    unlit: str = ""
     # Results of pure functions of this rocket that one assessment asks more than once (its structure's mass parts,
     # for analyze and its flights; Barrowman at the rail exit's Mach), kept with it (``kept.on``); a rocket made
     # from it by ``replace`` starts with none.
@@ -765,8 +769,9 @@ class Rocket:
 
     @property
     def no_motor_words(self) -> str:
-        """How the views say there is no motor: none in the design, or one it names that was not found."""
-        return " and ".join(self.motors_missing) or "no motor in the design"
+        """How the views say there is no motor: none in the design, one it names that was not found, or none lit
+        on the pad (``unlit``)."""
+        return self.unlit or " and ".join(self.motors_missing) or "no motor in the design"
 
     @property
     def configuration_words(self) -> str:

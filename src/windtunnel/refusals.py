@@ -31,6 +31,8 @@ def no_flight(rocket) -> tuple[str, str] | None:
         return no_body(rocket, "fly")
     # Each "FIELD: what is wrong, and a flight needs it: why (and what to give)": the field said once.
     if rocket.motor is None:
+        if rocket.unlit:   # its motors are there, none lit on the pad: OpenRocket flies nothing either
+            return "ignition", rocket.unlit
         if rocket.motors_missing:
             return "motor", f"{named_motors(rocket)}, and a flight needs its thrust curve: give --motor FILE.eng"
         return "motor", f"none, and a flight needs one: add {rocket.where_a_motor_goes}, or --motor"

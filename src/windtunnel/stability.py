@@ -38,6 +38,8 @@ def launch_state(rocket) -> str:
     Rocket.cg_measured) it is at launch, a motor known or not: that CG is of the rocket ready to fly, its motor in."""
     if rocket.motor is not None or rocket.cg_measured:
         return "at launch"
+    if rocket.unlit:   # its motors carried, none lit (Rocket.unlit)
+        return "on the pad, unlit"
     return "without its motor" if rocket.motors_missing else "without a motor"
 
 

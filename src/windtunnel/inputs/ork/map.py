@@ -31,7 +31,7 @@ from .elements import keep_the_last, name_unread
 from .fins import FIN_TAGS
 from .overrides import POD_TAGS
 from .read import Frame, Reader, kids, name_of
-from .staging import stage_events_of
+from .staging import stage_events, stage_events_of, unlit_on_pad
 
 # Components placed inside a parent, mapped by fn(mapper, el, frame, stage_index, sibling inner tubes).
 HANDLERS = {
@@ -108,6 +108,7 @@ class Mapper(Reader):
                                                    f"give 1–{len(stages)}")
         self.chosen = ork_motor.choose_configuration(self, rocket_el, self.wanted_config)
         self.config = None if self.chosen is None else self.chosen.configid or None
+        on_pad = stage is None and alone is None   # the configuration as it launches, not a stage flown on
         stage, last = self._active_stages(stages, stage, alone)
         chosen = stages if stage is None else stages[:stage]
         self.below = tuple(n < last for n in range(1, len(chosen) + 1))
@@ -168,7 +169,8 @@ class Mapper(Reader):
         if len(chosen) > 1:   # two "Trapezoidal Fin Set" rows told apart, as a design file's stack names them
             self._name_with_stage(stage_parts)
         ork_overrides.rocket_level(self, rocket_el, whole=len(chosen) == len(stages))
-        motor = ork_motor.choose_motor(self)
+        unlit = self._unlit_on_pad(len(chosen)) if on_pad else ""
+        motor = ork_motor.choose_motor(self, carried=bool(unlit))
         recovery, drogue = ork_recovery.choose_recovery(self)
         name = (rocket_el.findtext("name") or "OpenRocket design").strip()
         if alone is not None:
@@ -197,12 +199,21 @@ class Mapper(Reader):
                         unlit_motors=self.out.unlit_motors, pod_motors=tuple(self.out.pod_motors),
                         unopened=tuple(n for i, n in self.out.unopened if i == 0),
                         drag_overrides=tuple(DragOverride(name, cd) for _, name, cd in self.drag_overrides),
-                        motor_configuration=self.chosen)
+                        motor_configuration=self.chosen, unlit=unlit)
         if mass_mod.combine(mass_mod.structure_parts(rocket)).mass <= 0:   # a CG at the nose tip, or the motor's
             self.mass_missing("no part of the airframe has mass in the file (each material's density or "
                               f"mass override is 0), {AIRFRAME_CG_MISSING}: give the parts their materials")
         return replace(rocket, incomplete=tuple(self.incomplete), motors_missing=tuple(self.motors_missing),
                        mass_only=tuple(self.mass_only))
+
+    def _unlit_on_pad(self, flown: int) -> str:
+        """Why none of the motors of the ``flown`` stages lights on the pad (``staging.unlit_on_pad``); "" if one
+        does."""
+        events = stage_events(self.root, self.config, self.file)[:flown]
+        # a stage's motor in the file (one not found too: its stage has a motor) or given with --motor
+        motors = {k: "motor" for k, ev in enumerate(events) if ev["ignition"] is not None}
+        motors.update((k, mount.motor.designation) for k, mount, _ in self.out.motors)
+        return unlit_on_pad(events, sorted(motors.items()), self.chosen.name if self.chosen is not None else "")
 
     def _active_stages(self, stages, stage: int | None, alone: int | None) -> tuple[int | None, int]:
         """(the stages 1…N to map, None: all; the stages OpenRocket flies, 1…last). A configuration that switches

@@ -423,10 +423,15 @@ def _clustered(motor: Motor, count: int) -> Motor:
                    mass_curve=None if motor.mass_curve is None else tuple(x * count for x in motor.mass_curve))
 
 
-def choose_motor(m) -> MotorMount | None:
-    """The first motor to burn (the lowest stage's) is the model's motor; later ones are fixed masses."""
+def choose_motor(m, carried: bool = False) -> MotorMount | None:
+    """The first motor to burn (the lowest stage's) is the model's motor; later ones are fixed masses.
+    ``carried``: none lights on the pad (``staging.unlit_on_pad``): every one is a fixed mass, none burns."""
     found = sorted(m.out.motors, key=lambda item: -item[0])
     if not found:
+        return None
+    if carried:
+        m.out.masses += [unlit_motor(mount, name, "")[0] for _, mount, name in found]
+        m.out.unlit_motors = tuple(mount for _, mount, _ in found)
         return None
     (_, mount, mount_name), rest = found[0], found[1:]
     for index, other, other_name in rest:

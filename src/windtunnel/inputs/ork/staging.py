@@ -50,3 +50,32 @@ def stage_events(root, config: str | None, file: str = "") -> list[dict]:
                     "separation": stage_events_of(st, config, file),
                     "ignition": ignition})
     return out
+
+
+# When each ignition event lights a motor, as OpenRocket's IgnitionEvent has it: AUTOMATIC is LAUNCH in the bottom
+# active stage (AxialStage.isLaunchStage: Rocket.getBottomCoreStage(config)) and EJECTION_CHARGE anywhere else;
+# EJECTION_CHARGE and BURNOUT wait for the stage below's charge or burnout; only LAUNCH lights on the pad.
+_WAITS = {"automatic": "automatically, which above the bottom stage waits for the ejection charge of the stage below",
+          "ejection": "at the ejection charge of the stage below", "burnout": "at the burnout of the stage below",
+          "never": "never"}
+
+
+def unlit_on_pad(events: list[dict], motors: list[tuple[int, str]], configuration: str = "") -> str:
+    """Why no motor lights on the pad ("" when one does, or there is none): ``events`` the flown stages'
+    (``stage_events``, the bottom stage last), ``motors`` (stage index, designation) of each motor in them.
+    OpenRocket then lights nothing and flies nothing (BasicEventSimulationEngine: "No motors ignited")."""
+    bottom = len(events) - 1
+
+    def event(k: int) -> str:
+        return (events[k]["ignition"] or ("automatic", 0.0))[0]
+    if not motors or any(event(k) == "launch" or event(k) == "automatic" and k == bottom for k, _ in motors):
+        return ""
+    named = "; ".join(f"the {designation} in '{events[k]['name']}' ignites {_WAITS.get(event(k), 'at ' + event(k))}"
+                      for k, designation in motors)
+    empty = bottom not in {k for k, _ in motors}
+    fix = (f"give '{events[bottom]['name']}' a motor, switch it off in this configuration, or set an ignition to "
+           "launch" if empty else "set its ignition to automatic or launch")
+    where = f" in {configuration}" if configuration else ""
+    below = f" ('{events[bottom]['name']}', the bottom stage, has none)" if empty else ""
+    return (f"no motor lights on the pad{where}{below}: {named}, so OpenRocket lights nothing and flies nothing "
+            f"(\"No motors ignited\"); {fix}")
