@@ -213,6 +213,28 @@ def test_a_stored_simulation_of_another_version_of_the_design_is_asked_about(tmp
     def lines(p):
         return compare_with_openrocket(analyze(load(p))).extras["openrocket_lines"]
     said = [line for line in lines(path) if "earlier version of the design" in line]
-    assert len(said) == 1 and said[0].startswith("  the masses differ by +2"), said
+    assert len(said) == 1 and said[0].startswith("  the stored run differs from this design more than the two "
+                                                 "models do (the masses by +2"), said
     for f in FILES:
         assert not [line for line in lines(f) if "earlier version" in line], f
+
+
+def test_a_stored_simulation_far_off_in_cp_margin_and_apogee_is_asked_about(tmp_path):
+    """The simple model rocket's fins moved 200 mm forward after its run was stored: the masses agree, but its CP,
+    margin and apogee do not, far past what the two models differ by (the ork tester's: CP −103 mm, −3.57 cal,
+    −92 %); the question was asked only of the masses. Now one line names each."""
+    import xml.etree.ElementTree as ET
+
+    from windtunnel.inputs.ork import container
+    root = container.parse(DATA / "a-simple-model-rocket.ork")
+    fins = next(root.iter("trapezoidfinset"))
+    offset = fins.find("axialoffset")
+    offset.text = str(float(offset.text) - 0.2)
+    fins.find("position").text = offset.text
+    path = tmp_path / "edited.ork"
+    path.write_text(ET.tostring(root, encoding="unicode"), encoding="utf-8")
+    said = [line for line in compare_with_openrocket(analyze(load(path))).extras["openrocket_lines"]
+            if "earlier version of the design" in line]
+    assert len(said) == 1, said
+    assert all(f"the {what} by -" in said[0] for what in ("CP at α", "margin at α", "apogee")), said
+    assert "masses" not in said[0]

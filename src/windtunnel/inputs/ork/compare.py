@@ -157,6 +157,30 @@ def _calibers(values: dict) -> dict:
 # on the two-stage's first point): past this share a stored simulation is more likely of another version of the
 # design (a file edited since, its results kept: a 16 g nose weight added read "mass +16.4 g" with no word).
 STALE_MASS = 0.05
+# Past these the same question is asked of the CP at the stored α (share of the length), the margin there (calibers)
+# and the apogee (share of OpenRocket's): the reference files agree within 0.7 %, 0.12 cal and 1.1 % (2.7 % for an
+# outdated run's summary); fins moved forward after the run read CP −103 mm, margin −3.57 cal, apogee −92 % unasked.
+STALE_CP, STALE_MARGIN, STALE_APOGEE = 0.05, 0.5, 0.2
+STALE_QUESTION = ("is the stored simulation of an earlier version of the design? (OpenRocket keeps a simulation's "
+                  "results, marked up to date, until it is run again)")
+
+
+def stale_line(found: list[str]) -> list[str]:
+    """The one line asking whether the stored run is of another version of the design, naming each disagreement
+    ``found`` past what the two models differ by ("the masses by +49 %"); none when nothing is found."""
+    if not found:
+        return []
+    return [f"  the stored run differs from this design more than the two models do ({'; '.join(found)}): "
+            + STALE_QUESTION]
+
+
+def apogee_gap(flight: dict | None) -> list[str]:
+    """The apogee's disagreement past STALE_APOGEE, as ``stale_line`` names it (none: not flown, or within it)."""
+    ours, theirs = ((flight or {}).get(side) or {} for side in ("ours", "openrocket"))
+    mine, other = ours.get("apogee_altitude"), theirs.get("apogee_altitude")
+    if not mine or not other or abs(mine - other) <= STALE_APOGEE * other:
+        return []
+    return [f"the apogee by {100 * (mine - other) / other:+.0f} %"]
 
 
 def compare_with_openrocket(result: Analysis, config: str | None = None) -> Analysis:
@@ -184,7 +208,7 @@ def compare_with_openrocket(result: Analysis, config: str | None = None) -> Anal
         name = (kept.findtext("name") or "").strip()
         flight, flown = flight_comparison(rocket, root, name, config, wanted, stage)
         data = {"simulation": name, "status": kept.get("status", ""), "summary_only": True, "flight": flight}
-        lines += [_no_point(root, config, flown=bool(flown)), *flown]
+        lines += [_no_point(root, config, flown=bool(flown)), *flown, *stale_line(apogee_gap(flight))]
         return replace(result, extras={**result.extras, "openrocket": data, "openrocket_lines": lines})
     d, length = rocket.reference_diameter, rocket.length
     props = mass_mod.at_time(rocket, point["since_ignition"])
@@ -239,10 +263,15 @@ def compare_with_openrocket(result: Analysis, config: str | None = None) -> Anal
         row("mass (same time)", ours["mass"], theirs["mass"], "mass" not in unassessed, "g", mm, ".1f", 10, 8)
     lines.append(f"  OpenRocket's stored CP and margin are at the flight's α ({a_deg:.1f}°): compare the 'at α' rows; "
                  "the α 0 rows are the Barrowman values the verdict uses")
+    found = []   # what disagrees more than the two models do (stale_line)
     if "mass" in theirs and "mass" not in unassessed and abs(diff["mass"]) > STALE_MASS * theirs["mass"]:
-        lines.append(f"  the masses differ by {100 * diff['mass'] / theirs['mass']:+.0f} %, more than the two models "
-                     "do: is the stored simulation of an earlier version of the design? (OpenRocket keeps a "
-                     "simulation's results, marked up to date, until it is run again)")
+        found.append(f"the masses by {100 * diff['mass'] / theirs['mass']:+.0f} %")
+    if "cp" not in unassessed and abs(cp_at - theirs["cp"]) > STALE_CP * length:
+        gap = cp_at - theirs["cp"]
+        found.append(f"the CP at α by {gap * mm:+.1f} mm, {100 * gap / length:+.0f} % of the length")
+    if "margin" in theirs and "margin_cal" not in unassessed and \
+            abs(ours["margin_at_alpha"] - theirs["margin"]) > STALE_MARGIN:
+        found.append(f"the margin at α by {ours['margin_at_alpha'] - theirs['margin']:+.2f} cal")
     from .stored_flight import flight_comparison, mass_at_odds, simulation_named
     odds, said = mass_at_odds(simulation_named(root, point["simulation"], config), rocket)
     data["stored_mass_at_odds"] = odds
@@ -254,5 +283,5 @@ def compare_with_openrocket(result: Analysis, config: str | None = None) -> Anal
         lines.append(f"  1- or 2-fin sets: our α = 0 CP is at the least stable roll ({math.degrees(aero0.roll):.0f}°); "
                      "the 'at α' and body-lift lines are at OpenRocket's unrolled flight (roll 0°)")
     data["flight"], flown = flight_comparison(rocket, root, point["simulation"], config, wanted, stage)
-    lines += flown
+    lines += flown + stale_line(found + apogee_gap(data["flight"]))
     return replace(result, extras={**result.extras, "openrocket": data, "openrocket_lines": lines})
