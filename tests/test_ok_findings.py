@@ -48,3 +48,34 @@ def test_a_motor_lit_at_launch_flies(tmp_path, ignition, booster_motor):
     """One set to ignite at launch lights on the pad in any stage; an automatic one in the bottom stage does."""
     rocket = load(_two_stage(tmp_path, ignition, booster_motor))
     assert rocket.unlit == "" and rocket.motor is not None
+
+
+def test_tube_fins_with_no_radius_say_the_automatic_one_used(tmp_path):
+    """TubeFinSet's constructor is automatic: six tubes on a 20 mm body touch each other and it at
+    r = R sin(π/6)/(1 − sin(π/6)) = 20 mm; the file naming none was said only as an unknown <outerradius>."""
+    fins = ("<tubefinset><name>Tubes</name><fincount>6</fincount><axialoffset method='bottom'>0</axialoffset>"
+            "<material type='bulk' density='900'>P</material><outerradius>0.01</outerradius><length>0.07</length>"
+            "<thickness>0.0004</thickness></tubefinset>")
+    path = tmp_path / "tubes.ork"
+    path.write_text(ork_xml(nose() + tube(children=fins)), encoding="utf-8")
+    rocket = load(path)
+    assert rocket.tube_fins[0].outer_radius == pytest.approx(0.02)
+    assert "Tubes: no <radius> in the file; OpenRocket's automatic radius used, 20.0 mm (the tubes touching each " \
+           "other and the body)" in rocket.warnings
+
+
+def test_a_pods_offset_is_said_in_tenths_of_a_millimetre(tmp_path):
+    from test_ork_stored_flights import POD, sparse_xml
+    path = tmp_path / "pods.ork"
+    path.write_text(sparse_xml(POD.format(count=1, offset=0.0744982)), encoding="utf-8")
+    said = [r for r in load(path).incomplete if "off the axis" in r]
+    assert said and "one pod 74.5 mm off the axis" in said[0]   # was 74.4982 mm
+
+
+def test_an_option_of_another_command_names_that_command(run_cli):
+    code, _, err = run_cli("fly", "--compare")
+    assert code == 2
+    assert "No such option '--compare' for 'windtunnel fly': it is an option of 'windtunnel analyze'" in err
+    assert "--temperature" not in err   # (click's nearest spelling: "Did you mean '--temperature'?")
+    _, _, err = run_cli("fly", "--temprature", "3")
+    assert "Did you mean '--temperature'?" in err   # a slip of one of its own options: click's suggestion stays

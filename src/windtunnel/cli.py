@@ -196,7 +196,7 @@ def _run(argv) -> None:
         sys.exit(0)
     except click.UsageError as exc:     # one line, as for every other mistake (click prints four)
         where = exc.ctx.command_path if exc.ctx is not None else "windtunnel"
-        typed, message = _click_path(exc.format_message())
+        typed, message = _click_path(_elsewhere(exc) or exc.format_message())
         click.echo(f"windtunnel: error: {printable(message, 500)}{_comma_hint(message, typed)} "
                    f"(see '{where} --help')", err=True)
         sys.exit(exc.exit_code)
@@ -211,6 +211,23 @@ def _run(argv) -> None:
         click.echo(f"windtunnel: internal error (a bug in windtunnel, not a verdict on the rocket): please report it "
                    f"with the traceback above; exit code {INTERNAL_ERROR}", err=True)
         sys.exit(INTERNAL_ERROR)
+
+
+def _elsewhere(exc) -> str | None:
+    """click's "No such option" for an option other commands have, as that: "fly --compare" was met with "Did you
+    mean '--temperature'?", where analyze has it. None for any other mistake, or an option no command has."""
+    if not isinstance(exc, click.NoSuchOption) or exc.ctx is None:
+        return None
+    name, top = exc.option_name, exc.ctx.find_root()
+    if not isinstance(top.command, click.Group):
+        return None
+    commands = [(n, top.command.get_command(top, n)) for n in top.command.list_commands(top)]   # (on this error only)
+    owners = [n for n, c in commands if c is not None and n != exc.ctx.info_name
+              and any(name in p.opts or name in p.secondary_opts for p in c.params)]
+    if not owners:
+        return None
+    said = " and ".join(f"'windtunnel {n}'" for n in owners)
+    return f"No such option '{name}' for '{exc.ctx.command_path}': it is an option of {said}"
 
 
 def _click_path(message: str) -> tuple[str | None, str]:

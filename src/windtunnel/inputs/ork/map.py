@@ -419,7 +419,7 @@ class Mapper(Reader):
         self.motors_missing += sub.motors_missing
         if not fired and (sub.out.motors or sub.motors_missing):
             why = "side boosters are not modelled" if el.tag != "podset" else \
-                f"one pod {1000 * offset:g} mm off the axis pushes the rocket sideways"
+                f"one pod {round(1000 * offset, 1):g} mm off the axis pushes the rocket sideways"
             self.warnings.append(f"{name}: the motors in a {el.tag} are not fired ({why}); counted as mass only")
             self.incomplete.append(f"{name}: the motors of its {el.tag} are not modelled ({why})")
         if el.tag != "podset":

@@ -238,6 +238,9 @@ def tube_fins(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, float
     if is_auto(el, "radius") or el.find("radius") is None:
         s = math.sin(math.pi / count) if count > 2 else 1.0
         ro = r_body * s / (1 - s) if count > 2 and s < 1 else r_body
+        if el.find("radius") is None:   # TubeFinSet's constructor: automatic (autoRadius = true)
+            m.say(f"{name}: no <radius> in the file; OpenRocket's automatic radius used, {1000 * ro:.1f} mm ("
+                  + ("the tubes touching each other and the body)" if count > 2 else "the body's)"))
     else:
         ro = m.length(el, "radius", r_body)
     ri = max(ro - m.length(el, "thickness", 0.0), 0.0)
