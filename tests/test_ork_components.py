@@ -142,6 +142,19 @@ def test_body_tube_mass_stacking_and_auto_radius(ork):
     assert body.cg == pytest.approx(0.1 + 0.125)
 
 
+@pytest.mark.parametrize("written", ["auto 0.0125", "AUTO 0.0125", "auto"])
+def test_an_auto_radius_with_its_last_value_stays_automatic(ork, written):
+    """OpenRocket 23.09+ writes an automatic radius as "auto 0.0125" (the value when saved); its loader turns
+    automatic back on (DoubleSetter's "auto", " " separator), so the tube takes the nose's 20 mm, not 12.5 mm.
+    The same for a transition's ends."""
+    tail = ("<transition><name>Tail</name><material type='bulk' density='100'>W</material><length>0.04</length>"
+            f"<thickness>0.001</thickness><shape>conical</shape><foreradius>{written}</foreradius>"
+            "<aftradius>0.01</aftradius></transition>")
+    rocket = load(ork(nose() + tube(radius=written, length=0.25) + tail))
+    assert [r for s in rocket.body for r in (s.r_fore, s.r_aft)] == pytest.approx([0, 0.02, 0.02, 0.02, 0.02, 0.01])
+    assert part(rocket, "Body").mass == pytest.approx(500 * math.pi * (0.02**2 - 0.019**2) * 0.25, rel=1e-9)
+
+
 def test_nose_shoulder_with_cap(ork):
     extra = ("<aftshoulderradius>0.019</aftshoulderradius><aftshoulderlength>0.03</aftshoulderlength>"
              "<aftshoulderthickness>0.002</aftshoulderthickness><aftshouldercapped>true</aftshouldercapped>")
@@ -487,6 +500,26 @@ def test_two_stage_stack_and_upper_stage(ork):
     assert "stage 1 of 2" in top.name
     with pytest.raises(InputError, match="2 stage"):
         load(path, stage=3)
+
+
+def test_a_booster_auto_radius_is_resolved_on_the_whole_rocket(ork):
+    """OpenRocket resolves an auto radius across stages, whatever is flown: the spent booster's auto tube takes
+    the sustainer tube's 20 mm ahead of it (was refused alone: "no component fore or aft of it gives a radius"),
+    not its own tail's 15 mm fore end behind it (what it found when it looked aft alone)."""
+    from windtunnel.inputs.ork.load import stack
+
+    def stage(name, comps):
+        return f"<stage><name>{name}</name><subcomponents>{comps}</subcomponents></stage>"
+    tail = ("<transition><name>Tail</name><material type='bulk' density='100'>W</material><length>0.03</length>"
+            "<thickness>0.001</thickness><shape>conical</shape><foreradius>0.015</foreradius>"
+            "<aftradius>0.01</aftradius></transition>")
+    for booster in ("", tail):
+        path = ork("", stages=stage("Sustainer", nose() + tube())
+                   + stage("Booster", tube(name="Booster tube", length=0.15, radius="auto") + booster))
+        phases, parts, _ = stack(path)
+        alone = next(s for s in parts[0].body if s.name == "Booster tube")
+        stacked = next(s for s in phases[0].body if s.name == "Booster tube")
+        assert (alone.r_fore, stacked.r_fore) == (0.02, 0.02)
 
 
 def test_unmapped_components_are_listed_with_their_treatment(ork):
