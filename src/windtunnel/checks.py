@@ -1035,6 +1035,7 @@ def _spent_stages(a, staged) -> list[Check]:
     classifies it. No stability verdict: a spent booster tumbles, or falls under its own recovery; what is
     checked is that it lands safely."""
     from .flight import spent
+    from .present.spent_stage import unopened_why
     out, n = [], len(staged.phases) + 1
     parts = staged.spent_parts or (None,) * len(staged.phases)
     for k, (p, (_, f, _), how, part) in enumerate(zip(staged.phases, staged.dropped, staged.descents, parts)):
@@ -1052,8 +1053,10 @@ def _spent_stages(a, staged) -> list[Check]:
                              f"{land:.1f} m/s ({spent.TUMBLE_BASIS})"
                              + (": fast enough to damage it on landing; a streamer slows it." if fast else ".")))
         elif how.kind == spent.UNOPENED:
+            why = unopened_why(part)   # a plugged motor: nothing fires it
             out.append(Check(name, "fail", "none", "before landing", None, None, "",
-                             f"{who}'s recovery never deploys: it hits the ground at {land:.0f} m/s."))
+                             f"{who}'s recovery never deploys: it hits the ground at {land:.0f} m/s"
+                             + (f". {why[0].upper()}{why[1:]}." if why else ".")))
         else:
             fast = max([f.deployment_speed or 0.0] + ([f.main_deployment.speed] if f.main_deployment else []))
             low = opening_height(part, f, f"{who.lower()}'s") if part is not None else None

@@ -467,6 +467,17 @@ class MotorMount:
         return f"motor {self.motor.designation}" + (f" ({self.owner})" if self.owner else "")
 
     @property
+    def sold_name(self) -> str:
+        """The motor as sold and as flown: "C6-3", "K550W-P" (plugged: no ejection charge), "H128W-14A drilled to
+        8 s" (an adjustable delay, ``Motor.adjustable``, drilled shorter), "J350W" (no delay given)."""
+        d, m = self.motor.designation, self.motor
+        if self.delay is None:
+            return f"{d}-P" if m.delays == ("P",) and not d.upper().endswith("-P") else d
+        if m.adjustable is not None:
+            return f"{d}-{m.adjustable:g}A" + (f" drilled to {self.delay:g} s" if self.delay < m.adjustable else "")
+        return f"{d}-{self.delay:g}"
+
+    @property
     def each(self) -> str:
         """The designation of one of its ``count`` motors ("G80" of a cluster's "3×G80")."""
         prefix = f"{self.count}×"

@@ -277,7 +277,7 @@ def render(path: Path, stack, launch, staged, plot_path=None, cds=None, in_wind=
         lines.append(f"  {p.stage} (spent, on its own from {p.separation.time:.2f} s)")
         lines.append(f"    {spent_stage.climb(d, how, off)}")
         lines.append(f"    {spent_stage.descent(d, how, off, part)}")
-        notes += [f"the spent {p.stage}: {w}" for w in spent_stage.safety_notes(d, how)]
+        notes += [f"the spent {p.stage}: {w}" for w in spent_stage.safety_notes(d, how, part)]
     lines += ([""] + [f"  warning: {w}" for w in dict.fromkeys(notes)]) if notes else []   # (single-stage fly's)
     return "\n".join(lines)
 

@@ -69,6 +69,27 @@ def _unknown_seconds(motor) -> bool:
     return untimed(motor.delays) or unlisted(motor)
 
 
+def plugged_charge(rocket: Rocket) -> bool:
+    """Whether ``rocket``'s motor fires no charge: no delay given and none it is made with (sold or flown plugged,
+    "K550W-P"), nor one whose seconds are merely unknown (``untimed_charge``). A device left on its charge then
+    never opens."""
+    motor = rocket.motor
+    return motor is not None and motor.delay is None and not numeric_delays(motor.motor) and \
+        not _unknown_seconds(motor.motor)
+
+
+def plugged_fix(rocket: Rocket, who: str = "recovery", table: str | None = None) -> str:
+    """"the K550W-P is plugged, with no ejection charge to fire the recovery; for an altimeter or a timer set
+    deploy = "apogee" in its [recovery]": why a device on the motor's charge (``who``: "drogue") never opens, and
+    the field that gives it electronics (``table``: the design's table holding it; an .ork's is its deployment
+    event)."""
+    said = f"the {rocket.motor.sold_name} is plugged, with no ejection charge to fire the {who}"
+    if rocket.source.lower().endswith(".ork"):
+        return f"{said}; for an altimeter or a timer set its deployment event to apogee in the .ork"
+    table = table or ("[[recovery]]" if rocket.drogue is not None else "[recovery]")
+    return f'{said}; for an altimeter or a timer set deploy = "apogee" in its {table}'
+
+
 def untimed_sentence(motor) -> str:
     """What ``untimed_charge`` leaves unjudged, and what to give."""
     which = f"delays are AeroTech's {delays_text(motor.delays)}" if untimed(motor.delays) else \

@@ -21,7 +21,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from .ejection import first_event
+from .ejection import first_event, plugged_charge
 from .tumble import tumble_cds
 
 TUMBLES, NOSE_FIRST, RECOVERY, UNOPENED = "tumbles", "nose_first", "recovery", "unopened"
@@ -66,10 +66,13 @@ def fly_spent_steps(part, launch, drag, start, landing_only: bool = False):
         flight = yield from fly_steps(part, launch, vehicle=v, eject="apogee", method="rigid", start=start,
                                       descent_cds=cds, recovery_only=landing_only, nose_first=True, body=flown)
         return flight, SpentDescent(TUMBLES, False, flight.descent_rate, cds)
-    # Its recovery's own event (apogee), else its motor's charge, else at apogee.
+    # Its recovery's own event (apogee), else its motor's charge: none from a plugged motor ("H180W-P": the
+    # device never opens, it comes in ballistic), else at apogee (a charge whose seconds are not known).
     by_motor = part.motor is not None and part.motor.delay is not None
     deploys_at_apogee = part.recovery is not None and first_event(part) == "apogee"
     mode = "delay" if by_motor and not deploys_at_apogee else "apogee"
+    if part.recovery is not None and not deploys_at_apogee and plugged_charge(part):
+        mode = "none"
     flight = yield from fly_steps(part, launch, vehicle=v, eject=mode,
                                   delay=part.motor.delay if mode == "delay" else None, method="rigid", start=start,
                                   recovery_only=landing_only, nose_first=not stable, body=flown)

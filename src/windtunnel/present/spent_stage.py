@@ -43,15 +43,29 @@ def descent(flight, how, offset: float, part=None) -> str:
             f"{where}")
 
 
-def safety_notes(flight, how) -> list[str]:
-    """The warnings about a spent stage that matter on the field (each without its name)."""
+def unopened_why(part) -> str:
+    """Why a spent stage's device left on its motor's charge never opens where that motor fires none (the
+    "H180W-P"), and the field that gives it electronics, as a clause after a colon or a semicolon; "" otherwise
+    (its charge fires after it has landed: the H180W-14's)."""
+    from ..flight.ejection import first_event, plugged_charge, plugged_fix
+    if part is None or part.recovery is None or first_event(part) == "apogee" or not plugged_charge(part):
+        return ""
+    table = "[[stage.recovery]]" if part.drogue is not None else "[stage.recovery]"
+    return plugged_fix(part, "drogue" if part.drogue is not None else "recovery", table)
+
+
+def safety_notes(flight, how, part=None) -> list[str]:
+    """The warnings about a spent stage that matter on the field (each without its name); ``part``: its Rocket
+    (why its recovery never opens)."""
     from ..flight import spent
     from ..flight.results import DEPLOYMENT_SPEED_WARNING
     if how.kind == spent.NOSE_FIRST:
         return [f"stable on its own with no recovery device: it can come down nose first at "
                 f"{how.landing_speed:.0f} m/s; give it a streamer or a parachute, or let it tumble"]
     if how.kind == spent.UNOPENED:
-        return [f"its recovery never deploys: it hits the ground at {how.landing_speed:.0f} m/s"]
+        why = unopened_why(part)
+        return [f"its recovery never deploys: it hits the ground at {how.landing_speed:.0f} m/s"
+                + (f"; {why}" if why else "")]
     from ..checks import DESCENT_WARN
     notes = []
     if how.kind == spent.TUMBLES and how.landing_speed > DESCENT_WARN:   # as analyze's spent_stage_K warns
@@ -83,6 +97,6 @@ def lines(staged) -> list[str]:
     out = []
     parts = staged.spent_parts or (None,) * len(staged.phases)
     for p, (_, f, off), d, part in zip(staged.phases, staged.dropped, staged.descents, parts):
-        notes = "".join(f"; {n}" for n in safety_notes(f, d))
+        notes = "".join(f"; {n}" for n in safety_notes(f, d, part))
         out.append(f"the spent {p.stage} {climb(f, d, off)}; {descent(f, d, off, part)}{notes}")
     return out
