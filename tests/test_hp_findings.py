@@ -131,10 +131,159 @@ def test_a_plugged_booster_s_parachute_on_its_charge_never_opens(write_design, r
     path = write_design(TWO_STAGE)
     check, ready = _check(run_cli, path, "spent_stage_2")
     assert check["status"] == "fail" and ready == "no-go"
-    assert "The H180W-P is plugged" in check["message"] and 'deploy = "apogee" in its [stage.recovery]' in \
+    assert "The H180W-P is plugged" in check["message"] and 'the recovery\'s deploy = "apogee" (its [stage.recovery])' in \
         check["message"]
     dropped = json.loads(run_cli("fly", path, "--json")[1])["flight"]["dropped"][0]
     assert dropped["descent"] == "unopened" and dropped["ejection"] is None
     electronics = write_design(TWO_STAGE.replace("diameter = 610", 'diameter = 610\ndeploy = "apogee"'), "el.toml")
     check, _ = _check(run_cli, electronics, "spent_stage_2")
     assert check["status"] == "warn" and "under its own recovery" in check["message"]
+
+
+# A 4 in dual deploy (a tester's dd4): a plugged K550W, the drogue at apogee, the main at 150 m (altimeters).
+DUAL = """
+name = "DD4 K550"
+units = { length = "mm", mass = "g" }
+finish = "regular"
+
+[[component]]
+kind = "nose"
+shape = "ogive"
+length = 410
+diameter = 102
+thickness = 2.5
+material = "fibreglass"
+
+[[component]]
+name = "payload bay"
+kind = "body"
+length = 250
+diameter = 102
+thickness = 1.6
+material = "blue tube"
+
+[[component]]
+name = "main bay"
+kind = "body"
+length = 500
+diameter = 102
+thickness = 1.6
+material = "blue tube"
+
+[[component]]
+name = "av-bay switch band"
+kind = "body"
+length = 25
+diameter = 102
+thickness = 1.6
+material = "blue tube"
+
+[[component]]
+name = "booster"
+kind = "body"
+length = 760
+diameter = 102
+thickness = 1.6
+material = "blue tube"
+
+[[fins]]
+kind = "trapezoidal"
+count = 3
+root_chord = 250
+tip_chord = 90
+span = 115
+sweep = 140
+thickness = 3.2
+material = "fibreglass"
+
+[[mass]]
+name = "nose weight (clay)"
+mass = 250
+position = 200
+
+[[mass]]
+name = "payload"
+mass = 400
+position = 540
+
+[[mass]]
+name = "main (60in) + harness"
+mass = 450
+position = 900
+
+[[mass]]
+name = "avionics bay (coupler, sled, 2 altimeters, batteries)"
+mass = 550
+position = 1175
+
+[[mass]]
+name = "drogue (24in) + harness"
+mass = 200
+position = 1350
+
+[[mass]]
+name = "motor mount (54 mm tube, 3 rings, retainer)"
+mass = 330
+position = 1700
+
+[motor]
+designation = "K550W-P"
+mount_diameter = 54
+
+[[recovery]]
+kind = "parachute"
+deploy = "apogee"
+diameter = 610
+cd = 0.8
+
+[[recovery]]
+kind = "parachute"
+deploy = "altitude"
+deploy_altitude = "150 m"
+diameter = 1524
+cd = 0.8
+
+[[lug]]
+kind = "button"
+diameter = 12
+height = 8
+material = "Delrin"
+position = 1100
+
+[[lug]]
+kind = "button"
+diameter = 12
+height = 8
+material = "Delrin"
+position = 1880
+
+[launch]
+rail_length = "8 ft"
+"""
+DROGUE_AT_APOGEE = 'deploy = "apogee"\ndiameter = 610'
+
+
+def test_a_drogue_left_on_a_plugged_motor_s_charge_says_what_the_altimeter_still_does(write_design, run_cli):
+    """Old: "Nothing deploys before landing: it hits the ground at 126 m/s", and fly's "use --eject apogee". The
+    altimeter still fires the main at 150 m, falling at about 125 m/s; the drogue's deploy is the field to set."""
+    path = write_design(DUAL.replace(DROGUE_AT_APOGEE, "diameter = 610"))
+    check, ready = _check(run_cli, path, "deployment")
+    assert check["status"] == "fail" and ready == "no-go"
+    assert check["message"].startswith("The drogue never deploys: the rocket falls unslowed and the altimeter "
+                                       "fires the main at 150 m at about 12")
+    assert "The K550W-P is plugged" in check["message"] and \
+        'set the drogue\'s deploy = "apogee" (its [[recovery]])' in check["message"]
+    code, out, err = run_cli("fly", path)
+    assert code == 0 and "the altimeter fires the main at 150 m at about 12" in out and \
+        'the drogue\'s deploy = "apogee"' in out, err
+
+
+def test_a_single_deploy_on_a_plugged_motor_names_it(write_design, run_cli):
+    """Old: "Nothing deploys before landing: it hits the ground at 126 m/s." alone."""
+    single = DUAL.replace(DROGUE_AT_APOGEE, "diameter = 610").split("[[recovery]]")
+    path = write_design(single[0] + "[recovery]" + single[2].replace('deploy = "altitude"\n', "")
+                        .replace('deploy_altitude = "150 m"\n', ""))
+    check, _ = _check(run_cli, path, "deployment")
+    assert check["message"].startswith("Nothing deploys before landing: it hits the ground at") and \
+        'The K550W-P is plugged, with no ejection charge to fire the recovery; for an altimeter or a timer set ' \
+        'the recovery\'s deploy = "apogee" (its [recovery]).' in check["message"]

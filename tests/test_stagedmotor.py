@@ -147,7 +147,7 @@ def test_a_plugged_motor_given_on_fly_s_command_line(run_cli):
     code, out, err = run_cli("fly", DATA / "hpr_i600.toml", "--motor", "J350W-10", "--delay", "P")
     assert code == 2 and "names a 10 s delay: give one (--motor J350W-10 alone, or --motor J350W --delay P)" in err
     code, out, err = run_cli("fly", TWO_STAGE, "--motor", "1=H128W", "--delay", "P")
-    assert code == 0 and "C6 is plugged" not in out and "H128W is plugged (no ejection charge)" in out, out
+    assert code == 0 and "C6 is plugged" not in out and "the H128W-P is plugged, with no ejection charge" in out, out
 
 
 def test_a_motor_of_a_case_no_file_gives_is_flown_plugged_with_the_assumption_said(run_cli, tmp_path):

@@ -45,7 +45,8 @@ from .departure import (PATH_FAIL, PATH_WARN, burning_past_apogee, in_wind_limit
 from .envelope import WIND_LIMIT, with_rail_exit
 from .flight.atmosphere import G0
 from .flight.ejection import (best_said, booster_passed_over, delay_offered, first_delay, first_event,
-                              main_never_opens, main_set_above, numeric_delays, untimed_charge, untimed_sentence)
+                              main_never_opens, main_set_above, numeric_delays, plugged_charge, plugged_fix,
+                              unfired_main, untimed_charge, untimed_sentence)
 from .flight.lighting import lighting
 from .flight.opening import FILL_DIAMETERS, opening
 from .flight.recovery import device_cds, recovery_cds
@@ -1081,8 +1082,7 @@ def _recovery(a, flight, rocket) -> list[Check]:
         return []
     out = []
     if flight.ejection is None:
-        return [Check("deployment", "fail", "none", "before landing", None, None, "",
-                      f"Nothing deploys before landing: it hits the ground at {flight.landing.speed:.0f} m/s.")]
+        return [Check("deployment", "fail", "none", "before landing", None, None, "", _undeployed(rocket, flight))]
     v = flight.deployment_speed
     main = flight.main_deployment
     high = main_set_above(rocket, flight.ejection)   # it opens at once, beside the drogue: the long drift
@@ -1211,6 +1211,20 @@ def _recovery(a, flight, rocket) -> list[Check]:
     if live is not None:   # electronics at apogee, and the motor's own charge before it
         out.append(live)
     return out
+
+
+def _undeployed(rocket, flight) -> str:
+    """The deployment check's words for a flight on which nothing opened: what still happens (a dual deploy's
+    altimeter fires the main at its altitude, at the speed it has fallen to) and why (a plugged motor fires no
+    charge: the field that gives the device electronics)."""
+    plugged = plugged_charge(rocket) and rocket.recovery is not None
+    why = f" {_sentence(plugged_fix(rocket))}" if plugged else ""
+    main = unfired_main(rocket, flight.ejection, flight.z, flight.speed) if plugged else None
+    if main is None:
+        return f"Nothing deploys before landing: it hits the ground at {flight.landing.speed:.0f} m/s.{why}"
+    return (f"The drogue never deploys: the rocket falls unslowed and the altimeter fires the main at {main[0]:.0f} m "
+            f"at about {main[1]:.0f} m/s: risk of a torn canopy or zippered tube (a canopy opening above "
+            f"{DEPLOYMENT_SPEED_WARNING:g} m/s).{why}")
 
 
 def _ideal(rocket, flight) -> str:

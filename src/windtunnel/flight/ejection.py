@@ -78,16 +78,33 @@ def plugged_charge(rocket: Rocket) -> bool:
         not _unknown_seconds(motor.motor)
 
 
-def plugged_fix(rocket: Rocket, who: str = "recovery", table: str | None = None) -> str:
-    """"the K550W-P is plugged, with no ejection charge to fire the recovery; for an altimeter or a timer set
-    deploy = "apogee" in its [recovery]": why a device on the motor's charge (``who``: "drogue") never opens, and
-    the field that gives it electronics (``table``: the design's table holding it; an .ork's is its deployment
-    event)."""
+def plugged_fix(rocket: Rocket, who: str = "", table: str | None = None) -> str:
+    """"the K550W-P is plugged, with no ejection charge to fire the drogue; for an altimeter or a timer set the
+    drogue's deploy = "apogee" (its [[recovery]])": why a device on the motor's charge (``who``: "drogue",
+    "recovery"; by default the first to open) never opens, and the field that gives it electronics (``table``: the
+    design's table holding it; an .ork's is its deployment event)."""
+    who = who or ("drogue" if rocket.drogue is not None else "recovery")
     said = f"the {rocket.motor.sold_name} is plugged, with no ejection charge to fire the {who}"
     if rocket.source.lower().endswith(".ork"):
         return f"{said}; for an altimeter or a timer set its deployment event to apogee in the .ork"
     table = table or ("[[recovery]]" if rocket.drogue is not None else "[recovery]")
-    return f'{said}; for an altimeter or a timer set deploy = "apogee" in its {table}'
+    return f'{said}; for an altimeter or a timer set the {who}\'s deploy = "apogee" (its {table})'
+
+
+def unfired_main(rocket: Rocket, ejection, z, speed) -> tuple[float, float] | None:
+    """(its altitude, the speed there) of a dual deploy's main that the altimeter still fires on a flight whose
+    drogue waited for a charge that never came (``ejection`` None: a plugged motor): the rocket falls through the
+    main's altitude unslowed (``z``, ``speed``: the flight's samples, read after apogee); None otherwise."""
+    import numpy as np
+    rec = rocket.recovery
+    if ejection is not None or rec is None or rec.deploy != "altitude" or rocket.drogue is None or \
+            first_event(rocket) == "apogee" or z is None:
+        return None
+    top = int(np.argmax(z))
+    z, v = np.asarray(z)[top:], np.asarray(speed)[top:]
+    if len(z) < 2 or z[0] <= rec.deploy_altitude:
+        return None
+    return rec.deploy_altitude, float(np.interp(rec.deploy_altitude, z[::-1], v[::-1]))   # (z falls: reversed)
 
 
 def untimed_sentence(motor) -> str:
@@ -223,8 +240,7 @@ def plan_ejection(rocket: Rocket, eject: str | None, delay: float | None,
         return "apogee", None
     if delay is None:
         if not offered:
-            warnings.append(f"{motor.designation} is plugged (no ejection charge): no recovery deployment; "
-                            "use --eject apogee for electronic deployment")
+            warnings.append(f"{plugged_fix(rocket)} (fly --eject apogee flies it so)")
             return "none", None
         if offered == [0.0]:
             warnings.append(f"{motor.designation} is a booster (delay 0): it ejects at burnout")

@@ -12,7 +12,7 @@ import numpy as np
 
 from . import drag as drag_mod
 from .atmosphere import G0, kinematic_viscosity
-from .ejection import best_said, flyable_delay, main_never_opens, main_set_above
+from .ejection import best_said, flyable_delay, main_never_opens, main_set_above, unfired_main
 from .max_mach import FlightPoint, margin_check, peaks, too_fast
 from .rail import RAIL_SPEED_GUIDELINE, Launch, RailExit, rail_exit_state
 from .recovery import terminal_speed
@@ -320,7 +320,12 @@ def flight_of(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, m
         if main is not None and main.speed > DEPLOYMENT_SPEED_WARNING:
             warnings.append(f"the main opens at {main.speed:.0f} m/s: risk of a torn canopy or zippered tube")
     else:
-        warnings.append(f"no ejection before landing: the rocket hits the ground at {landing.speed:.0f} m/s")
+        unfired = unfired_main(rocket, None, y[2], speed) if mode == "none" else None   # its altimeter still fires
+        warnings.append(f"no ejection before landing: the rocket hits the ground at {landing.speed:.0f} m/s"
+                        if unfired is None else
+                        f"the drogue never deploys: the rocket falls unslowed and the altimeter fires the main at "
+                        f"{unfired[0]:.0f} m at about {unfired[1]:.0f} m/s, risking a torn canopy or zippered tube "
+                        f"(flown with neither, it hits the ground at {landing.speed:.0f} m/s)")
     if samples.peaks is None or accel is not None:
         # the samples up to the ejection (or the landing): a leading run of them, the samples in time order
         ascent = slice(0, int(np.searchsorted(t, ejection.time if ejection else landing.time, side="right")))

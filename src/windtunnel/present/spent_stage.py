@@ -50,8 +50,7 @@ def unopened_why(part) -> str:
     from ..flight.ejection import first_event, plugged_charge, plugged_fix
     if part is None or part.recovery is None or first_event(part) == "apogee" or not plugged_charge(part):
         return ""
-    table = "[[stage.recovery]]" if part.drogue is not None else "[stage.recovery]"
-    return plugged_fix(part, "drogue" if part.drogue is not None else "recovery", table)
+    return plugged_fix(part, table="[[stage.recovery]]" if part.drogue is not None else "[stage.recovery]")
 
 
 def safety_notes(flight, how, part=None) -> list[str]:
