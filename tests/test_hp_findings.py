@@ -1,6 +1,9 @@
 """Findings of the hp round: what a plugged motor fires (nothing), a motor's length against its mount, the
 sign-off's motor as sold, and the words around them."""
 import json
+from pathlib import Path
+
+import pytest
 
 # A 3 in two-stage (a tester's ts3): a timer-lit J350W sustainer over an H180W booster with its own parachute
 # left on the motor's charge (deploy's default).
@@ -287,3 +290,34 @@ def test_a_single_deploy_on_a_plugged_motor_names_it(write_design, run_cli):
     assert check["message"].startswith("Nothing deploys before landing: it hits the ground at") and \
         'The K550W-P is plugged, with no ejection charge to fire the recovery; for an altimeter or a timer set ' \
         'the recovery\'s deploy = "apogee" (its [recovery]).' in check["message"]
+
+
+REFERENCE = Path(__file__).resolve().parent / "data" / "ork"   # (the bundled copies of OpenRocket's examples)
+
+
+def test_a_motor_longer_than_its_mount_fails_motor_fit(write_design, run_cli):
+    """Old: a K1050W (676 mm) in a K550W's 410 mm mount passed "fits the motor mount's bore", GO, with no key to
+    give the mount's length. Now [motor] mount_length holds it: it fails naming what it runs into."""
+    mount = "mount_diameter = 54\nmount_length = 410"
+    long = write_design(DUAL.replace("K550W-P", "K1050W-P").replace("mount_diameter = 54", mount))
+    check, ready = _check(run_cli, long, "motor_fit")
+    assert check["status"] == "fail" and ready == "no-go" and check["value"] == pytest.approx(0.676) and \
+        check["limit"] == pytest.approx(0.410)
+    assert "The K1050W (676 mm long) reaches 266 mm forward of the fore end of its motor mount tube (1535 mm from " \
+        "the nose tip)" in check["message"] and "runs past 'drogue (24in) + harness' (1350 mm)" in check["message"]
+    check, _ = _check(run_cli, write_design(DUAL.replace("mount_diameter = 54", mount), "fits.toml"), "motor_fit")
+    assert check["status"] == "pass" and check["message"] == "The K550W fits the motor mount's bore."
+    check, _ = _check(run_cli, write_design(DUAL, "unsaid.toml"), "motor_fit")
+    assert check["status"] == "pass" and "its length against the mount's is not checked (give the mount tube's " \
+        "length: [motor] mount_length)" in check["message"]
+
+
+def test_an_ork_s_inner_tube_holds_its_motor_s_length(run_cli, tmp_path):
+    """The two-stage .ork's 158.75 mm sustainer mount: an I357T (203 mm) reaches 44 mm past it; export keeps it."""
+    ork = REFERENCE / "two-stage-high-power-rocket.ork"
+    code, out, err = run_cli("analyze", ork, "--motor", "1=I357T", "--json")
+    check = next(c for c in json.loads(out)["checks"] if c["name"] == "motor_fit")
+    assert check["status"] == "fail" and "reaches 44.25 mm forward of the fore end of its motor mount tube" in \
+        check["message"], err
+    code, _, err = run_cli("export", ork, "-o", tmp_path / "two.toml")
+    assert code == 0 and (tmp_path / "two.toml").read_text().count("mount_length = 158.75") == 2, err

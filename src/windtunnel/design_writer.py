@@ -160,7 +160,7 @@ def _parts(rocket: Rocket, file: str, prefix: str = "", lower: bool = False) -> 
             out.append(f"inertia = {_num(m.inertia * G * MM * MM)}   # g·mm², about its own CG")
         out.append("")
     if rocket.motor is not None:
-        out += _motor(rocket.motor, file, f"[{prefix}motor]") + [""]
+        out += _motor(rocket.motor, file, f"[{prefix}motor]", rocket.body[-1].x1) + [""]
     devices = [r for r in (rocket.drogue, rocket.recovery) if r is not None]
     for r in devices:   # a dual deploy's drogue and main as a [[recovery]] list
         out += [f"[[{prefix}recovery]]" if len(devices) > 1 else f"[{prefix}recovery]", f"kind = {_str(r.kind)}"]
@@ -265,7 +265,7 @@ def _finish(finish: str | None) -> list[str]:
     return [f'finish = "{finish}"'] if finish else []
 
 
-def _motor(mount: MotorMount, file: str, table: str = "[motor]") -> list[str]:
+def _motor(mount: MotorMount, file: str, table: str = "[motor]", tail: float = 0.0) -> list[str]:
     """Name the motor so ``motors.find`` gives back this very motor (checked), else point at its file."""
     from .inputs import motors
     m = mount.motor
@@ -312,6 +312,8 @@ def _motor(mount: MotorMount, file: str, table: str = "[motor]") -> list[str]:
     lines.append(f"position = {_num(mount.x_aft * MM)}   # aft end of the motor from the nose tip")
     if mount.bore is not None:
         lines.append(f"mount_diameter = {_num(mount.bore * MM)}")
+    if mount.mount_fore is not None:   # read back from the motor's aft end (or the tail it stands out of)
+        lines.append(f"mount_length = {_num((min(mount.x_aft, tail) - mount.mount_fore) * MM)}")
     return lines
 
 

@@ -460,6 +460,9 @@ class MotorMount:
     # part tables is told from theirs, which are named so (stacking.unlit_motor).
     owner: str = ""
     drilled_from: float | None = None   # s: the adjustable delay ("H128W-14A": 14) drilled down to ``delay``
+    # m from the nose tip: the forward end of its motor mount tube (a design's [motor] mount_length, an .ork's inner
+    # tube), which the motor must not run past (plausibility.motor_fit); None: the mount's length is not known
+    mount_fore: float | None = None
 
     @property
     def part_name(self) -> str:

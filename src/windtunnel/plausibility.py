@@ -140,7 +140,7 @@ def review(rocket: Rocket) -> tuple[Finding, ...]:
                 *_crammed(rocket.body, rocket.masses, written_unit(rocket), units_table_of(rocket)),   # (--with's)
                 *_twin_masses(rocket), *heavy_part(rocket))
     ahead, after = _unfinned(_Unfinned(rocket.body, rocket.length, rocket.motor, rocket.length_unit, rocket.source,
-                                       rocket.unlit_motors, rocket.pod_motors))
+                                       rocket.unlit_motors, rocket.pod_motors, masses=rocket.masses))
     return (*ahead, *motor_mass(rocket), *_density(rocket), *_fins(rocket), *_tube_fins(rocket), *after,
             *_steps(rocket), *solid_shells(rocket), *_guides(rocket), *_pods(rocket), *_featherweights(rocket),
             *_crammed(rocket.body, rocket.masses, written_unit(rocket)), *_twin_masses(rocket), *heavy_part(rocket))
@@ -148,7 +148,7 @@ def review(rocket: Rocket) -> tuple[Finding, ...]:
 
 class _Unfinned(NamedTuple):
     """What of a rocket (not a mesh's) the findings other than its fins' read, as the rocket's fields: its body
-    and length, motors, unit and source."""
+    and length, motors, unit, source and masses (what a motor past its mount runs into)."""
     body: tuple
     length: float
     motor: object
@@ -157,6 +157,7 @@ class _Unfinned(NamedTuple):
     unlit_motors: tuple = ()
     pod_motors: tuple = ()
     mesh: None = None
+    masses: tuple = ()
 
 
 @kept.by_value(64)   # a sweep of the fins has the same body and motor in every variant
@@ -622,6 +623,8 @@ def _fit(rocket: Rocket, mount, carried: bool = False) -> list[Finding]:
     narrow = _narrowest_part(rocket, mount, body, name)
     if narrow is not None:
         return [narrow]
+    if (long := _past_mount(rocket, mount, name)) is not None:
+        return [long]
     out = [] if carried else _nozzle_inside(rocket, mount)
     if tube is not None and mount.x_aft - motor.length < tube.x0 - 1e-6:
         out.append(Finding("motor_fit", "warn", _text(rocket, motor.length), _text(rocket, tube.length),
@@ -639,7 +642,28 @@ def _fit(rocket: Rocket, mount, carried: bool = False) -> list[Finding]:
                            **numbers))
     if len(out) > 1:   # one check, one row (the report, the JSON's names): the first's numbers, both sentences
         out = [replace(out[0], message="; ".join(f.message for f in out))]
-    return out or [Finding("motor_fit", "pass", value, limit, f"the {motor.designation} fits {where}", **numbers)]
+    unchecked = "" if mount.bore is None or mount.mount_fore is not None or rocket.source.lower().endswith(".ork") \
+        else "; its length against the mount's is not checked (give the mount tube's length: [motor] mount_length)"
+    return out or [Finding("motor_fit", "pass", value, limit, f"the {motor.designation} fits {where}{unchecked}",
+                           **numbers)]
+
+
+def _past_mount(rocket: Rocket, mount, name: str) -> Finding | None:
+    """The fail of a motor running forward past its mount tube's fore end (``MotorMount.mount_fore``: a design's
+    [motor] mount_length, an .ork's inner tube), its aft end free to stand out behind the mount; with the mass items
+    between the two ends, which it would run into (a drogue, a bulkhead). None: it fits, or the length is unknown."""
+    fore, front = mount.mount_fore, mount.x_aft - mount.motor.length
+    if fore is None or front >= fore - 1e-6:
+        return None
+    room = mount.x_aft - fore   # the mount's length, and the overhang behind it
+    hit = sorted((m for m in rocket.masses if front < m.x < fore and m.origin != "motor"), key=lambda m: m.x)
+    into = "; its forward end, " + _text(rocket, front) + " from the nose tip, runs past " + \
+        ", ".join(f"'{m.name}' ({_text(rocket, m.x)})" for m in hit) if hit else ""
+    return Finding("motor_fit", "fail", _text(rocket, mount.motor.length), f"≤ {_text(rocket, room)}",
+                   f"the {name} ({_text(rocket, mount.motor.length)} long) reaches "
+                   f"{_text(rocket, fore - front)} forward of the fore end of its motor mount tube "
+                   f"({_text(rocket, fore)} from the nose tip): it does not fit (a longer mount, or a shorter "
+                   f"motor){into}", mount.motor.length, room, "m", "at_most")
 
 
 def _narrowest_part(rocket: Rocket, mount, body: tuple[BodySegment, ...], name: str) -> Finding | None:

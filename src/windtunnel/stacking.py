@@ -24,7 +24,9 @@ def shifted(rocket: Rocket, dx: float) -> Rocket:
     return replace(
         rocket, body=tuple(map(seg, rocket.body)), fins=tuple(map(fin, rocket.fins)),
         masses=tuple(replace(m, x=m.x + dx) for m in rocket.masses),
-        motor=None if rocket.motor is None else replace(rocket.motor, x_aft=rocket.motor.x_aft + dx),
+        motor=None if rocket.motor is None else replace(
+            rocket.motor, x_aft=rocket.motor.x_aft + dx,
+            mount_fore=None if rocket.motor.mount_fore is None else rocket.motor.mount_fore + dx),
         lugs=tuple(replace(g, x=g.x + dx, structure=_structure(g.structure, dx)) for g in rocket.lugs),
         tube_fins=tuple(replace(t, x0=t.x0 + dx, structure=_structure(t.structure, dx)) for t in rocket.tube_fins),
         pods=tuple(replace(p, body=tuple(map(seg, p.body)), fins=tuple(map(fin, p.fins))) for p in rocket.pods))

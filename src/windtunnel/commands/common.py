@@ -258,7 +258,8 @@ def with_motor(rocket, motor, delay):
         raise InputError("", "--motor", f"the {motor.length * 1000:g} mm motor reaches ahead of the nose tip")
     rocket = dataclasses.replace(rocket, motor=MotorMount(motor=motor, x_aft=x_aft,
                                                           delay=delay, bore=old.bore if old else None,
-                                                          pod=old.pod if old else None))   # in a pod: its mount
+                                                          pod=old.pod if old else None,   # in a pod: its mount
+                                                          mount_fore=old.mount_fore if old else None))
     if rocket.assumed_cg is None:
         return rocket
     from ..inputs.mesh.construction import restate

@@ -34,7 +34,7 @@ COMPONENT_KEYS = {"kind", "name", "shape", "length", "diameter", "fore_diameter"
 FIN_KEYS = {"kind", "name", "count", "root_chord", "tip_chord", "span", "sweep", "thickness", "material",
             "density", "position", "points", "mass", "cg", "roll", "cant", "finish", "fin_section"}
 MASS_KEYS = {"name", "mass", "position", "inertia"}
-MOTOR_KEYS = {"file", "designation", "manufacturer", "position", "delay", "digest", "mount_diameter"}
+MOTOR_KEYS = {"file", "designation", "manufacturer", "position", "delay", "digest", "mount_diameter", "mount_length"}
 RECOVERY_KEYS = {"kind", "diameter", "cd", "length", "width", "deploy", "deploy_altitude", "deploy_delay"}
 LAUNCH_KEYS = {"rail_length", "rail_angle", "rail_bearing", "wind", "wind_from", "wind_profile", "wind_height",
                "turbulence", "seed", "site_altitude", "temperature"}
@@ -60,7 +60,7 @@ DEFAULT_KIND = {"fins": "trapezoidal", "recovery": "parachute", "lug": "lug"}
 # (sweep --vary) says the unit its bare numbers are in by this.
 BARE_KIND = {**dict.fromkeys(("length", "diameter", "fore_diameter", "aft_diameter", "thickness", "cg", "root_chord",
                               "tip_chord", "span", "sweep", "position", "offset", "inner_diameter", "height", "width",
-                              "mount_diameter", "deploy_altitude", "rail_length", "wind_height", "site_altitude"),
+                              "mount_diameter", "mount_length", "deploy_altitude", "rail_length", "wind_height", "site_altitude"),
                              "length"),
              "mass": "mass", **dict.fromkeys(("roll", "cant", "rail_angle", "rail_bearing", "wind_from"), "angle"),
              "wind": "speed"}
@@ -1025,9 +1025,12 @@ def _read_motor(t: _Table, base: Path | str, rocket_length: float, _file_state=N
             shown = f"{units.to(rocket_length, t.length_unit):.4g} {t.length_unit}"
             said += f" of a rocket {shown} long: are its lengths in a larger unit than the file's {t.length_unit}?"
         raise t.error("position" if t.has("position") else "file" if file_name else "designation", said)
-    # The inner diameter of a motor mount tube, when the motor does not sit in the body tube itself.
+    # The inner diameter of a motor mount tube, when the motor does not sit in the body tube itself; its length,
+    # its aft end at the motor's aft end (the thrust ring's seat), or at the tail where the motor stands out of it
+    mount_length = t.length("mount_length", positive=True)
+    fore = None if mount_length is None else min(x_aft, rocket_length) - mount_length
     return MotorMount(motor=motor, x_aft=x_aft, delay=delay, bore=t.length("mount_diameter", positive=True),
-                      drilled_from=drilled_from)
+                      drilled_from=drilled_from, mount_fore=fore)
 
 
 def _one_delay(t: _Table, designation: str | None, named: float | None, given: float, motor, find) \

@@ -210,7 +210,7 @@ def _with_motors(stages: list[Stage], motors: dict | None, file: str, chosen: in
         st = out[k - 1]
         old = st.parts.motor
         mount = MotorMount(motor=motor, x_aft=old.x_aft if old else st.parts.length, delay=delay,
-                           bore=old.bore if old else None)
+                           bore=old.bore if old else None, mount_fore=old.mount_fore if old else None)
         out[k - 1] = replace(st, parts=replace(st.parts, motor=mount))
     _no_shared_tube(out, file, motors, unit)
     return out

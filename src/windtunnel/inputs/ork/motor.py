@@ -117,18 +117,20 @@ def motor_configuration(m, rocket_el, wanted: str | None = None) -> str | None:
 
 
 def motor_mount(m, mm, mount_name: str, mount_aft: float, count: int, stage_index: int,
-                bore: float | None = None, rings=()) -> None:
+                bore: float | None = None, rings=(), fore: float | None = None) -> None:
     """The motor ``<motormount> mm`` holds in the chosen configuration, if any, into ``m.out.motors``;
     a motor given for this stage on the command line (``--motor N=…``) replaces it. ``bore``: the inner diameter
     of the mount tube when it is an inner tube; ``rings``: (x0, x1, hole radius) of the centering rings in a body
-    tube marked as the mount, which hold the motor when it has no tube of its own."""
+    tube marked as the mount, which hold the motor when it has no tube of its own; ``fore``: the inner tube's forward
+    end, which the motor must not run past (``MotorMount.mount_fore``)."""
     given = m.motor_overrides.get(stage_index + 1)
     if given is not None:
         motor, delay = given
         motor = _clustered(motor, count) if count > 1 else motor
         x_aft = mount_aft + _overhang(m, mm, motor, mount_name)
         m.out.motors.append((stage_index, MotorMount(motor=motor, x_aft=x_aft, delay=delay,
-                                                     bore=_held(bore, rings, x_aft, motor), count=count), mount_name))
+                                                     bore=_held(bore, rings, x_aft, motor), count=count,
+                                                     mount_fore=fore), mount_name))
         return
     motors_el = mm.findall("motor")
     if not motors_el:
@@ -174,7 +176,8 @@ def motor_mount(m, mm, mount_name: str, mount_aft: float, count: int, stage_inde
                                       f"'{mount_name}' reaches ahead of the nose tip")
     x_aft = mount_aft + overhang
     m.out.motors.append((stage_index, MotorMount(motor=motor, x_aft=x_aft, delay=delay,
-                                                 bore=_held(bore, rings, x_aft, motor), count=count), mount_name))
+                                                 bore=_held(bore, rings, x_aft, motor), count=count,
+                                                 mount_fore=fore), mount_name))
 
 
 def _held(bore: float | None, rings, x_aft: float, motor: Motor) -> float | None:

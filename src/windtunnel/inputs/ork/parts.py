@@ -83,7 +83,7 @@ def inner_tube(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, floa
     mm = el.find("motormount")
     if mm is not None:
         before = len(m.out.motors)
-        motor_mount(m, mm, name, x0 + length, count, stage_index, bore=2.0 * ri)
+        motor_mount(m, mm, name, x0 + length, count, stage_index, bore=2.0 * ri, fore=x0)
         _off_axis(m, el, name, m.out.motors[before:], axis)
     m.children(el, Frame(x0, length, ri, name=name, tube_radius=ro, axis=axis), stage_index)
     return own, x0
