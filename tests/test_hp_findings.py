@@ -321,3 +321,15 @@ def test_an_ork_s_inner_tube_holds_its_motor_s_length(run_cli, tmp_path):
         check["message"], err
     code, _, err = run_cli("export", ork, "-o", tmp_path / "two.toml")
     assert code == 0 and (tmp_path / "two.toml").read_text().count("mount_length = 158.75") == 2, err
+
+
+def test_a_drogue_larger_than_its_main_is_asked_as_a_swap_not_a_unit(write_design, run_cli):
+    """Old: a 1524 mm drogue at apogee over a 610 mm main, "is the main's diameter in cm, not the file's mm? As
+    "610 cm" it would land at 1.7 m/s" (a 6.1 m main in a 4 in rocket), a fail. Now the swap is asked."""
+    swapped = write_design(DUAL.replace("diameter = 1524", "diameter = 6100").replace("diameter = 610\n",
+                                                                                      "diameter = 1524\n")
+                           .replace("diameter = 6100", "diameter = 610"))
+    check, _ = _check(run_cli, swapped, "descent_rate")
+    assert "in cm, not" not in check["message"] and check["status"] == "warn"
+    assert "under a 1524 mm drogue and a 610 mm main: the drogue is larger than the main: are their sizes swapped?" \
+        in check["message"]

@@ -1641,6 +1641,12 @@ def _thinner(altitude: float, temperature: float | None) -> float:
 SLIP_UNITS = {u: ("mm", "cm", "in", "m") + (("ft",) if u in ("in", "ft") else ()) for u in units.LENGTH}
 
 
+# Rocket lengths: the widest parachute a unit reading may give where the swap of a drogue and its main is the
+# other reading. A main is about a rocket's length across or less (a 1 m rocket on a 0.9–1.2 m main; a heavy 3 m one
+# on 3.6 m); 2.5 leaves room for a short heavy one (a judgment, no published bound)
+SWAP_PLAUSIBLE = 2.5
+
+
 def _size_slip(rocket, rate: float, thin: float = 1.0, sinking: float | None = None,
                memo: bool = False) -> tuple[str, float] | None:
     """(the sentence, the units' ratio) for a design file's recovery size that reads as another unit: a parachute
@@ -1664,6 +1670,10 @@ def _size_slip(rocket, rate: float, thin: float = 1.0, sinking: float | None = N
         {"": device_cds(main)}
     total = sum(areas.values())
     misordered = drogue is not None and areas["main"] <= areas["drogue"]
+    # A drogue larger than its main may be the two sizes swapped rather than a unit: a reading is named then only
+    # where it leaves a parachute no wider than SWAP_PLAUSIBLE rocket lengths (610 mm read as 610 cm: a 6.1 m
+    # main on a 1.9 m rocket), else the swap is asked
+    swapped = misordered and areas["drogue"] > areas["main"] and drogue.kind == main.kind
     low = DESCENT_FLOAT if misordered else DESCENT_GOAL / 2
     fits = []
     for role in areas:
@@ -1672,18 +1682,26 @@ def _size_slip(rocket, rate: float, thin: float = 1.0, sinking: float | None = N
             if (k > 1) != (at_sea > DESCENT_GOAL) or k == 1:   # too fast: a larger unit; too slow: a smaller
                 continue
             read = {**areas, role: areas[role] * k * k}   # (a streamer's length and width alike)
+            device = drogue if role == "drogue" else main
+            if swapped and device.kind == "parachute" and device.diameter * k > SWAP_PLAUSIBLE * rocket.length:
+                continue
             if drogue is not None and read["main"] <= read["drogue"]:   # a drogue as large as its main is none
                 continue
             sink = at_sea * math.sqrt(total / sum(read.values()))
             off = abs(math.log(sink / DESCENT_GOAL))
             if low <= sink <= DESCENT_WARN and (misordered or off < abs(math.log(at_sea / DESCENT_GOAL))):
                 fits.append((off, role, other, sink * thin, max(k, 1 / k)))
+    under = f"{_sized(drogue, u)} drogue and {_sized(main, u)} main" if drogue is not None else \
+        f"{_sized(main, u)} {main.kind}"
+    if swapped and not fits and at_sea <= DESCENT_FAIL:   # their sum lands it near right: their order is the slip
+        # (ratio 1: no unit apart; as near units, warned)
+        return (f"{_landing_words(rate, at_sea * thin, under, memo)}: the drogue is larger than the main: are their "
+                f"sizes swapped? The drogue opens first and should be the smaller (a main's canopy from apogee "
+                f"drifts far)."), 1.0
     if not fits:
         return None
     _, role, other, landing, ratio = min(fits)
     device = drogue if role == "drogue" else main
-    under = f"{_sized(drogue, u)} drogue and {_sized(main, u)} main" if drogue is not None else \
-        f"{_sized(main, u)} {main.kind}"
     whose = f"the {role}'s" if role else "its"
     return (f"{_landing_words(rate, at_sea * thin, under, memo)}: is {whose} {_measure(device)} in {other}, not the "
             f"file's {u}? "
