@@ -333,3 +333,16 @@ def test_a_drogue_larger_than_its_main_is_asked_as_a_swap_not_a_unit(write_desig
     assert "in cm, not" not in check["message"] and check["status"] == "warn"
     assert "under a 1524 mm drogue and a 610 mm main: the drogue is larger than the main: are their sizes swapped?" \
         in check["message"]
+
+
+def test_the_motor_is_named_as_sold_and_as_flown(write_design, run_cli):
+    """Old: the sign-off named "K550W (bundled)" for the K550W-P and "H128W-8 (bundled)", no product, for an
+    H128W-14A drilled to 8 s; a staged header "staged H180W → J350W-14" for the plugged booster."""
+    from windtunnel.inputs import load
+    from windtunnel.present.report_summary import _bundled_words
+    assert _bundled_words(load(write_design(DUAL)).motor) == "K550W-P (bundled)"
+    drilled = DUAL.replace('designation = "K550W-P"', 'designation = "H128W-14A"\ndelay = 8').replace(
+        "mount_diameter = 54", "mount_diameter = 29")
+    assert _bundled_words(load(write_design(drilled, "h128.toml")).motor) == "H128W-14A drilled to 8 s (bundled)"
+    code, out, err = run_cli("analyze", write_design(TWO_STAGE, "two.toml"))
+    assert "staged H180W-P → J350W-14" in out, err

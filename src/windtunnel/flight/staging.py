@@ -16,7 +16,7 @@ separates at its burnout, its ejection or the upper ignition, plus the separatio
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -83,11 +83,15 @@ class StagedFlight:
 
     @property
     def motors_fired(self) -> str:
-        """The motors in firing order with the delays flown, "C6-0 → C6-7" (no delay: at apogee, or plugged)."""
-        def text(designation, delay):   # a designation that already names its delay ("I59WN-P") keeps it
+        """The motors in firing order with the delays flown, as sold: "C6-0 → C6-7", "H180W-P → J350W-14",
+        "H128W-14A drilled to 8 s" (``MotorMount.sold_name``; no delay given: the designation alone)."""
+        def text(designation, delay, part):   # a designation that already names its delay ("I59WN-P") keeps it
+            if part is not None and part.motor is not None and part.motor.motor.designation == designation:
+                return replace(part.motor, delay=delay).sold_name
             return designation + (f"-{delay:g}" if delay is not None and "-" not in designation else "")
-        return " → ".join([text(p.motor, p.delay) for p in self.phases]
-                          + [text(self.flight_motor, self.flight.delay)])
+        parts = self.spent_parts or (None,) * len(self.phases)
+        return " → ".join([text(p.motor, p.delay, part) for p, part in zip(self.phases, parts)]
+                          + [text(self.flight_motor, self.flight.delay, self.last)])
 
     @property
     def apogee(self) -> float:

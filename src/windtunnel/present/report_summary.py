@@ -118,11 +118,12 @@ def _judged_by(a: Analysis) -> str:
 
 
 def _bundled_words(mount) -> str:
-    """A motor of the bundled catalogue as the sign-off names it: "C6-3 (bundled)" (a plugged one "-P")."""
+    """A motor of the bundled catalogue as the sign-off names it, as sold and as flown: "C6-3 (bundled)",
+    "K550W-P (bundled)", "H128W-14A drilled to 8 s (bundled)" (``MotorMount.sold_name``)."""
     from ..inputs.delays import PLUGGED, PLUGGED_SECONDS
-    delay = mount.delay
-    return (mount.motor.designation + ("" if delay is None else f"-{PLUGGED}" if delay >= PLUGGED_SECONDS
-                                       else f"-{delay:g}") + " (bundled)")
+    if mount.delay is not None and mount.delay >= PLUGGED_SECONDS:   # RockSim's "100": no charge at all
+        return f"{mount.motor.designation}-{PLUGGED} (bundled)"
+    return f"{mount.sold_name} (bundled)"
 
 
 def _settings_words(a: Analysis) -> list[str]:
