@@ -1,6 +1,7 @@
 """Findings of the hp round: what a plugged motor fires (nothing), a motor's length against its mount, the
 sign-off's motor as sold, and the words around them."""
 import json
+import re
 from pathlib import Path
 
 import pytest
@@ -346,3 +347,15 @@ def test_the_motor_is_named_as_sold_and_as_flown(write_design, run_cli):
     assert _bundled_words(load(write_design(drilled, "h128.toml")).motor) == "H128W-14A drilled to 8 s (bundled)"
     code, out, err = run_cli("analyze", write_design(TWO_STAGE, "two.toml"))
     assert "staged H180W-P → J350W-14" in out, err
+
+
+def test_an_adjustable_delay_drilled_to_0_is_told_to_drill_to_the_best(write_design, run_cli):
+    """Old: "The H128W-0 is a booster motor … fly a H128W-11" for an H128W-14A drilled to 0 s (a reload)."""
+    drilled = DUAL.replace('designation = "K550W-P"', 'designation = "H128W-14A"\ndelay = 0').replace(
+        "mount_diameter = 54", "mount_diameter = 29").replace(DROGUE_AT_APOGEE, "diameter = 610")
+    check, _ = _check(run_cli, write_design(drilled), "ejection_delay")
+    assert check["status"] == "fail" and check["message"].startswith(
+        "The H128W-14A drilled to 0 s: its charge fires at burnout") and "booster" not in check["message"]
+    assert re.search(r"; drill it to \d+ s instead \(the maker's delay drilling tool\)\.$", check["message"])
+    from windtunnel.checks import _article
+    assert [_article(w) for w in ("H128W-11", "J350W-14", "8 s", "F15-4")] == ["an", "a", "an", "an"]

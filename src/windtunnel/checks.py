@@ -1532,12 +1532,18 @@ def _booster(rocket, flight) -> Check:
     base = split_designation(rocket.motor.motor.designation)[0]
     err = flight.ejection_error
     best = flight.best_delay
-    instead = f"fly a {base}-{best:g}" if best else \
+    fires = (f"its charge fires at burnout, {abs(err):.1f} s before apogee, opening the recovery at "
+             f"{flight.deployment_speed:.0f} m/s")
+    if rocket.motor.motor.adjustable is not None:   # a reload's delay grain drilled away: no booster, a drilling
+        return Check("ejection_delay", "fail", f"{err:+.1f} s", f"±{EJECTION_SLACK:g} s", err, EJECTION_SLACK, "s",
+                     f"The {rocket.motor.sold_name}: {fires}; drill it to "
+                     f"{f'{best:g} s' if best else 'the delay nearest apogee'} instead (the maker's delay drilling "
+                     "tool).")
+    named = f"{base}-{best:g}"
+    instead = f"fly {_article(named)} {named}" if best else \
         "fly a motor with a delay, or a plugged one with electronics deploying at apogee"
     return Check("ejection_delay", "fail", f"{err:+.1f} s", f"±{EJECTION_SLACK:g} s", err, EJECTION_SLACK, "s",
-                 f"The {base}-0 is a booster motor: its charge fires at burnout, {abs(err):.1f} s before "
-                 f"apogee, opening the recovery at {flight.deployment_speed:.0f} m/s; boosters light an upper stage, "
-                 f"so {instead}.")
+                 f"The {base}-0 is a booster motor: {fires}; boosters light an upper stage, so {instead}.")
 
 
 def live_charge(rocket, flight, high: bool, event: str | None = None) -> Check | None:
@@ -1764,7 +1770,9 @@ def _landing_words(rate: float, sink: float, under: str, memo: bool) -> str:
 
 def _article(number: str) -> str:
     """"a" or "an" before ``number`` as it is read aloud: an 8…, an 11 or 18 (eleven, eighteen, and their
-    thousands)."""
+    thousands); before a motor's letter as it is spelt: an F15, an H128W, a J350W."""
+    if number[:1].isalpha():
+        return "an" if number[0].upper() in "AEFHILMNORSX" else "a"
     whole = number.split(".")[0]
     return "an" if whole.startswith("8") or (whole[:2] in ("11", "18") and len(whole) in (2, 5)) else "a"
 
