@@ -359,3 +359,27 @@ def test_an_adjustable_delay_drilled_to_0_is_told_to_drill_to_the_best(write_des
     assert re.search(r"; drill it to \d+ s instead \(the maker's delay drilling tool\)\.$", check["message"])
     from windtunnel.checks import _article
     assert [_article(w) for w in ("H128W-11", "J350W-14", "8 s", "F15-4")] == ["an", "a", "an", "an"]
+
+
+INCH_H128 = DUAL.replace('designation = "K550W-P"', 'designation = "H128W-14A"\ndelay = 8').replace(
+    "mount_diameter = 54", 'mount_diameter = "29 mm"')
+
+
+def test_the_small_words_of_the_motor(write_design, run_cli):
+    """An inch file's "29 mm (1.14173 in) motor  1.14173 in bore" (a motor as wide as its bore: six digits);
+    [[motor]] twice "expected a table, got [{…}]"; delay = "6-10" "unknown time unit '-10'"; "a 8 s delay"."""
+    inch = INCH_H128.replace('units = { length = "mm", mass = "g" }', 'units = { length = "in", mass = "g" }')
+    inch = re.sub(r"^(length|diameter|position|root_chord|tip_chord|span|sweep|height) = ([0-9.]+)$",
+                  lambda m: f"{m[1]} = {float(m[2]) / 25.4:.4g}", inch, flags=re.M)
+    inch = re.sub(r"^thickness = ([0-9.]+)$", lambda m: f"thickness = {float(m[1]) / 25.4:.3g}", inch, flags=re.M)
+    code, out, err = run_cli("analyze", write_design(inch, "inch.toml"))
+    row = next(line for line in out.splitlines() if line.strip().startswith("motor_fit"))
+    assert "29 mm (1.1 in) motor  1.1 in bore" in row and "1.14173" not in out, err or row
+    twice = INCH_H128.replace("[motor]", "[[motor]]") + '\n[[motor]]\ndesignation = "H128W-14A"\n'
+    code, _, err = run_cli("analyze", write_design(twice, "twice.toml"))
+    assert code == 2 and "motor: given 2 times ([[motor]]) where one table is read: a design holds one motor (a " \
+        "cluster comes from an .ork); write one [motor] table" in err, err
+    code, _, err = run_cli("analyze", write_design(INCH_H128.replace("delay = 8", 'delay = "6-10"'), "d.toml"))
+    assert code == 2 and "motor.delay: '6-10' lists several delays" in err and "give the one flown, delay = 6" in err
+    code, _, err = run_cli("analyze", write_design(INCH_H128.replace('"H128W-14A"\ndelay = 8', '"H128W-8A"'), "a.toml"))
+    assert code == 2 and "no bundled H128W offers an 8 s delay" in err, err

@@ -60,7 +60,7 @@ from .model import PARACHUTE_CD
 from .plausibility import (MASS_UNSAID, SHELL_LIMIT, mass_unit_slip, motor_curve, outweighing_slip, review,
                            solid_shells, stage_motor_position, written_unit)
 from .safety_code import LAUNCH_MASS, classify
-from .sentences import capitalised
+from .sentences import article as _article, capitalised
 
 THRUST_TO_WEIGHT_WARN = 5.0     # NAR / Tripoli practice: at least 5:1 for a straight climb off the rail
 DESCENT_WARN = 6.0              # m/s: above it a model is likely damaged on landing
@@ -1766,15 +1766,6 @@ def _landing_words(rate: float, sink: float, under: str, memo: bool) -> str:
         return (f"It lands at {_landing(rate)} m/s under {under}, which alone would sink it at {_landing(sink)} m/s "
                 "(memo eq. 26)")
     return f"It lands at {_landing(rate)} m/s under {under}"
-
-
-def _article(number: str) -> str:
-    """"a" or "an" before ``number`` as it is read aloud: an 8…, an 11 or 18 (eleven, eighteen, and their
-    thousands); before a motor's letter as it is spelt: an F15, an H128W, a J350W."""
-    if number[:1].isalpha():
-        return "an" if number[0].upper() in "AEFHILMNORSX" else "a"
-    whole = number.split(".")[0]
-    return "an" if whole.startswith("8") or (whole[:2] in ("11", "18") and len(whole) in (2, 5)) else "a"
 
 
 def _goal_parachute(a, rate: float) -> str:

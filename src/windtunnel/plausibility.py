@@ -216,7 +216,7 @@ def apart_digits(unit: str, a: float, b: float, least: int = 4) -> int:
     different numbers: a sentence comparing them must not print "1.1 in" beside "1.14 in" for 29 mm and 28.9 mm."""
     def said(x: float, n: int) -> str:
         return f"{units.to(x, unit):.{n}g}"
-    return next((n for n in range(least, 7) if said(a, n) != said(b, n)), 6)
+    return next((n for n in range(least, 7) if said(a, n) != said(b, n)), least)   # (the same: as few as any)
 
 
 def size_problem(rocket: Rocket) -> str | None:
@@ -603,7 +603,8 @@ def _fit(rocket: Rocket, mount, carried: bool = False) -> list[Finding]:
                 Finding("motor_fit", "warn", motor_size(rocket.length_unit, motor.diameter), "",
                         f"the {name} sits in no body tube")]
     d = motor_size(rocket.length_unit, motor.diameter, beside=bore)
-    bore_said = _text_in(rocket.length_unit, bore, apart_digits(rocket.length_unit, motor.diameter, bore))
+    least = 2 if rocket.length_unit in IMPERIAL else 4   # (as motor_size's: "29 mm (1.1 in) motor  1.1 in bore")
+    bore_said = _text_in(rocket.length_unit, bore, apart_digits(rocket.length_unit, motor.diameter, bore, least))
     value, limit = f"{d} motor", f"{bore_said} bore"
     numbers = {"number": motor.diameter, "bound": bore, "unit": "m", "comparison": "at_most"}   # (fit: MOTOR_FIT)
     inner = 2.0 * (tube.r_fore - (tube.structure.thickness or 0.0)) if tube is not None else None

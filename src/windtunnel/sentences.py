@@ -18,3 +18,12 @@ def capitalised(text: str) -> str:
     """``text`` with its first letter upper case, a first word that names a file left as it is."""
     first = text.split(maxsplit=1)[0] if text.strip() else ""
     return text if names_a_file(first) else text[:1].upper() + text[1:]
+
+
+def article(number: str) -> str:
+    """"a" or "an" before ``number`` as it is read aloud: an 8…, an 11 or 18 (eleven, eighteen, and their
+    thousands); before a motor's letter as it is spelt: an F15, an H128W, a J350W."""
+    if number[:1].isalpha():
+        return "an" if number[0].upper() in "AEFHILMNORSX" else "a"
+    whole = number.split(".")[0]
+    return "an" if whole.startswith("8") or (whole[:2] in ("11", "18") and len(whole) in (2, 5)) else "a"

@@ -90,8 +90,13 @@ class _Table:
 
     def __init__(self, data: dict, where: str, file: str, allowed: set[str], length_unit: str, mass_unit: str,
                  mass_said: bool = True):
+        if isinstance(data, list) and data and all(isinstance(d, dict) for d in data):   # [[motor]], twice
+            leaf = where.rsplit(".", 1)[-1]
+            one = " a design holds one motor (a cluster comes from an .ork);" if leaf == "motor" else ""
+            raise InputError(file, where, f"given {len(data)} times ([[{leaf}]]) where one table is read:{one} "
+                                          f"write one [{leaf}] table")
         if not isinstance(data, dict):
-            raise InputError(file, where, f"expected a table, got {data!r}")
+            raise InputError(file, where, f"expected a table, got {data!r}"[:200])
         self.data, self.where, self.file = data, where, file
         self.length_unit, self.mass_unit, self.mass_said = length_unit, mass_unit, mass_said
         if data.keys() <= allowed:   # (the usual case, checked at once; else the first unknown key is named)
@@ -1008,6 +1013,11 @@ def _read_motor(t: _Table, base: Path | str, rocket_length: float, _file_state=N
             raise t.error("delay", str(exc)) from None
     elif t.has("delay"):
         if isinstance(t.data["delay"], str):   # neither "P" nor a time: P said to be taken too, as fly's --delay
+            if re.fullmatch(r"\s*\d+(\.\d+)?\s*([-,]\s*\d+(\.\d+)?\s*)+", t.data["delay"]):   # "6-10", "4,7,10"
+                first = re.split(r"\s*[-,]\s*", t.data["delay"].strip())[0]
+                raise t.error("delay", f"{t.data['delay']!r} lists several delays (as a motor file writes those "
+                                       f"offered): give the one flown, delay = {first} (seconds), or \"P\" for "
+                                       "a plugged motor")
             try:
                 units.parse(t.data["delay"], "time", "s")
             except units.UnitError as exc:

@@ -14,6 +14,7 @@ from pathlib import Path
 
 from .. import limits, units
 from ..errors import InputError
+from ..sentences import article
 from ..model import Motor
 from .curve import cut_short, in_time_order, later_of_repeated_times, unclosed
 from .delay_beside import adjustable_seconds, with_named_adjustable
@@ -433,7 +434,7 @@ def _find_reading(text: str, manufacturer: str | None) -> tuple[Motor, float | N
     if delay is not None:
         with_delay = [m for m in candidates if _offers_delay(m, delay)]
         if not with_delay:
-            raise NotOffered(f"{text}: no bundled {maker}{base} offers a {delay:g} s delay (delays: "
+            raise NotOffered(f"{text}: no bundled {maker}{base} offers {article(f'{delay:g}')} {delay:g} s delay (delays: "
                              f"{_offered(candidates)})", text, manufacturer)
         flown = _chosen(with_delay[0], candidates[0], text, f"offers no {delay:g} s delay", manufacturer)
         flown = replace(flown, adjustable=delay) if _adjustable_named(text) and not shipped else flown
