@@ -45,7 +45,8 @@ from .departure import (PATH_FAIL, PATH_WARN, burning_past_apogee, in_wind_limit
 from .envelope import WIND_LIMIT, with_rail_exit
 from .flight.atmosphere import G0
 from .flight.ejection import (best_said, booster_passed_over, delay_offered, first_delay, first_event,
-                              main_never_opens, main_set_above, numeric_delays, untimed_charge, untimed_sentence)
+                              main_never_opens, main_set_above, numeric_delays, plugged_charge, plugged_fix,
+                              unfired_main, untimed_charge, untimed_sentence)
 from .flight.lighting import lighting
 from .flight.opening import FILL_DIAMETERS, opening
 from .flight.recovery import device_cds, recovery_cds
@@ -59,7 +60,7 @@ from .model import PARACHUTE_CD
 from .plausibility import (MASS_UNSAID, SHELL_LIMIT, mass_unit_slip, motor_curve, outweighing_slip, review,
                            solid_shells, stage_motor_position, written_unit)
 from .safety_code import LAUNCH_MASS, classify
-from .sentences import capitalised
+from .sentences import article as _article, capitalised
 
 THRUST_TO_WEIGHT_WARN = 5.0     # NAR / Tripoli practice: at least 5:1 for a straight climb off the rail
 DESCENT_WARN = 6.0              # m/s: above it a model is likely damaged on landing
@@ -1037,6 +1038,7 @@ def _spent_stages(a, staged) -> list[Check]:
     classifies it. No stability verdict: a spent booster tumbles, or falls under its own recovery; what is
     checked is that it lands safely."""
     from .flight import spent
+    from .present.spent_stage import unopened_why
     out, n = [], len(staged.phases) + 1
     parts = staged.spent_parts or (None,) * len(staged.phases)
     for k, (p, (_, f, _), how, part) in enumerate(zip(staged.phases, staged.dropped, staged.descents, parts)):
@@ -1054,8 +1056,10 @@ def _spent_stages(a, staged) -> list[Check]:
                              f"{land:.1f} m/s ({spent.TUMBLE_BASIS})"
                              + (": fast enough to damage it on landing; a streamer slows it." if fast else ".")))
         elif how.kind == spent.UNOPENED:
+            why = unopened_why(part)   # a plugged motor: nothing fires it
             out.append(Check(name, "fail", "none", "before landing", None, None, "",
-                             f"{who}'s recovery never deploys: it hits the ground at {land:.0f} m/s."))
+                             f"{who}'s recovery never deploys: it hits the ground at {land:.0f} m/s"
+                             + (f". {why[0].upper()}{why[1:]}." if why else ".")))
         else:
             fast = max([f.deployment_speed or 0.0] + ([f.main_deployment.speed] if f.main_deployment else []))
             low = opening_height(part, f, f"{who.lower()}'s") if part is not None else None
@@ -1080,8 +1084,7 @@ def _recovery(a, flight, rocket) -> list[Check]:
         return []
     out = []
     if flight.ejection is None:
-        return [Check("deployment", "fail", "none", "before landing", None, None, "",
-                      f"Nothing deploys before landing: it hits the ground at {flight.landing.speed:.0f} m/s.")]
+        return [Check("deployment", "fail", "none", "before landing", None, None, "", _undeployed(rocket, flight))]
     v = flight.deployment_speed
     main = flight.main_deployment
     high = main_set_above(rocket, flight.ejection)   # it opens at once, beside the drogue: the long drift
@@ -1210,6 +1213,20 @@ def _recovery(a, flight, rocket) -> list[Check]:
     if live is not None:   # electronics at apogee, and the motor's own charge before it
         out.append(live)
     return out
+
+
+def _undeployed(rocket, flight) -> str:
+    """The deployment check's words for a flight on which nothing opened: what still happens (a dual deploy's
+    altimeter fires the main at its altitude, at the speed it has fallen to) and why (a plugged motor fires no
+    charge: the field that gives the device electronics)."""
+    plugged = plugged_charge(rocket) and rocket.recovery is not None
+    why = f" {_sentence(plugged_fix(rocket))}" if plugged else ""
+    main = unfired_main(rocket, flight.ejection, flight.z, flight.speed) if plugged else None
+    if main is None:
+        return f"Nothing deploys before landing: it hits the ground at {flight.landing.speed:.0f} m/s.{why}"
+    return (f"The drogue never deploys: the rocket falls unslowed and the altimeter fires the main at {main[0]:.0f} m "
+            f"at about {main[1]:.0f} m/s: risk of a torn canopy or zippered tube (a canopy opening above "
+            f"{DEPLOYMENT_SPEED_WARNING:g} m/s).{why}")
 
 
 def _ideal(rocket, flight) -> str:
@@ -1517,12 +1534,18 @@ def _booster(rocket, flight) -> Check:
     base = split_designation(rocket.motor.motor.designation)[0]
     err = flight.ejection_error
     best = flight.best_delay
-    instead = f"fly a {base}-{best:g}" if best else \
+    fires = (f"its charge fires at burnout, {abs(err):.1f} s before apogee, opening the recovery at "
+             f"{flight.deployment_speed:.0f} m/s")
+    if rocket.motor.motor.adjustable is not None:   # a reload's delay grain drilled away: no booster, a drilling
+        return Check("ejection_delay", "fail", f"{err:+.1f} s", f"±{EJECTION_SLACK:g} s", err, EJECTION_SLACK, "s",
+                     f"The {rocket.motor.sold_name}: {fires}; drill it to "
+                     f"{f'{best:g} s' if best else 'the delay nearest apogee'} instead (the maker's delay drilling "
+                     "tool).")
+    named = f"{base}-{best:g}"
+    instead = f"fly {_article(named)} {named}" if best else \
         "fly a motor with a delay, or a plugged one with electronics deploying at apogee"
     return Check("ejection_delay", "fail", f"{err:+.1f} s", f"±{EJECTION_SLACK:g} s", err, EJECTION_SLACK, "s",
-                 f"The {base}-0 is a booster motor: its charge fires at burnout, {abs(err):.1f} s before "
-                 f"apogee, opening the recovery at {flight.deployment_speed:.0f} m/s; boosters light an upper stage, "
-                 f"so {instead}.")
+                 f"The {base}-0 is a booster motor: {fires}; boosters light an upper stage, so {instead}.")
 
 
 def live_charge(rocket, flight, high: bool, event: str | None = None) -> Check | None:
@@ -1626,6 +1649,12 @@ def _thinner(altitude: float, temperature: float | None) -> float:
 SLIP_UNITS = {u: ("mm", "cm", "in", "m") + (("ft",) if u in ("in", "ft") else ()) for u in units.LENGTH}
 
 
+# Rocket lengths: the widest parachute a unit reading may give where the swap of a drogue and its main is the
+# other reading. A main is about a rocket's length across or less (a 1 m rocket on a 0.9–1.2 m main; a heavy 3 m one
+# on 3.6 m); 2.5 leaves room for a short heavy one (a judgment, no published bound)
+SWAP_PLAUSIBLE = 2.5
+
+
 def _size_slip(rocket, rate: float, thin: float = 1.0, sinking: float | None = None,
                memo: bool = False) -> tuple[str, float] | None:
     """(the sentence, the units' ratio) for a design file's recovery size that reads as another unit: a parachute
@@ -1649,6 +1678,10 @@ def _size_slip(rocket, rate: float, thin: float = 1.0, sinking: float | None = N
         {"": device_cds(main)}
     total = sum(areas.values())
     misordered = drogue is not None and areas["main"] <= areas["drogue"]
+    # A drogue larger than its main may be the two sizes swapped rather than a unit: a reading is named then only
+    # where it leaves a parachute no wider than SWAP_PLAUSIBLE rocket lengths (610 mm read as 610 cm: a 6.1 m
+    # main on a 1.9 m rocket), else the swap is asked
+    swapped = misordered and areas["drogue"] > areas["main"] and drogue.kind == main.kind
     low = DESCENT_FLOAT if misordered else DESCENT_GOAL / 2
     fits = []
     for role in areas:
@@ -1657,18 +1690,26 @@ def _size_slip(rocket, rate: float, thin: float = 1.0, sinking: float | None = N
             if (k > 1) != (at_sea > DESCENT_GOAL) or k == 1:   # too fast: a larger unit; too slow: a smaller
                 continue
             read = {**areas, role: areas[role] * k * k}   # (a streamer's length and width alike)
+            device = drogue if role == "drogue" else main
+            if swapped and device.kind == "parachute" and device.diameter * k > SWAP_PLAUSIBLE * rocket.length:
+                continue
             if drogue is not None and read["main"] <= read["drogue"]:   # a drogue as large as its main is none
                 continue
             sink = at_sea * math.sqrt(total / sum(read.values()))
             off = abs(math.log(sink / DESCENT_GOAL))
             if low <= sink <= DESCENT_WARN and (misordered or off < abs(math.log(at_sea / DESCENT_GOAL))):
                 fits.append((off, role, other, sink * thin, max(k, 1 / k)))
+    under = f"{_sized(drogue, u)} drogue and {_sized(main, u)} main" if drogue is not None else \
+        f"{_sized(main, u)} {main.kind}"
+    if swapped and not fits and at_sea <= DESCENT_FAIL:   # their sum lands it near right: their order is the slip
+        # (ratio 1: no unit apart; as near units, warned)
+        return (f"{_landing_words(rate, at_sea * thin, under, memo)}: the drogue is larger than the main: are their "
+                f"sizes swapped? The drogue opens first and should be the smaller (a main's canopy from apogee "
+                f"drifts far)."), 1.0
     if not fits:
         return None
     _, role, other, landing, ratio = min(fits)
     device = drogue if role == "drogue" else main
-    under = f"{_sized(drogue, u)} drogue and {_sized(main, u)} main" if drogue is not None else \
-        f"{_sized(main, u)} {main.kind}"
     whose = f"the {role}'s" if role else "its"
     return (f"{_landing_words(rate, at_sea * thin, under, memo)}: is {whose} {_measure(device)} in {other}, not the "
             f"file's {u}? "
@@ -1727,13 +1768,6 @@ def _landing_words(rate: float, sink: float, under: str, memo: bool) -> str:
         return (f"It lands at {_landing(rate)} m/s under {under}, which alone would sink it at {_landing(sink)} m/s "
                 "(memo eq. 26)")
     return f"It lands at {_landing(rate)} m/s under {under}"
-
-
-def _article(number: str) -> str:
-    """"a" or "an" before ``number`` as it is read aloud: an 8…, an 11 or 18 (eleven, eighteen, and their
-    thousands)."""
-    whole = number.split(".")[0]
-    return "an" if whole.startswith("8") or (whole[:2] in ("11", "18") and len(whole) in (2, 5)) else "a"
 
 
 def _goal_parachute(a, rate: float) -> str:

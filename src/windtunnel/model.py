@@ -460,11 +460,25 @@ class MotorMount:
     # part tables is told from theirs, which are named so (stacking.unlit_motor).
     owner: str = ""
     drilled_from: float | None = None   # s: the adjustable delay ("H128W-14A": 14) drilled down to ``delay``
+    # m from the nose tip: the forward end of its motor mount tube (a design's [motor] mount_length, an .ork's inner
+    # tube), which the motor must not run past (plausibility.motor_fit); None: the mount's length is not known
+    mount_fore: float | None = None
 
     @property
     def part_name(self) -> str:
         """Its row in the part tables: "motor C6", or "motor C6 (booster)" in a stack."""
         return f"motor {self.motor.designation}" + (f" ({self.owner})" if self.owner else "")
+
+    @property
+    def sold_name(self) -> str:
+        """The motor as sold and as flown: "C6-3", "K550W-P" (plugged: no ejection charge), "H128W-14A drilled to
+        8 s" (an adjustable delay, ``Motor.adjustable``, drilled shorter), "J350W" (no delay given)."""
+        d, m = self.motor.designation, self.motor
+        if self.delay is None:
+            return f"{d}-P" if m.delays == ("P",) and not d.upper().endswith("-P") else d
+        if m.adjustable is not None:
+            return f"{d}-{m.adjustable:g}A" + (f" drilled to {self.delay:g} s" if self.delay < m.adjustable else "")
+        return f"{d}-{self.delay:g}"
 
     @property
     def each(self) -> str:
