@@ -1,7 +1,10 @@
 """Build findings: a plastic nose read solid, a fin thickness in another unit, tables pasted twice, fins trailing."""
 import json
+import re
 
 import pytest
+
+from conftest import EXAMPLES, ROOT
 
 # The Estes Alpha III as a tester wrote it: its polystyrene nose given no wall thickness
 ALPHA3 = """
@@ -217,6 +220,17 @@ def test_a_mass_table_given_twice_warns_naming_the_double_count(run_cli, write_d
     assert not checks(once, "size") and once["launch"]["mass"] < twice["launch"]["mass"]
     moved = analysed(run_cli, write_design(THICK_NOSE + CLAY + CLAY.replace("20", "25")))
     assert not checks(moved, "size")
+
+
+def test_the_readme_numbers_of_a_mass_given_twice_are_the_examples(run_cli, write_design):
+    """The README's "two 'clay, 3 g at 20 mm' … read 2.71 cal, the one 2.41" were ALPHA3's above, which no reader
+    has; it now names examples/alpha.toml, and its numbers are that file's."""
+    said = re.search(r"two 'clay, 3 g at 20 mm' added to `examples/alpha.toml` read ([\d.]+) cal, the one ([\d.]+)\)",
+                     (ROOT / "README.md").read_text(encoding="utf-8"))
+    assert said, "the README's sentence on a [[mass]] given twice"
+    alpha = (EXAMPLES / "alpha.toml").read_text(encoding="utf-8")
+    two, one = (analysed(run_cli, write_design(alpha + "\n" + CLAY * n))["launch"]["margin_cal"] for n in (2, 1))
+    assert (f"{two:.2f}", f"{one:.2f}") == said.groups()
 
 
 LUG = '[[lug]]\nlength = 38\ndiameter = 4.5\nposition = 180\nmaterial = "paper"\n'
