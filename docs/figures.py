@@ -1,0 +1,48 @@
+"""Remake the README's pictures that are not one command's output: docs/demo-frame.png (a frame of
+`windtunnel demo -o pivot.gif`) and docs/worksheet-pages.png (pages 2, 4 and 6 of `windtunnel worksheet
+examples/alpha.toml -o sheet.pdf`, side by side). Run from the checkout: python docs/figures.py
+(docs/dispersion.png and docs/sweep_map.png are the README's own `--plot docs/…` commands.)"""
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+DOCS = Path(__file__).resolve().parent
+FRAME = 32          # 2.1 s in: (a) back near 0°, (b) holding, (c) half way round to point downstream
+PAGES = (1, 3, 5)   # 0-based: the cutout, the hand trajectory with blanks, the answers
+HEIGHT = 585        # px of a portrait A4 page; the landscape cutout is as wide
+GAP, GREY = 10, (136, 136, 136)
+
+
+def windtunnel(*args: str) -> None:
+    subprocess.run([sys.executable, "-m", "windtunnel", *args], check=True, cwd=DOCS.parent)
+
+
+def demo_frame(out: Path) -> None:
+    from PIL import Image
+    windtunnel("demo", "-o", str(out / "pivot.gif"))
+    with Image.open(out / "pivot.gif") as gif:
+        gif.seek(FRAME)
+        gif.convert("RGB").save(DOCS / "demo-frame.png", optimize=True)
+
+
+def worksheet_pages(out: Path) -> None:
+    import pypdfium2 as pdfium
+    from PIL import Image
+    windtunnel("worksheet", "examples/alpha.toml", "-o", str(out / "sheet.pdf"))
+    pdf = pdfium.PdfDocument(out / "sheet.pdf")
+    scale = HEIGHT / max(pdf[PAGES[-1]].get_size())   # px per point, of a portrait page's height
+    pages = [pdf[i].render(scale=scale).to_pil().convert("RGB") for i in PAGES]
+    sheet = Image.new("RGB", (sum(p.width for p in pages) + GAP * (len(pages) - 1), HEIGHT), GREY)
+    x = 0
+    for page in pages:
+        sheet.paste(page, (x, 0))
+        x += page.width + GAP
+    pdf.close()
+    sheet.save(DOCS / "worksheet-pages.png", optimize=True)
+
+
+if __name__ == "__main__":
+    with tempfile.TemporaryDirectory() as tmp:
+        demo_frame(Path(tmp))
+        worksheet_pages(Path(tmp))
