@@ -150,3 +150,23 @@ def test_the_api_fly_of_a_staged_design_is_refused_not_flown_on_its_booster():
     with pytest.raises(ValueError, match="a staged design flies in stages: `windtunnel fly` flies it so"):
         windtunnel.fly(EXAMPLES / "two_stage.toml")
     assert windtunnel.fly(windtunnel.load(EXAMPLES / "two_stage.toml", stage=1)).apogee.altitude > 100
+
+
+def test_every_api_docstring_example_is_true(tmp_path, monkeypatch):
+    """The docstrings' examples, run as doctests where the README runs them (a checkout's root: here a copy of
+    what they read, so the files they write land in tmp): windtunnel.report said it returns 5 where it returns 7,
+    and load's, analyze's and fly's lines showed no output at all."""
+    import doctest
+    import shutil
+    shutil.copytree(EXAMPLES, tmp_path / "examples")
+    (tmp_path / "meshes").mkdir()
+    shutil.copy(ROOT / "meshes" / "alpha.stl", tmp_path / "meshes")
+    monkeypatch.chdir(tmp_path)
+    finder, runner = doctest.DocTestFinder(recurse=False), doctest.DocTestRunner(optionflags=doctest.ELLIPSIS)
+    docs = [windtunnel, *((windtunnel.pivot.run if name == "pivot" else getattr(windtunnel, name)) for name in API)]
+    tests = [t for obj in docs for t in finder.find(obj, globs={}) if t.examples]
+    assert len(tests) == len(docs)   # each has its examples
+    for test in tests:
+        runner.run(test)
+    assert runner.summarize(verbose=False).failed == 0
+    assert {"alpha-report.pdf", "pivot.gif", "sheet.pdf", "alpha.stl"} <= {p.name for p in tmp_path.iterdir()}

@@ -3,11 +3,17 @@
     >>> import windtunnel
     >>> rocket = windtunnel.load("examples/alpha.toml")
     >>> result = windtunnel.analyze(rocket, mach=0.3)
-    >>> result.verdict, result.launch_margin.calibers
+    >>> print(result.verdict, round(result.launch_margin.calibers, 2))   # the margins' verdict; calibers
+    stable 1.63
     >>> windtunnel.assess(rocket).ready                  # go / no-go: the checks analyze prints
-    >>> windtunnel.pivot(rocket).low_alpha.cp          # the emulated pivot experiment
-    >>> windtunnel.fly(rocket).apogee.altitude
-    >>> windtunnel.report(rocket, "report.pdf")         # also demo(), worksheet(), export()
+    'go'
+    >>> round(windtunnel.pivot(rocket).low_alpha.cp, 3)  # the emulated pivot experiment: m from the nose tip
+    0.215
+    >>> round(windtunnel.fly(rocket).apogee.altitude)    # m
+    379
+
+The files: ``windtunnel.report(rocket, "report.pdf")`` (returns the page count), ``demo()``, ``worksheet()``,
+``export()``, each with its example in its docstring.
 
 Every result's ``to_dict()`` holds plain Python numbers. The names below are imported on first use,
 so ``windtunnel --help`` does not pay for numpy.

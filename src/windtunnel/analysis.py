@@ -294,8 +294,10 @@ def analyze(rocket: Rocket, mach: float = 0.3, cg: float | None = None,
     margins and verdict are read of (a staged design's upper configuration in a study's row,
     ``studies.assess.with_upper_stages``); the rest is as ever (neither of them raises, nor sets the verdict).
 
+        >>> import windtunnel
         >>> result = windtunnel.analyze(windtunnel.load("examples/alpha.toml"), mach=0.3)
-        >>> result.verdict, result.launch_margin.calibers
+        >>> print(result.verdict, round(result.launch_margin.calibers, 2))   # the margins' verdict; calibers
+        stable 1.63
     """
     warnings = list(rocket.warnings)
     if not 0 <= mach <= MAX_MACH:

@@ -35,7 +35,9 @@ def fly(design, launch=None, method: str = "rigid", **options):
     memo's fixed steps). ``launch``: a ``flight.trajectory.Launch`` (default: 1 m rail, vertical, calm, sea
     level); ``options`` as ``flight.trajectory.fly`` (drag, eject, delay, dt, rtol, launch_cg).
 
-        >>> windtunnel.fly("examples/alpha.toml").apogee.altitude
+        >>> import windtunnel
+        >>> round(windtunnel.fly("examples/alpha.toml").apogee.altitude)   # m above the pad
+        379
     """
     from .flight.trajectory import Launch
     from .flight.trajectory import fly as fly_trajectory
@@ -56,8 +58,9 @@ def report(design, path, paper: str = "a4", png=None, launch=None) -> int:
     ``--rail``, ``--site-altitude`` and ``--temperature`` give them (default: a design file's own ``[launch]``,
     else a 1 m rail at sea level: a ``Rocket`` carries no launch); its wind and angle are ``windtunnel.fly``'s.
 
+        >>> import windtunnel
         >>> windtunnel.report("examples/alpha.toml", "alpha-report.pdf")
-        5
+        7
     """
     from .analysis import Analysis
     from .present import report as report_mod
@@ -78,6 +81,7 @@ def assess(design, launch=None):
     (``ready``; ``windtunnel.analyze`` alone gives the margins' verdict, not whether it may fly), flown from
     ``launch``'s rail and air, else a design file's own ``[launch]`` (a ``Rocket`` carries none: 1 m, sea level).
 
+        >>> import windtunnel
         >>> windtunnel.assess("examples/alpha.toml").ready
         'go'
     """
@@ -107,6 +111,7 @@ def demo(design, path="pivot.gif", start_deg: float = 15.0, free_flight: bool = 
     """Animate the memo's three pivot tunnels (fig. 9-16) into a GIF or MP4; returns the ``Demo``
     (frames, outcomes, final angles; ``to_dict()``).
 
+        >>> import windtunnel
         >>> windtunnel.demo("examples/alpha.toml", "pivot.gif").outcomes
         ('returns', 'holds', 'points downstream')
     """
@@ -131,6 +136,7 @@ def worksheet(design, path="worksheet.pdf", paper: str = "a4"):
     """Write the classroom worksheet PDF (cutout at 1:1, exercises, answers); returns the ``Worksheet``
     with the printed answers (``to_dict()``).
 
+        >>> import windtunnel
         >>> windtunnel.worksheet("examples/alpha.toml", "sheet.pdf").sheets
         1
     """
@@ -150,8 +156,9 @@ def export(design, path, unit: str = "mm") -> Path:
     """Write the design as a watertight mesh (.stl, .obj, .ply, coordinates in ``unit``) or as a design
     file (.toml); returns the path written.
 
-        >>> windtunnel.export("examples/alpha.toml", "alpha.stl")
-        PosixPath('alpha.stl')
+        >>> import windtunnel
+        >>> windtunnel.export("examples/alpha.toml", "alpha.stl").name   # a Path
+        'alpha.stl'
     """
     from .model import Rocket
     rocket = _rocket(design)

@@ -437,6 +437,7 @@ def run(rocket, alpha=None, pivots: int | np.ndarray = 200, displacements=(15.0,
     """The emulated pivot experiment on ``rocket``: α grid (rad; default 0–90° by 1°), pivots (a count
     spread nose to tail, or the positions), displacements in degrees (the memo's ~15° and ~90°).
 
+        >>> import windtunnel
         >>> exp = windtunnel.pivot(windtunnel.load("examples/alpha.toml"))   # = windtunnel.pivot.run(…)
         >>> round(exp.low_alpha.cp * 1000)                                   # the low-α CP reading, mm
         215

@@ -154,8 +154,8 @@ def compass_text(degrees: float, turn: float = 360.0) -> str:
 def parse(value, kind: str, default_unit: str) -> float:
     """A number in ``default_unit`` or a string ``"<number> <unit>"``, converted to SI.
 
-    >>> parse("24.8 mm", "length", "m")
-    0.0248
+    >>> parse("1 in", "length", "m")
+    0.0254
     """
     table = KINDS[kind]
     if isinstance(value, bool):

@@ -17,8 +17,10 @@ def load(path: str | Path, **options) -> Rocket:
 
     ``options`` go to the mesh reader (units, axis, nose, material, density, …).
 
+        >>> import windtunnel
         >>> rocket = windtunnel.load("examples/alpha.toml")
-        >>> windtunnel.load("meshes/alpha.stl", material="PLA").length   # m
+        >>> round(windtunnel.load("meshes/alpha.stl", material="PLA").length, 3)   # m
+        0.27
     """
     path = Path(path)
     suffix = path.suffix.lower()
