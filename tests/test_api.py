@@ -170,3 +170,14 @@ def test_every_api_docstring_example_is_true(tmp_path, monkeypatch):
         runner.run(test)
     assert runner.summarize(verbose=False).failed == 0
     assert {"alpha-report.pdf", "pivot.gif", "sheet.pdf", "alpha.stl"} <= {p.name for p in tmp_path.iterdir()}
+
+
+def test_to_dict_is_what_json_prints_but_its_schema_version(run_cli):
+    """The README: `checked.to_dict()` is what --json prints but its "schema_version", and its inf or nan (null in
+    strict JSON): the Alpha's unstable_crosswind is inf (no crosswind makes it unstable), null in --json."""
+    from windtunnel.commands.common import SCHEMA_VERSION, to_json
+    got = windtunnel.assess(EXAMPLES / "alpha.toml").to_dict()
+    printed = json.loads(run_cli("analyze", EXAMPLES / "alpha.toml", "--json")[1])
+    assert printed.pop("schema_version") == SCHEMA_VERSION and set(printed) == set(got)
+    assert got["envelope"]["unstable_crosswind"] == float("inf") and printed["envelope"]["unstable_crosswind"] is None
+    assert json.loads(to_json(got)) == {"schema_version": SCHEMA_VERSION, **printed}
