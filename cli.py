@@ -1,4 +1,5 @@
 """Run the windtunnel CLI from a checkout: ``python cli.py analyze examples/alpha.toml``."""
+import os
 import sys
 from pathlib import Path
 
@@ -10,8 +11,14 @@ def _missing(exc: ModuleNotFoundError) -> None:
     name = (exc.name or "").split(".")[0]
     if not name or name == "windtunnel":
         raise exc
-    sys.exit(f"windtunnel: the package {name!r} is not installed; install windtunnel's dependencies with "
-             f"`python -m pip install -e .` in {Path(__file__).resolve().parent}")
+    here = Path(__file__).resolve().parent
+    if sys.prefix != sys.base_prefix:   # in a virtual environment: pip installs into it
+        how = "into this virtual environment with `python -m pip install -e .`"
+    else:   # the system's Python: recent Debian, Ubuntu and Homebrew ones refuse pip there (PEP 668)
+        make = (r"python -m venv .venv && .venv\Scripts\activate" if os.name == "nt"
+                else "python3 -m venv .venv && . .venv/bin/activate")
+        how = f"in a virtual environment, as the README begins: `{make} && pip install -e .`"
+    sys.exit(f"windtunnel: the package {name!r} is not installed; install windtunnel's dependencies {how} in {here}")
 
 
 if __name__ == "__main__":

@@ -1,5 +1,6 @@
 """The Python API: every experiment and file from ``import windtunnel``, plain floats in every to_dict()."""
 import json
+import os
 import subprocess
 import sys
 
@@ -96,7 +97,24 @@ def test_cli_shim_without_the_dependencies_says_how_to_install(tmp_path):
     run = subprocess.run([sys.executable, "-S", str(ROOT / "cli.py"), "analyze"], capture_output=True, text=True,
                          cwd=tmp_path)
     lines = run.stderr.strip().splitlines()
-    assert run.returncode == 1 and len(lines) == 1 and "pip install" in lines[0] and "click" in lines[0]
+    assert run.returncode == 1 and len(lines) == 1 and "'click' is not installed" in lines[0]
+    # not a bare `python -m pip install -e .`, which recent Debian, Ubuntu and Homebrew Pythons refuse (PEP 668)
+    assert ("in a virtual environment, as the README begins: `python3 -m venv .venv && . .venv/bin/activate && "
+            "pip install -e .`" in lines[0]) == (os.name != "nt")
+
+
+def test_cli_shim_in_a_virtual_environment_says_pip(monkeypatch):
+    """In a virtual environment pip installs: the shim says so, not to make another."""
+    import importlib.util
+    spec = importlib.util.spec_from_file_location("checkout_cli", ROOT / "cli.py")
+    shim = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(shim)
+    monkeypatch.setattr(sys, "prefix", sys.base_prefix + "-venv")
+    with pytest.raises(SystemExit) as said:
+        shim._missing(ModuleNotFoundError("No module named 'click'", name="click"))
+    assert str(said.value.code).startswith("windtunnel: the package 'click' is not installed; install windtunnel's "
+                                           "dependencies into this virtual environment with `python -m pip install "
+                                           "-e .` in ")
 
 
 def test_a_report_from_python_is_the_command_s_on_the_design_s_own_rail(tmp_path, run_cli):
