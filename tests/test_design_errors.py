@@ -37,6 +37,13 @@ def variant(old: str, new: str) -> str:
 CASES = [
     ("toml syntax", variant("length = 70", "length = = 70"), "", "at line 7"),
     ("unknown key", variant("length = 70", "lenght = 70"), "component[0].lenght", "did you mean 'length'"),
+    # a key is suggested among those its kind takes: 'diameter' (a nose's or a body's) was, and then refused
+    ("a transition's diameter_fore", GOOD + '[[component]]\nkind = "transition"\nlength = 30\ndiameter_fore = 24\n'
+     'aft_diameter = 30\nmaterial = "balsa"\n', "component[2].diameter_fore", "did you mean 'fore_diameter'?"),
+    ("a parachute's lenght", GOOD + '[recovery]\ndiameter = 300\nlenght = 500\n', "recovery.lenght",
+     "unknown key (known: cd, deploy, deploy_altitude, deploy_delay, diameter, kind)"),
+    ("a streamer's lenght", GOOD + '[recovery]\nkind = "Streamer"\nlenght = 500\nwidth = 50\n', "recovery.lenght",
+     "did you mean 'length'?"),
     ("missing dimension", variant("diameter = 24\nmaterial", "material"), "component[0].diameter", "missing"),
     ("negative dimension", variant("length = 200", "length = -200"), "component[1].length", "must be > 0"),
     ("unknown shape", variant('shape = "ogive"', 'shape = "ogiv"'), "component[0].shape", "did you mean 'ogive'"),

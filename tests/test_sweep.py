@@ -209,6 +209,7 @@ def test_every_field_the_reader_reads_as_a_quantity_has_its_bare_unit():
 @pytest.mark.parametrize("spec, words", [
     ("fins[3].span=1:2:3", "no fins[3]"),
     ("fins[0].spam=1:2:3", "has no field 'spam' (did you mean 'span'?"),
+    ("fins[0].chord_root=1:2:3", "has no field 'chord_root' (did you mean 'root_chord'?"),   # the words swapped
     ("rocket.span=1:2:3", "no rocket table"),
     ("fins.span=1:2:3", "give an index"),
     ("fins[0].span=30 mm-60 mm", "unknown unit"),

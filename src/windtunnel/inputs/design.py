@@ -75,6 +75,33 @@ def kind_keys(section: str, allowed: set[str], kind: str | None) -> set[str]:
     """The keys of ``allowed`` (a ``section``'s) that a table of ``kind`` uses."""
     only = KIND_KEYS.get(section, {})
     return {k for k in allowed if k not in only or kind in only[k]}
+
+
+# The tables whose keys depend on their kind (KIND_KEYS), by the keys they allow
+KIND_TABLES = {"component": COMPONENT_KEYS, "fins": FIN_KEYS, "recovery": RECOVERY_KEYS, "lug": LUG_KEYS}
+
+
+def _keys_of_its_kind(data: dict, allowed: set[str]) -> set[str]:
+    """The keys of ``allowed`` that the table ``data``'s kind takes, where its kind is one (a misspelt kind is
+    refused when it is read); else all of ``allowed``."""
+    for section, keys in KIND_TABLES.items():
+        kind = data.get("kind", DEFAULT_KIND.get(section))
+        if keys == allowed and isinstance(kind, str):
+            kind = kind.strip().casefold()   # as _Table.text reads it: "Transition"
+            if kind in set().union(*KIND_KEYS[section].values()):
+                return kind_keys(section, allowed, kind)
+    return allowed
+
+
+def nearest_key(key: str, keys: set[str]) -> str | None:
+    """The key of ``keys`` meant by an unknown ``key``: the same words in another order (``diameter_fore``,
+    which difflib reads nearer ``aft_diameter``), else difflib's nearest."""
+    words = sorted(key.casefold().split("_"))
+    same = [k for k in sorted(keys) if sorted(k.split("_")) == words]
+    near = same or difflib.get_close_matches(key, sorted(keys), n=1)
+    return near[0] if near else None
+
+
 ELLIPSE_POINTS = 181  # planform vertices for an elliptical fin (area error < 0.01 %)
 # (1 − cos φ, sin φ) of the ellipse's vertices between its root's ends, worked out once (by math's cos and sin)
 _ELLIPSE = np.array([(1.0 - math.cos(p), math.sin(p)) for p in np.linspace(0.0, math.pi, ELLIPSE_POINTS)[1:-1]]).T
@@ -98,8 +125,9 @@ class _Table:
             return
         for key in data:
             if key not in allowed:
-                near = difflib.get_close_matches(key, sorted(allowed), n=1)
-                hint = f" (did you mean '{near[0]}'?)" if near else f" (known: {', '.join(sorted(allowed))})"
+                own = _keys_of_its_kind(data, allowed)   # a transition's diameter_fore: fore_diameter, not diameter
+                near = nearest_key(key, own)
+                hint = f" (did you mean '{near}'?)" if near else f" (known: {', '.join(sorted(own))})"
                 raise InputError(file, self.name(key), f"unknown key{hint}")
 
     def name(self, key: str) -> str:

@@ -254,9 +254,8 @@ def check_path(data: dict, steps, path: str, file: str) -> None:
             raise InputError(file, f"--vary {path}", f"{where} is {table.get('kind', design.DEFAULT_KIND.get(kind))}"
                              f": {key!r} applies only to {' and '.join(sorted(other))} (known: "
                              f"{', '.join(sorted(allowed))})")
-        import difflib
-        near = difflib.get_close_matches(key, sorted(allowed), n=1)   # a slip of a letter, as the reader says it
-        hint = f"did you mean {near[0]!r}? " if near else ""
+        near = design.nearest_key(key, allowed)   # a slip of a letter or of the words' order, as the reader says it
+        hint = f"did you mean {near!r}? " if near else ""
         raise InputError(file, f"--vary {path}", f"{where or 'the design'} has no field {key!r} "
                          f"({hint}known: {', '.join(sorted(allowed))})")
     value = table.get(key)
