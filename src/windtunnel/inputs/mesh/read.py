@@ -216,10 +216,16 @@ def _other(data: bytes, suffix: str, file: str) -> tuple[np.ndarray, str, list[s
     logger = logging.getLogger("trimesh")
     logger.addHandler(handler)
     propagate, logger.propagate = logger.propagate, False
+    # a .gltf keeps its data in the .bin files its buffers name, beside it (Blender's "glTF Separate"): read from
+    # bytes, trimesh found none ("TypeError: 'NoneType' object is not subscriptable")
+    beside = {"resolver": trimesh.resolvers.FilePathResolver(Path(file).parent)} if suffix == ".gltf" else {}
     try:
-        mesh = trimesh.load(io.BytesIO(data), file_type=suffix[1:], force="mesh", process=False)
+        mesh = trimesh.load(io.BytesIO(data), file_type=suffix[1:], force="mesh", process=False, **beside)
         faces = np.asarray(getattr(mesh, "faces", np.empty((0, 3))))
         vertices = np.asarray(getattr(mesh, "vertices", np.empty((0, 3))))
+    except FileNotFoundError as exc:   # (only a resolver opens files: a .gltf's buffer)
+        raise InputError(file, "", f"its buffer file '{exc}' is not beside it: a .gltf keeps its data in the .bin "
+                                   "files it names; copy them with it, or export one .glb") from None
     except Exception as exc:  # trimesh raises many types for unreadable files
         raise InputError(file, "", f"cannot read {suffix} mesh ({type(exc).__name__}: {exc})") from None
     finally:
