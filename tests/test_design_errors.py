@@ -201,6 +201,35 @@ def test_a_missing_file_names_the_one_meant(run_cli, tmp_path, typed, said):
     assert err.strip() == f"windtunnel: error: {tmp_path / typed}: " + said.format(d=tmp_path, bundled=bundled)
 
 
+@pytest.mark.parametrize("command, there, typed, said", [
+    # Windows hides a known type's extension: d.toml.txt shows as d.toml, and "d.toml" was just "no such file"
+    (("analyze", "{t}"), "d.toml.txt", "d.toml", "no such file; there is {d}/d.toml.txt (Windows hides its .txt): "
+                                                 "an editor added .txt to its name: rename it to d.toml"),
+    (("analyze", "{t}", "--material", "PLA"), "m.stl.download", "m.stl",
+     "no such file; there is {d}/m.stl.download (Windows may hide its .download): if it is the file meant, rename it "
+     "to m.stl"),
+    (("fly", "examples/alpha.toml", "--motor", "{t}"), "my.eng.txt", "my.eng",
+     "no such file; there is {d}/my.eng.txt (Windows hides its .txt)"),
+    (("batch", "{t}"), "d.toml.txt", "d.toml", "no such file or folder; there is {d}/d.toml.txt"),
+    (("analyze", "meshes/alpha.stl", "--material", "PLA", "--with", "{t}"), "x.toml.txt", "x.toml",
+     "Invalid value for '--with': File '{d}/x.toml' does not exist. There is {d}/x.toml.txt (Windows hides its .txt)"),
+])
+def test_a_missing_file_with_one_more_extension_beside_it_is_named(run_cli, tmp_path, monkeypatch, command, there,
+                                                                   typed, said):
+    from conftest import ROOT
+    (tmp_path / there).write_text(GOOD)
+    monkeypatch.chdir(ROOT)
+    code, out, err = run_cli(*(a.format(t=tmp_path / typed) for a in command))
+    assert code == 2 and out == "" and len(err.strip().splitlines()) == 1
+    assert said.format(d=tmp_path) in err, err
+
+
+def test_two_files_with_one_more_extension_are_not_guessed_between(run_cli, tmp_path):
+    for name in ("d.toml.txt", "d.toml.bak"):
+        (tmp_path / name).write_text(GOOD)
+    assert run_cli("analyze", tmp_path / "d.toml")[2].strip().endswith("d.toml: no such file")
+
+
 def test_bad_cg_option(run_cli):
     code, _, err = run_cli("analyze", "--cg", "12 parsecs")
     assert code == 2 and "--cg" in err

@@ -226,14 +226,14 @@ def _click_path(message: str) -> tuple[str | None, str]:
 
 def _comma_hint(message: str, path: str | None = None) -> str:
     """For click's "'0,3' is not a valid float.": what to write instead (a German or French decimal comma); for
-    its "File 'a\\b.toml' does not exist." (``path`` the name as typed), a Windows path's
-    (inputs.files.backslashes)."""
+    its "File 'a\\b.toml' does not exist." (``path`` the name as typed), what the readers say of it
+    (inputs.files.missing: a Windows path's backslashes, "d.toml.txt" there, a name a letter off)."""
     from .units import comma_advice, typed_decimal
 
     if path is not None:
-        from .inputs.files import backslashes
-        windows = backslashes(path) if "does not exist" in message else None
-        return f" {capitalised(windows)}" if windows else ""
+        from .inputs.files import missing
+        said = missing(path) if "does not exist" in message else ""
+        return f" {capitalised(said.removeprefix('no such file; '))}" if said.startswith("no such file; ") else ""
     typed = re.search(r"'([^']*)' is not a valid (?:float|number)", message)
     word = typed.group(1).strip() if typed else ""
     dotted = typed_decimal(word)

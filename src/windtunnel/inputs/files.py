@@ -128,6 +128,14 @@ def missing(path: str | Path) -> str:
     same = [n for n in names if n.lower() == path.name.lower() and n != path.name]
     if len(same) == 1:
         return f"no such file; did you mean {path.parent / same[0]}? (names differ in upper and lower case here)"
+    longer = _one_more_suffix(path.name, names)
+    if longer is not None:   # d.toml typed, d.toml.txt there: Windows hides a known type's extension, as .txt
+        extra = Path(longer).suffix
+        if extra.lower() == ".txt":
+            return f"no such file; there is {path.parent / longer} (Windows hides its {extra}): an editor added " \
+                   f"{extra} to its name: rename it to {path.name}"
+        return f"no such file; there is {path.parent / longer} (Windows may hide its {extra}): if it is the file " \
+               f"meant, rename it to {path.name}"
     near = _near_name(path.name, names)
     if near is not None:   # "examples/alpha" for alpha.toml, a slip of a letter or two: "alpha.tmol"
         return f"no such file; did you mean {path.parent / near}?"
@@ -155,12 +163,27 @@ def _missing_folder(path: Path) -> str:
     return f"; there is no folder {folder}{hint}"
 
 
+def _input_suffixes() -> set[str]:
+    """The suffixes of the files windtunnel reads: designs, OpenRocket files, motor files, meshes."""
+    from . import MESH_SUFFIXES
+    return {".toml", ".ork", ".eng", ".rse", *MESH_SUFFIXES}
+
+
+def _one_more_suffix(name: str, names: list[str]) -> str | None:
+    """The one name of ``names`` that is ``name`` (one with its extension) with one more extension that windtunnel
+    reads none of ("d.toml.txt" for "d.toml"; "rocket" for rocket.toml is ``_near_name``'s), if there is one."""
+    if not Path(name).suffix:
+        return None
+    readable = _input_suffixes()
+    longer = [n for n in names if Path(n).stem.lower() == name.lower() and Path(n).suffix.lower() not in readable]
+    return longer[0] if len(longer) == 1 else None
+
+
 def _near_name(name: str, names: list[str]) -> str | None:
     """The one input file beside it that ``name`` is a slip of: its stem with a suffix windtunnel reads, or a
     name a letter or two from it."""
     import difflib
-    from . import MESH_SUFFIXES
-    readable = [n for n in names if Path(n).suffix.lower() in {".toml", ".ork", ".eng", ".rse", *MESH_SUFFIXES}]
+    readable = [n for n in names if Path(n).suffix.lower() in _input_suffixes()]
     stem = [n for n in readable if Path(n).stem == name]
     if len(stem) == 1:
         return stem[0]
