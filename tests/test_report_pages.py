@@ -336,3 +336,19 @@ def test_the_flight_line_names_its_method_apart_from_the_memos_hand_method():
     [line] = [t for t in _flight_facts(run(windtunnel.load(EXAMPLES / "alpha.toml"))) if t.startswith("Flight")]
     assert line.startswith("Flight with drag (memo; no wind, sea level, 15 °C): apogee 377 m"), line   # as fly's
     # column "with drag (memo)"
+
+
+def test_a_launch_lug_with_a_bore_is_said_a_tube_on_the_components_page(write_design):
+    """Page 2 said the Alpha's lug (5 mm, inner_diameter 4) was "cardboard, solid", where its mass is a tube's
+    (mass.lug_part); a lug with no bore is a solid rod, and says so."""
+    from windtunnel.present.report_components import components_page
+
+    def page_two(path) -> str:
+        with mpl.rc_context(report.STYLE):
+            pages = Pages("a4", "t")
+            components_page(pages, run(windtunnel.load(path)))
+            return " ".join(all_text(fig) for fig in pages.figures)
+    alpha = (EXAMPLES / "alpha.toml").read_text(encoding="utf-8")
+    assert "cardboard, tube, wall 0.5 mm" in page_two(EXAMPLES / "alpha.toml")
+    rod = page_two(write_design(alpha.replace("inner_diameter = 4\n", "")))
+    assert "cardboard, tube" not in rod and "cardboard, solid" in rod

@@ -5,6 +5,7 @@ import numpy as np
 
 from .. import stability, units
 from ..analysis import NOT_ASSESSED, Analysis, assessed
+from ..model import LaunchLug
 from ..sentences import capitalised
 from . import drawing
 from .report_layout import GREY, Column, Pages
@@ -31,6 +32,9 @@ def _how(rocket, part, st) -> str:
         what += f", plates {drawing.units_text(part.thickness, rocket.length_unit, si=True)} thick"
     elif st.thickness is not None:
         what += f", wall {drawing.units_text(st.thickness, rocket.length_unit, si=True)}"
+    elif isinstance(part, LaunchLug) and part.inner_diameter > 0:   # weighed as a tube of its diameters (lug_part)
+        wall = (part.outer_diameter - part.inner_diameter) / 2
+        what += f", tube, wall {drawing.units_text(wall, rocket.length_unit, si=True)}"
     elif st.density:
         what += ", solid"
     return what
