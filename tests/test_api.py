@@ -1,5 +1,6 @@
 """The Python API: every experiment and file from ``import windtunnel``, plain floats in every to_dict()."""
 import json
+import os
 import subprocess
 import sys
 
@@ -96,7 +97,24 @@ def test_cli_shim_without_the_dependencies_says_how_to_install(tmp_path):
     run = subprocess.run([sys.executable, "-S", str(ROOT / "cli.py"), "analyze"], capture_output=True, text=True,
                          cwd=tmp_path)
     lines = run.stderr.strip().splitlines()
-    assert run.returncode == 1 and len(lines) == 1 and "pip install" in lines[0] and "click" in lines[0]
+    assert run.returncode == 1 and len(lines) == 1 and "'click' is not installed" in lines[0]
+    # not a bare `python -m pip install -e .`, which recent Debian, Ubuntu and Homebrew Pythons refuse (PEP 668)
+    assert ("in a virtual environment, as the README begins: `python3 -m venv .venv && . .venv/bin/activate && "
+            "pip install -e .`" in lines[0]) == (os.name != "nt")
+
+
+def test_cli_shim_in_a_virtual_environment_says_pip(monkeypatch):
+    """In a virtual environment pip installs: the shim says so, not to make another."""
+    import importlib.util
+    spec = importlib.util.spec_from_file_location("checkout_cli", ROOT / "cli.py")
+    shim = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(shim)
+    monkeypatch.setattr(sys, "prefix", sys.base_prefix + "-venv")
+    with pytest.raises(SystemExit) as said:
+        shim._missing(ModuleNotFoundError("No module named 'click'", name="click"))
+    assert str(said.value.code).startswith("windtunnel: the package 'click' is not installed; install windtunnel's "
+                                           "dependencies into this virtual environment with `python -m pip install "
+                                           "-e .` in ")
 
 
 def test_a_report_from_python_is_the_command_s_on_the_design_s_own_rail(tmp_path, run_cli):
@@ -150,3 +168,34 @@ def test_the_api_fly_of_a_staged_design_is_refused_not_flown_on_its_booster():
     with pytest.raises(ValueError, match="a staged design flies in stages: `windtunnel fly` flies it so"):
         windtunnel.fly(EXAMPLES / "two_stage.toml")
     assert windtunnel.fly(windtunnel.load(EXAMPLES / "two_stage.toml", stage=1)).apogee.altitude > 100
+
+
+def test_every_api_docstring_example_is_true(tmp_path, monkeypatch):
+    """The docstrings' examples, run as doctests where the README runs them (a checkout's root: here a copy of
+    what they read, so the files they write land in tmp): windtunnel.report said it returns 5 where it returns 7,
+    and load's, analyze's and fly's lines showed no output at all."""
+    import doctest
+    import shutil
+    shutil.copytree(EXAMPLES, tmp_path / "examples")
+    (tmp_path / "meshes").mkdir()
+    shutil.copy(ROOT / "meshes" / "alpha.stl", tmp_path / "meshes")
+    monkeypatch.chdir(tmp_path)
+    finder, runner = doctest.DocTestFinder(recurse=False), doctest.DocTestRunner(optionflags=doctest.ELLIPSIS)
+    docs = [windtunnel, *((windtunnel.pivot.run if name == "pivot" else getattr(windtunnel, name)) for name in API)]
+    tests = [t for obj in docs for t in finder.find(obj, globs={}) if t.examples]
+    assert len(tests) == len(docs)   # each has its examples
+    for test in tests:
+        runner.run(test)
+    assert runner.summarize(verbose=False).failed == 0
+    assert {"alpha-report.pdf", "pivot.gif", "sheet.pdf", "alpha.stl"} <= {p.name for p in tmp_path.iterdir()}
+
+
+def test_to_dict_is_what_json_prints_but_its_schema_version(run_cli):
+    """The README: `checked.to_dict()` is what --json prints but its "schema_version", and its inf or nan (null in
+    strict JSON): the Alpha's unstable_crosswind is inf (no crosswind makes it unstable), null in --json."""
+    from windtunnel.commands.common import SCHEMA_VERSION, to_json
+    got = windtunnel.assess(EXAMPLES / "alpha.toml").to_dict()
+    printed = json.loads(run_cli("analyze", EXAMPLES / "alpha.toml", "--json")[1])
+    assert printed.pop("schema_version") == SCHEMA_VERSION and set(printed) == set(got)
+    assert got["envelope"]["unstable_crosswind"] == float("inf") and printed["envelope"]["unstable_crosswind"] is None
+    assert json.loads(to_json(got)) == {"schema_version": SCHEMA_VERSION, **printed}

@@ -37,6 +37,13 @@ def variant(old: str, new: str) -> str:
 CASES = [
     ("toml syntax", variant("length = 70", "length = = 70"), "", "at line 7"),
     ("unknown key", variant("length = 70", "lenght = 70"), "component[0].lenght", "did you mean 'length'"),
+    # a key is suggested among those its kind takes: 'diameter' (a nose's or a body's) was, and then refused
+    ("a transition's diameter_fore", GOOD + '[[component]]\nkind = "transition"\nlength = 30\ndiameter_fore = 24\n'
+     'aft_diameter = 30\nmaterial = "balsa"\n', "component[2].diameter_fore", "did you mean 'fore_diameter'?"),
+    ("a parachute's lenght", GOOD + '[recovery]\ndiameter = 300\nlenght = 500\n', "recovery.lenght",
+     "unknown key (known: cd, deploy, deploy_altitude, deploy_delay, diameter, kind)"),
+    ("a streamer's lenght", GOOD + '[recovery]\nkind = "Streamer"\nlenght = 500\nwidth = 50\n', "recovery.lenght",
+     "did you mean 'length'?"),
     ("missing dimension", variant("diameter = 24\nmaterial", "material"), "component[0].diameter", "missing"),
     ("negative dimension", variant("length = 200", "length = -200"), "component[1].length", "must be > 0"),
     ("unknown shape", variant('shape = "ogive"', 'shape = "ogiv"'), "component[0].shape", "did you mean 'ogive'"),
@@ -192,6 +199,35 @@ def test_a_missing_file_names_the_one_meant(run_cli, tmp_path, typed, said):
     code, out, err = run_cli("analyze", tmp_path / typed)
     assert code == 2 and out == ""
     assert err.strip() == f"windtunnel: error: {tmp_path / typed}: " + said.format(d=tmp_path, bundled=bundled)
+
+
+@pytest.mark.parametrize("command, there, typed, said", [
+    # Windows hides a known type's extension: d.toml.txt shows as d.toml, and "d.toml" was just "no such file"
+    (("analyze", "{t}"), "d.toml.txt", "d.toml", "no such file; there is {d}/d.toml.txt (Windows hides its .txt): "
+                                                 "an editor added .txt to its name: rename it to d.toml"),
+    (("analyze", "{t}", "--material", "PLA"), "m.stl.download", "m.stl",
+     "no such file; there is {d}/m.stl.download (Windows may hide its .download): if it is the file meant, rename it "
+     "to m.stl"),
+    (("fly", "examples/alpha.toml", "--motor", "{t}"), "my.eng.txt", "my.eng",
+     "no such file; there is {d}/my.eng.txt (Windows hides its .txt)"),
+    (("batch", "{t}"), "d.toml.txt", "d.toml", "no such file or folder; there is {d}/d.toml.txt"),
+    (("analyze", "meshes/alpha.stl", "--material", "PLA", "--with", "{t}"), "x.toml.txt", "x.toml",
+     "Invalid value for '--with': File '{d}/x.toml' does not exist. There is {d}/x.toml.txt (Windows hides its .txt)"),
+])
+def test_a_missing_file_with_one_more_extension_beside_it_is_named(run_cli, tmp_path, monkeypatch, command, there,
+                                                                   typed, said):
+    from conftest import ROOT
+    (tmp_path / there).write_text(GOOD)
+    monkeypatch.chdir(ROOT)
+    code, out, err = run_cli(*(a.format(t=tmp_path / typed) for a in command))
+    assert code == 2 and out == "" and len(err.strip().splitlines()) == 1
+    assert said.format(d=tmp_path) in err, err
+
+
+def test_two_files_with_one_more_extension_are_not_guessed_between(run_cli, tmp_path):
+    for name in ("d.toml.txt", "d.toml.bak"):
+        (tmp_path / name).write_text(GOOD)
+    assert run_cli("analyze", tmp_path / "d.toml")[2].strip().endswith("d.toml: no such file")
 
 
 def test_bad_cg_option(run_cli):
