@@ -309,8 +309,7 @@ def test_a_motor_longer_than_its_mount_fails_motor_fit(write_design, run_cli):
     check, _ = _check(run_cli, write_design(DUAL.replace("mount_diameter = 54", mount), "fits.toml"), "motor_fit")
     assert check["status"] == "pass" and check["message"] == "The K550W fits the motor mount's bore."
     check, _ = _check(run_cli, write_design(DUAL, "unsaid.toml"), "motor_fit")
-    assert check["status"] == "pass" and "its length against the mount's is not checked (give the mount tube's " \
-        "length: [motor] mount_length)" in check["message"]
+    assert check["status"] == "pass" and check["message"].endswith("; its length is not checked.")
 
 
 def test_an_ork_s_inner_tube_holds_its_motor_s_length(run_cli, tmp_path):

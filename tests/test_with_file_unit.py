@@ -26,5 +26,5 @@ def test_the_position_advice_of_a_with_file_is_in_its_unit_and_following_it_is_f
     code, out, err = run_cli("analyze", MESH, "--material", "PLA", "--with", followed, "--json")
     assert code == 0, err
     fit = {c["name"]: c for c in json.loads(out)["checks"]}["motor_fit"]
-    assert fit["status"] == "pass" and fit["message"] == "The C6 fits the motor mount's bore; its length against the " \
-        "mount's is not checked (give the mount tube's length: [motor] mount_length).", fit
+    assert fit["status"] == "pass" and fit["message"] == "The C6 fits the motor mount's bore; its length is not " \
+        "checked.", fit

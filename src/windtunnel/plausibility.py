@@ -651,7 +651,7 @@ def _fit(rocket: Rocket, mount, carried: bool = False) -> list[Finding]:
     if len(out) > 1:   # one check, one row (the report, the JSON's names): the first's numbers, both sentences
         out = [replace(out[0], message="; ".join(f.message for f in out))]
     unchecked = "" if mount.bore is None or mount.mount_fore is not None or rocket.source.lower().endswith(".ork") \
-        else "; its length against the mount's is not checked (give the mount tube's length: [motor] mount_length)"
+        else "; its length is not checked"   # ([motor] mount_length gives it: README; one line in the report's table)
     return out or [Finding("motor_fit", "pass", value, limit, f"the {motor.designation} fits {where}{unchecked}",
                            **numbers)]
 
