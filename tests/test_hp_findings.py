@@ -313,12 +313,13 @@ def test_a_motor_longer_than_its_mount_fails_motor_fit(write_design, run_cli):
 
 
 def test_an_ork_s_inner_tube_holds_its_motor_s_length(run_cli, tmp_path):
-    """The two-stage .ork's 158.75 mm sustainer mount: an I357T (203 mm) reaches 44 mm past it; export keeps it."""
+    """The two-stage .ork's 158.75 mm sustainer mount: an I357T (203 mm) reaches 44 mm past it, into the open tube
+    ahead (no mass stated there: a warning, OpenRocket's own example configuration); export keeps it."""
     ork = REFERENCE / "two-stage-high-power-rocket.ork"
     code, out, err = run_cli("analyze", ork, "--motor", "1=I357T", "--json")
     check = next(c for c in json.loads(out)["checks"] if c["name"] == "motor_fit")
-    assert check["status"] == "fail" and "reaches 44.25 mm forward of the fore end of its motor mount tube" in \
-        check["message"], err
+    assert check["status"] == "warn" and "reaches 44.25 mm forward of the fore end of its motor mount tube" in \
+        check["message"] and "stands out into the tube ahead" in check["message"], err
     code, _, err = run_cli("export", ork, "-o", tmp_path / "two.toml")
     assert code == 0 and (tmp_path / "two.toml").read_text().count("mount_length = 158.75") == 2, err
 

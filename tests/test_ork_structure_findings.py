@@ -50,7 +50,8 @@ def test_a_configuration_that_switches_the_booster_off_flies_the_sustainer_alone
     assert rocket.name.endswith("(stage 1 of 2: Sustainer)")
     assert rocket.length == pytest.approx(load(path, config="2", stage=1).length)
     assert rocket.length < stack.length - 0.5
-    assert rocket.motor.motor.designation == "I59WN-P" and rocket.upper_motors == 0
+    # (its I59WN-P lights at a burnout below, and none is below: OpenRocket lights nothing, staging.unlit_on_pad)
+    assert rocket.motor is None and "no motor lights on the pad" in rocket.unlit and rocket.upper_motors == 0
     assert any("switches off stage 2 (Booster): analysed as OpenRocket flies it, stage 1 (Sustainer)" in w
                for w in rocket.warnings)
     assert any("analysed are stages 1–2, as --stage asks (OpenRocket flies 1 (Sustainer))" in w

@@ -657,9 +657,10 @@ def _fit(rocket: Rocket, mount, carried: bool = False) -> list[Finding]:
 
 
 def _past_mount(rocket: Rocket, mount, name: str) -> Finding | None:
-    """The fail of a motor running forward past its mount tube's fore end (``MotorMount.mount_fore``: a design's
-    [motor] mount_length, an .ork's inner tube), its aft end free to stand out behind the mount; with the mass items
-    between the two ends, which it would run into (a drogue, a bulkhead). None: it fits, or the length is unknown."""
+    """A motor running forward past its mount tube's fore end (``MotorMount.mount_fore``: a design's [motor]
+    mount_length, an .ork's inner tube), its aft end free to stand out behind the mount: a fail where a mass stated
+    between the two ends would block it (a drogue, a payload), else a warning naming the parts it reaches past. None:
+    it fits, or the length is unknown."""
     fore, front = mount.mount_fore, mount.x_aft - mount.motor.length
     if fore is None or front >= fore - 1e-6:
         return None
@@ -667,11 +668,17 @@ def _past_mount(rocket: Rocket, mount, name: str) -> Finding | None:
     hit = sorted((m for m in rocket.masses if front < m.x < fore and m.origin != "motor"), key=lambda m: m.x)
     into = "; its forward end, " + _text(rocket, front) + " from the nose tip, runs past " + \
         ", ".join(f"'{m.name}' ({_text(rocket, m.x)})" for m in hit) if hit else ""
-    return Finding("motor_fit", "fail", _text(rocket, mount.motor.length), f"≤ {_text(rocket, room)}",
-                   f"the {name} ({_text(rocket, mount.motor.length)} long) reaches "
+    # Into a mass stated there (a drogue, a payload, an av-bay) it is no rocket built so; past the open tube ahead, or
+    # parts built of a material (a coupler's or a ring's hole may let it through: their shapes are not kept), it may
+    # be one, its thrust taken at the aft by a thrust ring or retainer: a warning to check
+    blocked = any(m.origin == "given" for m in hit)
+    fit = "it does not fit (a longer mount, or a shorter motor)" if blocked else \
+        "it stands out into the tube ahead: check that nothing there is in its way and that a thrust ring or retainer " \
+        "takes its thrust (or fly a longer mount)"
+    return Finding("motor_fit", "fail" if blocked else "warn", _text(rocket, mount.motor.length),
+                   f"≤ {_text(rocket, room)}", f"the {name} ({_text(rocket, mount.motor.length)} long) reaches "
                    f"{_text(rocket, fore - front)} forward of the fore end of its motor mount tube "
-                   f"({_text(rocket, fore)} from the nose tip): it does not fit (a longer mount, or a shorter "
-                   f"motor){into}", mount.motor.length, room, "m", "at_most")
+                   f"({_text(rocket, fore)} from the nose tip): {fit}{into}", mount.motor.length, room, "m", "at_most")
 
 
 def _unseen_bore(rocket: Rocket, motor, name: str, seen) -> Finding:
