@@ -370,7 +370,7 @@ def test_a_sample_that_never_leaves_the_rail_is_a_no_go_in_the_probabilities(run
     assert all(r["ready"] == "no-go" and "thrust_to_weight" in r["failed_checks"].split() for r in grounded)
     no_go = sum(r["ready"] == "no-go" for r in rows) / len(rows)
     assert no_go >= len(grounded) / len(rows) and f"P(no-go) {100 * no_go:.1f} %" in text
-    assert f"{len(grounded)} never left the rail" in text
+    assert f"{len(grounded)} judged without a flight" in text
 
 
 def test_a_plot_of_samples_not_flown_says_so(tmp_path, monkeypatch):

@@ -158,3 +158,31 @@ def test_a_staging_delay_in_no_time_unit_is_refused_naming_the_field(run_cli, wr
     text = _sustainer(lambda t: t.replace('name = "sustainer"', 'name = "sustainer"\nignition_delay = "5 m"'))
     code, _, err = run_cli("fly", write_design(text))
     assert code != 0 and "stage 1.ignition_delay" in err and "time unit" in err, err
+
+
+def test_a_booster_whose_charge_stages_after_apogee_is_no_go_not_refused(run_cli, write_design, tmp_path):
+    # a C6-7 booster: the sustainer, lit by its charge, would light 8.86 s after launch, the stack peaking at 7.13 s;
+    # analyze refused the design (exit 2) where it is a plain no-go
+    import windtunnel
+    path = write_design(TWO_STAGE.replace('designation = "C6-0"', 'designation = "C6-7"'))
+    data, checks = _checks(run_cli, path)
+    late = checks["staging_2"]
+    assert late["status"] == "fail" and data["ready"] == "no-go", late
+    assert "after the stack's apogee or landing" in late["message"] and "7 s after its burnout" in late["message"]
+    assert checks["recovery"]["value_text"] == "not assessed"
+    assert windtunnel.assess(path).ready == "no-go"   # batch's and the API's row
+    code, out, err = run_cli("sweep", path, "--vary", "stage[1].motor.designation=C6-0,C6-7", "--json")
+    assert code == 0, err
+    rows = json.loads(out)["rows"]
+    assert [r["ready"] for r in rows] == ["go", "no-go"] and "staging_2" in rows[1]["failed_checks"]
+    code, _, err = run_cli("fly", path)   # no flight of it is flown
+    assert code == 2 and "after the stack's apogee" in err
+
+
+def test_a_dispersion_of_a_booster_staging_after_apogee_counts_it_no_go(run_cli, write_design):
+    # each sample was assessed as the stack alone, its staging unseen: "P(no-go) 0.0 %" under "never left the rail"
+    path = write_design(TWO_STAGE.replace('designation = "C6-0"', 'designation = "C6-7"'))
+    code, out, err = run_cli("dispersion", path, "-n", "2", "--workers", "1", "--json")
+    assert code == 0, err
+    data = json.loads(out)
+    assert data["summary"]["p_no_go"] == 1.0 and data["summary"]["p_fail"]["staging_2"] == 1.0, data["summary"]

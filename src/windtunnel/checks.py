@@ -155,7 +155,7 @@ def _comparison(limit: str) -> str | None:
 
 
 def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, launch_cg: float | None = None,
-           wind_flight=None, staged=None, vehicle=None, unflown: str | None = None, day=None):
+           wind_flight=None, staged=None, vehicle=None, unflown: str | None = None, day=None, late_staging=None):
     """``analysis`` with the rail exit, the envelope there, the checks and ``ready`` (a new ``Analysis``).
 
     ``wind_flight``: a rigid-body flight in a given wind (flight/rigid.py); the margin at the largest angle
@@ -167,7 +167,9 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     its air, the standard air at sea level without one. ``unflown``: why a staged design's flight is not flown
     (a stage of unknown mass alone, ``staging.unflown``): its recovery is then not assessed, not the stack's.
     ``day``: the launch as the user gave it (a ``flight.rail.Launch``: --wind or a design's [launch] wind, the
-    launcher's tilt): the wind and the tilt are then checked against the safety code (launch_rules.py)."""
+    launcher's tilt): the wind and the tilt are then checked against the safety code (launch_rules.py).
+    ``late_staging``: (check name, why) of a staged design that stages only after its stack's apogee
+    (``staging.LateStaging``): a no-go, its staged flight not flown."""
     rocket = analysis.rocket
     # A copy to attach the rail exit to: the analysis given stays as it was.
     extras = {**analysis.extras, "summary_lines": list(analysis.extras.get("summary_lines", []))}
@@ -222,6 +224,10 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
         checks = _envelope_beside_flight(checks, env, staged.flight.dynamics.wind)
     if staged is not None:
         checks += upper_ignitions(staged, day.wind if day is not None else None) + _spent_stages(a, staged)
+    if late_staging is not None:   # its upper motor would light coming down, or on the ground
+        name, why = late_staging
+        checks.append(Check(name, "fail", "after apogee", "before apogee", None, None, "",
+                            f"{why[0].upper()}{why[1:]}; its upper stage would light coming down."))
     # What the model cannot assess: parts it lacks, or a margin in flight (max Mach) outside its methods.
     unassessed = analysis.verdict == "incomplete"
     if unassessed:
@@ -240,6 +246,7 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     return changed(a, checks=tuple(checks), ready=ready)
 
 
+LATE_UNFLOWN = "it stages only after the stack's apogee"   # (assess's ``unflown`` beside a ``late_staging``)
 NOT_FLOWN = {("motor", "not flown"), ("ejection_delay", "not assessed")}   # (check, value): not flown, not timed
 
 

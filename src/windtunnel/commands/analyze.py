@@ -165,18 +165,21 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_lim
         if notes:   # with the OpenRocket comparison's lines (the report's method page), and on its summary page
             result.extras.setdefault("openrocket_lines", []).extend(notes)
             result.extras["launch_notes"] = notes
-    staged, unflown = None, None
+    staged, unflown, late = None, None, None
     if staged_inputs is not None and flies:
-        from .fly_staged import NotWhole
+        from .fly_staged import LateStaging, NotWhole
         try:
             staged = staged_flight(design, staged_inputs, day)
         except NotWhole as exc:   # a stage of unknown mass alone: its margin and its recovery are not assessed
             unflown = exc.message
+        except LateStaging as exc:   # no flight of it, but a no-go
+            from ..checks import LATE_UNFLOWN
+            late, unflown = (exc.name, exc.message), LATE_UNFLOWN
     # One rocket in the wind; a staged design's flight in it is the staged one (its boost and upper stage).
     in_wind = wind_flight(rocket, day, cg) if not day.wind.calm and staged is None and flies else None
     try:
         return assess(result, rail_length=rail, wind_limit=wind, launch_cg=cg, wind_flight=in_wind, staged=staged,
-                      vehicle=vehicle, unflown=unflown, day=day)
+                      vehicle=vehicle, unflown=unflown, day=day, late_staging=late)
     except ValueError as exc:     # the rail phase's fixed step diverged (flight.vehicle.DIVERGED)
         raise InputError(str(design or ""), "motor", str(exc)) from None
 

@@ -25,6 +25,18 @@ class NotWhole(InputError):
         return NotWhole, (self.file, self.field, self.message)
 
 
+class LateStaging(InputError):
+    """``staging.LateStaging`` as the command's line: it stages only after the stack has peaked; ``fly`` refuses
+    it, ``analyze`` judges it no-go by the check ``name``."""
+
+    def __init__(self, file: str, field: str, message: str, name: str):
+        super().__init__(file, field, message)
+        self.name = name
+
+    def __reduce__(self):
+        return LateStaging, (self.file, self.field, self.message, self.name)
+
+
 def fly_staged_design(design, inputs, motor_specs, launch, drag_for, eject, delay, method, cds=None,
                       plugged: bool = False):
     """The StagedFlight of DESIGN in its chosen configuration (each ``--motor STAGE=MOTOR`` replaces one);
@@ -51,6 +63,8 @@ def fly_staged_design(design, inputs, motor_specs, launch, drag_for, eject, dela
         return path, phases[0], _with_recovery_findings(phases[0], staged, launch.wind, eject)
     except staging.NotWhole as exc:
         raise NotWhole(str(path), "flight", str(exc)) from None
+    except staging.LateStaging as exc:
+        raise LateStaging(str(path), "flight", str(exc), exc.name) from None
     except ValueError as exc:
         raise InputError(str(path), "flight", str(exc)) from None
 

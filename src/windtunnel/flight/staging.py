@@ -195,11 +195,11 @@ def fly_staged_steps(phases, dropped, events, launch: Launch, drag_for, eject: s
         if t_sep > top:
             waits = (upper["ignition"][0] in ("ejection", "automatic") and ejection_delay
                      and t_ign > v.burn_time + upper["ignition"][1])
-            raise NotCovered(f"the {lower['name']} would separate at {t_sep + offset:.2f} s, after the stack's "
-                             f"apogee or landing ({top + offset:.2f} s)"
-                             + (f": the {upper['name']} motor waits for the {lower['name']} motor's ejection "
-                                f"charge, {ejection_delay:g} s after its burnout (a booster's motor has a 0 s "
-                                "delay)" if waits else ""))
+            raise LateStaging(f"staging_{n - k}", f"the {lower['name']} would separate at {t_sep + offset:.2f} s, "
+                              f"after the stack's apogee or landing ({top + offset:.2f} s)"
+                              + (f": the {upper['name']} motor waits for the {lower['name']} motor's ejection "
+                                 f"charge, {ejection_delay:g} s after its burnout (a booster's motor has a 0 s "
+                                 "delay)" if waits else ""))
         flown = list(segments)
         t, s = _cut(body, flown, t_sep)
         burnout = evs.get("burnout")
@@ -224,6 +224,18 @@ def fly_staged_steps(phases, dropped, events, launch: Launch, drag_for, eject: s
 
 class NotWhole(ValueError):
     """A staged flight refused: a stage flying or falling alone is not whole (``unflown``)."""
+
+
+class LateStaging(NotCovered):
+    """A staged flight that stages only after the stack has peaked (a booster's motor with a delay): ``fly`` cannot
+    fly it, ``analyze`` judges it no-go by its check ``name`` (``staging_2``, …: the stage it leaves, from the top)."""
+
+    def __init__(self, name: str, message: str):
+        super().__init__(message)
+        self.name = name
+
+    def __reduce__(self):   # (it crosses to and from a Dask worker)
+        return LateStaging, (self.name, str(self))
 
 
 def unflown(phases, dropped) -> str | None:

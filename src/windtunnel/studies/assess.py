@@ -53,14 +53,15 @@ def assess(rocket, conditions: Conditions = Conditions(), vehicle=None, stack=No
     vehicle = vehicle or vehicle_for(rocket, c)
     if vehicle is not None:
         result = add_max_mach(result, c.rail_length, vehicle=vehicle)
-    staged, unflown = staged_flight(stack, c, flown) if stack is not None and vehicle is not None else (None, None)
+    staged, unflown, late = (staged_flight(stack, c, flown) if stack is not None and vehicle is not None
+                             else (None, None, None))
     # in the day's wind, as analyze: the margin at the angle of attack it reaches (a staged design's is its staged
     # flight's, flown in that wind)
     in_wind = (wind_flight(rocket, replace(c.day, rail_length=c.rail_length, atmosphere=c.atmosphere))
                if stack is None and vehicle is not None and _windy(c) else None)
     # the rail exit, envelope, checks and ready
     return go_no_go(result, rail_length=c.rail_length, wind_limit=c.wind_limit, vehicle=vehicle, staged=staged,
-                    unflown=unflown, day=c.day, wind_flight=in_wind)
+                    unflown=unflown, day=c.day, wind_flight=in_wind, late_staging=late)
 
 
 def _windy(c: Conditions) -> bool:
@@ -68,19 +69,23 @@ def _windy(c: Conditions) -> bool:
 
 
 def staged_flight(stack, conditions: Conditions, flown=None):
-    """(the staged flight of ``stack``'s pieces in the day's wind and the site's air, None) as analyze flies it; (None,
-    why) when a stage flying or falling alone is not whole: its recovery is then not assessed. ``flown``: the
+    """(the staged flight of ``stack``'s pieces in the day's wind and the site's air, None, None) as analyze flies
+    it; (None, why, None) when a stage flying or falling alone is not whole: its recovery is then not assessed;
+    (None, why, (check name, its why)) when it stages only after the stack's apogee: a no-go. ``flown``: the
     value of ``staged_steps`` already flown, or the exception it raised (raised here)."""
+    from ..checks import LATE_UNFLOWN
     from ..flight.rigid import drive
-    from ..flight.staging import NotWhole
+    from ..flight.staging import LateStaging, NotWhole
     try:
         if flown is None:
             flown = drive(staged_steps(stack, conditions))
         elif isinstance(flown, BaseException):
             raise flown
-        return flown, None
+        return flown, None, None
     except NotWhole as exc:
-        return None, str(exc)
+        return None, str(exc), None
+    except LateStaging as exc:
+        return None, LATE_UNFLOWN, (exc.name, str(exc))
 
 
 def staged_steps(stack, conditions: Conditions, checks_only: bool = False):

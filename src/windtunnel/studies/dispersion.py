@@ -150,8 +150,12 @@ def grounded(rocket, options: DispersionOptions) -> dict:
     """A sample that cannot be flown (too heavy for its motor's draw to leave the rail) assessed as analyze
     assesses it, so it counts as the no-go it is (thrust-to-weight, rail exit) in the probabilities."""
     from .assess import assess
+    return assessed_columns(assess(rocket, options))
+
+
+def assessed_columns(result) -> dict:
+    """The row's columns of a sample assessed without a flight (``result``: its ``Analysis`` with its checks)."""
     from .rows import analysis_row
-    result = assess(rocket, options)
     a = analysis_row(result)
     return {k: a.get(k) for k in ("ready", "verdict", "failed_checks", "warned_checks", "min_margin_cal",
                                   "launch_margin_cal", "burnout_margin_cal", "launch_mass", "launch_cg")}

@@ -15,8 +15,8 @@ of attack the boost and the upper stage reach in the sample's wind (checks.py's 
 from __future__ import annotations
 
 from ..lumped import Lumped
-from .dispersion import (DispersionOptions, ScaledDrag, Uncertainties, draw, grounded, results, wind_margin,
-                         sample_launch, upper_impulse_column)
+from .dispersion import (DispersionOptions, ScaledDrag, Uncertainties, assessed_columns, draw, grounded, results,
+                         wind_margin, sample_launch, upper_impulse_column)
 
 
 def run_chunk(stack, launch, u: Uncertainties, items: list[int], options: DispersionOptions) -> list[dict]:
@@ -32,7 +32,7 @@ def run_chunk(stack, launch, u: Uncertainties, items: list[int], options: Disper
 
 def _sample_row(lumped, drags, n_phases: int, events, launch, u: Uncertainties, i: int,
                 options: DispersionOptions) -> dict:
-    from ..flight.staging import fly_staged
+    from ..flight.staging import LateStaging, fly_staged
     from .rows import failure
 
     n = n_phases   # stages: phases[k] flies on stage n − k's motor, and dropped[k] is stage n − k alone
@@ -48,6 +48,9 @@ def _sample_row(lumped, drags, n_phases: int, events, launch, u: Uncertainties, 
         try:
             day = sample_launch(launch, given)
             staged = fly_staged(phases, dropped, events, day, lambda r: drag_of[id(r)])
+        except LateStaging as exc:   # no flight, but analyze's checks say it is no-go (staging_K)
+            row.update(assessed_columns(_assess(phases, None, options, day, (exc.name, str(exc)))), error=str(exc))
+            return row
         except ValueError as exc:   # it never leaves the rail: no flight, but analyze's checks say it is no-go
             row.update(grounded(phases[0], options), error=str(exc))
             return row
@@ -75,11 +78,13 @@ def spent_columns(n_stages: int) -> list[str]:
     return [f"spent_stage_{k}_landing_{c}" for k in range(2, n_stages + 1) for c in ("east", "north", "distance")]
 
 
-def _assess(phases, staged, c: DispersionOptions, day):
+def _assess(phases, staged, c: DispersionOptions, day, late=None):
     """As ``analyze --wind`` of a staged design: the stack's analysis with its max-Mach flight on its booster (in
     the site's still air, as analyze's), the checks with the staged flight in the wind (its recovery, its spent
     stages, its margin in the wind, the sample's wind and rail tilt: ``day``), and each upper configuration's margin
-    (``phases[n − k]``: stages 1…k)."""
+    (``phases[n − k]``: stages 1…k). ``late``: (check, why) of a sample that stages after its stack's apogee,
+    its staged flight not flown (``staging.LateStaging``)."""
+    from ..checks import LATE_UNFLOWN
     from ..analysis import analyze
     from ..checks import assess
     from ..flight.max_mach import add_max_mach
@@ -92,5 +97,5 @@ def _assess(phases, staged, c: DispersionOptions, day):
     vehicle = vehicle_of(phases[0], c.atmosphere)
     result = add_max_mach(result, c.rail_length, vehicle=vehicle)
     result = assess(result, rail_length=c.rail_length, wind_limit=c.wind_limit, staged=staged, vehicle=vehicle,
-                    day=day)
+                    day=day, late_staging=late, unflown=LATE_UNFLOWN if late else None)
     return with_upper_stages(result, n, lambda k: phases[n - k], c)

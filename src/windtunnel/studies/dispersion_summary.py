@@ -96,7 +96,8 @@ def summary_text(facts: dict, u, launch, rocket, bare: dict | None = None, warni
     if facts["errors"]:
         grounded = facts["assessed"] - facts["flown"]
         lines.append(f"  {facts['errors']} sample(s) could not be flown (see their error in -o)"
-                     + (f"; {grounded} never left the rail: no-go, and counted so below" if grounded else ""))
+                     + (f"; {grounded} judged without a flight (their error says why): no-go, and counted so below"
+                        if grounded else ""))
     if facts["flown"]:
         lines.append(f"  {'':<24}{'5 %':>10}{'50 %':>10}{'95 %':>10}")
         spent = [(key, f"spent stage {key.split('_')[2]} landing, m") for key in facts["percentiles"]
