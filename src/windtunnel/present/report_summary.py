@@ -386,7 +386,7 @@ CHECK_LABELS = {"margin_launch": "Margin at launch", "margin_rail_exit": "Margin
                 "ejection_delay": "Ejection delay", "motor_charge": "Motor's charge",
                 "launch_wind": "Wind at launch", "rail_angle": "Launcher tilt",
                 "flight_path": "Flight path", "departure": "Departure in wind", "burnout": "Burnout aloft",
-                "deployment": "Deployment",
+                "deployment": "Deployment", "recovery": "Recovery",
                 "coverage": "Model coverage", "fins": "Fins", "body": "Body", "size": "Size", "motor": "Motor"}
 
 
