@@ -214,3 +214,26 @@ def test_the_hand_method_falls_free_to_a_main_alone(write_design, run_cli):
     main = _terminal(m, 0.9, 0.0)
     assert hand["descent_rate"] == pytest.approx(main, rel=1e-3)
     assert hand["landing_time"] == pytest.approx(hand["apogee_time"] + fall + 100 / main, rel=1e-3)
+
+
+def test_the_main_opens_at_its_speed_through_the_mean_wind_of_the_descent(write_design, run_cli):
+    """Under its drogue the rocket drifts with the wind: its main meets the air at little more than its sink rate,
+    while its speed over the ground adds the drift. main_opening judged (and fly showed) the speed over the ground;
+    the descent is flown in the mean wind (body.descent_of), so that is the wind its airspeed is against."""
+    from windtunnel.flight.wind import Wind
+    path = write_design(DUAL.format(recovery=DROGUE + MAIN.format(altitude="100 m")))
+    wind = Wind(speed=8.0)
+    flight = fly(load(path), Launch(rail_length=1.0, wind=wind), method="rigid")
+    main = flight.main_deployment
+    z, vx, vy, vz = (float(np.interp(main.time, flight.t, r)) for r in (flight.z, flight.vx, flight.vy, flight.vz))
+    gx, gy, gz = wind.mean(z)
+    assert main.airspeed == pytest.approx(math.sqrt((vx - gx) ** 2 + (vy - gy) ** 2 + (vz - gz) ** 2), rel=1e-6)
+    assert main.speed - main.airspeed > 2.0   # the drift the ground speed added
+    assert flight.summary()["main_deployment"]["airspeed"] == main.airspeed
+    code, out, err = run_cli("analyze", path, "--wind", "8 m/s")
+    row = next(line for line in out.splitlines() if line.strip().startswith("main_opening"))
+    assert f"falling at {main.airspeed:.1f} m/s through the air" in row, row
+    code, out, err = run_cli("fly", path, "--wind", "8 m/s")
+    lines = out.splitlines()
+    at = next(i for i, line in enumerate(lines) if line.strip().startswith("main opens"))
+    assert f"{main.airspeed:.1f} m/s" in lines[at] and f"{main.speed:.1f} m/s over the ground" in lines[at + 1]

@@ -51,7 +51,7 @@ from .flight.lighting import lighting
 from .flight.opening import FILL_DIAMETERS, opening
 from .flight.recovery import device_cds, recovery_cds
 from .flight.rail import RAIL_SPEED_GUIDELINE, air_of, launch_in, rail_exit_into
-from .flight.results import DEPLOYMENT_SPEED_WARNING
+from .flight.results import DEPLOYMENT_SPEED_WARNING, through_air
 from .flight.vehicle import rail_short
 from .inputs.delays import PLUGGED, delays_origin, delays_text
 from .limits import SAFETY_CODE_WIND
@@ -1068,12 +1068,14 @@ def _spent_stages(a, staged) -> list[Check]:
                              f"{who}'s recovery never deploys: it hits the ground at {land:.0f} m/s"
                              + (f". {why[0].upper()}{why[1:]}." if why else ".")))
         else:
-            fast = max([f.deployment_speed or 0.0] + ([f.main_deployment.speed] if f.main_deployment else []))
+            # (through the air: the canopy's load)
+            fast = max([f.deployment_speed or 0.0] + ([f.main_deployment.airspeed] if f.main_deployment else []))
             low = opening_height(part, f, f"{who.lower()}'s") if part is not None else None
             if low is not None and low.status != "pass":   # deployed too low to open and slow it (opening_height)
                 out.append(replace(low, name=name))
             elif fast > DEPLOYMENT_SPEED_WARNING:   # as the rocket's own opening: a high-power one's no-go
-                out.append(_opening(a, name, fast, f"{who}'s recovery opens at {_opens(fast)} m/s", None))
+                out.append(_opening(a, name, fast, f"{who}'s recovery opens at {_opens(fast)} m/s"
+                                                     f"{through_air(f.wind)}", None))
             else:   # as the rocket's own descent_rate: no-go past DESCENT_FAIL
                 status = "fail" if land > DESCENT_FAIL else "warn" if land > DESCENT_WARN else "pass"
                 out.append(Check(name, status, f"{land:.1f} m/s", f"≤ {DESCENT_WARN:g} m/s", land, DESCENT_WARN,
@@ -1092,7 +1094,8 @@ def _recovery(a, flight, rocket) -> list[Check]:
     out = []
     if flight.ejection is None:
         return [Check("deployment", "fail", "none", "before landing", None, None, "", _undeployed(rocket, flight))]
-    v = flight.deployment_speed
+    v = flight.deployment_speed   # through the air (the canopy's load), in a wind not the speed over the ground
+    air = through_air(flight.wind)
     main = flight.main_deployment
     high = main_set_above(rocket, flight.ejection)   # it opens at once, beside the drogue: the long drift
     never = main_never_opens(rocket, flight.ejection, main)   # its deployment delay outlasts the fall
@@ -1162,14 +1165,15 @@ def _recovery(a, flight, rocket) -> list[Check]:
     free_fall = (main is not None or never is not None) and rocket.drogue is None and not high
     if free_fall:   # nothing opens at the first event
         out.append(Check("deployment_speed", "info", f"{v:.1f} m/s", "", v, None, "m/s",
-                         f"No drogue: nothing opens at the first event ({v:.1f} m/s); it falls free to the main's "
+                         f"No drogue: nothing opens at the first event ({v:.1f} m/s{air}); it falls free to the main's "
                          f"{(main.altitude if main else rocket.recovery.deploy_altitude):.0f} m."))
     else:   # the first opening: a rocket with a drogue has one, so only an ejection nearer apogee slows it
         at_apogee = flight.ejection_error is not None and abs(flight.ejection_error) <= 0.5   # (its speed: the top's)
         advice = ("a larger drogue" if at_apogee else "a deployment nearer apogee") if rocket.drogue else \
             "a drogue" if at_apogee else "a drogue, a deployment nearer apogee"
         by = f" at the {_charged(rocket)[1]}'s own charge" if flight.charge_first else ""
-        out.append(_opening(a, "deployment_speed", v, lambda: f"The recovery deploys{by} at {_opens(v)} m/s", advice))
+        out.append(_opening(a, "deployment_speed", v, lambda: f"The recovery deploys{by} at {_opens(v)} m/s{air}",
+                            advice))
     if main is not None:   # dual deploy: the main opens on the way down, at its altitude
         # Set above the first event it opens there, at that speed: the sentence after says to set it lower (with
         # a drogue, which then slows it); else a free fall, slowed by a drogue, or a fall under a drogue too small.
@@ -1177,8 +1181,8 @@ def _recovery(a, flight, rocket) -> list[Check]:
             advice = "a deployment nearer apogee" if rocket.drogue is None else None
         else:
             advice = "a drogue" if free_fall else "a larger drogue"
-        check = _opening(a, "main_opening", main.speed, f"The main opens at {main.altitude:.0f} m, falling at "
-                         f"{_opens(main.speed)} m/s" + (" after a free fall" if free_fall else ""), advice)
+        check = _opening(a, "main_opening", main.airspeed, f"The main opens at {main.altitude:.0f} m, falling at "
+                         f"{_opens(main.airspeed)} m/s{air}" + (" after a free fall" if free_fall else ""), advice)
         if check.status != "pass" and not free_fall and not high and \
                 (slip := _drogue_slip(rocket, _sinking_speed(a), _thin_air(a))) is not None:
             # a drogue written in another unit than the file's: no-go, as a main's; units near (2.54×): warned
@@ -1542,7 +1546,7 @@ def _booster(rocket, flight) -> Check:
     err = flight.ejection_error
     best = flight.best_delay
     fires = (f"its charge fires at burnout, {abs(err):.1f} s before apogee, opening the recovery at "
-             f"{flight.deployment_speed:.0f} m/s")
+             f"{flight.deployment_speed:.0f} m/s{through_air(flight.wind)}")
     if rocket.motor.motor.adjustable is not None:   # a reload's delay grain drilled away: no booster, a drilling
         return Check("ejection_delay", "fail", f"{err:+.1f} s", f"±{EJECTION_SLACK:g} s", err, EJECTION_SLACK, "s",
                      f"The {rocket.motor.sold_name}: {fires}; drill it to "
@@ -1573,8 +1577,9 @@ def live_charge(rocket, flight, high: bool, event: str | None = None) -> Check |
     if early <= EJECTION_SLACK and not flight.charge_first:
         return None
     # (flown at it, opening at once: the speed deployment_speed says, at the flight's own step)
+    # (through the air, as the flight flew there: the canopy's load)
     speed = flight.deployment_speed if flight.charge_first and first_delay(rocket) == 0 else \
-        float(np.interp(fires, flight.t, flight.speed))
+        flight.airspeed_at(fires)
     base = _charged(rocket)[0]
     plugged = f"a plugged {base}-P" if PLUGGED in rocket.motor.motor.delays else "a motor sold plugged"
     # a delay the motor is not made with, or an .ork's (OpenRocket fires no charge at a device deployed at apogee,
@@ -1587,7 +1592,8 @@ def live_charge(rocket, flight, high: bool, event: str | None = None) -> Check |
     meant = f"the main is to deploy at {rec.deploy_altitude:.0f} m on the way down" if rocket.drogue is None and \
         rec is not None and rec.deploy == "altitude" else "the recovery is to deploy at apogee"
     # (its times to 0.01 s, as fly's rows give them: "1.1 s" in fly beside "1.04 s" in analyze read as two)
-    said = (f"{charge} fires {early:.2f} s before apogee, at {_opens(speed)} m/s, where {meant} (electronics): "
+    said = (f"{charge} fires {early:.2f} s before apogee, at {_opens(speed)} m/s{through_air(flight.wind)}, where "
+            f"{meant} (electronics): "
             f"they do not stop a motor's charge, which deploys it there"
             + (", as flown" if flight.charge_first else "")
             + (f" (fly {plugged}, or a delay near {flight.ideal_delay:.2f} s)" if early > EJECTION_SLACK else

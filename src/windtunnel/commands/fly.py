@@ -677,6 +677,14 @@ def _delay_flown(rocket, delay: float, first: bool = False) -> str:
         (" (the motor's own charge, ahead of the electronics)" if first else "") + ", "
 
 
+def over_ground(row, flight, event) -> None:
+    """Under an opening's row (its speed through the air, what loads the canopy), in a wind its speed over the ground
+    too: what OpenRocket's stored deployment velocity gives."""
+    from ..flight.results import through_air
+    if through_air(flight.wind):
+        row("", f"through the air; {event.speed:.1f} m/s over the ground")
+
+
 def render(rocket, launch, drag, flight, hand, in_wind=None, turned: tuple | None = None) -> str:
     from ..departure import no_burnout_said
     from ..flight.ejection import best_said, charge_event, first_delay, main_set_above
@@ -764,11 +772,13 @@ def render(rocket, launch, drag, flight, hand, in_wind=None, turned: tuple | Non
             delay = f"the device's {after:g} s deployment delay after it: "
         row("deployment" if after > 0 else "ejection",
             f"{f.ejection.time:.2f} s, {f.ejection.altitude:.0f} m, {f.deployment_speed:.1f} m/s", memo)
+        over_ground(row, f, f.ejection)
         row("", f"{delay}{abs(err):.2f} s {when} apogee")
     if f.main_deployment:
         m_ev = f.main_deployment
-        row("main opens", f"{m_ev.time:.2f} s, {m_ev.altitude:.0f} m, {m_ev.speed:.1f} m/s",
+        row("main opens", f"{m_ev.time:.2f} s, {m_ev.altitude:.0f} m, {m_ev.airspeed:.1f} m/s",
             f"{h.main_time:.2f} s, {h.main_altitude:.0f} m" if h.main_time is not None else "")
+        over_ground(row, f, m_ev)
         row("", "at once (set above that height)" if main_set_above(rocket, f.ejection) else
             f"after {f.drogue_rate:.2f} m/s under the drogue" if rocket.drogue is not None else
             f"after falling free at {f.drogue_rate:.2f} m/s",

@@ -266,6 +266,7 @@ def render(path: Path, stack, launch, staged, plot_path=None, cds=None, in_wind=
                  f"at {f.apogee.time + t0:.2f} s")
     if f.ejection is not None:   # the charge, and the opening its device's deployment delay later (fly's rows)
         from ..flight.ejection import charge_event, first_delay
+        from ..flight.results import through_air
         after = first_delay(staged.last) if staged.last is not None else 0.0
         charge = charge_event(staged.last, f) if after > 0 else None
         if charge is not None:
@@ -273,6 +274,7 @@ def render(path: Path, stack, launch, staged, plot_path=None, cds=None, in_wind=
                          f"{charge.speed:.1f} m/s")
         lines.append(f"    {'deployment' if after > 0 else 'ejection'} {f.ejection.time + t0:.2f} s, "
                      f"{f.ejection.altitude:.0f} m, {f.deployment_speed:.1f} m/s"
+                     + (f" through the air ({f.ejection.speed:.1f} m/s over the ground)" if through_air(f.wind) else "")
                      + (f" (the device's {after:g} s deployment delay after {'it' if charge else 'apogee'})"
                         if after > 0 else ""))
     if f.main_deployment is not None:

@@ -17,6 +17,7 @@ from .max_mach import FlightPoint, margin_check, peaks, too_fast
 from .rail import RAIL_SPEED_GUIDELINE, Launch, RailExit, rail_exit_state
 from .recovery import terminal_speed
 from .vehicle import Vehicle, direction
+from .wind import Wind
 
 DEPLOYMENT_SPEED_WARNING = 25.0  # m/s; a parachute opened faster than this risks a zipper or a torn canopy
 
@@ -30,11 +31,20 @@ class Event:
     speed: float
     y: float = 0.0    # m north of the pad
     climb: float = math.nan   # vertical speed, m/s, + up (flight/opening.py: how fast it sinks as a device opens)
+    # speed through the air where a device opens (the ejection, a dual deploy's main), m/s: what loads the canopy
+    # (its dynamic pressure), not ``speed`` over the ground; None: not worked out (an event that opens nothing)
+    air: float | None = None
 
     def to_dict(self, offset: float = 0.0) -> dict:
         """The event as JSON (``offset`` s added to the time: a staged flight's own clock)."""
         return {"time": self.time + offset, "east": self.x, "north": self.y, "altitude": self.altitude,
-                "speed": self.speed, "distance": self.distance}
+                "speed": self.speed, "distance": self.distance,
+                **({"airspeed": self.air} if self.air is not None else {})}
+
+    @property
+    def airspeed(self) -> float:
+        """Speed through the air, m/s (``speed`` where not worked out: still air)."""
+        return self.speed if self.air is None else self.air
 
     @property
     def distance(self) -> float:
@@ -86,12 +96,22 @@ class Flight:
     drogue_rate: float | None = None       # and the sink rate just before, under the drogue (or falling free)
     # the motor's own charge (``delay``) deployed it, ahead of the electronics' apogee event (ejection.live_delay)
     charge_first: bool = False
+    wind: Wind | None = None   # the wind a rigid flight flew in (None: a point mass's, flown in still air)
 
     @property
     def speed(self) -> np.ndarray:
         if self.vy is None:
             return np.hypot(self.vx, self.vz)
         return np.sqrt(self.vx**2 + self.vy**2 + self.vz**2)
+
+    def airspeed_at(self, t: float) -> float:
+        """Speed through the air at ``t`` s on the way up (before the ejection: in the wind as it flew, gusts and
+        all), the samples' state interpolated there, m/s (still air: their speed interpolated)."""
+        if self.wind is None or self.wind.calm:
+            return float(np.interp(t, self.t, self.speed))
+        z, vx, vy, vz = (float(np.interp(t, self.t, r)) for r in (self.z, self.vx, self.vy, self.vz))
+        gx, gy, gz = self.wind.at(z, t)
+        return math.sqrt((vx - gx) ** 2 + (vy - gy) ** 2 + (vz - gz) ** 2)
 
     @property
     def ejection_error(self) -> float | None:
@@ -271,22 +291,33 @@ def flight_of(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, m
     t_exit = _start(run)[0]
     east, north = downrange(launch)
 
-    def event(name):
+    def event(name, wind=None):
+        """The run's event ``name``; ``wind``: (z, t) → the wind velocity the flight flew in there, its ``air``
+        (speed through the air) worked out against it (None: left None)."""
         if name not in run or run[name] is None:
             return None
         te, ye = run[name]
         if len(ye) == 4:     # the point mass: downrange along the rail's lean (in plain floats, the same numbers)
             x, z, vx, vz = ye.tolist() if isinstance(ye, np.ndarray) else map(float, ye)
-            return Event(name, float(te), x * east, z, math.hypot(vx, vz), x * north, vz)
+            speed = math.hypot(vx, vz)   # (flown in still air: its airspeed)
+            return Event(name, float(te), x * east, z, speed, x * north, vz, None if wind is None else speed)
+        air = None
+        if wind is not None:
+            gx, gy, gz = wind(float(ye[2]), float(te))
+            air = float(math.sqrt((ye[3] - gx) ** 2 + (ye[4] - gy) ** 2 + (ye[5] - gz) ** 2))
         return Event(name, float(te), float(ye[0]), float(ye[2]), float(math.sqrt(ye[3]**2 + ye[4]**2 + ye[5]**2)),
-                     float(ye[1]), float(ye[5]))
+                     float(ye[1]), float(ye[5]), air)
 
     apogee = event("apogee")
     if apogee is None:   # landed before turning over (e.g. a flat trajectory): the highest sample
         i = int(np.argmax(y[2])) if samples.peaks is None else samples.peaks[0]
         apogee = Event("apogee", float(t[i]), float(y[0, i]), float(y[2, i]), float(speed[i]), float(y[1, i]))
-    burnout, ejection, landing = event("burnout"), event("ejection"), event("landing")
-    main = event("main")
+    burnout, landing = event("burnout"), event("landing")
+    # a rigid flight's openings through the wind it flew there (rigid.py): the ejection ends the flight in the wind
+    # as it is, gusts and all; a main opens in the descent, which drifts in the mean wind (body.descent_of)
+    wind = launch.wind
+    ejection, main = event("ejection", wind.at), event("main", lambda z, t: wind.mean(z))
+    flown_in = wind if method == "rigid" else None   # (a point mass is flown in still air)
     high = main_set_above(rocket, ejection) if main is not None else None
     if high is not None:
         warnings.append(high)
@@ -299,7 +330,7 @@ def flight_of(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, m
     rho_ground = launch.atmosphere.fast(0.0)[0]
     m_end = v.mass(landing.time)
     terminal = terminal_speed(m_end * G0, landing_cds, rho_ground) if landing_cds > 0 and mode != "none" else None
-    deployment = ejection.speed if ejection else None
+    deployment = ejection.airspeed if ejection else None   # what loads the canopy: its speed through the air
 
     rail = None
     if "rail_exit" in run and launch.rail_length > 0 and not recovery_only:
@@ -316,9 +347,11 @@ def flight_of(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, m
                             + (f", best offered {best_said(rocket.motor.motor, best)})" if best is not None else ")"))
         first = cds if first_cds is None else first_cds
         if deployment is not None and deployment > DEPLOYMENT_SPEED_WARNING and first > 0:
-            warnings.append(f"recovery deploys at {deployment:.0f} m/s: risk of a torn canopy or zippered tube")
-        if main is not None and main.speed > DEPLOYMENT_SPEED_WARNING:
-            warnings.append(f"the main opens at {main.speed:.0f} m/s: risk of a torn canopy or zippered tube")
+            warnings.append(f"recovery deploys at {deployment:.0f} m/s{through_air(flown_in)}: risk of a torn canopy "
+                            "or zippered tube")
+        if main is not None and main.airspeed > DEPLOYMENT_SPEED_WARNING:
+            warnings.append(f"the main opens at {main.airspeed:.0f} m/s{through_air(flown_in)}: risk of a torn "
+                            "canopy or zippered tube")
     else:
         unfired = unfired_main(rocket, None, y[2], speed) if mode == "none" else None   # its altimeter still fires
         warnings.append(f"no ejection before landing: the rocket hits the ground at {landing.speed:.0f} m/s"
@@ -370,7 +403,14 @@ def flight_of(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, m
                   terminal_speed=terminal, cd_table=cd_table,
                   coast_apogee=coast_apogee, at_max_mach=at_mach, at_max_q=at_q, y=y[1], vy=y[4],
                   alpha=alpha, axial_acceleration=samples.axial, warnings=tuple(dict.fromkeys(warnings)),
-                  main_deployment=main, drogue_rate=abs(float(run["main"][1][-1])) if main is not None else None)
+                  main_deployment=main, drogue_rate=abs(float(run["main"][1][-1])) if main is not None else None,
+                  wind=flown_in)
+
+
+def through_air(wind: Wind | None) -> str:
+    """" through the air" after an opening's speed in a flight flown in ``wind`` (``Flight.wind``), where that is
+    not its speed over the ground; nothing in still air (the two are one)."""
+    return " through the air" if wind is not None and not wind.calm else ""
 
 
 def _start(run: dict):

@@ -354,7 +354,8 @@ def _flight_facts(a: Analysis) -> list[str]:
             # (early, it cuts the climb: the apogee above is where it fires, the one it is timed to is the coast's)
             when = "before the apogee it would coast to" if err < 0 else "after apogee"
             text += (f"; ejection {abs(err):.1f} s {when} (ideal delay "
-                     f"{f['ideal_delay']:.1f} s), deploys at {f['deployment_speed']:.1f} m/s; descent "
+                     f"{f['ideal_delay']:.1f} s), deploys at {f['deployment_speed']:.1f} m/s"
+                     f"{' through the air' if f.get('wind_speed') else ''}; descent "
                      f"{f['descent_rate']:.1f} m/s")
             if f.get("main_deployment_altitude") is not None:   # dual deploy
                 text += (f" under the main from {f['main_deployment_altitude']:.0f} m, "

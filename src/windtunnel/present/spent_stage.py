@@ -57,7 +57,7 @@ def safety_notes(flight, how, part=None) -> list[str]:
     """The warnings about a spent stage that matter on the field (each without its name); ``part``: its Rocket
     (why its recovery never opens)."""
     from ..flight import spent
-    from ..flight.results import DEPLOYMENT_SPEED_WARNING
+    from ..flight.results import DEPLOYMENT_SPEED_WARNING, through_air
     if how.kind == spent.NOSE_FIRST:
         return [f"stable on its own with no recovery device: it can come down nose first at "
                 f"{how.landing_speed:.0f} m/s; give it a streamer or a parachute, or let it tumble"]
@@ -72,11 +72,11 @@ def safety_notes(flight, how, part=None) -> list[str]:
                      "check: fast enough to damage it on landing; a streamer slows it")
     if how.kind == spent.RECOVERY:
         if flight.deployment_speed is not None and flight.deployment_speed > DEPLOYMENT_SPEED_WARNING:
-            notes.append(f"its recovery deploys at {flight.deployment_speed:.0f} m/s: risk of a torn canopy or "
-                         "zippered tube")
-        if flight.main_deployment is not None and flight.main_deployment.speed > DEPLOYMENT_SPEED_WARNING:
-            notes.append(f"its main opens at {flight.main_deployment.speed:.0f} m/s: risk of a torn canopy or "
-                         "zippered tube")
+            notes.append(f"its recovery deploys at {flight.deployment_speed:.0f} m/s{through_air(flight.wind)}: risk "
+                         "of a torn canopy or zippered tube")
+        if flight.main_deployment is not None and flight.main_deployment.airspeed > DEPLOYMENT_SPEED_WARNING:
+            notes.append(f"its main opens at {flight.main_deployment.airspeed:.0f} m/s{through_air(flight.wind)}: "
+                         "risk of a torn canopy or zippered tube")
     return notes
 
 
