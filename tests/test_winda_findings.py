@@ -1,6 +1,7 @@
 """A canopy opening judged by its speed through the air (not over the ground) in every flight with a wind; the
 dispersion's wind named at its height; a dynamic-stability word that does not reassure beside a low margin; the
 envelope's crosswind named at the rail's top."""
+import json
 import math
 
 import numpy as np
@@ -106,3 +107,20 @@ def test_a_dispersion_sample_judges_its_opening_through_the_air(run_cli, tmp_pat
     table = tmp_path / "d.csv"
     code, out, err = run_cli("dispersion", design, "-n", "2", "--wind", "20 mph±0.01", "--workers", "1", "-o", table)
     assert "checks that fail: deployment_speed 100.0 %" in out, out
+
+
+def test_dispersion_names_the_height_its_wind_is_given_at(run_cli, tmp_path):
+    """The design's [launch] wind_height is where --wind's speed is (not always 10 m): the help, the summary's first
+    line and the JSON say it."""
+    design = tmp_path / "low.toml"
+    design.write_text((EXAMPLES / "alpha.toml").read_text() + '\n[launch]\nwind_height = "2 m"\n')
+    code, out, err = run_cli("dispersion", design, "-n", "2", "--wind", "4 m/s±0.01", "--workers", "1")
+    assert code == 0, err
+    assert "wind given at 2 m with a power profile" in out.splitlines()[0], out
+    code, out, err = run_cli("dispersion", design, "-n", "2", "--wind", "4 m/s±0.01", "--workers", "1", "--json")
+    assert json.loads(out)["wind_height"] == 2.0
+    code, out, err = run_cli("dispersion", EXAMPLES / "alpha.toml", "-n", "2", "--wind", "4 m/s±0.01", "--workers",
+                             "1")
+    assert "wind given at 10 m with a power profile" in out.splitlines()[0], out
+    code, out, err = run_cli("dispersion", "--help")
+    assert "Wind at 10 m," not in out and "wind_height (10 m without one)" in " ".join(out.split())

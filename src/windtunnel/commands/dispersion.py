@@ -19,7 +19,8 @@ NORMAL = "normal, the ± as 1σ"
 @click.argument("design", type=click.Path(dir_okay=False))
 @click.option("-n", "count", type=int, default=1000, show_default=True, help="Flights (samples).")
 @click.option("--wind", "wind_text", metavar="SPEED±SIGMA",
-              help=f'Wind at 10 m, e.g. "4 m/s±2" ({NORMAL}, truncated at 0) [default: the design\'s, else calm].')
+              help=f'Wind at the design\'s [launch] wind_height (10 m without one), e.g. "4 m/s±2" ({NORMAL}, '
+                   'truncated at 0) [default: the design\'s, else calm].')
 @click.option("--wind-from", "wind_from_text", metavar="DEG±SIGMA",
               help=f'Where it blows from, degrees clockwise from north, e.g. "270±30" ({NORMAL}) [default: 270].')
 @click.option("--turbulence", "turbulence_text", metavar="PCT",
@@ -108,7 +109,8 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
     document = {"design": design, "motor_configuration": configuration_dict(rocket), "n": count, "seed": seed,
                 "staged": stack is not None,
                 "rail_length": launch.rail_length,
-                "wind_profile": launch.wind.profile, "turbulence": launch.wind.turbulence,
+                "wind_profile": launch.wind.profile, "wind_height": launch.wind.reference_height,
+                "turbulence": launch.wind.turbulence,
                 "site": site_dict(launch.atmosphere),
                 "uncertainties": u.to_dict(), "warnings": warnings, "summary": facts, "columns": names,
                 "rows": [{n: row.get(n) for n in names} for row in rows]}

@@ -77,7 +77,9 @@ def summary_text(facts: dict, u, launch, rocket, bare: dict | None = None, warni
     from ..present.summary import site_words
     from ..errors import printable
     bare = bare or {}
-    lines = [f"{rocket.name}: {flights(facts['samples'])} (rigid body, {launch.wind.profile} wind profile"
+    # (the wind's height named: the design's [launch] wind_height, else 10 m, is where --wind's speed is)
+    lines = [f"{rocket.name}: {flights(facts['samples'])} (rigid body, wind given at "
+             f"{launch.wind.reference_height:g} m with a {launch.wind.profile} profile"
              + (f", turbulence {100 * launch.wind.turbulence:g} %" if launch.wind.turbulence else "")
              + f"; {site_words(site_dict(launch.atmosphere))})"]
     if rocket.configuration_words:   # which of an .ork's motor configurations every sample flies (no --all-configs here)
