@@ -124,3 +124,10 @@ def test_dispersion_names_the_height_its_wind_is_given_at(run_cli, tmp_path):
     assert "wind given at 10 m with a power profile" in out.splitlines()[0], out
     code, out, err = run_cli("dispersion", "--help")
     assert "Wind at 10 m," not in out and "wind_height (10 m without one)" in " ".join(out.split())
+
+
+def test_the_envelope_names_the_height_of_its_crosswind(run_cli):
+    """The crosswind limit is the wind met at rail exit, not the day's wind at 10 m it sits beside."""
+    code, out, err = run_cli("analyze", EXAMPLES / "supersonic.toml")
+    row = next(line for line in out.splitlines() if line.strip().startswith("envelope "))
+    assert "warn" in row and "m/s at the rail's top: above it the margin falls below" in row, row

@@ -838,7 +838,8 @@ def _envelope_words(env, angle: str, w: float, wind: float, ws: str, limit: str)
     """(value, limit, message) of an envelope check that warns (a crosswind ``w`` below the ``wind`` limit keeps the
     required margin) or passes: ``ws`` and ``limit`` the crosswind's words and the limit's, ``angle`` its α limit's."""
     if w < wind:
-        return f"{ws} m/s", limit, ((f"Fly only in winds below {ws} m/s: above it" if w >= 0.05 else
+        # (the crosswind met at rail exit: the wind at the rail's top, not at the 10 m the day's wind is given at)
+        return f"{ws} m/s", limit, ((f"Fly only in winds below {ws} m/s at the rail's top: above it" if w >= 0.05 else
                                      "In the lightest crosswind") + f" the margin falls below {env.required:g} cal "
                                     f"(α {angle}, {env.governing or 'rail exit'} CG).")
     text = "any crosswind" if not math.isfinite(w) else f"crosswinds up to {ws} m/s"
