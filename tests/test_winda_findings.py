@@ -126,6 +126,23 @@ def test_dispersion_names_the_height_its_wind_is_given_at(run_cli, tmp_path):
     assert "Wind at 10 m," not in out and "wind_height (10 m without one)" in " ".join(out.split())
 
 
+def test_a_low_margin_is_said_beside_a_well_behaved_damping_ratio(run_cli, tmp_path):
+    """Short fins and a nose weight: 0.58 cal at rail exit, ζ 0.14: the row read "well behaved"."""
+    text = (EXAMPLES / "alpha.toml").read_text().replace("span = 50", "span = 24")
+    design = tmp_path / "low.toml"
+    design.write_text(text + '\n[[mass]]\nname = "nose weight"\nmass = 0.1\nposition = 40\n')
+    code, out, err = run_cli("fly", design)
+    f = windtunnel.fly(design)
+    margin = f.rail_exit.margin_calibers
+    assert margin < 1.0 and f.dynamics.stability[0].regime == "well_behaved"
+    row = next(line for line in out.splitlines() if line.strip().startswith("rail exit") and "m/s " in line
+               and "guideline" not in line)
+    assert "well behaved" not in row and f"but a low margin ({margin:.2f} cal, 1 cal required)" in row, row
+    fast = next(line for line in out.splitlines() if line.strip().startswith("max speed") and "m/s " in line
+                and "Mach" not in line)
+    assert fast.endswith("well behaved"), fast   # its margin there is over 1 cal
+
+
 def test_the_envelope_names_the_height_of_its_crosswind(run_cli):
     """The crosswind limit is the wind met at rail exit, not the day's wind at 10 m it sits beside."""
     code, out, err = run_cli("analyze", EXAMPLES / "supersonic.toml")

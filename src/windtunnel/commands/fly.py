@@ -690,6 +690,7 @@ def render(rocket, launch, drag, flight, hand, in_wind=None, turned: tuple | Non
     from ..flight.ejection import best_said, charge_event, first_delay, main_set_above
     from ..flight.vehicle import rail_short
     from ..inputs.delays import motor_delays_text
+    from ..stability import Thresholds
     m = rocket.motor.motor
     atm = launch.atmosphere
     f, h = flight, hand
@@ -803,7 +804,9 @@ def render(rocket, launch, drag, flight, hand, in_wind=None, turned: tuple | Non
         for st in dyn.stability:
             fn = f"{st.natural_frequency:8.2f}" if st.corrective > 0 else f"{'—':>8}"
             zeta = f"{st.damping_ratio:7.3f}" if st.corrective > 0 else f"{'—':>7}"
-            guidance = "" if rocket.assumed_cg is not None else st.guidance   # (none judged at a CG not known)
+            # (none judged at a CG not known; a low static margin there said beside ζ's word)
+            guidance = "" if rocket.assumed_cg is not None else st.guidance_beside(rocket.reference_diameter,
+                                                                                    Thresholds().stable)
             lines.append(f"  {st.name.replace('_', ' '):<12}{st.airspeed:>8.1f} m/s{st.corrective:>10.3f}"
                          f"{st.damping:>14.5f}{fn}{zeta}  {guidance}".rstrip())
         lines.append("  ζ about 0.05–0.3 is well behaved; far below, the rocket oscillates long after a gust; "

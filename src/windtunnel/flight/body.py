@@ -297,6 +297,15 @@ class Stability:
                 "underdamped": "underdamped: oscillates long after a gust", "well_behaved": "well behaved",
                 "overdamped": "overdamped: returns slowly, without oscillating"}[self.regime]
 
+    def guidance_beside(self, diameter: float, required: float) -> str:
+        """``guidance``, and where the static margin here, (CP − CG)/d at small α (what C1 is made of), is below
+        ``required`` calibers, that it is low: ζ alone reads as reassurance (a weak C1 gives a "well behaved" ζ)."""
+        margin = (self.cp - self.cg) / diameter
+        if self.corrective <= 0 or margin >= required:
+            return self.guidance
+        low = f"a low margin ({margin:.2f} cal, {required:g} cal required)"
+        return f"damped well, but {low}" if self.regime == "well_behaved" else f"{self.guidance}; {low}"
+
     def to_dict(self) -> dict:
         return {"time": self.time, "airspeed": self.airspeed, "corrective_moment_coefficient": self.corrective,
                 "damping_moment_coefficient": self.damping, "aerodynamic_damping": self.aerodynamic_damping,
