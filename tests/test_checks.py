@@ -843,3 +843,15 @@ def test_a_sweeps_row_makes_no_checks_words():
     shown = {c.name: c.message for c in result.checks}
     assert shown["margin_launch"] == f"The margin at launch is {result.launch_margin.calibers:.2f} cal."
     assert shown["rail_exit_speed"].startswith("It leaves the 1 m rail at ")
+
+
+def test_a_staged_sweeps_row_makes_no_checks_words():
+    """A staged design's row: its upper configurations, judged beside the stack's row of a shell read solid where it
+    has one (here none: its nose's wall is given), look for that row without making the other checks' words."""
+    from windtunnel.studies.assess import Conditions, assess_file
+
+    path = EXAMPLES / "two_stage.toml"
+    result = assess_file(path, windtunnel.load(path), Conditions())
+    pending = {c.name for c in result.checks if "_texts" in vars(c)}
+    assert {"margin_launch", "rail_exit_speed", "thrust_to_weight", "descent_rate"} <= pending, pending
+    assert any(c.name == "margin_stage_1" for c in result.checks)

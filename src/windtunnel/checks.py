@@ -316,7 +316,9 @@ def _with_upper_shells(checks: tuple, rocket, configs) -> tuple:
     """``checks`` with the stack's row of a plastic part read solid (plausibility.solid_shells) judged in every upper
     configuration too: --cg measures the stack's launch CG alone, each upper stage's is its parts' (a sustainer's
     solid nose, GO on the stack's measured CG, left it 0.33 cal at ignition read hollow)."""
-    at = next((i for i, c in enumerate(checks) if c.limit == SHELL_LIMIT), None)
+    # (its row is a finding of the body: only such a row's words are made to find it, not every check's, which a
+    # sweep's row never reads)
+    at = next((i for i, c in enumerate(checks) if c.name == "body" and c.limit == SHELL_LIMIT), None)
     if at is None:
         return checks
     found = solid_shells(design_of(rocket), [(name, design_of(c.rocket)) for name, c in configs[1:]
