@@ -41,6 +41,15 @@ def _same(a, b) -> bool:
     return a == b
 
 
+def _each_alone(rows: list, datas: list, file: str) -> None:
+    """Each of a chunk's ``rows`` is its variant's, read afresh (``_alone``)."""
+    for row, variant in zip(rows, datas):
+        alone = _alone(variant, file)
+        assert row.keys() == alone.keys()
+        assert all(_same(row[k], alone[k]) for k in row), [(k, row[k], alone[k]) for k in row
+                                                            if not _same(row[k], alone[k])]
+
+
 def test_a_staged_chunks_rows_are_each_variants_read_afresh():
     file = str(TWO_STAGE)
     data = tomllib.loads(TWO_STAGE.read_text())
@@ -54,11 +63,24 @@ def test_a_staged_chunks_rows_are_each_variants_read_afresh():
               vary.apply(data, span, ["-5 mm"])]                                              # fails: a span < 0
     rows = sweep.chunk_rows(datas, file, sweep.SweepOptions())
     assert [("error" in row) for row in rows] == [False] * 10 + [True, True]
-    for row, variant in zip(rows, datas):
-        alone = _alone(variant, file)
-        assert row.keys() == alone.keys()
-        assert all(_same(row[k], alone[k]) for k in row), [(k, row[k], alone[k]) for k in row
-                                                            if not _same(row[k], alone[k])]
+    _each_alone(rows, datas, file)
+
+
+def test_variants_that_leave_the_sustainer_alone_share_its_configuration_and_its_margins():
+    """A chunk of booster variants reads the sustainer's configuration once (the very Rocket, its margins analysed
+    once, kept on it); a variant that changes the sustainer has its own; each row is still its variant's alone."""
+    file = str(TWO_STAGE)
+    data = tomllib.loads(TWO_STAGE.read_text())
+    booster, span = [vary.parse_path("stage[1].fins[0].span")], [vary.parse_path("stage[0].fins[0].span")]
+    datas = [vary.apply(data, booster, [f"{s} mm"]) for s in (40, 45, 50)]
+    datas += [vary.apply(datas[-1], span, ["30 mm"]), vary.apply(data, booster, ["55 mm"])]
+    read = sweep._ChunkReader(file, sweep.SweepOptions())
+    built = [sweep._build(d, file, sweep.SweepOptions(), with_vehicle=False, read=read, refuse=False) for d in datas]
+    uppers = [b.stack[0][1] for b in built]
+    assert uppers[0] is uppers[1] is uppers[2] and uppers[3] is not uppers[2] and uppers[4] is not uppers[3]
+    assert uppers[0] == uppers[4] and uppers[3].fins != uppers[0].fins
+    rows = sweep.chunk_rows(datas, file, sweep.SweepOptions())
+    _each_alone(rows, datas, file)
 
 
 def test_the_stack_read_with_the_rocket_is_what_from_dict_and_stack_of_read():

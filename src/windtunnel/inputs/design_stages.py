@@ -63,6 +63,7 @@ class Known:
     def __init__(self):
         self.stages: dict = {}   # stage index → (its inputs, its Stage)
         self.alone: dict = {}    # stage number → (its Stage, the stage count, name, common, its Rocket alone)
+        self.upper: dict = {}    # k → (stages 1…k, name, common, the Rocket of that upper configuration)
         # (stage index, what) → (what it was made of, what was made): a stage's parts named in a stack, each part
         # the same object (by identity) as before named the same, and the mass of its motor unlit there
         self.stacked: dict = {}
@@ -356,10 +357,25 @@ def _read_all(data: dict, file: str, base: Path, motors: dict | None,
 def _pieces(stages: list[Stage], whole: Rocket, name: str, common: dict, known: Known | None = None):
     """``stack_of``'s (phases, parts, events) of ``stages`` read, ``whole`` their stack (``phases[0]``)."""
     n = len(stages)
-    phases = [whole] + [_together(stages[:k], _label(name, stages, k), common, known) for k in range(n - 1, 0, -1)]
+    phases = [whole] + [_upper(stages, k, _label(name, stages, k), common, known) for k in range(n - 1, 0, -1)]
     parts = [_alone(stages[k - 1], k, n, name, common, known) for k in range(n, 1, -1)]
     events = [{"name": s.name, "separation": s.separation, "ignition": s.ignition} for s in stages]
     return phases, parts, events
+
+
+def _upper(stages: list[Stage], k: int, label: str, common: dict, known: Known | None) -> Rocket:
+    """The upper configuration of stages 1…k (``_together``'s); ``known``: the very Rocket made before of the same
+    stages (each the same object: a sweep's variant that leaves them alone), so what is kept on it (its drag build-up,
+    its tables, its margins) is found by every variant of the chunk, as a spent stage's is (``_alone``)."""
+    upper = tuple(stages[:k])
+    if known is None:
+        return _together(list(upper), label, common)
+    found = known.upper.get(k)
+    if found is not None and _same(found[0], upper) and found[1:3] == (label, common):
+        return found[3]
+    rocket = _together(list(upper), label, common, known)
+    known.upper[k] = (upper, label, common, rocket)
+    return rocket
 
 
 def rocket_and_stack(data: dict, file: str, base: Path, known: Known | None = None):

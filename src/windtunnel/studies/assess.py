@@ -127,6 +127,9 @@ def with_upper_stages(result, n: int, load_stage, conditions: Conditions = Condi
     from .. import configurations
     from ..checks import with_configurations
     c = conditions
-    # (the configurations' own analyses are not kept: only what with_configurations reads of them is made)
-    analyse = configurations.static(c.mach, c.min_margin, c.max_margin, margins_only=True)
-    return with_configurations(result, configurations.each(n, load_stage, analyse, full=result))[0]
+    # (the configurations' own analyses are not kept: only what with_configurations reads of them is made; each
+    # kept on its Rocket, which a sweep chunk's variants share where they leave its stages alone)
+    static = configurations.static(c.mach, c.min_margin, c.max_margin, margins_only=True)
+    key = ("upper configuration's margins", c.mach, c.min_margin, c.max_margin)
+    return with_configurations(result, configurations.each(n, load_stage, lambda r: kept.on(r, key, lambda: static(r)),
+                                                           full=result))[0]
