@@ -196,7 +196,8 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     # Whether it can be built as described first (a motor that does not fit is the plainest no-go).
     checks = [_of_finding(f) for f in review(design_of(rocket))]   # (a dispersion sample's: its design's build)
     checks += [*_stability(a, rail), *_measured_cg(a), *_fins_at_speed(a), *_motor(a, rail, rail_length),
-               *_safety_code(a), *_recovery(a, flight, staged.last if staged is not None else a.rocket)]
+               *_safety_code(a), *_launch_site(a, flight),
+               *_recovery(a, flight, staged.last if staged is not None else a.rocket)]
     if unflyable and rocket.motor is not None:
         checks.append(_unflown_recovery(a, unflyable))
     # how it leaves, beside the rail-exit and thrust-to-weight checks
@@ -541,8 +542,8 @@ def _memo_rule(memo: float) -> Check:
     """The memo's conservative design rule (information): the smallest CG ahead of the centre of lateral area."""
     def texts() -> tuple[str, str, str]:
         return (f"{sided(memo, 1.0, 2, 'at_least')} cal", "≥ 1 cal",
-                f"Conservative design rule {'met' if memo >= 1.0 else 'not met'}: CG ≥ 1 cal ahead of the centre of "
-                "lateral area, for every α to 90° (memo fig. 9-17); the crosswind check is the measure.")
+                f"Conservative design rule {'met' if memo >= 1.0 else 'not met'}: CG ≥ 1 cal ahead of the lateral "
+                "area's centre at all α (memo fig. 9-17); the crosswind check decides.")
     return Check.said("memo_rule", "info", memo, 1.0, "cal", texts)
 
 
@@ -1491,6 +1492,21 @@ def _safety_code(a) -> list[Check]:
                       None, "", lambda: (*found.words, _unit_first(found.sentence, hint)))
     weight = liftoff_weight(a.rocket, _lift_off_mass(a))
     return [code] + ([weight] if weight is not None else [])
+
+
+def _launch_site(a, flight) -> list[Check]:
+    """The smallest side of the launch site the safety code asks for (launch_site.py), by every motor's total
+    installed impulse and the class ``_safety_code`` found; half the ``flight``'s apogee for a high-power rocket, and
+    where a flight in a wind lands. Information: the field is not known here. None without a motor."""
+    from .launch_site import launch_site
+    found = _class_of(a.rocket, _lift_off_mass(a))
+    apogee = flight.apogee.altitude if flight is not None else None
+    landing = (flight.landing.distance, _wind_of(flight)) if flight is not None and _wind_of(flight) > 0 else None
+    site = launch_site(found, apogee, landing) if a.rocket.motor is not None else None
+    if site is None:
+        return []
+    shown = f"{site.feet:,.0f} ft" if site.feet is not None else "not known"
+    return [Check("launch_site", "info", shown, "smallest side", site.metres, None, "m", site.sentence)]
 
 
 def liftoff_weight(rocket, launch_mass: float | None) -> Check | None:

@@ -188,8 +188,8 @@ class Classification:
         faa = f"FAA Class {self.faa_class}" + (" by its propellant and mass" if self.faa_class == 1 else "") \
             if self.faa_class else "FAA class unknown"
         if self.rocket_class == "model":
-            return (f"A model rocket (NFPA 1122): {self._totals()}, within 160 N·s and 80 N a motor, 320 N·s, 125 g "
-                    f"of propellant and 1,500 g; no certification needed; {faa}.")
+            return (f"A model rocket (NFPA 1122): {self._totals()} (at most 160 N·s and 80 N a motor, 320 N·s, 125 g "
+                    f"and 1,500 g); no certification needed; {faa}.")
         if self.rocket_class is None:
             return (f"Not known: {', '.join(self.unknown)}; within 320 N·s, 125 g of propellant and 1,500 g it is a "
                     "model rocket (NFPA 1122), beyond any high power (NFPA 1127).")

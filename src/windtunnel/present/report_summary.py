@@ -379,7 +379,7 @@ CHECK_LABELS = {"margin_launch": "Margin at launch", "margin_rail_exit": "Margin
                 "overstable": "Overstability", "fin_flutter": "Fin flutter", "envelope": "Crosswind",
                 "memo_rule": "Memo's design rule", "rail_exit_speed": "Rail-exit speed",
                 "thrust_to_weight": "Thrust-to-weight", "motor_fit": "Motor fit", "motor_curve": "Motor curve",
-                "safety_code": "Safety code", "liftoff_weight": "Lift-off weight", "measured_cg": "Measured CG",
+                "safety_code": "Safety code", "launch_site": "Launch site", "liftoff_weight": "Lift-off weight", "measured_cg": "Measured CG",
                 "descent_rate": "Descent rate",
                 "deployment_speed": "Deployment speed", "main_opening": "Main opening",
                 "opening_height": "Opening height",

@@ -1,0 +1,108 @@
+"""Findings of the rso tester (fixer rsob): the launch site's size, rail buttons weighed from their material, and
+the README's and batch's words."""
+from __future__ import annotations
+
+import json
+from dataclasses import replace
+from pathlib import Path
+
+import pytest
+
+import windtunnel
+from conftest import EXAMPLES
+
+FOOT = 0.3048
+# The tables, as the codes print them (checked against here, not imported): NAR Model Rocket Safety Code, Launch
+# Site Dimensions; NFPA 1127's minimum launch site dimensions, H to O
+MODEL = [(1.25, 50), (2.5, 100), (5, 200), (10, 400), (20, 500), (40, 1000), (80, 1000), (160, 1000), (320, 1500)]
+HIGH = [(320, 1500), (640, 2500), (1280, 5280), (2560, 5280), (5120, 10560), (10240, 15840), (20480, 21120),
+        (40960, 26400)]
+
+
+def _analyze(run_cli, *args) -> dict:
+    code, out, err = run_cli("analyze", *args, "--json")
+    assert code == 0, err
+    return json.loads(out)
+
+
+def _site(doc: dict) -> dict:
+    return next(c for c in doc["checks"] if c["name"] == "launch_site")
+
+
+@pytest.mark.parametrize("example", ["alpha.toml", "two_stage.toml", "big_vonkarman.toml", "supersonic.toml"])
+def test_the_launch_site_row_gives_the_smallest_side_by_every_motors_installed_impulse(run_cli, example):
+    """A C needs 400 ft, a D 500 ft, an H 1,500 ft (the tester: nothing compared the rocket with a field); a staged
+    design by the impulse of every motor; a high-power one at least half its apogee."""
+    doc = _analyze(run_cli, EXAMPLES / example)
+    code, row = doc["safety_code"], _site(doc)
+    impulse = code["installed_impulse"]
+    table = MODEL if code["rocket_class"] == "model" else HIGH
+    feet = next(f for top, f in table if impulse <= top)
+    if code["rocket_class"] == "high_power":
+        feet = max(feet, doc["flight_facts"]["apogee_altitude"] / 2 / FOOT)
+    assert row["status"] == "info" and row["unit"] == "m" and row["limit_text"] == "smallest side"
+    assert row["value"] == pytest.approx(feet * FOOT)
+    assert f"{feet:,.0f} ft ({feet * FOOT:.0f} m)" in row["message"]
+    assert f"{impulse:.0f} N·s installed" in row["message"]
+    code, out, _ = run_cli("analyze", EXAMPLES / example)
+    line = next(s for s in out.splitlines() if s.strip().startswith("launch_site"))
+    assert f"{feet:,.0f} ft" in line and "smallest side" in line
+
+
+def test_a_flight_in_the_wind_says_where_it_lands_beside_the_field(run_cli):
+    """With a wind the row says the landing distance fly gives (the tester's H143 landed 978 m away)."""
+    path = EXAMPLES / "alpha.toml"
+    row = _site(_analyze(run_cli, path, "--wind", "5"))
+    code, out, err = run_cli("fly", path, "--wind", "5", "--json")
+    assert code == 0, err
+    distance = json.loads(out)["flight"]["landing_distance"]
+    assert f"in the 5.0 m/s wind it lands {distance:.0f} m from the pad" in row["message"]
+    assert ("beyond half that side" in row["message"]) is (distance > row["value"] / 2)
+
+
+def _classified(designation: str, impulse: float, launch_mass: float, propellant: float = 0.1):
+    from windtunnel.model import Motor, MotorMount
+    from windtunnel.safety_code import classify
+    motor = Motor(designation, "X", 0.038, 0.3, ("P",), propellant, propellant + 0.2, (0.0, 0.1, 1.0, 1.1),
+                  (0.0, impulse / 1.0, impulse / 1.0, 0.0))
+    rocket = windtunnel.load(EXAMPLES / "alpha.toml")
+    return classify(replace(rocket, motor=MotorMount(motor, 0.2)), launch_mass)
+
+
+def test_half_the_apogee_governs_a_high_power_site_where_it_is_more():
+    """The NAR High Power Rocket Safety Code: 1,500 ft or half the maximum altitude, whichever is greater."""
+    from windtunnel.launch_site import launch_site
+    found = _classified("H200", 300.0, 2.0, 0.2)
+    assert found.rocket_class == "high_power"
+    assert launch_site(found, 400.0).feet == 1500                  # half of 400 m is 656 ft
+    high = launch_site(found, 2000.0)
+    assert high.feet == pytest.approx(1000 / FOOT)
+    assert "half its 2000 m apogee, which is more: 3,281 ft (1000 m)" in high.sentence
+
+
+def test_a_curve_within_its_certified_class_is_sited_by_that_class():
+    """An I600R whose curve gives 640.14 N·s is certified an I (safety_code): 2,500 ft, not a J's 5,280."""
+    from windtunnel.launch_site import launch_site
+    found = _classified("I600R", 640.14, 2.0, 0.3)
+    site = launch_site(found)
+    assert site.feet == 2500 and "class I" in site.sentence
+
+
+def test_a_class_not_known_takes_the_high_power_side_and_says_the_models():
+    """A motor file without its propellant mass leaves the class unknown: the larger figure, the model's beside."""
+    from windtunnel.launch_site import launch_site
+    found = _classified("F50", 60.0, 0.5, 0.0)
+    assert found.rocket_class is None
+    site = launch_site(found)
+    assert site.feet == 1500 and site.sentence.startswith("Its class unknown: at least 1,500 ft (457 m)")
+    assert "as a model rocket, 1,000 ft (305 m)" in site.sentence
+
+
+def test_the_report_page_1_has_the_launch_site_and_keeps_its_sign_off():
+    from test_honest_words import _report_text
+    from windtunnel.commands import analyze as analyze_command
+    from windtunnel.present import report
+    path = EXAMPLES / "alpha.toml"
+    page = _report_text(report.build(analyze_command.run(windtunnel.load(path), design=path)))[0]
+    assert "Launch site" in page and "400 ft" in page
+    assert "Range safety check (fill in by hand)" in page
