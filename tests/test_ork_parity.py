@@ -262,7 +262,9 @@ def test_design_rail_button_mass_and_drag():
     r = from_dict({**base, "lug": [button]})
     (g,) = r.lugs
     assert g.kind == "button" and g.frontal_area == pytest.approx(8e-3 * 10e-3)
-    assert g.structure.mass == pytest.approx(1400 * 3.141592653589793 / 4 * 0.01**2 * 0.008)
+    from windtunnel.mass import lug_part   # (computed from its material, not a mass given: structure.mass is None)
+    assert g.structure.mass is None
+    assert lug_part(g).mass == pytest.approx(1400 * 3.141592653589793 / 4 * 0.01**2 * 0.008)
     notched = from_dict({**base, "lug": [{**button, "side_area": 60}]})
     assert notched.lugs[0].frontal_area == pytest.approx(60e-6)
     assert 0 < drag.build(notched).terms(0.3, 1e6).lugs < drag.build(r).terms(0.3, 1e6).lugs

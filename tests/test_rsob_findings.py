@@ -106,3 +106,104 @@ def test_the_report_page_1_has_the_launch_site_and_keeps_its_sign_off():
     page = _report_text(report.build(analyze_command.run(windtunnel.load(path), design=path)))[0]
     assert "Launch site" in page and "400 ft" in page
     assert "Range safety check (fill in by hand)" in page
+
+
+# --- rail buttons weighed from their material are not "measured" ---------------------------------------------------
+
+BUTTONED = """
+name = "Buttoned"
+units = { length = "mm", mass = "g" }
+
+[[component]]
+kind = "nose"
+shape = "ogive"
+length = 120
+diameter = 41
+material = "balsa"
+
+[[component]]
+kind = "body"
+length = 400
+diameter = 41
+thickness = 1
+material = "cardboard"
+
+[[fins]]
+count = 3
+root_chord = 70
+tip_chord = 35
+span = 45
+sweep = 35
+thickness = 3
+material = "balsa"
+
+[motor]
+designation = "C6-5"
+
+[recovery]
+kind = "parachute"
+diameter = 400
+
+[[lug]]
+kind = "button"
+name = "aft button"
+diameter = 10
+height = 8
+position = 450
+material = "delrin"
+{extra}
+"""
+
+
+def test_a_design_files_rail_button_is_weighed_from_its_material_not_said_measured(write_design):
+    """The tester's H143: 'rail button … measured mass and CG' for a button given only its material; its 0.9 g is a
+    solid cylinder of Delrin, computed."""
+    from windtunnel.materials import density
+    from windtunnel.mass import lug_part
+    from windtunnel.present.report_components import mass_sources
+    rocket = windtunnel.load(write_design(BUTTONED.replace("{extra}", "")))
+    (button,) = rocket.lugs
+    assert button.structure.mass is None and button.structure.cg is None
+    solid = density("delrin") * 3.141592653589793 / 4 * 0.010**2 * 0.008   # kg: π/4 d² h of the material
+    assert lug_part(button).mass == pytest.approx(solid)
+    assert lug_part(button).cg == pytest.approx(0.450 + 0.005)
+    assert mass_sources(rocket)["aft button"] == "delrin, solid"
+    weighed = windtunnel.load(write_design(BUTTONED.replace("{extra}", "mass = 2"), "weighed.toml"))
+    assert mass_sources(weighed)["aft button"] == "measured mass"
+    assert lug_part(weighed.lugs[0]).mass == pytest.approx(0.002)
+
+
+def test_the_reports_masses_given_leave_out_a_computed_button(write_design):
+    from test_honest_words import _report_text
+    from windtunnel.commands import analyze as analyze_command
+    from windtunnel.present import report
+    path = write_design(BUTTONED.replace("{extra}", ""))
+    pages = _report_text(report.build(analyze_command.run(windtunnel.load(path), design=path)))
+    text = "\n".join(pages)
+    assert "aft button lug delrin, solid" in text and "aft button lug measured" not in text   # (Components)
+    assert "Masses given rather than computed" not in text   # (nothing else in it is given)
+
+
+ORK_TWO_STAGE = Path("/work/shared/reference/openrocket/two-stage-high-power-rocket.ork")
+
+
+@pytest.mark.skipif(not ORK_TWO_STAGE.is_file(), reason="the reference OpenRocket files are not here")
+def test_an_orks_rail_buttons_are_computed_from_their_shape_and_survive_the_export(tmp_path):
+    """OpenRocket's two-stage example: its four Delrin buttons read 'measured mass and CG'; their mass is
+    OpenRocket's base, post and flange in Delrin, and an exported design keeps it, saying so."""
+    from windtunnel import design_writer
+    from windtunnel.mass import lug_part
+    from windtunnel.present.report_components import mass_sources
+    rocket = windtunnel.load(ORK_TWO_STAGE)
+    buttons = [g for g in rocket.lugs if g.kind == "button"]
+    assert len(buttons) == 4
+    said = mass_sources(rocket)
+    for g in buttons:
+        assert g.structure.mass is None and said[g.name] == "Delrin, base, post and flange"
+        assert lug_part(g).mass == pytest.approx(g.structure.density * g.volume)
+        assert g.volume < 3.141592653589793 / 4 * g.length**2 * g.outer_diameter   # not a solid cylinder
+    out = tmp_path / "two_stage.toml"
+    design_writer.write(rocket, out)
+    assert "# its base, post and flange in this material (not weighed)" in out.read_text()
+    again = [g for g in windtunnel.load(out).lugs if g.kind == "button"]
+    assert [lug_part(g).mass for g in again] == pytest.approx([lug_part(g).mass for g in buttons], rel=1e-6)

@@ -54,6 +54,16 @@ def _structure(st: Structure, where: str, file: str) -> list[str]:
     return lines
 
 
+def _button_structure(lug, where: str, file: str) -> list[str]:
+    """A rail button's material; one whose shape the design format cannot give (an .ork's base, post and flange: a
+    design file's button is a solid cylinder) with its mass from that shape, said so where it is written."""
+    st = lug.structure
+    if lug.volume is None or st.mass is not None or st.density <= 0:
+        return _structure(st, where, file)
+    return _structure(st, where, file) + \
+        [f"mass = {_num(st.density * lug.volume * G)}   # its base, post and flange in this material (not weighed)"]
+
+
 def _header(rocket: Rocket) -> list[str]:
     out = [f"# windtunnel design written from {_comment(rocket.source or 'a Rocket')}", ""]
     if rocket.warnings:
@@ -175,7 +185,7 @@ def _parts(rocket: Rocket, file: str, prefix: str = "", lower: bool = False) -> 
             out += [f"[[{prefix}lug]]", 'kind = "button"', f"name = {_str(lug.name)}",
                     f"diameter = {_num(lug.length * MM)}", f"height = {_num(lug.outer_diameter * MM)}",
                     f"side_area = {_num(lug.frontal_area * MM * MM)}", f"position = {_num(lug.x * MM)}"]
-            out += _finish(lug.finish) + _structure(lug.structure, f"lug[{i}] '{lug.name}'", file) + [""]
+            out += _finish(lug.finish) + _button_structure(lug, f"lug[{i}] '{lug.name}'", file) + [""]
             continue
         out += [f"[[{prefix}lug]]", f"name = {_str(lug.name)}", f"length = {_num(lug.length * MM)}",
                 f"diameter = {_num(lug.outer_diameter * MM)}"]

@@ -125,9 +125,13 @@ def _mass_part(item, _identity: int) -> Part:
 
 
 def lug_part(lug: LaunchLug) -> Part:
-    """A tube of the lug's diameters; its small pitch inertia about its own CG as a thin rod."""
-    area = np.pi / 4 * (lug.outer_diameter**2 - lug.inner_diameter**2)
-    mass = lug.structure.density * area * lug.length
+    """A tube of the lug's diameters (a rail button: its ``volume``, else a solid cylinder of its diameter and
+    height); its small pitch inertia about its own CG as a thin rod."""
+    if lug.kind == "button":
+        volume = lug.volume if lug.volume is not None else np.pi / 4 * lug.length**2 * lug.outer_diameter
+    else:
+        volume = np.pi / 4 * (lug.outer_diameter**2 - lug.inner_diameter**2) * lug.length
+    mass = lug.structure.density * volume
     part = Part(lug.name, "lug", mass, lug.x + lug.length / 2, mass * lug.length**2 / 12, lug)
     return _override(part, lug.structure.mass, lug.structure.cg)
 

@@ -515,6 +515,9 @@ class LaunchLug:
     kind: str = "lug"            # lug | button
     frontal_area: float = 0.0    # rail button: the area its drag acts on, m²
     drag_given: bool = False     # its drag is in a typed-in C_D (Rocket.drag_overrides): the build-up leaves it out
+    # rail button: the volume of its material, m³, where its shape is known (an .ork's base, post and flange); None:
+    # a solid cylinder of its diameter and height. Computed, not weighed: its mass is ``structure.mass`` only if given
+    volume: float | None = None
 
 
 @dataclass(frozen=True)

@@ -1090,7 +1090,8 @@ def _one_delay(t: _Table, designation: str | None, named: float | None, given: f
 def _rail_button(t: _Table, rocket_length: float) -> LaunchLug:
     """A rail button: ``diameter`` (its flange) along the body, ``height`` above it, and the ``side_area`` its
     drag acts on (in the file's length unit squared; default height × diameter, OpenRocket RailButtonCalc
-    takes off the notch beside the post). Its mass: ``mass``, else a solid cylinder of the material."""
+    takes off the notch beside the post). Its mass: ``mass``, else a solid cylinder of the material (mass.lug_part:
+    computed, not said measured)."""
     diameter = t.length("diameter", required=True, positive=True)
     height = t.length("height", required=True, positive=True)
     x = t.length("position", required=True)
@@ -1101,10 +1102,6 @@ def _rail_button(t: _Table, rocket_length: float) -> LaunchLug:
     if side > height * diameter * (1 + 1e-9):
         raise t.error("side_area", "is larger than the button's height × diameter")
     st = t.structure(solid_default=True, extent=(x, x + diameter))
-    if st.mass is None:   # the model outlines a button as a short lug; its mass is the solid cylinder's
-        st = replace(st, mass=st.density * math.pi / 4 * diameter**2 * height)
-    if st.cg is None:
-        st = replace(st, cg=x + diameter / 2)
     return LaunchLug(name=t.text("name", "rail button"), x=x, length=diameter, outer_diameter=height,
                      structure=st, finish=t.text("finish", choices=FINISHES), kind="button", frontal_area=side)
 

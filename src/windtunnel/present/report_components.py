@@ -35,6 +35,8 @@ def _how(rocket, part, st) -> str:
     elif isinstance(part, LaunchLug) and part.inner_diameter > 0:   # weighed as a tube of its diameters (lug_part)
         wall = (part.outer_diameter - part.inner_diameter) / 2
         what += f", tube, wall {drawing.units_text(wall, rocket.length_unit, si=True)}"
+    elif isinstance(part, LaunchLug) and part.volume is not None:   # an .ork's button: base, post and flange
+        what += ", base, post and flange"
     elif st.density:
         what += ", solid"
     return what

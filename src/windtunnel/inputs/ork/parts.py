@@ -220,10 +220,8 @@ def rail_button(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, flo
     l0 = len(m.out.lugs)
     for label, offset in m.instances(el, name, 6 * d_out):   # RailButton(): six diameters apart
         x = x0 + offset
-        m.out.lugs.append(LaunchLug(label, x, d_out, height, 0.0, Structure(density=density, material=material,
-                                                                            mass=density * volume,
-                                                                            cg=x + d_out / 2),
-                                    finish=finish(m, el), kind="button", frontal_area=side_on))
+        m.out.lugs.append(LaunchLug(label, x, d_out, height, 0.0, Structure(density=density, material=material),
+                                    finish=finish(m, el), kind="button", frontal_area=side_on, volume=volume))
     return [("lug", i) for i in range(l0, len(m.out.lugs))], x0
 
 
