@@ -207,3 +207,108 @@ def test_an_orks_rail_buttons_are_computed_from_their_shape_and_survive_the_expo
     assert "# its base, post and flange in this material (not weighed)" in out.read_text()
     again = [g for g in windtunnel.load(out).lugs if g.kind == "button"]
     assert [lug_part(g).mass for g in again] == pytest.approx([lug_part(g).mass for g in buttons], rel=1e-6)
+
+
+# --- the README's words, the opening's no-go in JSON, a motor file among a batch's files ---------------------------
+
+README = EXAMPLES.parent / "README.md"
+
+
+def _readme() -> str:
+    return " ".join(README.read_text(encoding="utf-8").split())
+
+
+def test_the_readme_says_a_rail_button_needs_its_material_as_the_refusal_names_it(write_design):
+    assert 'A `[[lug]]` with `kind = "button"` is a rail button: `diameter`, `height`, `position` and its ' \
+           '`material`' in _readme()
+    from windtunnel.errors import InputError
+    with pytest.raises(InputError) as err:
+        windtunnel.load(write_design(BUTTONED.replace('material = "delrin"\n{extra}', "")))
+    assert "lug[0].material: missing" in str(err.value)
+
+
+def test_the_readme_says_a_recovery_table_takes_no_name_as_the_refusal_says(write_design):
+    assert "A `[recovery]` table takes no `name` (`recovery.name: unknown key`)" in _readme()
+    from windtunnel.errors import InputError
+    with pytest.raises(InputError) as err:
+        named = BUTTONED.replace("{extra}", "").replace("[recovery]\n", '[recovery]\nname = "chute"\n')
+        windtunnel.load(write_design(named))
+    assert "recovery.name: unknown key" in str(err.value)
+
+
+HIGH_POWER_DD = """
+name = "Four-inch DD"
+units = { length = "mm", mass = "g" }
+
+[[component]]
+kind = "nose"
+shape = "ogive"
+length = 400
+diameter = 102
+thickness = 2.5
+material = "fibreglass"
+
+[[component]]
+kind = "body"
+length = 1225
+diameter = 102
+thickness = 1.8
+material = "kraft phenolic"
+
+[[fins]]
+count = 4
+root_chord = 220
+tip_chord = 90
+span = 120
+sweep = 130
+thickness = 4.8
+material = "birch plywood"
+
+[[mass]]
+name = "avionics and chutes"
+mass = 950
+position = 900
+
+[motor]
+designation = "I218R-P"
+mount_diameter = 38.4
+mount_length = 400
+
+[[recovery]]
+kind = "parachute"
+diameter = 610
+deploy = "apogee"
+
+[[recovery]]
+kind = "parachute"
+diameter = 1524
+deploy = "altitude"
+deploy_altitude = "150 m"
+"""
+
+
+def test_a_high_power_openings_json_row_carries_its_no_go_figure(run_cli, write_design):
+    """main_opening's JSON limit was 25.0 alone; the table shows '≤ 25 m/s (no-go > 30)'."""
+    doc = _analyze(run_cli, write_design(HIGH_POWER_DD))
+    assert doc["safety_code"]["rocket_class"] == "high_power"
+    rows = {c["name"]: c for c in doc["checks"]}
+    for name in ("deployment_speed", "main_opening"):
+        assert rows[name]["limit"] == 25.0 and rows[name]["fail_limit"] == 30.0
+    model = _analyze(run_cli, EXAMPLES / "alpha.toml")
+    row = next(c for c in model["checks"] if c["name"] == "deployment_speed")
+    assert "fail_limit" not in row     # a model rocket's fast opening only warns
+
+
+def test_a_motor_file_named_among_a_batchs_files_is_left_out_with_a_note(run_cli, tmp_path):
+    """`batch batchdir/*` (the shell's glob) made the motor file beside the designs an error row."""
+    import shutil
+    design = tmp_path / "alpha.toml"
+    shutil.copy(EXAMPLES / "alpha.toml", design)
+    shutil.copy(EXAMPLES.parent / "src" / "windtunnel" / "data" / "motors" / "Estes_C6.eng", tmp_path)
+    code, out, err = run_cli("batch", design, tmp_path / "Estes_C6.eng", "--json")
+    assert code == 0, err
+    rows = json.loads(out)["rows"]
+    assert [r["file"] for r in rows] == [str(design)] and not rows[0].get("error")
+    assert f"batch: left out {tmp_path / 'Estes_C6.eng'} (a motor file: a design's [motor] file names it)" in err
+    code, out, err = run_cli("batch", tmp_path / "Estes_C6.eng")
+    assert code == 2 and "Estes_C6.eng: is a motor file (a RASP thrust curve), not a rocket" in err

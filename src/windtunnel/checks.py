@@ -90,24 +90,27 @@ class Check:
     unit: str                   # "cal", "m/s", "s", "deg", "m", "" (a ratio)
     message: str
     comparison: str | None = None   # what the limit demands (None: as the limit's sign says, "≥ 1 cal")
+    # where ``bound`` only warns, the value past which it fails, in ``unit`` (a high-power rocket's canopy opening:
+    # "≤ 25 m/s (no-go > 30)"); None: ``bound`` is the one limit
+    fail_bound: float | None = None
 
     def __init__(self, name: str, status: str, value: str, limit: str, number: float | None, bound: float | None,
-                 unit: str, message: str, comparison: str | None = None):
+                 unit: str, message: str, comparison: str | None = None, fail_bound: float | None = None):
         # the fields set at once (a frozen dataclass's own __init__ sets them one by one: an assessment makes a
         # dozen checks, a sweep's every variant as many)
         self.__dict__.update(name=name, status=status, value=value, limit=limit, number=number, bound=bound,
-                             unit=unit, message=message, comparison=comparison)
+                             unit=unit, message=message, comparison=comparison, fail_bound=fail_bound)
 
     @classmethod
     def said(cls, name: str, status: str, number: float | None, bound: float | None, unit: str, texts,
-             comparison: str | None = None) -> "Check":
+             comparison: str | None = None, fail_bound: float | None = None) -> "Check":
         """A check whose words, ``texts()``: (value, limit, message) as shown, are worked out when first read: a
         sweep's row reads only its checks' names, statuses and numbers (every variant's dozen sentences and the
         digits that keep each number on its side of its limit, ``sided``, are a third of a row's checks). Not for
         a check that says it was not flown or not assessed (``NOT_FLOWN``, read without its words made)."""
         check = object.__new__(cls)
         check.__dict__.update(name=name, status=status, number=number, bound=bound, unit=unit, comparison=comparison,
-                              _texts=texts)
+                              fail_bound=fail_bound, _texts=texts)
         return check
 
     def __getattr__(self, attr: str):
@@ -134,7 +137,9 @@ class Check:
     def to_dict(self) -> dict:
         """The JSON row (docs/json.md): ``value`` and ``limit`` as numbers with their ``unit`` and the
         ``comparison`` the limit makes; the shown words as ``value_text`` / ``limit_text`` only where a
-        number cannot say it (a word such as "tumbles", an unbounded crosswind, a geometry finding)."""
+        number cannot say it (a word such as "tumbles", an unbounded crosswind, a geometry finding); ``fail_limit``
+        where ``limit`` only warns and a value past another fails (a high-power rocket's canopy opening above 30
+        m/s, beside its 25)."""
         out = {"name": self.name, "status": self.status, "value": self.number, "limit": self.bound,
                "unit": self.unit,
                "comparison": (self.comparison or _comparison(self.limit)) if self.bound is not None else None}
@@ -142,6 +147,8 @@ class Check:
             out["value_text"] = self.value
         if self.bound is None and self.limit:
             out["limit_text"] = self.limit
+        if self.fail_bound is not None:
+            out["fail_limit"] = self.fail_bound
         out["message"] = self.message
         return out
 
@@ -1434,7 +1441,8 @@ def _opening(a, name: str, v: float, said, advice: str | None) -> Check:
                 "or zippers and brings it in ballistic" + (f"; slow it first ({advice})." if advice else "."))
         return f"{_opens(v)} m/s", limit, _read(said) + (": risk of a torn canopy or a zippered tube."
                                                          if status == "warn" else ".")
-    return Check.said(name, status, v, DEPLOYMENT_SPEED_WARNING, "m/s", texts)
+    return Check.said(name, status, v, DEPLOYMENT_SPEED_WARNING, "m/s", texts,
+                      fail_bound=OPENING_NO_GO if high else None)
 
 
 def _read(words) -> str:

@@ -49,13 +49,18 @@ def load(path: str | Path, **options) -> Rocket:
             else "not a regular file"
         raise InputError(str(path), "", f"is {kind}: give a design .toml, a mesh or an OpenRocket .ork file")
     if suffix in MOTOR_SUFFIXES:   # a motor's thrust curve given where the rocket goes
-        typed = shlex.quote(str(path))   # (as typed, from where the user is: the name alone reads a bundled motor)
-        raise InputError(str(path), "", f"is a motor file ({MOTOR_SUFFIXES[suffix]}), not a rocket: give it to a "
-                                        f"design with --motor (windtunnel analyze DESIGN --motor {typed}), or list "
-                                        f"its motors (windtunnel motors {typed})")
+        raise motor_file_refused(path)
     raise InputError(str(path), "", f"unknown file type {suffix!r} (expected a design .toml, a mesh "
                                     f"{', '.join(sorted(MESH_SUFFIXES))} or an OpenRocket .ork)"
                                     + added_txt(path, MESH_SUFFIXES | {".toml", ".ork"}))
+
+
+def motor_file_refused(path: Path) -> InputError:
+    """The refusal of a motor file (.eng, .rse) given where a rocket goes, saying where it goes instead."""
+    typed = shlex.quote(str(path))   # (as typed, from where the user is: the name alone reads a bundled motor)
+    return InputError(str(path), "", f"is a motor file ({MOTOR_SUFFIXES[path.suffix.lower()]}), not a rocket: give it "
+                                     f"to a design with --motor (windtunnel analyze DESIGN --motor {typed}), or list "
+                                     f"its motors (windtunnel motors {typed})")
 
 
 def _read(path: Path, suffix: str, options: dict) -> Rocket:

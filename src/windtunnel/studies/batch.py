@@ -31,11 +31,15 @@ def expand(arguments: list[str]) -> tuple[list[Path], list[str], list[str]]:
     once.
 
     A folder gives its design, mesh and .ork files, a quoted glob its matches; a plain name is kept as given
-    (a missing one becomes its row's error). Each file once, in the order named: one row, however often named."""
+    (a missing one becomes its row's error), but a motor file (.eng, .rse: the shell's ``dir/*`` names the one
+    beside the designs) is left out with a note, as a folder leaves it. Each file once, in the order named: one
+    row, however often named."""
+    from ..inputs import MOTOR_SUFFIXES, motor_file_refused
     known = suffixes()
     out: list[Path] = []
     left: list[str] = []
     empty: list[InputError] = []
+    motors: list[Path] = []   # motor files named (a design names its own)
     for arg in arguments:
         path = Path(arg)
         if path.is_dir():
@@ -54,10 +58,14 @@ def expand(arguments: list[str]) -> tuple[list[Path], list[str], list[str]]:
                 empty.append(InputError(arg, "", "matches no design, mesh or .ork file" + (
                     f"; {windows}" if windows else _other_case(arg, known))))
             out += found
+        elif path.suffix.lower() in MOTOR_SUFFIXES and path.is_file():
+            motors.append(path)
         else:
             out.append(path)
     if not out and empty:
         raise empty[0]
+    if not out and motors:   # motor files alone: nothing to analyse, said as analyze says it
+        raise motor_file_refused(motors[0])
     if out and not any(p.exists() for p in out):   # a mistyped folder or file: nothing at all to analyse
         from ..inputs.files import missing
         others = len(out) - 1
@@ -74,6 +82,7 @@ def expand(arguments: list[str]) -> tuple[list[Path], list[str], list[str]]:
         if times[key] == 1:
             files.append(p)
     notes = [f"nothing to analyse in {e.line()}" for e in empty]
+    notes += [f"left out {p} (a motor file: a design's [motor] file names it)" for p in dict.fromkeys(motors)]
     notes += [f"{p} is named {times[p.resolve()]} times (by its name, a folder or a glob): one row"
               for p in files if times[p.resolve()] > 1]
     return files, left, notes
