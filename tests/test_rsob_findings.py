@@ -60,11 +60,12 @@ def test_a_flight_in_the_wind_says_where_it_lands_beside_the_field(run_cli):
     assert ("beyond half that side" in row["message"]) is (distance > row["value"] / 2)
 
 
-def _classified(designation: str, impulse: float, launch_mass: float, propellant: float = 0.1):
+def _classified(designation: str, impulse: float, launch_mass: float, propellant: float = 0.1, burn: float = 1.0):
+    """A rocket carrying one motor of ``impulse`` N·s over about ``burn`` s, classed at ``launch_mass`` kg."""
     from windtunnel.model import Motor, MotorMount
     from windtunnel.safety_code import classify
-    motor = Motor(designation, "X", 0.038, 0.3, ("P",), propellant, propellant + 0.2, (0.0, 0.1, 1.0, 1.1),
-                  (0.0, impulse / 1.0, impulse / 1.0, 0.0))
+    motor = Motor(designation, "X", 0.038, 0.3, ("P",), propellant, propellant + 0.2, (0.0, 0.1, burn, burn + 0.1),
+                  (0.0, impulse / burn, impulse / burn, 0.0))
     rocket = windtunnel.load(EXAMPLES / "alpha.toml")
     return classify(replace(rocket, motor=MotorMount(motor, 0.2)), launch_mass)
 
@@ -312,3 +313,14 @@ def test_a_motor_file_named_among_a_batchs_files_is_left_out_with_a_note(run_cli
     assert f"batch: left out {tmp_path / 'Estes_C6.eng'} (a motor file: a design's [motor] file names it)" in err
     code, out, err = run_cli("batch", tmp_path / "Estes_C6.eng")
     assert code == 2 and "Estes_C6.eng: is a motor file (a RASP thrust curve), not a rocket" in err
+
+
+def test_a_small_high_power_rocket_flying_low_takes_the_codes_1000_ft():
+    """The NAR High Power Rocket Safety Code's 1,000 ft for under 160 N·s, 1,500 g and 610 m: a G high power by its
+    propellant alone (over 125 g)."""
+    from windtunnel.launch_site import launch_site
+    found = _classified("G60", 150.0, 1.2, 0.13, burn=3.0)
+    assert found.rocket_class == "high_power" and found.exceeds == ("motor_propellant", "propellant")
+    low = launch_site(found, 500.0)
+    assert low.feet == 1000 and low.sentence.startswith("At least 1,000 ft (305 m) for 150 N·s installed, class G")
+    assert launch_site(found, 700.0).feet == 1500 and launch_site(found).feet == 1500   # higher, or not flown

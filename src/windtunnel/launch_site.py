@@ -8,7 +8,9 @@ motor it carries: a cluster's, every stage's, side boosters') and its class (``s
   Tripoli's code follows; H 1,500 ft, I 2,500, J and K 5,280, L 10,560, M 15,840, N 21,120, O 26,400 ft), and the
   NAR High Power Rocket Safety Code's Launch Site rule: at least 1,500 ft "or one-half of the maximum altitude to
   which rockets are allowed to be flown at that site, whichever is greater": half the flight's apogee, where it
-  is flown, is the least that rule allows it.
+  is flown, is the least that rule allows it; "or 1000 feet for rockets with a combined total impulse of less than
+  160 N-sec, a total liftoff weight of less than 1500 grams, and a maximum expected altitude of less than 610
+  meters" (a high-power rocket by its propellant or thrust alone).
 The field itself is not known here: the figure is information for the range safety officer, not a check passed.
 """
 from __future__ import annotations
@@ -23,6 +25,7 @@ MODEL_SITE = ((1.25, 50), (2.5, 100), (5.0, 200), (10.0, 400), (20.0, 500), (40.
               (160.0, 1000), (320.0, 1500))
 HIGH_POWER_SITE = ((320.0, 1500), (640.0, 2500), (1280.0, 5280), (2560.0, 5280), (5120.0, 10560),
                    (10240.0, 15840), (20480.0, 21120), (40960.0, 26400))
+SMALL_HIGH_POWER = (160.0, 1.5, 610.0, 1000)   # N·s, kg, m apogee: under all three, 1,000 ft (NAR HPR code)
 
 
 class Site(NamedTuple):
@@ -61,6 +64,11 @@ def launch_site(found, apogee: float | None = None, landing: tuple[float, float]
         feet = _by_impulse(MODEL_SITE, impulse)
         said = f"At least {_ft_m(feet)} for {total} (NAR safety code)"
     else:
+        impulse_under, mass_under, apogee_under, small = SMALL_HIGH_POWER
+        if found.rocket_class == "high_power" and impulse < impulse_under and found.launch_mass is not None and \
+                found.launch_mass < mass_under and apogee is not None and 0 < apogee < apogee_under:
+            return Site(small, f"At least {_ft_m(small)} for {total}, under 1,500 g and flying to {apogee:.0f} m, "
+                               "under 610 m (NAR High Power Rocket Safety Code)" + _landed(landing, small) + ".")
         half = apogee / 2 / FOOT if apogee is not None and apogee > 0 else 0.0
         feet = max(high, half)
         said = f"At least {_ft_m(high)} for {total} (NFPA 1127; NAR High Power Rocket Safety Code)"
@@ -72,9 +80,13 @@ def launch_site(found, apogee: float | None = None, landing: tuple[float, float]
             model = _by_impulse(MODEL_SITE, impulse)
             said = f"Its class unknown: {said[0].lower()}{said[1:]}" + \
                 (f"; as a model rocket, {_ft_m(model)}" if model is not None else "")
-    if landing is not None:
-        distance, wind = landing
-        said += f"; in the {wind:.1f} m/s wind it lands {distance:.0f} m from the pad"
-        if distance > feet * FOOT / 2:
-            said += ", beyond half that side"
-    return Site(feet, said + ".")
+    return Site(feet, said + _landed(landing, feet) + ".")
+
+
+def _landed(landing: tuple[float, float] | None, feet: float) -> str:
+    """Where a flight in a wind lands, beside the side asked for ("" without one)."""
+    if landing is None:
+        return ""
+    distance, wind = landing
+    return f"; in the {wind:.1f} m/s wind it lands {distance:.0f} m from the pad" + \
+        (", beyond half that side" if distance > feet * FOOT / 2 else "")
