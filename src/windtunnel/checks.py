@@ -90,24 +90,27 @@ class Check:
     unit: str                   # "cal", "m/s", "s", "deg", "m", "" (a ratio)
     message: str
     comparison: str | None = None   # what the limit demands (None: as the limit's sign says, "≥ 1 cal")
+    # where ``bound`` only warns, the value past which it fails, in ``unit`` (a high-power rocket's canopy opening:
+    # "≤ 25 m/s (no-go > 30)"); None: ``bound`` is the one limit
+    fail_bound: float | None = None
 
     def __init__(self, name: str, status: str, value: str, limit: str, number: float | None, bound: float | None,
-                 unit: str, message: str, comparison: str | None = None):
+                 unit: str, message: str, comparison: str | None = None, fail_bound: float | None = None):
         # the fields set at once (a frozen dataclass's own __init__ sets them one by one: an assessment makes a
         # dozen checks, a sweep's every variant as many)
         self.__dict__.update(name=name, status=status, value=value, limit=limit, number=number, bound=bound,
-                             unit=unit, message=message, comparison=comparison)
+                             unit=unit, message=message, comparison=comparison, fail_bound=fail_bound)
 
     @classmethod
     def said(cls, name: str, status: str, number: float | None, bound: float | None, unit: str, texts,
-             comparison: str | None = None) -> "Check":
+             comparison: str | None = None, fail_bound: float | None = None) -> "Check":
         """A check whose words, ``texts()``: (value, limit, message) as shown, are worked out when first read: a
         sweep's row reads only its checks' names, statuses and numbers (every variant's dozen sentences and the
         digits that keep each number on its side of its limit, ``sided``, are a third of a row's checks). Not for
         a check that says it was not flown or not assessed (``NOT_FLOWN``, read without its words made)."""
         check = object.__new__(cls)
         check.__dict__.update(name=name, status=status, number=number, bound=bound, unit=unit, comparison=comparison,
-                              _texts=texts)
+                              fail_bound=fail_bound, _texts=texts)
         return check
 
     def __getattr__(self, attr: str):
@@ -134,7 +137,9 @@ class Check:
     def to_dict(self) -> dict:
         """The JSON row (docs/json.md): ``value`` and ``limit`` as numbers with their ``unit`` and the
         ``comparison`` the limit makes; the shown words as ``value_text`` / ``limit_text`` only where a
-        number cannot say it (a word such as "tumbles", an unbounded crosswind, a geometry finding)."""
+        number cannot say it (a word such as "tumbles", an unbounded crosswind, a geometry finding); ``fail_limit``
+        where ``limit`` only warns and a value past another fails (a high-power rocket's canopy opening above 30
+        m/s, beside its 25)."""
         out = {"name": self.name, "status": self.status, "value": self.number, "limit": self.bound,
                "unit": self.unit,
                "comparison": (self.comparison or _comparison(self.limit)) if self.bound is not None else None}
@@ -142,6 +147,8 @@ class Check:
             out["value_text"] = self.value
         if self.bound is None and self.limit:
             out["limit_text"] = self.limit
+        if self.fail_bound is not None:
+            out["fail_limit"] = self.fail_bound
         out["message"] = self.message
         return out
 
@@ -196,7 +203,8 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     # Whether it can be built as described first (a motor that does not fit is the plainest no-go).
     checks = [_of_finding(f) for f in review(design_of(rocket))]   # (a dispersion sample's: its design's build)
     checks += [*_stability(a, rail), *_measured_cg(a), *_fins_at_speed(a), *_motor(a, rail, rail_length),
-               *_safety_code(a), *_recovery(a, flight, staged.last if staged is not None else a.rocket)]
+               *_safety_code(a), *_launch_site(a, flight),
+               *_recovery(a, flight, staged.last if staged is not None else a.rocket)]
     if unflyable and rocket.motor is not None:
         checks.append(_unflown_recovery(a, unflyable))
     # how it leaves, beside the rail-exit and thrust-to-weight checks
@@ -543,8 +551,8 @@ def _memo_rule(memo: float) -> Check:
     """The memo's conservative design rule (information): the smallest CG ahead of the centre of lateral area."""
     def texts() -> tuple[str, str, str]:
         return (f"{sided(memo, 1.0, 2, 'at_least')} cal", "≥ 1 cal",
-                f"Conservative design rule {'met' if memo >= 1.0 else 'not met'}: CG ≥ 1 cal ahead of the centre of "
-                "lateral area, for every α to 90° (memo fig. 9-17); the crosswind check is the measure.")
+                f"Conservative design rule {'met' if memo >= 1.0 else 'not met'}: CG ≥ 1 cal ahead of the lateral "
+                "area's centre at all α (memo fig. 9-17); the crosswind check decides.")
     return Check.said("memo_rule", "info", memo, 1.0, "cal", texts)
 
 
@@ -1440,7 +1448,8 @@ def _opening(a, name: str, v: float, said, advice: str | None) -> Check:
                 "or zippers and brings it in ballistic" + (f"; slow it first ({advice})." if advice else "."))
         return f"{_opens(v)} m/s", limit, _read(said) + (": risk of a torn canopy or a zippered tube."
                                                          if status == "warn" else ".")
-    return Check.said(name, status, v, DEPLOYMENT_SPEED_WARNING, "m/s", texts)
+    return Check.said(name, status, v, DEPLOYMENT_SPEED_WARNING, "m/s", texts,
+                      fail_bound=OPENING_NO_GO if high else None)
 
 
 def _read(words) -> str:
@@ -1498,6 +1507,21 @@ def _safety_code(a) -> list[Check]:
                       None, "", lambda: (*found.words, _unit_first(found.sentence, hint)))
     weight = liftoff_weight(a.rocket, _lift_off_mass(a))
     return [code] + ([weight] if weight is not None else [])
+
+
+def _launch_site(a, flight) -> list[Check]:
+    """The smallest side of the launch site the safety code asks for (launch_site.py), by every motor's total
+    installed impulse and the class ``_safety_code`` found; half the ``flight``'s apogee for a high-power rocket, and
+    where a flight in a wind lands. Information: the field is not known here. None without a motor."""
+    from .launch_site import launch_site
+    found = _class_of(a.rocket, _lift_off_mass(a))
+    apogee = flight.apogee.altitude if flight is not None else None
+    landing = (flight.landing.distance, _wind_of(flight)) if flight is not None and _wind_of(flight) > 0 else None
+    site = launch_site(found, apogee, landing) if a.rocket.motor is not None else None
+    if site is None:
+        return []
+    shown = f"{site.feet:,.0f} ft" if site.feet is not None else "not known"
+    return [Check("launch_site", "info", shown, "smallest side", site.metres, None, "m", site.sentence)]
 
 
 def liftoff_weight(rocket, launch_mass: float | None) -> Check | None:
