@@ -58,7 +58,7 @@ def test_a_bare_mount_diameter_in_a_with_file_is_said_in_metres_with_the_unit_th
 
 
 def test_a_with_file_mass_placed_where_the_rocket_has_no_room_fails(run_cli, tmp_path):
-    """A design's item where its outline cannot hold it even as lead fails (a position's unit slip); a --with
+    """A design's item where not even its mass of tungsten can be centred fails (a position's unit slip); a --with
     file's was never looked at: 30 g 4 mm from the nose tip."""
     extras = _extras(tmp_path, 'units = { mass = "g" }\n[[mass]]\nname = "weight"\nmass = 30\nposition = 0.004\n'
                      + C6)

@@ -68,7 +68,8 @@ def test_a_bare_mass_read_in_kg_names_the_mass_unit_not_the_position(write_desig
     here: this outline's 1 kg is denser than steel, refused on reading, test_plausibility's test)."""
     a, checks = _checks(write_design(ALPHA))
     assert headline(a) == (f"{UNSAID}: 'clay' is 0.5 kg, and the rocket has no room for it 20 mm from the nose tip "
-                           '(not even as lead); did you mean units = { length = "mm", mass = "g" } (or mass = "oz")?')
+                           '(at most 15.2 g can be centred there, even as tungsten); did you mean units = '
+                           '{ length = "mm", mass = "g" } (or mass = "oz")?')
     assert "20 cm" not in checks["size"].message and "1e+03" not in checks["size"].message
     assert checks["rail_exit_speed"].message.startswith(f"{UNSAID}: the C6 never lifts its 535 g off a 1 m rail")
 
@@ -77,7 +78,8 @@ def test_a_mass_written_in_kg_keeps_the_position_hint(write_design):
     """The same mass written with its unit is no slip of the mass unit: its position is checked."""
     a, checks = _checks(write_design(ALPHA.replace("mass = 0.5\n", 'mass = "0.5 kg"\n')))
     assert checks["size"].message == ("'clay' (500 g) is placed 20 mm from the nose tip, where the rocket has no room "
-                                      "for it (not even as lead); check its position; did you mean 20 cm?")
+                                      "for it (at most 15.2 g can be centred there, even as tungsten); check its "
+                                      "position; did you mean 20 cm?")
     assert checks["rail_exit_speed"].message == "The C6 never lifts it off a 1 m rail."
 
 

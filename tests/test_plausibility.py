@@ -447,8 +447,9 @@ def test_a_mesh_motor_is_held_to_its_tube_not_to_the_solid_outline_of_its_tail(r
 
 def test_a_mass_item_where_the_rocket_has_no_room_for_it_names_the_unit(run_cli, tmp_path):
     """A parachute's position measured in inches (4.7, 119 mm) in a mm file put it 4.7 mm from the ogive's tip,
-    where the nose is 1.6 mm across: STABLE 1.61 cal, GO, for a rocket of 0.70 cal. Where the outline cannot hold
-    its mass even as lead it is a no-go naming the readings that place it; at 120 mm nothing is said."""
+    where the nose is 1.6 mm across: STABLE 1.61 cal, GO, for a rocket of 0.70 cal. Where less than its mass can
+    be centred there, even as tungsten, it is a no-go naming the readings that place it; at 120 mm nothing is
+    said."""
     slipped = tmp_path / "slip.toml"
     slipped.write_text(BASE.replace("position = 120", "position = 4.7"))
     checks = checks_of(run_cli, slipped)
@@ -456,7 +457,7 @@ def test_a_mass_item_where_the_rocket_has_no_room_for_it_names_the_unit(run_cli,
     assert "'parachute' (8 g) is placed 4.7 mm from the nose tip" in checks["size"]["message"]
     assert "did you mean 4.7 cm or 4.7 in?" in checks["size"]["message"]
     assert "size" not in checks_of(run_cli, EXAMPLES / "alpha.toml")
-    weight = tmp_path / "weight.toml"   # 30 g of nose weight 40 mm down a 70 mm nose: room as lead (2.6 cm³)
+    weight = tmp_path / "weight.toml"   # 30 g of nose weight 40 mm down a 70 mm nose: it fits
     weight.write_text(BASE + '\n[[mass]]\nname = "nose weight"\nmass = 30\nposition = 40\n')
     assert "size" not in checks_of(run_cli, weight)
 

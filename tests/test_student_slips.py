@@ -35,7 +35,8 @@ def test_a_nose_cg_in_another_unit_is_no_go_naming_the_reading_that_fits(run_cli
     data, checks = analyzed(run_cli, slipped)
     assert data["ready"] == "no-go" and checks["size"]["status"] == "fail", checks.get("size")
     assert checks["size"]["message"] == ("'nose' (5.1 g) has its cg 4.4 mm from the nose tip, where the nose cone has "
-                                         "no room for it (not even as lead); check its cg; did you mean 4.4 cm?")
+                                         "no room for it (at most 0.481 g can be centred there, even as "
+                                         "tungsten); check its cg; did you mean 4.4 cm?")
     meant = write_design(BASE.replace(HOLLOW_NOSE, HOLLOW_NOSE + 'mass = "5.1 g"\ncg = 44\n', 1), "meant.toml")
     assert "size" not in analyzed(run_cli, meant)[1]
     # a nose weight as heavy, given as a [[mass]] there, is refused in the same words

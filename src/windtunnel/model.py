@@ -237,6 +237,9 @@ class MassItem:
     origin: str = "given"
     # Its mass a bare number read in kg for want of a mass in its file's units (``plausibility.mass_unit_slip``).
     bare_kg: bool = False
+    # False where an .ork's override moved it with its subtree to the override's CG (``overrides._retarget``): no
+    # one placed it there, so the room check (``plausibility._crammed``) does not hold it to its position.
+    placed: bool = True
 
 
 def impulse_class_number(impulse: float) -> int:

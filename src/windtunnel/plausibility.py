@@ -37,8 +37,6 @@ FIN_TIP = 2.0     # a tip chord over this many root chords (built: 0–1, a reve
 NOSE_FINENESS = 12.0   # a nose longer than this many base diameters (built noses: 1–8; a blunt one 0.5)
 DENSEST = 8000.0   # kg/m³, steel: no rocket weighs more than its outline full of it (built ones: 100–1,000)
 FEATHER = 1e-4    # kg: 0.1 g, a mass item under it is none a rocket carries (a strip of tape weighs 0.2 g)
-LEAD = 11_340.0   # kg/m³: the densest thing carried (a nose weight); any item takes at least its mass of it in room
-CRAMMED = 3.0     # an item needing this many times the room its place can give is a slip of its position's unit
 FIN_BLOCK = 0.3   # a fin thicker than this share of its root chord is a block: built fins are 2–12 % (1/8 in balsa
 #                   on a 2 in root, 1/2 in plywood on a high-power one's 6 in)
 FIN_FILM = 1e-4   # m: a fin thinner than paper (0.1 mm) is a slip of the unit; built fins: card 0.3 mm and up
@@ -137,13 +135,15 @@ def review(rocket: Rocket) -> tuple[Finding, ...]:
     if rocket.mesh is not None:   # (its findings read the mesh's own description)
         return (*_size(rocket), *motor_fit(rocket), *motor_curve(rocket), *motor_mass(rocket), *_fins(rocket),
                 *_body(rocket), *_steps(rocket),
-                *_crammed(rocket.body, rocket.masses, written_unit(rocket), units_table_of(rocket)),   # (--with's)
+                *_crammed(rocket.body, rocket.masses, written_unit(rocket), rocket.length_unit, rocket.pods,
+                          units_table_of(rocket)),   # (--with's)
                 *_twin_masses(rocket), *heavy_part(rocket))
     ahead, after = _unfinned(_Unfinned(rocket.body, rocket.length, rocket.motor, rocket.length_unit, rocket.source,
                                        rocket.unlit_motors, rocket.pod_motors, masses=rocket.masses))
     return (*ahead, *motor_mass(rocket), *_density(rocket), *_fins(rocket), *_tube_fins(rocket), *after,
             *_steps(rocket), *solid_shells(rocket), *_guides(rocket), *_pods(rocket), *_featherweights(rocket),
-            *_crammed(rocket.body, rocket.masses, written_unit(rocket)), *_twin_masses(rocket), *heavy_part(rocket))
+            *_crammed(rocket.body, rocket.masses, written_unit(rocket), rocket.length_unit, rocket.pods),
+            *_twin_masses(rocket), *heavy_part(rocket))
 
 
 class _Unfinned(NamedTuple):
@@ -345,43 +345,56 @@ def _twin_masses(rocket: Rocket) -> list[Finding]:
 
 
 @kept.by_value(64)   # a sweep of the fins has the same body and items in every variant
-def _crammed(body: tuple[BodySegment, ...], masses: tuple, unit: str | None,
+def _crammed(body: tuple[BodySegment, ...], masses: tuple, unit: str | None, shown: str, pods: tuple = (),
              table: str = "") -> tuple[Finding, ...]:
-    """A design's mass item placed where the rocket has no room for it: its CG at ``x`` with the item not ahead
-    of the tip nor behind the tail, it lies within [2x - L, 2x] at most (as a uniform item centred there), and
-    that outline must hold its mass even as lead. A parachute's "4.7" (inches) in a mm file sat 4.7 mm from an
-    ogive's tip, where the nose is 1.6 mm across: STABLE 1.61 cal and GO for a rocket of 0.70 cal, NO-GO. A part's
-    measured ``cg`` is held to the same test within the part itself (a nose's 5.1 g at "4.4" meant in cm, 4.4 mm
-    from its tip, where its outline holds 0.9 g of lead: GO at 1.19 cal for a rocket of 0.99, NO-GO). ``unit``: the
-    one the masses were written in (``written_unit``; None: no file of the user's wrote them, no slip to name).
-    A bare mass read in kg for want of a units mass that fits there in g or oz is that slip, not its position's
-    (the Alpha's clay, `mass = 1` meant as 1 g, was "did you mean 20 cm?"); ``table``: ``units_table_of``'s."""
-    if unit is None or not body:
+    """A mass item placed where the rocket has no room for it: more than the most tungsten (``ballast_room``)
+    whose centre can lie at its position inside the rocket's parts (within their walls) and pods. A parachute's
+    "4.7" (inches) in a mm file sat 4.7 mm from an ogive's tip, where the nose is 1.6 mm across: STABLE 1.61 cal
+    and GO for a rocket of 0.70 cal, NO-GO; 25 g of lead 20 mm from a BT-50 ogive's tip, where at most 6 g of
+    tungsten can be centred, read GO at 4.18 cal for a rocket of 0.95. A part's measured ``cg`` is held to the
+    same test within the part's own outline (a nose's 5.1 g at "4.4" meant in cm, 4.4 mm from its tip: GO at
+    1.19 cal for a rocket of 0.99, NO-GO). ``unit``: the one the masses were written in (``written_unit``; None:
+    no file of the user's wrote them, an .ork's, so no slip of a unit to name); ``shown``: the rocket's length
+    unit, the positions are said in. A bare mass read in kg for want of a units mass that fits there in g or oz
+    is that slip, not its position's (the Alpha's clay, `mass = 1` meant as 1 g, was "did you mean 20 cm?");
+    ``table``: ``units_table_of``'s."""
+    if not body:
         return ()
-    length = body[-1].x1
-    placed = [(f"'{m.name}'", "is placed", m.mass, m.x, 0.0, length, "the rocket", "its position", m.bare_kg)
-              for m in masses if m.mass > 0 and m.origin == "given"]
+    from .ballast_room import most_ballast
     from .mass import body_part
-    placed += [(f"'{s.name}'", "has its cg", part.mass, s.structure.cg, s.x0, s.x1, f"the {_part_word(s, length)}",
-                "its cg", s.structure.bare_kg) for s in body if s.structure.cg is not None
-               for part in [body_part(s)] if part.mass > 0]
-    for name, verb, mass, x, lo, hi, where, check, bare in placed:
-        room = _room_around(body, x, lo, hi)
-        if mass / LEAD <= CRAMMED * room:
+    length = body[-1].x1
+    def rocket_room(at: float) -> float:   # a mass item's: anywhere inside the rocket's walls and its pods
+        return most_ballast(body, at, 0.0, length, True, pods)
+    placed = [(f"'{m.name}'", "is placed", m.mass, m.x, 0.0, length, rocket_room, "the rocket", "its position",
+               m.bare_kg) for m in masses if m.mass > 0 and m.origin == "given" and m.placed]
+    # a part's measured cg, within its own outline, in a file of the user's (an .ork's part cgs are overrides, or
+    # moved with their subtree's: an override's cg outside its part is warned on reading)
+    cgs = [s for s in body if s.structure.cg is not None] if unit is not None else []
+    placed += [(f"'{s.name}'", "has its cg", part.mass, s.structure.cg, s.x0, s.x1,
+                lambda at, s=s: most_ballast((s,), at, s.x0, s.x1, inner=False), f"the {_part_word(s, length)}",
+                "its cg", s.structure.bare_kg) for s in cgs for part in [body_part(s)] if part.mass > 0]
+    said = shown if unit is None else unit
+    for name, verb, mass, x, lo, hi, room, where, check, bare in placed:
+        most = room(x)
+        if mass <= most:
             continue
-        read = mass_readings(unit, lambda kg_per: mass * kg_per / LEAD <= room) if bare else []
+        at_most = f"at most {units.mass_words(most)} can be centred there, even as tungsten" if most > 0 else (
+            "nothing can be centred there")
+        read = mass_readings(unit, lambda kg_per: mass * kg_per <= most) if bare and unit is not None else []
         if read:
             return (Finding("size", "fail", _text_in(unit, x), "room for its mass",
                             f"{MASS_UNSAID}: {name} is {units.plain(mass)} kg, and {where} has no room for it "
-                            f"{_text_in(unit, x)} from the nose tip (not even as lead); "
+                            f"{_text_in(unit, x)} from the nose tip ({at_most}); "
                             f"{mass_unit_hint(unit, read, table)}"),)
-        written = units.to(x, unit)
-        fits = [u for u in ("mm", "cm", "in", "m") if u != unit and lo <= (there := written * units.LENGTH[u]) <= hi
-                and mass / LEAD <= _room_around(body, there, lo, hi)]
+        fits = []
+        if unit is not None:
+            written = units.to(x, unit)
+            fits = [u for u in ("mm", "cm", "in", "m") if u != unit and lo <= (there := written * units.LENGTH[u]) <= hi
+                    and mass <= room(there)]
         hint = f"; did you mean {' or '.join(f'{written:g} {u}' for u in fits)}?" if fits else ""
-        return (Finding("size", "fail", _text_in(unit, x), "room for its mass",
-                        f"{name} ({units.mass_words(mass)}) {verb} {_text_in(unit, x)} from the nose tip, where "
-                        f"{where} has no room for it (not even as lead); check {check}{hint}"),)
+        return (Finding("size", "fail", _text_in(said, x), "room for its mass",
+                        f"{name} ({units.mass_words(mass)}) {verb} {_text_in(said, x)} from the nose tip, where "
+                        f"{where} has no room for it ({at_most}); check {check}{hint}"),)
     return ()
 
 
@@ -478,12 +491,6 @@ def heavy_part(rocket: Rocket) -> list[Finding]:
                     f"{MASS_UNSAID}: '{heaviest.name}' is {units.plain(heaviest.mass)} kg, {times:.3g} times the rest "
                     f"of the rocket ({units.mass_words(rest)}{' with its motor' if motor else ''}); {hint}", times,
                     HEAVIEST, "", "at_most")]
-
-
-def _room_around(body: tuple[BodySegment, ...], x: float, lo: float, hi: float) -> float:
-    """The volume, m³, of the body's outline within [2x - hi, 2x - lo] and ``lo``…``hi``: the most an item
-    centred at ``x`` and lying within ``lo``…``hi`` (the rocket, or its own part) can fill."""
-    return _enclosed(body, max(lo, 2.0 * x - hi), min(hi, 2.0 * x - lo))
 
 
 def density_problem(rocket: Rocket) -> tuple[float, str] | None:

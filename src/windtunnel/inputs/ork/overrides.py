@@ -90,7 +90,8 @@ def _set(m, ref, mass: float, cg: float) -> None:
     else:
         item = m.out.masses[i]
         scale = mass / item.mass if item.mass > 0 else 0.0
-        m.out.masses[i] = MassItem(item.name, mass, cg, item.inertia * scale)   # origin: the override's, given
+        m.out.masses[i] = MassItem(item.name, mass, cg, item.inertia * scale,   # origin: the override's, given
+                                   placed=item.placed and abs(cg - item.x) < 1e-12)
 
 
 def _centre(parts) -> mass_mod.MassProperties:
