@@ -150,3 +150,40 @@ def test_an_ork_mass_moved_by_its_subtrees_cg_override_is_not_held_to_the_room_c
     shifted = next(m for m in load(moved).masses if m.name == "Nose weight")
     assert shifted.x == pytest.approx(0.005) and not shifted.placed
     assert "size" not in _analyzed(run_cli, moved)[1]
+
+
+# --- finding 2: the mass unit's hints name what the file says ------------------------------------------------------
+
+def _refusal(run_cli, path) -> str:
+    code, _, err = run_cli("analyze", path)
+    assert code == 2, err
+    return err.strip()
+
+
+def test_a_mass_written_with_its_own_unit_names_that_value_not_the_units_table(run_cli, write_design):
+    """`mass = "20 kg"` in a file whose units say g: "2.004e+04 g …; is a mass in another unit? (a design's units
+    table gives masses in kg unless it says mass = "g")", which the file says. The slip is the value's."""
+    slipped = SMALL_FINS.replace("mass = 25", 'mass = "20 kg"').replace("POSITION", "40")
+    err = _refusal(run_cli, write_design(slipped))
+    assert err.endswith("the rocket weighs 20,028 g without its motor, more than its outline full of steel; its "
+                        "heaviest part, 'nose weight (lead)', is written \"20 kg\" (20,000 g): did you mean mass = "
+                        "\"20 g\"?"), err
+    assert "units table" not in err and "e+" not in err
+
+
+def test_one_bare_mass_out_of_scale_among_masses_in_kg_names_that_item(run_cli, write_design):
+    """A bare 20 (grams meant) beside 0.012 kg of chute in a file whose units give no mass: "did you mean units =
+    { length = "mm", mass = "oz" }?" (the chute as 12 g read as grams is 12 mg; 20 oz a C6 never lifts)."""
+    bare = (SMALL_FINS.replace('units = { length = "mm", mass = "g" }', 'units = { length = "mm" }')
+            .replace("mass = 12", "mass = 0.012").replace("mass = 25", "mass = 20").replace("POSITION", "40"))
+    err = _refusal(run_cli, write_design(bare))
+    assert err.endswith("so bare masses are read in kg: the rocket weighs 20.03 kg without its motor, more than "
+                        "its outline full of steel (its heaviest part, 'nose weight (lead)', 20 kg); did you mean "
+                        "mass = \"20 g\" for 'nose weight (lead)'?"), err
+    assert "oz" not in err
+    kg = bare.replace('units = { length = "mm" }', 'units = { length = "mm", mass = "kg" }')
+    err = _refusal(run_cli, write_design(kg, "kg.toml"))
+    assert err.endswith("its heaviest part, 'nose weight (lead)', is 20 kg: did you mean mass = \"20 g\" for it?"), err
+    every = bare.replace("mass = 0.012", "mass = 12")   # every mass in grams: the units table is the slip
+    assert _refusal(run_cli, write_design(every, "every.toml")).endswith(
+        'did you mean units = { length = "mm", mass = "g" } (or mass = "oz")?')

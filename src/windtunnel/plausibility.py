@@ -432,18 +432,38 @@ def bare_kg(rocket: Rocket) -> float:
     return sum(p.mass for p in bare_parts(rocket))
 
 
-def mass_unit_slip(rocket: Rocket, fits) -> str | None:
-    """The hint to write a mass unit (``mass_unit_hint``) where the rocket's bare kg masses make it implausible and
-    another reading of them does not: ``fits(kg)`` says whether it is plausible with that many kg taken off it.
-    None: no bare masses, or no reading that fits. A reading that makes a bare mass lighter than anything a rocket
-    carries (FEATHER: 0.012 for a 12 g chute, meant in kg, read as 12 mg) is no reading of them."""
+def mass_unit_slip(rocket: Rocket, fits, alone=None) -> str | None:
+    """The hint to write a mass unit where the rocket's bare kg masses make it implausible and another reading of
+    them does not: ``fits(kg)`` says whether it is plausible with that many kg taken off it (``alone``: the same
+    where only the heaviest bare part is read anew, by default ``fits``). The file's units table
+    (``mass_unit_hint``) where every bare mass read in a unit fits; where that makes one lighter than anything a
+    rocket carries (FEATHER: 0.012 for a 12 g chute, meant in kg, read as 12 mg) but the heaviest alone read in it
+    fits, that part (``part_unit_hint``: a bare 20 meant as grams beside masses rightly in kg was "did you mean
+    units = { length = "mm", mass = "oz" }?", 20 oz that a C6 never lifts). Each unit in the order its builder
+    weighs in (g first in a metric file): the whole file's reading, then the one part's. None: no bare masses, or
+    no reading that fits."""
     parts, unit = bare_parts(rocket), written_unit(rocket)
     bare = sum(p.mass for p in parts)
     if not bare > 0 or unit is None:
         return None
     lightest = min(p.mass for p in parts if p.mass > 0)
-    read = mass_readings(unit, lambda kg_per: lightest * kg_per >= FEATHER and fits(bare * (1.0 - kg_per)))
-    return mass_unit_hint(unit, read, units_table_of(rocket)) if read else None
+    heaviest = max(parts, key=lambda p: p.mass)
+    def all_read(kg_per: float) -> bool:
+        return lightest * kg_per >= FEATHER and fits(bare * (1.0 - kg_per))
+    def one_read(kg_per: float) -> bool:   # (a single bare part: its reading is the file's)
+        return len(parts) > 1 and (alone or fits)(heaviest.mass * (1.0 - kg_per))
+    read = mass_readings(unit, all_read)
+    for u in mass_readings(unit, lambda kg_per: True):
+        if u in read:
+            return mass_unit_hint(unit, read[read.index(u):], units_table_of(rocket))
+        if one_read(units.MASS[u]):
+            return part_unit_hint(heaviest.name, heaviest.mass, u, units_table_of(rocket))
+    return None
+
+
+def part_unit_hint(name: str, number: float, unit: str, where: str = "") -> str:
+    """'did you mean mass = "20 g" for 'nose weight'?': one bare mass (``number`` as written) with its unit."""
+    return f'did you mean mass = "{number:g} {unit}" for \'{name}\'{where}?'
 
 
 HEAVIEST = 3.0   # times the rest of the rocket, its motor too: no part a rocket carries outweighs it so (an
@@ -483,7 +503,9 @@ def heavy_part(rocket: Rocket) -> list[Finding]:
     def fits(shed: float) -> bool:   # each bare mass read in another unit: ``shed`` of them taken off, in proportion
         part = heaviest.mass * (1.0 - shed / bare)
         return part <= HEAVIEST * (total - shed - part)
-    hint = mass_unit_slip(rocket, fits)
+    def alone(shed: float) -> bool:   # the heaviest alone read in another unit: ``shed`` taken off it
+        return heaviest.mass - shed <= HEAVIEST * rest
+    hint = mass_unit_slip(rocket, fits, alone)
     if hint is None:
         return []
     times = heaviest.mass / rest if rest > 0 else math.inf
@@ -513,15 +535,31 @@ def _density_problem(rocket: Rocket) -> tuple[float, str] | None:
     if not density > DENSEST:
         return None
     heaviest = max(parts, key=lambda p: p.mass, default=None)
-    said = (f"the rocket weighs {units.to(structure, unit, 'mass'):.4g} {unit}"
-            f"{' without its motor' if rocket.motor is not None else ''}, more than its outline full of steel")
+    def weight(kg: float) -> str:
+        return f"{units.plain(units.to(kg, unit, 'mass'), 4)} {unit}"
+    said = (f"the rocket weighs {weight(structure)}{' without its motor' if rocket.motor is not None else ''}, more "
+            "than its outline full of steel")
     hint = mass_unit_slip(rocket, lambda shed: (structure - shed) / volume <= DENSEST)
     if hint is not None:   # (an 8 g parachute's `mass = 8` in a file whose units give none)
         heavy = f" (its heaviest part, '{heaviest.name}', {units.plain(heaviest.mass)} kg)" if heaviest else ""
         return density, f"{MASS_UNSAID}: {said}{heavy}; {hint}"
-    if heaviest is not None:
-        said += f"; its heaviest part, '{heaviest.name}', is {units.to(heaviest.mass, unit, 'mass'):.4g} {unit}"
     structure_of = getattr(heaviest.source, "structure", None) if heaviest is not None else None
+    def meant(written: str) -> str | None:   # the heaviest part's mass read in the unit it was likely meant in
+        return _meant(rocket, written, lambda kg: (structure - heaviest.mass + kg) / volume <= DENSEST)
+    written = _written(heaviest) if heaviest is not None else ""
+    if written:   # its own unit the slip ("20 kg" in a file of grams), not the units table
+        fits = meant(written)
+        return density, (f"{said}; its heaviest part, '{heaviest.name}', is written \"{written}\" "
+                         f"({weight(heaviest.mass)}): " + (f'did you mean mass = "{fits}"?' if fits else
+                                                           "is its unit a slip?"))
+    if heaviest is not None:
+        said += f"; its heaviest part, '{heaviest.name}', is {weight(heaviest.mass)}"
+    given = structure_of is None or structure_of.mass is not None   # a mass written, not computed from a size
+    if heaviest is not None and given and rocket.source.lower().endswith(".toml"):
+        # a bare number in the file's unit out of scale among the others (a 5 meant as grams in a file of kg)
+        fits = meant(f"{units.to(heaviest.mass, unit, 'mass'):g} {unit}")
+        if fits:
+            return density, said + f': did you mean mass = "{fits}" for it?'
     if structure_of is not None and structure_of.mass is None:   # computed from its size and material: a length
         # slip (fins 50 cm out in a file of metres, diameters in cm in a mm file) weighs it so
         return density, said + " from its size and material: is a size of it in another unit?"
@@ -531,9 +569,23 @@ def _density_problem(rocket: Rocket) -> tuple[float, str] | None:
                  "across), or is a mass?")
         return density, said
     said += ": is a mass in another unit?"
-    if rocket.source.lower().endswith(".toml"):
+    if rocket.source.lower().endswith(".toml") and rocket.mass_unit == "kg":   # (a table that says g is no cause)
         said += ' (a design\'s units table gives masses in kg unless it says mass = "g")'
     return density, said
+
+
+def _written(part) -> str:
+    """A part's mass (``mass.Part``) as written with its own unit ("20 kg"), else ""."""
+    return getattr(part.source, "written", "") or getattr(getattr(part.source, "structure", None), "written", "")
+
+
+def _meant(rocket: Rocket, written: str, fits) -> str | None:
+    """The mass ``written`` with its own unit ("20 kg") in the unit it was likely meant in ("20 g"): the file's own
+    mass unit, else grams or ounces (``mass_readings``), the first for which ``fits(kg)``; None: none does."""
+    number, unit = units.split(written, rocket.mass_unit)
+    others = [u for u in dict.fromkeys((rocket.mass_unit, *mass_readings(rocket.length_unit, lambda kg_per: True)))
+              if u != unit]
+    return next((f"{number:g} {u}" for u in others if fits(number * units.MASS[u])), None)
 
 
 def density_error(rocket: Rocket, file: str) -> InputError | None:

@@ -198,6 +198,12 @@ class _Table:
         raw = self.data.get(key)
         return not self.mass_said and isinstance(raw, (int, float)) and not isinstance(raw, bool) and raw != 0
 
+    def written(self, key: str) -> str:
+        """``key`` as written where it carries its own unit ("20 kg"), else "": a slip of that unit is the value's,
+        not the units table's (``plausibility.density_problem``)."""
+        raw = self.data.get(key)
+        return raw.strip() if isinstance(raw, str) else ""
+
     def number(self, key, default=None, positive=False, nonnegative=False, limit: str | None = None):
         if key not in self.data:
             return default
@@ -268,7 +274,7 @@ class _Table:
             self._cg_within(cg, *extent)
         return Structure(density=density or 0.0, thickness=None if solid_default and thickness is None else thickness,
                          material=material or ("" if density is None else f"{density:g} kg/m³"), mass=mass, cg=cg,
-                         bare_kg=self.bare_kg("mass"))
+                         bare_kg=self.bare_kg("mass"), written=self.written("mass"))
 
     def _cg_within(self, cg: float, fore: float, aft: float) -> None:
         """Refuse a CG override outside the part (as a [[mass]] behind the tail is): a CG measured from the part's
@@ -964,7 +970,7 @@ def _mass_item(t: _Table, rocket_length: float) -> MassItem:
     t._limit("inertia", inertia, "inertia")
     # zero allowed: "no nose weight" is where a sweep of it starts
     return MassItem(name=t.text("name", "mass"), mass=t.mass("mass", required=True, zero_ok=True), x=position,
-                    inertia=inertia, bare_kg=t.bare_kg("mass"))
+                    inertia=inertia, bare_kg=t.bare_kg("mass"), written=t.written("mass"))
 
 
 def _motor(t: _Table, base: Path, rocket_length: float) -> MotorMount:
