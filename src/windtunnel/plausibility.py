@@ -37,8 +37,6 @@ FIN_TIP = 2.0     # a tip chord over this many root chords (built: 0–1, a reve
 NOSE_FINENESS = 12.0   # a nose longer than this many base diameters (built noses: 1–8; a blunt one 0.5)
 DENSEST = 8000.0   # kg/m³, steel: no rocket weighs more than its outline full of it (built ones: 100–1,000)
 FEATHER = 1e-4    # kg: 0.1 g, a mass item under it is none a rocket carries (a strip of tape weighs 0.2 g)
-LEAD = 11_340.0   # kg/m³: the densest thing carried (a nose weight); any item takes at least its mass of it in room
-CRAMMED = 3.0     # an item needing this many times the room its place can give is a slip of its position's unit
 FIN_BLOCK = 0.3   # a fin thicker than this share of its root chord is a block: built fins are 2–12 % (1/8 in balsa
 #                   on a 2 in root, 1/2 in plywood on a high-power one's 6 in)
 FIN_FILM = 1e-4   # m: a fin thinner than paper (0.1 mm) is a slip of the unit; built fins: card 0.3 mm and up
@@ -137,13 +135,15 @@ def review(rocket: Rocket) -> tuple[Finding, ...]:
     if rocket.mesh is not None:   # (its findings read the mesh's own description)
         return (*_size(rocket), *motor_fit(rocket), *motor_curve(rocket), *motor_mass(rocket), *_fins(rocket),
                 *_body(rocket), *_steps(rocket),
-                *_crammed(rocket.body, rocket.masses, written_unit(rocket), units_table_of(rocket)),   # (--with's)
+                *_crammed(rocket.body, rocket.masses, written_unit(rocket), rocket.length_unit, rocket.pods,
+                          units_table_of(rocket)),   # (--with's)
                 *_twin_masses(rocket), *heavy_part(rocket))
     ahead, after = _unfinned(_Unfinned(rocket.body, rocket.length, rocket.motor, rocket.length_unit, rocket.source,
                                        rocket.unlit_motors, rocket.pod_motors, masses=rocket.masses))
     return (*ahead, *motor_mass(rocket), *_density(rocket), *_fins(rocket), *_tube_fins(rocket), *after,
             *_steps(rocket), *solid_shells(rocket), *_guides(rocket), *_pods(rocket), *_featherweights(rocket),
-            *_crammed(rocket.body, rocket.masses, written_unit(rocket)), *_twin_masses(rocket), *heavy_part(rocket))
+            *_crammed(rocket.body, rocket.masses, written_unit(rocket), rocket.length_unit, rocket.pods),
+            *_twin_masses(rocket), *heavy_part(rocket))
 
 
 class _Unfinned(NamedTuple):
@@ -345,43 +345,56 @@ def _twin_masses(rocket: Rocket) -> list[Finding]:
 
 
 @kept.by_value(64)   # a sweep of the fins has the same body and items in every variant
-def _crammed(body: tuple[BodySegment, ...], masses: tuple, unit: str | None,
+def _crammed(body: tuple[BodySegment, ...], masses: tuple, unit: str | None, shown: str, pods: tuple = (),
              table: str = "") -> tuple[Finding, ...]:
-    """A design's mass item placed where the rocket has no room for it: its CG at ``x`` with the item not ahead
-    of the tip nor behind the tail, it lies within [2x - L, 2x] at most (as a uniform item centred there), and
-    that outline must hold its mass even as lead. A parachute's "4.7" (inches) in a mm file sat 4.7 mm from an
-    ogive's tip, where the nose is 1.6 mm across: STABLE 1.61 cal and GO for a rocket of 0.70 cal, NO-GO. A part's
-    measured ``cg`` is held to the same test within the part itself (a nose's 5.1 g at "4.4" meant in cm, 4.4 mm
-    from its tip, where its outline holds 0.9 g of lead: GO at 1.19 cal for a rocket of 0.99, NO-GO). ``unit``: the
-    one the masses were written in (``written_unit``; None: no file of the user's wrote them, no slip to name).
-    A bare mass read in kg for want of a units mass that fits there in g or oz is that slip, not its position's
-    (the Alpha's clay, `mass = 1` meant as 1 g, was "did you mean 20 cm?"); ``table``: ``units_table_of``'s."""
-    if unit is None or not body:
+    """A mass item placed where the rocket has no room for it: more than the most tungsten (``ballast_room``)
+    whose centre can lie at its position inside the rocket's parts (within their walls) and pods. A parachute's
+    "4.7" (inches) in a mm file sat 4.7 mm from an ogive's tip, where the nose is 1.6 mm across: STABLE 1.61 cal
+    and GO for a rocket of 0.70 cal, NO-GO; 25 g of lead 20 mm from a BT-50 ogive's tip, where at most 6 g of
+    tungsten can be centred, read GO at 4.18 cal for a rocket of 0.95. A part's measured ``cg`` is held to the
+    same test within the part's own outline (a nose's 5.1 g at "4.4" meant in cm, 4.4 mm from its tip: GO at
+    1.19 cal for a rocket of 0.99, NO-GO). ``unit``: the one the masses were written in (``written_unit``; None:
+    no file of the user's wrote them, an .ork's, so no slip of a unit to name); ``shown``: the rocket's length
+    unit, the positions are said in. A bare mass read in kg for want of a units mass that fits there in g or oz
+    is that slip, not its position's (the Alpha's clay, `mass = 1` meant as 1 g, was "did you mean 20 cm?");
+    ``table``: ``units_table_of``'s."""
+    if not body:
         return ()
-    length = body[-1].x1
-    placed = [(f"'{m.name}'", "is placed", m.mass, m.x, 0.0, length, "the rocket", "its position", m.bare_kg)
-              for m in masses if m.mass > 0 and m.origin == "given"]
+    from .ballast_room import most_ballast
     from .mass import body_part
-    placed += [(f"'{s.name}'", "has its cg", part.mass, s.structure.cg, s.x0, s.x1, f"the {_part_word(s, length)}",
-                "its cg", s.structure.bare_kg) for s in body if s.structure.cg is not None
-               for part in [body_part(s)] if part.mass > 0]
-    for name, verb, mass, x, lo, hi, where, check, bare in placed:
-        room = _room_around(body, x, lo, hi)
-        if mass / LEAD <= CRAMMED * room:
+    length = body[-1].x1
+    def rocket_room(at: float) -> float:   # a mass item's: anywhere inside the rocket's walls and its pods
+        return most_ballast(body, at, 0.0, length, True, pods)
+    placed = [(f"'{m.name}'", "is placed", m.mass, m.x, 0.0, length, rocket_room, "the rocket", "its position",
+               m.bare_kg) for m in masses if m.mass > 0 and m.origin == "given" and m.placed]
+    # a part's measured cg, within its own outline, in a file of the user's (an .ork's part cgs are overrides, or
+    # moved with their subtree's: an override's cg outside its part is warned on reading)
+    cgs = [s for s in body if s.structure.cg is not None] if unit is not None else []
+    placed += [(f"'{s.name}'", "has its cg", part.mass, s.structure.cg, s.x0, s.x1,
+                lambda at, s=s: most_ballast((s,), at, s.x0, s.x1, inner=False), f"the {_part_word(s, length)}",
+                "its cg", s.structure.bare_kg) for s in cgs for part in [body_part(s)] if part.mass > 0]
+    said = shown if unit is None else unit
+    for name, verb, mass, x, lo, hi, room, where, check, bare in placed:
+        most = room(x)
+        if mass <= most:
             continue
-        read = mass_readings(unit, lambda kg_per: mass * kg_per / LEAD <= room) if bare else []
+        at_most = f"at most {units.mass_words(most)} can be centred there, even as tungsten" if most > 0 else (
+            "nothing can be centred there")
+        read = mass_readings(unit, lambda kg_per: mass * kg_per <= most) if bare and unit is not None else []
         if read:
             return (Finding("size", "fail", _text_in(unit, x), "room for its mass",
                             f"{MASS_UNSAID}: {name} is {units.plain(mass)} kg, and {where} has no room for it "
-                            f"{_text_in(unit, x)} from the nose tip (not even as lead); "
+                            f"{_text_in(unit, x)} from the nose tip ({at_most}); "
                             f"{mass_unit_hint(unit, read, table)}"),)
-        written = units.to(x, unit)
-        fits = [u for u in ("mm", "cm", "in", "m") if u != unit and lo <= (there := written * units.LENGTH[u]) <= hi
-                and mass / LEAD <= _room_around(body, there, lo, hi)]
+        fits = []
+        if unit is not None:
+            written = units.to(x, unit)
+            fits = [u for u in ("mm", "cm", "in", "m") if u != unit and lo <= (there := written * units.LENGTH[u]) <= hi
+                    and mass <= room(there)]
         hint = f"; did you mean {' or '.join(f'{written:g} {u}' for u in fits)}?" if fits else ""
-        return (Finding("size", "fail", _text_in(unit, x), "room for its mass",
-                        f"{name} ({units.mass_words(mass)}) {verb} {_text_in(unit, x)} from the nose tip, where "
-                        f"{where} has no room for it (not even as lead); check {check}{hint}"),)
+        return (Finding("size", "fail", _text_in(said, x), "room for its mass",
+                        f"{name} ({units.mass_words(mass)}) {verb} {_text_in(said, x)} from the nose tip, where "
+                        f"{where} has no room for it ({at_most}); check {check}{hint}"),)
     return ()
 
 
@@ -419,18 +432,38 @@ def bare_kg(rocket: Rocket) -> float:
     return sum(p.mass for p in bare_parts(rocket))
 
 
-def mass_unit_slip(rocket: Rocket, fits) -> str | None:
-    """The hint to write a mass unit (``mass_unit_hint``) where the rocket's bare kg masses make it implausible and
-    another reading of them does not: ``fits(kg)`` says whether it is plausible with that many kg taken off it.
-    None: no bare masses, or no reading that fits. A reading that makes a bare mass lighter than anything a rocket
-    carries (FEATHER: 0.012 for a 12 g chute, meant in kg, read as 12 mg) is no reading of them."""
+def mass_unit_slip(rocket: Rocket, fits, alone=None) -> str | None:
+    """The hint to write a mass unit where the rocket's bare kg masses make it implausible and another reading of
+    them does not: ``fits(kg)`` says whether it is plausible with that many kg taken off it (``alone``: the same
+    where only the heaviest bare part is read anew, by default ``fits``). The file's units table
+    (``mass_unit_hint``) where every bare mass read in a unit fits; where that makes one lighter than anything a
+    rocket carries (FEATHER: 0.012 for a 12 g chute, meant in kg, read as 12 mg) but the heaviest alone read in it
+    fits, that part (``part_unit_hint``: a bare 20 meant as grams beside masses rightly in kg was "did you mean
+    units = { length = "mm", mass = "oz" }?", 20 oz that a C6 never lifts). Each unit in the order its builder
+    weighs in (g first in a metric file): the whole file's reading, then the one part's. None: no bare masses, or
+    no reading that fits."""
     parts, unit = bare_parts(rocket), written_unit(rocket)
     bare = sum(p.mass for p in parts)
     if not bare > 0 or unit is None:
         return None
     lightest = min(p.mass for p in parts if p.mass > 0)
-    read = mass_readings(unit, lambda kg_per: lightest * kg_per >= FEATHER and fits(bare * (1.0 - kg_per)))
-    return mass_unit_hint(unit, read, units_table_of(rocket)) if read else None
+    heaviest = max(parts, key=lambda p: p.mass)
+    def all_read(kg_per: float) -> bool:
+        return lightest * kg_per >= FEATHER and fits(bare * (1.0 - kg_per))
+    def one_read(kg_per: float) -> bool:   # (a single bare part: its reading is the file's)
+        return len(parts) > 1 and (alone or fits)(heaviest.mass * (1.0 - kg_per))
+    read = mass_readings(unit, all_read)
+    for u in mass_readings(unit, lambda kg_per: True):
+        if u in read:
+            return mass_unit_hint(unit, read[read.index(u):], units_table_of(rocket))
+        if one_read(units.MASS[u]):
+            return part_unit_hint(heaviest.name, heaviest.mass, u, units_table_of(rocket))
+    return None
+
+
+def part_unit_hint(name: str, number: float, unit: str, where: str = "") -> str:
+    """'did you mean mass = "20 g" for 'nose weight'?': one bare mass (``number`` as written) with its unit."""
+    return f'did you mean mass = "{number:g} {unit}" for \'{name}\'{where}?'
 
 
 HEAVIEST = 3.0   # times the rest of the rocket, its motor too: no part a rocket carries outweighs it so (an
@@ -470,7 +503,9 @@ def heavy_part(rocket: Rocket) -> list[Finding]:
     def fits(shed: float) -> bool:   # each bare mass read in another unit: ``shed`` of them taken off, in proportion
         part = heaviest.mass * (1.0 - shed / bare)
         return part <= HEAVIEST * (total - shed - part)
-    hint = mass_unit_slip(rocket, fits)
+    def alone(shed: float) -> bool:   # the heaviest alone read in another unit: ``shed`` taken off it
+        return heaviest.mass - shed <= HEAVIEST * rest
+    hint = mass_unit_slip(rocket, fits, alone)
     if hint is None:
         return []
     times = heaviest.mass / rest if rest > 0 else math.inf
@@ -478,12 +513,6 @@ def heavy_part(rocket: Rocket) -> list[Finding]:
                     f"{MASS_UNSAID}: '{heaviest.name}' is {units.plain(heaviest.mass)} kg, {times:.3g} times the rest "
                     f"of the rocket ({units.mass_words(rest)}{' with its motor' if motor else ''}); {hint}", times,
                     HEAVIEST, "", "at_most")]
-
-
-def _room_around(body: tuple[BodySegment, ...], x: float, lo: float, hi: float) -> float:
-    """The volume, m³, of the body's outline within [2x - hi, 2x - lo] and ``lo``…``hi``: the most an item
-    centred at ``x`` and lying within ``lo``…``hi`` (the rocket, or its own part) can fill."""
-    return _enclosed(body, max(lo, 2.0 * x - hi), min(hi, 2.0 * x - lo))
 
 
 def density_problem(rocket: Rocket) -> tuple[float, str] | None:
@@ -506,15 +535,31 @@ def _density_problem(rocket: Rocket) -> tuple[float, str] | None:
     if not density > DENSEST:
         return None
     heaviest = max(parts, key=lambda p: p.mass, default=None)
-    said = (f"the rocket weighs {units.to(structure, unit, 'mass'):.4g} {unit}"
-            f"{' without its motor' if rocket.motor is not None else ''}, more than its outline full of steel")
+    def weight(kg: float) -> str:
+        return f"{units.plain(units.to(kg, unit, 'mass'), 4)} {unit}"
+    said = (f"the rocket weighs {weight(structure)}{' without its motor' if rocket.motor is not None else ''}, more "
+            "than its outline full of steel")
     hint = mass_unit_slip(rocket, lambda shed: (structure - shed) / volume <= DENSEST)
     if hint is not None:   # (an 8 g parachute's `mass = 8` in a file whose units give none)
         heavy = f" (its heaviest part, '{heaviest.name}', {units.plain(heaviest.mass)} kg)" if heaviest else ""
         return density, f"{MASS_UNSAID}: {said}{heavy}; {hint}"
-    if heaviest is not None:
-        said += f"; its heaviest part, '{heaviest.name}', is {units.to(heaviest.mass, unit, 'mass'):.4g} {unit}"
     structure_of = getattr(heaviest.source, "structure", None) if heaviest is not None else None
+    def meant(written: str) -> str | None:   # the heaviest part's mass read in the unit it was likely meant in
+        return _meant(rocket, written, lambda kg: (structure - heaviest.mass + kg) / volume <= DENSEST)
+    written = _written(heaviest) if heaviest is not None else ""
+    if written:   # its own unit the slip ("20 kg" in a file of grams), not the units table
+        fits = meant(written)
+        return density, (f"{said}; its heaviest part, '{heaviest.name}', is written \"{written}\" "
+                         f"({weight(heaviest.mass)}): " + (f'did you mean mass = "{fits}"?' if fits else
+                                                           "is its unit a slip?"))
+    if heaviest is not None:
+        said += f"; its heaviest part, '{heaviest.name}', is {weight(heaviest.mass)}"
+    given = structure_of is None or structure_of.mass is not None   # a mass written, not computed from a size
+    if heaviest is not None and given and rocket.source.lower().endswith(".toml"):
+        # a bare number in the file's unit out of scale among the others (a 5 meant as grams in a file of kg)
+        fits = meant(f"{units.to(heaviest.mass, unit, 'mass'):g} {unit}")
+        if fits:
+            return density, said + f': did you mean mass = "{fits}" for it?'
     if structure_of is not None and structure_of.mass is None:   # computed from its size and material: a length
         # slip (fins 50 cm out in a file of metres, diameters in cm in a mm file) weighs it so
         return density, said + " from its size and material: is a size of it in another unit?"
@@ -524,9 +569,23 @@ def _density_problem(rocket: Rocket) -> tuple[float, str] | None:
                  "across), or is a mass?")
         return density, said
     said += ": is a mass in another unit?"
-    if rocket.source.lower().endswith(".toml"):
+    if rocket.source.lower().endswith(".toml") and rocket.mass_unit == "kg":   # (a table that says g is no cause)
         said += ' (a design\'s units table gives masses in kg unless it says mass = "g")'
     return density, said
+
+
+def _written(part) -> str:
+    """A part's mass (``mass.Part``) as written with its own unit ("20 kg"), else ""."""
+    return getattr(part.source, "written", "") or getattr(getattr(part.source, "structure", None), "written", "")
+
+
+def _meant(rocket: Rocket, written: str, fits) -> str | None:
+    """The mass ``written`` with its own unit ("20 kg") in the unit it was likely meant in ("20 g"): the file's own
+    mass unit, else grams or ounces (``mass_readings``), the first for which ``fits(kg)``; None: none does."""
+    number, unit = units.split(written, rocket.mass_unit)
+    others = [u for u in dict.fromkeys((rocket.mass_unit, *mass_readings(rocket.length_unit, lambda kg_per: True)))
+              if u != unit]
+    return next((f"{number:g} {u}" for u in others if fits(number * units.MASS[u])), None)
 
 
 def density_error(rocket: Rocket, file: str) -> InputError | None:
