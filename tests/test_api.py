@@ -1,5 +1,6 @@
 """The Python API: every experiment and file from ``import windtunnel``, plain floats in every to_dict()."""
 import json
+import math
 import os
 import subprocess
 import sys
@@ -140,7 +141,7 @@ def test_a_report_from_python_is_the_command_s_on_the_design_s_own_rail(tmp_path
 
 def test_a_report_from_python_takes_a_launch_as_the_command_takes_rail_and_site(tmp_path, run_cli):
     """``launch=`` gives a Rocket the rail and air ``--rail``, ``--site-altitude`` and ``--temperature`` give
-    the command: the same rail exit and landing in both; wind or an angle is refused, not dropped."""
+    the command: the same rail exit and landing in both; a wind or an angle is flown and checked, not dropped."""
     from windtunnel.api import assess
     from windtunnel.flight.trajectory import Launch
     from windtunnel.flight.rail import site_air
@@ -156,8 +157,9 @@ def test_a_report_from_python_takes_a_launch_as_the_command_takes_rail_and_site(
     assert descent[0] == pytest.approx(descent[1], rel=1e-9)
     assert ours["rail_exit"]["speed"] < assess(rocket).to_dict()["rail_exit"]["speed"]   # 0.5 m, not 1 m
     assert windtunnel.report(rocket, tmp_path / "site.pdf", launch=launch) >= 3
-    with pytest.raises(ValueError, match="still air"):
-        windtunnel.report(rocket, tmp_path / "wind.pdf", launch=Launch(angle=0.05))
+    # a launcher's tilt is checked as a file's rail_angle is (it was refused while the checks dropped it)
+    tilted = assess(rocket, Launch(angle=math.radians(35)))
+    assert tilted.ready == "no-go" and [c.status for c in tilted.checks if c.name == "rail_angle"] == ["fail"]
 
 
 def test_the_api_fly_of_a_staged_design_is_refused_not_flown_on_its_booster():
@@ -199,3 +201,47 @@ def test_to_dict_is_what_json_prints_but_its_schema_version(run_cli):
     assert printed.pop("schema_version") == SCHEMA_VERSION and set(printed) == set(got)
     assert got["envelope"]["unstable_crosswind"] == float("inf") and printed["envelope"]["unstable_crosswind"] is None
     assert json.loads(to_json(got)) == {"schema_version": SCHEMA_VERSION, **printed}
+
+
+def _alpha_launched(write_design, launch: str, name: str = "launched.toml"):
+    """The Alpha with a ``[launch]`` table (its motor from the bundled library: the file is written elsewhere)."""
+    text = (EXAMPLES / "alpha.toml").read_text().replace('file = "Estes_C6.eng"', 'designation = "C6-5"')
+    return write_design(text + "\n[launch]\n" + launch + "\n", name)
+
+
+def test_a_loaded_rocket_is_assessed_on_its_file_s_own_launch(run_cli, write_design):
+    """`assess(load(path))` was a GO where `analyze path` is a NO-GO: a Rocket carried nothing of the file's
+    [launch], so a 25 mph wind and a 35° launcher were dropped without a word. The Rocket load reads now carries
+    its [launch]: a Rocket, a path and the command agree; a caller's Launch replaces it, as the options do."""
+    from windtunnel.flight.trajectory import Launch
+    from windtunnel.flight.wind import Wind
+    design = _alpha_launched(write_design, 'wind = "25 mph"\nrail_angle = 35')
+    printed = json.loads(run_cli("analyze", design, "--json")[1])
+    failed = {c["name"] for c in printed["checks"] if c["status"] == "fail"}
+    assert printed["ready"] == "no-go" and {"launch_wind", "rail_angle"} <= failed
+    for got in (windtunnel.assess(windtunnel.load(design)).to_dict(), windtunnel.assess(design).to_dict()):
+        assert got["ready"] == "no-go" and got["checks"] == printed["checks"]
+    assert windtunnel.assess(windtunnel.load(design), Launch()).ready == "go"   # the whole launch replaced
+    # a caller's wind is flown and checked as analyze --wind flies and checks it (it was refused: "still air")
+    windy = windtunnel.assess(EXAMPLES / "alpha.toml", Launch(wind=Wind(speed=5.0))).to_dict()
+    cli = json.loads(run_cli("analyze", EXAMPLES / "alpha.toml", "--json", "--wind", "5 m/s")[1])
+    assert windy["checks"] == cli["checks"] and any(c["name"] == "margin_in_wind" for c in windy["checks"])
+
+
+def test_fly_flies_from_the_file_s_own_launch_as_the_command(run_cli, write_design):
+    """`windtunnel.fly(path)` flew a 1 m rail at sea level in still air whatever the file's [launch] said (378.9 m
+    and a 19.8 m/s rail exit where `fly` flies 412.5 m off its 2 m rail, 1200 m up, 35 °C, in a 6 m/s wind,
+    landing 1032 m away), and gave none of the command's warnings (a 25 mph wind: "do not launch")."""
+    from windtunnel.flight.trajectory import Launch
+    site = _alpha_launched(write_design, 'rail_length = "2 m"\nwind = "6 m/s"\nsite_altitude = "1200 m"\n'
+                                         'temperature = 35', "site.toml")
+    windy = _alpha_launched(write_design, 'wind = "25 mph"\nrail_angle = 35', "windy.toml")
+    for design in (site, windy):
+        printed = json.loads(run_cli("fly", design, "--json")[1])["flight"]
+        for got in (windtunnel.fly(design).to_dict(), windtunnel.fly(windtunnel.load(design)).to_dict()):
+            for key in ("apogee", "rail_exit", "landing", "landing_distance", "alpha_max_deg"):
+                assert got[key] == pytest.approx(printed[key], rel=1e-9), (design.name, key)
+            assert got["warnings"] == printed["warnings"], design.name
+    assert windtunnel.fly(windtunnel.load(site)).apogee.altitude > 410
+    assert windtunnel.fly(windtunnel.load(site), Launch()).apogee.altitude < 380   # a caller's launch replaces it
+    assert any("do not launch" in w for w in windtunnel.fly(windy).warnings)

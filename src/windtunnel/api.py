@@ -32,14 +32,16 @@ def _writable(path, design, rocket=None, field: str = "path") -> None:
 def fly(design, launch=None, method: str = "rigid", **options):
     """The flight from the launch rail to landing, flown as ``windtunnel fly`` flies it: by default the rigid
     body, pitching and yawing in ``launch.wind`` (``method="point"``: a point mass in still air; "memo": the
-    memo's fixed steps). ``launch``: a ``flight.trajectory.Launch`` (default: 1 m rail, vertical, calm, sea
-    level); ``options`` as ``flight.trajectory.fly`` (drag, eject, delay, dt, rtol, launch_cg).
+    memo's fixed steps). ``launch``: a ``flight.trajectory.Launch``, the whole launch (rail, tilt, wind, air) in
+    place of the design's own (default: its file's ``[launch]``, which a Rocket ``load`` read carries, as the
+    command flies it; else a 1 m rail, vertical, calm, sea level); ``options`` as ``flight.trajectory.fly`` (drag,
+    eject, delay, dt, rtol, launch_cg).
 
         >>> import windtunnel
         >>> round(windtunnel.fly("examples/alpha.toml").apogee.altitude)   # m above the pad
         379
     """
-    from .flight.trajectory import Launch
+    from .api_launch import flight_launch
     from .flight.trajectory import fly as fly_trajectory
     from .refusals import no_flight, refuse
     rocket = _rocket(design)
@@ -47,16 +49,24 @@ def fly(design, launch=None, method: str = "rigid", **options):
     if rocket.upper_motors:   # a stack flown as one rocket on its booster alone (101 m, where staged it is 568 m)
         refuse(("stages", "a staged design flies in stages: `windtunnel fly` flies it so (here one rocket flies: "
                           "load one stage with windtunnel.load(path, stage=N))"), rocket.source)
-    return fly_trajectory(rocket, Launch() if launch is None else launch, method=method, **options)
+    launch = flight_launch(rocket, launch)
+
+    def fly_at(roll=None):
+        return fly_trajectory(rocket, launch, method=method, **({"roll": roll} if roll is not None else {}), **options)
+    flight = fly_at()
+    # with the warnings the command gives of it (analyze's words: the day's rules, the motor's fit and curve, its
+    # own checks, its turn into the wind judged at its most turning roll), from the command's own functions
+    from .commands.fly import _turning_most, _with_findings
+    turned = _turning_most(rocket, launch, flight, fly_at) if "roll" not in options else None
+    return _with_findings(rocket, launch, flight, options.get("eject"), turned)[0]
 
 
 def report(design, path, paper: str = "a4", png=None, launch=None) -> int:
     """Write the stability report PDF (and with ``png`` the 1200×600 forum picture); returns the page count.
 
     ``design`` may also be an ``Analysis`` (from ``windtunnel.analyze``), to report its conditions.
-    ``launch``: a ``flight.trajectory.Launch`` whose rail and air (site, temperature) the checks fly from, as
-    ``--rail``, ``--site-altitude`` and ``--temperature`` give them (default: a design file's own ``[launch]``,
-    else a 1 m rail at sea level: a ``Rocket`` carries no launch); its wind and angle are ``windtunnel.fly``'s.
+    ``launch``: a ``flight.trajectory.Launch`` whose rail, air (site, temperature), wind and tilt the checks fly
+    from, as ``assess`` takes it (default: the design's own ``[launch]``, else a 1 m rail at sea level).
 
         >>> import windtunnel
         >>> windtunnel.report("examples/alpha.toml", "alpha-report.pdf")
@@ -78,32 +88,27 @@ def report(design, path, paper: str = "a4", png=None, launch=None) -> int:
 
 def assess(design, launch=None):
     """The design assessed as ``windtunnel analyze`` assesses it: the ``Analysis`` with its checks and go / no-go
-    (``ready``; ``windtunnel.analyze`` alone gives the margins' verdict, not whether it may fly), flown from
-    ``launch``'s rail and air, else a design file's own ``[launch]`` (a ``Rocket`` carries none: 1 m, sea level).
+    (``ready``; ``windtunnel.analyze`` alone gives the margins' verdict, not whether it may fly), flown from the
+    design's own ``[launch]`` (rail, site, wind, tilt: a path's, or the one a Rocket ``load`` read carries), else a
+    1 m rail at sea level in still air. ``launch``: a ``flight.trajectory.Launch``, the whole launch in its place,
+    as --rail, --site-altitude, --temperature and --wind give analyze theirs.
 
         >>> import windtunnel
         >>> windtunnel.assess("examples/alpha.toml").ready
         'go'
     """
+    from .api_launch import assessed_conditions
     from .model import Rocket
-    from .studies.assess import Conditions, assess, with_own_launch
+    from .studies.assess import assess
     if isinstance(design, Rocket) and design.upper_motors:   # its stack as one rocket, on its booster alone
         raise ValueError("stages: a staged design is assessed flying in stages, from its file: "
                          "windtunnel.assess(path), as `windtunnel analyze` assesses it")
-    conditions = Conditions()
-    if launch is not None:
-        if not launch.wind.calm or launch.angle != 0.0:   # silently dropped, they would look applied
-            raise ValueError("the report's checks fly from a vertical rail in still air: a launch's wind and angle "
-                             "are for windtunnel.fly")
-        conditions = Conditions(rail_length=launch.rail_length, rail_given=True, atmosphere=launch.atmosphere)
-    elif not isinstance(design, Rocket) and Path(design).suffix.lower() == ".toml":
-        from .inputs.design import launch_conditions
-        conditions = with_own_launch(conditions, launch_conditions(design))
+    rocket = _rocket(design)
+    conditions = assessed_conditions(rocket, launch)
     if isinstance(design, Rocket):
         return assess(design, conditions)
-    from .inputs import load
     from .studies.assess import assess_file
-    return assess_file(Path(design), load(design), conditions)   # staged where it flies staged, as analyze
+    return assess_file(Path(design), rocket, conditions)   # staged where it flies staged, as analyze
 
 
 def demo(design, path="pivot.gif", start_deg: float = 15.0, free_flight: bool = False, speed: float = 10.0,

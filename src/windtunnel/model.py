@@ -733,6 +733,11 @@ class Rocket:
     # none: ork/staging.unlit_on_pad); "" when one does. Its motors are then carried (``unlit_motors``), none burns,
     # and it is no go: OpenRocket flies nothing.
     unlit: str = ""
+    # The design file's own [launch] table in SI (inputs.design.launch_conditions: only the keys it gives), as
+    # sorted (key, value) pairs (hashable): the launch the Python API assesses and flies a Rocket from unless given
+    # another, as the commands take the file's. Empty for a mesh, an .ork (the CLI flies its saved simulations'
+    # rod and site only where told: it notes them) and a design without one.
+    launch_table: tuple[tuple[str, object], ...] = ()
     # Results of pure functions of this rocket that one assessment asks more than once (its structure's mass parts,
     # for analyze and its flights; Barrowman at the rail exit's Mach), kept with it (``kept.on``); a rocket made
     # from it by ``replace`` starts with none.
@@ -751,6 +756,12 @@ class Rocket:
         SimulationStatus takes its effective rod length to the configuration's bounds so)."""
         return max((self.length, *(f.x_aft for f in self.fins), *(t.x1 for t in self.tube_fins),
                     *(s.x1 for p in self.pods for s in p.body), *(f.x_aft for p in self.pods for f in p.fins)))
+
+    @property
+    def launch_conditions(self) -> dict:
+        """``launch_table`` as the dict ``flight.rail.Launch.from_conditions`` and ``studies.assess.with_own_launch``
+        take."""
+        return dict(self.launch_table)
 
     def with_measured_cg(self) -> "Rocket":
         """The rocket when its launch CG is measured (``--cg``): an assumed mass distribution no longer

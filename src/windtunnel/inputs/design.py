@@ -358,9 +358,14 @@ def _backslash_hint(key: str, path: str) -> str:
 
 
 def load(path: str | Path, stage: int | None = None, motors: dict | None = None) -> Rocket:
-    """Read a design file into a ``Rocket`` (``from_dict``); every problem is an ``InputError``."""
+    """Read a design file into a ``Rocket`` (``from_dict``), carrying its own ``[launch]`` table in SI (its
+    ``launch_table``; a direction or gusts of no wind are kept for a wind given elsewhere, as fly's --wind); every
+    problem is an ``InputError``."""
     path = Path(path)
-    return from_dict(_read_toml(path, "design file"), str(path), base=path.parent, stage=stage, motors=motors)
+    data = _read_toml(path, "design file")
+    rocket = from_dict(data, str(path), base=path.parent, stage=stage, motors=motors)
+    launch = launch_table(data, str(path), wind_elsewhere=True)
+    return replace(rocket, launch_table=tuple(sorted(launch.items()))) if launch else rocket
 
 
 def _tables(data: dict, file: str):
@@ -1218,6 +1223,17 @@ def wind_dropped(conditions: dict) -> str | None:
                 None)
 
 
+NO_WIND = "of no wind: give its speed too (wind = \"5 m/s\"), or leave it out"   # a [launch] direction or gusts alone
+
+
+def refuse_wind_dropped(conditions: dict, file: str) -> None:
+    """Launch ``conditions`` (SI) of a design file whose direction or gusts no wind completes (``wind_dropped``):
+    refused naming that [launch] key, as ``launch_table`` refuses them (a Rocket's own, flown with no wind given)."""
+    dropped = wind_dropped(conditions)
+    if dropped:
+        raise InputError(file, f"launch.{dropped}", NO_WIND)
+
+
 def launch_table(data: dict, file: str, wind_elsewhere: bool = False) -> dict:
     """``launch_conditions`` of a design file's parsed ``data`` (a sweep's variant). A ``wind_from`` or
     ``turbulence`` of no wind is refused unless ``wind_elsewhere``: the caller completes it (fly's --wind)."""
@@ -1250,7 +1266,7 @@ def launch_table(data: dict, file: str, wind_elsewhere: bool = False) -> dict:
         out["turbulence"] = turbulence_fraction(t.data["turbulence"], file, t.name("turbulence"))
     dropped = None if wind_elsewhere or "wind" in out else wind_dropped(out)
     if dropped:   # a direction or gusts of no wind were dropped in silence: the flight was in still air
-        raise t.error(dropped, "of no wind: give its speed too (wind = \"5 m/s\"), or leave it out")
+        raise t.error(dropped, NO_WIND)
     if t.has("seed"):
         seed = t.data["seed"]
         if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
