@@ -245,3 +245,16 @@ def test_fly_flies_from_the_file_s_own_launch_as_the_command(run_cli, write_desi
     assert windtunnel.fly(windtunnel.load(site)).apogee.altitude > 410
     assert windtunnel.fly(windtunnel.load(site), Launch()).apogee.altitude < 380   # a caller's launch replaces it
     assert any("do not launch" in w for w in windtunnel.fly(windy).warnings)
+
+
+def test_analyze_and_pivot_take_a_path_as_the_others_do():
+    """`windtunnel.analyze(path)` raised AttributeError ('str' object has no attribute 'warnings') and
+    `windtunnel.pivot(path)` AttributeError ('unrecognised'), where assess, fly, report and the writers take one."""
+    path = EXAMPLES / "alpha.toml"
+    rocket = windtunnel.load(path)
+    for given in (path, str(path)):
+        assert windtunnel.analyze(given, mach=0.5).to_dict() == windtunnel.analyze(rocket, mach=0.5).to_dict()
+        assert windtunnel.pivot(given).to_dict() == windtunnel.pivot.run(rocket).to_dict()
+    assert windtunnel.analyze(path).verdict == "stable"
+    with pytest.raises(windtunnel.InputError, match="no_such_design.toml: no such file"):
+        windtunnel.analyze("no_such_design.toml")

@@ -25,7 +25,7 @@ import importlib
 __version__ = "0.1.0"
 
 _EXPORTS = {
-    "load": "windtunnel.inputs", "analyze": "windtunnel.analysis", "Analysis": "windtunnel.analysis",
+    "load": "windtunnel.inputs", "analyze": "windtunnel.api", "Analysis": "windtunnel.analysis",
     "assess": "windtunnel.api", "fly": "windtunnel.api", "report": "windtunnel.api", "demo": "windtunnel.api",
     "worksheet": "windtunnel.api", "export": "windtunnel.api",
     "InputError": "windtunnel.errors", "Rocket": "windtunnel.model", "BodySegment": "windtunnel.model",

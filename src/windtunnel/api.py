@@ -3,7 +3,7 @@
 Each takes a design (a ``Rocket``, or a path that ``windtunnel.load`` reads) and does what its command
 does, without the command line, and refuses what its command refuses, in its words, with a ValueError (the one
 rule of ``refusals``: a flight with no motor, of a mass or a part missing). ``windtunnel.pivot`` is the
-``windtunnel.pivot`` module itself, callable (``windtunnel.pivot(rocket)`` is ``windtunnel.pivot.run(rocket)``).
+``windtunnel.pivot`` module itself, callable: ``windtunnel.pivot(design)`` is ``windtunnel.pivot.run`` of its Rocket.
 """
 from __future__ import annotations
 
@@ -27,6 +27,35 @@ def _writable(path, design, rocket=None, field: str = "path") -> None:
     from .outputs import check_target
     inputs = [rocket.source if rocket is not None else "", design if isinstance(design, (str, Path)) else ""]
     check_target(path, field, [p for p in inputs if p])
+
+
+def analyze(design, mach: float = 0.3, cg: float | None = None, thresholds=None, alpha: float | None = None):
+    """The static analysis (``analysis.analyze``): CG, Barrowman CP, margins at launch and burnout and the margins'
+    verdict, at ``mach``; ``cg`` a measured balance point (m from the nose tip), ``alpha`` (degrees) adds the CP
+    there, ``thresholds`` a ``stability.Thresholds`` (the verdict's margin band). Not whether it may fly:
+    ``assess`` gives analyze's checks and go / no-go.
+
+        >>> import windtunnel
+        >>> windtunnel.analyze("examples/alpha.toml").verdict
+        'stable'
+    """
+    from . import limits
+    from .analysis import analyze as analyze_rocket
+    from .api_launch import number, real
+    from .stability import Thresholds
+    mach = number(mach, "mach", "mach")   # as --mach: the range the aerodynamics covers
+    cg = None if cg is None else limits.check("length", real(cg, "cg"), "", "cg")
+    alpha = None if alpha is None else number(alpha, "alpha", "alpha")
+    return analyze_rocket(_rocket(design), mach=mach, cg=cg, alpha=alpha,
+                          thresholds=Thresholds() if thresholds is None else thresholds)
+
+
+def pivot(design, alpha=None, pivots=200, displacements=(15.0, 90.0), mach: float = 0.3, coefficients=None):
+    """``windtunnel.pivot(design, …)``: ``pivot.run`` of a ``Rocket`` or a path ``load`` reads, its ``mach``
+    checked as --mach is (the ``windtunnel.pivot`` module's call)."""
+    from .api_launch import number
+    from .pivot import run
+    return run(_rocket(design), alpha, pivots, displacements, number(mach, "mach", "mach"), coefficients)
 
 
 def fly(design, launch=None, method: str = "rigid", **options):

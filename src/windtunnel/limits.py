@@ -50,6 +50,7 @@ class Range:
 # rocket; the largest rocket ever flown is 120 m long and 5,000 t): outside them a value is a slip (a unit,
 # a sign, an exponent), never a design.
 RANGES: dict[str, Range] = {
+    "alpha": Range(0.0, 90.0, "°", "an angle of attack"),
     "burn_time": Range(1e-3, 100.0, "s", "a motor's thrust curve; the longest model motors burn ~20 s"),
     "cant": Range(-30.0, 30.0, "°", "a fin cant angle"),
     # The high-α model's coefficients (aero/alpha.py): 0 leaves a term out; 12 for 1.2 is a slip. A cylinder's

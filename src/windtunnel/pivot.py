@@ -478,11 +478,13 @@ def demo_pivots(exp: Experiment, displacement: float) -> tuple[float, float, flo
 
 
 class _CallableModule(types.ModuleType):
-    """``windtunnel.pivot(rocket, …)`` is ``windtunnel.pivot.run(rocket, …)``: the API's pivot function is
-    this module (a package attribute named like a submodule is replaced by the submodule on import)."""
+    """``windtunnel.pivot(design, …)`` is ``windtunnel.pivot.run(rocket, …)`` of a Rocket or a path (``api.pivot``):
+    the API's pivot function is this module (a package attribute named like a submodule is replaced by the
+    submodule on import)."""
 
-    def __call__(self, rocket, *args, **kwargs) -> Experiment:
-        return run(rocket, *args, **kwargs)
+    def __call__(self, design, *args, **kwargs) -> Experiment:
+        from .api import pivot
+        return pivot(design, *args, **kwargs)
 
 
 sys.modules[__name__].__class__ = _CallableModule

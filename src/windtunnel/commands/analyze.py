@@ -131,7 +131,7 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_lim
     from the options as typed (analyze, report). ``staged_inputs``: (input options, --motor values) of DESIGN;
     when it flies staged, its recovery checks and flight facts are the staged flight's. Every flight flies in
     the site's air (--site-altitude, --temperature over the design's [launch]; else sea level)."""
-    from .. import analyze
+    from ..analysis import analyze
     from ..checks import assess, wind_flight
     from ..errors import NotCovered
     from ..inputs.mesh.construction import balanced_at
