@@ -258,3 +258,20 @@ def test_analyze_and_pivot_take_a_path_as_the_others_do():
     assert windtunnel.analyze(path).verdict == "stable"
     with pytest.raises(windtunnel.InputError, match="no_such_design.toml: no such file"):
         windtunnel.analyze("no_such_design.toml")
+
+
+def test_the_readme_names_the_commands_with_a_function_and_those_without():
+    """The README said "every command has its function (`dir(windtunnel)` lists them)": sweep, batch, dispersion and
+    motors have none, and dir() listed `annotations` and `importlib` beside the API."""
+    import re
+
+    from windtunnel.cli import COMMANDS
+    names = dir(windtunnel)
+    assert "annotations" not in names and "importlib" not in names and names == sorted(windtunnel.__all__)
+    readme = " ".join((ROOT / "README.md").read_text().split())
+    listed = r"(`\w+`(?:, `\w+`)* and `\w+`)"
+    having, without = (set(re.findall(r"`(\w+)`", re.search(f"{listed} {words}", readme).group(1)))
+                       for words in ("have their functions", "are commands only"))
+    assert having | without == set(COMMANDS) and not having & without
+    assert all(callable(getattr(windtunnel, name)) for name in having)
+    assert not any(hasattr(windtunnel, name) for name in without)

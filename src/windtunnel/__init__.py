@@ -18,9 +18,7 @@ The files: ``windtunnel.report(rocket, "report.pdf")`` (returns the page count),
 Every result's ``to_dict()`` holds plain Python numbers. The names below are imported on first use,
 so ``windtunnel --help`` does not pay for numpy.
 """
-from __future__ import annotations
-
-import importlib
+import importlib as _importlib   # (private: dir(windtunnel) lists the API alone)
 
 __version__ = "0.1.0"
 
@@ -40,11 +38,12 @@ __all__ = [*_EXPORTS, *_MODULES, "__version__"]
 
 def __getattr__(name: str):
     if name in _EXPORTS:
-        return getattr(importlib.import_module(_EXPORTS[name]), name)
+        return getattr(_importlib.import_module(_EXPORTS[name]), name)
     if name in _MODULES:
-        return importlib.import_module(f"windtunnel.{name}")
+        return _importlib.import_module(f"windtunnel.{name}")
     raise AttributeError(f"module 'windtunnel' has no attribute {name!r}")
 
 
 def __dir__() -> list[str]:
-    return sorted(set(globals()) | set(__all__))
+    """The API (``__all__``): not the submodules loaded so far, nor the names this module imports."""
+    return sorted(__all__)
