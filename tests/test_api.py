@@ -275,3 +275,31 @@ def test_the_readme_names_the_commands_with_a_function_and_those_without():
     assert having | without == set(COMMANDS) and not having & without
     assert all(callable(getattr(windtunnel, name)) for name in having)
     assert not any(hasattr(windtunnel, name) for name in without)
+
+
+def test_fly_s_to_dict_is_fly_s_flight_with_its_charge(run_cli, write_design):
+    """docs/json.md: `windtunnel.fly(…).to_dict()` is the `flight` object of `fly --json`; it lacked `charge`, where
+    the motor's charge fires ahead of a device that opens a deploy delay later."""
+    text = (EXAMPLES / "alpha.toml").read_text().replace('file = "Estes_C6.eng"', 'designation = "C6-5"')
+    design = write_design(text.replace("cd = 0.8", 'cd = 0.8\ndeploy_delay = "1 s"'))
+    printed = json.loads(run_cli("fly", design, "--json")[1])["flight"]
+    got = windtunnel.fly(design).to_dict()
+    assert set(got) == set(printed) and printed["charge"] is not None
+    assert got["charge"] == pytest.approx(printed["charge"], rel=1e-9)
+    assert got["charge"]["time"] == pytest.approx(got["ejection"]["time"] - 1.0)
+    assert windtunnel.fly(EXAMPLES / "alpha.toml").to_dict()["charge"] is None   # the charge opens it at once
+
+
+def test_json_md_names_the_api_results_that_are_the_command_s_documents(run_cli):
+    """docs/json.md said `windtunnel.analyze(…).to_dict()` gives analyze --json's keys: it lacks the checks, ready,
+    rail_exit, … that `assess(…).to_dict()` gives."""
+    row = next(line for line in (ROOT / "docs" / "json.md").read_text().splitlines() if line.startswith("| Python API"))
+    printed = json.loads(run_cli("analyze", EXAMPLES / "alpha.toml", "--json")[1])
+    printed.pop("schema_version")
+    assert set(windtunnel.assess(EXAMPLES / "alpha.toml").to_dict()) == set(printed)
+    static = set(printed) - set(windtunnel.analyze(EXAMPLES / "alpha.toml").to_dict())
+    pivot = json.loads(run_cli("pivot", EXAMPLES / "alpha.toml", "--json")[1])
+    pivot_only = set(pivot) - {"schema_version"} - set(windtunnel.pivot(EXAMPLES / "alpha.toml").to_dict())
+    assert "`windtunnel.assess(…).to_dict()` is `analyze`'s document" in row and static and pivot_only
+    for key in static | pivot_only:   # each key the API's result lacks, named
+        assert f"`{key}`" in row, key

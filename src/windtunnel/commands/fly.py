@@ -612,11 +612,8 @@ def _cal(rocket, margin: float) -> str:
 def _json(rocket, launch, drag, flight, hand, plot_path, in_wind=None) -> dict:
     from ..analysis import configuration_dict
     from ..flight.rail import site_dict
-    from ..flight.ejection import charge_event
     m = rocket.motor.motor
-    summary = flight.summary()
-    charge = charge_event(rocket, flight)   # the motor's charge where the device opens after it (``ejection``)
-    summary["charge"] = None if charge is None else charge.to_dict()
+    summary = flight.summary()   # (its "charge": the motor's charge where the device opens after it)
     if rocket.incomplete:   # no margin of what the model cannot assess (docs/json.md), as analyze --json
         from ..analysis import no_margins, null_keys
         no_margins(summary)

@@ -162,10 +162,14 @@ def charge_event(rocket: Rocket, flight):
     """Where the motor's charge fires when the device it frees opens ``first_delay`` later (an .ork's deploydelay
     after the motor's delay): ``flight.ejection`` is that opening, this the charge ``after`` s before it (an Event
     read off the flown samples); None when the charge opens it at once, or the first event is apogee."""
+    return charge_before(flight, first_delay(rocket))
+
+
+def charge_before(flight, after: float):
+    """``charge_event``'s Event of ``flight`` whose first device opens ``after`` s after the motor's charge."""
     import numpy as np
 
     from .results import Event
-    after = first_delay(rocket)
     if after <= 0 or flight.delay is None or flight.ejection is None:
         return None
     t = flight.ejection.time - after

@@ -86,12 +86,22 @@ class Flight:
     drogue_rate: float | None = None       # and the sink rate just before, under the drogue (or falling free)
     # the motor's own charge (``delay``) deployed it, ahead of the electronics' apogee event (ejection.live_delay)
     charge_first: bool = False
+    # s from the motor's charge to the opening it fires (the first device's deploy delay, ejection.first_delay;
+    # 0: the charge opens it at once): where the charge fired is ``charge``
+    charge_lead: float = 0.0
 
     @property
     def speed(self) -> np.ndarray:
         if self.vy is None:
             return np.hypot(self.vx, self.vz)
         return np.sqrt(self.vx**2 + self.vy**2 + self.vz**2)
+
+    @property
+    def charge(self) -> "Event | None":
+        """Where the motor's charge fired, ``charge_lead`` before the ``ejection`` it opens (``ejection.charge_event``);
+        None when it opens at once, or the first event is apogee."""
+        from .ejection import charge_before
+        return charge_before(self, self.charge_lead)
 
     @property
     def ejection_error(self) -> float | None:
@@ -126,6 +136,7 @@ class Flight:
             "at_max_q": self.at_max_q.to_dict() if self.at_max_q else None,
             **(self.dynamics.to_dict() if self.dynamics else {}),
             "warnings": list(self.warnings),
+            "charge": ev(self.charge),
         })
 
 
@@ -365,6 +376,7 @@ def flight_of(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, m
                   max_speed=max_speed, max_mach=max_mach,
                   max_acceleration=math.nan if accel is None else float(accel[ascent].max()),
                   delay=delay if mode in ("delay", "charge") else None, charge_first=mode == "charge",
+                  charge_lead=after,
                   ideal_delay=ideal, best_delay=best, deployment_speed=deployment,
                   descent_rate=abs(landing.speed if method == "memo" else float(y[5, -1])),
                   terminal_speed=terminal, cd_table=cd_table,
