@@ -303,3 +303,33 @@ def test_json_md_names_the_api_results_that_are_the_command_s_documents(run_cli)
     assert "`windtunnel.assess(…).to_dict()` is `analyze`'s document" in row and static and pivot_only
     for key in static | pivot_only:   # each key the API's result lacks, named
         assert f"`{key}`" in row, key
+
+
+def test_the_api_s_arguments_are_held_to_the_command_s_limits(run_cli, tmp_path):
+    """`Launch(rail_length=-3)` was assessed (no rail exit), a 36 m rail was a GO where --rail refuses rails over 10 m,
+    and `Launch(rail_length="2 m")` or `analyze(mach="0.3")` failed with a TypeError: each is now one line naming
+    the argument, an InputError as the command's (not a ValueError: the README says which is raised)."""
+    from windtunnel.flight.trajectory import Launch
+    from windtunnel.flight.wind import Wind
+    path = EXAMPLES / "alpha.toml"
+    cases = [(lambda: windtunnel.assess(path, Launch(rail_length=-3)),
+              "launch.rail_length: -3 m is outside 0.3–10 m (a launch rail or rod)"),
+             (lambda: windtunnel.assess(path, Launch(rail_length=36)),
+              "launch.rail_length: 36 m is outside 0.3–10 m"),
+             (lambda: windtunnel.fly(path, Launch(rail_length="2 m")),
+              "launch.rail_length: expected a number in SI units, got '2 m'"),
+             (lambda: windtunnel.fly(path, Launch(angle=math.radians(70))),
+              "launch.angle: 1.22173 rad: 70 ° is outside 0–60 °"),
+             (lambda: windtunnel.report(path, tmp_path / "r.pdf", launch=Launch(wind=Wind(speed=40.0))),
+              "launch.wind.speed: 40 m/s is outside 0–30 m/s"),
+             (lambda: windtunnel.analyze(path, mach="0.3"), "mach: expected a number in SI units, got '0.3'"),
+             (lambda: windtunnel.pivot(path, mach=3.5), "mach: 3.5 is outside 0–3")]
+    for call, line in cases:
+        with pytest.raises(windtunnel.InputError) as refused:
+            call()
+        assert str(refused.value).startswith(line), str(refused.value)
+    assert not issubclass(windtunnel.InputError, ValueError)
+    with pytest.raises(windtunnel.InputError) as refused:
+        windtunnel.analyze(path, mach=3.5)
+    said = run_cli("analyze", path, "--mach", "3.5")[2]   # the command's own line, but the option's name
+    assert str(refused.value).removeprefix("mach: ") in said

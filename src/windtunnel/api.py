@@ -1,8 +1,9 @@
 """The Python API's functions for the experiments and the files (``windtunnel.report`` and friends).
 
 Each takes a design (a ``Rocket``, or a path that ``windtunnel.load`` reads) and does what its command
-does, without the command line, and refuses what its command refuses, in its words, with a ValueError (the one
-rule of ``refusals``: a flight with no motor, of a mass or a part missing). ``windtunnel.pivot`` is the
+does, without the command line, and refuses what its command refuses, in its words: bad input (a file, an argument
+outside the command's limits, an output path) with an ``InputError``, a rocket it will not fly or test with a
+ValueError (the one rule of ``refusals``: a flight with no motor, of a mass or a part missing). ``windtunnel.pivot`` is the
 ``windtunnel.pivot`` module itself, callable: ``windtunnel.pivot(design)`` is ``windtunnel.pivot.run`` of its Rocket.
 """
 from __future__ import annotations
