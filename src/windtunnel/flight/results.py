@@ -97,6 +97,9 @@ class Flight:
     # the motor's own charge (``delay``) deployed it, ahead of the electronics' apogee event (ejection.live_delay)
     charge_first: bool = False
     wind: Wind | None = None   # the wind a rigid flight flew in (None: a point mass's, flown in still air)
+    # s from the motor's charge to the opening it fires (the first device's deploy delay, ejection.first_delay;
+    # 0: the charge opens it at once): where the charge fired is ``charge``
+    charge_lead: float = 0.0
 
     @property
     def speed(self) -> np.ndarray:
@@ -112,6 +115,13 @@ class Flight:
         z, vx, vy, vz = (float(np.interp(t, self.t, r)) for r in (self.z, self.vx, self.vy, self.vz))
         gx, gy, gz = self.wind.at(z, t)
         return math.sqrt((vx - gx) ** 2 + (vy - gy) ** 2 + (vz - gz) ** 2)
+
+    @property
+    def charge(self) -> "Event | None":
+        """Where the motor's charge fired, ``charge_lead`` before the ``ejection`` it opens (``ejection.charge_event``);
+        None when it opens at once, or the first event is apogee."""
+        from .ejection import charge_before
+        return charge_before(self, self.charge_lead)
 
     @property
     def ejection_error(self) -> float | None:
@@ -146,6 +156,7 @@ class Flight:
             "at_max_q": self.at_max_q.to_dict() if self.at_max_q else None,
             **(self.dynamics.to_dict() if self.dynamics else {}),
             "warnings": list(self.warnings),
+            "charge": ev(self.charge),
         })
 
 
@@ -398,6 +409,7 @@ def flight_of(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, m
                   max_speed=max_speed, max_mach=max_mach,
                   max_acceleration=math.nan if accel is None else float(accel[ascent].max()),
                   delay=delay if mode in ("delay", "charge") else None, charge_first=mode == "charge",
+                  charge_lead=after,
                   ideal_delay=ideal, best_delay=best, deployment_speed=deployment,
                   descent_rate=abs(landing.speed if method == "memo" else float(y[5, -1])),
                   terminal_speed=terminal, cd_table=cd_table,
