@@ -734,7 +734,9 @@ def test_a_fin_can_alone_with_a_motor_gives_no_mass_or_cg_of_a_rocket(run_cli, t
     pages = [" ".join(p.extract_text().split()) for p in PdfReader(tmp_path / "r.pdf").pages]
     states = pages[0].split("at launch at burnout", 1)[1].split("Static margin")[0]
     assert "not assessed not assessed" in states and " g" not in states and "mm" not in states.split("CP")[0]
-    assert "Mass breakdown at launch" not in pages[1] and "%" not in pages[1].split("Through the burn")[0]
+    # (no mass share in %: the side view's scale, "printed at 100 %", may fall on that page)
+    shares = pages[1].replace("printed at 100 %", "").split("Through the burn")[0]
+    assert "Mass breakdown at launch" not in pages[1] and "%" not in shares
     code, _, err = run_cli("batch", path, "-o", tmp_path / "t.csv", "--workers", "1")
     assert code == 0, err
     batch = next(csv.DictReader((tmp_path / "t.csv").open(encoding="utf-8")))
