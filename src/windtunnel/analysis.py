@@ -275,11 +275,14 @@ def _motor_dict(r: Rocket) -> dict | None:
             "burn_time": m.burn_time, "class": m.certified_class, "delay": r.motor.delay, "position": r.motor.x_aft}
 
 
-def _parts_cg(rocket: Rocket, computed: float) -> float | None:
-    """The launch CG a design's parts give, beside one measured (--cg): None where there is no such prediction (a
-    mesh's build is assumed, a mass missing or only assumed)."""
-    known = rocket.mesh is None and not rocket.mass_only and not rocket.mass_assumed and rocket.assumed_cg is None
-    return computed if known and math.isfinite(computed) else None
+def _parts_cg(given: Rocket, computed: float) -> float | None:
+    """The launch CG the parts give, beside one measured (--cg), from ``given`` (the rocket before ``analyze``
+    settled its CG) and ``computed`` (its parts' launch CG): None where there is no such prediction (a mass missing
+    or only assumed, a mesh's own CG not known: ``Rocket.parts_cg_known``). A mesh already placed to balance at the
+    measured CG (``construction.balanced_at``) keeps the one its stated build gave."""
+    if given.mesh is not None and given.cg_measured:
+        return given.mesh.parts_cg
+    return computed if given.parts_cg_known and math.isfinite(computed) else None
 
 
 def analyze(rocket: Rocket, mach: float = 0.3, cg: float | None = None,
@@ -309,6 +312,7 @@ def analyze(rocket: Rocket, mach: float = 0.3, cg: float | None = None,
     if rocket.tube_fins and mach > SUBSONIC_END:
         warnings.append(f"tube fins: their ring-wing lift slope is the subsonic one at Mach {mach:g} too (no "
                         "transonic or supersonic method for them here)")
+    given = rocket
     if cg is not None:   # a measured balance point: an assumed mass distribution no longer decides the margin
         rocket = rocket.with_measured_cg()
     aero = barrowman(rocket, mach)
@@ -322,7 +326,7 @@ def analyze(rocket: Rocket, mach: float = 0.3, cg: float | None = None,
     predicted_cg = None
     if cg is not None:
         shift = burnout.cg - launch.cg
-        predicted_cg = _parts_cg(rocket, launch.cg)
+        predicted_cg = None if no_mass else _parts_cg(given, launch.cg)   # (no mass: no CG)
         launch = mass_mod.MassProperties(launch.mass, cg, launch.inertia)
         burnout = mass_mod.MassProperties(burnout.mass, cg + shift, burnout.inertia)
         warnings.append("launch CG is the measured value given with --cg; " + (

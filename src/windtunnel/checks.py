@@ -627,12 +627,22 @@ def _measured_cg(a) -> list[Check]:
     if off <= MEASURED_FAR:
         return []
     way, shown = "ahead of" if measured < predicted else "behind", sided(off, MEASURED_FAR, 1, "at_most")
+    # a mesh's CG is its stated build's (inputs/mesh/mass_model.py) with the masses given beside it
+    whose, fix = (("the mesh's stated build and the masses given with it", "the build (--material, --density, "
+                   "--wall, --infill) or those masses") if a.rocket.mesh is not None
+                  else ("the design's parts", "the design's masses"))
+    length = a.rocket.length
+    # measured from the tail end, not the nose tip: taken from the tail, it agrees with the parts as closely as a
+    # measurement needs to (MEASURED_FAR)
+    tail = (f" (measured from the tail? {units.to(length, unit):.4g} − {units.to(measured, unit):.4g} = "
+            f"{units.to(length - measured, unit):.4g} {unit} from the nose tip, within {MEASURED_FAR:g} cal of it)"
+            if abs(length - measured - predicted) / d <= MEASURED_FAR else "")
     return [Check("measured_cg", "warn", f"{shown} cal", f"≤ {MEASURED_FAR:g} cal", off, MEASURED_FAR, "cal",
                   f"The measured CG ({units.to(measured, unit):.4g} {unit}, --cg) is "
                   f"{units.to(abs(measured - predicted), unit):.4g} {unit} ({shown} cal) {way} the "
-                  f"{units.to(predicted, unit):.4g} {unit} the design's parts put it at: measure it again ready to "
-                  "fly (motor and recovery in), or correct the design's masses; the margins here are the measured "
-                  "CG's.", "at_most")]
+                  f"{units.to(predicted, unit):.4g} {unit} {whose} put it at{tail}: measure it again ready to "
+                  f"fly (motor and recovery in, from the nose tip), or correct {fix}; the margins here are the "
+                  "measured CG's.", "at_most")]
 
 
 def _departure(a, checks, launch_of, wind_limit: float, launch_cg) -> list[Check]:

@@ -766,6 +766,13 @@ class Rocket:
                        mass_only=tuple(map(said, self.mass_only)), cg_measured=True)
 
     @cached_property
+    def parts_cg_known(self) -> bool:
+        """Whether the parts give the launch CG (before a measured --cg replaces it): no mass missing or only
+        assumed, and no mesh whose own CG is an assumption (a bare mesh's build, or --mass alone: a weight, not where
+        it is). A mesh built of what is stated (--material, --density, --wall) gives its CG as a design's parts do."""
+        return not self.mass_only and not self.mass_assumed and self.assumed_cg is None
+
+    @cached_property
     def cp_assessed(self) -> bool:
         """Whether the whole rocket's CP means something: a complete model, or one incomplete in its mass
         alone (``mass_only``, a mesh's assumed build), whose aerodynamics is all there. A part alone (a nose

@@ -62,7 +62,10 @@ def balanced_at(rocket: Rocket, x: float, file: str = "", option: str = "--cg") 
                                        "carried in place (and give their masses with --with)")
     moved = dataclasses.replace(item, name=f"{item.name}, placed to balance at the measured CG", x=moved_x)
     masses = tuple(moved if m is item else m for m in rocket.masses)
-    return dataclasses.replace(rocket, masses=masses, mesh=dataclasses.replace(rocket.mesh, item=moved)
+    # where the stated build puts the CG (already placed: the first placing's), for the measured one to be checked
+    parts_cg = rocket.mesh.parts_cg if rocket.cg_measured else launch.cg if rocket.parts_cg_known else None
+    return dataclasses.replace(rocket, masses=masses, mesh=dataclasses.replace(rocket.mesh, item=moved,
+                                                                               parts_cg=parts_cg)
                                ).with_measured_cg()
 
 

@@ -47,6 +47,10 @@ class MeshData:
     units_read_as: str | None = None          # the unit its size reads as, when the one given or declared is questioned
     extras_unit: str | None = None            # the --with file's length unit, which its [motor] position is in
     extras_file: str | None = None            # the --with file as given: its units table is the one a hint names
+    # The launch CG its stated build gives (--material, --density, --wall), kept when ``construction.balanced_at``
+    # moves its mass to balance at a measured --cg, so the measured one is checked against it (checks.measured_cg);
+    # None: not moved, or its own CG is not known (--mass alone, or a bare mesh's assumed build)
+    parts_cg: float | None = None
     bores: dict = field(default_factory=dict, repr=False)   # (x0, x1, tube) → mesh_bore.Bore, each worked out once
 
     def motor_bore(self, x0: float, x1: float, tube) -> mesh_bore.Bore:
