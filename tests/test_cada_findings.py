@@ -64,3 +64,28 @@ def test_the_report_sign_off_shows_the_stated_builds_cg(run_cli):
     text = " ".join(t.get_text() for t in pages.fig.texts)
     assert f"given 120.0 mm (--cg; its parts: {parts * 1000:.1f} mm)" in text
 
+
+def _doubled_alpha(path):
+    """The alpha design as a mesh whose body is exported twice, faceted otherwise (96 and 97 sides)."""
+    import numpy as np
+    from windtunnel import load, meshing
+    design = load(EXAMPLES / "alpha.toml")
+    x, r = meshing.body_profile(design)
+    fins = [meshing.fin_plate(design.fins[0], a) for a in design.fins[0].fin_angles()]
+    body = [meshing.revolve(x, r, 96), meshing.revolve(x, r, 97, phase=0.01)]
+    path.write_bytes(meshing.stl_bytes(np.concatenate(body + fins) / 0.001))
+    return path
+
+
+def test_a_shell_counted_twice_keeps_the_cp_of_the_whole_rocket(run_cli, tmp_path):
+    """A shell exported twice said "CP, centre of lateral area: not assessed (the model is not of a whole
+    rocket)": the rocket is whole, only weighed twice. Its CP is the one shell's; the verdict says what is wrong."""
+    code, out, err = run_cli("analyze", _doubled_alpha(tmp_path / "doubled.stl"), "--material", "PLA")
+    assert code == 0, err
+    assert "not of a whole rocket" not in out
+    verdict = next(line for line in out.splitlines() if "verdict:" in line)
+    assert "INCOMPLETE" in verdict and "its mass counted twice" in verdict
+    cp = float(next(line for line in out.splitlines() if "CP (Barrowman)" in line).split()[2])
+    one = analyze(run_cli, ROOT / "meshes" / "alpha.stl", "--material", "PLA")["cp"]
+    assert cp == pytest.approx(one * 1000, abs=1.0)
+

@@ -457,6 +457,7 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
         if stray or ends:
             kind = mesh_classify.Kind("exploded", "exploded assembly", kind.reasons + ends + stray)
             loose = np.concatenate([along, beside])
+    doubled = ()                   # a copy among its shells: its mass counted twice, its outline the rocket's
     if rays is not None:           # closed: a copy among its shells
         doubled = mesh_classify.doubled_shells(label, t, rays, scale, unit)
         kind = dataclasses.replace(kind, reasons=kind.reasons + doubled)
@@ -548,7 +549,7 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     rocket = Rocket(name=read.path.stem, body=rec.body, fins=rec.fins, masses=masses, motor=motor,
                     recovery=recovery, drogue=drogue, lugs=rec.lugs, source=file, length_unit=unit,
                     mass_unit=mass_unit, warnings=tuple(warnings),
-                    incomplete=kind.reasons + guessed, mass_only=guessed,
+                    incomplete=kind.reasons + guessed, mass_only=guessed + doubled,
                     mass_assumed=item.origin == "assumed",   # neither weighed nor of a material given (mass_item)
                     mesh=MeshData(triangles=t.astype(np.float32), recognition=rec, info=info, item=item,
                                   units_read_as=read_as or None, extras_unit=extras_unit,
