@@ -89,3 +89,26 @@ def test_a_shell_counted_twice_keeps_the_cp_of_the_whole_rocket(run_cli, tmp_pat
     one = analyze(run_cli, ROOT / "meshes" / "alpha.stl", "--material", "PLA")["cp"]
     assert cp == pytest.approx(one * 1000, abs=1.0)
 
+
+def test_a_mesh_report_says_its_own_mass_method_and_fin_outline(run_cli, tmp_path):
+    """A mesh's report described a design's parts ("outer minus inner solid of revolution") on its method page,
+    and called its trapezoid fins "3 fins (freeform)" on page 1."""
+    from pypdf import PdfReader
+    pdf = tmp_path / "alpha.pdf"
+    code, _, err = run_cli("report", ALPHA_STL, "--material", "PLA", "--with", ALPHA_EXTRAS, "--cg", "170", "-o", pdf)
+    assert code == 0, err
+    texts = [" ".join(p.extract_text().split()) for p in PdfReader(pdf).pages]
+    assert "3 fins (trapezoidal)" in texts[0]
+    method = next(t for t in texts if "Formulas and their sources" in t)
+    assert "outer minus inner solid of revolution" not in method
+    assert "exact volume integrals of its closed surface (divergence theorem" in method
+    assert "the density of PLA (1240 kg/m³)" in method and "m_mesh·Δx = M·(x − CG)" in method
+
+
+def test_a_mesh_fin_outline_not_four_cornered_is_said_measured():
+    from windtunnel import load
+    from windtunnel.present.report_summary import _fin_kind
+    rocket = load(ROOT / "meshes" / "freeform.stl", material="PLA")      # six corners
+    assert [_fin_kind(rocket, f) for f in rocket.fins] == ["outline measured from the mesh"]
+    design = load(EXAMPLES / "freeform.toml")
+    assert [_fin_kind(design, f) for f in design.fins] == [f.kind for f in design.fins]

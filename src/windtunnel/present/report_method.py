@@ -17,11 +17,12 @@ if TYPE_CHECKING:
     from .report import Context
 
 
+BURN = ("The propellant burns with the impulse delivered, the motor's CG at mid-length (RASP .eng), or as a .rse file "
+        "tabulates.")
 FORMULAS = [
     ("Mass and CG",
      "Each part's mass is its density times its exact volume (shells: outer minus inner solid of revolution; "
-     "fins: flat plates); measured masses and CGs replace computed ones. CG = Σ mᵢxᵢ / Σ mᵢ. The propellant "
-     "burns with the impulse delivered, the motor's CG at mid-length (RASP .eng), or as a .rse file tabulates."),
+     "fins: flat plates); measured masses and CGs replace computed ones. CG = Σ mᵢxᵢ / Σ mᵢ. " + BURN),
     ("Body lift at small α",
      "Any body of revolution: CNα = 2 (A₁ − A₀) / A_ref, acting at X = (l·A₁ − V) / (A₁ − A₀) from its fore end "
      "(Barrowman 1967, eqs. 3-64 and 3-67); a cylinder adds nothing, a boattail has negative CNα."),
@@ -61,6 +62,18 @@ NOT_COVERED = [
 ]
 
 
+def formulas(r) -> list[tuple[str, str]]:
+    """FORMULAS as they apply to ``r``: a mesh's mass is its own surface's integrals (inputs/mesh/mass_model.py),
+    not a design's parts."""
+    method = getattr(r.mesh, "mass_method", "")   # (a mesh's: inputs/mesh/load.MeshData)
+    if not method:
+        return FORMULAS
+    placed = (" A measured balance point (--cg) moves the mesh's own mass along the axis until the rocket balances "
+              "there: m_mesh·Δx = M·(x − CG)." if r.cg_measured else "")
+    return [("Mass and CG", f"{method} The masses given with it (--with) and the motor are added: "
+                            f"CG = Σ mᵢxᵢ / Σ mᵢ.{placed} {BURN}")] + FORMULAS[1:]
+
+
 def method_page(pages: Pages, a: Analysis, context: Context, exp=None, size: float = 8.0) -> None:
     """The formulas and their sources, the conditions, the inputs, the warnings and the limits, in ``size``
     points (the report sets them a little smaller when that saves a page)."""
@@ -68,7 +81,7 @@ def method_page(pages: Pages, a: Analysis, context: Context, exp=None, size: flo
     u = r.length_unit
     pages.new_page("Method and assumptions")
     pages.heading("Formulas and their sources")
-    for title, body in FORMULAS:
+    for title, body in formulas(r):
         pages.text(title, size=size + 0.5, weight="bold", after=0.2)
         pages.text(body, size=size, indent=4.0, after=0.8)
     tumbling = _tumbling_text(a.extras.get("staged_flight"), u)

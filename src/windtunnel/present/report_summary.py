@@ -8,6 +8,8 @@ from datetime import datetime
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+import numpy as np
+
 from .. import stability
 from ..aero.lateral import turns_with_roll
 from ..analysis import NOT_ASSESSED, Analysis, assessed
@@ -312,11 +314,27 @@ def _left_text(pages: Pages, text: str, width: float) -> None:
         pages.right = right
 
 
+def _fin_kind(r, f) -> str:
+    """How a fin set's outline is described: a design's or an .ork's kind as written; a mesh's (every one measured
+    as a polygon) by its measured shape: a trapezoid where it has four corners, the root's two on the body and the
+    tip's two at the span (within 0.5 % of it, as analysis._fin_geometry reads a tip), else only that it was
+    measured."""
+    if r.mesh is None:
+        return f.kind
+    p = f.points
+    at_span = p[:, 1] >= 0.995 * f.span
+    on_root = np.abs(p[:, 1]) <= 1e-12
+    if len(p) == 4 and np.count_nonzero(at_span) == 2 and np.count_nonzero(on_root) == 2:
+        return "trapezoidal"
+    return "outline measured from the mesh"
+
+
 def _flight_facts(a: Analysis) -> list[str]:
     """The rocket, the motor and the flight to landing in a few lines (SI and the design's units)."""
     r, u = a.rocket, a.rocket.length_unit
     # Sets alike once, counted (an .ork of eight one-fin sets filled four lines with "1 fins (trapezoidal)")
-    sets = Counter(f"{f.count} fin{'s' if f.count != 1 else ''}" + (f" ({f.kind})" if f.kind else "") for f in r.fins)
+    sets = Counter(f"{f.count} fin{'s' if f.count != 1 else ''}" + (f" ({kind})" if (kind := _fin_kind(r, f)) else "")
+                   for f in r.fins)
     parts = [words if n == 1 else f"{n} sets of {words}" for words, n in sets.items()]
     parts += [f"{t.count} tube fins" for t in r.tube_fins]
     parts += [f"{p.count} pod{'s' if p.count > 1 else ''} '{p.name}'" for p in r.pods]

@@ -47,6 +47,7 @@ class MeshData:
     units_read_as: str | None = None          # the unit its size reads as, when the one given or declared is questioned
     extras_unit: str | None = None            # the --with file's length unit, which its [motor] position is in
     extras_file: str | None = None            # the --with file as given: its units table is the one a hint names
+    mass_method: str = ""                     # how its mass was had, in words (the report's method page)
     # The launch CG its stated build gives (--material, --density, --wall), kept when ``construction.balanced_at``
     # moves its mass to balance at a measured --cg, so the measured one is checked against it (checks.measured_cg);
     # None: not moved, or its own CG is not known (--mass alone, or a bare mesh's assumed build)
@@ -457,13 +458,15 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
         if stray or ends:
             kind = mesh_classify.Kind("exploded", "exploded assembly", kind.reasons + ends + stray)
             loose = np.concatenate([along, beside])
-    doubled = ()                   # a copy among its shells: its mass counted twice, its outline the rocket's
+    doubled, united = (), False    # a copy among its shells: its mass counted twice, its outline the rocket's
     if rays is not None:           # closed: a copy among its shells
         doubled = mesh_classify.doubled_shells(label, t, rays, scale, unit)
         kind = dataclasses.replace(kind, reasons=kind.reasons + doubled)
         if not doubled:            # a part set into another (a shoulder in a body drawn solid): their union weighed
+            given = solid
             solid, surface = mesh_union.as_union(solid, surface, rays, t, label, frame, tris32, centre, scale,
                                                  warnings)
+            united = solid is not given
     if len(loose):   # the rocket's own outline, length and stations, from its nose tip; the loose parts still weighed
         del warnings[recognition_notes[0]:]
         frame, t, label, rec = _without(loose, label, frame, t, warnings, not read.watertight)
@@ -519,7 +522,10 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     def mass_of(wall, infill, notes):
         return mass_item(solid, surface, frame, scale, o.density, o.material, wall, infill, o.mass, rec, file, notes,
                          read.open_because)
-    item, volume = mass_of(o.wall, o.infill, warnings)
+    item, volume, mass_method = mass_of(o.wall, o.infill, warnings)
+    if united:
+        mass_method += (" Shells that overlap are weighed as their union: what two of them enclose, measured along "
+                        "rays cast through the mesh, is taken out of the integrals once.")
     if guessed:   # its mass is as good as the unit: each view that shows it says which reading it is
         name = item.name[:-1] + f", in {unit}?)" if item.name.endswith(")") else f"{item.name} (in {unit}?)"
         item = dataclasses.replace(item, name=name)
@@ -552,6 +558,7 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
                     incomplete=kind.reasons + guessed, mass_only=guessed + doubled,
                     mass_assumed=item.origin == "assumed",   # neither weighed nor of a material given (mass_item)
                     mesh=MeshData(triangles=t.astype(np.float32), recognition=rec, info=info, item=item,
+                                  mass_method=mass_method,
                                   units_read_as=read_as or None, extras_unit=extras_unit,
                                   extras_file=None if o.extras is None else str(o.extras)))
     if built or kind.reasons:   # a part or an exploded view has no margin to question the CG of
@@ -560,7 +567,7 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
         return construction.assume(rocket, item, (("spread as a thin shell", item),),
                                    "the mesh is open and --mass gives the mass, not where it is",
                                    "give --cg (measured) or --wall and --infill (a 3D print)")
-    shell, _ = mass_of(construction.NOMINAL_WALL, 0.0, [])
+    shell, _, _ = mass_of(construction.NOMINAL_WALL, 0.0, [])
     why = ("--mass gives the mass, not where it is" if o.mass is not None
            else "a mesh gives the shape, not how it is built")
     return construction.assume(rocket, item, (

@@ -16,6 +16,8 @@ from .frame import Frame
 
 DEFAULT_MATERIAL = "pla"
 DEFAULT_INFILL = 20.0
+SOLID_METHOD = ("The mesh's volume, CG and pitch inertia are the exact volume integrals of its closed surface "
+                "(divergence theorem: a signed tetrahedron from a point to each triangle, Tonon 2004).")
 
 
 def parse_option(value, kind: str, unit: str, option: str, file: str) -> float | None:
@@ -78,9 +80,11 @@ def _print_fin_correction(fins, rho: float, wall: float, fill: float, total: flo
 
 
 def mass_item(solid, surface, frame: Frame, scale: float, rho: float, material_label: str, wall_m, infill,
-               mass_kg, rec, file: str, warnings: list[str], open_because: str = "") -> tuple[MassItem, float | None]:
-    """The mesh's mass, CG and pitch inertia from its volume (and surface) integrals, in the rocket frame;
-    ``open_because``: why an open mesh was not closed as read (its triangles not consistently wound, …)."""
+               mass_kg, rec, file: str, warnings: list[str], open_because: str = ""
+               ) -> tuple[MassItem, float | None, str]:
+    """The mesh's mass, CG and pitch inertia from its volume (and surface) integrals, in the rocket frame, its
+    volume, and the method in a sentence or two (the report's method page); ``open_because``: why an open mesh was
+    not closed as read (its triangles not consistently wound, …)."""
     label = material_label or DEFAULT_MATERIAL.upper()
     print_fill = None
     # All integrals stay in the file's units; only totals and the final moments are converted to SI.
@@ -101,6 +105,9 @@ def mass_item(solid, surface, frame: Frame, scale: float, rho: float, material_l
         name = f"mesh shell ({label}, {wall_m * 1000:g} mm wall)" if wall_m else "mesh shell"
         warnings.append("open mesh: its mass is modelled as a thin shell on the surface")
         total = rho * surface.size * scale**2 * (wall_m or 1.0)      # without --wall, --mass sets it below
+        method = ("The mesh is open, so it has no volume: its mass is spread over its surface as a thin shell, "
+                  "from the surface integrals ∫dA, ∫r dA over its triangles"
+                  + (f", {label} ({rho:g} kg/m³) × the area × the {wall_m * 1000:g} mm wall." if wall_m else "."))
     elif wall_m is not None:
         fill = (DEFAULT_INFILL if infill is None else infill) / 100.0
         if infill is None:
@@ -119,10 +126,19 @@ def mass_item(solid, surface, frame: Frame, scale: float, rho: float, material_l
             print_fill = fill
         name = f"mesh print ({label} {wall_m * 1000:g} mm {fill * 100:g}%)"
         total = rho * dist.size * scale**3
+        method = (f"{SOLID_METHOD} As a 3D print of {label} ({rho:g} kg/m³) whose {wall_m * 1000:g} mm walls "
+                  "would fill the whole part: solid." if dist is solid else
+                  f"{SOLID_METHOD} As a 3D print of {label} ({rho:g} kg/m³): walls of {wall_m * 1000:g} mm at the "
+                  f"surface (the surface integrals × the wall, a thin-shell approximation) and {fill * 100:g} % infill "
+                  "in the rest, ρ[(1 − f) w·dA + f·dV]; the fins found are corrected to plates printed solid where "
+                  "thinner than two walls.")
     else:
         dist = solid
         name = f"mesh (solid {label})"
         total = rho * solid.size * scale**3
+        method = (f"{SOLID_METHOD} Its mass is that volume × the density of {label} ({rho:g} kg/m³), one solid "
+                  "material throughout" + (" (assumed: none was given)." if not material_label and mass_kg is None
+                                           else "."))
         if not material_label and mass_kg is None:
             warnings.append(f"no --material, --density or --mass: the mesh weighs {total * 1000:.4g} g as solid "
                             f"{label} ({rho:g} kg/m³), which sets the motor's share of the weight and the flight; "
@@ -138,6 +154,10 @@ def mass_item(solid, surface, frame: Frame, scale: float, rho: float, material_l
                             "for its CG unless --cg gives the balance point measured")
         c = c * (mass_kg / total)
         total = mass_kg
+        uniform = solid is not None and wall_m is None   # no density in it: the volume's shape alone
+        method = ((SOLID_METHOD if uniform else method) + f" Its mass is the {mass_kg * 1000:g} g measured (--mass), "
+                  + ("spread as a uniform solid, for its pitch inertia and, unless --cg gives the balance point "
+                     "measured, its CG." if uniform else "spread as that model spreads it (its CG and pitch inertia)."))
     # as Rocket.mass_assumed: neither weighed nor built of a material given (--density's label is its material)
     origin = "weighed" if mass_kg is not None else "computed" if material_label or wall_m is not None else "assumed"
     inertia = float(c[0, 0] + 0.5 * (c[1, 1] + c[2, 2]))   # pitch: mean of the two transverse axes
@@ -146,4 +166,4 @@ def mass_item(solid, surface, frame: Frame, scale: float, rho: float, material_l
     if d > 0 and offset > 0.01 * d:
         warnings.append(f"the mesh's CG is {offset * 1000:.1f} mm off the axis (asymmetric parts, such as a "
                         "launch lug): the axial CG is used")
-    return MassItem(name=name, mass=float(total), x=float(cg[0]), inertia=inertia, origin=origin), volume
+    return MassItem(name=name, mass=float(total), x=float(cg[0]), inertia=inertia, origin=origin), volume, method
