@@ -244,3 +244,38 @@ def test_the_last_upper_stage_flown_for_the_checks_alone_keeps_what_they_read(mo
     monkeypatch.setattr(trajectory, "QUIET_MACH", 0.0)
     fast = flown(True)
     assert fast.cd_table == full.cd_table and fast.dynamics == full.dynamics
+
+
+@pytest.mark.parametrize("deploy", ["", 'deploy = "apogee"\n'])
+def test_a_fast_opening_does_not_hide_the_spent_booster_s_hard_landing(write_design, run_cli, tmp_path, deploy):
+    """Old: a narrow streamer opening at the separation (86 m/s) read warn on its opening alone, GO, and its
+    17 m/s landing was in no check; opened at apogee the same landing failed. Both are judged, the worse stands
+    (the landing's no-go) and both speeds are said, in analyze and the report."""
+    path = write_design(EXAMPLE.read_text() + f'\n[stage.recovery]\nkind = "streamer"\nlength = 600\nwidth = 20\n'
+                        f'{deploy}', "narrow.toml")
+    booster = json.loads(run_cli("fly", path, "--json")[1])["flight"]["dropped"][0]
+    land, opens = booster["descent_rate"], booster["ejection"]["speed"]
+    assert land > 12
+    check, ready = _spent_check(run_cli, path)
+    assert check["status"] == "fail" and ready == "no-go", check
+    assert check["value"] == pytest.approx(land, rel=1e-6) and check["limit"] == 6
+    assert f"The spent booster lands at {land:.1f} m/s under its own recovery, more than twice" in check["message"]
+    assert f"Its recovery opens at {opens:.1f} m/s" in check["message"]
+    if not deploy:   # the report says the landing too
+        import pypdf
+        pdf = tmp_path / "r.pdf"
+        assert run_cli("report", path, "-o", pdf)[0] == 0
+        text = " ".join(p.extract_text() for p in pypdf.PdfReader(pdf).pages).replace("\n", " ")
+        assert f"lands at {land:.1f} m/s under its own recovery" in text
+
+
+def test_a_fast_opening_and_a_soft_landing_warn_with_both_said(write_design, run_cli):
+    """A streamer wide enough to land it at 10.7 m/s (warn), opening at 86 m/s (warn): the opening stands, first,
+    and the landing is said beside it."""
+    path = write_design(EXAMPLE.read_text() + '\n[stage.recovery]\nkind = "streamer"\nlength = 600\nwidth = 50\n',
+                        "wide.toml")
+    booster = json.loads(run_cli("fly", path, "--json")[1])["flight"]["dropped"][0]
+    check, ready = _spent_check(run_cli, path)
+    assert check["status"] == "warn" and check["limit"] == 25 and ready == "go"
+    assert check["value"] == pytest.approx(booster["ejection"]["speed"], rel=1e-6)
+    assert f"It lands at {booster['descent_rate']:.1f} m/s under its own recovery" in check["message"]

@@ -1084,16 +1084,29 @@ def _spent_stages(a, staged) -> list[Check]:
             low = opening_height(part, f, f"{who.lower()}'s") if part is not None else None
             if low is not None and low.status != "pass":   # deployed too low to open and slow it (opening_height)
                 out.append(replace(low, name=name))
-            elif fast > DEPLOYMENT_SPEED_WARNING:   # as the rocket's own opening: a high-power one's no-go
-                out.append(_opening(a, name, fast, f"{who}'s recovery opens at {_opens(fast)} m/s"
-                                                     f"{through_air(f.wind)}", None))
-            else:   # as the rocket's own descent_rate: no-go past DESCENT_FAIL
-                status = "fail" if land > DESCENT_FAIL else "warn" if land > DESCENT_WARN else "pass"
-                out.append(Check(name, status, f"{land:.1f} m/s", f"≤ {DESCENT_WARN:g} m/s", land, DESCENT_WARN,
-                                 "m/s", f"{who} lands at {land:.1f} m/s under its own recovery"
-                                 + {"fail": f", more than twice the {DESCENT_WARN:g} m/s that damages a model.",
-                                    "warn": ": fast enough to damage it on landing.", "pass": "."}[status]))
+            else:
+                out.append(_spent_recovery(a, name, who, land, fast, through_air(f.wind)))
     return out
+
+
+_WORSE = {"pass": 0, "warn": 1, "fail": 2}   # a status's rank: the worse of two judgements stands
+
+
+def _spent_recovery(a, name: str, who: str, land: float, fast: float, air: str) -> Check:
+    """A spent stage under its own recovery, judged as the rocket's own two checks: its opening at ``fast`` m/s
+    (deployment_speed's limits; ``air``: " through the air", in a wind) and its landing at ``land`` m/s
+    (descent_rate's: no-go past DESCENT_FAIL). The worse stands (the opening, first, on a tie) with both facts
+    said: a fast opening must not hide a hard landing."""
+    status = "fail" if land > DESCENT_FAIL else "warn" if land > DESCENT_WARN else "pass"
+    landing = Check(name, status, f"{land:.1f} m/s", f"≤ {DESCENT_WARN:g} m/s", land, DESCENT_WARN, "m/s",
+                    f"{who} lands at {land:.1f} m/s under its own recovery"
+                    + {"fail": f", more than twice the {DESCENT_WARN:g} m/s that damages a model.",
+                       "warn": ": fast enough to damage it on landing.", "pass": "."}[status])
+    opening = _opening(a, name, fast, f"{who}'s recovery opens at {_opens(fast)} m/s{air}", None)
+    if _WORSE[opening.status] >= _WORSE[landing.status] and opening.status != "pass":
+        return replace(opening, message=f"{opening.message} {landing.message.replace(who, 'It', 1)}")
+    also = _opening(a, name, fast, f"Its recovery opens at {_opens(fast)} m/s{air}", None).message
+    return replace(landing, message=f"{landing.message} {also}")
 
 
 def _recovery(a, flight, rocket) -> list[Check]:
