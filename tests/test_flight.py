@@ -295,7 +295,11 @@ def test_one_memo_climb_serves_every_flight_of_a_vehicle():
         _same_flight(flight, fly(rocket, method="memo", dt=0.02, delay=delay))
         assert 0.0 <= flight.ejection.time - (burn + delay) < 0.02     # the first step at or after the delay
         assert flight.coast_apogee.time == best.coast_apogee.time      # the ballistic peak, whatever the delay
-        assert flight.apogee.time == min(flight.ejection.time, best.coast_apogee.time)
+        if flight.ejection.time < best.coast_apogee.time:   # ejected climbing: it rises on under its device
+            assert flight.ejection.time < flight.apogee.time < best.coast_apogee.time
+            assert flight.ejection.altitude < flight.apogee.altitude < best.coast_apogee.altitude
+        else:
+            assert flight.apogee.time == best.coast_apogee.time
     _same_flight(fly(rocket, method="memo", dt=0.02, eject="apogee", vehicle=v),
                  fly(rocket, method="memo", dt=0.02, eject="apogee"))
 

@@ -334,8 +334,9 @@ def test_the_flight_line_names_its_method_apart_from_the_memos_hand_method():
     """The report's "memo method" flight (apogee 377 m) read as fly's "memo hand method, no drag" (2622 m)."""
     from windtunnel.present.report_summary import _flight_facts
     [line] = [t for t in _flight_facts(run(windtunnel.load(EXAMPLES / "alpha.toml"))) if t.startswith("Flight")]
-    assert line.startswith("Flight with drag (memo; no wind, sea level, 15 °C): apogee 377 m"), line   # as fly's
-    # column "with drag (memo)"
+    # as fly's column "with drag (memo)"; its apogee the one it rises to under its parachute after an ejection 0.5 s
+    # early (377 m was that ejection's height)
+    assert line.startswith("Flight with drag (memo; no wind, sea level, 15 °C): apogee 378 m"), line
 
 
 def test_a_launch_lug_with_a_bore_is_said_a_tube_on_the_components_page(write_design):

@@ -9,7 +9,8 @@ by ``results.flight_of``. It goes into the variant's ``Vehicle.kept`` under ``tr
 ``fly`` finds it.
 
 Covered: a still-air launch, an ejection by the motor's delay or at apogee under a parachute or streamer with no
-dual deploy, and a flight that lands under it. Anything else, a sample series ``np.unique`` would reorder and
+dual deploy (one ejected climbing rises on under it first, ``memo_steps.deployed_climb``, its samples the climb's
+after the ejection's), and a flight that lands under it. Anything else, a sample series ``np.unique`` would reorder and
 whatever the scalar flight raises on, is left to ``fly``, which flies it (and raises) as before.
 """
 from __future__ import annotations
@@ -20,7 +21,7 @@ import numpy as np
 
 from .atmosphere import G0, kinematic_viscosity
 from .fleet import Fleet
-from .memo_steps import climb_events
+from .memo_steps import climb_events, deployed_climb
 from .recovery import DESCENT_POINTS, descent_times
 from .results import Samples, downrange, flight_of
 
@@ -40,9 +41,10 @@ def land_ahead(fleet: Fleet, members, dt: float) -> None:
 
 
 def _plan(member, dt: float, ejection_plan):
-    """(row, rocket, vehicle, launch, the climb's samples to its ejection (``Climb.columns``), run, mode, delay,
-    C_D·S, first, after, warnings) of a flight ``_flights`` covers, as ``fly`` and ``run_memo`` begin it; None:
-    one left to ``fly``. ``ejection_plan``: trajectory's (imported by the caller once for all)."""
+    """(row, rocket, vehicle, launch, (the climb's samples to its ejection, ``Climb.columns``, and any rise after
+    it; the ejection's sample), run, mode, delay, C_D·S, first, after, warnings) of a flight ``_flights`` covers,
+    as ``fly`` and ``run_memo`` begin it; None: one left to ``fly``. ``ejection_plan``: trajectory's (imported by
+    the caller once for all)."""
     row, rocket, v, launch, c = member
     if rocket.motor is None or not launch.wind.calm or v.atmosphere != launch.atmosphere or (
             v.thrusts and max(v.thrusts) <= v.launch_mass * G0 * math.cos(launch.angle)):
@@ -62,7 +64,15 @@ def _plan(member, dt: float, ejection_plan):
     if not state[1] / (DESCENT_POINTS - 1) > 0.0:   # its descent's heights would not fall
         return None
     run["ejection"] = (c.t[e], state)
-    return row, rocket, v, launch, c.columns()[:e + 1], run, mode, delay, cds, first, after, warnings
+    samples = c.columns()[:e + 1]
+    if state[3] > 0.0:   # ejected climbing: it rises on under its device to its apogee, as run_memo flies it
+        rise, top = deployed_climb(v, samples[-1, 2], (c.t[e], *state), dt, cds)
+        run["apogee"] = (top[0], np.array(top[1:]))
+        n = len(rise[0])   # its samples as a climb's columns (x, z, m, vx, vz, drag, t); under the device the
+        #                    rocket's own drag is not worked out (0: none to find), as the scalar flight's descent's
+        samples = np.concatenate([samples, np.column_stack([rise[1][0], rise[1][1], np.full(n, samples[-1, 2]),
+                                                            rise[1][2], rise[1][3], np.zeros(n), rise[0]])])
+    return row, rocket, v, launch, (samples, e), run, mode, delay, cds, first, after, warnings
 
 
 def _flights(fleet: Fleet, plans) -> list:
@@ -71,12 +81,14 @@ def _flights(fleet: Fleet, plans) -> list:
     model = fleet.model
     k = len(plans)
     cds = np.array([p[8] for p in plans])
-    climbs = [p[4] for p in plans]   # each climb's samples 0…e: x, z, m, vx, vz, drag, t
-    ejection = np.array([c[-1] for c in climbs])
-    heights = np.linspace(ejection[:, 1], 0.0, DESCENT_POINTS)                       # settled_descent's
-    down_t, vt = descent_times(model.atmosphere, cds, ejection[:, 2] * G0, ejection[:, 6], heights)
+    # each climb's samples 0…e (x, z, m, vx, vz, drag, t), then any rise under its device to the apogee (``_plan``)
+    climbs = [p[4][0] for p in plans]
+    ejected = np.array([p[4][1] for p in plans])   # the ejection's sample in each
+    top = np.array([c[-1] for c in climbs])   # where the settled descent starts: the ejection, or the apogee above
+    heights = np.linspace(top[:, 1], 0.0, DESCENT_POINTS)                       # settled_descent's
+    down_t, vt = descent_times(model.atmosphere, cds, top[:, 2] * G0, top[:, 6], heights)
     landed = np.zeros((k, 4))   # each landing's state [x, 0, 0, −v], one row a plan
-    landed[:, 0] = [p[5]["ejection"][1][0] for p in plans]
+    landed[:, 0] = top[:, 0]
     landed[:, 3] = -vt[-1]
     for p, t_land, state in zip(plans, down_t[-1].tolist(), landed):
         p[5]["landing"] = (t_land, state)
@@ -90,13 +102,13 @@ def _flights(fleet: Fleet, plans) -> list:
     # each descent's samples 1… as a climb's columns (x, z, m: unread, vx, vz, drag: to be worked out, t), and
     # every flight's columns, climb then descent, one flight after another, in rows 1… of one (8, samples) array
     down = np.empty((k, 7, DESCENT_POINTS - 1))
-    down[:, 0] = ejection[:, :1]
+    down[:, 0] = top[:, :1]
     down[:, 1], down[:, 3], down[:, 4] = heights[1:].T, 0.0, -vt[1:].T
     down[:, 2], down[:, 5] = np.nan, np.nan
     down[:, 6] = down_t[1:].T
     columns = np.empty((8, int(ends[-1])))
     np.concatenate([part for pair in zip((c.T for c in climbs), down) for part in pair], axis=1, out=columns[1:])
-    columns[6, starts + climbed - 1] = np.nan   # the ejection's drag: to be worked out
+    columns[6, starts + ejected] = np.nan   # the ejection's drag: to be worked out
     t, drag = columns[7], columns[6]
     x, z, vx, vz = columns[1], columns[2], columns[4], columns[5]
     speed, mach, refused = _air_and_drag(fleet, plans, (x, z, vx, vz), drag, starts + climbed, ends, cds)
@@ -106,7 +118,7 @@ def _flights(fleet: Fleet, plans) -> list:
     else:
         east, north = (np.repeat(np.array(u), sizes) for u in zip(*ways))
     ground = _on_ground(columns, east, north)
-    peaks = _peaks(z, speed, mach, starts, climbed, sizes)
+    peaks = _peaks(z, speed, mach, starts, ejected + 1, sizes)
     out = []
     for i, (p, end, size) in enumerate(zip(plans, ends.tolist(), sizes.tolist())):
         _, rocket, v, launch, _, run, mode, delay, cds_i, first, after, warnings = p
@@ -137,11 +149,11 @@ def _on_ground(columns: np.ndarray, east, north) -> np.ndarray:
 
 def _peaks(z, speed, mach, starts, climbed, sizes) -> list:
     """``Samples.peaks`` of every plan's flight (its samples ``starts``…, ``sizes`` of them, one flight after
-    another, the first ``climbed`` its climb's), as ``flight_of`` finds them on its own: the first highest sample
-    (``np.argmax``), the max speed and Mach up to the ejection (the climb's samples: its descent's times, where
-    ``_flights`` keeps the flight, are all after the ejection's) and the max Mach, each a maximum by the same
+    another, the first ``climbed`` its climb's to its ejection), as ``flight_of`` finds them on its own: the first
+    highest sample (``np.argmax``), the max speed and Mach up to the ejection (those ``climbed``: the rest's times,
+    where ``_flights`` keeps the flight, are all after the ejection's) and the max Mach, each a maximum by the same
     ``np.maximum`` of the same samples; None for a flight with a NaN height (``flight_of`` finds its own)."""
-    bounds = np.stack([starts, starts + climbed], axis=1).ravel()   # each climb's samples, then its descent's
+    bounds = np.stack([starts, starts + climbed], axis=1).ravel()   # each climb's samples, then the rest
     fast_up = np.maximum.reduceat(speed, bounds)[::2]
     mach_up = np.maximum.reduceat(mach, bounds)[::2]
     fastest = np.maximum.reduceat(mach, starts)

@@ -17,7 +17,8 @@ def run_memo(rocket, v: Vehicle, launch: Launch, mode: str, delay, cds: float, d
     """Memo eqs. 28–35 stepped with a fixed Δt; the descent at memo eq. 26's terminal speed (eq. 27).
 
     An early ejection is recorded and the climb stepped on without it to its ballistic apogee (for the
-    ideal delay); the flight then continues from the ejection. The climb is the vehicle's ``Climb``, shared
+    ideal delay); the flight then continues from the ejection, rising on under its device to its apogee
+    (``deployed_climb``) before the settled descent. The climb is the vehicle's ``Climb``, shared
     with any other flight of it. ``rocket`` and ``rtol`` are unused: the signature is the one
     ``solve.run_solve`` has, so ``fly`` calls either.
     """
@@ -33,11 +34,22 @@ def run_memo(rocket, v: Vehicle, launch: Launch, mode: str, delay, cds: float, d
     t, x, h, m, vz = c.t[e], c.x[e], c.z[e], c.m[e], c.vz[e]
     if mode != "none":
         events["ejection"] = (t, np.array([x, h, c.vx[e], vz]))
+    # A main set above the ejection is past its altitude there (as solve._descend): with no delay it opens with the
+    # first device, at its speed; with one, that delay is counted from the top of the rise below (within it)
+    below = mode != "none" and main is not None and h <= main[0]
+    at_once = below and main[2] <= 0
+    if at_once:
+        events["main"] = (t, np.array([x, h, 0.0, vz]))
+    up_cds = main[1] if at_once else cds
+    if mode != "none" and up_cds > 0 and vz > 0.0:   # ejected climbing: it rises on under the device to its apogee
+        rise, (t, x, h, vx_top, vz) = deployed_climb(v, m, (t, x, h, c.vx[e], vz), dt, up_cds)
+        segments.append(rise)
+        events["apogee"] = (t, np.array([x, h, vx_top, vz]))
     # Descent: the memo's parachute flight at the terminal speed of eq. 26, t_p = h4 / V_p (eq. 27), with
     # the density following the altitude; without a recovery device, a ballistic fall stepped like the ascent.
     # A dual deploy's main (``main``: altitude, C_D·S) takes over from the drogue (``cds``) at its altitude.
     if mode != "none" and main is not None:
-        if h > main[0]:
+        if h > main[0] and not below:
             if cds > 0:
                 segments.append(settled_descent(v.atmosphere, cds, m * G0, t, np.array([x, h, 0.0, 0.0]), main[0]))
                 t, vz = float(segments[-1][0][-1]), float(segments[-1][1][3][-1])
@@ -58,7 +70,7 @@ def run_memo(rocket, v: Vehicle, launch: Launch, mode: str, delay, cds: float, d
             if h <= 0.0:   # down before the main opens
                 events["landing"] = (t, np.array([x, 0.0, 0.0, vz]))
                 return {"segments": segments, **events}
-        events["main"] = (t, np.array([x, h, 0.0, vz]))
+        events.setdefault("main", (t, np.array([x, h, 0.0, vz])))
         cds = main[1]
     if mode != "none" and cds > 0:
         segments.append(settled_descent(v.atmosphere, cds, m * G0, t, np.array([x, h, 0.0, 0.0])))
@@ -87,8 +99,33 @@ def climb_events(c: "Climb", v: Vehicle, mode: str, delay, after: float) -> tupl
     # The ejection: at apogee, or at the delay's step (the climb may have gone on past it to the apogee).
     e = bisect_left(c.t, t_stop) if math.isfinite(t_stop) and not landed else n
     if "apogee" in events and not landed and events["apogee"][0] > c.t[e]:
-        del events["apogee"]      # the recovery device ends the climb at the ejection (memo: at once)
+        del events["apogee"]      # the recovery device changes the rest of the climb (run_memo: deployed_climb)
     return events, e, landed
+
+
+def deployed_climb(v: Vehicle, m: float, state, dt: float, cds: float) -> tuple:
+    """The climb on from an early ejection, state (t, x, z, vx, vz), under the device just opened (C_D·S ``cds``,
+    its drag alone as the point flight's descent, solve._descend) to its apogee, stepped as ``_fall``: (segment,
+    the apogee's (t, x, z, vx, vz)). The memo's settled descent (eq. 26) then starts there: from the ejection it
+    put the apogee where the rocket was still climbing (a 38 mm H143 ejected at 16 m/s: 754 m at 9.7 s, the
+    point and rigid flights' 758 m at 10.4 s)."""
+    t, x, h, vx, vz = state
+    ts, xs, zs, vxs, vzs = [], [], [], [], []
+    while True:
+        # the drag ½ρv²·C_D·S over the mass, per m/s of speed, taken at the step's end (implicit: a canopy opening
+        # fast slows a light rocket in less than a step, where an explicit step would reverse it)
+        slow = 1.0 + 0.5 * v.air(h)[0] * math.hypot(vx, vz) * cds / m * dt
+        up = (vz - G0 * dt) / slow
+        if up <= 0.0:   # the next step turns it over: this sample is its apogee (the climb's, within a step)
+            break
+        vx, vz = vx / slow, up
+        x, h, t = x + vx * dt, h + vz * dt, t + dt
+        ts.append(t)
+        xs.append(x)
+        zs.append(h)
+        vxs.append(vx)
+        vzs.append(vz)
+    return (np.array(ts), np.array([xs, zs, vxs, vzs]), True), (t, x, h, vx, vz)
 
 
 def _fall(v: Vehicle, m: float, x: float, h: float, vz: float, t: float, dt: float, z_end: float,

@@ -351,7 +351,8 @@ def _flight_facts(a: Analysis) -> list[str]:
             text += f"; no recovery device: it lands at {f['descent_rate']:.1f} m/s"
         elif f["deployment_speed"] is not None:
             err = f["ejection_minus_apogee"]
-            # (early, it cuts the climb: the apogee above is where it fires, the one it is timed to is the coast's)
+            # (early, it cuts the climb: the apogee above is the one it rises to under its device, the one it is
+            # timed to is the coast's)
             when = "before the apogee it would coast to" if err < 0 else "after apogee"
             text += (f"; ejection {abs(err):.1f} s {when} (ideal delay "
                      f"{f['ideal_delay']:.1f} s), deploys at {f['deployment_speed']:.1f} m/s"
