@@ -1,5 +1,5 @@
 """A tester's findings (rso): after an early ejection analyze's apogee was the ejection point, not the apogee fly
-gives."""
+gives; a dual deploy's deployment_speed named "the recovery" for its drogue."""
 import json
 from pathlib import Path
 
@@ -62,3 +62,30 @@ def test_analyze_s_apogee_after_an_early_ejection_is_fly_s(kind, tmp_path, run_c
         top = facts["apogee_altitude"]
         assert f"apogee {top:.0f} m ({top / 0.3048:.0f} ft) at {facts['apogee_time']:.1f} s" in text
 
+
+def _checks(run_cli, path) -> dict:
+    code, out, err = run_cli("analyze", path, "--json")
+    assert code == 0, err
+    data = json.loads(out)
+    return {c["name"]: c for c in data["checks"]}, data["flight_facts"]
+
+
+def test_deployment_speed_names_the_device_that_opens(write_design, run_cli):
+    """Old: "The recovery deploys at 0.2 m/s" for a dual deploy's drogue (its main opens at 150 m, main_opening's);
+    now the drogue, and a single device by its kind; fly's warning of a fast drogue names it too."""
+    from test_dual_deploy import DROGUE, DUAL, MAIN
+    dual = write_design(DUAL.format(recovery=DROGUE + MAIN.format(altitude="150 m")), "dual.toml")
+    checks, facts = _checks(run_cli, dual)
+    first = checks["deployment_speed"]
+    assert first["message"] == f"The drogue deploys at {facts['deployment_speed']:.1f} m/s."
+    assert checks["main_opening"]["message"].startswith("The main opens at 150 m")
+    checks, facts = _checks(run_cli, ROOT / "examples" / "alpha.toml")
+    assert checks["deployment_speed"]["message"] == f"The parachute deploys at {facts['deployment_speed']:.1f} m/s."
+    # a drogue fired by an H123W-6's charge 4 s before apogee, at 44 m/s
+    fast = write_design(DUAL.format(recovery=DROGUE.replace('"apogee"', '"ejection"') + MAIN.format(
+        altitude="150 m")).replace("F15", "H123W-6"), "fast.toml")
+    checks, _ = _checks(run_cli, fast)
+    assert checks["deployment_speed"]["message"].startswith("The drogue deploys at 4")
+    code, out, err = run_cli("fly", fast)
+    assert code == 0, err
+    assert "warning: drogue deploys at 4" in out and "recovery deploys" not in out

@@ -1196,8 +1196,8 @@ def _recovery(a, flight, rocket) -> list[Check]:
         advice = ("a larger drogue" if at_apogee else "a deployment nearer apogee") if rocket.drogue else \
             "a drogue" if at_apogee else "a drogue, a deployment nearer apogee"
         by = f" at the {_charged(rocket)[1]}'s own charge" if flight.charge_first else ""
-        out.append(_opening(a, "deployment_speed", v, lambda: f"The recovery deploys{by} at {_opens(v)} m/s{air}",
-                            advice))
+        out.append(_opening(a, "deployment_speed", v,
+                            lambda: f"{_first_opening(rocket, high)}{by} at {_opens(v)} m/s{air}", advice))
     if main is not None:   # dual deploy: the main opens on the way down, at its altitude
         # Set above the first event it opens there, at that speed: the sentence after says to set it lower (with
         # a drogue, which then slows it); else a free fall, slowed by a drogue, or a fall under a drogue too small.
@@ -1422,6 +1422,18 @@ def _devices(rec) -> str:
     if len(kinds) == 1:
         return f"the {rec.kind}"
     return f"its {len(kinds)} {rec.kind}s" if len(set(kinds)) == 1 else f"its {', '.join(kinds[:-1])} and {kinds[-1]}"
+
+
+def _first_opening(rocket, high) -> str:
+    """What opens at the first event, with its verb, as deployment_speed names it: a dual deploy's drogue, beside
+    the main where that is set above the event (``high``: both open there); a drogue-less one's main so set; else
+    the recovery's devices ("The parachute deploys", "Its parachute and streamer deploy")."""
+    if rocket.drogue is not None:
+        return "The drogue and the main deploy" if high else "The drogue deploys"
+    if high:
+        return "The main deploys"
+    devices = _devices(rocket.recovery)
+    return capitalised(devices) + (" deploy" if devices.startswith("its ") else " deploys")
 
 
 def cd_said(rec) -> str:

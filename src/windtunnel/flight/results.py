@@ -347,7 +347,8 @@ def flight_of(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, m
                             + (f", best offered {best_said(rocket.motor.motor, best)})" if best is not None else ")"))
         first = cds if first_cds is None else first_cds
         if deployment is not None and deployment > DEPLOYMENT_SPEED_WARNING and first > 0:
-            warnings.append(f"recovery deploys at {deployment:.0f} m/s{through_air(flown_in)}: risk of a torn canopy "
+            first = "drogue" if first_cds is not None and rocket.drogue is not None else "recovery"   # (dual deploy)
+            warnings.append(f"{first} deploys at {deployment:.0f} m/s{through_air(flown_in)}: risk of a torn canopy "
                             "or zippered tube")
         if main is not None and main.airspeed > DEPLOYMENT_SPEED_WARNING:
             warnings.append(f"the main opens at {main.airspeed:.0f} m/s{through_air(flown_in)}: risk of a torn "
