@@ -3,8 +3,8 @@
 Each takes a design (a ``Rocket``, or a path that ``windtunnel.load`` reads) and does what its command
 does, without the command line, and refuses what its command refuses, in its words: bad input (a file, an argument
 outside the command's limits, an output path) with an ``InputError``, a rocket it will not fly or test with a
-ValueError (the one rule of ``refusals``: a flight with no motor, of a mass or a part missing). ``windtunnel.pivot`` is the
-``windtunnel.pivot`` module itself, callable: ``windtunnel.pivot(design)`` is ``windtunnel.pivot.run`` of its Rocket.
+ValueError (the one rule of ``refusals``: a flight with no motor, of a mass or a part missing).
+``windtunnel.pivot`` is the ``windtunnel.pivot`` module itself, callable: ``windtunnel.pivot(design)`` is ``windtunnel.pivot.run`` of its Rocket.
 """
 from __future__ import annotations
 

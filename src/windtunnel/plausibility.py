@@ -732,8 +732,8 @@ def _past_mount(rocket: Rocket, mount, name: str) -> Finding | None:
     # be one, its thrust taken at the aft by a thrust ring or retainer: a warning to check
     blocked = any(m.origin == "given" for m in hit)
     fit = "it does not fit (a longer mount, or a shorter motor)" if blocked else \
-        "it stands out into the tube ahead: check that nothing there is in its way and that a thrust ring or retainer " \
-        "takes its thrust (or fly a longer mount)"
+        "it stands out into the tube ahead: check that nothing there is in its way and that a thrust ring or " \
+        "retainer takes its thrust (or fly a longer mount)"
     return Finding("motor_fit", "fail" if blocked else "warn", _text(rocket, mount.motor.length),
                    f"≤ {_text(rocket, room)}", f"the {name} ({_text(rocket, mount.motor.length)} long) reaches "
                    f"{_text(rocket, fore - front)} forward of the fore end of its motor mount tube "

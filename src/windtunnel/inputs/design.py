@@ -60,7 +60,8 @@ DEFAULT_KIND = {"fins": "trapezoidal", "recovery": "parachute", "lug": "lug"}
 # (sweep --vary) says the unit its bare numbers are in by this.
 BARE_KIND = {**dict.fromkeys(("length", "diameter", "fore_diameter", "aft_diameter", "thickness", "cg", "root_chord",
                               "tip_chord", "span", "sweep", "position", "offset", "inner_diameter", "height", "width",
-                              "mount_diameter", "mount_length", "deploy_altitude", "rail_length", "wind_height", "site_altitude"),
+                              "mount_diameter", "mount_length", "deploy_altitude", "rail_length", "wind_height",
+                              "site_altitude"),
                              "length"),
              "mass": "mass", **dict.fromkeys(("roll", "cant", "rail_angle", "rail_bearing", "wind_from"), "angle"),
              "wind": "speed"}

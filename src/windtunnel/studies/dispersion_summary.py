@@ -82,7 +82,7 @@ def summary_text(facts: dict, u, launch, rocket, bare: dict | None = None, warni
              f"{launch.wind.reference_height:g} m with a {launch.wind.profile} profile"
              + (f", turbulence {100 * launch.wind.turbulence:g} %" if launch.wind.turbulence else "")
              + f"; {site_words(site_dict(launch.atmosphere))})"]
-    if rocket.configuration_words:   # which of an .ork's motor configurations every sample flies (no --all-configs here)
+    if rocket.configuration_words:   # the .ork motor configuration every sample flies (no --all-configs here)
         lines.append(f"  {printable(rocket.motor_configuration.words('--config N'), 400)}")
     if staged:
         lines.append(f"  flown staged: the apogee, speeds, landing and descent are the last upper stage's "
@@ -155,8 +155,8 @@ def counts_words(facts: dict, staged: bool = False) -> str:
 def _fixed(u) -> list[str]:
     """The launch inputs given without a spread (or left at the design's or the default), as flown."""
     out = []
-    blows_from = (f" from {compass_text(u.wind_from.nominal)}" if not u.wind_from.sigma and (u.wind.nominal or u.wind.sigma)
-                  else "")
+    windy = u.wind.nominal or u.wind.sigma
+    blows_from = f" from {compass_text(u.wind_from.nominal)}" if not u.wind_from.sigma and windy else ""
     if not u.wind.sigma:
         out.append(f"wind {u.wind.nominal:.3g} m/s{blows_from}" if u.wind.nominal else "calm")
     elif blows_from:
