@@ -525,7 +525,7 @@ def test_a_parachute_in_another_unit_either_way_and_any_file_is_named(run_cli, t
 def test_a_tiny_canopys_sinking_speed_is_not_said_as_its_landing(run_cli, tmp_path):
     """A 0.3 cm canopy: analyze said "It lands at 304.3 m/s", the memo's eq. 26 under the canopy alone, and fly "it
     lands at 3043.3 m/s" for 0.3 mm beside its own flown 86 m/s. The canopy's sinking speed is said as that, the
-    landing as the flight has it."""
+    landing as the flight has it (fly: beside analyze's question of the unit, which it says too)."""
     _, checks = descent_of(run_cli, tmp_path, alpha_in("cm", "0.3"))
     said = checks["descent_rate"]["message"]
     assert said.startswith("It would sink at 304.3 m/s under a 0.3 cm parachute") and "lands at 304" not in said
@@ -533,7 +533,8 @@ def test_a_tiny_canopys_sinking_speed_is_not_said_as_its_landing(run_cli, tmp_pa
     path.write_text(alpha_in("mm", "0.3"))
     code, out, _ = run_cli("fly", path)
     landing = float(re.search(r"descent rate +([0-9.]+) m/s", out)[1])
-    assert landing < 200 and f"it lands at {landing:.1f} m/s, its parachute alone sinking it at 3043.3 m/s" in out
+    assert landing < 200 and f"It lands at {landing:.1f} m/s under a 0.3 mm parachute, which alone would sink it " \
+        "at 3043.3 m/s (memo eq. 26): is its diameter in m, not the file's mm?" in out
     assert "lands at 3043" not in out
 
 

@@ -433,11 +433,16 @@ def _fly():
 
 
 def _sinking_speed(a) -> float:
+    """``sinking_speed`` of the analysis' rocket at its burnout mass."""
+    return sinking_speed(a.rocket, a.burnout.mass)
+
+
+def sinking_speed(rocket, burnout_mass: float) -> float:
     """Memo eq. 26 under its recovery alone, at the burnout mass in sea-level air (m/s): the speed that goes as
     1/size, where a landing's own (body drag beside a canopy far too small) does not."""
     from .flight.atmosphere import R_AIR, standard
     temperature, pressure = standard(0.0)
-    return math.sqrt(2.0 * a.burnout.mass * G0 / (recovery_cds(a.rocket) * pressure / (R_AIR * temperature)))
+    return math.sqrt(2.0 * burnout_mass * G0 / (recovery_cds(rocket) * pressure / (R_AIR * temperature)))
 
 
 def _unflown_recovery(a, why: str) -> Check:
@@ -1108,52 +1113,32 @@ def _recovery(a, flight, rocket) -> list[Check]:
     elif rocket.recovery is None:
         out.append(_descent("fail", rate, f"No recovery device: it falls at {rate:.0f} m/s (NAR safety code: use a "
                                           "parachute or streamer)."))
+    elif (sized := size_check(rocket, flight, low, a.extras.get("site"), a.burnout.mass)) is not None:
+        out.append(sized)
     elif low is not None and low.status != "pass" and flight.terminal_speed:
         # it lands before its device has slowed it (opening_height): the descent judged is the one under it (eq. 26)
         sink = flight.terminal_speed
-        # a canopy too large to open in time may be one written in another unit (12 meant in inches, read as m)
-        slip = _size_slip(rocket, sink, _thin_air(a), _sinking_speed(a), flight.method == "memo") \
-            if sink > DESCENT_WARN or (sink < DESCENT_FLOAT and rocket.recovery.kind == "parachute") else None
-        slipped = slip[0].replace("It lands at", "Once open it would sink at", 1) if slip else ""
-        out.append(_descent("fail", sink, f"{slipped} It deploys too low to open before the ground (opening_height).")
-                   if slip else
-                   _descent("fail" if sink > DESCENT_FAIL else "warn" if sink > DESCENT_WARN else "pass", sink,
+        out.append(_descent("fail" if sink > DESCENT_FAIL else "warn" if sink > DESCENT_WARN else "pass", sink,
                             f"Once open it sinks at {_landing(sink)} m/s, but it deploys too low to open and slow "
                             "before the ground (opening_height)."))
+    elif rate > DESCENT_FAIL:
+        out.append(_descent("fail", rate, f"It lands at {_landing(rate)} m/s, more than twice the "
+                                          f"{DESCENT_WARN:g} m/s that damages a model: its "
+                                          f"{rocket.recovery.kind} hardly slows it ({_goal_parachute(a, rate)} "
+                                          f"gives {DESCENT_GOAL:g} m/s)."))
+    elif (high_cd := nominal_cd_above_any_canopy(rocket.recovery, rate)) is not None:
+        # judged at the highest cd a canopy has there: a cd no canopy has must not pass a landing none would
+        at_most = rate * math.sqrt(rocket.recovery.cd / NOMINAL_CD_MAX)   # v ∝ 1/√cd (memo eq. 25)
+        hard = at_most > DESCENT_FAIL
+        out.append(_descent("fail" if hard else "warn", rate, high_cd + (
+            f" Even at {NOMINAL_CD_MAX:g}, the highest any canopy has, it lands at {_landing(at_most)} m/s, "
+            f"more than twice the {DESCENT_WARN:g} m/s that damages a model." if hard else "")))
+    elif rate > DESCENT_WARN:
+        out.append(_descent("warn", rate, lambda: f"It lands at {_landing(rate)} m/s: {_goal_parachute(a, rate)} "
+                                                  f"gives {DESCENT_GOAL:g} m/s."))
     else:
-        slip = _size_slip(rocket, rate, _thin_air(a), _sinking_speed(a), flight.method == "memo") \
-            if rate > DESCENT_WARN or (rate < DESCENT_FLOAT and rocket.recovery.kind == "parachute") else None
-        if slip is not None:   # a size written in another unit than the file's: an everyday slip, no-go; where
-            # the units are near (inches in a cm file, 2.54×) a chute merely small (or large) reads so too: warned,
-            # unless it lands twice as fast as the warning's 6 m/s
-            near = slip[1] < 5.0 and rate <= 2.0 * DESCENT_WARN
-            out.append(_descent("warn" if near else "fail", rate, slip[0]))
-        elif rate > DESCENT_FAIL:
-            out.append(_descent("fail", rate, f"It lands at {_landing(rate)} m/s, more than twice the "
-                                              f"{DESCENT_WARN:g} m/s that damages a model: its "
-                                              f"{rocket.recovery.kind} hardly slows it ({_goal_parachute(a, rate)} "
-                                              f"gives {DESCENT_GOAL:g} m/s)."))
-        elif (high_cd := nominal_cd_above_any_canopy(rocket.recovery, rate)) is not None:
-            # judged at the highest cd a canopy has there: a cd no canopy has must not pass a landing none would
-            at_most = rate * math.sqrt(rocket.recovery.cd / NOMINAL_CD_MAX)   # v ∝ 1/√cd (memo eq. 25)
-            hard = at_most > DESCENT_FAIL
-            out.append(_descent("fail" if hard else "warn", rate, high_cd + (
-                f" Even at {NOMINAL_CD_MAX:g}, the highest any canopy has, it lands at {_landing(at_most)} m/s, "
-                f"more than twice the {DESCENT_WARN:g} m/s that damages a model." if hard else "")))
-        elif rate > DESCENT_WARN:
-            out.append(_descent("warn", rate, lambda: f"It lands at {_landing(rate)} m/s: {_goal_parachute(a, rate)} "
-                                                      f"gives {DESCENT_GOAL:g} m/s."))
-        elif rate < DESCENT_FLOAT and rocket.recovery.kind == "parachute":   # a size slip (3000 for 300), or
-            drift = flight.apogee.altitude / rate * SAFETY_CODE_WIND         # a duration contest's: the drift is
-            #                                                                  what the field must hold
-            out.append(Check("descent_rate", "warn", f"{_landing(rate)} m/s", f"≥ {DESCENT_FLOAT:g} m/s", rate,
-                             DESCENT_FLOAT, "m/s", f"It lands at {_landing(rate)} m/s under the parachute: from its "
-                             f"{flight.apogee.altitude:.0f} m apogee it drifts about {drift / 1000:.1f} km in a "
-                             f"20 mph wind; {_goal_parachute(a, rate)} gives {DESCENT_GOAL:g} m/s (check its size).",
-                             "at_least"))
-        else:
-            out.append(_descent("pass", rate,
-                                lambda: f"It lands at {_landing(rate)} m/s under {_devices(rocket.recovery)}."))
+        out.append(_descent("pass", rate,
+                            lambda: f"It lands at {_landing(rate)} m/s under {_devices(rocket.recovery)}."))
     if (said := cd_said(rocket.recovery)) and out[-1].name == "descent_rate":
         out[-1] = replace(out[-1], message=f"{out[-1].message} {said}")
     if rocket.recovery is None and rocket.drogue is None:   # its charge opens nothing: no opening, no delay to judge
@@ -1605,17 +1590,55 @@ def _charged(rocket) -> tuple[str, str]:
     return base, f"{base}-{rocket.motor.delay:g}"
 
 
-def recovery_sayings(rocket, flight, high: bool, event: str | None = None) -> list[str]:
+def recovery_sayings(rocket, flight, high: bool, event: str | None = None, site: dict | None = None) -> list[str]:
     """``fly``'s words for analyze's recovery findings of ``flight`` that warn or fail: a recovery deployed too low
     (opening_height), a motor's charge before an apogee deployment (motor_charge, where no charge is flown;
-    ``high``: a high-power rocket; ``event``: as ``live_charge``'s), a landing too fast (descent_rate) and a
-    recovery C_D assumed (``cd_said``)."""
+    ``high``: a high-power rocket; ``event``: as ``live_charge``'s), a recovery size implausible for it
+    (descent_rate's ``size_check``: ``site``, the air it flew in, flight.rail.site_dict's), else a landing too
+    fast (descent_rate), and a recovery C_D assumed (``cd_said``)."""
     live = live_charge(rocket, flight, high, event) if flight.delay is None or flight.charge_first else None
-    said = [as_fly_says(c) for c in (opening_height(rocket, flight), live) if c is not None and c.status != "pass"]
+    low = opening_height(rocket, flight)
+    said = [as_fly_says(c) for c in (low, live) if c is not None and c.status != "pass"]
+    sized = None
+    if rocket.recovery is not None and flight.ejection is not None and \
+            main_never_opens(rocket, flight.ejection, flight.main_deployment) is None:   # (as _recovery's)
+        from .mass import launch_and_burnout
+        sized = size_check(rocket, flight, low, site, launch_and_burnout(rocket)[1].mass)
+    landing = [as_fly_says(sized)] if sized else [hard] if (hard := hard_landing(rocket, flight)) else []
     # a C_D the file did not give, as descent_rate says it (an .ork's estimate is said on loading, a warning)
     assumed = cd_said(rocket.recovery) if flight.ejection is not None and not rocket.source.lower().endswith(
         ".ork") else ""
-    return said + ([hard] if (hard := hard_landing(rocket, flight)) else []) + ([assumed] if assumed else [])
+    return said + landing + ([assumed] if assumed else [])
+
+
+def size_check(rocket, flight, low, site: dict | None, burnout_mass: float) -> Check | None:
+    """descent_rate's check of a recovery size implausible for the rocket, as analyze and fly both say it: one that
+    reads as another unit than the file's (``_size_slip``), of the landing or of the sink once open where it deploys
+    too low to open (``low``: the opening_height check; a canopy too large to open in time may be 12 meant in
+    inches, read as m): a no-go, where the units are near (inches in a cm file, 2.54×) warned (a chute merely small
+    or large reads so too) unless it lands twice as fast as the warning's 6 m/s; else a parachute it lands under
+    slower than DESCENT_FLOAT (3000 for 300, or a duration contest's: the drift is what the field must hold),
+    warned. ``site``: the air it flew in (flight.rail.site_dict's; None: the standard sea level);
+    ``burnout_mass``: the rocket's. None: neither (a dual deploy's main that never opens: said on its own)."""
+    opens_low = low is not None and low.status != "pass" and flight.terminal_speed
+    rate = flight.terminal_speed if opens_low else flight.descent_rate
+    parachute = rocket.recovery.kind == "parachute"
+    if not (rate > DESCENT_WARN or (rate < DESCENT_FLOAT and parachute)):
+        return None
+    slip = _size_slip(rocket, rate, _thin_at(site), sinking_speed(rocket, burnout_mass), flight.method == "memo")
+    if slip is not None and opens_low:
+        said = slip[0].replace("It lands at", "Once open it would sink at", 1)
+        return _descent("fail", rate, f"{said} It deploys too low to open before the ground (opening_height).")
+    if slip is not None:
+        return _descent("warn" if slip[1] < 5.0 and rate <= 2.0 * DESCENT_WARN else "fail", rate, slip[0])
+    if opens_low or rate >= DESCENT_FLOAT or nominal_cd_above_any_canopy(rocket.recovery, rate) is not None:
+        return None   # (judged by the opening, the speed, or the cd no canopy has)
+    drift = flight.apogee.altitude / rate * SAFETY_CODE_WIND
+    return Check("descent_rate", "warn", f"{_landing(rate)} m/s", f"≥ {DESCENT_FLOAT:g} m/s", rate, DESCENT_FLOAT,
+                 "m/s", f"It lands at {_landing(rate)} m/s under the parachute: from its "
+                 f"{flight.apogee.altitude:.0f} m apogee it drifts about {drift / 1000:.1f} km in a 20 mph wind; "
+                 f"{_parachute_for(rocket, burnout_mass, site, rate)} gives {DESCENT_GOAL:g} m/s (check its size).",
+                 "at_least")
 
 
 def as_fly_says(check: Check) -> str:
@@ -1640,7 +1663,12 @@ def hard_landing(rocket, flight) -> str | None:
 
 def _thin_air(a) -> float:
     """How much faster the site's air lets a canopy sink than the standard sea level's: √(ρ₀/ρ) (memo eq. 26)."""
-    site = a.extras.get("site") or {}
+    return _thin_at(a.extras.get("site"))
+
+
+def _thin_at(site: dict | None) -> float:
+    """``_thin_air``'s factor of a ``site`` (flight.rail.site_dict's; None: the standard sea level)."""
+    site = site or {}
     return _thinner(site.get("site_altitude", 0.0), site.get("ground_temperature_c"))
 
 
@@ -1778,19 +1806,25 @@ def _landing_words(rate: float, sink: float, under: str, memo: bool) -> str:
 
 
 def _goal_parachute(a, rate: float) -> str:
-    """The parachute diameter for the goal descent rate: memo eq. 26 solved for D (V ∝ 1/D at a fixed C_D)."""
+    """``_parachute_for`` the analysis' rocket, at its burnout mass, in the air its flights flew in."""
+    return _parachute_for(a.rocket, a.burnout.mass, a.extras.get("site"), rate)
+
+
+def _parachute_for(rocket, burnout_mass: float, site: dict | None, rate: float) -> str:
+    """The parachute diameter for the goal descent rate: memo eq. 26 solved for D (V ∝ 1/D at a fixed C_D);
+    ``site``: the air the flight flew in (a streamer's parachute at its ground's density)."""
     from .units import to
-    rec, u = a.rocket.recovery, a.rocket.length_unit
-    if rec.kind == "parachute" and rec.diameter > 0 and a.rocket.drogue is not None:
+    rec, u = rocket.recovery, rocket.length_unit
+    if rec.kind == "parachute" and rec.diameter > 0 and rocket.drogue is not None:
         # a dual deploy's main: the drogue stays open beside it (recovery_cds), and C_D·S goes as 1/V² (eq. 26)
-        need = recovery_cds(a.rocket) * (rate / DESCENT_GOAL) ** 2 - device_cds(a.rocket.drogue)
+        need = recovery_cds(rocket) * (rate / DESCENT_GOAL) ** 2 - device_cds(rocket.drogue)
         d = rec.diameter * math.sqrt(max(need, 0.0) / device_cds(rec))
     elif rec.kind == "parachute" and rec.diameter > 0 and rec.together:   # one canopy for all that open with it
         d = rate / DESCENT_GOAL * math.sqrt(4 * device_cds(rec) / (math.pi * rec.cd))   # at its C_D (eq. 26)
     elif rec.kind == "parachute" and rec.diameter > 0:
         d = rec.diameter * rate / DESCENT_GOAL
     else:   # a streamer: the parachute (nominal diameter, model.PARACHUTE_CD) of that weight at the goal rate
-        rho = air_of(a.extras.get("site")).state(0.0).density   # at the ground of the site the flights flew at
-        d = math.sqrt(8 * a.burnout.mass * G0 / (math.pi * rho * PARACHUTE_CD * DESCENT_GOAL**2))
+        rho = air_of(site).state(0.0).density   # at the ground of the site the flights flew at
+        d = math.sqrt(8 * burnout_mass * G0 / (math.pi * rho * PARACHUTE_CD * DESCENT_GOAL**2))
     size = f"{to(d, u):.4g}"
     return f"{_article(size)} {size} {u} parachute"

@@ -545,6 +545,7 @@ def _with_flight_checks(rocket, launch, flight, in_wind=None, eject: str | None 
     from ..checks import (as_fly_says, delay_not_made, departure_from, fin_flutter, high_power, liftoff_weight,
                           path_at_burnout, recovery_sayings)
     from ..departure import burning_past_apogee
+    from ..flight.rail import site_dict
     from ..mass import at_time
     turned, at_roll = turned or (flight, "")
     if rocket.assumed_cg is not None:   # (the turn rests on the margin: said of the CG it was flown at)
@@ -559,7 +560,7 @@ def _with_flight_checks(rocket, launch, flight, in_wind=None, eject: str | None 
     said = [as_fly_says(c) for c in checks if c is not None and c.status != "pass"]
     # --eject apogee deploys at apogee whatever the design says: the motor's own charge still fires (unless plugged)
     said += recovery_sayings(rocket, flight, high_power(rocket, at_time(rocket).mass),
-                             "apogee" if eject == "apogee" else None)
+                             "apogee" if eject == "apogee" else None, site_dict(launch.atmosphere))
     said += _nominal_cd_said(rocket, flight)
     made = delay_not_made(rocket.motor.motor, flight.delay)
     if made:

@@ -60,7 +60,7 @@ def fly_staged_design(design, inputs, motor_specs, launch, drag_for, eject, dela
     try:
         staged = staging.fly_staged(phases, parts, events, launch, drag, eject, delay)
         staged = _with_motor_findings(phases, staged)
-        return path, phases[0], _with_recovery_findings(phases[0], staged, launch.wind, eject)
+        return path, phases[0], _with_recovery_findings(phases[0], staged, launch, eject)
     except staging.NotWhole as exc:
         raise NotWhole(str(path), "flight", str(exc)) from None
     except staging.LateStaging as exc:
@@ -125,10 +125,10 @@ def _with_motor_findings(phases, staged):
                                                                                          *staged.flight.warnings)))
 
 
-def _with_recovery_findings(stack, staged, wind, eject: str | None = None):
+def _with_recovery_findings(stack, staged, launch, eject: str | None = None):
     """The staged flight, its warnings first analyze's where the stack on the pad is too heavy for its lit motor
     (liftoff_weight, a high-power rocket's), an upper stage lights too slow or tipped too far
-    (staging_K, in the day's ``wind``), its fins pass Mach 0.8 (fin_flutter), a recovery deploys too low to open
+    (staging_K, in the ``launch``'s wind), its fins pass Mach 0.8 (fin_flutter), a recovery deploys too low to open
     and slow its stage before the ground (opening_height: the last upper stage's, and each spent stage's, naming
     it), the last stage lands too fast under it (descent_rate), still burns at its apogee (burnout), flies a delay
     its motor is not made with (ejection_delay), or its motor's charge fires before its apogee
@@ -139,6 +139,7 @@ def _with_recovery_findings(stack, staged, wind, eject: str | None = None):
 
     from ..checks import (as_fly_says, burning_at_apogee, delay_not_made, fin_flutter, high_power, liftoff_weight,
                           opening_height, recovery_sayings, upper_ignitions)
+    from ..flight.rail import site_dict
     from ..mass import at_time
     weight = liftoff_weight(stack, at_time(stack).mass)   # (the whole stack on the pad, its bottom motor lit)
     burning = burning_at_apogee(stack, staged.flight, staged)   # (analyze's burnout check: the last stage's)
@@ -146,11 +147,12 @@ def _with_recovery_findings(stack, staged, wind, eject: str | None = None):
     spent = [opening_height(part, f, f"the spent {p.stage or p.name}'s")
              for p, part, (_, f, _) in zip(staged.phases, staged.spent_parts, staged.dropped)]
     fast = fin_flutter(staged.last, staged.flight.max_mach, staged.flight.max_speed)   # (the last stage's path)
-    said = [as_fly_says(c) for c in (weight, *upper_ignitions(staged, wind)) if c is not None and c.status != "pass"]
+    said = [as_fly_says(c) for c in (weight, *upper_ignitions(staged, launch.wind))
+            if c is not None and c.status != "pass"]
     said += [f"{burning[1]} (analyze: no-go)"] if burning is not None else []
     said += [made[1] + (" (analyze: no-go)" if made[0] else "")] if made else []
     said += recovery_sayings(staged.last, staged.flight, high_power(stack, at_time(stack).mass),
-                             "apogee" if eject == "apogee" else None) + \
+                             "apogee" if eject == "apogee" else None, site_dict(launch.atmosphere)) + \
         [as_fly_says(c) for c in (*spent, fast) if c is not None and c.status != "pass"]
     if not said:
         return staged

@@ -187,8 +187,14 @@ def powered_flight(rocket: Rocket, launch: Launch = Launch(), drag=None, h_max: 
     return t_arr, y_arr, speed / a, 0.5 * rho * speed**2
 
 
-def too_fast(mach: float) -> str:
-    """Why a flight past ``MAX_MACH`` is refused, and what to do: its methods are not extrapolated."""
+def too_fast(mach: float, climb: float | None = None) -> str:
+    """Why a flight past ``MAX_MACH`` is refused, and what to do: its methods are not extrapolated. ``climb``: the
+    fastest Mach of its climb where only its descent passes it: no fall outruns the climb it falls from (its speed
+    at a height at most what the climb had there, less its drag), so the descent is what failed, not the motor."""
+    if climb is not None:
+        return (f"the descent reaches Mach {mach:.2f}, above {drag_mod.MAX_MACH:g}, where the climb peaks at Mach "
+                f"{climb:.2f}: a fall cannot outrun the climb it falls from, so the descent under the recovery was not "
+                "flown right (not the motor's doing): check the recovery device's size and units")
     return (f"the flight reaches Mach {mach:.2f}, above {drag_mod.MAX_MACH:g}, the range the aerodynamics and "
             f"drag cover: nothing is extrapolated past it, so fly a smaller motor (one that keeps it below Mach "
             f"{drag_mod.MAX_MACH:g}) or check this flight with a tool made for higher speeds")

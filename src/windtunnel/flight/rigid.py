@@ -48,10 +48,21 @@ def axial_acceleration(s, k, along_path: bool = False) -> float:
 def _descent_step(s, k1, wind) -> float:
     """The descent's step: DESCENT_STEP once the canopy has slowed the rocket, shorter while the drag of a
     canopy opened at speed is still braking it (about a tenth of the airspeed lost per step; the braking
-    is stiff: a time constant of V_t²/(g·V), milliseconds for a deployment at burnout speed)."""
+    is stiff: a time constant of V_t²/(g·V), milliseconds for a deployment at burnout speed), and never longer
+    than the drag's own time constant (``_drag_time``): settled under a canopy far too large, V_t ≪ 1 m/s."""
     airspeed = math.sqrt((s[3] - wind[0]) ** 2 + (s[4] - wind[1]) ** 2 + (s[5] - wind[2]) ** 2)
     accel = math.sqrt(k1[3] ** 2 + k1[4] ** 2 + k1[5] ** 2)
-    return DESCENT_STEP if accel == 0.0 else min(DESCENT_STEP, 0.1 * max(airspeed, 5.0) / accel)
+    h = DESCENT_STEP if accel == 0.0 else min(DESCENT_STEP, 0.1 * max(airspeed, 5.0) / accel)
+    drag = math.sqrt(k1[3] ** 2 + k1[4] ** 2 + (k1[5] + G0) ** 2)   # the drag's deceleration: k1 less gravity
+    return h if drag == 0.0 else min(h, _drag_time(airspeed, drag))
+
+
+def _drag_time(airspeed, drag):
+    """The drag's time constant m/(ρ V C_D·S) = V/(2 D/m) (quadratic drag: d(D/m)/dV = 2 D/(m V)) from the
+    airspeed V and the drag's deceleration D/m: RK4 diverges on steps past 2.8 of them (its stability bound on
+    the real axis), so a settled descent at V_t sinks on steps ≤ V_t/(2g), shorter than DESCENT_STEP only where
+    V_t < 1 m/s (a canopy far too large for the rocket). Elementwise on columns too (rigid_phases)."""
+    return airspeed / (2.0 * drag)
 
 
 def _rk4(fn, t, s, h, k1):

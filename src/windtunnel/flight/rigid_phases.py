@@ -24,7 +24,7 @@ from .atmosphere import G0, Atmosphere
 from .body import FallRows, FreeRows, RailRows, powers, squares
 from .recovery import MAX_DESCENT, terminal_speed
 from .rigid import (_ATOL, _DP_A, _DP_B, _DP_C, _DP_E, BURN_STEP, COAST_STEP, DESCENT_STEP, RAIL_STEP, RTOL, SETTLED,
-                    SETTLED_HEIGHTS, Descent, Free, Rail, _crossing, _dp45, _normalise, axial_acceleration,
+                    SETTLED_HEIGHTS, Descent, Free, Rail, _crossing, _dp45, _drag_time, _normalise, axial_acceleration,
                     own_atmosphere)
 from .vehicle import MIN_TRAVEL, rail_travel
 
@@ -148,6 +148,8 @@ def _descend(descents: list) -> tuple:
         wind = speed if still else np.sqrt(squares(s[3] - gx) + squares(s[4] - gy) + squares(s[5] - 0.0))
         h = np.where(accel == 0.0, DESCENT_STEP, np.minimum(DESCENT_STEP, 0.1 * np.maximum(wind, 5.0)
                                                               / np.where(accel == 0.0, 1.0, accel)))
+        drag = np.sqrt(squares(k1[3]) + squares(k1[4]) + squares(k1[5] + G0))   # (_descent_step's)
+        h = np.where(drag == 0.0, h, np.minimum(h, _drag_time(wind, np.where(drag == 0.0, 1.0, drag))))
         s1 = _rk4_columns(rows, t, s, h, k1)
         airspeed, a, _ = rows.seen   # (k4's: a descent that ends in an error leaves its body's ``last`` so)
         for n in np.flatnonzero(live & (~np.isfinite(s1).all(axis=0) | (np.abs(s1[2]) > 1e6))).tolist():
