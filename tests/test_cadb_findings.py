@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 import re
 
+import numpy as np
 import pytest
 
 from windtunnel.inputs import design
@@ -117,3 +118,66 @@ def test_fly_says_analyze_s_parachute_too_large_to_land(tmp_path, run_cli):
     assert "km in a 20 mph wind; a 202.9 mm parachute gives 4.5 m/s (check its size)." in line
     rate = float(re.search(r"descent rate\s+([0-9.]+) m/s \(eq. 26: ([0-9.]+)\)", out).group(1))
     assert math.isclose(rate, 0.08, abs_tol=0.005)
+
+
+# --- launch lugs on meshes: off the body, their roll, their unit ---------------------------------------------------
+
+def _alpha_lug(tmp_path, off: float, roll: float, unit: str = "mm", turned: float = 37.0):
+    """The Alpha drawn solid with a 5 mm rod 30 mm long standing ``off`` m off its body at design roll ``roll``°,
+    the whole mesh then turned ``turned``° about its axis (its roll reference the mesh's own, not the design's),
+    written in ``unit``."""
+    import trimesh
+
+    from windtunnel import meshing, units
+    rocket = design.load(ALPHA)
+    rod = trimesh.creation.cylinder(radius=0.0025, height=0.03, sections=32)
+    rod.apply_transform(trimesh.transformations.rotation_matrix(math.pi / 2, [0, 1, 0]))
+    r = rocket.fins[0].body_radius + 0.0025 + off
+    rod.apply_translation([0.15, r * math.cos(math.radians(roll)), r * math.sin(math.radians(roll))])
+    tris = np.concatenate([meshing.rocket_mesh(rocket, lugs=False), np.asarray(rod.triangles)])
+    a = math.radians(turned)
+    y, z = tris[:, :, 1].copy(), tris[:, :, 2].copy()
+    tris[:, :, 1], tris[:, :, 2] = math.cos(a) * y - math.sin(a) * z, math.sin(a) * y + math.cos(a) * z
+    path = tmp_path / f"lug_{off * 1000:g}mm_{unit}.stl"
+    path.write_bytes(meshing.stl_bytes(tris / units.LENGTH[unit]))
+    return path
+
+
+def _lug_note(rocket) -> str:
+    return next(w for w in rocket.warnings if w.startswith("a protrusion that is not a fin"))
+
+
+@pytest.mark.parametrize("off, apart", [(0.0003, False), (0.001, True), (0.002, True)])
+def test_a_lug_off_the_body_is_a_part_apart_as_a_fin_off_it_is(tmp_path, off, apart):
+    """A lug 1 mm off the body was read as on it (the gap measured over the whole rocket's surface, to within
+    2 mm), though fins 0.5 mm off are an exploded view; measured over the lug and the tube beside it, 0.3 mm is a
+    glue line and 1 mm is a part apart."""
+    import windtunnel
+    rocket = windtunnel.load(_alpha_lug(tmp_path, off, 60.0), units="mm", material="PLA")
+    said = [w for w in rocket.incomplete if "a separate part beside the rocket touches no other" in w]
+    assert bool(said) == apart, rocket.incomplete
+    if apart:
+        gap = float(re.search(r"([0-9.]+) mm from the nearest", said[0])[1])
+        assert gap == pytest.approx(off * 1000, abs=0.05)
+
+
+@pytest.mark.parametrize("roll", [20.0, 45.0])
+def test_a_lug_s_roll_is_from_the_first_fin_in_the_design_s_sense_and_from_the_nearest(tmp_path, roll):
+    """A lug drawn at design roll 20° (45°) beside the Alpha's fins at 0/120/240°, the mesh turned 37°: its roll was
+    the mesh's own frame's (57°, any number); it is from the first fin, in the design's sense (20°, 140° or 260°:
+    which fin is first is the mesh's chance), and 20° from the nearest fin."""
+    import windtunnel
+    note = _lug_note(windtunnel.load(_alpha_lug(tmp_path, -0.0005, roll), units="mm", material="PLA"))
+    found = re.search(r"roll (\d+)°, (\d+)° from the nearest fin", note)
+    assert found, note
+    assert int(found[1]) in {round(roll + k * 120) % 360 for k in range(3)}, note
+    assert int(found[2]) == round(min(roll, 120 - roll))
+
+
+def test_a_lug_in_an_inch_file_is_said_in_inches(tmp_path):
+    """The lug's note gave mm in an inch file, where the mesh's other notes give its own unit."""
+    import windtunnel
+    note = _lug_note(windtunnel.load(_alpha_lug(tmp_path, -0.0005, 60.0, "in"), units="in", material="PLA"))
+    # 5 mm set 0.5 mm into the body: 4.5 mm (0.177 in) high; 30 mm (1.18 in) long from 135 mm (5.315 in)
+    found = re.search(r"\(0\.177 in high, ([0-9.]+) in long at x = 5\.315 in,", note)
+    assert found and float(found[1]) == pytest.approx(1.18, abs=0.02) and " mm" not in note, note

@@ -483,10 +483,15 @@ def staggered(roots: list[tuple[float, float]]) -> str | None:
     return None
 
 
-def other_parts(protrusions: list[Protrusion], fins: set[int], body_radius: float,
-                warnings: list[str]) -> tuple[LaunchLug, ...]:
-    """Protrusions that are not fins: recorded as lugs/buttons (drag and outline, no lift), each explained.
-    A fin-sized plate whose outline could not be cut is among them, and said to be one."""
+def other_parts(protrusions: list[Protrusion], fins: set[int], body_radius: float, warnings: list[str],
+                fin_sets: tuple = (), unit: str = "mm") -> tuple[LaunchLug, ...]:
+    """Protrusions that are not fins: recorded as lugs/buttons (drag and outline, no lift), each explained, its
+    sizes in the file's ``unit`` (as the mesh's other notes) and its roll from the first fin of ``fin_sets`` (the
+    mesh's roll 0, recognise.turned's) and from the nearest fin (which fin is the first is the mesh's chance: the
+    nearest one the rocket's own; no fins: no roll to give it from). A fin-sized plate whose outline could not be
+    cut is among them, and said to be one."""
+    from ... import units
+    angles = np.concatenate([f.fin_angles() for f in fin_sets]) if fin_sets else np.empty(0)
     out = []
     for i, p in enumerate(protrusions):
         if i in fins:
@@ -495,7 +500,12 @@ def other_parts(protrusions: list[Protrusion], fins: set[int], body_radius: floa
                              outer_diameter=p.height, structure=Structure(density=0.0)))
         what, guess = ("a fin-sized plate whose outline could not be cut", "") if is_fin(p, body_radius) else \
             ("a protrusion that is not a fin", ": a launch lug, rail button or pod?")
-        warnings.append(f"{what} ({p.height * 1000:.1f} mm high, {(p.x1 - p.x0) * 1000:.1f} mm long at x = "
-                        f"{p.x0 * 1000:.1f} mm, roll {math.degrees(p.angle):.0f}°{guess}) is in the mass and the "
+        roll = ""
+        if len(angles):
+            first = round(math.degrees((p.angle - angles[0]) % (2 * math.pi))) % 360   # (359.6° is 0°)
+            nearest = math.degrees(float(np.abs(np.angle(np.exp(1j * (p.angle - angles)))).min()))
+            roll = f", roll {first}°, {nearest:.0f}° from the nearest fin"
+        warnings.append(f"{what} ({units.to(p.height, unit):.3g} {unit} high, {units.to(p.x1 - p.x0, unit):.3g} "
+                        f"{unit} long at x = {units.to(p.x0, unit):.4g} {unit}{roll}{guess}) is in the mass and the "
                         "lateral outline but not in the Barrowman CP")
     return tuple(out)

@@ -317,15 +317,16 @@ def _refuse_far_vertex(corners: np.ndarray, sample: np.ndarray, lo: np.ndarray, 
                                                  "export")
 
 
-def _without(loose: np.ndarray, label: np.ndarray, frame, t: np.ndarray, warnings: list[str], surfaces: bool):
+def _without(loose: np.ndarray, label: np.ndarray, frame, t: np.ndarray, warnings: list[str], surfaces: bool,
+             unit: str):
     """(frame, triangles, their shells, recognition) of the mesh without the shells ``loose``, its x from the
-    nose tip of what is left."""
+    nose tip of what is left (``unit``: the file's)."""
     keep = ~np.isin(label, loose)
     t = t[keep]
     tip = float(t[:, :, 0].min())
     t[:, :, 0] -= np.float32(tip)
     frame = frame.then(np.eye(3), np.array([-tip, 0.0, 0.0]))
-    return frame, t, label[keep], mesh_recognise.recognise(t, warnings, surfaces=surfaces)
+    return frame, t, label[keep], mesh_recognise.recognise(t, warnings, surfaces=surfaces, unit=unit)
 
 
 def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], checked: bool) -> Rocket:
@@ -419,7 +420,8 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
                                                            warnings)
         recognition_notes[0] = len(warnings)
         try:
-            return frame, t, axis_vector, mesh_recognise.recognise(t, warnings, surfaces=not read.watertight)
+            return frame, t, axis_vector, mesh_recognise.recognise(t, warnings, surfaces=not read.watertight,
+                                                                   unit=unit)
         except ValueError as exc:
             raise InputError(file, "", f"cannot recognise a rocket in the mesh: {exc}") from None
     frame, t, axis_vector, rec = recognised(unit)
@@ -461,7 +463,7 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
                                                  warnings)
     if len(loose):   # the rocket's own outline, length and stations, from its nose tip; the loose parts still weighed
         del warnings[recognition_notes[0]:]
-        frame, t, label, rec = _without(loose, label, frame, t, warnings, not read.watertight)
+        frame, t, label, rec = _without(loose, label, frame, t, warnings, not read.watertight, unit)
     if against and kind.what == "fin can":   # not a part: the option turned the rocket round
         kind = dataclasses.replace(kind, reasons=(f"{against} (so, it reads as a fin can with no nose cone ahead)",))
     elif against and kind.kind == "part":    # a nose alone turned round reads as a transition: the option first

@@ -85,9 +85,9 @@ def turned(rec: Recognition, angle: float) -> Recognition:
 
 
 def recognise(tris: np.ndarray, warnings: list[str], stations_count: int = STATIONS,
-              bins: int = ROLL_BINS, surfaces: bool = False) -> Recognition:
+              bins: int = ROLL_BINS, surfaces: bool = False, unit: str = "mm") -> Recognition:
     """``surfaces``: the file was not closed (open, or closed by repair), and may draw fins as single
-    surfaces (``radial_envelope``)."""
+    surfaces (``radial_envelope``); ``unit``: the file's, that the notes of its lugs give sizes in."""
     x_min, x_max = float(tris[:, :, 0].min()), float(tris[:, :, 0].max())
     x = station_grid(x_min, x_max, stations_count)
     st = mesh_sections.stations(tris, x)
@@ -125,7 +125,7 @@ def recognise(tris: np.ndarray, warnings: list[str], stations_count: int = STATI
         pr[gap] = np.interp(px[gap], px[~gap], pr[~gap])
     body = profile_segments(px - x_min, pr, warnings)
     fins, members, staggered, unread = fin_sets(tris, st, radius, prot, piece, warnings)
-    lugs = other_parts(prot, {i for m in members for i in m}, float(radius.max()), warnings)
+    lugs = other_parts(prot, {i for m in members for i in m}, float(radius.max()), warnings, fins, unit)
     _report_pointed_tail(body, fins, warnings)
     _report_tail_tube(body, fins, warnings)
     return Recognition(stations=st, radius=radius, envelope=env, length=length - x_min, body=body, fins=fins,

@@ -225,14 +225,41 @@ def inside_solid(r: Rays, shell: int, solid: np.ndarray) -> float:
 SAMPLES = 60_000       # points spread over the whole surface to measure the gaps between shells
 
 
-def gaps(t: np.ndarray, shell: np.ndarray, which: np.ndarray) -> tuple[np.ndarray, float]:
+def gaps(t: np.ndarray, shell: np.ndarray, which: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(for each shell in ``which``, the distance from it to the nearest other shell, to within the second
-    value: the spacing of the points the surfaces are sampled at, their corners and points spread by area)."""
+    value's (each shell's): the spacing of the points the surfaces are sampled at, their corners and points spread
+    by area). Measured over the whole surface, then again over the triangles that can hold the nearest point
+    alone (within the gap of the shell's box): SAMPLES over a lug and the strip of tube beside it, not over the
+    whole rocket, which left a lug 1 mm off the body within its 2 mm of error."""
     from scipy.spatial import cKDTree
 
     t = np.asarray(t, dtype=np.float64)
     area = 0.5 * np.linalg.norm(np.cross(t[:, 1] - t[:, 0], t[:, 2] - t[:, 0]), axis=1)
     spacing = float(np.sqrt(area.sum() / SAMPLES))
+    points, owner = _samples(t, area, shell, np.arange(len(t)), spacing)
+    out, error = np.full(len(which), np.inf), np.full(len(which), 2.0 * spacing)
+    lo, hi = t.min(axis=1), t.max(axis=1)
+    for k, s in enumerate(which):
+        rest = owner != s
+        if not rest.any():
+            continue
+        out[k] = _nearest(points[~rest], points[rest], cKDTree)
+        own = shell == s
+        box_lo, box_hi = lo[own].min(axis=0) - out[k], hi[own].max(axis=0) + out[k]
+        near = np.flatnonzero(own | (np.all((hi >= box_lo) & (lo <= box_hi), axis=1)))
+        fine = float(np.sqrt(area[near].sum() / SAMPLES))
+        if fine < 0.5 * spacing and not own.all():   # (the nearest point is among them: within the gap of it)
+            local, by = _samples(t, area, shell, near, fine)
+            if (by != s).any():
+                out[k], error[k] = _nearest(local[by == s], local[by != s], cKDTree), 2.0 * fine
+    # a triangle's points are at most about a spacing apart along it: a gap is seen to within that
+    return out, error
+
+
+def _samples(t: np.ndarray, area: np.ndarray, shell: np.ndarray, which: np.ndarray, spacing: float) -> tuple:
+    """(points, their shells) on the triangles ``which``: their corners and points spread by area, about
+    ``spacing`` apart (a seeded draw: the same points every time)."""
+    t, area = t[which], area[which]
     count = np.ceil(area / spacing ** 2).astype(np.int64)
     tri = np.repeat(np.arange(len(t)), count)
     u, v = np.random.default_rng(0).random((2, len(tri)))
@@ -240,14 +267,7 @@ def gaps(t: np.ndarray, shell: np.ndarray, which: np.ndarray) -> tuple[np.ndarra
     u[fold], v[fold] = 1 - u[fold], 1 - v[fold]
     points = np.concatenate([t.reshape(-1, 3), t[tri, 0] + u[:, None] * (t[tri, 1] - t[tri, 0])
                              + v[:, None] * (t[tri, 2] - t[tri, 0])])
-    owner = np.concatenate([np.repeat(shell, 3), shell[tri]])
-    out = np.full(len(which), np.inf)
-    for k, s in enumerate(which):
-        rest = owner != s
-        if rest.any():
-            out[k] = _nearest(points[~rest], points[rest], cKDTree)
-    # a triangle's points are at most about a spacing apart along it: a gap is seen to within that
-    return out, 2.0 * spacing
+    return points, np.concatenate([np.repeat(shell[which], 3), shell[which][tri]])
 
 
 def _nearest(own: np.ndarray, rest: np.ndarray, tree) -> float:
