@@ -156,7 +156,10 @@ def test_analyze_agrees_with_the_stl(run_cli, exported, mesh, fmt):
     if FORMATS[fmt][0] == ".3mf":      # read from the root part, whichever part holds the mesh
         assert got["mesh"]["units_declared"] == ("in" if relation == "inch" else OPTION[MESHES[mesh]])
         assert got["mesh"]["units_inferred"] is False
-    assert not [w for w in got["warnings"] if "unit" not in w and w not in want["warnings"]]
+    # (a note's lengths are in the file's own unit: an inch file's in inches, the STL's in its own)
+    lengths = re.compile(r"\d[\d.,]* (?:in|mm|cm|m)\b")
+    same = {lengths.sub("L", w) for w in want["warnings"]}
+    assert not [w for w in got["warnings"] if "unit" not in w and lengths.sub("L", w) not in same]
 
 
 @pytest.mark.parametrize("mesh", MESHES)
