@@ -246,7 +246,11 @@ def test_sweep_with_two_fins_takes_the_worst_roll_at_each_mach():
 def test_above_the_covered_range_is_an_error_not_an_extrapolation():
     with pytest.raises(ValueError, match="outside 0–3"):
         barrowman(rocket(), 3.5)
+    from windtunnel.analysis import analyze as analyze_core
+    from windtunnel.errors import InputError
     with pytest.raises(ValueError, match="outside 0–3"):
+        analyze_core(rocket(), mach=3.2)
+    with pytest.raises(InputError, match="outside 0–3"):   # the API's, held to --mach's range first
         analyze(rocket(), mach=3.2)
     with pytest.raises(ValueError, match="outside 0–3"):
         mach_sweep(rocket(), np.array([1.0, 4.0]))

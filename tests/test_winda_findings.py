@@ -49,7 +49,7 @@ def test_analyze_and_fly_judge_and_say_the_opening_through_the_air(run_cli, tmp_
     code, out, err = run_cli("analyze", EXAMPLES / "big_vonkarman.toml", "--motor", H50, "--wind", "20 mph")
     row = next(line for line in out.splitlines() if line.strip().startswith("deployment_speed"))
     f = fly(big_h50, Launch(wind=Wind(speed=TWENTY_MPH)), method="rigid")
-    assert "FAIL" in row and f"The recovery deploys at {f.deployment_speed:.1f} m/s through the air" in row, row
+    assert "FAIL" in row and f"The parachute deploys at {f.deployment_speed:.1f} m/s through the air" in row, row
     assert "ready: NO-GO" in out, out
     code, out, err = run_cli("fly", EXAMPLES / "big_vonkarman.toml", "--motor", H50, "--wind", "20 mph")
     lines = out.splitlines()
