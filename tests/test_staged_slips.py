@@ -186,3 +186,17 @@ def test_a_dispersion_of_a_booster_staging_after_apogee_counts_it_no_go(run_cli,
     assert code == 0, err
     data = json.loads(out)
     assert data["summary"]["p_no_go"] == 1.0 and data["summary"]["p_fail"]["staging_2"] == 1.0, data["summary"]
+
+
+def test_a_dispersion_of_a_staging_not_flown_judges_no_sample(run_cli, write_design):
+    # a separation 1 s after the sustainer lights (analyze refuses it): each sample was judged as the stack alone,
+    # "P(no-go) 0.0 %"
+    text = TWO_STAGE.replace('# separation = "upper_ignition"', 'separation = "burnout"\nseparation_delay = 1.0\n#')
+    path = write_design(text)
+    code, _, err = run_cli("analyze", path)
+    assert code == 2 and "not flown" in err
+    code, out, err = run_cli("dispersion", path, "-n", "2", "--workers", "1", "--json")
+    assert code == 0, err
+    data = json.loads(out)
+    assert "p_no_go" not in data["summary"] and data["summary"]["assessed"] == 0, data["summary"]
+    assert all("not flown" in r["error"] and not r.get("ready") for r in data["rows"])

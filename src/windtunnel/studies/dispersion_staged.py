@@ -32,6 +32,7 @@ def run_chunk(stack, launch, u: Uncertainties, items: list[int], options: Disper
 
 def _sample_row(lumped, drags, n_phases: int, events, launch, u: Uncertainties, i: int,
                 options: DispersionOptions) -> dict:
+    from ..errors import NotCovered
     from ..flight.staging import LateStaging, fly_staged
     from .rows import failure
 
@@ -50,6 +51,9 @@ def _sample_row(lumped, drags, n_phases: int, events, launch, u: Uncertainties, 
             staged = fly_staged(phases, dropped, events, day, lambda r: drag_of[id(r)])
         except LateStaging as exc:   # no flight, but analyze's checks say it is no-go (staging_K)
             row.update(assessed_columns(_assess(phases, None, options, day, (exc.name, str(exc)))), error=str(exc))
+            return row
+        except NotCovered as exc:   # a staging not flown (analyze refuses it): not judged, as the stack alone read go
+            row["error"] = str(exc)
             return row
         except ValueError as exc:   # it never leaves the rail: no flight, but analyze's checks say it is no-go
             row.update(grounded(phases[0], options), error=str(exc))
