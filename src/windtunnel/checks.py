@@ -176,7 +176,9 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     ``day``: the launch as the user gave it (a ``flight.rail.Launch``: --wind or a design's [launch] wind, the
     launcher's tilt): the wind and the tilt are then checked against the safety code (launch_rules.py).
     ``late_staging``: (check name, why) of a staged design that stages only after its stack's apogee
-    (``staging.LateStaging``): a no-go, its staged flight not flown."""
+    (``staging.LateStaging``): a no-go, its staged flight not flown (its recovery, then, not assessed)."""
+    if late_staging is not None and not unflown:
+        unflown = "it stages only after the stack's apogee"
     rocket = analysis.rocket
     # A copy to attach the rail exit to: the analysis given stays as it was.
     extras = {**analysis.extras, "summary_lines": list(analysis.extras.get("summary_lines", []))}
@@ -254,7 +256,6 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     return changed(a, checks=tuple(checks), ready=ready)
 
 
-LATE_UNFLOWN = "it stages only after the stack's apogee"   # (assess's ``unflown`` beside a ``late_staging``)
 NOT_FLOWN = {("motor", "not flown"), ("ejection_delay", "not assessed")}   # (check, value): not flown, not timed
 
 

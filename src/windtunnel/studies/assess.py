@@ -71,9 +71,8 @@ def _windy(c: Conditions) -> bool:
 def staged_flight(stack, conditions: Conditions, flown=None):
     """(the staged flight of ``stack``'s pieces in the day's wind and the site's air, None, None) as analyze flies
     it; (None, why, None) when a stage flying or falling alone is not whole: its recovery is then not assessed;
-    (None, why, (check name, its why)) when it stages only after the stack's apogee: a no-go. ``flown``: the
+    (None, None, (check name, its why)) when it stages only after the stack's apogee: a no-go. ``flown``: the
     value of ``staged_steps`` already flown, or the exception it raised (raised here)."""
-    from ..checks import LATE_UNFLOWN
     from ..flight.rigid import drive
     from ..flight.staging import LateStaging, NotWhole
     try:
@@ -85,7 +84,7 @@ def staged_flight(stack, conditions: Conditions, flown=None):
     except NotWhole as exc:
         return None, str(exc), None
     except LateStaging as exc:
-        return None, LATE_UNFLOWN, (exc.name, str(exc))
+        return None, None, (exc.name, str(exc))
 
 
 def staged_steps(stack, conditions: Conditions, checks_only: bool = False):

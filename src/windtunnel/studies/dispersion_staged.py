@@ -88,7 +88,6 @@ def _assess(phases, staged, c: DispersionOptions, day, late=None):
     stages, its margin in the wind, the sample's wind and rail tilt: ``day``), and each upper configuration's margin
     (``phases[n − k]``: stages 1…k). ``late``: (check, why) of a sample that stages after its stack's apogee,
     its staged flight not flown (``staging.LateStaging``)."""
-    from ..checks import LATE_UNFLOWN
     from ..analysis import analyze
     from ..checks import assess
     from ..flight.max_mach import add_max_mach
@@ -101,5 +100,5 @@ def _assess(phases, staged, c: DispersionOptions, day, late=None):
     vehicle = vehicle_of(phases[0], c.atmosphere)
     result = add_max_mach(result, c.rail_length, vehicle=vehicle)
     result = assess(result, rail_length=c.rail_length, wind_limit=c.wind_limit, staged=staged, vehicle=vehicle,
-                    day=day, late_staging=late, unflown=LATE_UNFLOWN if late else None)
+                    day=day, late_staging=late)
     return with_upper_stages(result, n, lambda k: phases[n - k], c)
