@@ -287,6 +287,8 @@ def _fins(fins: FinSet, where: str, file: str, table: str = "fins") -> list[str]
         lines.append(f"cant = {_num(math.degrees(fins.cant))}")
     if fins.section:
         lines.append(f'fin_section = "{fins.section}"')
+    if fins.bevel is not None:
+        lines.append(f"bevel = {_num(fins.bevel * MM)}")
     return lines + _finish(fins.finish) + _structure(fins.structure, where, file)
 
 

@@ -97,7 +97,8 @@ class FinSet:
     cant: float = 0.0           # rad; recorded, not yet used by the aerodynamics
     structure: Structure = Structure()
     finish: str | None = None   # surface finish for skin friction; None: the rocket's
-    section: str | None = None  # edge profile for drag: square | rounded | airfoil; None: the rocket's
+    section: str | None = None  # edge profile for drag: square | rounded | airfoil | wedge; None: the rocket's
+    bevel: float | None = None  # m: a wedge's chordwise length of each sharpened edge; None: a double wedge (diamond)
     drag_given: bool = False     # its drag is in a typed-in C_D (Rocket.drag_overrides): the build-up leaves it out
     # Each fin's roll from the first fin's (the first 0), rad, when they are not evenly spaced (a mesh's fins as
     # found); None: evenly spaced, 2πk/count.
@@ -720,7 +721,7 @@ class Rocket:
     tube_fins: tuple[TubeFinSet, ...] = ()
     pods: tuple[Pod, ...] = ()
     finish: str | None = None        # surface finish for skin friction (flight/drag.py FINISHES)
-    fin_section: str | None = None   # fin edge profile: square | rounded | airfoil
+    fin_section: str | None = None   # fin edge profile: square | rounded | airfoil | wedge
     source: str = ""
     length_unit: str = "m"       # the units the input was written in, for display
     mass_unit: str = "kg"

@@ -296,7 +296,7 @@ def plugged_motor(path: Path, rocket, spec: str | None = None, stage: int | None
               "alone (a stage without one takes the build-up).")
 @click.option("--finish", type=click.Choice(["rough", "unfinished", "regular", "smooth", "polished"]),
               help="Surface finish (skin-friction roughness) [default: the design's finish, else regular].")
-@click.option("--fin-section", type=click.Choice(["square", "rounded", "airfoil"]),
+@click.option("--fin-section", type=click.Choice(["square", "rounded", "airfoil", "wedge"]),
               help="Fin edge profile (leading- and trailing-edge drag) [default: the design's, else rounded].")
 @click.option("--method", type=click.Choice(["rigid", "point", "memo"]), default="rigid", show_default=True,
               help="rigid: pitch and yaw in the wind; point: a point mass whose nose follows its path, in "
@@ -362,7 +362,8 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
             def fly_at(roll=None):
                 return fly(r, launch, drag=drag_for(r), eject=eject, delay=delay, method=method, dt=dt, roll=roll)
             flight = fly_at()
-            return _with_findings(r, launch, flight, eject, _turning_most(r, launch, flight, fly_at))[0]
+            said = _with_findings(r, launch, flight, eject, _turning_most(r, launch, flight, fly_at))[0]
+            return _with_swept_wedges(r, fin_section, said)
 
         def fly_stack(number):
             from .fly_staged import fly_staged_design, with_stack_findings
@@ -437,6 +438,7 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
     except ValueError as exc:
         raise InputError(str(path), "flight", str(exc)) from None
     flight, in_wind = _with_findings(rocket, launch, flight, eject, turned)
+    flight = _with_swept_wedges(rocket, fin_section, flight)
     hand = hand_method(rocket, launch, None if eject == "apogee" else flight.delay)
     if plot_path:
         from ..present.flight_plots import plot_flight
@@ -572,6 +574,14 @@ def _with_flight_checks(rocket, launch, flight, in_wind=None, eject: str | None 
     if made:
         said.append(made[1] + (" (analyze: no-go)" if made[0] else ""))
     return dataclasses.replace(flight, warnings=tuple(said) + tuple(flight.warnings)) if said else flight
+
+
+def _with_swept_wedges(rocket, fin_section, flight):
+    """The flight, with a warning for each wedge fin set whose swept leading edge stays behind the Mach cone
+    (``drag.swept_wedges_said``: its wave drag, and so the apogee's shortfall, likely overstated)."""
+    from ..flight.drag import swept_wedges_said
+    said = swept_wedges_said(rocket, fin_section, flight.max_mach or 0.0)
+    return dataclasses.replace(flight, warnings=tuple(flight.warnings) + tuple(said)) if said else flight
 
 
 def _nominal_cd_said(rocket, flight) -> list[str]:

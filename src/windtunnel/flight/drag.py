@@ -14,6 +14,9 @@ written up in the OpenRocket technical documentation (Niskanen 2013, §3.4), ter
 - stagnation 0.85 (1 + M²/4 + M⁴/40) on blunt forward faces (Niskanen eq. 3.90);
 - fin leading edge: rounded (1 − M²)^−0.417 − 1, square = stagnation, × cos² of the LE sweep; trailing
   edge: square = base drag, rounded = half of it, airfoil none (Niskanen eq. 3.89, 3.92);
+- a sharp fin section, ``wedge`` (not OpenRocket's), no edge drag but the thickness wave drag past Mach 0.9
+  (``drag_mach.wedge_wave``): a double wedge's 4 τ²/β on the planform, τ = t/c̄ over the mean chord c̄ = S/span,
+  or with bevels of chordwise length a and a flat between (τ²/β)(c̄/a + c̄/a) (``_bevel``);
 - each body segment and fin set with its own finish (roughness), each fin set with its own edge profile
   (OpenRocket BarrowmanCalculator: a Cf per component); the laminar and transitional C_f only when every part
   is polished, our choice: OpenRocket's laminar branch hangs on Rocket.perfectFinish, which no .ork file or
@@ -47,7 +50,8 @@ from .drag_mach import MAX_MACH
 # Surface roughness heights R_s, m (OpenRocket's finishes; Niskanen Table 3.2).
 FINISHES = {"rough": 500e-6, "unfinished": 150e-6, "regular": 60e-6, "smooth": 20e-6, "polished": 2e-6}
 DEFAULT_FINISH = "regular"
-FIN_SECTIONS = ("square", "rounded", "airfoil")
+FIN_SECTIONS = ("square", "rounded", "airfoil", "wedge")   # OpenRocket's three, and a sharp double wedge
+ROUNDED_LE = ("rounded", "airfoil")   # the sections whose leading edge is rounded (Niskanen eq. 3.92)
 DEFAULT_FIN_SECTION = "rounded"   # sanded balsa or plywood: rounded leading edge, rounded trailing edge
 MACH_LIMIT = drag_mach.ONSET      # the subsonic build-up holds to about here; drag_mach.py above it
 
@@ -128,13 +132,13 @@ def _turbulent_cf(reynolds: float, mach: float, roughness: float, length: float)
                0.032 * (roughness / length) ** 0.2 * drag_mach.roughness_compressibility(mach))
 
 
-def mach_terms(m: float, rounded_edges: bool = True) -> tuple[float, float, float, float, float]:
+def mach_terms(m: float, rounded_edges: bool = True) -> tuple[float, float, float, float, float, float]:
     """What ``DragModel.cd`` takes of the Mach number alone, the same for every model: the stagnation and base C_D,
     the turbulent and roughness-limited C_f's compressibility factors, a rounded leading edge's C_D (0.0 without
-    ``rounded_edges``: no model's edges need it)."""
+    ``rounded_edges``: no model's edges need it), a double wedge's wave drag over its τ² (``wedge_wave``)."""
     turbulent, rough_factor = drag_mach.friction_compressibility(m)
     return (drag_mach.stagnation_scalar(m), base_cd(m), turbulent, rough_factor,
-            drag_mach.rounded_le_cd(m) if rounded_edges else 0.0)
+            drag_mach.rounded_le_cd(m) if rounded_edges else 0.0, drag_mach.wedge_wave(m))
 
 
 def reynolds_cf(reynolds: float) -> float:
@@ -279,7 +283,7 @@ class _Constants:
     laminar_possible: bool   # every part polished: skin_friction's laminar and transitional branches apply
     friction: tuple          # (0.032 (R_s/L)^0.2, wetted area) per finish group: the roughness-limited C_f
     lugs: tuple              # (annulus m², has a bore, bore d/L, ε/(3.7 d), l/d × bore area m²) per lug
-    rounded_edges: bool = False   # some fin edges not square: the rounded leading edge's C_D is needed
+    rounded_edges: bool = False   # some fin edges rounded (ROUNDED_LE): the rounded leading edge's C_D is needed
 
 
 @dataclass(frozen=True)
@@ -294,7 +298,8 @@ class DragModel:
     stagnation_area: float   # blunt forward faces, m²
     base_area: float         # aft end, steps down and short boattails (weighted), m²
     friction: tuple = ()     # (roughness, wetted area) per finish; body × (1 + 1/(2 f_B)), fins × (1 + 2t/c̄)
-    fin_edges: tuple = ()    # (section, Σ N·span·t·cos²Γ_LE, Σ N·span·t) per edge profile, m²
+    fin_edges: tuple = ()    # (section, Σ N·span·t·cos²Γ_LE, Σ N·span·t) per edge profile, m²; for a ``wedge``
+    #                          (its wave drag over wedge_wave's 4/β: Σ N·t²·span/(2a), a ``_bevel``'s; 0.0)
     lugs: tuple = ()         # (LaunchLug, bore roughness) per launch lug
     buttons: tuple = ()      # LaunchLug of kind "button" per rail button
     wet_body: float = 0.0    # body wetted area × (1 + 1/(2 f_B)), m² (all finishes)
@@ -333,19 +338,22 @@ class DragModel:
 
     @property
     def fin_le_area(self) -> float:
-        return sum(le for _, le, _ in self.fin_edges)
+        """The blunt (square or rounded) leading edges' area, Σ N·span·t·cos²Γ_LE, m²."""
+        return sum(le for section, le, _ in self.fin_edges if section != "wedge")
 
     @property
     def fin_te_area(self) -> float:
-        return sum(te for _, _, te in self.fin_edges)
+        return sum(te for section, _, te in self.fin_edges if section != "wedge")
 
     def _edges(self, m: float) -> float:
-        """Σ (leading-edge + trailing-edge drag) × area over the fin edge profiles, m² (Niskanen eq. 3.89, 3.92)."""
+        """Σ (leading-edge + trailing-edge drag) × area over the fin edge profiles, m² (Niskanen eq. 3.89, 3.92),
+        and a double wedge's wave drag (``drag_mach.wedge_wave``)."""
         stag, base = stagnation_cd(m), base_cd(m)
-        rounded_le = drag_mach.rounded_le_cd(m)
+        rounded_le, wave = drag_mach.rounded_le_cd(m), drag_mach.wedge_wave(m)
         out = 0.0
         for section, le_area, te_area in self.fin_edges:
-            le, te = {"square": (stag, base), "rounded": (rounded_le, base / 2.0)}.get(section, (rounded_le, 0.0))
+            le, te = {"square": (stag, base), "rounded": (rounded_le, base / 2.0),
+                      "wedge": (wave, 0.0)}.get(section, (rounded_le, 0.0))
             out += le * le_area + te * te_area
         return out
 
@@ -376,7 +384,7 @@ class DragModel:
         """``cd`` at Mach ``m`` (≤ ``MAX_MACH``) given what every model takes of ``m`` and of ``reynolds`` alike,
         ``mach_terms(m)`` and ``reynolds_cf(reynolds)``: a drag table's grid corners, the same in every table,
         have them worked out once (flight/body.py)."""
-        stag, base, turbulent, rough_factor, rounded_le = terms
+        stag, base, turbulent, rough_factor, rounded_le, wave = terms
         k = self._constants
         if k.laminar_possible:
             friction = friction_cd_area(self.friction, reynolds, m, self.length)
@@ -393,6 +401,8 @@ class DragModel:
                     out += stag * le_area + base * te_area
                 elif section == "rounded":
                     out += rounded_le * le_area + base / 2.0 * te_area
+                elif section == "wedge":                    # sharp edges: the thickness's wave drag alone
+                    out += wave * le_area
                 else:                                       # airfoil: no trailing-edge base drag
                     out += rounded_le * le_area
         if k.lugs:
@@ -423,7 +433,7 @@ class DragModel:
                          roughness / (3.7 * d) if bore > 1e-12 else 0.0,
                          lug.length / d * bore if bore > 1e-12 else 0.0))
         return _Constants(laminar_possible=polished, friction=friction, lugs=tuple(lugs),
-                          rounded_edges=any(section != "square" for section, _, _ in self.fin_edges))
+                          rounded_edges=any(section in ROUNDED_LE for section, _, _ in self.fin_edges))
 
     def cd_array(self, mach, reynolds) -> np.ndarray:
         """``cd`` for arrays of Mach and Reynolds numbers (a flight's samples); the same formulas."""
@@ -640,7 +650,9 @@ def _surface(seg) -> tuple[float, float]:
 
 def _fin_areas(fin_sets, finish_of, section_of, wet: dict, edges: dict, count: int) -> list[str]:
     """Add fin sets' wetted areas × (1 + 2t/c̄) to ``wet`` by finish and their edge areas (N·span·t·cos²Γ_LE,
-    N·span·t) to ``edges`` by section, × ``count``; returns their sections."""
+    N·span·t) to ``edges`` by section, × ``count``; a ``wedge``'s wave drag's area instead, N·t²·span/(2a) with a
+    its bevel (``_bevel``; a double wedge's N·S·τ², τ = t/c̄ over the mean chord c̄ = S/span); returns their
+    sections."""
     sections = []
     for fins in fin_sets:
         pf = geometry.fin_planform(fins)
@@ -650,9 +662,41 @@ def _fin_areas(fin_sets, finish_of, section_of, wet: dict, edges: dict, count: i
         section = section_of(fins)
         sections.append(section)
         le_te = edges.setdefault(section, [0.0, 0.0])
+        if section == "wedge":
+            le_te[0] += edge * fins.thickness / (2.0 * _bevel(fins, pf)) if pf.area > 0 else 0.0
+            continue
         le_te[0] += edge * _le_sweep_cos2(fins.planform)
         le_te[1] += edge
     return sections
+
+
+def _bevel(fins, pf) -> float:
+    """The chordwise length a of each sharpened edge of a wedge section over the mean chord c̄ = S/span: its
+    ``bevel``, at most c̄/2 (a double wedge, whose faces meet at mid-chord). Ackeret's wave drag of a section with
+    bevels a and a flat between is (τ²/β)(c/a + c/a) on its chord c (each face's pressure 2θ/β, θ = t/2a), the
+    double wedge's 4τ²/β where a = c/2: on a fin, N·(4/β)·t²·span/(2a)."""
+    half = 0.5 * pf.area / pf.span
+    return half if fins.bevel is None else min(fins.bevel, half)
+
+
+def swept_wedges_said(rocket: Rocket, fin_section: str | None, max_mach: float) -> list[str]:
+    """A warning for each fin set of ``wedge`` section (``fin_section``: the command line's, over the parts') whose
+    leading edge stays behind the Mach cone in a flight that passes Mach 0.9 (M cos Λ < 1 at ``max_mach``, Λ its
+    span-averaged LE sweep): its wave drag is taken as an unswept fin's (Ackeret's), where a swept wing's by the
+    sweep principle is less (none from the flow normal to the edge; R. T. Jones, NACA Report 863, 1947)."""
+    said = []
+    for fins in _built(rocket.fins + tuple(f for p in rocket.pods for f in p.fins)):
+        section = fin_section or fins.section or rocket.fin_section or DEFAULT_FIN_SECTION
+        if section != "wedge" or not 0.9 < max_mach:
+            continue
+        cos_le = math.sqrt(_le_sweep_cos2(fins.planform))
+        if max_mach * cos_le < 1.0:
+            sweep = math.degrees(math.acos(cos_le))
+            said.append(f"{fins.name}: a wedge section whose {sweep:.0f}° leading edge stays behind the Mach cone to "
+                        f"this flight's Mach {max_mach:.2f} (M cos Λ ≤ {max_mach * cos_le:.2f}): its wave drag is "
+                        "taken as an unswept fin's, likely more than its own, so the apogee is likely low (with no "
+                        "wave drag at all, its upper bound, it flies higher)")
+    return said
 
 
 def _described(names: list[str], default: str) -> str:

@@ -8,6 +8,11 @@ OpenRocket's build-up (Niskanen, OpenRocket technical documentation 2013, §3.4;
 - base drag 0.12 + 0.13 M² (M ≤ 1), 0.25/M (M > 1) (Niskanen eq. 3.94);
 - rounded fin leading edges (1 − M²)^−0.417 − 1 (M < 0.9), 1 − 1.785 (M − 0.9) (0.9–1),
   1.214 − 0.502/M² + 0.1095/M⁴ (M ≥ 1) (Niskanen eq. 3.92);
+- sharp (double-wedge) fin sections, not OpenRocket's: no leading-edge pressure drag subsonic (Hoerner,
+  Fluid-Dynamic Drag 1965: a sharp edge at zero lift has none; the section's thickness drag is the
+  friction's 1 + 2t/c̄), and the linearised supersonic wave drag of a symmetric double wedge, 4 τ²/β on the
+  planform, β = √(M² − 1) (Ackeret 1925's linearised thin-airfoil theory), blended linearly
+  over M 0.9–1.1 from none to its M 1.1 value as the friction's compressibility is (``wedge_wave``);
 - skin-friction compressibility: × (1 − 0.1 M²) subsonic, × (1 + 0.15 M²)^−0.58 turbulent and
   × (1 + 0.18 M²)^−1 roughness-limited supersonic (Niskanen eq. 3.83–3.84), blended linearly over M 0.9–1.1
   (OpenRocket blends the roughness-limited factor there; blending both keeps C_D continuous);
@@ -98,6 +103,16 @@ def rounded_le_cd(mach: float) -> float:
         return 1.0 - 1.785 * (mach - 0.9)
     m2 = mach * mach
     return 1.214 - 0.502 / m2 + 0.1095 / (m2 * m2)
+
+
+def wedge_wave(mach: float) -> float:
+    """The wave drag of a symmetric double-wedge fin section over its τ² (its C_D on the planform = τ² × this):
+    none to M 0.9, Ackeret's 4/β from M 1.1 (β = √(M² − 1)), linear between (``_blend``: linear theory has
+    no transonic answer, its 4/β growing without bound at M 1)."""
+    if mach <= 0.9:
+        return 0.0
+    top = max(mach, 1.1)
+    return _blend(mach, 0.0, 4.0 / math.sqrt(top * top - 1.0))
 
 
 def _blend(mach: float, subsonic: float, supersonic: float) -> float:

@@ -108,7 +108,8 @@ class DragRows:
             friction + base * self.base_area)
         if self.sections:
             rounded_le = _rounded_le(m, m2, top, least) if self.rounded else 0.0
-            out = self._with_edges(out, stag, base, rounded_le)
+            wave = _wedge_wave(m, top) if "wedge" in self.sections else 0.0
+            out = self._with_edges(out, stag, base, rounded_le, wave)
         if self.bores:
             lug_pressure = 0.7 * (stag + base)
             for bore, (annulus, re_scale, eps, darcy) in zip(self.bores, lug_parts):
@@ -150,13 +151,16 @@ class DragRows:
         cd = out / self.reference_area + nose
         return (cd + self.given if self.any_given else cd), bad
 
-    def _with_edges(self, out, stag, base, rounded_le):
-        """``out`` plus the fin edges' C_D × area, each edge profile's in order (Niskanen eq. 3.89, 3.92)."""
+    def _with_edges(self, out, stag, base, rounded_le, wave):
+        """``out`` plus the fin edges' C_D × area, each edge profile's in order (Niskanen eq. 3.89, 3.92; a double
+        wedge's wave drag, ``drag_mach.wedge_wave``)."""
         for section, (le_area, te_area) in zip(self.sections, self.parts[1]):
             if section == "square":
                 out = out + (stag * le_area + base * te_area)
             elif section == "rounded":
                 out = out + (rounded_le * le_area + base / 2.0 * te_area)
+            elif section == "wedge":
+                out = out + wave * le_area
             else:                                       # airfoil: no trailing-edge base drag
                 out = out + rounded_le * le_area
         return out
@@ -167,7 +171,7 @@ class DragRows:
         array; a number: any Mach to ``MAX_MACH``), ``reynolds``, the ``terms`` and ``cf_reynolds`` numbers (a drag
         table's grid corner, the same for every row) or arrays over the rows. Rows of a nose of unknown wave drag
         past ``MACH_LIMIT`` are not covered (``DragModel.nose_cd`` raises there)."""
-        stag, base, turbulent, rough_factor, rounded_le = terms
+        stag, base, turbulent, rough_factor, rounded_le, wave = terms
         cf = cf_reynolds * turbulent
         friction_parts, _, lug_parts = self.parts
         friction = 0.0
@@ -175,7 +179,7 @@ class DragRows:
             limit = rough * rough_factor
             friction = friction + np.where(limit > cf, limit, cf) * area   # max(cf, limit) × area
         out = friction + stag * self.stagnation_area + base * self.base_area
-        out = self._with_edges(out, stag, base, rounded_le)
+        out = self._with_edges(out, stag, base, rounded_le, wave)
         if self.bores:
             lug_pressure = 0.7 * (stag + base)
             for bore, (annulus, re_scale, eps, darcy) in zip(self.bores, lug_parts):
@@ -203,7 +207,8 @@ def subsonic_terms(m: np.ndarray, reynolds: np.ndarray, rounded_edges: bool) -> 
     ml = m.tolist()
     subsonic = 1.0 - 0.1 * np.array([x ** 2 for x in ml])   # friction_compressibility: both factors
     rounded_le = np.array([(1.0 - x * x) ** -0.417 for x in ml]) - 1.0 if rounded_edges else 0.0
-    terms = (0.85 * (1.0 + m2 / 4.0 + m2 * m2 / 40.0), 0.12 + 0.13 * m * m, subsonic, subsonic, rounded_le)
+    # (no wave drag below Mach 0.9: drag_mach.wedge_wave)
+    terms = (0.85 * (1.0 + m2 / 4.0 + m2 * m2 / 40.0), 0.12 + 0.13 * m * m, subsonic, subsonic, rounded_le, 0.0)
     return terms, np.array(list(map(reynolds_cf, reynolds.tolist())))
 
 
@@ -290,6 +295,19 @@ def _compressibility(m, m2, top, least):
             out = np.where(above, supersonic, out)
         return out if below is None else np.where(below, subsonic, out)
     return blend((1.0 + 0.15 * high) ** -0.58), blend(1.0 / (1.0 + 0.18 * high))
+
+
+def _wedge_wave(m, top):
+    """``drag_mach.wedge_wave`` on an array: none to M 0.9, 4/β from 1.1, linear between (its ``_blend``'s
+    operations elementwise); every row's 0.0 where none passes 0.9."""
+    if top <= 0.9:   # (a NaN top, a row of NaN Mach among them: each row's own below)
+        return 0.0
+    high = np.maximum(m, 1.1)
+    with np.errstate(invalid="ignore"):
+        supersonic = 4.0 / np.sqrt(high * high - 1.0)
+    w = (m - 0.9) / 0.2
+    out = np.where(m >= 1.1, supersonic, (1.0 - w) * 0.0 + w * supersonic)
+    return np.where(m <= 0.9, 0.0, out)
 
 
 def _rounded_le(m, m2, top, least):

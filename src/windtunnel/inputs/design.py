@@ -26,13 +26,16 @@ from .delay_beside import DESIGN, plugged_beside, plugged_word
 TOP_KEYS = {"name", "units", "component", "fins", "mass", "motor", "recovery", "lug", "finish", "fin_section",
             "tube_fins", "pod", "incomplete", "launch", "stage"}
 FINISHES = ["rough", "unfinished", "regular", "smooth", "polished"]   # flight/drag.py roughness heights
-FIN_SECTIONS = ["square", "rounded", "airfoil"]
+FIN_SECTIONS = ["square", "rounded", "airfoil", "wedge"]   # drag.FIN_SECTIONS (imported lazily there)
+# other names a flyer gives a sharp section: answered with "did you mean 'wedge'?"
+SECTION_SPELLINGS = {name: "wedge" for name in ("diamond", "double wedge", "double-wedge", "sharp", "sharpened",
+                                                 "bevelled", "beveled", "bevel", "chamfered", "hexagonal")}
 WIND_PROFILES = ["power", "log", "uniform"]                          # flight/wind.py PROFILES
 SWEEP_ANGLE = 80.0   # degrees: a trapezoidal fin's sweep angle below it (tan 80° puts the tip 5.7 spans aft)
 COMPONENT_KEYS = {"kind", "name", "shape", "length", "diameter", "fore_diameter", "aft_diameter", "parameter",
                   "thickness", "solid", "material", "density", "mass", "cg", "finish"}
 FIN_KEYS = {"kind", "name", "count", "root_chord", "tip_chord", "span", "sweep", "thickness", "material",
-            "density", "position", "points", "mass", "cg", "roll", "cant", "finish", "fin_section"}
+            "density", "position", "points", "mass", "cg", "roll", "cant", "finish", "fin_section", "bevel"}
 MASS_KEYS = {"name", "mass", "position", "inertia"}
 MOTOR_KEYS = {"file", "designation", "manufacturer", "position", "delay", "digest", "mount_diameter", "mount_length"}
 RECOVERY_KEYS = {"kind", "diameter", "cd", "length", "width", "deploy", "deploy_altitude", "deploy_delay"}
@@ -61,7 +64,7 @@ DEFAULT_KIND = {"fins": "trapezoidal", "recovery": "parachute", "lug": "lug"}
 BARE_KIND = {**dict.fromkeys(("length", "diameter", "fore_diameter", "aft_diameter", "thickness", "cg", "root_chord",
                               "tip_chord", "span", "sweep", "position", "offset", "inner_diameter", "height", "width",
                               "mount_diameter", "mount_length", "deploy_altitude", "rail_length", "wind_height",
-                              "site_altitude"),
+                              "site_altitude", "bevel"),
                              "length"),
              "mass": "mass", **dict.fromkeys(("roll", "cant", "rail_angle", "rail_bearing", "wind_from"), "angle"),
              "wind": "speed"}
@@ -571,7 +574,7 @@ def from_dict(data: dict, file: str = "<design>", base: Path = Path("."), stage:
         raise
     return Rocket(name=name, body=tuple(body), **placed,
                   finish=top.text("finish", choices=FINISHES),
-                  fin_section=top.text("fin_section", choices=FIN_SECTIONS),
+                  fin_section=top.text("fin_section", choices=FIN_SECTIONS, spellings=SECTION_SPELLINGS),
                   source=file, length_unit=length_unit, mass_unit=mass_unit,
                   # (once each: an exported design lists the reasons its own parts give again, a pod's place)
                   incomplete=tuple(dict.fromkeys(_incomplete(data, file) + overlapping + _nose_alone(body, placed))))
@@ -620,6 +623,11 @@ def parts_sized(data: dict, table, base: Path, partial: Rocket, file: str, where
     both, means every number was written in another unit."""
     top = data if top is None else top
     metres = in_metres_unsaid(top)
+    bevelled = _bevelled(data, where)
+    if bevelled:   # (the file's own section read first: a misspelt one is answered as such)
+        section = _Table(top, "", file, TOP_KEYS, "m", "kg").text("fin_section", choices=FIN_SECTIONS,
+                                                                   spellings=SECTION_SPELLINGS)
+        _bevels_on_wedges(bevelled, section, file)
     try:
         placed = parts(data, table, base, partial, file, where)
     except InputError:   # a part refused in a rocket read in the wrong unit: the unit is the slip
@@ -629,6 +637,26 @@ def parts_sized(data: dict, table, base: Path, partial: Rocket, file: str, where
     if metres:
         _units_unsaid(top, file, partial.body, placed["motor"])
     return placed
+
+
+def _bevelled(data: dict, where: str) -> list[tuple[str, dict]]:
+    """(its name, its table) of each ``[[fins]]`` table on the body or a pod of ``data`` that gives a ``bevel``."""
+    def arrays(table, name):
+        raw = table.get(name) if isinstance(table, dict) else None
+        return list(enumerate(raw)) if isinstance(raw, list) else []
+    found = [(f"{where}fins[{i}]", f) for i, f in arrays(data, "fins")]
+    found += [(f"{where}pod[{k}].fins[{i}]", f) for k, pod in arrays(data, "pod") for i, f in arrays(pod, "fins")]
+    return [(name, f) for name, f in found if isinstance(f, dict) and "bevel" in f]
+
+
+def _bevels_on_wedges(bevelled: list, section: str | None, file: str) -> None:
+    """A fin set's ``bevel`` (the chordwise length of a sharpened edge) where its section, the file's ``section``
+    (its own is answered by ``_fins``), is not a wedge: the drag would leave the bevel out unsaid."""
+    for name, fins in bevelled:
+        if "fin_section" not in fins and section != "wedge":
+            raise InputError(file, f"{name}.bevel", f"a bevel is a wedge section's, and these fins' section is the "
+                             f"design's {section or 'rounded (the default)'}: give fin_section = \"wedge\" (or "
+                             "leave the bevel out)")
 
 
 def _units_unsaid(data: dict, file: str, body, motor=None) -> None:
@@ -864,10 +892,29 @@ def _fins(t: _Table, rocket: Rocket, pod_aft: float | None = None, rocket_length
         raise t.error("position", "the fin root is not on the body")
     aft = root_te if kind == "elliptical" else max(x for x, _ in planform)   # (a swept tip may pass the root's end)
     structure = t.structure(solid_default=True, extent=(x_le + fore, x_le + aft))
+    section = t.text("fin_section", choices=FIN_SECTIONS, spellings=SECTION_SPELLINGS)
     return FinSet(name=t.text("name", f"{count} {kind} fins"), count=count, planform=planform,
                   x_root_le=x_le, thickness=thickness, body_radius=body_radius, kind=kind,
                   roll=t.angle("roll"), cant=t.angle("cant", "cant"), structure=structure,
-                  finish=t.text("finish", choices=FINISHES), section=t.text("fin_section", choices=FIN_SECTIONS))
+                  finish=t.text("finish", choices=FINISHES), section=section,
+                  bevel=_bevel(t, section, root_te))
+
+
+def _bevel(t: _Table, section: str | None, root: float) -> float | None:
+    """A wedge section's ``bevel``: the chordwise length of each sharpened edge, a flat between them; none, a
+    double wedge (diamond) thickest at mid-chord. Two bevels longer together than the root chord cannot be cut."""
+    bevel = t.length("bevel", positive=True)
+    if bevel is None:
+        return None
+    if section not in (None, "wedge"):
+        raise t.error("bevel", f"a bevel is a wedge section's, and these fins' fin_section is {section}: give "
+                               'fin_section = "wedge" (or leave the bevel out)')
+    if bevel > root / 2 + 1e-12:
+        u = t.length_unit
+        raise t.error("bevel", f"the two {units.to(bevel, u):.4g} {u} bevels are longer than the "
+                               f"{units.to(root, u):.4g} {u} root chord: leave the bevel out for a double wedge "
+                               "(diamond), thickest at mid-chord")
+    return bevel
 
 
 def _whole(raw) -> int | None:

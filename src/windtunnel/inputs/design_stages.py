@@ -236,7 +236,8 @@ def _common(data: dict, file: str) -> dict:
     top = design._Table(data, "", file, design.TOP_KEYS, "m", "kg")
     _, length_unit, mass_unit = design._tables(data, file)
     return dict(finish=top.text("finish", choices=design.FINISHES),
-                fin_section=top.text("fin_section", choices=design.FIN_SECTIONS), source=file,
+                fin_section=top.text("fin_section", choices=design.FIN_SECTIONS,
+                                     spellings=design.SECTION_SPELLINGS), source=file,
                 length_unit=length_unit, mass_unit=mass_unit, incomplete=design._incomplete(data, file))
 
 
