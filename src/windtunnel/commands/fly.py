@@ -297,7 +297,8 @@ def plugged_motor(path: Path, rocket, spec: str | None = None, stage: int | None
 @click.option("--finish", type=click.Choice(["rough", "unfinished", "regular", "smooth", "polished"]),
               help="Surface finish (skin-friction roughness) [default: the design's finish, else regular].")
 @click.option("--fin-section", type=click.Choice(["square", "rounded", "airfoil", "wedge"]),
-              help="Fin edge profile (leading- and trailing-edge drag) [default: the design's, else rounded].")
+              help="Fin edge profile (leading- and trailing-edge drag; wedge: sharp edges, a thin wing's wave drag "
+              "past Mach 1) [default: the design's, else rounded].")
 @click.option("--method", type=click.Choice(["rigid", "point", "memo"]), default="rigid", show_default=True,
               help="rigid: pitch and yaw in the wind; point: a point mass whose nose follows its path, in "
                    "still air; memo: the memo's fixed-step recipe (eqs. 29–35).")
@@ -391,7 +392,8 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
         stack, staged = staged_cmd.fly_staged_design(design, inputs, motor_spec, launch, build_up, eject, delay,
                                                      method, cds, plugged)[1:]
         staged, in_wind = staged_cmd.with_stack_findings(stack, launch, staged)
-        staged = dataclasses.replace(staged, flight=_with_launch_rules(stack, launch, staged.flight))
+        staged = dataclasses.replace(staged, flight=_with_swept_wedges(
+            stack, fin_section, _with_launch_rules(stack, launch, staged.flight)))
         check_outputs(input_files(path, stack), plot=plot_path)
         if plot_path:
             from ..present.staged_plot import plot_staged
