@@ -217,3 +217,19 @@ def test_the_swept_wedge_warning_names_the_sweep_and_holds_its_peace_where_the_e
     assert drag.swept_wedges_said(swept, None, 0.85) == []         # no wave drag charged below Mach 0.9
     assert drag.swept_wedges_said(swept, "rounded", 1.05) == []    # --fin-section over the fins' own
     assert len(drag.swept_wedges_said(rocket(), "wedge", 1.05)) == 1
+
+
+def test_a_wedge_s_mass_from_its_material_is_said_to_be_the_flat_plate_s():
+    from windtunnel.plausibility import review
+
+    def said(r):
+        return [f.message for f in review(r) if "wedge section whose mass" in f.message]
+    assert said(rocket("rounded")) == [] and said(rocket(top_section="rounded")) == []
+    diamond = said(rocket(top_section="wedge"))
+    assert len(diamond) == 1 and "a double wedge leaves about 50%" in diamond[0]
+    # 9 mm bevels on the 45 mm mean chord cut 9/45 away: 80 % left
+    assert "their bevels leave about 80%" in said(rocket("wedge", bevel=0.009))[0]
+    assert said(from_dict({**tomllib.loads(GOOD), "fin_section": "wedge"}))   # GOOD's fins from their balsa: said
+    data = tomllib.loads(GOOD)   # weighed: not
+    data["fins"][0].update(fin_section="wedge", mass=6)
+    assert said(from_dict(data)) == []

@@ -1208,7 +1208,20 @@ def _fin_set(rocket: Rocket, f, body: tuple[BodySegment, ...], aft: float, label
     elif overhang > 1e-6:
         out.append(Finding("fins", "info", f.name, "", f"the swept tips of {label} reach "
                            f"{_text(rocket, overhang)} behind the aft end{of} (counted in the CP and the outline)"))
-    return out
+    return out + _wedge_mass(rocket, f, label)
+
+
+def _wedge_mass(rocket: Rocket, f, label: str) -> list[Finding]:
+    """A design's wedge fins (sharpened edges) whose mass is their material's: the flat plate's, as for every
+    section in a design file, where the bevels cut 1 − a/c̄ of it away (a double wedge, a = c̄/2: half)."""
+    if (f.section or rocket.fin_section) != "wedge" or f.structure.mass is not None or rocket.mesh is not None \
+            or not f.span > 0:
+        return []
+    half = 0.5 * geometry.fin_planform(f).area / f.span   # the mean chord's half: drag._bevel's cap
+    cut = 0.5 if f.bevel is None or f.bevel >= half else f.bevel / (2.0 * half)
+    shape = "a double wedge leaves" if cut == 0.5 else "their bevels leave"
+    return [Finding("fins", "info", f.name, "", f"{label} are a wedge section whose mass is taken as the flat "
+                    f"plate's, where {shape} about {1.0 - cut:.0%} of it: give their weighed mass")]
 
 
 def fin_thickness_slip(number: float, unit: str, root_chord: float) -> str | None:
