@@ -56,8 +56,8 @@ def test_a_flight_in_the_wind_says_where_it_lands_beside_the_field(run_cli):
     code, out, err = run_cli("fly", path, "--wind", "5", "--json")
     assert code == 0, err
     distance = json.loads(out)["flight"]["landing_distance"]
-    assert f"in the 5.0 m/s wind it lands {distance:.0f} m from the pad" in row["message"]
-    assert ("beyond half that side" in row["message"]) is (distance > row["value"] / 2)
+    assert f"in the 5.0 m/s wind it lands {distance:.0f} m from the pad".lower() in row["message"].lower()
+    assert ("beyond half" in row["message"]) is (distance > row["value"] / 2)
 
 
 def _classified(designation: str, impulse: float, launch_mass: float, propellant: float = 0.1, burn: float = 1.0):

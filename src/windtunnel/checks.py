@@ -1546,7 +1546,8 @@ def _safety_code(a) -> list[Check]:
 def _launch_site(a, flight) -> list[Check]:
     """The smallest side of the launch site the safety code asks for (launch_site.py), by every motor's total
     installed impulse and the class ``_safety_code`` found; half the ``flight``'s apogee for a high-power rocket, and
-    where a flight in a wind lands. Information: the field is not known here. None without a motor."""
+    where a flight in a wind lands. Information (the field is not known here), a warning where that flight lands
+    beyond half the side from the pad: off a field of that size. None without a motor."""
     from .launch_site import launch_site
     found = _class_of(a.rocket, _lift_off_mass(a))
     apogee = flight.apogee.altitude if flight is not None else None
@@ -1555,7 +1556,8 @@ def _launch_site(a, flight) -> list[Check]:
     if site is None:
         return []
     shown = f"{site.feet:,.0f} ft" if site.feet is not None else "not known"
-    return [Check("launch_site", "info", shown, "smallest side", site.metres, None, "m", site.sentence)]
+    return [Check("launch_site", "warn" if site.beyond else "info", shown, "smallest side", site.metres, None, "m",
+                  site.sentence)]
 
 
 def liftoff_weight(rocket, launch_mass: float | None) -> Check | None:

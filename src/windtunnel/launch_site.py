@@ -11,7 +11,9 @@ motor it carries: a cluster's, every stage's, side boosters') and its class (``s
   is flown, is the least that rule allows it; "or 1000 feet for rockets with a combined total impulse of less than
   160 N-sec, a total liftoff weight of less than 1500 grams, and a maximum expected altitude of less than 610
   meters" (a high-power rocket by its propellant or thrust alone), its impulse a certified G's at most.
-The field itself is not known here: the figure is information for the range safety officer, not a check passed.
+The field itself is not known here: the figure is information for the range safety officer, not a check passed; a
+flight in the wind that lands beyond half that side from the pad (standing at the field's middle) lands off such a
+field, which is a warning.
 """
 from __future__ import annotations
 
@@ -31,6 +33,7 @@ SMALL_HIGH_POWER = (160.0, 1.5, 610.0, 1000)   # N·s, kg, m apogee: under all t
 class Site(NamedTuple):
     feet: float | None      # the smallest side asked for, ft (None: not known, or past the tables)
     sentence: str           # what it rests on, for the range safety officer
+    beyond: bool = False    # a flight in the wind lands farther from the pad than half that side: off such a field
 
     @property
     def metres(self) -> float | None:
@@ -49,6 +52,21 @@ def launch_site(found, apogee: float | None = None, landing: tuple[float, float]
     """The launch site ``found`` (a ``safety_code.Classification``) asks for: ``apogee`` the flight's, m above the
     site (None: not flown); ``landing`` (m from the pad, the wind's m/s) where a flight in a wind lands. None: no
     motor."""
+    site = _asked(found, apogee)
+    if site is None or site.feet is None or landing is None:
+        return site
+    distance, wind = landing
+    half = site.feet * FOOT / 2   # the pad at the field's middle: half its smallest side to the edge
+    where = f"in the {wind:.1f} m/s wind it lands {distance:.0f} m from the pad"
+    if distance <= half:
+        return Site(site.feet, f"{site.sentence[:-1]}; {where}.")
+    return Site(site.feet, f"{where[0].upper()}{where[1:]}, beyond half ({half:.0f} m) the {_ft_m(site.feet)} "
+                           f"side of the site it needs, off such a field: {site.sentence[0].lower()}"
+                           f"{site.sentence[1:]}", True)
+
+
+def _asked(found, apogee: float | None) -> Site | None:
+    """``launch_site`` without a landing."""
     if not found.motors:
         return None
     if found.installed_impulse is None:
@@ -73,7 +91,7 @@ def launch_site(found, apogee: float | None = None, landing: tuple[float, float]
         if found.rocket_class == "high_power" and impulse <= impulse_under and found.launch_mass is not None and \
                 found.launch_mass < mass_under and apogee is not None and 0 < apogee < apogee_under:
             return Site(small, f"At least {_ft_m(small)} for {total}, under 1,500 g and flying to {apogee:.0f} m, "
-                               "under 610 m (NAR High Power Rocket Safety Code)" + _landed(landing, small) + ".")
+                               "under 610 m (NAR High Power Rocket Safety Code).")
         half = apogee / 2 / FOOT if apogee is not None and apogee > 0 else 0.0
         feet = max(high, half)
         said = f"At least {_ft_m(high)} for {total} (NFPA 1127; NAR High Power Rocket Safety Code)"
@@ -85,13 +103,4 @@ def launch_site(found, apogee: float | None = None, landing: tuple[float, float]
             model = _by_impulse(MODEL_SITE, impulse)
             said = f"Its class unknown: {said[0].lower()}{said[1:]}" + \
                 (f"; as a model rocket, {_ft_m(model)}" if model is not None else "")
-    return Site(feet, said + _landed(landing, feet) + ".")
-
-
-def _landed(landing: tuple[float, float] | None, feet: float) -> str:
-    """Where a flight in a wind lands, beside the side asked for ("" without one)."""
-    if landing is None:
-        return ""
-    distance, wind = landing
-    return f"; in the {wind:.1f} m/s wind it lands {distance:.0f} m from the pad" + \
-        (", beyond half that side" if distance > feet * FOOT / 2 else "")
+    return Site(feet, said + ".")

@@ -1,0 +1,67 @@
+"""Findings of the fast, air and study testers (fixer site): a landing off the launch site warns, fly judges each
+spent stage's landing, the report's Mach page says whose burn it gives, an unstable stack's banner on top, the
+staged plot's colours and labels, dispersion's rail bearing, and the dispersion plot's limits."""
+from __future__ import annotations
+
+import json
+
+from conftest import EXAMPLES
+
+FOOT = 0.3048
+
+
+def _analyze(run_cli, *args) -> dict:
+    code, out, err = run_cli("analyze", *args, "--json")
+    assert code == 0, err
+    return json.loads(out)
+
+
+def _check(doc: dict, name: str) -> dict:
+    return next(c for c in doc["checks"] if c["name"] == name)
+
+
+def test_a_landing_beyond_half_the_launch_sites_side_warns_and_is_counted(run_cli, tmp_path):
+    """The Alpha in 5 m/s lands 834 m from the pad, a 122 m field asked for: it was info, the verdict GO with
+    'Every check passes' and the report's banner not counting it."""
+    from windtunnel.api import assess
+    from windtunnel.present.report_summary import banner_words
+    doc = _analyze(run_cli, EXAMPLES / "alpha.toml", "--wind", "5 m/s")
+    row = _check(doc, "launch_site")
+    code, out, err = run_cli("fly", EXAMPLES / "alpha.toml", "--wind", "5", "--json")
+    distance = json.loads(out)["flight"]["landing_distance"]
+    assert distance > row["value"] / 2
+    assert row["status"] == "warn"
+    assert row["message"].startswith(f"In the 5.0 m/s wind it lands {distance:.0f} m from the pad, beyond half "
+                                     f"({row['value'] / 2:.0f} m) the 400 ft (122 m) side of the site it needs")
+    code, out, err = run_cli("analyze", EXAMPLES / "alpha.toml", "--wind", "5 m/s")
+    ready = next(s for s in out.splitlines() if s.strip().startswith("ready:"))
+    assert "1 warning" in ready and "lands 834 m from the pad" in ready
+    windy = tmp_path / "windy.toml"
+    windy.write_text((EXAMPLES / "alpha.toml").read_text() + "\n[launch]\nwind = 5\n")
+    word, reason = banner_words(assess(windy))
+    assert word == "STABLE · GO" and "1 warning" in reason and "off such a field" in reason
+
+
+def test_a_landing_within_half_the_side_stays_information():
+    """Inside the field (the pad at its middle): the row says where it lands and stays info."""
+    import windtunnel
+    from windtunnel.checks import _class_of, _lift_off_mass
+    from windtunnel.launch_site import launch_site
+    a = windtunnel.analyze(EXAMPLES / "alpha.toml")
+    found = _class_of(a.rocket, _lift_off_mass(a))
+    side = launch_site(found).metres
+    inside, outside = launch_site(found, 300.0, (side / 2 - 1, 2.0)), launch_site(found, 300.0, (side / 2 + 1, 2.0))
+    assert not inside.beyond and inside.sentence.endswith(f"; in the 2.0 m/s wind it lands {side / 2 - 1:.0f} m "
+                                                          "from the pad.")
+    assert outside.beyond and outside.sentence.startswith(f"In the 2.0 m/s wind it lands {side / 2 + 1:.0f} m")
+
+
+def test_a_dispersion_row_warns_of_a_landing_off_the_field(run_cli, tmp_path):
+    out_csv = tmp_path / "d.csv"
+    code, out, err = run_cli("dispersion", EXAMPLES / "alpha.toml", "-n", "1", "--workers", "1", "--wind", "5",
+                             "-o", out_csv)
+    assert code == 0, err
+    import csv
+    row = next(csv.DictReader(out_csv.open()))
+    assert "launch_site" in row["warned_checks"].split()
+
