@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import json
 
+import pytest
+
 from conftest import EXAMPLES
 
 FOOT = 0.3048
@@ -65,3 +67,35 @@ def test_a_dispersion_row_warns_of_a_landing_off_the_field(run_cli, tmp_path):
     row = next(csv.DictReader(out_csv.open()))
     assert "launch_site" in row["warned_checks"].split()
 
+
+def _booster_streamer(tmp_path):
+    """The two-stage example with the tester's C6-3 booster under a 600×50 mm streamer: it lands at 10.7 m/s."""
+    text = (EXAMPLES / "two_stage.toml").read_text()
+    text = text.replace('designation = "C6-0"', 'designation = "C6-3"')
+    text = text.replace('[[stage]]\nname = "booster"', '[[stage]]\nname = "booster"\nseparation = "burnout"')
+    text = text.replace("[[stage]]\nname = \"sustainer\"", "[[stage]]\nname = \"sustainer\"\nignition = \"burnout\"")
+    path = tmp_path / "bstream.toml"
+    path.write_text(text + '\n[stage.recovery]\nkind = "streamer"\nlength = 600\nwidth = 50\n')
+    return path
+
+
+def test_fly_judges_a_spent_stages_landing_under_its_own_recovery_as_analyze_does(run_cli, tmp_path):
+    """fly said only "landing 20.12 s at 10.7 m/s" where analyze warned spent_stage_2; a tumbling booster it did
+    warn of. Now the same rule (checks.spent_landing) gives fly's warning."""
+    path = _booster_streamer(tmp_path)
+    row = _check(_analyze(run_cli, path), "spent_stage_2")
+    assert row["status"] == "warn" and row["value"] > 6
+    code, out, err = run_cli("fly", path)
+    assert code == 0, err
+    assert (f"warning: the spent booster: it lands under its own recovery at {row['value']:.1f} m/s, above the 6 m/s "
+            "of the landing check: fast enough to damage it on landing") in out
+
+
+def test_a_spent_stage_landing_softly_gets_no_warning_in_fly(run_cli, tmp_path):
+    path = _booster_streamer(tmp_path)
+    path.write_text(path.read_text().replace("length = 600\nwidth = 50", 'length = 2000\nwidth = 150'))
+    row = _check(_analyze(run_cli, path), "spent_stage_2")
+    assert row["status"] == "pass"
+    code, out, err = run_cli("fly", path)
+    assert code == 0, err
+    assert "under its recovery from" in out and "the spent booster:" not in out

@@ -1095,13 +1095,12 @@ def _spent_stages(a, staged) -> list[Check]:
                              f"{who} is stable on its own with no recovery device: it can come down nose first "
                              f"at {land:.0f} m/s (NAR safety code: a streamer or a parachute, or let it tumble)."))
         elif how.kind == spent.TUMBLES:   # the landing check's limit: it lands as hard as one under a canopy
-            fast = land > DESCENT_WARN
-            out.append(Check(name, "warn" if fast else "info", f"{land:.1f} m/s", f"≤ {DESCENT_WARN:g} m/s", land,
+            status = spent_landing(how)
+            out.append(Check(name, status, f"{land:.1f} m/s", f"≤ {DESCENT_WARN:g} m/s", land,
                              DESCENT_WARN, "m/s",
                              f"{who} has no recovery device and tumbles down (unstable on its own) from its "
                              f"apogee, {f.apogee.altitude:.0f} m at most (flown nose first), landing at "
-                             f"{land:.1f} m/s ({spent.TUMBLE_BASIS})"
-                             + (": fast enough to damage it on landing; a streamer slows it." if fast else ".")))
+                             f"{land:.1f} m/s ({spent.TUMBLE_BASIS}){SPENT_LANDING_WORDS[how.kind][status]}."))
         elif how.kind == spent.UNOPENED:
             why = unopened_why(part)   # a plugged motor: nothing fires it
             out.append(Check(name, "fail", "none", "before landing", None, None, "",
@@ -1114,23 +1113,39 @@ def _spent_stages(a, staged) -> list[Check]:
             if low is not None and low.status != "pass":   # deployed too low to open and slow it (opening_height)
                 out.append(replace(low, name=name))
             else:
-                out.append(_spent_recovery(a, name, who, land, fast, through_air(f.wind)))
+                out.append(_spent_recovery(a, name, who, how, fast, through_air(f.wind)))
     return out
+
+
+# the words after a spent stage's landing speed, by flight.spent's kind and spent_landing's status
+SPENT_LANDING_WORDS = {"tumbles": {"info": "", "warn": ": fast enough to damage it on landing; a streamer slows it"},
+                       "recovery": {"pass": "", "warn": ": fast enough to damage it on landing",
+                                    "fail": f", more than twice the {DESCENT_WARN:g} m/s that damages a model"}}
+
+
+def spent_landing(how) -> str:
+    """The status of a spent stage's landing at ``how.landing_speed`` (``flight.spent``'s classification), by the
+    landing check's limits: tumbling, information up to DESCENT_WARN and a warning above; under its own recovery,
+    as descent_rate: a warning above DESCENT_WARN, no-go above DESCENT_FAIL. analyze's spent_stage_K and fly's
+    notes judge by it."""
+    from .flight import spent
+    land = how.landing_speed
+    if how.kind == spent.TUMBLES:
+        return "warn" if land > DESCENT_WARN else "info"
+    return "fail" if land > DESCENT_FAIL else "warn" if land > DESCENT_WARN else "pass"
 
 
 _WORSE = {"pass": 0, "warn": 1, "fail": 2}   # a status's rank: the worse of two judgements stands
 
 
-def _spent_recovery(a, name: str, who: str, land: float, fast: float, air: str) -> Check:
+def _spent_recovery(a, name: str, who: str, how, fast: float, air: str) -> Check:
     """A spent stage under its own recovery, judged as the rocket's own two checks: its opening at ``fast`` m/s
-    (deployment_speed's limits; ``air``: " through the air", in a wind) and its landing at ``land`` m/s
-    (descent_rate's: no-go past DESCENT_FAIL). The worse stands (the opening, first, on a tie) with both facts
-    said: a fast opening must not hide a hard landing."""
-    status = "fail" if land > DESCENT_FAIL else "warn" if land > DESCENT_WARN else "pass"
+    (deployment_speed's limits; ``air``: " through the air", in a wind) and its landing (``how``, as
+    ``spent_landing`` judges it). The worse stands (the opening, first, on a tie) with both facts said: a fast
+    opening must not hide a hard landing."""
+    land, status = how.landing_speed, spent_landing(how)
     landing = Check(name, status, f"{land:.1f} m/s", f"≤ {DESCENT_WARN:g} m/s", land, DESCENT_WARN, "m/s",
-                    f"{who} lands at {land:.1f} m/s under its own recovery"
-                    + {"fail": f", more than twice the {DESCENT_WARN:g} m/s that damages a model.",
-                       "warn": ": fast enough to damage it on landing.", "pass": "."}[status])
+                    f"{who} lands at {land:.1f} m/s under its own recovery{SPENT_LANDING_WORDS[how.kind][status]}.")
     opening = _opening(a, name, fast, f"{who}'s recovery opens at {_opens(fast)} m/s{air}", None)
     if _WORSE[opening.status] >= _WORSE[landing.status] and opening.status != "pass":
         return replace(opening, message=f"{opening.message} {landing.message.replace(who, 'It', 1)}")

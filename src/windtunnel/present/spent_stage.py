@@ -21,16 +21,13 @@ def descent(flight, how, offset: float, part=None) -> str:
     """How it comes down (``flight.spent``'s classification), in one clause: "under its recovery from 5.59 s,
     landing 25.86 s at 8.2 m/s, 111 m towards 90°", or with no device, tumbling or falling nose first. ``part``:
     the spent stage's Rocket, whose recovery deployed too low to slow it lands it faster (checks.opening_height)."""
-    from ..checks import lowest_opening
     from ..flight import spent
     land = flight.landing
     where = f"{land.distance:.0f} m from the pad" + \
         (f" towards {compass_text(land.bearing)}" if land.distance >= 1 else "")
-    low = lowest_opening(part, flight) if part is not None and how.kind == spent.RECOVERY else None
-    if low is not None and low[0].height < low[0].needed:   # (opening_height's estimate, not the flight's sink rate)
-        at = f"landing {land.time + offset:.2f} s at about {low[0].landing:.1f} m/s"
-    else:
-        at = f"landing {land.time + offset:.2f} s at {how.landing_speed:.1f} m/s"
+    judged = _landing_judged(flight, how, part)   # (opening_height's estimate where it opens too low)
+    about = "about " if judged is not how else ""
+    at = f"landing {land.time + offset:.2f} s at {about}{judged.landing_speed:.1f} m/s"
     if how.kind == spent.UNOPENED:
         return f"{at} with its recovery still packed, {where}"
     if how.kind == spent.RECOVERY:
@@ -65,11 +62,15 @@ def safety_notes(flight, how, part=None) -> list[str]:
         why = unopened_why(part)
         return [f"its recovery never deploys: it hits the ground at {how.landing_speed:.0f} m/s"
                 + (f"; {why}" if why else "")]
-    from ..checks import DESCENT_WARN
+    from ..checks import DESCENT_WARN, SPENT_LANDING_WORDS, spent_landing
     notes = []
-    if how.kind == spent.TUMBLES and how.landing_speed > DESCENT_WARN:   # as analyze's spent_stage_K warns
-        notes.append(f"it tumbles down at {how.landing_speed:.1f} m/s, above the {DESCENT_WARN:g} m/s of the landing "
-                     "check: fast enough to damage it on landing; a streamer slows it")
+    judged = _landing_judged(flight, how, part)
+    status = spent_landing(judged)   # as analyze's spent_stage_K judges it
+    if status in ("warn", "fail"):
+        how_down = "tumbles down" if how.kind == spent.TUMBLES else "lands under its own recovery"
+        notes.append(f"it {how_down} at {judged.landing_speed:.1f} m/s, above the {DESCENT_WARN:g} m/s of the "
+                     f"landing check{SPENT_LANDING_WORDS[how.kind][status]}"
+                     + (" (analyze: no-go)" if status == "fail" else ""))
     if how.kind == spent.RECOVERY:
         if flight.deployment_speed is not None and flight.deployment_speed > DEPLOYMENT_SPEED_WARNING:
             notes.append(f"its recovery deploys at {flight.deployment_speed:.0f} m/s{through_air(flight.wind)}: risk "
@@ -78,6 +79,19 @@ def safety_notes(flight, how, part=None) -> list[str]:
             notes.append(f"its main opens at {flight.main_deployment.airspeed:.0f} m/s{through_air(flight.wind)}: "
                          "risk of a torn canopy or zippered tube")
     return notes
+
+
+def _landing_judged(flight, how, part):
+    """``how`` with the landing speed ``descent`` gives: opening_height's estimate where its device opens too low
+    to slow it (the flight's own sink rate is under a canopy it never fills)."""
+    from dataclasses import replace
+
+    from ..checks import lowest_opening
+    from ..flight import spent
+    low = lowest_opening(part, flight) if part is not None and how.kind == spent.RECOVERY else None
+    if low is not None and low[0].height < low[0].needed:
+        return replace(how, landing_speed=low[0].landing)
+    return how
 
 
 def motor_delay(rocket, staged) -> str:
