@@ -99,3 +99,21 @@ def test_a_spent_stage_landing_softly_gets_no_warning_in_fly(run_cli, tmp_path):
     code, out, err = run_cli("fly", path)
     assert code == 0, err
     assert "under its recovery from" in out and "the spent booster:" not in out
+
+
+def test_a_staged_reports_mach_page_says_its_maxima_are_the_first_burns(run_cli, tmp_path):
+    """hp2's page 6 gave max Mach 1.12 and max q 85.8 kPa unlabelled: the whole stack's first burn, the sustainer
+    reaching Mach 1.48 on its own page only. A single-stage report's stays "In flight"."""
+    import pypdf
+    pdf = tmp_path / "ts.pdf"
+    code, out, err = run_cli("report", EXAMPLES / "two_stage.toml", "-o", pdf)
+    assert code == 0, err
+    page = next(" ".join(p.extract_text().split()) for p in pypdf.PdfReader(pdf).pages
+                if "CNα, CP and the margins against Mach" in p.extract_text())
+    assert "In flight: the first burn (the whole stack)" in page
+    assert "at the whole stack's first burn's max Mach" in page
+    assert "From the point-mass powered flight of the whole stack's first burn" in page
+    code, out, err = run_cli("report", EXAMPLES / "alpha.toml", "-o", pdf)
+    page = next(" ".join(p.extract_text().split()) for p in pypdf.PdfReader(pdf).pages
+                if "CNα, CP and the margins against Mach" in p.extract_text())
+    assert "In flight" in page and "first burn" not in page

@@ -67,8 +67,10 @@ def mach_page(pages: Pages, a: Analysis) -> None:
     ax.tick_params(labelsize=7)
     ax.legend(fontsize=7, loc="best")
     pages.y += 10.0
+    # a stack's is its first motor's burn alone, as analyze's margin_max_mach says (an upper stage flies faster)
+    whose = "the whole stack's first burn" if r.upper_motors else "the flight"
     if flight:
-        pages.text("Markers: the CP and the CG at the flight's max Mach (●) and max q (□).", size=7, color=GREY)
+        pages.text(f"Markers: the CP and the CG at {whose}'s max Mach (●) and max q (□).", size=7, color=GREY)
 
     pages.heading("CNα, CP and the margins against Mach")
     cp = sweep.cp_at(TABLE_MACHS)
@@ -84,7 +86,7 @@ def mach_page(pages: Pages, a: Analysis) -> None:
                  Column("CP from the nose tip", w * 0.22, "right")]
                 + [Column(name, w * 0.38 / len(states), "right") for name, _, _ in states], rows, size=8)
 
-    pages.heading("In flight")
+    pages.heading("In flight: the first burn (the whole stack)" if r.upper_motors else "In flight")
     if not flight:
         none = r.no_motor_words
         why = (capitalised(none) if r.motor is None else "The powered flight was not computed (or the "
@@ -99,7 +101,9 @@ def mach_page(pages: Pages, a: Analysis) -> None:
                  Column("½ρV²", w * 0.14, "right"), Column("CG", w * 0.16, "right"), Column("CP", w * 0.16, "right"),
                  Column("margin", w * 0.16, "right")], rows, size=8)
     from .summary import site_words
-    pages.text("From the point-mass powered flight (vertical, the analysis's rail length, "
+    stages = (" of the whole stack's first burn, its upper stages' motors unlit (each upper stage's own max Mach "
+              "and max q are on its flight configuration's page)") if r.upper_motors else ""
+    pages.text(f"From the point-mass powered flight{stages} (vertical, the analysis's rail length, "
                f"{site_words(a.extras.get('site'))}): the CG at that instant's mass and the CP at that instant's "
                "Mach. The verdict takes the smallest of the launch, burnout, max-Mach and max-q margins.", size=7,
                color=GREY)
