@@ -4,10 +4,13 @@ staged plot's colours and labels, dispersion's rail bearing, and the dispersion 
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import pytest
 
 from conftest import EXAMPLES
+
+DATA = Path(__file__).parent / "data"
 
 FOOT = 0.3048
 
@@ -117,3 +120,29 @@ def test_a_staged_reports_mach_page_says_its_maxima_are_the_first_burns(run_cli,
     page = next(" ".join(p.extract_text().split()) for p in pypdf.PdfReader(pdf).pages
                 if "CNα, CP and the margins against Mach" in p.extract_text())
     assert "In flight" in page and "first burn" not in page
+
+
+@pytest.mark.parametrize("where, mass, position, whose", [
+    ("booster", 60, 380, "Two-stage 24 mm: UNSTABLE: the CP is"),   # the tester's: the stack at -0.17 cal
+    ("sustainer", 60, 318, "Two-stage 24 mm (stage 1 of 2: sustainer): UNSTABLE at the start (separation)")])
+def test_a_staged_fly_puts_an_unstable_stack_or_upper_stage_on_top(run_cli, tmp_path, where, mass, position, whose):
+    """fly printed the 481 m apogee first and "UNSTABLE …" only among the warnings at the end; single-stage fly
+    puts its *** UNSTABLE *** banner on top."""
+    text = (EXAMPLES / "two_stage.toml").read_text()
+    if where == "booster":
+        text = text.replace('[stage.motor]\ndesignation = "C6-0"', f'[[stage.mass]]\nname = "ballast"\nmass = {mass}\n'
+                            f'position = {position}\n\n[stage.motor]\ndesignation = "C6-0"')
+    else:
+        text = text.replace("mass = 9\nposition = 140", f"mass = {mass}\nposition = {position}")
+    path = tmp_path / "unstable.toml"
+    path.write_text(text)
+    assert text != (EXAMPLES / "two_stage.toml").read_text()
+    code, out, err = run_cli("fly", path)
+    assert code == 0, err
+    assert out.splitlines()[1].startswith(f"  *** {whose}") and out.splitlines()[1].endswith(" ***")
+
+
+def test_a_stable_staged_fly_has_no_banner(run_cli):
+    code, out, err = run_cli("fly", EXAMPLES / "two_stage.toml")
+    assert code == 0, err
+    assert "***" not in out and "UNSTABLE" not in out

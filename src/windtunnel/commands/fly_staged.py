@@ -305,6 +305,10 @@ def render(path: Path, stack, launch, staged, plot_path=None, cds=None, in_wind=
         lines.append(f"    {spent_stage.descent(d, how, off, part)}")
         notes += [f"the spent {p.stage}: {w}" for w in spent_stage.safety_notes(d, how, part)]
     lines += ([""] + [f"  warning: {w}" for w in dict.fromkeys(notes)]) if notes else []   # (single-stage fly's)
+    # an unstable stack or upper stage on top, as single-stage fly's banner: the figures below assume it flies
+    tumbled = f.dynamics.tumbled if f.dynamics is not None else None   # the last upper stage's (flight/rigid.py)
+    lines[1:1] = [f"  *** {staged.flight_name if w == tumbled else staged.phases[0].name}: {w} ***"
+                  for w in dict.fromkeys(notes) if w == tumbled or w.startswith("UNSTABLE")]
     return "\n".join(lines)
 
 
