@@ -146,3 +146,25 @@ def test_a_stable_staged_fly_has_no_banner(run_cli):
     code, out, err = run_cli("fly", EXAMPLES / "two_stage.toml")
     assert code == 0, err
     assert "***" not in out and "UNSTABLE" not in out
+
+
+def test_a_three_stage_plot_tells_the_stacks_apart_and_keeps_a_long_label_off_the_curves():
+    """The tester's three-stage in 4 m/s: "stack" and "stack without the booster" were the same grey in the plot
+    and legend, and "burnout, separation, ignition 1.6 s" ran down over the climbing curves at the top left."""
+    from windtunnel.flight import drag as drag_mod
+    from windtunnel.flight.staging import fly_staged
+    from windtunnel.flight.trajectory import Launch
+    from windtunnel.flight.wind import Wind
+    from windtunnel.inputs import design_stages
+    from windtunnel.present.staged_plot import staged_figure
+    staged = fly_staged(*design_stages.stack(DATA / "three_stage.toml"), Launch(wind=Wind(speed=4.0)), drag_mod.build)
+    fig = staged_figure(staged)
+    colours = {ln.get_gid(): ln.get_color() for ax in fig.axes for ln in ax.get_lines()
+               if (ln.get_gid() or "").startswith("stage ")}
+    assert colours["stage stack"] != colours["stage stack without the booster"]
+    legend = {t.get_text(): h.get_color() for g in fig.legends for t, h in zip(g.get_texts(), g.legend_handles)}
+    assert legend["stack"] != legend["stack without the booster"]
+    altitude = fig.axes[0]
+    placed = [t.get_text() for t in altitude.texts]
+    assert not any(t.startswith("burnout, separation, ignition 1.6") for t in placed)
+    assert "burnout, separation, ignition 1.6 s" in altitude.get_title(loc="left")

@@ -20,8 +20,13 @@ from ..units import compass_text
 from .flight_plots import (BREAK_AFTER, DENSE_STEP, LABEL_ROOM, MAX_POINTS, _mark_events, _time_axes, dense_phases,
                            write_figure)
 
-STACK_COLOUR = "#444444"
+# the stack, then each configuration it becomes as a booster drops (a three-stage's "stack without the booster"):
+# greys and hues of their own, apart from the stages' (matplotlib's tab10 brown, pink, olive)
+STACK_COLOURS = ("#444444", "#8c564b", "#e377c2", "#bcbd22")
+STACK_COLOUR = STACK_COLOURS[0]
 STAGE_COLOURS = ("#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd")   # the last upper stage first, then each spent one
+ON_CURVES = 0.12       # of a label's length: more of it over the curves beside its line, and it is named above
+ALSO_WIDTH = 80        # characters of the "also:" line above the altitude panel (its width at 8 pt)
 SAME_TIME = 0.05       # s: events closer than this share one line and one label
 STYLE = {"powered": {"lw": 2.4}, "rail": {"lw": 2.4}, "coast": {"lw": 1.4}, "descent": {"lw": 1.4, "ls": "--"}}
 
@@ -49,7 +54,8 @@ def curves(staged) -> list[dict]:
         burnout = p.burnout.time if p.burnout is not None else t[-1]   # a separation delay: it coasts till then
         pieces = [(name, *(a[sel] for a in (t, x, y, z, v))) for name, sel in
                   (("powered", t <= burnout), ("coast", t >= burnout)) if sel.sum() >= 2]
-        out.append({"label": label, "colour": STACK_COLOUR, "flight": None, "offset": 0.0, "stage": p.stage,
+        out.append({"label": label, "colour": STACK_COLOURS[k % len(STACK_COLOURS)], "flight": None, "offset": 0.0,
+                    "stage": p.stage,
                     "pieces": pieces})
     for i, (label, f, off) in enumerate(_flown(staged)):
         pieces = [(ph.name, ph.t + off, ph.x, ph.y, ph.z, ph.speed) for ph in dense_phases(f)]
@@ -67,11 +73,12 @@ def events(staged) -> list[tuple[str, str, float, float]]:
     if first.rail_exit_time is not None:
         marks.append(("rail exit", STACK_COLOUR, first.rail_exit_time, 0.0))
     ignitions = [p.ignition for p in staged.phases[1:]] + [staged.offset]
-    for p, ignition in zip(staged.phases, ignitions):
+    for k, (p, ignition) in enumerate(zip(staged.phases, ignitions)):
+        colour = STACK_COLOURS[k % len(STACK_COLOURS)]   # the configuration's that burns out and separates
         if p.burnout is not None:
-            marks.append(("burnout", STACK_COLOUR, p.burnout.time, p.burnout.altitude))
-        marks.append(("separation", STACK_COLOUR, p.separation.time, p.separation.altitude))
-        marks.append(("ignition", STACK_COLOUR, ignition, p.separation.altitude))
+            marks.append(("burnout", colour, p.burnout.time, p.burnout.altitude))
+        marks.append(("separation", colour, p.separation.time, p.separation.altitude))
+        marks.append(("ignition", colour, ignition, p.separation.altitude))
     for i, ((_, f, off), how) in enumerate(zip(_flown(staged), (None, *staged.descents))):
         colour = STAGE_COLOURS[i % len(STAGE_COLOURS)]
         # a spent stage's descent begins where its device opens or it starts to tumble (none: it falls on)
@@ -142,10 +149,12 @@ def _label_events(fig, axes: list, marks, drawn, top: float) -> None:
         right = when - lo < room           # too near the axis's left end: the label goes right of its line
         span = (when, when + room) if right else (when - room, when)
         clear = lambda other: span[1] <= other[0] or other[1] <= span[0]   # noqa: E731 (the labels' widths)
+        swept = _swept(drawn, span, ax.get_ylim())
         for top_side in ((True, False) if curve < 0.5 else (False, True)):
             near = [ln for other, ln in taken.get((id(ax), not top_side), []) if not clear(other)]
+            down = (0.98 - length, 0.98) if top_side else (0.02, 0.02 + length)   # of the axis's height
             if all(clear(other) for other, _ in taken.get((id(ax), top_side), [])) and \
-                    all(length + ln < 0.97 for ln in near):
+                    all(length + ln < 0.97 for ln in near) and _covered(swept, down) <= ON_CURVES:
                 break
         else:
             crowded.append(f"{label} {when:.1f} s")
@@ -154,8 +163,38 @@ def _label_events(fig, axes: list, marks, drawn, top: float) -> None:
         ax.annotate(text, (when, 0.98 if top_side else 0.02), xycoords=("data", "axes fraction"), rotation=90,
                     va="top" if top_side else "bottom", ha="left" if right else "right", fontsize=8,
                     color=colour, gid=f"event {label}")
-    if crowded:
-        axes[0].set_title("also: " + "; ".join(crowded), fontsize=8, loc="left")
+    if crowded:   # wrapped at the events, to stay over the altitude panel
+        import textwrap
+        said = textwrap.wrap("; ".join(w.replace(" ", "\u00a0") for w in crowded), ALSO_WIDTH - 6)
+        axes[0].set_title("also: " + "\n".join(line.replace("\u00a0", " ") for line in said), fontsize=8,
+                          loc="left")
+
+
+def _swept(drawn, span: tuple[float, float], ylim: tuple[float, float]) -> list[tuple[float, float]]:
+    """(lowest, highest) altitude, as a fraction of the axis's height (``ylim``), each curve piece sweeps through
+    within ``span`` (s)."""
+    grid = np.linspace(*span, 17)
+    lo, hi = ylim
+    out = []
+    for c in drawn:
+        for p in c["pieces"]:
+            z = (np.interp(grid, p[1], p[4], left=np.nan, right=np.nan) - lo) / (hi - lo)
+            if np.isfinite(z).any():
+                out.append((float(np.nanmin(z)), float(np.nanmax(z))))
+    return out
+
+
+def _covered(swept, down: tuple[float, float]) -> float:
+    """How much of a label's extent ``down`` (fractions of the axis's height) the ``swept`` curves cross, of its
+    length."""
+    lo, hi = down
+    cuts = sorted((max(a, lo), min(b, hi)) for a, b in swept if b > lo and a < hi)
+    covered, reach = 0.0, lo
+    for a, b in cuts:   # (their union: curves crossing the same heights count once)
+        if b > reach:
+            covered += b - max(a, reach)
+            reach = b
+    return covered / (hi - lo)
 
 
 def plot_staged(staged, path: str | Path, title: str = "") -> Path:
