@@ -168,3 +168,22 @@ def test_a_three_stage_plot_tells_the_stacks_apart_and_keeps_a_long_label_off_th
     placed = [t.get_text() for t in altitude.texts]
     assert not any(t.startswith("burnout, separation, ignition 1.6") for t in placed)
     assert "burnout, separation, ignition 1.6 s" in altitude.get_title(loc="left")
+
+
+@pytest.mark.parametrize("bearing", [True, False])
+def test_dispersion_says_a_rail_bearing_is_kept_in_every_sample(run_cli, tmp_path, bearing):
+    """The design's [launch] rail_bearing = 90 kept the rail leaning east in a wind drawn from the north (it landed
+    48.7 m east, 668 m south), and the summary said only "rail 5° from the vertical"."""
+    launch = "[launch]\nrail_angle = 5\n" + ("rail_bearing = 90\n" if bearing else "") + "wind = 4\nwind_from = 270\n\n"
+    path = tmp_path / "rb.toml"
+    path.write_text((EXAMPLES / "alpha.toml").read_text().replace("[recovery]", launch + "[recovery]"))
+    out_csv = tmp_path / "d.csv"
+    code, out, err = run_cli("dispersion", path, "-n", "1", "--workers", "1", "--wind-from", "0±0.01", "-o", out_csv)
+    assert code == 0, err
+    fixed = next(s for s in out.splitlines() if s.startswith("  fixed: "))
+    kept = "rail 5° from the vertical, leaning towards 90° in every sample (the design's rail_bearing), not into its wind"
+    assert (kept in fixed) is bearing
+    assert "rail 5° from the vertical" in fixed
+    import csv
+    row = next(csv.DictReader(out_csv.open()))
+    assert (float(row["landing_east"]) > 10) is bearing   # east of the pad only on the rail kept leaning east

@@ -93,7 +93,7 @@ def summary_text(facts: dict, u, launch, rocket, bare: dict | None = None, warni
     same = "" if spreads or launch.wind.turbulence else (" — every flight is the same: give a spread "
                                                          "(--wind \"4 m/s±2\", --mass ±2%, …) or --turbulence")
     lines.append("  uncertain (normal, ± 1σ): " + (", ".join(spreads) or "nothing") + same)
-    if fixed := _fixed(u):   # what every sample flies in, as read: a bare --wind 4 is 4 m/s
+    if fixed := _fixed(u, launch):   # what every sample flies in, as read: a bare --wind 4 is 4 m/s
         lines.append("  fixed: " + ", ".join(fixed))
     if facts["errors"]:
         grounded = facts["assessed"] - facts["flown"]
@@ -152,8 +152,10 @@ def counts_words(facts: dict, staged: bool = False) -> str:
     return words + (f": {100 * go:.1f} % of the flights are below {required} yet go" if go else "")
 
 
-def _fixed(u) -> list[str]:
-    """The launch inputs given without a spread (or left at the design's or the default), as flown."""
+def _fixed(u, launch) -> list[str]:
+    """The launch inputs given without a spread (or left at the design's or the default), as flown; a rail
+    bearing given (``launch.bearing``, a design's ``[launch] rail_bearing``) is kept in every sample, whatever its
+    wind (Launch.rail_bearing: without one the rail leans into each sample's wind), and said so, as fly says it."""
     out = []
     windy = u.wind.nominal or u.wind.sigma
     blows_from = f" from {compass_text(u.wind_from.nominal)}" if not u.wind_from.sigma and windy else ""
@@ -161,8 +163,13 @@ def _fixed(u) -> list[str]:
         out.append(f"wind {u.wind.nominal:.3g} m/s{blows_from}" if u.wind.nominal else "calm")
     elif blows_from:
         out.append(f"wind{blows_from}")
+    leaning = launch.bearing is not None and (u.angle.nominal or u.angle.sigma)
+    kept = (f"leaning towards {compass_text(launch.bearing)} in every sample (the design's rail_bearing), not into "
+            "its wind") if leaning else ""
     if not u.angle.sigma:
-        out.append(f"rail {u.angle.nominal:.3g}° from the vertical")
+        out.append(f"rail {u.angle.nominal:.3g}° from the vertical" + (f", {kept}" if kept else ""))
+    elif kept:
+        out.append(f"rail {kept}")
     if not u.cg.sigma and u.cg.nominal:
         out.append(f"cg shifted {1e3 * u.cg.nominal:+.3g} mm")
     return out
