@@ -187,3 +187,23 @@ def test_dispersion_says_a_rail_bearing_is_kept_in_every_sample(run_cli, tmp_pat
     import csv
     row = next(csv.DictReader(out_csv.open()))
     assert (float(row["landing_east"]) > 10) is bearing   # east of the pad only on the rail kept leaning east
+
+
+@pytest.mark.parametrize("north", [0.0, -0.01])   # on a line (a wind with no spread of bearing), or at the pad
+def test_a_dispersion_plot_of_landings_on_a_line_says_nothing_on_stderr(monkeypatch, tmp_path, caplog, north):
+    """matplotlib logged "Ignoring fixed y limits to fulfill fixed data aspect with adjustable data limits." twice:
+    both axes' limits fixed under an equal aspect. The ground plot stays at least ±10 m wide and high."""
+    import logging
+
+    from windtunnel.present import dispersion_plot as plot
+    figures = []
+    monkeypatch.setattr(plot, "_save", lambda fig, path: (fig.canvas.draw(), figures.append(fig)))
+    rows = [{"ready": "go", "landing_east": 300.0 * k * (north == 0) + 0.01 * k, "landing_north": north * k,
+             "apogee_altitude": 414.0, "min_margin_cal": 1.2} for k in range(3)]
+    with caplog.at_level(logging.WARNING, logger="matplotlib"):
+        plot.dispersion_plot(rows, {}, str(tmp_path / "d.png"), 1.0, "line")
+    assert not [r for r in caplog.records if "Ignoring fixed" in r.getMessage()]
+    ground = figures[0].axes[0]
+    for low, high in (ground.get_xlim(), ground.get_ylim()):
+        assert high - low >= 2 * plot.GROUND_HALF_WIDTH - 1e-9
+    assert ground.get_xlim()[1] >= 600.0 * (north == 0)   # the landings' own span where wider

@@ -86,12 +86,13 @@ GROUND_HALF_WIDTH = 10.0
 
 
 def _at_least(ax, half: float) -> None:
-    """Each axis of ``ax`` at least ``half`` either side of its middle (the data's own limits where wider)."""
-    for get, put in ((ax.get_xlim, ax.set_xlim), (ax.get_ylim, ax.set_ylim)):
-        low, high = get()
-        if high - low < 2 * half:
-            middle = (low + high) / 2
-            put(middle - half, middle + half)
+    """Each axis of ``ax`` at least ``half`` either side of its middle (the data's own limits where wider): the
+    data limits widened, not the view's fixed, so the equal aspect still adjusts them (fixed limits on both axes,
+    matplotlib said on stderr "Ignoring fixed y limits to fulfill fixed data aspect with adjustable data limits")."""
+    (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+    mx, my = (x0 + x1) / 2, (y0 + y1) / 2
+    ax.update_datalim([(mx - half, my - half), (mx + half, my + half)])
+    ax.autoscale_view()
 
 
 def _save(fig, path: str) -> None:
