@@ -54,6 +54,7 @@ from .flight.rail import RAIL_SPEED_GUIDELINE, air_of, launch_in, rail_exit_into
 from .flight.results import DEPLOYMENT_SPEED_WARNING, through_air
 from .flight.vehicle import rail_short
 from .inputs.delays import PLUGGED, delays_origin, delays_text
+from .launch_rules import GUST_SIGMAS
 from .limits import SAFETY_CODE_WIND
 from .lumped import design_of
 from .model import PARACHUTE_CD
@@ -93,13 +94,17 @@ class Check:
     # where ``bound`` only warns, the value past which it fails, in ``unit`` (a high-power rocket's canopy opening:
     # "≤ 25 m/s (no-go > 30)"); None: ``bound`` is the one limit
     fail_bound: float | None = None
+    # margin_in_wind in turbulence: the margin at the stated gust and the seeded flight's (checks._at_gust; the
+    # JSON row's ``gust`` object, docs/json.md); None otherwise
+    gust: dict | None = None
 
     def __init__(self, name: str, status: str, value: str, limit: str, number: float | None, bound: float | None,
-                 unit: str, message: str, comparison: str | None = None, fail_bound: float | None = None):
+                 unit: str, message: str, comparison: str | None = None, fail_bound: float | None = None,
+                 gust: dict | None = None):
         # the fields set at once (a frozen dataclass's own __init__ sets them one by one: an assessment makes a
         # dozen checks, a sweep's every variant as many)
         self.__dict__.update(name=name, status=status, value=value, limit=limit, number=number, bound=bound,
-                             unit=unit, message=message, comparison=comparison, fail_bound=fail_bound)
+                             unit=unit, message=message, comparison=comparison, fail_bound=fail_bound, gust=gust)
 
     @classmethod
     def said(cls, name: str, status: str, number: float | None, bound: float | None, unit: str, texts,
@@ -110,7 +115,7 @@ class Check:
         a check that says it was not flown or not assessed (``NOT_FLOWN``, read without its words made)."""
         check = object.__new__(cls)
         check.__dict__.update(name=name, status=status, number=number, bound=bound, unit=unit, comparison=comparison,
-                              fail_bound=fail_bound, _texts=texts)
+                              fail_bound=fail_bound, gust=None, _texts=texts)
         return check
 
     def __getattr__(self, attr: str):
@@ -149,6 +154,8 @@ class Check:
             out["limit_text"] = self.limit
         if self.fail_bound is not None:
             out["fail_limit"] = self.fail_bound
+        if self.gust is not None:
+            out["gust"] = self.gust
         out["message"] = self.message
         return out
 
@@ -612,17 +619,75 @@ def _flight_states(a) -> list[tuple[str, str, float]]:
 
 def wind_flight_check(a, flight, rail) -> Check:
     """The margin at the largest angle of attack the rigid flight in the wind reaches after rail exit: aero/alpha.py's
-    CP at that α and the flight's Mach there, the CG at that moment (the rail exit's, moved on by the burn since)."""
+    CP at that α and the flight's Mach there, the CG at that moment (the rail exit's, moved on by the burn since).
+    In turbulence that flight is one draw of the gusts (its seed, said): the margin is judged too at the gust
+    launch_wind states, at the rail's top (gust.py, ``_at_gust``), and the worse of the two governs."""
     dyn = flight.dynamics
     wind = f"{dyn.wind['speed']:.3g} m/s of wind" if dyn.wind else "still air"
+    seeded = dyn.wind and dyn.wind.get("seed") is not None   # (a turbulent wind's: Wind.to_dict)
+    if seeded:
+        wind += f" (gust seed {dyn.wind['seed']}, one possible flight)"
+    gust = _at_gust(a, flight, rail)
     if dyn.tumbled:
-        return _tumbles(a, f"Unstable in flight in {wind}: {dyn.tumbled}")
+        return _tumbles(a, f"Unstable in flight in {wind}: {dyn.tumbled}" + ("" if gust is None else
+                                                                             " " + _gust_words(gust)), gust)
     cg, since = (rail.cg, (flight.rail_exit or rail).time) if rail is not None else (a.launch.cg, 0.0)
     cg = cg_moved(a.rocket, cg, since, dyn.alpha_max_time)
     alpha, m = margin_at(a, dyn.alpha_max, cg, dyn.alpha_max_mach)
     where = (f"α {math.degrees(alpha):.1f}° (Mach {dyn.alpha_max_mach:.2f}), the most the flight in {wind} reaches "
              "after rail exit")
-    return _in_wind_check(a, m, f"The margin at {where}, is {_cal(m)}.")
+    if gust is None:
+        return _in_wind_check(a, m, f"The margin at {where}, is {_cal(m)}.")
+    gust["flight"] = {"seed": dyn.wind["seed"], "alpha_deg": math.degrees(alpha), "mach": dyn.alpha_max_mach,
+                      "margin_cal": m}
+    # the smaller margin shown; a gust past the CP's crossing fails whatever the margin there reads
+    worse = min(m, gust["margin_cal"], key=_ordered)
+    text = (f"{_gust_words(gust)} The seeded flight in {wind} reaches α {math.degrees(alpha):.1f}° (Mach "
+            f"{dyn.alpha_max_mach:.2f}) at most after rail exit: margin {_cal(m)}.")
+    return _in_wind_check(a, worse, text, gust, fail=gust["status"] == "fail")
+
+
+def _at_gust(a, flight, rail) -> dict | None:
+    """The margin at the stated gust (gust.py) of a rigid flight's turbulent wind, met at rail exit (``rail``, else
+    the flight's own): its α there, the margin at that α, the least over the states a crosswind meets there (the
+    launch and rail-exit CGs, envelope.AT_RAIL_EXIT) with the CP at the rail exit's Mach, and the envelope's
+    crosswind at rail exit where the CP passes ahead of the CG (``unstable_crosswind``; None: not by 90°); its
+    ``status`` fail where the gust reaches that crosswind (or the margin there is below the unstable band), as the
+    JSON's ``gust`` object (docs/json.md). None in a steady wind or without a rail exit or an envelope."""
+    from .gust import stated_gust
+    rail = rail or flight.rail_exit
+    env = a.envelope
+    found = stated_gust(flight, rail.speed) if rail is not None and env is not None else None
+    if found is None:
+        return None
+    if env.rail_speed != rail.speed:   # (fly's analysis: the envelope at its rail exit, as analyze's assess makes it)
+        env = with_rail_exit(env, rail.cg, rail.speed, None, at_mach(env.model, a.rocket, rail.mach))
+    cgs = [a.launch.cg, rail.cg]   # (envelope.AT_RAIL_EXIT's states)
+    m = min((margin_at(a, found.alpha, cg, rail.mach)[1] for cg in cgs), key=_ordered)
+    w0 = env.crosswind(env.alpha_unstable)
+    w0 = None if w0 is None or not math.isfinite(w0) else w0
+    t = a.thresholds
+    status = "fail" if (w0 is not None and found.speed >= w0) or not m >= t.unstable else \
+        "pass" if m >= t.stable else "warn"
+    return {"stated": found.stated, "reference_height": found.reference_height, "height": found.height,
+            "mean": found.mean, "speed": found.speed, "sigmas": GUST_SIGMAS, "rail_speed": rail.speed,
+            "alpha_deg": math.degrees(found.alpha), "margin_cal": m, "unstable_crosswind": w0, "status": status}
+
+
+def _gust_words(gust: dict) -> str:
+    """The sentence of the margin at the stated gust (``_at_gust``'s)."""
+    w0 = gust["unstable_crosswind"]
+    said = (f"At the stated gust, not one sample: {gust['speed']:.1f} m/s at the rail's top ({gust['height']:.1f} m "
+            f"up; the profile's {gust['mean']:.1f} m/s mean there plus {gust['sigmas']:g} σ = "
+            f"{gust['speed'] - gust['mean']:.1f} m/s, as launch_wind's {gust['stated']:.1f} m/s at "
+            f"{gust['reference_height']:g} m) it leaves the rail at α {gust['alpha_deg']:.1f}°, margin "
+            f"{_cal(gust['margin_cal'])}")
+    if w0 is None:
+        return said + " (the CP stays behind the CG to 90°)."
+    if gust["speed"] >= w0:
+        return said + (f": past the {w0:.1f} m/s crosswind at rail exit from which the CP passes ahead of the CG "
+                       "(launch only if the gusts at the rail's top stay below it).")
+    return said + f" (the CP passes ahead of the CG from a {w0:.1f} m/s crosswind at rail exit)."
 
 
 MEASURED_FAR = 1.0   # calibers: a measured CG this far from the design's parts' is a slip in one or the other
@@ -773,16 +838,19 @@ def margin_at(a, alpha: float, cg: float, mach: float) -> tuple[float, float]:
     return alpha, float((model.cp(np.array([alpha]))[0] - cg) / a.rocket.reference_diameter)
 
 
-def _in_wind_check(a, m: float, text: str) -> Check:
+def _in_wind_check(a, m: float, text: str, gust: dict | None = None, fail: bool = False) -> Check:
+    """The margin_in_wind check of margin ``m``; ``gust``: the margin at the stated gust (``_at_gust``), whose
+    ``fail`` (the gust reaches the CP's crossing) fails it whatever ``m`` reads."""
     t = a.thresholds
-    status = "fail" if not m >= t.unstable else "pass" if m >= t.stable else "warn"
+    status = "fail" if fail or not m >= t.unstable else "pass" if m >= t.stable else "warn"
     shown = _cal(m) if not math.isfinite(m) else f"{stability.margin_text(m, t)} cal"
-    return Check("margin_in_wind", status, shown, f"≥ {t.stable:g} cal", m, t.stable, "cal", text)
+    return Check("margin_in_wind", status, shown, f"≥ {t.stable:g} cal", m, t.stable, "cal", text, gust=gust)
 
 
-def _tumbles(a, text: str) -> Check:
+def _tumbles(a, text: str, gust: dict | None = None) -> Check:
     t = a.thresholds
-    return Check("margin_in_wind", "fail", "tumbles", f"≥ {t.stable:g} cal", None, t.stable, "cal", text)
+    return Check("margin_in_wind", "fail", "tumbles", f"≥ {t.stable:g} cal", None, t.stable, "cal", text,
+                 gust=gust)
 
 
 def in_wind(flight) -> bool:

@@ -666,6 +666,27 @@ def balanced(path, rocket, cg_text: str, user: str = "fly flies"):
     return balanced_at(rocket, balance_point(cg_text, "--cg", rocket), str(path))
 
 
+def _in_wind_rows(row, in_wind) -> None:
+    """The margin at the α the flight reached (analyze's margin_in_wind); in turbulence that flight's alone (one draw
+    of the gusts, its seed said on the row above) and the margin at the stated gust beside it (checks._at_gust),
+    each with its own verdict."""
+    gust = in_wind.gust
+    if gust is None:
+        row("  margin at that α", checked_value(in_wind))
+        return
+    from ..stability import Thresholds
+    t, flown = Thresholds(), gust["flight"]
+
+    def judged(m: float, status: str) -> str:
+        return f"{m:.2f} cal" + ("" if status == "pass" else
+                                 f" ({'FAIL' if status == 'fail' else 'LOW'}: {in_wind.limit} required)")
+    m = flown["margin_cal"]
+    row("  margin at that α", judged(m, "fail" if not m >= t.unstable else "pass" if m >= t.stable else "warn"))
+    margin = judged(gust["margin_cal"], gust["status"])
+    row("  at stated gust", f"{gust['speed']:.1f} m/s at the rail's top ({gust['height']:.1f} m up, not one "
+                            f"sample): α {gust['alpha_deg']:.1f}°, margin {margin}")
+
+
 def checked_value(check) -> str:
     """A check's value as fly shows it, with its verdict where it does not pass: "0.30 cal (LOW: ≥ 1 cal required)"."""
     if check.status == "pass":
@@ -733,10 +754,12 @@ def render(rocket, launch, drag, flight, hand, in_wind=None, turned: tuple | Non
         row("  margin there", f"{_cal(rocket, re.margin_calibers)} ({_cg_word(rocket)} {units.to(re.cg, lu):.4g} "
                               f"{lu}, CP {units.to(re.cp, lu):.4g} {lu})")
     if dyn:
+        seed = (dyn.wind or {}).get("seed")   # (a turbulent wind's: one draw of its gusts)
         row("  angle of attack", f"{math.degrees(dyn.alpha_rail_exit):.1f}° at rail exit, "
-                                 f"{math.degrees(dyn.alpha_max):.1f}° at most after it")
+                                 f"{math.degrees(dyn.alpha_max):.1f}° at most after it"
+                                 + ("" if seed is None else f" (gust seed {seed}: one possible flight)"))
         if in_wind is not None:   # the margin above is at α 0: at this α the CP has moved forward
-            row("  margin at that α", checked_value(in_wind))
+            _in_wind_rows(row, in_wind)
         turned, at_roll = turned or (f, "")   # the turn judged: at the roll turning it most (_turning_most)
         if not launch.wind.calm and f.burnout:
             turn = turned.dynamics

@@ -147,7 +147,8 @@ def counts_words(facts: dict, staged: bool = False) -> str:
     """What P(no-go) and P(smallest margin below the required) each count, and why the second may be larger."""
     required = f"{facts['required_margin_cal']:g} cal"
     words = (f"no-go counts the samples a check fails in; the smallest margin is of {margins_words(staged)}, and "
-             f"at the angle of attack its wind gave (there 0–{required} only warns, as analyze --wind)")
+             f"at the angle of attack its wind gave, in turbulence the smaller of its seeded flight's and its stated "
+             f"gust's at the rail's top (there 0–{required} only warns, as analyze --wind)")
     go = facts.get("p_below_required_margin_go", 0.0)
     return words + (f": {100 * go:.1f} % of the flights are below {required} yet go" if go else "")
 

@@ -1,0 +1,40 @@
+"""The stated gust at the rail's top: what the margin in a turbulent wind is judged at, whatever the seed.
+
+A flight in turbulence meets one draw of the gusts (flight/wind.py, its seed): one possible flight. Judged on it
+alone, a design's go rested on luck: freeform fins with a tail weight in 7 m/s at 25 % turbulence flew seeds 6–25
+GO down to 0.03 cal but seed 8 NO-GO (−0.22 cal at α 30.8°). So the margin in wind is also judged at the gust
+launch_wind states, the mean plus GUST_SIGMAS σ_u (launch_rules.py), brought to the rail's top as the flight meets
+the wind there: the profile's mean at that height plus the same GUST_SIGMAS σ_u (flight/wind.py: σ_u = I·U_ref,
+the gust field the same at every height), met at rail exit as a crosswind W, α = atan(W/V) (envelope.py).
+"""
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+import numpy as np
+
+from .launch_rules import GUST_SIGMAS
+
+
+class Gust(NamedTuple):
+    stated: float            # m/s at ``reference_height``: launch_wind's gust, the mean plus GUST_SIGMAS σ_u
+    reference_height: float  # m, where the day's wind is given
+    height: float            # m above the pad: the rail's top, where the flight leaves its rail
+    mean: float              # m/s, the profile's mean wind there
+    speed: float             # m/s, the gust there: ``mean`` + GUST_SIGMAS σ_u
+    alpha: float             # rad, the angle of attack it gives at rail exit: atan(speed / V)
+
+
+def stated_gust(flight, rail_speed: float) -> Gust | None:
+    """The stated gust of the wind a rigid ``flight`` flew in, at the height it left its rail at (its own samples:
+    the rail's travel along its direction), met at the rail-exit speed ``rail_speed`` (m/s); None in a steady wind
+    (its flight is the one flight it flies) or still air."""
+    wind = flight.wind
+    if wind is None or wind.speed <= 0 or wind.turbulence <= 0 or flight.rail_exit is None or not rail_speed > 0:
+        return None
+    height = float(np.interp(flight.rail_exit.time, flight.t, flight.z))
+    sigmas = GUST_SIGMAS * wind.turbulence * wind.speed
+    mean = wind.mean_speed(height)
+    speed = mean + sigmas
+    return Gust(wind.speed + sigmas, wind.reference_height, height, mean, speed, math.atan2(speed, rail_speed))

@@ -1,0 +1,98 @@
+"""The margin in a turbulent wind judged at the stated gust, not at one seed's luck; a dynamic-stability word beside
+the margin at the flown α; the wind's height named beside the wind limit and the envelope's."""
+import json
+import math
+
+import pytest
+
+from conftest import EXAMPLES
+from windtunnel.flight.wind import Wind
+
+FREEFORM = (EXAMPLES / "freeform.toml").read_text(encoding="utf-8")
+TAIL_WEIGHT = '\n[[mass]]\nname = "tail weight"\nmass = 10\nposition = 420\n'
+
+
+def _design(tmp_path, wind: str, turbulence: str, seed: int, extra: str = "", name: str = "ff.toml"):
+    path = tmp_path / name
+    path.write_text(FREEFORM + extra + f'\n[launch]\nwind = "{wind}"\nturbulence = "{turbulence}"\nseed = {seed}\n',
+                    encoding="utf-8")
+    return path
+
+
+def _check(out: dict, name: str) -> dict:
+    return next(c for c in out["checks"] if c["name"] == name)
+
+
+def test_a_gusty_day_fails_at_the_stated_gust_though_its_seeded_flight_holds(run_cli, tmp_path):
+    """Freeform fins in 8 m/s at 30 % turbulence, seed 1: the seeded flight keeps 0.18 cal at α 27.4°, and it read
+    GO with the CP passing the CG from a 9.0 m/s crosswind at rail exit. launch_wind's own gust, 12.8 m/s at 10 m,
+    is 10.6 m/s at the 1 m rail's top (the profile's 5.76 m/s mean plus the same 4.8 m/s): past it, NO-GO."""
+    path = _design(tmp_path, "8 m/s", "30%", 1)
+    code, out, err = run_cli("analyze", path, "--json")
+    doc = json.loads(out)
+    check, gust = _check(doc, "margin_in_wind"), _check(doc, "margin_in_wind")["gust"]
+    assert doc["ready"] == "no-go" and check["status"] == "fail", check
+    assert gust["stated"] == pytest.approx(8 * (1 + 2 * 0.3))   # launch_wind's figure
+    wind = Wind(speed=8.0, turbulence=0.3)
+    assert gust["mean"] == pytest.approx(wind.mean_speed(gust["height"]))
+    assert gust["speed"] == pytest.approx(gust["mean"] + 4.8) and 0.5 < gust["height"] <= 1.0
+    assert gust["unstable_crosswind"] == pytest.approx(doc["envelope"]["unstable_crosswind"])
+    assert gust["speed"] >= gust["unstable_crosswind"] and gust["status"] == "fail"
+    assert math.degrees(math.atan2(gust["speed"], gust["rail_speed"])) == pytest.approx(gust["alpha_deg"])
+    assert gust["flight"]["seed"] == 1 and gust["flight"]["margin_cal"] > 0   # the seed's own, kept and said
+    assert check["value"] == min(gust["margin_cal"], gust["flight"]["margin_cal"])
+    code, out, err = run_cli("analyze", path)
+    row = next(line for line in out.splitlines() if line.strip().startswith("margin_in_wind"))
+    assert "FAIL" in row and "At the stated gust, not one sample: 10.6 m/s at the rail's top" in row, row
+    assert "gust seed 1, one possible flight" in row and "ready: NO-GO" in out
+
+
+def test_the_judgement_in_turbulence_does_not_hang_on_the_seed(run_cli, tmp_path):
+    """The tester's second case (tail weight, 7 m/s, 25 %, --wind-limit 7): seed 8 was NO-GO (−0.22 cal), seeds 6,
+    7, 9… GO down to 0.03 cal. At the stated gust every seed fails alike, its figures the same."""
+    found = []
+    for seed in (7, 8):
+        path = _design(tmp_path, "7 m/s", "25%", seed, TAIL_WEIGHT, f"s{seed}.toml")
+        code, out, err = run_cli("analyze", path, "--wind-limit", "7", "--json")
+        doc = json.loads(out)
+        found.append((doc["ready"], _check(doc, "margin_in_wind")))
+    assert [ready for ready, _ in found] == ["no-go", "no-go"]
+    (_, seven), (_, eight) = found
+    assert seven["gust"]["margin_cal"] == pytest.approx(eight["gust"]["margin_cal"])
+    assert seven["gust"]["status"] == eight["gust"]["status"] == "fail"
+    assert seven["gust"]["flight"]["margin_cal"] != eight["gust"]["flight"]["margin_cal"]
+
+
+def test_a_steady_wind_is_judged_on_its_one_flight(run_cli, tmp_path):
+    """No turbulence, no gust: the flight in a steady wind is the one it flies (no ``gust`` object, no seed)."""
+    code, out, err = run_cli("analyze", EXAMPLES / "alpha.toml", "--wind", "5 m/s", "--json")
+    check = _check(json.loads(out), "margin_in_wind")
+    assert "gust" not in check and "seed" not in check["message"] and "stated gust" not in check["message"]
+
+
+def test_fly_shows_the_seed_beside_its_angle_and_the_stated_gust_beside_it(run_cli, tmp_path):
+    path = _design(tmp_path, "7 m/s", "25%", 8, TAIL_WEIGHT)
+    code, out, err = run_cli("fly", path)
+    lines = out.splitlines()
+    at = next(i for i, line in enumerate(lines) if line.strip().startswith("angle of attack"))
+    assert lines[at].endswith("(gust seed 8: one possible flight)"), lines[at]
+    assert lines[at + 1].split()[:5] == ["margin", "at", "that", "α", "-0.22"], lines[at + 1]
+    assert lines[at + 2].strip().startswith("at stated gust") and "not one sample" in lines[at + 2], lines[at + 2]
+    assert "FAIL" in lines[at + 2]
+    code, out, err = run_cli("fly", path, "--json")
+    assert json.loads(out)["margin_in_wind"]["gust"]["flight"]["seed"] == 8
+
+
+def test_each_dispersion_sample_is_judged_at_its_stated_gust(run_cli, tmp_path):
+    """dispersion in 8 m/s at 30 % read P(no-go) 10 %: margin_in_wind failing only where a sample's seed was
+    unlucky. Each sample's check is now its stated gust's too (its own wind and turbulence): every one fails."""
+    code, out, err = run_cli("dispersion", EXAMPLES / "freeform.toml", "-n", "4", "--wind", "8 m/s",
+                             "--turbulence", "30%", "--json")
+    rows = json.loads(out)["rows"]
+    assert len(rows) == 4 and all("margin_in_wind" in r["failed_checks"].split() and r["ready"] == "no-go"
+                                  for r in rows), rows
+    assert len({r["gust_seed"] for r in rows}) == 4 and len({round(r["wind_margin_cal"], 9) for r in rows}) == 1
+    code, out, err = run_cli("dispersion", EXAMPLES / "freeform.toml", "-n", "4", "--wind", "8 m/s",
+                             "--turbulence", "30%")
+    assert "P(no-go) 100.0 %" in out and "its stated gust's at the rail's top" in out, out
+
