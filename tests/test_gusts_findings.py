@@ -96,3 +96,34 @@ def test_each_dispersion_sample_is_judged_at_its_stated_gust(run_cli, tmp_path):
                              "--turbulence", "30%")
     assert "P(no-go) 100.0 %" in out and "its stated gust's at the rail's top" in out, out
 
+
+def _stability_rows(out: str) -> dict:
+    lines = out.splitlines()
+    at = next(i for i, line in enumerate(lines) if line.strip().startswith("dynamic stability"))
+    return {line.split("  ")[1].strip(): line for line in lines[at + 2:at + 5]}
+
+
+def test_the_rail_exit_word_is_not_well_behaved_where_the_margin_at_its_alpha_fails(run_cli, tmp_path):
+    """fly of the tail-weighted freeform in 7 m/s, 25 %, seed 8: its rail exit at α 30.8° had −0.22 cal there (the
+    margin row a few lines above said FAIL), and the dynamic-stability row read "well behaved", judged at α 0."""
+    code, out, err = run_cli("fly", _design(tmp_path, "7 m/s", "25%", 8, TAIL_WEIGHT))
+    row = _stability_rows(out)["rail exit"]
+    assert row.endswith("  unstable at its α 30.8°: the CP ahead of the CG (-0.22 cal)"), row
+    code, out, err = run_cli("fly", _design(tmp_path, "8 m/s", "30%", 1, name="t1.toml"))   # 0.18 cal at α 27.4°
+    row = _stability_rows(out)["rail exit"]
+    assert row.endswith("  damped well, but a low margin at its α 27.4° (0.18 cal, 1 cal required)"), row
+    code, out, err = run_cli("fly", EXAMPLES / "alpha.toml", "--wind", "5 m/s")   # 1.3 cal and more: no word added
+    assert _stability_rows(out)["rail exit"].endswith("  well behaved")
+
+
+def test_the_word_beside_zeta_weighs_the_margin_at_the_alpha_flown():
+    from windtunnel.flight.body import Stability
+    st = Stability("rail_exit", 0.2, 18.0, 0.1, 0.002, 0.002, 0.0, 0.002, cg=0.30, cp=0.34)   # 1.38 cal at α 0
+    assert st.regime == "well_behaved" and st.guidance_beside(0.029, 1.0) == "well behaved"
+    assert st.guidance_beside(0.029, 1.0, (math.radians(12.0), 1.2)) == "well behaved"
+    assert st.guidance_beside(0.029, 1.0, (math.radians(25.0), 0.4)) == \
+        "damped well, but a low margin at its α 25.0° (0.40 cal, 1 cal required)"
+    assert st.guidance_beside(0.029, 1.0, (math.radians(31.0), -0.2)) == \
+        "unstable at its α 31.0°: the CP ahead of the CG (-0.20 cal)"
+    assert st.guidance_beside(0.029, 1.0, (0.0, 1.37)) == "well behaved"   # still air: α 0, as at rest
+

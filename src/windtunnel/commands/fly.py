@@ -687,6 +687,24 @@ def _in_wind_rows(row, in_wind) -> None:
                             f"sample): α {gust['alpha_deg']:.1f}°, margin {margin}")
 
 
+def _margins_flown(rocket, flight) -> dict:
+    """Per dynamic-stability row's name, (α, the margin at that α) the flight had there: aero/alpha.py's CP at that
+    α and the flight's Mach then, the row's own CG (checks.margin_at, as margin_in_wind weighs it); none of a model
+    not assessed."""
+    if rocket.incomplete or flight.alpha is None:
+        return {}
+    import numpy as np
+
+    from ..analysis import analyze
+    from ..checks import margin_at
+    a = analyze(rocket)
+    if a.envelope is None:
+        return {}
+    return {st.name: margin_at(a, float(np.interp(st.time, flight.t, flight.alpha)), st.cg,
+                               float(np.interp(st.time, flight.t, flight.mach)))
+            for st in flight.dynamics.stability}
+
+
 def checked_value(check) -> str:
     """A check's value as fly shows it, with its verdict where it does not pass: "0.30 cal (LOW: ≥ 1 cal required)"."""
     if check.status == "pass":
@@ -829,14 +847,15 @@ def render(rocket, launch, drag, flight, hand, in_wind=None, turned: tuple | Non
     row("landing", f"{f.landing.time:.1f} s, {f.landing.distance:.0f} m away{towards}",
         f"{h.landing_time:.1f} s, {h.landing_distance:.0f} m away" if f.ejection is not None else "")
     if dyn:
+        flown_margins = _margins_flown(rocket, f) if rocket.assumed_cg is None else {}
         lines += ["", "  dynamic stability (Mandell et al.: I θ'' + C2 θ' + C1 θ = 0)",
                   f"  {'':<12}{'airspeed':>10}{'C1 N·m/rad':>12}{'C2 N·m·s/rad':>14}{'f_n Hz':>8}{'ζ':>7}  "]
         for st in dyn.stability:
             fn = f"{st.natural_frequency:8.2f}" if st.corrective > 0 else f"{'—':>8}"
             zeta = f"{st.damping_ratio:7.3f}" if st.corrective > 0 else f"{'—':>7}"
             # (none judged at a CG not known; a low static margin there said beside ζ's word)
-            guidance = "" if rocket.assumed_cg is not None else st.guidance_beside(rocket.reference_diameter,
-                                                                                    Thresholds().stable)
+            guidance = "" if rocket.assumed_cg is not None else st.guidance_beside(
+                rocket.reference_diameter, Thresholds().stable, flown_margins.get(st.name))
             lines.append(f"  {st.name.replace('_', ' '):<12}{st.airspeed:>8.1f} m/s{st.corrective:>10.3f}"
                          f"{st.damping:>14.5f}{fn}{zeta}  {guidance}".rstrip())
         lines.append("  ζ about 0.05–0.3 is well behaved; far below, the rocket oscillates long after a gust; "

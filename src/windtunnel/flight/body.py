@@ -297,13 +297,25 @@ class Stability:
                 "underdamped": "underdamped: oscillates long after a gust", "well_behaved": "well behaved",
                 "overdamped": "overdamped: returns slowly, without oscillating"}[self.regime]
 
-    def guidance_beside(self, diameter: float, required: float) -> str:
+    def guidance_beside(self, diameter: float, required: float, flown: tuple | None = None) -> str:
         """``guidance``, and where the static margin here, (CP − CG)/d at small α (what C1 is made of), is below
-        ``required`` calibers, that it is low: ζ alone reads as reassurance (a weak C1 gives a "well behaved" ζ)."""
+        ``required`` calibers, that it is low: ζ alone reads as reassurance (a weak C1 gives a "well behaved" ζ).
+        ``flown``: (α rad, the margin at that α) the flight had here: ζ is of small α, and where the CP at the α
+        flown has moved forward past the required margin, or past the CG, the word says so (a rail exit at α 30.8°,
+        −0.22 cal there, read "well behaved" beside its 1.35 cal at α 0); never "well behaved" then."""
         margin = (self.cp - self.cg) / diameter
-        if self.corrective <= 0 or margin >= required:
+        alpha, at_alpha = flown if flown is not None else (0.0, margin)
+        lowered = math.degrees(alpha) >= 0.5 and at_alpha < margin   # (still air: α 0, the margin there as at rest)
+        if self.corrective <= 0 or (margin >= required and not (lowered and at_alpha < required)):
             return self.guidance
-        low = f"a low margin ({margin:.2f} cal, {required:g} cal required)"
+        if lowered and at_alpha < required:   # the α flown is what lowers it
+            deg = f"{math.degrees(alpha):.1f}°"
+            if at_alpha < 0:   # (no word of its damping: it is not flying about a stable trim)
+                unstable = f"unstable at its α {deg}: the CP ahead of the CG ({at_alpha:.2f} cal)"
+                return unstable if self.regime == "well_behaved" else f"{self.guidance}; {unstable}"
+            low = f"a low margin at its α {deg} ({at_alpha:.2f} cal, {required:g} cal required)"
+        else:
+            low = f"a low margin ({margin:.2f} cal, {required:g} cal required)"
         return f"damped well, but {low}" if self.regime == "well_behaved" else f"{self.guidance}; {low}"
 
     def to_dict(self) -> dict:
