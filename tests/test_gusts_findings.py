@@ -127,3 +127,50 @@ def test_the_word_beside_zeta_weighs_the_margin_at_the_alpha_flown():
         "unstable at its α 31.0°: the CP ahead of the CG (-0.20 cal)"
     assert st.guidance_beside(0.029, 1.0, (0.0, 1.37)) == "well behaved"   # still air: α 0, as at rest
 
+
+def _alpha_at(tmp_path, height: str):
+    text = (EXAMPLES / "alpha.toml").read_text(encoding="utf-8").replace('file = "Estes_C6.eng"', 'designation = "C6"')
+    path = tmp_path / f"wh{height.split()[0]}.toml"
+    path.write_text(text + f'\n[launch]\nwind = "8.5 m/s"\nwind_height = "{height}"\n', encoding="utf-8")
+    return path
+
+
+def test_the_wind_limit_and_the_envelope_name_the_height_of_the_day_s_wind(run_cli, tmp_path):
+    """The Alpha-like in 8.5 m/s given at 2 m, 10 m or 100 m read alike "launch_wind pass 8.5 m/s ≤ 8.9", its
+    flights leaving the rail at α 21°, 17°, 12°; the envelope's crosswind was at the rail's top, unconverted."""
+    from windtunnel.gust import at_reference
+    said = {}
+    for height in ("2 m", "10 m", "100 m"):
+        code, out, err = run_cli("analyze", _alpha_at(tmp_path, height), "--json")
+        doc = json.loads(out)
+        row, env = _check(doc, "launch_wind"), _check(doc, "envelope")
+        h = float(height.split()[0])
+        wind = Wind(speed=8.5, reference_height=h)
+        top = 8.5 * (1.0 / h) ** (1 / 7)   # the Alpha's lug: the rail's top a little under 1 m
+        assert row["status"] == "pass" and f"The 8.5 m/s (19 mph) wind at {h:g} m (" in row["message"], row
+        shown = float(row["message"].split(f"at {h:g} m (")[1].split(" m/s at the rail's top")[0])
+        assert shown == pytest.approx(top, abs=0.35) and shown != 8.5
+        said[height] = shown
+        w = doc["envelope"]["max_crosswind"]
+        rail_top = next(z for z in (x / 1000 for x in range(500, 1001))
+                        if wind.mean_speed(z) == pytest.approx(shown, abs=0.05))   # the height said, found back
+        aloft = at_reference(wind, rail_top, w)
+        assert f"up to {w:.1f} m/s (" in env["message"] and f" m/s at {h:g} m) at rail exit" in env["message"], env
+        assert float(env["message"].split(f"up to {w:.1f} m/s (")[1].split(" m/s")[0]) == pytest.approx(aloft, abs=0.6)
+    assert said["2 m"] > said["10 m"] > said["100 m"]
+
+
+def test_the_envelope_without_a_day_s_wind_says_its_limit_at_10_m(run_cli, tmp_path):
+    """Freeform fins, no wind given: "Fly only in winds below 2.5 m/s at the rail's top" with no height to read
+    a forecast against; the same crosswind at 10 m on the power profile is 2.5 / (1/10)^(1/7) (its 1 m rail)."""
+    code, out, err = run_cli("analyze", EXAMPLES / "freeform.toml", "--json")
+    env = _check(json.loads(out), "envelope")
+    w = json.loads(out)["envelope"]["max_crosswind"]
+    expected = w / (1.0 / 10.0) ** (1 / 7)
+    assert f"Fly only in winds below {w:.1f} m/s at the rail's top ({expected:.1f} m/s at 10 m): above it" in \
+        env["message"], env
+    path = tmp_path / "uniform.toml"
+    path.write_text(FREEFORM + '\n[launch]\nwind = "2 m/s"\nwind_profile = "uniform"\n', encoding="utf-8")
+    code, out, err = run_cli("analyze", path)
+    row = next(line for line in out.splitlines() if line.strip().startswith("envelope "))
+    assert "at the rail's top: above it" in row, row   # uniform: the same at every height, nothing to convert

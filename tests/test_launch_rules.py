@@ -26,7 +26,8 @@ def test_a_wind_above_20_mph_is_no_go_and_one_within_it_passes(run_cli):
     c = checks["launch_wind"]
     assert c["status"] == "fail" and data["ready"] == "no-go"
     assert c["value"] == pytest.approx(30 * 0.44704) and c["limit"] == pytest.approx(20 * 0.44704)
-    assert "(30 mph) wind is above the 20 mph (8.9 m/s) the safety code allows" in c["message"]
+    assert "(30 mph) wind at 10 m (" in c["message"]   # the height it is given at, its mean at the rail's top
+    assert "m/s at the rail's top) is above the 20 mph (8.9 m/s) the safety code allows" in c["message"]
     assert "in 13.4 m/s of wind" in checks["margin_in_wind"]["message"]   # it read 13.4112 m/s
     data, checks = checks_of(run_cli, ALPHA, "--wind", "4 m/s")
     assert checks["launch_wind"]["status"] == "pass" and data["ready"] == "go"

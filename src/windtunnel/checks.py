@@ -211,7 +211,8 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     flight = None if unflyable else flight
     # Whether it can be built as described first (a motor that does not fit is the plainest no-go).
     checks = [_of_finding(f) for f in review(design_of(rocket))]   # (a dispersion sample's: its design's build)
-    checks += [*_stability(a, rail), *_measured_cg(a), *_fins_at_speed(a), *_motor(a, rail, rail_length),
+    checks += [*_stability(a, rail, _aloft_of(rocket, day, rail_length)), *_measured_cg(a), *_fins_at_speed(a),
+               *_motor(a, rail, rail_length),
                *_safety_code(a), *_launch_site(a, flight),
                *_recovery(a, flight, staged.last if staged is not None else a.rocket)]
     if unflyable and rocket.motor is not None:
@@ -226,7 +227,7 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
         checks[after:after] = _departure(a, checks, lambda: replace(day or launch_in(rail_length, vehicle),
                                                                     rail_length=rail_length), wind_limit, launch_cg)
     if day is not None:
-        checks += _day(a, day, wind_limit)
+        checks += _day(a, day, wind_limit, rail_length)
     if unflown:   # the stack alone with its booster's charge would be another flight than the staged one
         checks.append(Check("recovery", "info", "not assessed", "", None, None, "",
                             _sentence(f"Recovery not assessed: the staged flight is not flown: {unflown}")))
@@ -261,6 +262,15 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     if staged is not None:
         a.extras["staged_flight"] = staged   # for with_configurations: the last upper stage's own burn
     return changed(a, checks=tuple(checks), ready=ready)
+
+
+def _aloft_of(rocket, day, rail_length: float) -> tuple:
+    """``_envelope_check``'s ``aloft`` of an assessment: the day's wind (else one given at 10 m, flight/wind.py's
+    default) and the rail's top on its launcher (gust.rail_top)."""
+    from .flight.wind import CALM
+    from .gust import rail_top
+    given = day is not None and not day.wind.calm
+    return day.wind if given else CALM, rail_top(rocket, rail_length, day.angle if day is not None else 0.0)
 
 
 NOT_FLOWN = {("motor", "not flown"), ("ejection_delay", "not assessed")}   # (check, value): not flown, not timed
@@ -507,8 +517,9 @@ def _cal(x: float) -> str:
     return "—" if not math.isfinite(x) else f"{x:.2f} cal"
 
 
-def _stability(a, rail) -> list[Check]:
-    """Margins of each state, overstability, the envelope against the wind limit, the memo's rule."""
+def _stability(a, rail, aloft=None) -> list[Check]:
+    """Margins of each state, overstability, the envelope against the wind limit (``aloft``: ``_envelope_check``'s),
+    the memo's rule."""
     if a.rocket.incomplete:
         return []
     t = a.thresholds
@@ -528,7 +539,7 @@ def _stability(a, rail) -> list[Check]:
     finite = [(m, where) for _, where, m in states if math.isfinite(m)]
     if finite and max(finite)[0] > t.overstable:
         out.append(_overstable(*max(finite), t))
-    out.append(_envelope_check(a.envelope, rail))
+    out.append(_envelope_check(a.envelope, rail, aloft))
     memo = min((a.lateral.centroid - p.cg) / a.rocket.reference_diameter
                for p in ((a.launch,) if unknown else (a.launch, a.burnout)))
     out.append(_memo_rule(memo))
@@ -884,7 +895,9 @@ def staged_wind_check(a, staged, rail) -> Check:
     return _in_wind_check(a, min(boost[1], coast[1]), text)
 
 
-def _envelope_check(env, rail) -> Check:
+def _envelope_check(env, rail, aloft=None) -> Check:
+    """The envelope's crosswind at rail exit against the wind limit; ``aloft``: (the day's Wind, or a wind given at
+    10 m without one; the rail's top, m): its crosswinds said too at the height the day's wind is given at."""
     if env is None:
         return Check("envelope", "info", "—", "", None, None, "",
                      "No envelope: the rocket has no CP against angle of attack.")
@@ -904,7 +917,7 @@ def _envelope_check(env, rail) -> Check:
         return ws, f"≥ {winds} m/s wind"
     if not (unst == 0 or lim == 0 or (w0 is not None and w0 < wind)):   # a warning or a pass: its words when read
         return Check.said("envelope", "warn" if w < wind else "pass", w, wind, "m/s",
-                          lambda: _envelope_words(env, angle, w, wind, *shown()))
+                          lambda: _envelope_words(env, angle, w, wind, *shown(), aloft))
     ws, limit = shown()
     if unst == 0:
         return Check("envelope", "fail", "0 m/s", limit, 0.0, wind, "m/s",
@@ -919,25 +932,43 @@ def _envelope_check(env, rail) -> Check:
                      f"Below the {env.required:g} cal required already at α = 0; {passes}.")
     if w0 is not None and w0 < wind:
         return Check("envelope", "fail", f"{ws} m/s", limit, w, wind, "m/s",
-                     f"A crosswind of {w0:.1f} m/s at rail exit puts it at α = {math.degrees(unst):.0f}°, where the "
-                     f"CP passes ahead of the CG (wind limit {wind:.1f} m/s); " + (
+                     f"A crosswind of {w0:.1f} m/s at rail exit{_aloft(aloft, w0)} puts it at α = "
+                     f"{math.degrees(unst):.0f}°, where the CP passes ahead of the CG (wind limit {wind:.1f} m/s); "
+                     + (
                          f"fly only below {ws} m/s." if w >= 0.05 else
                          f"in the lightest crosswind its margin falls below {env.required:g} cal."))
 
 
-def _envelope_words(env, angle: str, w: float, wind: float, ws: str, limit: str) -> tuple[str, str, str]:
+def _envelope_words(env, angle: str, w: float, wind: float, ws: str, limit: str, aloft=None) -> tuple[str, str, str]:
     """(value, limit, message) of an envelope check that warns (a crosswind ``w`` below the ``wind`` limit keeps the
-    required margin) or passes: ``ws`` and ``limit`` the crosswind's words and the limit's, ``angle`` its α limit's."""
+    required margin) or passes: ``ws`` and ``limit`` the crosswind's words and the limit's, ``angle`` its α limit's;
+    ``aloft``: ``_envelope_check``'s."""
     if w < wind:
         # (the crosswind met at rail exit: the wind at the rail's top, not at the 10 m the day's wind is given at)
-        return f"{ws} m/s", limit, ((f"Fly only in winds below {ws} m/s at the rail's top: above it" if w >= 0.05 else
-                                     "In the lightest crosswind") + f" the margin falls below {env.required:g} cal "
+        return f"{ws} m/s", limit, ((f"Fly only in winds below {ws} m/s at the rail's top{_aloft(aloft, w)}: above it"
+                                     if w >= 0.05 else "In the lightest crosswind")
+                                    + f" the margin falls below {env.required:g} cal "
                                     f"(α {angle}, {env.governing or 'rail exit'} CG).")
-    text = "any crosswind" if not math.isfinite(w) else f"crosswinds up to {ws} m/s"
+    text = "any crosswind" if not math.isfinite(w) else f"crosswinds up to {ws} m/s{_aloft(aloft, w)}"
     # ("α up to none up to 90°", it read)
     reach = "at every α to 90°" if env.alpha_limit is None else f"α up to {angle}"
     return ("any" if not math.isfinite(w) else f"{ws} m/s", limit,
             f"The margin stays ≥ {env.required:g} cal in {text} at rail exit ({reach}).")
+
+
+def _aloft(aloft, w: float) -> str:
+    """" (3.5 m/s at 10 m)": a crosswind ``w`` at the rail's top as the day's wind profile has it where that wind is
+    given (gust.at_reference; ``aloft``: (the day's Wind, the rail's top m): without a day's wind, at 10 m on the
+    power profile, as a wind is given); "" for a uniform profile (the same at every height) or the same
+    height."""
+    if aloft is None or not math.isfinite(w):
+        return ""
+    from .flight.wind import MIN_HEIGHT
+    from .gust import at_reference
+    wind, top = aloft
+    if wind.profile == "uniform" or abs(max(top, MIN_HEIGHT) - wind.reference_height) < 0.05:
+        return ""
+    return f" ({at_reference(wind, top, w):.1f} m/s at {wind.reference_height:g} m)"
 
 
 def _envelope_beside_flight(checks: list[Check], env, wind: dict) -> list[Check]:
@@ -1576,16 +1607,23 @@ def high_power(rocket, launch_mass: float | None) -> bool:
     return _class_of(rocket, launch_mass).rocket_class == "high_power"
 
 
-def _day(a, day, wind_limit: float) -> list[Check]:
+def _day(a, day, wind_limit: float, rail_length: float) -> list[Check]:
     """The day's wind and the launcher's tilt against the safety code's limits (launch_rules.py): a high-power
-    rocket's launcher is held to 20°, a model rocket's (or one of unknown class) to 30°."""
+    rocket's launcher is held to 20°, a model rocket's (or one of unknown class) to 30°; the wind named at its
+    height, and its mean at the rail's top (gust.rail_top)."""
     from .launch_rules import day_rules
     rules = day_rules(day.wind.speed, math.degrees(day.angle), high_power(a.rocket, _lift_off_mass(a)), wind_limit,
-                      day.wind.turbulence)
+                      day.wind.turbulence, wind_aloft(a.rocket, day.wind, rail_length, day.angle))
     return [Check(r.name, "fail" if not r.ok else "warn" if r.warn else "pass",
                   f"{r.value:.1f} m/s" if r.unit == "m/s" else f"{r.value:.0f}°",
                   f"≤ {r.bound:.1f} m/s" if r.unit == "m/s" else f"≤ {r.bound:.0f}°", r.value, r.bound, r.unit,
                   _sentence(r.sentence), "at_most") for r in rules]
+
+
+def wind_aloft(rocket, wind, rail_length: float, angle: float) -> tuple:
+    """launch_rules.day_rules' ``aloft`` of ``wind`` on a launcher (``rail_length`` m, ``angle`` rad)."""
+    from .gust import rail_top
+    return wind.reference_height, wind.mean_speed(rail_top(rocket, rail_length, angle)), wind.profile
 
 
 def _class_of(rocket, launch_mass: float | None):

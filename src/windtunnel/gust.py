@@ -17,6 +17,21 @@ import numpy as np
 from .launch_rules import GUST_SIGMAS
 
 
+def rail_top(rocket, rail_length: float, angle: float = 0.0) -> float:
+    """m above the pad where the rocket leaves its rail, as the rigid flight has it (flight/rigid.py: from z = 0,
+    the rail's travel along its direction, tilted ``angle`` rad from the vertical)."""
+    from .flight.vehicle import rail_travel
+    return max(rail_travel(rocket, rail_length), 0.0) * math.cos(angle)
+
+
+def at_reference(wind, height: float, speed: float) -> float:
+    """A mean wind of ``speed`` m/s at ``height`` as ``wind``'s profile gives it at its reference height (the
+    day's wind, or the 10 m a wind is given at without one): the profile's ratio inverted (flight/wind.py)."""
+    from .flight.wind import Wind
+    unit = Wind(speed=1.0, profile=wind.profile, reference_height=wind.reference_height).mean_speed(height)
+    return speed / unit if unit > 0 else math.inf
+
+
 class Gust(NamedTuple):
     stated: float            # m/s at ``reference_height``: launch_wind's gust, the mean plus GUST_SIGMAS σ_u
     reference_height: float  # m, where the day's wind is given

@@ -34,10 +34,12 @@ class Rule(NamedTuple):
 
 
 def day_rules(wind_speed: float, tilt_deg: float, high_power: bool = False,
-              wind_limit: float = SAFETY_CODE_WIND, turbulence: float = 0.0) -> list[Rule]:
+              wind_limit: float = SAFETY_CODE_WIND, turbulence: float = 0.0, aloft: tuple | None = None) -> list[Rule]:
     """The rules the day's ``wind_speed`` (m/s, its mean) with its ``turbulence`` intensity and launcher
     ``tilt_deg`` answer to; ``wind_limit``: the day's own (--wind-limit), which tightens the code's 20 mph but
-    never loosens it."""
+    never loosens it. ``aloft``: (the height the wind is given at, m; its mean at the rail's top, m/s; its profile),
+    said beside it: the code's limit is read against the wind as given, at whatever height, and the same 8.5 m/s
+    given at 2 m, 10 m or 100 m leaves the rail at α 21°, 17° or 12°."""
     out = []
     if wind_speed > 0:
         limit = min(wind_limit, SAFETY_CODE_WIND)
@@ -47,7 +49,8 @@ def day_rules(wind_speed: float, tilt_deg: float, high_power: bool = False,
         gust = wind_speed * (1.0 + GUST_SIGMAS * turbulence)
         gusty = ok and gust > limit
         out.append(Rule("launch_wind", ok, wind_speed, limit, "m/s",
-                        f"The {wind_speed:.1f} m/s ({wind_speed / MPH:.0f} mph) wind is {'within' if ok else 'above'} "
+                        f"The {wind_speed:.1f} m/s ({wind_speed / MPH:.0f} mph) wind{_aloft_words(aloft)} is "
+                        f"{'within' if ok else 'above'} "
                         f"{whose}" + ("" if ok else ": do not launch")
                         + (f", but its gusts reach {gust:.1f} m/s ({gust / MPH:.1f} mph: the mean plus "
                            f"{GUST_SIGMAS:g} σ at {100 * turbulence:g} % turbulence): launch only in a lull"
@@ -60,3 +63,12 @@ def day_rules(wind_speed: float, tilt_deg: float, high_power: bool = False,
                         f"The launcher leans {tilt_deg:.0f}° from the vertical, {'within' if ok else 'beyond'} the "
                         f"{limit:.0f}° the safety code allows {kind} launcher" + ("" if ok else ": do not launch")))
     return out
+
+
+def _aloft_words(aloft: tuple | None) -> str:
+    """" at 100 m (4.4 m/s at the rail's top)": where a wind is given and its mean on its profile where it meets the
+    rocket leaving the rail (``day_rules``' ``aloft``; a uniform profile's is the same)."""
+    if aloft is None:
+        return ""
+    height, top, profile = aloft
+    return f" at {height:g} m" + ("" if profile == "uniform" else f" ({top:.1f} m/s at the rail's top)")

@@ -598,11 +598,12 @@ def _broken_rules(rocket, launch) -> tuple[str, ...]:
     """The safety code's rules the day's wind and launcher tilt break (launch_rules.py), each a sentence."""
     import math
 
-    from ..checks import high_power
+    from ..checks import high_power, wind_aloft
     from ..launch_rules import day_rules
     from ..mass import at_time
     rules = day_rules(launch.wind.speed, math.degrees(launch.angle), high_power(rocket, at_time(rocket).mass),
-                      turbulence=launch.wind.turbulence)
+                      turbulence=launch.wind.turbulence,
+                      aloft=wind_aloft(rocket, launch.wind, launch.rail_length, launch.angle))
     return tuple(f"{r.sentence} (analyze: no-go)" if not r.ok else r.sentence for r in rules if not r.ok or r.warn)
 
 
