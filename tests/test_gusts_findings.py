@@ -174,3 +174,23 @@ def test_the_envelope_without_a_day_s_wind_says_its_limit_at_10_m(run_cli, tmp_p
     code, out, err = run_cli("analyze", path)
     row = next(line for line in out.splitlines() if line.strip().startswith("envelope "))
     assert "at the rail's top: above it" in row, row   # uniform: the same at every height, nothing to convert
+
+
+def test_dispersion_says_its_landings_hold_only_the_climb_s_gusts(run_cli):
+    """Under the canopy the descent drifts in the mean wind (flight/rigid.py): fly's landings in turbulence sit as
+    far north as their apogees in a westerly, for every seed, so a dispersion's landing ellipses hold the climb's
+    gusts only; its summary said nothing of it."""
+    north = []
+    for seed in (1, 2):
+        code, out, err = run_cli("fly", EXAMPLES / "alpha.toml", "--wind", "5", "--turbulence", "20%", "--seed",
+                                 str(seed), "--delay", "5", "--json")
+        flight = json.loads(out)["flight"]
+        north.append((flight["apogee"]["north"], flight["landing"]["north"]))
+    # (a few tenths of a metre across the wind in 80 s under the canopy: the opening's own swing, no gust)
+    assert all(abs(apogee - landing) < 0.5 for apogee, landing in north) and abs(north[0][0] - north[1][0]) > 1
+    code, out, err = run_cli("dispersion", EXAMPLES / "alpha.toml", "-n", "10", "--wind", "5 m/s",
+                             "--turbulence", "20%")
+    assert "landing 1σ ellipse" in out and "the landings hold the climb's gusts only: under its recovery device " \
+        "each flight drifts in the mean wind, without gusts" in out, out
+    code, out, err = run_cli("dispersion", EXAMPLES / "alpha.toml", "-n", "10", "--wind", "5 m/s±1")
+    assert "landing 1σ ellipse" in out and "climb's gusts only" not in out   # no gusts, nothing left out

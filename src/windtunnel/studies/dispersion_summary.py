@@ -115,6 +115,9 @@ def summary_text(facts: dict, u, launch, rocket, bare: dict | None = None, warni
             lines.append(f"  landing {e['sigma']}σ ellipse: {e['semi_major']:.0f} m × {e['semi_minor']:.0f} m"
                          f" (semi-axes), major axis {compass_text(e['bearing_deg'], 180.0)}, "
                          f"centre {round(e['east'])} m east, {round(e['north'])} m north")   # (no "-0 m")
+        if launch.wind.turbulence:   # (flight/rigid.py: under a device the rocket drifts with the mean wind)
+            lines.append("  the landings hold the climb's gusts only: under its recovery device each flight drifts "
+                         "in the mean wind, without gusts, so the descent's own scatter is not in them")
     if facts["assessed"]:
         lines += _probabilities(facts, bool(staged))
     return "\n".join(lines + [f"  warning: {w}" for w in warnings])
