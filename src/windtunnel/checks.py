@@ -54,6 +54,7 @@ from .flight.rail import RAIL_SPEED_GUIDELINE, air_of, launch_in, rail_exit_into
 from .flight.results import DEPLOYMENT_SPEED_WARNING, through_air
 from .flight.vehicle import rail_short
 from .inputs.delays import PLUGGED, delays_origin, delays_text
+from .launch_rules import GUST_SIGMAS
 from .limits import SAFETY_CODE_WIND
 from .lumped import design_of
 from .model import PARACHUTE_CD
@@ -93,13 +94,17 @@ class Check:
     # where ``bound`` only warns, the value past which it fails, in ``unit`` (a high-power rocket's canopy opening:
     # "≤ 25 m/s (no-go > 30)"); None: ``bound`` is the one limit
     fail_bound: float | None = None
+    # margin_in_wind in turbulence: the margin at the stated gust and the seeded flight's (checks._at_gust; the
+    # JSON row's ``gust`` object, docs/json.md); None otherwise
+    gust: dict | None = None
 
     def __init__(self, name: str, status: str, value: str, limit: str, number: float | None, bound: float | None,
-                 unit: str, message: str, comparison: str | None = None, fail_bound: float | None = None):
+                 unit: str, message: str, comparison: str | None = None, fail_bound: float | None = None,
+                 gust: dict | None = None):
         # the fields set at once (a frozen dataclass's own __init__ sets them one by one: an assessment makes a
         # dozen checks, a sweep's every variant as many)
         self.__dict__.update(name=name, status=status, value=value, limit=limit, number=number, bound=bound,
-                             unit=unit, message=message, comparison=comparison, fail_bound=fail_bound)
+                             unit=unit, message=message, comparison=comparison, fail_bound=fail_bound, gust=gust)
 
     @classmethod
     def said(cls, name: str, status: str, number: float | None, bound: float | None, unit: str, texts,
@@ -110,7 +115,7 @@ class Check:
         a check that says it was not flown or not assessed (``NOT_FLOWN``, read without its words made)."""
         check = object.__new__(cls)
         check.__dict__.update(name=name, status=status, number=number, bound=bound, unit=unit, comparison=comparison,
-                              fail_bound=fail_bound, _texts=texts)
+                              fail_bound=fail_bound, gust=None, _texts=texts)
         return check
 
     def __getattr__(self, attr: str):
@@ -149,6 +154,8 @@ class Check:
             out["limit_text"] = self.limit
         if self.fail_bound is not None:
             out["fail_limit"] = self.fail_bound
+        if self.gust is not None:
+            out["gust"] = self.gust
         out["message"] = self.message
         return out
 
@@ -204,7 +211,8 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     flight = None if unflyable else flight
     # Whether it can be built as described first (a motor that does not fit is the plainest no-go).
     checks = [_of_finding(f) for f in review(design_of(rocket))]   # (a dispersion sample's: its design's build)
-    checks += [*_stability(a, rail), *_measured_cg(a), *_fins_at_speed(a), *_motor(a, rail, rail_length),
+    checks += [*_stability(a, rail, _aloft_of(rocket, day, rail_length)), *_measured_cg(a), *_fins_at_speed(a),
+               *_motor(a, rail, rail_length),
                *_safety_code(a), *_launch_site(a, flight),
                *_recovery(a, flight, staged.last if staged is not None else a.rocket)]
     if unflyable and rocket.motor is not None:
@@ -219,7 +227,7 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
         checks[after:after] = _departure(a, checks, lambda: replace(day or launch_in(rail_length, vehicle),
                                                                     rail_length=rail_length), wind_limit, launch_cg)
     if day is not None:
-        checks += _day(a, day, wind_limit)
+        checks += _day(a, day, wind_limit, rail_length)
     if unflown:   # the stack alone with its booster's charge would be another flight than the staged one
         checks.append(Check("recovery", "info", "not assessed", "", None, None, "",
                             _sentence(f"Recovery not assessed: the staged flight is not flown: {unflown}")))
@@ -254,6 +262,15 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     if staged is not None:
         a.extras["staged_flight"] = staged   # for with_configurations: the last upper stage's own burn
     return changed(a, checks=tuple(checks), ready=ready)
+
+
+def _aloft_of(rocket, day, rail_length: float) -> tuple:
+    """``_envelope_check``'s ``aloft`` of an assessment: the day's wind (else one given at 10 m, flight/wind.py's
+    default) and the rail's top on its launcher (gust.rail_top)."""
+    from .flight.wind import CALM
+    from .gust import rail_top
+    given = day is not None and not day.wind.calm
+    return day.wind if given else CALM, rail_top(rocket, rail_length, day.angle if day is not None else 0.0)
 
 
 NOT_FLOWN = {("motor", "not flown"), ("ejection_delay", "not assessed")}   # (check, value): not flown, not timed
@@ -500,8 +517,9 @@ def _cal(x: float) -> str:
     return "—" if not math.isfinite(x) else f"{x:.2f} cal"
 
 
-def _stability(a, rail) -> list[Check]:
-    """Margins of each state, overstability, the envelope against the wind limit, the memo's rule."""
+def _stability(a, rail, aloft=None) -> list[Check]:
+    """Margins of each state, overstability, the envelope against the wind limit (``aloft``: ``_envelope_check``'s),
+    the memo's rule."""
     if a.rocket.incomplete:
         return []
     t = a.thresholds
@@ -521,7 +539,7 @@ def _stability(a, rail) -> list[Check]:
     finite = [(m, where) for _, where, m in states if math.isfinite(m)]
     if finite and max(finite)[0] > t.overstable:
         out.append(_overstable(*max(finite), t))
-    out.append(_envelope_check(a.envelope, rail))
+    out.append(_envelope_check(a.envelope, rail, aloft))
     memo = min((a.lateral.centroid - p.cg) / a.rocket.reference_diameter
                for p in ((a.launch,) if unknown else (a.launch, a.burnout)))
     out.append(_memo_rule(memo))
@@ -612,17 +630,75 @@ def _flight_states(a) -> list[tuple[str, str, float]]:
 
 def wind_flight_check(a, flight, rail) -> Check:
     """The margin at the largest angle of attack the rigid flight in the wind reaches after rail exit: aero/alpha.py's
-    CP at that α and the flight's Mach there, the CG at that moment (the rail exit's, moved on by the burn since)."""
+    CP at that α and the flight's Mach there, the CG at that moment (the rail exit's, moved on by the burn since).
+    In turbulence that flight is one draw of the gusts (its seed, said): the margin is judged too at the gust
+    launch_wind states, at the rail's top (gust.py, ``_at_gust``), and the worse of the two governs."""
     dyn = flight.dynamics
     wind = f"{dyn.wind['speed']:.3g} m/s of wind" if dyn.wind else "still air"
+    seeded = dyn.wind and dyn.wind.get("seed") is not None   # (a turbulent wind's: Wind.to_dict)
+    if seeded:
+        wind += f" (gust seed {dyn.wind['seed']}, one possible flight)"
+    gust = _at_gust(a, flight, rail)
     if dyn.tumbled:
-        return _tumbles(a, f"Unstable in flight in {wind}: {dyn.tumbled}")
+        return _tumbles(a, f"Unstable in flight in {wind}: {dyn.tumbled}" + ("" if gust is None else
+                                                                             " " + _gust_words(gust)), gust)
     cg, since = (rail.cg, (flight.rail_exit or rail).time) if rail is not None else (a.launch.cg, 0.0)
     cg = cg_moved(a.rocket, cg, since, dyn.alpha_max_time)
     alpha, m = margin_at(a, dyn.alpha_max, cg, dyn.alpha_max_mach)
     where = (f"α {math.degrees(alpha):.1f}° (Mach {dyn.alpha_max_mach:.2f}), the most the flight in {wind} reaches "
              "after rail exit")
-    return _in_wind_check(a, m, f"The margin at {where}, is {_cal(m)}.")
+    if gust is None:
+        return _in_wind_check(a, m, f"The margin at {where}, is {_cal(m)}.")
+    gust["flight"] = {"seed": dyn.wind["seed"], "alpha_deg": math.degrees(alpha), "mach": dyn.alpha_max_mach,
+                      "margin_cal": m}
+    # the smaller margin shown; a gust past the CP's crossing fails whatever the margin there reads
+    worse = min(m, gust["margin_cal"], key=_ordered)
+    text = (f"{_gust_words(gust)} The seeded flight in {wind} reaches α {math.degrees(alpha):.1f}° (Mach "
+            f"{dyn.alpha_max_mach:.2f}) at most after rail exit: margin {_cal(m)}.")
+    return _in_wind_check(a, worse, text, gust, fail=gust["status"] == "fail")
+
+
+def _at_gust(a, flight, rail) -> dict | None:
+    """The margin at the stated gust (gust.py) of a rigid flight's turbulent wind, met at rail exit (``rail``, else
+    the flight's own): its α there, the margin at that α, the least over the states a crosswind meets there (the
+    launch and rail-exit CGs, envelope.AT_RAIL_EXIT) with the CP at the rail exit's Mach, and the envelope's
+    crosswind at rail exit where the CP passes ahead of the CG (``unstable_crosswind``; None: not by 90°); its
+    ``status`` fail where the gust reaches that crosswind (or the margin there is below the unstable band), as the
+    JSON's ``gust`` object (docs/json.md). None in a steady wind or without a rail exit or an envelope."""
+    from .gust import stated_gust
+    rail = rail or flight.rail_exit
+    env = a.envelope
+    found = stated_gust(flight, rail.speed) if rail is not None and env is not None else None
+    if found is None:
+        return None
+    if env.rail_speed != rail.speed:   # (fly's analysis: the envelope at its rail exit, as analyze's assess makes it)
+        env = with_rail_exit(env, rail.cg, rail.speed, None, at_mach(env.model, a.rocket, rail.mach))
+    cgs = [a.launch.cg, rail.cg]   # (envelope.AT_RAIL_EXIT's states)
+    m = min((margin_at(a, found.alpha, cg, rail.mach)[1] for cg in cgs), key=_ordered)
+    w0 = env.crosswind(env.alpha_unstable)
+    w0 = None if w0 is None or not math.isfinite(w0) else w0
+    t = a.thresholds
+    status = "fail" if (w0 is not None and found.speed >= w0) or not m >= t.unstable else \
+        "pass" if m >= t.stable else "warn"
+    return {"stated": found.stated, "reference_height": found.reference_height, "height": found.height,
+            "mean": found.mean, "speed": found.speed, "sigmas": GUST_SIGMAS, "rail_speed": rail.speed,
+            "alpha_deg": math.degrees(found.alpha), "margin_cal": m, "unstable_crosswind": w0, "status": status}
+
+
+def _gust_words(gust: dict) -> str:
+    """The sentence of the margin at the stated gust (``_at_gust``'s)."""
+    w0 = gust["unstable_crosswind"]
+    said = (f"At the stated gust, not one sample: {gust['speed']:.1f} m/s at the rail's top ({gust['height']:.1f} m "
+            f"up; the profile's {gust['mean']:.1f} m/s mean there plus {gust['sigmas']:g} σ = "
+            f"{gust['speed'] - gust['mean']:.1f} m/s, as launch_wind's {gust['stated']:.1f} m/s at "
+            f"{gust['reference_height']:g} m) it leaves the rail at α {gust['alpha_deg']:.1f}°, margin "
+            f"{_cal(gust['margin_cal'])}")
+    if w0 is None:
+        return said + " (the CP stays behind the CG to 90°)."
+    if gust["speed"] >= w0:
+        return said + (f": past the {w0:.1f} m/s crosswind at rail exit from which the CP passes ahead of the CG "
+                       "(launch only if the gusts at the rail's top stay below it).")
+    return said + f" (the CP passes ahead of the CG from a {w0:.1f} m/s crosswind at rail exit)."
 
 
 MEASURED_FAR = 1.0   # calibers: a measured CG this far from the design's parts' is a slip in one or the other
@@ -773,16 +849,19 @@ def margin_at(a, alpha: float, cg: float, mach: float) -> tuple[float, float]:
     return alpha, float((model.cp(np.array([alpha]))[0] - cg) / a.rocket.reference_diameter)
 
 
-def _in_wind_check(a, m: float, text: str) -> Check:
+def _in_wind_check(a, m: float, text: str, gust: dict | None = None, fail: bool = False) -> Check:
+    """The margin_in_wind check of margin ``m``; ``gust``: the margin at the stated gust (``_at_gust``), whose
+    ``fail`` (the gust reaches the CP's crossing) fails it whatever ``m`` reads."""
     t = a.thresholds
-    status = "fail" if not m >= t.unstable else "pass" if m >= t.stable else "warn"
+    status = "fail" if fail or not m >= t.unstable else "pass" if m >= t.stable else "warn"
     shown = _cal(m) if not math.isfinite(m) else f"{stability.margin_text(m, t)} cal"
-    return Check("margin_in_wind", status, shown, f"≥ {t.stable:g} cal", m, t.stable, "cal", text)
+    return Check("margin_in_wind", status, shown, f"≥ {t.stable:g} cal", m, t.stable, "cal", text, gust=gust)
 
 
-def _tumbles(a, text: str) -> Check:
+def _tumbles(a, text: str, gust: dict | None = None) -> Check:
     t = a.thresholds
-    return Check("margin_in_wind", "fail", "tumbles", f"≥ {t.stable:g} cal", None, t.stable, "cal", text)
+    return Check("margin_in_wind", "fail", "tumbles", f"≥ {t.stable:g} cal", None, t.stable, "cal", text,
+                 gust=gust)
 
 
 def in_wind(flight) -> bool:
@@ -816,7 +895,9 @@ def staged_wind_check(a, staged, rail) -> Check:
     return _in_wind_check(a, min(boost[1], coast[1]), text)
 
 
-def _envelope_check(env, rail) -> Check:
+def _envelope_check(env, rail, aloft=None) -> Check:
+    """The envelope's crosswind at rail exit against the wind limit; ``aloft``: (the day's Wind, or a wind given at
+    10 m without one; the rail's top, m): its crosswinds said too at the height the day's wind is given at."""
     if env is None:
         return Check("envelope", "info", "—", "", None, None, "",
                      "No envelope: the rocket has no CP against angle of attack.")
@@ -836,7 +917,7 @@ def _envelope_check(env, rail) -> Check:
         return ws, f"≥ {winds} m/s wind"
     if not (unst == 0 or lim == 0 or (w0 is not None and w0 < wind)):   # a warning or a pass: its words when read
         return Check.said("envelope", "warn" if w < wind else "pass", w, wind, "m/s",
-                          lambda: _envelope_words(env, angle, w, wind, *shown()))
+                          lambda: _envelope_words(env, angle, w, wind, *shown(), aloft))
     ws, limit = shown()
     if unst == 0:
         return Check("envelope", "fail", "0 m/s", limit, 0.0, wind, "m/s",
@@ -851,25 +932,43 @@ def _envelope_check(env, rail) -> Check:
                      f"Below the {env.required:g} cal required already at α = 0; {passes}.")
     if w0 is not None and w0 < wind:
         return Check("envelope", "fail", f"{ws} m/s", limit, w, wind, "m/s",
-                     f"A crosswind of {w0:.1f} m/s at rail exit puts it at α = {math.degrees(unst):.0f}°, where the "
-                     f"CP passes ahead of the CG (wind limit {wind:.1f} m/s); " + (
+                     f"A crosswind of {w0:.1f} m/s at rail exit{_aloft(aloft, w0)} puts it at α = "
+                     f"{math.degrees(unst):.0f}°, where the CP passes ahead of the CG (wind limit {wind:.1f} m/s); "
+                     + (
                          f"fly only below {ws} m/s." if w >= 0.05 else
                          f"in the lightest crosswind its margin falls below {env.required:g} cal."))
 
 
-def _envelope_words(env, angle: str, w: float, wind: float, ws: str, limit: str) -> tuple[str, str, str]:
+def _envelope_words(env, angle: str, w: float, wind: float, ws: str, limit: str, aloft=None) -> tuple[str, str, str]:
     """(value, limit, message) of an envelope check that warns (a crosswind ``w`` below the ``wind`` limit keeps the
-    required margin) or passes: ``ws`` and ``limit`` the crosswind's words and the limit's, ``angle`` its α limit's."""
+    required margin) or passes: ``ws`` and ``limit`` the crosswind's words and the limit's, ``angle`` its α limit's;
+    ``aloft``: ``_envelope_check``'s."""
     if w < wind:
         # (the crosswind met at rail exit: the wind at the rail's top, not at the 10 m the day's wind is given at)
-        return f"{ws} m/s", limit, ((f"Fly only in winds below {ws} m/s at the rail's top: above it" if w >= 0.05 else
-                                     "In the lightest crosswind") + f" the margin falls below {env.required:g} cal "
+        return f"{ws} m/s", limit, ((f"Fly only in winds below {ws} m/s at the rail's top{_aloft(aloft, w)}: above it"
+                                     if w >= 0.05 else "In the lightest crosswind")
+                                    + f" the margin falls below {env.required:g} cal "
                                     f"(α {angle}, {env.governing or 'rail exit'} CG).")
-    text = "any crosswind" if not math.isfinite(w) else f"crosswinds up to {ws} m/s"
+    text = "any crosswind" if not math.isfinite(w) else f"crosswinds up to {ws} m/s{_aloft(aloft, w)}"
     # ("α up to none up to 90°", it read)
     reach = "at every α to 90°" if env.alpha_limit is None else f"α up to {angle}"
     return ("any" if not math.isfinite(w) else f"{ws} m/s", limit,
             f"The margin stays ≥ {env.required:g} cal in {text} at rail exit ({reach}).")
+
+
+def _aloft(aloft, w: float) -> str:
+    """" (3.5 m/s at 10 m)": a crosswind ``w`` at the rail's top as the day's wind profile has it where that wind is
+    given (gust.at_reference; ``aloft``: (the day's Wind, the rail's top m): without a day's wind, at 10 m on the
+    power profile, as a wind is given); "" for a uniform profile (the same at every height) or the same
+    height."""
+    if aloft is None or not math.isfinite(w):
+        return ""
+    from .flight.wind import MIN_HEIGHT
+    from .gust import at_reference
+    wind, top = aloft
+    if wind.profile == "uniform" or abs(max(top, MIN_HEIGHT) - wind.reference_height) < 0.05:
+        return ""
+    return f" ({at_reference(wind, top, w):.1f} m/s at {wind.reference_height:g} m)"
 
 
 def _envelope_beside_flight(checks: list[Check], env, wind: dict) -> list[Check]:
@@ -1523,16 +1622,23 @@ def high_power(rocket, launch_mass: float | None) -> bool:
     return _class_of(rocket, launch_mass).rocket_class == "high_power"
 
 
-def _day(a, day, wind_limit: float) -> list[Check]:
+def _day(a, day, wind_limit: float, rail_length: float) -> list[Check]:
     """The day's wind and the launcher's tilt against the safety code's limits (launch_rules.py): a high-power
-    rocket's launcher is held to 20°, a model rocket's (or one of unknown class) to 30°."""
+    rocket's launcher is held to 20°, a model rocket's (or one of unknown class) to 30°; the wind named at its
+    height, and its mean at the rail's top (gust.rail_top)."""
     from .launch_rules import day_rules
     rules = day_rules(day.wind.speed, math.degrees(day.angle), high_power(a.rocket, _lift_off_mass(a)), wind_limit,
-                      day.wind.turbulence)
+                      day.wind.turbulence, wind_aloft(a.rocket, day.wind, rail_length, day.angle))
     return [Check(r.name, "fail" if not r.ok else "warn" if r.warn else "pass",
                   f"{r.value:.1f} m/s" if r.unit == "m/s" else f"{r.value:.0f}°",
                   f"≤ {r.bound:.1f} m/s" if r.unit == "m/s" else f"≤ {r.bound:.0f}°", r.value, r.bound, r.unit,
                   _sentence(r.sentence), "at_most") for r in rules]
+
+
+def wind_aloft(rocket, wind, rail_length: float, angle: float) -> tuple:
+    """launch_rules.day_rules' ``aloft`` of ``wind`` on a launcher (``rail_length`` m, ``angle`` rad)."""
+    from .gust import rail_top
+    return wind.reference_height, wind.mean_speed(rail_top(rocket, rail_length, angle)), wind.profile
 
 
 def _class_of(rocket, launch_mass: float | None):

@@ -610,11 +610,12 @@ def _broken_rules(rocket, launch) -> tuple[str, ...]:
     """The safety code's rules the day's wind and launcher tilt break (launch_rules.py), each a sentence."""
     import math
 
-    from ..checks import high_power
+    from ..checks import high_power, wind_aloft
     from ..launch_rules import day_rules
     from ..mass import at_time
     rules = day_rules(launch.wind.speed, math.degrees(launch.angle), high_power(rocket, at_time(rocket).mass),
-                      turbulence=launch.wind.turbulence)
+                      turbulence=launch.wind.turbulence,
+                      aloft=wind_aloft(rocket, launch.wind, launch.rail_length, launch.angle))
     return tuple(f"{r.sentence} (analyze: no-go)" if not r.ok else r.sentence for r in rules if not r.ok or r.warn)
 
 
@@ -676,6 +677,45 @@ def balanced(path, rocket, cg_text: str, user: str = "fly flies"):
         _no_design_cg(path, user)
     from ..inputs.mesh.construction import balanced_at
     return balanced_at(rocket, balance_point(cg_text, "--cg", rocket), str(path))
+
+
+def _in_wind_rows(row, in_wind) -> None:
+    """The margin at the α the flight reached (analyze's margin_in_wind); in turbulence that flight's alone (one draw
+    of the gusts, its seed said on the row above) and the margin at the stated gust beside it (checks._at_gust),
+    each with its own verdict."""
+    gust = in_wind.gust
+    if gust is None:
+        row("  margin at that α", checked_value(in_wind))
+        return
+    from ..stability import Thresholds
+    t, flown = Thresholds(), gust["flight"]
+
+    def judged(m: float, status: str) -> str:
+        return f"{m:.2f} cal" + ("" if status == "pass" else
+                                 f" ({'FAIL' if status == 'fail' else 'LOW'}: {in_wind.limit} required)")
+    m = flown["margin_cal"]
+    row("  margin at that α", judged(m, "fail" if not m >= t.unstable else "pass" if m >= t.stable else "warn"))
+    margin = judged(gust["margin_cal"], gust["status"])
+    row("  at stated gust", f"{gust['speed']:.1f} m/s at the rail's top ({gust['height']:.1f} m up, not one "
+                            f"sample): α {gust['alpha_deg']:.1f}°, margin {margin}")
+
+
+def _margins_flown(rocket, flight) -> dict:
+    """Per dynamic-stability row's name, (α, the margin at that α) the flight had there: aero/alpha.py's CP at that
+    α and the flight's Mach then, the row's own CG (checks.margin_at, as margin_in_wind weighs it); none of a model
+    not assessed."""
+    if rocket.incomplete or flight.alpha is None:
+        return {}
+    import numpy as np
+
+    from ..analysis import analyze
+    from ..checks import margin_at
+    a = analyze(rocket)
+    if a.envelope is None:
+        return {}
+    return {st.name: margin_at(a, float(np.interp(st.time, flight.t, flight.alpha)), st.cg,
+                               float(np.interp(st.time, flight.t, flight.mach)))
+            for st in flight.dynamics.stability}
 
 
 def checked_value(check) -> str:
@@ -745,10 +785,12 @@ def render(rocket, launch, drag, flight, hand, in_wind=None, turned: tuple | Non
         row("  margin there", f"{_cal(rocket, re.margin_calibers)} ({_cg_word(rocket)} {units.to(re.cg, lu):.4g} "
                               f"{lu}, CP {units.to(re.cp, lu):.4g} {lu})")
     if dyn:
+        seed = (dyn.wind or {}).get("seed")   # (a turbulent wind's: one draw of its gusts)
         row("  angle of attack", f"{math.degrees(dyn.alpha_rail_exit):.1f}° at rail exit, "
-                                 f"{math.degrees(dyn.alpha_max):.1f}° at most after it")
+                                 f"{math.degrees(dyn.alpha_max):.1f}° at most after it"
+                                 + ("" if seed is None else f" (gust seed {seed}: one possible flight)"))
         if in_wind is not None:   # the margin above is at α 0: at this α the CP has moved forward
-            row("  margin at that α", checked_value(in_wind))
+            _in_wind_rows(row, in_wind)
         turned, at_roll = turned or (f, "")   # the turn judged: at the roll turning it most (_turning_most)
         if not launch.wind.calm and f.burnout:
             turn = turned.dynamics
@@ -818,14 +860,15 @@ def render(rocket, launch, drag, flight, hand, in_wind=None, turned: tuple | Non
     row("landing", f"{f.landing.time:.1f} s, {f.landing.distance:.0f} m away{towards}",
         f"{h.landing_time:.1f} s, {h.landing_distance:.0f} m away" if f.ejection is not None else "")
     if dyn:
+        flown_margins = _margins_flown(rocket, f) if rocket.assumed_cg is None else {}
         lines += ["", "  dynamic stability (Mandell et al.: I θ'' + C2 θ' + C1 θ = 0)",
                   f"  {'':<12}{'airspeed':>10}{'C1 N·m/rad':>12}{'C2 N·m·s/rad':>14}{'f_n Hz':>8}{'ζ':>7}  "]
         for st in dyn.stability:
             fn = f"{st.natural_frequency:8.2f}" if st.corrective > 0 else f"{'—':>8}"
             zeta = f"{st.damping_ratio:7.3f}" if st.corrective > 0 else f"{'—':>7}"
             # (none judged at a CG not known; a low static margin there said beside ζ's word)
-            guidance = "" if rocket.assumed_cg is not None else st.guidance_beside(rocket.reference_diameter,
-                                                                                    Thresholds().stable)
+            guidance = "" if rocket.assumed_cg is not None else st.guidance_beside(
+                rocket.reference_diameter, Thresholds().stable, flown_margins.get(st.name))
             lines.append(f"  {st.name.replace('_', ' '):<12}{st.airspeed:>8.1f} m/s{st.corrective:>10.3f}"
                          f"{st.damping:>14.5f}{fn}{zeta}  {guidance}".rstrip())
         lines.append("  ζ about 0.05–0.3 is well behaved; far below, the rocket oscillates long after a gust; "

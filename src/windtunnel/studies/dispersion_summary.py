@@ -115,6 +115,9 @@ def summary_text(facts: dict, u, launch, rocket, bare: dict | None = None, warni
             lines.append(f"  landing {e['sigma']}σ ellipse: {e['semi_major']:.0f} m × {e['semi_minor']:.0f} m"
                          f" (semi-axes), major axis {compass_text(e['bearing_deg'], 180.0)}, "
                          f"centre {round(e['east'])} m east, {round(e['north'])} m north")   # (no "-0 m")
+        if launch.wind.turbulence:   # (flight/rigid.py: under a device the rocket drifts with the mean wind)
+            lines.append("  the landings hold the climb's gusts only: under its recovery device each flight drifts "
+                         "in the mean wind, without gusts, so the descent's own scatter is not in them")
     if facts["assessed"]:
         lines += _probabilities(facts, bool(staged))
     return "\n".join(lines + [f"  warning: {w}" for w in warnings])
@@ -147,7 +150,8 @@ def counts_words(facts: dict, staged: bool = False) -> str:
     """What P(no-go) and P(smallest margin below the required) each count, and why the second may be larger."""
     required = f"{facts['required_margin_cal']:g} cal"
     words = (f"no-go counts the samples a check fails in; the smallest margin is of {margins_words(staged)}, and "
-             f"at the angle of attack its wind gave (there 0–{required} only warns, as analyze --wind)")
+             f"at the angle of attack its wind gave, in turbulence the smaller of its seeded flight's and its stated "
+             f"gust's at the rail's top (there 0–{required} only warns, as analyze --wind)")
     go = facts.get("p_below_required_margin_go", 0.0)
     return words + (f": {100 * go:.1f} % of the flights are below {required} yet go" if go else "")
 
