@@ -41,6 +41,9 @@ FIN_BLOCK = 0.3   # a fin thicker than this share of its root chord is a block: 
 #                   on a 2 in root, 1/2 in plywood on a high-power one's 6 in)
 FIN_FILM = 1e-4   # m: a fin thinner than paper (0.1 mm) is a slip of the unit; built fins: card 0.3 mm and up
 FIN_BUILT = (3e-4, 0.015)   # m: fin thicknesses built, card to high-power plywood (a thin one's unit hint)
+# m: walls built (a thin one's unit hint): a clear payload tube's 0.25 mm and the Estes BT-20's 0.33 mm (0.710 in
+# inside, 0.736 in outside) to a high-power fibreglass tube's or printed nose's few millimetres
+WALL_BUILT = (2.5e-4, 0.01)
 # Of the root chord: a fin thicker than this share is no fin built. OpenRocket's example files' fin sets are
 # 1.3–8.5 % (the Wings 2.36 mm on 178 mm, the Horizontal stabilizer 2.36 mm on 27.9 mm; a Cockpit stood in by a
 # fin 14 %); the Estes Alpha III's 2.4 mm on 64 mm 3.8 %.
@@ -141,7 +144,7 @@ def review(rocket: Rocket) -> tuple[Finding, ...]:
     ahead, after = _unfinned(_Unfinned(rocket.body, rocket.length, rocket.motor, rocket.length_unit, rocket.source,
                                        rocket.unlit_motors, rocket.pod_motors, masses=rocket.masses))
     return (*ahead, *motor_mass(rocket), *_density(rocket), *_fins(rocket), *_tube_fins(rocket), *after,
-            *_steps(rocket), *solid_shells(rocket), *_guides(rocket), *_pods(rocket), *_featherweights(rocket),
+            *_steps(rocket), *_walls(rocket), *solid_shells(rocket), *_guides(rocket), *_pods(rocket), *_featherweights(rocket),
             *_crammed(rocket.body, rocket.masses, written_unit(rocket), rocket.length_unit, rocket.pods),
             *_twin_masses(rocket), *heavy_part(rocket))
 
@@ -1165,14 +1168,9 @@ def _fin_set(rocket: Rocket, f, body: tuple[BodySegment, ...], aft: float, label
                            f"root chord ({f.thickness / f.root_chord:.0%}): a block, not a fin; check the "
                            "thickness, which sets their mass and drag", f.thickness / f.root_chord, FIN_BLOCK, "",
                            "at_most"))
-    if f.thickness < FIN_FILM:   # a slip of the unit (0.002 in an inch file meant 2 mm): its mass and drag off
-        u = rocket.length_unit
-        fits = fitting_unit(units.to(f.thickness, u), *FIN_BUILT, exclude=u, readings=("mm", "cm", "m", "in"))
-        hint = f"; did you mean {units.to(f.thickness, u):g} {fits}?" if fits else ""
-        out.append(Finding("fins", "warn", _text(rocket, f.thickness), f"≥ {units.to(FIN_FILM, 'mm'):g} mm",
-                           f"{label} are {_text(rocket, f.thickness)} thick, thinner than paper: no fin is "
-                           f"built so; check the thickness, which sets their mass and drag{hint}", f.thickness,
-                           FIN_FILM, "m", "at_least"))
+    film = thinner_than_paper(rocket, f.thickness, FIN_BUILT, "fins", f"{label} are {_text(rocket, f.thickness)} thick",
+                              "no fin is built so; check the thickness, which sets their mass and drag")
+    out += [film] if film else []
     reach = f.span / (2.0 * f.body_radius) if f.body_radius > 0 else 0.0
     if reach > FIN_SPAN:   # 500 for 50 mm: their lift dwarfs the body's, a margin no one could fly; a no-go,
         # as the size of a rocket none is built as is: a GO for it would judge a rocket that does not exist
@@ -1208,6 +1206,40 @@ def _fin_set(rocket: Rocket, f, body: tuple[BodySegment, ...], aft: float, label
     elif overhang > 1e-6:
         out.append(Finding("fins", "info", f.name, "", f"the swept tips of {label} reach "
                            f"{_text(rocket, overhang)} behind the aft end{of} (counted in the CP and the outline)"))
+    return out
+
+
+def thinner_than_paper(rocket: Rocket, thickness: float, built: tuple[float, float], check: str, said: str,
+                       why: str) -> Finding | None:
+    """A fin's or a wall's ``thickness`` (m) under FIN_FILM, thinner than paper: a slip of the unit (0.06 in typed
+    in a mm file for a 1/16 in wall, 0.002 in an inch file for 2 mm fins), which makes the part's mass and so the CG
+    wrong in silence. A warning (``check``'s) whose words are ``said`` (what is that thin), "thinner than paper: ",
+    ``why`` (what to check), and the reading of its number in the file's unit within ``built`` (m) where one fits
+    ("did you mean 0.06 in?"); None for a thicker one."""
+    if not thickness < FIN_FILM:
+        return None
+    u = rocket.length_unit
+    fits = fitting_unit(units.to(thickness, u), *built, exclude=u, readings=("mm", "cm", "m", "in"))
+    hint = f"; did you mean {units.to(thickness, u):g} {fits}?" if fits else ""
+    return Finding(check, "warn", _text(rocket, thickness), f"≥ {units.to(FIN_FILM, 'mm'):g} mm",
+                   f"{said}, thinner than paper: {why}{hint}", thickness, FIN_FILM, "m", "at_least")
+
+
+def _walls(rocket: Rocket) -> list[Finding]:
+    """A nose cone's, body tube's, transition's (the rocket's and its pods') or tube fin's wall thinner than paper
+    (``thinner_than_paper``): 0.06 in a mm file, meant in inches, reads a 0.2 g nose for 5 g and flips the verdict."""
+    from .aero.barrowman import pod_part_name
+    walls = [(s.name, s.structure) for s in rocket.body]
+    walls += [(pod_part_name(pod, s), s.structure) for pod in rocket.pods for s in pod.body]
+    walls += [(t.name, t.structure) for t in rocket.tube_fins]
+    out = []
+    for name, structure in walls:
+        if structure.thickness is None or structure.mass is not None:   # solid, or weighed: its mass is not the wall's
+            continue
+        wall = _text(rocket, structure.thickness)
+        film = thinner_than_paper(rocket, structure.thickness, WALL_BUILT, "body", f"'{name}' has a {wall} wall",
+                                  "no rocket's wall is built so; check the thickness, which sets its mass and the CG")
+        out += [film] if film else []
     return out
 
 
