@@ -32,3 +32,14 @@ def test_a_wall_typed_in_inches_in_a_mm_file_is_warned_with_its_reading(run_cli,
         assert said == [f"'{part}' has a {wall} mm wall, thinner than paper: no rocket's wall is built so; check the "
                         f"thickness, which sets its mass and the CG; did you mean {wall} in?"]
     assert not [m for m in messages(analyze_json(run_cli, write_design, ALPHA), "body") if "paper" in m]
+
+
+def test_a_nose_length_in_calibers_is_warned_as_a_stub_with_its_readings(run_cli, write_design):
+    """length = 3 meaning 3 calibers read a 3 mm cone on the 24 mm body, a NO-GO, and said nothing of the nose."""
+    text = alpha('shape = "ogive"\nlength = 70', 'shape = "conical"\nlength = 3')
+    said = [m for m in messages(analyze_json(run_cli, write_design, text), "body") if "blunt" in m]
+    assert said == ["'nose' is 3 mm long, 0.12 times its 24 mm base: no nose cone is built so blunt (a hemisphere is "
+                    "0.5); check its length; did you mean 3 calibers (72 mm), or 3 in (76.2 mm)?"]
+    # a hemisphere's half-diameter length is a nose built: no word
+    blunt = alpha('shape = "ogive"\nlength = 70', 'shape = "ellipsoid"\nlength = 12')
+    assert not [m for m in messages(analyze_json(run_cli, write_design, blunt), "body") if "blunt" in m]

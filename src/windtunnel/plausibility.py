@@ -35,6 +35,9 @@ FIN_BEHIND = 1.0
 FIN_TRAIL = 0.5   # ... more than half of them, as no built one does (OpenRocket's default fins trail by half): warned
 FIN_TIP = 2.0     # a tip chord over this many root chords (built: 0–1, a reverse taper a little over 1): 150 for 15?
 NOSE_FINENESS = 12.0   # a nose longer than this many base diameters (built noses: 1–8; a blunt one 0.5)
+# ... and one shorter than this many, half a hemisphere's 0.5 (the bluntest nose cones built, a scale model's round
+# cap), is a length written in calibers or another unit (3 for a 3-caliber cone on a 24 mm body: a 3 mm cone)
+NOSE_STUBBY = 0.25
 DENSEST = 8000.0   # kg/m³, steel: no rocket weighs more than its outline full of it (built ones: 100–1,000)
 FEATHER = 1e-4    # kg: 0.1 g, a mass item under it is none a rocket carries (a strip of tape weighs 0.2 g)
 FIN_BLOCK = 0.3   # a fin thicker than this share of its root chord is a block: built fins are 2–12 % (1/8 in balsa
@@ -1346,7 +1349,27 @@ def _body(rocket: Rocket) -> list[Finding]:
                                f"{_text(rocket, 2.0 * nose.r_aft)} base: no nose cone is built so; check its length"
                                + _base_slip(rocket, nose, rocket.body[i + 1:i + 2]), fineness, NOSE_FINENESS, "",
                                "at_most"))
+        elif fineness < NOSE_STUBBY and rocket.mesh is None:   # (a mesh's nose is its own shape, fitted)
+            out.append(Finding("body", "warn", _text(rocket, nose.x1 - nose.x0), f"≥ {NOSE_STUBBY:g} diameters",
+                               f"'{nose.name}' is {_text(rocket, nose.x1 - nose.x0)} long, {fineness:.2g} times its "
+                               f"{_text(rocket, 2.0 * nose.r_aft)} base: no nose cone is built so blunt (a hemisphere "
+                               f"is 0.5); check its length{_caliber_slip(rocket, nose)}", fineness, NOSE_STUBBY, "",
+                               "at_least"))
     return out
+
+
+def _caliber_slip(rocket, nose: BodySegment) -> str:
+    """"; did you mean 3 calibers (72 mm), or 3 in (76.2 mm)?" for a design's stubby nose whose length, as written,
+    is a nose's length in calibers (0.5–12, a hemisphere's to NOSE_FINENESS), and in another unit where one reads a
+    nose of that fineness too; "" where no file of the user's wrote it (an .ork's) or no reading fits."""
+    u, d = written_unit(rocket), 2.0 * nose.r_aft
+    if u is None:
+        return ""
+    number = units.to(nose.x1 - nose.x0, u)
+    said = [f"{number:g} calibers ({_text(rocket, number * d)})"] if 0.5 <= number <= NOSE_FINENESS else []
+    other = fitting_unit(number, 0.5 * d, NOSE_FINENESS * d, exclude=u, readings=("mm", "cm", "in"))
+    said += [f"{number:g} {other} ({_text(rocket, number * units.LENGTH[other])})"] if other else []
+    return f"; did you mean {', or '.join(said)}?" if said else ""
 
 
 # m: the wall a shell material's nose or tail cone is read with to show what its solid reading moves: 1/16 in, the
