@@ -43,3 +43,23 @@ def test_a_nose_length_in_calibers_is_warned_as_a_stub_with_its_readings(run_cli
     # a hemisphere's half-diameter length is a nose built: no word
     blunt = alpha('shape = "ogive"\nlength = 70', 'shape = "ellipsoid"\nlength = 12')
     assert not [m for m in messages(analyze_json(run_cli, write_design, blunt), "body") if "blunt" in m]
+
+
+def test_sweep_vary_takes_the_angle_form_of_a_sweep_as_the_file_does(run_cli, write_design, tmp_path):
+    """--vary 'fins[0].sweep=0 deg:40 deg:3' was refused ("deg is not a unit of one"); its rows are analyze's."""
+    code, out, err = run_cli("sweep", EXAMPLES / "alpha.toml", "--vary", "fins[0].sweep=0 deg:40 deg:3", "--json")
+    assert code == 0, err
+    rows = json.loads(out)["rows"]
+    for row, angle in zip(rows, ("0 deg", "20 deg", "40 deg")):
+        own = analyze_json(run_cli, write_design, alpha("sweep = 20 ", f'sweep = "{angle}" '))
+        assert row["launch_margin_cal"] == own["launch"]["margin_cal"]
+
+
+def test_a_sweep_in_degree_or_rad_is_read_and_an_unknown_unit_names_angles_too(run_cli, write_design):
+    def margin(sweep: str) -> float:
+        return analyze_json(run_cli, write_design, alpha("sweep = 20 ", f'sweep = "{sweep}" '))["launch"]["margin_cal"]
+    assert margin("35 degree") == margin("35 deg")
+    assert margin("0.6 rad") == margin(f"{0.6 * 180 / 3.141592653589793!r} deg")
+    code, out, err = run_cli("analyze", write_design(alpha("sweep = 20 ", 'sweep = "35 dgr" ')))
+    assert code == 2 and err.strip().endswith("fins[0].sweep: unknown unit 'dgr' in '35 dgr': a sweep is a length (m, "
+                                              "cm, mm, in, ft) or an angle (deg, °, rad), as \"20 mm\" or \"35 deg\"")

@@ -12,7 +12,7 @@ LENGTH = {"m": 1.0, "cm": 0.01, "mm": 0.001, "in": 0.0254, "ft": 0.3048}
 MASS = {"kg": 1.0, "g": 0.001, "oz": 0.028349523125, "lb": 0.45359237}
 DENSITY = {"kg/m3": 1.0, "kg/m^3": 1.0, "g/cm3": 1000.0, "g/cm^3": 1000.0,
            "lb/ft3": 0.45359237 / 0.3048 ** 3, "lb/in3": 0.45359237 / 0.0254 ** 3}
-ANGLE = {"deg": 1.0, "°": 1.0}
+ANGLE = {"deg": 1.0, "°": 1.0, "rad": 180.0 / math.pi}   # in degrees, as every angle is read
 SPEED = {"m/s": 1.0, "km/h": 1.0 / 3.6, "mph": 0.44704, "kn": 1852.0 / 3600.0, "ft/s": 0.3048}
 TIME = {"s": 1.0, "ms": 0.001, "min": 60.0}   # a motor's delay, a device's deployment delay: "5 s" as natural as 5
 KINDS = {"length": LENGTH, "mass": MASS, "density": DENSITY, "angle": ANGLE, "speed": SPEED, "time": TIME}
@@ -26,7 +26,7 @@ ALIASES = {"inch": "in", "inches": "in", '"': "in", "'": "ft", "foot": "ft", "fe
            "ounce": "oz", "ounces": "oz", "lbs": "lb",
            "pound": "lb", "pounds": "lb", "knot": "kn", "knots": "kn", "kt": "kn", "kts": "kn", "kph": "km/h",
            "kmh": "km/h", "mps": "m/s", "fps": "ft/s", "kg/m³": "kg/m3", "g/cm³": "g/cm3", "g/cc": "g/cm3",
-           "g/ml": "g/cm3", "lb/ft³": "lb/ft3", "lb/in³": "lb/in3", "degrees": "deg", "sec": "s", "secs": "s",
+           "g/ml": "g/cm3", "lb/ft³": "lb/ft3", "lb/in³": "lb/in3", "degrees": "deg", "degree": "deg", "radian": "rad", "radians": "rad", "sec": "s", "secs": "s",
            "seconds": "s", "second": "s", "msec": "ms", "millisecond": "ms", "milliseconds": "ms", "mins": "min",
            "minute": "min", "minutes": "min"}
 # Units are read in any case ("10 MPH", "5 M/S", "24.8 MM": each unit's symbols are unlike in lower case), but for a
@@ -280,6 +280,9 @@ def _canonical(unit: str) -> str:
         return unit
     folded = unit.lower()
     return ALIASES.get(folded) or _FOLDED.get(folded, unit)
+
+
+canonical = _canonical   # (public: sweep --vary reads its values' units so, "35 degree" as "35 deg")
 
 
 def plain(x: float, digits: int = 3) -> str:

@@ -65,6 +65,8 @@ BARE_KIND = {**dict.fromkeys(("length", "diameter", "fore_diameter", "aft_diamet
                              "length"),
              "mass": "mass", **dict.fromkeys(("roll", "cant", "rail_angle", "rail_bearing", "wind_from"), "angle"),
              "wind": "speed"}
+# Fields a quantity of a second kind sets too (``_sweep``: a trapezoidal fin's sweep as a length or its angle)
+ALSO_KIND = {"sweep": "angle"}
 _NOUNS = {"component": "component", "fins": "fin set", "recovery": "recovery device", "lug": "launch guide"}
 
 
@@ -1338,8 +1340,12 @@ def _sweep(t: _Table, span: float) -> float:
         angle, unit = units.split(raw, "") if isinstance(raw, str) else (0.0, "")
     except units.UnitError:
         unit = ""   # (the length's own error says what is wrong with it)
+    if unit and unit not in units.ANGLE and unit not in units.LENGTH:   # neither: say it may be either
+        raise t.error("sweep", f"unknown unit {unit!r} in {raw!r}: a sweep is a length ({', '.join(units.LENGTH)}) "
+                               f"or an angle ({', '.join(units.ANGLE)}), as \"20 mm\" or \"35 deg\"")
     if unit not in units.ANGLE:
         return t.length("sweep", default=0.0)
+    angle *= units.ANGLE[unit]   # degrees ("0.6 rad": 34.4°)
     if not abs(angle) < SWEEP_ANGLE:
         raise t.error("sweep", f"{angle:g}° is not a fin's sweep angle (between −{SWEEP_ANGLE:g}° and "
                                f"{SWEEP_ANGLE:g}°, not either)")

@@ -85,9 +85,11 @@ def parse(spec: str, data: dict, file: str) -> Vary:
     if numbers is not None and steps[-1][0] in WHOLE_KEYS:
         values = _whole(spec, text, values, numbers, unit)
     kind = design.BARE_KIND.get(steps[-1][0])
-    if numbers is not None and unit and kind and _kind(unit) != kind:   # "20 kg:70 kg" for a span
+    also = design.ALSO_KIND.get(steps[-1][0])   # a sweep's angle: "0 deg:40 deg:3", as the file takes it
+    if numbers is not None and unit and kind and _kind(unit) not in (kind, also):   # "20 kg:70 kg" for a span
+        other = f", or as {'an' if also == 'angle' else 'a'} {also} in {', '.join(units.KINDS[also])}" if also else ""
         raise _error(spec, f"{steps[-1][0]} is {'an' if kind == 'angle' else 'a'} {kind}, and {unit} is not a unit "
-                           f"of one (give it in {', '.join(units.KINDS[kind])})")
+                           f"of one (give it in {', '.join(units.KINDS[kind])}{other})")
     if numbers is not None and kind in ("length", "mass") and not any(_NUMBER.match(str(v)).group(2) or ""
                                                                       for v in values):   # (all bare: a mix is refused)
         _refuse_a_bare_slip(spec, numbers, bare, kind, _value_at(data, steps))
@@ -270,7 +272,7 @@ def _quantity(text: str, spec: str, what: str) -> tuple[float, str]:
     match = _NUMBER.match(text)
     if not match:
         raise _error(spec, f"the {what} {text.strip()!r} is not a number (with an optional unit, e.g. \"30 mm\")")
-    return float(match.group(1)), (match.group(2) or "").strip()
+    return float(match.group(1)), units.canonical(match.group(2) or "")   # ("35 degree": deg, as the reader takes it)
 
 
 def _kind(unit: str) -> str | None:
@@ -350,12 +352,12 @@ def _list(text: str, spec: str, bare: str):
     parsed = [_NUMBER.match(item) for item in items]
     percent = [bool(m) and (m.group(2) or "").strip() == "%" for m in parsed]   # "10%": as the field reads it
     for item, m, p in zip(items, parsed, percent):
-        if m and m.group(2) and not p and _kind(m.group(2).strip()) is None:
+        if m and m.group(2) and not p and _kind(units.canonical(m.group(2))) is None:
             raise _error(spec, f"{item!r} has an unknown unit {m.group(2).strip()!r} (a range is START:STOP:COUNT, "
                          "a list A,B,…)")
     if not all(parsed) or any(percent):   # words (a turbulence's "10%" among them), each read as its field reads it
         return items, None, ""
-    typed = [(m.group(2) or "").strip() for m in parsed]
+    typed = [units.canonical(m.group(2) or "") for m in parsed]
     if any(typed) and not all(typed):   # "4 cm,6": 6 cm or the file's 6 mm? Only the user knows
         raise _error(spec, f"{text!r} mixes numbers with and without a unit: give each its unit"
                      + (f" (a bare one is read in the file's {bare}, not the others')" if bare else ""))
