@@ -89,8 +89,10 @@ def test_a_rocket_too_heavy_to_lift_for_its_bare_kg_masses_names_ounces_in_an_in
     a, checks = _checks(write_design(BERTHA))
     assert headline(a) == (f"{UNSAID}: the C6 never lifts its 819 g off a 1 m rail; did you mean units = "
                            '{ length = "in", mass = "oz" } (or mass = "g")?')
+    # kg said, the same masses still read a rocket no C6 lifts: the hint still asks (it was silent)
     a, checks = _checks(write_design(BERTHA.replace('{ length = "inches" }', '{ length = "inches", mass = "kg" }')))
-    assert headline(a) == "The C6 never lifts it off a 1 m rail."   # kg said: the user's own
+    assert headline(a) == ('Units gives mass = "kg", so bare masses are read in kg: the C6 never lifts its 819 g off '
+                           'a 1 m rail; did you mean units = { length = "in", mass = "oz" } (or mass = "g")?')
 
 
 @pytest.mark.parametrize("kg, said", [(1.0, "1 kg"), (0.5, "500 g"), (0.0004, "0.4 g"), (0.01134, "11.3 g"),

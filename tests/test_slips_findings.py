@@ -63,3 +63,33 @@ def test_a_sweep_in_degree_or_rad_is_read_and_an_unknown_unit_names_angles_too(r
     code, out, err = run_cli("analyze", write_design(alpha("sweep = 20 ", 'sweep = "35 dgr" ')))
     assert code == 2 and err.strip().endswith("fins[0].sweep: unknown unit 'dgr' in '35 dgr': a sweep is a length (m, "
                                               "cm, mm, in, ft) or an angle (deg, °, rad), as \"20 mm\" or \"35 deg\"")
+
+
+def test_a_declared_mass_unit_that_makes_an_item_implausible_still_asks(run_cli, write_design):
+    """mass = "oz" over the Alpha's grams: the 8 "oz" parachute is 227 g, NO-GO through the departure, and no word
+    of the unit; the hint the unsaid unit gets now asks here too, in the mm file and an inch one."""
+    for length in ("mm", "in"):
+        text = alpha('units = { length = "mm", mass = "g" }', f'units = {{ length = "{length}", mass = "oz" }}')
+        if length == "in":   # the Alpha in inches, its masses in grams under "oz"
+            text = ALPHA.replace('units = { length = "mm", mass = "g" }', 'units = { length = "in", mass = "oz" }')
+            for key in ("length", "diameter", "thickness", "root_chord", "tip_chord", "span", "sweep", "position",
+                        "mount_diameter", "inner_diameter"):
+                text = "\n".join(_inches(line, key) for line in text.splitlines())
+        data = analyze_json(run_cli, write_design, text)
+        size = [m for m in messages(data, "size") if "times the rest" in m]
+        assert size == [f'Units gives mass = "oz", so bare masses are read in oz: \'parachute\' is 8 oz (227 g), '
+                        f'6.39 times the rest of the rocket (35.5 g with its motor); did you mean units = {{ length = '
+                        f'"{length}", mass = "g" }}?'], size
+        assert messages(data, "departure")[0].startswith('Units gives mass = "oz", so bare masses are read in oz; '
+                                                         f'did you mean units = {{ length = "{length}", mass = "g" }}?')
+    # grams declared: no lighter reading to name
+    assert not messages(analyze_json(run_cli, write_design, ALPHA), "size")
+
+
+def _inches(line: str, key: str) -> str:
+    head, sep, rest = line.partition("=")
+    if head.strip() != key or not sep:
+        return line
+    number, _, comment = rest.partition("#")
+    return f"{head}= {float(number) / 25.4:.6f}" + (f"   #{comment}" if comment else "")
+

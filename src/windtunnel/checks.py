@@ -57,7 +57,7 @@ from .inputs.delays import PLUGGED, delays_origin, delays_text
 from .limits import SAFETY_CODE_WIND
 from .lumped import design_of
 from .model import PARACHUTE_CD
-from .plausibility import (MASS_UNSAID, SHELL_LIMIT, mass_unit_slip, motor_curve, outweighing_slip, review,
+from .plausibility import (SHELL_LIMIT, mass_unit_slip, motor_curve, outweighing_slip, review,
                            solid_shells, stage_motor_position, written_unit)
 from .safety_code import LAUNCH_MASS, classify
 from .sentences import article as _article, capitalised
@@ -933,7 +933,7 @@ def _motor(a, rail, rail_length: float) -> list[Check]:
     if rail is None:
         # bare masses read in kg for want of a units mass (the Big Bertha's ounces, 820 g on a C6): that unit first
         hint = mass_unit_slip(rocket, lambda shed: _average_thrust(motor, t_end) > (a.launch.mass - shed) * G0)
-        said = (f"{MASS_UNSAID}: the {motor.designation} never lifts its {units.mass_words(a.launch.mass)} off a "
+        said = (f"{hint.read}: the {motor.designation} never lifts its {units.mass_words(a.launch.mass)} off a "
                 f"{rail_length:g} m rail; {hint}" if hint else
                 f"The {motor.designation} never lifts it off a {rail_length:g} m rail.")
         out.append(Check("rail_exit_speed", "fail", "0 m/s", f"≥ {RAIL_SPEED_GUIDELINE:g} m/s", 0.0,
@@ -979,7 +979,7 @@ def _unit_first(message: str, hint: str | None) -> str:
     read in kg make it so, the unit is the likelier slip than its remedy's."""
     if hint is None:
         return message
-    return f"{capitalised(MASS_UNSAID)}; {hint} As read, {message[:1].lower()}{message[1:]}"
+    return f"{capitalised(hint.read)}; {hint} As read, {message[:1].lower()}{message[1:]}"
 
 
 def _lighter(a, motor, rail_length: float):

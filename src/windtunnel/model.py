@@ -25,6 +25,7 @@ class Structure:
     mass: float | None = None       # measured mass (overrides the computed one)
     cg: float | None = None         # measured CG from the nose tip (overrides the computed one)
     bare_kg: bool = False           # ``mass`` a bare number read in kg for want of a units mass (a slip's hint)
+    bare_in: str = ""               # ... or the units table's mass unit a bare ``mass`` was read in (the same hint's)
     written: str = ""               # ``mass`` as written with its own unit ("20 kg"); "" for a bare number
     cg_written: str = ""            # ``cg`` as written with its own unit ("4 in"): no slip of the file's unit to hint
     # said solid (an .ork's filled part, a design's ``solid = true``: its export), not a wall left out: meant so
@@ -242,6 +243,7 @@ class MassItem:
     origin: str = "given"
     # Its mass a bare number read in kg for want of a mass in its file's units (``plausibility.mass_unit_slip``).
     bare_kg: bool = False
+    bare_in: str = ""   # ... or the units table's mass unit its bare mass was read in (the same hint's)
     # Its mass as written with its own unit ("20 kg" in a file of grams): a slip of it is no slip of the units table.
     written: str = ""
     # Its position as written with its own unit ("1 in"): a unit the user wrote is no slip of the file's to hint at.

@@ -411,11 +411,34 @@ MASS_READINGS = ("g", "oz")
 MASS_UNSAID = "no mass unit is given (units has no mass), so bare masses are read in kg"
 
 
-def mass_readings(length_unit: str, fits) -> list[str]:
-    """The units of ``MASS_READINGS`` a bare kg mass was likely written in: those for which ``fits(kg per unit)``
-    (the rocket, its bare masses read in that unit, is plausible), in the order its builder would weigh in."""
+def mass_readings(length_unit: str, fits, read_in: str = "kg") -> list[str]:
+    """The units of ``MASS_READINGS`` lighter than ``read_in`` a bare mass read in it was likely written in: those
+    for which ``fits(kg per unit read)`` (the rocket, its bare masses read in that unit, is plausible), in the order
+    its builder would weigh in."""
     order = MASS_READINGS[::-1] if length_unit in IMPERIAL else MASS_READINGS
-    return [u for u in order if fits(units.MASS[u])]
+    return [u for u in order if units.MASS[u] < units.MASS[read_in] and fits(units.MASS[u] / units.MASS[read_in])]
+
+
+class UnitHint(str):
+    """A mass unit's hint ("did you mean units = { … mass = "g" }?") that says how its bare masses were read
+    (``read``: MASS_UNSAID, or the units table's declared unit), the words put before it."""
+    read: str
+
+
+def bare_read(rocket: Rocket) -> str:
+    """The unit the rocket's bare masses were read in: kg for want of a units mass, else the one its table
+    declares (one file's: a design's, or a mesh's --with file's)."""
+    return next((u for p in bare_parts(rocket) for u in [_bare_in(p)] if u), "kg")
+
+
+def _bare_in(part) -> str:
+    return getattr(part.source, "bare_in", "") or getattr(getattr(part.source, "structure", None), "bare_in", "")
+
+
+def as_read(rocket: Rocket, kg: float) -> str:
+    """A bare mass as its file gives it: "0.227 kg" read for want of a unit, "8 oz (227 g)" in a declared one."""
+    u = bare_read(rocket)
+    return f"{units.plain(kg)} kg" if u == "kg" else f"{units.plain(kg / units.MASS[u])} {u} ({units.mass_words(kg)})"
 
 
 def mass_unit_hint(length_unit: str, readings: list[str], where: str = "") -> str:
@@ -428,10 +451,10 @@ def mass_unit_hint(length_unit: str, readings: list[str], where: str = "") -> st
 
 def bare_parts(rocket: Rocket) -> list:
     """The rocket's parts (``mass.Part``) whose masses were written as bare numbers in a file whose units give no
-    mass (read as kg)."""
+    mass (read as kg), or in one whose units declare it (read in that unit: ``bare_read``)."""
     from .mass import structure_parts
     return [p for p in structure_parts(rocket) if getattr(p.source, "bare_kg", False)
-            or getattr(getattr(p.source, "structure", None), "bare_kg", False)]
+            or getattr(getattr(p.source, "structure", None), "bare_kg", False) or _bare_in(p)]
 
 
 def bare_kg(rocket: Rocket) -> float:
@@ -449,7 +472,7 @@ def mass_unit_slip(rocket: Rocket, fits, alone=None) -> str | None:
     units = { length = "mm", mass = "oz" }?", 20 oz that a C6 never lifts). Each unit in the order its builder
     weighs in (g first in a metric file): the whole file's reading, then the one part's. None: no bare masses, or
     no reading that fits."""
-    parts, unit = bare_parts(rocket), written_unit(rocket)
+    parts, unit, read_in = bare_parts(rocket), written_unit(rocket), bare_read(rocket)
     bare = sum(p.mass for p in parts)
     if not bare > 0 or unit is None:
         return None
@@ -459,12 +482,18 @@ def mass_unit_slip(rocket: Rocket, fits, alone=None) -> str | None:
         return lightest * kg_per >= FEATHER and fits(bare * (1.0 - kg_per))
     def one_read(kg_per: float) -> bool:   # (a single bare part: its reading is the file's)
         return len(parts) > 1 and (alone or fits)(heaviest.mass * (1.0 - kg_per))
-    read = mass_readings(unit, all_read)
-    for u in mass_readings(unit, lambda kg_per: True):
+    read = mass_readings(unit, all_read, read_in)
+    hint = None
+    for u in mass_readings(unit, lambda kg_per: True, read_in):
         if u in read:
-            return mass_unit_hint(unit, read[read.index(u):], units_table_of(rocket))
-        if one_read(units.MASS[u]):
-            return part_unit_hint(heaviest.name, heaviest.mass, u, units_table_of(rocket))
+            hint = mass_unit_hint(unit, read[read.index(u):], units_table_of(rocket))
+        elif one_read(units.MASS[u] / units.MASS[read_in]):
+            hint = part_unit_hint(heaviest.name, heaviest.mass / units.MASS[read_in], u, units_table_of(rocket))
+        if hint is not None:
+            said = UnitHint(hint)
+            said.read = f'units gives mass = "{read_in}", so bare masses are read in {read_in}' \
+                if any(_bare_in(p) for p in parts) else MASS_UNSAID
+            return said
     return None
 
 
@@ -517,7 +546,7 @@ def heavy_part(rocket: Rocket) -> list[Finding]:
         return []
     times = heaviest.mass / rest if rest > 0 else math.inf
     return [Finding("size", "warn", f"{times:.3g} ×", f"≤ {HEAVIEST:g} × the rest",
-                    f"{MASS_UNSAID}: '{heaviest.name}' is {units.plain(heaviest.mass)} kg, {times:.3g} times the rest "
+                    f"{hint.read}: '{heaviest.name}' is {as_read(rocket, heaviest.mass)}, {times:.3g} times the rest "
                     f"of the rocket ({units.mass_words(rest)}{' with its motor' if motor else ''}); {hint}", times,
                     HEAVIEST, "", "at_most")]
 
@@ -547,9 +576,11 @@ def _density_problem(rocket: Rocket) -> tuple[float, str] | None:
     said = (f"the rocket weighs {weight(structure)}{' without its motor' if rocket.motor is not None else ''}, more "
             "than its outline full of steel")
     hint = mass_unit_slip(rocket, lambda shed: (structure - shed) / volume <= DENSEST)
-    if hint is not None:   # (an 8 g parachute's `mass = 8` in a file whose units give none)
-        heavy = f" (its heaviest part, '{heaviest.name}', {units.plain(heaviest.mass)} kg)" if heaviest else ""
-        return density, f"{MASS_UNSAID}: {said}{heavy}; {hint}"
+    # (an 8 g parachute's `mass = 8` in a file whose units give none; a declared unit's bare masses are read as
+    # the file's, each out of scale among the others named below)
+    if hint is not None and hint.read == MASS_UNSAID:
+        heavy = f" (its heaviest part, '{heaviest.name}', {as_read(rocket, heaviest.mass)})" if heaviest else ""
+        return density, f"{hint.read}: {said}{heavy}; {hint}"
     structure_of = getattr(heaviest.source, "structure", None) if heaviest is not None else None
     def meant(written: str) -> str | None:   # the heaviest part's mass read in the unit it was likely meant in
         return _meant(rocket, written, lambda kg: (structure - heaviest.mass + kg) / volume <= DENSEST)

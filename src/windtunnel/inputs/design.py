@@ -201,6 +201,13 @@ class _Table:
         raw = self.data.get(key)
         return not self.mass_said and isinstance(raw, (int, float)) and not isinstance(raw, bool) and raw != 0
 
+    def bare_in(self, key: str) -> str:
+        """The file's declared mass unit where ``key`` is a bare number read in it ("" otherwise): a declared "oz"
+        over the Alpha's grams reads an 8 oz parachute, which the same slip's hint still asks about."""
+        raw = self.data.get(key)
+        bare = isinstance(raw, (int, float)) and not isinstance(raw, bool) and raw != 0
+        return self.mass_unit if self.mass_said and bare else ""
+
     def written(self, key: str) -> str:
         """``key`` as written where it carries its own unit ("20 kg"), else "": a slip of that unit is the value's,
         not the units table's (``plausibility.density_problem``)."""
@@ -277,7 +284,8 @@ class _Table:
             self._cg_within(cg, *extent)
         return Structure(density=density or 0.0, thickness=None if solid_default and thickness is None else thickness,
                          material=material or ("" if density is None else f"{density:g} kg/m³"), mass=mass, cg=cg,
-                         bare_kg=self.bare_kg("mass"), written=self.written("mass"), cg_written=self.written("cg"))
+                         bare_kg=self.bare_kg("mass"), bare_in=self.bare_in("mass"), written=self.written("mass"),
+                         cg_written=self.written("cg"))
 
     def _cg_within(self, cg: float, fore: float, aft: float) -> None:
         """Refuse a CG override outside the part (as a [[mass]] behind the tail is): a CG measured from the part's
@@ -984,7 +992,7 @@ def _mass_item(t: _Table, rocket_length: float) -> MassItem:
     t._limit("inertia", inertia, "inertia")
     # zero allowed: "no nose weight" is where a sweep of it starts
     return MassItem(name=t.text("name", "mass"), mass=t.mass("mass", required=True, zero_ok=True), x=position,
-                    inertia=inertia, bare_kg=t.bare_kg("mass"), written=t.written("mass"),
+                    inertia=inertia, bare_kg=t.bare_kg("mass"), bare_in=t.bare_in("mass"), written=t.written("mass"),
                     position_written=t.written("position"))
 
 
