@@ -93,3 +93,24 @@ def _inches(line: str, key: str) -> str:
     number, _, comment = rest.partition("#")
     return f"{head}= {float(number) / 25.4:.6f}" + (f"   #{comment}" if comment else "")
 
+
+def error_of(run_cli, path) -> str:
+    code, out, err = run_cli("analyze", path)
+    assert code == 2 and "Traceback" not in err, err
+    return err.strip().splitlines()[-1]
+
+
+def test_suggestions_name_the_part_meant(run_cli, write_design):
+    """[[launch_lug]] was "did you mean 'launch'?"; kind = "tube" had no suggestion ("body tube" had 'body')."""
+    assert error_of(run_cli, write_design(ALPHA.replace("[[lug]]", "[[launch_lug]]"))).endswith(
+        "launch_lug: unknown key (did you mean 'lug'?)")
+    assert error_of(run_cli, write_design(alpha('kind = "body"', 'kind = "tube"'))).endswith(
+        "component[1].kind: unknown value 'tube' (did you mean 'body'? choose from nose, body, transition)")
+
+
+def test_a_mount_bore_typed_in_inches_in_a_mm_file_names_inches(run_cli, write_design):
+    data = analyze_json(run_cli, write_design, alpha("mount_diameter = 18 ", "mount_diameter = 0.71 "))
+    assert messages(data, "motor_fit") == ["The C6 is 18 mm wide, the motor mount's bore only 0.71 mm: it does not "
+                                           "fit; did you mean 0.71 in?"]
+    narrow = analyze_json(run_cli, write_design, alpha("mount_diameter = 18 ", "mount_diameter = 13 "))
+    assert messages(narrow, "motor_fit")[0].endswith("only 13 mm: it does not fit.")   # no reading takes it

@@ -722,8 +722,13 @@ def _fit(rocket: Rocket, mount, carried: bool = False) -> list[Finding]:
                         f"'{tube.name}' ({_text(rocket, inner)}) it stands in: no rocket is built so, its size or "
                         f"unit is off{hint}", bore, inner, "m", "at_most")]
     if motor.diameter > bore + MOTOR_FIT:
+        u = written_unit(rocket) if mount.bore is not None else None   # a bore the user typed: its unit's slip?
+        fits = u and fitting_unit(units.to(bore, u), motor.diameter - MOTOR_FIT,
+                                  inner if inner is not None else LOOSEST_BORE * motor.diameter, exclude=u,
+                                  readings=RULER_READINGS)   # (0.71 in a mm file: 0.71 in, 18.03 mm, takes an 18 mm)
+        hint = f"; did you mean {units.to(bore, u):g} {fits}?" if fits else ""
         return [Finding("motor_fit", "fail", value, limit,
-                        f"the {name} is {d} wide, {where} only {bore_said}: it does not fit",
+                        f"the {name} is {d} wide, {where} only {bore_said}: it does not fit{hint}",
                         **numbers)]
     narrow = _narrowest_part(rocket, mount, body, name)
     if narrow is not None:

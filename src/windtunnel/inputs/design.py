@@ -55,6 +55,10 @@ KIND_KEYS = {
     "lug": {"length": {"lug"}, "inner_diameter": {"lug"}, "height": {"button"}, "side_area": {"button"}},
 }
 DEFAULT_KIND = {"fins": "trapezoidal", "recovery": "parachute", "lug": "lug"}
+# Other names of a component's kind (OpenRocket's part names among them), answered with the kind meant: "tube" was
+# answered with no suggestion, "body tube" with 'body'
+KIND_SPELLINGS = {"component": {"tube": "body", "body tube": "body", "nose cone": "nose", "tail cone": "transition",
+                                "boat tail": "transition", "boattail": "transition", "reducer": "transition"}}
 # The quantity a bare number of each field is read as (the _Table reader it goes through): a length or a mass
 # in the file's [units], an angle in degrees, the [launch] wind in m/s. Whoever writes or varies a field
 # (sweep --vary) says the unit its bare numbers are in by this.
@@ -101,7 +105,9 @@ def nearest_key(key: str, keys: set[str]) -> str | None:
     which difflib reads nearer ``aft_diameter``), else difflib's nearest."""
     words = sorted(key.casefold().split("_"))
     same = [k for k in sorted(keys) if sorted(k.split("_")) == words]
-    near = same or difflib.get_close_matches(key, sorted(keys), n=1)
+    # of keys that are each a word of it, the last, its head noun: [[launch_lug]] is a lug, not the [launch] table
+    named = [w for w in key.casefold().split("_") if w in keys][-1:] if len(set(words) & keys) > 1 else []
+    near = same or named or difflib.get_close_matches(key, sorted(keys), n=1)
     return near[0] if near else None
 
 
@@ -149,7 +155,7 @@ class _Table:
 
     def kind(self, section: str, choices: list[str]) -> str | None:
         """The table's ``kind`` (else the section's default); a key that belongs to other kinds only is refused."""
-        kind = self.text("kind", DEFAULT_KIND.get(section), choices=choices)
+        kind = self.text("kind", DEFAULT_KIND.get(section), choices=choices, spellings=KIND_SPELLINGS.get(section))
         for key, kinds in KIND_KEYS.get(section, {}).items():
             if key in self.data and kind is not None and kind not in kinds:
                 raise self.error(key, f"does not apply to {_article(kind)} {kind} {_NOUNS[section]} (only to "
