@@ -149,7 +149,7 @@ def test_a_report_from_python_takes_a_launch_as_the_command_takes_rail_and_site(
     launch = Launch(rail_length=0.5, atmosphere=site_air({"site_altitude": 1400.0, "temperature": 35.0}))
     ours = assess(rocket, launch).to_dict()
     code, out, err = run_cli("analyze", EXAMPLES / "alpha.toml", "--json", "--rail", "0.5 m",
-                             "--site-altitude", "1400 m", "--temperature", "35")
+                             "--site-altitude", "1400 m", "--temperature", "35 C")
     assert code == 0, err
     theirs = json.loads(out)
     assert ours["rail_exit"]["speed"] == pytest.approx(theirs["rail_exit"]["speed"], rel=1e-9)
@@ -234,7 +234,7 @@ def test_fly_flies_from_the_file_s_own_launch_as_the_command(run_cli, write_desi
     landing 1032 m away), and gave none of the command's warnings (a 25 mph wind: "do not launch")."""
     from windtunnel.flight.trajectory import Launch
     site = _alpha_launched(write_design, 'rail_length = "2 m"\nwind = "6 m/s"\nsite_altitude = "1200 m"\n'
-                                         'temperature = 35', "site.toml")
+                                         'temperature = "35 C"', "site.toml")
     windy = _alpha_launched(write_design, 'wind = "25 mph"\nrail_angle = 35', "windy.toml")
     for design in (site, windy):
         printed = json.loads(run_cli("fly", design, "--json")[1])["flight"]

@@ -113,7 +113,7 @@ def test_the_rail_and_the_sea_level_air_are_stated(write_design, run_cli):
     assert "rail exit (2.44 m rail)" in out and "flights at sea level, 15 °C" in out
     sea = json.loads(run_cli("fly", path, "--json", "--method", "point")[1])["flight"]["descent_rate"]
     site = json.loads(run_cli("fly", path, "--json", "--method", "point", "--site-altitude", "3904 ft",
-                              "--temperature", "40")[1])["flight"]["descent_rate"]
+                              "--temperature", "40 C")[1])["flight"]["descent_rate"]
     t = 288.15 - 0.0065 * 1190.0                       # ISA troposphere (US Standard Atmosphere 1976)
     rho = 101325.0 * (t / 288.15) ** 5.25588 / (287.053 * 313.15)
     assert site / sea == pytest.approx(math.sqrt(1.225 / rho), rel=0.01)

@@ -67,7 +67,7 @@ def test_cli_all_configs_flies_the_staged_configurations(run_cli):
     assert [r["motor"] for r in rows] == ["H148R → H148R", "I357T → I59WN-P"] and all(r["staged"] for r in rows)
 
 
-@pytest.mark.parametrize("option", [("--rail", "3 m"), ("--site-altitude", "1400 m"), ("--temperature", "35"),
+@pytest.mark.parametrize("option", [("--rail", "3 m"), ("--site-altitude", "1400 m"), ("--temperature", "35 C"),
                                     ("--wind", "5 m/s"), ("--cg", "300 mm"), ("--check",)])
 def test_all_configs_refuses_an_option_it_would_ignore(run_cli, option):
     """The table is each configuration's static margins: a flight or site option would look applied."""

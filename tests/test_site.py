@@ -37,7 +37,7 @@ def _design(write_design, launch: str = "", name: str = "site.toml") -> Path:
     return write_design(text, name)
 
 
-HOT_PLAYA = 'site_altitude = "3904 ft"\ntemperature = 40'
+HOT_PLAYA = 'site_altitude = "3904 ft"\ntemperature = "40 C"'
 
 
 def _analyze(run_cli, path, *args) -> dict:
@@ -68,7 +68,7 @@ def test_the_design_s_site_lands_it_faster_by_the_closed_form_and_the_check_warn
 def test_the_options_give_the_same_air_as_the_table_and_override_it(write_design, run_cli):
     table = _analyze(run_cli, _design(write_design, HOT_PLAYA))
     plain = _design(write_design, name="plain.toml")
-    given = _analyze(run_cli, plain, "--site-altitude", "3904 ft", "--temperature", "40")
+    given = _analyze(run_cli, plain, "--site-altitude", "3904 ft", "--temperature", "40 C")
     assert given["flight_facts"] == table["flight_facts"] and given["rail_exit"] == table["rail_exit"]
     assert given["at_max_mach"] == table["at_max_mach"]
     # the option over the file's value, as --rail over [launch] rail_length
@@ -80,7 +80,7 @@ def test_the_options_give_the_same_air_as_the_table_and_override_it(write_design
 def test_a_temperature_in_fahrenheit_or_kelvin_is_that_day(write_design, run_cli):
     """104 °F and 313.15 K are the hot playa's 40 °C, on the command line and in the file's [launch] table."""
     table = _analyze(run_cli, _design(write_design, HOT_PLAYA))["flight_facts"]
-    fahrenheit = _design(write_design, HOT_PLAYA.replace("temperature = 40", 'temperature = "104 F"'), "f.toml")
+    fahrenheit = _design(write_design, HOT_PLAYA.replace('temperature = "40 C"', 'temperature = "104 F"'), "f.toml")
     plain = _design(write_design, name="plain.toml")
     kelvin = _analyze(run_cli, plain, "--site-altitude", "3904 ft", "--temperature", "313.15 K")["flight_facts"]
     for facts in (_analyze(run_cli, fahrenheit)["flight_facts"], kelvin):
@@ -97,7 +97,7 @@ def test_fly_of_the_design_is_fly_at_the_site(write_design, run_cli):
         return json.loads(out)
 
     table = flight(_design(write_design, HOT_PLAYA))
-    given = flight(_design(write_design, name="plain.toml"), "--site-altitude", "3904 ft", "--temperature", "40")
+    given = flight(_design(write_design, name="plain.toml"), "--site-altitude", "3904 ft", "--temperature", "40 C")
     assert table["flight"] == given["flight"] and table["conditions"] == given["conditions"]
     cooler = flight(_design(write_design, HOT_PLAYA), "--temperature", "0")
     assert cooler["conditions"]["ground_temperature_c"] == pytest.approx(0.0)
@@ -117,6 +117,11 @@ def test_the_terminal_says_where_the_flights_are(write_design, run_cli):
     # a bare number hotter than any launch day: a °F without its unit (59 °F is the standard day's 15 °C)
     ("temperature = 59", "launch.temperature", '59 has no unit: 59 °C is hotter than any launch day; give its unit '
                                                '("59 F" is 15 °C, "59 C")'),
+    # 300 in K is a warm day, named first; in °F no launch day's
+    ("temperature = 300", "launch.temperature", 'give its unit ("300 K" is 27 °C, "300 F" is 149 °C, "300 C")'),
+    # a launch day in °C and in °F both (45 °C, or 7 °C): its unit asked for, as a bare --wind over 20 mph's
+    ("temperature = 45", "launch.temperature", '45 has no unit: 45 °C is a very hot day, and 45 °F a cool one (7 °C); '
+                                               'give its unit ("45 C" or "45 F")'),
     ('temperature = "hot"', "launch.temperature", "'hot' is not a temperature"),
     ('temperature = "20 X"', "launch.temperature", "unknown temperature unit 'X'"),
 ])

@@ -156,24 +156,37 @@ MAX_TEXT = 200     # characters of a name or material (a 2 MB name would make a 
 
 
 HOTTEST_AIR = 50.0   # °C: a bare number above it is no launch day's (the hottest air recorded: 56.7 °C, Death Valley)
+# °C: a bare number above it and up to HOTTEST_AIR is a launch day in either scale (33–50 °C a hot day, 33–50 °F one
+# above freezing, 1–10 °C): its unit is asked for, as a bare --wind above the safety code's limit is. Below it the
+# °F reading is a freezing day, the °C one an everyday launch's: read as °C.
+AMBIGUOUS_AIR = 32.0
 TEMPERATURE_UNITS = {"c": lambda t: t, "°c": lambda t: t, "f": lambda t: (t - 32.0) * 5.0 / 9.0,
                       "°f": lambda t: (t - 32.0) * 5.0 / 9.0, "k": lambda t: t - 273.15}
 
 
 def temperature_c(raw, file: str = "", field: str = "") -> float:
     """A site temperature as typed ("30", "30 C", "86 F", "303 K"; bare: °C) in °C, within ``site_temperature``. A
-    bare number hotter than any launch day is a °F without its unit ("--temperature 59", a standard US day): refused,
-    naming both readings, rather than flown in air 44 °C hotter."""
+    bare number hotter than any launch day is a °F or a K without its unit ("--temperature 59", a standard US day;
+    300, a warm one in K): refused, naming the readings, rather than flown in air 44 °C hotter; one a launch day in
+    both °C and °F (AMBIGUOUS_AIR: 45 is 45 °C or 7 °C) is refused asking for its unit."""
     try:
         value, unit = units.split(raw, "")
     except units.UnitError:
         raise InputError(file, field, f"{raw!r} is not a temperature (such as \"30 C\" or \"86 F\")") from None
     if unit and unit.lower() not in TEMPERATURE_UNITS:
         raise InputError(file, field, f"unknown temperature unit {unit!r} in {str(raw)!r} (C, F or K)")
-    if not unit and value > HOTTEST_AIR:
-        f_as_c = (value - 32.0) * 5.0 / 9.0
+    f_as_c, k_as_c = TEMPERATURE_UNITS["f"](value), TEMPERATURE_UNITS["k"](value)
+    if not unit and value > HOTTEST_AIR:   # the readings that are a launch day's first: 300 is 300 K, 27 °C
+        site = RANGES["site_temperature"]
+        said = sorted([(f_as_c, "F")] + [(k_as_c, "K")] * (site.low <= k_as_c <= site.high),
+                      key=lambda r: not site.low <= r[0] <= site.high)
+        readings = ", ".join(f'"{value:g} {u}" is {c:.0f} °C' for c, u in said)
         raise InputError(file, field, f"{value:g} has no unit: {value:g} °C is hotter than any launch day; give its "
-                                      f"unit (\"{value:g} F\" is {f_as_c:.0f} °C, \"{value:g} C\")")
+                                      f"unit ({readings}, \"{value:g} C\")")
+    if not unit and value > AMBIGUOUS_AIR:   # 45: a desert's hottest day in °C, a cool one in °F (7 °C)
+        raise InputError(file, field, f"{value:g} has no unit: {value:g} °C is a very hot day, and {value:g} °F a "
+                                      f"cool one ({f_as_c:.0f} °C); give its unit (\"{value:g} C\" or "
+                                      f"\"{value:g} F\")")
     return RANGES["site_temperature"].check(TEMPERATURE_UNITS[unit.lower() or "c"](value), file, field)
 
 
