@@ -114,3 +114,13 @@ def test_a_mount_bore_typed_in_inches_in_a_mm_file_names_inches(run_cli, write_d
                                            "fit; did you mean 0.71 in?"]
     narrow = analyze_json(run_cli, write_design, alpha("mount_diameter = 18 ", "mount_diameter = 13 "))
     assert messages(narrow, "motor_fit")[0].endswith("only 13 mm: it does not fit.")   # no reading takes it
+
+
+def test_a_range_on_a_text_field_is_refused_in_one_line(run_cli):
+    """'fins[0].material=balsa:pla:2' was "unknown material 'balsa:pla:2'"; 'name=1:3:3' one variant named so."""
+    for spec, listed in (("fins[0].material=balsa:pla:2", "balsa,pla"), ("name=1:3:3", "1,3")):
+        code, out, err = run_cli("sweep", EXAMPLES / "alpha.toml", "--vary", spec)
+        field = spec.split("=")[0].split(".")[-1]
+        assert code == 2 and out == "" and err.strip() == (
+            f"windtunnel: error: --vary {spec}: {field} is a text field: a range START:STOP:COUNT takes numbers; "
+            f"list its values with commas ({listed})")

@@ -29,6 +29,7 @@ WIND_ONLY = {("launch", key) for key in ("wind_from", "wind_profile", "wind_heig
 EXCLUSIVE = {("motor", "designation"): "file", ("motor", "file"): "designation"}
 
 _STEP = re.compile(r"^([A-Za-z_]\w*)(?:\[(\d+)\])?$")
+_RANGE_FORM = re.compile(r"^[^:,]+:[^:,]+:\s*\d+\s*$")   # START:STOP:COUNT, whatever START and STOP are
 _NUMBER = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*([^\s\d].*?)?\s*$")
 
 
@@ -77,6 +78,9 @@ def parse(spec: str, data: dict, file: str) -> Vary:
     check_path(data, steps, path, file)
     bare = bare_unit(data, steps[-1][0])
     if steps[-1][0] in TEXT_KEYS:   # words, even those that start as a number would ("1/2A6", a motor)
+        if _RANGE_FORM.match(text):   # "balsa:pla:2" read as one literal value, "1:3:3" as one name
+            raise _error(spec, f"{steps[-1][0]} is a text field: a range START:STOP:COUNT takes numbers; list its "
+                               f"values with commas ({','.join(p.strip() for p in text.split(':')[:2])})")
         values, numbers, unit = _words(text, spec), None, ""
     elif ":" in text:
         values, numbers, unit = _range(text, spec, bare)
