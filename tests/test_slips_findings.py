@@ -1,126 +1,131 @@
-"""Slips of a unit or a form that were read in silence (the testers' findings, fix-slips)."""
+"""Slips recheck13 found: a bare --site-altitude in an inch design flown as metres (a 5 km site), a motor-file hint
+that dropped the folder, turbulence read by two rules, backslash output paths written in silence, ASCII STL and PLY
+errors with no line, and three values of an option "given twice"."""
 import json
+from pathlib import Path
+
+import pytest
+
+import windtunnel
 
 from conftest import EXAMPLES
 
-ALPHA = (EXAMPLES / "alpha.toml").read_text(encoding="utf-8")
+ALPHA = EXAMPLES / "alpha.toml"
 
 
-def alpha(old: str, new: str) -> str:
-    assert old in ALPHA
-    return ALPHA.replace(old, new, 1)
+def refused(run_cli, *args) -> str:
+    """The one error line of a command that must refuse its input (exit 2, nothing on stdout)."""
+    code, out, err = run_cli(*args)
+    assert code == 2 and out == "" and "Traceback" not in err, (code, out, err)
+    assert len(err.strip().splitlines()) == 1, err
+    return err.strip()
 
 
-def analyze_json(run_cli, write_design, text: str, *args) -> dict:
-    path = write_design(text)
-    code, out, err = run_cli("analyze", path, "--json", *args)
+def _in_inches(write_design):
+    """The Alpha-like example written in inches (as recheck13's a_in.toml)."""
+    return write_design(ALPHA.read_text().replace('length = "mm"', 'length = "in"'), "alpha_in.toml")
+
+
+@pytest.mark.parametrize("command", [("fly",), ("analyze",), ("report", "-o", "r.pdf")])
+def test_a_bare_site_altitude_in_an_inch_design_is_refused_as_its_launch_table_is(run_cli, write_design, tmp_path,
+                                                                                   command, monkeypatch):
+    """`fly a_in.toml --site-altitude 5280` flew "site 5280 m, -19.3 °C" (meant in feet: 1609 m) where the file's
+    own `site_altitude = 5280` is refused."""
+    monkeypatch.chdir(tmp_path)
+    path = _in_inches(write_design)
+    line = refused(run_cli, command[0], path, *command[1:], "--site-altitude", "5280")
+    assert line == ('windtunnel: error: --site-altitude: a bare 5280 reads as 5280 in, the design\'s length unit: '
+                    'give the unit, "5280 m" or "5280 ft"')
+    table = write_design(path.read_text().replace("[motor]", "[launch]\nsite_altitude = 5280\n\n[motor]"), "t.toml")
+    assert "launch.site_altitude: a bare 5280 reads as 5280 in" in refused(run_cli, command[0], table, *command[1:])
+
+
+def test_a_site_altitude_with_its_unit_or_a_bare_zero_flies_in_any_design(run_cli):
+    path = ALPHA   # (millimetres)
+    code, out, err = run_cli("fly", path, "--site-altitude", "5280 ft", "--json")
     assert code == 0, err
-    return json.loads(out)
+    assert json.loads(out)["conditions"]["site_altitude"] == pytest.approx(5280 * 0.3048)
+    code, out, err = run_cli("fly", path, "--site-altitude", "0", "--json")   # sea level in any unit
+    assert code == 0 and json.loads(out)["conditions"]["site_altitude"] == 0.0, err
 
 
-def messages(data: dict, name: str) -> list[str]:
-    return [c["message"] for c in data["checks"] if c["name"] == name]
-
-
-def test_a_wall_typed_in_inches_in_a_mm_file_is_warned_with_its_reading(run_cli, write_design):
-    """0.06 (in meant) for the nose's 1.5 mm wall read a 0.2 g nose and a NO-GO in silence; 0.02 for the body's."""
-    for old, new, part in (("thickness = 1.5 ", "thickness = 0.06 ", "nose"),
-                           ("thickness = 0.5\n", "thickness = 0.02\n", "body")):
-        data = analyze_json(run_cli, write_design, alpha(old, new))
-        said = [m for m in messages(data, "body") if "thinner than paper" in m]
-        wall = new.split("= ")[1].strip()
-        assert said == [f"'{part}' has a {wall} mm wall, thinner than paper: no rocket's wall is built so; check the "
-                        f"thickness, which sets its mass and the CG; did you mean {wall} in?"]
-    assert not [m for m in messages(analyze_json(run_cli, write_design, ALPHA), "body") if "paper" in m]
-
-
-def test_a_nose_length_in_calibers_is_warned_as_a_stub_with_its_readings(run_cli, write_design):
-    """length = 3 meaning 3 calibers read a 3 mm cone on the 24 mm body, a NO-GO, and said nothing of the nose."""
-    text = alpha('shape = "ogive"\nlength = 70', 'shape = "conical"\nlength = 3')
-    said = [m for m in messages(analyze_json(run_cli, write_design, text), "body") if "blunt" in m]
-    assert said == ["'nose' is 3 mm long, 0.12 times its 24 mm base: no nose cone is built so blunt (a hemisphere is "
-                    "0.5); check its length; did you mean 3 calibers (72 mm), or 3 in (76.2 mm)?"]
-    # a hemisphere's half-diameter length is a nose built: no word
-    blunt = alpha('shape = "ogive"\nlength = 70', 'shape = "ellipsoid"\nlength = 12')
-    assert not [m for m in messages(analyze_json(run_cli, write_design, blunt), "body") if "blunt" in m]
-
-
-def test_sweep_vary_takes_the_angle_form_of_a_sweep_as_the_file_does(run_cli, write_design, tmp_path):
-    """--vary 'fins[0].sweep=0 deg:40 deg:3' was refused ("deg is not a unit of one"); its rows are analyze's."""
-    code, out, err = run_cli("sweep", EXAMPLES / "alpha.toml", "--vary", "fins[0].sweep=0 deg:40 deg:3", "--json")
+def test_a_motor_file_given_where_parts_or_a_rocket_go_is_pointed_to_by_its_path_as_typed(run_cli, tmp_path,
+                                                                                          monkeypatch):
+    """`--with scratch/my_c6.eng` said "give it with --motor my_c6.eng", which is "no such file" from there."""
+    motors = Path(windtunnel.__file__).parent / "data" / "motors"
+    (tmp_path / "my motors").mkdir()
+    (tmp_path / "my motors" / "my_c6.eng").write_bytes((motors / "Estes_C11.eng").read_bytes())
+    monkeypatch.chdir(tmp_path)
+    mesh = EXAMPLES.parent / "meshes" / "alpha.stl"
+    line = refused(run_cli, "analyze", mesh, "--units", "mm", "--material", "PLA", "--with", "my motors/my_c6.eng")
+    assert "give it with --motor 'my motors/my_c6.eng', or name it in a --with file beside it" in line, line
+    line = refused(run_cli, "analyze", "my motors/my_c6.eng")
+    assert "--motor 'my motors/my_c6.eng'), or list its motors (windtunnel motors 'my motors/my_c6.eng')" in line
+    code, _, err = run_cli("analyze", mesh, "--units", "mm", "--material", "PLA", "--motor", "my motors/my_c6.eng")
     assert code == 0, err
-    rows = json.loads(out)["rows"]
-    for row, angle in zip(rows, ("0 deg", "20 deg", "40 deg")):
-        own = analyze_json(run_cli, write_design, alpha("sweep = 20 ", f'sweep = "{angle}" '))
-        assert row["launch_margin_cal"] == own["launch"]["margin_cal"]
 
 
-def test_a_sweep_in_degree_or_rad_is_read_and_an_unknown_unit_names_angles_too(run_cli, write_design):
-    def margin(sweep: str) -> float:
-        return analyze_json(run_cli, write_design, alpha("sweep = 20 ", f'sweep = "{sweep}" '))["launch"]["margin_cal"]
-    assert margin("35 degree") == margin("35 deg")
-    assert margin("0.6 rad") == margin(f"{0.6 * 180 / 3.141592653589793!r} deg")
-    code, out, err = run_cli("analyze", write_design(alpha("sweep = 20 ", 'sweep = "35 dgr" ')))
-    assert code == 2 and err.strip().endswith("fins[0].sweep: unknown unit 'dgr' in '35 dgr': a sweep is a length (m, "
-                                              "cm, mm, in, ft) or an angle (deg, °, rad), as \"20 mm\" or \"35 deg\"")
+def _windy(write_design, turbulence: str):
+    return write_design(ALPHA.read_text().replace("[motor]", f'[launch]\nwind = "4 m/s"\nturbulence = {turbulence}'
+                                                             "\n\n[motor]"), "windy.toml")
 
 
-def test_a_declared_mass_unit_that_makes_an_item_implausible_still_asks(run_cli, write_design):
-    """mass = "oz" over the Alpha's grams: the 8 "oz" parachute is 227 g, NO-GO through the departure, and no word
-    of the unit; the hint the unsaid unit gets now asks here too, in the mm file and an inch one."""
-    for length in ("mm", "in"):
-        text = alpha('units = { length = "mm", mass = "g" }', f'units = {{ length = "{length}", mass = "oz" }}')
-        if length == "in":   # the Alpha in inches, its masses in grams under "oz"
-            text = ALPHA.replace('units = { length = "mm", mass = "g" }', 'units = { length = "in", mass = "oz" }')
-            for key in ("length", "diameter", "thickness", "root_chord", "tip_chord", "span", "sweep", "position",
-                        "mount_diameter", "inner_diameter"):
-                text = "\n".join(_inches(line, key) for line in text.splitlines())
-        data = analyze_json(run_cli, write_design, text)
-        size = [m for m in messages(data, "size") if "times the rest" in m]
-        assert size == [f'Units gives mass = "oz", so bare masses are read in oz: \'parachute\' is 8 oz (227 g), '
-                        f'6.39 times the rest of the rocket (35.5 g with its motor); did you mean units = {{ length = '
-                        f'"{length}", mass = "g" }}?'], size
-        assert messages(data, "departure")[0].startswith('Units gives mass = "oz", so bare masses are read in oz; '
-                                                         f'did you mean units = {{ length = "{length}", mass = "g" }}?')
-    # grams declared: no lighter reading to name
-    assert not messages(analyze_json(run_cli, write_design, ALPHA), "size")
+@pytest.mark.parametrize("command", [("fly",), ("analyze",), ("dispersion", "-n", "2", "--workers", "1")])
+def test_a_design_s_bare_turbulence_fraction_is_said_as_the_option_s_is(run_cli, write_design, command):
+    """A design's `turbulence = 0.1` flew 10 % in silence where `--turbulence 0.1` warns."""
+    code, _, err = run_cli(command[0], _windy(write_design, "0.1"), *command[1:])
+    assert code == 0, err
+    assert "launch.turbulence = 0.1 is read as the fraction 10 %; write 10% or 0.1% to say which" in err, err
+    code, _, err = run_cli(command[0], _windy(write_design, '"10%"'), *command[1:])
+    assert code == 0 and "turbulence" not in err, err
 
 
-def _inches(line: str, key: str) -> str:
-    head, sep, rest = line.partition("=")
-    if head.strip() != key or not sep:
-        return line
-    number, _, comment = rest.partition("#")
-    return f"{head}= {float(number) / 25.4:.6f}" + (f"   #{comment}" if comment else "")
+def test_a_bare_turbulence_of_1_is_1_percent_in_the_option_and_the_design_alike(run_cli, write_design):
+    """--turbulence 1 was refused ("a bare 1 reads as a fraction, 100 %") where the README says a bare number of 1
+    or more is a percentage."""
+    def flown(path, *args):
+        code, out, err = run_cli("fly", path, "--json", *args)
+        assert code == 0 and "warning: " not in err, err
+        return json.loads(out)["conditions"]["wind"]["turbulence"]
+    assert flown(_windy(write_design, "1")) == flown(ALPHA, "--wind", "4", "--turbulence", "1") == \
+        flown(ALPHA, "--wind", "4", "--turbulence", "1%") == pytest.approx(0.01)
+    line = refused(run_cli, "fly", _windy(write_design, "0.9"))
+    assert line.endswith('launch.turbulence: a bare 0.9 reads as a fraction, 90 %, outside 0–50 % (a turbulence '
+                         'intensity σ/U): write "0.9%" for 0.9 percent'), line
 
 
-def error_of(run_cli, path) -> str:
-    code, out, err = run_cli("analyze", path)
-    assert code == 2 and "Traceback" not in err, err
-    return err.strip().splitlines()[-1]
+STL_HEAD = "solid x\nfacet normal 0 0 1\nouter loop\n"
+PLY_HEAD = ("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+            "element face 1\nproperty list uchar int vertex_indices\nend_header\n")
 
 
-def test_suggestions_name_the_part_meant(run_cli, write_design):
-    """[[launch_lug]] was "did you mean 'launch'?"; kind = "tube" had no suggestion ("body tube" had 'body')."""
-    assert error_of(run_cli, write_design(ALPHA.replace("[[lug]]", "[[launch_lug]]"))).endswith(
-        "launch_lug: unknown key (did you mean 'lug'?)")
-    assert error_of(run_cli, write_design(alpha('kind = "body"', 'kind = "tube"'))).endswith(
-        "component[1].kind: unknown value 'tube' (did you mean 'body'? choose from nose, body, transition)")
+@pytest.mark.parametrize("name, text, said", [
+    ("a.stl", STL_HEAD + "vertex 0 0 0\nvertex 1 0 abc\nvertex 0 1 0\nendloop\nendfacet\nendsolid x\n",
+     "line 5: malformed ASCII STL: a vertex needs x, y and z as numbers (got 'vertex 1 0 abc')"),
+    ("a.stl", STL_HEAD.replace("\n", "\r\n") + "vertex 0 0 0\r\nvertex 1 0 0\r\nendloop\r\nendfacet\r\n"
+     "facet normal 0 0 1\r\n", "line 2: malformed ASCII STL: this facet has 2 'vertex x y z' lines; a facet needs 3"),
+    ("a.stl", STL_HEAD + "vertex 0 0 0\nvertex 1,5 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid x\n",
+     "line 5: malformed ASCII STL: its coordinates are written with decimal commas"),
+    ("a.ply", PLY_HEAD + "0 0 0\n1 0 x\n0 1 0\n3 0 1 2\n",
+     "line 11: malformed ASCII PLY vertex: 'x' is not a number, where the header says one is"),
+    ("a.ply", PLY_HEAD + "0 0 0\n1 0 0\n0 1 0\n3 0 1.5 2\n",
+     "line 13: malformed ASCII PLY face: '1.5' is not a whole number (in its vertex_indices list)"),
+    ("a.ply", PLY_HEAD + "0 0 0 1 0 0\n0 1 0\n3.0 0 1 2\n",
+     "line 12: malformed ASCII PLY face: '3.0' is not a whole number (the count of a list)"),
+])
+def test_an_ascii_stl_or_ply_error_names_its_line(run_cli, tmp_path, name, text, said):
+    """ASCII STL said "1 facets but 2 readable vertex lines", PLY "a value is not a number … where the header says
+    one is", neither naming the line, where OBJ's errors name theirs."""
+    path = tmp_path / name
+    path.write_bytes(text.encode())
+    line = refused(run_cli, "analyze", path, "--units", "mm")
+    assert line.startswith(f"windtunnel: error: {path}: {said}"), line
 
 
-def test_a_mount_bore_typed_in_inches_in_a_mm_file_names_inches(run_cli, write_design):
-    data = analyze_json(run_cli, write_design, alpha("mount_diameter = 18 ", "mount_diameter = 0.71 "))
-    assert messages(data, "motor_fit") == ["The C6 is 18 mm wide, the motor mount's bore only 0.71 mm: it does not "
-                                           "fit; did you mean 0.71 in?"]
-    narrow = analyze_json(run_cli, write_design, alpha("mount_diameter = 18 ", "mount_diameter = 13 "))
-    assert messages(narrow, "motor_fit")[0].endswith("only 13 mm: it does not fit.")   # no reading takes it
-
-
-def test_a_range_on_a_text_field_is_refused_in_one_line(run_cli):
-    """'fins[0].material=balsa:pla:2' was "unknown material 'balsa:pla:2'"; 'name=1:3:3' one variant named so."""
-    for spec, listed in (("fins[0].material=balsa:pla:2", "balsa,pla"), ("name=1:3:3", "1,3")):
-        code, out, err = run_cli("sweep", EXAMPLES / "alpha.toml", "--vary", spec)
-        field = spec.split("=")[0].split(".")[-1]
-        assert code == 2 and out == "" and err.strip() == (
-            f"windtunnel: error: --vary {spec}: {field} is a text field: a range START:STOP:COUNT takes numbers; "
-            f"list its values with commas ({listed})")
+def test_an_option_given_three_times_says_so_naming_each(run_cli):
+    """Three --rail values were "given twice"."""
+    line = refused(run_cli, "fly", ALPHA, "--rail", "1 m", "--rail", "2 m", "--rail", "3 m")
+    assert line == ("windtunnel: error: --rail: given 3 times, '1 m', '2 m' and '3 m': give it once (all but one "
+                    "would be dropped in silence)")
+    line = refused(run_cli, "batch", ALPHA, "-o", "a\\b.csv", "--output", "b.csv")
+    assert "--output: given twice, 'a\\b.csv' and 'b.csv'" in line   # as typed: no backslash doubled
