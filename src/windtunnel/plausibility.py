@@ -35,12 +35,18 @@ FIN_BEHIND = 1.0
 FIN_TRAIL = 0.5   # ... more than half of them, as no built one does (OpenRocket's default fins trail by half): warned
 FIN_TIP = 2.0     # a tip chord over this many root chords (built: 0–1, a reverse taper a little over 1): 150 for 15?
 NOSE_FINENESS = 12.0   # a nose longer than this many base diameters (built noses: 1–8; a blunt one 0.5)
+# ... and one shorter than this many, half a hemisphere's 0.5 (the bluntest nose cones built, a scale model's round
+# cap), is a length written in calibers or another unit (3 for a 3-caliber cone on a 24 mm body: a 3 mm cone)
+NOSE_STUBBY = 0.25
 DENSEST = 8000.0   # kg/m³, steel: no rocket weighs more than its outline full of it (built ones: 100–1,000)
 FEATHER = 1e-4    # kg: 0.1 g, a mass item under it is none a rocket carries (a strip of tape weighs 0.2 g)
 FIN_BLOCK = 0.3   # a fin thicker than this share of its root chord is a block: built fins are 2–12 % (1/8 in balsa
 #                   on a 2 in root, 1/2 in plywood on a high-power one's 6 in)
 FIN_FILM = 1e-4   # m: a fin thinner than paper (0.1 mm) is a slip of the unit; built fins: card 0.3 mm and up
 FIN_BUILT = (3e-4, 0.015)   # m: fin thicknesses built, card to high-power plywood (a thin one's unit hint)
+# m: walls built (a thin one's unit hint): a clear payload tube's 0.25 mm and the Estes BT-20's 0.33 mm (0.710 in
+# inside, 0.736 in outside) to a high-power fibreglass tube's or printed nose's few millimetres
+WALL_BUILT = (2.5e-4, 0.01)
 # Of the root chord: a fin thicker than this share is no fin built. OpenRocket's example files' fin sets are
 # 1.3–8.5 % (the Wings 2.36 mm on 178 mm, the Horizontal stabilizer 2.36 mm on 27.9 mm; a Cockpit stood in by a
 # fin 14 %); the Estes Alpha III's 2.4 mm on 64 mm 3.8 %.
@@ -141,7 +147,7 @@ def review(rocket: Rocket) -> tuple[Finding, ...]:
     ahead, after = _unfinned(_Unfinned(rocket.body, rocket.length, rocket.motor, rocket.length_unit, rocket.source,
                                        rocket.unlit_motors, rocket.pod_motors, masses=rocket.masses))
     return (*ahead, *motor_mass(rocket), *_density(rocket), *_fins(rocket), *_tube_fins(rocket), *after,
-            *_steps(rocket), *solid_shells(rocket), *_guides(rocket), *_pods(rocket), *_featherweights(rocket),
+            *_steps(rocket), *_walls(rocket), *solid_shells(rocket), *_guides(rocket), *_pods(rocket), *_featherweights(rocket),
             *_crammed(rocket.body, rocket.masses, written_unit(rocket), rocket.length_unit, rocket.pods),
             *_twin_masses(rocket), *heavy_part(rocket))
 
@@ -405,11 +411,34 @@ MASS_READINGS = ("g", "oz")
 MASS_UNSAID = "no mass unit is given (units has no mass), so bare masses are read in kg"
 
 
-def mass_readings(length_unit: str, fits) -> list[str]:
-    """The units of ``MASS_READINGS`` a bare kg mass was likely written in: those for which ``fits(kg per unit)``
-    (the rocket, its bare masses read in that unit, is plausible), in the order its builder would weigh in."""
+def mass_readings(length_unit: str, fits, read_in: str = "kg") -> list[str]:
+    """The units of ``MASS_READINGS`` lighter than ``read_in`` a bare mass read in it was likely written in: those
+    for which ``fits(kg per unit read)`` (the rocket, its bare masses read in that unit, is plausible), in the order
+    its builder would weigh in."""
     order = MASS_READINGS[::-1] if length_unit in IMPERIAL else MASS_READINGS
-    return [u for u in order if fits(units.MASS[u])]
+    return [u for u in order if units.MASS[u] < units.MASS[read_in] and fits(units.MASS[u] / units.MASS[read_in])]
+
+
+class UnitHint(str):
+    """A mass unit's hint ("did you mean units = { … mass = "g" }?") that says how its bare masses were read
+    (``read``: MASS_UNSAID, or the units table's declared unit), the words put before it."""
+    read: str
+
+
+def bare_read(rocket: Rocket) -> str:
+    """The unit the rocket's bare masses were read in: kg for want of a units mass, else the one its table
+    declares (one file's: a design's, or a mesh's --with file's)."""
+    return next((u for p in bare_parts(rocket) for u in [_bare_in(p)] if u), "kg")
+
+
+def _bare_in(part) -> str:
+    return getattr(part.source, "bare_in", "") or getattr(getattr(part.source, "structure", None), "bare_in", "")
+
+
+def as_read(rocket: Rocket, kg: float) -> str:
+    """A bare mass as its file gives it: "0.227 kg" read for want of a unit, "8 oz (227 g)" in a declared one."""
+    u = bare_read(rocket)
+    return f"{units.plain(kg)} kg" if u == "kg" else f"{units.plain(kg / units.MASS[u])} {u} ({units.mass_words(kg)})"
 
 
 def mass_unit_hint(length_unit: str, readings: list[str], where: str = "") -> str:
@@ -422,10 +451,10 @@ def mass_unit_hint(length_unit: str, readings: list[str], where: str = "") -> st
 
 def bare_parts(rocket: Rocket) -> list:
     """The rocket's parts (``mass.Part``) whose masses were written as bare numbers in a file whose units give no
-    mass (read as kg)."""
+    mass (read as kg), or in one whose units declare it (read in that unit: ``bare_read``)."""
     from .mass import structure_parts
     return [p for p in structure_parts(rocket) if getattr(p.source, "bare_kg", False)
-            or getattr(getattr(p.source, "structure", None), "bare_kg", False)]
+            or getattr(getattr(p.source, "structure", None), "bare_kg", False) or _bare_in(p)]
 
 
 def bare_kg(rocket: Rocket) -> float:
@@ -443,7 +472,7 @@ def mass_unit_slip(rocket: Rocket, fits, alone=None) -> str | None:
     units = { length = "mm", mass = "oz" }?", 20 oz that a C6 never lifts). Each unit in the order its builder
     weighs in (g first in a metric file): the whole file's reading, then the one part's. None: no bare masses, or
     no reading that fits."""
-    parts, unit = bare_parts(rocket), written_unit(rocket)
+    parts, unit, read_in = bare_parts(rocket), written_unit(rocket), bare_read(rocket)
     bare = sum(p.mass for p in parts)
     if not bare > 0 or unit is None:
         return None
@@ -453,12 +482,18 @@ def mass_unit_slip(rocket: Rocket, fits, alone=None) -> str | None:
         return lightest * kg_per >= FEATHER and fits(bare * (1.0 - kg_per))
     def one_read(kg_per: float) -> bool:   # (a single bare part: its reading is the file's)
         return len(parts) > 1 and (alone or fits)(heaviest.mass * (1.0 - kg_per))
-    read = mass_readings(unit, all_read)
-    for u in mass_readings(unit, lambda kg_per: True):
+    read = mass_readings(unit, all_read, read_in)
+    hint = None
+    for u in mass_readings(unit, lambda kg_per: True, read_in):
         if u in read:
-            return mass_unit_hint(unit, read[read.index(u):], units_table_of(rocket))
-        if one_read(units.MASS[u]):
-            return part_unit_hint(heaviest.name, heaviest.mass, u, units_table_of(rocket))
+            hint = mass_unit_hint(unit, read[read.index(u):], units_table_of(rocket))
+        elif one_read(units.MASS[u] / units.MASS[read_in]):
+            hint = part_unit_hint(heaviest.name, heaviest.mass / units.MASS[read_in], u, units_table_of(rocket))
+        if hint is not None:
+            said = UnitHint(hint)
+            said.read = f'units gives mass = "{read_in}", so bare masses are read in {read_in}' \
+                if any(_bare_in(p) for p in parts) else MASS_UNSAID
+            return said
     return None
 
 
@@ -511,7 +546,7 @@ def heavy_part(rocket: Rocket) -> list[Finding]:
         return []
     times = heaviest.mass / rest if rest > 0 else math.inf
     return [Finding("size", "warn", f"{times:.3g} ×", f"≤ {HEAVIEST:g} × the rest",
-                    f"{MASS_UNSAID}: '{heaviest.name}' is {units.plain(heaviest.mass)} kg, {times:.3g} times the rest "
+                    f"{hint.read}: '{heaviest.name}' is {as_read(rocket, heaviest.mass)}, {times:.3g} times the rest "
                     f"of the rocket ({units.mass_words(rest)}{' with its motor' if motor else ''}); {hint}", times,
                     HEAVIEST, "", "at_most")]
 
@@ -541,9 +576,11 @@ def _density_problem(rocket: Rocket) -> tuple[float, str] | None:
     said = (f"the rocket weighs {weight(structure)}{' without its motor' if rocket.motor is not None else ''}, more "
             "than its outline full of steel")
     hint = mass_unit_slip(rocket, lambda shed: (structure - shed) / volume <= DENSEST)
-    if hint is not None:   # (an 8 g parachute's `mass = 8` in a file whose units give none)
-        heavy = f" (its heaviest part, '{heaviest.name}', {units.plain(heaviest.mass)} kg)" if heaviest else ""
-        return density, f"{MASS_UNSAID}: {said}{heavy}; {hint}"
+    # (an 8 g parachute's `mass = 8` in a file whose units give none; a declared unit's bare masses are read as
+    # the file's, each out of scale among the others named below)
+    if hint is not None and hint.read == MASS_UNSAID:
+        heavy = f" (its heaviest part, '{heaviest.name}', {as_read(rocket, heaviest.mass)})" if heaviest else ""
+        return density, f"{hint.read}: {said}{heavy}; {hint}"
     structure_of = getattr(heaviest.source, "structure", None) if heaviest is not None else None
     def meant(written: str) -> str | None:   # the heaviest part's mass read in the unit it was likely meant in
         return _meant(rocket, written, lambda kg: (structure - heaviest.mass + kg) / volume <= DENSEST)
@@ -685,8 +722,13 @@ def _fit(rocket: Rocket, mount, carried: bool = False) -> list[Finding]:
                         f"'{tube.name}' ({_text(rocket, inner)}) it stands in: no rocket is built so, its size or "
                         f"unit is off{hint}", bore, inner, "m", "at_most")]
     if motor.diameter > bore + MOTOR_FIT:
+        u = written_unit(rocket) if mount.bore is not None else None   # a bore the user typed: its unit's slip?
+        fits = u and fitting_unit(units.to(bore, u), motor.diameter - MOTOR_FIT,
+                                  inner if inner is not None else LOOSEST_BORE * motor.diameter, exclude=u,
+                                  readings=RULER_READINGS)   # (0.71 in a mm file: 0.71 in, 18.03 mm, takes an 18 mm)
+        hint = f"; did you mean {units.to(bore, u):g} {fits}?" if fits else ""
         return [Finding("motor_fit", "fail", value, limit,
-                        f"the {name} is {d} wide, {where} only {bore_said}: it does not fit",
+                        f"the {name} is {d} wide, {where} only {bore_said}: it does not fit{hint}",
                         **numbers)]
     narrow = _narrowest_part(rocket, mount, body, name)
     if narrow is not None:
@@ -1165,14 +1207,9 @@ def _fin_set(rocket: Rocket, f, body: tuple[BodySegment, ...], aft: float, label
                            f"root chord ({f.thickness / f.root_chord:.0%}): a block, not a fin; check the "
                            "thickness, which sets their mass and drag", f.thickness / f.root_chord, FIN_BLOCK, "",
                            "at_most"))
-    if f.thickness < FIN_FILM:   # a slip of the unit (0.002 in an inch file meant 2 mm): its mass and drag off
-        u = rocket.length_unit
-        fits = fitting_unit(units.to(f.thickness, u), *FIN_BUILT, exclude=u, readings=("mm", "cm", "m", "in"))
-        hint = f"; did you mean {units.to(f.thickness, u):g} {fits}?" if fits else ""
-        out.append(Finding("fins", "warn", _text(rocket, f.thickness), f"≥ {units.to(FIN_FILM, 'mm'):g} mm",
-                           f"{label} are {_text(rocket, f.thickness)} thick, thinner than paper: no fin is "
-                           f"built so; check the thickness, which sets their mass and drag{hint}", f.thickness,
-                           FIN_FILM, "m", "at_least"))
+    film = thinner_than_paper(rocket, f.thickness, FIN_BUILT, "fins", f"{label} are {_text(rocket, f.thickness)} thick",
+                              "no fin is built so; check the thickness, which sets their mass and drag")
+    out += [film] if film else []
     reach = f.span / (2.0 * f.body_radius) if f.body_radius > 0 else 0.0
     if reach > FIN_SPAN:   # 500 for 50 mm: their lift dwarfs the body's, a margin no one could fly; a no-go,
         # as the size of a rocket none is built as is: a GO for it would judge a rocket that does not exist
@@ -1222,6 +1259,40 @@ def _wedge_mass(rocket: Rocket, f, label: str) -> list[Finding]:
     shape = "a double wedge leaves" if cut == 0.5 else "their bevels leave"
     return [Finding("fins", "info", f.name, "", f"{label} are a wedge section whose mass is taken as the flat "
                     f"plate's, where {shape} about {1.0 - cut:.0%} of it: give their weighed mass")]
+
+
+def thinner_than_paper(rocket: Rocket, thickness: float, built: tuple[float, float], check: str, said: str,
+                       why: str) -> Finding | None:
+    """A fin's or a wall's ``thickness`` (m) under FIN_FILM, thinner than paper: a slip of the unit (0.06 in typed
+    in a mm file for a 1/16 in wall, 0.002 in an inch file for 2 mm fins), which makes the part's mass and so the CG
+    wrong in silence. A warning (``check``'s) whose words are ``said`` (what is that thin), "thinner than paper: ",
+    ``why`` (what to check), and the reading of its number in the file's unit within ``built`` (m) where one fits
+    ("did you mean 0.06 in?"); None for a thicker one."""
+    if not thickness < FIN_FILM:
+        return None
+    u = rocket.length_unit
+    fits = fitting_unit(units.to(thickness, u), *built, exclude=u, readings=("mm", "cm", "m", "in"))
+    hint = f"; did you mean {units.to(thickness, u):g} {fits}?" if fits else ""
+    return Finding(check, "warn", _text(rocket, thickness), f"≥ {units.to(FIN_FILM, 'mm'):g} mm",
+                   f"{said}, thinner than paper: {why}{hint}", thickness, FIN_FILM, "m", "at_least")
+
+
+def _walls(rocket: Rocket) -> list[Finding]:
+    """A nose cone's, body tube's, transition's (the rocket's and its pods') or tube fin's wall thinner than paper
+    (``thinner_than_paper``): 0.06 in a mm file, meant in inches, reads a 0.2 g nose for 5 g and flips the verdict."""
+    from .aero.barrowman import pod_part_name
+    walls = [(s.name, s.structure) for s in rocket.body]
+    walls += [(pod_part_name(pod, s), s.structure) for pod in rocket.pods for s in pod.body]
+    walls += [(t.name, t.structure) for t in rocket.tube_fins]
+    out = []
+    for name, structure in walls:
+        if structure.thickness is None or structure.mass is not None:   # solid, or weighed: its mass is not the wall's
+            continue
+        wall = _text(rocket, structure.thickness)
+        film = thinner_than_paper(rocket, structure.thickness, WALL_BUILT, "body", f"'{name}' has a {wall} wall",
+                                  "no rocket's wall is built so; check the thickness, which sets its mass and the CG")
+        out += [film] if film else []
+    return out
 
 
 def fin_thickness_slip(number: float, unit: str, root_chord: float) -> str | None:
@@ -1327,7 +1398,27 @@ def _body(rocket: Rocket) -> list[Finding]:
                                f"{_text(rocket, 2.0 * nose.r_aft)} base: no nose cone is built so; check its length"
                                + _base_slip(rocket, nose, rocket.body[i + 1:i + 2]), fineness, NOSE_FINENESS, "",
                                "at_most"))
+        elif fineness < NOSE_STUBBY and rocket.mesh is None:   # (a mesh's nose is its own shape, fitted)
+            out.append(Finding("body", "warn", _text(rocket, nose.x1 - nose.x0), f"≥ {NOSE_STUBBY:g} diameters",
+                               f"'{nose.name}' is {_text(rocket, nose.x1 - nose.x0)} long, {fineness:.2g} times its "
+                               f"{_text(rocket, 2.0 * nose.r_aft)} base: no nose cone is built so blunt (a hemisphere "
+                               f"is 0.5); check its length{_caliber_slip(rocket, nose)}", fineness, NOSE_STUBBY, "",
+                               "at_least"))
     return out
+
+
+def _caliber_slip(rocket, nose: BodySegment) -> str:
+    """"; did you mean 3 calibers (72 mm), or 3 in (76.2 mm)?" for a design's stubby nose whose length, as written,
+    is a nose's length in calibers (0.5–12, a hemisphere's to NOSE_FINENESS), and in another unit where one reads a
+    nose of that fineness too; "" where no file of the user's wrote it (an .ork's) or no reading fits."""
+    u, d = written_unit(rocket), 2.0 * nose.r_aft
+    if u is None:
+        return ""
+    number = units.to(nose.x1 - nose.x0, u)
+    said = [f"{number:g} calibers ({_text(rocket, number * d)})"] if 0.5 <= number <= NOSE_FINENESS else []
+    other = fitting_unit(number, 0.5 * d, NOSE_FINENESS * d, exclude=u, readings=("mm", "cm", "in"))
+    said += [f"{number:g} {other} ({_text(rocket, number * units.LENGTH[other])})"] if other else []
+    return f"; did you mean {', or '.join(said)}?" if said else ""
 
 
 # m: the wall a shell material's nose or tail cone is read with to show what its solid reading moves: 1/16 in, the

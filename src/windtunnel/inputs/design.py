@@ -58,6 +58,10 @@ KIND_KEYS = {
     "lug": {"length": {"lug"}, "inner_diameter": {"lug"}, "height": {"button"}, "side_area": {"button"}},
 }
 DEFAULT_KIND = {"fins": "trapezoidal", "recovery": "parachute", "lug": "lug"}
+# Other names of a component's kind (OpenRocket's part names among them), answered with the kind meant: "tube" was
+# answered with no suggestion, "body tube" with 'body'
+KIND_SPELLINGS = {"component": {"tube": "body", "body tube": "body", "nose cone": "nose", "tail cone": "transition",
+                                "boat tail": "transition", "boattail": "transition", "reducer": "transition"}}
 # The quantity a bare number of each field is read as (the _Table reader it goes through): a length or a mass
 # in the file's [units], an angle in degrees, the [launch] wind in m/s. Whoever writes or varies a field
 # (sweep --vary) says the unit its bare numbers are in by this.
@@ -68,6 +72,8 @@ BARE_KIND = {**dict.fromkeys(("length", "diameter", "fore_diameter", "aft_diamet
                              "length"),
              "mass": "mass", **dict.fromkeys(("roll", "cant", "rail_angle", "rail_bearing", "wind_from"), "angle"),
              "wind": "speed"}
+# Fields a quantity of a second kind sets too (``_sweep``: a trapezoidal fin's sweep as a length or its angle)
+ALSO_KIND = {"sweep": "angle"}
 _NOUNS = {"component": "component", "fins": "fin set", "recovery": "recovery device", "lug": "launch guide"}
 
 
@@ -102,7 +108,9 @@ def nearest_key(key: str, keys: set[str]) -> str | None:
     which difflib reads nearer ``aft_diameter``), else difflib's nearest."""
     words = sorted(key.casefold().split("_"))
     same = [k for k in sorted(keys) if sorted(k.split("_")) == words]
-    near = same or difflib.get_close_matches(key, sorted(keys), n=1)
+    # of keys that are each a word of it, the last, its head noun: [[launch_lug]] is a lug, not the [launch] table
+    named = [w for w in key.casefold().split("_") if w in keys][-1:] if len(set(words) & keys) > 1 else []
+    near = same or named or difflib.get_close_matches(key, sorted(keys), n=1)
     return near[0] if near else None
 
 
@@ -150,7 +158,7 @@ class _Table:
 
     def kind(self, section: str, choices: list[str]) -> str | None:
         """The table's ``kind`` (else the section's default); a key that belongs to other kinds only is refused."""
-        kind = self.text("kind", DEFAULT_KIND.get(section), choices=choices)
+        kind = self.text("kind", DEFAULT_KIND.get(section), choices=choices, spellings=KIND_SPELLINGS.get(section))
         for key, kinds in KIND_KEYS.get(section, {}).items():
             if key in self.data and kind is not None and kind not in kinds:
                 raise self.error(key, f"does not apply to {_article(kind)} {kind} {_NOUNS[section]} (only to "
@@ -201,6 +209,13 @@ class _Table:
         it makes is implausible, that unit is the slip to name (``plausibility.mass_unit_slip``)."""
         raw = self.data.get(key)
         return not self.mass_said and isinstance(raw, (int, float)) and not isinstance(raw, bool) and raw != 0
+
+    def bare_in(self, key: str) -> str:
+        """The file's declared mass unit where ``key`` is a bare number read in it ("" otherwise): a declared "oz"
+        over the Alpha's grams reads an 8 oz parachute, which the same slip's hint still asks about."""
+        raw = self.data.get(key)
+        bare = isinstance(raw, (int, float)) and not isinstance(raw, bool) and raw != 0
+        return self.mass_unit if self.mass_said and bare else ""
 
     def written(self, key: str) -> str:
         """``key`` as written where it carries its own unit ("20 kg"), else "": a slip of that unit is the value's,
@@ -278,7 +293,8 @@ class _Table:
             self._cg_within(cg, *extent)
         return Structure(density=density or 0.0, thickness=None if solid_default and thickness is None else thickness,
                          material=material or ("" if density is None else f"{density:g} kg/m³"), mass=mass, cg=cg,
-                         bare_kg=self.bare_kg("mass"), written=self.written("mass"), cg_written=self.written("cg"))
+                         bare_kg=self.bare_kg("mass"), bare_in=self.bare_in("mass"), written=self.written("mass"),
+                         cg_written=self.written("cg"))
 
     def _cg_within(self, cg: float, fore: float, aft: float) -> None:
         """Refuse a CG override outside the part (as a [[mass]] behind the tail is): a CG measured from the part's
@@ -1029,7 +1045,7 @@ def _mass_item(t: _Table, rocket_length: float) -> MassItem:
     t._limit("inertia", inertia, "inertia")
     # zero allowed: "no nose weight" is where a sweep of it starts
     return MassItem(name=t.text("name", "mass"), mass=t.mass("mass", required=True, zero_ok=True), x=position,
-                    inertia=inertia, bare_kg=t.bare_kg("mass"), written=t.written("mass"),
+                    inertia=inertia, bare_kg=t.bare_kg("mass"), bare_in=t.bare_in("mass"), written=t.written("mass"),
                     position_written=t.written("position"))
 
 
@@ -1385,8 +1401,12 @@ def _sweep(t: _Table, span: float) -> float:
         angle, unit = units.split(raw, "") if isinstance(raw, str) else (0.0, "")
     except units.UnitError:
         unit = ""   # (the length's own error says what is wrong with it)
+    if unit and unit not in units.ANGLE and unit not in units.LENGTH:   # neither: say it may be either
+        raise t.error("sweep", f"unknown unit {unit!r} in {raw!r}: a sweep is a length ({', '.join(units.LENGTH)}) "
+                               f"or an angle ({', '.join(units.ANGLE)}), as \"20 mm\" or \"35 deg\"")
     if unit not in units.ANGLE:
         return t.length("sweep", default=0.0)
+    angle *= units.ANGLE[unit]   # degrees ("0.6 rad": 34.4°)
     if not abs(angle) < SWEEP_ANGLE:
         raise t.error("sweep", f"{angle:g}° is not a fin's sweep angle (between −{SWEEP_ANGLE:g}° and "
                                f"{SWEEP_ANGLE:g}°, not either)")
