@@ -372,25 +372,33 @@ def _seated_groove(rows: np.ndarray, y: np.ndarray, z: np.ndarray, joint: np.nda
 def stray_shells(label: np.ndarray, t: np.ndarray, rec: Recognition, scale: float, unit: str,
                  along: np.ndarray) -> tuple[tuple[str, ...], np.ndarray]:
     """For ``Rocket.incomplete`` (an exploded view), and the shells it names: shells (``label``, closed or not)
-    wholly outside the body's widest radius further than CLEARANCE (a glue line) from every other shell, to
-    within the gap's measurement (a spare fin lying on the print plate beside the rocket, a loose lug or cube a
-    few mm off its side): no part of it, though weighed into it. A fin pushed into a slot, or standing on the
-    body, touches it (and a fin standing off it is an exploded view already). 1/4 of the body radius was asked
-    before: a 2 mm lug 2 mm off rt_demo's tube was read as part of it.
+    wholly outside the body's outline (its own radius at each corner's station) further than CLEARANCE (a glue
+    line) from every other shell, to within the gap's measurement and the body's facets (``_chord_error``) (a
+    spare fin lying on the print plate beside the rocket, a loose lug or cube a few mm off its side): no part of
+    it, though weighed into it. A fin pushed into a slot, or standing on the body, touches it (and a fin standing
+    off it is an exploded view already); a part inside the outline (a motor in its tube's bore) may stand free.
+    1/4 of the body radius was asked before (a 2 mm lug 2 mm off rt_demo's tube was read as part of it), then the
+    body's widest radius: a lug 2.5 mm off dom_rocket_seated's 44 mm tube, inside its 49.6 mm payload's radius.
     ``along``: the shells ``detached_ends`` names (wholly ahead of the nose tip or behind the aft end)."""
     from . import shells
 
-    rho = np.hypot(t[:, :, 1], t[:, :, 2]).min(axis=1)
-    r_body = float(rec.radius.max())
+    # the body's own radius where each corner stands, beyond its ends the nearest end's (reference_radius)
+    x = t[:, :, 0].astype(float)
+    station = np.clip(np.rint((x - rec.stations.x[0]) / (rec.stations.x[1] - rec.stations.x[0])), 0,
+                      len(rec.stations.x) - 1).astype(np.int64)
+    body = reference_radius(rec.radius)
+    clear = (np.hypot(t[:, :, 1], t[:, :, 2]) - body[station]).min(axis=1)   # < 0: inside the outline
     count = int(label.max()) + 1
     nearest = np.full(count, np.inf)
-    np.minimum.at(nearest, label, rho)
-    nearest[along] = 0.0
-    outside = np.flatnonzero(nearest > r_body)
+    np.minimum.at(nearest, label, clear)
+    nearest[along] = -np.inf
+    outside = np.flatnonzero(nearest > 0.0)
     if len(outside) == 0 or count < 2:
         return (), outside[:0]
     gap, error = shells.gaps(t, label, outside)
-    apart = gap - error > CLEARANCE
+    chord = np.array([_chord_error(rec, np.arange(station[label == s].min(), station[label == s].max() + 1))
+                      for s in outside])
+    apart = gap - error - chord > CLEARANCE
     if not apart.any():
         return (), outside[:0]
     tip = float(t[~np.isin(label, np.r_[outside[apart], along])][:, :, 0].min())   # the rocket's own nose tip
@@ -406,6 +414,22 @@ def stray_shells(label: np.ndarray, t: np.ndarray, rec: Recognition, scale: floa
             f"{'It is' if n == 1 else 'They are'} left out of the rocket's outline, but weighed into it; remove "
             f"{'it' if n == 1 else 'them'} from the export, or put {'it' if n == 1 else 'them'} in place",), \
         outside[apart]
+
+
+def _chord_error(rec: Recognition, stations: np.ndarray) -> float:
+    """How far the body's faceted outline at ``stations`` stands inside its own corners (m): the most its outer
+    radius spreads round the axis there (1st to 99th percentile of the rays no protrusion stands on, the median
+    over the stations: a part's end and its edges' rays left out). A part drawn touching the round body in CAD
+    touches the exported polygon only at its corners: over a facet's middle it is off by the facet's sagitta,
+    r (1 − cos π/n) (0.11 mm on a 44 mm 32-gon), which is no air between them."""
+    envelope = rec.envelope[stations].astype(float)
+    for p in rec.protrusions:
+        envelope[np.ix_(np.isin(stations, p.stations), p.bins)] = np.nan
+    envelope = envelope[(rec.radius[stations] > 0) & np.isfinite(envelope).any(axis=1)]
+    if len(envelope) == 0:
+        return 0.0
+    lo, hi = np.nanpercentile(envelope, [1, 99], axis=1)
+    return float(np.median(hi - lo))
 
 
 def outside_along_axis(t: np.ndarray, rec: Recognition) -> np.ndarray:
