@@ -43,3 +43,36 @@ def test_a_lug_touching_the_body_is_still_part_of_the_rocket(tmp_path):
     rocket = _with_lug(tmp_path, 0.0)
     assert rocket.mesh.info["kind"] == "whole", rocket.incomplete
     assert not rocket.incomplete
+
+
+def _dom_nose_pulled(tmp_path, pull):
+    """dom_rocket_seated (Y-up, nose +y) with its nose shell moved ``pull`` mm off along the axis."""
+    import trimesh
+    dom = trimesh.load(REAL / "dom_rocket_seated.stl")
+    parts = dom.split(only_watertight=False)
+    nose = max(range(len(parts)), key=lambda i: parts[i].bounds[1][1])
+    parts[nose].apply_translation([0.0, pull, 0.0])
+    path = tmp_path / f"nose{pull}.stl"
+    path.write_bytes(meshing.stl_bytes(np.asarray(trimesh.util.concatenate(parts).triangles, np.float32)))
+    return windtunnel.load(path, material="PETG")
+
+
+@needs_real
+def test_a_nose_pulled_far_off_quotes_the_air_outside_it(tmp_path):
+    """dom's nose pulled 8 mm off: the exploded message quoted 0.407 mm of air (its closest sector's, a ridge's),
+    less the further the nose was pulled; the air outside all round is 8.25 mm (8 mm and its 0.25 mm fit)."""
+    rocket = _dom_nose_pulled(tmp_path, 8.0)
+    assert rocket.mesh.info["kind"] == "exploded", rocket.incomplete
+    assert any("the parts stand apart along the axis (8.25 mm of air between two shells" in r
+               for r in rocket.incomplete), rocket.incomplete
+
+
+@needs_real
+def test_a_nose_short_of_home_read_as_a_relief_is_said(tmp_path):
+    """dom's nose pulled 3 mm off: 3.25 mm of air outside, under the 4 mm relief a 49.6 mm body's seated joint
+    may have, read in place, and nothing said. It is read so still, and a warning names the air."""
+    rocket = _dom_nose_pulled(tmp_path, 3.0)
+    assert rocket.mesh.info["kind"] == "whole", rocket.incomplete
+    assert any(w.startswith("a joint at x = ") and "has 3.25 mm of air outside all round" in w
+               and "read as a relief" in w for w in rocket.warnings), rocket.warnings
+

@@ -286,7 +286,8 @@ def _casing_radius(tri: np.ndarray) -> float:
     return float(rc[radial][order][np.searchsorted(weight, 0.5 * weight[-1])])
 
 
-def apart_shells(t: np.ndarray, rays, rec: Recognition, scale: float, unit: str) -> tuple[str, ...]:
+def apart_shells(t: np.ndarray, rays, rec: Recognition, scale: float, unit: str,
+                 notes: list[str] | None = None) -> tuple[str, ...]:
     """For ``Rocket.incomplete`` (an exploded view): two shells whose faces stand more than CLEARANCE apart along
     the axis all round it, with air open to the outside between them (a nose pulled a few mm off its tube, its
     shoulder still in the bore, so that nothing is missing on the axis). ``rays``: ``shells.rays`` through the
@@ -298,14 +299,18 @@ def apart_shells(t: np.ndarray, rays, rec: Recognition, scale: float, unit: str)
     tube's chamfered mouth, outside the outline where it is read between two stations across the step. Air longer than
     PULLED_OFF body diameters is a waist (dom_rocket_seated's 44 mm tube, 187 mm long between wider parts), not a
     part pulled off: its shoulder would have left the bore, and the parts stand apart on the axis (``_gaps``). A seated
-    joint's allowances grow with a body wider than JOINT_SIZE (EP-R1 scaled to 120 % was "exploded" by a fixed 2 mm)."""
+    joint's allowances grow with a body wider than JOINT_SIZE (EP-R1 scaled to 120 % was "exploded" by a fixed 2 mm).
+    The air quoted is the least met all round (``_all_round``): the closest sector's was a ridge's, less the
+    further the part was pulled (dom_rocket_seated's nose 8 mm off: 0.407 mm, not 8.25). A seated
+    joint read as a relief, with more air outside than a fit's clearance, is put in ``notes`` (a nose 3 mm short
+    of home: read in place, but said)."""
     from . import shells
 
     x_body = rec.stations.x
     waist = PULLED_OFF * 2.0 * float(rec.radius.max())   # longer: a narrower tube between two wider parts
     grown = max(1.0, 2.0 * float(rec.radius.max()) / JOINT_SIZE)   # a seated joint drawn larger: its fit and relief
     touching, relief = CLEARANCE * grown, RELIEF * grown
-    found = []
+    found, relieved = [], []
     last = len(x_body) - 1
     for rows in shells.facing(rays).values():
         y, z = rays.across(rows[:, 2].astype(np.int64)).T
@@ -340,20 +345,38 @@ def apart_shells(t: np.ndarray, rays, rec: Recognition, scale: float, unit: str)
         seated = len(np.unique(np.floor((np.arctan2(z[seated], y[seated]) + math.pi) / (math.pi / 6)).astype(int)
                                % 12)) >= 9
         if seated and opening <= relief:
+            if opening > touching:   # in place, but air the user sees: said (a nose 3 mm short of home was silent)
+                relieved.append((float(np.median(rows[near, 1])), opening))
             continue
         if _seated_groove(rows, y, z, joint, gap, closest, widest):
             continue
-        found.append((float(np.median(rows[near, 1])), gap, opening if seated else None))
+        found.append((float(np.median(rows[near, 1])), _all_round(rows[out, 0], sector, gap), seated))
+    across = f"on a body {2.0 * float(rec.radius.max()) / scale:.3g} {unit} across"
+    if notes is not None:
+        notes.extend(f"a joint at x = {x / scale:.4g} {unit} has {air / scale:.3g} {unit} of air outside all round, "
+                     f"its faces seated inside the outline: read as a relief (a recessed rim: at most "
+                     f"{relief / scale:.2g} {unit} {across}), the parts in place; if a part is not pushed home "
+                     "(a nose short of its tube), seat it in CAD: the length and the CP are read as drawn"
+                     for x, air in sorted(relieved))
     if not found:
         return ()
-    x, gap, opening = min(found)      # the foremost joint (the file's order of shells says nothing)
-    across = f"on a body {2.0 * float(rec.radius.max()) / scale:.3g} {unit} across"
-    allowed = (f"a fit's clearance is at most {CLEARANCE / scale:.2g} {unit}" if opening is None else
-               f"seated, its air outside reaches {opening / scale:.3g} {unit}: a relief's is at most "
-               f"{relief / scale:.2g} {unit} {across}")
+    x, gap, seated = min(found)       # the foremost joint (the file's order of shells says nothing)
+    allowed = (f"a fit's clearance is at most {CLEARANCE / scale:.2g} {unit}" if not seated else
+               f"seated, with more air outside than a relief: a relief's is at most {relief / scale:.2g} {unit} "
+               f"{across}")
     return (f"an exploded assembly: the parts stand apart along the axis ({gap / scale:.3g} {unit} of air between "
             f"two shells at x = {x / scale:.4g} {unit}, all round it: a part pulled off the next, its shoulder "
             f"showing; {allowed}); {ASSEMBLED_HINT}",)
+
+
+def _all_round(air: np.ndarray, sector: np.ndarray, gap: float) -> float:
+    """The least air along the axis met (to within CLEARANCE) in 9 of the 12 sectors round it: the parts' own
+    faces apart, not a feature's (a shoulder's helical thread coming out of the mouth meets it at a different
+    air in each sector); ``gap`` if none. ``air``: the rays' air outside the outline, ``sector`` theirs."""
+    for v in np.unique(air[air > CLEARANCE]):
+        if len(np.unique(sector[(air >= v) & (air <= v + CLEARANCE)])) >= 9:
+            return float(v)
+    return gap
 
 
 def _seated_groove(rows: np.ndarray, y: np.ndarray, z: np.ndarray, joint: np.ndarray, gap: float,

@@ -467,7 +467,8 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     loose = np.empty(0, np.int64)          # those apart from the rocket, beside it or along its axis
     rays = mesh_shells.rays(t, label) if solid is not None else None
     # only a rocket read whole otherwise: a plate or a print aid at an end stands apart from the nose's slope too
-    apart = mesh_classify.apart_shells(t, rays, rec, scale, unit) if rays is not None and not kind.reasons else ()
+    apart = mesh_classify.apart_shells(t, rays, rec, scale, unit, warnings) \
+        if rays is not None and not kind.reasons else ()
     if apart:
         kind = mesh_classify.Kind("exploded", "exploded assembly", kind.reasons + apart)
     if kind.kind != "exploded":    # parts apart from it: beside it, ahead of its nose or behind its tail
