@@ -2,6 +2,8 @@
 part's radius), a nose pulled a few mm off its tube, an exploded assembly named once."""
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -76,3 +78,42 @@ def test_a_nose_short_of_home_read_as_a_relief_is_said(tmp_path):
     assert any(w.startswith("a joint at x = ") and "has 3.25 mm of air outside all round" in w
                and "read as a relief" in w for w in rocket.warnings), rocket.warnings
 
+
+@needs_real
+def test_an_exploded_assemblys_protrusions_are_said_once(tmp_path):
+    """dom_rocket_seated's four shells laid 40 mm apart along its axis: nine 1.1 mm ridges of the nose shoulder
+    (and its lugs) were each said as "a protrusion that is not a fin"; an exploded assembly says them in one line."""
+    import trimesh
+    parts = trimesh.load(REAL / "dom_rocket_seated.stl").split(only_watertight=False)
+    for i, part in enumerate(parts):
+        part.apply_translation([0.0, 40.0 * i, 0.0])
+    path = tmp_path / "exploded.stl"
+    path.write_bytes(meshing.stl_bytes(np.asarray(trimesh.util.concatenate(parts).triangles, np.float32)))
+    rocket = windtunnel.load(path, material="PLA")
+    assert rocket.mesh.info["kind"] == "exploded", rocket.incomplete
+    assert not [w for w in rocket.warnings if w.startswith("a protrusion that is not a fin (")], rocket.warnings
+    (once,) = [w for w in rocket.warnings if "protrusions that are not fins (" in w]
+    assert once.startswith(f"{len(rocket.lugs)} protrusions that are not fins ("), once
+
+
+def test_strakes_thin_against_their_chord_are_not_called_too_thick(tmp_path):
+    """Three strakes 2 mm thick standing out 4.5 mm along 100 mm of alpha's body (2 % of their chord: thin plates
+    by Barrowman's measure) were rejected as "fins this thick are not modelled"; they are named as strakes, not
+    read as fins, still with no verdict."""
+    import math
+    import trimesh
+    design = windtunnel.load(Path(__file__).resolve().parents[1] / "examples" / "alpha.toml")
+    r = design.fins[0].body_radius
+    strakes = []
+    for angle in (math.pi / 3, math.pi, 5 * math.pi / 3):      # between the three fins
+        box = trimesh.creation.box([0.1, 0.005, 0.002])
+        box.apply_translation([0.15, r + 0.002, 0.0])
+        box.apply_transform(trimesh.transformations.rotation_matrix(angle, [1, 0, 0]))
+        strakes.append(np.asarray(box.triangles))
+    path = tmp_path / "strakes.stl"
+    path.write_bytes(meshing.stl_bytes(np.concatenate([meshing.rocket_mesh(design, lugs=False), *strakes]) / 0.001))
+    rocket = windtunnel.load(path, units="mm", material="PLA")
+    assert rocket.mesh.info["part"] == "thick fins", rocket.incomplete
+    (reason,) = rocket.incomplete
+    assert "strakes or low fins, thin against their chord (2.0%)" in reason, reason
+    assert "fins this thick are not modelled" not in reason

@@ -17,7 +17,7 @@ import numpy as np
 from ...model import UNROUND   # Kind.what of a mesh with no one axis: nothing recognised along it is a part
 from . import print_aids
 from .fins import CLEARANCE, FIN_MIN_CHORD, FIN_MIN_SPAN, ROOT_CLIP, is_fin
-from .protrusions import copies, reference_radius
+from .protrusions import PLATE_RATIO, copies, reference_radius
 from .recognise import Recognition
 
 EXPORT_HINT = "export the whole assembled rocket as one file"
@@ -28,6 +28,8 @@ NOT_ROUND = 0.2       # of the body radius: a wider spread of the outline around
                       # a hexagon 12 %, a square 33 %); the fins' rays are left out (four fins 2 mm thick on a
                       # 16 mm tube cover 8 % of them, and in a fin can they run its whole length), a lug
                       # covers too few to matter
+THIN_CHORD = 0.1      # of the chord: a plate no thicker is thin in Barrowman's sense (his fins are thin airfoils:
+                      # thickness small against the chord; model fins run 1–5 %, EP-R1's 0.8 on 60 mm 1.3 %)
 POD_HEIGHT = 1.5      # of its width: a protrusion standing out less than this is as round as a pod, not a fin
 LUG_WIDTH = (0.4, 0.016)   # a round protrusion no wider than this share of the body diameter and m is a launch guide:
                       # a 1/8 in rod's lug is 4.8 mm across (35 % of a 13.8 mm BT-5), a 1515 rail button 16 mm;
@@ -131,9 +133,15 @@ def _thick_fins(rec: Recognition) -> str | None:
         if round_ and width <= min(LUG_WIDTH[0] * diameter, LUG_WIDTH[1]):   # lugs at several rolls, not a fin set
             continue
         pods = "side pods or blisters (as wide as they stand out), or " if round_ else ""
-        return (f"{len(ps)} protrusions {width * 1000:.1f} mm thick, as thick as {width / diameter:.0%} of the body "
-                f"diameter, standing out {ps[0].height * 1000:.1f} mm along {(ps[0].x1 - ps[0].x0) * 1000:.1f} mm: "
-                f"{pods}fins this thick are not modelled (Barrowman's fins are thin plates)")
+        chord = ps[0].x1 - ps[0].x0
+        said = (f"{len(ps)} protrusions {width * 1000:.1f} mm thick, as thick as {width / diameter:.0%} of the body "
+                f"diameter, standing out {ps[0].height * 1000:.1f} mm along {chord * 1000:.1f} mm: ")
+        if width <= THIN_CHORD * chord and not round_:   # thin by Barrowman's measure (the chord's), low for a plate
+            return (f"{said}strakes or low fins, thin against their chord ({width / chord:.1%}) but standing out "
+                    f"less than {PLATE_RATIO:g} times their thickness, are not read as fins (a mesh's fins are plates "
+                    "standing out further), and their lift is not in the CP; give them in a design file as a "
+                    "[[fins]] set")
+        return f"{said}{pods}fins this thick are not modelled (Barrowman's fins are thin plates)"
     return None
 
 

@@ -483,6 +483,29 @@ def staggered(roots: list[tuple[float, float]]) -> str | None:
     return None
 
 
+NOT_A_FIN = "a protrusion that is not a fin"
+
+
+def said_once(warnings: list[str], protrusions: list[Protrusion], fins: set[int], body_radius: float,
+              unit: str = "mm") -> None:
+    """An exploded assembly's protrusions that are not fins (``other_parts``' notes on ``protrusions`` not in
+    ``fins``) in one line, not one a piece: read from parts out of place (dom_rocket_seated exploded: nine 1.1 mm
+    ridges of its nose shoulder, each said), they say nothing of a rocket that gets no verdict."""
+    from ... import units
+    said = [k for k, w in enumerate(warnings) if w.startswith(NOT_A_FIN + " (")]
+    ps = [p for i, p in enumerate(protrusions) if i not in fins and not is_fin(p, body_radius)]
+    if len(said) < 2 or len(ps) != len(said):
+        return
+    high = [units.to(p.height, unit) for p in ps]
+    at = [units.to(p.x0, unit) for p in ps]
+    warnings[said[0]] = (f"{len(ps)} protrusions that are not fins ({min(high):.3g}–{max(high):.3g} {unit} high, at "
+                         f"x = {min(at):.4g}–{max(at):.4g} {unit}: launch lugs, rail buttons, pods, or the ridges of "
+                         "parts out of place in the exploded view?) are in the mass and the lateral outline but not "
+                         "in the Barrowman CP")
+    for k in reversed(said[1:]):
+        del warnings[k]
+
+
 def other_parts(protrusions: list[Protrusion], fins: set[int], body_radius: float, warnings: list[str],
                 fin_sets: tuple = (), unit: str = "mm") -> tuple[LaunchLug, ...]:
     """Protrusions that are not fins: recorded as lugs/buttons (drag and outline, no lift), each explained, its
@@ -499,7 +522,7 @@ def other_parts(protrusions: list[Protrusion], fins: set[int], body_radius: floa
         out.append(LaunchLug(name=f"protrusion {len(out) + 1} (lug?)", x=p.x0, length=p.x1 - p.x0,
                              outer_diameter=p.height, structure=Structure(density=0.0)))
         what, guess = ("a fin-sized plate whose outline could not be cut", "") if is_fin(p, body_radius) else \
-            ("a protrusion that is not a fin", ": a launch lug, rail button or pod?")
+            (NOT_A_FIN, ": a launch lug, rail button or pod?")
         roll = ""
         if len(angles):
             first = round(math.degrees((p.angle - angles[0]) % (2 * math.pi))) % 360   # (359.6° is 0°)

@@ -493,6 +493,9 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     if read.stray is not None:   # named whatever the options (the rest weighed or not), as a separate part is
         kind = mesh_classify.Kind("exploded", "exploded assembly", kind.reasons + (
             mesh_stray.named(read.stray, frame, centre, t, scale, unit),))
+    if kind.kind == "exploded":   # said once: no verdict to give, its pieces' protrusions each said were noise
+        mesh_fins.said_once(warnings, rec.protrusions, {i for m in rec.fin_members for i in m},
+                            float(rec.radius.max()), unit)
     if against and kind.what == "fin can":   # not a part: the option turned the rocket round
         kind = dataclasses.replace(kind, reasons=(f"{against} (so, it reads as a fin can with no nose cone ahead)",))
     elif against and kind.kind == "part":    # a nose alone turned round reads as a transition: the option first
