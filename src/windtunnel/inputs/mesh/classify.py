@@ -17,7 +17,7 @@ import numpy as np
 from ...model import UNROUND   # Kind.what of a mesh with no one axis: nothing recognised along it is a part
 from . import print_aids
 from .fins import CLEARANCE, FIN_MIN_CHORD, FIN_MIN_SPAN, ROOT_CLIP, is_fin
-from .protrusions import copies, reference_radius
+from .protrusions import PLATE_RATIO, copies, reference_radius
 from .recognise import Recognition
 
 EXPORT_HINT = "export the whole assembled rocket as one file"
@@ -28,6 +28,8 @@ NOT_ROUND = 0.2       # of the body radius: a wider spread of the outline around
                       # a hexagon 12 %, a square 33 %); the fins' rays are left out (four fins 2 mm thick on a
                       # 16 mm tube cover 8 % of them, and in a fin can they run its whole length), a lug
                       # covers too few to matter
+THIN_CHORD = 0.1      # of the chord: a plate no thicker is thin in Barrowman's sense (his fins are thin airfoils:
+                      # thickness small against the chord; model fins run 1–5 %, EP-R1's 0.8 on 60 mm 1.3 %)
 POD_HEIGHT = 1.5      # of its width: a protrusion standing out less than this is as round as a pod, not a fin
 LUG_WIDTH = (0.4, 0.016)   # a round protrusion no wider than this share of the body diameter and m is a launch guide:
                       # a 1/8 in rod's lug is 4.8 mm across (35 % of a 13.8 mm BT-5), a 1515 rail button 16 mm;
@@ -131,9 +133,15 @@ def _thick_fins(rec: Recognition) -> str | None:
         if round_ and width <= min(LUG_WIDTH[0] * diameter, LUG_WIDTH[1]):   # lugs at several rolls, not a fin set
             continue
         pods = "side pods or blisters (as wide as they stand out), or " if round_ else ""
-        return (f"{len(ps)} protrusions {width * 1000:.1f} mm thick, as thick as {width / diameter:.0%} of the body "
-                f"diameter, standing out {ps[0].height * 1000:.1f} mm along {(ps[0].x1 - ps[0].x0) * 1000:.1f} mm: "
-                f"{pods}fins this thick are not modelled (Barrowman's fins are thin plates)")
+        chord = ps[0].x1 - ps[0].x0
+        said = (f"{len(ps)} protrusions {width * 1000:.1f} mm thick, as thick as {width / diameter:.0%} of the body "
+                f"diameter, standing out {ps[0].height * 1000:.1f} mm along {chord * 1000:.1f} mm: ")
+        if width <= THIN_CHORD * chord and not round_:   # thin by Barrowman's measure (the chord's), low for a plate
+            return (f"{said}strakes or low fins, thin against their chord ({width / chord:.1%}) but standing out "
+                    f"less than {PLATE_RATIO:g} times their thickness, are not read as fins (a mesh's fins are plates "
+                    "standing out further), and their lift is not in the CP; give them in a design file as a "
+                    "[[fins]] set")
+        return f"{said}{pods}fins this thick are not modelled (Barrowman's fins are thin plates)"
     return None
 
 
@@ -286,7 +294,8 @@ def _casing_radius(tri: np.ndarray) -> float:
     return float(rc[radial][order][np.searchsorted(weight, 0.5 * weight[-1])])
 
 
-def apart_shells(t: np.ndarray, rays, rec: Recognition, scale: float, unit: str) -> tuple[str, ...]:
+def apart_shells(t: np.ndarray, rays, rec: Recognition, scale: float, unit: str,
+                 notes: list[str] | None = None) -> tuple[str, ...]:
     """For ``Rocket.incomplete`` (an exploded view): two shells whose faces stand more than CLEARANCE apart along
     the axis all round it, with air open to the outside between them (a nose pulled a few mm off its tube, its
     shoulder still in the bore, so that nothing is missing on the axis). ``rays``: ``shells.rays`` through the
@@ -298,14 +307,18 @@ def apart_shells(t: np.ndarray, rays, rec: Recognition, scale: float, unit: str)
     tube's chamfered mouth, outside the outline where it is read between two stations across the step. Air longer than
     PULLED_OFF body diameters is a waist (dom_rocket_seated's 44 mm tube, 187 mm long between wider parts), not a
     part pulled off: its shoulder would have left the bore, and the parts stand apart on the axis (``_gaps``). A seated
-    joint's allowances grow with a body wider than JOINT_SIZE (EP-R1 scaled to 120 % was "exploded" by a fixed 2 mm)."""
+    joint's allowances grow with a body wider than JOINT_SIZE (EP-R1 scaled to 120 % was "exploded" by a fixed 2 mm).
+    The air quoted is the least met all round (``_all_round``): the closest sector's was a ridge's, less the
+    further the part was pulled (dom_rocket_seated's nose 8 mm off: 0.407 mm, not 8.25). A seated
+    joint read as a relief, with more air outside than a fit's clearance, is put in ``notes`` (a nose 3 mm short
+    of home: read in place, but said)."""
     from . import shells
 
     x_body = rec.stations.x
     waist = PULLED_OFF * 2.0 * float(rec.radius.max())   # longer: a narrower tube between two wider parts
     grown = max(1.0, 2.0 * float(rec.radius.max()) / JOINT_SIZE)   # a seated joint drawn larger: its fit and relief
     touching, relief = CLEARANCE * grown, RELIEF * grown
-    found = []
+    found, relieved = [], []
     last = len(x_body) - 1
     for rows in shells.facing(rays).values():
         y, z = rays.across(rows[:, 2].astype(np.int64)).T
@@ -340,20 +353,38 @@ def apart_shells(t: np.ndarray, rays, rec: Recognition, scale: float, unit: str)
         seated = len(np.unique(np.floor((np.arctan2(z[seated], y[seated]) + math.pi) / (math.pi / 6)).astype(int)
                                % 12)) >= 9
         if seated and opening <= relief:
+            if opening > touching:   # in place, but air the user sees: said (a nose 3 mm short of home was silent)
+                relieved.append((float(np.median(rows[near, 1])), opening))
             continue
         if _seated_groove(rows, y, z, joint, gap, closest, widest):
             continue
-        found.append((float(np.median(rows[near, 1])), gap, opening if seated else None))
+        found.append((float(np.median(rows[near, 1])), _all_round(rows[out, 0], sector, gap), seated))
+    across = f"on a body {2.0 * float(rec.radius.max()) / scale:.3g} {unit} across"
+    if notes is not None:
+        notes.extend(f"a joint at x = {x / scale:.4g} {unit} has {air / scale:.3g} {unit} of air outside all round, "
+                     f"its faces seated inside the outline: read as a relief (a recessed rim: at most "
+                     f"{relief / scale:.2g} {unit} {across}), the parts in place; if a part is not pushed home "
+                     "(a nose short of its tube), seat it in CAD: the length and the CP are read as drawn"
+                     for x, air in sorted(relieved))
     if not found:
         return ()
-    x, gap, opening = min(found)      # the foremost joint (the file's order of shells says nothing)
-    across = f"on a body {2.0 * float(rec.radius.max()) / scale:.3g} {unit} across"
-    allowed = (f"a fit's clearance is at most {CLEARANCE / scale:.2g} {unit}" if opening is None else
-               f"seated, its air outside reaches {opening / scale:.3g} {unit}: a relief's is at most "
-               f"{relief / scale:.2g} {unit} {across}")
+    x, gap, seated = min(found)       # the foremost joint (the file's order of shells says nothing)
+    allowed = (f"a fit's clearance is at most {CLEARANCE / scale:.2g} {unit}" if not seated else
+               f"seated, with more air outside than a relief: a relief's is at most {relief / scale:.2g} {unit} "
+               f"{across}")
     return (f"an exploded assembly: the parts stand apart along the axis ({gap / scale:.3g} {unit} of air between "
             f"two shells at x = {x / scale:.4g} {unit}, all round it: a part pulled off the next, its shoulder "
             f"showing; {allowed}); {ASSEMBLED_HINT}",)
+
+
+def _all_round(air: np.ndarray, sector: np.ndarray, gap: float) -> float:
+    """The least air along the axis met (to within CLEARANCE) in 9 of the 12 sectors round it: the parts' own
+    faces apart, not a feature's (a shoulder's helical thread coming out of the mouth meets it at a different
+    air in each sector); ``gap`` if none. ``air``: the rays' air outside the outline, ``sector`` theirs."""
+    for v in np.unique(air[air > CLEARANCE]):
+        if len(np.unique(sector[(air >= v) & (air <= v + CLEARANCE)])) >= 9:
+            return float(v)
+    return gap
 
 
 def _seated_groove(rows: np.ndarray, y: np.ndarray, z: np.ndarray, joint: np.ndarray, gap: float,
@@ -372,25 +403,33 @@ def _seated_groove(rows: np.ndarray, y: np.ndarray, z: np.ndarray, joint: np.nda
 def stray_shells(label: np.ndarray, t: np.ndarray, rec: Recognition, scale: float, unit: str,
                  along: np.ndarray) -> tuple[tuple[str, ...], np.ndarray]:
     """For ``Rocket.incomplete`` (an exploded view), and the shells it names: shells (``label``, closed or not)
-    wholly outside the body's widest radius further than CLEARANCE (a glue line) from every other shell, to
-    within the gap's measurement (a spare fin lying on the print plate beside the rocket, a loose lug or cube a
-    few mm off its side): no part of it, though weighed into it. A fin pushed into a slot, or standing on the
-    body, touches it (and a fin standing off it is an exploded view already). 1/4 of the body radius was asked
-    before: a 2 mm lug 2 mm off rt_demo's tube was read as part of it.
+    wholly outside the body's outline (its own radius at each corner's station) further than CLEARANCE (a glue
+    line) from every other shell, to within the gap's measurement and the body's facets (``_chord_error``) (a
+    spare fin lying on the print plate beside the rocket, a loose lug or cube a few mm off its side): no part of
+    it, though weighed into it. A fin pushed into a slot, or standing on the body, touches it (and a fin standing
+    off it is an exploded view already); a part inside the outline (a motor in its tube's bore) may stand free.
+    1/4 of the body radius was asked before (a 2 mm lug 2 mm off rt_demo's tube was read as part of it), then the
+    body's widest radius: a lug 2.5 mm off dom_rocket_seated's 44 mm tube, inside its 49.6 mm payload's radius.
     ``along``: the shells ``detached_ends`` names (wholly ahead of the nose tip or behind the aft end)."""
     from . import shells
 
-    rho = np.hypot(t[:, :, 1], t[:, :, 2]).min(axis=1)
-    r_body = float(rec.radius.max())
+    # the body's own radius where each corner stands, beyond its ends the nearest end's (reference_radius)
+    x = t[:, :, 0].astype(float)
+    station = np.clip(np.rint((x - rec.stations.x[0]) / (rec.stations.x[1] - rec.stations.x[0])), 0,
+                      len(rec.stations.x) - 1).astype(np.int64)
+    body = reference_radius(rec.radius)
+    clear = (np.hypot(t[:, :, 1], t[:, :, 2]) - body[station]).min(axis=1)   # < 0: inside the outline
     count = int(label.max()) + 1
     nearest = np.full(count, np.inf)
-    np.minimum.at(nearest, label, rho)
-    nearest[along] = 0.0
-    outside = np.flatnonzero(nearest > r_body)
+    np.minimum.at(nearest, label, clear)
+    nearest[along] = -np.inf
+    outside = np.flatnonzero(nearest > 0.0)
     if len(outside) == 0 or count < 2:
         return (), outside[:0]
     gap, error = shells.gaps(t, label, outside)
-    apart = gap - error > CLEARANCE
+    chord = np.array([_chord_error(rec, np.arange(station[label == s].min(), station[label == s].max() + 1))
+                      for s in outside])
+    apart = gap - error - chord > CLEARANCE
     if not apart.any():
         return (), outside[:0]
     tip = float(t[~np.isin(label, np.r_[outside[apart], along])][:, :, 0].min())   # the rocket's own nose tip
@@ -406,6 +445,22 @@ def stray_shells(label: np.ndarray, t: np.ndarray, rec: Recognition, scale: floa
             f"{'It is' if n == 1 else 'They are'} left out of the rocket's outline, but weighed into it; remove "
             f"{'it' if n == 1 else 'them'} from the export, or put {'it' if n == 1 else 'them'} in place",), \
         outside[apart]
+
+
+def _chord_error(rec: Recognition, stations: np.ndarray) -> float:
+    """How far the body's faceted outline at ``stations`` stands inside its own corners (m): the most its outer
+    radius spreads round the axis there (1st to 99th percentile of the rays no protrusion stands on, the median
+    over the stations: a part's end and its edges' rays left out). A part drawn touching the round body in CAD
+    touches the exported polygon only at its corners: over a facet's middle it is off by the facet's sagitta,
+    r (1 − cos π/n) (0.11 mm on a 44 mm 32-gon), which is no air between them."""
+    envelope = rec.envelope[stations].astype(float)
+    for p in rec.protrusions:
+        envelope[np.ix_(np.isin(stations, p.stations), p.bins)] = np.nan
+    envelope = envelope[(rec.radius[stations] > 0) & np.isfinite(envelope).any(axis=1)]
+    if len(envelope) == 0:
+        return 0.0
+    lo, hi = np.nanpercentile(envelope, [1, 99], axis=1)
+    return float(np.median(hi - lo))
 
 
 def outside_along_axis(t: np.ndarray, rec: Recognition) -> np.ndarray:
