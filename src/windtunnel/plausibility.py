@@ -743,10 +743,14 @@ def _past_mount(rocket: Rocket, mount, name: str) -> Finding | None:
 
 def _unseen_bore(rocket: Rocket, motor, name: str, seen) -> Finding:
     """The motor of a mesh that shows no bore around it (drawn solid there, or open): not a pass, not a fail."""
-    why = {"solid": f"the mesh is solid on its axis {_text(rocket, seen.solid_at)} from the nose tip, with no "
-                    "inner wall there (drawn solid, or plugged)",
-           "open": "the mesh is open, so its inside is not told from its outside"}.get(
-        seen.why, "the mesh has nothing around the motor")
+    # Each reason worded only for its own case: an open mesh's has no station where it is solid (solid_at None)
+    if seen.why == "solid":
+        why = f"the mesh is solid on its axis {_text(rocket, seen.solid_at)} from the nose tip, with no inner wall " \
+            "there (drawn solid, or plugged)"
+    elif seen.why == "open":
+        why = "the mesh is open (not watertight), so its inside is not told from its outside and no bore is seen"
+    else:
+        why = "the mesh has nothing around the motor"
     return Finding("motor_fit", "info", f"{motor_size(rocket.length_unit, motor.diameter)} motor", "bore unknown",
                    f"the bore for the {name} is not known from the mesh: {why}; check that it fits the motor mount "
                    "(or give [motor] mount_diameter in a --with file)")
