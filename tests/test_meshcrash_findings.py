@@ -58,3 +58,29 @@ def test_an_open_mesh_with_a_motor_has_its_report(run_cli, alpha_open, tmp_path)
     code, _, err = run_cli("report", alpha_open, "--wall", "0.8mm", "--infill", "0", "--motor", "C6-5", "-o", pdf)
     assert code == 0, err
     assert pdf.read_bytes().startswith(b"%PDF")
+
+
+CANDIDATES = [ROOT.parent / "shared" / "reference" / "realmesh", Path("/work/shared/reference/realmesh")]
+REAL = next((p for p in CANDIDATES if p.is_dir()), CANDIDATES[0])
+needs_real = pytest.mark.skipif(not REAL.is_dir(), reason=f"the real meshes are not here ({REAL})")
+
+
+@needs_real
+def test_nose_given_at_the_fins_end_is_said_once_not_read_on(run_cli):
+    """EP-R1 with --nose -: was "ready: NO-GO — … the mesh's motor mount only 2.682 mm" (its C6 fitted inside the
+    nose tip), "the units are a guess (… 59.44 units long)" (the fin can's length) and "not flown (the airframe's
+    mass is missing)" with --material PLA given. Now the verdict's one line, the units read the mesh's own way."""
+    code, out, err = run_cli("analyze", REAL / "epr1_sestava.stl", "--material", "PLA", "--motor", "C6-5",
+                             "--nose", "-")
+    assert code == 0, err
+    assert "verdict: INCOMPLETE — Cannot assess the stability: --nose - puts the nose at the fins' end" in out
+    assert "ready: INCOMPLETE — for the reason above" in out
+    assert "motor_fit" not in out and "2.682 mm" not in out
+    assert "units are a guess" not in out and "59.44" not in out
+    assert "units: assumed mm (the body is 407.6 units long" in out
+    assert "the airframe's mass is missing" not in out and "The C6 is not flown: the model is not of the whole" in out
+    assert "narrows to a point" not in out    # the nose tip read as a plume aft of the fins
+    code, out, _ = run_cli("analyze", REAL / "epr1_sestava.stl", "--material", "PLA", "--nose", "-", "--json")
+    assert json.loads(out)["mesh"]["nose_turned"] is True
+
+

@@ -629,6 +629,8 @@ def motor_fit(rocket: Rocket) -> list[Finding]:
     in its stage: ``Rocket.unlit_motors``) and the pods' (``pod_motors``). One check, one row: the burning motor's
     finding, a carried one's that fails before it (a motor that does not fit is as unbuildable unlit), or that
     warns (a sustainer's 13 mm motor loose in its 18 mm mount needs the adapter a single stage is told of)."""
+    if rocket.mesh is not None and rocket.mesh.info.get("nose_turned"):
+        return []   # --nose turned the mesh round (its verdict says so): its motor sits in the nose tip, not its mount
     out = [] if rocket.motor is None else _fit(rocket, rocket.motor)
     carried = [f for mount in (*rocket.unlit_motors, *rocket.pod_motors)
                for f in _fit(rocket, mount, carried=True) if f.status != "pass"]

@@ -402,8 +402,8 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     # --nose given at the end the fins stand at, the other end pointed: said with the verdict it leads to ("a fin
     # can alone"; a fin can alone has no pointed end); with no fins, at the flat end of a pointed part (a nose cone
     # read as "a transition")
-    against = None
-    if o.nose is not None and flip != mesh_frame.nose_at_plus(st, radius, plates, None, []) \
+    against, found = None, mesh_frame.nose_at_plus(st, radius, plates, None, [])
+    if o.nose is not None and flip != found \
             and mesh_recognise.pointed_end(radius, at_plus=not flip) \
             and (plates or not mesh_recognise.pointed_end(radius, at_plus=flip)):   # (no fins: the one pointed end)
         end, taken = ("the fins' end", "the end away from the fins") if plates else ("its flat end", "the pointed end")
@@ -414,8 +414,11 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     # --- units: declared by the file, given, or from what the body, the fins (and --mass) measure ------------
     # The body is measured from the nose to the fins' aft end: a motor or plume sticking out of the tail
     # does not count.
+    # (a --nose against the mesh's own nose end is said in the verdict: its units are read the mesh's own way round,
+    # not from the fins' end to the nose tip, as a fin can's short length)
     if plates:
-        extent = (x_hi - min(q.x0 for q in plates)) if flip else (max(q.x1 for q in plates) - x_lo)
+        ahead = found if against else flip
+        extent = (x_hi - min(q.x0 for q in plates)) if ahead else (max(q.x1 for q in plates) - x_lo)
         piece = mesh_protrusions.segment_pieces(st, radius, prot, COARSE_BINS)
         thick = float(np.median([mesh_fins.fin_plate_measure(st, radius, piece, q, prot.index(q)).thickness
                                  for q in plates]))
@@ -492,6 +495,9 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     if read.stray is not None:   # named whatever the options (the rest weighed or not), as a separate part is
         kind = mesh_classify.Kind("exploded", "exploded assembly", kind.reasons + (
             mesh_stray.named(read.stray, frame, centre, t, scale, unit),))
+    # The option turned the mesh round, said in the verdict's one line: what is read of it so (a plume at the
+    # nose tip, a motor mount in the nose) is not said as well (the motor's fit is not checked: checks.motor_fit)
+    turned = bool(against) and (kind.what == "fin can" or kind.kind == "part")
     if against and kind.what == "fin can":   # not a part: the option turned the rocket round
         kind = dataclasses.replace(kind, reasons=(f"{against} (so, it reads as a fin can with no nose cone ahead)",))
     elif against and kind.kind == "part":    # a nose alone turned round reads as a transition: the option first
@@ -508,14 +514,16 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
             f"--axis out, and its long axis is found); read so, {kind.reasons[0]}", *kind.reasons[1:]))
     # One unit fitted a whole rocket's sizes (not two, one settled by the tube sold; none given or declared:
     # choose_unit's fitting is then empty), but a part alone is shorter.
-    if kind.kind == "part" and kind.what != mesh_classify.UNROUND and len(fitting) == 1 \
+    # (a rocket turned round by --nose, read as a fin can, is a whole rocket's size, as read above)
+    alone = kind.kind == "part" and not (against and plates)
+    if alone and kind.what != mesh_classify.UNROUND and len(fitting) == 1 \
             and (part := mesh_scale.part_guess(size, unit, kind.what)):
         guessed, units_notes = (part[0],), [part[1]] + units_notes[1:]
         warnings[units_from] = part[1]
-    elif kind.kind == "part" and o.units is not None:   # --units questioned by the part's sizes, not a rocket's
+    elif alone and o.units is not None:   # --units questioned by the part's sizes, not a rocket's
         note = mesh_scale.given_note(size, o.units, mesh_subject(kind.kind, kind.what))
         warnings[units_from:units_from + len(units_notes)] = units_notes = [note] if note else []
-    elif kind.kind == "part" and read.declared is not None:   # a declared unit likewise
+    elif alone and read.declared is not None:   # a declared unit likewise
         note = mesh_scale.declared_note(size, read.declared, read.file_unit, mesh_subject(kind.kind, kind.what))
         warnings[units_from:units_from + len(units_notes)] = units_notes = [note]
     # the unit given or declared, when the size reads as another (for a --cg hint not to lead further wrong)
@@ -532,11 +540,13 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
                                           mesh_subject(kind.kind, kind.what))
         if doubt:
             kind = dataclasses.replace(kind, reasons=(f"{doubt}; read so, {kind.reasons[0]}", *kind.reasons[1:]))
-    if kind.what == mesh_classify.UNROUND:
+    if kind.what == mesh_classify.UNROUND or turned:
         # No one axis: the nose end, profile, fins and protrusions found along it are noise, not parts; only
-        # the mesh's own volume, mass and CG (and the units they are in) stay.
+        # the mesh's own volume, mass and CG (and the units they are in) stay. Turned round: what is read so (a
+        # plume at the nose tip) is not said beside the verdict that says so.
         del warnings[shape_notes:]
         warnings.extend(units_notes)
+    if kind.what == mesh_classify.UNROUND:
         rec = dataclasses.replace(rec, fins=(), lugs=(), fin_members=())
     if rec.fins and rec.fins[0].roll != 0.0:
         frame = mesh_frame.rolled(frame, t, rec.fins[0].roll)
@@ -575,7 +585,8 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
             "axis": label[1] + ("~" if tilted else ""), "nose": "-" if label[0] == "+" else "+",
             "axis_inferred": o.axis is None, "nose_inferred": o.nose is None,   # (not --axis, --nose)
             "axis_vector": [float(v) for v in axis_vector],
-            "volume": volume, "kind": kind.kind, "part": kind.what}
+            "volume": volume, "kind": kind.kind, "part": kind.what,
+            "nose_turned": turned}   # --nose against the mesh's own nose end: the verdict says so
     if read.declared is not None:     # as the file declares it: "um" for micron, whose numbers are read in mm
         info["units_declared"] = read.file_unit
     mass_unit = {"mm": "g", "cm": "g", "m": "kg", "in": "oz", "ft": "oz"}[unit]   # ft: a 3MF's "foot"
