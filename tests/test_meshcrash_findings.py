@@ -84,3 +84,41 @@ def test_nose_given_at_the_fins_end_is_said_once_not_read_on(run_cli):
     assert json.loads(out)["mesh"]["nose_turned"] is True
 
 
+
+@pytest.fixture
+def ep_nose(tmp_path) -> Path:
+    """EP-R1's nose cone alone (60.6 mm long, shorter than a 70 mm C6): the mesh's shell at the nose tip."""
+    import numpy as np
+
+    import windtunnel
+    from windtunnel import meshing
+    from windtunnel.inputs.mesh import shells
+    t = windtunnel.load(REAL / "epr1_sestava.stl").mesh.triangles
+    label = shells.labels(t)
+    nose = t[label == label[np.argmin(t[:, :, 0].min(axis=1))]]
+    path = tmp_path / "ep_nose.stl"
+    path.write_bytes(meshing.stl_bytes(nose * np.float32(1000.0)))
+    return path
+
+
+NOSE_ALONE = "verdict: INCOMPLETE — Cannot assess the stability: a nose cone alone: no body tube and no fins"
+
+
+@needs_real
+def test_a_nose_cone_alone_shorter_than_its_motor_is_said_to_be_one(run_cli, ep_nose, tmp_path):
+    """Was "windtunnel: error: --motor: the 70 mm motor reaches ahead of the nose tip" (exit 2, no file named, not
+    said to be a nose cone alone), as the --with file's [motor] was; fly said its mass first. Now the part first."""
+    code, out, err = run_cli("analyze", ep_nose, "--material", "PLA", "--motor", "C6-5")
+    assert code == 0, err
+    assert NOSE_ALONE in out and "ready: INCOMPLETE — for the reason above" in out
+    assert "motor_fit" not in out and "reaches ahead" not in out + err
+    assert "The C6 is not flown: the model is not of the whole rocket (see the coverage)" in out
+    extras = tmp_path / "mot.toml"
+    extras.write_text('[motor]\ndesignation = "C6-5"\n')
+    code, out, err = run_cli("analyze", ep_nose, "--material", "PLA", "--with", extras)
+    assert code == 0, err
+    assert NOSE_ALONE in out
+    code, _, err = run_cli("fly", ep_nose, "--material", "PLA", "--motor", "C6-5")
+    assert code == 2
+    assert "ep_nose.stl: model: not of the whole rocket, and a flight needs every part: a nose cone alone" in err
+

@@ -56,7 +56,7 @@ from .flight.vehicle import rail_short
 from .inputs.delays import PLUGGED, delays_origin, delays_text
 from .limits import SAFETY_CODE_WIND
 from .lumped import design_of
-from .model import PARACHUTE_CD
+from .model import PARACHUTE_CD, part_alone
 from .plausibility import (MASS_UNSAID, SHELL_LIMIT, mass_unit_slip, motor_curve, outweighing_slip, review,
                            solid_shells, stage_motor_position, written_unit)
 from .safety_code import LAUNCH_MASS, classify
@@ -902,8 +902,11 @@ def _motor(a, rail, rail_length: float) -> list[Check]:
         return _not_flown("not flown", "a motor", _sentence(f"{rocket.no_motor_words}: {NOT_CHECKED} (give its thrust "
                                                             "curve with --motor FILE.eng, or a motor windtunnel motors "
                                                             "lists)"))
-    if rocket.motor is not None and rocket.mass_only:   # a mass is missing (another motor's, the airframe's): not flown
+    # a mass is missing (another motor's, the airframe's), or a mesh's is not known (its units a guess, shells
+    # doubled): not flown; a mesh of a part alone is said to be one first (the coverage's reason leads with it)
+    if rocket.motor is not None and rocket.mass_only and not part_alone(rocket):
         why = f"{rocket.no_motor_words}, so its mass is missing" if rocket.motors_missing else \
+            "the mesh's mass is not known: see the coverage" if rocket.mesh is not None else \
             "the airframe's mass is missing"
         return _not_flown("not flown", "a rocket's mass",
                           f"The {rocket.motor.motor.designation} is not flown ({why}): {NOT_CHECKED}.")

@@ -585,6 +585,12 @@ def mesh_subject(kind: str, what: str) -> str:
     return "rocket" if kind != "part" else what if what in ONE_PART else "part"
 
 
+def part_alone(rocket) -> bool:
+    """A mesh read as no whole rocket (a part alone, parts apart: its verdict says which): a motor longer than it
+    is not refused, nor fitted (commands.common.with_motor, plausibility.motor_fit)."""
+    return rocket.mesh is not None and rocket.mesh.info.get("kind", "whole") != "whole"
+
+
 PARACHUTE_CD = 0.8   # on the nominal canopy area (OpenRocket Parachute.DEFAULT_CD; physics notes: 0.75–0.8)
 
 

@@ -20,7 +20,7 @@ from .errors import InputError
 from .inputs.curve import UNCLOSED
 from .limits import RANGES, READINGS, fitting_unit, reading_near
 from .model import (STORED_SIMULATION, BodySegment, Rocket, impulse_class_number, mesh_subject, named_class,
-                    named_thrust)
+                    named_thrust, part_alone)
 from .tube_pod_overlap import APART
 
 WIDE_BORE = 1.15       # a bore this much wider than the motor, with no mount tube, leaves it loose
@@ -631,6 +631,8 @@ def motor_fit(rocket: Rocket) -> list[Finding]:
     warns (a sustainer's 13 mm motor loose in its 18 mm mount needs the adapter a single stage is told of)."""
     if rocket.mesh is not None and rocket.mesh.info.get("nose_turned"):
         return []   # --nose turned the mesh round (its verdict says so): its motor sits in the nose tip, not its mount
+    if rocket.motor is not None and rocket.motor.motor.length > rocket.length and part_alone(rocket):
+        return []   # a nose cone alone shorter than its motor (its verdict says so): the motor is in no mount of it
     out = [] if rocket.motor is None else _fit(rocket, rocket.motor)
     carried = [f for mount in (*rocket.unlit_motors, *rocket.pod_motors)
                for f in _fit(rocket, mount, carried=True) if f.status != "pass"]

@@ -37,7 +37,8 @@ def no_flight(rocket) -> tuple[str, str] | None:
             return "motor", f"{named_motors(rocket)}, and a flight needs its thrust curve: give --motor FILE.eng"
         return "motor", f"none, and a flight needs one: add {rocket.where_a_motor_goes}, or --motor"
     from .mass import unweighed
-    if rocket.mass_only:   # as the input says it, with what to give
+    from .model import part_alone
+    if rocket.mass_only and not (part_alone(rocket) and not rocket.cp_assessed):   # a mesh of a part: that first
         return "mass", f"not known, and a flight needs it: {rocket.mass_only[0]}"
     if missing := unweighed(rocket):   # a Rocket built so in code: as analyze says it
         return "mass", f"not known, and a flight needs it: {missing}; give its parts their masses or materials"

@@ -251,10 +251,12 @@ def needs_a_body(path, rocket, what: str) -> None:
 def with_motor(rocket, motor, delay):
     """The rocket with ``motor`` in place of its own: at its motor's aft end (else flush with the tail) and in
     its motor mount tube, whose bore the new motor must fit as the old one did."""
-    from ..model import MotorMount
+    from ..model import MotorMount, part_alone
     old = rocket.motor
     x_aft = old.x_aft if old else rocket.length
-    if x_aft < motor.length:    # as a design file's [motor] is refused (inputs/design.py), before any mass check
+    if x_aft < motor.length and part_alone(rocket):   # a nose cone alone shorter than its motor: not refused, its
+        x_aft = motor.length                           # verdict says what it is (its motor not flown, nor fitted)
+    elif x_aft < motor.length:    # as a design file's [motor] is refused (inputs/design.py), before any mass check
         raise InputError("", "--motor", f"the {motor.length * 1000:g} mm motor reaches ahead of the nose tip")
     rocket = dataclasses.replace(rocket, motor=MotorMount(motor=motor, x_aft=x_aft,
                                                           delay=delay, bore=old.bore if old else None,

@@ -572,7 +572,7 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     masses, motor, recovery, drogue, extras_unit = (item,), None, None, None, None
     if o.extras is not None:
         from ..design import load_extras
-        more, motor, recovery, drogue, extras_unit = load_extras(o.extras, rec.length)
+        more, motor, recovery, drogue, extras_unit = load_extras(o.extras, rec.length, kind.kind != "whole")
         masses = masses + more
 
     label = mesh_frame.axis_name(axis_vector)
