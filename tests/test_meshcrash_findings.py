@@ -122,3 +122,14 @@ def test_a_nose_cone_alone_shorter_than_its_motor_is_said_to_be_one(run_cli, ep_
     assert code == 2
     assert "ep_nose.stl: model: not of the whole rocket, and a flight needs every part: a nose cone alone" in err
 
+
+@needs_real
+@pytest.mark.parametrize("given, warned", [((), True), (("--material", "PETG"), False),
+                                           (("--density", "1.24 g/cm3"), False), (("--mass", "40 g"), False)])
+def test_a_print_with_no_material_says_pla_is_assumed(run_cli, given, warned):
+    """--wall alone was weighed as PLA with no word but the row's name; the 20 % infill assumed had its warning."""
+    code, out, err = run_cli("analyze", REAL / "epr1_sestava.stl", "--wall", "0.8mm", *given, "--json")
+    assert code == 0, err
+    said = json.loads(out)["warnings"]
+    assert ("3D print: --material not given, assumed PLA (1240 kg/m³)" in said) is warned
+    assert "3D print: --infill not given, assumed 20 %" in said

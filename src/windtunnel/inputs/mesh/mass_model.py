@@ -97,6 +97,8 @@ def mass_item(solid, surface, frame: Frame, scale: float, rho: float, material_l
     label = material_label or DEFAULT_MATERIAL.upper()
     # All integrals stay in the file's units; only totals and the final moments are converted to SI.
     volume = solid.size * scale**3 if solid is not None else None
+    if wall_m is not None and not material_label and mass_kg is None:   # as the infill is, when not given
+        warnings.append(f"3D print: --material not given, assumed {label} ({rho:g} kg/m³)")
     if solid is None:
         if wall_m is None and mass_kg is None and any(f.thickness == 0.0 for f in rec.fins):
             # the fins were measured from their single surfaces (fins.fin_planform): the lift is known
