@@ -20,7 +20,7 @@ from .errors import InputError
 from .inputs.curve import UNCLOSED
 from .limits import RANGES, READINGS, fitting_unit, reading_near
 from .model import (STORED_SIMULATION, BodySegment, Rocket, impulse_class_number, mesh_subject, named_class,
-                    named_thrust)
+                    named_thrust, part_alone)
 from .tube_pod_overlap import APART
 
 WIDE_BORE = 1.15       # a bore this much wider than the motor, with no mount tube, leaves it loose
@@ -666,6 +666,10 @@ def motor_fit(rocket: Rocket) -> list[Finding]:
     in its stage: ``Rocket.unlit_motors``) and the pods' (``pod_motors``). One check, one row: the burning motor's
     finding, a carried one's that fails before it (a motor that does not fit is as unbuildable unlit), or that
     warns (a sustainer's 13 mm motor loose in its 18 mm mount needs the adapter a single stage is told of)."""
+    if rocket.mesh is not None and rocket.mesh.info.get("nose_turned"):
+        return []   # --nose turned the mesh round (its verdict says so): its motor sits in the nose tip, not its mount
+    if rocket.motor is not None and rocket.motor.motor.length > rocket.length and part_alone(rocket):
+        return []   # a nose cone alone shorter than its motor (its verdict says so): the motor is in no mount of it
     out = [] if rocket.motor is None else _fit(rocket, rocket.motor)
     carried = [f for mount in (*rocket.unlit_motors, *rocket.pod_motors)
                for f in _fit(rocket, mount, carried=True) if f.status != "pass"]
@@ -785,10 +789,14 @@ def _past_mount(rocket: Rocket, mount, name: str) -> Finding | None:
 
 def _unseen_bore(rocket: Rocket, motor, name: str, seen) -> Finding:
     """The motor of a mesh that shows no bore around it (drawn solid there, or open): not a pass, not a fail."""
-    why = {"solid": f"the mesh is solid on its axis {_text(rocket, seen.solid_at)} from the nose tip, with no "
-                    "inner wall there (drawn solid, or plugged)",
-           "open": "the mesh is open, so its inside is not told from its outside"}.get(
-        seen.why, "the mesh has nothing around the motor")
+    # Each reason worded only for its own case: an open mesh's has no station where it is solid (solid_at None)
+    if seen.why == "solid":
+        why = f"the mesh is solid on its axis {_text(rocket, seen.solid_at)} from the nose tip, with no inner wall " \
+            "there (drawn solid, or plugged)"
+    elif seen.why == "open":
+        why = "the mesh is open (not watertight), so its inside is not told from its outside and no bore is seen"
+    else:
+        why = "the mesh has nothing around the motor"
     return Finding("motor_fit", "info", f"{motor_size(rocket.length_unit, motor.diameter)} motor", "bore unknown",
                    f"the bore for the {name} is not known from the mesh: {why}; check that it fits the motor mount "
                    "(or give [motor] mount_diameter in a --with file)")
