@@ -175,7 +175,7 @@ def test_small_swings_have_the_linear_period():
     exp = experiment(rocket)
     x_p, speed = exp.cg - 0.03, 8.0
     motion = pv.simulate(exp.model, [x_p], math.radians(0.5), speed, exp.inertia, exp.mass, exp.cg,
-                         duration=4.0, fps=200, substeps=10, friction=0.0, settle=0.0)
+                         duration=4.0, fps=200, step=1 / 2000, friction=0.0, settle=0.0)
     q = 0.5 * 1.225 * speed**2
     k = q * exp.model.reference_area * exp.model.cn_alpha * (exp.model.cp0 - x_p)
     i_p = exp.inertia + exp.mass * (exp.cg - x_p) ** 2

@@ -237,13 +237,14 @@ def emulate(s: Sweep, displacement: float) -> Reading:
 
 @dataclass(frozen=True)
 class Motion:
-    """θ(t) of models on their pivots: theta[k, i] at time t[k] for pivot i (rad; 0 nose upstream)."""
+    """θ(t) of models on their pivots: theta[k, i] at time t[k] for pivot i (rad; 0 nose upstream; unwrapped as it
+    turns, so +210° is a model that swung round past 180°)."""
     t: np.ndarray
     theta: np.ndarray
     pivots: np.ndarray
     outcome: tuple[str, ...]     # per pivot: returns | holds | trims | points downstream
     final_angle: np.ndarray      # rad, |θ| at the end
-    # rad, θ where it comes to rest, signed and unwrapped as the recorded frames turn (a trim at 150° reached
+    # rad, θ where it comes to rest, signed and unwrapped as the model turns (a trim at 150° reached
     # through +180° is +210°: what the last frames show it heading to)
     final_theta: np.ndarray | None = None
     # per pivot: it comes to rest at ±final_angle, which side not yet decided (its swing still crosses 0° or 180°)
@@ -297,9 +298,12 @@ class Dynamics:
         mom = np.interp(a, self.table_alpha, self.table_moment)
         return -np.sign(theta) * self.q * self.reference_area * (mom - self.pivots * cn)
 
-    def step(self, theta: np.ndarray, omega: np.ndarray, dt: float, n: int) -> tuple[np.ndarray, np.ndarray]:
-        """``n`` semi-implicit Euler steps of ``dt``."""
+    def step(self, theta: np.ndarray, omega: np.ndarray, dt: float,
+             n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``n`` semi-implicit Euler steps of ``dt``: θ (wrapped to [−π, π)), ω and the angle turned, unwrapped
+        step by step (a step turns far less than 180°, so the sum is the true turn however far it goes)."""
         tau_f = self.friction_torque
+        turned = np.zeros_like(theta)
         for _ in range(n):
             m = self.aero_moment(theta) - self.damping * omega
             resting = omega == 0
@@ -310,8 +314,9 @@ class Dynamics:
             # Friction stops a motion; it never reverses it within a step.
             omega = np.where(~resting & (np.sign(new_omega) != np.sign(omega)), 0.0, new_omega)
             theta = theta + dt * omega
+            turned = turned + dt * omega
             theta = (theta + math.pi) % (2 * math.pi) - math.pi    # θ in [−π, π): ±π points downstream
-        return theta, omega
+        return theta, omega, turned
 
 
 def dynamics(model: AlphaModel, pivots, speed: float, inertia_cg: float, mass: float, cg: float,
@@ -381,42 +386,46 @@ def basin(dyn: Dynamics, r: np.ndarray, u: np.ndarray, theta: np.ndarray, omega:
 SETTLE_LIMIT = 10     # × settle: the longest a model is followed while its energy still spans two trims
 
 
+SOLVER_STEP = 1 / 800    # s: the integrator's step, the same at every frame rate (the old default 20 fps × 40)
+
+
 def simulate(model: AlphaModel, pivots, theta0: float, speed: float, inertia_cg: float, mass: float,
-             cg: float, duration: float, fps: float = 20.0, substeps: int = 40, friction: float = 2e-3,
+             cg: float, duration: float, fps: float = 20.0, step: float = SOLVER_STEP, friction: float = 2e-3,
              rho: float = RHO_AIR, settle: float = 120.0) -> Motion:
     """Release the models at θ0 and record θ at ``fps`` for ``duration`` s (see ``Dynamics``).
 
+    The motion is integrated on the solver's own ``step`` and unwrapped there; the frames only sample it (θ as
+    recorded is continuous, never folded into ±180°), so where a model ends up does not depend on the frame rate
+    (at 2 fps a swing of more than 180° between frames was unwrapped the wrong way: "−139°" for "+221°").
     The outcome is where each model comes to rest: the integration goes on (unrecorded) until the motion
     has died away or ``settle`` s have passed. A model still swinging then is judged by its moment curve
     (``basin``): the one stable trim its remaining energy can reach, not by where or about what the swing happens to
     be (a slow swing between trims at ±23° has its middle at 0°, an unstable balance); while its energy still spans
     two different trims the integration goes on, up to ``SETTLE_LIMIT`` × ``settle``.
     """
-    if duration <= 0 or fps <= 0:
-        raise ValueError("duration and fps must be > 0")
+    if duration <= 0 or fps <= 0 or step <= 0:
+        raise ValueError("duration, fps and the step must be > 0")
     dyn = dynamics(model, pivots, speed, inertia_cg, mass, cg, friction, rho)
     frames = max(int(round(duration * fps)), 1)          # samples at t = 0, 1/fps, … (one per frame)
-    dt = 1.0 / (fps * substeps)
+    at_step = np.round(np.arange(frames) / (fps * step)).astype(int)   # the solver step nearest each frame
     theta = np.full(len(dyn.pivots), float(theta0))
     omega = np.zeros(len(dyn.pivots))
+    total = theta.copy()                     # θ unwrapped on every solver step
     out = np.empty((frames, len(dyn.pivots)))
-    out[0] = theta
+    out[0] = total
     for k in range(1, frames):
-        theta, omega = dyn.step(theta, omega, dt, substeps)
-        out[k] = theta
-    end, w = theta.copy(), omega.copy()
-    turned = np.zeros(len(dyn.pivots))       # since the last frame, unwrapped frame by frame
+        theta, omega, turned = dyn.step(theta, omega, step, int(at_step[k] - at_step[k - 1]))
+        total = total + turned
+        out[k] = total
+    end, w = theta, omega
     elapsed, at_rest = 0.0, np.ones(len(dyn.pivots), bool)
     count = len(dyn.pivots)
     decided, rest_abs, known = np.zeros(count, bool), np.zeros(count), np.ones(count, bool)
     r, u = potential(dyn) if settle > 0 else (None, None)
+    per_second = max(int(round(1.0 / step)), 1)
     while settle > 0:
-        moved = np.zeros(len(dyn.pivots))
-        for _ in range(int(fps)):                                # one more second at a time
-            previous = end
-            end, w = dyn.step(end, w, dt, substeps)
-            moved += ((end - previous) + math.pi) % (2 * math.pi) - math.pi
-        turned += moved
+        end, w, moved = dyn.step(end, w, step, per_second)           # one more second at a time
+        total = total + moved
         elapsed += 1.0
         at_rest = (np.abs(moved) < math.radians(0.05)) & (np.abs(w) < math.radians(0.5))
         if at_rest.all():
@@ -425,7 +434,7 @@ def simulate(model: AlphaModel, pivots, theta0: float, speed: float, inertia_cg:
             decided, rest_abs, known = basin(dyn, r, u, end, w)
             if (decided | at_rest).all() or elapsed >= SETTLE_LIMIT * settle:
                 break
-    final = np.unwrap(out, axis=0)[-1] + turned
+    final = total
     judged = decided & ~at_rest                                   # still swinging: where its energy lets it rest
     side = np.where(end < 0, -1.0, 1.0)                          # (on the side it is on, where that is decided)
     signed = side * np.where(judged, rest_abs, 0.0)

@@ -176,7 +176,7 @@ def render(exp, tunnels, path, displacement: float = math.radians(15), speed: fl
     tunnels = tuple(tunnels)
     pivots = np.array([t.pivot for t in tunnels])
     motion = simulate(exp.model, pivots, displacement, speed, exp.inertia, exp.mass, exp.cg, duration, fps)
-    theta = np.unwrap(motion.theta, axis=0)      # the turning angle, continuous through ±180°
+    theta = motion.theta      # the turning angle, unwrapped on the solver's steps (continuous through ±180°)
     start_deg = math.degrees(displacement)
     settled = tuple(bool(v) for v in settled_in(theta, motion.final_theta, fps) & ~motion.either_side)
     outcomes = tuple(outcome_text(o, start_deg, float(a), done, bool(e))

@@ -1,0 +1,45 @@
+"""Findings of a teacher's and an RSO's run: the demo's swing at any frame rate, the side view's roll, the mesh build
+on the sign-off, the Letter margins, the motor curve's source, a roll a person can set, and smaller wording."""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import windtunnel
+from windtunnel import pivot as pv
+
+EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
+
+
+# --- 1. the demo's outcome does not depend on --fps ----------------------------------------------------------
+
+def test_where_a_swing_ends_does_not_depend_on_the_frame_rate():
+    """At 2 fps the Alpha on 215 mm / 240 mm pins "trimmed at −139° / −160°" (at 15 fps +221° / +200°): θ was recorded
+    wrapped to ±180° once a frame and unwrapped frame by frame, so a swing of over 180° between two frames was
+    unwrapped the wrong way (and the solver's step was 1/(40·fps)). Now it is integrated and unwrapped on a fixed
+    step, the frames only sample it."""
+    exp = pv.run(windtunnel.load(EXAMPLES / "alpha.toml"), displacements=(15.0, 90.0), mach=0.03)
+    ends, at_two = {}, {}
+    for fps in (1, 2, 3, 15):
+        m = pv.simulate(exp.model, [0.215, 0.240], math.radians(15), 10.0, exp.inertia, exp.mass, exp.cg, 20.0, fps)
+        ends[fps] = tuple(round(math.degrees(a)) for a in m.final_theta)
+        at_two[fps] = m.theta[int(2 * fps)]          # the frame at t = 2 s
+        assert m.outcome == ("trims", "trims")
+    assert len(set(ends.values())) == 1, ends
+    assert all(a > 180 for a in ends[2])       # released at +15°, it swings round past +180°, not back through 0°
+    for fps in (1, 2, 3):
+        np.testing.assert_allclose(at_two[fps], at_two[15], atol=1e-9)   # the same motion, sampled
+
+
+def test_the_demo_says_the_same_trims_at_2_fps_as_at_15(run_cli, tmp_path):
+    said = {}
+    for fps in ("2", "15"):
+        code, out, err = run_cli("demo", EXAMPLES / "alpha.toml", "--pivot", "215 mm", "--pivot", "240 mm",
+                                 "--duration", "20", "--fps", fps, "-o", tmp_path / f"d{fps}.gif")
+        assert code == 0, err
+        said[fps] = [line for line in out.splitlines() if line.startswith("  pivot at")]
+    assert said["2"] == said["15"] and "−" not in " ".join(said["2"])
+
