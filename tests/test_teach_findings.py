@@ -43,3 +43,23 @@ def test_the_demo_says_the_same_trims_at_2_fps_as_at_15(run_cli, tmp_path):
         said[fps] = [line for line in out.splitlines() if line.startswith("  pivot at")]
     assert said["2"] == said["15"] and "−" not in " ".join(said["2"])
 
+
+# --- 2. the report's side view is drawn at the roll its CLA is for -------------------------------------------
+
+def test_the_side_view_is_the_outline_its_cla_balances():
+    """The four-fin cone's report drew its side view with the first fin upright (its outline balances at 251.8 mm)
+    and marked on it the CLA of the 45° outline (238.4 mm). Now the view is drawn at the CLA's roll, and says it."""
+    from windtunnel.present import drawing
+    from windtunnel.present.report_summary import _caption
+
+    a = windtunnel.analyze(windtunnel.load(EXAMPLES / "four_fin_cone.toml"))
+    assert round(math.degrees(a.lateral.roll_angle)) == 45
+    shape = drawing.lateral_outline(a.rocket, a.lateral)
+    assert shape.centroid.x == pytest.approx(a.lateral.centroid, abs=1e-4)
+    assert drawing.side_outline(a.rocket, 0.0).centroid.x - a.lateral.centroid > 0.01   # the old drawing's
+
+    class _Paper:
+        width = 210.0
+    caption = _caption(_Paper(), a, 2.5)
+    assert "fin roll of 45°" in caption and "with the first fin upright" not in caption
+

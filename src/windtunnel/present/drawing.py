@@ -112,6 +112,12 @@ def side_outline(rocket: Rocket, roll: float = 0.0, fallback=None):
     return outline(rocket, roll)
 
 
+def lateral_outline(rocket: Rocket, lateral):
+    """The side view a report draws: at the roll its centre of lateral area ``lateral`` is taken at (the CLA marked on
+    it is that outline's balance point; at roll 0 a four-fin rocket's outline balances elsewhere)."""
+    return side_outline(rocket, lateral.roll_angle, fallback=lateral.outline)
+
+
 def nice_scale(extent_x: float, extent_y: float, box_w: float, box_h: float) -> float:
     """The smallest standard drawing scale 1:n at which (extent_x, extent_y) fits in (box_w, box_h)
     (all in the same unit)."""

@@ -53,7 +53,7 @@ def forum_figure(a: Analysis, when=None):
         marks = [s for s in stations(a) if s.kind in ("cg", "cp") and not s.faded]
         box = (0.03, 0.17, 0.94, 0.53)   # below the name's line: the labels above the rocket clear it
         ax = fig.add_axes(box)
-        shape = drawing.side_outline(r, 0.0, fallback=a.lateral.outline)
+        shape = drawing.lateral_outline(r, a.lateral)
         drawing.side_view(ax, r, marks, unit=r.length_unit, outline=shape, dimensions=False,
                           scale=_fill_scale(shape, box),
                           ruler_from=None if r.incomplete else a.launch.cg,

@@ -187,7 +187,7 @@ def side_view_block(pages: Pages, a: Analysis, height: float = 80.0) -> None:
     """The side view to a true scale on paper, its legend and its caption, ``height`` mm at most."""
     r = a.rocket
     ax = pages.axes(height)
-    shape = drawing.side_outline(r, 0.0, fallback=a.lateral.outline)
+    shape = drawing.lateral_outline(r, a.lateral)
     scale = drawing.side_view(ax, r, stations(a), unit=r.length_unit, outline=shape,
                               ruler_from=None if r.incomplete else a.launch.cg,
                               margin_calibers=a.launch_margin.calibers, shrink=True)
@@ -199,12 +199,14 @@ def side_view_block(pages: Pages, a: Analysis, height: float = 80.0) -> None:
 def _caption(pages: Pages, a: Analysis, scale: float) -> str:
     r = a.rocket
     finned = r.fins or r.tube_fins or any(p.fins for p in r.pods)
+    deg = math.degrees(a.lateral.roll_angle) if turns_with_roll(r) else 0.0
     roll_note = ("the mesh's own outline" if r.mesh is not None else
-                 "side view with the first fin upright" if finned else "side view")
+                 "side view, the first fin upright" if finned and round(deg) == 0 else
+                 f"side view at a fin roll of {deg:.0f}° from the first fin upright" if finned else "side view")
     drawn = f"Drawn at 1:{scale:g} on {paper_name(pages)} printed at 100 % ({roll_note})."
     if not any(s.kind == "cla" for s in stations(a)):   # none marked (a part alone): no CLA to explain
         return drawn
-    roll = (f", taken at the roll angle that puts it furthest forward ({math.degrees(a.lateral.roll_angle):.0f}°)"
+    roll = (f", of this outline: the roll angle that puts it furthest forward ({deg:.0f}°)"
             if turns_with_roll(r) else "")
     return f"{drawn} CLA: centre of lateral area (the memo's cardboard cutout){roll}."
 
