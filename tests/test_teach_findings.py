@@ -63,3 +63,33 @@ def test_the_side_view_is_the_outline_its_cla_balances():
     caption = _caption(_Paper(), a, 2.5)
     assert "fin roll of 45°" in caption and "with the first fin upright" not in caption
 
+
+# --- 3. page 1 and the sign-off name how a mesh was built ------------------------------------------------------
+
+REALMESH = Path("/work/shared/reference/realmesh")
+
+
+@pytest.mark.skipif(not (REALMESH / "dom_rocket_seated.stl").exists(), reason="reference meshes not here")
+def test_the_mesh_build_is_on_page_one_and_in_the_sign_off(tmp_path, run_cli):
+    """The build alone flips the verdict (solid PLA overstable, the PETG print stable), yet the sign-off named only the
+    files' SHA-256: two reports of one mesh, built otherwise, signed alike. Now page 1 says the build and the
+    sign-off's identity line names it."""
+    import pypdfium2 as pdfium
+
+    out = tmp_path / "x.pdf"
+    code, _, err = run_cli("report", REALMESH / "dom_rocket_seated.stl", "--material", "PETG", "--wall", "0.45 mm",
+                           "--infill", "5", "-o", out)
+    assert code == 0, err
+    text = pdfium.PdfDocument(str(out))[0].get_textpage().get_text_range().replace("\r", "").replace("\n", " ")
+    build = "a 3D print in PETG, 0.45 mm walls, 5 % infill"
+    assert f"Mesh build: {build}." in text
+    signed = text[text.index("Range safety check"):]
+    assert "mesh build: a 3D print in PETG, 0.45 mm" in signed
+
+
+def test_the_build_words_say_each_build():
+    from windtunnel.inputs.mesh.mass_model import build_words
+    assert build_words("", 1240.0, None, None, None) == "solid PLA (assumed)"
+    assert build_words("PETG", 1270.0, 4.5e-4, None, None) == "a 3D print in PETG, 0.45 mm walls, 20 % infill (assumed)"
+    assert build_words("", 1240.0, None, None, 0.0989) == "weighed 98.9 g (--mass)"
+

@@ -115,8 +115,18 @@ def _judged_by(a: Analysis) -> str:
     --wind-limit "2 m/s" and without (GO and NO-GO) named the same files only."""
     r = a.rocket
     mounts = (*((r.motor,) if r.motor is not None else ()), *r.unlit_motors, *r.pod_motors)
-    said = [_bundled_words(m) for m in mounts if m.motor.source.startswith("bundled:")] + _settings_words(a)
+    said = ([_bundled_words(m) for m in mounts if m.motor.source.startswith("bundled:")]
+            + ([f"mesh build: {build_line(a)}"] if build_line(a) else []) + _settings_words(a))
     return "; " + ", ".join(said) if said else ""
+
+
+def build_line(a: Analysis) -> str:
+    """How a mesh's mass was had, as given (its material, walls and infill, or --mass): "" for a design, whose parts
+    say their own, or a mesh whose build is only assumed (the report says so wherever its mass is used, "(assumed:
+    as solid PLA)"). Page 1 and the sign-off name it: the build alone flips a verdict (a mesh solid PLA overstable,
+    printed with 5 % infill stable). A --cg given is in the sign-off's CG row."""
+    r = a.rocket
+    return r.mesh.build if r.mesh is not None and r.mesh.build and not r.mass_assumed else ""
 
 
 def _bundled_words(mount) -> str:
@@ -345,6 +355,8 @@ def _flight_facts(a: Analysis) -> list[str]:
     out = [f"Rocket: {length_text(r.length, u)} long, Ø {length_text(r.reference_diameter, u)}"
            + "".join(f", {p}" for p in parts) + f"; CP at Mach {a.mach:g}; CLA (centre of lateral area) "
            f"{length_text(a.lateral.centroid, u) if r.cp_assessed else NOT_ASSESSED}."]
+    if build_line(a):   # (the sign-off names it too)
+        out.append(f"Mesh build: {build_line(a)}.")
     if r.motor is None:
         if r.motors_missing:
             return out + [f"Motor: {r.no_motor_words}."]

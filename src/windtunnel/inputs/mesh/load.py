@@ -32,7 +32,7 @@ from . import protrusions as mesh_protrusions
 from . import read as mesh_read, recognise as mesh_recognise, scale as mesh_scale, sections as mesh_sections
 from . import shells as mesh_shells, solid as mesh_solid, stray as mesh_stray, thickness as mesh_thickness
 from . import frame as mesh_frame, union as mesh_union
-from .mass_model import DEFAULT_MATERIAL, density_of, mass_item, open_infill, parse_option
+from .mass_model import DEFAULT_MATERIAL, build_words, density_of, mass_item, open_infill, parse_option
 
 COARSE_STATIONS, COARSE_BINS = 48, 360
 AXIS_ACROSS = 45.0   # degrees: an --axis this far off the long principal axis lies across the rocket
@@ -49,6 +49,7 @@ class MeshData:
     extras_unit: str | None = None            # the --with file's length unit, which its [motor] position is in
     extras_file: str | None = None            # the --with file as given: its units table is the one a hint names
     mass_method: str = ""                     # how its mass was had, in words (the report's method page)
+    build: str = ""                           # its build as given, in words (mass_model.build_words)
     # The launch CG its stated build gives (--material, --density, --wall), kept when ``construction.balanced_at``
     # moves its mass to balance at a measured --cg, so the measured one is checked against it (checks.measured_cg);
     # None: not moved, or its own CG is not known (--mass alone, or a bare mesh's assumed build)
@@ -586,6 +587,7 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
                     mass_assumed=item.origin == "assumed",   # neither weighed nor of a material given (mass_item)
                     mesh=MeshData(triangles=t.astype(np.float32), recognition=rec, info=info, item=item,
                                   mass_method=mass_method,
+                                  build=build_words(o.material, o.density, o.wall, o.infill, o.mass),
                                   units_read_as=read_as or None, extras_unit=extras_unit,
                                   extras_file=None if o.extras is None else str(o.extras)))
     if solid is None and open_infill(o.wall, o.infill) and not kind.reasons:

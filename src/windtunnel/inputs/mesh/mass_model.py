@@ -54,6 +54,20 @@ def open_infill(wall_m, infill) -> float:
     return 0.0 if wall_m is None else (DEFAULT_INFILL if infill is None else infill) / 100.0
 
 
+def build_words(material_label: str, rho: float, wall_m, infill, mass_kg) -> str:
+    """The mesh's build as given (--material or --density, --wall, --infill, --mass), in the words page 1 and the
+    sign-off name it by: the build alone can flip the verdict (solid PLA overstable, the print stable)."""
+    label = material_label or DEFAULT_MATERIAL.upper()
+    if wall_m is not None:
+        fill = f"{infill:g} % infill" if infill is not None else f"{DEFAULT_INFILL:g} % infill (assumed)"
+        built = f"a 3D print in {label}, {wall_m * 1000:g} mm walls, {fill}"
+    else:
+        built = f"solid {label}" + ("" if material_label else " (assumed)")
+    if mass_kg is None:
+        return built
+    return f"weighed {mass_kg * 1000:g} g (--mass)" + (f", spread as {built}" if wall_m is not None else "")
+
+
 def open_shell_note(wall_m, infill) -> str:
     """The open mesh's warning: a shell on the surface, and the print's infill it leaves out, said."""
     if not open_infill(wall_m, infill):
