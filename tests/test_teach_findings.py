@@ -93,3 +93,27 @@ def test_the_build_words_say_each_build():
     assert build_words("PETG", 1270.0, 4.5e-4, None, None) == "a 3D print in PETG, 0.45 mm walls, 20 % infill (assumed)"
     assert build_words("", 1240.0, None, None, 0.0989) == "weighed 98.9 g (--mass)"
 
+
+# --- 4. the cutout sheets' check-bar words stay inside a printer's margin ------------------------------------------
+
+@pytest.mark.parametrize("paper", ["a4", "letter"])
+def test_the_check_bar_words_keep_ten_mm_from_the_edge(tmp_path, run_cli, paper):
+    """On Letter the one-line caption "10 cm check bar… Scale 1:1." ended 3.5 mm from the paper's edge (12.3 mm on
+    A4), inside most printers' unprintable margin. Now it wraps inside the sheet's margin on both papers."""
+    import pypdfium2 as pdfium
+
+    out = tmp_path / "s.pdf"
+    code, _, err = run_cli("worksheet", EXAMPLES / "alpha.toml", "-o", out, "--paper", paper)
+    assert code == 0, err
+    pdf, seen = pdfium.PdfDocument(str(out)), 0
+    for page in pdf:
+        text = page.get_textpage()
+        words = text.get_text_range()
+        if "check bar" not in words:
+            continue
+        seen += 1
+        width = page.get_width()
+        right = max(text.get_charbox(i)[2] for i in range(text.count_chars()) if not words[i].isspace())
+        assert (width - right) * 25.4 / 72 >= 10.0
+    assert seen >= 1
+

@@ -21,6 +21,8 @@ CHECK_BAR = 100.0           # mm
 RULER = 14.0                # mm below the drawing for the scale from the nose tip
 FOOT = 22.0                 # mm at the foot of a sheet for the check bar and its words
 ROLL_SIZE = 9.0             # pt: the line saying the fin roll the outline is drawn at
+CHECK_WORDS = ('Scale 1:1. 10 cm check bar: measure it. Not exactly 10 cm? Print again at 100 % ("actual size", '
+               'not "fit to page").')
 HEADER_WORDS = 20.5         # mm from the top margin to the end of the sheet's title and two lines of words
 
 
@@ -148,8 +150,11 @@ def outline_pages(pages: Pages, outline_m, length_m: float, unit_note: str, roll
         for cm in range(11):
             fig.add_artist(Line2D([bx + 10 * cm] * 2, [by + 3.0, by + 5.0], transform=mm, color=INK, lw=0.5,
                                   snap=False))
-        fig.text(bx + CHECK_BAR + 4, by + 0.4, "10 cm check bar: measure it. Not exactly 10 cm? Print again at "
-                 "100 % (\"actual size\", not \"fit to page\"). Scale 1:1.", transform=mm, fontsize=8, color=INK)
+        # wrapped inside the margin: on one line it ran to 3.5 mm of a Letter sheet's edge, past what printers print
+        words = Pages.wrap(CHECK_WORDS, pages.right - (bx + CHECK_BAR + 4), 8)
+        for i, line in enumerate(words):
+            fig.text(bx + CHECK_BAR + 4, by + 0.4 + (len(words) - 1 - i) * Pages.line_height(8), line, transform=mm,
+                     fontsize=8, color=INK)
     return len(sheets)
 
 
