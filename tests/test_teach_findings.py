@@ -117,3 +117,19 @@ def test_the_check_bar_words_keep_ten_mm_from_the_edge(tmp_path, run_cli, paper)
         assert (width - right) * 25.4 / 72 >= 10.0
     assert seen >= 1
 
+
+# --- 5. the motor curve's source said plainly ---------------------------------------------------------------------
+
+ORK = Path("/work/shared/reference/openrocket/a-simple-model-rocket.ork")
+
+
+@pytest.mark.skipif(not ORK.exists(), reason="reference .ork files not here")
+def test_the_method_page_says_whose_curve_it_is_plainly():
+    """The method page said "Motor C6 from Estes_C6.rse (user curve)" while the sign-off said "C6-5 (bundled)": an RSO
+    reads "user" as a file they supplied. thrustcurve.org's data-source word is now named as its."""
+    from windtunnel.present.report_method import motor_line
+
+    line = motor_line(windtunnel.load(ORK))
+    assert "user curve" not in line
+    assert "Estes_C6.rse (bundled; thrustcurve.org data source: user-submitted):" in line
+

@@ -50,6 +50,8 @@ RSE, SINGLE, ARCHIVE_ENG, IN_DATABASE = 0, 1, 2, 3
 AUTHORITY = {"cert": 0, "mfr": 1, "user": 2}
 UNSTATED = 3
 CURVE_FROM = {"cert": "a NAR, TRA or CAR certification test", "mfr": "the maker", "user": "a user's digitisation"}
+# thrustcurve.org's "Data Source" words said plainly (its "user" is a curve a site user submitted, not the reader's)
+SOURCE_WORDS = {"cert": "certification test", "mfr": "manufacturer", "user": "user-submitted"}
 
 
 def authority(m: Motor, rank: int) -> int:

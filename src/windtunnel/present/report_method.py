@@ -153,13 +153,7 @@ def method_page(pages: Pages, a: Analysis, context: Context, exp=None, size: flo
     if measured:
         inputs.append("Masses given rather than computed: " + ", ".join(measured) + ".")
     if r.motor is not None:
-        m = r.motor.motor
-        src = f" from {Path(m.source.removeprefix('bundled:')).name}" if m.source else ""
-        if m.data_source:   # who measured the curve (thrustcurve.org: cert, mfr, user), for the officer who signs
-            src += f" ({m.data_source} curve)"
-        inputs.append(f"Motor {m.designation}{src}: total {mass_text(m.total_mass, r.mass_unit)}, propellant "
-                      f"{mass_text(m.propellant_mass, r.mass_unit)}, Ø{length_text(m.diameter, u)} × "
-                      f"{length_text(m.length, u)}.")
+        inputs.append(motor_line(r))
     if r.mesh is not None:
         info = getattr(r.mesh, "info", None)
         if isinstance(info, dict) and info:
@@ -188,6 +182,21 @@ def method_page(pages: Pages, a: Analysis, context: Context, exp=None, size: flo
     limits = NOT_COVERED[:3] + [flight] + NOT_COVERED[3:]
     pages.heading("What this analysis does not cover", keep=pages.bullets_height(limits, size))   # kept whole
     pages.bullets(limits, size)
+
+
+def motor_line(r) -> str:
+    """The motor flown, its file (a bundled one said so, as the sign-off names it) and whose curve it is."""
+    from .report_summary import _bundled
+    m, u = r.motor.motor, r.length_unit
+    bundled = m.source.startswith("bundled:") or (m.source and _bundled(m.source))
+    tags = ["bundled"] if bundled else []
+    if m.data_source:   # who measured the curve (thrustcurve.org: cert, mfr, user), for the officer who signs
+        from ..inputs.motor_catalogue import SOURCE_WORDS
+        tags.append(f"thrustcurve.org data source: {SOURCE_WORDS.get(m.data_source, m.data_source)}")
+    src = f" from {Path(m.source.removeprefix('bundled:')).name}" if m.source else ""
+    src += f" ({'; '.join(tags)})" if tags else ""
+    return (f"Motor {m.designation}{src}: total {mass_text(m.total_mass, r.mass_unit)}, propellant "
+            f"{mass_text(m.propellant_mass, r.mass_unit)}, Ø{length_text(m.diameter, u)} × {length_text(m.length, u)}.")
 
 
 def _tumbling_text(staged, unit: str) -> str:
