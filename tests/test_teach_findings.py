@@ -133,3 +133,27 @@ def test_the_method_page_says_whose_curve_it_is_plainly():
     assert "user curve" not in line
     assert "Estes_C6.rse (bundled; thrustcurve.org data source: user-submitted):" in line
 
+
+# --- 6. a roll a person can set -------------------------------------------------------------------------------------
+
+def test_where_roll_barely_moves_the_cla_a_settable_roll_is_named(run_cli, tmp_path):
+    """The tiny-fin example's search landed at a 3.9° roll (its body hides the small fins: 0° is 0.002 mm aft), and the
+    worksheet told the class to set "the fins at a 4° roll". Within SETTABLE_TOLERANCE of the best, 0° (or between
+    two fins) is taken; where roll matters (the four-fin cone: 45°, 13 mm ahead of 0°) the search's roll stays."""
+    from windtunnel.aero import lateral, lateral_chunk
+
+    tiny = windtunnel.load(EXAMPLES / "unstable.toml")
+    assert lateral.search_roll(tiny) == 0.0
+    area = lateral.shadow_centroids(tiny, np.array([lateral._furthest_forward_roll(tiny), 0.0]))[1]
+    assert 0 <= area[1] - area[0] <= lateral.SETTABLE_TOLERANCE
+    cone = windtunnel.load(EXAMPLES / "four_fin_cone.toml")
+    assert round(math.degrees(lateral.search_roll(cone))) == 45
+    together = lateral_chunk._lateral_areas([tiny, windtunnel.load(EXAMPLES / "unstable.toml")])   # a sweep's way
+    assert [a.roll_angle for a in together] == [0.0, 0.0]
+    out = tmp_path / "su.pdf"
+    code, _, err = run_cli("worksheet", EXAMPLES / "unstable.toml", "-o", out)
+    assert code == 0, err
+    import pypdfium2 as pdfium
+    text = " ".join(page.get_textpage().get_text_range() for page in pdfium.PdfDocument(str(out)))
+    assert "4° roll" not in text and "a 0° roll" in text
+

@@ -179,8 +179,39 @@ def shadow_strips(body, start: float, end: float) -> tuple[np.ndarray, np.ndarra
     return x, r, float(edges[1] - edges[0])
 
 
+SETTABLE_TOLERANCE = 1e-4   # m: a roll a person can set (0°, between two fins) is taken where its CLA is this near
+
+
 def search_roll(rocket: Rocket) -> float:
-    """The extra roll angle whose shadow has the furthest-forward centroid."""
+    """The extra roll angle whose shadow has the furthest-forward centroid, or a roll a person can set where its
+    centroid is within ``SETTABLE_TOLERANCE`` of that one (a small three-fin rocket whose body hides its fins: the
+    search's 4° moves it 0.002 mm; "fins at a 4° roll" is no instruction a class can follow): the first fin upright
+    (0°), else half the fin spacing (between two fins; a four-fin rocket's 45°)."""
+    return settable_roll(rocket, _furthest_forward_roll(rocket), lambda rolls: (
+        np.array([outline(rocket, r).centroid.x for r in rolls]) if rocket.tube_fins or rocket.pods
+        else shadow_centroids(rocket, rolls)[1]))
+
+
+def settable_candidates(rocket: Rocket) -> list[float]:
+    """The rolls a person can set, in the order preferred: the first fin upright, then between two fins."""
+    first = rocket.fins[0].count if rocket.fins else (rocket.tube_fins or rocket.pods)[0].count
+    return [0.0, math.pi / max(first, 1)]
+
+
+def settable_roll(rocket: Rocket, best: float, centroids) -> float:
+    """``search_roll``'s choice from the furthest-forward roll ``best``: 0°, else half the first set's fin spacing,
+    where ``centroids`` (of an array of rolls) puts the CLA within ``SETTABLE_TOLERANCE`` of best's."""
+    if best == 0.0 or not (rocket.fins or rocket.tube_fins or rocket.pods):
+        return best
+    candidates = settable_candidates(rocket)
+    found = centroids(np.array([best, *candidates]))
+    for roll, c in zip(candidates, found[1:]):
+        if c - found[0] <= SETTABLE_TOLERANCE:
+            return roll
+    return best
+
+
+def _furthest_forward_roll(rocket: Rocket) -> float:
     if rocket.tube_fins or rocket.pods:
         # Tubes and pods are not plates: search the exact outline over a whole period (pods need not be
         # mirror-symmetric in roll).

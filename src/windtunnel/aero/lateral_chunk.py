@@ -104,11 +104,26 @@ class _Group:
 def _lateral_areas(members) -> list:
     """``lateral_area`` of each of ``members`` (rockets alike), None where it is left to be worked out alone."""
     group = _Group(members)
-    rolls = _search(group, _Shadows(group))
+    shadows = _Shadows(group)
+    rolls = _settable(group, shadows, _search(group, shadows))
     moments = _moments(group, rolls)
     return [None if m is None else lateral.LateralArea(centroid=float(m[1]), area=float(m[0]), roll_angle=roll,
                                                         rocket=rocket)
             for rocket, roll, m in zip(members, rolls, moments)]
+
+
+def _settable(group: _Group, shadows: "_Shadows", found: list) -> list:
+    """``lateral.settable_roll`` of each rocket's roll ``found`` (None: not found), the centroids at every rocket's
+    candidates worked out together."""
+    rows = [i for i, roll in enumerate(found) if roll is not None and roll != 0.0]
+    if not rows:
+        return found
+    asked = {i: np.array([found[i], *lateral.settable_candidates(group.members[i])]) for i in rows}
+    values = dict(zip(rows, shadows.at(rows, [asked[i] for i in rows])))
+    out = list(found)
+    for i in rows:
+        out[i] = lateral.settable_roll(group.members[i], found[i], lambda at, i=i: values[i])
+    return out
 
 
 class _Shadows:
