@@ -192,8 +192,8 @@ def test_angles_are_signed_continuous_and_name_the_side(exp, tmp_path):
 def test_labels_follow_the_release_angle_and_free_flight(exp):
     low = animate.memo_tunnels(exp, math.radians(15))
     high = animate.memo_tunnels(exp, math.radians(90), free_flight=True)
-    assert "low-α CP (15°)" in low[1].label and len(low) == 3
-    assert "high-α CP (90°)" in high[1].label
+    assert "low-α CP (15°, Mach 0.3)" in low[1].label and len(low) == 3
+    assert "high-α CP (90°, Mach " in high[1].label
     assert high[3].pivot == exp.cg and "free flight" in high[3].label
     assert high[1].pivot == pytest.approx(exp.high_alpha.model_cp, abs=1e-9)
 

@@ -192,7 +192,8 @@ def test_angle_of_attack_page(alpha, unstable):
     for reading in exp.readings:                         # the table holds the experiment's own readings
         assert f"{reading.cp * 1000:.1f} mm" in text
     for g in exp.ranges:
-        assert f"{g.start * 1000:.1f} mm – {g.stop * 1000:.1f} mm" in text
+        assert (f"{g.start * 1000:.1f} mm – {g.stop * 1000:.1f} mm" if g.stop != g.start   # (one pivot: "… only")
+                else f"{g.start * 1000:.1f} mm only") in text
     # With a measured --cg the plots mark that CG, not the computed one.
     alpha_pages = [t for t, s in zip(unstable["texts"], sections(unstable["texts"])) if s == "Angle of attack"]
     assert "CG (launch) 230 mm" in alpha_pages[0]

@@ -162,5 +162,5 @@ def test_the_sign_off_names_every_setting_the_verdict_was_judged_by():
     assert _judged_by(run(rocket, design=EXAMPLES / "alpha.toml")) == ""   # analyze's defaults: nothing to say
     judged = _judged_by(run(rocket, design=EXAMPLES / "alpha.toml", max_margin=4.0, mach=0.5, flight_wind_text="4 m/s",
                             site_text="1190 m", temperature=30, rail_text="8 ft"))
-    assert judged.endswith("overstable above 4 cal, CP at Mach 0.5, 2438.4 mm rail, site 1190 m, 30 °C, "
+    assert judged.endswith("overstable above 4 cal, CP at Mach 0.5, 8 ft = 2438.4 mm rail, site 1190 m, 30 °C, "
                            "flown in 4.0 m/s of wind"), judged

@@ -157,3 +157,32 @@ def test_where_roll_barely_moves_the_cla_a_settable_roll_is_named(run_cli, tmp_p
     text = " ".join(page.get_textpage().get_text_range() for page in pdfium.PdfDocument(str(out)))
     assert "4° roll" not in text and "a 0° roll" in text
 
+
+# --- 7. smaller: the demo's Mach said, a pivot range of one, the rail as typed, the degree sign ----------------------
+
+def test_the_demo_says_the_mach_its_cp_pivot_is_at(run_cli, tmp_path):
+    """The demo's "(b) pivot at the low-α CP (15°)" was at 214.7 mm (the tunnel's Mach 0.03) where pivot and the report
+    say 215.0 mm (Mach 0.3): its label says the Mach now. And --from takes the degree sign ("'15°' is not a valid
+    number")."""
+    code, out, err = run_cli("demo", EXAMPLES / "alpha.toml", "--from", "15°", "--duration", "1", "--fps", "2",
+                             "-o", tmp_path / "d.gif")
+    assert code == 0, err
+    assert "(b) pivot at the low-α CP (15°, Mach 0.03)" in out
+
+
+def test_a_pivot_range_of_one_pivot_is_that_pivot(run_cli):
+    code, out, _ = run_cli("pivot", EXAMPLES / "alpha.toml")
+    assert code == 0
+    rows = [line for line in out.splitlines() if line.startswith("      ") and " mm " in line]
+    assert rows and not any(line.split()[0:2] == line.split()[2:4] for line in rows)
+    assert any(line.split()[2] == "only" for line in rows)   # the Alpha's 187.2 mm: "187.2 mm – 187.2 mm" before
+
+
+def test_the_rail_is_said_as_typed_with_its_si_value(run_cli):
+    from windtunnel.commands.analyze import run
+    from windtunnel.present.report_summary import _settings_words
+
+    code, out, _ = run_cli("analyze", EXAMPLES / "alpha.toml", "--rail", "3 ft")
+    assert code == 0 and "rail exit (3 ft = 0.914 m rail)" in out
+    a = run(windtunnel.load(EXAMPLES / "alpha.toml"), rail_text="3 ft")
+    assert "3 ft = 914.4 mm rail" in _settings_words(a)

@@ -162,7 +162,8 @@ def _comparison(limit: str) -> str | None:
 
 
 def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, launch_cg: float | None = None,
-           wind_flight=None, staged=None, vehicle=None, unflown: str | None = None, day=None, late_staging=None):
+           wind_flight=None, staged=None, vehicle=None, unflown: str | None = None, day=None, late_staging=None,
+           rail_text: str | None = None):
     """``analysis`` with the rail exit, the envelope there, the checks and ``ready`` (a new ``Analysis``).
 
     ``wind_flight``: a rigid-body flight in a given wind (flight/rigid.py); the margin at the largest angle
@@ -176,7 +177,8 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     ``day``: the launch as the user gave it (a ``flight.rail.Launch``: --wind or a design's [launch] wind, the
     launcher's tilt): the wind and the tilt are then checked against the safety code (launch_rules.py).
     ``late_staging``: (check name, why) of a staged design that stages only after its stack's apogee
-    (``staging.LateStaging``): a no-go, its staged flight not flown (its recovery, then, not assessed)."""
+    (``staging.LateStaging``): a no-go, its staged flight not flown (its recovery, then, not assessed).
+    ``rail_text``: the rail as typed (--rail "3 ft"), said with its SI value."""
     if late_staging is not None and not unflown:
         unflown = "it stages only after the stack's apogee"
     rocket = analysis.rocket
@@ -184,7 +186,7 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     extras = {**analysis.extras, "summary_lines": list(analysis.extras.get("summary_lines", []))}
     # A model missing a part or a mass (an airframe of no mass flies as its motor alone) would fly another rocket:
     # no flight of it says anything (Rocket.flies_whole).
-    rail = rail_exit_into(extras, rocket, rail_length, launch_cg, vehicle) if rocket.flies_whole else None
+    rail = rail_exit_into(extras, rocket, rail_length, launch_cg, vehicle, rail_text) if rocket.flies_whole else None
     env = analysis.envelope
     if env is not None:   # (one copy of it: with the rail exit, at its Mach, or with the wind limit alone)
         env = with_rail_exit(env, rail.cg, rail.speed, wind_limit, at_mach(env.model, rocket, rail.mach)) \

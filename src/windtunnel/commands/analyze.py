@@ -4,8 +4,8 @@ from __future__ import annotations
 import click
 
 from ..errors import InputError
-from .common import (Finite, balance_point, input_options, load_input, mach_option, ork_launch_notes, parse_speed,
-                     to_json)
+from .common import (Degrees, Finite, balance_point, input_options, load_input, mach_option, ork_launch_notes,
+                     parse_speed, to_json)
 from .fly import site_options
 
 
@@ -36,7 +36,7 @@ def add_flight_margins(result, rail: float, cg, design, atmosphere):
 @mach_option(0.3, "Mach number for the fin lift slope and CP (0–3; subsonic, transonic or supersonic).")
 @click.option("--cg", "cg_text", metavar="X", help='Measured balance point from the nose tip, e.g. "221 mm" '
               "(a bare number is in the design's length unit).")
-@click.option("--alpha", type=Finite(0.0, 90.0), metavar="DEG",
+@click.option("--alpha", type=Degrees(0.0, 90.0), metavar="DEG",
               help="Also give the CP and normal-force coefficient at this angle of attack.")
 @click.option("--min-margin", type=Finite(0.0, 10.0), default=1.0, show_default=True,
               help="The required margin, calibers: below it the verdict is marginal and the analysis no-go.")
@@ -178,7 +178,7 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_lim
     in_wind = wind_flight(rocket, day, cg) if not day.wind.calm and staged is None and flies else None
     try:
         return assess(result, rail_length=rail, wind_limit=wind, launch_cg=cg, wind_flight=in_wind, staged=staged,
-                      vehicle=vehicle, unflown=unflown, day=day, late_staging=late)
+                      vehicle=vehicle, unflown=unflown, day=day, late_staging=late, rail_text=rail_text)
     except ValueError as exc:     # the rail phase's fixed step diverged (flight.vehicle.DIVERGED)
         raise InputError(str(design or ""), "motor", str(exc)) from None
 

@@ -27,18 +27,30 @@ class Finite(click.FloatRange):
         return "" if self.min is None and self.max is None else super()._describe_range()
 
 
-class Seconds(Finite):
-    """A time, bare in seconds or with its unit ("5", "5 s", "5 sec", "5000 ms"), in seconds, as the other options
-    take their units; an unknown unit ("5 h") refused in one line rather than read as seconds."""
-    name = "seconds"
+class _WithUnit(Finite):
+    """A ``Finite`` bare in ``unit`` or with its unit of ``kind`` as ``units.parse`` reads one, in ``unit``; an
+    unknown unit refused in one line rather than read as ``unit``."""
+    kind, unit = "", ""
 
     def convert(self, value, param, ctx):
         if isinstance(value, str):
             try:
-                value = units.parse(value, "time", "s")
+                value = units.parse(value, self.kind, self.unit)
             except units.UnitError as exc:
                 self.fail(str(exc), param, ctx)
         return super().convert(value, param, ctx)
+
+
+class Seconds(_WithUnit):
+    """A time, bare in seconds or with its unit ("5", "5 s", "5 sec", "5000 ms"), in seconds, as the other options
+    take their units; an unknown unit ("5 h") refused in one line rather than read as seconds."""
+    name, kind, unit = "seconds", "time", "s"
+
+
+class Degrees(_WithUnit):
+    """An angle in degrees, bare or with its unit ("15", "15°", "15 deg"): `demo --from 15°` was refused as "not a
+    valid number"."""
+    name, kind, unit = "degrees", "angle", "deg"
 
 
 class MeshUnit(click.Choice):

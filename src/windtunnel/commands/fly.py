@@ -10,7 +10,7 @@ from click.core import ParameterSource
 
 from .. import limits, units
 from ..errors import InputError, printable
-from .common import (Finite, Seconds, as_it_is, check_outputs, check_plot_format, input_files, input_options,
+from .common import (Degrees, Seconds, as_it_is, check_outputs, check_plot_format, input_files, input_options,
                      load_input, needs_a_body, parse_length, parse_speed, refused, resolve_design,
                      stage_drag_coefficients, to_json, balance_point)
 
@@ -273,7 +273,7 @@ def plugged_motor(path: Path, rocket, spec: str | None = None, stage: int | None
 @click.option("--rail", "rail_text", metavar="LENGTH",
               help='Launch rail or rod length [default: 1 m], e.g. "36 in" (a bare number is in the design\'s '
                    'length unit).')
-@click.option("--angle", type=Finite(0, 60), help="Rail angle from the vertical, degrees [default: 0].")
+@click.option("--angle", type=Degrees(0, 60), help="Rail angle from the vertical, degrees [default: 0].")
 @click.option("--wind", "wind_text", metavar="SPEED",
               help='Mean wind at the reference height, e.g. "5 m/s", "12 mph", "10 kn" (a bare number is m/s; above '
                    '20 mph it needs its unit) [default: still air].')

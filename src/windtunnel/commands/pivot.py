@@ -8,7 +8,7 @@ import click
 
 from .. import limits
 from . import analyze as analyze_command
-from .common import (Finite, as_it_is, balance_point, check_outputs, input_files, input_options, load_input,
+from .common import (Degrees, Finite, as_it_is, balance_point, check_outputs, input_files, input_options, load_input,
                      mach_option, needs_a_body, to_json)
 
 
@@ -36,7 +36,7 @@ def parse_alpha_range(text: str):
 
 def coefficient_options(f):
     """--cdc, --eta, --fin-cn90, --roll: the high-α model's coefficients (aero/alpha.py)."""
-    f = click.option("--roll", type=Finite(), metavar="DEG",
+    f = click.option("--roll", type=Degrees(), metavar="DEG",
                      help="Fin roll angle for the high-α terms [default: the centre-of-lateral-area roll].")(f)
     f = click.option("--fin-cn90", type=Finite(*limits.RANGES["fin_cn90"].bounds), default=1.2, show_default=True,
                      help="Flat-plate normal-force coefficient of the fins at 90° (Hoerner).")(f)
@@ -101,7 +101,8 @@ def table(exp, env=None) -> str:
              *([f"  on a real pin: {turn} (the high-α CP changes with roll)"] if turn else []),
              "", f"  {'pivot from':>12}{'to':>12}   behaviour"]
     for g in exp.ranges:
-        lines.append(f"  {f(g.start):>12}{f(g.stop):>12}   {g.behaviour}")
+        # a range of one pivot is that pivot: "187.2 mm  only", not "187.2 mm – 187.2 mm"
+        lines.append(f"  {f(g.start):>12}{f(g.stop) if g.stop != g.start else 'only':>12}   {g.behaviour}")
     lines += ["", "  emulated readings (the pivot at which the model no longer tends to return):"]
     for rd in exp.readings:
         deg = math.degrees(rd.displacement)

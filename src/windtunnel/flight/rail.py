@@ -271,9 +271,18 @@ def add_rail_exit(analysis, rail_length: float = 1.0, launch_cg: float | None = 
     return rail_exit_into(analysis.extras, analysis.rocket, rail_length, launch_cg, vehicle)
 
 
+def rail_words(rail_length: float, typed: str | None = None) -> str:
+    """The rail as said beside its rail exit: "0.914 m", or as typed with its SI value, "3 ft = 0.914 m" (a
+    --rail "3 ft" showed as 0.914 m here and 914.4 mm on the sign-off, "3 ft" nowhere)."""
+    si = f"{rail_length:.3g} m"
+    typed = (typed or "").strip()
+    return f"{typed} = {si}" if typed and typed.replace(" ", "") != si.replace(" ", "") else si
+
+
 def rail_exit_into(extras: dict, rocket: Rocket, rail_length: float = 1.0, launch_cg: float | None = None,
-                   vehicle: Vehicle | None = None) -> RailExit | None:
-    """``add_rail_exit`` into an analysis's ``extras`` (``checks.assess`` makes the analysis it goes in after)."""
+                   vehicle: Vehicle | None = None, rail_text: str | None = None) -> RailExit | None:
+    """``add_rail_exit`` into an analysis's ``extras`` (``checks.assess`` makes the analysis it goes in after);
+    ``rail_text``: the rail as the user typed it (--rail), said with its SI value."""
     if rocket.motor is None:
         return None
     launch = launch_in(rail_length, vehicle)
@@ -282,15 +291,17 @@ def rail_exit_into(extras: dict, rocket: Rocket, rail_length: float = 1.0, launc
     lines = extras.setdefault("summary_lines", [])
     if state is None:
         extras["rail_exit"] = None
-        lines.append(f"rail exit ({rail_length:.3g} m rail): the rocket never leaves it (thrust below weight)")
+        lines.append(f"rail exit ({rail_words(rail_length, rail_text)} rail): the rocket never leaves it (thrust below "
+                     "weight)")
         return None
-    extras["rail_exit"] = {"rail_length": rail_length, **state.to_dict()}
+    extras["rail_exit"] = {"rail_length": rail_length, **({"rail_text": rail_text} if rail_text else {}),
+                           **state.to_dict()}
     from ..sided import sided
     from ..stability import margin_text
     margin = "" if rocket.incomplete else f", margin {margin_text(state.margin_calibers)} cal"   # none unassessed
     short = rail_short(rocket, rail_length)
     speed = sided(state.speed, RAIL_SPEED_GUIDELINE, 1, "at_least")   # (14.998 is no "15.0" beside "≥ 15")
-    lines.append(f"rail exit ({rail_length:.3g} m rail): {speed} m/s at {state.time:.2f} s{margin}"
+    lines.append(f"rail exit ({rail_words(rail_length, rail_text)} rail): {speed} m/s at {state.time:.2f} s{margin}"
                  + (f"; {short}" if short else ""))
     return state
 

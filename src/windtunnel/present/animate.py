@@ -83,7 +83,9 @@ def memo_tunnels(exp, displacement: float, free_flight: bool = False) -> tuple[T
     deg = math.degrees(displacement)
     which = "low-α CP" if deg < 45 else "high-α CP"     # the memo's readings: about 15° and about 90°
     tunnels = (Tunnel(ahead, "(a) pivot ahead of both CPs"),
-               Tunnel(at, f"(b) pivot at the {which} ({deg:g}°)"),
+               # its Mach said: the tunnel's (demo --mach, 0.03 by default) moves the CP from pivot's and the
+               # report's, at the flight's Mach 0.3 (the Alpha's 214.7 mm against 215.0 mm)
+               Tunnel(at, f"(b) pivot at the {which} ({deg:g}°, Mach {exp.model.mach:g})"),
                Tunnel(behind, "(c) pivot behind both CPs"))
     if free_flight and not exp.rocket.mass_only:
         tunnels += (Tunnel(exp.cg, "(d) pivot at the CG: free flight"),)

@@ -111,7 +111,8 @@ def _alpha_page(pages: Pages, a: Analysis, legend_below: bool, exp=None):
                color=GREY, after=1.5)
 
     pages.heading("Pivot positions and what the model does")
-    rows = [[f"{length_text(g.start, u)} – {length_text(g.stop, u)}", g.behaviour] for g in exp.ranges]
+    rows = [[length_text(g.start, u) + (f" – {length_text(g.stop, u)}" if g.stop != g.start else " only"), g.behaviour]
+            for g in exp.ranges]   # (a range of one pivot is that pivot)
     pages.table([Column("pivot from the nose tip", w * 0.30), Column("released from a displacement", w * 0.70)],
                 rows, size=8)
     m = exp.model

@@ -159,7 +159,9 @@ def _settings_words(a: Analysis) -> list[str]:
         said.append(f"{a.envelope.wind_limit:.2g} m/s wind limit")
     rail = a.extras.get("rail_exit")
     if isinstance(rail, dict) and rail.get("rail_length") not in (None, Launch().rail_length):
-        said.append(f"{length_text(rail['rail_length'], u)} rail")
+        typed = rail.get("rail_text")   # as typed, with its value in the file's unit: "3 ft = 914.4 mm rail"
+        said.append(f"{typed} = {length_text(rail['rail_length'], u)} rail" if typed else
+                    f"{length_text(rail['rail_length'], u)} rail")
     site = a.extras.get("site")
     if not standard_day(site):
         said.append(site_words(site))
