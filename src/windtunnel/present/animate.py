@@ -83,7 +83,9 @@ def memo_tunnels(exp, displacement: float, free_flight: bool = False) -> tuple[T
     deg = math.degrees(displacement)
     which = "low-α CP" if deg < 45 else "high-α CP"     # the memo's readings: about 15° and about 90°
     tunnels = (Tunnel(ahead, "(a) pivot ahead of both CPs"),
-               Tunnel(at, f"(b) pivot at the {which} ({deg:g}°)"),
+               # its Mach said: the tunnel's (demo --mach, 0.03 by default) moves the CP from pivot's and the
+               # report's, at the flight's Mach 0.3 (the Alpha's 214.7 mm against 215.0 mm)
+               Tunnel(at, f"(b) pivot at the {which} ({deg:g}°, Mach {exp.model.mach:g})"),
                Tunnel(behind, "(c) pivot behind both CPs"))
     if free_flight and not exp.rocket.mass_only:
         tunnels += (Tunnel(exp.cg, "(d) pivot at the CG: free flight"),)
@@ -176,7 +178,7 @@ def render(exp, tunnels, path, displacement: float = math.radians(15), speed: fl
     tunnels = tuple(tunnels)
     pivots = np.array([t.pivot for t in tunnels])
     motion = simulate(exp.model, pivots, displacement, speed, exp.inertia, exp.mass, exp.cg, duration, fps)
-    theta = np.unwrap(motion.theta, axis=0)      # the turning angle, continuous through ±180°
+    theta = motion.theta      # the turning angle, unwrapped on the solver's steps (continuous through ±180°)
     start_deg = math.degrees(displacement)
     settled = tuple(bool(v) for v in settled_in(theta, motion.final_theta, fps) & ~motion.either_side)
     outcomes = tuple(outcome_text(o, start_deg, float(a), done, bool(e))

@@ -115,8 +115,18 @@ def _judged_by(a: Analysis) -> str:
     --wind-limit "2 m/s" and without (GO and NO-GO) named the same files only."""
     r = a.rocket
     mounts = (*((r.motor,) if r.motor is not None else ()), *r.unlit_motors, *r.pod_motors)
-    said = [_bundled_words(m) for m in mounts if m.motor.source.startswith("bundled:")] + _settings_words(a)
+    said = ([_bundled_words(m) for m in mounts if m.motor.source.startswith("bundled:")]
+            + ([f"mesh build: {build_line(a)}"] if build_line(a) else []) + _settings_words(a))
     return "; " + ", ".join(said) if said else ""
+
+
+def build_line(a: Analysis) -> str:
+    """How a mesh's mass was had, as given (its material, walls and infill, or --mass): "" for a design, whose parts
+    say their own, or a mesh whose build is only assumed (the report says so wherever its mass is used, "(assumed:
+    as solid PLA)"). Page 1 and the sign-off name it: the build alone flips a verdict (a mesh solid PLA overstable,
+    printed with 5 % infill stable). A --cg given is in the sign-off's CG row."""
+    r = a.rocket
+    return r.mesh.build if r.mesh is not None and r.mesh.build and not r.mass_assumed else ""
 
 
 def _bundled_words(mount) -> str:
@@ -149,7 +159,9 @@ def _settings_words(a: Analysis) -> list[str]:
         said.append(f"{a.envelope.wind_limit:.2g} m/s wind limit")
     rail = a.extras.get("rail_exit")
     if isinstance(rail, dict) and rail.get("rail_length") not in (None, Launch().rail_length):
-        said.append(f"{length_text(rail['rail_length'], u)} rail")
+        typed = rail.get("rail_text")   # as typed, with its value in the file's unit: "3 ft = 914.4 mm rail"
+        said.append(f"{typed} = {length_text(rail['rail_length'], u)} rail" if typed else
+                    f"{length_text(rail['rail_length'], u)} rail")
     site = a.extras.get("site")
     if not standard_day(site):
         said.append(site_words(site))
@@ -187,7 +199,7 @@ def side_view_block(pages: Pages, a: Analysis, height: float = 80.0) -> None:
     """The side view to a true scale on paper, its legend and its caption, ``height`` mm at most."""
     r = a.rocket
     ax = pages.axes(height)
-    shape = drawing.side_outline(r, 0.0, fallback=a.lateral.outline)
+    shape = drawing.lateral_outline(r, a.lateral)
     scale = drawing.side_view(ax, r, stations(a), unit=r.length_unit, outline=shape,
                               ruler_from=None if r.incomplete else a.launch.cg,
                               margin_calibers=a.launch_margin.calibers, shrink=True)
@@ -199,12 +211,14 @@ def side_view_block(pages: Pages, a: Analysis, height: float = 80.0) -> None:
 def _caption(pages: Pages, a: Analysis, scale: float) -> str:
     r = a.rocket
     finned = r.fins or r.tube_fins or any(p.fins for p in r.pods)
+    deg = math.degrees(a.lateral.roll_angle) if turns_with_roll(r) else 0.0
     roll_note = ("the mesh's own outline" if r.mesh is not None else
-                 "side view with the first fin upright" if finned else "side view")
+                 "side view, the first fin upright" if finned and round(deg) == 0 else
+                 f"side view at a fin roll of {deg:.0f}° from the first fin upright" if finned else "side view")
     drawn = f"Drawn at 1:{scale:g} on {paper_name(pages)} printed at 100 % ({roll_note})."
     if not any(s.kind == "cla" for s in stations(a)):   # none marked (a part alone): no CLA to explain
         return drawn
-    roll = (f", taken at the roll angle that puts it furthest forward ({math.degrees(a.lateral.roll_angle):.0f}°)"
+    roll = (f", of this outline: the roll angle that puts it furthest forward ({deg:.0f}°)"
             if turns_with_roll(r) else "")
     return f"{drawn} CLA: centre of lateral area (the memo's cardboard cutout){roll}."
 
@@ -343,6 +357,8 @@ def _flight_facts(a: Analysis) -> list[str]:
     out = [f"Rocket: {length_text(r.length, u)} long, Ø {length_text(r.reference_diameter, u)}"
            + "".join(f", {p}" for p in parts) + f"; CP at Mach {a.mach:g}; CLA (centre of lateral area) "
            f"{length_text(a.lateral.centroid, u) if r.cp_assessed else NOT_ASSESSED}."]
+    if build_line(a):   # (the sign-off names it too)
+        out.append(f"Mesh build: {build_line(a)}.")
     if r.motor is None:
         if r.motors_missing:
             return out + [f"Motor: {r.no_motor_words}."]
