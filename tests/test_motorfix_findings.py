@@ -48,8 +48,8 @@ def test_an_rse_with_no_delays_lists_none_and_is_not_plugged(run_cli, tmp_path, 
     delays where it has some, else "none listed" and the charge not judged."""
     code, out, err = run_cli("fly", EXAMPLES / "big_vonkarman.toml", "--motor", "AeroTech_I225.rse")
     assert code == 0 and "delays 6, 10, 14 s)" in out.splitlines()[1] and "nothing deployed" not in out, out
-    assert "its delays are the bundled AeroTech I225FJ's (38 mm; windtunnel motors I225FJ lists them): its file " \
-           "lists no delays" in out
+    assert "its delays are the bundled AeroTech I225FJ's (38 mm; windtunnel motors I225FJ lists them), as " \
+           "AeroTech_I225.rse lists no delays" in out
     rows = run_cli("motors", "K1750")[1].splitlines()
     assert [r.split("  ")[-1].strip() for r in rows[2:4]] == ["none listed", "none listed"], rows
     engine = (f'<engine-database><engine-list><engine code="E42X" mfg="Aerotech" dia="24." len="70." initWt="60." '

@@ -81,8 +81,8 @@ def test_a_motor_file_s_placeholder_0_takes_the_catalogue_s_delays_by_one_rule(r
     silently, the 0 kept): both files now read as the catalogue reads them, and the listing says whose they are."""
     code, out, _ = run_cli("motors", "AeroTech_H55.eng")
     assert code == 0 and _delays_column(out) == ["6, 10, 14 s"]
-    assert ("delays of the H55W: the bundled AeroTech H55W's (29 mm; windtunnel motors H55W lists them): its file "
-            "lists 0, RASP's placeholder where none is listed") in out
+    assert ("delays of the H55W: the bundled AeroTech H55W's (29 mm; windtunnel motors H55W lists them), as "
+            "AeroTech_H55.eng lists 0, RASP's placeholder where none is listed") in out
     assert _delays_column(run_cli("motors", "H55W")[1]) == ["6, 10, 14 s", "6, 10, 14 s"]
     assert _delays_column(run_cli("motors", "AeroTech_H210.eng")[1]) == ["10 s or P"]
     assert _delays_column(run_cli("motors", "H210R")[1]) == ["10 s or P"]

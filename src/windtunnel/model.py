@@ -376,10 +376,13 @@ class Motor:
     # what reading the motor assumed of it, in a sentence said as a warning ("J350W-P" of a motor whose case no file
     # gives: flown as a plugged reload); ""
     assumed: str = field(default="", compare=False)
-    # whose its delays are when not its own file's ("the bundled AeroTech H55W's (…): its file lists 0, RASP's
-    # placeholder …"): a motor file's lone placeholder "0" (inputs/delays.placeholder) given the catalogue's delays
-    # of that motor; "" for a file's own delays
+    # whose its delays are when not its own file's ("the bundled AeroTech H55W's (…), as AeroTech_H55.eng lists 0,
+    # RASP's placeholder …"): a motor file's lone placeholder "0" (inputs/delays.placeholder) given the catalogue's
+    # delays of that motor; "" for a file's own delays
     delays_from: str = field(default="", compare=False)
+    # the delays ``delays_from`` speaks of, kept where the delays flown are narrowed to the one given (a "P" asked
+    # for: ``delays`` then ("P",), which are not the motor's listed ones); () where ``delays_from`` is ""
+    delays_listed: tuple[str, ...] = field(default=(), compare=False)
     # True: its file states no delays at all (a RockSim engine with no ``delays``, or ``delays=""``), read as none
     # listed (inputs/delays.NONE_LISTED, RASP's placeholder "0"), never plugged; what a sentence about it says
     delays_unstated: bool = field(default=False, compare=False)

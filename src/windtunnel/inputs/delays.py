@@ -136,5 +136,13 @@ def delays_text(delays) -> str:
 
 def delays_origin(motor) -> str:
     """" Its delays (6, 10, 14 s) are the bundled AeroTech H55W's (…)." where they are not its file's
-    (``Motor.delays_from``), else "": a delay judged against them says whose they are."""
-    return f" Its delays ({delays_text(motor.delays)}) are {motor.delays_from}." if motor.delays_from else ""
+    (``Motor.delays_from``), else "": a delay judged against them says whose they are. Where the delays flown
+    are the one given ("P" of a motor listed with 6, 10, 14 s: ``Motor.delays_listed``), that choice is said as
+    the user's, apart from the motor's listed delays."""
+    if not motor.delays_from:
+        return ""
+    listed = motor.delays_listed or motor.delays
+    if tuple(motor.delays) == tuple(listed):
+        return f" Its delays ({delays_text(listed)}) are {motor.delays_from}."
+    return (f" The delay given is {delays_text(motor.delays)}; the {motor.designation}'s listed delays "
+            f"({delays_text(listed)}) are {motor.delays_from}.")

@@ -559,8 +559,8 @@ def with_product_delays(motor: Motor) -> Motor:
         return motor
     base = split_designation(motor.designation)[0]
     said = (f"the bundled {same[0].manufacturer} {base}'s ({motor.diameter * 1000:.0f} mm; windtunnel motors {base} "
-            f"lists them): its file {none_listed_why(motor)}")
-    return replace(motor, delays=delays, delays_from=said)
+            f"lists them), as {Path(_file_name(motor)).name} {none_listed_why(motor)}")
+    return replace(motor, delays=delays, delays_from=said, delays_listed=delays)
 
 
 def _with_lettered_case(motor: Motor) -> Motor:
@@ -674,18 +674,19 @@ def _with_product_delays(candidates: list[Motor]) -> list[Motor]:
     out = []
     for m in candidates:
         group = groups[product(m)]
-        delays, said = m.delays, m.delays_from
+        delays, said, listed = m.delays, m.delays_from, m.delays_listed
         if unlisted(m):
             delays = merged((f.delays, f.designation) for f in group)
             lenders = [f for f in group if f.delays != m.delays and not unlisted(f)]
             if lenders:
                 said = (f"the bundled {m.manufacturer} {split_designation(m.designation)[0]}'s of "
                         + " and ".join(f"{f.length * 1000:.0f} mm ({_file_name(f)})" for f in lenders)
-                        + f": its file {none_listed_why(m)}")
+                        + f", as {_file_name(m)} {none_listed_why(m)}")
+                listed = delays
         cases = {f.case for f in group} - {""}   # (the case too: an .rse says it, an .eng not)
         case = next(iter(cases)) if len(cases) == 1 else m.case
         out.append(m if (delays, case) == (m.delays, m.case) else
-                   replace(m, delays=delays, case=case, delays_from=said))
+                   replace(m, delays=delays, case=case, delays_from=said, delays_listed=listed))
     return out
 
 

@@ -1,0 +1,56 @@
+"""Findings of the motors fixer's round (tests/test_fixmotors_findings.py): the delay-source sentence, ..."""
+from __future__ import annotations
+
+import json
+
+J350_P = """
+name = "J350 single"
+units = { length = "mm", mass = "g" }
+[[component]]
+kind = "nose"
+shape = "vonkarman"
+length = 300
+diameter = 57.5
+thickness = 2
+material = "fibreglass"
+[[component]]
+kind = "body"
+length = 900
+diameter = 57.5
+thickness = 1.7
+material = "fibreglass"
+[[fins]]
+count = 3
+root_chord = 140
+tip_chord = 50
+span = 65
+sweep = 80
+thickness = 3
+material = "fibreglass"
+[motor]
+designation = "J350W"
+manufacturer = "AeroTech"
+mount_diameter = 38
+delay = "P"
+[recovery]
+kind = "parachute"
+deploy = "apogee"
+diameter = 1000
+cd = 0.8
+"""
+
+
+def test_the_delay_source_names_the_file_flown_and_tells_the_delay_given_from_the_listed(run_cli, write_design):
+    """The J350W flown is AeroTech_J350_1.eng (its header's delays "0"); the .rse of 340 mm lists 6, 10, 14 s.
+    The sentence said "Its delays (P (plugged)) are the bundled AeroTech J350W's of 340 mm (AeroTech_J350.rse): its
+    file lists 0": the P given called the motor's delays, and "its file" read as the .rse, which lists 6-10-14."""
+    code, out, err = run_cli("analyze", write_design(J350_P), "--json")
+    assert code in (0, 1), err
+    message = {c["name"]: c for c in json.loads(out)["checks"]}["ejection_delay"]["message"]
+    assert ("The delay given is P (plugged); the J350W's listed delays (6, 10, 14 s) are the bundled AeroTech "
+            "J350W's of 340 mm (AeroTech_J350.rse), as AeroTech_J350_1.eng lists 0, RASP's placeholder where none "
+            "is listed.") in message, message
+    assert "Its delays (P" not in message
+    code, out, _ = run_cli("motors", "K1100")
+    assert code == 0 and ("delays of the K1100T: the bundled AeroTech K1100T's of 410 mm (AeroTech_K1100.rse), as "
+                          "AeroTech_K1100.eng lists 0, RASP's placeholder where none is listed") in out, out
