@@ -54,3 +54,26 @@ def test_the_delay_source_names_the_file_flown_and_tells_the_delay_given_from_th
     code, out, _ = run_cli("motors", "K1100")
     assert code == 0 and ("delays of the K1100T: the bundled AeroTech K1100T's of 410 mm (AeroTech_K1100.rse), as "
                           "AeroTech_K1100.eng lists 0, RASP's placeholder where none is listed") in out, out
+
+
+def _staging_2(run_cli, path) -> dict:
+    code, out, err = run_cli("analyze", path, "--json")
+    assert code in (0, 1), err
+    return {c["name"]: c for c in json.loads(out)["checks"]}["staging_2"]
+
+
+def test_a_booster_s_0_s_charge_firing_before_a_timer_is_said_on_staging(run_cli, write_design):
+    """A C6-0 booster under a sustainer lit by a timer 1.5 s after burnout: the stack flew joined to 3.36 s and
+    staging_2 passed at 45.8 m/s, silent that the booster's charge fires at burnout (1.86 s) straight into the
+    sustainer's nozzle, which lights it there at 86 m/s. Lit by the timer at the burnout itself, nothing is said."""
+    from conftest import EXAMPLES
+    text = (EXAMPLES / "two_stage.toml").read_text()
+    timed = text.replace('[[stage]]\n', '[[stage]]\nignition = "burnout"\nignition_delay = "1500 ms"\n', 1)
+    assert timed != text
+    check = _staging_2(run_cli, write_design(timed))
+    assert check["status"] == "warn", check
+    assert ("the C6 below it has a 0 s delay, and its charge fires at 1.86 s (86.2 m/s, 96 m up), 1.50 s before "
+            "the timer, straight into the sustainer's nozzle with the stages still joined") in check["message"]
+    at_burnout = text.replace('[[stage]]\n', '[[stage]]\nignition = "burnout"\n', 1)
+    check = _staging_2(run_cli, write_design(at_burnout, "at_burnout.toml"))
+    assert "before the timer" not in check["message"], check

@@ -47,7 +47,7 @@ from .flight.atmosphere import G0
 from .flight.ejection import (best_said, booster_passed_over, delay_offered, first_delay, first_event,
                               main_never_opens, main_set_above, numeric_delays, plugged_charge, plugged_fix,
                               unfired_main, untimed_charge, untimed_sentence)
-from .flight.lighting import lighting
+from .flight.lighting import early_charge, lighting
 from .flight.opening import FILL_DIAMETERS, opening
 from .flight.recovery import device_cds, recovery_cds
 from .flight.rail import RAIL_SPEED_GUIDELINE, air_of, launch_in, rail_exit_into
@@ -1054,6 +1054,14 @@ def upper_ignitions(staged, wind=None) -> list[Check]:
                  f"{tilt:.0f}° from the vertical")
         delay = (f"; the {p.motor} below it has a {p.delay:g} s delay: a booster's motor has none (a -0 motor), and "
                  "lights it at burnout" if p.delay and p.lit_by_charge else "")   # (a timer's light is its own)
+        early = early_charge(staged, k, lit.time, wind)   # a charge below that fires first, into its nozzle
+        if early is not None:
+            delay += (f"; the {p.motor} below it has a {p.delay:g} s delay, and its charge fires at "
+                      f"{early.time:.2f} s ({early.speed:.1f} m/s, {early.altitude:.0f} m up), "
+                      f"{lit.time - early.time:.2f} s before the timer, straight into the "
+                      f"{upper or 'upper stage'}'s nozzle with the stages still joined: that lights it there, as "
+                      "direct staging does, and may blow the stages apart (flown here lit by the timer); a "
+                      "timer-lit stage needs a plugged motor below it, or ignition = \"ejection\"")
         name, limit = f"staging_{n - k}", f"≥ {RAIL_SPEED_GUIDELINE:g} m/s"
         if lit.landed is not None:
             out.append(Check(name, "fail", "on the ground", "in flight", None, None, "",

@@ -48,3 +48,22 @@ def lighting(staged, k: int, wind) -> Lit:
         i = int(np.argmax(np.where(t <= t_light, rows[0], -np.inf)))
         peak = (float(t[i]), float(rows[0][i]))
     return Lit(speed, z, math.degrees(math.acos(min(1.0, az / max(1e-9, speed)))), lit_at, peak=peak)
+
+
+def early_charge(staged, k: int, t_light: float, wind) -> Lit | None:
+    """Where phase ``k``'s motor's ejection charge fires when it fires before a timer lights the stage above
+    (``ignition = "burnout"`` and its delay) while the stages are still joined: straight into the upper motor's
+    nozzle, which is how direct staging lights it (a booster's -0 charge at its burnout), so it lights there, not at
+    the timer, and may blow the stages apart; None where the stage is lit by that charge, the motor has none
+    (plugged, or no delay chosen), or it fires after the separation or with the timer."""
+    p = staged.phases[k]
+    if p.lit_by_charge or p.delay is None or p.burnout is None or p.track is None or not len(p.track.t):
+        return None
+    t_charge = p.burnout.time + p.delay
+    if t_charge > p.separation.time + 1e-6 or t_charge > t_light - 0.01:   # (one sample's width: with the timer)
+        return None
+    track = p.track
+    z, vx, vy, vz = (float(np.interp(t_charge, track.t, r)) for r in (track.z, track.vx, track.vy, track.vz))
+    wx, wy, wz = wind.mean(z) if wind is not None else (0.0, 0.0, 0.0)
+    speed = math.sqrt((vx - wx) ** 2 + (vy - wy) ** 2 + (vz - wz) ** 2)
+    return Lit(speed, z, math.degrees(math.acos(min(1.0, (vz - wz) / max(1e-9, speed)))), t_charge)
