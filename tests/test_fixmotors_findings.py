@@ -77,3 +77,23 @@ def test_a_booster_s_0_s_charge_firing_before_a_timer_is_said_on_staging(run_cli
     at_burnout = text.replace('[[stage]]\n', '[[stage]]\nignition = "burnout"\n', 1)
     check = _staging_2(run_cli, write_design(at_burnout, "at_burnout.toml"))
     assert "before the timer" not in check["message"], check
+
+
+def test_a_design_with_no_lug_or_rail_button_says_the_rail_guides_it_its_full_length(run_cli, write_design):
+    """nolug.ork (the simple rocket, its lug deleted) gave "rail exit (1 m rail): 17.4 m/s" and a passing
+    rail_exit_speed, silent that nothing in the design rides a rail: the rail's full length is then taken as
+    guidance (vehicle.rail_travel's rule; from the aft guide where there is one). Said now in the summary line, the
+    check and fly's rail exit; a design with its lug says nothing of it."""
+    from conftest import EXAMPLES
+    text = (EXAMPLES / "alpha.toml").read_text()
+    bare = text[:text.index("[[lug]]")]
+    said = "no launch lug or rail button in the design: taken as guided the rail's full 1 m"
+    code, out, err = run_cli("analyze", write_design(bare))
+    assert code in (0, 1), err
+    line = next(li for li in out.splitlines() if li.strip().startswith("rail exit (1 m rail):"))
+    assert line.endswith(f"; {said}"), line
+    assert "It leaves the 1 m rail at " in out and f"m/s ({said})." in out, out
+    code, out, err = run_cli("fly", write_design(bare))
+    assert code == 0 and f"no guide          {said}" in out, out
+    code, out, _ = run_cli("analyze", EXAMPLES / "alpha.toml")
+    assert "no launch lug or rail button" not in out

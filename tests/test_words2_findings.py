@@ -66,7 +66,8 @@ def test_a_bare_mass_far_heavier_than_the_rest_names_the_mass_unit_first(write_d
                                       f"its motor); {OUNCES}")
     assert checks["rail_exit_speed"].message == (f"{UNSAID}; {OUNCES} As read, it leaves the 1 m rail at 4.1 m/s, "
                                                  "below the 15 m/s guideline: use a longer rail or a motor with more "
-                                                 "thrust.")
+                                                 "thrust (no launch lug or rail button in the design: taken as guided "
+                                                 "the rail's full 1 m).")
     assert checks["thrust_to_weight"].message.startswith(f"{UNSAID}; {OUNCES} As read, thrust-to-weight 1.8 ")
     assert checks["departure"].status == "fail"
     assert headline(a).startswith(f"{UNSAID}; {OUNCES} As read, leaving the rail at 4.1 m/s")

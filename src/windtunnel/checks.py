@@ -52,7 +52,7 @@ from .flight.opening import FILL_DIAMETERS, opening
 from .flight.recovery import device_cds, recovery_cds
 from .flight.rail import RAIL_SPEED_GUIDELINE, air_of, launch_in, rail_exit_into
 from .flight.results import DEPLOYMENT_SPEED_WARNING, through_air
-from .flight.vehicle import rail_short
+from .flight.vehicle import rail_short, rail_unguided
 from .inputs.delays import PLUGGED, delays_origin, delays_text
 from .limits import SAFETY_CODE_WIND
 from .lumped import design_of
@@ -950,11 +950,11 @@ def _motor(a, rail, rail_length: float) -> list[Check]:
                          rail.speed, RAIL_SPEED_GUIDELINE, "m/s",
                          _unit_first(f"It leaves the {rail_length:.3g} m rail at {speed()} m/s, below the "
                                      f"{RAIL_SPEED_GUIDELINE:g} m/s guideline: use a longer rail or a motor with more "
-                                     "thrust.", hint)))
+                                     f"thrust{_unguided(rocket, rail_length)}.", hint)))
     else:
         out.append(Check.said("rail_exit_speed", "pass", rail.speed, RAIL_SPEED_GUIDELINE, "m/s", lambda: (
             f"{speed()} m/s", f"≥ {RAIL_SPEED_GUIDELINE:g} m/s",
-            f"It leaves the {rail_length:.3g} m rail at {speed()} m/s.")))
+            f"It leaves the {rail_length:.3g} m rail at {speed()} m/s{_unguided(rocket, rail_length)}.")))
     status = "fail" if ratio <= 1 else "warn" if ratio < THRUST_TO_WEIGHT_WARN else "pass"
     hint = outweighing_slip(rocket, lambda shed: lighter(shed)[1] >= THRUST_TO_WEIGHT_WARN) \
         if status != "pass" and rail is not None else None
@@ -972,6 +972,13 @@ def _thrust_to_weight_words(ratio: float, status: str, motor, hint: str | None) 
     return shown, f"≥ {THRUST_TO_WEIGHT_WARN:g}", _unit_first(
         f"Thrust-to-weight {shown} (the {motor.designation}'s average thrust until rail exit over the lift-off "
         f"weight): {words[status]}.", hint)
+
+
+def _unguided(rocket, rail_length: float) -> str:
+    """" (no launch lug or rail button in the design: …)" where the rail-exit speed assumes the whole rail guides
+    it (``rail_unguided``), else ""."""
+    said = rail_unguided(rocket, rail_length)
+    return f" ({said})" if said else ""
 
 
 def _unit_first(message: str, hint: str | None) -> str:

@@ -705,7 +705,7 @@ def render(rocket, launch, drag, flight, hand, in_wind=None, turned: tuple | Non
     from ..departure import no_burnout_said
     from ..flight.ejection import best_said, charge_event, first_delay, main_set_above
     from ..flight.memo import still_climbing
-    from ..flight.vehicle import rail_short
+    from ..flight.vehicle import rail_short, rail_unguided
     from ..inputs.delays import motor_delays_text
     from ..stability import Thresholds
     m = rocket.motor.motor
@@ -742,6 +742,8 @@ def render(rocket, launch, drag, flight, hand, in_wind=None, turned: tuple | Non
         short = rail_short(rocket, launch.rail_length)
         if short:
             row("  rail too short", short)
+        elif unguided := rail_unguided(rocket, launch.rail_length):
+            row("  no guide", unguided)
         row("  margin there", f"{_cal(rocket, re.margin_calibers)} ({_cg_word(rocket)} {units.to(re.cg, lu):.4g} "
                               f"{lu}, CP {units.to(re.cp, lu):.4g} {lu})")
     if dyn:

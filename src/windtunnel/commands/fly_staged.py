@@ -249,13 +249,15 @@ def render(path: Path, stack, launch, staged, plot_path=None, cds=None, in_wind=
              f"  rail {launch.rail_length:.2f} m at {math.degrees(launch.angle):g}° from vertical; "
              f"{launch.wind.describe()}; {drag_text(cds)}; method rigid", ""]
     from ..flight.lighting import lighting
+    from ..flight.vehicle import rail_unguided
     low = stack_notes(staged)
     for k, p in enumerate(staged.phases):
         lines.append(f"  {p.name}: motor {p.motor} ignites at {p.ignition:.2f} s")
         if p.rail_exit_speed is not None:
             ok = p.rail_exit_speed >= RAIL_SPEED_GUIDELINE
             shown = sided(p.rail_exit_speed, RAIL_SPEED_GUIDELINE, 1, "at_least")
-            lines.append(f"    rail exit {shown} m/s ({RAIL_SPEED_GUIDELINE:g} m/s guideline: {'ok' if ok else 'LOW'})")
+            lines.append(f"    rail exit {shown} m/s ({RAIL_SPEED_GUIDELINE:g} m/s guideline: {'ok' if ok else 'LOW'})"
+                         + (f"; {unguided}" if (unguided := rail_unguided(stack, launch.rail_length)) else ""))
         if p.burnout is not None:
             lines.append(f"    burnout {p.burnout.time:.2f} s, {p.burnout.altitude:.0f} m, {p.burnout.speed:.1f} m/s")
         s = p.separation

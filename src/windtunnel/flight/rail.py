@@ -16,7 +16,8 @@ from .. import kept, mass
 from ..aero.barrowman import barrowman_cp
 from ..model import Rocket
 from .atmosphere import G0, Atmosphere
-from .vehicle import DIVERGED, Vehicle, direction, diverged, rail_rhs, rail_short, rk4_step, vehicle_of
+from .vehicle import DIVERGED, Vehicle, direction, diverged, rail_rhs, rail_short, rail_unguided, rk4_step, \
+    vehicle_of
 from .wind import CALM, Wind
 
 RAIL_SPEED_GUIDELINE = 15.0   # m/s; RockSim warns below 13.4 m/s (44 ft/s), about 15 m/s is the common rule
@@ -288,7 +289,7 @@ def rail_exit_into(extras: dict, rocket: Rocket, rail_length: float = 1.0, launc
     from ..sided import sided
     from ..stability import margin_text
     margin = "" if rocket.incomplete else f", margin {margin_text(state.margin_calibers)} cal"   # none unassessed
-    short = rail_short(rocket, rail_length)
+    short = rail_short(rocket, rail_length) or rail_unguided(rocket, rail_length)   # (a guide's, or none)
     speed = sided(state.speed, RAIL_SPEED_GUIDELINE, 1, "at_least")   # (14.998 is no "15.0" beside "≥ 15")
     lines.append(f"rail exit ({rail_length:.3g} m rail): {speed} m/s at {state.time:.2f} s{margin}"
                  + (f"; {short}" if short else ""))

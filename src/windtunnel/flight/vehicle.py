@@ -161,6 +161,15 @@ def guide_reach(rocket: Rocket):
     return aft, max(0.0, rocket.lowest_point - (aft.x + aft.length))
 
 
+def rail_unguided(rocket: Rocket, rail_length: float) -> str | None:
+    """What ``rail_travel`` assumes of a rocket with no launch lug or rail button (a tower launcher's, or one left
+    out of the design): that the rail guides it its full length; None where it has one, or there is no rail.
+    Nothing in the design can ride a rail, so the rail-exit speed stands on that assumption, said wherever it is."""
+    if rail_length <= 0 or guide_reach(rocket) is not None:
+        return None
+    return f"no launch lug or rail button in the design: taken as guided the rail's full {rail_length:.3g} m"
+
+
 def rail_short(rocket: Rocket, rail_length: float) -> str | None:
     """Why the rail guides the rocket over no length, when its aft guide stands as high above the tail as the
     rail is long or higher (the travel is then the least, ``MIN_TRAVEL``), else None."""
