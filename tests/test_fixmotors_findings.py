@@ -2,6 +2,9 @@
 from __future__ import annotations
 
 import json
+from pathlib import Path
+
+import pytest
 
 J350_P = """
 name = "J350 single"
@@ -97,3 +100,19 @@ def test_a_design_with_no_lug_or_rail_button_says_the_rail_guides_it_its_full_le
     assert code == 0 and f"no guide          {said}" in out, out
     code, out, _ = run_cli("analyze", EXAMPLES / "alpha.toml")
     assert "no launch lug or rail button" not in out
+
+
+SIMPLE_ORK = "/work/shared/reference/openrocket/a-simple-model-rocket.ork"
+
+
+def test_compare_with_motor_names_the_motor_as_the_stored_run_s_difference(run_cli):
+    """--compare --motor D12-5 asked "is the stored simulation of an earlier version of the design?" of the masses'
+    +26 %, which the user's own --motor made; the line names that cause now."""
+    if not Path(SIMPLE_ORK).exists():
+        pytest.skip("reference file not here")
+    code, out, err = run_cli("analyze", SIMPLE_ORK, "--compare", "--motor", "D12-5")
+    assert code in (0, 1), err
+    line = next(li for li in out.splitlines() if "the stored run differs from this design" in li)
+    assert line.endswith(", as --motor replaced its motor ([C6-5] in the stored run): compare without --motor to "
+                         "check the stored run against the design"), line
+    assert "earlier version" not in out

@@ -165,13 +165,19 @@ STALE_QUESTION = ("is the stored simulation of an earlier version of the design?
                   "results, marked up to date, until it is run again)")
 
 
-def stale_line(found: list[str]) -> list[str]:
+def stale_line(found: list[str], rocket=None) -> list[str]:
     """The one line asking whether the stored run is of another version of the design, naming each disagreement
-    ``found`` past what the two models differ by ("the masses by +49 %"); none when nothing is found."""
+    ``found`` past what the two models differ by ("the masses by +49 %"); none when nothing is found. Where
+    --motor replaced the stored run's motor (``rocket``'s ``motor_configuration``), that is the cause said, not
+    asked: the stored run flew another motor, its mass and CG another rocket's."""
     if not found:
         return []
-    return [f"  the stored run differs from this design more than the two models do ({'; '.join(found)}): "
-            + STALE_QUESTION]
+    head = f"  the stored run differs from this design more than the two models do ({'; '.join(found)})"
+    chosen = getattr(rocket, "motor_configuration", None)
+    if chosen is not None and chosen.replaced:
+        return [f"{head}, as --motor replaced its motor ({chosen.name} in the stored run): compare without --motor "
+                "to check the stored run against the design"]
+    return [f"{head}: {STALE_QUESTION}"]
 
 
 def apogee_gap(flight: dict | None) -> list[str]:
@@ -208,7 +214,7 @@ def compare_with_openrocket(result: Analysis, config: str | None = None) -> Anal
         name = (kept.findtext("name") or "").strip()
         flight, flown = flight_comparison(rocket, root, name, config, wanted, stage)
         data = {"simulation": name, "status": kept.get("status", ""), "summary_only": True, "flight": flight}
-        lines += [_no_point(root, config, flown=bool(flown)), *flown, *stale_line(apogee_gap(flight))]
+        lines += [_no_point(root, config, flown=bool(flown)), *flown, *stale_line(apogee_gap(flight), rocket)]
         return replace(result, extras={**result.extras, "openrocket": data, "openrocket_lines": lines})
     d, length = rocket.reference_diameter, rocket.length
     props = mass_mod.at_time(rocket, point["since_ignition"])
@@ -283,5 +289,5 @@ def compare_with_openrocket(result: Analysis, config: str | None = None) -> Anal
         lines.append(f"  1- or 2-fin sets: our α = 0 CP is at the least stable roll ({math.degrees(aero0.roll):.0f}°); "
                      "the 'at α' and body-lift lines are at OpenRocket's unrolled flight (roll 0°)")
     data["flight"], flown = flight_comparison(rocket, root, point["simulation"], config, wanted, stage)
-    lines += flown + stale_line(found + apogee_gap(data["flight"]))
+    lines += flown + stale_line(found + apogee_gap(data["flight"]), rocket)
     return replace(result, extras={**result.extras, "openrocket": data, "openrocket_lines": lines})
