@@ -116,3 +116,38 @@ def test_compare_with_motor_names_the_motor_as_the_stored_run_s_difference(run_c
     assert line.endswith(", as --motor replaced its motor ([C6-5] in the stored run): compare without --motor to "
                          "check the stored run against the design"), line
     assert "earlier version" not in out
+
+
+def _ork_with(tmp_path, name: str, edit) -> Path:
+    """The simple rocket's .ork with its XML edited by ``edit``, written as ``name``."""
+    import zipfile
+    if not Path(SIMPLE_ORK).exists():
+        pytest.skip("reference file not here")
+    xml = zipfile.ZipFile(SIMPLE_ORK).read("rocket.ork").decode()
+    path = tmp_path / name
+    with zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED) as z:
+        z.writestr("rocket.ork", edit(xml))
+    return path
+
+
+def test_stored_simulations_of_one_configuration_on_different_rods_are_each_named(run_cli, tmp_path):
+    """Two stored simulations of the default configuration, one on a 3 m rod (first) and one on 1 m: the comparison
+    flew the first's 3 m, but the note "OpenRocket's saved simulation … launched from a 3 m rod; here the rail is
+    1 m" was gone from analyze and fly (stored_launch gave no rod unless all agreed). The rods are named now."""
+    import re
+
+    def edit(xml):
+        sim4 = re.search(r'<simulation status="uptodate">\s*<name>Simulation 4</name>.*?</simulation>', xml,
+                         re.S).group(0)
+        long = sim4.replace("<name>Simulation 4</name>", "<name>Sim 4 long rod</name>").replace(
+            "<launchrodlength>1.0</launchrodlength>", "<launchrodlength>3.0</launchrodlength>")
+        assert long != sim4
+        return xml.replace(sim4, long + "\n" + sim4)
+    path = _ork_with(tmp_path, "dupsim_first.ork", edit)
+    said = ("OpenRocket's saved simulations of this configuration launched from rods of 3 m ('Sim 4 long rod') and "
+            "1 m ('Simulation 4'); here the rail is 1 m (--rail \"3 m\" for 'Sim 4 long rod')")
+    for command in ("analyze", "fly"):
+        code, out, err = run_cli(command, path)
+        assert code in (0, 1) and said in out, (command, out, err)
+    code, out, _ = run_cli("analyze", path, "--rail", "3 m")
+    assert "launched from rods" not in out

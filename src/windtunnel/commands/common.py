@@ -222,11 +222,38 @@ def ork_launch_notes(design, config, rail: float | None, site_altitude: float | 
     if rod is not None and abs(rod - rail) > 0.05 * rail:   # a 40 in rod for the 1 m default is the same launch
         out.append(f"OpenRocket's saved simulation of {THIS_CONFIGURATION} launched from a {rod:.3g} m rod; here the "
                    f"rail is {rail:.3g} m (--rail \"{rod:.4g} m\" for OpenRocket's)")
+    elif rail is not None and (off := _apart(stored["rods"], lambda v: abs(v - rail) > 0.05 * rail)):
+        out.append(f"OpenRocket's saved simulations of {THIS_CONFIGURATION} launched from rods of "
+                   f"{_each(stored['rods'], lambda v: f'{v:.3g} m')}; here the rail is {rail:.3g} m "
+                   f"(--rail \"{off[1]:.4g} m\" for '{printable(off[0], 60)}')")
     site = stored["site_altitude"] if site_altitude is not None else None
     if site is not None and abs(site - site_altitude) > 50.0:   # 50 m: under 0.5 % of the air's density
         out.append(f"OpenRocket's saved simulation of {THIS_CONFIGURATION} launched from a site {site:.0f} m above sea "
                    f"level; here it is {site_altitude:.0f} m (--site-altitude \"{site:.0f} m\" for OpenRocket's)")
+    elif site_altitude is not None and (off := _apart(stored["site_altitudes"],
+                                                      lambda v: abs(v - site_altitude) > 50.0)):
+        out.append(f"OpenRocket's saved simulations of {THIS_CONFIGURATION} launched from sites "
+                   f"{_each(stored['site_altitudes'], lambda v: f'{v:.0f} m')} above sea level; here it is "
+                   f"{site_altitude:.0f} m (--site-altitude \"{off[1]:.0f} m\" for '{printable(off[0], 60)}')")
     return out
+
+
+def _apart(saved, differs) -> tuple[str, float] | None:
+    """The first of the saved simulations' (name, value) that ``differs`` from this launch's, where they do not all
+    agree (``stored_launch`` then gives none for them all); None where they agree or none differs."""
+    if len({v for _, v in saved}) < 2:
+        return None
+    return next(((name, v) for name, v in saved if differs(v)), None)
+
+
+def _each(saved, shown) -> str:
+    """The saved simulations' values, each with the names that save it: "3 m ('Sim 4 long rod') and 1 m
+    ('Simulation 4')"."""
+    names: dict[float, list[str]] = {}
+    for name, v in saved:
+        names.setdefault(v, []).append(f"'{printable(name, 60)}'")
+    parts = [f"{shown(v)} ({', '.join(n)})" for v, n in names.items()]
+    return ", ".join(parts[:-1]) + f" and {parts[-1]}"
 
 
 def as_it_is(rocket) -> str:

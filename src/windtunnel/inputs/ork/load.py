@@ -93,12 +93,13 @@ def configurations(path: str | Path) -> list[dict]:
     return listed(ork_container.parse(path).find("rocket"))
 
 
-def stored_launch(path: str | Path, config: str | None = None) -> dict[str, float | None]:
+def stored_launch(path: str | Path, config: str | None = None) -> dict:
     """The launch OpenRocket's saved simulations of the motor configuration flew from, the file read once:
     ``rod`` its launch rod length (m, <launchrodlength>), ``site_altitude`` the site above sea level (m,
     <launchaltitude>) and ``site_pressure`` the pressure an extended ISA gives at that site (Pa, <atmosphere
     model="extendedisa"><basepressure>); each None when none is saved, the saved ones differ, or it is not
-    plausible."""
+    plausible. ``rods`` and ``site_altitudes``: (simulation's name, value) of each that saves a plausible one, in
+    the file's order, so that saved ones that differ (a "long rod" copy of a run) can be named each."""
     from .motor import motor_configuration
     from .read import Reader
     root = ork_container.parse(path)
@@ -106,15 +107,16 @@ def stored_launch(path: str | Path, config: str | None = None) -> dict[str, floa
     wanted = motor_configuration(reader, root.find("rocket"), config) or ""
     sims = root.find("simulations")
     chosen = [s for s in (sims if sims is not None else ()) if (s.findtext("conditions/configid") or "") == wanted]
-    return {"rod": _agreed(chosen, "launchrodlength", "rail_length"),
-            "site_altitude": _agreed(chosen, "launchaltitude", "site_altitude"),
-            "site_pressure": _agreed(chosen, "atmosphere/basepressure", "site_pressure")}
+    rods = _saved(chosen, "launchrodlength", "rail_length")
+    sites = _saved(chosen, "launchaltitude", "site_altitude")
+    return {"rod": _agreed(rods), "site_altitude": _agreed(sites),
+            "site_pressure": _agreed(_saved(chosen, "atmosphere/basepressure", "site_pressure")),
+            "rods": rods, "site_altitudes": sites}
 
 
-def _agreed(sims, tag: str, plausible: str) -> float | None:
-    """The value of ``conditions/<tag>`` all of ``sims`` agree on, within ``limits.RANGES[plausible]``; None
-    when none is saved or they differ."""
-    values = set()
+def _saved(sims, tag: str, plausible: str) -> list[tuple[str, float]]:
+    """(name, value) of ``conditions/<tag>`` of each of ``sims`` that saves one within ``limits.RANGES[plausible]``."""
+    out = []
     for sim in sims:
         try:
             value = float(sim.findtext(f"conditions/{tag}") or "nan")
@@ -122,5 +124,11 @@ def _agreed(sims, tag: str, plausible: str) -> float | None:
             continue
         low, high = limits.RANGES[plausible].bounds
         if math.isfinite(value) and low <= value <= high:
-            values.add(round(value, 4))
+            out.append(((sim.findtext("name") or "").strip(), round(value, 4)))
+    return out
+
+
+def _agreed(saved: list[tuple[str, float]]) -> float | None:
+    """The value all the ``saved`` agree on; None when none is saved or they differ."""
+    values = {value for _, value in saved}
     return values.pop() if len(values) == 1 else None
