@@ -240,14 +240,22 @@ def test_report_takes_a_motor_as_analyze_does(tmp_path, capsys):
     assert f"{data['launch']['margin_cal']:.2f} cal" in page1 and data["ready"].upper() in page1
 
 
-@pytest.mark.parametrize("example, on_page_1", [("alpha.toml", True), ("four_fin_cone.toml", False),
-                                                ("freeform.toml", True)])
-def test_page_1_leaves_no_empty_band_above_the_sign_off(example, on_page_1):
+# A launch lug for the freeform example, which has none: its page 1 is full to the sign-off, and the rail exit line's
+# "no launch lug or rail button in the design: …" takes the line that leaves the sign-off on page 1.
+FREEFORM_LUG = '\n[[lug]]\nlength = 50\ndiameter = 5\ninner_diameter = 4\nposition = 395\nmaterial = "cardboard"\n'
+
+
+@pytest.mark.parametrize("example, on_page_1, added", [("alpha.toml", True, ""), ("four_fin_cone.toml", False, ""),
+                                                       ("freeform.toml", True, FREEFORM_LUG),
+                                                       ("freeform.toml", False, "")])
+def test_page_1_leaves_no_empty_band_above_the_sign_off(example, on_page_1, added, tmp_path):
     """Where the side view did not fit, ~45 mm stood empty above the sign-off: now lines for remarks. A sign-off
     with no room for one (the four-fin cone's checks leave less) went without its Remarks line, where the
     officer writes the wind limit he sets: it goes on the next page, with them, and page 1 says so."""
     from windtunnel.present.report_summary import SIGN_OFF_GAP, SIGN_OFF_ROW
-    figs = page_one(run(windtunnel.load(EXAMPLES / example)))
+    design = tmp_path / example
+    design.write_text((EXAMPLES / example).read_text() + added)
+    figs = page_one(run(windtunnel.load(design)))
     assert len(figs) == (1 if on_page_1 else 2)
     if not on_page_1:
         assert "Range safety check (sign-off) on page 2." in all_text(figs[0])
