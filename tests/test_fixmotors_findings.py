@@ -151,3 +151,61 @@ def test_stored_simulations_of_one_configuration_on_different_rods_are_each_name
         assert code in (0, 1) and said in out, (command, out, err)
     code, out, _ = run_cli("analyze", path, "--rail", "3 m")
     assert "launched from rods" not in out
+
+
+PODS_ORK = "/work/shared/reference/openrocket/pods-airframes-and-winglets.ork"
+
+
+def test_a_mixed_cluster_s_motor_line_names_every_motor_lit(run_cli, tmp_path):
+    """A C6 core with an A3T in each wing pod: the motor line named only "motor Estes 2×A3T", the C6 counted as a
+    fixed mass unnamed there (the verdict honestly INCOMPLETE). It names the C6 beside it now."""
+    import re
+    import zipfile
+    if not Path(PODS_ORK).exists():
+        pytest.skip("reference file not here")
+    xml = zipfile.ZipFile(PODS_ORK).read("rocket.ork").decode()
+    config = re.search(r'<motorconfiguration configid="(ebe43947[^"]*)"', xml).group(1)
+    i = xml.find("<name>Pod body")
+    j = xml.find("<radius>0.0068707</radius>", i) + len("<radius>0.0068707</radius>")
+    mount = ('<motormount><ignitionevent>automatic</ignitionevent><ignitiondelay>0.0</ignitiondelay><overhang>0.0'
+             f'</overhang><motor configid="{config}"><type>single</type><manufacturer>Estes</manufacturer>'
+             '<designation>A3T</designation><diameter>0.013</diameter><length>0.045</length><delay>3.0</delay>'
+             '</motor></motormount>')
+    path = tmp_path / "pods_motor.ork"
+    with zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED) as z:
+        z.writestr("rocket.ork", xml[:j] + mount + xml[j:])
+    code, out, err = run_cli("analyze", path)
+    line = next(li for li in out.splitlines() if li.startswith("  motor "))
+    assert line.endswith("), and beside it the Estes C6-5 (counted as a fixed mass: one burn per stage is "
+                         "modelled)"), (line, err)
+
+
+def test_motor_names_as_typed(run_cli, write_design, tmp_path):
+    """A booster named with its delay was shown "staged B6-0-0 → C6-7"; "½A6-2" was not recognised, though
+    one-character fractions are read in quantities; file = "C6.eng" (not there) gave no hint of the bundled
+    Estes_C6.eng or designation = "C6"; a batch of a folder's 12 motor files printed 12 "left out" lines."""
+    from conftest import EXAMPLES
+    code, out, err = run_cli("analyze", EXAMPLES / "two_stage.toml", "--motor", "2=B6-0")
+    assert "staged B6-0 → C6-7" in out and "B6-0-0" not in out, (out, err)
+    code, out, err = run_cli("fly", EXAMPLES / "alpha.toml", "--motor", "½A6-2")
+    assert code == 0 and "motor Estes 1/2A6 (1/2A" in out, err
+    text = (EXAMPLES / "alpha.toml").read_text()
+    assert 'file = "Estes_C6.eng"' in text
+    code, _, err = run_cli("analyze", write_design(text.replace('file = "Estes_C6.eng"', 'file = "C6.eng"')))
+    assert code == 2 and ('did you mean file = "Estes_C6.eng" (bundled) or designation = "C6" (the bundled '
+                          "library's)?") in err, err
+    code, _, err = run_cli("analyze", EXAMPLES / "alpha.toml", "--motor", "C6.eng")
+    assert code == 2 and "C6.eng: no such file; did you mean the bundled Estes_C6.eng or the bundled library's C6 " \
+                         "(a designation, not a file)?" in err, err
+    from windtunnel.inputs.motors import bundled_folder
+    folder = tmp_path / "club"
+    folder.mkdir()
+    (folder / "alpha.toml").write_text(text.replace('file = "Estes_C6.eng"', 'designation = "C6-5"'))
+    engines = sorted(p for p in bundled_folder().iterdir() if p.suffix == ".eng")[:4]
+    for p in engines:
+        (folder / p.name).write_bytes(p.read_bytes())
+    from windtunnel.studies.batch import expand
+    _, _, notes = expand([str(p) for p in sorted(folder.iterdir())])
+    said = [n for n in notes if n.startswith("left out")]
+    assert len(said) == 1 and said[0].startswith(f"left out {len(engines)} motor files (a design's [motor] file "
+                                                 "names its own): "), notes

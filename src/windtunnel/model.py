@@ -512,6 +512,8 @@ class MotorMount:
             return f"{d}-P" if m.delays == ("P",) and not d.upper().endswith("-P") else d
         if m.adjustable is not None:
             return f"{d}-{m.adjustable:g}A" + (f" drilled to {self.delay:g} s" if self.delay < m.adjustable else "")
+        if d.upper().endswith(f"-{self.delay:g}".upper()):   # a designation naming its delay: the booster "B6-0"
+            return d
         return f"{d}-{self.delay:g}"
 
     @property
@@ -743,6 +745,9 @@ class Rocket:
     # Every motor carried as a fixed mass (``upper_motors`` and a second motor in the burning stage): the rocket's
     # motors together decide its class (safety_code.classify, NFPA 1122: no more than 320 N·s in all).
     unlit_motors: tuple[MotorMount, ...] = ()
+    # Those of them lit beside the motor flown, in its stage (an .ork's core and pods, two mounts): one burn per stage
+    # is modelled (the rocket is incomplete), and the motor line names them too.
+    beside_motors: tuple[MotorMount, ...] = ()
     # Recovery devices of the nose section carried but never opened (an .ork's deployevent "never"): named where
     # its descent is judged, so a fall under none reads as that, not as no device fitted.
     unopened: tuple[str, ...] = ()
@@ -844,6 +849,16 @@ class Rocket:
         """How the views say there is no motor: none in the design, one it names that was not found, or none lit
         on the pad (``unlit``)."""
         return self.unlit or " and ".join(self.motors_missing) or "no motor in the design"
+
+    @property
+    def beside_words(self) -> str:
+        """", and beside it the Estes C6-5 (counted as a fixed mass: …)" after the motor line's motor, for the motors
+        lit in its stage beside it (``beside_motors``: a mixed cluster, an .ork's C6 core and A3T pods), which the
+        line named not; "" where there are none."""
+        if not self.beside_motors:
+            return ""
+        named = " and ".join(f"{b.motor.manufacturer} {b.sold_name}".strip() for b in self.beside_motors)
+        return f", and beside it the {named} (counted as a fixed mass: one burn per stage is modelled)"
 
     @property
     def configuration_words(self) -> str:

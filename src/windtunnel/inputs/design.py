@@ -1073,6 +1073,12 @@ def _read_motor(t: _Table, base: Path | str, rocket_length: float, _file_state=N
             bundled = name and (motors.bundled_file(name) or (Path(name) if member(name) is not None else None))
             if bundled is None:
                 reason = files.missing(path).removeprefix("no such file").removeprefix("; ")
+                if not reason and name:   # "C6.eng": the bundled Estes_C6.eng, or the designation C6
+                    from .motor_file import bundled_like
+                    named, meant = bundled_like(name)
+                    options = [f'file = "{n}" (bundled)' for n in named] + \
+                        ([f'designation = "{meant}" (the bundled library\'s)'] if meant else [])
+                    reason = f"did you mean {' or '.join(options)}?" if options else ""
                 raise t.error("file", f"motor file not found: {path}" + (f"; {reason}" if reason else ""))
             path = bundled
         if designation is None:

@@ -27,6 +27,23 @@ def load(path: str | Path) -> Motor:
     return only_motor(found, str(path), [n for n, _ in refused])
 
 
+def bundled_like(name: str) -> tuple[list[str], str | None]:
+    """For a bare motor file name that names no file, its stem a designation ("C6.eng"): the bundled files named
+    for it ("Estes_C6.eng", as the bundled folder and the catalogue name theirs: maker_designation) and the
+    designation, where the bundled library has that motor (None: it has not)."""
+    from .motors import find, file_name
+    stem = Path(name).stem
+    try:
+        motor = find(stem)[0]
+    except (KeyError, ValueError):
+        return [], None
+    named = sorted(p.name for p in bundled_folder().iterdir() if p.name.lower().endswith(f"_{name.lower()}"))
+    own = file_name(motor)
+    if own.lower().endswith(f"_{name.lower()}") and own not in named:
+        named.append(own)
+    return named, stem
+
+
 def own_delay(motor: Motor) -> float | None:
     """The delay a file's motor's own designation names where its file lists none ("B6-4" over RASP's placeholder
     "0": ``delays.placeholder``, its delays its namesakes' or none): flown as the same designation in a design
@@ -74,6 +91,13 @@ def _read(path: str | Path, left_out: list | None = None) -> tuple[list[Motor], 
         if same:
             raise InputError(str(path), "", f"no such file; did you mean {same[0]} (a bundled motor file; names "
                                             "differ in upper and lower case)?")
+    if not path.exists() and path.name == str(path) and files.missing(path) == "no such file":
+        named, designation = bundled_like(path.name)   # "C6.eng": the bundled Estes_C6.eng, or designation C6
+        if named or designation:
+            raise InputError(str(path), "", "no such file; did you mean " + " or ".join(
+                [f"the bundled {n}" for n in named]
+                + ([f"the bundled library's {designation} (a designation, not a file)"] if designation else []))
+                + "?")
     if path.exists():
         files.regular(path, "motor file")     # a folder or a FIFO said as such, before its name is judged
     if path.suffix.lower() not in SUFFIXES:

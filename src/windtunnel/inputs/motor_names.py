@@ -12,11 +12,15 @@ from dataclasses import dataclass
 
 # Dashes a name pasted from a web page or a word processor carries for its hyphens ("C6–5": an en dash): the hyphen,
 # non-breaking hyphen, figure dash, en and em dashes, horizontal bar, minus sign, small and full-width hyphen-minus.
-_DASHES = str.maketrans(dict.fromkeys("\u2010\u2011\u2012\u2013\u2014\u2015\u2212\ufe58\ufe63\uff0d", "-"))
+# And the one-character fractions of a class ("½A6-2", "¼A3-3T"; the fraction slash U+2044 in "1⁄2A6"), as the
+# library writes them ("1/2A6"), as units.py reads them in quantities.
+_DASHES = str.maketrans({**dict.fromkeys("\u2010\u2011\u2012\u2013\u2014\u2015\u2212\ufe58\ufe63\uff0d", "-"),
+                         "½": "1/2", "¼": "1/4", "⅛": "1/8", "\u2044": "/"})
 
 
 def hyphens(text: str) -> str:
-    """``text`` with every dash written as the hyphen-minus the library's designations use ("C6–5" → "C6-5")."""
+    """``text`` with every dash written as the hyphen-minus the library's designations use ("C6–5" → "C6-5"), and
+    a class's one-character fraction as its digits ("½A6-2" → "1/2A6-2")."""
     return text.translate(_DASHES)
 
 

@@ -559,7 +559,7 @@ def with_product_delays(motor: Motor) -> Motor:
         return motor
     base = split_designation(motor.designation)[0]
     said = (f"the bundled {same[0].manufacturer} {base}'s ({motor.diameter * 1000:.0f} mm; windtunnel motors {base} "
-            f"lists them), as {Path(_file_name(motor)).name} {none_listed_why(motor)}")
+            f"lists them), as {Path(file_name(motor)).name} {none_listed_why(motor)}")
     return replace(motor, delays=delays, delays_from=said, delays_listed=delays)
 
 
@@ -631,7 +631,7 @@ def _namesake(m: Motor) -> str:
     """One bundled motor of a shared name, told apart: maker, impulse, mass, length, who measured it, its file."""
     from .motor_catalogue import CURVE_FROM
     source = CURVE_FROM.get(m.data_source, "its source not stated")
-    file = _file_name(m)
+    file = file_name(m)
     return (f"the {m.manufacturer} {m.designation} of {m.total_impulse:.4g} N·s, {m.total_mass * 1000:.4g} g, "
             f"{m.length * 1000:.0f} mm ({m.data_source or '-'}: {source}, {file})")
 
@@ -649,7 +649,7 @@ def _chosen(motor: Motor, first: Motor, text: str, why: str, manufacturer: str |
     same_maker = motor.manufacturer == first.manufacturer
     size = (lambda m: f"{m.diameter * 1000:g} × {m.length * 1000:.0f} mm") if same_maker else \
         (lambda m: f"{m.diameter * 1000:g} mm")
-    how = f"give its file (--motor {_file_name(motor)})" if same_maker else \
+    how = f"give its file (--motor {file_name(motor)})" if same_maker else \
         f"give the maker (\"{motor.manufacturer} {text}\")"
     said = (f"{text} flies the {motor.manufacturer} {motor.designation} ({size(motor)}, "
             f"{motor.total_impulse:.3g} N·s, delays {delays_text(motor.delays)}): the {first.manufacturer} "
@@ -680,8 +680,8 @@ def _with_product_delays(candidates: list[Motor]) -> list[Motor]:
             lenders = [f for f in group if f.delays != m.delays and not unlisted(f)]
             if lenders:
                 said = (f"the bundled {m.manufacturer} {split_designation(m.designation)[0]}'s of "
-                        + " and ".join(f"{f.length * 1000:.0f} mm ({_file_name(f)})" for f in lenders)
-                        + f", as {_file_name(m)} {none_listed_why(m)}")
+                        + " and ".join(f"{f.length * 1000:.0f} mm ({file_name(f)})" for f in lenders)
+                        + f", as {file_name(m)} {none_listed_why(m)}")
                 listed = delays
         cases = {f.case for f in group} - {""}   # (the case too: an .rse says it, an .eng not)
         case = next(iter(cases)) if len(cases) == 1 else m.case
@@ -690,7 +690,7 @@ def _with_product_delays(candidates: list[Motor]) -> list[Motor]:
     return out
 
 
-def _file_name(m: Motor) -> str:
+def file_name(m: Motor) -> str:
     """A bundled motor's file as ``windtunnel motors`` shows it ("AeroTech_F32_1.rse")."""
     from .motor_catalogue import ARCHIVE
     return m.source.removeprefix("bundled:").removeprefix(f"{ARCHIVE}/")
@@ -707,7 +707,7 @@ def _offered(candidates) -> str:
     if all(len(d) == 1 for d in of_maker.values()):
         return ", ".join(sorted({d for m in candidates for d in m.delays}, key=_delay_order))
     return "; ".join(f"{listed(m)} for the {m.diameter * 1000:g} × {m.length * 1000:.0f} mm {m.manufacturer} "
-                     f"{m.designation} ({_file_name(m)})" for m in candidates[:4]) + \
+                     f"{m.designation} ({file_name(m)})" for m in candidates[:4]) + \
         (f"; {len(candidates) - 4} more" if len(candidates) > 4 else "")
 
 

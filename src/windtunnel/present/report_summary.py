@@ -350,7 +350,7 @@ def _flight_facts(a: Analysis) -> list[str]:
     m = r.motor.motor
     staged = a.extras.get("staged_flight")
     out.append(f"Motor: {m.manufacturer} {m.designation} ({m.certified_class}, {m.total_impulse:.2f} N·s, burn "
-               f"{m.burn_time:.2f} s{spent_stage.motor_delay(r, staged)})"
+               f"{m.burn_time:.2f} s{spent_stage.motor_delay(r, staged)})" + r.beside_words
                + (f"; staged {staged.motors_fired}." if staged is not None else "."))
     # rail exit, OpenRocket comparison, …; an .ork's saved simulation flown from another rail or site (the verdict
     # may hang on it: a crosswind's margin at rail exit)

@@ -97,7 +97,7 @@ def render(a: Analysis) -> str:
         m = r.motor.motor
         staged = a.extras.get("staged_flight")
         lines.append(f"  motor {m.manufacturer} {m.designation} ({m.certified_class}, {m.total_impulse:.2f} N·s, "
-                     f"burn {m.burn_time:.2f} s{spent_stage.motor_delay(r, staged)})"
+                     f"burn {m.burn_time:.2f} s{spent_stage.motor_delay(r, staged)})" + r.beside_words
                      + (f"; staged {staged.motors_fired}" if staged is not None else ""))
         lines += [f"  {line}" for line in (spent_stage.lines(staged) if staged is not None else [])]
     if r.configuration_words:

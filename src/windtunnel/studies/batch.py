@@ -82,7 +82,12 @@ def expand(arguments: list[str]) -> tuple[list[Path], list[str], list[str]]:
         if times[key] == 1:
             files.append(p)
     notes = [f"nothing to analyse in {e.line()}" for e in empty]
-    notes += [f"left out {p} (a motor file: a design's [motor] file names it)" for p in dict.fromkeys(motors)]
+    motors = list(dict.fromkeys(motors))   # one line for them all, as for a folder's other files left out
+    if len(motors) == 1:
+        notes.append(f"left out {motors[0]} (a motor file: a design's [motor] file names it)")
+    elif motors:
+        notes.append(f"left out {len(motors)} motor files (a design's [motor] file names its own): "
+                     + ", ".join(map(str, motors)))
     notes += [f"{p} is named {times[p.resolve()]} times (by its name, a folder or a glob): one row"
               for p in files if times[p.resolve()] > 1]
     return files, left, notes

@@ -56,6 +56,7 @@ class _Lists:
     pods: list = field(default_factory=list)
     upper_motors: int = 0                            # of stages above the burning one (ork/motor.choose_motor)
     unlit_motors: tuple = ()                         # every motor carried as a fixed mass (ork/motor.choose_motor)
+    beside_motors: tuple = ()                        # those lit in the burning stage beside the one flown (likewise)
     pod_motors: list = field(default_factory=list)   # MotorMount: a pod set's motors, every pod's together (_pod)
     rings: list = field(default_factory=list)        # (x0, x1, hole radius) of each centering ring (parts.ring)
 
@@ -200,7 +201,8 @@ class Mapper(Reader):
                         lugs=tuple(self.out.lugs), tube_fins=tuple(self.out.tube_fins), pods=tuple(self.out.pods),
                         source=self.file, length_unit="mm", mass_unit="g", drogue=drogue,
                         warnings=tuple(self.warnings), upper_motors=self.out.upper_motors,
-                        unlit_motors=self.out.unlit_motors, pod_motors=tuple(self.out.pod_motors),
+                        unlit_motors=self.out.unlit_motors, beside_motors=self.out.beside_motors,
+                        pod_motors=tuple(self.out.pod_motors),
                         unopened=tuple(n for i, n in self.out.unopened if i == 0),
                         drag_overrides=tuple(DragOverride(name, cd) for _, name, cd in self.drag_overrides),
                         motor_configuration=self.chosen, unlit=unlit)

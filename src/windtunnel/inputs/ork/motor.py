@@ -447,4 +447,5 @@ def choose_motor(m, carried: bool = False) -> MotorMount | None:
                                 f"{mount.motor.designation}, and one burn per stage is modelled")
     m.out.upper_motors = sum(1 for index, _, _ in rest if index != found[0][0])
     m.out.unlit_motors = tuple(other for _, other, _ in rest)
+    m.out.beside_motors = tuple(other for index, other, _ in rest if index == found[0][0])
     return mount
