@@ -47,12 +47,12 @@ from .flight.atmosphere import G0
 from .flight.ejection import (best_said, booster_passed_over, delay_offered, first_delay, first_event,
                               main_never_opens, main_set_above, numeric_delays, plugged_charge, plugged_fix,
                               unfired_main, untimed_charge, untimed_sentence)
-from .flight.lighting import lighting
+from .flight.lighting import early_charge, lighting
 from .flight.opening import FILL_DIAMETERS, opening
 from .flight.recovery import device_cds, recovery_cds
 from .flight.rail import RAIL_SPEED_GUIDELINE, air_of, launch_in, rail_exit_into
 from .flight.results import DEPLOYMENT_SPEED_WARNING, through_air
-from .flight.vehicle import rail_short
+from .flight.vehicle import rail_short, rail_unguided
 from .inputs.delays import PLUGGED, delays_origin, delays_text
 from .launch_rules import GUST_SIGMAS
 from .limits import SAFETY_CODE_WIND
@@ -1054,11 +1054,11 @@ def _motor(a, rail, rail_length: float) -> list[Check]:
                          rail.speed, RAIL_SPEED_GUIDELINE, "m/s",
                          _unit_first(f"It leaves the {rail_length:.3g} m rail at {speed()} m/s, below the "
                                      f"{RAIL_SPEED_GUIDELINE:g} m/s guideline: use a longer rail or a motor with more "
-                                     "thrust.", hint)))
+                                     f"thrust{_unguided(rocket, rail_length)}.", hint)))
     else:
         out.append(Check.said("rail_exit_speed", "pass", rail.speed, RAIL_SPEED_GUIDELINE, "m/s", lambda: (
             f"{speed()} m/s", f"≥ {RAIL_SPEED_GUIDELINE:g} m/s",
-            f"It leaves the {rail_length:.3g} m rail at {speed()} m/s.")))
+            f"It leaves the {rail_length:.3g} m rail at {speed()} m/s{_unguided(rocket, rail_length)}.")))
     status = "fail" if ratio <= 1 else "warn" if ratio < THRUST_TO_WEIGHT_WARN else "pass"
     hint = outweighing_slip(rocket, lambda shed: lighter(shed)[1] >= THRUST_TO_WEIGHT_WARN) \
         if status != "pass" and rail is not None else None
@@ -1076,6 +1076,13 @@ def _thrust_to_weight_words(ratio: float, status: str, motor, hint: str | None) 
     return shown, f"≥ {THRUST_TO_WEIGHT_WARN:g}", _unit_first(
         f"Thrust-to-weight {shown} (the {motor.designation}'s average thrust until rail exit over the lift-off "
         f"weight): {words[status]}.", hint)
+
+
+def _unguided(rocket, rail_length: float) -> str:
+    """" (no launch lug or rail button in the design: …)" where the rail-exit speed assumes the whole rail guides
+    it (``rail_unguided``), else ""."""
+    said = rail_unguided(rocket, rail_length)
+    return f" ({said})" if said else ""
 
 
 def _unit_first(message: str, hint: str | None) -> str:
@@ -1158,6 +1165,14 @@ def upper_ignitions(staged, wind=None) -> list[Check]:
                  f"{tilt:.0f}° from the vertical")
         delay = (f"; the {p.motor} below it has a {p.delay:g} s delay: a booster's motor has none (a -0 motor), and "
                  "lights it at burnout" if p.delay and p.lit_by_charge else "")   # (a timer's light is its own)
+        early = early_charge(staged, k, lit.time, wind)   # a charge below that fires first, into its nozzle
+        if early is not None:
+            delay += (f"; the {p.motor} below it has a {p.delay:g} s delay, and its charge fires at "
+                      f"{early.time:.2f} s ({early.speed:.1f} m/s, {early.altitude:.0f} m up), "
+                      f"{lit.time - early.time:.2f} s before the timer, straight into the "
+                      f"{upper or 'upper stage'}'s nozzle with the stages still joined: that lights it there, as "
+                      "direct staging does, and may blow the stages apart (flown here lit by the timer); a "
+                      "timer-lit stage needs a plugged motor below it, or ignition = \"ejection\"")
         name, limit = f"staging_{n - k}", f"≥ {RAIL_SPEED_GUIDELINE:g} m/s"
         if lit.landed is not None:
             out.append(Check(name, "fail", "on the ground", "in flight", None, None, "",
