@@ -181,7 +181,8 @@ def test_dispersion_says_a_rail_bearing_is_kept_in_every_sample(run_cli, tmp_pat
     code, out, err = run_cli("dispersion", path, "-n", "1", "--workers", "1", "--wind-from", "0±0.01", "-o", out_csv)
     assert code == 0, err
     fixed = next(s for s in out.splitlines() if s.startswith("  fixed: "))
-    kept = "rail 5° from the vertical, leaning towards 90° in every sample (the design's rail_bearing), not into its wind"
+    kept = ("rail 5° from the vertical, leaning towards 90° in every sample (the design's rail_bearing), "
+            "not into its wind")
     assert (kept in fixed) is bearing
     assert "rail 5° from the vertical" in fixed
     import csv

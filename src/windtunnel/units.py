@@ -26,7 +26,8 @@ ALIASES = {"inch": "in", "inches": "in", '"': "in", "'": "ft", "foot": "ft", "fe
            "ounce": "oz", "ounces": "oz", "lbs": "lb",
            "pound": "lb", "pounds": "lb", "knot": "kn", "knots": "kn", "kt": "kn", "kts": "kn", "kph": "km/h",
            "kmh": "km/h", "mps": "m/s", "fps": "ft/s", "kg/m³": "kg/m3", "g/cm³": "g/cm3", "g/cc": "g/cm3",
-           "g/ml": "g/cm3", "lb/ft³": "lb/ft3", "lb/in³": "lb/in3", "degrees": "deg", "degree": "deg", "radian": "rad", "radians": "rad", "sec": "s", "secs": "s",
+           "g/ml": "g/cm3", "lb/ft³": "lb/ft3", "lb/in³": "lb/in3", "degrees": "deg", "degree": "deg",
+           "radian": "rad", "radians": "rad", "sec": "s", "secs": "s",
            "seconds": "s", "second": "s", "msec": "ms", "millisecond": "ms", "milliseconds": "ms", "mins": "min",
            "minute": "min", "minutes": "min"}
 # Units are read in any case ("10 MPH", "5 M/S", "24.8 MM": each unit's symbols are unlike in lower case), but for a
