@@ -61,7 +61,10 @@ def analyze(design, mach: float = 0.3, cg: float | None = None, thresholds=None,
     mach = number(mach, "mach", "mach")   # as --mach: the range the aerodynamics covers
     rocket = _rocket(design)
     cg = None if cg is None else balance(cg, rocket, "cg")   # as --cg: a point inside the rocket
-    alpha = None if alpha is None else number(alpha, "alpha", "alpha")
+    if cg is not None:   # (a mesh's own mass placed to balance there, as analyze --cg places it)
+        from .inputs.mesh.construction import measured
+        rocket = measured(rocket, cg, str(rocket.source or ""), "cg")
+    alpha = None if alpha is None else number(alpha, "alpha", "alpha", "an angle of attack in degrees")
     return analyze_rocket(rocket, mach=mach, cg=cg, alpha=alpha,
                           thresholds=Thresholds() if thresholds is None else held(thresholds))
 
@@ -114,7 +117,9 @@ def fly(design, launch=None, method: str = "rigid", **options):
 def report(design, path, paper: str = "a4", png=None, launch=None) -> int:
     """Write the stability report PDF (and with ``png`` the 1200×600 forum picture); returns the page count.
 
-    ``design`` may also be an ``Analysis`` (from ``windtunnel.analyze``), to report its conditions.
+    ``design`` may also be an ``Analysis``, to report its conditions (Mach, thresholds, measured CG): one of
+    ``windtunnel.analyze``, which has no checks, is assessed in them as ``assess`` assesses (as ``windtunnel report``
+    checks what it signs: a report with no go / no-go was signable); one of ``assess`` is reported as it is.
     ``launch``: a ``flight.trajectory.Launch`` whose rail, air (site, temperature), wind and tilt the checks fly
     from, as ``assess`` takes it (default: the design's own ``[launch]``, else a 1 m rail at sea level).
 
@@ -132,18 +137,42 @@ def report(design, path, paper: str = "a4", png=None, launch=None) -> int:
     for target, field in ((path, "path"), (png, "png")):
         if target is not None:
             _writable(target, design, rocket, field)
-    if isinstance(design, Analysis) and launch is not None:
-        raise ValueError("an Analysis is reported in its own conditions: give the design to report with a launch")
-    analysis = design if isinstance(design, Analysis) else assess(design, launch)
+    if isinstance(design, Analysis) and design.ready and launch is not None:
+        raise ValueError("an assessed Analysis is reported in its own conditions: give the design to report with "
+                         "a launch")
+    if not isinstance(design, Analysis):
+        analysis = assess(design, launch)
+    elif design.ready:
+        analysis = design
+    else:
+        analysis = _assessed(design, launch)
     return report_mod.write(analysis, path, paper, png=png)
 
 
-def assess(design, launch=None):
+def _assessed(analysis, launch=None):
+    """An ``Analysis`` of ``windtunnel.analyze`` (no checks) with the checks and go / no-go ``assess`` gives at its
+    Mach, thresholds and measured CG, flown from ``launch`` (else the rocket's own [launch])."""
+    from dataclasses import replace
+
+    from .api_launch import assessed_conditions
+    from .studies.assess import checked
+    rocket = analysis.rocket
+    if rocket.upper_motors:   # its stack as one rocket, on its booster alone (as assess refuses it)
+        raise ValueError("stages: a staged design is assessed flying in stages, from its file: "
+                         "windtunnel.report(path, …), as `windtunnel report` reports it")
+    t = analysis.thresholds
+    conditions = replace(assessed_conditions(rocket, launch), mach=analysis.mach, min_margin=t.stable,
+                         max_margin=t.overstable, cg=analysis.launch.cg if analysis.cg_given else None)
+    return checked(analysis, conditions)
+
+
+def assess(design, launch=None, cg: float | None = None):
     """The design assessed as ``windtunnel analyze`` assesses it: the ``Analysis`` with its checks and go / no-go
     (``ready``; ``windtunnel.analyze`` alone gives the margins' verdict, not whether it may fly), flown from the
     design's own ``[launch]`` (rail, site, wind, tilt: a path's, or the one a Rocket ``load`` read carries), else a
     1 m rail at sea level in still air. ``launch``: a ``flight.trajectory.Launch``, the whole launch in its place,
-    as --rail, --site-altitude, --temperature and --wind give analyze theirs.
+    as --rail, --site-altitude, --temperature and --wind give analyze theirs; ``cg``: a measured balance point (m
+    from the nose tip), held as --cg holds it, the margins, flights and go / no-go taken at it as analyze --cg.
 
         >>> import windtunnel
         >>> windtunnel.assess("examples/alpha.toml").ready
@@ -157,6 +186,11 @@ def assess(design, launch=None):
                          "windtunnel.assess(path), as `windtunnel analyze` assesses it")
     rocket = _rocket(design)
     conditions = assessed_conditions(rocket, launch)
+    if cg is not None:
+        from dataclasses import replace
+
+        from .api_args import balance
+        conditions = replace(conditions, cg=balance(cg, rocket, "cg"))   # as --cg: a point inside the rocket
     if isinstance(design, Rocket):
         return assess(design, conditions)
     from .studies.assess import assess_file

@@ -34,9 +34,10 @@ def assessed_conditions(rocket, launch=None):
     return Conditions(rail_length=launch.rail_length, rail_given=True, atmosphere=launch.atmosphere, day=day)
 
 
-def number(value, name: str, field: str) -> float:
-    """``value``, a number in SI, within ``limits.RANGES[name]``; else an ``InputError`` naming ``field``."""
-    return limits.check(name, real(value, field), "", field)
+def number(value, name: str, field: str, what: str = "a number in SI units") -> float:
+    """``value``, a number in SI (``what``: its unit, as a refusal says it), within ``limits.RANGES[name]``; else an
+    ``InputError`` naming ``field``."""
+    return limits.check(name, real(value, field, what), "", field)
 
 
 def checked(launch):

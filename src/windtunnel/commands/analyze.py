@@ -134,13 +134,13 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_lim
     from ..analysis import analyze
     from ..checks import assess, wind_flight
     from ..errors import NotCovered
-    from ..inputs.mesh.construction import balanced_at
+    from ..inputs.mesh.construction import measured
     from .fly import bare_turbulence_said, wind_speed, design_rail, launch_from, site_given
 
     cg = balance_point(cg_text, "--cg", rocket)
     if cg is not None:    # measured: the flights and checks below see the rocket the analysis judges
         # a mesh's own mass placed so it balances there, as fly places it (its parts' table then adds up)
-        rocket = balanced_at(rocket, cg, str(design or "")) if rocket.mesh is not None else rocket.with_measured_cg()
+        rocket = measured(rocket, cg, str(design or ""))
     rail = design_rail(design, rail_text, rocket.length_unit, rocket.length)
     # The day, as fly takes it: --wind over the design's [launch] wind, its launcher's tilt, the site's air
     day = launch_from(design, dict(rail_length=rail, wind=wind_speed(flight_wind_text),

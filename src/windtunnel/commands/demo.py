@@ -49,8 +49,8 @@ def command(design, output, pivots, start, speed, duration, fps, dpi, free_fligh
     check_outputs(input_files(path, rocket, extras), o=output)
     cg = balance_point(cg_text, "--cg", rocket)
     if cg is not None:    # measured, as analyze takes it: a mesh's own mass placed so it balances there (its swing too)
-        from ..inputs.mesh.construction import balanced_at
-        rocket = balanced_at(rocket, cg, str(path)) if rocket.mesh is not None else rocket.with_measured_cg()
+        from ..inputs.mesh.construction import measured
+        rocket = measured(rocket, cg, str(path))
     try:
         exp = run(rocket, displacements=(start, 90.0), mach=mach,
                   coefficients=coefficients_from(cdc, eta, fin_cn90, roll))

@@ -28,6 +28,7 @@ class Conditions:
     # The design's [launch] wind and launcher tilt (a flight.rail.Launch; None: still air, a vertical rail), checked
     # against the safety code, and flown in, as analyze checks and flies them
     day: object = None
+    cg: float | None = None   # --cg: a measured balance point (m from the nose tip) the margins and flights take
 
 
 def with_own_launch(conditions: Conditions, launch: dict) -> Conditions:
@@ -49,19 +50,31 @@ def assess(rocket, conditions: Conditions = Conditions(), vehicle=None, stack=No
     recovery checks are its staged flight's (its last upper stage's charge, not the stack's booster's).
     ``flown``: that staged flight flown beforehand (``staged_steps``: a sweep chunk's together), or what stopped it."""
     c = conditions
-    result = analyze(rocket, mach=c.mach, thresholds=Thresholds(0.0, c.min_margin, c.max_margin))
+    if c.cg is not None:   # as analyze --cg: the flights and checks see the rocket the analysis judges
+        from ..inputs.mesh.construction import measured
+        rocket = measured(rocket, c.cg, str(rocket.source or ""))
+    result = analyze(rocket, mach=c.mach, cg=c.cg, thresholds=Thresholds(0.0, c.min_margin, c.max_margin))
+    return checked(result, c, vehicle, stack, flown, rocket)
+
+
+def checked(result, conditions: Conditions, vehicle=None, stack=None, flown=None, rocket=None):
+    """``result`` (an ``Analysis`` of ``conditions``' Mach and CG) with the flights and checks analyze adds: its
+    margins at max Mach and max q, the rail exit, the envelope, the day's wind, the checks and go / no-go
+    (``assess``'s, and ``windtunnel.report`` of an ``Analysis`` that has none). ``rocket``: the one analysed
+    (default: ``result``'s)."""
+    c, rocket = conditions, rocket if rocket is not None else result.rocket
     vehicle = vehicle or vehicle_for(rocket, c)
     if vehicle is not None:
-        result = add_max_mach(result, c.rail_length, vehicle=vehicle)
+        result = add_max_mach(result, c.rail_length, launch_cg=c.cg, vehicle=vehicle)
     staged, unflown, late = (staged_flight(stack, c, flown) if stack is not None and vehicle is not None
                              else (None, None, None))
     # in the day's wind, as analyze: the margin at the angle of attack it reaches (a staged design's is its staged
     # flight's, flown in that wind)
-    in_wind = (wind_flight(rocket, replace(c.day, rail_length=c.rail_length, atmosphere=c.atmosphere))
+    in_wind = (wind_flight(rocket, replace(c.day, rail_length=c.rail_length, atmosphere=c.atmosphere), c.cg)
                if stack is None and vehicle is not None and _windy(c) else None)
     # the rail exit, envelope, checks and ready
-    return go_no_go(result, rail_length=c.rail_length, wind_limit=c.wind_limit, vehicle=vehicle, staged=staged,
-                    unflown=unflown, day=c.day, wind_flight=in_wind, late_staging=late)
+    return go_no_go(result, rail_length=c.rail_length, wind_limit=c.wind_limit, launch_cg=c.cg, vehicle=vehicle,
+                    staged=staged, unflown=unflown, day=c.day, wind_flight=in_wind, late_staging=late)
 
 
 def _windy(c: Conditions) -> bool:

@@ -69,6 +69,12 @@ def balanced_at(rocket: Rocket, x: float, file: str = "", option: str = "--cg") 
                                ).with_measured_cg()
 
 
+def measured(rocket: Rocket, x: float, file: str = "", option: str = "--cg") -> Rocket:
+    """The rocket at a measured balance point ``x``, as analyze --cg judges it (the one rule of analyze, report,
+    demo and the API's ``assess``): a mesh's own mass placed so it balances there (``balanced_at``), a design's
+    parts left where its file puts them, its assumed CG no longer deciding (``Rocket.with_measured_cg``)."""
+    return balanced_at(rocket, x, file, option) if rocket.mesh is not None else rocket.with_measured_cg()
+
 
 def weighed_with_parts(rocket: Rocket, given: str) -> str | None:
     """The warning that ``--mass`` (``given``, as typed) is the mesh's own mass, the parts it lacks (its --with

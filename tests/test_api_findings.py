@@ -1,0 +1,49 @@
+"""Findings of the API tester: report() of an Analysis signed with no checks, fly's launch_cg, assess's cg, the
+API's wrong exception types and misleading messages, to_json."""
+
+import pytest
+
+import windtunnel
+
+from conftest import EXAMPLES, ROOT
+
+ALPHA = EXAMPLES / "alpha.toml"
+MESH = ROOT / "meshes" / "alpha.stl"
+MESH_EXTRAS = ROOT / "meshes" / "extras" / "alpha.toml"
+
+
+def refusal(call) -> str:
+    with pytest.raises(windtunnel.InputError) as refused:
+        call()
+    return str(refused.value)
+
+
+def _pdf_text(path) -> str:
+    import pypdf
+    return "\n".join(p.extract_text() for p in pypdf.PdfReader(path).pages)
+
+
+def test_a_report_of_an_analysis_carries_the_checks_and_go_no_go(tmp_path, run_cli):
+    """report(analyze(alpha, cg=0.2)) drew a signable MARGINAL report with no go / no-go, where report --cg 200mm
+    says "MARGINAL · NO-GO": an Analysis with no checks is now assessed in its own conditions, as the CLI's."""
+    pdf = tmp_path / "api.pdf"
+    windtunnel.report(windtunnel.analyze(ALPHA, cg=0.2), pdf)
+    cli = tmp_path / "cli.pdf"
+    assert run_cli("report", ALPHA, "--cg", "200mm", "-o", cli)[0] == 0
+    assert "MARGINAL · NO-GO" in _pdf_text(pdf) and "MARGINAL · NO-GO" in _pdf_text(cli)
+    assert "STABLE · GO" in _pdf_text(_reported(windtunnel.analyze(ALPHA), tmp_path / "go.pdf"))
+
+
+def _reported(analysis, path):
+    windtunnel.report(analysis, path)
+    return path
+
+
+def test_assess_takes_the_measured_cg_as_analyze_cg_does(run_cli):
+    """assess() had no cg (a TypeError) where analyze --cg 200mm is NO-GO at 0.98 cal: assess(cg=0.2) now is."""
+    checked = windtunnel.assess(ALPHA, cg=0.2)
+    code, out, _ = run_cli("analyze", ALPHA, "--cg", "200mm")
+    assert checked.ready == "no-go" and "ready: NO-GO — The margin at launch is 0.98 cal" in out
+    assert f"{checked.launch_margin.calibers:.2f}" == "0.98"
+    assert windtunnel.assess(ALPHA).ready == "go"
+    assert refusal(lambda: windtunnel.assess(ALPHA, cg=7.5)).startswith("cg: 7.5 m is not a point inside")
