@@ -47,3 +47,15 @@ def test_assess_takes_the_measured_cg_as_analyze_cg_does(run_cli):
     assert f"{checked.launch_margin.calibers:.2f}" == "0.98"
     assert windtunnel.assess(ALPHA).ready == "go"
     assert refusal(lambda: windtunnel.assess(ALPHA, cg=7.5)).startswith("cg: 7.5 m is not a point inside")
+
+
+def test_fly_launch_cg_is_fly_cg_refused_for_a_design_and_flown_for_a_mesh(run_cli):
+    """fly(design, launch_cg=0.215) gave a rail-exit margin at that CG on a flight that did not fly it, where fly --cg
+    refuses a design: refused so now; a mesh is balanced there and flown so, as fly --cg flies it."""
+    said = refusal(lambda: windtunnel.fly(ALPHA, launch_cg=0.215))
+    assert said.startswith(f"{ALPHA}: launch_cg: places a mesh's own mass so the rocket balances there; fly flies "
+                           "a design's CG where its parts put it")
+    mesh = windtunnel.load(MESH, material="PLA", extras=str(MESH_EXTRAS))
+    flight = windtunnel.fly(mesh, launch_cg=0.2)
+    _, out, _ = run_cli("fly", MESH, "--material", "PLA", "--with", MESH_EXTRAS, "--cg", "200mm")
+    assert f"margin there      {flight.rail_exit.margin_calibers:.2f} cal (CG {flight.rail_exit.cg * 1000:.1f} mm" in out

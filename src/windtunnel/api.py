@@ -86,7 +86,9 @@ def fly(design, launch=None, method: str = "rigid", **options):
     memo's fixed steps). ``launch``: a ``flight.trajectory.Launch``, the whole launch (rail, tilt, wind, air) in
     place of the design's own (default: its file's ``[launch]``, which a Rocket ``load`` read carries, as the
     command flies it; else a 1 m rail, vertical, calm, sea level); ``options`` as ``flight.trajectory.fly`` (drag,
-    eject, delay, dt, rtol, launch_cg), each held as fly's option is (api_args.fly_options), any other refused.
+    eject, delay, dt, rtol), each held as fly's option is (api_args.fly_options), any other refused; ``launch_cg``
+    as fly's --cg: a mesh's measured balance point (m from the nose tip), its own mass placed to balance there
+    and flown so; refused for a design, whose CG is its parts'.
 
         >>> import windtunnel
         >>> round(windtunnel.fly("examples/alpha.toml").apogee.altitude)   # m above the pad
@@ -103,6 +105,14 @@ def fly(design, launch=None, method: str = "rigid", **options):
     launch = flight_launch(rocket, launch)
     from .api_args import fly_options
     method, options = fly_options(rocket, method, options)   # as fly's --delay, --eject, --dt, --cg
+    cg = options.pop("launch_cg", None)
+    if cg is not None:   # as fly --cg: a mesh's own mass placed to balance there (its flight flies so, not only its
+        # rail exit's margin); a design's CG is where its parts put it, refused in fly's words
+        from .commands.fly import no_design_cg
+        from .inputs.mesh.construction import measured
+        if rocket.mesh is None:
+            no_design_cg(rocket.source, field="launch_cg")
+        rocket = measured(rocket, cg, str(rocket.source or ""), "launch_cg")
 
     def fly_at(roll=None):
         return fly_trajectory(rocket, launch, method=method, **({"roll": roll} if roll is not None else {}), **options)

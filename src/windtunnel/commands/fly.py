@@ -349,7 +349,7 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
         return drag_mod.constant(r, cds[0]) if 0 in cds else build_up(r)
     if all_configs:
         if cg_text is not None:   # an OpenRocket design's configurations: their CG is their parts'
-            _no_design_cg(design)
+            no_design_cg(design)
         whole = load_input(design, **inputs)[1]   # (an OpenRocket design's, in mm)
         launch = launch_for(Path(design or ""), whole)
         if motor_spec or plot_path:
@@ -385,7 +385,7 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
     design = str(resolve_design(design))   # once: the bundled example is announced once
     if is_staged(design, inputs):
         if cg_text is not None:
-            _no_design_cg(design)
+            no_design_cg(design)
         from . import fly_staged as staged_cmd
         path = Path(design)
         launch = launch_for(path, load_input(design, **inputs)[1])   # (the whole stack on the rail)
@@ -661,9 +661,10 @@ def _air(launch, method: str) -> str:
     return f"still air: the {method} method flies no wind (the {launch.wind.describe()} needs --method rigid)"
 
 
-def _no_design_cg(path, user: str = "fly flies") -> None:
-    """``--cg`` refused for a design, as ``user`` (the command's own words: "fly flies", "the worksheet draws")."""
-    raise InputError(str(path), "--cg", f"places a mesh's own mass so the rocket balances there; {user} a "
+def no_design_cg(path, user: str = "fly flies", field: str = "--cg") -> None:
+    """``--cg`` refused for a design, as ``user`` (the command's own words: "fly flies", "the worksheet draws");
+    ``field``: the option or argument (``windtunnel.fly``'s ``launch_cg``)."""
+    raise InputError(str(path), field, f"places a mesh's own mass so the rocket balances there; {user} a "
                                         "design's CG where its parts put it (analyze and report --cg judge its "
                                         "margins at a measured balance point; a nose weight in [[mass]] moves it)")
 
@@ -671,9 +672,9 @@ def _no_design_cg(path, user: str = "fly flies") -> None:
 def balanced(path, rocket, cg_text: str, user: str = "fly flies"):
     """The mesh's rocket balanced at the measured --cg (its own mass placed so, inputs/mesh/construction.py).
     A design's CG comes from its parts, each where the file puts it: there is no one mass to move (``user``: the
-    command refusing it, as ``_no_design_cg`` says it)."""
+    command refusing it, as ``no_design_cg`` says it)."""
     if rocket.mesh is None:
-        _no_design_cg(path, user)
+        no_design_cg(path, user)
     from ..inputs.mesh.construction import balanced_at
     return balanced_at(rocket, balance_point(cg_text, "--cg", rocket), str(path))
 
