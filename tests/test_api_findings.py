@@ -59,3 +59,16 @@ def test_fly_launch_cg_is_fly_cg_refused_for_a_design_and_flown_for_a_mesh(run_c
     flight = windtunnel.fly(mesh, launch_cg=0.2)
     _, out, _ = run_cli("fly", MESH, "--material", "PLA", "--with", MESH_EXTRAS, "--cg", "200mm")
     assert f"margin there      {flight.rail_exit.margin_calibers:.2f} cal (CG {flight.rail_exit.cg * 1000:.1f} mm" in out
+
+
+def test_a_wall_no_printer_prints_is_refused_with_the_unit_likely_meant(run_cli):
+    """--wall 0.0008 (metres meant) was read as 0.8 µm, the print weighed 0.0 g and judged MARGINAL, NO-GO: a wall
+    outside 0.1–20 mm is refused, naming the value likely meant, on the command line and in the API."""
+    code, _, err = run_cli("analyze", MESH, "--material", "PLA", "--wall", "0.0008", "--infill", "0",
+                           "--with", MESH_EXTRAS)
+    assert code == 2 and err.strip().endswith("--wall: 0.0008 mm is no printed wall (one from 0.1 to 20 mm; a bare "
+                                              "number is in mm); did you mean 0.0008 m = 0.8 mm?")
+    said = refusal(lambda: windtunnel.load(MESH, material="PLA", wall=0.0008, infill=0))
+    assert "0.0008 mm is no printed wall" in said and said.endswith("did you mean 0.0008 m = 0.8 mm?")
+    assert "800 mm is no printed wall" in refusal(lambda: windtunnel.load(MESH, material="PLA", wall="800"))
+    assert windtunnel.analyze(windtunnel.load(MESH, material="PLA", wall="0.45 mm", infill=5)).launch.mass > 0

@@ -131,6 +131,10 @@ RANGES: dict[str, Range] = {
     # thin walls", 2018): the floor is 0.35 mm. At 0.5 mm (1/50 in G10) a 0.4 mm fin ruled millimetres out and
     # a 270 mm rocket was read as 2.7 m in cm; a 3 mm fin read as 0.3 mm stays ruled out ...
     "usual_fin_thickness": Range(0.00035, 0.0127, "m", "a model rocket fin's usual thickness"),
+    # A printed wall (--wall): from one line of the finest nozzle sold (0.15 mm, E3D's V6 range 0.15-0.80 mm; the
+    # finest Prusa sells is 0.25 mm), under half of it allowed, to 20 mm (25 lines of a 0.8 mm nozzle: a part that
+    # thick is solid, --infill 100). 0.0008 read as mm (0.8 µm, metres meant) weighed the print 0.0 g.
+    "print_wall": Range(0.0001, 0.02, "m", "a 3D print's wall"),
     # ... and its length: a 5 cm micro rocket to a 3 m high-power one.
     "usual_rocket_length": Range(0.05, 3.0, "m", "a model rocket's usual length"),
     "wind_from": Range(0.0, 360.0, "°", "a wind's bearing, where it blows from, clockwise from north"),

@@ -105,12 +105,28 @@ class _Read:
         return self.watertight or self.repaired
 
 
+def _printed_wall(wall_m, given, file: str):
+    """``wall_m`` (m) if a printer prints such a wall (limits' print_wall), else refused in one line naming the unit
+    it was likely typed in: a bare 0.0008 read as mm is 0.8 µm ("did you mean 0.0008 m = 0.8 mm?")."""
+    from ... import units
+    from ...limits import RANGES
+    span = RANGES["print_wall"]
+    if wall_m is None or span.low <= wall_m <= span.high:
+        return wall_m
+    number, unit = units.split(given, "")   # (unit "": a bare number, read as mm)
+    meant = [f"{number:g} {u} = {number * units.KINDS['length'][u] * 1000:g} mm" for u in ("m", "cm", "in")
+             if span.low <= number * units.KINDS["length"][u] <= span.high]
+    hint = f"; did you mean {' or '.join(meant)}?" if meant and not unit else ""
+    raise InputError(file, "--wall", f"{wall_m * 1000:g} mm is no printed wall (one from {span.low * 1000:g} to "
+                                     f"{span.high * 1000:g} mm; a bare number is in mm){hint}")
+
+
 def checked_options(file: str, units: str | None = None, axis: str | None = None, nose: str | None = None,
                     material: str | None = None, density: float | None = None, wall=None,
                     infill: float | None = None, mass=None, extras=None) -> _Options:
     """The mesh options read and checked, whatever the mesh (``file``: named in a refusal; "" for a batch's,
     checked once before any mesh is read: wrong for one, they are wrong for every one)."""
-    wall_m = parse_option(wall, "length", "mm", "--wall", file)
+    wall_m = _printed_wall(parse_option(wall, "length", "mm", "--wall", file), wall, file)
     mass_kg = parse_option(mass, "mass", "g", "--mass", file)
     rho, material_label = density_of(material, density, file)
     if infill is not None and wall_m is None:
