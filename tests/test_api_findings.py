@@ -1,5 +1,6 @@
 """Findings of the API tester: report() of an Analysis signed with no checks, fly's launch_cg, assess's cg, the
 API's wrong exception types and misleading messages, to_json."""
+import math
 
 import pytest
 
@@ -59,6 +60,22 @@ def test_fly_launch_cg_is_fly_cg_refused_for_a_design_and_flown_for_a_mesh(run_c
     flight = windtunnel.fly(mesh, launch_cg=0.2)
     _, out, _ = run_cli("fly", MESH, "--material", "PLA", "--with", MESH_EXTRAS, "--cg", "200mm")
     assert f"margin there      {flight.rail_exit.margin_calibers:.2f} cal (CG {flight.rail_exit.cg * 1000:.1f} mm" in out
+
+
+def test_a_wrong_type_is_one_input_error_naming_the_argument():
+    """Launch(wind=5) raised AttributeError, Atmosphere(site_altitude="1400 m") a TypeError, load(None) and
+    analyze(42) pathlib's TypeError: each is one InputError naming the argument."""
+    from windtunnel.flight.atmosphere import Atmosphere
+    from windtunnel.flight.trajectory import Launch
+    assert refusal(lambda: windtunnel.fly(ALPHA, launch=Launch(wind=5))).startswith(
+        "launch.wind: expected a windtunnel.flight.wind.Wind, such as Wind(speed=5) for 5 m/s")
+    assert refusal(lambda: windtunnel.assess(ALPHA, launch=Launch(wind=5))).startswith("launch.wind: expected")
+    assert refusal(lambda: Atmosphere(site_altitude="1400 m")) == \
+        "Atmosphere.site_altitude: expected a number of metres above sea level, got '1400 m'"
+    assert refusal(lambda: windtunnel.load(None)).startswith("path: expected a file path")
+    assert refusal(lambda: windtunnel.load(3)).startswith("path: expected a file path")
+    assert refusal(lambda: windtunnel.analyze(42)).startswith("design: expected a windtunnel Rocket or a file path")
+    assert math.isclose(Atmosphere(site_altitude=1400).site_altitude, 1400)
 
 
 def test_a_wall_no_printer_prints_is_refused_with_the_unit_likely_meant(run_cli):

@@ -24,15 +24,43 @@ def load(path, **options):
     """
     from .inputs import load as read
     from .plausibility import refuse_implausible
-    rocket = read(path, **options)
+    from .errors import InputError
+    _path(path, "path", "a file path (.toml, .stl, .obj, .ply, .3mf or .ork)")
+    try:
+        motors = options.pop("motors", None)
+        if motors is None or isinstance(motors, dict):   # (a dict: the readers' own, of Motors by stage)
+            rocket = read(path, **options, **({} if motors is None else {"motors": motors}))
+        else:   # as --motor: "C6-5", "2=C6-0", a .eng file, for a mesh, a design or an .ork
+            from .commands.common import motored
+            rocket = motored(Path(path), options, (motors,) if isinstance(motors, (str, Path)) else tuple(motors))
+    except InputError as exc:   # named as the argument, not the command's option ("--with": extras)
+        missing = exc.field == "" and options.get("extras") is not None and exc.file == str(options["extras"])
+        field = "extras" if missing else _ARGUMENTS.get(exc.field, exc.field)
+        raise InputError(exc.file, field, exc.message) from None
     refuse_implausible(rocket, str(path), "units" in options)
     return rocket
+
+
+_ARGUMENTS = {"--with": "extras", "--motor": "motors", **{f"--{name}": name for name in (
+    "units", "axis", "nose", "material", "density", "wall", "infill", "mass", "stage", "config")}}
+
+
+def _path(value, field: str, what: str) -> None:
+    """Refuse a ``value`` that is no path (None, a number) in one InputError naming ``field``, not pathlib's
+    TypeError."""
+    import os
+    if not isinstance(value, (str, os.PathLike)):
+        from .errors import InputError
+        raise InputError("", field, f"expected {what}, got {value!r}"[:200])
 
 
 def _rocket(design):
     from .model import Rocket
 
-    return design if isinstance(design, Rocket) else load(design)
+    if isinstance(design, Rocket):
+        return design
+    _path(design, "design", "a windtunnel Rocket or a file path windtunnel.load reads")
+    return load(design)
 
 
 def _writable(path, design, rocket=None, field: str = "path") -> None:

@@ -54,6 +54,10 @@ def checked(launch):
         raise InputError("", "launch.angle", f"{launch.angle:g} rad: {exc.message}") from None
     if launch.bearing is not None:
         limits.check_bearing("rail_bearing", real(launch.bearing, "launch.bearing", "degrees"), "", "launch.bearing")
+    from .flight.wind import Wind
+    if not isinstance(launch.wind, Wind):   # (a bare 5 is refused, not read: m/s, or a Wind's gusts and bearing?)
+        raise InputError("", "launch.wind", f"expected a windtunnel.flight.wind.Wind, such as Wind(speed=5) for "
+                                            f"5 m/s, got {launch.wind!r}"[:200])
     wind = launch.wind
     number(wind.speed, "wind_speed", "launch.wind.speed")
     limits.check_bearing("wind_from", real(wind.from_bearing, "launch.wind.from_bearing", "degrees"), "",

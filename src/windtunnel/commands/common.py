@@ -169,25 +169,31 @@ def input_options(f):
     return f
 
 
-def load_input(design, units, axis, nose, material, density, wall, infill, mass_text, extras, stage, config,
-               motor_specs=()):
-    """The Rocket from DESIGN (or the bundled example), with only the input options actually given;
-    ``motor_specs`` ("C6-5", "2=C6-0", a .eng file) replace the design's motors, per stage for an .ork."""
+def motored(path, options: dict, motor_specs=()):
+    """``inputs.load(path, **options)`` with the ``--motor`` values ``motor_specs`` in place of its motors: each
+    stage's for a multi-stage design or .ork, else the one motor (load_input's, and ``windtunnel.load(motors=…)``)."""
     from ..inputs import load
-    from ..plausibility import refuse_implausible
-
-    path = resolve_design(design)
     motors = stage_motors(motor_specs)
     per_stage = bool(motors) and is_multistage(path)
-    given = dict(units=units, axis=axis, nose=nose, material=material, density=density, wall=wall,
-                 infill=infill, mass=mass_text, extras=extras, stage=stage, config=config,
-                 motors=(motors or None) if per_stage else None)
-    rocket = load(path, **{k: v for k, v in given.items() if v is not None})
+    rocket = load(path, **options, **({"motors": motors} if per_stage else {}))
     if motors and not per_stage:
         if set(motors) - {0, 1}:
             raise InputError(str(path), "--motor", "a design file or mesh has one stage: give --motor MOTOR")
         motor, delay = motors.get(1) or motors[0]
         rocket = with_motor(rocket, motor, delay)
+    return rocket
+
+
+def load_input(design, units, axis, nose, material, density, wall, infill, mass_text, extras, stage, config,
+               motor_specs=()):
+    """The Rocket from DESIGN (or the bundled example), with only the input options actually given;
+    ``motor_specs`` ("C6-5", "2=C6-0", a .eng file) replace the design's motors, per stage for an .ork."""
+    from ..plausibility import refuse_implausible
+
+    path = resolve_design(design)
+    given = dict(units=units, axis=axis, nose=nose, material=material, density=density, wall=wall,
+                 infill=infill, mass=mass_text, extras=extras, stage=stage, config=config)
+    rocket = motored(path, {k: v for k, v in given.items() if v is not None}, motor_specs)
     refuse_implausible(rocket, str(path), units is not None)
     if mass_text is not None:
         from ..inputs.mesh.construction import weighed_with_parts

@@ -168,6 +168,10 @@ class Atmosphere:
     _pressures: tuple = field(default=_PRESSURES, init=False, repr=False, compare=False)   # site_column
 
     def __post_init__(self):
+        # built from Python, checked as Wind is: a string ("1400 m") is refused naming the argument, not concatenated
+        from ..api_args import real
+        real(self.site_altitude, "Atmosphere.site_altitude", "a number of metres above sea level")
+        real(self.temperature_offset, "Atmosphere.temperature_offset", "a number of kelvin")
         layers, pressures = site_column(self.site_altitude, self.temperature_offset)
         object.__setattr__(self, "_layers", layers)
         object.__setattr__(self, "_pressures", pressures)
