@@ -89,3 +89,18 @@ def test_a_wall_no_printer_prints_is_refused_with_the_unit_likely_meant(run_cli)
     assert "0.0008 mm is no printed wall" in said and said.endswith("did you mean 0.0008 m = 0.8 mm?")
     assert "800 mm is no printed wall" in refusal(lambda: windtunnel.load(MESH, material="PLA", wall="800"))
     assert windtunnel.analyze(windtunnel.load(MESH, material="PLA", wall="0.45 mm", infill=5)).launch.mass > 0
+
+
+def test_the_api_s_messages_name_the_argument_its_unit_and_a_true_route():
+    """alpha="5 deg" was "expected a number in SI units" (alpha is degrees); load(mesh, motors=[…]) said --motor
+    applies to .ork and .toml only (analyze mesh --motor works); load's fields were the CLI's (--infill, a missing
+    extras ''); a staged Rocket's fly hinted load(path, stage=N) for the stack it was."""
+    assert refusal(lambda: windtunnel.analyze(ALPHA, alpha="5 deg")) == \
+        "alpha: expected an angle of attack in degrees, got '5 deg'"
+    assert windtunnel.load(MESH, material="PLA", motors=["C6-3"]).motor.motor.designation == "C6"
+    assert windtunnel.load(MESH, material="PLA", motors="C6-3").motor.delay == 3
+    assert refusal(lambda: windtunnel.load(MESH, infill=5)).startswith(f"{MESH}: infill: needs --wall")
+    assert refusal(lambda: windtunnel.load(MESH, extras="nofile.toml")) == "nofile.toml: extras: no such file"
+    with pytest.raises(ValueError) as staged:
+        windtunnel.fly(windtunnel.load(EXAMPLES / "two_stage.toml", stage=2))
+    assert "windtunnel.load(path, stage=N) is stages 1…N (from the nose) alone" in str(staged.value)
