@@ -1,5 +1,6 @@
 """Findings of the API tester: report() of an Analysis signed with no checks, fly's launch_cg, assess's cg, the
 API's wrong exception types and misleading messages, to_json."""
+import json
 import math
 
 import pytest
@@ -104,3 +105,15 @@ def test_the_api_s_messages_name_the_argument_its_unit_and_a_true_route():
     with pytest.raises(ValueError) as staged:
         windtunnel.fly(windtunnel.load(EXAMPLES / "two_stage.toml", stage=2))
     assert "windtunnel.load(path, stage=N) is stages 1…N (from the nose) alone" in str(staged.value)
+
+
+def test_to_json_writes_what_the_command_writes_null_for_inf():
+    """json.dumps(assess(alpha).to_dict()) wrote Infinity (envelope.unstable_crosswind), no JSON: to_json writes the
+    --json document, null there, led by schema_version."""
+    checked = windtunnel.assess(ALPHA)
+    assert math.isinf(checked.to_dict()["envelope"]["unstable_crosswind"])
+    def strict(constant):
+        raise ValueError(constant)
+    document = json.loads(windtunnel.to_json(checked), parse_constant=strict)
+    assert document["schema_version"] == 2 and document["envelope"]["unstable_crosswind"] is None
+    assert document["ready"] == "go"

@@ -25,7 +25,7 @@ __version__ = "0.1.0"
 _EXPORTS = {
     "load": "windtunnel.api", "analyze": "windtunnel.api", "Analysis": "windtunnel.analysis",
     "assess": "windtunnel.api", "fly": "windtunnel.api", "report": "windtunnel.api", "demo": "windtunnel.api",
-    "worksheet": "windtunnel.api", "export": "windtunnel.api",
+    "worksheet": "windtunnel.api", "export": "windtunnel.api", "to_json": "windtunnel.api",
     "InputError": "windtunnel.errors", "Rocket": "windtunnel.model", "BodySegment": "windtunnel.model",
     "FinSet": "windtunnel.model", "MassItem": "windtunnel.model", "Motor": "windtunnel.model",
     "MotorMount": "windtunnel.model", "Recovery": "windtunnel.model", "Structure": "windtunnel.model",

@@ -316,3 +316,15 @@ def export(design, path, unit: str = "mm") -> Path:
     else:
         raise ValueError(f"unknown output type {out.suffix!r} (expected .stl, .obj, .ply or .toml)")
     return out
+
+
+def to_json(result) -> str:
+    """A result's ``to_dict()`` written as the commands' ``--json`` writes it: led by ``"schema_version"``, inf and
+    nan as null (``json.dumps(result.to_dict())`` writes ``Infinity``, which is no JSON), numpy scalars as numbers.
+
+        >>> import windtunnel, json
+        >>> json.loads(windtunnel.to_json(windtunnel.analyze("examples/alpha.toml")))["verdict"]
+        'stable'
+    """
+    from .commands.common import to_json as document
+    return document(result.to_dict())
