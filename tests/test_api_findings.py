@@ -60,7 +60,8 @@ def test_fly_launch_cg_is_fly_cg_refused_for_a_design_and_flown_for_a_mesh(run_c
     mesh = windtunnel.load(MESH, material="PLA", extras=str(MESH_EXTRAS))
     flight = windtunnel.fly(mesh, launch_cg=0.2)
     _, out, _ = run_cli("fly", MESH, "--material", "PLA", "--with", MESH_EXTRAS, "--cg", "200mm")
-    assert f"margin there      {flight.rail_exit.margin_calibers:.2f} cal (CG {flight.rail_exit.cg * 1000:.1f} mm" in out
+    rail = flight.rail_exit
+    assert f"margin there      {rail.margin_calibers:.2f} cal (CG {rail.cg * 1000:.1f} mm" in out
 
 
 def test_a_wrong_type_is_one_input_error_naming_the_argument():

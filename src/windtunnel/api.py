@@ -129,8 +129,8 @@ def fly(design, launch=None, method: str = "rigid", **options):
     refuse(no_flight(rocket), rocket.source)   # as windtunnel fly: no motor, its mass or a part missing: no flight
     if rocket.upper_motors:   # a stack flown as one rocket on its booster alone (101 m, where staged it is 568 m)
         refuse(("stages", "a staged design flies in stages: `windtunnel fly PATH` flies it so; windtunnel.fly flies "
-                          "one rocket: windtunnel.load(path, stage=N) is stages 1…N (from the nose) alone, flown from "
-                          "the pad, N below the stage count"), rocket.source)
+                          "one rocket: windtunnel.load(path, stage=N) is stages 1…N (from the nose) alone, flown "
+                          "from the pad, N below the stage count"), rocket.source)
     launch = flight_launch(rocket, launch)
     from .api_args import fly_options
     method, options = fly_options(rocket, method, options)   # as fly's --delay, --eject, --dt, --cg
