@@ -167,7 +167,7 @@ def test_the_api_fly_of_a_staged_design_is_refused_not_flown_on_its_booster():
     86 m/s), where `windtunnel fly` flies it staged (568 m): its docstring promises the command's flight. A
     staged design is now refused, naming the way; one stage of it flies."""
     from conftest import EXAMPLES
-    with pytest.raises(ValueError, match="a staged design flies in stages: `windtunnel fly` flies it so"):
+    with pytest.raises(ValueError, match="a staged design flies in stages: `windtunnel fly PATH` flies it so"):
         windtunnel.fly(EXAMPLES / "two_stage.toml")
     assert windtunnel.fly(windtunnel.load(EXAMPLES / "two_stage.toml", stage=1)).apogee.altitude > 100
 
