@@ -62,7 +62,7 @@ def test_every_api_argument_is_held_to_its_command_s_option_in_one_input_error(t
              (lambda: windtunnel.report(ALPHA, tmp_path / "r.pdf", paper="a3"), "paper: 'a3' is not one of"),
              (lambda: windtunnel.export(ALPHA, tmp_path / "a.stl", unit="furlong"), "unit: 'furlong' is not one of"),
              (lambda: windtunnel.load("meshes/alpha.stl", units="furlong"),
-              "meshes/alpha.stl: --units: 'furlong' is not one of 'mm', 'cm', 'm', 'in', 'ft'.")]
+              "meshes/alpha.stl: units: 'furlong' is not one of 'mm', 'cm', 'm', 'in', 'ft'.")]
     for call, line in cases:
         assert refusal(call).startswith(line), (line, refusal(call))
     assert not gif.exists()

@@ -293,7 +293,7 @@ def test_single_surface_fins_with_a_material_are_refused_saying_why(tmp_path):
     path = write_stl(tmp_path / "planes.stl", single_surface_fins(design, np.asarray(design.fins[0].planform)))
     with pytest.raises(InputError) as refused:
         windtunnel.load(path, units="mm", material="PLA")
-    assert refused.value.field == "--material"
+    assert refused.value.field == "material"   # (windtunnel.load names its argument)
     assert "the fins are single surfaces with no thickness" in str(refused.value)
     assert "give --mass" in str(refused.value)
     assert windtunnel.load(path, units="mm", mass="50 g").mesh.info["part"] == "rocket"

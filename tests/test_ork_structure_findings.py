@@ -64,7 +64,7 @@ def test_a_configuration_switching_off_the_top_stage_is_refused_unless_stage_say
     path = config2_booster_off(tmp_path, number="0")
     with pytest.raises(InputError) as error:
         load(path, config="2")
-    assert error.value.field == "--config"
+    assert error.value.field == "config"   # (windtunnel.load names its argument)
     assert "switches off stage 1 (Sustainer), flying 2 (Booster) below it" in error.value.message
     assert load(path, config="2", stage=2).motor is not None
 
