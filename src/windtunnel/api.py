@@ -24,15 +24,43 @@ def load(path, **options):
     """
     from .inputs import load as read
     from .plausibility import refuse_implausible
-    rocket = read(path, **options)
+    from .errors import InputError
+    _path(path, "path", "a file path (.toml, .stl, .obj, .ply, .3mf or .ork)")
+    try:
+        motors = options.pop("motors", None)
+        if motors is None or isinstance(motors, dict):   # (a dict: the readers' own, of Motors by stage)
+            rocket = read(path, **options, **({} if motors is None else {"motors": motors}))
+        else:   # as --motor: "C6-5", "2=C6-0", a .eng file, for a mesh, a design or an .ork
+            from .commands.common import motored
+            rocket = motored(Path(path), options, (motors,) if isinstance(motors, (str, Path)) else tuple(motors))
+    except InputError as exc:   # named as the argument, not the command's option ("--with": extras)
+        missing = exc.field == "" and options.get("extras") is not None and exc.file == str(options["extras"])
+        field = "extras" if missing else _ARGUMENTS.get(exc.field, exc.field)
+        raise InputError(exc.file, field, exc.message) from None
     refuse_implausible(rocket, str(path), "units" in options)
     return rocket
+
+
+_ARGUMENTS = {"--with": "extras", "--motor": "motors", **{f"--{name}": name for name in (
+    "units", "axis", "nose", "material", "density", "wall", "infill", "mass", "stage", "config")}}
+
+
+def _path(value, field: str, what: str) -> None:
+    """Refuse a ``value`` that is no path (None, a number) in one InputError naming ``field``, not pathlib's
+    TypeError."""
+    import os
+    if not isinstance(value, (str, os.PathLike)):
+        from .errors import InputError
+        raise InputError("", field, f"expected {what}, got {value!r}"[:200])
 
 
 def _rocket(design):
     from .model import Rocket
 
-    return design if isinstance(design, Rocket) else load(design)
+    if isinstance(design, Rocket):
+        return design
+    _path(design, "design", "a windtunnel Rocket or a file path windtunnel.load reads")
+    return load(design)
 
 
 def _writable(path, design, rocket=None, field: str = "path") -> None:
@@ -61,7 +89,10 @@ def analyze(design, mach: float = 0.3, cg: float | None = None, thresholds=None,
     mach = number(mach, "mach", "mach")   # as --mach: the range the aerodynamics covers
     rocket = _rocket(design)
     cg = None if cg is None else balance(cg, rocket, "cg")   # as --cg: a point inside the rocket
-    alpha = None if alpha is None else number(alpha, "alpha", "alpha")
+    if cg is not None:   # (a mesh's own mass placed to balance there, as analyze --cg places it)
+        from .inputs.mesh.construction import measured
+        rocket = measured(rocket, cg, str(rocket.source or ""), "cg")
+    alpha = None if alpha is None else number(alpha, "alpha", "alpha", "an angle of attack in degrees")
     return analyze_rocket(rocket, mach=mach, cg=cg, alpha=alpha,
                           thresholds=Thresholds() if thresholds is None else held(thresholds))
 
@@ -83,7 +114,9 @@ def fly(design, launch=None, method: str = "rigid", **options):
     memo's fixed steps). ``launch``: a ``flight.trajectory.Launch``, the whole launch (rail, tilt, wind, air) in
     place of the design's own (default: its file's ``[launch]``, which a Rocket ``load`` read carries, as the
     command flies it; else a 1 m rail, vertical, calm, sea level); ``options`` as ``flight.trajectory.fly`` (drag,
-    eject, delay, dt, rtol, launch_cg), each held as fly's option is (api_args.fly_options), any other refused.
+    eject, delay, dt, rtol), each held as fly's option is (api_args.fly_options), any other refused; ``launch_cg``
+    as fly's --cg: a mesh's measured balance point (m from the nose tip), its own mass placed to balance there
+    and flown so; refused for a design, whose CG is its parts'.
 
         >>> import windtunnel
         >>> round(windtunnel.fly("examples/alpha.toml").apogee.altitude)   # m above the pad
@@ -95,11 +128,20 @@ def fly(design, launch=None, method: str = "rigid", **options):
     rocket = _rocket(design)
     refuse(no_flight(rocket), rocket.source)   # as windtunnel fly: no motor, its mass or a part missing: no flight
     if rocket.upper_motors:   # a stack flown as one rocket on its booster alone (101 m, where staged it is 568 m)
-        refuse(("stages", "a staged design flies in stages: `windtunnel fly` flies it so (here one rocket flies: "
-                          "load one stage with windtunnel.load(path, stage=N))"), rocket.source)
+        refuse(("stages", "a staged design flies in stages: `windtunnel fly PATH` flies it so; windtunnel.fly flies "
+                          "one rocket: windtunnel.load(path, stage=N) is stages 1…N (from the nose) alone, flown "
+                          "from the pad, N below the stage count"), rocket.source)
     launch = flight_launch(rocket, launch)
     from .api_args import fly_options
     method, options = fly_options(rocket, method, options)   # as fly's --delay, --eject, --dt, --cg
+    cg = options.pop("launch_cg", None)
+    if cg is not None:   # as fly --cg: a mesh's own mass placed to balance there (its flight flies so, not only its
+        # rail exit's margin); a design's CG is where its parts put it, refused in fly's words
+        from .commands.fly import no_design_cg
+        from .inputs.mesh.construction import measured
+        if rocket.mesh is None:
+            no_design_cg(rocket.source, field="launch_cg")
+        rocket = measured(rocket, cg, str(rocket.source or ""), "launch_cg")
 
     def fly_at(roll=None):
         return fly_trajectory(rocket, launch, method=method, **({"roll": roll} if roll is not None else {}), **options)
@@ -114,7 +156,9 @@ def fly(design, launch=None, method: str = "rigid", **options):
 def report(design, path, paper: str = "a4", png=None, launch=None) -> int:
     """Write the stability report PDF (and with ``png`` the 1200×600 forum picture); returns the page count.
 
-    ``design`` may also be an ``Analysis`` (from ``windtunnel.analyze``), to report its conditions.
+    ``design`` may also be an ``Analysis``, to report its conditions (Mach, thresholds, measured CG): one of
+    ``windtunnel.analyze``, which has no checks, is assessed in them as ``assess`` assesses (as ``windtunnel report``
+    checks what it signs: a report with no go / no-go was signable); one of ``assess`` is reported as it is.
     ``launch``: a ``flight.trajectory.Launch`` whose rail, air (site, temperature), wind and tilt the checks fly
     from, as ``assess`` takes it (default: the design's own ``[launch]``, else a 1 m rail at sea level).
 
@@ -132,18 +176,42 @@ def report(design, path, paper: str = "a4", png=None, launch=None) -> int:
     for target, field in ((path, "path"), (png, "png")):
         if target is not None:
             _writable(target, design, rocket, field)
-    if isinstance(design, Analysis) and launch is not None:
-        raise ValueError("an Analysis is reported in its own conditions: give the design to report with a launch")
-    analysis = design if isinstance(design, Analysis) else assess(design, launch)
+    if isinstance(design, Analysis) and design.ready and launch is not None:
+        raise ValueError("an assessed Analysis is reported in its own conditions: give the design to report with "
+                         "a launch")
+    if not isinstance(design, Analysis):
+        analysis = assess(design, launch)
+    elif design.ready:
+        analysis = design
+    else:
+        analysis = _assessed(design, launch)
     return report_mod.write(analysis, path, paper, png=png)
 
 
-def assess(design, launch=None):
+def _assessed(analysis, launch=None):
+    """An ``Analysis`` of ``windtunnel.analyze`` (no checks) with the checks and go / no-go ``assess`` gives at its
+    Mach, thresholds and measured CG, flown from ``launch`` (else the rocket's own [launch])."""
+    from dataclasses import replace
+
+    from .api_launch import assessed_conditions
+    from .studies.assess import checked
+    rocket = analysis.rocket
+    if rocket.upper_motors:   # its stack as one rocket, on its booster alone (as assess refuses it)
+        raise ValueError("stages: a staged design is assessed flying in stages, from its file: "
+                         "windtunnel.report(path, …), as `windtunnel report` reports it")
+    t = analysis.thresholds
+    conditions = replace(assessed_conditions(rocket, launch), mach=analysis.mach, min_margin=t.stable,
+                         max_margin=t.overstable, cg=analysis.launch.cg if analysis.cg_given else None)
+    return checked(analysis, conditions)
+
+
+def assess(design, launch=None, cg: float | None = None):
     """The design assessed as ``windtunnel analyze`` assesses it: the ``Analysis`` with its checks and go / no-go
     (``ready``; ``windtunnel.analyze`` alone gives the margins' verdict, not whether it may fly), flown from the
     design's own ``[launch]`` (rail, site, wind, tilt: a path's, or the one a Rocket ``load`` read carries), else a
     1 m rail at sea level in still air. ``launch``: a ``flight.trajectory.Launch``, the whole launch in its place,
-    as --rail, --site-altitude, --temperature and --wind give analyze theirs.
+    as --rail, --site-altitude, --temperature and --wind give analyze theirs; ``cg``: a measured balance point (m
+    from the nose tip), held as --cg holds it, the margins, flights and go / no-go taken at it as analyze --cg.
 
         >>> import windtunnel
         >>> windtunnel.assess("examples/alpha.toml").ready
@@ -157,6 +225,11 @@ def assess(design, launch=None):
                          "windtunnel.assess(path), as `windtunnel analyze` assesses it")
     rocket = _rocket(design)
     conditions = assessed_conditions(rocket, launch)
+    if cg is not None:
+        from dataclasses import replace
+
+        from .api_args import balance
+        conditions = replace(conditions, cg=balance(cg, rocket, "cg"))   # as --cg: a point inside the rocket
     if isinstance(design, Rocket):
         return assess(design, conditions)
     from .studies.assess import assess_file
@@ -243,3 +316,15 @@ def export(design, path, unit: str = "mm") -> Path:
     else:
         raise ValueError(f"unknown output type {out.suffix!r} (expected .stl, .obj, .ply or .toml)")
     return out
+
+
+def to_json(result) -> str:
+    """A result's ``to_dict()`` written as the commands' ``--json`` writes it: led by ``"schema_version"``, inf and
+    nan as null (``json.dumps(result.to_dict())`` writes ``Infinity``, which is no JSON), numpy scalars as numbers.
+
+        >>> import windtunnel, json
+        >>> json.loads(windtunnel.to_json(windtunnel.analyze("examples/alpha.toml")))["verdict"]
+        'stable'
+    """
+    from .commands.common import to_json as document
+    return document(result.to_dict())
