@@ -243,4 +243,4 @@ def test_a_rail_in_feet_as_flyers_write_it(run_cli, write_design):
     """`--rail "8'"` (an 8-foot 1515 rail as it is written on the field) was an unknown unit; '36"' was read."""
     path = _design(write_design)
     for rail in ("8'", "8 ft", '96"'):
-        assert "rail exit (2.44 m rail)" in run_cli("analyze", path, "--rail", rail)[1], rail
+        assert f"rail exit ({rail} = 2.44 m rail)" in run_cli("analyze", path, "--rail", rail)[1], rail

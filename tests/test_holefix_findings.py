@@ -189,4 +189,5 @@ def test_a_part_alones_report_names_no_cla_roll_where_none_is_marked(tmp_path, r
     assert "No CG, CP or centre of lateral area marked" in pages["can"]
     assert "printed at 100 % (the mesh's own outline)." in pages["can"]
     assert "CLA: centre of lateral area" not in pages["can"] and "roll angle" not in pages["can"]
-    assert "CLA: centre of lateral area (the memo's cardboard cutout), taken at the roll angle" in pages["alpha"]
+    cla = "CLA: centre of lateral area (the memo's cardboard cutout), of this outline: the roll angle"
+    assert cla in pages["alpha"]

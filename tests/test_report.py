@@ -6,6 +6,7 @@ import json
 import math
 from dataclasses import replace
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 import pypdf
@@ -316,7 +317,7 @@ def test_label_layout_moves_a_symbol_out_from_under_a_leader():
 def test_mesh_rocket_is_drawn_from_the_analysis_outline():
     rocket = windtunnel.load(EXAMPLES / "four_fin_cone.toml")
     a = windtunnel.analyze(rocket)
-    mesh_rocket = replace(rocket, mesh=object())
+    mesh_rocket = replace(rocket, mesh=SimpleNamespace(build=""))   # (a mesh's: no build given)
     assert drawing.side_outline(mesh_rocket, 0.0, fallback=a.lateral.outline) is a.lateral.outline
     assert drawing.side_outline(rocket, 0.0, fallback=a.lateral.outline) is not a.lateral.outline
     figures = report.build(replace(a, rocket=mesh_rocket))
