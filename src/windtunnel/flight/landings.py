@@ -25,6 +25,7 @@ from .fleet import Fleet
 from .memo_steps import climb_events
 from .recovery import DESCENT_POINTS, descent_times
 from .results import Samples, downrange, flight_of
+from .scratch import room
 
 
 def land_ahead(fleet: Fleet, members, dt: float) -> None:
@@ -166,7 +167,7 @@ def _flights(fleet: Fleet, plans) -> list:
     down[:, 1], down[:, 3], down[:, 4] = heights[1:].T, 0.0, -vt[1:].T
     down[:, 2], down[:, 5] = np.nan, np.nan
     down[:, 6] = down_t[1:].T
-    columns = np.empty((8, int(ends[-1])))
+    columns = room("flights", (8, int(ends[-1])))   # (the chunk before's flights' room: scratch.py)
     np.concatenate([part for c, r, d in zip(climbs, rises, down) for part in ((c.T, d) if r is None else (c.T, r, d))],
                    axis=1, out=columns[1:])
     columns[6, starts + ejected] = np.nan   # the ejection's drag: to be worked out

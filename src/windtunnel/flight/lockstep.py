@@ -27,6 +27,7 @@ from .max_mach import POWERED_STEP, powered_key
 from .memo_steps import Climb, climb_key
 from .rail import RAIL_RK4_STEP, rail_key
 from .recovery import MAX_DESCENT
+from .scratch import room
 from .vehicle import Vehicle, direction
 
 LEFT = object()   # a flight left to the scalar code
@@ -347,8 +348,9 @@ def _climbs(fleet: Fleet, members, travels: list, dt: float) -> list:
     ts, burnout_at = [0.0], -1
     ends: list = [None] * n       # per row: (end step, found, state) once it stops, LEFT if left to the scalar
     # per sample and row, its x, z, m, vx, vz, the drag of the step from it and t (``Climb.keep_columns``): written
-    # as stepped, a row's seven numbers side by side (read so: each climb's samples, landings.py)
-    samples, ids, cols = np.empty((CLIMB_STEPS, n, 7)), np.arange(n), slice(0, n)   # (rows ``ids`` stepping)
+    # as stepped, a row's seven numbers side by side (read so: each climb's samples, landings.py), in the room the
+    # chunk before's climbs had (scratch.py)
+    samples, ids, cols = room("climbs", (CLIMB_STEPS, n, 7)), np.arange(n), slice(0, n)   # (rows ``ids`` stepping)
     t, i, alive, n_alive = 0.0, 0, np.ones(n, dtype=bool), n
     railed = bool(np.count_nonzero(on_rail))   # whether a row is on the rail: the pad's and the rail's checks
     while True:
