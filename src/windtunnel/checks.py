@@ -44,8 +44,8 @@ from .departure import (PATH_FAIL, PATH_WARN, burning_past_apogee, in_wind_limit
                         turn_text, turning_most)
 from .envelope import WIND_LIMIT, with_rail_exit
 from .flight.atmosphere import G0
-from .flight.ejection import (best_said, booster_passed_over, delay_offered, first_delay, first_event,
-                              main_never_opens, main_set_above, numeric_delays, plugged_charge, plugged_fix,
+from .flight.ejection import (as_flown, best_said, booster_passed_over, delay_offered, first_delay, first_event,
+                              main_alone, main_never_opens, main_set_above, numeric_delays, plugged_charge, plugged_fix,
                               unfired_main, untimed_charge, untimed_sentence)
 from .flight.lighting import early_charge, lighting
 from .flight.opening import FILL_DIAMETERS, opening
@@ -1278,6 +1278,7 @@ def _recovery(a, flight, rocket) -> list[Check]:
     C6-0 deploys at its burnout, and nothing above it lights)."""
     if rocket.motor is None or flight is None:
         return []
+    meant, rocket = rocket, as_flown(rocket, flight)   # (a main alone pushed out by the charge: judged as flown)
     out = []
     if flight.ejection is None:
         return [Check("deployment", "fail", "none", "before landing", None, None, "", _undeployed(rocket, flight))]
@@ -1370,10 +1371,11 @@ def _recovery(a, flight, rocket) -> list[Check]:
             [Check(name, "warn", "not assessed", "", None, None, "", said)
              for name in ("deployment_speed", "ejection_delay")]
     err = flight.ejection_error
-    live = live_charge(rocket, flight, high_power(rocket, _lift_off_mass(a)))
+    live = live_charge(meant, flight, high_power(rocket, _lift_off_mass(a)))
     if flight.charge_first and live is not None:   # the motor's own charge deployed it: motor_charge judges it
+        event = f"main's {meant.recovery.deploy_altitude:.0f} m" if main_alone(meant) else "apogee event"
         return out + [Check("ejection_delay", "info", live.value, "", live.number, None, "s",
-                            f"The electronics' apogee event comes after the {_charged(rocket)[1]}'s own "
+                            f"The {event} (electronics) comes after the {_charged(rocket)[1]}'s own "
                             "charge has deployed the recovery (motor_charge)."), live]
     if flight.delay == 0 and not rocket.upper_motors:   # a stack's booster lights the stage above instead
         out.append(_booster(rocket, flight))
@@ -1764,11 +1766,13 @@ def _booster(rocket, flight) -> Check:
 
 
 def live_charge(rocket, flight, high: bool, event: str | None = None) -> Check | None:
-    """A recovery deployed at apogee by electronics (``deploy = "apogee"``) on a motor whose own charge has a
-    delay (C6-3, or a booster's C6-0), firing more than EJECTION_SLACK before apogee: electronics do not stop a
-    motor's charge, which deploys the recovery there, fast (flown at apogee, the C6-0 read 'deploys at 0.0 m/s', a
-    go; the flight now deploys at such a charge where it is known to be in the motor: ejection.live_delay). None: a
-    plugged motor, no delay given (which is in it is not known), or a charge at apogee or after it (a backup). As
+    """A recovery deployed by electronics at apogee (``deploy = "apogee"``) or a main alone at its altitude
+    (``ejection.main_alone``) on a motor whose own charge has a delay (C6-3, or a booster's C6-0) that fires before
+    that event: electronics do not stop a motor's charge, which deploys the recovery there, fast (flown at apogee,
+    the C6-0 read 'deploys at 0.0 m/s', a go; the flight now deploys at such a charge where it is known to be in the
+    motor: ejection.live_delay). For an apogee deployment, one more than EJECTION_SLACK early; for a main alone,
+    any before it opens (a C6-7 firing 1.2 s after apogee still pushes a 100 m main out 300 m up: an 8× drift).
+    None: a plugged motor, no delay given (which is in it is not known), or a charge after the event (a backup). As
     ``ejection_delay`` judges a charge: a booster's a no-go (``_booster``), an early one a warning, a no-go at a
     speed ``_opening`` fails; a delay the motor is not made with, a warning to check. ``event``: the
     first event flown instead of the design's (``fly --eject apogee``). A flight deployed at that charge
@@ -1778,7 +1782,9 @@ def live_charge(rocket, flight, high: bool, event: str | None = None) -> Check |
         return None
     fires = flight.burnout.time + delay
     early = (flight.coast_apogee or flight.apogee).time - fires
-    if early <= EJECTION_SLACK and not flight.charge_first:
+    alone = main_alone(rocket)
+    opens = flight.main_deployment.time if flight.main_deployment is not None else flight.landing.time
+    if not flight.charge_first and (fires >= opens if alone else early <= EJECTION_SLACK):
         return None
     # (flown at it, opening at once: the speed deployment_speed says, at the flight's own step)
     # (through the air, as the flight flew there: the canopy's load)
@@ -1786,25 +1792,32 @@ def live_charge(rocket, flight, high: bool, event: str | None = None) -> Check |
         flight.airspeed_at(fires)
     base = _charged(rocket)[0]
     plugged = f"a plugged {base}-P" if PLUGGED in rocket.motor.motor.delays else "a motor sold plugged"
-    # a delay the motor is not made with, or an .ork's (OpenRocket fires no charge at a device deployed at apogee,
-    # so its file's delay says nothing of one: its two-stage example's sustainer H148R has 0 s): to be checked that
-    # it is plugged, not a no-go
+    # a delay the motor is not made with, or an .ork's (OpenRocket fires no charge at a device deployed at apogee
+    # or an altitude, so its file's delay says nothing of one: its two-stage example's sustainer H148R has 0 s):
+    # to be checked that it is plugged, not a no-go
     doubtful = delay_not_made(rocket.motor.motor, delay) is not None or rocket.source.lower().endswith(".ork")
     charge = f"If a charge is in it, the {base}-{delay:g}'s" if doubtful else f"The {base}-{delay:g}'s own charge"
-    rec = rocket.recovery
-    # a main alone at its altitude: the electronics deploy nothing at apogee, but the charge still pushes it out
-    meant = f"the main is to deploy at {rec.deploy_altitude:.0f} m on the way down" if rocket.drogue is None and \
-        rec is not None and rec.deploy == "altitude" else "the recovery is to deploy at apogee"
     # (its times to 0.01 s, as fly's rows give them: "1.1 s" in fly beside "1.04 s" in analyze read as two)
-    said = (f"{charge} fires {early:.2f} s before apogee, at {_opens(speed)} m/s{through_air(flight.wind)}, where "
-            f"{meant} (electronics): "
-            f"they do not stop a motor's charge, which deploys it there"
-            + (", as flown" if flight.charge_first else "")
-            + (f" (fly {plugged}, or a delay near {flight.ideal_delay:.2f} s)" if early > EJECTION_SLACK else
-               f", within {EJECTION_SLACK:g} s of apogee"))
+    when = f"{early:.2f} s before apogee" if early >= 0 else f"{-early:.2f} s after apogee"
+    if alone:   # the electronics deploy nothing at apogee, but the charge pushes the main out: any delay does
+        height = float(np.interp(fires, flight.t, flight.z))
+        said = (f"{charge} fires {when}, {height:.0f} m up at {_opens(speed)} m/s{through_air(flight.wind)}, where "
+                f"the main is to deploy at {rocket.recovery.deploy_altitude:.0f} m on the way down (electronics): "
+                "they do not stop a motor's charge, which deploys the main there"
+                + (", as flown" if flight.charge_first else
+                   f" and drifts it from {height:.0f} m: flown here as the file sets it, opening at "
+                   f"{rocket.recovery.deploy_altitude:.0f} m") + f" (fly {plugged})")
+    else:
+        said = (f"{charge} fires {when}, at {_opens(speed)} m/s{through_air(flight.wind)}, where the recovery is "
+                "to deploy at apogee (electronics): they do not stop a motor's charge, which deploys it there"
+                + (", as flown" if flight.charge_first else "")
+                + (f" (fly {plugged}, or a delay near {flight.ideal_delay:.2f} s)" if early > EJECTION_SLACK else
+                   f", within {EJECTION_SLACK:g} s of apogee"))
     torn = high and speed > OPENING_NO_GO   # (``high``: a high-power rocket, as _opening's no-go)
-    status = "fail" if (delay == 0 or torn) and not doubtful else "warn" if early > EJECTION_SLACK else "pass"
-    return Check("motor_charge", status, f"{-early:.2f} s", f"±{EJECTION_SLACK:g} s", -early, EJECTION_SLACK, "s",
+    status = "fail" if (delay == 0 or torn) and not doubtful else "warn" if early > EJECTION_SLACK or alone \
+        else "pass"
+    return Check("motor_charge", status, f"{-early:+.2f} s" if alone else f"{-early:.2f} s",
+                 "" if alone else f"±{EJECTION_SLACK:g} s", -early, None if alone else EJECTION_SLACK, "s",
                  f"{said}.")
 
 
@@ -1822,6 +1835,7 @@ def recovery_sayings(rocket, flight, high: bool, event: str | None = None, site:
     (descent_rate's ``size_check``: ``site``, the air it flew in, flight.rail.site_dict's), else a landing too
     fast (descent_rate), and a recovery C_D assumed (``cd_said``)."""
     live = live_charge(rocket, flight, high, event) if flight.delay is None or flight.charge_first else None
+    rocket = as_flown(rocket, flight)   # (as _recovery judges it)
     low = opening_height(rocket, flight)
     said = [as_fly_says(c) for c in (low, live) if c is not None and c.status != "pass"]
     sized = None

@@ -441,7 +441,8 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
         raise InputError(str(path), "flight", str(exc)) from None
     flight, in_wind = _with_findings(rocket, launch, flight, eject, turned)
     flight = _with_swept_wedges(rocket, fin_section, flight)
-    hand = hand_method(rocket, launch, None if eject == "apogee" else flight.delay)
+    from ..flight.ejection import as_flown
+    hand = hand_method(as_flown(rocket, flight), launch, None if eject == "apogee" else flight.delay)
     if plot_path:
         from ..present.flight_plots import plot_flight
         verdict = flight.dynamics.tumbled.split(":")[0] if flight.dynamics and flight.dynamics.tumbled else ""
@@ -590,10 +591,10 @@ def _nominal_cd_said(rocket, flight) -> list[str]:
     """Analyze's descent_rate warning of a parachute ``cd`` above any canopy's on its nominal diameter (the memo's
     1.3, on the inflated plan area), where it lands under it and not hard (said on its own)."""
     from ..checks import DESCENT_FAIL, nominal_cd_above_any_canopy
-    from ..flight.ejection import main_never_opens
+    from ..flight.ejection import as_flown, main_never_opens
     rate = flight.descent_rate
     if rocket.recovery is None or flight.ejection is None or not rate or rate > DESCENT_FAIL or \
-            main_never_opens(rocket, flight.ejection, flight.main_deployment) is not None:   # (under the drogue)
+            main_never_opens(as_flown(rocket, flight), flight.ejection, flight.main_deployment) is not None:
         return []
     said = nominal_cd_above_any_canopy(rocket.recovery, rate)
     return [] if said is None else [said]

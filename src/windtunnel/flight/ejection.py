@@ -149,6 +149,31 @@ def live_delay(rocket: Rocket) -> float | None:
     return motor.delay
 
 
+def main_alone(rocket: Rocket) -> bool:
+    """A main that waits for its altitude with no drogue: nothing opens at apogee, so a motor's live charge
+    anywhere before that altitude pushes the main out there (electronics do not stop it)."""
+    rec = rocket.recovery
+    return rec is not None and rec.deploy == "altitude" and rocket.drogue is None
+
+
+def charged_main(rocket: Rocket) -> Rocket:
+    """``rocket`` as a flight deployed at its motor's live charge flies it (``Flight.charge_first``): a main alone
+    at its altitude (``main_alone``) is pushed out by the charge, at once, as a single deployment; any other
+    rocket as it is."""
+    import dataclasses
+    if not main_alone(rocket):
+        return rocket
+    return dataclasses.replace(rocket, recovery=dataclasses.replace(rocket.recovery, deploy="ejection",
+                                                                     deploy_altitude=None, deploy_delay=0.0))
+
+
+def as_flown(rocket: Rocket, flight) -> Rocket:
+    """``charged_main`` of ``rocket`` where ``flight`` deployed at the motor's charge, else ``rocket``: the
+    recovery a flight's checks and rows judge (a main alone at 100 m flown opening at a C6-5's charge, 307 m up,
+    judged 'never opens' beside the design's altitude)."""
+    return charged_main(rocket) if flight is not None and flight.charge_first else rocket
+
+
 def first_delay(rocket: Rocket) -> float:
     """The seconds from the first event (apogee, the motor's charge) to the opening of the device it fires
     (OpenRocket's deployDelay): the drogue's in a dual deploy; 0 for a main that waits for its altitude with no

@@ -297,7 +297,7 @@ def climb_stop(rocket, v: Vehicle):
     after, burn = first_delay(rocket), v.burn_time
     if mode == "delay":
         return False, lambda t_apogee: burn + chosen + after
-    if mode == "best":   # trajectory._ballistic_apogee_time first
+    if mode == "best":   # trajectory._ballistic_apogee first
         offered = numeric_delays(rocket.motor.motor)
         return True, lambda t_apogee: burn + min(offered, key=lambda d: abs(d - (t_apogee - burn - after))) + after
     if mode == "apogee":

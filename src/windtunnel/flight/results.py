@@ -12,7 +12,7 @@ import numpy as np
 
 from . import drag as drag_mod
 from .atmosphere import G0, kinematic_viscosity
-from .ejection import best_said, flyable_delay, main_never_opens, main_set_above, unfired_main
+from .ejection import best_said, charged_main, flyable_delay, main_never_opens, main_set_above, unfired_main
 from .max_mach import FlightPoint, margin_check, peaks, too_fast
 from .rail import RAIL_SPEED_GUIDELINE, Launch, RailExit, rail_exit_state
 from .recovery import terminal_speed
@@ -296,6 +296,8 @@ def rail_exit_warnings(margin: float | None, speed: float | None, assuming: str 
 def flight_of(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, method, warnings, launch_cg,
               first_cds, after: float, recovery_only: bool, samples: Samples, with_cd_table: bool = True) -> Flight:
     """``assemble``'s Flight from the run's ``samples``: its events, peaks, delays and warnings."""
+    if mode == "charge":   # a main alone deployed at the motor's charge: its altitude is not what it waited for
+        rocket = charged_main(rocket)
     ux, uz = direction(launch.angle)
     t, y, speed, accel, mach, alpha = samples.t, samples.y, samples.speed, samples.accel, samples.mach, samples.alpha
     landing_cds = _landing_cds(run, cds, first_cds)

@@ -45,7 +45,7 @@ import math
 
 from ..model import Rocket
 from .atmosphere import G0
-from .ejection import (booster_passed_over, first_delay, flyable_delay, live_delay, main_deployment,
+from .ejection import (booster_passed_over, first_delay, flyable_delay, live_delay, main_alone, main_deployment,
                        plan_ejection)
 from .memo_steps import climb, run_memo
 from .rail import RAIL_SPEED_GUIDELINE, Launch, RailExit, add_rail_exit, rail_exit
@@ -173,15 +173,15 @@ def ejection_plan(rocket: Rocket, v: Vehicle, launch: Launch, method: str, eject
     if rocket.recovery is None and descent_cds is None:
         warnings.append("no [recovery] in the design: the rocket falls ballistically after ejection")
     if mode == "apogee" and eject is None and (live := live_delay(rocket)) is not None and \
-            (main is None or rocket.drogue is not None) and \
-            v.burn_time + live < _ballistic_apogee_time(method, rocket, v, launch, dt, rtol, body):
-        # the motor's own charge fires before the electronics' apogee event and deploys the recovery (a dual
-        # deploy's drogue) there: electronics do not stop it. (A main alone at its altitude, falling free to it,
-        # is flown as set: checks.live_charge says the charge pushes it out.)
+            _charge_first(rocket, v.burn_time + live, _ballistic_apogee(method, rocket, v, launch, dt, rtol, body)):
+        # the motor's own charge fires before the electronics' event and deploys the recovery (a dual deploy's
+        # drogue; a main alone, pushed out at once: ejection.charged_main) there: electronics do not stop it
         mode, chosen = "charge", live
+        if main is not None and rocket.drogue is None:
+            main, first, cds, after = None, cds, cds, 0.0
     if mode == "best":
         # Fly to the ballistic apogee first (no ejection), then fly the offered delay closest to it.
-        ideal = _ballistic_apogee_time(method, rocket, v, launch, dt, rtol, body) - v.burn_time - after
+        ideal = _ballistic_apogee(method, rocket, v, launch, dt, rtol, body)[0] - v.burn_time - after
         chosen = flyable_delay(rocket, ideal)   # (never a booster's 0 s for a single stage with a recovery)
         mode = "delay"
         warnings.append(f"no delay given: flying {chosen:g} s, the {rocket.motor.motor.designation} delay "
@@ -191,15 +191,34 @@ def ejection_plan(rocket: Rocket, v: Vehicle, launch: Launch, method: str, eject
     return mode, chosen, cds, main, first, after
 
 
-def _ballistic_apogee_time(method: str, rocket: Rocket, v: Vehicle, launch: Launch, dt: float,
-                           rtol: float, body: RigidFlight | None) -> float:
-    """When the climb would peak with no ejection (for the best delay); landing time if it never turns."""
-    if method == "memo":   # the memo's climb to apogee, kept on ``v`` for the flight that follows
+def _charge_first(rocket: Rocket, fires: float, apogee: tuple[float, float]) -> bool:
+    """Whether a live charge at ``fires`` (s) comes before the device's own event, the ballistic ``apogee`` (t, z):
+    apogee itself, or for a main alone (``ejection.main_alone``) its altitude on the way down, reached no sooner
+    than a drag-free fall from the apogee (t = √(2h/g), a lower bound: drag slows the fall) and its delay after it.
+    (A charge later than that bound, but before a slowed fall reaches the altitude, is flown as set;
+    checks.live_charge judges it against the flown main.)"""
+    t_top, z_top = apogee
+    if not main_alone(rocket):
+        return fires < t_top
+    rec = rocket.recovery
+    return fires < t_top + math.sqrt(2.0 * max(z_top - rec.deploy_altitude, 0.0) / G0) + rec.deploy_delay
+
+
+def _ballistic_apogee(method: str, rocket: Rocket, v: Vehicle, launch: Launch, dt: float,
+                      rtol: float, body: RigidFlight | None) -> tuple[float, float]:
+    """(when, how high) the climb would peak with no ejection (for the best delay); the landing (t, 0) if it never
+    turns."""
+    if method == "memo":   # the memo's climb to apogee, kept on ``v`` for the flight that follows ([x, z, vx, vz])
         c = climb(v, launch, dt)
         n, landed = c.until(-math.inf)
-        return c.t[n] if landed else c.event("apogee")[0]
-    if body is not None:  # the rigid ascent, cached on ``body`` for the flight that follows
-        events = body.ascent()[1]
-    else:                  # the solve_ivp ascent, cached on ``v`` for the flight that follows
-        events = ascent_events(v, launch, rtol)
-    return (events.get("apogee") or events["landing"])[0]
+        if landed:
+            return c.t[n], 0.0
+        t, state = c.event("apogee")
+        return t, float(state[1])
+    if body is not None:  # the rigid ascent, cached on ``body`` for the flight that follows ([x, y, z, …])
+        events, z = body.ascent()[1], 2
+    else:                  # the solve_ivp ascent, cached on ``v`` for the flight that follows ([x, z, vx, vz])
+        events, z = ascent_events(v, launch, rtol), 1
+    if "apogee" not in events:
+        return events["landing"][0], 0.0
+    return events["apogee"][0], float(events["apogee"][1][z])

@@ -241,6 +241,7 @@ def _hand_method(rocket, launch=None) -> tuple[list[Answer], list[Answer], str, 
                         "one motor, so there is no hand trajectory to work out (windtunnel fly flies it staged)."), \
             None, ""
     from ..flight import drag as drag_mod
+    from ..flight.ejection import as_flown
     from ..flight.memo import hand_method, still_climbing
     from ..flight.trajectory import Launch, fly
     from ..refusals import no_flight
@@ -249,7 +250,7 @@ def _hand_method(rocket, launch=None) -> tuple[list[Answer], list[Answer], str, 
     method = "rigid"      # fly's default
     try:
         flight = fly(rocket, launch, drag=drag_mod.build(rocket), method=method)
-        hand = hand_method(rocket, launch, flight.delay)
+        hand = hand_method(as_flown(rocket, flight), launch, flight.delay)
     except ValueError as exc:
         return [], [], f"The flight could not be worked out: {exc}.", None, ""
     givens = [Answer(g.eq, g.label, g.value, g.unit, "") for g in hand.givens]
