@@ -75,3 +75,27 @@ def test_a_design_s_main_alone_is_flown_opening_at_the_motor_s_charge(write_desi
     assert re.search(r"\n  ejection +\d+\.\d\d s, \d{3} m", out) and "main opens" not in out, out
     plugged = json.loads(run_cli("fly", design, "--motor", "C6-P", "--json")[1])["flight"]
     assert plugged["main_deployment"]["altitude"] == pytest.approx(100.0, abs=0.5)   # (no charge: as set)
+
+
+PODS = ROOT / "tests" / "data" / "ork" / "pods-airframes-and-winglets.ork"
+
+
+def test_pivot_s_roll_sets_the_small_alpha_terms_too(run_cli):
+    """pivot --roll 90 on the pods example: its Wings (a 2-fin set) kept Barrowman's least stable roll (CNα
+    6.6e-31, edge-on) while their 90° plate term took the roll given (broadside), so the curve jumped from
+    307.1 mm at α 0° to 220.7 mm at 1°. Now one rocket at one roll: the Wings lift at small α too, the curve is
+    continuous, and the caption puts those lifting fins along the upright pin; the default is unchanged."""
+    def curve(*args):
+        doc = json.loads(run_cli("pivot", PODS, *args, "--json")[1])
+        return doc, [cp * 1000 for cp in doc["cp_vs_alpha"]["cp"]]
+    doc, cp = curve("--roll", "90")
+    wings = next(t for t in doc["model"]["terms"] if t["name"] == "Wings")
+    assert wings["cn_alpha"] > 1.0 and wings["cn90"] > 0
+    assert abs(cp[1] - cp[0]) < 2.0 and doc["cp"] * 1000 == pytest.approx(cp[0], abs=1e-6), cp[:3]
+    out = run_cli("pivot", PODS, "--roll", "90")[1]
+    assert "seen from the side with the pin upright, its fins are at a 90° roll" in out
+    assert "Wings, every fin along the pin" in out and "Cockpit, its fin square to the pin" in out
+    default, cp0 = curve()
+    analyzed = json.loads(run_cli("analyze", PODS, "--json")[1])
+    assert default["cp"] == pytest.approx(analyzed["cp"], abs=1e-9) and cp0[0] == pytest.approx(307.07, abs=0.01)
+

@@ -81,17 +81,18 @@ def test_the_worksheet_says_how_to_turn_the_fins_on_the_pin(tmp_path):
     windtunnel.worksheet(windtunnel.load(EXAMPLES / "four_fin_cone.toml"), tmp_path / "w.pdf")
     pages = [p.extract_text().replace("\n", " ") for p in PdfReader(tmp_path / "w.pdf").pages]
     test = next(p for p in pages if "Push a pin" in p)
-    assert ("Turn it about its length so that, seen along the pin, its fins look as on the cutout (a 45° roll: "
+    assert ("Turn it about its length so that, seen from the side with the pin upright, its fins look as on the "
+            "cutout (a 45° roll: "
             "every fin at 45° to the pin): the answers are for that roll." in test)
     assert "wind with the fins at a 45° roll, as (c) says to turn them" in pages[-1]
 
 
 def test_pivot_says_how_a_real_model_is_turned_for_its_roll(run_cli, write_design):
     code, out, _ = run_cli("pivot", EXAMPLES / "four_fin_cone.toml", "--roll", "0")
-    assert code == 0 and "on a real pin: turn it about its length so that, seen along the pin, its fins are at a " \
-                         "0° roll: two fins along the pin, two square to it" in out
-    code, out, _ = run_cli("pivot", EXAMPLES / "alpha.toml")      # three fins, the first drawn straight up
-    assert "its fins are at a 0° roll: two fins at 30° to the pin, one square to it" in out
+    assert code == 0 and "on a real pin: turn it about its length so that, seen from the side with the pin upright, " \
+                         "its fins are at a 0° roll: two fins along the pin, two square to it" in out
+    code, out, _ = run_cli("pivot", EXAMPLES / "alpha.toml")      # three fins, the first drawn straight up: along
+    assert "its fins are at a 0° roll: one fin along the pin, two at 60° to it" in out   # the upright pin
     text = (EXAMPLES / "alpha.toml").read_text()
     fins = text.index("[[fins]]")
     code, out, _ = run_cli("pivot", write_design(text[:fins] + text[text.index("\n[", fins + 5) + 1:]))

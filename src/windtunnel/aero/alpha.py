@@ -52,7 +52,9 @@ class Coefficients:
     cdc: float = 1.2              # crossflow drag coefficient of a circular cylinder, subcritical Re (Jorgensen 1977)
     eta: float | None = None      # finite-length crossflow factor; None: from the fineness ratio (see crossflow_eta)
     fin_cn90: float = 1.2         # flat-plate normal-force coefficient at 90°, aspect ratio ~1–5 (Hoerner 1965)
-    roll: float | None = None     # extra fin roll angle, rad; None: the centre-of-lateral-area search's roll
+    # the fins' roll, rad, as the side outline's (``shadow_roll``), for the small-α (Barrowman) and high-α terms
+    # alike; None: the centre-of-lateral-area search's roll for the high-α terms, the least stable for Barrowman's
+    roll: float | None = None
 
 
 DEFAULT_COEFFICIENTS = Coefficients()
@@ -189,7 +191,7 @@ class AlphaModel:
     mach: float
     coefficients: Coefficients
     eta: float                  # the η used
-    roll: float                 # the extra fin roll used for the high-α terms, rad
+    roll: float                 # the extra fin roll used for the high-α terms, rad (the outline's)
     barrowman: Barrowman = field(compare=False, repr=False)
     # CP grids asked of it more than once (the envelope's, envelope._cp_on), by what they are on; init=False: a
     # model made from this one by ``replace`` starts with none
@@ -458,13 +460,19 @@ def shadow_roll(flight_roll: float) -> float:
     return flight_roll - math.pi / 2
 
 
+def barrowman_roll(outline_roll: float) -> float:
+    """``shadow_roll``'s inverse: Barrowman's extra roll φ of the fins seen at the side outline's roll ψ."""
+    return outline_roll + math.pi / 2
+
+
 def alpha_model(rocket: Rocket, mach: float = 0.3, coefficients: Coefficients = Coefficients(),
                 aero: Barrowman | None = None, lateral=None) -> AlphaModel:
     """Build the 0–90° model of ``rocket``; ``aero`` and ``lateral`` reuse results already computed."""
     c = coefficients
     if c.cdc < 0 or c.fin_cn90 < 0 or (c.eta is not None and c.eta < 0):
         raise ValueError("crossflow and fin normal-force coefficients must be ≥ 0")
-    aero = aero if aero is not None else barrowman(rocket, mach)
+    if aero is None:   # a roll given sets the small-α slopes' too (1–2 fin sets: Σ sin²φ), one rocket at one roll
+        aero = barrowman(rocket, mach, None if c.roll is None else barrowman_roll(c.roll))
     a_ref, d = rocket.reference_area, rocket.reference_diameter
     eta = c.eta if c.eta is not None else crossflow_eta(rocket.length / d)
     if c.roll is not None:

@@ -35,9 +35,11 @@ def parse_alpha_range(text: str):
 
 
 def coefficient_options(f):
-    """--cdc, --eta, --fin-cn90, --roll: the high-α model's coefficients (aero/alpha.py)."""
+    """--cdc, --eta, --fin-cn90, --roll: the α model's coefficients (aero/alpha.py)."""
     f = click.option("--roll", type=Degrees(), metavar="DEG",
-                     help="Fin roll angle for the high-α terms [default: the centre-of-lateral-area roll].")(f)
+                     help="Fin roll angle of the whole curve, its small-α (Barrowman) and high-α terms alike, as the "
+                          "side view draws it [default: the centre-of-lateral-area roll for the high-α terms, the "
+                          "least stable for Barrowman's].")(f)
     f = click.option("--fin-cn90", type=Finite(*limits.RANGES["fin_cn90"].bounds), default=1.2, show_default=True,
                      help="Flat-plate normal-force coefficient of the fins at 90° (Hoerner).")(f)
     f = click.option("--eta", type=Finite(*limits.RANGES["crossflow_eta"].bounds), metavar="ETA",
@@ -98,7 +100,7 @@ def table(exp, env=None) -> str:
              f"({len(s.alpha)} angles), {len(s.pivots)} pivots from {f(s.pivots[0])} to {f(s.pivots[-1])}",
              f"  model: body crossflow η·C_dc = {m.eta:.3g}·{m.coefficients.cdc:g}, fin C_N90 = "
              f"{m.coefficients.fin_cn90:g}, fins at roll {math.degrees(m.roll):.0f}°",
-             *([f"  on a real pin: {turn} (the high-α CP changes with roll)"] if turn else []),
+             *([f"  on a real pin: {turn} (the CP changes with roll)"] if turn else []),
              "", f"  {'pivot from':>12}{'to':>12}   behaviour"]
     for g in exp.ranges:
         # a range of one pivot is that pivot: "187.2 mm  only", not "187.2 mm – 187.2 mm"

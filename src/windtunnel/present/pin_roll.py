@@ -1,10 +1,12 @@
-"""How to turn a real model on its pin for the pivot test: the fins as the side view is drawn, seen along the pin.
+"""How to turn a real model on its pin for the pivot test: the fins as the side view is drawn, the pin upright in it.
 
-The model swings in the plane square to the pin, so looking along the pin shows the side view the answers use
-(aero/lateral.py: the roll whose centre of lateral area is furthest forward; 45° for 4 fins). A fin at roll ψ from
-the view's vertical lies at acos|sin ψ| to the pin: 0° along it (edge-on in the view), 90° square to it (drawn at
-its full span). At another roll the fins' crossflow shadow, and so the high-α CP, is another (0.5 caliber for a
-4-fin rocket at 0° instead of 45°).
+The model swings in the plane square to the pin, and the crossflow lies in that plane: the side view the answers use
+(aero/lateral.py: the roll whose centre of lateral area is furthest forward; 45° for 4 fins) is the crossflow's,
+seen from the side with the pin upright in it, so the view's vertical is the pin. A fin at roll ψ from it lies at
+acos|cos ψ| to the pin: 0° along it (drawn at its full span, broadside to the crossflow: its plate's |cos ψ| and
+Barrowman's sin²φ = cos²ψ, aero/alpha.shadow_roll, both full), 90° square to it (edge-on in the view, in the swing
+plane, lifting nothing). At another roll the fins' crossflow shadow, and so the high-α CP, is another (0.5 caliber
+for a 4-fin rocket at 0° instead of 45°).
 """
 from __future__ import annotations
 
@@ -23,7 +25,7 @@ def _count(n: int) -> str:
 def fins_to_pin(fins, roll: float) -> str:
     """The fins of one set at the side view's ``roll`` (rad), said against the pin: "every fin at 45° to the pin",
     "one fin along the pin, two at 60° to it"."""
-    angles = Counter(round(math.degrees(math.acos(min(abs(math.sin(psi)), 1.0)))) for psi in fins.fin_angles(roll))
+    angles = Counter(round(math.degrees(math.acos(min(abs(math.cos(psi)), 1.0)))) for psi in fins.fin_angles(roll))
     said = []
     for deg, n in sorted(angles.items()):
         where = "along" if deg == 0 else "square to" if deg == 90 else f"at {deg}° to"
@@ -37,7 +39,7 @@ def fins_to_pin(fins, roll: float) -> str:
 
 def pin_roll(rocket, roll: float, view: str | None = "on the cutout") -> str:
     """How a real model is turned about its length on the pin, as a clause ("" where roll changes nothing): its fins
-    seen along the pin as ``view`` shows them (None: at the roll), the roll named and where the fins then lie
+    seen from the side, the pin upright, as ``view`` shows them (None: at the roll), the roll named and where the fins then lie
     against the pin."""
     if not turns_with_roll(rocket):
         return ""
@@ -48,4 +50,4 @@ def pin_roll(rocket, roll: float, view: str | None = "on the cutout") -> str:
         ": " + "; ".join(f"{name}, {text}" for text, name in said.items())
     deg = f"{math.degrees(roll):.0f}°"
     look = f"look as {view} (a {deg} roll{fins})" if view else f"are at a {deg} roll{fins}"
-    return f"turn it about its length so that, seen along the pin, its fins {look}"
+    return f"turn it about its length so that, seen from the side with the pin upright, its fins {look}"
