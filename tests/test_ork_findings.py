@@ -99,3 +99,24 @@ def test_pivot_s_roll_sets_the_small_alpha_terms_too(run_cli):
     analyzed = json.loads(run_cli("analyze", PODS, "--json")[1])
     assert default["cp"] == pytest.approx(analyzed["cp"], abs=1e-9) and cp0[0] == pytest.approx(307.07, abs=0.01)
 
+
+def _overridden(cg: str):
+    """The simple rocket's body tube weighing 50 g with everything inside it (and ``cg``, a CG override or none)."""
+    def edit(text: str) -> str:
+        at = text.index("<bodytube>")
+        at = text.index("\n", at) + 1
+        return (text[:at] + "<overridemass>0.05</overridemass><overridesubcomponentsmass>true"
+                "</overridesubcomponentsmass>" + cg + text[at:])
+    return edit
+
+
+def test_the_moved_footnote_names_the_override_that_moved_the_parts(tmp_path, run_cli):
+    """A body tube's mass override covering its subcomponents, no CG override: the part table's footnote said
+    "CG moved by the CG override of 'Body tube'". It is the mass override, placed at the tube's own CG, as
+    OpenRocket places it; with a CG override covering them too, the CG override."""
+    out = run_cli("analyze", _ork(tmp_path, "mass_sub.ork", _overridden("")))[1]
+    assert "  * CG moved by the mass override of 'Body tube', covering its subcomponents, with no CG override" in out
+    assert "CG override of" not in out
+    both = "<overridecg>0.1</overridecg><overridesubcomponentscg>true</overridesubcomponentscg>"
+    out = run_cli("analyze", _ork(tmp_path, "cg_sub.ork", _overridden(both)))[1]
+    assert "  * CG moved by the CG override of 'Body tube', covering its subcomponents" in out, out

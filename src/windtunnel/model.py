@@ -33,6 +33,9 @@ class Structure:
     # The component whose CG override covering its subcomponents moved this part's CG (an .ork's: ork/overrides
     # ._retarget), "" for none: the part's share of that override, which may lie past its own ends, not its own CG
     moved: str = ""
+    # ... moved by that component's mass override covering its subcomponents (no CG override): the whole placed at
+    # the component's own CG, as OpenRocket places it
+    moved_by_mass: bool = False
 
 
 @kept.hash_kept
@@ -253,6 +256,7 @@ class MassItem:
     # one placed it there, so the room check (``plausibility._crammed``) does not hold it to its position.
     placed: bool = True
     moved: str = ""   # the component whose override moved it (as ``Structure.moved``); "" for none
+    moved_by_mass: bool = False   # (as ``Structure.moved_by_mass``)
 
 
 def moved_by(part) -> str:
@@ -261,12 +265,30 @@ def moved_by(part) -> str:
     return getattr(getattr(part, "structure", part), "moved", "") or ""
 
 
-def moved_note(names) -> str:
-    """The part tables' footnote to the parts marked moved (``moved_by``) by the overrides of ``names``."""
-    named = " and ".join(f"'{n}'" for n in dict.fromkeys(names))
-    return (f"CG moved by the CG override of {named}, covering its subcomponents (as OpenRocket applies it): placed "
-            "so that the component and all inside it have that CG together, not at the part's own (it may lie past "
-            "the part's ends)")
+def moved_by_mass(part) -> bool:
+    """Whether ``moved_by``'s override is a mass override alone (``Structure.moved_by_mass``), not a CG override."""
+    return bool(getattr(getattr(part, "structure", part), "moved_by_mass", False))
+
+
+def moved_note(names, by_mass=()) -> str:
+    """The part tables' footnote to the parts marked moved (``moved_by``) by the overrides of ``names``; those in
+    ``by_mass`` by a mass override covering the subcomponents with no CG override (a file with no CG override read
+    "moved by the CG override")."""
+    names = list(dict.fromkeys(names))
+    cg = [n for n in names if n not in by_mass]
+    mass = [n for n in names if n in by_mass]
+
+    def named(ns):
+        return " and ".join(f"'{n}'" for n in ns)
+    said = []
+    if cg:
+        said.append(f"the CG override of {named(cg)}, covering its subcomponents (as OpenRocket applies it): placed "
+                    "so that the component and all inside it have that CG together")
+    if mass:
+        said.append(f"the mass override of {named(mass)}, covering its subcomponents, with no CG override (as "
+                    "OpenRocket applies it): placed so that the component and all inside it have the component's "
+                    "own CG together")
+    return f"CG moved by {'; and by '.join(said)}, not at the part's own (it may lie past the part's ends)"
 
 
 def impulse_class_number(impulse: float) -> int:

@@ -7,7 +7,7 @@ from .. import stability, units
 from ..aero.lateral import turns_with_roll
 from ..analysis import NOT_ASSESSED, Analysis, assessed
 from ..errors import printable
-from ..model import moved_by, moved_note
+from ..model import moved_by, moved_by_mass, moved_note
 from ..stability import margin_text
 from . import spent_stage
 
@@ -147,7 +147,8 @@ def _tables(a: Analysis) -> list[str]:
                      f"{(f'{c.cn_alpha:.2f}' if c else ''):>8}{(_fmt(c.cp, lu, digits=ld) if c else ''):>12}"
                      + ("  *" if moved_by(p.source) else ""))
     if movers:   # an .ork's override moved these parts' CGs alike: one may read past its own part's ends
-        lines.append(f"  * {printable(moved_note(movers), 600)}")
+        by_mass = {moved_by(p.source) for p, _ in pairs if moved_by_mass(p.source)}
+        lines.append(f"  * {printable(moved_note(movers, by_mass), 600)}")
     lines.append("")
     if r.cp_assessed:   # the aerodynamics is whole (complete, or incomplete in its mass alone)
         lines += [f"  CP (Barrowman)          {_fmt(a.aero.cp, lu, digits=ld):>12}   CNα {a.aero.cn_alpha:.2f} /rad",

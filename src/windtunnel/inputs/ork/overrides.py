@@ -75,15 +75,15 @@ def _lists(m) -> dict[str, list]:
     return {"seg": m.out.segments, "fin": m.out.fins, "lug": m.out.lugs, "tube": m.out.tube_fins}
 
 
-def _set(m, ref, mass: float, cg: float, moved: str = "") -> None:
-    """Part ``ref``'s mass and CG; ``moved``: the component whose override moved it there (``Structure.moved``),
-    kept where the part's CG does not move."""
+def _set(m, ref, mass: float, cg: float, moved: str = "", by_mass: bool = False) -> None:
+    """Part ``ref``'s mass and CG; ``moved``: the component whose override moved it there (``Structure.moved``;
+    ``by_mass``: its mass override alone, ``Structure.moved_by_mass``), kept where the part's CG does not move."""
     if ref[0] == "pod part":   # ``mass`` is every pod's: each pod's part carries its share
         pod, j = m.out.pods[ref[1]], ref[2]
         parts = list(pod.body + pod.fins)
         st = parts[j].structure
         parts[j] = replace(parts[j], structure=replace(st, mass=mass / pod.count, cg=cg,
-                                                       moved=_mover(moved, st.moved, st.cg, cg)))
+                                                       **_mover(moved, by_mass, st, st.cg, cg)))
         _replace_pod(m, ref[1], replace(pod, body=tuple(parts[:len(pod.body)]), fins=tuple(parts[len(pod.body):])))
         return
     kind, i = ref
@@ -92,18 +92,21 @@ def _set(m, ref, mass: float, cg: float, moved: str = "") -> None:
         item = lists[kind][i]
         st = item.structure
         lists[kind][i] = replace(item, structure=replace(st, mass=mass, cg=cg,
-                                                         moved=_mover(moved, st.moved, st.cg, cg)))
+                                                         **_mover(moved, by_mass, st, st.cg, cg)))
     else:
         item = m.out.masses[i]
         scale = mass / item.mass if item.mass > 0 else 0.0
         m.out.masses[i] = MassItem(item.name, mass, cg, item.inertia * scale,   # origin: the override's, given
                                    placed=item.placed and abs(cg - item.x) < 1e-12,
-                                   moved=_mover(moved, item.moved, item.x, cg))
+                                   **_mover(moved, by_mass, item, item.x, cg))
 
 
-def _mover(moved: str, before: str, old_cg: float | None, cg: float) -> str:
-    """The override a part's CG is now from: ``moved``'s where it moved the part, else the one before."""
-    return moved if moved and (old_cg is None or abs(cg - old_cg) > 1e-12) else before
+def _mover(moved: str, by_mass: bool, before, old_cg: float | None, cg: float) -> dict:
+    """The override a part's CG is now from (``moved`` and ``moved_by_mass``): ``moved``'s where it moved the part,
+    else the one ``before`` (the part's structure, or a mass item)."""
+    if moved and (old_cg is None or abs(cg - old_cg) > 1e-12):
+        return {"moved": moved, "moved_by_mass": by_mass}
+    return {"moved": before.moved, "moved_by_mass": before.moved_by_mass}
 
 
 def _centre(parts) -> mass_mod.MassProperties:
@@ -116,9 +119,10 @@ def _centre(parts) -> mass_mod.MassProperties:
     return mass_mod.MassProperties(0.0, sum(p.cg for p in parts) / len(parts), 0.0)
 
 
-def _retarget(m, refs, mass: float | None, cg: float | None, moved: str = "") -> None:
+def _retarget(m, refs, mass: float | None, cg: float | None, moved: str = "", by_mass: bool = False) -> None:
     """Scale and shift a group of parts so that together they have ``mass`` at ``cg``; ``moved``: the component
-    whose override covering its subcomponents this is (the parts it moves are marked so: ``Structure.moved``)."""
+    whose override covering its subcomponents this is (the parts it moves are marked so: ``Structure.moved``;
+    ``by_mass``: a mass override alone, placed at the component's own CG)."""
     if not refs:
         return
     parts = [_part(m, r) for r in refs]
@@ -126,11 +130,11 @@ def _retarget(m, refs, mass: float | None, cg: float | None, moved: str = "") ->
     mass = total.mass if mass is None else mass
     cg = total.cg if cg is None else cg
     if total.mass <= 0:
-        _set(m, refs[0], mass, cg, moved)
+        _set(m, refs[0], mass, cg, moved, by_mass)
         return
     scale, shift = mass / total.mass, cg - total.cg
     for r, p in zip(refs, parts):
-        _set(m, r, p.mass * scale, p.cg + shift, moved if abs(shift) > 1e-12 else "")
+        _set(m, r, p.mass * scale, p.cg + shift, moved if abs(shift) > 1e-12 else "", by_mass)
 
 
 def apply(m, el, x0: float, own: list, subtree: list) -> None:
@@ -198,10 +202,10 @@ def mass_and_cg(m, el, x0: float, own: list, subtree: list) -> None:
         if own:
             m.warnings.append(f"{name_of(el)}: mass override {1000 * target_m:.1f} g is lighter than its "
                               "subcomponents; all of them scaled to match")
-        _retarget(m, subtree, target_m, target_x, name_of(el))
+        _retarget(m, subtree, target_m, target_x, name_of(el), x_cg is None)
         return
     own_x = (target_m * target_x - rest.moment) / own_m if own_m > 1e-12 else target_x
-    _retarget(m, own, own_m, own_x, name_of(el))
+    _retarget(m, own, own_m, own_x, name_of(el), x_cg is None)
 
 
 # The tag of a component's length along the axis (OpenRocket's getLength()); a fin set's CG may lie past its root
