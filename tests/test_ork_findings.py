@@ -120,3 +120,22 @@ def test_the_moved_footnote_names_the_override_that_moved_the_parts(tmp_path, ru
     both = "<overridecg>0.1</overridecg><overridesubcomponentscg>true</overridesubcomponentscg>"
     out = run_cli("analyze", _ork(tmp_path, "cg_sub.ork", _overridden(both)))[1]
     assert "  * CG moved by the CG override of 'Body tube', covering its subcomponents" in out, out
+
+
+def test_stored_launch_values_not_numbers_are_said_and_not_labelled_the_stored_run_s(tmp_path, run_cli):
+    """The pods example's stored run with <launchrodlength> and <windaverage> NaN: --compare said "flown in the
+    stored run's conditions: 1 m rod, … calm" (windtunnel's defaults) and the usual "saved simulation … launched
+    from a 1.22 m rod" note went, nothing saying the stored values were not numbers."""
+    with zipfile.ZipFile(PODS) as z:
+        text = z.read("rocket.ork").decode("utf-8")
+    edited = re.sub(r"<windaverage>[^<]*<", "<windaverage>NaN<",
+                    re.sub(r"<launchrodlength>[^<]*<", "<launchrodlength>NaN<", text))   # every stored run's
+    path = tmp_path / "pods_nanrod.ork"
+    with zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED) as z:
+        z.writestr("rocket.ork", edited)
+    out = run_cli("analyze", path, "--compare")[1]
+    assert "flown in the stored run's conditions, defaults where they are not numbers: 1 m rod" in out
+    assert ("not flown as stored: its <launchrodlength>, <windaverage> are not numbers ('NaN', 'NaN'): flown with "
+            "a 1 m rail, calm instead") in out
+    assert "no rod length stored" not in out
+    assert "stores its <launchrodlength> not as a number: its launch is not compared with this one" in out

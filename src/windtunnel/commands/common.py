@@ -244,6 +244,9 @@ def ork_launch_notes(design, config, rail: float | None, site_altitude: float | 
         out.append(f"OpenRocket's saved simulations of {THIS_CONFIGURATION} launched from rods of "
                    f"{_each(stored['rods'], lambda v: f'{v:.3g} m')}; here the rail is {rail:.3g} m "
                    f"(--rail \"{off[1]:.4g} m\" for '{printable(off[0], 60)}')")
+    for name, bad in stored["not_numbers"]:   # (a NaN stored: no rod or site of it to compare)
+        out.append(f"OpenRocket's saved simulation '{printable(name, 60)}' of {THIS_CONFIGURATION} stores its "
+                   f"{' and '.join(f'<{t}>' for t in bad)} not as a number: its launch is not compared with this one")
     site = stored["site_altitude"] if site_altitude is not None else None
     if site is not None and abs(site - site_altitude) > 50.0:   # 50 m: under 0.5 % of the air's density
         out.append(f"OpenRocket's saved simulation of {THIS_CONFIGURATION} launched from a site {site:.0f} m above sea "

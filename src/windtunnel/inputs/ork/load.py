@@ -109,9 +109,13 @@ def stored_launch(path: str | Path, config: str | None = None) -> dict:
     chosen = [s for s in (sims if sims is not None else ()) if (s.findtext("conditions/configid") or "") == wanted]
     rods = _saved(chosen, "launchrodlength", "rail_length")
     sites = _saved(chosen, "launchaltitude", "site_altitude")
+    from .stored_flight import not_numbers
     return {"rod": _agreed(rods), "site_altitude": _agreed(sites),
             "site_pressure": _agreed(_saved(chosen, "atmosphere/basepressure", "site_pressure")),
-            "rods": rods, "site_altitudes": sites}
+            "rods": rods, "site_altitudes": sites,
+            # (simulation's name, the tags of its rod and site written but not as numbers: a stored NaN)
+            "not_numbers": [(n, bad) for n, bad in (((sim.findtext("name") or "").strip(), not_numbers(
+                sim.find("conditions"), ("launchrodlength", "launchaltitude"))) for sim in chosen) if bad]}
 
 
 def _saved(sims, tag: str, plausible: str) -> list[tuple[str, float]]:

@@ -44,17 +44,34 @@ def simulation_named(root, name: str, config_id: str | None):
     return None
 
 
+def not_numbers(el, tags) -> list[str]:
+    """The ``tags`` of ``el`` written but not as a finite number ("NaN", "abc"): read as if not stored."""
+    return [tag for tag in tags if el is not None and (el.findtext(tag) or "").strip() and _number(el, tag) is None]
+
+
+# The launch conditions ``stored_launch`` reads, and what it flies where one is not a number
+CONDITION_DEFAULTS = {"launchrodlength": "a 1 m rail", "launchrodangle": "a vertical rod",
+                      "launchaltitude": "a sea-level site", "windaverage": "calm", "windturbulence": "no turbulence",
+                      "winddirection": "a wind from the north", "launchroddirection": "the rod into the wind"}
+
+
 def stored_launch(sim):
-    """(the ``Launch`` of the stored simulation's conditions, the sentences on what of them is not flown)."""
+    """(the ``Launch`` of the stored simulation's conditions, the sentences on what of them is not flown): one
+    that names the conditions written but not as numbers (a stored NaN), flown at their defaults instead."""
     from ...flight.atmosphere import Atmosphere, standard
     from ...flight.trajectory import Launch
     from ...flight.wind import Wind
     c = sim.find("conditions")
     differs = []
+    if bad := not_numbers(c, CONDITION_DEFAULTS):
+        differs.append(f"its {', '.join(f'<{t}>' for t in bad)} {'is' if len(bad) == 1 else 'are'} not "
+                       f"{'a number' if len(bad) == 1 else 'numbers'} "
+                       f"({', '.join(repr(c.findtext(t).strip()) for t in bad)}): flown with "
+                       f"{', '.join(CONDITION_DEFAULTS[t] for t in bad)} instead")
     rod = _number(c, "launchrodlength") if c is not None else None
-    if rod is None or not rod > 0:
+    if (rod is None or not rod > 0) and "launchrodlength" not in bad:
         differs.append("no rod length stored: flown from a 1 m rail")
-        rod = 1.0
+    rod = rod if rod is not None and rod > 0 else 1.0
     if c is None:
         return Launch(rail_length=rod), differs
     angle = _number(c, "launchrodangle") or 0.0
@@ -144,7 +161,10 @@ def flight_comparison(rocket, root, simulation: str, config_id: str | None, conf
             else "calm")
     atm = launch.atmosphere   # its ground temperature as fly's header names it: the extended ISA's, else standard
     air = f"{atm.state(0.0).temperature - 273.15:.1f} °C" + ("" if atm.temperature_offset else " (standard)")
-    lines = [f"  our flight beside it, flown in the stored run's conditions: {launch.rail_length:.4g} m rod, "
+    # (a condition not stored as a number is flown at a default, not the stored run's: said so below)
+    whose = "the stored run's conditions" if not not_numbers(sim.find("conditions"), CONDITION_DEFAULTS) else \
+        "the stored run's conditions, defaults where they are not numbers"
+    lines = [f"  our flight beside it, flown in {whose}: {launch.rail_length:.4g} m rod, "
              f"{math.degrees(launch.angle):.3g}° from vertical, site {atm.site_altitude:.0f} m, {air}, {said} "
              "(rigid method)",
              f"  {'':<30}{'ours':>10}{'OpenRocket':>12}{'difference':>12}"]
