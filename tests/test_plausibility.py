@@ -378,8 +378,9 @@ def test_a_mass_item_lighter_than_any_part_warns_as_kilograms_in_a_file_of_grams
     assert "size" not in checks_of(run_cli, write_design(BASE))
 
 
-def test_fins_thinner_than_paper_are_a_warning_with_the_unit_that_fits(run_cli, write_design):
-    """0.002 in an inch file (meant as metres: 2 mm) made 0.05 mm fins weighing nothing, and passed in silence."""
+def test_fins_thinner_than_paper_name_the_unit_that_fits_and_fail_where_it_moves_the_margin(run_cli, write_design):
+    """0.002 in an inch file (meant as metres: 2 mm) made 0.05 mm fins weighing nothing, and passed in silence; then
+    it was only warned of, though read as 2 mm the fins move the CG aft by more than MASS_MARGIN."""
     inches = """
 units = { length = "in", mass = "oz" }
 [[component]]
@@ -402,8 +403,13 @@ thickness = 0.002
 material = "balsa"
 """
     fins = checks_of(run_cli, write_design(inches))["fins"]
-    assert fins["status"] == "warn" and "0.002 in thick, thinner than paper" in fins["message"]
-    assert fins["message"].endswith("did you mean 0.002 m?")
+    assert fins["status"] == "fail" and "0.002 in thick, thinner than paper" in fins["message"]
+    assert "did you mean 0.002 m? Read so, the CG lies " in fins["message"]
+    assert 'write the thickness with its unit (thickness = "0.002 m", or "0.002 in" if that is meant)' in \
+        fins["message"]
+    # written with its unit it is no slip of the file's: warned of as thin, the reading named, the verdict its own
+    fins = checks_of(run_cli, write_design(inches.replace("0.002", '"0.002 in"')))["fins"]
+    assert fins["status"] == "warn" and fins["message"].endswith("did you mean 0.002 m?")
     assert "fins" not in checks_of(run_cli, write_design(inches.replace("0.002", "0.08")))
 
 

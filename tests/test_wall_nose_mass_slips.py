@@ -30,8 +30,16 @@ def test_a_wall_typed_in_inches_in_a_mm_file_is_warned_with_its_reading(run_cli,
         data = analyze_json(run_cli, write_design, alpha(old, new))
         said = [m for m in messages(data, "body") if "thinner than paper" in m]
         wall = new.split("= ")[1].strip()
-        assert said == [f"'{part}' has a {wall} mm wall, thinner than paper: no rocket's wall is built so; check the "
-                        f"thickness, which sets its mass and the CG; did you mean {wall} in?"]
+        assert len(said) == 1 and said[0].startswith(
+            f"'{part}' has a {wall} mm wall, thinner than paper: no rocket's wall is built so; check the "
+            f"thickness, which sets its mass and the CG; did you mean {wall} in?")
+        # read in inches the nose's CG moves forward: the margin only rises, so a warning that says by how much
+        status = [c["status"] for c in data["checks"] if c["name"] == "body" and "paper" in c["message"]]
+        assert status == ["warn"]
+    nose = [m for m in messages(analyze_json(run_cli, write_design, alpha("thickness = 1.5 ", "thickness = 0.06 ")),
+                                "body") if "paper" in m][0]
+    assert 'Read so, the CG lies 0.75 cal further forward at launch (0.91 at burnout), the launch margin 1.64 cal, ' \
+        'not 0.90: write the thickness with its unit (thickness = "0.06 in", or "0.06 mm" if that is meant)' in nose
     assert not [m for m in messages(analyze_json(run_cli, write_design, ALPHA), "body") if "paper" in m]
 
 
@@ -125,3 +133,48 @@ def test_a_range_on_a_text_field_is_refused_in_one_line(run_cli):
         assert code == 2 and out == "" and err.strip() == (
             f"windtunnel: error: --vary {spec}: {field} is a text field: a range START:STOP:COUNT takes numbers; "
             f"list its values with commas ({listed})")
+
+
+
+# The tester's Alpha III-like design in mm (fix-design): polystyrene fins of 1/8 in on a 63.5 mm root
+ALPHA_MM = """units = { length = "mm", mass = "g" }
+[[component]]
+kind = "nose"
+shape = "ogive"
+length = 70
+diameter = 24.8
+thickness = 1.6
+material = "polystyrene"
+[[component]]
+kind = "body"
+length = 241
+diameter = 24.8
+thickness = 0.5
+material = "cardboard"
+[[fins]]
+count = 3
+root_chord = 63.5
+tip_chord = 25.4
+span = 44
+sweep = 38
+thickness = 3.2
+material = "polystyrene"
+[motor]
+designation = "C6-5"
+mount_diameter = 18
+"""
+
+
+def test_fins_typed_in_inches_in_a_mm_file_fail_where_the_reading_moves_the_margin(run_cli, write_design):
+    """thickness = 0.125 (1/8 in meant) in a mm file read 0.8 g fins, 0.2 % of the root chord, and a GO at 1.11 cal
+    in silence; 0.09 was only warned of as thinner than paper, GO at 1.12: each read in inches is a NO-GO."""
+    for typed, said, margin in (("0.125", "0.2 % of their 63.5 mm root chord, thinner than fins are built", "0.24"),
+                                ("0.09", "thinner than paper", "0.42")):
+        data = analyze_json(run_cli, write_design, ALPHA_MM.replace("thickness = 3.2", f"thickness = {typed}"))
+        fins = [c for c in data["checks"] if c["name"] == "fins" and "thick" in c["message"]]
+        assert len(fins) == 1 and fins[0]["status"] == "fail", fins
+        assert said in fins[0]["message"] and f"did you mean {typed} in? Read so, the CG lies" in fins[0]["message"]
+        assert f"the launch margin {margin} cal" in fins[0]["message"] and data["ready"] == "no-go"
+        # written with its unit (meant so): no slip of the file's unit to fail on
+        meant = analyze_json(run_cli, write_design, ALPHA_MM.replace("thickness = 3.2", f'thickness = "{typed} mm"'))
+        assert not [c for c in meant["checks"] if c["name"] == "fins" and c["status"] == "fail"]

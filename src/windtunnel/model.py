@@ -28,6 +28,7 @@ class Structure:
     bare_in: str = ""               # ... or the units table's mass unit a bare ``mass`` was read in (the same hint's)
     written: str = ""               # ``mass`` as written with its own unit ("20 kg"); "" for a bare number
     cg_written: str = ""            # ``cg`` as written with its own unit ("4 in"): no slip of the file's unit to hint
+    thickness_bare: bool = False    # ``thickness`` a bare number of a design file (0.125, "1/8"): its unit may slip
     # said solid (an .ork's filled part, a design's ``solid = true``: its export), not a wall left out: meant so
     solid: bool = False
     # The component whose CG override covering its subcomponents moved this part's CG (an .ork's: ork/overrides

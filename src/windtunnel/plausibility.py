@@ -1168,7 +1168,7 @@ def _fins(rocket: Rocket) -> list[Finding]:
         aft = max((s.x1 for s in pod.body), default=rocket.length)
         for f in pod.fins:
             out += _fin_set(rocket, f, pod.body, aft, f"'{f.name}' of the pod '{pod.name}'",
-                            f" of the pod '{pod.name}'" if pod.body else "")
+                            f" of the pod '{pod.name}'" if pod.body else "", pod.count)
     return out
 
 
@@ -1183,9 +1183,10 @@ def _tip_chord(points: np.ndarray, span: float) -> float:
     return float(tip.max() - tip.min()) if len(tip) >= 2 else 0.0
 
 
-def _fin_set(rocket: Rocket, f, body: tuple[BodySegment, ...], aft: float, label: str, of: str) -> list[Finding]:
+def _fin_set(rocket: Rocket, f, body: tuple[BodySegment, ...], aft: float, label: str, of: str,
+             count: int = 1) -> list[Finding]:
     """The findings of one fin set ``f`` (named ``label`` in them) on ``body``, whose aft end is ``aft`` (``of``
-    says whose: "" for the rocket's)."""
+    says whose: "" for the rocket's; ``count``: how many of it, a pod's its pods)."""
     out = []
     x0, x1 = f.x_root_le, f.x_root_le + f.root_chord
     under = [s for s in body if s.x0 < x1 - 1e-9 and s.x1 > x0 + 1e-9]
@@ -1216,8 +1217,7 @@ def _fin_set(rocket: Rocket, f, body: tuple[BodySegment, ...], aft: float, label
                            f"root chord ({f.thickness / f.root_chord:.0%}): a block, not a fin; check the "
                            "thickness, which sets their mass and drag", f.thickness / f.root_chord, FIN_BLOCK, "",
                            "at_most"))
-    film = thinner_than_paper(rocket, f.thickness, FIN_BUILT, "fins", f"{label} are {_text(rocket, f.thickness)} thick",
-                              "no fin is built so; check the thickness, which sets their mass and drag")
+    film = _thin_fins(rocket, f, label, count)
     out += [film] if film else []
     reach = f.span / (2.0 * f.body_radius) if f.body_radius > 0 else 0.0
     if reach > FIN_SPAN:   # 500 for 50 mm: their lift dwarfs the body's, a margin no one could fly; a no-go,
@@ -1271,35 +1271,91 @@ def _wedge_mass(rocket: Rocket, f, label: str) -> list[Finding]:
 
 
 def thinner_than_paper(rocket: Rocket, thickness: float, built: tuple[float, float], check: str, said: str,
-                       why: str) -> Finding | None:
+                       why: str, reread=None, thin: tuple[float, str] | None = None, stock=()) -> Finding | None:
     """A fin's or a wall's ``thickness`` (m) under FIN_FILM, thinner than paper: a slip of the unit (0.06 in typed
     in a mm file for a 1/16 in wall, 0.002 in an inch file for 2 mm fins), which makes the part's mass and so the CG
-    wrong in silence. A warning (``check``'s) whose words are ``said`` (what is that thin), "thinner than paper: ",
+    wrong in silence. A finding (``check``'s) whose words are ``said`` (what is that thin), "thinner than paper: ",
     ``why`` (what to check), and the reading of its number in the file's unit within ``built`` (m) where one fits
-    ("did you mean 0.06 in?"); None for a thicker one."""
-    if not thickness < FIN_FILM:
-        return None
+    ("did you mean 0.06 in?"); None for a thicker one. ``thin``: (m, its words) a limit above FIN_FILM that no part
+    built is under either (a fin's FIN_THIN of its root chord), held only to a bare number that has such a reading.
+    ``reread(m)``: [(Part as read, Part of that thickness, how many)] where the number was bare in a file of the
+    user's: how far its reading moves the CG decides, as ``solid_shells`` and ``motor_mass`` do, a fail where the
+    margin falls by over MASS_MARGIN (1/8 in polystyrene fins typed 0.125 in a mm file weigh 0.8 g for 20: the
+    Alpha read 1.11 cal, GO, for 0.24), else a warning. ``stock``: thicknesses sold (m), a reading of one first."""
     u = rocket.length_unit
-    fits = fitting_unit(units.to(thickness, u), *built, exclude=u, readings=("mm", "cm", "m", "in"))
-    hint = f"; did you mean {units.to(thickness, u):g} {fits}?" if fits else ""
-    return Finding(check, "warn", _text(rocket, thickness), f"≥ {units.to(FIN_FILM, 'mm'):g} mm",
-                   f"{said}, thinner than paper: {why}{hint}", thickness, FIN_FILM, "m", "at_least")
+    number = units.to(thickness, u)
+    readings = ("mm", "cm", "m", "in")
+    sheets = [r for r in readings if r != u and any(abs(number * units.LENGTH[r] / t - 1) <= 0.015 for t in stock)]
+    fits = fitting_unit(number, *built, exclude=u, readings=sheets) or fitting_unit(number, *built, exclude=u,
+                                                                                     readings=readings)
+    if thickness < FIN_FILM:
+        words, limit, bound = "thinner than paper", f"≥ {units.to(FIN_FILM, 'mm'):g} mm", FIN_FILM
+    elif thin is not None and thickness < thin[0] and reread is not None and fits:
+        words, limit, bound = thin[1], f"≥ {_text(rocket, thin[0])}", thin[0]
+    else:
+        return None
+    hint = f"; did you mean {number:g} {fits}?" if fits else ""
+    status = "warn"
+    if reread is not None and fits:
+        got = _reread(rocket, reread(number * units.LENGTH[fits]))
+        if got.moved and max(abs(m) for m in got.moved) >= SHELL_NOTED:
+            moved, fails = _reread_said(rocket, got)
+            status = "fail" if fails else status
+            hint += (f" Read so, the CG lies {moved}: write the thickness with its unit (thickness = "
+                     f'"{number:g} {fits}", or "{number:g} {u}" if that is meant)')
+    return Finding(check, status, _text(rocket, thickness), limit, f"{said}, {words}: {why}{hint}", thickness,
+                   bound, "m", "at_least")
+
+
+def _thin_fins(rocket: Rocket, f, label: str, count: int) -> Finding | None:
+    """``thinner_than_paper`` of a fin set ``f`` (``count`` of them: a pod's its pods), thin too under FIN_THIN of
+    its root chord where its bare thickness has a reading of a fin built."""
+    def reread(t: float) -> list:
+        from .mass import fin_part
+        return [(fin_part(f), fin_part(replace(f, thickness=t, structure=replace(f.structure, thickness=t))), count)]
+    bare = f.structure.thickness_bare and written_unit(rocket) is not None
+    share = f"{100 * f.thickness / f.root_chord:.2g} % of their {_text(rocket, f.root_chord)} root chord" \
+        if f.root_chord > 0 else ""
+    least = max(FIN_BUILT[0], FIN_THIN * f.root_chord)
+    return thinner_than_paper(
+        rocket, f.thickness, (least, min(FIN_BUILT[1], FIN_SHARE * f.root_chord)), "fins",
+        f"{label} are {_text(rocket, f.thickness)} thick", "no fin is built so; check the thickness, which sets "
+        "their mass and drag", reread if bare else None,
+        (FIN_THIN * f.root_chord, f"{share}, thinner than fins are built ({100 * FIN_THIN:g} % of the root at the "
+                                  f"least, card {units.to(FIN_BUILT[0], 'mm'):g} mm and up)"), FIN_STOCK)
+
+
+def _reread_said(rocket: Rocket, got: _Hollowed) -> tuple[str, bool]:
+    """("0.87 cal further aft at launch (…), the launch margin 0.24 cal, not 1.11", whether the verdict rests on
+    it: the margin falls by over MASS_MARGIN, its CG its parts' (not --cg's)) of a part read anew (``_reread``)."""
+    said = _moved_words(got.moved, "at launch")
+    if rocket.cg_measured:   # (--cg: the launch margin is the balance point's; the mass and the flights still not)
+        said += "; the launch CG is measured, so the margin does not rest on it, the mass and the flights do"
+    elif got.margin is not None and f"{got.margin - got.moved[0]:.2f}" != f"{got.margin:.2f}":
+        said += f", the launch margin {got.margin - got.moved[0]:.2f} cal, not {got.margin:.2f}"
+    return said, not rocket.cg_measured and max(got.moved) > MASS_MARGIN
 
 
 def _walls(rocket: Rocket) -> list[Finding]:
     """A nose cone's, body tube's, transition's (the rocket's and its pods') or tube fin's wall thinner than paper
     (``thinner_than_paper``): 0.06 in a mm file, meant in inches, reads a 0.2 g nose for 5 g and flips the verdict."""
     from .aero.barrowman import pod_part_name
-    walls = [(s.name, s.structure) for s in rocket.body]
-    walls += [(pod_part_name(pod, s), s.structure) for pod in rocket.pods for s in pod.body]
-    walls += [(t.name, t.structure) for t in rocket.tube_fins]
+    walls = [(s.name, s.structure, s, 1) for s in rocket.body]
+    walls += [(pod_part_name(pod, s), s.structure, s, pod.count) for pod in rocket.pods for s in pod.body]
+    walls += [(t.name, t.structure, None, 1) for t in rocket.tube_fins]
     out = []
-    for name, structure in walls:
+    for name, structure, segment, count in walls:
         if structure.thickness is None or structure.mass is not None:   # solid, or weighed: its mass is not the wall's
             continue
         wall = _text(rocket, structure.thickness)
+
+        def reread(t: float, s=segment, n=count) -> list:   # (a wall as thick as the part's radius: solid)
+            from .mass import body_part
+            return [(body_part(s), body_part(_walled(s, min(t, max(s.r_fore, s.r_aft)))), n)]
+        bare = segment is not None and structure.thickness_bare and written_unit(rocket) is not None
         film = thinner_than_paper(rocket, structure.thickness, WALL_BUILT, "body", f"'{name}' has a {wall} wall",
-                                  "no rocket's wall is built so; check the thickness, which sets its mass and the CG")
+                                  "no rocket's wall is built so; check the thickness, which sets its mass and the CG",
+                                  reread if bare else None)
         out += [film] if film else []
     return out
 
@@ -1465,10 +1521,20 @@ class _Hollowed(NamedTuple):
 def _hollowed(rocket: Rocket, solid) -> _Hollowed:
     """What ``solid``'s parts read with a SHELL_WALL wall change of ``rocket``'s CG (each state's, from its parts)."""
     from . import mass as mass_mod
+    return _reread(rocket, [(mass_mod.body_part(s), mass_mod.body_part(_walled(s, SHELL_WALL)), n)
+                            for s, n, _ in solid])
+
+
+def _walled(s: BodySegment, thickness: float) -> BodySegment:
+    """``s`` with a wall ``thickness`` (m)."""
+    return replace(s, structure=replace(s.structure, thickness=thickness))
+
+
+def _reread(rocket: Rocket, parts) -> _Hollowed:
+    """How ``rocket``'s CG (each state's) moves when each of ``parts`` [(Part as read, Part read anew, how many)] is
+    read anew, and its launch margin as read."""
+    from . import mass as mass_mod
     from .aero.barrowman import barrowman
-    parts = [(mass_mod.body_part(s), mass_mod.body_part(replace(s, structure=replace(s.structure,
-                                                                                     thickness=SHELL_WALL))), n)
-             for s, n, _ in solid]
     d = rocket.reference_diameter
     launch, burnout, _ = mass_mod.launch_and_burnout(rocket)
 
@@ -1517,11 +1583,7 @@ def solid_shells(rocket: Rocket, uppers=()) -> list[Finding]:
     named = " and ".join(f"'{name}' ({material(s)}, {weight(p, n)} solid, {weight(h, n)} hollow"
                          + (f", its {n} pods together)" if n > 1 else ")")
                          for (s, n, name), (p, h, _) in zip(solid, stack.parts))
-    said = _moved_words(stack.moved, "at launch")
-    if rocket.cg_measured:   # (--cg: the launch margin is the balance point's; the mass and the flights still not)
-        said += "; the launch CG is measured, so the margin does not rest on it, the mass and the flights do"
-    elif stack.margin is not None and f"{stack.margin - stack.moved[0]:.2f}" != f"{stack.margin:.2f}":
-        said += f", the launch margin {stack.margin - stack.moved[0]:.2f} cal, not {stack.margin:.2f}"
+    said = _reread_said(rocket, stack)[0]
     resting = [] if rocket.cg_measured else [stack.moved]   # the configurations whose margins rest on the parts
     for label, upper in uppers:
         parts = _solid(upper)

@@ -223,6 +223,10 @@ class _Table:
         raw = self.data.get(key)
         return raw.strip() if isinstance(raw, str) else ""
 
+    def bare_length(self, key: str) -> bool:
+        """Whether ``key`` is a length written without its unit (0.125, "1/8"): read in the file's, maybe a slip."""
+        return key in self.data and units.split(self.data[key], "")[1] == ""
+
     def number(self, key, default=None, positive=False, nonnegative=False, limit: str | None = None):
         if key not in self.data:
             return default
@@ -294,7 +298,7 @@ class _Table:
         return Structure(density=density or 0.0, thickness=None if solid_default and thickness is None else thickness,
                          material=material or ("" if density is None else f"{density:g} kg/m³"), mass=mass, cg=cg,
                          bare_kg=self.bare_kg("mass"), bare_in=self.bare_in("mass"), written=self.written("mass"),
-                         cg_written=self.written("cg"))
+                         cg_written=self.written("cg"), thickness_bare=self.bare_length("thickness"))
 
     def _cg_within(self, cg: float, fore: float, aft: float) -> None:
         """Refuse a CG override outside the part (as a [[mass]] behind the tail is): a CG measured from the part's
@@ -881,7 +885,7 @@ def _fins(t: _Table, rocket: Rocket, pod_aft: float | None = None, rocket_length
     if thickness > root_te:     # a plate thicker than its own chord is not a fin (a slip of unit or digit)
         raise t.error("thickness", f"is thicker than the fin's root chord ({units.to(root_te, t.length_unit):.4g} "
                                    f"{t.length_unit})")
-    if units.split(t.data["thickness"], "")[1] == "":   # a number without its unit (0.125, "1/8"): it may be the slip
+    if t.bare_length("thickness"):   # a number without its unit (0.125, "1/8"): it may be the slip
         from ..plausibility import fin_thickness_slip
         slip = fin_thickness_slip(units.to(thickness, t.length_unit), t.length_unit, float(root_te))
         if slip is not None:
