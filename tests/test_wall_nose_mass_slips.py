@@ -178,3 +178,23 @@ def test_fins_typed_in_inches_in_a_mm_file_fail_where_the_reading_moves_the_marg
         # written with its unit (meant so): no slip of the file's unit to fail on
         meant = analyze_json(run_cli, write_design, ALPHA_MM.replace("thickness = 3.2", f'thickness = "{typed} mm"'))
         assert not [c for c in meant["checks"] if c["name"] == "fins" and c["status"] == "fail"]
+
+
+def test_a_span_given_as_the_fins_width_tip_to_tip_is_warned_with_the_margin_of_one_fins_span(run_cli, write_design):
+    """span = 3.98 (2 × 1.5 + 0.976 in, the Alpha III's width tip to tip) read each fin 4.1 calibers long and a GO at
+    1.56 cal in silence, where the 1.5 in span gives 0.85, NO-GO."""
+    inches = ALPHA_MM.replace('length = "mm", mass = "g"', 'length = "in", mass = "oz"').replace(
+        "length = 70\ndiameter = 24.8\nthickness = 1.6", "length = 2.75\ndiameter = 0.976\nthickness = 0.0625").replace(
+        "length = 241\ndiameter = 24.8\nthickness = 0.5", "length = 9.5\ndiameter = 0.976\nthickness = 0.02").replace(
+        "root_chord = 63.5\ntip_chord = 25.4\nspan = 44\nsweep = 38\nthickness = 3.2",
+        "root_chord = 2.5\ntip_chord = 1.0\nspan = 3.98\nsweep = 1.5\nthickness = 0.0625").replace(
+        "mount_diameter = 18", "mount_diameter = 0.71")
+    data = analyze_json(run_cli, write_design, inches)
+    wide = [c for c in data["checks"] if c["name"] == "fins" and "tip to tip" in c["message"]]
+    assert len(wide) == 1 and wide[0]["status"] == "warn"
+    assert "span 3.98 in, 4.1 diameters of the 0.976 in body they stand on" in wide[0]["message"]
+    own = analyze_json(run_cli, write_design, inches.replace("span = 3.98", "span = 1.502"))
+    assert wide[0]["message"].endswith(f"each spans (W − d)/2: span = 1.502 (read so, the launch margin is "
+                                       f"{own['launch']['margin_cal']:.2f} cal, not "
+                                       f"{data['launch']['margin_cal']:.2f}).")
+    assert not [c for c in own["checks"] if c["name"] == "fins" and "tip to tip" in c["message"]]

@@ -27,6 +27,7 @@ WIDE_BORE = 1.15       # a bore this much wider than the motor, with no mount tu
 DIAMETER_STEP = 0.01   # relative step between neighbouring body parts that counts as a mismatch
 TAPER_SHARE, TAPER_STEP = 0.05, 0.02   # fins on a taper: over 5 % of the root chord, 2 % of the body radius
 FIN_SPAN = 6.0    # body diameters: no model rocket's fins reach further (built: under 3; an Estes Big Bertha's 1.2)
+FIN_WIDE = 3.0    # ... and from this many a design's span is warned of: the fins' width tip to tip, 2s + d, typed?
 SLENDEREST = 40.0   # length over diameter: built rockets 8–30 (a long skinny one's 35)
 # Fins' tips trailing the aft end by more than this many root chords, and as many body diameters: a slip of the sweep
 # or the tip chord (sweep 200 for 20). Built swept fins trail it by half a root chord at most (OpenRocket's
@@ -1226,6 +1227,8 @@ def _fin_set(rocket: Rocket, f, body: tuple[BodySegment, ...], aft: float, label
                            f"{label} span {_text(rocket, f.span)}, {reach:.0f} diameters of the body they stand "
                            f"on: no model rocket's fins reach so far; check the span", reach, FIN_SPAN, "",
                            "at_most"))
+    elif reach >= FIN_WIDE and written_unit(rocket) is not None and rocket.mesh is None:
+        out.append(_wide_fins(rocket, f, label, reach))
     tip_chord = _tip_chord(f.points, f.span)
     if f.root_chord > 0 and tip_chord > FIN_TIP * f.root_chord:   # a slip of its digits or its unit
         out.append(Finding("fins", "warn", _text(rocket, tip_chord), f"≤ {FIN_TIP:g} root chords",
@@ -1268,6 +1271,36 @@ def _wedge_mass(rocket: Rocket, f, label: str) -> list[Finding]:
     shape = "a double wedge leaves" if cut == 0.5 else "their bevels leave"
     return [Finding("fins", "info", f.name, "", f"{label} are a wedge section whose mass is taken as the flat "
                     f"plate's, where {shape} about {1.0 - cut:.0%} of it: give their weighed mass")]
+
+
+def _wide_fins(rocket: Rocket, f, label: str, reach: float) -> Finding:
+    """A design's fins spanning ``reach`` (FIN_WIDE–FIN_SPAN) body diameters, where built ones span under 3: their
+    width tip to tip (W = 2s + d) typed as the span, which is measured from the body surface, reads each fin
+    (W − d)/2 too long and the CP far aft (the Alpha's 3.98 in read 1.56 cal, GO, for 0.85). The margin with the
+    span read so, for the rocket's own fins (the outline's spanwise coordinates scaled: a trapezoid's exactly)."""
+    d = 2.0 * f.body_radius
+    meant = (f.span - d) / 2.0
+    said = ""
+    if f in rocket.fins and meant > 0:
+        from . import mass as mass_mod
+        from .aero.barrowman import barrowman
+        k = meant / f.span
+        narrow = replace(f, planform=tuple((x, y * k) for x, y in f.planform))
+        other = replace(rocket, fins=tuple(narrow if g is f else g for g in rocket.fins))
+        margins = []
+        for r in (rocket, other):
+            aero, launch = barrowman(r), mass_mod.launch_and_burnout(r)[0]
+            if math.isfinite(aero.cp) and aero.cn_alpha > 0 and launch.mass > 0:
+                margins.append((aero.cp - launch.cg) / rocket.reference_diameter)
+        if len(margins) == 2:
+            said = f" (read so, the launch margin is {margins[1]:.2f} cal, not {margins[0]:.2f})"
+    u = rocket.length_unit
+    return Finding("fins", "warn", _text(rocket, f.span), f"< {FIN_WIDE:g} body diameters",
+                   f"{label} span {_text(rocket, f.span)}, {reach:.1f} diameters of the {_text(rocket, d)} body they "
+                   f"stand on, where built fins span under {FIN_WIDE:g}: the span is one fin's, measured from the "
+                   "body surface to its tip; if it is the fins' width tip to tip, W, each spans (W − d)/2"
+                   + (f": span = {units.to(meant, u):.4g}{said}" if meant > 0 else ""), reach, FIN_WIDE, "",
+                   "at_most")
 
 
 def thinner_than_paper(rocket: Rocket, thickness: float, built: tuple[float, float], check: str, said: str,
