@@ -633,7 +633,24 @@ def body_of(data: dict, table, file: str, where: str = "", x: float = 0.0, lower
             _units_misplaced(data, file)
             units_missing(sum(lengths), file, "units" in data)
         raise
+    _tubes_apart(raw_components, body, tables, file, where)
     return body
+
+
+def _tubes_apart(raw: list, body: list, tables, file: str, where: str) -> None:
+    """Refuse a body tube written just as the one before it, name and all: a ``[[component]]`` pasted twice (the
+    Big Bertha's 522 mm tube twice read a 1144 mm rocket, GO at 8.27 cal), as a pasted fin set or lug is. Two tubes
+    of one size joined are built: named apart, they are read as written."""
+    for j in range(1, len(raw)):
+        if raw[j] == raw[j - 1] and body[j].kind == "body":
+            u = tables[j].length_unit
+            def said(m: float) -> str:
+                return f"{units.to(m, u):.4g} {u}"
+            raise InputError(file, f"{where}component[{j}]", (
+                f"the same body tube as {where}component[{j - 1}] before it (same length, diameter, wall and "
+                f"material): a table pasted twice? With both the rocket is {said(body[-1].x1 - body[0].x0)} long, "
+                f"{said(body[j].length)} longer than with one. Give it once; two tubes of one size joined: give "
+                "each its own name"))
 
 
 def parts_sized(data: dict, table, base: Path, partial: Rocket, file: str, where: str = "",
