@@ -24,3 +24,22 @@ def test_a_body_tube_pasted_twice_is_refused_and_two_named_apart_are_read(run_cl
     named = ALPHA.replace(tube, tube + "\n" + tube.replace('kind = "body"', 'kind = "body"\nname = "upper"'), 1)
     code, out, err = run_cli("analyze", write_design(named))
     assert code == 0, err
+
+
+def test_an_unknown_key_that_is_another_tables_says_which_and_an_angle_its_unit(run_cli, write_design):
+    """sweep_angle = 40 was "did you mean 'sweep'?", and sweep = 40 then read 40 mm; recovery.delay "did you mean
+    'deploy'?" and recovery.mount_diameter "did you mean 'diameter'?" (both [motor] keys); a body's
+    inner_diameter "did you mean 'diameter'?" beside its diameter."""
+    cases = (
+        (alpha("sweep = 20 ", "sweep_angle = 40 "), "fins[0].sweep_angle: unknown key (did you mean 'sweep'? An "
+         'angle needs its unit, sweep = "40 deg": a bare sweep is a length in the file\'s unit)'),
+        (alpha("[recovery]\n", "[recovery]\ndelay = 3\n"), "recovery.delay: unknown key ('delay' is a key of "
+         "[motor], not of [recovery]: write it there; or did you mean 'deploy_delay'?)"),
+        (alpha("[recovery]\n", "[recovery]\nmount_diameter = 18\n"), "recovery.mount_diameter: unknown key "
+         "('mount_diameter' is a key of [motor], not of [recovery]: write it there)"),
+        (alpha("thickness = 0.5\n", "inner_diameter = 23\n"), "component[1].inner_diameter: unknown key (a tube's "
+         "wall is given as its thickness, (OD − ID)/2 with OD its diameter: thickness = 0.5)"),
+    )
+    for text, said in cases:
+        code, out, err = run_cli("analyze", write_design(text))
+        assert code == 2 and said in err, err

@@ -103,6 +103,40 @@ def _keys_of_its_kind(data: dict, allowed: set[str]) -> set[str]:
     return allowed
 
 
+# The tables a design's keys belong in, by their keys: an unknown key that is another table's is said to be its
+# (`delay` in [recovery] was "did you mean 'deploy'?", where it is the motor's)
+SECTION_KEYS = {"[motor]": MOTOR_KEYS, "[recovery]": RECOVERY_KEYS, "[launch]": LAUNCH_KEYS, "[[fins]]": FIN_KEYS,
+                "[[component]]": COMPONENT_KEYS, "[[mass]]": MASS_KEYS, "[[lug]]": LUG_KEYS,
+                "[[tube_fins]]": TUBE_FIN_KEYS, "[[pod]]": POD_KEYS, "the top level": TOP_KEYS}
+# A tube's inside given as a diameter: its wall is what a design takes (the keys of a lug's, a motor mount's)
+INSIDE_KEYS = {"inner_diameter", "inside_diameter", "id", "bore"}
+
+
+def unknown_key_hint(key: str, data: dict, own: set[str], allowed: set[str], where: str) -> str:
+    """The words after "unknown key" for ``key`` in the table ``data`` (at ``where``) whose keys are ``allowed``
+    (``own``: its kind's): a tube's inside diameter as its wall thickness, (OD − ID)/2; an angle for a key that
+    is a length unless written with its unit (sweep_angle = 40: sweep = "40 deg"); the table a key of another
+    belongs in; else the nearest key, or the known ones."""
+    if key.casefold() in INSIDE_KEYS and "thickness" in own and "diameter" in own:
+        od, inner = data.get("diameter"), data[key]
+        numbers = all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in (od, inner))
+        said = f": thickness = {(od - inner) / 2:g}" if numbers and od > inner else ""
+        return f"a tube's wall is given as its thickness, (OD − ID)/2 with OD its diameter{said}"
+    near = nearest_key(key, own)
+    if near is not None and ALSO_KIND.get(near) == "angle" and "angle" in key.casefold().split("_"):
+        value = data[key]
+        typed = f"{value:g}" if isinstance(value, (int, float)) and not isinstance(value, bool) else "40"
+        return (f"did you mean '{near}'? An angle needs its unit, {near} = \"{typed} deg\": a bare {near} is a "
+                "length in the file's unit")
+    others = [name for name, keys in SECTION_KEYS.items() if key in keys and keys is not allowed]
+    if others:
+        mine = next((name for name, keys in SECTION_KEYS.items() if keys is allowed), "this table")
+        part = [k for k in sorted(own) if key.casefold() in k.split("_")]   # delay: deploy_delay, its own
+        also = f"; or did you mean '{part[0]}'?" if len(part) == 1 else ""
+        return f"'{key}' is a key of {' and '.join(others[:3])}, not of {mine}: write it there{also}"
+    return f"did you mean '{near}'?" if near else f"known: {', '.join(sorted(own))}"
+
+
 def nearest_key(key: str, keys: set[str]) -> str | None:
     """The key of ``keys`` meant by an unknown ``key``: the same words in another order (``diameter_fore``,
     which difflib reads nearer ``aft_diameter``), else difflib's nearest."""
@@ -143,9 +177,7 @@ class _Table:
         for key in data:
             if key not in allowed:
                 own = _keys_of_its_kind(data, allowed)   # a transition's diameter_fore: fore_diameter, not diameter
-                near = nearest_key(key, own)
-                hint = f" (did you mean '{near}'?)" if near else f" (known: {', '.join(sorted(own))})"
-                raise InputError(file, self.name(key), f"unknown key{hint}")
+                raise InputError(file, self.name(key), f"unknown key ({unknown_key_hint(key, data, own, allowed, where)})")
 
     def name(self, key: str) -> str:
         return f"{self.where}.{key}" if self.where else key
