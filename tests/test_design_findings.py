@@ -43,3 +43,15 @@ def test_an_unknown_key_that_is_another_tables_says_which_and_an_angle_its_unit(
     for text, said in cases:
         code, out, err = run_cli("analyze", write_design(text))
         assert code == 2 and said in err, err
+
+
+def test_one_motor_array_is_said_as_an_array_and_fly_notes_a_cant_as_analyze_does(run_cli, write_design):
+    """[[motor]] once read "motor: given 1 times ([[motor]])"; fly said nothing of a cant analyze notes."""
+    code, out, err = run_cli("analyze", write_design(alpha("[motor]\n", "[[motor]]\n")))
+    assert code == 2 and "motor: written as an array of tables ([[motor]]) where one table is read: a design " \
+                         "holds one motor" in err and "1 times" not in err
+    canted = write_design(alpha("sweep = 20 ", 'cant = "2 deg"\nsweep = 20 '))
+    note = "3 trapezoidal fins: a cant of 2° is recorded but not modelled (it spins the rocket; it does not move the CP)"
+    for command in ("analyze", "fly"):
+        code, out, err = run_cli(command, canted)
+        assert code == 0 and f"warning: {note}" in out, (command, err)

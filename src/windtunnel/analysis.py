@@ -285,6 +285,12 @@ def _parts_cg(given: Rocket, computed: float) -> float | None:
     return computed if given.parts_cg_known and math.isfinite(computed) else None
 
 
+
+def cant_said(rocket) -> list[str]:
+    """Each canted fin set's note (the rocket's and its pods'): analyze's and fly's alike."""
+    return [f"{f.name}: a cant of {math.degrees(f.cant):g}° is recorded but not modelled (it spins the rocket; it "
+            "does not move the CP)" for f in [*rocket.fins, *(f for pod in rocket.pods for f in pod.fins)] if f.cant]
+
 def analyze(rocket: Rocket, mach: float = 0.3, cg: float | None = None,
             thresholds: stability.Thresholds = stability.Thresholds(), alpha: float | None = None,
             margins_only: bool = False) -> Analysis:
@@ -341,10 +347,7 @@ def analyze(rocket: Rocket, mach: float = 0.3, cg: float | None = None,
         warnings.append(f"no motor in the design (add one: {rocket.motor_advice}): the launch and burnout "
                         "states are the same")
     every_fin = list(rocket.fins) + [f for pod in rocket.pods for f in pod.fins]
-    for f in every_fin:
-        if f.cant:
-            warnings.append(f"{f.name}: a cant of {math.degrees(f.cant):g}° is recorded but not modelled "
-                            "(it spins the rocket; it does not move the CP)")
+    warnings += cant_said(rocket)
     warnings += _few_fins([f for f in every_fin if f.count < 3], aero.roll)
     warnings += _uneven_fins([f for f in rocket.fins if f.count >= 3 and f.lift_depends_on_roll], aero.roll)
     warnings += _tube_fin_warnings(rocket)

@@ -580,9 +580,11 @@ def _with_flight_checks(rocket, launch, flight, in_wind=None, eject: str | None 
 
 def _with_swept_wedges(rocket, fin_section, flight):
     """The flight, with a warning for each wedge fin set whose swept leading edge stays behind the Mach cone
-    (``drag.swept_wedges_said``: its wave drag, and so the apogee's shortfall, likely overstated)."""
+    (``drag.swept_wedges_said``: its wave drag, and so the apogee's shortfall, likely overstated), and for each
+    canted one (its cant recorded but not modelled, as analyze says)."""
+    from ..analysis import cant_said
     from ..flight.drag import swept_wedges_said
-    said = swept_wedges_said(rocket, fin_section, flight.max_mach or 0.0)
+    said = swept_wedges_said(rocket, fin_section, flight.max_mach or 0.0) + cant_said(rocket)
     return dataclasses.replace(flight, warnings=tuple(flight.warnings) + tuple(said)) if said else flight
 
 

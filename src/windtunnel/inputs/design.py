@@ -166,7 +166,8 @@ class _Table:
         if isinstance(data, list) and data and all(isinstance(d, dict) for d in data):   # [[motor]], twice
             leaf = where.rsplit(".", 1)[-1]
             one = " a design holds one motor (a cluster comes from an .ork);" if leaf == "motor" else ""
-            raise InputError(file, where, f"given {len(data)} times ([[{leaf}]]) where one table is read:{one} "
+            given = f"given {len(data)} times" if len(data) > 1 else "written as an array of tables"
+            raise InputError(file, where, f"{given} ([[{leaf}]]) where one table is read:{one} "
                                           f"write one [{leaf}] table")
         if not isinstance(data, dict):
             raise InputError(file, where, f"expected a table, got {data!r}"[:200])
