@@ -55,3 +55,26 @@ def test_one_motor_array_is_said_as_an_array_and_fly_notes_a_cant_as_analyze_doe
     for command in ("analyze", "fly"):
         code, out, err = run_cli(command, canted)
         assert code == 0 and f"warning: {note}" in out, (command, err)
+
+
+def test_toml_slips_are_said_and_inch_marks_are_inches(run_cli, write_design):
+    """Curly quotes were "Invalid value"; a top-level mass beside [[mass]] "Cannot overwrite a value"; two
+    [component] tables "Cannot declare ('component',) twice", with no hint; ″ ” '' were unknown units."""
+    cases = (
+        (alpha('name = "Alpha-like"', "name = “Alpha-like”"), "“ is a curly quote (a word processor's): use "
+         "straight quotes"),
+        ("mass = 60\n" + ALPHA, "mass is both a key above (mass = …) and this "
+         "table's name: keep the [[mass]] table"),
+        ('[component]\nkind = "nose"\n[component]\nkind = "body"\n', "[component] is a single table: for several, "
+         "write each as [[component]] (double brackets)"),
+    )
+    for text, said in cases:
+        code, out, err = run_cli("analyze", write_design(text))
+        assert code == 2 and "TOML syntax error" in err and said in err, err
+    path = write_design(ALPHA)
+    for rail in ('36"', "36″", "36”", "36''"):   # inch marks, as typed, with the rail's SI length
+        code, out, err = run_cli("analyze", path, "--rail", rail)
+        assert code == 0 and f"rail exit ({rail} = 0.914 m rail)" in out, err
+    # a bare --rail: with the unit it is read in, the design's (was "rail exit (1000 = 1 m rail)")
+    code, out, err = run_cli("analyze", path, "--rail", "1000")
+    assert code == 0 and "rail exit (1000 mm = 1 m rail)" in out, err

@@ -19,7 +19,10 @@ KINDS = {"length": LENGTH, "mass": MASS, "density": DENSITY, "angle": ANGLE, "sp
 EXAMPLES = {"length": "24.8 mm", "mass": "45 g", "density": "1240 kg/m3", "angle": "35 deg", "speed": "5 m/s",
             "time": "5 s"}
 # What people also type for those units ("36 inches", '36"', "8'" for a rail, "5 knots"), read as the unit itself.
-ALIASES = {"inch": "in", "inches": "in", '"': "in", "'": "ft", "foot": "ft", "feet": "ft", "meter": "m", "meters": "m",
+# Inch and foot marks as word processors and keyboards give them too: the double prime ″, curly quotes ” “, two
+# apostrophes '' for an inch; the prime ′ and the curly ’ for a foot.
+ALIASES = {"inch": "in", "inches": "in", '"': "in", "'": "ft", "″": "in", "”": "in", "“": "in", "''": "in",
+           "′′": "in", "′": "ft", "’": "ft", "foot": "ft", "feet": "ft", "meter": "m", "meters": "m",
            "metre": "m", "metres": "m", "millimeter": "mm", "millimeters": "mm", "millimetre": "mm",
            "millimetres": "mm", "centimeter": "cm", "centimeters": "cm", "centimetre": "cm", "centimetres": "cm",
            "gram": "g", "grams": "g", "kilo": "kg", "kilos": "kg", "kilogram": "kg", "kilograms": "kg",

@@ -131,6 +131,7 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_lim
     from the options as typed (analyze, report). ``staged_inputs``: (input options, --motor values) of DESIGN;
     when it flies staged, its recovery checks and flight facts are the staged flight's. Every flight flies in
     the site's air (--site-altitude, --temperature over the design's [launch]; else sea level)."""
+    from .. import units
     from ..analysis import analyze
     from ..checks import assess, wind_flight
     from ..errors import NotCovered
@@ -142,6 +143,8 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_lim
         # a mesh's own mass placed so it balances there, as fly places it (its parts' table then adds up)
         rocket = measured(rocket, cg, str(design or ""))
     rail = design_rail(design, rail_text, rocket.length_unit, rocket.length)
+    if rail_text is not None and units.split(rail_text, "")[1] == "":   # said with the unit it was read in: "36 in"
+        rail_text = f"{rail_text.strip()} {rocket.length_unit}"
     # The day, as fly takes it: --wind over the design's [launch] wind, its launcher's tilt, the site's air
     day = launch_from(design, dict(rail_length=rail, wind=wind_speed(flight_wind_text),
                                    **site_given(site_text, temperature, rocket.length_unit, rocket.source)))

@@ -37,6 +37,7 @@ COMPONENT_KEYS = {"kind", "name", "shape", "length", "diameter", "fore_diameter"
 FIN_KEYS = {"kind", "name", "count", "root_chord", "tip_chord", "span", "sweep", "thickness", "material",
             "density", "position", "points", "mass", "cg", "roll", "cant", "finish", "fin_section", "bevel"}
 MASS_KEYS = {"name", "mass", "position", "inertia"}
+ARRAY_TABLES = {"component", "fins", "mass", "lug", "tube_fins", "pod", "stage"}   # the [[name]] tables
 MOTOR_KEYS = {"file", "designation", "manufacturer", "position", "delay", "digest", "mount_diameter", "mount_length"}
 RECOVERY_KEYS = {"kind", "diameter", "cd", "length", "width", "deploy", "deploy_altitude", "deploy_delay"}
 LAUNCH_KEYS = {"rail_length", "rail_angle", "rail_bearing", "wind", "wind_from", "wind_profile", "wind_height",
@@ -388,6 +389,24 @@ def _unquoted_hint(text: str, error: str) -> str:
     if not at or not 0 < int(at.group(1)) <= len(lines):
         return ""
     here = lines[int(at.group(1)) - 1]
+    curly = next((q for q in "“”‘’„″" if q in here), None)
+    if curly is not None:   # a word processor's quotes: TOML reads only straight ones
+        return f"; {curly} is a curly quote (a word processor's): use straight quotes, \" or '"
+    header = re.match(r"\s*(\[\[?)\s*([\w.\"-]+)\s*\]", here)
+    if header and error.startswith("Cannot declare"):   # tomllib's words for a [table] given twice
+        name = header.group(2)
+        if header.group(1) == "[" and name in ARRAY_TABLES:
+            return f"; [{name}] is a single table: for several, write each as [[{name}]] (double brackets)"
+        return f"; [{name}] is given twice: keep one" + (" (a design holds one motor)" if name == "motor" else "")
+    if header and error.startswith("Cannot overwrite a value"):   # a key above of the table's name
+        name = header.group(2)
+        return f"; {name} is both a key above ({name} = …) and this table's name: keep the [{header.group(1)[1:]}" \
+               f"{name}]{']' if header.group(1) == '[[' else ''} table" + (
+                   " (each mass item is a [[mass]] table with its own name, mass and position)" if name == "mass"
+                   else "")
+    keyed = re.match(r"\s*([\w.\[\]\"-]+)\s*=", here)
+    if keyed and error.startswith("Cannot overwrite a value"):   # tomllib's words for a key given twice in one table
+        return f"; {keyed.group(1)[:40]} is given twice in its table: keep one"
     backslashed = re.match(r"\s*([\w.\[\]\"-]+)\s*=\s*\"([^\"]*\\[^\"]*)\"", here)
     if backslashed and error.startswith(("Unescaped", "Invalid hex value")):   # tomllib's words for a bad escape
         return _backslash_hint(*backslashed.groups())
@@ -395,8 +414,6 @@ def _unquoted_hint(text: str, error: str) -> str:
     if not line:
         return ""
     key, value = line.groups()[:2]
-    if error.startswith("Cannot overwrite a value"):   # tomllib's words for a key given twice in one table
-        return f"; {key[:40]} is given twice in its table: keep one"
     # "length = 200," as in a list or a JSON file: the comma is the slip (a unit or a quote aside)
     if value.endswith(",") and value[:-1].strip() and "," not in value[:-1]:
         bare = value[:-1].rstrip()

@@ -160,8 +160,8 @@ def _settings_words(a: Analysis) -> list[str]:
     rail = a.extras.get("rail_exit")
     if isinstance(rail, dict) and rail.get("rail_length") not in (None, Launch().rail_length):
         typed = rail.get("rail_text")   # as typed, with its value in the file's unit: "3 ft = 914.4 mm rail"
-        said.append(f"{typed} = {length_text(rail['rail_length'], u)} rail" if typed else
-                    f"{length_text(rail['rail_length'], u)} rail")
+        shown = length_text(rail["rail_length"], u)   # (a bare --rail 36 in an inch file: "36 in rail", once)
+        said.append(f"{typed} = {shown} rail" if typed and _unit_of(typed) != u else f"{shown} rail")
     site = a.extras.get("site")
     if not standard_day(site):
         said.append(site_words(site))
@@ -534,3 +534,11 @@ def _legend(ax, a: Analysis) -> None:
     ax.legend(handles, labels, handler_map=handler, loc="upper center", ncol=len(kinds), frameon=False,
               fontsize=7, bbox_to_anchor=(0.5, 0.0), handletextpad=0.3, columnspacing=1.4, borderaxespad=0.2)
 
+
+def _unit_of(typed: str) -> str:
+    """The length unit a typed --rail gives ("" for none, or one not read)."""
+    from .. import units
+    try:
+        return units.split(typed, "")[1]
+    except units.UnitError:
+        return ""
