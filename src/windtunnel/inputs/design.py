@@ -37,6 +37,7 @@ COMPONENT_KEYS = {"kind", "name", "shape", "length", "diameter", "fore_diameter"
 FIN_KEYS = {"kind", "name", "count", "root_chord", "tip_chord", "span", "sweep", "thickness", "material",
             "density", "position", "points", "mass", "cg", "roll", "cant", "finish", "fin_section", "bevel"}
 MASS_KEYS = {"name", "mass", "position", "inertia"}
+ARRAY_TABLES = {"component", "fins", "mass", "lug", "tube_fins", "pod", "stage"}   # the [[name]] tables
 MOTOR_KEYS = {"file", "designation", "manufacturer", "position", "delay", "digest", "mount_diameter", "mount_length"}
 RECOVERY_KEYS = {"kind", "diameter", "cd", "length", "width", "deploy", "deploy_altitude", "deploy_delay"}
 LAUNCH_KEYS = {"rail_length", "rail_angle", "rail_bearing", "wind", "wind_from", "wind_profile", "wind_height",
@@ -103,6 +104,40 @@ def _keys_of_its_kind(data: dict, allowed: set[str]) -> set[str]:
     return allowed
 
 
+# The tables a design's keys belong in, by their keys: an unknown key that is another table's is said to be its
+# (`delay` in [recovery] was "did you mean 'deploy'?", where it is the motor's)
+SECTION_KEYS = {"[motor]": MOTOR_KEYS, "[recovery]": RECOVERY_KEYS, "[launch]": LAUNCH_KEYS, "[[fins]]": FIN_KEYS,
+                "[[component]]": COMPONENT_KEYS, "[[mass]]": MASS_KEYS, "[[lug]]": LUG_KEYS,
+                "[[tube_fins]]": TUBE_FIN_KEYS, "[[pod]]": POD_KEYS, "the top level": TOP_KEYS}
+# A tube's inside given as a diameter: its wall is what a design takes (the keys of a lug's, a motor mount's)
+INSIDE_KEYS = {"inner_diameter", "inside_diameter", "id", "bore"}
+
+
+def unknown_key_hint(key: str, data: dict, own: set[str], allowed: set[str], where: str) -> str:
+    """The words after "unknown key" for ``key`` in the table ``data`` (at ``where``) whose keys are ``allowed``
+    (``own``: its kind's): a tube's inside diameter as its wall thickness, (OD − ID)/2; an angle for a key that
+    is a length unless written with its unit (sweep_angle = 40: sweep = "40 deg"); the table a key of another
+    belongs in; else the nearest key, or the known ones."""
+    if key.casefold() in INSIDE_KEYS and "thickness" in own and "diameter" in own:
+        od, inner = data.get("diameter"), data[key]
+        numbers = all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in (od, inner))
+        said = f": thickness = {(od - inner) / 2:g}" if numbers and od > inner else ""
+        return f"a tube's wall is given as its thickness, (OD − ID)/2 with OD its diameter{said}"
+    near = nearest_key(key, own)
+    if near is not None and ALSO_KIND.get(near) == "angle" and "angle" in key.casefold().split("_"):
+        value = data[key]
+        typed = f"{value:g}" if isinstance(value, (int, float)) and not isinstance(value, bool) else "40"
+        return (f"did you mean '{near}'? An angle needs its unit, {near} = \"{typed} deg\": a bare {near} is a "
+                "length in the file's unit")
+    others = [name for name, keys in SECTION_KEYS.items() if key in keys and keys is not allowed]
+    if others:
+        mine = next((name for name, keys in SECTION_KEYS.items() if keys is allowed), "this table")
+        part = [k for k in sorted(own) if key.casefold() in k.split("_")]   # delay: deploy_delay, its own
+        also = f"; or did you mean '{part[0]}'?" if len(part) == 1 else ""
+        return f"'{key}' is a key of {' and '.join(others[:3])}, not of {mine}: write it there{also}"
+    return f"did you mean '{near}'?" if near else f"known: {', '.join(sorted(own))}"
+
+
 def nearest_key(key: str, keys: set[str]) -> str | None:
     """The key of ``keys`` meant by an unknown ``key``: the same words in another order (``diameter_fore``,
     which difflib reads nearer ``aft_diameter``), else difflib's nearest."""
@@ -132,7 +167,8 @@ class _Table:
         if isinstance(data, list) and data and all(isinstance(d, dict) for d in data):   # [[motor]], twice
             leaf = where.rsplit(".", 1)[-1]
             one = " a design holds one motor (a cluster comes from an .ork);" if leaf == "motor" else ""
-            raise InputError(file, where, f"given {len(data)} times ([[{leaf}]]) where one table is read:{one} "
+            given = f"given {len(data)} times" if len(data) > 1 else "written as an array of tables"
+            raise InputError(file, where, f"{given} ([[{leaf}]]) where one table is read:{one} "
                                           f"write one [{leaf}] table")
         if not isinstance(data, dict):
             raise InputError(file, where, f"expected a table, got {data!r}"[:200])
@@ -143,9 +179,7 @@ class _Table:
         for key in data:
             if key not in allowed:
                 own = _keys_of_its_kind(data, allowed)   # a transition's diameter_fore: fore_diameter, not diameter
-                near = nearest_key(key, own)
-                hint = f" (did you mean '{near}'?)" if near else f" (known: {', '.join(sorted(own))})"
-                raise InputError(file, self.name(key), f"unknown key{hint}")
+                raise InputError(file, self.name(key), f"unknown key ({unknown_key_hint(key, data, own, allowed, where)})")
 
     def name(self, key: str) -> str:
         return f"{self.where}.{key}" if self.where else key
@@ -223,6 +257,10 @@ class _Table:
         raw = self.data.get(key)
         return raw.strip() if isinstance(raw, str) else ""
 
+    def bare_length(self, key: str) -> bool:
+        """Whether ``key`` is a length written without its unit (0.125, "1/8"): read in the file's, maybe a slip."""
+        return key in self.data and units.split(self.data[key], "")[1] == ""
+
     def number(self, key, default=None, positive=False, nonnegative=False, limit: str | None = None):
         if key not in self.data:
             return default
@@ -294,7 +332,7 @@ class _Table:
         return Structure(density=density or 0.0, thickness=None if solid_default and thickness is None else thickness,
                          material=material or ("" if density is None else f"{density:g} kg/m³"), mass=mass, cg=cg,
                          bare_kg=self.bare_kg("mass"), bare_in=self.bare_in("mass"), written=self.written("mass"),
-                         cg_written=self.written("cg"))
+                         cg_written=self.written("cg"), thickness_bare=self.bare_length("thickness"))
 
     def _cg_within(self, cg: float, fore: float, aft: float) -> None:
         """Refuse a CG override outside the part (as a [[mass]] behind the tail is): a CG measured from the part's
@@ -351,6 +389,24 @@ def _unquoted_hint(text: str, error: str) -> str:
     if not at or not 0 < int(at.group(1)) <= len(lines):
         return ""
     here = lines[int(at.group(1)) - 1]
+    curly = next((q for q in "“”‘’„″" if q in here), None)
+    if curly is not None:   # a word processor's quotes: TOML reads only straight ones
+        return f"; {curly} is a curly quote (a word processor's): use straight quotes, \" or '"
+    header = re.match(r"\s*(\[\[?)\s*([\w.\"-]+)\s*\]", here)
+    if header and error.startswith("Cannot declare"):   # tomllib's words for a [table] given twice
+        name = header.group(2)
+        if header.group(1) == "[" and name in ARRAY_TABLES:
+            return f"; [{name}] is a single table: for several, write each as [[{name}]] (double brackets)"
+        return f"; [{name}] is given twice: keep one" + (" (a design holds one motor)" if name == "motor" else "")
+    if header and error.startswith("Cannot overwrite a value"):   # a key above of the table's name
+        name = header.group(2)
+        return f"; {name} is both a key above ({name} = …) and this table's name: keep the [{header.group(1)[1:]}" \
+               f"{name}]{']' if header.group(1) == '[[' else ''} table" + (
+                   " (each mass item is a [[mass]] table with its own name, mass and position)" if name == "mass"
+                   else "")
+    keyed = re.match(r"\s*([\w.\[\]\"-]+)\s*=", here)
+    if keyed and error.startswith("Cannot overwrite a value"):   # tomllib's words for a key given twice in one table
+        return f"; {keyed.group(1)[:40]} is given twice in its table: keep one"
     backslashed = re.match(r"\s*([\w.\[\]\"-]+)\s*=\s*\"([^\"]*\\[^\"]*)\"", here)
     if backslashed and error.startswith(("Unescaped", "Invalid hex value")):   # tomllib's words for a bad escape
         return _backslash_hint(*backslashed.groups())
@@ -358,8 +414,6 @@ def _unquoted_hint(text: str, error: str) -> str:
     if not line:
         return ""
     key, value = line.groups()[:2]
-    if error.startswith("Cannot overwrite a value"):   # tomllib's words for a key given twice in one table
-        return f"; {key[:40]} is given twice in its table: keep one"
     # "length = 200," as in a list or a JSON file: the comma is the slip (a unit or a quote aside)
     if value.endswith(",") and value[:-1].strip() and "," not in value[:-1]:
         bare = value[:-1].rstrip()
@@ -629,7 +683,24 @@ def body_of(data: dict, table, file: str, where: str = "", x: float = 0.0, lower
             _units_misplaced(data, file)
             units_missing(sum(lengths), file, "units" in data)
         raise
+    _tubes_apart(raw_components, body, tables, file, where)
     return body
+
+
+def _tubes_apart(raw: list, body: list, tables, file: str, where: str) -> None:
+    """Refuse a body tube written just as the one before it, name and all: a ``[[component]]`` pasted twice (the
+    Big Bertha's 522 mm tube twice read a 1144 mm rocket, GO at 8.27 cal), as a pasted fin set or lug is. Two tubes
+    of one size joined are built: named apart, they are read as written."""
+    for j in range(1, len(raw)):
+        if raw[j] == raw[j - 1] and body[j].kind == "body":
+            u = tables[j].length_unit
+            def said(m: float) -> str:
+                return f"{units.to(m, u):.4g} {u}"
+            raise InputError(file, f"{where}component[{j}]", (
+                f"the same body tube as {where}component[{j - 1}] before it (same length, diameter, wall and "
+                f"material): a table pasted twice? With both the rocket is {said(body[-1].x1 - body[0].x0)} long, "
+                f"{said(body[j].length)} longer than with one. Give it once; two tubes of one size joined: give "
+                "each its own name"))
 
 
 def parts_sized(data: dict, table, base: Path, partial: Rocket, file: str, where: str = "",
@@ -881,7 +952,7 @@ def _fins(t: _Table, rocket: Rocket, pod_aft: float | None = None, rocket_length
     if thickness > root_te:     # a plate thicker than its own chord is not a fin (a slip of unit or digit)
         raise t.error("thickness", f"is thicker than the fin's root chord ({units.to(root_te, t.length_unit):.4g} "
                                    f"{t.length_unit})")
-    if units.split(t.data["thickness"], "")[1] == "":   # a number without its unit (0.125, "1/8"): it may be the slip
+    if t.bare_length("thickness"):   # a number without its unit (0.125, "1/8"): it may be the slip
         from ..plausibility import fin_thickness_slip
         slip = fin_thickness_slip(units.to(thickness, t.length_unit), t.length_unit, float(root_te))
         if slip is not None:
