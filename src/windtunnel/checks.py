@@ -1166,13 +1166,18 @@ def upper_ignitions(staged, wind=None) -> list[Check]:
         delay = (f"; the {p.motor} below it has a {p.delay:g} s delay: a booster's motor has none (a -0 motor), and "
                  "lights it at burnout" if p.delay and p.lit_by_charge else "")   # (a timer's light is its own)
         early = early_charge(staged, k, lit.time, wind)   # a charge below that fires first, into its nozzle
-        if early is not None:
+        if early is not None:   # (lit by a timer, or by that charge with an ignition delay after it)
+            before, flown, remedy = (
+                ("the stage is set to light (the ignition delay after that charge)", "after that delay",
+                 "to light on the charge, give it no ignition delay; to light later, a timer (ignition = "
+                 "\"burnout\") over a plugged motor") if p.lit_by_charge else
+                ("the timer", "by the timer", "a timer-lit stage needs a plugged motor below it, or "
+                 "ignition = \"ejection\""))
             delay += (f"; the {p.motor} below it has a {p.delay:g} s delay, and its charge fires at "
                       f"{early.time:.2f} s ({early.speed:.1f} m/s, {early.altitude:.0f} m up), "
-                      f"{lit.time - early.time:.2f} s before the timer, straight into the "
+                      f"{lit.time - early.time:.2f} s before {before}, straight into the "
                       f"{upper or 'upper stage'}'s nozzle with the stages still joined: that lights it there, as "
-                      "direct staging does, and may blow the stages apart (flown here lit by the timer); a "
-                      "timer-lit stage needs a plugged motor below it, or ignition = \"ejection\"")
+                      f"direct staging does, and may blow the stages apart (flown here lit {flown}); {remedy}")
         name, limit = f"staging_{n - k}", f"≥ {RAIL_SPEED_GUIDELINE:g} m/s"
         if lit.landed is not None:
             out.append(Check(name, "fail", "on the ground", "in flight", None, None, "",

@@ -51,13 +51,14 @@ def lighting(staged, k: int, wind) -> Lit:
 
 
 def early_charge(staged, k: int, t_light: float, wind) -> Lit | None:
-    """Where phase ``k``'s motor's ejection charge fires when it fires before a timer lights the stage above
-    (``ignition = "burnout"`` and its delay) while the stages are still joined: straight into the upper motor's
-    nozzle, which is how direct staging lights it (a booster's -0 charge at its burnout), so it lights there, not at
-    the timer, and may blow the stages apart; None where the stage is lit by that charge, the motor has none
-    (plugged, or no delay chosen), or it fires after the separation or with the timer."""
+    """Where phase ``k``'s motor's ejection charge fires when it fires before the stage above lights while the
+    stages are still joined, whatever lights it later: a timer (``ignition = "burnout"`` and its delay) or that
+    very charge with an ``ignition_delay`` after it (``"ejection"`` + 1.5 s): straight into the upper motor's
+    nozzle, which is how direct staging lights it (a booster's -0 charge at its burnout), so it lights there, not
+    later, and may blow the stages apart; None where the motor has none (plugged, or no delay chosen), or it fires
+    after the separation or as the stage lights (lit by the charge itself)."""
     p = staged.phases[k]
-    if p.lit_by_charge or p.delay is None or p.burnout is None or p.track is None or not len(p.track.t):
+    if p.delay is None or p.burnout is None or p.track is None or not len(p.track.t):
         return None
     t_charge = p.burnout.time + p.delay
     if t_charge > p.separation.time + 1e-6 or t_charge > t_light - 0.01:   # (one sample's width: with the timer)

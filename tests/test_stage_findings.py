@@ -1,0 +1,65 @@
+"""Findings of the staging fixer's round (tests/test_stage_findings.py): a booster's charge firing into a joined
+sustainer whatever its ignition event, a staged fly --json's warnings, makers' short names, the last upper stage's
+own max-Mach margin, check lines that contradict their own rounding, a motor file's catalogue source."""
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from conftest import EXAMPLES
+
+JOINED = ("the C6 below it has a 0 s delay, and its charge fires at 1.86 s (86.2 m/s, 96 m up), 1.50 s before "
+          "{before}, straight into the sustainer's nozzle with the stages still joined")
+AFTER_CHARGE = "the stage is set to light (the ignition delay after that charge)"
+
+
+def _sustainer(lines: str) -> str:
+    text = (EXAMPLES / "two_stage.toml").read_text()
+    changed = text.replace('name = "sustainer"\n', f'name = "sustainer"\n{lines}', 1)
+    assert changed != text
+    return changed
+
+
+def _checks(run_cli, path) -> dict:
+    code, out, err = run_cli("analyze", path, "--json")
+    assert code in (0, 1), err
+    return {c["name"]: c for c in json.loads(out)["checks"]}
+
+
+@pytest.mark.parametrize("lines", ['ignition_delay = 1.5\n', 'ignition = "ejection"\nignition_delay = 1.5\n'])
+def test_a_booster_s_charge_into_a_sustainer_lit_after_it_by_an_ignition_delay_is_said(run_cli, write_design,
+                                                                                         lines):
+    """A C6-0 booster under a sustainer lit 1.5 s after its charge (ignition "ejection", the default, + 1.5 s):
+    staging_2 passed at 45.8 m/s and fly said nothing, though the charge fires at burnout (1.86 s) straight into the
+    joined sustainer's nozzle, lighting it there at 86 m/s; only ignition = "burnout" + 1.5 s warned."""
+    path = write_design(_sustainer(lines))
+    check = _checks(run_cli, path)["staging_2"]
+    assert check["status"] == "warn", check
+    assert JOINED.format(before=AFTER_CHARGE) in check["message"], check["message"]
+    assert "(flown here lit after that delay); to light on the charge, give it no ignition delay" in check["message"]
+    code, out, err = run_cli("fly", path)
+    assert code == 0, err
+    assert f"warning: The sustainer lights at 45.8 m/s, 191 m up and 0° from the vertical; " \
+           f"{JOINED.format(before=AFTER_CHARGE)}" in out, out
+
+
+def test_lit_by_the_charge_itself_nothing_is_said(run_cli):
+    check = _checks(run_cli, EXAMPLES / "two_stage.toml")["staging_2"]
+    assert check["status"] == "pass" and "still joined" not in check["message"], check
+
+
+@pytest.mark.parametrize("event", ["automatic", "burnout"])
+def test_the_charge_into_the_joined_stage_is_found_for_an_ork_s_events(event):
+    """OpenRocket's "automatic" ignition (the charge below, as "ejection") + 1.5 s, and "burnout" + 1.5 s (a
+    timer): both fire the C6-0's charge 1.50 s before the sustainer lights, into its nozzle."""
+    from windtunnel.checks import upper_ignitions
+    from windtunnel.flight import drag, staging
+    from windtunnel.flight.rail import Launch
+    from windtunnel.inputs.design_stages import stack
+    phases, parts, events = stack(EXAMPLES / "two_stage.toml")
+    events[0] = {**events[0], "ignition": (event, 1.5)}
+    staged = staging.fly_staged(phases, parts, events, Launch(1.0), drag.build)
+    (check,) = upper_ignitions(staged)
+    before = AFTER_CHARGE if event == "automatic" else "the timer"
+    assert check.status == "warn" and JOINED.format(before=before) in check.message, check.message
