@@ -63,3 +63,16 @@ def test_the_charge_into_the_joined_stage_is_found_for_an_ork_s_events(event):
     (check,) = upper_ignitions(staged)
     before = AFTER_CHARGE if event == "automatic" else "the timer"
     assert check.status == "warn" and JOINED.format(before=before) in check.message, check.message
+
+
+def test_a_staged_fly_json_carries_the_text_s_warnings(run_cli):
+    """fly examples/two_stage.toml --motor 1=C6-P warned of the Klima motor, its plugged charge, "no ejection before
+    landing: the rocket hits the ground at 43 m/s" and the spent booster; --json had no warnings at all."""
+    code, out, err = run_cli("fly", EXAMPLES / "two_stage.toml", "--motor", "1=C6-P")
+    assert code == 0, err
+    said = [li.strip()[len("warning: "):] for li in out.splitlines() if li.strip().startswith("warning: ")]
+    assert "no ejection before landing: the rocket hits the ground at 43 m/s" in said, out
+    assert any(w.startswith("the spent booster: ") for w in said), said
+    code, out, err = run_cli("fly", EXAMPLES / "two_stage.toml", "--motor", "1=C6-P", "--json")
+    assert code == 0, err
+    assert json.loads(out)["flight"]["warnings"] == said

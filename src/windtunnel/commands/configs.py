@@ -73,7 +73,7 @@ def fly_all(design, inputs, fly_one, as_json, fly_stack, cd_given: bool = False,
     StagedFlight for a multi-stage one. ``cd_given``: a --cd, which no staged configuration takes. ``rail``: the
     rail they all leave (m), named in the header; ``notes(path, number)``: the sentences fly --config N notes of
     its launch against OpenRocket's run (common.ork_launch_notes), said once for the configurations they share."""
-    from .fly_staged import stack_notes
+    from .fly_staged import warnings as staged_warnings
     path, configs = _configs(design, inputs)
     staged = next((c["number"] for c in configs if len(c["motor_stages"]) > 1), None)
     if cd_given and staged is not None:   # the user's option, not one configuration's error: refused whole
@@ -83,7 +83,7 @@ def fly_all(design, inputs, fly_one, as_json, fly_stack, cd_given: bool = False,
     rows = []
     for c in configs:
         try:
-            rows.append(_flown_row(c, path, inputs, fly_one, fly_stack, stack_notes))
+            rows.append(_flown_row(c, path, inputs, fly_one, fly_stack, staged_warnings))
         except ROW_ERRORS as exc:
             rows.append(_error_row(c, exc))
     if as_json:
@@ -132,7 +132,7 @@ def _error_row(c: dict, exc: BaseException) -> dict:
     return {"config": c["number"], "name": c["name"], "default": c["default"], "error": failure(exc)}
 
 
-def _flown_row(c: dict, path, inputs, fly_one, fly_stack, stack_notes) -> dict:
+def _flown_row(c: dict, path, inputs, fly_one, fly_stack, staged_warnings) -> dict:
     """One configuration's row of ``fly_all``: its flight as ``fly --config N`` flies it."""
     row = {"config": c["number"], "name": c["name"], "default": c["default"]}
     if len(c["motor_stages"]) > 1:
@@ -143,7 +143,7 @@ def _flown_row(c: dict, path, inputs, fly_one, fly_stack, stack_notes) -> dict:
                    max_speed=max([f.max_speed] + [p.separation.speed for p in staged.phases]),
                    rail_exit_speed=staged.phases[0].rail_exit_speed, delay=f.delay,
                    ideal_delay=f.ideal_delay, landing_time=f.landing.time + t0,
-                   warnings=stack_notes(staged) + list(f.warnings))
+                   warnings=staged_warnings(staged))
         return row
     _, rocket = load_input(str(path), **{**inputs, "config": str(c["number"])})
     if rocket.motor is None:

@@ -250,7 +250,6 @@ def render(path: Path, stack, launch, staged, plot_path=None, cds=None, in_wind=
              f"{launch.wind.describe()}; {drag_text(cds)}; method rigid", ""]
     from ..flight.lighting import lighting
     from ..flight.vehicle import rail_unguided
-    low = stack_notes(staged)
     for k, p in enumerate(staged.phases):
         lines.append(f"  {p.name}: motor {p.motor} ignites at {p.ignition:.2f} s")
         if p.rail_exit_speed is not None:
@@ -299,19 +298,28 @@ def render(path: Path, stack, launch, staged, plot_path=None, cds=None, in_wind=
     if in_wind is not None:   # the margins of the stages' analyses are at α 0: in the wind the CP moves forward
         from .fly import checked_value
         lines.append(f"  margin in the wind: {checked_value(in_wind)}")
-    notes = low + list(f.warnings)
     parts = staged.spent_parts or (None,) * len(staged.phases)
     for p, (_, d, off), how, part in zip(staged.phases, staged.dropped, staged.descents, parts):   # how it lands
         lines.append(f"  {p.stage} (spent, on its own from {p.separation.time:.2f} s)")
         lines.append(f"    {spent_stage.climb(d, how, off)}")
         lines.append(f"    {spent_stage.descent(d, how, off, part)}")
-        notes += [f"the spent {p.stage}: {w}" for w in spent_stage.safety_notes(d, how, part)]
-    lines += ([""] + [f"  warning: {w}" for w in dict.fromkeys(notes)]) if notes else []   # (single-stage fly's)
+    notes = warnings(staged)
+    lines += ([""] + [f"  warning: {w}" for w in notes]) if notes else []   # (single-stage fly's)
     # an unstable stack or upper stage on top, as single-stage fly's banner: the figures below assume it flies
     tumbled = f.dynamics.tumbled if f.dynamics is not None else None   # the last upper stage's (flight/rigid.py)
     lines[1:1] = [f"  *** {staged.flight_name if w == tumbled else staged.phases[0].name}: {w} ***"
-                  for w in dict.fromkeys(notes) if w == tumbled or w.startswith("UNSTABLE")]
+                  for w in notes if w == tumbled or w.startswith("UNSTABLE")]
     return "\n".join(lines)
+
+
+def warnings(staged) -> list[str]:
+    """The staged flight's warnings, each once, as ``fly`` prints them (``render``) and ``--json`` gives them
+    (``flight.warnings``): the stack's own, the last upper stage's flight's, then each spent stage's safety notes."""
+    notes = stack_notes(staged) + list(staged.flight.warnings)
+    parts = staged.spent_parts or (None,) * len(staged.phases)
+    for p, (_, d, _), how, part in zip(staged.phases, staged.dropped, staged.descents, parts):
+        notes += [f"the spent {p.stage}: {w}" for w in spent_stage.safety_notes(d, how, part)]
+    return list(dict.fromkeys(notes))
 
 
 def as_json(path: Path, stack, launch, staged, plot_path=None, cds=None, in_wind=None) -> str:
@@ -322,5 +330,5 @@ def as_json(path: Path, stack, launch, staged, plot_path=None, cds=None, in_wind
                                    "wind": launch.wind.to_dict(),
                                    # measured C_D by stage number (the stages 1…K flying on stage K's motor)
                                    "cd_by_stage": {str(k): v for k, v in sorted((cds or {}).items())}},
-                    "flight": {"apogee_altitude": staged.apogee, **staged.summary()},
+                    "flight": {"apogee_altitude": staged.apogee, **staged.summary(), "warnings": warnings(staged)},
                     "margin_in_wind": None if in_wind is None else in_wind.to_dict()})
