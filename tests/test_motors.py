@@ -91,9 +91,10 @@ def test_catalogue_cache_is_json_round_trip_and_survives_corruption(tmp_path, mo
     monkeypatch.setenv("WINDTUNNEL_CACHE", str(tmp_path))
     fresh = mc.load()                      # builds and writes the cache
     files = sorted(p.name for p in tmp_path.iterdir())
-    assert len(files) == 3 and all(f.endswith(".json") for f in files)   # digests, motors, refused
+    assert [f.split("-")[0] for f in files] == ["digests", "makers", "motors", "refused"], files
+    assert all(f.endswith(".json") for f in files)
     assert mc.load() == fresh              # read back from JSON
-    (tmp_path / files[1]).write_text("{not json", encoding="utf-8")   # motors-….json
+    (tmp_path / files[2]).write_text("{not json", encoding="utf-8")   # motors-….json
     (tmp_path / "motors-0000000000000000.json").write_text("[]", encoding="utf-8")
     assert mc.load() == fresh
     assert not (tmp_path / "motors-0000000000000000.json").exists()    # an old version's cache is removed

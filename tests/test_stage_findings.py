@@ -76,3 +76,32 @@ def test_a_staged_fly_json_carries_the_text_s_warnings(run_cli):
     code, out, err = run_cli("fly", EXAMPLES / "two_stage.toml", "--motor", "1=C6-P", "--json")
     assert code == 0, err
     assert json.loads(out)["flight"]["warnings"] == said
+
+
+@pytest.mark.parametrize("name, designation, maker", [
+    ("Loki J320-LR-8", "J320-LR", "Loki Research"), ("Ellis J110", "J110", "Ellis Mountain"),
+    ("Sky Ripper J261", "J261", "Sky Ripper Systems"), ("Gorilla K327WC", "K327WC", "Gorilla Rocket Motors"),
+    ("PML G40W-7", "G40W", "Public Missiles"), ("WECO C6-5", "C6", "WECO Feuerwerk"),
+    ("RATT Works H70H", "H70H", "RTW"), ("KBA K1750R", "K1750R", "Kosdon by AeroTech"),
+    ("AMW K605RR", "K605RR", "Animal Motor Works"), ("Estes Industries C6-5", "C6", "Estes")])
+def test_a_maker_by_its_short_name_names_its_motor(name, designation, maker):
+    """Each was refused ("no motor '…' in the bundled library: give its thrust-curve file instead") though the
+    motor is bundled: the maker's short names (thrustcurve.org's file prefix, its index's name, the leading words)
+    were not read as the maker."""
+    from windtunnel.inputs.motors import find
+    motor, _ = find(name)
+    assert (motor.designation, motor.manufacturer) == (designation, maker)
+
+
+def test_motors_by_a_maker_s_abbreviation_lists_all_its_motors(run_cli):
+    """`motors AMW` listed 6 AMW ProX motors, not the 76 Animal Motor Works ones (thrustcurve.org's AMW_ files);
+    `motors KBA` was refused though Kosdon by AeroTech has 27."""
+    code, out, err = run_cli("motors", "AMW", "--json")
+    assert code == 0, err
+    makers = [m["manufacturer"] for m in json.loads(out)["motors"]]
+    assert makers.count("Animal Motor Works") == 76 and makers.count("AMW ProX") == 6, makers
+    code, out, err = run_cli("motors", "KBA", "--json")
+    assert code == 0, err
+    assert [m["manufacturer"] for m in json.loads(out)["motors"]].count("Kosdon by AeroTech") == 27
+    code, out, err = run_cli("motors", "E 12")   # (a one-letter maker code is no name: the slip for E12)
+    assert code == 0 and "E12" in out, out

@@ -116,25 +116,56 @@ def refused() -> Mapping[str, str]:
     return MappingProxyType(_cached("refused"))
 
 
+@lru_cache(maxsize=1)
+def index_makers() -> Mapping[str, tuple[str, ...]]:
+    """thrustcurve.org's file prefix → the makers its 00INDEX.txt names for the archive's files of that prefix
+    ("RATT": R.A.T.T. Works), for the names a maker answers to (motor_makers.py); cached as the catalogue is
+    (opening the archive costs ~70 ms)."""
+    return MappingProxyType({k: tuple(v) for k, v in _cached("makers").items()})
+
+
+def makers_of(index: str) -> dict[str, list[str]]:
+    """``index_makers`` of an index's text: a file name at the start of a line ("RATT_H70.eng", its prefix before
+    the first "_"), then indented ``Key: value`` lines about it, its "Manufacturer" among them."""
+    out: dict[str, list[str]] = {}
+    name = None
+    for line in index.splitlines():
+        if line[:1].strip():
+            name = line.strip()
+        elif name and "_" in name and line.strip().lower().startswith("manufacturer:"):
+            maker = line.split(":", 1)[1].strip()
+            if maker not in out.setdefault(name.split("_", 1)[0], []):
+                out[name.split("_", 1)[0]].append(maker)
+    return out
+
+
+def _index_makers(folder: Path) -> dict[str, list[str]]:
+    archive = folder / ARCHIVE
+    if not archive.is_file():
+        return {}
+    with zipfile.ZipFile(archive) as z:
+        return makers_of(z.read(INDEX).decode("utf-8", errors="replace")) if INDEX in z.namelist() else {}
+
+
 def _cached(which: str):
-    """``which`` ("motors", "digests" or "refused") from its JSON cache file, building and writing all when
-    stale."""
+    """``which`` ("motors", "digests", "refused" or "makers") from its JSON cache file, building and writing all
+    when stale."""
     folder = _folder()
     key = _key(folder)
     try:
         data = json.loads((cache_dir() / f"{which}-{key}.json").read_text(encoding="utf-8"))
-        return tuple(map(_motor, data)) if which == "motors" else data if which == "refused" else \
+        return tuple(map(_motor, data)) if which == "motors" else data if which in ("refused", "makers") else \
             {d: _motor(m) for d, m in data.items()}
     except (OSError, ValueError, KeyError, TypeError):
         pass
     motors, digests, left_out = build_all(folder)
-    built = {"motors": motors, "digests": digests, "refused": left_out}
+    built = {"motors": motors, "digests": digests, "refused": left_out, "makers": _index_makers(folder)}
     for name, value in built.items():
         try:   # JSON, not pickle: a cache file is data, never code
             path = cache_dir() / f"{name}-{key}.json"
             path.parent.mkdir(parents=True, exist_ok=True)
             tmp = path.with_suffix(f".{os.getpid()}.tmp")
-            plain = [asdict(m) for m in value] if name == "motors" else value if name == "refused" else \
+            plain = [asdict(m) for m in value] if name == "motors" else value if name in ("refused", "makers") else \
                 {d: asdict(m) for d, m in value.items()}
             tmp.write_text(json.dumps(plain), encoding="utf-8")
             os.replace(tmp, path)

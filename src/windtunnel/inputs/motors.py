@@ -444,12 +444,23 @@ def _named_product(motor: Motor) -> bool:
 
 
 def _split_maker(text: str) -> tuple[str | None, str]:
-    """(the library's maker ``text`` starts with, the rest): "Estes C6-5" → ("Estes", "C6-5"); (None, text)."""
-    from .motor_names import MAKER_SHORT
-    for maker in (*_makers(), *MAKER_SHORT):
-        if text.lower() == maker.lower() or text.lower().startswith(maker.lower() + " "):
-            return MAKER_SHORT.get(maker, maker), text[len(maker):].strip()
+    """(the maker ``text`` starts with, by any name its motors answer to (motor_makers.py), the rest): "Estes C6-5"
+    → ("Estes", "C6-5"), "Loki J320-LR-8" → ("Loki Research", "J320-LR-8"); (None, text). The most words that
+    name one first ("Kosdon by AeroTech K1750R" is not Kosdon's "by AeroTech K1750R")."""
+    from . import motor_makers
+    words = text.split()
+    for k in range(len(words), 0, -1):
+        named = " ".join(words[:k])
+        if motor_makers.known(named) or named in _makers():
+            return (motor_makers.called(named) if motor_makers.known(named) else named), " ".join(words[k:])
     return None, text
+
+
+def _of_maker(m: Motor, manufacturer: str) -> bool:
+    """Whether ``m`` is ``manufacturer``'s: its maker's name begins so ("Cesaroni Tech"), or it answers to it by a
+    name of the catalogue's (motor_makers.py: "CTI", "KBA", thrustcurve.org's "AMW")."""
+    from .motor_makers import answers_to
+    return m.manufacturer.lower().startswith(manufacturer.lower()) or answers_to(m, manufacturer)
 
 
 def _find_reading(text: str, manufacturer: str | None) -> tuple[Motor, float | None]:
@@ -459,8 +470,7 @@ def _find_reading(text: str, manufacturer: str | None) -> tuple[Motor, float | N
     from . import motor_names
     maker = (manufacturer + " ") if manufacturer else ""
     for reading in motor_names.readings(text, split_designation):
-        candidates = [m for m in of_base(reading.base)
-                      if not manufacturer or m.manufacturer.lower().startswith(manufacturer.lower())]
+        candidates = [m for m in of_base(reading.base) if not manufacturer or _of_maker(m, manufacturer)]
         if candidates:
             break
     else:
@@ -819,7 +829,7 @@ def _matching(query: str, diameter: float | None) -> list[Motor]:
         return [m for m in pool if m.certified_class.lower() == q]
     maker, text = _split_maker(query.strip())
     if maker:
-        pool = [m for m in pool if m.manufacturer == maker]
+        pool = [m for m in pool if m.manufacturer == maker or _of_maker(m, maker)]
         if not text:
             return pool
     from . import motor_names
