@@ -75,7 +75,8 @@ def test_the_last_stage_is_judged_at_its_own_max_mach_too():
     staged = SimpleNamespace(flight=SimpleNamespace(at_max_mach=fast, at_max_q=dataclasses.replace(fast, what="max q")))
     judged, _ = with_configurations(dataclasses.replace(full, extras={**full.extras, "staged_flight": staged}), configs)
     check = {c.name: c for c in judged.checks}["margin_stage_1"]
-    assert check.status == "fail" and check.number == -0.5 and "max Mach (Mach 1.60)" in check.message
+    assert check.status == "fail" and check.number == -0.5 \
+        and "at max Mach and max q of its own burn (Mach 1.60) is -0.50 cal" in check.message, check.message
     assert judged.ready == "no-go" and judged.verdict == "unstable"
     # without the staged flight only the static margins count, and they pass
     plain, _ = with_configurations(full, configs)

@@ -105,3 +105,17 @@ def test_motors_by_a_maker_s_abbreviation_lists_all_its_motors(run_cli):
     assert [m["manufacturer"] for m in json.loads(out)["motors"]].count("Kosdon by AeroTech") == 27
     code, out, err = run_cli("motors", "E 12")   # (a one-letter maker code is no name: the slip for E12)
     assert code == 0 and "E12" in out, out
+
+
+def test_the_last_upper_stage_s_own_max_mach_margin_is_said(run_cli):
+    """margin_stage_1 said only "the margin at ignition is 1.78 cal": the sustainer's margin at the max Mach of its
+    own burn, which the check judges, was in no line nor key (the JSON's at_max_mach is the stack's boost)."""
+    code, out, err = run_cli("analyze", EXAMPLES / "two_stage.toml", "--json")
+    assert code in (0, 1), err
+    doc = json.loads(out)
+    upper = doc["configurations"][-1]
+    assert upper["max_mach"] > doc["at_max_mach"]["mach"]   # (the sustainer's burn is the faster)
+    message = {c["name"]: c for c in doc["checks"]}["margin_stage_1"]["message"]
+    assert (f"at max Mach and max q of its own burn (Mach {upper['max_mach']:.2f}) "
+            f"{upper['at_max_mach_margin_cal']:.2f} cal") in message, message
+    assert message.startswith("Stage 1 after separation: the margin at ignition is 1.78 cal (the smallest; at burnout")

@@ -324,8 +324,10 @@ def with_configurations(analysis, configs):
             continue
         m, where = _smallest_margin(c)
         ok = m >= t.stable
+        others = [f"{w} {_cal(v)}" for v, w in _margins(c) if w != where and math.isfinite(v)]
         what = ("nothing gives a restoring normal force" if not math.isfinite(m) else
-                f"the margin {where} is {_cal(m)}" + ("" if ok else f", below the {t.stable:g} cal required"))
+                f"the margin {where} is {_cal(m)}" + ("" if ok else f", below the {t.stable:g} cal required")
+                + (f" (the smallest; {', '.join(others)})" if others else ""))
         added.append(Check(check_name, "pass" if ok else "fail", _cal(m), f"≥ {t.stable:g} cal", m, t.stable, "cal",
                            _sentence(f"{name[:1].upper()}{name[1:]}: {what}")))
         if worst is None or _ordered(m) < _ordered(worst[0]):
@@ -389,13 +391,22 @@ def static_margins(a) -> tuple[float, float]:
 
 def _smallest_margin(a) -> tuple[float, str]:
     """(the smallest margin an Analysis has, where): at launch, at burnout (at GO_MACH), at max Mach or max q."""
+    return min(_margins(a), key=lambda pair: _ordered(pair[0]))
+
+
+def _margins(a) -> list[tuple[float, str]]:
+    """(margin, where) of an upper configuration's Analysis: at its ignition and burnout (at GO_MACH), and, where
+    its own burn was flown (the last upper stage's, ``with_configurations``), at its max Mach and max q: one point
+    where they are one (within 0.02 s, as ``add_max_mach`` says them)."""
     launch, burnout = static_margins(a)
     found = [(launch, "at ignition"), (burnout, "at burnout")]
-    for key, what in (("max_mach", "at max Mach"), ("max_q", "at max q")):
-        point = a.extras.get(key)
+    fastest, hardest = a.extras.get("max_mach"), a.extras.get("max_q")
+    if fastest and hardest and abs(fastest["time"] - hardest["time"]) < 0.02:
+        return [*found, (fastest["margin_cal"], f"at max Mach and max q of its own burn (Mach {fastest['mach']:.2f})")]
+    for point, what in ((fastest, "at max Mach"), (hardest, "at max q")):
         if point:
-            found.append((point["margin_cal"], f"{what} (Mach {point['mach']:.2f})"))
-    return min(found, key=lambda pair: _ordered(pair[0]))
+            found.append((point["margin_cal"], f"{what} of its own burn (Mach {point['mach']:.2f})"))
+    return found
 
 
 def _ordered(margin: float) -> float:

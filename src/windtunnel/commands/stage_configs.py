@@ -33,7 +33,16 @@ def to_dict(configs) -> list[dict]:
         "motor": a.rocket.motor.motor.designation if a.rocket.motor else None,
         "launch_mass": a.launch.mass, "launch_cg": a.launch.cg, "cp": a.aero.cp,
         "launch_margin_cal": a.launch_margin.calibers, "burnout_margin_cal": a.burnout_margin.calibers,
+        # (the stack's boost, and the last upper stage's own burn in the staged flight: checks.with_configurations)
+        "max_mach": _at(a, "max_mach", "mach"), "at_max_mach_margin_cal": _at(a, "max_mach", "margin_cal"),
+        "at_max_q_margin_cal": _at(a, "max_q", "margin_cal"),
         "verdict": a.verdict}, a.rocket) for i, (label, a) in enumerate(configs)]
+
+
+def _at(a, point: str, key: str) -> float | None:
+    """``key`` of the Analysis' max-Mach or max-q ``point`` where its burn was flown; None where it was not."""
+    found = a.extras.get(point)
+    return found.get(key) if found else None
 
 
 def _cell(value: float | None, digits: int, scale: float = 1.0) -> str:
