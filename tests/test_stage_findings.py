@@ -119,3 +119,116 @@ def test_the_last_upper_stage_s_own_max_mach_margin_is_said(run_cli):
     assert (f"at max Mach and max q of its own burn (Mach {upper['max_mach']:.2f}) "
             f"{upper['at_max_mach_margin_cal']:.2f} cal") in message, message
     assert message.startswith("Stage 1 after separation: the margin at ignition is 1.78 cal (the smallest; at burnout")
+
+
+HPR2 = """
+name = "HPR two-stage 54"
+units = { length = "mm", mass = "g" }
+finish = "smooth"
+
+[[stage]]
+name = "sustainer"
+ignition = "burnout"
+ignition_delay = 1.0
+
+[[stage.component]]
+kind = "nose"
+shape = "vonkarman"
+length = 285
+diameter = 57.5
+thickness = 2
+material = "fibreglass"
+
+[[stage.component]]
+kind = "body"
+length = 760
+diameter = 57.5
+thickness = 1.7
+material = "fibreglass"
+
+[[stage.fins]]
+count = 4
+root_chord = 150
+tip_chord = 50
+span = 65
+sweep = 90
+thickness = 3
+material = "fibreglass"
+
+[[stage.mass]]
+name = "avionics and recovery"
+mass = 300
+position = 330
+
+[stage.motor]
+designation = "J540R-P"
+
+[stage.recovery]
+kind = "parachute"
+deploy = "apogee"
+diameter = 1200
+cd = 0.8
+
+[[stage]]
+name = "booster"
+separation = "burnout"
+
+[[stage.component]]
+kind = "body"
+length = 500
+diameter = 57.5
+thickness = 1.7
+material = "fibreglass"
+
+[[stage.fins]]
+count = 4
+root_chord = 180
+tip_chord = 60
+span = 80
+sweep = 100
+thickness = 3
+material = "fibreglass"
+
+[[stage.mass]]
+name = "booster recovery"
+mass = 100
+position = 1150
+
+[stage.motor]
+designation = "K1100T-P"
+
+[stage.recovery]
+kind = "parachute"
+deploy = "apogee"
+diameter = 900
+cd = 0.8
+"""
+
+
+def test_a_spent_stage_s_landing_just_over_the_limit_never_reads_as_the_limit(run_cli, write_design):
+    """A 54 mm two-stage's booster landing at 6.021 m/s under its recovery: spent_stage_2 warned "lands at 6.0 m/s,
+    above the 6 m/s of the landing check", as fly's note did; its value shows the digits that keep it over 6."""
+    path = write_design(HPR2)
+    check = _checks(run_cli, path)["spent_stage_2"]
+    assert check["status"] == "warn" and check["value"] > 6.0, check
+    assert check["message"].startswith("The spent booster lands at 6.02 m/s under its own recovery"), check
+    code, out, err = run_cli("fly", path)
+    assert code == 0, err
+    assert "landing 220.36 s at 6.02 m/s" in out
+    assert "warning: the spent booster: it lands under its own recovery at 6.02 m/s, above the 6 m/s" in out, out
+
+
+def test_other_lines_beside_their_limits_never_read_as_the_limit():
+    """fly's rail-exit warning of 14.96 m/s read "15.0 m/s is below the 15 m/s guideline", of a margin of 0.9996
+    "only 1.00 calibers (rule: 1)"; a main set 0.4 m above the apogee "at 150 m, above the 150 m"."""
+    from types import SimpleNamespace
+
+    from windtunnel.flight.ejection import main_set_above
+    from windtunnel.flight.results import rail_exit_warnings
+    assert rail_exit_warnings(0.9996, 14.96) == [
+        "the margin at rail exit is only 0.9996 calibers (rule: 1)",
+        "rail-exit speed 14.96 m/s is below the 15 m/s guideline: use a longer rail or a motor with more initial "
+        "thrust"]
+    rocket = SimpleNamespace(recovery=SimpleNamespace(deploy="altitude", deploy_altitude=150.0), drogue=None)
+    said = main_set_above(rocket, SimpleNamespace(altitude=149.6))
+    assert said.startswith("the main is set to open at 150.0 m, above the 149.6 m where the recovery deploys"), said

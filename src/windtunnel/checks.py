@@ -324,11 +324,12 @@ def with_configurations(analysis, configs):
             continue
         m, where = _smallest_margin(c)
         ok = m >= t.stable
-        others = [f"{w} {_cal(v)}" for v, w in _margins(c) if w != where and math.isfinite(v)]
+        cal = lambda v: f"{stability.margin_text(v, t)} cal" if math.isfinite(v) else _cal(v)   # (sided.py's)
+        others = [f"{w} {cal(v)}" for v, w in _margins(c) if w != where and math.isfinite(v)]
         what = ("nothing gives a restoring normal force" if not math.isfinite(m) else
-                f"the margin {where} is {_cal(m)}" + ("" if ok else f", below the {t.stable:g} cal required")
+                f"the margin {where} is {cal(m)}" + ("" if ok else f", below the {t.stable:g} cal required")
                 + (f" (the smallest; {', '.join(others)})" if others else ""))
-        added.append(Check(check_name, "pass" if ok else "fail", _cal(m), f"≥ {t.stable:g} cal", m, t.stable, "cal",
+        added.append(Check(check_name, "pass" if ok else "fail", cal(m), f"≥ {t.stable:g} cal", m, t.stable, "cal",
                            _sentence(f"{name[:1].upper()}{name[1:]}: {what}")))
         if worst is None or _ordered(m) < _ordered(worst[0]):
             worst = (m, f"{name} {where}")
@@ -938,8 +939,8 @@ def _envelope_check(env, rail, aloft=None) -> Check:
     if lim == 0:   # as below: a fail where a crosswind within the limit makes it unstable, else a warning
         unstable = w0 < wind   # (inf: the CP stays behind the CG to 90°)
         passes = ("the CP stays behind the CG to 90°" if not math.isfinite(w0) else
-                  f"from a {w0:.1f} m/s crosswind at rail exit" + ("" if unstable else
-                                                                    f", above the {wind:.1f} m/s wind limit,")
+                  f"from a {pair(w0, wind, 1)[0]} m/s crosswind at rail exit" + (
+                      "" if unstable else f", above the {pair(w0, wind, 1)[1]} m/s wind limit,")
                   + " the CP passes ahead of the CG")
         return Check("envelope", "fail" if unstable else "warn", "0 m/s", limit, 0.0, wind, "m/s",
                      f"Below the {env.required:g} cal required already at α = 0; {passes}.")
@@ -1231,11 +1232,11 @@ def _spent_stages(a, staged) -> list[Check]:
                              f"at {land:.0f} m/s (NAR safety code: a streamer or a parachute, or let it tumble)."))
         elif how.kind == spent.TUMBLES:   # the landing check's limit: it lands as hard as one under a canopy
             status = spent_landing(how)
-            out.append(Check(name, status, f"{land:.1f} m/s", f"≤ {DESCENT_WARN:g} m/s", land,
+            out.append(Check(name, status, f"{landing_text(land)} m/s", f"≤ {DESCENT_WARN:g} m/s", land,
                              DESCENT_WARN, "m/s",
                              f"{who} has no recovery device and tumbles down (unstable on its own) from its "
                              f"apogee, {f.apogee.altitude:.0f} m at most (flown nose first), landing at "
-                             f"{land:.1f} m/s ({spent.TUMBLE_BASIS}){SPENT_LANDING_WORDS[how.kind][status]}."))
+                             f"{landing_text(land)} m/s ({spent.TUMBLE_BASIS}){SPENT_LANDING_WORDS[how.kind][status]}."))
         elif how.kind == spent.UNOPENED:
             why = unopened_why(part)   # a plugged motor: nothing fires it
             out.append(Check(name, "fail", "none", "before landing", None, None, "",
@@ -1279,8 +1280,9 @@ def _spent_recovery(a, name: str, who: str, how, fast: float, air: str) -> Check
     ``spent_landing`` judges it). The worse stands (the opening, first, on a tie) with both facts said: a fast
     opening must not hide a hard landing."""
     land, status = how.landing_speed, spent_landing(how)
-    landing = Check(name, status, f"{land:.1f} m/s", f"≤ {DESCENT_WARN:g} m/s", land, DESCENT_WARN, "m/s",
-                    f"{who} lands at {land:.1f} m/s under its own recovery{SPENT_LANDING_WORDS[how.kind][status]}.")
+    landing = Check(name, status, f"{landing_text(land)} m/s", f"≤ {DESCENT_WARN:g} m/s", land, DESCENT_WARN, "m/s",
+                    f"{who} lands at {landing_text(land)} m/s under its own "
+                    f"recovery{SPENT_LANDING_WORDS[how.kind][status]}.")
     opening = _opening(a, name, fast, f"{who}'s recovery opens at {_opens(fast)} m/s{air}", None)
     if _WORSE[opening.status] >= _WORSE[landing.status] and opening.status != "pass":
         return replace(opening, message=f"{opening.message} {landing.message.replace(who, 'It', 1)}")
@@ -1320,10 +1322,10 @@ def _recovery(a, flight, rocket) -> list[Check]:
         # it lands before its device has slowed it (opening_height): the descent judged is the one under it (eq. 26)
         sink = flight.terminal_speed
         out.append(_descent("fail" if sink > DESCENT_FAIL else "warn" if sink > DESCENT_WARN else "pass", sink,
-                            f"Once open it sinks at {_landing(sink)} m/s, but it deploys too low to open and slow "
+                            f"Once open it sinks at {landing_text(sink)} m/s, but it deploys too low to open and slow "
                             "before the ground (opening_height)."))
     elif rate > DESCENT_FAIL:
-        out.append(_descent("fail", rate, f"It lands at {_landing(rate)} m/s, more than twice the "
+        out.append(_descent("fail", rate, f"It lands at {landing_text(rate)} m/s, more than twice the "
                                           f"{DESCENT_WARN:g} m/s that damages a model: its "
                                           f"{rocket.recovery.kind} hardly slows it ({_goal_parachute(a, rate)} "
                                           f"gives {DESCENT_GOAL:g} m/s)."))
@@ -1332,14 +1334,14 @@ def _recovery(a, flight, rocket) -> list[Check]:
         at_most = rate * math.sqrt(rocket.recovery.cd / NOMINAL_CD_MAX)   # v ∝ 1/√cd (memo eq. 25)
         hard = at_most > DESCENT_FAIL
         out.append(_descent("fail" if hard else "warn", rate, high_cd + (
-            f" Even at {NOMINAL_CD_MAX:g}, the highest any canopy has, it lands at {_landing(at_most)} m/s, "
+            f" Even at {NOMINAL_CD_MAX:g}, the highest any canopy has, it lands at {landing_text(at_most)} m/s, "
             f"more than twice the {DESCENT_WARN:g} m/s that damages a model." if hard else "")))
     elif rate > DESCENT_WARN:
-        out.append(_descent("warn", rate, lambda: f"It lands at {_landing(rate)} m/s: {_goal_parachute(a, rate)} "
+        out.append(_descent("warn", rate, lambda: f"It lands at {landing_text(rate)} m/s: {_goal_parachute(a, rate)} "
                                                   f"gives {DESCENT_GOAL:g} m/s."))
     else:
         out.append(_descent("pass", rate,
-                            lambda: f"It lands at {_landing(rate)} m/s under {_devices(rocket.recovery)}."))
+                            lambda: f"It lands at {landing_text(rate)} m/s under {_devices(rocket.recovery)}."))
     if (said := cd_said(rocket.recovery)) and out[-1].name == "descent_rate":
         out[-1] = replace(out[-1], message=f"{out[-1].message} {said}")
     if rocket.recovery is None and rocket.drogue is None:   # its charge opens nothing: no opening, no delay to judge
@@ -1556,7 +1558,7 @@ def _descent_without_main(rocket, rate: float) -> Check:
         return _descent("fail", rate, f"It lands falling free at {rate:.0f} m/s: it has no drogue, and its main "
                                       "never opens.")
     return _descent("warn" if rate > DESCENT_WARN else "pass", rate,
-                    f"It lands at {_landing(rate)} m/s under the drogue alone, as its main never opens.")
+                    f"It lands at {landing_text(rate)} m/s under the drogue alone, as its main never opens.")
 
 
 NOMINAL_CD_MAX = 0.95   # no canopy exceeds it on its nominal area: 0.56–0.95 (Knacke 1992, table 5-1)
@@ -1569,7 +1571,7 @@ def nominal_cd_above_any_canopy(recovery, rate: float) -> str | None:
     if recovery.kind != "parachute" or recovery.cd <= NOMINAL_CD_MAX:
         return None
     at_default = rate * math.sqrt(recovery.cd / PARACHUTE_CD)
-    return (f"It lands at {_landing(rate)} m/s on a parachute cd of {recovery.cd:g} on its nominal diameter, above any "
+    return (f"It lands at {landing_text(rate)} m/s on a parachute cd of {recovery.cd:g} on its nominal diameter, above any "
             f"canopy's there (0.56–0.95, Knacke 1992; the memo's 1.3 is on the inflated canopy's plan area): at "
             f"{PARACHUTE_CD:g} it lands at about {at_default:.1f} m/s (give the maker's cd for this diameter).")
 
@@ -1603,8 +1605,9 @@ def cd_said(rec) -> str:
     return " ".join(f"Its {d.kind}'s C_D {d.cd:.3g} is {d.cd_said}." for d in (rec, *rec.together) if d.cd_said)
 
 
-def _landing(rate: float) -> str:
-    """A descent rate beside the nearest of the limits it is judged by (6.0008 m/s is no "6.0 m/s" beside "≤ 6")."""
+def landing_text(rate: float) -> str:
+    """A descent rate beside the nearest of the limits it is judged by (6.0008 m/s is no "6.0 m/s" beside "≤ 6"):
+    the rocket's, and a spent stage's in analyze and fly."""
     return nearest(rate, ((DESCENT_FLOAT, "at_least"), (DESCENT_WARN, "at_most"), (DESCENT_FAIL, "at_most")), 1)
 
 
@@ -1612,7 +1615,7 @@ def _descent(status: str, rate: float, message) -> Check:
     """The descent_rate check of a landing at ``rate`` m/s against DESCENT_WARN (``message``: its sentence, or what
     makes it when read)."""
     return Check.said("descent_rate", status, rate, DESCENT_WARN, "m/s", lambda: (
-        f"{_landing(rate)} m/s", f"≤ {DESCENT_WARN:g} m/s", _read(message)))
+        f"{landing_text(rate)} m/s", f"≤ {DESCENT_WARN:g} m/s", _read(message)))
 
 
 def _opening(a, name: str, v: float, said, advice: str | None) -> Check:
@@ -1875,8 +1878,8 @@ def size_check(rocket, flight, low, site: dict | None, burnout_mass: float) -> C
     if opens_low or rate >= DESCENT_FLOAT or nominal_cd_above_any_canopy(rocket.recovery, rate) is not None:
         return None   # (judged by the opening, the speed, or the cd no canopy has)
     drift = flight.apogee.altitude / rate * SAFETY_CODE_WIND
-    return Check("descent_rate", "warn", f"{_landing(rate)} m/s", f"≥ {DESCENT_FLOAT:g} m/s", rate, DESCENT_FLOAT,
-                 "m/s", f"It lands at {_landing(rate)} m/s under the parachute: from its "
+    return Check("descent_rate", "warn", f"{landing_text(rate)} m/s", f"≥ {DESCENT_FLOAT:g} m/s", rate, DESCENT_FLOAT,
+                 "m/s", f"It lands at {landing_text(rate)} m/s under the parachute: from its "
                  f"{flight.apogee.altitude:.0f} m apogee it drifts about {drift / 1000:.1f} km in a 20 mph wind; "
                  f"{_parachute_for(rocket, burnout_mass, site, rate)} gives {DESCENT_GOAL:g} m/s (check its size).",
                  "at_least")
@@ -1896,8 +1899,8 @@ def hard_landing(rocket, flight) -> str | None:
     if rocket.recovery is None or flight.ejection is None or not rate or rate <= DESCENT_FAIL:
         return None
     kind, landing = rocket.recovery.kind, flight.descent_rate
-    said = f"it lands at {_landing(landing)} m/s, its {kind} alone sinking it at {_landing(rate)} m/s (eq. 26)" \
-        if abs(landing - rate) > 0.05 * rate else f"it lands at {_landing(rate)} m/s under its {kind}"
+    said = f"it lands at {landing_text(landing)} m/s, its {kind} alone sinking it at {landing_text(rate)} m/s (eq. 26)" \
+        if abs(landing - rate) > 0.05 * rate else f"it lands at {landing_text(rate)} m/s under its {kind}"
     return (f"{said}, more than twice the {DESCENT_WARN:g} m/s that damages a model: its recovery hardly slows it "
             "(analyze: no-go)")
 
@@ -2039,11 +2042,11 @@ def _landing_words(rate: float, sink: float, under: str, memo: bool) -> str:
     the landing (85 m/s under 0.3 mm, not 3,043). The memo's flight descends at eq. 26 itself: past DESCENT_FAIL
     that is the canopy's sinking speed, not one the rocket is known to land at."""
     if memo and rate > DESCENT_FAIL:
-        return f"It would sink at {_landing(rate)} m/s under {under}"
+        return f"It would sink at {landing_text(rate)} m/s under {under}"
     if abs(sink - rate) > 0.05 * rate:
-        return (f"It lands at {_landing(rate)} m/s under {under}, which alone would sink it at {_landing(sink)} m/s "
+        return (f"It lands at {landing_text(rate)} m/s under {under}, which alone would sink it at {landing_text(sink)} m/s "
                 "(memo eq. 26)")
-    return f"It lands at {_landing(rate)} m/s under {under}"
+    return f"It lands at {landing_text(rate)} m/s under {under}"
 
 
 def _goal_parachute(a, rate: float) -> str:

@@ -293,7 +293,8 @@ def render(path: Path, stack, launch, staged, plot_path=None, cds=None, in_wind=
         lines.append(f"    main opens {m.time + t0:.2f} s, {m.altitude:.0f} m, falling at {f.drogue_rate:.1f} m/s")
     towards = f" towards {units.compass_text(f.landing.bearing)}" if f.landing.distance >= 1 else ""
     # (its descent rate, as fly's single-stage "descent rate": the JSON's landing.speed adds the drift's)
-    lines.append(f"    landing {f.landing.time + t0:.2f} s, descending at {f.descent_rate:.1f} m/s, "
+    from ..checks import landing_text   # (beside descent_rate's limits, as analyze says it)
+    lines.append(f"    landing {f.landing.time + t0:.2f} s, descending at {landing_text(f.descent_rate)} m/s, "
                  f"{f.landing.distance:.0f} m from the pad{towards}")
     if in_wind is not None:   # the margins of the stages' analyses are at α 0: in the wind the CP moves forward
         from .fly import checked_value

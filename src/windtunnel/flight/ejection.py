@@ -4,6 +4,7 @@ from __future__ import annotations
 from .. import kept
 from ..inputs.delays import delays_text, unlisted, untimed
 from ..model import Rocket
+from ..sided import pair
 from .recovery import recovery_cds
 
 
@@ -207,7 +208,8 @@ def main_set_above(rocket: Rocket, ejection) -> str | None:
     if rec is None or rec.deploy != "altitude" or ejection is None or rec.deploy_altitude <= ejection.altitude:
         return None
     first = "the drogue deploys" if rocket.drogue is not None else "the recovery deploys"
-    return (f"the main is set to open at {rec.deploy_altitude:.0f} m, above the {ejection.altitude:.0f} m where "
+    set_at, deployed = pair(rec.deploy_altitude, ejection.altitude)   # (149.6 m is no "150 m, above the 150 m")
+    return (f"the main is set to open at {set_at} m, above the {deployed} m where "
             f"{first}: it opens there at once and drifts down under it from that height; set its altitude "
             "below the apogee")
 

@@ -10,6 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..sided import sided
 from . import drag as drag_mod
 from .atmosphere import G0, kinematic_viscosity
 from .ejection import best_said, flyable_delay, main_never_opens, main_set_above, unfired_main
@@ -285,10 +286,11 @@ def rail_exit_warnings(margin: float | None, speed: float | None, assuming: str 
         said.append(f"UNSTABLE: the CP is {-margin:.2f} calibers ahead of the CG at rail exit"
                     + (f"; this {assuming} assumes nose-first flight, which an unstable rocket will not fly"
                        if assuming else ""))
-    elif margin < 1:
-        said.append(f"the margin at rail exit is only {margin:.2f} calibers (rule: 1)")
+    elif margin < 1:   # (the digits that keep it below the rule it misses: sided.py)
+        said.append(f"the margin at rail exit is only {sided(margin, 1.0, 2, 'at_least')} calibers (rule: 1)")
     if speed is not None and speed < RAIL_SPEED_GUIDELINE:
-        said.append(f"rail-exit speed {speed:.1f} m/s is below the {RAIL_SPEED_GUIDELINE:g} m/s guideline: use a "
+        said.append(f"rail-exit speed {sided(speed, RAIL_SPEED_GUIDELINE, 1, 'at_least')} m/s is below the "
+                    f"{RAIL_SPEED_GUIDELINE:g} m/s guideline: use a "
                     "longer rail or a motor with more initial thrust")
     return said
 

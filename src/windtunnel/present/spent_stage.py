@@ -27,7 +27,8 @@ def descent(flight, how, offset: float, part=None) -> str:
         (f" towards {compass_text(land.bearing)}" if land.distance >= 1 else "")
     judged = _landing_judged(flight, how, part)   # (opening_height's estimate where it opens too low)
     about = "about " if judged is not how else ""
-    at = f"landing {land.time + offset:.2f} s at {about}{judged.landing_speed:.1f} m/s"
+    from ..checks import landing_text   # (as its note and spent_stage_K say it beside the landing check's limits)
+    at = f"landing {land.time + offset:.2f} s at {about}{landing_text(judged.landing_speed)} m/s"
     if how.kind == spent.UNOPENED:
         return f"{at} with its recovery still packed, {where}"
     if how.kind == spent.RECOVERY:
@@ -62,14 +63,14 @@ def safety_notes(flight, how, part=None) -> list[str]:
         why = unopened_why(part)
         return [f"its recovery never deploys: it hits the ground at {how.landing_speed:.0f} m/s"
                 + (f"; {why}" if why else "")]
-    from ..checks import DESCENT_WARN, SPENT_LANDING_WORDS, spent_landing
+    from ..checks import DESCENT_WARN, SPENT_LANDING_WORDS, landing_text, spent_landing
     notes = []
     judged = _landing_judged(flight, how, part)
     status = spent_landing(judged)   # as analyze's spent_stage_K judges it
     if status in ("warn", "fail"):
         how_down = "tumbles down" if how.kind == spent.TUMBLES else "lands under its own recovery"
-        notes.append(f"it {how_down} at {judged.landing_speed:.1f} m/s, above the {DESCENT_WARN:g} m/s of the "
-                     f"landing check{SPENT_LANDING_WORDS[how.kind][status]}"
+        notes.append(f"it {how_down} at {landing_text(judged.landing_speed)} m/s, above the {DESCENT_WARN:g} m/s of "
+                     f"the landing check{SPENT_LANDING_WORDS[how.kind][status]}"
                      + (" (analyze: no-go)" if status == "fail" else ""))
     if how.kind == spent.RECOVERY:
         if flight.deployment_speed is not None and flight.deployment_speed > DEPLOYMENT_SPEED_WARNING:
