@@ -91,7 +91,7 @@ def test_catalogue_cache_is_json_round_trip_and_survives_corruption(tmp_path, mo
     monkeypatch.setenv("WINDTUNNEL_CACHE", str(tmp_path))
     fresh = mc.load()                      # builds and writes the cache
     files = sorted(p.name for p in tmp_path.iterdir())
-    assert [f.split("-")[0] for f in files] == ["digests", "makers", "motors", "refused"], files
+    assert [f.split("-")[0] for f in files] == ["digests", "index", "motors", "refused"], files
     assert all(f.endswith(".json") for f in files)
     assert mc.load() == fresh              # read back from JSON
     (tmp_path / files[2]).write_text("{not json", encoding="utf-8")   # motors-….json

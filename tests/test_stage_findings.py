@@ -232,3 +232,18 @@ def test_other_lines_beside_their_limits_never_read_as_the_limit():
     rocket = SimpleNamespace(recovery=SimpleNamespace(deploy="altitude", deploy_altitude=150.0), drogue=None)
     said = main_set_above(rocket, SimpleNamespace(altitude=149.6))
     assert said.startswith("the main is set to open at 150.0 m, above the 149.6 m where the recovery deploys"), said
+
+
+@pytest.mark.parametrize("name, source", [("AeroTech_G138.eng", "user"), ("RATT_H70.eng", "cert"),
+                                          ("Estes_B6-0.eng", "cert")])
+def test_a_bundled_file_given_by_name_shows_the_catalogue_s_data_source(run_cli, name, source):
+    """`motors AeroTech_G138.eng --json` gave data_source null though the index says "user", and `motors
+    RATT_H70.eng` "-" where `motors H70` shows cert: a bundled file read by name carried no source. The single
+    Estes_B6-0.eng beside the archive takes its curve's, as the catalogue's entry of it does."""
+    code, out, err = run_cli("motors", name, "--json")
+    assert code == 0, err
+    (motor,) = json.loads(out)["motors"]
+    assert motor["data_source"] == source, motor
+    listed = [m for m in json.loads(run_cli("motors", motor["designation"], "--json")[1])["motors"]
+              if m["source"].endswith(name)]
+    assert [m["data_source"] for m in listed] == [source], listed

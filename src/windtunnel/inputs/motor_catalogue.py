@@ -121,7 +121,14 @@ def index_makers() -> Mapping[str, tuple[str, ...]]:
     """thrustcurve.org's file prefix → the makers its 00INDEX.txt names for the archive's files of that prefix
     ("RATT": R.A.T.T. Works), for the names a maker answers to (motor_makers.py); cached as the catalogue is
     (opening the archive costs ~70 ms)."""
-    return MappingProxyType({k: tuple(v) for k, v in _cached("makers").items()})
+    return MappingProxyType({k: tuple(v) for k, v in _cached("index")["makers"].items()})
+
+
+@lru_cache(maxsize=1)
+def index_sources() -> Mapping[str, str]:
+    """The archive's file name → its index's "Data Source" (``data_sources``): what a bundled file given by name
+    (``windtunnel motors RATT_H70.eng``) says of its curve, as the catalogue's entry of it does."""
+    return MappingProxyType(_cached("index")["sources"])
 
 
 def makers_of(index: str) -> dict[str, list[str]]:
@@ -139,33 +146,35 @@ def makers_of(index: str) -> dict[str, list[str]]:
     return out
 
 
-def _index_makers(folder: Path) -> dict[str, list[str]]:
+def _index(folder: Path) -> dict[str, dict]:
+    """{"makers": ``makers_of``, "sources": ``data_sources``} of the archive's index (empty without it)."""
     archive = folder / ARCHIVE
-    if not archive.is_file():
-        return {}
-    with zipfile.ZipFile(archive) as z:
-        return makers_of(z.read(INDEX).decode("utf-8", errors="replace")) if INDEX in z.namelist() else {}
+    text = ""
+    if archive.is_file():
+        with zipfile.ZipFile(archive) as z:
+            text = z.read(INDEX).decode("utf-8", errors="replace") if INDEX in z.namelist() else ""
+    return {"makers": makers_of(text), "sources": data_sources(text)}
 
 
 def _cached(which: str):
-    """``which`` ("motors", "digests", "refused" or "makers") from its JSON cache file, building and writing all
+    """``which`` ("motors", "digests", "refused" or "index") from its JSON cache file, building and writing all
     when stale."""
     folder = _folder()
     key = _key(folder)
     try:
         data = json.loads((cache_dir() / f"{which}-{key}.json").read_text(encoding="utf-8"))
-        return tuple(map(_motor, data)) if which == "motors" else data if which in ("refused", "makers") else \
+        return tuple(map(_motor, data)) if which == "motors" else data if which in ("refused", "index") else \
             {d: _motor(m) for d, m in data.items()}
     except (OSError, ValueError, KeyError, TypeError):
         pass
     motors, digests, left_out = build_all(folder)
-    built = {"motors": motors, "digests": digests, "refused": left_out, "makers": _index_makers(folder)}
+    built = {"motors": motors, "digests": digests, "refused": left_out, "index": _index(folder)}
     for name, value in built.items():
         try:   # JSON, not pickle: a cache file is data, never code
             path = cache_dir() / f"{name}-{key}.json"
             path.parent.mkdir(parents=True, exist_ok=True)
             tmp = path.with_suffix(f".{os.getpid()}.tmp")
-            plain = [asdict(m) for m in value] if name == "motors" else value if name in ("refused", "makers") else \
+            plain = [asdict(m) for m in value] if name == "motors" else value if name in ("refused", "index") else \
                 {d: asdict(m) for d, m in value.items()}
             tmp.write_text(json.dumps(plain), encoding="utf-8")
             os.replace(tmp, path)

@@ -3,6 +3,7 @@ through ``files.py`` (a folder, a FIFO or a huge file is one clear error), or a 
 from __future__ import annotations
 
 import re
+from dataclasses import replace
 from functools import lru_cache
 from pathlib import Path
 
@@ -10,7 +11,7 @@ from ..errors import InputError
 from ..model import Motor
 from . import files
 from .delays import delays_text, seconds
-from .motor_catalogue import member as catalogue_member
+from .motor_catalogue import index_sources, member as catalogue_member
 from .motors import bundled_file, bundled_folder, only_motor, parse_eng, with_product_delays
 
 SUFFIXES = (".eng", ".rse")
@@ -81,8 +82,9 @@ def _read(path: str | Path, left_out: list | None = None) -> tuple[list[Motor], 
     if not path.exists() and path.name == str(path) and path.suffix.lower() in SUFFIXES:
         path = bundled_file(path.name) or path
         archived = None if path.exists() else catalogue_member(path.name)
-        if archived is not None:   # a file of the bundled catalogue, by the name it shows
+        if archived is not None:   # a file of the bundled catalogue, by the name it shows: its index's source
             found, refused = _parsed(archived[1], archived[0], path.suffix.lower() == ".rse")
+            found = _as_catalogued(found, path.name)
             if left_out is not None:
                 left_out.extend(exc for _, exc in refused)
             return [with_product_delays(m) for m in found], refused
@@ -104,9 +106,25 @@ def _read(path: str | Path, left_out: list | None = None) -> tuple[list[Motor], 
         raise InputError(str(path), "", "not a motor file: give a RASP .eng or a RockSim .rse file (thrustcurve.org "
                                         "publishes both)" + files.added_txt(path, SUFFIXES))
     found, refused = _parsed(files.read_bytes(path, "motor file"), str(path), path.suffix.lower() == ".rse")
+    if path == bundled_file(path.name):   # a bundled single file by its name (Estes_C6.eng)
+        found = _as_catalogued(found, path.name)
     if left_out is not None:
         left_out.extend(exc for _, exc in refused)
     return [with_product_delays(m) for m in found], refused
+
+
+def _as_catalogued(found: list[Motor], name: str) -> list[Motor]:
+    """A bundled file's motors with the data source the catalogue gives their curves (its entry's, by the curve's
+    OpenRocket digest: the most authoritative file of that curve), else its index's of the file ``name``: a file
+    read by name said "-" (JSON null) where ``windtunnel motors`` of its designation says "cert"."""
+    from .motor_digest import digests
+    from .motor_catalogue import by_digest
+    catalogued = by_digest()
+
+    def source(m: Motor) -> str:
+        known = next((catalogued[d].data_source for d in digests(m) if d in catalogued), "")
+        return known or index_sources().get(name, m.data_source)
+    return [replace(m, data_source=source(m)) for m in found]
 
 
 def _named(found: list[Motor], refused, designation: str, source: str, maker_as) -> tuple[Motor, float | None]:
