@@ -51,7 +51,8 @@ def test_one_motor_array_is_said_as_an_array_and_fly_notes_a_cant_as_analyze_doe
     assert code == 2 and "motor: written as an array of tables ([[motor]]) where one table is read: a design " \
                          "holds one motor" in err and "1 times" not in err
     canted = write_design(alpha("sweep = 20 ", 'cant = "2 deg"\nsweep = 20 '))
-    note = "3 trapezoidal fins: a cant of 2° is recorded but not modelled (it spins the rocket; it does not move the CP)"
+    note = ("3 trapezoidal fins: a cant of 2° is recorded but not modelled "
+            "(it spins the rocket; it does not move the CP)")
     for command in ("analyze", "fly"):
         code, out, err = run_cli(command, canted)
         assert code == 0 and f"warning: {note}" in out, (command, err)

@@ -1236,7 +1236,8 @@ def _spent_stages(a, staged) -> list[Check]:
                              DESCENT_WARN, "m/s",
                              f"{who} has no recovery device and tumbles down (unstable on its own) from its "
                              f"apogee, {f.apogee.altitude:.0f} m at most (flown nose first), landing at "
-                             f"{landing_text(land)} m/s ({spent.TUMBLE_BASIS}){SPENT_LANDING_WORDS[how.kind][status]}."))
+                             f"{landing_text(land)} m/s ({spent.TUMBLE_BASIS})"
+                             f"{SPENT_LANDING_WORDS[how.kind][status]}."))
         elif how.kind == spent.UNOPENED:
             why = unopened_why(part)   # a plugged motor: nothing fires it
             out.append(Check(name, "fail", "none", "before landing", None, None, "",
@@ -1573,8 +1574,8 @@ def nominal_cd_above_any_canopy(recovery, rate: float) -> str | None:
     if recovery.kind != "parachute" or recovery.cd <= NOMINAL_CD_MAX:
         return None
     at_default = rate * math.sqrt(recovery.cd / PARACHUTE_CD)
-    return (f"It lands at {landing_text(rate)} m/s on a parachute cd of {recovery.cd:g} on its nominal diameter, above any "
-            f"canopy's there (0.56–0.95, Knacke 1992; the memo's 1.3 is on the inflated canopy's plan area): at "
+    return (f"It lands at {landing_text(rate)} m/s on a parachute cd of {recovery.cd:g} on its nominal diameter, "
+            f"above any canopy's there (0.56–0.95, Knacke 1992; the memo's 1.3 is on the inflated canopy's plan area): at "
             f"{PARACHUTE_CD:g} it lands at about {at_default:.1f} m/s (give the maker's cd for this diameter).")
 
 
@@ -1913,8 +1914,8 @@ def hard_landing(rocket, flight) -> str | None:
     if rocket.recovery is None or flight.ejection is None or not rate or rate <= DESCENT_FAIL:
         return None
     kind, landing = rocket.recovery.kind, flight.descent_rate
-    said = f"it lands at {landing_text(landing)} m/s, its {kind} alone sinking it at {landing_text(rate)} m/s (eq. 26)" \
-        if abs(landing - rate) > 0.05 * rate else f"it lands at {landing_text(rate)} m/s under its {kind}"
+    said = (f"it lands at {landing_text(landing)} m/s, its {kind} alone sinking it at {landing_text(rate)} m/s "
+            "(eq. 26)") if abs(landing - rate) > 0.05 * rate else f"it lands at {landing_text(rate)} m/s under its {kind}"
     return (f"{said}, more than twice the {DESCENT_WARN:g} m/s that damages a model: its recovery hardly slows it "
             "(analyze: no-go)")
 
@@ -2058,8 +2059,8 @@ def _landing_words(rate: float, sink: float, under: str, memo: bool) -> str:
     if memo and rate > DESCENT_FAIL:
         return f"It would sink at {landing_text(rate)} m/s under {under}"
     if abs(sink - rate) > 0.05 * rate:
-        return (f"It lands at {landing_text(rate)} m/s under {under}, which alone would sink it at {landing_text(sink)} m/s "
-                "(memo eq. 26)")
+        return (f"It lands at {landing_text(rate)} m/s under {under}, which alone would sink it at "
+                f"{landing_text(sink)} m/s (memo eq. 26)")
     return f"It lands at {landing_text(rate)} m/s under {under}"
 
 

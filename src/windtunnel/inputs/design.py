@@ -179,7 +179,8 @@ class _Table:
         for key in data:
             if key not in allowed:
                 own = _keys_of_its_kind(data, allowed)   # a transition's diameter_fore: fore_diameter, not diameter
-                raise InputError(file, self.name(key), f"unknown key ({unknown_key_hint(key, data, own, allowed, where)})")
+                hint = unknown_key_hint(key, data, own, allowed, where)
+                raise InputError(file, self.name(key), f"unknown key ({hint})")
 
     def name(self, key: str) -> str:
         return f"{self.where}.{key}" if self.where else key

@@ -39,8 +39,8 @@ def fins_to_pin(fins, roll: float) -> str:
 
 def pin_roll(rocket, roll: float, view: str | None = "on the cutout") -> str:
     """How a real model is turned about its length on the pin, as a clause ("" where roll changes nothing): its fins
-    seen from the side, the pin upright, as ``view`` shows them (None: at the roll), the roll named and where the fins then lie
-    against the pin."""
+    seen from the side, the pin upright, as ``view`` shows them (None: at the roll), the roll named and where the fins
+    then lie against the pin."""
     if not turns_with_roll(rocket):
         return ""
     said = {}   # per fin set, named only where the sets lie differently
