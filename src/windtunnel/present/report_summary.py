@@ -17,6 +17,7 @@ from ..errors import printable
 from ..sentences import capitalised
 from . import drawing, spent_stage
 from .envelope_plot import envelope_plot
+from .recovery_text import recovery_line
 from .report_layout import (GREY, INK, MONO, PT, READY_COLORS, STATUS_COLORS, VERDICT_COLORS, VERDICT_TEXT, WARN,
                             Column, Pages, paper_name)
 from .report_text import caliber_text, length_text, mass_text, percent_text, sha256, version
@@ -234,10 +235,17 @@ def _states_height(pages: Pages, a: Analysis) -> float:
     plot at least the plot's height (an incomplete model has none: its page keeps the room for the side view)."""
     step, pad = Pages.line_height(7.5), 1.2
     rows = 4 if a.rocket.incomplete else 5
-    table = step + pad + rows * (step + pad) + 2.5 - 1.5
-    w = pages.text_width * STATES_WIDTH
-    facts = sum(len(Pages.wrap(line, w, 7)) * Pages.line_height(7) + 0.3 for line in _flight_facts(a))
-    return max(table + facts, STATES_HEIGHT) if a.envelope is not None else table + facts
+    y = step + pad + rows * (step + pad) + 2.5 - 1.5
+    for line in _flight_facts(a):
+        y += len(Pages.wrap(line, _facts_width(pages, a, y), 7)) * Pages.line_height(7) + 0.3
+    return max(y, STATES_HEIGHT) if a.envelope is not None else y
+
+
+def _facts_width(pages: Pages, a: Analysis, below: float) -> float:
+    """The width of a flight fact starting ``below`` mm under the states table's top: the left column beside the
+    envelope plot, the page's width below it (a line a fact takes is one the sign-off lacks on page 1)."""
+    beside = a.envelope is not None and below < STATES_HEIGHT
+    return pages.text_width * STATES_WIDTH if beside else pages.text_width
 
 
 def _warnings_height(a: Analysis) -> float:
@@ -313,15 +321,16 @@ def _states(pages: Pages, a: Analysis) -> None:
                  ["  % of length"] + [percent_text(c[4].percent) if k else "" for c, k in zip(cols, known)]]
     w = pages.text_width * STATES_WIDTH
     each = 21.0 if r.motor is not None else 26.0      # mm: "without a motor" is the longer heading
+    top = pages.y
     pages.table([Column("", w - each * len(cols))] + [Column(c[0], each, "right") for c in cols], rows, size=7.5,
                 bold_rows={3})
     pages.y -= 1.5
     for line in _flight_facts(a):
-        _left_text(pages, line, w)
+        _left_text(pages, line, _facts_width(pages, a, pages.y - top))
 
 
 def _left_text(pages: Pages, text: str, width: float) -> None:
-    """Running text in the left column only (beside the envelope plot)."""
+    """Running text ``width`` mm wide from the left margin (the left column beside the envelope plot)."""
     right = pages.right
     pages.right = pages.left + width
     try:
@@ -361,13 +370,14 @@ def _flight_facts(a: Analysis) -> list[str]:
         out.append(f"Mesh build: {build_line(a)}.")
     if r.motor is None:
         if r.motors_missing:
-            return out + [f"Motor: {r.no_motor_words}."]
-        return out + ["Motor: none in the design (one state: without a motor)."]
+            return out + [f"Motor: {r.no_motor_words}.", recovery_line(a)]
+        return out + ["Motor: none in the design (one state: without a motor).", recovery_line(a)]
     m = r.motor.motor
     staged = a.extras.get("staged_flight")
     out.append(f"Motor: {m.manufacturer} {m.designation} ({m.certified_class}, {m.total_impulse:.2f} N·s, burn "
                f"{m.burn_time:.2f} s{spent_stage.motor_delay(r, staged)})" + r.beside_words
                + (f"; staged {staged.motors_fired}." if staged is not None else "."))
+    out.append(recovery_line(a))   # what the officer compares with the chute packed in the airframe
     # rail exit, OpenRocket comparison, …; an .ork's saved simulation flown from another rail or site (the verdict
     # may hang on it: a crosswind's margin at rail exit)
     for line in (*a.extras.get("summary_lines", []), *a.extras.get("launch_notes", [])):

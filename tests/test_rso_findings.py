@@ -1,0 +1,53 @@
+"""A range safety officer's findings: what page 1 of the report, analyze's text and pivot's text say to the one who
+signs or teaches from them."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import pypdf
+import pytest
+
+from windtunnel.cli import main
+
+EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
+ORK = Path("/work/shared/reference/openrocket")
+SIGN_OFF = "Range safety check (fill in by hand)"
+
+
+def page_one(tmp_path, *args) -> str:
+    out = tmp_path / "r.pdf"
+    main(["report", *map(str, args), "-o", str(out)])
+    return " ".join(pypdf.PdfReader(out).pages[0].extract_text().split())
+
+
+def test_page_one_names_the_parachute_its_size_cd_and_event(tmp_path, capsys):
+    """Page 1 said "parachute" only in the descent checks: the 300 mm canopy and its 0.8 were nowhere in the report;
+    the sign-off stays on page 1."""
+    page = page_one(tmp_path, EXAMPLES / "alpha.toml")
+    assert "Recovery: parachute Ø 300.0 mm, Cd 0.8, at the motor's ejection charge." in page
+    assert SIGN_OFF in page
+
+
+def test_page_one_names_a_streamer_by_its_length_and_width(tmp_path, capsys):
+    design = tmp_path / "streamer.toml"
+    text = (EXAMPLES / "alpha.toml").read_text()
+    chute = 'kind = "parachute"\ndiameter = 300'
+    assert chute in text
+    design.write_text(text.replace(chute, 'kind = "streamer"\nlength = 900\nwidth = 60'))
+    assert "Recovery: streamer 900.0 mm × 60.0 mm, Cd " in page_one(tmp_path, design)
+
+
+@pytest.mark.skipif(not (ORK / "two-stage-high-power-rocket.ork").exists(), reason="reference .ork not here")
+def test_page_one_names_every_device_of_a_staged_dual_deploy(tmp_path, capsys):
+    """Its 3 devices: page 1 said only "The drogue deploys at 0.0 m/s" and "The main opens at 152 m"."""
+    page = page_one(tmp_path, ORK / "two-stage-high-power-rocket.ork")
+    assert ("Recovery of the Sustainer: drogue parachute Ø 304.8 mm, Cd 0.8, at apogee (electronics); main parachute "
+            "Ø 914.4 mm, Cd 0.8, at 152 m on the way down; the spent Booster's: parachute Ø 609.6 mm, Cd 0.8, at "
+            "apogee (electronics).") in page
+
+
+def test_page_one_says_a_booster_without_a_device_has_none(tmp_path, capsys):
+    page = page_one(tmp_path, EXAMPLES / "two_stage.toml")
+    assert "Recovery of the sustainer: parachute Ø 300.0 mm, Cd 0.8, at the motor's ejection charge; the spent " \
+           "booster's: none." in page
+
