@@ -51,3 +51,40 @@ def test_page_one_says_a_booster_without_a_device_has_none(tmp_path, capsys):
     assert "Recovery of the sustainer: parachute Ø 300.0 mm, Cd 0.8, at the motor's ejection charge; the spent " \
            "booster's: none." in page
 
+
+DOM = Path("/work/shared/reference/realmesh/dom_rocket_seated.stl")
+needs_dom = pytest.mark.skipif(not DOM.exists(), reason="reference mesh not here")
+
+
+@needs_dom
+def test_an_incomplete_no_go_banner_says_why_it_is_incomplete_too(tmp_path, capsys):
+    """The banner gave the no-go's reason (no recovery device) and not the incomplete's (the CG is not known), which
+    was only in the checks table; the report's line on the terminal said "incomplete" and not "no-go"."""
+    capsys.readouterr()
+    page = page_one(tmp_path, DOM, "--mass", "143 g", "--motor", "C6-3")
+    banner = page[page.index("INCOMPLETE · NO-GO"):page.index("at launch")]
+    assert "No recovery device: it falls at 36 m/s" in banner
+    assert "Cannot assess the stability: the CG is not known" in banner
+    err = capsys.readouterr().err
+    assert ": incomplete, no-go — No recovery device: it falls at 36 m/s" in err
+    assert "Cannot assess the stability: the CG is not known" in err
+
+
+@needs_dom
+@pytest.mark.parametrize("options, part", [(["--mass", "143 g"], "mesh (measured 143 g)"),
+                                           ([], "mesh (solid PLA)")])
+def test_the_parts_table_shows_no_cg_for_an_assumed_build(capsys, options, part):
+    """ "mesh (measured 143 g) 143.0 g 222.7 mm" beside "launch … CG not known": the uniform solid's CG as a result."""
+    capsys.readouterr()
+    main(["analyze", str(DOM), *options, "--motor", "C6-3"])
+    row = next(line for line in capsys.readouterr().out.splitlines() if line.strip().startswith(part))
+    assert row.split()[-2:] == ["not", "known"] and " mm" not in row
+
+
+@needs_dom
+def test_a_measured_cg_shows_the_mesh_part_where_it_is_placed(capsys):
+    capsys.readouterr()
+    main(["analyze", str(DOM), "--mass", "143 g", "--motor", "C6-3", "--cg", "300 mm"])
+    row = next(line for line in capsys.readouterr().out.splitlines() if "placed to balance" in line)
+    assert row.rstrip().endswith("mm") and "not known" not in row
+

@@ -194,6 +194,14 @@ def assessed(rocket, path: str) -> bool:
     return path.rsplit(".", 1)[-1] not in unassessed_keys(rocket) or path in measured_keys(rocket)
 
 
+def cg_assumed(rocket, part) -> bool:
+    """Whether ``part``'s CG is only that of the build assumed (``Rocket.assumed_cg``: a bare mesh read as solid, or
+    one weighed with --mass and not balanced, spread as a uniform solid): the verdict says the CG is not known, so the
+    parts tables show none for it either (a "222.7 mm" there read as a result)."""
+    held = rocket.assumed_cg
+    return held is not None and part is not None and part.source is held.item
+
+
 def without_unassessed(row: dict, rocket, missing=None) -> dict:
     """``row`` of flat names (``launch_cg``, ``cp``, ``burnout_margin_cal``) with ``missing`` where an incomplete
     ``rocket`` has no number (``unassessed_keys``), as analyze --json has null: a configuration's row, a study's."""

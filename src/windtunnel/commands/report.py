@@ -54,9 +54,12 @@ def command(design, output, paper, png, **options):
 
 
 def outcome(result) -> str:
-    """The verdict in one line; an incomplete model's reason, never a margin it does not assess."""
+    """The verdict in one line; an incomplete model's reason, never a margin it does not assess (an incomplete no-go:
+    both words and both reasons, as page 1's banner)."""
     if result.verdict == "incomplete":
-        return f"incomplete — {result.reason}"
+        from ..present.report_summary import banner_words
+        ready = f", {result.ready}" if result.ready not in ("", "incomplete") else ""
+        return f"incomplete{ready} — {banner_words(result)[1]}"
     from ..stability import launch_state
     return (f"{result.verdict}, {result.ready}, margin {result.launch_margin.calibers:.2f} cal "
             f"{launch_state(result.rocket)}")

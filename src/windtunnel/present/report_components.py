@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import stability, units
-from ..analysis import NOT_ASSESSED, Analysis, assessed
+from ..analysis import NOT_ASSESSED, Analysis, assessed, cg_assumed
 from ..model import LaunchLug
 from ..sentences import capitalised
 from . import drawing
@@ -113,6 +113,7 @@ def components_page(pages: Pages, a: Analysis, side_view: bool = False) -> None:
         # a share of the rocket's mass; its mass missing (a motor not found) or a part alone, no rocket's total: none
         share = f"{100 * mass / total:.1f} %" if total > 0 and mass > 0 and known else ""
         rows.append([(part or c).name, (part or c).kind, how, mass_text(mass, mu) if mass else "—", share,
+                     "not known" if cg_assumed(r, part) else   # an assumed build's (as the states table)
                      length_text(part.cg if part and part.mass > 0 else None, u),   # no mass, no CG (as the terminal)
                      f"{cn:.2f}" if cn else "—",
                      length_text(c.cp, u) if cn else "—"])

@@ -264,12 +264,16 @@ SIGN_OFF_GAP = 4.0       # mm kept above it on page 1
 
 def banner_words(a: Analysis) -> tuple[str, str]:
     """The banner's bold word (the verdict, and go / no-go where it is another word) and its reason, as the report's
-    page 1 and the forum picture show them: no-go or incomplete, why not (the first failure, or what is missing);
+    page 1 and the forum picture show them: no-go or incomplete, why not (the first failure, or what is missing; an
+    incomplete no-go, the failure and then why it is incomplete);
     go, the verdict's own reason and, as analyze's "ready" line gives them, how many checks warn and the first."""
     from ..checks import headline
 
     word = a.verdict.upper() if a.ready in ("", a.verdict) else f"{a.verdict.upper()} · {a.ready.upper()}"
     reason = headline(a) if a.ready in ("no-go", "incomplete") else a.reason
+    if a.verdict == "incomplete" and a.ready == "no-go" and a.reason not in reason:   # both words, both reasons
+        # (analyze gives them on two lines, its verdict's and its ready's; the banner is one)
+        reason += " " + a.reason
     if a.ready == "go" and any(c.status == "warn" for c in a.checks):
         reason += " " + headline(a)
     return word, reason

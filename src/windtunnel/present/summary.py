@@ -5,7 +5,7 @@ import math
 
 from .. import stability, units
 from ..aero.lateral import turns_with_roll
-from ..analysis import NOT_ASSESSED, Analysis, assessed
+from ..analysis import NOT_ASSESSED, Analysis, assessed, cg_assumed
 from ..errors import printable
 from ..model import moved_by, moved_note
 from ..stability import margin_text
@@ -143,7 +143,7 @@ def _tables(a: Analysis) -> list[str]:
     for p, c in pairs:
         massive = p.mass > 0   # not a geometry-only part (a mesh's recognised profile)
         lines.append(f"  {printable(p.name, width - 1):<{width}}{_fmt(p.mass, mu, 'mass', md) if massive else '—':>10}"
-                     f"{_fmt(p.cg, lu, digits=ld) if massive else '—':>12}"
+                     f"{'not known' if cg_assumed(r, p) else _fmt(p.cg, lu, digits=ld) if massive else '—':>12}"
                      f"{(f'{c.cn_alpha:.2f}' if c else ''):>8}{(_fmt(c.cp, lu, digits=ld) if c else ''):>12}"
                      + ("  *" if moved_by(p.source) else ""))
     if movers:   # an .ork's override moved these parts' CGs alike: one may read past its own part's ends
