@@ -88,3 +88,26 @@ def test_a_measured_cg_shows_the_mesh_part_where_it_is_placed(capsys):
     row = next(line for line in capsys.readouterr().out.splitlines() if "placed to balance" in line)
     assert row.rstrip().endswith("mm") and "not known" not in row
 
+
+@pytest.mark.parametrize("example", ["unstable.toml", "four_fin_cone.toml", "supersonic.toml", "alpha.toml"])
+def test_pivot_ranges_agree_with_the_barrowman_cp_at_small_angles(example):
+    """A pin at 158.6–160.7 mm, behind the 157.8 mm Barrowman CP, read "restoring: returns to 0° from any angle":
+    the signs were taken from the grid's 1° on, missing the turn-away below it. Every range that returns from
+    small angles now lies ahead of the CP, every one that leaves 0° behind it."""
+    import windtunnel
+    exp = windtunnel.pivot(windtunnel.load(EXAMPLES / example))
+    for r in exp.ranges:
+        if r.pattern.startswith("+"):
+            assert r.stop < exp.barrowman_cp, r
+        else:
+            assert r.start > exp.barrowman_cp, r
+
+
+def test_unstable_pivot_table_ends_the_restoring_range_ahead_of_the_cp(capsys):
+    capsys.readouterr()
+    main(["pivot", str(EXAMPLES / "unstable.toml")])
+    out = capsys.readouterr().out
+    assert "0.0 mm    156.6 mm   restoring: returns to 0° from any angle up to 90°" in out
+    assert "158.6 mm    218.4 mm   leaves 0° and trims at 0°–87° (stable)" in out
+    assert "(returns all the way to 0° only ahead of 157.8 mm)" in out
+

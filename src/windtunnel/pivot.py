@@ -88,7 +88,12 @@ def equilibria(s: Sweep, index: int) -> list[Equilibrium]:
     m = s.cm[index, 1:]
     a = s.alpha[1:]
     sign = np.sign(m)
-    out = [Equilibrium(0.0, bool(sign[0] > 0))]
+    first = start_signs(s)[index] or sign[0]
+    out = [Equilibrium(0.0, bool(first > 0))]
+    if sign[0] != 0 and first != sign[0]:   # the CP crosses the pin below the grid's first angle: where it does,
+        # X_cp(α) linear between Barrowman's limit at 0 and its value there
+        t = (s.pivots[index] - s.cp[0]) / (s.cp[1] - s.cp[0])
+        out.append(Equilibrium(float(t * a[0]), bool(first < 0 < sign[0])))
     for j in range(len(m) - 1):
         if sign[j] != 0 and sign[j + 1] != 0 and sign[j] != sign[j + 1]:
             t = m[j] / (m[j] - m[j + 1])            # linear interpolation of the zero
@@ -98,11 +103,20 @@ def equilibria(s: Sweep, index: int) -> list[Equilibrium]:
     return out
 
 
+def start_signs(s: Sweep) -> np.ndarray:
+    """Per pivot, the moment's sign as α → 0+: the side of the pin the Barrowman CP is on (CN and the moment vanish at
+    0 together, CN ∝ α). A pin between it and the CP at the grid's first angle turns away from 0° (pivot
+    157.8–160.7 mm of a 1° grid read "returns to 0° from any angle" behind that CP)."""
+    return np.sign(s.cp[0] - s.pivots)
+
+
 def pattern(s: Sweep) -> np.ndarray:
-    """Per pivot, the sign sequence of the moment over α > 0 with repeats removed, as a string: '+', '+-', …"""
+    """Per pivot, the sign sequence of the moment from α → 0+ (``start_signs``) over α > 0 with repeats removed, as
+    a string: '+', '+-', …"""
     signs = np.sign(s.cm[:, 1:])
     out = []
-    for row in signs:
+    for first, grid in zip(start_signs(s), signs):
+        row = np.concatenate([[first], grid]) if first else grid
         keep = row[np.concatenate([[True], row[1:] != row[:-1]])]
         out.append("".join("+" if v > 0 else "-" if v < 0 else "0" for v in keep))
     return np.array(out)
