@@ -111,3 +111,25 @@ def test_unstable_pivot_table_ends_the_restoring_range_ahead_of_the_cp(capsys):
     assert "158.6 mm    218.4 mm   leaves 0° and trims at 0°–87° (stable)" in out
     assert "(returns all the way to 0° only ahead of 157.8 mm)" in out
 
+
+def test_the_forum_picture_names_a_stacks_motors_as_staged():
+    """It said "Estes C6" of a stack flown C6-0 → C6-7, as page 1's motor line has it."""
+    import windtunnel
+    from windtunnel.present.report_png import forum_figure
+    a = windtunnel.assess(EXAMPLES / "two_stage.toml")
+    texts = [t.get_text() for t in forum_figure(a).texts]
+    assert "staged C6-0 → C6-7" in texts and "Estes C6" not in texts
+
+
+@pytest.mark.parametrize("option", ["-o", "--png"])
+def test_an_empty_output_path_is_said_so(tmp_path, capsys, option):
+    """-o "" answered ".: -o: is a folder" (Path("") is the current folder)."""
+    args = ["report", str(EXAMPLES / "alpha.toml"), "-o", str(tmp_path / "r.pdf") if option == "--png" else ""]
+    if option == "--png":
+        args += ["--png", ""]
+    with pytest.raises(SystemExit) as exit_:
+        main(args)
+    assert exit_.value.code == 2
+    assert capsys.readouterr().err.strip() == (f"windtunnel: error: {option}: the path is empty; give the name of a "
+                                               "file to write")
+

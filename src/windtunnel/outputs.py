@@ -34,6 +34,8 @@ def _through_links(target: Path) -> Path:
 def check_target(target: str | Path, option: str, inputs=()) -> Path:
     """``target`` as a Path if it may be written: its folder exists and is writable, it is a regular file or
     a new name, and it is none of ``inputs`` (the design, its motor file, the mesh, the ``--with`` file)."""
+    if not str(target).strip():   # (-o "": Path("") is ".", which read "'.: -o: is a folder")
+        raise InputError("", option, "the path is empty; give the name of a file to write")
     target = Path(target)
     if not os.path.lexists(target):   # (a file named so already: written as typed, as an input so named is read)
         from .inputs.files import backslashes

@@ -45,7 +45,9 @@ def forum_figure(a: Analysis, when=None):
         motor = None
         if r.motor is not None:
             m = r.motor.motor
-            motor = fig.text(0.98, 0.755, f"{m.manufacturer} {m.designation}", fontsize=9, ha="right", va="top")
+            staged = a.extras.get("staged_flight")   # a stack's motors in firing order, as page 1's motor line
+            said = f"staged {staged.motors_fired}" if staged is not None else f"{m.manufacturer} {m.designation}"
+            motor = fig.text(0.98, 0.755, said, fontsize=9, ha="right", va="top")
         _name_line(fig, r.name or "unnamed design", motor)
 
         # Only the launch CG and the CP (the margin is the distance between them, on the caliber ruler):
