@@ -113,7 +113,7 @@ def test_an_assumed_builds_burnout_is_never_shown_as_known():
                             extras=Path(__file__).parents[1] / "meshes" / "extras" / "alpha.toml"), cg_text="184 mm")
     assert a.rocket.mass_assumed and a.rocket.motor is not None and math.isfinite(a.burnout.cg)
     burnout = f"{a.burnout.cg * 1000:.1f} mm"
-    assert [s.label for s in stations(a) if s.kind == "cg"] == ["CG 184.0 mm"]
+    assert [s.label for s in stations(a) if s.kind == "cg"] == ["CG 184.0 mm (given)"]   # (--cg: said so)
     figures = report.build(a)
     text = " ".join(all_text(f) for f in figures)
     assert burnout not in text and "CG at burnout" not in text   # neither drawn nor in a legend

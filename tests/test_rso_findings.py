@@ -133,3 +133,17 @@ def test_an_empty_output_path_is_said_so(tmp_path, capsys, option):
     assert capsys.readouterr().err.strip() == (f"windtunnel: error: {option}: the path is empty; give the name of a "
                                                "file to write")
 
+
+def test_page_one_marks_a_given_cg_where_it_shows_it(tmp_path, capsys):
+    """--cg "205 mm": page 1 showed "CG from the nose tip 205.0 mm" with no mark that it was given (said only on the
+    Method page and the sign-off line); the side view's label and the forum picture's too."""
+    import windtunnel
+    from windtunnel.present.report_summary import stations
+    page = page_one(tmp_path, EXAMPLES / "alpha.toml", "--cg", "205 mm")
+    assert "CG (launch: given, --cg) 205.0 mm" in page and "CG from the nose tip" not in page
+    a = windtunnel.assess(EXAMPLES / "alpha.toml", cg=0.205)
+    assert [s.label for s in stations(a) if s.kind == "cg"][0] == "CG 205.0 mm (given)"
+    predicted = windtunnel.assess(EXAMPLES / "alpha.toml")
+    assert [s.label for s in stations(predicted) if s.kind == "cg"][0] == "CG 184.3 mm"
+    assert "CG from the nose tip 184.3 mm" in page_one(tmp_path, EXAMPLES / "alpha.toml")
+

@@ -29,7 +29,8 @@ if TYPE_CHECKING:
 def stations(a: Analysis) -> list[drawing.Station]:
     """The points the side view marks: CG at launch and burnout, CP, centre of lateral area, high-α CP."""
     u = a.rocket.length_unit
-    out = [drawing.Station("cg", a.launch.cg, f"CG {length_text(a.launch.cg, u)}")]
+    given = " (given)" if a.cg_given else ""   # --cg: the balance point measured, not the one predicted
+    out = [drawing.Station("cg", a.launch.cg, f"CG {length_text(a.launch.cg, u)}{given}")]
     if not assessed(a.rocket, "launch.cg"):   # an assumed build, a mass missing (and no --cg): no CG to draw
         out = []
     elif (a.rocket.motor is not None and assessed(a.rocket, "burnout.cg")   # (not one resting on an assumed mass)
@@ -314,8 +315,9 @@ def _states(pages: Pages, a: Analysis) -> None:
     # An incomplete model: no margin; a mass and CG of what it holds (not known: missing or assumed; a CG measured
     # with --cg is known), as analyze --json (analysis.assessed); a CP of a whole
     rows = [["Mass"] + [mass_text(c[1], r.mass_unit) if assessed(r, f"{c[5]}.mass") else NOT_ASSESSED for c in cols],
-            ["CG from the nose tip"] + [length_text(c[2], u) if assessed(r, f"{c[5]}.cg") else "not known"
-                                        for c in cols],
+            # a CG given (--cg) is no prediction: said where it is shown (rail exit and burnout follow from it)
+            ["CG (launch: given, --cg)" if a.cg_given else "CG from the nose tip"]
+            + [length_text(c[2], u) if assessed(r, f"{c[5]}.cg") else "not known" for c in cols],
             ["CP (Barrowman)"] + [length_text(c[3], u) if r.cp_assessed else NOT_ASSESSED for c in cols]]
     if r.incomplete:
         rows.append(["Static margin"] + [NOT_ASSESSED] * len(cols))
