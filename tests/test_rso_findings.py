@@ -147,3 +147,28 @@ def test_page_one_marks_a_given_cg_where_it_shows_it(tmp_path, capsys):
     assert [s.label for s in stations(predicted) if s.kind == "cg"][0] == "CG 184.3 mm"
     assert "CG from the nose tip 184.3 mm" in page_one(tmp_path, EXAMPLES / "alpha.toml")
 
+
+EXCEPTION = "This rocket is an exception to the memo's rule that the high-α CP is generally ahead of the low-α one"
+
+
+@pytest.mark.parametrize("example, said", [("unstable.toml", True), ("alpha.toml", False)])
+def test_pivot_says_when_the_high_alpha_cp_is_behind_the_low_alpha_one(capsys, example, said):
+    """unstable.toml reads 181.5 mm at 15° and 219.7 mm at 90°, contrary to the memo's "generally ahead", and nothing
+    said so: a class comparing with fig. 9-17 would think they measured wrong."""
+    capsys.readouterr()
+    main(["pivot", str(EXAMPLES / example)])
+    out = capsys.readouterr().out
+    assert (EXCEPTION in out) == said
+    if said:
+        lines = out.splitlines()
+        high = next(k for k, line in enumerate(lines) if line.strip().startswith("high-α CP"))
+        assert lines[high + 1].strip().startswith("note: " + EXCEPTION)   # beside the two readings
+        assert "body's crossflow lift" in lines[high + 1]
+
+
+def test_the_worksheet_answers_say_so_too(tmp_path, capsys):
+    out = tmp_path / "w.pdf"
+    main(["worksheet", str(EXAMPLES / "unstable.toml"), "-o", str(out)])
+    text = " ".join(" ".join(p.extract_text() for p in pypdf.PdfReader(out).pages).split())
+    assert "The memo's readings from the tool's model: low-α CP (15°) 181 mm, high-α CP (90°) 220 mm. " \
+           + EXCEPTION in text

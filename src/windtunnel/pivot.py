@@ -247,6 +247,23 @@ def emulate(s: Sweep, displacement: float) -> Reading:
     return Reading(displacement, reading, limit, float(cp[0]))
 
 
+# The memo (Luidens, under fig. 9-16): "The high-angle-of-attack C. P. is generally ahead of the low-angle-of-attack
+# C. P." A rocket whose fins are small beside its body has it the other way round, and a class comparing its readings
+# with fig. 9-17 would think they measured wrong: the views say so where they give both readings.
+HIGH_BEHIND_LOW = ("This rocket is an exception to the memo's rule that the high-α CP is generally ahead of the "
+                   "low-α one: its fins are small beside its body, so at small angles the nose's lift keeps the CP "
+                   "forward, while side-on the body's crossflow lift, spread along its length, dominates them and "
+                   "puts the CP near the centre of lateral area.")
+
+
+def high_behind_low(readings, reference_diameter: float) -> bool:
+    """Whether the last reading (the high-α CP) lies behind the first (the low-α CP) by more than 0.05 caliber
+    (no reading's rounding makes an exception of two that agree)."""
+    low, high = readings[0].cp, readings[-1].cp
+    return len(readings) > 1 and math.isfinite(low) and math.isfinite(high) and \
+        high - low > 0.05 * reference_diameter
+
+
 # --- dynamics ------------------------------------------------------------------------------------------
 
 @dataclass(frozen=True)

@@ -77,6 +77,7 @@ def table(exp, env=None) -> str:
     """The terminal view: pivot ranges and their behaviour, the emulated CPs and the marks."""
     from .. import units
     from ..errors import printable
+    from ..pivot import HIGH_BEHIND_LOW, high_behind_low
     from ..present.pin_roll import pin_roll
     from ..present.report_text import assumed_text
     from ..stability import cg_name, launch_state
@@ -111,6 +112,8 @@ def table(exp, env=None) -> str:
         if math.isfinite(rd.returns_limit) and abs(rd.returns_limit - rd.cp) > 0.5 * s.spacing:
             extra = f"   (returns all the way to 0° only ahead of {f(rd.returns_limit)})"
         lines.append(f"    {name} (displaced {deg:g}°)  {f(rd.cp):>12}{extra}")
+    if high_behind_low(exp.readings, s.reference_diameter):
+        lines.append(f"    note: {HIGH_BEHIND_LOW}")
     lines += ["",
               f"  Barrowman CP             {f(exp.barrowman_cp):>12}",
               f"  centre of lateral area   {f(exp.lateral_centroid):>12}   at roll "
