@@ -88,7 +88,12 @@ def equilibria(s: Sweep, index: int) -> list[Equilibrium]:
     m = s.cm[index, 1:]
     a = s.alpha[1:]
     sign = np.sign(m)
-    out = [Equilibrium(0.0, bool(sign[0] > 0))]
+    first = start_signs(s)[index] or sign[0]
+    out = [Equilibrium(0.0, bool(first > 0))]
+    if sign[0] != 0 and first != sign[0]:   # the CP crosses the pin below the grid's first angle: where it does,
+        # X_cp(α) linear between Barrowman's limit at 0 and its value there
+        t = (s.pivots[index] - s.cp[0]) / (s.cp[1] - s.cp[0])
+        out.append(Equilibrium(float(t * a[0]), bool(first < 0 < sign[0])))
     for j in range(len(m) - 1):
         if sign[j] != 0 and sign[j + 1] != 0 and sign[j] != sign[j + 1]:
             t = m[j] / (m[j] - m[j + 1])            # linear interpolation of the zero
@@ -98,11 +103,20 @@ def equilibria(s: Sweep, index: int) -> list[Equilibrium]:
     return out
 
 
+def start_signs(s: Sweep) -> np.ndarray:
+    """Per pivot, the moment's sign as α → 0+: the side of the pin the Barrowman CP is on (CN and the moment vanish at
+    0 together, CN ∝ α). A pin between it and the CP at the grid's first angle turns away from 0° (pivot
+    157.8–160.7 mm of a 1° grid read "returns to 0° from any angle" behind that CP)."""
+    return np.sign(s.cp[0] - s.pivots)
+
+
 def pattern(s: Sweep) -> np.ndarray:
-    """Per pivot, the sign sequence of the moment over α > 0 with repeats removed, as a string: '+', '+-', …"""
+    """Per pivot, the sign sequence of the moment from α → 0+ (``start_signs``) over α > 0 with repeats removed, as
+    a string: '+', '+-', …"""
     signs = np.sign(s.cm[:, 1:])
     out = []
-    for row in signs:
+    for first, grid in zip(start_signs(s), signs):
+        row = np.concatenate([[first], grid]) if first else grid
         keep = row[np.concatenate([[True], row[1:] != row[:-1]])]
         out.append("".join("+" if v > 0 else "-" if v < 0 else "0" for v in keep))
     return np.array(out)
@@ -231,6 +245,23 @@ def emulate(s: Sweep, displacement: float) -> Reading:
     upto = np.concatenate([[0.0], s.alpha[(s.alpha > 0) & (s.alpha < displacement)], [displacement]])
     limit = float(np.nanmin(s.model.cp(upto)))      # α = 0 stands for its limit, the Barrowman CP
     return Reading(displacement, reading, limit, float(cp[0]))
+
+
+# The memo (Luidens, under fig. 9-16): "The high-angle-of-attack C. P. is generally ahead of the low-angle-of-attack
+# C. P." A rocket whose fins are small beside its body has it the other way round, and a class comparing its readings
+# with fig. 9-17 would think they measured wrong: the views say so where they give both readings.
+HIGH_BEHIND_LOW = ("This rocket is an exception to the memo's rule that the high-α CP is generally ahead of the "
+                   "low-α one: its fins are small beside its body, so at small angles the nose's lift keeps the CP "
+                   "forward, while side-on the body's crossflow lift, spread along its length, dominates them and "
+                   "puts the CP near the centre of lateral area.")
+
+
+def high_behind_low(readings, reference_diameter: float) -> bool:
+    """Whether the last reading (the high-α CP) lies behind the first (the low-α CP) by more than 0.05 caliber
+    (no reading's rounding makes an exception of two that agree)."""
+    low, high = readings[0].cp, readings[-1].cp
+    return len(readings) > 1 and math.isfinite(low) and math.isfinite(high) and \
+        high - low > 0.05 * reference_diameter
 
 
 # --- dynamics ------------------------------------------------------------------------------------------
