@@ -86,20 +86,33 @@ def test_an_airframe_on_a_sold_tube_makes_a_reading_likelier_not_certain(tmp_pat
     assert ("may be a coincidence" in rocket.mass_only[0]) is sold
 
 
-REAL_UNITS = {   # what each source says it is drawn in (realmesh/README.md)
+REAL_UNITS = {   # what each source says it is drawn in (realmesh/README.md); Jorvik's (cm) a guess: below
     "c18_mala_raketka1.stl": "mm", "dom_rocket_seated.stl": "mm", "epr1_sestava.stl": "mm",
-    "jorvik_rocket_assembled.stl": "cm", "olx_nose.stl": "mm", "rt_demo.stl": "mm"}
+    "olx_nose.stl": "mm", "rt_demo.stl": "mm"}
 
 
 @pytest.mark.skipif(REAL is None, reason="the real meshes are not here")
 @pytest.mark.parametrize("name", sorted(REAL_UNITS))
 def test_real_meshes_are_read_in_the_unit_their_source_states_without_a_guess(name):
     """Third-party exports with no unit in the file: a 24 mm fin can, a nose cone alone, a BT-5 rocket with
-    2 mm fins, a 2.7 m rocket in cm... each is read in its source's unit, and none is left a guess (the sizes
-    rule the other readings out: a 414 mm wide nose, 15–20 mm fins on a small rocket, a 4 m length)."""
+    2 mm fins... each is read in its source's unit, and none is left a guess (the sizes rule the other readings
+    out: a 414 mm wide nose, 15–20 mm fins on a small rocket, a 4 m length)."""
     rocket = windtunnel.load(REAL / name)
     assert rocket.mesh.info["units_assumed"] == REAL_UNITS[name]
     assert not rocket.mass_only and "a guess" not in units_note(rocket)
+
+
+@pytest.mark.skipif(REAL is None, reason="the real meshes are not here")
+def test_a_real_rocket_in_cm_that_reads_as_mm_but_for_its_fins_is_a_guess():
+    """Jorvik (cm: 2.67 m, 140 mm wide, 3 mm fins) in mm is 0.267 m, 14 mm wide, with 0.3 mm fins: out of the usual
+    only by its fins, 0.05 mm under 0.35 mm, as a millimetre mini rocket's with thin fins is. It was read as cm with
+    no doubt; nothing in the sizes tells the two apart, so it is a guess, and --units cm gives it."""
+    bare = windtunnel.load(REAL / "jorvik_rocket_assembled.stl")
+    assert bare.mass_only and "the units are a guess" in bare.mass_only[0]
+    assert "cm: 2.67 m fits a model rocket, and mm: 0.267 m, fins 0.3 mm thick is only just outside" in \
+        units_note(bare)
+    told = windtunnel.load(REAL / "jorvik_rocket_assembled.stl", units="cm")
+    assert not told.mass_only and told.reference_diameter == pytest.approx(0.14, rel=0.01)
 
 
 def test_json_of_a_units_guess_names_it(tmp_path, run_cli):

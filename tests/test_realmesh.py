@@ -122,7 +122,11 @@ def test_dom_y_up_rocket():
 
 @needs_real
 def test_jorvik_is_read_in_centimetres():
-    r = load("jorvik_rocket_assembled.stl")
+    """Its sizes fit cm (2.67 m, 140 mm wide, 3 mm fins) and, but for fins 0.05 mm under the usual, mm (0.267 m,
+    14 mm, 0.3 mm): a guess, which --units cm settles (scale.NEAR)."""
+    bare = load("jorvik_rocket_assembled.stl")
+    assert bare.mass_only and "the units are a guess" in bare.mass_only[0] and "cm: 2.67 m" in bare.mass_only[0]
+    r = load("jorvik_rocket_assembled.stl", units="cm")
     assert frame(r)[:3] == ("whole", "cm", "z")
     nose = noses(r)
     assert len(nose) == 1 and nose[0].shape == "parabolic" and math.isclose(nose[0].parameter, 1.0)
@@ -171,9 +175,10 @@ def test_a_nose_given_at_the_fins_end_says_so_and_a_fin_can_stays_one(name, nose
     """--nose at the fins' end read a whole rocket as "a fin can alone: ... export the whole assembled rocket": a
     user would export again what was whole. A fin can alone (no pointed end) stays one, whichever end is given."""
     other = "+" if nose == "-" else "-"
-    reason = windtunnel.analyze(load(name, nose=nose, material="PLA")).reason
+    told = {"units": "cm"} if name.startswith("jorvik") else {}   # (its units a guess: mm or cm)
+    reason = windtunnel.analyze(load(name, nose=nose, material="PLA", **told)).reason
     assert f"--nose {nose} puts the nose at the fins' end: leave --nose out" in reason and f"--nose {other}" in reason
-    assert windtunnel.analyze(load(name, nose=other, material="PLA")).verdict != "incomplete"
+    assert windtunnel.analyze(load(name, nose=other, material="PLA", **told)).verdict != "incomplete"
     for given in "+-":
         can = windtunnel.analyze(load("c18_mala_raketka1.stl", nose=given))
         assert "a fin can alone: no nose cone" in can.reason and "--nose" not in can.reason
@@ -226,7 +231,7 @@ def test_cli_json_for_a_part(tmp_path):
 
 @needs_real
 def test_json_fin_fields():
-    d = windtunnel.analyze(load("jorvik_rocket_assembled.stl")).to_dict()
+    d = windtunnel.analyze(load("jorvik_rocket_assembled.stl", units="cm")).to_dict()
     fins = [c for c in d["components"] if c["kind"] == "fins"]
     assert len(fins) == 1
     for key in ("count", "root_chord", "tip_chord", "span", "sweep_length", "thickness", "cant_deg"):

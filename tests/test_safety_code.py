@@ -287,7 +287,7 @@ def test_a_bare_meshs_assumed_mass_decides_no_class(run_cli, options, rocket_cla
     """A real mesh (the Jorvik, 1.9 m, 14 cm across) on an F15 (a model rocket motor by every limit): as solid PLA
     it weighs 5.85 kg, and "A high-power rocket (NFPA 1127): 5.85 kg at lift-off … Level 1; FAA Class 2" was said as
     fact of that assumption. Its class is not known until it is weighed (--mass); --cg alone does not weigh it."""
-    code, out, err = run_cli("analyze", JORVIK, "--motor", "F15-4", "--json", *options)
+    code, out, err = run_cli("analyze", JORVIK, "--units", "cm", "--motor", "F15-4", "--json", *options)
     assert code == 0, err
     doc = json.loads(out)
     found = doc["safety_code"]
@@ -306,7 +306,7 @@ def test_a_bare_meshs_assumed_mass_decides_no_class(run_cli, options, rocket_cla
 def test_a_bare_mesh_on_a_j_motor_is_high_power_whatever_it_weighs(run_cli):
     """A J (over 640 N·s) is a high-power motor and Level 2 by its impulse class alone (NAR, Tripoli): an assumed
     mass changes nothing of that."""
-    code, out, err = run_cli("analyze", JORVIK, "--motor", "J350W", "--json")
+    code, out, err = run_cli("analyze", JORVIK, "--units", "cm", "--motor", "J350W", "--json")
     assert code == 0, err
     found = json.loads(out)["safety_code"]
     assert found["rocket_class"] == "high_power" and found["certification_level"] == 2

@@ -298,7 +298,7 @@ def test_a_motor_tube_left_sticking_out_is_named():
     """Project Jorvik's scad places its inner motor tube 59.7 cm out of the tail (the realmesh README): a
     tube narrower than the body that far aft of the fins is named, with how far it reaches; the rt_demo's
     motor, 4 mm out, is not."""
-    jorvik = windtunnel.load(REAL / "jorvik_rocket_assembled.stl")
+    jorvik = windtunnel.load(REAL / "jorvik_rocket_assembled.stl", units="cm")   # (a units guess: mm or cm)
     note = next(w for w in jorvik.warnings if "behind the fins" in w)
     reach = float(re.search(r"reaches ([\d.]+) mm behind", note).group(1))
     assert reach == pytest.approx(597.0, abs=6.0) and "140.0 mm" in note

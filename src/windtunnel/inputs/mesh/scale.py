@@ -51,6 +51,12 @@ def as_written(size: Size, declared: str, file_unit: str | None) -> tuple[Size, 
 
 def outside(size: Size, unit: str) -> list[tuple[str, float]]:
     """What in ``size`` read in ``unit`` no model rocket measures: (in words, how far out in log), [] if none."""
+    return [(words, far) for words, far in _distances(size, unit) if far > 0]
+
+
+def _distances(size: Size, unit: str) -> list[tuple[str, float]]:
+    """Each of ``size``'s measures read in ``unit`` against a model rocket's usual one: (in words, how far out of
+    its band in log: below 0 inside it, by as much as its nearer end)."""
     s = _metres(unit)
     checks = [("usual_rocket_length", size.length * s, "{:.3g} m long", 1.0),
               ("airframe_diameter", size.diameter * s, "{:.3g} mm wide", 1000.0)]
@@ -62,9 +68,7 @@ def outside(size: Size, unit: str) -> list[tuple[str, float]]:
     out = []
     for name, value, words, shown in checks:
         band = limits.RANGES[name]
-        far = max(math.log(band.low / value), math.log(value / band.high))
-        if far > 0:
-            out.append((words.format(value * shown), far))
+        out.append((words.format(value * shown), max(math.log(band.low / value), math.log(value / band.high))))
     return out
 
 
@@ -130,10 +134,31 @@ def tube_guess(size: Size, unit: str, tube: str, fitting: tuple[str, ...]) -> st
             "may be a coincidence, favours the first), and the mass and a flight depend on them: give --units")
 
 
+# A reading out of the usual sizes by no more than this in all (the sum of how far out each is, in log: 20 %), its
+# other sizes well inside theirs (by as much), is ruled out only weakly: a millimetre mini rocket's 0.3 mm fins (0.05
+# mm under the 0.35 mm floor: a thin wall or a coarse export), 0.25 m long and 20 mm wide, against a 2.5 m rocket
+# in cm with 3 mm fins (Jorvik, realmesh/, is such a one: 2.67 m, 140 mm wide); the one reading that fits is then no
+# more than a guess. Not a reading marginal in another size as well (a 24 mm fin can in cm: 15 mm fins, 276 mm
+# wide, near the 310 mm widest), nor one further out (0.28 mm fins, 25 % under: thinner than a printed wall).
+NEAR = math.log(1.2)
+
+
+def near_misses(size: Size) -> tuple[str, ...]:
+    """The readings of ``size`` out of a model rocket's usual sizes, but only just (``NEAR``)."""
+    def near(unit: str) -> bool:
+        far = [d for _, d in _distances(size, unit)]
+        return any(d > 0 for d in far) and sum(d for d in far if d > 0) <= NEAR \
+            and all(d > 0 or d <= -NEAR for d in far)
+    return tuple(u for u in ORDER if near(u))
+
+
 def infer_units(size: Size) -> tuple[str, tuple[str, ...], str]:
-    """(unit, the units whose reading fits, how it was decided: "fits", "ambiguous" or "out of range")."""
+    """(unit, the units whose reading fits, how it was decided: "fits", "ambiguous", "near" (one fits, another
+    only just misses: both are given, in ORDER) or "out of range")."""
     fitting = tuple(u for u in ORDER if not misfits(size, u))
     if len(fitting) == 1:
+        if near := near_misses(size):
+            return (both := tuple(u for u in ORDER if u in fitting + near))[0], both, "near"
         return fitting[0], fitting, "fits"
     if fitting:
         return fitting[0], fitting, "ambiguous"
@@ -177,8 +202,10 @@ def mass_misfit(size: Size, given: str | None = None, how: str = "", declared: b
     meant, built = _masses_meant(size.mass_kg, volume, typed)
     remedies = [f'--mass "{m}"' for m in meant]
     other = _unit_the_mass_fits(size, unit)
-    if other and built and not _built(size.mass_kg / (size.volume * units.LENGTH[other] ** 3)):
-        other = None   # (50 oz on the Alpha: 50 g, not --units cm at 11.8 kg/m³, lighter than any rocket built)
+    if other and built and size.mass_kg / (size.volume * units.LENGTH[other] ** 3) < USUAL_DENSITY[0]:
+        # (50 oz on the Alpha: 50 g, not --units cm at 11.8 kg/m³, lighter than any rocket built, which encloses its
+        # air; one heavier than built, 2,300 kg/m³, is a solid drawing with its motor or ballast: still named)
+        other = None
     if other:
         # the mass as given fits another reading, whose length is a model rocket's
         remedies.insert(0 if units_first else len(remedies),
@@ -248,11 +275,21 @@ def choose_unit(size: Size, given: str | None, declared: str | None, warnings: l
     unit, fitting, how = infer_units(size)
     why = {"fits": "",
            "ambiguous": f"{' and '.join(described(size, u) for u in fitting)} fit a model rocket alike",
+           "near": _near_why(size, fitting),
            "out of range": f"no unit gives a model rocket's sizes, read as {described(size, unit)}"}[how]
     # A reading the sizes cannot single out decides the mass (1000× from mm to cm) and so a flight: not assessed.
     guessed = (f"{UNITS_GUESSED} ({why}), and the mass and a flight depend on them: give --units",) if why else ()
     warnings.append(units_note(size, unit, fitting, why))
     return unit, guessed, fitting
+
+
+def _near_why(size: Size, fitting: tuple[str, ...]) -> str:
+    """Why the units are a guess when one reading fits and the others of ``fitting`` only just miss."""
+    near = set(near_misses(size))
+    fits = [described(size, u) for u in fitting if u not in near]
+    close = [described(size, u) for u in fitting if u in near]
+    return (f"{' and '.join(fits)} fits a model rocket, and {' and '.join(close)} is only just outside the usual "
+            "sizes: a thin wall or a coarse export?")
 
 
 def given_note(size: Size, given: str, what: str = "rocket") -> str | None:

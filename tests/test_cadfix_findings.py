@@ -1,0 +1,63 @@
+"""A mesh tester's findings: a unit ruled out by a hair taken as certain; a two-stage stack judged as one rocket; a
+motor mount recessed into the tail ignored; a motor fit passed in a unit only guessed; two fins of three not said to
+be one missing. Independent numbers: the meshes are built here (trimesh), their sizes and stations chosen."""
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import windtunnel
+from windtunnel import meshing
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _alpha(fin_thickness: float | None = None):
+    design = windtunnel.load(ROOT / "examples" / "alpha.toml")
+    fins = dataclasses.replace(design.fins[0], thickness=fin_thickness or design.fins[0].thickness)
+    return dataclasses.replace(design, fins=(fins,), lugs=())
+
+
+def _stl(path: Path, design, unit_m: float) -> Path:
+    path.write_bytes(meshing.stl_bytes(np.asarray(meshing.rocket_mesh(design, lugs=False), np.float64) / unit_m))
+    return path
+
+
+def _note(rocket) -> str:
+    return next(w for w in rocket.warnings if w.startswith("units:"))
+
+
+# --- 1. a unit ruled out only by a hair -------------------------------------------------------------------------
+
+def test_a_mini_rocket_whose_fins_are_just_under_the_usual_is_a_units_guess_not_a_big_rocket_in_cm(tmp_path):
+    """The Alpha in mm with 0.3 mm fins (0.05 mm under the 0.35 mm floor): it was read as a 2.7 m rocket in cm,
+    weighed 1000× and judged (OVERSTABLE, NO-GO, high power). Length and width fit mm as well as cm does: a guess,
+    the mass not assessed, --units named; --units mm gives it."""
+    path = _stl(tmp_path / "thin.stl", _alpha(0.0003), 0.001)
+    bare = windtunnel.load(path, material="PLA")
+    note = _note(bare)
+    assert "a guess" in note and "mm: 0.27 m, fins 0.3 mm thick is only just outside the usual sizes" in note, note
+    assert bare.mass_only and "the units are a guess" in bare.mass_only[0]
+    assert windtunnel.analyze(bare).verdict == "incomplete"
+    told = windtunnel.load(path, material="PLA", units="mm")
+    assert not told.incomplete and told.length == pytest.approx(0.27, rel=2e-3)
+
+
+def test_fins_well_under_the_usual_still_rule_the_reading_out(tmp_path):
+    """0.28 mm fins (25 % under, thinner than any printed wall) are no near miss: the sizes read as cm alone."""
+    rocket = windtunnel.load(_stl(tmp_path / "thinner.stl", _alpha(0.00028), 0.001), material="PLA")
+    assert rocket.mesh.info["units_assumed"] == "cm" and "a guess" not in _note(rocket)
+
+
+def test_a_heavy_mass_that_fits_the_reading_the_shape_ruled_out_names_the_units_first(tmp_path, run_cli):
+    """0.28 mm fins rule mm out; a weighed 250 g over the volume in mm is 2,2xx kg/m³ (a solid drawing with its motor:
+    above a built rocket's 2,000, inside any rocket's 8,000). It said 'did you mean --mass "250 oz"?' alone,
+    dropping --units mm; the README's rule (the mass fits a reading the shape ruled out: --units first) holds."""
+    path = _stl(tmp_path / "thinner.stl", _alpha(0.00028), 0.001)
+    code, _, err = run_cli("analyze", path, "--mass", "250 g", "--cg", "180 mm")
+    assert code == 2 and "did you mean --units mm (0.27 m long, 2,2" in err, err
+    assert err.index("--units mm") < err.index('--mass "250'), err
+
