@@ -61,3 +61,28 @@ def test_a_heavy_mass_that_fits_the_reading_the_shape_ruled_out_names_the_units_
     assert code == 2 and "did you mean --units mm (0.27 m long, 2,2" in err, err
     assert err.index("--units mm") < err.index('--mass "250'), err
 
+
+# --- 2. a two-stage stack -------------------------------------------------------------------------------------
+
+def test_a_mesh_of_a_two_stage_stack_is_not_judged_as_one_rocket(run_cli):
+    """meshes/two_stage.stl: its sustainer's fins (span 42 on a 24.8 mm body, 265–320 mm of 395) were "3 forward
+    fins (canards?)", and the stack judged as one rocket; the sustainer after separation was never assessed."""
+    rocket = windtunnel.load(ROOT / "meshes" / "two_stage.stl", material="PLA")
+    assert [f.name for f in rocket.fins] == ["3 fins", "3 forward fins (an upper stage's?)"]
+    assert any("two-stage stack?" in r and "[[stage]]" in r and "upper stage's own mesh" in r
+               for r in rocket.incomplete), rocket.incomplete
+    code, out, _ = run_cli("analyze", ROOT / "meshes" / "two_stage.stl", "--material", "PLA", "--motor", "C6-3")
+    assert code == 0 and "ready: GO" not in out and "verdict: INCOMPLETE" in out and "upper stage alone" in out
+
+
+def test_canards_near_the_nose_stay_canards(tmp_path):
+    """Canards at a third of the length (the freeform design with a forward set added) are no upper stage."""
+    from windtunnel.model import FinSet, Structure
+    base = windtunnel.load(ROOT / "examples" / "freeform.toml")
+    canards = FinSet(name="canards", count=4, planform=((0, 0), (0.01, 0.02), (0.03, 0.02), (0.03, 0)),
+                     x_root_le=0.15, thickness=0.002, body_radius=base.fins[0].body_radius,
+                     structure=Structure(density=500))
+    design = dataclasses.replace(base, fins=(base.fins[0], canards))
+    rocket = windtunnel.load(_stl(tmp_path / "canards.stl", design, 0.001), density=1000)
+    assert rocket.fins[1].name.endswith("(canards?)") and not rocket.incomplete
+

@@ -77,7 +77,7 @@ def test_nose_given_at_the_fins_end_is_said_once_not_read_on(run_cli):
     assert "ready: INCOMPLETE — for the reason above" in out
     assert "motor_fit" not in out and "2.682 mm" not in out
     assert "units are a guess" not in out and "59.44" not in out
-    assert "units: assumed mm (the body is 407.6 units long" in out
+    assert "units: assumed mm (407.6 units from the nose tip to the fins' aft end" in out
     assert "the airframe's mass is missing" not in out and "The C6 is not flown: the model is not of the whole" in out
     assert "narrows to a point" not in out    # the nose tip read as a plume aft of the fins
     code, out, _ = run_cli("analyze", REAL / "epr1_sestava.stl", "--material", "PLA", "--nose", "-", "--json")

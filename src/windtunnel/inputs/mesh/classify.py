@@ -19,6 +19,7 @@ from . import print_aids
 from .fins import CLEARANCE, FIN_MIN_CHORD, FIN_MIN_SPAN, ROOT_CLIP, is_fin
 from .protrusions import PLATE_RATIO, copies, reference_radius
 from .recognise import Recognition
+from .stages import stacked
 
 EXPORT_HINT = "export the whole assembled rocket as one file"
 ASSEMBLED_HINT = "export the assembled rocket (parts in place, touching) as one file"
@@ -566,6 +567,8 @@ def classify(rec: Recognition, t: np.ndarray | None = None) -> Kind:
         return Kind("whole" if nose else "part", "unreadable fins", rec.unread)
     if nose and rec.staggered:    # a fin set's fins at different stations: no one set stands for them
         return Kind("whole", "staggered fins", rec.staggered)
+    if nose and (stack := stacked(rec.fins, rec.length)):   # the upper stage alone is a rocket the mesh does not give
+        return Kind("whole", "stacked stages", (stack,))
     if nose and rec.fins:
         return Kind("whole", "rocket", ())
     if rec.fins:

@@ -330,8 +330,9 @@ def is_fin(p: Protrusion, body_radius: float) -> bool:
     return p.plate and p.height >= FIN_MIN_SPAN * body_radius and p.x1 - p.x0 >= FIN_MIN_CHORD * body_radius
 
 
-def fin_sets(tris, st, radius, protrusions, piece, warnings):
-    """Group the fins (plates big enough) that overlap axially into fin sets; the aft-most set first.
+def fin_sets(tris, st, radius, protrusions, piece, warnings, length: float | None = None):
+    """Group the fins (plates big enough) that overlap axially into fin sets; the aft-most set first; ``length``:
+    the body's aft end (m, from the nose tip), to tell a forward set an upper stage's from canards.
 
     Returns (fin sets, the protrusion indices of each set's fins, for ``Rocket.incomplete`` each set whose fins
     stand at different stations (``staggered``) and each whose planform disagrees with the mesh's sections
@@ -442,13 +443,17 @@ def fin_sets(tris, st, radius, protrusions, piece, warnings):
             warnings.append(f"the {count} fins are canted by {math.degrees(cant):.1f}°: their planform is measured "
                             "in their own plane")
         fins = "fin" if count == 1 else "fins"
-        name = f"{count} {fins}" if g_index == 0 else f"{count} forward {fins} (canard{'s' * (count > 1)}?)"
+        fin_set = FinSet(name=f"{count} {fins}", count=count, planform=tuple(map(tuple, pts)), x_root_le=x_le,
+                         thickness=thickness, body_radius=r_b, kind="freeform", roll=float(angles[0]),
+                         cant=cant, structure=NO_MASS, offsets=offsets)
         if g_index > 0:
+            from .stages import upper_stage_fins
+            staged = bool(out) and length is not None and upper_stage_fins(fin_set, out[0], length)
+            guess = "an upper stage's" if staged else f"canard{'s' * (count > 1)}"
+            fin_set = dataclasses.replace(fin_set, name=f"{count} forward {fins} ({guess}?)")
             warnings.append(f"a second set of {count} fins ahead of the main fins at x = {x_le * 1000:.1f} mm "
-                            "(canards?) is treated as another fin set; no fin–fin interference between sets")
-        out.append(FinSet(name=name, count=count, planform=tuple(map(tuple, pts)), x_root_le=x_le,
-                          thickness=thickness, body_radius=r_b, kind="freeform", roll=float(angles[0]),
-                          cant=cant, structure=NO_MASS, offsets=offsets))
+                            f"({guess}?) is treated as another fin set; no fin–fin interference between sets")
+        out.append(fin_set)
         member_sets.append(tuple(members))
     # the main (aft-most) set first, as a design lists it
     return tuple(out), tuple(member_sets), tuple(misassembled), tuple(unread)

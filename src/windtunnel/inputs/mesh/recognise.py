@@ -124,7 +124,7 @@ def recognise(tris: np.ndarray, warnings: list[str], stations_count: int = STATI
     if gap.any():
         pr[gap] = np.interp(px[gap], px[~gap], pr[~gap])
     body = profile_segments(px - x_min, pr, warnings)
-    fins, members, staggered, unread = fin_sets(tris, st, radius, prot, piece, warnings)
+    fins, members, staggered, unread = fin_sets(tris, st, radius, prot, piece, warnings, length - x_min)
     lugs = other_parts(prot, {i for m in members for i in m}, float(radius.max()), warnings, fins, unit)
     _report_pointed_tail(body, fins, warnings)
     _report_tail_tube(body, fins, warnings)

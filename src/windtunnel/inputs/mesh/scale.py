@@ -121,7 +121,7 @@ def tube_note(size: Size, unit: str, tube: str, diameter: float, fitting: tuple[
     """The units note when the airframe's tube (``diameter`` in file units) on a tube sold made one of the
     readings the sizes left open the likelier; still a guess (``tube_guess``)."""
     others = "; ".join(described(size, u) for u in fitting if u != unit)
-    return (f"units: assumed {unit} (the body is {size.length:.4g} units long, {size.length * units.LENGTH[unit]:.3g}"
+    return (f"units: assumed {unit} ({_measured(size)}, {size.length * units.LENGTH[unit]:.3g}"
             f" m in {unit}), as its tube is then a {tube} ({diameter * units.LENGTH[unit] * 1000:.3g} mm), and no tube"
             f" sold in the other reading that fits ({others}); a guess: give --units")
 
@@ -350,11 +350,19 @@ def _questioned(size: Size, unit: str, what: str) -> tuple[str, str | None] | No
     return None
 
 
+def _measured(size: Size) -> str:
+    """The length the units are read from, as the note says it: with fins, from the nose tip to their aft end (swept
+    tips behind the body's end count, a motor sticking out does not: not the body's length the header gives)."""
+    if size.fin_thickness:
+        return f"{size.length:.4g} units from the nose tip to the fins' aft end"
+    return f"the body is {size.length:.4g} units long"
+
+
 def units_note(size: Size, unit: str, fitting: tuple[str, ...], why: str) -> str:
     """The note on an inferred unit: the reading taken, why it is a guess (``why``, "" if it is not) and the
     readings the sizes rule out."""
     extent = size.length
-    note = (f"units: assumed {unit} (the body is {extent:.4g} units long, {extent * units.LENGTH[unit]:.3g} m "
+    note = (f"units: assumed {unit} ({_measured(size)}, {extent * units.LENGTH[unit]:.3g} m "
             f"in {unit}); give --units if that is wrong")
     ruled_out = [described(size, u) for u in ORDER
                  if u not in fitting and u != unit and 0.01 <= extent * units.LENGTH[u] <= 10.0]
