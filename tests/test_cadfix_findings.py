@@ -4,6 +4,7 @@ be one missing. Independent numbers: the meshes are built here (trimesh), their 
 from __future__ import annotations
 
 import dataclasses
+import math
 from pathlib import Path
 
 import numpy as np
@@ -85,4 +86,45 @@ def test_canards_near_the_nose_stay_canards(tmp_path):
     design = dataclasses.replace(base, fins=(base.fins[0], canards))
     rocket = windtunnel.load(_stl(tmp_path / "canards.stl", design, 0.001), density=1000)
     assert rocket.fins[1].name.endswith("(canards?)") and not rocket.incomplete
+
+
+# --- 3. a motor mount recessed into the tail ----------------------------------------------------------------------
+
+def _mounted(path: Path, mount_aft: float) -> Path:
+    """A 500 mm rocket (mm), 40 mm body, its 18.4 mm mount tube 70 mm long ending ``mount_aft`` from the nose tip."""
+    import trimesh
+    from trimesh.creation import annulus, cone
+
+    def at(m, x0, x1):   # a mesh spanning z 0…h, placed at stations x0…x1 (the nose tip at z = 500)
+        m = m.copy()
+        m.apply_translation([0, 0, (500.0 - x1) - m.bounds[0, 2]])
+        return m
+    parts = [at(cone(20.0, 100.0, sections=64), 0, 100), at(annulus(19.0, 20.0, 400.0, sections=64), 100, 500),
+             at(annulus(9.2, 10.0, 70.0, sections=64), mount_aft - 70, mount_aft),
+             at(annulus(10.0, 19.0, 3.0, sections=64), mount_aft - 60, mount_aft - 57),
+             at(annulus(10.0, 19.0, 3.0, sections=64), mount_aft - 6, mount_aft - 3)]
+    for k in range(3):
+        pts = [(r, t, z) for r, z in ((19.8, 0), (69.8, 10), (69.8, 50), (19.8, 80)) for t in (-1.5, 1.5)]
+        fin = trimesh.convex.convex_hull(np.array(pts))
+        fin.apply_transform(trimesh.transformations.rotation_matrix(2 * math.pi * k / 3, [0, 0, 1]))
+        parts.append(fin)
+    trimesh.util.concatenate(parts).export(path)
+    return path
+
+
+@pytest.mark.parametrize("mount_aft, motor_aft", [(480.0, 480.0), (500.0, 500.0)])
+def test_a_motor_sits_at_the_aft_end_of_a_mount_recessed_into_the_tail(tmp_path, run_cli, mount_aft, motor_aft):
+    """The mount 410–480 in a 500 mm body: the C6 was placed flush with the tail (its CG at 465 mm, outside its
+    mount) and "fits the mesh's motor mount"; it sits in its mount, its aft end at 480 (CG 445); flush stays flush."""
+    path = _mounted(tmp_path / "mounted.stl", mount_aft)
+    code, out, err = run_cli("analyze", path, "--material", "PLA", "--motor", "C6-3")
+    assert code == 0, err
+    row = next(line for line in out.splitlines() if line.strip().startswith("motor C6 "))
+    assert row.split()[-2] == f"{motor_aft - 35:.1f}", row
+    extras = tmp_path / "extras.toml"
+    extras.write_text('units = { length = "mm", mass = "g" }\n[motor]\ndesignation = "C6-3"\n')
+    rocket = windtunnel.load(path, material="PLA", extras=extras)
+    assert rocket.motor.x_aft == pytest.approx(motor_aft / 1000, abs=2e-4)
+    if mount_aft < 500:
+        assert "where the mesh's motor mount ends, recessed" in out and "`position`" not in out
 

@@ -891,7 +891,13 @@ def _nozzle_inside(rocket: Rocket, mount, aft_end: str = "") -> list[Finding]:
     tail = (aft_end or "the tail") if last.x1 >= rocket.length - 1e-9 else f"the aft end of '{last.name}'"
     said = (f"the {mount.motor.designation}'s nozzle is {_text(rocket, inside)} ahead of {tail}: its exhaust would "
             "fill the tube; ")
-    # a design's [motor] position, or a mesh's --with file's (the one way a mesh's motor is placed off flush)
+    seat = rocket.mesh.motor_seat() if rocket.mesh is not None else None
+    if seat is not None and abs(seat - mount.x_aft) < 1e-5:   # placed at the aft end of the mesh's own mount
+        return [Finding("motor_fit", "warn", _text(rocket, inside), f"≤ {_text(rocket, mount.motor.diameter)}",
+                        f"the {mount.motor.designation}'s nozzle is {_text(rocket, inside)} ahead of {tail}, where "
+                        "the mesh's motor mount ends, recessed (the motor is placed in it): its exhaust would fill "
+                        "the tube behind it; a mount drawn short?", inside, mount.motor.diameter, "m", "at_most")]
+    # a design's [motor] position, or a mesh's --with file's
     design = rocket.source.lower().endswith(".toml") or rocket.mesh is not None
     flush = _front_read(rocket, mount, last, aft_end) if design else None
     if flush is not None:

@@ -294,11 +294,12 @@ def needs_a_body(path, rocket, what: str) -> None:
 
 
 def with_motor(rocket, motor, delay):
-    """The rocket with ``motor`` in place of its own: at its motor's aft end (else flush with the tail) and in
-    its motor mount tube, whose bore the new motor must fit as the old one did."""
+    """The rocket with ``motor`` in place of its own: at its motor's aft end (else a mesh's mount's aft end,
+    recessed into the tail, else flush with the tail) and in its motor mount tube, whose bore the new motor must fit as the old one did."""
     from ..model import MotorMount, part_alone
     old = rocket.motor
-    x_aft = old.x_aft if old else rocket.length
+    seat = rocket.mesh.motor_seat() if old is None and rocket.mesh is not None else None   # a mount recessed
+    x_aft = old.x_aft if old else seat or rocket.length
     if x_aft < motor.length and part_alone(rocket):   # a nose cone alone shorter than its motor: not refused, its
         x_aft = motor.length                           # verdict says what it is (its motor not flown, nor fitted)
     elif x_aft < motor.length:    # as a design file's [motor] is refused (inputs/design.py), before any mass check

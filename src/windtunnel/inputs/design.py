@@ -446,13 +446,14 @@ def _unit(unit_table: _Table, kind: str, default: str) -> str:
         raise unit_table.error(kind, str(exc)) from None
 
 
-def _loose_parts(data: dict, table, base: Path, rocket_length: float, file: str, where: str = "", alone=False):
+def _loose_parts(data: dict, table, base: Path, rocket_length: float, file: str, where: str = "", alone=False,
+                 seat: float | None = None):
     """The ``[[mass]]``, ``[motor]`` and ``[recovery]`` tables: (masses, motor mount or None, recovery or None,
     drogue or None); ``where`` prefixes their names in messages ("stage 2."); ``alone``: of a mesh of a part alone
     (``_read_motor``)."""
     masses = tuple(kept_parts.part(_mass_item, table(m, f"{where}mass[{i}]", MASS_KEYS), rocket_length)
                    for i, m in enumerate(_array(data, "mass", file, where + "mass")))
-    motor = _motor(table(data["motor"], where + "motor", MOTOR_KEYS), base, rocket_length, alone) \
+    motor = _motor(table(data["motor"], where + "motor", MOTOR_KEYS), base, rocket_length, alone, seat) \
         if "motor" in data else None
     return (masses, motor) + _recoveries(data, table, file, where + "recovery")
 
@@ -716,10 +717,11 @@ def _incomplete(data: dict, file: str) -> tuple[str, ...]:
 EXTRAS_KEYS = {"units", "mass", "motor", "recovery"}
 
 
-def load_extras(path: str | Path, rocket_length: float, alone: bool = False):
+def load_extras(path: str | Path, rocket_length: float, alone: bool = False, seat: float | None = None):
     """The ``[[mass]]``, ``[motor]`` and ``[recovery]`` tables of a design-format file, for the parts a mesh
     lacks (``analyze rocket.stl --with extras.toml``): (masses, motor mount or None, recovery or None, drogue
-    or None, the file's length unit: the one its advice is given in). ``alone``: the mesh is of a part alone."""
+    or None, the file's length unit: the one its advice is given in). ``alone``: the mesh is of a part alone;
+    ``seat``: where its motor mount, recessed into the tail, ends (a [motor] with no position sits there)."""
     path = Path(path)
     from .motor_file import SUFFIXES
     if path.suffix.lower() in SUFFIXES:   # a thrust curve, not a file of parts: TOML's "Invalid statement" named none
@@ -733,7 +735,7 @@ def load_extras(path: str | Path, rocket_length: float, alone: bool = False):
                                               "and [recovery] tables only")
     _Table(data, "", str(path), EXTRAS_KEYS, "m", "kg")
     table, unit, _ = _tables(data, str(path))
-    return _loose_parts(data, table, path.parent, rocket_length, str(path), alone=alone) + (unit,)
+    return _loose_parts(data, table, path.parent, rocket_length, str(path), alone=alone, seat=seat) + (unit,)
 
 
 def _body(tables, x: float = 0.0, pod: bool = False, lower: bool = False) -> tuple[BodySegment, ...]:
@@ -1050,7 +1052,8 @@ def _mass_item(t: _Table, rocket_length: float) -> MassItem:
                     position_written=t.written("position"))
 
 
-def _motor(t: _Table, base: Path, rocket_length: float, alone: bool = False) -> MotorMount:
+def _motor(t: _Table, base: Path, rocket_length: float, alone: bool = False, seat: float | None = None
+           ) -> MotorMount:
     """The ``[motor]`` table's mount, kept by the table's value and the state of the file it names (a file
     changed since is read again)."""
     name = t.data.get("file")
@@ -1059,13 +1062,13 @@ def _motor(t: _Table, base: Path, rocket_length: float, alone: bool = False) -> 
     except (OSError, ValueError, RuntimeError):   # no state to keep it by: read, and its own error said in its place
         state = None
     if state is None:   # (or a file that changed a moment ago)
-        return _read_motor(t, base, rocket_length, None, alone)
+        return _read_motor(t, base, rocket_length, None, alone, seat)
     # the folder by its name: a sweep's variant brings a new Path of it, slower to hash and compare than a string
-    return kept_parts.part(_read_motor, t, str(base), rocket_length, state, alone)
+    return kept_parts.part(_read_motor, t, str(base), rocket_length, state, alone, seat)
 
 
-def _read_motor(t: _Table, base: Path | str, rocket_length: float, _file_state=None, alone: bool = False
-                ) -> MotorMount:
+def _read_motor(t: _Table, base: Path | str, rocket_length: float, _file_state=None, alone: bool = False,
+                seat: float | None = None) -> MotorMount:
     """The ``[motor]`` table read in the folder ``base`` (``_file_state``: what ``_motor`` keeps it by, unread
     here)."""
     base = Path(base)
@@ -1143,7 +1146,7 @@ def _read_motor(t: _Table, base: Path | str, rocket_length: float, _file_state=N
         delay, drilled_from = _one_delay(t, designation, delay, t.seconds("delay", limit="delay"), motor,
                                          None if file_name is not None else
                                          lambda name: motors.find(name, t.text("manufacturer")))
-    x_aft = t.length("position", default=rocket_length, positive=True)
+    x_aft = t.length("position", default=seat or rocket_length, positive=True)   # (seat: a mesh's recessed mount)
     if alone and not t.has("position"):   # a mesh of a part alone (a nose cone) shorter than its motor: not refused,
         x_aft = max(x_aft, motor.length)  # its verdict says what it is (commands.common.with_motor likewise)
     if x_aft > rocket_length + motor.length:

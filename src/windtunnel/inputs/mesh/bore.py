@@ -47,6 +47,34 @@ def motor_bore(tris: np.ndarray, x0: float, x1: float, tube: str) -> Bore:
     return Bore(2.0 * span, "the mesh's motor mount" if own else f"the inside of '{tube}' in the mesh", own)
 
 
+MOUNT_WALL = 0.8   # of the outline's radius there: an inner wall nearer the axis is a motor mount's (a tube, a ring's
+                   # hole), not the hull's own inside (a 1 mm wall on a BT-5's 6.9 mm radius is 0.86 of it)
+TAIL_PART = 0.25   # of the body's length, at its aft end: where a motor mount's aft end is looked for
+
+
+def mount_seat(tris: np.ndarray, x_radius: np.ndarray, radius: np.ndarray, length: float) -> float | None:
+    """Where a motor mount recessed into the tail ends (m from the nose tip): the aft-most inner wall in the body's
+    aft part (TAIL_PART) nearer the axis than MOUNT_WALL of the outline (``radius`` at stations ``x_radius``), when
+    it ends ahead of the aft end ``length``; a motor's aft end sits there, at the mount's, not at the tail (a mount
+    410–480 in a 500 mm body: 20 mm). None: flush or standing out (the body's end is then the mount's), or none
+    (a motor in the body tube itself, a solid tail). ``tris``: a closed mesh in the rocket frame (m), normals out."""
+    x0 = (1.0 - TAIL_PART) * length
+    near = tris[tris[:, :, 0].max(axis=1) >= x0].astype(np.float64)
+    if not len(near):
+        return None
+    c = near[:, :, 1:].mean(axis=1)
+    normal = np.cross(near[:, 1] - near[:, 0], near[:, 2] - near[:, 0])
+    # its outward normal towards the axis, mostly (not an end face across it): air inside it
+    inward = (normal[:, 1] * c[:, 0] + normal[:, 2] * c[:, 1]) < -0.5 * np.linalg.norm(normal, axis=1) \
+        * np.hypot(c[:, 0], c[:, 1])
+    outline = np.interp(near[:, :, 0].mean(axis=1), x_radius, radius)
+    wall = inward & (_nearest(near[:, :, 1:]) < MOUNT_WALL * outline) & (outline > 0)
+    if not wall.any():
+        return None
+    end = float(near[wall][:, :, 0].max())
+    return end if end < length - 1e-4 else None     # (0.1 mm: a flush mount's facets)
+
+
 def _open_radius(tris: np.ndarray, x0: float, x1: float, widest: bool = False) -> tuple[float | None, float | None]:
     """(the least radius of an inner wall at the stations x0…x1 (m), None where the mesh is solid on its axis at
     one ahead of the last with a wall (behind it: a motor drawn sticking out of the tail), or has nothing at any;

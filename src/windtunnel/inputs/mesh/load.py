@@ -56,6 +56,18 @@ class MeshData:
     parts_cg: float | None = None
     bores: dict = field(default_factory=dict, repr=False)   # (x0, x1, tube) → mesh_bore.Bore, each worked out once
 
+    def motor_seat(self) -> float | None:
+        """Where a motor's aft end sits when its mount is recessed into the tail (m from the nose tip,
+        ``bore.mount_seat``), None when at the tail (flush, standing out, no mount, or an open mesh's unknown
+        inside). Kept, as the bores are."""
+        if "seat" not in self.bores:
+            rec = self.recognition
+            closed = self.info.get("watertight") or self.info.get("repaired")
+            self.bores["seat"] = mesh_bore.mount_seat(self.triangles, rec.stations.x,
+                                                      rec.radius, rec.length) \
+                if closed and self.info.get("kind") == "whole" else None
+        return self.bores["seat"]
+
     def motor_bore(self, x0: float, x1: float, tube) -> mesh_bore.Bore:
         """The bore the mesh gives a motor spanning ``x0``…``x1`` (m) in the body tube ``tube`` (``bore.py``); an
         open mesh's normals cannot tell its inside from its outside: none. Kept: a sweep asks it of every variant."""
@@ -593,7 +605,9 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     masses, motor, recovery, drogue, extras_unit = (item,), None, None, None, None
     if o.extras is not None:
         from ..design import load_extras
-        more, motor, recovery, drogue, extras_unit = load_extras(o.extras, rec.length, kind.kind != "whole")
+        seat = mesh_bore.mount_seat(t, rec.stations.x, rec.radius, rec.length) \
+            if read.closed and kind.kind == "whole" else None
+        more, motor, recovery, drogue, extras_unit = load_extras(o.extras, rec.length, kind.kind != "whole", seat)
         masses = masses + more
 
     label = mesh_frame.axis_name(axis_vector)
