@@ -128,3 +128,22 @@ def test_a_motor_sits_at_the_aft_end_of_a_mount_recessed_into_the_tail(tmp_path,
     if mount_aft < 500:
         assert "where the mesh's motor mount ends, recessed" in out and "`position`" not in out
 
+
+# --- 4. a motor fit in a unit only guessed ------------------------------------------------------------------------
+
+def test_a_motor_fit_under_a_units_guess_says_it_depends_on_them(tmp_path, run_cli):
+    """A 500 mm rocket drawn in inches (19.7 units: inches or cm): its 18.4 mm mount's bore read in cm is 7.2 mm,
+    and the C6 does not fit it; "pass … The C6 fits" was shown beside "the units are a guess"."""
+    import trimesh
+    mesh = trimesh.load(_mounted(tmp_path / "mm.stl", 500.0))
+    mesh.apply_scale(1 / 25.4)
+    path = tmp_path / "in.stl"
+    mesh.export(path)
+    code, out, _ = run_cli("analyze", path, "--motor", "C6-3", "--material", "PLA")
+    row = next(line for line in out.splitlines() if line.strip().startswith("motor_fit"))
+    assert code == 0 and row.split()[1] == "warn", row
+    assert "in in, not as" in row and "in cm: whether it fits depends on the units, a guess: give --units" in row
+    code, out, _ = run_cli("analyze", path, "--motor", "C6-3", "--material", "PLA", "--units", "in")
+    row = next(line for line in out.splitlines() if line.strip().startswith("motor_fit"))
+    assert row.split()[1] == "pass", row
+

@@ -726,6 +726,8 @@ def _fit(rocket: Rocket, mount, carried: bool = False) -> list[Finding]:
                         f"{holder}'s bore ({_text_in(u, bore)}{extras_metres(rocket)}) is wider than the inside of "
                         f"'{tube.name}' ({_text(rocket, inner)}) it stands in: no rocket is built so, its size or "
                         f"unit is off{hint}", bore, inner, "m", "at_most")]
+    if mount.bore is None and (open_ := _fit_by_reading(rocket, motor, bore)):   # the mesh's bore, in a unit guessed
+        return [Finding("motor_fit", "warn", value, limit, f"the {name} {open_}", **numbers)]
     if motor.diameter > bore + MOTOR_FIT:
         u = written_unit(rocket) if mount.bore is not None else None   # a bore the user typed: its unit's slip?
         fits = u and fitting_unit(units.to(bore, u), motor.diameter - MOTOR_FIT,
@@ -786,6 +788,23 @@ def _past_mount(rocket: Rocket, mount, name: str) -> Finding | None:
                    f"≤ {_text(rocket, room)}", f"the {name} ({_text(rocket, mount.motor.length)} long) reaches "
                    f"{_text(rocket, fore - front)} forward of the fore end of its motor mount tube "
                    f"({_text(rocket, fore)} from the nose tip): {fit}{into}", mount.motor.length, room, "m", "at_most")
+
+
+def _fit_by_reading(rocket: Rocket, motor, bore: float) -> str | None:
+    """How a motor's fit in a mesh's own ``bore`` (m, in the unit taken) turns on its units, when they are a guess
+    and the readings left open disagree (0.72 in a 19.7-unit rocket: an 18 mm motor fits it in inches, not at 7.2 mm
+    in cm); None when they agree (then the fit holds whatever the unit) or the unit is not a guess."""
+    readings = getattr(rocket.mesh, "units_open", ())
+    if len(readings) < 2:
+        return None
+    taken = units.LENGTH[readings[0]]
+    fits = {u: motor.diameter <= bore * units.LENGTH[u] / taken + MOTOR_FIT for u in readings}
+    if len(set(fits.values())) < 2:
+        return None
+    said = {ok: [f"{_text_in('mm', bore * units.LENGTH[u] / taken)} in {u}" for u in readings if fits[u] is ok]
+            for ok in (True, False)}
+    return (f"fits the mesh's bore as {' or '.join(said[True])}, not as {' or '.join(said[False])}: whether it fits "
+            "depends on the units, a guess: give --units")
 
 
 def _unseen_bore(rocket: Rocket, motor, name: str, seen) -> Finding:

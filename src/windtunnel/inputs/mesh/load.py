@@ -46,6 +46,7 @@ class MeshData:
     info: dict = field(default_factory=dict)  # the ``mesh`` key of --json
     item: MassItem | None = None              # the mesh's own mass among ``Rocket.masses`` (by identity)
     units_read_as: str | None = None          # the unit its size reads as, when the one given or declared is questioned
+    units_open: tuple[str, ...] = ()          # the readings its sizes leave open, the first taken, when a guess
     extras_unit: str | None = None            # the --with file's length unit, which its [motor] position is in
     extras_file: str | None = None            # the --with file as given: its units table is the one a hint names
     mass_method: str = ""                     # how its mass was had, in words (the report's method page)
@@ -634,6 +635,8 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
                                   mass_method=mass_method,
                                   build=build_words(o.material, o.density, o.wall, o.infill, o.mass),
                                   units_read_as=read_as or None, extras_unit=extras_unit,
+                                  units_open=(unit, *(u for u in fitting if u != unit)) if guessed and
+                                  len(fitting) > 1 else (),
                                   extras_file=None if o.extras is None else str(o.extras)))
     if solid is None and open_infill(o.wall, o.infill) and not kind.reasons:
         # an open print: its infill has no volume to fill, so its mass and CG are the walls' alone
