@@ -147,3 +147,21 @@ def test_a_motor_fit_under_a_units_guess_says_it_depends_on_them(tmp_path, run_c
     row = next(line for line in out.splitlines() if line.strip().startswith("motor_fit"))
     assert row.split()[1] == "pass", row
 
+
+# --- 5. a fin missing from the export -----------------------------------------------------------------------------
+
+@pytest.mark.parametrize("degrees, said", [((0, 120), "where 3 fins 120° apart would, 1 not there"),
+                                           ((0, 90, 180), "where 4 fins 90° apart would, 1 not there"),
+                                           ((0, 100, 240), None)])
+def test_uneven_fins_where_evenly_spaced_ones_would_stand_ask_for_a_missing_fin(tmp_path, degrees, said):
+    from windtunnel.inputs.design import from_dict
+    design = from_dict({
+        "units": {"length": "mm", "mass": "g"},
+        "component": [{"kind": "nose", "shape": "ogive", "length": 120, "diameter": 40, "material": "balsa"},
+                      {"kind": "body", "length": 400, "diameter": 40, "thickness": 1, "material": "cardboard"}],
+        "fins": [{"root_chord": 40, "tip_chord": 20, "span": 40, "sweep": 25, "thickness": 2, "material": "balsa",
+                  "count": len(degrees)}]})
+    fins = dataclasses.replace(design.fins[0], offsets=tuple(math.radians(d) for d in degrees))
+    mesh = windtunnel.load(_stl(tmp_path / "uneven.stl", dataclasses.replace(design, fins=(fins,)), 0.001))
+    line = next(w for w in mesh.warnings if "not evenly spaced" in w)
+    assert (said in line and "a fin missing from the export?" in line) if said else "missing" not in line, line

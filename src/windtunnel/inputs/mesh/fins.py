@@ -436,8 +436,11 @@ def fin_sets(tris, st, radius, protrusions, piece, warnings, length: float | Non
         offsets = None   # evenly spaced to the measurement's noise
         if count > 1 and uneven > math.radians(UNEVEN):
             offsets = tuple(float(a) for a in angles - angles[0])
+            gap = _fins_missing(spacing)
+            missing = (f"; they stand where {gap[0]} fins {360 / gap[0]:.0f}° apart would, {gap[1]} not there: a fin "
+                       "missing from the export?" if gap else "")
             warnings.append(f"the {count} fins are not evenly spaced (off by up to {math.degrees(uneven):.0f}°): "
-                            "each fin's lift is taken at its own roll angle")
+                            f"each fin's lift is taken at its own roll angle{missing}")
         thickness = float(np.median([plates[i].thickness for i in members]))
         if cant:
             warnings.append(f"the {count} fins are canted by {math.degrees(cant):.1f}°: their planform is measured "
@@ -457,6 +460,18 @@ def fin_sets(tris, st, radius, protrusions, piece, warnings, length: float | Non
         member_sets.append(tuple(members))
     # the main (aft-most) set first, as a design lists it
     return tuple(out), tuple(member_sets), tuple(misassembled), tuple(unread)
+
+
+def _fins_missing(spacing: np.ndarray) -> tuple[int, int] | None:
+    """(n, how many of n are missing) when fins spaced ``spacing`` apart (rad, round the body) stand where n evenly
+    spaced ones would, some of them not there (2 fins 120° apart: 3 with one missing), the fewest n up to 8; None
+    otherwise."""
+    have = len(spacing)
+    for n in range(have + 1, 9):
+        steps = spacing / (2 * math.pi / n)
+        if np.all(np.abs(steps - np.round(steps)) * (360 / n) <= UNEVEN) and np.all(np.round(steps) >= 1):
+            return n, n - have
+    return None
 
 
 def staggered(roots: list[tuple[float, float]]) -> str | None:
