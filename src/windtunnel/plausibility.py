@@ -727,6 +727,8 @@ def _fit(rocket: Rocket, mount, carried: bool = False) -> list[Finding]:
                         f"{holder}'s bore ({_text_in(u, bore)}{extras_metres(rocket)}) is wider than the inside of "
                         f"'{tube.name}' ({_text(rocket, inner)}) it stands in: no rocket is built so, its size or "
                         f"unit is off{hint}", bore, inner, "m", "at_most")]
+    if mount.bore is None and (open_ := _fit_by_reading(rocket, motor, bore)):   # the mesh's bore, in a unit guessed
+        return [Finding("motor_fit", "warn", value, limit, f"the {name} {open_}", **numbers)]
     if motor.diameter > bore + MOTOR_FIT:
         u = written_unit(rocket) if mount.bore is not None else None   # a bore the user typed: its unit's slip?
         fits = u and fitting_unit(units.to(bore, u), motor.diameter - MOTOR_FIT,
@@ -787,6 +789,23 @@ def _past_mount(rocket: Rocket, mount, name: str) -> Finding | None:
                    f"≤ {_text(rocket, room)}", f"the {name} ({_text(rocket, mount.motor.length)} long) reaches "
                    f"{_text(rocket, fore - front)} forward of the fore end of its motor mount tube "
                    f"({_text(rocket, fore)} from the nose tip): {fit}{into}", mount.motor.length, room, "m", "at_most")
+
+
+def _fit_by_reading(rocket: Rocket, motor, bore: float) -> str | None:
+    """How a motor's fit in a mesh's own ``bore`` (m, in the unit taken) turns on its units, when they are a guess
+    and the readings left open disagree (0.72 in a 19.7-unit rocket: an 18 mm motor fits it in inches, not at 7.2 mm
+    in cm); None when they agree (then the fit holds whatever the unit) or the unit is not a guess."""
+    readings = getattr(rocket.mesh, "units_open", ())
+    if len(readings) < 2:
+        return None
+    taken = units.LENGTH[readings[0]]
+    fits = {u: motor.diameter <= bore * units.LENGTH[u] / taken + MOTOR_FIT for u in readings}
+    if len(set(fits.values())) < 2:
+        return None
+    said = {ok: [f"{_text_in('mm', bore * units.LENGTH[u] / taken)} in {u}" for u in readings if fits[u] is ok]
+            for ok in (True, False)}
+    return (f"fits the mesh's bore as {' or '.join(said[True])}, not as {' or '.join(said[False])}: whether it fits "
+            "depends on the units, a guess: give --units")
 
 
 def _unseen_bore(rocket: Rocket, motor, name: str, seen) -> Finding:
@@ -892,7 +911,13 @@ def _nozzle_inside(rocket: Rocket, mount, aft_end: str = "") -> list[Finding]:
     tail = (aft_end or "the tail") if last.x1 >= rocket.length - 1e-9 else f"the aft end of '{last.name}'"
     said = (f"the {mount.motor.designation}'s nozzle is {_text(rocket, inside)} ahead of {tail}: its exhaust would "
             "fill the tube; ")
-    # a design's [motor] position, or a mesh's --with file's (the one way a mesh's motor is placed off flush)
+    seat = rocket.mesh.motor_seat() if rocket.mesh is not None else None
+    if seat is not None and abs(seat - mount.x_aft) < 1e-5:   # placed at the aft end of the mesh's own mount
+        return [Finding("motor_fit", "warn", _text(rocket, inside), f"≤ {_text(rocket, mount.motor.diameter)}",
+                        f"the {mount.motor.designation}'s nozzle is {_text(rocket, inside)} ahead of {tail}, where "
+                        "the mesh's motor mount ends, recessed (the motor is placed in it): its exhaust would fill "
+                        "the tube behind it; a mount drawn short?", inside, mount.motor.diameter, "m", "at_most")]
+    # a design's [motor] position, or a mesh's --with file's
     design = rocket.source.lower().endswith(".toml") or rocket.mesh is not None
     flush = _front_read(rocket, mount, last, aft_end) if design else None
     if flush is not None:

@@ -46,6 +46,7 @@ class MeshData:
     info: dict = field(default_factory=dict)  # the ``mesh`` key of --json
     item: MassItem | None = None              # the mesh's own mass among ``Rocket.masses`` (by identity)
     units_read_as: str | None = None          # the unit its size reads as, when the one given or declared is questioned
+    units_open: tuple[str, ...] = ()          # the readings its sizes leave open, the first taken, when a guess
     extras_unit: str | None = None            # the --with file's length unit, which its [motor] position is in
     extras_file: str | None = None            # the --with file as given: its units table is the one a hint names
     mass_method: str = ""                     # how its mass was had, in words (the report's method page)
@@ -55,6 +56,18 @@ class MeshData:
     # None: not moved, or its own CG is not known (--mass alone, or a bare mesh's assumed build)
     parts_cg: float | None = None
     bores: dict = field(default_factory=dict, repr=False)   # (x0, x1, tube) → mesh_bore.Bore, each worked out once
+
+    def motor_seat(self) -> float | None:
+        """Where a motor's aft end sits when its mount is recessed into the tail (m from the nose tip,
+        ``bore.mount_seat``), None when at the tail (flush, standing out, no mount, or an open mesh's unknown
+        inside). Kept, as the bores are."""
+        if "seat" not in self.bores:
+            rec = self.recognition
+            closed = self.info.get("watertight") or self.info.get("repaired")
+            self.bores["seat"] = mesh_bore.mount_seat(self.triangles, rec.stations.x,
+                                                      rec.radius, rec.length) \
+                if closed and self.info.get("kind") == "whole" else None
+        return self.bores["seat"]
 
     def motor_bore(self, x0: float, x1: float, tube) -> mesh_bore.Bore:
         """The bore the mesh gives a motor spanning ``x0``…``x1`` (m) in the body tube ``tube`` (``bore.py``); an
@@ -593,7 +606,9 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     masses, motor, recovery, drogue, extras_unit = (item,), None, None, None, None
     if o.extras is not None:
         from ..design import load_extras
-        more, motor, recovery, drogue, extras_unit = load_extras(o.extras, rec.length, kind.kind != "whole")
+        seat = mesh_bore.mount_seat(t, rec.stations.x, rec.radius, rec.length) \
+            if read.closed and kind.kind == "whole" else None
+        more, motor, recovery, drogue, extras_unit = load_extras(o.extras, rec.length, kind.kind != "whole", seat)
         masses = masses + more
 
     label = mesh_frame.axis_name(axis_vector)
@@ -620,6 +635,8 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
                                   mass_method=mass_method,
                                   build=build_words(o.material, o.density, o.wall, o.infill, o.mass),
                                   units_read_as=read_as or None, extras_unit=extras_unit,
+                                  units_open=(unit, *(u for u in fitting if u != unit)) if guessed and
+                                  len(fitting) > 1 else (),
                                   extras_file=None if o.extras is None else str(o.extras)))
     if solid is None and open_infill(o.wall, o.infill) and not kind.reasons:
         # an open print: its infill has no volume to fill, so its mass and CG are the walls' alone
