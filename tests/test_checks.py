@@ -638,8 +638,10 @@ def test_a_delay_the_motor_is_not_made_with_is_said(run_cli, tmp_path):
 def test_a_flight_weathercocked_far_over_by_burnout_is_warned_or_no_go(run_cli, tmp_path):
     """An overstable Alpha (big fins, a nose weight) in 8 m/s turned 36° into the wind by burnout (61° from the
     vertical off a 25° rail: apogee 71 m, ejecting 43 m up at 31 m/s), and analyze said GO. flight_path reads the
-    turn from the rail in the flight in the wind: past 30° it warns, past 45° it fails. The rail's own lean is not
-    counted (the plain Alpha at 15 mph off a legal 30° rail, 45° from the vertical, passes)."""
+    turn from the rail in the flight in the wind: past 30° it warns, past 45° it fails. The rail's own lean adds to
+    the path's tilt from the vertical, judged against the same 45°: the 36° turn off the 25° rail (61° from the
+    vertical) fails on it, as the plain Alpha at 20 mph off a legal 30° rail (47°: apogee 219 m, 379 m in still air)
+    did, GO; at 10 mph off that rail (42°) it passes."""
     from conftest import overstable_alpha
     text, big = (EXAMPLES / "alpha.toml").read_text(), overstable_alpha()
 
@@ -654,15 +656,19 @@ def test_a_flight_weathercocked_far_over_by_burnout_is_warned_or_no_go(run_cli, 
     tilted = tmp_path / "tilted.toml"
     tilted.write_text(big + '\n[launch]\nrail_angle = 25\nwind = "8 m/s"\n')
     leaning = path_check(tilted)
-    assert leaning["status"] == "warn" and abs(leaning["value"] - upright["value"]) < 3, leaning
-    assert re.search(r"\((5\d|6\d)° from the vertical\)", leaning["message"]), leaning   # the rail's 25° beside it
+    assert leaning["status"] == "fail" and leaning["limit"] == 45 and 50 < leaning["value"] < 70
+    turned = re.search(r"turned (\d+)° into the wind from its rail \((\d+)° from the vertical\)", leaning["message"])
+    assert abs(int(turned[1]) - upright["value"]) < 3 and int(turned[2]) == round(leaning["value"]), leaning
+    assert "past 45° from the vertical it climbs more sideways than up" in leaning["message"]
     heavier = tmp_path / "heavier.toml"
     heavier.write_text(big.replace("mass = 30\n", "mass = 60\n"))
     over = path_check(heavier, "--wind", "8.9 m/s")
     assert over["status"] == "fail" and over["value"] > 45 and "more sideways than up" in over["message"], over
     legal = tmp_path / "legal.toml"
-    legal.write_text(text + '\n[launch]\nrail_angle = 30\nwind = "15 mph"\n')
+    legal.write_text(text + '\n[launch]\nrail_angle = 30\nwind = "10 mph"\n')
     assert path_check(legal)["status"] == "pass"
+    limit = path_check(legal, "--wind", "20 mph")
+    assert limit["status"] == "fail" and limit["value"] > 45 and "(47° from the vertical)" in limit["message"], limit
     assert path_check(EXAMPLES / "alpha.toml") is None   # still air: no flight in the wind to read
 
 

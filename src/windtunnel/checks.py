@@ -40,8 +40,8 @@ from .sided import sided, nearest, pair
 from .aero.alpha import at_mach
 from .aero.barrowman import barrowman
 from .analysis import NOT_ASSESSED, assessed, changed
-from .departure import (PATH_FAIL, PATH_WARN, burning_past_apogee, in_wind_limit, slow_departure, turn_rolls,
-                        turn_text, turning_most)
+from .departure import (PATH_FAIL, PATH_WARN, burning_past_apogee, in_wind_limit, slow_departure, tilt_said,
+                        turn_rolls, turn_text, turning_most)
 from .envelope import WIND_LIMIT, with_rail_exit
 from .flight.atmosphere import G0
 from .flight.ejection import (best_said, booster_passed_over, delay_offered, first_delay, first_event,
@@ -787,10 +787,12 @@ def path_at_burnout(flight, offset: float = 0.0, stage: str = "", at_roll: str =
     weathercocking, flight/rigid.py's). An overstable rocket in 8 m/s turned 36° off a vertical rail (61° from the
     vertical off a 25° one: apogee 71 m, ejecting 43 m up at 31 m/s) with every other check passing. Past 30° (as
     far as the safety code lets a model rocket's launcher lean) it warns; past 45° its climb has become more
-    sideways than up, and it fails. The rail's own lean is the rail_angle check's, not counted here. No check of a
-    flight that tumbles (margin_in_wind says) or burns out on the ground. A staged flight's is its last upper
-    ``stage``'s flight, whose turn is from the launch rail (``offset``: its clock's start, s after launch). ``at_roll``:
-    the roll it was flown at, where its normal force changes with roll (``turning_most``)."""
+    sideways than up, and it fails. So does a path tilted past 45° from the vertical there, the rail's lean and the
+    turn added (a legal 30° rail and a 17° turn in 20 mph: 47°, apogee 219 m of 379 m, was GO); the rail's own lean
+    alone is the rail_angle check's. No check of a flight that tumbles (margin_in_wind says) or burns out on the
+    ground. A staged flight's is its last upper ``stage``'s flight, whose turn is from the launch rail
+    (``offset``: its clock's start, s after launch). ``at_roll``: the roll it was flown at, where its normal force
+    changes with roll (``turning_most``)."""
     dyn = flight.dynamics
     if dyn.tumbled or flight.landing is None:
         return []
@@ -804,8 +806,12 @@ def path_at_burnout(flight, offset: float = 0.0, stage: str = "", at_roll: str =
     when = f"the {stage} motor's burnout" if stage else "burnout"
     said = (f"By {when} ({flight.burnout.time + offset:.2f} s) the flight{', ' + at_roll + ',' if at_roll else ''} has "
             f"turned {turn_text(turn)} {'into' if dyn.weathercock >= 0 else 'away from'} the wind from its rail "
-            f"({tilt:.0f}° from the vertical)")
+            f"({turn_text(tilt)} from the vertical)")
     limit = f"≤ {PATH_WARN:g}° turn"
+    if tilt > PATH_FAIL and turn <= PATH_FAIL:   # a legal lean plus a modest turn: 30° + 17° flew 219 m, GO
+        return [Check("flight_path", "fail", f"{turn_text(tilt)} tilt", f"≤ {PATH_FAIL:g}° tilt", tilt, PATH_FAIL,
+                      "deg", f"{said}: {tilt_said()}; less wind, a launcher nearer the vertical, a longer rail or "
+                      "faster off it.", "at_most")]
     if turn > PATH_FAIL:
         return [Check("flight_path", "fail", turn_text(turn), limit, turn, PATH_WARN, "deg",
                       f"{said}: past {PATH_FAIL:g}° it weathercocks more sideways than up (less wind, a longer rail "
@@ -1189,6 +1195,9 @@ def upper_ignitions(staged, wind=None) -> list[Check]:
         elif speed < RAIL_SPEED_GUIDELINE:
             out.append(Check(name, "fail", f"{fast} m/s", limit, speed, RAIL_SPEED_GUIDELINE, "m/s",
                              f"{where}: too slow for its fins to steer it, it fires wherever it has tipped{delay}."))
+        elif tilt > PATH_FAIL:   # (lit so, its motor drives it more sideways than up: 59° passed as a warning)
+            out.append(Check(name, "fail", f"{turn_text(tilt)} tilt", f"≤ {PATH_FAIL:g}° tilt", tilt, PATH_FAIL,
+                             "deg", f"{where}: {tilt_said()}{delay}."))
         elif tilt > STAGING_TILT or delay:
             out.append(Check(name, "warn", f"{fast} m/s", limit, speed, RAIL_SPEED_GUIDELINE, "m/s",
                              f"{where}" + (f": more than {STAGING_TILT:g}°, it flies off low" if tilt > STAGING_TILT
