@@ -37,19 +37,22 @@ def test_the_table_shows_the_no_go_of_a_stable_configuration(run_cli):
     code, out, err = run_cli("analyze", PRINTABLE, "--all-configs")
     assert code == 0, err
     rows = {line.split()[0].rstrip("*"): line.split() for line in out.splitlines()[3:8]}
-    # configurations 1 and 2 (the default) are stable on the pad, but no-go: the crosswind envelope fails
-    assert rows["1"][-3:] == ["stable", "NO-GO", "envelope"] and rows["2"][-3:] == ["stable", "NO-GO", "envelope"]
+    # configurations 1 and 2 (the default) are stable on the pad, and go: their CP passes the CG only in a crosswind
+    # of 7.3 m/s at the rail's top, 10 m/s at 10 m, above the 20 mph limit (no-go while the rail-top crosswind was
+    # weighed against the 10 m limit); the envelope warns of them
+    assert rows["1"][-3:] == ["stable", "GO", "—"] and rows["2"][-3:] == ["stable", "GO", "—"]
     assert rows["3"][-5:] == ["marginal", "NO-GO", "margin_launch", "margin_rail_exit", "envelope"]
     assert "failed checks" in out.splitlines()[1]
     assert out.splitlines()[-1].endswith("with --config N (it says why a check fails)")
 
 
 def test_a_staged_configuration_that_passes_reads_go(run_cli):
-    """The two-stage file: its default (H148R×2) is no-go in the crosswind, its second configuration go."""
+    """The two-stage file: its default (H148R×2) was no-go in the crosswind, its CP ahead of the CG from 7.0 m/s at
+    the rail's top (against the 8.9 m/s limit at 10 m, where that crosswind is 9.9 m/s); both configurations go."""
     code, out, err = run_cli("analyze", TWO_STAGE, "--all-configs")
     assert code == 0, err
     first, second = out.splitlines()[3:5]
-    assert first.split()[-3:] == ["stable", "NO-GO", "envelope"] and second.split()[-3:] == ["stable", "GO", "—"]
+    assert first.split()[-3:] == ["stable", "GO", "—"] and second.split()[-3:] == ["stable", "GO", "—"]
 
 
 def test_fly_all_configs_gives_each_configurations_warnings_as_fly_config_n(run_cli):

@@ -138,15 +138,24 @@ def test_crosswind_against_the_wind_limit(run_cli, write_design):
     data = json.loads(out)
     env = data["envelope"]
     checks = {c["name"]: c for c in data["checks"]}
-    # 9.1 m/s of crosswind (within a 10 m/s limit) puts the CP ahead of the CG: no-go.
-    assert env["unstable_crosswind"] < env["wind_limit"] and checks["envelope"]["status"] == "fail"
+    # The crosswinds are at the rail's top, the limit a wind at 10 m: compared there, on the 1/7 power profile
+    ratio = env["wind_limit_at_rail_top"] / env["wind_limit"]
+    unstable, most = env["unstable_crosswind"] / ratio, env["max_crosswind"] / ratio
+    # 9.0 m/s of crosswind at the rail's top is 12.7 m/s at 10 m: within a 10 m/s limit only at the rail's top
+    assert env["unstable_crosswind"] < 10 < unstable and checks["envelope"]["status"] == "warn"
+    assert checks["envelope"]["value"] == pytest.approx(most) and env["wind_height"] == 10
+    # within a 30 mph limit at 10 m it puts the CP ahead of the CG: no-go
+    code, out, _ = run_cli("analyze", freeform, "--json", "--wind-limit", "30 mph")
+    c = {c["name"]: c for c in json.loads(out)["checks"]}["envelope"]
+    assert unstable < 13.4 and c["status"] == "fail" and f"A crosswind of {unstable:.1f} m/s at 10 m (" in c["message"]
     # Under a stricter limit for the day it passes.
-    code, out, _ = run_cli("analyze", freeform, "--json", "--wind-limit", f"{env['max_crosswind'] - 0.1:.2f} m/s")
+    code, out, _ = run_cli("analyze", freeform, "--json", "--wind-limit", f"{most - 0.1:.2f} m/s")
     assert {c["name"]: c for c in json.loads(out)["checks"]}["envelope"]["status"] == "pass"
-    # Between the two crosswinds: a warning naming the largest one.
+    # Between the two crosswinds: a warning naming the largest one, at both heights.
     code, out, _ = run_cli("analyze", freeform, "--json", "--wind-limit", "5 m/s")
     c = {c["name"]: c for c in json.loads(out)["checks"]}["envelope"]
-    assert c["status"] == "warn" and f"{env['max_crosswind']:.1f} m/s" in c["message"]
+    assert c["status"] == "warn" and f"below {most:.1f} m/s at 10 m ({env['max_crosswind']:.1f} m/s at the rail's " \
+        "top)" in c["message"], c
     code, out, _ = run_cli("analyze", freeform, "--json", "--wind-limit", "20 mph")
     assert json.loads(out)["envelope"]["wind_limit"] == pytest.approx(8.9408)
     assert run_cli("analyze", freeform, "--wind-limit", "fast")[0] == 2
@@ -341,25 +350,27 @@ def test_margin_at_the_angle_of_attack_a_flight_in_wind_reaches(run_cli):
 
 
 def test_the_envelope_says_why_a_flight_in_a_stronger_wind_holds_its_margin(run_cli, tmp_path):
-    """alpha.toml on a 0.4 m rail: the envelope says "fly only in winds below 4.6 m/s", and the flight in 6 m/s
-    keeps 1.13 cal (GO). Side by side they read as a contradiction; the envelope now says it is a static estimate
-    and what the flight keeps. In a wind below its limit, or one whose flight loses the margin, it says nothing."""
-    def checks(*args, design=EXAMPLES / "alpha.toml"):
-        code, out, err = run_cli("analyze", design, "--rail", "0.4 m", "--json", *args)
+    """The pods .ork: the envelope says "fly only in winds below 1.5 m/s at 10 m", and the flight in 2 m/s keeps
+    1.06 cal (GO). Side by side they read as a contradiction; the envelope says it is a static estimate and what
+    the flight keeps. Both at 10 m: alpha.toml on a 0.4 m rail was said so of a 6 m/s flight against "below 4.6 m/s"
+    at the rail's top (7.0 m/s at 10 m). In a wind below its limit, or one whose flight loses the margin, it says
+    nothing."""
+    def checks(*args, design=ROOT / "tests" / "data" / "ork" / "pods-airframes-and-winglets.ork"):
+        code, out, err = run_cli("analyze", design, "--json", *args)
         assert code == 0, err
         return {c["name"]: c for c in json.loads(out)["checks"]}
-    c = checks("--wind", "6 m/s")
+    c = checks("--wind", "2 m/s")
     envelope, flown = c["envelope"], c["margin_in_wind"]
     assert envelope["status"] == "warn" and flown["status"] == "pass"
-    assert 6 > envelope["value"], envelope
-    assert "static estimate" in envelope["message"]
+    assert 2 > envelope["value"], envelope
+    assert "static estimate" in envelope["message"] and "turns into it" in envelope["message"]
     assert f"keeps {flown['value']:.2f} cal." in envelope["message"]
-    assert "weaker wind near the pad" in envelope["message"]
-    uniform = tmp_path / "uniform.toml"
-    uniform.write_text((EXAMPLES / "alpha.toml").read_text() + '\n[launch]\nwind_profile = "uniform"\n')
-    assert "weaker wind" not in checks("--wind", "6 m/s", design=uniform)["envelope"]["message"]
-    assert "static estimate" not in checks("--wind", "3 m/s")["envelope"]["message"]
+    assert "static estimate" not in checks("--wind", "1 m/s")["envelope"]["message"]
+    assert "static estimate" not in checks("--wind", "4 m/s")["envelope"]["message"]   # (its flight warns too)
     assert "static estimate" not in checks()["envelope"]["message"]
+    code, out, err = run_cli("analyze", EXAMPLES / "alpha.toml", "--rail", "0.4 m", "--wind", "6 m/s", "--json")
+    short = {c["name"]: c for c in json.loads(out)["checks"]}["envelope"]
+    assert short["value"] > 6 and "static estimate" not in short["message"], short
 
 
 def test_at_a_measured_cg_the_flight_in_wind_pitches_about_it(run_cli):
@@ -730,8 +741,10 @@ def test_the_delay_flown_when_none_is_given_is_said_so(run_cli, write_design):
 
 
 @pytest.mark.parametrize("cg, status, words", [
-    ("205 mm", "warn", "from a 11.6 m/s crosswind at rail exit, above the 8.9 m/s wind limit, the CP passes ahead"),
-    ("215 mm", "fail", "from a 5.1 m/s crosswind at rail exit the CP passes ahead of the CG"),
+    ("205 mm", "warn", "from a crosswind of 16.3 m/s at 10 m (11.6 m/s at the rail's top, at rail exit), above the "
+                       "wind limit 8.9 m/s at 10 m, 6.4 m/s at the rail's top, the CP passes ahead"),
+    ("215 mm", "fail", "from a crosswind of 7.2 m/s at 10 m (5.1 m/s at the rail's top, at rail exit) the CP passes "
+                       "ahead of the CG"),
 ])
 def test_a_margin_short_at_zero_alpha_fails_the_envelope_only_where_a_crosswind_within_the_limit_turns_it(
         run_cli, cg, status, words):

@@ -168,16 +168,19 @@ def _met_at_rail_exit(envelope: dict) -> dict:
 def test_the_crosswind_envelope_is_at_the_rail_exits_mach_whatever_the_analysis_mach(run_cli, mach):
     """freeform leaves the rail at Mach 0.046. With --mach 0.9 its envelope was taken at Mach 0.9: GO, "fly only in
     winds below 4.7 m/s", unstable only from 10.5 m/s, against NO-GO at the default 0.3 (9.1 m/s) with a 10 m/s wind
-    limit. The crosswind meets it at rail exit, at that Mach: the same envelope and go / no-go at any --mach."""
-    args = (EXAMPLES / "freeform.toml", "--wind-limit", "10 m/s")
+    limit. The crosswind meets it at rail exit, at that Mach: the same envelope and go / no-go at any --mach. (The
+    limit a wind at 10 m: its 9.0 m/s at the rail's top is 12.5 m/s there, within a 30 mph limit.)"""
+    args = (EXAMPLES / "freeform.toml", "--wind-limit", "30 mph")
     base, other = analyze_json(run_cli, *args), analyze_json(run_cli, *args, "--mach", mach)
     assert base["ready"] == other["ready"] == "no-go"
     assert _met_at_rail_exit(other["envelope"]) == _met_at_rail_exit(base["envelope"]) and other["mach"] == float(mach)
     assert base["envelope"]["mach"] == base["rail_exit"]["mach"] < 0.05
     check = next(c for c in other["checks"] if c["name"] == "envelope")
-    assert check["status"] == "fail" and check["value"] == pytest.approx(base["envelope"]["max_crosswind"])
-    # (still below the safety code's 8.94 m/s limit: GO with a warning there, as the README says)
-    assert 8.94 < base["envelope"]["unstable_crosswind"] < 9.0
+    env = base["envelope"]
+    ratio = env["wind_limit_at_rail_top"] / env["wind_limit"]
+    assert check["status"] == "fail" and check["value"] == pytest.approx(env["max_crosswind"] / ratio)
+    # (above the safety code's 8.94 m/s limit at 10 m: GO with a warning there, as the README says)
+    assert 8.94 < 12.0 < env["unstable_crosswind"] / ratio < 13.4 and 8.9 < env["unstable_crosswind"] < 9.1
 
 
 def test_the_rail_exit_crossing_is_the_one_worked_out_by_hand_at_the_rail_exits_mach():

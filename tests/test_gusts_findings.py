@@ -1,6 +1,7 @@
 """The margin in a turbulent wind judged at the stated gust, not at one seed's luck; a dynamic-stability word beside
 the margin at the flown α; the wind's height named beside the wind limit and the envelope's."""
 import json
+import re
 import math
 
 import pytest
@@ -155,25 +156,27 @@ def test_the_wind_limit_and_the_envelope_name_the_height_of_the_day_s_wind(run_c
         rail_top = next(z for z in (x / 1000 for x in range(500, 1001))
                         if wind.mean_speed(z) == pytest.approx(shown, abs=0.05))   # the height said, found back
         aloft = at_reference(wind, rail_top, w)
-        assert f"up to {w:.1f} m/s (" in env["message"] and f" m/s at {h:g} m) at rail exit" in env["message"], env
-        assert float(env["message"].split(f"up to {w:.1f} m/s (")[1].split(" m/s")[0]) == pytest.approx(aloft, abs=0.6)
+        # (the check's value: the crosswind at the height the wind limit is given at, beside its rail-top value)
+        assert f" m/s at {h:g} m ({w:.1f} m/s at the rail's top) at rail exit" in env["message"], env
+        assert env["value"] == pytest.approx(aloft, abs=0.6) and f"wind limit 8.9 m/s at {h:g} m, " in env["message"]
     assert said["2 m"] > said["10 m"] > said["100 m"]
 
 
 def test_the_envelope_without_a_day_s_wind_says_its_limit_at_10_m(run_cli, tmp_path):
     """Freeform fins, no wind given: "Fly only in winds below 2.5 m/s at the rail's top" with no height to read
-    a forecast against; the same crosswind at 10 m on the power profile is 2.5 / (1/10)^(1/7) (its 1 m rail)."""
+    a forecast against; the same crosswind at 10 m on the power profile is 2.5 / (1/10)^(1/7) (its 1 m rail), the
+    figure compared with the limit and said first."""
     code, out, err = run_cli("analyze", EXAMPLES / "freeform.toml", "--json")
     env = _check(json.loads(out), "envelope")
     w = json.loads(out)["envelope"]["max_crosswind"]
     expected = w / (1.0 / 10.0) ** (1 / 7)
-    assert f"Fly only in winds below {w:.1f} m/s at the rail's top ({expected:.1f} m/s at 10 m): above it" in \
+    assert f"Fly only in winds below {expected:.1f} m/s at 10 m ({w:.1f} m/s at the rail's top): above it" in \
         env["message"], env
     path = tmp_path / "uniform.toml"
     path.write_text(FREEFORM + '\n[launch]\nwind = "2 m/s"\nwind_profile = "uniform"\n', encoding="utf-8")
     code, out, err = run_cli("analyze", path)
     row = next(line for line in out.splitlines() if line.strip().startswith("envelope "))
-    assert "at the rail's top: above it" in row, row   # uniform: the same at every height, nothing to convert
+    assert re.search(r"winds below \d+\.\d m/s: above it", row) and "10 m" not in row, row   # uniform: one wind
 
 
 def test_dispersion_says_its_landings_hold_only_the_climb_s_gusts(run_cli):

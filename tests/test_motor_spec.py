@@ -244,8 +244,8 @@ def test_a_name_the_catalogue_holds_as_several_motors_says_which_flies_and_how_t
     assert code == 0 and f"warning: {h55}" in out, err
     design = tmp_path / "h55.toml"
     design.write_text(BIG.read_text().replace('designation = "G80-7"', 'designation = "H55W-10"'))
-    code, out, err = run_cli("analyze", design)   # (the headline leads with the wind it may fly in)
-    assert code == 0 and "ready: GO — 4 warnings, the first: Fly only in winds below" in out, err
+    code, out, err = run_cli("analyze", design)   # (its envelope passes: 9.9 m/s at 10 m against the 8.9 there)
+    assert code == 0 and "ready: GO — 3 warnings, the first: H55W-10 names 2 different bundled motors" in out, err
     assert re.search(r"motor_curve +warn .* H55W-10 names 2 different bundled motors", out), out
     code, out, err = run_cli("report", design, "-o", tmp_path / "h55.pdf")
     import pypdf

@@ -483,11 +483,13 @@ def test_a_nose_typed_in_inches_is_asked_about_its_diameter_not_only_its_length(
 
 
 def test_an_envelope_of_no_crosswind_is_not_fly_only_below_0_m_s(run_cli):
-    """The 3D-printable .ork's margin at launch (1.02 cal) falls below 1 cal at α 0.1°: "fly only below 0.0 m/s"."""
+    """The 3D-printable .ork's margin at launch (1.02 cal) falls below 1 cal at α 0.1°: "fly only below 0.0 m/s".
+    (A warning: its CP passes the CG from 7.3 m/s at the rail's top, 10.2 m/s at 10 m, above the 20 mph limit.)"""
     path = ROOT / "tests" / "data" / "ork" / "3d-printable-nose-cone-and-fins.ork"   # (a copy of ../shared's)
     envelope = checks_of(run_cli, path)["envelope"]
-    assert envelope["status"] == "fail" and "0.0 m/s" not in envelope["message"], envelope
-    assert envelope["message"].endswith("in the lightest crosswind its margin falls below 1 cal."), envelope
+    assert envelope["status"] == "warn" and "0.0 m/s" not in envelope["message"] and "0.1 m/s" not in \
+        envelope["message"], envelope
+    assert envelope["message"].startswith("In the lightest crosswind the margin falls below 1 cal"), envelope
 
 
 def test_a_cm_design_declared_mm_names_both_readings_that_fit(run_cli, tmp_path):

@@ -298,7 +298,8 @@ def test_a_go_banner_says_what_analyze_says_beside_its_go(example, run_cli):
     code, out, _ = run_cli("analyze", EXAMPLES / example)
     said = next(line for line in out.splitlines() if line.strip().startswith("ready: GO — ")).split(" — ", 1)[1]
     assert "warning" in said
-    [fig, *_] = page_one(run(windtunnel.load(EXAMPLES / example)))
+    # (flown as analyze flies it, staged: the two-stage example's first warning is its staged flight's delay)
+    [fig, *_] = page_one(run(windtunnel.load(EXAMPLES / example), design=EXAMPLES / example, staged_inputs=({}, ())))
     assert " ".join(said.split()) in " ".join(all_text(fig).split())
 
 

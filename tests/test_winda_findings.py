@@ -144,7 +144,8 @@ def test_a_low_margin_is_said_beside_a_well_behaved_damping_ratio(run_cli, tmp_p
 
 
 def test_the_envelope_names_the_height_of_its_crosswind(run_cli):
-    """The crosswind limit is the wind met at rail exit, not the day's wind at 10 m it sits beside."""
+    """The crosswind limit is the wind met at rail exit, not the day's wind at 10 m it sits beside: said at both,
+    the 10 m figure (compared with the limit) first."""
     code, out, err = run_cli("analyze", EXAMPLES / "supersonic.toml")
     row = next(line for line in out.splitlines() if line.strip().startswith("envelope "))
-    assert "warn" in row and "m/s at the rail's top (" in row and "): above it the margin falls below" in row, row
+    assert "warn" in row and " m/s at 10 m (" in row and "m/s at the rail's top): above it the margin falls" in row, row

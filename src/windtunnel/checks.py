@@ -194,9 +194,9 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     # A model missing a part or a mass (an airframe of no mass flies as its motor alone) would fly another rocket:
     # no flight of it says anything (Rocket.flies_whole).
     rail = rail_exit_into(extras, rocket, rail_length, launch_cg, vehicle, rail_text) if rocket.flies_whole else None
-    env = analysis.envelope
+    env, aloft = analysis.envelope, envelope_aloft(rocket, day, rail_length)
     if env is not None:   # (one copy of it: with the rail exit, at its Mach, or with the wind limit alone)
-        env = with_rail_exit(env, rail.cg, rail.speed, wind_limit, at_mach(env.model, rocket, rail.mach)) \
+        env = with_rail_exit(env, rail.cg, rail.speed, wind_limit, at_mach(env.model, rocket, rail.mach), aloft) \
             if rail is not None else replace(env, wind_limit=wind_limit)
     a = changed(analysis, extras=extras, envelope=env)
     # The flight assumes nose-first flight, which a rocket unstable at rail exit does not fly.
@@ -213,7 +213,7 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     flight = None if unflyable else flight
     # Whether it can be built as described first (a motor that does not fit is the plainest no-go).
     checks = [_of_finding(f) for f in review(design_of(rocket))]   # (a dispersion sample's: its design's build)
-    checks += [*_stability(a, rail, _aloft_of(rocket, day, rail_length)), *_measured_cg(a), *_fins_at_speed(a),
+    checks += [*_stability(a, rail), *_measured_cg(a), *_fins_at_speed(a),
                *_motor(a, rail, rail_length),
                *_safety_code(a), *_launch_site(a, flight),
                *_recovery(a, flight, staged.last if staged is not None else a.rocket)]
@@ -266,9 +266,9 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     return changed(a, checks=tuple(checks), ready=ready)
 
 
-def _aloft_of(rocket, day, rail_length: float) -> tuple:
-    """``_envelope_check``'s ``aloft`` of an assessment: the day's wind (else one given at 10 m, flight/wind.py's
-    default) and the rail's top on its launcher (gust.rail_top)."""
+def envelope_aloft(rocket, day, rail_length: float) -> tuple:
+    """``envelope.with_rail_exit``'s ``aloft`` of an assessment: the day's wind (else one given at 10 m,
+    flight/wind.py's default) and the rail's top on its launcher (gust.rail_top)."""
     from .flight.wind import CALM
     from .gust import rail_top
     given = day is not None and not day.wind.calm
@@ -519,9 +519,8 @@ def _cal(x: float) -> str:
     return "—" if not math.isfinite(x) else f"{x:.2f} cal"
 
 
-def _stability(a, rail, aloft=None) -> list[Check]:
-    """Margins of each state, overstability, the envelope against the wind limit (``aloft``: ``_envelope_check``'s),
-    the memo's rule."""
+def _stability(a, rail) -> list[Check]:
+    """Margins of each state, overstability, the envelope against the wind limit, the memo's rule."""
     if a.rocket.incomplete:
         return []
     t = a.thresholds
@@ -541,7 +540,7 @@ def _stability(a, rail, aloft=None) -> list[Check]:
     finite = [(m, where) for _, where, m in states if math.isfinite(m)]
     if finite and max(finite)[0] > t.overstable:
         out.append(_overstable(*max(finite), t))
-    out.append(_envelope_check(a.envelope, rail, aloft))
+    out.append(_envelope_check(a.envelope, rail))
     memo = min((a.lateral.centroid - p.cg) / a.rocket.reference_diameter
                for p in ((a.launch,) if unknown else (a.launch, a.burnout)))
     out.append(_memo_rule(memo))
@@ -903,9 +902,11 @@ def staged_wind_check(a, staged, rail) -> Check:
     return _in_wind_check(a, min(boost[1], coast[1]), text)
 
 
-def _envelope_check(env, rail, aloft=None) -> Check:
-    """The envelope's crosswind at rail exit against the wind limit; ``aloft``: (the day's Wind, or a wind given at
-    10 m without one; the rail's top, m): its crosswinds said too at the height the day's wind is given at."""
+def _envelope_check(env, rail) -> Check:
+    """The envelope's crosswind at rail exit against the wind limit, both at the height the limit is given at (10
+    m, or the day's wind's: the envelope's ``wind_height``): the crosswind at the rail's top brought there on the
+    day's profile (a 7.0 m/s crosswind at a 1.2 m rail's top, 9.9 m/s at 10 m, was no-go against a 20 mph limit
+    whose wind is 6.3 m/s there), both heights said."""
     if env is None:
         return Check("envelope", "info", "—", "", None, None, "",
                      "No envelope: the rocket has no CP against angle of attack.")
@@ -917,7 +918,7 @@ def _envelope_check(env, rail, aloft=None) -> Check:
                      f"Below the {env.required:g} cal required already at α = 0." if lim == 0 else
                      f"The margin stays ≥ {env.required:g} cal up to α = {angle}" if lim is not None else
                      f"The margin stays ≥ {env.required:g} cal up to 90°; no rail exit to turn it into a crosswind.")
-    w, w0 = env.max_crosswind, env.crosswind(unst)
+    w, w0 = env.at_wind_height(env.max_crosswind), env.at_wind_height(env.crosswind(unst))
 
     def shown() -> tuple[str, str]:   # (the crosswind, the limit's words)
         # (the crosswind and the wind limit to the digits that keep them apart: 8.86 against 8.94 is no "8.9 ≥ 8.9")
@@ -925,7 +926,7 @@ def _envelope_check(env, rail, aloft=None) -> Check:
         return ws, f"≥ {winds} m/s wind"
     if not (unst == 0 or lim == 0 or (w0 is not None and w0 < wind)):   # a warning or a pass: its words when read
         return Check.said("envelope", "warn" if w < wind else "pass", w, wind, "m/s",
-                          lambda: _envelope_words(env, angle, w, wind, *shown(), aloft))
+                          lambda: _envelope_words(env, angle, w, wind, *shown()))
     ws, limit = shown()
     if unst == 0:
         return Check("envelope", "fail", "0 m/s", limit, 0.0, wind, "m/s",
@@ -933,64 +934,80 @@ def _envelope_check(env, rail, aloft=None) -> Check:
     if lim == 0:   # as below: a fail where a crosswind within the limit makes it unstable, else a warning
         unstable = w0 < wind   # (inf: the CP stays behind the CG to 90°)
         passes = ("the CP stays behind the CG to 90°" if not math.isfinite(w0) else
-                  f"from a {w0:.1f} m/s crosswind at rail exit" + ("" if unstable else
-                                                                    f", above the {wind:.1f} m/s wind limit,")
+                  f"from a crosswind of {_at_heights(env, w0)}" + ("" if unstable else
+                                                                  f", above the {_limit_said(env)},")
                   + " the CP passes ahead of the CG")
         return Check("envelope", "fail" if unstable else "warn", "0 m/s", limit, 0.0, wind, "m/s",
                      f"Below the {env.required:g} cal required already at α = 0; {passes}.")
     if w0 is not None and w0 < wind:
         return Check("envelope", "fail", f"{ws} m/s", limit, w, wind, "m/s",
-                     f"A crosswind of {w0:.1f} m/s at rail exit{_aloft(aloft, w0)} puts it at α = "
-                     f"{math.degrees(unst):.0f}°, where the CP passes ahead of the CG (wind limit {wind:.1f} m/s); "
-                     + (
-                         f"fly only below {ws} m/s." if w >= 0.05 else
+                     f"A crosswind of {_at_heights(env, w0)} puts it at α = {math.degrees(unst):.0f}°, where the "
+                     f"CP passes ahead of the CG ({_limit_said(env)}); " + (
+                         f"fly only below {ws} m/s{_height(env)}." if env.max_crosswind >= 0.05 else
                          f"in the lightest crosswind its margin falls below {env.required:g} cal."))
 
 
-def _envelope_words(env, angle: str, w: float, wind: float, ws: str, limit: str, aloft=None) -> tuple[str, str, str]:
+def _envelope_words(env, angle: str, w: float, wind: float, ws: str, limit: str) -> tuple[str, str, str]:
     """(value, limit, message) of an envelope check that warns (a crosswind ``w`` below the ``wind`` limit keeps the
-    required margin) or passes: ``ws`` and ``limit`` the crosswind's words and the limit's, ``angle`` its α limit's;
-    ``aloft``: ``_envelope_check``'s."""
+    required margin) or passes, both at the envelope's ``wind_height``: ``ws`` and ``limit`` the crosswind's words
+    and the limit's, ``angle`` its α limit's."""
     if w < wind:
-        # (the crosswind met at rail exit: the wind at the rail's top, not at the 10 m the day's wind is given at)
-        return f"{ws} m/s", limit, ((f"Fly only in winds below {ws} m/s at the rail's top{_aloft(aloft, w)}: above it"
-                                     if w >= 0.05 else "In the lightest crosswind")
-                                    + f" the margin falls below {env.required:g} cal "
+        # (either height's figure read as 0.0: no wind to fly in)
+        return f"{ws} m/s", limit, ((f"Fly only in winds below {ws} m/s{_height(env)}{_at_top(env, w)}: above it"
+                                     if env.max_crosswind >= 0.05 else "In the lightest crosswind")
+                                    + f" the margin falls below {env.required:g} cal at rail exit "
                                     f"(α {angle}, {env.governing or 'rail exit'} CG).")
-    text = "any crosswind" if not math.isfinite(w) else f"crosswinds up to {ws} m/s{_aloft(aloft, w)}"
+    text = "any crosswind" if not math.isfinite(w) else f"winds up to {ws} m/s{_height(env)}{_at_top(env, w)}"
     # ("α up to none up to 90°", it read)
     reach = "at every α to 90°" if env.alpha_limit is None else f"α up to {angle}"
     return ("any" if not math.isfinite(w) else f"{ws} m/s", limit,
-            f"The margin stays ≥ {env.required:g} cal in {text} at rail exit ({reach}).")
+            f"The margin stays ≥ {env.required:g} cal in {text} at rail exit ({reach}"
+            + (f"; {_limit_said(env)})." if math.isfinite(w) else ")."))
 
 
-def _aloft(aloft, w: float) -> str:
-    """" (3.5 m/s at 10 m)": a crosswind ``w`` at the rail's top as the day's wind profile has it where that wind is
-    given (gust.at_reference; ``aloft``: (the day's Wind, the rail's top m): without a day's wind, at 10 m on the
-    power profile, as a wind is given); "" for a uniform profile (the same at every height) or the same
-    height."""
-    if aloft is None or not math.isfinite(w):
-        return ""
-    from .flight.wind import MIN_HEIGHT
-    from .gust import at_reference
-    wind, top = aloft
-    if wind.profile == "uniform" or abs(max(top, MIN_HEIGHT) - wind.reference_height) < 0.05:
-        return ""
-    return f" ({at_reference(wind, top, w):.1f} m/s at {wind.reference_height:g} m)"
+def _profiled(env) -> bool:
+    """Whether the wind at the rail's top differs from the wind at the envelope's ``wind_height`` (not a uniform
+    profile, nor a rail's top at that height)."""
+    return abs(env.rail_top_ratio - 1.0) >= 1e-3
+
+
+def _height(env) -> str:
+    """" at 10 m": the height the envelope's winds are given at, where the wind profile has one."""
+    return f" at {env.wind_height:g} m" if _profiled(env) else ""
+
+
+def _at_top(env, w: float) -> str:
+    """" (6.2 m/s at the rail's top)": a wind ``w`` at the envelope's ``wind_height`` as the crosswind at rail exit
+    that it is there (flight/wind.py's profile), "" where the two are the same."""
+    return f" ({w * env.rail_top_ratio:.1f} m/s at the rail's top)" if _profiled(env) and math.isfinite(w) else ""
+
+
+def _at_heights(env, w: float) -> str:
+    """"9.9 m/s at 10 m (7.0 m/s at the rail's top, at rail exit)": a wind ``w`` at ``wind_height`` said at both."""
+    if not _profiled(env):
+        return f"{w:.1f} m/s at rail exit"
+    return f"{w:.1f} m/s at {env.wind_height:g} m ({w * env.rail_top_ratio:.1f} m/s at the rail's top, at rail exit)"
+
+
+def _limit_said(env) -> str:
+    """"the wind limit 8.9 m/s at 10 m, 6.2 m/s at the rail's top" (NFPA 1122 and the NAR code's 20 mph)."""
+    return f"wind limit {env.wind_limit:.1f} m/s{_height(env)}" + (
+        f", {env.limit_at_rail_top:.1f} m/s at the rail's top" if _profiled(env) else "")
 
 
 def _envelope_beside_flight(checks: list[Check], env, wind: dict) -> list[Check]:
     """The envelope's "fly only below W" beside a flight in a stronger wind that holds its margin: the two read as a
-    contradiction unless said why. The envelope is a static estimate, the whole wind across the rocket at rail
-    exit at once (α = atan(W/V)); the flight meets the wind as its profile has it near the pad, and turns into it."""
+    contradiction unless said why. The envelope is a static estimate, the whole wind at the rail's top across the
+    rocket at rail exit at once (α = atan(W/V)); the flight turns into it as it leaves. (Both winds at the height
+    the wind is given at: the crosswind at the rail's top against a wind at 10 m said it of a 6 m/s flight under a
+    7.0 m/s limit.)"""
     flown = next(c for c in checks if c.name == "margin_in_wind")
     shown = next((c for c in checks if c.name == "envelope"), None)
     if shown is None or shown.status not in ("warn", "fail") or flown.status != "pass" or \
-            not wind["speed"] > env.max_crosswind:
+            not wind["speed"] > env.at_wind_height(env.max_crosswind):
         return checks
-    near_pad = "" if wind["profile"] == "uniform" else "meets a weaker wind near the pad, "
     why = (f" That is a static estimate, the whole wind across the rocket at rail exit; the flight in "
-           f"{wind['speed']:.3g} m/s {near_pad}turns into it and keeps {flown.value}.")
+           f"{wind['speed']:.3g} m/s turns into it and keeps {flown.value}.")
     return [replace(c, message=c.message + why) if c is shown else c for c in checks]
 
 

@@ -54,7 +54,11 @@ class Envelope:
     required: float                  # calibers
     cgs: tuple[tuple[str, float], ...]   # (state, its CG, m from the nose tip), in order: ``states``'
     rail_speed: float | None = None  # m/s at rail exit (None: no motor, or it never leaves the rail)
-    wind_limit: float = WIND_LIMIT
+    wind_limit: float = WIND_LIMIT   # m/s at ``wind_height``, where a wind is given (the safety code's 20 mph)
+    # the wind profile's mean at the rail's top per m/s at ``wind_height`` (flight/wind.py): the crosswind met at
+    # rail exit is the wind at the rail's top, the limit a wind given at 10 m (1: a uniform profile, or none given)
+    rail_top_ratio: float = 1.0
+    wind_height: float = 10.0        # m (flight/wind.py's REFERENCE_HEIGHT, the anemometer's)
     # the AlphaModel its states are on (at the rail exit's Mach once it has one: with_rail_exit), to add states later
     model: object = field(default=None, compare=False, repr=False)
     # with_rail_exit's on another model: the one the states a crosswind does not meet at rail exit (burnout) stay
@@ -62,11 +66,13 @@ class Envelope:
     static_model: object = field(default=None, compare=False, repr=False)
 
     def __init__(self, alpha: np.ndarray, required: float, cgs: tuple, rail_speed: float | None = None,
-                 wind_limit: float = WIND_LIMIT, model: object = None, static_model: object = None):
+                 wind_limit: float = WIND_LIMIT, model: object = None, static_model: object = None,
+                 rail_top_ratio: float = 1.0, wind_height: float = 10.0):
         # the fields set at once (a frozen dataclass's own __init__ sets them one by one: a sweep's every variant
         # makes two)
         self.__dict__.update(alpha=alpha, required=required, cgs=cgs, rail_speed=rail_speed, wind_limit=wind_limit,
-                             model=model, static_model=static_model)
+                             model=model, static_model=static_model, rail_top_ratio=rail_top_ratio,
+                             wind_height=wind_height)
 
     # (worked out when first asked: checks.assess replaces analyze's with one at the rail exit's Mach, never asked)
     @cached_property
@@ -128,11 +134,24 @@ class Envelope:
     def max_crosswind(self) -> float | None:
         return self.crosswind(self.alpha_limit)
 
+    def at_wind_height(self, crosswind: float | None) -> float | None:
+        """A ``crosswind`` at the rail's top as the wind given at ``wind_height`` that has it there: what the wind
+        limit (given there) is compared with (a 7.0 m/s crosswind at a 1.2 m rail's top is 9.9 m/s at 10 m)."""
+        if crosswind is None or not math.isfinite(crosswind):
+            return crosswind
+        return crosswind / self.rail_top_ratio if self.rail_top_ratio > 0 else math.inf
+
+    @property
+    def limit_at_rail_top(self) -> float:
+        """The wind limit's mean at the rail's top, on the day's profile: the crosswind at rail exit it allows."""
+        return self.wind_limit * self.rail_top_ratio
+
     def to_dict(self) -> dict:
         return {"mach": getattr(self.model, "mach", None),
                 "alpha_limit_deg": _deg(self.alpha_limit), "alpha_unstable_deg": _deg(self.alpha_unstable),
                 "max_crosswind": self.max_crosswind, "unstable_crosswind": self.crosswind(self.alpha_unstable),
                 "required_margin_cal": self.required, "rail_speed": self.rail_speed, "wind_limit": self.wind_limit,
+                "wind_height": self.wind_height, "wind_limit_at_rail_top": self.limit_at_rail_top,
                 "governing": _key(self.governing), "states": {_key(s.state): s.to_dict() for s in self.states}}
 
 
@@ -153,21 +172,32 @@ def envelope(model, cgs: dict[str, float], required: float = 1.0, rail_speed: fl
 
 
 def with_rail_exit(env: Envelope, cg: float, speed: float | None, wind_limit: float | None = None,
-                   model=None) -> Envelope:
+                   model=None, aloft: tuple | None = None) -> Envelope:
     """``env`` with the rail-exit state (its CG) added after the launch and the crosswind taken at its speed
     (against ``wind_limit``, None: ``env``'s). ``model``: the CP against α at the rail exit's Mach
     (``aero.alpha.at_mach``), the launch state's then too: each of their angles is turned into a crosswind met at
     rail exit, at that Mach, not the analysis's (at --mach 0.9 freeform, leaving the rail at Mach 0.05, read
     unstable only from a 10.5 m/s crosswind, 9.0 at its own). None: ``env``'s own. The other states (burnout)
     stand on ``env``'s model (the CP against α does not depend on the CG). Its states are worked out when asked, as
-    ``env``'s are (checks.assess never asks those of analyze's ``env`` it replaces)."""
+    ``env``'s are (checks.assess never asks those of analyze's ``env`` it replaces). ``aloft``: (the day's Wind, or
+    one given at 10 m without one; the rail's top, m): the limit, given at its height, is compared at the rail's
+    top on its profile (None: ``env``'s)."""
     others = [pair for pair in env.cgs if pair[0] != "rail exit"]
     cgs = (*(p for p in others if p[0] == "launch"), ("rail exit", cg), *(p for p in others if p[0] != "launch"))
     new = env.model if model is None else model
     # (made afresh, as ``replace`` makes it, without its overhead: no cached property of the old one comes along)
+    ratio, height = (env.rail_top_ratio, env.wind_height) if aloft is None else profile_ratio(*aloft)
     return type(env)(alpha=env.alpha, required=env.required, cgs=cgs, rail_speed=speed,
                      wind_limit=env.wind_limit if wind_limit is None else wind_limit, model=new,
-                     static_model=None if new is env.model else env.static_model or env.model)
+                     static_model=None if new is env.model else env.static_model or env.model,
+                     rail_top_ratio=ratio, wind_height=height)
+
+
+def profile_ratio(wind, top: float) -> tuple[float, float]:
+    """(the mean at ``top`` m per m/s at the wind's reference height, that height) on ``wind``'s profile."""
+    from .flight.wind import Wind
+    unit = Wind(speed=1.0, profile=wind.profile, reference_height=wind.reference_height)
+    return unit.mean_speed(top), wind.reference_height
 
 
 def state_key(name: str, cg: float, required: float) -> tuple:

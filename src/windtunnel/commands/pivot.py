@@ -69,8 +69,9 @@ def stability_envelope(exp, rocket, min_margin: float, rail_text, wind_limit_tex
     launch = Launch(rail_length=design_rail(path, rail_text, rocket.length_unit, rocket.length),
                     atmosphere=design_site(path, None, None))
     state = rail_exit(rocket, launch, launch_cg=launch_cg)   # from the design's rail, in its site's air
-    return with_rail_exit(env, state.cg, state.speed, model=at_mach(exp.model, rocket, state.mach)) \
-        if state is not None else env
+    from ..checks import envelope_aloft   # (the limit, a wind at 10 m, weighed at the rail's top: as analyze's)
+    return with_rail_exit(env, state.cg, state.speed, model=at_mach(exp.model, rocket, state.mach),
+                          aloft=envelope_aloft(rocket, None, launch.rail_length)) if state is not None else env
 
 
 def table(exp, env=None) -> str:

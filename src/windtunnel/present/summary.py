@@ -79,7 +79,9 @@ def envelope_line(env, launch: str = "at launch") -> str:
         mach = getattr(env.model, "mach", None)   # (the CP against α at the rail exit's Mach: checks.assess)
         text += (f"; max crosswind at rail exit {'any' if not math.isfinite(w) else f'{w:.1f} m/s'} "
                  f"(leaving the rail at {env.rail_speed:.1f} m/s" + ("" if mach is None else f", Mach {mach:.2f}")
-                 + f"; wind limit {env.wind_limit:.1f} m/s)")
+                 + f"; wind limit {env.wind_limit:.1f} m/s" + (   # (given at its height; the crosswind at the top)
+                     "" if abs(env.rail_top_ratio - 1.0) < 1e-3 else
+                     f" at {env.wind_height:g} m, {env.limit_at_rail_top:.1f} m/s at the rail's top") + ")")
     return text
 
 
