@@ -7,6 +7,7 @@ import json
 import pytest
 
 from conftest import EXAMPLES
+from test_deploy_delay import ALPHA_III_APOGEE
 
 LEANING = '\n[launch]\nrail_angle = 30\nwind = "8.9 m/s"\n'
 
@@ -56,3 +57,45 @@ def test_the_crosswind_at_the_rails_top_is_weighed_against_the_wind_limit_at_its
     assert "wind limit 8.9 m/s at 10 m, 6.3 m/s at the rail's top)." in check["message"], check
     code, out, _ = run_cli("analyze", design)   # the summary's envelope line says the limit at both heights
     assert "(leaving the rail at 18.5 m/s, Mach 0.05; wind limit 8.9 m/s at 10 m, 6.3 m/s at the rail's top)" in out
+
+
+INCH = ALPHA_III_APOGEE + "[launch]\nrail_length = 36\n"   # the Estes Alpha III in inches and ounces
+
+
+def test_a_bare_wind_in_an_inch_design_is_asked_for_its_unit(run_cli, tmp_path):
+    """`wind = 8` in an inch/ounce design flew 8 m/s (18 mph) without a word ("wind 8 m/s from 270°"); its flyer
+    most likely meant 8 mph. A bare wind other than 0 there is refused naming both readings, as a bare site
+    altitude is, in the file and on the command line (--wind, --wind-limit), in fly and analyze alike."""
+    windy = tmp_path / "inch.toml"
+    windy.write_text(INCH + "wind = 8\n")
+    for command in ("fly", "analyze"):
+        code, out, err = run_cli(command, windy)
+        assert code == 2 and err.strip().endswith(
+            'launch.wind: a bare 8 reads as 8 m/s (17.9 mph), but the design measures in inches, where a wind is '
+            'most likely in mph: give its unit ("8 mph" or "8 m/s")'), (command, err)
+    calm = tmp_path / "calm.toml"
+    calm.write_text(INCH)
+    for args in (("--wind", "8"), ("--wind-limit", "5")):
+        code, out, err = run_cli("analyze", calm, *args)
+        assert code == 2 and f"{args[0]}: a bare {args[1]} reads as {args[1]} m/s" in err, err
+    code, out, err = run_cli("fly", calm, "--wind", "8")
+    assert code == 2 and "--wind: a bare 8 reads as 8 m/s" in err, err
+    for args in (("--wind", "8 mph"), ("--wind", "0")):   # a unit, or a calm day (0 in any unit), flies
+        code, out, err = run_cli("fly", calm, *args)
+        assert code == 0, err
+    code, out, err = run_cli("fly", calm, "--wind", "8 mph")
+    assert "  wind 3.58 m/s from 270° at 10 m" in out, out
+    code, out, err = run_cli("analyze", EXAMPLES / "alpha.toml", "--wind", "8")   # a mm design: m/s, as before
+    assert code == 0, err
+
+
+def test_a_swept_bare_wind_is_refused_before_the_rows_where_a_row_would_refuse_it(run_cli, tmp_path):
+    """`sweep --vary 'launch.wind=0:10:6'` noted "bare, read in m/s", then refused its 10 row in the error column
+    ("10 has no unit"), exit 0. The --vary is now refused once, as the design reader would refuse its bare 10."""
+    code, out, err = run_cli("sweep", EXAMPLES / "alpha.toml", "--vary", "launch.wind=0:10:6")
+    assert code == 2 and out == "" and "--vary launch.wind=0:10:6: 10 has no unit" in err and \
+        '"0 mph:10 mph:6"' in err, (out, err)
+    calm = tmp_path / "calm.toml"
+    calm.write_text(INCH)
+    code, out, err = run_cli("sweep", calm, "--vary", "launch.wind=0,4")
+    assert code == 2 and "a bare 4 reads as 4 m/s" in err and '"0 mph,4 mph"' in err, err

@@ -204,20 +204,35 @@ def check_density(value: float, file: str = "", field: str = "", written: str = 
     return RANGES["bulk_density"].check(value, file, field)
 
 
-SAFETY_CODE_WIND = 20 * 0.44704     # m/s: 20 mph, 8.94 m/s, the launch limit of NFPA 1122 and the NAR safety code
+MPH = 0.44704                       # m/s: 1 mph, exactly (1609.344 m / 3600 s)
+SAFETY_CODE_WIND = 20 * MPH         # m/s: 20 mph, 8.94 m/s, the launch limit of NFPA 1122 and the NAR safety code
 
 
-def check_bare_wind(raw, speed: float, file: str = "", field: str = "") -> float:
-    """A wind ``speed`` (m/s) read from ``raw`` as typed: a number without its unit is read in m/s, and above the
-    safety code's 20 mph it is more likely mph or km/h whose unit was left out (``--wind 20``): refused,
-    asking for the unit, rather than flown at 20 m/s."""
+def check_bare_wind(raw, speed: float, file: str = "", field: str = "", length_unit: str | None = None) -> float:
+    """A wind ``speed`` (m/s) read from ``raw`` as typed: refused where a number without its unit is
+    ``bare_wind_refused``, rather than flown in m/s."""
     from . import units
     bare = not isinstance(raw, str) or not units.split(raw, "")[1]
-    if bare and speed > SAFETY_CODE_WIND:
-        n = f"{speed:g}"
-        raise InputError(file, field, f"{n} has no unit: {n} m/s would be above the safety code's 20 mph "
-                         f"(8.9 m/s) launch limit; give its unit (\"{n} mph\", \"{n} km/h\", \"{n} m/s\")")
+    refused = bare_wind_refused(speed, length_unit) if bare else None
+    if refused:
+        raise InputError(file, field, refused)
     return speed
+
+
+def bare_wind_refused(speed: float, length_unit: str | None = None) -> str | None:
+    """Why a bare wind ``speed`` (read in m/s) is asked for its unit, else None. Above the safety code's 20 mph it
+    is more likely mph or km/h whose unit was left out (``--wind 20``), rather than 20 m/s. In a design measured in
+    inches or feet (``length_unit``) a bare wind other than 0 is asked whatever its size, as a bare site altitude is
+    there: its flyer most likely means mph (``wind = 8`` flew 8 m/s, 18 mph, without a word)."""
+    n = f"{speed:g}"
+    if speed != 0 and length_unit in IMPERIAL:
+        measured = "inches" if length_unit == "in" else "feet"
+        return (f"a bare {n} reads as {n} m/s ({speed / MPH:.3g} mph), but the design measures in {measured}, "
+                f"where a wind is most likely in mph: give its unit (\"{n} mph\" or \"{n} m/s\")")
+    if speed > SAFETY_CODE_WIND:
+        return (f"{n} has no unit: {n} m/s would be above the safety code's 20 mph (8.9 m/s) launch limit; give "
+                f"its unit (\"{n} mph\", \"{n} km/h\", \"{n} m/s\")")
+    return None
 
 
 # The readings a bare or mistyped length could have been meant in, for "did you mean" hints; a height above the

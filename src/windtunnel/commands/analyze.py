@@ -143,11 +143,11 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_lim
         rocket = measured(rocket, cg, str(design or ""))
     rail = design_rail(design, rail_text, rocket.length_unit, rocket.length)
     # The day, as fly takes it: --wind over the design's [launch] wind, its launcher's tilt, the site's air
-    day = launch_from(design, dict(rail_length=rail, wind=wind_speed(flight_wind_text),
+    day = launch_from(design, dict(rail_length=rail, wind=wind_speed(flight_wind_text, rocket.length_unit),
                                    **site_given(site_text, temperature, rocket.length_unit, rocket.source)))
     bare_turbulence_said(None, None, design)   # (its gusts the wind check's: a bare 0.3 read as 30 %, said as fly)
     air = day.atmosphere
-    wind = wind_limit(wind_limit_text)
+    wind = wind_limit(wind_limit_text, rocket.length_unit)
     options = {"alpha": alpha} if alpha is not None else {}
     try:
         result = analyze(rocket, mach=mach, cg=cg, thresholds=thresholds(min_margin, max_margin), **options)
@@ -196,10 +196,11 @@ def staged_flight(design, staged_inputs, launch):
     return fly_staged_design(design, inputs, motor_specs, launch, drag_mod.build, None, None, "rigid")[2]
 
 
-def wind_limit(text: str | None) -> float:
-    """--wind-limit in m/s (default 20 mph); a bare number is in m/s."""
+def wind_limit(text: str | None, length_unit: str | None = None) -> float:
+    """--wind-limit in m/s (default 20 mph); a bare number is in m/s (asked for its unit in a design of inches or
+    feet, ``length_unit``: limits.check_bare_wind)."""
     from ..envelope import WIND_LIMIT
-    return WIND_LIMIT if text is None else parse_speed(text, "--wind-limit", "wind_limit")
+    return WIND_LIMIT if text is None else parse_speed(text, "--wind-limit", "wind_limit", length_unit)
 
 
 def _mach_sweep(rocket, design):

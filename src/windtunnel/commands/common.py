@@ -123,17 +123,18 @@ def balance_point(value: str | None, option: str, rocket, fore: float = 0.1):
     return parse_length(value, option, rocket.length_unit, inside, prefer=0.6 * rocket.length)
 
 
-def parse_speed(text: str, option: str, range_name: str) -> float:
+def parse_speed(text: str, option: str, range_name: str, length_unit: str | None = None) -> float:
     """A CLI speed such as "5 m/s" or "20 mph" in m/s (a bare number is in m/s), inside its limits range; a
     wind to launch in (``wind_speed``) or the day's wind limit given bare above the safety code's limit is asked for
-    its unit (``--wind-limit 20``: 20 mph, or 20 m/s?)."""
+    its unit (``--wind-limit 20``: 20 mph, or 20 m/s?), as one is in a design of inches or feet (``length_unit``,
+    the design's: limits.check_bare_wind)."""
     from .. import limits
     try:
         speed = units.parse(text, "speed", "m/s")
     except units.UnitError as exc:
         raise InputError("", option, str(exc)) from None
     if range_name in ("wind_speed", "wind_limit"):
-        limits.check_bare_wind(text, speed, "", option)
+        limits.check_bare_wind(text, speed, "", option, length_unit)
     return limits.check(range_name, speed, "", option)
 
 

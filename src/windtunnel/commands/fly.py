@@ -64,9 +64,10 @@ def _unit_said(source: str) -> str:
             "the mesh's length unit" if suffix in MESH_SUFFIXES else "the design's length unit")
 
 
-def wind_speed(text: str | None) -> float | None:
-    """--wind in m/s (None: not given)."""
-    return None if text is None else parse_speed(text, "--wind", "wind_speed")
+def wind_speed(text: str | None, length_unit: str | None = None) -> float | None:
+    """--wind in m/s (None: not given); ``length_unit`` the design's (a bare wind in an inch design is asked for its
+    unit, as its [launch] wind is)."""
+    return None if text is None else parse_speed(text, "--wind", "wind_speed", length_unit)
 
 
 def _bearing(text: str | None) -> float | None:
@@ -330,7 +331,8 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
     def launch_for(path: Path, rocket):   # a bare --rail or --wind-height is in the design's length unit
         rail = rail_length(rail_text, rocket.length_unit, rocket.length) if rail_text is not None else None
         given = dict(rail_length=rail,
-                     rail_angle=angle, wind=wind_speed(wind_text), wind_from=_bearing(wind_from_text),
+                     rail_angle=angle, wind=wind_speed(wind_text, rocket.length_unit),
+                     wind_from=_bearing(wind_from_text),
                      wind_profile=wind_profile, wind_height=wind_height(wind_height_text, rocket.length_unit),
                      turbulence=_turbulence(turbulence_text),
                      seed=seed, **site_given(site_text, temperature, rocket.length_unit, rocket.source))

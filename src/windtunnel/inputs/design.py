@@ -1340,7 +1340,7 @@ def launch_table(data: dict, file: str, wind_elsewhere: bool = False) -> dict:
             speed = units.parse(t.data["wind"], "speed", "m/s")
         except units.UnitError as exc:
             raise t.error("wind", str(exc)) from None
-        limits.check_bare_wind(t.data["wind"], speed, file, t.name("wind"))
+        limits.check_bare_wind(t.data["wind"], speed, file, t.name("wind"), t.length_unit)
         out["wind"] = limits.check("wind_speed", speed, file, t.name("wind"))
     if t.has("wind_profile"):
         out["wind_profile"] = t.text("wind_profile", choices=WIND_PROFILES)

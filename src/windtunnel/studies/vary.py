@@ -94,9 +94,11 @@ def parse(spec: str, data: dict, file: str) -> Vary:
         other = f", or as {'an' if also == 'angle' else 'a'} {also} in {', '.join(units.KINDS[also])}" if also else ""
         raise _error(spec, f"{steps[-1][0]} is {'an' if kind == 'angle' else 'a'} {kind}, and {unit} is not a unit "
                            f"of one (give it in {', '.join(units.KINDS[kind])}{other})")
-    if numbers is not None and kind in ("length", "mass") and not any(_NUMBER.match(str(v)).group(2) or ""
-                                                                      for v in values):   # (all bare: a mix is refused)
+    all_bare = numbers is not None and not any(_NUMBER.match(str(v)).group(2) or "" for v in values)
+    if all_bare and kind in ("length", "mass"):   # (all bare: a mix is refused)
         _refuse_a_bare_slip(spec, numbers, bare, kind, _value_at(data, steps))
+    if all_bare and kind == "speed":   # a bare wind as the design reader asks it, once, before any row is swept
+        _refuse_a_bare_wind(spec, numbers, bare_unit(data, "rail_length"), ":" in text)
     return Vary(path=path, steps=steps, values=values, numbers=numbers, unit=unit)
 
 
@@ -109,6 +111,18 @@ def _whole(spec: str, text: str, values, numbers, unit: str) -> tuple:
         raise _error(spec, f"takes whole numbers: {said} (a range's count sets its step: \"3:6:4\" is 3, 4, 5, 6; or "
                            "list them: 3,4)")
     return tuple(int(n) for n in numbers)
+
+
+def _refuse_a_bare_wind(spec: str, numbers, length_unit: str, ranged: bool) -> None:
+    """Bare wind speeds the design reader would refuse (limits.bare_wind_refused: above 20 mph, or any but 0 in an
+    inch or foot design) refused for the whole --vary: "0:10:6" was noted "bare, read in m/s", then its 10 row
+    refused "10 has no unit" in its error column, exit 0. ``ranged``: START:STOP:COUNT, else a list."""
+    for n in numbers:
+        refused = limits.bare_wind_refused(n, length_unit)
+        if refused:
+            written = (f'in a range, on both ends: "{numbers[0]:g} mph:{numbers[-1]:g} mph:{len(numbers)}"' if ranged
+                       else "in a list, on each: \"" + ",".join(f"{x:g} mph" for x in numbers) + "\"")
+            raise _error(spec, f"{refused}; {written}")
 
 
 SLIP_FACTOR = 20.0   # bare numbers all this far from the design's own value, where another unit fits: a slip
