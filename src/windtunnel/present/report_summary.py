@@ -260,7 +260,7 @@ STATES_WIDTH = 0.56      # of the text width
 SIGN_OFF_ROW = 7.0       # mm from one row of the sign-off to the next
 SIGN_OFF_HEIGHT = 8.0 + SIGN_OFF_ROW * 3   # mm: its title and three rows (and the lines naming what it signs)
 MAX_REMARKS = 4          # rows for remarks, as many as page 1 has room for
-SIGN_OFF_GAP = 4.0       # mm kept above it on page 1
+SIGN_OFF_GAP = 3.0       # mm kept above it on page 1
 
 
 def banner_words(a: Analysis) -> tuple[str, str]:
