@@ -34,6 +34,9 @@ def load(path: str | Path, **options) -> Rocket:
         if suffix != ".ork" and not (suffix == ".toml" and key in staged):
             raise InputError(str(path), f"--{key.rstrip('s')}", "applies to OpenRocket (.ork) files only"
                              if key == "config" else "applies to OpenRocket (.ork) and design (.toml) files only")
+    if "config" in options and suffix == ".ork":
+        from .ork.motor import config_text
+        options = {**options, "config": config_text(options["config"], str(path))}
     if suffix not in MESH_SUFFIXES and mesh_only:
         key = sorted(mesh_only)[0]
         raise InputError(str(path), OPTION.get(key, f"--{key}"), "applies to mesh input only (.stl, .3mf, .obj, .ply)")

@@ -61,12 +61,22 @@ def read_delay(text: str | None) -> tuple[float | None, bool, str]:
     return (None if plugged or not math.isfinite(value) else value), plugged, unreadable
 
 
-def choose_configuration(m, rocket_el, wanted: str | None = None) -> MotorConfiguration | None:
+def config_text(wanted, file: str) -> str | None:
+    """A configuration asked for as --config gives it, text: windtunnel.load(…, config=2) gives its number."""
+    if isinstance(wanted, int) and not isinstance(wanted, bool):
+        return str(wanted)
+    if wanted is not None and not isinstance(wanted, str):
+        raise InputError(file, "--config", f"a configuration is its number from 1 or its name, not {wanted!r}")
+    return wanted
+
+
+def choose_configuration(m, rocket_el, wanted: str | int | None = None) -> MotorConfiguration | None:
     """The configuration asked for (its number from 1, or its name), else the file's default, else the first;
     its motors are the ones analysed. With none marked default OpenRocket keeps its own empty configuration
     selected (Rocket's constructor selects it, and only a <motorconfiguration default="true"> changes that:
     MotorConfigurationHandler.endHandler), which flies no motor at all; windtunnel flies the first, and says so
     (MotorConfiguration.chosen_by "first")."""
+    wanted = config_text(wanted, m.file)
     configs = configurations(rocket_el)
     if not configs:
         if wanted is not None:
