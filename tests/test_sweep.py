@@ -245,6 +245,56 @@ def test_bad_engine_and_grid_options_exit_2(run_cli, args, words):
     assert len(err.strip().splitlines()) == 1 and words in err
 
 
+@pytest.fixture
+def not_dask():
+    """A server on a free port of 127.0.0.1 that speaks something else: ``answer`` bytes to each connection
+    (an HTTP 400, as a dashboard or proxy), or nothing at all while it holds it (b"", an idle http.server)."""
+    import socket
+    import threading
+
+    servers = []
+
+    def start(answer: bytes) -> str:
+        server = socket.create_server(("127.0.0.1", 0))
+        held = []
+
+        def serve():
+            while True:
+                try:
+                    conn, _ = server.accept()
+                except OSError:   # closed by the test's end
+                    return
+                if answer:
+                    conn.sendall(answer)
+                    conn.close()
+                else:
+                    held.append(conn)
+
+        threading.Thread(target=serve, daemon=True).start()
+        servers.append((server, held))
+        return f"tcp://127.0.0.1:{server.getsockname()[1]}"
+    yield start
+    for server, held in servers:
+        server.close()
+        for conn in held:
+            conn.close()
+
+
+@pytest.mark.parametrize("answer, why", [(b"HTTP/1.1 400 Bad Request\r\nconnection: close\r\n\r\n",
+                                          "its reply is not Dask's protocol"),
+                                         (b"", "no Dask handshake within 2 s")])
+@pytest.mark.parametrize("command", [("sweep", ALPHA, "--vary", "fins[0].span=20:40:3"),
+                                     ("dispersion", ALPHA, "-n", "4", "--wind", "4±2"), ("batch", ALPHA)])
+def test_a_scheduler_that_is_not_dask_is_one_line_within_the_timeout(run_cli, not_dask, answer, why, command):
+    """It was a traceback of a 3 EiB allocation (the HTTP reply read as a message's length), or a wait for good."""
+    address = not_dask(answer)
+    start = time.perf_counter()
+    code, _, err = run_cli(*command, "--scheduler", address, "--timeout", "2")
+    assert code == 2 and err.strip() == (f"windtunnel: error: --scheduler: {address} answers, but not as a Dask "
+                                         f"scheduler ({why})")
+    assert time.perf_counter() - start < 10
+
+
 def test_a_mesh_is_not_swept(run_cli):
     code, _, err = run_cli("sweep", EXAMPLES.parent / "meshes" / "alpha.stl", "--vary", "fins[0].span=1:2:2")
     assert code == 2 and "batch analyses meshes" in err and len(err.strip().splitlines()) == 1

@@ -170,9 +170,10 @@ def _client(address: str, timeout: float):
 
     address = address if "://" in address else f"tcp://{address}"
     try:
+        _handshake(address, timeout)
         client = Client(address, timeout=timeout)
-    except (OSError, TimeoutError, ValueError) as exc:
-        detail = f" ({exc})" if isinstance(exc, ValueError) else ""
+    except (OSError, TimeoutError, ValueError, TypeError) as exc:   # (TypeError: tls:// without Dask's TLS set-up)
+        detail = f" ({exc})" if isinstance(exc, (ValueError, TypeError)) else ""
         raise InputError("", "--scheduler", f"cannot reach a Dask scheduler at {address} within "
                          f"{timeout:g} s{detail}") from None
     try:
@@ -184,6 +185,60 @@ def _client(address: str, timeout: float):
         yield client
     finally:
         client.close()
+
+
+class _NotDask(Exception):
+    pass
+
+
+RETRY = 0.2   # s between attempts to connect while the scheduler may still be starting
+
+
+def _handshake(address: str, timeout: float) -> None:
+    """Dask's handshake with ``address``, all of it within ``timeout`` s: OSError when nothing accepts the
+    connection, InputError when something does but does not answer as Dask. distributed's own connect bounds the
+    connection by its timeout, then waits for the peer's handshake with none (a port that accepts and never
+    replies hangs it for good), and reads the first bytes an HTTP server sends as a message's length (an
+    allocation of exabytes); so the handshake is tried here first, bounded. In a thread of its own: an event
+    loop may be running in this one (a notebook)."""
+    import asyncio
+    from concurrent.futures import ThreadPoolExecutor
+
+    from distributed.comm.addressing import parse_address
+    from distributed.comm.registry import get_backend
+    from distributed.security import Security
+
+    async def exchange():
+        loop = asyncio.get_running_loop()
+        deadline = loop.time() + timeout
+        scheme, location = parse_address(address)
+        connector = get_backend(scheme).get_connector()
+        while True:
+            try:
+                comm = await asyncio.wait_for(connector.connect(location, **Security().get_connection_args("client")),
+                                              deadline - loop.time())
+                break
+            except (OSError, TimeoutError):
+                if loop.time() + RETRY >= deadline:
+                    raise OSError(f"nothing accepted a connection to {address}") from None
+                await asyncio.sleep(RETRY)
+        try:
+            await asyncio.wait_for(comm.write(comm.handshake_info()), deadline - loop.time())
+            reply = await asyncio.wait_for(comm.read(), deadline - loop.time())
+        except TimeoutError:
+            raise _NotDask(f"no Dask handshake within {timeout:g} s") from None
+        except Exception:   # whatever its bytes made of Dask's framing: closed, garbled, absurd lengths
+            raise _NotDask("its reply is not Dask's protocol") from None
+        finally:
+            comm.abort()
+        if not isinstance(reply, dict) or "pickle-protocol" not in reply:   # (Comm.handshake_info's keys)
+            raise _NotDask("an unknown handshake")
+
+    with ThreadPoolExecutor(1) as pool:
+        try:
+            pool.submit(asyncio.run, exchange()).result()
+        except _NotDask as exc:
+            raise InputError("", "--scheduler", f"{address} answers, but not as a Dask scheduler ({exc})") from None
 
 
 @contextmanager
