@@ -24,3 +24,29 @@ def test_config_is_a_number_as_on_the_command_line_or_a_name():
         with pytest.raises(InputError) as caught:
             windtunnel.load(SIMPLE, config=wrong)
         assert caught.value.field == "config" and f"its number from 1 or its name, not {wrong!r}" in str(caught.value)
+
+
+def test_local_workers_are_no_more_than_the_tasks_and_more_than_the_cores_is_said(monkeypatch, capsys):
+    """--workers 100 on 4 flights started 100 worker processes on 2 cores (34 Dask warnings, never finished)."""
+    from windtunnel.studies import engine
+
+    started = []
+
+    class Started(Exception):
+        pass
+
+    def local(size):
+        started.append(size)
+        raise Started
+
+    monkeypatch.setattr(engine, "cores", lambda: 2)
+    monkeypatch.setattr(engine, "_local", local)
+    with pytest.raises(Started):
+        engine.run(lambda chunk: chunk, lambda chunk: (chunk,), list(range(4)), workers=100)
+    assert started == [4]
+    assert capsys.readouterr().err == ("windtunnel: warning: --workers 100 is more than this machine's 2 cores; "
+                                       "4 worker processes used (one per task at most)\n")
+    with pytest.raises(Started):
+        engine.run(lambda chunk: chunk, lambda chunk: (chunk,), list(range(40)), workers=2)
+    assert started[-1] == 2 and capsys.readouterr().err == ""   # as many as the cores: nothing to say
+

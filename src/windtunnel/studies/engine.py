@@ -70,6 +70,9 @@ def run(fn, make_args, items: list, workers: int | None = None, scheduler: str |
                 n = len(client.scheduler_info(n_workers=-1)["workers"])
                 return _on_cluster(client, fn, make_args, chunked(items, n, least, most), advance)
         chunks = chunked(items, size, least, most)
+        size = min(size, len(chunks))   # a worker process with no task would only cost its start
+        if workers is not None and workers > cores():
+            _warn_oversubscribed(workers, size)
         if size == 1 or len(chunks) == 1:
             return _here(fn, make_args, chunks, advance)
         if workers is None:   # time the first chunk here; a cluster only when the rest is worth its start
@@ -79,10 +82,18 @@ def run(fn, make_args, items: list, workers: int | None = None, scheduler: str |
             if rest < CLUSTER_START + rest / size:
                 return first + _here(fn, make_args, chunks[1:], advance)
             chunks = chunked(items[len(first):], size, least, most)
-            with _local(size) as client:
+            with _local(min(size, len(chunks))) as client:
                 return first + _on_cluster(client, fn, make_args, chunks, advance)
         with _local(size) as client:
             return _on_cluster(client, fn, make_args, chunks, advance)
+
+
+def _warn_oversubscribed(workers: int, used: int) -> None:
+    """One line: more worker processes than cores only share them (each also costs its start and its memory)."""
+    import click
+    n = cores()
+    click.echo(f"windtunnel: warning: --workers {workers} is more than this machine's {n} core{'s' * (n != 1)}; "
+               f"{used} worker process{'es' * (used != 1)} used (one per task at most)", err=True)
 
 
 def _here(fn, make_args, chunks, advance) -> list:
