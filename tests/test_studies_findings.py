@@ -50,3 +50,28 @@ def test_local_workers_are_no_more_than_the_tasks_and_more_than_the_cores_is_sai
         engine.run(lambda chunk: chunk, lambda chunk: (chunk,), list(range(40)), workers=2)
     assert started[-1] == 2 and capsys.readouterr().err == ""   # as many as the cores: nothing to say
 
+
+@pytest.mark.parametrize("call, named, said", [
+    (lambda r: windtunnel.analyze(r, bogus=1), "bogus", "not an option of windtunnel.analyze (it takes design, mach,"),
+    (lambda r: windtunnel.assess(r, bogus=1), "bogus", "not an option of windtunnel.assess (it takes design, launch,"),
+    (lambda r: windtunnel.pivot(r, bogus=1), "bogus", "is not an option of windtunnel.pivot (it takes design, alpha,"),
+    (lambda r: windtunnel.export(r, "x.stl", bogus=1), "bogus", "is not an option of windtunnel.export"),
+    (lambda r: windtunnel.to_json(r), "result", "expected a windtunnel result (what analyze, assess, fly, pivot, demo "
+                                                "or worksheet returns), got an object of type Rocket"),
+    (lambda r: windtunnel.to_json(5), "result", "got an object of type int")])
+def test_every_function_names_a_wrong_argument_as_load_and_fly_do(call, named, said):
+    """analyze(r, bogus=1) was Python's TypeError, to_json(rocket) a bare AttributeError ('Rocket' … 'to_dict')."""
+    with pytest.raises(InputError) as caught:
+        call(windtunnel.load(ROOT / "examples" / "alpha.toml"))
+    assert caught.value.field == named and said in caught.value.message
+
+
+def test_the_launch_conditions_the_readme_builds_are_windtunnels_own():
+    from windtunnel.flight.atmosphere import Atmosphere
+    from windtunnel.flight.rail import Launch
+    from windtunnel.flight.wind import Wind
+    assert (windtunnel.Launch, windtunnel.Wind, windtunnel.Atmosphere) == (Launch, Wind, Atmosphere)
+    assert {"Launch", "Wind", "Atmosphere"} <= set(dir(windtunnel))
+    rocket = windtunnel.load(ROOT / "examples" / "alpha.toml")
+    calm, windy = (windtunnel.fly(rocket, launch=windtunnel.Launch(wind=windtunnel.Wind(speed=s))) for s in (0, 5))
+    assert windy.apogee.altitude < calm.apogee.altitude   # a headwind-tilted flight climbs less

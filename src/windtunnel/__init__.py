@@ -29,7 +29,8 @@ _EXPORTS = {
     "InputError": "windtunnel.errors", "Rocket": "windtunnel.model", "BodySegment": "windtunnel.model",
     "FinSet": "windtunnel.model", "MassItem": "windtunnel.model", "Motor": "windtunnel.model",
     "MotorMount": "windtunnel.model", "Recovery": "windtunnel.model", "Structure": "windtunnel.model",
-    "LaunchLug": "windtunnel.model",
+    "LaunchLug": "windtunnel.model", "Launch": "windtunnel.flight.rail", "Wind": "windtunnel.flight.wind",
+    "Atmosphere": "windtunnel.flight.atmosphere",
 }
 # windtunnel.pivot is the pivot module itself, callable: windtunnel.pivot(rocket) runs the experiment.
 _MODULES = ("pivot",)

@@ -12,6 +12,21 @@ import math
 from pathlib import Path
 
 
+def _named_options(function):
+    """``function`` refusing a keyword it does not take as ``load`` and ``fly`` refuse theirs, an ``InputError``
+    naming it, not Python's TypeError (``analyze(rocket, bogus=1)``)."""
+    import functools
+    import inspect
+    taken = list(inspect.signature(function).parameters)
+
+    @functools.wraps(function)
+    def checked(*args, **options):
+        from .api_args import unknown
+        unknown(options, taken, function.__name__)
+        return function(*args, **options)
+    return checked
+
+
 def load(path, **options):
     """``windtunnel.load``: a design file (.toml), a mesh (.stl, …) or an OpenRocket file (.ork) read into a
     ``Rocket`` (``inputs.load``; ``options`` the mesh reader's: units, axis, nose, material, density, …), refused
@@ -72,6 +87,7 @@ def _writable(path, design, rocket=None, field: str = "path") -> None:
     check_target(path, field, [p for p in inputs if p])
 
 
+@_named_options
 def analyze(design, mach: float = 0.3, cg: float | None = None, thresholds=None, alpha: float | None = None):
     """The static analysis (``analysis.analyze``): CG, Barrowman CP, margins at launch and burnout and the margins'
     verdict, at ``mach``; ``cg`` a measured balance point (m from the nose tip), ``alpha`` (degrees) adds the CP
@@ -97,6 +113,7 @@ def analyze(design, mach: float = 0.3, cg: float | None = None, thresholds=None,
                           thresholds=Thresholds() if thresholds is None else held(thresholds))
 
 
+@_named_options
 def pivot(design, alpha=None, pivots=200, displacements=(15.0, 90.0), mach: float = 0.3, coefficients=None):
     """``windtunnel.pivot(design, …)``: ``pivot.run`` of a ``Rocket`` or a path ``load`` reads, its ``mach``
     checked as --mach is (the ``windtunnel.pivot`` module's call)."""
@@ -153,6 +170,7 @@ def fly(design, launch=None, method: str = "rigid", **options):
     return _with_findings(rocket, launch, flight, options.get("eject"), turned)[0]
 
 
+@_named_options
 def report(design, path, paper: str = "a4", png=None, launch=None) -> int:
     """Write the stability report PDF (and with ``png`` the 1200×600 forum picture); returns the page count.
 
@@ -205,6 +223,7 @@ def _assessed(analysis, launch=None):
     return checked(analysis, conditions)
 
 
+@_named_options
 def assess(design, launch=None, cg: float | None = None):
     """The design assessed as ``windtunnel analyze`` assesses it: the ``Analysis`` with its checks and go / no-go
     (``ready``; ``windtunnel.analyze`` alone gives the margins' verdict, not whether it may fly), flown from the
@@ -236,6 +255,7 @@ def assess(design, launch=None, cg: float | None = None):
     return assess_file(Path(design), rocket, conditions)   # staged where it flies staged, as analyze
 
 
+@_named_options
 def demo(design, path="pivot.gif", start_deg: float = 15.0, free_flight: bool = False, speed: float = 10.0,
          duration: float = 8.0, fps: float = 15.0, dpi: int = 100, mach: float = 0.03):
     """Animate the memo's three pivot tunnels (fig. 9-16) into a GIF or MP4; returns the ``Demo``
@@ -268,6 +288,7 @@ def demo(design, path="pivot.gif", start_deg: float = 15.0, free_flight: bool = 
                           speed=speed, duration=duration, fps=fps, dpi=dpi)
 
 
+@_named_options
 def worksheet(design, path="worksheet.pdf", paper: str = "a4"):
     """Write the classroom worksheet PDF (cutout at 1:1, exercises, answers); returns the ``Worksheet``
     with the printed answers (``to_dict()``).
@@ -290,6 +311,7 @@ def worksheet(design, path="worksheet.pdf", paper: str = "a4"):
     return worksheet_mod.write(rocket, path, paper)
 
 
+@_named_options
 def export(design, path, unit: str = "mm") -> Path:
     """Write the design as a watertight mesh (.stl, .obj, .ply, coordinates in ``unit``) or as a design
     file (.toml); returns the path written.
@@ -318,6 +340,7 @@ def export(design, path, unit: str = "mm") -> Path:
     return out
 
 
+@_named_options
 def to_json(result) -> str:
     """A result's ``to_dict()`` written as the commands' ``--json`` writes it: led by ``"schema_version"``, inf and
     nan as null (``json.dumps(result.to_dict())`` writes ``Infinity``, which is no JSON), numpy scalars as numbers.
@@ -327,4 +350,8 @@ def to_json(result) -> str:
         'stable'
     """
     from .commands.common import to_json as document
+    if not callable(getattr(result, "to_dict", None)):   # (a Rocket is a design, not a result)
+        from .errors import InputError
+        raise InputError("", "result", f"expected a windtunnel result (what analyze, assess, fly, pivot, demo or "
+                         f"worksheet returns), got an object of type {type(result).__name__}")
     return document(result.to_dict())
