@@ -3,7 +3,8 @@ import pytest
 
 import windtunnel
 from windtunnel import units
-from windtunnel.checks import assess, headline
+from windtunnel.checks import assess
+from windtunnel.ready_line import headline
 
 from test_checks import BASE
 

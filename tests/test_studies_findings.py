@@ -75,3 +75,19 @@ def test_the_launch_conditions_the_readme_builds_are_windtunnels_own():
     rocket = windtunnel.load(ROOT / "examples" / "alpha.toml")
     calm, windy = (windtunnel.fly(rocket, launch=windtunnel.Launch(wind=windtunnel.Wind(speed=s))) for s in (0, 5))
     assert windy.apogee.altitude < calm.apogee.altitude   # a headwind-tilted flight climbs less
+
+
+def test_the_json_says_why_it_is_not_ready_as_the_batch_row_does(run_cli):
+    """A mesh with no motor gave "ready": "incomplete" beside "incomplete": [] (that list is the model's gaps):
+    no word of why, where the batch row said "No motor in the design…"."""
+    import json
+    mesh = ROOT / "meshes" / "alpha.stl"
+    code, out, err = run_cli("analyze", mesh, "--material", "PLA", "--json")
+    assert code == 0, err
+    document = json.loads(out)
+    assert document["ready"] == "incomplete" and document["incomplete"] == []
+    assert document["ready_reason"].startswith("No motor in the design: the rail exit, thrust-to-weight and recovery")
+    code, out, err = run_cli("batch", mesh, "--material", "PLA", "--json")
+    assert json.loads(out)["rows"][0]["incomplete"] == document["ready_reason"]
+    code, out, err = run_cli("analyze", ROOT / "examples" / "alpha.toml", "--json")
+    assert json.loads(out)["ready_reason"] == "Every check passes."

@@ -5,7 +5,8 @@ from pathlib import Path
 import pytest
 
 import windtunnel
-from windtunnel.checks import assess, headline
+from windtunnel.checks import assess
+from windtunnel.ready_line import headline
 
 UNSAID = "No mass unit is given (units has no mass), so bare masses are read in kg"
 OUNCES = 'did you mean units = { length = "in", mass = "oz" } (or mass = "g")?'

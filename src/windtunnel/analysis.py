@@ -108,7 +108,9 @@ class Analysis:
         out.update(_extras_dict(self.extras))
         out["envelope"] = self.envelope.to_dict() if self.envelope is not None else None
         if self.ready:
+            from .ready_line import headline
             out["ready"] = self.ready
+            out["ready_reason"] = headline(self)   # why, as analyze's ready line says it: no motor, a failure
             out["checks"] = [c.to_dict() for c in self.checks]
         if unassessed_keys(r):   # no margin, CG (or CP) of what the model cannot assess, for a program reading it
             out["not_assessed"] = null_keys(out, unassessed_keys(r), KEEP + measured_keys(r))

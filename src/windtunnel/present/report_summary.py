@@ -258,7 +258,7 @@ def banner_words(a: Analysis) -> tuple[str, str]:
     """The banner's bold word (the verdict, and go / no-go where it is another word) and its reason, as the report's
     page 1 and the forum picture show them: no-go or incomplete, why not (the first failure, or what is missing);
     go, the verdict's own reason and, as analyze's "ready" line gives them, how many checks warn and the first."""
-    from ..checks import headline
+    from ..ready_line import headline
 
     word = a.verdict.upper() if a.ready in ("", a.verdict) else f"{a.verdict.upper()} · {a.ready.upper()}"
     reason = headline(a) if a.ready in ("no-go", "incomplete") else a.reason

@@ -105,7 +105,7 @@ def render(a: Analysis) -> str:
     # The conclusion first, where the reader starts: the tables and the warnings below say how it was reached.
     lines += ["", f"  verdict: {a.verdict.upper()} — {a.reason}"]
     if a.ready:
-        from ..checks import headline
+        from ..ready_line import headline
         said = headline(a)
         lines.append(f"  ready: {a.ready.upper()} — " + ("for the reason above" if said == a.reason else said))
     if r.unrecognised:

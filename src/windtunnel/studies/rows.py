@@ -60,7 +60,7 @@ def analysis_row(result) -> dict:
     # no margin (nor CG, CP…) of what the model cannot assess, not even in a spreadsheet: analyze --json's nulls
     row = without_unassessed(row, result.rocket, missing=math.nan)
     if result.ready == "incomplete":   # and why, as analyze's ready line says it (a bare mesh's build, no motor)
-        from ..checks import headline
+        from ..ready_line import headline
         row["incomplete"] = headline(result)
     return _plain(row)
 

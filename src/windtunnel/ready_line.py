@@ -1,0 +1,24 @@
+"""The one sentence beside go / no-go (analyze's ready line, a study row's ``incomplete``, the JSON's
+``ready_reason``): of an assessed Analysis, from its checks alone; no imports, so the Analysis itself can say it."""
+from __future__ import annotations
+
+WIND_LIMITS = ("envelope", "margin_in_wind")   # warnings that say in what wind it may fly
+
+
+def headline(analysis) -> str:
+    """The one sentence beside go / no-go: the first failure, else how many warnings and the first (the wind it
+    may fly in first), else all clear."""
+    # A failure that makes it no-go before the model's coverage (which only makes it incomplete)
+    fails = sorted((c for c in analysis.checks if c.status == "fail"), key=lambda c: c.name == "coverage")
+    if fails:
+        return fails[0].message
+    missing = [c for c in analysis.checks if c.name == "motor"]
+    if analysis.ready == "incomplete" and missing:
+        return missing[0].message
+    if analysis.ready == "incomplete" and analysis.verdict == "incomplete":   # an upper stage not assessed
+        return analysis.reason
+    # The wind it may fly in first: the condition an RSO signs for (a stable sort keeps the others' order)
+    warns = sorted((c for c in analysis.checks if c.status == "warn"), key=lambda c: c.name not in WIND_LIMITS)
+    if warns:
+        return f"{len(warns)} warning{'s' if len(warns) > 1 else ''}, the first: {warns[0].message}"
+    return "Every check passes."
