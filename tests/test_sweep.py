@@ -10,6 +10,7 @@ import re
 import time
 import tomllib
 
+import numpy as np
 import pytest
 
 import windtunnel
@@ -548,6 +549,28 @@ def test_a_map_marks_the_cells_no_go_by_a_check_other_than_the_margin(run_cli):
     expected = sum(r["ready"] == "no-go" and r["min_margin_cal"] >= 1.0 for r in rows)
     assert marked == expected > 0
     assert all("motor_fit" in r["failed_checks"].split() for r in rows)
+
+
+def test_a_map_ticks_only_the_values_swept_and_keys_a_tumble_in_a_colour_of_its_own(run_cli, tmp_path, monkeypatch):
+    """Over winds of 0 and 3 m/s the axis was ticked from -1.5 to 4.5 m/s (a negative wind labelled), and a
+    tumbling cell (-inf) had the scale's dark red of a margin below -1 cal, with no entry in the key."""
+    from matplotlib.colors import to_hex
+
+    from windtunnel.present import study_plots
+    drawn, figure = [], study_plots.sweep_figure
+    monkeypatch.setattr(study_plots, "sweep_figure", lambda *a, **k: drawn.append(figure(*a, **k)) or drawn[-1])
+    code, _, err = run_cli("sweep", EXAMPLES / "unstable.toml", "--vary", "launch.wind=0 m/s,3 m/s", "--vary",
+                           "fins[0].span=10 mm:60 mm:6", "--workers", "1", "-o", tmp_path / "u.csv",
+                           "--plot", tmp_path / "u.png")
+    assert code == 0, err
+    ax = drawn[0].axes[0]
+    assert list(ax.get_xticks()) == [0.0, 3.0] and list(ax.get_yticks()) == [10.0, 20.0, 30.0, 40.0, 50.0, 60.0]
+    tumbles = sum(row["min_margin_cal"] == "-inf" for row in _rows((tmp_path / "u.csv").read_text()))
+    assert tumbles > 0
+    keyed = dict(zip((t.get_text() for t in ax.get_legend().get_texts()), ax.get_legend().legend_handles))
+    assert to_hex(keyed[study_plots.TUMBLES].get_color()) == study_plots.TUMBLED
+    painted = [m for m in ax.collections if to_hex(m.get_cmap()(0.5)) == study_plots.TUMBLED]
+    assert len(painted) == 1 and np.ma.count(painted[0].get_array()) == tumbles
 
 
 def test_a_line_plot_over_motors_draws_points_not_a_line_through_them(run_cli):

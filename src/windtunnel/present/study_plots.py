@@ -16,6 +16,8 @@ MAX_CURVES = 12
 MARGIN_LABEL = "smallest stability margin of the flight (calibers)"
 WIND_LABEL = "smallest stability margin of the flight, in its wind too (calibers)"
 WARNED = "go under the required margin: its check only warns (see warned_checks)"
+TUMBLES = "tumbles in its wind (no margin)"
+TUMBLED = "#4a1459"         # a map's tumbling cell: no colour of the margin scale
 DPI = 110
 MAP_RANGE = (-1.0, 3.0)    # calibers: the colour scale, red (unstable) through yellow at the 1-caliber rule to green
 
@@ -126,7 +128,7 @@ def _lines(ax, varies, fields, combos, margin, no_go, min_margin, label):
     if (~no_go & (margin < min_margin)).any():
         ax.plot([], [], "D", ms=5, color="k", label=WARNED)
     if (margin == -np.inf).any():
-        ax.plot([], [], "v", ms=6, color="k", mfc="white", label="tumbles in its wind (no margin)")
+        ax.plot([], [], "v", ms=6, color="k", mfc="white", label=TUMBLES)
     if not numeric:
         ax.set_xticks(xs, [str(v) for v in x_field.values])
     elif x_field.steps[-1][0] in WHOLE_KEYS:   # a count: no 3.5 fins on its axis
@@ -158,6 +160,12 @@ def _map(fig, ax, varies, fields, combos, margin, no_go, min_margin, label):
         if np.nanmin(z) < level < np.nanmax(z):
             lines = ax.contour(x, y, z, levels=[level], colors="k", linestyles=style, linewidths=1.4)
             ax.clabel(lines, fmt={level: text}, fontsize=8)
+    tumbled = np.isin(np.arange(ny * nx).reshape(ny, nx),
+                      (combos[:, fields[1]] * nx + combos[:, fields[0]])[margin == -np.inf])
+    if tumbled.any():   # over its colour (the scale's red below -1 cal, a margin): a colour of its own, in the key
+        from matplotlib.colors import ListedColormap
+        ax.pcolormesh(x, y, np.where(tumbled, 1.0, np.nan), shading="nearest", cmap=ListedColormap([TUMBLED]))
+        ax.plot([], [], "s", ms=8, color=TUMBLED, label=TUMBLES)
     if np.isnan(z).any():   # failed or incomplete variants: hatched, so a gap is not read as a colour
         ax.pcolormesh(x, y, np.where(np.isnan(z), 1.0, np.nan), shading="nearest", cmap="Greys", vmin=0, vmax=2,
                       hatch="xx", alpha=0.4)
@@ -171,10 +179,24 @@ def _map(fig, ax, varies, fields, combos, margin, no_go, min_margin, label):
     if warned.any():
         ax.plot(x[combos[warned, fields[0]]], y[combos[warned, fields[1]]], "D", color="k", ms=4, mfc="none",
                 label=WARNED)
-    if other.any() or warned.any():
+    if other.any() or warned.any() or tumbled.any():
         ax.legend(fontsize=8, loc="upper left")
+    # ticks at the values swept, not past them: a cell reaches half a step beyond the last (a wind of 0 and 3 m/s
+    # drawn from -1.5 m/s), where auto ticks would label a wind no variant had
+    ax.set_xticks(_ticks(x))
+    ax.set_yticks(_ticks(y))
     ax.set_xlabel(_axis_label(vx))
     ax.set_ylabel(_axis_label(vy))
+
+
+def _ticks(values: np.ndarray) -> np.ndarray:
+    """The values themselves when few enough to read, else round ones between the first and the last."""
+    if len(values) <= MAX_CURVES:
+        return values
+    from matplotlib.ticker import MaxNLocator
+    low, high = float(values.min()), float(values.max())
+    ticks = MaxNLocator().tick_values(low, high)
+    return ticks[(ticks >= low - 1e-9 * abs(high - low)) & (ticks <= high + 1e-9 * abs(high - low))]
 
 
 def _levels(min_margin: float):
