@@ -10,6 +10,7 @@ import re
 import time
 import tomllib
 
+import numpy as np
 import pytest
 
 import windtunnel
@@ -243,6 +244,56 @@ def test_bad_engine_and_grid_options_exit_2(run_cli, args, words):
     code, _, err = run_cli("sweep", ALPHA, "--vary", "fins[0].span=30:60:2", *args)
     assert code == 2
     assert len(err.strip().splitlines()) == 1 and words in err
+
+
+@pytest.fixture
+def not_dask():
+    """A server on a free port of 127.0.0.1 that speaks something else: ``answer`` bytes to each connection
+    (an HTTP 400, as a dashboard or proxy), or nothing at all while it holds it (b"", an idle http.server)."""
+    import socket
+    import threading
+
+    servers = []
+
+    def start(answer: bytes) -> str:
+        server = socket.create_server(("127.0.0.1", 0))
+        held = []
+
+        def serve():
+            while True:
+                try:
+                    conn, _ = server.accept()
+                except OSError:   # closed by the test's end
+                    return
+                if answer:
+                    conn.sendall(answer)
+                    conn.close()
+                else:
+                    held.append(conn)
+
+        threading.Thread(target=serve, daemon=True).start()
+        servers.append((server, held))
+        return f"tcp://127.0.0.1:{server.getsockname()[1]}"
+    yield start
+    for server, held in servers:
+        server.close()
+        for conn in held:
+            conn.close()
+
+
+@pytest.mark.parametrize("answer, why", [(b"HTTP/1.1 400 Bad Request\r\nconnection: close\r\n\r\n",
+                                          "its reply is not Dask's protocol"),
+                                         (b"", "no Dask handshake within 2 s")])
+@pytest.mark.parametrize("command", [("sweep", ALPHA, "--vary", "fins[0].span=20:40:3"),
+                                     ("dispersion", ALPHA, "-n", "4", "--wind", "4±2"), ("batch", ALPHA)])
+def test_a_scheduler_that_is_not_dask_is_one_line_within_the_timeout(run_cli, not_dask, answer, why, command):
+    """It was a traceback of a 3 EiB allocation (the HTTP reply read as a message's length), or a wait for good."""
+    address = not_dask(answer)
+    start = time.perf_counter()
+    code, _, err = run_cli(*command, "--scheduler", address, "--timeout", "2")
+    assert code == 2 and err.strip() == (f"windtunnel: error: --scheduler: {address} answers, but not as a Dask "
+                                         f"scheduler ({why})")
+    assert time.perf_counter() - start < 10
 
 
 def test_a_mesh_is_not_swept(run_cli):
@@ -498,6 +549,28 @@ def test_a_map_marks_the_cells_no_go_by_a_check_other_than_the_margin(run_cli):
     expected = sum(r["ready"] == "no-go" and r["min_margin_cal"] >= 1.0 for r in rows)
     assert marked == expected > 0
     assert all("motor_fit" in r["failed_checks"].split() for r in rows)
+
+
+def test_a_map_ticks_only_the_values_swept_and_keys_a_tumble_in_a_colour_of_its_own(run_cli, tmp_path, monkeypatch):
+    """Over winds of 0 and 3 m/s the axis was ticked from -1.5 to 4.5 m/s (a negative wind labelled), and a
+    tumbling cell (-inf) had the scale's dark red of a margin below -1 cal, with no entry in the key."""
+    from matplotlib.colors import to_hex
+
+    from windtunnel.present import study_plots
+    drawn, figure = [], study_plots.sweep_figure
+    monkeypatch.setattr(study_plots, "sweep_figure", lambda *a, **k: drawn.append(figure(*a, **k)) or drawn[-1])
+    code, _, err = run_cli("sweep", EXAMPLES / "unstable.toml", "--vary", "launch.wind=0 m/s,3 m/s", "--vary",
+                           "fins[0].span=10 mm:60 mm:6", "--workers", "1", "-o", tmp_path / "u.csv",
+                           "--plot", tmp_path / "u.png")
+    assert code == 0, err
+    ax = drawn[0].axes[0]
+    assert list(ax.get_xticks()) == [0.0, 3.0] and list(ax.get_yticks()) == [10.0, 20.0, 30.0, 40.0, 50.0, 60.0]
+    tumbles = sum(row["min_margin_cal"] == "-inf" for row in _rows((tmp_path / "u.csv").read_text()))
+    assert tumbles > 0
+    keyed = dict(zip((t.get_text() for t in ax.get_legend().get_texts()), ax.get_legend().legend_handles))
+    assert to_hex(keyed[study_plots.TUMBLES].get_color()) == study_plots.TUMBLED
+    painted = [m for m in ax.collections if to_hex(m.get_cmap()(0.5)) == study_plots.TUMBLED]
+    assert len(painted) == 1 and np.ma.count(painted[0].get_array()) == tumbles
 
 
 def test_a_line_plot_over_motors_draws_points_not_a_line_through_them(run_cli):
