@@ -256,25 +256,27 @@ def _main_opening(run_cli, write_design, motor: str, recovery: str) -> dict:
 
 
 def test_a_high_power_main_opening_fast_after_a_free_fall_is_no_go(run_cli, write_design):
+    # (plugged motors: a motor's own charge would push the main out where it fires, and nothing would fall free)
     from windtunnel.flight.trajectory import Launch, fly
     main = MAIN.format(altitude="100 m")
-    high = _main_opening(run_cli, write_design, "H123W-10", main)          # an H: high power (NFPA 1127)
-    path = write_design(DUAL.format(recovery=main).replace("F15", "H123W-10"), "h.toml")
+    high = _main_opening(run_cli, write_design, "H123W-P", main)          # an H: high power (NFPA 1127)
+    path = write_design(DUAL.format(recovery=main).replace("F15", "H123W-P"), "h.toml")
     speed = fly(windtunnel.load(path), Launch(rail_length=1.0), method="memo", dt=0.02).main_deployment.speed
     assert speed > 30 and high["value"] == pytest.approx(speed, rel=0.02)
     assert high["status"] == "fail" and high["limit"] == 25 and "above 30 m/s" in high["message"]   # it was a warning
-    assert _main_opening(run_cli, write_design, "H123W-10", DROGUE + main)["status"] == "pass"
-    mid = _main_opening(run_cli, write_design, "G80-7", main)    # mid power (77.5 N average): a warning still
+    assert _main_opening(run_cli, write_design, "H123W-P", DROGUE + main)["status"] == "pass"
+    mid = _main_opening(run_cli, write_design, "G80NBT-P", main)   # mid power (79.7 N average): a warning still
     assert mid["value"] > 30 and mid["status"] == "warn"
     assert math.isfinite(mid["value"])
-    fast = _main_opening(run_cli, write_design, "G142-6", main)  # a G averaging 94 N: high power (NFPA 1127)
+    fast = _main_opening(run_cli, write_design, "G142-P", main)  # a G averaging 94 N: high power (NFPA 1127)
     assert fast["value"] > 30 and fast["status"] == "fail"
 
 
 def test_a_drogueless_main_set_above_the_apogee_is_not_said_to_fall_free(run_cli, write_design):
     """No drogue, the main set for 3,000 m on a flight to about 1,300 m: the altimeter fires it at once at apogee
-    (main_opening says so), so the first event's check may not say that nothing opens there (it did)."""
-    path = write_design(DUAL.format(recovery=MAIN.format(altitude="3000 m")).replace("F15", "H123W-10"))
+    (main_opening says so), so the first event's check may not say that nothing opens there (it did). (A plugged
+    motor: a charge of its own would push the main out where it fires.)"""
+    path = write_design(DUAL.format(recovery=MAIN.format(altitude="3000 m")).replace("F15", "H123W-P"))
     checks = {c["name"]: c for c in analysis_json(run_cli, path)["checks"]}
     first, main = checks["deployment_speed"], checks["main_opening"]
     assert "opens there at once" in main["message"]
@@ -371,7 +373,7 @@ def test_a_main_set_above_the_apogee_keeps_its_advice_when_it_opens_too_fast(run
     for c in (first, main):
         assert "a drogue" not in c["message"] and "larger drogue" not in c["message"], c["message"]
     assert "a deployment nearer apogee" in first["message"]
-    path = write_design(DUAL.format(recovery=MAIN.format(altitude="100 m")).replace("F15", "H123W-10"), "n.toml")
+    path = write_design(DUAL.format(recovery=MAIN.format(altitude="100 m")).replace("F15", "H123W-P"), "n.toml")
     free = next(c for c in analysis_json(run_cli, path)["checks"] if c["name"] == "main_opening")
     assert free["status"] == "fail" and "(a drogue)" in free["message"]   # at apogee already: the drogue alone
 

@@ -127,12 +127,14 @@ def test_the_unit_system_changes_nothing(name, length, mass):
 
 
 def split_first_body(data: dict) -> dict:
-    """The first body tube replaced by two of half its length, same diameter, wall and material, one after the other."""
+    """The first body tube replaced by two of half its length, same diameter, wall and material, one after the other,
+    each named as its own (two tubes alike under one name read as a table pasted twice)."""
     new = copy.deepcopy(data)
     comps = new["component"]
     i = next(k for k, c in enumerate(comps) if c["kind"] == "body")
     half = dict(comps[i], length=comps[i]["length"] / 2)
-    comps[i:i + 1] = [half, dict(half)]
+    name = half.get("name", "body")
+    comps[i:i + 1] = [dict(half, name=f"{name} (fore)"), dict(half, name=f"{name} (aft)")]
     return new
 
 
