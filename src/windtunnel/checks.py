@@ -1579,8 +1579,8 @@ def nominal_cd_above_any_canopy(recovery, rate: float) -> str | None:
         return None
     at_default = rate * math.sqrt(recovery.cd / PARACHUTE_CD)
     return (f"It lands at {landing_text(rate)} m/s on a parachute cd of {recovery.cd:g} on its nominal diameter, "
-            f"above any canopy's there (0.56–0.95, Knacke 1992; the memo's 1.3 is on the inflated canopy's plan area): at "
-            f"{PARACHUTE_CD:g} it lands at about {at_default:.1f} m/s (give the maker's cd for this diameter).")
+            f"above any canopy's there (0.56–0.95, Knacke 1992; the memo's 1.3 is on the inflated canopy's plan area): "
+            f"at {PARACHUTE_CD:g} it lands at about {at_default:.1f} m/s (give the maker's cd for this diameter).")
 
 
 def _devices(rec) -> str:
@@ -1919,7 +1919,8 @@ def hard_landing(rocket, flight) -> str | None:
         return None
     kind, landing = rocket.recovery.kind, flight.descent_rate
     said = (f"it lands at {landing_text(landing)} m/s, its {kind} alone sinking it at {landing_text(rate)} m/s "
-            "(eq. 26)") if abs(landing - rate) > 0.05 * rate else f"it lands at {landing_text(rate)} m/s under its {kind}"
+            "(eq. 26)") if abs(landing - rate) > 0.05 * rate else \
+        f"it lands at {landing_text(rate)} m/s under its {kind}"
     return (f"{said}, more than twice the {DESCENT_WARN:g} m/s that damages a model: its recovery hardly slows it "
             "(analyze: no-go)")
 

@@ -299,7 +299,8 @@ def needs_a_body(path, rocket, what: str) -> None:
 
 def with_motor(rocket, motor, delay):
     """The rocket with ``motor`` in place of its own: at its motor's aft end (else a mesh's mount's aft end,
-    recessed into the tail, else flush with the tail) and in its motor mount tube, whose bore the new motor must fit as the old one did."""
+    recessed into the tail, else flush with the tail) and in its motor mount tube, whose bore the new motor must fit
+    as the old one did."""
     from ..model import MotorMount, part_alone
     old = rocket.motor
     seat = rocket.mesh.motor_seat() if old is None and rocket.mesh is not None else None   # a mount recessed
