@@ -579,10 +579,11 @@ def test_a_measured_cg_of_a_model_missing_its_motor_is_the_launch_cg_in_every_vi
     assert doc["launch"]["cg"] == pytest.approx(0.150) and "launch.cg" not in doc["not_assessed"]
     assert doc["burnout"]["cg"] is None and doc["launch"]["mass"] is None and doc["launch"]["margin_cal"] is None
     assert doc["verdict"] == "incomplete"
-    page_one = _report_text(report.build(analyze_command.run(windtunnel.load(path), cg_text="150 mm",
-                                                             design=path)))[0]
-    assert "given 150.0 mm (--cg)" in page_one and "not predicted" not in page_one
-    assert "without its motor" not in page_one                 # the measured CG is of the rocket with its motor
+    pages = _report_text(report.build(analyze_command.run(windtunnel.load(path), cg_text="150 mm", design=path)))
+    signed = next(page for page in pages if "fill in by hand" in page)   # (page 1, or page 2 when page 1 is full)
+    assert "given 150.0 mm (--cg)" in signed and "not predicted" not in signed
+    assert "CG 150.0 mm (given)" in pages[0]                   # page 1 marks it given
+    assert "without its motor" not in pages[0] + signed        # the measured CG is of the rocket with its motor
     code, out, _ = run_cli("pivot", path, "--cg", "150 mm", "--json")
     pivot = json.loads(out)
     assert pivot["launch"]["cg"] == pytest.approx(0.150) and pivot["not_assessed"] == ["launch.inertia", "launch.mass"]
