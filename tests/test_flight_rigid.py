@@ -270,3 +270,18 @@ def test_axial_drag_at_angle_of_attack_follows_openrockets_factor():
     climb = windy.rail(t, on_rail, 0.0, 0.0, 1.0)[5]
     assert windy.last[:2] == pytest.approx((alpha, speed))
     assert -climb - 9.80665 == pytest.approx(drag * factor / m, rel=2e-3)
+
+
+def test_the_wind_stops_growing_at_the_boundary_layers_top():
+    """The power and log laws held on above the 274 m gradient height (ASCE 7-16, exposure C): a 3 km flight met
+    2.26 times the 10 m wind, where the wind above the boundary layer is the gradient wind, 1.60 times it; the
+    bound functions the flights use say the same."""
+    from windtunnel.flight.wind import GRADIENT_HEIGHT, Wind
+    for profile in ("power", "log"):
+        wind = Wind(speed=5.0, profile=profile)
+        top = wind.mean_speed(GRADIENT_HEIGHT)
+        assert wind.mean_speed(100.0) < top
+        for z in (300.0, 1000.0, 3000.0):
+            assert wind.mean_speed(z) == top == wind.mean_speed_function()(z)
+    assert Wind(speed=5.0).mean_speed(3000.0) == pytest.approx(5.0 * 27.4 ** (1 / 7))
+    assert Wind(speed=5.0, profile="uniform").mean_speed(3000.0) == 5.0

@@ -26,7 +26,7 @@ def _check(doc: dict, name: str) -> dict:
 
 
 def test_a_landing_beyond_half_the_launch_sites_side_warns_and_is_counted(run_cli, tmp_path):
-    """The Alpha in 5 m/s lands 834 m from the pad, a 122 m field asked for: it was info, the verdict GO with
+    """The Alpha in 5 m/s lands 828 m from the pad, a 122 m field asked for: it was info, the verdict GO with
     'Every check passes' and the report's banner not counting it."""
     from windtunnel.api import assess
     from windtunnel.present.report_summary import banner_words
@@ -40,7 +40,7 @@ def test_a_landing_beyond_half_the_launch_sites_side_warns_and_is_counted(run_cl
                                      f"({row['value'] / 2:.0f} m) the 400 ft (122 m) side of the site it needs")
     code, out, err = run_cli("analyze", EXAMPLES / "alpha.toml", "--wind", "5 m/s")
     ready = next(s for s in out.splitlines() if s.strip().startswith("ready:"))
-    assert "1 warning" in ready and "lands 834 m from the pad" in ready
+    assert "1 warning" in ready and f"lands {distance:.0f} m from the pad" in ready
     windy = tmp_path / "windy.toml"
     windy.write_text((EXAMPLES / "alpha.toml").read_text() + "\n[launch]\nwind = 5\n")
     word, reason = banner_words(assess(windy))

@@ -7,7 +7,11 @@ Profiles of the mean speed with height z (both standard in wind engineering):
 - ``power``: U(z) = U_ref (z / z_ref)^p, p = 1/7 over open country (Hellmann; e.g. ESDU 82026's simpler form);
 - ``log``: U(z) = U_ref ln(z/z0) / ln(z_ref/z0), z0 = 0.03 m, open flat terrain (Davenport roughness class);
 - ``uniform``: U(z) = U_ref everywhere (OpenRocket's "average" wind model).
-Below 0.5 m the profile is held at its 0.5 m value (a rocket on the pad stands in it, not at z = 0).
+Below 0.5 m the profile is held at its 0.5 m value (a rocket on the pad stands in it, not at z = 0). Both laws
+describe the atmospheric boundary layer only: above its top, the gradient height, the wind no longer grows with
+height (the gradient wind), so the profile is held at its value there. Over open country that height is 274 m
+(ASCE 7-16 Table 26.11-1, exposure C: z_g = 900 ft; Davenport 1960 gives 270-300 m); without the cap a rocket that
+climbs 3 km would meet twice the 10 m wind, a wind the 10 m reading says nothing of.
 
 Turbulence: a gust field u'(t) added to the mean wind, a sum of sinusoids with random phases (Shinozuka &
 Jan 1972) whose amplitudes follow the von Kármán spectrum n S(n)/σ² = 4 f / (1 + 70.8 f²)^(5/6), f = n L/U
@@ -30,6 +34,7 @@ POWER_EXPONENT = 1.0 / 7.0      # Hellmann exponent, open country
 ROUGHNESS_LENGTH = 0.03         # m, open flat terrain
 REFERENCE_HEIGHT = 10.0         # m, the meteorological standard anemometer height
 MIN_HEIGHT = 0.5                # m
+GRADIENT_HEIGHT = 274.0         # m, the boundary layer's top over open country (ASCE 7-16, exposure C)
 GUST_SCALE = 100.0              # m, integral length scale of the along-wind gusts
 GUST_RATIOS = (1.0, 0.8, 0.5)   # σ_u : σ_v : σ_w
 GUST_STEP = 0.04                # s, grid of the precomputed gust field (8 points a period at 3 Hz)
@@ -83,12 +88,13 @@ class Wind:
         """The profile's mean speed at height ``z`` above the pad."""
         if self.speed == 0.0:
             return 0.0
-        z = max(z, MIN_HEIGHT)
         if self.profile == "uniform":
             return self.speed
+        z = min(max(z, MIN_HEIGHT), GRADIENT_HEIGHT)
+        ref = min(self.reference_height, GRADIENT_HEIGHT)
         if self.profile == "power":
-            return self.speed * (z / self.reference_height) ** POWER_EXPONENT
-        return self.speed * math.log(z / ROUGHNESS_LENGTH) / math.log(self.reference_height / ROUGHNESS_LENGTH)
+            return self.speed * (z / ref) ** POWER_EXPONENT
+        return self.speed * math.log(z / ROUGHNESS_LENGTH) / math.log(ref / ROUGHNESS_LENGTH)
 
     def mean_speed_array(self, z) -> np.ndarray:
         return np.array([self.mean_speed(float(zi)) for zi in np.ravel(z)])
@@ -115,15 +121,17 @@ class Wind:
     def mean_speed_function(self):
         """``mean_speed`` as a function of z with the wind's constants bound (the rigid flight's inner loop):
         the same operations."""
-        speed, ref = self.speed, self.reference_height
+        speed, ref, top = self.speed, min(self.reference_height, GRADIENT_HEIGHT), GRADIENT_HEIGHT
         if speed == 0.0:
             return lambda z: 0.0
         if self.profile == "uniform":
             return lambda z: speed
+        # min(max(z, MIN_HEIGHT), top), written out: this runs every derivative step
         if self.profile == "power":
-            return lambda z: speed * ((MIN_HEIGHT if MIN_HEIGHT > z else z) / ref) ** POWER_EXPONENT   # max(z, …)
+            return lambda z: speed * ((MIN_HEIGHT if MIN_HEIGHT > z else top if z > top else z) / ref) ** POWER_EXPONENT
         scale = math.log(ref / ROUGHNESS_LENGTH)
-        return lambda z: speed * math.log((MIN_HEIGHT if MIN_HEIGHT > z else z) / ROUGHNESS_LENGTH) / scale
+        return lambda z: speed * math.log((MIN_HEIGHT if MIN_HEIGHT > z else top if z > top else z)
+                                          / ROUGHNESS_LENGTH) / scale
 
     def at_function(self):
         """``at`` as a function of (z, t) with the wind's constants bound: the same operations."""
