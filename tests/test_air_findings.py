@@ -99,3 +99,19 @@ def test_a_swept_bare_wind_is_refused_before_the_rows_where_a_row_would_refuse_i
     calm.write_text(INCH)
     code, out, err = run_cli("sweep", calm, "--vary", "launch.wind=0,4")
     assert code == 2 and "a bare 4 reads as 4 m/s" in err and '"0 mph,4 mph"' in err, err
+
+
+def test_a_bare_wind_in_an_inch_design_is_asked_for_its_unit_by_the_studies_and_pivot_too(run_cli, tmp_path):
+    """`dispersion --wind "8±2"` of an inch design flew 8 m/s about, and its --wind-limit 5 (as pivot's and sweep's)
+    was 5 m/s, where analyze and fly refuse both bare numbers there: they are refused alike now."""
+    calm = tmp_path / "calm.toml"
+    calm.write_text(INCH)
+    for args in (("dispersion", calm, "-n", "2", "--wind", "8±2"), ("dispersion", calm, "-n", "2", "--wind",
+                 "8 mph±2", "--wind-limit", "5"), ("pivot", calm, "--wind-limit", "5"),
+                 ("sweep", calm, "--vary", "fins[0].span=1 in,2 in", "--wind-limit", "5")):
+        code, out, err = run_cli(*args)
+        bare = args[-1].split("±")[0]
+        assert code == 2 and f"a bare {bare} reads as {bare} m/s" in err and "the design measures in inches" in err, \
+            (args, err)
+    code, out, err = run_cli("dispersion", calm, "-n", "2", "--wind", "8 mph±2", "--wind-limit", "5 mph")
+    assert code == 0, err

@@ -94,7 +94,7 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
             if text and (spread := bare_fraction(text))}
     warnings = [bare_fraction_warning(f"--{key}", spread) for key, spread in bare.items()]
     options = DispersionOptions(mach=mach, min_margin=min_margin, max_margin=max_margin,
-                                wind_limit=analyze_command.wind_limit(wind_limit_text),
+                                wind_limit=analyze_command.wind_limit(wind_limit_text, rocket.length_unit),
                                 rail_length=launch.rail_length, atmosphere=launch.atmosphere, seed=seed)
     from ..studies import dispersion, dispersion_staged
     run_chunk, flown = (dispersion.run_chunk, rocket) if stack is None else (dispersion_staged.run_chunk, stack)
@@ -194,7 +194,7 @@ def _uncertainties(launch, length_unit, wind_text, wind_from_text, mass_text, cg
                       angle=Normal(math.degrees(launch.angle)))
     given = {
         "wind": wind_text and quantity(wind_text, "--wind", "speed", "m/s", "wind_speed", "dispersion_wind_sigma",
-                                         launch.wind.speed),
+                                         launch.wind.speed, length_unit),
         "wind_from": wind_from_text and quantity(wind_from_text, "--wind-from", "bearing", "deg", "wind_from",
                                                  "dispersion_bearing_sigma", launch.wind.from_bearing),
         "angle": angle_text and quantity(angle_text, "--angle", None, "deg", "rail_angle",

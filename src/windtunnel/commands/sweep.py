@@ -72,7 +72,7 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
         from ..present.study_plots import check_plottable
         check_plottable(varies)
     options = SweepOptions(mach=mach, min_margin=min_margin, max_margin=max_margin, fly=fly,
-                           wind_limit=analyze_command.wind_limit(wind_limit_text),
+                           wind_limit=analyze_command.wind_limit(wind_limit_text, vary.bare_unit(data, "rail_length")),
                            rail_given=rail_text is not None,
                            rail_length=rail_length(rail_text, vary.bare_unit(data, "rail_length"),
                                                    _design_length(path) if rail_text is not None else None))

@@ -34,11 +34,11 @@ def _split(text: str, option: str) -> tuple[str, str | None]:
 
 
 def quantity(text: str, option: str, kind: str | None, default_unit: str, nominal_range: str,
-             sigma_range: str, default: float = 0.0) -> Normal:
+             sigma_range: str, default: float = 0.0, length_unit: str | None = None) -> Normal:
     """``"4 m/s±2"`` (the spread in the nominal's unit unless it names its own), ``"4±2 mph"`` (a unit written once, at
     the end, is both numbers'), ``"4 m/s"`` (no spread), ``"±3 mm"`` (the nominal ``default``: 0 for a shift); ``kind``
     None: plain numbers (degrees), as typed; ``"bearing"``: a direction, its nominal a number or a compass point
-    ("W±30")."""
+    ("W±30"). A bare wind is asked for its unit as the design reader asks it, by the design's ``length_unit``."""
     head, spread = _split(text, option)
     unit = None
     try:
@@ -58,7 +58,7 @@ def quantity(text: str, option: str, kind: str | None, default_unit: str, nomina
         raise InputError("", option, f"{text!r} is not a number ± its spread (such as \"{example}\")") from None
     if head:
         if nominal_range == "wind_speed" and unit is None:   # "20±5": 20 m/s, or 20 mph without its unit?
-            limits.check_bare_wind(head, nominal, "", option)
+            limits.check_bare_wind(head, nominal, "", option, length_unit)
         (limits.check_bearing if kind == "bearing" else limits.check)(nominal_range, nominal, "", option)
     return Normal(nominal, limits.check(sigma_range, sigma, "", f"{option} (its ±)"))
 
