@@ -195,9 +195,13 @@ def with_rail_exit(env: Envelope, cg: float, speed: float | None, wind_limit: fl
 
 def profile_ratio(wind, top: float) -> tuple[float, float]:
     """(the mean at ``top`` m per m/s at the wind's reference height, that height) on ``wind``'s profile."""
+    return _unit_mean(wind.profile, wind.reference_height, top), wind.reference_height
+
+
+@lru_cache(maxsize=64, typed=True)   # every variant of a sweep asks it of the same wind and rail (a Wind is costly)
+def _unit_mean(profile: str, reference_height: float, top: float) -> float:
     from .flight.wind import Wind
-    unit = Wind(speed=1.0, profile=wind.profile, reference_height=wind.reference_height)
-    return unit.mean_speed(top), wind.reference_height
+    return Wind(speed=1.0, profile=profile, reference_height=reference_height).mean_speed(top)
 
 
 def state_key(name: str, cg: float, required: float) -> tuple:
