@@ -1340,6 +1340,8 @@ def thinner_than_paper(rocket: Rocket, thickness: float, built: tuple[float, flo
     user's: how far its reading moves the CG decides, as ``solid_shells`` and ``motor_mass`` do, a fail where the
     margin falls by over MASS_MARGIN (1/8 in polystyrene fins typed 0.125 in a mm file weigh 0.8 g for 20: the
     Alpha read 1.11 cal, GO, for 0.24), else a warning. ``stock``: thicknesses sold (m), a reading of one first."""
+    if not _may_be_thin(thickness, thin[0] if thin is not None else None, reread is not None):
+        return None   # (as thick as a part is built: no reading of it is asked)
     u = rocket.length_unit
     number = units.to(thickness, u)
     readings = ("mm", "cm", "m", "in")
@@ -1348,7 +1350,7 @@ def thinner_than_paper(rocket: Rocket, thickness: float, built: tuple[float, flo
                                                                                      readings=readings)
     if thickness < FIN_FILM:
         words, limit, bound = "thinner than paper", f"≥ {units.to(FIN_FILM, 'mm'):g} mm", FIN_FILM
-    elif thin is not None and thickness < thin[0] and reread is not None and fits:
+    elif fits:
         words, limit, bound = thin[1], f"≥ {_text(rocket, thin[0])}", thin[0]
     else:
         return None
@@ -1365,6 +1367,12 @@ def thinner_than_paper(rocket: Rocket, thickness: float, built: tuple[float, flo
                    bound, "m", "at_least")
 
 
+def _may_be_thin(thickness: float, thin: float | None, bare: bool) -> bool:
+    """Whether ``thinner_than_paper`` may find a part of ``thickness`` thin: under FIN_FILM, or (a bare number,
+    ``bare``) under its ``thin`` limit."""
+    return thickness < FIN_FILM or thin is not None and thickness < thin and bare
+
+
 def _thin_fins(rocket: Rocket, f, label: str, count: int) -> Finding | None:
     """``thinner_than_paper`` of a fin set ``f`` (``count`` of them: a pod's its pods), thin too under FIN_THIN of
     its root chord where its bare thickness has a reading of a fin built."""
@@ -1372,6 +1380,8 @@ def _thin_fins(rocket: Rocket, f, label: str, count: int) -> Finding | None:
         from .mass import fin_part
         return [(fin_part(f), fin_part(replace(f, thickness=t, structure=replace(f.structure, thickness=t))), count)]
     bare = f.structure.thickness_bare and written_unit(rocket) is not None
+    if not _may_be_thin(f.thickness, FIN_THIN * f.root_chord, bare):   # (its words not made for nothing)
+        return None
     share = f"{100 * f.thickness / f.root_chord:.2g} % of their {_text(rocket, f.root_chord)} root chord" \
         if f.root_chord > 0 else ""
     least = max(FIN_BUILT[0], FIN_THIN * f.root_chord)
@@ -1404,6 +1414,8 @@ def _walls(rocket: Rocket) -> list[Finding]:
     out = []
     for name, structure, segment, count in walls:
         if structure.thickness is None or structure.mass is not None:   # solid, or weighed: its mass is not the wall's
+            continue
+        if not _may_be_thin(structure.thickness, None, False):   # (its words not made for nothing)
             continue
         wall = _text(rocket, structure.thickness)
 
