@@ -349,24 +349,31 @@ def test_margin_at_the_angle_of_attack_a_flight_in_wind_reaches(run_cli):
     assert check["status"] == "fail" and check["value"] is None and check["value_text"] == "tumbles"
 
 
-def test_the_envelope_says_why_a_flight_in_a_stronger_wind_holds_its_margin(run_cli, tmp_path):
+def test_the_envelope_fails_in_a_stated_wind_above_its_own_and_says_what_the_flight_keeps(run_cli, tmp_path):
     """The pods .ork: the envelope says "fly only in winds below 1.5 m/s at 10 m", and the flight in 2 m/s keeps
-    1.06 cal (GO). Side by side they read as a contradiction; the envelope says it is a static estimate and what
-    the flight keeps. Both at 10 m: alpha.toml on a 0.4 m rail was said so of a 6 m/s flight against "below 4.6 m/s"
-    at the rail's top (7.0 m/s at 10 m). In a wind below its limit, or one whose flight loses the margin, it says
-    nothing."""
-    def checks(*args, design=ROOT / "tests" / "data" / "ork" / "pods-airframes-and-winglets.ork"):
+    1.06 cal. It read GO with the envelope warning: a page that says not to fly in the day's stated wind now says
+    NO-GO (the old behaviour, pinned here, was the wrong one), the envelope naming the day's wind and what the
+    flight keeps (a static estimate, the whole wind across the rocket at rail exit). Both at 10 m: alpha.toml on a
+    0.4 m rail was said so of a 6 m/s flight against "below 4.6 m/s" at the rail's top (7.0 m/s at 10 m). In a
+    wind below its limit it warns as before, against the code's 20 mph."""
+    def run(*args, design=ROOT / "tests" / "data" / "ork" / "pods-airframes-and-winglets.ork"):
         code, out, err = run_cli("analyze", design, "--json", *args)
         assert code == 0, err
-        return {c["name"]: c for c in json.loads(out)["checks"]}
-    c = checks("--wind", "2 m/s")
+        return json.loads(out)
+
+    def checks(*args):
+        return {c["name"]: c for c in run(*args)["checks"]}
+    doc = run("--wind", "2 m/s")
+    c = {c["name"]: c for c in doc["checks"]}
     envelope, flown = c["envelope"], c["margin_in_wind"]
-    assert envelope["status"] == "warn" and flown["status"] == "pass"
-    assert 2 > envelope["value"], envelope
+    assert envelope["status"] == "fail" and flown["status"] == "pass" and doc["ready"] == "no-go"
+    assert 2 > envelope["value"] and envelope["fail_limit"] == 2.0 and envelope["limit"] > 8.9, envelope
+    assert "The day's 2 m/s wind at 10 m is above it: no-go in this wind" in envelope["message"]
     assert "static estimate" in envelope["message"] and "turns into it" in envelope["message"]
-    assert f"keeps {flown['value']:.2f} cal." in envelope["message"]
+    assert f"keeps {flown['value']:.2f} cal, but" in envelope["message"]
+    assert checks("--wind", "1 m/s")["envelope"]["status"] == "warn"   # below its own limit: the code's warns
     assert "static estimate" not in checks("--wind", "1 m/s")["envelope"]["message"]
-    assert "static estimate" not in checks("--wind", "4 m/s")["envelope"]["message"]   # (its flight warns too)
+    assert "static estimate" not in checks("--wind", "4 m/s")["envelope"]["message"]   # (its flight fails too)
     assert "static estimate" not in checks()["envelope"]["message"]
     code, out, err = run_cli("analyze", EXAMPLES / "alpha.toml", "--rail", "0.4 m", "--wind", "6 m/s", "--json")
     short = {c["name"]: c for c in json.loads(out)["checks"]}["envelope"]

@@ -405,9 +405,10 @@ def test_a_bare_fraction_is_read_aloud(run_cli):
 
 
 def test_what_each_probability_counts_is_said(run_cli, tmp_path):
-    """P(smallest margin below 1 cal) 16.7 % beside P(no-go) 0.0 % with no word why: the smallest margin counts the
-    one at the angle of attack reached in wind, which below 1 cal only warns (as analyze --wind). The gap is the
-    flights below it yet go, recomputed here from the CSV: each has margin_in_wind among its warned checks."""
+    """P(smallest margin below 1 cal) 16.7 % beside P(no-go) 0.0 %: the smallest margin counts the one at the angle
+    of attack reached in wind, which below 1 cal only warned. A sample's wind is the day's as stated (--wind with
+    its spread): below the required margin in it now fails, as analyze --wind (the old "yet go", pinned here, was
+    the wrong one), so every sample below 1 cal is a no-go, and the words say so."""
     out, plot = tmp_path / "d.csv", tmp_path / "d.png"
     # the freeform fins' margin falls below 1 cal from α ≈ 9.5°, in winds within the 20 mph the code allows
     freeform = EXAMPLES / "freeform.toml"
@@ -416,14 +417,12 @@ def test_what_each_probability_counts_is_said(run_cli, tmp_path):
     assert code == 0, err
     rows = list(csv.DictReader(out.open()))
     below = [r for r in rows if not float(r["min_margin_cal"]) >= 1.0]
-    go = [r for r in below if r["ready"] == "go"]
-    no_go = sum(r["ready"] == "no-go" for r in rows) / len(rows)
-    assert go and len(below) / len(rows) > no_go     # the case: more below 1 cal than no-go
-    assert all("margin_in_wind" in r["warned_checks"].split() and float(r["wind_margin_cal"]) < 1.0 for r in go)
-    assert "no-go counts the samples a check fails in" in text and "only warns, as analyze --wind" in text
-    assert f"{100 * len(go) / len(rows):.1f} % of the flights are below 1 cal yet go" in text, text
+    assert below and all(r["ready"] == "no-go" for r in below)
+    assert all("margin_in_wind" in r["failed_checks"].split() for r in below if float(r["wind_margin_cal"]) < 1.0)
+    assert "no-go counts the samples a check fails in" in text and "below 1 cal it fails there too, as analyze " \
+        "--wind" in text and "yet go" not in text, text
     code, text, err = run_cli("dispersion", freeform, "-n", "12", "--wind", "6 m/s±2", "--workers", "1", "--json")
-    assert json.loads(text)["summary"]["p_below_required_margin_go"] == pytest.approx(len(go) / len(rows))
+    assert json.loads(text)["summary"]["p_below_required_margin_go"] == 0
 
 
 @pytest.mark.parametrize("typed, hint", [("±3 in", '; did you mean "±3 mm"?'), ("±3 cm", '; did you mean "±3 mm"?'),

@@ -254,12 +254,12 @@ def test_fly_in_wind_shows_the_margin_at_the_angle_of_attack_as_analyze_checks_i
     code, out, err = run_cli("analyze", ork, "--wind", "7 m/s", "--json")
     checked = next(c for c in json.loads(out)["checks"] if c["name"] == "margin_in_wind")
     # (to 0.001 cal: fly's CG at its own rail exit, analyze's at its still-air rail phase's, 1e-5 cal apart)
-    assert shown["status"] == checked["status"] == "warn"
+    assert shown["status"] == checked["status"] == "fail"   # (below the margin in a stated wind: it warned)
     assert shown["value"] == pytest.approx(checked["value"], abs=1e-3)
     assert shown["value"] < 1.0 < json.loads(run_cli("fly", ork, "--wind", "7 m/s", "--json")[1])[
         "flight"]["rail_exit"]["margin_cal"]   # the static margin passes: only the one at α says it
     code, out, err = run_cli("fly", ork, "--wind", "7 m/s")
-    assert f"margin at that α  {shown['value']:.2f} cal (LOW: ≥ 1 cal required)" in out
+    assert f"margin at that α  {shown['value']:.2f} cal (FAIL: ≥ 1 cal required)" in out
     assert f"warning: {shown['message']}" in out
     code, out, err = run_cli("fly", ALPHA, "--json")
     assert json.loads(out)["margin_in_wind"] is None
@@ -315,10 +315,10 @@ def test_staged_fly_in_wind_shows_analyzes_margin_in_wind(run_cli):
     code, out, err = run_cli("fly", ork, "--wind", "6 m/s", "--json")
     assert code == 0, err
     shown = json.loads(out)["margin_in_wind"]
-    assert shown["status"] == checked["status"] == "warn" and shown["value"] < 1.0
+    assert shown["status"] == checked["status"] == "fail" and shown["value"] < 1.0   # (it warned)
     assert shown["value"] == pytest.approx(checked["value"], abs=1e-3)
     code, out, err = run_cli("fly", ork, "--wind", "6 m/s")
-    assert f"margin in the wind: {shown['value']:.2f} cal (LOW: ≥ 1 cal required)" in out
+    assert f"margin in the wind: {shown['value']:.2f} cal (FAIL: ≥ 1 cal required)" in out
     assert json.loads(run_cli("fly", ork, "--json")[1])["margin_in_wind"] is None   # still air: none
 
 

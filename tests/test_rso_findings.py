@@ -172,3 +172,41 @@ def test_the_worksheet_answers_say_so_too(tmp_path, capsys):
     text = " ".join(" ".join(p.extract_text() for p in pypdf.PdfReader(out).pages).split())
     assert "The memo's readings from the tool's model: low-α CP (15°) 181 mm, high-α CP (90°) 220 mm. " \
            + EXCEPTION in text
+
+
+def _checks(capsys, *args) -> tuple[dict, dict]:
+    import json
+    main(["analyze", *map(str, args), "--json"])
+    doc = json.loads(capsys.readouterr().out)
+    return doc, {c["name"]: c for c in doc["checks"]}
+
+
+def test_a_stated_wind_past_the_rockets_own_limit_is_no_go(tmp_path, capsys):
+    """Freeform fins in the stated 5 m/s read GO on page 1 with the envelope's "fly only in winds below 3.5 m/s at
+    10 m" and a margin of 0.89 cal in that wind (both only warned). The day's wind is no hypothetical one: both now
+    fail, each sentence naming the wind and the limit; in 2 m/s, within its own limit, it is GO."""
+    doc, checks = _checks(capsys, EXAMPLES / "freeform.toml", "--wind", "5 m/s")
+    flown, envelope = checks["margin_in_wind"], checks["envelope"]
+    assert doc["ready"] == "no-go" and flown["status"] == "fail" and 0 < flown["value"] < 1, flown
+    assert flown["message"].endswith("That is below the 1 cal required: no-go in 5 m/s of wind.")
+    assert envelope["status"] == "fail" and envelope["value"] < envelope["fail_limit"] == 5.0, envelope
+    assert "The day's 5 m/s wind at 10 m is above it: no-go in this wind." in envelope["message"]
+    page = page_one(tmp_path, EXAMPLES / "freeform.toml", "--wind", "5 m/s")
+    assert "STABLE · NO-GO" in page and "STABLE · GO" not in page
+    doc, checks = _checks(capsys, EXAMPLES / "freeform.toml", "--wind", "2 m/s")
+    assert doc["ready"] == "go" and checks["envelope"]["status"] == "warn"   # the code's 20 mph: a warning
+    assert checks["margin_in_wind"]["status"] == "pass"
+
+
+def test_the_alpha_keeps_its_go_in_five_metres_a_second(capsys):
+    doc, checks = _checks(capsys, EXAMPLES / "alpha.toml", "--wind", "5 m/s")
+    assert doc["ready"] == "go" and checks["margin_in_wind"]["value"] >= 1.0
+
+
+def test_each_dispersion_sample_in_a_stated_wind_fails_below_the_margin(capsys):
+    """A dispersion sample is judged as analyze judges it: below the required margin in its wind, no-go."""
+    import json
+    main(["dispersion", str(EXAMPLES / "freeform.toml"), "-n", "2", "--wind", "5 m/s", "--json"])
+    rows = json.loads(capsys.readouterr().out)["rows"]
+    low = [r for r in rows if r["wind_margin_cal"] < 1.0]
+    assert low and all(r["ready"] == "no-go" and "margin_in_wind" in r["failed_checks"].split() for r in low), rows

@@ -55,7 +55,8 @@ def test_a_sweeps_smallest_margin_counts_the_margin_in_its_wind_as_analyze_says_
     calm, windy = json.loads(out)["rows"]
     code, out, _ = run_cli("analyze", design, "--wind", "8", "--json")
     in_wind = next(c for c in json.loads(out)["checks"] if c["name"] == "margin_in_wind")
-    assert in_wind["status"] == "warn" and in_wind["value"] < 1.0
+    # (below the required margin in a stated wind: a failed check, no longer a warning)
+    assert in_wind["status"] == "fail" and in_wind["value"] < 1.0 and windy["ready"] == "no-go"
     # the windy row's smallest margin is analyze's margin in that wind (it was the launch margin, 1.24)
     assert windy["min_margin_cal"] == windy["wind_margin_cal"] == in_wind["value"] < windy["launch_margin_cal"]
     assert calm["min_margin_cal"] == min(calm["launch_margin_cal"], calm["burnout_margin_cal"],

@@ -625,7 +625,7 @@ def wind_flight_check(a, flight, rail) -> Check:
     In turbulence that flight is one draw of the gusts (its seed, said): the margin is judged too at the gust
     launch_wind states, at the rail's top (gust.py, ``_at_gust``), and the worse of the two governs."""
     dyn = flight.dynamics
-    wind = f"{dyn.wind['speed']:.3g} m/s of wind" if dyn.wind else "still air"
+    wind = air = f"{dyn.wind['speed']:.3g} m/s of wind" if dyn.wind else "still air"
     seeded = dyn.wind and dyn.wind.get("seed") is not None   # (a turbulent wind's: Wind.to_dict)
     if seeded:
         wind += f" (gust seed {dyn.wind['seed']}, one possible flight)"
@@ -639,14 +639,14 @@ def wind_flight_check(a, flight, rail) -> Check:
     where = (f"α {math.degrees(alpha):.1f}° (Mach {dyn.alpha_max_mach:.2f}), the most the flight in {wind} reaches "
              "after rail exit")
     if gust is None:
-        return _in_wind_check(a, m, f"The margin at {where}, is {_cal(m)}.")
+        return _in_wind_check(a, m, f"The margin at {where}, is {_cal(m)}.", air)
     gust["flight"] = {"seed": dyn.wind["seed"], "alpha_deg": math.degrees(alpha), "mach": dyn.alpha_max_mach,
                       "margin_cal": m}
     # the smaller margin shown; a gust past the CP's crossing fails whatever the margin there reads
     worse = min(m, gust["margin_cal"], key=_ordered)
     text = (f"{_gust_words(gust)} The seeded flight in {wind} reaches α {math.degrees(alpha):.1f}° (Mach "
             f"{dyn.alpha_max_mach:.2f}) at most after rail exit: margin {_cal(m)}.")
-    return _in_wind_check(a, worse, text, gust, fail=gust["status"] == "fail")
+    return _in_wind_check(a, worse, text, air, gust, fail=gust["status"] == "fail")
 
 
 def _at_gust(a, flight, rail) -> dict | None:
@@ -669,8 +669,8 @@ def _at_gust(a, flight, rail) -> dict | None:
     w0 = env.crosswind(env.alpha_unstable)
     w0 = None if w0 is None or not math.isfinite(w0) else w0
     t = a.thresholds
-    status = "fail" if (w0 is not None and found.speed >= w0) or not m >= t.unstable else \
-        "pass" if m >= t.stable else "warn"
+    # (the day's gust, as its mean: below the required margin in it is a no-go, _in_wind_check's rule)
+    status = "fail" if (w0 is not None and found.speed >= w0) or not m >= t.stable else "pass"
     return {"stated": found.stated, "reference_height": found.reference_height, "height": found.height,
             "mean": found.mean, "speed": found.speed, "sigmas": GUST_SIGMAS, "rail_speed": rail.speed,
             "alpha_deg": math.degrees(found.alpha), "margin_cal": m, "unstable_crosswind": w0, "status": status}
@@ -846,12 +846,17 @@ def margin_at(a, alpha: float, cg: float, mach: float) -> tuple[float, float]:
     return alpha, float((model.cp(np.array([alpha]))[0] - cg) / a.rocket.reference_diameter)
 
 
-def _in_wind_check(a, m: float, text: str, gust: dict | None = None, fail: bool = False) -> Check:
-    """The margin_in_wind check of margin ``m``; ``gust``: the margin at the stated gust (``_at_gust``), whose
-    ``fail`` (the gust reaches the CP's crossing) fails it whatever ``m`` reads."""
+def _in_wind_check(a, m: float, text: str, air: str, gust: dict | None = None, fail: bool = False) -> Check:
+    """The margin_in_wind check of margin ``m`` in ``air`` (its words: "5 m/s of wind"); ``gust``: the margin at
+    the stated gust (``_at_gust``), whose ``fail`` (the gust reaches the CP's crossing) fails it whatever ``m``
+    reads. The wind is the day's as the user stated it (--wind, [launch] wind), not a hypothetical one: a margin
+    below the required one in it fails (it warned, and a 0.89 cal flight in 5 m/s read GO under an envelope that
+    said to fly only below 3.5 m/s); the envelope's check against the code's 20 mph is the one that warns."""
     t = a.thresholds
-    status = "fail" if fail or not m >= t.unstable else "pass" if m >= t.stable else "warn"
+    status = "fail" if fail or not m >= t.stable else "pass"
     shown = _cal(m) if not math.isfinite(m) else f"{stability.margin_text(m, t)} cal"
+    if math.isfinite(m) and t.unstable <= m < t.stable:   # (below the CP's crossing: its sentence says so)
+        text += f" That is below the {t.stable:g} cal required: no-go in {air}."
     return Check("margin_in_wind", status, shown, f"≥ {t.stable:g} cal", m, t.stable, "cal", text, gust=gust)
 
 
@@ -889,7 +894,7 @@ def staged_wind_check(a, staged, rail) -> Check:
             f"{boost_phase.alpha_max_mach:.2f}), the most the stack reaches from rail exit to separation, and "
             f"{_cal(coast[1])} at α {math.degrees(coast[0]):.1f}° (Mach {dyn.alpha_max_mach:.2f}), the most "
             f"'{staged.flight_stage or staged.flight_name}' reaches after it.")
-    return _in_wind_check(a, min(boost[1], coast[1]), text)
+    return _in_wind_check(a, min(boost[1], coast[1]), text, wind)
 
 
 def _envelope_check(env, rail) -> Check:
@@ -986,19 +991,26 @@ def _limit_said(env) -> str:
 
 
 def _envelope_beside_flight(checks: list[Check], env, wind: dict) -> list[Check]:
-    """The envelope's "fly only below W" beside a flight in a stronger wind that holds its margin: the two read as a
-    contradiction unless said why. The envelope is a static estimate, the whole wind at the rail's top across the
-    rocket at rail exit at once (α = atan(W/V)); the flight turns into it as it leaves. (Both winds at the height
-    the wind is given at: the crosswind at the rail's top against a wind at 10 m said it of a 6 m/s flight under a
-    7.0 m/s limit.)"""
+    """The envelope's "fly only below W" beside a flight in the day's stated wind above W (both at the height the
+    wind is given at: the crosswind at the rail's top against a wind at 10 m said it of a 6 m/s flight under a
+    7.0 m/s limit). That wind is no hypothetical one (the code's 20 mph, against which the envelope only warns): the
+    rocket's own limit is passed, so it fails (freeform fins in 5 m/s under "fly only below 3.5 m/s" read GO), as
+    the stated gust does past it (``_at_gust``). The envelope is a static estimate, the whole wind at the rail's top
+    across the rocket at rail exit at once (α = atan(W/V)); a flight that turns into it as it leaves and keeps the
+    margin is said beside it, so the two do not read as a contradiction."""
     flown = next(c for c in checks if c.name == "margin_in_wind")
     shown = next((c for c in checks if c.name == "envelope"), None)
-    if shown is None or shown.status not in ("warn", "fail") or flown.status != "pass" or \
-            not wind["speed"] > env.at_wind_height(env.max_crosswind):
+    speed = (wind or {}).get("speed", 0.0)
+    if shown is None or shown.status != "warn" or not speed > env.at_wind_height(env.max_crosswind):
         return checks
-    why = (f" That is a static estimate, the whole wind across the rocket at rail exit; the flight in "
-           f"{wind['speed']:.3g} m/s turns into it and keeps {flown.value}.")
-    return [replace(c, message=c.message + why) if c is shown else c for c in checks]
+    said = (f" The day's {speed:.3g} m/s wind{_height(env)} is above it: no-go in this wind" +
+            (f" (the flight in it turns into it as it leaves the rail and keeps {flown.value}, but the static "
+             "estimate, the whole wind across the rocket at rail exit, is the one judged)." if flown.status == "pass"
+             else "."))
+    # (the code's limit still the one it warns under; the day's wind the one it fails under, as fail_bound says)
+    limit = f"{shown.limit} (no-go < {speed:.3g}, the day's)"
+    return [replace(c, status="fail", limit=limit, fail_bound=speed, message=c.message + said) if c is shown else c
+            for c in checks]
 
 
 NOT_CHECKED = "the rail exit, thrust-to-weight and recovery cannot be checked"   # what no flight leaves

@@ -700,7 +700,7 @@ def _in_wind_rows(row, in_wind) -> None:
         return f"{m:.2f} cal" + ("" if status == "pass" else
                                  f" ({'FAIL' if status == 'fail' else 'LOW'}: {in_wind.limit} required)")
     m = flown["margin_cal"]
-    row("  margin at that α", judged(m, "fail" if not m >= t.unstable else "pass" if m >= t.stable else "warn"))
+    row("  margin at that α", judged(m, "pass" if m >= t.stable else "fail"))   # (checks._in_wind_check's rule)
     margin = judged(gust["margin_cal"], gust["status"])
     row("  at stated gust", f"{gust['speed']:.1f} m/s at the rail's top ({gust['height']:.1f} m up, not one "
                             f"sample): α {gust['alpha_deg']:.1f}°, margin {margin}")

@@ -63,14 +63,14 @@ def dispersion_plot(rows: list[dict], facts: dict, path: str, required: float, t
     margins = [r["min_margin_cal"] for r in flown if math.isfinite(r["min_margin_cal"])]
     # a tumble has no margin to put on an axis (-inf): counted in words, so an empty panel is not read as none
     tumbled = sum(r["min_margin_cal"] == -math.inf for r in flown)
+    go = facts.get("p_below_required_margin_go", 0)
     _histogram(margin, margins,
                textwrap.fill(f"smallest margin (cal): {margins_words(staged)}, at the α of its wind", 52)
                + (f"\n({tumbled} tumbled: no margin, not drawn)" if tumbled else ""),
                f"margin: P(< {required:g} cal) = {100 * facts.get('p_below_required_margin', 0):.1f} %, "
                f"P(no-go) = {100 * facts.get('p_no_go', 0):.1f} %\n"
-               # the share below it that is go: in wind a margin under the required only warns (checks.py)
-               f"({100 * facts.get('p_below_required_margin_go', 0):.1f} % below {required:g} cal yet go: in wind "
-               "it only warns)\n", facts, "min_margin_cal")
+               # the share below it that is go, where there is one (a margin below the required fails: checks.py)
+               + (f"({100 * go:.1f} % below {required:g} cal yet go)\n" if go else ""), facts, "min_margin_cal")
     if not margins:
         margin.text(0.5, 0.5, f"every flight tumbled ({tumbled})" if tumbled == len(flown) else
                     "no margin assessed", ha="center", va="center", transform=margin.transAxes)

@@ -15,7 +15,7 @@ from ..outputs import atomic_path
 MAX_CURVES = 12
 MARGIN_LABEL = "smallest stability margin of the flight (calibers)"
 WIND_LABEL = "smallest stability margin of the flight, in its wind too (calibers)"
-WARNED = "go under the required margin: its check only warns (see warned_checks)"
+WARNED = "go under the required margin (see warned_checks)"
 TUMBLES = "tumbles in its wind (no margin)"
 TUMBLED = "#4a1459"         # a map's tumbling cell: no colour of the margin scale
 DPI = 110
@@ -116,7 +116,7 @@ def _lines(ax, varies, fields, combos, margin, no_go, min_margin, label):
         # is not read as a design that flies where a check other than the margin fails
         hollow = no_go[sel]
         ax.plot(xs[order][hollow], margin[sel][hollow], "o", ms=5, color=line.get_color(), mfc="white")
-        # a go under the required margin (its margin in the wind: 0 to the required only warns) is a diamond
+        # a go under the required margin is a diamond (none where its checks fail below it, as checks.py's do)
         warned = ~no_go[sel] & (margin[sel] < min_margin)
         ax.plot(xs[order][warned], margin[sel][warned], "D", ms=5, color=line.get_color(), mec="k")
         # a tumble has no margin to draw: a mark at the foot of the axes
@@ -175,7 +175,7 @@ def _map(fig, ax, varies, fields, combos, margin, no_go, min_margin, label):
     if other.any():
         ax.plot(x[combos[other, fields[0]]], y[combos[other, fields[1]]], "x", color="k", ms=5, mew=1.2,
                 label="no-go by another check (see failed_checks)")
-    warned = ~no_go & (margin < min_margin)   # (its margin in the wind: 0 to the required only warns)
+    warned = ~no_go & (margin < min_margin)   # (a go under the required margin, were a check to only warn)
     if warned.any():
         ax.plot(x[combos[warned, fields[0]]], y[combos[warned, fields[1]]], "D", color="k", ms=4, mfc="none",
                 label=WARNED)

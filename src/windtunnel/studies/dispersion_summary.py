@@ -44,8 +44,8 @@ def summary(rows: list[dict], required: float) -> dict:
     out["landing_ellipses"] = [ellipse(east, north, k) for k in SIGMAS] if len(flown) >= MIN_ELLIPSE_FLIGHTS else []
     below = [r for r in flown if not r["min_margin_cal"] >= required]
     out["p_below_required_margin"] = len(below) / len(flown)
-    # below it and still go: a margin at the angle of attack reached in wind from 0 to the required only warns
-    # (checks.margin_in_wind, as analyze --wind), the static margins (launch, rail exit, burnout, max Mach) fail
+    # below it and still go: none where every margin below the required fails (the static ones, and the one at
+    # the angle of attack its stated wind gave: checks.margin_in_wind, as analyze --wind); kept as a count of it
     out["p_below_required_margin_go"] = sum(r["ready"] == "go" for r in below) / len(flown)
     out["required_margin_cal"] = required
     return out
@@ -151,7 +151,7 @@ def counts_words(facts: dict, staged: bool = False) -> str:
     required = f"{facts['required_margin_cal']:g} cal"
     words = (f"no-go counts the samples a check fails in; the smallest margin is of {margins_words(staged)}, and "
              f"at the angle of attack its wind gave, in turbulence the smaller of its seeded flight's and its stated "
-             f"gust's at the rail's top (there 0–{required} only warns, as analyze --wind)")
+             f"gust's at the rail's top (below {required} it fails there too, as analyze --wind)")
     go = facts.get("p_below_required_margin_go", 0.0)
     return words + (f": {100 * go:.1f} % of the flights are below {required} yet go" if go else "")
 
