@@ -210,3 +210,16 @@ def test_each_dispersion_sample_in_a_stated_wind_fails_below_the_margin(capsys):
     rows = json.loads(capsys.readouterr().out)["rows"]
     low = [r for r in rows if r["wind_margin_cal"] < 1.0]
     assert low and all(r["ready"] == "no-go" and "margin_in_wind" in r["failed_checks"].split() for r in low), rows
+
+
+@pytest.mark.parametrize("args", [(EXAMPLES / "alpha.toml", "--wind", "5 m/s"), (EXAMPLES / "two_stage.toml",)])
+def test_page_one_says_where_the_sign_off_went(tmp_path, capsys, args):
+    """The checks table filled page 1 (the Alpha in 5 m/s, the two-stage example) and the sign-off went to page 2
+    with no line on page 1 saying so: that line was written only if one 8 pt line still fit. Its line is now kept
+    at page 1's foot, whether the table ends there or goes on overleaf."""
+    out = tmp_path / "r.pdf"
+    main(["report", *map(str, args), "-o", str(out)])
+    pages = [" ".join(p.extract_text().split()) for p in pypdf.PdfReader(out).pages]
+    signed = next(i for i, page in enumerate(pages) if SIGN_OFF in page) + 1
+    assert signed > 1 and f"Range safety check (sign-off) on page {signed}." in pages[0], pages[0][-300:]
+    assert SIGN_OFF not in pages[0]

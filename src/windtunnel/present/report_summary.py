@@ -79,6 +79,9 @@ def summary_page(pages: Pages, a: Analysis, context: Context, when: datetime) ->
     drawn = room >= SIDE_VIEW_MIN
     if drawn:
         side_view_block(pages, a, min(room, SIDE_VIEW_MAX))
+    # The line saying where the sign-off went, kept free at page 1's foot whatever fills it (a checks table that
+    # filled page 1 to its last 8 pt line left no room to say so); sign_off gives it back.
+    first, pages.bottom = len(pages.figures), pages.bottom - MOVED_NOTE
 
     pages.ensure(STATES_HEIGHT)
     top = pages.y
@@ -96,7 +99,8 @@ def summary_page(pages: Pages, a: Analysis, context: Context, when: datetime) ->
         n = len(a.warnings)
         pages.text(f"{n} warning{'s' if n > 1 else ''} on the model and its inputs: see Method and assumptions.",
                    size=7.5, color=WARN)
-    sign_off(pages, a, which)
+    pages.bottom += MOVED_NOTE
+    sign_off(pages, a, which, first)
     return drawn
 
 
@@ -261,6 +265,9 @@ SIGN_OFF_ROW = 7.0       # mm from one row of the sign-off to the next
 SIGN_OFF_HEIGHT = 8.0 + SIGN_OFF_ROW * 3   # mm: its title and three rows (and the lines naming what it signs)
 MAX_REMARKS = 4          # rows for remarks, as many as page 1 has room for
 SIGN_OFF_GAP = 3.0       # mm kept above it on page 1
+# mm kept at page 1's foot for "Range safety check (sign-off) on page N.": an 8 pt line below the 3 mm that a
+# checks table's "continued on the next page" takes under its last row (report_layout.Pages.table)
+MOVED_NOTE = 3.0 + Pages.line_height(8) + 0.5
 
 
 def banner_words(a: Analysis) -> tuple[str, str]:
@@ -477,11 +484,12 @@ def _checks(pages: Pages, a: Analysis) -> None:
     pages.table(_check_columns(pages), rows, size=CHECK_SIZE, colors=colors)
 
 
-def sign_off(pages: Pages, a: Analysis, which: str) -> None:
+def sign_off(pages: Pages, a: Analysis, which: str, first: int | None = None) -> None:
     """Blanks for the range safety officer: the measured balance point next to the predicted (or given)
     one. It names ``which`` report it signs (the rocket, the time, the source files), on page 1 as on a page
-    of its own; never dropped: when page 1 is full, page 1 says where it went. The room left above it on
-    page 1 (up to ``MAX_REMARKS`` rows) is lines for the officer's remarks, not an empty gap."""
+    of its own; never dropped: when it is not on page 1 (``first``: its number, whose foot ``MOVED_NOTE`` was kept
+    free), page 1 says where it went. The room left above it on page 1 (up to ``MAX_REMARKS`` rows) is lines for
+    the officer's remarks, not an empty gap."""
     cg = length_text(a.launch.cg, a.rocket.length_unit)
     # A mesh's assumed build predicts no CG worth checking against (inputs/mesh/construction.py); a CG the
     # user gave (--cg) is no prediction: the balance point measured now is checked against it
@@ -491,11 +499,19 @@ def sign_off(pages: Pages, a: Analysis, which: str) -> None:
     predicted = (f"given {cg} (--cg{parts})" if a.cg_given else "not predicted" if a.rocket.incomplete
                  else f"predicted {cg}" + ("" if state == "at launch" else f" {state}"))
     height = sign_off_height(pages, which)
-    if pages.y + height + SIGN_OFF_ROW + SIGN_OFF_GAP > pages.bottom:   # (a line for remarks at least: the wind
-        # limit the officer sets is written there)
-        if pages.y + Pages.line_height(8) <= pages.bottom:    # the line left on this page says where it went
-            pages.text(f"Range safety check (sign-off) on page {len(pages.figures) + 1}.", size=8, weight="bold",
-                       after=0.0)
+    first = len(pages.figures) if first is None else first
+    # (a line for remarks at least: the wind limit the officer sets is written there)
+    moved = pages.y + height + SIGN_OFF_ROW + SIGN_OFF_GAP > pages.bottom
+    here = len(pages.figures) + moved   # the page it is on
+    if here != first:   # page 1 says where it went, on the line kept for it (below a table gone on overleaf)
+        note = f"Range safety check (sign-off) on page {here}."
+        if len(pages.figures) == first:
+            if pages.y + Pages.line_height(8) <= pages.bottom:   # (always, below summary_page's layout)
+                pages.text(note, size=8, weight="bold", after=0.0)
+        else:
+            pages.figures[first - 1].text(pages.fx(pages.left), pages.fy(pages.bottom - 0.5), note, fontsize=8,
+                                          weight="bold", color=INK, va="baseline")
+    if moved:
         pages.new_page(None)
         _banner(pages, a)   # the page signed says what is signed: the verdict and go / no-go, as page 1
         remarks = MAX_REMARKS
