@@ -30,7 +30,7 @@ from .body import BODY_TAGS
 from .elements import keep_the_last, name_unread
 from .fins import FIN_TAGS
 from .overrides import POD_TAGS
-from .read import Frame, Reader, kids, name_of
+from .read import DENSITY_UNITS, Frame, Reader, kids, name_of
 from .staging import launch_waits, stage_events, stage_events_of, unlit_on_pad
 
 # Components placed inside a parent, mapped by fn(mapper, el, frame, stage_index, sibling inner tubes).
@@ -63,6 +63,22 @@ class _Lists:
     def mark(self) -> tuple[int, int, int, int, int, int]:
         return (len(self.segments), len(self.fins), len(self.lugs), len(self.masses), len(self.tube_fins),
                 len(self.pods))
+
+
+# The share of the lift-off mass that stock-named materials read far off their stock densities may move and still
+# be read as given (warned): 5 %, a small part's mass (a 56 g rocket's 2.8 g, its launch lug and rings together);
+# more is a mass (and CG) not known (Mapper._off_stock).
+OFF_STOCK_SHARE = 0.05
+
+
+def off_stock_sentence(part: str, material: str, kind: str, density: float, stock: float, slip: str) -> str:
+    """One off-stock material, said: the part, the material, its density as given and OpenRocket's stock one."""
+    unit = DENSITY_UNITS[kind]
+    ratio = max(density / stock, stock / density)
+    ratio = f"{ratio:,.0f}" if ratio >= 100 else f"{ratio:.3g}"
+    times = f"{ratio}×" if density > stock else f"1/{ratio} of"
+    return (f"{part}: its {kind} material '{material}' is {density:g} {unit} in the file, {times} OpenRocket's stock "
+            f"{stock:g} {unit}" + (f" (as if {slip})" if slip else ""))
 
 
 # MassItem.origin from the least sure up: a sum of parts of several origins is said by the least sure of them
@@ -98,6 +114,7 @@ class Mapper(Reader):
     def build(self, stage: int | None, alone: int | None = None) -> Rocket:
         """Stages 1…``stage`` from the nose (None: all), or with ``alone`` that one stage by itself (a spent
         booster after separation)."""
+        given_motors = dict(self.motor_overrides)   # (build narrows them to the stages mapped)
         rocket_el = self.root.find("rocket")
         subs = rocket_el.find("subcomponents")
         stages = [] if subs is None else [s for s in subs if s.tag == "stage"]
@@ -206,11 +223,32 @@ class Mapper(Reader):
                         unopened=tuple(n for i, n in self.out.unopened if i == 0),
                         drag_overrides=tuple(DragOverride(name, cd) for _, name, cd in self.drag_overrides),
                         motor_configuration=self.chosen, unlit=unlit)
+        if self.off_stock and not self.at_stock:
+            self._off_stock(rocket, stage, alone, given_motors)
         if mass_mod.combine(mass_mod.structure_parts(rocket)).mass <= 0:   # a CG at the nose tip, or the motor's
             self.mass_missing("no part of the airframe has mass in the file (each material's density or "
                               f"mass override is 0), {AIRFRAME_CG_MISSING}: give the parts their materials")
         return replace(rocket, incomplete=tuple(self.incomplete), motors_missing=tuple(self.motors_missing),
-                       mass_only=tuple(self.mass_only))
+                       mass_only=tuple(self.mass_only), warnings=tuple(self.warnings))
+
+    def _off_stock(self, rocket: Rocket, stage: int | None, alone: int | None, motors: dict) -> None:
+        """Each stock-named material far off its stock density said (stock_materials.far_off), and the mass they
+        move measured: the rocket read again at the stock densities. Moving ``OFF_STOCK_SHARE`` of the lift-off
+        mass or more, the rocket's mass is not known (incomplete in its mass alone); less, a warning."""
+        twin = Mapper(self.file, self.root, self.wanted_config, motors)
+        twin.at_stock = True
+        stocked = twin.build(stage, alone)
+        given, stock = (mass_mod.at_time(r, 0.0).mass for r in (rocket, stocked))
+        moved = abs(stock - given)
+        share = moved / max(given, stock)
+        said = "; ".join(off_stock_sentence(*found) for found in self.off_stock)
+        weighs = (f"read as given the rocket weighs {1000 * given:.1f} g at lift-off, at the stock densities "
+                  f"{1000 * stock:.1f} g ({100 * share:.0f} % of its mass moved)")
+        if share >= OFF_STOCK_SHARE:
+            self.mass_missing(f"{said}: {weighs}: its mass is not known, {AIRFRAME_CG_MISSING}: set the "
+                              "density in OpenRocket (or weigh the rocket and give --cg)")
+        else:
+            self.say(f"{said}: {weighs}; used as given")
 
     def _unlit_on_pad(self, flown: int) -> str:
         """Why none of the motors of the ``flown`` stages lights on the pad (``staging.unlit_on_pad``); "" if one
@@ -355,6 +393,7 @@ class Mapper(Reader):
                                  f"{el.tag} '{name}'.instancecount"))
         sub = Mapper(self.file, self.root)
         sub.config, sub.motor_overrides, sub.pod_copies = self.config, self.motor_overrides, count
+        sub.at_stock, sub.off_stock = self.at_stock, self.off_stock   # (one list: its materials are the rocket's)
         specs = [ork_body.body_spec(sub, c, allow_zero=True) for c in kids(el) if c.tag in BODY_TAGS]
         x = fore = self.place(el, frame, sum(s["length"] for s in specs))
         for spec in specs:

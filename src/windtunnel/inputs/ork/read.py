@@ -10,6 +10,7 @@ from dataclasses import dataclass
 
 from ... import limits
 from ...errors import InputError
+from .stock_materials import far_off
 
 
 @dataclass
@@ -106,6 +107,10 @@ class Reader:
     def __init__(self, file: str):
         self.file = file
         self.warnings: list[str] = []
+        # stock-named materials far off their stock density (stock_materials.far_off): (part, material, kind, as
+        # given, stock, slip); ``at_stock``: read them at the stock density instead (the mapper's twin reading)
+        self.off_stock: list[tuple[str, str, str, float, float, str]] = []
+        self.at_stock = False
 
     def error(self, el, tag: str, message: str) -> InputError:
         return InputError(self.file, self.field(el, tag), message)
@@ -214,7 +219,14 @@ class Reader:
         plausible = "bulk_density" if kind == "bulk" else "density"   # 0 stays: a part the file makes massless
         if density > limits.RANGES[plausible].high or (kind == "bulk" and 0 < density < limits.RANGES[plausible].low):
             limits.check(plausible, density, self.file, self.field(el, tag))
-        return density, (m.text or "").strip()
+        name = (m.text or "").strip()
+        if (off := far_off(name, kind, density)) is not None:
+            found = (name_of(el), name, kind, density, *off[1:])
+            if found not in self.off_stock:
+                self.off_stock.append(found)
+            if self.at_stock:
+                return off[1], name
+        return density, name
 
     def say(self, warning: str) -> None:
         """A warning, once (a component's material is read for its body and again for its shoulders)."""
