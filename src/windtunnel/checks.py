@@ -487,8 +487,10 @@ def _facts(flight, offset: float = 0.0, staged: bool = False) -> dict:
     return {"apogee_altitude": flight.apogee.altitude, "apogee_time": flight.apogee.time + offset,
             "max_speed": flight.max_speed,
             "max_mach": flight.max_mach, "delay": flight.delay, "ideal_delay": flight.ideal_delay,
-            "best_delay": flight.best_delay, "ejection_minus_apogee": flight.ejection_error,
-            "deployment_speed": flight.deployment_speed, "descent_rate": flight.descent_rate,
+            # (a main alone flown as set opens nothing at apogee: no ejection to time, no deployment speed)
+            "best_delay": flight.best_delay, "ejection_minus_apogee": None if flight.opens_nothing else
+            flight.ejection_error, "deployment_speed": None if flight.opens_nothing else flight.deployment_speed,
+            "opens_nothing": flight.opens_nothing, "descent_rate": flight.descent_rate,
             "main_deployment_altitude": flight.main_deployment.altitude if flight.main_deployment else None,
             "drogue_descent_rate": flight.drogue_rate,
             "landing_time": flight.landing.time + offset, "method": "staged " + flight.method if staged else

@@ -454,7 +454,7 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
                                              f"{rocket.motor.motor.designation}"
                                              + (f" — {verdict}: not a flight to expect" if verdict else ""),
                     opening="deployment" if first_delay(rocket) > 0 else "ejection",
-                    charge=charge_event(rocket, flight))
+                    charge=flight.charge if flight.opens_nothing else charge_event(rocket, flight))
     if as_json:
         click.echo(to_json(_json(rocket, launch, drag, flight, hand, plot_path, in_wind)))
     else:
@@ -825,7 +825,10 @@ def render(rocket, launch, drag, flight, hand, in_wind=None, turned: tuple | Non
     if peak is not None and abs(peak.time - f.apogee.time) > 0.05:
         row("  had it coasted", f"{peak.altitude:.0f} m at {peak.time:.2f} s (the early ejection cut the climb)")
     after = first_delay(rocket)   # an .ork's deploydelay: the device opens that long after its event
-    if f.ejection:
+    if f.ejection and f.opens_nothing:   # a main alone flown as set: no ejection at apogee (analyze's ejection_delay)
+        _nothing_at_apogee(row, rocket, f, f"{h.ejection_time:.2f} s, {h.ejection_altitude:.0f} m"
+                           if h.ejection_time else "")
+    elif f.ejection:
         err = f.ejection_error
         when = "after" if err >= 0 else "before"
         delay = _delay_flown(rocket, f.delay, f.charge_first) if f.delay is not None else \
@@ -912,3 +915,16 @@ def _drag_text(drag, rocket) -> str:
     built = f"{drag.finish} finish, {drag.fin_section} fin edges" if drag.finish else "no part's own drag"
     typed = "; ".join(f"{o.name} {o.cd:g}" for o in rocket.drag_overrides)
     return f"drag build-up ({built}{', C_D typed in: ' + typed if typed else ''})"
+
+
+def _nothing_at_apogee(row, rocket, f, memo: str) -> None:
+    """The rows of a main alone at its altitude flown as the file sets it: the apogee opens nothing, and the motor's
+    charge, where a delay is known, is an event of its own (it opens nothing flown: motor_charge says what it does)."""
+    row("nothing deploys", f"{f.ejection.time:.2f} s, {f.ejection.altitude:.0f} m, at apogee", memo)
+    row("", f"no drogue: the main waits for its {rocket.recovery.deploy_altitude:.0f} m")
+    charge = f.charge
+    if charge is not None:
+        early = charge.time - (f.coast_apogee or f.apogee).time
+        row("motor's charge", f"{charge.time:.2f} s, {charge.altitude:.0f} m, {charge.speed:.1f} m/s")
+        row("", f"the {rocket.motor.delay:g} s delay, {abs(early):.2f} s {'after' if early >= 0 else 'before'} "
+                "apogee: flown opening nothing (see the warning)")

@@ -194,12 +194,16 @@ def charge_event(rocket: Rocket, flight):
 
 def charge_before(flight, after: float):
     """``charge_event``'s Event of ``flight`` whose first device opens ``after`` s after the motor's charge."""
+    if after <= 0 or flight.delay is None or flight.ejection is None:
+        return None
+    return event_at(flight, flight.ejection.time - after)
+
+
+def event_at(flight, t: float):
+    """The motor's charge at ``t`` s, an Event read off ``flight``'s samples."""
     import numpy as np
 
     from .results import Event
-    if after <= 0 or flight.delay is None or flight.ejection is None:
-        return None
-    t = flight.ejection.time - after
 
     def at(values):
         return float(np.interp(t, flight.t, values)) if values is not None else 0.0

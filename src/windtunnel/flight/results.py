@@ -13,7 +13,8 @@ import numpy as np
 from ..sided import sided
 from . import drag as drag_mod
 from .atmosphere import G0, kinematic_viscosity
-from .ejection import best_said, charged_main, flyable_delay, main_never_opens, main_set_above, unfired_main
+from .ejection import (best_said, charged_main, flyable_delay, main_alone, main_never_opens, main_set_above,
+                       unfired_main)
 from .max_mach import FlightPoint, margin_check, peaks, too_fast
 from .rail import RAIL_SPEED_GUIDELINE, Launch, RailExit, rail_exit_state
 from .recovery import terminal_speed
@@ -101,6 +102,10 @@ class Flight:
     # s from the motor's charge to the opening it fires (the first device's deploy delay, ejection.first_delay;
     # 0: the charge opens it at once): where the charge fired is ``charge``
     charge_lead: float = 0.0
+    # a main alone at its altitude (ejection.main_alone) flown as set: ``ejection`` is the apogee that ends the climb,
+    # where nothing opens; ``charge_at`` the time the motor's charge fires (burnout + its delay; None: none known)
+    opens_nothing: bool = False
+    charge_at: float | None = None
 
     @property
     def speed(self) -> np.ndarray:
@@ -121,7 +126,10 @@ class Flight:
     def charge(self) -> "Event | None":
         """Where the motor's charge fired, ``charge_lead`` before the ``ejection`` it opens (``ejection.charge_event``);
         None when it opens at once, or the first event is apogee."""
-        from .ejection import charge_before
+        from .ejection import charge_before, event_at
+        if self.opens_nothing:   # the motor's charge, opening nothing flown, if it fires before the landing
+            return event_at(self, self.charge_at) if self.charge_at is not None and \
+                self.charge_at < self.landing.time else None
         return charge_before(self, self.charge_lead)
 
     @property
@@ -143,11 +151,13 @@ class Flight:
             "method": self.method,
             "rail_exit": self.rail_exit.to_dict() if self.rail_exit else None,
             "burnout": ev(self.burnout), "apogee": ev(self.apogee), "ballistic_apogee": ev(self.coast_apogee),
-            "ejection": ev(self.ejection), "main_deployment": ev(self.main_deployment),
+            # (a main alone flown as set: no ejection, nothing deploys at apogee, as analyze's ejection_delay says)
+            "ejection": None if self.opens_nothing else ev(self.ejection), "main_deployment": ev(self.main_deployment),
             "landing": ev(self.landing),
             "max_speed": self.max_speed, "max_mach": self.max_mach, "max_acceleration": self.max_acceleration,
             "delay": self.delay, "ideal_delay": self.ideal_delay, "best_delay": self.best_delay,
-            "ejection_minus_apogee": self.ejection_error, "deployment_speed": self.deployment_speed,
+            "ejection_minus_apogee": None if self.opens_nothing else self.ejection_error,
+            "deployment_speed": None if self.opens_nothing else self.deployment_speed,
             "descent_rate": self.descent_rate, "terminal_speed_eq26": self.terminal_speed,
             "drogue_descent_rate": self.drogue_rate,
             "landing_distance": self.landing.distance, "landing_bearing_deg": self.landing.bearing,
@@ -408,6 +418,7 @@ def flight_of(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, m
         machs = np.round(np.arange(0.0, top + 1e-9, 0.1), 2)
         _, a0, nu0 = launch.atmosphere.fast(0.0)
         cd_table = tuple(drag_table(v.drag, machs, a0, nu0))
+    alone = mode == "apogee" and main_alone(rocket) and ejection is not None and rocket.motor is not None
     return Flight(method=method, t=t, x=y[0], z=y[2], vx=y[3], vz=y[5], acceleration=accel, mach=mach,
                   phases=_phases(t_exit, v.burn_time, ejection, landing),
                   rail_exit=rail, burnout=burnout, apogee=apogee, ejection=ejection, landing=landing,
@@ -421,7 +432,9 @@ def flight_of(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, m
                   coast_apogee=coast_apogee, at_max_mach=at_mach, at_max_q=at_q, y=y[1], vy=y[4],
                   alpha=alpha, axial_acceleration=samples.axial, warnings=tuple(dict.fromkeys(warnings)),
                   main_deployment=main, drogue_rate=abs(float(run["main"][1][-1])) if main is not None else None,
-                  wind=flown_in)
+                  wind=flown_in, opens_nothing=alone, charge_at=burnout.time + rocket.motor.delay
+                  if alone and burnout is not None and rocket.motor.delay is not None and not rocket.upper_motors
+                  else None)
 
 
 def through_air(wind: Wind | None) -> str:

@@ -73,7 +73,8 @@ def events(flight, opening: str = "ejection", charge=None) -> list[tuple[str, fl
     marks = [("rail exit", flight.rail_exit.time if flight.rail_exit else None),
              ("burnout", flight.burnout.time if flight.burnout else None), ("apogee", flight.apogee.time),
              ("ejection charge", charge.time if charge is not None else None),
-             (opening, flight.ejection.time if flight.ejection else None),
+             # (a main alone flown as set: the apogee opens nothing, so no opening is marked there)
+             (opening, flight.ejection.time if flight.ejection and not flight.opens_nothing else None),
              ("main opens", _main_time(flight)), ("landing", flight.landing.time)]
     return sorted(((label, when) for label, when in marks if when is not None), key=lambda m: m[1])
 

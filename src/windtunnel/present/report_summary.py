@@ -401,6 +401,10 @@ def _flight_facts(a: Analysis) -> list[str]:
                 f"at {f['apogee_time']:.1f} s, max {f['max_speed']:.0f} m/s (Mach {f['max_mach']:.2f})")
         if r.recovery is None and r.drogue is None:   # its charge opens nothing
             text += f"; no recovery device: it lands at {f['descent_rate']:.1f} m/s"
+        elif f.get("opens_nothing") and f.get("main_deployment_altitude") is not None:
+            text += (f"; nothing deploys at apogee (no drogue): the main opens at "
+                     f"{f['main_deployment_altitude']:.0f} m after {f['drogue_descent_rate']:.1f} m/s falling free; "
+                     f"descent {f['descent_rate']:.1f} m/s")
         elif f["deployment_speed"] is not None:
             err = f["ejection_minus_apogee"]
             # (early, it cuts the climb: the apogee above is the one it rises to under its device, the one it is

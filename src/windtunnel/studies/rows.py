@@ -75,7 +75,8 @@ def check_names(result, status: str) -> str:
 def flight_row(flight) -> dict:
     """Apogee, peak speed and the recovery speeds of a ``flight.Flight`` (the rail exit is the analysis's)."""
     return _plain({"apogee_altitude": flight.apogee.altitude, "max_speed": flight.max_speed,
-                   "max_mach": flight.max_mach, "deployment_speed": flight.deployment_speed,
+                   "max_mach": flight.max_mach,   # (a main alone flown as set: nothing deploys at apogee)
+                   "deployment_speed": None if flight.opens_nothing else flight.deployment_speed,
                    "descent_rate": flight.descent_rate})
 
 
