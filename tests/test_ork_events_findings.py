@@ -26,3 +26,23 @@ def test_fly_claims_no_ejection_where_nothing_opens_at_apogee(tmp_path, run_cli)
     assert flight["main_deployment"]["altitude"] == pytest.approx(100.0, abs=0.5)
     facts = json.loads(run_cli("analyze", path, "--json")[1])["flight_facts"]   # the report's page 1 states these
     assert facts["opens_nothing"] is True and facts["deployment_speed"] is None
+
+
+def _apogee_plus(delay: str):
+    return lambda text: text.replace("<deployevent>ejection</deployevent>", "<deployevent>apogee</deployevent>") \
+        .replace("<deploydelay>0.0</deploydelay>", f"<deploydelay>{delay}</deploydelay>")
+
+
+def test_motor_charge_is_measured_against_the_opening_the_file_sets(tmp_path, run_cli):
+    """At apogee + 2 s on the C6-5: its charge fires 0.96 s before apogee, 2.96 s before that opening, and frees the
+    chute there; motor_charge was silent (measured against apogee, within its 1 s). At apogee + 0 s it still is."""
+    checks = {c["name"]: c for c in json.loads(run_cli("analyze", _ork(tmp_path, "a2.ork", _apogee_plus("2.0")),
+                                                       "--json")[1])["checks"]}
+    charge = checks["motor_charge"]
+    assert charge["status"] == "warn" and charge["value"] == pytest.approx(-2.96, abs=0.02)
+    assert "where the recovery is to deploy 2 s after apogee (electronics and the device's deployment delay), " \
+           "2.96 s after the charge" in charge["message"]
+    assert "deploys it there, 316 m up" in charge["message"]
+    checks = {c["name"]: c for c in json.loads(run_cli("analyze", _ork(tmp_path, "a0.ork", _apogee_plus("0.0")),
+                                                       "--json")[1])["checks"]}
+    assert "motor_charge" not in checks   # 0.96 s before apogee: within the 1 s

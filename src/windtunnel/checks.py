@@ -1810,7 +1810,11 @@ def live_charge(rocket, flight, high: bool, event: str | None = None) -> Check |
     early = (flight.coast_apogee or flight.apogee).time - fires
     alone = main_alone(rocket)
     opens = flight.main_deployment.time if flight.main_deployment is not None else flight.landing.time
-    if not flight.charge_first and (fires >= opens if alone else early <= EJECTION_SLACK):
+    # measured against the opening the file sets: apogee plus the device's deployment delay (an .ork's
+    # deploydelay; a C6-5 firing 0.96 s before apogee is 2.96 s before an apogee + 2 s opening, and frees it there)
+    after = 0.0 if alone else first_delay(rocket)
+    lead = early + after
+    if not flight.charge_first and (fires >= opens if alone else lead <= EJECTION_SLACK):
         return None
     # (flown at it, opening at once: the speed deployment_speed says, at the flight's own step)
     # (through the air, as the flight flew there: the canopy's load)
@@ -1834,17 +1838,21 @@ def live_charge(rocket, flight, high: bool, event: str | None = None) -> Check |
                    f" and drifts it from {height:.0f} m: flown here as the file sets it, opening at "
                    f"{rocket.recovery.deploy_altitude:.0f} m") + f" (fly {plugged})")
     else:
+        opening = "at apogee (electronics)" if after <= 0 else \
+            (f"{after:g} s after apogee (electronics and the device's deployment delay), {lead:.2f} s after the "
+             "charge")
         said = (f"{charge} fires {when}, at {_opens(speed)} m/s{through_air(flight.wind)}, where the recovery is "
-                "to deploy at apogee (electronics): they do not stop a motor's charge, which deploys it there"
+                f"to deploy {opening}: they do not stop a motor's charge, which deploys it there"
+                + (f", {float(np.interp(fires, flight.t, flight.z)):.0f} m up" if after > 0 else "")
                 + (", as flown" if flight.charge_first else "")
-                + (f" (fly {plugged}, or a delay near {flight.ideal_delay:.2f} s)" if early > EJECTION_SLACK else
-                   f", within {EJECTION_SLACK:g} s of apogee"))
+                + (f" (fly {plugged}, or a delay near {flight.ideal_delay + after:.2f} s)" if lead > EJECTION_SLACK
+                   else f", within {EJECTION_SLACK:g} s of {'apogee' if after <= 0 else 'that opening'}"))
     torn = high and speed > OPENING_NO_GO   # (``high``: a high-power rocket, as _opening's no-go)
-    status = "fail" if (delay == 0 or torn) and not doubtful else "warn" if early > EJECTION_SLACK or alone \
+    status = "fail" if (delay == 0 or torn) and not doubtful else "warn" if lead > EJECTION_SLACK or alone \
         else "pass"
-    return Check("motor_charge", status, f"{-early:+.2f} s" if alone else f"{-early:.2f} s",
-                 "" if alone else f"±{EJECTION_SLACK:g} s", -early, None if alone else EJECTION_SLACK, "s",
-                 f"{said}.")
+    return Check("motor_charge", status, f"{-early:+.2f} s" if alone else f"{-lead:.2f} s",
+                 "" if alone else f"±{EJECTION_SLACK:g} s", -early if alone else -lead,
+                 None if alone else EJECTION_SLACK, "s", f"{said}.")
 
 
 def _charged(rocket) -> tuple[str, str]:
