@@ -24,6 +24,7 @@ def test_a_stock_material_far_off_its_density_moving_much_mass_is_incomplete(tmp
     assert "Body tube: its bulk material 'Cardboard' is 6.8 kg/m³ in the file, 1/100 of OpenRocket's stock 680 " \
            "kg/m³ (as if a decimal point moved two places)" in out["reason"]
     assert "56.0 g at lift-off, at the stock densities 71.3 g (21 % of its mass moved)" in out["reason"]
+    assert out["reason"].endswith("set the density in OpenRocket.")   # (--cg would not make its mass known)
 
 
 def test_a_lb_per_cubic_foot_value_and_a_surface_material_in_grams_are_named_as_such(tmp_path, run_cli):

@@ -246,7 +246,7 @@ class Mapper(Reader):
                   f"{1000 * stock:.1f} g ({100 * share:.0f} % of its mass moved)")
         if share >= OFF_STOCK_SHARE:
             self.mass_missing(f"{said}: {weighs}: its mass is not known, {AIRFRAME_CG_MISSING}: set the "
-                              "density in OpenRocket (or weigh the rocket and give --cg)")
+                              "density in OpenRocket")
         else:
             self.say(f"{said}: {weighs}; used as given")
 
