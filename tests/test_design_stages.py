@@ -170,6 +170,8 @@ material = "balsa"
     (dict(one='ignition = "launch"'), "stage 1.ignition", "cluster"),
     (dict(two='ignition = "burnout"'), "stage 2.ignition", "lights at launch"),
     (dict(one="ignition_delay = 100"), "stage 1.ignition_delay", "staging delay"),
+    (dict(two="ignition_delay = 3"), "stage 2.ignition_delay",
+     "bottom stage: its motor lights at launch, with no delay"),
     (dict(top='[[component]]\nkind = "nose"\nlength = 1\ndiameter = 1\nmaterial = "balsa"'), "component",
      "inside its [[stage]]"),
     (dict(booster=BOOSTER + "position = 10"), "stage 2.fins[0].position", "ahead of stage 2"),
@@ -183,6 +185,13 @@ def test_a_mistake_is_one_line_naming_the_field(write_design, run_cli, change, f
     code, out, err = run_cli("analyze", path)
     assert code == 2, out
     assert err.count("\n") == 1 and f"{path}: {field}:" in err and words in err, err
+
+
+def test_a_bottom_stage_ignition_delay_of_0_passes(write_design, run_cli):
+    """A delay of 0 says what the bottom stage does anyway (lit at launch); only a nonzero one is refused."""
+    path = write_design(STAGES.format(top="", one="", two="ignition_delay = 0", first="nose", booster=BOOSTER))
+    code, out, err = run_cli("fly", path)
+    assert code == 0 and "ignites at 0.00 s" in out, err
 
 
 def test_a_motor_given_that_reaches_into_the_one_above_is_refused_as_given(write_design, run_cli):

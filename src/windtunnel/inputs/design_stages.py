@@ -187,6 +187,9 @@ def _ignition(t, number: int, n: int) -> tuple:
     delay = t.seconds("ignition_delay", limit="stage_delay")   # (bare: seconds; "1500 ms" converted)
     if number == n and event not in (None, "launch"):
         raise t.error("ignition", f"stage {n} is the bottom stage: its motor lights at launch")
+    if number == n and delay:   # (a delay of 0 says launch, as is; an .ork's is flown lit at 0 s with a warning)
+        raise t.error("ignition_delay", f"stage {n} is the bottom stage: its motor lights at launch, with no "
+                                        "delay (an ignition delay is for an upper stage)")
     if number < n and event == "launch":
         raise t.error("ignition", "an upper stage lit at launch (a cluster) is not flown staged; give "
                                   "\"burnout\" or \"ejection\" (the stage below's)")
