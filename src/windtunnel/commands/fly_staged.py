@@ -60,6 +60,7 @@ def fly_staged_design(design, inputs, motor_specs, launch, drag_for, eject, dela
     try:
         staged = staging.fly_staged(phases, parts, events, launch, drag, eject, delay)
         staged = _with_motor_findings(phases, staged)
+        staged = _with_upper_margins(phases, staged, launch)
         return path, phases[0], _with_recovery_findings(phases[0], staged, launch, eject)
     except staging.NotWhole as exc:
         raise NotWhole(str(path), "flight", str(exc)) from None
@@ -119,6 +120,44 @@ def _with_motor_findings(phases, staged):
     solid = solid_shells_said(phases[0], [(label(n - j, n), phases[j]) for j in range(1, n)])
     said = motor_fit_said(fits) + solid + [f"{name}: {line}" for name, rocket in zip(names, phases)
                                            for line in motor_curve_said(rocket)]
+    if not said:
+        return staged
+    return dataclasses.replace(staged, flight=dataclasses.replace(staged.flight, warnings=(*said,
+                                                                                         *staged.flight.warnings)))
+
+
+def upper_margin_warnings(phases, staged, launch) -> list[str]:
+    """What the staged flight says of each upper stage's margin as its motor lights, as single-stage fly says its
+    rail exit's (``rail_exit_warnings``): below 0 or the rule's caliber, the CG at its ignition (its motor unburnt)
+    and the CP at the Mach it lights at (``phases[j]``: stages 1…n − j, lit above phase j − 1; one not assessed,
+    its mass or a part not known alone, is not said; nor the last one's below 0 where its own flight says it
+    unstable or tumbled, with its banner). (A sustainer of 0.23 cal, NO-GO in analyze, flew in still air with no
+    word.)"""
+    from ..aero.barrowman import barrowman_cp
+    from ..flight.lighting import lighting
+    from ..flight.results import rail_exit_warnings
+    from ..mass import at_time
+    names = [p.stage for p in staged.phases[1:]] + [staged.flight_stage]
+    dyn = staged.flight.dynamics
+    said = []
+    for k, (rocket, name) in enumerate(zip(phases[1:], names)):
+        if rocket.incomplete:
+            continue
+        lit = lighting(staged, k, launch.wind)
+        mach = lit.speed / launch.atmosphere.fast(lit.altitude)[1]
+        margin = (barrowman_cp(rocket, mach) - at_time(rocket).cg) / rocket.reference_diameter
+        if margin < 0 and k == len(phases) - 2 and dyn is not None and dyn.tumbled:
+            continue
+        who = f"the {name}'s" if name else "the upper stage's"
+        said += [w + " (analyze: no-go)" if w.startswith("UNSTABLE") else w
+                 for w in rail_exit_warnings(margin, None, "staged flight", f"at {who} ignition (Mach {mach:.2f})")]
+    return said
+
+
+def _with_upper_margins(phases, staged, launch):
+    """The staged flight, each upper stage's margin at its ignition said first (``upper_margin_warnings``)."""
+    import dataclasses
+    said = upper_margin_warnings(phases, staged, launch)
     if not said:
         return staged
     return dataclasses.replace(staged, flight=dataclasses.replace(staged.flight, warnings=(*said,

@@ -276,18 +276,20 @@ def on_ground(y, east, north) -> np.ndarray:
     return out
 
 
-def rail_exit_warnings(margin: float | None, speed: float | None, assuming: str | None = None) -> list[str]:
+def rail_exit_warnings(margin: float | None, speed: float | None, assuming: str | None = None,
+                       at: str = "at rail exit") -> list[str]:
     """What a flight says of its rail exit (None: not said): a margin below 0 or the rule's caliber, a speed below
-    the guideline. ``assuming``: what assumes nose-first flight ("trajectory"; None: a body that turns as it will)."""
+    the guideline. ``assuming``: what assumes nose-first flight ("trajectory"; None: a body that turns as it will);
+    ``at``: where the margin is (an upper stage's: at its ignition, fly_staged.upper_margin_warnings)."""
     said = []
     if margin is None:
         pass
     elif margin < 0:
-        said.append(f"UNSTABLE: the CP is {-margin:.2f} calibers ahead of the CG at rail exit"
+        said.append(f"UNSTABLE: the CP is {-margin:.2f} calibers ahead of the CG {at}"
                     + (f"; this {assuming} assumes nose-first flight, which an unstable rocket will not fly"
                        if assuming else ""))
     elif margin < 1:   # (the digits that keep it below the rule it misses: sided.py)
-        said.append(f"the margin at rail exit is only {sided(margin, 1.0, 2, 'at_least')} calibers (rule: 1)")
+        said.append(f"the margin {at} is only {sided(margin, 1.0, 2, 'at_least')} calibers (rule: 1)")
     if speed is not None and speed < RAIL_SPEED_GUIDELINE:
         said.append(f"rail-exit speed {sided(speed, RAIL_SPEED_GUIDELINE, 1, 'at_least')} m/s is below the "
                     f"{RAIL_SPEED_GUIDELINE:g} m/s guideline: use a "

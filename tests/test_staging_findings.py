@@ -1,0 +1,40 @@
+"""A staged flight's upper stages as a tester found them: each one's margin as its motor lights said by fly (as a
+single-stage fly says its rail exit's), each one's thrust-to-weight as it lights judged by staging_N."""
+import json
+from pathlib import Path
+
+EXAMPLE = Path(__file__).resolve().parents[1] / "examples" / "two_stage.toml"
+
+
+def _example(write_design, *changes: tuple[str, str], name: str = "design.toml") -> Path:
+    """The bundled two-stage example with each (old, new) text replaced once (each must be found)."""
+    text = EXAMPLE.read_text("utf-8")
+    for old, new in changes:
+        assert old in text, old
+        text = text.replace(old, new, 1)
+    return write_design(text, name)
+
+
+WEAK_FINS = [("root_chord = 55", "root_chord = 30"), ("tip_chord = 28", "tip_chord = 15"), ("span = 42", "span = 20")]
+
+
+def test_a_staged_fly_says_an_upper_stage_low_margin_in_still_air(write_design, run_cli):
+    """A sustainer of 0.23 cal at ignition (analyze: margin_stage_1 FAIL) flew in still air with the spent
+    booster's warning alone."""
+    path = _example(write_design, *WEAK_FINS)
+    code, out, err = run_cli("fly", path)
+    assert code == 0, err
+    line = next(w for w in out.splitlines() if "ignition (Mach" in w)
+    assert line.startswith("  warning: the margin at the sustainer's ignition (Mach 0.2"), line
+    assert "is only 0.2" in line and line.endswith("calibers (rule: 1)"), line
+    code, out, _ = run_cli("fly", path, "--json")
+    assert any("the margin at the sustainer's ignition" in w for w in json.loads(out)["flight"]["warnings"])
+    # said only where it is low, and once: not of the bundled example, nor of a sustainer unstable at ignition
+    # whose own flight's banner says it
+    code, out, err = run_cli("fly", EXAMPLE)
+    assert code == 0 and "ignition (Mach" not in out, out
+    path = _example(write_design, ("root_chord = 55", "root_chord = 12"), ("tip_chord = 28", "tip_chord = 6"),
+                    ("span = 42", "span = 6"), name="unstable.toml")
+    code, out, err = run_cli("fly", path)
+    assert code == 0, err
+    assert "UNSTABLE at the start (separation)" in out and "ignition (Mach" not in out, out
