@@ -38,3 +38,25 @@ def test_a_staged_fly_says_an_upper_stage_low_margin_in_still_air(write_design, 
     code, out, err = run_cli("fly", path)
     assert code == 0, err
     assert "UNSTABLE at the start (separation)" in out and "ignition (Mach" not in out, out
+
+
+def test_staging_states_and_judges_the_upper_stage_thrust_to_weight(write_design, run_cli):
+    """A C6-7 sustainer carrying 200 g on a D12-0 booster (thrust-to-weight 2.0 as it lights) read staging_2 pass
+    at 44.1 m/s: now a warning by the single-stage 5:1 rule, its thrust-to-weight stated beside its speed."""
+    text = EXAMPLE.read_text("utf-8")
+    booster = text.index('name = "booster"')
+    text = text[:booster] + text[booster:].replace('designation = "C6-0"', 'designation = "D12-0"').replace(
+        "mount_diameter = 18", "mount_diameter = 24").replace("diameter = 24.8", "diameter = 25.5", 1)
+    path = write_design(text.replace("mass = 9\nposition = 140", "mass = 200\nposition = 150"), "heavy.toml")
+    code, out, err = run_cli("analyze", path, "--json")
+    assert code == 0, err
+    check = next(c for c in json.loads(out)["checks"] if c["name"] == "staging_2")
+    assert check["status"] == "warn" and round(check["value"], 1) == 2.0 and check["limit"] == 5, check
+    assert "Its thrust-to-weight as it lights is 2.0 (the C6's average thrust over its burn" in check["message"]
+    assert "below the 5:1 of NAR / Tripoli practice" in check["message"]
+    code, out, err = run_cli("fly", path)
+    assert "warning: The sustainer lights at 44.1 m/s" in out and "thrust-to-weight as it lights is 2.0" in out, out
+    # the bundled example's sustainer: 10.4, stated, and a pass
+    code, out, err = run_cli("analyze", EXAMPLE, "--json")
+    check = next(c for c in json.loads(out)["checks"] if c["name"] == "staging_2")
+    assert check["status"] == "pass" and "thrust-to-weight as it lights is 10.4" in check["message"], check

@@ -1192,6 +1192,8 @@ def upper_ignitions(staged, wind=None) -> list[Check]:
                       f"{upper or 'upper stage'}'s nozzle with the stages still joined: that lights it there, as "
                       f"direct staging does, and may blow the stages apart (flown here lit {flown}); {remedy}")
         name, limit = f"staging_{n - k}", f"≥ {RAIL_SPEED_GUIDELINE:g} m/s"
+        ratio, weak, lifting = _lit_thrust_to_weight(p.upper, upper)
+        found = len(out)
         if lit.landed is not None:
             out.append(Check(name, "fail", "on the ground", "in flight", None, None, "",
                              f"The {upper or 'upper stage'} lights at {lit.time:.2f} s, on the ground: it came back "
@@ -1210,6 +1212,9 @@ def upper_ignitions(staged, wind=None) -> list[Check]:
         elif tilt > PATH_FAIL:   # (lit so, its motor drives it more sideways than up: 59° passed as a warning)
             out.append(Check(name, "fail", f"{turn_text(tilt)} tilt", f"≤ {PATH_FAIL:g}° tilt", tilt, PATH_FAIL,
                              "deg", f"{where}: {tilt_said()}{delay}."))
+        elif weak == "fail" or (weak == "warn" and not (tilt > STAGING_TILT or delay)):   # its thrust the reason
+            out.append(Check(name, weak, f"T/W {ratio[1]}", f"≥ {THRUST_TO_WEIGHT_WARN:g}", ratio[0],
+                             THRUST_TO_WEIGHT_WARN, "", f"{where}{delay}."))
         elif tilt > STAGING_TILT or delay:
             out.append(Check(name, "warn", f"{fast} m/s", limit, speed, RAIL_SPEED_GUIDELINE, "m/s",
                              f"{where}" + (f": more than {STAGING_TILT:g}°, it flies off low" if tilt > STAGING_TILT
@@ -1217,7 +1222,34 @@ def upper_ignitions(staged, wind=None) -> list[Check]:
         else:
             out.append(Check(name, "pass", f"{fast} m/s", limit, speed, RAIL_SPEED_GUIDELINE, "m/s",
                              f"{where}."))
+        if lifting and lit.landed is None and lit.peak is None:   # (stated beside its speed, whatever decides)
+            out[found] = replace(out[found], message=f"{out[found].message} {lifting}")
     return out
+
+
+def _lit_thrust_to_weight(rocket, upper: str) -> tuple[tuple | None, str, str]:
+    """((ratio, as shown) or None, status, a sentence saying it) of an upper stage's thrust-to-weight as it
+    lights: its motor's average thrust over its burn (the departure check's "over the burn") over its weight at
+    ignition, against the single-stage thrust_to_weight's limits (NAR / Tripoli practice, THRUST_TO_WEIGHT_WARN):
+    at 1 or less its motor cannot hold it up, below 5 it climbs slowly and the wind turns it (a sustainer of 2.0
+    lit at 44 m/s read pass, and lit 23° off the vertical in 4 m/s of wind). None: not known (no motor, no mass)."""
+    from .mass import at_time
+    if rocket is None or rocket.motor is None:
+        return None, "pass", ""
+    mass = at_time(rocket).mass
+    if not mass > 0:
+        return None, "pass", ""
+    motor = rocket.motor.motor
+    ratio = motor.average_thrust / (mass * G0)
+    status = "fail" if ratio <= 1 else "warn" if ratio < THRUST_TO_WEIGHT_WARN else "pass"
+    shown = nearest(ratio, ((1.0, "at_most"), (THRUST_TO_WEIGHT_WARN, "at_least")), 1)
+    judged = {"fail": "its motor cannot hold it up: it slows from ignition on, and any tilt grows",
+              "warn": f"below the {THRUST_TO_WEIGHT_WARN:g}:1 of NAR / Tripoli practice (the single-stage "
+                      "thrust_to_weight check's): a weak motor for its weight, and the slower it climbs the more the "
+                      "wind turns it", "pass": f"at least {THRUST_TO_WEIGHT_WARN:g}"}[status]
+    return (ratio, shown), status, (f"Its thrust-to-weight as it lights is {shown} (the {motor.designation}'s average "
+                                    f"thrust over its burn, {motor.average_thrust:.1f} N, over the "
+                                    f"{upper or 'upper stage'}'s {units.mass_words(mass)} at ignition): {judged}.")
 
 
 def _spent_stages(a, staged) -> list[Check]:

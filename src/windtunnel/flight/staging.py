@@ -61,6 +61,7 @@ class Phase:
     alpha_max: float = 0.0            # rad: the largest angle of attack from rail exit (or its start) to separation
     alpha_max_mach: float = 0.0       # the Mach there
     alpha_max_time: float | None = None   # s on its motor's clock, when (None: no sample)
+    upper: object = None              # the configuration lit above it (the next phase's Rocket), as flown
 
 
 @dataclass(frozen=True)
@@ -208,7 +209,7 @@ def fly_staged_steps(phases, dropped, events, launch: Launch, drag_for, eject: s
                           _speed(evs["rail_exit"][1]) if "rail_exit" in evs else None, stage=lower["name"],
                           rail_exit_time=evs["rail_exit"][0] + offset if "rail_exit" in evs else None,
                           track=_track(flown, offset), delay=ejection_delay,
-                          lit_by_charge=upper["ignition"][0] in ("ejection", "automatic"),
+                          lit_by_charge=upper["ignition"][0] in ("ejection", "automatic"), upper=phases[k + 1],
                           **_alpha_max(flown, (evs.get("rail_exit") or evs["start"])[0])))
         flight, descent = yield from fly_spent_steps(dropped[k], launch, drag_for(dropped[k]), (t, s), checks_only)
         spent.append((dropped[k].name, flight, offset))
