@@ -60,3 +60,34 @@ def test_staging_states_and_judges_the_upper_stage_thrust_to_weight(write_design
     code, out, err = run_cli("analyze", EXAMPLE, "--json")
     check = next(c for c in json.loads(out)["checks"] if c["name"] == "staging_2")
     assert check["status"] == "pass" and "thrust-to-weight as it lights is 10.4" in check["message"], check
+
+
+def test_a_spent_booster_under_a_streamer_open_at_separation_is_not_said_tumbling(write_design, run_cli):
+    """Its streamer opens at the separation: it climbs trailing it, not tumbling (it read "flown nose first:
+    tumbling, it peaks lower")."""
+    path = write_design(EXAMPLE.read_text("utf-8") + '\n[stage.recovery]\nkind = "streamer"\nlength = 600\n'
+                        'width = 50\n', "streamer.toml")
+    code, out, err = run_cli("fly", path)
+    assert code == 0, err
+    line = next(w for w in out.splitlines() if "coasts up to" in w)
+    assert "under its recovery from 1.86 s, its body's drag counted nose first: it peaks lower" in line, line
+    assert "tumbling" not in line, line
+
+
+def test_a_bundled_file_whose_maker_code_is_k_is_kosdons(run_cli):
+    """thrustcurve.org's AMW_J230.eng ("; Kosdon J230 RASP.ENG file") gives its maker as K: it was listed as "K"."""
+    from windtunnel.inputs.motors import maker_name
+    assert maker_name("K") == "Kosdon"
+    code, out, err = run_cli("motors", "--diameter", "54", "J")
+    row = next(line for line in out.splitlines() if "AMW_J230.eng" in line)
+    assert row.split()[:2] == ["J230", "Kosdon"], row
+
+
+def test_a_staged_fly_names_each_motor_with_its_maker(run_cli):
+    """`fly --motor 2=thrustcurve-database.eng:C6-0` printed "motor C6-0" where analyze says "Quest C6-0"."""
+    from windtunnel.inputs import motors
+    database = motors.bundled_file("thrustcurve-database.eng")
+    code, out, err = run_cli("fly", EXAMPLE, "--motor", f"2={database}:C6-0")
+    assert code == 0, err
+    assert "Two-stage 24 mm: motor Quest C6-0 ignites at 0.00 s" in out, out
+    assert "(stage 1 of 2: sustainer): motor Estes C6, ignites at" in out, out

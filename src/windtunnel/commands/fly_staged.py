@@ -279,6 +279,13 @@ def _lit_words(lit) -> str:
     return f"{lit.time:.2f} s, {lit.altitude:.0f} m, {lit.speed:.1f} m/s through the air, {how}"
 
 
+def _maker_and(rocket, designation: str) -> str:
+    """A phase's motor as single-stage fly names it, its maker first ("Quest C6-0"); the designation alone where
+    its Rocket or maker is not known."""
+    motor = rocket.motor.motor if rocket is not None and rocket.motor is not None else None
+    return f"{motor.manufacturer} {designation}" if motor is not None and motor.manufacturer else designation
+
+
 def render(path: Path, stack, launch, staged, plot_path=None, cds=None, in_wind=None) -> str:
     from ..flight.rail import RAIL_SPEED_GUIDELINE
     from ..sided import sided
@@ -290,7 +297,8 @@ def render(path: Path, stack, launch, staged, plot_path=None, cds=None, in_wind=
     from ..flight.lighting import lighting
     from ..flight.vehicle import rail_unguided
     for k, p in enumerate(staged.phases):
-        lines.append(f"  {p.name}: motor {p.motor} ignites at {p.ignition:.2f} s")
+        burning = stack if k == 0 else staged.phases[k - 1].upper   # (the configuration lit above the one before)
+        lines.append(f"  {p.name}: motor {_maker_and(burning, p.motor)} ignites at {p.ignition:.2f} s")
         if p.rail_exit_speed is not None:
             ok = p.rail_exit_speed >= RAIL_SPEED_GUIDELINE
             shown = sided(p.rail_exit_speed, RAIL_SPEED_GUIDELINE, 1, "at_least")
@@ -302,7 +310,7 @@ def render(path: Path, stack, launch, staged, plot_path=None, cds=None, in_wind=
         lines.append(f"    separation {s.time:.2f} s, {s.altitude:.0f} m, {s.speed:.1f} m/s")
         lines.append(f"    the stage above lights at {_lit_words(lighting(staged, k, launch.wind))}")   # (staging_N's)
     drilled = staged.last.motor.drilled_from if staged.last is not None and staged.last.motor is not None else None
-    lines.append(f"  {staged.flight_name}: motor {staged.flight_motor}, "
+    lines.append(f"  {staged.flight_name}: motor {_maker_and(staged.last, staged.flight_motor)}, "
                  + (f"delay {f.delay:g} s (drilled from {drilled:g} s), " if drilled and f.delay is not None else "")
                  + f"ignites at {t0:.2f} s")
     if f.burnout is not None:

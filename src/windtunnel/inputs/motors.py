@@ -37,6 +37,7 @@ MAKERS = {
     "ROADRUNNER": "Roadrunner", "PML": "Public Missiles", "AMW": "Animal Motor Works",
     "ANIMAL MOTOR WORKS": "Animal Motor Works", "KBA": "Kosdon by AeroTech", "CE": "Contrail",
     "CONTRAIL": "Contrail", "SF": "WECO Feuerwerk", "WECO": "WECO Feuerwerk", "SCR": "Southern Cross Rocketry",
+    "K": "Kosdon",   # (thrustcurve.org's AMW_J230.eng: "; Kosdon J230 RASP.ENG file", its maker field K)
 }
 _DELAY_SUFFIX = re.compile(r"^(?P<base>.+?)(?:-(?P<delay>\d+(?:\.\d+)?|P))?$", re.IGNORECASE)
 

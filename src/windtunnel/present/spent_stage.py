@@ -14,6 +14,10 @@ def climb(flight, how, offset: float) -> str:
     at = f"{flight.apogee.time + offset:.2f} s"
     if how.stable:
         return f"coasts up to {flight.apogee.altitude:.0f} m ({at})"
+    opened = flight.ejection
+    if opened is not None and opened.time < flight.apogee.time:   # its device open on the way up: it trails it
+        return (f"coasts up to {flight.apogee.altitude:.0f} m at most ({at}; under its recovery from "
+                f"{opened.time + offset:.2f} s, its body's drag counted nose first: it peaks lower)")
     return f"coasts up to {flight.apogee.altitude:.0f} m at most ({at}; flown nose first: tumbling, it peaks lower)"
 
 
