@@ -60,6 +60,7 @@ def fly_staged_design(design, inputs, motor_specs, launch, drag_for, eject, dela
     try:
         staged = staging.fly_staged(phases, parts, events, launch, drag, eject, delay)
         staged = _with_motor_findings(phases, staged)
+        staged = _with_upper_margins(phases, staged, launch)
         return path, phases[0], _with_recovery_findings(phases[0], staged, launch, eject)
     except staging.NotWhole as exc:
         raise NotWhole(str(path), "flight", str(exc)) from None
@@ -119,6 +120,44 @@ def _with_motor_findings(phases, staged):
     solid = solid_shells_said(phases[0], [(label(n - j, n), phases[j]) for j in range(1, n)])
     said = motor_fit_said(fits) + solid + [f"{name}: {line}" for name, rocket in zip(names, phases)
                                            for line in motor_curve_said(rocket)]
+    if not said:
+        return staged
+    return dataclasses.replace(staged, flight=dataclasses.replace(staged.flight, warnings=(*said,
+                                                                                         *staged.flight.warnings)))
+
+
+def upper_margin_warnings(phases, staged, launch) -> list[str]:
+    """What the staged flight says of each upper stage's margin as its motor lights, as single-stage fly says its
+    rail exit's (``rail_exit_warnings``): below 0 or the rule's caliber, the CG at its ignition (its motor unburnt)
+    and the CP at the Mach it lights at (``phases[j]``: stages 1…n − j, lit above phase j − 1; one not assessed,
+    its mass or a part not known alone, is not said; nor the last one's below 0 where its own flight says it
+    unstable or tumbled, with its banner). (A sustainer of 0.23 cal, NO-GO in analyze, flew in still air with no
+    word.)"""
+    from ..aero.barrowman import barrowman_cp
+    from ..flight.lighting import lighting
+    from ..flight.results import rail_exit_warnings
+    from ..mass import at_time
+    names = [p.stage for p in staged.phases[1:]] + [staged.flight_stage]
+    dyn = staged.flight.dynamics
+    said = []
+    for k, (rocket, name) in enumerate(zip(phases[1:], names)):
+        if rocket.incomplete:
+            continue
+        lit = lighting(staged, k, launch.wind)
+        mach = lit.speed / launch.atmosphere.fast(lit.altitude)[1]
+        margin = (barrowman_cp(rocket, mach) - at_time(rocket).cg) / rocket.reference_diameter
+        if margin < 0 and k == len(phases) - 2 and dyn is not None and dyn.tumbled:
+            continue
+        who = f"the {name}'s" if name else "the upper stage's"
+        said += [w + " (analyze: no-go)" if w.startswith("UNSTABLE") else w
+                 for w in rail_exit_warnings(margin, None, "staged flight", f"at {who} ignition (Mach {mach:.2f})")]
+    return said
+
+
+def _with_upper_margins(phases, staged, launch):
+    """The staged flight, each upper stage's margin at its ignition said first (``upper_margin_warnings``)."""
+    import dataclasses
+    said = upper_margin_warnings(phases, staged, launch)
     if not said:
         return staged
     return dataclasses.replace(staged, flight=dataclasses.replace(staged.flight, warnings=(*said,
@@ -240,6 +279,13 @@ def _lit_words(lit) -> str:
     return f"{lit.time:.2f} s, {lit.altitude:.0f} m, {lit.speed:.1f} m/s through the air, {how}"
 
 
+def _maker_and(rocket, designation: str) -> str:
+    """A phase's motor as single-stage fly names it, its maker first ("Quest C6-0"); the designation alone where
+    its Rocket or maker is not known."""
+    motor = rocket.motor.motor if rocket is not None and rocket.motor is not None else None
+    return f"{motor.manufacturer} {designation}" if motor is not None and motor.manufacturer else designation
+
+
 def render(path: Path, stack, launch, staged, plot_path=None, cds=None, in_wind=None) -> str:
     from ..flight.rail import RAIL_SPEED_GUIDELINE
     from ..sided import sided
@@ -251,7 +297,8 @@ def render(path: Path, stack, launch, staged, plot_path=None, cds=None, in_wind=
     from ..flight.lighting import lighting
     from ..flight.vehicle import rail_unguided
     for k, p in enumerate(staged.phases):
-        lines.append(f"  {p.name}: motor {p.motor} ignites at {p.ignition:.2f} s")
+        burning = stack if k == 0 else staged.phases[k - 1].upper   # (the configuration lit above the one before)
+        lines.append(f"  {p.name}: motor {_maker_and(burning, p.motor)} ignites at {p.ignition:.2f} s")
         if p.rail_exit_speed is not None:
             ok = p.rail_exit_speed >= RAIL_SPEED_GUIDELINE
             shown = sided(p.rail_exit_speed, RAIL_SPEED_GUIDELINE, 1, "at_least")
@@ -263,7 +310,7 @@ def render(path: Path, stack, launch, staged, plot_path=None, cds=None, in_wind=
         lines.append(f"    separation {s.time:.2f} s, {s.altitude:.0f} m, {s.speed:.1f} m/s")
         lines.append(f"    the stage above lights at {_lit_words(lighting(staged, k, launch.wind))}")   # (staging_N's)
     drilled = staged.last.motor.drilled_from if staged.last is not None and staged.last.motor is not None else None
-    lines.append(f"  {staged.flight_name}: motor {staged.flight_motor}, "
+    lines.append(f"  {staged.flight_name}: motor {_maker_and(staged.last, staged.flight_motor)}, "
                  + (f"delay {f.delay:g} s (drilled from {drilled:g} s), " if drilled and f.delay is not None else "")
                  + f"ignites at {t0:.2f} s")
     if f.burnout is not None:
