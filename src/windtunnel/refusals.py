@@ -30,6 +30,9 @@ def no_flight(rocket) -> tuple[str, str] | None:
     if rocket.unrecognised:
         return no_body(rocket, "fly")
     # Each "FIELD: what is wrong, and a flight needs it: why (and what to give)": the field said once.
+    from .model import part_alone
+    if part_alone(rocket) and not rocket.cp_assessed:   # a mesh of a part (a nose cone alone): that first, as no motor or mass would make it a rocket
+        return _not_whole(rocket)
     if rocket.motor is None:
         if rocket.unlit:   # its motors are there, none lit on the pad: OpenRocket flies nothing either
             return "ignition", rocket.unlit
@@ -37,16 +40,19 @@ def no_flight(rocket) -> tuple[str, str] | None:
             return "motor", f"{named_motors(rocket)}, and a flight needs its thrust curve: give --motor FILE.eng"
         return "motor", f"none, and a flight needs one: add {rocket.where_a_motor_goes}, or --motor"
     from .mass import unweighed
-    from .model import part_alone
-    if rocket.mass_only and not (part_alone(rocket) and not rocket.cp_assessed):   # a mesh of a part: that first
+    if rocket.mass_only:
         return "mass", f"not known, and a flight needs it: {rocket.mass_only[0]}"
     if missing := unweighed(rocket):   # a Rocket built so in code: as analyze says it
         return "mass", f"not known, and a flight needs it: {missing}; give its parts their masses or materials"
     if not rocket.cp_assessed:
-        return "model", f"not of the whole rocket, and a flight needs every part: {'; '.join(rocket.incomplete)}"
+        return _not_whole(rocket)
     if rocket.mass_assumed:
         return "mass", f"only assumed, and a flight needs the rocket's own: {MASS_ASSUMED}; {MASS_REMEDY}"
     return None
+
+
+def _not_whole(rocket) -> tuple[str, str]:
+    return "model", f"not of the whole rocket, and a flight needs every part: {'; '.join(rocket.incomplete)}"
 
 
 def no_swing(mass: float) -> tuple[str, str] | None:
