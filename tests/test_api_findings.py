@@ -25,3 +25,20 @@ def test_fly_of_a_nose_cone_alone_names_the_part_not_the_motor():
     run = subprocess.run([sys.executable, "-m", "windtunnel", "fly", str(NOSE)], capture_output=True, text=True,
                          cwd=ROOT, env={"PYTHONPATH": str(ROOT / "src"), "PATH": "/usr/bin:/bin"})
     assert run.returncode == 2 and PART_ALONE in run.stderr and "motor: none" not in run.stderr
+
+
+def test_a_launch_tilt_in_radians_is_said_in_degrees_and_angle_deg_takes_degrees():
+    """Launch(angle=…) is radians beside its bearing's degrees: angle=0.5 meant as 0.5° flew at 28.6°, inside every
+    limit, with no word of it. Now fly's and assess's warnings say it first, and angle_deg takes degrees."""
+    import math
+    rocket = windtunnel.load(ROOT / "examples" / "alpha.toml")
+    note = ("Launch.angle 0.5 rad = 28.6° from the vertical (a Launch's angle is in radians; Launch(angle_deg=28.6) "
+            "gives it in degrees)")
+    assert windtunnel.fly(rocket, launch=windtunnel.Launch(angle=0.5)).to_dict()["warnings"][0] == note
+    assert windtunnel.assess(rocket, launch=windtunnel.Launch(angle=0.5)).to_dict()["warnings"][0] == note
+    assert windtunnel.Launch(angle_deg=5) == windtunnel.Launch(angle=math.radians(5))
+    assert not any("Launch.angle" in w for w in windtunnel.fly(rocket).warnings)   # the design's own: no note
+    with pytest.raises(windtunnel.InputError, match="give the tilt once"):
+        windtunnel.Launch(angle=0.1, angle_deg=5)
+    with pytest.raises(windtunnel.InputError, match="launch.angle_deg: expected degrees"):
+        windtunnel.Launch(angle_deg="5")

@@ -139,7 +139,7 @@ def fly(design, launch=None, method: str = "rigid", **options):
         >>> round(windtunnel.fly("examples/alpha.toml").apogee.altitude)   # m above the pad
         379
     """
-    from .api_launch import flight_launch
+    from .api_launch import flight_launch, tilt_note
     from .flight.trajectory import fly as fly_trajectory
     from .refusals import no_flight, refuse
     rocket = _rocket(design)
@@ -148,7 +148,7 @@ def fly(design, launch=None, method: str = "rigid", **options):
         refuse(("stages", "a staged design flies in stages: `windtunnel fly PATH` flies it so; windtunnel.fly flies "
                           "one rocket: windtunnel.load(path, stage=N) is stages 1…N (from the nose) alone, flown "
                           "from the pad, N below the stage count"), rocket.source)
-    launch = flight_launch(rocket, launch)
+    given, launch = launch is not None, flight_launch(rocket, launch)
     from .api_args import fly_options
     method, options = fly_options(rocket, method, options)   # as fly's --delay, --eject, --dt, --cg
     cg = options.pop("launch_cg", None)
@@ -167,7 +167,14 @@ def fly(design, launch=None, method: str = "rigid", **options):
     # own checks, its turn into the wind judged at its most turning roll), from the command's own functions
     from .commands.fly import _turning_most, _with_findings
     turned = _turning_most(rocket, launch, flight, fly_at) if "roll" not in options else None
-    return _with_findings(rocket, launch, flight, options.get("eject"), turned)[0]
+    flight = _with_findings(rocket, launch, flight, options.get("eject"), turned)[0]
+    return _noted(flight, tilt_note(launch) if given else ())   # the caller's tilt, in degrees too
+
+
+def _noted(result, notes: tuple[str, ...]):
+    """``result`` (a Flight or an Analysis) with ``notes`` first among its warnings."""
+    from dataclasses import replace
+    return replace(result, warnings=notes + tuple(result.warnings)) if notes else result
 
 
 @_named_options
@@ -236,7 +243,7 @@ def assess(design, launch=None, cg: float | None = None):
         >>> windtunnel.assess("examples/alpha.toml").ready
         'go'
     """
-    from .api_launch import assessed_conditions
+    from .api_launch import assessed_conditions, tilt_note
     from .model import Rocket
     from .studies.assess import assess
     if isinstance(design, Rocket) and design.upper_motors:   # its stack as one rocket, on its booster alone
@@ -250,9 +257,11 @@ def assess(design, launch=None, cg: float | None = None):
         from .api_args import balance
         conditions = replace(conditions, cg=balance(cg, rocket, "cg"))   # as --cg: a point inside the rocket
     if isinstance(design, Rocket):
-        return assess(design, conditions)
-    from .studies.assess import assess_file
-    return assess_file(Path(design), rocket, conditions)   # staged where it flies staged, as analyze
+        assessed = assess(design, conditions)
+    else:
+        from .studies.assess import assess_file
+        assessed = assess_file(Path(design), rocket, conditions)   # staged where it flies staged, as analyze
+    return _noted(assessed, tilt_note(launch))   # the caller's tilt, in degrees too
 
 
 @_named_options

@@ -34,6 +34,16 @@ def assessed_conditions(rocket, launch=None):
     return Conditions(rail_length=launch.rail_length, rail_given=True, atmosphere=launch.atmosphere, day=day)
 
 
+def tilt_note(launch) -> tuple[str, ...]:
+    """The note a caller's tilted ``launch`` adds to the warnings of fly and assess: its angle in radians, as
+    degrees (a Launch's bearing and its wind's are degrees; 0.5 meant as 0.5° leans it 28.6°, inside every limit)."""
+    if launch is None or launch.angle == 0.0:
+        return ()
+    rad = launch.angle
+    return (f"Launch.angle {rad:.4g} rad = {math.degrees(rad):.1f}° from the vertical (a Launch's angle is in "
+            f"radians; Launch(angle_deg={math.degrees(rad):.3g}) gives it in degrees)",)
+
+
 def number(value, name: str, field: str, what: str = "a number in SI units") -> float:
     """``value``, a number in SI (``what``: its unit, as a refusal says it), within ``limits.RANGES[name]``; else an
     ``InputError`` naming ``field``."""

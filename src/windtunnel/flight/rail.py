@@ -7,7 +7,7 @@ this (through ``add_rail_exit``), never scipy.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import InitVar, dataclass
 from functools import lru_cache
 
 import numpy as np
@@ -26,16 +26,29 @@ RAIL_SPEED_GUIDELINE = 15.0   # m/s; RockSim warns below 13.4 m/s (44 ft/s), abo
 @kept.hash_kept
 @dataclass(frozen=True)
 class Launch:
-    """Where and how the rocket leaves: rail length (m), angle from the vertical (rad), the air, the wind.
+    """Where and how the rocket leaves: rail length (m), ``angle`` from the vertical in **radians** (as every angle
+    inside; ``angle_deg``: the same in degrees, as the design's ``rail_angle`` and --angle, in its place), the air,
+    the wind.
 
-    ``bearing``: the direction the rail leans towards, degrees clockwise from north; None leans it into the
-    wind (the range's practice, and OpenRocket's "launch into the wind"), or east in still air.
+    ``bearing``: the direction the rail leans towards, degrees clockwise from north (a compass bearing, as
+    ``Wind.from_bearing``); None leans it into the wind (the range's practice, and OpenRocket's "launch into the
+    wind"), or east in still air. ``Launch(angle_deg=5) == Launch(angle=math.radians(5))``.
     """
     rail_length: float = 1.0
     angle: float = 0.0
     atmosphere: Atmosphere = Atmosphere()
     wind: Wind = CALM
     bearing: float | None = None
+    angle_deg: InitVar[float | None] = None   # not kept: the Launch holds its angle once, in radians
+
+    def __post_init__(self, angle_deg):
+        if angle_deg is None:
+            return
+        from ..api_args import real
+        from ..errors import InputError
+        if self.angle != 0.0:   # both given: which one is meant?
+            raise InputError("", "launch.angle_deg", "give the tilt once: angle (radians) or angle_deg (degrees)")
+        object.__setattr__(self, "angle", math.radians(real(angle_deg, "launch.angle_deg", "degrees")))
 
     @classmethod
     def from_conditions(cls, c: dict) -> "Launch":
