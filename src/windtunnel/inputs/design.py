@@ -113,6 +113,12 @@ SECTION_KEYS = {"[motor]": MOTOR_KEYS, "[recovery]": RECOVERY_KEYS, "[launch]": 
 INSIDE_KEYS = {"inner_diameter", "inside_diameter", "id", "bore"}
 
 
+# Other words for a table's own key, by the table: a [[mass]] item's CG is its position (its `cg` is a part's, where
+# the part's position is its fore end); the recovery table by what it holds
+MEANT = {"[[mass]]": {"cg": "position"},
+         "the top level": {"parachute": "recovery", "chute": "recovery", "streamer": "recovery"}}
+
+
 def unknown_key_hint(key: str, data: dict, own: set[str], allowed: set[str], where: str) -> str:
     """The words after "unknown key" for ``key`` in the table ``data`` (at ``where``) whose keys are ``allowed``
     (``own``: its kind's): a tube's inside diameter as its wall thickness, (OD − ID)/2; an angle for a key that
@@ -123,6 +129,10 @@ def unknown_key_hint(key: str, data: dict, own: set[str], allowed: set[str], whe
         numbers = all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in (od, inner))
         said = f": thickness = {(od - inner) / 2:g}" if numbers and od > inner else ""
         return f"a tube's wall is given as its thickness, (OD − ID)/2 with OD its diameter{said}"
+    mine = next((name for name, keys in SECTION_KEYS.items() if keys is allowed), "this table")
+    meant = MEANT.get(mine, {}).get(key.casefold())
+    if meant in own:
+        return f"did you mean '{meant}'?"
     near = nearest_key(key, own)
     if near is not None and ALSO_KIND.get(near) == "angle" and "angle" in key.casefold().split("_"):
         value = data[key]
@@ -131,7 +141,6 @@ def unknown_key_hint(key: str, data: dict, own: set[str], allowed: set[str], whe
                 "length in the file's unit")
     others = [name for name, keys in SECTION_KEYS.items() if key in keys and keys is not allowed]
     if others:
-        mine = next((name for name, keys in SECTION_KEYS.items() if keys is allowed), "this table")
         part = [k for k in sorted(own) if key.casefold() in k.split("_")]   # delay: deploy_delay, its own
         also = f"; or did you mean '{part[0]}'?" if len(part) == 1 else ""
         return f"'{key}' is a key of {' and '.join(others[:3])}, not of {mine}: write it there{also}"
@@ -312,7 +321,8 @@ class _Table:
         """Material or density, wall thickness, and measured mass/CG overrides; a CG override must lie within the
         part's ``extent`` (its fore and aft ends from the nose tip)."""
         material = self.text("material")
-        density = self.number("density", positive=True)
+        # kg/m³, or with its unit ("0.17 g/cm3"), as a length or a mass may be written
+        density = self._quantity("density", "density", "kg/m3", False, None, True, False)
         if density is not None:
             limits.check_density(density, self.file, self.name("density"))
         if material is not None and density is not None:
@@ -377,10 +387,41 @@ def read_toml_text(path: Path, what: str) -> tuple[str, dict]:
     except tomllib.TOMLDecodeError as exc:
         # (an ASCII STL given to --with is a mesh, not a TOML file with a slip at its line 1)
         raise files.another_input(text[:4096].encode(), str(path), what) or \
-            InputError(str(path), "", f"TOML syntax error: {exc}{_unquoted_hint(text, str(exc))}") from None
+            InputError(str(path), "", f"TOML syntax error: {exc}"
+                                      f"{_unquoted_hint(text, str(exc)) or _other_format(text)}") from None
     except RecursionError:   # tomllib parses nested arrays and inline tables recursively
         raise InputError(str(path), "", "arrays or tables nested too deeply (hundreds of levels): "
                                         "not a design file") from None
+
+
+def _other_format(text: str) -> str:
+    """For a file TOML refuses that is another text format saved as .toml (JSON, YAML, CSV, XML), which it looks
+    like: a design file is TOML, whose every line is a `key = value` or a [table] header."""
+    lines = [ln.strip() for ln in text.splitlines() if ln.strip() and not ln.lstrip().startswith("#")]
+    if not lines:
+        return ""
+    first = lines[0]
+    if first.startswith("{") or (first.startswith("[") and _json(text)):
+        kind = "JSON"
+    elif first.startswith("<"):
+        kind = "XML"
+    elif first == "---" or re.match(r"[\w\s\"'-]+:(\s|$)", first) and "=" not in first:
+        kind = "YAML"
+    elif "," in first and "=" not in first and all(ln.count(",") == first.count(",") for ln in lines[1:4]):
+        kind = "CSV"
+    else:
+        return ""
+    return (f"; it looks like {kind}, not TOML: a design file is TOML (key = value lines and [table] headers, as "
+            f"examples/alpha.toml)")
+
+
+def _json(text: str) -> bool:
+    import json
+    try:
+        json.loads(text)
+    except ValueError:
+        return False
+    return True
 
 
 def _unquoted_hint(text: str, error: str) -> str:

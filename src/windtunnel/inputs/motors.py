@@ -754,6 +754,10 @@ def not_found(exc: KeyError, designation: str, listing: str = "windtunnel motors
                                                                                    maker):
             return (f"no motor {designation!r} in the bundled library; did you mean {shown}"
                     f"{glued[:-cut]}-{glued[-cut:]}?{after}")
+    for cut in (1, 2):   # a letter or two after its delay: "C6-5T" for C6-5, "H128W-14AT" for H128W-14A
+        bare = text.strip()[:-cut]
+        if text.strip()[-cut:].isalpha() and "-" in bare and _names_a_motor(bare, maker):
+            return f"no motor {designation!r} in the bundled library; did you mean {shown}{bare}?{after}"
     near = _similar_named(text, maker)
     if near:
         return (f"no motor {designation!r} in the bundled library; did you mean "
