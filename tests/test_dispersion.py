@@ -469,3 +469,11 @@ def test_a_bearing_just_west_of_north_reads_0_not_360(run_cli):
     code, out, err = run_cli("dispersion", EXAMPLES / "alpha.toml", "-n", "2", "--workers", "1", "--wind", "4 m/s",
                              "--wind-from", "359.8±30")
     assert code == 0 and "wind_from 0 ± 30°" in out, out
+
+
+def test_a_cg_shift_of_no_spread_and_a_count_out_of_range_are_said_plainly(run_cli):
+    """--cg "+300 mm" said "± 3σ reaches from 484.3 to 484.3 mm" of no spread; -n 0 said "outside 1–1e+06"."""
+    code, _, err = run_cli("dispersion", EXAMPLES / "alpha.toml", "--cg", "+300 mm")
+    assert code == 2 and "the launch CG, 484.3 mm is outside this 270.0 mm rocket" in err and "3σ" not in err
+    code, _, err = run_cli("dispersion", EXAMPLES / "alpha.toml", "-n", "0")
+    assert code == 2 and "-n: 0 is outside 1–1,000,000 (flights in one dispersion (-n))" in err

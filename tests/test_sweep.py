@@ -764,3 +764,26 @@ def test_a_boattail_narrower_than_its_motor_is_no_go_in_every_row_it_is(run_cli)
     ready = {round(r["component[2].aft_diameter_cm"], 1): (r["ready"], r["failed_checks"].split()) for r in rows}
     assert ready == {1.0: ("no-go", ["motor_fit"]), 1.8: ("no-go", ["motor_fit"]), 2.6: ("no-go", ["motor_fit"]),
                      3.4: ("go", [])}
+
+
+def test_a_line_plot_keys_a_curve_of_errors_only_and_one_hidden_under_its_twin(run_cli):
+    """X99-9 (no such motor: every row an error) had a key entry and no curve; C6-7's margins, the same as C6-5's,
+    hid them with no word. Now the errors are said in the key and drawn as nothing, and a twin names the hidden."""
+    fig, rows = _sweep_figure(run_cli, "fins[0].span=30 mm:60 mm:3", "motor.designation=C6-5,X99-9,C6-7")
+    assert all(r["error"] for r in rows if r["motor.designation"] == "X99-9")
+    said = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    assert "motor.designation = X99-9 (every row an error: see the table)" in said
+    assert "motor.designation = C6-7 (the same as motor.designation = C6-5, drawn over it)" in said
+    assert "motor.designation = C6-5" in said
+
+
+def test_a_map_s_key_sits_below_its_axes_clear_of_the_cells(run_cli):
+    """A 2-field map's key sat in its top-left corner, over the cells there."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    fig, _ = _sweep_figure(run_cli, "fins[0].span=40 mm:70 mm:4", "fins[0].tip_chord=10 mm:30 mm:3",
+                           "motor.designation=D12-5")
+    renderer = FigureCanvasAgg(fig).get_renderer()
+    fig.draw(renderer)
+    ax = fig.axes[0]
+    key, box = ax.get_legend().get_window_extent(renderer), ax.get_window_extent(renderer)
+    assert key.y1 <= box.y0 and fig.bbox.y0 <= key.y0   # under the axes, inside the figure

@@ -177,9 +177,11 @@ def _cg_inside(cg, rocket, text: str) -> None:
     mm = number * 1e-3   # the spread's number read in mm: a build tolerance's usual unit
     hint = (f'; did you mean "±{number:g} mm"?' if unit != "mm" and
             0.1 * length <= centre - 3 * mm and centre + 3 * mm <= length else "")
-    raise InputError("", "--cg", f"{text!r}: the launch CG, {shown(centre)} {u}, ± 3σ reaches from {shown(lo)} to "
-                                 f"{shown(hi)} {u}, outside this {shown(length)} {u} rocket ({shown(0.1 * length)}–"
-                                 f"{shown(length)} {u}): such draws are no build of it{hint}")
+    # a shift with no spread is one CG, no ± 3σ reach
+    reach = f", ± 3σ reaches from {shown(lo)} to {shown(hi)} {u}," if cg.sigma > 0 else " is"
+    raise InputError("", "--cg", f"{text!r}: the launch CG, {shown(centre)} {u}{reach} outside this {shown(length)} "
+                                 f"{u} rocket ({shown(0.1 * length)}–{shown(length)} {u}): such draws are no build of "
+                                 f"it{hint}")
 
 
 def _uncertainties(launch, length_unit, wind_text, wind_from_text, mass_text, cg_text, cd_text, angle_text,

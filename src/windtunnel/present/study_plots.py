@@ -79,7 +79,8 @@ def sweep_figure(varies, grid, rows, min_margin: float = 1.0, title: str = ""):
     if kind == "map":
         _map(fig, ax, varies, fields, combos, margin, no_go, min_margin, label)
     else:
-        _lines(ax, varies, fields, combos, margin, no_go, min_margin, label)
+        errored = np.array([bool(row.get("error")) for row in rows], dtype=bool)
+        _lines(ax, varies, fields, combos, margin, no_go, min_margin, label, errored)
     fixed = [f"{v.path} = {v.cell(0):g} {v.unit}".rstrip() if v.numbers is not None else f"{v.path} = {v.values[0]}"
              for v in varies if len(v.values) == 1]
     failed = int(np.isnan(margin).sum())
@@ -100,15 +101,28 @@ def _axis_label(v) -> str:
     return f"{v.path} ({v.unit})" if v.unit else v.path
 
 
-def _lines(ax, varies, fields, combos, margin, no_go, min_margin, label):
+def _lines(ax, varies, fields, combos, margin, no_go, min_margin, label, errored):
     from ..studies.vary import WHOLE_KEYS
     x_field, others = varies[fields[0]], fields[1:]
     numeric = x_field.numbers is not None
     xs = np.array(x_field.numbers if numeric else range(len(x_field.values)), dtype=float)
+    drawn: dict[tuple, str] = {}   # each curve's points: a later one the same hides the earlier
     for values in itertools.product(*(range(len(varies[k].values)) for k in others)):
         sel = np.all(combos[:, others] == values, axis=1) if others else np.ones(len(combos), bool)
         order = combos[sel, fields[0]]
         curve = ", ".join(f"{varies[k].path} = {varies[k].values[j]}" for k, j in zip(others, values))
+        if np.isnan(margin[sel]).all():   # nothing to draw: said in the key, not a colour with no curve
+            if curve:
+                why = "an error" if errored[sel].all() else "an error or incomplete"
+                ax.plot([], [], " ", label=f"{curve} (every row {why}: see the table)")
+            continue
+        # (to 0.001 cal: nearer than a line's width on the plot)
+        points = tuple((x, None if np.isnan(m) else round(m, 3)) for x, m in zip(xs[order].tolist(),
+                                                                                 margin[sel].tolist()))
+        if curve and points in drawn:
+            curve += f" (the same as {drawn[points]}, drawn over it)"
+        elif curve:
+            drawn[points] = curve
         # values with no order between them (motors, finishes): points, not a line through the gaps
         (line,) = ax.plot(xs[order], margin[sel], "o-" if numeric else "o", ms=3.5 if numeric else 5,
                           label=curve or None)
@@ -179,8 +193,8 @@ def _map(fig, ax, varies, fields, combos, margin, no_go, min_margin, label):
     if warned.any():
         ax.plot(x[combos[warned, fields[0]]], y[combos[warned, fields[1]]], "D", color="k", ms=4, mfc="none",
                 label=WARNED)
-    if other.any() or warned.any() or tumbled.any():
-        ax.legend(fontsize=8, loc="upper left")
+    if other.any() or warned.any() or tumbled.any():   # below the axes, clear of the cells it would cover
+        ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.12), ncols=2, frameon=False)
     # ticks at the values swept, not past them: a cell reaches half a step beyond the last (a wind of 0 and 3 m/s
     # drawn from -1.5 m/s), where auto ticks would label a wind no variant had
     ax.set_xticks(_ticks(x))
