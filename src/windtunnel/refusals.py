@@ -31,7 +31,8 @@ def no_flight(rocket) -> tuple[str, str] | None:
         return no_body(rocket, "fly")
     # Each "FIELD: what is wrong, and a flight needs it: why (and what to give)": the field said once.
     from .model import part_alone
-    if part_alone(rocket) and not rocket.cp_assessed:   # a mesh of a part (a nose cone alone): that first, as no motor or mass would make it a rocket
+    # a mesh of a part (a nose cone alone): that first, as no motor or mass would make it a rocket
+    if part_alone(rocket) and not rocket.cp_assessed:
         return _not_whole(rocket)
     if rocket.motor is None:
         if rocket.unlit:   # its motors are there, none lit on the pad: OpenRocket flies nothing either

@@ -64,7 +64,8 @@ def stability_envelope(exp, rocket, min_margin: float, rail_text, wind_limit_tex
     from .analyze import wind_limit
     from .fly import design_rail, design_site
 
-    env = envelope(exp.model, {"launch": exp.cg}, min_margin, wind_limit=wind_limit(wind_limit_text, rocket.length_unit))
+    env = envelope(exp.model, {"launch": exp.cg}, min_margin,
+                   wind_limit=wind_limit(wind_limit_text, rocket.length_unit))
     if rocket.motor is None or rocket.incomplete:
         return env if not rocket.incomplete else None
     from ..flight.rail import Launch, rail_exit
