@@ -97,14 +97,18 @@ class Check:
     # margin_in_wind in turbulence: the margin at the stated gust and the seeded flight's (checks._at_gust; the
     # JSON row's ``gust`` object, docs/json.md); None otherwise
     gust: dict | None = None
+    # a warning one of whose readings gives GO and the other NO-GO (``_reading_flips``): ready is then incomplete,
+    # and the ready line leads with it (the JSON row's ``undecided``)
+    undecided: bool = False
 
     def __init__(self, name: str, status: str, value: str, limit: str, number: float | None, bound: float | None,
                  unit: str, message: str, comparison: str | None = None, fail_bound: float | None = None,
-                 gust: dict | None = None):
+                 gust: dict | None = None, undecided: bool = False):
         # the fields set at once (a frozen dataclass's own __init__ sets them one by one: an assessment makes a
         # dozen checks, a sweep's every variant as many)
         self.__dict__.update(name=name, status=status, value=value, limit=limit, number=number, bound=bound,
-                             unit=unit, message=message, comparison=comparison, fail_bound=fail_bound, gust=gust)
+                             unit=unit, message=message, comparison=comparison, fail_bound=fail_bound, gust=gust,
+                             undecided=undecided)
 
     @classmethod
     def said(cls, name: str, status: str, number: float | None, bound: float | None, unit: str, texts,
@@ -115,7 +119,7 @@ class Check:
         a check that says it was not flown or not assessed (``NOT_FLOWN``, read without its words made)."""
         check = object.__new__(cls)
         check.__dict__.update(name=name, status=status, number=number, bound=bound, unit=unit, comparison=comparison,
-                              fail_bound=fail_bound, gust=None, _texts=texts)
+                              fail_bound=fail_bound, gust=None, undecided=False, _texts=texts)
         return check
 
     def __getattr__(self, attr: str):
@@ -156,6 +160,8 @@ class Check:
             out["fail_limit"] = self.fail_bound
         if self.gust is not None:
             out["gust"] = self.gust
+        if self.undecided:
+            out["undecided"] = True
         out["message"] = self.message
         return out
 
@@ -212,7 +218,9 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     unflyable = flight if isinstance(flight, str) else None
     flight = None if unflyable else flight
     # Whether it can be built as described first (a motor that does not fit is the plainest no-go).
-    checks = [_of_finding(f) for f in review(design_of(rocket))]   # (a dispersion sample's: its design's build)
+    findings = review(design_of(rocket))   # (a dispersion sample's: its design's build)
+    shown = static_margins(a)[0] if not rocket.incomplete and any(f.lowers for f in findings) else None
+    checks = [_reading_flips(f, shown, a.thresholds.stable) for f in findings]
     checks += [*_stability(a, rail), *_measured_cg(a), *_fins_at_speed(a),
                *_motor(a, rail, rail_length),
                *_safety_code(a), *_launch_site(a, flight),
@@ -258,7 +266,9 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     # what flies cannot be checked, so no go either.
     # (a check whose words are made when read, Check.said's, never says either: its words are not made for this)
     not_flown = any((c.name, vars(c).get("value")) in NOT_FLOWN for c in checks)
-    ready = "no-go" if failed else "incomplete" if unassessed or rocket.motor is None or not_flown else "go"
+    undecided = any(c.undecided for c in checks)
+    ready = "no-go" if failed else "incomplete" if unassessed or rocket.motor is None or not_flown or undecided \
+        else "go"
     if flight is not None:
         a.extras["flight_facts"] = _facts(flight, offset, staged is not None)
     if staged is not None:
@@ -420,6 +430,23 @@ def _of_finding(f, message: str | None = None) -> Check:
     finding's) a sentence."""
     return Check.said(f.name, f.status, f.number, f.bound, f.unit,
                       lambda: (f.value, f.limit, _sentence(message or f.message)), f.comparison)
+
+
+def _reading_flips(f, shown: float | None, required: float) -> Check:
+    """A finding as a check (``_of_finding``), judged by its other reading (``Finding.lowers``): where the launch
+    margin ``shown`` passes the ``required`` one and that reading's (shown − lowers) does not, the verdict rests on
+    which is right. A margin known to be overstated (a step's lift) fails; an ambiguous reading (a span tip to tip,
+    a mass in another unit) leaves ready incomplete, its warning first on the ready line."""
+    if f.lowers is None or shown is None or not (shown >= required > shown - f.lowers) or f.status == "fail":
+        return _of_finding(f)
+    below = f"below the {required:g} cal required"
+    said = f"{f.message}; that is {below}" if "the launch margin is" in f.message else (
+        f"{f.message}: read so, the launch margin is {shown - f.lowers:.2f} cal, {below}")
+    if not f.undecided:
+        return _of_finding(replace(f, status="fail"), said)
+    check = _of_finding(f, f"One reading of the design is GO, the other NO-GO: {said}")
+    check.__dict__["undecided"] = True
+    return check
 
 
 def _sentence(text: str) -> str:

@@ -70,6 +70,13 @@ class Finding:
     bound: float | None = None       # the limit as a number
     unit: str = ""
     comparison: str | None = None    # what the limit demands: "at_most", …
+    # cal: how far the finding's other reading (a unit slip's, a span read tip to tip, a step's lift the CP leaves
+    # out) takes the launch margin down; ``checks.assess`` judges it against the required margin: where the margin
+    # shown passes and the other reading's does not, a verdict that flips must not stay GO (``_reading_flips``)
+    lowers: float | None = None
+    # what a flip makes it: False, the margin shown is known to be overstated (a fail); True, which reading is
+    # meant only its builder knows (ready incomplete: one reading GO, the other NO-GO)
+    undecided: bool = False
 
 
 # m: how far a bore may be under a motor's diameter and still take it. A motor's diameter is its nominal class,
@@ -1693,7 +1700,8 @@ def _steps(rocket: Rocket) -> list[Finding]:
             f"{abs(shift):.2g} cal; model the step as a transition")
         out.append(Finding("body", "warn", f"{_text(rocket, a)} → {_text(rocket, b)}", "equal diameters",
                            f"'{fore.name}' ({_text(rocket, a)}) meets '{aft.name}' ({_text(rocket, b)}) "
-                           f"with no transition between them{effect}"))
+                           f"with no transition between them{effect}",
+                           lowers=shift if shift is not None and shift > 0 else None))   # (overstated: a fail)
     return out
 
 

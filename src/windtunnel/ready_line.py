@@ -7,7 +7,7 @@ WIND_LIMITS = ("envelope", "margin_in_wind")   # warnings that say in what wind 
 
 def headline(analysis) -> str:
     """The one sentence beside go / no-go: the first failure, else how many warnings and the first (the wind it
-    may fly in first), else all clear."""
+    may fly in first), else all clear. A warning one of whose readings is NO-GO leads an incomplete one."""
     # A failure that makes it no-go before the model's coverage (which only makes it incomplete)
     fails = sorted((c for c in analysis.checks if c.status == "fail"), key=lambda c: c.name == "coverage")
     if fails:
@@ -17,6 +17,9 @@ def headline(analysis) -> str:
         return missing[0].message
     if analysis.ready == "incomplete" and analysis.verdict == "incomplete":   # an upper stage not assessed
         return analysis.reason
+    undecided = [c for c in analysis.checks if getattr(c, "undecided", False)]
+    if analysis.ready == "incomplete" and undecided:   # one reading GO, the other NO-GO (checks._reading_flips)
+        return undecided[0].message
     # The wind it may fly in first: the condition an RSO signs for (a stable sort keeps the others' order)
     warns = sorted((c for c in analysis.checks if c.status == "warn"), key=lambda c: c.name not in WIND_LIMITS)
     if warns:

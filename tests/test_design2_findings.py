@@ -1,0 +1,70 @@
+"""Tester "design"'s findings: a warning whose other reading of the design takes the launch margin below the one
+required left GO (a step's lift the CP leaves out, a span read tip to tip, a weighed mass in another unit, a density
+in lb/ft³)."""
+from __future__ import annotations
+
+import json
+
+# The tester's hand-check rocket: a 40 mm body, a balsa cone, three 4 mm birch plywood fins (18.1 g computed),
+# 20 g of payload and a C6: MARGINAL 0.88 cal, NO-GO, as it stands.
+DESIGN = """name = "Hand check"
+units = {{ length = "mm", mass = "g" }}
+motor = {{ designation = "C6-5", mount_diameter = 18 }}
+recovery = {{ kind = "parachute", diameter = 300 }}
+
+[[component]]
+kind = "nose"
+shape = "conical"
+length = 100
+diameter = {nose}
+material = "balsa"
+{nose_extra}
+[[component]]
+kind = "body"
+length = 400
+diameter = 40
+thickness = 1
+material = "cardboard"
+
+[[fins]]
+kind = "trapezoidal"
+count = 3
+root_chord = 80
+tip_chord = 40
+span = {span}
+sweep = 30
+thickness = 4
+{fin_material}
+{fin_extra}
+[[mass]]
+name = "payload"
+mass = 20
+position = 200
+"""
+
+
+def design(tmp_path, name="d.toml", nose=40, span=40, nose_extra="", fin_extra="",
+           fin_material='material = "birch plywood"'):
+    path = tmp_path / name
+    path.write_text(DESIGN.format(nose=nose, span=span, nose_extra=nose_extra, fin_extra=fin_extra,
+                                  fin_material=fin_material))
+    return path
+
+
+def ready_line(out: str) -> str:
+    return next(line for line in out.splitlines() if line.strip().startswith("ready:"))
+
+
+def test_a_step_that_takes_the_margin_below_the_required_fails(run_cli, tmp_path):
+    """A 20 mm nose on the 40 mm body read STABLE 1.97 cal, GO, while its own step warning said the margin shown was
+    overstated by about 1.3 cal (by hand: a zero-length transition's CNα 2(1 − 0.25) = 1.5 at 100 mm puts the CP
+    at 372 mm, 0.66 cal). Read so the margin is below 1 cal: the step fails, no-go."""
+    code, out, err = run_cli("analyze", design(tmp_path, nose=20))
+    assert code == 0, err
+    line = ready_line(out)
+    assert "NO-GO" in line and "overstated by about 1.3 cal" in line, line
+    assert "read so, the launch margin is 0.66 cal, below the 1 cal required" in line, line
+    # a small step out (a 36 mm nose) on a rocket stable enough stays a warning: read so, the margin still passes
+    code, out, err = run_cli("analyze", design(tmp_path, "small.toml", nose=36, span=50))
+    body = next(line for line in out.splitlines() if line.strip().startswith("body ") and "→" in line)
+    assert code == 0 and " warn " in body and "overstated" in body and "ready: GO" in out, out
