@@ -68,3 +68,19 @@ def test_a_step_that_takes_the_margin_below_the_required_fails(run_cli, tmp_path
     code, out, err = run_cli("analyze", design(tmp_path, "small.toml", nose=36, span=50))
     body = next(line for line in out.splitlines() if line.strip().startswith("body ") and "→" in line)
     assert code == 0 and " warn " in body and "overstated" in body and "ready: GO" in out, out
+
+
+def test_a_span_tip_to_tip_that_flips_the_verdict_is_incomplete_and_leads(run_cli, tmp_path):
+    """span = 120 (the fins' width tip to tip: 40 mm a fin) read 1.60 cal, GO — 6 warnings, the first the wind
+    limit's; the one that decides the verdict (read so, 0.88 cal) was second. One reading GO, the other NO-GO: ready
+    is incomplete, and the ready line is that warning."""
+    path = design(tmp_path, span=120)
+    code, out, err = run_cli("analyze", path)
+    assert code == 0, err
+    line = ready_line(out)
+    assert "INCOMPLETE — One reading of the design is GO, the other NO-GO: '3 trapezoidal fins' span 120 mm" in line
+    assert "read so, the launch margin is 0.88 cal, not 1.60); that is below the 1 cal required" in line, line
+    code, out, err = run_cli("analyze", path, "--json")
+    data = json.loads(out)
+    assert data["ready"] == "incomplete" and data["ready_reason"].startswith("One reading of the design is GO")
+    assert [c["name"] for c in data["checks"] if c.get("undecided")] == ["fins"]

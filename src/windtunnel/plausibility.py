@@ -1312,7 +1312,7 @@ def _wide_fins(rocket: Rocket, f, label: str, reach: float) -> Finding:
     span read so, for the rocket's own fins (the outline's spanwise coordinates scaled: a trapezoid's exactly)."""
     d = 2.0 * f.body_radius
     meant = (f.span - d) / 2.0
-    said = ""
+    said, lowers = "", None
     if f in rocket.fins and meant > 0:
         from . import mass as mass_mod
         from .aero.barrowman import barrowman
@@ -1326,13 +1326,14 @@ def _wide_fins(rocket: Rocket, f, label: str, reach: float) -> Finding:
                 margins.append((aero.cp - launch.cg) / rocket.reference_diameter)
         if len(margins) == 2:
             said = f" (read so, the launch margin is {margins[1]:.2f} cal, not {margins[0]:.2f})"
+            lowers = margins[0] - margins[1]
     u = rocket.length_unit
     return Finding("fins", "warn", _text(rocket, f.span), f"< {FIN_WIDE:g} body diameters",
                    f"{label} span {_text(rocket, f.span)}, {reach:.1f} diameters of the {_text(rocket, d)} body they "
                    f"stand on, where built fins span under {FIN_WIDE:g}: the span is one fin's, measured from the "
                    "body surface to its tip; if it is the fins' width tip to tip, W, each spans (W − d)/2"
                    + (f": span = {units.to(meant, u):.4g}{said}" if meant > 0 else ""), reach, FIN_WIDE, "",
-                   "at_most")
+                   "at_most", lowers=lowers, undecided=True)   # (which span is meant only its builder knows)
 
 
 def thinner_than_paper(rocket: Rocket, thickness: float, built: tuple[float, float], check: str, said: str,
