@@ -84,3 +84,25 @@ def test_a_span_tip_to_tip_that_flips_the_verdict_is_incomplete_and_leads(run_cl
     data = json.loads(out)
     assert data["ready"] == "incomplete" and data["ready_reason"].startswith("One reading of the design is GO")
     assert [c["name"] for c in data["checks"] if c.get("undecided")] == ["fins"]
+
+
+def test_a_density_lighter_than_any_foam_is_said_with_its_lb_ft3_reading(run_cli, tmp_path):
+    """`density = 10` (meant as lb/ft³, 160 kg/m³) on the nose was taken as 10 kg/m³, lighter than any foam (15),
+    and not said. It warns now, with the number as lb/ft³ (×16.018) and the launch margin read so."""
+    path = design(tmp_path, nose_extra="", span=50)
+    path.write_text(path.read_text().replace('diameter = 40\nmaterial = "balsa"', 'diameter = 40\ndensity = 10', 1))
+    code, out, err = run_cli("analyze", path)
+    assert code == 0, err
+    size = next(line for line in out.splitlines() if line.strip().startswith("size "))
+    assert " warn " in size and "'nose': 10 kg/m³ is lighter than any foam" in size, size
+    assert "10 lb/ft³ is density = 160.2 (read so, the launch margin is" in size, size
+
+
+def test_a_mesh_density_lighter_than_any_foam_warns(run_cli):
+    """The same for a mesh's --density: `--density 10` was read as 10 kg/m³ in silence."""
+    from conftest import ROOT
+    code, out, err = run_cli("analyze", ROOT / "meshes" / "alpha.stl", "--density", "10", "--with",
+                             ROOT / "meshes" / "extras" / "alpha.toml")
+    assert code == 0, err
+    assert ("warning: --density: 10 kg/m³ is lighter than any foam (the lightest are 15–40 kg/m³): densities are in "
+            "kg/m³, and 10 lb/ft³ is --density 160.2") in out, out

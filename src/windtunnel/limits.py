@@ -204,6 +204,20 @@ def check_density(value: float, file: str = "", field: str = "", written: str = 
     return RANGES["bulk_density"].check(value, file, field)
 
 
+FOAM_LIGHTEST = 15.0   # kg/m³: the lightest foam a rocket part is cut from (expanded polystyrene: 15–40 kg/m³)
+LB_FT3 = 0.45359237 / 0.3048 ** 3   # kg/m³ in 1 lb/ft³, 16.018 (the pound and the foot, exactly)
+
+
+def light_density(value: float, written: str = "density = {}") -> str | None:
+    """The words of a density (kg/m³) within ``bulk_density`` but lighter than any foam (``check_density`` lets it
+    through: a foam's 15 is near): most likely lb/ft³ written bare (10 for 160 kg/m³, a balsa's), said so with
+    ``written`` (its field, the number in kg/m³). None: as light as a foam or heavier."""
+    if not 0 < value < FOAM_LIGHTEST:
+        return None
+    return (f"{value:g} kg/m³ is lighter than any foam (the lightest are {FOAM_LIGHTEST:g}–40 kg/m³): densities are "
+            f"in kg/m³, and {value:g} lb/ft³ is {written.format(f'{value * LB_FT3:.4g}')}")
+
+
 MPH = 0.44704                       # m/s: 1 mph, exactly (1609.344 m / 3600 s)
 SAFETY_CODE_WIND = 20 * MPH         # m/s: 20 mph, 8.94 m/s, the launch limit of NFPA 1122 and the NAR safety code
 

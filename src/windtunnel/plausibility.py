@@ -18,7 +18,7 @@ import numpy as np
 from . import geometry, kept, units
 from .errors import InputError
 from .inputs.curve import UNCLOSED
-from .limits import RANGES, READINGS, fitting_unit, reading_near
+from .limits import FOAM_LIGHTEST, LB_FT3, RANGES, READINGS, fitting_unit, light_density, reading_near
 from .model import (STORED_SIMULATION, BodySegment, Rocket, impulse_class_number, mesh_subject, named_class,
                     named_thrust, part_alone)
 from .tube_pod_overlap import APART
@@ -156,7 +156,7 @@ def review(rocket: Rocket) -> tuple[Finding, ...]:
                                        rocket.unlit_motors, rocket.pod_motors, masses=rocket.masses))
     return (*ahead, *motor_mass(rocket), *_density(rocket), *_fins(rocket), *_tube_fins(rocket), *after,
             *_steps(rocket), *_walls(rocket), *solid_shells(rocket), *_guides(rocket), *_pods(rocket),
-            *_featherweights(rocket),
+            *_featherweights(rocket), *_light_densities(rocket),
             *_crammed(rocket.body, rocket.masses, written_unit(rocket), rocket.length_unit, rocket.pods),
             *_twin_masses(rocket), *heavy_part(rocket))
 
@@ -332,6 +332,44 @@ def _featherweights(rocket: Rocket) -> list[Finding]:
     return [Finding("size", "warn", f"{written(light[0]):.3g} {unit}", f"≥ {FEATHER * 1000:g} g",
                     f"{words}: lighter than any part a rocket carries; is a mass in kg in this file of {unit}?",
                     light[0].mass, FEATHER, "kg", "at_least")]
+
+
+def _design_parts(rocket: Rocket) -> list[tuple[str, object, object]]:
+    """A design's nose cones, body tubes, transitions, fin sets and tube fin sets: (name, the component, a function
+    of a component to its ``mass.Part``), each as the components table names it."""
+    from . import mass as mass_mod
+    return [(s.name, s, mass_mod.body_part) for s in rocket.body] + \
+        [(f.name, f, mass_mod.fin_part) for f in rocket.fins] + \
+        [(t.name, t, mass_mod.tube_fin_part) for t in rocket.tube_fins]
+
+
+def _with_structure(part, **changed):
+    """A component ``part`` with its ``structure``'s fields ``changed``."""
+    return replace(part, structure=replace(part.structure, **changed))
+
+
+def _light_densities(rocket: Rocket) -> list[Finding]:
+    """A design part whose ``density`` (no material, no weighed mass) is lighter than any foam (``light_density``):
+    lb/ft³ typed bare (`density = 10` read 10 kg/m³ in silence, for 160), with the launch margin read so; where it
+    passes as shown and fails read so, one reading is GO and the other NO-GO (``Finding.undecided``)."""
+    if rocket.mesh is not None or not rocket.source.lower().endswith(".toml"):
+        return []
+    from . import materials
+    light = [(name, c, part) for name, c, part in _design_parts(rocket) if c.structure.mass is None
+             and not materials.known(c.structure.material) and light_density(c.structure.density)]
+    if not light:
+        return []
+    got = _reread(rocket, [(part(c), part(_with_structure(c, density=c.structure.density * LB_FT3)), 1)
+                           for _, c, part in light])
+    name, c, _ = light[0]
+    said = "; ".join(f"'{n}': {light_density(x.structure.density)}" for n, x, _ in light)
+    read = ""
+    if got.moved and got.margin is not None and not rocket.cg_measured:
+        read = f" (read so, the launch margin is {got.margin - got.moved[0]:.2f} cal, not {got.margin:.2f})"
+    return [Finding("size", "warn", f"{c.structure.density:g} kg/m³", f"≥ {FOAM_LIGHTEST:g} kg/m³",
+                    f"{said}{read}", c.structure.density,
+                    FOAM_LIGHTEST,
+                    "kg/m³", "at_least", lowers=got.moved[0] if read else None, undecided=True)]
 
 
 def _twin_masses(rocket: Rocket) -> list[Finding]:

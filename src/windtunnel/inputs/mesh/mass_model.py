@@ -7,7 +7,7 @@ import math
 
 from ... import materials, units
 from ...errors import InputError
-from ...limits import RANGES, check_density
+from ...limits import RANGES, check_density, light_density
 from ...model import MassItem
 from . import solid as mesh_solid
 from .frame import Frame
@@ -111,6 +111,9 @@ def mass_item(solid, surface, frame: Frame, scale: float, rho: float, material_l
     label = material_label or DEFAULT_MATERIAL.upper()
     # All integrals stay in the file's units; only totals and the final moments are converted to SI.
     volume = solid.size * scale**3 if solid is not None else None
+    light = light_density(rho, "--density {}") if mass_kg is None else None
+    if light:   # (lb/ft³ typed bare: a part lighter than any foam)
+        warnings.append(f"--density: {light}")
     if wall_m is not None and not material_label and mass_kg is None:   # as the infill is, when not given
         warnings.append(f"3D print: --material not given, assumed {label} ({rho:g} kg/m³)")
     if solid is None:
