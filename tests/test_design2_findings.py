@@ -106,3 +106,34 @@ def test_a_mesh_density_lighter_than_any_foam_warns(run_cli):
     assert code == 0, err
     assert ("warning: --density: 10 kg/m³ is lighter than any foam (the lightest are 15–40 kg/m³): densities are in "
             "kg/m³, and 10 lb/ft³ is --density 160.2") in out, out
+
+
+def test_a_weighed_mass_in_another_unit_that_flips_the_verdict_is_incomplete(run_cli, tmp_path):
+    """Plywood fins weighed 18.1 g typed `mass = 0.0181` (kg) in a file of grams read 18 mg: STABLE 1.60 cal, GO, the
+    fins 0.0 g, where the same fins computed from their material read 0.88 cal, NO-GO. The weighed mass is held to
+    what the material weighs for the part's size: far off, the reading in another unit that fits is named, the
+    margin read so, and one reading GO, the other NO-GO, is incomplete."""
+    code, out, err = run_cli("analyze", design(tmp_path, fin_extra="mass = 0.0181"))
+    assert code == 0, err
+    line = ready_line(out)
+    assert "INCOMPLETE — One reading of the design is GO, the other NO-GO: '3 trapezoidal fins': mass = 0.0181 (g)" \
+        in line, line
+    assert 'did you mean mass = "0.0181 kg" (18.1 g)? Read so, the launch margin is 0.88 cal, not 1.60' in line
+
+
+def test_a_weighed_nose_far_from_its_material_is_said(run_cli, tmp_path):
+    """A balsa cone (7.12 g solid) given `mass = 0.25` (0.25 oz, 7.09 g) read 1.43 cal for 1.92 without a word, and a
+    700 g one, denser than steel, passed too: each warns, the first with its ounce reading, the other asking
+    whether the number is wrong, each with the margin read so; a plausible 7 g one says nothing."""
+    found = {}
+    for mass in ("0.25", "700", "7"):
+        path = design(tmp_path, f"n{mass}.toml", span=50, nose_extra=f"mass = {mass}\n",
+                      fin_material='material = "balsa"')
+        code, out, err = run_cli("analyze", path)
+        assert code == 0, err
+        found[mass] = [line for line in out.splitlines() if line.strip().startswith("size ")] + [ready_line(out)]
+    assert "'nose': mass = 0.25 (g), where a balsa nose of its size weighs" in found["0.25"][0]
+    assert 'did you mean mass = "0.25 oz" (7.09 g)? Read so, the launch margin is' in found["0.25"][0]
+    assert "a nose weight inside it is a [[mass]]): is the number wrong? Read as its material's" in found["700"][0]
+    assert "GO — " in found["0.25"][-1] and "NO-GO" not in found["0.25"][-1]   # (no flip: both readings pass)
+    assert found["7"][:-1] == []

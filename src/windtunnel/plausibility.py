@@ -156,7 +156,7 @@ def review(rocket: Rocket) -> tuple[Finding, ...]:
                                        rocket.unlit_motors, rocket.pod_motors, masses=rocket.masses))
     return (*ahead, *motor_mass(rocket), *_density(rocket), *_fins(rocket), *_tube_fins(rocket), *after,
             *_steps(rocket), *_walls(rocket), *solid_shells(rocket), *_guides(rocket), *_pods(rocket),
-            *_featherweights(rocket), *_light_densities(rocket),
+            *_featherweights(rocket), *_light_densities(rocket), *_weighed_masses(rocket),
             *_crammed(rocket.body, rocket.masses, written_unit(rocket), rocket.length_unit, rocket.pods),
             *_twin_masses(rocket), *heavy_part(rocket))
 
@@ -370,6 +370,80 @@ def _light_densities(rocket: Rocket) -> list[Finding]:
                     f"{said}{read}", c.structure.density,
                     FOAM_LIGHTEST,
                     "kg/m³", "at_least", lowers=got.moved[0] if read else None, undecided=True)]
+
+
+# A weighed part against its own material's mass for its size: the material's spread (balsa 80–250 kg/m³ against the
+# table's one number, plywood 450–750), glue, paint and filler take it at most this many times either way from its
+# bounds; further, the number is in another unit or wrong (fins' 18.1 g typed 0.0181 in a file of grams read 18 mg).
+WEIGHED_SPREAD = 3.0
+
+
+def _weighed_bounds(c, part) -> tuple[float, float, tuple[str, str]]:
+    """(kg, kg, their basis in words) a design part ``c`` (``part``: its ``mass.Part`` maker) of its own material
+    weighs: a body tube, a part with a wall given, or a nose cone or transition of a shell material (moulded,
+    printed, laid up) from the thinnest wall built (WALL_BUILT's 0.25 mm) to solid; a wooden nose cone or transition
+    with no wall, solid (turned from the block); fins and tube fins a plate (a tube) of their own thickness."""
+    from . import materials
+    free = dict(mass=None, cg=None)
+    if not isinstance(c, BodySegment):
+        plate = part(_with_structure(c, **free)).mass
+        return plate, plate, ("cut from their thickness", "")
+    solid = part(_with_structure(c, thickness=None, solid=True, **free)).mass
+    st = c.structure
+    if c.kind != "body" and st.thickness is None and not materials.shell(st.material, st.density):
+        return solid, solid, ("solid", "")
+    wall = min(WALL_BUILT[0], max(c.r_fore, c.r_aft))
+    thin = part(_with_structure(c, thickness=wall, **free)).mass
+    return thin, solid, (f"with a {units.to(wall, 'mm'):g} mm wall", "solid")
+
+
+def _weighed_masses(rocket: Rocket) -> list[Finding]:
+    """A design part's weighed ``mass`` beside its own material (a ``material`` or ``density`` given too), over
+    WEIGHED_SPREAD times outside what that material weighs for its size (``_weighed_bounds``): a number in another
+    unit (the number read in kg, g, oz or lb within them, the nearest to the material's mass as the model reads it,
+    said as the mass to write) or a wrong one (a 700 g balsa nose, denser than steel). The launch margin read so (the
+    material's mass where no unit fits it) says whether the verdict rests on it: where the one shown passes and that
+    reading's does not, one reading is GO and the other NO-GO (``Finding.undecided``); else a warning."""
+    if rocket.mesh is not None or not rocket.source.lower().endswith(".toml"):
+        return []
+    from . import materials
+    for name, c, part in _design_parts(rocket):
+        st = c.structure
+        if st.mass is None or not st.mass > 0 or not st.density > 0:
+            continue
+        lo, hi, basis = _weighed_bounds(c, part)
+        least, most = lo / WEIGHED_SPREAD, hi * WEIGHED_SPREAD
+        if not lo > 0 or least <= st.mass <= most:
+            continue
+        number, unit = units.split(st.written, rocket.mass_unit) if st.written else (
+            units.to(st.mass, rocket.mass_unit, "mass"), rocket.mass_unit)
+        own = part(_with_structure(c, mass=None, cg=None)).mass   # as the model reads the material, wall or solid
+        fits = sorted((u for u in units.MASS if u != unit and least <= number * units.MASS[u] <= most),
+                      key=lambda u: abs(math.log(number * units.MASS[u] / own)))
+        meant = number * units.MASS[fits[0]] if fits else own
+        got = _reread(rocket, [(part(c), part(_with_structure(c, mass=meant)), 1)])
+        made = materials.known(st.material) or f"{st.density:g} kg/m³"
+        given = f'mass = "{st.written}"' if st.written else f"mass = {units.plain(number, 4)} ({unit})"
+        kind = c.kind if isinstance(c, BodySegment) else ""
+        fins = "fins" if c in rocket.fins else "tube fins"
+        weighs = f"weighs {units.mass_words(lo)} {basis[0]}" + (
+            f" to {units.mass_words(hi)} {basis[1]}" if hi != lo else "")
+        said = (f"'{name}': {given}, where " + (f"a {made} {kind} of its size {weighs}" if kind else
+                                                 f"{made} {fins} of their size {weighs.replace('weighs', 'weigh')}")
+                + f" (from {units.mass_words(least)} to {units.mass_words(most)}, {WEIGHED_SPREAD:g} times either "
+                "way for the material's spread, glue and paint" + ("; a nose weight inside it is a [[mass]]" if
+                                                                   st.mass > most else "") + ")")
+        hint = (f': did you mean mass = "{units.plain(number, 4)} {fits[0]}" ({units.mass_words(meant)})?'
+                if fits else f": is the number wrong? Read as its material's {units.mass_words(meant)}")
+        read, lowers = "", None
+        if got.moved and got.margin is not None and not rocket.cg_measured:
+            lowers = got.moved[0]
+            read = (" Read so," if fits else ",") + (f" the launch margin is {got.margin - lowers:.2f} cal, not "
+                                                    f"{got.margin:.2f}")
+        return [Finding("size", "warn", units.mass_words(st.mass), f"{units.mass_words(least)}–"
+                        f"{units.mass_words(most)}", said + hint + read, st.mass, None, "kg",
+                        lowers=lowers, undecided=True)]
+    return []
 
 
 def _twin_masses(rocket: Rocket) -> list[Finding]:
