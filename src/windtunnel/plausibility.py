@@ -18,7 +18,7 @@ import numpy as np
 from . import geometry, kept, units
 from .errors import InputError
 from .inputs.curve import UNCLOSED
-from .limits import RANGES, READINGS, fitting_unit, reading_near
+from .limits import FOAM_LIGHTEST, LB_FT3, RANGES, READINGS, fitting_unit, light_density, reading_near
 from .model import (STORED_SIMULATION, BodySegment, Rocket, impulse_class_number, mesh_subject, named_class,
                     named_thrust, part_alone)
 from .tube_pod_overlap import APART
@@ -70,6 +70,13 @@ class Finding:
     bound: float | None = None       # the limit as a number
     unit: str = ""
     comparison: str | None = None    # what the limit demands: "at_most", …
+    # cal: how far the finding's other reading (a unit slip's, a span read tip to tip, a step's lift the CP leaves
+    # out) takes the launch margin down; ``checks.assess`` judges it against the required margin: where the margin
+    # shown passes and the other reading's does not, a verdict that flips must not stay GO (``_reading_flips``)
+    lowers: float | None = None
+    # what a flip makes it: False, the margin shown is known to be overstated (a fail); True, which reading is
+    # meant only its builder knows (ready incomplete: one reading GO, the other NO-GO)
+    undecided: bool = False
 
 
 # m: how far a bore may be under a motor's diameter and still take it. A motor's diameter is its nominal class,
@@ -149,7 +156,7 @@ def review(rocket: Rocket) -> tuple[Finding, ...]:
                                        rocket.unlit_motors, rocket.pod_motors, masses=rocket.masses))
     return (*ahead, *motor_mass(rocket), *_density(rocket), *_fins(rocket), *_tube_fins(rocket), *after,
             *_steps(rocket), *_walls(rocket), *solid_shells(rocket), *_guides(rocket), *_pods(rocket),
-            *_featherweights(rocket),
+            *_featherweights(rocket), *_light_densities(rocket), *_weighed_masses(rocket),
             *_crammed(rocket.body, rocket.masses, written_unit(rocket), rocket.length_unit, rocket.pods),
             *_twin_masses(rocket), *heavy_part(rocket))
 
@@ -325,6 +332,118 @@ def _featherweights(rocket: Rocket) -> list[Finding]:
     return [Finding("size", "warn", f"{written(light[0]):.3g} {unit}", f"≥ {FEATHER * 1000:g} g",
                     f"{words}: lighter than any part a rocket carries; is a mass in kg in this file of {unit}?",
                     light[0].mass, FEATHER, "kg", "at_least")]
+
+
+def _design_parts(rocket: Rocket) -> list[tuple[str, object, object]]:
+    """A design's nose cones, body tubes, transitions, fin sets and tube fin sets: (name, the component, a function
+    of a component to its ``mass.Part``), each as the components table names it."""
+    from . import mass as mass_mod
+    return [(s.name, s, mass_mod.body_part) for s in rocket.body] + \
+        [(f.name, f, mass_mod.fin_part) for f in rocket.fins] + \
+        [(t.name, t, mass_mod.tube_fin_part) for t in rocket.tube_fins]
+
+
+def _with_structure(part, **changed):
+    """A component ``part`` with its ``structure``'s fields ``changed``."""
+    return replace(part, structure=replace(part.structure, **changed))
+
+
+def _light_densities(rocket: Rocket) -> list[Finding]:
+    """A design part whose ``density`` (no material, no weighed mass) is lighter than any foam (``light_density``):
+    lb/ft³ typed bare (`density = 10` read 10 kg/m³ in silence, for 160), with the launch margin read so; where it
+    passes as shown and fails read so, one reading is GO and the other NO-GO (``Finding.undecided``)."""
+    if rocket.mesh is not None or not rocket.source.lower().endswith(".toml"):
+        return []
+    from . import materials
+    light = [(name, c, part) for name, c, part in _design_parts(rocket) if c.structure.mass is None
+             and not materials.known(c.structure.material) and light_density(c.structure.density)]
+    if not light:
+        return []
+    got = _reread(rocket, [(part(c), part(_with_structure(c, density=c.structure.density * LB_FT3)), 1)
+                           for _, c, part in light])
+    name, c, _ = light[0]
+    said = "; ".join(f"'{n}': {light_density(x.structure.density)}" for n, x, _ in light)
+    read = ""
+    if got.moved and got.margin is not None and not rocket.cg_measured:
+        read = f" (read so, the launch margin is {got.margin - got.moved[0]:.2f} cal, not {got.margin:.2f})"
+    return [Finding("size", "warn", f"{c.structure.density:g} kg/m³", f"≥ {FOAM_LIGHTEST:g} kg/m³",
+                    f"{said}{read}", c.structure.density,
+                    FOAM_LIGHTEST,
+                    "kg/m³", "at_least", lowers=got.moved[0] if read else None, undecided=True)]
+
+
+# A weighed part against its own material's mass for its size: the material's spread (balsa 80–250 kg/m³ against the
+# table's one number, plywood 450–750), glue, paint and filler take it at most this many times either way from its
+# bounds; further, the number is in another unit or wrong (fins' 18.1 g typed 0.0181 in a file of grams read 18 mg).
+WEIGHED_SPREAD = 3.0
+
+
+def _weighed_bounds(c, part) -> tuple[float, float, tuple[str, str]]:
+    """(kg, kg, their basis in words) a design part ``c`` (``part``: its ``mass.Part`` maker) of its own material
+    weighs: a body tube, a part with a wall given, or a nose cone or transition of a shell material (moulded,
+    printed, laid up) from the thinnest wall built (WALL_BUILT's 0.25 mm) to solid; a wooden nose cone or transition
+    with no wall, solid (turned from the block); fins and tube fins a plate (a tube) of their own thickness."""
+    from . import materials
+    free = dict(mass=None, cg=None)
+    if not isinstance(c, BodySegment):
+        plate = part(_with_structure(c, **free)).mass
+        return plate, plate, ("cut from their thickness", "")
+    solid = part(_with_structure(c, thickness=None, solid=True, **free)).mass
+    st = c.structure
+    if c.kind != "body" and st.thickness is None and not materials.shell(st.material, st.density):
+        return solid, solid, ("solid", "")
+    wall = min(WALL_BUILT[0], max(c.r_fore, c.r_aft))
+    thin = part(_with_structure(c, thickness=wall, **free)).mass
+    return thin, solid, (f"with a {units.to(wall, 'mm'):g} mm wall", "solid")
+
+
+def _weighed_masses(rocket: Rocket) -> list[Finding]:
+    """A design part's weighed ``mass`` beside its own material (a ``material`` or ``density`` given too), over
+    WEIGHED_SPREAD times outside what that material weighs for its size (``_weighed_bounds``): a number in another
+    unit (the number read in kg, g, oz or lb within them, the nearest to the material's mass as the model reads it,
+    said as the mass to write) or a wrong one (a 700 g balsa nose, denser than steel). The launch margin read so (the
+    material's mass where no unit fits it) says whether the verdict rests on it: where the one shown passes and that
+    reading's does not, one reading is GO and the other NO-GO (``Finding.undecided``); else a warning."""
+    if rocket.mesh is not None or not rocket.source.lower().endswith(".toml"):
+        return []
+    from . import materials
+    for name, c, part in _design_parts(rocket):
+        st = c.structure
+        if st.mass is None or not st.mass > 0 or not st.density > 0:
+            continue
+        lo, hi, basis = _weighed_bounds(c, part)
+        least, most = lo / WEIGHED_SPREAD, hi * WEIGHED_SPREAD
+        if not lo > 0 or least <= st.mass <= most:
+            continue
+        number, unit = units.split(st.written, rocket.mass_unit) if st.written else (
+            units.to(st.mass, rocket.mass_unit, "mass"), rocket.mass_unit)
+        own = part(_with_structure(c, mass=None, cg=None)).mass   # as the model reads the material, wall or solid
+        fits = sorted((u for u in units.MASS if u != unit and least <= number * units.MASS[u] <= most),
+                      key=lambda u: abs(math.log(number * units.MASS[u] / own)))
+        meant = number * units.MASS[fits[0]] if fits else own
+        got = _reread(rocket, [(part(c), part(_with_structure(c, mass=meant)), 1)])
+        made = materials.known(st.material) or f"{st.density:g} kg/m³"
+        given = f'mass = "{st.written}"' if st.written else f"mass = {units.plain(number, 4)} ({unit})"
+        kind = c.kind if isinstance(c, BodySegment) else ""
+        fins = "fins" if c in rocket.fins else "tube fins"
+        weighs = f"weighs {units.mass_words(lo)} {basis[0]}" + (
+            f" to {units.mass_words(hi)} {basis[1]}" if hi != lo else "")
+        said = (f"'{name}': {given}, where " + (f"a {made} {kind} of its size {weighs}" if kind else
+                                                 f"{made} {fins} of their size {weighs.replace('weighs', 'weigh')}")
+                + f" (from {units.mass_words(least)} to {units.mass_words(most)}, {WEIGHED_SPREAD:g} times either "
+                "way for the material's spread, glue and paint" + ("; a nose weight inside it is a [[mass]]" if
+                                                                   st.mass > most else "") + ")")
+        hint = (f': did you mean mass = "{units.plain(number, 4)} {fits[0]}" ({units.mass_words(meant)})?'
+                if fits else f": is the number wrong? Read as its material's {units.mass_words(meant)}")
+        read, lowers = "", None
+        if got.moved and got.margin is not None and not rocket.cg_measured:
+            lowers = got.moved[0]
+            read = (" Read so," if fits else ",") + (f" the launch margin is {got.margin - lowers:.2f} cal, not "
+                                                    f"{got.margin:.2f}")
+        return [Finding("size", "warn", units.mass_words(st.mass), f"{units.mass_words(least)}–"
+                        f"{units.mass_words(most)}", said + hint + read, st.mass, None, "kg",
+                        lowers=lowers, undecided=True)]
+    return []
 
 
 def _twin_masses(rocket: Rocket) -> list[Finding]:
@@ -1305,7 +1424,7 @@ def _wide_fins(rocket: Rocket, f, label: str, reach: float) -> Finding:
     span read so, for the rocket's own fins (the outline's spanwise coordinates scaled: a trapezoid's exactly)."""
     d = 2.0 * f.body_radius
     meant = (f.span - d) / 2.0
-    said = ""
+    said, lowers = "", None
     if f in rocket.fins and meant > 0:
         from . import mass as mass_mod
         from .aero.barrowman import barrowman
@@ -1319,13 +1438,14 @@ def _wide_fins(rocket: Rocket, f, label: str, reach: float) -> Finding:
                 margins.append((aero.cp - launch.cg) / rocket.reference_diameter)
         if len(margins) == 2:
             said = f" (read so, the launch margin is {margins[1]:.2f} cal, not {margins[0]:.2f})"
+            lowers = margins[0] - margins[1]
     u = rocket.length_unit
     return Finding("fins", "warn", _text(rocket, f.span), f"< {FIN_WIDE:g} body diameters",
                    f"{label} span {_text(rocket, f.span)}, {reach:.1f} diameters of the {_text(rocket, d)} body they "
                    f"stand on, where built fins span under {FIN_WIDE:g}: the span is one fin's, measured from the "
                    "body surface to its tip; if it is the fins' width tip to tip, W, each spans (W − d)/2"
                    + (f": span = {units.to(meant, u):.4g}{said}" if meant > 0 else ""), reach, FIN_WIDE, "",
-                   "at_most")
+                   "at_most", lowers=lowers, undecided=True)   # (which span is meant only its builder knows)
 
 
 def thinner_than_paper(rocket: Rocket, thickness: float, built: tuple[float, float], check: str, said: str,
@@ -1705,7 +1825,8 @@ def _steps(rocket: Rocket) -> list[Finding]:
             f"{abs(shift):.2g} cal; model the step as a transition")
         out.append(Finding("body", "warn", f"{_text(rocket, a)} → {_text(rocket, b)}", "equal diameters",
                            f"'{fore.name}' ({_text(rocket, a)}) meets '{aft.name}' ({_text(rocket, b)}) "
-                           f"with no transition between them{effect}"))
+                           f"with no transition between them{effect}",
+                           lowers=shift if shift is not None and shift > 0 else None))   # (overstated: a fail)
     return out
 
 
