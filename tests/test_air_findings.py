@@ -46,8 +46,14 @@ def test_the_crosswind_at_the_rails_top_is_weighed_against_the_wind_limit_at_its
     env, check = doc["envelope"], {c["name"]: c for c in doc["checks"]}["envelope"]
     ratio = env["wind_limit_at_rail_top"] / env["wind_limit"]
     assert env["unstable_crosswind"] < env["wind_limit"] < env["unstable_crosswind"] / ratio   # (the old no-go)
-    assert check["status"] == "warn" and check["value"] == pytest.approx(env["max_crosswind"] / ratio), check
+    # its own limit at 10 m is below the day's stated 15 mph: that fails (a stated wind past the rocket's own limit);
+    # the 20 mph of the code alone, in still air, warns
+    assert check["status"] == "fail" and check["value"] == pytest.approx(env["max_crosswind"] / ratio), check
+    assert check["value"] < 15 * 0.44704 and check["fail_limit"] == pytest.approx(15 * 0.44704), check
     assert f"at 10 m ({env['max_crosswind']:.1f} m/s at the rail's top)" in check["message"], check
+    code, out, err = run_cli("analyze", ork, "--json")
+    still = {c["name"]: c for c in json.loads(out)["checks"]}["envelope"]
+    assert still["status"] == "warn" and still["value"] == pytest.approx(check["value"]), still
     design = tmp_path / "w.toml"
     design.write_text((EXAMPLES / "alpha.toml").read_text() +
                       '\n[launch]\nwind = "12 mph"\nwind_from = "SW"\nturbulence = "15%"\nrail_length = "36 in"\n'
