@@ -6,7 +6,7 @@ import click
 from ..errors import InputError
 from .common import (Degrees, Finite, balance_point, input_options, load_input, mach_option, ork_launch_notes,
                      parse_speed, to_json)
-from .fly import site_options
+from .fly import DAY_OPTIONS, day_options, site_options
 
 
 def thresholds(min_margin: float, max_margin: float):
@@ -61,6 +61,7 @@ def add_flight_margins(result, rail: float, cg, design, atmosphere):
               help='Use this motor instead: "C6-5", a .eng/.rse file, or FILE:DESIGNATION (one of its motors); a '
                    'staged design (.ork or [[stage]]) takes one per stage, numbered from the top: --motor 1=C6-7 '
                    '--motor 2=C6-0.')
+@day_options
 @site_options
 @click.option("--all-configs", is_flag=True, help="OpenRocket: tabulate every motor configuration of the file, each "
               "with its verdict, go / no-go and failed checks.")
@@ -69,11 +70,13 @@ def command(design, mach, cg_text, alpha, min_margin, max_margin, wind_limit_tex
     """Analyse DESIGN (.toml, .stl or .ork; default: the bundled Alpha-like example)."""
     from ..present import summary
 
+    day = {name: inputs.pop(name) for name in DAY_OPTIONS}   # (fly.day_options': not load_input's)
     if all_configs:
         from .configs import analyze_all
         unused = {"--cg": cg_text, "--alpha": alpha, "--wind-limit": wind_limit_text, "--wind": flight_wind_text,
                   "--check": check_only or None, "--mach-sweep": sweep or None, "--compare": compare or None,
-                  "--rail": rail_text, "--site-altitude": site_text, "--temperature": temperature}
+                  "--rail": rail_text, "--site-altitude": site_text, "--temperature": temperature,
+                  **{_option_name(name): value for name, value in day.items()}}
         given = [name for name, value in unused.items() if value is not None]
         if given:   # silently dropped, they would look applied to the table
             raise InputError(str(design or ""), given[0], "has no effect on --all-configs, a table of each "
@@ -91,7 +94,7 @@ def command(design, mach, cg_text, alpha, min_margin, max_margin, wind_limit_tex
     result, configs = judged(path, rocket, inputs, motor_specs, mach=mach, cg_text=cg_text, min_margin=min_margin,
                              max_margin=max_margin, wind_limit_text=wind_limit_text, rail_text=rail_text, alpha=alpha,
                              compare=compare, flight_wind_text=flight_wind_text, site_text=site_text,
-                             temperature=temperature)
+                             temperature=temperature, day=day)
     from . import stage_configs
     document = result.to_dict()
     out = summary.render(result)
@@ -126,17 +129,19 @@ def judged(path, rocket, inputs, motor_specs=(), mach=0.3, min_margin=1.0, max_m
 
 def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_limit_text=None, rail_text=None,
         alpha=None, compare=False, design=None, config=None, flight_wind_text=None, staged_inputs=None,
-        site_text=None, temperature=None):
+        site_text=None, temperature=None, day=None):
     """The analysis, its margins in flight (max Mach, max q), its rail exit and envelope, and its checks,
     from the options as typed (analyze, report). ``staged_inputs``: (input options, --motor values) of DESIGN;
     when it flies staged, its recovery checks and flight facts are the staged flight's. Every flight flies in
-    the site's air (--site-altitude, --temperature over the design's [launch]; else sea level)."""
+    the site's air (--site-altitude, --temperature over the design's [launch]; else sea level). ``day``: fly's
+    other day options as typed (``fly.day_options``: --angle, --wind-from, --wind-height, --turbulence, …), which
+    the checks judge as fly flies them."""
     from .. import units
     from ..analysis import analyze
     from ..checks import assess, wind_flight
     from ..errors import NotCovered
     from ..inputs.mesh.construction import measured
-    from .fly import bare_turbulence_said, wind_speed, design_rail, launch_from, site_given
+    from .fly import day_launch, design_rail
 
     cg = balance_point(cg_text, "--cg", rocket)
     if cg is not None:    # measured: the flights and checks below see the rocket the analysis judges
@@ -146,9 +151,8 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_lim
     if rail_text is not None and units.split(rail_text, "")[1] == "":   # said with the unit it was read in: "36 in"
         rail_text = f"{rail_text.strip()} {rocket.length_unit}"
     # The day, as fly takes it: --wind over the design's [launch] wind, its launcher's tilt, the site's air
-    day = launch_from(design, dict(rail_length=rail, wind=wind_speed(flight_wind_text, rocket.length_unit),
-                                   **site_given(site_text, temperature, rocket.length_unit, rocket.source)))
-    bare_turbulence_said(None, None, design)   # (its gusts the wind check's: a bare 0.3 read as 30 %, said as fly)
+    # (its gusts the wind check's: a bare 0.3 read as 30 %, said as fly)
+    day = day_launch(design, rocket, rail, flight_wind_text, site_text, temperature, **(day or {}))
     air = day.atmosphere
     wind = wind_limit(wind_limit_text, rocket.length_unit)
     options = {"alpha": alpha} if alpha is not None else {}
@@ -184,6 +188,11 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_lim
                       vehicle=vehicle, unflown=unflown, day=day, late_staging=late, rail_text=rail_text)
     except ValueError as exc:     # the rail phase's fixed step diverged (flight.vehicle.DIVERGED)
         raise InputError(str(design or ""), "motor", str(exc)) from None
+
+
+def _option_name(name: str) -> str:
+    """A parameter's option as typed ("wind_from_text" → "--wind-from")."""
+    return "--" + name.removesuffix("_text").replace("_", "-")
 
 
 def staged_flight(design, staged_inputs, launch):

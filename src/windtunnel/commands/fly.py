@@ -104,6 +104,54 @@ def wind_height(text: str | None, length_unit: str) -> float | None:
         if text else None   # (anemometers' heights are said in metres or feet: a hint in those)
 
 
+# The day's options beside --wind and the site's, fly's and analyze's (and report's): their names as ``day_launch``
+# takes them
+DAY_OPTIONS = ("angle", "wind_from_text", "wind_profile", "wind_height_text", "turbulence_text", "seed")
+
+
+def day_options(command):
+    """fly's, analyze's and report's --angle, --wind-from, --wind-profile, --wind-height, --turbulence and --seed
+    (one definition, read by ``day_launch``: the day a command's checks judge is the one fly flies)."""
+    options = [
+        click.option("--angle", type=Degrees(0, 60), help="Rail angle from the vertical, degrees [default: the "
+                     "design's [launch] rail_angle, else 0]."),
+        click.option("--wind-from", "wind_from_text", metavar="DEG",
+                     help="Where the wind blows from, degrees clockwise from north or a compass point (W, NNE) "
+                          "[default: the design's [launch] wind_from, else 270, a westerly]. The rail leans into it."),
+        click.option("--wind-profile", type=click.Choice(["power", "log", "uniform"]),
+                     help="Wind against height: power law (1/7), logarithmic (z0 3 cm) or uniform [default: power]."),
+        click.option("--wind-height", "wind_height_text", metavar="LENGTH",
+                     help='Height the wind speed is measured at, e.g. "2 m" for a handheld meter (a bare number is '
+                          "in the design's length unit) [default: the design's [launch] wind_height, else 10 m, the "
+                          "standard anemometer]."),
+        click.option("--turbulence", "turbulence_text", metavar="PCT",
+                     help='Gust intensity σ/U, e.g. "10%" [default: the design\'s [launch] turbulence, else none].'),
+        click.option("--seed", type=click.IntRange(min=0), help="Seed of the gusts: the same seed, the same flight "
+                     "[default: the design's [launch] seed, else 1]."),
+    ]
+    for option in reversed(options):
+        command = option(command)
+    return command
+
+
+def day_launch(path, rocket, rail: float | None, wind_text: str | None, site_text: str | None,
+               temperature: str | None, angle=None, wind_from_text=None, wind_profile=None, wind_height_text=None,
+               turbulence_text=None, seed=None):
+    """The Launch of the day the options state (``day_options``' as typed, --wind's, the site's, ``rail`` in m or
+    None) over DESIGN's [launch] (``launch_from``): a bare --wind or --wind-height read in the ``rocket``'s length
+    unit, a direction or gusts of no wind refused, a bare turbulence fraction said (fly's, analyze's, report's)."""
+    given = dict(rail_length=rail, rail_angle=angle, wind=wind_speed(wind_text, rocket.length_unit),
+                 wind_from=_bearing(wind_from_text), wind_profile=wind_profile,
+                 wind_height=wind_height(wind_height_text, rocket.length_unit),
+                 turbulence=_turbulence(turbulence_text), seed=seed,
+                 **site_given(site_text, temperature, rocket.length_unit, rocket.source))
+    launch = launch_from(path, given)
+    if wind_text is None:
+        refuse_without_wind(launch, given["wind_from"] is not None, given["turbulence"])
+    bare_turbulence_said(turbulence_text, given["turbulence"], path)
+    return launch
+
+
 def site_options(command):
     """fly's, analyze's and report's --site-altitude and --temperature (one definition)."""
     command = click.option("--temperature", metavar="TEMP",
@@ -274,22 +322,10 @@ def plugged_motor(path: Path, rocket, spec: str | None = None, stage: int | None
 @click.option("--rail", "rail_text", metavar="LENGTH",
               help='Launch rail or rod length [default: 1 m], e.g. "36 in" (a bare number is in the design\'s '
                    'length unit).')
-@click.option("--angle", type=Degrees(0, 60), help="Rail angle from the vertical, degrees [default: 0].")
 @click.option("--wind", "wind_text", metavar="SPEED",
               help='Mean wind at the reference height, e.g. "5 m/s", "12 mph", "10 kn" (a bare number is m/s; above '
                    '20 mph it needs its unit) [default: still air].')
-@click.option("--wind-from", "wind_from_text", metavar="DEG",
-              help="Where the wind blows from, degrees clockwise from north or a compass point (W, NNE) "
-                   "[default: 270, a westerly]. The rail leans into it.")
-@click.option("--wind-profile", type=click.Choice(["power", "log", "uniform"]),
-              help="Wind against height: power law (1/7), logarithmic (z0 3 cm) or uniform [default: power].")
-@click.option("--wind-height", "wind_height_text", metavar="LENGTH",
-              help='Height the wind speed is measured at, e.g. "10 m" (a bare number is in the design\'s length '
-                   "unit) [default: 10 m, the standard anemometer].")
-@click.option("--turbulence", "turbulence_text", metavar="PCT",
-              help='Gust intensity σ/U, e.g. "10%" [default: none].')
-@click.option("--seed", type=click.IntRange(min=0), help="Seed of the gusts: the same seed, the same flight "
-              "[default: 1].")
+@day_options
 @site_options
 @click.option("--cd", "cd_specs", multiple=True, metavar="[STAGE=]CD", help="A measured drag coefficient to use "
               "instead of the build-up (on the body cross-section); a staged design takes one per stage, numbered "
@@ -312,9 +348,8 @@ def plugged_motor(path: Path, rocket, spec: str | None = None, stage: int | None
 @click.option("--all-configs", is_flag=True, help="OpenRocket: fly every motor configuration (a "
               "multi-stage one staged) and tabulate them.")
 @input_options
-def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_text, wind_from_text, wind_profile,
-            wind_height_text, turbulence_text, seed, site_text, temperature, cd_specs, finish, fin_section, method, dt,
-            as_json, plot_path, all_configs, **inputs):
+def command(design, motor_spec, delay, eject, cg_text, rail_text, wind_text, site_text, temperature, cd_specs, finish,
+            fin_section, method, dt, as_json, plot_path, all_configs, **inputs):
     """Fly DESIGN (.toml, .stl or .ork; default: the bundled Alpha-like example)."""
     from ..flight import drag as drag_mod
     from ..flight.memo import hand_method
@@ -328,19 +363,11 @@ def command(design, motor_spec, delay, eject, cg_text, rail_text, angle, wind_te
         raise InputError("", "--dt", f"is the time step of --method memo's fixed-step recipe; the {method} method "
                                      "chooses its own steps: add --method memo, or leave --dt out")
 
+    day = {k: inputs.pop(k) for k in DAY_OPTIONS}
+
     def launch_for(path: Path, rocket):   # a bare --rail or --wind-height is in the design's length unit
         rail = rail_length(rail_text, rocket.length_unit, rocket.length) if rail_text is not None else None
-        given = dict(rail_length=rail,
-                     rail_angle=angle, wind=wind_speed(wind_text, rocket.length_unit),
-                     wind_from=_bearing(wind_from_text),
-                     wind_profile=wind_profile, wind_height=wind_height(wind_height_text, rocket.length_unit),
-                     turbulence=_turbulence(turbulence_text),
-                     seed=seed, **site_given(site_text, temperature, rocket.length_unit, rocket.source))
-        launch = launch_from(path, given)
-        if wind_text is None:
-            refuse_without_wind(launch, given["wind_from"] is not None, given["turbulence"])
-        bare_turbulence_said(turbulence_text, given["turbulence"], path)
-        return launch
+        return day_launch(path, rocket, rail, wind_text, site_text, temperature, **day)
 
     cds = stage_drag_coefficients(cd_specs)
 

@@ -10,11 +10,12 @@ import click
 from ..errors import InputError
 from . import analyze as analyze_command
 from .common import check_outputs, input_files, load_input, paper_option
+from .fly import DAY_OPTIONS
 
 # The analysis and input options are analyze's own, so both commands always accept the same ones.
 SHARED = ("mach", "cg_text", "min_margin", "max_margin", "units", "axis", "nose", "material", "density", "wall",
           "infill", "mass_text", "extras", "stage", "config", "rail_text", "wind_limit_text", "flight_wind_text",
-          "motor_specs", "site_text", "temperature")
+          "motor_specs", "site_text", "temperature", *DAY_OPTIONS)
 INPUT_OPTIONS = ("units", "axis", "nose", "material", "density", "wall", "infill", "mass_text", "extras", "stage",
                  "config")   # load_input's, as analyze reads its input
 
@@ -42,7 +43,8 @@ def command(design, output, paper, png, **options):
         path, rocket, inputs, motor_specs, mach=options["mach"], cg_text=options["cg_text"],
         min_margin=options["min_margin"], max_margin=options["max_margin"], wind_limit_text=options["wind_limit_text"],
         rail_text=options["rail_text"], flight_wind_text=options["flight_wind_text"],
-        compare=path.suffix.lower() == ".ork", site_text=options["site_text"], temperature=options["temperature"])
+        compare=path.suffix.lower() == ".ork", site_text=options["site_text"], temperature=options["temperature"],
+        day={name: options[name] for name in DAY_OPTIONS})
     sources = tuple(p for p in (path, options.get("extras")) if p)
     context = report.Context(sources=tuple(map(Path, sources)), command=_command_line(),
                              configurations=tuple(configs))

@@ -1,0 +1,75 @@
+"""The day's findings: analyze and report take fly's day options (--turbulence, --wind-height, --wind-from,
+--angle, --seed), fly warns of a landing off the field, a bare temperature in an inch design is asked for its unit,
+heights and bearings shown to sensible digits."""
+from __future__ import annotations
+
+import json
+
+from conftest import EXAMPLES
+
+
+def _marginal(tmp_path, launch: str = "", name: str = "marginal"):
+    """The Alpha on smaller fins with 45 g of ballast (a tester's "Marginal"): GO in 8 m/s of steady wind off a
+    0.6 m rail, its margin at the stated gust of 20 % turbulence below zero."""
+    text = (EXAMPLES / "alpha.toml").read_text()
+    for old, new in (("root_chord = 50", "root_chord = 40"), ("tip_chord = 30", "tip_chord = 20"),
+                     ("span = 50 ", "span = 34 ")):
+        assert old in text, old
+        text = text.replace(old, new)
+    text = text.replace("[motor]", '[[mass]]\nname = "ballast"\nmass = 45\nposition = 183\n\n[motor]', 1)
+    text = text.replace('file = "Estes_C6.eng"', 'designation = "C6"')
+    design = tmp_path / f"{name}.toml"
+    design.write_text(text + launch)
+    return design
+
+
+def _checks(run_cli, *args) -> tuple[dict, dict]:
+    code, out, err = run_cli("analyze", *args, "--json")
+    assert code == 0, err
+    document = json.loads(out)
+    return document, {c["name"]: c for c in document["checks"]}
+
+
+def test_analyze_takes_the_days_options_as_the_designs_launch_table_gives_them(run_cli, tmp_path):
+    """analyze had no --turbulence, --wind-height, --wind-from, --angle or --seed: "analyze --turbulence 20%" was
+    refused, and a flyer with a handheld reading at 2 m could not say its height. Given as options, they are the
+    day the checks judge, exactly as the same values in the design's [launch] are."""
+    plain = _marginal(tmp_path)
+    base = ("--rail", "0.6 m", "--wind", "8 m/s")
+    _, calm = _checks(run_cli, plain, *base)
+    options_doc, by_options = _checks(run_cli, plain, *base, "--turbulence", "20%", "--wind-height", "2 m",
+                                      "--wind-from", "N", "--angle", "10", "--seed", "3")
+    tabled = _marginal(tmp_path, '\n[launch]\nturbulence = "20%"\nwind_height = "2 m"\nwind_from = "N"\n'
+                       'rail_angle = 10\nseed = 3\n', "tabled")
+    _, by_table = _checks(run_cli, tabled, *base)
+    assert "At the stated gust" not in calm["margin_in_wind"]["message"], calm["margin_in_wind"]
+    assert options_doc["ready"] == "no-go" and by_options["margin_in_wind"]["status"] == "fail", by_options
+    assert by_options["margin_in_wind"]["value"] < calm["margin_in_wind"]["value"] - 0.3, (calm, by_options)
+    assert "At the stated gust" in by_options["margin_in_wind"]["message"]
+    assert "gust seed 3" in by_options["margin_in_wind"]["message"]
+    assert "at 2 m" in by_options["launch_wind"]["message"], by_options["launch_wind"]
+    assert by_options["rail_angle"]["value"] == 10, by_options["rail_angle"]
+    for name, check in by_table.items():
+        assert (check["status"], check["value"]) == (by_options[name]["status"], by_options[name]["value"]), name
+
+
+def test_report_takes_the_days_options_too(run_cli, tmp_path):
+    """report shares analyze's options: its verdict is of the day --turbulence states."""
+    code, _, err = run_cli("report", _marginal(tmp_path), "--rail", "0.6 m", "--wind", "8 m/s", "--turbulence",
+                           "20%", "-o", tmp_path / "r.pdf")
+    assert code == 0, err
+    assert "no-go" in err, err
+
+
+def test_analyze_refuses_gusts_of_no_wind_as_fly_does(run_cli):
+    """--turbulence or --wind-from without a wind: refused in one line naming the option, as fly refuses them."""
+    for option, value in (("--turbulence", "20%"), ("--wind-from", "N")):
+        code, _, err = run_cli("analyze", EXAMPLES / "alpha.toml", option, value)
+        assert code == 2 and f"{option}: of no wind: give its speed too" in err, err
+
+
+def test_analyze_all_configs_refuses_the_days_options(run_cli):
+    """analyze --all-configs judges each configuration on analyze's defaults: a day option would look applied."""
+    code, _, err = run_cli("analyze", EXAMPLES / "alpha.toml", "--all-configs", "--angle", "5")
+    assert code == 2 and "--angle: has no effect on --all-configs" in err, err
+
