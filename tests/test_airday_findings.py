@@ -73,3 +73,31 @@ def test_analyze_all_configs_refuses_the_days_options(run_cli):
     code, _, err = run_cli("analyze", EXAMPLES / "alpha.toml", "--all-configs", "--angle", "5")
     assert code == 2 and "--angle: has no effect on --all-configs" in err, err
 
+
+def test_fly_warns_of_a_landing_off_the_field_in_analyzes_words(run_cli):
+    """fly printed "landing 121.1 s, 1407 m away towards 90°" in 20 mph with no word, where analyze warned of the
+    same flight (launch_site: beyond half the site's 400 ft side): fly says it in analyze's words."""
+    code, out, err = run_cli("fly", EXAMPLES / "alpha.toml", "--wind", "20 mph")
+    assert code == 0, err
+    code, analysed, err = run_cli("analyze", EXAMPLES / "alpha.toml", "--wind", "20 mph", "--json")
+    site = next(c for c in json.loads(analysed)["checks"] if c["name"] == "launch_site")
+    assert site["status"] == "warn", site
+    assert f"  warning: {site['message']}" in out, out
+    assert "lands 1407 m from the pad, beyond half (61 m) the 400 ft (122 m) side" in out, out
+
+
+def test_fly_says_nothing_of_the_field_in_still_air_or_within_it(run_cli):
+    """In still air the landing is by the pad: no word of the field."""
+    code, out, err = run_cli("fly", EXAMPLES / "alpha.toml")
+    assert code == 0, err
+    assert "side of the site it needs" not in out, out
+
+
+def test_a_staged_fly_warns_of_its_landing_off_the_field_too(run_cli):
+    """The staged flight's last stage lands off the field in a 5 m/s wind: said as analyze's launch_site says it."""
+    code, out, err = run_cli("fly", EXAMPLES / "two_stage.toml", "--wind", "5 m/s")
+    assert code == 0, err
+    assert "  warning: In the 5.0 m/s wind it lands" in out and "side of the site it needs, off such a field" in out, \
+        out
+
+

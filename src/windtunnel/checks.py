@@ -1715,16 +1715,30 @@ def _launch_site(a, flight) -> list[Check]:
     installed impulse and the class ``_safety_code`` found; half the ``flight``'s apogee for a high-power rocket, and
     where a flight in a wind lands. Information (the field is not known here), a warning where that flight lands
     beyond half the side from the pad: off a field of that size. None without a motor."""
+    check = launch_site_check(a.rocket, _lift_off_mass(a), flight)
+    return [] if check is None else [check]
+
+
+def launch_site_check(rocket, launch_mass: float | None, flight) -> Check | None:
+    """``_launch_site``'s check of the ``rocket`` weighing ``launch_mass`` (kg; None: not known) and its ``flight``
+    (None: not flown): analyze's, and fly's where it warns (a landing off the field). None without a motor."""
     from .launch_site import launch_site
-    found = _class_of(a.rocket, _lift_off_mass(a))
+    found = _class_of(rocket, launch_mass)
     apogee = flight.apogee.altitude if flight is not None else None
     landing = (flight.landing.distance, _wind_of(flight)) if flight is not None and _wind_of(flight) > 0 else None
-    site = launch_site(found, apogee, landing) if a.rocket.motor is not None else None
+    site = launch_site(found, apogee, landing) if rocket.motor is not None else None
     if site is None:
-        return []
+        return None
     shown = f"{site.feet:,.0f} ft" if site.feet is not None else "not known"
-    return [Check("launch_site", "warn" if site.beyond else "info", shown, "smallest side", site.metres, None, "m",
-                  site.sentence)]
+    return Check("launch_site", "warn" if site.beyond else "info", shown, "smallest side", site.metres, None, "m",
+                 site.sentence)
+
+
+def off_the_field(rocket, launch_mass: float | None, flight) -> str | None:
+    """fly's words for a ``flight`` in a wind that lands beyond half the launch site's smallest side from the pad
+    (``launch_site_check``'s warning, as analyze gives it); None where it lands within it, or in still air."""
+    check = launch_site_check(rocket, launch_mass, flight)
+    return check.message if check is not None and check.status == "warn" else None
 
 
 def liftoff_weight(rocket, launch_mass: float | None) -> Check | None:

@@ -583,7 +583,7 @@ def _with_flight_checks(rocket, launch, flight, in_wind=None, eject: str | None 
     firing before an apogee deployment (ejection_delay). ``turned``: the flight whose turn is judged and its roll
     said (``_turning_most``'s; ``flight`` itself without)."""
     from ..checks import (as_fly_says, delay_not_made, departure_from, fin_flutter, high_power, liftoff_weight,
-                          path_at_burnout, recovery_sayings)
+                          off_the_field, path_at_burnout, recovery_sayings)
     from ..departure import burning_past_apogee
     from ..flight.rail import site_dict
     from ..mass import at_time
@@ -602,6 +602,8 @@ def _with_flight_checks(rocket, launch, flight, in_wind=None, eject: str | None 
     said += recovery_sayings(rocket, flight, high_power(rocket, at_time(rocket).mass),
                              "apogee" if eject == "apogee" else None, site_dict(launch.atmosphere))
     said += _nominal_cd_said(rocket, flight)
+    off = off_the_field(rocket, at_time(rocket).mass, flight)   # (analyze's launch_site warning)
+    said += [off] if off else []
     made = delay_not_made(rocket.motor.motor, flight.delay)
     if made:
         said.append(made[1] + (" (analyze: no-go)" if made[0] else ""))

@@ -202,9 +202,10 @@ def with_stack_findings(stack, launch, staged):
     import dataclasses
 
     from ..analysis import analyze
-    from ..checks import as_fly_says, in_wind, path_at_burnout, staged_wind_check
+    from ..checks import as_fly_says, in_wind, off_the_field, path_at_burnout, staged_wind_check
     from ..flight.rail import launch_in, rail_exit
     from ..flight.results import rail_exit_warnings
+    from ..mass import at_time
     from ..studies.assess import Conditions, vehicle_for
     if stack.incomplete:
         return staged, None
@@ -218,6 +219,8 @@ def with_stack_findings(stack, launch, staged):
         check = staged_wind_check(a, staged, rail) if a.envelope is not None else None
         turned = path_at_burnout(staged.flight, staged.offset, staged.flight_stage or staged.flight_name)
         said += [as_fly_says(c) for c in (check, *turned) if c is not None and c.status != "pass"]
+        off = off_the_field(stack, at_time(stack).mass, staged.flight)   # (analyze's launch_site warning)
+        said += [off] if off else []
     if not said:
         return staged, check
     flight = dataclasses.replace(staged.flight, warnings=(*said, *staged.flight.warnings))
