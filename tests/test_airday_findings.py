@@ -101,3 +101,36 @@ def test_a_staged_fly_warns_of_its_landing_off_the_field_too(run_cli):
         out
 
 
+
+def _inch_design(tmp_path, launch: str = ""):
+    """A small design in inches (a tester's "Inchy"), with ``launch`` as its [launch] table's lines."""
+    text = ('name = "Inchy"\nunits = { length = "in", mass = "oz" }\n'
+            '[[component]]\nkind = "nose"\nshape = "ogive"\nlength = 2.75\ndiameter = 0.976\nthickness = 0.06\n'
+            'material = "polystyrene"\n[[component]]\nkind = "body"\nlength = 7.9\ndiameter = 0.976\n'
+            'thickness = 0.02\nmaterial = "cardboard"\n[[fins]]\nkind = "trapezoidal"\ncount = 3\nroot_chord = 2\n'
+            'tip_chord = 1.2\nspan = 2\nsweep = 0.8\nthickness = 0.08\nmaterial = "balsa"\n[[mass]]\n'
+            'name = "parachute"\nmass = 0.28\nposition = 4.7\n[motor]\ndesignation = "C6-5"\n[recovery]\n'
+            'kind = "parachute"\ndiameter = 12\ncd = 0.8\n' + (f"[launch]\n{launch}\n" if launch else ""))
+    design = tmp_path / "inch.toml"
+    design.write_text(text)
+    return design
+
+
+def test_a_bare_temperature_in_an_inch_design_is_asked_for_its_unit(run_cli, tmp_path):
+    """`fly inch.toml --temperature 25` flew 25 °C with no word, where a bare --wind or --site-altitude is refused
+    there: 25 °F is −4 °C, air 11 % denser. Refused, naming both readings, for the option and the [launch] field."""
+    design = _inch_design(tmp_path)
+    code, _, err = run_cli("fly", design, "--temperature", "25")
+    assert code == 2, err
+    assert ('--temperature: a bare 25 reads as 25 °C, but the design measures in inches, where a temperature is most '
+            'likely in °F (25 °F is -4 °C): give its unit ("25 F" or "25 C")') in err, err
+    code, out, err = run_cli("fly", design, "--temperature", "25 F")
+    assert code == 0 and "site 0 m, -3.9 °C" in out, err
+    code, _, err = run_cli("analyze", _inch_design(tmp_path, "temperature = 25"))
+    assert code == 2 and "launch.temperature: a bare 25 reads as 25 °C" in err, err
+
+
+def test_a_bare_temperature_in_a_metric_design_is_still_celsius(run_cli):
+    code, out, err = run_cli("fly", EXAMPLES / "alpha.toml", "--temperature", "25")
+    assert code == 0 and "site 0 m, 25.0 °C" in out, err
+

@@ -168,11 +168,13 @@ TEMPERATURE_UNITS = {"c": lambda t: t, "°c": lambda t: t, "f": lambda t: (t - 3
                       "°f": lambda t: (t - 32.0) * 5.0 / 9.0, "k": lambda t: t - 273.15}
 
 
-def temperature_c(raw, file: str = "", field: str = "") -> float:
+def temperature_c(raw, file: str = "", field: str = "", length_unit: str | None = None) -> float:
     """A site temperature as typed ("30", "30 C", "86 F", "303 K"; bare: °C) in °C, within ``site_temperature``. A
     bare number hotter than any launch day is a °F or a K without its unit ("--temperature 59", a standard US day;
     300, a warm one in K): refused, naming the readings, rather than flown in air 44 °C hotter; one a launch day in
-    both °C and °F (AMBIGUOUS_AIR: 45 is 45 °C or 7 °C) is refused asking for its unit."""
+    both °C and °F (AMBIGUOUS_AIR: 45 is 45 °C or 7 °C) is refused asking for its unit. In a design measured in
+    inches or feet (``length_unit``) any bare number is asked for its unit, as a bare wind is there
+    (``bare_wind_refused``): its flyer most likely means °F (25 flew 25 °C where 25 °F is −4 °C)."""
     try:
         value, unit = units.split(raw, "")
     except units.UnitError:
@@ -180,6 +182,11 @@ def temperature_c(raw, file: str = "", field: str = "") -> float:
     if unit and unit.lower() not in TEMPERATURE_UNITS:
         raise InputError(file, field, f"unknown temperature unit {unit!r} in {str(raw)!r} (C, F or K)")
     f_as_c, k_as_c = TEMPERATURE_UNITS["f"](value), TEMPERATURE_UNITS["k"](value)
+    if not unit and length_unit in IMPERIAL and math.isfinite(value):
+        measured = "inches" if length_unit == "in" else "feet"
+        raise InputError(file, field, f"a bare {value:g} reads as {value:g} °C, but the design measures in "
+                                      f"{measured}, where a temperature is most likely in °F ({value:g} °F is "
+                                      f"{f_as_c:.0f} °C): give its unit (\"{value:g} F\" or \"{value:g} C\")")
     if not unit and value > HOTTEST_AIR:   # the readings that are a launch day's first: 300 is 300 K, 27 °C
         site = RANGES["site_temperature"]
         said = sorted([(f_as_c, "F")] + [(k_as_c, "K")] * (site.low <= k_as_c <= site.high),

@@ -167,7 +167,8 @@ def site_given(site_text: str | None, temperature: str | None, length_unit: str 
     """The launch conditions --site-altitude and --temperature give (None: not given, the design's then);
     ``length_unit``: the design's, ``source`` its file (``site_altitude``)."""
     return {"site_altitude": None if site_text is None else site_altitude(site_text, length_unit, source),
-            "temperature": None if temperature is None else limits.temperature_c(temperature, "", "--temperature")}
+            "temperature": None if temperature is None else limits.temperature_c(temperature, "", "--temperature",
+                                                                                  length_unit)}
 
 
 def _conditions(path, given: dict, wind_elsewhere: bool = True) -> dict:

@@ -1439,7 +1439,8 @@ def launch_table(data: dict, file: str, wind_elsewhere: bool = False) -> dict:
         out["site_altitude"] = limits.check("site_altitude", t.length("site_altitude", limit=None), file,
                                             t.name("site_altitude"))
     if t.has("temperature"):
-        out["temperature"] = limits.temperature_c(t.data["temperature"], file, t.name("temperature"))
+        out["temperature"] = limits.temperature_c(t.data["temperature"], file, t.name("temperature"),
+                                                  t.length_unit)   # (a bare one in an inch design: asked its unit)
     return out
 
 
