@@ -134,3 +134,31 @@ def test_a_bare_temperature_in_a_metric_design_is_still_celsius(run_cli):
     code, out, err = run_cli("fly", EXAMPLES / "alpha.toml", "--temperature", "25")
     assert code == 0 and "site 0 m, 25.0 °C" in out, err
 
+
+def test_a_wind_height_in_feet_is_shown_to_a_tenth_of_a_metre(run_cli, tmp_path):
+    """wind_height = "33 ft" was shown "at 10.0584 m" in fly's wind line and analyze's checks: now "at 10.1 m"."""
+    design = tmp_path / "ft.toml"
+    text = (EXAMPLES / "alpha.toml").read_text().replace('file = "Estes_C6.eng"', 'designation = "C6"')
+    design.write_text(text + '\n[launch]\nwind = "10 kn"\nwind_height = "33 ft"\n')
+    code, out, err = run_cli("fly", design)
+    assert code == 0, err
+    assert "wind 5.14 m/s from 270° at 10.1 m (power profile)" in out, out
+    code, out, err = run_cli("analyze", design)
+    assert code == 0, err
+    assert "10.0584" not in out and "wind at 10.1 m (" in out, out
+
+
+def test_the_json_landing_bearing_is_rounded_to_a_hundredth_of_a_degree(run_cli):
+    """A landing due east was "landing_bearing_deg": 89.99999999999999."""
+    code, out, err = run_cli("fly", EXAMPLES / "alpha.toml", "--wind", "5 m/s", "--json")
+    assert code == 0, err
+    bearing = json.loads(out)["flight"]["landing_bearing_deg"]
+    assert bearing == 90.0, bearing
+
+
+def test_a_wind_heights_range_is_said_in_metres_in_a_millimetre_design(run_cli):
+    """`--wind-height 200` in a mm design named its range "1000–1e+05 mm"."""
+    code, _, err = run_cli("fly", EXAMPLES / "alpha.toml", "--wind", "5", "--wind-height", "200")
+    assert code == 2, err
+    assert "--wind-height: 200 mm is not the height a wind speed is measured at (1–100 m); did you mean " \
+           '"200 ft"?' in err, err

@@ -105,7 +105,7 @@ CASES = [
     # a length below the part floor said in the file's unit, with the unit that fits (it said "3e-06 m is outside
     # 1e-05–150 m")
     ("a fin thickness in metres in a mm file", variant("thickness = 2", "thickness = 0.003"), "fins[0].thickness",
-     '0.003 mm is not a rocket part\'s length or position (0.01–1.5e+05 mm); did you mean "0.003 m"?'),
+     '0.003 mm is not a rocket part\'s length or position (0.01–150000 mm); did you mean "0.003 m"?'),
     # gusts or a direction of no wind were dropped in silence: the flight was in still air
     ("gusts of no wind", GOOD + '[launch]\nturbulence = "20%"\n', "launch.turbulence", "of no wind: give its speed"),
     ("a direction of no wind", GOOD + '[launch]\nwind_from = 0\n', "launch.wind_from", "of no wind: give its speed"),

@@ -150,4 +150,4 @@ def test_a_wind_height_past_its_range_names_the_feet_that_fit(run_cli):
          'mean "200 ft"?')
     # bare, in the design's mm (as its [launch] wind_height is read): the feet still named, not 200 in (5 m)
     assert error_line(run_cli, "fly", ALPHA, "--wind", "4", "--wind-height", "200").endswith(
-        '200 mm is not the height a wind speed is measured at (1000–1e+05 mm); did you mean "200 ft"?')
+        '200 mm is not the height a wind speed is measured at (1–100 m); did you mean "200 ft"?')

@@ -682,8 +682,8 @@ def _gust_words(gust: dict) -> str:
     said = (f"At the stated gust, not one sample: {gust['speed']:.1f} m/s at the rail's top ({gust['height']:.1f} m "
             f"up; the profile's {gust['mean']:.1f} m/s mean there plus {gust['sigmas']:g} σ = "
             f"{gust['speed'] - gust['mean']:.1f} m/s, as launch_wind's {gust['stated']:.1f} m/s at "
-            f"{gust['reference_height']:g} m) it leaves the rail at α {gust['alpha_deg']:.1f}°, margin "
-            f"{_cal(gust['margin_cal'])}")
+            f"{units.height_text(gust['reference_height'])}) it leaves the rail at α {gust['alpha_deg']:.1f}°, "
+            f"margin {_cal(gust['margin_cal'])}")
     if w0 is None:
         return said + " (the CP stays behind the CG to 90°)."
     if gust["speed"] >= w0:
@@ -963,7 +963,7 @@ def _profiled(env) -> bool:
 
 def _height(env) -> str:
     """" at 10 m": the height the envelope's winds are given at, where the wind profile has one."""
-    return f" at {env.wind_height:g} m" if _profiled(env) else ""
+    return f" at {units.height_text(env.wind_height)}" if _profiled(env) else ""
 
 
 def _at_top(env, w: float) -> str:
@@ -976,7 +976,8 @@ def _at_heights(env, w: float) -> str:
     """"9.9 m/s at 10 m (7.0 m/s at the rail's top, at rail exit)": a wind ``w`` at ``wind_height`` said at both."""
     if not _profiled(env):
         return f"{w:.1f} m/s at rail exit"
-    return f"{w:.1f} m/s at {env.wind_height:g} m ({w * env.rail_top_ratio:.1f} m/s at the rail's top, at rail exit)"
+    return (f"{w:.1f} m/s at {units.height_text(env.wind_height)} ({w * env.rail_top_ratio:.1f} m/s at the rail's "
+            "top, at rail exit)")
 
 
 def _limit_said(env) -> str:

@@ -13,6 +13,7 @@ from __future__ import annotations
 from typing import NamedTuple
 
 from .limits import SAFETY_CODE_WIND
+from .units import height_text
 
 MODEL_TILT = 30.0        # degrees from the vertical, a model rocket's launcher at most (NAR safety code)
 HIGH_POWER_TILT = 20.0   # degrees, a high-power rocket's (NAR high power safety code, NFPA 1127)
@@ -71,4 +72,4 @@ def _aloft_words(aloft: tuple | None) -> str:
     if aloft is None:
         return ""
     height, top, profile = aloft
-    return f" at {height:g} m" + ("" if profile == "uniform" else f" ({top:.1f} m/s at the rail's top)")
+    return f" at {height_text(height)}" + ("" if profile == "uniform" else f" ({top:.1f} m/s at the rail's top)")

@@ -289,7 +289,9 @@ def implausible_length(number: float, unit: str, plausible: Range, readings=READ
     """What is wrong with ``number`` ``unit`` outside ``plausible`` (a length range, m), naming the reading among
     ``readings`` that fits (\"36 mm is not a launch rail or rod (300–10000 mm); did you mean "36 in"?\")."""
     alt = fitting_unit(number, plausible.low, plausible.high, unit, readings, prefer)
-    span = f"{units.to(plausible.low, unit):.5g}–{units.to(plausible.high, unit):.5g} {unit}"
+    # a height's range in the unit heights are measured in (1–100 m, not "1000–1e+05 mm"), a length's in its own
+    shown = "m" if readings == HEIGHTS and unit not in HEIGHTS else unit
+    span = f"{_plain(units.to(plausible.low, shown))}–{_plain(units.to(plausible.high, shown))} {shown}"
     said = [alt] if alt else []
     if readings == HEIGHTS:   # a height is measured in metres or feet alike: each that fits, the design's own first
         said = sorted((u for u in HEIGHTS if u != unit and plausible.low <= number * units.LENGTH[u] <= plausible.high),
@@ -299,6 +301,12 @@ def implausible_length(number: float, unit: str, plausible: Range, readings=READ
 
 
 IMPERIAL = ("in", "ft")
+
+
+def _plain(x: float) -> str:
+    """``x`` to 5 significant digits, never in exponent form (100000, not 1e+05)."""
+    from decimal import Decimal
+    return format(Decimal(f"{x:.5g}"), "f")
 
 
 def rail_readings(number: float) -> str:

@@ -150,6 +150,11 @@ def bearing(value) -> float:
                         "compass point (W, NNE, …)") from None
 
 
+def height_text(metres: float) -> str:
+    """A height above the ground as shown, to 0.1 m: "10.1 m" for the 33 ft (10.0584 m) of an anemometer, "10 m"."""
+    return f"{round(metres, 1):g} m"
+
+
 def compass_text(degrees: float, turn: float = 360.0) -> str:
     """A bearing in whole degrees as shown: 359.6° reads 0°, not 360° (``turn`` 180 for an axis's direction)."""
     return f"{round(degrees) % turn:.0f}°"

@@ -54,8 +54,9 @@ class Event:
 
     @property
     def bearing(self) -> float:
-        """Direction from the pad, degrees clockwise from north (0 at the pad itself)."""
-        return math.degrees(math.atan2(self.x, self.y)) % 360.0 if self.distance > 1e-9 else 0.0
+        """Direction from the pad, degrees clockwise from north (0 at the pad itself), to 0.01° (a landing due east
+        was 89.99999999999999° in --json; 0.01° is 0.2 m at a kilometre)."""
+        return round(math.degrees(math.atan2(self.x, self.y)) % 360.0, 2) % 360.0 if self.distance > 1e-9 else 0.0
 
 
 @dataclass(frozen=True)

@@ -199,7 +199,8 @@ class Wind:
     def describe(self) -> str:
         if self.calm:
             return "still air"
-        text = (f"wind {self.speed:.3g} m/s from {self.from_bearing:g}° at {self.reference_height:g} m"
+        from ..units import height_text
+        text = (f"wind {self.speed:.3g} m/s from {self.from_bearing:g}° at {height_text(self.reference_height)}"
                 f" ({self.profile} profile)")
         if self.turbulence > 0:
             text += f", turbulence {100 * self.turbulence:g} % (seed {self.seed})"

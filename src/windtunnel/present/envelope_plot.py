@@ -6,6 +6,7 @@ import math
 import numpy as np
 
 from .report_layout import GREY, INK, WARN
+from ..units import height_text
 
 STATE_STYLE = {"launch": ("-", 1.0), "rail exit": ("--", 1.0), "burnout": ("-", 0.45)}
 
@@ -46,7 +47,7 @@ def envelope_plot(ax, env, names: dict[str, str] | None = None) -> None:
         wind = "any" if w is None or not math.isfinite(w) else f"{w:.1f}"
         # (the limit is a wind given at 10 m: the crosswind it gives at the rail's top, on the day's profile)
         limit = f"{env.limit_at_rail_top:.1f}" + ("" if abs(env.rail_top_ratio - 1.0) < 1e-3 else
-                                                  f" ({env.wind_limit:.1f} at {env.wind_height:g} m)")
+                                                  f" ({env.wind_limit:.1f} at {height_text(env.wind_height)})")
         top.set_xlabel(f"crosswind at rail exit, m/s · max {wind} · limit {limit}", fontsize=6.5,
                        labelpad=2, color=WARN if w is not None and w < env.limit_at_rail_top else INK)
     else:

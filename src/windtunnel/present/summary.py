@@ -81,7 +81,8 @@ def envelope_line(env, launch: str = "at launch") -> str:
                  f"(leaving the rail at {env.rail_speed:.1f} m/s" + ("" if mach is None else f", Mach {mach:.2f}")
                  + f"; wind limit {env.wind_limit:.1f} m/s" + (   # (given at its height; the crosswind at the top)
                      "" if abs(env.rail_top_ratio - 1.0) < 1e-3 else
-                     f" at {env.wind_height:g} m, {env.limit_at_rail_top:.1f} m/s at the rail's top") + ")")
+                     f" at {units.height_text(env.wind_height)}, {env.limit_at_rail_top:.1f} m/s at the rail's top")
+                 + ")")
     return text
 
 

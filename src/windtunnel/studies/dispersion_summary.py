@@ -5,7 +5,7 @@ import math
 
 import numpy as np
 
-from ..units import compass_text
+from ..units import compass_text, height_text
 
 PERCENTILES = (5, 50, 95)
 SPREAD = ("apogee_altitude", "landing_distance", "min_margin_cal", "alpha_max_deg", "max_speed", "descent_rate")
@@ -79,7 +79,7 @@ def summary_text(facts: dict, u, launch, rocket, bare: dict | None = None, warni
     bare = bare or {}
     # (the wind's height named: the design's [launch] wind_height, else 10 m, is where --wind's speed is)
     lines = [f"{rocket.name}: {flights(facts['samples'])} (rigid body, wind given at "
-             f"{launch.wind.reference_height:g} m with a {launch.wind.profile} profile"
+             f"{height_text(launch.wind.reference_height)} with a {launch.wind.profile} profile"
              + (f", turbulence {100 * launch.wind.turbulence:g} %" if launch.wind.turbulence else "")
              + f"; {site_words(site_dict(launch.atmosphere))})"]
     if rocket.configuration_words:   # the .ork motor configuration every sample flies (no --all-configs here)
