@@ -711,8 +711,8 @@ def _gust_words(gust: dict) -> str:
     said = (f"At the stated gust, not one sample: {gust['speed']:.1f} m/s at the rail's top ({gust['height']:.1f} m "
             f"up; the profile's {gust['mean']:.1f} m/s mean there plus {gust['sigmas']:g} σ = "
             f"{gust['speed'] - gust['mean']:.1f} m/s, as launch_wind's {gust['stated']:.1f} m/s at "
-            f"{gust['reference_height']:g} m) it leaves the rail at α {gust['alpha_deg']:.1f}°, margin "
-            f"{_cal(gust['margin_cal'])}")
+            f"{units.height_text(gust['reference_height'])}) it leaves the rail at α {gust['alpha_deg']:.1f}°, "
+            f"margin {_cal(gust['margin_cal'])}")
     if w0 is None:
         return said + " (the CP stays behind the CG to 90°)."
     if gust["speed"] >= w0:
@@ -997,7 +997,7 @@ def _profiled(env) -> bool:
 
 def _height(env) -> str:
     """" at 10 m": the height the envelope's winds are given at, where the wind profile has one."""
-    return f" at {env.wind_height:g} m" if _profiled(env) else ""
+    return f" at {units.height_text(env.wind_height)}" if _profiled(env) else ""
 
 
 def _at_top(env, w: float) -> str:
@@ -1010,7 +1010,8 @@ def _at_heights(env, w: float) -> str:
     """"9.9 m/s at 10 m (7.0 m/s at the rail's top, at rail exit)": a wind ``w`` at ``wind_height`` said at both."""
     if not _profiled(env):
         return f"{w:.1f} m/s at rail exit"
-    return f"{w:.1f} m/s at {env.wind_height:g} m ({w * env.rail_top_ratio:.1f} m/s at the rail's top, at rail exit)"
+    return (f"{w:.1f} m/s at {units.height_text(env.wind_height)} ({w * env.rail_top_ratio:.1f} m/s at the rail's "
+            "top, at rail exit)")
 
 
 def _limit_said(env) -> str:
@@ -1788,16 +1789,30 @@ def _launch_site(a, flight) -> list[Check]:
     installed impulse and the class ``_safety_code`` found; half the ``flight``'s apogee for a high-power rocket, and
     where a flight in a wind lands. Information (the field is not known here), a warning where that flight lands
     beyond half the side from the pad: off a field of that size. None without a motor."""
+    check = launch_site_check(a.rocket, _lift_off_mass(a), flight)
+    return [] if check is None else [check]
+
+
+def launch_site_check(rocket, launch_mass: float | None, flight) -> Check | None:
+    """``_launch_site``'s check of the ``rocket`` weighing ``launch_mass`` (kg; None: not known) and its ``flight``
+    (None: not flown): analyze's, and fly's where it warns (a landing off the field). None without a motor."""
     from .launch_site import launch_site
-    found = _class_of(a.rocket, _lift_off_mass(a))
+    found = _class_of(rocket, launch_mass)
     apogee = flight.apogee.altitude if flight is not None else None
     landing = (flight.landing.distance, _wind_of(flight)) if flight is not None and _wind_of(flight) > 0 else None
-    site = launch_site(found, apogee, landing) if a.rocket.motor is not None else None
+    site = launch_site(found, apogee, landing) if rocket.motor is not None else None
     if site is None:
-        return []
+        return None
     shown = f"{site.feet:,.0f} ft" if site.feet is not None else "not known"
-    return [Check("launch_site", "warn" if site.beyond else "info", shown, "smallest side", site.metres, None, "m",
-                  site.sentence)]
+    return Check("launch_site", "warn" if site.beyond else "info", shown, "smallest side", site.metres, None, "m",
+                 site.sentence)
+
+
+def off_the_field(rocket, launch_mass: float | None, flight) -> str | None:
+    """fly's words for a ``flight`` in a wind that lands beyond half the launch site's smallest side from the pad
+    (``launch_site_check``'s warning, as analyze gives it); None where it lands within it, or in still air."""
+    check = launch_site_check(rocket, launch_mass, flight)
+    return check.message if check is not None and check.status == "warn" else None
 
 
 def liftoff_weight(rocket, launch_mass: float | None) -> Check | None:
