@@ -31,7 +31,7 @@ from . import bore as mesh_bore, classify as mesh_classify, construction, fins a
 from . import protrusions as mesh_protrusions
 from . import read as mesh_read, recognise as mesh_recognise, scale as mesh_scale, sections as mesh_sections
 from . import shells as mesh_shells, solid as mesh_solid, stray as mesh_stray, thickness as mesh_thickness
-from . import frame as mesh_frame, union as mesh_union
+from . import frame as mesh_frame, main_body, union as mesh_union
 from .mass_model import DEFAULT_MATERIAL, build_words, density_of, mass_item, open_infill, parse_option
 
 COARSE_STATIONS, COARSE_BINS = 48, 360
@@ -380,6 +380,18 @@ def _without(loose: np.ndarray, label: np.ndarray, frame, t: np.ndarray, warning
     return frame, t, label[keep], mesh_recognise.recognise(t, warnings, surfaces=surfaces, unit=unit)
 
 
+def _body_moments(tris32: np.ndarray, label: np.ndarray, solid, surface, centre: np.ndarray):
+    """(the moments the axis is found from, the triangles they are of): the body's own shells' (``main_body``),
+    without parts lying apart from them; the whole mesh's when every shell is of the body."""
+    moments = solid if solid is not None else surface
+    body = np.isin(label, main_body.main_shells(tris32, label))
+    if body.all():
+        return moments, tris32
+    own = tris32[body]
+    part = mesh_solid.volume_integrals(own, centre) if solid is not None else mesh_solid.surface_integrals(own, centre)
+    return (part, own) if part.size > 0 else (moments, tris32)
+
+
 def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], checked: bool) -> Rocket:
     """Everything from the volume integrals on; run again once if shells had to be turned outward."""
     from ... import units as units_mod
@@ -399,8 +411,9 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     surface = None
     if solid is None or o.wall is not None or not built:
         surface = mesh_solid.surface_integrals(tris32, centre)
-    frame, tilt = mesh_frame.principal_frame(solid if solid is not None else surface, tris32, centre, o.axis,
-                                             warnings)
+    label = mesh_shells.labels(tris32)     # its shells, closed or not
+    frame, tilt = mesh_frame.principal_frame(*_body_moments(tris32, label, solid, surface, centre), centre,
+                                             o.axis, warnings)
 
     # --- the centre line, and which end is the nose (coarse sections) ------------------------------------------
     # Only the triangles the coarse planes cut are turned into the frame (the axial coordinate first).
@@ -426,6 +439,8 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
             warnings.append(turned)
             return _build(read, o, fixed, warnings, checked=True)
     prot = mesh_protrusions.find_protrusions(st, env, radius)
+    piece = mesh_protrusions.segment_pieces(st, radius, prot, COARSE_BINS)
+    mesh_protrusions.inner_reach(st, piece, prot, radius)     # (a part standing off: the air under it not its own)
     plates = [q for q in prot if mesh_fins.is_fin(q, float(radius.max()))]
     shape_notes = len(warnings)     # from here on, notes about the rocket's shape (nose end, profile, fins)
     flip = mesh_frame.nose_at_plus(st, radius, plates, o.nose, warnings)
@@ -449,7 +464,6 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     if plates:
         ahead = found if against else flip
         extent = (x_hi - min(q.x0 for q in plates)) if ahead else (max(q.x1 for q in plates) - x_lo)
-        piece = mesh_protrusions.segment_pieces(st, radius, prot, COARSE_BINS)
         thick = float(np.median([mesh_fins.fin_plate_measure(st, radius, piece, q, prot.index(q)).thickness
                                  for q in plates]))
     else:
@@ -495,7 +509,6 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
             unit, guessed = settled[0], (mesh_scale.tube_guess(size, *settled, fitting),)
     scale = units_mod.LENGTH[unit]
     kind = mesh_classify.classify(rec, t)
-    label = mesh_shells.labels(tris32)     # its shells, closed or not
     shell_of, buried = label, None         # (tris32's shells, and those triangles buried in another's solid)
     loose = np.empty(0, np.int64)          # those apart from the rocket, beside it or along its axis
     rays = mesh_shells.rays(t, label) if solid is not None else None

@@ -31,10 +31,13 @@ class Protrusion:
     bins: np.ndarray      # roll bins it covers
     inner: float = 0.0    # the least distance from the axis of its own surface (≈ body radius if it touches)
     plate_as: bool | None = None   # its rotational copies' common reading, where theirs differed (``copies``)
+    air: float = 0.0      # between the body surface and its inner edge (0 standing on the body: ``inner_reach``)
 
     @property
     def plate(self) -> bool:
-        return self.plate_as if self.plate_as is not None else self.height > PLATE_RATIO * self.width
+        """Standing out, itself, more than PLATE_RATIO times its width: the air under a part standing off is not
+        its own height (a spare nose 13.8 mm across, lying 17.6 mm beside rt_demo's tube, was a 'fin')."""
+        return self.plate_as if self.plate_as is not None else self.height - self.air > PLATE_RATIO * self.width
 
 
 def copies(protrusions: list[Protrusion], dx: float) -> list[list[int]]:
@@ -59,7 +62,7 @@ def _read_copies_alike(protrusions: list[Protrusion], dx: float) -> None:
     10 mm thick read as a fin, two as lugs: the roll bins cut each a little differently) are all read as
     the median copy is."""
     for group in copies(protrusions, dx):
-        ratios = [protrusions[i].height / max(protrusions[i].width, 1e-300) for i in group]
+        ratios = [(protrusions[i].height - protrusions[i].air) / max(protrusions[i].width, 1e-300) for i in group]
         readings = {protrusions[i].plate for i in group}
         if len(readings) > 1:
             plate = bool(np.median(ratios) > PLATE_RATIO)
@@ -225,10 +228,15 @@ def segment_pieces(st: mesh_sections.Stations, radius: np.ndarray, protrusions: 
     return np.where(beyond & (rho > 0), piece, -1)
 
 
-def inner_reach(st: mesh_sections.Stations, piece: np.ndarray, protrusions: list[Protrusion]) -> None:
+def inner_reach(st: mesh_sections.Stations, piece: np.ndarray, protrusions: list[Protrusion],
+                radius: np.ndarray) -> None:
     """Each protrusion's least distance from the axis (its ``inner``): near the body radius when it
-    stands on the body, well beyond it when it floats off (an exploded view)."""
+    stands on the body, well beyond it when it floats off (an exploded view); and the air under it, from the
+    body surface (``radius``'s reference, its median over the protrusion's stations) to that."""
     rho = np.minimum(np.hypot(st.a[:, 0], st.a[:, 1]), np.hypot(st.b[:, 0], st.b[:, 1]))
+    base = reference_radius(radius)
     for i, p in enumerate(protrusions):
         sel = piece == i
         p.inner = float(rho[sel].min()) if np.any(sel) else 0.0
+        r_b = float(np.median(base[p.stations]))
+        p.air = max(0.0, p.inner - r_b) if np.any(sel) else 0.0

@@ -97,7 +97,7 @@ def recognise(tris: np.ndarray, warnings: list[str], stations_count: int = STATI
         raise ValueError("no body of revolution found")
     prot = find_protrusions(st, env, radius)
     piece = segment_pieces(st, radius, prot, bins)
-    inner_reach(st, piece, prot)
+    inner_reach(st, piece, prot, radius)
     inside = np.flatnonzero(radius > 0)
     k_first, k_last = int(inside.min()), int(inside.max())
     dx = x[1] - x[0]
