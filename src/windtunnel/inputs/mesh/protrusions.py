@@ -232,7 +232,8 @@ def inner_reach(st: mesh_sections.Stations, piece: np.ndarray, protrusions: list
                 radius: np.ndarray) -> None:
     """Each protrusion's least distance from the axis (its ``inner``): near the body radius when it
     stands on the body, well beyond it when it floats off (an exploded view); and the air under it, from the
-    body surface (``radius``'s reference, its median over the protrusion's stations) to that."""
+    body surface (``radius``'s reference, its median over the protrusion's stations) to that, and its width
+    measured where it stands (``_describe`` takes the roll it spans at half its height above the body)."""
     rho = np.minimum(np.hypot(st.a[:, 0], st.a[:, 1]), np.hypot(st.b[:, 0], st.b[:, 1]))
     base = reference_radius(radius)
     for i, p in enumerate(protrusions):
@@ -240,3 +241,5 @@ def inner_reach(st: mesh_sections.Stations, piece: np.ndarray, protrusions: list
         p.inner = float(rho[sel].min()) if np.any(sel) else 0.0
         r_b = float(np.median(base[p.stations]))
         p.air = max(0.0, p.inner - r_b) if np.any(sel) else 0.0
+        if p.air > 0:   # its width, an angle times the radius half its height out, at its own half-height
+            p.width *= (r_b + 0.5 * (p.air + p.height)) / (r_b + 0.5 * p.height)
