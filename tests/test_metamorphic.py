@@ -184,9 +184,11 @@ def with_fin_sets(rocket, sets):
 
 @relation(sets=FIN_SETS)
 def test_the_conservative_roll_is_the_forward_most_one(sets):
-    """The centre of lateral area is given at the roll that puts it furthest forward: no roll of a brute-force
-    sweep (2881 rolls over a whole turn) may find it further forward, whatever fin sets the rocket carries."""
-    from windtunnel.aero.lateral import shadow_centroids
+    """The centre of lateral area is given at the roll that puts it furthest forward, or at a roll a person can set
+    within SETTABLE_TOLERANCE (0.1 mm) of it: no roll of a brute-force sweep (2881 rolls over a whole turn) may find
+    it further forward than that, whatever fin sets the rocket carries (three fins rolled 0.25° are given at 0°,
+    0.08 mm behind the best)."""
+    from windtunnel.aero.lateral import SETTABLE_TOLERANCE, shadow_centroids
     rocket = with_fin_sets(build(data_of("alpha")), sets)
     roll = windtunnel.analyze(rocket).lateral.roll_angle
     _, got = shadow_centroids(rocket, np.array([roll]))
@@ -194,7 +196,7 @@ def test_the_conservative_roll_is_the_forward_most_one(sets):
     # cache, 5× slower than the same numbers in blocks.
     dense = min(shadow_centroids(rocket, block)[1].min()
                 for block in np.array_split(np.linspace(0, 2 * math.pi, 2881), 29))
-    assert got[0] <= dense + 1e-12 * rocket.length
+    assert got[0] <= dense + SETTABLE_TOLERANCE + 1e-12 * rocket.length
 
 
 ORK = sorted((REAL.parent / "openrocket").glob("*.ork"))   # beside the real meshes (test_realmesh finds them)

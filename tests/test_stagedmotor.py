@@ -42,7 +42,7 @@ def test_a_staged_fly_reads_delay_beside_its_motor_as_single_stage_fly_does(run_
 def test_a_staged_sustainers_adjustable_delay_is_flown_drilled(run_cli):
     code, out, err = run_cli("fly", TWO_STAGE, "--motor", "1=H128W-14A", "--delay", "10")
     assert code == 0, err
-    assert "motor H128W, delay 10 s (drilled from 14 s), ignites at" in out, out
+    assert "motor AeroTech H128W, delay 10 s (drilled from 14 s), ignites at" in out, out   # (its maker named)
     code, out, err = run_cli("fly", TWO_STAGE, "--motor", "1=H128W-14A", "--delay", "16")
     assert code == 2 and "names an adjustable 14 s delay" in err, err
 

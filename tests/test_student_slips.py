@@ -53,7 +53,8 @@ def test_a_body_tube_cg_is_held_to_its_own_outline_too(run_cli, write_design):
     message = analyzed(run_cli, slipped)[1]["size"]["message"]
     assert message.startswith("'body' (200 g) has its cg 71 mm from the nose tip, where the body tube has no room")
     middle = write_design(BASE.replace(tube, tube + "mass = 200\ncg = 170\n", 1), "middle.toml")
-    assert "size" not in analyzed(run_cli, middle)[1]
+    # (200 g is far above the cardboard tube's own mass: that weighed-mass finding, not the cg's, may be said)
+    assert "has its cg" not in analyzed(run_cli, middle)[1].get("size", {}).get("message", "")
 
 
 # --- 2. a motor in a nose cone with no body tube -------------------------------------------------------------------

@@ -207,7 +207,7 @@ def test_a_bare_wind_height_in_an_inch_file_names_feet_first_and_metres(run_cli,
     path = write_design(KIT.replace('mass = 0.3\n', 'mass = "0.3 oz"\n'))
     # (the wind with its unit: a bare wind in an inch design is asked for its own)
     code, _, err = run_cli("fly", path, "--wind", "3 m/s", "--wind-height", "10")
-    assert code == 2 and err.strip().endswith('10 in is not the height a wind speed is measured at (39.37–3937 in); '
+    assert code == 2 and err.strip().endswith('10 in is not the height a wind speed is measured at (1–100 m); '
                                               'did you mean "10 ft" or "10 m"?'), err
     in_file = write_design(path.read_text() + '\n[launch]\nwind = "3 m/s"\nwind_height = 10\n', "launch.toml")
     code, _, err = run_cli("fly", in_file)

@@ -9,6 +9,8 @@ import numpy as np
 TOUCH = 0.02    # of the largest shell's longest extent: bounding boxes this near touch (a glue line, a fin's
                 # clearance in an exploded view); rt_demo's fins touch its tube, a part on the plate lies
                 # tens of mm off
+SPARE = 0.5     # a shell apart at least this long (of the largest's extent) is a second body, not a spare part:
+                # two rockets side by side on a plate have no one rocket to take the axis from
 
 
 def boxes(tris32: np.ndarray, label: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -23,7 +25,7 @@ def boxes(tris32: np.ndarray, label: np.ndarray) -> tuple[np.ndarray, np.ndarray
 
 def main_shells(tris32: np.ndarray, label: np.ndarray) -> np.ndarray:
     """The shells (indices) of the body: the shell of the longest bounding box, and every shell whose box comes
-    within TOUCH of one already taken, until none does."""
+    within TOUCH of one already taken, until none does; every shell when one apart is a second body (SPARE)."""
     lo, hi = boxes(tris32, label)
     extent = (hi - lo).max(axis=1)
     first = int(extent.argmax())
@@ -35,4 +37,6 @@ def main_shells(tris32: np.ndarray, label: np.ndarray) -> np.ndarray:
         gap = np.maximum(lo[:, None, :] - hi[None, new, :], lo[None, new, :] - hi[:, None, :]).max(axis=2)
         new = np.flatnonzero(~taken & (gap <= near).any(axis=1))
         taken[new] = True
+    if (extent[~taken] >= SPARE * extent[first]).any():
+        return np.arange(len(lo))
     return np.flatnonzero(taken)
