@@ -218,7 +218,7 @@ def check_density(value: float, file: str = "", field: str = "", written: str = 
 
 
 FOAM_LIGHTEST = 15.0   # kg/m³: the lightest foam a rocket part is cut from (expanded polystyrene: 15–40 kg/m³)
-LB_FT3 = 0.45359237 / 0.3048 ** 3   # kg/m³ in 1 lb/ft³, 16.018 (the pound and the foot, exactly: units.DENSITY's)
+LB_FT3 = units.DENSITY["lb/ft3"]   # kg/m³ in 1 lb/ft³, 16.018
 
 
 def light_density(value: float, written: str = "density = {}") -> str | None:

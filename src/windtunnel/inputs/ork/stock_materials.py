@@ -7,6 +7,8 @@ material by its name ignoring case (``Databases.findMaterial``); a translated fi
 """
 from __future__ import annotations
 
+from ...units import DENSITY, MASS
+
 BULK = {"Acrylic": 1190, "Aluminum": 2700, "Balsa": 170, "Basswood": 500, "Birch": 670, "Brass": 8600,
         "Cardboard": 680, "Carbon fiber": 1780, "Cork": 240, "Delrin": 1420, "Depron (XPS)": 40,
         "Fiberglass": 1850, "Kraft phenolic": 950, "Maple": 755, "Nylon": 1150, "Paper (office)": 820, "Pine": 530,
@@ -44,10 +46,10 @@ LINE = {"Thread (heavy-duty)": 0.0003, "Elastic cord (round 2 mm, 1/16 in)": 0.0
 FAR = 2.0
 # A unit the number may have been typed in, as written in SI: (the unit's value in SI, its words), per kind;
 # then a decimal point moved. Matched within ``SLIP_TOLERANCE`` of the ratio (a real batch's spread).
-SLIPS = {"bulk": ((1000.0, "g/cm³ written as kg/m³"), (16.018463, "lb/ft³ written as kg/m³"),
-                  (27679.9, "lb/in³ written as kg/m³")),
-         "surface": ((0.001, "g/m² written as kg/m²"), (0.0339057, "oz/yd² written as kg/m²")),
-         "line": ((0.001, "g/m written as kg/m"),)}
+SLIPS = {"bulk": ((DENSITY["g/cm3"], "g/cm³ written as kg/m³"), (DENSITY["lb/ft3"], "lb/ft³ written as kg/m³"),
+                  (DENSITY["lb/in3"], "lb/in³ written as kg/m³")),
+         "surface": ((MASS["g"], "g/m² written as kg/m²"), (MASS["oz"] / 0.9144 ** 2, "oz/yd² written as kg/m²")),
+         "line": ((MASS["g"], "g/m written as kg/m"),)}
 POWERS = ((10.0, "a decimal point moved one place"), (100.0, "a decimal point moved two places"))
 SLIP_TOLERANCE = 0.25
 TABLES = {"bulk": BULK, "surface": SURFACE, "line": LINE}
