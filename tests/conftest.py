@@ -1,13 +1,20 @@
 """Shared test helpers: designs written from code, and running the CLI in-process."""
 from __future__ import annotations
 
+import os
 import textwrap
 from pathlib import Path
 
 import matplotlib
 import pytest
+from hypothesis import settings
 
 matplotlib.use("Agg")
+
+# The suite draws the same Hypothesis examples every run, so a pass or a failure repeats on any machine (a
+# clean clone's CI included); WINDTUNNEL_EXPLORE=1 draws new ones each run, to look for cases not yet found.
+settings.register_profile("repeatable", derandomize=True, database=None)
+settings.load_profile("default" if os.environ.get("WINDTUNNEL_EXPLORE") else "repeatable")
 
 ROOT = Path(__file__).resolve().parents[1]
 EXAMPLES = ROOT / "examples"

@@ -215,13 +215,17 @@ def test_rolling_the_whole_rocket_changes_nothing(sets, turn):
     """Every fin set turned by one angle is the same rocket seen from elsewhere: the same mass and CG, the same CP
     (at its worst roll for fewer than three fins) and conservative centre of lateral area. Both worst rolls are
     searched by sampling, to 2°/64 at the last (lateral.py; the CP's 1°/256): a minimum between samples
-    moves by its slope times that, up to 1.2e-5 of the length over 80 fuzz examples, so 5e-5 of it here."""
+    moves by its slope times that, up to 1.2e-5 of the length over 80 fuzz examples, so 5e-5 of it here. The
+    centre of lateral area may also be a roll a person can set (the first fin upright, or between two), taken
+    within SETTABLE_TOLERANCE of the furthest forward: those rolls turn with the rocket, so the two may differ
+    by that much (two fins at 60° and three at 0°, turned 1°: 0.06 mm)."""
+    from windtunnel.aero.lateral import SETTABLE_TOLERANCE
     base = with_fin_sets(build(data_of("alpha")), sets)
     a, b = answers(base, flight=False), answers(turned(base, turn), flight=False)
     for key in ("cg", "mass"):
         assert b[key] == pytest.approx(a[key], rel=1e-9), key
-    for key in ("cp", "cla"):
-        assert b[key] == pytest.approx(a[key], abs=5e-5 * base.length), key
+    assert b["cp"] == pytest.approx(a["cp"], abs=5e-5 * base.length)
+    assert b["cla"] == pytest.approx(a["cla"], abs=5e-5 * base.length + SETTABLE_TOLERANCE)
 
 
 @pytest.mark.parametrize("path", ORK, ids=lambda p: p.stem)
