@@ -120,6 +120,10 @@ class StagedFlight:
                             for p, (name, f, off), d in zip(self.phases, self.dropped, self.descents)]}
 
 
+# How OpenRocket's separation events (StageSeparationConfiguration) read in a sentence.
+_SEPARATES = {"burnout": "its motor's burnout", "ejection": "its motor's ejection charge", "launch": "launch"}
+
+
 def _charge_delay(mount) -> tuple[float | None, str]:
     """(the lower motor's charge delay in s, or None, and then why there is none): the one chosen, else the one its
     file offers (a B6-0 .eng's "0", a booster's, was flown as plugged)."""
@@ -164,10 +168,17 @@ def fly_staged_steps(phases, dropped, events, launch: Launch, drag_for, eject: s
     stages' flights their events and landings only (``spent.fly_spent_steps``' ``landing_only``), its last upper
     stage's what the checks read (``trajectory.fly_steps``' ``checks_only``)."""
     from .trajectory import fly_steps
+    n = len(phases)
+    for k in range(n - 1):   # (said before ``unflown``, which would call the stage above incomplete)
+        if phases[k].motor is not None and phases[k + 1].motor is None:
+            lower, upper = events[n - 1 - k]["name"], events[n - 2 - k]["name"]
+            event = events[n - 1 - k]["separation"][0]
+            raise NotWhole(f"the {lower} separates at {_SEPARATES.get(event, event)}, and the {upper} above it "
+                             "has no motor in this configuration: an upper stage coasting on unpowered after a "
+                             "separation is not flown, and the stack flown whole would be another flight")
     why = unflown(phases, dropped)
     if why:
         raise NotWhole(why)
-    n = len(phases)
     start, offset, done, spent, descents = None, 0.0, [], [], []
     for k, rocket in enumerate(phases[:-1]):
         lower, upper = events[n - 1 - k], events[n - 2 - k]
@@ -237,7 +248,8 @@ def _highest(flight: Flight) -> Flight:
 
 
 class NotWhole(ValueError):
-    """A staged flight refused: a stage flying or falling alone is not whole (``unflown``)."""
+    """A staged flight refused: a stage flying or falling alone is not whole (``unflown``), or an upper stage
+    left with no motor at a separation would coast on unpowered, which is not flown."""
 
 
 class LateStaging(NotCovered):

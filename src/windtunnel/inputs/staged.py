@@ -22,7 +22,19 @@ def flies_staged(path: Path, config: str | None = None) -> bool:
     chosen = motor_configuration(reader, root.find("rocket"), config)
     found = next((c for c in configurations(root.find("rocket")) if c["id"] == chosen), None)
     flown = flown_stages(root, config)   # a stage the configuration switches off does not fly
-    return found is not None and len([s for s in found["motor_stages"] if s <= flown]) > 1
+    if found is None:
+        return False
+    lit = [s for s in found["motor_stages"] if s <= flown]
+    return len(lit) > 1 or any(k > 1 and drops_alone(root, k, chosen, path) for k in lit)
+
+
+def drops_alone(root, k: int, config: str | None, path: Path) -> bool:
+    """Whether stage ``k`` (from the nose, 2 or more) separates by its own motor's events (OpenRocket
+    StageSeparationConfiguration: at launch, its motor's burnout or ejection charge) and not only when the stage
+    above lights: with no motor above, OpenRocket still drops it there and the stages above coast on alone."""
+    from .ork.staging import stage_events_of
+    stages = [s for s in root.find("rocket").find("subcomponents") if s.tag == "stage"]
+    return stage_events_of(stages[k - 1], config, str(path))[0] in ("launch", "burnout", "ejection")
 
 
 def stack(path: Path, config: str | None = None, motors: dict | None = None):

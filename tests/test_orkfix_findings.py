@@ -1,0 +1,68 @@
+"""Findings of the tester ork (fixer ork's round): a booster separating under an unpowered sustainer, motors filed
+under configurations the file does not declare, inner tubes sticking out of their body tube, a motor hanging out
+of its mount, zero-length body tubes, and an .ork's own words for a missing motor."""
+from __future__ import annotations
+
+import json
+
+from test_ork16_findings import SIMPLE, TWO_STAGE, edited
+
+FIRST = "cf7a0b8c-19e9-4112-912f-505bc8e01067"   # the two-stage file's configuration 1 (its booster: at burnout)
+
+
+# 1. The sustainer's motor taken out: the whole stack flew unstaged, to the wrong apogee, landing on the wrong chute
+
+def _no_sustainer_motor(rocket) -> None:
+    sustainer = next(s for s in rocket.find("subcomponents") if s.tag == "stage")
+    for mount in sustainer.iter("motormount"):
+        for m in [m for m in mount.findall("motor") if m.get("configid") == FIRST]:
+            mount.remove(m)
+
+
+def test_a_booster_separating_under_an_unpowered_sustainer_is_not_flown_whole(run_cli, tmp_path):
+    path = edited(tmp_path, TWO_STAGE, _no_sustainer_motor)
+    said = ("the Booster separates at its motor's burnout, and the Sustainer above it has no motor in this "
+            "configuration: an upper stage coasting on unpowered after a separation is not flown")
+    code, out, err = run_cli("fly", path)
+    assert code == 2 and said in err, (out, err)
+    code, out, err = run_cli("analyze", path, "--json")
+    assert code in (0, 1), err
+    recovery = next(c for c in json.loads(out)["checks"] if c["name"] == "recovery")
+    assert recovery["status"] == "info" and said in recovery["message"], recovery
+
+
+# 2. Motors filed under configurations the file does not declare: OpenRocket makes each one (MotorMountHandler)
+
+def _declared_only(keep: int):
+    def edit(rocket) -> None:
+        for c in rocket.findall("motorconfiguration")[keep:]:
+            rocket.remove(c)
+    return edit
+
+
+def test_configurations_the_motors_name_but_the_file_does_not_declare_are_configurations(run_cli, tmp_path):
+    bare = edited(tmp_path, SIMPLE, _declared_only(0), "bare.ork")
+    code, out, err = run_cli("analyze", bare, "--config", "4")
+    assert code in (0, 1), err
+    assert "configuration 4 of 5, [C6-5]: chosen with --config" in out
+    assert ("warning: the file declares no <motorconfiguration> for 1 [A8-3], 2 [B4-4], 3 [C6-3], 4 [C6-5], "
+            "5 [C6-7], yet files motors under them: OpenRocket makes them configurations") in out
+    code, out, err = run_cli("analyze", bare)
+    assert "configuration 1 of 5, [A8-3]: the first, as the file marks none its default" in out
+
+
+def test_a_partly_declared_file_lists_every_configuration_its_motors_name(run_cli, tmp_path):
+    from windtunnel.inputs.ork.load import configurations
+    ids = []
+
+    def edit(rocket) -> None:   # the default kept, the other four's <motorconfiguration> removed
+        ids.extend(c.get("configid") for c in rocket.findall("motorconfiguration"))
+        for c in [c for c in rocket.findall("motorconfiguration") if c.get("default") != "true"]:
+            rocket.remove(c)
+    partial = edited(tmp_path, SIMPLE, edit, "partial.ork")
+    found = configurations(partial)
+    assert len(found) == 5 and {c["id"] for c in found} == set(ids)
+    assert [c["declared"] for c in found] == [True, False, False, False, False]
+    code, out, err = run_cli("analyze", partial, "--all-configs")
+    assert code in (0, 1), err
+    assert ": 5 motor configurations" in out and "1* [C6-5]" in out and "5  [C6-7]" in out
