@@ -30,14 +30,22 @@ def configurations(rocket_el) -> list[dict]:
             text = "P" if plugged or delay is None else f"{delay:g}"
             designation = (el.findtext("designation") or "?").strip()
             motors_by_config.setdefault(cid, []).append((index + 1, f"{designation}-{text}"))
+    declared = rocket_el.findall("motorconfiguration")
+    # OpenRocket makes a configuration of each motor's configid as it reads the motor (MotorMountHandler.closeElement:
+    # rocket.createFlightConfiguration), after the declared ones, which come first in the file: one not declared is
+    # still one, named by its motors, marked default by nothing
+    ids = {c.get("configid", "") for c in declared}
+    undeclared = [cid for cid in motors_by_config if cid and cid not in ids]
     out = []
-    for number, c in enumerate(rocket_el.findall("motorconfiguration"), start=1):
-        cid = c.get("configid", "")
+    for number, (cid, c) in enumerate([(c.get("configid", ""), c) for c in declared]
+                                      + [(cid, None) for cid in undeclared], start=1):
         found = motors_by_config.get(cid, [])
         listed = "; ".join(d for _, d in found)
         # OpenRocket shows a name's "{motors}" as the configuration's motors (FlightConfiguration.getName)
-        name = (c.findtext("name") or "").strip().replace("{motors}", listed) or f"[{listed}]"
-        out.append({"number": number, "id": cid, "name": name, "marked": c.get("default", "").lower() == "true",
+        own = "" if c is None else (c.findtext("name") or "").strip()
+        name = own.replace("{motors}", listed) or f"[{listed}]"
+        out.append({"number": number, "id": cid, "name": name,
+                    "marked": c is not None and c.get("default", "").lower() == "true", "declared": c is not None,
                     "motor_stages": sorted({s for s, _ in found}), "motors": [d for _, d in found]})
     # OpenRocket selects each <motorconfiguration default="true"> as it reads it (MotorConfigurationHandler): the
     # last one marked stays selected, the file's default
@@ -82,6 +90,13 @@ def choose_configuration(m, rocket_el, wanted: str | int | None = None) -> Motor
         if wanted is not None:
             raise InputError(m.file, "--config", "the design has no motor configurations")
         return None
+    made = [c for c in configs if not c["declared"]]
+    if made:
+        listed = ", ".join(f"{c['number']} {c['name']}" for c in made)
+        one = len(made) == 1
+        m.say(f"the file declares no <motorconfiguration> for {listed}, yet files motors under "
+              f"{'it' if one else 'them'}: OpenRocket makes {'it a configuration' if one else 'them configurations'} "
+              "as it reads the motors, and so does windtunnel")
     defaults = [c for c in configs if c["marked"]]
     marked = next((c for c in configs if c["default"]), None)
     if len(defaults) > 1:
