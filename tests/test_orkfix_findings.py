@@ -66,3 +66,36 @@ def test_a_partly_declared_file_lists_every_configuration_its_motors_name(run_cl
     code, out, err = run_cli("analyze", partial, "--all-configs")
     assert code in (0, 1), err
     assert ": 5 motor configurations" in out and "1* [C6-5]" in out and "5  [C6-7]" in out
+
+
+# 5. A zero-length body tube in the main stack was refused ("must be > 0"); OpenRocket reads it, and it adds nothing
+
+def _phantom_after_nose(holds: str = ""):
+    import xml.etree.ElementTree as ET
+
+    def edit(rocket) -> None:
+        stage = rocket.find("subcomponents/stage/subcomponents")
+        tube = ET.fromstring("<bodytube><name>Phantom</name><id>0000-phantom</id><length>0.0</length>"
+                             f"<thickness>0.001</thickness><radius>auto</radius>{holds}</bodytube>")
+        stage.insert(1, tube)
+    return edit
+
+
+def test_a_zero_length_body_tube_adds_nothing(run_cli, tmp_path):
+    from windtunnel import analyze, load
+    path = edited(tmp_path, SIMPLE, _phantom_after_nose())
+    with_it, without = analyze(load(path)), analyze(load(SIMPLE))
+    assert with_it.launch_margin.calibers == without.launch_margin.calibers
+    assert with_it.launch.mass == without.launch.mass
+    code, out, err = run_cli("analyze", path)
+    assert code in (0, 1), err
+    assert "warning: Phantom: a body tube of length 0; it adds nothing to the rocket, as in OpenRocket" in out
+
+
+def test_a_zero_length_body_tube_holding_parts_is_refused_by_name(run_cli, tmp_path):
+    path = edited(tmp_path, SIMPLE, _phantom_after_nose(
+        "<subcomponents><masscomponent><name>Weight</name><mass>0.01</mass><length>0.01</length>"
+        "<radius>0.005</radius></masscomponent></subcomponents>"))
+    code, _, err = run_cli("analyze", path)
+    assert code == 2
+    assert "bodytube 'Phantom'.length: is 0 m, and the tube holds 'Weight': parts on a tube of no length" in err

@@ -25,7 +25,9 @@ def stack(m, stages, every=None) -> list[tuple[Frame, list]]:
     stage whatever is flown (SymmetricComponent.getPrevious/NextSymmetricComponent), so a spent booster's auto
     tube takes the sustainer's radius ahead of it, and each piece has the radii the stack has."""
     every = stages if every is None else every
-    whole = [body_spec(m, comp) for st in every for comp in kids(st) if comp.tag in BODY_TAGS]
+    # A body tube of no length is OpenRocket's too (a phantom tube; an auto radius's search passes through it)
+    whole = [body_spec(m, comp, allow_zero=comp.tag == "bodytube") for st in every for comp in kids(st)
+             if comp.tag in BODY_TAGS]
     resolve_auto_radii(m, whole)
     resolved = {id(spec["el"]): spec for spec in whole}
     specs, stage_of = [], []
@@ -35,6 +37,8 @@ def stack(m, stages, every=None) -> list[tuple[Frame, list]]:
             if comp.tag not in BODY_TAGS:
                 continue
             spec = resolved[id(comp)]
+            if spec["length"] == 0 and _phantom(m, comp):
+                continue
             method, value = m.placement(comp)
             if method not in ("", "after") or abs(value) > 1e-9:   # RocketComponent.setAfter: offset 0, always
                 m.say(f"{name_of(comp)}: a body component placed '{method} {value:g} m'; stacked right after the "
@@ -56,6 +60,18 @@ def stack(m, stages, every=None) -> list[tuple[Frame, list]]:
         m.out.segments.append(segment(m, spec))
         frames[index][1].append((spec, len(m.out.segments) - 1))
     return frames
+
+
+def _phantom(m, el) -> bool:
+    """A body tube of no length, said and left out (it adds neither mass nor area, as in OpenRocket); one that
+    holds parts or is given a mass is refused: where they sit on it is not read."""
+    held = [name_of(c) for c in kids(el)]
+    if held or el.find("motormount") is not None or (m.number(el, "overridemass") or 0) > 0:
+        what = f"holds {', '.join(map(repr, held))}" if held else "is a motor mount or has a mass override"
+        raise m.error(el, "length", f"is 0 m, and the tube {what}: parts on a tube of no length are not read; "
+                                    "give it its length")
+    m.say(f"{name_of(el)}: a body tube of length 0; it adds nothing to the rocket, as in OpenRocket")
+    return True
 
 
 def _airframe_width(m, spec: dict) -> None:
