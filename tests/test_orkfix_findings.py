@@ -99,3 +99,30 @@ def test_a_zero_length_body_tube_holding_parts_is_refused_by_name(run_cli, tmp_p
     code, _, err = run_cli("analyze", path)
     assert code == 2
     assert "bodytube 'Phantom'.length: is 0 m, and the tube holds 'Weight': parts on a tube of no length" in err
+
+
+# 3. An inner tube longer than its body tube: GO with no word, or blamed on the engine block inside it
+
+def _inner_tube_length(metres: float):
+    def edit(rocket) -> None:
+        tube = next(rocket.iter("innertube"))
+        tube.find("length").text = str(metres)
+    return edit
+
+
+def test_an_inner_tube_reaching_ahead_of_the_nose_tip_is_refused_by_its_own_length(run_cli, tmp_path):
+    path = edited(tmp_path, SIMPLE, _inner_tube_length(0.45))
+    code, _, err = run_cli("analyze", path)
+    assert code == 2
+    assert ("innertube 'Inner Tube'.length: the 450 mm tube, placed bottom 5 mm in the 300 mm 'Body tube', reaches "
+            "45 mm ahead of the nose tip, outside the rocket") in err, err
+
+
+def test_an_inner_tube_reaching_past_its_body_tube_into_the_nose_is_said(run_cli, tmp_path):
+    path = edited(tmp_path, SIMPLE, _inner_tube_length(0.35))
+    code, out, err = run_cli("analyze", path)
+    assert code in (0, 1), err
+    assert ("warning: Inner Tube: the 350 mm tube, placed bottom 5 mm in the 300 mm 'Body tube', reaches 45 mm "
+            "ahead of it, into the part ahead; read as placed") in out
+    code, out, _ = run_cli("analyze", SIMPLE)   # its 75 mm motor tube standing 5 mm out of the tail: nothing said
+    assert "Inner Tube: the" not in out

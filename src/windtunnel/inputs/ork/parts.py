@@ -71,6 +71,7 @@ def inner_tube(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, floa
     ro = m.default(el, "outerradius", 0.0095, "InnerTube's, an A–C motor tube")
     ri = max(ro - m.default(el, "thickness", 0.0005, "InnerTube's"), 0.0)
     x0 = m.place(el, frame, length)
+    _within_parent(m, el, name, x0, length, frame)
     config = cluster_layout(m, el)
     count = CLUSTER[config]
     _cluster_inside(m, el, frame, config, count, ro)
@@ -87,6 +88,25 @@ def inner_tube(m, el, frame: Frame, stage_index: int, tubes) -> tuple[list, floa
         _off_axis(m, el, name, m.out.motors[before:], axis)
     m.children(el, Frame(x0, length, ri, name=name, tube_radius=ro, axis=axis), stage_index)
     return own, x0
+
+
+def _within_parent(m, el, name: str, x0: float, length: float, frame: Frame) -> None:
+    """An inner tube reaching past the fore end of the tube holding it: ahead of the nose tip it is refused (it
+    would run through the nose cone, its CG and its motor's where no rocket has them); else it runs into the part
+    ahead, read as placed and said (OpenRocket draws it so, and says nothing). One out of its tube's aft end is a
+    motor tube standing out of the tail, as many do: read as placed."""
+    tol = 1e-4   # (0.1 mm: a file's rounding)
+    ahead = frame.x0 - x0
+    if frame.length <= 0 or ahead <= tol:
+        return
+    method, value = m.placement(el)
+    placed = f"{method or 'its default'} {1000 * value:g} mm" if method else "at its default place"
+    tube = f"the {1000 * length:g} mm tube, placed {placed} in the {1000 * frame.length:g} mm '{frame.name}'"
+    tip = m.partial.body[0].x0 if m.partial is not None and m.partial.body and m.ends[0] else -math.inf
+    if x0 < tip - tol:
+        raise m.error(el, "length", f"{tube}, reaches {1000 * (tip - x0):.4g} mm ahead of the nose tip, outside "
+                                    "the rocket; is its length or its offset slipped?")
+    m.say(f"{name}: {tube}, reaches {1000 * ahead:.4g} mm ahead of it, into the part ahead; read as placed")
 
 
 def radial_place(m, el, frame: Frame) -> tuple[float, float]:
