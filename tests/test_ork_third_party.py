@@ -249,7 +249,9 @@ def test_an_automatic_cd_with_its_last_value_stays_automatic(tmp_path):
     assert rocket.recovery.cd == pytest.approx(0.8)
 
 
-def test_a_motor_under_an_undeclared_configuration_is_said(tmp_path):
+def test_a_motor_under_an_undeclared_configuration_is_a_configuration_of_its_own(tmp_path):
+    # OpenRocket makes one of each motor's configid as it reads it (MotorMountHandler.closeElement): the default
+    # declared one flies no motor, and the second is the C6's
     mount = ("<innertube><name>Mount</name><length>0.07</length><motormount><motor configid='typo'>"
              "<manufacturer>Estes</manufacturer><designation>C6</designation><delay>5</delay></motor></motormount>"
              "</innertube>")
@@ -257,7 +259,9 @@ def test_a_motor_under_an_undeclared_configuration_is_said(tmp_path):
         "<rocket><name>Script rocket</name>", "<rocket><name>Script rocket</name>"
         "<motorconfiguration configid='c1' default='true'/>")
     rocket = load(write(tmp_path, text))
-    assert rocket.motor is None and any("'typo', which the file does not declare" in w for w in rocket.warnings)
+    assert rocket.motor is None and any("the file declares no <motorconfiguration> for 2 [C6-5], yet files motors "
+                                        "under it" in w for w in rocket.warnings), rocket.warnings
+    assert load(write(tmp_path, text), config="2").motor.motor.designation == "C6"
 
 
 @pytest.mark.parametrize("old,new,message", [

@@ -522,6 +522,9 @@ class MotorMount:
     # m from the nose tip: the forward end of its motor mount tube (a design's [motor] mount_length, an .ork's inner
     # tube), which the motor must not run past (plausibility.motor_fit); None: the mount's length is not known
     mount_fore: float | None = None
+    # m from the nose tip: the aft end of that tube, when the motor stands out behind it by an overhang (an .ork's
+    # <overhang>); None: the motor's aft end is the mount's
+    mount_aft: float | None = None
 
     @property
     def part_name(self) -> str:

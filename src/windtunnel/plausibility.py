@@ -863,6 +863,8 @@ def _fit(rocket: Rocket, mount, carried: bool = False) -> list[Finding]:
     if (long := _past_mount(rocket, mount, name)) is not None:
         return [long]
     out = [] if carried else _nozzle_inside(rocket, mount)
+    if (hanging := _hanging_out(rocket, mount, name)) is not None:
+        out.append(hanging)
     if tube is not None and mount.x_aft - motor.length < tube.x0 - 1e-6:
         out.append(Finding("motor_fit", "warn", _text(rocket, motor.length), _text(rocket, tube.length),
                            f"the {motor.designation} ({_text(rocket, motor.length)} long) reaches "
@@ -883,6 +885,30 @@ def _fit(rocket: Rocket, mount, carried: bool = False) -> list[Finding]:
         else "; its length is not checked"   # ([motor] mount_length gives it: README; one line in the report's table)
     return out or [Finding("motor_fit", "pass", value, limit, f"the {motor.designation} fits {where}{unchecked}",
                            **numbers)]
+
+
+HELD_SHARE = 0.5   # of a motor's length: held in its mount over less than this, most of it hangs out behind
+
+
+def _hanging_out(rocket: Rocket, mount, name: str) -> Finding | None:
+    """A motor standing out behind its mount tube (``MotorMount.mount_aft``: an .ork's <overhang>) over more than
+    half its length: its thrust is taken by the little held (a slipped overhang: 50 mm of a C6's 70 in a 75 mm
+    mount). None: most of it is held, or no overhang is given."""
+    motor = mount.motor
+    if mount.mount_aft is None or mount.x_aft - mount.mount_aft <= 1e-6:
+        return None
+    front = mount.x_aft - motor.length
+    fore = front if mount.mount_fore is None else max(front, mount.mount_fore)
+    held = max(mount.mount_aft - fore, 0.0)
+    if held >= HELD_SHARE * motor.length:
+        return None
+    tail = max((s.x1 for s in rocket.body), default=mount.x_aft)
+    behind = (f", its aft end {_text(rocket, mount.x_aft - tail)} behind the airframe's aft end"
+              if mount.x_aft > tail + 1e-6 else "")
+    return Finding("motor_fit", "warn", f"{_text(rocket, held)} held", f"≥ {_text(rocket, HELD_SHARE * motor.length)}",
+                   f"the {name} stands {_text(rocket, mount.x_aft - mount.mount_aft)} out behind its mount: "
+                   f"{_text(rocket, held)} of its {_text(rocket, motor.length)} held{behind}; is the mount's "
+                   "overhang off?", held, HELD_SHARE * motor.length, "m", "at_least")
 
 
 def _past_mount(rocket: Rocket, mount, name: str) -> Finding | None:

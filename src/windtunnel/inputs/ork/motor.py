@@ -155,7 +155,7 @@ def motor_mount(m, mm, mount_name: str, mount_aft: float, count: int, stage_inde
         x_aft = mount_aft + _overhang(m, mm, motor, mount_name)
         m.out.motors.append((stage_index, MotorMount(motor=motor, x_aft=x_aft, delay=delay,
                                                      bore=_held(bore, rings, x_aft, motor), count=count,
-                                                     mount_fore=fore), mount_name))
+                                                     mount_fore=fore, mount_aft=mount_aft), mount_name))
         return
     motors_el = mm.findall("motor")
     if not motors_el:
@@ -163,12 +163,9 @@ def motor_mount(m, mm, mount_name: str, mount_aft: float, count: int, stage_inde
     chosen = next((e for e in motors_el if e.get("configid") == m.config), None)
     if chosen is None:
         if m.config is not None and any(e.get("configid") for e in motors_el):
-            declared = {c["id"] for c in configurations(m.root.find("rocket"))}
-            strays = sorted({e.get("configid", "") for e in motors_el} - declared)
-            if strays:   # a generator's ids that do not match: the motor would vanish unseen
-                m.say(f"{mount_name}: its motor is for configuration {', '.join(map(repr, strays))}, which the "
-                      f"file does not declare (its <motorconfiguration>s: {', '.join(sorted(declared))}); not flown")
-            return  # this mount is empty in the chosen configuration
+            # this mount is empty in the chosen configuration (a configid no <motorconfiguration> declares is a
+            # configuration of its own: ``configurations``, said by ``choose_configuration``)
+            return
         chosen = motors_el[0]
     designation = (chosen.findtext("designation") or "").strip()
     maker = (chosen.findtext("manufacturer") or "").strip() or None
@@ -202,7 +199,7 @@ def motor_mount(m, mm, mount_name: str, mount_aft: float, count: int, stage_inde
     x_aft = mount_aft + overhang
     m.out.motors.append((stage_index, MotorMount(motor=motor, x_aft=x_aft, delay=delay,
                                                  bore=_held(bore, rings, x_aft, motor), count=count,
-                                                 mount_fore=fore), mount_name))
+                                                 mount_fore=fore, mount_aft=mount_aft), mount_name))
 
 
 def _held(bore: float | None, rings, x_aft: float, motor: Motor) -> float | None:
