@@ -103,15 +103,15 @@ def test_a_zero_length_body_tube_holding_parts_is_refused_by_name(run_cli, tmp_p
 
 # 3. An inner tube longer than its body tube: GO with no word, or blamed on the engine block inside it
 
-def _inner_tube_length(metres: float):
+def _first(component: str, field: str, metres: float):
+    """An edit setting ``field`` of the first ``component`` to ``metres``."""
     def edit(rocket) -> None:
-        tube = next(rocket.iter("innertube"))
-        tube.find("length").text = str(metres)
+        next(rocket.iter(component)).find(field).text = str(metres)
     return edit
 
 
 def test_an_inner_tube_reaching_ahead_of_the_nose_tip_is_refused_by_its_own_length(run_cli, tmp_path):
-    path = edited(tmp_path, SIMPLE, _inner_tube_length(0.45))
+    path = edited(tmp_path, SIMPLE, _first("innertube", "length", 0.45))
     code, _, err = run_cli("analyze", path)
     assert code == 2
     assert ("innertube 'Inner Tube'.length: the 450 mm tube, placed bottom 5 mm in the 300 mm 'Body tube', reaches "
@@ -119,10 +119,78 @@ def test_an_inner_tube_reaching_ahead_of_the_nose_tip_is_refused_by_its_own_leng
 
 
 def test_an_inner_tube_reaching_past_its_body_tube_into_the_nose_is_said(run_cli, tmp_path):
-    path = edited(tmp_path, SIMPLE, _inner_tube_length(0.35))
+    path = edited(tmp_path, SIMPLE, _first("innertube", "length", 0.35))
     code, out, err = run_cli("analyze", path)
     assert code in (0, 1), err
     assert ("warning: Inner Tube: the 350 mm tube, placed bottom 5 mm in the 300 mm 'Body tube', reaches 45 mm "
             "ahead of it, into the part ahead; read as placed") in out
     code, out, _ = run_cli("analyze", SIMPLE)   # its 75 mm motor tube standing 5 mm out of the tail: nothing said
     assert "Inner Tube: the" not in out
+
+
+# 4. A motor mostly hanging out of its mount (<overhang> 50 mm of a 70 mm C6 in a 75 mm tube) passed motor_fit
+
+def test_a_motor_mostly_behind_its_mount_is_said_with_its_numbers(run_cli, tmp_path):
+    code, out, err = run_cli("analyze", edited(tmp_path, SIMPLE, _first("motormount", "overhang", 0.05)), "--json")
+    assert code in (0, 1), err
+    fit = next(c for c in json.loads(out)["checks"] if c["name"] == "motor_fit")
+    assert fit["status"] == "warn", fit
+    assert ("The C6 stands 50 mm out behind its mount: 20 mm of its 70 mm held, its aft end 55 mm behind the "
+            "airframe's aft end") in fit["message"], fit
+
+
+def test_a_motor_standing_a_little_out_of_its_mount_still_fits(run_cli, tmp_path):
+    code, out, err = run_cli("analyze", edited(tmp_path, SIMPLE, _first("motormount", "overhang", 0.02)), "--json")
+    fit = next(c for c in json.loads(out)["checks"] if c["name"] == "motor_fit")
+    assert fit["status"] == "pass", fit
+
+
+# 6. An .ork's own words: a configuration left with no motor beside a stored run that flew; fins on a transition
+
+def _default_motor_removed(rocket) -> None:
+    default = next(c.get("configid") for c in rocket.findall("motorconfiguration") if c.get("default") == "true")
+    for mount in rocket.iter("motormount"):
+        for m in [m for m in mount.findall("motor") if m.get("configid") == default]:
+            mount.remove(m)
+
+
+def test_compare_says_the_configuration_lost_the_motor_its_stored_run_flew(run_cli, tmp_path):
+    code, out, err = run_cli("analyze", edited(tmp_path, SIMPLE, _default_motor_removed), "--compare")
+    assert code in (0, 1), err
+    assert ("flight: not flown beside OpenRocket's (configuration 4 has no motor in the file, where OpenRocket's "
+            "stored run flew one, to 317 m: a run of an earlier version of the design?") in out, out
+    assert "[motor] in the design file" not in out
+
+
+def test_a_flight_of_no_motor_names_the_input_s_way_to_add_one(tmp_path):
+    import pytest
+
+    from windtunnel import load
+    from windtunnel.flight.rail import Launch
+    from windtunnel.flight.trajectory import fly
+    rocket = load(edited(tmp_path, SIMPLE, _default_motor_removed))
+    with pytest.raises(ValueError, match=r"a flight needs one \(a motor in the OpenRocket design's motor "
+                                         r"configuration\)"):
+        fly(rocket, Launch())
+
+
+def _fins_on_a_transition(rocket) -> None:
+    import xml.etree.ElementTree as ET
+    stage = rocket.find("subcomponents/stage/subcomponents")
+    tube = next(c for c in stage if c.tag == "bodytube" and c.find("subcomponents/trapezoidfinset") is not None)
+    fins = tube.find("subcomponents/trapezoidfinset")
+    tube.find("subcomponents").remove(fins)
+    tail = ET.fromstring("<transition><name>Boattail</name><id>0000-boattail</id><finish>normal</finish>"
+                         "<material type='bulk' density='680.0'>Cardboard</material><length>0.06</length>"
+                         "<thickness>0.001</thickness><shape>conical</shape><foreradius>auto</foreradius>"
+                         "<aftradius>0.01</aftradius><subcomponents/></transition>")
+    tail.find("subcomponents").append(fins)
+    stage.insert(list(stage).index(tube) + 1, tail)
+
+
+def test_fins_on_a_transition_name_what_their_root_should_stand_on(run_cli, tmp_path):
+    code, out, err = run_cli("analyze", edited(tmp_path, SIMPLE, _fins_on_a_transition))
+    assert code in (0, 1), err
+    row = next(line for line in out.splitlines() if line.split()[:1] == ["fins"] and "transition" in line)
+    assert row.split()[:5] == ["fins", "warn", "Trapezoidal", "fin", "set"] and "  root on a cylinder  " in row, row
+    assert "on a body tube" not in row

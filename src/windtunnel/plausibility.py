@@ -1364,7 +1364,7 @@ def _fin_set(rocket: Rocket, f, body: tuple[BodySegment, ...], aft: float, label
     tapered = [s for s in under if s.kind in ("nose", "transition") and _tapers_under(s, f, x0, x1)]
     if tapered:
         kinds = " and ".join(sorted({"the nose cone" if s.kind == "nose" else "a transition" for s in tapered}))
-        out.append(Finding("fins", "warn", f.name, "on a body tube",
+        out.append(Finding("fins", "warn", f.name, "root on a cylinder",
                            f"{label} stand on {kinds}: their root follows a tapering surface the "
                            "model takes at one radius"))
     elif rocket.mesh is None:   # (a mesh's fitted parts: its reader says how the radius varies along the root)
@@ -1372,7 +1372,7 @@ def _fin_set(rocket: Rocket, f, body: tuple[BodySegment, ...], aft: float, label
             a, b = max(x0, s.x0), min(x1, s.x1)
             if s.kind in ("nose", "transition") and b - a >= TAPER_SHARE * f.root_chord:
                 what = "the nose cone" if s.kind == "nose" else "a transition"
-                out.append(Finding("fins", "warn", _text(rocket, b - a), "on a body tube",
+                out.append(Finding("fins", "warn", _text(rocket, b - a), "root on a cylinder",
                                    f"{label} run {_text(rocket, b - a)} onto {what} (from {_text(rocket, a)} to "
                                    f"{_text(rocket, b)} of their root, {_text(rocket, x0)} to {_text(rocket, x1)}): "
                                    "Barrowman's fin term takes the root on a cylindrical body"

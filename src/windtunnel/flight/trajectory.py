@@ -113,7 +113,7 @@ def fly_steps(rocket: Rocket, launch: Launch = Launch(), drag=None, eject: str |
             None,) * 5 and (kept := vehicle.kept.get(recovery_key(launch, dt))) is not None:
         return kept   # flown with its sweep chunk's (landings.py) as below, having passed the checks below
     if rocket.motor is None:
-        raise ValueError("the design has no motor: a flight needs one ([motor] in the design file)")
+        raise ValueError(f"the design has no motor: a flight needs one ({rocket.where_a_motor_goes})")
     if method not in METHODS:
         raise ValueError(f"unknown method {method!r} ({', '.join(METHODS)})")
     if start is not None and method != "rigid":

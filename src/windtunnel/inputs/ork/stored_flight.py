@@ -130,6 +130,19 @@ def why_not_flown(rocket, stage: int | None) -> str | None:
     return None
 
 
+def _motor_gone(rocket, theirs: dict) -> str | None:
+    """Why a configuration with no motor in the file is not flown beside a stored run that flew (its apogee): the
+    run is of a motor the file no longer holds. None: it has a motor (or the run did not leave the pad)."""
+    if rocket.motor is not None or not (theirs.get("apogee_altitude") or 0) > 0:
+        return None
+    chosen = rocket.motor_configuration
+    named = "the configuration" if chosen is None else f"configuration {chosen.number}" + (
+        f", {chosen.name}," if chosen.name != "[]" else "")   # (named by its motors: none)
+    return (f"{named} has no motor in the file, where OpenRocket's stored run flew one, to "
+            f"{theirs['apogee_altitude']:.0f} m: a run of an earlier version of the design? Give the configuration "
+            "its motor in OpenRocket, or --motor")
+
+
 def flight_comparison(rocket, root, simulation: str, config_id: str | None, config: str | None,
                       stage: int | None) -> tuple[dict | None, list[str]]:
     """(the JSON's ``flight``: ours, OpenRocket's stored summary and the conditions not flown; its lines) for the
@@ -145,7 +158,7 @@ def flight_comparison(rocket, root, simulation: str, config_id: str | None, conf
         theirs[key] = value if value is not None and math.isfinite(value) else None
     if not any(v is not None for v in theirs.values()):
         return None, []
-    skipped = why_not_flown(rocket, stage)
+    skipped = why_not_flown(rocket, stage) or _motor_gone(rocket, theirs)
     if skipped is not None:
         return ({"openrocket": theirs, "ours": None, "not_flown": skipped},
                 [f"  flight: not flown beside OpenRocket's ({skipped})"])
