@@ -891,24 +891,24 @@ HELD_SHARE = 0.5   # of a motor's length: held in its mount over less than this,
 
 
 def _hanging_out(rocket: Rocket, mount, name: str) -> Finding | None:
-    """A motor standing out behind its mount tube (``MotorMount.mount_aft``: an .ork's <overhang>) over more than
-    half its length: its thrust is taken by the little held (a slipped overhang: 50 mm of a C6's 70 in a 75 mm
-    mount). None: most of it is held, or no overhang is given."""
+    """A motor standing out behind its mount tube (``MotorMount.mount_aft``: an .ork's <overhang>) and out of the
+    airframe's aft end, held over less than half its length: its thrust is taken by the little held (a slipped
+    overhang: 50 mm of a C6's 70 in a 75 mm mount, 55 mm out of the tail). None: most of it is held, no overhang
+    is given, or it stands out into the tail parts behind its mount (a tail tube, a boat tail), which hold it."""
     motor = mount.motor
-    if mount.mount_aft is None or mount.x_aft - mount.mount_aft <= 1e-6:
+    tail = max((s.x1 for s in rocket.body), default=mount.x_aft)
+    if mount.mount_aft is None or mount.x_aft - mount.mount_aft <= 1e-6 or mount.x_aft <= tail + 1e-6:
         return None
     front = mount.x_aft - motor.length
     fore = front if mount.mount_fore is None else max(front, mount.mount_fore)
     held = max(mount.mount_aft - fore, 0.0)
     if held >= HELD_SHARE * motor.length:
         return None
-    tail = max((s.x1 for s in rocket.body), default=mount.x_aft)
-    behind = (f", its aft end {_text(rocket, mount.x_aft - tail)} behind the airframe's aft end"
-              if mount.x_aft > tail + 1e-6 else "")
     return Finding("motor_fit", "warn", f"{_text(rocket, held)} held", f"≥ {_text(rocket, HELD_SHARE * motor.length)}",
                    f"the {name} stands {_text(rocket, mount.x_aft - mount.mount_aft)} out behind its mount: "
-                   f"{_text(rocket, held)} of its {_text(rocket, motor.length)} held{behind}; is the mount's "
-                   "overhang off?", held, HELD_SHARE * motor.length, "m", "at_least")
+                   f"{_text(rocket, held)} of its {_text(rocket, motor.length)} held, its aft end "
+                   f"{_text(rocket, mount.x_aft - tail)} behind the airframe's aft end; is the mount's overhang off?",
+                   held, HELD_SHARE * motor.length, "m", "at_least")
 
 
 def _past_mount(rocket: Rocket, mount, name: str) -> Finding | None:
