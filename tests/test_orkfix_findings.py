@@ -27,8 +27,11 @@ def test_a_booster_separating_under_an_unpowered_sustainer_is_not_flown_whole(ru
     assert code == 2 and said in err, (out, err)
     code, out, err = run_cli("analyze", path, "--json")
     assert code in (0, 1), err
-    recovery = next(c for c in json.loads(out)["checks"] if c["name"] == "recovery")
+    got = json.loads(out)
+    recovery = next(c for c in got["checks"] if c["name"] == "recovery")
     assert recovery["status"] == "info" and said in recovery["message"], recovery
+    # a flight not flown is no go: its recovery is not known (it was GO, with the recovery "not assessed")
+    assert got["ready"] == "incomplete" and said in got["ready_reason"], (got["ready"], got["ready_reason"])
 
 
 # 2. Motors filed under configurations the file does not declare: OpenRocket makes each one (MotorMountHandler)

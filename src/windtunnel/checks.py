@@ -58,6 +58,7 @@ from .launch_rules import GUST_SIGMAS
 from .limits import SAFETY_CODE_WIND
 from .lumped import design_of
 from .model import PARACHUTE_CD, part_alone
+from .ready_line import NOT_FLOWN
 from .plausibility import (SHELL_LIMIT, mass_unit_slip, motor_curve, outweighing_slip, review,
                            solid_shells, stage_motor_position, written_unit)
 from .safety_code import LAUNCH_MASS, classify
@@ -284,8 +285,6 @@ def envelope_aloft(rocket, day, rail_length: float) -> tuple:
     given = day is not None and not day.wind.calm
     return day.wind if given else CALM, rail_top(rocket, rail_length, day.angle if day is not None else 0.0)
 
-
-NOT_FLOWN = {("motor", "not flown"), ("ejection_delay", "not assessed")}   # (check, value): not flown, not timed
 
 
 def burning_at_apogee(rocket, flight, staged) -> tuple | None:

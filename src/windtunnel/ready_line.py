@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 WIND_LIMITS = ("envelope", "margin_in_wind")   # warnings that say in what wind it may fly
+# (check, value) of what was not flown: the motor, its charge not timed, a staged flight not flown (its recovery)
+NOT_FLOWN = {("motor", "not flown"), ("ejection_delay", "not assessed"), ("recovery", "not assessed")}
 
 
 def headline(analysis) -> str:
@@ -17,6 +19,9 @@ def headline(analysis) -> str:
         return missing[0].message
     if analysis.ready == "incomplete" and analysis.verdict == "incomplete":   # an upper stage not assessed
         return analysis.reason
+    unflown = [c for c in analysis.checks if (c.name, vars(c).get("value")) in NOT_FLOWN]   # (words not made)
+    if analysis.ready == "incomplete" and unflown:
+        return unflown[0].message
     undecided = [c for c in analysis.checks if getattr(c, "undecided", False)]
     if analysis.ready == "incomplete" and undecided:   # one reading GO, the other NO-GO (checks._reading_flips)
         return undecided[0].message
