@@ -34,11 +34,13 @@ def dispersion_plot(rows: list[dict], facts: dict, path: str, required: float, t
         return
     east = np.array([r["landing_east"] for r in flown])
     north = np.array([r["landing_north"] for r in flown])
-    nogo = np.array([r["ready"] == "no-go" for r in flown], dtype=bool)
-    if not nogo.all():
-        ground.scatter(east[~nogo], north[~nogo], s=6, alpha=0.5, color="tab:blue", label="landing (go)", zorder=3)
-    if nogo.any():
-        ground.scatter(east[nogo], north[nogo], s=8, alpha=0.7, color="tab:red", label="landing (no-go)", zorder=3)
+    ready = np.array([r["ready"] for r in flown])
+    # (neither go nor no-go: one reading of the design GO and the other NO-GO; not drawn as a go)
+    for word, size, alpha, colour in (("go", 6, 0.5, "tab:blue"), ("no-go", 8, 0.7, "tab:red"),
+                                      ("incomplete", 8, 0.7, "tab:gray")):
+        if (ready == word).any():
+            ground.scatter(east[ready == word], north[ready == word], s=size, alpha=alpha, color=colour,
+                           label=f"landing ({word})", zorder=3)
     for k, key in enumerate(d[:-len("_distance")] for d in spent_distances(flown)):
         ground.scatter([r[f"{key}_east"] for r in flown], [r[f"{key}_north"] for r in flown], s=10, marker="x",
                        linewidths=0.8, alpha=0.6, color=("tab:gray", "tab:brown", "tab:olive")[k % 3],

@@ -17,6 +17,8 @@ MARGIN_LABEL = "smallest stability margin of the flight (calibers)"
 WIND_LABEL = "smallest stability margin of the flight, in its wind too (calibers)"
 WARNED = "go under the required margin (see warned_checks)"
 TUMBLES = "tumbles in its wind (no margin)"
+UNDECIDED = "incomplete: neither go nor no-go (see the table's incomplete)"
+UNDECIDED_GREY = "0.45"   # its mark's colour: no curve's, no colour of the margin scale
 TUMBLED = "#4a1459"         # a map's tumbling cell: no colour of the margin scale
 DPI = 110
 MAP_RANGE = (-1.0, 3.0)    # calibers: the colour scale, red (unstable) through yellow at the 1-caliber rule to green
@@ -62,6 +64,12 @@ def _governing(rows) -> np.ndarray:
                      for row in rows], dtype=float)
 
 
+def _undecided(rows, margin: np.ndarray) -> np.ndarray:
+    """Per row: a margin but no go / no-go (``ready`` incomplete with a verdict: no motor, or one reading of the
+    design GO and the other NO-GO, checks._reading_flips). Its margin is drawn, marked, so it is not read as a go."""
+    return np.array([row.get("ready") == "incomplete" for row in rows], dtype=bool) & ~np.isnan(margin)
+
+
 def sweep_figure(varies, grid, rows, min_margin: float = 1.0, title: str = ""):
     """The matplotlib ``Figure`` of the sweep (``sweep_plot`` saves it)."""
     import matplotlib
@@ -74,17 +82,21 @@ def sweep_figure(varies, grid, rows, min_margin: float = 1.0, title: str = ""):
     fig = Figure(figsize=(8, 5.5), layout="constrained")
     ax = fig.subplots()
     no_go = np.array([row.get("ready") == "no-go" for row in rows], dtype=bool)
+    undecided = _undecided(rows, margin)
     # a variant flown in a wind counts the margin at the α it reaches (the axis says so)
     label = WIND_LABEL if any(row.get("wind_margin_cal") is not None for row in rows) else MARGIN_LABEL
     if kind == "map":
-        _map(fig, ax, varies, fields, combos, margin, no_go, min_margin, label)
+        _map(fig, ax, varies, fields, combos, margin, no_go, undecided, min_margin, label)
     else:
         errored = np.array([bool(row.get("error")) for row in rows], dtype=bool)
-        _lines(ax, varies, fields, combos, margin, no_go, min_margin, label, errored)
+        _lines(ax, varies, fields, combos, margin, no_go, undecided, min_margin, label, errored)
     fixed = [f"{v.path} = {v.cell(0):g} {v.unit}".rstrip() if v.numbers is not None else f"{v.path} = {v.values[0]}"
              for v in varies if len(v.values) == 1]
-    failed = int(np.isnan(margin).sum())
-    note = f" ({failed} of {len(rows)} variants failed or incomplete: see the table)" if failed else ""
+    failed, marked = int(np.isnan(margin).sum()), int(undecided.sum())
+    notes = [f"{failed} failed or incomplete"] if failed else []
+    if marked:
+        notes.append(f"{marked} incomplete, neither go nor no-go, {'hatched' if kind == 'map' else 'grey squares'}")
+    note = f"\n(of {len(rows)} variants: {'; '.join(notes)}; see the table)" if notes else ""
     fig.suptitle(" · ".join([title or "sweep", *fixed]) + note, fontsize=11)
     return fig
 
@@ -101,7 +113,7 @@ def _axis_label(v) -> str:
     return f"{v.path} ({v.unit})" if v.unit else v.path
 
 
-def _lines(ax, varies, fields, combos, margin, no_go, min_margin, label, errored):
+def _lines(ax, varies, fields, combos, margin, no_go, undecided, min_margin, label, errored):
     from ..studies.vary import WHOLE_KEYS
     x_field, others = varies[fields[0]], fields[1:]
     numeric = x_field.numbers is not None
@@ -131,16 +143,21 @@ def _lines(ax, varies, fields, combos, margin, no_go, min_margin, label, errored
         hollow = no_go[sel]
         ax.plot(xs[order][hollow], margin[sel][hollow], "o", ms=5, color=line.get_color(), mfc="white")
         # a go under the required margin is a diamond (none where its checks fail below it, as checks.py's do)
-        warned = ~no_go[sel] & (margin[sel] < min_margin)
+        warned = ~no_go[sel] & ~undecided[sel] & (margin[sel] < min_margin)
         ax.plot(xs[order][warned], margin[sel][warned], "D", ms=5, color=line.get_color(), mec="k")
+        # neither go nor no-go: its margin on the curve, in a grey hollow square over the go's dot
+        unsure = undecided[sel]
+        ax.plot(xs[order][unsure], margin[sel][unsure], "s", ms=6, color=UNDECIDED_GREY, mfc="white", mew=1.3)
         # a tumble has no margin to draw: a mark at the foot of the axes
         tumbles = margin[sel] == -np.inf
         ax.plot(xs[order][tumbles], np.full(tumbles.sum(), 0.02), "v", ms=6, color=line.get_color(), mfc="white",
                 transform=ax.get_xaxis_transform())
     if no_go.any():
         ax.plot([], [], "o", ms=5, color="k", mfc="white", label="no-go (a check fails: see failed_checks)")
-    if (~no_go & (margin < min_margin)).any():
+    if (~no_go & ~undecided & (margin < min_margin)).any():
         ax.plot([], [], "D", ms=5, color="k", label=WARNED)
+    if undecided.any():
+        ax.plot([], [], "s", ms=6, color=UNDECIDED_GREY, mfc="white", mew=1.3, label=UNDECIDED)
     if (margin == -np.inf).any():
         ax.plot([], [], "v", ms=6, color="k", mfc="white", label=TUMBLES)
     if not numeric:
@@ -156,11 +173,11 @@ def _lines(ax, varies, fields, combos, margin, no_go, min_margin, label, errored
     ax.set_xlabel(_axis_label(x_field))
     ax.set_ylabel(label)
     ax.grid(alpha=0.3)
-    if others or no_go.any() or (margin < min_margin).any():
+    if others or no_go.any() or undecided.any() or (margin < min_margin).any():
         ax.legend(fontsize=8)
 
 
-def _map(fig, ax, varies, fields, combos, margin, no_go, min_margin, label):
+def _map(fig, ax, varies, fields, combos, margin, no_go, undecided, min_margin, label):
     vx, vy = varies[fields[0]], varies[fields[1]]
     nx, ny = len(vx.values), len(vy.values)
     z = np.full((ny, nx), np.nan)
@@ -180,20 +197,23 @@ def _map(fig, ax, varies, fields, combos, margin, no_go, min_margin, label):
         from matplotlib.colors import ListedColormap
         ax.pcolormesh(x, y, np.where(tumbled, 1.0, np.nan), shading="nearest", cmap=ListedColormap([TUMBLED]))
         ax.plot([], [], "s", ms=8, color=TUMBLED, label=TUMBLES)
-    if np.isnan(z).any():   # failed or incomplete variants: hatched, so a gap is not read as a colour
-        ax.pcolormesh(x, y, np.where(np.isnan(z), 1.0, np.nan), shading="nearest", cmap="Greys", vmin=0, vmax=2,
-                      hatch="xx", alpha=0.4)
+    if np.isnan(z).any():   # failed or incomplete variants: grey and hatched, so a gap is not read as a colour
+        _hatch(ax, x, y, np.argwhere(np.isnan(z)), (0.6, 0.6, 0.6, 0.6), "xx")
+    if undecided.any():   # its margin's colour washed out and hatched, so it is not read as fins that fly
+        _hatch(ax, x, y, np.column_stack([combos[undecided, fields[1]], combos[undecided, fields[0]]]),
+               (1.0, 1.0, 1.0, 0.6), "//", UNDECIDED)
     # no-go though the margin is met (a motor too wide for its mount, the crosswind envelope): marked, so its
     # colour is not read as fins that would fly
     other = no_go & (margin >= min_margin)
     if other.any():
         ax.plot(x[combos[other, fields[0]]], y[combos[other, fields[1]]], "x", color="k", ms=5, mew=1.2,
                 label="no-go by another check (see failed_checks)")
-    warned = ~no_go & (margin < min_margin)   # (a go under the required margin, were a check to only warn)
+    # (a go under the required margin, were a check to only warn)
+    warned = ~no_go & ~undecided & (margin < min_margin)
     if warned.any():
         ax.plot(x[combos[warned, fields[0]]], y[combos[warned, fields[1]]], "D", color="k", ms=4, mfc="none",
                 label=WARNED)
-    if other.any() or warned.any() or tumbled.any():   # below the axes, clear of the cells it would cover
+    if other.any() or warned.any() or tumbled.any() or undecided.any():   # below the axes, clear of the cells
         ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.12), ncols=2, frameon=False)
     # ticks at the values swept, not past them: a cell reaches half a step beyond the last (a wind of 0 and 3 m/s
     # drawn from -1.5 m/s), where auto ticks would label a wind no variant had
@@ -201,6 +221,24 @@ def _map(fig, ax, varies, fields, combos, margin, no_go, min_margin, label):
     ax.set_yticks(_ticks(y))
     ax.set_xlabel(_axis_label(vx))
     ax.set_ylabel(_axis_label(vy))
+
+
+def _hatch(ax, x, y, cells, face, hatch: str, label: str | None = None) -> None:
+    """Hatch the map's ``cells`` ((row, column) pairs), each as pcolormesh's "nearest" shading draws it (to halfway
+    to the next value); a QuadMesh draws no hatch, so a patch each. ``label``: its entry in the key."""
+    from matplotlib.collections import PatchCollection
+    from matplotlib.patches import Rectangle
+    ex, ey = _edges(x), _edges(y)
+    boxes = [Rectangle((ex[j], ey[i]), ex[j + 1] - ex[j], ey[i + 1] - ey[i]) for i, j in cells.tolist()]
+    ax.add_collection(PatchCollection(boxes, facecolor=face, edgecolor=UNDECIDED_GREY, hatch=hatch, linewidth=0))
+    if label:
+        ax.fill([], [], facecolor=face, edgecolor=UNDECIDED_GREY, hatch=hatch, label=label)
+
+
+def _edges(values: np.ndarray) -> np.ndarray:
+    """The cells' edges along one axis: halfway between the values, half a step past the first and the last."""
+    mid = (values[:-1] + values[1:]) / 2
+    return np.concatenate([[2 * values[0] - mid[0]], mid, [2 * values[-1] - mid[-1]]])
 
 
 def _ticks(values: np.ndarray) -> np.ndarray:
