@@ -76,3 +76,22 @@ def test_a_dispersions_ground_plot_does_not_call_an_incomplete_landing_go(monkey
     ground = figures[0].axes[0]
     counts = {c.get_label(): len(c.get_offsets()) for c in ground.collections}
     assert counts["landing (go)"] == 1 and counts["landing (incomplete)"] == 2
+
+
+def test_a_calm_sample_is_checked_as_analyze_checks_a_design_in_still_air(run_cli):
+    """A calm dispersion failed margin_in_wind (the rail-exit margin at α 0, one failure under two names), a check
+    analyze --wind 0 does not make. A calm sample now has analyze's checks; one in a wind keeps it."""
+    import json
+    args = ("--min-margin", "1.7", "--workers", "1", "--json")
+    code, out, err = run_cli("analyze", ALPHA, "--wind", "0", *args[:2], "--json")
+    assert code == 0, err
+    said = json.loads(out)["checks"]
+    code, out, err = run_cli("dispersion", ALPHA, "-n", "1", *args)
+    assert code == 0, err
+    row = json.loads(out)["rows"][0]
+    assert row["failed_checks"].split() == [c["name"] for c in said if c["status"] == "fail"]
+    assert "margin_rail_exit" in row["failed_checks"] and row["wind_margin_cal"] is None
+    code, out, err = run_cli("dispersion", ALPHA, "-n", "1", "--wind", "3 m/s", *args)
+    assert code == 0, err
+    row = json.loads(out)["rows"][0]
+    assert "margin_in_wind" in row["failed_checks"].split() and row["wind_margin_cal"] < 1.7

@@ -180,7 +180,8 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     """``analysis`` with the rail exit, the envelope there, the checks and ``ready`` (a new ``Analysis``).
 
     ``wind_flight``: a rigid-body flight in a given wind (flight/rigid.py); the margin at the largest angle
-    of attack it reaches after rail exit is then checked too, and the recovery checks are that flight's.
+    of attack it reaches after rail exit is then checked too (none in still air, as analyze's), and the recovery
+    checks are that flight's.
     ``staged``: the staged flight of a multi-stage design (flight/staging.py): its last upper stage's
     recovery is checked instead, not the booster's charge (that flight is in still air).
     ``vehicle``: the rocket's ``flight.vehicle.Vehicle`` in the launch site's air (flight.rail.site_air),
@@ -241,7 +242,8 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     if unflown:   # the stack alone with its booster's charge would be another flight than the staged one
         checks.append(Check("recovery", "info", "not assessed", "", None, None, "",
                             _sentence(f"Recovery not assessed: the staged flight is not flown: {unflown}")))
-    if wind_flight is not None and not rocket.incomplete and env is not None:
+    # (a flight in still air, a calm dispersion sample's, has no margin in wind: analyze flies none there)
+    if wind_flight is not None and in_wind(wind_flight) and not rocket.incomplete and env is not None:
         checks.append(wind_flight_check(a, wind_flight, rail))
         flown = day and replace(day, rail_length=rail_length, atmosphere=(vehicle or day).atmosphere)   # (its own)
         checks += path_turning_most(rocket, wind_flight, flown, launch_cg)
