@@ -91,3 +91,32 @@ def test_the_json_says_why_it_is_not_ready_as_the_batch_row_does(run_cli):
     assert json.loads(out)["rows"][0]["incomplete"] == document["ready_reason"]
     code, out, err = run_cli("analyze", ROOT / "examples" / "alpha.toml", "--json")
     assert json.loads(out)["ready_reason"] == "Every check passes."
+
+
+def test_assess_takes_analyzes_required_margin_mach_and_wind_limit(run_cli):
+    """assess(rocket, min_margin=1.5) was refused ("not an option of windtunnel.assess"): the API could not require
+    the margin analyze --min-margin requires."""
+    import json
+    code, out, err = run_cli("analyze", ROOT / "examples" / "alpha.toml", "--min-margin", "1.7", "--mach", "0.2",
+                             "--wind-limit", "3 m/s", "--json")
+    assert code == 0, err
+    said = json.loads(out)
+    checked = windtunnel.assess(ROOT / "examples" / "alpha.toml", min_margin=1.7, mach=0.2, wind_limit=3.0)
+    assert checked.ready == said["ready"] == "no-go"
+    assert [c.name for c in checked.checks if c.status == "fail"] == \
+        [c["name"] for c in said["checks"] if c["status"] == "fail"]
+    assert windtunnel.assess(ROOT / "examples" / "alpha.toml").ready == "go"
+    with pytest.raises(InputError) as caught:
+        windtunnel.assess(ROOT / "examples" / "alpha.toml", min_margin=2.0, max_margin=1.5)
+    assert caught.value.field == "max_margin" and "must be larger than min_margin" in str(caught.value)
+
+
+def test_a_vary_refuses_nan_and_a_grid_over_the_cap_says_its_count_in_digits(run_cli):
+    """'fins[0].span=nan,40' swept a row that failed under a column without its unit; a grid of 10⁹ variants was
+    said as "1e+09 is outside 1–1,000,000"."""
+    alpha = ROOT / "examples" / "alpha.toml"
+    code, out, err = run_cli("sweep", alpha, "--vary", "fins[0].span=nan,40", "--workers", "1")
+    assert code == 2 and out == "" and "'nan' is not a finite number" in err and len(err.strip().splitlines()) == 1
+    code, _, err = run_cli("sweep", alpha, *(a for f in ("span", "tip_chord", "root_chord")
+                                             for a in ("--vary", f"fins[0].{f}=20 mm:60 mm:1000")))
+    assert code == 2 and "1,000,000,000 is outside 1–1,000,000" in err

@@ -231,13 +231,16 @@ def _assessed(analysis, launch=None):
 
 
 @_named_options
-def assess(design, launch=None, cg: float | None = None):
+def assess(design, launch=None, cg: float | None = None, mach: float = 0.3, min_margin: float = 1.0,
+           max_margin: float = 3.0, wind_limit: float | None = None):
     """The design assessed as ``windtunnel analyze`` assesses it: the ``Analysis`` with its checks and go / no-go
     (``ready``; ``windtunnel.analyze`` alone gives the margins' verdict, not whether it may fly), flown from the
     design's own ``[launch]`` (rail, site, wind, tilt: a path's, or the one a Rocket ``load`` read carries), else a
     1 m rail at sea level in still air. ``launch``: a ``flight.trajectory.Launch``, the whole launch in its place,
     as --rail, --site-altitude, --temperature and --wind give analyze theirs; ``cg``: a measured balance point (m
-    from the nose tip), held as --cg holds it, the margins, flights and go / no-go taken at it as analyze --cg.
+    from the nose tip), held as --cg holds it, the margins, flights and go / no-go taken at it as analyze --cg;
+    ``mach``, ``min_margin``, ``max_margin`` (calibers) and ``wind_limit`` (m/s; default the safety code's 20 mph)
+    as analyze's --mach, --min-margin, --max-margin and --wind-limit.
 
         >>> import windtunnel
         >>> windtunnel.assess("examples/alpha.toml").ready
@@ -249,11 +252,13 @@ def assess(design, launch=None, cg: float | None = None):
     if isinstance(design, Rocket) and design.upper_motors:   # its stack as one rocket, on its booster alone
         raise ValueError("stages: a staged design is assessed flying in stages, from its file: "
                          "windtunnel.assess(path), as `windtunnel analyze` assesses it")
-    rocket = _rocket(design)
-    conditions = assessed_conditions(rocket, launch)
-    if cg is not None:
-        from dataclasses import replace
+    from dataclasses import replace
 
+    from .api_args import analyze_options
+    options = analyze_options(mach, min_margin, max_margin, wind_limit)   # (refused before the design is read)
+    rocket = _rocket(design)
+    conditions = replace(assessed_conditions(rocket, launch), **options)
+    if cg is not None:
         from .api_args import balance
         conditions = replace(conditions, cg=balance(cg, rocket, "cg"))   # as --cg: a point inside the rocket
     if isinstance(design, Rocket):

@@ -183,3 +183,18 @@ def _numbers(values, field: str, what: str):
     if array.ndim != 1 or array.size == 0 or not np.all(np.isfinite(array)):
         raise InputError("", field, f"expected {what}: a list of finite numbers, got {values!r}"[:200])
     return array
+
+
+def analyze_options(mach, min_margin, max_margin, wind_limit) -> dict:
+    """``studies.assess.Conditions``' fields of ``assess``'s options, each as analyze's --mach, --min-margin,
+    --max-margin and --wind-limit (m/s) hold it (its range, the required margin under the overstable one)."""
+    from .api_launch import number
+    out = {"mach": option("analyze", "mach", mach, "mach"),
+           "min_margin": option("analyze", "min_margin", min_margin, "min_margin"),
+           "max_margin": option("analyze", "max_margin", max_margin, "max_margin")}
+    if out["max_margin"] <= out["min_margin"]:
+        raise InputError("", "max_margin", f"must be larger than min_margin ({out['max_margin']:g} ≤ "
+                                           f"{out['min_margin']:g})")
+    if wind_limit is not None:
+        out["wind_limit"] = number(wind_limit, "wind_limit", "wind_limit", "a speed in m/s")
+    return out

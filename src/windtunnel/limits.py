@@ -41,15 +41,16 @@ class Range:
             raise InputError(file, field, f"must be a finite number (got {value!r})")
         if not self.low <= v <= self.high:
             unit = f" {self.unit}" if self.unit else ""
-            raise InputError(file, field, f"{v:g}{unit} is outside {_bound(self.low)}–{_bound(self.high)}{unit}"
+            raise InputError(file, field, f"{_bound(v)}{unit} is outside {_bound(self.low)}–{_bound(self.high)}{unit}"
                              + (f" ({self.what})" if self.what else ""))
         return v
 
 
 def _bound(x: float) -> str:
-    """A range's bound as a message says it: 1,000,000, not :g's 1e+06 (a whole number :g writes as a power)."""
+    """A range's bound, or a value outside it, as a message says it: 1,000,000, not :g's 1e+06 (a whole number :g
+    writes as a power); one past 15 digits (a slip of an exponent) as :g writes it."""
     said = f"{x:g}"
-    return f"{int(x):,}" if "e+" in said and x == int(x) else said
+    return f"{int(x):,}" if "e+" in said and x == int(x) and abs(x) < 1e15 else said
 
 
 # name → range. Keep the table sorted by name. The bounds are generous (a model rocket to a large amateur

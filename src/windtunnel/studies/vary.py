@@ -373,6 +373,9 @@ def _list(text: str, spec: str, bare: str):
         if m and m.group(2) and not p and _kind(units.canonical(m.group(2))) is None:
             raise _error(spec, f"{item!r} has an unknown unit {m.group(2).strip()!r} (a range is START:STOP:COUNT, "
                          "a list A,B,…)")
+    for item in items:   # nan, inf: Python's float reads them, no field takes them (the row only failed)
+        if re.fullmatch(r"\s*[-+]?(nan|inf|infinity)\s*", item, re.IGNORECASE):
+            raise _error(spec, f"{item!r} is not a finite number: give each value as a number (e.g. \"30 mm\")")
     if not all(parsed) or any(percent):   # words (a turbulence's "10%" among them), each read as its field reads it
         return items, None, ""
     typed = [units.canonical(m.group(2) or "") for m in parsed]
