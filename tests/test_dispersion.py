@@ -476,3 +476,15 @@ def test_a_cg_shift_of_no_spread_and_a_count_out_of_range_are_said_plainly(run_c
     assert code == 2 and "the launch CG, 484.3 mm is outside this 270.0 mm rocket" in err and "3σ" not in err
     code, _, err = run_cli("dispersion", EXAMPLES / "alpha.toml", "-n", "0")
     assert code == 2 and "-n: 0 is outside 1–1,000,000 (flights in one dispersion (-n))" in err
+
+
+def test_samples_neither_go_nor_no_go_are_counted(run_cli, tmp_path):
+    """The Alpha with 80 mm fins is incomplete (a reading of its span as a tip-to-tip width is NO-GO): its
+    dispersion said only "P(no-go) 0.0 %" and "no check fails in any sample", which reads as all go."""
+    path = tmp_path / "a80.toml"
+    path.write_text((EXAMPLES / "alpha.toml").read_text().replace("span = 50", "span = 80"))
+    code, out, err = run_cli("dispersion", str(path), "-n", "4", "--mass", "±1%", "--workers", "1")
+    assert code == 0, err
+    assert "P(incomplete) 100.0 %: neither go nor no-go" in out, out
+    code, out, err = run_cli("dispersion", str(path), "-n", "4", "--mass", "±1%", "--workers", "1", "--json")
+    assert json.loads(out)["summary"]["p_incomplete"] == 1.0

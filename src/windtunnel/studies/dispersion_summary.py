@@ -36,6 +36,7 @@ def summary(rows: list[dict], required: float) -> dict:
         names = sorted({n for r in assessed for n in r["failed_checks"].split()})
         out["p_fail"] = {n: sum(n in r["failed_checks"].split() for r in assessed) / len(assessed) for n in names}
         out["p_no_go"] = sum(r["ready"] == "no-go" for r in assessed) / len(assessed)
+        out["p_incomplete"] = sum(r["ready"] == "incomplete" for r in assessed) / len(assessed)
     if not flown:
         return out
     out["percentiles"] = {key: _percentiles([r[key] for r in flown]) for key in SPREAD + spent_distances(flown)}
@@ -137,6 +138,9 @@ def _probabilities(facts: dict, staged: bool) -> list[str]:
                                                        sorted(facts["p_fail"].items(), key=lambda kv: -kv[1])))
     else:
         lines.append("  no check fails in any sample")
+    if facts["p_incomplete"]:   # neither go nor no-go: "no check fails" would read as all go
+        lines.append(f"  P(incomplete) {100 * facts['p_incomplete']:.1f} %: neither go nor no-go, each sample's "
+                     "incomplete column says why")
     return lines
 
 
