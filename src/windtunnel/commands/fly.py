@@ -654,6 +654,16 @@ def _broken_rules(rocket, launch) -> tuple[str, ...]:
     return tuple(f"{r.sentence} (analyze: no-go)" if not r.ok else r.sentence for r in rules if not r.ok or r.warn)
 
 
+def coasted_words(flight, offset: float = 0.0) -> str | None:
+    """Where the climb had peaked with nothing deployed, where an early ejection cut it (the ballistic apogee that
+    the "ejection … before apogee" warning times it against), or None: single-stage and staged fly say it alike
+    (``offset``: a staged flight's last stage's ignition, its times from launch)."""
+    peak = flight.coast_apogee
+    if peak is None or abs(peak.time - flight.apogee.time) <= 0.05:
+        return None
+    return f"{peak.altitude:.0f} m at {peak.time + offset:.2f} s (the early ejection cut the climb)"
+
+
 def _cg_word(rocket) -> str:
     """The CG's label beside a margin: "CG assumed" where the build is only assumed (the CG not known)."""
     return "CG assumed" if rocket.assumed_cg is not None else "CG"
@@ -851,9 +861,8 @@ def render(rocket, launch, drag, flight, hand, in_wind=None, turned: tuple | Non
     row("apogee", f"{f.apogee.altitude:.0f} m ({f.apogee.altitude / 0.3048:.0f} ft){where}",
         f"{h.apogee:.0f} m (eq. 18)")
     row("time to apogee", f"{f.apogee.time:.2f} s", f"{h.apogee_time:.2f} s")
-    peak = f.coast_apogee
-    if peak is not None and abs(peak.time - f.apogee.time) > 0.05:
-        row("  had it coasted", f"{peak.altitude:.0f} m at {peak.time:.2f} s (the early ejection cut the climb)")
+    if (coasted := coasted_words(f)) is not None:
+        row("  had it coasted", coasted)
     after = first_delay(rocket)   # an .ork's deploydelay: the device opens that long after its event
     if f.ejection and f.opens_nothing:   # a main alone flown as set: no ejection at apogee (analyze's ejection_delay)
         _nothing_at_apogee(row, rocket, f, f"{h.ejection_time:.2f} s, {h.ejection_altitude:.0f} m"

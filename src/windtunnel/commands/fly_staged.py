@@ -325,6 +325,9 @@ def render(path: Path, stack, launch, staged, plot_path=None, cds=None, in_wind=
     lines.append(f"    max speed {f.max_speed:.1f} m/s, Mach {f.max_mach:.2f}")
     lines.append(f"    apogee {f.apogee.altitude:.0f} m ({f.apogee.altitude / 0.3048:.0f} ft) "
                  f"at {f.apogee.time + t0:.2f} s")
+    from .fly import coasted_words   # (the apogee the ejection warning times it against, as single-stage fly's)
+    if (coasted := coasted_words(f, t0)) is not None:
+        lines.append(f"      had it coasted {coasted}")
     if f.ejection is not None:   # the charge, and the opening its device's deployment delay later (fly's rows)
         from ..flight.ejection import charge_event, first_delay
         from ..flight.results import through_air
