@@ -31,3 +31,58 @@ def test_an_ork_s_delay_the_digest_s_entry_gave_away_finds_the_entry_that_offers
             "motor of its own: flown with it (Estes_B6-0.eng, 15.6 g; OpenRocket flies the digest's)") in out
     row = next(line for line in out.splitlines() if "(18mm MMT, ST-730)" in line and "motor B6" in line)
     assert row.split()[1] == "B6-0" and "15.6 g" in row   # the mass table: the booster's, not the .rse's 18.2 g
+
+
+H128 = '''
+name = "H128 test"
+units = { length = "mm", mass = "g" }
+[[component]]
+kind = "nose"
+shape = "ogive"
+length = 200
+diameter = 54
+thickness = 2
+material = "polystyrene"
+[[component]]
+kind = "body"
+length = 700
+diameter = 54
+thickness = 1.5
+material = "cardboard"
+[[fins]]
+count = 3
+root_chord = 120
+tip_chord = 60
+span = 70
+sweep = 50
+thickness = 3
+material = "birch plywood"
+[motor]
+file = "FILE"
+[recovery]
+kind = "parachute"
+diameter = 1000
+'''
+
+
+def test_a_motor_file_listing_one_delay_is_not_taken_as_the_motor_s_only_choice(run_cli, write_design):
+    """AeroTech_H128.eng lists only 14 s (one test's record); the bundled H128W (its .rse too) offers 6, 10, 14 s.
+    Given as a file, analyze said "best offered 14 s" where the 10 s suits it; the file now reads as the catalogue
+    reads it, said, and flies the delay the motor's name flies. A file whose name names its delay keeps it."""
+    import json
+    from windtunnel.inputs import motors
+    from windtunnel.model import Motor
+    eng = "/work/shared/reference/motors/thrustcurve-org-2015/AeroTech_H128.eng"
+    code, out, _ = run_cli("motors", eng)
+    assert code == 0 and "6, 10, 14 s" in out and "as AeroTech_H128.eng lists only 14 s" in out
+    checks = {}
+    for motor in (eng, "H128W"):
+        path = write_design(H128.replace("FILE", eng) if motor == eng else H128.replace("FILE", eng).replace(
+            f'file = "{eng}"', 'designation = "H128W"'), f"{len(checks)}.toml")
+        code, out, err = run_cli("analyze", path, "--json")
+        checks[motor] = {c["name"]: c for c in json.loads(out)["checks"]}["ejection_delay"]["message"]
+    assert "best offered 14 s" not in checks[eng]
+    assert checks[eng].split(" (none given")[0] == checks["H128W"].split(" (none given")[0]   # one delay flown
+    one = Motor(designation="C6-5", manufacturer="Estes", diameter=0.018, length=0.07, delays=("5",),
+                propellant_mass=0.01, total_mass=0.02, time=(0.0, 1.0), thrust=(0.0, 0.0))
+    assert motors.with_product_delays(one).delays == ("5",)

@@ -19,7 +19,7 @@ from ..model import Motor
 from .curve import cut_short, in_time_order, later_of_repeated_times, unclosed
 from .delay_beside import adjustable_seconds, with_named_adjustable
 from .delays import PLUGGED, delays_text, merged, none_listed_why, normalise_delays, placeholder, read_delays, \
-    unlisted
+    seconds, unlisted
 from .files import is_number
 from .stated_burn import drawn_to_certified
 
@@ -561,17 +561,32 @@ def with_product_delays(motor: Motor) -> Motor:
     """A motor file's ``motor``, its delays its own, but for RASP's placeholder "0" (``delays.placeholder``): then
     those of the bundled motors of its maker, designation and diameter (``delays.merged``, as the catalogue merges
     its own files), said in ``Motor.delays_from``. Read as the file says, AeroTech_H55.eng's H55W flew its charge
-    at burnout (no-go at 147 m/s) where ``H55W`` flew the 10 s delay it is made with (go)."""
-    if not placeholder(motor.delays, motor.designation):
+    at burnout (no-go at 147 m/s) where ``H55W`` flew the 10 s delay it is made with (go). So too a file listing
+    one delay the bundled motor offers among others (``_lone_delay``: AeroTech_H128.eng's H128W lists only the 14
+    of its .rse's 6, 10, 14 s), read as the catalogue reads that very file, not as the motor's only choice."""
+    lone = not placeholder(motor.delays, motor.designation) and _lone_delay(motor)
+    if not (placeholder(motor.delays, motor.designation) or lone):
         return motor
     same = _same_product(motor)
     delays = merged([(motor.delays, motor.designation), *((m.delays, m.designation) for m in same)])
-    if delays == motor.delays:
+    if delays == motor.delays or (lone and not set(motor.delays) < set(delays)):
         return motor
     base = split_designation(motor.designation)[0]
+    why = f"lists only {delays_text(motor.delays)}" if lone else none_listed_why(motor)
     said = (f"the bundled {same[0].manufacturer} {base}'s ({motor.diameter * 1000:.0f} mm; windtunnel motors {base} "
-            f"lists them), as {Path(file_name(motor)).name} {none_listed_why(motor)}")
+            f"lists them), as {Path(file_name(motor)).name} {why}")
     return replace(motor, delays=delays, delays_from=said, delays_listed=delays)
+
+
+def _lone_delay(motor: Motor) -> bool:
+    """Whether a motor file lists one delay in seconds, its name naming none (a booster "B6-0", a "C6-5" keep
+    theirs) and no adjustable one: a thrustcurve.org .eng is one test's record, its header that test's delay."""
+    if len(motor.delays) != 1 or not seconds(motor.delays) or motor.adjustable is not None:
+        return False
+    try:
+        return split_designation(motor.designation)[1] is None
+    except KeyError:
+        return False
 
 
 def _with_lettered_case(motor: Motor) -> Motor:
