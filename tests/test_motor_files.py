@@ -96,6 +96,30 @@ def _archive() -> dict[str, str]:
         return {n: z.read(n).decode("latin-1") for n in z.namelist() if n.endswith((".eng", ".rse"))}
 
 
+def test_a_repeated_time_is_kept_as_the_step_it_is_with_the_file_s_impulse():
+    """A file's repeated time is a vertical step: only its later point kept, the step became a slope from the
+    point before and lost impulse (SkyR_K347.eng 1,524.66 N·s of its points' 1,530.87, Cesaroni_M2505.eng
+    7,382.96 of 7,395.71). Each such bundled .eng now delivers its own points' trapezoid impulse to 0.01 %."""
+    files = _archive()
+    checked = 0
+    for name, text in files.items():
+        if not name.endswith(".eng"):
+            continue
+        rows = [line.split(";")[0].split() for line in text.splitlines()]
+        points = [(float(r[0]), float(r[1])) for r in rows if len(r) == 2 and is_number(r[0]) and is_number(r[1])]
+        if len(rows) < 2 or not any(b[0] == a[0] for a, b in zip(points, points[1:])):
+            continue
+        try:
+            (motor,) = motors.parse_eng(text, name)
+        except ValueError:   # (a file of several motors: the test above reads the one-motor files)
+            continue
+        points = ([(0.0, 0.0)] if points[0][0] > 0 else []) + points
+        own = sum((t1 - t0) * (f0 + f1) / 2 for (t0, f0), (t1, f1) in zip(points, points[1:]))   # trapezoids
+        assert motor.total_impulse == pytest.approx(own, rel=1e-4), name
+        checked += 1
+    assert checked >= 10
+
+
 def test_published_files_that_repeat_a_time_load_with_their_rse_twins_impulse():
     """18 of thrustcurve.org's .eng files round two samples to the same time (a step in thrust). They are
     real files OpenRocket reads; each must load strictly, deliver the impulse class its designation names,

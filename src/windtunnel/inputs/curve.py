@@ -8,11 +8,30 @@ from __future__ import annotations
 from ..errors import InputError
 
 
+# s: how far after a repeated time its later point is put, at most (half the gap to the next point where that is
+# shorter): a vertical step of the file's drawn as one this steep, its impulse the file's to 0.1 ms of its thrust
+STEP = 1e-4
+
+
 def later_of_repeated_times(points: list[tuple]) -> list[tuple]:
-    """Curve points (time first) with each repeated time's later point only. Published files repeat a time
-    where they rounded two samples to the same hundredth of a second (thrustcurve.org's AeroTech G101T,
-    Cesaroni O5100): a step in thrust, not an error. OpenRocket reads them too (AbstractMotorLoader)."""
-    return [p for p, q in zip(points, points[1:] + [None]) if q is None or q[0] != p[0]]
+    """Curve points (time first) with each repeated time kept as the step it is: its first point at that time,
+    its last just after (``STEP``), the ones between (on the same vertical line) left out. Published files repeat
+    a time where they rounded two samples to the same hundredth of a second (thrustcurve.org's AeroTech G101T,
+    Cesaroni O5100): a step in thrust, not an error. Keeping only the later point made the step a slope from the
+    point before and lost impulse (SkyR_K347.eng 1,524.66 N·s of its points' 1,530.87)."""
+    out: list[tuple] = []
+    i = 0
+    while i < len(points):
+        j = i
+        while j + 1 < len(points) and points[j + 1][0] == points[i][0]:
+            j += 1
+        out.append(points[i])
+        if j > i:   # the step's top (or foot): after the first point, before the next time
+            t = points[i][0]
+            gap = points[j + 1][0] - t if j + 1 < len(points) else 2 * STEP
+            out.append((t + min(STEP, gap / 2), *points[j][1:]))
+        i = j + 1
+    return out
 
 
 def in_time_order(points: list[tuple], labels: list[str], source: str, where: str) -> tuple[list[tuple], str]:

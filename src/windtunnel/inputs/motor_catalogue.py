@@ -34,7 +34,7 @@ from .delays import merged
 ARCHIVE = "thrustcurve-org-2015.zip"
 DATABASE = "thrustcurve-database.eng"
 INDEX = "00INDEX.txt"   # in the archive: each file's maker, designation, format and data source
-FORMAT = 11         # bump when the cached structure, or how a file is read, changes
+FORMAT = 12         # bump when the cached structure, or how a file is read, changes
 
 # The order of the files' present ranks within one data source.
 RSE, SINGLE, ARCHIVE_ENG, IN_DATABASE = 0, 1, 2, 3
