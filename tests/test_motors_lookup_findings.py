@@ -86,3 +86,15 @@ def test_a_motor_file_listing_one_delay_is_not_taken_as_the_motor_s_only_choice(
     one = Motor(designation="C6-5", manufacturer="Estes", diameter=0.018, length=0.07, delays=("5",),
                 propellant_mass=0.01, total_mass=0.02, time=(0.0, 1.0), thrust=(0.0, 0.0))
     assert motors.with_product_delays(one).delays == ("5",)
+
+
+def test_a_middle_stage_s_thrust_to_weight_names_the_mass_as_its_and_the_stages_it_carries(run_cli):
+    """A three-stage's middle lights carrying the sustainer: staging_3 said "over the middle's 73.8 g", the mass of
+    stages 1–2 together (the configuration table's row). It names them both now; the sustainer's own stays its."""
+    from conftest import ROOT
+    code, out, _ = run_cli("analyze", ROOT / "tests" / "data" / "three_stage.toml")
+    rows = {line.split()[0]: line for line in out.splitlines() if line.strip().startswith("staging_")}
+    together = next(line for line in out.splitlines() if line.strip().startswith("stages 1–2 after separation"))
+    mass = together.split()[5]
+    assert f"over {mass} g at ignition, the middle with the sustainer on it)" in rows["staging_3"]
+    assert "the middle's" not in rows["staging_3"] and "over the sustainer's " in rows["staging_2"]

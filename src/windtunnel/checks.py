@@ -1234,7 +1234,9 @@ def upper_ignitions(staged, wind=None) -> list[Check]:
                       f"{upper or 'upper stage'}'s nozzle with the stages still joined: that lights it there, as "
                       f"direct staging does, and may blow the stages apart (flown here lit {flown}); {remedy}")
         name, limit = f"staging_{n - k}", f"≥ {RAIL_SPEED_GUIDELINE:g} m/s"
-        ratio, weak, lifting = _lit_thrust_to_weight(p.upper, upper)
+        above = [q.stage for q in staged.phases[k + 2:]] + [staged.flight_stage] if k + 1 < len(staged.phases) \
+            else []   # the stages it carries up: its mass at ignition is theirs too
+        ratio, weak, lifting = _lit_thrust_to_weight(p.upper, upper, above)
         found = len(out)
         if lit.landed is not None:
             out.append(Check(name, "fail", "on the ground", "in flight", None, None, "",
@@ -1269,12 +1271,14 @@ def upper_ignitions(staged, wind=None) -> list[Check]:
     return out
 
 
-def _lit_thrust_to_weight(rocket, upper: str) -> tuple[tuple | None, str, str]:
+def _lit_thrust_to_weight(rocket, upper: str, above=()) -> tuple[tuple | None, str, str]:
     """((ratio, as shown) or None, status, a sentence saying it) of an upper stage's thrust-to-weight as it
     lights: its motor's average thrust over its burn (the departure check's "over the burn") over its weight at
     ignition, against the single-stage thrust_to_weight's limits (NAR / Tripoli practice, THRUST_TO_WEIGHT_WARN):
     at 1 or less its motor cannot hold it up, below 5 it climbs slowly and the wind turns it (a sustainer of 2.0
-    lit at 44 m/s read pass, and lit 23° off the vertical in 4 m/s of wind). None: not known (no motor, no mass)."""
+    lit at 44 m/s read pass, and lit 23° off the vertical in 4 m/s of wind). None: not known (no motor, no mass).
+    ``above``: the names of the stages it carries (a three-stage's middle carries the sustainer), their mass
+    named as theirs too (it read "the middle's 74.1 g", the middle's and the sustainer's together)."""
     from .mass import at_time
     if rocket is None or rocket.motor is None:
         return None, "pass", ""
@@ -1289,9 +1293,11 @@ def _lit_thrust_to_weight(rocket, upper: str) -> tuple[tuple | None, str, str]:
               "warn": f"below the {THRUST_TO_WEIGHT_WARN:g}:1 of NAR / Tripoli practice (the single-stage "
                       "thrust_to_weight check's): a weak motor for its weight, and the slower it climbs the more the "
                       "wind turns it", "pass": f"at least {THRUST_TO_WEIGHT_WARN:g}"}[status]
+    carried = " and the ".join(name or "upper stage" for name in above)
+    whose = f"{units.mass_words(mass)} at ignition, the {upper or 'upper stage'} with the {carried} on it" if above \
+        else f"the {upper or 'upper stage'}'s {units.mass_words(mass)} at ignition"
     return (ratio, shown), status, (f"Its thrust-to-weight as it lights is {shown} (the {motor.designation}'s average "
-                                    f"thrust over its burn, {motor.average_thrust:.1f} N, over the "
-                                    f"{upper or 'upper stage'}'s {units.mass_words(mass)} at ignition): {judged}.")
+                                    f"thrust over its burn, {motor.average_thrust:.1f} N, over {whose}): {judged}.")
 
 
 def _spent_stages(a, staged) -> list[Check]:
