@@ -27,8 +27,8 @@ def test_an_ork_s_delay_the_digest_s_entry_gave_away_finds_the_entry_that_offers
     ork = EXAMPLES.parent / "tests" / "data" / "ork" / "third-party" / "centuri-arrow-300.ork"
     code, out, _ = run_cli("analyze", ork)
     assert "offers no 0 s delay" not in out
-    assert ("the .ork's 0 s delay of the Estes B6 its digest names (Estes_B6.rse, 18.2 g) is the bundled B6-0's, a "
-            "motor of its own: flown with it (Estes_B6-0.eng, 15.6 g; OpenRocket flies the digest's)") in out
+    assert ("the .ork's 0 s delay of the Estes B6 (Estes_B6.rse, 18.2 g, delays 2, 4, 6 s) is the bundled B6-0's, a "
+            "motor of its own: flown with it (Estes_B6-0.eng, 15.6 g); OpenRocket flies its digest's curve") in out
     row = next(line for line in out.splitlines() if "(18mm MMT, ST-730)" in line and "motor B6" in line)
     assert row.split()[1] == "B6-0" and "15.6 g" in row   # the mass table: the booster's, not the .rse's 18.2 g
 
@@ -98,3 +98,20 @@ def test_a_middle_stage_s_thrust_to_weight_names_the_mass_as_its_and_the_stages_
     mass = together.split()[5]
     assert f"over {mass} g at ignition, the middle with the sustainer on it)" in rows["staging_3"]
     assert "the middle's" not in rows["staging_3"] and "over the sustainer's " in rows["staging_2"]
+
+
+def test_a_designation_and_a_delay_given_apart_find_the_entry_made_with_it(run_cli, write_design):
+    """designation = "B6" with delay = 0 (as --motor B6 --delay 0) flew the B6 .rse's 18.2 g, with "The B6 is made
+    with 2, 4, 6 s delays, not 0 s"; the bundled B6-0 booster (15.6 g) is made with it, and flies now, said. Its
+    advice names the B6's delays still ("fly a B6-…"), not "a motor with a delay"."""
+    text = (EXAMPLES / "alpha.toml").read_text()
+    design = write_design(text.replace('file = "Estes_C6.eng"', 'designation = "B6"\ndelay = 0'))
+    code, out, _ = run_cli("analyze", design)
+    assert "motor Estes B6-0 (" in out and "15.6 g" in out and "made with 2, 4, 6 s delays, not 0 s" not in out
+    assert "The design's 0 s delay of the Estes B6 (Estes_B6.rse, 18.2 g, delays 2, 4, 6 s) is the bundled " \
+        "B6-0's" in out
+    row = next(line for line in out.splitlines() if line.strip().startswith("ejection_delay"))
+    assert "boosters light an upper stage, so fly a B6-" in row
+    code, out, _ = run_cli("fly", EXAMPLES / "alpha.toml", "--motor", "B6", "--delay", "0")
+    assert "motor Estes B6-0 (" in out and "--delay's 0 s delay of the Estes B6" in out
+    assert "made with 2, 4, 6 s delays, not 0 s" not in out

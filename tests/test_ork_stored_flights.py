@@ -41,9 +41,9 @@ def test_the_staged_apogees_openrocket_stored(run_cli, monkeypatch):
     (measured +0.7, +2.2, +2.2 %). Before, the sustainer's motor in its pod was not read (no flight at all:
     "stage 1 has no motor"), and with it read but the pod's front face taken as open, 11 % low. Flown with the
     motors OpenRocket flew, its digests' (the B6 .rse's 18.2 g with its 0 s, where windtunnel flies the 15.6 g B6-0
-    booster made with it: ork.motor._delay_s_own), so that the flights, not the motors, are compared."""
-    from windtunnel.inputs.ork import motor
-    monkeypatch.setattr(motor, "_delay_s_own", lambda m, delay: None)
+    booster made with it: motors.made_with), so that the flights, not the motors, are compared."""
+    from windtunnel.inputs import motors
+    monkeypatch.setattr(motors, "made_with", lambda m, delay: None)
     errors = []
     for number, stored in _stored(CENTURI):
         code, out, err = run_cli("fly", CENTURI, "--config", number, "--json")

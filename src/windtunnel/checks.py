@@ -1876,7 +1876,12 @@ def _booster(rocket, flight) -> Check:
                      f"The {rocket.motor.sold_name}: {fires}; drill it to "
                      f"{f'{best:g} s' if best else 'the delay nearest apogee'} instead (the maker's delay drilling "
                      "tool).")
-    named = f"{base}-{best:g}"
+    if not best:   # a booster entry offers only its 0: the delays of its maker's same motor (the B6's, for B6-0)
+        from .inputs.delays import seconds
+        from .inputs.motors import same_product
+        offered = [d for m in same_product(rocket.motor.motor) for d in seconds(m.delays) if d > 0]
+        best = min(offered, key=lambda d: abs(d - flight.ideal_delay), default=None)
+    named = f"{base}-{best:g}" if best else ""
     instead = f"fly {_article(named)} {named}" if best else \
         "fly a motor with a delay, or a plugged one with electronics deploying at apogee"
     return Check("ejection_delay", "fail", f"{err:+.1f} s", f"±{EJECTION_SLACK:g} s", err, EJECTION_SLACK, "s",

@@ -220,6 +220,9 @@ def _with_motor(rocket, spec: str, delay: float | None):
     from .common import motor_from_spec, with_motor
     motor, spec_delay = motor_from_spec(spec)
     delay, drilled_from = delay_beside_motor(spec, motor, spec_delay, delay)
+    from ..inputs.motors import made_with, made_with_said
+    if (own := made_with(motor, delay)) is not None:   # "--motor B6 --delay 0" is the booster "B6-0"
+        motor = dataclasses.replace(own, chosen=made_with_said(motor, own, delay, "--delay's"))
     rocket = with_motor(rocket, motor, delay)
     return dataclasses.replace(rocket, motor=dataclasses.replace(rocket.motor, drilled_from=drilled_from)) \
         if drilled_from is not None else rocket

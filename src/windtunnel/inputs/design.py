@@ -1259,6 +1259,8 @@ def _read_motor(t: _Table, base: Path | str, rocket_length: float, _file_state=N
         delay, drilled_from = _one_delay(t, designation, delay, t.seconds("delay", limit="delay"), motor,
                                          None if file_name is not None else
                                          lambda name: motors.find(name, t.text("manufacturer")))
+        if (own := motors.made_with(motor, delay)) is not None:   # "B6" with delay = 0 is the booster "B6-0"
+            motor = replace(own, chosen=motors.made_with_said(motor, own, delay, "the design's"))
     x_aft = t.length("position", default=seat or rocket_length, positive=True)   # (seat: a mesh's recessed mount)
     if alone and not t.has("position"):   # a mesh of a part alone (a nose cone) shorter than its motor: not refused,
         x_aft = max(x_aft, motor.length)  # its verdict says what it is (commands.common.with_motor likewise)

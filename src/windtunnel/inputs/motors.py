@@ -535,7 +535,7 @@ def flown_plugged(motor: Motor, name: str) -> Motor:
     takes the case they give where its file gives none: an Estes D12 .eng is single-use, as the catalogue's .rse
     says); ValueError: a single-use motor made only with delays."""
     from .delay_beside import as_plugged
-    if any(PLUGGED in m.delays for m in _same_product(motor)):
+    if any(PLUGGED in m.delays for m in same_product(motor)):
         return replace(motor, delays=(PLUGGED,))
     return as_plugged(motor, name)
 
@@ -546,11 +546,11 @@ def catalogued_case(motor: Motor) -> str:
     (``_with_lettered_case``); "" where none says, or they differ."""
     if motor.case:
         return motor.case
-    cases = {m.case for m in _same_product(motor)} - {""}
+    cases = {m.case for m in same_product(motor)} - {""}
     return cases.pop() if len(cases) == 1 else _with_lettered_case(motor).case
 
 
-def _same_product(motor: Motor) -> list[Motor]:
+def same_product(motor: Motor) -> list[Motor]:
     """The bundled motors of ``motor``'s maker, designation (without its delay) and diameter."""
     return [m for m in of_base(split_designation(motor.designation)[0])
             if m.manufacturer.lower() == motor.manufacturer.lower()
@@ -567,7 +567,7 @@ def with_product_delays(motor: Motor) -> Motor:
     lone = not placeholder(motor.delays, motor.designation) and _lone_delay(motor)
     if not (placeholder(motor.delays, motor.designation) or lone):
         return motor
-    same = _same_product(motor)
+    same = same_product(motor)
     delays = merged([(motor.delays, motor.designation), *((m.delays, m.designation) for m in same)])
     if delays == motor.delays or (lone and not set(motor.delays) < set(delays)):
         return motor
@@ -825,6 +825,24 @@ def _offers_delay(motor: Motor, delay: float) -> bool:
     a motor no file lists delays of (``delays.unlisted``: the flyer's word is all there is)."""
     return any(d.replace(".", "", 1).isdigit() and float(d) == delay for d in motor.delays) or \
         (motor.adjustable is not None and 0 < delay <= motor.adjustable) or unlisted(motor)
+
+
+def made_with(motor: Motor, delay: float | None) -> Motor | None:
+    """The bundled entry of a bundled ``motor``'s maker, designation and diameter made with ``delay`` where ``motor``
+    is not: the one the catalogue keeps apart, named for that delay (motor_catalogue._named_apart: the Estes B6-0
+    booster, whose 0 s the B6 .rse lists too, the B6 entry then 2, 4, 6 s), as "B6-0" finds it; None where
+    ``motor`` is made with it, is a motor file of the user's, or no such entry is."""
+    if delay is None or not motor.source.startswith("bundled:") or _offers_delay(motor, delay):
+        return None
+    return next((m for m in same_product(motor) if _offers_delay(m, delay) and not unlisted(m)), None)
+
+
+def made_with_said(motor: Motor, own: Motor, delay: float, whose: str) -> str:
+    """The sentence of a ``made_with`` motor flown for ``motor``: ``whose`` names what gave the delay."""
+    return (f"{whose} {delay:g} s delay of the {motor.manufacturer} {motor.designation} "
+            f"({file_name(motor)}, {1000 * motor.total_mass:.1f} g, delays {delays_text(motor.delays)}) is the "
+            f"bundled {own.designation}'s, a motor of its own: flown with it ({file_name(own)}, "
+            f"{1000 * own.total_mass:.1f} g)")
 
 
 def search(query: str = "", diameter: float | None = None) -> list[Motor]:

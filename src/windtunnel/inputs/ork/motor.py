@@ -222,26 +222,14 @@ def _by_digest(m, digest: str | None, delay: float | None, mount: str, designati
                           f"{digest[:8]}… names; flown with the digest's {motor.manufacturer} {motor.designation}, "
                           "as OpenRocket flies it (it looks the digest up first)")
     if motor is not None and delay is not None and not _offers(motor, delay):
-        own = _delay_s_own(motor, delay)
+        own = motors.made_with(motor, delay)
         if own is not None:   # the .rse's B6 0 s is the booster B6-0, an entry of its own (motor_catalogue)
-            m.warnings.append(f"{mount}: the .ork's {delay:g} s delay of the {motor.manufacturer} "
-                              f"{motor.designation} its digest names ({motors.file_name(motor)}, "
-                              f"{1000 * motor.total_mass:.1f} g) is the bundled {own.designation}'s, a motor of its "
-                              f"own: flown with it ({motors.file_name(own)}, {1000 * own.total_mass:.1f} g; OpenRocket flies "
-                              "the digest's)")
+            m.warnings.append(motors.made_with_said(motor, own, delay, f"{mount}: the .ork's")
+                              + "; OpenRocket flies its digest's curve")
             return own
         m.warnings.append(f"{mount}: {motor.manufacturer} {motor.designation} offers no {delay:g} s delay; its curve "
                           f"is used with the {delay:g} s delay from the .ork")
     return motor
-
-
-def _delay_s_own(motor: Motor, delay: float) -> Motor | None:
-    """The bundled entry of ``motor``'s maker, designation and diameter that offers ``delay`` where ``motor``
-    does not: the one the catalogue split off the files named for that delay (motor_catalogue._named_apart: the
-    Estes B6-0 booster, whose 0 s the B6 .rse lists too); None where no entry offers it."""
-    base = motors.split_designation(motor.designation)[0]
-    return next((c for c in motors.of_base(base) if c.manufacturer == motor.manufacturer and _offers(c, delay)
-                 and abs(c.diameter - motor.diameter) < 0.0005), None)
 
 
 def _names(written: str, designation: str) -> bool:
