@@ -19,7 +19,7 @@ from ..model import Motor
 from .curve import cut_short, in_time_order, later_of_repeated_times, unclosed
 from .delay_beside import adjustable_seconds, with_named_adjustable
 from .delays import PLUGGED, delays_text, merged, none_listed_why, normalise_delays, placeholder, read_delays, \
-    unlisted
+    seconds, unlisted
 from .files import is_number
 from .stated_burn import drawn_to_certified
 
@@ -535,7 +535,7 @@ def flown_plugged(motor: Motor, name: str) -> Motor:
     takes the case they give where its file gives none: an Estes D12 .eng is single-use, as the catalogue's .rse
     says); ValueError: a single-use motor made only with delays."""
     from .delay_beside import as_plugged
-    if any(PLUGGED in m.delays for m in _same_product(motor)):
+    if any(PLUGGED in m.delays for m in same_product(motor)):
         return replace(motor, delays=(PLUGGED,))
     return as_plugged(motor, name)
 
@@ -546,11 +546,11 @@ def catalogued_case(motor: Motor) -> str:
     (``_with_lettered_case``); "" where none says, or they differ."""
     if motor.case:
         return motor.case
-    cases = {m.case for m in _same_product(motor)} - {""}
+    cases = {m.case for m in same_product(motor)} - {""}
     return cases.pop() if len(cases) == 1 else _with_lettered_case(motor).case
 
 
-def _same_product(motor: Motor) -> list[Motor]:
+def same_product(motor: Motor) -> list[Motor]:
     """The bundled motors of ``motor``'s maker, designation (without its delay) and diameter."""
     return [m for m in of_base(split_designation(motor.designation)[0])
             if m.manufacturer.lower() == motor.manufacturer.lower()
@@ -561,17 +561,32 @@ def with_product_delays(motor: Motor) -> Motor:
     """A motor file's ``motor``, its delays its own, but for RASP's placeholder "0" (``delays.placeholder``): then
     those of the bundled motors of its maker, designation and diameter (``delays.merged``, as the catalogue merges
     its own files), said in ``Motor.delays_from``. Read as the file says, AeroTech_H55.eng's H55W flew its charge
-    at burnout (no-go at 147 m/s) where ``H55W`` flew the 10 s delay it is made with (go)."""
-    if not placeholder(motor.delays, motor.designation):
+    at burnout (no-go at 147 m/s) where ``H55W`` flew the 10 s delay it is made with (go). So too a file listing
+    one delay the bundled motor offers among others (``_lone_delay``: AeroTech_H128.eng's H128W lists only the 14
+    of its .rse's 6, 10, 14 s), read as the catalogue reads that very file, not as the motor's only choice."""
+    lone = not placeholder(motor.delays, motor.designation) and _lone_delay(motor)
+    if not (placeholder(motor.delays, motor.designation) or lone):
         return motor
-    same = _same_product(motor)
+    same = same_product(motor)
     delays = merged([(motor.delays, motor.designation), *((m.delays, m.designation) for m in same)])
-    if delays == motor.delays:
+    if delays == motor.delays or (lone and not set(motor.delays) < set(delays)):
         return motor
     base = split_designation(motor.designation)[0]
+    why = f"lists only {delays_text(motor.delays)}" if lone else none_listed_why(motor)
     said = (f"the bundled {same[0].manufacturer} {base}'s ({motor.diameter * 1000:.0f} mm; windtunnel motors {base} "
-            f"lists them), as {Path(file_name(motor)).name} {none_listed_why(motor)}")
+            f"lists them), as {Path(file_name(motor)).name} {why}")
     return replace(motor, delays=delays, delays_from=said, delays_listed=delays)
+
+
+def _lone_delay(motor: Motor) -> bool:
+    """Whether a motor file lists one delay in seconds, its name naming none (a booster "B6-0", a "C6-5" keep
+    theirs) and no adjustable one: a thrustcurve.org .eng is one test's record, its header that test's delay."""
+    if len(motor.delays) != 1 or not seconds(motor.delays) or motor.adjustable is not None:
+        return False
+    try:
+        return split_designation(motor.designation)[1] is None
+    except KeyError:
+        return False
 
 
 def _with_lettered_case(motor: Motor) -> Motor:
@@ -810,6 +825,24 @@ def _offers_delay(motor: Motor, delay: float) -> bool:
     a motor no file lists delays of (``delays.unlisted``: the flyer's word is all there is)."""
     return any(d.replace(".", "", 1).isdigit() and float(d) == delay for d in motor.delays) or \
         (motor.adjustable is not None and 0 < delay <= motor.adjustable) or unlisted(motor)
+
+
+def made_with(motor: Motor, delay: float | None) -> Motor | None:
+    """The bundled entry of a bundled ``motor``'s maker, designation and diameter made with ``delay`` where ``motor``
+    is not: the one the catalogue keeps apart, named for that delay (motor_catalogue._named_apart: the Estes B6-0
+    booster, whose 0 s the B6 .rse lists too, the B6 entry then 2, 4, 6 s), as "B6-0" finds it; None where
+    ``motor`` is made with it, is a motor file of the user's, or no such entry is."""
+    if delay is None or not motor.source.startswith("bundled:") or _offers_delay(motor, delay):
+        return None
+    return next((m for m in same_product(motor) if _offers_delay(m, delay) and not unlisted(m)), None)
+
+
+def made_with_said(motor: Motor, own: Motor, delay: float, whose: str) -> str:
+    """The sentence of a ``made_with`` motor flown for ``motor``: ``whose`` names what gave the delay."""
+    return (f"{whose} {delay:g} s delay of the {motor.manufacturer} {motor.designation} "
+            f"({file_name(motor)}, {1000 * motor.total_mass:.1f} g, delays {delays_text(motor.delays)}) is the "
+            f"bundled {own.designation}'s, a motor of its own: flown with it ({file_name(own)}, "
+            f"{1000 * own.total_mass:.1f} g)")
 
 
 def search(query: str = "", diameter: float | None = None) -> list[Motor]:

@@ -234,6 +234,11 @@ def _by_digest(m, digest: str | None, delay: float | None, mount: str, designati
                           f"{digest[:8]}… names; flown with the digest's {motor.manufacturer} {motor.designation}, "
                           "as OpenRocket flies it (it looks the digest up first)")
     if motor is not None and delay is not None and not _offers(motor, delay):
+        own = motors.made_with(motor, delay)
+        if own is not None:   # the .rse's B6 0 s is the booster B6-0, an entry of its own (motor_catalogue)
+            m.warnings.append(motors.made_with_said(motor, own, delay, f"{mount}: the .ork's")
+                              + "; OpenRocket flies its digest's curve")
+            return own
         m.warnings.append(f"{mount}: {motor.manufacturer} {motor.designation} offers no {delay:g} s delay; its curve "
                           f"is used with the {delay:g} s delay from the .ork")
     return motor
