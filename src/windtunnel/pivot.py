@@ -488,7 +488,7 @@ class Experiment:
     readings: tuple[Reading, ...]
     ranges: tuple[PivotRange, ...]
     barrowman_cp: float
-    lateral_centroid: float
+    lateral_centroid: float     # the side outline's centroid at the model's roll (lateral_at_roll), m
     lateral_roll: float
     cg: float                   # launch CG, m
     mass: float
@@ -558,9 +558,23 @@ def run(rocket, alpha=None, pivots: int | np.ndarray = 200, displacements=(15.0,
         raise ValueError("at least one displacement angle")
     readings = tuple(emulate(s, math.radians(d)) for d in displacements)
     props = mass_mod.at_time(rocket)
-    outline = lateral.outline if math.isclose(model.roll, lateral.roll_angle) else None
-    return Experiment(rocket, model, s, readings, tuple(ranges(s)), model.cp0, lateral.centroid,
-                      lateral.roll_angle, props.cg, props.mass, props.inertia, outline)
+    centroid, roll, outline = lateral_at_roll(rocket, lateral, model.roll)
+    return Experiment(rocket, model, s, readings, tuple(ranges(s)), model.cp0, centroid, roll, props.cg, props.mass,
+                      props.inertia, outline)
+
+
+def lateral_at_roll(rocket, lateral, roll: float):
+    """(centre of lateral area, its roll, outline) of the side view at the model's roll: the cutout a class matches to the
+    curve and outline drawn (--roll 0 of four fins is not the 45° outline the conservative search picks). The
+    search's own where the roll is its; else the outline at ``roll``, the plates' moments without drawing it."""
+    from .aero.lateral import outline, plate_moments, plates_only
+
+    if math.isclose(roll, lateral.roll_angle):
+        return lateral.centroid, lateral.roll_angle, lateral.outline
+    if plates_only(rocket):
+        return float(plate_moments(rocket, roll)[1]), roll, None       # (drawn when a picture asks: pivot_plots)
+    shape = outline(rocket, roll)
+    return float(shape.centroid.x), roll, shape
 
 
 def demo_pivots(exp: Experiment, displacement: float) -> tuple[float, float, float]:
