@@ -32,3 +32,37 @@ def test_pivot_centre_of_lateral_area_follows_the_roll(run_cli):
     assert f"{at_zero * 1000:.1f} mm" in line and "at roll 0°" in line
     from windtunnel.present.pivot_plots import _marks
     assert _marks(exp)["lateral"] == pytest.approx(at_zero, abs=1e-6)
+
+
+@pytest.fixture(scope="module")
+def o70(tmp_path_factory) -> Path:
+    """The tester's o70.toml: the Alpha with 70 mm fins and a 15 g mass at 40 mm, 3.36 cal at launch, 4.16 at
+    burnout: an overstable verdict with the overstable check as its one warning."""
+    text = (EXAMPLES / "alpha.toml").read_text().replace("span = 50", "span = 70")
+    assert "span = 70" in text
+    path = tmp_path_factory.mktemp("o70") / "o70.toml"
+    path.write_text(text + '\n[[mass]]\nname = "weight"\nmass = 15\nposition = 40\n', encoding="utf-8")
+    return path
+
+
+@pytest.fixture(scope="module")
+def o70_assessed(o70):
+    return windtunnel.assess(o70)
+
+
+def test_the_overstable_banner_says_why_once(o70_assessed):
+    """The banner (report page 1, the forum picture) and analyze's ready line said "more than it needs, and it swings
+    into each gust at once" in the verdict's reason and again in the overstable warning after it. The warning the
+    verdict explains is now named by its head alone; its full message stays in the checks table."""
+    from windtunnel.present.report_summary import banner_words
+    from windtunnel.present.summary import render
+
+    a = o70_assessed
+    assert a.verdict == "overstable" and a.ready == "go"
+    word, reason = banner_words(a)
+    assert reason.count("swings into each gust") == 1, reason
+    assert reason.endswith("1 warning, the first: Overstable at burnout (4.16 cal)."), reason
+    ready = next(x for x in render(a).splitlines() if x.strip().startswith("ready:"))
+    assert "swings" not in ready and "Overstable at burnout (4.16 cal)." in ready
+    check = next(c for c in a.checks if c.name == "overstable")
+    assert "swings into each gust" in check.message          # the table's row keeps it

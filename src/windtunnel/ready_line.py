@@ -5,9 +5,16 @@ from __future__ import annotations
 WIND_LIMITS = ("envelope", "margin_in_wind")   # warnings that say in what wind it may fly
 
 
-def headline(analysis) -> str:
+# The warning a verdict's own reason already gives: an overstable verdict says "more than it needs, and it swings into
+# each gust at once", and so does the overstable check's message after its head "Overstable at burnout (4.16 cal)".
+SAID_BY_VERDICT = {"overstable": "overstable"}
+
+
+def headline(analysis, beside_verdict: bool = False) -> str:
     """The one sentence beside go / no-go: the first failure, else how many warnings and the first (the wind it
-    may fly in first), else all clear. A warning one of whose readings is NO-GO leads an incomplete one."""
+    may fly in first), else all clear. A warning one of whose readings is NO-GO leads an incomplete one.
+    ``beside_verdict``: the sentence follows the verdict's reason (the banner, analyze's ready line), so a warning
+    that reason already explains is named by its head alone (up to its first colon), not said twice."""
     # A failure that makes it no-go before the model's coverage (which only makes it incomplete)
     fails = sorted((c for c in analysis.checks if c.status == "fail"), key=lambda c: c.name == "coverage")
     if fails:
@@ -23,5 +30,8 @@ def headline(analysis) -> str:
     # The wind it may fly in first: the condition an RSO signs for (a stable sort keeps the others' order)
     warns = sorted((c for c in analysis.checks if c.status == "warn"), key=lambda c: c.name not in WIND_LIMITS)
     if warns:
-        return f"{len(warns)} warning{'s' if len(warns) > 1 else ''}, the first: {warns[0].message}"
+        first = warns[0].message
+        if beside_verdict and SAID_BY_VERDICT.get(analysis.verdict) == warns[0].name:
+            first = first.split(": ", 1)[0] + "."
+        return f"{len(warns)} warning{'s' if len(warns) > 1 else ''}, the first: {first}"
     return "Every check passes."

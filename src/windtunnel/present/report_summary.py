@@ -283,7 +283,7 @@ def banner_words(a: Analysis) -> tuple[str, str]:
         # (analyze gives them on two lines, its verdict's and its ready's; the banner is one)
         reason += " " + a.reason
     if a.ready == "go" and any(c.status == "warn" for c in a.checks):
-        reason += " " + headline(a)
+        reason += " " + headline(a, beside_verdict=True)
     return word, reason
 
 

@@ -109,7 +109,7 @@ def render(a: Analysis) -> str:
     lines += ["", f"  verdict: {a.verdict.upper()} — {a.reason}"]
     if a.ready:
         from ..ready_line import headline
-        said = headline(a)
+        said = headline(a, beside_verdict=True)
         lines.append(f"  ready: {a.ready.upper()} — " + ("for the reason above" if said == a.reason else said))
     if r.unrecognised:
         lines += _mesh_only(a)
