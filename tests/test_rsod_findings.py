@@ -66,3 +66,16 @@ def test_the_overstable_banner_says_why_once(o70_assessed):
     assert "swings" not in ready and "Overstable at burnout (4.16 cal)." in ready
     check = next(c for c in a.checks if c.name == "overstable")
     assert "swings into each gust" in check.message          # the table's row keeps it
+
+
+def test_the_memo_rule_met_leaves_nothing_for_the_crosswind_check_to_decide(o70_assessed):
+    """Met, the memo-rule row said "…(memo fig. 9-17); the crosswind check decides.", as though it had not been; that
+    clause is now only where the rule is not met (there the envelope decides)."""
+    from windtunnel.checks import _memo_rule
+
+    row = next(c for c in o70_assessed.checks if c.name == "memo_rule")
+    assert row.value == "1.62 cal"
+    assert row.message == ("Conservative design rule met: CG ≥ 1 cal ahead of the lateral area's centre at all α "
+                           "(memo fig. 9-17).")
+    assert _memo_rule(0.4).message.endswith("not met: CG ≥ 1 cal ahead of the lateral area's centre at all α (memo "
+                                            "fig. 9-17); the crosswind check decides.")

@@ -591,9 +591,10 @@ def _overstable(m: float, where: str, t) -> Check:
 def _memo_rule(memo: float) -> Check:
     """The memo's conservative design rule (information): the smallest CG ahead of the centre of lateral area."""
     def texts() -> tuple[str, str, str]:
+        # Not met, it only informs: the envelope (the crosswind check) decides; met, nothing is left to decide.
         return (f"{sided(memo, 1.0, 2, 'at_least')} cal", "≥ 1 cal",
                 f"Conservative design rule {'met' if memo >= 1.0 else 'not met'}: CG ≥ 1 cal ahead of the lateral "
-                "area's centre at all α (memo fig. 9-17); the crosswind check decides.")
+                "area's centre at all α (memo fig. 9-17)" + ("." if memo >= 1.0 else "; the crosswind check decides."))
     return Check.said("memo_rule", "info", memo, 1.0, "cal", texts)
 
 
