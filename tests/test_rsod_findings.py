@@ -79,3 +79,46 @@ def test_the_memo_rule_met_leaves_nothing_for_the_crosswind_check_to_decide(o70_
                            "(memo fig. 9-17).")
     assert _memo_rule(0.4).message.endswith("not met: CG ≥ 1 cal ahead of the lateral area's centre at all α (memo "
                                             "fig. 9-17); the crosswind check decides.")
+
+
+@pytest.mark.parametrize("legend_below", [True, False])
+def test_the_cp_against_alpha_legend_covers_none_of_its_lines(o70, legend_below):
+    """On the report's angle-of-attack page the CP(α) legend stood inside the plot, over the CG (launch) line at
+    148.7 mm (o70) or the Barrowman CP line (unstable.toml): no place inside is sure to be clear. It now stands below
+    the plot, in the map legend's band or, where the page keeps none (a tall outline), in room the plot gives up,
+    above the tables."""
+    import matplotlib as mpl
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    from windtunnel.present import report
+    from windtunnel.present.report_alpha import _alpha_page
+    from windtunnel.present.report_layout import Pages
+
+    a = windtunnel.analyze(windtunnel.load(o70))
+    with mpl.rc_context(report.STYLE):
+        pages = Pages("a4", "t")
+        _alpha_page(pages, a, legend_below=legend_below)
+        [fig] = pages.figures
+        FigureCanvasAgg(fig).draw()
+        renderer = fig.canvas.get_renderer()
+        ax = next(ax for ax in fig.axes if ax.get_title() == "centre of pressure against angle of attack")
+        box = ax.get_legend().get_window_extent(renderer)
+        assert not box.overlaps(ax.bbox) and box.y1 < ax.bbox.y0
+        assert box.y1 < ax.xaxis.label.get_window_extent(renderer).y0      # below the axis label too
+        heading = next(t for t in fig.texts if t.get_text() == "The memo's pivot readings, emulated")
+        assert box.y0 > heading.get_window_extent(renderer).y1             # and above the tables
+
+
+def test_the_pivot_plot_legend_stands_below_its_cp_curve(o70):
+    """`pivot --plot` drew the CP(α) legend at matplotlib's best place inside, which can still cover a mark."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    from windtunnel.present.pivot_plots import pivot_figure
+
+    fig = pivot_figure(pv.run(windtunnel.load(o70), pivots=40))
+    FigureCanvasAgg(fig).draw()
+    ax = next(ax for ax in fig.axes if ax.get_title() == "centre of pressure against angle of attack")
+    assert ax.get_legend() is None
+    [legend] = [lg for sub in fig.subfigs for lg in sub.legends]
+    box = legend.get_window_extent(fig.canvas.get_renderer())
+    assert box.y1 < ax.bbox.y0 and box.y0 >= 0

@@ -43,11 +43,14 @@ def _marks(exp) -> dict:
     return {**cg, "barrowman": exp.barrowman_cp, "lateral": exp.lateral_centroid}
 
 
-def draw_cp_vs_alpha(ax, exp) -> None:
+def draw_cp_vs_alpha(ax, exp, legend_at=None) -> None:
     """CP(α) of the model with CG, Barrowman CP and centre of lateral area marked, and the memo's readings.
 
     Everything is named in the legend (no annotations to collide with the curve); the readings' markers
-    are drawn unclipped so one at the end of the α range is whole."""
+    are drawn unclipped so one at the end of the α range is whole. The legend stands outside the axes, as no
+    place inside is sure to be clear (the marks span the plot's width, one at its top or foot, the curve between:
+    inside it hid the CG or the Barrowman CP line): ``legend_at`` its top centre (figure fractions), else below the
+    plot in the axes' own (sub)figure, which a constrained layout makes room for."""
     k, unit = _scale(exp)
     s = exp.sweep
     deg = np.degrees(s.alpha)
@@ -66,7 +69,13 @@ def draw_cp_vs_alpha(ax, exp) -> None:
     ax.invert_yaxis()    # the nose at the top, as the rocket stands on the pad
     ax.set_title("centre of pressure against angle of attack")
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=7, loc="best", framealpha=0.9)
+    if legend_at is None:
+        ax.get_figure(root=False).legend(*ax.get_legend_handles_labels(), loc="outside lower center", ncol=2,
+                                         fontsize=7, frameon=False)
+    else:
+        ax.legend(loc="upper center", bbox_to_anchor=legend_at, bbox_transform=ax.get_figure(root=True).transFigure,
+                  ncol=2,
+                  fontsize=6, frameon=False, borderaxespad=0.0)
 
 
 def _outline(exp):

@@ -17,6 +17,8 @@ EXTRA_READING = 5.0                   # deg: one more reading for the table, clo
 MAP_MIN = 45.0                        # mm: the pivot map's least height, so a wide rocket's tall outline and the
                                       # tables below still fit on the page
 MAP_LEGEND = 13.0                     # mm below the map's outline for its legend (inside, it hid the CG and CLA lines)
+CP_LEGEND = 12.0                      # mm the CP(α) plot gives up for its legend when no band is kept below the map
+AXIS_LABEL = 11.0                     # mm below a plot for its tick labels and axis label
 
 
 def experiment(a: Analysis):
@@ -76,12 +78,16 @@ def _alpha_page(pages: Pages, a: Analysis, legend_below: bool, exp=None):
     below = MAP_LEGEND if legend_below else 0.0
     map_height = float(np.clip(pages.bottom - pages.y - tables - outline - 24.0 - below, MAP_MIN, 95.0))
     top = pages.y
-    pivot_plots.draw_cp_vs_alpha(pages.axes(map_height + 1.0 + outline, left=left, width=half), exp)
+    # The CP(α) legend below its plot (inside, no place is sure to miss a line): in the map legend's band, or
+    # where there is none, in room the plot gives up.
+    ax_cp = pages.axes(map_height + 1.0 + outline - (0.0 if legend_below else CP_LEGEND), left=left, width=half)
+    pages.y += AXIS_LABEL
+    pivot_plots.draw_cp_vs_alpha(ax_cp, exp, legend_at=(pages.fx(left + half / 2), pages.fy(pages.y)))
     pages.y = top
     ax_map = pages.axes(map_height, left=left + half + gap, width=half)
     pages.y += 1.0
     ax_outline = pages.axes(outline, left=left + half + gap, width=half, sharex=ax_map)
-    pages.y += 11.0                                      # the outline's axis label
+    pages.y += AXIS_LABEL                                # the outline's axis label
     at = (pages.fx(left + half + gap + half / 2), pages.fy(pages.y)) if legend_below else None
     pivot_plots.draw_pivot_map(ax_map, ax_outline, exp, legend_at=at)
     pages.y += below + 1.0
