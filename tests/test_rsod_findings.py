@@ -122,3 +122,16 @@ def test_the_pivot_plot_legend_stands_below_its_cp_curve(o70):
     [legend] = [lg for sub in fig.subfigs for lg in sub.legends]
     box = legend.get_window_extent(fig.canvas.get_renderer())
     assert box.y1 < ax.bbox.y0 and box.y0 >= 0
+
+
+def test_the_readme_gives_the_demo_s_size_with_three_and_four_tunnels():
+    """The README said the demo is "1280 px wide at the default --dpi 100 … 2.3 MB with four tunnels"; with four
+    (`--free-flight`) it is 1706 × 580 px (measured: demo examples/unstable.toml --free-flight). The sizes it gives
+    are the ones animate's panels make at 100 dpi."""
+    from windtunnel.present.animate import PANEL_WIDTH
+
+    readme = " ".join((EXAMPLES.parent / "README.md").read_text(encoding="utf-8").split())
+    height = round(PANEL_WIDTH * 1.36 * 100)
+    for tunnels in (3, 4):
+        assert f"{int(PANEL_WIDTH * tunnels * 100)} × {height} px" in readme     # (the canvas truncates)
+    assert "1280 px wide at the default" not in readme
