@@ -135,3 +135,22 @@ def test_the_readme_gives_the_demo_s_size_with_three_and_four_tunnels():
     for tunnels in (3, 4):
         assert f"{int(PANEL_WIDTH * tunnels * 100)} × {height} px" in readme     # (the canvas truncates)
     assert "1280 px wide at the default" not in readme
+
+
+SIGN_OFF = "Range safety check (fill in by hand)"
+
+
+@pytest.mark.parametrize("design", ["four_fin_cone.toml", "freeform.toml"])
+def test_a_page_one_nearly_full_keeps_its_sign_off(tmp_path, design):
+    """The sign-off went to page 2 of four_fin_cone (13.1 mm short) and freeform (5.4 mm), page 2 then the banner
+    and the block alone: the checks table, 16 rows whose findings wrap, took page 1's room. At 6.5 pt, its rows
+    0.8 mm apart and its finding column 3 mm wider, the sign-off stays on page 1."""
+    import pypdf
+
+    from windtunnel.cli import main
+
+    out = tmp_path / "r.pdf"
+    main(["report", str(EXAMPLES / design), "-o", str(out)])
+    first = " ".join(pypdf.PdfReader(out).pages[0].extract_text().split())
+    assert SIGN_OFF in first and "Range safety check (sign-off) on page" not in first
+    assert "Ejection delay" in first                          # the whole checks table with it

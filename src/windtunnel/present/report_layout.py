@@ -167,17 +167,18 @@ class Pages:
         self.text(text, size=size, weight="bold", after=1.0)
 
     def table(self, columns: list[Column], rows: list[list[str]], size: float = 8.0,
-              bold_rows: set[int] = frozenset(), x0: float | None = None, colors: dict | None = None) -> None:
+              bold_rows: set[int] = frozenset(), x0: float | None = None, colors: dict | None = None,
+              pad: float = 1.2) -> None:
         """A ruled table; long cells wrap inside their column; the header repeats on a new page.
 
-        ``x0``: its left edge (default the margin); ``colors``: (row, column) → ink of that cell (bold).
+        ``x0``: its left edge (default the margin); ``colors``: (row, column) → ink of that cell (bold); ``pad``: mm
+        below each row's last line.
         """
         x0 = self.left if x0 is None else x0
         colors = colors or {}
         width = sum(c.width for c in columns)
         x1 = x0 + width
         step = self.line_height(size)
-        pad = 1.2
 
         def header():
             self.ensure(step * 2 + pad * 2)

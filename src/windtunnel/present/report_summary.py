@@ -434,10 +434,12 @@ def _checks_height(pages: Pages, a: Analysis) -> float:
         return 0.0
     w = _check_columns(pages)[-1].width - 1.5
     lines = sum(max(1, len(Pages.wrap(c.message, w, CHECK_SIZE))) for c in a.checks)
-    return Pages.line_height(CHECK_SIZE) * (lines + 2) + 1.2 * (len(a.checks) + 1) + 8.0
+    return Pages.line_height(CHECK_SIZE) * (lines + 2) + CHECK_PAD * (len(a.checks) + 1) + 8.0
 
 
-CHECK_SIZE = 7.0
+# The checks table's points and mm below each row: at 7 pt and 1.2 mm, 16 checks whose findings wrap left the
+# sign-off 5–13 mm short of page 1 (freeform, four_fin_cone), page 2 then the banner and the block alone
+CHECK_SIZE, CHECK_PAD = 6.5, 0.8
 CHECK_LABELS = {"margin_launch": "Margin at launch", "margin_rail_exit": "Margin at rail exit",
                 "margin_burnout": "Margin at burnout", "margin_max_mach": "Margin at max Mach",
                 "margin_max_q": "Margin at max q", "margin_in_wind": "Margin in wind",
@@ -474,8 +476,8 @@ def _label(name: str, rocket) -> str:
 
 def _check_columns(pages: Pages) -> list[Column]:
     w = pages.text_width
-    return [Column("check", 29.0), Column("status", 11.0), Column("value", 19.0, "right"),
-            Column("limit", 22.0), Column("finding", w - 81.0)]
+    return [Column("check", 26.0), Column("status", 11.0), Column("value", 19.0, "right"),
+            Column("limit", 22.0), Column("finding", w - 78.0)]
 
 
 def _checks(pages: Pages, a: Analysis) -> None:
@@ -485,7 +487,7 @@ def _checks(pages: Pages, a: Analysis) -> None:
         rows.append([_label(c.name, a.rocket), c.status.upper() if c.status == "fail" else c.status,
                      c.value, c.limit, c.message])
         colors[(i, 1)] = STATUS_COLORS.get(c.status, INK)
-    pages.table(_check_columns(pages), rows, size=CHECK_SIZE, colors=colors)
+    pages.table(_check_columns(pages), rows, size=CHECK_SIZE, colors=colors, pad=CHECK_PAD)
 
 
 def sign_off(pages: Pages, a: Analysis, which: str, first: int | None = None) -> None:
