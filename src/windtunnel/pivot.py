@@ -564,9 +564,10 @@ def run(rocket, alpha=None, pivots: int | np.ndarray = 200, displacements=(15.0,
 
 
 def lateral_at_roll(rocket, lateral, roll: float):
-    """(centre of lateral area, its roll, outline) of the side view at the model's roll: the cutout a class matches to the
-    curve and outline drawn (--roll 0 of four fins is not the 45° outline the conservative search picks). The
-    search's own where the roll is its; else the outline at ``roll``, the plates' moments without drawing it."""
+    """(centre of lateral area, its roll, outline) of the side view at the model's roll: the cutout a class
+    matches to the curve and outline drawn (--roll 0 of four fins is not the 45° outline the conservative search
+    picks). The search's own where the roll is its; else the outline at ``roll``, the plates' moments without
+    drawing it."""
     from .aero.lateral import outline, plate_moments, plates_only
 
     if math.isclose(roll, lateral.roll_angle):
