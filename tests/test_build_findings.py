@@ -210,12 +210,16 @@ THICK_NOSE = nose('thickness = 1.0\nmaterial = "polystyrene"')
 
 def test_a_mass_table_given_twice_warns_naming_the_double_count(run_cli, write_design):
     """Two identical 'clay, 3 g at 20 mm' read 2.71 cal, the one 2.41, in silence. Two equal weights at one place
-    can be real, so both are counted and it warns."""
+    can be real, so both are counted and it warns; here the one given once takes the margin below 1 cal, so one
+    reading is GO and the other NO-GO (ready incomplete)."""
     twice = analysed(run_cli, write_design(THICK_NOSE + CLAY + CLAY))
     size, = checks(twice, "size")
     assert size["status"] == "warn" and size["message"] == (
+        "One reading of the design is GO, the other NO-GO: "
         "'clay' (3 g at 20 mm) is given 2 times, 6 g in all: a [[mass]] table pasted twice? Each is counted; give it "
-        "once, or as one item of its total mass.")
+        "once, or as one item of its total mass (each given once, the launch margin is 0.66 cal, not 1.14); that is "
+        "below the 1 cal required.")
+    assert size["undecided"] and twice["ready"] == "incomplete"
     once = analysed(run_cli, write_design(THICK_NOSE + CLAY))
     assert not checks(once, "size") and once["launch"]["mass"] < twice["launch"]["mass"]
     moved = analysed(run_cli, write_design(THICK_NOSE + CLAY + CLAY.replace("20", "25")))

@@ -466,9 +466,27 @@ def _twin_masses(rocket: Rocket) -> list[Finding]:
     said = "; ".join(f"'{m.name}' ({weight(m.mass)} at {_text_in(unit, m.x)}) is given {n} times, "
                      f"{weight(n * m.mass)} in all" for m, n in twins)
     m, n = twins[0]
+    # the other reading, each given once: where it takes the launch margin below the one required and the margin
+    # shown passes, one reading is GO and the other NO-GO (the Alpha's 6 g parachute twice: 1.38 cal, once 0.87)
+    once = [] if rocket.cg_measured else [_launch_margin(r) for r in (rocket, replace(rocket, masses=tuple(
+        x for k, x in enumerate(rocket.masses) if not (x in counted and x in rocket.masses[:k]))))]
+    read, lowers = "", None
+    if len(once) == 2 and None not in once and abs(once[0] - once[1]) >= 0.005:
+        read, lowers = f" (each given once, the launch margin is {once[1]:.2f} cal, not {once[0]:.2f})", \
+            once[0] - once[1]
     return [Finding("size", "warn", f"{n} × {weight(m.mass)}", "each mass once",
                     f"{said}: a [[mass]] table pasted twice? Each is counted; give it once, or as one item of its "
-                    "total mass")]
+                    f"total mass{read}", lowers=lowers, undecided=True)]
+
+
+def _launch_margin(rocket: Rocket) -> float | None:
+    """``rocket``'s launch margin in calibers (Barrowman's CP, its parts' CG); None where none is judged."""
+    from . import mass as mass_mod
+    from .aero.barrowman import barrowman
+    aero, launch = barrowman(rocket), mass_mod.launch_and_burnout(rocket)[0]
+    if math.isfinite(aero.cp) and aero.cn_alpha > 0 and launch.mass > 0:
+        return (aero.cp - launch.cg) / rocket.reference_diameter
+    return None
 
 
 @kept.by_value(64)   # a sweep of the fins has the same body and items in every variant
@@ -1426,16 +1444,10 @@ def _wide_fins(rocket: Rocket, f, label: str, reach: float) -> Finding:
     meant = (f.span - d) / 2.0
     said, lowers = "", None
     if f in rocket.fins and meant > 0:
-        from . import mass as mass_mod
-        from .aero.barrowman import barrowman
         k = meant / f.span
         narrow = replace(f, planform=tuple((x, y * k) for x, y in f.planform))
         other = replace(rocket, fins=tuple(narrow if g is f else g for g in rocket.fins))
-        margins = []
-        for r in (rocket, other):
-            aero, launch = barrowman(r), mass_mod.launch_and_burnout(r)[0]
-            if math.isfinite(aero.cp) and aero.cn_alpha > 0 and launch.mass > 0:
-                margins.append((aero.cp - launch.cg) / rocket.reference_diameter)
+        margins = [m for m in map(_launch_margin, (rocket, other)) if m is not None]
         if len(margins) == 2:
             said = f" (read so, the launch margin is {margins[1]:.2f} cal, not {margins[0]:.2f})"
             lowers = margins[0] - margins[1]
