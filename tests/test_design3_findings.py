@@ -83,3 +83,85 @@ def test_a_mass_twice_that_decides_nothing_stays_a_warning(run_cli, tmp_path):
     size = next(line for line in out.splitlines() if line.strip().startswith("size "))
     assert " warn " in size and "'tag' (1 g at 150 mm) is given 2 times" in size, size
     assert "One reading" not in out and "INCOMPLETE" not in ready_line(out), out
+
+
+# LOC-IV-like: a 4 in tube, 43 in long, three 3.5 in plywood fins, a G64: 0.47 cal, NO-GO, as built.
+LOC = """name = "LOC-IV"
+units = {{ length = "in", mass = "oz" }}
+motor = {{ designation = "G64-8", mount_diameter = "29 mm", mount_length = {mount} }}
+recovery = {{ kind = "parachute", diameter = 36 }}
+
+[[component]]
+kind = "nose"
+shape = "ogive"
+length = 13
+diameter = 4.0
+thickness = "2 mm"
+material = "polystyrene"
+
+[[component]]
+kind = "body"
+length = 30
+diameter = 4.0
+thickness = 0.05
+material = "kraft phenolic"
+
+[[fins]]
+kind = "trapezoidal"
+count = 3
+root_chord = 8
+tip_chord = 3.5
+span = {span}
+sweep = 3.5
+thickness = "1/8 in"
+material = "birch plywood"
+
+[[mass]]
+name = "chute"
+mass = 4
+position = 18
+
+[[mass]]
+name = "mount, rings"
+mass = 5
+position = 36
+"""
+
+
+def loc(tmp_path, span=3.5, mount=7.5, name="loc.toml"):
+    path = tmp_path / name
+    path.write_text(LOC.format(span=span, mount=mount))
+    return path
+
+
+def test_a_span_typed_tip_to_tip_under_3_diameters_is_incomplete(run_cli, tmp_path):
+    """span = 11 (2 × 3.5 + 4.0 in, the width tip to tip: 2.75 diameters) read GO at 1.64 cal with no word of the
+    span, from 3 diameters up alone warned of; read as built (3.5 in) it is 0.47 cal, NO-GO."""
+    code, out, err = run_cli("analyze", loc(tmp_path, span=11))
+    assert code == 0, err
+    line = ready_line(out)
+    assert "INCOMPLETE — One reading of the design is GO, the other NO-GO: '3 trapezoidal fins' span 11 in, 2.8 " \
+           "diameters of the 4 in body they stand on, where most built fins span under 2.5" in line, line
+    assert "span = 3.5 (read so, the launch margin is 0.47 cal, not 1.64); that is below the 1 cal required" in line
+    fins = next(x for x in out.splitlines() if x.strip().startswith("fins "))
+    assert " warn " in fins, fins
+    # what span was read is said under the components
+    assert "  3 trapezoidal fins: span 11.00 in, the body's surface to the tip (2.75 body diameters; the tips " \
+           "26.00 in across)" in out, out
+
+
+def test_a_wide_span_that_decides_nothing_is_said_not_warned(run_cli, tmp_path):
+    """2.5–3 diameters, built by a few (a Centuri Arrow 300's 2.8): where the tip-to-tip reading passes too (the Alpha
+    with 65 mm fins and 20 g of clay in the nose: 3.34 cal, read so 1.84), an info row, not a warning, and GO: no
+    crying wolf on a real rocket with wide fins. Under 2.5 diameters nothing is said of the span."""
+    clay = '\n[[mass]]\nname = "clay"\nmass = 20\nposition = 30\n'
+    code, out, err = run_cli("analyze", alpha(tmp_path, span=65, extra=clay), "--json")
+    assert code == 0, err
+    data = json.loads(out)
+    fins = [c for c in data["checks"] if c["name"] == "fins" and "tip to tip" in c["message"]]
+    assert [c["status"] for c in fins] == ["info"] and not fins[0].get("undecided"), fins
+    assert "span = 20.1 (read so, the launch margin is 1.84 cal, not 3.34)" in fins[0]["message"]
+    assert data["ready"] == "go"
+    code, out, err = run_cli("analyze", alpha(tmp_path, span=60, extra=clay), "--json")
+    assert not [c for c in json.loads(out)["checks"] if c["name"] == "fins" and "tip to tip" in c["message"]]
+

@@ -234,7 +234,9 @@ def test_loose_motor_and_long_motor_warn(run_cli, write_design):
 
 def test_fins_on_the_nose_cone_warn(run_cli, write_design):
     checks = checks_of(run_cli, write_design(variant("sweep = 20\n", "sweep = 20\nposition = 10\n")))
-    assert checks["fins"]["status"] == "warn" and "nose cone" in checks["fins"]["message"]
+    # (on the nose's narrow part they span 2.5–3 of its diameters too: that row, an info, is beside this one)
+    fins = [c for c in checks["_data"]["checks"] if c["name"] == "fins" and "nose cone" in c["message"]]
+    assert [c["status"] for c in fins] == ["warn"], fins
 
 
 @pytest.mark.parametrize("thickness, status", [("2", None), ("12", None), ("20", "warn")])
@@ -249,12 +251,13 @@ def test_a_fin_as_thick_as_a_block_warns(run_cli, write_design, thickness, statu
 
 
 @pytest.mark.parametrize("old, slip, fine, name, words", [
-    ("span = 50\n", "span = 500\n", "span = 70\n", "fins", "span 500 mm, 21 diameters of the body they stand on"),
+    ("span = 50\n", "span = 500\n", "span = 58\n", "fins", "span 500 mm, 21 diameters of the body they stand on"),
     ("length = 70\n", "length = 700\n", "length = 280\n", "body", "'nose' is 700 mm long, 29.2 times its 24 mm base")])
 def test_a_length_ten_times_too_long_is_no_go(run_cli, write_design, old, slip, fine, name, words):
     """500 for 50 mm: the base design was GO with no word, fins 21 body diameters out, or a nose 29 long; then GO
-    beside a warning that no rocket is built so (a verdict on a rocket that does not exist). Fins out 2.9
-    diameters, a nose 11.7 long: odd, and built so (from 3 diameters fins warn: a width tip to tip as the span?)."""
+    beside a warning that no rocket is built so (a verdict on a rocket that does not exist). Fins out 2.4
+    diameters, a nose 11.7 long: odd, and built so (from 2.5 diameters a span is said, from 3 it warns: a width tip
+    to tip as the span?)."""
     checks = checks_of(run_cli, write_design(variant(old, slip)))
     assert checks[name]["status"] == "fail" and words in checks[name]["message"]
     assert checks["_data"]["ready"] == "no-go"

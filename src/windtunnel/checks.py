@@ -444,7 +444,9 @@ def _reading_flips(f, shown: float | None, required: float) -> Check:
         f"{f.message}: read so, the launch margin is {shown - f.lowers:.2f} cal, {below}")
     if not f.undecided:
         return _of_finding(replace(f, status="fail"), said)
-    check = _of_finding(f, f"One reading of the design is GO, the other NO-GO: {said}")
+    # (a finding only said, an info, warns where its other reading flips the verdict: a span of 2.5–3 diameters)
+    check = _of_finding(replace(f, status="warn") if f.status == "info" else f,
+                        f"One reading of the design is GO, the other NO-GO: {said}")
     check.__dict__["undecided"] = True
     return check
 

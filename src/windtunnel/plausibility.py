@@ -28,6 +28,10 @@ DIAMETER_STEP = 0.01   # relative step between neighbouring body parts that coun
 TAPER_SHARE, TAPER_STEP = 0.05, 0.02   # fins on a taper: over 5 % of the root chord, 2 % of the body radius
 FIN_SPAN = 6.0    # body diameters: no model rocket's fins reach further (built: under 3; an Estes Big Bertha's 1.2)
 FIN_WIDE = 3.0    # ... and from this many a design's span is warned of: the fins' width tip to tip, 2s + d, typed?
+# ... and from this many it is said (info; a warning where the tip-to-tip reading flips the verdict): the bundled
+# examples and OpenRocket's reference files span 0.2–2.4 diameters (a three-stage booster's 2.42), a Centuri Arrow
+# 300's 2.8; LOC-IV-like 3.5 in fins on a 4 in tube typed as their 11 in width read 2.75 and GO for NO-GO
+FIN_TIPWIDE = 2.5
 SLENDEREST = 40.0   # length over diameter: built rockets 8–30 (a long skinny one's 35)
 # Fins' tips trailing the aft end by more than this many root chords, and as many body diameters: a slip of the sweep
 # or the tip chord (sweep 200 for 20). Built swept fins trail it by half a root chord at most (OpenRocket's
@@ -1389,7 +1393,7 @@ def _fin_set(rocket: Rocket, f, body: tuple[BodySegment, ...], aft: float, label
                            f"{label} span {_text(rocket, f.span)}, {reach:.0f} diameters of the body they stand "
                            f"on: no model rocket's fins reach so far; check the span", reach, FIN_SPAN, "",
                            "at_most"))
-    elif reach >= FIN_WIDE and written_unit(rocket) is not None and rocket.mesh is None:
+    elif reach >= FIN_TIPWIDE and written_unit(rocket) is not None and rocket.mesh is None:
         out.append(_wide_fins(rocket, f, label, reach))
     tip_chord = _tip_chord(f.points, f.span)
     if f.root_chord > 0 and tip_chord > FIN_TIP * f.root_chord:   # a slip of its digits or its unit
@@ -1436,10 +1440,12 @@ def _wedge_mass(rocket: Rocket, f, label: str) -> list[Finding]:
 
 
 def _wide_fins(rocket: Rocket, f, label: str, reach: float) -> Finding:
-    """A design's fins spanning ``reach`` (FIN_WIDE–FIN_SPAN) body diameters, where built ones span under 3: their
-    width tip to tip (W = 2s + d) typed as the span, which is measured from the body surface, reads each fin
-    (W − d)/2 too long and the CP far aft (the Alpha's 3.98 in read 1.56 cal, GO, for 0.85). The margin with the
-    span read so, for the rocket's own fins (the outline's spanwise coordinates scaled: a trapezoid's exactly)."""
+    """A design's fins spanning ``reach`` (FIN_TIPWIDE–FIN_SPAN) body diameters, where built ones span under 3 (from
+    FIN_WIDE a warning, below it said, as a few built fins do: ``checks._reading_flips`` warns where the other
+    reading flips the verdict): their width tip to tip (W = 2s + d) typed as the span, which is measured from the
+    body surface, reads each fin (W − d)/2 too long and the CP far aft (the Alpha's 3.98 in read 1.56 cal, GO, for
+    0.85). The margin with the span read so, for the rocket's own fins (the outline's spanwise coordinates scaled: a
+    trapezoid's exactly)."""
     d = 2.0 * f.body_radius
     meant = (f.span - d) / 2.0
     said, lowers = "", None
@@ -1452,11 +1458,15 @@ def _wide_fins(rocket: Rocket, f, label: str, reach: float) -> Finding:
             said = f" (read so, the launch margin is {margins[1]:.2f} cal, not {margins[0]:.2f})"
             lowers = margins[0] - margins[1]
     u = rocket.length_unit
-    return Finding("fins", "warn", _text(rocket, f.span), f"< {FIN_WIDE:g} body diameters",
+    wide = reach >= FIN_WIDE
+    return Finding("fins", "warn" if wide else "info", _text(rocket, f.span),
+                   f"< {FIN_WIDE if wide else FIN_TIPWIDE:g} body diameters",
                    f"{label} span {_text(rocket, f.span)}, {reach:.1f} diameters of the {_text(rocket, d)} body they "
-                   f"stand on, where built fins span under {FIN_WIDE:g}: the span is one fin's, measured from the "
+                   f"stand on, where {'' if wide else 'most '}built fins span under "
+                   f"{FIN_WIDE if wide else FIN_TIPWIDE:g}: the span is one fin's, measured from the "
                    "body surface to its tip; if it is the fins' width tip to tip, W, each spans (W − d)/2"
-                   + (f": span = {units.to(meant, u):.4g}{said}" if meant > 0 else ""), reach, FIN_WIDE, "",
+                   + (f": span = {units.to(meant, u):.4g}{said}" if meant > 0 else ""), reach,
+                   FIN_WIDE if wide else FIN_TIPWIDE, "",
                    "at_most", lowers=lowers, undecided=True)   # (which span is meant only its builder knows)
 
 

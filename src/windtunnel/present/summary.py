@@ -152,6 +152,7 @@ def _tables(a: Analysis) -> list[str]:
     if movers:   # an .ork's override moved these parts' CGs alike: one may read past its own part's ends
         by_mass = {moved_by(p.source) for p, _ in pairs if moved_by_mass(p.source)}
         lines.append(f"  * {printable(moved_note(movers, by_mass), 600)}")
+    lines += _spans(r, ld)
     lines.append("")
     if r.cp_assessed:   # the aerodynamics is whole (complete, or incomplete in its mass alone)
         lines += [f"  CP (Barrowman)          {_fmt(a.aero.cp, lu, digits=ld):>12}   CNα {a.aero.cn_alpha:.2f} /rad",
@@ -199,6 +200,19 @@ def _tables(a: Analysis) -> list[str]:
         for c in a.checks:
             lines.append(f"  {c.name:<18}{c.status.upper() if c.status == 'fail' else c.status:<8}{c.value:>11}  "
                          f"{c.limit:<{width}}{c.message}")
+    return lines
+
+
+def _spans(r, digits: int) -> list[str]:
+    """Each fin set's span as read, "from the body's surface to the tip", with its body diameters and the tips'
+    circle: a span typed as the fins' width tip to tip, or from the axis, shows here (11 in on a 4 in tube)."""
+    lines = []
+    for f in [*r.fins, *(g for pod in r.pods for g in pod.fins)]:
+        d = 2.0 * f.body_radius
+        across = _fmt(d + 2.0 * f.span, r.length_unit, digits=digits)
+        tips = f" ({f.span / d:.2f} body diameters; the tips {across} across)" if d > 0 else ""
+        lines.append(f"  {printable(f.name, 60)}: span {_fmt(f.span, r.length_unit, digits=digits)}, the body's "
+                     f"surface to the tip{tips}")
     return lines
 
 
