@@ -165,3 +165,22 @@ def test_a_wide_span_that_decides_nothing_is_said_not_warned(run_cli, tmp_path):
     code, out, err = run_cli("analyze", alpha(tmp_path, span=60, extra=clay), "--json")
     assert not [c for c in json.loads(out)["checks"] if c["name"] == "fins" and "tip to tip" in c["message"]]
 
+
+def streamer(tmp_path, length, width, name="s.toml"):
+    path = alpha(tmp_path, name=name)
+    path.write_text(path.read_text().replace('recovery = { kind = "parachute", diameter = 305 }',
+                                             f'recovery = {{ kind = "streamer", length = {length}, width = {width} }}'))
+    return path
+
+
+def test_a_streamer_unit_hint_names_no_streamer_longer_than_five_rocket_lengths(run_cli, tmp_path):
+    """A 600 × 50 mm streamer on a 525 mm rocket was asked "600 cm?", a 6 m strip no one flies; on the 312 mm Alpha a
+    200 mm one was offered as 200 cm (6.4 lengths). A 100 mm one read as 100 cm (1 m, 3.2 lengths) still is."""
+    code, out, err = run_cli("analyze", streamer(tmp_path, 200, 20))
+    descent = next(line for line in out.splitlines() if line.strip().startswith("descent_rate"))
+    assert "It lands at 29.2 m/s, more than twice the 6 m/s that damages a model: its streamer hardly slows it" \
+           in descent and "not the file's mm" not in descent, descent
+    code, out, err = run_cli("analyze", streamer(tmp_path, 100, 10))
+    descent = next(line for line in out.splitlines() if line.strip().startswith("descent_rate"))
+    assert "is its length and width in cm, not the file's mm? As \"100 cm\" it would land at 4.3 m/s" in descent
+

@@ -2050,6 +2050,10 @@ SLIP_UNITS = {u: ("mm", "cm", "in", "m") + (("ft",) if u in ("in", "ft") else ()
 # other reading. A main is about a rocket's length across or less (a 1 m rocket on a 0.9–1.2 m main; a heavy 3 m one
 # on 3.6 m); 2.5 leaves room for a short heavy one (a judgment, no published bound)
 SWAP_PLAUSIBLE = 2.5
+# Rocket lengths: the longest streamer a unit reading may give. Long streamers are the duration fliers' (NAR streamer
+# duration, S6A: 10:1 strips of 1–1.5 m on 0.3–0.5 m models, 3–5 rocket lengths); 5 takes them, where 600 mm read
+# as 600 cm (a 6 m strip on a 525 mm rocket, 11 lengths) is no one's (a judgment, no published bound)
+STREAMER_PLAUSIBLE = 5.0
 
 
 def _size_slip(rocket, rate: float, thin: float = 1.0, sinking: float | None = None,
@@ -2089,6 +2093,8 @@ def _size_slip(rocket, rate: float, thin: float = 1.0, sinking: float | None = N
             read = {**areas, role: areas[role] * k * k}   # (a streamer's length and width alike)
             device = drogue if role == "drogue" else main
             if swapped and device.kind == "parachute" and device.diameter * k > SWAP_PLAUSIBLE * rocket.length:
+                continue
+            if device.kind == "streamer" and device.length * k > STREAMER_PLAUSIBLE * rocket.length:
                 continue
             if drogue is not None and read["main"] <= read["drogue"]:   # a drogue as large as its main is none
                 continue
