@@ -184,3 +184,16 @@ def test_a_streamer_unit_hint_names_no_streamer_longer_than_five_rocket_lengths(
     descent = next(line for line in out.splitlines() if line.strip().startswith("descent_rate"))
     assert "is its length and width in cm, not the file's mm? As \"100 cm\" it would land at 4.3 m/s" in descent
 
+
+def test_a_mount_longer_than_the_rocket_is_refused_with_its_reading(run_cli, tmp_path):
+    """`mount_length = 190` (meant mm) in an inch file: a 4.83 m mount in a 1.09 m rocket read `motor_fit pass`, the
+    motor's reach past it checked against nothing. Refused, naming the unit it fits in; 7.5 in is flown."""
+    path = loc(tmp_path, mount=190)
+    code, out, err = run_cli("analyze", path)
+    assert code == 2 and "Traceback" not in err
+    assert err.strip() == (f"windtunnel: error: {path}: motor.mount_length: 190 in is longer than the rocket ahead "
+                           "of the mount's aft end (43 in from the nose tip); did you mean 190 mm?"), err
+    written = loc(tmp_path, mount='"190 in"', name="written.toml")
+    code, out, err = run_cli("analyze", written)
+    assert code == 2 and err.strip().endswith("(43 in from the nose tip)"), err
+    assert run_cli("analyze", loc(tmp_path, mount=7.5, name="ok.toml"))[0] == 0

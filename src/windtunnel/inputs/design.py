@@ -1274,7 +1274,16 @@ def _read_motor(t: _Table, base: Path | str, rocket_length: float, _file_state=N
     # The inner diameter of a motor mount tube, when the motor does not sit in the body tube itself; its length,
     # its aft end at the motor's aft end (the thrust ring's seat), or at the tail where the motor stands out of it
     mount_length = t.length("mount_length", positive=True)
-    fore = None if mount_length is None else min(x_aft, rocket_length) - mount_length
+    room = min(x_aft, rocket_length)
+    if mount_length is not None and mount_length > room + 1e-9:   # ahead of the nose tip: "190" meant mm, in inches
+        u = t.length_unit   # (its fore end past the nose, the motor's reach past it was checked against nothing)
+        fits = limits.fitting_unit(units.to(mount_length, u), 0.0, room, exclude=u, readings=("mm", "cm", "in"),
+                                   prefer=motor.length)
+        hint = f"; did you mean {units.to(mount_length, u):.4g} {fits}?" if fits and not t.written("mount_length") \
+            else ""
+        raise t.error("mount_length", f"{units.to(mount_length, u):.4g} {u} is longer than the rocket ahead of the "
+                                      f"mount's aft end ({units.to(room, u):.4g} {u} from the nose tip){hint}")
+    fore = None if mount_length is None else room - mount_length
     return MotorMount(motor=motor, x_aft=x_aft, delay=delay, bore=t.length("mount_diameter", positive=True),
                       drilled_from=drilled_from, mount_fore=fore)
 
