@@ -197,3 +197,27 @@ def test_a_mount_longer_than_the_rocket_is_refused_with_its_reading(run_cli, tmp
     code, out, err = run_cli("analyze", written)
     assert code == 2 and err.strip().endswith("(43 in from the nose tip)"), err
     assert run_cli("analyze", loc(tmp_path, mount=7.5, name="ok.toml"))[0] == 0
+
+
+def test_a_whole_mm_file_labelled_in_or_cm_is_named_by_its_motor(run_cli, tmp_path):
+    """The Alpha's mm numbers under units "in" read STABLE 1.38 cal, a 7.9 m, 322.8 kg rocket, NO-GO only as the C6
+    cannot lift it, its motor "loose" in an 18 in bore (an adapter?). The motor is a real length: it says the file is
+    in mm, naming the units line; so for "cm" (10 times)."""
+    for unit, times in (("in", "25.4"), ("cm", "10")):
+        code, out, err = run_cli("analyze", alpha(tmp_path, name=f"{unit}.toml", unit=unit))
+        assert code == 0, err
+        fit = next(line for line in out.splitlines() if line.strip().startswith("motor_fit"))
+        assert " FAIL " in fit and f"{times} times its width, where none is built over 3: are the file's lengths " \
+            f"in mm, not {unit}? Read so the rocket is 312 mm long, the motor mount's bore 18 mm: change the units " \
+            'line to length = "mm".' in fit, fit
+        assert "NO-GO" in ready_line(out)
+
+
+def test_a_wide_tube_round_its_motor_with_no_mount_is_no_unit_slip(run_cli, tmp_path):
+    """A 4 in tube round a 29 mm motor with no mount_diameter (3.5 times; in cm a 40 mm bore, and 43 cm a rocket too)
+    keeps its own warning: 43 in is a usual length, so the inches are not called into question."""
+    path = loc(tmp_path)
+    path.write_text(path.read_text().replace('mount_diameter = "29 mm", ', ""))
+    code, out, err = run_cli("analyze", path)
+    fit = next(line for line in out.splitlines() if line.strip().startswith("motor_fit"))
+    assert " warn " in fit and "with no motor mount" in fit and "units line" not in fit, fit

@@ -890,7 +890,11 @@ def _fit(rocket: Rocket, mount, carried: bool = False) -> list[Finding]:
                            f"the {motor.designation} ({_text(rocket, motor.length)} long) reaches "
                            f"{_text(rocket, tube.x0 - (mount.x_aft - motor.length))} forward of '{tube.name}', the "
                            f"{_text(rocket, tube.length)} tube it sits in", motor.length, tube.length, "m", "at_most"))
-    if mount.bore is None and bore > WIDE_BORE * motor.diameter and not (seen and seen.mount):
+    if (whole := _file_unit_slip(rocket, motor, bore, where)) is not None:
+        out.append(Finding("motor_fit", "fail", value, limit, f"the {d} {name} sits in {where} ({_text(rocket, bore)}"
+                           f"), {bore / motor.diameter:.3g} times its width, where none is built over "
+                           f"{LOOSEST_BORE:g}: {whole}", **numbers))
+    elif mount.bore is None and bore > WIDE_BORE * motor.diameter and not (seen and seen.mount):
         out.append(Finding("motor_fit", "warn", value, limit,
                            f"the {d} {name} sits loose in {where} ({_text(rocket, bore)}) with no "
                            f"motor mount: {_mount_hint(rocket)}", **numbers))
@@ -905,6 +909,35 @@ def _fit(rocket: Rocket, mount, carried: bool = False) -> list[Finding]:
         else "; its length is not checked"   # ([motor] mount_length gives it: README; one line in the report's table)
     return out or [Finding("motor_fit", "pass", value, limit, f"the {motor.designation} fits {where}{unchecked}",
                            **numbers)]
+
+
+def _file_unit_slip(rocket: Rocket, motor, bore: float, where: str) -> str | None:
+    """The words naming a design's units line where its motor says the whole file is in another unit: a bore over
+    LOOSEST_BORE motor diameters in the file's unit, that takes the motor read in another unit in which the rocket
+    is a model rocket's length too: snugly (within WIDE_BORE: a mount's bore), or within LOOSEST_BORE where the
+    file's length is past any usual rocket's and that reading's is not (the Alpha III's mm numbers under units "in":
+    a 7.9 m, 323 kg rocket round an 18 mm C6 in an 18 in bore; in mm 312 mm long, an 18 mm bore). A 4 in tube round
+    a 29 mm motor with no mount (3.5 times) is no slip: in cm it is 40 mm, and 43 in is a usual length. None: no
+    such reading."""
+    u = written_unit(rocket)
+    if rocket.mesh is not None or u not in units.LENGTH or not bore > LOOSEST_BORE * motor.diameter:
+        return None
+    r, usual = RANGES["rocket_length"], RANGES["usual_rocket_length"].high
+    k = units.LENGTH[u]
+    odd = rocket.length > usual
+
+    def takes(v: str) -> bool:
+        read, long = bore / k * units.LENGTH[v], rocket.length / k * units.LENGTH[v]
+        loosest = LOOSEST_BORE if odd and long <= usual else WIDE_BORE
+        return motor.diameter - MOTOR_FIT <= read <= loosest * motor.diameter and r.low <= long <= r.high
+    fits = [v for v in RULER_READINGS if v != u and takes(v)]
+    if not fits:
+        return None
+    v = min(fits, key=lambda x: abs(math.log(bore / k * units.LENGTH[x] / motor.diameter)))   # the snuggest
+    as_v = units.LENGTH[v] / k
+    return (f"are the file's lengths in {v}, not {u}? Read so the rocket is {_text_in(v, rocket.length * as_v)} "
+            f"long, {where} {_text_in(v, bore * as_v)}: change the units line{units_table_of(rocket)} to "
+            f"length = \"{v}\"")
 
 
 def _past_mount(rocket: Rocket, mount, name: str) -> Finding | None:
