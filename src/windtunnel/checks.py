@@ -445,7 +445,9 @@ def _reading_flips(f, shown: float | None, required: float) -> Check:
         f"{f.message}: read so, the launch margin is {shown - f.lowers:.2f} cal, {below}")
     if not f.undecided:
         return _of_finding(replace(f, status="fail"), said)
-    check = _of_finding(f, f"One reading of the design is GO, the other NO-GO: {said}")
+    # (a finding only said, an info, warns where its other reading flips the verdict: a span of 2.5–3 diameters)
+    check = _of_finding(replace(f, status="warn") if f.status == "info" else f,
+                        f"One reading of the design is GO, the other NO-GO: {said}")
     check.__dict__["undecided"] = True
     return check
 
@@ -2061,6 +2063,10 @@ SLIP_UNITS = {u: ("mm", "cm", "in", "m") + (("ft",) if u in ("in", "ft") else ()
 # other reading. A main is about a rocket's length across or less (a 1 m rocket on a 0.9–1.2 m main; a heavy 3 m one
 # on 3.6 m); 2.5 leaves room for a short heavy one (a judgment, no published bound)
 SWAP_PLAUSIBLE = 2.5
+# Rocket lengths: the longest streamer a unit reading may give. Long streamers are the duration fliers' (NAR streamer
+# duration, S6A: 10:1 strips of 1–1.5 m on 0.3–0.5 m models, 3–5 rocket lengths); 5 takes them, where 600 mm read
+# as 600 cm (a 6 m strip on a 525 mm rocket, 11 lengths) is no one's (a judgment, no published bound)
+STREAMER_PLAUSIBLE = 5.0
 
 
 def _size_slip(rocket, rate: float, thin: float = 1.0, sinking: float | None = None,
@@ -2100,6 +2106,8 @@ def _size_slip(rocket, rate: float, thin: float = 1.0, sinking: float | None = N
             read = {**areas, role: areas[role] * k * k}   # (a streamer's length and width alike)
             device = drogue if role == "drogue" else main
             if swapped and device.kind == "parachute" and device.diameter * k > SWAP_PLAUSIBLE * rocket.length:
+                continue
+            if device.kind == "streamer" and device.length * k > STREAMER_PLAUSIBLE * rocket.length:
                 continue
             if drogue is not None and read["main"] <= read["drogue"]:   # a drogue as large as its main is none
                 continue

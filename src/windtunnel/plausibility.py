@@ -28,6 +28,10 @@ DIAMETER_STEP = 0.01   # relative step between neighbouring body parts that coun
 TAPER_SHARE, TAPER_STEP = 0.05, 0.02   # fins on a taper: over 5 % of the root chord, 2 % of the body radius
 FIN_SPAN = 6.0    # body diameters: no model rocket's fins reach further (built: under 3; an Estes Big Bertha's 1.2)
 FIN_WIDE = 3.0    # ... and from this many a design's span is warned of: the fins' width tip to tip, 2s + d, typed?
+# ... and from this many it is said (info; a warning where the tip-to-tip reading flips the verdict): the bundled
+# examples and OpenRocket's reference files span 0.2–2.4 diameters (a three-stage booster's 2.42), a Centuri Arrow
+# 300's 2.8; LOC-IV-like 3.5 in fins on a 4 in tube typed as their 11 in width read 2.75 and GO for NO-GO
+FIN_TIPWIDE = 2.5
 SLENDEREST = 40.0   # length over diameter: built rockets 8–30 (a long skinny one's 35)
 # Fins' tips trailing the aft end by more than this many root chords, and as many body diameters: a slip of the sweep
 # or the tip chord (sweep 200 for 20). Built swept fins trail it by half a root chord at most (OpenRocket's
@@ -466,9 +470,27 @@ def _twin_masses(rocket: Rocket) -> list[Finding]:
     said = "; ".join(f"'{m.name}' ({weight(m.mass)} at {_text_in(unit, m.x)}) is given {n} times, "
                      f"{weight(n * m.mass)} in all" for m, n in twins)
     m, n = twins[0]
+    # the other reading, each given once: where it takes the launch margin below the one required and the margin
+    # shown passes, one reading is GO and the other NO-GO (the Alpha's 6 g parachute twice: 1.38 cal, once 0.87)
+    once = [] if rocket.cg_measured else [_launch_margin(r) for r in (rocket, replace(rocket, masses=tuple(
+        x for k, x in enumerate(rocket.masses) if not (x in counted and x in rocket.masses[:k]))))]
+    read, lowers = "", None
+    if len(once) == 2 and None not in once and abs(once[0] - once[1]) >= 0.005:
+        read, lowers = f" (each given once, the launch margin is {once[1]:.2f} cal, not {once[0]:.2f})", \
+            once[0] - once[1]
     return [Finding("size", "warn", f"{n} × {weight(m.mass)}", "each mass once",
                     f"{said}: a [[mass]] table pasted twice? Each is counted; give it once, or as one item of its "
-                    "total mass")]
+                    f"total mass{read}", lowers=lowers, undecided=True)]
+
+
+def _launch_margin(rocket: Rocket) -> float | None:
+    """``rocket``'s launch margin in calibers (Barrowman's CP, its parts' CG); None where none is judged."""
+    from . import mass as mass_mod
+    from .aero.barrowman import barrowman
+    aero, launch = barrowman(rocket), mass_mod.launch_and_burnout(rocket)[0]
+    if math.isfinite(aero.cp) and aero.cn_alpha > 0 and launch.mass > 0:
+        return (aero.cp - launch.cg) / rocket.reference_diameter
+    return None
 
 
 @kept.by_value(64)   # a sweep of the fins has the same body and items in every variant
@@ -870,7 +892,11 @@ def _fit(rocket: Rocket, mount, carried: bool = False) -> list[Finding]:
                            f"the {motor.designation} ({_text(rocket, motor.length)} long) reaches "
                            f"{_text(rocket, tube.x0 - (mount.x_aft - motor.length))} forward of '{tube.name}', the "
                            f"{_text(rocket, tube.length)} tube it sits in", motor.length, tube.length, "m", "at_most"))
-    if mount.bore is None and bore > WIDE_BORE * motor.diameter and not (seen and seen.mount):
+    if (whole := _file_unit_slip(rocket, motor, bore, where)) is not None:
+        out.append(Finding("motor_fit", "fail", value, limit, f"the {d} {name} sits in {where} ({_text(rocket, bore)}"
+                           f"), {bore / motor.diameter:.3g} times its width, where none is built over "
+                           f"{LOOSEST_BORE:g}: {whole}", **numbers))
+    elif mount.bore is None and bore > WIDE_BORE * motor.diameter and not (seen and seen.mount):
         out.append(Finding("motor_fit", "warn", value, limit,
                            f"the {d} {name} sits loose in {where} ({_text(rocket, bore)}) with no "
                            f"motor mount: {_mount_hint(rocket)}", **numbers))
@@ -909,6 +935,35 @@ def _hanging_out(rocket: Rocket, mount, name: str) -> Finding | None:
                    f"{_text(rocket, held)} of its {_text(rocket, motor.length)} held, its aft end "
                    f"{_text(rocket, mount.x_aft - tail)} behind the airframe's aft end; is the mount's overhang off?",
                    held, HELD_SHARE * motor.length, "m", "at_least")
+
+
+def _file_unit_slip(rocket: Rocket, motor, bore: float, where: str) -> str | None:
+    """The words naming a design's units line where its motor says the whole file is in another unit: a bore over
+    LOOSEST_BORE motor diameters in the file's unit, that takes the motor read in another unit in which the rocket
+    is a model rocket's length too: snugly (within WIDE_BORE: a mount's bore), or within LOOSEST_BORE where the
+    file's length is past any usual rocket's and that reading's is not (the Alpha III's mm numbers under units "in":
+    a 7.9 m, 323 kg rocket round an 18 mm C6 in an 18 in bore; in mm 312 mm long, an 18 mm bore). A 4 in tube round
+    a 29 mm motor with no mount (3.5 times) is no slip: in cm it is 40 mm, and 43 in is a usual length. None: no
+    such reading."""
+    u = written_unit(rocket)
+    if rocket.mesh is not None or u not in units.LENGTH or not bore > LOOSEST_BORE * motor.diameter:
+        return None
+    r, usual = RANGES["rocket_length"], RANGES["usual_rocket_length"].high
+    k = units.LENGTH[u]
+    odd = rocket.length > usual
+
+    def takes(v: str) -> bool:
+        read, long = bore / k * units.LENGTH[v], rocket.length / k * units.LENGTH[v]
+        loosest = LOOSEST_BORE if odd and long <= usual else WIDE_BORE
+        return motor.diameter - MOTOR_FIT <= read <= loosest * motor.diameter and r.low <= long <= r.high
+    fits = [v for v in RULER_READINGS if v != u and takes(v)]
+    if not fits:
+        return None
+    v = min(fits, key=lambda x: abs(math.log(bore / k * units.LENGTH[x] / motor.diameter)))   # the snuggest
+    as_v = units.LENGTH[v] / k
+    return (f"are the file's lengths in {v}, not {u}? Read so the rocket is {_text_in(v, rocket.length * as_v)} "
+            f"long, {where} {_text_in(v, bore * as_v)}: change the units line{units_table_of(rocket)} to "
+            f"length = \"{v}\"")
 
 
 def _past_mount(rocket: Rocket, mount, name: str) -> Finding | None:
@@ -1397,7 +1452,7 @@ def _fin_set(rocket: Rocket, f, body: tuple[BodySegment, ...], aft: float, label
                            f"{label} span {_text(rocket, f.span)}, {reach:.0f} diameters of the body they stand "
                            f"on: no model rocket's fins reach so far; check the span", reach, FIN_SPAN, "",
                            "at_most"))
-    elif reach >= FIN_WIDE and written_unit(rocket) is not None and rocket.mesh is None:
+    elif reach >= FIN_TIPWIDE and written_unit(rocket) is not None and rocket.mesh is None:
         out.append(_wide_fins(rocket, f, label, reach))
     tip_chord = _tip_chord(f.points, f.span)
     if f.root_chord > 0 and tip_chord > FIN_TIP * f.root_chord:   # a slip of its digits or its unit
@@ -1444,33 +1499,33 @@ def _wedge_mass(rocket: Rocket, f, label: str) -> list[Finding]:
 
 
 def _wide_fins(rocket: Rocket, f, label: str, reach: float) -> Finding:
-    """A design's fins spanning ``reach`` (FIN_WIDE–FIN_SPAN) body diameters, where built ones span under 3: their
-    width tip to tip (W = 2s + d) typed as the span, which is measured from the body surface, reads each fin
-    (W − d)/2 too long and the CP far aft (the Alpha's 3.98 in read 1.56 cal, GO, for 0.85). The margin with the
-    span read so, for the rocket's own fins (the outline's spanwise coordinates scaled: a trapezoid's exactly)."""
+    """A design's fins spanning ``reach`` (FIN_TIPWIDE–FIN_SPAN) body diameters, where built ones span under 3 (from
+    FIN_WIDE a warning, below it said, as a few built fins do: ``checks._reading_flips`` warns where the other
+    reading flips the verdict): their width tip to tip (W = 2s + d) typed as the span, which is measured from the
+    body surface, reads each fin (W − d)/2 too long and the CP far aft (the Alpha's 3.98 in read 1.56 cal, GO, for
+    0.85). The margin with the span read so, for the rocket's own fins (the outline's spanwise coordinates scaled: a
+    trapezoid's exactly)."""
     d = 2.0 * f.body_radius
     meant = (f.span - d) / 2.0
     said, lowers = "", None
     if f in rocket.fins and meant > 0:
-        from . import mass as mass_mod
-        from .aero.barrowman import barrowman
         k = meant / f.span
         narrow = replace(f, planform=tuple((x, y * k) for x, y in f.planform))
         other = replace(rocket, fins=tuple(narrow if g is f else g for g in rocket.fins))
-        margins = []
-        for r in (rocket, other):
-            aero, launch = barrowman(r), mass_mod.launch_and_burnout(r)[0]
-            if math.isfinite(aero.cp) and aero.cn_alpha > 0 and launch.mass > 0:
-                margins.append((aero.cp - launch.cg) / rocket.reference_diameter)
+        margins = [m for m in map(_launch_margin, (rocket, other)) if m is not None]
         if len(margins) == 2:
             said = f" (read so, the launch margin is {margins[1]:.2f} cal, not {margins[0]:.2f})"
             lowers = margins[0] - margins[1]
     u = rocket.length_unit
-    return Finding("fins", "warn", _text(rocket, f.span), f"< {FIN_WIDE:g} body diameters",
+    wide = reach >= FIN_WIDE
+    return Finding("fins", "warn" if wide else "info", _text(rocket, f.span),
+                   f"< {FIN_WIDE if wide else FIN_TIPWIDE:g} body diameters",
                    f"{label} span {_text(rocket, f.span)}, {reach:.1f} diameters of the {_text(rocket, d)} body they "
-                   f"stand on, where built fins span under {FIN_WIDE:g}: the span is one fin's, measured from the "
+                   f"stand on, where {'' if wide else 'most '}built fins span under "
+                   f"{FIN_WIDE if wide else FIN_TIPWIDE:g}: the span is one fin's, measured from the "
                    "body surface to its tip; if it is the fins' width tip to tip, W, each spans (W − d)/2"
-                   + (f": span = {units.to(meant, u):.4g}{said}" if meant > 0 else ""), reach, FIN_WIDE, "",
+                   + (f": span = {units.to(meant, u):.4g}{said}" if meant > 0 else ""), reach,
+                   FIN_WIDE if wide else FIN_TIPWIDE, "",
                    "at_most", lowers=lowers, undecided=True)   # (which span is meant only its builder knows)
 
 
