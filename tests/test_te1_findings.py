@@ -40,7 +40,7 @@ def test_a_mesh_motor_is_fitted_to_its_motor_module_not_the_hull_outside(run_cli
     is 20.5 mm inside. Unscaled, its C6 "sits loose in the bore of 'body 2' (22.59 mm)"; it fits its 18.6 mm module."""
     big = _fit(run_cli, _scaled_epr1(tmp_path, 1.1), "D12-3", "--units", "mm", "--cg", "290 mm", "--mass", "60 g")
     assert big["status"] == "fail" and big["limit"] == pytest.approx(1.1 * 0.01859, abs=1e-4)
-    assert big["message"] == "The D12 is 24 mm wide, the mesh's motor mount only 20.45 mm: it does not fit."
+    assert big["message"] == "The D12 is 24 mm wide, the mesh's motor mount only 20.46 mm: it does not fit."
     real = _fit(run_cli, REAL / "epr1_sestava.stl", "C6-3", "--cg", "255.7 mm", "--mass", "51.6 g")
     assert real["status"] == "pass" and real["message"] == "The C6 fits the mesh's motor mount."
     assert real["limit"] == pytest.approx(0.01859, abs=1e-4)

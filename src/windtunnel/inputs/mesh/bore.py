@@ -21,6 +21,9 @@ END = 0.05       # of the span, left out at each end: an engine block or a retai
 OPEN = 0.9       # of a station's rays meeting an inner wall: the axis there is in air (a fin or a lug is fewer)
 AHEAD = 3.0      # motor lengths ahead of it: where the tube's own inside is read (past a mount tube longer than it)
 NARROWER = 0.03  # a bore this much (of itself) narrower than the tube's inside ahead of the motor: its own tube
+FACET = np.pi / 6   # widest angle round the axis of a facet read as a piece of a drawn circle (a 12-gon and finer;
+                    # OpenSCAD draws an 18 mm bore with 28, at its defaults $fa 12°, $fs 2 mm, and no circle with < 5)
+ON_CIRCLE = 1e-3    # of the radius: a facet's corners this close to one radius lie on the circle the CAD drew
 
 
 @dataclass(frozen=True)
@@ -89,6 +92,7 @@ def _open_radius(tris: np.ndarray, x0: float, x1: float, widest: bool = False) -
         return None, None
     phi = ((cell % RAYS) + 0.5) * (2 * np.pi / RAYS)
     facing = _facing(near[st.triangle[segment]], np.cos(phi), np.sin(phi))
+    rho = np.maximum(rho, _drawn(near[st.triangle[segment], :, 1:]))
     met = np.bincount(np.unique(cell) // RAYS, minlength=STATIONS)
     walled = np.bincount(np.unique(cell[facing]) // RAYS, minlength=STATIONS)
     air = np.flatnonzero((met > 0) & (walled >= OPEN * met))
@@ -103,14 +107,26 @@ def _open_radius(tris: np.ndarray, x0: float, x1: float, widest: bool = False) -
     between = near[np.isin(np.arange(len(near)), st.triangle, invert=True)
                    & (near[:, :, 0].min(axis=1) >= x0) & (near[:, :, 0].max(axis=1) <= x1)]
     c = between[:, :, 1:].mean(axis=1)
-    inward = between[_facing(between, c[:, 0], c[:, 1])]
-    return float(min([rho[facing].min(), *_nearest(inward[:, :, 1:])])), None
+    inward = between[_facing(between, c[:, 0], c[:, 1])][:, :, 1:]
+    return float(min([rho[facing].min(), *np.maximum(_nearest(inward), _drawn(inward))])), None
 
 
 def _facing(tri: np.ndarray, uy: np.ndarray, uz: np.ndarray) -> np.ndarray:
     """Whether each triangle faces the axis along the direction (uy, uz): its outward normal against it."""
     normal = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
     return normal[:, 1] * uy + normal[:, 2] * uz < 0
+
+
+def _drawn(yz: np.ndarray) -> np.ndarray:
+    """The radius of the circle each triangle (corners ``yz``, (n, 3, 2)) is a facet of, 0 where it is none: a
+    polygon's flats lie inside the circle through its corners (the bore the designer drew: 18·cos(π/28) = 17.89 mm
+    across the flats of an 18 mm bore in 28 facets). Its corners on one radius (ON_CIRCLE), within FACET round the
+    axis: a square or hexagonal hole's flats are its bore, not the circle through its corners."""
+    r = np.hypot(yz[:, :, 0], yz[:, :, 1])
+    turn = np.angle((yz[:, :, 0] + 1j * yz[:, :, 1]) * (yz[:, :1, 0] - 1j * yz[:, :1, 1]))   # from the first corner
+    span = turn.max(axis=1) - turn.min(axis=1)
+    one = (r.max(axis=1) - r.min(axis=1) <= ON_CIRCLE * r.max(axis=1)) & (span <= FACET) & (r.min(axis=1) > 0)
+    return np.where(one, r.mean(axis=1), 0.0)
 
 
 def _nearest(yz: np.ndarray) -> np.ndarray:
