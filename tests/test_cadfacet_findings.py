@@ -61,3 +61,44 @@ def test_a_mount_too_small_still_fails(tmp_path, run_cli, bore, facets, said):
     row = _fit(run_cli, _rocket(tmp_path / "m.stl", bore, facets))
     assert "FAIL" in row.split() and said in row, row
 
+
+def _hollow(path: Path, inner_outward: bool, copy: bool = False) -> Path:
+    """A 400 mm rocket (mm): a solid of revolution 40 mm wide (a 100 mm cone on a 300 mm tube) and three fins; its
+    tube's inner wall (r 19 mm, 110–390 mm from the nose tip) a shell of its own, wound outward (wrong) or inward; or,
+    ``copy``, the whole rocket twice."""
+    import trimesh
+
+    outer = trimesh.creation.revolve(np.array([[0, 0], [20, 0], [20, 300], [0, 400], [0, 0]], float), sections=96)
+    wall = trimesh.creation.cylinder(19.0, 280.0, sections=96)
+    wall.apply_translation([0, 0, 150.0])
+    if not inner_outward:
+        wall.invert()
+    parts = [outer] if copy else [outer, wall]
+    parts += _fins()
+    twice = outer.copy()
+    twice.apply_translation([0, 0, 0.01])   # (not the very same triangles: a reader may drop exact repeats)
+    trimesh.util.concatenate(parts + ([twice] if copy else [])).export(path)
+    return path
+
+
+def _verdict(run_cli, path: Path) -> str:
+    code, out, err = run_cli("analyze", path, "--material", "PLA")
+    return next(line for line in out.splitlines() if line.strip().startswith("verdict:"))
+
+
+def test_an_inner_wall_written_outward_is_named_not_only_a_copy(tmp_path, run_cli):
+    """The inner wall wound outward is a solid inside the body's: "a copy … delete the copy" alone sent the user
+    hunting a copy that is not there; it names the shell inside the other and the normals to flip."""
+    line = _verdict(run_cli, _hollow(tmp_path / "flip.stl", inner_outward=True))
+    assert "INCOMPLETE" in line and "the shell at 110–390 mm lies wholly inside the one at 0–400 mm" in line, line
+    assert "flip that wall's normals or export the part as one solid" in line, line
+
+
+def test_a_copy_and_a_right_hollow_are_read_as_before(tmp_path, run_cli):
+    """A copy of the rocket is still a copy (the same size: neither inside the other); the wall wound inward is a
+    cavity (no doubled shells)."""
+    line = _verdict(run_cli, _hollow(tmp_path / "copy.stl", inner_outward=True, copy=True))
+    assert "a copy of the rocket" in line and "wholly inside" not in line, line
+    line = _verdict(run_cli, _hollow(tmp_path / "right.stl", inner_outward=False))
+    assert "INCOMPLETE" not in line, line
+

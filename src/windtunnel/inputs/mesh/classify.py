@@ -211,9 +211,39 @@ def doubled_shells(label: np.ndarray, t: np.ndarray, rays, scale: float, unit: s
                     f"{overlapped[s] / volume[s]:.0%} of it enclosed twice")
     more = f", and {len(copies) - 3} more" if len(copies) > 3 else ""
     shells_with_volume = int(np.count_nonzero(volume > 1e-6 * volume.sum()))
+    cause = "a copy of the rocket or a part exported twice, its mass counted twice; delete the copy in CAD and export " \
+            "again"
+    if (pair := _nested(label, t, rays, enclosed, copies, volume)) is not None:
+        inner, outer = (f"{float(x[label == k].min()) / scale:.4g}–{float(x[label == k].max()) / scale:.4g} {unit}"
+                        for k in pair)
+        cause = (f"the shell at {inner} lies wholly inside the one at {outer}: a hollow part's inner wall exported as "
+                 "its own shell with its faces the wrong way (normals outward, a solid, not a cavity) reads so; flip "
+                 "that wall's normals or export the part as one solid; else " + cause)
     return (f"{len(copies)} of the mesh's {shells_with_volume} shells occupy the same space as another "
-            f"({'; '.join(said)}{more}): a copy of the rocket or a part exported twice, its mass counted twice; "
-            "delete the copy in CAD and export again",)
+            f"({'; '.join(said)}{more}): {cause}",)
+
+
+NESTED = 0.99   # of a shell's volume inside a bigger one: wholly inside it (the rays' cells blur its surface a little)
+WALL = 0.02     # of the inner shell's volume: the least the outer encloses beyond it (a copy re-exported differs less)
+
+
+def _nested(label: np.ndarray, t: np.ndarray, rays, enclosed, copies, volume: np.ndarray) -> tuple[int, int] | None:
+    """(inner, outer): a shell of ``enclosed`` wholly inside one of ``copies`` (``doubled_shells``), both closed
+    and outward, the outer bigger by a wall and reaching beyond it along the axis and around it: the inner wall of a
+    hollow part written outward (a solid where its cavity is), not a copy of it. None: no such pair."""
+    from . import shells
+
+    def extent(k):
+        p = t[label == k].reshape(-1, 3)
+        return float(p[:, 0].min()), float(p[:, 0].max()), float(np.hypot(p[:, 1], p[:, 2]).max())
+    for s in enclosed:
+        for o in copies:
+            if o == s or volume[o] < (1.0 + WALL) * volume[s] or shells.shared(rays, s, o) < NESTED * volume[s]:
+                continue
+            (s0, s1, sr), (o0, o1, orad) = extent(s), extent(o)
+            if o0 <= s0 and s1 <= o1 and sr < orad:
+                return int(s), int(o)
+    return None
 
 
 def modelled_motor(label: np.ndarray, t: np.ndarray, rec: Recognition, material: str,
