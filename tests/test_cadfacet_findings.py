@@ -102,3 +102,56 @@ def test_a_copy_and_a_right_hollow_are_read_as_before(tmp_path, run_cli):
     line = _verdict(run_cli, _hollow(tmp_path / "right.stl", inner_outward=False))
     assert "INCOMPLETE" not in line, line
 
+
+def _finned(path: Path, profile, lug: bool = False) -> Path:
+    """A rocket (mm) revolved from ``profile`` ((r, z), the nose tip on top) with three fins, root 0–80 mm up from
+    z 0 at r 19.8 mm; ``lug``: a 6 × 5 × 30 mm block standing on the tube at 150–180 mm."""
+    import trimesh
+
+    parts = [trimesh.creation.revolve(np.array(profile + [profile[0]], float), sections=96)]
+    parts += _fins(math.pi / 3)
+    if lug:
+        block = trimesh.creation.box([5.0, 6.0, 30.0])
+        block.apply_translation([19.9 + 2.5, 0, 165.0])
+        parts.append(block)
+    trimesh.util.concatenate(parts).export(path)
+    return path
+
+
+def test_the_length_the_units_are_read_from_ends_at_the_fins_not_half_a_strip_behind(tmp_path):
+    """A 30 mm boat tail behind fins ending at 400 mm from the nose tip: the note said 403.1 units (the fins' last
+    coarse station plus half a strip); it reads their own corners."""
+    import windtunnel
+
+    path = _finned(tmp_path / "bt.stl", [[0, -30], [15, -30], [20, 0], [20, 300], [0, 400]])
+    note = next(w for w in windtunnel.load(path, material="PLA").warnings if w.startswith("units:"))
+    assert "(400 units from the nose tip to the fins' aft end" in note, note
+
+
+def test_an_ascii_stl_cut_short_is_named_truncated(tmp_path, run_cli):
+    """Cut inside a facet: "malformed ASCII STL: N facets but M readable vertex lines"; now named truncated, at the
+    facet it ends inside, as a binary STL cut short is."""
+    import trimesh
+
+    text = trimesh.creation.box([10.0, 10.0, 40.0]).export(file_type="stl_ascii")
+    cut = text.rindex("outer loop") + len("outer ")     # 11 facets whole, the 12th cut after "outer "
+    path = tmp_path / "cut.stl"
+    path.write_text(text[:cut])
+    line = text[:cut].count("\n")     # the cut facet's "facet normal" line, the one above "outer"
+    code, out, err = run_cli("analyze", path)
+    assert code == 2, err
+    assert f"line {line}: truncated ASCII STL: the file ends inside this facet, after 11 whole" in err, err
+
+
+def test_a_mesh_lug_is_said_weighed_in_the_mesh(tmp_path):
+    """A lug read from a mesh is weighed in the mesh's own row, as its tube and fins are: its "mass from" said "no
+    mass"; it says the mesh's."""
+    import windtunnel
+    from windtunnel.present import report_components
+
+    rocket = windtunnel.load(_finned(tmp_path / "lug.stl", [[0, 0], [20, 0], [20, 300], [0, 400]], lug=True),
+                             material="PLA")
+    assert rocket.lugs, rocket.warnings
+    sources = report_components.mass_sources(rocket)
+    assert {sources[g.name] for g in rocket.lugs} == {sources[rocket.body[-1].name]}, sources
+    assert "no mass" not in sources.values(), sources

@@ -104,12 +104,13 @@ def test_real_meshes_are_read_in_the_unit_their_source_states_without_a_guess(na
 
 @pytest.mark.skipif(REAL is None, reason="the real meshes are not here")
 def test_a_real_rocket_in_cm_that_reads_as_mm_but_for_its_fins_is_a_guess():
-    """Jorvik (cm: 2.67 m, 140 mm wide, 3 mm fins) in mm is 0.267 m, 14 mm wide, with 0.3 mm fins: out of the usual
+    """Jorvik (cm: 2.68 m, 140 mm wide, 3 mm fins) in mm is 0.268 m, 14 mm wide, with 0.3 mm fins: out of the usual
     only by its fins, 0.05 mm under 0.35 mm, as a millimetre mini rocket's with thin fins is. It was read as cm with
     no doubt; nothing in the sizes tells the two apart, so it is a guess, and --units cm gives it."""
     bare = windtunnel.load(REAL / "jorvik_rocket_assembled.stl")
     assert bare.mass_only and "the units are a guess" in bare.mass_only[0]
-    assert "cm: 2.67 m fits a model rocket, and mm: 0.267 m, fins 0.3 mm thick is only just outside" in \
+    # (2.675 m to its fins' swept tips: root 246–261 cm, sweep 9.5, tip 12, README; 2.67 read at the coarse stations)
+    assert "cm: 2.68 m fits a model rocket, and mm: 0.268 m, fins 0.3 mm thick is only just outside" in \
         units_note(bare)
     told = windtunnel.load(REAL / "jorvik_rocket_assembled.stl", units="cm")
     assert not told.mass_only and told.reference_diameter == pytest.approx(0.14, rel=0.01)
@@ -332,7 +333,8 @@ def test_units_given_that_make_fins_no_rocket_has_are_held_to_the_density_and_qu
     code, _, err = run_cli("analyze", path, "--units", "mm", "--mass", "15 g", "--cg", "1600 mm")
     assert code == 2 and "--mass: 15 g over the mesh's volume (" in err and "lighter than any rocket" in err, err
     rocket = windtunnel.load(path, units="mm", material="PLA")
-    assert any(w.startswith("with --units mm the rocket is 3.11 m long, fins 51 mm thick: no model or high-power "
+    # (its fins end at the tube's end, 123.6 in: 3.14 m; 3.11 was their last coarse station's reading)
+    assert any(w.startswith("with --units mm the rocket is 3.14 m long, fins 51 mm thick: no model or high-power "
                             "rocket's: check the units") for w in rocket.warnings), rocket.warnings
 
 

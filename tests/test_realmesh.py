@@ -122,10 +122,10 @@ def test_dom_y_up_rocket():
 
 @needs_real
 def test_jorvik_is_read_in_centimetres():
-    """Its sizes fit cm (2.67 m, 140 mm wide, 3 mm fins) and, but for fins 0.05 mm under the usual, mm (0.267 m,
-    14 mm, 0.3 mm): a guess, which --units cm settles (scale.NEAR)."""
+    """Its sizes fit cm (2.68 m to the fins' tips, 140 mm wide, 3 mm fins) and, but for fins 0.05 mm under the usual,
+    mm (0.268 m, 14 mm, 0.3 mm): a guess, which --units cm settles (scale.NEAR)."""
     bare = load("jorvik_rocket_assembled.stl")
-    assert bare.mass_only and "the units are a guess" in bare.mass_only[0] and "cm: 2.67 m" in bare.mass_only[0]
+    assert bare.mass_only and "the units are a guess" in bare.mass_only[0] and "cm: 2.68 m" in bare.mass_only[0]
     r = load("jorvik_rocket_assembled.stl", units="cm")
     assert frame(r)[:3] == ("whole", "cm", "z")
     nose = noses(r)

@@ -211,8 +211,8 @@ def doubled_shells(label: np.ndarray, t: np.ndarray, rays, scale: float, unit: s
                     f"{overlapped[s] / volume[s]:.0%} of it enclosed twice")
     more = f", and {len(copies) - 3} more" if len(copies) > 3 else ""
     shells_with_volume = int(np.count_nonzero(volume > 1e-6 * volume.sum()))
-    cause = "a copy of the rocket or a part exported twice, its mass counted twice; delete the copy in CAD and export " \
-            "again"
+    cause = ("a copy of the rocket or a part exported twice, its mass counted twice; delete the copy in CAD and "
+             "export again")
     if (pair := _nested(label, t, rays, enclosed, copies, volume)) is not None:
         inner, outer = (f"{float(x[label == k].min()) / scale:.4g}–{float(x[label == k].max()) / scale:.4g} {unit}"
                         for k in pair)

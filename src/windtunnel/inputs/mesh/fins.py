@@ -9,7 +9,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ...model import FinSet, LaunchLug, Structure
+from ...model import FinSet, LaunchLug
 from . import sections as mesh_sections
 from .profile import NO_MASS
 from .protrusions import Protrusion, reference_radius
@@ -540,7 +540,7 @@ def other_parts(protrusions: list[Protrusion], fins: set[int], body_radius: floa
         if i in fins:
             continue
         out.append(LaunchLug(name=f"protrusion {len(out) + 1} (lug?)", x=p.x0, length=p.x1 - p.x0,
-                             outer_diameter=p.height, structure=Structure(density=0.0)))
+                             outer_diameter=p.height, structure=NO_MASS))
         what, guess = ("a fin-sized plate whose outline could not be cut", "") if is_fin(p, body_radius) else \
             (NOT_A_FIN, ": a launch lug, rail button or pod?")
         roll = ""

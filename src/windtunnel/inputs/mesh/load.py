@@ -392,6 +392,18 @@ def _body_moments(tris32: np.ndarray, label: np.ndarray, solid, surface, centre:
     return (part, own) if part.size > 0 else (moments, tris32)
 
 
+def _plate_ends(t: np.ndarray, st, piece: np.ndarray, index: int, plate) -> tuple[float, float]:
+    """A fin plate's fore and aft ends along the axis, from the corners of its own triangles the coarse planes cut
+    (``piece``: each section segment's protrusion), within the half strip its stations place them in (a plate's
+    ``x0``, ``x1`` are its first and last station's, ± half a strip: 403.1 for fins ending at 400 in a 430 body)."""
+    half = 0.5 * float(st.x[1] - st.x[0])
+    x = t[st.triangle[piece == index]][:, :, 0]
+    if not x.size:
+        return plate.x0, plate.x1
+    return (float(np.clip(x.min(), plate.x0 - half, plate.x0 + half)),
+            float(np.clip(x.max(), plate.x1 - half, plate.x1 + half)))
+
+
 def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], checked: bool) -> Rocket:
     """Everything from the volume integrals on; run again once if shells had to be turned outward."""
     from ... import units as units_mod
@@ -463,7 +475,8 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     # not from the fins' end to the nose tip, as a fin can's short length)
     if plates:
         ahead = found if against else flip
-        extent = (x_hi - min(q.x0 for q in plates)) if ahead else (max(q.x1 for q in plates) - x_lo)
+        ends = [_plate_ends(t, st, piece, prot.index(q), q) for q in plates]
+        extent = (x_hi - min(e[0] for e in ends)) if ahead else (max(e[1] for e in ends) - x_lo)
         thick = float(np.median([mesh_fins.fin_plate_measure(st, radius, piece, q, prot.index(q)).thickness
                                  for q in plates]))
     else:

@@ -180,8 +180,9 @@ _VERTEX_LINE = re.compile(rb"\s*vertex\s+(?:" + _NUMBER + rb")\s+(?:" + _NUMBER 
 
 def _malformed_line(data: bytes, file: str) -> InputError | None:
     """The error naming the first line of an ASCII STL that the whole-file reading could not count: a vertex line
-    with no x, y and z numbers, or a facet without 3 vertex lines (as OBJ's errors name theirs); None if none is."""
-    facet, corners = None, 0   # (the line the open facet starts at, its vertex lines so far)
+    with no x, y and z numbers, a facet without 3 vertex lines (as OBJ's errors name theirs), or the facet the file
+    ends inside (truncated); None if none is."""
+    facet, corners, whole = None, 0, 0   # (the line the open facet starts at, its vertex lines so far; facets ended)
     for number, line in enumerate(data.splitlines(), 1):   # (\n, \r\n or \r: one line end each, as OBJ's)
         word = line.split()[0].lower() if line.split() else b""
         if word == b"vertex":
@@ -198,6 +199,11 @@ def _malformed_line(data: bytes, file: str) -> InputError | None:
                                                      "lines; a facet needs 3")
         if word in (b"facet", b"endfacet", b"endsolid"):
             facet, corners = (number, 0) if word == b"facet" else (None, 0)
+            whole += word == b"endfacet"
+    if facet is not None:   # the file ends inside a facet: cut short, as a binary one whose header claims more
+        return InputError(file, f"line {facet}", f"truncated ASCII STL: the file ends inside this facet, after "
+                                                 f"{whole} whole ones, with no 'endfacet' or 'endsolid' (cut short in "
+                                                 "the export or the copy?); export it again")
     return None
 
 
