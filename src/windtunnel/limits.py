@@ -45,11 +45,21 @@ class Range:
                              + (f" ({self.what})" if self.what else ""))
         return v
 
+    def check_in(self, value: float, unit: str, kind: str, file: str = "", field: str = "") -> float:
+        """``check`` of ``value`` (SI), said in ``unit`` (of ``kind``) where it is outside: a grams file's mass as
+        "1e+30 g", not "1e+27 kg", a unit it never wrote."""
+        if unit == self.unit or not math.isfinite(value) or self.low <= value <= self.high:
+            return self.check(value, file, field)
+        low, high = (_bound(units.to(b, unit, kind)) for b in (self.low, self.high))
+        raise InputError(file, field, f"{units.to(value, unit, kind):g} {unit} is outside {low}–{high} {unit}"
+                         + (f" ({self.what})" if self.what else ""))
+
 
 def _bound(x: float) -> str:
     """A range's bound as a message says it: 1,000,000, not :g's 1e+06 (a whole number :g writes as a power)."""
+    x = float(f"{x:.6g}")   # (a bound converted to another unit: 1000 kg is 1e6 g to the last digit)
     said = f"{x:g}"
-    return f"{int(x):,}" if "e+" in said and x == int(x) else said
+    return f"{int(x):,}" if "e+" in said and x == int(x) and abs(x) < 1e12 else said
 
 
 # name → range. Keep the table sorted by name. The bounds are generous (a model rocket to a large amateur
@@ -317,7 +327,9 @@ def implausible_length(number: float, unit: str, plausible: Range, readings=READ
         said = sorted((u for u in HEIGHTS if u != unit and plausible.low <= number * units.LENGTH[u] <= plausible.high),
                       key=lambda u: (u == "ft") != (unit in IMPERIAL))
     hint = "; did you mean " + " or ".join(f'"{number:g} {u}"' for u in said) + "?" if said else ""
-    return f"{number:g} {unit} is not {plausible.what} ({span}){hint}"
+    # a zero is zero in any unit: said in the range's (a bare 0 in a mm design was "0 mm is not the height …")
+    written = f"0 {shown}" if number == 0 else f"{number:g} {unit}"
+    return f"{written} is not {plausible.what} ({span}){hint}"
 
 
 IMPERIAL = ("in", "ft")

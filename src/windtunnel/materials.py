@@ -165,6 +165,18 @@ def _kind_said(words: str) -> tuple[str, tuple[str, ...]] | None:
     return None
 
 
+def _named_in(words: str) -> str | None:
+    """The table's material a run of whole words of ``words`` names, the longest run first: "balsa wood 3/32" is
+    balsa (the nearest whole string was 'basswood', three times as dense)."""
+    split = words.split()
+    for size in range(len(split) - 1, 0, -1):   # (the whole string is not the table's: it is unknown)
+        for start in range(len(split) - size + 1):
+            found = known(" ".join(split[start:start + size]))
+            if found is not None:
+                return found
+    return None
+
+
 def unknown_hint(name: str) -> str:
     """What to say of an unknown material ``name``: the table's materials of its kind (" (which plastic? the table
     has polystyrene, abs, …)"), else the nearest name of the kind a word of it says (``_kind_said``; " (did you
@@ -174,6 +186,13 @@ def unknown_hint(name: str) -> str:
     if kind in KINDS:
         return f" (which {kind}? the table has {', '.join(KINDS[kind])})"
     said = _kind_said(words)
+    inside = _named_in(words)
+    # (a kind's word confines it: never the plastic of "PVC foam")
+    if inside is not None and (said is None or said[0] not in (*KINDS, *FORM_KINDS) or inside in said[1]):
+        rest = [w for w in words.split() if any(c.isdigit() for c in w)]
+        size = f" Name the material alone: a size ('{rest[0]}') goes in its own field, such as thickness" if rest \
+            else ""
+        return f" (did you mean '{inside}'?{size})"
     near = nearest(name, said[1] if said else None)
     if near:
         return f" (did you mean '{near}'?)"

@@ -30,6 +30,11 @@ SPELLINGS = {"tangent ogive": "ogive", "secant ogive": "ogive", "von karman": "v
              "lv haack": "lvhaack", "power series": "power", "haack series": "haack", "elliptical": "ellipsoid",
              "elliptic": "ellipsoid", "ellipse": "ellipsoid", "parabola": "parabolic", "parabolic series": "parabolic"}
 
+# Words for a shape that name no one shape exactly, answered with the nearest ("did you mean 'ellipsoid'?") but
+# never read as it: a hemisphere is the ellipsoid only as long as its radius, and "round" says less
+LOOKALIKES = dict.fromkeys(("hemisphere", "hemispherical", "half sphere", "sphere", "spherical", "round", "rounded",
+                            "round nose", "blunt", "elliptic nose"), "ellipsoid")
+
 
 def spelled(raw: str) -> str | None:
     """The shape a name of ``SPELLINGS`` is written for ("Tangent-Ogive" → "tangent ogive"), else None."""

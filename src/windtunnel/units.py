@@ -15,9 +15,13 @@ DENSITY = {"kg/m3": 1.0, "kg/m^3": 1.0, "g/cm3": 1000.0, "g/cm^3": 1000.0,
 ANGLE = {"deg": 1.0, "°": 1.0, "rad": 180.0 / math.pi}   # in degrees, as every angle is read
 SPEED = {"m/s": 1.0, "km/h": 1.0 / 3.6, "mph": 0.44704, "kn": 1852.0 / 3600.0, "ft/s": 0.3048}
 TIME = {"s": 1.0, "ms": 0.001, "min": 60.0}   # a motor's delay, a device's deployment delay: "5 s" as natural as 5
-KINDS = {"length": LENGTH, "mass": MASS, "density": DENSITY, "angle": ANGLE, "speed": SPEED, "time": TIME}
+# A height above sea level or the ground (a site's altitude, a main's deployment): a length, or in the units only such
+# heights are given in, km and the international mile (1609.344 m exactly) — never a part's size
+HEIGHT = {**LENGTH, "km": 1000.0, "mi": 1609.344}
+KINDS = {"length": LENGTH, "mass": MASS, "density": DENSITY, "angle": ANGLE, "speed": SPEED, "time": TIME,
+         "height": HEIGHT}
 EXAMPLES = {"length": "24.8 mm", "mass": "45 g", "density": "1240 kg/m3", "angle": "35 deg", "speed": "5 m/s",
-            "time": "5 s"}
+            "time": "5 s", "height": "1500 m"}
 # What people also type for those units ("36 inches", '36"', "8'" for a rail, "5 knots"), read as the unit itself.
 # Inch and foot marks as word processors and keyboards give them too: the double prime ″, curly quotes ” “, two
 # apostrophes '' for an inch; the prime ′ and the curly ’ for a foot.
@@ -32,7 +36,8 @@ ALIASES = {"inch": "in", "inches": "in", '"': "in", "'": "ft", "″": "in", "”
            "g/ml": "g/cm3", "lb/ft³": "lb/ft3", "lb/in³": "lb/in3", "degrees": "deg", "degree": "deg",
            "radian": "rad", "radians": "rad", "sec": "s", "secs": "s",
            "seconds": "s", "second": "s", "msec": "ms", "millisecond": "ms", "milliseconds": "ms", "mins": "min",
-           "minute": "min", "minutes": "min"}
+           "minute": "min", "minutes": "min", "kilometre": "km", "kilometres": "km", "kilometer": "km",
+           "kilometers": "km", "mile": "mi", "miles": "mi"}
 # Units are read in any case ("10 MPH", "5 M/S", "24.8 MM": each unit's symbols are unlike in lower case), but for a
 # capital letter alone that is another symbol: M is mega (and the nautical mile), G giga (and g, an acceleration):
 # "3 M" and "45 G" are refused, not read as metres and grams.
@@ -202,9 +207,24 @@ def split(value, default_unit: str) -> tuple[float, str]:
     return number, _canonical(unit or default_unit)
 
 
+# A minus a word processor or a web page writes ("−10 mm", U+2212, as motor designations' dashes are read): the
+# minus sign before a digit (a sign or an exponent's), an en dash, small or full-width hyphen-minus as the sign alone
+# ("10–20 mm" stays a range, refused)
+_MINUS = re.compile(r"\u2212(?=[\d.])|^(\s*)[\u2013\ufe63\uff0d](?=[\d.])")
+
+
 def _quantity(value: str, example: str) -> tuple[float, str | None]:
     """(number, the unit as written or None) of a quantity typed: a decimal ("0.125 in") or a fraction ("1/8 in",
     "1 1/2 in", "1-1/2 in"); anything else is a ``UnitError`` (``example``: a quantity of the kind to show)."""
+    written, value = value, _MINUS.sub(lambda m: (m[1] or "") + "-", value)
+    try:
+        return _typed(value, example)
+    except UnitError as exc:   # said of the value as written
+        raise UnitError(str(exc).replace(repr(value), repr(written))) from None
+
+
+def _typed(value: str, example: str) -> tuple[float, str | None]:
+    """``_quantity`` of ``value`` with its minus as ASCII."""
     if "," in value:   # (a number written with a comma has one; most have none)
         refuse_decimal_comma(value)
     if _SLASHED.match(typed := _ascii_fractions(value)):

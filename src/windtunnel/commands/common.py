@@ -82,17 +82,18 @@ def resolve_design(design: str | None) -> Path:
 
 
 def parse_length(value: str | None, option: str, default_unit: str, plausible=None, readings=None,
-                 prefer: float | None = None) -> float | None:
+                 prefer: float | None = None, kind: str = "length") -> float | None:
     """A CLI length such as "221 mm" (a bare number is in the design's own length unit).
 
     ``plausible`` (a ``limits.Range``): a value outside it is an error naming the reading among ``readings``
     (length units) that would fit, nearest ``prefer`` (m)
-    (``--rail: 36 mm is not a launch rail or rod (300–10000 mm); did you mean "36 in"?``).
+    (``--rail: 36 mm is not a launch rail or rod (300–10000 mm); did you mean "36 in"?``); ``kind`` "height" takes
+    km and miles too (``units.HEIGHT``).
     """
     if value is None:
         return None
     try:
-        si = units.parse(value, "length", default_unit)
+        si = units.parse(value, kind, default_unit)
         number, unit = units.split(value, default_unit)
     except units.UnitError as exc:
         raise InputError("", option, str(exc)) from None

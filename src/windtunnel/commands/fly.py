@@ -52,7 +52,7 @@ def site_altitude(text: str, length_unit: str = "m", source: str = "") -> float:
     if refused:
         raise InputError("", "--site-altitude", refused)
     return parse_length(text, "--site-altitude", length_unit, limits.RANGES["site_altitude"],
-                        readings=limits.HEIGHTS)
+                        readings=limits.HEIGHTS, kind="height")
 
 
 def _unit_said(source: str) -> str:

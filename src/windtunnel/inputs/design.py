@@ -74,7 +74,7 @@ BARE_KIND = {**dict.fromkeys(("length", "diameter", "fore_diameter", "aft_diamet
              "mass": "mass", **dict.fromkeys(("roll", "cant", "rail_angle", "rail_bearing", "wind_from"), "angle"),
              "wind": "speed"}
 # Fields a quantity of a second kind sets too (``_sweep``: a trapezoidal fin's sweep as a length or its angle)
-ALSO_KIND = {"sweep": "angle"}
+ALSO_KIND = {"sweep": "angle", "site_altitude": "height", "deploy_altitude": "height"}   # (heights: "1.5 km" too)
 _NOUNS = {"component": "component", "fins": "fin set", "recovery": "recovery device", "lug": "launch guide"}
 
 
@@ -116,7 +116,13 @@ INSIDE_KEYS = {"inner_diameter", "inside_diameter", "id", "bore"}
 # Other words for a table's own key, by the table: a [[mass]] item's CG is its position (its `cg` is a part's, where
 # the part's position is its fore end); the recovery table by what it holds
 MEANT = {"[[mass]]": {"cg": "position"},
-         "the top level": {"parachute": "recovery", "chute": "recovery", "streamer": "recovery"}}
+         "the top level": {"parachute": "recovery", "chute": "recovery", "streamer": "recovery", "engine": "motor",
+                           "engines": "motor", "rocket_motor": "motor"}}
+# Other words for a key of any table that has it: a fin set's number of fins ("number" was "did you mean 'name'?")
+ANY_MEANT = dict.fromkeys(("number", "n", "num", "num_fins", "fin_count", "number_of_fins", "nfins", "n_fins",
+                           "fins_count", "quantity", "qty", "how_many"), "count")
+# Keys a [[component]] is placed by, which it has none of: the stack's order places it
+PLACE_WORDS = {"position", "pos", "location", "station", "x", "start", "front"}
 
 
 def unknown_key_hint(key: str, data: dict, own: set[str], allowed: set[str], where: str) -> str:
@@ -130,7 +136,12 @@ def unknown_key_hint(key: str, data: dict, own: set[str], allowed: set[str], whe
         said = f": thickness = {(od - inner) / 2:g}" if numbers and od > inner else ""
         return f"a tube's wall is given as its thickness, (OD − ID)/2 with OD its diameter{said}"
     mine = next((name for name, keys in SECTION_KEYS.items() if keys is allowed), "this table")
-    meant = MEANT.get(mine, {}).get(key.casefold())
+    meant = MEANT.get(mine, {}).get(key.casefold()) or ANY_MEANT.get(key.casefold())
+    if mine == "[[component]]" and key.casefold() in PLACE_WORDS:
+        stack = "the [[pod]]'s position places its stack" if where.startswith("pod[") else "from the nose tip"
+        return (f"components have no '{key}': they stack aft in the order listed, {stack}; move this "
+                "[[component]] table to where the part sits in that order; a part inside or on the body takes a "
+                "position: a [[mass]], [[fins]], [[lug]] or the [motor]")
     if meant in own:
         return f"did you mean '{meant}'?"
     near = nearest_key(key, own)
@@ -230,12 +241,15 @@ class _Table:
             number, written = units.split(raw, unit)   # said as written, with the unit that fits ("did you mean")
             raise self.error(key, limits.implausible_length(abs(number), written, limits.RANGES[limit],
                                                             limits.READINGS_OF.get(limit, limits.READINGS)))
-        self._limit(key, value, limit)
+        self._limit(key, value, limit, (kind, units.split(raw, unit)[1]) if kind == "mass" else None)
         return value
 
-    def _limit(self, key: str, value: float, limit: str | None) -> None:
-        """The magnitude of ``value`` within ``limits.RANGES[limit]`` (zero allowed where the caller allows it)."""
+    def _limit(self, key: str, value: float, limit: str | None, said: tuple[str, str] | None = None) -> None:
+        """The magnitude of ``value`` within ``limits.RANGES[limit]`` (zero allowed where the caller allows it);
+        ``said``: (its kind, the unit it was written in), to say it in."""
         if limit is not None and not _within(abs(value), limits.RANGES[limit]):
+            if said is not None:
+                limits.RANGES[limit].check_in(abs(value), said[1], said[0], self.file, self.name(key))
             limits.RANGES[limit].check(abs(value), self.file, self.name(key))
 
     def seconds(self, key, default=None, limit: str | None = None) -> float | None:
@@ -244,6 +258,11 @@ class _Table:
 
     def length(self, key, required=False, default=None, positive=False, nonnegative=False, limit="length"):
         return self._quantity(key, "length", self.length_unit, required, default, positive, nonnegative, limit)
+
+    def height(self, key, positive=False):
+        """A height above sea level or the ground: a length, or in km or miles (``units.HEIGHT``); the caller
+        checks its range."""
+        return self._quantity(key, "height", self.length_unit, False, None, positive, False)
 
     def mass(self, key, required=False, default=None, zero_ok=False):
         return self._quantity(key, "mass", self.mass_unit, required, default, not zero_ok, zero_ok, "mass")
@@ -307,6 +326,8 @@ class _Table:
         if not isinstance(raw, str):
             raise self.error(key, f"must be a string (got {raw!r})")
         limits.check_text(raw, self.file, self.name(key))
+        if key == "name" and not raw.strip():   # name = "": no name (the report's header was the file alone)
+            return default
         if choices is not None and raw not in choices:
             # "Ogive", " vonkarman": what is meant is plain (materials are read so too)
             same = next((c for c in choices if c.casefold() == raw.strip().casefold()), None)
@@ -369,8 +390,12 @@ def _array(data: dict, key: str, file: str, where: str | None = None) -> list:
     """The array of tables ``[[key]]`` (empty if absent), at most ``limits.COUNTS["components"]`` long;
     ``where`` is its full name in messages (``pod[0].fins``)."""
     raw, where = data.get(key, []), where or key
+    header = re.sub(r"\[\d+\]|(?<=stage) \d+", "", where)   # as written in TOML: pod[0].fins is [[pod.fins]]
+    if isinstance(raw, dict):   # [fins] for [[fins]]: its keys were printed back as a dict
+        raise InputError(file, where, f"written as one table ([{header}]) where an array of tables is read: write "
+                                      f"[[{header}]] (double brackets), one section per part")
     if not isinstance(raw, list) or not all(isinstance(item, dict) for item in raw):
-        raise InputError(file, where, f"must be an array of tables ([[{where}]] sections), got {raw!r}"[:200])
+        raise InputError(file, where, f"must be an array of tables ([[{header}]] sections), got {raw!r}"[:200])
     limits.check_count("components", len(raw), file, where)
     return raw
 
@@ -676,7 +701,7 @@ def from_dict(data: dict, file: str = "<design>", base: Path = Path("."), stage:
     table, length_unit, mass_unit = _tables(data, file)
     body = body_of(data, table, file)
     partial = Rocket(name="", body=tuple(body))
-    name = top.text("name") if "name" in data else Path(file).stem
+    name = top.text("name", Path(file).stem)
     try:
         placed = parts_sized(data, table, base, partial, file)
         overlapping = placed.pop("incomplete")
@@ -888,7 +913,11 @@ def _body(tables, x: float = 0.0, pod: bool = False, lower: bool = False) -> tup
         structure = _said_solid(t, kind, t.structure(solid_default=kind != "body", extent=(x, x + length)))
         if kind == "body" and structure.thickness is None and structure.mass is None:
             raise t.error("thickness", "missing: a body tube needs its wall thickness")
-        if structure.thickness is not None and structure.thickness > max(r_fore, r_aft) and too_thick is None:
+        # a body tube's wall as thick as its radius leaves it no bore (solid = true is refused for one): a nose's or
+        # transition's is a solid part, as OpenRocket clamps it (inputs/ork/body.py)
+        past = structure.thickness is not None and (structure.thickness > max(r_fore, r_aft) or
+                                                    kind == "body" and structure.thickness >= r_aft)
+        if past and too_thick is None:
             too_thick = (t, len(segments), structure.thickness, max(r_fore, r_aft) * 2.0)   # said once all are read
         segments.append(BodySegment(kind=kind, name=name, x0=x, length=length, r_fore=r_fore, r_aft=r_aft,
                                     shape=shape, parameter=parameter, structure=structure,
@@ -920,7 +949,9 @@ def _wall_past_axis(segments: list[BodySegment], t: "_Table", i: int, wall: floa
     """A wall wider than its part's radius, and where the diameter is the slip (0.945, inches, beside 24 mm
     parts), the reading that gives its neighbour's size: the part before it, else the one after (a nose's)."""
     u = t.length_unit
-    said = f"{units.to(wall, u):g} {u} is larger than the radius of its {units.to(wide, u):.4g} {u} diameter"
+    said = (f"{units.to(wall, u):g} {u} is larger than the radius of its {units.to(wide, u):.4g} {u} diameter"
+            if wall > wide / 2.0 else f"{units.to(wall, u):g} {u} is the whole radius of its "
+                                      f"{units.to(wide, u):.4g} {u} diameter: a body tube with no bore")
     near = [(s, "before") for s in reversed(segments[:i])] + [(s, "after") for s in segments[i + 1:]]
     near = [(2.0 * max(s.r_fore, s.r_aft), where) for s, where in near if max(s.r_fore, s.r_aft) > 0]
     if near and wide < 0.5 * min(d for d, _ in near):
@@ -937,7 +968,8 @@ def _shape(t: _Table, default: str) -> tuple[str, float | None]:
     read as the shape (``shapes.SPELLINGS``), a tangent or secant ogive held to its parameter."""
     raw = t.data.get("shape")
     name = shapes.spelled(raw) if isinstance(raw, str) else None
-    shape = shapes.SPELLINGS[name] if name else t.text("shape", default, list(shapes.SHAPES), shapes.SPELLINGS)
+    shape = shapes.SPELLINGS[name] if name else t.text("shape", default, list(shapes.SHAPES),
+                                                       {**shapes.SPELLINGS, **shapes.LOOKALIKES})
     parameter = _shape_parameter(t, shape)
     why = shapes.ogive_named(name, parameter, t.has("parameter")) if name else None
     if why:
@@ -1082,8 +1114,9 @@ def _tube_fins(t: _Table, rocket: Rocket) -> TubeFinSet:
     wall = structure.thickness
     if wall is None:
         raise t.error("thickness", "missing: tube fins need their wall thickness")
-    if wall > outer:
-        raise t.error("thickness", "is larger than the tube's radius")
+    if wall >= outer:   # (as thick as its radius: a rod, with no bore for the air a tube fin passes)
+        raise t.error("thickness", f"is {'larger than' if wall > outer else 'the whole of'} the tube's radius: a "
+                                   "tube fin needs its bore")
     return TubeFinSet(name=t.text("name", f"{count} tube fins"), count=count, x0=x0, length=length,
                       outer_radius=outer, inner_radius=outer - wall, body_radius=body_radius,
                       roll=t.angle("roll"), structure=structure, finish=t.text("finish", choices=FINISHES))
@@ -1353,7 +1386,7 @@ STREAMER_MATERIAL = 0.067
 def _recovery(t: _Table) -> Recovery:
     kind = t.kind("recovery", ["parachute", "streamer"])
     deploy = t.text("deploy", "ejection", choices=["ejection", "apogee", "altitude"])
-    altitude = t.length("deploy_altitude", positive=True, limit=None)   # above the launch site
+    altitude = t.height("deploy_altitude", positive=True)   # above the launch site
     if (deploy == "altitude") != (altitude is not None):
         raise t.error("deploy_altitude" if altitude is not None else "deploy",
                       "goes with deploy = \"altitude\"" if altitude is not None else
@@ -1477,7 +1510,7 @@ def launch_table(data: dict, file: str, wind_elsewhere: bool = False) -> dict:
         refused = None if raw is None else limits.bare_site_refused(raw, t.length_unit)
         if refused:
             raise t.error("site_altitude", refused)
-        out["site_altitude"] = limits.check("site_altitude", t.length("site_altitude", limit=None), file,
+        out["site_altitude"] = limits.check("site_altitude", t.height("site_altitude"), file,
                                             t.name("site_altitude"))
     if t.has("temperature"):
         out["temperature"] = limits.temperature_c(t.data["temperature"], file, t.name("temperature"),

@@ -246,7 +246,7 @@ def _common(data: dict, file: str) -> dict:
 
 def _name(data: dict, file: str) -> str:
     top = design._Table(data, "", file, design.TOP_KEYS, "m", "kg")
-    return top.text("name") if "name" in data else Path(file).stem   # (from_dict's: the path only when asked)
+    return top.text("name", Path(file).stem)   # (as from_dict: the file's own name where none is given)
 
 
 def _together(stages: list[Stage], name: str, common: dict, known: Known | None = None) -> Rocket:

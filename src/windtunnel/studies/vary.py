@@ -324,7 +324,8 @@ def _range(text: str, spec: str, bare: str):
     unit = u0 or u1
     for u in (u0, u1):
         if u and _kind(u) is None:
-            raise _error(spec, f"unknown unit {u!r} (known: {', '.join(k for t in units.KINDS.values() for k in t)})")
+            known = dict.fromkeys(k for t in units.KINDS.values() for k in t)   # (a height's are a length's, and more)
+            raise _error(spec, f"unknown unit {u!r} (known: {', '.join(known)})")
     if u0 and u1 and u0 != u1:
         if _kind(u0) != _kind(u1):
             raise _error(spec, f"the start is in {u0} and the stop in {u1}: not the same kind of quantity")
