@@ -135,3 +135,28 @@ def test_a_zero_wind_height_is_said_in_metres(typed, run_cli):
     code, _, err = run_cli("fly", "examples/alpha.toml", "--wind", "5 m/s", "--wind-height", typed)
     assert code == 2 and "--wind-height: 0 m is not the height a wind speed is measured at (1–100 m)" in err, err
 
+
+def test_the_failing_margin_in_turbulence_is_named(capsys):
+    """"… margin 1.07 cal. That is below the 1 cal required": "That" meant the stated gust's 0.87 cal."""
+    import json
+
+    from windtunnel.cli import main
+    main(["analyze", "examples/freeform.toml", "--wind", "2.5 m/s", "--turbulence", "30%", "--json"])
+    check = next(c for c in json.loads(capsys.readouterr().out)["checks"] if c["name"] == "margin_in_wind")
+    gust, flown = check["gust"]["margin_cal"], check["gust"]["flight"]["margin_cal"]
+    assert gust < 1 < flown, check   # the case: the gust fails, the seeded flight passes
+    assert f"The stated gust's margin, {gust:.2f} cal, is below the 1 cal required" in check["message"]
+    assert "That is below" not in check["message"]
+
+
+def test_the_failing_margin_of_a_staged_flight_is_named(capsys):
+    """A staged flight's sentence gives the stack's boost margin, then the upper stage's: "That is below" followed
+    the upper stage's 2.27 cal, meaning the boost's 0.96."""
+    import json
+
+    from windtunnel.cli import main
+    main(["analyze", "examples/two_stage.toml", "--wind", "13 m/s", "--json"])
+    check = next(c for c in json.loads(capsys.readouterr().out)["checks"] if c["name"] == "margin_in_wind")
+    assert check["status"] == "fail" and check["value"] < 1, check
+    assert f"The stack's margin in its boost, {check['value']:.2f} cal, is below the 1 cal required" \
+        in check["message"]

@@ -675,7 +675,8 @@ def wind_flight_check(a, flight, rail) -> Check:
     worse = min(m, gust["margin_cal"], key=_ordered)
     text = (f"{_gust_words(gust)} The seeded flight in {wind} reaches α {math.degrees(alpha):.1f}° (Mach "
             f"{dyn.alpha_max_mach:.2f}) at most after rail exit: margin {_cal(m)}.")
-    return _in_wind_check(a, worse, text, air, gust, fail=gust["status"] == "fail")
+    which = "the seeded flight's margin" if _ordered(m) < _ordered(gust["margin_cal"]) else "the stated gust's margin"
+    return _in_wind_check(a, worse, text, air, gust, fail=gust["status"] == "fail", which=which)
 
 
 def _at_gust(a, flight, rail) -> dict | None:
@@ -875,8 +876,10 @@ def margin_at(a, alpha: float, cg: float, mach: float) -> tuple[float, float]:
     return alpha, float((model.cp(np.array([alpha]))[0] - cg) / a.rocket.reference_diameter)
 
 
-def _in_wind_check(a, m: float, text: str, air: str, gust: dict | None = None, fail: bool = False) -> Check:
-    """The margin_in_wind check of margin ``m`` in ``air`` (its words: "5 m/s of wind"); ``gust``: the margin at
+def _in_wind_check(a, m: float, text: str, air: str, gust: dict | None = None, fail: bool = False,
+                   which: str | None = None) -> Check:
+    """The margin_in_wind check of margin ``m`` in ``air`` (its words: "5 m/s of wind"), ``which`` of the margins
+    ``text`` gives it is (None: its one, said last); ``gust``: the margin at
     the stated gust (``_at_gust``), whose ``fail`` (the gust reaches the CP's crossing) fails it whatever ``m``
     reads. The wind is the day's as the user stated it (--wind, [launch] wind), not a hypothetical one: a margin
     below the required one in it fails (it warned, and a 0.89 cal flight in 5 m/s read GO under an envelope that
@@ -885,7 +888,9 @@ def _in_wind_check(a, m: float, text: str, air: str, gust: dict | None = None, f
     status = "fail" if fail or not m >= t.stable else "pass"
     shown = _cal(m) if not math.isfinite(m) else f"{stability.margin_text(m, t)} cal"
     if math.isfinite(m) and t.unstable <= m < t.stable:   # (below the CP's crossing: its sentence says so)
-        text += f" That is below the {t.stable:g} cal required: no-go in {air}."
+        # (named where the text gives two: "That" followed the seeded flight's 1.07 cal, meaning the gust's 0.87)
+        said = "That" if which is None else f"{which[:1].upper()}{which[1:]}, {_cal(m)},"
+        text += f" {said} is below the {t.stable:g} cal required: no-go in {air}."
     return Check("margin_in_wind", status, shown, f"≥ {t.stable:g} cal", m, t.stable, "cal", text, gust=gust)
 
 
@@ -923,7 +928,9 @@ def staged_wind_check(a, staged, rail) -> Check:
             f"{boost_phase.alpha_max_mach:.2f}), the most the stack reaches from rail exit to separation, and "
             f"{_cal(coast[1])} at α {math.degrees(coast[0]):.1f}° (Mach {dyn.alpha_max_mach:.2f}), the most "
             f"'{staged.flight_stage or staged.flight_name}' reaches after it.")
-    return _in_wind_check(a, min(boost[1], coast[1]), text, wind)
+    which = "the stack's margin in its boost" if _ordered(boost[1]) <= _ordered(coast[1]) else \
+        "the margin after separation"
+    return _in_wind_check(a, min(boost[1], coast[1]), text, wind, which=which)
 
 
 def _envelope_check(env, rail) -> Check:
