@@ -134,20 +134,27 @@ def loc(tmp_path, span=3.5, mount=7.5, name="loc.toml"):
     return path
 
 
-def test_a_span_typed_tip_to_tip_under_3_diameters_is_incomplete(run_cli, tmp_path):
+def test_a_span_typed_tip_to_tip_under_3_diameters_warns(run_cli, tmp_path):
     """span = 11 (2 × 3.5 + 4.0 in, the width tip to tip: 2.75 diameters) read GO at 1.64 cal with no word of the
-    span, from 3 diameters up alone warned of; read as built (3.5 in) it is 0.47 cal, NO-GO."""
+    span, from 3 diameters up alone warned of; read as built (3.5 in) it is 0.47 cal, NO-GO. Under 3 diameters,
+    where some built fins reach, it warns, not undecided: a real rocket so built whose fins it needs would be
+    INCOMPLETE with no way out (the Alpha III with 65 mm fins, 2.6 diameters: read so 20 mm)."""
     code, out, err = run_cli("analyze", loc(tmp_path, span=11))
     assert code == 0, err
     line = ready_line(out)
-    assert "INCOMPLETE — One reading of the design is GO, the other NO-GO: '3 trapezoidal fins' span 11 in, 2.8 " \
-           "diameters of the 4 in body they stand on, where most built fins span under 2.5" in line, line
-    assert "span = 3.5 (read so, the launch margin is 0.47 cal, not 1.64); that is below the 1 cal required" in line
+    assert "GO — 3 warnings, the first: '3 trapezoidal fins' span 11 in, 2.8 diameters of the 4 in body they stand " \
+           "on, where most built fins span under 2.5" in line, line
+    assert "span = 3.5 (read so, the launch margin is 0.47 cal, not 1.64)" in line
     fins = next(x for x in out.splitlines() if x.strip().startswith("fins "))
     assert " warn " in fins, fins
     # what span was read is said under the components
     assert "  3 trapezoidal fins: span 11.00 in, the body's surface to the tip (2.75 body diameters; the tips " \
            "26.00 in across)" in out, out
+    code, out, err = run_cli("analyze", alpha(tmp_path, span=65), "--json")
+    data = json.loads(out)
+    fins = [c for c in data["checks"] if c["name"] == "fins" and "tip to tip" in c["message"]]
+    assert "span = 20.1 (read so, the launch margin is -0.72 cal, not 1.03)" in fins[0]["message"], fins
+    assert data["ready"] == "go" and [c["status"] for c in fins] == ["warn"] and not fins[0].get("undecided")
 
 
 def test_a_wide_span_that_decides_nothing_is_said_not_warned(run_cli, tmp_path):

@@ -36,8 +36,9 @@ def test_an_upper_motor_waiting_for_a_booster_with_none_lights_nothing(tmp_path,
     assert [m.name for m in rocket.masses if m.origin == "motor"] == ["motor C6 (Body)"]   # carried, not burnt
     code, out, _ = run_cli("analyze", path)
     assert "ready: NO-GO" in out
-    assert ("FAIL       none lit  one lit at launch  No motor lights on the pad ('Booster', the bottom stage, "
-            "has none)") in out
+    # (the file declares no configuration: the one its motor names is made, and named, as OpenRocket makes it)
+    assert ("FAIL       none lit  one lit at launch  No motor lights on the pad in [C6-5] ('Booster', the bottom "
+            "stage, has none)") in out
     assert "after separation" not in out   # nothing separates: no upper-stage row
     code, out, err = run_cli("fly", path)
     assert code == 2 and "ignition: no motor lights on the pad" in err and "apogee" not in out

@@ -126,8 +126,8 @@ def test_a_spent_booster_deployed_a_metre_up_is_a_no_go(write_design, run_cli):
 
 
 def test_fly_says_the_landing_analyze_fails(write_design, run_cli):
-    """A 25 × 300 mm streamer on the Alpha: analyze fails its 15 m/s landing; fly said only 'descent rate 15.26'.
-    (Both now ask whether its size is in cm, analyze's no-go: fly says that one.)"""
+    """A 25 × 300 mm streamer on the Alpha: analyze fails its 23 m/s landing; fly said only 'descent rate 15.26'.
+    (Neither asks whether its size is in cm: a 3 m streamer is past STREAMER_PLAUSIBLE rocket lengths.)"""
     text = (EXAMPLES / "alpha.toml").read_text()
     start, end = text.index("[recovery]"), text.index("[[lug]]")
     text = text[:start] + '[recovery]\nkind = "streamer"\nlength = 300\nwidth = 25\n\n' + text[end:]
@@ -135,7 +135,6 @@ def test_fly_says_the_landing_analyze_fails(write_design, run_cli):
     checks = {c["name"]: c for c in json.loads(run_cli("analyze", design, "--json")[1])["checks"]}
     assert checks["descent_rate"]["status"] == "fail"
     _, out, _ = run_cli("fly", design)
-    said = checks["descent_rate"]["message"]
-    question = said[said.index(": is its"):said.index(" Its streamer's C_D")]
-    assert re.search(r"warning: It lands at [0-9.]+ m/s under a 300 mm streamer" + re.escape(question)
-                     + r" \(analyze: no-go\)", out)
+    assert "in cm" not in checks["descent_rate"]["message"] and "in cm" not in out
+    assert re.search(r"warning: it lands at [0-9.]+ m/s under its streamer, more than twice the 6 m/s that damages a "
+                     r"model: its recovery hardly slows it \(analyze: no-go\)", out), out

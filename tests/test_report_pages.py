@@ -245,13 +245,14 @@ def test_report_takes_a_motor_as_analyze_does(tmp_path, capsys):
 FREEFORM_LUG = '\n[[lug]]\nlength = 50\ndiameter = 5\ninner_diameter = 4\nposition = 395\nmaterial = "cardboard"\n'
 
 
-@pytest.mark.parametrize("example, on_page_1, added", [("alpha.toml", True, ""), ("four_fin_cone.toml", False, ""),
+@pytest.mark.parametrize("example, on_page_1, added", [("alpha.toml", True, ""), ("four_fin_cone.toml", True, ""),
                                                        ("freeform.toml", True, FREEFORM_LUG),
-                                                       ("freeform.toml", False, "")])
+                                                       ("freeform.toml", True, ""), ("supersonic.toml", False, "")])
 def test_page_1_leaves_no_empty_band_above_the_sign_off(example, on_page_1, added, tmp_path):
     """Where the side view did not fit, ~45 mm stood empty above the sign-off: now lines for remarks. A sign-off
-    with no room for one (the four-fin cone's checks leave less) went without its Remarks line, where the
-    officer writes the wind limit he sets: it goes on the next page, with them, and page 1 says so."""
+    with no room for one (the supersonic example's checks leave less; the four-fin cone's and freeform's did
+    before the checks table's rows were set closer) went without its Remarks line, where the officer writes the
+    wind limit he sets: it goes on the next page, with them, and page 1 says so."""
     from windtunnel.present.report_summary import SIGN_OFF_GAP, SIGN_OFF_ROW
     design = tmp_path / example
     design.write_text((EXAMPLES / example).read_text() + added)

@@ -38,9 +38,6 @@ REFUSED = [
     # g: the table's keys printed back as a dict
     ("[fins] for [[fins]]", variant("[[fins]]", "[fins]"), "fins",
      "written as one table ([fins]) where an array of tables is read: write [[fins]] (double brackets)"),
-    # i: a wall of the whole radius was read as a solid tube, refused only later by the motor's fit ("0 mm")
-    ("a body wall of its radius", variant("thickness = 0.5", "thickness = 12"), "component[1].thickness",
-     "12 mm is the whole radius of its 24 mm diameter: a body tube with no bore"),
     # j: "1e+27 kg is outside 1e-07–1000 kg" in a grams file
     ("a mass in a grams file", GOOD + "[[mass]]\nmass = 1e30\nposition = 100\n", "mass[0].mass",
      "1e+30 g is outside 0.0001–1,000,000 g (a rocket part's mass)"),
@@ -65,14 +62,13 @@ def test_a_pods_component_says_its_pod_places_it():
     assert "the [[pod]]'s position places its stack" in hint
 
 
-def test_a_wall_of_its_radius_is_solid_on_a_nose_but_not_a_body():
-    """A nose's wall as thick as its base radius is a solid nose (OpenRocket clamps it so); a body tube's is
-    refused (a body tube is a tube), as a tube fin's is (no bore)."""
+def test_a_wall_of_its_radius_is_solid_on_a_body_but_not_a_tube_fin():
+    """A nose's or body tube's wall as thick as its radius is a solid part (OpenRocket's filled one: a solid
+    section, read so; a motor in it fails its fit); a tube fin's is refused (it needs its bore)."""
     def read(text):
         return design.from_dict(design.tomllib.loads(text), "d.toml")
     assert read(variant("diameter = 24\n", "diameter = 24\nthickness = 12\n")).body[0].structure.thickness == 0.012
-    with pytest.raises(design.InputError, match="a body tube with no bore"):
-        read(variant("thickness = 0.5", "thickness = 12"))
+    assert read(variant("thickness = 0.5", "thickness = 12")).body[1].structure.thickness == 0.012
     tubes = ('[[tube_fins]]\ncount = 6\nlength = 50\ndiameter = 24\nthickness = {}\nposition = 220\n'
              'material = "cardboard"\n')
     assert read(GOOD + tubes.format(11)).tube_fins[0].inner_radius == pytest.approx(0.001)

@@ -21,6 +21,7 @@ from .inputs.curve import UNCLOSED
 from .limits import FOAM_LIGHTEST, LB_FT3, RANGES, READINGS, fitting_unit, light_density, reading_near
 from .model import (STORED_SIMULATION, BodySegment, Rocket, impulse_class_number, mesh_subject, named_class,
                     named_thrust, part_alone)
+from .stability import Thresholds
 from .tube_pod_overlap import APART
 
 WIDE_BORE = 1.15       # a bore this much wider than the motor, with no mount tube, leaves it loose
@@ -1500,14 +1501,17 @@ def _wedge_mass(rocket: Rocket, f, label: str) -> list[Finding]:
 
 def _wide_fins(rocket: Rocket, f, label: str, reach: float) -> Finding:
     """A design's fins spanning ``reach`` (FIN_TIPWIDE–FIN_SPAN) body diameters, where built ones span under 3 (from
-    FIN_WIDE a warning, below it said, as a few built fins do: ``checks._reading_flips`` warns where the other
-    reading flips the verdict): their width tip to tip (W = 2s + d) typed as the span, which is measured from the
+    FIN_WIDE a warning whose other reading, flipping the verdict, leaves it undecided: ``checks._reading_flips``;
+    below it, where a few built fins reach (a Centuri Arrow 300's 2.8, a minimum-diameter rocket's), said, and a
+    warning where that reading's margin is under 1 cal, but never undecided: every such rocket whose fins it needs
+    would be, with no way for its builder to say which span is meant): their width tip to tip (W = 2s + d) typed
+    as the span, which is measured from the
     body surface, reads each fin (W − d)/2 too long and the CP far aft (the Alpha's 3.98 in read 1.56 cal, GO, for
     0.85). The margin with the span read so, for the rocket's own fins (the outline's spanwise coordinates scaled: a
     trapezoid's exactly)."""
     d = 2.0 * f.body_radius
     meant = (f.span - d) / 2.0
-    said, lowers = "", None
+    said, lowers, read_so = "", None, None
     if f in rocket.fins and meant > 0:
         k = meant / f.span
         narrow = replace(f, planform=tuple((x, y * k) for x, y in f.planform))
@@ -1515,10 +1519,11 @@ def _wide_fins(rocket: Rocket, f, label: str, reach: float) -> Finding:
         margins = [m for m in map(_launch_margin, (rocket, other)) if m is not None]
         if len(margins) == 2:
             said = f" (read so, the launch margin is {margins[1]:.2f} cal, not {margins[0]:.2f})"
-            lowers = margins[0] - margins[1]
+            lowers, read_so = margins[0] - margins[1], margins[1]
     u = rocket.length_unit
     wide = reach >= FIN_WIDE
-    return Finding("fins", "warn" if wide else "info", _text(rocket, f.span),
+    warn = wide or (read_so is not None and read_so < Thresholds().stable)
+    return Finding("fins", "warn" if warn else "info", _text(rocket, f.span),
                    f"< {FIN_WIDE if wide else FIN_TIPWIDE:g} body diameters",
                    f"{label} span {_text(rocket, f.span)}, {reach:.1f} diameters of the {_text(rocket, d)} body they "
                    f"stand on, where {'' if wide else 'most '}built fins span under "
@@ -1526,7 +1531,7 @@ def _wide_fins(rocket: Rocket, f, label: str, reach: float) -> Finding:
                    "body surface to its tip; if it is the fins' width tip to tip, W, each spans (W − d)/2"
                    + (f": span = {units.to(meant, u):.4g}{said}" if meant > 0 else ""), reach,
                    FIN_WIDE if wide else FIN_TIPWIDE, "",
-                   "at_most", lowers=lowers, undecided=True)   # (which span is meant only its builder knows)
+                   "at_most", lowers=lowers if wide else None, undecided=wide)   # (its builder knows which)
 
 
 def thinner_than_paper(rocket: Rocket, thickness: float, built: tuple[float, float], check: str, said: str,

@@ -913,11 +913,8 @@ def _body(tables, x: float = 0.0, pod: bool = False, lower: bool = False) -> tup
         structure = _said_solid(t, kind, t.structure(solid_default=kind != "body", extent=(x, x + length)))
         if kind == "body" and structure.thickness is None and structure.mass is None:
             raise t.error("thickness", "missing: a body tube needs its wall thickness")
-        # a body tube's wall as thick as its radius leaves it no bore (solid = true is refused for one): a nose's or
-        # transition's is a solid part, as OpenRocket clamps it (inputs/ork/body.py)
-        past = structure.thickness is not None and (structure.thickness > max(r_fore, r_aft) or
-                                                    kind == "body" and structure.thickness >= r_aft)
-        if past and too_thick is None:
+        # a wall as thick as its radius is a solid part (OpenRocket's "filled", a body tube's too); past it, a slip
+        if structure.thickness is not None and structure.thickness > max(r_fore, r_aft) and too_thick is None:
             too_thick = (t, len(segments), structure.thickness, max(r_fore, r_aft) * 2.0)   # said once all are read
         segments.append(BodySegment(kind=kind, name=name, x0=x, length=length, r_fore=r_fore, r_aft=r_aft,
                                     shape=shape, parameter=parameter, structure=structure,
@@ -949,9 +946,7 @@ def _wall_past_axis(segments: list[BodySegment], t: "_Table", i: int, wall: floa
     """A wall wider than its part's radius, and where the diameter is the slip (0.945, inches, beside 24 mm
     parts), the reading that gives its neighbour's size: the part before it, else the one after (a nose's)."""
     u = t.length_unit
-    said = (f"{units.to(wall, u):g} {u} is larger than the radius of its {units.to(wide, u):.4g} {u} diameter"
-            if wall > wide / 2.0 else f"{units.to(wall, u):g} {u} is the whole radius of its "
-                                      f"{units.to(wide, u):.4g} {u} diameter: a body tube with no bore")
+    said = f"{units.to(wall, u):g} {u} is larger than the radius of its {units.to(wide, u):.4g} {u} diameter"
     near = [(s, "before") for s in reversed(segments[:i])] + [(s, "after") for s in segments[i + 1:]]
     near = [(2.0 * max(s.r_fore, s.r_aft), where) for s, where in near if max(s.r_fore, s.r_aft) > 0]
     if near and wide < 0.5 * min(d for d, _ in near):
