@@ -29,41 +29,24 @@ def ignores_interrupt(pid: int) -> bool:
     return bool(int(mask, 16) & (1 << (signal.SIGINT - 1)))
 
 
-def started_study(tmp_path, attempts: int = 3):
-    """A sweep on a local cluster, once its workers run (this process and two more) with its own Ctrl-C handler
-    back; started again where one ended before this poll saw that (a loaded machine's scheduling: seen once in a
-    CI run), with what each poll saw said if none was."""
-    seen = []
-    for _ in range(attempts):
-        process = subprocess.Popen([sys.executable, str(ROOT / "cli.py"), "sweep", str(EXAMPLES / "alpha.toml"),
-                                    "--vary", "fins[0].span=20 mm:60 mm:100", "--vary",
-                                    "fins[0].root_chord=40 mm:80 mm:100", "--workers", "2",
-                                    "-o", str(tmp_path / "sweep.csv")],
-                                   stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
-                                   start_new_session=True)
-        deadline, states = time.monotonic() + 60, []
-        while process.poll() is None and time.monotonic() < deadline:
-            try:
-                state = (len(group_of(process.pid)), ignores_interrupt(process.pid))
-            except (OSError, StopIteration):   # (ended between the poll and /proc)
-                break
-            if not states or states[-1] != state:
-                states.append(state)
-            if state[0] >= 3 and not state[1]:
-                return process
-            time.sleep(0.1)
-        if process.poll() is None:
-            os.killpg(process.pid, signal.SIGKILL)
-            process.wait()
-        (tmp_path / "sweep.csv").unlink(missing_ok=True)
-        seen.append(states)
-    raise AssertionError(f"no study seen running with its workers and its own handler: (processes, SIGINT "
-                         f"ignored) seen {seen}")
+def from_a_terminal() -> None:
+    """The study started as from a terminal, Ctrl-C its default: a suite run in the background of a shell without
+    job control (`.ci/run &`) ignores SIGINT, and its children inherit that, as the study then rightly keeps it."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
 
 
 def test_ctrl_c_stops_a_study_on_a_local_cluster_in_one_line(tmp_path):
-    process = started_study(tmp_path)
+    process = subprocess.Popen([sys.executable, str(ROOT / "cli.py"), "sweep", str(EXAMPLES / "alpha.toml"),
+                                "--vary", "fins[0].span=20 mm:60 mm:100", "--vary", "fins[0].root_chord=40 mm:80 mm:100",
+                                "--workers", "2", "-o", str(tmp_path / "sweep.csv")],
+                               stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, start_new_session=True,
+                               preexec_fn=from_a_terminal)
     try:
+        deadline = time.monotonic() + 60
+        # its workers started (this one and two more) and its own Ctrl-C handler back: the study running
+        while (len(group_of(process.pid)) < 3 or ignores_interrupt(process.pid)) and time.monotonic() < deadline:
+            time.sleep(0.1)
+        assert process.poll() is None, "the study ended before its workers started"
         time.sleep(0.5)
         os.killpg(process.pid, signal.SIGINT)
         err = process.communicate(timeout=60)[1]
