@@ -23,8 +23,9 @@ GUSTY = Launch(rail_length=1.0, wind=Wind(speed=4.0, turbulence=0.2, seed=3))
 def _same(a, b) -> bool:
     """Every number of two results equal (dataclasses, dicts, sequences, arrays; NaN equal to NaN)."""
     if dataclasses.is_dataclass(a) and not isinstance(a, type):
+        # (fields left out of equality, a rocket's ``kept`` results, are what was asked of it, not what it is)
         return type(a) is type(b) and all(_same(getattr(a, f.name), getattr(b, f.name))
-                                          for f in dataclasses.fields(a))
+                                          for f in dataclasses.fields(a) if f.compare)
     if isinstance(a, dict):
         return isinstance(b, dict) and a.keys() == b.keys() and all(_same(a[k], b[k]) for k in a)
     if isinstance(a, (list, tuple)):
