@@ -41,8 +41,11 @@ def test_measured_cg_replaces_the_computed_one(run_cli):
     base = analyze_json(run_cli, EXAMPLES / "alpha.toml")
     given = analyze_json(run_cli, EXAMPLES / "alpha.toml", "--cg", "200 mm")
     assert given["launch"]["cg"] == pytest.approx(0.200)
-    shift = base["burnout"]["cg"] - base["launch"]["cg"]
-    assert given["burnout"]["cg"] == pytest.approx(0.200 + shift)
+    # the parts' moment corrected by M Δ at launch, carried by the mass left at burnout (the motor burns where it
+    # sits): not the launch shift Δ alone, which put a C6 Alpha's burnout CG 6.8 mm too far forward at --cg 205 mm
+    moment = base["launch"]["mass"] * (0.200 - base["launch"]["cg"])
+    assert given["burnout"]["cg"] == pytest.approx(base["burnout"]["cg"] + moment / base["burnout"]["mass"])
+    assert given["burnout"]["cg"] - 0.200 != pytest.approx(base["burnout"]["cg"] - base["launch"]["cg"])
     bare = analyze_json(run_cli, EXAMPLES / "alpha.toml", "--cg", "200")   # the design's own unit (mm)
     assert bare["launch"]["cg"] == pytest.approx(0.200)
 

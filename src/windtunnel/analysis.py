@@ -344,14 +344,14 @@ def analyze(rocket: Rocket, mach: float = 0.3, cg: float | None = None,
     parts = parts + ([motor] if motor else [])
     predicted_cg = None
     if cg is not None:
-        shift = burnout.cg - launch.cg
         predicted_cg = None if no_mass else _parts_cg(given, launch.cg)   # (no mass: no CG)
+        burnout = mass_mod.MassProperties(burnout.mass, mass_mod.measured_cg(cg, launch, burnout.mass, burnout.cg),
+                                          burnout.inertia)
         launch = mass_mod.MassProperties(launch.mass, cg, launch.inertia)
-        burnout = mass_mod.MassProperties(burnout.mass, cg + shift, burnout.inertia)
         warnings.append("launch CG is the measured value given with --cg; " + (
             "the burnout CG is not known (the mass is missing)" if rocket.mass_only
             else "the burnout CG is not known (the mass is only assumed)" if rocket.mass_assumed
-            else "the burnout CG is shifted by the computed motor burn"))
+            else "the burnout CG follows from it, the motor burning where its mount holds it"))
     if rocket.motor is None and not rocket.motors_missing and not rocket.unlit:   # (a motor not flown: its reason
         # in incomplete says so; none lit on the pad: the motor check says so)
         warnings.append(f"no motor in the design (add one: {rocket.motor_advice}): the launch and burnout "

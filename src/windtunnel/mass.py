@@ -204,6 +204,15 @@ def at_time(rocket: Rocket, t: float | None = None, parts: list[Part] | None = N
     return combine(parts + ([motor] if motor else []))
 
 
+def measured_cg(launch_cg: float, launch: MassProperties, mass_now, cg_now):
+    """The CG some time into the burn (``mass_now``, ``cg_now``: the parts' computed figures then; arrays alike) of a
+    rocket balanced at ``launch_cg`` at launch against the ``launch`` the parts give: the motor sits where its mount
+    puts it and burns there, so what the balance point corrects is the structure's moment, M Δ, carried by the mass
+    left: x(t) = x_parts(t) + M Δ / m(t) (a C6's 10.8 g burnt off a 43.5 g Alpha balanced 20.7 mm aft of its parts'
+    CG moves its burnout CG 6.8 mm further aft than Δ alone)."""
+    return cg_now + (launch_cg - launch.cg) * launch.mass / mass_now
+
+
 def unweighed(rocket: Rocket, parts: list[Part] | None = None) -> str | None:
     """Why a Rocket built with an airframe of no mass has no CG (its motor's alone is none), when its input did not
     say so itself (``mass_only``, as inputs/ork does); None when it has mass or its input says why not. ``parts``:

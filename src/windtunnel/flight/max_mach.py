@@ -58,7 +58,7 @@ class FlightPoint:
 def cg_at(rocket: Rocket, t, launch_cg: float | None = None, parts=None) -> np.ndarray:
     """The rocket's CG at times ``t`` (array): the structure fixed, the motor's mass falling at its fixed CG.
 
-    ``launch_cg`` (a measured balance point) shifts the whole curve so that it starts there. ``parts``: the
+    ``launch_cg`` (a measured balance point) moves the curve so that it starts there (``mass.measured_cg``). ``parts``: the
     structure's (``mass.structure_parts``) when already known; None: the rocket's own, their sum kept with it
     (each flight point asks it).
     """
@@ -69,8 +69,7 @@ def cg_at(rocket: Rocket, t, launch_cg: float | None = None, parts=None) -> np.n
     m_motor = rocket.motor.motor.mass_at(t)
     cg = (structure.moment + m_motor * rocket.motor.cg) / (structure.mass + m_motor)
     if launch_cg is not None:
-        at_launch = mass.at_time(rocket, None, parts).cg
-        cg = cg + (launch_cg - at_launch)
+        cg = mass.measured_cg(launch_cg, mass.at_time(rocket, None, parts), structure.mass + m_motor, cg)
     return cg
 
 

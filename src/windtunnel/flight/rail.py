@@ -149,7 +149,7 @@ def rail_exit(rocket: Rocket, launch: Launch = Launch(), drag=None, launch_cg: f
               vehicle: Vehicle | None = None) -> RailExit | None:
     """The state where the rocket leaves the rail and its static margin there (None: it never leaves).
 
-    ``launch_cg`` replaces the computed launch CG with a measured one; the CG then moves by the computed shift.
+    ``launch_cg`` replaces the computed launch CG with a measured one; the CG then moves as ``mass.measured_cg``.
     ``vehicle``: the rocket's ``Vehicle`` in ``launch``'s air, shared with the assessment's other flights.
     """
     if rocket.motor is None:
@@ -269,7 +269,7 @@ def rail_exit_state(rocket: Rocket, v: Vehicle, t: float, y, uz: float, launch_c
     props = mass.at_time(rocket, t, v.parts)
     cg = props.cg
     if launch_cg is not None:
-        cg = launch_cg + (props.cg - mass.at_time(rocket, None, v.parts).cg)
+        cg = mass.measured_cg(launch_cg, mass.at_time(rocket, None, v.parts), props.mass, props.cg)
     cp = barrowman_cp(rocket, mach)
     return RailExit(time=t, speed=speed, acceleration=accel, mach=mach, mass=m, cg=cg, cp=cp,
                     margin_calibers=(cp - cg) / rocket.reference_diameter)

@@ -207,8 +207,8 @@ def burn_history(a: Analysis, samples: int = 121):
     parts = mass_mod.structure_parts(r)
     props = [mass_mod.at_time(r, float(ti), parts) for ti in t]
     launch = mass_mod.at_time(r, None, parts)
-    shift = a.launch.cg - launch.cg                 # zero unless --cg replaced the computed CG
-    cg = np.array([p.cg for p in props]) + shift
+    # as the analysis moves them from a measured --cg (the computed CG otherwise)
+    cg = mass_mod.measured_cg(a.launch.cg, launch, np.array([p.mass for p in props]), np.array([p.cg for p in props]))
     mach = burn_mach(a, t)
     cp = np.full_like(t, a.aero.cp)
     if mach is not None:
