@@ -161,7 +161,7 @@ def review(rocket: Rocket) -> tuple[Finding, ...]:
                                        rocket.unlit_motors, rocket.pod_motors, masses=rocket.masses))
     return (*ahead, *motor_mass(rocket), *_density(rocket), *_fins(rocket), *_tube_fins(rocket), *after,
             *_steps(rocket), *_walls(rocket), *solid_shells(rocket), *_guides(rocket), *_pods(rocket),
-            *_featherweights(rocket), *_light_densities(rocket), *_weighed_masses(rocket),
+            *_featherweights(rocket), *_light_densities(rocket), *_weighed_masses(rocket), *_part_cg_origins(rocket),
             *_crammed(rocket.body, rocket.masses, written_unit(rocket), rocket.length_unit, rocket.pods),
             *_twin_masses(rocket), *heavy_part(rocket))
 
@@ -447,6 +447,65 @@ def _weighed_masses(rocket: Rocket) -> list[Finding]:
                                                     f"{got.margin:.2f}")
         return [Finding("size", "warn", units.mass_words(st.mass), f"{units.mass_words(least)}–"
                         f"{units.mass_words(most)}", said + hint + read, st.mass, None, "kg",
+                        lowers=lowers, undecided=True)]
+    return []
+
+
+# A part's weighed cg "agrees" with its own shape's centre within this share of the part's length (a tube balanced
+# on a finger or a pencil: about 1 %), and is a slip's only when it lies over PART_CG_APART times that from it
+PART_CG_NEAR = 0.03
+PART_CG_APART = 3.0
+
+
+def _part_extent(c) -> tuple[float, float]:
+    """(fore, aft) m from the nose tip of a design part: a body segment's or tube fins' ends, fins' planform."""
+    if isinstance(c, BodySegment):
+        return c.x0, c.x1
+    if hasattr(c, "planform"):
+        xs = [x for x, _ in c.planform]
+        return c.x_root_le + min(0.0, *xs), c.x_root_le + max(c.root_chord, *xs)
+    return c.x0, c.x0 + c.length
+
+
+def _part_cg_origins(rocket: Rocket) -> list[Finding]:
+    """A design part's weighed ``cg`` (from the nose tip) that lies inside the part, but away from the centre its own
+    shape gives, where the same number read from the part's own front end, its aft end or the rocket's tail lands on
+    that centre: a cg measured from elsewhere (Big Bertha's 19.25 in tube weighed, cg = 9.625, its middle from its
+    own front: 1.57 cal, GO, for a rocket of 0.84, NO-GO). A cg outside the part is refused on reading
+    (``_cg_within``); here both readings are said, with the launch margin read so: where the one shown passes and
+    that reading's does not, one reading is GO and the other NO-GO (``Finding.undecided``); else a warning."""
+    if rocket.mesh is not None or not rocket.source.lower().endswith(".toml"):
+        return []
+    u = rocket.length_unit
+    for name, c, part in _design_parts(rocket):
+        given = c.structure.cg
+        if given is None:
+            continue
+        fore, aft = _part_extent(c)
+        own = part(_with_structure(c, cg=None))
+        near = max(PART_CG_NEAR * (aft - fore), 1e-3)
+        if not own.mass > 0 or abs(given - own.cg) <= PART_CG_APART * near:
+            continue
+        number = units.to(given, u)
+        readings = [(fore + given, f"from the part's own front end ({units.to(fore, u):.5g} + {number:.5g})")]
+        if aft < rocket.length - 1e-6:
+            readings.append((aft - given, f"from the part's aft end ({units.to(aft, u):.5g} − {number:.5g})"))
+        readings.append((rocket.length - given,
+                         f"from the rocket's tail ({units.to(rocket.length, u):.5g} − {number:.5g})"))
+        meant = [(x, how) for x, how in readings if abs(x - own.cg) <= near and abs(x - given) > 1e-9]
+        if not meant:
+            continue
+        x, hows = meant[0][0], " or ".join(how for _, how in meant)
+        read, lowers = "", None
+        got = _reread(rocket, [(part(c), part(_with_structure(c, cg=x)), 1)])
+        if got.moved and got.margin is not None and not rocket.cg_measured:
+            lowers = got.moved[0]
+            read = f" Read so, the launch margin is {got.margin - lowers:.2f} cal, not {got.margin:.2f}"
+        return [Finding("size", "warn", _text_in(u, given), f"{_text_in(u, own.cg, 5)} (its centre)",
+                        f"'{name}': cg = {number:.5g} {u} from the nose tip lies {_text_in(u, abs(given - own.cg))} "
+                        f"{'ahead of' if given < own.cg else 'behind'} the {_text_in(u, own.cg, 5)} its shape "
+                        f"balances at; measured {hows}, it is {_text_in(u, x, 5)}, that centre: cg is from the nose "
+                        f"tip, did you mean cg = {units.to(x, u):.5g}?{read}", given, own.cg, "m",
                         lowers=lowers, undecided=True)]
     return []
 
