@@ -93,3 +93,21 @@ def test_a_part_cg_from_the_tail_is_named_and_a_flip_to_no_go_stays_no_go(run_cl
                                       "its shape balances at; measured from the rocket's tail (34 − 19.625), it is "
                                       "14.375 in, that centre: cg is from the nose tip, did you mean cg = 14.375? "
                                       "Read so, the launch margin is 2.57 cal, not 1.85.")
+
+
+def test_a_cg_given_from_the_tail_that_the_parts_bear_out_leaves_ready_incomplete(run_cli, write_design):
+    """`--cg "9.3 in"` on the Big Bertha (24 − 9.3 = 14.7 in, where its parts put it, 14.68) read GO at 4.79 cal
+    with 'measured from the tail?' in a warning; read from the tail it is 0.82 cal, NO-GO. A --cg the parts do not
+    bear out from the tail stays the measured one's verdict."""
+    path = write_design(BERTHA)
+    data, checks = analyzed(run_cli, path, "--cg", "9.3 in")
+    assert data["ready"] == "incomplete" and checks["measured_cg"]["undecided"] is True
+    message = checks["measured_cg"]["message"]
+    assert message.startswith("One reading of the design is GO, the other NO-GO: the measured CG (9.3 in, --cg) is ")
+    assert message.endswith("(measured from the tail? 24 − 9.3 = 14.7 in from the nose tip, within 1 cal of it): "
+                            "measure it again ready to fly (motor and recovery in, from the nose tip), or correct the "
+                            "design's masses; the margins here are the measured CG's; read from the tail, the launch "
+                            "margin is 0.82 cal, below the 1 cal required.")
+    data, checks = analyzed(run_cli, path, "--cg", "11 in")   # 13 in from the tail: 1.1 cal off the parts' 14.68
+    assert data["ready"] == "go" and "undecided" not in checks["measured_cg"]
+    assert checks["measured_cg"]["message"].startswith("The measured CG (11 in, --cg)")

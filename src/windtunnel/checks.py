@@ -748,15 +748,26 @@ def _measured_cg(a) -> list[Check]:
     length = a.rocket.length
     # measured from the tail end, not the nose tip: taken from the tail, it agrees with the parts as closely as a
     # measurement needs to (MEASURED_FAR)
+    from_tail = abs(length - measured - predicted) / d <= MEASURED_FAR
     tail = (f" (measured from the tail? {units.to(length, unit):.4g} − {units.to(measured, unit):.4g} = "
             f"{units.to(length - measured, unit):.4g} {unit} from the nose tip, within {MEASURED_FAR:g} cal of it)"
-            if abs(length - measured - predicted) / d <= MEASURED_FAR else "")
-    return [Check("measured_cg", "warn", f"{shown} cal", f"≤ {MEASURED_FAR:g} cal", off, MEASURED_FAR, "cal",
-                  f"The measured CG ({units.to(measured, unit):.4g} {unit}, --cg) is "
-                  f"{units.to(abs(measured - predicted), unit):.4g} {unit} ({shown} cal) {way} the "
-                  f"{units.to(predicted, unit):.4g} {unit} {whose} put it at{tail}: measure it again ready to "
-                  f"fly (motor and recovery in, from the nose tip), or correct {fix}; the margins here are the "
-                  "measured CG's.", "at_most")]
+            if from_tail else "")
+    message = (f"the measured CG ({units.to(measured, unit):.4g} {unit}, --cg) is "
+               f"{units.to(abs(measured - predicted), unit):.4g} {unit} ({shown} cal) {way} the "
+               f"{units.to(predicted, unit):.4g} {unit} {whose} put it at{tail}: measure it again ready to "
+               f"fly (motor and recovery in, from the nose tip), or correct {fix}; the margins here are the "
+               "measured CG's")
+    check = Check("measured_cg", "warn", f"{shown} cal", f"≤ {MEASURED_FAR:g} cal", off, MEASURED_FAR, "cal",
+                  _sentence(message), "at_most")
+    # the tail reading, which the parts bear out: where the measured CG's launch margin passes and that reading's
+    # does not, one reading is GO and the other NO-GO (as a finding's, ``_reading_flips``)
+    shown_margin, required = static_margins(a)[0], a.thresholds.stable
+    read = shown_margin - (length - 2 * measured) / d   # (the CP's place kept: the CG moved to length − measured)
+    if from_tail and shown_margin >= required > read:
+        check.__dict__.update(message=f"One reading of the design is GO, the other NO-GO: {message}; read from "
+                                      f"the tail, the launch margin is {read:.2f} cal, below the {required:g} cal "
+                                      "required.", undecided=True)
+    return [check]
 
 
 def _departure(a, checks, launch_of, wind_limit: float, launch_cg) -> list[Check]:
