@@ -111,3 +111,21 @@ def test_a_cg_given_from_the_tail_that_the_parts_bear_out_leaves_ready_incomplet
     data, checks = analyzed(run_cli, path, "--cg", "11 in")   # 13 in from the tail: 1.1 cal off the parts' 14.68
     assert data["ready"] == "go" and "undecided" not in checks["measured_cg"]
     assert checks["measured_cg"]["message"].startswith("The measured CG (11 in, --cg)")
+
+
+def test_a_body_diameter_given_as_its_radius_leaves_ready_incomplete_saying_radius(run_cli, write_design):
+    """Both diameters 0.8185 in (the BT-60's radius): OVERSTABLE 3.71 cal, GO, with nothing said; its 0.72 in mount
+    has 0.7 mm a side in the 0.776 in bore and the rocket is 29 diameters long. Read at 1.637 in: 0.84 cal, NO-GO."""
+    assert BERTHA.count("diameter = 1.637") == 2
+    data, checks = analyzed(run_cli, write_design(BERTHA.replace("diameter = 1.637", "diameter = 0.8185")))
+    assert data["ready"] == "incomplete" and checks["size"]["undecided"] is True
+    assert checks["size"]["message"] == (
+        "One reading of the design is GO, the other NO-GO: 'body' is 0.8185 in across, its bore 0.7765 in: the 0.72 "
+        "in motor mount in it has 0.72 mm a side, no room for a mount tube's wall and centering rings, and the rocket "
+        "is 29.3 diameters long (built rockets under 20): radius? Each diameter is the width across, diameter = 1.637 "
+        "(read so, the launch margin is 0.84 cal, not 3.71); that is below the 1 cal required.")
+    # the diameters meant, or a minimum-diameter rocket (its mount the body's own bore), say nothing of it
+    assert "size" not in analyzed(run_cli, write_design(BERTHA, "meant.toml"))[1]
+    flush = BERTHA.replace("diameter = 1.637", "diameter = 0.8185").replace("mount_diameter = 0.72",
+                                                                           "mount_diameter = 0.7765")
+    assert "size" not in analyzed(run_cli, write_design(flush, "flush.toml"))[1]

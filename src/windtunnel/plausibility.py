@@ -159,9 +159,11 @@ def review(rocket: Rocket) -> tuple[Finding, ...]:
                 *_twin_masses(rocket), *heavy_part(rocket))
     ahead, after = _unfinned(_Unfinned(rocket.body, rocket.length, rocket.motor, rocket.length_unit, rocket.source,
                                        rocket.unlit_motors, rocket.pod_motors, masses=rocket.masses))
-    return (*ahead, *motor_mass(rocket), *_density(rocket), *_fins(rocket), *_tube_fins(rocket), *after,
-            *_steps(rocket), *_walls(rocket), *solid_shells(rocket), *_guides(rocket), *_pods(rocket),
-            *_featherweights(rocket), *_light_densities(rocket), *_weighed_masses(rocket), *_part_cg_origins(rocket),
+    # (a radius typed as the diameter before the fins' span, which it makes look long)
+    return (*ahead, *motor_mass(rocket), *_density(rocket), *_radius_for_diameter(rocket), *_fins(rocket),
+            *_tube_fins(rocket), *after, *_steps(rocket), *_walls(rocket), *solid_shells(rocket), *_guides(rocket),
+            *_pods(rocket), *_featherweights(rocket), *_light_densities(rocket), *_weighed_masses(rocket),
+            *_part_cg_origins(rocket),
             *_crammed(rocket.body, rocket.masses, written_unit(rocket), rocket.length_unit, rocket.pods),
             *_twin_masses(rocket), *heavy_part(rocket))
 
@@ -508,6 +510,50 @@ def _part_cg_origins(rocket: Rocket) -> list[Finding]:
                         f"tip, did you mean cg = {units.to(x, u):.5g}?{read}", given, own.cg, "m",
                         lowers=lowers, undecided=True)]
     return []
+
+
+# m a side: a mount tube's wall (BT-20's 0.33 mm) and a centering ring round it take at least this between the
+# mount's bore and the body's (Estes' smallest, a 13 mm BT-5 mount in BT-20, leaves 2.5 mm); a mount within
+# MOUNT_FLUSH of the body's bore is the body tube itself (a minimum-diameter rocket)
+RING_ROOM = 1.5e-3
+MOUNT_FLUSH = 2e-4
+SLENDER = 20.0   # body diameters long: over it (Big Bertha 15, the Alpha 11), with no room for rings, a radius?
+
+
+def _radius_for_diameter(rocket: Rocket) -> list[Finding]:
+    """A design's body diameters given as their radius: a declared motor mount (``[motor] mount_diameter``) narrower
+    than the body's bore but with no room round it for the mount's wall and centering rings (RING_ROOM), on a rocket
+    over SLENDER diameters long (Big Bertha's 1.637 in written 0.8185: its 0.72 in mount 0.7 mm a side in the 0.776
+    in bore, 29 diameters long, OVERSTABLE 3.71 cal, GO, for a rocket of 0.84, NO-GO). The launch margin read with
+    every body diameter doubled: where the one shown passes and that reading's does not, one reading is GO and the
+    other NO-GO (``Finding.undecided``); else a warning."""
+    mount = rocket.motor
+    if rocket.mesh is not None or not rocket.source.lower().endswith(".toml") or mount is None or \
+            mount.bore is None or mount.pod is not None or rocket.pods or rocket.tube_fins:
+        return []
+    tube = holding_tube(rocket.body, mount.x_aft - mount.motor.length, mount.x_aft)
+    if tube is None:
+        return []
+    bore = 2.0 * (tube.r_fore - (tube.structure.thickness or 0.0))
+    side, d = (bore - mount.bore) / 2, rocket.reference_diameter
+    if not MOUNT_FLUSH <= side < RING_ROOM or rocket.length / d <= SLENDER:
+        return []
+    doubled = replace(rocket, body=tuple(replace(b, r_fore=2 * b.r_fore, r_aft=2 * b.r_aft) for b in rocket.body),
+                      fins=tuple(replace(f, body_radius=2 * f.body_radius) for f in rocket.fins))
+    u = rocket.length_unit
+    read, lowers = "", None
+    margins = [] if rocket.cg_measured else [_launch_margin(r) for r in (rocket, doubled)]
+    if len(margins) == 2 and None not in margins:
+        read, lowers = f" (read so, the launch margin is {margins[1]:.2f} cal, not {margins[0]:.2f})", \
+            margins[0] - margins[1]
+    given = units.to(2 * tube.r_fore, u)
+    return [Finding("size", "warn", f"{rocket.length / d:.3g} diameters", f"≤ {SLENDER:g} diameters",
+                    f"'{tube.name}' is {given:.5g} {u} across, its bore {_text_in(u, bore)}: the "
+                    f"{_text_in(u, mount.bore)} motor mount in it has {units.to(side, 'mm'):.2g} mm a side, no room "
+                    f"for a mount tube's wall and centering rings, and the rocket is {rocket.length / d:.3g} diameters "
+                    f"long (built rockets under {SLENDER:g}): radius? Each diameter is the width across, "
+                    f"diameter = {2 * given:.5g}{read}", rocket.length / d, SLENDER, "", "at_most",
+                    lowers=lowers, undecided=True)]
 
 
 def _twin_masses(rocket: Rocket) -> list[Finding]:
