@@ -47,7 +47,7 @@ from .flight.atmosphere import G0
 from .flight.ejection import (as_flown, best_said, booster_passed_over, delay_offered, first_delay, first_event,
                               main_alone, main_never_opens, main_set_above, numeric_delays, plugged_charge, plugged_fix,
                               unfired_main, untimed_charge, untimed_sentence)
-from .flight.lighting import early_charge, lighting
+from .flight.lighting import early_charge, ignition_margins, lighting
 from .flight.opening import FILL_DIAMETERS, opening
 from .flight.recovery import device_cds, recovery_cds
 from .flight.rail import RAIL_SPEED_GUIDELINE, air_of, launch_in, rail_exit_into
@@ -214,7 +214,12 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     flight, offset = None, 0.0
     if nose_first and not unflown:
         if staged is not None:
-            flight, offset = staged.flight, staged.offset
+            # an upper stage unstable as it lights tumbles from there: the flight after is no more flown nose
+            # first than an unstable single stage's (a −2.77 cal sustainer's "deploys at 5.1 m/s" passed)
+            lit = ignition_margins(staged, day.wind if day is not None else None,
+                                   launch_in(rail_length, vehicle).atmosphere)
+            if not any(stage.margin < 0 for stage in lit):
+                flight, offset = staged.flight, staged.offset
         else:
             flight = wind_flight or _flight(rocket, rail_length, launch_cg, vehicle)
     unflyable = flight if isinstance(flight, str) else None

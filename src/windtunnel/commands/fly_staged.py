@@ -133,24 +133,17 @@ def upper_margin_warnings(phases, staged, launch) -> list[str]:
     its mass or a part not known alone, is not said; nor the last one's below 0 where its own flight says it
     unstable or tumbled, with its banner). (A sustainer of 0.23 cal, NO-GO in analyze, flew in still air with no
     word.)"""
-    from ..aero.barrowman import barrowman_cp
-    from ..flight.lighting import lighting
+    from ..flight.lighting import ignition_margins
     from ..flight.results import rail_exit_warnings
-    from ..mass import at_time
-    names = [p.stage for p in staged.phases[1:]] + [staged.flight_stage]
     dyn = staged.flight.dynamics
     said = []
-    for k, (rocket, name) in enumerate(zip(phases[1:], names)):
-        if rocket.incomplete:
+    for lit in ignition_margins(staged, launch.wind, launch.atmosphere):
+        if lit.margin < 0 and lit.k == len(phases) - 2 and dyn is not None and dyn.tumbled:
             continue
-        lit = lighting(staged, k, launch.wind)
-        mach = lit.speed / launch.atmosphere.fast(lit.altitude)[1]
-        margin = (barrowman_cp(rocket, mach) - at_time(rocket).cg) / rocket.reference_diameter
-        if margin < 0 and k == len(phases) - 2 and dyn is not None and dyn.tumbled:
-            continue
-        who = f"the {name}'s" if name else "the upper stage's"
+        who = f"the {lit.name}'s" if lit.name else "the upper stage's"
         said += [w + " (analyze: no-go)" if w.startswith("UNSTABLE") else w
-                 for w in rail_exit_warnings(margin, None, "staged flight", f"at {who} ignition (Mach {mach:.2f})")]
+                 for w in rail_exit_warnings(lit.margin, None, "staged flight",
+                                             f"at {who} ignition (Mach {lit.mach:.2f})")]
     return said
 
 

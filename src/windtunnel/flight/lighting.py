@@ -68,3 +68,31 @@ def early_charge(staged, k: int, t_light: float, wind) -> Lit | None:
     wx, wy, wz = wind.mean(z) if wind is not None else (0.0, 0.0, 0.0)
     speed = math.sqrt((vx - wx) ** 2 + (vy - wy) ** 2 + (vz - wz) ** 2)
     return Lit(speed, z, math.degrees(math.acos(min(1.0, (vz - wz) / max(1e-9, speed)))), t_charge)
+
+
+class Ignition(NamedTuple):
+    """An upper stage's static margin as its motor lights in a staged flight."""
+    k: int            # the phase it is lit above (staged.phases[k]; k + 1 the stage's position from the pad's)
+    rocket: object    # its configuration, as flown (Phase.upper)
+    name: str         # its top stage's own name ("sustainer"; "" unnamed)
+    mach: float       # its Mach as it lights
+    margin: float     # calibers: its CG with its motor unburnt, its CP (Barrowman) at that Mach
+
+
+def ignition_margins(staged, wind, atmosphere) -> list[Ignition]:
+    """Each upper stage's margin as it lights (``Ignition``), in the day's ``wind`` and the site's ``atmosphere``;
+    one not assessed (its mass or a part not known alone) is left out. Below 0 it tumbles as it lights: fly warns,
+    and analyze judges no recovery on the flight after it (as a single-stage rocket unstable at rail exit)."""
+    from ..aero.barrowman import barrowman_cp
+    from ..mass import at_time
+    names = [p.stage for p in staged.phases[1:]] + [staged.flight_stage]
+    out = []
+    for k, (p, name) in enumerate(zip(staged.phases, names)):
+        rocket = p.upper
+        if rocket is None or rocket.incomplete:
+            continue
+        lit = lighting(staged, k, wind)
+        mach = lit.speed / atmosphere.fast(lit.altitude)[1]
+        out.append(Ignition(k, rocket, name, mach,
+                            (barrowman_cp(rocket, mach) - at_time(rocket).cg) / rocket.reference_diameter))
+    return out

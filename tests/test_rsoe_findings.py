@@ -1,0 +1,54 @@
+"""A range-safety officer's findings (e): a staged design whose upper stage is unstable as it lights gets no recovery
+judged on the flight it would not fly; a batch's report of a file is the one `report` writes; the summary picture's
+margin line names whose margins it gives; the pitch inertia --cg prints is the one the flights use."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+import windtunnel
+
+EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
+RECOVERY = {"descent_rate", "deployment_speed", "opening_height", "ejection_delay"}
+
+
+@pytest.fixture(scope="module")
+def ts_weak(tmp_path_factory) -> Path:
+    """The tester's ts_weak.toml: examples/two_stage.toml, the sustainer's fins cut to 20/10 mm chords, 10 mm span,
+    8 mm sweep: the stack 2.53 cal at launch, the sustainer alone −2.77 cal as it lights."""
+    text = (EXAMPLES / "two_stage.toml").read_text()
+    cut = text.replace("root_chord = 55\ntip_chord = 28\nspan = 42\nsweep = 25",
+                       "root_chord = 20\ntip_chord = 10\nspan = 10\nsweep = 8")
+    assert cut != text
+    path = tmp_path_factory.mktemp("ts_weak") / "ts_weak.toml"
+    path.write_text(cut, encoding="utf-8")
+    return path
+
+
+def test_an_upper_stage_unstable_as_it_lights_has_no_recovery_judged(ts_weak, run_cli):
+    """The stack stable, its sustainer −2.77 cal after separation: UNSTABLE · NO-GO, yet analyze and report page 1
+    passed "descent 3.1 m/s", "deploys at 5.1 m/s", "ejection 0.5 s after apogee" on a flight that tumbles as the
+    sustainer lights (fly: "UNSTABLE at the start (separation)"). As a single stage unstable at rail exit: no
+    recovery rows, no flight facts; the separation's own rows (staging, the spent booster) stay."""
+    a = windtunnel.assess(ts_weak)
+    names = {c.name for c in a.checks}
+    assert a.verdict == "unstable" and a.ready == "no-go"
+    assert not names & RECOVERY
+    assert a.extras.get("flight_facts") is None
+    assert {"staging_2", "spent_stage_2", "margin_stage_1"} <= names
+    from windtunnel.present.report_summary import _flight_facts
+    assert not [line for line in _flight_facts(a) if line.startswith("Flight with drag")]
+    code, out, _ = run_cli("analyze", ts_weak)
+    assert "deploys at" not in out and "descent_rate" not in out
+    # the stable original keeps its staged flight's recovery (its sustainer 1.4 cal as it lights)
+    ok = windtunnel.assess(EXAMPLES / "two_stage.toml")
+    assert RECOVERY - {"opening_height"} <= {c.name for c in ok.checks}
+    assert ok.extras["flight_facts"]["method"].startswith("staged")
+    assert [line for line in _flight_facts(ok) if line.startswith("Flight with drag (staged")]
+
+
+def test_fly_still_warns_of_the_unstable_sustainer(ts_weak, run_cli):
+    """fly's words of an upper stage's margin as it lights (now from flight.lighting.ignition_margins, analyze's)."""
+    code, out, err = run_cli("fly", ts_weak)
+    assert "UNSTABLE at the start (separation)" in out + err
