@@ -52,3 +52,41 @@ def test_fly_still_warns_of_the_unstable_sustainer(ts_weak, run_cli):
     """fly's words of an upper stage's margin as it lights (now from flight.lighting.ignition_margins, analyze's)."""
     code, out, err = run_cli("fly", ts_weak)
     assert "UNSTABLE at the start (separation)" in out + err
+
+
+def _pages(pdf: Path) -> list[str]:
+    """The report's pages' text, the time it was made left out (two reports are never made in the same minute)."""
+    import re
+
+    import pypdf
+    return [re.sub(r"\d{4}-\d\d-\d\d \d\d:\d\d UTC", "", page.extract_text()) for page in pypdf.PdfReader(pdf).pages]
+
+
+def test_a_batch_report_is_the_report_command_s(run_cli, tmp_path):
+    """batch --report-dir wrote a thinner report than `report FILE`: a two-stage design's lacked the page of its
+    stage 1 after separation (8 pages for 9), an .ork's its page-1 note of the stored simulation's rod, its
+    "OpenRocket's stored simulation beside this analysis" section and "Made with:" (report.Context had its path
+    alone). Now the batch builds it as report does, with the batch's options, and records that report command."""
+    import shutil
+    ork = Path(__file__).resolve().parent / "data" / "ork" / "a-simple-model-rocket.ork"
+    for f in (EXAMPLES / "two_stage.toml", ork):
+        shutil.copy(f, tmp_path / f.name)
+    code, _, err = run_cli("batch", tmp_path / "two_stage.toml", tmp_path / ork.name, "--rail", "1.5 m",
+                           "--workers", "1", "--report-dir", tmp_path / "reports")
+    assert code == 0, err
+    for name in ("two_stage", ork.stem):
+        design = tmp_path / f"{name}{'.toml' if name == 'two_stage' else '.ork'}"
+        batch_pdf, single_pdf = tmp_path / "reports" / f"{name}.pdf", tmp_path / f"{name}-single.pdf"
+        code, _, err = run_cli("report", design, "--rail", "1.5 m", "-o", single_pdf)
+        assert code == 0, err
+        batch, single = _pages(batch_pdf), _pages(single_pdf)
+        made = f"• Made with: windtunnel report {design} -o {batch_pdf} --rail '1.5 m' "
+        words = lambda text: " ".join(text.split()) + " "   # (the line wraps on the page)
+        assert made in words("\n".join(batch))
+        assert len(batch) == len(single)
+        # the same pages, but for the record of how each was made (a command run by run_cli records none)
+        assert [words(page).replace(made, "") for page in batch] == list(map(words, single))
+    text = "\n".join(_pages(tmp_path / "reports" / "two_stage.pdf"))
+    assert "Flight configuration 2: stage 1 after separation" in text
+    text = "\n".join(_pages(tmp_path / "reports" / f"{ork.stem}.pdf"))
+    assert "OpenRocket's stored simulation beside this analysis" in text and "OpenRocket comparison:" in text

@@ -63,7 +63,8 @@ def command(files, output, as_json, report_dir, paper, workers, scheduler, timeo
     options = batch.BatchOptions(mach=mach, min_margin=min_margin, max_margin=max_margin,
                                  wind_limit=analyze_command.wind_limit(wind_limit_text),
                                  rail_length=rail_length(rail_text), rail_given=rail_text is not None, paper=paper,
-                                 mesh={k: v for k, v in mesh.items() if v is not None})
+                                 mesh={k: v for k, v in mesh.items() if v is not None},
+                                 typed=dict(rail_text=rail_text, wind_limit_text=wind_limit_text))
     items = [(i, str(p), r) for i, (p, r) in enumerate(zip(paths, reports))]
     rows = engine.run(batch.run_chunk, lambda chunk: (chunk, options), items, workers=workers, scheduler=scheduler,
                       progress=not as_json, timeout=timeout, label="batch")

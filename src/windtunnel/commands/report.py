@@ -37,22 +37,43 @@ def command(design, output, paper, png, **options):
     path, rocket = load_input(design, **inputs, motor_specs=motor_specs)
     check_outputs(input_files(path, rocket, options.get("extras")), o=output, png=png)
     report.check_names(output, png)
-    # OpenRocket's own stored CG/CP beside ours for an .ork (analyze --compare).
-    # (the worst flight configuration of a multi-stage design governs the verdict and the go / no-go)
-    result, configs = analyze_command.judged(
-        path, rocket, inputs, motor_specs, mach=options["mach"], cg_text=options["cg_text"],
-        min_margin=options["min_margin"], max_margin=options["max_margin"], wind_limit_text=options["wind_limit_text"],
-        rail_text=options["rail_text"], flight_wind_text=options["flight_wind_text"],
-        compare=path.suffix.lower() == ".ork", site_text=options["site_text"], temperature=options["temperature"],
-        day={name: options[name] for name in DAY_OPTIONS})
-    sources = tuple(p for p in (path, options.get("extras")) if p)
-    context = report.Context(sources=tuple(map(Path, sources)), command=_command_line(),
-                             configurations=tuple(configs))
+    result, context = judged(path, rocket, inputs, motor_specs, options, _command_line())
     try:
         pages = report.write(result, output, paper=paper, png=png, context=context)
     except OSError as exc:         # full disk, no permission: the old files are still in place
         raise InputError(str(output), "-o", f"cannot write the report: {exc.strerror or exc}") from None
     click.echo(f"wrote {output} ({pages} pages){f' and {png}' if png else ''}: {outcome(result)}", err=True)
+
+
+def judged(path, rocket, inputs, motor_specs, options: dict, command: str = ""):
+    """(the Analysis, the ``present.report.Context``) of ``rocket``, read from ``path`` with the input options
+    ``inputs`` and ``motor_specs``, as ``report`` judges and describes it: the worst flight configuration of a
+    multi-stage design governing (with its page per configuration), an .ork's stored results beside ours and its
+    notes. ``options``: report's others as typed (--mach, --min-margin, --max-margin always; any other left out
+    not given); ``command``: the line that makes it.
+    (report, and batch --report-dir's report of each file)"""
+    from ..present import report
+    result, configs = analyze_command.judged(
+        path, rocket, inputs, motor_specs, mach=options["mach"], cg_text=options.get("cg_text"),
+        min_margin=options["min_margin"], max_margin=options["max_margin"],
+        wind_limit_text=options.get("wind_limit_text"), rail_text=options.get("rail_text"),
+        flight_wind_text=options.get("flight_wind_text"), compare=path.suffix.lower() == ".ork",
+        site_text=options.get("site_text"), temperature=options.get("temperature"),
+        day={name: options.get(name) for name in DAY_OPTIONS})
+    sources = tuple(p for p in (path, options.get("extras")) if p)
+    return result, report.Context(sources=tuple(map(Path, sources)), command=command, configurations=tuple(configs))
+
+
+def command_line(path, output, given: dict) -> str:
+    """The ``windtunnel report`` line that writes ``output`` of ``path`` with the options ``given`` (by their
+    parameters' names; a default or None left out): the report's record of how it was made, where no report
+    command was typed (batch --report-dir's)."""
+    params = {p.name: p for p in command.params}
+    words = ["windtunnel", "report", str(path), "-o", str(output)]
+    for name, value in given.items():
+        if value is not None and value != params[name].default:
+            words += [max(params[name].opts, key=len), str(value)]
+    return " ".join(map(shlex.quote, words))
 
 
 def outcome(result) -> str:

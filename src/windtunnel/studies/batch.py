@@ -17,6 +17,7 @@ from .assess import Conditions
 class BatchOptions(Conditions):
     paper: str = "a4"
     mesh: dict = field(default_factory=dict)   # the mesh options given (--units, --axis, …), for meshes only
+    typed: dict = field(default_factory=dict)  # --rail and --wind-limit as typed ("3 ft"), for the reports
 
 
 def suffixes() -> set[str]:
@@ -167,13 +168,28 @@ def file_row(path: Path, report: Path | None, options: BatchOptions) -> dict:
         return {"name": "", "error": failure(exc)}
     row = {"name": rocket.name, **analysis_row(result)}
     if report is not None:
-        from ..outputs import check_target
-        from ..present import report as report_mod
         try:   # as report -o refuses a read-only report, a folder of that name, …: this row's error
-            check_target(report, "--report-dir", (path,))
-            report_mod.write(result, report, paper=options.paper, context=report_mod.Context(sources=(path,)))
+            write_report(path, report, given, options)
             row["report"] = str(report)
         except Exception as exc:   # noqa: BLE001
             row["error"] = f"report: {failure(exc)}"
     return row
+
+
+def write_report(path: Path, report: Path, mesh: dict, options: BatchOptions) -> None:
+    """The report of ``path`` that ``windtunnel report`` writes with the batch's options (``mesh``: the mesh
+    options given, for a mesh), into ``report``: the same judgement and context (each flight configuration's
+    page, an .ork's stored simulation beside ours and its notes), its record of how it was made that command."""
+    from ..commands import report as report_command
+    from ..commands.common import load_input
+    from ..outputs import check_target
+    from ..present import report as report_mod
+    check_target(report, "--report-dir", (path,))
+    inputs = {name: mesh.get(name) for name in report_command.INPUT_OPTIONS}
+    path, rocket = load_input(str(path), **inputs)
+    given = {"mach": options.mach, "min_margin": options.min_margin, "max_margin": options.max_margin,
+             **options.typed}
+    line = report_command.command_line(path, report, {**mesh, **given, "paper": options.paper})
+    result, context = report_command.judged(path, rocket, inputs, (), given, line)
+    report_mod.write(result, report, paper=options.paper, context=context)
 
