@@ -90,3 +90,25 @@ def test_a_batch_report_is_the_report_command_s(run_cli, tmp_path):
     assert "Flight configuration 2: stage 1 after separation" in text
     text = "\n".join(_pages(tmp_path / "reports" / f"{ork.stem}.pdf"))
     assert "OpenRocket's stored simulation beside this analysis" in text and "OpenRocket comparison:" in text
+
+
+def test_the_picture_and_the_terminal_say_whose_margin_they_give(ts_weak):
+    """`report ts_weak.toml --png`: the banner UNSTABLE · NO-GO (stage 1 after separation, -2.77 cal), the line
+    under it "Static margin 2.53 cal at launch · 2.59 cal at rail exit · 3.17 cal at burnout", the full stack's
+    unnamed, and the terminal "unstable, no-go, margin 2.53 cal at launch". Both now give the stage's margin the
+    verdict is, then name the stack's; a design whose own margins the verdict is keeps its line."""
+    from windtunnel.commands.report import outcome
+    from windtunnel.present.report_png import forum_figure
+    a = windtunnel.assess(ts_weak)
+    stage = next(c for c in a.checks if c.name == "margin_stage_1").number
+    stack = a.launch_margin.calibers
+    assert stage < 0 < stack
+    assert outcome(a) == (f"unstable, no-go, stage 1 after separation: {stage:.2f} cal at ignition; the full stack "
+                          f"{stack:.2f} cal at launch")
+    texts = [t.get_text() for t in forum_figure(a).texts]
+    assert f"Stage 1 after separation: {stage:.2f} cal at ignition" in texts
+    assert any(t.startswith(f"The full stack's static margin {stack:.2f} cal at launch · ") for t in texts)
+    assert not any(t.startswith("Static margin") for t in texts)
+    ok = windtunnel.assess(EXAMPLES / "two_stage.toml")   # its verdict the stack's: as before
+    assert outcome(ok) == f"stable, go, margin {ok.launch_margin.calibers:.2f} cal at launch"
+    assert any(t.startswith("Static margin ") for t in (t.get_text() for t in forum_figure(ok).texts))

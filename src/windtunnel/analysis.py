@@ -252,8 +252,9 @@ def margin_bands(t: stability.Thresholds) -> dict:
 
 # Extras that are human text (the terminal's lines) stay out of the data; the flight points are named as in
 # ``fly`` (``at_max_mach``: the margin there; ``max_mach`` is the peak Mach number itself).
-# the terminal's lines; a flight object
-_NOT_IN_JSON = ("summary_lines", "openrocket_lines", "launch_notes", "staged_flight")
+# the terminal's lines; a flight object; the configuration the verdict is of (checks.with_configurations: the
+# reason and ``configurations`` say it)
+_NOT_IN_JSON = ("summary_lines", "openrocket_lines", "launch_notes", "staged_flight", "governing")
 _EXTRA_KEYS = {"max_mach": "at_max_mach", "max_q": "at_max_q"}
 
 

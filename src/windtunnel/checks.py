@@ -348,22 +348,24 @@ def with_configurations(analysis, configs):
         added.append(Check(check_name, "pass" if ok else "fail", cal(m), f"≥ {t.stable:g} cal", m, t.stable, "cal",
                            _sentence(f"{name[:1].upper()}{name[1:]}: {what}")))
         if worst is None or _ordered(m) < _ordered(worst[0]):
-            worst = (m, f"{name} {where}")
+            worst = (m, name, where)
     # fin flutter where the flight is fastest: a sustainer's burn, not the stack's boost
     flutter = _fins_at_speed(max([analysis, *(c for _, c in configs[1:])],
                                  key=lambda c: (c.extras.get("max_mach") or {}).get("mach", 0.0)))
     checks = (*_with_upper_fits(_with_upper_shells(tuple(c for c in analysis.checks if c.name != "fin_flutter"),
                                                    analysis.rocket, configs), configs), *added, *flutter)
     failed = any(c.status == "fail" and c.name != "coverage" for c in checks)
-    word, reason, ready = analysis.verdict, analysis.reason, analysis.ready
+    word, reason, ready, extras = analysis.verdict, analysis.reason, analysis.ready, analysis.extras
     if analysis.verdict != "incomplete" and worst is not None and not worst[0] >= t.stable:
-        word, reason = verdict(worst[0], t, f"for {worst[1]}")
+        word, reason = verdict(worst[0], t, f"for {worst[1]} {worst[2]}")
+        # whose margin the verdict is, for the lines that give a margin beside it (report --png, its terminal line)
+        extras = {**extras, "governing": {"configuration": worst[1], "where": worst[2], "margin_cal": worst[0]}}
     elif analysis.verdict != "incomplete" and unassessed:   # a margin not known is no verdict of stability
         word, reason = "incomplete", _sentence(f"Cannot assess the {unassessed[0]}: {unassessed[1]}")
     if unassessed and ready == "go":
         ready = "incomplete"
-    return (replace(analysis, checks=checks, ready="no-go" if failed else ready, verdict=word, reason=reason),
-            configs)
+    return (replace(analysis, checks=checks, ready="no-go" if failed else ready, verdict=word, reason=reason,
+                    extras=extras), configs)
 
 
 def _with_upper_shells(checks: tuple, rocket, configs) -> tuple:

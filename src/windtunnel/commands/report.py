@@ -83,9 +83,12 @@ def outcome(result) -> str:
         from ..present.report_summary import banner_words
         ready = f", {result.ready}" if result.ready not in ("", "incomplete") else ""
         return f"incomplete{ready} — {banner_words(result)[1]}"
+    from ..present.report_text import governing_margin
     from ..stability import launch_state
-    return (f"{result.verdict}, {result.ready}, margin {result.launch_margin.calibers:.2f} cal "
-            f"{launch_state(result.rocket)}")
+    stack = f"{result.launch_margin.calibers:.2f} cal {launch_state(result.rocket)}"
+    governing = governing_margin(result)   # an upper stage's margin the verdict is: it, then the stack's
+    return f"{result.verdict}, {result.ready}, " + (f"margin {stack}" if governing is None else
+                                                      f"{governing}; the full stack {stack}")
 
 
 def _command_line() -> str:

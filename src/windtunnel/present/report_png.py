@@ -6,11 +6,12 @@ from __future__ import annotations
 import math
 
 from .. import stability
+from ..sentences import capitalised
 from ..analysis import NOT_ASSESSED, Analysis, assessed
 from . import drawing
 from .report_layout import READY_COLORS, STYLE, VERDICT_COLORS, VERDICT_TEXT, Pages
 from .report_summary import banner_words, stations
-from .report_text import caliber_text, report_time, version
+from .report_text import caliber_text, governing_margin, report_time, version
 
 SIZE = (8.0, 4.0)   # inches: at DPI, 1200 × 600 px
 DPI = 150
@@ -60,7 +61,14 @@ def forum_figure(a: Analysis, when=None):
                           scale=_fill_scale(shape, box),
                           ruler_from=None if r.incomplete else a.launch.cg,
                           margin_calibers=a.launch_margin.calibers)
-        fig.text(0.5, 0.105, _margins_line(a), fontsize=10, ha="center", va="center", weight="bold")
+        governing = governing_margin(a)
+        if governing is None:
+            fig.text(0.5, 0.105, _margins_line(a), fontsize=10, ha="center", va="center", weight="bold")
+        else:   # the banner's margin is an upper stage's: it first, then whose the margins after it are
+            fig.text(0.5, 0.125, _fit(capitalised(governing), LINE_CHARS), fontsize=10,
+                     ha="center", va="center", weight="bold")
+            fig.text(0.5, 0.08, _fit(_margins_line(a, "The full stack's static margin "), LINE_CHARS + 10),
+                     fontsize=9, ha="center", va="center")
         th = a.thresholds
         fig.text(0.5, 0.035, f"static margin in calibers: below {th.unstable:g} unstable, {th.unstable:g}–"
                  f"{th.stable:g} marginal, above {th.overstable:g} overstable · windtunnel {version()} · "
@@ -102,8 +110,8 @@ def _fit(text: str, chars: int) -> str:
     return text[:chars - 1].rsplit(" ", 1)[0].rstrip(",;:") + "…"
 
 
-def _margins_line(a: Analysis) -> str:
-    """The static margins at launch, rail exit (when the analysis flew the rail) and burnout."""
+def _margins_line(a: Analysis, lead: str = "Static margin ") -> str:
+    """The static margins at launch, rail exit (when the analysis flew the rail) and burnout, after ``lead``."""
     r = a.rocket
     if r.incomplete:
         return _fit("static margin not assessed: " + r.incomplete[0], LINE_CHARS)
@@ -116,5 +124,5 @@ def _margins_line(a: Analysis) -> str:
         parts.append(f"{NOT_ASSESSED} at burnout")
     elif r.motor is not None and math.isfinite(a.burnout_margin.calibers):
         parts.append(f"{caliber_text(a.burnout_margin.calibers)} at burnout")
-    return "Static margin " + " · ".join(parts)
+    return lead + " · ".join(parts)
 

@@ -28,6 +28,14 @@ def caliber_text(value: float | None) -> str:
     return f"{value:.2f} cal" if value is not None and math.isfinite(value) else "—"
 
 
+def governing_margin(a) -> str | None:
+    """"stage 1 after separation: -2.77 cal at ignition": the upper flight configuration whose margin the verdict
+    is (checks.with_configurations' ``governing``), for a line that gives the stack's margins beside it (report
+    --png's, report's terminal line); None where the verdict is of the rocket's own margins."""
+    g = a.extras.get("governing")
+    return f"{g['configuration']}: {caliber_text(g['margin_cal'])} {g['where']}" if g else None
+
+
 def margin_text(rocket, cp: float, cg: float, state: str = "launch") -> str:
     """The margin (CP − CG) / d at ``state`` ("launch", "burnout") as the report prints it; "not assessed" where
     analyze has none there (``analysis.assessed``: a fin can alone has a CP and a CG, but no margin of a rocket; an
