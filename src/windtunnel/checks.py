@@ -47,7 +47,7 @@ from .flight.atmosphere import G0
 from .flight.ejection import (as_flown, best_said, booster_passed_over, delay_offered, first_delay, first_event,
                               main_alone, main_never_opens, main_set_above, numeric_delays, plugged_charge, plugged_fix,
                               unfired_main, untimed_charge, untimed_sentence)
-from .flight.lighting import early_charge, lighting
+from .flight.lighting import early_charge, ignition_margins, lighting
 from .flight.opening import FILL_DIAMETERS, opening
 from .flight.recovery import device_cds, recovery_cds
 from .flight.rail import RAIL_SPEED_GUIDELINE, air_of, launch_in, rail_exit_into
@@ -214,7 +214,12 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     flight, offset = None, 0.0
     if nose_first and not unflown:
         if staged is not None:
-            flight, offset = staged.flight, staged.offset
+            # an upper stage unstable as it lights tumbles from there: the flight after is no more flown nose
+            # first than an unstable single stage's (a −2.77 cal sustainer's "deploys at 5.1 m/s" passed)
+            lit = ignition_margins(staged, day.wind if day is not None else None,
+                                   launch_in(rail_length, vehicle).atmosphere)
+            if not any(stage.margin < 0 for stage in lit):
+                flight, offset = staged.flight, staged.offset
         else:
             flight = wind_flight or _flight(rocket, rail_length, launch_cg, vehicle)
     unflyable = flight if isinstance(flight, str) else None
@@ -343,22 +348,24 @@ def with_configurations(analysis, configs):
         added.append(Check(check_name, "pass" if ok else "fail", cal(m), f"≥ {t.stable:g} cal", m, t.stable, "cal",
                            _sentence(f"{name[:1].upper()}{name[1:]}: {what}")))
         if worst is None or _ordered(m) < _ordered(worst[0]):
-            worst = (m, f"{name} {where}")
+            worst = (m, name, where)
     # fin flutter where the flight is fastest: a sustainer's burn, not the stack's boost
     flutter = _fins_at_speed(max([analysis, *(c for _, c in configs[1:])],
                                  key=lambda c: (c.extras.get("max_mach") or {}).get("mach", 0.0)))
     checks = (*_with_upper_fits(_with_upper_shells(tuple(c for c in analysis.checks if c.name != "fin_flutter"),
                                                    analysis.rocket, configs), configs), *added, *flutter)
     failed = any(c.status == "fail" and c.name != "coverage" for c in checks)
-    word, reason, ready = analysis.verdict, analysis.reason, analysis.ready
+    word, reason, ready, extras = analysis.verdict, analysis.reason, analysis.ready, analysis.extras
     if analysis.verdict != "incomplete" and worst is not None and not worst[0] >= t.stable:
-        word, reason = verdict(worst[0], t, f"for {worst[1]}")
+        word, reason = verdict(worst[0], t, f"for {worst[1]} {worst[2]}")
+        # whose margin the verdict is, for the lines that give a margin beside it (report --png, its terminal line)
+        extras = {**extras, "governing": {"configuration": worst[1], "where": worst[2], "margin_cal": worst[0]}}
     elif analysis.verdict != "incomplete" and unassessed:   # a margin not known is no verdict of stability
         word, reason = "incomplete", _sentence(f"Cannot assess the {unassessed[0]}: {unassessed[1]}")
     if unassessed and ready == "go":
         ready = "incomplete"
-    return (replace(analysis, checks=checks, ready="no-go" if failed else ready, verdict=word, reason=reason),
-            configs)
+    return (replace(analysis, checks=checks, ready="no-go" if failed else ready, verdict=word, reason=reason,
+                    extras=extras), configs)
 
 
 def _with_upper_shells(checks: tuple, rocket, configs) -> tuple:
