@@ -191,11 +191,12 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     (a stage of unknown mass alone, ``staging.unflown``): its recovery is then not assessed, not the stack's.
     ``day``: the launch as the user gave it (a ``flight.rail.Launch``: --wind or a design's [launch] wind, the
     launcher's tilt): the wind and the tilt are then checked against the safety code (launch_rules.py).
-    ``late_staging``: (check name, why) of a staged design that stages only after its stack's apogee
-    (``staging.LateStaging``): a no-go, its staged flight not flown (its recovery, then, not assessed).
+    ``late_staging``: ``staging.LateStaging.facts`` of a staged design that stages only after its stack's apogee,
+    or whose upper stage its charge cannot light: a no-go, its staged flight not flown (its recovery, then, not
+    assessed).
     ``rail_text``: the rail as typed (--rail "3 ft"), said with its SI value."""
     if late_staging is not None and not unflown:
-        unflown = "it stages only after the stack's apogee"
+        unflown = late_staging[4]
     rocket = analysis.rocket
     # A copy to attach the rail exit to: the analysis given stays as it was.
     extras = {**analysis.extras, "summary_lines": list(analysis.extras.get("summary_lines", []))}
@@ -255,10 +256,9 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
         checks = _envelope_beside_flight(checks, env, staged.flight.dynamics.wind)
     if staged is not None:
         checks += upper_ignitions(staged, day.wind if day is not None else None) + _spent_stages(a, staged)
-    if late_staging is not None:   # its upper motor would light coming down, or on the ground
-        name, why = late_staging
-        checks.append(Check(name, "fail", "after apogee", "before apogee", None, None, "",
-                            f"{why[0].upper()}{why[1:]}; its upper stage would light coming down."))
+    if late_staging is not None:   # its upper motor would light coming down, on the ground, or never
+        name, why, value, limit, _ = late_staging
+        checks.append(Check(name, "fail", value, limit, None, None, "", f"{why[0].upper()}{why[1:]}."))
     # What the model cannot assess: parts it lacks, or a margin in flight (max Mach) outside its methods.
     unassessed = analysis.verdict == "incomplete"
     if unassessed:

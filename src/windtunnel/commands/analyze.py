@@ -180,7 +180,7 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_lim
         except NotWhole as exc:   # a stage of unknown mass alone: its margin and its recovery are not assessed
             unflown = exc.message
         except LateStaging as exc:   # no flight of it, but a no-go
-            late = exc.name, exc.message
+            late = exc.facts
     # One rocket in the wind; a staged design's flight in it is the staged one (its boost and upper stage).
     in_wind = wind_flight(rocket, day, cg) if not day.wind.calm and staged is None and flies else None
     try:

@@ -29,12 +29,13 @@ class LateStaging(InputError):
     """``staging.LateStaging`` as the command's line: it stages only after the stack has peaked; ``fly`` refuses
     it, ``analyze`` judges it no-go by the check ``name``."""
 
-    def __init__(self, file: str, field: str, message: str, name: str):
+    def __init__(self, file: str, field: str, message: str, facts: tuple):
         super().__init__(file, field, message)
-        self.name = name
+        self.facts = facts   # staging.LateStaging.facts
+        self.name = facts[0]
 
     def __reduce__(self):
-        return LateStaging, (self.file, self.field, self.message, self.name)
+        return LateStaging, (self.file, self.field, self.message, self.facts)
 
 
 def fly_staged_design(design, inputs, motor_specs, launch, drag_for, eject, delay, method, cds=None,
@@ -65,7 +66,7 @@ def fly_staged_design(design, inputs, motor_specs, launch, drag_for, eject, dela
     except staging.NotWhole as exc:
         raise NotWhole(str(path), "flight", str(exc)) from None
     except staging.LateStaging as exc:
-        raise LateStaging(str(path), "flight", str(exc), exc.name) from None
+        raise LateStaging(str(path), "flight", str(exc), exc.facts) from None
     except ValueError as exc:
         raise InputError(str(path), "flight", str(exc)) from None
 

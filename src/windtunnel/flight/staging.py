@@ -153,6 +153,28 @@ def _time_of(event: str, delay: float, t_burn: float, charge, t_ignition, what: 
                      "ignition are)")
 
 
+def _charge_after_separation(lower, upper, mount, t_burn: float, charge: float | None, t_sep: float,
+                             offset: float) -> str:
+    """Why the stage above never lights ("" when it may): lit by the lower motor's ejection charge ("ejection",
+    "automatic": direct staging, the charge's flash up the upper motor's nozzle), it needs the stages still joined
+    when that charge fires; a separation before it (at burnout, or a timer) leaves the charge firing in the dropped
+    stage, with nothing above it to light. (OpenRocket lights it on the event anyway: its events are not physical.)"""
+    if upper["ignition"][0] not in ("ejection", "automatic") or charge is None:
+        return ""
+    t_charge = t_burn + charge
+    if t_sep >= t_charge - 1e-9:   # (a -0 booster separating at its burnout: the charge fires as they part)
+        return ""
+    event, delay = lower["separation"]
+    when = _SEPARATES.get(event, event) + (f" + {delay:g} s" if delay else "")
+    name = mount.sold_name if hasattr(mount, "sold_name") else mount.motor.designation
+    return (f"the {lower['name']} separates at {when} ({t_sep + offset:.2f} s), {t_charge - t_sep:.2f} s before its "
+            f"{name}'s ejection charge fires ({t_charge + offset:.2f} s), the charge that is to light the "
+            f"{upper['name']} motor: it fires in the dropped {lower['name']}, and the "
+            f"{upper['name']} never lights. Separate the stages at the upper stage's ignition (or at the charge), "
+            f"use a booster motor with no delay (a -0), or light the {upper['name']} at the {lower['name']}'s "
+            "burnout (a timer)")
+
+
 def fly_staged(phases, dropped, events, launch: Launch, drag_for, eject: str | None = None,
                delay: float | None = None) -> StagedFlight:
     """``phases``: Rockets, the full stack first, stage 1 alone last; ``dropped[k]``: the stage separating
@@ -202,6 +224,10 @@ def fly_staged_steps(phases, dropped, events, launch: Launch, drag_for, eject: s
         if t_sep > t_ign + 1e-9:
             raise NotCovered(f"the {lower['name']} separates {t_sep - t_ign:.2f} s after the {upper['name']} motor "
                              "ignites: an upper motor firing inside the stack is not flown")
+        unlit = _charge_after_separation(lower, upper, rocket.motor, v.burn_time, ejection_delay, t_sep, offset)
+        if unlit:
+            raise LateStaging(f"staging_{n - k}", unlit, value="separated", limit="joined at the charge",
+                              unflown=f"its {upper['name']} never lights")
         peak = evs.get("apogee") or evs.get("landing")   # none: flown past the separation, so it peaks after it
         top = peak[0] if peak is not None else t_sep
         if t_sep > top:
@@ -211,7 +237,7 @@ def fly_staged_steps(phases, dropped, events, launch: Launch, drag_for, eject: s
                               f"after the stack's apogee or landing ({top + offset:.2f} s)"
                               + (f": the {upper['name']} motor waits for the {lower['name']} motor's ejection "
                                  f"charge, {ejection_delay:g} s after its burnout (a booster's motor has a 0 s "
-                                 "delay)" if waits else ""))
+                                 "delay)" if waits else "") + "; its upper stage would light coming down")
         flown = list(segments)
         t, s = _cut(body, flown, t_sep)
         burnout = evs.get("burnout")
@@ -253,15 +279,23 @@ class NotWhole(ValueError):
 
 
 class LateStaging(NotCovered):
-    """A staged flight that stages only after the stack has peaked (a booster's motor with a delay): ``fly`` cannot
-    fly it, ``analyze`` judges it no-go by its check ``name`` (``staging_2``, …: the stage it leaves, from the top)."""
+    """A staged flight that stages only after the stack has peaked (a booster's motor with a delay), or whose upper
+    stage is to be lit by a charge that fires after the stages have parted (``_charge_after_separation``): ``fly``
+    cannot fly it, ``analyze`` judges it no-go by its check ``name`` (``staging_2``, …: the stage it leaves, from the top)."""
 
-    def __init__(self, name: str, message: str):
+    def __init__(self, name: str, message: str, value: str = "after apogee", limit: str = "before apogee",
+                 unflown: str = "it stages only after the stack's apogee"):
         super().__init__(message)
+        self.value, self.limit, self.unflown = value, limit, unflown
         self.name = name
 
+    @property
+    def facts(self) -> tuple:
+        """(check name, why, its value, its limit, why its flight is not flown): ``checks.assess``'s late_staging."""
+        return self.name, str(self), self.value, self.limit, self.unflown
+
     def __reduce__(self):   # (it crosses to and from a Dask worker)
-        return LateStaging, (self.name, str(self))
+        return LateStaging, (self.name, str(self), self.value, self.limit, self.unflown)
 
 
 def unflown(phases, dropped) -> str | None:

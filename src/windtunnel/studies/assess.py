@@ -97,7 +97,7 @@ def staged_flight(stack, conditions: Conditions, flown=None):
     except NotWhole as exc:
         return None, str(exc), None
     except LateStaging as exc:
-        return None, None, (exc.name, str(exc))
+        return None, None, exc.facts
 
 
 def staged_steps(stack, conditions: Conditions, checks_only: bool = False):

@@ -50,7 +50,7 @@ def _sample_row(lumped, drags, n_phases: int, events, launch, u: Uncertainties, 
             day = sample_launch(launch, given)
             staged = fly_staged(phases, dropped, events, day, lambda r: drag_of[id(r)])
         except LateStaging as exc:   # no flight, but analyze's checks say it is no-go (staging_K)
-            row.update(assessed_columns(_assess(phases, None, options, day, (exc.name, str(exc)))), error=str(exc))
+            row.update(assessed_columns(_assess(phases, None, options, day, exc.facts)), error=str(exc))
             return row
         except NotCovered as exc:   # a staging not flown (analyze refuses it): not judged, as the stack alone read go
             row["error"] = str(exc)
@@ -86,7 +86,7 @@ def _assess(phases, staged, c: DispersionOptions, day, late=None):
     """As ``analyze --wind`` of a staged design: the stack's analysis with its max-Mach flight on its booster (in
     the site's still air, as analyze's), the checks with the staged flight in the wind (its recovery, its spent
     stages, its margin in the wind, the sample's wind and rail tilt: ``day``), and each upper configuration's margin
-    (``phases[n − k]``: stages 1…k). ``late``: (check, why) of a sample that stages after its stack's apogee,
+    (``phases[n − k]``: stages 1…k). ``late``: ``LateStaging.facts`` of a sample that stages after its stack's apogee,
     its staged flight not flown (``staging.LateStaging``)."""
     from ..analysis import analyze
     from ..checks import assess
