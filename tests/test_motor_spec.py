@@ -263,15 +263,18 @@ def test_a_name_the_catalogue_holds_as_several_motors_says_which_flies_and_how_t
 def test_a_name_of_one_motor_of_its_maker_says_nothing_new(name):
     """C6-5 and A8-3 are made by several makers, and the catalogue flies the Estes (its rule: the makers of the
     single bundled files first), named on the motor line: no maker of them files two different C6s. The J800T's two
-    files are one motor, their masses 4.2 % apart (rounding), within NAMESAKE_DIFFERENCE."""
-    assert motors.find(name)[0].namesakes == ""
+    files are one motor, their masses 4.2 % apart (rounding), within NAMESAKE_DIFFERENCE. (The G80's entry says its
+    merged files disagree, motors.merged_said: one motor of its name still, its other curve named.)"""
+    said = motors.find(name)[0].namesakes
+    assert "different bundled motors" not in said and (said == "" or name == "G80-7"), said
 
 
 def test_the_bundled_examples_carry_no_namesakes():
     from windtunnel import load
     for design in sorted(EXAMPLES.glob("*.toml")):
         rocket = load(design)
-        assert rocket.motor is None or rocket.motor.motor.namesakes == "", design
+        # (the G80's: its entry's files disagree, motors.merged_said; no other motor of its name)
+        assert rocket.motor is None or "different bundled motors" not in rocket.motor.motor.namesakes, design
 
 
 def test_aerotech_s_m_l_delays_are_an_untimed_charge_not_a_refusal(run_cli, tmp_path):

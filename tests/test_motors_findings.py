@@ -65,3 +65,27 @@ def test_an_ork_stage_dropped_before_the_charge_that_lights_the_one_above_is_no_
     _, checks = _checks(run_cli, path)
     staging = checks["staging_3"]
     assert staging["status"] == "fail" and "the Stage 2 never lights" in staging["message"], staging
+
+
+# The AeroTech G80: thrustcurve.org's AeroTech_G80_2.eng (the 94.0 N·s recertification of 2006) merged into the entry
+# flown by "G80", whose curve is the 116.25 N·s one; nothing said it was there.
+def test_a_curve_merged_into_the_motor_flown_is_named_with_its_impulse_and_how_to_fly_it(run_cli):
+    from windtunnel.inputs import motors
+    flown = motors.find("G80-7")[0]
+    assert flown.total_impulse == pytest.approx(116.25, abs=0.01)
+    assert "AeroTech_G80_2.eng's of 94.00 N·s (19 % less; cert)" in flown.namesakes
+    assert "--motor FILE" in flown.namesakes
+    code, out, err = run_cli("fly", EXAMPLES / "big_vonkarman.toml", "--motor", "AeroTech G80-7")
+    assert code == 0 and "the bundled files of the AeroTech G80 disagree" in out + err
+    code, out, _ = run_cli("motors", "G80")
+    assert code == 0 and "not flown by the name G80 (AeroTech): AeroTech_G80_2.eng of 94.00 N·s (cert)" in out
+    code, out, err = run_cli("fly", EXAMPLES / "big_vonkarman.toml", "--motor", "AeroTech_G80_2.eng")
+    assert code == 0 and "94.00 N·s" in out, err
+
+
+def test_curves_of_one_motor_within_5_percent_or_a_booster_kept_apart_say_nothing():
+    # the Estes C6's files (its C6-0 .eng a class off); the Quest C6-0, a booster entry of its own beside the C6
+    from windtunnel.inputs import motors
+    assert "disagree" not in motors.find("C6-5")[0].namesakes
+    assert "disagree" not in motors.find("Quest C6-0")[0].namesakes
+

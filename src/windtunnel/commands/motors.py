@@ -77,7 +77,10 @@ def command(words, diameter_text, as_json):
     lines.append("data: where the curve flown comes from (thrustcurve.org's index): "
                  + ", ".join(f"{k} = {v}" for k, v in CURVE_FROM.items()) + ", - = not stated")
     lines += [f"delays of the {m.designation}: {m.delays_from}" for m in found if m.delays_from]   # (not its file's)
-    if not from_file:
+    if not from_file:   # the curves of an entry its name never flies, by more than 5 % off in impulse
+        lines += [f"not flown by the name {m.designation} ({m.manufacturer}): "
+                  + ", ".join(f"{f} of {i:.2f} N·s ({s or '-'})" for f, i, s in motors.merged_apart(m))
+                  + " (--motor FILE flies one)" for m in found if motors.merged_apart(m)]
         lines.append(f"file: in the bundled {ARCHIVE}, or beside it (the single .eng files, the database)")
         lines.append("delays: those of the entry's own files (one maker, designation, diameter and length); an "
                      "entry whose files list only 0 (RASP's placeholder for none listed) takes those of the "

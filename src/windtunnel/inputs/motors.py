@@ -622,9 +622,61 @@ NAMESAKE_DIFFERENCE = 0.05
 
 def _with_namesakes(flown: Motor, offered: list[Motor], text: str) -> Motor:
     """``flown`` carrying ``namesakes_said`` of the motors ``offered`` under its name (those that give the delay
-    asked for), when that says anything."""
-    said = namesakes_said(flown, offered, text)
+    asked for), and ``merged_said`` of the curves its own entry merged, when that says anything."""
+    said = "; and ".join(s for s in (namesakes_said(flown, offered, text), merged_said(flown, text)) if s)
     return replace(flown, namesakes=said) if said else flown
+
+
+def merged_said(flown: Motor, text: str) -> str:
+    """The sentence naming the bundled curves the catalogue merged into ``flown``'s entry (one maker, designation and
+    size: motor_catalogue.identity) whose total impulse differs from the one flown by more than NAMESAKE_DIFFERENCE,
+    with how to fly one; "" when none does. The entry lists one curve, so nothing else told of them: AeroTech's
+    2006 G80 recertification of 94.0 N·s (AeroTech_G80_2.eng) merged into the 116.25 N·s G80 flown. Curves outside
+    their designation's class are left out: the catalogue already gives them way as another class's data."""
+    others = merged_apart(flown)
+    if not others:
+        return ""
+    def off(impulse: float) -> str:
+        change = impulse / flown.total_impulse - 1
+        return f"{abs(change) * 100:.0f} % {'more' if change > 0 else 'less'}"
+    listed = ", nor ".join(f"{file}'s of {impulse:.2f} N·s ({off(impulse)}; {source or '-'})"
+                           for file, impulse, source in others[:4]) + \
+        (f", nor {len(others) - 4} more" if len(others) > 4 else "")
+    return (f"the bundled files of the {flown.manufacturer} {split_designation(flown.designation)[0]} disagree: "
+            f"{text} flies {file_name(flown)}'s curve of {flown.total_impulse:.2f} N·s, not {listed}; to fly "
+            f"another, give its file (--motor FILE, or [motor] file = FILE)")
+
+
+@lru_cache(maxsize=1)
+def _curves_by_identity() -> dict:
+    """Every bundled curve (motor_catalogue.by_digest), by its entry's identity (motor_catalogue.identity)."""
+    from .motor_catalogue import by_digest, identity
+    out: dict = {}
+    for m in {id(m): m for m in by_digest().values()}.values():
+        out.setdefault(identity(m), []).append(m)
+    return out
+
+
+def merged_apart(m: Motor) -> tuple:
+    """``_merged_apart`` of the bundled motor ``m``: the curves of its entry too far from its impulse."""
+    base, named = split_designation(m.designation)
+    return _merged_apart(m.manufacturer, base, round(m.diameter * 1000), round(m.length, 4), m.total_impulse,
+                         None if named is None else f"{named:g}")
+
+
+@lru_cache(maxsize=256)   # (a sweep's variants look their motor up again)
+def _merged_apart(maker: str, base: str, diameter_mm: int, length: float, impulse: float, named: str | None) -> tuple:
+    """(file, total impulse, data source) of each bundled curve of the catalogue entry of ``maker``'s ``base`` of
+    that size (motor_catalogue.identity, SAME_LENGTH) whose impulse differs from ``impulse`` by more than
+    NAMESAKE_DIFFERENCE, in its designation's class; the least impulse first. A file named for one delay ("C6-0")
+    is of that entry only (motor_catalogue._named_apart's booster), ``named`` the delay the entry's name names."""
+    from .motor_catalogue import SAME_LENGTH, _named_delay, in_its_class
+    found = {}
+    for m in _curves_by_identity().get((maker.lower(), base.upper().replace(" ", ""), diameter_mm), ()):
+        if abs(m.length - length) <= SAME_LENGTH and in_its_class(m) and _named_delay(m) == named \
+                and abs(m.total_impulse / impulse - 1) > NAMESAKE_DIFFERENCE:
+            found.setdefault(file_name(m), (file_name(m), m.total_impulse, m.data_source))
+    return tuple(sorted(found.values(), key=lambda f: (f[1], f[0])))
 
 
 def namesakes_said(flown: Motor, offered: list[Motor], text: str) -> str:
