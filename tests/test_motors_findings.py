@@ -89,3 +89,18 @@ def test_curves_of_one_motor_within_5_percent_or_a_booster_kept_apart_say_nothin
     assert "disagree" not in motors.find("C6-5")[0].namesakes
     assert "disagree" not in motors.find("Quest C6-0")[0].namesakes
 
+
+def test_a_rasp_header_wider_than_long_is_refused_as_its_fields_swapped(run_cli, tmp_path):
+    # "C6 70 18 …" read as a 70 mm wide motor: "NO-GO — The C6 is 70 mm wide", no word of the swap
+    eng = tmp_path / "c6.eng"
+    eng.write_text("C6 70 18 0-3-5-7 0.0108 0.0231 Estes\n0.1 10\n0.5 5\n1.8 4\n1.9 0\n")
+    code, _, err = run_cli("analyze", EXAMPLES / "alpha.toml", "--motor", eng)
+    assert code == 2 and "line 1: motor C6: the header's diameter 70 mm and length 18 mm make it wider than it is " \
+        "long" in err and "write 18 70" in err, err
+    rse = tmp_path / "c6.rse"
+    rse.write_text('<engine-database><engine-list><engine code="C6" mfg="Estes" dia="70" len="18" initWt="23.1" '
+                   'propWt="10.8" delays="3"><data><eng-data t="0.1" f="10"/><eng-data t="1.8" f="4"/>'
+                   '<eng-data t="1.9" f="0"/></data></engine></engine-list></engine-database>')
+    code, _, err = run_cli("analyze", EXAMPLES / "alpha.toml", "--motor", rse)
+    assert code == 2 and "engine C6.dia" in err and 'write dia="18" len="70"' in err, err
+

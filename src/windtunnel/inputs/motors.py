@@ -179,6 +179,8 @@ def _make_motor(header: list[str], points: list[tuple[float, float]], lines: lis
         except InputError as exc:   # a header in inches ("0.94 2.75" for a 24 × 70 mm D12): said so
             raise InputError(exc.file, exc.field, exc.message + in_inches(float(dia) / 1000.0,
                                                                            float(length) / 1000.0, total_kg)) from None
+    not_swapped(float(dia), float(length), source, f"line {line}", f"motor {name}: the header's diameter {dia} mm "
+                f"and length {length} mm", f"RASP's header is 'name diameter_mm length_mm …': write {length} {dia}")
     if not 0 <= prop_kg <= total_kg:
         raise InputError(source, where,
                          f"propellant mass {prop_kg} kg must be between 0 and the total mass {total_kg} kg")
@@ -206,6 +208,16 @@ def _header_delays(name: str, field: str, source: str, where: str) -> tuple[str,
     delays = read_delays(field, source, f"{where} delays")
     named = _NAMED_SECONDS.search(name)
     return (f"{float(named['seconds']):g}",) if named and delays == (PLUGGED,) else delays
+
+
+def not_swapped(diameter: float, length: float, source: str, field: str, said: str, fix: str) -> None:
+    """An InputError when a motor file gives a diameter wider than its length (any unit): no published motor is
+    (of the 2,662 bundled curves the stubbiest, Cesaroni's 54 × 69 mm I165, is 1.28 diameters long), so the two
+    fields are swapped (a 70 × 18 mm C6 read as 70 mm wide, a no-go as too wide for its mount). ``said`` names
+    the fields as the file gives them, ``fix`` what to write."""
+    if diameter > length > 0:
+        raise InputError(source, field, f"{said} make it wider than it is long, which no published motor is: the "
+                                        f"two fields swapped? ({fix})")
 
 
 def physical(motor: Motor, source: str, where: str, masses_in: str = "kg") -> Motor:

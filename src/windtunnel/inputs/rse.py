@@ -17,7 +17,7 @@ from ..model import Motor
 from .delay_beside import with_named_adjustable
 from .delays import NONE_LISTED, read_delays
 from .curve import cut_short, in_time_order, later_of_repeated_times, unclosed
-from .motors import maker_name, physical
+from .motors import maker_name, not_swapped, physical
 from .stated_burn import checked_burn, drawn_to_certified
 
 
@@ -68,6 +68,8 @@ def _engine(el, source: str, index: int) -> Motor:
     total, prop = _number(el, "initWt", source, where) / 1000, _number(el, "propWt", source, where) / 1000
     if not code or dia <= 0 or length <= 0 or not 0 <= prop <= total or total <= 0:
         raise InputError(source, where, "needs a code, a positive diameter and length, and 0 ≤ propWt ≤ initWt")
+    not_swapped(dia, length, source, f"{where}.dia", f"dia=\"{el.get('dia')}\" and len=\"{el.get('len')}\" (mm)",
+                f"write dia=\"{el.get('len')}\" len=\"{el.get('dia')}\"")
     # OpenRocket's RockSimMotorLoader: the m and cg columns are used only when auto-calc-mass / auto-calc-cg say
     # "0" or "false" (every thrustcurve.org file says "1") and every point gives one; else they are not read, the
     # mass burns with the impulse and the CG stays at mid-length, as for an .eng file (``Motor.mass_at``, ``cg_at``)
