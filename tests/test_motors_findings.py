@@ -104,3 +104,22 @@ def test_a_rasp_header_wider_than_long_is_refused_as_its_fields_swapped(run_cli,
     code, _, err = run_cli("analyze", EXAMPLES / "alpha.toml", "--motor", rse)
     assert code == 2 and "engine C6.dia" in err and 'write dia="18" len="70"' in err, err
 
+
+def test_an_rse_whose_itot_contradicts_its_curve_is_flown_with_a_warning(run_cli, tmp_path):
+    # Itot 88.17 beside a curve of 8.82 N·s: flown with no word
+    rse = tmp_path / "c6.rse"
+    curve = '<eng-data t="0.1" f="10"/><eng-data t="0.5" f="5"/><eng-data t="1.8" f="4"/><eng-data t="1.9" f="0"/>'
+    text = ('<engine-database><engine-list><engine code="C6" mfg="Estes" dia="18" len="70" initWt="23.1" '
+            'propWt="10.8" delays="3" Itot="{}"><data>' + curve + '</data></engine></engine-list></engine-database>')
+    from windtunnel.inputs.motor_file import load
+    rse.write_text(text.format(88.17))
+    impulse = load(str(rse)).total_impulse
+    code, out, err = run_cli("analyze", EXAMPLES / "alpha.toml", "--motor", rse, "--json")
+    checks = [c for c in json.loads(out)["checks"] if c["name"] == "motor_curve"]
+    assert code == 0 and any(f"its Itot says 88.17 N·s, its curve gives {impulse:.4g} N·s" in c["message"]
+                             for c in checks), checks
+    same = tmp_path / "c6_same.rse"   # (another file: one read is kept by its path)
+    same.write_text(text.format(round(impulse, 2)))   # as its curve: nothing said
+    code, out, err = run_cli("analyze", EXAMPLES / "alpha.toml", "--motor", same, "--json")
+    assert code == 0 and not any("Itot" in c["message"] for c in json.loads(out)["checks"])
+

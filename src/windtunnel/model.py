@@ -387,6 +387,9 @@ class Motor:
     # names them and how to fly another (motors.namesakes_said: "L1500T" flies the certification .eng's 5,056 N·s,
     # not a user's .rse of 3,616 N·s); "" when the name names one motor. Words, not data: no part of equality
     namesakes: str = field(default="", compare=False)
+    # what its file states of it that its curve contradicts (an .rse's Itot 88.17 N·s beside a curve of 8.82 N·s:
+    # rse.stated_impulse), in a sentence; "" when nothing does. Words, not data: no part of equality
+    contradicts: str = field(default="", compare=False)
     # who measured the curve, as thrustcurve.org's 00INDEX.txt states it for a bundled file of these points:
     # "cert" (a NAR, TRA or CAR certification test), "mfr" (the maker), "user" (a user digitised it); "": not
     # stated (a user's own file, one the index leaves out)

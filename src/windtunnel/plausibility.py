@@ -1197,6 +1197,9 @@ def motor_curve(rocket: Rocket) -> list[Finding]:
         out.append(Finding("motor_curve", "warn", motor.manufacturer, "the motor its name alone names", motor.chosen))
     if motor.assumed:   # what reading it assumed ("J350W-P" of a motor whose case no file gives: a plugged reload)
         out.append(Finding("motor_curve", "warn", "plugged", "a reload, or sold plugged", motor.assumed))
+    if motor.contradicts:   # its file states an impulse its curve does not give
+        out.append(Finding("motor_curve", "warn", f"{motor.total_impulse:.4g} N·s", "as its file states",
+                           motor.contradicts))
     if motor.namesakes:   # its name and maker name other bundled motors too, of another impulse or mass
         out.append(Finding("motor_curve", "warn", f"{motor.total_impulse:.4g} N·s", "one motor of its name",
                            motor.namesakes))

@@ -107,7 +107,28 @@ def _engine(el, source: str, index: int) -> Motor:
                            mass_curve=tuple(min(empty + p[2] / 1000, total) for p in points) if tabulated else None,
                            cg_curve=tuple(p[3] / 1000 for p in points) if cg_given else None,
                            notes=notes, case=case_of(el.get("Type") or ""))), source, where, masses_in="g")
-    return _with_stated_burn(motor, el, source, where)
+    return _with_stated_burn(_with_stated_impulse(motor, el, source, where), el, source, where)
+
+
+# How far an engine's Itot may differ from its curve's impulse before the file contradicts itself: every bundled .rse
+# (thrustcurve.org's 800 engines) agrees within 0.13 %, the trapezoid rule against RockSim's own sum; a slip of a
+# digit or a decimal (88.17 for 8.817) is far outside. (Its massFrac is left unchecked: 10 of those 800 disagree
+# with their own propWt / initWt, by 10 % up to 550-fold, the curve flown the same.)
+STATED_IMPULSE = 0.03
+
+
+def _with_stated_impulse(motor: Motor, el, source: str, where: str) -> Motor:
+    """``motor`` saying so (``Motor.contradicts``) where the engine's ``Itot`` is not its curve's total impulse:
+    the curve is flown, as RockSim and OpenRocket fly it, but one of the two is wrong."""
+    try:   # (a stated number only: RockSim's header values are its curve's summary, never read to fly)
+        stated = float(el.get("Itot") or "nan")
+    except ValueError:
+        return motor
+    if not stated > 0 or not math.isfinite(stated) or abs(motor.total_impulse / stated - 1) <= STATED_IMPULSE:
+        return motor
+    return replace(motor, contradicts=(
+        f"{source}: {where}: its Itot says {stated:.4g} N·s, its curve gives {motor.total_impulse:.4g} N·s "
+        f"({abs(motor.total_impulse / stated - 1) * 100:.0f} % apart): the curve is flown; check which is right"))
 
 
 def _with_stated_burn(motor: Motor, el, source: str, where: str) -> Motor:
