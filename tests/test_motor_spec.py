@@ -149,8 +149,9 @@ def test_a_motor_mass_no_motor_can_have_is_refused():
     density = 0.002425 / (math.pi * 0.027 ** 2 * 0.334) / 1000
     with pytest.raises(InputError, match=f"2.425 g in a 54 × 334 mm motor is {density:.3g} g/cm³"):
         motors.parse_eng(entry, "j125.eng")
-    # A C6's 10 N·s from a 1 g motor (18 × 7 mm, 0.56 g/cm³): 1,020 s of specific impulse, no propellant's.
-    tiny = "C6 18 7 0 0.0005 0.001 E\n0.5 10\n1.0 10\n1.5 0\n"
+    # A C6's 10 N·s from a 1 g motor (7 × 18 mm, 1.44 g/cm³): 1,020 s of specific impulse, no propellant's. (Not
+    # 18 × 7 mm: a motor wider than long is refused as its fields swapped, motors.not_swapped.)
+    tiny = "C6 7 18 0 0.0005 0.001 E\n0.5 10\n1.0 10\n1.5 0\n"
     with pytest.raises(InputError, match=f"1 g cannot deliver the curve's 10 N·s \\({10 / 0.001 / 9.80665:.0f} s"):
         motors.parse_eng(tiny, "tiny.eng")
     # A header in inches (the D12's 24 × 70 mm as 0.94 2.75) was "0.00094 m is outside 0.001–1 m", no hint; one
