@@ -123,3 +123,23 @@ def test_an_rse_whose_itot_contradicts_its_curve_is_flown_with_a_warning(run_cli
     code, out, err = run_cli("analyze", EXAMPLES / "alpha.toml", "--motor", same, "--json")
     assert code == 0 and not any("Itot" in c["message"] for c in json.loads(out)["checks"])
 
+
+def test_a_staged_flights_margin_warning_at_max_mach_is_timed_since_launch(run_cli, write_design):
+    # a sustainer of small fins, lit at 1.86 s: "margin at max Mach (Mach 0.48, 1.82 s)", on its motor's clock
+    small = TWO_STAGE.replace("root_chord = 55\ntip_chord = 28\nspan = 42\nsweep = 25",
+                              "root_chord = 25\ntip_chord = 10\nspan = 12\nsweep = 10")
+    code, out, err = run_cli("fly", write_design(small), "--json")
+    assert code == 0, err
+    data = json.loads(out)["flight"]
+    lit = data["phases"][0]["separation"]["time"]
+    line = next(w for w in data["warnings"] if w.startswith("margin at max Mach"))
+    seconds = float(line.split(", ")[1].split(" s)")[0])
+    assert seconds > lit + 1.0, (line, lit)   # (its own clock said under the burn's 1.86 s)
+
+
+def test_a_file_naming_its_one_delay_flies_it_as_given(run_cli, tmp_path):
+    # "C6-5 18 70 5": "no delay given: flying 5 s, the C6-5 delay closest to apogee"
+    eng = tmp_path / "c6.eng"
+    eng.write_text("C6-5 18 70 5 0.0108 0.0231 Estes\n0.1 10\n0.5 5\n1.8 4\n1.9 0\n")
+    code, out, err = run_cli("fly", EXAMPLES / "alpha.toml", "--motor", eng)
+    assert code == 0 and "no delay given" not in out + err and "delay 5 s" in out, out + err

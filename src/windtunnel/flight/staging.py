@@ -255,9 +255,24 @@ def fly_staged_steps(phases, dropped, events, launch: Launch, drag_for, eject: s
     last = phases[-1]
     flight = yield from fly_steps(last, launch, drag=drag_for(last), eject=eject, delay=delay, method="rigid",
                                   start=start, checks_only=checks_only)
-    return StagedFlight(tuple(done), _highest(flight), offset, tuple(spent), flight_name=last.name,
+    return StagedFlight(tuple(done), _highest(_warned_since_launch(flight, offset)), offset, tuple(spent),
+                        flight_name=last.name,
                         flight_motor=last.motor.motor.designation, flight_stage=events[0]["name"],
                         descents=tuple(descents), last=last, spent_parts=tuple(dropped[:len(done)]))
+
+
+def _warned_since_launch(flight: Flight, offset: float) -> Flight:
+    """The last upper stage's ``flight`` with its margin warnings at max Mach and max q (results.py's
+    ``margin_check`` lines) timed since launch, as every other time a staged flight says: flown on its motor's
+    clock, they said "1.82 s" of a sustainer at Mach 0.48 6.7 s after launch."""
+    from .max_mach import margin_check
+    said = {}
+    for point in (flight.at_max_mach, flight.at_max_q):
+        if point is not None:
+            shifted = replace(point, time=point.time + offset)
+            said[margin_check(point)[1]] = margin_check(shifted)[1]
+    warnings = tuple(said.get(w, w) for w in flight.warnings)
+    return flight if warnings == flight.warnings else replace(flight, warnings=warnings)
 
 
 def _highest(flight: Flight) -> Flight:

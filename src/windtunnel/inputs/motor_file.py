@@ -47,14 +47,19 @@ def bundled_like(name: str) -> tuple[list[str], str | None]:
 
 def own_delay(motor: Motor) -> float | None:
     """The delay a file's motor's own designation names where its file lists none ("B6-4" over RASP's placeholder
-    "0": ``delays.placeholder``, its delays its namesakes' or none): flown as the same designation in a design
-    is (``motors.find``: "B6-4" flies 4 s); None where the file lists its delays (thrustcurve.org's "C6-0" file
-    of "P", Cesaroni's "I125-WH-LB-10" of 10-7-5-3: its name one of them, or none) or the name names none."""
+    "0": ``delays.placeholder``, its delays its namesakes' or none) or that one alone ("C6-5" of 5; thrustcurve.org's
+    "C6-0" of "P", read as 0): flown as the same designation in a design is (``motors.find``: "B6-4" flies 4 s);
+    None where the file lists others (Cesaroni's "I125-WH-LB-10" of 10-7-5-3: its name one of them) or the name
+    names none."""
     from .delays import unlisted
     from .motors import split_designation
-    if not (motor.delays_from or unlisted(motor)) or motor.adjustable is not None:
+    if motor.adjustable is not None:
         return None
-    return split_designation(motor.designation)[1]
+    named = split_designation(motor.designation)[1]
+    if motor.delays_from or unlisted(motor):
+        return named
+    # a file listing one delay, the one its name names ("C6-5 18 70 5"): given by it, not the closest one chosen
+    return named if named is not None and motor.delays == (f"{named:g}",) else None
 
 
 def choose(path: str | Path, designation: str, left_out: list | None = None,
