@@ -2,8 +2,9 @@
 
 ``assess`` completes an ``Analysis`` with what needs the motor's burn: the rail exit (``flight/rail.py``),
 the stability envelope there (``envelope.py``) and a flight to landing for the recovery facts: the
-rigid flight in the wind when one is given (``analyze --wind``, a dispersion's sample), else the memo's
-fixed-step method in still air (``flight.trajectory.fly``, scipy-free). Then every check is made:
+rigid flight in the wind or off a tilted launcher when one is given (``analyze --wind``, ``--angle``, a
+dispersion's sample), else the memo's fixed-step method in still air off a plumb rail (``flight.trajectory.fly``,
+scipy-free). Then every check is made:
 
 - the static margin at launch, at rail exit, at burnout and where the flight is fastest (max Mach, max q:
   the CP at that Mach) against the required margin (``--min-margin``);
@@ -180,9 +181,10 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
            rail_text: str | None = None):
     """``analysis`` with the rail exit, the envelope there, the checks and ``ready`` (a new ``Analysis``).
 
-    ``wind_flight``: a rigid-body flight in a given wind (flight/rigid.py); the margin at the largest angle
-    of attack it reaches after rail exit is then checked too (none in still air, as analyze's), and the recovery
-    checks are that flight's.
+    ``wind_flight``: a rigid-body flight in a given wind or off the ``day``'s tilted launcher (flight/rigid.py,
+    ``flies_the_day``); the margin at the largest angle of attack it reaches after rail exit is then checked too
+    (none in still air, as analyze's), its path by burnout (flight_path), and the recovery checks are that
+    flight's.
     ``staged``: the staged flight of a multi-stage design (flight/staging.py): its last upper stage's
     recovery is checked instead, not the booster's charge (that flight is in still air).
     ``vehicle``: the rocket's ``flight.vehicle.Vehicle`` in the launch site's air (flight.rail.site_air),
@@ -209,8 +211,9 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     a = changed(analysis, extras=extras, envelope=env)
     # The flight assumes nose-first flight, which a rocket unstable at rail exit does not fly.
     nose_first = rail is not None and (rocket.incomplete or rail.margin_calibers >= 0)
-    # The recovery facts from a staged design's last upper stage's flight, else from the flight in the wind when
-    # there is one (rigid, in the day's air), else from a still-air flight by the memo's steps.
+    # The recovery facts from a staged design's last upper stage's flight, else from the flight in the wind or off
+    # the tilted launcher when there is one (rigid, in the day's air), else from a plumb still-air flight by the
+    # memo's steps.
     flight, offset = None, 0.0
     if nose_first and not unflown:
         if staged is not None:
@@ -243,16 +246,21 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     if unflown:   # the stack alone with its booster's charge would be another flight than the staged one
         checks.append(Check("recovery", "info", "not assessed", "", None, None, "",
                             _sentence(f"Recovery not assessed: the staged flight is not flown: {unflown}")))
-    # (a flight in still air, a calm dispersion sample's, has no margin in wind: analyze flies none there)
-    if wind_flight is not None and in_wind(wind_flight) and not rocket.incomplete and env is not None:
+    # (a flight in still air, a calm dispersion sample's, has no margin in wind: analyze flies none there; off a
+    # tilted launcher its path still droops under gravity, judged as fly judges it)
+    judged = not rocket.incomplete and env is not None
+    if wind_flight is not None and in_wind(wind_flight) and judged:
         checks.append(wind_flight_check(a, wind_flight, rail))
         flown = day and replace(day, rail_length=rail_length, atmosphere=(vehicle or day).atmosphere)   # (its own)
         checks += path_turning_most(rocket, wind_flight, flown, launch_cg)
         checks = _envelope_beside_flight(checks, env, wind_flight.dynamics.wind)
-    elif staged is not None and in_wind(staged.flight) and not rocket.incomplete and env is not None:
-        checks.append(staged_wind_check(a, staged, rail))
+    elif wind_flight is not None and tilted(day) and judged:
+        checks += path_at_burnout(wind_flight)
+    elif staged is not None and (in_wind(staged.flight) or tilted(day)) and judged:
+        windy = in_wind(staged.flight)
+        checks += [staged_wind_check(a, staged, rail)] if windy else []
         checks += path_at_burnout(staged.flight, staged.offset, staged.flight_stage or staged.flight_name)
-        checks = _envelope_beside_flight(checks, env, staged.flight.dynamics.wind)
+        checks = _envelope_beside_flight(checks, env, staged.flight.dynamics.wind) if windy else checks
     if staged is not None:
         checks += upper_ignitions(staged, day.wind if day is not None else None) + _spent_stages(a, staged)
     if late_staging is not None:   # its upper motor would light coming down, or on the ground
@@ -273,7 +281,9 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     ready = "no-go" if failed else "incomplete" if unassessed or rocket.motor is None or not_flown or undecided \
         else "go"
     if flight is not None:
-        a.extras["flight_facts"] = _facts(flight, offset, staged is not None)
+        a.extras["flight_facts"] = _facts(flight, offset, staged is not None,
+                                          day.angle if day is not None and (flight is wind_flight or staged)
+                                          else 0.0)   # (the memo's flight is flown vertical)
     if staged is not None:
         a.extras["staged_flight"] = staged   # for with_configurations: the last upper stage's own burn
     return changed(a, checks=tuple(checks), ready=ready)
@@ -511,9 +521,9 @@ def _unflown_recovery(a, why: str) -> Check:
                  _sentence(f"Recovery not assessed: its flight to landing cannot be flown ({why})"))
 
 
-def _facts(flight, offset: float = 0.0, staged: bool = False) -> dict:
+def _facts(flight, offset: float = 0.0, staged: bool = False, angle: float = 0.0) -> dict:
     """The flight and recovery numbers the report's page 1 states (a staged flight's last upper stage, its
-    times since launch: ``offset`` after its own motor's clock)."""
+    times since launch: ``offset`` after its own motor's clock); ``angle``: its launcher's tilt, rad."""
     return {"apogee_altitude": flight.apogee.altitude, "apogee_time": flight.apogee.time + offset,
             "max_speed": flight.max_speed,
             "max_mach": flight.max_mach, "delay": flight.delay, "ideal_delay": flight.ideal_delay,
@@ -524,7 +534,7 @@ def _facts(flight, offset: float = 0.0, staged: bool = False) -> dict:
             "main_deployment_altitude": flight.main_deployment.altitude if flight.main_deployment else None,
             "drogue_descent_rate": flight.drogue_rate,
             "landing_time": flight.landing.time + offset, "method": "staged " + flight.method if staged else
-            flight.method, "wind_speed": _wind_of(flight)}
+            flight.method, "wind_speed": _wind_of(flight), "rail_angle_deg": math.degrees(angle)}
 
 
 def _wind_of(flight) -> float:
@@ -806,42 +816,48 @@ def path_turning_most(rocket, flight, day, cg: float | None = None) -> list[Chec
 
 
 def path_at_burnout(flight, offset: float = 0.0, stage: str = "", at_roll: str = "") -> list[Check]:
-    """How far the flight in the wind has turned into it from its rail by burnout (``flight_path``: the
-    weathercocking, flight/rigid.py's). An overstable rocket in 8 m/s turned 36° off a vertical rail (61° from the
-    vertical off a 25° one: apogee 71 m, ejecting 43 m up at 31 m/s) with every other check passing. Past 30° (as
-    far as the safety code lets a model rocket's launcher lean) it warns; past 45° its climb has become more
-    sideways than up, and it fails. So does a path tilted past 45° from the vertical there, the rail's lean and the
-    turn added (a legal 30° rail and a 17° turn in 20 mph: 47°, apogee 219 m of 379 m, was GO); the rail's own lean
-    alone is the rail_angle check's. No check of a flight that tumbles (margin_in_wind says) or burns out on the
-    ground. A staged flight's is its last upper ``stage``'s flight, whose turn is from the launch rail
-    (``offset``: its clock's start, s after launch). ``at_roll``: the roll it was flown at, where its normal force
-    changes with roll (``turning_most``)."""
+    """How far the flight in the wind has turned into it from its rail by burnout (``flight_path``: the weathercocking,
+    flight/rigid.py's); in still air off a tilted rail, how far it has drooped under gravity. An overstable rocket in
+    8 m/s turned 36° off a vertical rail (61° from the vertical off a 25° one: apogee 71 m, ejecting 43 m up at 31 m/s)
+    with every other check passing. Past 30° (as far as the safety code lets a model rocket's launcher lean) it warns;
+    past 45° its climb has become more sideways than up, and it fails. So does a path tilted past 45° from the vertical
+    there, the rail's lean and the turn added (a legal 30° rail and a 17° turn in 20 mph: 47°, apogee 219 m of 379 m,
+    was GO); the rail's own lean alone is the rail_angle check's. No check of a flight that tumbles (margin_in_wind
+    says) or burns out on the ground. A staged flight's is its last upper ``stage``'s flight, whose turn is from the
+    launch rail (``offset``: its clock's start, s after launch). ``at_roll``: the roll it was flown at, where its normal
+    force changes with roll (``turning_most``)."""
     dyn = flight.dynamics
     if dyn.tumbled or flight.landing is None:
         return []
     if flight.burnout is None:   # burning to its apogee (the burnout check): no climb to judge, so said why not
         whose = f"the {stage} motor" if stage else "its motor"
         return [Check("flight_path", "info", "not judged", f"≤ {PATH_WARN:g}° turn", None, PATH_WARN, "deg",
-                      f"Its turn into the wind is not judged: {whose} still burns at its apogee "
+                      f"Its {'turn into the wind' if in_wind(flight) else 'path'} is not judged: {whose} still "
+                      f"burns at its apogee "
                       f"({flight.apogee.time + offset:.2f} s), with no burnout to judge it at (the burnout check).",
                       "at_most")]
     turn, tilt = math.degrees(abs(dyn.weathercock)), math.degrees(dyn.burnout_tilt)
     when = f"the {stage} motor's burnout" if stage else "burnout"
+    # in still air (no wind to turn into) the path off a tilted rail only droops under gravity: the gravity turn
+    still = not in_wind(flight)
+    how = "drooped {} under gravity" if still else \
+        f"turned {{}} {'into' if dyn.weathercock >= 0 else 'away from'} the wind"
     said = (f"By {when} ({flight.burnout.time + offset:.2f} s) the flight{', ' + at_roll + ',' if at_roll else ''} has "
-            f"turned {turn_text(turn)} {'into' if dyn.weathercock >= 0 else 'away from'} the wind from its rail "
-            f"({turn_text(tilt)} from the vertical)")
+            f"{how.format(turn_text(turn))} from its rail ({turn_text(tilt)} from the vertical)")
     limit = f"≤ {PATH_WARN:g}° turn"
     if tilt > PATH_FAIL and turn <= PATH_FAIL:   # a legal lean plus a modest turn: 30° + 17° flew 219 m, GO
         return [Check("flight_path", "fail", f"{turn_text(tilt)} tilt", f"≤ {PATH_FAIL:g}° tilt", tilt, PATH_FAIL,
-                      "deg", f"{said}: {tilt_said()}; less wind, a launcher nearer the vertical, a longer rail or "
-                      "faster off it.", "at_most")]
+                      "deg", f"{said}: {tilt_said(still=still)}; {'' if still else 'less wind, '}a launcher nearer "
+                      "the vertical, a longer rail or faster off it.", "at_most")]
     if turn > PATH_FAIL:
         return [Check("flight_path", "fail", turn_text(turn), limit, turn, PATH_WARN, "deg",
-                      f"{said}: past {PATH_FAIL:g}° it weathercocks more sideways than up (less wind, a longer rail "
-                      "or faster off it, or a margin less overstable).", "at_most")]
+                      f"{said}: past {PATH_FAIL:g}° it {'droops' if still else 'weathercocks'} more sideways than up "
+                      f"({'a launcher nearer the vertical' if still else 'less wind'}, a longer rail or faster off it"
+                      f"{'' if still else ', or a margin less overstable'}).", "at_most")]
     if turn > PATH_WARN:
         return [Check("flight_path", "warn", turn_text(turn), limit, turn, PATH_WARN, "deg",
-                      f"{said}: more than {PATH_WARN:g}°, it weathercocks strongly.", "at_most")]
+                      f"{said}: more than {PATH_WARN:g}°, it "
+                      f"{'droops far under gravity' if still else 'weathercocks strongly'}.", "at_most")]
     return [Check("flight_path", "pass", turn_text(turn), limit, turn, PATH_WARN, "deg", f"{said}.", "at_most")]
 
 
@@ -902,6 +918,17 @@ def _tumbles(a, text: str, gust: dict | None = None) -> Check:
     t = a.thresholds
     return Check("margin_in_wind", "fail", "tumbles", f"≥ {t.stable:g} cal", None, t.stable, "cal", text,
                  gust=gust)
+
+
+def flies_the_day(day) -> bool:
+    """Whether analyze's checks fly the rigid flight of the ``day`` (a flight.rail.Launch, or None) rather than the
+    memo's still, vertical one: in a wind, or off a tilted launcher in still air (a 30° rail flew 167 m, deploying
+    at 33 m/s, where the vertical flight read 254 m and 6.8 m/s: GO)."""
+    return day is not None and (not day.wind.calm or tilted(day))
+
+
+def tilted(day) -> bool:
+    return day is not None and day.angle != 0.0
 
 
 def in_wind(flight) -> bool:
@@ -1816,7 +1843,10 @@ def launch_site_check(rocket, launch_mass: float | None, flight) -> Check | None
     from .launch_site import launch_site
     found = _class_of(rocket, launch_mass)
     apogee = flight.apogee.altitude if flight is not None else None
-    landing = (flight.landing.distance, _wind_of(flight)) if flight is not None and _wind_of(flight) > 0 else None
+    # where it lands, when that is off the pad: in a wind, or off a tilted launcher in still air (a 30° launcher
+    # landed the Alpha 270 m out, beyond the 61 m to a 400 ft field's edge); a plumb still-air flight's 1e-14 m not
+    off = flight is not None and (_wind_of(flight) > 0 or flight.landing.distance >= 0.5)
+    landing = (flight.landing.distance, _wind_of(flight)) if off else None
     site = launch_site(found, apogee, landing) if rocket.motor is not None else None
     if site is None:
         return None
@@ -1826,8 +1856,9 @@ def launch_site_check(rocket, launch_mass: float | None, flight) -> Check | None
 
 
 def off_the_field(rocket, launch_mass: float | None, flight) -> str | None:
-    """fly's words for a ``flight`` in a wind that lands beyond half the launch site's smallest side from the pad
-    (``launch_site_check``'s warning, as analyze gives it); None where it lands within it, or in still air."""
+    """fly's words for a ``flight`` in a wind, or off a tilted launcher, that lands beyond half the launch site's
+    smallest side from the pad (``launch_site_check``'s warning, as analyze gives it); None where it lands within
+    it, or at the pad."""
     check = launch_site_check(rocket, launch_mass, flight)
     return check.message if check is not None and check.status == "warn" else None
 

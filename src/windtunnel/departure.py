@@ -32,12 +32,14 @@ BISECTIONS = 5                      # the wind it may fly in, to 1/32 of the lim
 BURNING_SHARE = 0.05
 
 
-def tilt_said(bound: float = PATH_FAIL) -> str:
+def tilt_said(bound: float = PATH_FAIL, still: bool = False) -> str:
     """Why a path leaning past ``bound`` degrees from the vertical fails, whatever its turn: the launcher's lean
     (the safety code's ≤ 30° from the vertical for a model rocket, NAR and NFPA 1122; 20° for high power, NFPA 1127)
-    and the wind's turn add up, and past 45° (the flight_path check's own bound) it climbs more sideways than up."""
+    and the wind's turn add up, and past 45° (the flight_path check's own bound) it climbs more sideways than up.
+    ``still``: a flight in still air, whose path only droops under gravity off its tilted launcher."""
+    turn = "its droop under gravity" if still else "the turn in the wind"
     return (f"past {bound:g}° from the vertical it climbs more sideways than up (the launcher's own lean, at most "
-            "the safety code's 30°, and the turn in the wind add up)")
+            f"the safety code's 30°, and {turn} add up)")
 
 
 def turn_text(turn: float) -> str:

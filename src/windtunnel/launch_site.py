@@ -33,7 +33,7 @@ SMALL_HIGH_POWER = (160.0, 1.5, 610.0, 1000)   # N·s, kg, m apogee: under all t
 class Site(NamedTuple):
     feet: float | None      # the smallest side asked for, ft (None: not known, or past the tables)
     sentence: str           # what it rests on, for the range safety officer
-    beyond: bool = False    # a flight in the wind lands farther from the pad than half that side: off such a field
+    beyond: bool = False    # a flight lands farther from the pad than half that side: off such a field
 
     @property
     def metres(self) -> float | None:
@@ -50,14 +50,14 @@ def _ft_m(feet: float) -> str:
 
 def launch_site(found, apogee: float | None = None, landing: tuple[float, float] | None = None) -> Site | None:
     """The launch site ``found`` (a ``safety_code.Classification``) asks for: ``apogee`` the flight's, m above the
-    site (None: not flown); ``landing`` (m from the pad, the wind's m/s) where a flight in a wind lands. None: no
-    motor."""
+    site (None: not flown); ``landing`` (m from the pad, the wind's m/s: 0 in still air, off a tilted launcher)
+    where a flight lands away from the pad. None: no motor."""
     site = _asked(found, apogee)
     if site is None or site.feet is None or landing is None:
         return site
     distance, wind = landing
     half = site.feet * FOOT / 2   # the pad at the field's middle: half its smallest side to the edge
-    where = f"in the {wind:.1f} m/s wind it lands {distance:.0f} m from the pad"
+    where = f"{f'in the {wind:.1f} m/s wind' if wind > 0 else 'in still air'} it lands {distance:.0f} m from the pad"
     if distance <= half:
         return Site(site.feet, f"{site.sentence[:-1]}; {where}.")
     return Site(site.feet, f"{where[0].upper()}{where[1:]}, beyond half ({half:.0f} m) the {_ft_m(site.feet)} "

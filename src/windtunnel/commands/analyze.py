@@ -138,7 +138,7 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_lim
     the checks judge as fly flies them."""
     from .. import units
     from ..analysis import analyze
-    from ..checks import assess, wind_flight
+    from ..checks import assess, flies_the_day, wind_flight
     from ..errors import NotCovered
     from ..inputs.mesh.construction import measured
     from .fly import day_launch, design_rail
@@ -181,8 +181,9 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_lim
             unflown = exc.message
         except LateStaging as exc:   # no flight of it, but a no-go
             late = exc.name, exc.message
-    # One rocket in the wind; a staged design's flight in it is the staged one (its boost and upper stage).
-    in_wind = wind_flight(rocket, day, cg) if not day.wind.calm and staged is None and flies else None
+    # One rocket in the wind or off a tilted launcher; a staged design's flight there is the staged one (its boost
+    # and upper stage).
+    in_wind = wind_flight(rocket, day, cg) if flies_the_day(day) and staged is None and flies else None
     try:
         return assess(result, rail_length=rail, wind_limit=wind, launch_cg=cg, wind_flight=in_wind, staged=staged,
                       vehicle=vehicle, unflown=unflown, day=day, late_staging=late, rail_text=rail_text)

@@ -241,7 +241,7 @@ def with_stack_findings(stack, launch, staged):
     import dataclasses
 
     from ..analysis import analyze
-    from ..checks import as_fly_says, in_wind, off_the_field, path_at_burnout, staged_wind_check
+    from ..checks import as_fly_says, in_wind, off_the_field, path_at_burnout, staged_wind_check, tilted
     from ..flight.rail import launch_in, rail_exit
     from ..flight.results import rail_exit_warnings
     from ..mass import at_time
@@ -253,9 +253,9 @@ def with_stack_findings(stack, launch, staged):
     said = [w + " (analyze: no-go)" if w.startswith("UNSTABLE") else w
             for w in rail_exit_warnings(rail.margin_calibers, None, "staged flight")] if rail is not None else []
     check = None
-    if in_wind(staged.flight):
+    if in_wind(staged.flight) or tilted(launch):   # (off a tilted launcher its path droops in still air: analyze's)
         a = analyze(stack)
-        check = staged_wind_check(a, staged, rail) if a.envelope is not None else None
+        check = staged_wind_check(a, staged, rail) if a.envelope is not None and in_wind(staged.flight) else None
         turned = path_at_burnout(staged.flight, staged.offset, staged.flight_stage or staged.flight_name)
         said += [as_fly_says(c) for c in (check, *turned) if c is not None and c.status != "pass"]
         off = off_the_field(stack, at_time(stack).mass, staged.flight)   # (analyze's launch_site warning)

@@ -401,6 +401,8 @@ def _flight_facts(a: Analysis) -> list[str]:
         top = f["apogee_altitude"]
         from .summary import site_words
         wind = f"in {f['wind_speed']:.3g} m/s of wind" if f.get("wind_speed") else "no wind"
+        if f.get("rail_angle_deg"):   # the launcher's tilt it was flown off (a plumb one is analyze's default)
+            wind += f", launcher at {f['rail_angle_deg']:.0f}°"
         # its method as fly's column names it, "with drag (memo)": never to be read as its "memo hand method, no
         # drag" (the report's "memo method", 377 m, beside fly's hand method's 2622 m)
         text = (f"Flight with drag ({f['method']}; {wind}, {site_words(a.extras.get('site'))}): "

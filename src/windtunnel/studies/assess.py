@@ -6,7 +6,7 @@ from dataclasses import dataclass, replace
 
 from .. import kept
 from ..analysis import analyze
-from ..checks import assess as go_no_go, wind_flight
+from ..checks import assess as go_no_go, flies_the_day, wind_flight
 from ..envelope import WIND_LIMIT
 from ..flight import drag
 from ..flight.atmosphere import Atmosphere
@@ -68,17 +68,13 @@ def checked(result, conditions: Conditions, vehicle=None, stack=None, flown=None
         result = add_max_mach(result, c.rail_length, launch_cg=c.cg, vehicle=vehicle)
     staged, unflown, late = (staged_flight(stack, c, flown) if stack is not None and vehicle is not None
                              else (None, None, None))
-    # in the day's wind, as analyze: the margin at the angle of attack it reaches (a staged design's is its staged
-    # flight's, flown in that wind)
+    # in the day's wind or off its tilted launcher, as analyze: the margin at the angle of attack it reaches, its
+    # recovery (a staged design's is its staged flight's, flown on that day)
     in_wind = (wind_flight(rocket, replace(c.day, rail_length=c.rail_length, atmosphere=c.atmosphere), c.cg)
-               if stack is None and vehicle is not None and _windy(c) else None)
+               if stack is None and vehicle is not None and flies_the_day(c.day) else None)
     # the rail exit, envelope, checks and ready
     return go_no_go(result, rail_length=c.rail_length, wind_limit=c.wind_limit, launch_cg=c.cg, vehicle=vehicle,
                     staged=staged, unflown=unflown, day=c.day, wind_flight=in_wind, late_staging=late)
-
-
-def _windy(c: Conditions) -> bool:
-    return c.day is not None and not c.day.wind.calm
 
 
 def staged_flight(stack, conditions: Conditions, flown=None):

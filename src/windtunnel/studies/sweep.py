@@ -54,7 +54,7 @@ def chunk_rows(datas: list[dict], file: str, options: SweepOptions) -> list[dict
     assesses it alone."""
     from .. import envelope_chunk
     from ..aero import lateral_chunk
-    from ..checks import FLIGHT_STEP
+    from ..checks import FLIGHT_STEP, flies_the_day
     from ..flight import drag_chunk
     from ..flight.lockstep import fly_ahead
     from ..flight.max_mach import keep_ahead
@@ -71,9 +71,12 @@ def chunk_rows(datas: list[dict], file: str, options: SweepOptions) -> list[dict
     for b in built:   # (what refuse_implausible asks of the fins, their extents and planforms, worked out above)
         _add_vehicle(_refused(b, file))
     lateral_chunk.fill(rockets)   # every variant's lateral area, worked out together
-    for multi in (False, True):   # a staged design's recovery flight is its staged flight (flown below)
+    # a staged design's recovery flight is its staged flight (flown below), a windy or tilted day's the rigid
+    # flight of that day (flown in its row, as analyze flies it): their memo climbs are not asked
+    for rigid in (False, True):
         fly_ahead([(b.rocket, b.vehicle, launch_in(b.options.rail_length, b.vehicle)) for b in built
-                   if b.vehicle is not None and (_stages(b.data) > 1) == multi], FLIGHT_STEP, recovery=not multi)
+                   if b.vehicle is not None and (_stages(b.data) > 1 or flies_the_day(b.options.day)) == rigid],
+                  FLIGHT_STEP, recovery=not rigid)
     keep_ahead([(b.rocket, b.options.rail_length, b.vehicle) for b in built if b.vehicle is not None])
     envelope_chunk.fill([(b.rocket, b.vehicle, b.options) for b in built if b.error is None])
     staged = [b for b in built if isinstance(b.stack, tuple) and b.vehicle is not None]   # as _row flies them

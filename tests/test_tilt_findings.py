@@ -1,0 +1,93 @@
+"""Findings of a tester's flights off a tilted launcher in still air (tester air, second round).
+
+analyze and report judged the recovery of a tilted launch by the memo's vertical flight: the Alpha-like with a 60 g
+parachute off a 30° rail read GO, deploying at 6.8 m/s 254 m up, where fly's tilted flight peaks at 167 m and
+deploys at 33 m/s; any wind at all flew the tilt (a cliff between --wind 0 and --wind 0.5). In still air fly said
+its gravity turn was a turn "into the wind".
+"""
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from conftest import EXAMPLES
+
+ALPHA = EXAMPLES / "alpha.toml"
+
+
+def _heavy() -> str:
+    """The Alpha-like with a 60 g parachute (95.5 g at lift-off): deploys fast off a tilted rail."""
+    text = ALPHA.read_text()
+    assert text.count("mass = 8\n") == 1
+    return text.replace("mass = 8\n", "mass = 60\n")
+
+
+def _json(run_cli, *args) -> dict:
+    code, out, err = run_cli(*map(str, args), "--json")
+    assert code == 0, err
+    return json.loads(out)
+
+
+def _checks(doc) -> dict:
+    return {c["name"]: c for c in doc["checks"]}
+
+
+def test_analyze_flies_the_launchers_tilt_in_still_air_as_fly_does(run_cli, write_design):
+    heavy = write_design(_heavy(), "heavy.toml")
+    flown = _json(run_cli, "fly", heavy, "--angle", "30")["flight"]
+    doc = _json(run_cli, "analyze", heavy, "--angle", "30")
+    checks, facts = _checks(doc), doc["flight_facts"]
+    # the tilted flight's numbers (fly's rigid flight), not the vertical flight's 6.8 m/s at 254 m
+    assert checks["deployment_speed"]["status"] == "warn"
+    assert checks["deployment_speed"]["value"] == pytest.approx(flown["deployment_speed"], rel=1e-6)
+    assert facts["apogee_altitude"] == pytest.approx(flown["apogee"]["altitude"], rel=1e-6)
+    assert checks["deployment_speed"]["value"] > 30 and facts["apogee_altitude"] < 200
+    assert checks["opening_height"]["value"] < 200 and checks["ejection_delay"]["value"] > 0
+    assert facts["method"] == "rigid" and facts["rail_angle_deg"] == pytest.approx(30.0)
+    assert checks["flight_path"]["status"] == "pass"
+    assert "drooped 13° under gravity from its rail (43° from the vertical)" in checks["flight_path"]["message"]
+    assert checks["launch_site"]["status"] == "warn" and "In still air it lands 255 m from the pad" in \
+        checks["launch_site"]["message"]
+    # a stated calm day is the same day, and so is the design's own [launch] rail_angle
+    assert _checks(_json(run_cli, "analyze", heavy, "--angle", "30", "--wind", "0")) == checks
+    own = write_design(_heavy() + "\n[launch]\nrail_angle = 30\n", "heavy30.toml")
+    assert _checks(_json(run_cli, "analyze", own))["deployment_speed"] == checks["deployment_speed"]
+
+
+def test_the_reports_flight_line_names_the_launchers_tilt():
+    import windtunnel
+    from windtunnel.present.report_summary import _flight_facts
+    line = next(s for s in _flight_facts(windtunnel.assess(str(ALPHA), windtunnel.Launch(angle_deg=30)))
+                if s.startswith("Flight with drag"))
+    assert line.startswith("Flight with drag (rigid; no wind, launcher at 30°, sea level, 15 °C): apogee 292 m")
+    assert "deploys at 21.5 m/s" in line
+
+
+def test_a_plumb_still_air_analysis_is_the_memo_flight_as_before(run_cli):
+    doc = _json(run_cli, "analyze", ALPHA)
+    checks = _checks(doc)
+    assert doc["flight_facts"]["method"] == "memo" and doc["flight_facts"]["rail_angle_deg"] == 0
+    assert "flight_path" not in checks and checks["launch_site"]["status"] == "info"
+    assert checks["deployment_speed"]["value"] == pytest.approx(4.9, abs=0.05)
+
+
+def test_a_sweeps_tilted_variant_is_checked_as_analyze_checks_it(run_cli, write_design):
+    code, out, err = run_cli("sweep", str(ALPHA), "--vary", "launch.rail_angle=0,30", "--workers", "1", "--json")
+    assert code == 0, err
+    rows = json.loads(out)["rows"]
+    for row, angle in zip(rows, ("0", "30")):
+        checks = _json(run_cli, "analyze", ALPHA, "--angle", angle)["checks"]
+        assert row["warned_checks"].split() == [c["name"] for c in checks if c["status"] == "warn"]
+        assert row["failed_checks"].split() == [c["name"] for c in checks if c["status"] == "fail"]
+    assert rows[1]["warned_checks"] == "launch_site" and rows[0]["warned_checks"] == ""
+
+
+def test_in_still_air_the_path_droops_under_gravity_and_fly_and_analyze_judge_it_alike(run_cli):
+    code, out, err = run_cli("fly", str(ALPHA), "--angle", "45")
+    assert code == 0, err
+    said = next(line for line in out.splitlines() if "By burnout" in line)
+    assert "drooped 8° under gravity from its rail (53° from the vertical)" in said and "wind" not in said
+    checks = _checks(_json(run_cli, "analyze", ALPHA, "--angle", "45"))
+    assert checks["flight_path"]["status"] == "fail" and checks["flight_path"]["message"] in said
+
