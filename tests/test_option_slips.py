@@ -127,7 +127,8 @@ def test_a_sweep_no_variant_of_which_gives_a_result_exits_2_with_the_first_error
     name its value, so the rule for a file refused alike did not see them."""
     line = refused(run_cli, "sweep", ALPHA, "--vary", "launch.rail_length=36,48", "--workers", "1")
     assert line.startswith("windtunnel: error: all 2 variants are refused, each for its value; the first: ")
-    assert line.endswith('launch.rail_length: 36 mm is not a launch rail or rod (300–10000 mm); did you mean "36 in"?')
+    assert line.endswith('launch.rail_length: 36 mm is not a launch rail or rod (300–10000 mm); did you mean "36 in" '
+                         'or "36 cm"?')
     line = refused(run_cli, "sweep", ALPHA, "--vary", "launch.rail_length=36", "--workers", "1")
     assert line.startswith("windtunnel: error: the one variant is refused: ")
     code, out, err = run_cli("sweep", ALPHA, "--vary", "launch.rail_length=36,1000", "--workers", "1", "--json")

@@ -173,7 +173,7 @@ def test_a_motor_too_big_for_the_rocket_is_said_as_the_motor_s_problem_by_every_
 
 
 @pytest.mark.parametrize("args, expected", [
-    (("--rail", "36"), '--rail: 36 mm is not a launch rail or rod (300–10000 mm); did you mean "36 in"?'),
+    (("--rail", "36"), '--rail: 36 mm is not a launch rail or rod (300–10000 mm); did you mean "36 in" or "36 cm"?'),
     (("--cg", "0.19"), '--cg: 0.19 mm is not a point inside this 270 mm rocket (27–270 mm); did you mean "0.19 m"?'),
     (("--cg", "500 mm"), "--cg: 500 mm is not a point inside this 270 mm rocket (27–270 mm)"),
 ])
@@ -187,7 +187,8 @@ def test_a_design_s_bare_rail_names_the_reading_that_fits_as_the_option_does(run
     "did you mean 36 in?"."""
     path = write_design(BASE.replace("[motor]", "[launch]\nrail_length = 36\n\n[motor]"))
     assert error_line(run_cli, "analyze", path) == (f"windtunnel: error: {path}: launch.rail_length: 36 mm is not a "
-                                                    'launch rail or rod (300–10000 mm); did you mean "36 in"?')
+                                                    'launch rail or rod (300–10000 mm); did you mean "36 in" or '
+                                                    '"36 cm"?')
 
 
 def test_site_altitude_and_pivot_ranges(run_cli, tmp_path):

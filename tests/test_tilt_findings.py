@@ -91,3 +91,26 @@ def test_in_still_air_the_path_droops_under_gravity_and_fly_and_analyze_judge_it
     checks = _checks(_json(run_cli, "analyze", ALPHA, "--angle", "45"))
     assert checks["flight_path"]["status"] == "fail" and checks["flight_path"]["message"] in said
 
+
+def _error(run_cli, *args) -> str:
+    code, out, err = run_cli(*map(str, args))
+    assert code == 2 and out == "" and len(err.strip().splitlines()) == 1, (code, err)
+    return err.strip()
+
+
+def test_a_rail_no_unit_makes_a_rail_of_offers_every_reading_that_does_the_designs_own_first(run_cli, write_design,
+                                                                                              tmp_path):
+    assert _error(run_cli, "fly", ALPHA, "--rail", "10").endswith(
+        'is not a launch rail or rod (300–10000 mm); did you mean "10 m" or "10 ft"?')
+    from test_airday_findings import _inch_design
+    assert _error(run_cli, "fly", _inch_design(tmp_path), "--rail", "3").endswith(
+        'is not a launch rail or rod (11.811–393.7 in); did you mean "3 ft" or "3 m"?')
+    from windtunnel.limits import RANGES, rail_refused
+    assert RANGES["rail_length"].low > 3 * 0.0254
+    assert rail_refused(3, "in", "in").endswith('did you mean "3 ft" or "3 m"?')
+    assert rail_refused(3, "in", "mm").endswith('did you mean "3 m" or "3 ft"?')
+    assert rail_refused(36, "mm", "mm").endswith('did you mean "36 in" or "36 cm"?')
+    # a design's own [launch] rail_length is read the same way
+    line = _error(run_cli, "analyze", write_design(ALPHA.read_text() + "\n[launch]\nrail_length = 10\n", "r.toml"))
+    assert line.endswith('did you mean "10 m" or "10 ft"?')
+

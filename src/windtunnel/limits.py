@@ -316,9 +316,10 @@ def reading_near(number: float, target: float, exclude: str) -> str | None:
 
 
 def implausible_length(number: float, unit: str, plausible: Range, readings=READINGS,
-                       prefer: float | None = None) -> str:
+                       prefer: float | None = None, first: str | None = None) -> str:
     """What is wrong with ``number`` ``unit`` outside ``plausible`` (a length range, m), naming the reading among
-    ``readings`` that fits (\"36 mm is not a launch rail or rod (300–10000 mm); did you mean "36 in"?\")."""
+    ``readings`` that fits (\"36 mm is not a launch rail or rod (300–10000 mm); did you mean "36 in"?\").
+    ``first``: name every reading that fits, that unit first, the others nearest ``prefer`` first (a rail's)."""
     alt = fitting_unit(number, plausible.low, plausible.high, unit, readings, prefer)
     # a height's range in the unit heights are measured in (1–100 m, not "1000–1e+05 mm"), a length's in its own
     shown = "m" if readings == HEIGHTS and unit not in HEIGHTS else unit
@@ -327,6 +328,12 @@ def implausible_length(number: float, unit: str, plausible: Range, readings=READ
     if readings == HEIGHTS:   # a height is measured in metres or feet alike: each that fits, the design's own first
         said = sorted((u for u in HEIGHTS if u != unit and plausible.low <= number * units.LENGTH[u] <= plausible.high),
                       key=lambda u: (u == "ft") != (unit in IMPERIAL))
+    elif first is not None:
+        said = []
+        while (alt := fitting_unit(number, plausible.low, plausible.high, unit,
+                                   [u for u in readings if u not in said], prefer)) is not None:
+            said.append(alt)
+        said.sort(key=lambda u: u != first)   # (a stable sort: the rest stay nearest first)
     hint = "; did you mean " + " or ".join(f'"{number:g} {u}"' for u in said) + "?" if said else ""
     # a zero is zero in any unit: said in the range's (a bare 0 in a mm design was "0 mm is not the height …")
     written = f"0 {shown}" if number == 0 else f"{number:g} {unit}"
@@ -340,6 +347,14 @@ def _plain(x: float) -> str:
     """``x`` to 5 significant digits, never in exponent form (100000, not 1e+05)."""
     from decimal import Decimal
     return format(Decimal(f"{x:.5g}"), "f")
+
+
+def rail_refused(number: float, unit: str, design_unit: str) -> str:
+    """``implausible_length`` of a rail length ``number`` ``unit`` outside RANGES["rail_length"], naming every
+    reading that is a rail or rod, the one a rail is measured in where the design's ``design_unit`` is first: feet
+    in a design of inches or feet, metres in a metric one (a bare 3 in an inch design offered only "3 m", though
+    3 ft, 914 mm, is the usual rod; a bare 10 in a mm one only "10 ft", though 10 m is a rail too)."""
+    return implausible_length(number, unit, RANGES["rail_length"], first="ft" if design_unit in IMPERIAL else "m")
 
 
 def rail_readings(number: float) -> str:

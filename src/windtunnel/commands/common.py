@@ -82,13 +82,14 @@ def resolve_design(design: str | None) -> Path:
 
 
 def parse_length(value: str | None, option: str, default_unit: str, plausible=None, readings=None,
-                 prefer: float | None = None, kind: str = "length") -> float | None:
+                 prefer: float | None = None, kind: str = "length", first: str | None = None) -> float | None:
     """A CLI length such as "221 mm" (a bare number is in the design's own length unit).
 
     ``plausible`` (a ``limits.Range``): a value outside it is an error naming the reading among ``readings``
     (length units) that would fit, nearest ``prefer`` (m)
-    (``--rail: 36 mm is not a launch rail or rod (300–10000 mm); did you mean "36 in"?``); ``kind`` "height" takes
-    km and miles too (``units.HEIGHT``).
+    (``--rail: 36 mm is not a launch rail or rod (300–10000 mm); did you mean "36 in"?``); ``first``: every reading
+    that fits named, that unit's first (``limits.implausible_length``); ``kind`` "height" takes km and miles too
+    (``units.HEIGHT``).
     """
     if value is None:
         return None
@@ -101,7 +102,7 @@ def parse_length(value: str | None, option: str, default_unit: str, plausible=No
         raise InputError("", option, f"must be a finite length (got {value!r})")
     if plausible is not None and not plausible.low <= si <= plausible.high:
         from ..limits import READINGS, implausible_length
-        raise InputError("", option, implausible_length(number, unit, plausible, readings or READINGS, prefer))
+        raise InputError("", option, implausible_length(number, unit, plausible, readings or READINGS, prefer, first))
     return si
 
 

@@ -20,10 +20,12 @@ def rail_length(text: str | None, default_unit: str = "m", rocket_length: float 
     (in metres where there is no one design, as for batch and sweep), and one that reads there as a rail under half
     the rocket's length (``rocket_length``, m) where the other measuring system makes it a longer one is asked for its
     unit (``limits.rail_under_rocket``), as one that is no rail at all is."""
-    from ..limits import RANGES, rail_under_rocket
+    from ..limits import IMPERIAL, RANGES, rail_under_rocket
     if text is None:
         return 1.0
-    rail = parse_length(text, "--rail", default_unit, RANGES["rail_length"])
+    # every reading that is a rail named, the one a rail is measured in first (limits.rail_refused's)
+    rail = parse_length(text, "--rail", default_unit, RANGES["rail_length"],
+                        first="ft" if default_unit in IMPERIAL else "m")
     number, typed = units.split(text, "")   # (parse_length took it: a quantity)
     short = not typed and rocket_length is not None and rail_under_rocket(number, default_unit, rocket_length)
     if short:

@@ -1484,8 +1484,8 @@ def launch_table(data: dict, file: str, wind_elsewhere: bool = False) -> dict:
     if t.has("rail_length"):
         rail, plausible = t.length("rail_length"), limits.RANGES["rail_length"]
         if not plausible.low <= rail <= plausible.high:   # a bare 36 in a mm file: "did you mean "36 in"?"
-            raise t.error("rail_length", limits.implausible_length(*units.split(t.data["rail_length"], t.length_unit),
-                                                                   plausible))
+            raise t.error("rail_length", limits.rail_refused(*units.split(t.data["rail_length"], t.length_unit),
+                                                             t.length_unit))
         out["rail_length"] = rail
     for key in ("rail_angle", "rail_bearing", "wind_from"):   # each in its own range (a bearing 0–360°, as --wind-from)
         if t.has(key):
