@@ -114,3 +114,22 @@ def test_a_rail_no_unit_makes_a_rail_of_offers_every_reading_that_does_the_desig
     line = _error(run_cli, "analyze", write_design(ALPHA.read_text() + "\n[launch]\nrail_length = 10\n", "r.toml"))
     assert line.endswith('did you mean "10 m" or "10 ft"?')
 
+
+def test_a_wind_height_or_profile_of_no_wind_is_refused_as_a_direction_is(run_cli):
+    for option, value in (("--wind-height", "2 m"), ("--wind-profile", "log"), ("--wind-from", "90")):
+        for command in ("fly", "analyze"):
+            assert _error(run_cli, command, ALPHA, option, value) == f"windtunnel: error: {option}: of no wind: " \
+                "give its speed too (--wind, or wind in the design's [launch])"
+    code, out, err = run_cli("fly", str(ALPHA), "--wind", "3 m/s", "--wind-height", "2 m", "--wind-profile", "log")
+    assert code == 0, err
+
+
+def test_fly_help_gives_the_designs_launch_table_as_the_default():
+    from click.testing import CliRunner
+    from windtunnel.cli import cli
+    for command in ("fly", "analyze"):
+        said = " ".join(CliRunner().invoke(cli, [command, "--help"], terminal_width=400).output.split())
+        assert "[default: the design's [launch] rail_length, else 1 m]" in said
+        assert "[default: 1 m]" not in said
+    said = " ".join(CliRunner().invoke(cli, ["fly", "--help"], terminal_width=400).output.split())
+    assert "[default: the design's [launch] wind_profile, else power]" in said

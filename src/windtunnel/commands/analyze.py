@@ -46,7 +46,8 @@ def add_flight_margins(result, rail: float, cg, design, atmosphere):
               'required margin at rail exit [default: 20 mph, the NFPA 1122 / NAR limit], e.g. "8.9 m/s", '
               '"15 mph" (a bare number is in m/s).')
 @click.option("--wind", "flight_wind_text", metavar="SPEED", help='Also fly the rocket as a rigid body in this '
-              'wind (e.g. "5 m/s") and check the margin at the largest angle of attack it reaches after rail exit.')
+              'wind (e.g. "5 m/s") and check the margin at the largest angle of attack it reaches after rail exit '
+              "[default: the design's [launch] wind, else still air].")
 @click.option("--check", "check_only", is_flag=True, help="Exit with status 1 unless the analysis is go "
               "(for scripts and CI).")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object (SI units).")
@@ -55,8 +56,8 @@ def add_flight_margins(result, rail: float, cg, design, atmosphere):
 @input_options
 @click.option("--compare", is_flag=True, help="OpenRocket: show OpenRocket's stored CG/CP next to ours.")
 @click.option("--rail", "rail_text", metavar="LENGTH", help='Launch rail length for the rail-exit speed and '
-              'margin when the design names a motor [default: 1 m], e.g. "36 in" (a bare number is in the '
-              "design's length unit).")
+              "margin when the design names a motor [default: the design's [launch] rail_length, else 1 m], e.g. "
+              '"36 in" (a bare number is in the design\'s length unit).')
 @click.option("--motor", "motor_specs", multiple=True, metavar="[STAGE=]MOTOR",
               help='Use this motor instead: "C6-5", a .eng/.rse file, or FILE:DESIGNATION (one of its motors); a '
                    'staged design (.ork or [[stage]]) takes one per stage, numbered from the top: --motor 1=C6-7 '

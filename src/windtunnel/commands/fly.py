@@ -121,7 +121,8 @@ def day_options(command):
                      help="Where the wind blows from, degrees clockwise from north or a compass point (W, NNE) "
                           "[default: the design's [launch] wind_from, else 270, a westerly]. The rail leans into it."),
         click.option("--wind-profile", type=click.Choice(["power", "log", "uniform"]),
-                     help="Wind against height: power law (1/7), logarithmic (z0 3 cm) or uniform [default: power]."),
+                     help="Wind against height: power law (1/7), logarithmic (z0 3 cm) or uniform [default: the "
+                          "design's [launch] wind_profile, else power]."),
         click.option("--wind-height", "wind_height_text", metavar="LENGTH",
                      help='Height the wind speed is measured at, e.g. "2 m" for a handheld meter (a bare number is '
                           "in the design's length unit) [default: the design's [launch] wind_height, else 10 m, the "
@@ -148,8 +149,9 @@ def day_launch(path, rocket, rail: float | None, wind_text: str | None, site_tex
                  turbulence=_turbulence(turbulence_text), seed=seed,
                  **site_given(site_text, temperature, rocket.length_unit, rocket.source))
     launch = launch_from(path, given)
-    if wind_text is None:
-        refuse_without_wind(launch, given["wind_from"] is not None, given["turbulence"])
+    if wind_text is None:   # (a height or profile of no wind too: flown in still air, they said nothing)
+        refuse_without_wind(launch, given["wind_from"] is not None, given["turbulence"],
+                            given["wind_height"] is not None, wind_profile is not None)
     bare_turbulence_said(turbulence_text, given["turbulence"], path)
     return launch
 
@@ -195,12 +197,15 @@ def design_site(path, site_text: str | None, temperature: str | None):
     return site_air(_conditions(path, site_given(site_text, temperature)))
 
 
-def refuse_without_wind(launch, direction: bool, turbulence: float | None) -> None:
-    """--wind-from (``direction`` given) or a --turbulence above 0 when the launch, no --wind given, is in still
-    air: dropped in silence, they were flown so (fly's and dispersion's)."""
+def refuse_without_wind(launch, direction: bool, turbulence: float | None, height: bool = False,
+                        profile: bool = False) -> None:
+    """--wind-from (``direction`` given), a --turbulence above 0, --wind-height or --wind-profile (``height``,
+    ``profile`` given) when the launch, no --wind given, is in still air: dropped in silence, they were flown so
+    (fly's, analyze's and dispersion's)."""
     if not launch.wind.calm:
         return
-    for option, given in (("--wind-from", direction), ("--turbulence", bool(turbulence))):   # (--turbulence 0: still)
+    for option, given in (("--wind-from", direction), ("--turbulence", bool(turbulence)),   # (--turbulence 0: still)
+                          ("--wind-height", height), ("--wind-profile", profile)):
         if given:
             raise InputError("", option, "of no wind: give its speed too (--wind, or wind in the design's [launch])")
 
@@ -326,11 +331,12 @@ def plugged_motor(path: Path, rocket, spec: str | None = None, stage: int | None
               'e.g. "221 mm" (a bare number is in the mesh\'s length unit): the mesh\'s own mass is placed so the '
               'rocket balances there.')
 @click.option("--rail", "rail_text", metavar="LENGTH",
-              help='Launch rail or rod length [default: 1 m], e.g. "36 in" (a bare number is in the design\'s '
+              help='Launch rail or rod length [default: the design\'s [launch] rail_length, else 1 m], e.g. "36 in" '
+                   '(a bare number is in the design\'s '
                    'length unit).')
 @click.option("--wind", "wind_text", metavar="SPEED",
               help='Mean wind at the reference height, e.g. "5 m/s", "12 mph", "10 kn" (a bare number is m/s; above '
-                   '20 mph it needs its unit) [default: still air].')
+                   '20 mph it needs its unit) [default: the design\'s [launch] wind, else still air].')
 @day_options
 @site_options
 @click.option("--cd", "cd_specs", multiple=True, metavar="[STAGE=]CD", help="A measured drag coefficient to use "
