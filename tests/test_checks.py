@@ -123,13 +123,16 @@ def test_overstable_says_what_its_own_flights_show(run_cli, tmp_path):
 
 def test_the_headline_names_the_wind_it_may_fly_in_first(run_cli):
     """The pods .ork reads GO with two warnings; the headline named a note on how its cockpit fin is modelled,
-    not the 1.1 m/s crosswind it may fly in, the one an RSO signs for."""
+    not the 1.1 m/s crosswind it may fly in, the one an RSO signs for. Its saved simulation's 2.24 m/s wind, in
+    which it is no-go, comes before either (commands/saved_wind.py)."""
     pods = ROOT / "tests" / "data" / "ork" / "pods-airframes-and-winglets.ork"   # (a copy of ../shared's)
     data = json.loads(run_cli("analyze", pods, "--json")[1])
     warned = [c["name"] for c in data["checks"] if c["status"] == "warn"]
     assert data["ready"] == "go" and warned.index("fins") < warned.index("envelope"), warned
     out = run_cli("analyze", pods)[1]
-    assert f"GO — {len(warned)} warnings, the first: Fly only in winds below" in out, out
+    assert f"GO — {len(warned)} warnings, the first: NO-GO in the wind of OpenRocket's saved simulation" in out, out
+    calm = json.loads(run_cli("analyze", pods, "--json", "--wind", "0.5 m/s")[1])   # a wind stated: none saved
+    assert "saved_wind" not in [c["name"] for c in calm["checks"]]
 
 
 def test_crosswind_against_the_wind_limit(run_cli, write_design):

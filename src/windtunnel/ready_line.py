@@ -2,7 +2,9 @@
 ``ready_reason``): of an assessed Analysis, from its checks alone; no imports, so the Analysis itself can say it."""
 from __future__ import annotations
 
-WIND_LIMITS = ("envelope", "margin_in_wind")   # warnings that say in what wind it may fly
+# warnings that say in what wind it may fly, the saved wind's first: an .ork no-go in its own saved simulation's wind
+# (commands/saved_wind.py), the envelope's limit, the stated wind's margin
+WIND_LIMITS = ("saved_wind", "envelope", "margin_in_wind")
 # (check, value) of what was not flown: the motor, its charge not timed, a staged flight not flown (its recovery)
 NOT_FLOWN = {("motor", "not flown"), ("ejection_delay", "not assessed"), ("recovery", "not assessed")}
 
@@ -33,7 +35,8 @@ def headline(analysis, beside_verdict: bool = False) -> str:
     if analysis.ready == "incomplete" and undecided:   # one reading GO, the other NO-GO (checks._reading_flips)
         return undecided[0].message
     # The wind it may fly in first: the condition an RSO signs for (a stable sort keeps the others' order)
-    warns = sorted((c for c in analysis.checks if c.status == "warn"), key=lambda c: c.name not in WIND_LIMITS)
+    warns = sorted((c for c in analysis.checks if c.status == "warn"),
+                   key=lambda c: (c.name != WIND_LIMITS[0], c.name not in WIND_LIMITS))
     if warns:
         first = warns[0].message
         if beside_verdict and SAID_BY_VERDICT.get(analysis.verdict) == warns[0].name:

@@ -142,7 +142,13 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_lim
     from ..errors import NotCovered
     from ..inputs.mesh.construction import measured
     from .fly import day_launch, design_rail
+    from .saved_wind import day_of, saved_wind, with_saved_wind
 
+    given_rocket = rocket
+    given = dict(mach=mach, cg_text=cg_text, min_margin=min_margin, max_margin=max_margin, alpha=alpha, design=design,
+                 wind_limit_text=wind_limit_text, rail_text=rail_text, config=config, staged_inputs=staged_inputs,
+                 site_text=site_text, temperature=temperature)   # (the saved wind's run below: the same options)
+    day_given = day or {}
     cg = balance_point(cg_text, "--cg", rocket)
     if cg is not None:    # measured: the flights and checks below see the rocket the analysis judges
         # a mesh's own mass placed so it balances there, as fly places it (its parts' table then adds up)
@@ -184,10 +190,17 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_lim
     # One rocket in the wind; a staged design's flight in it is the staged one (its boost and upper stage).
     in_wind = wind_flight(rocket, day, cg) if not day.wind.calm and staged is None and flies else None
     try:
-        return assess(result, rail_length=rail, wind_limit=wind, launch_cg=cg, wind_flight=in_wind, staged=staged,
-                      vehicle=vehicle, unflown=unflown, day=day, late_staging=late, rail_text=rail_text)
+        assessed = assess(result, rail_length=rail, wind_limit=wind, launch_cg=cg, wind_flight=in_wind, staged=staged,
+                          vehicle=vehicle, unflown=unflown, day=day, late_staging=late, rail_text=rail_text)
     except ValueError as exc:     # the rail phase's fixed step diverged (flight.vehicle.DIVERGED)
         raise InputError(str(design or ""), "motor", str(exc)) from None
+    # An .ork whose saved simulation flew in wind, none stated here: judged in that wind too (saved_wind.py)
+    saved = saved_wind(design, config, flies and day.wind.calm, flight_wind_text)
+    if saved is None or assessed.ready == "no-go":
+        return assessed
+    wind_text, windy_day = day_of(*saved, day_given)
+    windy = run(given_rocket, **given, flight_wind_text=wind_text, day=windy_day)
+    return with_saved_wind(assessed, windy, *saved)
 
 
 def _option_name(name: str) -> str:

@@ -46,7 +46,9 @@ def analyze_all(design, inputs, mach, min_margin, max_margin, as_json) -> str:
                      "launch_margin_cal": a.launch_margin.calibers,
                      "burnout_margin_cal": a.burnout_margin.calibers, "cp": a.aero.cp,
                      "launch_cg": a.launch.cg, "launch_mass": a.launch.mass, "verdict": a.verdict,
-                     "ready": a.ready, "failed_checks": check_names(a, "fail")})
+                     "ready": a.ready, "failed_checks": check_names(a, "fail"),
+                     # no-go in the wind OpenRocket's saved run flew in, though go here in calm air (saved_wind.py)
+                     "no_go_in_saved_wind": any(c.name == "saved_wind" for c in a.checks)})
     if as_json:
         return to_json({"source": str(path), "motor_configurations": rows})
     lines = [f"{path}: {len(rows)} motor configuration{'s' if len(rows) != 1 else ''} (the stack's margins at "
@@ -62,7 +64,8 @@ def analyze_all(design, inputs, mach, min_margin, max_margin, as_json) -> str:
         lines.append(f"  {r['config']:>2}{mark} {r['name'][:27]:<28}{r['launch_mass'] * 1000:>9.1f}"
                      f"{r['launch_cg'] * 1000:>9.1f}{r['launch_margin_cal']:>9.2f}"
                      f"{r['burnout_margin_cal']:>9.2f}  {r['verdict']:<12}{r['ready'].upper():<12}"
-                     f"{r['failed_checks'] or '—'}".rstrip())
+                     f"{r['failed_checks'] or '—'}"
+                     + ("; NO-GO in its saved simulation's wind (saved_wind)" if r["no_go_in_saved_wind"] else ""))
     lines.append(_footer(rows, "analyse", " (it says why a check fails)"))
     return "\n".join(lines)
 

@@ -99,7 +99,9 @@ def stored_launch(path: str | Path, config: str | None = None) -> dict:
     <launchaltitude>) and ``site_pressure`` the pressure an extended ISA gives at that site (Pa, <atmosphere
     model="extendedisa"><basepressure>); each None when none is saved, the saved ones differ, or it is not
     plausible. ``rods`` and ``site_altitudes``: (simulation's name, value) of each that saves a plausible one, in
-    the file's order, so that saved ones that differ (a "long rod" copy of a run) can be named each."""
+    the file's order, so that saved ones that differ (a "long rod" copy of a run) can be named each. ``wind``:
+    (m/s, turbulence intensity) of the average wind they all flew in (<windaverage>, <windturbulence>; OpenRocket's
+    average wind is the same at every height), None where none is saved or they differ."""
     from .motor import motor_configuration
     from .read import Reader
     root = ork_container.parse(path)
@@ -110,7 +112,10 @@ def stored_launch(path: str | Path, config: str | None = None) -> dict:
     rods = _saved(chosen, "launchrodlength", "rail_length")
     sites = _saved(chosen, "launchaltitude", "site_altitude")
     from .stored_flight import not_numbers
+    winds = {(speed, (_saved([sim], "windturbulence", "turbulence") or [("", 0.0)])[0][1])
+             for sim in chosen for _, speed in _saved([sim], "windaverage", "wind_speed")}
     return {"rod": _agreed(rods), "site_altitude": _agreed(sites),
+            "wind": winds.pop() if len(winds) == 1 else None,
             "site_pressure": _agreed(_saved(chosen, "atmosphere/basepressure", "site_pressure")),
             "rods": rods, "site_altitudes": sites,
             # (simulation's name, the tags of its rod and site written but not as numbers: a stored NaN)

@@ -1,0 +1,50 @@
+"""Findings of the .ork fixer's second round: an .ork GO in calm air but NO-GO in its own saved simulation's wind,
+override flags that are not true / false, and two parts of one name told apart in a message."""
+from __future__ import annotations
+
+import json
+import zipfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+ORK = ROOT / "tests" / "data" / "ork"
+PRINTABLE = ORK / "3d-printable-nose-cone-and-fins.ork"
+
+
+def ork_text(path: Path) -> str:
+    """The rocket XML of a zipped .ork."""
+    with zipfile.ZipFile(path) as z:
+        return z.read(next(n for n in z.namelist() if n.endswith(".ork"))).decode("utf-8")
+
+
+def test_saved_wind_no_go_leads_the_go(run_cli):
+    """3D printable nose cone, B6: GO at 1.02 cal in calm air, with a bare "1 warning" that did not say its saved
+    simulation flew in 2 m/s (10 % turbulence), where analyze --wind "2 m/s" --turbulence "10 %" is NO-GO."""
+    code, out, _ = run_cli("analyze", PRINTABLE)
+    assert code == 0
+    ready = next(line for line in out.splitlines() if line.strip().startswith("ready:"))
+    assert ready.startswith("  ready: GO — 2 warnings, the first: NO-GO in the wind of OpenRocket's saved simulation "
+                            "of this configuration (2 m/s, turbulence 10 %): margin 0.64 cal there")
+    assert '--wind "2 m/s" --turbulence "10 %" judges it in that wind' in ready
+    code, out, _ = run_cli("analyze", PRINTABLE, "--wind", "2 m/s", "--turbulence", "10 %", "--json")
+    doc = json.loads(out)
+    assert doc["ready"] == "no-go" and "saved_wind" not in {c["name"] for c in doc["checks"]}   # stated: judged
+    flown = next(c for c in doc["checks"] if c["name"] == "margin_in_wind")
+    assert round(flown["value"], 2) == 0.64    # the margin the warning gives
+    code, out, _ = run_cli("analyze", PRINTABLE, "--json")
+    check = next(c for c in json.loads(out)["checks"] if c["name"] == "saved_wind")
+    assert check["status"] == "warn" and round(check["value"], 2) == 0.64 and check["limit"] == 1.0
+
+
+def test_saved_wind_calm_or_all_configs(run_cli, tmp_path):
+    """A file whose simulations flew in calm air is judged as before (no saved_wind); --all-configs marks a GO row
+    that is no-go in its saved wind."""
+    calm = tmp_path / "calm.ork"
+    calm.write_text(ork_text(PRINTABLE).replace("<windaverage>2.0</windaverage>", "<windaverage>0.0</windaverage>"),
+                    encoding="utf-8")
+    code, out, _ = run_cli("analyze", calm)
+    assert "saved_wind " not in out and "  ready: GO — 1 warning, the first: In the lightest crosswind" in out
+    code, out, _ = run_cli("analyze", PRINTABLE, "--all-configs")
+    row = next(line for line in out.splitlines() if "[B6-4]" in line)
+    assert row.rstrip().endswith("GO          —; NO-GO in its saved simulation's wind (saved_wind)")
+
