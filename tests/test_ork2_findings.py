@@ -48,3 +48,41 @@ def test_saved_wind_calm_or_all_configs(run_cli, tmp_path):
     row = next(line for line in out.splitlines() if "[B6-4]" in line)
     assert row.rstrip().endswith("GO          —; NO-GO in its saved simulation's wind (saved_wind)")
 
+
+SIMPLE = ORK / "a-simple-model-rocket.ork"
+TUBE = "<radius>auto 0.0125</radius>"
+
+
+def _simple(tmp_path, name: str, added: str) -> Path:
+    """a-simple-model-rocket.ork with ``added`` after its body tube's radius (a plain-XML .ork)."""
+    text = ork_text(SIMPLE)
+    assert text.count(TUBE) == 1
+    path = tmp_path / name
+    path.write_text(text.replace(TUBE, TUBE + added), encoding="utf-8")
+    return path
+
+
+def _launch_mass(out: str) -> float:
+    return float(next(line.split()[1] for line in out.splitlines() if line.strip().startswith("launch  ")))
+
+
+def test_override_flag_not_true_or_false_is_warned_and_kept(run_cli, tmp_path):
+    """<overridesubcomponentsmass>1</…> was read as false without a word; OpenRocket's BooleanSetter warns and keeps
+    the value it had: false by default, true after the legacy <overridesubcomponents>true."""
+    mass = "<overridemass>0.040</overridemass>"
+    _, given, _ = run_cli("analyze", _simple(tmp_path, "t.ork", mass + "<overridesubcomponentsmass>true"
+                                                                      "</overridesubcomponentsmass>"))
+    _, one, _ = run_cli("analyze", _simple(tmp_path, "one.ork", mass + "<overridesubcomponentsmass>1"
+                                                                       "</overridesubcomponentsmass>"))
+    assert "warning: Body tube: <overridesubcomponentsmass> is '1', not true or false; ignored, as OpenRocket " \
+           "ignores it: false kept" in one
+    assert _launch_mass(one) > _launch_mass(given) + 10   # the tube's own 40 g on top of its contents
+    _, legacy, _ = run_cli("analyze", _simple(tmp_path, "legacy.ork", mass + "<overridesubcomponents>true"
+                                              "</overridesubcomponents><overridesubcomponentsmass>1"
+                                              "</overridesubcomponentsmass>"))
+    assert "is '1', not true or false; ignored, as OpenRocket ignores it: true kept (from " \
+           "<overridesubcomponents>)" in legacy
+    assert _launch_mass(legacy) == _launch_mass(given)   # OpenRocket's: the legacy flag's true stands
+    _, empty, _ = run_cli("analyze", _simple(tmp_path, "empty.ork", "<overridemass></overridemass>"))
+    assert "warning: Body tube: <overridemass> is empty; ignored, as OpenRocket ignores it: no mass override" in empty
+

@@ -9,7 +9,7 @@ from ... import limits, mass as mass_mod
 from ... import shapes
 from ...model import BodySegment, MassItem, Structure
 from .parts import tube
-from .read import Frame, finish, flag, is_auto, kids, name_of
+from .read import Frame, finish, is_auto, kids, name_of
 
 BODY_TAGS = ("nosecone", "bodytube", "transition")
 # OpenRocket Transition.Shape names → windtunnel shapes (same profiles: OpenRocket tech. doc. §3.1).
@@ -104,7 +104,7 @@ def body_spec(m, el, allow_zero: bool = False) -> dict:
         spec["r_fore"] = spec["r_aft"] = _radius(m, el, "radius")
     elif el.tag == "nosecone":
         r = _radius(m, el, "aftradius")
-        spec["flipped"] = flag(el, "isflipped")
+        spec["flipped"] = m.flag(el, "isflipped")
         spec["r_fore"], spec["r_aft"] = (r, 0.0) if spec["flipped"] else (0.0, r)
     else:
         spec["r_fore"], spec["r_aft"] = _radius(m, el, "foreradius"), _radius(m, el, "aftradius")
@@ -158,7 +158,7 @@ def segment(m, spec: dict) -> BodySegment:
     density, material = m.material(el)
     r_max = max(spec["r_fore"], spec["r_aft"])
     thickness_text = (el.findtext("thickness") or "").strip()
-    if thickness_text == "filled" or flag(el, "filled"):
+    if thickness_text == "filled" or m.flag(el, "filled"):
         thickness = None                      # a solid part
     else:
         # None given: SymmetricComponent.DEFAULT_THICKNESS, clamped to the radius (setThickness)
@@ -212,7 +212,7 @@ def _shape(m, el, spec) -> tuple[str, float | None]:
         parameter = 0.0 if p is None else min(max(p, 0.0), 1.0 / 3.0)
     else:
         parameter = None
-    if (el.tag == "transition" and shape in CLIPPABLE and flag(el, "shapeclipped", True)
+    if (el.tag == "transition" and shape in CLIPPABLE and m.flag(el, "shapeclipped", True)
             and min(spec["r_fore"], spec["r_aft"]) > 0):
         m.warnings.append(f"{name}: clipped {shape} transition approximated by the unclipped profile "
                           "r = r_small + Δr·f(x/L)")
@@ -244,7 +244,7 @@ def shoulders(m, spec, seg: BodySegment) -> None:
         inner = max(radius - t, 0.0)
         centre = x_joint + direction * length / 2.0
         parts = [tube(density, radius, inner, length, centre)]
-        if flag(el, f"{which}shouldercapped") and inner > 0:
+        if m.flag(el, f"{which}shouldercapped") and inner > 0:
             parts.append(tube(density, inner, 0.0, t, x_joint + direction * (length - t / 2.0)))
         props = mass_mod.combine([mass_mod.Part("", "", *p) for p in parts])
         if props.mass > 0:   # of a material of no density: no mass, no CG

@@ -10,7 +10,7 @@ from dataclasses import replace
 
 from ... import limits, mass as mass_mod
 from ...model import MassItem
-from .read import flag, name_of
+from .read import name_of
 
 # The components a typed-in C_D counts for (OpenRocket BarrowmanCalculator.calculateOverrideCD: isAerodynamic(),
 # or a ComponentAssembly): the parts in the airflow (ork/body.BODY_TAGS, ork/fins.FIN_TAGS, lugs, rail buttons,
@@ -27,14 +27,24 @@ def mass_part(item: MassItem) -> mass_mod.Part:
 
 def read(m, el) -> tuple[float | None, float | None, bool, bool]:
     """(mass, CG from the component's fore end, mass covers subcomponents, CG covers subcomponents)."""
-    mass = m.number(el, "overridemass")
-    cg = m.number(el, "overridecg")
-    legacy = flag(el, "overridesubcomponents")
-    sub_mass = flag(el, "overridesubcomponentsmass", legacy)
-    sub_cg = flag(el, "overridesubcomponentscg", legacy)
+    mass, cg = _override(m, el, "overridemass", "mass"), _override(m, el, "overridecg", "CG")
+    legacy = m.flag(el, "overridesubcomponents")
+    # (the one flag before OpenRocket 23.09: each newer one's value where that is not read)
+    kept = " (from <overridesubcomponents>)" if el.find("overridesubcomponents") is not None else ""
+    sub_mass = m.flag(el, "overridesubcomponentsmass", legacy, kept)
+    sub_cg = m.flag(el, "overridesubcomponentscg", legacy, kept)
     if mass is not None and mass < 0:
         raise m.error(el, "overridemass", f"must be ≥ 0 (got {mass:g} kg)")
     return mass, cg, sub_mass, sub_cg
+
+
+def _override(m, el, tag: str, what: str, required: bool = False) -> float | None:
+    """An override's value; one written empty OpenRocket's OverrideSetter ignores with a warning (no number to
+    parse), the override not set: said so, as an absent one is read."""
+    if el.find(tag) is not None and not (el.findtext(tag) or "").strip():
+        m.say(f"{name_of(el)}: <{tag}> is empty; ignored, as OpenRocket ignores it: no {what} override")
+        return None
+    return m.number(el, tag, required=required)
 
 
 def refs_since(m, mark) -> list[tuple[str, int]]:
@@ -239,12 +249,14 @@ def drag(m, el, own: list, subtree: list) -> None:
     if el.find("overridecd") is None:
         return
     name = name_of(el)
-    cd = limits.check("drag_override", m.number(el, "overridecd", required=True), m.file, f"{name}.overridecd")
+    if (given := _override(m, el, "overridecd", "drag coefficient", required=True)) is None:
+        return
+    cd = limits.check("drag_override", given, m.file, f"{name}.overridecd")
     if el.tag not in DRAG_TAGS:
         m.say(f"{name}: its drag coefficient override (<overridecd> {cd:g}) is not used: OpenRocket counts a "
               "typed-in C_D only for a part in the airflow or an assembly, not a part inside the airframe")
         return
-    inside = flag(el, "overridesubcomponentscd", flag(el, "overridesubcomponents"))
+    inside = m.flag(el, "overridesubcomponentscd", m.flag(el, "overridesubcomponents"))
     lists = _lists(m)
     for kind, i in subtree if inside else own:
         if kind in lists:

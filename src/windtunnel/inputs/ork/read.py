@@ -96,11 +96,6 @@ def is_auto(el, tag: str) -> bool:
     return bool(words) and words[0].lower() == "auto"
 
 
-def flag(el, tag: str, default: bool = False) -> bool:
-    text = el.findtext(tag)
-    return default if text is None else text.strip().lower() == "true"
-
-
 class Reader:
     """The value readers of one file: every error names the file, the component and the field."""
 
@@ -142,6 +137,20 @@ class Reader:
         if not math.isfinite(value):
             raise self.error(el, tag, f"not a finite number ({text[:40]!r})")
         return value
+
+    def flag(self, el, tag: str, default: bool = False, kept: str = "") -> bool:
+        """``el``'s <tag> as OpenRocket's BooleanSetter reads it: "true" or "false" in any case, trimmed; other text
+        ("1", "yes", none) it ignores with a warning, the value it had kept: here ``default`` (``kept``: where that
+        value is from, said with it), with the warning naming the component, the element and its text."""
+        text = el.findtext(tag)
+        if text is None:
+            return default
+        word = text.strip().lower()
+        if word in ("true", "false"):
+            return word == "true"
+        self.say(f"{name_of(el)}: <{tag}> is {text.strip()[:40]!r}, not true or false; ignored, as OpenRocket "
+                 f"ignores it: {'true' if default else 'false'} kept{kept}")
+        return default
 
     def whole(self, el, tag: str, default: int | None, child=None) -> int | None:
         """A count (fins, pods, instances): a whole number; "3.5" is no count (OpenRocket's IntSetter refuses it)."""
