@@ -29,7 +29,8 @@ def test_an_ork_s_delay_the_digest_s_entry_gave_away_finds_the_entry_that_offers
     assert "offers no 0 s delay" not in out
     assert ("the .ork's 0 s delay of the Estes B6 (Estes_B6.rse, 18.2 g, delays 2, 4, 6 s) is the bundled B6-0's, a "
             "motor of its own: flown with it (Estes_B6-0.eng, 15.6 g); OpenRocket flies its digest's curve") in out
-    row = next(line for line in out.splitlines() if "(18mm MMT, ST-730)" in line and "motor B6" in line)
+    # (its mount named with its stage: stage 1's mount has the same name, test_ork2_findings)
+    row = next(line for line in out.splitlines() if "(18mm MMT, ST-730 (Stage 2))" in line and "motor B6" in line)
     assert row.split()[1] == "B6-0" and "15.6 g" in row   # the mass table: the booster's, not the .rse's 18.2 g
 
 

@@ -86,3 +86,21 @@ def test_override_flag_not_true_or_false_is_warned_and_kept(run_cli, tmp_path):
     _, empty, _ = run_cli("analyze", _simple(tmp_path, "empty.ork", "<overridemass></overridemass>"))
     assert "warning: Body tube: <overridemass> is empty; ignored, as OpenRocket ignores it: no mass override" in empty
 
+
+def test_two_stages_mounts_of_one_name_told_apart(run_cli, tmp_path):
+    """A booster stage duplicated, names kept (both "Booster", each with its "Booster motor mount"): "motor H148R in
+    'Booster motor mount' ignites after separation … the burn analysed is that of the H148R in 'Booster motor
+    mount'" named the two mounts alike."""
+    import copy
+    import xml.etree.ElementTree as ET
+    root = ET.fromstring(ork_text(ORK / "two-stage-high-power-rocket.ork"))
+    stages = root.find("rocket/subcomponents")
+    booster = next(s for s in stages if s.findtext("name") == "Booster")
+    stages.append(copy.deepcopy(booster))
+    path = tmp_path / "three.ork"
+    path.write_text(ET.tostring(root, encoding="unicode"), encoding="utf-8")
+    _, out, _ = run_cli("analyze", path)
+    assert ("warning: motor H148R in 'Booster motor mount (Booster, stage 2)' ignites after separation: counted as a "
+            "fixed mass of 309 g; the burn analysed is that of the H148R in 'Booster motor mount (Booster, stage 3)'"
+            in out)
+    assert "warning: Booster motor mount (Booster, stage 3): AeroTech H148R offers no 0 s delay" in out

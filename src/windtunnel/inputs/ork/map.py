@@ -102,6 +102,8 @@ class Mapper(Reader):
         self.pod_copies = 1                 # a pod set's sub-mapper: its pods, each with the parts mapped once (_pod)
         self.below: tuple[bool, ...] = ()   # per stage mapped (its index): whether the design has a stage below it
         self.ends = (False, False)          # whether the parts mapped end at the design's nose tip, its tail (build)
+        self.stage_labels: list[str] = []   # per stage mapped, how a part's name names it (_label_stages)
+        self.shared_names: set[str] = set()   # component names found in more than one stage mapped
 
     def mass_missing(self, reason: str, motor: str | None = None) -> None:
         """``reason`` in ``incomplete`` and ``mass_only`` (the aerodynamics is whole, the CP stands); ``motor``:
@@ -161,6 +163,7 @@ class Mapper(Reader):
                          "rocket, yet counts as a stage, as in OpenRocket (delete it there if it is not meant)")
         if self.chosen is not None and self.motor_overrides:
             self.chosen = replace(self.chosen, replaced=tuple(sorted(self.motor_overrides)))
+        self._label_stages(chosen)
         frames = ork_body.stack(self, chosen, stages)
         if not self.out.segments:
             raise InputError(self.file, "rocket", "has no nose cone, body tube or transition")
@@ -183,7 +186,7 @@ class Mapper(Reader):
             subtree = [("seg", i) for _, i in comps] + [r for r in ork_overrides.refs_since(self, mark)
                                                         if r[0] != "seg"]
             ork_overrides.apply(self, st, frame.x0, [], subtree)
-            stage_parts.append(((st.findtext("name") or f"stage {index + 1}").strip(), subtree))
+            stage_parts.append((index, subtree))
         if len(chosen) > 1:   # two "Trapezoidal Fin Set" rows told apart, as a design file's stack names them
             self._name_with_stage(stage_parts)
         ork_overrides.rocket_level(self, rocket_el, whole=len(chosen) == len(stages))
@@ -291,11 +294,31 @@ class Mapper(Reader):
         """Each part's name followed by its stage's, unless it names the stage already ("Booster airframe")."""
         lists = {"seg": self.out.segments, "tube": self.out.tube_fins, "fin": self.out.fins, "lug": self.out.lugs,
                  "mass": self.out.masses, "pod": self.out.pods}
-        for stage_name, refs in stage_parts:
+        for index, refs in stage_parts:
             for kind, i in refs:
                 part = lists[kind][i]
-                if stage_name.casefold() not in part.name.casefold():
-                    lists[kind][i] = replace(part, name=f"{part.name} ({stage_name})")
+                lists[kind][i] = replace(part, name=self.in_stage(part.name, index))
+
+    def _label_stages(self, chosen) -> None:
+        """Each stage's label in part names (its name; "Booster, stage 3" where two stages share one, numbered
+        from the top as --motor numbers them) and the component names found in more than one of them."""
+        names = [(st.findtext("name") or f"stage {i + 1}").strip() for i, st in enumerate(chosen)]
+        self.stage_labels = [n if names.count(n) == 1 else f"{n}, stage {i + 1}" for i, n in enumerate(names)]
+        found = [name for st in chosen for name in {name_of(e) for e in st.iter()
+                                                     if e is not st and e.find("name") is not None}]
+        self.shared_names = {name for name in found if found.count(name) > 1}
+
+    def in_stage(self, name: str, index: int) -> str:
+        """``name`` followed by stage ``index``'s label, unless it names that stage already."""
+        label = self.stage_labels[index]
+        return name if label.casefold() in name.casefold() else f"{name} ({label})"
+
+    def told_apart(self, name: str, index: int) -> str:
+        """A part's name as a message names it: with its stage (``in_stage``) where a part of another stage has the
+        same name (two boosters' "Booster motor mount"), else as it is."""
+        if len(self.stage_labels) < 2 or index >= len(self.stage_labels) or name not in self.shared_names:
+            return name
+        return self.in_stage(name, index)
 
     def _motor_configuration(self, rocket_el) -> str | None:
         """The chosen flight configuration's id (ork_compare asks for it too)."""

@@ -148,6 +148,7 @@ def motor_mount(m, mm, mount_name: str, mount_aft: float, count: int, stage_inde
     of the mount tube when it is an inner tube; ``rings``: (x0, x1, hole radius) of the centering rings in a body
     tube marked as the mount, which hold the motor when it has no tube of its own; ``fore``: the inner tube's forward
     end, which the motor must not run past (``MotorMount.mount_fore``)."""
+    mount_name = m.told_apart(mount_name, stage_index)   # (two stages' mounts of one name, said apart)
     given = m.motor_overrides.get(stage_index + 1)
     if given is not None:
         motor, delay = given
