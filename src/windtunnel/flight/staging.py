@@ -296,7 +296,8 @@ class NotWhole(ValueError):
 class LateStaging(NotCovered):
     """A staged flight that stages only after the stack has peaked (a booster's motor with a delay), or whose upper
     stage is to be lit by a charge that fires after the stages have parted (``_charge_after_separation``): ``fly``
-    cannot fly it, ``analyze`` judges it no-go by its check ``name`` (``staging_2``, …: the stage it leaves, from the top)."""
+    cannot fly it, ``analyze`` judges it no-go by its check ``name`` (``staging_2``, …: the stage it leaves, from the
+    top)."""
 
     def __init__(self, name: str, message: str, value: str = "after apogee", limit: str = "before apogee",
                  unflown: str = "it stages only after the stack's apogee"):
