@@ -28,7 +28,7 @@ import numpy as np
 from ...errors import InputError
 from ...model import MassItem, Rocket, mesh_subject
 from . import bore as mesh_bore, classify as mesh_classify, construction, fins as mesh_fins
-from . import protrusions as mesh_protrusions
+from . import alongside as mesh_alongside, protrusions as mesh_protrusions
 from . import read as mesh_read, recognise as mesh_recognise, scale as mesh_scale, sections as mesh_sections
 from . import shells as mesh_shells, solid as mesh_solid, stray as mesh_stray, thickness as mesh_thickness
 from . import frame as mesh_frame, main_body, union as mesh_union
@@ -404,11 +404,13 @@ def _plate_ends(t: np.ndarray, st, piece: np.ndarray, index: int, plate) -> tupl
             float(np.clip(x.max(), plate.x1 - half, plate.x1 + half)))
 
 
-def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], checked: bool) -> Rocket:
-    """Everything from the volume integrals on; run again once if shells had to be turned outward."""
+def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], checked: bool,
+           aside: tuple[np.ndarray, np.ndarray] | None = None) -> Rocket:
+    """Everything from the volume integrals on; run again once if shells had to be turned outward, and once
+    without the shells ``alongside.past_the_tip`` finds (then ``aside``: their triangles and shells, named)."""
     from ... import units as units_mod
     file, centre = str(read.path), read.centre
-    mark = len(warnings)
+    mark, given = len(warnings), tris32
     solid = mesh_solid.volume_integrals(tris32, centre) if read.closed else None
     flipped = False
     if solid is not None:
@@ -449,7 +451,7 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
             turned = warnings.pop()
             del warnings[mark:]          # the second pass states its own assumptions
             warnings.append(turned)
-            return _build(read, o, fixed, warnings, checked=True)
+            return _build(read, o, fixed, warnings, checked=True, aside=aside)
     prot = mesh_protrusions.find_protrusions(st, env, radius)
     piece = mesh_protrusions.segment_pieces(st, radius, prot, COARSE_BINS)
     mesh_protrusions.inner_reach(st, piece, prot, radius)     # (a part standing off: the air under it not its own)
@@ -506,6 +508,11 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
         except ValueError as exc:
             raise InputError(file, "", f"cannot recognise a rocket in the mesh: {exc}") from None
     frame, t, axis_vector, rec = recognised(unit)
+    if aside is None and tilt <= AXIS_ACROSS \
+            and len(rods := mesh_alongside.past_the_tip(label, t, float(rec.radius.max()))):
+        out = np.isin(label, rods)   # a launch rod through the lug: the mesh read again without it
+        del warnings[mark:]
+        return _build(read, o, given[~out], warnings, checked, aside=(given[out], label[out]))
     tubes = [2.0 * s.r_fore / units_mod.LENGTH[unit] for s in rec.body if s.kind == "body"]
     if guessed and tubes:   # the sizes fit two readings: the airframe (the widest tube) on a tube sold: the likelier
         airframe = max(tubes)
@@ -611,6 +618,8 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     if rec.fins and rec.fins[0].roll != 0.0:
         frame = mesh_frame.rolled(frame, t, rec.fins[0].roll)
         rec = mesh_recognise.turned(rec, rec.fins[0].roll)
+    if aside is not None:   # said whatever the reading (a part, turned round): it is out of every reading
+        warnings.append(mesh_alongside.named(*aside, frame, centre, t, scale, unit))
 
     # --- mass ------------------------------------------------------------------------------------------------
     def walls(wall):   # a print's walls, each no deeper than half the part is thick behind it (file units)
