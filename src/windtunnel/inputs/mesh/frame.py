@@ -7,7 +7,7 @@ import math
 import numpy as np
 
 from . import sections as mesh_sections
-from .recognise import station_grid
+from .recognise import pointed_end, station_grid
 
 SYMMETRY_CHECK = 4.0    # principal moments closer than this: check which axis the mesh is round about
 CIRCLE_REFITS = 3       # fits of each section's circle to the rays within 3 % of the one before
@@ -112,15 +112,69 @@ def nose_at_plus(st, radius, plates, nose: str | None, warnings: list[str]) -> b
     """True if the nose is at the + end of the provisional x axis (then the frame is turned round)."""
     if nose is not None:
         return nose == "+"
-    mid = 0.5 * (st.x[0] + st.x[-1])
     if plates:
-        weight = np.array([q.height * (q.x1 - q.x0) for q in plates])
-        centre = float(np.average([0.5 * (q.x0 + q.x1) for q in plates], weights=weight))
-        return centre < mid
+        return _fin_reading(st, radius, plates)[0]
     k = max(2, len(radius) // 8)
     fore, aft = float(np.mean(radius[:k])), float(np.mean(radius[-k:]))
     warnings.append("no fins found: the nose is taken to be the narrower end (give --nose if it is not)")
     return aft < fore
+
+
+FULL = 0.9      # of the body's widest radius: where an end's taper (a nose, a tail cone, a plume) ends
+BESIDE = 1.0    # body radii: fins whose nearer edge is at most this far from an end's taper stand at it (a plume or
+                # tail cone behind the fins' trailing edge, a boat tail under them)
+CLEAR_CUE = 1 / 6   # of the length off its middle: fins this far toward one end say which it is on their own
+
+
+def _fin_reading(st, radius, plates) -> tuple[bool, str | None]:
+    """(whether the nose is at the + end, why that is in doubt or None) from the fins and the ends' shapes. The end
+    away from the fins, whatever the ends' shapes, was taken before: a plume longer than the fins' distance from
+    the nose turned the test rocket round (STABLE and GO, read from the plume's tip), and so did fins just behind the
+    nose (a flat tail taken as its nose: "a fin can alone"). Both ends pointed (a nose, and a plume or tail cone),
+    the fins standing at one end's taper and not at the other's, that end is the tail; at neither, fins clearly
+    toward one end (CLEAR_CUE) say it; else it is in doubt, and so is the one pointed end being the fins' (fins just
+    behind a nose, or a fin can with a plume)."""
+    x = st.x
+    half = 0.5 * float(x[1] - x[0]) if len(x) > 1 else 0.0
+    lo, length = float(x[0]) - half, float(x[-1] - x[0]) + 2 * half     # the grid's strips: the mesh's own ends
+    mid = lo + 0.5 * length
+    weight = np.array([q.height * (q.x1 - q.x0) for q in plates])
+    centre = float(np.average([0.5 * (q.x0 + q.x1) for q in plates], weights=weight))
+    fins_at_plus = centre >= mid
+    taken = not fins_at_plus
+    pointed = {end: bool((radius > 0).any()) and pointed_end(radius, at_plus=end) for end in (False, True)}
+    if not pointed[fins_at_plus]:
+        return taken, None      # no pointed end (a fin can, a tube), or the one pointed end away from the fins
+    fore, aft = min(q.x0 for q in plates) - lo, max(q.x1 for q in plates) - lo
+    if not pointed[taken]:
+        return taken, ("the fins stand nearer its one pointed end, the other flat (fins just behind the nose, or a "
+                       "fin can with a plume or nozzle modelled at its tail)")
+    r_max = float(radius.max())
+    full = np.flatnonzero(radius >= FULL * r_max)
+    taper = {False: float(x[full[0]]) - lo, True: float(x[full[-1]]) - lo}   # where each end's taper meets the body
+    at = {False: fore - taper[False] <= BESIDE * r_max, True: taper[True] - aft <= BESIDE * r_max}
+    if at[False] != at[True]:
+        return not at[True], None     # fins at one end's taper (a plume behind them): the nose is the other's
+    if not at[False] and abs(centre - mid) >= CLEAR_CUE * length:
+        return taken, None            # fins clearly toward one end, at neither taper: a rocket with a pointed tail
+    return taken, (f"both ends are pointed (a nose, and a plume, nozzle or tail cone) and the fins, at {fore:.4g}–"
+                   f"{aft:.4g} of its {length:.4g} units from the − end, do not tell them apart")
+
+
+def nose_doubt(st, radius, plates, plus_end: str) -> str | None:
+    """For ``Rocket.incomplete``, when no --nose is given: why the mesh's ends do not say which is the nose
+    (``_fin_reading``), naming both readings; None when they do. ``plus_end``: the file axis's + end ("+z")."""
+    if not plates:
+        return None
+    taken, why = _fin_reading(st, radius, plates)
+    if why is None:
+        return None
+    ends = {True: plus_end, False: ("-" if plus_end[0] == "+" else "+") + plus_end[1]}
+    why = why.replace("the − end", f"the {ends[False]} end")
+    return (f"which end is the nose is not clear: {why}; read with the nose at the {ends[taken]} end (away from the "
+            f"fins) or at the {ends[not taken]} end, the stations, the CP and the margin come out the other way round: "
+            f"give --nose {ends[taken][0]} or --nose {ends[not taken][0]} (the nose at the {ends[taken]} or the "
+            f"{ends[not taken]} end)")
 
 
 OUTLINE_SECTORS = 64    # a section's outline for the circle fit: its farthest point in each of these sectors

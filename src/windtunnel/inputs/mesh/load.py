@@ -458,6 +458,9 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     plates = [q for q in prot if mesh_fins.is_fin(q, float(radius.max()))]
     shape_notes = len(warnings)     # from here on, notes about the rocket's shape (nose end, profile, fins)
     flip = mesh_frame.nose_at_plus(st, radius, plates, o.nose, warnings)
+    # the ends' shapes against the fins' place: no guess taken for the nose (``frame.nose_doubt``)
+    nose_doubt = mesh_frame.nose_doubt(st, radius, plates, mesh_frame.axis_name(frame.a[0])) if o.nose is None \
+        else None
     # --nose given at the end the fins stand at, the other end pointed: said with the verdict it leads to ("a fin
     # can alone"; a fin can alone has no pointed end); with no fins, at the flat end of a pointed part (a nose cone
     # read as "a transition")
@@ -571,6 +574,9 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
         kind = dataclasses.replace(kind, reasons=(f"{against} (so, {kind.reasons[0]})", *kind.reasons[1:]))
     elif against:
         warnings.append(against)
+    nose_doubt = nose_doubt if kind.kind != "exploded" and kind.what != mesh_classify.UNROUND else None
+    if nose_doubt:   # what is read of it one way round (a fin can, a plume) is no reason: the nose end first
+        kind = dataclasses.replace(kind, reasons=(nose_doubt,))
     if kind.what == mesh_classify.UNROUND and tilt > AXIS_ACROSS:   # --axis across a body that is round along its own
         kind = dataclasses.replace(kind, reasons=(
             f"--axis {o.axis} lies {tilt:.0f}° off the mesh's long axis, and the mesh is not round about it: leave "
@@ -607,7 +613,7 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
                                           mesh_subject(kind.kind, kind.what))
         if doubt:
             kind = dataclasses.replace(kind, reasons=(f"{doubt}; read so, {kind.reasons[0]}", *kind.reasons[1:]))
-    if kind.what == mesh_classify.UNROUND or turned:
+    if kind.what == mesh_classify.UNROUND or turned or nose_doubt:
         # No one axis: the nose end, profile, fins and protrusions found along it are noise, not parts; only
         # the mesh's own volume, mass and CG (and the units they are in) stay. Turned round: what is read so (a
         # plume at the nose tip) is not said beside the verdict that says so.
