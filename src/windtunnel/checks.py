@@ -774,17 +774,16 @@ def _measured_cg(a) -> list[Check]:
                f"{units.to(predicted, unit):.4g} {unit} {whose} put it at{tail}: measure it again ready to "
                f"fly (motor and recovery in, from the nose tip), or correct {fix}; the margins here are the "
                "measured CG's")
-    check = Check("measured_cg", "warn", f"{shown} cal", f"≤ {MEASURED_FAR:g} cal", off, MEASURED_FAR, "cal",
-                  _sentence(message), "at_most")
     # the tail reading, which the parts bear out: where the measured CG's launch margin passes and that reading's
     # does not, one reading is GO and the other NO-GO (as a finding's, ``_reading_flips``)
     shown_margin, required = static_margins(a)[0], a.thresholds.stable
     read = shown_margin - (length - 2 * measured) / d   # (the CP's place kept: the CG moved to length − measured)
-    if from_tail and shown_margin >= required > read:
-        check.__dict__.update(message=f"One reading of the design is GO, the other NO-GO: {message}; read from "
-                                      f"the tail, the launch margin is {read:.2f} cal, below the {required:g} cal "
-                                      "required.", undecided=True)
-    return [check]
+    undecided = from_tail and shown_margin >= required > read
+    if undecided:
+        message = (f"One reading of the design is GO, the other NO-GO: {message}; read from the tail, the launch "
+                   f"margin is {read:.2f} cal, below the {required:g} cal required.")
+    return [Check("measured_cg", "warn", f"{shown} cal", f"≤ {MEASURED_FAR:g} cal", off, MEASURED_FAR, "cal",
+                  message if undecided else _sentence(message), "at_most", undecided=undecided)]
 
 
 def _departure(a, checks, launch_of, wind_limit: float, launch_cg) -> list[Check]:

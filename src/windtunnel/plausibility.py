@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
-from functools import lru_cache
 from typing import NamedTuple
 
 import numpy as np
@@ -1411,24 +1410,14 @@ def _band(value: float, r: float) -> str:
 def _catalogue_masses(motor) -> tuple[tuple[float, float], tuple[float, float]] | None:
     """((least, most) total mass, (least, most) propellant mass) of the bundled catalogue's files of ``motor``
     (every curve it read: ``motor_catalogue.by_digest``), kg; None when no file of the catalogue is of it."""
-    from .inputs.motor_catalogue import SAME_LENGTH, identity
-    files = [m for m in _catalogue_by_identity().get(identity(motor), ())
+    from .inputs.motor_catalogue import SAME_LENGTH, by_identity, identity
+    files = [m for m in by_identity().get(identity(motor), ())
              if abs(m.length - motor.length) <= SAME_LENGTH and m.total_mass > 0]
     if not files:
         return None
     totals = [m.total_mass for m in files]
     props = [m.propellant_mass for m in files if m.propellant_mass > 0]
     return (min(totals), max(totals)), ((min(props), max(props)) if props else (None, None))
-
-
-@lru_cache(maxsize=1)
-def _catalogue_by_identity() -> dict:
-    """Every curve the bundled catalogue read, by ``motor_catalogue.identity`` (read once)."""
-    from .inputs.motor_catalogue import by_digest, identity
-    out: dict = {}
-    for m in {id(m): m for m in by_digest().values()}.values():
-        out.setdefault(identity(m), []).append(m)
-    return out
 
 
 def _mass_shifts(rocket: Rocket, near: dict, start: dict | None = None) -> tuple[float, float]:

@@ -110,6 +110,15 @@ def by_digest() -> Mapping[str, Motor]:
 
 
 @lru_cache(maxsize=1)
+def by_identity() -> dict:
+    """Every bundled curve (``by_digest``'s, each once), by its entry's ``identity``: the curves one entry merged."""
+    out: dict = {}
+    for m in {id(m): m for m in by_digest().values()}.values():
+        out.setdefault(identity(m), []).append(m)
+    return out
+
+
+@lru_cache(maxsize=1)
 def refused() -> Mapping[str, str]:
     """Why a bundled file's motor is left out, by its designation without delay in upper case ("D8": the
     Quest D8 .eng's 454 g): what a user asking for it is told. Read only when a motor is not found."""

@@ -659,16 +659,6 @@ def merged_said(flown: Motor, text: str) -> str:
             f"another, give its file (--motor FILE, or [motor] file = FILE)")
 
 
-@lru_cache(maxsize=1)
-def _curves_by_identity() -> dict:
-    """Every bundled curve (motor_catalogue.by_digest), by its entry's identity (motor_catalogue.identity)."""
-    from .motor_catalogue import by_digest, identity
-    out: dict = {}
-    for m in {id(m): m for m in by_digest().values()}.values():
-        out.setdefault(identity(m), []).append(m)
-    return out
-
-
 def merged_apart(m: Motor) -> tuple:
     """``_merged_apart`` of the bundled motor ``m``: the curves of its entry too far from its impulse."""
     base, named = split_designation(m.designation)
@@ -682,9 +672,9 @@ def _merged_apart(maker: str, base: str, diameter_mm: int, length: float, impuls
     that size (motor_catalogue.identity, SAME_LENGTH) whose impulse differs from ``impulse`` by more than
     NAMESAKE_DIFFERENCE, in its designation's class; the least impulse first. A file named for one delay ("C6-0")
     is of that entry only (motor_catalogue._named_apart's booster), ``named`` the delay the entry's name names."""
-    from .motor_catalogue import SAME_LENGTH, _named_delay, in_its_class
+    from .motor_catalogue import SAME_LENGTH, _named_delay, by_identity, in_its_class
     found = {}
-    for m in _curves_by_identity().get((maker.lower(), base.upper().replace(" ", ""), diameter_mm), ()):
+    for m in by_identity().get((maker.lower(), base.upper().replace(" ", ""), diameter_mm), ()):
         if abs(m.length - length) <= SAME_LENGTH and in_its_class(m) and _named_delay(m) == named \
                 and abs(m.total_impulse / impulse - 1) > NAMESAKE_DIFFERENCE:
             found.setdefault(file_name(m), (file_name(m), m.total_impulse, m.data_source))
