@@ -104,3 +104,12 @@ def test_two_stages_mounts_of_one_name_told_apart(run_cli, tmp_path):
             "fixed mass of 309 g; the burn analysed is that of the H148R in 'Booster motor mount (Booster, stage 3)'"
             in out)
     assert "warning: Booster motor mount (Booster, stage 3): AeroTech H148R offers no 0 s delay" in out
+
+
+def test_batch_row_carries_the_saved_wind():
+    """batch's row of the 3D-printable B6 read a bare go ("envelope" its only warned check) where analyze leads with
+    saved_wind: NO-GO in its saved simulation's 2 m/s (0.64 cal there). The row now names it, as analyze's checks
+    do (a file whose simulations flew in calm air has none: commands/saved_wind.saved_wind, tested above)."""
+    from windtunnel.studies.batch import BatchOptions, file_row
+    row = file_row(PRINTABLE, None, BatchOptions())
+    assert row["ready"] == "go" and row["warned_checks"].split() == ["envelope", "saved_wind"]

@@ -153,7 +153,7 @@ def file_row(path: Path, report: Path | None, options: BatchOptions) -> dict:
     from ..inputs import load
     from ..inputs import MESH_SUFFIXES
     from ..plausibility import refuse_implausible
-    from .assess import assess_file, with_own_launch
+    from .assess import assess_file, with_own_launch, with_saved_wind
     from .rows import analysis_row, failure
 
     try:
@@ -164,6 +164,8 @@ def file_row(path: Path, report: Path | None, options: BatchOptions) -> dict:
             from ..inputs.design import launch_conditions
             options = with_own_launch(options, launch_conditions(path))
         result = assess_file(path, rocket, options)   # a staged design's staged, as analyze's
+        if path.suffix.lower() == ".ork":   # and, as analyze, in its saved simulation's wind too
+            result = with_saved_wind(path, rocket, result, options)
     except Exception as exc:   # noqa: BLE001 — one bad file never stops the batch; rows.failure marks our bugs
         return {"name": "", "error": failure(exc)}
     row = {"name": rocket.name, **analysis_row(result)}
