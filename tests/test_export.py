@@ -139,3 +139,26 @@ def test_an_ork_parachutes_deploy_delay_survives_the_export(run_cli, tmp_path):
     checks = [{c.name: (c.status, c.value) for c in assess(windtunnel.analyze(windtunnel.load(p))).checks
                if c.name in ("deployment_speed", "ejection_delay")} for p in (ork, out)]
     assert checks[0] == checks[1] and len(checks[0]) == 2
+
+
+def test_an_ork_freeform_outline_exports_without_its_float_noise(run_cli, tmp_path):
+    """OpenRocket writes a double's noise (the two-stage example's offsets of -2.47e-17 m): a freeform fin's root
+    ending at y = -1.39e-17 m read as the trapezoid it is, but export wrote [50.8, -1.38777878078e-14] mm, which
+    the design reader refuses ("1.38778e-17 m is outside 1e-05–150 m"). The noise is written 0: the design file
+    reads back the .ork's fins."""
+    import re
+    import zipfile
+    with zipfile.ZipFile(ROOT / "tests" / "data" / "ork" / "a-simple-model-rocket.ork") as z:
+        text = z.read("rocket.ork").decode("utf-8")
+    points = ('<finpoints><point x="0" y="0"/><point x="0.0254" y="0.03"/><point x="0.0762" y="0.03"/>'
+              '<point x="0.0508" y="-1.3877787807814457E-17"/></finpoints>')
+    fins = re.search(r"<trapezoidfinset>.*?</trapezoidfinset>", text, re.S).group(0)
+    freeform = re.sub(r"<rootchord>.*?</height>", "", fins, flags=re.S).replace("trapezoidfinset", "freeformfinset")
+    ork = tmp_path / "noise.ork"
+    ork.write_text(text.replace(fins, freeform.replace("<filletmaterial", points + "<filletmaterial", 1)),
+                   encoding="utf-8")
+    out = tmp_path / "noise.toml"
+    assert run_cli("export", ork, "-o", out)[0] == 0
+    assert "[50.8, 0.0]]" in out.read_text(encoding="utf-8")
+    read, written = windtunnel.load(ork), windtunnel.load(out)
+    assert np.allclose(written.fins[0].planform, read.fins[0].planform, atol=1e-12)

@@ -28,6 +28,15 @@ def _num(value: float) -> str:
     return text if any(c in text for c in ".en") else text + ".0"
 
 
+def _outline(points) -> str:
+    """A fin outline's points in mm: a coordinate under 1e-12 of the outline's size (a double's rounding, below
+    the 12 digits ``_num`` keeps of it) written 0, as it is; an .ork root end at y = -1.39e-17 m, OpenRocket's
+    own noise, was written -1.38777878078e-14 mm, which the design reader refuses (no length is that small)."""
+    p = np.asarray(points, dtype=float) * MM
+    p[np.abs(p) < 1e-12 * np.abs(p).max()] = 0.0
+    return "[" + ", ".join(f"[{_num(x)}, {_num(y)}]" for x, y in p) + "]"
+
+
 def _str(value: str) -> str:
     """A TOML basic string: JSON's escapes (quotes, backslashes, newlines, controls) are TOML's too; JSON
     leaves DEL raw, which TOML forbids, so it is escaped as well."""
@@ -298,7 +307,7 @@ def _fins(fins: FinSet, where: str, file: str, table: str = "fins") -> list[str]
         lines += [f"root_chord = {_num(p[-1, 0] * MM)}", f"span = {_num(p[:, 1].max() * MM)}"]
     else:
         lines[1] = 'kind = "freeform"'
-        lines.append("points = [" + ", ".join(f"[{_num(x * MM)}, {_num(y * MM)}]" for x, y in p) + "]")
+        lines.append(f"points = {_outline(p)}")
     lines += [f"thickness = {_num(fins.thickness * MM)}", f"position = {_num(fins.x_root_le * MM)}"]
     if fins.roll:
         lines.append(f"roll = {_num(math.degrees(fins.roll))}")
