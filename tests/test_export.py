@@ -162,3 +162,18 @@ def test_an_ork_freeform_outline_exports_without_its_float_noise(run_cli, tmp_pa
     assert "[50.8, 0.0]]" in out.read_text(encoding="utf-8")
     read, written = windtunnel.load(ork), windtunnel.load(out)
     assert np.allclose(written.fins[0].planform, read.fins[0].planform, atol=1e-12)
+
+
+def test_a_plugged_single_use_motor_is_refused_for_what_it_is(run_cli, tmp_path):
+    """An .ork flying the Estes C6 with OpenRocket's delay "none" (plugged) was refused as "C6 cannot be named in a
+    design file (not a bundled motor nor the first motor of its .eng file)": it is bundled; what a design file
+    cannot say is a single-use motor plugged (its delay = "P" is a reload's or a motor sold plugged)."""
+    import zipfile
+    with zipfile.ZipFile(ROOT / "tests" / "data" / "ork" / "a-simple-model-rocket.ork") as z:
+        text = z.read("rocket.ork").decode("utf-8")
+    ork = tmp_path / "plugged.ork"
+    ork.write_text(text.replace("<delay>5.0</delay>", "<delay>none</delay>"), encoding="utf-8")
+    code, out, err = run_cli("export", ork, "-o", tmp_path / "plugged.toml")
+    assert code == 2 and "not a bundled motor" not in out + err
+    assert "motor: the Estes C6 is flown plugged (an .ork's delay 'none'), which a design file cannot say (the C6 " \
+           "is a single-use motor made with 0, 3, 5, 7 s delays, not plugged" in out + err

@@ -363,6 +363,8 @@ def _motor(mount: MotorMount, file: str, table: str = "[motor]", tail: float = 0
         path = bundled or (Path(m.source) if m.source and Path(m.source).is_file() else None)
         from .inputs.motor_file import load as load_motor_file
         if path is None or load_motor_file(path) != m:
+            if m.delays == ("P",):   # flown plugged (an .ork's delay "none"), which its design file may not say
+                raise InputError(file, "motor", _plugged_why(m, base))
             raise InputError(file, "motor", f"{m.designation} cannot be named in a design file (not a bundled "
                                             "motor nor the first motor of its .eng file)")
         lines.append(f"file = {_str(str(Path(path).resolve()) if bundled is None else path.name)}")
@@ -374,6 +376,20 @@ def _motor(mount: MotorMount, file: str, table: str = "[motor]", tail: float = 0
     if mount.mount_fore is not None:   # read back from the motor's aft end (or the tail it stands out of)
         lines.append(f"mount_length = {_num((min(mount.x_aft, tail) - mount.mount_fore) * MM)}")
     return lines
+
+
+def _plugged_why(m, base: str) -> str:
+    """Why a motor flown plugged cannot be written: its design file's ``delay = "P"`` is a reload's or a motor sold
+    plugged (inputs/delay_beside.as_plugged); OpenRocket's delay "none" is taken for any motor. The Estes C6 was
+    "not a bundled motor", which it is."""
+    from .inputs import motors
+    from .inputs.delay_beside import as_plugged
+    try:
+        as_plugged(motors.find(base, m.manufacturer)[0], base)
+    except (KeyError, ValueError) as exc:
+        return (f"the {m.manufacturer} {base} is flown plugged (an .ork's delay 'none'), which a design file cannot "
+                f"say ({str(exc).strip(chr(39))}): analyze and fly the .ork, or give it a delay in OpenRocket")
+    return f"{m.manufacturer} {base} plugged cannot be named in a design file"
 
 
 def file_stages(design: str | Path, config: str | None = None):
