@@ -88,6 +88,18 @@ def test_the_most_ballast_in_a_tube_is_centred_on_its_nearer_end_and_stays_insid
     assert most_ballast((tube,), 0.0, 0.0, 0.3) == 0.0 and most_ballast((tube,), 0.31, 0.0, 0.3) == 0.0
 
 
+def test_the_most_ballast_at_a_tubes_very_middle_is_the_whole_tube():
+    """At a part's exact centre the whole part is the fill, and its running moment ends a rounding off zero: 18 %
+    of tubes (lengths and places drawn at random) read no room at all there, and the Alpha on a 250 mm tube weighed
+    10 g at its middle, cg = 195, "has no room for it (nothing can be centred there)": NO-GO; 195.01 was GO."""
+    for x0, length in ((0.07, 0.25), (0.85725, 0.381), (0.07, 0.155)):
+        tube = BodySegment("body", "body", x0, length, 0.012, 0.012, structure=Structure(680.0, 0.0005))
+        middle = (tube.x0 + tube.x1) / 2
+        for inner, r in ((False, 0.012), (True, 0.0115)):
+            assert most_ballast((tube,), middle, tube.x0, tube.x1, inner=inner) == pytest.approx(
+                BALLAST * math.pi * r**2 * length, rel=1e-6)
+
+
 # --- every input that places a mass ---------------------------------------------------------------------------------
 
 def test_a_nose_weight_that_cannot_be_centred_where_it_is_placed_fails(run_cli, write_design):

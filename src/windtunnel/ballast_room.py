@@ -61,7 +61,10 @@ def _fore_fill(volume: np.ndarray, moment: np.ndarray) -> float:
     running = np.concatenate(([0.0], np.cumsum(moment)))
     filled = np.concatenate(([0.0], np.cumsum(volume)))
     lowest = int(np.argmin(running))
-    after = np.nonzero(running[lowest:] >= 0.0)[0]
+    # back to zero within the sums' rounding: at a part's very centre the whole part is the fill, and its running
+    # moment ends a rounding off zero (-1e-19), which read as no fill at all: an Alpha's 250 mm tube weighed at its
+    # middle, cg = 195, "has no room for it (nothing can be centred there)", NO-GO, where 195.01 was GO
+    after = np.nonzero(running[lowest:] >= -1e-12 * float(np.abs(moment).sum()))[0]
     if running[lowest] >= 0.0 or not after.size:   # nothing ahead of x: no fill is centred there but an empty one
         return 0.0
     j = lowest + int(after[0])
