@@ -96,6 +96,9 @@ def test_an_override_moving_its_parts_exports_a_file_of_the_same_rocket(run_cli,
     assert code == 0, err
     code, stdout, err = run_cli("analyze", out)   # was refused: "component[0].cg: 118.3 mm is outside the part"
     assert code in (0, 1), err
+    # each placed where the design reader finds room for it: the ring clamped onto the rocket's aft face (the
+    # simple rocket's 400 mm, the two-stage's 2051 mm) read NO-GO, "no room for it (nothing can be centred there)"
+    assert "no room for it" not in stdout, stdout
     written, read = analyze(out), analyze(ork)
     for state in ("launch", "burnout"):
         a, b = getattr(written, state), getattr(read, state)

@@ -62,6 +62,7 @@ def within(rocket: Rocket, file: str) -> Rocket:
     for key, slots in groups.items():
         if all(fore - TOLERANCE <= x <= aft + TOLERANCE for *_, x, fore, aft in slots):
             continue
+        slots = [_roomy(rocket, s) for s in slots]
         placed = [min(max(x, fore), aft) for *_, x, fore, aft in slots]
         lost = sum(s[4] * (s[5] - c) for s, c in zip(slots, placed))   # kg·m the clamping took
         room = [s[4] * ((s[7] - c) if lost > 0 else (c - s[6])) for s, c in zip(slots, placed)]
@@ -80,6 +81,37 @@ def within(rocket: Rocket, file: str) -> Rocket:
     if not new:
         return rocket
     return _placed(rocket, new, inertia)
+
+
+def _roomy(rocket: Rocket, slot: tuple) -> tuple:
+    """A [[mass]]'s or a body part's slot with its bounds drawn in to where the design reader finds room for its
+    mass (plausibility._crammed: ballast_room.most_ballast at least its mass, inside the rocket for a [[mass]],
+    within its own outline for a part's cg): clamped onto an end, where nothing can be centred, the exported design
+    read NO-GO, a booster's 29.7 g ring on the rocket's aft face and the simple rocket's nose at its own aft end
+    "no room for it". Other parts' slots, and one with no room even at its middle, as they are."""
+    if slot[0] not in ("masses", "body"):
+        return slot
+    from .ballast_room import STATIONS, most_ballast
+    mass, fore, aft = slot[4], slot[6], slot[7]
+    parts, pods, inner = (rocket.body, rocket.pods, True) if slot[0] == "masses" else ((slot[3],), (), False)
+
+    def fits(x: float) -> bool:
+        return most_ballast(parts, x, fore, aft, inner, pods) >= mass
+    mid = 0.5 * (fore + aft)
+    if not fits(mid):
+        return slot
+    step = 2.0 * (aft - fore) / (STATIONS - 1)   # two of the room's stations: the design's own differ a little
+
+    def edge(out: float) -> float:   # bisected between ``out``, an end, and the middle, which has room
+        inner_x = mid
+        if fits(out):
+            return out
+        for _ in range(40):   # (to 1e-12 of the span)
+            half = 0.5 * (out + inner_x)
+            out, inner_x = (out, half) if fits(half) else (half, inner_x)
+        inward = inner_x + step if inner_x < mid else inner_x - step
+        return inward if min(inner_x, mid) <= inward <= max(inner_x, mid) and fits(inward) else inner_x
+    return (*slot[:6], edge(fore), edge(aft))
 
 
 def _unwritable(file: str, key: str, slots: list) -> InputError:
