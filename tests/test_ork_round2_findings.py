@@ -98,3 +98,17 @@ def test_a_nose_cone_with_no_aftradius_is_refused_as_missing_not_auto(tmp_path):
     auto.write_text(auto_tube.format(front=NOSE.replace("0.0125</aftradius>", "auto</aftradius>"), inside=""))
     with pytest.raises(InputError, match=r"'Nose'\.aftradius: is 'auto' but no component"):
         load(auto)
+
+
+def test_a_nose_cone_with_no_aftradius_beside_a_tube_says_openrockets_default(tmp_path):
+    """A nose cone with no <aftradius> before a 12.5 mm tube took the tube's radius without a word; OpenRocket opens
+    it at NoseCone's fixed 25 mm (a 50 mm nose on a 25 mm tube), so its view and saved runs are of another rocket.
+    Read as before (its writer's meaning), and said; a file that gives the radius, or 25 mm, says nothing."""
+    missing = load(ork(tmp_path, "missing.ork", NOSE.replace("<aftradius>0.0125</aftradius>", "")))
+    assert missing.body[0].r_aft == pytest.approx(0.0125)
+    said = [w for w in missing.warnings if "no <aftradius>" in w]
+    assert said == ["Nose: no <aftradius> in the file: its base taken as 12.5 mm in radius, its neighbour's; "
+                    "OpenRocket reads a nose cone without one at its NoseCone default, 25 mm (a 50 mm base), so its "
+                    "view and any simulation it saves are of that rocket: give <aftradius> to say which is meant"]
+    given = load(ork(tmp_path, "given.ork", NOSE))
+    assert not [w for w in given.warnings if "aftradius" in w]

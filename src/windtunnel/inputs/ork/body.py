@@ -158,6 +158,25 @@ def resolve_auto_radii(m, specs: list[dict]) -> None:
                 raise m.error(spec["el"], tag, "is 'auto' but no component fore or aft of it gives a radius")
         if max(spec["r_fore"], spec["r_aft"]) <= 0 and spec["tag"] != "bodytube":
             raise m.error(spec["el"], "aftradius", "a nose cone or transition needs a non-zero radius")
+        _nose_default_said(m, spec)
+
+
+# OpenRocket's NoseCone(): its base radius fixed (not automatic) at SymmetricComponent.DEFAULT_RADIUS
+NOSE_DEFAULT_RADIUS = 0.025
+
+
+def _nose_default_said(m, spec: dict) -> None:
+    """A nose cone whose file leaves out <aftradius> (another program's, or a hand's) takes its neighbour's radius
+    here, as its writer surely meant; OpenRocket opens it at its NoseCone default, a fixed 25 mm, so OpenRocket's
+    view, CP and stored runs are of another rocket (the simple rocket's 25 mm tube under a 50 mm nose): said."""
+    if spec["tag"] != "nosecone" or not spec.get("left_out"):
+        return
+    r = spec["r_fore"] if spec["flipped"] else spec["r_aft"]
+    if abs(r - NOSE_DEFAULT_RADIUS) > 1e-9:
+        m.say(f"{name_of(spec['el'])}: no <aftradius> in the file: its base taken as {1000 * r:g} mm in radius, "
+              f"its neighbour's; OpenRocket reads a nose cone without one at its NoseCone default, "
+              f"{1000 * NOSE_DEFAULT_RADIUS:g} mm (a {2000 * NOSE_DEFAULT_RADIUS:g} mm base), so its view and "
+              "any simulation it saves are of that rocket: give <aftradius> to say which is meant")
 
 
 def segment(m, spec: dict) -> BodySegment:
