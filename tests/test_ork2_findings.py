@@ -113,3 +113,10 @@ def test_batch_row_carries_the_saved_wind():
     from windtunnel.studies.batch import BatchOptions, file_row
     row = file_row(PRINTABLE, None, BatchOptions())
     assert row["ready"] == "go" and row["warned_checks"].split() == ["envelope", "saved_wind"]
+
+
+def test_the_api_assess_of_an_ork_carries_the_saved_wind():
+    """windtunnel.assess, "as windtunnel analyze assesses it", left the saved wind out as batch did; a Launch given
+    states the day, as --wind does, and is judged alone."""
+    import windtunnel
+    assert [c.name for c in windtunnel.assess(PRINTABLE).checks if c.status == "warn"] == ["envelope", "saved_wind"]
