@@ -83,7 +83,7 @@ def table(exp, env=None, notes=()) -> str:
     from ..errors import printable
     from ..pivot import HIGH_BEHIND_LOW, high_behind_low
     from ..present.pin_roll import pin_roll
-    from ..present.report_text import assumed_text
+    from ..present.report_text import cg_assumed_text
     from ..stability import cg_name, launch_state
 
     r, lu = exp.rocket, exp.rocket.length_unit
@@ -123,7 +123,7 @@ def table(exp, env=None, notes=()) -> str:
               f"  centre of lateral area   {f(exp.lateral_centroid):>12}   at roll "
               f"{math.degrees(exp.lateral_roll):.0f}°",
               f"  {cg_name(r):<25}{'not known' if r.mass_only and not r.cg_measured else f(exp.cg):>12}"
-              + assumed_text(r)]   # as the plot's legend says it (an assumed build's CG is not passed off as known)
+              + cg_assumed_text(r)]   # as the plot's legend says it (an assumed build's CG is not passed off as known)
     if env is not None:
         from ..present.summary import envelope_line
         lines += ["", "  " + envelope_line(env, launch_state(r))]

@@ -105,8 +105,8 @@ def free_flight_tunnel(exp, letter: str = "") -> Tunnel:
 def _cg_assumed(rocket) -> str:
     """" (assumed: as solid PLA)" where the CG drawn is only a build's assumption (report_text.assumed_text), ""
     where it is the parts' or measured (--cg: the mass may still be assumed, not the point it balances at)."""
-    from .report_text import assumed_text
-    return "" if rocket.cg_measured else assumed_text(rocket)
+    from .report_text import cg_assumed_text
+    return cg_assumed_text(rocket)
 
 
 def _outline_xy(exp) -> np.ndarray:

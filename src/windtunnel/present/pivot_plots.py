@@ -31,8 +31,8 @@ def _mark(exp, key: str) -> tuple[str, str, str]:
     label, color, style = MARKS[key]
     if key == "cg":
         from ..stability import cg_name
-        from .report_text import assumed_text
-        label = cg_name(exp.rocket) + assumed_text(exp.rocket)
+        from .report_text import cg_assumed_text
+        label = cg_name(exp.rocket) + cg_assumed_text(exp.rocket)
     return label, color, style
 
 

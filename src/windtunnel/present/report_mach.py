@@ -8,7 +8,7 @@ from ..analysis import Analysis
 from ..sentences import capitalised
 from . import drawing
 from .report_layout import GREY, Column, Pages
-from .report_text import assumed_text, caliber_text, cg_drawn, length_text, margin_text
+from .report_text import assumed_text, caliber_text, cg_assumed_text, cg_drawn, length_text, margin_text
 
 TABLE_MACHS = (0.0, 0.3, 0.8, 0.9, 1.2, 1.5, 2.0, 2.5, 3.0)
 
@@ -44,7 +44,7 @@ def mach_page(pages: Pages, a: Analysis) -> None:
     # (an airframe of no mass, a motor not found: no CG to draw; an assumed build's, said so)
     if cg_drawn(r, "launch"):
         ax.axhline(units.to(a.launch.cg, u), color="black", lw=0.8, ls="--",
-                   label="CG " + stability.launch_state(a.rocket) + assumed_text(a.rocket))
+                   label="CG " + stability.launch_state(a.rocket) + cg_assumed_text(a.rocket))
     if a.rocket.motor is not None and cg_drawn(r, "burnout"):
         ax.axhline(units.to(a.burnout.cg, u), color="black", lw=0.8, ls=":",
                    label="CG at burnout" + assumed_text(a.rocket))

@@ -66,6 +66,12 @@ def assumed_text(rocket) -> str:
     return f" (assumed: as solid {DEFAULT_MATERIAL.upper()})" if rocket.mass_assumed else ""
 
 
+def cg_assumed_text(rocket) -> str:
+    """``assumed_text`` for a launch CG drawn or listed: "" where the CG was measured (--cg), as the states table's
+    "given" says; the mass may still be assumed, not the point it balances at."""
+    return "" if rocket.cg_measured else assumed_text(rocket)
+
+
 def percent_text(value: float) -> str:
     return f"{value:.1f} %" if math.isfinite(value) else "—"
 
