@@ -1,9 +1,16 @@
-"""A range safety officer's and a teacher's findings (round g): a measured CG labelled as assumed, ..."""
+"""A range safety officer's and a teacher's findings (round g): a measured CG labelled as assumed; the whole
+rocket, weighed, typed in as one more part."""
 from __future__ import annotations
 
-from conftest import ROOT
+import json
+
+import windtunnel
+from windtunnel import plausibility
+
+from conftest import EXAMPLES, ROOT
 
 MESH = ROOT / "meshes" / "alpha.stl"          # a bare mesh: its build, so its CG, only assumed
+ALPHA = (EXAMPLES / "alpha.toml").read_text(encoding="utf-8")
 
 
 def test_a_cg_given_with_cg_is_not_called_assumed_by_pivot(run_cli):
@@ -14,3 +21,34 @@ def test_a_cg_given_with_cg_is_not_called_assumed_by_pivot(run_cli):
     assert code == 0, err
     row = next(line for line in out.splitlines() if line.strip().startswith("CG"))
     assert row.rstrip().endswith("184.0 mm") and "assumed" not in row, row
+
+
+def analyzed(run_cli, path):
+    code, out, err = run_cli("analyze", path, "--json")
+    assert code == 0, err
+    data = json.loads(out)
+    return data, {c["name"]: c for c in data["checks"]}
+
+
+def test_the_whole_rocket_weighed_and_typed_as_a_mass_item_is_asked_about(run_cli, write_design):
+    """The Alpha with fins of 27 mm span (0.78 cal, NO-GO) and the finished rocket weighed, 42 g, typed in as a
+    [[mass]] at the tube's middle: it was flown at 84.6 g, STABLE 1.77 cal, GO, with no word. Now the item is
+    named as weighing what the rest does, with the margin without it; the verdict rests on which is meant."""
+    small = ALPHA.replace("span = 50 ", "span = 27 ", 1)
+    assert small != ALPHA
+    whole = '\n[[mass]]\nname = "rocket"\nmass = 42\nposition = 135\n'
+    data, checks = analyzed(run_cli, write_design(small + whole))
+    assert data["ready"] == "incomplete", data["ready"]
+    size = checks["size"]
+    assert size["undecided"] is True and size["status"] == "warn"
+    assert "'rocket' (42 g) weighs as much as all the rest of the rocket (42.6 g with its motor)" in size["message"]
+    assert "without it the launch margin is 0.78 cal, not 1.77" in size["message"]
+    # weighed without its motor (20 g for a 20.4 g airframe): asked about too; a payload that weighs a part of the
+    # rocket, or a nose weight as heavy as the rest (inside the nose cone: 25 g of lead in a 28 g rocket is built), not
+    empty = write_design(ALPHA + whole.replace("42", "20"), "empty.toml")
+    empty = plausibility._whole_rocket_masses(windtunnel.load(empty))
+    assert [f.status for f in empty] == ["warn"] and "(20.4 g without its motor)" in empty[0].message
+    for item, name in ((whole.replace("42", "12"), "payload.toml"),            # a part of the rocket's weight
+                       (whole.replace("position = 135", "position = 40"), "lead.toml")):   # a nose weight
+        assert plausibility._whole_rocket_masses(windtunnel.load(write_design(ALPHA + item, name))) == []
+

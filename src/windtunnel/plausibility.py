@@ -162,7 +162,7 @@ def review(rocket: Rocket) -> tuple[Finding, ...]:
     return (*ahead, *motor_mass(rocket), *_density(rocket), *_radius_for_diameter(rocket), *_fins(rocket),
             *_tube_fins(rocket), *after, *_steps(rocket), *_walls(rocket), *solid_shells(rocket), *_guides(rocket),
             *_pods(rocket), *_featherweights(rocket), *_light_densities(rocket), *_weighed_masses(rocket),
-            *_part_cg_origins(rocket),
+            *_part_cg_origins(rocket), *_whole_rocket_masses(rocket),   # (before the sharper findings of an item)
             *_crammed(rocket.body, rocket.masses, written_unit(rocket), rocket.length_unit, rocket.pods),
             *_twin_masses(rocket), *heavy_part(rocket))
 
@@ -608,6 +608,54 @@ def _twin_masses(rocket: Rocket) -> list[Finding]:
     return [Finding("size", "warn", f"{n} × {weight(m.mass)}", "each mass once",
                     f"{said}: a [[mass]] table pasted twice? Each is counted; give it once, or as one item of its "
                     f"total mass{read}", lowers=lowers, undecided=True)]
+
+
+# a [[mass]] within this share of all the rest of the rocket (with its motor, or its airframe alone) weighs what the
+# whole rocket does: the finished rocket weighed and typed in as a part, counted twice over
+WHOLE_MASS = 0.15
+
+
+def _whole_rocket_masses(rocket: Rocket) -> list[Finding]:
+    """A ``[[mass]]`` of a design file weighing what all its other parts together weigh, with its motor or without:
+    the finished rocket put on the scales and written as one more part (the Alpha with 27 mm fins, 0.78 cal, and
+    `[[mass]] name = "rocket", mass = 42` at the tube's middle: flown at 84.6 g, 1.77 cal, GO). One inside the nose
+    cone is a nose weight (25 g of lead in a 28 g rocket is built), and a payload that heavy is built too (an egg
+    lofter's egg), so it warns, with the margin without it; where that fails and the one shown passes, ready is
+    INCOMPLETE, one reading GO and the other NO-GO."""
+    if written_unit(rocket) is None or rocket.mesh is not None:
+        return []
+    from .mass import Part, motor_part, structure_parts
+    structure = sum(p.mass for p in structure_parts(rocket))
+    motor = motor_part(rocket, None)
+    flown = structure + (motor.mass if motor is not None else 0.0)
+    nose = rocket.body[0].x1 if rocket.body and rocket.body[0].kind == "nose" else 0.0
+    grams = rocket.mass_unit
+    def weight(kg: float) -> str:
+        return f"{units.to(kg, grams, 'mass'):.3g} {grams}"
+    for m in rocket.masses:
+        if m.origin != "given" or not m.mass > 0 or m.x < nose:
+            continue
+        airframe = structure - m.mass          # the rest of the rocket without the motor, and with it
+        rests = [(airframe, "without its motor" if motor is not None else "")]
+        if motor is not None:
+            rests.insert(0, (airframe + motor.mass, "with its motor"))
+        near = [(rest, how) for rest, how in rests if rest > 0 and abs(m.mass - rest) <= WHOLE_MASS * rest]
+        if not near:
+            continue
+        rest, how = near[0]
+        read = Part(m.name, "mass", m.mass, m.x, m.inertia, m)
+        got = _reread(rocket, [(read, replace(read, mass=0.0, inertia=0.0), 1)])
+        text, lowers = "", None
+        if got.moved and got.margin is not None and not rocket.cg_measured and abs(got.moved[0]) >= 0.005:
+            text, lowers = (f"; without it the launch margin is {got.margin - got.moved[0]:.2f} cal, not "
+                            f"{got.margin:.2f}", got.moved[0])
+        return [Finding("size", "warn", weight(m.mass), f"not the {weight(rest)} rocket",
+                        f"'{m.name}' ({weight(m.mass)}) weighs as much as all the rest of the rocket "
+                        f"({weight(rest)}{' ' + how if how else ''}): is it the whole rocket, weighed? A [[mass]] is "
+                        f"added to the parts, so the rocket is flown at {weight(flown)}; leave it out (a part weighed "
+                        f"goes in that part's own mass), or keep it for a payload that heavy (a measured --cg settles "
+                        f"the margin){text}", lowers=lowers, undecided=True)]
+    return []
 
 
 def _launch_margin(rocket: Rocket) -> float | None:
