@@ -1,5 +1,5 @@
 """A range safety officer's and a teacher's findings (round g): a measured CG labelled as assumed; the whole
-rocket, weighed, typed in as one more part."""
+rocket, weighed, typed in as one more part; a chute opened by the charge of no motor."""
 from __future__ import annotations
 
 import json
@@ -52,3 +52,15 @@ def test_the_whole_rocket_weighed_and_typed_as_a_mass_item_is_asked_about(run_cl
                        (whole.replace("position = 135", "position = 40"), "lead.toml")):   # a nose weight
         assert plausibility._whole_rocket_masses(windtunnel.load(write_design(ALPHA + item, name))) == []
 
+
+def test_a_design_with_no_motor_is_not_said_to_open_its_chute_at_the_motor_s_charge(write_design):
+    """alpha.toml without its [motor]: page 1 read "Recovery: parachute Ø 300.0 mm, Cd 0.8, at the motor's ejection
+    charge." beside "Motor: none in the design". It now says no charge fires it; the Alpha's line is as it was."""
+    from windtunnel.present.recovery_text import devices_text
+    start, end = ALPHA.index("[motor]"), ALPHA.index("[recovery]")
+    bare = windtunnel.load(write_design(ALPHA[:start] + ALPHA[end:], "bare.toml"))
+    assert bare.motor is None
+    assert devices_text(bare, "mm") == ("parachute Ø 300.0 mm, Cd 0.8, at the motor's ejection charge (no motor "
+                                        "flown: no charge to fire it)")
+    alpha = windtunnel.load(EXAMPLES / "alpha.toml")
+    assert devices_text(alpha, "mm") == "parachute Ø 300.0 mm, Cd 0.8, at the motor's ejection charge"

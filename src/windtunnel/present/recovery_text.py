@@ -20,11 +20,14 @@ def device_text(d, unit: str) -> str:
     return one(d) + beside
 
 
-def event_text(d) -> str:
+def event_text(d, motor: bool = True) -> str:
     """When it opens: "at the motor's ejection charge", "at apogee (electronics)", "at 152 m on the way down", with
-    its delay after the event where it has one ("…, 1 s after it")."""
+    its delay after the event where it has one ("…, 1 s after it"); a rocket with no ``motor`` has no charge to open
+    it, and says so."""
     event = f"at {d.deploy_altitude:.0f} m on the way down" if d.deploy == "altitude" else EVENTS.get(d.deploy,
                                                                                                     d.deploy)
+    if d.deploy == "ejection" and not motor:
+        event += " (no motor flown: no charge to fire it)"
     return event + (f", {d.deploy_delay:g} s after it" if d.deploy_delay else "")
 
 
@@ -36,9 +39,10 @@ def devices_text(rocket, unit: str) -> str:
     never = f" ({', '.join(rocket.unopened)} carried, set never to open)" if rocket.unopened else ""
     if rec is None:
         return "none" + never
-    main = f"{device_text(rec, unit)}, {event_text(rec)}"
+    motor = rocket.motor is not None
+    main = f"{device_text(rec, unit)}, {event_text(rec, motor)}"
     if drogue is not None:
-        return f"drogue {device_text(drogue, unit)}, {event_text(drogue)}; main {main}{never}"
+        return f"drogue {device_text(drogue, unit)}, {event_text(drogue, motor)}; main {main}{never}"
     if rec.deploy == "altitude":   # no drogue: it falls free from apogee to the main's altitude
         return f"main {main} (no drogue: a free fall to it){never}"
     return main + never
