@@ -64,3 +64,39 @@ def test_a_design_with_no_motor_is_not_said_to_open_its_chute_at_the_motor_s_cha
                                         "flown: no charge to fire it)")
     alpha = windtunnel.load(EXAMPLES / "alpha.toml")
     assert devices_text(alpha, "mm") == "parachute Ø 300.0 mm, Cd 0.8, at the motor's ejection charge"
+
+
+BERTHA_MM_FINS = """\
+name = "Bertha, fins measured in mm"
+units = { length = "in", mass = "oz" }
+[[component]]
+kind = "nose"
+shape = "ogive"
+length = 4.75
+diameter = 1.637
+material = "balsa"
+[[component]]
+kind = "body"
+length = 24
+diameter = 1.637
+thickness = 0.021
+material = "cardboard"
+[[fins]]
+count = 4
+root_chord = ROOT
+tip_chord = 2
+span = 57
+sweep = 2
+thickness = 0.125
+material = "balsa"
+"""
+
+
+def test_fins_measured_in_mm_in_an_inch_file_are_asked_about_in_mm(run_cli, write_design):
+    """An inch file whose fins were measured with a metric ruler: a 102 root was refused as "longer than the 28.75 in
+    rocket", a 57 span read NO-GO "check the span", neither naming the mm it fits as. Both now ask."""
+    code, _, err = run_cli("analyze", write_design(BERTHA_MM_FINS.replace("ROOT", "102"), "root.toml"))
+    assert code == 2 and err.rstrip().endswith("it reaches ahead of the nose tip; did you mean 102 mm?"), err
+    rocket = windtunnel.load(write_design(BERTHA_MM_FINS.replace("ROOT", "4"), "span.toml"))
+    span = [f for f in plausibility.review(rocket) if f.name == "fins" and f.status == "fail"]
+    assert [f.message.endswith("check the span; did you mean 57 mm (2.244 in)?") for f in span] == [True], span

@@ -1624,8 +1624,8 @@ def _fin_set(rocket: Rocket, f, body: tuple[BodySegment, ...], aft: float, label
         # as the size of a rocket none is built as is: a GO for it would judge a rocket that does not exist
         out.append(Finding("fins", "fail", _text(rocket, f.span), f"≤ {FIN_SPAN:g} body diameters",
                            f"{label} span {_text(rocket, f.span)}, {reach:.0f} diameters of the body they stand "
-                           f"on: no model rocket's fins reach so far; check the span", reach, FIN_SPAN, "",
-                           "at_most"))
+                           f"on: no model rocket's fins reach so far; check the span{_span_unit(rocket, f)}",
+                           reach, FIN_SPAN, "", "at_most"))
     elif reach >= FIN_TIPWIDE and written_unit(rocket) is not None and rocket.mesh is None:
         out.append(_wide_fins(rocket, f, label, reach))
     tip_chord = _tip_chord(f.points, f.span)
@@ -1670,6 +1670,21 @@ def _wedge_mass(rocket: Rocket, f, label: str) -> list[Finding]:
     shape = "a double wedge leaves" if cut == 0.5 else "their bevels leave"
     return [Finding("fins", "info", f.name, "", f"{label} are a wedge section whose mass is taken as the flat "
                     f"plate's, where {shape} about {1.0 - cut:.0%} of it: give their weighed mass")]
+
+
+def _span_unit(rocket: Rocket, f) -> str:
+    """"; did you mean 57 mm (2.244 in)?" where a fin span too long for any rocket, its number read in a smaller
+    ruler unit than its design file's, spans what built fins do (under FIN_WIDE body diameters): an inch file's fins
+    measured with a metric ruler. "" where none does, or no design file of the user's wrote it."""
+    u = written_unit(rocket)
+    if u is None or rocket.mesh is not None or f.body_radius <= 0:
+        return ""
+    number = units.to(f.span, u)
+    for v in RULER_READINGS:
+        span = number * units.KINDS["length"][v]
+        if v != u and span < f.span and span <= FIN_WIDE * 2.0 * f.body_radius:
+            return f"; did you mean {units.plain(number, 4)} {v} ({_text(rocket, span)})?"
+    return ""
 
 
 def _wide_fins(rocket: Rocket, f, label: str, reach: float) -> Finding:

@@ -1040,10 +1040,14 @@ def _fins(t: _Table, rocket: Rocket, pod_aft: float | None = None, rocket_length
                                   f"{t.length_unit} behind the rocket's aft end")
     if x_le < -1e-9:   # flush with the aft end by default: a root longer than the rocket starts ahead of the tip
         u, where = t.length_unit, "rocket" if pod_aft is None else "length to its pod's aft end"
+        # (a root in a smaller ruler unit than the file's, mm in an inch file, that fits the rocket: that slip named)
+        fits = [v for v in ("mm", "cm", "in") if units.LENGTH[v] < units.LENGTH[u] and t.bare_length("root_chord")
+                and units.to(root_te, u) * units.LENGTH[v] < x_le + root_te]
+        meant = f"; did you mean {units.plain(units.to(root_te, u), 4)} {fits[0]}?" if fits else ""
         raise t.error("root_chord" if t.has("root_chord") else "points",
                       f"the {units.to(root_te, u):.4g} {u} root is longer than the {units.to(x_le + root_te, u):.4g} "
                       f"{u} {where} (a fin sits flush with the aft end unless its position says): it reaches ahead "
-                      "of the nose tip")
+                      f"of the nose tip{meant}")
     fore = 0.0 if kind == "elliptical" else min(x for x, _ in planform)   # (an ellipse's x are ≥ 0)
     if x_le + fore < -1e-9:   # a forward sweep past the nose tip: the CP would lie ahead of it
         raise t.error("sweep", "the fin reaches ahead of the nose tip")
