@@ -196,3 +196,36 @@ def test_side_pods_too_thick_for_fins_are_named_as_pods(tmp_path):
     assert rocket.mesh.info["part"] == "thick fins", rocket.incomplete
     (reason,) = rocket.incomplete
     assert "side pods or blisters" in reason and "fins this thick are not modelled" in reason
+
+
+# --- one fin of a set drawn smaller than the others -----------------------------------------------------------------
+
+def _sized(f, name, count, roll, scale, offsets=None):
+    return dataclasses.replace(f, name=name, count=count, roll=roll, offsets=offsets,
+                               planform=tuple((x, y * scale) for x, y in f.planform))
+
+
+@pytest.mark.parametrize("count", [3, 4])
+def test_a_fin_drawn_another_size_lifts_as_its_own_not_as_the_median_fin(tmp_path, count):
+    """The Alpha with its third fin's span drawn at half the others' (a sketch edited in one fin): the median fin
+    stood for all three, CP 223.6 mm, 1.82 cal at a 180 mm CG, GO, where Barrowman fin by fin (each lifting as one
+    fin × sin² of its angle from the pitch plane, at the least stable roll) gives 212.3 mm, 1.35 cal. Likewise four
+    fins, one opposite pair at 60 % span: at the least stable roll they lift as four short fins, not four long ones.
+    The mesh of a design whose fins are so now reads as that design does."""
+    design = alpha()
+    f = design.fins[0]
+    if count == 3:
+        third = 2 * math.pi / 3
+        fins = (_sized(f, "pair", 2, f.roll, 1.0, (0.0, third)), _sized(f, "odd fin", 1, f.roll + 2 * third, 0.5))
+    else:
+        fins = (_sized(f, "long pair", 2, f.roll, 1.0), _sized(f, "short pair", 2, f.roll + math.pi / 2, 0.6))
+    drawn = dataclasses.replace(design, fins=fins)
+    truth = windtunnel.analyze(drawn, cg=0.18)
+    alike = dataclasses.replace(design, fins=(dataclasses.replace(f, count=count),))
+    got, same = (windtunnel.analyze(windtunnel.load(write_stl(tmp_path / f"{name}.stl", meshing.rocket_mesh(r)),
+                                                    units="mm", material="PLA"), cg=0.18)
+                 for name, r in (("odd", drawn), ("same", alike)))
+    assert abs(got.aero.cp - truth.aero.cp) < 1e-3, (got.aero.cp, truth.aero.cp)
+    assert abs(got.aero.cn_alpha - truth.aero.cn_alpha) < 0.02 * truth.aero.cn_alpha
+    assert same.aero.cp - got.aero.cp > 5e-3   # the smaller fins move the CP forward: not read as the others
+    assert any("differ in area" in w and "each size is read as its own fins" in w for w in got.warnings)

@@ -41,6 +41,9 @@ STAGGER = 0.05
 # Fins of one set spaced further than this (°) from evenly are taken at their own roll angles (aero/barrowman.py
 # roll_factor); within it, as evenly spaced: the measured roll angles' noise, not the design.
 UNEVEN = 2.0
+# Fins of one set whose areas differ by more than this (of the larger) are of different sizes, each lifting as its
+# own (a fin edited in CAD and not the others); the real meshes' identical fins agree to 0.003 %.
+SIZES = 0.03
 
 
 @dataclass(frozen=True)
@@ -424,42 +427,83 @@ def fin_sets(tris, st, radius, protrusions, piece, warnings, length: float | Non
             warnings.append(f"{len(planforms) - len(fair)} of the {len(members)} fins' outlines cut from the mesh "
                             f"do not match their sections ({next(w for w in wrong if w)}): the planform is one of "
                             "the others'")
-        i_ref, (pts, x_le) = planforms[ref]
         count = len(members)
-        alike = areas[fair]
-        if alike.max() - alike.min() > 0.03 * alike.max():
-            warnings.append(f"the {count} fins differ in area by {(alike.max() - alike.min()) / alike.max():.0%}: "
-                            "the median one is used for all")
         angles = np.array([protrusions[i].angle for i in members])
         spacing = np.diff(np.r_[angles, angles[0] + 2 * math.pi])
         uneven = float(np.max(np.abs(spacing - 2 * math.pi / count)))
-        offsets = None   # evenly spaced to the measurement's noise
         if count > 1 and uneven > math.radians(UNEVEN):
-            offsets = tuple(float(a) for a in angles - angles[0])
             gap = _fins_missing(spacing)
             missing = (f"; they stand where {gap[0]} fins {360 / gap[0]:.0f}° apart would, {gap[1]} not there: a fin "
                        "missing from the export?" if gap else "")
             warnings.append(f"the {count} fins are not evenly spaced (off by up to {math.degrees(uneven):.0f}°): "
                             f"each fin's lift is taken at its own roll angle{missing}")
-        thickness = float(np.median([plates[i].thickness for i in members]))
         if cant:
             warnings.append(f"the {count} fins are canted by {math.degrees(cant):.1f}°: their planform is measured "
                             "in their own plane")
-        fins = "fin" if count == 1 else "fins"
-        fin_set = FinSet(name=f"{count} {fins}", count=count, planform=tuple(map(tuple, pts)), x_root_le=x_le,
-                         thickness=thickness, body_radius=r_b, kind="freeform", roll=float(angles[0]),
-                         cant=cant, structure=NO_MASS, offsets=offsets)
-        if g_index > 0:
-            from .stages import upper_stage_fins
-            staged = bool(out) and length is not None and upper_stage_fins(fin_set, out[0], length)
-            guess = "an upper stage's" if staged else f"canard{'s' * (count > 1)}"
-            fin_set = dataclasses.replace(fin_set, name=f"{count} forward {fins} ({guess}?)")
-            warnings.append(f"a second set of {count} fins ahead of the main fins at x = {x_le * 1000:.1f} mm "
-                            f"({guess}?) is treated as another fin set; no fin–fin interference between sets")
-        out.append(fin_set)
-        member_sets.append(tuple(members))
+        sizes = _sizes(areas, fair, ref)
+        if len(sizes) > 1:
+            alike = areas[fair]
+            big = sizes[-1]
+            kinds = f"{len(big[0])} alike" if len(big[0]) > 1 else "1"
+            kinds += "".join(f", {len(g)} at {areas[k] / areas[big[1]]:.0%}" for g, k in reversed(sizes[:-1]))
+            kinds += " of its area" if len(big[0]) == 1 else " of their area"
+            warnings.append(f"the {count} fins differ in area by {(alike.max() - alike.min()) / alike.max():.0%} "
+                            f"({kinds}): each size is read as its own fins, each fin lifting at its own roll angle, "
+                            "the roll that puts the CP furthest forward governing (one fin edited in CAD and not the "
+                            "others, or clipped in the export?)")
+        of_planform = {i: k for k, (i, _) in enumerate(planforms)}
+        # a fin whose outline was not cut, or is not its own, is taken to be the median fin's size
+        own_k = {i: of_planform[i] if of_planform.get(i) in fair else ref for i in members}
+        share = {i: next(n for n, (g, _) in enumerate(sizes) if own_k[i] in g) for i in members}
+        subsets = []
+        for n, (_, k_ref) in enumerate(sizes):
+            own = [j for j, i in enumerate(members) if share[i] == n]
+            subsets.append((own, k_ref))
+        # the most fins first (the rocket's frame is rolled to its first fin); then by roll
+        subsets.sort(key=lambda o: (-len(o[0]), o[0][0]))
+        for own, k_ref in subsets:
+            i_ref, (pts, x_le) = planforms[k_ref]
+            n_own = len(own)
+            own_angles = angles[own]
+            own_spacing = np.diff(np.r_[own_angles, own_angles[0] + 2 * math.pi])
+            offsets = None   # evenly spaced to the measurement's noise
+            if n_own > 1 and float(np.max(np.abs(own_spacing - 2 * math.pi / n_own))) > math.radians(UNEVEN):
+                offsets = tuple(float(a) for a in own_angles - own_angles[0])
+            thickness = float(np.median([plates[members[j]].thickness for j in own]))
+            fins = "fin" if n_own == 1 else "fins"
+            name = f"{n_own} {fins}" if len(subsets) == 1 else f"{n_own} of the {count} fins"
+            fin_set = FinSet(name=name, count=n_own, planform=tuple(map(tuple, pts)), x_root_le=x_le,
+                             thickness=thickness, body_radius=r_b, kind="freeform", roll=float(own_angles[0]),
+                             cant=cant, structure=NO_MASS, offsets=offsets)
+            if g_index > 0:
+                from .stages import upper_stage_fins
+                staged = bool(out) and length is not None and upper_stage_fins(fin_set, out[0], length)
+                guess = "an upper stage's" if staged else f"canard{'s' * (count > 1)}"
+                forward = f"{n_own} forward {fins}" if len(subsets) == 1 else f"{n_own} of the {count} forward fins"
+                fin_set = dataclasses.replace(fin_set, name=f"{forward} ({guess}?)")
+                if own is subsets[0][0]:
+                    warnings.append(f"a second set of {count} fins ahead of the main fins at x = {x_le * 1000:.1f} "
+                                    f"mm ({guess}?) is treated as another fin set; no fin–fin interference between "
+                                    "sets")
+            out.append(fin_set)
+            member_sets.append(tuple(members[j] for j in own))
     # the main (aft-most) set first, as a design lists it
     return tuple(out), tuple(member_sets), tuple(misassembled), tuple(unread)
+
+
+def _sizes(areas: np.ndarray, fair: list[int], ref: int) -> list[tuple[list[int], int]]:
+    """The ``fair`` planforms (indices into ``areas``) grouped by size, each group's areas within SIZES of its
+    smallest: [(group, its median planform)], ``ref`` standing for the set where they are all one size."""
+    order = sorted(fair, key=lambda k: areas[k])
+    groups: list[list[int]] = []
+    for k in order:
+        if groups and areas[k] <= areas[groups[-1][0]] * (1.0 + SIZES):
+            groups[-1].append(k)
+        else:
+            groups.append([k])
+    if len(groups) == 1:
+        return [(groups[0], ref)]
+    return [(g, g[len(g) // 2]) for g in groups]
 
 
 def _fins_missing(spacing: np.ndarray) -> tuple[int, int] | None:
