@@ -229,3 +229,17 @@ def test_a_fin_drawn_another_size_lifts_as_its_own_not_as_the_median_fin(tmp_pat
     assert abs(got.aero.cn_alpha - truth.aero.cn_alpha) < 0.02 * truth.aero.cn_alpha
     assert same.aero.cp - got.aero.cp > 5e-3   # the smaller fins move the CP forward: not read as the others
     assert any("differ in area" in w and "each size is read as its own fins" in w for w in got.warnings)
+
+
+def test_an_axis_given_across_the_rocket_is_named_not_the_with_file_it_makes_misfit(tmp_path):
+    """``--axis y`` on the Alpha's mesh (long along x) with ``--with meshes/extras/alpha.toml`` was refused as the
+    extras file's fault ("mass[0].position: 120 mm is behind the rocket's aft end (at 73.92 mm …)"), where without
+    --with the verdict's reason names --axis; the file is right, the axis is not."""
+    path = write_stl(tmp_path / "alpha.stl", meshing.rocket_mesh(alpha()))
+    extras = ROOT / "meshes" / "extras" / "alpha.toml"
+    with pytest.raises(windtunnel.InputError) as caught:
+        windtunnel.load(path, units="mm", axis="y", mass="30 g", extras=extras)
+    err = caught.value
+    assert err.file == str(path) and err.field == "axis", err.line()   # --axis on the command line
+    assert err.message.startswith("y lies 90° off the mesh's long axis") and "mass[0].position" in err.message
+    assert windtunnel.load(path, units="mm", mass="30 g", extras=extras).mesh.info["kind"] == "whole"

@@ -38,6 +38,7 @@ from .mass_model import (DEFAULT_MATERIAL, SHEET_WALL, build_words, density_of, 
 
 COARSE_STATIONS, COARSE_BINS = 48, 360
 AXIS_ACROSS = 45.0   # degrees: an --axis this far off the long principal axis lies across the rocket
+ACROSS = "off the mesh's long axis"   # the words of the reason that says so
 
 
 @dataclass
@@ -179,6 +180,11 @@ def load(path: str | Path, units: str | None = None, axis: str | None = None, no
         bare = _build(read, dataclasses.replace(options, extras=None), read.tris32, [], checked=False)
         if units is not None and (error := _given_size_error(bare, file)) is not None:
             raise error from None
+        # --axis across the rocket reads it short or no rocket: that, not the --with file, is the fault to name
+        across = [why for why in bare.incomplete[:1] if why.startswith(f"--axis {axis} lies ") and ACROSS in why]
+        if axis is not None and across:
+            raise InputError(file, "--axis", f"{across[0][len('--axis '):]}; read so, the --with file does not fit "
+                                             f"it ({exc})") from None
         _refuse_size(bare, read, units, file)
         raise
     _refuse_size(rocket, read, units, file)
@@ -584,11 +590,11 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
         kind = dataclasses.replace(kind, reasons=(nose_doubt,))
     if kind.what == mesh_classify.UNROUND and tilt > AXIS_ACROSS:   # --axis across a body that is round along its own
         kind = dataclasses.replace(kind, reasons=(
-            f"--axis {o.axis} lies {tilt:.0f}° off the mesh's long axis, and the mesh is not round about it: leave "
+            f"--axis {o.axis} lies {tilt:.0f}° {ACROSS}, and the mesh is not round about it: leave "
             "--axis out (the axis it is round about is found), or give the file axis it lies along",))
     elif tilt > AXIS_ACROSS and kind.reasons:   # the axis first: read across, a rocket is faceted or a part
         kind = dataclasses.replace(kind, reasons=(
-            f"--axis {o.axis} lies {tilt:.0f}° off the mesh's long axis (does the rocket lie along another? leave "
+            f"--axis {o.axis} lies {tilt:.0f}° {ACROSS} (does the rocket lie along another? leave "
             f"--axis out, and its long axis is found); read so, {kind.reasons[0]}", *kind.reasons[1:]))
     # One unit fitted a whole rocket's sizes (not two, one settled by the tube sold; none given or declared:
     # choose_unit's fitting is then empty), but a part alone is shorter.
