@@ -243,3 +243,20 @@ def test_an_axis_given_across_the_rocket_is_named_not_the_with_file_it_makes_mis
     assert err.file == str(path) and err.field == "axis", err.line()   # --axis on the command line
     assert err.message.startswith("y lies 90° off the mesh's long axis") and "mass[0].position" in err.message
     assert windtunnel.load(path, units="mm", mass="30 g", extras=extras).mesh.info["kind"] == "whole"
+
+
+def test_a_cg_refused_on_a_mesh_whose_units_are_a_guess_says_the_units_are_a_guess(tmp_path):
+    """The Alpha exported in cm (27 units long: inches and cm fit alike) with ``--cg "180 mm"``: the point was
+    refused as outside the rocket ("would sit at -6.556 in"), the inch reading said as if known, where ``--units cm``
+    reads it at 1.8 cal. The refusal now names the guess and --units."""
+    path = write_stl(tmp_path / "alpha_cm.stl", meshing.rocket_mesh(alpha()), unit_m=0.01)
+    extras = ROOT / "meshes" / "extras" / "alpha.toml"
+    mesh = windtunnel.load(path, mass="30 g", extras=extras)
+    assert mesh.mesh.units_open[1:] == ("cm",), mesh.mesh.units_open
+    with pytest.raises(windtunnel.InputError) as caught:
+        windtunnel.analyze(mesh, cg=0.18)
+    assert "outside the rocket" in caught.value.message
+    assert "give --units: the mesh's units are a guess, taken as in" in caught.value.message, caught.value.line()
+    assert "cm fits it alike" in caught.value.message
+    given = windtunnel.analyze(windtunnel.load(path, units="cm", mass="30 g", extras=extras), cg=0.18)
+    assert given.verdict == "stable"

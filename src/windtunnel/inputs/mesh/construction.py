@@ -59,7 +59,7 @@ def balanced_at(rocket: Rocket, x: float, file: str = "", option: str = "--cg") 
         raise InputError(file, option, f"for the rocket to balance at {units.to(x, unit):.4g} {unit} the mesh's own "
                                        f"{item.mass * 1000:.4g} g would sit at {units.to(moved_x, unit):.4g} {unit}, "
                                        "outside the rocket: measure the balance point with the motor and everything "
-                                       "carried in place (and give their masses with --with)")
+                                       f"carried in place (and give their masses with --with){_guessed(rocket)}")
     moved = dataclasses.replace(item, name=f"{item.name}, placed to balance at the measured CG", x=moved_x)
     masses = tuple(moved if m is item else m for m in rocket.masses)
     # where the stated build puts the CG (already placed: the first placing's), for the measured one to be checked
@@ -68,6 +68,17 @@ def balanced_at(rocket: Rocket, x: float, file: str = "", option: str = "--cg") 
     return dataclasses.replace(rocket, masses=masses, mesh=dataclasses.replace(rocket.mesh, item=moved,
                                                                                parts_cg=parts_cg, parts_cg_span=span)
                                ).with_measured_cg()
+
+
+def _guessed(rocket: Rocket) -> str:
+    """What ``balanced_at``'s refusal adds where the mesh's unit is a guess: the rocket the point was held to may
+    be the wrong one (a cm export read in inches), so the unit comes first."""
+    readings = rocket.mesh.units_open
+    if len(readings) < 2:
+        return ""
+    others = " or ".join(readings[1:])
+    return (f"; or give --units: the mesh's units are a guess, taken as {readings[0]} (the rocket "
+            f"{units.to(rocket.length, readings[0]):.4g} {readings[0]} long), where {others} fits it alike")
 
 
 def _assumed_span(rocket: Rocket, item: MassItem, launch) -> tuple[float, float] | None:
