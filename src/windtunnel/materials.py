@@ -5,6 +5,8 @@ typical manufacturers' data for 3D-printing filaments.
 """
 from __future__ import annotations
 
+from functools import lru_cache
+
 DENSITY = {
     "balsa": 170.0,
     "basswood": 500.0,
@@ -134,7 +136,8 @@ def _forms(name: str, loose: bool = False) -> list[str]:
     return forms
 
 
-def known(name: str) -> str | None:
+@lru_cache(maxsize=256)   # a pure function of the name (the tables are constants): a sweep's every variant asks
+def known(name: str) -> str | None:   # its parts' few materials again, a row several times
     """The table's name of the material ``name`` (``_forms``), else None."""
     return next((ALIASES.get(form, form) for form in _forms(name) if ALIASES.get(form, form) in DENSITY), None)
 

@@ -14,7 +14,8 @@ from typing import NamedTuple
 
 import numpy as np
 
-from . import geometry, kept, units
+from . import geometry, kept, materials, units
+from . import mass as mass_mod
 from .errors import InputError
 from .inputs.curve import UNCLOSED, ZERO_TAIL
 from .limits import FOAM_LIGHTEST, LB_FT3, RANGES, READINGS, fitting_unit, light_density, reading_near
@@ -359,11 +360,11 @@ def _featherweights(rocket: Rocket) -> list[Finding]:
 
 def _design_parts(rocket: Rocket) -> list[tuple[str, object, object]]:
     """A design's nose cones, body tubes, transitions, fin sets and tube fin sets: (name, the component, a function
-    of a component to its ``mass.Part``), each as the components table names it."""
-    from . import mass as mass_mod
-    return [(s.name, s, mass_mod.body_part) for s in rocket.body] + \
-        [(f.name, f, mass_mod.fin_part) for f in rocket.fins] + \
-        [(t.name, t, mass_mod.tube_fin_part) for t in rocket.tube_fins]
+    of a component to its ``mass.Part``), each as the components table names it (kept on the rocket: a review asks
+    it four times)."""
+    return kept.on(rocket, "design parts", lambda: (*((s.name, s, mass_mod.body_part) for s in rocket.body),
+                                                    *((f.name, f, mass_mod.fin_part) for f in rocket.fins),
+                                                    *((t.name, t, mass_mod.tube_fin_part) for t in rocket.tube_fins)))
 
 
 def _with_structure(part, **changed):
@@ -377,7 +378,6 @@ def _light_densities(rocket: Rocket) -> list[Finding]:
     passes as shown and fails read so, one reading is GO and the other NO-GO (``Finding.undecided``)."""
     if rocket.mesh is not None or not rocket.source.lower().endswith(".toml"):
         return []
-    from . import materials
     light = [(name, c, part) for name, c, part in _design_parts(rocket) if c.structure.mass is None
              and not materials.known(c.structure.material) and light_density(c.structure.density)]
     if not light:
@@ -406,7 +406,6 @@ def _weighed_bounds(c, part) -> tuple[float, float, tuple[str, str]]:
     weighs: a body tube, a part with a wall given, or a nose cone or transition of a shell material (moulded,
     printed, laid up) from the thinnest wall built (WALL_BUILT's 0.25 mm) to solid; a wooden nose cone or transition
     with no wall, solid (turned from the block); fins and tube fins a plate (a tube) of their own thickness."""
-    from . import materials
     free = dict(mass=None, cg=None)
     if not isinstance(c, BodySegment):
         plate = part(_with_structure(c, **free)).mass
@@ -429,7 +428,6 @@ def _weighed_masses(rocket: Rocket) -> list[Finding]:
     reading's does not, one reading is GO and the other NO-GO (``Finding.undecided``); else a warning."""
     if rocket.mesh is not None or not rocket.source.lower().endswith(".toml"):
         return []
-    from . import materials
     slips = []   # (said, the part as read, as meant, whether a unit fits, the finding's value and limit): each part's
     for name, c, part in _design_parts(rocket):
         st = c.structure
@@ -660,7 +658,6 @@ def _whole_rocket_masses(rocket: Rocket) -> list[Finding]:
 
 def _launch_margin(rocket: Rocket) -> float | None:
     """``rocket``'s launch margin in calibers (Barrowman's CP, its parts' CG); None where none is judged."""
-    from . import mass as mass_mod
     from .aero.barrowman import barrowman
     aero, launch = barrowman(rocket), mass_mod.launch_and_burnout(rocket)[0]
     if math.isfinite(aero.cp) and aero.cn_alpha > 0 and launch.mass > 0:
@@ -770,8 +767,7 @@ def mass_unit_hint(length_unit: str, readings: list[str], where: str = "") -> st
 def bare_parts(rocket: Rocket) -> list:
     """The rocket's parts (``mass.Part``) whose masses were written as bare numbers in a file whose units give no
     mass (read as kg), or in one whose units declare it (read in that unit: ``bare_read``)."""
-    from .mass import structure_parts
-    return [p for p in structure_parts(rocket) if getattr(p.source, "bare_kg", False)
+    return [p for p in mass_mod.structure_parts(rocket) if getattr(p.source, "bare_kg", False)
             or getattr(getattr(p.source, "structure", None), "bare_kg", False) or _bare_in(p)]
 
 
@@ -826,9 +822,8 @@ HEAVIEST = 3.0   # times the rest of the rocket, its motor too: no part a rocket
 
 def _launch_kg(rocket: Rocket) -> float:
     """The rocket's mass at lift-off, kg: its structure and its motor."""
-    from .mass import motor_part, structure_parts
-    motor = motor_part(rocket, None)
-    return sum(p.mass for p in structure_parts(rocket)) + (motor.mass if motor is not None else 0.0)
+    motor = mass_mod.motor_part(rocket, None)
+    return sum(p.mass for p in mass_mod.structure_parts(rocket)) + (motor.mass if motor is not None else 0.0)
 
 
 def outweighing_slip(rocket: Rocket, fits) -> str | None:
@@ -1501,7 +1496,6 @@ def _mass_shifts(rocket: Rocket, near: dict, start: dict | None = None) -> tuple
     ({"total": kg, "propellant": kg}) in place of its file's (or of ``start``'s: the file's read at the edge of
     their rounding nearest the catalogue): the structure's mass and moment kept, the motor's part (at ignition,
     at burnout) scaled to them."""
-    from . import mass as mass_mod
     if not near:
         return 0.0, 0.0
     motor = rocket.motor.motor
@@ -1967,7 +1961,6 @@ def _solid(rocket: Rocket) -> list[tuple[BodySegment, int, str]]:
     ``Structure.solid``); a mesh's is its own shape."""
     if rocket.mesh is not None or not rocket.source.lower().endswith(".toml"):
         return []
-    from . import materials
     from .aero.barrowman import pod_part_name
     segments = [(s, 1, s.name) for s in rocket.body] + [(s, pod.count, pod_part_name(pod, s)) for pod in rocket.pods
                                                          for s in pod.body]
@@ -1984,7 +1977,6 @@ class _Hollowed(NamedTuple):
 
 def _hollowed(rocket: Rocket, solid) -> _Hollowed:
     """What ``solid``'s parts read with a SHELL_WALL wall change of ``rocket``'s CG (each state's, from its parts)."""
-    from . import mass as mass_mod
     return _reread(rocket, [(mass_mod.body_part(s), mass_mod.body_part(_walled(s, SHELL_WALL)), n)
                             for s, n, _ in solid])
 
@@ -1997,7 +1989,6 @@ def _walled(s: BodySegment, thickness: float) -> BodySegment:
 def _reread(rocket: Rocket, parts) -> _Hollowed:
     """How ``rocket``'s CG (each state's) moves when each of ``parts`` [(Part as read, Part read anew, how many)] is
     read anew, and its launch margin as read."""
-    from . import mass as mass_mod
     from .aero.barrowman import barrowman
     d = rocket.reference_diameter
     launch, burnout, _ = mass_mod.launch_and_burnout(rocket)
@@ -2039,7 +2030,6 @@ def solid_shells(rocket: Rocket, uppers=()) -> list[Finding]:
 
     def weight(part, n: int) -> str:
         return f"{units.to(n * part.mass, grams, 'mass'):.3g} {grams}"
-    from . import materials
 
     def material(s: BodySegment) -> str:   # (a density alone: materials.SHELL_DENSITY's)
         given = s.structure.material
