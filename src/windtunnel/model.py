@@ -769,6 +769,7 @@ class MotorConfiguration:
                 "motor_replaced_stages": list(self.replaced)}
 
 
+@kept.hash_kept   # (a sweep chunk's flights hash the same rocket in each kept look-up: its tables, its drag)
 @dataclass(frozen=True)
 class Rocket:
     name: str

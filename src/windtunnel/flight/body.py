@@ -446,10 +446,11 @@ def _tables(rocket: Rocket, mach: float, roll: float | None = None) -> NormalFor
         ratio.append(lift / base if base > 0 else 1.0)
     (body_cn, body_mom) = _body_table(tuple(t for t in model.terms if t.term not in LIFTING))
     lift_cn, lift_mom = _table(tuple(t for t in model.terms if t.term in LIFTING))
-    columns = np.empty((ALPHA_POINTS - 1, 8))
-    for n, a in enumerate((body_cn, lift_cn, body_mom, lift_mom)):
-        columns[:, 2 * n] = a[:-1]
-        columns[:, 2 * n + 1] = a[1:] - a[:-1]   # row i + 1 − row i, as a float subtraction each (np.diff's)
+    four = np.array((body_cn, lift_cn, body_mom, lift_mom))
+    columns = np.empty((ALPHA_POINTS - 1, 4, 2))   # (each row: the four values and their steps, in pairs)
+    columns[:, :, 0] = four[:, :-1].T
+    columns[:, :, 1] = (four[:, 1:] - four[:, :-1]).T   # row i + 1 − row i, as a float subtraction each (np.diff's)
+    columns = columns.reshape(ALPHA_POINTS - 1, 8)
     columns.setflags(write=False)
     return NormalForce(step=math.pi / (ALPHA_POINTS - 1), ratio=tuple(ratio),
                        sums_body=_sums(c for c in comps if c.kind not in LIFTING_KINDS), sums_lifting=_sums(lift_comps),

@@ -302,7 +302,7 @@ class RigidFlight:
             body = (NoseFirstBody if nose_first else RigidBody)(rocket, v, launch.wind, roll=roll)
         self.body = body
         self.rail_dir = launch.rail_direction()
-        self.knots = sorted(tk for tk in v.times if tk >= 0) or [0.0]   # 0: an upper stage lit in flight
+        self.knots = sorted([tk for tk in v.times if tk >= 0]) or [0.0]   # 0: an upper stage lit in flight
         self._ascent = None
         self.h0 = 1e-3             # the next free-flight step, carried between phases
 

@@ -268,9 +268,8 @@ def _warned_since_launch(flight: Flight, offset: float) -> Flight:
     from .max_mach import margin_check
     said = {}
     for point in (flight.at_max_mach, flight.at_max_q):
-        if point is not None:
-            shifted = replace(point, time=point.time + offset)
-            said[margin_check(point)[1]] = margin_check(shifted)[1]
+        if point is not None and (line := margin_check(point)[1]) in flight.warnings:   # (a line said, timed anew)
+            said[line] = margin_check(replace(point, time=point.time + offset))[1]
     warnings = tuple(said.get(w, w) for w in flight.warnings)
     return flight if warnings == flight.warnings else replace(flight, warnings=warnings)
 
