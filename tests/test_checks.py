@@ -47,7 +47,7 @@ def test_the_base_design_is_go(run_cli, write_design):
         # docs/json.md: the numbers with their unit; the shown words only where no number says it
         assert {"name", "status", "value", "limit", "unit", "comparison", "message"} <= set(c)
         assert set(c) <= {"name", "status", "value", "limit", "unit", "comparison", "message", "value_text",
-                          "limit_text"}
+                          "limit_text", "fail_limit"}
         assert c["value"] is None or isinstance(c["value"], (int, float))
         assert c["status"] in ("pass", "warn", "fail", "info") and c["message"]
     for name in ("margin_launch", "margin_rail_exit", "margin_burnout", "envelope", "rail_exit_speed",

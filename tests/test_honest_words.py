@@ -265,8 +265,8 @@ def test_a_high_power_main_opening_fast_after_a_free_fall_is_no_go(run_cli, writ
     assert speed > 30 and high["value"] == pytest.approx(speed, rel=0.02)
     assert high["status"] == "fail" and high["limit"] == 25 and "above 30 m/s" in high["message"]   # it was a warning
     assert _main_opening(run_cli, write_design, "H123W-P", DROGUE + main)["status"] == "pass"
-    mid = _main_opening(run_cli, write_design, "G80NBT-P", main)   # mid power (79.7 N average): a warning still
-    assert mid["value"] > 30 and mid["status"] == "warn"
+    mid = _main_opening(run_cli, write_design, "G80NBT-P", main)   # mid power (79.7 N average): over 50 m/s, four
+    assert mid["value"] > 50 and mid["status"] == "fail" and "four times the load" in mid["message"]   # times 25's
     assert math.isfinite(mid["value"])
     fast = _main_opening(run_cli, write_design, "G142-P", main)  # a G averaging 94 N: high power (NFPA 1127)
     assert fast["value"] > 30 and fast["status"] == "fail"

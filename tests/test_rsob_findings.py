@@ -297,7 +297,7 @@ def test_a_high_power_openings_json_row_carries_its_no_go_figure(run_cli, write_
         assert rows[name]["limit"] == 25.0 and rows[name]["fail_limit"] == 30.0
     model = _analyze(run_cli, EXAMPLES / "alpha.toml")
     row = next(c for c in model["checks"] if c["name"] == "deployment_speed")
-    assert "fail_limit" not in row     # a model rocket's fast opening only warns
+    assert row["limit"] == 25.0 and row["fail_limit"] == 50.0   # a model rocket's: four times the load that warns
 
 
 def test_a_motor_file_named_among_a_batchs_files_is_left_out_with_a_note(run_cli, tmp_path):

@@ -52,7 +52,7 @@ from .flight.lighting import early_charge, ignition_margins, lighting
 from .flight.opening import FILL_DIAMETERS, opening
 from .flight.recovery import RIPSTOP, STREAMER_CD_MAX, device_cds, recovery_cds, streamer_cd
 from .flight.rail import RAIL_SPEED_GUIDELINE, air_of, launch_in, rail_exit_into
-from .flight.results import DEPLOYMENT_SPEED_WARNING, through_air
+from .flight.results import DEPLOYMENT_SPEED_NO_GO, DEPLOYMENT_SPEED_WARNING, through_air
 from .flight.vehicle import rail_short, rail_unguided
 from .inputs.delays import PLUGGED, delays_origin, delays_text
 from .launch_rules import GUST_SIGMAS
@@ -76,7 +76,8 @@ EJECTION_SLACK = 1.0            # s: ejection this far from apogee is worth chan
 # fliers use) on a high-power rocket is a no-go: the opening load goes as V² (Knacke, Parachute Recovery Systems
 # Design Manual, 1992, ch. 5), a torn canopy or zippered tube brings a heavy rocket in ballistic, and the NAR
 # High Power and Tripoli safety codes ask for a recovery that returns it "safely and undamaged". Low and mid power:
-# a warning (DEPLOYMENT_SPEED_WARNING), a light rocket's worst case is its own damage.
+# a warning (DEPLOYMENT_SPEED_WARNING), a light rocket's worst case is its own damage, up to four times that load
+# (DEPLOYMENT_SPEED_NO_GO, 50 m/s): past it any canopy or cord gives way and it comes in ballistic, a no-go.
 OPENING_NO_GO = 30.0            # m/s
 # From here to past Mach 1 the flutter boundary of a thin fin is at its lowest (NACA TN 4197, Martin 1958)
 FLUTTER_MACH = 0.8
@@ -1512,10 +1513,11 @@ def _spent_recovery(a, name: str, who: str, how, fast: float, air: str, part=Non
     if part is not None and (high := cd_above_any(part.recovery, land)) is not None:
         landing = replace(landing, status=max(status, high[0], key=_WORSE.get),
                           message=high[1].replace("It lands", f"{who} lands under its own recovery", 1))
-    opening = _opening(a, name, fast, f"{who}'s recovery opens at {_opens(fast)} m/s{air}", None)
+    device = part.recovery if part is not None else None
+    opening = _opening(a, name, fast, f"{who}'s recovery opens at {_opens(fast)} m/s{air}", None, device)
     if _WORSE[opening.status] >= _WORSE[landing.status] and opening.status != "pass":
         return replace(opening, message=f"{opening.message} {landing.message.replace(who, 'It', 1)}")
-    also = _opening(a, name, fast, f"Its recovery opens at {_opens(fast)} m/s{air}", None).message
+    also = _opening(a, name, fast, f"Its recovery opens at {_opens(fast)} m/s{air}", None, device).message
     return replace(landing, message=f"{landing.message} {also}")
 
 
@@ -1584,7 +1586,8 @@ def _recovery(a, flight, rocket) -> list[Check]:
             "a drogue" if at_apogee else "a drogue, a deployment nearer apogee"
         by = f" at the {_charged(rocket)[1]}'s own charge" if flight.charge_first else ""
         out.append(_opening(a, "deployment_speed", v,
-                            lambda: f"{_first_opening(rocket, high)}{by} at {_opens(v)} m/s{air}", advice))
+                            lambda: f"{_first_opening(rocket, high)}{by} at {_opens(v)} m/s{air}", advice,
+                            rocket.drogue or rocket.recovery))
     if main is not None:   # dual deploy: the main opens on the way down, at its altitude
         # Set above the first event it opens there, at that speed: the sentence after says to set it lower (with
         # a drogue, which then slows it); else a free fall, slowed by a drogue, or a fall under a drogue too small.
@@ -1593,10 +1596,11 @@ def _recovery(a, flight, rocket) -> list[Check]:
         else:
             advice = "a drogue" if free_fall else "a larger drogue"
         check = _opening(a, "main_opening", main.airspeed, f"The main opens at {main.altitude:.0f} m, falling at "
-                         f"{_opens(main.airspeed)} m/s{air}" + (" after a free fall" if free_fall else ""), advice)
+                         f"{_opens(main.airspeed)} m/s{air}" + (" after a free fall" if free_fall else ""), advice,
+                         rocket.recovery)
         if not free_fall and (drogue_high := drogue_cd_above_any(rocket.drogue, main.airspeed)) is not None:
             # judged at the highest cd a drogue of its kind has: one none has must not pass an opening none would
-            judged = _opening(a, "main_opening", drogue_high[1], "", advice).status
+            judged = _opening(a, "main_opening", drogue_high[1], "", advice, rocket.recovery).status
             check = replace(check, status=judged if judged == "fail" else "warn",
                             message=f"{check.message} {drogue_high[0]}")
         if check.status != "pass" and not free_fall and not high and \
@@ -1895,7 +1899,7 @@ def drogue_cd_above_any(drogue, v_main: float) -> tuple[str, float] | None:
 def _devices(rec) -> str:
     """"the parachute", or with those opening beside it (``Recovery.together``) "its 2 parachutes", "its parachute
     and streamer"."""
-    kinds = [rec.kind] + [d.kind for d in rec.together]
+    kinds = device_kinds(rec)
     if len(kinds) == 1:
         return f"the {rec.kind}"
     return f"its {len(kinds)} {rec.kind}s" if len(set(kinds)) == 1 else f"its {', '.join(kinds[:-1])} and {kinds[-1]}"
@@ -1934,25 +1938,44 @@ def _descent(status: str, rate: float, message) -> Check:
         f"{landing_text(rate)} m/s", f"≤ {DESCENT_WARN:g} m/s", _read(message)))
 
 
-def _opening(a, name: str, v: float, said, advice: str | None) -> Check:
+def _opening(a, name: str, v: float, said, advice: str | None, device=None) -> Check:
     """A canopy opening at ``v`` m/s: pass up to DEPLOYMENT_SPEED_WARNING, then warn; no-go above OPENING_NO_GO
     for a high-power rocket (above), with ``advice``: how to slow it first (None: a sentence after says). Its
     limit is the rocket's, whatever the speed found (as descent_rate's): DEPLOYMENT_SPEED_WARNING, and for a
     high-power rocket the no-go beside it (it read "≤ 30 m/s" for one opening at 147 m/s, "≤ 25 m/s" for the
-    same rocket at 4.5). ``said``: how it opens, the sentence's start (or what makes it when read)."""
+    same rocket at 4.5). ``said``: how it opens, the sentence's start (or what makes it when read). ``device``: the
+    Recovery that opens (None: not known, judged as a canopy), for ``opening_no_go``."""
     high = high_power(a.rocket, _lift_off_mass(a))
-    status = "fail" if high and v > OPENING_NO_GO else "warn" if v > DEPLOYMENT_SPEED_WARNING else "pass"
+    bound = opening_no_go(high, device)
+    status = "fail" if bound is not None and v > bound else "warn" if v > DEPLOYMENT_SPEED_WARNING else "pass"
 
     def texts() -> tuple[str, str, str]:
-        limit = f"≤ {DEPLOYMENT_SPEED_WARNING:g} m/s" + (f" (no-go > {OPENING_NO_GO:g})" if high else "")
+        limit = f"≤ {DEPLOYMENT_SPEED_WARNING:g} m/s" + (f" (no-go > {bound:g})" if bound is not None else "")
         if status == "fail":
+            why = (f"a high-power rocket's canopy opening above {OPENING_NO_GO:g} m/s (100 ft/s) tears or zippers"
+                   if high else f"a canopy opening above {bound:g} m/s, four times the load of the "
+                   f"{DEPLOYMENT_SPEED_WARNING:g} m/s that risks tearing it, tears or zippers")
             return f"{_opens(v)} m/s", limit, (
-                f"{_read(said)}: a high-power rocket's canopy opening above {OPENING_NO_GO:g} m/s (100 ft/s) tears "
-                "or zippers and brings it in ballistic" + (f"; slow it first ({advice})." if advice else "."))
+                f"{_read(said)}: {why} and brings it in ballistic"
+                + (f"; slow it first ({advice})." if advice else "."))
         return f"{_opens(v)} m/s", limit, _read(said) + (": risk of a torn canopy or a zippered tube."
                                                          if status == "warn" else ".")
-    return Check.said(name, status, v, DEPLOYMENT_SPEED_WARNING, "m/s", texts,
-                      fail_bound=OPENING_NO_GO if high else None)
+    return Check.said(name, status, v, DEPLOYMENT_SPEED_WARNING, "m/s", texts, fail_bound=bound)
+
+
+def opening_no_go(high: bool, device=None) -> float | None:
+    """The opening speed past which ``device`` (a Recovery, None: not known) is a no-go: OPENING_NO_GO on a
+    high-power rocket, else DEPLOYMENT_SPEED_NO_GO where a parachute opens (four times the load that warns); None for
+    a streamer alone on a lighter one: a strip has no canopy to burst open (Knacke's opening shock is a canopy's
+    inflation), so it only warns, as before."""
+    if high:
+        return OPENING_NO_GO
+    return DEPLOYMENT_SPEED_NO_GO if device is None or "parachute" in device_kinds(device) else None
+
+
+def device_kinds(rec) -> list[str]:
+    """The kinds of the devices ``rec`` opens together: its own and ``Recovery.together``'s."""
+    return [rec.kind] + [d.kind for d in rec.together]
 
 
 def _read(words) -> str:
@@ -1962,7 +1985,8 @@ def _read(words) -> str:
 
 def _opens(v: float) -> str:
     """An opening speed beside the nearer of its limits (25.03 m/s is no "25.0 m/s" beside "≤ 25")."""
-    return nearest(v, ((DEPLOYMENT_SPEED_WARNING, "at_most"), (OPENING_NO_GO, "at_most")), 1)
+    return nearest(v, ((DEPLOYMENT_SPEED_WARNING, "at_most"), (OPENING_NO_GO, "at_most"),
+                       (DEPLOYMENT_SPEED_NO_GO, "at_most")), 1)
 
 
 def _lift_off_mass(a) -> float | None:
@@ -2178,7 +2202,8 @@ def live_charge(rocket, flight, high: bool, event: str | None = None) -> Check |
                 + (", as flown" if flight.charge_first else "")
                 + (f" (fly {plugged}, or a delay near {flight.ideal_delay + after:.2f} s)" if lead > EJECTION_SLACK
                    else f", within {EJECTION_SLACK:g} s of {'apogee' if after <= 0 else 'that opening'}"))
-    torn = high and speed > OPENING_NO_GO   # (``high``: a high-power rocket, as _opening's no-go)
+    bound = opening_no_go(high, rocket.drogue or rocket.recovery)   # (``high``: a high-power rocket, as _opening's)
+    torn = bound is not None and speed > bound
     status = "fail" if (delay == 0 or torn) and not doubtful else "warn" if lead > EJECTION_SLACK or alone \
         else "pass"
     return Check("motor_charge", status, f"{-early:+.2f} s" if alone else f"{-lead:.2f} s",

@@ -22,6 +22,9 @@ from .vehicle import Vehicle, direction
 from .wind import Wind
 
 DEPLOYMENT_SPEED_WARNING = 25.0  # m/s; a parachute opened faster than this risks a zipper or a torn canopy
+# Twice that is four times its opening load (the load goes as V², Knacke 1992 ch. 5): a no-go for any rocket, as a
+# landing at twice the speed that warns is (checks.DESCENT_FAIL); a high-power rocket's no-go is lower (30 m/s)
+DEPLOYMENT_SPEED_NO_GO = 2 * DEPLOYMENT_SPEED_WARNING   # (a parachute's: a streamer has no canopy to burst open)
 
 
 @dataclass(frozen=True)
@@ -393,10 +396,10 @@ def flight_of(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, m
         if deployment is not None and deployment > DEPLOYMENT_SPEED_WARNING and first > 0:
             first = "drogue" if first_cds is not None and rocket.drogue is not None else "recovery"   # (dual deploy)
             warnings.append(f"{first} deploys at {deployment:.0f} m/s{through_air(flown_in)}: risk of a torn canopy "
-                            "or zippered tube")
+                            "or zippered tube" + _no_go_opening(deployment, rocket.drogue or rocket.recovery))
         if main is not None and main.airspeed > DEPLOYMENT_SPEED_WARNING:
             warnings.append(f"the main opens at {main.airspeed:.0f} m/s{through_air(flown_in)}: risk of a torn "
-                            "canopy or zippered tube")
+                            "canopy or zippered tube" + _no_go_opening(main.airspeed, rocket.recovery))
     else:
         unfired = unfired_main(rocket, None, y[2], speed) if mode == "none" else None   # its altimeter still fires
         warnings.append(f"no ejection before landing: the rocket hits the ground at {landing.speed:.0f} m/s"
@@ -464,6 +467,13 @@ def flight_of(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, m
                   wind=flown_in, opens_nothing=alone, charge_at=burnout.time + rocket.motor.delay
                   if alone and burnout is not None and rocket.motor.delay is not None and not rocket.upper_motors
                   else None)
+
+
+def _no_go_opening(speed: float, device) -> str:
+    """fly's mark on a parachute among ``device``'s (a Recovery) opening past DEPLOYMENT_SPEED_NO_GO, analyze's no-go
+    for any rocket ("": none)."""
+    canopy = device is not None and "parachute" in [device.kind] + [d.kind for d in device.together]
+    return " (analyze: no-go)" if canopy and speed > DEPLOYMENT_SPEED_NO_GO else ""
 
 
 def through_air(wind: Wind | None) -> str:
