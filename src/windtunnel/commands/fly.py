@@ -930,9 +930,12 @@ def render(rocket, launch, drag, flight, hand, in_wind=None, turned: tuple | Non
             f"after falling free at {f.drogue_rate:.2f} m/s",
             f"after {h.drogue_rate:.2f} m/s under the drogue (eq. 26)" if h.drogue_rate is not None else "")
     best = best_said(rocket.motor.motor, f.best_delay) if f.best_delay is not None else "none offered"
-    row("best delay", f"{best} (ideal {f.ideal_delay:.2f} s" + (   # the motor's delay, its device's after it
-        f": with the device's {after:g} s deployment delay, it deploys at apogee)" if after > 0 and f.delay is not None
-        else ")"))
+    if f.burnout is None:   # its apogee before its burnout: no delay after it is ideal (analyze's ejection_delay)
+        row("best delay", "no delay is ideal: its motor still burns at apogee")
+    else:
+        row("best delay", f"{best} (ideal {f.ideal_delay:.2f} s" + (   # the motor's delay, its device's after it
+            f": with the device's {after:g} s deployment delay, it deploys at apogee)" if after > 0 and
+            f.delay is not None else ")"))
     memo_rate = f"{h.descent_rate:.2f} m/s (eq. 26)" if h.descent_rate else ""
     if f.ejection is not None:
         terminal = f" (eq. 26: {f.terminal_speed:.2f})" if f.terminal_speed else \
