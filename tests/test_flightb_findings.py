@@ -31,3 +31,22 @@ def test_an_early_opening_under_that_still_only_warns(run_cli):
     opening = checks["deployment_speed"]
     assert 25 < opening["value"] < 50 and opening["status"] == "warn", opening
     assert data["ready"] == "go"
+
+
+def test_fly_names_no_ideal_delay_for_a_motor_still_burning_at_apogee(run_cli):
+    """The unstable example in 3 m/s peaks at 1.70 s within its C6's 1.86 s burn: fly printed "best delay 3 s
+    (ideal -0.16 s)", a delay no motor has; analyze's ejection_delay already said none is ideal."""
+    code, out, err = run_cli("fly", EXAMPLES / "unstable.toml", "--wind", "3 m/s")
+    assert code == 0, err
+    assert "burnout             none: it peaked at" in out, out
+    row = next(line for line in out.splitlines() if line.strip().startswith("best delay"))
+    assert "no delay is ideal: its motor still burns at apogee" in row and "ideal -" not in row, row
+
+
+def test_an_underscore_for_the_delays_hyphen_is_offered_the_motor(run_cli):
+    """`--motor C6_5` (a file name's underscore) was "give its thrust-curve file instead", where C6 5, C65 and
+    C-6-5 were each offered C6-5."""
+    from windtunnel.inputs.motor_names import respelt
+    assert (respelt("C6_5"), respelt("D_12_5"), respelt("C6_P")) == ("C6-5", "D12-5", "C6-P")
+    code, _, err = run_cli("fly", EXAMPLES / "alpha.toml", "--motor", "C6_5")
+    assert code == 2 and "did you mean C6-5?" in err, err

@@ -58,13 +58,15 @@ _LETTER_GAP = re.compile(r"^((?:1/\d+)?[A-O])[- ]+(?=\d)", re.IGNORECASE)
 _DELAY_GAP = re.compile(r"(?<=[A-Z0-9])\s+(\d+(?:\.\d+)?[A-Z]{0,3}|P)$", re.IGNORECASE)
 _HYPHEN_GAP = re.compile(r"\s+-\s*|\s*-\s+")          # "C6 - 5": spaces round the delay's hyphen
 _PLUGGED_GLUED = re.compile(r"(?<=\d)P$", re.IGNORECASE)   # "C6P": the plugged "-P" without its hyphen
+_UNDERSCORE = re.compile(r"(?<=[A-Z0-9])_(?=\d|P$)", re.IGNORECASE)   # "C6_5": a file name's underscore for a hyphen
 
 
 def respelt(text: str) -> str | None:
-    """``text`` with those slips mended ("D-12" → "D12", "D12 5" and "D12 - 5" → "D12-5", "D-12-5" → "D12-5", "C6P" →
-    "C6-P"), for a "did you mean" of a name that names no motor; None when there is none to mend."""
+    """``text`` with those slips mended ("D-12" → "D12", "D12 5", "D12 - 5" and "D12_5" → "D12-5", "D-12-5" → "D12-5",
+    "C6P" → "C6-P"), for a "did you mean" of a name that names no motor; None when there is none to mend."""
     text = text.strip()
-    mended = _PLUGGED_GLUED.sub(r"-\g<0>", _DELAY_GAP.sub(r"-\1", _LETTER_GAP.sub(r"\1", _HYPHEN_GAP.sub("-", text))))
+    mended = _PLUGGED_GLUED.sub(r"-\g<0>", _DELAY_GAP.sub(r"-\1", _LETTER_GAP.sub(r"\1", _HYPHEN_GAP.sub(
+        "-", _UNDERSCORE.sub("-", text)))))
     return mended if mended != text else None
 
 
