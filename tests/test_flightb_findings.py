@@ -50,3 +50,13 @@ def test_an_underscore_for_the_delays_hyphen_is_offered_the_motor(run_cli):
     assert (respelt("C6_5"), respelt("D_12_5"), respelt("C6_P")) == ("C6-5", "D12-5", "C6-P")
     code, _, err = run_cli("fly", EXAMPLES / "alpha.toml", "--motor", "C6_5")
     assert code == 2 and "did you mean C6-5?" in err, err
+
+
+def test_a_maker_after_the_designation_is_offered_the_motor(run_cli):
+    """`--motor "C6-5 Estes"` (also "D12-5 (Estes)", "Estes:C6-5") was "give its thrust-curve file instead"."""
+    for typed, meant in (("C6-5 Estes", "Estes C6-5"), ("D12-5 (Estes)", "Estes D12-5"), ("Estes:C6-5", "Estes C6-5"),
+                         ("1/2A6-2 Estes", "Estes 1/2A6-2")):
+        code, _, err = run_cli("fly", EXAMPLES / "alpha.toml", "--motor", typed)
+        assert code == 2 and f"did you mean {meant}?" in err, (typed, err)
+    code, _, err = run_cli("fly", EXAMPLES / "alpha.toml", "--motor", "C6-5 Foo")   # no maker: no guess
+    assert code == 2 and "did you mean" not in err, err

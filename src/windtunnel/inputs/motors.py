@@ -827,6 +827,8 @@ def not_found(exc: KeyError, designation: str, listing: str = "windtunnel motors
     if why:
         return f"{designation!r}: its bundled file is left out (give a corrected .eng or .rse instead): {why}"
     shown = maker + " " if maker and not manufacturer else ""   # (a [motor] manufacturer is not the name's)
+    if (after_it := _maker_after(designation)) is not None:   # "C6-5 Estes", "D12-5 (Estes)", "Estes:C6-5"
+        return f"no motor {designation!r} in the bundled library; did you mean {after_it}?{after}"
     mended = motor_names.respelt(text)
     if mended and _names_a_motor(mended, maker):
         return f"no motor {designation!r} in the bundled library; did you mean {shown}{mended}?{after}"
@@ -868,6 +870,19 @@ def _similar_named(text: str, maker: str | None) -> list[tuple[str, Motor]]:
         if near:
             return list(near.values())
     return []
+
+
+def _maker_after(designation: str) -> str | None:
+    """"Estes C6-5" for a name with its maker after it or set off by punctuation ("C6-5 Estes", "D12-5 (Estes)",
+    "Estes:C6-5") where that names a bundled motor; None otherwise."""
+    words = [w for w in re.split(r"[\s():,;]+", designation.strip()) if w]
+    if len(words) < 2:
+        return None
+    for order in (words, words[1:] + words[:1]):
+        maker, rest = _split_maker(" ".join(order))
+        if maker and rest and " ".join(order) != designation.strip() and _names_a_motor(rest, maker):
+            return f"{maker} {rest}"
+    return None
 
 
 def _names_a_motor(text: str, maker: str | None) -> bool:
