@@ -1950,7 +1950,9 @@ def _opening(a, name: str, v: float, said, advice: str | None, device=None) -> C
     status = "fail" if bound is not None and v > bound else "warn" if v > DEPLOYMENT_SPEED_WARNING else "pass"
 
     def texts() -> tuple[str, str, str]:
-        limit = f"≤ {DEPLOYMENT_SPEED_WARNING:g} m/s" + (f" (no-go > {bound:g})" if bound is not None else "")
+        # (a lighter rocket's no-go said only past the warning: its every other row stays one line on page 1)
+        said_bound = bound is not None and (high or status != "pass")
+        limit = f"≤ {DEPLOYMENT_SPEED_WARNING:g} m/s" + (f" (no-go > {bound:g})" if said_bound else "")
         if status == "fail":
             why = (f"a high-power rocket's canopy opening above {OPENING_NO_GO:g} m/s (100 ft/s) tears or zippers"
                    if high else f"a canopy opening above {bound:g} m/s, four times the load of the "
