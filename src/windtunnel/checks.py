@@ -1946,7 +1946,8 @@ def _opening(a, name: str, v: float, said, advice: str | None, device=None) -> C
     same rocket at 4.5). ``said``: how it opens, the sentence's start (or what makes it when read). ``device``: the
     Recovery that opens (None: not known, judged as a canopy), for ``opening_no_go``."""
     high = high_power(a.rocket, _lift_off_mass(a))
-    bound = opening_no_go(high, device)
+    # (a stack's own opening, its upper motors unlit, is no flight: the staged flight's checks judge it, as before)
+    bound = OPENING_NO_GO if high else None if a.rocket.upper_motors else opening_no_go(high, device)
     status = "fail" if bound is not None and v > bound else "warn" if v > DEPLOYMENT_SPEED_WARNING else "pass"
 
     def texts() -> tuple[str, str, str]:
