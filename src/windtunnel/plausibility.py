@@ -15,7 +15,7 @@ from typing import NamedTuple
 import numpy as np
 
 from . import geometry, kept, materials, units
-from . import mass as mass_mod
+from .mass import Part, body_part, fin_part, launch_and_burnout, motor_part, structure_parts, tube_fin_part
 from .errors import InputError
 from .inputs.curve import UNCLOSED, ZERO_TAIL
 from .limits import FOAM_LIGHTEST, LB_FT3, RANGES, READINGS, fitting_unit, light_density, reading_near
@@ -334,7 +334,6 @@ def _featherweights(rocket: Rocket) -> list[Finding]:
     no slip of the file's."""
     if rocket.mass_unit == "kg" or not rocket.source.lower().endswith(".toml"):   # (a design's slip)
         return []
-    from .mass import Part
     items = [m for m in rocket.masses if 0 < m.mass < FEATHER and m.origin == "given" and not m.written]
     parts = [(name, c, part) for name, c, part in _design_parts(rocket) if c.structure.mass is not None and
              0 < c.structure.mass < FEATHER and not c.structure.written and not c.structure.density > 0]
@@ -362,9 +361,9 @@ def _design_parts(rocket: Rocket) -> list[tuple[str, object, object]]:
     """A design's nose cones, body tubes, transitions, fin sets and tube fin sets: (name, the component, a function
     of a component to its ``mass.Part``), each as the components table names it (kept on the rocket: a review asks
     it four times)."""
-    return kept.on(rocket, "design parts", lambda: (*((s.name, s, mass_mod.body_part) for s in rocket.body),
-                                                    *((f.name, f, mass_mod.fin_part) for f in rocket.fins),
-                                                    *((t.name, t, mass_mod.tube_fin_part) for t in rocket.tube_fins)))
+    return kept.on(rocket, "design parts", lambda: (*((s.name, s, body_part) for s in rocket.body),
+                                                    *((f.name, f, fin_part) for f in rocket.fins),
+                                                    *((t.name, t, tube_fin_part) for t in rocket.tube_fins)))
 
 
 def _with_structure(part, **changed):
@@ -622,12 +621,12 @@ def _whole_rocket_masses(rocket: Rocket) -> list[Finding]:
     INCOMPLETE, one reading GO and the other NO-GO."""
     if written_unit(rocket) is None or rocket.mesh is not None:
         return []
-    from .mass import Part, motor_part, structure_parts
     structure = sum(p.mass for p in structure_parts(rocket))
     motor = motor_part(rocket, None)
     flown = structure + (motor.mass if motor is not None else 0.0)
     nose = rocket.body[0].x1 if rocket.body and rocket.body[0].kind == "nose" else 0.0
     grams = rocket.mass_unit
+
     def weight(kg: float) -> str:
         return f"{units.to(kg, grams, 'mass'):.3g} {grams}"
     for m in rocket.masses:
@@ -659,7 +658,7 @@ def _whole_rocket_masses(rocket: Rocket) -> list[Finding]:
 def _launch_margin(rocket: Rocket) -> float | None:
     """``rocket``'s launch margin in calibers (Barrowman's CP, its parts' CG); None where none is judged."""
     from .aero.barrowman import barrowman
-    aero, launch = barrowman(rocket), mass_mod.launch_and_burnout(rocket)[0]
+    aero, launch = barrowman(rocket), launch_and_burnout(rocket)[0]
     if math.isfinite(aero.cp) and aero.cn_alpha > 0 and launch.mass > 0:
         return (aero.cp - launch.cg) / rocket.reference_diameter
     return None
@@ -682,7 +681,6 @@ def _crammed(body: tuple[BodySegment, ...], masses: tuple, unit: str | None, sho
     if not body:
         return ()
     from .ballast_room import most_ballast
-    from .mass import body_part
     length = body[-1].x1
     def rocket_room(at: float) -> float:   # a mass item's: anywhere inside the rocket's walls and its pods
         return most_ballast(body, at, 0.0, length, True, pods)
@@ -767,7 +765,7 @@ def mass_unit_hint(length_unit: str, readings: list[str], where: str = "") -> st
 def bare_parts(rocket: Rocket) -> list:
     """The rocket's parts (``mass.Part``) whose masses were written as bare numbers in a file whose units give no
     mass (read as kg), or in one whose units declare it (read in that unit: ``bare_read``)."""
-    return [p for p in mass_mod.structure_parts(rocket) if getattr(p.source, "bare_kg", False)
+    return [p for p in structure_parts(rocket) if getattr(p.source, "bare_kg", False)
             or getattr(getattr(p.source, "structure", None), "bare_kg", False) or _bare_in(p)]
 
 
@@ -822,8 +820,8 @@ HEAVIEST = 3.0   # times the rest of the rocket, its motor too: no part a rocket
 
 def _launch_kg(rocket: Rocket) -> float:
     """The rocket's mass at lift-off, kg: its structure and its motor."""
-    motor = mass_mod.motor_part(rocket, None)
-    return sum(p.mass for p in mass_mod.structure_parts(rocket)) + (motor.mass if motor is not None else 0.0)
+    motor = motor_part(rocket, None)
+    return sum(p.mass for p in structure_parts(rocket)) + (motor.mass if motor is not None else 0.0)
 
 
 def outweighing_slip(rocket: Rocket, fits) -> str | None:
@@ -872,7 +870,6 @@ def density_problem(rocket: Rocket) -> tuple[float, str] | None:
 
 
 def _density_problem(rocket: Rocket) -> tuple[float, str] | None:
-    from .mass import structure_parts
     volume = _enclosed(rocket.body)
     if rocket.mass_only or not volume > 0:
         return None
@@ -1504,11 +1501,11 @@ def _mass_shifts(rocket: Rocket, near: dict, start: dict | None = None) -> tuple
     def masses(given: dict) -> tuple[float, float]:   # (at ignition, at burnout)
         total = given.get("total", motor.total_mass)
         return total, total - given.get("propellant", motor.propellant_mass)
-    launch, burnout, _ = mass_mod.launch_and_burnout(rocket)
+    launch, burnout, _ = launch_and_burnout(rocket)
     out = []
-    for state, part, now, then, first in ((launch, mass_mod.motor_part(rocket, None), motor.total_mass,
+    for state, part, now, then, first in ((launch, motor_part(rocket, None), motor.total_mass,
                                            masses(near)[0], masses(start)[0]),
-                                          (burnout, mass_mod.motor_part(rocket, motor.burn_time), motor.burnout_mass,
+                                          (burnout, motor_part(rocket, motor.burn_time), motor.burnout_mass,
                                            masses(near)[1], masses(start)[1])):
         if not now > 0 or part is None or not state.mass > 0:
             out.append(0.0)
@@ -1765,7 +1762,6 @@ def _thin_fins(rocket: Rocket, f, label: str, count: int) -> Finding | None:
     """``thinner_than_paper`` of a fin set ``f`` (``count`` of them: a pod's its pods), thin too under FIN_THIN of
     its root chord where its bare thickness has a reading of a fin built."""
     def reread(t: float) -> list:
-        from .mass import fin_part
         return [(fin_part(f), fin_part(replace(f, thickness=t, structure=replace(f.structure, thickness=t))), count)]
     bare = f.structure.thickness_bare and written_unit(rocket) is not None
     if not _may_be_thin(f.thickness, FIN_THIN * f.root_chord, bare):   # (its words not made for nothing)
@@ -1808,7 +1804,6 @@ def _walls(rocket: Rocket) -> list[Finding]:
         wall = _text(rocket, structure.thickness)
 
         def reread(t: float, s=segment, n=count) -> list:   # (a wall as thick as the part's radius: solid)
-            from .mass import body_part
             return [(body_part(s), body_part(_walled(s, min(t, max(s.r_fore, s.r_aft)))), n)]
         bare = segment is not None and structure.thickness_bare and written_unit(rocket) is not None
         film = thinner_than_paper(rocket, structure.thickness, WALL_BUILT, "body", f"'{name}' has a {wall} wall",
@@ -1977,7 +1972,7 @@ class _Hollowed(NamedTuple):
 
 def _hollowed(rocket: Rocket, solid) -> _Hollowed:
     """What ``solid``'s parts read with a SHELL_WALL wall change of ``rocket``'s CG (each state's, from its parts)."""
-    return _reread(rocket, [(mass_mod.body_part(s), mass_mod.body_part(_walled(s, SHELL_WALL)), n)
+    return _reread(rocket, [(body_part(s), body_part(_walled(s, SHELL_WALL)), n)
                             for s, n, _ in solid])
 
 
@@ -1991,7 +1986,7 @@ def _reread(rocket: Rocket, parts) -> _Hollowed:
     read anew, and its launch margin as read."""
     from .aero.barrowman import barrowman
     d = rocket.reference_diameter
-    launch, burnout, _ = mass_mod.launch_and_burnout(rocket)
+    launch, burnout, _ = launch_and_burnout(rocket)
 
     def hollow_cg(state) -> float:
         mass = state.mass + sum(n * (h.mass - p.mass) for p, h, n in parts)
