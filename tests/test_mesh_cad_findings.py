@@ -231,6 +231,26 @@ def test_a_fin_drawn_another_size_lifts_as_its_own_not_as_the_median_fin(tmp_pat
     assert any("differ in area" in w and "each size is read as its own fins" in w for w in got.warnings)
 
 
+@pytest.mark.parametrize("count", [3, 2])
+def test_fins_split_by_size_are_not_said_to_restore_in_no_plane_unless_the_whole_set_is_under_three(tmp_path, count):
+    """The Alpha's mesh with one fin at half span is read as "2 of the 3 fins" and "1 of the 3 fins" at one station;
+    they were said to be "2 fin sets of fewer than three fins ...: none gives a restoring force in its own plane",
+    false of the three together. Two fins alone, one at half span (1 + 1 of 2), do restore in no plane: still said."""
+    design = alpha()
+    f = design.fins[0]
+    if count == 3:
+        third = 2 * math.pi / 3
+        fins = (_sized(f, "pair", 2, f.roll, 1.0, (0.0, third)), _sized(f, "odd fin", 1, f.roll + 2 * third, 0.5))
+    else:
+        fins = (_sized(f, "one", 1, f.roll, 1.0), _sized(f, "other", 1, f.roll + math.pi, 0.5))
+    drawn = dataclasses.replace(design, fins=fins)
+    got = windtunnel.analyze(windtunnel.load(write_stl(tmp_path / "odd.stl", meshing.rocket_mesh(drawn)),
+                                             units="mm", material="PLA"), cg=0.18)
+    assert [x.count for x in got.rocket.fins] == [count - 1, 1] and {x.of_set for x in got.rocket.fins} == {count}
+    said = [w for w in got.warnings if "restoring force" in w]
+    assert bool(said) == (count < 3), said
+
+
 def test_an_axis_given_across_the_rocket_is_named_not_the_with_file_it_makes_misfit(tmp_path):
     """``--axis y`` on the Alpha's mesh (long along x) with ``--with meshes/extras/alpha.toml`` was refused as the
     extras file's fault ("mass[0].position: 120 mm is behind the rocket's aft end (at 73.92 mm …)"), where without

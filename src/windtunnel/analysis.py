@@ -359,7 +359,8 @@ def analyze(rocket: Rocket, mach: float = 0.3, cg: float | None = None,
                         "states are the same")
     every_fin = list(rocket.fins) + [f for pod in rocket.pods for f in pod.fins]
     warnings += cant_said(rocket)
-    warnings += _few_fins([f for f in every_fin if f.count < 3], aero.roll)
+    # a set split by size (a mesh's fins drawn in two sizes) restores as the whole set does
+    warnings += _few_fins([f for f in every_fin if (f.of_set or f.count) < 3], aero.roll)
     warnings += _uneven_fins([f for f in rocket.fins if f.count >= 3 and f.lift_depends_on_roll], aero.roll)
     warnings += _tube_fin_warnings(rocket)
     d, length = rocket.reference_diameter, rocket.length

@@ -108,6 +108,9 @@ class FinSet:
     # Each fin's roll from the first fin's (the first 0), rad, when they are not evenly spaced (a mesh's fins as
     # found); None: evenly spaced, 2πk/count.
     offsets: tuple[float, ...] | None = None
+    # A mesh's fins of one set drawn in different sizes are one FinSet per size (inputs/mesh/fins.py): the number of
+    # fins of the whole set at their station; None: ``count``, the set is whole.
+    of_set: int | None = None
 
     # The planform's array and the numbers read off it: an assessment asks them of one fin set a hundred times
     # (Barrowman at each Mach, the lateral area, the mass, the drag); the fin set is frozen, so each is worked

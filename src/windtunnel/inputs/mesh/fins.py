@@ -474,7 +474,8 @@ def fin_sets(tris, st, radius, protrusions, piece, warnings, length: float | Non
             name = f"{n_own} {fins}" if len(subsets) == 1 else f"{n_own} of the {count} fins"
             fin_set = FinSet(name=name, count=n_own, planform=tuple(map(tuple, pts)), x_root_le=x_le,
                              thickness=thickness, body_radius=r_b, kind="freeform", roll=float(own_angles[0]),
-                             cant=cant, structure=NO_MASS, offsets=offsets)
+                             cant=cant, structure=NO_MASS, offsets=offsets,
+                             of_set=count if len(subsets) > 1 else None)
             if g_index > 0:
                 from .stages import upper_stage_fins
                 staged = bool(out) and length is not None and upper_stage_fins(fin_set, out[0], length)
