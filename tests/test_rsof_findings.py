@@ -41,3 +41,24 @@ def test_the_answers_say_analyze_finds_it_no_go_beside_the_margins_stable(tmp_pa
     answers = " ".join(" ".join(p.extract_text() for p in PdfReader(tmp_path / "w.pdf").pages[-2:]).split())
     assert f"Not to be flown as it is — analyze finds it no-go: {reason}" in answers
     assert "(verdict: stable)" in answers and sheet.no_go == reason
+
+
+def test_the_answers_of_a_design_with_no_motor_say_analyze_finds_it_incomplete(tmp_path, capsys):
+    """The Alpha without its [motor]: the answers read "a margin of 4.02 calibers without a motor (verdict:
+    overstable)" and "the memo's rule of thumb ... says stable", where analyze is INCOMPLETE (no motor: the rail
+    exit, thrust-to-weight and recovery not checked); nothing on the sheet or the terminal said so."""
+    import contextlib
+
+    from pypdf import PdfReader
+
+    from windtunnel.cli import main
+    design = tmp_path / "no_motor.toml"
+    text = (EXAMPLES / "alpha.toml").read_text()
+    design.write_text(text[:text.index("[motor]")] + text[text.index("[recovery]"):])
+    with contextlib.suppress(SystemExit):
+        main(["worksheet", str(design), "-o", str(tmp_path / "w.pdf")])
+    said = capsys.readouterr().out
+    assert "incomplete — No motor in the design" in said, said
+    answers = " ".join(" ".join(p.extract_text() for p in PdfReader(tmp_path / "w.pdf").pages[-2:]).split())
+    assert "Not cleared to fly — analyze finds it incomplete: No motor in the design" in answers
+    assert "(verdict: overstable)" in answers and "no-go" not in answers

@@ -32,9 +32,12 @@ def command(design, output, paper, cg_text, **inputs):
     check_outputs(input_files(path, rocket, inputs.get("extras")), o=output)
     from .fly import launch_from
     launch = launch_from(path, {})       # the design's [launch], as fly flies it
-    ready = _ready(path, given, inputs, cg_text)
+    word, said = _judged(path, given, inputs, cg_text)
+    no_go = said if word == "no-go" else ""
+    # incomplete where the model is not (no motor …): (b) says the model's own reasons where it is
+    incomplete = said if word == "incomplete" and not rocket.incomplete else ""
     try:
-        sheet = worksheet.write(rocket, output, paper, launch, ready)
+        sheet = worksheet.write(rocket, output, paper, launch, no_go, incomplete)
     except ValueError as exc:
         raise InputError(str(path), "worksheet", str(exc)) from None
     from ..errors import printable
@@ -47,6 +50,8 @@ def command(design, output, paper, cg_text, **inputs):
                    "it.")
     if sheet.no_go and not sheet.slips:   # the answers' "verdict: stable" is no clearance to fly
         click.echo(f"no-go — {printable(sheet.no_go, 600)} (as analyze judges it; the answer page says so)")
+    if sheet.incomplete and not sheet.slips:   # nor is "verdict: overstable" with no motor a judgement of it
+        click.echo(f"incomplete — {printable(sheet.incomplete, 600)} (as analyze judges it; the answer page says so)")
     from ..present.report_text import length_text
     from ..present.worksheet import size_doubt
     click.echo(f"wrote {output}: {sheet.pages} pages ({sheet.sheets} cutout sheet"   # (its length: a size slip shows)
@@ -58,7 +63,13 @@ def _ready(path, rocket, inputs, cg_text) -> str:
     """analyze's ready line after "NO-GO — " for ``rocket`` as analyze judges it by default (the design's own
     [launch], --cg as given), "" when it is go or incomplete: the answers name the margin's verdict, "stable",
     where a crosswind or the recovery may still make it no-go (tube-fin-rocket.ork: 1.77 cal, NO-GO at 6.9 m/s)."""
+    word, said = _judged(path, rocket, inputs, cg_text)
+    return said if word == "no-go" else ""
+
+
+def _judged(path, rocket, inputs, cg_text) -> tuple[str, str]:
+    """analyze's ready word for ``rocket`` as ``_ready`` judges it, and its ready line ("" when it is go)."""
     from ..ready_line import headline
     from .analyze import judged
     result, _ = judged(path, rocket, inputs, cg_text=cg_text)
-    return headline(result, beside_verdict=True) if result.ready == "no-go" else ""
+    return result.ready, headline(result, beside_verdict=True) if result.ready != "go" else ""

@@ -93,6 +93,7 @@ class Worksheet:
     slips: tuple[str, ...] = ()
     hand_method_note: str = ""       # the drag-free path still climbing at the ejection (``memo.still_climbing``)
     no_go: str = ""                  # analyze's reason where it judges the rocket no-go ("" otherwise, or not asked)
+    incomplete: str = ""             # likewise where it judges it incomplete and the model is not (no motor …)
 
     def to_dict(self) -> dict:
         return {"name": self.name, "paper": self.paper, "cutout_sheets": self.sheets, "pages": self.pages,
@@ -148,10 +149,11 @@ def _pin_step(rocket) -> float:
     return PIN_STEPS.get(rocket.length_unit, 0.005)
 
 
-def build(rocket, paper: str = "a4", launch=None, no_go: str = "") -> Worksheet:
+def build(rocket, paper: str = "a4", launch=None, no_go: str = "", incomplete: str = "") -> Worksheet:
     """The worksheet's pages (matplotlib figures) and its answers, for ``rocket`` flown from ``launch`` (default:
     ``Launch()``; the command gives the design's, as ``fly`` takes it). ``no_go``: analyze's reason where it
-    judges the rocket no-go (the command's), said first on the answer page."""
+    judges the rocket no-go (the command's), said first on the answer page; ``incomplete`` likewise where it judges
+    it incomplete."""
     import matplotlib as mpl
 
     from ..analysis import analyze, assessed
@@ -179,13 +181,14 @@ def build(rocket, paper: str = "a4", launch=None, no_go: str = "") -> Worksheet:
         _balance_and_pivot(pages, a, predictions)
         _hand_page(pages, givens, hand, missing, blanks=True, flown=flown, device=device_word(rocket))
         _words_page(pages)
-        _answer_page(pages, a, givens, hand, missing, flown, predictions, readings, slips, climbing, no_go)
+        _answer_page(pages, a, givens, hand, missing, flown, predictions, readings, slips, climbing, no_go,
+                     incomplete)
         pages.finish("windtunnel worksheet · print at 100 % (actual size)")
     r = a.rocket   # the rocket's CG and CP only where analyze gives them (an incomplete model: not its)
     return Worksheet(name, paper, count, len(pages.figures), a.lateral.centroid,
                      a.launch.cg if assessed(r, "launch.cg") else None, a.aero.cp if r.cp_assessed else None,
                      tuple(hand), tuple(givens), missing, flown, tuple(predictions), pages.figures, slips,
-                     climbing, no_go)
+                     climbing, no_go, incomplete)
 
 
 def size_doubt(rocket) -> str:
@@ -208,7 +211,7 @@ def no_go_slips(rocket) -> tuple[str, ...]:
     return tuple(capitalised(f.message.rstrip(".")) + "." for f in review(rocket) if f.status == "fail")
 
 
-def write(rocket, target, paper: str = "a4", launch=None, no_go: str = "") -> Worksheet:
+def write(rocket, target, paper: str = "a4", launch=None, no_go: str = "", incomplete: str = "") -> Worksheet:
     """Write the worksheet PDF atomically; returns what it printed."""
     import matplotlib as mpl
     from matplotlib.backends.backend_pdf import PdfPages
@@ -216,7 +219,7 @@ def write(rocket, target, paper: str = "a4", launch=None, no_go: str = "") -> Wo
     from ..outputs import atomic_path
     from .report_text import version
 
-    sheet = build(rocket, paper, launch, no_go)
+    sheet = build(rocket, paper, launch, no_go, incomplete)
     metadata = {"Title": f"{printable(sheet.name)}: classroom worksheet", "Author": "windtunnel",
                 "Subject": "the side-outline cutout at 1:1, the balance point, the pivot test and the hand "
                            "trajectory", "Creator": f"windtunnel {version()}"}
@@ -482,13 +485,16 @@ def _words_page(pages: Pages) -> None:
 
 
 def _answer_page(pages: Pages, a, givens, hand, missing: str, flown, predictions, readings, slips=(),
-                 climbing: str = "", no_go: str = "") -> None:
+                 climbing: str = "", no_go: str = "", incomplete: str = "") -> None:
     pages.new_page("Answers (for the teacher)")
     for said in slips:   # first: every answer below is of the rocket as the file describes it
         pages.text(f"Check the design first — analyze finds it no-go: {said} The answers below are of the rocket "
                    "as the file describes it.", size=9.5, weight="bold", after=2)
     if no_go and not slips:   # (b)'s verdict is the margin's alone: no clearance to fly
         pages.text(f"Not to be flown as it is — analyze finds it no-go: {no_go} The answers below are the "
+                   "exercise's, the verdict in (b) the margin's alone.", size=9.5, weight="bold", after=2)
+    elif incomplete and not slips:   # (no motor: "verdict: overstable" is the margin's without one, no judgement)
+        pages.text(f"Not cleared to fly — analyze finds it incomplete: {incomplete} The answers below are the "
                    "exercise's, the verdict in (b) the margin's alone.", size=9.5, weight="bold", after=2)
     r = a.rocket
     d = r.reference_diameter
