@@ -363,3 +363,25 @@ def test_a_launch_lug_with_a_bore_is_said_a_tube_on_the_components_page(write_de
     assert "cardboard, tube, wall 0.5 mm" in page_two(EXAMPLES / "alpha.toml")
     rod = page_two(write_design(alpha.replace("inner_diameter = 4\n", "")))
     assert "cardboard, tube" not in rod and "cardboard, solid" in rod
+
+
+@pytest.mark.parametrize("case", ["mass assumed", "never off the rail"])
+def test_the_mach_page_says_the_one_reason_there_is_no_flight(tmp_path, run_cli, case):
+    """meshes/alpha.stl with --cg "184 mm" and a C6, its mass only assumed: the Mach page's "In flight" said "The
+    powered flight was not computed (or the rocket never leaves the rail, or its CP there is not covered: see the
+    summary)", three reasons for the one that holds. The Alpha with 800 g of lead, which a C6 never lifts, likewise."""
+    import pypdf
+    if case == "mass assumed":
+        args = (EXAMPLES.parent / "meshes" / "alpha.stl", "--cg", "184 mm", "--motor", "C6-5")
+        want = "The C6 is not flown: its mass is only assumed"
+    else:
+        text = (EXAMPLES / "alpha.toml").read_text().replace('file = "Estes_C6.eng"', 'designation = "C6"')
+        lead = '[[mass]]\nname = "lead"\nmass = "800 g"\nposition = 60\n\n'
+        (tmp_path / "heavy.toml").write_text(text.replace("[[mass]]", lead + "[[mass]]", 1))
+        args, want = (tmp_path / "heavy.toml",), "The C6 never lifts it off a 1 m rail"
+    code, _, err = run_cli("report", *args, "-o", tmp_path / "r.pdf")
+    assert code == 0, err
+    pages = [" ".join(p.extract_text().split()) for p in pypdf.PdfReader(tmp_path / "r.pdf").pages]
+    mach = next(t for t in pages if "CNα, CP and the margins against Mach" in t)
+    said = mach[mach.index("In flight"):]
+    assert want in said and not any(w in said for w in ("not computed", "never leaves", "not covered")), said

@@ -88,10 +88,7 @@ def mach_page(pages: Pages, a: Analysis) -> None:
 
     pages.heading("In flight: the first burn (the whole stack)" if r.upper_motors else "In flight")
     if not flight:
-        none = r.no_motor_words
-        why = (capitalised(none) if r.motor is None else "The powered flight was not computed (or the "
-               "rocket never leaves the rail, or its CP there is not covered: see the summary)")
-        pages.text(f"{why}: no margin at the flight's maximum Mach.", size=8.5)
+        pages.text(f"{_not_flown(a)}: no margin at the flight's maximum Mach.", size=8.5)
         return
     rows = [[label, f"{p['time']:.2f} s", f"{p['mach']:.2f}", f"{p['dynamic_pressure'] / 1e3:.1f} kPa",
              length_text(p["cg"], u), length_text(p["cp"], u),
@@ -107,3 +104,20 @@ def mach_page(pages: Pages, a: Analysis) -> None:
                f"{site_words(a.extras.get('site'))}): the CG at that instant's mass and the CP at that instant's "
                "Mach. The verdict takes the smallest of the launch, burnout, max-Mach and max-q margins.", size=7,
                color=GREY)
+
+
+def _not_flown(a: Analysis) -> str:
+    """Why there is no powered flight to take margins from: the one reason analyze's checks give (no motor, one
+    not flown, never off the rail, the CP at its max Mach not covered); all three where it has no checks (the API's)."""
+    r = a.rocket
+    if r.motor is None:
+        return capitalised(r.no_motor_words)
+    unflown = [c.message for c in a.checks
+               if (c.name, c.value) in (("motor", "not flown"), ("rail_exit_speed", "0 m/s"))]
+    if unflown:   # checks._motor: the mass only assumed, a part missing; the thrust under the weight
+        return unflown[0].rstrip(".")
+    uncovered = [line.split(": not assessed: ", 1)[1] for line in a.extras.get("summary_lines", ())
+                 if line.startswith("margin at max Mach") and ": not assessed: " in line]   # max_mach.add_max_mach
+    if uncovered:
+        return f"The CP at the flight's max Mach is not covered ({uncovered[0].rstrip('.')})"
+    return "The powered flight was not computed (or the rocket never leaves the rail, or its CP there is not covered)"
