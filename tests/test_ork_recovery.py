@@ -182,7 +182,39 @@ def test_a_parachute_at_another_event_is_still_not_flown_and_said(tmp_path):
     larger's, said as before."""
     rocket = load(_edited(tmp_path, lambda root: _second_chute(root, deployevent="apogee", diameter="0.2")))
     assert rocket.recovery.together == () and rocket.recovery.diameter == 0.3
-    assert "2 recovery devices; descent uses 'Parachute'" in rocket.warnings
+    assert "2 recovery devices; descent uses 'Parachute' at the motor's ejection; with no charge (a plugged motor) " \
+        "'Parachute 2' at apogee, as OpenRocket opens each at its own event" in rocket.warnings
+
+
+def _plugged(root):
+    for delay in root.iter("delay"):   # every configuration's motor sold plugged: no ejection charge
+        delay.text = "none"
+
+
+def test_a_plugged_motor_flies_the_device_set_to_apogee(tmp_path, run_cli):
+    """A plugged C6 with its parachute at the ejection and a second at apogee: the apogee one was dropped and the
+    rocket read "Nothing deploys before landing ... set its deployment event to apogee" (53 m/s ballistic) though
+    one already is, and OpenRocket opens it. Now the device a plugged motor opens is flown, as the same rocket with
+    only that one; a motor with a charge (--motor C6-5) flies the parachute at the ejection, as before."""
+    def both(root):
+        _plugged(root)
+        _second_chute(root, deployevent="apogee", diameter="0.2")
+
+    def alone(root):
+        both(root)
+        _set(_chute(root), "deployevent", "never")
+    path, only = _edited(tmp_path, both, "both.ork"), _edited(tmp_path, alone, "alone.ork")
+    rocket = load(path)
+    assert rocket.recovery.deploy == "apogee" and rocket.recovery.diameter == 0.2
+    flown, single = _checks(run_cli, path), _checks(run_cli, only)
+    assert "deployment" not in flown and flown["deployment_speed"]["status"] == "pass"   # (was "Nothing deploys")
+    assert flown["descent_rate"]["value"] == single["descent_rate"]["value"]
+    charged = _checks(run_cli, path, "--motor", "C6-5")
+    unplugged = _checks(run_cli, _edited(tmp_path, lambda root: _second_chute(root, deployevent="apogee",
+                                                                             diameter="0.2"), "charged.ork"))
+    assert charged["descent_rate"]["value"] == unplugged["descent_rate"]["value"] != single["descent_rate"]["value"]
+    assert load(_edited(tmp_path, lambda root: _second_chute(root, deployevent="apogee", diameter="0.2"),
+                        "c.ork")).recovery.diameter == 0.3
 
 
 def test_a_main_alone_at_its_altitude_says_nothing_deploys_at_apogee(tmp_path, run_cli):

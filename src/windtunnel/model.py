@@ -794,6 +794,9 @@ class Rocket:
     # Dual deploy: the device that opens at the first event (apogee, or the motor's charge) when
     # ``recovery`` waits for its altitude; None there: a free fall to the main.
     drogue: Recovery | None = None
+    # An .ork's devices of two first events (one at the motor's ejection, one at apogee): ((recovery, drogue)
+    # flown with a charge, (recovery, drogue) flown with none), chosen by the motor flown (flight.ejection.by_charge)
+    recovery_choices: tuple = ()
     assumed_cg: AssumedCG | None = None   # its reason is one of ``incomplete``; None: the CG is not assumed
     # Motors of stages above the burning one, carried as fixed masses (``stacking.unlit_motor``): the burning
     # motor's charge or burnout lights the next, so its delay (a booster's 0) is no recovery's.

@@ -371,6 +371,8 @@ def with_motor(rocket, motor, delay):
                                                           pod=old.pod if old else None,   # in a pod: its mount
                                                           mount_fore=old.mount_fore if old else None,
                                                           mount_aft=old.mount_aft if old else None))
+    from ..flight.ejection import by_charge
+    rocket = by_charge(rocket)   # an .ork's devices this motor opens (a plugged one: those at apogee)
     if rocket.assumed_cg is None:
         return rocket
     from ..inputs.mesh.construction import restate

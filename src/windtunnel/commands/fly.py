@@ -325,8 +325,9 @@ def plugged_motor(path: Path, rocket, spec: str | None = None, stage: int | None
     except ValueError as exc:
         raise InputError(str(path) if spec is None else "", "--delay", str(exc).removeprefix("P, but ")
                          if spec is None else str(exc)) from None
-    return dataclasses.replace(rocket, motor=dataclasses.replace(rocket.motor, motor=motor, delay=None,
-                                                                drilled_from=None))
+    from ..flight.ejection import by_charge   # (an .ork's devices at apogee open without a charge)
+    return by_charge(dataclasses.replace(rocket, motor=dataclasses.replace(rocket.motor, motor=motor, delay=None,
+                                                                          drilled_from=None)))
 
 
 @click.command("fly")

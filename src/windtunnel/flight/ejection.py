@@ -79,6 +79,17 @@ def plugged_charge(rocket: Rocket) -> bool:
         not _unknown_seconds(motor.motor)
 
 
+def by_charge(rocket: Rocket) -> Rocket:
+    """``rocket`` with the recovery of its ``recovery_choices`` its motor opens: a plugged one fires no charge, so
+    the devices at apogee are flown (OpenRocket opens each device at its own event); one with a charge, those at
+    the ejection, as before. Chosen again whenever the motor changes (``--motor``, ``--delay P``)."""
+    import dataclasses
+    if not rocket.recovery_choices:
+        return rocket
+    recovery, drogue = rocket.recovery_choices[1 if plugged_charge(rocket) else 0]
+    return dataclasses.replace(rocket, recovery=recovery, drogue=drogue)
+
+
 def plugged_fix(rocket: Rocket, who: str = "", table: str | None = None) -> str:
     """"the K550W-P is plugged, with no ejection charge to fire the drogue; for an altimeter or a timer set the
     drogue's deploy = "apogee" (its [[recovery]])": why a device on the motor's charge (``who``: "drogue",

@@ -22,6 +22,7 @@ import numpy as np
 
 from ... import fin_overlap, limits, mass as mass_mod, pod_place, tube_pod_overlap
 from ...errors import InputError
+from ...flight.ejection import by_charge
 from ...model import AIRFRAME_CG_MISSING, DragOverride, MassItem, Pod, Rocket, open_front
 from ...stacking import unlit_motor
 from . import body as ork_body, container as ork_container, fins as ork_fins, motor as ork_motor
@@ -196,7 +197,7 @@ class Mapper(Reader):
             for said in launch_waits(events, [k for k, _, _ in self.out.motors]):
                 self.say(said)
         motor = ork_motor.choose_motor(self, carried=bool(unlit))
-        recovery, drogue = ork_recovery.choose_recovery(self)
+        recovery, drogue, choices = ork_recovery.choose_recovery(self)
         name = (rocket_el.findtext("name") or "OpenRocket design").strip()
         if alone is not None:
             name = f"{name} ({chosen[0].findtext('name', '?').strip()}, stage {alone} of {len(stages)}, alone)"
@@ -225,7 +226,8 @@ class Mapper(Reader):
                         pod_motors=tuple(self.out.pod_motors),
                         unopened=tuple(n for i, n in self.out.unopened if i == 0),
                         drag_overrides=tuple(DragOverride(name, cd) for _, name, cd in self.drag_overrides),
-                        motor_configuration=self.chosen, unlit=unlit)
+                        motor_configuration=self.chosen, unlit=unlit, recovery_choices=choices)
+        rocket = by_charge(rocket)   # the devices its motor opens (a plugged one: those at apogee)
         if self.off_stock and not self.at_stock:
             self._off_stock(rocket, stage, alone, given_motors)
         if mass_mod.combine(mass_mod.structure_parts(rocket)).mass <= 0:   # a CG at the nose tip, or the motor's

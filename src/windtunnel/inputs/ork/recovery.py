@@ -118,17 +118,34 @@ def _deploy_event(m, source, name: str, stage_index: int) -> str:
     return event
 
 
-def choose_recovery(m) -> tuple[Recovery | None, Recovery | None]:
-    """(what brings the nose section down, the drogue before it): the top stage's largest parachute (or
-    streamer); when that one opens at an altitude on the way down, the largest of the others opens first. The
-    others of its stage that open with either, at its event and delay, are flown beside it (``Recovery.together``:
-    two parachutes at the ejection, their drag areas adding, as OpenRocket flies every deployed device)."""
+def choose_recovery(m) -> tuple[Recovery | None, Recovery | None, tuple]:
+    """(what brings the nose section down, the drogue before it, ``Rocket.recovery_choices``): the top stage's
+    largest parachute (or streamer); when that one opens at an altitude on the way down, the largest of the others
+    opens first. The others of its stage that open with either, at its event and delay, are flown beside it
+    (``Recovery.together``: two parachutes at the ejection, their drag areas adding, as OpenRocket flies every
+    deployed device). Devices at the motor's ejection beside others at apogee: the choice with a charge, and the
+    one without (a plugged motor's, the apogee devices'), for the motor flown to decide."""
     found = m.out.recovery
     if not found:
-        return None, None
+        return None, None, ()
     top = min(i for i, _, _ in found)
     mine = [(r, n) for i, r, n in found if i == top]
+    charged = _choose(m, mine)
+    without = [(r, n) for r, n in mine if r.deploy != "ejection"]
+    # (a main at its altitude alone left: the plugged flight's free fall to it, as unfired_main says it)
+    plugged = _choose(m, without) if len(without) < len(mine) and any(r.deploy == "apogee" for r, _ in without) \
+        else None
+    if len(found) > len(charged[2]):
+        m.warnings.append(f"{len(found)} recovery devices; descent uses {_descent(*charged)}"
+                          + (f" at the motor's ejection; with no charge (a plugged motor) {_descent(*plugged)} at "
+                             "apogee, as OpenRocket opens each at its own event" if plugged is not None else ""))
+    choices = () if plugged is None else ((charged[0], charged[1]), (plugged[0], plugged[1]))
+    return charged[0], charged[1], choices
 
+
+def _choose(m, mine) -> tuple:
+    """(recovery, drogue, the names flown, the main's name, the drogue's name) of ``mine`` ((Recovery, name) of
+    the top stage): ``choose_recovery``'s rule."""
     def largest(devices):
         return max(devices, key=lambda rn: (rn[0].kind == "parachute", rn[0].diameter, rn[0].length))
     rec, name = largest(mine)
@@ -146,12 +163,14 @@ def choose_recovery(m) -> tuple[Recovery | None, Recovery | None]:
             drogue = replace(drogue, deploy="ejection")
         elif rec.deploy != "altitude":
             rec = replace(rec, deploy="ejection")
-    if len(found) > len(flown):
-        m.warnings.append(f"{len(found)} recovery devices; descent uses "
-                          + (f"'{drogue_name}', then '{name}'" if drogue is not None else f"'{name}'")
-                          + (f" (with {_listed(flown[2 if drogue is not None else 1:])})"
-                             if len(flown) > (2 if drogue is not None else 1) else ""))
-    return rec, drogue
+    return rec, drogue, flown, name, drogue_name
+
+
+def _descent(rec, drogue, flown, name, drogue_name) -> str:
+    """"'Drogue', then 'Main' (with 'Spare')": the devices one choice flies."""
+    return (f"'{drogue_name}', then '{name}'" if drogue is not None else f"'{name}'") \
+        + (f" (with {_listed(flown[2 if drogue is not None else 1:])})"
+           if len(flown) > (2 if drogue is not None else 1) else "")
 
 
 def _together(m, rec: Recovery, name: str, mine, flown: list) -> Recovery:
