@@ -488,3 +488,41 @@ def test_samples_neither_go_nor_no_go_are_counted(run_cli, tmp_path):
     assert "P(incomplete) 100.0 %: neither go nor no-go" in out, out
     code, out, err = run_cli("dispersion", str(path), "-n", "4", "--mass", "±1%", "--workers", "1", "--json")
     assert json.loads(out)["summary"]["p_incomplete"] == 1.0
+
+
+def test_ellipses_of_landings_on_a_line_from_a_truncated_wind_say_what_they_hold(tmp_path):
+    """examples/two_stage.toml, --wind "10 mph±5": its winds drawn below 0 drawn again, the landings are no normal
+    scatter, and the plot's "3σ ellipse (~99 %)" reached ~150 m upwind of the pad where none lands. Each ellipse
+    now says it is a normal fit and what it holds of the landings (a line's normal share, 99.7 % at 3σ, not the
+    plane's 99 %), how far it reaches past them, and the plot draws the landings' own extent beside it."""
+    from windtunnel.present import dispersion_plot as dp
+    rng = np.random.default_rng(3)
+    wind = rng.normal(4.5, 2.2, 400)
+    wind = wind[wind >= 0][:200]   # (the redraw: none below 0)
+    rows = [{"landing_east": 200 * w, "landing_north": 0.0, "min_margin_cal": 2.0, **{k: 1.0 for k in ds.SPREAD},
+             "ready": "go", "failed_checks": ""} for w in wind]
+    facts = ds.summary(rows, 1.0)
+    east = np.array([r["landing_east"] for r in rows])
+    for e in facts["landing_ellipses"]:
+        assert e["holds"] == np.mean(np.abs(east - east.mean()) <= e["semi_major"])
+        assert e["normal_share"] == pytest.approx(math.erf(e["sigma"] / math.sqrt(2)))
+    three = facts["landing_ellipses"][-1]
+    assert three["beyond"] == pytest.approx(three["semi_major"] - (east.mean() - east.min()))
+    assert east.mean() - three["semi_major"] < 0 < three["beyond"]   # the fit reaches upwind of the pad
+    lines = ds.ellipse_lines(facts["landing_ellipses"])
+    assert f"holds 100 % of the landings (99.7 % if normal), reaches {three['beyond']:.0f} m past" in lines[2]
+    assert lines[3].startswith("  the ellipses are a normal fit to the landings' covariance, not where they can land")
+    drawn = {}
+    import matplotlib.axes
+    legend = matplotlib.axes.Axes.legend
+
+    def kept(self, *args, **kwargs):
+        drawn.setdefault("labels", []).extend(self.get_legend_handles_labels()[1])
+        return legend(self, *args, **kwargs)
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(matplotlib.axes.Axes, "legend", kept)
+        dp.dispersion_plot(rows, facts, str(tmp_path / "d.png"), 1.0, "t")
+    assert "3σ normal fit: holds 100 % (99.7 % if normal)" in drawn["labels"]
+    assert "the landings' extent" in drawn["labels"] and not any("~99 %" in t for t in drawn["labels"])
+    hull = dp._hull(east, np.zeros_like(east))
+    assert sorted(dp._line_ends(hull)[:, 0]) == [east.min(), east.max()]

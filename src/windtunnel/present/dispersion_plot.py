@@ -1,4 +1,5 @@
-"""A dispersion on one page: the landing scatter with its 1σ/2σ/3σ ellipses around the pad, and the
+"""A dispersion on one page: the landing scatter with its 1σ/2σ/3σ ellipses (a normal fit) and its own extent around
+the pad, and the
 apogee and smallest-margin histograms (the required margin marked)."""
 from __future__ import annotations
 
@@ -19,7 +20,7 @@ def dispersion_plot(rows: list[dict], facts: dict, path: str, required: float, t
     import matplotlib.pyplot as plt
     from matplotlib.patches import Ellipse
 
-    from ..studies.dispersion_summary import margins_words, spent_distances
+    from ..studies.dispersion_summary import margins_words, share_text, spent_distances
 
     flown = [r for r in rows if not r.get("error")]
     fig, (ground, apogee, margin) = plt.subplots(1, 3, figsize=(13, 4.4), gridspec_kw={"width_ratios": [1.3, 1, 1]})
@@ -48,19 +49,29 @@ def dispersion_plot(rows: list[dict], facts: dict, path: str, required: float, t
     # hollow and under the landings: a calm day's all land on it
     ground.plot([0], [0], marker="^", color="black", mfc="none", markersize=9, linestyle="none", label="pad",
                 zorder=2)
-    for e, share in zip(facts.get("landing_ellipses", []), ("39 %", "86 %", "99 %")):
+    for e in facts.get("landing_ellipses", []):
         # the patch's angle is counter-clockwise from east; the ellipse's bearing is clockwise from north
         ground.add_patch(Ellipse((e["east"], e["north"]), 2 * e["semi_major"], 2 * e["semi_minor"],
                                  angle=90.0 - e["bearing_deg"], fill=False, color="tab:orange",
-                                 linewidth=1.6 - 0.3 * e["sigma"], label=f"{e['sigma']}σ ellipse (~{share})"))
+                                 linewidth=1.6 - 0.3 * e["sigma"],
+                                 label=f"{e['sigma']}σ normal fit: holds {100 * e['holds']:.0f} % "
+                                       f"({share_text(e)} if normal)"))
+    if facts.get("landing_ellipses"):   # what the sample shows, beside the fit (none lands upwind in a wind ≥ 0)
+        hull = _hull(east, north)
+        ground.plot(*hull.T, color="tab:green", linestyle="--", linewidth=1.2, label="the landings' extent",
+                    zorder=2.5)
+        ends = _line_ends(hull)
+        if ends is not None:   # landings on a line (a wind from one direction): its ends marked, or it hides
+            ground.plot(*ends.T, color="tab:green", linestyle="none", marker="D", mfc="none", markersize=8, zorder=2.5)
     ground.set_aspect("equal", adjustable="datalim")
     _at_least(ground, GROUND_HALF_WIDTH)
     ground.set_xlabel("east of the pad (m)")
     ground.set_ylabel("north of the pad (m)")
-    ground.set_title("where it lands" if facts.get("landing_ellipses") else
+    ground.set_title("where it lands (ellipses: a normal fit)" if facts.get("landing_ellipses") else
                      f"where it lands (no ellipses: {len(flown)} flights)")
     ground.grid(alpha=0.3)
-    ground.legend(fontsize=7, loc="best")
+    # below the panel: over it, the legend hid a line of landings (a wind from one direction)
+    ground.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.22), ncol=2)
     _histogram(apogee, [r["apogee_altitude"] for r in flown], "apogee (m)", "apogee", facts, "apogee_altitude")
     margins = [r["min_margin_cal"] for r in flown if math.isfinite(r["min_margin_cal"])]
     # a tumble has no margin to put on an axis (-inf): counted in words, so an empty panel is not read as none
@@ -95,6 +106,35 @@ def _at_least(ax, half: float) -> None:
     mx, my = (x0 + x1) / 2, (y0 + y1) / 2
     ax.update_datalim([(mx - half, my - half), (mx + half, my + half)])
     ax.autoscale_view()
+
+
+def _hull(east: np.ndarray, north: np.ndarray) -> np.ndarray:
+    """The convex hull of the landings, closed ((n, 2) points; a line's two ends where they lie on one):
+    Andrew's monotone chain (Andrew 1979)."""
+    points = sorted(set(zip(east.tolist(), north.tolist())))
+    if len(points) < 3:
+        return np.array(points + points[:1])
+
+    def half(ps):
+        out = []
+        for p in ps:
+            while len(out) >= 2 and (out[-1][0] - out[-2][0]) * (p[1] - out[-2][1]) - \
+                    (out[-1][1] - out[-2][1]) * (p[0] - out[-2][0]) <= 0:
+                out.pop()
+            out.append(p)
+        return out[:-1]
+    ring = half(points) + half(points[::-1])
+    return np.array(ring + ring[:1])
+
+
+def _line_ends(hull: np.ndarray) -> np.ndarray | None:
+    """The two farthest-apart corners of ``hull`` where it is a line (its area under a millionth of its length
+    squared: a float's scatter off one direction); None for an area."""
+    x, y = hull[:, 0], hull[:, 1]
+    area = abs(float(np.dot(x[:-1], y[1:]) - np.dot(x[1:], y[:-1]))) / 2   # the shoelace formula
+    gaps = np.hypot(x[:, None] - x[None, :], y[:, None] - y[None, :])
+    i, j = np.unravel_index(int(np.argmax(gaps)), gaps.shape)
+    return hull[[i, j]] if area <= 1e-6 * gaps[i, j] ** 2 else None
 
 
 def _save(fig, path: str) -> None:

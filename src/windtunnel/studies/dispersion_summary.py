@@ -9,7 +9,8 @@ from ..units import compass_text, height_text
 
 PERCENTILES = (5, 50, 95)
 SPREAD = ("apogee_altitude", "landing_distance", "min_margin_cal", "alpha_max_deg", "max_speed", "descent_rate")
-# For a 2-D normal the k-σ ellipse holds 1 − exp(−k²/2) of the points: 39 %, 86 %, 99 % for k = 1, 2, 3.
+# For a 2-D normal the k-σ ellipse holds 1 − exp(−k²/2) of the points: 39 %, 86 %, 99 % for k = 1, 2, 3 (a line's:
+# 68, 95, 99.7 %).
 SIGMAS = (1, 2, 3)
 # Fewer landings give a covariance too rough for a 99 % ellipse to mean anything: none is drawn or printed.
 MIN_ELLIPSE_FLIGHTS = 10
@@ -17,13 +18,31 @@ MIN_ELLIPSE_FLIGHTS = 10
 
 def ellipse(east: np.ndarray, north: np.ndarray, k: float) -> dict:
     """The k-σ ellipse of the landing points: the centre, the semi-axes k√λ of their covariance's
-    eigenvalues λ, and the major axis's bearing (degrees clockwise from north)."""
+    eigenvalues λ, and the major axis's bearing (degrees clockwise from north); a normal fit, so also what the
+    sample shows of it: ``holds``, the share of the landings inside it, and ``beyond``, how far (m) either end of
+    its major axis reaches past the farthest landing that way (a wind truncated at 0 m/s lands nobody upwind)."""
     centre = (float(np.mean(east)), float(np.mean(north)))
     values, vectors = np.linalg.eigh(np.cov(np.vstack([east, north])))
     major = vectors[:, 1]
-    return {"sigma": k, "east": centre[0], "north": centre[1], "semi_major": k * math.sqrt(max(values[1], 0.0)),
-            "semi_minor": k * math.sqrt(max(values[0], 0.0)),
-            "bearing_deg": math.degrees(math.atan2(major[0], major[1])) % 180.0}
+    u, v = (np.vstack([east - centre[0], north - centre[1]]).T @ vectors[:, ::-1]).T   # along, across the major
+    lam = np.maximum(values[::-1], 0.0)
+    # Mahalanobis distance ≤ k; an axis with no spread (a fixed wind direction lands them on a line) not counted
+    spread = [s > 1e-12 * max(lam[0], 1e-300) for s in lam]
+    d2 = sum(w * w / s for w, s, kept in zip((u, v), lam, spread) if kept)
+    # what a normal scatter puts inside: 1 − exp(−k²/2) in 2-D, erf(k/√2) along a line (68, 95, 99.7 %)
+    normal = 1 - math.exp(-k * k / 2) if all(spread) else math.erf(k / math.sqrt(2))
+    a = k * math.sqrt(lam[0])
+    beyond = max(a - float(u.max()), a + float(u.min()), 0.0) if len(u) else 0.0
+    return {"sigma": k, "east": centre[0], "north": centre[1], "semi_major": a,
+            "semi_minor": k * math.sqrt(lam[1]),
+            "bearing_deg": math.degrees(math.atan2(major[0], major[1])) % 180.0,
+            "holds": float(np.mean(d2 <= k * k)), "normal_share": normal, "beyond": beyond}
+
+
+def share_text(e: dict) -> str:
+    """"39 %", "99.7 %": the share of a normal scatter inside ellipse ``e`` (``ellipse``)."""
+    share = 100 * e["normal_share"]
+    return f"{share:.0f} %" if share < 99 else f"{share:.1f} %"
 
 
 def summary(rows: list[dict], required: float) -> dict:
@@ -112,16 +131,26 @@ def summary_text(facts: dict, u, launch, rocket, bare: dict | None = None, warni
             lines.append(f"  {label:<24}" + "".join(f"{_figures(p[f'p{q}']):>10}" for q in PERCENTILES))
         if not facts["landing_ellipses"]:
             lines.append(f"  landing ellipses: too few flights ({facts['flown']}; at least {MIN_ELLIPSE_FLIGHTS})")
-        for e in facts["landing_ellipses"]:
-            lines.append(f"  landing {e['sigma']}σ ellipse: {e['semi_major']:.0f} m × {e['semi_minor']:.0f} m"
-                         f" (semi-axes), major axis {compass_text(e['bearing_deg'], 180.0)}, "
-                         f"centre {round(e['east'])} m east, {round(e['north'])} m north")   # (no "-0 m")
+        lines += ellipse_lines(facts["landing_ellipses"])
         if launch.wind.turbulence:   # (flight/rigid.py: under a device the rocket drifts with the mean wind)
             lines.append("  the landings hold the climb's gusts only: under its recovery device each flight drifts "
                          "in the mean wind, without gusts, so the descent's own scatter is not in them")
     if facts["assessed"]:
         lines += _probabilities(facts, bool(staged))
     return "\n".join(lines + [f"  warning: {w}" for w in warnings])
+
+
+def ellipse_lines(ellipses: list[dict]) -> list[str]:
+    """The summary's lines of the landing ellipses (``ellipse``): each with what it holds of the landings."""
+    lines = [f"  landing {e['sigma']}σ ellipse: {e['semi_major']:.0f} m × {e['semi_minor']:.0f} m"
+             f" (semi-axes), major axis {compass_text(e['bearing_deg'], 180.0)}, "
+             f"centre {round(e['east'])} m east, {round(e['north'])} m north"   # (no "-0 m")
+             f"; holds {100 * e['holds']:.0f} % of the landings ({share_text(e)} if normal)"
+             + (f", reaches {e['beyond']:.0f} m past the farthest that way" if e["beyond"] >= 0.5 else "")
+             for e in ellipses]
+    # (a wind drawn below 0 is drawn again: no normal scatter, and none lands upwind)
+    return lines + ["  the ellipses are a normal fit to the landings' covariance, not where they can land: what "
+                    "each holds of these landings is said beside it"] if lines else []
 
 
 def _probabilities(facts: dict, staged: bool) -> list[str]:
