@@ -82,11 +82,13 @@ def plugged_charge(rocket: Rocket) -> bool:
 def by_charge(rocket: Rocket) -> Rocket:
     """``rocket`` with the recovery of its ``recovery_choices`` its motor opens: a plugged one fires no charge, so
     the devices at apogee are flown (OpenRocket opens each device at its own event); one with a charge, those at
-    the ejection, as before. Chosen again whenever the motor changes (``--motor``, ``--delay P``)."""
+    the ejection, as before. Chosen again whenever the motor changes (``--motor``, ``--delay P``). A stack's burning
+    motor is the booster's, whose charge lights the next stage and frees no recovery: its choice is the charged one
+    (the top stage flown alone chooses by its own motor)."""
     import dataclasses
     if not rocket.recovery_choices:
         return rocket
-    recovery, drogue = rocket.recovery_choices[1 if plugged_charge(rocket) else 0]
+    recovery, drogue = rocket.recovery_choices[1 if plugged_charge(rocket) and not rocket.upper_motors else 0]
     return dataclasses.replace(rocket, recovery=recovery, drogue=drogue)
 
 
