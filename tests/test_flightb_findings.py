@@ -60,3 +60,13 @@ def test_a_maker_after_the_designation_is_offered_the_motor(run_cli):
         assert code == 2 and f"did you mean {meant}?" in err, (typed, err)
     code, _, err = run_cli("fly", EXAMPLES / "alpha.toml", "--motor", "C6-5 Foo")   # no maker: no guess
     assert code == 2 and "did you mean" not in err, err
+
+
+def test_a_charge_fired_far_from_apogee_leads_the_opening_it_fails(run_cli):
+    """The Alpha on a booster's C6-0: its charge fires at burnout, opening the chute at 132 m/s. With the 50 m/s
+    no-go the opening fails too, and led the ready line with "slow it first (a drogue ...)"; the cause and its remedy
+    (fly a C6-5) lead it now."""
+    data, checks = _checks(run_cli, EXAMPLES / "alpha.toml", "--motor", "C6-0")
+    assert checks["deployment_speed"]["status"] == "fail" and checks["ejection_delay"]["status"] == "fail"
+    assert data["ready"] == "no-go"
+    assert data["ready_reason"].startswith("The C6-0 is a booster motor"), data["ready_reason"]

@@ -7,6 +7,9 @@ from __future__ import annotations
 WIND_LIMITS = ("saved_wind", "envelope", "margin_in_wind")
 # (check, value) of what was not flown: the motor, its charge not timed, a staged flight not flown (its recovery)
 NOT_FLOWN = {("motor", "not flown"), ("ejection_delay", "not assessed"), ("recovery", "not assessed")}
+# A charge fired far from apogee (a booster's C6-0 at burnout) fails the opening it makes too: the charge's timing,
+# the cause and its remedy ("fly a C6-5"), leads those openings' "slow it first"
+CHARGES, OPENINGS = ("ejection_delay", "motor_charge"), ("deployment_speed", "main_opening")
 
 
 # The warning a verdict's own reason already gives: an overstable verdict says "more than it needs, and it swings into
@@ -20,7 +23,9 @@ def headline(analysis, beside_verdict: bool = False) -> str:
     ``beside_verdict``: the sentence follows the verdict's reason (the banner, analyze's ready line), so a warning
     that reason already explains is named by its head alone (up to its first colon), not said twice."""
     # A failure that makes it no-go before the model's coverage (which only makes it incomplete)
-    fails = sorted((c for c in analysis.checks if c.status == "fail"), key=lambda c: c.name == "coverage")
+    fails = [c for c in analysis.checks if c.status == "fail"]
+    charged = any(c.name in CHARGES for c in fails)
+    fails.sort(key=lambda c: (c.name == "coverage", charged and c.name in OPENINGS))
     if fails:
         return fails[0].message
     missing = [c for c in analysis.checks if c.name == "motor"]
