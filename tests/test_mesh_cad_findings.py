@@ -205,6 +205,12 @@ def _sized(f, name, count, roll, scale, offsets=None):
                                planform=tuple((x, y * scale) for x, y in f.planform))
 
 
+def _third_at_half(f):
+    """Three fins 120° apart, the third at half span: a pair and the odd fin, at one station."""
+    third = 2 * math.pi / 3
+    return _sized(f, "pair", 2, f.roll, 1.0, (0.0, third)), _sized(f, "odd fin", 1, f.roll + 2 * third, 0.5)
+
+
 @pytest.mark.parametrize("count", [3, 4])
 def test_a_fin_drawn_another_size_lifts_as_its_own_not_as_the_median_fin(tmp_path, count):
     """The Alpha with its third fin's span drawn at half the others' (a sketch edited in one fin): the median fin
@@ -215,8 +221,7 @@ def test_a_fin_drawn_another_size_lifts_as_its_own_not_as_the_median_fin(tmp_pat
     design = alpha()
     f = design.fins[0]
     if count == 3:
-        third = 2 * math.pi / 3
-        fins = (_sized(f, "pair", 2, f.roll, 1.0, (0.0, third)), _sized(f, "odd fin", 1, f.roll + 2 * third, 0.5))
+        fins = _third_at_half(f)
     else:
         fins = (_sized(f, "long pair", 2, f.roll, 1.0), _sized(f, "short pair", 2, f.roll + math.pi / 2, 0.6))
     drawn = dataclasses.replace(design, fins=fins)
@@ -239,8 +244,7 @@ def test_fins_split_by_size_are_not_said_to_restore_in_no_plane_unless_the_whole
     design = alpha()
     f = design.fins[0]
     if count == 3:
-        third = 2 * math.pi / 3
-        fins = (_sized(f, "pair", 2, f.roll, 1.0, (0.0, third)), _sized(f, "odd fin", 1, f.roll + 2 * third, 0.5))
+        fins = _third_at_half(f)
     else:
         fins = (_sized(f, "one", 1, f.roll, 1.0), _sized(f, "other", 1, f.roll + math.pi, 0.5))
     drawn = dataclasses.replace(design, fins=fins)
