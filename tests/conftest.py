@@ -56,6 +56,16 @@ def run_cli(capsys):
     return run
 
 
+def analyzed(run_cli, *args) -> tuple[dict, dict]:
+    """``windtunnel analyze ARGS --json`` through ``run_cli``: (its JSON, its checks by name); it must not fail."""
+    import json
+
+    code, out, err = run_cli("analyze", *args, "--json")
+    assert code == 0, err
+    data = json.loads(out)
+    return data, {c["name"]: c for c in data["checks"]}
+
+
 def cli_output(tmp_path_factory, command: str, name: str, *args: str) -> Path:
     """Run ``windtunnel COMMAND examples/alpha.toml -o NAME ARGS`` once and return the file it wrote."""
     from windtunnel.cli import main

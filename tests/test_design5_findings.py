@@ -1,18 +1,9 @@
 """The design tester's findings, fifth round (fix-design): a mass in kg in a file of grams, on a tail [[mass]] or on a
 weighed part with no material to hold it to."""
-import json
-
-from conftest import EXAMPLES
+from conftest import EXAMPLES, analyzed
 
 ALPHA = (EXAMPLES / "alpha.toml").read_text(encoding="utf-8")
 FINS = 'thickness = 2\nmaterial = "balsa"\n'
-
-
-def analyzed(run_cli, path):
-    code, out, err = run_cli("analyze", path, "--json")
-    assert code == 0, err
-    data = json.loads(out)
-    return data, {c["name"]: c for c in data["checks"]}
 
 
 def test_a_tail_mass_in_kg_in_a_file_of_grams_leaves_ready_incomplete(run_cli, write_design):

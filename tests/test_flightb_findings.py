@@ -1,21 +1,12 @@
 """Flight findings of the 2026-12-16 round: a canopy opened far too fast on a rocket that is not high-power was GO
 (the big Von Kármán on an F32-15 opens 8 s after apogee at 63.6 m/s)."""
-import json
-
-from conftest import EXAMPLES
-
-
-def _checks(run_cli, *args):
-    code, out, err = run_cli("analyze", *args, "--json")
-    assert code == 0, err
-    data = json.loads(out)
-    return data, {c["name"]: c for c in data["checks"]}
+from conftest import EXAMPLES, analyzed
 
 
 def test_an_opening_at_four_times_the_load_that_warns_is_a_no_go_on_any_rocket(run_cli):
     """The F32's 15 s delay on a 560 g rocket whose ideal is 6.9 s: 63.6 m/s, q = 2.5 kPa, over six times the load
     at the 25 m/s that warns. It was only warned (a no-go needed a high-power rocket, above 30 m/s)."""
-    data, checks = _checks(run_cli, EXAMPLES / "big_vonkarman.toml", "--motor", "F32-15")
+    data, checks = analyzed(run_cli, EXAMPLES / "big_vonkarman.toml", "--motor", "F32-15")
     assert checks["safety_code"]["value_text"] == "model", checks["safety_code"]   # not high-power
     opening = checks["deployment_speed"]
     assert opening["value"] > 2 * 25 and opening["status"] == "fail", opening
@@ -27,7 +18,7 @@ def test_an_opening_at_four_times_the_load_that_warns_is_a_no_go_on_any_rocket(r
 
 def test_an_early_opening_under_that_still_only_warns(run_cli):
     """The Alpha on a C6-3 opens 2.5 s before apogee at about 27 m/s: a warning, as before."""
-    data, checks = _checks(run_cli, EXAMPLES / "alpha.toml", "--motor", "C6-3")
+    data, checks = analyzed(run_cli, EXAMPLES / "alpha.toml", "--motor", "C6-3")
     opening = checks["deployment_speed"]
     assert 25 < opening["value"] < 50 and opening["status"] == "warn", opening
     assert data["ready"] == "go"
@@ -66,7 +57,7 @@ def test_a_charge_fired_far_from_apogee_leads_the_opening_it_fails(run_cli):
     """The Alpha on a booster's C6-0: its charge fires at burnout, opening the chute at 132 m/s. With the 50 m/s
     no-go the opening fails too, and led the ready line with "slow it first (a drogue ...)"; the cause and its remedy
     (fly a C6-5) lead it now."""
-    data, checks = _checks(run_cli, EXAMPLES / "alpha.toml", "--motor", "C6-0")
+    data, checks = analyzed(run_cli, EXAMPLES / "alpha.toml", "--motor", "C6-0")
     assert checks["deployment_speed"]["status"] == "fail" and checks["ejection_delay"]["status"] == "fail"
     assert data["ready"] == "no-go"
     assert data["ready_reason"].startswith("The C6-0 is a booster motor"), data["ready_reason"]

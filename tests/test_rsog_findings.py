@@ -2,12 +2,10 @@
 rocket, weighed, typed in as one more part; a chute opened by the charge of no motor."""
 from __future__ import annotations
 
-import json
-
 import windtunnel
 from windtunnel import plausibility
 
-from conftest import EXAMPLES, ROOT
+from conftest import EXAMPLES, ROOT, analyzed
 
 MESH = ROOT / "meshes" / "alpha.stl"          # a bare mesh: its build, so its CG, only assumed
 ALPHA = (EXAMPLES / "alpha.toml").read_text(encoding="utf-8")
@@ -21,13 +19,6 @@ def test_a_cg_given_with_cg_is_not_called_assumed_by_pivot(run_cli):
     assert code == 0, err
     row = next(line for line in out.splitlines() if line.strip().startswith("CG"))
     assert row.rstrip().endswith("184.0 mm") and "assumed" not in row, row
-
-
-def analyzed(run_cli, path):
-    code, out, err = run_cli("analyze", path, "--json")
-    assert code == 0, err
-    data = json.loads(out)
-    return data, {c["name"]: c for c in data["checks"]}
 
 
 def test_the_whole_rocket_weighed_and_typed_as_a_mass_item_is_asked_about(run_cli, write_design):

@@ -1,6 +1,8 @@
 """When the recovery device deploys: the motor's delay, apogee (electronic deployment) or never."""
 from __future__ import annotations
 
+import dataclasses
+
 from .. import kept
 from ..inputs.delays import delays_text, unlisted, untimed
 from ..model import Rocket
@@ -85,7 +87,6 @@ def by_charge(rocket: Rocket) -> Rocket:
     the ejection, as before. Chosen again whenever the motor changes (``--motor``, ``--delay P``). A stack's burning
     motor is the booster's, whose charge lights the next stage and frees no recovery: its choice is the charged one
     (the top stage flown alone chooses by its own motor)."""
-    import dataclasses
     if not rocket.recovery_choices:
         return rocket
     recovery, drogue = rocket.recovery_choices[1 if plugged_charge(rocket) and not rocket.upper_motors else 0]
