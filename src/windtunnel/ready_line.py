@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 # warnings that say in what wind it may fly, the saved wind's first: an .ork no-go in its own saved simulation's wind
-# (commands/saved_wind.py), the envelope's limit, the stated wind's margin
+# (saved_wind.py), the envelope's limit, the stated wind's margin
 WIND_LIMITS = ("saved_wind", "envelope", "margin_in_wind")
 # (check, value) of what was not flown: the motor, its charge not timed, a staged flight not flown (its recovery)
 NOT_FLOWN = {("motor", "not flown"), ("ejection_delay", "not assessed"), ("recovery", "not assessed")}

@@ -145,7 +145,7 @@ def run(rocket, mach=0.3, cg_text=None, min_margin=1.0, max_margin=3.0, wind_lim
     from ..errors import NotCovered
     from ..inputs.mesh.construction import measured
     from .fly import day_launch, design_rail
-    from .saved_wind import day_of, saved_wind, with_saved_wind
+    from ..saved_wind import day_of, saved_wind, with_saved_wind
 
     given_rocket = rocket
     given = dict(mach=mach, cg_text=cg_text, min_margin=min_margin, max_margin=max_margin, alpha=alpha, design=design,

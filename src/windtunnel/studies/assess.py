@@ -135,23 +135,19 @@ def assess_file(path, rocket, conditions: Conditions):
 def with_saved_wind(path, rocket, result, conditions: Conditions):
     """``result`` (``assess_file``'s, of calm air) with analyze's ``saved_wind`` warning: an .ork whose saved
     simulation of the configuration flew in wind, judged in that wind too where the day gives none
-    (commands/saved_wind.py). A batch row of the 3D-printable example read a bare go where analyze leads with
+    (saved_wind.py). A batch row of the 3D-printable example read a bare go where analyze leads with
     "NO-GO in the wind of OpenRocket's saved simulation" (0.64 cal there)."""
-    from ..commands.fly import wind_speed
-    from ..commands.saved_wind import day_of, saved_wind, with_saved_wind as warned
     from ..flight.rail import Launch
-    from ..inputs.design import turbulence_fraction
+    from ..saved_wind import as_read, saved_wind, with_saved_wind as warned
     calm = conditions.day is None or conditions.day.wind.calm
     flies = rocket.motor is not None and rocket.flies_whole and calm
     saved = saved_wind(path, None, flies, None)
     if saved is None or result.ready == "no-go":
         return result
-    # the wind as analyze judges it there: its --wind and --turbulence as typed (2.235 m/s for the pods' 2.2352)
-    # and read so, at 10 m on the power-law profile
-    wind_text, typed = day_of(*saved, {})
-    speed = wind_speed(wind_text)
-    day = Launch.from_conditions({"wind": speed, "turbulence": turbulence_fraction(typed["turbulence_text"], "",
-                                                                                   "--turbulence", speed)})
+    # the wind as analyze judges it there: read from its --wind and --turbulence as typed, at 10 m on the power-law
+    # profile
+    speed, turbulence = as_read(*saved)
+    day = Launch.from_conditions({"wind": speed, "turbulence": turbulence})
     windy = assess_file(path, rocket, replace(conditions, day=day))
     return warned(result, windy, *saved)
 

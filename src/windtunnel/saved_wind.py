@@ -1,6 +1,6 @@
 """An .ork's own wind: where OpenRocket's saved simulation of the configuration flew in wind and the user stated
 none, the analysis is of calm air (the file's simulation settings are not the launch day's, as its rod and site are
-not: common.ork_launch_notes). A rocket GO in calm air but NO-GO in the wind its designer's own simulation flew in
+not: commands/common.ork_launch_notes). A rocket GO in calm air but NO-GO in the wind its designer's own simulation flew in
 (the 3D-printable nose cone's B6: GO at 1.02 cal, 0.54 cal in its saved 2 m/s wind) must not read as a bare GO: a
 ``saved_wind`` warning, which the ready line puts first (ready_line.WIND_LIMITS), says so with the margin there
 and the options that judge it in that wind."""
@@ -14,7 +14,7 @@ def saved_wind(design, config, flies: bool, wind_text) -> tuple[float, float] | 
     (ork.load.stored_launch), for an .ork that flies whole and no --wind given; None otherwise or in calm air."""
     if not flies or wind_text is not None or design is None or Path(design).suffix.lower() != ".ork":
         return None
-    from ..inputs.ork.load import stored_launch
+    from .inputs.ork.load import stored_launch
     wind = stored_launch(design, config)["wind"]
     return wind if wind is not None and wind[0] >= 0.05 else None   # (under 0.05 m/s said as 0.0: calm)
 
@@ -27,6 +27,15 @@ def day_of(speed: float, turbulence: float, day: dict) -> tuple[str, dict]:
     return f"{speed:.4g} m/s", {**day, "turbulence_text": f"{100 * turbulence:.3g} %"}
 
 
+def as_read(speed: float, turbulence: float) -> tuple[float, float]:
+    """(m/s, intensity) of the saved wind as analyze reads its ``day_of`` text: 2.235 m/s for the pods' 2.2352."""
+    from . import units
+    from .inputs.design import turbulence_fraction
+    wind, day = day_of(speed, turbulence, {})
+    typed = units.parse(wind, "speed", "m/s")
+    return typed, turbulence_fraction(day["turbulence_text"], "", "--turbulence", typed)
+
+
 def options_text(speed: float, turbulence: float) -> str:
     """The options that judge it in that wind, as typed."""
     wind, day = day_of(speed, turbulence, {})
@@ -36,9 +45,9 @@ def options_text(speed: float, turbulence: float) -> str:
 def with_saved_wind(result, windy, speed: float, turbulence: float):
     """``result`` (its calm air's) with the ``saved_wind`` warning where ``windy``, the same analysis in the saved
     wind, is no-go and ``result`` is not; ``result`` itself otherwise. Placed after the envelope's check."""
-    from ..analysis import changed
-    from ..checks import Check
-    from ..ready_line import headline
+    from .analysis import changed
+    from .checks import Check
+    from .ready_line import headline
     if windy.ready != "no-go" or result.ready == "no-go":
         return result
     failed = [c for c in windy.checks if c.status == "fail"]
