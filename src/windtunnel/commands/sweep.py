@@ -67,6 +67,10 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
     twice = sorted({v.path for v in varies if [w.path for w in varies].count(v.path) > 1})
     if twice:
         raise InputError(design, "--vary", f"{twice[0]} is varied twice")
+    if rail_text is not None and any(v.path == "launch.rail_length" for v in varies):   # --rail is every row's
+        raise InputError(design, "--vary launch.rail_length", f"--rail {rail_text} sets every variant's rail, over "
+                                 "the [launch] rail_length varied, so every row would fly that one rail: leave out "
+                                 "--rail, or this --vary")
     limits.check("study_variants", math.prod(len(v.values) for v in varies), design, "--vary")
     if plot_path:
         from ..present.study_plots import check_plottable
