@@ -80,8 +80,9 @@ def dispersion_plot(rows: list[dict], facts: dict, path: str, required: float, t
     _histogram(margin, margins,
                textwrap.fill(f"smallest margin (cal): {margins_words(staged)}, at the α of its wind", 52)
                + (f"\n({tumbled} tumbled: no margin, not drawn)" if tumbled else ""),
-               f"margin: P(< {required:g} cal) = {100 * facts.get('p_below_required_margin', 0):.1f} %, "
-               f"P(no-go) = {100 * facts.get('p_no_go', 0):.1f} %\n"
+               # one probability a line: side by side they ran past the figure's right edge ("100.0 %, … 100.0 9")
+               f"margin: P(< {required:g} cal) = {100 * facts.get('p_below_required_margin', 0):.1f} %\n"
+               f"P(no-go) = {100 * facts.get('p_no_go', 0):.1f} % of {facts.get('assessed', len(flown))} samples\n"
                # the share below it that is go, where there is one (a margin below the required fails: checks.py)
                + (f"({100 * go:.1f} % below {required:g} cal yet go)\n" if go else ""), facts, "min_margin_cal")
     if not margins:

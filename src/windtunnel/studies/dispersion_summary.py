@@ -14,6 +14,8 @@ SPREAD = ("apogee_altitude", "landing_distance", "min_margin_cal", "alpha_max_de
 SIGMAS = (1, 2, 3)
 # Fewer landings give a covariance too rough for a 99 % ellipse to mean anything: none is drawn or printed.
 MIN_ELLIPSE_FLIGHTS = 10
+# the normal quantile of a two-sided 95 % interval on a share of the samples
+Z95 = 1.959964
 
 
 def ellipse(east: np.ndarray, north: np.ndarray, k: float) -> dict:
@@ -39,6 +41,15 @@ def ellipse(east: np.ndarray, north: np.ndarray, k: float) -> dict:
             "holds": float(np.mean(d2 <= k * k)), "normal_share": normal, "beyond": beyond}
 
 
+def wilson(k: int, n: int, z: float = Z95) -> list[float]:
+    """The 95 % score interval [low, high] of a share k/n (Wilson 1927): unlike p ± z√(p(1−p)/n) it does not
+    shrink to 0–0 at 0 of n, where the share seen says only that the truth is below z²/(n + z²)."""
+    p, z2 = k / n, z * z
+    centre = (p + z2 / (2 * n)) / (1 + z2 / n)
+    half = z * math.sqrt(p * (1 - p) / n + z2 / (4 * n * n)) / (1 + z2 / n)
+    return [max(0.0, centre - half), min(1.0, centre + half)]
+
+
 def share_text(e: dict) -> str:
     """"39 %", "99.7 %": the share of a normal scatter inside ellipse ``e`` (``ellipse``)."""
     share = 100 * e["normal_share"]
@@ -54,7 +65,9 @@ def summary(rows: list[dict], required: float) -> dict:
     if assessed:
         names = sorted({n for r in assessed for n in r["failed_checks"].split()})
         out["p_fail"] = {n: sum(n in r["failed_checks"].split() for r in assessed) / len(assessed) for n in names}
-        out["p_no_go"] = sum(r["ready"] == "no-go" for r in assessed) / len(assessed)
+        no_go = sum(r["ready"] == "no-go" for r in assessed)
+        out["p_no_go"] = no_go / len(assessed)
+        out["p_no_go_interval"] = wilson(no_go, len(assessed))
         out["p_incomplete"] = sum(r["ready"] == "incomplete" for r in assessed) / len(assessed)
     if not flown:
         return out
@@ -64,6 +77,7 @@ def summary(rows: list[dict], required: float) -> dict:
     out["landing_ellipses"] = [ellipse(east, north, k) for k in SIGMAS] if len(flown) >= MIN_ELLIPSE_FLIGHTS else []
     below = [r for r in flown if not r["min_margin_cal"] >= required]
     out["p_below_required_margin"] = len(below) / len(flown)
+    out["p_below_required_margin_interval"] = wilson(len(below), len(flown))
     # below it and still go: none where every margin below the required fails (the static ones, and the one at
     # the angle of attack its stated wind gave: checks.margin_in_wind, as analyze --wind); kept as a count of it
     out["p_below_required_margin_go"] = sum(r["ready"] == "go" for r in below) / len(flown)
@@ -160,6 +174,7 @@ def _probabilities(facts: dict, staged: bool) -> list[str]:
              f"{100 * facts['p_below_required_margin']:.1f} %"
              + (" of those flown" if facts["flown"] < facts["assessed"] else "") if facts["flown"] else "")
     lines.append(f"  P(no-go) {100 * facts['p_no_go']:.1f} %{below}")
+    lines.append("  " + interval_words(facts))
     if facts["flown"]:
         lines.append("  " + counts_words(facts, staged))
     if facts["p_fail"]:
@@ -171,6 +186,17 @@ def _probabilities(facts: dict, staged: bool) -> list[str]:
         lines.append(f"  P(incomplete) {100 * facts['p_incomplete']:.1f} %: neither go nor no-go, each sample's "
                      "incomplete column says why")
     return lines
+
+
+def interval_words(facts: dict) -> str:
+    """How sure the probabilities are from so many samples: their 95 % intervals (``wilson``)."""
+    def span(low_high):
+        return f"{100 * low_high[0]:.1f}–{100 * low_high[1]:.1f} %"
+    fewer = f" of the {facts['flown']} flown" if facts["flown"] < facts["assessed"] else ""
+    below = (f", P(smallest margin below {facts['required_margin_cal']:g} cal) "
+             f"{span(facts['p_below_required_margin_interval'])}{fewer}" if facts["flown"] else "")
+    return (f"from {facts['assessed']} samples, 95 % intervals (Wilson): P(no-go) {span(facts['p_no_go_interval'])}"
+            + below)
 
 
 def margins_words(staged: bool = False) -> str:
