@@ -57,3 +57,14 @@ def test_the_dispersion_plots_margin_title_stays_inside_the_figure(monkeypatch, 
     box = title.get_window_extent(fig.canvas.get_renderer())
     assert "P(no-go) = 100.0 % of 12 samples" in title.get_text()
     assert 0 <= box.x0 and box.x1 <= width
+
+
+def test_a_folders_link_to_a_missing_design_is_its_row_not_left_out_as_no_design(tmp_path):
+    """batch of a folder left a .toml link to a missing file out as "not a design, mesh or .ork file"."""
+    from windtunnel.studies import batch
+
+    (tmp_path / "alpha.toml").write_text(ALPHA.read_text())
+    (tmp_path / "notes.txt").write_text("x")
+    (tmp_path / "dangling.toml").symlink_to(tmp_path / "nowhere.toml")
+    paths, left_out, _ = batch.expand([str(tmp_path)])
+    assert [p.name for p in paths] == ["alpha.toml", "dangling.toml"] and left_out == [str(tmp_path / "notes.txt")]

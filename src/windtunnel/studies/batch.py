@@ -44,7 +44,9 @@ def expand(arguments: list[str]) -> tuple[list[Path], list[str], list[str]]:
     for arg in arguments:
         path = Path(arg)
         if path.is_dir():
-            found = sorted(p for p in path.iterdir() if p.is_file() and p.suffix.lower() in known)
+            # a link to a missing file is a design named, not a folder's other file: its row says so (files.missing)
+            found = sorted(p for p in path.iterdir() if (p.is_file() or p.is_symlink() and not p.exists())
+                           and p.suffix.lower() in known)
             if not found:
                 empty.append(InputError(arg, "", "the folder holds no design, mesh or .ork file "
                                                  f"({', '.join(sorted(known))})"))
