@@ -68,3 +68,12 @@ def test_a_folders_link_to_a_missing_design_is_its_row_not_left_out_as_no_design
     (tmp_path / "dangling.toml").symlink_to(tmp_path / "nowhere.toml")
     paths, left_out, _ = batch.expand([str(tmp_path)])
     assert [p.name for p in paths] == ["alpha.toml", "dangling.toml"] and left_out == [str(tmp_path / "notes.txt")]
+
+
+def test_a_wind_field_a_calm_flight_never_reads_is_refused_with_fly_too(run_cli):
+    """--vary launch.wind_height=2 m,10 m --fly on a calm design gave two identical rows without a word (without
+    --fly it is refused, and its advice was to add --fly)."""
+    for spec in ("launch.wind_height=2 m,10 m", "launch.wind_profile=uniform,power", "launch.seed=1,2"):
+        code, out, err = run_cli("sweep", ALPHA, "--vary", spec, "--fly", "--workers", "1")
+        assert code == 2 and out == "" and len(err.strip().splitlines()) == 1, err
+        assert f"--vary {spec.split('=')[0]}: changes only a flight in a wind" in err and "add a [launch] wind" in err

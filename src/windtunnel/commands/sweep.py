@@ -13,6 +13,9 @@ from .common import (check_plot_format, check_table_target, check_target, engine
                      to_json, write_table, wrote_line)
 
 SHARED = ("mach", "min_margin", "max_margin", "rail_text", "wind_limit_text")   # analyze's, so both read alike
+# the wind's fields a calm flight never reads (wind_from and turbulence without a wind the reader refuses itself;
+# a tilted rail's bearing sets where even a calm flight lands)
+CALM_IDLE = {("launch", key) for key in ("wind_height", "wind_profile", "seed")}
 
 
 @click.command("sweep")
@@ -64,6 +67,11 @@ def command(design, specs, fly, output, as_json, plot_path, workers, scheduler, 
         raise InputError(design, f"--vary {still}", "changes only a flight in a wind, and the design's checks fly "
                                                     "in still air, so every row would be the same: add --fly, or "
                                                     "a [launch] wind")
+    idle = next((v.path for v in varies if (v.steps[0][0], v.steps[-1][0]) in CALM_IDLE), None)
+    if idle and fly and not windy:   # --fly in still air too: each row the same flight
+        raise InputError(design, f"--vary {idle}", "changes only a flight in a wind, and every variant flies in "
+                                                   "still air, so every row would be the same: add a [launch] wind, "
+                                                   "or vary launch.wind too")
     twice = sorted({v.path for v in varies if [w.path for w in varies].count(v.path) > 1})
     if twice:
         raise InputError(design, "--vary", f"{twice[0]} is varied twice")
