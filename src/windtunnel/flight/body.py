@@ -22,7 +22,6 @@ from __future__ import annotations
 import functools
 import math
 from dataclasses import dataclass
-from itertools import repeat
 
 import numpy as np
 
@@ -34,6 +33,7 @@ from ..aero.mach_sweep import lifting_sums
 from ..aero.supersonic import CP_SUBSONIC_END, MAX_MACH as AERO_MAX_MACH, STUBBY_CP_END
 from .drag import MACH_LIMIT, MAX_MACH, DragModel, axial_factor, axial_factors, mach_terms, reynolds_cf
 from .drag_rows import DragRows, signature, subsonic_terms
+from .libm import each_float, pow_each
 from ..model import Rocket
 from .atmosphere import G0
 from .motor_curve import thrust_and_mass
@@ -781,19 +781,13 @@ class RigidBody:
         return descent
 
 
-def each_float(fn, x: np.ndarray) -> np.ndarray:
-    """``fn`` (a plain-float function: libm's, not numpy's) of each element of the 1-d ``x``, as an array (filled
-    straight from the values: no list between)."""
-    return np.fromiter(map(fn, x.tolist()), float, len(x))
-
-
 def squares(x: np.ndarray) -> np.ndarray:
     """``v ** 2`` of each element v of the 1-d ``x`` as Python takes it (libm's pow(v, 2.0), which float's ``**``
     calls for the int 2 too: not always v · v to the last bit); +0 of ±0 without the call (pow(±0, y) is +0 for y > 0
     not an odd integer: C99 Annex F.9.4.4) where all are, the sideways components of a flight along its rail."""
     if not x.any():
         return np.zeros(len(x))
-    return _pow_each(x, 2.0)
+    return pow_each(x, 2.0)
 
 
 def powers(x: np.ndarray, y: float) -> np.ndarray:
@@ -801,20 +795,8 @@ def powers(x: np.ndarray, y: float) -> np.ndarray:
     out = np.zeros(len(x))
     positive = np.flatnonzero(x > 0)
     if len(positive):
-        out[positive] = _pow_each(x[positive], y)
+        out[positive] = pow_each(x[positive], y)
     return out
-
-
-def _pow_each(x: np.ndarray, y: float) -> np.ndarray:
-    """libm's pow(v, ``y``) of each element v of the 1-d ``x``, the pow float's ``**`` calls: numpy's ``float_power``
-    calls it element by element (``power`` has its own SIMD loops, which round otherwise), four times faster than
-    ``math.pow`` of each. Where a result is not finite (an overflow, a negative base: ``math.pow`` raises there, or
-    an infinite or NaN base), ``math.pow`` of each, its errors raised as they were."""
-    with np.errstate(all="ignore"):
-        out = np.float_power(x, y)
-    if np.isfinite(out).all():
-        return out
-    return np.fromiter(map(math.pow, x.tolist(), repeat(y)), float, len(x))
 
 
 def angles_of(cos_a: np.ndarray) -> np.ndarray:

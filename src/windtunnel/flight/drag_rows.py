@@ -14,7 +14,8 @@ from bisect import bisect_right
 
 import numpy as np
 
-from .drag import CYLINDER_CD, CYLINDER_MACH, LAMINAR_PIPE, MACH_LIMIT, MAX_MACH, DragModel, reynolds_cf
+from .drag import CYLINDER_CD, CYLINDER_MACH, LAMINAR_PIPE, MACH_LIMIT, MAX_MACH, DragModel
+from .libm import each_float, pow_each
 
 
 def signature(model) -> tuple | None:
@@ -202,14 +203,19 @@ class DragRows:
 def subsonic_terms(m: np.ndarray, reynolds: np.ndarray, rounded_edges: bool) -> tuple:
     """(``drag.mach_terms(m, rounded_edges)``, ``drag.reynolds_cf(reynolds)``) of each row at Mach ``m`` ≤
     ``MACH_LIMIT`` (their subsonic branches), as ``DragModel.cd`` takes them: the arithmetic elementwise, the powers
-    and the log (libm's) each row's own Python ones."""
+    (Python's ``**``: libm's pow) and the log libm's of each row (libm.py; a loop of Python floats over the rows
+    took a rail phase's lock-step a third of its time)."""
     m2 = m * m
-    ml = m.tolist()
-    subsonic = 1.0 - 0.1 * np.array([x ** 2 for x in ml])   # friction_compressibility: both factors
-    rounded_le = np.array([(1.0 - x * x) ** -0.417 for x in ml]) - 1.0 if rounded_edges else 0.0
+    subsonic = 1.0 - 0.1 * pow_each(m, 2.0)   # friction_compressibility: both factors
+    rounded_le = pow_each(1.0 - m2, -0.417) - 1.0 if rounded_edges else 0.0
     # (no wave drag below Mach 0.9: drag_mach.wedge_wave)
     terms = (0.85 * (1.0 + m2 / 4.0 + m2 * m2 / 40.0), 0.12 + 0.13 * m * m, subsonic, subsonic, rounded_le, 0.0)
-    return terms, np.array(list(map(reynolds_cf, reynolds.tolist())))
+    # reynolds_cf's two branches
+    cf = np.full(len(reynolds), 1.48e-2)
+    turbulent = np.flatnonzero(~(reynolds < 1e4))
+    if len(turbulent):
+        cf[turbulent] = 1.0 / pow_each(1.50 * each_float(math.log, reynolds[turbulent]) - 5.6, 2.0)
+    return terms, cf
 
 
 def _darcy(re_d: np.ndarray, eps: np.ndarray) -> np.ndarray | float:
