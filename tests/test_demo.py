@@ -308,3 +308,24 @@ def test_a_part_alone_is_named_so_and_its_assumed_cg_said(monkeypatch, tmp_path)
     windtunnel.demo(RT_DEMO.parent / "c18_mala_raketka1.stl", tmp_path / "d.gif", duration=0.2)
     assert said[0].startswith("c18_mala_raketka1 (a fin can alone: not a whole rocket) on a pivot"), said[0]
     assert "CG without a motor (assumed: as solid PLA)" in said, said
+
+
+def test_every_piece_of_the_outline_is_drawn(exp, monkeypatch, tmp_path):
+    """A mesh's fin may be a piece of the side outline apart from the body: the demo drew the largest piece alone,
+    so EP-R1's 30 mm fin below it was missing (pivot's plot drew it). A detached fin now shows in the frame."""
+    import dataclasses
+
+    from shapely.geometry import MultiPolygon, Polygon, box
+    body = np.asarray(exp.outline.exterior.coords)                      # the Alpha's: one piece
+    top, bottom = float(body[:, 1].max()), float(body[:, 1].min())
+    fin = box(0.05, -0.95 * top, 0.25, bottom - 0.002)     # apart from the body, within its reach (same scale)
+    frames = []
+    monkeypatch.setattr(animate, "_write_gif", lambda path, got, fps: frames.append(next(iter(got))))
+
+    def grey(e) -> int:
+        animate.render(e, [animate.Tunnel(exp.cg, "at the CG")], tmp_path / "d.gif", displacement=math.radians(1),
+                       duration=0.1, fps=10, dpi=30)
+        return int(np.all(frames.pop() == 0xD9, axis=2).sum())     # the rocket's fill
+    alone = grey(dataclasses.replace(exp, outline=Polygon(body)))
+    with_fin = grey(dataclasses.replace(exp, outline=MultiPolygon([Polygon(body), fin])))
+    assert with_fin > 1.3 * alone, (alone, with_fin)

@@ -109,15 +109,15 @@ def _cg_assumed(rocket) -> str:
     return cg_assumed_text(rocket)
 
 
-def _outline_xy(exp) -> np.ndarray:
-    """The side outline's exterior (largest piece) as (x from the nose tip, z), m."""
+def _outline_pieces(exp) -> list[np.ndarray]:
+    """Every piece of the side outline, each exterior as (x from the nose tip, z), m: a mesh's fin may be a piece
+    of its own beside the body (the largest alone drew EP-R1 with no fin below it), as pivot's plot draws them."""
     shape = exp.outline
     if shape is None:
         from ..aero.lateral import outline
         shape = outline(exp.rocket, exp.model.roll)
-    geoms = list(getattr(shape, "geoms", [shape]))
-    biggest = max(geoms, key=lambda g: g.area)
-    return np.asarray(biggest.exterior.coords)
+    geoms = sorted(getattr(shape, "geoms", [shape]), key=lambda g: -g.area)
+    return [np.asarray(g.exterior.coords) for g in geoms if not g.is_empty]
 
 
 def _rotate(u: np.ndarray, v: np.ndarray, theta: float) -> tuple[np.ndarray, np.ndarray]:
@@ -202,7 +202,8 @@ def render(exp, tunnels, path, displacement: float = math.radians(15), speed: fl
                      for o, a, done, e in zip(motion.outcome, motion.final_theta, settled, motion.either_side))
 
     k, unit = units.to(1.0, exp.rocket.length_unit), exp.rocket.length_unit
-    xy = _outline_xy(exp)
+    pieces = _outline_pieces(exp)
+    xy = np.vstack(pieces)
     fore, aft = float(xy[:, 0].min()), float(xy[:, 0].max())   # (fins may reach past the aft end)
     reach = max(max(p - fore, aft - p) for p in pivots) + float(np.abs(xy[:, 1]).max())
     half = 1.04 * reach * k
@@ -248,8 +249,8 @@ def render(exp, tunnels, path, displacement: float = math.radians(15), speed: fl
         px = rng.uniform(-half, half, (FLOW_ROWS, FLOW_PARTICLES))
         py = np.repeat(rows[:, None], FLOW_PARTICLES, axis=1)
         (flow,) = ax.plot(px.ravel(), py.ravel(), ls="none", marker=">", ms=7, color=FLOW_COLOUR, zorder=1)
-        body = Patch(xy * k, closed=True, fc="#d9d9d9", ec="#333333", lw=1.2, zorder=3)
-        ax.add_patch(body)
+        body = [ax.add_patch(Patch(piece * k, closed=True, fc="#d9d9d9", ec="#333333", lw=1.2, zorder=3))
+                for piece in pieces]
         (cg,) = ax.plot([0], [0], "o", ms=10, mfc=CG_COLOUR, mec="white", zorder=5, visible=known_cg is not None)
         (cp,) = ax.plot([0], [0], "o", ms=9, mfc=CP_COLOUR, mec="white", zorder=6)
         # The pivot is a ring drawn last, so the CP dot shows inside it when the two meet (panel b).
@@ -264,7 +265,7 @@ def render(exp, tunnels, path, displacement: float = math.radians(15), speed: fl
         ax.set_title("\n".join([tunnel.label, *lines, ""]), fontsize=TEXT_PT, linespacing=1.25)
         title = ax.text(0.5, 1.012, "", transform=ax.transAxes, ha="center", va="bottom", fontsize=TEXT_PT,
                         fontweight="bold")
-        for artist in (flow, body, cg, cp, pin, title):
+        for artist in (flow, *body, cg, cp, pin, title):
             artist.set_animated(True)
             moving.append(artist)
         state.append((ax, tunnel, flow, px, py, body, cg, cp, pin, title))
@@ -287,8 +288,9 @@ def render(exp, tunnels, path, displacement: float = math.radians(15), speed: fl
         for i, (ax, tunnel, flow, px, py, body, cg, cp, pin, title) in enumerate(state):
             th = float(theta[frame, i])
             x_p = tunnel.pivot
-            bx, by = _rotate(xy[:, 0] - x_p, xy[:, 1], th)
-            body.set_xy(np.column_stack([bx, by]) * k)
+            for patch, piece in zip(body, pieces):
+                bx, by = _rotate(piece[:, 0] - x_p, piece[:, 1], th)
+                patch.set_xy(np.column_stack([bx, by]) * k)
             if known_cg is not None:
                 gx, gy = _rotate(np.array([known_cg - x_p]), np.zeros(1), th)
                 cg.set_data(gx * k, gy * k)
@@ -300,7 +302,7 @@ def render(exp, tunnels, path, displacement: float = math.radians(15), speed: fl
             flow.set_data(fx.ravel(), py.ravel())
             title.set_text(texts[frame][i])
             if blit:
-                for artist in (flow, body, cg, cp, pin):      # the pivot last: always on top
+                for artist in (flow, *body, cg, cp, pin):      # the pivot last: always on top
                     ax.draw_artist(artist)
                 fig.draw_artist(title)
         if not blit:
