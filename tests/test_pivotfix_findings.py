@@ -184,3 +184,20 @@ def test_fins_running_onto_the_nose_are_said(write_design, run_cli):
             in out)
     code, out, _ = run_cli("analyze", EXAMPLES / "alpha.toml")
     assert "onto the nose cone" not in out
+
+
+def test_the_exception_note_gives_a_reason_true_of_the_rocket(run_cli, write_design):
+    """The note on a high-α CP behind the low-α one said "its fins are small beside its body ... the nose's lift" for
+    the Alpha without fins (low-α CP 100.1 mm, high-α 146.0 mm) and for a fin can alone with no nose cone. It now
+    names what the rocket lacks; the model line says "no fins" where it said "fin C_N90 = 1.2, fins at roll 0°"."""
+    import dataclasses
+    text = (EXAMPLES / "alpha.toml").read_text()
+    fins = text.index("[[fins]]")
+    code, out, _ = run_cli("pivot", write_design(text[:fins] + text[text.index("\n[", fins + 5) + 1:]))
+    note = out[out.index("note:"):]
+    assert code == 0 and "it has no fins" in note and "fins are small" not in note, note
+    assert "η·C_dc = 0.694·1.2, no fins\n" in out and "fin C_N90" not in out
+    alpha = windtunnel.load(EXAMPLES / "alpha.toml")
+    assert pv.high_behind_low_note(alpha) == pv.HIGH_BEHIND_LOW       # the memo's usual case keeps its words
+    can = dataclasses.replace(alpha, body=alpha.body[1:])             # a fin can: the tube and fins, no nose
+    assert "no nose cone" in pv.high_behind_low_note(can) and "nose's lift" not in pv.high_behind_low_note(can)

@@ -256,6 +256,21 @@ HIGH_BEHIND_LOW = ("This rocket is an exception to the memo's rule that the high
                    "puts the CP near the centre of lateral area.")
 
 
+def high_behind_low_note(rocket) -> str:
+    """HIGH_BEHIND_LOW, or the reason that holds where its "small fins" and "the nose's lift" do not: a rocket with
+    no fins at all, or a part alone with no nose cone (a fin can), whose readings are the other way round too."""
+    exception = "an exception to the memo's rule that the high-α CP is generally ahead of the low-α one"
+    sideways = ("while side-on the crossflow pushes on its whole side outline and puts the CP near the centre of "
+                "lateral area.")
+    if not (rocket.fins or rocket.tube_fins or any(p.fins for p in rocket.pods)):
+        return (f"This rocket is {exception}: it has no fins, so at small angles the nose's lift alone keeps the CP "
+                f"forward, {sideways}")
+    if not rocket.body or rocket.body[0].kind != "nose":
+        return (f"This model is {exception}: it has no nose cone (a part alone), so at small angles its CP is where "
+                f"its fins' lift acts, {sideways}")
+    return HIGH_BEHIND_LOW
+
+
 def high_behind_low(readings, reference_diameter: float) -> bool:
     """Whether the last reading (the high-α CP) lies behind the first (the low-α CP) by more than 0.05 caliber
     (no reading's rounding makes an exception of two that agree)."""

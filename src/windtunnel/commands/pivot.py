@@ -81,7 +81,7 @@ def table(exp, env=None, notes=()) -> str:
     """The terminal view: pivot ranges and their behaviour, the emulated CPs and the marks."""
     from .. import units
     from ..errors import printable
-    from ..pivot import HIGH_BEHIND_LOW, high_behind_low
+    from ..pivot import high_behind_low, high_behind_low_note
     from ..present.pin_roll import pin_roll
     from ..present.report_text import cg_assumed_text
     from ..stability import cg_name, launch_state
@@ -101,8 +101,9 @@ def table(exp, env=None, notes=()) -> str:
                      + printable("; ".join(r.incomplete), 400))
     lines += [f"  the pivot experiment: α {math.degrees(s.alpha[0]):g}–{math.degrees(s.alpha[-1]):g}° "
              f"({len(s.alpha)} angles), {len(s.pivots)} pivots from {f(s.pivots[0])} to {f(s.pivots[-1])}",
-             f"  model: body crossflow η·C_dc = {m.eta:.3g}·{m.coefficients.cdc:g}, fin C_N90 = "
-             f"{m.coefficients.fin_cn90:g}, fins at roll {math.degrees(m.roll):.0f}°",
+             f"  model: body crossflow η·C_dc = {m.eta:.3g}·{m.coefficients.cdc:g}, "
+             + (f"fin C_N90 = {m.coefficients.fin_cn90:g}, fins at roll {math.degrees(m.roll):.0f}°"
+                if r.fins or r.tube_fins or any(p.fins for p in r.pods) else "no fins"),
              *([f"  on a real pin: {turn} (the CP changes with roll)"] if turn else []),
              "", f"  {'pivot from':>12}{'to':>12}   behaviour"]
     for g in exp.ranges:
@@ -117,7 +118,7 @@ def table(exp, env=None, notes=()) -> str:
             extra = f"   (returns all the way to 0° only ahead of {f(rd.returns_limit)})"
         lines.append(f"    {name} (displaced {deg:g}°)  {f(rd.cp):>12}{extra}")
     if high_behind_low(exp.readings, s.reference_diameter):
-        lines.append(f"    note: {HIGH_BEHIND_LOW}")
+        lines.append(f"    note: {high_behind_low_note(r)}")
     lines += ["",
               f"  Barrowman CP             {f(exp.barrowman_cp):>12}",
               f"  centre of lateral area   {f(exp.lateral_centroid):>12}   at roll "

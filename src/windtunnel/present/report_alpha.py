@@ -114,7 +114,7 @@ def _alpha_page(pages: Pages, a: Analysis, legend_below: bool, exp=None):
                 + [Column(name, w * 0.36 / len(states), "right") for name in states], rows, size=8)
     pages.text("A reading is the pivot at which the model displaced by that angle no longer returns: the CP at that "
                "angle. Margins are (CP − CG) / d: negative puts the CP ahead of the CG at that angle."
-               + (f" {pivot.HIGH_BEHIND_LOW}" if pivot.high_behind_low(exp.readings, a.rocket.reference_diameter)
+               + (f" {pivot.high_behind_low_note(a.rocket)}" if pivot.high_behind_low(exp.readings, a.rocket.reference_diameter)
                   else ""), size=7, color=GREY, after=1.5)
 
     pages.heading("Pivot positions and what the model does")

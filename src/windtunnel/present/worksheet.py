@@ -538,10 +538,10 @@ def _answer_page(pages: Pages, a, givens, hand, missing: str, flown, predictions
     low, high = readings[0].cp, readings[-1].cp
     pin = max(by, default=math.inf)
     behind = [name for name, x in (("low-α CP", low), ("high-α CP", high)) if x > pin]
-    from ..pivot import HIGH_BEHIND_LOW, high_behind_low
+    from ..pivot import high_behind_low, high_behind_low_note
     exception = high_behind_low(readings, d)
     pages.text(f"The memo's readings from the tool's model: low-α CP (15°) {at(low)}, high-α CP (90°) {at(high)}."
-               + (f" {HIGH_BEHIND_LOW}" if exception else ""), size=9.5, after=0.5 if behind else 2)
+               + (f" {high_behind_low_note(r)}" if exception else ""), size=9.5, after=0.5 if behind else 2)
     if behind:   # the pins stop ahead of the tail's end: what lies behind them no pin can find
         pages.text(f"The {' and the '.join(behind)} {'is' if len(behind) == 1 else 'are'} behind the last pin "
                    f"({at(pin)}): no pin finds {'it' if len(behind) == 1 else 'them'}.", size=9.5, after=2)
