@@ -329,3 +329,28 @@ def test_every_piece_of_the_outline_is_drawn(exp, monkeypatch, tmp_path):
     alone = grey(dataclasses.replace(exp, outline=Polygon(body)))
     with_fin = grey(dataclasses.replace(exp, outline=MultiPolygon([Polygon(body), fin])))
     assert with_fin > 1.3 * alone, (alone, with_fin)
+
+
+def test_a_long_name_is_cut_short_not_the_title_off_the_frame(exp, monkeypatch, tmp_path):
+    """A 110-character design name ran the demo's title off both edges of the 1280 px frame (its start and
+    "released at 15°" cut off): the name is now cut with "…" and the rest of the title kept whole."""
+    import dataclasses
+
+    from matplotlib.figure import Figure
+
+    from windtunnel.present.report_layout import measured_width
+    said = []
+    real_title = Figure.suptitle
+
+    def title(self, text, **kw):
+        said.append((text, kw["fontsize"], self.get_figwidth() * 25.4))
+        return real_title(self, text, **kw)
+    monkeypatch.setattr(Figure, "suptitle", title)
+    monkeypatch.setattr(animate, "_write_gif", lambda path, frames, fps: None)
+    name = "The Saint Aloysius Secondary School Year 9 Physics Club Rocket Number Seventeen (Revised After The Launch)"
+    long = dataclasses.replace(exp, rocket=dataclasses.replace(exp.rocket, name=name))
+    animate.render(long, animate.memo_tunnels(long, math.radians(15)), tmp_path / "d.gif", duration=0.1, fps=10)
+    text, size, room = said[0]
+    assert text.startswith("The Saint Aloysius") and "…" in text, text
+    assert text.endswith("on a pivot in a 10 m/s airstream, released at 15°"), text
+    assert measured_width(text, size) < room, (measured_width(text, size), room)

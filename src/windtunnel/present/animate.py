@@ -120,6 +120,16 @@ def _outline_pieces(exp) -> list[np.ndarray]:
     return [np.asarray(g.exterior.coords) for g in geoms if not g.is_empty]
 
 
+def fitted_title(name: str, rest: str, room_mm: float, size: float) -> str:
+    """``name + rest`` on one line of ``room_mm``: the name cut short with "…" where a long one ran off both edges
+    of the frame (a 110-character school rocket's lost its start and "released at 15°"), as the report's picture."""
+    from .report_layout import measured_width
+    cut = name
+    while len(cut) > 1 and measured_width(cut + ("…" if cut != name else "") + rest, size) > room_mm:
+        cut = cut[:-1].rstrip()
+    return cut + ("…" if cut != name else "") + rest
+
+
 def _rotate(u: np.ndarray, v: np.ndarray, theta: float) -> tuple[np.ndarray, np.ndarray]:
     """Body (u aft of the pivot, v) → tunnel (X downstream, Y); θ > 0 swings the tail to +Y."""
     c, s = math.cos(theta), math.sin(theta)
@@ -221,8 +231,8 @@ def render(exp, tunnels, path, displacement: float = math.radians(15), speed: fl
     fig.subplots_adjust(left=0.012, right=0.988, bottom=0.085, top=0.745, wspace=0.05)
     part = "" if exp.rocket.cp_assessed else \
         f" ({exp.rocket.incomplete[0].split(':')[0]}: not a whole rocket)"   # as the terminal says it
-    fig.suptitle(f"{exp.rocket.name}{part} on a pivot in a {speed:g} m/s airstream, released at {start_deg:g}°",
-                 fontsize=TEXT_PT + 2)
+    fig.suptitle(fitted_title(exp.rocket.name, f"{part} on a pivot in a {speed:g} m/s airstream, released at "
+                              f"{start_deg:g}°", 0.97 * width * 25.4, TEXT_PT + 2), fontsize=TEXT_PT + 2)
     keys = [Line2D([], [], ls="none", marker=">", color=FLOW_COLOUR, ms=10, label="airflow"),
             Line2D([], [], ls="none", marker="o", ms=PIVOT_MS, mfc="none", mec=PIVOT_COLOUR, mew=PIVOT_MEW,
                    label="pivot"),
