@@ -201,3 +201,14 @@ def test_the_exception_note_gives_a_reason_true_of_the_rocket(run_cli, write_des
     assert pv.high_behind_low_note(alpha) == pv.HIGH_BEHIND_LOW       # the memo's usual case keeps its words
     can = dataclasses.replace(alpha, body=alpha.body[1:])             # a fin can: the tube and fins, no nose
     assert "no nose cone" in pv.high_behind_low_note(can) and "nose's lift" not in pv.high_behind_low_note(can)
+
+
+def test_no_suggested_pin_sits_on_a_reading():
+    """The Alpha's sheet put a pin at 215 mm on its 214.98 mm low-α CP: the key said "turns away and trims at 139°"
+    where a class sees it hold. A pin within 0.1 caliber of a reading moves to the nearer step beyond that (ahead
+    where behind would pass the last pin); one clear of both stays."""
+    readings = (pv.Reading(math.radians(15), 0.21498, 0.2, 0.215), pv.Reading(math.radians(90), 0.18766, 0.186, 0.188))
+    moved = [ws._off_the_readings(x, readings, 0.024, 0.005, 0.255) for x in (0.140, 0.215, 0.190, 0.185)]
+    assert moved == pytest.approx([0.140, 0.220, 0.195, 0.185])
+    assert ws._off_the_readings(0.255, (pv.Reading(1.0, 0.2545, 0.25, 0.25),), 0.024, 0.005, 0.255) == \
+        pytest.approx(0.250)

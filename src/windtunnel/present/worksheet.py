@@ -281,6 +281,18 @@ def last_pin(rocket) -> float:
     return math.floor((rocket.length - rocket.reference_diameter / 2) / step + 1e-9) * step
 
 
+def _off_the_readings(x: float, readings, d: float, step: float, last: float) -> float:
+    """A pin ``x`` moved to the nearer step at least 0.1 caliber off a reading it lies closer to (the Alpha's 215 mm
+    pin sat on its 214.98 mm low-α CP: the key said "turns away and trims at 139°" where a class sees it hold, its
+    moment all but none); ahead of it where behind would pass the last pin."""
+    for r in readings:
+        if math.isfinite(r.cp) and abs(x - r.cp) < 0.1 * d:
+            ahead = math.floor((r.cp - 0.1 * d) / step + 1e-9) * step
+            behind = math.ceil((r.cp + 0.1 * d) / step - 1e-9) * step
+            x = ahead if behind > last + 1e-9 or x - ahead < behind - x else behind
+    return float(x)
+
+
 def _pivot_predictions(rocket, a) -> tuple[list[dict], tuple]:
     """Suggested pin positions (every 5 mm, from two calibers ahead of the CG, or a caliber ahead of the CPs and
     of the last pin it returns from where those lie further forward, to the last place a pin can go through the
@@ -301,7 +313,8 @@ def _pivot_predictions(rocket, a) -> tuple[list[dict], tuple]:
                                     if math.isfinite(x)])
     step = _pin_step(rocket)
     first = min(math.ceil(max(ahead, 0.1 * rocket.length) / step - 1e-9) * step, last)
-    picks = np.unique(np.round(np.linspace(first, last, PIVOT_ROWS) / step) * step)   # to a step, as a pin is placed
+    picks = np.round(np.linspace(first, last, PIVOT_ROWS) / step) * step   # to a step, as a pin is placed
+    picks = np.unique([_off_the_readings(x, exp.readings, d, step, last) for x in picks])
     out = []
     for release in RELEASES:
         motion = pivot.simulate(exp.model, picks, math.radians(release), FAN_SPEED, exp.inertia, exp.mass,
