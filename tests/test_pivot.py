@@ -369,6 +369,22 @@ def test_pivot_plot_shows_fins_swept_past_the_aft_end_whole(tmp_path):
     assert exp.sweep.pivots[-1] == pytest.approx(0.270)              # pivots stay on the body
 
 
+def test_a_reading_past_the_alpha_grid_is_drawn_not_cut_off():
+    """``pivot --alpha 0:45:1`` named "pivot reading at 90°: 187.7 mm" in the legend while the axis ended at 45°,
+    so its square was off the plot: the axis now reaches every reading (the curve still ends at the grid's)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    from matplotlib.figure import Figure
+
+    from windtunnel.present import pivot_plots
+    exp = pv.run(windtunnel.load(EXAMPLES / "alpha.toml"), alpha=np.radians(np.arange(0, 46)), pivots=20)
+    ax = Figure().subplots()
+    pivot_plots.draw_cp_vs_alpha(ax, exp, legend_at=(0.5, 0.1))
+    assert exp.readings[-1].displacement == pytest.approx(math.pi / 2) and math.isfinite(exp.readings[-1].cp)
+    assert ax.get_xlim() == pytest.approx((0.0, 90.0))
+    assert ax.lines[0].get_xdata()[-1] == pytest.approx(45.0)
+
+
 def test_pivot_json_says_when_the_model_is_incomplete(run_cli):
     """A script reading ``pivot --json`` of a nose cone alone had no way to tell it from a whole rocket's."""
     import json

@@ -63,7 +63,8 @@ def draw_cp_vs_alpha(ax, exp, legend_at=None) -> None:
             ax.plot(math.degrees(r.displacement), r.cp * k, marker, ms=7, mfc="white", mec="black", zorder=5,
                     clip_on=False, ls="none",
                     label=f"pivot reading at {math.degrees(r.displacement):g}°: {r.cp * k:.4g} {unit}")
-    ax.set_xlim(0, deg[-1])
+    # a reading past the α grid asked for (--alpha 0:45:1 with --high 90) is still the model's: shown, not cut off
+    ax.set_xlim(0, max([deg[-1]] + [math.degrees(r.displacement) for r in exp.readings if math.isfinite(r.cp)]))
     ax.set_xlabel("angle of attack α (°)")
     ax.set_ylabel(f"position from the nose tip ({unit})")
     ax.invert_yaxis()    # the nose at the top, as the rocket stands on the pad
