@@ -281,6 +281,18 @@ def last_pin(rocket) -> float:
     return math.floor((rocket.length - rocket.reference_diameter / 2) / step + 1e-9) * step
 
 
+def _off_the_readings(x: float, readings, d: float, step: float, last: float) -> float:
+    """A pin ``x`` moved to the nearer step at least 0.1 caliber off a reading it lies closer to (the Alpha's 215 mm
+    pin sat on its 214.98 mm low-α CP: the key said "turns away and trims at 139°" where a class sees it hold, its
+    moment all but none); ahead of it where behind would pass the last pin."""
+    for r in readings:
+        if math.isfinite(r.cp) and abs(x - r.cp) < 0.1 * d:
+            ahead = math.floor((r.cp - 0.1 * d) / step + 1e-9) * step
+            behind = math.ceil((r.cp + 0.1 * d) / step - 1e-9) * step
+            x = ahead if behind > last + 1e-9 or x - ahead < behind - x else behind
+    return float(x)
+
+
 def _pivot_predictions(rocket, a) -> tuple[list[dict], tuple]:
     """Suggested pin positions (every 5 mm, from two calibers ahead of the CG, or a caliber ahead of the CPs and
     of the last pin it returns from where those lie further forward, to the last place a pin can go through the
@@ -301,7 +313,8 @@ def _pivot_predictions(rocket, a) -> tuple[list[dict], tuple]:
                                     if math.isfinite(x)])
     step = _pin_step(rocket)
     first = min(math.ceil(max(ahead, 0.1 * rocket.length) / step - 1e-9) * step, last)
-    picks = np.unique(np.round(np.linspace(first, last, PIVOT_ROWS) / step) * step)   # to a step, as a pin is placed
+    picks = np.round(np.linspace(first, last, PIVOT_ROWS) / step) * step   # to a step, as a pin is placed
+    picks = np.unique([_off_the_readings(x, exp.readings, d, step, last) for x in picks])
     out = []
     for release in RELEASES:
         motion = pivot.simulate(exp.model, picks, math.radians(release), FAN_SPEED, exp.inertia, exp.mass,
@@ -538,10 +551,10 @@ def _answer_page(pages: Pages, a, givens, hand, missing: str, flown, predictions
     low, high = readings[0].cp, readings[-1].cp
     pin = max(by, default=math.inf)
     behind = [name for name, x in (("low-α CP", low), ("high-α CP", high)) if x > pin]
-    from ..pivot import HIGH_BEHIND_LOW, high_behind_low
+    from ..pivot import high_behind_low, high_behind_low_note
     exception = high_behind_low(readings, d)
     pages.text(f"The memo's readings from the tool's model: low-α CP (15°) {at(low)}, high-α CP (90°) {at(high)}."
-               + (f" {HIGH_BEHIND_LOW}" if exception else ""), size=9.5, after=0.5 if behind else 2)
+               + (f" {high_behind_low_note(r)}" if exception else ""), size=9.5, after=0.5 if behind else 2)
     if behind:   # the pins stop ahead of the tail's end: what lies behind them no pin can find
         pages.text(f"The {' and the '.join(behind)} {'is' if len(behind) == 1 else 'are'} behind the last pin "
                    f"({at(pin)}): no pin finds {'it' if len(behind) == 1 else 'them'}.", size=9.5, after=2)
