@@ -179,7 +179,7 @@ def _comparison(limit: str) -> str | None:
 
 def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, launch_cg: float | None = None,
            wind_flight=None, staged=None, vehicle=None, unflown: str | None = None, day=None, late_staging=None,
-           rail_text: str | None = None):
+           rail_text: str | None = None, summary: bool = True):
     """``analysis`` with the rail exit, the envelope there, the checks and ``ready`` (a new ``Analysis``).
 
     ``wind_flight``: a rigid-body flight in a given wind or off the ``day``'s tilted launcher (flight/rigid.py,
@@ -197,7 +197,8 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     ``late_staging``: ``staging.LateStaging.facts`` of a staged design that stages only after its stack's apogee,
     or whose upper stage its charge cannot light: a no-go, its staged flight not flown (its recovery, then, not
     assessed).
-    ``rail_text``: the rail as typed (--rail "3 ft"), said with its SI value."""
+    ``rail_text``: the rail as typed (--rail "3 ft"), said with its SI value. ``summary``: the rail exit's summary
+    line too (a report's: a sweep's row reads none)."""
     if late_staging is not None and not unflown:
         unflown = late_staging[4]
     rocket = analysis.rocket
@@ -205,7 +206,8 @@ def assess(analysis, rail_length: float = 1.0, wind_limit: float = WIND_LIMIT, l
     extras = {**analysis.extras, "summary_lines": list(analysis.extras.get("summary_lines", []))}
     # A model missing a part or a mass (an airframe of no mass flies as its motor alone) would fly another rocket:
     # no flight of it says anything (Rocket.flies_whole).
-    rail = rail_exit_into(extras, rocket, rail_length, launch_cg, vehicle, rail_text) if rocket.flies_whole else None
+    rail = (rail_exit_into(extras, rocket, rail_length, launch_cg, vehicle, rail_text, summary) if rocket.flies_whole
+            else None)
     env, aloft = analysis.envelope, envelope_aloft(rocket, day, rail_length)
     if env is not None:   # (one copy of it: with the rail exit, at its Mach, or with the wind limit alone)
         env = with_rail_exit(env, rail.cg, rail.speed, wind_limit, at_mach(env.model, rocket, rail.mach), aloft) \

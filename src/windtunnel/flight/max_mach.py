@@ -219,17 +219,18 @@ def margin_check(point: FlightPoint, thresholds: Thresholds = Thresholds()) -> t
 
 
 def add_max_mach(analysis, rail_length: float = 1.0, launch_cg: float | None = None, flight=None,
-                 vehicle: Vehicle | None = None):
+                 vehicle: Vehicle | None = None, summary: bool = True):
     """The ``Analysis`` with the margins at max Mach and max q of its powered flight attached (extras
     "max_mach", "max_q" and summary lines), its verdict governed by the smallest of the launch, burnout,
     max-Mach and max-q margins. ValueError if the flight passes the Mach range the methods cover.
 
     ``flight``: a ``Flight`` already flown (a dispersion sample's, in its wind), whose own max-Mach and max-q
-    points are taken instead of flying the powered flight again. ``vehicle``: as for ``powered_flight``."""
+    points are taken instead of flying the powered flight again. ``vehicle``: as for ``powered_flight``.
+    ``summary``: its summary lines too (a report's: a sweep's row reads none)."""
     rocket = analysis.rocket
     if rocket.motor is None:
         return analysis
-    lines = analysis.extras.setdefault("summary_lines", [])
+    lines = analysis.extras.setdefault("summary_lines", []) if summary else []
     if flight is not None and flight.at_max_mach is not None:
         fastest, hardest = flight.at_max_mach, flight.at_max_q
     else:
@@ -252,7 +253,7 @@ def add_max_mach(analysis, rail_length: float = 1.0, launch_cg: float | None = N
     analysis.extras["max_q"] = hardest.to_dict()
     lu = rocket.length_unit
     same = abs(fastest.time - hardest.time) < 0.02
-    for point in (fastest,) if same else (fastest, hardest):
+    for point in ((fastest,) if same else (fastest, hardest)) if summary else ():
         line = margin_check(point, analysis.thresholds)[1]
         if rocket.incomplete:   # no margin of what the model cannot assess (the JSON's is null too)
             line = line.split(": ")[0] + ": not assessed"

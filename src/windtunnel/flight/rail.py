@@ -297,15 +297,17 @@ def rail_words(rail_length: float, typed: str | None = None) -> str:
 
 
 def rail_exit_into(extras: dict, rocket: Rocket, rail_length: float = 1.0, launch_cg: float | None = None,
-                   vehicle: Vehicle | None = None, rail_text: str | None = None) -> RailExit | None:
+                   vehicle: Vehicle | None = None, rail_text: str | None = None, summary: bool = True
+                   ) -> RailExit | None:
     """``add_rail_exit`` into an analysis's ``extras`` (``checks.assess`` makes the analysis it goes in after);
-    ``rail_text``: the rail as the user typed it (--rail), said with its SI value."""
+    ``rail_text``: the rail as the user typed it (--rail), said with its SI value; ``summary``: its summary line
+    too (a report's: a sweep's row reads none)."""
     if rocket.motor is None:
         return None
     launch = launch_in(rail_length, vehicle)
     state = rail_exit(rocket, launch, launch_cg=launch_cg, vehicle=vehicle)
     extras["site"] = site_dict(launch.atmosphere)   # the air the checks' flights fly in
-    lines = extras.setdefault("summary_lines", [])
+    lines = extras.setdefault("summary_lines", []) if summary else []
     if state is None:
         extras["rail_exit"] = None
         lines.append(f"rail exit ({rail_words(rail_length, rail_text)} rail): the rocket never leaves it (thrust below "
@@ -313,6 +315,8 @@ def rail_exit_into(extras: dict, rocket: Rocket, rail_length: float = 1.0, launc
         return None
     extras["rail_exit"] = {"rail_length": rail_length, **({"rail_text": rail_text} if rail_text else {}),
                            **state.to_dict()}
+    if not summary:
+        return state
     from ..sided import sided
     from ..stability import margin_text
     margin = "" if rocket.incomplete else f", margin {margin_text(state.margin_calibers)} cal"   # none unassessed

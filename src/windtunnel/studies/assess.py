@@ -43,29 +43,30 @@ def with_own_launch(conditions: Conditions, launch: dict) -> Conditions:
     return replace(c, rail_length=launch["rail_length"])
 
 
-def assess(rocket, conditions: Conditions = Conditions(), vehicle=None, stack=None, flown=None):
+def assess(rocket, conditions: Conditions = Conditions(), vehicle=None, stack=None, flown=None, summary: bool = True):
     """The ``Analysis`` the analyze command shows (ValueError: a flight past the Mach range covered).
     ``vehicle``: ``vehicle_for``'s, made beforehand (a sweep chunk's, its flights flown in lock-step).
     ``stack``: a design that flies staged, its staged flight's pieces (``inputs.staged.stack``): as analyze, its
     recovery checks are its staged flight's (its last upper stage's charge, not the stack's booster's).
-    ``flown``: that staged flight flown beforehand (``staged_steps``: a sweep chunk's together), or what stopped it."""
+    ``flown``: that staged flight flown beforehand (``staged_steps``: a sweep chunk's together), or what stopped it.
+    ``summary``: the report's summary lines of its flights too (a sweep's row reads none: it makes none)."""
     c = conditions
     if c.cg is not None:   # as analyze --cg: the flights and checks see the rocket the analysis judges
         from ..inputs.mesh.construction import measured
         rocket = measured(rocket, c.cg, str(rocket.source or ""))
     result = analyze(rocket, mach=c.mach, cg=c.cg, thresholds=Thresholds(0.0, c.min_margin, c.max_margin))
-    return checked(result, c, vehicle, stack, flown, rocket)
+    return checked(result, c, vehicle, stack, flown, rocket, summary)
 
 
-def checked(result, conditions: Conditions, vehicle=None, stack=None, flown=None, rocket=None):
+def checked(result, conditions: Conditions, vehicle=None, stack=None, flown=None, rocket=None, summary: bool = True):
     """``result`` (an ``Analysis`` of ``conditions``' Mach and CG) with the flights and checks analyze adds: its
     margins at max Mach and max q, the rail exit, the envelope, the day's wind, the checks and go / no-go
     (``assess``'s, and ``windtunnel.report`` of an ``Analysis`` that has none). ``rocket``: the one analysed
-    (default: ``result``'s)."""
+    (default: ``result``'s); ``summary``: as ``assess``'s."""
     c, rocket = conditions, rocket if rocket is not None else result.rocket
     vehicle = vehicle or vehicle_for(rocket, c)
     if vehicle is not None:
-        result = add_max_mach(result, c.rail_length, launch_cg=c.cg, vehicle=vehicle)
+        result = add_max_mach(result, c.rail_length, launch_cg=c.cg, vehicle=vehicle, summary=summary)
     staged, unflown, late = (staged_flight(stack, c, flown) if stack is not None and vehicle is not None
                              else (None, None, None))
     # in the day's wind or off its tilted launcher, as analyze: the margin at the angle of attack it reaches, its
@@ -74,7 +75,7 @@ def checked(result, conditions: Conditions, vehicle=None, stack=None, flown=None
                if stack is None and vehicle is not None and flies_the_day(c.day) else None)
     # the rail exit, envelope, checks and ready
     return go_no_go(result, rail_length=c.rail_length, wind_limit=c.wind_limit, launch_cg=c.cg, vehicle=vehicle,
-                    staged=staged, unflown=unflown, day=c.day, wind_flight=in_wind, late_staging=late)
+                    staged=staged, unflown=unflown, day=c.day, wind_flight=in_wind, late_staging=late, summary=summary)
 
 
 def staged_flight(stack, conditions: Conditions, flown=None):

@@ -219,7 +219,8 @@ def _row(variant: _Variant, file: str) -> dict:
     try:
         # a staged design's recovery checks are its staged flight's, as analyze's
         stack = _stack(variant, file, base) if n > 1 and variant.vehicle is not None else None
-        result = with_upper_stages(assess(rocket, options, variant.vehicle, stack, variant.flown), n,
+        # (no summary lines: a row reads none)
+        result = with_upper_stages(assess(rocket, options, variant.vehicle, stack, variant.flown, summary=False), n,
                                    _stage_loader(variant, file, base), options)
     except Exception as exc:   # noqa: BLE001 — the sweep goes on; rows.failure marks our own bugs as such
         return {"error": failure(exc)}
