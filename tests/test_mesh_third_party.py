@@ -202,6 +202,31 @@ def test_a_part_shorter_than_any_rocket_leaves_its_units_a_guess(tmp_path):
     assert can.length_unit == "mm" and not any("units are a guess" in s for s in can.incomplete), can.incomplete
 
 
+def _bt5_nose(scale: float = 1.0) -> np.ndarray:
+    """rt_demo's nose cone alone (realmesh README: an ellipsoid 22 mm long on a BT-5, 13.8 mm across), on a 9 mm
+    shoulder 12.4 mm across, every length times ``scale``; along x, tip at 0."""
+    a = np.linspace(0.0, 0.5 * np.pi, 24)
+    x = np.concatenate([0.022 * (1.0 - np.cos(a)), [0.022, 0.031, 0.031]])
+    r = np.concatenate([0.0069 * np.sin(a), [0.0062, 0.0062, 0.0]])
+    return meshing.revolve(x * scale, r * scale, 96)
+
+
+@pytest.mark.parametrize("scale, also", [(1.0, ("cm: 0.31 m",)), (0.8, ("in: 0.63 m", "cm: 0.248 m"))])
+def test_a_small_nose_cone_alone_is_read_in_the_first_unit_a_part_fits(tmp_path, scale, also):
+    """rt_demo's 31 mm nose cone exported alone in mm read "length 31.00 in", 844 oz, the guess "cm: 0.31 m fits a
+    model rocket, and in: 0.787 m, 350 mm wide is only just outside" and mm "ruled out" (worksheet: 16 sheets):
+    the part rule ran only where one reading fitted a rocket, not where a near miss (in) or a second reading made
+    it a guess already. Its readings are those that fit a part alone, mm first; at 0.8 scale in and cm fit a rocket
+    alike, mm (24.8 mm) was not named. Independent number: the length drawn."""
+    nose = windtunnel.load(write_stl(tmp_path / "nose.stl", _bt5_nose(scale)))
+    assert nose.mesh.info["part"] == "nose cone" and nose.length_unit == "mm", nose.length_unit
+    assert nose.length == pytest.approx(0.031 * scale, rel=0.01)
+    guess = [s for s in nose.incomplete if "units are a guess" in s]
+    assert guess and f"mm: {0.031 * scale:.3g} m" in guess[0] and all(a in guess[0] for a in also), guess
+    assert not any("ruled out: mm" in w for w in nose.warnings), nose.warnings
+    assert nose.masses[0].name.endswith("in mm?)"), nose.masses[0].name
+
+
 def test_a_part_shorter_than_any_rocket_is_analysed_in_the_units_given(run_cli, tmp_path):
     """Given --units mm as the note asks, the 23.3 mm transition was refused on loading ("the rocket is 23.3 mm
     long, outside the 0.05–20 m …; did you mean --units cm?"): a whole rocket's length asked of a part. It is

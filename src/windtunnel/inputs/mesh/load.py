@@ -100,6 +100,7 @@ class _Options:
     material: str              # its name as given, "" when only the default is assumed
     extras: object = None      # the --with file: masses, motor, recovery
     mass_text: str | None = None   # --mass as typed ("143 oz"), for the readings a refused one may have meant
+    part_unit: str | None = None   # a part alone's unit, inferred on a first reading as a rocket (_build)
 
 
 @dataclass(frozen=True)
@@ -422,6 +423,7 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     from ... import units as units_mod
     file, centre = str(read.path), read.centre
     mark, given = len(warnings), tris32
+    as_given = tris32    # (``given`` is reused for the integrals below)
     solid = mesh_solid.volume_integrals(tris32, centre) if read.closed else None
     flipped = False
     if solid is not None:
@@ -506,6 +508,7 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     if wrong := mesh_scale.mass_misfit(size, o.units or read.declared, how, declared, o.mass_text):
         raise InputError(file, "--mass", wrong)
     unit, guessed, fitting = mesh_scale.choose_unit(size, o.units, read.declared, warnings, read.file_unit)
+    unit = o.part_unit or unit     # (read again as a part alone: below)
     units_notes = warnings[units_from:]
     centred = frame
 
@@ -528,7 +531,8 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
         del warnings[mark:]
         return _build(read, o, given[~out], warnings, checked, aside=(given[out], label[out]))
     tubes = [2.0 * s.r_fore / units_mod.LENGTH[unit] for s in rec.body if s.kind == "body"]
-    if guessed and tubes:   # the sizes fit two readings: the airframe (the widest tube) on a tube sold: the likelier
+    # the sizes fit two readings: the airframe (the widest tube) on a tube sold: the likelier (not once read as a part)
+    if guessed and tubes and o.part_unit is None:
         airframe = max(tubes)
         settled = mesh_scale.on_sold_tube(airframe, fitting)
         if settled is not None:
@@ -596,14 +600,20 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
         kind = dataclasses.replace(kind, reasons=(
             f"--axis {o.axis} lies {tilt:.0f}° {ACROSS} (does the rocket lie along another? leave "
             f"--axis out, and its long axis is found); read so, {kind.reasons[0]}", *kind.reasons[1:]))
-    # One unit fitted a whole rocket's sizes (not two, one settled by the tube sold; none given or declared:
-    # choose_unit's fitting is then empty), but a part alone is shorter.
+    # The unit was inferred from a whole rocket's sizes (none given or declared: choose_unit's fitting is then
+    # empty), but a part alone is shorter: the readings are those that fit it, where they add one (a 31 mm BT-5
+    # nose cone fits mm; read as a rocket it was 31 in long, 844 oz, mm "ruled out"), the first in ORDER taken.
     # (a rocket turned round by --nose, read as a fin can, is a whole rocket's size, as read above)
     alone = kind.kind == "part" and not (against and plates)
-    if alone and kind.what != mesh_classify.UNROUND and len(fitting) == 1 \
-            and (part := mesh_scale.part_guess(size, unit, kind.what)):
-        guessed, units_notes = (part[0],), [part[1]] + units_notes[1:]
-        warnings[units_from] = part[1]
+    part_fit = mesh_scale.part_fitting(size) if alone and kind.what != mesh_classify.UNROUND and fitting else ()
+    if len(part_fit) > 1 and (set(part_fit) - set(fitting) or unit not in part_fit):
+        if unit != part_fit[0] and o.part_unit is None:   # read again in it: the recognition is in metres
+            del warnings[mark:]
+            return _build(read, dataclasses.replace(o, part_unit=part_fit[0]), as_given, warnings, checked,
+                          aside=aside)
+        if part := mesh_scale.part_guess(size, unit, kind.what):
+            guessed, units_notes, fitting = (part[0],), [part[1]] + units_notes[1:], part_fit
+            warnings[units_from] = part[1]
     elif alone and o.units is not None:   # --units questioned by the part's sizes, not a rocket's
         note = mesh_scale.given_note(size, o.units, mesh_subject(kind.kind, kind.what))
         warnings[units_from:units_from + len(units_notes)] = units_notes = [note] if note else []

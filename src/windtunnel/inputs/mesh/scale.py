@@ -394,7 +394,8 @@ def part_guess(size: Size, unit: str, what: str) -> tuple[str, str] | None:
     fitting = part_fitting(size)
     if len(fitting) < 2:
         return None
-    why = (f"{' and '.join(described(size, u) for u in fitting)} fit a {what} alone alike, a part being shorter "
+    said = [described(size, u) for u in fitting]
+    why = (f"{', '.join(said[:-1])} and {said[-1]} fit a {what} alone alike, a part being shorter "
            "than a rocket")
     return f"{UNITS_GUESSED} ({why}), and the mass depends on them: give --units", \
         units_note(size, unit, fitting, why)
