@@ -227,6 +227,19 @@ def test_a_small_nose_cone_alone_is_read_in_the_first_unit_a_part_fits(tmp_path,
     assert nose.masses[0].name.endswith("in mm?)"), nose.masses[0].name
 
 
+def test_a_small_nose_cone_alone_weighed_is_read_in_the_unit_its_mass_fits(tmp_path, run_cli):
+    """The same 31 mm nose weighed, --mass "2 g", was refused: "2 g over the mesh's volume (… read in in) is 0.104
+    kg/m³ …; did you mean --mass "2000 g"?", the mass check asking a whole rocket's sizes of a part. Only mm fits
+    the part with that mass (1.6 g/cm³ over its volume, 1.7 kg/m³ in cm): taken, as a rocket's one reading is.
+    Independent numbers: the length drawn and the mass given."""
+    path = write_stl(tmp_path / "nose.stl", _bt5_nose())
+    code, out, err = run_cli("analyze", path, "--mass", "2 g")
+    assert code == 0 and "a nose cone alone" in out and "length 31.0 mm" in out, err
+    nose = windtunnel.load(path, mass="2 g")
+    assert nose.length_unit == "mm" and nose.masses[0].mass == pytest.approx(0.002)
+    assert not any("units are a guess" in s for s in nose.incomplete), nose.incomplete
+
+
 def test_a_part_shorter_than_any_rocket_is_analysed_in_the_units_given(run_cli, tmp_path):
     """Given --units mm as the note asks, the 23.3 mm transition was refused on loading ("the rocket is 23.3 mm
     long, outside the 0.05–20 m …; did you mean --units cm?"): a whole rocket's length asked of a part. It is

@@ -605,15 +605,19 @@ def _build(read: _Read, o: _Options, tris32: np.ndarray, warnings: list[str], ch
     # nose cone fits mm; read as a rocket it was 31 in long, 844 oz, mm "ruled out"), the first in ORDER taken.
     # (a rocket turned round by --nose, read as a fin can, is a whole rocket's size, as read above)
     alone = kind.kind == "part" and not (against and plates)
-    part_fit = mesh_scale.part_fitting(size) if alone and kind.what != mesh_classify.UNROUND and fitting else ()
-    if len(part_fit) > 1 and (set(part_fit) - set(fitting) or unit not in part_fit):
+    inferred = o.units is None and read.declared is None
+    part_fit = mesh_scale.part_fitting(size) if alone and kind.what != mesh_classify.UNROUND and inferred else ()
+    if part_fit and (set(part_fit) - set(fitting) or unit not in part_fit):
         if unit != part_fit[0] and o.part_unit is None:   # read again in it: the recognition is in metres
             del warnings[mark:]
             return _build(read, dataclasses.replace(o, part_unit=part_fit[0]), as_given, warnings, checked,
                           aside=aside)
-        if part := mesh_scale.part_guess(size, unit, kind.what):
-            guessed, units_notes, fitting = (part[0],), [part[1]] + units_notes[1:], part_fit
-            warnings[units_from] = part[1]
+        part = mesh_scale.part_guess(size, unit, kind.what)
+        # one reading fits the part (with --mass, its density too: the nose weighed 2 g is mm): taken, as a rocket's
+        guessed = (part[0],) if part else ()
+        note = part[1] if part else mesh_scale.units_note(size, unit, part_fit, "")
+        units_notes, fitting = [note] + units_notes[1:], part_fit
+        warnings[units_from] = note
     elif alone and o.units is not None:   # --units questioned by the part's sizes, not a rocket's
         note = mesh_scale.given_note(size, o.units, mesh_subject(kind.kind, kind.what))
         warnings[units_from:units_from + len(units_notes)] = units_notes = [note] if note else []

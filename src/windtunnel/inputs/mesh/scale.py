@@ -186,7 +186,8 @@ def mass_misfit(size: Size, given: str | None = None, how: str = "", declared: b
     shape = dataclasses.replace(size, mass_kg=None)
     if given is None:
         unit, _, fit = infer_units(shape)
-        if fit == "out of range" or infer_units(size)[2] != "out of range":
+        # (a reading ruled out only by being shorter than any rocket, the mass fitting it, is a part alone weighed)
+        if fit == "out of range" or infer_units(size)[2] != "out of range" or part_fitting(size):
             return None
         units_first = True     # only assumed from the sizes: a misread (0.4 mm fins) likelier than the mass
     else:
