@@ -87,6 +87,20 @@ def test_the_worksheet_says_how_to_turn_the_fins_on_the_pin(tmp_path):
     assert "wind with the fins at a 45° roll, as (c) says to turn them" in pages[-1]
 
 
+def test_two_fin_sets_at_one_station_are_one_ring_on_the_pin(run_cli, write_design):
+    """A mesh's fins of two sizes are split into a set per size at one station (3 big + 3 small interleaved): the pin
+    said "one fin at 10° to the pin, one at 50° to it, one at 70° to it", three of the six fins, the two sets' words
+    being alike. Here the Alpha with 3 smaller fins between its own at one station, at a 0° roll: its fins at 0°,
+    120°, 240° and 60°, 180°, 300° lie two along the pin (0°, 180°) and four at 60° to it."""
+    text = (EXAMPLES / "alpha.toml").read_text()
+    start = text.index("[[fins]]")
+    block = text[start:text.index("\n[", start + 5) + 1]
+    small = block.replace("span = 50 ", "span = 25 ").replace("count = 3", "count = 3\nroll = 60")
+    assert "roll = 60" in small and "span = 25" in small
+    code, out, err = run_cli("pivot", write_design(text.replace(block, block + small), "two_sets.toml"), "--roll", "0")
+    assert code == 0 and "its fins are at a 0° roll: two fins along the pin, four at 60° to it" in out, out + err
+
+
 def test_pivot_says_how_a_real_model_is_turned_for_its_roll(run_cli, write_design):
     code, out, _ = run_cli("pivot", EXAMPLES / "four_fin_cone.toml", "--roll", "0")
     assert code == 0 and "on a real pin: turn it about its length so that, seen from the side with the pin upright, " \

@@ -22,10 +22,11 @@ def _count(n: int) -> str:
     return WORDS[n] if n < len(WORDS) else str(n)
 
 
-def fins_to_pin(fins, roll: float) -> str:
-    """The fins of one set at the side view's ``roll`` (rad), said against the pin: "every fin at 45° to the pin",
-    "one fin along the pin, two at 60° to it"."""
-    angles = Counter(round(math.degrees(math.acos(min(abs(math.cos(psi)), 1.0)))) for psi in fins.fin_angles(roll))
+def fins_to_pin(sets, roll: float) -> str:
+    """The fins of the sets at one station at the side view's ``roll`` (rad), said against the pin: "every fin at 45°
+    to the pin", "one fin along the pin, two at 60° to it"."""
+    angles = Counter(round(math.degrees(math.acos(min(abs(math.cos(psi)), 1.0))))
+                     for fins in sets for psi in fins.fin_angles(roll))
     said = []
     for deg, n in sorted(angles.items()):
         where = "along" if deg == 0 else "square to" if deg == 90 else f"at {deg}° to"
@@ -43,9 +44,20 @@ def pin_roll(rocket, roll: float, view: str | None = "on the cutout") -> str:
     then lie against the pin."""
     if not turns_with_roll(rocket):
         return ""
-    said = {}   # per fin set, named only where the sets lie differently
+    # Sets at one station are one ring of fins on the pin (a mesh's fins of two sizes, split into a set per size:
+    # 3 + 3 interleaved were said as "one fin at 10° to the pin, one at 50°, one at 70°", three of the six).
+    # One station: roots starting within 5 % of the root chord (the mesh reader's staggered-fin rule).
+    rings: list[list] = []
     for fins in rocket.fins:
-        said.setdefault(fins_to_pin(fins, roll), fins.name)
+        ring = next((r for r in rings if abs(fins.x_root_le - r[0].x_root_le)
+                     <= 0.05 * max(fins.root_chord, r[0].root_chord)), None)
+        if ring is None:
+            rings.append([fins])
+        else:
+            ring.append(fins)
+    said = {}   # per station, named only where the rings lie differently
+    for sets in rings:
+        said.setdefault(fins_to_pin(sets, roll), sets[0].name)
     fins = "" if not said else f": {next(iter(said))}" if len(said) == 1 else \
         ": " + "; ".join(f"{name}, {text}" for text, name in said.items())
     deg = f"{math.degrees(roll):.0f}°"
