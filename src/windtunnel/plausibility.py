@@ -161,7 +161,8 @@ def review(rocket: Rocket) -> tuple[Finding, ...]:
                                        rocket.unlit_motors, rocket.pod_motors, masses=rocket.masses))
     # (a radius typed as the diameter before the fins' span, which it makes look long)
     return (*ahead, *motor_mass(rocket), *_density(rocket), *_radius_for_diameter(rocket), *_fins(rocket),
-            *_tube_fins(rocket), *after, *_steps(rocket), *_walls(rocket), *solid_shells(rocket), *_guides(rocket),
+            *_tube_fins(rocket), *after, *_swapped_ends(rocket), *_steps(rocket), *_walls(rocket),
+            *solid_shells(rocket), *_guides(rocket),
             *_pods(rocket), *_featherweights(rocket), *_light_densities(rocket), *_weighed_masses(rocket),
             *_part_cg_origins(rocket), *_whole_rocket_masses(rocket),   # (before the sharper findings of an item)
             *_crammed(rocket.body, rocket.masses, written_unit(rocket), rocket.length_unit, rocket.pods),
@@ -2086,6 +2087,46 @@ def _steps(rocket: Rocket) -> list[Finding]:
                            f"'{fore.name}' ({_text(rocket, a)}) meets '{aft.name}' ({_text(rocket, b)}) "
                            f"with no transition between them{effect}",
                            lowers=shift if shift is not None and shift > 0 else None))   # (overstated: a fail)
+    return out
+
+
+def _swapped_ends(rocket: Rocket) -> list[Finding]:
+    """A design's transition whose ``fore_diameter`` and ``aft_diameter`` read the other way round meet the parts
+    on either side of it, where as written it steps at an end: the two typed swapped. A boat tail so written is a
+    flare behind a step down (nobody builds it), and lifts aft of the CG, where the meant tail cone's lift is
+    negative (Barrowman 1967 eq. 3-64): a 24 → 19 mm tail cone typed 19 → 24 read 1.10 cal, GO, for 0.92, NO-GO,
+    its step warned as 0.075 cal. Both readings are said, with the launch margin read swapped: where the one shown
+    passes and that one does not, one reading is GO and the other NO-GO (``Finding.undecided``)."""
+    if rocket.mesh is not None or not rocket.source.lower().endswith(".toml"):
+        return []
+
+    def meet(r1: float, r2: float) -> bool:
+        return abs(r1 - r2) <= DIAMETER_STEP * max(r1, r2)
+    out = []
+    for i, t in enumerate(rocket.body):
+        if t.kind != "transition" or meet(t.r_fore, t.r_aft) or i == 0:
+            continue
+        fore, aft = rocket.body[i - 1], rocket.body[i + 1] if i + 1 < len(rocket.body) else None
+        written = meet(fore.r_aft, t.r_fore) and (aft is None or meet(t.r_aft, aft.r_fore))
+        swapped = meet(fore.r_aft, t.r_aft) and (aft is None or meet(t.r_fore, aft.r_fore))
+        if written or not swapped:
+            continue
+        turned = replace(t, r_fore=t.r_aft, r_aft=t.r_fore)
+        margins = [m for m in map(_launch_margin, (rocket, replace(rocket, body=tuple(
+            turned if s is t else s for s in rocket.body)))) if m is not None]
+        said, lowers = "", None
+        if len(margins) == 2:
+            said, lowers = f" Read so, the launch margin is {margins[1]:.2f} cal, not {margins[0]:.2f}", \
+                margins[0] - margins[1]
+        behind = f" and '{aft.name}' ({_text(rocket, 2 * aft.r_fore)}) behind it" if aft is not None else ""
+        u = rocket.length_unit
+        out.append(Finding("body", "warn", f"{_text(rocket, 2 * t.r_fore)} → {_text(rocket, 2 * t.r_aft)}",
+                           "meets its neighbours",
+                           f"'{t.name}' is written fore_diameter = {units.to(2 * t.r_fore, u):.4g}, aft_diameter = "
+                           f"{units.to(2 * t.r_aft, u):.4g} ({u}); the other way round "
+                           f"it meets '{fore.name}' ({_text(rocket, 2 * fore.r_aft)}) ahead of it{behind}, where as "
+                           f"written it steps: fore_diameter is its end toward the nose, did you swap them?{said}",
+                           lowers=lowers, undecided=True))
     return out
 
 
