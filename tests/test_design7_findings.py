@@ -50,3 +50,40 @@ def test_a_swapped_boat_tail_that_flips_nothing_is_said_with_its_margin(write_de
     assert len(found) == 1 and found[0].status == "warn"
     assert found[0].message.endswith("did you swap them? Read so, the launch margin is 2.83 cal, not 3.20")
     assert not [f for f in review(windtunnel.load(EXAMPLES / "big_vonkarman.toml")) if "did you swap" in f.message]
+
+
+def _fins_left_to_default(position: str = "") -> str:
+    """The Alpha with the 24 → 19 mm boat tail, 35 mm fins and their position left out (or ``position``)."""
+    assert "span = 50 " in ALPHA
+    return (ALPHA.replace(FINS, TAIL.format("24", "19") + FINS + position, 1).replace("span = 50 ", "span = 35 ", 1)
+            .replace("# position = 270 ", "position = 270 ", 1))
+
+
+def test_fins_left_to_default_onto_a_boat_tail_leave_ready_incomplete(run_cli, write_design):
+    """Fins with no position sit flush with the aft end: behind a boat tail, 30 of their 50 mm root on it. Read so
+    the rocket was STABLE 1.92 cal, GO, said only to "stand on a transition"; ending at the boat tail's front, as
+    built fins and OpenRocket's (flush with their own tube's end) do, it is 0.82 cal, NO-GO."""
+    data, checks = analyzed(run_cli, write_design(_fins_left_to_default()))
+    assert round(data["launch"]["margin_cal"], 2) == 1.92 and data["ready"] == "incomplete"
+    assert checks["fins"]["undecided"] is True and checks["fins"]["message"] == (
+        "One reading of the design is GO, the other NO-GO: '3 trapezoidal fins' have no position, so they sit flush "
+        "with the aft end, 30 mm of their root on 'boat tail', a tapering surface the model takes at one radius: "
+        "give their position (their root's leading edge from the nose tip); ending at the front of 'boat tail' "
+        "(position = 220) the launch margin is 0.82 cal, not 1.92; that is below the 1 cal required.")
+    ahead, _ = analyzed(run_cli, write_design(_fins_left_to_default("\nposition = 220"), "ahead.toml"))
+    assert ahead["ready"] == "no-go" and round(ahead["launch"]["margin_cal"], 2) == 0.82
+
+
+def test_fins_placed_on_a_boat_tail_on_purpose_are_read_as_placed(write_design):
+    """A position given flush with the tail (fins on a V-2's tail cone) is the builder's: the old words, no second
+    reading. An export of the default keeps its position left out, so the copy is asked about alike."""
+    import windtunnel
+    from windtunnel.plausibility import review
+    placed = windtunnel.load(write_design(_fins_left_to_default("\nposition = 250"), "placed.toml"))
+    fins = [f for f in review(placed) if f.name == "fins"]
+    assert [f.message for f in fins] == ["'3 trapezoidal fins' stand on a transition: their root follows a tapering "
+                                         "surface the model takes at one radius"] and not fins[0].undecided
+    from windtunnel.design_writer import to_toml
+    default = windtunnel.load(write_design(_fins_left_to_default()))
+    assert not default.fins[0].placed and placed.fins[0].placed
+    assert "position = 250" not in to_toml(default) and "position = 250" in to_toml(placed)

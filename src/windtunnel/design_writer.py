@@ -198,7 +198,7 @@ def _parts(rocket: Rocket, file: str, prefix: str = "", lower: bool = False) -> 
             raise InputError(file, f"{part} '{sets[twice.second].name}'", f"in the place of the {part} '"
                              f"{sets[twice.first].name}' (the same count and roll): a design file gives them once")
     for i, fins in enumerate(rocket.fins):
-        out += _fins(fins, f"fins[{i}] '{fins.name}'", file, prefix + "fins") + [""]
+        out += _fins(fins, f"fins[{i}] '{fins.name}'", file, prefix + "fins", rocket.body[-1].x1) + [""]
     for i, t in enumerate(rocket.tube_fins):
         out += [f"[[{prefix}tube_fins]]", f"name = {_str(t.name)}", f"count = {t.count}",
                 f"length = {_num(t.length * MM)}", f"diameter = {_num(2 * t.outer_radius * MM)}",
@@ -291,7 +291,9 @@ def _pod(pod, where: str, file: str, table: str = "pod") -> list[str]:
     return out
 
 
-def _fins(fins: FinSet, where: str, file: str, table: str = "fins") -> list[str]:
+def _fins(fins: FinSet, where: str, file: str, table: str = "fins", aft: float | None = None) -> list[str]:
+    """A fin set's table; its position left out where none was given and it sits flush with ``aft``, the end
+    a reader puts it at by default (the rocket's, or its stage's), so the copy is read as the design."""
     if fins.offsets is not None:   # a design file's fins are evenly spaced: written so, they would lift more
         raise InputError(file, where, f"its {fins.count} fins are not evenly spaced in roll: a design file's [[fins]] "
                                       "cannot express it")
@@ -308,7 +310,9 @@ def _fins(fins: FinSet, where: str, file: str, table: str = "fins") -> list[str]
     else:
         lines[1] = 'kind = "freeform"'
         lines.append(f"points = {_outline(p)}")
-    lines += [f"thickness = {_num(fins.thickness * MM)}", f"position = {_num(fins.x_root_le * MM)}"]
+    lines.append(f"thickness = {_num(fins.thickness * MM)}")
+    if fins.placed or aft is None or abs(fins.x_root_le + fins.root_chord - aft) > 1e-9:
+        lines.append(f"position = {_num(fins.x_root_le * MM)}")
     if fins.roll:
         lines.append(f"roll = {_num(math.degrees(fins.roll))}")
     if fins.cant:

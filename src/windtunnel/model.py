@@ -108,6 +108,9 @@ class FinSet:
     # Each fin's roll from the first fin's (the first 0), rad, when they are not evenly spaced (a mesh's fins as
     # found); None: evenly spaced, 2πk/count.
     offsets: tuple[float, ...] | None = None
+    # False: a design's set with no ``position``, flush with the aft end by default (onto a tail cone there, maybe
+    # not as built: plausibility asks); an .ork's or a mesh's fins, and a position given, are placed
+    placed: bool = True
     # A mesh's fins of one set drawn in different sizes are one FinSet per size (inputs/mesh/fins.py): the number of
     # fins of the whole set at their station; None: ``count``, the set is whole.
     of_set: int | None = None

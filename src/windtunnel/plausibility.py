@@ -19,8 +19,8 @@ from .mass import Part, body_part, fin_part, launch_and_burnout, motor_part, str
 from .errors import InputError
 from .inputs.curve import UNCLOSED, ZERO_TAIL
 from .limits import FOAM_LIGHTEST, LB_FT3, RANGES, READINGS, fitting_unit, light_density, reading_near
-from .model import (STORED_SIMULATION, BodySegment, Rocket, impulse_class_number, mesh_subject, named_class,
-                    named_thrust, part_alone)
+from .model import (STORED_SIMULATION, BodySegment, Rocket, body_radius_at, impulse_class_number, mesh_subject,
+                    named_class, named_thrust, part_alone)
 from .stability import Thresholds
 from .tube_pod_overlap import APART
 
@@ -1564,6 +1564,32 @@ def _fins(rocket: Rocket) -> list[Finding]:
     return out
 
 
+def _tail_cone_fins(rocket: Rocket, f, tapered: list[BodySegment]) -> Finding:
+    """A design's fin set given no ``position`` that the default (flush with the aft end) stands on a tail cone
+    (``tapered``, narrowing aft): where built fins end at the tail cone's front, as OpenRocket places a fin set at
+    the aft end of its own tube, the CP lies well ahead (Big Von Kármán's 5 cm fins, 5 of their 14 cm root on its
+    boat tail: 1.36 cal, GO; ahead of it 0.58, NO-GO). Both readings are said, with the launch margin of the fins
+    moved so; where the one shown passes and that one does not, one reading is GO and the other NO-GO
+    (``Finding.undecided``)."""
+    cone = max(tapered, key=lambda s: s.x1)
+    x0, u = f.x_root_le - (f.x_root_le + f.root_chord - cone.x0), rocket.length_unit
+    said, lowers, radius = "", None, body_radius_at(rocket.body, x0 + 0.5 * f.root_chord)
+    if x0 >= 0.0 and radius > 0:
+        cg = f.structure.cg   # (a weighed cg moves with them)
+        ahead = replace(f, x_root_le=x0, body_radius=radius,
+                        structure=replace(f.structure, cg=None if cg is None else cg + x0 - f.x_root_le))
+        margins = [m for m in map(_launch_margin, (rocket, replace(rocket, fins=tuple(
+            ahead if g is f else g for g in rocket.fins)))) if m is not None]
+        if len(margins) == 2:
+            said, lowers = (f"; ending at the front of '{cone.name}' (position = {units.to(x0, u):.4g}) the launch "
+                            f"margin is {margins[1]:.2f} cal, not {margins[0]:.2f}"), margins[0] - margins[1]
+    return Finding("fins", "warn", f.name, "root on a cylinder",
+                   f"'{f.name}' have no position, so they sit flush with the aft end, "
+                   f"{_text(rocket, f.x_root_le + f.root_chord - cone.x0)} of their root on '{cone.name}', a "
+                   "tapering surface the model takes at one radius: give their position (their root's leading edge "
+                   f"from the nose tip){said}", lowers=lowers, undecided=True)
+
+
 def _tip_chord(points: np.ndarray, span: float) -> float:
     """The chord across an outline's points at its ``span`` (within 1e-9 m; 0 with fewer than two there): a few
     points (a trapezoid's 4) as plain floats, many (an elliptical outline's 181) by numpy, the same numbers either
@@ -1585,7 +1611,9 @@ def _fin_set(rocket: Rocket, f, body: tuple[BodySegment, ...], aft: float, label
     tapered = [s for s in under if s.kind in ("nose", "transition") and _tapers_under(s, f, x0, x1)]
     if tapered:
         kinds = " and ".join(sorted({"the nose cone" if s.kind == "nose" else "a transition" for s in tapered}))
-        out.append(Finding("fins", "warn", f.name, "root on a cylinder",
+        tail = [s for s in tapered if s.kind == "transition" and s.r_aft < s.r_fore]   # (narrowing aft)
+        out.append(_tail_cone_fins(rocket, f, tail) if tail and f in rocket.fins and not f.placed else
+                   Finding("fins", "warn", f.name, "root on a cylinder",
                            f"{label} stand on {kinds}: their root follows a tapering surface the "
                            "model takes at one radius"))
     elif rocket.mesh is None:   # (a mesh's fitted parts: its reader says how the radius varies along the root)

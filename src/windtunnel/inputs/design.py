@@ -1062,7 +1062,7 @@ def _fins(t: _Table, rocket: Rocket, pod_aft: float | None = None, rocket_length
                   x_root_le=x_le, thickness=thickness, body_radius=body_radius, kind=kind,
                   roll=t.angle("roll"), cant=t.angle("cant", "cant"), structure=structure,
                   finish=t.text("finish", choices=FINISHES), section=section,
-                  bevel=_bevel(t, section, root_te))
+                  bevel=_bevel(t, section, root_te), placed=t.has("position"))
 
 
 def _bevel(t: _Table, section: str | None, root: float) -> float | None:
