@@ -1,5 +1,6 @@
 """The design tester's findings, seventh round (fix-design): hand-written designs whose reading a builder's slip
-turns from NO-GO to GO: a boat tail's diameters typed swapped, fins left to default onto a boat tail."""
+turns from NO-GO to GO: a boat tail's diameters typed swapped, fins left to default onto a boat tail; and two
+refusals that named the wrong thing (a freeform fin drawn forward, a motor at position 0)."""
 from conftest import EXAMPLES, analyzed
 
 ALPHA = (EXAMPLES / "alpha.toml").read_text(encoding="utf-8")
@@ -87,3 +88,25 @@ def test_fins_placed_on_a_boat_tail_on_purpose_are_read_as_placed(write_design):
     default = windtunnel.load(write_design(_fins_left_to_default()))
     assert not default.fins[0].placed and placed.fins[0].placed
     assert "position = 250" not in to_toml(default) and "position = 250" in to_toml(placed)
+
+
+def test_a_freeform_fin_drawn_forward_names_its_points_not_its_thickness(run_cli, write_design):
+    """Points running forward from the root leading edge ([[0,0],[-20,50],[-40,50],[-50,0]]) were refused as
+    "fins[0].thickness: is thicker than the fin's root chord (0 mm)" though the 2 mm plate is fine: the root's
+    trailing edge lay at x = -50 mm, ahead of its leading edge."""
+    fins = ('[[fins]]\nkind = "freeform"\ncount = 3\npoints = [[0,0],[-20,50],[-40,50],[-50,0]]\nthickness = 2\n'
+            'material = "balsa"\n')
+    start, end = ALPHA.index("[[fins]]"), ALPHA.index("[[mass]]")
+    code, out, err = run_cli("analyze", write_design(ALPHA[:start] + fins + "\n" + ALPHA[end:]))
+    assert code == 2 and out == "" and "Traceback" not in err
+    assert err.strip().endswith(
+        "fins[0].points: the root's trailing edge (the last point, x = -50 mm) lies ahead of its leading edge: x is "
+        "measured aft from the root leading edge (x = 0), so the root ends at a positive x")
+
+
+def test_a_motor_at_position_zero_is_told_what_position_is(run_cli, write_design):
+    """`[motor] position = 0` (meant "0 from the tail", flush) said only "must be > 0 (got 0 mm)"."""
+    code, out, err = run_cli("analyze", write_design(ALPHA.replace("# position = 270 ", "position = 0 ", 1)))
+    assert code == 2 and out == "" and err.strip().endswith(
+        "motor.position: is the motor's aft end from the nose tip, so 0 puts it at the tip: leave position out for "
+        "the motor flush with the aft end")

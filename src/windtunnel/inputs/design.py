@@ -1175,6 +1175,11 @@ def _freeform_points(t: _Table) -> tuple[tuple[float, float], ...]:
         raise t.error("points", "run backwards (the last point is at x = 0): list them from the root leading edge "
                                 "(x = 0) out to the tip and back to the root's trailing edge" if backwards else
                                 "the first point is the root leading edge and must be at x = 0")
+    if arr[-1, 0] <= 0:   # x is aft from the root LE: an outline drawn forward (its thickness was blamed)
+        end = f"{units.to(arr[-1, 0], t.length_unit):g} {t.length_unit}"
+        raise t.error("points", f"the root's trailing edge (the last point, x = {end}) lies ahead of its leading "
+                                "edge: x is measured aft from the root leading edge (x = 0), so the root ends at a "
+                                "positive x")
     from shapely.geometry import Polygon  # only freeform fins need the validity check
     if not Polygon(points).is_valid:
         raise t.error("points", "the outline crosses itself")
@@ -1295,6 +1300,9 @@ def _read_motor(t: _Table, base: Path | str, rocket_length: float, _file_state=N
                                          lambda name: motors.find(name, t.text("manufacturer")))
         if (own := motors.made_with(motor, delay)) is not None:   # "B6" with delay = 0 is the booster "B6-0"
             motor = replace(own, chosen=motors.made_with_said(motor, own, delay, "the design's"))
+    if t.has("position") and t.length("position") == 0:   # "0 from the tail": flush is the default, no position
+        raise t.error("position", "is the motor's aft end from the nose tip, so 0 puts it at the tip: leave position "
+                                  "out for the motor flush with the aft end")
     x_aft = t.length("position", default=seat or rocket_length, positive=True)   # (seat: a mesh's recessed mount)
     if alone and not t.has("position"):   # a mesh of a part alone (a nose cone) shorter than its motor: not refused,
         x_aft = max(x_aft, motor.length)  # its verdict says what it is (commands.common.with_motor likewise)
