@@ -110,3 +110,24 @@ def test_a_motor_at_position_zero_is_told_what_position_is(run_cli, write_design
     assert code == 2 and out == "" and err.strip().endswith(
         "motor.position: is the motor's aft end from the nose tip, so 0 puts it at the tip: leave position out for "
         "the motor flush with the aft end")
+
+
+def test_a_nose_weight_in_grams_typed_in_a_file_of_ounces_is_asked_about(write_design):
+    """Big Von Kármán in ounces with 5 cm fins and a 30 g nose weight typed `mass = 30`: read as 30 oz (850 g, 1.3
+    times the rest of the rocket with its motor), OVERSTABLE 5.22 cal, GO; as the 30 g meant, 0.80 cal, NO-GO. Now
+    asked, with the margin read in grams (one reading GO, the other NO-GO); written with its unit, it is not."""
+    import windtunnel
+    from windtunnel.plausibility import review
+    big = (EXAMPLES / "big_vonkarman.toml").read_text(encoding="utf-8")
+    for old, new in (('mass = "g"', 'mass = "oz"'), ("mass = 60", "mass = 2.1"), ("mass = 40", "mass = 1.4"),
+                     ("span = 10\n", "span = 5\n")):
+        assert old in big
+        big = big.replace(old, new)
+    weight = '\n[[mass]]\nname = "nose weight"\nmass = {}\nposition = 15\n'
+    found = [f for f in review(windtunnel.load(write_design(big + weight.format("30")))) if "times all" in f.message]
+    assert len(found) == 1 and found[0].undecided and found[0].message == (
+        "'nose weight' (30 oz, 850 g) weighs 1.3 times all the rest of the rocket with its motor: did you mean mass = "
+        '"30 g"? Write it with its unit either way ("30 oz" for a payload that heavy). Read so, the launch margin is '
+        "0.80 cal, not 5.22")
+    written = windtunnel.load(write_design(big + weight.format('"30 oz"'), "written.toml"))
+    assert not [f for f in review(written) if "times all" in f.message]

@@ -165,6 +165,7 @@ def review(rocket: Rocket) -> tuple[Finding, ...]:
             *solid_shells(rocket), *_guides(rocket),
             *_pods(rocket), *_featherweights(rocket), *_light_densities(rocket), *_weighed_masses(rocket),
             *_part_cg_origins(rocket), *_whole_rocket_masses(rocket),   # (before the sharper findings of an item)
+            *_heavy_bare_masses(rocket),
             *_crammed(rocket.body, rocket.masses, written_unit(rocket), rocket.length_unit, rocket.pods),
             *_twin_masses(rocket), *heavy_part(rocket))
 
@@ -653,6 +654,41 @@ def _whole_rocket_masses(rocket: Rocket) -> list[Finding]:
                         f"added to the parts, so the rocket is flown at {weight(flown)}; leave it out (a part weighed "
                         f"goes in that part's own mass), or keep it for a payload that heavy (a measured --cg settles "
                         f"the margin){text}", lowers=lowers, undecided=True)]
+    return []
+
+
+# a bare [[mass]] in a file of this mass unit, read in the next smaller unit its builder may have weighed it in
+SMALLER_MASS = {"kg": "g", "lb": "oz", "oz": "g"}
+
+
+def _heavy_bare_masses(rocket: Rocket) -> list[Finding]:
+    """A ``[[mass]]`` of a design file, its number bare in the file's ounces, pounds or kilograms, heavier than all
+    the rest of the rocket with its motor by more than WHOLE_MASS (within it, ``_whole_rocket_masses`` asks): a
+    nose weight weighed in grams typed in a file of ounces (Big Von Kármán's 30 g, read 850 g, OVERSTABLE 5.22 cal,
+    GO, where 30 g gives 0.80, NO-GO). A payload that heavy is built too, so it warns, with the margin read in the
+    smaller unit; where that fails and the one shown passes, ready is INCOMPLETE (one reading GO, the other NO-GO),
+    until the number is written with its unit."""
+    if written_unit(rocket) is None or rocket.mesh is not None or rocket.mass_unit not in SMALLER_MASS:
+        return []
+    big, small = rocket.mass_unit, SMALLER_MASS[rocket.mass_unit]
+    motor = motor_part(rocket, None)
+    flown = sum(p.mass for p in structure_parts(rocket)) + (motor.mass if motor is not None else 0.0)
+    for m in rocket.masses:
+        rest = flown - m.mass
+        if m.origin != "given" or m.bare_in != big or not rest > 0 or m.mass <= (1.0 + WHOLE_MASS) * rest:
+            continue
+        number, ratio = units.to(m.mass, big, "mass"), units.MASS[small] / units.MASS[big]
+        read = Part(m.name, "mass", m.mass, m.x, m.inertia, m)
+        got = _reread(rocket, [(read, replace(read, mass=m.mass * ratio, inertia=m.inertia * ratio), 1)])
+        text, lowers = "", None
+        if got.moved and got.margin is not None and not rocket.cg_measured:
+            text, lowers = (f" Read so, the launch margin is {got.margin - got.moved[0]:.2f} cal, not "
+                            f"{got.margin:.2f}", got.moved[0])
+        return [Finding("size", "warn", f"{number:.4g} {big}", f"≤ the {units.to(rest, big, 'mass'):.3g} {big} rest",
+                        f"'{m.name}' ({number:.4g} {big}, {units.mass_words(m.mass)}) weighs "
+                        f"{m.mass / rest:.1f} times all the rest of the rocket with its motor: did you mean mass = "
+                        f'"{number:.4g} {small}"? Write it with its unit either way ("{number:.4g} {big}" for a '
+                        f"payload that heavy).{text}", lowers=lowers, undecided=True)]
     return []
 
 
