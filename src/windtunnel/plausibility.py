@@ -19,8 +19,8 @@ from .mass import Part, body_part, fin_part, launch_and_burnout, motor_part, str
 from .errors import InputError
 from .inputs.curve import UNCLOSED, ZERO_TAIL
 from .limits import FOAM_LIGHTEST, LB_FT3, RANGES, READINGS, fitting_unit, light_density, reading_near
-from .model import (STORED_SIMULATION, BodySegment, Rocket, impulse_class_number, mesh_subject, named_class,
-                    named_thrust, part_alone)
+from .model import (STORED_SIMULATION, BodySegment, Rocket, body_radius_at, impulse_class_number, mesh_subject,
+                    named_class, named_thrust, part_alone)
 from .stability import Thresholds
 from .tube_pod_overlap import APART
 
@@ -161,9 +161,11 @@ def review(rocket: Rocket) -> tuple[Finding, ...]:
                                        rocket.unlit_motors, rocket.pod_motors, masses=rocket.masses))
     # (a radius typed as the diameter before the fins' span, which it makes look long)
     return (*ahead, *motor_mass(rocket), *_density(rocket), *_radius_for_diameter(rocket), *_fins(rocket),
-            *_tube_fins(rocket), *after, *_steps(rocket), *_walls(rocket), *solid_shells(rocket), *_guides(rocket),
+            *_tube_fins(rocket), *after, *_swapped_ends(rocket), *_steps(rocket), *_walls(rocket),
+            *solid_shells(rocket), *_guides(rocket),
             *_pods(rocket), *_featherweights(rocket), *_light_densities(rocket), *_weighed_masses(rocket),
             *_part_cg_origins(rocket), *_whole_rocket_masses(rocket),   # (before the sharper findings of an item)
+            *_heavy_bare_masses(rocket),
             *_crammed(rocket.body, rocket.masses, written_unit(rocket), rocket.length_unit, rocket.pods),
             *_twin_masses(rocket), *heavy_part(rocket))
 
@@ -652,6 +654,41 @@ def _whole_rocket_masses(rocket: Rocket) -> list[Finding]:
                         f"added to the parts, so the rocket is flown at {weight(flown)}; leave it out (a part weighed "
                         f"goes in that part's own mass), or keep it for a payload that heavy (a measured --cg settles "
                         f"the margin){text}", lowers=lowers, undecided=True)]
+    return []
+
+
+# a bare [[mass]] in a file of this mass unit, read in the next smaller unit its builder may have weighed it in
+SMALLER_MASS = {"kg": "g", "lb": "oz", "oz": "g"}
+
+
+def _heavy_bare_masses(rocket: Rocket) -> list[Finding]:
+    """A ``[[mass]]`` of a design file, its number bare in the file's ounces, pounds or kilograms, heavier than all
+    the rest of the rocket with its motor by more than WHOLE_MASS (within it, ``_whole_rocket_masses`` asks): a
+    nose weight weighed in grams typed in a file of ounces (Big Von Kármán's 30 g, read 850 g, OVERSTABLE 5.22 cal,
+    GO, where 30 g gives 0.80, NO-GO). A payload that heavy is built too, so it warns, with the margin read in the
+    smaller unit; where that fails and the one shown passes, ready is INCOMPLETE (one reading GO, the other NO-GO),
+    until the number is written with its unit."""
+    if written_unit(rocket) is None or rocket.mesh is not None or rocket.mass_unit not in SMALLER_MASS:
+        return []
+    big, small = rocket.mass_unit, SMALLER_MASS[rocket.mass_unit]
+    motor = motor_part(rocket, None)
+    flown = sum(p.mass for p in structure_parts(rocket)) + (motor.mass if motor is not None else 0.0)
+    for m in rocket.masses:
+        rest = flown - m.mass
+        if m.origin != "given" or m.bare_in != big or not rest > 0 or m.mass <= (1.0 + WHOLE_MASS) * rest:
+            continue
+        number, ratio = units.to(m.mass, big, "mass"), units.MASS[small] / units.MASS[big]
+        read = Part(m.name, "mass", m.mass, m.x, m.inertia, m)
+        got = _reread(rocket, [(read, replace(read, mass=m.mass * ratio, inertia=m.inertia * ratio), 1)])
+        text, lowers = "", None
+        if got.moved and got.margin is not None and not rocket.cg_measured:
+            text, lowers = (f" Read so, the launch margin is {got.margin - got.moved[0]:.2f} cal, not "
+                            f"{got.margin:.2f}", got.moved[0])
+        return [Finding("size", "warn", f"{number:.4g} {big}", f"≤ the {units.to(rest, big, 'mass'):.3g} {big} rest",
+                        f"'{m.name}' ({number:.4g} {big}, {units.mass_words(m.mass)}) weighs "
+                        f"{m.mass / rest:.1f} times all the rest of the rocket with its motor: did you mean mass = "
+                        f'"{number:.4g} {small}"? Write it with its unit either way ("{number:.4g} {big}" for a '
+                        f"payload that heavy).{text}", lowers=lowers, undecided=True)]
     return []
 
 
@@ -1563,6 +1600,32 @@ def _fins(rocket: Rocket) -> list[Finding]:
     return out
 
 
+def _tail_cone_fins(rocket: Rocket, f, tapered: list[BodySegment]) -> Finding:
+    """A design's fin set given no ``position`` that the default (flush with the aft end) stands on a tail cone
+    (``tapered``, narrowing aft): where built fins end at the tail cone's front, as OpenRocket places a fin set at
+    the aft end of its own tube, the CP lies well ahead (Big Von Kármán's 5 cm fins, 5 of their 14 cm root on its
+    boat tail: 1.36 cal, GO; ahead of it 0.58, NO-GO). Both readings are said, with the launch margin of the fins
+    moved so; where the one shown passes and that one does not, one reading is GO and the other NO-GO
+    (``Finding.undecided``)."""
+    cone = max(tapered, key=lambda s: s.x1)
+    x0, u = f.x_root_le - (f.x_root_le + f.root_chord - cone.x0), rocket.length_unit
+    said, lowers, radius = "", None, body_radius_at(rocket.body, x0 + 0.5 * f.root_chord)
+    if x0 >= 0.0 and radius > 0:
+        cg = f.structure.cg   # (a weighed cg moves with them)
+        ahead = replace(f, x_root_le=x0, body_radius=radius,
+                        structure=replace(f.structure, cg=None if cg is None else cg + x0 - f.x_root_le))
+        margins = [m for m in map(_launch_margin, (rocket, replace(rocket, fins=tuple(
+            ahead if g is f else g for g in rocket.fins)))) if m is not None]
+        if len(margins) == 2:
+            said, lowers = (f"; ending at the front of '{cone.name}' (position = {units.to(x0, u):.4g}) the launch "
+                            f"margin is {margins[1]:.2f} cal, not {margins[0]:.2f}"), margins[0] - margins[1]
+    return Finding("fins", "warn", f.name, "root on a cylinder",
+                   f"'{f.name}' have no position, so they sit flush with the aft end, "
+                   f"{_text(rocket, f.x_root_le + f.root_chord - cone.x0)} of their root on '{cone.name}', a "
+                   "tapering surface the model takes at one radius: give their position (their root's leading edge "
+                   f"from the nose tip){said}", lowers=lowers, undecided=True)
+
+
 def _tip_chord(points: np.ndarray, span: float) -> float:
     """The chord across an outline's points at its ``span`` (within 1e-9 m; 0 with fewer than two there): a few
     points (a trapezoid's 4) as plain floats, many (an elliptical outline's 181) by numpy, the same numbers either
@@ -1584,7 +1647,9 @@ def _fin_set(rocket: Rocket, f, body: tuple[BodySegment, ...], aft: float, label
     tapered = [s for s in under if s.kind in ("nose", "transition") and _tapers_under(s, f, x0, x1)]
     if tapered:
         kinds = " and ".join(sorted({"the nose cone" if s.kind == "nose" else "a transition" for s in tapered}))
-        out.append(Finding("fins", "warn", f.name, "root on a cylinder",
+        tail = [s for s in tapered if s.kind == "transition" and s.r_aft < s.r_fore]   # (narrowing aft)
+        out.append(_tail_cone_fins(rocket, f, tail) if tail and f in rocket.fins and not f.placed else
+                   Finding("fins", "warn", f.name, "root on a cylinder",
                            f"{label} stand on {kinds}: their root follows a tapering surface the "
                            "model takes at one radius"))
     elif rocket.mesh is None:   # (a mesh's fitted parts: its reader says how the radius varies along the root)
@@ -2086,6 +2151,46 @@ def _steps(rocket: Rocket) -> list[Finding]:
                            f"'{fore.name}' ({_text(rocket, a)}) meets '{aft.name}' ({_text(rocket, b)}) "
                            f"with no transition between them{effect}",
                            lowers=shift if shift is not None and shift > 0 else None))   # (overstated: a fail)
+    return out
+
+
+def _swapped_ends(rocket: Rocket) -> list[Finding]:
+    """A design's transition whose ``fore_diameter`` and ``aft_diameter`` read the other way round meet the parts
+    on either side of it, where as written it steps at an end: the two typed swapped. A boat tail so written is a
+    flare behind a step down (nobody builds it), and lifts aft of the CG, where the meant tail cone's lift is
+    negative (Barrowman 1967 eq. 3-64): a 24 → 19 mm tail cone typed 19 → 24 read 1.10 cal, GO, for 0.92, NO-GO,
+    its step warned as 0.075 cal. Both readings are said, with the launch margin read swapped: where the one shown
+    passes and that one does not, one reading is GO and the other NO-GO (``Finding.undecided``)."""
+    if rocket.mesh is not None or not rocket.source.lower().endswith(".toml"):
+        return []
+
+    def meet(r1: float, r2: float) -> bool:
+        return abs(r1 - r2) <= DIAMETER_STEP * max(r1, r2)
+    out = []
+    for i, t in enumerate(rocket.body):
+        if t.kind != "transition" or meet(t.r_fore, t.r_aft) or i == 0:
+            continue
+        fore, aft = rocket.body[i - 1], rocket.body[i + 1] if i + 1 < len(rocket.body) else None
+        written = meet(fore.r_aft, t.r_fore) and (aft is None or meet(t.r_aft, aft.r_fore))
+        swapped = meet(fore.r_aft, t.r_aft) and (aft is None or meet(t.r_fore, aft.r_fore))
+        if written or not swapped:
+            continue
+        turned = replace(t, r_fore=t.r_aft, r_aft=t.r_fore)
+        margins = [m for m in map(_launch_margin, (rocket, replace(rocket, body=tuple(
+            turned if s is t else s for s in rocket.body)))) if m is not None]
+        said, lowers = "", None
+        if len(margins) == 2:
+            said, lowers = f" Read so, the launch margin is {margins[1]:.2f} cal, not {margins[0]:.2f}", \
+                margins[0] - margins[1]
+        behind = f" and '{aft.name}' ({_text(rocket, 2 * aft.r_fore)}) behind it" if aft is not None else ""
+        u = rocket.length_unit
+        out.append(Finding("body", "warn", f"{_text(rocket, 2 * t.r_fore)} → {_text(rocket, 2 * t.r_aft)}",
+                           "meets its neighbours",
+                           f"'{t.name}' is written fore_diameter = {units.to(2 * t.r_fore, u):.4g}, aft_diameter = "
+                           f"{units.to(2 * t.r_aft, u):.4g} ({u}); the other way round "
+                           f"it meets '{fore.name}' ({_text(rocket, 2 * fore.r_aft)}) ahead of it{behind}, where as "
+                           f"written it steps: fore_diameter is its end toward the nose, did you swap them?{said}",
+                           lowers=lowers, undecided=True))
     return out
 
 
