@@ -948,3 +948,14 @@ def test_a_staged_sweeps_row_makes_no_checks_words():
     pending = {c.name for c in result.checks if "_texts" in vars(c)}
     assert {"margin_launch", "rail_exit_speed", "thrust_to_weight", "descent_rate"} <= pending, pending
     assert any(c.name == "margin_stage_1" for c in result.checks)
+
+
+def test_a_damping_ratio_between_0_3_and_1_is_not_said_to_return_without_oscillating():
+    """ζ 0.5 (past Mandell's 0.3) read "overdamped: returns slowly, without oscillating"; a second-order system
+    overshoots for every ζ below 1 (critical damping), so only ζ ≥ 1 is said to return without oscillating."""
+    from windtunnel.flight.body import Stability
+    heavy = Stability("rail_exit", 0.1, 15.0, 0.1, 0.01, 0.01, 0.0, 1e-3, 0.1, 0.11)   # ζ = 0.01/(2√1e-4) = 0.5
+    assert 0.3 < heavy.damping_ratio < 1 and heavy.regime == "overdamped"
+    assert "without oscillating" not in heavy.guidance and "oscillates" in heavy.guidance, heavy.guidance
+    critical = Stability("rail_exit", 0.1, 15.0, 1e-4, 0.01, 0.01, 0.0, 1e-3, 0.1, 0.11)   # ζ = 15.8
+    assert critical.damping_ratio >= 1 and "without oscillating" in critical.guidance

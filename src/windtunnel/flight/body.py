@@ -293,9 +293,12 @@ class Stability:
 
     @property
     def guidance(self) -> str:
+        # Mandell's "overdamped" is ζ past his 0.3; a second-order system still overshoots below ζ = 1 (critical)
+        heavy = ("overdamped: returns slowly, without oscillating" if self.damping_ratio >= 1.0
+                 else "heavily damped: returns slowly, overshooting less (ζ below 1 still oscillates)")
         return {"unstable": "unstable: no corrective moment",
                 "underdamped": "underdamped: oscillates long after a gust", "well_behaved": "well behaved",
-                "overdamped": "overdamped: returns slowly, without oscillating"}[self.regime]
+                "overdamped": heavy}[self.regime]
 
     def guidance_beside(self, diameter: float, required: float, flown: tuple | None = None) -> str:
         """``guidance``, and where the static margin here, (CP − CG)/d at small α (what C1 is made of), is below
