@@ -322,3 +322,43 @@ def test_fins_too_stubby_for_the_supersonic_cp_keep_the_quarter_chord_while_the_
     # (no variant assessed: refused in one line, as a sweep no variant of which gives a result is)
     assert code == 2 and err.count("\n") == 1 and "all 2 variants are refused" in err and \
         "not assessed: fin aspect ratio" in err, (code, err)
+
+
+def test_a_subsonic_leading_edge_lifts_as_linear_theory_s_delta_and_a_margin_resting_on_it_warns(tmp_path):
+    """Fins swept 74° at Mach 2.16 (M cos Λ 0.59: a subsonic leading edge) were lifted by strip theory's 4/β, which
+    only a supersonic edge has: linear theory's delta (the fin and its image across the body, semi-apex cot Λ)
+    lifts 2π cot Λ / E(√(1 − m²)), m = β cot Λ (Stewart 1946), 0.69 of it, so a margin at max Mach passed on
+    that lift alone; now it warns with the margin that linear theory's lift gives."""
+    from types import SimpleNamespace
+    from windtunnel.aero import supersonic
+    from windtunnel.aero.barrowman import cp_edge_bound
+    from windtunnel.checks import Check, _edge_bounded
+    from windtunnel.flight.max_mach import FlightPoint, edge_bound_line
+    from windtunnel.stability import Thresholds
+    # the ratio against the delta's closed form, E by a Simpson sum of √(1 − k² sin²φ) (independent of the AGM)
+    tan_sweep, mach = 210 / 60, 2.16
+    m = math.sqrt(mach**2 - 1) / tan_sweep
+    phi = np.linspace(0, math.pi / 2, 2001)
+    f = np.sqrt(1 - (1 - m * m) * np.sin(phi) ** 2)
+    e = (phi[1] - phi[0]) / 3 * (f[0] + f[-1] + 4 * f[1:-1:2].sum() + 2 * f[2:-1:2].sum())
+    assert supersonic.edge_lift_ratio(mach, tan_sweep) == pytest.approx(0.5 * math.pi * m / e, rel=1e-9)
+    assert supersonic.edge_lift_ratio(mach, 0.5) == 1.0 and supersonic.edge_lift_ratio(0.95, tan_sweep) == 1.0
+    from conftest import EXAMPLES
+    text = (EXAMPLES / "supersonic.toml").read_text()
+    for field, value in (("root_chord", 220), ("tip_chord", 10), ("span", 60), ("sweep", 210)):
+        text = text.replace(next(ln for ln in text.splitlines() if ln.startswith(f"{field} =")), f"{field} = {value}")
+    (tmp_path / "delta.toml").write_text(text)
+    rocket = windtunnel.load(tmp_path / "delta.toml")
+    d, cp = rocket.reference_diameter, barrowman(rocket, mach).cp
+    cg = cp - 1.2 * d   # a margin of 1.2 cal on strip theory's lift
+    low = (cp_edge_bound(rocket, mach, cg) - cg) / d
+    assert 0.4 < low < 0.9, low   # the fins' lift 0.69 of it: the CP some 30 mm forward
+    a = SimpleNamespace(rocket=rocket, thresholds=Thresholds(), extras={"max_mach": {"mach": mach, "cg": cg}})
+    passed = Check("margin_max_mach", "pass", "1.20 cal", "≥ 1 cal", 1.2, 1.0, "cal", "The margin … is 1.20 cal.")
+    got = _edge_bounded(a, passed)
+    assert got.status == "warn" and "subsonic leading edge" in got.message and f"{low:.2f} cal" in got.message, got
+    assert _edge_bounded(SimpleNamespace(**{**vars(a), "extras": {"max_mach": {"mach": 0.8, "cg": cg}}}),
+                         passed).status == "pass"
+    point = FlightPoint("max Mach", 2.0, mach, 700.0, 900.0, 2e5, cg, cp, 1.2)   # fly's warning, the same bound
+    assert f"{low:.2f} cal with that lift" in edge_bound_line(rocket, point)
+    assert edge_bound_line(rocket, FlightPoint("max Mach", 2.0, mach, 700.0, 900.0, 2e5, cg - d, cp, 2.2)) is None

@@ -39,7 +39,7 @@ import numpy as np
 from . import kept, stability, units
 from .sided import sided, nearest, pair
 from .aero.alpha import at_mach
-from .aero.barrowman import barrowman
+from .aero.barrowman import barrowman, cp_edge_bound, edge_lift
 from .analysis import NOT_ASSESSED, assessed, changed
 from .departure import (PATH_FAIL, PATH_WARN, burning_past_apogee, in_wind_limit, slow_departure, tilt_said,
                         turn_rolls, turn_text, turning_most)
@@ -574,7 +574,7 @@ def _stability(a, rail) -> list[Check]:
     if a.rocket.motor is not None and not unknown:
         states.append(("margin_burnout", "at burnout" + at, burnout))
     states += [(name, f"at {state}", m) for name, state, m in _flight_states(a)]
-    out = [_state_margin(name, where, m, t) for name, where, m in states]
+    out = [_edge_bounded(a, _state_margin(name, where, m, t)) for name, where, m in states]
     if unknown:
         out.append(burnout_unknown(a))
     finite = [(m, where) for _, where, m in states if math.isfinite(m)]
@@ -585,6 +585,26 @@ def _stability(a, rail) -> list[Check]:
                for p in ((a.launch,) if unknown else (a.launch, a.burnout)))
     out.append(_memo_rule(memo))
     return out
+
+
+def _edge_bounded(a, check: Check) -> Check:
+    """A passing margin at max Mach or max q whose fins' leading edge is subsonic there (aero/supersonic.py
+    ``edge_lift_ratio``): strip theory's lift, which its CP takes, overstates theirs, so with linear theory's (the
+    fin and its image a delta of that sweep) the margin is worked out again, and below the required one it warns:
+    a swept fin at Mach 2 lifting 45 % more than it can read GO at any margin."""
+    point = a.extras.get({"margin_max_mach": "max_mach", "margin_max_q": "max_q"}.get(check.name, ""))
+    if check.status != "pass" or not point:
+        return check
+    bound = cp_edge_bound(a.rocket, point["mach"], point["cg"])
+    low = None if bound is None else (bound - point["cg"]) / a.rocket.reference_diameter
+    if low is None or low >= a.thresholds.stable:
+        return check
+    fins, ratio, sweep = edge_lift(a.rocket, point["mach"])[0]
+    return replace(check, status="warn", message=(
+        f"{check.message} Its fins '{fins.name}' have a subsonic leading edge there (swept {sweep:.0f}°): the "
+        f"supersonic lift taken is strip theory's, {1 / ratio - 1:.0%} above linear theory's for a delta of that "
+        f"sweep (Stewart 1946); with that lift the margin is {stability.margin_text(low, a.thresholds)} cal, below "
+        f"the {a.thresholds.stable:g} cal required."))
 
 
 def _state_margin(name: str, where: str, m: float, t) -> Check:

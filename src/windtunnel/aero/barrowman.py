@@ -143,6 +143,46 @@ def lift_not_covered(rocket: Rocket, mach: float) -> str | None:
                 None)
 
 
+def edge_lift(rocket: Rocket, mach: float) -> list[tuple[FinSet, float, float]]:
+    """(fin set, ``supersonic.edge_lift_ratio``, its leading edge's sweep in degrees) of each fin set of ``rocket``
+    (pods' too) whose leading edge is subsonic at ``mach``, where the CNα here overstates its lift."""
+    if not mach > 1.0:   # (every edge is subsonic below Mach 1, where no strip theory is taken)
+        return []
+    sets = list(rocket.fins) + [fins for pod in rocket.pods for fins in pod.fins]
+    found = []
+    for f in sets:
+        p = f.points
+        tip, root = p[p[:, 1] >= f.span - 1e-12], p[np.abs(p[:, 1]) <= 1e-12]
+        if not len(tip) or not len(root) or not f.span > 0:
+            continue
+        tan_sweep = (float(tip[:, 0].min()) - float(root[:, 0].min())) / f.span   # root LE to tip LE, mean
+        ratio = supersonic.edge_lift_ratio(mach, tan_sweep)
+        if ratio < 1.0:
+            found.append((f, ratio, math.degrees(math.atan(abs(tan_sweep)))))
+    return found
+
+
+def cp_edge_bound(rocket: Rocket, mach: float, cg: float) -> float | None:
+    """The CP at ``mach`` with each fin set of ``edge_lift`` aft of ``cg`` lifting its linear-theory fraction (less
+    lift aft of the CG: a lower bound on the margin; a canard's is left as it is, its lift lowering none); None
+    where no such fin set's leading edge is subsonic there."""
+    found = edge_lift(rocket, mach)
+    if not found:
+        return None
+    aft = {id(c.part) for c in barrowman(rocket, mach).components if c.cp > cg}
+    ratios = {id(f): r for f, r, _ in found if id(f) in aft}
+    if not ratios:
+        return None
+    # in the transonic blend (to Mach 1.5) only its rise toward the overstated Mach 1.5 value is in doubt: the fins
+    # lift no less than at its start, Mach 0.9
+    floor = {id(c.part): c.cn_alpha for c in barrowman(rocket, supersonic.SUBSONIC_END).components} \
+        if mach < supersonic.SUPERSONIC_START else {}
+    parts = [(max(c.cn_alpha * ratios[id(c.part)], floor.get(id(c.part), 0.0)) if id(c.part) in ratios
+              else c.cn_alpha, c.cp) for c in barrowman(rocket, mach).components]
+    total = sum(cn for cn, _ in parts)
+    return sum(cn * x for cn, x in parts) / total if total > 0 else None
+
+
 def _aspect_ratio(pf) -> float:
     """2 s²/A_fin of a fin planform: the fin pair's aspect ratio, that the supersonic fin CP takes."""
     return 2.0 * pf.span**2 / pf.area

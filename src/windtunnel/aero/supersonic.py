@@ -184,6 +184,31 @@ def lift_not_covered(mach: float, aspect_ratio: float) -> str | None:
             "reaches its tip, and linear theory's lift there is less than the tip-cone losses give)")
 
 
+def edge_lift_ratio(mach: float, tan_sweep: float) -> float:
+    """Linear theory's supersonic fin lift over the strip theory's 4/β here, for a leading edge swept tan Λ: 1 past
+    Mach 1 where the edge is supersonic (M cos Λ ≥ 1) or at Mach 1 and below; where it is subsonic (m = β cot Λ < 1,
+    β at ``mach`` or at SUPERSONIC_START, where the transonic blend ends) the fin and its image across the body
+    are a delta of semi-apex cot Λ, whose CNα is 2π cot Λ / E(√(1 − m²)) (Stewart 1946; Jones & Cohen 1957,
+    High Speed Wing Theory §B.8): (π/2) m / E of 4/β, 0.69 at m 0.55 (Λ 74°, Mach 2.16). Strip theory takes
+    each strip as two-dimensional, which only a supersonic edge is."""
+    if not mach > 1.0 or tan_sweep == 0.0:
+        return 1.0
+    at = max(mach, SUPERSONIC_START)
+    m = math.sqrt(at * at - 1.0) / abs(tan_sweep)
+    return 1.0 if m >= 1.0 else 0.5 * math.pi * m / _ellipe(1.0 - m * m)
+
+
+def _ellipe(k2: float) -> float:
+    """The complete elliptic integral of the second kind E(k), k² = ``k2`` < 1, by the arithmetic-geometric mean
+    (Abramowitz & Stegun 17.6): scipy-free, as ``analyze`` imports no scipy."""
+    a, b, c2, total, weight = 1.0, math.sqrt(1.0 - k2), k2, 0.5 * k2, 0.5
+    while c2 > 1e-30:
+        a, b, c = 0.5 * (a + b), math.sqrt(a * b), 0.5 * (a - b)
+        c2, weight = c * c, weight * 2.0
+        total += weight * c2
+    return 0.5 * math.pi / a * (1.0 - total)
+
+
 def cp_too_stubby(aspect_ratio: float) -> bool:
     """Whether ``cp_fraction`` holds fins of ``aspect_ratio`` at the quarter chord above Mach 0.5, and refuses them
     past Mach 0.9 (the supersonic formula would put the CP ahead of the quarter chord)."""

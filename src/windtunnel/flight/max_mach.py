@@ -19,7 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import mass, stability, units
-from ..aero.barrowman import barrowman_cp, keep_cps, lift_not_covered
+from ..aero.barrowman import barrowman_cp, cp_edge_bound, edge_lift, keep_cps, lift_not_covered
 from ..analysis import changed
 from ..errors import NotCovered
 from ..model import Rocket
@@ -216,6 +216,23 @@ def margin_check(point: FlightPoint, thresholds: Thresholds = Thresholds()) -> t
     word = "ok" if ok else ("UNSTABLE" if point.margin_calibers < thresholds.unstable else "LOW")
     return ok, (f"margin at {point.what} (Mach {point.mach:.2f}, {point.time:.2f} s): "
                 f"{point.margin_calibers:.2f} cal ({word}: {thresholds.stable:g} cal required)")
+
+
+def edge_bound_line(rocket: Rocket, point: FlightPoint, thresholds: Thresholds = Thresholds()) -> str | None:
+    """The warning where a margin at ``point`` that passes rests on strip theory's lift of fins whose leading edge
+    is subsonic there, and linear theory's lift (aero/barrowman.py ``cp_edge_bound``) puts it below the required
+    one (checks._edge_bounded says it so in analyze's margin_max_mach); None otherwise."""
+    if not point.margin_calibers >= thresholds.stable:
+        return None
+    bound = cp_edge_bound(rocket, point.mach, point.cg)
+    low = None if bound is None else (bound - point.cg) / rocket.reference_diameter
+    if low is None or low >= thresholds.stable:
+        return None
+    fins, ratio, sweep = edge_lift(rocket, point.mach)[0]
+    return (f"margin at {point.what} (Mach {point.mach:.2f}): {point.margin_calibers:.2f} cal on strip theory's fin "
+            f"lift, but the fins '{fins.name}' have a subsonic leading edge there (swept {sweep:.0f}°), lifting "
+            f"{1 - ratio:.0%} less by linear theory (Stewart 1946): {low:.2f} cal with that lift, below the "
+            f"{thresholds.stable:g} cal required")
 
 
 def add_max_mach(analysis, rail_length: float = 1.0, launch_cg: float | None = None, flight=None,

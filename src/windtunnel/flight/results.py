@@ -15,7 +15,7 @@ from . import drag as drag_mod
 from .atmosphere import G0, kinematic_viscosity
 from .ejection import (best_said, charged_main, flyable_delay, main_alone, main_never_opens, main_set_above,
                        unfired_main)
-from .max_mach import FlightPoint, margin_check, peaks, too_fast
+from .max_mach import FlightPoint, edge_bound_line, margin_check, peaks, too_fast
 from .rail import RAIL_SPEED_GUIDELINE, Launch, RailExit, rail_exit_state
 from .recovery import terminal_speed
 from .vehicle import Vehicle, direction
@@ -443,6 +443,8 @@ def flight_of(rocket, v: Vehicle, launch: Launch, run: dict, mode, delay, cds, m
             warnings.append(f"no margin at max Mach {max_mach:.2f}: {exc}")
         else:
             warnings += [line for ok, line in map(margin_check, (at_mach, at_q)) if not ok]
+            warnings += [w for p in ((at_mach,) if at_q.time == at_mach.time else (at_mach, at_q))
+                         if (w := edge_bound_line(rocket, p)) is not None]
     cd_table = ()
     if not recovery_only and with_cd_table:
         top = min(drag_mod.MAX_MACH, max(0.8, math.ceil(max_mach * 10.0) / 10.0))
