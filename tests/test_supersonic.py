@@ -359,6 +359,8 @@ def test_a_subsonic_leading_edge_lifts_as_linear_theory_s_delta_and_a_margin_res
     assert got.status == "warn" and "subsonic leading edge" in got.message and f"{low:.2f} cal" in got.message, got
     assert _edge_bounded(SimpleNamespace(**{**vars(a), "extras": {"max_mach": {"mach": 0.8, "cg": cg}}}),
                          passed).status == "pass"
+    assert any("subsonic: the CNα shown is strip theory's, 44 % above" in w   # analyze --mach's word of it
+               for w in analyze(rocket, mach=mach).warnings)
     point = FlightPoint("max Mach", 2.0, mach, 700.0, 900.0, 2e5, cg, cp, 1.2)   # fly's warning, the same bound
     assert f"{low:.2f} cal with that lift" in edge_bound_line(rocket, point)
     assert edge_bound_line(rocket, FlightPoint("max Mach", 2.0, mach, 700.0, 900.0, 2e5, cg - d, cp, 2.2)) is None

@@ -11,7 +11,7 @@ from . import mass as mass_mod
 from . import stability
 from .aero import tube_fins
 from .aero.alpha import kept_model
-from .aero.barrowman import Barrowman, barrowman, front_face_cn_alpha, lift_not_covered, roll_factor
+from .aero.barrowman import Barrowman, barrowman, edge_lift, front_face_cn_alpha, lift_not_covered, roll_factor
 from .aero.lateral import LateralArea, lateral_area
 from .aero.supersonic import MAX_MACH, SUBSONIC_END, SUPERSONIC_START
 from .envelope import Envelope, cp_at_90, envelope
@@ -329,6 +329,10 @@ def analyze(rocket: Rocket, mach: float = 0.3, cg: float | None = None,
     if (uncovered := lift_not_covered(rocket, mach)) is not None:   # (the margins in flight are not assessed)
         warnings.append(f"{uncovered}: the CNα shown is an upper bound, and no margin in flight is taken at such a "
                         "Mach")
+    for fins, ratio, sweep in edge_lift(rocket, mach)[:1]:   # (the margins in flight: checks._edge_bounded)
+        warnings.append(f"'{fins.name}': at Mach {mach:g} their leading edge (swept {sweep:.0f}°) is subsonic: the "
+                        f"CNα shown is strip theory's, {(1 / ratio - 1) * 100:.0f} % above linear theory's for a "
+                        "delta of that sweep (Stewart 1946)")
     if rocket.tube_fins and mach > SUBSONIC_END:
         warnings.append(f"tube fins: their ring-wing lift slope is the subsonic one at Mach {mach:g} too (no "
                         "transonic or supersonic method for them here)")

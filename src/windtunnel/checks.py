@@ -602,9 +602,9 @@ def _edge_bounded(a, check: Check) -> Check:
     fins, ratio, sweep = edge_lift(a.rocket, point["mach"])[0]
     return replace(check, status="warn", message=(
         f"{check.message} Its fins '{fins.name}' have a subsonic leading edge there (swept {sweep:.0f}°): the "
-        f"supersonic lift taken is strip theory's, {1 / ratio - 1:.0%} above linear theory's for a delta of that "
-        f"sweep (Stewart 1946); with that lift the margin is {stability.margin_text(low, a.thresholds)} cal, below "
-        f"the {a.thresholds.stable:g} cal required."))
+        f"supersonic lift taken is strip theory's, {(1 / ratio - 1) * 100:.0f} % above linear theory's for a "
+        f"delta of that sweep (Stewart 1946); with that lift the margin is "
+        f"{stability.margin_text(low, a.thresholds)} cal, below the {a.thresholds.stable:g} cal required."))
 
 
 def _state_margin(name: str, where: str, m: float, t) -> Check:

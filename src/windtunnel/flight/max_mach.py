@@ -231,7 +231,7 @@ def edge_bound_line(rocket: Rocket, point: FlightPoint, thresholds: Thresholds =
     fins, ratio, sweep = edge_lift(rocket, point.mach)[0]
     return (f"margin at {point.what} (Mach {point.mach:.2f}): {point.margin_calibers:.2f} cal on strip theory's fin "
             f"lift, but the fins '{fins.name}' have a subsonic leading edge there (swept {sweep:.0f}°), lifting "
-            f"{1 - ratio:.0%} less by linear theory (Stewart 1946): {low:.2f} cal with that lift, below the "
+            f"{(1 - ratio) * 100:.0f} % less by linear theory (Stewart 1946): {low:.2f} cal with that lift, below the "
             f"{thresholds.stable:g} cal required")
 
 
