@@ -1,8 +1,8 @@
 """An .ork's own wind: where OpenRocket's saved simulation of the configuration flew in wind and the user stated
 none, the analysis is of calm air (the file's simulation settings are not the launch day's, as its rod and site are
-not: commands/common.ork_launch_notes). A rocket GO in calm air but NO-GO in the wind its designer's own simulation flew in
-(the 3D-printable nose cone's B6: GO at 1.02 cal, 0.54 cal in its saved 2 m/s wind) must not read as a bare GO: a
-``saved_wind`` warning, which the ready line puts first (ready_line.WIND_LIMITS), says so with the margin there
+not: commands/common.ork_launch_notes). A rocket GO in calm air but NO-GO in the wind its designer's own simulation
+flew in (the 3D-printable nose cone's B6: GO at 1.02 cal, 0.54 cal in its saved 2 m/s wind) must not read as a bare
+GO: a ``saved_wind`` warning, which the ready line puts first (ready_line.WIND_LIMITS), says so with the margin there
 and the options that judge it in that wind."""
 from __future__ import annotations
 
