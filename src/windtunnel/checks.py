@@ -39,7 +39,7 @@ import numpy as np
 from . import kept, stability, units
 from .sided import sided, nearest, pair
 from .aero.alpha import at_mach
-from .aero.barrowman import barrowman, cp_edge_bound, edge_lift
+from .aero.barrowman import barrowman, edge_bound_margin
 from .analysis import NOT_ASSESSED, assessed, changed
 from .departure import (PATH_FAIL, PATH_WARN, burning_past_apogee, in_wind_limit, slow_departure, tilt_said,
                         turn_rolls, turn_text, turning_most)
@@ -597,11 +597,10 @@ def _edge_bounded(a, check: Check) -> Check:
     point = a.extras.get({"margin_max_mach": "max_mach", "margin_max_q": "max_q"}.get(check.name, ""))
     if check.status != "pass" or not point:
         return check
-    bound = cp_edge_bound(a.rocket, point["mach"], point["cg"])
-    low = None if bound is None else (bound - point["cg"]) / a.rocket.reference_diameter
-    if low is None or low >= a.thresholds.stable:
+    bound = edge_bound_margin(a.rocket, point["mach"], point["cg"])
+    if bound is None or bound[0] >= a.thresholds.stable:
         return check
-    fins, ratio, sweep = edge_lift(a.rocket, point["mach"])[0]
+    low, fins, ratio, sweep = bound
     return replace(check, status="warn", message=(
         f"{check.message} Its fins '{fins.name}' have a subsonic leading edge there (swept {sweep:.0f}°): the "
         f"supersonic lift taken is strip theory's, {(1 / ratio - 1) * 100:.0f} % above linear theory's for a "

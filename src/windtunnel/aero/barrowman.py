@@ -183,6 +183,15 @@ def cp_edge_bound(rocket: Rocket, mach: float, cg: float) -> float | None:
     return sum(cn * x for cn, x in parts) / total if total > 0 else None
 
 
+def edge_bound_margin(rocket: Rocket, mach: float, cg: float) -> tuple[float, FinSet, float, float] | None:
+    """(the margin in calibers with ``cp_edge_bound``'s CP, and the first ``edge_lift`` fin set, its ratio and sweep in
+    degrees) at ``mach`` with the CG at ``cg``; None where no fin set aft of the CG has a subsonic leading edge."""
+    bound = cp_edge_bound(rocket, mach, cg)
+    if bound is None:
+        return None
+    return ((bound - cg) / rocket.reference_diameter, *edge_lift(rocket, mach)[0])
+
+
 def _aspect_ratio(pf) -> float:
     """2 s²/A_fin of a fin planform: the fin pair's aspect ratio, that the supersonic fin CP takes."""
     return 2.0 * pf.span**2 / pf.area

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import mass, stability, units
-from ..aero.barrowman import barrowman_cp, cp_edge_bound, edge_lift, keep_cps, lift_not_covered
+from ..aero.barrowman import barrowman_cp, edge_bound_margin, keep_cps, lift_not_covered
 from ..analysis import changed
 from ..errors import NotCovered
 from ..model import Rocket
@@ -224,11 +224,10 @@ def edge_bound_line(rocket: Rocket, point: FlightPoint, thresholds: Thresholds =
     one (checks._edge_bounded says it so in analyze's margin_max_mach); None otherwise."""
     if not point.margin_calibers >= thresholds.stable:
         return None
-    bound = cp_edge_bound(rocket, point.mach, point.cg)
-    low = None if bound is None else (bound - point.cg) / rocket.reference_diameter
-    if low is None or low >= thresholds.stable:
+    bound = edge_bound_margin(rocket, point.mach, point.cg)
+    if bound is None or bound[0] >= thresholds.stable:
         return None
-    fins, ratio, sweep = edge_lift(rocket, point.mach)[0]
+    low, fins, ratio, sweep = bound
     return (f"margin at {point.what} (Mach {point.mach:.2f}): {point.margin_calibers:.2f} cal on strip theory's fin "
             f"lift, but the fins '{fins.name}' have a subsonic leading edge there (swept {sweep:.0f}°), lifting "
             f"{(1 - ratio) * 100:.0f} % less by linear theory (Stewart 1946): {low:.2f} cal with that lift, below the "
