@@ -355,6 +355,33 @@ def test_a_bare_cg_spread_is_in_the_designs_unit(run_cli, write_design):
     assert json.loads(out)["uncertainties"]["cg_shift"]["sigma"] == pytest.approx(0.00254)
 
 
+def test_a_bare_spread_is_read_as_a_bare_number_is_said_or_asked(run_cli, write_design):
+    """`--wind ±2` about a [launch] wind of "10 mph" flew ±2 m/s, and `--cg ±1` in an inch design ±25.4 mm, neither
+    said. A bare wind spread is asked for its unit where mph is as likely (a wind typed in mph, a design of inches:
+    as a bare --wind is there), a bare --cg is said in the design's unit it is read in; m/s and mm stay silent."""
+    text = ALPHA.read_text()
+    mph = write_design(text + '\n[launch]\nwind = "10 mph"\n', "mph.toml")
+    code, out, err = run_cli("dispersion", mph, "-n", "1", "--workers", "1", "--wind", "±2")
+    assert code == 2 and "--wind: '±2'" in err and "typed in mph" in err and '"±2 mph" or "±2 m/s"' in err, err
+    code, out, err = run_cli("dispersion", mph, "-n", "1", "--workers", "1", "--wind", "±2 mph", "--json")
+    assert code == 0 and json.loads(out)["uncertainties"]["wind_speed"]["sigma"] == pytest.approx(0.89408)
+    inches = write_design(text.replace('length = "mm"', 'length = "in"'), "in.toml")
+    code, out, err = run_cli("dispersion", inches, "-n", "1", "--workers", "1", "--wind", "±2")
+    assert code == 2 and "measures in inches" in err, err
+    code, out, err = run_cli("dispersion", inches, "-n", "1", "--workers", "1", "--wind", "4 mph", "--cg", "±0.01")
+    assert code == 0 and "cg ±0.01 in → +0 ± 0.254 mm" in out, out + err
+    code, out, err = run_cli("dispersion", ALPHA, "-n", "1", "--workers", "1", "--wind", "3±2", "--cg", "±1")
+    assert code == 0 and "wind 3 ± 2 m/s, cg +0 ± 1 mm" in out, out + err
+
+
+def test_a_spread_angle_is_printed_to_its_spreads_decimals():
+    """`--wind-from 4.7±0.5` printed "wind_from 5 ± 0.5°": the mean rounded to whole degrees, its spread not."""
+    assert ds._normal(Normal(4.7, 0.5), "wind_from") == "4.7 ± 0.5°"
+    assert ds._normal(Normal(359.8, 1.0), "wind_from") == "0 ± 1°"   # a bearing: not 360
+    assert ds._normal(Normal(270.4, 30.0), "wind_from") == "270 ± 30°"
+    assert ds._normal(Normal(12.34, 0.05), "angle") == "12.34 ± 0.05°"
+
+
 def test_a_sample_that_never_leaves_the_rail_is_a_no_go_in_the_probabilities(run_cli, write_design, tmp_path):
     """The Alpha with 350 g of payload on its C6, its structure ±30 %: the heaviest draws never leave the rail.
     They were left out of every probability ("P(no-go) 0.0 %" with 3 of 20 grounded): each is now assessed as

@@ -89,10 +89,15 @@ def command(design, count, wind_text, wind_from_text, turbulence_text, mass_text
     if cg_text:
         _cg_not_too_fine(u.cg, cg_text, rocket.length_unit)
         _cg_inside(u.cg, rocket, cg_text)
+    if wind_text:
+        _bare_wind_spread(wind_text, path, rocket.length_unit)
     from ..studies.uncertain import bare_fraction, bare_fraction_warning
-    bare = {key: spread for key, text in (("mass", mass_text), ("cd", cd_text), ("impulse", impulse_text))
-            if text and (spread := bare_fraction(text))}
-    warnings = [bare_fraction_warning(f"--{key}", spread) for key, spread in bare.items()]
+    fractions = {key: spread for key, text in (("mass", mass_text), ("cd", cd_text), ("impulse", impulse_text))
+                 if text and (spread := bare_fraction(text))}
+    warnings = [bare_fraction_warning(f"--{key}", spread) for key, spread in fractions.items()]
+    bare = {key: f"±{spread}" for key, spread in fractions.items()}   # each bare reading said on the summary line
+    if cg_text and (typed := _bare_cg(cg_text, rocket.length_unit)):
+        bare["cg"] = typed
     options = DispersionOptions(mach=mach, min_margin=min_margin, max_margin=max_margin,
                                 wind_limit=analyze_command.wind_limit(wind_limit_text, rocket.length_unit),
                                 rail_length=launch.rail_length, atmosphere=launch.atmosphere, seed=seed)
@@ -157,6 +162,44 @@ def _cg_not_too_fine(cg, text: str, unit: str) -> None:
     typed = abs(units.to(tiny[0], unit))   # the number as typed, in the design's unit
     raise InputError("", "--cg", f"{text!r} is in the design's {unit}: {typed:.3g} {unit}, finer than a balance point "
                      f"is found; give the unit (\"±3 mm\"; read as metres it would be {typed * 1000:.3g} mm)")
+
+
+def _bare_cg(text: str, unit: str) -> str | None:
+    """A --cg typed without a unit, with the design's length unit it is read in ("±1 in"), where that is not the
+    mm the summary shows it in (a bare ±1 in an inch design is ±25.4 mm: said, as a bare fraction is)."""
+    if unit == "mm" or any(ch.isalpha() for ch in text):
+        return None
+    return f"{text.strip()} {unit}"
+
+
+def _bare_wind_spread(text: str, path, length_unit: str) -> None:
+    """A bare --wind spread about the design's own wind ("±2") asked for its unit where it could be meant in
+    another than the m/s it reads in: in a design of inches or feet, as a bare wind is there
+    (limits.bare_wind_refused), or beside a [launch] wind typed in mph, km/h or knots ("10 mph" ± 2 m/s)."""
+    from .. import limits, units
+    from ..studies.uncertain import _PM
+    parts = _PM.split(text.strip())
+    if len(parts) != 2 or parts[0] or units.split(parts[1], "")[1] or not float(parts[1]):
+        return   # a nominal typed gives the spread its unit (a bare one is asked as a bare --wind is)
+    typed = _design_wind_unit(path)
+    if length_unit in limits.IMPERIAL or typed not in (None, "", "m/s"):
+        spread = parts[1]
+        why = (f"the design's wind is typed in {typed}" if typed not in (None, "", "m/s")
+               else f"the design measures in {'inches' if length_unit == 'in' else 'feet'}, where a wind is most "
+                    f"likely in mph")
+        raise InputError("", "--wind", f"{text!r}: a bare spread reads as ±{spread} m/s, but {why}: give its unit "
+                                       f"(\"±{spread} mph\" or \"±{spread} m/s\")")
+
+
+def _design_wind_unit(path) -> str | None:
+    """The unit the design file's [launch] wind is typed in ("mph" of "10 mph"; "" bare), None without one (or
+    not a design file: an .ork's wind is stored in m/s)."""
+    from .. import units
+    from ..inputs.design import read_toml_text
+    if path.suffix.lower() != ".toml":
+        return None
+    wind = read_toml_text(path, "design file")[1].get("launch", {}).get("wind")
+    return None if wind is None else units.split(wind, "")[1] if isinstance(wind, str) else ""
 
 
 def _cg_inside(cg, rocket, text: str) -> None:

@@ -121,7 +121,7 @@ def summary_text(facts: dict, u, launch, rocket, bare: dict | None = None, warni
     if staged:
         lines.append(f"  flown staged: the apogee, speeds, landing and descent are the last upper stage's "
                      f"('{staged}'); each spent stage's fall is checked (spent_stage_K), and where it lands given")
-    spreads = [f"{k} " + (f"±{bare[k]} → " if k in bare else "") + _normal(getattr(u, k), k)   # a bare ±0.1: 10 %
+    spreads = [f"{k} " + (f"{bare[k]} → " if k in bare else "") + _normal(getattr(u, k), k)   # a bare ±0.1: 10 %
                + (" (each motor its own)" if staged and k == "impulse" else "")
                for k in ("wind", "wind_from", "mass", "cg", "cd", "angle", "impulse") if getattr(u, k).sigma > 0]
     same = "" if spreads or launch.wind.turbulence else (" — every flight is the same: give a spread "
@@ -255,6 +255,8 @@ def _normal(n, key: str) -> str:
         return f"{1e3 * n.nominal:+.3g} ± {1e3 * n.sigma:.3g} mm"
     if key == "wind":
         return f"{n.nominal:.3g} ± {n.sigma:.3g} m/s"
-    if key == "wind_from":   # a bearing: 359.8 reads 0, not 360
-        return f"{compass_text(n.nominal)[:-1]} ± {n.sigma:.3g}°"
-    return f"{n.nominal:.3g} ± {n.sigma:.3g}°"
+    # the mean to the spread's decimals (4.7±0.5 read "5 ± 0.5°"); a bearing: 359.8 ± 1 reads 0, not 360
+    sigma = f"{n.sigma:.3g}" if "e" not in f"{n.sigma:.3g}" else f"{n.sigma:.6f}".rstrip("0")
+    places = len(sigma.partition(".")[2])
+    mean = round(n.nominal, places) % 360.0 if key == "wind_from" else n.nominal
+    return f"{mean:.{places}f} ± {sigma}°"
