@@ -372,3 +372,21 @@ def test_a_cg_against_a_unit_given_that_makes_no_rocket_names_the_unit_that_does
     code, out, err = run_cli("analyze", ROOT / "meshes" / "alpha.stl", "--units", "in")
     assert "with --units in the rocket is 6.86 m long, but its size reads as mm (0.27 m): check the units" in \
         out + err
+
+
+def test_a_rocket_drawn_in_feet_is_named_in_the_hints(tmp_path, run_cli):
+    """The Alpha exported in ft (windtunnel writes ft) read as a 0.886 m rocket, and `--mass "30 g"` was answered
+    'did you mean --mass "30 oz"?': 30 g over its 4233 cm³ read in m is 7.09 kg/m³, over the ft reading 250. ft is
+    still no reading inferred (a metre rocket reads as a model rocket in ft too): the hints name it, the mass's
+    where no other fits, the note's where the metre reading only just fits (fins 11.6 mm thick, near 12.7)."""
+    from windtunnel.inputs.mesh import scale
+    path, _ = write(tmp_path / "alpha_ft.stl", alpha(), 0.3048)
+    code, _, err = run_cli("analyze", path, "--mass", "30 g")
+    assert code == 2 and "did you mean --units ft (0.27 m long, 2" in err, err
+    feet = 0.3048
+    thin = scale.Size(0.6 / feet, 0.041 / feet, 0.0035 / feet)   # 0.6 m long, 41 mm wide, 3.5 mm fins, in ft
+    assert scale.infer_units(thin)[:2] == ("m", ("m",))
+    note = scale.units_note(thin, "m", ("m",), "")
+    assert "fins 11 mm thick is only just inside the usual sizes" in note and "(--units ft)" in note, note
+    alpha_ft = scale.Size(0.8858, 0.0787, 0.002 / feet)   # the Alpha in ft: its 6.6 mm fins well inside, no hint
+    assert "feet" not in scale.units_note(alpha_ft, "m", ("m",), "")

@@ -16,6 +16,10 @@ from ... import limits, units
 # it): mm, the CAD default, first; m before in (a 3 m rocket, not a 76 mm one, in 3 units).
 ORDER = ("mm", "m", "in", "cm")
 
+# A reading hinted at but never inferred: windtunnel writes it (export --units ft), but a metre-drawn rocket read
+# in feet is a model rocket too, so inferring it would make every such one ambiguous
+FEET = ("ft",)
+
 # How each reason a mesh's units were only guessed begins (Rocket.incomplete): a worksheet's 1:1 cutout says it
 UNITS_GUESSED = "the units are a guess"
 
@@ -252,10 +256,13 @@ def _masses_meant(mass_kg: float, volume: float, typed: str | None) -> tuple[lis
 
 def _unit_the_mass_fits(size: Size, unit: str) -> str | None:
     """The reading other than ``unit`` in which the mass over the volume fits a rocket and the length a model
-    rocket's (the one whose other sizes are the least far out), or None."""
+    rocket's (the one whose other sizes are the least far out), or None; feet only where no reading of ORDER fits
+    (a rocket drawn in ft, read in m, is 3.28× too big and its --mass 36× too light: not an ounce slip)."""
     band, length = limits.RANGES["mesh_density"], limits.RANGES["usual_rocket_length"]
-    fits = [u for u in ORDER if u != unit and length.low <= size.length * units.LENGTH[u] <= length.high
-            and band.low <= size.mass_kg / (size.volume * units.LENGTH[u] ** 3) <= band.high]
+    def fitting(candidates):
+        return [u for u in candidates if u != unit and length.low <= size.length * units.LENGTH[u] <= length.high
+                and band.low <= size.mass_kg / (size.volume * units.LENGTH[u] ** 3) <= band.high]
+    fits = fitting(ORDER) or fitting(FEET)
     return min(fits, key=lambda u: sum(far for _, far in outside(dataclasses.replace(size, mass_kg=None), u)),
                default=None)
 
@@ -371,7 +378,19 @@ def units_note(size: Size, unit: str, fitting: tuple[str, ...], why: str) -> str
         note += f"; a guess: {why}"
     if ruled_out:
         note += f" (ruled out: {'; '.join(ruled_out)})"
-    return note
+    return note + _feet_hint(size, unit)
+
+
+def _feet_hint(size: Size, unit: str) -> str:
+    """Where a metre reading only just fits a model rocket (a size within ``NEAR`` of its band's end: 11.8 mm
+    fins) and the feet reading fits one well, the feet named: a drawing in feet (``FEET``) reads 3.28× too big."""
+    if unit != "m" or misfits(size, "ft"):
+        return ""
+    close = [words for words, far in _distances(size, "m") if -NEAR < far <= 0]
+    if not close or any(far > -NEAR for _, far in _distances(size, "ft")):
+        return ""
+    return (f"; drawn in feet? read in m, {', '.join(close)} is only just inside the usual sizes, and in ft it "
+            f"is {described(size, 'ft')} (--units ft)")
 
 
 def part_fitting(size: Size) -> tuple[str, ...]:
