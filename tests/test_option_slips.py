@@ -83,6 +83,33 @@ def test_a_bare_wind_height_is_in_the_design_unit_as_its_launch_table_reads_it(r
     assert wind_height("10 m", "mm") == 10.0 and wind_height(None, "mm") is None
 
 
+@pytest.mark.parametrize("number", ["1000", "5000", "2500"])
+def test_a_bare_wind_height_in_range_in_a_mm_file_is_asked_as_one_out_of_range_is(run_cli, write_design, number):
+    """`--wind-height 1000` in the mm Alpha flew 1 m (α 14.0° at rail exit, not the 10.2° of 10 m) where a bare
+    300 (300 mm) was asked 'did you mean "300 ft"?': a height is given in metres or feet, in range or not."""
+    line = refused(run_cli, "fly", ALPHA, "--wind", "5", "--wind-height", number)
+    metres = float(number) / 1000
+    assert line.endswith(f'--wind-height: a bare {number} reads as {number} mm ({metres:.3g} m), the design\'s length '
+                         f'unit, but the height a wind speed is measured at is given in metres or feet: give its unit, '
+                         f'"{number} mm"'), line
+    in_file = write_design(ALPHA.read_text().replace('file = "Estes_C6.eng"', 'designation = "C6"')
+                           + f'\n[launch]\nwind = 5\nwind_height = {number}\n')
+    assert refused(run_cli, "fly", in_file).endswith(f'launch.wind_height: a bare {number} reads as {number} mm '
+                                                     f'({metres:.3g} m), the design\'s length unit, but the height a '
+                                                     f'wind speed is measured at is given in metres or feet: give its '
+                                                     f'unit, "{number} mm"')
+    code, out, err = run_cli("fly", ALPHA, "--wind", "5", "--wind-height", f"{number} mm")
+    assert code == 0 and f"at {metres:g} m" in out, err
+
+
+def test_a_bare_wind_height_in_an_inch_file_that_fits_feet_and_metres_names_both():
+    from windtunnel import limits
+    asked = limits.bare_height_asked(40, "in", limits.RANGES["wind_height"])
+    assert asked.endswith('give its unit, "40 ft" or "40 m" or "40 in"'), asked
+    assert limits.bare_height_asked(40, "ft", limits.RANGES["wind_height"]) is None
+    assert limits.bare_height_asked(300, "mm", limits.RANGES["wind_height"]) is None   # (the range says it)
+
+
 def test_a_bare_site_altitude_is_in_feet_in_a_foot_design(run_cli):
     """`--site-altitude 4600` in a foot design flew 4600 m where its `site_altitude = 4600` is 4600 ft."""
     from windtunnel.commands.fly import site_altitude

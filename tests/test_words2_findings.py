@@ -212,5 +212,6 @@ def test_a_bare_wind_height_in_an_inch_file_names_feet_first_and_metres(run_cli,
     in_file = write_design(path.read_text() + '\n[launch]\nwind = "3 m/s"\nwind_height = 10\n', "launch.toml")
     code, _, err = run_cli("fly", in_file)
     assert code == 2 and err.strip().endswith('did you mean "10 ft" or "10 m"?'), err
-    code, _, err = run_cli("fly", path, "--wind", "3 m/s", "--wind-height", "200")   # 200 in is 5.08 m: read so
-    assert code == 0, err
+    # 200 in is 5.08 m, but a height is given in metres or feet (a bare 1000 in a mm file flew 1 m): asked
+    code, _, err = run_cli("fly", path, "--wind", "3 m/s", "--wind-height", "200")
+    assert code == 2 and err.strip().endswith('give its unit, "200 ft" or "200 in"'), err

@@ -107,10 +107,10 @@ def to_toml(rocket: Rocket, file: str = "<design>") -> str:
     return "\n".join(_header(rocket) + _parts(rocket, file) + _launch(rocket)).rstrip() + "\n"
 
 
-# A design's own [launch] values (SI, ``Rocket.launch_table``) as written back: lengths bare in the file's mm, the rest
-# with their units (a bare wind, site altitude or temperature is refused or asked about in some files); the angles
-# bare degrees, as the table reads them
-LAUNCH_WRITTEN = {"rail_length": lambda v: _num(v * MM), "wind_height": lambda v: _num(v * MM),
+# A design's own [launch] values (SI, ``Rocket.launch_table``) as written back: a rail bare in the file's mm, the rest
+# with their units (a bare wind, wind height, site altitude or temperature is refused or asked about in some files);
+# the angles bare degrees, as the table reads them
+LAUNCH_WRITTEN = {"rail_length": lambda v: _num(v * MM), "wind_height": lambda v: _str(f"{_num(v)} m"),
                   "wind": lambda v: _str(f"{_num(v)} m/s"), "site_altitude": lambda v: _str(f"{_num(v)} m"),
                   "temperature": lambda v: _str(f"{_num(v)} C"), "turbulence": lambda v: _str(f"{_num(100 * v)}%"),
                   "wind_profile": _str, "seed": str}

@@ -305,6 +305,24 @@ def bare_site_refused(number: float, length_unit: str, whose: str = "the design'
            f'"{number:g} m" or "{number:g} ft"'
 
 
+def bare_height_asked(number: float, length_unit: str, plausible: Range) -> str | None:
+    """Why a bare height above the ground (``--wind-height``, ``[launch] wind_height``) that is ``plausible`` as
+    ``number`` ``length_unit`` is still asked about, else None: a height is given in metres or feet (the rule a bare
+    300 in a mm file met out of range, 300 mm, holds in it too: a bare 1000 there flew 1 m), so in a file of mm, cm
+    or inches its unit is asked for, the metre and foot readings that fit named first, the design's own last. One
+    outside ``plausible`` is left to ``implausible_length``."""
+    from . import units
+
+    metres = number * units.LENGTH[length_unit]
+    if length_unit in HEIGHTS or not plausible.low <= metres <= plausible.high:
+        return None
+    fits = sorted((u for u in HEIGHTS if plausible.low <= number * units.LENGTH[u] <= plausible.high),
+                  key=lambda u: (u == "ft") != (length_unit in IMPERIAL))
+    said = " or ".join(f'"{number:g} {u}"' for u in fits + [length_unit])
+    return (f"a bare {number:g} reads as {number:g} {length_unit} ({metres:.3g} m), the design's length unit, but "
+            f"{plausible.what} is given in metres or feet: give its unit, {said}")
+
+
 def fitting_unit(number: float, low: float, high: float, exclude: str = "", readings=READINGS,
                  prefer: float | None = None) -> str | None:
     """The length unit among ``readings`` in which ``number`` falls inside [low, high] m, nearest ``prefer``

@@ -112,8 +112,16 @@ def bare_turbulence_said(text: str | None, value: float | None, path=None) -> No
 def wind_height(text: str | None, length_unit: str) -> float | None:
     """--wind-height in metres (None: not given); a bare number is in the design's length unit, as --rail's and
     [launch] wind_height's are (a bare 10 in a mm file is refused, naming "10 m", in both)."""
-    return parse_length(text, "--wind-height", length_unit, limits.RANGES["wind_height"], readings=limits.HEIGHTS) \
-        if text else None   # (anemometers' heights are said in metres or feet: a hint in those)
+    if not text:
+        return None
+    height = parse_length(text, "--wind-height", length_unit, limits.RANGES["wind_height"], readings=limits.HEIGHTS)
+    try:   # a bare number (anemometers' heights are said in metres or feet: one in mm or inches is asked)
+        asked = limits.bare_height_asked(float(text.strip()), length_unit, limits.RANGES["wind_height"])
+    except ValueError:
+        asked = None   # (a unit given)
+    if asked:
+        raise InputError("", "--wind-height", asked)
+    return height
 
 
 # The day's options beside --wind and the site's, fly's and analyze's (and report's): their names as ``day_launch``

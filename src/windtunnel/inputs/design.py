@@ -1515,6 +1515,10 @@ def launch_table(data: dict, file: str, wind_elsewhere: bool = False) -> dict:
         out["wind_profile"] = t.text("wind_profile", choices=WIND_PROFILES)
     if t.has("wind_height"):
         out["wind_height"] = t.length("wind_height", positive=True, limit="wind_height")   # (its own range named)
+        raw = _bare(t.data["wind_height"])
+        asked = None if raw is None else limits.bare_height_asked(raw, t.length_unit, limits.RANGES["wind_height"])
+        if asked:
+            raise t.error("wind_height", asked)
     if t.has("turbulence"):
         out["turbulence"] = turbulence_fraction(t.data["turbulence"], file, t.name("turbulence"), out.get("wind"))
     dropped = None if wind_elsewhere or "wind" in out else wind_dropped(out)
