@@ -364,3 +364,40 @@ def test_a_subsonic_leading_edge_lifts_as_linear_theory_s_delta_and_a_margin_res
     point = FlightPoint("max Mach", 2.0, mach, 700.0, 900.0, 2e5, cg, cp, 1.2)   # fly's warning, the same bound
     assert f"{low:.2f} cal with that lift" in edge_bound_line(rocket, point)
     assert edge_bound_line(rocket, FlightPoint("max Mach", 2.0, mach, 700.0, 900.0, 2e5, cg - d, cp, 2.2)) is None
+
+
+def test_an_upper_stage_s_margin_resting_on_a_subsonic_leading_edge_s_strip_lift_warns(monkeypatch):
+    """margin_stage_k (a sustainer's smallest margin, with its own burn's max Mach and max q) was not worked out
+    again with linear theory's lift as margin_max_mach is: a sustainer's fins swept 74° at Mach 2.16 (M cos Λ 0.59)
+    passed on strip theory's lift alone. Now the stage's max-Mach and max-q points are bounded alike."""
+    from types import SimpleNamespace
+    from conftest import EXAMPLES
+    from windtunnel import checks
+    from windtunnel.aero.barrowman import cp_edge_bound
+    from windtunnel.checks import Check, _edge_bounded
+    from windtunnel.stability import Thresholds
+    text = (EXAMPLES / "supersonic.toml").read_text()
+    for field, value in (("root_chord", 220), ("tip_chord", 10), ("span", 60), ("sweep", 210)):
+        text = text.replace(next(ln for ln in text.splitlines() if ln.startswith(f"{field} =")), f"{field} = {value}")
+    rocket = from_dict(__import__("tomllib").loads(text), "<delta>", base=EXAMPLES)
+    mach = 2.16
+    d, cp = rocket.reference_diameter, barrowman(rocket, mach).cp
+    cg = cp - 1.2 * d   # 1.2 cal on strip theory's lift at the stage's max Mach; its ignition margin 1.1 cal
+    low = (cp_edge_bound(rocket, mach, cg) - cg) / d
+    stage = SimpleNamespace(rocket=rocket, thresholds=Thresholds(),
+                            extras={"max_mach": {"mach": mach, "cg": cg}, "max_q": {"mach": 1.9, "cg": cg - 0.5 * d}})
+    passed = Check("margin_stage_1", "pass", "1.10 cal", "≥ 1 cal", 1.1, 1.0, "cal",
+                   "Stage 1 after separation: the margin at ignition is 1.10 cal.")
+    got = _edge_bounded(stage, passed, stage=True)
+    assert got.status == "warn" and f"subsonic leading edge at its max mach (Mach {mach:.2f})" in got.message, got
+    assert f"{low:.2f} cal, below the 1 cal required" in got.message, got
+    assert _edge_bounded(stage, passed).status == "pass"   # (not a max-Mach row's name: only stage=True bounds it)
+    # analyze's staged row takes it: the two-stage example's sustainer with a bound below 1 cal warns
+    seen = []
+
+    def bound(rocket, mach, cg):
+        seen.append(mach)
+        return 0.4, rocket.fins[0], 0.69, 74.0
+    monkeypatch.setattr(checks, "edge_bound_margin", bound)
+    row = next(c for c in windtunnel.assess(EXAMPLES / "two_stage.toml").checks if c.name == "margin_stage_1")
+    assert row.status == "warn" and "0.40 cal, below the 1 cal required" in row.message and seen, row

@@ -358,8 +358,9 @@ def with_configurations(analysis, configs):
         what = ("nothing gives a restoring normal force" if not math.isfinite(m) else
                 f"the margin {where} is {cal(m)}" + ("" if ok else f", below the {t.stable:g} cal required")
                 + (f" (the smallest; {', '.join(others)})" if others else ""))
-        added.append(Check(check_name, "pass" if ok else "fail", cal(m), f"≥ {t.stable:g} cal", m, t.stable, "cal",
-                           _sentence(f"{name[:1].upper()}{name[1:]}: {what}")))
+        added.append(_edge_bounded(c, Check(check_name, "pass" if ok else "fail", cal(m), f"≥ {t.stable:g} cal", m,
+                                            t.stable, "cal", _sentence(f"{name[:1].upper()}{name[1:]}: {what}")),
+                                   stage=True))
         if worst is None or _ordered(m) < _ordered(worst[0]):
             worst = (m, name, where)
     # fin flutter where the flight is fastest: a sustainer's burn, not the stack's boost
@@ -589,20 +590,25 @@ def _stability(a, rail) -> list[Check]:
     return out
 
 
-def _edge_bounded(a, check: Check) -> Check:
+def _edge_bounded(a, check: Check, stage: bool = False) -> Check:
     """A passing margin at max Mach or max q whose fins' leading edge is subsonic there (aero/supersonic.py
     ``edge_lift_ratio``): strip theory's lift, which its CP takes, overstates theirs, so with linear theory's (the
     fin and its image a delta of that sweep) the margin is worked out again, and below the required one it warns:
-    a swept fin at Mach 2 lifting 45 % more than it can read GO at any margin."""
-    point = a.extras.get({"margin_max_mach": "max_mach", "margin_max_q": "max_q"}.get(check.name, ""))
-    if check.status != "pass" or not point:
+    a swept fin at Mach 2 lifting 45 % more than it can read GO at any margin. ``stage``: ``a`` is an upper stage's
+    configuration and ``check`` its margin_stage_k, its smallest margin, judged so at its own burn's max Mach and
+    max q (a sustainer's supersonic burn passed on strip theory's lift alone)."""
+    names = ("max_mach", "max_q") if stage else \
+        ({"margin_max_mach": "max_mach", "margin_max_q": "max_q"}.get(check.name, ""),)
+    points = [(n, a.extras[n]) for n in names if a.extras.get(n)]
+    if check.status != "pass" or not points:
         return check
-    bound = edge_bound_margin(a.rocket, point["mach"], point["cg"])
-    if bound is None or bound[0] >= a.thresholds.stable:
+    bounds = [(b, n, p) for n, p in points if (b := edge_bound_margin(a.rocket, p["mach"], p["cg"])) is not None]
+    if not bounds or min(b[0] for b, _, _ in bounds) >= a.thresholds.stable:
         return check
-    low, fins, ratio, sweep = bound
+    (low, fins, ratio, sweep), name, point = min(bounds, key=lambda bnp: bnp[0][0])
+    there = f"at its {name.replace('_', ' ')} (Mach {point['mach']:.2f})" if stage else "there"
     return replace(check, status="warn", message=(
-        f"{check.message} Its fins '{fins.name}' have a subsonic leading edge there (swept {sweep:.0f}°): the "
+        f"{check.message} Its fins '{fins.name}' have a subsonic leading edge {there} (swept {sweep:.0f}°): the "
         f"supersonic lift taken is strip theory's, {(1 / ratio - 1) * 100:.0f} % above linear theory's for a "
         f"delta of that sweep (Stewart 1946); with that lift the margin is "
         f"{stability.margin_text(low, a.thresholds)} cal, below the {a.thresholds.stable:g} cal required."))
