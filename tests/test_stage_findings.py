@@ -247,3 +247,23 @@ def test_a_bundled_file_given_by_name_shows_the_catalogue_s_data_source(run_cli,
     listed = [m for m in json.loads(run_cli("motors", motor["designation"], "--json")[1])["motors"]
               if m["source"].endswith(name)]
     assert [m["data_source"] for m in listed] == [source], listed
+
+
+def test_a_staged_fly_gives_the_stack_s_rail_exit_angle_of_attack_and_says_what_it_leaves_out(run_cli):
+    """`fly examples/two_stage.toml --wind 5` printed no angle of attack at rail exit, and its --json had none,
+    where a single-stage fly gives it with the weathercocking and dynamic stability: the stack leaves the rail as one
+    rocket, tan α = U(z)/V (U the power-law wind at the rail's height, 0.5–1 m up a 1 m rail); the rest is said to
+    be not worked out."""
+    import math
+    from windtunnel.flight.wind import Wind
+    code, out, err = run_cli("fly", EXAMPLES / "two_stage.toml", "--wind", "5", "--json")
+    assert code == 0, err
+    flight = json.loads(out)["flight"]
+    first = flight["phases"][0]
+    wind, v = Wind(speed=5.0, from_bearing=270.0), first["rail_exit_speed"]
+    low, high = (math.degrees(math.atan(wind.mean_speed(z) / v)) for z in (0.5, 1.0))
+    assert low < first["alpha_rail_exit_deg"] < high, (low, first["alpha_rail_exit_deg"], high)
+    assert "not worked out for a staged flight" in flight["not_worked_out"]
+    code, out, err = run_cli("fly", EXAMPLES / "two_stage.toml", "--wind", "5")
+    assert code == 0 and f"angle of attack {first['alpha_rail_exit_deg']:.1f}° at rail exit (weathercocking and " \
+        "dynamic stability are not worked out for a staged flight)" in out, out

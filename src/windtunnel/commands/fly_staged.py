@@ -283,6 +283,10 @@ def _maker_and(rocket, designation: str) -> str:
     return f"{motor.manufacturer} {designation}" if motor is not None and motor.manufacturer else designation
 
 
+# What single-stage fly gives that a staged flight does not (README "What it reports")
+NOT_WORKED_OUT = "weathercocking and dynamic stability are not worked out for a staged flight"
+
+
 def render(path: Path, stack, launch, staged, plot_path=None, cds=None, in_wind=None) -> str:
     from ..flight.rail import RAIL_SPEED_GUIDELINE
     from ..sided import sided
@@ -301,6 +305,8 @@ def render(path: Path, stack, launch, staged, plot_path=None, cds=None, in_wind=
             shown = sided(p.rail_exit_speed, RAIL_SPEED_GUIDELINE, 1, "at_least")
             lines.append(f"    rail exit {shown} m/s ({RAIL_SPEED_GUIDELINE:g} m/s guideline: {'ok' if ok else 'LOW'})"
                          + (f"; {unguided}" if (unguided := rail_unguided(stack, launch.rail_length)) else ""))
+        if p.alpha_rail_exit is not None:   # the stack leaves the rail as one rocket (single-stage fly's row)
+            lines.append(f"    angle of attack {math.degrees(p.alpha_rail_exit):.1f}° at rail exit ({NOT_WORKED_OUT})")
         if p.burnout is not None:
             lines.append(f"    burnout {p.burnout.time:.2f} s, {p.burnout.altitude:.0f} m, {p.burnout.speed:.1f} m/s")
         s = p.separation
@@ -378,5 +384,6 @@ def as_json(path: Path, stack, launch, staged, plot_path=None, cds=None, in_wind
                                    "wind": launch.wind.to_dict(),
                                    # measured C_D by stage number (the stages 1…K flying on stage K's motor)
                                    "cd_by_stage": {str(k): v for k, v in sorted((cds or {}).items())}},
-                    "flight": {"apogee_altitude": staged.apogee, **staged.summary(), "warnings": warnings(staged)},
+                    "flight": {"apogee_altitude": staged.apogee, **staged.summary(), "warnings": warnings(staged),
+                               "not_worked_out": NOT_WORKED_OUT},
                     "margin_in_wind": None if in_wind is None else in_wind.to_dict()})

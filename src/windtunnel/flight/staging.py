@@ -16,6 +16,7 @@ separates at its burnout, its ejection or the upper ignition, plus the separatio
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -62,6 +63,7 @@ class Phase:
     alpha_max_mach: float = 0.0       # the Mach there
     alpha_max_time: float | None = None   # s on its motor's clock, when (None: no sample)
     upper: object = None              # the configuration lit above it (the next phase's Rocket), as flown
+    alpha_rail_exit: float | None = None   # rad: the stack's angle of attack as it leaves the rail (the first phase)
 
 
 @dataclass(frozen=True)
@@ -109,6 +111,8 @@ class StagedFlight:
                             "burnout": None if p.burnout is None else p.burnout.to_dict(),
                             "separation": p.separation.to_dict(),
                             "rail_exit_speed": p.rail_exit_speed, "rail_exit_time": p.rail_exit_time,
+                            "alpha_rail_exit_deg": None if p.alpha_rail_exit is None
+                            else math.degrees(p.alpha_rail_exit),
                             "stage": p.stage} for p in self.phases],
                 "upper_stage": {"name": self.flight_name, "stage": self.flight_stage, "motor": self.flight_motor,
                                 **shifted(self.flight, self.offset),
@@ -247,6 +251,7 @@ def fly_staged_steps(phases, dropped, events, launch: Launch, drag_for, eject: s
                           rail_exit_time=evs["rail_exit"][0] + offset if "rail_exit" in evs else None,
                           track=_track(flown, offset), delay=ejection_delay,
                           lit_by_charge=upper["ignition"][0] in ("ejection", "automatic"), upper=phases[k + 1],
+                          alpha_rail_exit=_alpha_at(flown, evs["rail_exit"][0]) if "rail_exit" in evs else None,
                           **_alpha_max(flown, (evs.get("rail_exit") or evs["start"])[0])))
         flight, descent = yield from fly_spent_steps(dropped[k], launch, drag_for(dropped[k]), (t, s), checks_only)
         spent.append((dropped[k].name, flight, offset))
@@ -333,6 +338,15 @@ def _alpha_max(segments, t_from: float) -> dict:
              if r.shape[1]]
     alpha, mach, time = max(peaks, key=lambda peak: peak[0], default=(0.0, 0.0, None))
     return {"alpha_max": alpha, "alpha_max_mach": mach, "alpha_max_time": time}
+
+
+def _alpha_at(segments, t: float) -> float:
+    """The angle of attack (rad) at ``t`` of a phase's samples (Recorder rows: accel, Mach, α, axial), interpolated
+    as single-stage fly's rail-exit α is (rigid.dynamics)."""
+    ts = np.concatenate([seg[0] for seg in segments])
+    alpha = np.concatenate([seg[3][2] for seg in segments])
+    ts, keep = unique_times(ts)
+    return float(np.interp(t, ts, alpha[keep]))
 
 
 def _track(segments, offset: float) -> Track:
