@@ -366,7 +366,7 @@ def test_pivot_plot_shows_fins_swept_past_the_aft_end_whole(tmp_path):
     ax_map, ax_out = fig.axes[:2]
     assert exp.outline.bounds[2] == pytest.approx(0.295, abs=1e-6)   # 220 + 45 + 30 mm
     assert ax_out.get_xlim()[1] >= 295.0 and ax_map.get_xlim() == ax_out.get_xlim()
-    assert exp.sweep.pivots[-1] == pytest.approx(0.270)              # pivots stay on the body
+    assert exp.sweep.pivots[-1] == pytest.approx(0.295)              # pivots to the fin tips (the overall length)
 
 
 def test_a_reading_past_the_alpha_grid_is_drawn_not_cut_off():

@@ -367,7 +367,7 @@ def analyze(rocket: Rocket, mach: float = 0.3, cg: float | None = None,
     warnings += _few_fins([f for f in every_fin if (f.of_set or f.count) < 3], aero.roll)
     warnings += _uneven_fins([f for f in rocket.fins if f.count >= 3 and f.lift_depends_on_roll], aero.roll)
     warnings += _tube_fin_warnings(rocket)
-    d, length = rocket.reference_diameter, rocket.length
+    d, length = rocket.reference_diameter, rocket.overall_length
     launch_margin = stability.margin(aero.cp, launch.cg, d, length)
     burnout_margin = stability.margin(aero.cp, burnout.cg, d, length)
     warnings += _blunt_front(rocket, aero, launch.cg)

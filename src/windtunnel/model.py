@@ -860,6 +860,19 @@ class Rocket:
         return max(s.x1 for s in self.body)
 
     @cached_property
+    def overall_length(self) -> float:
+        """The rocket's overall length from the nose tip: its parts' extent, swept fin tips, tube fins or pods
+        reaching behind the body's aft end included (OpenRocket's FlightConfiguration.getLength, its components'
+        bounds; a motor is not one of them). ``length`` is the body's own; % of length margins are on this."""
+        return self.lowest_point
+
+    @cached_property
+    def drawn_length(self) -> float:
+        """``overall_length`` with a motor hanging out of the tail (a minimum-diameter build's): what a side
+        view shows."""
+        return max(self.overall_length, self.motor.x_aft if self.motor is not None else 0.0)
+
+    @cached_property
     def lowest_point(self) -> float:
         """Where the rocket stands on the pad, from the nose tip: the body's aft end, or fin tips, tube fins or a pod
         reaching behind it (swept fins standing on their tips ride the rail that much less: OpenRocket's

@@ -567,7 +567,7 @@ def run(rocket, alpha=None, pivots: int | np.ndarray = 200, displacements=(15.0,
     lateral = lateral_area(rocket)
     model = alpha_model(rocket, mach, coefficients or Coefficients(), lateral=lateral)
     alpha = alpha_grid() if alpha is None else np.asarray(alpha, dtype=float)
-    grid = default_pivots(rocket.length, pivots) if np.isscalar(pivots) else np.asarray(pivots, dtype=float)
+    grid = default_pivots(rocket.overall_length, pivots) if np.isscalar(pivots) else np.asarray(pivots, dtype=float)
     s = sweep(model, grid, alpha)
     if not displacements:
         raise ValueError("at least one displacement angle")

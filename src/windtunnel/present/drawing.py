@@ -245,7 +245,8 @@ def side_view(ax, rocket: Rocket, stations: list[Station], *, unit: str, scale: 
     ``shrink`` lowers the axes' bottom edge to what the drawing needs at that scale.
     """
     to = 1.0 / units.LENGTH[unit]
-    length, d = rocket.length * to, rocket.reference_diameter * to
+    # The length dimensioned: what the drawing shows, fin tips and a motor hanging out of the tail included.
+    length, d = rocket.drawn_length * to, rocket.reference_diameter * to
     shape = outline if outline is not None else side_outline(rocket)
     minx, minz, maxx, maxz = (v * to for v in shape.bounds)
     minx, maxx = min(minx, 0.0), max(maxx, length)
@@ -298,6 +299,11 @@ def side_view(ax, rocket: Rocket, stations: list[Station], *, unit: str, scale: 
         x0, x1, rm = (m.x_aft - m.motor.length) * to, m.x_aft * to, m.motor.diameter / 2 * to
         ax.plot([x0, x1, x1, x0, x0], [-rm, -rm, rm, rm, -rm], color="#78909c", lw=0.6, ls=(0, (3, 2)),
                 zorder=2.5)
+        tail = rocket.length * to
+        if x1 > tail:   # the part out of the tail is seen: drawn solid
+            from matplotlib.patches import Rectangle
+            ax.add_patch(Rectangle((max(x0, tail), -rm), x1 - max(x0, tail), 2 * rm, fc="#b0bec5",
+                                   ec=BODY_EDGE, lw=0.9, zorder=1.9))
     ax.plot([minx - 2 * k, maxx + 2 * k], [0, 0], color="#90a4ae", lw=0.5, ls=(0, (8, 2, 1, 2)), zorder=2.6)
 
     if dimensions:

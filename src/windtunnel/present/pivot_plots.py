@@ -129,9 +129,15 @@ def _rgb(hex_colour: str) -> tuple[float, float, float]:
     return tuple(int(hex_colour[i:i + 2], 16) / 255 for i in (1, 3, 5))
 
 
-def _label_place(mask: np.ndarray, x: np.ndarray, y: np.ndarray, at: float = 0.3) -> tuple[float, float] | None:
+def _label_place(mask: np.ndarray, x: np.ndarray, y: np.ndarray, at: float = 0.3,
+                 avoid: tuple[float, ...] = ()) -> tuple[float, float] | None:
     """A place for a region's name: the middle of its widest run along x, on the row nearest the fraction
-    ``at`` of the α range among the rows where the region is nearly as wide as it gets."""
+    ``at`` of the α range among the rows where the region is nearly as wide as it gets. The vertical lines
+    at ``avoid`` (the CG's, the CPs') cut the runs, so the name sits between them, not across one."""
+    mask = mask.copy()
+    for xm in avoid:
+        if x[0] <= xm <= x[-1]:
+            mask[:, int(np.argmin(np.abs(x - xm)))] = False
     runs = []
     for j, row in enumerate(mask):
         idx = np.flatnonzero(row)
@@ -168,11 +174,12 @@ def draw_pivot_map(ax_map, ax_outline, exp, colorbar: bool = False, legend_at=No
     handles = [Patch(fc=REGIONS["returns"], alpha=0.6, label="returns (nose back into the wind)"),
                Patch(fc=REGIONS["turns away"], alpha=0.6, label="turns away"),
                ax_map.plot([], [], color="black", lw=2.0, label="holds: the balance line, CP(α)")[0]]
-    for key, xm in _marks(exp).items():
+    marks = _marks(exp)
+    for key, xm in marks.items():
         label, color, style = _mark(exp, key)
         handles.append(ax_map.axvline(xm * k, color=color, ls=style, lw=1.4, label=label))
     for name, mask in (("returns", cm[1:] > 0), ("turns\naway", cm[1:] < 0)):
-        place = _label_place(mask, x, deg[1:])
+        place = _label_place(mask, x, deg[1:], avoid=tuple(xm * k for xm in marks.values()))
         if place:
             ax_map.text(*place, name, ha="center", va="center", fontsize=9.5, weight="bold", color="black",
                         alpha=0.8, clip_on=True, linespacing=1.0)
@@ -195,7 +202,7 @@ def outline_height(exp, width: float) -> float:
     """The height (in ``width``'s unit) of an outline panel ``width`` wide that shows the rocket at its true
     shape over the pivot axis; a little more, so the panel's width, not its height, sets the scale."""
     x0, y0, x1, y1 = _outline(exp).bounds
-    return float(1.16 * (y1 - y0) / max(x1 - x0, exp.rocket.length) * width * 1.08)
+    return float(1.16 * (y1 - y0) / max(x1 - x0, exp.rocket.overall_length) * width * 1.08)
 
 
 MAP_HEIGHT = 3.6      # inches of the moment map in the stand-alone figures

@@ -113,7 +113,8 @@ def method_page(pages: Pages, a: Analysis, context: Context, exp=None, size: flo
                                     "wind meets the rocket (its burnout curve at this Mach, as the burnout margin), "
                                     "and each margin in flight at its own."),
                   f"Reference diameter d = {length_text(r.reference_diameter, u)} (the largest body diameter), "
-                  f"reference area {area_text(r.reference_area, u)}; length L = {length_text(r.length, u)}.",
+                  f"reference area {area_text(r.reference_area, u)}; length L = "
+                  f"{length_text(r.overall_length, u)} overall (for % of length).",
                   (f"Centre of lateral area at a roll of {math.degrees(a.lateral.roll_angle):.1f}° (of the first fin "
                    "from the view's vertical), " if turns_with_roll(r) else "Centre of lateral area: ")
                   + f"area {area_text(a.lateral.area, u)}.",

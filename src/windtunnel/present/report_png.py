@@ -118,7 +118,7 @@ def _margins_line(a: Analysis, lead: str = "Static margin ") -> str:
     parts = [f"{caliber_text(a.launch_margin.calibers)} {stability.launch_state(r)}"]
     rail = a.extras.get("rail_exit") or None
     if rail:
-        m = stability.margin(rail["cp"], rail["cg"], r.reference_diameter, r.length)
+        m = stability.margin(rail["cp"], rail["cg"], r.reference_diameter, r.overall_length)
         parts.append(f"{caliber_text(m.calibers)} at rail exit")
     if r.motor is not None and not assessed(r, "burnout.margin_cal"):   # an assumed build measured at launch
         parts.append(f"{NOT_ASSESSED} at burnout")

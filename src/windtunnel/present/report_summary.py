@@ -316,7 +316,7 @@ def _states(pages: Pages, a: Analysis) -> None:
     cols = [(stability.launch_state(r), a.launch.mass, a.launch.cg, a.aero.cp, a.launch_margin, "launch")]
     if rail:
         cols.append(("at rail exit", rail["mass"], rail["cg"], rail["cp"],
-                     stability.margin(rail["cp"], rail["cg"], r.reference_diameter, r.length), "rail_exit"))
+                     stability.margin(rail["cp"], rail["cg"], r.reference_diameter, r.overall_length), "rail_exit"))
     if r.motor is not None:
         cols.append(("at burnout", a.burnout.mass, a.burnout.cg, a.aero.cp, a.burnout_margin, "burnout"))
     # An incomplete model: no margin; a mass and CG of what it holds (not known: missing or assumed; a CG measured
@@ -376,7 +376,11 @@ def _flight_facts(a: Analysis) -> list[str]:
     parts = [words if n == 1 else f"{n} sets of {words}" for words, n in sets.items()]
     parts += [f"{t.count} tube fins" for t in r.tube_fins]
     parts += [f"{p.count} pod{'s' if p.count > 1 else ''} '{p.name}'" for p in r.pods]
-    out = [f"Rocket: {length_text(r.length, u)} long, Ø {length_text(r.reference_diameter, u)}"
+    overall = ", ".join(([f"{length_text(r.overall_length, u)} overall"] if r.overall_length > r.length + 1e-6
+                         else []) + ([f"{length_text(r.drawn_length, u)} with the motor out of the tail"]
+                                     if r.drawn_length > r.overall_length + 1e-6 else []))
+    overall = f" ({overall})" if overall else ""
+    out = [f"Rocket: {length_text(r.length, u)} long{overall}, Ø {length_text(r.reference_diameter, u)}"
            + "".join(f", {p}" for p in parts) + f"; CP at Mach {a.mach:g}; CLA (centre of lateral area) "
            f"{length_text(a.lateral.centroid, u) if r.cp_assessed else NOT_ASSESSED}."]
     if build_line(a):   # (the sign-off names it too)

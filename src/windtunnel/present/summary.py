@@ -92,7 +92,10 @@ def render(a: Analysis) -> str:
     ld = 1 if lu in ("mm",) else 3 if lu in ("m", "ft") else 2
     lines = [f"{printable(r.name, 120)}  ({printable(r.source)})"]
     if not r.unrecognised:
-        lines.append(f"  length {_fmt(r.length, lu, digits=ld)}, diameter {_fmt(r.reference_diameter, lu, digits=ld)}, "
+        overall = (f" ({_fmt(r.overall_length, lu, digits=ld)} overall)"
+                   if r.overall_length > r.length + 1e-6 else "")
+        lines.append(f"  length {_fmt(r.length, lu, digits=ld)}{overall}, "
+                     f"diameter {_fmt(r.reference_diameter, lu, digits=ld)}, "
                      f"Mach {a.mach:g}")
         if r.mesh is not None and "axis" in r.mesh.info:   # which way it was read: the nose tip is the origin
             lines.append(f"  mesh: {mesh_axis_text(r.mesh.info)}")

@@ -174,7 +174,7 @@ def build(rocket, paper: str = "a4", launch=None, no_go: str = "", incomplete: s
         unit = sheet_unit(rocket)
         note = "" if rocket.length_unit == unit else f" (the design is in {rocket.length_unit})"
         tip = "nose tip" if rocket.body and rocket.body[0].kind == "nose" else "fore end"   # a fin can alone has none
-        count = outline_pages(sheets, a.lateral.outline, rocket.length, note,
+        count = outline_pages(sheets, a.lateral.outline, rocket.overall_length, note,
                               " ".join(w for w in (size_doubt(rocket), _roll_words(rocket, a.lateral)) if w), unit,
                               tip)
         pages.figures[1:1] = sheets.figures
@@ -403,7 +403,8 @@ def _intro_page(pages: Pages, a) -> None:
         "(e) What the numbers mean, in plain words.",
         "The answers are on the last page: for the teacher, or to check yourself after you have tried.",
     ], size=9.5)
-    pages.text(f"{'Rocket' if r.cp_assessed else 'Model'}: {r.name}, {length(r.length, u)} long, body "
+    pages.text(f"{'Rocket' if r.cp_assessed else 'Model'}: {r.name}, {length(r.length, u)} long"
+               f"{f' ({length(r.overall_length, u)} overall)' if r.overall_length > r.length + 1e-6 else ''}, body "
                f"{length(r.reference_diameter, u)} across.",
                size=9.5, color=GREY)
 
