@@ -77,3 +77,31 @@ def test_the_pivot_map_names_its_regions_clear_of_the_cg_and_cp_lines():
         for ln in lines:
             x = ax_map.transData.transform((ln.get_xdata()[0], 0.0))[0]
             assert not box.x0 <= x <= box.x1, (t.get_text(), ln.get_label())
+
+
+ORK = Path("/work/shared/reference/openrocket/3d-printable-nose-cone-and-fins.ork")
+
+
+@pytest.mark.skipif(not ORK.exists(), reason="reference .ork not here")
+def test_the_span_label_is_clear_of_the_leader_lines():
+    """The 3D-printable rocket's "span 30.0 mm", set ahead of the fins' leading edge for want of room aft, had the
+    CG's and burnout CG's leaders (235.5, 230.2 mm) running down through it. Now it goes ahead of the leaders."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+    from windtunnel.present import drawing
+    from windtunnel.present.report_summary import stations
+    a = windtunnel.analyze(windtunnel.load(ORK))
+    fig = Figure(figsize=(210 / 25.4, 297 / 25.4))
+    ax = fig.add_axes([16 / 210, 0.5, 178 / 210, 0.3])        # the report's A4 text width, 16 mm margins
+    marks = stations(a)
+    shape = drawing.lateral_outline(a.rocket, a.lateral)
+    drawing.side_view(ax, a.rocket, marks, unit=a.rocket.length_unit, outline=shape,
+                      ruler_from=a.launch.cg, margin_calibers=a.launch_margin.calibers, shrink=True)
+    renderer = FigureCanvasAgg(fig).get_renderer()
+    span = [t for t in ax.texts if "span" in t.get_text()]
+    assert len(span) == 1
+    box = span[0].get_window_extent(renderer)
+    to = 1.0 / windtunnel.units.LENGTH[a.rocket.length_unit]
+    for s in marks:
+        x = ax.transData.transform((s.x * to, 0.0))[0]
+        assert not box.x0 <= x <= box.x1, s.label

@@ -318,7 +318,7 @@ def side_view(ax, rocket: Rocket, stations: list[Station], *, unit: str, scale: 
         xd = float(x_body[i]) * to
         xd = min(max(xd + 0.15 * d, 0), length)
         dimension(ax, -d / 2, d / 2, xd, "Ø" + units_text(d, unit), vertical=True)
-        _fin_span_dimension(ax, rocket, to, unit, maxz, minz)
+        _fin_span_dimension(ax, rocket, to, unit, maxz, minz, leaders)
 
     for i, s in enumerate(far):
         ahead = s.x * to < minx
@@ -362,27 +362,42 @@ def _between(leaders: list[float], a: float, b: float, width: float) -> float:
     return 0.5 * (x0 + x1)
 
 
-def _fin_span_dimension(ax, rocket: Rocket, to: float, unit: str, top: float, bottom: float) -> None:
+def _fin_span_dimension(ax, rocket: Rocket, to: float, unit: str, top: float, bottom: float,
+                        leaders: list[float] = ()) -> None:
     """Dimension the span of a fin set on the side where the drawn outline really reaches its tip
-    (a mesh's outline may show its fins at any roll); no dimension when neither side does."""
+    (a mesh's outline may show its fins at any roll); no dimension when neither side does. Aft of the fins
+    where there is room; else ahead of their leading edge, below the body where the leader lines (which rise
+    from the axis to the labels above) would run through its text above and the outline reaches the tip there."""
     for fins in rocket.fins:
         r, s = fins.body_radius * to, fins.span * to
-        if math.isclose(top, r + s, rel_tol=0.02):
-            sign = 1.0
-        elif math.isclose(-bottom, r + s, rel_tol=0.02):
-            sign = -1.0
-        else:
+        sides = [sign for sign, edge in ((1.0, top), (-1.0, -bottom)) if math.isclose(edge, r + s, rel_tol=0.02)]
+        if not sides:
             continue
         text = "span " + units_text(s, unit, si=False)
         gap = 0.02 * rocket.length * to
         x_aft = fins.x_aft * to + gap
         x0, x1 = ax.get_xlim()
-        room_pt = (x1 - x_aft) / (x1 - x0) * ax.get_position().width * ax.figure.get_figwidth() * 72.0
-        if room_pt > _text_width(text, 7.5) + 6:
-            dimension(ax, sign * r, sign * (r + s), x_aft, text, vertical=True)
+        per_pt = (x1 - x0) / (ax.get_position().width * ax.figure.get_figwidth() * 72.0)   # data units a point
+        width = (_text_width(text, 7.5) + 6) * per_pt
+        if x1 - x_aft > width:
+            dimension(ax, sides[0] * r, sides[0] * (r + s), x_aft, text, vertical=True)
         else:   # no room aft of the fins: dimension them ahead of their leading edge, beside the body
             x_le = (fins.x_root_le + float(fins.points[:, 0].min())) * to - gap
-            dimension(ax, sign * r, sign * (r + s), x_le, text, vertical=True, side="left")
+            crossed = any(x_le - width <= x <= x_le for x in leaders)
+            sign = -1.0 if crossed and -1.0 in sides else sides[0]
+            if not crossed or sign < 0:
+                dimension(ax, sign * r, sign * (r + s), x_le, text, vertical=True, side="left")
+                return
+            # Above, where the leaders rise through it: the text ahead of them, led to the arrow by a thin line.
+            end = x_le
+            for x in sorted((x for x in leaders if x <= x_le), reverse=True):
+                if any(end - width <= y <= end for y in leaders):
+                    end = x - 2 * per_pt
+            dimension(ax, r, r + s, x_le, "", vertical=True, side="left")
+            mid = r + s / 2
+            ax.plot([end, x_le], [mid, mid], color="#455a64", lw=0.5, zorder=3.2)
+            ax.text(end, mid, f"{text} ", ha="right", va="center", fontsize=7.5, color="#455a64", zorder=4.5,
+                    bbox=dict(fc="white", ec="none", pad=0.3))
         return
 
 
